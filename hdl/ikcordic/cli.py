@@ -1,5 +1,188 @@
-"""Command-line interface (placeholder; filled in by the foundation work)."""
+"""The ``ikcordic`` command line: fk, ik, circle, generate.
+
+Exit status: 0 on success (unreachable or singular rows are not errors: they get a status),
+2 for bad input or usage (the message names file, row and column; no output file is left).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections import Counter
+
+import numpy as np
+
+from . import __version__
+from .csvio import CsvError, Table, format_number, read_table, write_table
+from .model.circle import circle_poses
+from .model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
+from .model.float_ik import ik as float_ik, status_names
+from .robot import Robot, RobotError
+
+__all__ = ["main", "MODELS"]
+
+
+class UsageError(ValueError):
+    pass
+
+
+def _not_yet(issue: str):
+    def solver(robot, p, R, current, args):
+        raise UsageError(f"--model {args.model} is not available yet (it comes with {issue})")
+    return solver
+
+
+def _float_solver(robot, p, R, current, args):
+    res = float_ik(robot, p, R, current)
+    return res.q, res.status
+
+
+#: --model name -> solver(robot, p, R, current, args) -> (q (N, 6) with NaN rows, status (N,))
+MODELS = {
+    "float": _float_solver,
+    "fixed": _not_yet("the co-processor issue (bit-exact data-flow model)"),
+    "rtl": _not_yet("the co-processor issue (simulated RTL)"),
+}
+
+
+def _with_columns(table: Table, names) -> tuple[list[str], list[int]]:
+    """Header with ``names`` appended where absent; the index of each name in it."""
+    header = list(table.header) + [n for n in names if n not in table.header]
+    return header, [header.index(n) for n in names]
+
+
+def _rows_with(table: Table, header, idx, values: list[list[str]]) -> list[list[str]]:
+    out = []
+    for row, vals in zip(table.rows, values):
+        new = list(row) + [""] * (len(header) - len(row))
+        for i, v in zip(idx, vals):
+            new[i] = v
+        out.append(new)
+    return out
+
+
+def cmd_fk(args) -> int:
+    robot = Robot.load(args.robot)
+    table = read_table(args.input, required=JOINT_COLUMNS)
+    q, _ = table.numbers(JOINT_COLUMNS, finite=True)
+    p, R = fk(robot, q)
+    v = pose_to_vector(p, R)
+    header, idx = _with_columns(table, POSE_COLUMNS)
+    rows = _rows_with(table, header, idx, [[format_number(x) for x in r] for r in v])
+    write_table(args.output, header, rows)
+    return 0
+
+
+def cmd_ik(args) -> int:
+    robot = Robot.load(args.robot)
+    solver = MODELS[args.model]
+    table = read_table(args.input, required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
+    pose, _ = table.numbers(POSE_COLUMNS)
+    p, R = vector_to_pose(pose)
+    n = len(table.rows)
+    current = np.zeros((n, 6))
+    if table.column_index("q1") is not None:
+        cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
+        current[present] = cur[present]
+    if args.follow:
+        q = np.full((n, 6), np.nan)
+        status = np.zeros(n, dtype=np.int64)
+        here = current[:1].copy()
+        for i in range(n):
+            qi, si = solver(robot, p[i:i + 1], R[i:i + 1], here, args)
+            q[i], status[i] = qi[0], si[0]
+            if np.all(np.isfinite(qi[0])):
+                here = qi.copy()
+    else:
+        q, status = solver(robot, p, R, current, args)
+    names = status_names(status)
+    header, idx = _with_columns(table, JOINT_COLUMNS + ("status",))
+    values = [[format_number(x) for x in qi] + [s] for qi, s in zip(q, names)]
+    write_table(args.output, header, _rows_with(table, header, idx, values))
+    counts = Counter(names)
+    print(f"ikcordic ik: {n} rows: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())),
+          file=sys.stderr)
+    return 0
+
+
+def cmd_circle(args) -> int:
+    robot = Robot.load(args.robot)
+    try:
+        p, R, q0 = circle_poses(robot, points=args.points, radius=args.radius)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    v = pose_to_vector(p, R)
+    rows = []
+    for i, r in enumerate(v):
+        joints = [format_number(x) for x in q0] if i == 0 else [""] * 6
+        rows.append([format_number(x) for x in r] + joints)
+    write_table(args.output, list(POSE_COLUMNS + JOINT_COLUMNS), rows)
+    return 0
+
+
+def _add_common(sp, *, robot=True, output=True):
+    if robot:
+        sp.add_argument("--robot", default="paper",
+                        help="built-in robot name or a robot TOML file (default: paper)")
+    if output:
+        sp.add_argument("-o", "--output", default=None,
+                        help="output CSV file ('-' or omitted: stdout)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="ikcordic",
+        description="CORDIC inverse-kinematics co-processor generator and its golden models.")
+    ap.add_argument("--version", action="version", version=f"ikcordic {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    sp = sub.add_parser("fk", help="forward kinematics: joints CSV (q1..q6) -> poses")
+    _add_common(sp)
+    sp.add_argument("input", metavar="JOINTS.csv", help="CSV with q1..q6 in radians ('-': stdin)")
+    sp.set_defaults(func=cmd_fk)
+
+    sp = sub.add_parser("ik", help="inverse kinematics: poses CSV -> joints and status")
+    _add_common(sp)
+    sp.add_argument("--model", choices=sorted(MODELS), default="float",
+                    help="float (golden), fixed (bit-exact), rtl (simulated hardware)")
+    sp.add_argument("--follow", action="store_true",
+                    help="each row's solution becomes the next row's current joints")
+    sp.add_argument("input", metavar="POSES.csv",
+                    help="CSV with px..az (and optional current joints q1..q6); '-': stdin")
+    sp.set_defaults(func=cmd_ik)
+
+    sp = sub.add_parser("circle", help="the paper's circle experiment as a poses CSV")
+    _add_common(sp)
+    sp.add_argument("--points", type=int, default=400)
+    sp.add_argument("--radius", type=float, default=0.4, help="metres (default 0.4)")
+    sp.set_defaults(func=cmd_circle)
+
+    try:
+        from . import generate
+    except ImportError:
+        generate = None
+    sp = sub.add_parser("generate", help="emit the HDL, register map and reports")
+    if generate is not None and hasattr(generate, "add_arguments"):
+        generate.add_arguments(sp)
+        sp.set_defaults(func=generate.run)
+    else:
+        sp.add_argument("-o", "--output", default="gen")
+        sp.set_defaults(func=lambda args: _fail("generate is not available yet (issue 3)"))
+    return ap
+
+
+def _fail(message: str) -> int:
+    raise UsageError(message)
 
 
 def main(argv=None) -> int:
-    raise SystemExit("ikcordic: CLI not written yet")
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (CsvError, RobotError, UsageError) as e:
+        print(f"ikcordic {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"ikcordic {args.command}: error: {e.filename or ''}: {e.strerror or e}",
+              file=sys.stderr)
+        return 2

@@ -1,0 +1,1 @@
+"""Golden models: forward kinematics, closed-form float IK, the paper's circle experiment."""
