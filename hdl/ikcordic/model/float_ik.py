@@ -32,7 +32,7 @@ import numpy as np
 from ..robot import Robot
 
 __all__ = ["Status", "status_names", "status_from_names", "IKResult", "Branches",
-           "ik", "ik_branches", "wrap_angle", "TERM_NAMES",
+           "ik", "ik_branches", "wrap_angle", "pose_valid", "TERM_NAMES",
            "ORTHO_TOL", "REACH_TOL", "WRIST_SINGULAR_TOL", "SHOULDER_SINGULAR_TOL"]
 
 #: Rotation accepted as orthonormal when max |R^T R - I| <= ORTHO_TOL and det R > 0.
@@ -118,7 +118,8 @@ def _as_batch(robot, p, R, current):
     return p, R, current
 
 
-def _pose_valid(p, R, current):
+def pose_valid(p, R, current):
+    """Finite, and R orthonormal within ORTHO_TOL with det R > 0 (per pose)."""
     finite = (np.isfinite(p).all(1) & np.isfinite(R).all((1, 2)) & np.isfinite(current).all(1))
     Rs = np.where(finite[:, None, None], R, np.eye(3))
     err = np.abs(np.einsum("nki,nkj->nij", Rs, Rs) - np.eye(3)).max((1, 2))
@@ -147,7 +148,7 @@ def _into_limits(q, cur, limits):
 def ik_branches(robot: Robot, p, R, current=None) -> Branches:
     """All eight closed-form branches for N poses (vectorised; broadcast over branches)."""
     p, R, current = _as_batch(robot, p, R, current)
-    valid = _pose_valid(p, R, current)
+    valid = pose_valid(p, R, current)
     p = np.where(valid[:, None], p, 0.0)
     R = np.where(valid[:, None, None], R, np.eye(3))
     l1, l2, l3, l4 = robot.l1, robot.l2, robot.l3, robot.l4
