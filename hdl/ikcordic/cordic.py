@@ -73,30 +73,10 @@ def _repeats(last: int) -> list[int]:
     return out
 
 
-def _hyp_theta(i: int) -> float:
-    """Micro-rotation angle of hyperbolic index ``i``; i <= 0 are the range-extension steps
-    of Hu, Naganathan & Harber (1991): tanh(theta_i) = 1 - 2^(i-2)."""
-    return math.atanh(1.0 - 2.0 ** (i - 2)) if i <= 0 else math.atanh(2.0 ** -i)
-
-
-def _neg_stages_needed(width: int, last: int) -> int:
-    """How many negative-index steps make the hyperbolic vectoring range cover every code pair
-    with |y| < x, i.e. |y/x| up to 1 - 2^-(width-1), so the only domain rule is |y| < x."""
-    base = sum(_hyp_theta(i) for i in list(range(1, last + 1)) + _repeats(last))
-    worst = math.atanh(1.0 - 2.0 ** -(width - 1))
-    m = 0
-    while base + sum(_hyp_theta(-j) for j in range(m)) < worst:
-        m += 1
-    return m
-
-
 def hyperbolic_indices(cfg: CoreConfig) -> list[int]:
-    """Hyperbolic iteration indices in pipeline order: the negative-index range extension
-    (vectoring only), then 1 .. iterations-1 with 4, 13, 40, ... repeated."""
+    """Hyperbolic iteration indices in pipeline order: 1 .. iterations-1, 4, 13, 40 twice."""
     last = cfg.iterations - 1
-    m = _neg_stages_needed(cfg.width, last)
-    pos = sorted(list(range(1, last + 1)) + _repeats(last))
-    return list(range(-m + 1, 1)) + pos
+    return sorted(list(range(1, last + 1)) + _repeats(last))
 
 
 def _angle_code(theta: float, frac: int) -> int:
@@ -111,9 +91,15 @@ def arctan_table(cfg: CoreConfig) -> list[int]:
 
 
 def arctanh_table(cfg: CoreConfig) -> list[int]:
-    """ArcTanh-Table: theta_i for every hyperbolic index (see :func:`hyperbolic_indices`)."""
+    """ArcTanh-Table: atanh(2^-i) for every hyperbolic index, in internal z LSBs."""
     fz = cfg.frac + cfg.guard_bits
-    return [_angle_code(_hyp_theta(i), fz) for i in hyperbolic_indices(cfg)]
+    return [_angle_code(math.atanh(2.0 ** -i), fz) for i in hyperbolic_indices(cfg)]
+
+
+def ln2_table(cfg: CoreConfig) -> list[int]:
+    """j * ln 2 for the hyperbolic-vectoring argument scaling, j = 0 .. width/2 + 1."""
+    fz = cfg.frac + cfg.guard_bits
+    return [_angle_code(j * math.log(2), fz) for j in range(cfg.width // 2 + 2)]
 
 
 # --------------------------------------------------------------------------------------
@@ -136,6 +122,7 @@ class CordicPlan:
         self.cfg = cfg
         W, F, G = cfg.width, cfg.frac, cfg.guard_bits
         self.fmt: Fixed = cfg.fmt
+        FS = self.fmt.max_code + 1                      # full scale, in codes
         hyp = hyperbolic_indices(cfg)
         atan, atanh = arctan_table(cfg), arctanh_table(cfg)
         n = max(cfg.iterations, len(hyp))
@@ -145,45 +132,49 @@ class CordicPlan:
                   atan=atan[k] if k < cfg.iterations else 0,
                   atanh=atanh[k] if k < len(hyp) else 0)
             for k in range(n)]
-        self.neg_stages = sum(1 for i in hyp if i <= 0)
+        self.ln2 = ln2_table(cfg)
+        self.j_max = len(self.ln2) - 1
 
-        # Gains of the three post-normalisation classes.
         k_circ = math.prod(math.sqrt(1 + 4.0 ** -i) for i in range(cfg.iterations))
-        k_hrot = math.prod(math.sqrt(1 - 4.0 ** -i) for i in hyp if i > 0)
-        k_hvec = k_hrot * math.prod(math.sqrt(1 - (1 - 2.0 ** (i - 2)) ** 2)
-                                    for i in hyp if i <= 0)
-        self.gain = (k_circ, k_hrot, k_hvec)
+        k_hyp = math.prod(math.sqrt(1 - 4.0 ** -i) for i in hyp)
+        self.theta_circ = sum(math.atan(2.0 ** -i) for i in range(cfg.iterations))
+        self.theta_hyp = sum(math.atanh(2.0 ** -i) for i in hyp)
 
-        # Integer growth inside the pipe: the circular result grows to K1 * sqrt(2) * FS,
-        # hyperbolic rotation (|z| <= theta_hyp_rot) to K-1 * (cosh + sinh)(theta) * FS.
-        self.theta_hyp_rot = sum(_hyp_theta(i) for i in hyp if i > 0)
-        bound_hrot = k_hrot * math.exp(self.theta_hyp_rot)
+        # Post-normalisation classes (index = ori + 2*mode): the gain between x_n and the
+        # result, and the largest result (in codes) x_n can represent without saturating.
+        # Hyperbolic vectoring works on (x+y, x-y)-derived operands of twice the size, hence
+        # the factor 2 (see the "scl" rank).
+        self.gain = (k_circ, k_circ, k_hyp, 2 * k_hyp)
+        bound = (FS, math.sqrt(2) * FS, FS, 2 * FS)
+        # Integer growth inside the pipe, in bits above the input format: circular values
+        # reach K1 * sqrt(2) * FS; hyperbolic rotation (|z| <= theta_hyp) reaches at most
+        # K-1 * exp(theta_hyp) * FS; hyperbolic vectoring starts below 4 FS and only shrinks.
         self.grow = max(math.ceil(math.log2(k_circ * math.sqrt(2))),
-                        math.ceil(math.log2(bound_hrot)))
-        # Hyperbolic vectoring never grows (x_i <= x_0, |y_i| <= x_0) but its gain is small:
-        # shift its input up into the unused growth bits to keep the precision.
-        self.prescale = (0, 0, self.grow)
+                        math.ceil(math.log2(k_hyp * math.exp(self.theta_hyp))), 2)
         self.xy_width = W + self.grow + G
         self.xy_frac = F + G
-        # z holds |z0| < 8 plus up to pi/2 + sum(theta) of accumulated angle: one extra bit.
-        theta_hyp_all = sum(_hyp_theta(i) for i in hyp)
-        zmax = 2.0 ** (W - 1 - F) + max(math.pi / 2 + 1.75, theta_hyp_all)
-        self.z_width = 1 + max(W - 1 + G, math.ceil(math.log2(zmax)) + F + G)
-        self.theta_hyp_vec = theta_hyp_all
+        # z: |z0| < FS plus the accumulated angle (pi/2 + theta_circ, or j*ln2 + theta_hyp).
+        zmax = FS / (1 << F) + max(math.pi / 2 + self.theta_circ,
+                                   self.j_max * math.log(2) + self.theta_hyp)
+        self.z_width = 2 + math.ceil(math.log2(zmax)) + F + G
+        # Normalisation exponent: circular vectoring shifts by up to W-2, hyperbolic
+        # vectoring by j (<= j_max) for the ratio plus up to W-1 for the size.
+        self.e_max = self.j_max + W - 1
+        self.e_width = self.e_max.bit_length()
 
         # Domain limits (input codes).
         self.pi_code = int(self.fmt.to_code(math.pi))
-        self.hyp_rot_zmax = int(math.floor(self.theta_hyp_rot * (1 << F)))
+        self.hyp_rot_zmax = int(math.floor(self.theta_hyp * (1 << F)))
         self.half_pi = _angle_code(math.pi / 2, F + G)
 
-        # Post-Normalize: op = sat18(round_shift(x_n, op_shift)), out = round_shift(op * c, out_shift).
-        # op_shift is the smallest shift whose 18-bit window still covers the full-scale
-        # output, so that a saturated operand always means a saturated (err) output.
+        # Post-Normalize: op = sat18(round_shift(x_n, op_shift)), then
+        # out = round_shift(op * const, out_shift + e). op_shift is the smallest shift whose
+        # 18-bit window covers the class's bound, so a saturated operand always means a
+        # saturated output (reported as err).
         self.op_shift, self.const, self.out_shift = [], [], []
         op_max = (1 << (MULT_WIDTH - 1)) - 1
-        for k in range(3):
-            g = self.gain[k] * 2.0 ** self.prescale[k]          # x_n = g * result
-            need = g * (self.fmt.max_code + 2) * 2.0 ** G        # internal LSBs at full scale
+        for g, b in zip(self.gain, bound):
+            need = g * (b + 2) * 2.0 ** G                       # internal LSBs
             s = 0
             while need / 2.0 ** s > op_max:
                 s += 1
@@ -203,17 +194,24 @@ class CordicPlan:
     @cached_property
     def layout(self) -> list[list[tuple[str, int, bool]]]:
         W = self.cfg.width
-        ctl = lambda p, err=True: ([(f"{p}_vld", 1, False), (f"{p}_mode", 1, False),
-                                     (f"{p}_ori", 1, False)]
-                                    + ([(f"{p}_err", 1, False)] if err else []))
+
+        def ctl(p, err=True):
+            bits = [(f"{p}_vld", 1, False), (f"{p}_mode", 1, False), (f"{p}_ori", 1, False)]
+            return bits + ([(f"{p}_err", 1, False)] if err else [])
+
+        def data(p, e=True):
+            regs = [(f"{p}_x", self.xy_width, True), (f"{p}_y", self.xy_width, True),
+                    (f"{p}_z", self.z_width, True)]
+            return regs + ([(f"{p}_e", self.e_width, False)] if e else [])
+
         depths = [[("in_x", W, True), ("in_y", W, True), ("in_z", W, True)] + ctl("in", False)]
-        data = lambda p: [(f"{p}_x", self.xy_width, True), (f"{p}_y", self.xy_width, True),
-                          (f"{p}_z", self.z_width, True)]
-        depths.append(data("pre") + ctl("pre"))
+        depths.append(data("pre", e=False) + ctl("pre"))
+        depths.append(data("scl") + ctl("scl"))
         for k in range(len(self.stages)):
             depths.append(data(self.stage_prefix(k)) + ctl(self.stage_prefix(k)))
         depths.append([("mul_x", _PROD_WIDTH, True), ("mul_y", _PROD_WIDTH, True),
-                       ("mul_z", self.z_width, True)] + ctl("mul"))
+                       ("mul_z", self.z_width, True), ("mul_e", self.e_width, False)]
+                      + ctl("mul"))
         depths.append([("x_out", W, True), ("y_out", W, True), ("z_out", W, True),
                        ("rdy", 1, False), ("err", 1, False)])
         return depths
@@ -309,6 +307,9 @@ class Cordic(wiring.Component):
     def __init__(self, cfg: CoreConfig = CoreConfig()):
         self.cfg = cfg
         self.plan = CordicPlan(cfg)
+        # The object is also the core's descriptor (latency, register names, model) and is
+        # legitimately used without being elaborated: no "created but never used" warning.
+        self._MustUse__silence = True
         W = cfg.width
         super().__init__({
             "ce": In(1), "nd": In(1), "mode": In(1), "ori": In(1), "sclr": In(1),
@@ -338,17 +339,20 @@ class Cordic(wiring.Component):
     def elaborate(self, platform):
         m = Module()
         p, cfg = self.plan, self.cfg
-        G = cfg.guard_bits
-        regs = {}
+        W, G = cfg.width, cfg.guard_bits
+        r = {}
         for depth in p.layout[:-1]:
             for name, w, s in depth:
-                regs[name] = Signal(signed(w) if s else unsigned(w), name=name)
-        out_ports = {"x_out": self.x_out, "y_out": self.y_out, "z_out": self.z_out,
-                     "rdy": self.rdy, "err": self.err}
-        regs.update(out_ports)
-        r = regs
+                r[name] = Signal(signed(w) if s else unsigned(w), name=name)
+        r.update(x_out=self.x_out, y_out=self.y_out, z_out=self.z_out,
+                 rdy=self.rdy, err=self.err)
+        self.stage_signals = r       # for amaranth.sim testbenches: name -> Signal
 
-        # ---- Pipe-Control: input rank (data held while nd is low: no X can get in) -----
+        def advance(prev, cur):
+            """Control bits travel with the sample."""
+            m.d.sync += [r[f"{cur}_{b}"].eq(r[f"{prev}_{b}"]) for b in ("vld", "mode", "ori")]
+
+        # ==== Pipe-Control, rank "in": sample on nd (data held otherwise: no X gets in) ====
         with m.If(self.ce):
             m.d.sync += r["in_vld"].eq(self.nd)
             with m.If(self.nd):
@@ -356,14 +360,10 @@ class Cordic(wiring.Component):
                              r["in_z"].eq(self.z_in), r["in_mode"].eq(self.mode),
                              r["in_ori"].eq(self.ori)]
 
-        # ---- Pipe-Control: domain check, pre-rotation, scaling --------------------------
+        # ==== Pipe-Control, rank "pre": domain check and quadrant pre-rotation ============
         x, y, z = r["in_x"], r["in_y"], r["in_z"]
         hyp, vec = r["in_mode"], r["in_ori"]
-        xi = Signal(signed(p.xy_width + 1), name="pre_xs")
-        yi = Signal(signed(p.xy_width + 1), name="pre_ys")
-        zi = Signal(signed(p.z_width + 1), name="pre_zs")
-        m.d.comb += [xi.eq(x << G), yi.eq(y << G), zi.eq(z << G)]
-        ay = Signal(unsigned(cfg.width), name="pre_abs_y")
+        ay = Signal(unsigned(W), name="pre_abs_y")
         m.d.comb += ay.eq(Mux(y < 0, -y, y))
         dom_err = Signal(name="pre_dom_err")
         with m.Switch(Cat(vec, hyp)):
@@ -371,57 +371,100 @@ class Cordic(wiring.Component):
                 m.d.comb += dom_err.eq((z > p.pi_code) | (z < -p.pi_code))
             with m.Case(0b01):   # circular vectoring: not (0, 0)
                 m.d.comb += dom_err.eq((x == 0) & (y == 0))
-            with m.Case(0b11):   # hyperbolic vectoring: 0 <= |y| < x
-                m.d.comb += dom_err.eq((x <= 0) | (ay >= x))
-            with m.Case(0b10):   # hyperbolic rotation: |z| <= theta_hyp_rot
+            with m.Case(0b10):   # hyperbolic rotation: |z| <= theta_hyp
                 m.d.comb += dom_err.eq((z > p.hyp_rot_zmax) | (z < -p.hyp_rot_zmax))
-        px = Signal(signed(p.xy_width + 2), name="pre_xr")
-        py = Signal(signed(p.xy_width + 2), name="pre_yr")
+            with m.Case(0b11):   # hyperbolic vectoring: |y| < x
+                m.d.comb += dom_err.eq((x <= 0) | (ay >= x))
+        px = Signal(signed(p.xy_width + 1), name="pre_xr")
+        py = Signal(signed(p.xy_width + 1), name="pre_yr")
         pz = Signal(signed(p.z_width + 1), name="pre_zr")
         hp = p.half_pi
-        m.d.comb += [px.eq(xi), py.eq(yi), pz.eq(zi)]
-        with m.If(~hyp & ~vec):
-            # rotate by -+pi/2 so the residual angle is within +-pi/2
-            with m.If(zi > hp):
-                m.d.comb += [px.eq(-yi), py.eq(xi), pz.eq(zi - hp)]
-            with m.Elif(zi < -hp):
-                m.d.comb += [px.eq(yi), py.eq(-xi), pz.eq(zi + hp)]
-        with m.If(~hyp & vec & (xi < 0)):
-            # left half-plane: rotate by -+pi/2 into the right half-plane, z compensates
-            with m.If(yi >= 0):
-                m.d.comb += [px.eq(yi), py.eq(-xi), pz.eq(zi + hp)]
-            with m.Else():
-                m.d.comb += [px.eq(-yi), py.eq(xi), pz.eq(zi - hp)]
-        with m.If(hyp & vec):
-            m.d.comb += [px.eq(xi << p.prescale[CLS_HYP_VEC]),
-                         py.eq(yi << p.prescale[CLS_HYP_VEC])]
+        zi = z << G
+        with m.Switch(Cat(vec, hyp)):
+            with m.Case(0b00):
+                # rotation: turn by -+pi/2 first so the CORDIC angle is within +-pi/2
+                m.d.comb += [px.eq(x << G), py.eq(y << G), pz.eq(zi)]
+                with m.If(zi > hp):
+                    m.d.comb += [px.eq(-(y << G)), py.eq(x << G), pz.eq(zi - hp)]
+                with m.Elif(zi < -hp):
+                    m.d.comb += [px.eq(y << G), py.eq(-(x << G)), pz.eq(zi + hp)]
+            with m.Case(0b01):
+                # vectoring, left half-plane: turn by -+pi/2 into the right one (in codes;
+                # the "scl" rank normalises)
+                m.d.comb += [px.eq(x), py.eq(y), pz.eq(zi)]
+                with m.If(x < 0):
+                    with m.If(y >= 0):
+                        m.d.comb += [px.eq(y), py.eq(-x), pz.eq(zi + hp)]
+                    with m.Else():
+                        m.d.comb += [px.eq(-y), py.eq(x), pz.eq(zi - hp)]
+            with m.Case(0b10):
+                m.d.comb += [px.eq(x << G), py.eq(y << G), pz.eq(zi)]
+            with m.Case(0b11):
+                # hyperbolic vectoring works on u = x + y, v = x - y (0 < u, v < 2 FS)
+                m.d.comb += [px.eq(x + y), py.eq(x - y), pz.eq(zi)]
         with m.If(self.ce):
-            m.d.sync += [
-                r["pre_x"].eq(Mux(dom_err, 0, px)), r["pre_y"].eq(Mux(dom_err, 0, py)),
-                r["pre_z"].eq(Mux(dom_err, 0, pz)),
-                r["pre_vld"].eq(r["in_vld"]), r["pre_mode"].eq(hyp), r["pre_ori"].eq(vec),
-                r["pre_err"].eq(dom_err)]
+            m.d.sync += [r["pre_x"].eq(Mux(dom_err, 0, px)), r["pre_y"].eq(Mux(dom_err, 0, py)),
+                         r["pre_z"].eq(Mux(dom_err, 0, pz)), r["pre_err"].eq(dom_err)]
+            advance("in", "pre")
 
-        # ---- CORDIC-Pipe, with the ArcTan/ArcTanh tables as per-rank constants ----------
-        prev = "pre"
+        # ==== Pipe-Control, rank "scl": argument scaling of the vectoring modes ===========
+        # Circular vectoring: shift (x, y) up by e so max(|x|, |y|) reaches FS/2..FS; atan2
+        # is unchanged and the magnitude is shifted back by e in Post-Normalize, so tiny
+        # vectors get full angle precision. Hyperbolic vectoring: with a = min(u, v),
+        # b = max(u, v), atanh(y/x) = 1/2 ln(u/v) and sqrt(x^2 - y^2) = sqrt(ab), so
+        # scaling a by 4^j (a' in (b/4, b]) adds j ln2 to z and 2^j to the root; the CORDIC
+        # then sees |y'/x'| = (b - a')/(b + a') < 0.6, well inside its 0.807 range, for any
+        # |y| < x. A further common shift by k brings b near 2 FS.
+        x, y, z = r["pre_x"], r["pre_y"], r["pre_z"]
+        hyp, vec = r["pre_mode"], r["pre_ori"]
+        sx = Signal(signed(p.xy_width + 1), name="scl_xr")
+        sy = Signal(signed(p.xy_width + 1), name="scl_yr")
+        sz = Signal(signed(p.z_width + 1), name="scl_zr")
+        se = Signal(unsigned(p.e_width), name="scl_er")
+        m.d.comb += [sx.eq(x), sy.eq(y), sz.eq(z), se.eq(0)]
+        mag = Signal(unsigned(W + 1), name="scl_mag")
+        m.d.comb += mag.eq(Mux(x < 0, -x, x) | Mux(y < 0, -y, y))
+        kc = Signal(range(W), name="scl_kc")
+        m.d.comb += kc.eq(sum(mag < (1 << (W - 1 - kk)) for kk in range(1, W - 1)))
+        neg = Signal(name="scl_neg")
+        a = Signal(unsigned(W + 1), name="scl_a")
+        b = Signal(unsigned(W + 1), name="scl_b")
+        m.d.comb += [neg.eq(y > x), a.eq(Mux(neg, x, y)), b.eq(Mux(neg, y, x))]
+        j = Signal(range(p.j_max + 1), name="scl_j")
+        m.d.comb += j.eq(sum((a << (2 * jj)) <= b for jj in range(1, p.j_max + 1)))
+        kh = Signal(range(W), name="scl_kh")
+        m.d.comb += kh.eq(sum(b < (1 << (W - kk)) for kk in range(1, W)))
+        a2 = Signal(unsigned(W + 1), name="scl_a2")
+        m.d.comb += a2.eq(a << (2 * j))
+        lnj = Signal(signed(p.z_width), name="scl_lnj")
+        with m.Switch(j):
+            for jj, code in enumerate(p.ln2):
+                with m.Case(jj):
+                    m.d.comb += lnj.eq(code)
+        ok = ~r["pre_err"]
+        with m.If(vec & ~hyp & ok):
+            m.d.comb += [sx.eq(x << (kc + G)), sy.eq(y << (kc + G)), se.eq(kc)]
+        with m.If(vec & hyp & ok):
+            m.d.comb += [sx.eq((b + a2) << (kh + G)),
+                         sy.eq(Mux(neg, a2 - b, b - a2) << (kh + G)),
+                         sz.eq(Mux(neg, z - lnj, z + lnj)), se.eq(j + kh)]
+        with m.If(self.ce):
+            m.d.sync += [r["scl_x"].eq(sx), r["scl_y"].eq(sy), r["scl_z"].eq(sz),
+                         r["scl_e"].eq(se), r["scl_err"].eq(r["pre_err"])]
+            advance("pre", "scl")
+
+        # ==== CORDIC-Pipe; the ArcTan/ArcTanh tables are per-rank constants =============
+        prev = "scl"
         for k, st in enumerate(p.stages):
             cur = p.stage_prefix(k)
             x, y, z = r[f"{prev}_x"], r[f"{prev}_y"], r[f"{prev}_z"]
             hyp, vec = r[f"{prev}_mode"], r[f"{prev}_ori"]
-            # which sample kinds this rank works on
-            act_c = 1 if st.circ is not None else 0
-            act_h = 0 if st.hyp is None else (1 if st.hyp > 0 else vec)
-            active = Signal(name=f"{cur}_act")
-            m.d.comb += active.eq(Mux(hyp, act_h, act_c))
-            # shifted operands: 2^-i * v, or (1 - 2^(i-2)) * v for the negative indices
+            # a sample with a domain error is frozen at 0: its outputs are all 0
+            active = Mux(hyp, st.hyp is not None, st.circ is not None) & ~r[f"{prev}_err"]
+
             def shifted(v, st=st):
                 c = _hw_round_shift(v, st.circ) if st.circ is not None else 0
-                if st.hyp is None:
-                    h = 0
-                elif st.hyp > 0:
-                    h = _hw_round_shift(v, st.hyp)
-                else:
-                    h = v - _hw_round_shift(v, 2 - st.hyp)
+                h = _hw_round_shift(v, st.hyp) if st.hyp is not None else 0
                 return Mux(hyp, h, c)
             xs = Signal(signed(p.xy_width + 1), name=f"{cur}_xs")
             ys = Signal(signed(p.xy_width + 1), name=f"{cur}_ys")
@@ -430,9 +473,8 @@ class Cordic(wiring.Component):
             pos = Signal(name=f"{cur}_pos")
             m.d.comb += pos.eq(Mux(vec, y < 0, z >= 0))
             theta = Mux(hyp, st.atanh, st.atan)
-            # x' = x - m*delta*ys_shift: subtract for circular, add for hyperbolic
-            x_add = Signal(name=f"{cur}_xadd")
-            m.d.comb += x_add.eq(pos ^ ~hyp)
+            # x' = x - m * delta * 2^-i y: subtract for circular, add for hyperbolic
+            x_add = pos ^ ~hyp
             with m.If(self.ce):
                 with m.If(active):
                     m.d.sync += [
@@ -442,21 +484,21 @@ class Cordic(wiring.Component):
                 with m.Else():
                     m.d.sync += [r[f"{cur}_x"].eq(x), r[f"{cur}_y"].eq(y),
                                  r[f"{cur}_z"].eq(z)]
-                m.d.sync += [r[f"{cur}_{b}"].eq(r[f"{prev}_{b}"])
-                             for b in ("vld", "mode", "ori", "err")]
+                m.d.sync += [r[f"{cur}_e"].eq(r[f"{prev}_e"]),
+                             r[f"{cur}_err"].eq(r[f"{prev}_err"])]
+                advance(prev, cur)
             prev = cur
 
-        # ---- Post-Normalize, rank 1: 18 x 18 multiply by 1/gain ------------------------
+        # ==== Post-Normalize, rank "mul": 18 x 18 multiply by 1/gain =======================
         x, y, z = r[f"{prev}_x"], r[f"{prev}_y"], r[f"{prev}_z"]
-        hyp, vec = r[f"{prev}_mode"], r[f"{prev}_ori"]
-        cls = Signal(range(3), name="norm_cls")
-        m.d.comb += cls.eq(Mux(hyp, Mux(vec, CLS_HYP_VEC, CLS_HYP_ROT), CLS_CIRC))
+        vec = r[f"{prev}_ori"]
+        cls = Cat(vec, r[f"{prev}_mode"])
         opx = Signal(signed(MULT_WIDTH), name="norm_opx")
         opy = Signal(signed(MULT_WIDTH), name="norm_opy")
         coef = Signal(signed(MULT_WIDTH), name="norm_coef")
         ovx, ovy = Signal(name="norm_ovx"), Signal(name="norm_ovy")
         with m.Switch(cls):
-            for k in range(3):
+            for k in range(4):
                 with m.Case(k):
                     vx, fx = _hw_saturate(_hw_round_shift(x, p.op_shift[k]), MULT_WIDTH)
                     vy, fy = _hw_saturate(_hw_round_shift(y, p.op_shift[k]), MULT_WIDTH)
@@ -464,37 +506,35 @@ class Cordic(wiring.Component):
                                  ovy.eq(fy & ~vec), coef.eq(p.const[k])]
         with m.If(self.ce):
             m.d.sync += [r["mul_x"].eq(opx * coef), r["mul_y"].eq(opy * coef),
-                         r["mul_z"].eq(z),
-                         r["mul_vld"].eq(r[f"{prev}_vld"]), r["mul_mode"].eq(hyp),
-                         r["mul_ori"].eq(vec), r["mul_err"].eq(r[f"{prev}_err"] | ovx | ovy)]
+                         r["mul_z"].eq(z), r["mul_e"].eq(r[f"{prev}_e"]),
+                         r["mul_err"].eq(r[f"{prev}_err"] | ovx | ovy)]
+            advance(prev, "mul")
 
-        # ---- Post-Normalize, rank 2: round, saturate, err -> output ports ---------------
-        hyp, vec = r["mul_mode"], r["mul_ori"]
-        xo = Signal(signed(cfg.width), name="norm_xo")
-        yo = Signal(signed(cfg.width), name="norm_yo")
-        sx, sy = Signal(name="norm_satx"), Signal(name="norm_saty")
-        with m.Switch(Mux(hyp, Mux(vec, CLS_HYP_VEC, CLS_HYP_ROT), CLS_CIRC)):
-            for k in range(3):
+        # ==== Post-Normalize, output rank: round, undo the scaling, saturate, err =========
+        vec = r["mul_ori"]
+        cls = Cat(vec, r["mul_mode"])
+        t1 = Signal(range(max(p.out_shift) + p.e_max + 1), name="norm_t1")   # shift - 1
+        with m.Switch(cls):
+            for k in range(4):
                 with m.Case(k):
-                    vx, fx = _hw_saturate(_hw_round_shift(r["mul_x"], p.out_shift[k]),
-                                          cfg.width)
-                    vy, fy = _hw_saturate(_hw_round_shift(r["mul_y"], p.out_shift[k]),
-                                          cfg.width)
-                    m.d.comb += [xo.eq(vx), sx.eq(fx), yo.eq(vy), sy.eq(fy)]
-        zv, sz = _hw_saturate(_hw_round_shift(r["mul_z"], G), cfg.width)
-        zo = Signal(signed(cfg.width), name="norm_zo")
-        szo = Signal(name="norm_satz")
-        m.d.comb += [zo.eq(Mux(vec, zv, 0)), szo.eq(sz & vec)]
+                    m.d.comb += t1.eq(p.out_shift[k] - 1 + r["mul_e"])
+        # round_shift(v, t) = ((v >> (t - 1)) + 1) >> 1 for t >= 1: one rounding only
+        xv, fx = _hw_saturate(((r["mul_x"] >> t1) + 1) >> 1, W)
+        yv, fy = _hw_saturate(((r["mul_y"] >> t1) + 1) >> 1, W)
+        zv, fz = _hw_saturate(_hw_round_shift(r["mul_z"], G), W)
+        xo, yo, zo = (Signal(signed(W), name=f"norm_{c}o") for c in "xyz")
+        sat = Signal(name="norm_sat")
+        m.d.comb += [xo.eq(xv), yo.eq(Mux(vec, 0, yv)), zo.eq(Mux(vec, zv, 0)),
+                     sat.eq(fx | (fy & ~vec) | (fz & vec))]
         with m.If(self.ce):
             m.d.sync += [self.rdy.eq(r["mul_vld"]),
-                         self.err.eq(r["mul_vld"] & (r["mul_err"] | sx | sy | szo))]
+                         self.err.eq(r["mul_vld"] & (r["mul_err"] | sat))]
             with m.If(r["mul_vld"]):
-                m.d.sync += [self.x_out.eq(xo), self.y_out.eq(Mux(vec, 0, yo)),
-                             self.z_out.eq(zo)]
+                m.d.sync += [self.x_out.eq(xo), self.y_out.eq(yo), self.z_out.eq(zo)]
 
-        # ---- sclr: synchronous clear of every register, regardless of ce ---------------
+        # ==== sclr: synchronous clear of every register, regardless of ce ================
         with m.If(self.sclr):
-            m.d.sync += [s.eq(0) for s in regs.values()]
+            m.d.sync += [sig.eq(0) for sig in r.values()]
         return m
 
     # ---- bit-exact model --------------------------------------------------------------
@@ -504,71 +544,78 @@ class Cordic(wiring.Component):
 
         Arguments are input codes (signed ints) and 0/1 mode/ori. Returns the output codes,
         ``err``, and ``stages``: the value of every register of :meth:`stage_registers` while
-        the sample sits at that depth (signed as the register holds it).
+        the sample sits at that depth (signed as the register holds it). ``overflow`` marks
+        samples for which some register wrapped around (never for in-domain input).
         """
         p, cfg = self.plan, self.cfg
-        G = cfg.guard_bits
+        W, G = cfg.width, cfg.guard_bits
         x, y, z, hyp, vec = (np.atleast_1d(np.asarray(v, dtype=np.int64))
                              for v in np.broadcast_arrays(x, y, z, mode, ori))
         hyp, vec = hyp.astype(bool), vec.astype(bool)
-        x, y, z = (_wrap(v, cfg.width) for v in (x, y, z))
+        x, y, z = (_wrap(v, W) for v in (x, y, z))
         n = x.shape[0]
         ones = np.ones(n, dtype=np.int64)
         st: dict[str, np.ndarray] = {}
+        shapes = self.stage_register_shapes()
         ovf = np.zeros(n, dtype=bool)
 
-        def put(prefix, xv, yv, zv, err=None, widths=None):
+        def put(prefix, err=None, **vals):
+            """Store one rank's registers, wrapped to their widths as the hardware does."""
             nonlocal ovf
-            wx, wz = widths or (p.xy_width, p.z_width)
-            for nm, v, w in (("x", xv, wx), ("y", yv, wx), ("z", zv, wz)):
-                wv = _wrap(v, w)
+            for key, v in vals.items():
+                name = f"{prefix}_{key}"
+                w, signed_ = shapes[name]
+                wv = _wrap(v, w) if signed_ else np.asarray(v, np.int64) & ((1 << w) - 1)
                 ovf |= wv != v
-                st[f"{prefix}_{nm}"] = wv
+                st[name] = wv
             st[f"{prefix}_vld"] = ones
             st[f"{prefix}_mode"] = hyp.astype(np.int64)
             st[f"{prefix}_ori"] = vec.astype(np.int64)
             if err is not None:
                 st[f"{prefix}_err"] = err.astype(np.int64)
-            return st[f"{prefix}_x"], st[f"{prefix}_y"], st[f"{prefix}_z"]
+            return [st[f"{prefix}_{key}"] for key in vals]
 
-        put("in", x, y, z, widths=(cfg.width, cfg.width))
+        put("in", x=x, y=y, z=z)
 
-        # Pipe-Control: domain check, pre-rotation, scaling
-        dom = np.select(
-            [~hyp & ~vec, ~hyp & vec, hyp & vec, hyp & ~vec],
-            [np.abs(z) > p.pi_code, (x == 0) & (y == 0), (x <= 0) | (np.abs(y) >= x),
-             np.abs(z) > p.hyp_rot_zmax])
-        xi, yi, zi = x << G, y << G, z << G
-        hp = p.half_pi
-        cr = ~hyp & ~vec
+        # Pipe-Control "pre": domain check and quadrant pre-rotation
+        cr, cv, hr, hv = ~hyp & ~vec, ~hyp & vec, hyp & ~vec, hyp & vec
+        err = np.select([cr, cv, hr, hv],
+                        [np.abs(z) > p.pi_code, (x == 0) & (y == 0),
+                         np.abs(z) > p.hyp_rot_zmax, (x <= 0) | (np.abs(y) >= x)],
+                        False).astype(bool)
+        hp, zi = p.half_pi, z << G
         up, dn = cr & (zi > hp), cr & (zi < -hp)
-        lh = ~hyp & vec & (xi < 0)
-        lu, ld = lh & (yi >= 0), lh & (yi < 0)
-        px = np.select([up, dn, lu, ld], [-yi, yi, yi, -yi], xi)
-        py = np.select([up, dn, lu, ld], [xi, -xi, -xi, xi], yi)
+        lu, ld = cv & (x < 0) & (y >= 0), cv & (x < 0) & (y < 0)
+        px = np.select([up, dn, cr | hr, lu, ld, hv], [-(y << G), y << G, x << G, y, -y, x + y], x)
+        py = np.select([up, dn, cr | hr, lu, ld, hv], [x << G, -(x << G), y << G, -x, x, x - y], y)
         pz = np.select([up, dn, lu, ld], [zi - hp, zi + hp, zi + hp, zi - hp], zi)
-        hv = hyp & vec
-        px = np.where(hv, px << p.prescale[CLS_HYP_VEC], px)
-        py = np.where(hv, py << p.prescale[CLS_HYP_VEC], py)
-        err = dom.copy()
-        X, Y, Z = put("pre", np.where(dom, 0, px), np.where(dom, 0, py),
-                      np.where(dom, 0, pz), err)
+        X, Y, Z = put("pre", err, x=np.where(err, 0, px), y=np.where(err, 0, py),
+                      z=np.where(err, 0, pz))
+
+        # Pipe-Control "scl": argument scaling of the vectoring modes
+        mag = np.abs(X) | np.abs(Y)
+        kc = sum((mag < (1 << (W - 1 - kk))).astype(np.int64) for kk in range(1, W - 1))
+        neg = Y > X
+        a, b = np.where(neg, X, Y), np.where(neg, Y, X)
+        a, b = a & ((1 << (W + 1)) - 1), b & ((1 << (W + 1)) - 1)   # unsigned(W+1) as in RTL
+        j = sum(((a << (2 * jj)) <= b).astype(np.int64) for jj in range(1, p.j_max + 1))
+        kh = sum((b < (1 << (W - kk))).astype(np.int64) for kk in range(1, W))
+        a2 = (a << (2 * j)) & ((1 << (W + 1)) - 1)
+        lnj = np.asarray(p.ln2, dtype=np.int64)[j]
+        cvs, hvs = cv & ~err, hv & ~err
+        sx = np.select([cvs, hvs], [X << (kc + G), (b + a2) << (kh + G)], X)
+        sy = np.select([cvs, hvs], [Y << (kc + G), np.where(neg, a2 - b, b - a2) << (kh + G)], Y)
+        sz = np.where(hvs, np.where(neg, Z - lnj, Z + lnj), Z)
+        se = np.select([cvs, hvs], [kc, j + kh], 0)
+        X, Y, Z, E = put("scl", err, x=sx, y=sy, z=sz, e=se)
 
         # CORDIC-Pipe
         for k, s in enumerate(p.stages):
-            act_c = s.circ is not None
-            act_h = np.zeros(n, bool) if s.hyp is None else (
-                np.ones(n, bool) if s.hyp > 0 else vec)
-            active = np.where(hyp, act_h, act_c)
+            active = np.where(hyp, s.hyp is not None, s.circ is not None) & ~err
 
             def shifted(v, s=s):
                 c = round_shift(v, s.circ) if s.circ is not None else np.zeros_like(v)
-                if s.hyp is None:
-                    h = np.zeros_like(v)
-                elif s.hyp > 0:
-                    h = round_shift(v, s.hyp)
-                else:
-                    h = v - round_shift(v, 2 - s.hyp)
+                h = round_shift(v, s.hyp) if s.hyp is not None else np.zeros_like(v)
                 return np.where(hyp, h, c)
             xs, ys = shifted(Y), shifted(X)
             pos = np.where(vec, Y < 0, Z >= 0)
@@ -577,28 +624,27 @@ class Cordic(wiring.Component):
             nx = np.where(x_add, X + xs, X - xs)
             ny = np.where(pos, Y + ys, Y - ys)
             nz = np.where(pos, Z - theta, Z + theta)
-            X, Y, Z = put(p.stage_prefix(k), np.where(active, nx, X),
-                          np.where(active, ny, Y), np.where(active, nz, Z), err)
+            X, Y, Z, E = put(p.stage_prefix(k), err, x=np.where(active, nx, X),
+                             y=np.where(active, ny, Y), z=np.where(active, nz, Z), e=E)
 
-        # Post-Normalize
-        cls = np.where(hyp, np.where(vec, CLS_HYP_VEC, CLS_HYP_ROT), CLS_CIRC)
+        # Post-Normalize "mul"
+        cls = vec.astype(np.int64) + 2 * hyp.astype(np.int64)
         op_fmt = Fixed(MULT_WIDTH, 0)
         sh = np.asarray(p.op_shift)[cls]
         coef = np.asarray(p.const, dtype=np.int64)[cls]
         opx, ovx = saturate(_shift_by(X, sh), op_fmt)
         opy, ovy = saturate(_shift_by(Y, sh), op_fmt)
         opy = np.where(vec, 0, opy)
-        ovy = ovy & ~vec
-        err = err | ovx | ovy
-        MX, MY, MZ = put("mul", opx * coef, opy * coef, Z, err,
-                         widths=(_PROD_WIDTH, p.z_width))
-        osh = np.asarray(p.out_shift)[cls]
-        xo, sx = saturate(_shift_by(MX, osh), cfg.fmt)
-        yo, sy = saturate(_shift_by(MY, osh), cfg.fmt)
-        zo, sz = saturate(round_shift(MZ, G), cfg.fmt)
-        zo = np.where(vec, zo, 0)
-        yo = np.where(vec, 0, yo)
-        err = err | sx | sy | (sz & vec)
+        err = err | ovx | (ovy & ~vec)
+        MX, MY, MZ, ME = put("mul", err, x=opx * coef, y=opy * coef, z=Z, e=E)
+
+        # Post-Normalize, output rank
+        t = np.asarray(p.out_shift)[cls] + ME
+        xo, fx = saturate(_shift_by(MX, t), cfg.fmt)
+        yo, fy = saturate(_shift_by(MY, t), cfg.fmt)
+        zo, fz = saturate(round_shift(MZ, G), cfg.fmt)
+        yo, zo = np.where(vec, 0, yo), np.where(vec, zo, 0)
+        err = err | fx | (fy & ~vec) | (fz & vec)
         st.update(x_out=xo, y_out=yo, z_out=zo, rdy=ones, err=err.astype(np.int64))
         return CordicResult(x=xo, y=yo, z=zo, err=err, stages=st, overflow=ovf)
 

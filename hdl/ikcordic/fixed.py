@@ -125,13 +125,17 @@ def saturate(v, fmt: Fixed) -> tuple[np.ndarray, np.ndarray]:
 class CoreConfig:
     """Parameters shared by every core: the number format, CORDIC iterations, guard bits.
 
-    The defaults are chosen from the measured accuracy table in the README
-    (``make report`` / ``python -m ikcordic.accuracy``).
+    The defaults are chosen from the measured accuracy table (``python -m ikcordic.accuracy``,
+    reproduced in ``docs/cordic.md``): with Q3.12, 18 iterations and 5 guard bits every CORDIC
+    mode stays within 2 LSB max and 1 LSB mean over its documented domain. 16 iterations
+    leave the residual rotation angle (up to 2^-15 rad, i.e. 1 LSB at full scale) as the
+    largest error in the rotation modes; fewer than 5 guard bits let the rounding of the
+    micro-rotations and the angle tables add more than 1 LSB.
     """
 
     fmt: Fixed = Q3_12
-    iterations: int = 16
-    guard_bits: int = 3
+    iterations: int = 18
+    guard_bits: int = 5
 
     def __post_init__(self):
         if self.iterations < 1:
