@@ -290,9 +290,10 @@ def test_rtl_sclr_empties_the_pipeline_small():
     assert len(delivered) < 40
 
 
-def test_rtl_matches_model_default_config():
-    delivered, _ = _simulate(DEFAULT, n=60, ce_prob=0.85, seed=4)
-    assert delivered == list(range(60))
+@pytest.mark.parametrize("cfg", [DEFAULT, WIDE], ids=["16bit", "18bit"])
+def test_rtl_matches_model_full_size(cfg):
+    delivered, _ = _simulate(cfg, n=200, ce_prob=0.85, nd_prob=0.9, seed=4)
+    assert delivered == list(range(200))
 
 
 def test_rtl_latency_and_ce_freeze():
