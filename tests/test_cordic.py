@@ -14,7 +14,7 @@ import pytest
 from amaranth.back import verilog
 from amaranth.sim import Simulator
 
-from ikcordic.accuracy import MODES, domain_samples, measure
+from ikcordic.accuracy import MODES, measure
 from ikcordic.cordic import Cordic, Mode, Ori, arctan_table, arctanh_table, cordic_reference
 from ikcordic.fixed import CoreConfig, Fixed
 
@@ -325,7 +325,6 @@ def test_rtl_latency_and_ce_freeze():
 
         sim.add_testbench(tb)
         sim.run()
-        # rdy after the latency-th edge (the sampling edge counts as the first), for one
-        # enabled clock; with ce low for `hold` clocks the rdy also lasts `hold` + 1 clocks
-        # only if the freeze falls on it -- here it falls in the middle
+        # rdy after the latency-th enabled edge (the sampling edge counts as the first), for
+        # one clock; `hold` disabled clocks in the middle delay it by exactly `hold`
         assert seen == [dut.latency + hold], (hold, seen)

@@ -5,8 +5,8 @@ hyperbolic) and ``ori`` (0 rotation: drive Z to 0, 1 vectoring: drive Y to 0)::
 
     circ rot  (x cos z - y sin z,  y cos z + x sin z,  0)        |z| <= pi
     circ vec  (sqrt(x^2 + y^2),    0,                  z + atan2(y, x))
-    hyp  vec  (sqrt(x^2 - y^2),    0,                  z + atanh(y / x))   0 <= |y| < x
-    hyp  rot  (x cosh z + y sinh z, y cosh z + x sinh z, 0)      |z| <= theta_hyp_rot
+    hyp  vec  (sqrt(x^2 - y^2),    0,                  z + atanh(y / x))   |y| < x
+    hyp  rot  (x cosh z + y sinh z, y cosh z + x sinh z, 0)      |z| <= theta_hyp (1.118)
 
 Results are post-normalised (the CORDIC gain is removed). ``docs/cordic.md`` is the data
 sheet; this module is the single source of every number in it (widths, tables, gains,
@@ -17,6 +17,7 @@ Pipeline (one depth = one register rank, all ranks advance together while ``ce``
 
     in     Pipe-Control: sample x_in/y_in/z_in/mode/ori on nd & ce
     pre    Pipe-Control: domain check, quadrant pre-rotation, scaling to the internal format
+    scl    Pipe-Control: argument scaling of the vectoring modes (hyperbolic range extension)
     sNN    CORDIC-Pipe: one micro-rotation per rank, angles from the ArcTan/ArcTanh tables
     mul    Post-Normalize: 18 x 18 multiply by 1/gain (one MULT18X18 per output)
     out    Post-Normalize: rounding, saturation, err; the output ports are this rank
@@ -37,7 +38,7 @@ from amaranth.lib.wiring import In, Out
 from .fixed import CoreConfig, Fixed, round_shift, saturate
 
 __all__ = ["Mode", "Ori", "Cordic", "CordicPlan", "CordicResult", "cordic_reference",
-           "hyperbolic_indices", "arctan_table", "arctanh_table"]
+           "hyperbolic_indices", "arctan_table", "arctanh_table", "ln2_table"]
 
 
 class Mode(enum.IntEnum):
@@ -52,9 +53,9 @@ class Ori(enum.IntEnum):
     VECTORING = 1     # drive Y to 0, delta_i = -sign(Y_i)
 
 
-# Post-normalisation classes: each has its own gain, hence its own constant.
-CLS_CIRC, CLS_HYP_ROT, CLS_HYP_VEC = 0, 1, 2
-CLASS_NAMES = ("circular", "hyperbolic rotation", "hyperbolic vectoring")
+# Post-normalisation classes, index ori + 2 * mode; each has its own gain and constant.
+CLASS_NAMES = ("circular rotation", "circular vectoring", "hyperbolic rotation",
+               "hyperbolic vectoring")
 
 MULT_WIDTH = 18       # Spartan-3 MULT18X18: both multiplier operands are 18-bit signed
 _PROD_WIDTH = 2 * MULT_WIDTH
