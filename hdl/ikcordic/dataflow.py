@@ -250,3 +250,68 @@ def _arith_float(op: Op, a):
     if op is Op.ASUB:
         return _wrap(a[0] - a[1])
     raise ValueError(op)
+
+
+# --- how graph ops map onto the cores (used by the bit-exact evaluation and the CM) -----------
+
+#: CORDIC ops -> (mode, ori) as on the core's ports.
+CORDIC_MODES = {Op.CROT: (0, 0), Op.CVEC: (0, 1), Op.HVEC: (1, 1)}
+#: Arithmetic ops -> the core's operand ports their arguments go to, in order; ports not
+#: listed get 0. The condition of CNEG and SEL is always port c.
+ARITH_PORTS = {Op.ADD: "ab", Op.SUB: "ab", Op.NEG: "a", Op.MUL: "ab", Op.MAC: "abc",
+               Op.CNEG: "ac", Op.SEL: "abc", Op.ASUB: "ab"}
+
+
+def arith_operands(node: Node, val: dict) -> dict[str, np.ndarray]:
+    """The values on the arith core's ports a, b, c for this node (0 where unused)."""
+    ports = ARITH_PORTS[node.op]
+    some = val[node.args[0]]
+    out = {p: np.zeros_like(some) for p in "abc"}
+    for p, arg in zip(ports, node.args):
+        out[p] = val[arg]
+    return out
+
+
+def const_codes(graph: Graph, fmt) -> dict[str, int]:
+    """The graph's constants as codes; a constant the format cannot hold is an error."""
+    codes = {}
+    for k, v in graph.consts.items():
+        if fmt.overflows(v):
+            raise ValueError(f"constant {k} = {v!r} does not fit {fmt.name} "
+                             f"(range {fmt.min_value} .. {fmt.max_value}); "
+                             "use a wider format or more integer bits")
+        codes[k] = int(fmt.to_code(v))
+    return codes
+
+
+def eval_fixed(graph: Graph, cordic, arith, inputs: dict[str, np.ndarray],
+               stages: bool = False) -> tuple[dict, dict, dict]:
+    """Bit-exact evaluation: every node through its core's ``model()``, vectorised over N.
+
+    ``inputs`` are int64 codes. Returns (values, errs, node_stages): every value's code by
+    name, per node the core's ``err``, and (with ``stages``) each node's pipeline registers.
+    """
+    from .arith import Op as ArithOp   # the core's op codes share the graph's op names
+
+    n = len(next(iter(inputs.values())))
+    val = {k: np.asarray(v, dtype=np.int64) for k, v in inputs.items()}
+    for k, c in const_codes(graph, cordic.cfg.fmt).items():
+        val[k] = np.full(n, c, dtype=np.int64)
+    errs, node_stages = {}, {}
+    for node in graph.nodes:
+        if node.op.core == "cordic":
+            mode, ori = CORDIC_MODES[node.op]
+            x, y, z = (val[a] for a in node.args)
+            r = cordic.model(x, y, z, np.full(n, mode), np.full(n, ori))
+            res = (r.x, r.y, r.z)
+        else:
+            ops = arith_operands(node, val)
+            r = arith.model(np.full(n, ArithOp[node.op.name].value), ops["a"], ops["b"], ops["c"])
+            res = (r.r,)
+        errs[node.name] = np.asarray(r.err, dtype=bool)
+        if stages:
+            node_stages[node.name] = r.stages
+        for name, v in zip(node.outs, res):
+            if name is not None:
+                val[name] = np.asarray(v, dtype=np.int64)
+    return val, errs, node_stages

@@ -15,13 +15,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..dataflow import Graph, eval_float
+from ..dataflow import Graph, eval_fixed, eval_float
+from ..fixed import CoreConfig
 from ..ik_graph import CURRENT_INPUTS, POSE_INPUTS, build_ik_graph
 from ..robot import Robot
 from .fk import pose_to_vector
-from .float_ik import Status, pose_valid, wrap_angle
+from .float_ik import SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL, Status, pose_valid, wrap_angle
 
-__all__ = ["GraphIKResult", "solve_float", "graph_inputs", "statuses"]
+__all__ = ["GraphIKResult", "solve_float", "solve_fixed", "fixed_graph", "graph_inputs",
+           "statuses", "FIXED_TOL_LSB"]
+
+#: In fixed point the singular tolerances are at least this many LSB: the magnitudes tested
+#: (|s5| after two rotations and a vectoring, the wrist centre's radius) carry a few LSB of
+#: rounding, so a smaller band would miss the singularity it is meant to catch.
+FIXED_TOL_LSB = 4
 
 
 @dataclass
@@ -66,6 +73,19 @@ def statuses(graph: Graph, values, errs, valid) -> tuple[np.ndarray, np.ndarray,
 
 def solve_float(robot: Robot, p, R, current=None, graph: Graph | None = None) -> GraphIKResult:
     graph = graph or build_ik_graph(robot)
+    p, R, cur, valid = _prepare(p, R, current)
+    values, errs = eval_float(graph, graph_inputs(p, R, cur))
+    return _result(graph, values, errs, valid)
+
+
+def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
+    """The IK graph with the singular tolerances widened to FIXED_TOL_LSB of ``cfg``."""
+    tol = FIXED_TOL_LSB * cfg.fmt.lsb
+    return build_ik_graph(robot, shoulder_tol=max(SHOULDER_SINGULAR_TOL, tol),
+                          wrist_tol=max(WRIST_SINGULAR_TOL, tol))
+
+
+def _prepare(p, R, current):
     p = np.atleast_2d(np.asarray(p, dtype=np.float64))
     R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
     current = np.zeros((len(p), 6)) if current is None else current
@@ -73,8 +93,38 @@ def solve_float(robot: Robot, p, R, current=None, graph: Graph | None = None) ->
     valid = pose_valid(p, R, cur)
     p = np.where(valid[:, None], p, 0.0)
     R = np.where(valid[:, None, None], R, np.eye(3))
-    values, errs = eval_float(graph, graph_inputs(p, R, np.where(valid[:, None], cur, 0.0)))
+    return p, R, np.where(valid[:, None], cur, 0.0), valid
+
+
+def _result(graph, values, errs, valid, to_float=None) -> GraphIKResult:
     status, failed, solved = statuses(graph, values, errs, valid)
     q = np.stack([values[graph.results[f"q{i}"]] for i in range(1, 7)], axis=1)
+    q = q.astype(np.float64) if to_float is None else to_float(q)
     q = np.where(solved[:, None], q, np.nan)
     return GraphIKResult(q=q, status=status, values=values, errs=errs, failed_node=failed)
+
+
+def solve_fixed(robot: Robot, p, R, current=None, cfg: CoreConfig | None = None,
+                graph: Graph | None = None, stages: bool = False) -> GraphIKResult:
+    """Bit-exact IK: the graph evaluated through the cores' ``model()``s.
+
+    A pose whose numbers do not fit the format is ``invalid`` (it cannot be written to the
+    co-processor's registers). ``values`` holds codes.
+    """
+    from ..arith import Arith
+    from ..cordic import Cordic
+
+    cfg = cfg or CoreConfig()
+    fmt = cfg.fmt
+    graph = graph or fixed_graph(robot, cfg)
+    p, R, cur, valid = _prepare(p, R, current)
+    inputs = graph_inputs(p, R, cur)
+    fits = np.ones(len(p), bool)
+    for v in inputs.values():
+        fits &= ~fmt.overflows(v)
+    valid &= fits
+    codes = {k: np.where(valid, fmt.to_code(v), 0) for k, v in inputs.items()}
+    values, errs, node_stages = eval_fixed(graph, Cordic(cfg), Arith(cfg), codes, stages)
+    res = _result(graph, values, errs, valid, fmt.to_float)
+    res.stages = node_stages
+    return res
