@@ -109,17 +109,17 @@ class Standin(wiring.Component):
 
 # -- testbenches: the same stimulus, written once for each language ------------------------------
 
-def _stimulus(ports, seed=5):
+def _stimulus(ports, seed=5, cycles=CYCLES):
     rng = random.Random(seed)
     corners = {}
     vectors = []
-    for cycle in range(CYCLES):
+    for cycle in range(cycles):
         row = {}
         for p in ports:
             if p.direction != "input" or p.name == "clk":
                 continue
-            if p.name == "rst":
-                row[p.name] = 1 if cycle < 2 or rng.random() < 0.02 else 0
+            if p.name in ("rst", "sclr"):           # resets: at the start, then rarely
+                row[p.name] = 1 if (cycle < 2 and p.name == "rst") or rng.random() < 0.02 else 0
             elif p.name == "ce":
                 row[p.name] = 1 if rng.random() < 0.8 else 0
             elif p.width > 2 and rng.random() < 0.2:
@@ -136,7 +136,7 @@ def _bits(value, width):
     return format(value, f"0{width}b")
 
 
-def verilog_tb(ports, vectors):
+def verilog_tb(ports, vectors, top=TOP):
     ins = [p for p in ports if p.direction == "input"]
     outs = [p for p in ports if p.direction == "output"]
     decl = lambda p, kind: f"  {kind} [{p.width - 1}:0] {p.name};"  # noqa: E731
@@ -144,7 +144,7 @@ def verilog_tb(ports, vectors):
     lines += [decl(p, "reg") for p in ins] + [decl(p, "wire") for p in outs]
     conns = ", ".join(f".{p.name}({p.name})" for p in ports)
     fmt = " ".join("%b" for _ in outs)
-    lines += [f"  {TOP} dut({conns});", "  initial begin", "    clk = 0;"]
+    lines += [f"  {top} dut({conns});", "  initial begin", "    clk = 0;"]
     for row in vectors:
         lines += [f"    {n} = {p.width}'b{_bits(row[n], p.width)};"
                   for p in ins if (n := p.name) in row]
@@ -155,7 +155,7 @@ def verilog_tb(ports, vectors):
     return "\n".join(lines)
 
 
-def vhdl_tb(ports, vectors):
+def vhdl_tb(ports, vectors, top=TOP):
     ins = [p for p in ports if p.direction == "input"]
     outs = [p for p in ports if p.direction == "output"]
 
@@ -173,7 +173,8 @@ def vhdl_tb(ports, vectors):
     lines = ["library ieee;", "use ieee.std_logic_1164.all;", "use ieee.numeric_std.all;",
              "use std.textio.all;", "entity tb is", "end entity tb;",
              "architecture sim of tb is"]
-    lines += [f"  signal {p.name} : {vtype(p)}{' := ' + chr(39) + '0' + chr(39) if p.name == 'clk' else ''};"
+    clk_init = " := '0'"
+    lines += [f"  signal {p.name} : {vtype(p)}{clk_init if p.name == 'clk' else ''};"
               for p in ports]
     lines += ["  function bits(v : std_logic_vector) return string is",
               "    variable s : string(1 to v'length);",
@@ -186,7 +187,7 @@ def vhdl_tb(ports, vectors):
               "    return s;",
               "  end function;",
               "begin",
-              f"  dut: entity work.{TOP} port map ("
+              f"  dut: entity work.{top} port map ("
               + ", ".join(f"{p.name} => {p.name}" for p in ports) + ");",
               "  process",
               "    variable l : line;",
@@ -275,11 +276,15 @@ def test_vhdl_has_nothing_xst_rejects(design):
     assert "stage_xo" in body and "." not in body.split("architecture", 1)[1].replace("..", "")
 
 
-def test_vhdl_analyses_with_ghdl_93c(design, tmp_path):
+def test_vhdl_analyses_with_ghdl(design, tmp_path):
     # verilog_to_vhdl already did this; repeat it here so the proof does not rest on that code
+    # (and under --std=08, which a cocotb GHDL run may use)
     (tmp_path / "d.vhd").write_text(design["vhdl"])
-    _run(["ghdl", "-a", "--std=93c", "--workdir=.", "d.vhd"], tmp_path)
-    _run(["ghdl", "-e", "--std=93c", "--workdir=.", TOP], tmp_path)
+    for std in ("--std=93c", "--std=08"):
+        for f in tmp_path.glob("*.cf"):
+            f.unlink()
+        _run(["ghdl", "-a", std, "--workdir=.", "d.vhd"], tmp_path)
+        _run(["ghdl", "-e", std, "--workdir=.", TOP], tmp_path)
 
 
 def test_illegal_port_name_is_refused():

@@ -323,8 +323,9 @@ class _Writer:
         conn = cell["connections"]
         p = lambda n, d=None: _param(cell, n, d)  # noqa: E731
         yw = len(conn["Y"])
-        if t in ("$mux",):
-            return f"{self.vec(conn['B'])} when {self.bit(conn['S'][0])} = '1' else {self.vec(conn['A'])}"
+        if t == "$mux":
+            sel = self.bit(conn["S"][0])
+            return f"{self.vec(conn['B'])} when {sel} = '1' else {self.vec(conn['A'])}"
         if t == "$pmux":
             w = p("WIDTH")
             b = conn["B"]
@@ -530,17 +531,17 @@ def _simplify(expr: str) -> str:
 
 
 def _wrap(stmt: str, limit: int = 100) -> str:
-    """Break a long concatenation after its ``&`` operators; VHDL does not care, readers do."""
-    if len(stmt) <= limit:
-        return stmt
-    out, line = [], ""
-    for part in stmt.split(" & "):
-        if line and len(line) + len(part) + 3 > limit:
-            out.append(line + " &")
-            line = "      " + part
-        else:
-            line = part if not line else line + " & " + part
-    out.append(line)
+    """Break long lines after their ``&`` operators; VHDL does not care, readers do."""
+    out = []
+    for text in stmt.split("\n"):
+        line = ""
+        for part in text.split(" & "):
+            if line and len(line) + len(part) + 3 > limit:
+                out.append(line + " &")
+                line = "        " + part
+            else:
+                line = part if not line else line + " & " + part
+        out.append(line)
     return "\n".join(out)
 
 
