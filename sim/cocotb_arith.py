@@ -1,10 +1,11 @@
+# amaranth: UnusedElaboratable=no
 """cocotb tests of the arithmetic core (run through sim/test_arith.py, not directly)."""
 
 import numpy as np
 
 import cocotb
 import harness
-from tb_lib import CoreSpec, ScoreboardError, run_stream
+from tb_lib import CoreSpec, back_to_back, run_stream, scoreboard_catches_wrong_model
 
 from ikcordic.arith import Arith, Op
 
@@ -72,30 +73,13 @@ async def arith_stream(dut):
 
 @cocotb.test()
 async def arith_back_to_back(dut):
-    """No stalls and no gaps: a new sample on every clock."""
+    """No stalls and no gaps: a new sample on every clock, all ops interleaved."""
     cfg = harness.config_from_env()
-    stim = stimulus(cfg, 200, harness.seed_from_env() + 1)
-    stats = await run_stream(dut, _spec(cfg), stim, seed=2, stalls=False, sclr_every=None)
-    assert stats.cycles <= len(stim["op"]) + Arith(cfg).latency + 4
+    await back_to_back(dut, _spec(cfg), stimulus(cfg, 200, harness.seed_from_env() + 1))
 
 
 @cocotb.test()
 async def arith_scoreboard_catches_wrong_model(dut):
-    """A deliberately wrong model value (one output bit, one stage-register bit) must fail."""
+    """A deliberately wrong model value (one output bit, one mid-pipe register bit) must fail."""
     cfg = harness.config_from_env()
-    spec = _spec(cfg)
-    stim = stimulus(cfg, 50, 3)
-    mid = spec.core.stage_registers()[spec.core.latency // 2][0]
-
-    def tamper(expected):
-        expected.outputs["r_out"][5] ^= 1
-        expected.stages[mid][7] ^= 1 << 2
-
-    try:
-        await run_stream(dut, spec, stim, seed=3, stalls=False, sclr_every=None, tamper=tamper)
-    except ScoreboardError as exc:
-        text = "\n".join(exc.errors)
-        assert len(exc.errors) == 2, text
-        assert "sample 5: r_out" in text and f"sample 7 at depth" in text and mid in text, text
-    else:
-        raise AssertionError("the scoreboard accepted a wrong model value")
+    await scoreboard_catches_wrong_model(dut, _spec(cfg), stimulus(cfg, 50, 3), "r_out")

@@ -113,13 +113,25 @@ class Expected:
             return (np.asarray(arr, dtype=np.int64) & ((1 << widths[name]) - 1)).tolist()
 
         outputs = {port: bits(port, getattr(res, attr)) for port, attr in spec.outputs.items()}
+        shapes = getattr(spec.core, "stage_register_shapes", dict)()
         stages = {}
         for depth in spec.core.stage_registers():
             for name in depth:
                 if name not in res.stages:
                     raise KeyError(f"model() gives no value for stage register {name!r}")
+                if name in shapes:  # the model must fit the register, not be cut to fit
+                    _check_fits(name, res.stages[name], *shapes[name], widths[name])
                 stages[name] = bits(name, res.stages[name])
         return cls(outputs, stages)
+
+
+def _check_fits(name: str, values, width: int, is_signed: bool, sim_width: int) -> None:
+    if sim_width != width:
+        raise AssertionError(f"{name}: {sim_width} bits in the simulator, {width} declared")
+    v = np.asarray(values, dtype=np.int64)
+    lo, hi = (-(1 << (width - 1)), (1 << (width - 1)) - 1) if is_signed else (0, (1 << width) - 1)
+    if v.size and (v.min() < lo or v.max() > hi):
+        raise AssertionError(f"model value of {name} outside its {width}-bit range")
 
 
 # --------------------------------------------------------------------------- driver / monitor
@@ -195,9 +207,10 @@ class Stats:
 class Scoreboard:
     """Shadow pipeline + bit-exact comparison with ``model()``.
 
-    ``slots[d]`` is the index of the sample at depth d (None for a bubble); ``out`` the index
-    of the sample in the output register (``rdy`` high). :meth:`edge` advances the shadow
-    exactly as the handshake contract says the hardware advances.
+    ``slots[d]`` is the index of the sample at depth d (None for a bubble). The last depth,
+    ``latency - 1``, is the output rank: ``rdy`` must be high exactly while it holds a sample,
+    and ``err`` low while it does not. :meth:`edge` advances the shadow exactly as the
+    handshake contract says the hardware advances.
     """
 
     MAX_REPORTS = 30
@@ -205,7 +218,6 @@ class Scoreboard:
     def __init__(self, spec: CoreSpec, expected: Expected, log):
         self.latency = spec.core.latency
         self.slots: list[int | None] = [None] * self.latency
-        self.out: int | None = None
         self.expected = expected
         self.errors: list[str] = []
         self.stats = Stats()
@@ -214,19 +226,18 @@ class Scoreboard:
     def edge(self, ce: int, sclr: int, nd: int, index: int | None) -> None:
         """Advance the shadow by one rising edge with these input values."""
         if sclr:  # the contract: sclr clears whether or not ce is high
-            self.stats.flushed += sum(s is not None for s in self.slots)
+            # (the output rank's sample was delivered when it got there)
+            self.stats.flushed += sum(s is not None for s in self.slots[:-1])
             if nd and ce:
                 self.stats.flushed += 1  # offered on the clearing edge: dropped too
             self.slots = [None] * self.latency
-            self.out = None
             return
         if not ce:
             return
-        self.out = self.slots[-1]
         self.slots = [index if nd else None] + self.slots[:-1]
-        if self.out is not None:
+        if self.slots[-1] is not None:
             self.stats.delivered += 1
-            self.stats.delivered_index.append(self.out)
+            self.stats.delivered_index.append(self.slots[-1])
 
     def fail(self, msg: str) -> None:
         if len(self.errors) < self.MAX_REPORTS:
@@ -240,15 +251,17 @@ class Scoreboard:
         if rdy is None or any(v is None for v in outs.values()):
             self.fail(f"cycle {cycle}: X/Z on an output: rdy={rdy} {outs}")
             return
-        if rdy != (self.out is not None):
-            self.fail(f"cycle {cycle}: rdy={rdy}, expected {int(self.out is not None)} "
-                      f"(sample {self.out}); latency or rdy timing wrong")
-        if self.out is not None:
+        out = self.slots[-1]
+        if rdy != (out is not None):
+            self.fail(f"cycle {cycle}: rdy={rdy}, expected {int(out is not None)} "
+                      f"(sample {out}); latency or rdy timing wrong")
+        if out is not None:
             for port, got in outs.items():
-                want = self.expected.outputs[port][self.out]
+                want = self.expected.outputs[port][out]
                 if got != want:
-                    self.fail(f"cycle {cycle}: sample {self.out}: {port}={got:#x}, "
-                              f"model {want:#x}")
+                    self.fail(f"cycle {cycle}: sample {out}: {port}={got:#x}, model {want:#x}")
+        elif outs.get("err"):
+            self.fail(f"cycle {cycle}: err high without rdy")
         for depth, sample in enumerate(self.slots):
             if sample is None:
                 continue
@@ -281,6 +294,9 @@ async def run_stream(dut, spec: CoreSpec, stim: dict[str, np.ndarray], seed: int
     ``tamper`` lets a test corrupt one expected value to prove the scoreboard can fail.
     Returns the statistics; raises AssertionError on any mismatch.
     """
+    if len(spec.core.stage_registers()) != spec.core.latency:
+        raise AssertionError(f"stage_registers() has {len(spec.core.stage_registers())} "
+                             f"depths but latency is {spec.core.latency}")
     rng = np.random.default_rng(seed)
     driver = Driver(dut, spec, stim)
     monitor = Monitor(dut, spec)
@@ -332,3 +348,31 @@ async def run_stream(dut, spec: CoreSpec, stim: dict[str, np.ndarray], seed: int
     assert s.delivered + s.flushed == s.accepted, \
         f"{s.accepted} accepted but {s.delivered} delivered + {s.flushed} flushed"
     return s
+
+
+# --------------------------------------------------------------------------- shared tests
+async def back_to_back(dut, spec: CoreSpec, stim: dict[str, np.ndarray]) -> None:
+    """No stalls and no gaps: one new sample on every clock, and nothing lost."""
+    stats = await run_stream(dut, spec, stim, seed=2, stalls=False, sclr_every=None)
+    n = len(next(iter(stim.values())))
+    assert stats.cycles <= n + spec.core.latency + 4, "the core did not take a sample per clock"
+
+
+async def scoreboard_catches_wrong_model(dut, spec: CoreSpec, stim: dict[str, np.ndarray],
+                                         port: str) -> None:
+    """Flip one bit of one expected output (``port``, sample 5) and one bit of one expected
+    mid-pipeline register (sample 7): the scoreboard must report exactly those two."""
+    mid = spec.core.stage_registers()[spec.core.latency // 2][0]
+
+    def tamper(expected):
+        expected.outputs[port][5] ^= 1
+        expected.stages[mid][7] ^= 1 << 2
+
+    try:
+        await run_stream(dut, spec, stim, seed=3, stalls=False, sclr_every=None, tamper=tamper)
+    except ScoreboardError as exc:
+        text = "\n".join(exc.errors)
+        assert len(exc.errors) == 2, text
+        assert f"sample 5: {port}" in text and "sample 7 at depth" in text and mid in text, text
+    else:
+        raise AssertionError("the scoreboard accepted a wrong model value")

@@ -1,3 +1,4 @@
+# amaranth: UnusedElaboratable=no
 """Fast tests of the arithmetic core: model vs real arithmetic, saturation, and amaranth.sim."""
 
 import numpy as np
@@ -79,7 +80,8 @@ def test_saturation_cases():
 def test_latency_and_stage_registers_agree_with_model():
     arith = Arith(CoreConfig())
     regs = arith.stage_registers()
-    assert len(regs) == arith.latency == 3
+    assert len(regs) == arith.latency == 4
+    assert regs[-1] == ["r_out", "rdy", "err"]  # the last rank is the output ports
     names = [n for depth in regs for n in depth]
     assert len(names) == len(set(names))
     res = arith.model(np.array([0]), np.array([1]), np.array([2]), np.array([3]))
@@ -110,8 +112,7 @@ def test_amaranth_sim_bit_exact_small_config():
 
     async def tb(ctx):
         i = 0
-        shadow = [None] * dut.latency  # sample index per depth, as the scoreboard tracks it
-        out = None
+        shadow = [None] * dut.latency  # sample index per depth; the last depth is the output
         for t in range(cycles):
             offer = bool(nd[t]) and i < n
             sclr = t in sclr_at
@@ -125,14 +126,16 @@ def test_amaranth_sim_bit_exact_small_config():
                 ctx.set(dut.c_in, int(c[i]))
             await ctx.tick()
             if sclr:  # clears whether or not ce is high
-                shadow, out = [None] * dut.latency, None
+                shadow = [None] * dut.latency
             elif ce[t]:
-                out = shadow[-1]
                 shadow = [i if offer else None] + shadow[:-1]
             if offer and ce[t]:
                 i += 1
+            out = shadow[-1]
             assert ctx.get(dut.rdy) == (out is not None), t
-            if out is not None and ce[t]:
+            if out is None:
+                assert ctx.get(dut.err) == 0, t
+            elif ce[t] and not sclr:  # the sample has just reached the output
                 got.append((ctx.get(dut.r_out), ctx.get(dut.err)))
                 expected.append((int(want.r[out]), int(want.err[out])))
 

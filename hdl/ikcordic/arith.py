@@ -25,11 +25,13 @@ Pipeline (depth d is the register loaded d enabled edges after the accepting edg
                                     operation (c, a+b, a-b or -a, in output LSBs)
     d=2  s2_sum s2_bad              s2_sum = p + (q << frac) + half-LSB: the one rounding
                                     adder, in units of 2^-2frac
-    out  r_out err rdy              r_out = saturate(s2_sum >> frac), err = overflow
+    d=3  r_out rdy err              the output ports: r_out = saturate(s2_sum >> frac),
+                                    err = overflow (low whenever rdy is low)
 
-so the latency is 3 (``Arith(cfg).latency``): ``rdy`` rises after the third enabled edge
-that follows the one which sampled ``nd``. Splitting the multiplier, the adder and the
-saturating compare into three registers keeps each path to one of them.
+so the latency is 4 register ranks (``Arith(cfg).latency``, the CORDIC core's convention): a
+sample presented with ``nd`` in enabled cycle n is on ``r_out`` with ``rdy`` in enabled cycle
+n + 4, i.e. three enabled edges after the edge that sampled it. Splitting the multiplier, the
+adder and the saturating compare into their own ranks keeps each path to one of them.
 
 Handshake, the same as the CORDIC core: ``ce`` low freezes every register (including
 ``rdy``); ``nd`` qualifies the inputs on an enabled edge; ``rdy`` is high for exactly one
@@ -45,7 +47,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from amaranth import Module, Mux, Signal, signed
+from amaranth import Module, Mux, Shape, Signal, signed
 from amaranth.lib import enum, wiring
 from amaranth.lib.wiring import In, Out
 
@@ -103,7 +105,8 @@ class Arith(wiring.Component):
 
     @property
     def latency(self) -> int:
-        """Enabled edges from the one that samples ``nd`` to the one after which ``rdy`` is high."""
+        """Register ranks from input to output: a sample presented with ``nd`` in enabled
+        cycle n is on the outputs, with ``rdy``, in enabled cycle n + latency."""
         return len(self._stage_shapes())
 
     def _stage_shapes(self) -> list[dict[str, object]]:
@@ -115,11 +118,22 @@ class Arith(wiring.Component):
             {"s1_p": signed(2 * w), "s1_q": signed(w + 1), "s1_use_p": 1, "s1_bad": 1},
             # |p| <= 2^(2w-2) and |q << f| <= 2^(w+f) <= 2^(2w-2): 2w+1 bits hold the sum.
             {"s2_sum": signed(2 * w + 1), "s2_bad": 1},
+            {"r_out": signed(w), "rdy": 1, "err": 1},  # the output ports are the last rank
         ]
 
     def stage_registers(self) -> list[list[str]]:
-        """Per depth d = 0 .. latency-1, the Verilog names of the registers holding the sample."""
+        """Per depth d = 0 .. latency-1, the Verilog names of the registers holding the sample
+        (d = 0: loaded on the accepting edge; d = latency-1: the output ports)."""
         return [list(stage) for stage in self._stage_shapes()]
+
+    def stage_register_shapes(self) -> dict[str, tuple[int, bool]]:
+        """``name -> (width, signed)`` for every register of :meth:`stage_registers`."""
+        out = {}
+        for stage in self._stage_shapes():
+            for name, shape in stage.items():
+                shape = Shape.cast(shape)
+                out[name] = (shape.width, shape.signed)
+        return out
 
     # ------------------------------------------------------------------ bit-exact model
     def model(self, op, a, b, c) -> ArithResult:
@@ -153,6 +167,7 @@ class Arith(wiring.Component):
             "s0_op": op, "s0_a": a, "s0_b": b, "s0_c": c,
             "s1_p": p, "s1_q": q, "s1_use_p": use_p, "s1_bad": bad,
             "s2_sum": s2_sum, "s2_bad": bad,
+            "r_out": r, "rdy": np.ones_like(r), "err": err,
         }
         return ArithResult(r=r.astype(np.int64), err=err.astype(np.int64), stages=stages)
 
@@ -162,7 +177,7 @@ class Arith(wiring.Component):
         f = self.cfg.frac
         shapes = self._stage_shapes()
         regs = [{name: Signal(shape, name=name) for name, shape in stage.items()}
-                for stage in shapes]
+                for stage in shapes[:-1]]  # the last rank is the output ports
         s0, s1, s2 = regs
         valid = [Signal(name=f"s{d}_valid") for d in range(len(regs))]
 
@@ -209,6 +224,7 @@ class Arith(wiring.Component):
                 valid[0].eq(self.nd),
                 *[valid[d].eq(valid[d - 1]) for d in range(1, len(valid))],
                 self.rdy.eq(valid[-1]),
+                self.err.eq(valid[-1] & (s2["s2_bad"] | over)),
             ]
             # Data registers load only with a sample (fewer toggles, and the stage contents
             # of a bubble are simply the previous sample's).
@@ -231,7 +247,6 @@ class Arith(wiring.Component):
             with m.If(valid[2]):
                 m.d.sync += [
                     self.r_out.eq(Mux(s2["s2_bad"], 0, r_next)),
-                    self.err.eq(s2["s2_bad"] | over),
                 ]
         return m
 

@@ -1,0 +1,6 @@
+"""pytest entry point: the CORDIC core's cocotb tests on every simulator and configuration."""
+
+from . import harness
+
+# Verilator runs the full 10 000 vectors per function; Icarus (~4x slower) a smaller set.
+test_cordic = harness.make_pytest("cordic", "cocotb_cordic", {"icarus": 600, "verilator": 10000})
