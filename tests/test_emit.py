@@ -18,7 +18,8 @@ import shutil
 import subprocess
 
 import pytest
-from amaranth import Array, Const, Module, Mux, Signal, signed, unsigned
+from amaranth import (Array, Cat, ClockDomain, Const, Module, Mux, Signal, signed,
+                      unsigned)
 from amaranth.back import verilog
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
@@ -104,6 +105,31 @@ class Standin(wiring.Component):
                     m.d.sync += self.rom.eq(r)
                 with m.Default():
                     m.d.sync += self.rom.eq(r ^ 0x5555)
+        return m
+
+
+class Extras(wiring.Component):
+    """The rarer cells: async reset, reductions, variable bit-select and left shift, unsigned
+    product, logical and/or, >=, a falling-edge-free second register bank."""
+
+    a: In(unsigned(12))
+    b: In(unsigned(12))
+    k: In(unsigned(4))
+    red: Out(4)
+    sel: Out(3)
+    shl: Out(20)
+    uprod: Out(24)
+    cmp: Out(2)
+
+    def elaborate(self, platform):
+        m = Module()
+        m.d.sync += [
+            self.red.eq(Cat(self.a.xor(), self.a.any(), self.a.all(), self.b.any() & self.a.all())),
+            self.sel.eq(self.a.bit_select(self.k, 3)),
+            self.shl.eq(self.b << self.k),
+            self.uprod.eq(self.a * self.b),
+            self.cmp.eq(Cat(self.a >= self.b, (self.a != 0) & (self.b == 0) | (self.k > 9))),
+        ]
         return m
 
 
@@ -320,6 +346,23 @@ def test_ghdl_on_vhdl_matches_icarus_on_verilog(sims):
         assert set(line) <= {"0", "1", " "}, f"undefined bit in {line}"
     # the stimulus really exercises the design
     assert len(set(ref)) > CYCLES // 2
+
+
+def test_rarer_cells_match_too(tmp_path):
+    # async reset, reductions, bit_select, variable <<, unsigned product: same bits in both
+    m = Module()
+    m.domains.sync = cd = ClockDomain("sync", async_reset=True)
+    m.submodules.extras = extras = Extras()
+    ports = [cd.clk, cd.rst, *(getattr(extras, n) for n in extras.signature.members)]
+    v = verilog.convert(m, name="extras", ports=ports, emit_src=False)
+    vhdl = verilog_to_vhdl(v, "extras")
+    assert "process (clk, rst) is" in vhdl and "ikc_reduce_xor" in vhdl
+    ports = parse_ports(v, "extras")
+    vectors = _stimulus(ports, seed=9, cycles=300)
+    ref = simulate_verilog(v, verilog_tb(ports, vectors, "extras"), tmp_path / "iv")
+    got = simulate_vhdl(vhdl, vhdl_tb(ports, vectors, "extras"), tmp_path / "ghdl")
+    assert len(ref) == 300 and ref == got
+    assert all(set(line) <= {"0", "1", " "} for line in ref + got)
 
 
 def test_comparison_catches_a_changed_operator(design, sims):
