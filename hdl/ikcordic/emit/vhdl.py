@@ -64,7 +64,7 @@ memory
 opt -mux_undef
 wreduce
 opt_clean
-setundef -undriven -zero
+setundef -zero
 opt_clean
 check -assert
 write_json netlist.json
