@@ -113,7 +113,9 @@ def spartan3_report(verilog_text: str, top: str) -> dict:
     out = run_yosys(verilog_text, _SCRIPT.format(design=DESIGN_FILE, top=top),
                     ["stat.json", "mapped.json"], f"synth_xilinx -family xc3s of {top}")
     stat = json.loads(out["stat.json"])
-    by_type = stat["design"]["num_cells_by_type"]
+    # ($scopeinfo cells only record the flattened hierarchy; they are not hardware)
+    by_type = {t: n for t, n in stat["design"]["num_cells_by_type"].items()
+               if t != "$scopeinfo"}
     counts = dict.fromkeys(XC3S2000, 0)
     for cell_type, n in by_type.items():
         kind = _kind(cell_type)
