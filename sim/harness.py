@@ -49,18 +49,40 @@ from cocotb_tools.runner import get_runner  # noqa: E402
 
 from ikcordic.fixed import CoreConfig, Fixed  # noqa: E402
 
-SIMULATORS = ("icarus", "verilator")  # what the pytest entry points run; "ghdl" is the hook
+# What the pytest entry points run. GHDL (on the VHDL of ikcordic.emit) passes too but is
+# opt-in for now: IKCORDIC_SIM_SIMULATORS=icarus,verilator,ghdl.
+SIMULATORS = tuple(os.environ.get("IKCORDIC_SIM_SIMULATORS", "icarus,verilator").split(","))
 
-# (core, cfg, build_dir) -> VHDL file, for GHDL. The VHDL issue replaces this.
-VHDL_SOURCE: Callable[[str, CoreConfig, Path], Path] = \
-    lambda core, cfg, build_dir: GEN_DIR / "vhdl" / f"{core}.vhd"
+
+
+def _vhdl_source(core: str, cfg: CoreConfig, build_dir: Path) -> Path:
+    """GHDL hook: the committed ``gen/vhdl/<core>.vhd`` for the default configuration if it
+    exists, else the simulated Verilog converted by ``ikcordic.emit.verilog_to_vhdl``."""
+    committed = GEN_DIR / "vhdl" / f"{core}.vhd"
+    if cfg == CoreConfig() and committed.is_file():
+        return committed
+    from ikcordic.emit.vhdl import verilog_to_vhdl
+
+    verilog_file = hdl_source(core, "verilog", cfg, build_dir)
+    path = build_dir / "src" / f"{core}.vhd"
+    text = verilog_to_vhdl(verilog_file.read_text(), core)
+    if not path.is_file() or path.read_text() != text:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+    return path
+
+
+# (core, cfg, build_dir) -> VHDL file, for GHDL; the VHDL issue may replace it.
+VHDL_SOURCE: Callable[[str, CoreConfig, Path], Path] = _vhdl_source
 
 _SIM_OPTIONS = {
-    "icarus": dict(build_args=["-g2005"], test_args=[]),
+    "icarus": dict(build_args=["-g2005"], test_args=[], plusargs=[]),
     # Amaranth's Verilog trips width lint warnings that are harmless; do not make them fatal.
-    "verilator": dict(build_args=["-Wno-fatal", "-O2"], test_args=[]),
-    "ghdl": dict(build_args=["--std=93c"],
-                 test_args=["--std=93c", "--ieee-asserts=disable-at-0"]),
+    "verilator": dict(build_args=["-Wno-fatal", "-O2"], test_args=[], plusargs=[]),
+    # The standard goes to both calls (else `ghdl -r` cannot find the entity); run-time
+    # options such as --ieee-asserts must follow the entity name, i.e. be "plusargs".
+    "ghdl": dict(build_args=["--std=93c"], test_args=["--std=93c"],
+                 plusargs=["--ieee-asserts=disable-at-0"]),
 }
 TIMESCALE = ("1ns", "1ps")
 
@@ -144,6 +166,7 @@ def hdl_source(core: str, sim: str, cfg: CoreConfig, build_dir: Path) -> Path:
     """The HDL file to simulate: committed output for the default configuration, else generated."""
     if sim == "ghdl":
         return VHDL_SOURCE(core, cfg, build_dir)
+    # any Verilog simulator from here on
     committed = GEN_DIR / "verilog" / f"{core}.v"
     if cfg == CoreConfig() and not os.environ.get("IKCORDIC_SIM_REGENERATE"):
         if not committed.is_file():
@@ -209,6 +232,7 @@ def run_cocotb(core: str, sim: str, cfg: CoreConfig, test_module: str, *,
             build_dir=build_dir,
             test_dir=build_dir,  # GHDL must run where its work library is
             test_args=opts["test_args"],
+            plusargs=opts["plusargs"],
             extra_env=env,
             results_xml=str(results),
             testcase=testcase,

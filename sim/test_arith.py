@@ -3,4 +3,5 @@
 from . import harness
 
 # Verilator runs the full 10 000 vectors per op; Icarus is slower, a smaller set suffices.
-test_arith = harness.make_pytest("arith", "cocotb_arith", {"icarus": 1000, "verilator": 10000})
+test_arith = harness.make_pytest("arith", "cocotb_arith",
+                                 {"icarus": 1000, "verilator": 10000, "ghdl": 1000})

@@ -3,4 +3,5 @@
 from . import harness
 
 # Verilator runs the full 10 000 vectors per function; Icarus (~4x slower) a smaller set.
-test_cordic = harness.make_pytest("cordic", "cocotb_cordic", {"icarus": 600, "verilator": 10000})
+test_cordic = harness.make_pytest("cordic", "cocotb_cordic",
+                                  {"icarus": 600, "verilator": 10000, "ghdl": 300})
