@@ -9,7 +9,7 @@ import cocotb
 import harness
 from tb_lib import CoreSpec, back_to_back, run_stream, scoreboard_catches_wrong_model
 
-from ikcordic.cordic import Cordic
+from ikcordic.cordic import Cordic, hyperbolic_indices
 
 # (mode, ori) of the four functions, named as in docs/cordic.md.
 FUNCTIONS = {
@@ -29,19 +29,22 @@ def _spec(cfg) -> CoreSpec:
     )
 
 
-def _domain_vectors(fmt, rng, mode, ori, n):
-    """``n`` vectors of one function, mostly inside its documented domain, some at and
-    beyond its edges. Chosen from the functions' mathematics, not from the implementation."""
+def _domain_vectors(cfg, rng, mode, ori, n):
+    """``n`` vectors of one function, mostly inside its documented domain (docs/cordic.md),
+    some at and beyond its edges."""
+    fmt = cfg.fmt
+    # hyperbolic rotation: |z| <= sum of atanh(2^-i) over the iteration schedule
+    hyp_theta_max = sum(math.atanh(2.0 ** -i) for i in hyperbolic_indices(cfg) if i > 0)
     lo, hi = fmt.min_code, fmt.max_code
     code = fmt.to_code
 
     def uni(a, b, size):
         return rng.uniform(a, b, size)
 
-    k = rng.integers(4, size=n)  # four families per function
+    k = rng.integers(4, size=n)  # families within a function (k == 0: the plain one)
     full = [rng.integers(lo, hi + 1, n) for _ in range(3)]
-    if ori == 0:  # rotation: any (x, y); z in the convergence range
-        zmax = math.pi if mode == 0 else 1.1
+    if ori == 0:  # rotation: any (x, y); z in the documented range, and its edges
+        zmax = math.pi if mode == 0 else hyp_theta_max
         r = np.where(k == 1, uni(0, 0.05, n), uni(0, fmt.max_value / 1.7, n))
         phi = uni(-math.pi, math.pi, n)
         x, y = code(r * np.cos(phi)), code(r * np.sin(phi))
@@ -65,8 +68,9 @@ def _domain_vectors(fmt, rng, mode, ori, n):
         y = np.where(bad & (k == 2), x, y)
         x = np.where(bad & (k == 3), -x, x)
         z = code(uni(-1, 1, n))
-    x, y, z = (np.where(k == 0, f, v) if ori == 0 and mode == 1 else v
-               for f, v in zip(full, (x, y, z)))
+    # one in eight anywhere in the code space: out-of-domain err and saturation in every mode
+    wild = rng.random(n) < 0.125
+    x, y, z = (np.where(wild, f, v) for f, v in zip(full, (x, y, z)))
     return x, y, z
 
 
@@ -80,7 +84,7 @@ def stimulus(cfg, per_function: int, seed: int) -> dict[str, np.ndarray]:
     ex, ey, ez = (g.ravel() for g in np.meshgrid(edges, edges, edges))
     cols = {k: [] for k in ("x", "y", "z", "mode", "ori")}
     for mode, ori in FUNCTIONS.values():
-        for xs, ys, zs in ((ex, ey, ez), _domain_vectors(fmt, rng, mode, ori, per_function)):
+        for xs, ys, zs in ((ex, ey, ez), _domain_vectors(cfg, rng, mode, ori, per_function)):
             cols["x"].append(xs), cols["y"].append(ys), cols["z"].append(zs)
             cols["mode"].append(np.full(len(xs), mode))
             cols["ori"].append(np.full(len(xs), ori))

@@ -19,6 +19,11 @@ Simulators:
 * ``ghdl``: hook for the VHDL issue: takes ``gen/vhdl/<core>.vhd`` (or the file returned by
   :data:`VHDL_SOURCE`) and runs the same cocotb modules.
 
+Use: ``.venv/bin/python -m pytest -n 2 sim`` (``make sim``). Environment knobs:
+``IKCORDIC_SIM_SIMULATORS`` (comma list, default ``icarus,verilator``),
+``IKCORDIC_SIM_REGENERATE=1`` (simulate freshly generated Verilog instead of ``gen/``),
+``IKCORDIC_SIM_SEED``. Logs: ``build/sim/<core>/<sim>/<config>/<test module>.log``.
+
 The simulator's verdict is read from ``results.xml`` with
 ``cocotb_tools.check_results.get_results``; any failure (or no test at all) fails the pytest.
 """
