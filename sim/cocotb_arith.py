@@ -1,4 +1,3 @@
-# amaranth: UnusedElaboratable=no
 """cocotb tests of the arithmetic core (run through sim/test_arith.py, not directly)."""
 
 import numpy as np

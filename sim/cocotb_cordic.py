@@ -1,4 +1,3 @@
-# amaranth: UnusedElaboratable=no
 """cocotb tests of the CORDIC core (run through sim/test_cordic.py, not directly)."""
 
 import math

@@ -1,4 +1,3 @@
-# amaranth: UnusedElaboratable=no
 """Fast tests of the arithmetic core: model vs real arithmetic, saturation, and amaranth.sim."""
 
 import numpy as np

@@ -85,6 +85,9 @@ class Arith(wiring.Component):
         if cfg.width > MAX_WIDTH:
             raise ValueError(f"Arith supports width <= {MAX_WIDTH}, got {cfg.width}")
         self.cfg = cfg
+        # Also the core's descriptor (latency, register names, model), legitimately used
+        # without being elaborated: no "created but never used" warning (as Cordic does).
+        self._MustUse__silence = True
         w = cfg.width
         super().__init__({
             "ce": In(1),
