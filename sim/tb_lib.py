@@ -136,21 +136,28 @@ def _check_fits(name: str, values, width: int, is_signed: bool, sim_width: int) 
 
 # --------------------------------------------------------------------------- driver / monitor
 class Driver:
-    """Puts one cycle's control values and, with ``nd``, the next sample on the pins."""
+    """Puts one cycle's control values and, with ``nd``, the next sample on the pins.
 
-    def __init__(self, dut, spec: CoreSpec, stim: dict[str, np.ndarray]):
+    Without ``nd`` the data inputs carry a different sample of the stimulus (garbage to the
+    core), so a core that samples them without ``nd`` is caught.
+    """
+
+    def __init__(self, dut, spec: CoreSpec, stim: dict[str, np.ndarray],
+                 rng: np.random.Generator):
         self.ce, self.nd, self.sclr = dut["ce"], dut["nd"], dut["sclr"]
         self.ports = [(dut[port], stim[fld].astype(np.int64).tolist())
                       for port, fld in spec.inputs.items()]
         self.n = len(next(iter(stim.values())))
+        self.rng = rng
 
     def drive(self, ce: int, sclr: int, nd: int, index: int | None) -> None:
         self.ce.value = ce
         self.sclr.value = sclr
         self.nd.value = nd
-        if index is not None:
-            for handle, values in self.ports:
-                handle.value = values[index]
+        if index is None:
+            index = int(self.rng.integers(self.n))
+        for handle, values in self.ports:
+            handle.value = values[index]
 
 
 def _read_bits(handle) -> int | None:
@@ -298,7 +305,7 @@ async def run_stream(dut, spec: CoreSpec, stim: dict[str, np.ndarray], seed: int
         raise AssertionError(f"stage_registers() has {len(spec.core.stage_registers())} "
                              f"depths but latency is {spec.core.latency}")
     rng = np.random.default_rng(seed)
-    driver = Driver(dut, spec, stim)
+    driver = Driver(dut, spec, stim, rng)
     monitor = Monitor(dut, spec)
     expected = Expected.build(spec, stim, monitor.widths)
     if tamper is not None:
