@@ -8,7 +8,7 @@ from tb_lib import CoreSpec, back_to_back, run_stream, scoreboard_catches_wrong_
 
 from ikcordic.arith import Arith, Op
 
-UNDEFINED_OPS = (5, 6, 7)
+UNDEFINED_OPS = (8, 12, 15)
 
 
 def _spec(cfg) -> CoreSpec:

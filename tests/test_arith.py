@@ -32,6 +32,10 @@ def test_model_is_the_rounded_real_result(cfg):
     """
     fmt = cfg.fmt
     op, a, b, c = _vectors(fmt, 20000, seed=1)
+    # ASUB wraps by twice the code of pi, not by 2 pi (which no format holds exactly): it
+    # has its own test in codes.
+    keep = op != Op.ASUB.value
+    op, a, b, c = op[keep], a[keep], b[keep], c[keep]
     res = Arith(cfg).model(op, a, b, c)
     ref = arith_reference(op, fmt.to_float(a), fmt.to_float(b), fmt.to_float(c))
     over = fmt.overflows(ref)
@@ -64,6 +68,12 @@ def test_saturation_cases():
         (Op.MAC, 2 * one, 2 * one, hi, hi, 1),
         (Op.MAC, 2 * one, 2 * one, -4 * one, 0, 0),  # 4 - 4: no intermediate overflow
         (Op.MAC, 1 << 6, 1 << 5, 0, 1, 0),
+        (Op.CNEG, 5, 0, 0, 5, 0),           # c = 0 counts as non-negative
+        (Op.CNEG, 5, 0, -1, -5, 0),
+        (Op.CNEG, lo, 0, -1, hi, 1),        # -(-8) saturates
+        (Op.SEL, 5, 7, 0, 5, 0),
+        (Op.SEL, 5, 7, -1, 7, 0),
+        (Op.ASUB, 0, 0, 0, 0, 0),
     ]
     op, a, b, c, want, werr = (np.array([int(getattr(x, "value", x)) for x in col])
                                for col in zip(*cases))
@@ -71,7 +81,7 @@ def test_saturation_cases():
     np.testing.assert_array_equal(res.r, want)
     np.testing.assert_array_equal(res.err, werr)
     # Codes outside Op: result 0 with err, never a silent value.
-    bad = arith.model(np.array([5, 6, 7]), np.array([1, 2, 3]), 1, 1)
+    bad = arith.model(np.array([8, 11, 15]), np.array([1, 2, 3]), 1, 1)
     np.testing.assert_array_equal(bad.r, 0)
     np.testing.assert_array_equal(bad.err, 1)
 
@@ -99,7 +109,7 @@ def test_amaranth_sim_bit_exact_small_config():
     dut = Arith(cfg)
     rng = np.random.default_rng(7)
     n = 600
-    op = rng.integers(0, 8, n)  # includes the undefined codes 5..7
+    op = rng.integers(0, 10, n)  # includes the undefined codes 8, 9
     a, b, c = (rng.integers(fmt.min_code, fmt.max_code + 1, n) for _ in range(3))
     want = dut.model(op, a, b, c)
     cycles = 4 * n
@@ -144,3 +154,21 @@ def test_amaranth_sim_bit_exact_small_config():
     sim.run()
     assert len(got) > n // 3
     assert got == expected
+
+
+def test_asub_wraps_angle_differences_into_the_half_open_interval():
+    cfg = CoreConfig()
+    fmt, arith = cfg.fmt, Arith(cfg)
+    P = int(fmt.to_code(np.pi))
+    rng = np.random.default_rng(3)
+    a = rng.integers(-P + 1, P + 1, 5000)
+    b = rng.integers(-P + 1, P + 1, 5000)
+    a[:4], b[:4] = [P, -P + 1, P, 0], [-P + 1, P, P, P]
+    res = arith.model(np.full(a.size, Op.ASUB.value), a, b, 0)
+    assert not res.err.any()
+    assert ((res.r > -P) & (res.r <= P)).all()
+    assert (((res.r - (a - b)) % (2 * P)) == 0).all()     # a - b modulo the 2 pi code
+    # Inputs outside (-pi, pi] that one wrap cannot fix are an error, not a silent value.
+    res = arith.model(np.array([Op.ASUB.value] * 2), np.array([fmt.max_code, 0]),
+                      np.array([fmt.min_code, 0]), 0)
+    assert res.err.tolist() == [1, 0] and res.r[0] == 0

@@ -11,7 +11,14 @@ SUB      ``a - b``                   exact, then saturated
 NEG      ``-a``                      the paper's "inversion"; ``-min_code`` saturates
 MUL      ``a * b``                   Q x Q -> Q, rounded once, then saturated
 MAC      ``a * b + c``               rounded once (not twice), then saturated
+CNEG     ``a if c >= 0 else -a``     conditional negate: the IK's branch-sign rules
+SEL      ``a if c >= 0 else b``      select: singular-case results, branch choices
+ASUB     ``a - b`` wrapped           angle difference into (-pi, pi] (one wrap by
+                                     2 pi; ``err`` if the result is still outside)
 =======  ==========================  ==============================================
+
+The condition of CNEG and SEL is always the sign of port ``c``. The angle ``pi`` of ASUB
+is ``fmt.to_code(pi)``, the same code the CORDIC's range checks use.
 
 Why a multiply-add: the IK terms H4..H8 of the paper are all sums of two products
 (``c1*nx + s1*ny``); with MAC they take two passes instead of three (MUL, MUL, ADD), and the
@@ -22,7 +29,8 @@ Pipeline (depth d is the register loaded d enabled edges after the accepting edg
     d=0  s0_op s0_a s0_b s0_c      input register (the paper: "sampled on the same edge")
     d=1  s1_p s1_q s1_use_p s1_bad  s1_p = a*b, a registered multiplier (one MULT18X18S at
                                     <= 18 bits); s1_q is the addend already aligned to the
-                                    operation (c, a+b, a-b or -a, in output LSBs)
+                                    operation (c, a+b, a-b, -a, +-a, a or b, or the wrapped
+                                    a-b, in output LSBs)
     d=2  s2_sum s2_bad              s2_sum = p + (q << frac) + half-LSB: the one rounding
                                     adder, in units of 2^-2frac
     d=3  r_out rdy err              the output ports: r_out = saturate(s2_sum >> frac),
@@ -59,14 +67,17 @@ __all__ = ["Op", "Arith", "ArithResult", "arith_reference"]
 MAX_WIDTH = 30
 
 
-class Op(enum.Enum, shape=3):
-    """Operation codes of the arithmetic core (the ``op`` port, 3 bits)."""
+class Op(enum.Enum, shape=4):
+    """Operation codes of the arithmetic core (the ``op`` port, 4 bits; 8..15 undefined)."""
 
     ADD = 0
     SUB = 1
     NEG = 2
     MUL = 3
     MAC = 4
+    CNEG = 5
+    SEL = 6
+    ASUB = 7
 
 
 @dataclass
@@ -107,6 +118,11 @@ class Arith(wiring.Component):
         return self.cfg.fmt
 
     @property
+    def pi_code(self) -> int:
+        """The code of pi for ASUB (the same rounding as every other constant)."""
+        return int(self.fmt.to_code(np.pi))
+
+    @property
     def latency(self) -> int:
         """Register ranks from input to output: a sample presented with ``nd`` in enabled
         cycle n is on the outputs, with ``rdy``, in enabled cycle n + latency."""
@@ -116,7 +132,7 @@ class Arith(wiring.Component):
         """Register name -> shape, per depth. The single source of the pipeline layout."""
         w, f = self.cfg.width, self.cfg.frac
         return [
-            {"s0_op": 3, "s0_a": signed(w), "s0_b": signed(w), "s0_c": signed(w)},
+            {"s0_op": Shape.cast(Op).width, "s0_a": signed(w), "s0_b": signed(w), "s0_c": signed(w)},
             # q holds a+b / a-b / -a / c: one bit more than the operands.
             {"s1_p": signed(2 * w), "s1_q": signed(w + 1), "s1_use_p": 1, "s1_bad": 1},
             # |p| <= 2^(2w-2) and |q << f| <= 2^(w+f) <= 2^(2w-2): 2w+1 bits hold the sum.
@@ -151,20 +167,26 @@ class Arith(wiring.Component):
         known = np.isin(op, [o.value for o in Op])
 
         p = a * b
+        pi = self.pi_code
+        d = a - b
+        wrapped = np.where(d > pi, d - 2 * pi, np.where(d <= -pi, d + 2 * pi, d))
+        is_asub = op == Op.ASUB.value
         q = np.select(
-            [op == Op.ADD.value, op == Op.SUB.value, op == Op.NEG.value, op == Op.MAC.value],
-            [a + b, a - b, -a, c], default=0)
+            [op == Op.ADD.value, op == Op.SUB.value, op == Op.NEG.value, op == Op.MAC.value,
+             op == Op.CNEG.value, op == Op.SEL.value, is_asub],
+            [a + b, d, -a, c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b), wrapped],
+            default=0)
         q = np.where(known, q, 0)
         use_p = ((op == Op.MUL.value) | (op == Op.MAC.value)).astype(np.int64)
-        bad = (~known).astype(np.int64)
+        bad = (~known | (is_asub & ((wrapped > pi) | (wrapped <= -pi)))).astype(np.int64)
 
         # The one rounding: round_shift(total, f) is (total + half) >> f. The hardware adds the
         # half in the d=2 adder (so s2_sum holds total + half) and the shift is wiring.
         total = use_p * p + (q << f)
         s2_sum = total + ((1 << f) >> 1)
         r, over = saturate(round_shift(total, f), fmt)
-        r = np.where(known, r, 0)
-        err = (over & known) | ~known
+        r = np.where(bad.astype(bool), 0, r)
+        err = (over & known) | bad.astype(bool)
 
         stages = {
             "s0_op": op, "s0_a": a, "s0_b": b, "s0_c": c,
@@ -189,6 +211,16 @@ class Arith(wiring.Component):
         a, b, c = s0["s0_a"], s0["s0_b"], s0["s0_c"]
         known = Signal()
         q_next = Signal(signed(self.cfg.width + 1))
+        # ASUB: a - b wrapped once by 2 pi into (-pi, pi].
+        pi = self.pi_code
+        diff = Signal(signed(self.cfg.width + 1))
+        wrapped = Signal(signed(self.cfg.width + 2))
+        wrap_bad = Signal()
+        m.d.comb += [
+            diff.eq(a - b),
+            wrapped.eq(Mux(diff > pi, diff - 2 * pi, Mux(diff <= -pi, diff + 2 * pi, diff))),
+            wrap_bad.eq((wrapped > pi) | (wrapped <= -pi)),
+        ]
         with m.Switch(op):
             with m.Case(Op.ADD):
                 m.d.comb += [q_next.eq(a + b), known.eq(1)]
@@ -200,6 +232,12 @@ class Arith(wiring.Component):
                 m.d.comb += [q_next.eq(0), known.eq(1)]
             with m.Case(Op.MAC):
                 m.d.comb += [q_next.eq(c), known.eq(1)]
+            with m.Case(Op.CNEG):
+                m.d.comb += [q_next.eq(Mux(c[-1], -a, a)), known.eq(1)]
+            with m.Case(Op.SEL):
+                m.d.comb += [q_next.eq(Mux(c[-1], b, a)), known.eq(1)]
+            with m.Case(Op.ASUB):
+                m.d.comb += [q_next.eq(wrapped), known.eq(~wrap_bad)]
         use_p_next = (op == Op.MUL.value) | (op == Op.MAC.value)
 
         half = (1 << f) >> 1
@@ -260,5 +298,7 @@ def arith_reference(op, a, b, c):
     a, b, c = (np.asarray(v, dtype=np.float64) for v in (a, b, c))
     return np.select(
         [op == Op.ADD.value, op == Op.SUB.value, op == Op.NEG.value,
-         op == Op.MUL.value, op == Op.MAC.value],
-        [a + b, a - b, -a, a * b, a * b + c], default=np.nan)
+         op == Op.MUL.value, op == Op.MAC.value, op == Op.CNEG.value, op == Op.SEL.value,
+         op == Op.ASUB.value],
+        [a + b, a - b, -a, a * b, a * b + c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b),
+         np.pi - np.mod(np.pi - (a - b), 2 * np.pi)], default=np.nan)

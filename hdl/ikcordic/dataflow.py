@@ -175,8 +175,8 @@ class GraphBuilder:
         return outs
 
     # arithmetic
-    def arith(self, op: Op, name: str, *args, doc=""):
-        self._node(name, op, args, (name,), doc=doc)
+    def arith(self, op: Op, name: str, *args, on_err="fail", doc=""):
+        self._node(name, op, args, (name,), on_err, doc)
         return name
 
     def build(self) -> Graph:

@@ -55,11 +55,13 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     s4c, mc4c = g.crot(zero, mone, cur4, ("s_cur4", "mc_cur4"), doc="(sin, -cos) of cur4")
     mny, moy, may = (A(Op.NEG, f"m{v}", v) for v in (ny, oy, ay))
 
-    # Wrist centre (eq. 1).
-    pwx = A(Op.MAC, "pwx", k_ml4, ax, px)
-    pwy = A(Op.MAC, "pwy", k_ml4, ay, py)
-    pwz = A(Op.MAC, "pwz", k_ml4, az, pz)
-    g_ = A(Op.SUB, "l1_minus_pwz", k_l1, pwz)
+    # Wrist centre (eq. 1). Saturation in the position terms (up to H1) means a wrist centre
+    # farther than the format's range, which is beyond any reach the generator accepts.
+    far = dict(on_err="unreachable", doc="saturates only for a wrist centre out of reach")
+    pwx = A(Op.MAC, "pwx", k_ml4, ax, px, **far)
+    pwy = A(Op.MAC, "pwy", k_ml4, ay, py, **far)
+    pwz = A(Op.MAC, "pwz", k_ml4, az, pz, **far)
+    g_ = A(Op.SUB, "l1_minus_pwz", k_l1, pwz, **far)
 
     # Shoulder (eq. 2): vector (pwx, pwy) while u decides between phi1 and phi1 + pi.
     u = A(Op.MAC, "u_shoulder", pwx, c1c, A(Op.MUL, "pwy_s_cur1", pwy, s1c))
@@ -73,7 +75,7 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     # Elbow (eq. 3): H1 = 2 l2 l3 s3, 2 l2 l3 |c3| by hyperbolic vectoring.
     # (l1 - pwz)^2 goes in last: it is one subtraction later than pwx and pwy.
     H1 = A(Op.MAC, "H1", g_, g_,
-           A(Op.MAC, "H1_xy", pwx, pwx, A(Op.MAC, "H1_y", pwy, pwy, k_mK)))
+           A(Op.MAC, "H1_xy", pwx, pwx, A(Op.MAC, "H1_y", pwy, pwy, k_mK, **far), **far), **far)
     C3m, _ = g.hvec(k_2l2l3, H1, zero, ("C3_mag", None), on_err="unreachable",
                     doc="|H1| >= 2 l2 l3: the wrist centre is out of reach")
     C3 = A(Op.CNEG, "C3", C3m, c3c)

@@ -1,0 +1,235 @@
+# amaranth: UnusedElaboratable=no
+"""cocotb tests of the whole co-processor `ikcordic_top` (run through sim/test_top.py).
+
+The host-bus driver (`ikcordic.rtl.bus.HostBus`) writes pose and current joints, starts, waits
+for End/Err and reads back status, error code, cycle count, joints and H1..H8. The scoreboard
+compares all of it, and every register of the register file (every intermediate the CM
+wrote, read through the simulator hierarchy), bit for bit with the fixed model: the data-flow
+graph evaluated through the cores' `model()`s.
+"""
+
+import numpy as np
+
+import cocotb
+import harness
+from cocotb.clock import Clock
+from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
+
+from ikcordic.ik_graph import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.model.circle import circle_poses
+from ikcordic.model.fk import fk
+from ikcordic.model.float_ik import Status
+from ikcordic.model.graph_ik import graph_inputs, solve_fixed
+from ikcordic.regs import NODE_ERR_BASE, STATUS_BITS, TERM_BASE
+from ikcordic.robot import Robot
+from ikcordic.rtl.bus import HostBus
+from ikcordic.top import ERR_UNREACHABLE, IKCoprocessor
+
+ROBOT = Robot.load("paper")
+
+
+def bit(name):
+    return 1 << STATUS_BITS[name][0]
+
+
+def poses(rng, n):
+    """Reachable random poses (current joints near the truth), branch boundaries, both
+    singularities, unreachable poses and the start of the paper's circle."""
+    q = rng.uniform(-np.pi, np.pi, (n, 6))
+    k = n // 8
+    q[:k, 4] = rng.choice([0.0, np.pi], k)                       # wrist singular
+    q[k:2 * k, 2] = np.pi / 2 + rng.uniform(-0.01, 0.01, k)     # elbow stretched
+    s = np.clip(ROBOT.l2 * np.cos(q[2 * k:3 * k, 1]) / ROBOT.l3, -1, 1)
+    q[2 * k:3 * k, 2] = q[2 * k:3 * k, 1] - np.arcsin(s)         # wrist centre near the axis
+    p, R = fk(ROBOT, q)
+    current = q + rng.uniform(-0.05, 0.05, q.shape)
+    current[3 * k:4 * k] = rng.uniform(-np.pi, np.pi, (k, 6))   # far from any branch
+    p[4 * k:5 * k] *= rng.uniform(1.6, 2.5, (k, 1))              # mostly out of reach
+    pc, Rc, q0 = circle_poses(ROBOT, points=40)
+    p = np.concatenate([pc[:4], p])
+    R = np.concatenate([Rc[:4], R])
+    current = np.concatenate([np.repeat(q0[None], 4, 0), current])
+    return p, R, current
+
+
+class TopScoreboard:
+    """Mirror of the register file and joint registers; expected values from the fixed model."""
+
+    def __init__(self, dut, top: IKCoprocessor):
+        self.dut, self.top = dut, top
+        self.sched = top.schedule
+        self.graph = top.graph
+        self.handles = {}
+        for name, idx in self.sched.registers.items():
+            if name not in top.const_codes:
+                self.handles[name] = getattr(dut, f"v_{name}")
+        self.mirror = {name: 0 for name in self.handles}
+        self.joints = [0] * 6
+        self.errors = []
+        self.checked_values = 0
+        self.counts = {}
+        w = top.cfg.width
+        self.mask = (1 << w) - 1
+        # cycle at which each value is written
+        self.write_cycle = {}
+        for n in self.graph.nodes:
+            for o in n.outs:
+                if o is not None:
+                    self.write_cycle[o] = self.sched.ready(n)
+
+    def expect(self, p, R, current):
+        res = solve_fixed(ROBOT, p[None], R[None], current[None], self.top.cfg, self.graph)
+        codes = {k: int(self.top.cfg.fmt.to_code(v[0]))
+                 for k, v in graph_inputs(p[None], R[None], current[None]).items()}
+        # The first non-covered err, in cycle order, stops the CM (CORDIC before arith).
+        stop, stop_node = None, None
+        for i, n in enumerate(self.graph.nodes):
+            if n.on_err != "covered" and res.errs[n.name][0]:
+                key = (self.sched.ready(n), n.op.core != "cordic")
+                if stop is None or key < stop:
+                    stop, stop_node = key, i
+        return res, codes, stop, stop_node
+
+    def check(self, label, p, R, current, got):
+        res, codes, stop, stop_node = self.expect(p, R, current)
+        err = []
+        for name in POSE_INPUTS + CURRENT_INPUTS:
+            self.mirror[name] = codes[name]
+        for name in self.handles:
+            if name in self.write_cycle and (stop is None or self.write_cycle[name] <= stop[0]):
+                self.mirror[name] = int(res.values[name][0])
+        status = got["status"]
+        if stop is None:
+            want_status = bit("DONE")
+            st = int(res.status[0])
+            if st & Status.SHOULDER_SINGULAR:
+                want_status |= bit("SHOULDER_SINGULAR")
+            if st & Status.WRIST_SINGULAR:
+                want_status |= bit("WRIST_SINGULAR")
+            self.joints = [int(res.values[self.graph.results[f"q{i}"]][0]) for i in range(1, 7)]
+            want_code = 0
+            if got["joints"] != [j & self.mask for j in self.joints]:
+                err.append(f"joints {got['joints']} != model {self.joints}")
+            kind = "ok" if st == 0 else "singular"
+        else:
+            node = self.graph.nodes[stop_node]
+            unreachable = node.on_err == "unreachable"
+            want_status = bit("ERR") | (bit("UNREACHABLE") if unreachable else 0)
+            want_code = ERR_UNREACHABLE if unreachable else NODE_ERR_BASE + stop_node
+            kind = "unreachable" if unreachable else "error"
+        self.counts[kind] = self.counts.get(kind, 0) + 1
+        if status & ~bit("BUS_ERR") != want_status:
+            err.append(f"STATUS 0x{status:04X} != 0x{want_status:04X}")
+        if got["err_code"] != want_code:
+            err.append(f"ERR_CODE 0x{got['err_code']:X} != 0x{want_code:X}")
+        want_cycles = self.top.cycles if stop is None else 1 + stop[0] + 1
+        if got["cycles"] != want_cycles:
+            err.append(f"CYCLES {got['cycles']} != {want_cycles}")
+        for name, h in self.handles.items():
+            try:
+                v = int(h._handle.get_signal_val_binstr(), 2)
+            except ValueError:   # X/Z/U bits
+                v = None
+            if v is None or v != self.mirror[name] & self.mask:
+                err.append(f"register v_{name} = {v} != model {self.mirror[name] & self.mask}")
+            self.checked_values += 1
+        for i, term in enumerate(self.graph.terms.values()):
+            t = got["terms"][i]
+            if t != self.mirror[term] & self.mask:
+                err.append(f"TERM {term} read {t} != model {self.mirror[term] & self.mask}")
+        if err:
+            self.errors.append(f"{label}: " + "; ".join(err[:6]))
+
+
+async def setup(dut, wait_states=0):
+    cocotb.start_soon(Clock(dut.clk, 10, unit="ns").start())
+    dut.rst.value = 1
+    bus = HostBus(dut, harness.config_from_env().width, wait_states)
+    await ClockCycles(dut.clk, 3)
+    await FallingEdge(dut.clk)
+    dut.rst.value = 0
+    return bus
+
+
+async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False):
+    fmt = top.cfg.fmt
+    codes = graph_inputs(p[None], R[None], cur[None])
+    pose = [int(fmt.to_code(codes[k][0])) for k in POSE_INPUTS]
+    current = [int(fmt.to_code(codes[k][0])) for k in CURRENT_INPUTS]
+    got = await bus.solve(pose, current, use_pin=use_pin)
+    got["terms"] = [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]
+    if got["joints"] is not None:
+        got["joints"] = [j & ((1 << top.cfg.width) - 1) for j in got["joints"]]
+    sb.check(label, p, R, cur, got)
+
+
+@cocotb.test()
+async def top_random_poses(dut):
+    """Random, boundary, singular, unreachable and circle poses; every register checked."""
+    cfg = harness.config_from_env()
+    top = IKCoprocessor(ROBOT, cfg)
+    rng = np.random.default_rng(harness.seed_from_env())
+    n = harness.vectors_from_env(60)
+    p, R, cur = poses(rng, n)
+    bus = await setup(dut, wait_states=int(rng.integers(0, 4)))
+    sb = TopScoreboard(dut, top)
+    for i in range(len(p)):
+        bus.wait_states = int(rng.integers(0, 8))
+        await run_pose(bus, top, sb, p[i], R[i], cur[i], f"pose {i}", use_pin=bool(i % 2))
+        assert len(sb.errors) < 5, "\n".join(sb.errors)
+    dut._log.info("poses: %s, %d register checks, %d bus accesses",
+                  sb.counts, sb.checked_values, bus.accesses)
+    assert not sb.errors, "\n".join(sb.errors)
+    assert sb.counts.get("ok", 0) >= n // 3 and sb.counts.get("unreachable", 0) >= 1 \
+        and sb.counts.get("singular", 0) >= 1, sb.counts
+
+
+@cocotb.test()
+async def top_start_while_busy_and_back_to_back(dut):
+    """Start while busy is ignored and flagged; back-to-back Starts give the same answer."""
+    cfg = harness.config_from_env()
+    top = IKCoprocessor(ROBOT, cfg)
+    bus = await setup(dut)
+    sb = TopScoreboard(dut, top)
+    p, R, q0 = circle_poses(ROBOT, points=8)
+    await run_pose(bus, top, sb, p[1], R[1], q0, "first")
+    first = list(sb.joints)
+    # Start, then Start again while busy: flagged, ignored; the result is the normal one.
+    await bus.write(0x04, 1)
+    await bus.write(0x04, 1)
+    await ReadOnly()
+    assert int(dut.done.value) == 0
+    for _ in range(400):
+        await RisingEdge(dut.clk)
+        await ReadOnly()
+        if int(dut.done.value):
+            break
+    await FallingEdge(dut.clk)
+    status = await bus.read(0x05)
+    assert status & bit("BUS_ERR") and status & bit("DONE"), hex(status)
+    joints = [await bus.read(0x30 + i) for i in range(6)]
+    assert joints == [j & ((1 << cfg.width) - 1) for j in first], (joints, first)
+    await bus.write(0x04, 2)   # CLEAR
+    assert not (await bus.read(0x05)) & bit("BUS_ERR")
+    # Back to back: Start right after End, with no new inputs: the same result again.
+    for k in range(3):
+        await run_pose(bus, top, sb, p[1], R[1], q0, f"again {k}", use_pin=bool(k % 2))
+    assert sb.joints == first
+    # Writes to read-only and undefined addresses are flagged and change nothing.
+    await bus.write(0x30, 123)
+    await bus.write(0x0F, 1)
+    assert (await bus.read(0x05)) & bit("BUS_ERR")
+    assert (await bus.read(0x30)) == first[0] & ((1 << cfg.width) - 1)
+    # A current joint outside (-pi, pi] (a host bug): the CORDIC's domain check stops the
+    # computation with the error code of the node that saw it; no joint register changes.
+    fmt = cfg.fmt
+    codes = graph_inputs(p[1][None], R[1][None], q0[None])
+    pose = [int(fmt.to_code(codes[k][0])) for k in POSE_INPUTS]
+    current = [int(fmt.to_code(codes[k][0])) for k in CURRENT_INPUTS]
+    current[0] = int(fmt.to_code(3.5))
+    got = await bus.solve(pose, current)
+    node = [n.name for n in top.graph.nodes].index("c_cur1")
+    assert got["status"] & bit("ERR") and not got["status"] & bit("DONE"), hex(got["status"])
+    assert got["err_code"] == NODE_ERR_BASE + node, hex(got["err_code"])
+    assert [await bus.read(0x30 + i) for i in range(6)] == joints
+    assert not sb.errors, "\n".join(sb.errors)
