@@ -19,7 +19,7 @@ from ikcordic.ik_graph import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import Status
-from ikcordic.model.graph_ik import graph_inputs, solve_fixed
+from ikcordic.model.graph_ik import FixedSolver, fixed_inputs
 from ikcordic.regs import NODE_ERR_BASE, STATUS_BITS, TERM_BASE
 from ikcordic.robot import Robot
 from ikcordic.rtl.bus import HostBus
@@ -59,6 +59,8 @@ class TopScoreboard:
         self.dut, self.top = dut, top
         self.sched = top.schedule
         self.graph = top.graph
+        self.solver = FixedSolver(ROBOT, top.cfg)
+        assert self.solver.graph.nodes == top.graph.nodes
         self.handles = {}
         for name, idx in self.sched.registers.items():
             if name not in top.const_codes:
@@ -78,9 +80,9 @@ class TopScoreboard:
                     self.write_cycle[o] = self.sched.ready(n)
 
     def expect(self, p, R, current):
-        res = solve_fixed(ROBOT, p[None], R[None], current[None], self.top.cfg, self.graph)
-        codes = {k: int(self.top.cfg.fmt.to_code(v[0]))
-                 for k, v in graph_inputs(p[None], R[None], current[None]).items()}
+        res = self.solver.solve(p[None], R[None], current[None])
+        codes = {k: int(v[0]) for k, v in
+                 fixed_inputs(p[None], R[None], current[None], self.top.cfg.fmt)[0].items()}
         # The first non-covered err, in cycle order, stops the CM (CORDIC before arith).
         stop, stop_node = None, None
         for i, n in enumerate(self.graph.nodes):
@@ -152,11 +154,9 @@ async def setup(dut, wait_states=0):
 
 
 async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False):
-    fmt = top.cfg.fmt
-    codes = graph_inputs(p[None], R[None], cur[None])
-    pose = [int(fmt.to_code(codes[k][0])) for k in POSE_INPUTS]
-    current = [int(fmt.to_code(codes[k][0])) for k in CURRENT_INPUTS]
-    got = await bus.solve(pose, current, use_pin=use_pin)
+    codes, _ = fixed_inputs(p[None], R[None], cur[None], top.cfg.fmt)
+    got = await bus.solve([int(codes[k][0]) for k in POSE_INPUTS],
+                          [int(codes[k][0]) for k in CURRENT_INPUTS], use_pin=use_pin)
     got["terms"] = [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]
     if got["joints"] is not None:
         got["joints"] = [j & ((1 << top.cfg.width) - 1) for j in got["joints"]]
@@ -223,9 +223,9 @@ async def top_start_while_busy_and_back_to_back(dut):
     # A current joint outside (-pi, pi] (a host bug): the CORDIC's domain check stops the
     # computation with the error code of the node that saw it; no joint register changes.
     fmt = cfg.fmt
-    codes = graph_inputs(p[1][None], R[1][None], q0[None])
-    pose = [int(fmt.to_code(codes[k][0])) for k in POSE_INPUTS]
-    current = [int(fmt.to_code(codes[k][0])) for k in CURRENT_INPUTS]
+    codes, _ = fixed_inputs(p[1][None], R[1][None], q0[None], fmt)
+    pose = [int(codes[k][0]) for k in POSE_INPUTS]
+    current = [int(codes[k][0]) for k in CURRENT_INPUTS]
     current[0] = int(fmt.to_code(3.5))
     got = await bus.solve(pose, current)
     node = [n.name for n in top.graph.nodes].index("c_cur1")

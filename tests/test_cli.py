@@ -88,17 +88,26 @@ def test_model_choices():
         main(["ik", "--model", "bogus", "x.csv"])
 
 
-def test_unavailable_model_is_a_clear_error(tmp_path, capsys):
+def test_fixed_model_through_the_cli(tmp_path):
+    poses = tmp_path / "circle.csv"
+    main(["circle", "-o", str(poses), "--points", "20"])
+    out = tmp_path / "fixed.csv"
+    assert main(["ik", "--model", "fixed", "--follow", "-q", "-o", str(out), str(poses)]) == 0
+    rows = read_csv(out)
+    assert all(r["status"] == "ok" for r in rows)
+    q = np.array([[float(r[c]) for c in JOINT_COLUMNS] for r in rows])
+    assert np.all(q * 4096 == np.round(q * 4096))          # Q3.12 codes
+    p, _ = fk(ROBOT, q)
+    want = np.array([[float(r[c]) for c in ("px", "py", "pz")] for r in rows])
+    assert np.linalg.norm(p - want, axis=1).max() < 1e-3   # within a millimetre
+
+
+def test_bad_core_configuration_is_refused(tmp_path, capsys):
     poses = tmp_path / "circle.csv"
     main(["circle", "-o", str(poses), "--points", "3"])
-    out = tmp_path / "out.csv"
-    for model in ("fixed", "rtl"):
-        rc = main(["ik", "--model", model, "-o", str(out), str(poses)])
-        if rc == 0:
-            continue   # the model exists by now
-        assert rc == 2
-        assert "not available yet" in capsys.readouterr().err
-        assert not out.exists()
+    out = tmp_path / "x.csv"
+    assert main(["ik", "--model", "fixed", "--frac", "15", "-o", str(out), str(poses)]) == 2
+    assert "--frac" in capsys.readouterr().err and not out.exists()
 
 
 POSE_HEADER = ",".join(POSE_COLUMNS)

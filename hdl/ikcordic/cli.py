@@ -18,6 +18,7 @@ from .model.circle import circle_poses
 from .model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
 from .model.float_ik import ik as float_ik, status_names
 from .robot import Robot, RobotError
+from .rtl.run import SimulationError
 
 __all__ = ["main", "MODELS"]
 
@@ -26,23 +27,62 @@ class UsageError(ValueError):
     pass
 
 
-def _not_yet(issue: str):
-    def solver(robot, p, R, current, args):
-        raise UsageError(f"--model {args.model} is not available yet (it comes with {issue})")
-    return solver
+class _Solver:
+    """IK for the CLI: ``solve(p, R, current, follow) -> (q (N, 6) with NaN rows, status)``."""
+
+    def __init__(self, one):
+        self.one = one   # (p, R, current) -> (q, status), vectorised
+
+    def solve(self, p, R, current, follow):
+        if not follow:
+            return self.one(p, R, current)
+        n = len(p)
+        q = np.full((n, 6), np.nan)
+        status = np.zeros(n, dtype=np.int64)
+        here = current[:1].copy()
+        for i in range(n):
+            qi, si = self.one(p[i:i + 1], R[i:i + 1], here)
+            q[i], status[i] = qi[0], si[0]
+            if np.all(np.isfinite(qi[0])):
+                here = qi.copy()
+        return q, status
 
 
-def _float_solver(robot, p, R, current, args):
-    res = float_ik(robot, p, R, current)
-    return res.q, res.status
+def _float_solver(robot, args):
+    def one(p, R, current):
+        res = float_ik(robot, p, R, current)
+        return res.q, res.status
+    return _Solver(one)
 
 
-#: --model name -> solver(robot, p, R, current, args) -> (q (N, 6) with NaN rows, status (N,))
-MODELS = {
-    "float": _float_solver,
-    "fixed": _not_yet("the co-processor issue (bit-exact data-flow model)"),
-    "rtl": _not_yet("the co-processor issue (simulated RTL)"),
-}
+def _core_config(args):
+    from .generate import make_config
+    try:
+        return make_config(args.width, args.frac, args.iterations, args.guard_bits)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+
+
+def _fixed_solver(robot, args):
+    from .model.graph_ik import FixedSolver
+
+    solver = FixedSolver(robot, _core_config(args))
+
+    def one(p, R, current):
+        res = solver.solve(p, R, current)
+        return res.q, res.status
+    return _Solver(one)
+
+
+def _rtl_solver(robot, args):
+    from .rtl.solver import RtlSolver
+
+    return RtlSolver(robot, _core_config(args), sim=args.sim, wait_states=args.wait_states,
+                     progress=not args.quiet)
+
+
+#: --model name -> factory(robot, args) of an object with solve(p, R, current, follow)
+MODELS = {"float": _float_solver, "fixed": _fixed_solver, "rtl": _rtl_solver}
 
 
 def _with_columns(table: Table, names) -> tuple[list[str], list[int]]:
@@ -75,7 +115,7 @@ def cmd_fk(args) -> int:
 
 def cmd_ik(args) -> int:
     robot = Robot.load(args.robot)
-    solver = MODELS[args.model]
+    solver = MODELS[args.model](robot, args)
     table = read_table(args.input, required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
     pose, _ = table.numbers(POSE_COLUMNS)
     p, R = vector_to_pose(pose)
@@ -84,24 +124,15 @@ def cmd_ik(args) -> int:
     if table.column_index("q1") is not None:
         cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
         current[present] = cur[present]
-    if args.follow:
-        q = np.full((n, 6), np.nan)
-        status = np.zeros(n, dtype=np.int64)
-        here = current[:1].copy()
-        for i in range(n):
-            qi, si = solver(robot, p[i:i + 1], R[i:i + 1], here, args)
-            q[i], status[i] = qi[0], si[0]
-            if np.all(np.isfinite(qi[0])):
-                here = qi.copy()
-    else:
-        q, status = solver(robot, p, R, current, args)
+    q, status = solver.solve(p, R, current, args.follow)
     names = status_names(status)
     header, idx = _with_columns(table, JOINT_COLUMNS + ("status",))
     values = [[format_number(x) for x in qi] + [s] for qi, s in zip(q, names)]
     write_table(args.output, header, _rows_with(table, header, idx, values))
-    counts = Counter(names)
-    print(f"ikcordic ik: {n} rows: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())),
-          file=sys.stderr)
+    if not args.quiet:
+        counts = Counter(names)
+        print(f"ikcordic ik: {n} rows: "
+              + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())), file=sys.stderr)
     return 0
 
 
@@ -147,6 +178,17 @@ def build_parser() -> argparse.ArgumentParser:
                     help="float (golden), fixed (bit-exact), rtl (simulated hardware)")
     sp.add_argument("--follow", action="store_true",
                     help="each row's solution becomes the next row's current joints")
+    sp.add_argument("--sim", choices=("icarus", "verilator", "ghdl"), default="icarus",
+                    help="simulator for --model rtl (default: icarus; ghdl runs the VHDL)")
+    sp.add_argument("--wait-states", type=int, default=3, choices=range(8), metavar="0..7",
+                    help="host-bus wait states for --model rtl (default: 3, as the paper)")
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress or summary")
+    from .fixed import CoreConfig
+    d = CoreConfig()
+    for opt, val in (("--width", d.width), ("--frac", d.frac), ("--iterations", d.iterations),
+                     ("--guard-bits", d.guard_bits)):
+        sp.add_argument(opt, type=int, default=val,
+                        help=f"core configuration for --model fixed/rtl (default: {val})")
     sp.add_argument("input", metavar="POSES.csv",
                     help="CSV with px..az (and optional current joints q1..q6); '-': stdin")
     sp.set_defaults(func=cmd_ik)
@@ -179,7 +221,7 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (CsvError, RobotError, UsageError) as e:
+    except (CsvError, RobotError, UsageError, SimulationError) as e:
         print(f"ikcordic {args.command}: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:

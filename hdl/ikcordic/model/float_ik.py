@@ -54,9 +54,11 @@ class Status(enum.IntFlag):
     SHOULDER_SINGULAR = 2  # theta1 kept at its current value
     UNREACHABLE = 4        # no branch reaches the pose (or all violate the limits): no joints
     INVALID = 8            # NaN/inf, or a rotation that is not orthonormal: no joints
+    ERROR = 16             # fixed/RTL only: a core reported err outside the IK's rules: no joints
 
 
-_FLAG_NAMES = [(Status.INVALID, "invalid"), (Status.UNREACHABLE, "unreachable"),
+_FLAG_NAMES = [(Status.ERROR, "error"), (Status.INVALID, "invalid"),
+               (Status.UNREACHABLE, "unreachable"),
                (Status.SHOULDER_SINGULAR, "shoulder_singular"),
                (Status.WRIST_SINGULAR, "wrist_singular")]
 
@@ -103,7 +105,7 @@ class IKResult:
 
     @property
     def solved(self) -> np.ndarray:
-        return (self.status & (Status.UNREACHABLE | Status.INVALID)) == 0
+        return (self.status & (Status.UNREACHABLE | Status.INVALID | Status.ERROR)) == 0
 
 
 def _as_batch(robot, p, R, current):

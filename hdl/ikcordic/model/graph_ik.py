@@ -5,7 +5,8 @@ cores' models and the RTL later), so statuses are derived in one place:
 
 - ``invalid``: NaN/inf or a rotation that is not orthonormal (checked here, as the golden model);
 - ``unreachable``: a node with ``on_err="unreachable"`` raised err (no joints);
-- any node with ``on_err="fail"`` that raised err: also no joints (an internal error);
+- ``error``: a node with ``on_err="fail"`` raised err (an input outside a core's domain or an
+  overflow the generator's checks should have excluded): no joints;
 - ``shoulder_singular`` / ``wrist_singular``: the graph's flag values are negative.
 """
 
@@ -23,7 +24,7 @@ from .fk import pose_to_vector
 from .float_ik import SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL, Status, pose_valid, wrap_angle
 
 __all__ = ["GraphIKResult", "solve_float", "solve_fixed", "fixed_graph", "graph_inputs",
-           "statuses", "FIXED_TOL_LSB"]
+           "fixed_inputs", "joint_codes", "statuses", "FixedSolver", "FIXED_TOL_LSB"]
 
 #: In fixed point the singular tolerances are at least this many LSB: the magnitudes tested
 #: (|s5| after two rotations and a vectoring, the wrist centre's radius) carry a few LSB of
@@ -65,6 +66,7 @@ def statuses(graph: Graph, values, errs, valid) -> tuple[np.ndarray, np.ndarray,
     status = np.zeros(n, dtype=np.int64)
     status |= np.where(~valid, int(Status.INVALID), 0)
     status |= np.where(valid & unreachable, int(Status.UNREACHABLE), 0)
+    status |= np.where(valid & ~unreachable & (failed >= 0), int(Status.ERROR), 0)
     for flag, bit in (("shoulder_singular", Status.SHOULDER_SINGULAR),
                       ("wrist_singular", Status.WRIST_SINGULAR)):
         status |= np.where(solved & (values[graph.flags[flag]] < 0), int(bit), 0)
@@ -104,27 +106,58 @@ def _result(graph, values, errs, valid, to_float=None) -> GraphIKResult:
     return GraphIKResult(q=q, status=status, values=values, errs=errs, failed_node=failed)
 
 
+def joint_codes(q, fmt) -> np.ndarray:
+    """Angles -> codes for the co-processor: quantised, and wrapped by twice the code of pi
+    into (-pi, pi] only where the code lies outside [-pi, pi] (the CORDIC's domain), so that
+    joints read back from the hardware go in again unchanged."""
+    P = int(fmt.to_code(np.pi))
+    c = fmt.to_code(np.clip(np.asarray(q, dtype=np.float64), -1e6, 1e6))
+    return np.where(np.abs(c) > P, np.mod(c + P - 1, 2 * P) - P + 1, c)
+
+
+def fixed_inputs(p, R, current, fmt) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """Codes of the graph's inputs and the mask of poses that can be sent at all: valid
+    (finite, orthonormal) and representable in ``fmt``. Rows outside the mask hold zeros."""
+    p, R, cur, valid = _prepare(p, R, current)
+    v = pose_to_vector(p, R)
+    for i in range(12):
+        valid &= ~fmt.overflows(v[:, i])
+    codes = {k: np.where(valid, fmt.to_code(np.where(valid, v[:, i], 0.0)), 0)
+             for i, k in enumerate(POSE_INPUTS)}
+    codes.update({k: np.where(valid, joint_codes(cur[:, i], fmt), 0)
+                  for i, k in enumerate(CURRENT_INPUTS)})
+    return codes, valid
+
+
+class FixedSolver:
+    """Bit-exact IK for one robot and configuration (graph and core models built once)."""
+
+    def __init__(self, robot: Robot, cfg: CoreConfig | None = None):
+        from ..arith import Arith
+        from ..cordic import Cordic
+
+        self.robot, self.cfg = robot, cfg or CoreConfig()
+        self.graph = fixed_graph(robot, self.cfg)
+        self.cordic, self.arith = Cordic(self.cfg), Arith(self.cfg)
+
+    def solve_codes(self, codes, valid, stages=False) -> GraphIKResult:
+        values, errs, node_stages = eval_fixed(self.graph, self.cordic, self.arith, codes,
+                                               stages)
+        res = _result(self.graph, values, errs, valid, self.cfg.fmt.to_float)
+        res.stages = node_stages
+        return res
+
+    def solve(self, p, R, current=None, stages=False) -> GraphIKResult:
+        """A pose that is invalid or does not fit the format is ``invalid`` (it cannot be
+        written to the co-processor's registers). ``values`` holds codes."""
+        codes, valid = fixed_inputs(p, R, current, self.cfg.fmt)
+        return self.solve_codes(codes, valid, stages)
+
+
 def solve_fixed(robot: Robot, p, R, current=None, cfg: CoreConfig | None = None,
                 graph: Graph | None = None, stages: bool = False) -> GraphIKResult:
-    """Bit-exact IK: the graph evaluated through the cores' ``model()``s.
-
-    A pose whose numbers do not fit the format is ``invalid`` (it cannot be written to the
-    co-processor's registers). ``values`` holds codes.
-    """
-    from ..arith import Arith
-    from ..cordic import Cordic
-
-    cfg = cfg or CoreConfig()
-    fmt = cfg.fmt
-    graph = graph or fixed_graph(robot, cfg)
-    p, R, cur, valid = _prepare(p, R, current)
-    inputs = graph_inputs(p, R, cur)
-    fits = np.ones(len(p), bool)
-    for v in inputs.values():
-        fits &= ~fmt.overflows(v)
-    valid &= fits
-    codes = {k: np.where(valid, fmt.to_code(v), 0) for k, v in inputs.items()}
-    values, errs, node_stages = eval_fixed(graph, Cordic(cfg), Arith(cfg), codes, stages)
-    res = _result(graph, values, errs, valid, fmt.to_float)
-    res.stages = node_stages
-    return res
+    """Bit-exact IK: the graph evaluated through the cores' ``model()``s (see FixedSolver)."""
+    solver = FixedSolver(robot, cfg)
+    if graph is not None:
+        solver.graph = graph
+    return solver.solve(p, R, current, stages)

@@ -1,0 +1,63 @@
+"""`ikcordic ik --model rtl` gives byte-identical output to `--model fixed`, for any input."""
+
+import numpy as np
+import pytest
+
+from ikcordic.cli import main
+from ikcordic.model.circle import circle_poses
+from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector
+from ikcordic.robot import Robot
+
+from . import harness
+
+ROBOT = Robot.load("paper")
+
+
+def mixed_poses(path, rng):
+    """Circle points, random poses, and every status: singular, unreachable, invalid."""
+    p, R, q0 = circle_poses(ROBOT, points=16)
+    q = rng.uniform(-np.pi, np.pi, (10, 6))
+    q[0, 4] = 0.0                                   # wrist singular
+    pr, Rr = fk(ROBOT, q)
+    pr[1] *= 2.0                                    # unreachable
+    Rr[2] *= 1.001                                  # not orthonormal: never sent
+    pr[3, 2] = np.nan                               # invalid
+    pr[4, 0] = 8.5                                  # does not fit Q3.12
+    rows = np.concatenate([pose_to_vector(p[:8], R[:8]), pose_to_vector(pr, Rr),
+                           pose_to_vector(p[8:], R[8:])])
+    cur = np.concatenate([np.repeat(q0[None], 8, 0), q + 0.03, np.repeat(q0[None], 8, 0)])
+    cur[5, 0] = 4.0                                 # current joint outside (-pi, pi]
+    with open(path, "w") as f:
+        f.write(",".join(POSE_COLUMNS + JOINT_COLUMNS + ("tag",)) + "\n")
+        for i, (r, c) in enumerate(zip(rows, cur)):
+            f.write(",".join(repr(float(x)) for x in list(r) + list(c)) + f",t{i}\n")
+    return len(rows)
+
+
+@pytest.mark.parametrize("follow", [False, True], ids=["rows", "follow"])
+@pytest.mark.parametrize("sim", ["icarus", "verilator"])
+def test_rtl_output_is_byte_identical_to_fixed(tmp_path, sim, follow, monkeypatch):
+    monkeypatch.setenv("IKCORDIC_CACHE", str(harness.BUILD_ROOT / "cli-cache"))
+    n = mixed_poses(tmp_path / "in.csv", np.random.default_rng(5))
+    flags = ["--follow"] if follow else []
+    assert main(["ik", "--model", "fixed", "-q", *flags, "-o", str(tmp_path / "fixed.csv"),
+                 str(tmp_path / "in.csv")]) == 0
+    assert main(["ik", "--model", "rtl", "--sim", sim, "-q", *flags,
+                 "-o", str(tmp_path / "rtl.csv"), str(tmp_path / "in.csv")]) == 0
+    fixed = (tmp_path / "fixed.csv").read_bytes()
+    assert (tmp_path / "rtl.csv").read_bytes() == fixed
+    text = fixed.decode()
+    # (following, the singular row is approached from another branch)
+    for status in ("ok", "unreachable", "invalid") + (() if follow else ("wrist_singular",)):
+        assert f",{status}\n" in text, status
+    assert text.count("\n") == n + 1
+
+
+def test_missing_simulator_is_a_clear_error(tmp_path, monkeypatch, capsys):
+    mixed_poses(tmp_path / "in.csv", np.random.default_rng(1))
+    monkeypatch.setenv("PATH", str(tmp_path))     # no iverilog on PATH
+    out = tmp_path / "out.csv"
+    assert main(["ik", "--model", "rtl", "--sim", "icarus", "-o", str(out),
+                 str(tmp_path / "in.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "icarus" in err and "iverilog" in err and not out.exists()
