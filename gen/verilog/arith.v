@@ -9,13 +9,16 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   input sclr;
   wire sclr;
   (* enum_base_type = "Op" *)
-  (* enum_value_000 = "ADD" *)
-  (* enum_value_001 = "SUB" *)
-  (* enum_value_010 = "NEG" *)
-  (* enum_value_011 = "MUL" *)
-  (* enum_value_100 = "MAC" *)
-  input [2:0] op;
-  wire [2:0] op;
+  (* enum_value_0000 = "ADD" *)
+  (* enum_value_0001 = "SUB" *)
+  (* enum_value_0010 = "NEG" *)
+  (* enum_value_0011 = "MUL" *)
+  (* enum_value_0100 = "MAC" *)
+  (* enum_value_0101 = "CNEG" *)
+  (* enum_value_0110 = "SEL" *)
+  (* enum_value_0111 = "ASUB" *)
+  input [3:0] op;
+  wire [3:0] op;
   input signed [15:0] a_in;
   wire signed [15:0] a_in;
   input signed [15:0] b_in;
@@ -34,42 +37,54 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg err = 1'h0;
   input ce;
   wire ce;
-  wire [16:0] \$1 ;
-  wire \$10 ;
-  wire [31:0] \$11 ;
-  wire \$12 ;
-  wire \$13 ;
+  wire \$1 ;
+  wire [16:0] \$10 ;
+  wire [16:0] \$11 ;
+  wire [16:0] \$12 ;
+  wire [15:0] \$13 ;
   wire \$14 ;
-  wire \$15 ;
-  wire [31:0] \$16 ;
-  wire [31:0] \$17 ;
-  wire [32:0] \$18 ;
-  wire [33:0] \$19 ;
-  wire [16:0] \$2 ;
-  wire [15:0] \$20 ;
-  reg [2:0] \$21 ;
-  reg [15:0] \$22 ;
-  reg [15:0] \$23 ;
-  reg [15:0] \$24 ;
-  reg [31:0] \$25 ;
-  reg [16:0] \$26 ;
-  reg \$27 ;
-  reg \$28 ;
-  reg [32:0] \$29 ;
-  wire [16:0] \$3 ;
-  reg \$30 ;
-  reg \$31 ;
-  reg \$32 ;
-  reg \$33 ;
+  wire [32:0] \$15 ;
+  wire \$16 ;
+  wire [32:0] \$17 ;
+  wire \$18 ;
+  wire [32:0] \$19 ;
+  wire [17:0] \$2 ;
+  wire \$20 ;
+  wire \$21 ;
+  wire [31:0] \$22 ;
+  wire \$23 ;
+  wire \$24 ;
+  wire \$25 ;
+  wire \$26 ;
+  wire [31:0] \$27 ;
+  wire [31:0] \$28 ;
+  wire [32:0] \$29 ;
+  wire \$3 ;
+  wire [33:0] \$30 ;
+  wire [15:0] \$31 ;
+  reg [3:0] \$32 ;
+  reg [15:0] \$33 ;
   reg [15:0] \$34 ;
-  reg \$35 ;
-  reg \$36 ;
-  wire [32:0] \$4 ;
-  wire \$5 ;
-  wire [32:0] \$6 ;
+  reg [15:0] \$35 ;
+  reg [31:0] \$36 ;
+  reg [16:0] \$37 ;
+  reg \$38 ;
+  reg \$39 ;
+  wire [17:0] \$4 ;
+  reg [32:0] \$40 ;
+  reg \$41 ;
+  reg \$42 ;
+  reg \$43 ;
+  reg \$44 ;
+  reg [15:0] \$45 ;
+  reg \$46 ;
+  reg \$47 ;
+  wire [17:0] \$5 ;
+  wire \$6 ;
   wire \$7 ;
-  wire [32:0] \$8 ;
-  wire \$9 ;
+  wire [16:0] \$8 ;
+  wire [16:0] \$9 ;
+  wire signed [16:0] diff;
   reg known;
   reg over;
   reg signed [16:0] q_next;
@@ -77,7 +92,7 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg signed [15:0] s0_a = 16'h0000;
   reg signed [15:0] s0_b = 16'h0000;
   reg signed [15:0] s0_c = 16'h0000;
-  reg [2:0] s0_op = 3'h0;
+  reg [3:0] s0_op = 4'h0;
   reg s0_valid = 1'h0;
   reg s1_bad = 1'h0;
   reg signed [31:0] s1_p = 32'd0;
@@ -87,290 +102,286 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg s2_bad = 1'h0;
   reg signed [32:0] s2_sum = 33'h000000000;
   reg s2_valid = 1'h0;
-  assign \$1  = $signed(s0_a) + $signed(s0_b);
-  assign \$2  = $signed(s0_a) - $signed(s0_b);
-  assign \$3  = - $signed(s0_a);
-  assign \$5  = $signed(\$4 ) > $signed(16'h7fff);
-  assign \$7  = $signed(\$6 ) < $signed(16'h8000);
-  assign \$9  = s2_bad | over;
-  assign \$10  = s2_valid & \$9 ;
-  assign \$11  = $signed(s0_a) * $signed(s0_b);
-  assign \$12  = s0_op == 2'h3;
-  assign \$13  = s0_op == 3'h4;
-  assign \$14  = \$12  | \$13 ;
-  assign \$15  = ~ known;
-  assign \$16  = s1_use_p ? s1_p : 32'd0;
-  assign \$18  = $signed(\$16 ) + $signed(\$17 );
-  assign \$19  = $signed(\$18 ) + $signed(13'h0800);
-  assign \$20  = s2_bad ? 16'h0000 : r_next;
+  wire wrap_bad;
+  wire signed [17:0] wrapped;
   always @(posedge clk)
-    s0_op <= \$21 ;
+    s1_bad <= \$39 ;
   always @(posedge clk)
-    s0_a <= \$22 ;
+    s2_sum <= \$40 ;
   always @(posedge clk)
-    s0_b <= \$23 ;
+    s2_bad <= \$41 ;
   always @(posedge clk)
-    s0_c <= \$24 ;
+    s0_valid <= \$42 ;
   always @(posedge clk)
-    s1_p <= \$25 ;
+    s1_valid <= \$43 ;
   always @(posedge clk)
-    s1_q <= \$26 ;
+    s2_valid <= \$44 ;
   always @(posedge clk)
-    s1_use_p <= \$27 ;
+    r_out <= \$45 ;
   always @(posedge clk)
-    s1_bad <= \$28 ;
+    err <= \$46 ;
   always @(posedge clk)
-    s2_sum <= \$29 ;
+    rdy <= \$47 ;
+  assign diff = $signed(s0_a) - $signed(s0_b);
+  assign \$1  = $signed(diff) > $signed(15'h3244);
+  assign \$2  = $signed(diff) - $signed(16'h6488);
+  assign \$3  = $signed(diff) <= $signed(15'h4dbc);
+  assign \$4  = $signed(diff) + $signed(16'h6488);
+  assign \$5  = \$3  ? \$4  : { diff[16], diff };
+  assign wrapped = \$1  ? \$2  : \$5 ;
+  assign \$6  = $signed(wrapped) > $signed(15'h3244);
+  assign \$7  = $signed(wrapped) <= $signed(15'h4dbc);
+  assign wrap_bad = \$6  | \$7 ;
+  assign \$8  = $signed(s0_a) + $signed(s0_b);
+  assign \$9  = $signed(s0_a) - $signed(s0_b);
+  assign \$10  = - $signed(s0_a);
+  assign \$11  = - $signed(s0_a);
+  assign \$12  = s0_c[15] ? \$11  : { s0_a[15], s0_a };
+  assign \$13  = s0_c[15] ? s0_b : s0_a;
+  assign \$14  = ~ wrap_bad;
+  assign \$16  = $signed(\$15 ) > $signed(16'h7fff);
+  assign \$18  = $signed(\$17 ) < $signed(16'h8000);
+  assign \$20  = s2_bad | over;
+  assign \$21  = s2_valid & \$20 ;
+  assign \$22  = $signed(s0_a) * $signed(s0_b);
+  assign \$23  = s0_op == 2'h3;
+  assign \$24  = s0_op == 3'h4;
+  assign \$25  = \$23  | \$24 ;
+  assign \$26  = ~ known;
+  assign \$27  = s1_use_p ? s1_p : 32'd0;
+  assign \$29  = $signed(\$27 ) + $signed(\$28 );
+  assign \$30  = $signed(\$29 ) + $signed(13'h0800);
+  assign \$31  = s2_bad ? 16'h0000 : r_next;
   always @(posedge clk)
-    s2_bad <= \$30 ;
+    s0_op <= \$32 ;
   always @(posedge clk)
-    s0_valid <= \$31 ;
+    s0_a <= \$33 ;
   always @(posedge clk)
-    s1_valid <= \$32 ;
+    s0_b <= \$34 ;
   always @(posedge clk)
-    s2_valid <= \$33 ;
+    s0_c <= \$35 ;
   always @(posedge clk)
-    r_out <= \$34 ;
+    s1_p <= \$36 ;
   always @(posedge clk)
-    err <= \$35 ;
+    s1_q <= \$37 ;
   always @(posedge clk)
-    rdy <= \$36 ;
+    s1_use_p <= \$38 ;
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$39  = s1_bad;
+    if (sclr) begin
+      \$39  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$39  = \$26 ;
+      end
+    end
+    if (rst) begin
+      \$39  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$40  = s2_sum;
+    if (sclr) begin
+      \$40  = 33'h000000000;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$40  = \$30 [32:0];
+      end
+    end
+    if (rst) begin
+      \$40  = 33'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$41  = s2_bad;
+    if (sclr) begin
+      \$41  = 1'h0;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$41  = s1_bad;
+      end
+    end
+    if (rst) begin
+      \$41  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$42  = s0_valid;
+    if (sclr) begin
+      \$42  = 1'h0;
+    end else if (ce) begin
+      \$42  = nd;
+    end
+    if (rst) begin
+      \$42  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$43  = s1_valid;
+    if (sclr) begin
+      \$43  = 1'h0;
+    end else if (ce) begin
+      \$43  = s0_valid;
+    end
+    if (rst) begin
+      \$43  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$44  = s2_valid;
+    if (sclr) begin
+      \$44  = 1'h0;
+    end else if (ce) begin
+      \$44  = s1_valid;
+    end
+    if (rst) begin
+      \$44  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$45  = r_out;
+    if (sclr) begin
+      \$45  = 16'h0000;
+    end else if (ce) begin
+      if (s2_valid) begin
+        \$45  = \$31 ;
+      end
+    end
+    if (rst) begin
+      \$45  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$46  = err;
+    if (sclr) begin
+      \$46  = 1'h0;
+    end else if (ce) begin
+      \$46  = \$21 ;
+    end
+    if (rst) begin
+      \$46  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$47  = rdy;
+    if (sclr) begin
+      \$47  = 1'h0;
+    end else if (ce) begin
+      \$47  = s2_valid;
+    end
+    if (rst) begin
+      \$47  = 1'h0;
+    end
+  end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     q_next = 17'h00000;
     casez (s0_op)
-      3'h0:
-          q_next = \$1 ;
-      3'h1:
-          q_next = \$2 ;
-      3'h2:
-          q_next = \$3 ;
-      3'h3:
+      4'h0:
+          q_next = \$8 ;
+      4'h1:
+          q_next = \$9 ;
+      4'h2:
+          q_next = \$10 ;
+      4'h3:
           q_next = 17'h00000;
-      3'h4:
+      4'h4:
           q_next = { s0_c[15], s0_c };
+      4'h5:
+          q_next = \$12 ;
+      4'h6:
+          q_next = { \$13 [15], \$13  };
+      4'h7:
+          q_next = wrapped[16:0];
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     known = 1'h0;
     casez (s0_op)
-      3'h0:
+      4'h0:
           known = 1'h1;
-      3'h1:
+      4'h1:
           known = 1'h1;
-      3'h2:
+      4'h2:
           known = 1'h1;
-      3'h3:
+      4'h3:
           known = 1'h1;
-      3'h4:
+      4'h4:
           known = 1'h1;
+      4'h5:
+          known = 1'h1;
+      4'h6:
+          known = 1'h1;
+      4'h7:
+          known = \$14 ;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     (* full_case = 1 *)
-    if (\$5 ) begin
+    if (\$16 ) begin
       r_next = 16'h7fff;
-    end else if (\$7 ) begin
+    end else if (\$18 ) begin
       r_next = 16'h8000;
     end else begin
-      r_next = \$8 [15:0];
+      r_next = \$19 [15:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     over = 1'h0;
-    if (\$5 ) begin
+    if (\$16 ) begin
       over = 1'h1;
-    end else if (\$7 ) begin
+    end else if (\$18 ) begin
       over = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$21  = s0_op;
+    \$32  = s0_op;
     if (sclr) begin
-      \$21  = 3'h0;
+      \$32  = 4'h0;
     end else if (ce) begin
       if (nd) begin
-        \$21  = op;
+        \$32  = op;
       end
     end
     if (rst) begin
-      \$21  = 3'h0;
+      \$32  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$22  = s0_a;
+    \$33  = s0_a;
     if (sclr) begin
-      \$22  = 16'h0000;
+      \$33  = 16'h0000;
     end else if (ce) begin
       if (nd) begin
-        \$22  = a_in;
+        \$33  = a_in;
       end
     end
     if (rst) begin
-      \$22  = 16'h0000;
+      \$33  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$23  = s0_b;
-    if (sclr) begin
-      \$23  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$23  = b_in;
-      end
-    end
-    if (rst) begin
-      \$23  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$24  = s0_c;
-    if (sclr) begin
-      \$24  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$24  = c_in;
-      end
-    end
-    if (rst) begin
-      \$24  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$25  = s1_p;
-    if (sclr) begin
-      \$25  = 32'd0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$25  = \$11 ;
-      end
-    end
-    if (rst) begin
-      \$25  = 32'd0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$26  = s1_q;
-    if (sclr) begin
-      \$26  = 17'h00000;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$26  = q_next;
-      end
-    end
-    if (rst) begin
-      \$26  = 17'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$27  = s1_use_p;
-    if (sclr) begin
-      \$27  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$27  = \$14 ;
-      end
-    end
-    if (rst) begin
-      \$27  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$28  = s1_bad;
-    if (sclr) begin
-      \$28  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$28  = \$15 ;
-      end
-    end
-    if (rst) begin
-      \$28  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$29  = s2_sum;
-    if (sclr) begin
-      \$29  = 33'h000000000;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$29  = \$19 [32:0];
-      end
-    end
-    if (rst) begin
-      \$29  = 33'h000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$30  = s2_bad;
-    if (sclr) begin
-      \$30  = 1'h0;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$30  = s1_bad;
-      end
-    end
-    if (rst) begin
-      \$30  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$31  = s0_valid;
-    if (sclr) begin
-      \$31  = 1'h0;
-    end else if (ce) begin
-      \$31  = nd;
-    end
-    if (rst) begin
-      \$31  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$32  = s1_valid;
-    if (sclr) begin
-      \$32  = 1'h0;
-    end else if (ce) begin
-      \$32  = s0_valid;
-    end
-    if (rst) begin
-      \$32  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$33  = s2_valid;
-    if (sclr) begin
-      \$33  = 1'h0;
-    end else if (ce) begin
-      \$33  = s1_valid;
-    end
-    if (rst) begin
-      \$33  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$34  = r_out;
+    \$34  = s0_b;
     if (sclr) begin
       \$34  = 16'h0000;
     end else if (ce) begin
-      if (s2_valid) begin
-        \$34  = \$20 ;
+      if (nd) begin
+        \$34  = b_in;
       end
     end
     if (rst) begin
@@ -379,30 +390,62 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$35  = err;
+    \$35  = s0_c;
     if (sclr) begin
-      \$35  = 1'h0;
+      \$35  = 16'h0000;
     end else if (ce) begin
-      \$35  = \$10 ;
+      if (nd) begin
+        \$35  = c_in;
+      end
     end
     if (rst) begin
-      \$35  = 1'h0;
+      \$35  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$36  = rdy;
+    \$36  = s1_p;
     if (sclr) begin
-      \$36  = 1'h0;
+      \$36  = 32'd0;
     end else if (ce) begin
-      \$36  = s2_valid;
+      if (s0_valid) begin
+        \$36  = \$22 ;
+      end
     end
     if (rst) begin
-      \$36  = 1'h0;
+      \$36  = 32'd0;
     end
   end
-  assign \$4  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$6  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$8  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$17  = { s1_q[16], s1_q[16], s1_q[16], s1_q, 12'h000 };
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$37  = s1_q;
+    if (sclr) begin
+      \$37  = 17'h00000;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$37  = q_next;
+      end
+    end
+    if (rst) begin
+      \$37  = 17'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$38  = s1_use_p;
+    if (sclr) begin
+      \$38  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$38  = \$25 ;
+      end
+    end
+    if (rst) begin
+      \$38  = 1'h0;
+    end
+  end
+  assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$28  = { s1_q[16], s1_q[16], s1_q[16], s1_q, 12'h000 };
 endmodule
