@@ -35,7 +35,7 @@ def mixed_poses(path, rng):
 
 
 @pytest.mark.parametrize("follow", [False, True], ids=["rows", "follow"])
-@pytest.mark.parametrize("sim", ["icarus", "verilator"])
+@pytest.mark.parametrize("sim", harness.SIMULATORS)
 def test_rtl_output_is_byte_identical_to_fixed(tmp_path, sim, follow, monkeypatch):
     monkeypatch.setenv("IKCORDIC_CACHE", str(harness.BUILD_ROOT / "cli-cache"))
     n = mixed_poses(tmp_path / "in.csv", np.random.default_rng(5))

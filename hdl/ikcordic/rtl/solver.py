@@ -62,15 +62,21 @@ class RtlSolver:
         self.last_rows: list[dict] = []
 
     def _source(self) -> tuple[Path, Path]:
-        from ..generate import verilog_text
+        """The top's HDL for this robot and configuration (Verilog; VHDL for GHDL), in a
+        cache directory named by its hash, so that each design is built once."""
+        from ..generate import verilog_text, vhdl_text
 
         text = verilog_text("ikcordic_top", self.cfg, self.robot)
         digest = hashlib.sha256(text.encode()).hexdigest()[:16]
         build_dir = self.cache / self.sim / digest
-        src = build_dir / "ikcordic_top.v"
-        if not src.is_file() or src.read_text() != text:
+        src = build_dir / ("ikcordic_top.vhd" if self.sim == "ghdl" else "ikcordic_top.v")
+        if not src.is_file():
             build_dir.mkdir(parents=True, exist_ok=True)
-            src.write_text(text)
+            if self.sim == "ghdl":
+                text = vhdl_text("ikcordic_top", text, self.cfg)
+            tmp = src.with_suffix(".tmp")
+            tmp.write_text(text)
+            tmp.replace(src)
         return src, build_dir
 
     def solve(self, p, R, current, follow: bool = False) -> tuple[np.ndarray, np.ndarray]:
