@@ -71,8 +71,10 @@ check-gen: generate
 	fi
 	@echo "gen/ is what make generate emits"
 
+# About 2 minutes; Icarus, Verilator and GHDL in one run (a simulator that cannot run is
+# reported as "not available"). BENCH_ARGS=--quick for tiny sizes.
 bench: $(STAMP)
-	@echo "make bench: not available yet (issue 7: benchmarks land with the co-processor)" >&2; exit 2
+	$(BIN)/python -m ikcordic.bench -o build/bench.json $(BENCH_ARGS)
 
 report: $(STAMP)
 	@echo "make report: not available yet (issue 7: figures land with the co-processor)" >&2; exit 2
