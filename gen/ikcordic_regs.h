@@ -2,15 +2,30 @@
 #ifndef IKCORDIC_REGS_H
 #define IKCORDIC_REGS_H
 
+#include <math.h>
 #include <stdint.h>
 
 #define IKC_FRAC_BITS 12
 #define IKC_WIDTH 16
 #define IKC_ID_MAGIC 0x1C0Du
 typedef int16_t ikc_word_t;
-/* fixed point <-> double, round half up as the hardware */
-#define IKC_TO_FIXED(x) ((ikc_word_t)__builtin_floor((x) * (double)(1L << IKC_FRAC_BITS) + 0.5))
-#define IKC_TO_DOUBLE(c) ((double)(c) / (double)(1L << IKC_FRAC_BITS))
+
+/* double -> register code with the hardware's rule: round half up, saturate.
+   *ok (if not NULL) is cleared when the value does not fit. */
+static inline ikc_word_t ikc_to_fixed(double x, int *ok)
+{
+    double c = floor(x * (double)(1L << IKC_FRAC_BITS) + 0.5);
+    if (!(c >= -32768.0 && c <= 32767.0)) {   /* also catches NaN */
+        if (ok) *ok = 0;
+        return c > 0 ? 32767 : -32768;
+    }
+    return (ikc_word_t)c;
+}
+
+static inline double ikc_to_double(ikc_word_t c)
+{
+    return (double)c / (double)(1L << IKC_FRAC_BITS);
+}
 
 #define IKC_ID 0x000u  /* ro uint16 */
 #define IKC_VERSION 0x001u  /* ro uint16 */
@@ -167,9 +182,9 @@ typedef int16_t ikc_word_t;
 #define IKC_STATUS_BUS_ERR (1u << 7)
 #define IKC_CONTROL_START (1u << 0)
 #define IKC_CONTROL_CLEAR (1u << 1)
-#define IKC_ERR_NONE 0u
-#define IKC_ERR_UNREACHABLE_POSE 1u
-#define IKC_ERR_INTERNAL 2u
-#define IKC_ERR_NODE_BASE 0x100u
+#define IKC_ERRCODE_NONE 0u
+#define IKC_ERRCODE_UNREACHABLE_POSE 1u
+#define IKC_ERRCODE_INTERNAL 2u
+#define IKC_ERRCODE_NODE_BASE 0x100u  /* + node index: see regmap.md */
 
 #endif /* IKCORDIC_REGS_H */
