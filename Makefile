@@ -76,8 +76,9 @@ check-gen: generate
 bench: $(STAMP)
 	$(BIN)/python -m ikcordic.bench -o build/bench.json $(BENCH_ARGS)
 
+# About a minute; the same tools give the same bytes. REPORT_ARGS=--rtl verilator overlays the RTL.
 report: $(STAMP)
-	@echo "make report: not available yet (issue 7: figures land with the co-processor)" >&2; exit 2
+	$(BIN)/python -m ikcordic.report -o docs/figures $(REPORT_ARGS)
 
 fuzz: $(STAMP)
 	@echo "make fuzz: not available yet (issue 6: bus fuzzing lands with the co-processor)" >&2; exit 2

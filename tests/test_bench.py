@@ -42,3 +42,25 @@ def test_bench_quick_writes_every_field(tmp_path, capsys):
     assert set(d["accuracy"]["cordic"]) == {"circ-rot", "circ-vec", "hyp-vec", "hyp-rot"}
     table = capsys.readouterr().out
     assert "float IK, vectorised" in table and "CORDIC hyp-vec" in table
+
+
+def test_report_quick_writes_reproducible_figures(tmp_path):
+    from PIL import Image
+
+    from ikcordic import report
+
+    pytest.importorskip("matplotlib")
+    a, b = tmp_path / "a", tmp_path / "b"
+    assert report.main(["--quick", "-o", str(a)]) == 0
+    for name in report.FIGURES:
+        img = Image.open(a / name)
+        assert img.format == "PNG" and img.size[0] > 300
+        assert not {"Software", "Creation Time", "date:create"} & set(img.info), name
+    # Same run, same bytes (the cheapest figure suffices for the determinism check).
+    from ikcordic.report import _pyplot, schedule_gantt
+    from ikcordic.fixed import CoreConfig
+    from ikcordic.robot import Robot
+
+    b.mkdir()
+    schedule_gantt(_pyplot(), Robot.load("paper"), CoreConfig(), b / "schedule_gantt.png")
+    assert (a / "schedule_gantt.png").read_bytes() == (b / "schedule_gantt.png").read_bytes()

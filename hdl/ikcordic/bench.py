@@ -273,14 +273,13 @@ def bench_rtl(robot: Robot, cfg: CoreConfig, circle: dict, sims, sz: dict,
             say(f"RTL on {sim}: not available ({entry['reason']})")
             out["sims"][sim] = entry
             continue
-        rows = solver.last_rows
-        entry.update(available=True, seconds=dt, ik_per_s=n / dt,
+        qx = circle["fixed"][0][:n]
+        same = np.array_equal(np.nan_to_num(q, nan=99.0), np.nan_to_num(qx, nan=99.0))
+        entry.update(available=True, seconds=dt, ik_per_s=n / dt, equals_fixed=bool(same),
                      note="wall time of one simulator run incl. its start-up; build excluded")
         out["sims"][sim] = entry
         runs[sim] = solver.last_rows
         if sim == circle_sim:
-            qx = circle["fixed"][0][:n]
-            same = np.array_equal(np.nan_to_num(q, nan=99.0), np.nan_to_num(qx, nan=99.0))
             out["circle"] = {"simulator": sim, "q": q, "status": st, "equals_fixed": bool(same)}
     # The period from the run with the most poses (the circle's, normally).
     if runs:
@@ -405,7 +404,8 @@ def format_table(d: dict) -> str:
             rows.append((f"sim {sim} (IK/s wall)", "not available", s["reason"][:60], ""))
         else:
             rows.append((f"sim {sim} (IK/s wall)", f"{s['ik_per_s']:.2f}",
-                         f"{s['poses']} poses in {s['seconds']:.1f} s", ""))
+                         f"{s['poses']} poses in {s['seconds']:.1f} s, "
+                         f"{'= fixed' if s['equals_fixed'] else '!= FIXED'}", ""))
     c = acc["circle"]
     for k in ("float", "fixed", "rtl"):
         e = c[k]
@@ -435,7 +435,7 @@ def format_table(d: dict) -> str:
     m = d["machine"]
     lines.append("")
     lines.append(f"machine: {m['cpu']}, {m['cores']} cores ({m['cores_usable']} usable), "
-                 f"load {m['load_average_at_start']}; "
+                 f"load {', '.join(f'{x:.2f}' for x in m['load_average_at_start'] or [])}; "
                  f"{'QUICK sizes' if d['quick'] else 'full sizes'}; {d['wall_seconds']:.0f} s")
     return "\n".join(lines)
 
