@@ -81,7 +81,14 @@ def solve_float(robot: Robot, p, R, current=None, graph: Graph | None = None) ->
 
 
 def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
-    """The IK graph with the singular tolerances widened to FIXED_TOL_LSB of ``cfg``."""
+    """The IK graph with the singular tolerances widened to FIXED_TOL_LSB of ``cfg``.
+
+    Raises :class:`ikcordic.fit.FitError` if the robot's values do not fit the format (its
+    results would otherwise saturate, which the data flow would report as unreachable).
+    """
+    from ..fit import check_fits
+
+    check_fits(robot, cfg.fmt)
     tol = FIXED_TOL_LSB * cfg.fmt.lsb
     return build_ik_graph(robot, shoulder_tol=max(SHOULDER_SINGULAR_TOL, tol),
                           wrist_tol=max(WRIST_SINGULAR_TOL, tol))
