@@ -86,14 +86,31 @@ def wrap_angle(x):
 @dataclass
 class Branches:
     """All eight branches. Branch index b = 4*shoulder + 2*elbow + wrist (bits: theta1 + pi,
-    c3 < 0, sin theta5 < 0)."""
+    c3 < 0, sin theta5 < 0); the arm configuration of branch b is a = b // 2."""
     q: np.ndarray         # (N, 8, 6), joints wrapped into the limits (NaN where infeasible)
     feasible: np.ndarray  # (N, 8) bool
-    terms: dict           # name -> (N, 8)
     wrist_singular: np.ndarray     # (N, 8) bool
     shoulder_singular: np.ndarray  # (N,) bool
     reachable: np.ndarray          # (N,) bool
     valid: np.ndarray              # (N,) bool: finite and orthonormal
+    #: term name -> (N, 1), (N, 2) over the shoulder or (N, 4) over the arm configuration
+    compact_terms: dict = None
+
+    def terms_of(self, branch: np.ndarray) -> dict:
+        """The H terms of one branch per pose, (N,)."""
+        rows = np.arange(len(branch))
+        out = {}
+        for name, v in self.compact_terms.items():
+            col = {1: 0 * branch, 2: branch // 4, 4: branch // 2}[v.shape[1]]
+            out[name] = v[rows, col]
+        return out
+
+    @property
+    def terms(self) -> dict:
+        """name -> (N, 8): the H terms of every branch."""
+        n = self.q.shape[0]
+        return {k: np.repeat(v, 8 // v.shape[1], axis=1) if v.shape[1] > 1
+                else np.broadcast_to(v, (n, 8)).copy() for k, v in self.compact_terms.items()}
 
 
 @dataclass
@@ -147,39 +164,48 @@ def _into_limits(q, cur, limits):
     return q + two_pi * k, ok.all(-1)
 
 
+def _wrap2(x):
+    """Wrap to (-pi, pi] for x in (-3 pi, 3 pi] (cheaper than a modulo)."""
+    return x - np.where(x > np.pi, 2 * np.pi, 0.0) + np.where(x <= -np.pi, 2 * np.pi, 0.0)
+
+
 def ik_branches(robot: Robot, p, R, current=None) -> Branches:
-    """All eight closed-form branches for N poses (vectorised; broadcast over branches)."""
+    """All eight closed-form branches for N poses, vectorised.
+
+    Only the four arm configurations (shoulder x elbow) are solved; each gives its two wrist
+    branches, sigma = +1 directly and sigma = -1 as (theta4 + pi, -theta5, theta6 + pi).
+    Arrays are (N, 1) where a value is common to all branches, (N, 2) over the shoulder,
+    (N, 4) over the arm configuration a = 2*shoulder + elbow.
+    """
     p, R, current = _as_batch(robot, p, R, current)
     valid = pose_valid(p, R, current)
     p = np.where(valid[:, None], p, 0.0)
     R = np.where(valid[:, None, None], R, np.eye(3))
     l1, l2, l3, l4 = robot.l1, robot.l2, robot.l3, robot.l4
     n_, o_, a_ = R[:, :, 0], R[:, :, 1], R[:, :, 2]
+    arm = lambda v: np.repeat(v, 2, axis=1)          # (N, 2) over the shoulder -> (N, 4)
+    elbow = np.array([[1.0, -1.0, 1.0, -1.0]])       # sign of c3 per arm configuration
 
-    b = np.arange(8)
-    sh = ((b >> 2) & 1)[None, :]          # shoulder: theta1 + pi
-    sg_elbow = 1 - 2 * ((b >> 1) & 1)[None, :]   # sign of c3
-    sg = (1 - 2 * (b & 1))[None, :]       # sign of sin(theta5)
-
-    pw = p - l4 * a_                      # eq. (1)
+    pw = p - l4 * a_                                  # eq. (1)
     pwx, pwy, pwz = (pw[:, i:i + 1] for i in range(3))
     r = np.hypot(pwx, pwy)
     shoulder_singular = r[:, 0] < SHOULDER_SINGULAR_TOL
-    t1_base = np.where(shoulder_singular[:, None], current[:, 0:1], np.arctan2(pwy, pwx))
-    t1 = wrap_angle(t1_base + np.pi * sh)
-    c1, s1 = np.cos(t1), np.sin(t1)
+    t1b = np.where(shoulder_singular[:, None], wrap_angle(current[:, 0:1]), np.arctan2(pwy, pwx))
+    t1s = np.concatenate([t1b, _wrap2(t1b + np.pi)], axis=1)     # (N, 2)
+    c1s, s1s = np.cos(t1s), np.sin(t1s)
 
     k = 2 * l2 * l3
     h = pwz - l1
     H1 = pwx ** 2 + pwy ** 2 + h ** 2 - (l2 ** 2 + l3 ** 2)
     reachable = (np.abs(H1[:, 0]) <= k * (1 + REACH_TOL)) & valid
     H1c = np.clip(H1, -k, k)
-    C3 = sg_elbow * np.sqrt(k * k - H1c * H1c)    # 2 l2 l3 c3 (hyperbolic vectoring in HW)
-    t3 = np.arctan2(H1c, C3)
+    C3 = elbow * np.sqrt(k * k - H1c * H1c)          # 2 l2 l3 c3 (hyperbolic vectoring in HW)
+    t3 = np.arctan2(H1c, C3)                          # (N, 4)
     s3, c3 = H1c / k, C3 / k
-    H2 = l2 + l3 * s3
-    H3 = l3 * c3
-    H4 = c1 * pwx + s1 * pwy
+    H2 = l2 + l3 * s3                                 # (N, 1)
+    H3 = l3 * c3                                      # (N, 4)
+    H4s = c1s * pwx + s1s * pwy                       # (N, 2)
+    H4 = arm(H4s)
     H5 = H2 * (l1 - pwz) - H3 * H4
     H6 = H2 * H4 + H3 * (l1 - pwz)
     t2 = np.arctan2(-H5, -H6)
@@ -188,47 +214,49 @@ def ik_branches(robot: Robot, p, R, current=None) -> Branches:
     cp, sp = np.cos(psi), np.sin(psi)
 
     def to_frame3(v):  # R03^T v
-        v1x = c1 * v[:, 0:1] + s1 * v[:, 1:2]
-        v1y = -s1 * v[:, 0:1] + c1 * v[:, 1:2]
+        v1x = arm(c1s * v[:, 0:1] + s1s * v[:, 1:2])
+        v1y = arm(-s1s * v[:, 0:1] + c1s * v[:, 1:2])
         vz = v[:, 2:3]
         return v1x, cp * v1x - sp * vz, sp * v1x + cp * vz, -v1y
 
     H7, nbx, nby, _ = to_frame3(n_)
     _, obx, oby, _ = to_frame3(o_)
     _, abx, aby, abz = to_frame3(a_)
-    H8 = nbx
-    s5 = sg * np.hypot(abx, abz)
-    wrist_singular = np.abs(s5) < WRIST_SINGULAR_TOL
-    t5 = np.arctan2(s5, aby)
-    t4_reg = np.arctan2(sg * abz, -sg * abx)
-    t6_reg = np.arctan2(-sg * oby, sg * nby)
+    s5m = np.hypot(abx, abz)
+    sing = s5m < WRIST_SINGULAR_TOL                   # (N, 4), the same for both sigma
+    t4p = np.arctan2(abz, -abx)
+    t5p = np.arctan2(s5m, aby)
+    t6p = np.arctan2(-oby, nby)
     # Singular: W = RotY(t4 +- t6) (t5 = 0 or pi); keep t4 at its current value.
-    t4_cur = np.broadcast_to(current[:, 3:4], t4_reg.shape)
-    t6_sing = np.where(aby >= 0, np.arctan2(-obx, nbx) - t4_cur,
-                       t4_cur - np.arctan2(-obx, -nbx))
-    t4 = np.where(wrist_singular, t4_cur, t4_reg)
-    t6 = np.where(wrist_singular, t6_sing, t6_reg)
+    t4c = np.broadcast_to(wrap_angle(current[:, 3:4]), t4p.shape)
+    t6s = np.where(aby >= 0, np.arctan2(-obx, nbx) - t4c, t4c - np.arctan2(-obx, -nbx))
+    t4 = np.stack([np.where(sing, t4c, t4p), np.where(sing, t4c, _wrap2(t4p + np.pi))], -1)
+    t5 = np.stack([t5p, _wrap2(-t5p)], -1)
+    t6 = np.stack([np.where(sing, t6s, t6p), np.where(sing, t6s, _wrap2(t6p + np.pi))], -1)
 
-    q = wrap_angle(np.stack(np.broadcast_arrays(t1, t2, t3, t4, t5, t6), axis=-1))
+    n = p.shape[0]
+    per_arm = [arm(t1s), t2, t3]
+    q = np.empty((n, 4, 2, 6))
+    for j, v in enumerate(per_arm):
+        q[:, :, :, j] = v[:, :, None]
+    q[:, :, :, 3], q[:, :, :, 4], q[:, :, :, 5] = t4, t5, _wrap2(t6)
+    q = q.reshape(n, 8, 6)
     q, in_limits = _into_limits(q, current[:, None, :], robot.limits)
     feasible = reachable[:, None] & in_limits
     q = np.where(feasible[..., None], q, np.nan)
 
-    shape = (p.shape[0], 8)
-    terms = {name: np.broadcast_to(v, shape).copy() for name, v in zip(
-        TERM_NAMES, (pwx, pwy, pwz, H1, H2, H3, H4, H5, H6, H7, H8))}
-    return Branches(q=q, feasible=feasible, terms=terms, wrist_singular=wrist_singular,
-                    shoulder_singular=shoulder_singular, reachable=reachable, valid=valid)
+    compact = dict(zip(TERM_NAMES, (pwx, pwy, pwz, H1, H2, H3, H4s, H5, H6, H7, nbx)))
+    return Branches(q=q, feasible=feasible, wrist_singular=np.repeat(sing, 2, axis=1),
+                    shoulder_singular=shoulder_singular, reachable=reachable, valid=valid,
+                    compact_terms=compact)
 
 
 def branch_distance(q, current, limits=None):
     """Max-abs joint difference; 2 pi wrapped for joints without finite limits."""
-    d = q - current
     if limits is None:
-        unbounded = np.ones(6, bool)
-    else:
-        unbounded = ~(np.isfinite(limits[:, 0]) | np.isfinite(limits[:, 1]))
-    d = np.where(unbounded, wrap_angle(d), d)
+        return np.abs(_wrap2(q - wrap_angle(current))).max(-1)   # both in (-pi, pi]
+    unbounded = ~(np.isfinite(limits[:, 0]) | np.isfinite(limits[:, 1]))
+    d = np.where(unbounded, _wrap2(q - wrap_angle(current)), q - current)
     return np.abs(d).max(-1)
 
 
@@ -248,5 +276,5 @@ def ik(robot: Robot, p, R, current=None) -> IKResult:
     status |= np.where(br.valid & ~solved, int(Status.UNREACHABLE), 0)
     status |= np.where(solved & br.shoulder_singular, int(Status.SHOULDER_SINGULAR), 0)
     status |= np.where(solved & br.wrist_singular[rows, best], int(Status.WRIST_SINGULAR), 0)
-    terms = {k: np.where(solved, v[rows, best], np.nan) for k, v in br.terms.items()}
+    terms = {k: np.where(solved, v, np.nan) for k, v in br.terms_of(best).items()}
     return IKResult(q=q, status=status, branch=np.where(solved, best, -1), terms=terms)
