@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from amaranth.lib import data
 
-from .dataflow import ARITH_PORTS, CORDIC_MODES, ON_ERR, Node
+from .dataflow import ARITH_PORTS, CORDIC_MODES, ON_ERR
 from .schedule import Schedule
 
 __all__ = ["POLICY", "micro_layout", "Microcode", "microcode"]
@@ -87,6 +87,3 @@ def microcode(sched: Schedule, zero_reg: int | None = None) -> Microcode:
     return Microcode(words=words, layout=micro_layout(reg_bits, node_bits), writes=writes,
                      reg_bits=reg_bits, node_bits=node_bits)
 
-
-def describe(node: Node) -> str:
-    return f"{node.name} = {node.op.name}({', '.join(node.args)})"
