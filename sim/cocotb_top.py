@@ -233,3 +233,133 @@ async def top_start_while_busy_and_back_to_back(dut):
     assert got["err_code"] == NODE_ERR_BASE + node, hex(got["err_code"])
     assert [await bus.read(0x30 + i) for i in range(6)] == joints
     assert not sb.errors, "\n".join(sb.errors)
+
+
+# --- misuse: defined behaviour under host bugs (issue 6) ------------------------------------
+
+OUTPUTS = ("gdb_r", "hold", "done", "err")
+
+
+class OutputWatch:
+    """Every output port, every cycle from the first reset release: only 0 and 1 (no X from
+    Icarus/Verilator, no U/X from GHDL)."""
+
+    def __init__(self, dut):
+        self.dut, self.bad, self.cycles = dut, [], 0
+        cocotb.start_soon(self._run())
+
+    async def _run(self):
+        while True:
+            await RisingEdge(self.dut.clk)
+            await ReadOnly()
+            self.cycles += 1
+            for name in OUTPUTS:
+                v = getattr(self.dut, name)._handle.get_signal_val_binstr()
+                if set(v) - {"0", "1"} and len(self.bad) < 5:
+                    self.bad.append(f"cycle {self.cycles}: {name} = {v}")
+
+
+async def wait_end(dut, limit=400):
+    """Cycles until End or Err (at a ReadOnly phase), or None."""
+    for k in range(limit):
+        await RisingEdge(dut.clk)
+        await ReadOnly()
+        if int(dut.done.value) or int(dut.err.value):
+            return k
+    return None
+
+
+async def start_pin(bus):
+    bus.dut.start.value = 1
+    await bus.tick()
+    await FallingEdge(bus.clk)
+    bus.dut.start.value = 0
+
+
+def pose_codes(top, p, R, cur):
+    codes, _ = fixed_inputs(p[None], R[None], cur[None], top.cfg.fmt)
+    return [int(codes[k][0]) for k in POSE_INPUTS], [int(codes[k][0]) for k in CURRENT_INPUTS]
+
+
+async def write_inputs(bus, pose, current):
+    from ikcordic.regs import CURRENT_BASE, POSE_BASE
+    for i, c in enumerate(pose):
+        await bus.write(POSE_BASE + i, c)
+    for i, c in enumerate(current):
+        await bus.write(CURRENT_BASE + i, c)
+
+
+@cocotb.test()
+async def top_misuse(dut):
+    """Reads while busy, reset in mid-computation, an error (and the cores' sclr flush) in
+    mid-computation directly followed by a Start, Start with no new inputs; no X/U on any
+    output throughout."""
+    cfg = harness.config_from_env()
+    top = IKCoprocessor(ROBOT, cfg)
+    mask = (1 << cfg.width) - 1
+    bus = await setup(dut, wait_states=1)
+    watch = OutputWatch(dut)
+    sb = TopScoreboard(dut, top)
+    p, R, q0 = circle_poses(ROBOT, points=8)
+
+    # 1. Reads of results while busy return the previous results; STATUS shows only BUSY.
+    await run_pose(bus, top, sb, p[1], R[1], q0, "A")
+    first = [j & mask for j in sb.joints]
+    await write_inputs(bus, *pose_codes(top, p[3], R[3], q0))
+    await bus.write(0x04, 1)
+    during = [await bus.read(0x30 + i) for i in range(6)]
+    st = await bus.read(0x05)
+    assert during == first, (during, first)
+    assert st & ~bit("BUS_ERR") == bit("BUSY"), hex(st)
+    assert await wait_end(dut) is not None
+    await FallingEdge(dut.clk)
+
+    # 2. Reset in mid-computation, at several points: clean idle (STATUS 0, End/Err low,
+    #    no End or Err afterwards), and the next computation is correct.
+    for cut in (1, 30, 100, top.cycles - 2):
+        await write_inputs(bus, *pose_codes(top, p[2], R[2], q0))
+        await start_pin(bus)
+        await ClockCycles(dut.clk, cut)
+        await FallingEdge(dut.clk)
+        dut.rst.value = 1
+        await ClockCycles(dut.clk, 2)
+        await FallingEdge(dut.clk)
+        dut.rst.value = 0
+        await ReadOnly()
+        assert int(dut.done.value) == 0 and int(dut.err.value) == 0
+        assert await wait_end(dut, top.cycles + 50) is None, f"spurious End/Err after reset at {cut}"
+        await FallingEdge(dut.clk)
+        assert await bus.read(0x05) == 0
+        assert [await bus.read(0x30 + i) for i in range(6)] == [0] * 6   # reset value
+        sb = TopScoreboard(dut, top)   # the register file is back at its reset values
+        await run_pose(bus, top, sb, p[4], R[4], q0, f"after reset at {cut}")
+
+    # 3. An error in mid-computation (unreachable: HVEC err with both cores' pipelines full)
+    #    flushes the cores (sclr); a Start right at Err must see no stale result (the CM
+    #    would stop with ERR_CODE internal). The good pose is written while busy.
+    far = p[5] * 2.0
+    await write_inputs(bus, *pose_codes(top, far, R[5], q0))
+    await bus.write(0x04, 1)
+    await write_inputs(bus, *pose_codes(top, p[6], R[6], q0))
+    assert await wait_end(dut) is not None
+    assert int(dut.err.value) == 1
+    await FallingEdge(dut.clk)
+    await start_pin(bus)
+    assert await wait_end(dut) is not None
+    await FallingEdge(dut.clk)
+    got = {"status": await bus.read(0x05), "err_code": await bus.read(0x06),
+           "cycles": await bus.read(0x07),
+           "joints": [await bus.read(0x30 + i) for i in range(6)],
+           "terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]}
+    sb.check("good pose right after Err", p[6], R[6], q0, got)
+
+    # 4. Start with no new inputs: the same answer, same cycles.
+    await start_pin(bus)
+    assert await wait_end(dut) is not None
+    await FallingEdge(dut.clk)
+    assert [await bus.read(0x30 + i) for i in range(6)] == got["joints"]
+    assert await bus.read(0x07) == got["cycles"]
+
+    assert not sb.errors, "\n".join(sb.errors)
+    assert not watch.bad, "\n".join(watch.bad)
+    dut._log.info("misuse: %d cycles watched, %d bus accesses", watch.cycles, bus.accesses)
