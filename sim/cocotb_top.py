@@ -23,7 +23,9 @@ from ikcordic.model.graph_ik import FixedSolver, fixed_inputs
 from ikcordic.regs import NODE_ERR_BASE, STATUS_BITS, TERM_BASE
 from ikcordic.robot import Robot
 from ikcordic.rtl.bus import HostBus
-from ikcordic.top import ERR_UNREACHABLE, IKCoprocessor
+
+from bus_model import OutputWatch
+from ikcordic.top import ERR_INVALID, ERR_UNREACHABLE, IKCoprocessor
 
 ROBOT = Robot.load("paper")
 
@@ -45,6 +47,13 @@ def poses(rng, n):
     current = q + rng.uniform(-0.05, 0.05, q.shape)
     current[3 * k:4 * k] = rng.uniform(-np.pi, np.pi, (k, 6))   # far from any branch
     p[4 * k:5 * k] *= rng.uniform(1.6, 2.5, (k, 1))              # mostly out of reach
+    # Not rotations: one entry off by 2..40 LSB, scaled, a reflection (det -1).
+    j = 5 * k
+    R[j:j + k // 2] += np.eye(3)[rng.integers(0, 3, k // 2)][:, :, None] * \
+        np.eye(3)[rng.integers(0, 3, k // 2)][:, None, :] * \
+        (rng.choice([-1, 1], k // 2) * rng.uniform(2, 40, k // 2) / 4096)[:, None, None]
+    R[j + k // 2] *= 1.003
+    R[j + k // 2 + 1, :, 2] *= -1
     pc, Rc, q0 = circle_poses(ROBOT, points=40)
     p = np.concatenate([pc[:4], p])
     R = np.concatenate([Rc[:4], R])
@@ -101,7 +110,10 @@ class TopScoreboard:
             if name in self.write_cycle and (stop is None or self.write_cycle[name] <= stop[0]):
                 self.mirror[name] = int(res.values[name][0])
         status = got["status"]
-        if stop is None:
+        if stop is None and int(res.status[0]) & Status.INVALID:
+            # the pose check, read at the end: Err, ERR_CODE invalid, joints unchanged
+            want_status, want_code, kind = bit("ERR") | bit("INVALID"), ERR_INVALID, "invalid"
+        elif stop is None:
             want_status = bit("DONE")
             st = int(res.status[0])
             if st & Status.SHOULDER_SINGULAR:
@@ -181,7 +193,7 @@ async def top_random_poses(dut):
                   sb.counts, sb.checked_values, bus.accesses)
     assert not sb.errors, "\n".join(sb.errors)
     assert sb.counts.get("ok", 0) >= n // 3 and sb.counts.get("unreachable", 0) >= 1 \
-        and sb.counts.get("singular", 0) >= 1, sb.counts
+        and sb.counts.get("singular", 0) >= 1 and sb.counts.get("invalid", 0) >= 1, sb.counts
 
 
 @cocotb.test()
@@ -236,28 +248,6 @@ async def top_start_while_busy_and_back_to_back(dut):
 
 
 # --- misuse: defined behaviour under host bugs (issue 6) ------------------------------------
-
-OUTPUTS = ("gdb_r", "hold", "done", "err")
-
-
-class OutputWatch:
-    """Every output port, every cycle from the first reset release: only 0 and 1 (no X from
-    Icarus/Verilator, no U/X from GHDL)."""
-
-    def __init__(self, dut):
-        self.dut, self.bad, self.cycles = dut, [], 0
-        cocotb.start_soon(self._run())
-
-    async def _run(self):
-        while True:
-            await RisingEdge(self.dut.clk)
-            await ReadOnly()
-            self.cycles += 1
-            for name in OUTPUTS:
-                v = getattr(self.dut, name)._handle.get_signal_val_binstr()
-                if set(v) - {"0", "1"} and len(self.bad) < 5:
-                    self.bad.append(f"cycle {self.cycles}: {name} = {v}")
-
 
 async def wait_end(dut, limit=400):
     """Cycles until End or Err (at a ReadOnly phase), or None."""
@@ -359,6 +349,16 @@ async def top_misuse(dut):
     await FallingEdge(dut.clk)
     assert [await bus.read(0x30 + i) for i in range(6)] == got["joints"]
     assert await bus.read(0x07) == got["cycles"]
+
+    # 5. A rotation that is not a rotation (scaled by 1.003: n.n - 1 is 25 LSB): Err,
+    #    ERR_CODE invalid, STATUS.INVALID, full length, joints unchanged.
+    out = await bus.solve(*pose_codes(top, p[6], R[6] * 1.003, q0))
+    assert out["status"] & ~bit("BUS_ERR") == bit("ERR") | bit("INVALID"), hex(out["status"])
+    assert out["err_code"] == ERR_INVALID and out["cycles"] == top.cycles, out
+    assert [await bus.read(0x30 + i) for i in range(6)] == got["joints"]
+    # ... and the next good pose clears it.
+    out = await bus.solve(*pose_codes(top, p[6], R[6], q0))
+    assert out["status"] & ~bit("BUS_ERR") == bit("DONE") and out["err_code"] == 0, out
 
     assert not sb.errors, "\n".join(sb.errors)
     assert not watch.bad, "\n".join(watch.bad)

@@ -105,9 +105,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$166 ;
   wire \$167 ;
   wire \$168 ;
-  wire [8:0] \$169 ;
+  wire \$169 ;
   wire [8:0] \$17 ;
-  wire [16:0] \$170 ;
+  wire \$170 ;
   wire \$171 ;
   wire \$172 ;
   wire \$173 ;
@@ -123,121 +123,121 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$182 ;
   wire \$183 ;
   wire \$184 ;
-  wire [1:0] \$185 ;
+  wire \$185 ;
   wire \$186 ;
   wire \$187 ;
   wire \$188 ;
   wire \$189 ;
   wire [9:0] \$19 ;
-  wire [1:0] \$190 ;
+  wire \$190 ;
   wire \$191 ;
   wire \$192 ;
   wire \$193 ;
   wire \$194 ;
-  wire [5:0] \$195 ;
-  wire [9:0] \$196 ;
-  wire [9:0] \$197 ;
-  wire [16:0] \$198 ;
+  wire \$195 ;
+  wire \$196 ;
+  wire \$197 ;
+  wire \$198 ;
   wire \$199 ;
   wire \$2 ;
-  wire [9:0] \$20 ;
+  wire [7:0] \$20 ;
   wire \$200 ;
   wire \$201 ;
   wire \$202 ;
   wire \$203 ;
   wire \$204 ;
   wire \$205 ;
-  reg [66:0] \$206 ;
-  reg [15:0] \$207 ;
-  reg [15:0] \$208 ;
-  reg [15:0] \$209 ;
-  wire \$21 ;
-  reg [15:0] \$210 ;
-  reg [15:0] \$211 ;
-  reg [15:0] \$212 ;
-  reg [15:0] \$213 ;
-  reg [15:0] \$214 ;
-  reg [15:0] \$215 ;
-  reg [15:0] \$216 ;
-  reg [15:0] \$217 ;
-  reg [15:0] \$218 ;
-  reg [15:0] \$219 ;
-  wire \$22 ;
-  reg [15:0] \$220 ;
-  reg [15:0] \$221 ;
-  reg [15:0] \$222 ;
-  reg [15:0] \$223 ;
-  reg [15:0] \$224 ;
-  reg [15:0] \$225 ;
-  reg [15:0] \$226 ;
-  reg [15:0] \$227 ;
-  reg [15:0] \$228 ;
-  reg [15:0] \$229 ;
+  wire \$206 ;
+  wire \$207 ;
+  wire \$208 ;
+  wire \$209 ;
+  wire [10:0] \$21 ;
+  wire \$210 ;
+  wire \$211 ;
+  wire \$212 ;
+  wire \$213 ;
+  wire \$214 ;
+  wire \$215 ;
+  wire \$216 ;
+  wire \$217 ;
+  wire \$218 ;
+  wire \$219 ;
+  wire [10:0] \$22 ;
+  wire \$220 ;
+  wire \$221 ;
+  wire \$222 ;
+  wire \$223 ;
+  wire \$224 ;
+  wire \$225 ;
+  wire \$226 ;
+  wire \$227 ;
+  wire \$228 ;
+  wire \$229 ;
   wire \$23 ;
-  reg [15:0] \$230 ;
-  reg [15:0] \$231 ;
-  reg [15:0] \$232 ;
-  reg [15:0] \$233 ;
-  reg [15:0] \$234 ;
-  reg [15:0] \$235 ;
-  reg [15:0] \$236 ;
-  reg [15:0] \$237 ;
-  reg [15:0] \$238 ;
-  reg [15:0] \$239 ;
+  wire \$230 ;
+  wire \$231 ;
+  wire \$232 ;
+  wire \$233 ;
+  wire \$234 ;
+  wire \$235 ;
+  wire \$236 ;
+  wire \$237 ;
+  wire \$238 ;
+  wire [8:0] \$239 ;
   wire \$24 ;
-  reg [15:0] \$240 ;
-  reg [15:0] \$241 ;
-  reg [15:0] \$242 ;
-  reg [15:0] \$243 ;
-  reg [15:0] \$244 ;
-  reg [15:0] \$245 ;
-  reg [15:0] \$246 ;
-  reg [15:0] \$247 ;
-  reg [15:0] \$248 ;
-  reg [15:0] \$249 ;
+  wire [16:0] \$240 ;
+  wire \$241 ;
+  wire \$242 ;
+  wire \$243 ;
+  wire \$244 ;
+  wire \$245 ;
+  wire \$246 ;
+  wire \$247 ;
+  wire \$248 ;
+  wire \$249 ;
   wire \$25 ;
-  reg [15:0] \$250 ;
-  reg [15:0] \$251 ;
-  reg [15:0] \$252 ;
-  reg [15:0] \$253 ;
-  reg [15:0] \$254 ;
-  reg [15:0] \$255 ;
-  reg [15:0] \$256 ;
-  reg [15:0] \$257 ;
-  reg [15:0] \$258 ;
-  reg [15:0] \$259 ;
+  wire \$250 ;
+  wire \$251 ;
+  wire \$252 ;
+  wire \$253 ;
+  wire \$254 ;
+  wire [1:0] \$255 ;
+  wire \$256 ;
+  wire \$257 ;
+  wire \$258 ;
+  wire \$259 ;
   wire \$26 ;
-  reg [15:0] \$260 ;
-  reg [15:0] \$261 ;
-  reg [15:0] \$262 ;
-  reg [15:0] \$263 ;
-  reg [15:0] \$264 ;
-  reg [15:0] \$265 ;
-  reg [15:0] \$266 ;
-  reg [15:0] \$267 ;
-  reg [15:0] \$268 ;
-  reg [15:0] \$269 ;
+  wire [1:0] \$260 ;
+  wire \$261 ;
+  wire \$262 ;
+  wire \$263 ;
+  wire \$264 ;
+  wire [6:0] \$265 ;
+  wire [9:0] \$266 ;
+  wire [9:0] \$267 ;
+  wire [16:0] \$268 ;
+  wire \$269 ;
   wire \$27 ;
-  reg [15:0] \$270 ;
-  reg [15:0] \$271 ;
-  reg [15:0] \$272 ;
-  reg [15:0] \$273 ;
-  reg [15:0] \$274 ;
-  reg [15:0] \$275 ;
-  reg [15:0] \$276 ;
+  wire \$270 ;
+  wire \$271 ;
+  wire \$272 ;
+  wire \$273 ;
+  wire \$274 ;
+  wire \$275 ;
+  reg [74:0] \$276 ;
   reg [15:0] \$277 ;
-  reg \$278 ;
-  reg \$279 ;
+  reg [15:0] \$278 ;
+  reg [15:0] \$279 ;
   wire \$28 ;
-  reg \$280 ;
-  reg \$281 ;
-  reg \$282 ;
+  reg [15:0] \$280 ;
+  reg [15:0] \$281 ;
+  reg [15:0] \$282 ;
   reg [15:0] \$283 ;
   reg [15:0] \$284 ;
-  reg [7:0] \$285 ;
-  reg \$286 ;
-  reg \$287 ;
-  reg \$288 ;
+  reg [15:0] \$285 ;
+  reg [15:0] \$286 ;
+  reg [15:0] \$287 ;
+  reg [15:0] \$288 ;
   reg [15:0] \$289 ;
   wire \$29 ;
   reg [15:0] \$290 ;
@@ -259,7 +259,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$304 ;
   reg [15:0] \$305 ;
   reg [15:0] \$306 ;
-  reg [1:0] \$307 ;
+  reg [15:0] \$307 ;
   reg [15:0] \$308 ;
   reg [15:0] \$309 ;
   wire \$31 ;
@@ -267,9 +267,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$311 ;
   reg [15:0] \$312 ;
   reg [15:0] \$313 ;
-  reg \$314 ;
+  reg [15:0] \$314 ;
   reg [15:0] \$315 ;
-  reg \$316 ;
+  reg [15:0] \$316 ;
   reg [15:0] \$317 ;
   reg [15:0] \$318 ;
   reg [15:0] \$319 ;
@@ -290,17 +290,122 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$332 ;
   reg [15:0] \$333 ;
   reg [15:0] \$334 ;
+  reg [15:0] \$335 ;
+  reg [15:0] \$336 ;
+  reg [15:0] \$337 ;
+  reg [15:0] \$338 ;
+  reg [15:0] \$339 ;
   wire \$34 ;
+  reg [15:0] \$340 ;
+  reg [15:0] \$341 ;
+  reg [15:0] \$342 ;
+  reg [15:0] \$343 ;
+  reg [15:0] \$344 ;
+  reg [15:0] \$345 ;
+  reg [15:0] \$346 ;
+  reg [15:0] \$347 ;
+  reg [15:0] \$348 ;
+  reg [15:0] \$349 ;
   wire \$35 ;
+  reg [15:0] \$350 ;
+  reg [15:0] \$351 ;
+  reg [15:0] \$352 ;
+  reg [15:0] \$353 ;
+  reg [15:0] \$354 ;
+  reg [15:0] \$355 ;
+  reg [15:0] \$356 ;
+  reg [15:0] \$357 ;
+  reg [15:0] \$358 ;
+  reg [15:0] \$359 ;
   wire \$36 ;
+  reg [15:0] \$360 ;
+  reg [15:0] \$361 ;
+  reg [15:0] \$362 ;
+  reg [15:0] \$363 ;
+  reg [15:0] \$364 ;
+  reg [15:0] \$365 ;
+  reg [15:0] \$366 ;
+  reg [15:0] \$367 ;
+  reg [15:0] \$368 ;
+  reg [15:0] \$369 ;
   wire \$37 ;
+  reg [15:0] \$370 ;
+  reg [15:0] \$371 ;
+  reg [15:0] \$372 ;
+  reg [15:0] \$373 ;
+  reg [15:0] \$374 ;
+  reg [15:0] \$375 ;
+  reg [15:0] \$376 ;
+  reg [15:0] \$377 ;
+  reg [15:0] \$378 ;
+  reg [15:0] \$379 ;
   wire \$38 ;
+  reg [15:0] \$380 ;
+  reg [15:0] \$381 ;
+  reg \$382 ;
+  reg \$383 ;
+  reg \$384 ;
+  reg \$385 ;
+  reg \$386 ;
+  reg [15:0] \$387 ;
+  reg [15:0] \$388 ;
+  reg [7:0] \$389 ;
   wire \$39 ;
+  reg \$390 ;
+  reg \$391 ;
+  reg \$392 ;
+  reg \$393 ;
+  reg [15:0] \$394 ;
+  reg [15:0] \$395 ;
+  reg [15:0] \$396 ;
+  reg [15:0] \$397 ;
+  reg [15:0] \$398 ;
+  reg [15:0] \$399 ;
   wire \$4 ;
   wire \$40 ;
+  reg [15:0] \$400 ;
+  reg [15:0] \$401 ;
+  reg [15:0] \$402 ;
+  reg [15:0] \$403 ;
+  reg [15:0] \$404 ;
+  reg [15:0] \$405 ;
+  reg [15:0] \$406 ;
+  reg [15:0] \$407 ;
+  reg [15:0] \$408 ;
+  reg [15:0] \$409 ;
   wire \$41 ;
+  reg [15:0] \$410 ;
+  reg [15:0] \$411 ;
+  reg [1:0] \$412 ;
+  reg [15:0] \$413 ;
+  reg [15:0] \$414 ;
+  reg [15:0] \$415 ;
+  reg [15:0] \$416 ;
+  reg [15:0] \$417 ;
+  reg [15:0] \$418 ;
+  reg \$419 ;
   wire \$42 ;
+  reg [15:0] \$420 ;
+  reg \$421 ;
+  reg [15:0] \$422 ;
+  reg [15:0] \$423 ;
+  reg [15:0] \$424 ;
+  reg [15:0] \$425 ;
+  reg [15:0] \$426 ;
+  reg [15:0] \$427 ;
+  reg [15:0] \$428 ;
+  reg [15:0] \$429 ;
   wire \$43 ;
+  reg [15:0] \$430 ;
+  reg [15:0] \$431 ;
+  reg [15:0] \$432 ;
+  reg [15:0] \$433 ;
+  reg [15:0] \$434 ;
+  reg [15:0] \$435 ;
+  reg [15:0] \$436 ;
+  reg [15:0] \$437 ;
+  reg [15:0] \$438 ;
+  reg [15:0] \$439 ;
   wire \$44 ;
   wire \$45 ;
   wire \$46 ;
@@ -364,7 +469,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$99 ;
   (* init = 1'h0 *)
   wire \$signal ;
-  reg \$signal$130  = 1'h0;
+  reg \$signal$164  = 1'h0;
   reg signed [15:0] a_in;
   reg acked = 1'h0;
   reg signed [15:0] b_in;
@@ -376,10 +481,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] cycles = 16'h0000;
   (* init = 1'h0 *)
   wire \err$13 ;
-  wire \err$161 ;
-  wire \err$162 ;
+  wire \err$196 ;
+  wire \err$197 ;
   reg [15:0] err_code = 16'h0000;
   wire first;
+  reg flag_invalid = 1'h0;
   reg flag_shoulder_singular = 1'h0;
   reg flag_unreachable = 1'h0;
   reg flag_wrist_singular = 1'h0;
@@ -411,7 +517,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] joint_q6 = 16'h0000;
   wire mode;
   wire nd;
-  wire \nd$116 ;
+  wire \nd$150 ;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -425,7 +531,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire ori;
   wire signed [15:0] r_out;
   wire rdy;
-  wire \rdy$160 ;
+  wire \rdy$195 ;
   reg [7:0] rom_addr;
   reg run;
   reg sclr = 1'h0;
@@ -459,6 +565,37 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] v_az = 16'h0000;
   reg signed [15:0] v_c_cur1 = 16'h0000;
   reg signed [15:0] v_c_cur3 = 16'h0000;
+  reg signed [15:0] v_chk_ax = 16'h0000;
+  reg signed [15:0] v_chk_ax_1 = 16'h0000;
+  reg signed [15:0] v_chk_ax_abs = 16'h0000;
+  reg signed [15:0] v_chk_ax_fold = 16'h0000;
+  reg signed [15:0] v_chk_ax_margin = 16'h0000;
+  reg signed [15:0] v_chk_ay = 16'h0000;
+  reg signed [15:0] v_chk_ay_1 = 16'h0000;
+  reg signed [15:0] v_chk_ay_abs = 16'h0000;
+  reg signed [15:0] v_chk_ay_fold = 16'h0000;
+  reg signed [15:0] v_chk_ay_margin = 16'h0000;
+  reg signed [15:0] v_chk_az = 16'h0000;
+  reg signed [15:0] v_chk_az_1 = 16'h0000;
+  reg signed [15:0] v_chk_az_abs = 16'h0000;
+  reg signed [15:0] v_chk_az_margin = 16'h0000;
+  reg signed [15:0] v_chk_nn = 16'h0000;
+  reg signed [15:0] v_chk_nn_abs = 16'h0000;
+  reg signed [15:0] v_chk_nn_margin = 16'h0000;
+  reg signed [15:0] v_chk_nn_yz = 16'h0000;
+  reg signed [15:0] v_chk_nn_z = 16'h0000;
+  reg signed [15:0] v_chk_no = 16'h0000;
+  reg signed [15:0] v_chk_no_abs = 16'h0000;
+  reg signed [15:0] v_chk_no_fold = 16'h0000;
+  reg signed [15:0] v_chk_no_margin = 16'h0000;
+  reg signed [15:0] v_chk_no_yz = 16'h0000;
+  reg signed [15:0] v_chk_no_z = 16'h0000;
+  reg signed [15:0] v_chk_oo = 16'h0000;
+  reg signed [15:0] v_chk_oo_abs = 16'h0000;
+  reg signed [15:0] v_chk_oo_fold = 16'h0000;
+  reg signed [15:0] v_chk_oo_margin = 16'h0000;
+  reg signed [15:0] v_chk_oo_yz = 16'h0000;
+  reg signed [15:0] v_chk_oo_z = 16'h0000;
   reg signed [15:0] v_cur1 = 16'h0000;
   reg signed [15:0] v_cur2 = 16'h0000;
   reg signed [15:0] v_cur3 = 16'h0000;
@@ -475,7 +612,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] v_minus_ab_x = 16'h0000;
   reg signed [15:0] v_minus_ob_x = 16'h0000;
   reg signed [15:0] v_minus_ob_y = 16'h0000;
+  reg signed [15:0] v_mnx = 16'h0000;
   reg signed [15:0] v_mny = 16'h0000;
+  reg signed [15:0] v_mnz = 16'h0000;
   reg signed [15:0] v_moy = 16'h0000;
   reg signed [15:0] v_nb_y = 16'h0000;
   reg signed [15:0] v_nb_z = 16'h0000;
@@ -493,6 +632,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] v_phi1_flip = 16'h0000;
   reg signed [15:0] v_phi4 = 16'h0000;
   reg signed [15:0] v_phi4_flip = 16'h0000;
+  reg signed [15:0] v_pose_margin = 16'h0000;
   reg signed [15:0] v_psi = 16'h0000;
   reg signed [15:0] v_pwx = 16'h0000;
   reg signed [15:0] v_pwy = 16'h0000;
@@ -524,24 +664,24 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] v_wrist_o = 16'h0000;
   reg signed [15:0] v_wrist_rest = 16'h0000;
   reg signed [15:0] v_wrist_sum = 16'h0000;
-  reg [66:0] word = 67'h00000000000000000;
-  wire [6:0] \word.a_a ;
-  wire [6:0] \word.a_b ;
-  wire [6:0] \word.a_c ;
+  reg [74:0] word = 75'h0000000000000000000;
+  wire [7:0] \word.a_a ;
+  wire [7:0] \word.a_b ;
+  wire [7:0] \word.a_c ;
   wire \word.a_due ;
   wire \word.a_nd ;
-  wire [5:0] \word.a_node ;
+  wire [6:0] \word.a_node ;
   wire [2:0] \word.a_op ;
   wire [1:0] \word.a_pol ;
   wire \word.c_due ;
   wire \word.c_mode ;
   wire \word.c_nd ;
-  wire [5:0] \word.c_node ;
+  wire [6:0] \word.c_node ;
   wire \word.c_ori ;
   wire [1:0] \word.c_pol ;
-  wire [6:0] \word.c_x ;
-  wire [6:0] \word.c_y ;
-  wire [6:0] \word.c_z ;
+  wire [7:0] \word.c_x ;
+  wire [7:0] \word.c_y ;
+  wire [7:0] \word.c_z ;
   reg write_start;
   reg signed [15:0] x_in;
   wire signed [15:0] x_out;
@@ -549,8 +689,64 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] y_out;
   reg signed [15:0] z_in;
   wire signed [15:0] z_out;
+  always @(posedge clk)
+    cm_state <= \$412 ;
+  always @(posedge clk)
+    joint_q1 <= \$413 ;
+  always @(posedge clk)
+    joint_q2 <= \$414 ;
+  always @(posedge clk)
+    joint_q3 <= \$415 ;
+  always @(posedge clk)
+    joint_q4 <= \$416 ;
+  always @(posedge clk)
+    joint_q5 <= \$417 ;
+  always @(posedge clk)
+    joint_q6 <= \$418 ;
+  always @(posedge clk)
+    acked <= \$419 ;
+  always @(posedge clk)
+    gdb_r <= \$420 ;
+  always @(posedge clk)
+    bus_err <= \$421 ;
+  always @(posedge clk)
+    h_px <= \$422 ;
+  always @(posedge clk)
+    h_py <= \$423 ;
+  always @(posedge clk)
+    h_pz <= \$424 ;
+  always @(posedge clk)
+    h_nx <= \$425 ;
+  always @(posedge clk)
+    h_ny <= \$426 ;
+  always @(posedge clk)
+    h_nz <= \$427 ;
+  always @(posedge clk)
+    h_ox <= \$428 ;
+  always @(posedge clk)
+    h_oy <= \$429 ;
+  always @(posedge clk)
+    h_oz <= \$430 ;
+  always @(posedge clk)
+    h_ax <= \$431 ;
+  always @(posedge clk)
+    h_ay <= \$432 ;
+  always @(posedge clk)
+    h_az <= \$433 ;
+  always @(posedge clk)
+    h_cur1 <= \$434 ;
+  always @(posedge clk)
+    h_cur2 <= \$435 ;
+  always @(posedge clk)
+    h_cur3 <= \$436 ;
+  always @(posedge clk)
+    h_cur4 <= \$437 ;
+  always @(posedge clk)
+    h_cur5 <= \$438 ;
+  always @(posedge clk)
+    h_cur6 <= \$439 ;
   assign nd = run & word[0];
-  assign \nd$116  = run & word[24];
+  assign \nd$150  = run & word[27];
   assign \$1  = ~ start_prev;
   assign \$2  = start & \$1 ;
   assign start_req = \$2  | write_start;
@@ -565,468 +761,551 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$15  = 1'h0 + \$14 ;
   assign \$17  = \$15  + \$16 ;
   assign \$19  = \$17  + \$18 ;
-  assign \$20  = { 2'h0, \$13  } | \$19 ;
-  assign \$21  = hold & wr;
-  assign \$22  = ~ rd;
-  assign \$23  = \$21  & \$22 ;
-  assign \$24  = ! cm_state;
-  assign \$25  = cm_state == 1'h1;
-  assign \$26  = cm_state == 2'h2;
-  assign \$27  = t == 5'h18;
-  assign \$28  = run & \$27 ;
+  assign \$21  = \$19  + \$20 ;
+  assign \$22  = { 3'h0, \$13  } | \$21 ;
+  assign \$23  = hold & wr;
+  assign \$24  = ~ rd;
+  assign \$25  = \$23  & \$24 ;
+  assign \$26  = ! cm_state;
+  assign \$27  = cm_state == 1'h1;
+  assign \$28  = cm_state == 2'h2;
   assign \$29  = t == 5'h18;
   assign \$30  = run & \$29 ;
-  assign \$31  = t == 5'h19;
+  assign \$31  = t == 5'h18;
   assign \$32  = run & \$31 ;
-  assign \$33  = t == 5'h1a;
+  assign \$33  = t == 5'h19;
   assign \$34  = run & \$33 ;
   assign \$35  = t == 5'h1a;
   assign \$36  = run & \$35 ;
-  assign \$37  = t == 4'h8;
+  assign \$37  = t == 5'h1a;
   assign \$38  = run & \$37 ;
-  assign \$39  = t == 4'ha;
+  assign \$39  = t == 4'h8;
   assign \$40  = run & \$39 ;
-  assign \$41  = t == 3'h7;
+  assign \$41  = t == 4'ha;
   assign \$42  = run & \$41 ;
-  assign \$43  = t == 3'h5;
+  assign \$43  = t == 3'h7;
   assign \$44  = run & \$43 ;
-  assign \$45  = t == 3'h4;
+  assign \$45  = t == 3'h5;
   assign \$46  = run & \$45 ;
-  assign \$47  = t == 3'h6;
+  assign \$47  = t == 3'h4;
   assign \$48  = run & \$47 ;
-  assign \$49  = t == 4'hb;
+  assign \$49  = t == 3'h6;
   assign \$50  = run & \$49 ;
-  assign \$51  = t == 5'h1d;
+  assign \$51  = t == 4'hb;
   assign \$52  = run & \$51 ;
-  assign \$53  = t == 6'h22;
+  assign \$53  = t == 5'h1d;
   assign \$54  = run & \$53 ;
-  assign \$55  = t == 5'h1e;
+  assign \$55  = t == 6'h22;
   assign \$56  = run & \$55 ;
   assign \$57  = t == 5'h1e;
   assign \$58  = run & \$57 ;
-  assign \$59  = t == 6'h23;
+  assign \$59  = t == 5'h1e;
   assign \$60  = run & \$59 ;
-  assign \$61  = t == 6'h28;
+  assign \$61  = t == 6'h23;
   assign \$62  = run & \$61 ;
-  assign \$63  = t == 6'h24;
+  assign \$63  = t == 6'h28;
   assign \$64  = run & \$63 ;
-  assign \$65  = t == 6'h2d;
+  assign \$65  = t == 6'h24;
   assign \$66  = run & \$65 ;
-  assign \$67  = t == 6'h27;
+  assign \$67  = t == 6'h2d;
   assign \$68  = run & \$67 ;
-  assign \$69  = t == 4'h9;
+  assign \$69  = t == 6'h27;
   assign \$70  = run & \$69 ;
-  assign \$71  = t == 4'he;
+  assign \$71  = t == 4'h9;
   assign \$72  = run & \$71 ;
-  assign \$73  = t == 5'h13;
+  assign \$73  = t == 4'he;
   assign \$74  = run & \$73 ;
-  assign \$75  = t == 6'h2c;
+  assign \$75  = t == 5'h13;
   assign \$76  = run & \$75 ;
-  assign \$77  = t == 6'h31;
+  assign \$77  = t == 6'h2c;
   assign \$78  = run & \$77 ;
-  assign \$79  = t == 7'h4a;
+  assign \$79  = t == 6'h31;
   assign \$80  = run & \$79 ;
-  assign \$81  = t == 5'h18;
+  assign \$81  = t == 7'h4a;
   assign \$82  = run & \$81 ;
-  assign \$83  = t == 6'h36;
+  assign \$83  = t == 5'h18;
   assign \$84  = run & \$83 ;
-  assign \$85  = t == 6'h37;
+  assign \$85  = t == 6'h36;
   assign \$86  = run & \$85 ;
-  assign \$87  = t == 6'h3c;
+  assign \$87  = t == 6'h37;
   assign \$88  = run & \$87 ;
-  assign \$89  = t == 7'h41;
+  assign \$89  = t == 6'h3c;
   assign \$90  = run & \$89 ;
-  assign \$91  = t == 6'h3b;
+  assign \$91  = t == 7'h41;
   assign \$92  = run & \$91 ;
-  assign \$93  = t == 7'h40;
+  assign \$93  = t == 6'h3b;
   assign \$94  = run & \$93 ;
-  assign \$95  = t == 7'h46;
+  assign \$95  = t == 7'h40;
   assign \$96  = run & \$95 ;
-  assign \$97  = t == 7'h45;
+  assign \$97  = t == 7'h46;
   assign \$98  = run & \$97 ;
-  assign \$99  = t == 7'h5f;
+  assign \$99  = t == 7'h45;
   assign \$100  = run & \$99 ;
-  assign \$101  = t == 7'h64;
+  assign \$101  = t == 7'h5f;
   assign \$102  = run & \$101 ;
-  assign \$103  = t == 7'h47;
+  assign \$103  = t == 7'h64;
   assign \$104  = run & \$103 ;
   assign \$105  = t == 7'h47;
   assign \$106  = run & \$105 ;
-  assign \$107  = t == 7'h48;
+  assign \$107  = t == 7'h47;
   assign \$108  = run & \$107 ;
   assign \$109  = t == 7'h48;
   assign \$110  = run & \$109 ;
-  assign \$111  = t == 7'h46;
+  assign \$111  = t == 7'h48;
   assign \$112  = run & \$111 ;
   assign \$113  = t == 7'h46;
   assign \$114  = run & \$113 ;
-  assign \$115  = t == 7'h7e;
+  assign \$115  = t == 7'h46;
   assign \$116  = run & \$115 ;
   assign \$117  = t == 7'h7e;
   assign \$118  = run & \$117 ;
-  assign \$119  = t == 7'h7f;
+  assign \$119  = t == 7'h7e;
   assign \$120  = run & \$119 ;
   assign \$121  = t == 7'h7f;
   assign \$122  = run & \$121 ;
-  assign \$123  = t == 7'h7d;
+  assign \$123  = t == 7'h7f;
   assign \$124  = run & \$123 ;
   assign \$125  = t == 7'h7d;
   assign \$126  = run & \$125 ;
-  assign \$127  = t == 8'h83;
+  assign \$127  = t == 7'h7d;
   assign \$128  = run & \$127 ;
-  assign \$129  = t == 8'h88;
+  assign \$129  = t == 8'h83;
   assign \$130  = run & \$129 ;
-  assign \$131  = t == 8'h82;
+  assign \$131  = t == 8'h88;
   assign \$132  = run & \$131 ;
-  assign \$133  = t == 8'h9b;
+  assign \$133  = t == 8'h82;
   assign \$134  = run & \$133 ;
   assign \$135  = t == 8'h9b;
   assign \$136  = run & \$135 ;
-  assign \$137  = t == 8'ha1;
+  assign \$137  = t == 8'h9b;
   assign \$138  = run & \$137 ;
-  assign \$139  = t == 8'ha6;
+  assign \$139  = t == 8'ha1;
   assign \$140  = run & \$139 ;
-  assign \$141  = t == 8'ha0;
+  assign \$141  = t == 8'ha6;
   assign \$142  = run & \$141 ;
-  assign \$143  = t == 8'hb9;
+  assign \$143  = t == 8'ha0;
   assign \$144  = run & \$143 ;
-  assign \$145  = t == 8'h8d;
+  assign \$145  = t == 8'hb9;
   assign \$146  = run & \$145 ;
-  assign \$147  = t == 8'h86;
+  assign \$147  = t == 8'h8d;
   assign \$148  = run & \$147 ;
-  assign \$149  = t == 8'h8e;
+  assign \$149  = t == 8'h86;
   assign \$150  = run & \$149 ;
-  assign \$151  = t == 8'ha7;
+  assign \$151  = t == 8'h8e;
   assign \$152  = run & \$151 ;
-  assign \$153  = t == 8'ha2;
+  assign \$153  = t == 8'ha7;
   assign \$154  = run & \$153 ;
-  assign \$155  = t == 8'hab;
+  assign \$155  = t == 8'ha2;
   assign \$156  = run & \$155 ;
-  assign \$157  = t == 8'h84;
+  assign \$157  = t == 8'hab;
   assign \$158  = run & \$157 ;
-  assign \$159  = t == 8'h85;
+  assign \$159  = t == 8'h84;
   assign \$160  = run & \$159 ;
-  assign \$161  = t == 8'h9e;
+  assign \$161  = t == 8'h85;
   assign \$162  = run & \$161 ;
-  assign \$163  = t == 8'ha3;
+  assign \$163  = t == 8'h9e;
   assign \$164  = run & \$163 ;
-  assign \$165  = t == 8'ha8;
+  assign \$165  = t == 8'ha3;
   assign \$166  = run & \$165 ;
-  assign \$167  = t == 8'had;
+  assign \$167  = t == 8'ha8;
   assign \$168  = run & \$167 ;
-  assign \$169  = t + 1'h1;
-  assign \$170  = cycles + 1'h1;
-  assign \$171  = word[49] != rdy;
-  assign \$172  = word[58] != \rdy$160 ;
-  assign \$173  = \$171  | \$172 ;
-  assign \$174  = word[49] & \err$161 ;
-  assign \$175  = word[51:50] != 2'h2;
-  assign \$176  = \$174  & \$175 ;
-  assign \$177  = word[58] & \err$162 ;
-  assign \$178  = word[60:59] != 2'h2;
-  assign \$179  = \$177  & \$178 ;
-  assign \$180  = \$176  | \$179 ;
-  assign \$181  = t == 8'hb9;
-  assign \$182  = word[49] & \err$161 ;
-  assign \$183  = word[51:50] != 2'h2;
-  assign \$184  = \$182  & \$183 ;
-  assign \$185  = \$184  ? word[51:50] : word[60:59];
-  assign \$186  = \$185  == 1'h1;
-  assign \$187  = word[49] & \err$161 ;
-  assign \$188  = word[51:50] != 2'h2;
-  assign \$189  = \$187  & \$188 ;
-  assign \$190  = \$189  ? word[51:50] : word[60:59];
-  assign \$191  = \$190  == 1'h1;
-  assign \$192  = word[49] & \err$161 ;
-  assign \$193  = word[51:50] != 2'h2;
-  assign \$194  = \$192  & \$193 ;
-  assign \$195  = \$194  ? word[57:52] : word[66:61];
-  assign \$196  = 9'h100 + \$195 ;
-  assign \$197  = \$191  ? 10'h001 : \$196 ;
-  assign \$198  = cycles + 1'h1;
-  assign \$199  = rd | wr;
-  assign \$200  = cs & \$199 ;
-  assign \$201  = hold & rd;
-  assign \$202  = hold & wr;
-  assign \$203  = ~ rd;
-  assign \$204  = \$202  & \$203 ;
-  assign \$205  = start_req & \$signal$130 ;
+  assign \$169  = t == 8'had;
+  assign \$170  = run & \$169 ;
+  assign \$171  = t == 6'h25;
+  assign \$172  = run & \$171 ;
+  assign \$173  = t == 5'h15;
+  assign \$174  = run & \$173 ;
+  assign \$175  = t == 4'hc;
+  assign \$176  = run & \$175 ;
+  assign \$177  = t == 5'h11;
+  assign \$178  = run & \$177 ;
+  assign \$179  = t == 5'h16;
+  assign \$180  = run & \$179 ;
+  assign \$181  = t == 4'hd;
+  assign \$182  = run & \$181 ;
+  assign \$183  = t == 5'h12;
+  assign \$184  = run & \$183 ;
+  assign \$185  = t == 5'h17;
+  assign \$186  = run & \$185 ;
+  assign \$187  = t == 4'hf;
+  assign \$188  = run & \$187 ;
+  assign \$189  = t == 5'h14;
+  assign \$190  = run & \$189 ;
+  assign \$191  = t == 5'h19;
+  assign \$192  = run & \$191 ;
+  assign \$193  = t == 5'h10;
+  assign \$194  = run & \$193 ;
+  assign \$195  = t == 5'h1a;
+  assign \$196  = run & \$195 ;
+  assign \$197  = t == 5'h1e;
+  assign \$198  = run & \$197 ;
+  assign \$199  = t == 6'h26;
+  assign \$200  = run & \$199 ;
+  assign \$201  = t == 6'h29;
+  assign \$202  = run & \$201 ;
+  assign \$203  = t == 6'h2e;
+  assign \$204  = run & \$203 ;
+  assign \$205  = t == 5'h1b;
+  assign \$206  = run & \$205 ;
+  assign \$207  = t == 6'h20;
+  assign \$208  = run & \$207 ;
+  assign \$209  = t == 5'h1c;
+  assign \$210  = run & \$209 ;
+  assign \$211  = t == 6'h21;
+  assign \$212  = run & \$211 ;
+  assign \$213  = t == 6'h2a;
+  assign \$214  = run & \$213 ;
+  assign \$215  = t == 5'h1f;
+  assign \$216  = run & \$215 ;
+  assign \$217  = t == 6'h2b;
+  assign \$218  = run & \$217 ;
+  assign \$219  = t == 6'h30;
+  assign \$220  = run & \$219 ;
+  assign \$221  = t == 6'h2c;
+  assign \$222  = run & \$221 ;
+  assign \$223  = t == 6'h32;
+  assign \$224  = run & \$223 ;
+  assign \$225  = t == 6'h38;
+  assign \$226  = run & \$225 ;
+  assign \$227  = t == 6'h2f;
+  assign \$228  = run & \$227 ;
+  assign \$229  = t == 6'h34;
+  assign \$230  = run & \$229 ;
+  assign \$231  = t == 6'h3d;
+  assign \$232  = run & \$231 ;
+  assign \$233  = t == 6'h33;
+  assign \$234  = run & \$233 ;
+  assign \$235  = t == 6'h39;
+  assign \$236  = run & \$235 ;
+  assign \$237  = t == 7'h42;
+  assign \$238  = run & \$237 ;
+  assign \$239  = t + 1'h1;
+  assign \$240  = cycles + 1'h1;
+  assign \$241  = word[55] != rdy;
+  assign \$242  = word[65] != \rdy$195 ;
+  assign \$243  = \$241  | \$242 ;
+  assign \$244  = word[55] & \err$196 ;
+  assign \$245  = word[57:56] != 2'h2;
+  assign \$246  = \$244  & \$245 ;
+  assign \$247  = word[65] & \err$197 ;
+  assign \$248  = word[67:66] != 2'h2;
+  assign \$249  = \$247  & \$248 ;
+  assign \$250  = \$246  | \$249 ;
+  assign \$251  = t == 8'hb9;
+  assign \$252  = word[55] & \err$196 ;
+  assign \$253  = word[57:56] != 2'h2;
+  assign \$254  = \$252  & \$253 ;
+  assign \$255  = \$254  ? word[57:56] : word[67:66];
+  assign \$256  = \$255  == 1'h1;
+  assign \$257  = word[55] & \err$196 ;
+  assign \$258  = word[57:56] != 2'h2;
+  assign \$259  = \$257  & \$258 ;
+  assign \$260  = \$259  ? word[57:56] : word[67:66];
+  assign \$261  = \$260  == 1'h1;
+  assign \$262  = word[55] & \err$196 ;
+  assign \$263  = word[57:56] != 2'h2;
+  assign \$264  = \$262  & \$263 ;
+  assign \$265  = \$264  ? word[64:58] : word[74:68];
+  assign \$266  = 9'h100 + \$265 ;
+  assign \$267  = \$261  ? 10'h001 : \$266 ;
+  assign \$268  = cycles + 1'h1;
+  assign \$269  = rd | wr;
+  assign \$270  = cs & \$269 ;
+  assign \$271  = hold & rd;
+  assign \$272  = hold & wr;
+  assign \$273  = ~ rd;
+  assign \$274  = \$272  & \$273 ;
+  assign \$275  = start_req & \$signal$164 ;
   always @(posedge clk)
-    word <= \$206 ;
+    word <= \$276 ;
   always @(posedge clk)
-    v_c_cur1 <= \$207 ;
+    v_c_cur1 <= \$277 ;
   always @(posedge clk)
-    v_s_cur1 <= \$208 ;
+    v_s_cur1 <= \$278 ;
   always @(posedge clk)
-    v_c_cur3 <= \$209 ;
+    v_c_cur3 <= \$279 ;
   always @(posedge clk)
-    v_s_cur4 <= \$210 ;
+    v_s_cur4 <= \$280 ;
   always @(posedge clk)
-    v_mc_cur4 <= \$211 ;
+    v_mc_cur4 <= \$281 ;
   always @(posedge clk)
-    v_mny <= \$212 ;
+    v_mny <= \$282 ;
   always @(posedge clk)
-    v_moy <= \$213 ;
+    v_moy <= \$283 ;
   always @(posedge clk)
-    v_may <= \$214 ;
+    v_may <= \$284 ;
   always @(posedge clk)
-    v_pwx <= \$215 ;
+    v_pwx <= \$285 ;
   always @(posedge clk)
-    v_pwy <= \$216 ;
+    v_pwy <= \$286 ;
   always @(posedge clk)
-    v_pwz <= \$217 ;
+    v_pwz <= \$287 ;
   always @(posedge clk)
-    v_l1_minus_pwz <= \$218 ;
+    v_l1_minus_pwz <= \$288 ;
   always @(posedge clk)
-    v_pwy_s_cur1 <= \$219 ;
+    v_pwy_s_cur1 <= \$289 ;
   always @(posedge clk)
-    v_u_shoulder <= \$220 ;
+    v_u_shoulder <= \$290 ;
   always @(posedge clk)
-    v_rho <= \$221 ;
+    v_rho <= \$291 ;
   always @(posedge clk)
-    v_phi1 <= \$222 ;
+    v_phi1 <= \$292 ;
   always @(posedge clk)
-    v_phi1_flip <= \$223 ;
+    v_phi1_flip <= \$293 ;
   always @(posedge clk)
-    v_theta1_reg <= \$224 ;
+    v_theta1_reg <= \$294 ;
   always @(posedge clk)
-    v_shoulder_margin <= \$225 ;
+    v_shoulder_margin <= \$295 ;
   always @(posedge clk)
-    v_theta1 <= \$226 ;
+    v_theta1 <= \$296 ;
   always @(posedge clk)
-    v_H4 <= \$227 ;
+    v_H4 <= \$297 ;
   always @(posedge clk)
-    v_H1_y <= \$228 ;
+    v_H1_y <= \$298 ;
   always @(posedge clk)
-    v_H1_xy <= \$229 ;
+    v_H1_xy <= \$299 ;
   always @(posedge clk)
-    v_H1 <= \$230 ;
+    v_H1 <= \$300 ;
   always @(posedge clk)
-    v_C3_mag <= \$231 ;
+    v_C3_mag <= \$301 ;
   always @(posedge clk)
-    v_C3 <= \$232 ;
+    v_C3 <= \$302 ;
   always @(posedge clk)
-    v_theta3 <= \$233 ;
+    v_theta3 <= \$303 ;
   always @(posedge clk)
-    v_H2 <= \$234 ;
+    v_H2 <= \$304 ;
   always @(posedge clk)
-    v_H3 <= \$235 ;
+    v_H3 <= \$305 ;
   always @(posedge clk)
-    v_minus_H3 <= \$236 ;
+    v_minus_H3 <= \$306 ;
   always @(posedge clk)
-    v_minus_H3_H4 <= \$237 ;
+    v_minus_H3_H4 <= \$307 ;
   always @(posedge clk)
-    v_H5 <= \$238 ;
+    v_H5 <= \$308 ;
   always @(posedge clk)
-    v_H3_g <= \$239 ;
+    v_H3_g <= \$309 ;
   always @(posedge clk)
-    v_H6 <= \$240 ;
+    v_H6 <= \$310 ;
   always @(posedge clk)
-    v_minus_H5 <= \$241 ;
+    v_minus_H5 <= \$311 ;
   always @(posedge clk)
-    v_minus_H6 <= \$242 ;
+    v_minus_H6 <= \$312 ;
   always @(posedge clk)
-    v_theta2 <= \$243 ;
+    v_theta2 <= \$313 ;
   always @(posedge clk)
-    v_psi <= \$244 ;
+    v_psi <= \$314 ;
   always @(posedge clk)
-    v_H7 <= \$245 ;
+    v_H7 <= \$315 ;
   always @(posedge clk)
-    v_nb_z <= \$246 ;
+    v_nb_z <= \$316 ;
   always @(posedge clk)
-    v_o1x <= \$247 ;
+    v_o1x <= \$317 ;
   always @(posedge clk)
-    v_ob_z <= \$248 ;
+    v_ob_z <= \$318 ;
   always @(posedge clk)
-    v_a1x <= \$249 ;
+    v_a1x <= \$319 ;
   always @(posedge clk)
-    v_ab_z <= \$250 ;
+    v_ab_z <= \$320 ;
   always @(posedge clk)
-    v_H8 <= \$251 ;
+    v_H8 <= \$321 ;
   always @(posedge clk)
-    v_nb_y <= \$252 ;
+    v_nb_y <= \$322 ;
   always @(posedge clk)
-    v_ob_x <= \$253 ;
+    v_ob_x <= \$323 ;
   always @(posedge clk)
-    v_ob_y <= \$254 ;
+    v_ob_y <= \$324 ;
   always @(posedge clk)
-    v_ab_x <= \$255 ;
+    v_ab_x <= \$325 ;
   always @(posedge clk)
-    v_ab_y <= \$256 ;
+    v_ab_y <= \$326 ;
   always @(posedge clk)
-    v_abx_mc_cur4 <= \$257 ;
+    v_abx_mc_cur4 <= \$327 ;
   always @(posedge clk)
-    v_u_wrist <= \$258 ;
+    v_u_wrist <= \$328 ;
   always @(posedge clk)
-    v_minus_ab_x <= \$259 ;
+    v_minus_ab_x <= \$329 ;
   always @(posedge clk)
-    v_s5_mag <= \$260 ;
+    v_s5_mag <= \$330 ;
   always @(posedge clk)
-    v_phi4 <= \$261 ;
+    v_phi4 <= \$331 ;
   always @(posedge clk)
-    v_phi4_flip <= \$262 ;
+    v_phi4_flip <= \$332 ;
   always @(posedge clk)
-    v_theta4_reg <= \$263 ;
+    v_theta4_reg <= \$333 ;
   always @(posedge clk)
-    v_S5 <= \$264 ;
+    v_S5 <= \$334 ;
   always @(posedge clk)
-    v_theta5 <= \$265 ;
+    v_theta5 <= \$335 ;
   always @(posedge clk)
-    v_wrist_n <= \$266 ;
+    v_wrist_n <= \$336 ;
   always @(posedge clk)
-    v_minus_ob_y <= \$267 ;
+    v_minus_ob_y <= \$337 ;
   always @(posedge clk)
-    v_wrist_o <= \$268 ;
+    v_wrist_o <= \$338 ;
   always @(posedge clk)
-    v_theta6_vec <= \$269 ;
+    v_theta6_vec <= \$339 ;
   always @(posedge clk)
-    v_wrist_margin <= \$270 ;
+    v_wrist_margin <= \$340 ;
   always @(posedge clk)
-    v_theta4 <= \$271 ;
+    v_theta4 <= \$341 ;
   always @(posedge clk)
-    v_sing_n <= \$272 ;
+    v_sing_n <= \$342 ;
   always @(posedge clk)
-    v_minus_ob_x <= \$273 ;
+    v_minus_ob_x <= \$343 ;
   always @(posedge clk)
-    v_wrist_sum <= \$274 ;
+    v_wrist_sum <= \$344 ;
   always @(posedge clk)
-    v_wrist_rest <= \$275 ;
+    v_wrist_rest <= \$345 ;
   always @(posedge clk)
-    v_theta6_sing <= \$276 ;
+    v_theta6_sing <= \$346 ;
   always @(posedge clk)
-    v_theta6 <= \$277 ;
+    v_theta6 <= \$347 ;
   always @(posedge clk)
-    start_prev <= \$278 ;
+    v_mnx <= \$348 ;
   always @(posedge clk)
-    sclr <= \$279 ;
+    v_mnz <= \$349 ;
   always @(posedge clk)
-    \$signal$130  <= \$280 ;
+    v_chk_nn_z <= \$350 ;
   always @(posedge clk)
-    done <= \$281 ;
+    v_chk_nn_yz <= \$351 ;
   always @(posedge clk)
-    err <= \$282 ;
+    v_chk_nn <= \$352 ;
   always @(posedge clk)
-    err_code <= \$283 ;
+    v_chk_oo_z <= \$353 ;
   always @(posedge clk)
-    cycles <= \$284 ;
+    v_chk_oo_yz <= \$354 ;
   always @(posedge clk)
-    t <= \$285 ;
+    v_chk_oo <= \$355 ;
   always @(posedge clk)
-    flag_shoulder_singular <= \$286 ;
+    v_chk_no_z <= \$356 ;
   always @(posedge clk)
-    flag_wrist_singular <= \$287 ;
+    v_chk_no_yz <= \$357 ;
   always @(posedge clk)
-    flag_unreachable <= \$288 ;
+    v_chk_no <= \$358 ;
   always @(posedge clk)
-    v_px <= \$289 ;
+    v_chk_ax_1 <= \$359 ;
   always @(posedge clk)
-    v_py <= \$290 ;
+    v_chk_ax <= \$360 ;
   always @(posedge clk)
-    v_pz <= \$291 ;
+    v_chk_ay_1 <= \$361 ;
   always @(posedge clk)
-    v_nx <= \$292 ;
+    v_chk_ay <= \$362 ;
   always @(posedge clk)
-    v_ny <= \$293 ;
+    v_chk_az_1 <= \$363 ;
   always @(posedge clk)
-    v_nz <= \$294 ;
+    v_chk_az <= \$364 ;
   always @(posedge clk)
-    v_ox <= \$295 ;
+    v_chk_nn_abs <= \$365 ;
   always @(posedge clk)
-    v_oy <= \$296 ;
+    v_chk_nn_margin <= \$366 ;
   always @(posedge clk)
-    v_oz <= \$297 ;
+    v_chk_oo_abs <= \$367 ;
   always @(posedge clk)
-    v_ax <= \$298 ;
+    v_chk_oo_margin <= \$368 ;
   always @(posedge clk)
-    v_ay <= \$299 ;
+    v_chk_oo_fold <= \$369 ;
   always @(posedge clk)
-    v_az <= \$300 ;
+    v_chk_no_abs <= \$370 ;
   always @(posedge clk)
-    v_cur1 <= \$301 ;
+    v_chk_no_margin <= \$371 ;
   always @(posedge clk)
-    v_cur2 <= \$302 ;
+    v_chk_no_fold <= \$372 ;
   always @(posedge clk)
-    v_cur3 <= \$303 ;
+    v_chk_ax_abs <= \$373 ;
   always @(posedge clk)
-    v_cur4 <= \$304 ;
+    v_chk_ax_margin <= \$374 ;
   always @(posedge clk)
-    v_cur5 <= \$305 ;
+    v_chk_ax_fold <= \$375 ;
   always @(posedge clk)
-    v_cur6 <= \$306 ;
+    v_chk_ay_abs <= \$376 ;
   always @(posedge clk)
-    cm_state <= \$307 ;
+    v_chk_ay_margin <= \$377 ;
   always @(posedge clk)
-    joint_q1 <= \$308 ;
+    v_chk_ay_fold <= \$378 ;
   always @(posedge clk)
-    joint_q2 <= \$309 ;
+    v_chk_az_abs <= \$379 ;
   always @(posedge clk)
-    joint_q3 <= \$310 ;
+    v_chk_az_margin <= \$380 ;
   always @(posedge clk)
-    joint_q4 <= \$311 ;
+    v_pose_margin <= \$381 ;
   always @(posedge clk)
-    joint_q5 <= \$312 ;
+    start_prev <= \$382 ;
   always @(posedge clk)
-    joint_q6 <= \$313 ;
+    sclr <= \$383 ;
   always @(posedge clk)
-    acked <= \$314 ;
+    \$signal$164  <= \$384 ;
   always @(posedge clk)
-    gdb_r <= \$315 ;
+    done <= \$385 ;
   always @(posedge clk)
-    bus_err <= \$316 ;
+    err <= \$386 ;
   always @(posedge clk)
-    h_px <= \$317 ;
+    err_code <= \$387 ;
   always @(posedge clk)
-    h_py <= \$318 ;
+    cycles <= \$388 ;
   always @(posedge clk)
-    h_pz <= \$319 ;
+    t <= \$389 ;
   always @(posedge clk)
-    h_nx <= \$320 ;
+    flag_shoulder_singular <= \$390 ;
   always @(posedge clk)
-    h_ny <= \$321 ;
+    flag_wrist_singular <= \$391 ;
   always @(posedge clk)
-    h_nz <= \$322 ;
+    flag_unreachable <= \$392 ;
   always @(posedge clk)
-    h_ox <= \$323 ;
+    flag_invalid <= \$393 ;
   always @(posedge clk)
-    h_oy <= \$324 ;
+    v_px <= \$394 ;
   always @(posedge clk)
-    h_oz <= \$325 ;
+    v_py <= \$395 ;
   always @(posedge clk)
-    h_ax <= \$326 ;
+    v_pz <= \$396 ;
   always @(posedge clk)
-    h_ay <= \$327 ;
+    v_nx <= \$397 ;
   always @(posedge clk)
-    h_az <= \$328 ;
+    v_ny <= \$398 ;
   always @(posedge clk)
-    h_cur1 <= \$329 ;
+    v_nz <= \$399 ;
   always @(posedge clk)
-    h_cur2 <= \$330 ;
+    v_ox <= \$400 ;
   always @(posedge clk)
-    h_cur3 <= \$331 ;
+    v_oy <= \$401 ;
   always @(posedge clk)
-    h_cur4 <= \$332 ;
+    v_oz <= \$402 ;
   always @(posedge clk)
-    h_cur5 <= \$333 ;
+    v_ax <= \$403 ;
   always @(posedge clk)
-    h_cur6 <= \$334 ;
+    v_ay <= \$404 ;
+  always @(posedge clk)
+    v_az <= \$405 ;
+  always @(posedge clk)
+    v_cur1 <= \$406 ;
+  always @(posedge clk)
+    v_cur2 <= \$407 ;
+  always @(posedge clk)
+    v_cur3 <= \$408 ;
+  always @(posedge clk)
+    v_cur4 <= \$409 ;
+  always @(posedge clk)
+    v_cur5 <= \$410 ;
+  always @(posedge clk)
+    v_cur6 <= \$411 ;
   \ikcordic_top.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
     .c_in(c_in),
     .clk(clk),
-    .err(\err$162 ),
-    .nd(\nd$116 ),
-    .\port$2449$25 (word[27:25]),
+    .err(\err$197 ),
+    .nd(\nd$150 ),
+    .\port$2834$28 (word[30:28]),
     .r_out(r_out),
-    .rdy(\rdy$160 ),
+    .rdy(\rdy$195 ),
     .rst(rst),
     .sclr(sclr)
   );
   \ikcordic_top.cordic  cordic (
     .clk(clk),
-    .err(\err$161 ),
+    .err(\err$196 ),
     .nd(nd),
-    .\port$2449$1 (word[2:1]),
+    .\port$2834$1 (word[2:1]),
     .rdy(rdy),
     .rst(rst),
     .sclr(sclr),
@@ -1039,1262 +1318,3160 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$412  = cm_state;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$412  = 2'h1;
+          end
+      2'h1:
+          if (\$243 ) begin
+            \$412  = 2'h0;
+          end else if (\$250 ) begin
+            \$412  = 2'h0;
+          end else if (\$251 ) begin
+            \$412  = 2'h2;
+          end
+      2'h2:
+          \$412  = 2'h0;
+    endcase
+    if (rst) begin
+      \$412  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$413  = joint_q1;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$413  = v_theta1;
+          end
+    endcase
+    if (rst) begin
+      \$413  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$414  = joint_q2;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$414  = v_theta2;
+          end
+    endcase
+    if (rst) begin
+      \$414  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$415  = joint_q3;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$415  = v_theta3;
+          end
+    endcase
+    if (rst) begin
+      \$415  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$416  = joint_q4;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$416  = v_theta4;
+          end
+    endcase
+    if (rst) begin
+      \$416  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$417  = joint_q5;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$417  = v_theta5;
+          end
+    endcase
+    if (rst) begin
+      \$417  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$418  = joint_q6;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$418  = v_theta6;
+          end
+    endcase
+    if (rst) begin
+      \$418  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$419  = \$270 ;
+    if (rst) begin
+      \$419  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$420  = gdb_r;
+    if (\$271 ) begin
+      (* full_case = 1 *)
+      casez (gab)
+        9'h000:
+            \$420  = 16'h1c0d;
+        9'h001:
+            \$420  = 16'h0001;
+        9'h002:
+            \$420  = 16'h100c;
+        9'h003:
+            \$420  = 16'hf3ad;
+        9'h005:
+            \$420  = { 5'h00, \$22  };
+        9'h006:
+            \$420  = err_code;
+        9'h007:
+            \$420  = cycles;
+        9'h010:
+            \$420  = h_px;
+        9'h011:
+            \$420  = h_py;
+        9'h012:
+            \$420  = h_pz;
+        9'h013:
+            \$420  = h_nx;
+        9'h014:
+            \$420  = h_ny;
+        9'h015:
+            \$420  = h_nz;
+        9'h016:
+            \$420  = h_ox;
+        9'h017:
+            \$420  = h_oy;
+        9'h018:
+            \$420  = h_oz;
+        9'h019:
+            \$420  = h_ax;
+        9'h01a:
+            \$420  = h_ay;
+        9'h01b:
+            \$420  = h_az;
+        9'h01c:
+            \$420  = h_cur1;
+        9'h01d:
+            \$420  = h_cur2;
+        9'h01e:
+            \$420  = h_cur3;
+        9'h01f:
+            \$420  = h_cur4;
+        9'h020:
+            \$420  = h_cur5;
+        9'h021:
+            \$420  = h_cur6;
+        9'h030:
+            \$420  = joint_q1;
+        9'h031:
+            \$420  = joint_q2;
+        9'h032:
+            \$420  = joint_q3;
+        9'h033:
+            \$420  = joint_q4;
+        9'h034:
+            \$420  = joint_q5;
+        9'h035:
+            \$420  = joint_q6;
+        9'h040:
+            \$420  = v_pwx;
+        9'h041:
+            \$420  = v_pwy;
+        9'h042:
+            \$420  = v_pwz;
+        9'h043:
+            \$420  = v_H1;
+        9'h044:
+            \$420  = v_H2;
+        9'h045:
+            \$420  = v_H3;
+        9'h046:
+            \$420  = v_H4;
+        9'h047:
+            \$420  = v_H5;
+        9'h048:
+            \$420  = v_H6;
+        9'h049:
+            \$420  = v_H7;
+        9'h04a:
+            \$420  = v_H8;
+        9'h100:
+            \$420  = v_px;
+        9'h101:
+            \$420  = v_py;
+        9'h102:
+            \$420  = v_pz;
+        9'h103:
+            \$420  = v_nx;
+        9'h104:
+            \$420  = v_ny;
+        9'h105:
+            \$420  = v_nz;
+        9'h106:
+            \$420  = v_ox;
+        9'h107:
+            \$420  = v_oy;
+        9'h108:
+            \$420  = v_oz;
+        9'h109:
+            \$420  = v_ax;
+        9'h10a:
+            \$420  = v_ay;
+        9'h10b:
+            \$420  = v_az;
+        9'h10c:
+            \$420  = v_cur1;
+        9'h10d:
+            \$420  = v_cur2;
+        9'h10e:
+            \$420  = v_cur3;
+        9'h10f:
+            \$420  = v_cur4;
+        9'h110:
+            \$420  = v_cur5;
+        9'h111:
+            \$420  = v_cur6;
+        9'h112:
+            \$420  = 16'h0000;
+        9'h113:
+            \$420  = 16'h1000;
+        9'h114:
+            \$420  = 16'hf000;
+        9'h115:
+            \$420  = 16'h0733;
+        9'h116:
+            \$420  = 16'hfd1f;
+        9'h117:
+            \$420  = 16'he30a;
+        9'h118:
+            \$420  = 16'h1ccd;
+        9'h119:
+            \$420  = 16'h1000;
+        9'h11a:
+            \$420  = 16'h0800;
+        9'h11b:
+            \$420  = 16'hf800;
+        9'h11c:
+            \$420  = 16'h3244;
+        9'h11d:
+            \$420  = 16'h0004;
+        9'h11e:
+            \$420  = 16'h0004;
+        9'h11f:
+            \$420  = 16'h0004;
+        9'h120:
+            \$420  = v_c_cur1;
+        9'h121:
+            \$420  = v_s_cur1;
+        9'h122:
+            \$420  = v_c_cur3;
+        9'h123:
+            \$420  = v_s_cur4;
+        9'h124:
+            \$420  = v_mc_cur4;
+        9'h125:
+            \$420  = v_mny;
+        9'h126:
+            \$420  = v_moy;
+        9'h127:
+            \$420  = v_may;
+        9'h128:
+            \$420  = v_pwx;
+        9'h129:
+            \$420  = v_pwy;
+        9'h12a:
+            \$420  = v_pwz;
+        9'h12b:
+            \$420  = v_l1_minus_pwz;
+        9'h12c:
+            \$420  = v_pwy_s_cur1;
+        9'h12d:
+            \$420  = v_u_shoulder;
+        9'h12e:
+            \$420  = v_rho;
+        9'h12f:
+            \$420  = v_phi1;
+        9'h130:
+            \$420  = v_phi1_flip;
+        9'h131:
+            \$420  = v_theta1_reg;
+        9'h132:
+            \$420  = v_shoulder_margin;
+        9'h133:
+            \$420  = v_theta1;
+        9'h134:
+            \$420  = v_H4;
+        9'h135:
+            \$420  = v_H1_y;
+        9'h136:
+            \$420  = v_H1_xy;
+        9'h137:
+            \$420  = v_H1;
+        9'h138:
+            \$420  = v_C3_mag;
+        9'h139:
+            \$420  = v_C3;
+        9'h13a:
+            \$420  = v_theta3;
+        9'h13b:
+            \$420  = v_H2;
+        9'h13c:
+            \$420  = v_H3;
+        9'h13d:
+            \$420  = v_minus_H3;
+        9'h13e:
+            \$420  = v_minus_H3_H4;
+        9'h13f:
+            \$420  = v_H5;
+        9'h140:
+            \$420  = v_H3_g;
+        9'h141:
+            \$420  = v_H6;
+        9'h142:
+            \$420  = v_minus_H5;
+        9'h143:
+            \$420  = v_minus_H6;
+        9'h144:
+            \$420  = v_theta2;
+        9'h145:
+            \$420  = v_psi;
+        9'h146:
+            \$420  = v_H7;
+        9'h147:
+            \$420  = v_nb_z;
+        9'h148:
+            \$420  = v_o1x;
+        9'h149:
+            \$420  = v_ob_z;
+        9'h14a:
+            \$420  = v_a1x;
+        9'h14b:
+            \$420  = v_ab_z;
+        9'h14c:
+            \$420  = v_H8;
+        9'h14d:
+            \$420  = v_nb_y;
+        9'h14e:
+            \$420  = v_ob_x;
+        9'h14f:
+            \$420  = v_ob_y;
+        9'h150:
+            \$420  = v_ab_x;
+        9'h151:
+            \$420  = v_ab_y;
+        9'h152:
+            \$420  = v_abx_mc_cur4;
+        9'h153:
+            \$420  = v_u_wrist;
+        9'h154:
+            \$420  = v_minus_ab_x;
+        9'h155:
+            \$420  = v_s5_mag;
+        9'h156:
+            \$420  = v_phi4;
+        9'h157:
+            \$420  = v_phi4_flip;
+        9'h158:
+            \$420  = v_theta4_reg;
+        9'h159:
+            \$420  = v_S5;
+        9'h15a:
+            \$420  = v_theta5;
+        9'h15b:
+            \$420  = v_wrist_n;
+        9'h15c:
+            \$420  = v_minus_ob_y;
+        9'h15d:
+            \$420  = v_wrist_o;
+        9'h15e:
+            \$420  = v_theta6_vec;
+        9'h15f:
+            \$420  = v_wrist_margin;
+        9'h160:
+            \$420  = v_theta4;
+        9'h161:
+            \$420  = v_sing_n;
+        9'h162:
+            \$420  = v_minus_ob_x;
+        9'h163:
+            \$420  = v_wrist_sum;
+        9'h164:
+            \$420  = v_wrist_rest;
+        9'h165:
+            \$420  = v_theta6_sing;
+        9'h166:
+            \$420  = v_theta6;
+        9'h167:
+            \$420  = v_mnx;
+        9'h168:
+            \$420  = v_mnz;
+        9'h169:
+            \$420  = v_chk_nn_z;
+        9'h16a:
+            \$420  = v_chk_nn_yz;
+        9'h16b:
+            \$420  = v_chk_nn;
+        9'h16c:
+            \$420  = v_chk_oo_z;
+        9'h16d:
+            \$420  = v_chk_oo_yz;
+        9'h16e:
+            \$420  = v_chk_oo;
+        9'h16f:
+            \$420  = v_chk_no_z;
+        9'h170:
+            \$420  = v_chk_no_yz;
+        9'h171:
+            \$420  = v_chk_no;
+        9'h172:
+            \$420  = v_chk_ax_1;
+        9'h173:
+            \$420  = v_chk_ax;
+        9'h174:
+            \$420  = v_chk_ay_1;
+        9'h175:
+            \$420  = v_chk_ay;
+        9'h176:
+            \$420  = v_chk_az_1;
+        9'h177:
+            \$420  = v_chk_az;
+        9'h178:
+            \$420  = v_chk_nn_abs;
+        9'h179:
+            \$420  = v_chk_nn_margin;
+        9'h17a:
+            \$420  = v_chk_oo_abs;
+        9'h17b:
+            \$420  = v_chk_oo_margin;
+        9'h17c:
+            \$420  = v_chk_oo_fold;
+        9'h17d:
+            \$420  = v_chk_no_abs;
+        9'h17e:
+            \$420  = v_chk_no_margin;
+        9'h17f:
+            \$420  = v_chk_no_fold;
+        9'h180:
+            \$420  = v_chk_ax_abs;
+        9'h181:
+            \$420  = v_chk_ax_margin;
+        9'h182:
+            \$420  = v_chk_ax_fold;
+        9'h183:
+            \$420  = v_chk_ay_abs;
+        9'h184:
+            \$420  = v_chk_ay_margin;
+        9'h185:
+            \$420  = v_chk_ay_fold;
+        9'h186:
+            \$420  = v_chk_az_abs;
+        9'h187:
+            \$420  = v_chk_az_margin;
+        9'h188:
+            \$420  = v_pose_margin;
+        default:
+            \$420  = 16'h0000;
+      endcase
+    end
+    if (rst) begin
+      \$420  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$421  = bus_err;
+    if (\$271 ) begin
+      (* full_case = 1 *)
+      casez (gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f:
+            /* empty */;
+        9'h120:
+            /* empty */;
+        9'h121:
+            /* empty */;
+        9'h122:
+            /* empty */;
+        9'h123:
+            /* empty */;
+        9'h124:
+            /* empty */;
+        9'h125:
+            /* empty */;
+        9'h126:
+            /* empty */;
+        9'h127:
+            /* empty */;
+        9'h128:
+            /* empty */;
+        9'h129:
+            /* empty */;
+        9'h12a:
+            /* empty */;
+        9'h12b:
+            /* empty */;
+        9'h12c:
+            /* empty */;
+        9'h12d:
+            /* empty */;
+        9'h12e:
+            /* empty */;
+        9'h12f:
+            /* empty */;
+        9'h130:
+            /* empty */;
+        9'h131:
+            /* empty */;
+        9'h132:
+            /* empty */;
+        9'h133:
+            /* empty */;
+        9'h134:
+            /* empty */;
+        9'h135:
+            /* empty */;
+        9'h136:
+            /* empty */;
+        9'h137:
+            /* empty */;
+        9'h138:
+            /* empty */;
+        9'h139:
+            /* empty */;
+        9'h13a:
+            /* empty */;
+        9'h13b:
+            /* empty */;
+        9'h13c:
+            /* empty */;
+        9'h13d:
+            /* empty */;
+        9'h13e:
+            /* empty */;
+        9'h13f:
+            /* empty */;
+        9'h140:
+            /* empty */;
+        9'h141:
+            /* empty */;
+        9'h142:
+            /* empty */;
+        9'h143:
+            /* empty */;
+        9'h144:
+            /* empty */;
+        9'h145:
+            /* empty */;
+        9'h146:
+            /* empty */;
+        9'h147:
+            /* empty */;
+        9'h148:
+            /* empty */;
+        9'h149:
+            /* empty */;
+        9'h14a:
+            /* empty */;
+        9'h14b:
+            /* empty */;
+        9'h14c:
+            /* empty */;
+        9'h14d:
+            /* empty */;
+        9'h14e:
+            /* empty */;
+        9'h14f:
+            /* empty */;
+        9'h150:
+            /* empty */;
+        9'h151:
+            /* empty */;
+        9'h152:
+            /* empty */;
+        9'h153:
+            /* empty */;
+        9'h154:
+            /* empty */;
+        9'h155:
+            /* empty */;
+        9'h156:
+            /* empty */;
+        9'h157:
+            /* empty */;
+        9'h158:
+            /* empty */;
+        9'h159:
+            /* empty */;
+        9'h15a:
+            /* empty */;
+        9'h15b:
+            /* empty */;
+        9'h15c:
+            /* empty */;
+        9'h15d:
+            /* empty */;
+        9'h15e:
+            /* empty */;
+        9'h15f:
+            /* empty */;
+        9'h160:
+            /* empty */;
+        9'h161:
+            /* empty */;
+        9'h162:
+            /* empty */;
+        9'h163:
+            /* empty */;
+        9'h164:
+            /* empty */;
+        9'h165:
+            /* empty */;
+        9'h166:
+            /* empty */;
+        9'h167:
+            /* empty */;
+        9'h168:
+            /* empty */;
+        9'h169:
+            /* empty */;
+        9'h16a:
+            /* empty */;
+        9'h16b:
+            /* empty */;
+        9'h16c:
+            /* empty */;
+        9'h16d:
+            /* empty */;
+        9'h16e:
+            /* empty */;
+        9'h16f:
+            /* empty */;
+        9'h170:
+            /* empty */;
+        9'h171:
+            /* empty */;
+        9'h172:
+            /* empty */;
+        9'h173:
+            /* empty */;
+        9'h174:
+            /* empty */;
+        9'h175:
+            /* empty */;
+        9'h176:
+            /* empty */;
+        9'h177:
+            /* empty */;
+        9'h178:
+            /* empty */;
+        9'h179:
+            /* empty */;
+        9'h17a:
+            /* empty */;
+        9'h17b:
+            /* empty */;
+        9'h17c:
+            /* empty */;
+        9'h17d:
+            /* empty */;
+        9'h17e:
+            /* empty */;
+        9'h17f:
+            /* empty */;
+        9'h180:
+            /* empty */;
+        9'h181:
+            /* empty */;
+        9'h182:
+            /* empty */;
+        9'h183:
+            /* empty */;
+        9'h184:
+            /* empty */;
+        9'h185:
+            /* empty */;
+        9'h186:
+            /* empty */;
+        9'h187:
+            /* empty */;
+        9'h188:
+            /* empty */;
+        default:
+            \$421  = 1'h1;
+      endcase
+    end
+    if (\$274 ) begin
+      (* full_case = 1 *)
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h004:
+            if (gdb_w[1]) begin
+              \$421  = 1'h0;
+            end
+        default:
+            \$421  = 1'h1;
+      endcase
+    end
+    if (\$275 ) begin
+      \$421  = 1'h1;
+    end
+    if (rst) begin
+      \$421  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$422  = h_px;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            \$422  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$422  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$423  = h_py;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            \$423  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$423  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$424  = h_pz;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            \$424  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$424  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$425  = h_nx;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            \$425  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$425  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$426  = h_ny;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            \$426  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$426  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$427  = h_nz;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            \$427  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$427  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$428  = h_ox;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            \$428  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$428  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$429  = h_oy;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            \$429  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$429  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$430  = h_oz;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            \$430  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$430  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$431  = h_ax;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            \$431  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$431  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$432  = h_ay;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            \$432  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$432  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$433  = h_az;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            \$433  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$433  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$434  = h_cur1;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            \$434  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$434  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$435  = h_cur2;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            \$435  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$435  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$436  = h_cur3;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            \$436  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$436  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$437  = h_cur4;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            \$437  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$437  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$438  = h_cur5;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            \$438  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$438  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$439  = h_cur6;
+    if (\$274 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            \$439  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$439  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     x_in = 16'h0000;
-    casez (word[9:3])
-      7'h00:
+    casez (word[10:3])
+      8'h00:
           x_in = v_px;
-      7'h01:
+      8'h01:
           x_in = v_py;
-      7'h02:
+      8'h02:
           x_in = v_pz;
-      7'h03:
+      8'h03:
           x_in = v_nx;
-      7'h04:
+      8'h04:
           x_in = v_ny;
-      7'h05:
+      8'h05:
           x_in = v_nz;
-      7'h06:
+      8'h06:
           x_in = v_ox;
-      7'h07:
+      8'h07:
           x_in = v_oy;
-      7'h08:
+      8'h08:
           x_in = v_oz;
-      7'h09:
+      8'h09:
           x_in = v_ax;
-      7'h0a:
+      8'h0a:
           x_in = v_ay;
-      7'h0b:
+      8'h0b:
           x_in = v_az;
-      7'h0c:
+      8'h0c:
           x_in = v_cur1;
-      7'h0d:
+      8'h0d:
           x_in = v_cur2;
-      7'h0e:
+      8'h0e:
           x_in = v_cur3;
-      7'h0f:
+      8'h0f:
           x_in = v_cur4;
-      7'h10:
+      8'h10:
           x_in = v_cur5;
-      7'h11:
+      8'h11:
           x_in = v_cur6;
-      7'h12:
+      8'h12:
           x_in = 16'h0000;
-      7'h13:
+      8'h13:
           x_in = 16'h1000;
-      7'h14:
+      8'h14:
           x_in = 16'hf000;
-      7'h15:
+      8'h15:
           x_in = 16'h0733;
-      7'h16:
+      8'h16:
           x_in = 16'hfd1f;
-      7'h17:
+      8'h17:
           x_in = 16'he30a;
-      7'h18:
+      8'h18:
           x_in = 16'h1ccd;
-      7'h19:
+      8'h19:
           x_in = 16'h1000;
-      7'h1a:
+      8'h1a:
           x_in = 16'h0800;
-      7'h1b:
+      8'h1b:
           x_in = 16'hf800;
-      7'h1c:
+      8'h1c:
           x_in = 16'h3244;
-      7'h1d:
+      8'h1d:
           x_in = 16'h0004;
-      7'h1e:
+      8'h1e:
           x_in = 16'h0004;
-      7'h1f:
+      8'h1f:
+          x_in = 16'h0004;
+      8'h20:
           x_in = v_c_cur1;
-      7'h20:
+      8'h21:
           x_in = v_s_cur1;
-      7'h21:
+      8'h22:
           x_in = v_c_cur3;
-      7'h22:
+      8'h23:
           x_in = v_s_cur4;
-      7'h23:
+      8'h24:
           x_in = v_mc_cur4;
-      7'h24:
+      8'h25:
           x_in = v_mny;
-      7'h25:
+      8'h26:
           x_in = v_moy;
-      7'h26:
+      8'h27:
           x_in = v_may;
-      7'h27:
+      8'h28:
           x_in = v_pwx;
-      7'h28:
+      8'h29:
           x_in = v_pwy;
-      7'h29:
+      8'h2a:
           x_in = v_pwz;
-      7'h2a:
+      8'h2b:
           x_in = v_l1_minus_pwz;
-      7'h2b:
+      8'h2c:
           x_in = v_pwy_s_cur1;
-      7'h2c:
+      8'h2d:
           x_in = v_u_shoulder;
-      7'h2d:
+      8'h2e:
           x_in = v_rho;
-      7'h2e:
+      8'h2f:
           x_in = v_phi1;
-      7'h2f:
+      8'h30:
           x_in = v_phi1_flip;
-      7'h30:
+      8'h31:
           x_in = v_theta1_reg;
-      7'h31:
+      8'h32:
           x_in = v_shoulder_margin;
-      7'h32:
+      8'h33:
           x_in = v_theta1;
-      7'h33:
+      8'h34:
           x_in = v_H4;
-      7'h34:
+      8'h35:
           x_in = v_H1_y;
-      7'h35:
+      8'h36:
           x_in = v_H1_xy;
-      7'h36:
+      8'h37:
           x_in = v_H1;
-      7'h37:
+      8'h38:
           x_in = v_C3_mag;
-      7'h38:
+      8'h39:
           x_in = v_C3;
-      7'h39:
+      8'h3a:
           x_in = v_theta3;
-      7'h3a:
+      8'h3b:
           x_in = v_H2;
-      7'h3b:
+      8'h3c:
           x_in = v_H3;
-      7'h3c:
+      8'h3d:
           x_in = v_minus_H3;
-      7'h3d:
+      8'h3e:
           x_in = v_minus_H3_H4;
-      7'h3e:
+      8'h3f:
           x_in = v_H5;
-      7'h3f:
+      8'h40:
           x_in = v_H3_g;
-      7'h40:
+      8'h41:
           x_in = v_H6;
-      7'h41:
+      8'h42:
           x_in = v_minus_H5;
-      7'h42:
+      8'h43:
           x_in = v_minus_H6;
-      7'h43:
+      8'h44:
           x_in = v_theta2;
-      7'h44:
+      8'h45:
           x_in = v_psi;
-      7'h45:
+      8'h46:
           x_in = v_H7;
-      7'h46:
+      8'h47:
           x_in = v_nb_z;
-      7'h47:
+      8'h48:
           x_in = v_o1x;
-      7'h48:
+      8'h49:
           x_in = v_ob_z;
-      7'h49:
+      8'h4a:
           x_in = v_a1x;
-      7'h4a:
+      8'h4b:
           x_in = v_ab_z;
-      7'h4b:
+      8'h4c:
           x_in = v_H8;
-      7'h4c:
+      8'h4d:
           x_in = v_nb_y;
-      7'h4d:
+      8'h4e:
           x_in = v_ob_x;
-      7'h4e:
+      8'h4f:
           x_in = v_ob_y;
-      7'h4f:
+      8'h50:
           x_in = v_ab_x;
-      7'h50:
+      8'h51:
           x_in = v_ab_y;
-      7'h51:
+      8'h52:
           x_in = v_abx_mc_cur4;
-      7'h52:
+      8'h53:
           x_in = v_u_wrist;
-      7'h53:
+      8'h54:
           x_in = v_minus_ab_x;
-      7'h54:
+      8'h55:
           x_in = v_s5_mag;
-      7'h55:
+      8'h56:
           x_in = v_phi4;
-      7'h56:
+      8'h57:
           x_in = v_phi4_flip;
-      7'h57:
+      8'h58:
           x_in = v_theta4_reg;
-      7'h58:
+      8'h59:
           x_in = v_S5;
-      7'h59:
+      8'h5a:
           x_in = v_theta5;
-      7'h5a:
+      8'h5b:
           x_in = v_wrist_n;
-      7'h5b:
+      8'h5c:
           x_in = v_minus_ob_y;
-      7'h5c:
+      8'h5d:
           x_in = v_wrist_o;
-      7'h5d:
+      8'h5e:
           x_in = v_theta6_vec;
-      7'h5e:
+      8'h5f:
           x_in = v_wrist_margin;
-      7'h5f:
+      8'h60:
           x_in = v_theta4;
-      7'h60:
+      8'h61:
           x_in = v_sing_n;
-      7'h61:
+      8'h62:
           x_in = v_minus_ob_x;
-      7'h62:
+      8'h63:
           x_in = v_wrist_sum;
-      7'h63:
+      8'h64:
           x_in = v_wrist_rest;
-      7'h64:
+      8'h65:
           x_in = v_theta6_sing;
-      7'h65:
+      8'h66:
           x_in = v_theta6;
+      8'h67:
+          x_in = v_mnx;
+      8'h68:
+          x_in = v_mnz;
+      8'h69:
+          x_in = v_chk_nn_z;
+      8'h6a:
+          x_in = v_chk_nn_yz;
+      8'h6b:
+          x_in = v_chk_nn;
+      8'h6c:
+          x_in = v_chk_oo_z;
+      8'h6d:
+          x_in = v_chk_oo_yz;
+      8'h6e:
+          x_in = v_chk_oo;
+      8'h6f:
+          x_in = v_chk_no_z;
+      8'h70:
+          x_in = v_chk_no_yz;
+      8'h71:
+          x_in = v_chk_no;
+      8'h72:
+          x_in = v_chk_ax_1;
+      8'h73:
+          x_in = v_chk_ax;
+      8'h74:
+          x_in = v_chk_ay_1;
+      8'h75:
+          x_in = v_chk_ay;
+      8'h76:
+          x_in = v_chk_az_1;
+      8'h77:
+          x_in = v_chk_az;
+      8'h78:
+          x_in = v_chk_nn_abs;
+      8'h79:
+          x_in = v_chk_nn_margin;
+      8'h7a:
+          x_in = v_chk_oo_abs;
+      8'h7b:
+          x_in = v_chk_oo_margin;
+      8'h7c:
+          x_in = v_chk_oo_fold;
+      8'h7d:
+          x_in = v_chk_no_abs;
+      8'h7e:
+          x_in = v_chk_no_margin;
+      8'h7f:
+          x_in = v_chk_no_fold;
+      8'h80:
+          x_in = v_chk_ax_abs;
+      8'h81:
+          x_in = v_chk_ax_margin;
+      8'h82:
+          x_in = v_chk_ax_fold;
+      8'h83:
+          x_in = v_chk_ay_abs;
+      8'h84:
+          x_in = v_chk_ay_margin;
+      8'h85:
+          x_in = v_chk_ay_fold;
+      8'h86:
+          x_in = v_chk_az_abs;
+      8'h87:
+          x_in = v_chk_az_margin;
+      8'h88:
+          x_in = v_pose_margin;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     y_in = 16'h0000;
-    casez (word[16:10])
-      7'h00:
+    casez (word[18:11])
+      8'h00:
           y_in = v_px;
-      7'h01:
+      8'h01:
           y_in = v_py;
-      7'h02:
+      8'h02:
           y_in = v_pz;
-      7'h03:
+      8'h03:
           y_in = v_nx;
-      7'h04:
+      8'h04:
           y_in = v_ny;
-      7'h05:
+      8'h05:
           y_in = v_nz;
-      7'h06:
+      8'h06:
           y_in = v_ox;
-      7'h07:
+      8'h07:
           y_in = v_oy;
-      7'h08:
+      8'h08:
           y_in = v_oz;
-      7'h09:
+      8'h09:
           y_in = v_ax;
-      7'h0a:
+      8'h0a:
           y_in = v_ay;
-      7'h0b:
+      8'h0b:
           y_in = v_az;
-      7'h0c:
+      8'h0c:
           y_in = v_cur1;
-      7'h0d:
+      8'h0d:
           y_in = v_cur2;
-      7'h0e:
+      8'h0e:
           y_in = v_cur3;
-      7'h0f:
+      8'h0f:
           y_in = v_cur4;
-      7'h10:
+      8'h10:
           y_in = v_cur5;
-      7'h11:
+      8'h11:
           y_in = v_cur6;
-      7'h12:
+      8'h12:
           y_in = 16'h0000;
-      7'h13:
+      8'h13:
           y_in = 16'h1000;
-      7'h14:
+      8'h14:
           y_in = 16'hf000;
-      7'h15:
+      8'h15:
           y_in = 16'h0733;
-      7'h16:
+      8'h16:
           y_in = 16'hfd1f;
-      7'h17:
+      8'h17:
           y_in = 16'he30a;
-      7'h18:
+      8'h18:
           y_in = 16'h1ccd;
-      7'h19:
+      8'h19:
           y_in = 16'h1000;
-      7'h1a:
+      8'h1a:
           y_in = 16'h0800;
-      7'h1b:
+      8'h1b:
           y_in = 16'hf800;
-      7'h1c:
+      8'h1c:
           y_in = 16'h3244;
-      7'h1d:
+      8'h1d:
           y_in = 16'h0004;
-      7'h1e:
+      8'h1e:
           y_in = 16'h0004;
-      7'h1f:
+      8'h1f:
+          y_in = 16'h0004;
+      8'h20:
           y_in = v_c_cur1;
-      7'h20:
+      8'h21:
           y_in = v_s_cur1;
-      7'h21:
+      8'h22:
           y_in = v_c_cur3;
-      7'h22:
+      8'h23:
           y_in = v_s_cur4;
-      7'h23:
+      8'h24:
           y_in = v_mc_cur4;
-      7'h24:
+      8'h25:
           y_in = v_mny;
-      7'h25:
+      8'h26:
           y_in = v_moy;
-      7'h26:
+      8'h27:
           y_in = v_may;
-      7'h27:
+      8'h28:
           y_in = v_pwx;
-      7'h28:
+      8'h29:
           y_in = v_pwy;
-      7'h29:
+      8'h2a:
           y_in = v_pwz;
-      7'h2a:
+      8'h2b:
           y_in = v_l1_minus_pwz;
-      7'h2b:
+      8'h2c:
           y_in = v_pwy_s_cur1;
-      7'h2c:
+      8'h2d:
           y_in = v_u_shoulder;
-      7'h2d:
+      8'h2e:
           y_in = v_rho;
-      7'h2e:
+      8'h2f:
           y_in = v_phi1;
-      7'h2f:
+      8'h30:
           y_in = v_phi1_flip;
-      7'h30:
+      8'h31:
           y_in = v_theta1_reg;
-      7'h31:
+      8'h32:
           y_in = v_shoulder_margin;
-      7'h32:
+      8'h33:
           y_in = v_theta1;
-      7'h33:
+      8'h34:
           y_in = v_H4;
-      7'h34:
+      8'h35:
           y_in = v_H1_y;
-      7'h35:
+      8'h36:
           y_in = v_H1_xy;
-      7'h36:
+      8'h37:
           y_in = v_H1;
-      7'h37:
+      8'h38:
           y_in = v_C3_mag;
-      7'h38:
+      8'h39:
           y_in = v_C3;
-      7'h39:
+      8'h3a:
           y_in = v_theta3;
-      7'h3a:
+      8'h3b:
           y_in = v_H2;
-      7'h3b:
+      8'h3c:
           y_in = v_H3;
-      7'h3c:
+      8'h3d:
           y_in = v_minus_H3;
-      7'h3d:
+      8'h3e:
           y_in = v_minus_H3_H4;
-      7'h3e:
+      8'h3f:
           y_in = v_H5;
-      7'h3f:
+      8'h40:
           y_in = v_H3_g;
-      7'h40:
+      8'h41:
           y_in = v_H6;
-      7'h41:
+      8'h42:
           y_in = v_minus_H5;
-      7'h42:
+      8'h43:
           y_in = v_minus_H6;
-      7'h43:
+      8'h44:
           y_in = v_theta2;
-      7'h44:
+      8'h45:
           y_in = v_psi;
-      7'h45:
+      8'h46:
           y_in = v_H7;
-      7'h46:
+      8'h47:
           y_in = v_nb_z;
-      7'h47:
+      8'h48:
           y_in = v_o1x;
-      7'h48:
+      8'h49:
           y_in = v_ob_z;
-      7'h49:
+      8'h4a:
           y_in = v_a1x;
-      7'h4a:
+      8'h4b:
           y_in = v_ab_z;
-      7'h4b:
+      8'h4c:
           y_in = v_H8;
-      7'h4c:
+      8'h4d:
           y_in = v_nb_y;
-      7'h4d:
+      8'h4e:
           y_in = v_ob_x;
-      7'h4e:
+      8'h4f:
           y_in = v_ob_y;
-      7'h4f:
+      8'h50:
           y_in = v_ab_x;
-      7'h50:
+      8'h51:
           y_in = v_ab_y;
-      7'h51:
+      8'h52:
           y_in = v_abx_mc_cur4;
-      7'h52:
+      8'h53:
           y_in = v_u_wrist;
-      7'h53:
+      8'h54:
           y_in = v_minus_ab_x;
-      7'h54:
+      8'h55:
           y_in = v_s5_mag;
-      7'h55:
+      8'h56:
           y_in = v_phi4;
-      7'h56:
+      8'h57:
           y_in = v_phi4_flip;
-      7'h57:
+      8'h58:
           y_in = v_theta4_reg;
-      7'h58:
+      8'h59:
           y_in = v_S5;
-      7'h59:
+      8'h5a:
           y_in = v_theta5;
-      7'h5a:
+      8'h5b:
           y_in = v_wrist_n;
-      7'h5b:
+      8'h5c:
           y_in = v_minus_ob_y;
-      7'h5c:
+      8'h5d:
           y_in = v_wrist_o;
-      7'h5d:
+      8'h5e:
           y_in = v_theta6_vec;
-      7'h5e:
+      8'h5f:
           y_in = v_wrist_margin;
-      7'h5f:
+      8'h60:
           y_in = v_theta4;
-      7'h60:
+      8'h61:
           y_in = v_sing_n;
-      7'h61:
+      8'h62:
           y_in = v_minus_ob_x;
-      7'h62:
+      8'h63:
           y_in = v_wrist_sum;
-      7'h63:
+      8'h64:
           y_in = v_wrist_rest;
-      7'h64:
+      8'h65:
           y_in = v_theta6_sing;
-      7'h65:
+      8'h66:
           y_in = v_theta6;
+      8'h67:
+          y_in = v_mnx;
+      8'h68:
+          y_in = v_mnz;
+      8'h69:
+          y_in = v_chk_nn_z;
+      8'h6a:
+          y_in = v_chk_nn_yz;
+      8'h6b:
+          y_in = v_chk_nn;
+      8'h6c:
+          y_in = v_chk_oo_z;
+      8'h6d:
+          y_in = v_chk_oo_yz;
+      8'h6e:
+          y_in = v_chk_oo;
+      8'h6f:
+          y_in = v_chk_no_z;
+      8'h70:
+          y_in = v_chk_no_yz;
+      8'h71:
+          y_in = v_chk_no;
+      8'h72:
+          y_in = v_chk_ax_1;
+      8'h73:
+          y_in = v_chk_ax;
+      8'h74:
+          y_in = v_chk_ay_1;
+      8'h75:
+          y_in = v_chk_ay;
+      8'h76:
+          y_in = v_chk_az_1;
+      8'h77:
+          y_in = v_chk_az;
+      8'h78:
+          y_in = v_chk_nn_abs;
+      8'h79:
+          y_in = v_chk_nn_margin;
+      8'h7a:
+          y_in = v_chk_oo_abs;
+      8'h7b:
+          y_in = v_chk_oo_margin;
+      8'h7c:
+          y_in = v_chk_oo_fold;
+      8'h7d:
+          y_in = v_chk_no_abs;
+      8'h7e:
+          y_in = v_chk_no_margin;
+      8'h7f:
+          y_in = v_chk_no_fold;
+      8'h80:
+          y_in = v_chk_ax_abs;
+      8'h81:
+          y_in = v_chk_ax_margin;
+      8'h82:
+          y_in = v_chk_ax_fold;
+      8'h83:
+          y_in = v_chk_ay_abs;
+      8'h84:
+          y_in = v_chk_ay_margin;
+      8'h85:
+          y_in = v_chk_ay_fold;
+      8'h86:
+          y_in = v_chk_az_abs;
+      8'h87:
+          y_in = v_chk_az_margin;
+      8'h88:
+          y_in = v_pose_margin;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     z_in = 16'h0000;
-    casez (word[23:17])
-      7'h00:
+    casez (word[26:19])
+      8'h00:
           z_in = v_px;
-      7'h01:
+      8'h01:
           z_in = v_py;
-      7'h02:
+      8'h02:
           z_in = v_pz;
-      7'h03:
+      8'h03:
           z_in = v_nx;
-      7'h04:
+      8'h04:
           z_in = v_ny;
-      7'h05:
+      8'h05:
           z_in = v_nz;
-      7'h06:
+      8'h06:
           z_in = v_ox;
-      7'h07:
+      8'h07:
           z_in = v_oy;
-      7'h08:
+      8'h08:
           z_in = v_oz;
-      7'h09:
+      8'h09:
           z_in = v_ax;
-      7'h0a:
+      8'h0a:
           z_in = v_ay;
-      7'h0b:
+      8'h0b:
           z_in = v_az;
-      7'h0c:
+      8'h0c:
           z_in = v_cur1;
-      7'h0d:
+      8'h0d:
           z_in = v_cur2;
-      7'h0e:
+      8'h0e:
           z_in = v_cur3;
-      7'h0f:
+      8'h0f:
           z_in = v_cur4;
-      7'h10:
+      8'h10:
           z_in = v_cur5;
-      7'h11:
+      8'h11:
           z_in = v_cur6;
-      7'h12:
+      8'h12:
           z_in = 16'h0000;
-      7'h13:
+      8'h13:
           z_in = 16'h1000;
-      7'h14:
+      8'h14:
           z_in = 16'hf000;
-      7'h15:
+      8'h15:
           z_in = 16'h0733;
-      7'h16:
+      8'h16:
           z_in = 16'hfd1f;
-      7'h17:
+      8'h17:
           z_in = 16'he30a;
-      7'h18:
+      8'h18:
           z_in = 16'h1ccd;
-      7'h19:
+      8'h19:
           z_in = 16'h1000;
-      7'h1a:
+      8'h1a:
           z_in = 16'h0800;
-      7'h1b:
+      8'h1b:
           z_in = 16'hf800;
-      7'h1c:
+      8'h1c:
           z_in = 16'h3244;
-      7'h1d:
+      8'h1d:
           z_in = 16'h0004;
-      7'h1e:
+      8'h1e:
           z_in = 16'h0004;
-      7'h1f:
+      8'h1f:
+          z_in = 16'h0004;
+      8'h20:
           z_in = v_c_cur1;
-      7'h20:
+      8'h21:
           z_in = v_s_cur1;
-      7'h21:
+      8'h22:
           z_in = v_c_cur3;
-      7'h22:
+      8'h23:
           z_in = v_s_cur4;
-      7'h23:
+      8'h24:
           z_in = v_mc_cur4;
-      7'h24:
+      8'h25:
           z_in = v_mny;
-      7'h25:
+      8'h26:
           z_in = v_moy;
-      7'h26:
+      8'h27:
           z_in = v_may;
-      7'h27:
+      8'h28:
           z_in = v_pwx;
-      7'h28:
+      8'h29:
           z_in = v_pwy;
-      7'h29:
+      8'h2a:
           z_in = v_pwz;
-      7'h2a:
+      8'h2b:
           z_in = v_l1_minus_pwz;
-      7'h2b:
+      8'h2c:
           z_in = v_pwy_s_cur1;
-      7'h2c:
+      8'h2d:
           z_in = v_u_shoulder;
-      7'h2d:
+      8'h2e:
           z_in = v_rho;
-      7'h2e:
+      8'h2f:
           z_in = v_phi1;
-      7'h2f:
+      8'h30:
           z_in = v_phi1_flip;
-      7'h30:
+      8'h31:
           z_in = v_theta1_reg;
-      7'h31:
+      8'h32:
           z_in = v_shoulder_margin;
-      7'h32:
+      8'h33:
           z_in = v_theta1;
-      7'h33:
+      8'h34:
           z_in = v_H4;
-      7'h34:
+      8'h35:
           z_in = v_H1_y;
-      7'h35:
+      8'h36:
           z_in = v_H1_xy;
-      7'h36:
+      8'h37:
           z_in = v_H1;
-      7'h37:
+      8'h38:
           z_in = v_C3_mag;
-      7'h38:
+      8'h39:
           z_in = v_C3;
-      7'h39:
+      8'h3a:
           z_in = v_theta3;
-      7'h3a:
+      8'h3b:
           z_in = v_H2;
-      7'h3b:
+      8'h3c:
           z_in = v_H3;
-      7'h3c:
+      8'h3d:
           z_in = v_minus_H3;
-      7'h3d:
+      8'h3e:
           z_in = v_minus_H3_H4;
-      7'h3e:
+      8'h3f:
           z_in = v_H5;
-      7'h3f:
+      8'h40:
           z_in = v_H3_g;
-      7'h40:
+      8'h41:
           z_in = v_H6;
-      7'h41:
+      8'h42:
           z_in = v_minus_H5;
-      7'h42:
+      8'h43:
           z_in = v_minus_H6;
-      7'h43:
+      8'h44:
           z_in = v_theta2;
-      7'h44:
+      8'h45:
           z_in = v_psi;
-      7'h45:
+      8'h46:
           z_in = v_H7;
-      7'h46:
+      8'h47:
           z_in = v_nb_z;
-      7'h47:
+      8'h48:
           z_in = v_o1x;
-      7'h48:
+      8'h49:
           z_in = v_ob_z;
-      7'h49:
+      8'h4a:
           z_in = v_a1x;
-      7'h4a:
+      8'h4b:
           z_in = v_ab_z;
-      7'h4b:
+      8'h4c:
           z_in = v_H8;
-      7'h4c:
+      8'h4d:
           z_in = v_nb_y;
-      7'h4d:
+      8'h4e:
           z_in = v_ob_x;
-      7'h4e:
+      8'h4f:
           z_in = v_ob_y;
-      7'h4f:
+      8'h50:
           z_in = v_ab_x;
-      7'h50:
+      8'h51:
           z_in = v_ab_y;
-      7'h51:
+      8'h52:
           z_in = v_abx_mc_cur4;
-      7'h52:
+      8'h53:
           z_in = v_u_wrist;
-      7'h53:
+      8'h54:
           z_in = v_minus_ab_x;
-      7'h54:
+      8'h55:
           z_in = v_s5_mag;
-      7'h55:
+      8'h56:
           z_in = v_phi4;
-      7'h56:
+      8'h57:
           z_in = v_phi4_flip;
-      7'h57:
+      8'h58:
           z_in = v_theta4_reg;
-      7'h58:
+      8'h59:
           z_in = v_S5;
-      7'h59:
+      8'h5a:
           z_in = v_theta5;
-      7'h5a:
+      8'h5b:
           z_in = v_wrist_n;
-      7'h5b:
+      8'h5c:
           z_in = v_minus_ob_y;
-      7'h5c:
+      8'h5d:
           z_in = v_wrist_o;
-      7'h5d:
+      8'h5e:
           z_in = v_theta6_vec;
-      7'h5e:
+      8'h5f:
           z_in = v_wrist_margin;
-      7'h5f:
+      8'h60:
           z_in = v_theta4;
-      7'h60:
+      8'h61:
           z_in = v_sing_n;
-      7'h61:
+      8'h62:
           z_in = v_minus_ob_x;
-      7'h62:
+      8'h63:
           z_in = v_wrist_sum;
-      7'h63:
+      8'h64:
           z_in = v_wrist_rest;
-      7'h64:
+      8'h65:
           z_in = v_theta6_sing;
-      7'h65:
+      8'h66:
           z_in = v_theta6;
+      8'h67:
+          z_in = v_mnx;
+      8'h68:
+          z_in = v_mnz;
+      8'h69:
+          z_in = v_chk_nn_z;
+      8'h6a:
+          z_in = v_chk_nn_yz;
+      8'h6b:
+          z_in = v_chk_nn;
+      8'h6c:
+          z_in = v_chk_oo_z;
+      8'h6d:
+          z_in = v_chk_oo_yz;
+      8'h6e:
+          z_in = v_chk_oo;
+      8'h6f:
+          z_in = v_chk_no_z;
+      8'h70:
+          z_in = v_chk_no_yz;
+      8'h71:
+          z_in = v_chk_no;
+      8'h72:
+          z_in = v_chk_ax_1;
+      8'h73:
+          z_in = v_chk_ax;
+      8'h74:
+          z_in = v_chk_ay_1;
+      8'h75:
+          z_in = v_chk_ay;
+      8'h76:
+          z_in = v_chk_az_1;
+      8'h77:
+          z_in = v_chk_az;
+      8'h78:
+          z_in = v_chk_nn_abs;
+      8'h79:
+          z_in = v_chk_nn_margin;
+      8'h7a:
+          z_in = v_chk_oo_abs;
+      8'h7b:
+          z_in = v_chk_oo_margin;
+      8'h7c:
+          z_in = v_chk_oo_fold;
+      8'h7d:
+          z_in = v_chk_no_abs;
+      8'h7e:
+          z_in = v_chk_no_margin;
+      8'h7f:
+          z_in = v_chk_no_fold;
+      8'h80:
+          z_in = v_chk_ax_abs;
+      8'h81:
+          z_in = v_chk_ax_margin;
+      8'h82:
+          z_in = v_chk_ax_fold;
+      8'h83:
+          z_in = v_chk_ay_abs;
+      8'h84:
+          z_in = v_chk_ay_margin;
+      8'h85:
+          z_in = v_chk_ay_fold;
+      8'h86:
+          z_in = v_chk_az_abs;
+      8'h87:
+          z_in = v_chk_az_margin;
+      8'h88:
+          z_in = v_pose_margin;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     a_in = 16'h0000;
-    casez (word[34:28])
-      7'h00:
+    casez (word[38:31])
+      8'h00:
           a_in = v_px;
-      7'h01:
+      8'h01:
           a_in = v_py;
-      7'h02:
+      8'h02:
           a_in = v_pz;
-      7'h03:
+      8'h03:
           a_in = v_nx;
-      7'h04:
+      8'h04:
           a_in = v_ny;
-      7'h05:
+      8'h05:
           a_in = v_nz;
-      7'h06:
+      8'h06:
           a_in = v_ox;
-      7'h07:
+      8'h07:
           a_in = v_oy;
-      7'h08:
+      8'h08:
           a_in = v_oz;
-      7'h09:
+      8'h09:
           a_in = v_ax;
-      7'h0a:
+      8'h0a:
           a_in = v_ay;
-      7'h0b:
+      8'h0b:
           a_in = v_az;
-      7'h0c:
+      8'h0c:
           a_in = v_cur1;
-      7'h0d:
+      8'h0d:
           a_in = v_cur2;
-      7'h0e:
+      8'h0e:
           a_in = v_cur3;
-      7'h0f:
+      8'h0f:
           a_in = v_cur4;
-      7'h10:
+      8'h10:
           a_in = v_cur5;
-      7'h11:
+      8'h11:
           a_in = v_cur6;
-      7'h12:
+      8'h12:
           a_in = 16'h0000;
-      7'h13:
+      8'h13:
           a_in = 16'h1000;
-      7'h14:
+      8'h14:
           a_in = 16'hf000;
-      7'h15:
+      8'h15:
           a_in = 16'h0733;
-      7'h16:
+      8'h16:
           a_in = 16'hfd1f;
-      7'h17:
+      8'h17:
           a_in = 16'he30a;
-      7'h18:
+      8'h18:
           a_in = 16'h1ccd;
-      7'h19:
+      8'h19:
           a_in = 16'h1000;
-      7'h1a:
+      8'h1a:
           a_in = 16'h0800;
-      7'h1b:
+      8'h1b:
           a_in = 16'hf800;
-      7'h1c:
+      8'h1c:
           a_in = 16'h3244;
-      7'h1d:
+      8'h1d:
           a_in = 16'h0004;
-      7'h1e:
+      8'h1e:
           a_in = 16'h0004;
-      7'h1f:
+      8'h1f:
+          a_in = 16'h0004;
+      8'h20:
           a_in = v_c_cur1;
-      7'h20:
+      8'h21:
           a_in = v_s_cur1;
-      7'h21:
+      8'h22:
           a_in = v_c_cur3;
-      7'h22:
+      8'h23:
           a_in = v_s_cur4;
-      7'h23:
+      8'h24:
           a_in = v_mc_cur4;
-      7'h24:
+      8'h25:
           a_in = v_mny;
-      7'h25:
+      8'h26:
           a_in = v_moy;
-      7'h26:
+      8'h27:
           a_in = v_may;
-      7'h27:
+      8'h28:
           a_in = v_pwx;
-      7'h28:
+      8'h29:
           a_in = v_pwy;
-      7'h29:
+      8'h2a:
           a_in = v_pwz;
-      7'h2a:
+      8'h2b:
           a_in = v_l1_minus_pwz;
-      7'h2b:
+      8'h2c:
           a_in = v_pwy_s_cur1;
-      7'h2c:
+      8'h2d:
           a_in = v_u_shoulder;
-      7'h2d:
+      8'h2e:
           a_in = v_rho;
-      7'h2e:
+      8'h2f:
           a_in = v_phi1;
-      7'h2f:
+      8'h30:
           a_in = v_phi1_flip;
-      7'h30:
+      8'h31:
           a_in = v_theta1_reg;
-      7'h31:
+      8'h32:
           a_in = v_shoulder_margin;
-      7'h32:
+      8'h33:
           a_in = v_theta1;
-      7'h33:
+      8'h34:
           a_in = v_H4;
-      7'h34:
+      8'h35:
           a_in = v_H1_y;
-      7'h35:
+      8'h36:
           a_in = v_H1_xy;
-      7'h36:
+      8'h37:
           a_in = v_H1;
-      7'h37:
+      8'h38:
           a_in = v_C3_mag;
-      7'h38:
+      8'h39:
           a_in = v_C3;
-      7'h39:
+      8'h3a:
           a_in = v_theta3;
-      7'h3a:
+      8'h3b:
           a_in = v_H2;
-      7'h3b:
+      8'h3c:
           a_in = v_H3;
-      7'h3c:
+      8'h3d:
           a_in = v_minus_H3;
-      7'h3d:
+      8'h3e:
           a_in = v_minus_H3_H4;
-      7'h3e:
+      8'h3f:
           a_in = v_H5;
-      7'h3f:
+      8'h40:
           a_in = v_H3_g;
-      7'h40:
+      8'h41:
           a_in = v_H6;
-      7'h41:
+      8'h42:
           a_in = v_minus_H5;
-      7'h42:
+      8'h43:
           a_in = v_minus_H6;
-      7'h43:
+      8'h44:
           a_in = v_theta2;
-      7'h44:
+      8'h45:
           a_in = v_psi;
-      7'h45:
+      8'h46:
           a_in = v_H7;
-      7'h46:
+      8'h47:
           a_in = v_nb_z;
-      7'h47:
+      8'h48:
           a_in = v_o1x;
-      7'h48:
+      8'h49:
           a_in = v_ob_z;
-      7'h49:
+      8'h4a:
           a_in = v_a1x;
-      7'h4a:
+      8'h4b:
           a_in = v_ab_z;
-      7'h4b:
+      8'h4c:
           a_in = v_H8;
-      7'h4c:
+      8'h4d:
           a_in = v_nb_y;
-      7'h4d:
+      8'h4e:
           a_in = v_ob_x;
-      7'h4e:
+      8'h4f:
           a_in = v_ob_y;
-      7'h4f:
+      8'h50:
           a_in = v_ab_x;
-      7'h50:
+      8'h51:
           a_in = v_ab_y;
-      7'h51:
+      8'h52:
           a_in = v_abx_mc_cur4;
-      7'h52:
+      8'h53:
           a_in = v_u_wrist;
-      7'h53:
+      8'h54:
           a_in = v_minus_ab_x;
-      7'h54:
+      8'h55:
           a_in = v_s5_mag;
-      7'h55:
+      8'h56:
           a_in = v_phi4;
-      7'h56:
+      8'h57:
           a_in = v_phi4_flip;
-      7'h57:
+      8'h58:
           a_in = v_theta4_reg;
-      7'h58:
+      8'h59:
           a_in = v_S5;
-      7'h59:
+      8'h5a:
           a_in = v_theta5;
-      7'h5a:
+      8'h5b:
           a_in = v_wrist_n;
-      7'h5b:
+      8'h5c:
           a_in = v_minus_ob_y;
-      7'h5c:
+      8'h5d:
           a_in = v_wrist_o;
-      7'h5d:
+      8'h5e:
           a_in = v_theta6_vec;
-      7'h5e:
+      8'h5f:
           a_in = v_wrist_margin;
-      7'h5f:
+      8'h60:
           a_in = v_theta4;
-      7'h60:
+      8'h61:
           a_in = v_sing_n;
-      7'h61:
+      8'h62:
           a_in = v_minus_ob_x;
-      7'h62:
+      8'h63:
           a_in = v_wrist_sum;
-      7'h63:
+      8'h64:
           a_in = v_wrist_rest;
-      7'h64:
+      8'h65:
           a_in = v_theta6_sing;
-      7'h65:
+      8'h66:
           a_in = v_theta6;
+      8'h67:
+          a_in = v_mnx;
+      8'h68:
+          a_in = v_mnz;
+      8'h69:
+          a_in = v_chk_nn_z;
+      8'h6a:
+          a_in = v_chk_nn_yz;
+      8'h6b:
+          a_in = v_chk_nn;
+      8'h6c:
+          a_in = v_chk_oo_z;
+      8'h6d:
+          a_in = v_chk_oo_yz;
+      8'h6e:
+          a_in = v_chk_oo;
+      8'h6f:
+          a_in = v_chk_no_z;
+      8'h70:
+          a_in = v_chk_no_yz;
+      8'h71:
+          a_in = v_chk_no;
+      8'h72:
+          a_in = v_chk_ax_1;
+      8'h73:
+          a_in = v_chk_ax;
+      8'h74:
+          a_in = v_chk_ay_1;
+      8'h75:
+          a_in = v_chk_ay;
+      8'h76:
+          a_in = v_chk_az_1;
+      8'h77:
+          a_in = v_chk_az;
+      8'h78:
+          a_in = v_chk_nn_abs;
+      8'h79:
+          a_in = v_chk_nn_margin;
+      8'h7a:
+          a_in = v_chk_oo_abs;
+      8'h7b:
+          a_in = v_chk_oo_margin;
+      8'h7c:
+          a_in = v_chk_oo_fold;
+      8'h7d:
+          a_in = v_chk_no_abs;
+      8'h7e:
+          a_in = v_chk_no_margin;
+      8'h7f:
+          a_in = v_chk_no_fold;
+      8'h80:
+          a_in = v_chk_ax_abs;
+      8'h81:
+          a_in = v_chk_ax_margin;
+      8'h82:
+          a_in = v_chk_ax_fold;
+      8'h83:
+          a_in = v_chk_ay_abs;
+      8'h84:
+          a_in = v_chk_ay_margin;
+      8'h85:
+          a_in = v_chk_ay_fold;
+      8'h86:
+          a_in = v_chk_az_abs;
+      8'h87:
+          a_in = v_chk_az_margin;
+      8'h88:
+          a_in = v_pose_margin;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     b_in = 16'h0000;
-    casez (word[41:35])
-      7'h00:
+    casez (word[46:39])
+      8'h00:
           b_in = v_px;
-      7'h01:
+      8'h01:
           b_in = v_py;
-      7'h02:
+      8'h02:
           b_in = v_pz;
-      7'h03:
+      8'h03:
           b_in = v_nx;
-      7'h04:
+      8'h04:
           b_in = v_ny;
-      7'h05:
+      8'h05:
           b_in = v_nz;
-      7'h06:
+      8'h06:
           b_in = v_ox;
-      7'h07:
+      8'h07:
           b_in = v_oy;
-      7'h08:
+      8'h08:
           b_in = v_oz;
-      7'h09:
+      8'h09:
           b_in = v_ax;
-      7'h0a:
+      8'h0a:
           b_in = v_ay;
-      7'h0b:
+      8'h0b:
           b_in = v_az;
-      7'h0c:
+      8'h0c:
           b_in = v_cur1;
-      7'h0d:
+      8'h0d:
           b_in = v_cur2;
-      7'h0e:
+      8'h0e:
           b_in = v_cur3;
-      7'h0f:
+      8'h0f:
           b_in = v_cur4;
-      7'h10:
+      8'h10:
           b_in = v_cur5;
-      7'h11:
+      8'h11:
           b_in = v_cur6;
-      7'h12:
+      8'h12:
           b_in = 16'h0000;
-      7'h13:
+      8'h13:
           b_in = 16'h1000;
-      7'h14:
+      8'h14:
           b_in = 16'hf000;
-      7'h15:
+      8'h15:
           b_in = 16'h0733;
-      7'h16:
+      8'h16:
           b_in = 16'hfd1f;
-      7'h17:
+      8'h17:
           b_in = 16'he30a;
-      7'h18:
+      8'h18:
           b_in = 16'h1ccd;
-      7'h19:
+      8'h19:
           b_in = 16'h1000;
-      7'h1a:
+      8'h1a:
           b_in = 16'h0800;
-      7'h1b:
+      8'h1b:
           b_in = 16'hf800;
-      7'h1c:
+      8'h1c:
           b_in = 16'h3244;
-      7'h1d:
+      8'h1d:
           b_in = 16'h0004;
-      7'h1e:
+      8'h1e:
           b_in = 16'h0004;
-      7'h1f:
+      8'h1f:
+          b_in = 16'h0004;
+      8'h20:
           b_in = v_c_cur1;
-      7'h20:
+      8'h21:
           b_in = v_s_cur1;
-      7'h21:
+      8'h22:
           b_in = v_c_cur3;
-      7'h22:
+      8'h23:
           b_in = v_s_cur4;
-      7'h23:
+      8'h24:
           b_in = v_mc_cur4;
-      7'h24:
+      8'h25:
           b_in = v_mny;
-      7'h25:
+      8'h26:
           b_in = v_moy;
-      7'h26:
+      8'h27:
           b_in = v_may;
-      7'h27:
+      8'h28:
           b_in = v_pwx;
-      7'h28:
+      8'h29:
           b_in = v_pwy;
-      7'h29:
+      8'h2a:
           b_in = v_pwz;
-      7'h2a:
+      8'h2b:
           b_in = v_l1_minus_pwz;
-      7'h2b:
+      8'h2c:
           b_in = v_pwy_s_cur1;
-      7'h2c:
+      8'h2d:
           b_in = v_u_shoulder;
-      7'h2d:
+      8'h2e:
           b_in = v_rho;
-      7'h2e:
+      8'h2f:
           b_in = v_phi1;
-      7'h2f:
+      8'h30:
           b_in = v_phi1_flip;
-      7'h30:
+      8'h31:
           b_in = v_theta1_reg;
-      7'h31:
+      8'h32:
           b_in = v_shoulder_margin;
-      7'h32:
+      8'h33:
           b_in = v_theta1;
-      7'h33:
+      8'h34:
           b_in = v_H4;
-      7'h34:
+      8'h35:
           b_in = v_H1_y;
-      7'h35:
+      8'h36:
           b_in = v_H1_xy;
-      7'h36:
+      8'h37:
           b_in = v_H1;
-      7'h37:
+      8'h38:
           b_in = v_C3_mag;
-      7'h38:
+      8'h39:
           b_in = v_C3;
-      7'h39:
+      8'h3a:
           b_in = v_theta3;
-      7'h3a:
+      8'h3b:
           b_in = v_H2;
-      7'h3b:
+      8'h3c:
           b_in = v_H3;
-      7'h3c:
+      8'h3d:
           b_in = v_minus_H3;
-      7'h3d:
+      8'h3e:
           b_in = v_minus_H3_H4;
-      7'h3e:
+      8'h3f:
           b_in = v_H5;
-      7'h3f:
+      8'h40:
           b_in = v_H3_g;
-      7'h40:
+      8'h41:
           b_in = v_H6;
-      7'h41:
+      8'h42:
           b_in = v_minus_H5;
-      7'h42:
+      8'h43:
           b_in = v_minus_H6;
-      7'h43:
+      8'h44:
           b_in = v_theta2;
-      7'h44:
+      8'h45:
           b_in = v_psi;
-      7'h45:
+      8'h46:
           b_in = v_H7;
-      7'h46:
+      8'h47:
           b_in = v_nb_z;
-      7'h47:
+      8'h48:
           b_in = v_o1x;
-      7'h48:
+      8'h49:
           b_in = v_ob_z;
-      7'h49:
+      8'h4a:
           b_in = v_a1x;
-      7'h4a:
+      8'h4b:
           b_in = v_ab_z;
-      7'h4b:
+      8'h4c:
           b_in = v_H8;
-      7'h4c:
+      8'h4d:
           b_in = v_nb_y;
-      7'h4d:
+      8'h4e:
           b_in = v_ob_x;
-      7'h4e:
+      8'h4f:
           b_in = v_ob_y;
-      7'h4f:
+      8'h50:
           b_in = v_ab_x;
-      7'h50:
+      8'h51:
           b_in = v_ab_y;
-      7'h51:
+      8'h52:
           b_in = v_abx_mc_cur4;
-      7'h52:
+      8'h53:
           b_in = v_u_wrist;
-      7'h53:
+      8'h54:
           b_in = v_minus_ab_x;
-      7'h54:
+      8'h55:
           b_in = v_s5_mag;
-      7'h55:
+      8'h56:
           b_in = v_phi4;
-      7'h56:
+      8'h57:
           b_in = v_phi4_flip;
-      7'h57:
+      8'h58:
           b_in = v_theta4_reg;
-      7'h58:
+      8'h59:
           b_in = v_S5;
-      7'h59:
+      8'h5a:
           b_in = v_theta5;
-      7'h5a:
+      8'h5b:
           b_in = v_wrist_n;
-      7'h5b:
+      8'h5c:
           b_in = v_minus_ob_y;
-      7'h5c:
+      8'h5d:
           b_in = v_wrist_o;
-      7'h5d:
+      8'h5e:
           b_in = v_theta6_vec;
-      7'h5e:
+      8'h5f:
           b_in = v_wrist_margin;
-      7'h5f:
+      8'h60:
           b_in = v_theta4;
-      7'h60:
+      8'h61:
           b_in = v_sing_n;
-      7'h61:
+      8'h62:
           b_in = v_minus_ob_x;
-      7'h62:
+      8'h63:
           b_in = v_wrist_sum;
-      7'h63:
+      8'h64:
           b_in = v_wrist_rest;
-      7'h64:
+      8'h65:
           b_in = v_theta6_sing;
-      7'h65:
+      8'h66:
           b_in = v_theta6;
+      8'h67:
+          b_in = v_mnx;
+      8'h68:
+          b_in = v_mnz;
+      8'h69:
+          b_in = v_chk_nn_z;
+      8'h6a:
+          b_in = v_chk_nn_yz;
+      8'h6b:
+          b_in = v_chk_nn;
+      8'h6c:
+          b_in = v_chk_oo_z;
+      8'h6d:
+          b_in = v_chk_oo_yz;
+      8'h6e:
+          b_in = v_chk_oo;
+      8'h6f:
+          b_in = v_chk_no_z;
+      8'h70:
+          b_in = v_chk_no_yz;
+      8'h71:
+          b_in = v_chk_no;
+      8'h72:
+          b_in = v_chk_ax_1;
+      8'h73:
+          b_in = v_chk_ax;
+      8'h74:
+          b_in = v_chk_ay_1;
+      8'h75:
+          b_in = v_chk_ay;
+      8'h76:
+          b_in = v_chk_az_1;
+      8'h77:
+          b_in = v_chk_az;
+      8'h78:
+          b_in = v_chk_nn_abs;
+      8'h79:
+          b_in = v_chk_nn_margin;
+      8'h7a:
+          b_in = v_chk_oo_abs;
+      8'h7b:
+          b_in = v_chk_oo_margin;
+      8'h7c:
+          b_in = v_chk_oo_fold;
+      8'h7d:
+          b_in = v_chk_no_abs;
+      8'h7e:
+          b_in = v_chk_no_margin;
+      8'h7f:
+          b_in = v_chk_no_fold;
+      8'h80:
+          b_in = v_chk_ax_abs;
+      8'h81:
+          b_in = v_chk_ax_margin;
+      8'h82:
+          b_in = v_chk_ax_fold;
+      8'h83:
+          b_in = v_chk_ay_abs;
+      8'h84:
+          b_in = v_chk_ay_margin;
+      8'h85:
+          b_in = v_chk_ay_fold;
+      8'h86:
+          b_in = v_chk_az_abs;
+      8'h87:
+          b_in = v_chk_az_margin;
+      8'h88:
+          b_in = v_pose_margin;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     c_in = 16'h0000;
-    casez (word[48:42])
-      7'h00:
+    casez (word[54:47])
+      8'h00:
           c_in = v_px;
-      7'h01:
+      8'h01:
           c_in = v_py;
-      7'h02:
+      8'h02:
           c_in = v_pz;
-      7'h03:
+      8'h03:
           c_in = v_nx;
-      7'h04:
+      8'h04:
           c_in = v_ny;
-      7'h05:
+      8'h05:
           c_in = v_nz;
-      7'h06:
+      8'h06:
           c_in = v_ox;
-      7'h07:
+      8'h07:
           c_in = v_oy;
-      7'h08:
+      8'h08:
           c_in = v_oz;
-      7'h09:
+      8'h09:
           c_in = v_ax;
-      7'h0a:
+      8'h0a:
           c_in = v_ay;
-      7'h0b:
+      8'h0b:
           c_in = v_az;
-      7'h0c:
+      8'h0c:
           c_in = v_cur1;
-      7'h0d:
+      8'h0d:
           c_in = v_cur2;
-      7'h0e:
+      8'h0e:
           c_in = v_cur3;
-      7'h0f:
+      8'h0f:
           c_in = v_cur4;
-      7'h10:
+      8'h10:
           c_in = v_cur5;
-      7'h11:
+      8'h11:
           c_in = v_cur6;
-      7'h12:
+      8'h12:
           c_in = 16'h0000;
-      7'h13:
+      8'h13:
           c_in = 16'h1000;
-      7'h14:
+      8'h14:
           c_in = 16'hf000;
-      7'h15:
+      8'h15:
           c_in = 16'h0733;
-      7'h16:
+      8'h16:
           c_in = 16'hfd1f;
-      7'h17:
+      8'h17:
           c_in = 16'he30a;
-      7'h18:
+      8'h18:
           c_in = 16'h1ccd;
-      7'h19:
+      8'h19:
           c_in = 16'h1000;
-      7'h1a:
+      8'h1a:
           c_in = 16'h0800;
-      7'h1b:
+      8'h1b:
           c_in = 16'hf800;
-      7'h1c:
+      8'h1c:
           c_in = 16'h3244;
-      7'h1d:
+      8'h1d:
           c_in = 16'h0004;
-      7'h1e:
+      8'h1e:
           c_in = 16'h0004;
-      7'h1f:
+      8'h1f:
+          c_in = 16'h0004;
+      8'h20:
           c_in = v_c_cur1;
-      7'h20:
+      8'h21:
           c_in = v_s_cur1;
-      7'h21:
+      8'h22:
           c_in = v_c_cur3;
-      7'h22:
+      8'h23:
           c_in = v_s_cur4;
-      7'h23:
+      8'h24:
           c_in = v_mc_cur4;
-      7'h24:
+      8'h25:
           c_in = v_mny;
-      7'h25:
+      8'h26:
           c_in = v_moy;
-      7'h26:
+      8'h27:
           c_in = v_may;
-      7'h27:
+      8'h28:
           c_in = v_pwx;
-      7'h28:
+      8'h29:
           c_in = v_pwy;
-      7'h29:
+      8'h2a:
           c_in = v_pwz;
-      7'h2a:
+      8'h2b:
           c_in = v_l1_minus_pwz;
-      7'h2b:
+      8'h2c:
           c_in = v_pwy_s_cur1;
-      7'h2c:
+      8'h2d:
           c_in = v_u_shoulder;
-      7'h2d:
+      8'h2e:
           c_in = v_rho;
-      7'h2e:
+      8'h2f:
           c_in = v_phi1;
-      7'h2f:
+      8'h30:
           c_in = v_phi1_flip;
-      7'h30:
+      8'h31:
           c_in = v_theta1_reg;
-      7'h31:
+      8'h32:
           c_in = v_shoulder_margin;
-      7'h32:
+      8'h33:
           c_in = v_theta1;
-      7'h33:
+      8'h34:
           c_in = v_H4;
-      7'h34:
+      8'h35:
           c_in = v_H1_y;
-      7'h35:
+      8'h36:
           c_in = v_H1_xy;
-      7'h36:
+      8'h37:
           c_in = v_H1;
-      7'h37:
+      8'h38:
           c_in = v_C3_mag;
-      7'h38:
+      8'h39:
           c_in = v_C3;
-      7'h39:
+      8'h3a:
           c_in = v_theta3;
-      7'h3a:
+      8'h3b:
           c_in = v_H2;
-      7'h3b:
+      8'h3c:
           c_in = v_H3;
-      7'h3c:
+      8'h3d:
           c_in = v_minus_H3;
-      7'h3d:
+      8'h3e:
           c_in = v_minus_H3_H4;
-      7'h3e:
+      8'h3f:
           c_in = v_H5;
-      7'h3f:
+      8'h40:
           c_in = v_H3_g;
-      7'h40:
+      8'h41:
           c_in = v_H6;
-      7'h41:
+      8'h42:
           c_in = v_minus_H5;
-      7'h42:
+      8'h43:
           c_in = v_minus_H6;
-      7'h43:
+      8'h44:
           c_in = v_theta2;
-      7'h44:
+      8'h45:
           c_in = v_psi;
-      7'h45:
+      8'h46:
           c_in = v_H7;
-      7'h46:
+      8'h47:
           c_in = v_nb_z;
-      7'h47:
+      8'h48:
           c_in = v_o1x;
-      7'h48:
+      8'h49:
           c_in = v_ob_z;
-      7'h49:
+      8'h4a:
           c_in = v_a1x;
-      7'h4a:
+      8'h4b:
           c_in = v_ab_z;
-      7'h4b:
+      8'h4c:
           c_in = v_H8;
-      7'h4c:
+      8'h4d:
           c_in = v_nb_y;
-      7'h4d:
+      8'h4e:
           c_in = v_ob_x;
-      7'h4e:
+      8'h4f:
           c_in = v_ob_y;
-      7'h4f:
+      8'h50:
           c_in = v_ab_x;
-      7'h50:
+      8'h51:
           c_in = v_ab_y;
-      7'h51:
+      8'h52:
           c_in = v_abx_mc_cur4;
-      7'h52:
+      8'h53:
           c_in = v_u_wrist;
-      7'h53:
+      8'h54:
           c_in = v_minus_ab_x;
-      7'h54:
+      8'h55:
           c_in = v_s5_mag;
-      7'h55:
+      8'h56:
           c_in = v_phi4;
-      7'h56:
+      8'h57:
           c_in = v_phi4_flip;
-      7'h57:
+      8'h58:
           c_in = v_theta4_reg;
-      7'h58:
+      8'h59:
           c_in = v_S5;
-      7'h59:
+      8'h5a:
           c_in = v_theta5;
-      7'h5a:
+      8'h5b:
           c_in = v_wrist_n;
-      7'h5b:
+      8'h5c:
           c_in = v_minus_ob_y;
-      7'h5c:
+      8'h5d:
           c_in = v_wrist_o;
-      7'h5d:
+      8'h5e:
           c_in = v_theta6_vec;
-      7'h5e:
+      8'h5f:
           c_in = v_wrist_margin;
-      7'h5f:
+      8'h60:
           c_in = v_theta4;
-      7'h60:
+      8'h61:
           c_in = v_sing_n;
-      7'h61:
+      8'h62:
           c_in = v_minus_ob_x;
-      7'h62:
+      8'h63:
           c_in = v_wrist_sum;
-      7'h63:
+      8'h64:
           c_in = v_wrist_rest;
-      7'h64:
+      8'h65:
           c_in = v_theta6_sing;
-      7'h65:
+      8'h66:
           c_in = v_theta6;
+      8'h67:
+          c_in = v_mnx;
+      8'h68:
+          c_in = v_mnz;
+      8'h69:
+          c_in = v_chk_nn_z;
+      8'h6a:
+          c_in = v_chk_nn_yz;
+      8'h6b:
+          c_in = v_chk_nn;
+      8'h6c:
+          c_in = v_chk_oo_z;
+      8'h6d:
+          c_in = v_chk_oo_yz;
+      8'h6e:
+          c_in = v_chk_oo;
+      8'h6f:
+          c_in = v_chk_no_z;
+      8'h70:
+          c_in = v_chk_no_yz;
+      8'h71:
+          c_in = v_chk_no;
+      8'h72:
+          c_in = v_chk_ax_1;
+      8'h73:
+          c_in = v_chk_ax;
+      8'h74:
+          c_in = v_chk_ay_1;
+      8'h75:
+          c_in = v_chk_ay;
+      8'h76:
+          c_in = v_chk_az_1;
+      8'h77:
+          c_in = v_chk_az;
+      8'h78:
+          c_in = v_chk_nn_abs;
+      8'h79:
+          c_in = v_chk_nn_margin;
+      8'h7a:
+          c_in = v_chk_oo_abs;
+      8'h7b:
+          c_in = v_chk_oo_margin;
+      8'h7c:
+          c_in = v_chk_oo_fold;
+      8'h7d:
+          c_in = v_chk_no_abs;
+      8'h7e:
+          c_in = v_chk_no_margin;
+      8'h7f:
+          c_in = v_chk_no_fold;
+      8'h80:
+          c_in = v_chk_ax_abs;
+      8'h81:
+          c_in = v_chk_ax_margin;
+      8'h82:
+          c_in = v_chk_ax_fold;
+      8'h83:
+          c_in = v_chk_ay_abs;
+      8'h84:
+          c_in = v_chk_ay_margin;
+      8'h85:
+          c_in = v_chk_ay_fold;
+      8'h86:
+          c_in = v_chk_az_abs;
+      8'h87:
+          c_in = v_chk_az_margin;
+      8'h88:
+          c_in = v_pose_margin;
     endcase
   end
   always @* begin
@@ -2320,7 +4497,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     write_start = 1'h0;
-    if (\$23 ) begin
+    if (\$25 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -2368,1089 +4545,389 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$206  = 67'h00000045169184899;
+          \$276  = 75'h0000000850b48609099;
       8'h01:
-          \$206  = 67'h000000049691c4899;
+          \$276  = 75'h0000000048b48709099;
       8'h02:
-          \$206  = 67'h000000859691e5091;
+          \$276  = 75'h0000001058b4878a091;
       8'h03:
-          \$206  = 67'h000004890a5000000;
+          \$276  = 75'h0000009090528000000;
       8'h04:
-          \$206  = 67'h0ec00489045000000;
+          \$276  = 75'h0760009090228000000;
       8'h05:
-          \$206  = 67'h0cc005d4289000000;
+          \$276  = 75'h066000b9494c8000000;
       8'h06:
-          \$206  = 67'h10c0048907524a13d;
+          \$276  = 75'h08600090903a8914945;
       8'h07:
-          \$206  = 67'h0a400494953000000;
+          \$276  = 75'h0520009150a98000000;
       8'h08:
-          \$206  = 67'h06400000000000000;
+          \$276  = 75'h032000a0282c8000000;
       8'h09:
-          \$206  = 67'h24c00000000000000;
+          \$276  = 75'h126000a040448000000;
       8'h0a:
-          \$206  = 67'h08400d13a79000000;
+          \$276  = 75'h042001a941448000000;
       8'h0b:
-          \$206  = 67'h12c00000000000000;
+          \$276  = 75'h09600090402b8000000;
       8'h0c:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h3fa00048382c8000000;
       8'h0d:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h42a0034820248000000;
       8'h0e:
-          \$206  = 67'h26c00000000000000;
+          \$276  = 75'h13600360383c8000000;
       8'h0f:
-          \$206  = 67'h00000d552a9000000;
+          \$276  = 75'h45a001b1595c8000000;
       8'h10:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h48a0037838248000000;
       8'h11:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h40a00090902a8000000;
       8'h12:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h43a00350181c8000000;
       8'h13:
-          \$206  = 67'h28c00000000000000;
+          \$276  = 75'h1460036830348000000;
       8'h14:
-          \$206  = 67'h0000064d36924d8c7;
+          \$276  = 75'h46a000c8d1bc891b8c7;
       8'h15:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h3e200380301c8000000;
       8'h16:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h41a00390412c8000000;
       8'h17:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h44a00358935d8000000;
       8'h18:
-          \$206  = 67'h30402000000000000;
+          \$276  = 75'h18200b7093758000000;
       8'h19:
-          \$206  = 67'h00012490287000000;
+          \$276  = 75'h47a04891094b8000000;
       8'h1a:
-          \$206  = 67'h00022000000000000;
+          \$276  = 75'h49a08850401c8000000;
       8'h1b:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h4ea00388938d8000000;
       8'h1c:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h50a00093c0f98000000;
       8'h1d:
-          \$206  = 67'h14400000000000000;
+          \$276  = 75'h0a200093d0f98000000;
       8'h1e:
-          \$206  = 67'h000caacfa79000000;
+          \$276  = 75'h4aa3296101448000000;
       8'h1f:
-          \$206  = 67'h0000048e2ef000000;
+          \$276  = 75'h53a00090e17f8000000;
       8'h20:
-          \$206  = 67'h0000048ead3000000;
+          \$276  = 75'h4fa00090e9718000000;
       8'h21:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h51a00090901a8000000;
       8'h22:
-          \$206  = 67'h16400000000000000;
+          \$276  = 75'h0b2003a033448000000;
       8'h23:
-          \$206  = 67'h1a400b092db000000;
+          \$276  = 75'h0d20016891758000000;
       8'h24:
-          \$206  = 67'h1e400b17aed000000;
+          \$276  = 75'h0f200169817e8000000;
       8'h25:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h3d20005830248000000;
       8'h26:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h4ba003dbdbce8000000;
       8'h27:
-          \$206  = 67'h22400000000000000;
+          \$276  = 75'h11200093e8f98000000;
       8'h28:
-          \$206  = 67'h1c400000000000000;
+          \$276  = 75'h0e200398939d8000000;
       8'h29:
-          \$206  = 67'h00000c4630d000000;
+          \$276  = 75'h4ca00190618e8000000;
       8'h2a:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h52a003b03b3c8000000;
       8'h2b:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h54a003a893ad8000000;
       8'h2c:
-          \$206  = 67'h00156000000000000;
+          \$276  = 75'h56a55bf3f3e68000000;
       8'h2d:
-          \$206  = 67'h2040084937b000000;
+          \$276  = 75'h1020011091c58000000;
       8'h2e:
-          \$206  = 67'h00000000000649849;
+          \$276  = 75'h4da0009400f99993849;
       8'h2f:
-          \$206  = 67'h00000000000649019;
+          \$276  = 75'h59a003b893bd9992819;
       8'h30:
-          \$206  = 67'h00000000000649431;
+          \$276  = 75'h55a0009418f99993031;
       8'h31:
-          \$206  = 67'h2c400000000000000;
+          \$276  = 75'h1620000000000000000;
       8'h32:
-          \$206  = 67'h0000048d38724d9c5;
+          \$276  = 75'h57a00090d1cb891b9cd;
       8'h33:
-          \$206  = 67'h0000048db87000000;
+          \$276  = 75'h5ca00090d9cb8000000;
       8'h34:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h5aa0040c0bfe8000000;
       8'h35:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000009430f98000000;
       8'h36:
-          \$206  = 67'h32400000000000000;
+          \$276  = 75'h1920000000000000000;
       8'h37:
-          \$206  = 67'h344004953b7000000;
+          \$276  = 75'h1a20009159e38000000;
       8'h38:
-          \$206  = 67'h00000499bc7000000;
+          \$276  = 75'h58a00091a1eb8000000;
       8'h39:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h5da0042424168000000;
       8'h3a:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h3b:
-          \$206  = 67'h3a400000000000000;
+          \$276  = 75'h1d20000000000000000;
       8'h3c:
-          \$206  = 67'h36400fd9ba9000000;
+          \$276  = 75'h1b200201a1dc8000000;
       8'h3d:
-          \$206  = 67'h00000f553a9000000;
+          \$276  = 75'h5ba001f159dc8000000;
       8'h3e:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000043c3c2e8000000;
       8'h3f:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h40:
-          \$206  = 67'h3c400000000000000;
+          \$276  = 75'h1e20000000000000000;
       8'h41:
-          \$206  = 67'h38400489405000000;
+          \$276  = 75'h1c200090920a8000000;
       8'h42:
-          \$206  = 67'h000004893e5000000;
+          \$276  = 75'h5ea0009091fa8000000;
       8'h43:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h44:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h45:
-          \$206  = 67'h40400000000000000;
+          \$276  = 75'h2020000000000000000;
       8'h46:
-          \$206  = 67'h3e652000000000000;
+          \$276  = 75'h1f29480000000000000;
       8'h47:
-          \$206  = 67'h00232000000250615;
+          \$276  = 75'h0008c8000000092121d;
       8'h48:
-          \$206  = 67'h00242000000000000;
+          \$276  = 75'h0009080000000000000;
       8'h49:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h4a:
-          \$206  = 67'h00172000000000000;
+          \$276  = 75'h0005c80000000000000;
       8'h4b:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h4c:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h4d:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h4e:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h4f:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h50:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h51:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h52:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h53:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h54:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h55:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h56:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h57:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h58:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h59:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h5a:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h5b:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h5c:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h5d:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h5e:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h5f:
-          \$206  = 67'h00212000000000000;
+          \$276  = 75'h0008480000000000000;
       8'h60:
-          \$206  = 67'h0000049cc3f000000;
+          \$276  = 75'h00000091d2278000000;
       8'h61:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h62:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h63:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h64:
-          \$206  = 67'h44400000000000000;
+          \$276  = 75'h2220000000000000000;
       8'h65:
-          \$206  = 67'h00000000000882e49;
+          \$276  = 75'h0000000000002285a51;
       8'h66:
-          \$206  = 67'h00000000000881629;
+          \$276  = 75'h0000000000002282a31;
       8'h67:
-          \$206  = 67'h00000000000882239;
+          \$276  = 75'h0000000000002284241;
       8'h68:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h69:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h6a:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h6b:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h6c:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h6d:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h6e:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h6f:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h70:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h71:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h72:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h73:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h74:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h75:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h76:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h77:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h78:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h79:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h7a:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h7b:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h7c:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h7d:
-          \$206  = 67'h00282000000000000;
+          \$276  = 75'h000a080000000000000;
       8'h7e:
-          \$206  = 67'h002624894f5000000;
+          \$276  = 75'h0009889092828000000;
       8'h7f:
-          \$206  = 67'h00272491cf7000000;
+          \$276  = 75'h0009c89122838000000;
       8'h80:
-          \$206  = 67'h000014094bb000000;
+          \$276  = 75'h0000028892658000000;
       8'h81:
-          \$206  = 67'h000004894d5000000;
+          \$276  = 75'h0000009092728000000;
       8'h82:
-          \$206  = 67'h564004894e5000000;
+          \$276  = 75'h2b200090927a8000000;
       8'h83:
-          \$206  = 67'h52400000000252a9d;
+          \$276  = 75'h2920000000000925aa5;
       8'h84:
-          \$206  = 67'h6e4014514a9000000;
+          \$276  = 75'h372002911a5c8000000;
       8'h85:
-          \$206  = 67'h70400000000000000;
+          \$276  = 75'h3820000000000000000;
       8'h86:
-          \$206  = 67'h64400000000258705;
+          \$276  = 75'h322000000000093130d;
       8'h87:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h88:
-          \$206  = 67'h54400000000000000;
+          \$276  = 75'h2a20000000000000000;
       8'h89:
-          \$206  = 67'h000014894cb000000;
+          \$276  = 75'h00000298926d8000000;
       8'h8a:
-          \$206  = 67'h000014895bb000000;
+          \$276  = 75'h0000029892e58000000;
       8'h8b:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h8c:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h8d:
-          \$206  = 67'h62400000000000000;
+          \$276  = 75'h3120000000000000000;
       8'h8e:
-          \$206  = 67'h66400000000000000;
+          \$276  = 75'h3320000000000000000;
       8'h8f:
-          \$206  = 67'h000000000002572d5;
+          \$276  = 75'h000000000000092eadd;
       8'h90:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h91:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h92:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h93:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h94:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h95:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h96:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h97:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h98:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h99:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h9a:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'h9b:
-          \$206  = 67'h002ca000000000000;
+          \$276  = 75'h000b280000000000000;
       8'h9c:
-          \$206  = 67'h0000148954b000000;
+          \$276  = 75'h0000029892ad8000000;
       8'h9d:
-          \$206  = 67'h0000048e55f000000;
+          \$276  = 75'h00000090e2b78000000;
       8'h9e:
-          \$206  = 67'h0039248f543000000;
+          \$276  = 75'h000e4890f2a98000000;
       8'h9f:
-          \$206  = 67'h00000487e2f000000;
+          \$276  = 75'h000000907b1f8000000;
       8'ha0:
-          \$206  = 67'h5e400000000000000;
+          \$276  = 75'h2f20000000000000000;
       8'ha1:
-          \$206  = 67'h5a400000000256285;
+          \$276  = 75'h2d2000000000092ca8d;
       8'ha2:
-          \$206  = 67'h6a4014ab55d000000;
+          \$276  = 75'h3520029abab68000000;
       8'ha3:
-          \$206  = 67'h74400000000000000;
+          \$276  = 75'h3a20000000000000000;
       8'ha4:
-          \$206  = 67'h0000140963b000000;
+          \$276  = 75'h0000028893258000000;
       8'ha5:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'ha6:
-          \$206  = 67'h5c400000000000000;
+          \$276  = 75'h2e20000000000000000;
       8'ha7:
-          \$206  = 67'h0034b787d7d000000;
+          \$276  = 75'h000d2af87ac68000000;
       8'ha8:
-          \$206  = 67'h76400000000000000;
+          \$276  = 75'h3b20000000000000000;
       8'ha9:
-          \$206  = 67'h000017b25dd000000;
+          \$276  = 75'h000002fb2af68000000;
       8'haa:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hab:
-          \$206  = 67'h6c400000000000000;
+          \$276  = 75'h3620000000000000000;
       8'hac:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'had:
-          \$206  = 67'h78400000000000000;
+          \$276  = 75'h3c20000000000000000;
       8'hae:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'haf:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb0:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb1:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb2:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb3:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb4:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb5:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb6:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb7:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb8:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
       8'hb9:
-          \$206  = 67'h00302000000000000;
+          \$276  = 75'h000c080000000000000;
       default:
-          \$206  = 67'h00000000000000000;
+          \$276  = 75'h0000000000000000000;
     endcase
     if (rst) begin
-      \$206  = 67'h00000000000000000;
+      \$276  = 75'h0000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$207  = v_c_cur1;
-    if (\$28 ) begin
-      \$207  = x_out;
-    end
-    if (rst) begin
-      \$207  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$208  = v_s_cur1;
+    \$277  = v_c_cur1;
     if (\$30 ) begin
-      \$208  = y_out;
-    end
-    if (rst) begin
-      \$208  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$209  = v_c_cur3;
-    if (\$32 ) begin
-      \$209  = x_out;
-    end
-    if (rst) begin
-      \$209  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$210  = v_s_cur4;
-    if (\$34 ) begin
-      \$210  = x_out;
-    end
-    if (rst) begin
-      \$210  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$211  = v_mc_cur4;
-    if (\$36 ) begin
-      \$211  = y_out;
-    end
-    if (rst) begin
-      \$211  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$212  = v_mny;
-    if (\$38 ) begin
-      \$212  = r_out;
-    end
-    if (rst) begin
-      \$212  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$213  = v_moy;
-    if (\$40 ) begin
-      \$213  = r_out;
-    end
-    if (rst) begin
-      \$213  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$214  = v_may;
-    if (\$42 ) begin
-      \$214  = r_out;
-    end
-    if (rst) begin
-      \$214  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$215  = v_pwx;
-    if (\$44 ) begin
-      \$215  = r_out;
-    end
-    if (rst) begin
-      \$215  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$216  = v_pwy;
-    if (\$46 ) begin
-      \$216  = r_out;
-    end
-    if (rst) begin
-      \$216  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$217  = v_pwz;
-    if (\$48 ) begin
-      \$217  = r_out;
-    end
-    if (rst) begin
-      \$217  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$218  = v_l1_minus_pwz;
-    if (\$50 ) begin
-      \$218  = r_out;
-    end
-    if (rst) begin
-      \$218  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$219  = v_pwy_s_cur1;
-    if (\$52 ) begin
-      \$219  = r_out;
-    end
-    if (rst) begin
-      \$219  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$220  = v_u_shoulder;
-    if (\$54 ) begin
-      \$220  = r_out;
-    end
-    if (rst) begin
-      \$220  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$221  = v_rho;
-    if (\$56 ) begin
-      \$221  = x_out;
-    end
-    if (rst) begin
-      \$221  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$222  = v_phi1;
-    if (\$58 ) begin
-      \$222  = z_out;
-    end
-    if (rst) begin
-      \$222  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$223  = v_phi1_flip;
-    if (\$60 ) begin
-      \$223  = r_out;
-    end
-    if (rst) begin
-      \$223  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$224  = v_theta1_reg;
-    if (\$62 ) begin
-      \$224  = r_out;
-    end
-    if (rst) begin
-      \$224  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$225  = v_shoulder_margin;
-    if (\$64 ) begin
-      \$225  = r_out;
-    end
-    if (rst) begin
-      \$225  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$226  = v_theta1;
-    if (\$66 ) begin
-      \$226  = r_out;
-    end
-    if (rst) begin
-      \$226  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$227  = v_H4;
-    if (\$68 ) begin
-      \$227  = r_out;
-    end
-    if (rst) begin
-      \$227  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$228  = v_H1_y;
-    if (\$70 ) begin
-      \$228  = r_out;
-    end
-    if (rst) begin
-      \$228  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$229  = v_H1_xy;
-    if (\$72 ) begin
-      \$229  = r_out;
-    end
-    if (rst) begin
-      \$229  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$230  = v_H1;
-    if (\$74 ) begin
-      \$230  = r_out;
-    end
-    if (rst) begin
-      \$230  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$231  = v_C3_mag;
-    if (\$76 ) begin
-      \$231  = x_out;
-    end
-    if (rst) begin
-      \$231  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$232  = v_C3;
-    if (\$78 ) begin
-      \$232  = r_out;
-    end
-    if (rst) begin
-      \$232  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$233  = v_theta3;
-    if (\$80 ) begin
-      \$233  = z_out;
-    end
-    if (rst) begin
-      \$233  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$234  = v_H2;
-    if (\$82 ) begin
-      \$234  = r_out;
-    end
-    if (rst) begin
-      \$234  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$235  = v_H3;
-    if (\$84 ) begin
-      \$235  = r_out;
-    end
-    if (rst) begin
-      \$235  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$236  = v_minus_H3;
-    if (\$86 ) begin
-      \$236  = r_out;
-    end
-    if (rst) begin
-      \$236  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$237  = v_minus_H3_H4;
-    if (\$88 ) begin
-      \$237  = r_out;
-    end
-    if (rst) begin
-      \$237  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$238  = v_H5;
-    if (\$90 ) begin
-      \$238  = r_out;
-    end
-    if (rst) begin
-      \$238  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$239  = v_H3_g;
-    if (\$92 ) begin
-      \$239  = r_out;
-    end
-    if (rst) begin
-      \$239  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$240  = v_H6;
-    if (\$94 ) begin
-      \$240  = r_out;
-    end
-    if (rst) begin
-      \$240  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$241  = v_minus_H5;
-    if (\$96 ) begin
-      \$241  = r_out;
-    end
-    if (rst) begin
-      \$241  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$242  = v_minus_H6;
-    if (\$98 ) begin
-      \$242  = r_out;
-    end
-    if (rst) begin
-      \$242  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$243  = v_theta2;
-    if (\$100 ) begin
-      \$243  = z_out;
-    end
-    if (rst) begin
-      \$243  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$244  = v_psi;
-    if (\$102 ) begin
-      \$244  = r_out;
-    end
-    if (rst) begin
-      \$244  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$245  = v_H7;
-    if (\$104 ) begin
-      \$245  = x_out;
-    end
-    if (rst) begin
-      \$245  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$246  = v_nb_z;
-    if (\$106 ) begin
-      \$246  = y_out;
-    end
-    if (rst) begin
-      \$246  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$247  = v_o1x;
-    if (\$108 ) begin
-      \$247  = x_out;
-    end
-    if (rst) begin
-      \$247  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$248  = v_ob_z;
-    if (\$110 ) begin
-      \$248  = y_out;
-    end
-    if (rst) begin
-      \$248  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$249  = v_a1x;
-    if (\$112 ) begin
-      \$249  = x_out;
-    end
-    if (rst) begin
-      \$249  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$250  = v_ab_z;
-    if (\$114 ) begin
-      \$250  = y_out;
-    end
-    if (rst) begin
-      \$250  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$251  = v_H8;
-    if (\$116 ) begin
-      \$251  = x_out;
-    end
-    if (rst) begin
-      \$251  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$252  = v_nb_y;
-    if (\$118 ) begin
-      \$252  = y_out;
-    end
-    if (rst) begin
-      \$252  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$253  = v_ob_x;
-    if (\$120 ) begin
-      \$253  = x_out;
-    end
-    if (rst) begin
-      \$253  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$254  = v_ob_y;
-    if (\$122 ) begin
-      \$254  = y_out;
-    end
-    if (rst) begin
-      \$254  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$255  = v_ab_x;
-    if (\$124 ) begin
-      \$255  = x_out;
-    end
-    if (rst) begin
-      \$255  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$256  = v_ab_y;
-    if (\$126 ) begin
-      \$256  = y_out;
-    end
-    if (rst) begin
-      \$256  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$257  = v_abx_mc_cur4;
-    if (\$128 ) begin
-      \$257  = r_out;
-    end
-    if (rst) begin
-      \$257  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$258  = v_u_wrist;
-    if (\$130 ) begin
-      \$258  = r_out;
-    end
-    if (rst) begin
-      \$258  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$259  = v_minus_ab_x;
-    if (\$132 ) begin
-      \$259  = r_out;
-    end
-    if (rst) begin
-      \$259  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$260  = v_s5_mag;
-    if (\$134 ) begin
-      \$260  = x_out;
-    end
-    if (rst) begin
-      \$260  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$261  = v_phi4;
-    if (\$136 ) begin
-      \$261  = z_out;
-    end
-    if (rst) begin
-      \$261  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$262  = v_phi4_flip;
-    if (\$138 ) begin
-      \$262  = r_out;
-    end
-    if (rst) begin
-      \$262  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$263  = v_theta4_reg;
-    if (\$140 ) begin
-      \$263  = r_out;
-    end
-    if (rst) begin
-      \$263  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$264  = v_S5;
-    if (\$142 ) begin
-      \$264  = r_out;
-    end
-    if (rst) begin
-      \$264  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$265  = v_theta5;
-    if (\$144 ) begin
-      \$265  = z_out;
-    end
-    if (rst) begin
-      \$265  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$266  = v_wrist_n;
-    if (\$146 ) begin
-      \$266  = r_out;
-    end
-    if (rst) begin
-      \$266  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$267  = v_minus_ob_y;
-    if (\$148 ) begin
-      \$267  = r_out;
-    end
-    if (rst) begin
-      \$267  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$268  = v_wrist_o;
-    if (\$150 ) begin
-      \$268  = r_out;
-    end
-    if (rst) begin
-      \$268  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$269  = v_theta6_vec;
-    if (\$152 ) begin
-      \$269  = z_out;
-    end
-    if (rst) begin
-      \$269  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$270  = v_wrist_margin;
-    if (\$154 ) begin
-      \$270  = r_out;
-    end
-    if (rst) begin
-      \$270  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$271  = v_theta4;
-    if (\$156 ) begin
-      \$271  = r_out;
-    end
-    if (rst) begin
-      \$271  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$272  = v_sing_n;
-    if (\$158 ) begin
-      \$272  = r_out;
-    end
-    if (rst) begin
-      \$272  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$273  = v_minus_ob_x;
-    if (\$160 ) begin
-      \$273  = r_out;
-    end
-    if (rst) begin
-      \$273  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$274  = v_wrist_sum;
-    if (\$162 ) begin
-      \$274  = z_out;
-    end
-    if (rst) begin
-      \$274  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$275  = v_wrist_rest;
-    if (\$164 ) begin
-      \$275  = r_out;
-    end
-    if (rst) begin
-      \$275  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$276  = v_theta6_sing;
-    if (\$166 ) begin
-      \$276  = r_out;
-    end
-    if (rst) begin
-      \$276  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$277  = v_theta6;
-    if (\$168 ) begin
-      \$277  = r_out;
+      \$277  = x_out;
     end
     if (rst) begin
       \$277  = 16'h0000;
@@ -3458,839 +4935,379 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$278  = start;
+    \$278  = v_s_cur1;
+    if (\$32 ) begin
+      \$278  = y_out;
+    end
     if (rst) begin
-      \$278  = 1'h0;
+      \$278  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$279  = 1'h0;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          if (\$173 ) begin
-            \$279  = 1'h1;
-          end else if (\$180 ) begin
-            \$279  = 1'h1;
-          end
-    endcase
+    \$279  = v_c_cur3;
+    if (\$34 ) begin
+      \$279  = x_out;
+    end
     if (rst) begin
-      \$279  = 1'h0;
+      \$279  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$280  = \$signal$130 ;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$280  = 1'h1;
-          end
-      2'h1:
-          if (\$173 ) begin
-            \$280  = 1'h0;
-          end else if (\$180 ) begin
-            \$280  = 1'h0;
-          end
-      2'h2:
-          \$280  = 1'h0;
-    endcase
+    \$280  = v_s_cur4;
+    if (\$36 ) begin
+      \$280  = x_out;
+    end
     if (rst) begin
-      \$280  = 1'h0;
+      \$280  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$281  = done;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$281  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$281  = 1'h1;
-    endcase
+    \$281  = v_mc_cur4;
+    if (\$38 ) begin
+      \$281  = y_out;
+    end
     if (rst) begin
-      \$281  = 1'h0;
+      \$281  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$282  = err;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$282  = 1'h0;
-          end
-      2'h1:
-          if (\$173 ) begin
-            \$282  = 1'h1;
-          end else if (\$180 ) begin
-            \$282  = 1'h1;
-          end
-    endcase
+    \$282  = v_mny;
+    if (\$40 ) begin
+      \$282  = r_out;
+    end
     if (rst) begin
-      \$282  = 1'h0;
+      \$282  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$283  = err_code;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$283  = 16'h0000;
-          end
-      2'h1:
-          if (\$173 ) begin
-            \$283  = 16'h0002;
-          end else if (\$180 ) begin
-            \$283  = { 6'h00, \$197  };
-          end
-    endcase
+    \$283  = v_moy;
+    if (\$42 ) begin
+      \$283  = r_out;
+    end
     if (rst) begin
       \$283  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$284  = cycles;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$284  = 16'h0001;
-          end
-      2'h1:
-          \$284  = \$170 [15:0];
-      2'h2:
-          \$284  = \$198 [15:0];
-    endcase
+    \$284  = v_may;
+    if (\$44 ) begin
+      \$284  = r_out;
+    end
     if (rst) begin
       \$284  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$285  = t;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$285  = 8'h00;
-          end
-      2'h1:
-          \$285  = \$169 [7:0];
-    endcase
+    \$285  = v_pwx;
+    if (\$46 ) begin
+      \$285  = r_out;
+    end
     if (rst) begin
-      \$285  = 8'h00;
+      \$285  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$286  = flag_shoulder_singular;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$286  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$286  = v_shoulder_margin[15];
-    endcase
+    \$286  = v_pwy;
+    if (\$48 ) begin
+      \$286  = r_out;
+    end
     if (rst) begin
-      \$286  = 1'h0;
+      \$286  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$287  = flag_wrist_singular;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$287  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$287  = v_wrist_margin[15];
-    endcase
+    \$287  = v_pwz;
+    if (\$50 ) begin
+      \$287  = r_out;
+    end
     if (rst) begin
-      \$287  = 1'h0;
+      \$287  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$288  = flag_unreachable;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$288  = 1'h0;
-          end
-      2'h1:
-          if (\$173 ) begin
-          end else if (\$180 ) begin
-            \$288  = \$186 ;
-          end
-    endcase
+    \$288  = v_l1_minus_pwz;
+    if (\$52 ) begin
+      \$288  = r_out;
+    end
     if (rst) begin
-      \$288  = 1'h0;
+      \$288  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$289  = v_px;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$289  = h_px;
-          end
-    endcase
+    \$289  = v_pwy_s_cur1;
+    if (\$54 ) begin
+      \$289  = r_out;
+    end
     if (rst) begin
       \$289  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$290  = v_py;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$290  = h_py;
-          end
-    endcase
+    \$290  = v_u_shoulder;
+    if (\$56 ) begin
+      \$290  = r_out;
+    end
     if (rst) begin
       \$290  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$291  = v_pz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$291  = h_pz;
-          end
-    endcase
+    \$291  = v_rho;
+    if (\$58 ) begin
+      \$291  = x_out;
+    end
     if (rst) begin
       \$291  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$292  = v_nx;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$292  = h_nx;
-          end
-    endcase
+    \$292  = v_phi1;
+    if (\$60 ) begin
+      \$292  = z_out;
+    end
     if (rst) begin
       \$292  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$293  = v_ny;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$293  = h_ny;
-          end
-    endcase
+    \$293  = v_phi1_flip;
+    if (\$62 ) begin
+      \$293  = r_out;
+    end
     if (rst) begin
       \$293  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$294  = v_nz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$294  = h_nz;
-          end
-    endcase
+    \$294  = v_theta1_reg;
+    if (\$64 ) begin
+      \$294  = r_out;
+    end
     if (rst) begin
       \$294  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$295  = v_ox;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$295  = h_ox;
-          end
-    endcase
+    \$295  = v_shoulder_margin;
+    if (\$66 ) begin
+      \$295  = r_out;
+    end
     if (rst) begin
       \$295  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$296  = v_oy;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$296  = h_oy;
-          end
-    endcase
+    \$296  = v_theta1;
+    if (\$68 ) begin
+      \$296  = r_out;
+    end
     if (rst) begin
       \$296  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$297  = v_oz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$297  = h_oz;
-          end
-    endcase
+    \$297  = v_H4;
+    if (\$70 ) begin
+      \$297  = r_out;
+    end
     if (rst) begin
       \$297  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$298  = v_ax;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$298  = h_ax;
-          end
-    endcase
+    \$298  = v_H1_y;
+    if (\$72 ) begin
+      \$298  = r_out;
+    end
     if (rst) begin
       \$298  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$299  = v_ay;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$299  = h_ay;
-          end
-    endcase
+    \$299  = v_H1_xy;
+    if (\$74 ) begin
+      \$299  = r_out;
+    end
     if (rst) begin
       \$299  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$300  = v_az;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$300  = h_az;
-          end
-    endcase
+    \$300  = v_H1;
+    if (\$76 ) begin
+      \$300  = r_out;
+    end
     if (rst) begin
       \$300  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$301  = v_cur1;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$301  = h_cur1;
-          end
-    endcase
+    \$301  = v_C3_mag;
+    if (\$78 ) begin
+      \$301  = x_out;
+    end
     if (rst) begin
       \$301  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$302  = v_cur2;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$302  = h_cur2;
-          end
-    endcase
+    \$302  = v_C3;
+    if (\$80 ) begin
+      \$302  = r_out;
+    end
     if (rst) begin
       \$302  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$303  = v_cur3;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$303  = h_cur3;
-          end
-    endcase
+    \$303  = v_theta3;
+    if (\$82 ) begin
+      \$303  = z_out;
+    end
     if (rst) begin
       \$303  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$304  = v_cur4;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$304  = h_cur4;
-          end
-    endcase
+    \$304  = v_H2;
+    if (\$84 ) begin
+      \$304  = r_out;
+    end
     if (rst) begin
       \$304  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$305  = v_cur5;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$305  = h_cur5;
-          end
-    endcase
+    \$305  = v_H3;
+    if (\$86 ) begin
+      \$305  = r_out;
+    end
     if (rst) begin
       \$305  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$306  = v_cur6;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$306  = h_cur6;
-          end
-    endcase
+    \$306  = v_minus_H3;
+    if (\$88 ) begin
+      \$306  = r_out;
+    end
     if (rst) begin
       \$306  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$307  = cm_state;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$307  = 2'h1;
-          end
-      2'h1:
-          if (\$173 ) begin
-            \$307  = 2'h0;
-          end else if (\$180 ) begin
-            \$307  = 2'h0;
-          end else if (\$181 ) begin
-            \$307  = 2'h2;
-          end
-      2'h2:
-          \$307  = 2'h0;
-    endcase
+    \$307  = v_minus_H3_H4;
+    if (\$90 ) begin
+      \$307  = r_out;
+    end
     if (rst) begin
-      \$307  = 2'h0;
+      \$307  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$308  = joint_q1;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$308  = v_theta1;
-    endcase
+    \$308  = v_H5;
+    if (\$92 ) begin
+      \$308  = r_out;
+    end
     if (rst) begin
       \$308  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$309  = joint_q2;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$309  = v_theta2;
-    endcase
+    \$309  = v_H3_g;
+    if (\$94 ) begin
+      \$309  = r_out;
+    end
     if (rst) begin
       \$309  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$310  = joint_q3;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$310  = v_theta3;
-    endcase
+    \$310  = v_H6;
+    if (\$96 ) begin
+      \$310  = r_out;
+    end
     if (rst) begin
       \$310  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$311  = joint_q4;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$311  = v_theta4;
-    endcase
+    \$311  = v_minus_H5;
+    if (\$98 ) begin
+      \$311  = r_out;
+    end
     if (rst) begin
       \$311  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$312  = joint_q5;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$312  = v_theta5;
-    endcase
+    \$312  = v_minus_H6;
+    if (\$100 ) begin
+      \$312  = r_out;
+    end
     if (rst) begin
       \$312  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$313  = joint_q6;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$313  = v_theta6;
-    endcase
+    \$313  = v_theta2;
+    if (\$102 ) begin
+      \$313  = z_out;
+    end
     if (rst) begin
       \$313  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$314  = \$200 ;
+    \$314  = v_psi;
+    if (\$104 ) begin
+      \$314  = r_out;
+    end
     if (rst) begin
-      \$314  = 1'h0;
+      \$314  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$315  = gdb_r;
-    if (\$201 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h000:
-            \$315  = 16'h1c0d;
-        9'h001:
-            \$315  = 16'h0001;
-        9'h002:
-            \$315  = 16'h100c;
-        9'h003:
-            \$315  = 16'hf3ad;
-        9'h005:
-            \$315  = { 6'h00, \$20  };
-        9'h006:
-            \$315  = err_code;
-        9'h007:
-            \$315  = cycles;
-        9'h010:
-            \$315  = h_px;
-        9'h011:
-            \$315  = h_py;
-        9'h012:
-            \$315  = h_pz;
-        9'h013:
-            \$315  = h_nx;
-        9'h014:
-            \$315  = h_ny;
-        9'h015:
-            \$315  = h_nz;
-        9'h016:
-            \$315  = h_ox;
-        9'h017:
-            \$315  = h_oy;
-        9'h018:
-            \$315  = h_oz;
-        9'h019:
-            \$315  = h_ax;
-        9'h01a:
-            \$315  = h_ay;
-        9'h01b:
-            \$315  = h_az;
-        9'h01c:
-            \$315  = h_cur1;
-        9'h01d:
-            \$315  = h_cur2;
-        9'h01e:
-            \$315  = h_cur3;
-        9'h01f:
-            \$315  = h_cur4;
-        9'h020:
-            \$315  = h_cur5;
-        9'h021:
-            \$315  = h_cur6;
-        9'h030:
-            \$315  = joint_q1;
-        9'h031:
-            \$315  = joint_q2;
-        9'h032:
-            \$315  = joint_q3;
-        9'h033:
-            \$315  = joint_q4;
-        9'h034:
-            \$315  = joint_q5;
-        9'h035:
-            \$315  = joint_q6;
-        9'h040:
-            \$315  = v_pwx;
-        9'h041:
-            \$315  = v_pwy;
-        9'h042:
-            \$315  = v_pwz;
-        9'h043:
-            \$315  = v_H1;
-        9'h044:
-            \$315  = v_H2;
-        9'h045:
-            \$315  = v_H3;
-        9'h046:
-            \$315  = v_H4;
-        9'h047:
-            \$315  = v_H5;
-        9'h048:
-            \$315  = v_H6;
-        9'h049:
-            \$315  = v_H7;
-        9'h04a:
-            \$315  = v_H8;
-        9'h100:
-            \$315  = v_px;
-        9'h101:
-            \$315  = v_py;
-        9'h102:
-            \$315  = v_pz;
-        9'h103:
-            \$315  = v_nx;
-        9'h104:
-            \$315  = v_ny;
-        9'h105:
-            \$315  = v_nz;
-        9'h106:
-            \$315  = v_ox;
-        9'h107:
-            \$315  = v_oy;
-        9'h108:
-            \$315  = v_oz;
-        9'h109:
-            \$315  = v_ax;
-        9'h10a:
-            \$315  = v_ay;
-        9'h10b:
-            \$315  = v_az;
-        9'h10c:
-            \$315  = v_cur1;
-        9'h10d:
-            \$315  = v_cur2;
-        9'h10e:
-            \$315  = v_cur3;
-        9'h10f:
-            \$315  = v_cur4;
-        9'h110:
-            \$315  = v_cur5;
-        9'h111:
-            \$315  = v_cur6;
-        9'h112:
-            \$315  = 16'h0000;
-        9'h113:
-            \$315  = 16'h1000;
-        9'h114:
-            \$315  = 16'hf000;
-        9'h115:
-            \$315  = 16'h0733;
-        9'h116:
-            \$315  = 16'hfd1f;
-        9'h117:
-            \$315  = 16'he30a;
-        9'h118:
-            \$315  = 16'h1ccd;
-        9'h119:
-            \$315  = 16'h1000;
-        9'h11a:
-            \$315  = 16'h0800;
-        9'h11b:
-            \$315  = 16'hf800;
-        9'h11c:
-            \$315  = 16'h3244;
-        9'h11d:
-            \$315  = 16'h0004;
-        9'h11e:
-            \$315  = 16'h0004;
-        9'h11f:
-            \$315  = v_c_cur1;
-        9'h120:
-            \$315  = v_s_cur1;
-        9'h121:
-            \$315  = v_c_cur3;
-        9'h122:
-            \$315  = v_s_cur4;
-        9'h123:
-            \$315  = v_mc_cur4;
-        9'h124:
-            \$315  = v_mny;
-        9'h125:
-            \$315  = v_moy;
-        9'h126:
-            \$315  = v_may;
-        9'h127:
-            \$315  = v_pwx;
-        9'h128:
-            \$315  = v_pwy;
-        9'h129:
-            \$315  = v_pwz;
-        9'h12a:
-            \$315  = v_l1_minus_pwz;
-        9'h12b:
-            \$315  = v_pwy_s_cur1;
-        9'h12c:
-            \$315  = v_u_shoulder;
-        9'h12d:
-            \$315  = v_rho;
-        9'h12e:
-            \$315  = v_phi1;
-        9'h12f:
-            \$315  = v_phi1_flip;
-        9'h130:
-            \$315  = v_theta1_reg;
-        9'h131:
-            \$315  = v_shoulder_margin;
-        9'h132:
-            \$315  = v_theta1;
-        9'h133:
-            \$315  = v_H4;
-        9'h134:
-            \$315  = v_H1_y;
-        9'h135:
-            \$315  = v_H1_xy;
-        9'h136:
-            \$315  = v_H1;
-        9'h137:
-            \$315  = v_C3_mag;
-        9'h138:
-            \$315  = v_C3;
-        9'h139:
-            \$315  = v_theta3;
-        9'h13a:
-            \$315  = v_H2;
-        9'h13b:
-            \$315  = v_H3;
-        9'h13c:
-            \$315  = v_minus_H3;
-        9'h13d:
-            \$315  = v_minus_H3_H4;
-        9'h13e:
-            \$315  = v_H5;
-        9'h13f:
-            \$315  = v_H3_g;
-        9'h140:
-            \$315  = v_H6;
-        9'h141:
-            \$315  = v_minus_H5;
-        9'h142:
-            \$315  = v_minus_H6;
-        9'h143:
-            \$315  = v_theta2;
-        9'h144:
-            \$315  = v_psi;
-        9'h145:
-            \$315  = v_H7;
-        9'h146:
-            \$315  = v_nb_z;
-        9'h147:
-            \$315  = v_o1x;
-        9'h148:
-            \$315  = v_ob_z;
-        9'h149:
-            \$315  = v_a1x;
-        9'h14a:
-            \$315  = v_ab_z;
-        9'h14b:
-            \$315  = v_H8;
-        9'h14c:
-            \$315  = v_nb_y;
-        9'h14d:
-            \$315  = v_ob_x;
-        9'h14e:
-            \$315  = v_ob_y;
-        9'h14f:
-            \$315  = v_ab_x;
-        9'h150:
-            \$315  = v_ab_y;
-        9'h151:
-            \$315  = v_abx_mc_cur4;
-        9'h152:
-            \$315  = v_u_wrist;
-        9'h153:
-            \$315  = v_minus_ab_x;
-        9'h154:
-            \$315  = v_s5_mag;
-        9'h155:
-            \$315  = v_phi4;
-        9'h156:
-            \$315  = v_phi4_flip;
-        9'h157:
-            \$315  = v_theta4_reg;
-        9'h158:
-            \$315  = v_S5;
-        9'h159:
-            \$315  = v_theta5;
-        9'h15a:
-            \$315  = v_wrist_n;
-        9'h15b:
-            \$315  = v_minus_ob_y;
-        9'h15c:
-            \$315  = v_wrist_o;
-        9'h15d:
-            \$315  = v_theta6_vec;
-        9'h15e:
-            \$315  = v_wrist_margin;
-        9'h15f:
-            \$315  = v_theta4;
-        9'h160:
-            \$315  = v_sing_n;
-        9'h161:
-            \$315  = v_minus_ob_x;
-        9'h162:
-            \$315  = v_wrist_sum;
-        9'h163:
-            \$315  = v_wrist_rest;
-        9'h164:
-            \$315  = v_theta6_sing;
-        9'h165:
-            \$315  = v_theta6;
-        default:
-            \$315  = 16'h0000;
-      endcase
+    \$315  = v_H7;
+    if (\$106 ) begin
+      \$315  = x_out;
     end
     if (rst) begin
       \$315  = 16'h0000;
@@ -4298,364 +5315,19 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$316  = bus_err;
-    if (\$201 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120:
-            /* empty */;
-        9'h121:
-            /* empty */;
-        9'h122:
-            /* empty */;
-        9'h123:
-            /* empty */;
-        9'h124:
-            /* empty */;
-        9'h125:
-            /* empty */;
-        9'h126:
-            /* empty */;
-        9'h127:
-            /* empty */;
-        9'h128:
-            /* empty */;
-        9'h129:
-            /* empty */;
-        9'h12a:
-            /* empty */;
-        9'h12b:
-            /* empty */;
-        9'h12c:
-            /* empty */;
-        9'h12d:
-            /* empty */;
-        9'h12e:
-            /* empty */;
-        9'h12f:
-            /* empty */;
-        9'h130:
-            /* empty */;
-        9'h131:
-            /* empty */;
-        9'h132:
-            /* empty */;
-        9'h133:
-            /* empty */;
-        9'h134:
-            /* empty */;
-        9'h135:
-            /* empty */;
-        9'h136:
-            /* empty */;
-        9'h137:
-            /* empty */;
-        9'h138:
-            /* empty */;
-        9'h139:
-            /* empty */;
-        9'h13a:
-            /* empty */;
-        9'h13b:
-            /* empty */;
-        9'h13c:
-            /* empty */;
-        9'h13d:
-            /* empty */;
-        9'h13e:
-            /* empty */;
-        9'h13f:
-            /* empty */;
-        9'h140:
-            /* empty */;
-        9'h141:
-            /* empty */;
-        9'h142:
-            /* empty */;
-        9'h143:
-            /* empty */;
-        9'h144:
-            /* empty */;
-        9'h145:
-            /* empty */;
-        9'h146:
-            /* empty */;
-        9'h147:
-            /* empty */;
-        9'h148:
-            /* empty */;
-        9'h149:
-            /* empty */;
-        9'h14a:
-            /* empty */;
-        9'h14b:
-            /* empty */;
-        9'h14c:
-            /* empty */;
-        9'h14d:
-            /* empty */;
-        9'h14e:
-            /* empty */;
-        9'h14f:
-            /* empty */;
-        9'h150:
-            /* empty */;
-        9'h151:
-            /* empty */;
-        9'h152:
-            /* empty */;
-        9'h153:
-            /* empty */;
-        9'h154:
-            /* empty */;
-        9'h155:
-            /* empty */;
-        9'h156:
-            /* empty */;
-        9'h157:
-            /* empty */;
-        9'h158:
-            /* empty */;
-        9'h159:
-            /* empty */;
-        9'h15a:
-            /* empty */;
-        9'h15b:
-            /* empty */;
-        9'h15c:
-            /* empty */;
-        9'h15d:
-            /* empty */;
-        9'h15e:
-            /* empty */;
-        9'h15f:
-            /* empty */;
-        9'h160:
-            /* empty */;
-        9'h161:
-            /* empty */;
-        9'h162:
-            /* empty */;
-        9'h163:
-            /* empty */;
-        9'h164:
-            /* empty */;
-        9'h165:
-            /* empty */;
-        default:
-            \$316  = 1'h1;
-      endcase
-    end
-    if (\$204 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h004:
-            if (gdb_w[1]) begin
-              \$316  = 1'h0;
-            end
-        default:
-            \$316  = 1'h1;
-      endcase
-    end
-    if (\$205 ) begin
-      \$316  = 1'h1;
+    \$316  = v_nb_z;
+    if (\$108 ) begin
+      \$316  = y_out;
     end
     if (rst) begin
-      \$316  = 1'h0;
+      \$316  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$317  = h_px;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            \$317  = gdb_w;
-      endcase
+    \$317  = v_o1x;
+    if (\$110 ) begin
+      \$317  = x_out;
     end
     if (rst) begin
       \$317  = 16'h0000;
@@ -4663,14 +5335,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$318  = h_py;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            \$318  = gdb_w;
-      endcase
+    \$318  = v_ob_z;
+    if (\$112 ) begin
+      \$318  = y_out;
     end
     if (rst) begin
       \$318  = 16'h0000;
@@ -4678,16 +5345,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$319  = h_pz;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            \$319  = gdb_w;
-      endcase
+    \$319  = v_a1x;
+    if (\$114 ) begin
+      \$319  = x_out;
     end
     if (rst) begin
       \$319  = 16'h0000;
@@ -4695,18 +5355,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$320  = h_nx;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            \$320  = gdb_w;
-      endcase
+    \$320  = v_ab_z;
+    if (\$116 ) begin
+      \$320  = y_out;
     end
     if (rst) begin
       \$320  = 16'h0000;
@@ -4714,20 +5365,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$321  = h_ny;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            \$321  = gdb_w;
-      endcase
+    \$321  = v_H8;
+    if (\$118 ) begin
+      \$321  = x_out;
     end
     if (rst) begin
       \$321  = 16'h0000;
@@ -4735,22 +5375,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$322  = h_nz;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            \$322  = gdb_w;
-      endcase
+    \$322  = v_nb_y;
+    if (\$120 ) begin
+      \$322  = y_out;
     end
     if (rst) begin
       \$322  = 16'h0000;
@@ -4758,24 +5385,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$323  = h_ox;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            \$323  = gdb_w;
-      endcase
+    \$323  = v_ob_x;
+    if (\$122 ) begin
+      \$323  = x_out;
     end
     if (rst) begin
       \$323  = 16'h0000;
@@ -4783,26 +5395,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$324  = h_oy;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            \$324  = gdb_w;
-      endcase
+    \$324  = v_ob_y;
+    if (\$124 ) begin
+      \$324  = y_out;
     end
     if (rst) begin
       \$324  = 16'h0000;
@@ -4810,28 +5405,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$325  = h_oz;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            \$325  = gdb_w;
-      endcase
+    \$325  = v_ab_x;
+    if (\$126 ) begin
+      \$325  = x_out;
     end
     if (rst) begin
       \$325  = 16'h0000;
@@ -4839,30 +5415,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$326  = h_ax;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            \$326  = gdb_w;
-      endcase
+    \$326  = v_ab_y;
+    if (\$128 ) begin
+      \$326  = y_out;
     end
     if (rst) begin
       \$326  = 16'h0000;
@@ -4870,32 +5425,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$327  = h_ay;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            \$327  = gdb_w;
-      endcase
+    \$327  = v_abx_mc_cur4;
+    if (\$130 ) begin
+      \$327  = r_out;
     end
     if (rst) begin
       \$327  = 16'h0000;
@@ -4903,34 +5435,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$328  = h_az;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            \$328  = gdb_w;
-      endcase
+    \$328  = v_u_wrist;
+    if (\$132 ) begin
+      \$328  = r_out;
     end
     if (rst) begin
       \$328  = 16'h0000;
@@ -4938,36 +5445,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$329  = h_cur1;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            \$329  = gdb_w;
-      endcase
+    \$329  = v_minus_ab_x;
+    if (\$134 ) begin
+      \$329  = r_out;
     end
     if (rst) begin
       \$329  = 16'h0000;
@@ -4975,38 +5455,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$330  = h_cur2;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            \$330  = gdb_w;
-      endcase
+    \$330  = v_s5_mag;
+    if (\$136 ) begin
+      \$330  = x_out;
     end
     if (rst) begin
       \$330  = 16'h0000;
@@ -5014,40 +5465,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$331  = h_cur3;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            \$331  = gdb_w;
-      endcase
+    \$331  = v_phi4;
+    if (\$138 ) begin
+      \$331  = z_out;
     end
     if (rst) begin
       \$331  = 16'h0000;
@@ -5055,42 +5475,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$332  = h_cur4;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            \$332  = gdb_w;
-      endcase
+    \$332  = v_phi4_flip;
+    if (\$140 ) begin
+      \$332  = r_out;
     end
     if (rst) begin
       \$332  = 16'h0000;
@@ -5098,44 +5485,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$333  = h_cur5;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            \$333  = gdb_w;
-      endcase
+    \$333  = v_theta4_reg;
+    if (\$142 ) begin
+      \$333  = r_out;
     end
     if (rst) begin
       \$333  = 16'h0000;
@@ -5143,49 +5495,939 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$334  = h_cur6;
-    if (\$204 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            \$334  = gdb_w;
-      endcase
+    \$334  = v_S5;
+    if (\$144 ) begin
+      \$334  = r_out;
     end
     if (rst) begin
       \$334  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$335  = v_theta5;
+    if (\$146 ) begin
+      \$335  = z_out;
+    end
+    if (rst) begin
+      \$335  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$336  = v_wrist_n;
+    if (\$148 ) begin
+      \$336  = r_out;
+    end
+    if (rst) begin
+      \$336  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$337  = v_minus_ob_y;
+    if (\$150 ) begin
+      \$337  = r_out;
+    end
+    if (rst) begin
+      \$337  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$338  = v_wrist_o;
+    if (\$152 ) begin
+      \$338  = r_out;
+    end
+    if (rst) begin
+      \$338  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$339  = v_theta6_vec;
+    if (\$154 ) begin
+      \$339  = z_out;
+    end
+    if (rst) begin
+      \$339  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$340  = v_wrist_margin;
+    if (\$156 ) begin
+      \$340  = r_out;
+    end
+    if (rst) begin
+      \$340  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$341  = v_theta4;
+    if (\$158 ) begin
+      \$341  = r_out;
+    end
+    if (rst) begin
+      \$341  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$342  = v_sing_n;
+    if (\$160 ) begin
+      \$342  = r_out;
+    end
+    if (rst) begin
+      \$342  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$343  = v_minus_ob_x;
+    if (\$162 ) begin
+      \$343  = r_out;
+    end
+    if (rst) begin
+      \$343  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$344  = v_wrist_sum;
+    if (\$164 ) begin
+      \$344  = z_out;
+    end
+    if (rst) begin
+      \$344  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$345  = v_wrist_rest;
+    if (\$166 ) begin
+      \$345  = r_out;
+    end
+    if (rst) begin
+      \$345  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$346  = v_theta6_sing;
+    if (\$168 ) begin
+      \$346  = r_out;
+    end
+    if (rst) begin
+      \$346  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$347  = v_theta6;
+    if (\$170 ) begin
+      \$347  = r_out;
+    end
+    if (rst) begin
+      \$347  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$348  = v_mnx;
+    if (\$172 ) begin
+      \$348  = r_out;
+    end
+    if (rst) begin
+      \$348  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$349  = v_mnz;
+    if (\$174 ) begin
+      \$349  = r_out;
+    end
+    if (rst) begin
+      \$349  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$350  = v_chk_nn_z;
+    if (\$176 ) begin
+      \$350  = r_out;
+    end
+    if (rst) begin
+      \$350  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$351  = v_chk_nn_yz;
+    if (\$178 ) begin
+      \$351  = r_out;
+    end
+    if (rst) begin
+      \$351  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$352  = v_chk_nn;
+    if (\$180 ) begin
+      \$352  = r_out;
+    end
+    if (rst) begin
+      \$352  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$353  = v_chk_oo_z;
+    if (\$182 ) begin
+      \$353  = r_out;
+    end
+    if (rst) begin
+      \$353  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$354  = v_chk_oo_yz;
+    if (\$184 ) begin
+      \$354  = r_out;
+    end
+    if (rst) begin
+      \$354  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$355  = v_chk_oo;
+    if (\$186 ) begin
+      \$355  = r_out;
+    end
+    if (rst) begin
+      \$355  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$356  = v_chk_no_z;
+    if (\$188 ) begin
+      \$356  = r_out;
+    end
+    if (rst) begin
+      \$356  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$357  = v_chk_no_yz;
+    if (\$190 ) begin
+      \$357  = r_out;
+    end
+    if (rst) begin
+      \$357  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$358  = v_chk_no;
+    if (\$192 ) begin
+      \$358  = r_out;
+    end
+    if (rst) begin
+      \$358  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$359  = v_chk_ax_1;
+    if (\$194 ) begin
+      \$359  = r_out;
+    end
+    if (rst) begin
+      \$359  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$360  = v_chk_ax;
+    if (\$196 ) begin
+      \$360  = r_out;
+    end
+    if (rst) begin
+      \$360  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$361  = v_chk_ay_1;
+    if (\$198 ) begin
+      \$361  = r_out;
+    end
+    if (rst) begin
+      \$361  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$362  = v_chk_ay;
+    if (\$200 ) begin
+      \$362  = r_out;
+    end
+    if (rst) begin
+      \$362  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$363  = v_chk_az_1;
+    if (\$202 ) begin
+      \$363  = r_out;
+    end
+    if (rst) begin
+      \$363  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$364  = v_chk_az;
+    if (\$204 ) begin
+      \$364  = r_out;
+    end
+    if (rst) begin
+      \$364  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$365  = v_chk_nn_abs;
+    if (\$206 ) begin
+      \$365  = r_out;
+    end
+    if (rst) begin
+      \$365  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$366  = v_chk_nn_margin;
+    if (\$208 ) begin
+      \$366  = r_out;
+    end
+    if (rst) begin
+      \$366  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$367  = v_chk_oo_abs;
+    if (\$210 ) begin
+      \$367  = r_out;
+    end
+    if (rst) begin
+      \$367  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$368  = v_chk_oo_margin;
+    if (\$212 ) begin
+      \$368  = r_out;
+    end
+    if (rst) begin
+      \$368  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$369  = v_chk_oo_fold;
+    if (\$214 ) begin
+      \$369  = r_out;
+    end
+    if (rst) begin
+      \$369  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$370  = v_chk_no_abs;
+    if (\$216 ) begin
+      \$370  = r_out;
+    end
+    if (rst) begin
+      \$370  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$371  = v_chk_no_margin;
+    if (\$218 ) begin
+      \$371  = r_out;
+    end
+    if (rst) begin
+      \$371  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$372  = v_chk_no_fold;
+    if (\$220 ) begin
+      \$372  = r_out;
+    end
+    if (rst) begin
+      \$372  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$373  = v_chk_ax_abs;
+    if (\$222 ) begin
+      \$373  = r_out;
+    end
+    if (rst) begin
+      \$373  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$374  = v_chk_ax_margin;
+    if (\$224 ) begin
+      \$374  = r_out;
+    end
+    if (rst) begin
+      \$374  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$375  = v_chk_ax_fold;
+    if (\$226 ) begin
+      \$375  = r_out;
+    end
+    if (rst) begin
+      \$375  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$376  = v_chk_ay_abs;
+    if (\$228 ) begin
+      \$376  = r_out;
+    end
+    if (rst) begin
+      \$376  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$377  = v_chk_ay_margin;
+    if (\$230 ) begin
+      \$377  = r_out;
+    end
+    if (rst) begin
+      \$377  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$378  = v_chk_ay_fold;
+    if (\$232 ) begin
+      \$378  = r_out;
+    end
+    if (rst) begin
+      \$378  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$379  = v_chk_az_abs;
+    if (\$234 ) begin
+      \$379  = r_out;
+    end
+    if (rst) begin
+      \$379  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$380  = v_chk_az_margin;
+    if (\$236 ) begin
+      \$380  = r_out;
+    end
+    if (rst) begin
+      \$380  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$381  = v_pose_margin;
+    if (\$238 ) begin
+      \$381  = r_out;
+    end
+    if (rst) begin
+      \$381  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$382  = start;
+    if (rst) begin
+      \$382  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$383  = 1'h0;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          if (\$243 ) begin
+            \$383  = 1'h1;
+          end else if (\$250 ) begin
+            \$383  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$383  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$384  = \$signal$164 ;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$384  = 1'h1;
+          end
+      2'h1:
+          if (\$243 ) begin
+            \$384  = 1'h0;
+          end else if (\$250 ) begin
+            \$384  = 1'h0;
+          end
+      2'h2:
+          \$384  = 1'h0;
+    endcase
+    if (rst) begin
+      \$384  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$385  = done;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$385  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$385  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$385  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$386  = err;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$386  = 1'h0;
+          end
+      2'h1:
+          if (\$243 ) begin
+            \$386  = 1'h1;
+          end else if (\$250 ) begin
+            \$386  = 1'h1;
+          end
+      2'h2:
+          if (v_pose_margin[15]) begin
+            \$386  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$386  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$387  = err_code;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$387  = 16'h0000;
+          end
+      2'h1:
+          if (\$243 ) begin
+            \$387  = 16'h0002;
+          end else if (\$250 ) begin
+            \$387  = { 6'h00, \$267  };
+          end
+      2'h2:
+          if (v_pose_margin[15]) begin
+            \$387  = 16'h0003;
+          end
+    endcase
+    if (rst) begin
+      \$387  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$388  = cycles;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$388  = 16'h0001;
+          end
+      2'h1:
+          \$388  = \$240 [15:0];
+      2'h2:
+          \$388  = \$268 [15:0];
+    endcase
+    if (rst) begin
+      \$388  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$389  = t;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$389  = 8'h00;
+          end
+      2'h1:
+          \$389  = \$239 [7:0];
+    endcase
+    if (rst) begin
+      \$389  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$390  = flag_shoulder_singular;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$390  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$390  = v_shoulder_margin[15];
+          end
+    endcase
+    if (rst) begin
+      \$390  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$391  = flag_wrist_singular;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$391  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$391  = v_wrist_margin[15];
+          end
+    endcase
+    if (rst) begin
+      \$391  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$392  = flag_unreachable;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$392  = 1'h0;
+          end
+      2'h1:
+          if (\$243 ) begin
+          end else if (\$250 ) begin
+            \$392  = \$256 ;
+          end
+    endcase
+    if (rst) begin
+      \$392  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$393  = flag_invalid;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$393  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          if (v_pose_margin[15]) begin
+            \$393  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$393  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$394  = v_px;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$394  = h_px;
+          end
+    endcase
+    if (rst) begin
+      \$394  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$395  = v_py;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$395  = h_py;
+          end
+    endcase
+    if (rst) begin
+      \$395  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$396  = v_pz;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$396  = h_pz;
+          end
+    endcase
+    if (rst) begin
+      \$396  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$397  = v_nx;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$397  = h_nx;
+          end
+    endcase
+    if (rst) begin
+      \$397  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$398  = v_ny;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$398  = h_ny;
+          end
+    endcase
+    if (rst) begin
+      \$398  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$399  = v_nz;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$399  = h_nz;
+          end
+    endcase
+    if (rst) begin
+      \$399  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$400  = v_ox;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$400  = h_ox;
+          end
+    endcase
+    if (rst) begin
+      \$400  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$401  = v_oy;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$401  = h_oy;
+          end
+    endcase
+    if (rst) begin
+      \$401  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$402  = v_oz;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$402  = h_oz;
+          end
+    endcase
+    if (rst) begin
+      \$402  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$403  = v_ax;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$403  = h_ax;
+          end
+    endcase
+    if (rst) begin
+      \$403  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$404  = v_ay;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$404  = h_ay;
+          end
+    endcase
+    if (rst) begin
+      \$404  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$405  = v_az;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$405  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$405  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$406  = v_cur1;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$406  = h_cur1;
+          end
+    endcase
+    if (rst) begin
+      \$406  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$407  = v_cur2;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$407  = h_cur2;
+          end
+    endcase
+    if (rst) begin
+      \$407  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$408  = v_cur3;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$408  = h_cur3;
+          end
+    endcase
+    if (rst) begin
+      \$408  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$409  = v_cur4;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$409  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$409  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$410  = v_cur5;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$410  = h_cur5;
+          end
+    endcase
+    if (rst) begin
+      \$410  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$411  = v_cur6;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$411  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$411  = 16'h0000;
     end
   end
   assign \$signal  = done;
@@ -5196,37 +6438,38 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \sclr$18  = sclr;
   assign mode = word[1];
   assign ori = word[2];
-  assign op = { 1'h0, word[27:25] };
+  assign op = { 1'h0, word[30:28] };
   assign first = hold;
-  assign status = { 6'h00, \$20  };
+  assign status = { 5'h00, \$22  };
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
   assign \word.c_ori  = word[2];
-  assign \word.c_x  = word[9:3];
-  assign \word.c_y  = word[16:10];
-  assign \word.c_z  = word[23:17];
-  assign \word.a_nd  = word[24];
-  assign \word.a_op  = word[27:25];
-  assign \word.a_a  = word[34:28];
-  assign \word.a_b  = word[41:35];
-  assign \word.a_c  = word[48:42];
-  assign \word.c_due  = word[49];
-  assign \word.c_pol  = word[51:50];
-  assign \word.c_node  = word[57:52];
-  assign \word.a_due  = word[58];
-  assign \word.a_pol  = word[60:59];
-  assign \word.a_node  = word[66:61];
-  assign \$7  = { 1'h0, \$signal$130  };
+  assign \word.c_x  = word[10:3];
+  assign \word.c_y  = word[18:11];
+  assign \word.c_z  = word[26:19];
+  assign \word.a_nd  = word[27];
+  assign \word.a_op  = word[30:28];
+  assign \word.a_a  = word[38:31];
+  assign \word.a_b  = word[46:39];
+  assign \word.a_c  = word[54:47];
+  assign \word.c_due  = word[55];
+  assign \word.c_pol  = word[57:56];
+  assign \word.c_node  = word[64:58];
+  assign \word.a_due  = word[65];
+  assign \word.a_pol  = word[67:66];
+  assign \word.a_node  = word[74:68];
+  assign \$7  = { 1'h0, \$signal$164  };
   assign \$8  = { done, 1'h0 };
   assign \$10  = { 1'h0, err, 2'h0 };
   assign \$12  = { bus_err, 7'h00 };
   assign \$14  = { flag_shoulder_singular, 3'h0 };
   assign \$16  = { 3'h0, flag_wrist_singular, 4'h0 };
   assign \$18  = { 2'h0, flag_unreachable, 5'h00 };
+  assign \$20  = { 1'h0, flag_invalid, 6'h00 };
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2449$25 , sclr, r_out, err, rdy, clk);
+module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2834$28 , sclr, r_out, err, rdy, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$2  = 0;
   input rst;
   wire rst;
@@ -5238,8 +6481,8 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2449$25 , sclr, r_o
   wire signed [15:0] b_in;
   input signed [15:0] c_in;
   wire signed [15:0] c_in;
-  input [2:0] \port$2449$25 ;
-  wire [2:0] \port$2449$25 ;
+  input [2:0] \port$2834$28 ;
+  wire [2:0] \port$2834$28 ;
   input sclr;
   wire sclr;
   output signed [15:0] r_out;
@@ -5582,7 +6825,7 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2449$25 , sclr, r_o
       \$32  = 4'h0;
     end else if (1'h1) begin
       if (nd) begin
-        \$32  = { 1'h0, \port$2449$25  };
+        \$32  = { 1'h0, \port$2834$28  };
       end
     end
     if (rst) begin
@@ -5680,7 +6923,7 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2449$25 , sclr, r_o
     end
   end
   assign ce = 1'h1;
-  assign op = { 1'h0, \port$2449$25  };
+  assign op = { 1'h0, \port$2834$28  };
   assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
   assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
   assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
@@ -5688,7 +6931,7 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2449$25 , sclr, r_o
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2449$1 , sclr, rdy, err, x_out, y_out, z_out, clk);
+module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2834$1 , sclr, rdy, err, x_out, y_out, z_out, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$3  = 0;
   input rst;
   wire rst;
@@ -5700,8 +6943,8 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2449$1 , sclr, rdy
   wire signed [15:0] y_in;
   input signed [15:0] z_in;
   wire signed [15:0] z_in;
-  input [1:0] \port$2449$1 ;
-  wire [1:0] \port$2449$1 ;
+  input [1:0] \port$2834$1 ;
+  wire [1:0] \port$2834$1 ;
   input sclr;
   wire sclr;
   output rdy;
@@ -8209,7 +9452,7 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2449$1 , sclr, rdy
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
     \$885  = in_mode;
     if (nd) begin
-      \$885  = \port$2449$1 [0];
+      \$885  = \port$2834$1 [0];
     end
     if (sclr) begin
       \$885  = 1'h0;
@@ -8222,7 +9465,7 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2449$1 , sclr, rdy
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
     \$886  = in_ori;
     if (nd) begin
-      \$886  = \port$2449$1 [1];
+      \$886  = \port$2834$1 [1];
     end
     if (sclr) begin
       \$886  = 1'h0;
@@ -10580,8 +11823,8 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2449$1 , sclr, rdy
     endcase
   end
   assign ce = 1'h1;
-  assign mode = \port$2449$1 [0];
-  assign ori = \port$2449$1 [1];
+  assign mode = \port$2834$1 [0];
+  assign ori = \port$2834$1 [1];
   assign norm_xo = \$826 [15:0];
   assign norm_yo = \$840 [15:0];
   assign norm_zo = \$851 [15:0];

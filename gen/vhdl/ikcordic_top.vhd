@@ -288,6 +288,7 @@ architecture rtl of ikcordic_top is
   signal err_code : unsigned(15 downto 0) := "0000000000000000";
   signal err_reg : unsigned(0 downto 0) := "0";
   signal first : unsigned(0 downto 0);
+  signal flag_invalid : unsigned(0 downto 0) := "0";
   signal flag_shoulder_singular : unsigned(0 downto 0) := "0";
   signal flag_unreachable : unsigned(0 downto 0) := "0";
   signal flag_wrist_singular : unsigned(0 downto 0) := "0";
@@ -316,20 +317,20 @@ architecture rtl of ikcordic_top is
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal r75 : unsigned(0 downto 0) := "0";
-  signal r76 : unsigned(2 downto 0) := "000";
+  signal r106 : unsigned(0 downto 0) := "0";
+  signal r107 : unsigned(2 downto 0) := "000";
   signal rom_addr : unsigned(7 downto 0);
   signal run : unsigned(0 downto 0);
   signal start_prev : unsigned(0 downto 0) := "0";
   signal start_req : unsigned(0 downto 0);
   signal status : unsigned(7 downto 0);
   signal t : unsigned(7 downto 0) := "00000000";
-  signal t1 : unsigned(5 downto 0);
-  signal t2 : unsigned(6 downto 0);
-  signal t3 : unsigned(7 downto 0);
-  signal t4 : unsigned(9 downto 0);
-  signal t5 : unsigned(15 downto 0);
-  signal t6 : unsigned(0 downto 0);
+  signal t1 : unsigned(9 downto 0);
+  signal t2 : unsigned(15 downto 0);
+  signal t3 : unsigned(5 downto 0);
+  signal t4 : unsigned(6 downto 0);
+  signal t5 : unsigned(7 downto 0);
+  signal t6 : unsigned(7 downto 0);
   signal t7 : unsigned(0 downto 0);
   signal t8 : unsigned(0 downto 0);
   signal t9 : unsigned(0 downto 0);
@@ -398,6 +399,8 @@ architecture rtl of ikcordic_top is
   signal t72 : unsigned(0 downto 0);
   signal t73 : unsigned(0 downto 0);
   signal t74 : unsigned(0 downto 0);
+  signal t75 : unsigned(0 downto 0);
+  signal t76 : unsigned(0 downto 0);
   signal t77 : unsigned(0 downto 0);
   signal t78 : unsigned(0 downto 0);
   signal t79 : unsigned(0 downto 0);
@@ -427,8 +430,6 @@ architecture rtl of ikcordic_top is
   signal t103 : unsigned(0 downto 0);
   signal t104 : unsigned(0 downto 0);
   signal t105 : unsigned(0 downto 0);
-  signal t106 : unsigned(0 downto 0);
-  signal t107 : unsigned(0 downto 0);
   signal t108 : unsigned(0 downto 0);
   signal t109 : unsigned(0 downto 0);
   signal t110 : unsigned(0 downto 0);
@@ -530,10 +531,10 @@ architecture rtl of ikcordic_top is
   signal t206 : unsigned(0 downto 0);
   signal t207 : unsigned(0 downto 0);
   signal t208 : unsigned(0 downto 0);
-  signal t209 : unsigned(17 downto 0);
-  signal t210 : unsigned(16 downto 0);
-  signal t211 : unsigned(32 downto 0);
-  signal t212 : unsigned(32 downto 0);
+  signal t209 : unsigned(0 downto 0);
+  signal t210 : unsigned(0 downto 0);
+  signal t211 : unsigned(0 downto 0);
+  signal t212 : unsigned(0 downto 0);
   signal t213 : unsigned(0 downto 0);
   signal t214 : unsigned(0 downto 0);
   signal t215 : unsigned(0 downto 0);
@@ -543,250 +544,250 @@ architecture rtl of ikcordic_top is
   signal t219 : unsigned(0 downto 0);
   signal t220 : unsigned(0 downto 0);
   signal t221 : unsigned(0 downto 0);
-  signal t222 : unsigned(31 downto 0);
-  signal t223 : unsigned(16 downto 0);
+  signal t222 : unsigned(0 downto 0);
+  signal t223 : unsigned(0 downto 0);
   signal t224 : unsigned(0 downto 0);
   signal t225 : unsigned(0 downto 0);
   signal t226 : unsigned(0 downto 0);
   signal t227 : unsigned(0 downto 0);
-  signal t228 : unsigned(15 downto 0);
+  signal t228 : unsigned(0 downto 0);
   signal t229 : unsigned(0 downto 0);
   signal t230 : unsigned(0 downto 0);
   signal t231 : unsigned(0 downto 0);
   signal t232 : unsigned(0 downto 0);
   signal t233 : unsigned(0 downto 0);
   signal t234 : unsigned(0 downto 0);
-  signal t235 : unsigned(17 downto 0);
-  signal t236 : unsigned(17 downto 0);
-  signal t237 : unsigned(16 downto 0);
-  signal t238 : unsigned(15 downto 0);
-  signal t239 : unsigned(31 downto 0);
-  signal t240 : unsigned(15 downto 0);
-  signal t241 : unsigned(22 downto 0);
-  signal t242 : unsigned(22 downto 0);
-  signal t243 : unsigned(22 downto 0);
-  signal t244 : unsigned(22 downto 0);
-  signal t245 : unsigned(22 downto 0);
-  signal t246 : unsigned(22 downto 0);
-  signal t247 : unsigned(22 downto 0);
-  signal t248 : unsigned(22 downto 0);
-  signal t249 : unsigned(22 downto 0);
-  signal t250 : unsigned(22 downto 0);
-  signal t251 : unsigned(22 downto 0);
-  signal t252 : unsigned(22 downto 0);
-  signal t253 : unsigned(22 downto 0);
-  signal t254 : unsigned(22 downto 0);
-  signal t255 : unsigned(22 downto 0);
-  signal t256 : unsigned(22 downto 0);
-  signal t257 : unsigned(22 downto 0);
-  signal t258 : unsigned(22 downto 0);
-  signal t259 : unsigned(22 downto 0);
-  signal t260 : unsigned(22 downto 0);
-  signal t261 : unsigned(22 downto 0);
-  signal t262 : unsigned(22 downto 0);
-  signal t263 : unsigned(22 downto 0);
-  signal t264 : unsigned(22 downto 0);
-  signal t265 : unsigned(22 downto 0);
-  signal t266 : unsigned(22 downto 0);
-  signal t267 : unsigned(22 downto 0);
-  signal t268 : unsigned(22 downto 0);
-  signal t269 : unsigned(22 downto 0);
-  signal t270 : unsigned(22 downto 0);
-  signal t271 : unsigned(22 downto 0);
-  signal t272 : unsigned(22 downto 0);
-  signal t273 : unsigned(22 downto 0);
-  signal t274 : unsigned(22 downto 0);
-  signal t275 : unsigned(22 downto 0);
-  signal t276 : unsigned(22 downto 0);
-  signal t277 : unsigned(22 downto 0);
-  signal t278 : unsigned(22 downto 0);
-  signal t279 : unsigned(22 downto 0);
-  signal t280 : unsigned(22 downto 0);
-  signal t281 : unsigned(22 downto 0);
-  signal t282 : unsigned(22 downto 0);
-  signal t283 : unsigned(22 downto 0);
-  signal t284 : unsigned(22 downto 0);
-  signal t285 : unsigned(22 downto 0);
-  signal t286 : unsigned(22 downto 0);
-  signal t287 : unsigned(22 downto 0);
-  signal t288 : unsigned(22 downto 0);
-  signal t289 : unsigned(22 downto 0);
-  signal t290 : unsigned(22 downto 0);
-  signal t291 : unsigned(22 downto 0);
-  signal t292 : unsigned(22 downto 0);
-  signal t293 : unsigned(22 downto 0);
-  signal t294 : unsigned(22 downto 0);
-  signal t295 : unsigned(22 downto 0);
-  signal t296 : unsigned(22 downto 0);
-  signal t297 : unsigned(22 downto 0);
-  signal t298 : unsigned(21 downto 0);
-  signal t299 : unsigned(16 downto 0);
-  signal t300 : unsigned(1 downto 0);
-  signal t301 : unsigned(3 downto 0);
-  signal t302 : unsigned(3 downto 0);
-  signal t303 : unsigned(3 downto 0);
-  signal t304 : unsigned(3 downto 0);
-  signal t305 : unsigned(3 downto 0);
-  signal t306 : unsigned(3 downto 0);
-  signal t307 : unsigned(3 downto 0);
-  signal t308 : unsigned(3 downto 0);
-  signal t309 : unsigned(3 downto 0);
-  signal t310 : unsigned(3 downto 0);
-  signal t311 : unsigned(3 downto 0);
-  signal t312 : unsigned(1 downto 0);
-  signal t313 : unsigned(3 downto 0);
-  signal t314 : unsigned(3 downto 0);
-  signal t315 : unsigned(3 downto 0);
-  signal t316 : unsigned(3 downto 0);
-  signal t317 : unsigned(3 downto 0);
-  signal t318 : unsigned(3 downto 0);
-  signal t319 : unsigned(1 downto 0);
-  signal t320 : unsigned(3 downto 0);
-  signal t321 : unsigned(3 downto 0);
-  signal t322 : unsigned(3 downto 0);
-  signal t323 : unsigned(3 downto 0);
-  signal t324 : unsigned(3 downto 0);
-  signal t325 : unsigned(3 downto 0);
-  signal t326 : unsigned(3 downto 0);
-  signal t327 : unsigned(3 downto 0);
-  signal t328 : unsigned(3 downto 0);
-  signal t329 : unsigned(3 downto 0);
-  signal t330 : unsigned(3 downto 0);
-  signal t331 : unsigned(3 downto 0);
-  signal t332 : unsigned(4 downto 0);
-  signal t333 : unsigned(17 downto 0);
-  signal t334 : unsigned(4 downto 0);
+  signal t235 : unsigned(0 downto 0);
+  signal t236 : unsigned(0 downto 0);
+  signal t237 : unsigned(0 downto 0);
+  signal t238 : unsigned(0 downto 0);
+  signal t239 : unsigned(0 downto 0);
+  signal t240 : unsigned(0 downto 0);
+  signal t241 : unsigned(0 downto 0);
+  signal t242 : unsigned(0 downto 0);
+  signal t243 : unsigned(0 downto 0);
+  signal t244 : unsigned(0 downto 0);
+  signal t245 : unsigned(0 downto 0);
+  signal t246 : unsigned(0 downto 0);
+  signal t247 : unsigned(0 downto 0);
+  signal t248 : unsigned(0 downto 0);
+  signal t249 : unsigned(0 downto 0);
+  signal t250 : unsigned(0 downto 0);
+  signal t251 : unsigned(0 downto 0);
+  signal t252 : unsigned(0 downto 0);
+  signal t253 : unsigned(0 downto 0);
+  signal t254 : unsigned(0 downto 0);
+  signal t255 : unsigned(0 downto 0);
+  signal t256 : unsigned(0 downto 0);
+  signal t257 : unsigned(0 downto 0);
+  signal t258 : unsigned(0 downto 0);
+  signal t259 : unsigned(0 downto 0);
+  signal t260 : unsigned(0 downto 0);
+  signal t261 : unsigned(0 downto 0);
+  signal t262 : unsigned(0 downto 0);
+  signal t263 : unsigned(0 downto 0);
+  signal t264 : unsigned(0 downto 0);
+  signal t265 : unsigned(0 downto 0);
+  signal t266 : unsigned(0 downto 0);
+  signal t267 : unsigned(0 downto 0);
+  signal t268 : unsigned(0 downto 0);
+  signal t269 : unsigned(0 downto 0);
+  signal t270 : unsigned(0 downto 0);
+  signal t271 : unsigned(0 downto 0);
+  signal t272 : unsigned(0 downto 0);
+  signal t273 : unsigned(0 downto 0);
+  signal t274 : unsigned(0 downto 0);
+  signal t275 : unsigned(17 downto 0);
+  signal t276 : unsigned(16 downto 0);
+  signal t277 : unsigned(32 downto 0);
+  signal t278 : unsigned(32 downto 0);
+  signal t279 : unsigned(0 downto 0);
+  signal t280 : unsigned(0 downto 0);
+  signal t281 : unsigned(0 downto 0);
+  signal t282 : unsigned(0 downto 0);
+  signal t283 : unsigned(0 downto 0);
+  signal t284 : unsigned(0 downto 0);
+  signal t285 : unsigned(0 downto 0);
+  signal t286 : unsigned(0 downto 0);
+  signal t287 : unsigned(0 downto 0);
+  signal t288 : unsigned(31 downto 0);
+  signal t289 : unsigned(16 downto 0);
+  signal t290 : unsigned(0 downto 0);
+  signal t291 : unsigned(0 downto 0);
+  signal t292 : unsigned(0 downto 0);
+  signal t293 : unsigned(0 downto 0);
+  signal t294 : unsigned(15 downto 0);
+  signal t295 : unsigned(0 downto 0);
+  signal t296 : unsigned(0 downto 0);
+  signal t297 : unsigned(0 downto 0);
+  signal t298 : unsigned(0 downto 0);
+  signal t299 : unsigned(0 downto 0);
+  signal t300 : unsigned(0 downto 0);
+  signal t301 : unsigned(17 downto 0);
+  signal t302 : unsigned(17 downto 0);
+  signal t303 : unsigned(16 downto 0);
+  signal t304 : unsigned(15 downto 0);
+  signal t305 : unsigned(31 downto 0);
+  signal t306 : unsigned(15 downto 0);
+  signal t307 : unsigned(22 downto 0);
+  signal t308 : unsigned(22 downto 0);
+  signal t309 : unsigned(22 downto 0);
+  signal t310 : unsigned(22 downto 0);
+  signal t311 : unsigned(22 downto 0);
+  signal t312 : unsigned(22 downto 0);
+  signal t313 : unsigned(22 downto 0);
+  signal t314 : unsigned(22 downto 0);
+  signal t315 : unsigned(22 downto 0);
+  signal t316 : unsigned(22 downto 0);
+  signal t317 : unsigned(22 downto 0);
+  signal t318 : unsigned(22 downto 0);
+  signal t319 : unsigned(22 downto 0);
+  signal t320 : unsigned(22 downto 0);
+  signal t321 : unsigned(22 downto 0);
+  signal t322 : unsigned(22 downto 0);
+  signal t323 : unsigned(22 downto 0);
+  signal t324 : unsigned(22 downto 0);
+  signal t325 : unsigned(22 downto 0);
+  signal t326 : unsigned(22 downto 0);
+  signal t327 : unsigned(22 downto 0);
+  signal t328 : unsigned(22 downto 0);
+  signal t329 : unsigned(22 downto 0);
+  signal t330 : unsigned(22 downto 0);
+  signal t331 : unsigned(22 downto 0);
+  signal t332 : unsigned(22 downto 0);
+  signal t333 : unsigned(22 downto 0);
+  signal t334 : unsigned(22 downto 0);
   signal t335 : unsigned(22 downto 0);
-  signal t336 : unsigned(4 downto 0);
-  signal t337 : unsigned(23 downto 0);
-  signal t338 : unsigned(23 downto 0);
-  signal t339 : unsigned(23 downto 0);
-  signal t340 : unsigned(23 downto 0);
-  signal t341 : unsigned(23 downto 0);
-  signal t342 : unsigned(23 downto 0);
-  signal t343 : unsigned(23 downto 0);
-  signal t344 : unsigned(23 downto 0);
-  signal t345 : unsigned(23 downto 0);
-  signal t346 : unsigned(23 downto 0);
-  signal t347 : unsigned(23 downto 0);
-  signal t348 : unsigned(23 downto 0);
-  signal t349 : unsigned(23 downto 0);
-  signal t350 : unsigned(23 downto 0);
-  signal t351 : unsigned(23 downto 0);
-  signal t352 : unsigned(23 downto 0);
-  signal t353 : unsigned(23 downto 0);
-  signal t354 : unsigned(23 downto 0);
-  signal t355 : unsigned(23 downto 0);
-  signal t356 : unsigned(23 downto 0);
-  signal t357 : unsigned(23 downto 0);
-  signal t358 : unsigned(23 downto 0);
-  signal t359 : unsigned(23 downto 0);
-  signal t360 : unsigned(23 downto 0);
-  signal t361 : unsigned(23 downto 0);
-  signal t362 : unsigned(23 downto 0);
-  signal t363 : unsigned(23 downto 0);
-  signal t364 : unsigned(23 downto 0);
-  signal t365 : unsigned(23 downto 0);
-  signal t366 : unsigned(23 downto 0);
-  signal t367 : unsigned(23 downto 0);
-  signal t368 : unsigned(23 downto 0);
-  signal t369 : unsigned(23 downto 0);
-  signal t370 : unsigned(23 downto 0);
-  signal t371 : unsigned(23 downto 0);
-  signal t372 : unsigned(23 downto 0);
-  signal t373 : unsigned(23 downto 0);
-  signal t374 : unsigned(23 downto 0);
-  signal t375 : unsigned(23 downto 0);
-  signal t376 : unsigned(23 downto 0);
-  signal t377 : unsigned(23 downto 0);
-  signal t378 : unsigned(23 downto 0);
-  signal t379 : unsigned(23 downto 0);
-  signal t380 : unsigned(23 downto 0);
-  signal t381 : unsigned(23 downto 0);
-  signal t382 : unsigned(23 downto 0);
-  signal t383 : unsigned(23 downto 0);
-  signal t384 : unsigned(23 downto 0);
-  signal t385 : unsigned(23 downto 0);
-  signal t386 : unsigned(23 downto 0);
-  signal t387 : unsigned(23 downto 0);
-  signal t388 : unsigned(23 downto 0);
-  signal t389 : unsigned(23 downto 0);
-  signal t390 : unsigned(23 downto 0);
-  signal t391 : unsigned(23 downto 0);
-  signal t392 : unsigned(23 downto 0);
-  signal t393 : unsigned(23 downto 0);
-  signal t394 : unsigned(23 downto 0);
-  signal t395 : unsigned(5 downto 0);
-  signal t396 : unsigned(5 downto 0);
-  signal t397 : unsigned(36 downto 0);
-  signal t398 : unsigned(36 downto 0);
-  signal t399 : unsigned(23 downto 0);
-  signal t400 : unsigned(0 downto 0);
-  signal t401 : unsigned(0 downto 0);
-  signal t402 : unsigned(0 downto 0);
-  signal t403 : unsigned(0 downto 0);
-  signal t404 : unsigned(0 downto 0);
-  signal t405 : unsigned(0 downto 0);
-  signal t406 : unsigned(0 downto 0);
-  signal t407 : unsigned(0 downto 0);
-  signal t408 : unsigned(0 downto 0);
-  signal t409 : unsigned(0 downto 0);
-  signal t410 : unsigned(0 downto 0);
-  signal t411 : unsigned(0 downto 0);
-  signal t412 : unsigned(0 downto 0);
-  signal t413 : unsigned(0 downto 0);
-  signal t414 : unsigned(0 downto 0);
-  signal t415 : unsigned(0 downto 0);
-  signal t416 : unsigned(0 downto 0);
-  signal t417 : unsigned(0 downto 0);
-  signal t418 : unsigned(0 downto 0);
-  signal t419 : unsigned(0 downto 0);
-  signal t420 : unsigned(0 downto 0);
-  signal t421 : unsigned(0 downto 0);
-  signal t422 : unsigned(0 downto 0);
-  signal t423 : unsigned(0 downto 0);
-  signal t424 : unsigned(0 downto 0);
-  signal t425 : unsigned(0 downto 0);
-  signal t426 : unsigned(0 downto 0);
-  signal t427 : unsigned(0 downto 0);
-  signal t428 : unsigned(0 downto 0);
-  signal t429 : unsigned(0 downto 0);
-  signal t430 : unsigned(0 downto 0);
-  signal t431 : unsigned(0 downto 0);
-  signal t432 : unsigned(0 downto 0);
-  signal t433 : unsigned(0 downto 0);
-  signal t434 : unsigned(0 downto 0);
-  signal t435 : unsigned(0 downto 0);
-  signal t436 : unsigned(0 downto 0);
-  signal t437 : unsigned(0 downto 0);
-  signal t438 : unsigned(0 downto 0);
-  signal t439 : unsigned(0 downto 0);
-  signal t440 : unsigned(0 downto 0);
-  signal t441 : unsigned(0 downto 0);
-  signal t442 : unsigned(0 downto 0);
-  signal t443 : unsigned(0 downto 0);
-  signal t444 : unsigned(0 downto 0);
-  signal t445 : unsigned(0 downto 0);
-  signal t446 : unsigned(0 downto 0);
-  signal t447 : unsigned(0 downto 0);
-  signal t448 : unsigned(0 downto 0);
-  signal t449 : unsigned(0 downto 0);
-  signal t450 : unsigned(0 downto 0);
-  signal t451 : unsigned(0 downto 0);
-  signal t452 : unsigned(0 downto 0);
-  signal t453 : unsigned(0 downto 0);
-  signal t454 : unsigned(0 downto 0);
-  signal t455 : unsigned(0 downto 0);
-  signal t456 : unsigned(0 downto 0);
-  signal t457 : unsigned(0 downto 0);
-  signal t458 : unsigned(0 downto 0);
-  signal t459 : unsigned(0 downto 0);
-  signal t460 : unsigned(0 downto 0);
-  signal t461 : unsigned(0 downto 0);
-  signal t462 : unsigned(0 downto 0);
-  signal t463 : unsigned(0 downto 0);
-  signal t464 : unsigned(0 downto 0);
-  signal t465 : unsigned(0 downto 0);
+  signal t336 : unsigned(22 downto 0);
+  signal t337 : unsigned(22 downto 0);
+  signal t338 : unsigned(22 downto 0);
+  signal t339 : unsigned(22 downto 0);
+  signal t340 : unsigned(22 downto 0);
+  signal t341 : unsigned(22 downto 0);
+  signal t342 : unsigned(22 downto 0);
+  signal t343 : unsigned(22 downto 0);
+  signal t344 : unsigned(22 downto 0);
+  signal t345 : unsigned(22 downto 0);
+  signal t346 : unsigned(22 downto 0);
+  signal t347 : unsigned(22 downto 0);
+  signal t348 : unsigned(22 downto 0);
+  signal t349 : unsigned(22 downto 0);
+  signal t350 : unsigned(22 downto 0);
+  signal t351 : unsigned(22 downto 0);
+  signal t352 : unsigned(22 downto 0);
+  signal t353 : unsigned(22 downto 0);
+  signal t354 : unsigned(22 downto 0);
+  signal t355 : unsigned(22 downto 0);
+  signal t356 : unsigned(22 downto 0);
+  signal t357 : unsigned(22 downto 0);
+  signal t358 : unsigned(22 downto 0);
+  signal t359 : unsigned(22 downto 0);
+  signal t360 : unsigned(22 downto 0);
+  signal t361 : unsigned(22 downto 0);
+  signal t362 : unsigned(22 downto 0);
+  signal t363 : unsigned(22 downto 0);
+  signal t364 : unsigned(21 downto 0);
+  signal t365 : unsigned(16 downto 0);
+  signal t366 : unsigned(1 downto 0);
+  signal t367 : unsigned(3 downto 0);
+  signal t368 : unsigned(3 downto 0);
+  signal t369 : unsigned(3 downto 0);
+  signal t370 : unsigned(3 downto 0);
+  signal t371 : unsigned(3 downto 0);
+  signal t372 : unsigned(3 downto 0);
+  signal t373 : unsigned(3 downto 0);
+  signal t374 : unsigned(3 downto 0);
+  signal t375 : unsigned(3 downto 0);
+  signal t376 : unsigned(3 downto 0);
+  signal t377 : unsigned(3 downto 0);
+  signal t378 : unsigned(1 downto 0);
+  signal t379 : unsigned(3 downto 0);
+  signal t380 : unsigned(3 downto 0);
+  signal t381 : unsigned(3 downto 0);
+  signal t382 : unsigned(3 downto 0);
+  signal t383 : unsigned(3 downto 0);
+  signal t384 : unsigned(3 downto 0);
+  signal t385 : unsigned(1 downto 0);
+  signal t386 : unsigned(3 downto 0);
+  signal t387 : unsigned(3 downto 0);
+  signal t388 : unsigned(3 downto 0);
+  signal t389 : unsigned(3 downto 0);
+  signal t390 : unsigned(3 downto 0);
+  signal t391 : unsigned(3 downto 0);
+  signal t392 : unsigned(3 downto 0);
+  signal t393 : unsigned(3 downto 0);
+  signal t394 : unsigned(3 downto 0);
+  signal t395 : unsigned(3 downto 0);
+  signal t396 : unsigned(3 downto 0);
+  signal t397 : unsigned(3 downto 0);
+  signal t398 : unsigned(4 downto 0);
+  signal t399 : unsigned(17 downto 0);
+  signal t400 : unsigned(4 downto 0);
+  signal t401 : unsigned(22 downto 0);
+  signal t402 : unsigned(4 downto 0);
+  signal t403 : unsigned(23 downto 0);
+  signal t404 : unsigned(23 downto 0);
+  signal t405 : unsigned(23 downto 0);
+  signal t406 : unsigned(23 downto 0);
+  signal t407 : unsigned(23 downto 0);
+  signal t408 : unsigned(23 downto 0);
+  signal t409 : unsigned(23 downto 0);
+  signal t410 : unsigned(23 downto 0);
+  signal t411 : unsigned(23 downto 0);
+  signal t412 : unsigned(23 downto 0);
+  signal t413 : unsigned(23 downto 0);
+  signal t414 : unsigned(23 downto 0);
+  signal t415 : unsigned(23 downto 0);
+  signal t416 : unsigned(23 downto 0);
+  signal t417 : unsigned(23 downto 0);
+  signal t418 : unsigned(23 downto 0);
+  signal t419 : unsigned(23 downto 0);
+  signal t420 : unsigned(23 downto 0);
+  signal t421 : unsigned(23 downto 0);
+  signal t422 : unsigned(23 downto 0);
+  signal t423 : unsigned(23 downto 0);
+  signal t424 : unsigned(23 downto 0);
+  signal t425 : unsigned(23 downto 0);
+  signal t426 : unsigned(23 downto 0);
+  signal t427 : unsigned(23 downto 0);
+  signal t428 : unsigned(23 downto 0);
+  signal t429 : unsigned(23 downto 0);
+  signal t430 : unsigned(23 downto 0);
+  signal t431 : unsigned(23 downto 0);
+  signal t432 : unsigned(23 downto 0);
+  signal t433 : unsigned(23 downto 0);
+  signal t434 : unsigned(23 downto 0);
+  signal t435 : unsigned(23 downto 0);
+  signal t436 : unsigned(23 downto 0);
+  signal t437 : unsigned(23 downto 0);
+  signal t438 : unsigned(23 downto 0);
+  signal t439 : unsigned(23 downto 0);
+  signal t440 : unsigned(23 downto 0);
+  signal t441 : unsigned(23 downto 0);
+  signal t442 : unsigned(23 downto 0);
+  signal t443 : unsigned(23 downto 0);
+  signal t444 : unsigned(23 downto 0);
+  signal t445 : unsigned(23 downto 0);
+  signal t446 : unsigned(23 downto 0);
+  signal t447 : unsigned(23 downto 0);
+  signal t448 : unsigned(23 downto 0);
+  signal t449 : unsigned(23 downto 0);
+  signal t450 : unsigned(23 downto 0);
+  signal t451 : unsigned(23 downto 0);
+  signal t452 : unsigned(23 downto 0);
+  signal t453 : unsigned(23 downto 0);
+  signal t454 : unsigned(23 downto 0);
+  signal t455 : unsigned(23 downto 0);
+  signal t456 : unsigned(23 downto 0);
+  signal t457 : unsigned(23 downto 0);
+  signal t458 : unsigned(23 downto 0);
+  signal t459 : unsigned(23 downto 0);
+  signal t460 : unsigned(23 downto 0);
+  signal t461 : unsigned(5 downto 0);
+  signal t462 : unsigned(5 downto 0);
+  signal t463 : unsigned(36 downto 0);
+  signal t464 : unsigned(36 downto 0);
+  signal t465 : unsigned(23 downto 0);
   signal t466 : unsigned(0 downto 0);
   signal t467 : unsigned(0 downto 0);
   signal t468 : unsigned(0 downto 0);
@@ -842,14 +843,14 @@ architecture rtl of ikcordic_top is
   signal t518 : unsigned(0 downto 0);
   signal t519 : unsigned(0 downto 0);
   signal t520 : unsigned(0 downto 0);
-  signal t521 : unsigned(35 downto 0);
-  signal t522 : unsigned(35 downto 0);
-  signal t523 : unsigned(16 downto 0);
-  signal t524 : unsigned(22 downto 0);
-  signal t525 : unsigned(22 downto 0);
-  signal t526 : unsigned(16 downto 0);
-  signal t527 : unsigned(16 downto 0);
-  signal t528 : unsigned(16 downto 0);
+  signal t521 : unsigned(0 downto 0);
+  signal t522 : unsigned(0 downto 0);
+  signal t523 : unsigned(0 downto 0);
+  signal t524 : unsigned(0 downto 0);
+  signal t525 : unsigned(0 downto 0);
+  signal t526 : unsigned(0 downto 0);
+  signal t527 : unsigned(0 downto 0);
+  signal t528 : unsigned(0 downto 0);
   signal t529 : unsigned(0 downto 0);
   signal t530 : unsigned(0 downto 0);
   signal t531 : unsigned(0 downto 0);
@@ -892,11 +893,11 @@ architecture rtl of ikcordic_top is
   signal t568 : unsigned(0 downto 0);
   signal t569 : unsigned(0 downto 0);
   signal t570 : unsigned(0 downto 0);
-  signal t571 : unsigned(9 downto 0);
+  signal t571 : unsigned(0 downto 0);
   signal t572 : unsigned(0 downto 0);
   signal t573 : unsigned(0 downto 0);
   signal t574 : unsigned(0 downto 0);
-  signal t575 : unsigned(19 downto 0);
+  signal t575 : unsigned(0 downto 0);
   signal t576 : unsigned(0 downto 0);
   signal t577 : unsigned(0 downto 0);
   signal t578 : unsigned(0 downto 0);
@@ -906,93 +907,93 @@ architecture rtl of ikcordic_top is
   signal t582 : unsigned(0 downto 0);
   signal t583 : unsigned(0 downto 0);
   signal t584 : unsigned(0 downto 0);
-  signal t585 : unsigned(3 downto 0);
-  signal t586 : unsigned(22 downto 0);
-  signal t587 : unsigned(22 downto 0);
-  signal t588 : unsigned(22 downto 0);
-  signal t589 : unsigned(22 downto 0);
+  signal t585 : unsigned(0 downto 0);
+  signal t586 : unsigned(0 downto 0);
+  signal t587 : unsigned(35 downto 0);
+  signal t588 : unsigned(35 downto 0);
+  signal t589 : unsigned(16 downto 0);
   signal t590 : unsigned(22 downto 0);
   signal t591 : unsigned(22 downto 0);
-  signal t592 : unsigned(0 downto 0);
-  signal t593 : unsigned(22 downto 0);
-  signal t594 : unsigned(22 downto 0);
-  signal t595 : unsigned(22 downto 0);
-  signal t596 : unsigned(22 downto 0);
+  signal t592 : unsigned(16 downto 0);
+  signal t593 : unsigned(16 downto 0);
+  signal t594 : unsigned(16 downto 0);
+  signal t595 : unsigned(0 downto 0);
+  signal t596 : unsigned(0 downto 0);
   signal t597 : unsigned(0 downto 0);
   signal t598 : unsigned(0 downto 0);
-  signal t599 : unsigned(22 downto 0);
-  signal t600 : unsigned(22 downto 0);
-  signal t601 : unsigned(22 downto 0);
-  signal t602 : unsigned(22 downto 0);
-  signal t603 : unsigned(22 downto 0);
-  signal t604 : unsigned(22 downto 0);
-  signal t605 : unsigned(22 downto 0);
-  signal t606 : unsigned(22 downto 0);
-  signal t607 : unsigned(22 downto 0);
-  signal t608 : unsigned(22 downto 0);
-  signal t609 : unsigned(22 downto 0);
-  signal t610 : unsigned(22 downto 0);
-  signal t611 : unsigned(22 downto 0);
-  signal t612 : unsigned(22 downto 0);
-  signal t613 : unsigned(22 downto 0);
-  signal t614 : unsigned(22 downto 0);
-  signal t615 : unsigned(22 downto 0);
-  signal t616 : unsigned(22 downto 0);
-  signal t617 : unsigned(22 downto 0);
-  signal t618 : unsigned(22 downto 0);
-  signal t619 : unsigned(22 downto 0);
-  signal t620 : unsigned(22 downto 0);
-  signal t621 : unsigned(22 downto 0);
-  signal t622 : unsigned(22 downto 0);
-  signal t623 : unsigned(22 downto 0);
-  signal t624 : unsigned(22 downto 0);
-  signal t625 : unsigned(22 downto 0);
-  signal t626 : unsigned(22 downto 0);
-  signal t627 : unsigned(22 downto 0);
-  signal t628 : unsigned(22 downto 0);
-  signal t629 : unsigned(22 downto 0);
-  signal t630 : unsigned(22 downto 0);
-  signal t631 : unsigned(22 downto 0);
-  signal t632 : unsigned(22 downto 0);
-  signal t633 : unsigned(22 downto 0);
-  signal t634 : unsigned(22 downto 0);
-  signal t635 : unsigned(22 downto 0);
-  signal t636 : unsigned(22 downto 0);
-  signal t637 : unsigned(22 downto 0);
-  signal t638 : unsigned(22 downto 0);
-  signal t639 : unsigned(22 downto 0);
-  signal t640 : unsigned(22 downto 0);
-  signal t641 : unsigned(22 downto 0);
-  signal t642 : unsigned(22 downto 0);
-  signal t643 : unsigned(22 downto 0);
-  signal t644 : unsigned(22 downto 0);
-  signal t645 : unsigned(22 downto 0);
-  signal t646 : unsigned(22 downto 0);
-  signal t647 : unsigned(22 downto 0);
-  signal t648 : unsigned(22 downto 0);
-  signal t649 : unsigned(22 downto 0);
-  signal t650 : unsigned(22 downto 0);
-  signal t651 : unsigned(22 downto 0);
+  signal t599 : unsigned(0 downto 0);
+  signal t600 : unsigned(0 downto 0);
+  signal t601 : unsigned(0 downto 0);
+  signal t602 : unsigned(0 downto 0);
+  signal t603 : unsigned(0 downto 0);
+  signal t604 : unsigned(0 downto 0);
+  signal t605 : unsigned(0 downto 0);
+  signal t606 : unsigned(0 downto 0);
+  signal t607 : unsigned(0 downto 0);
+  signal t608 : unsigned(0 downto 0);
+  signal t609 : unsigned(0 downto 0);
+  signal t610 : unsigned(0 downto 0);
+  signal t611 : unsigned(0 downto 0);
+  signal t612 : unsigned(0 downto 0);
+  signal t613 : unsigned(0 downto 0);
+  signal t614 : unsigned(0 downto 0);
+  signal t615 : unsigned(0 downto 0);
+  signal t616 : unsigned(0 downto 0);
+  signal t617 : unsigned(0 downto 0);
+  signal t618 : unsigned(0 downto 0);
+  signal t619 : unsigned(0 downto 0);
+  signal t620 : unsigned(0 downto 0);
+  signal t621 : unsigned(0 downto 0);
+  signal t622 : unsigned(0 downto 0);
+  signal t623 : unsigned(0 downto 0);
+  signal t624 : unsigned(0 downto 0);
+  signal t625 : unsigned(0 downto 0);
+  signal t626 : unsigned(0 downto 0);
+  signal t627 : unsigned(0 downto 0);
+  signal t628 : unsigned(0 downto 0);
+  signal t629 : unsigned(0 downto 0);
+  signal t630 : unsigned(0 downto 0);
+  signal t631 : unsigned(0 downto 0);
+  signal t632 : unsigned(0 downto 0);
+  signal t633 : unsigned(0 downto 0);
+  signal t634 : unsigned(0 downto 0);
+  signal t635 : unsigned(0 downto 0);
+  signal t636 : unsigned(0 downto 0);
+  signal t637 : unsigned(9 downto 0);
+  signal t638 : unsigned(0 downto 0);
+  signal t639 : unsigned(0 downto 0);
+  signal t640 : unsigned(0 downto 0);
+  signal t641 : unsigned(19 downto 0);
+  signal t642 : unsigned(0 downto 0);
+  signal t643 : unsigned(0 downto 0);
+  signal t644 : unsigned(0 downto 0);
+  signal t645 : unsigned(0 downto 0);
+  signal t646 : unsigned(0 downto 0);
+  signal t647 : unsigned(0 downto 0);
+  signal t648 : unsigned(0 downto 0);
+  signal t649 : unsigned(0 downto 0);
+  signal t650 : unsigned(0 downto 0);
+  signal t651 : unsigned(3 downto 0);
   signal t652 : unsigned(22 downto 0);
   signal t653 : unsigned(22 downto 0);
   signal t654 : unsigned(22 downto 0);
   signal t655 : unsigned(22 downto 0);
   signal t656 : unsigned(22 downto 0);
   signal t657 : unsigned(22 downto 0);
-  signal t658 : unsigned(22 downto 0);
+  signal t658 : unsigned(0 downto 0);
   signal t659 : unsigned(22 downto 0);
   signal t660 : unsigned(22 downto 0);
   signal t661 : unsigned(22 downto 0);
   signal t662 : unsigned(22 downto 0);
-  signal t663 : unsigned(22 downto 0);
-  signal t664 : unsigned(22 downto 0);
+  signal t663 : unsigned(0 downto 0);
+  signal t664 : unsigned(0 downto 0);
   signal t665 : unsigned(22 downto 0);
   signal t666 : unsigned(22 downto 0);
   signal t667 : unsigned(22 downto 0);
   signal t668 : unsigned(22 downto 0);
   signal t669 : unsigned(22 downto 0);
-  signal t670 : unsigned(35 downto 0);
-  signal t671 : unsigned(35 downto 0);
+  signal t670 : unsigned(22 downto 0);
+  signal t671 : unsigned(22 downto 0);
   signal t672 : unsigned(22 downto 0);
   signal t673 : unsigned(22 downto 0);
   signal t674 : unsigned(22 downto 0);
@@ -1050,34 +1051,34 @@ architecture rtl of ikcordic_top is
   signal t726 : unsigned(22 downto 0);
   signal t727 : unsigned(22 downto 0);
   signal t728 : unsigned(22 downto 0);
-  signal t729 : unsigned(21 downto 0);
-  signal t730 : unsigned(16 downto 0);
-  signal t731 : unsigned(17 downto 0);
-  signal t732 : unsigned(17 downto 0);
+  signal t729 : unsigned(22 downto 0);
+  signal t730 : unsigned(22 downto 0);
+  signal t731 : unsigned(22 downto 0);
+  signal t732 : unsigned(22 downto 0);
   signal t733 : unsigned(22 downto 0);
   signal t734 : unsigned(22 downto 0);
   signal t735 : unsigned(22 downto 0);
-  signal t736 : unsigned(15 downto 0);
-  signal t737 : unsigned(22 downto 0);
+  signal t736 : unsigned(35 downto 0);
+  signal t737 : unsigned(35 downto 0);
   signal t738 : unsigned(22 downto 0);
   signal t739 : unsigned(22 downto 0);
-  signal t740 : unsigned(14 downto 0);
+  signal t740 : unsigned(22 downto 0);
   signal t741 : unsigned(22 downto 0);
   signal t742 : unsigned(22 downto 0);
   signal t743 : unsigned(22 downto 0);
-  signal t744 : unsigned(13 downto 0);
+  signal t744 : unsigned(22 downto 0);
   signal t745 : unsigned(22 downto 0);
   signal t746 : unsigned(22 downto 0);
   signal t747 : unsigned(22 downto 0);
-  signal t748 : unsigned(12 downto 0);
+  signal t748 : unsigned(22 downto 0);
   signal t749 : unsigned(22 downto 0);
   signal t750 : unsigned(22 downto 0);
   signal t751 : unsigned(22 downto 0);
-  signal t752 : unsigned(13 downto 0);
+  signal t752 : unsigned(22 downto 0);
   signal t753 : unsigned(22 downto 0);
   signal t754 : unsigned(22 downto 0);
   signal t755 : unsigned(22 downto 0);
-  signal t756 : unsigned(12 downto 0);
+  signal t756 : unsigned(22 downto 0);
   signal t757 : unsigned(22 downto 0);
   signal t758 : unsigned(22 downto 0);
   signal t759 : unsigned(22 downto 0);
@@ -1105,131 +1106,131 @@ architecture rtl of ikcordic_top is
   signal t781 : unsigned(22 downto 0);
   signal t782 : unsigned(22 downto 0);
   signal t783 : unsigned(22 downto 0);
-  signal t784 : unsigned(4 downto 0);
+  signal t784 : unsigned(22 downto 0);
   signal t785 : unsigned(22 downto 0);
   signal t786 : unsigned(22 downto 0);
   signal t787 : unsigned(22 downto 0);
-  signal t788 : unsigned(3 downto 0);
+  signal t788 : unsigned(22 downto 0);
   signal t789 : unsigned(22 downto 0);
   signal t790 : unsigned(22 downto 0);
   signal t791 : unsigned(22 downto 0);
-  signal t792 : unsigned(2 downto 0);
+  signal t792 : unsigned(22 downto 0);
   signal t793 : unsigned(22 downto 0);
   signal t794 : unsigned(22 downto 0);
-  signal t795 : unsigned(22 downto 0);
-  signal t796 : unsigned(1 downto 0);
-  signal t797 : unsigned(22 downto 0);
-  signal t798 : unsigned(22 downto 0);
+  signal t795 : unsigned(21 downto 0);
+  signal t796 : unsigned(16 downto 0);
+  signal t797 : unsigned(17 downto 0);
+  signal t798 : unsigned(17 downto 0);
   signal t799 : unsigned(22 downto 0);
   signal t800 : unsigned(22 downto 0);
-  signal t801 : unsigned(16 downto 0);
-  signal t802 : unsigned(16 downto 0);
-  signal t803 : unsigned(17 downto 0);
+  signal t801 : unsigned(22 downto 0);
+  signal t802 : unsigned(15 downto 0);
+  signal t803 : unsigned(22 downto 0);
   signal t804 : unsigned(22 downto 0);
   signal t805 : unsigned(22 downto 0);
-  signal t806 : unsigned(22 downto 0);
+  signal t806 : unsigned(14 downto 0);
   signal t807 : unsigned(22 downto 0);
   signal t808 : unsigned(22 downto 0);
   signal t809 : unsigned(22 downto 0);
-  signal t810 : unsigned(22 downto 0);
+  signal t810 : unsigned(13 downto 0);
   signal t811 : unsigned(22 downto 0);
   signal t812 : unsigned(22 downto 0);
   signal t813 : unsigned(22 downto 0);
-  signal t814 : unsigned(22 downto 0);
+  signal t814 : unsigned(12 downto 0);
   signal t815 : unsigned(22 downto 0);
   signal t816 : unsigned(22 downto 0);
   signal t817 : unsigned(22 downto 0);
-  signal t818 : unsigned(22 downto 0);
+  signal t818 : unsigned(13 downto 0);
   signal t819 : unsigned(22 downto 0);
   signal t820 : unsigned(22 downto 0);
   signal t821 : unsigned(22 downto 0);
-  signal t822 : unsigned(22 downto 0);
-  signal t823 : unsigned(17 downto 0);
-  signal t824 : unsigned(17 downto 0);
-  signal t825 : unsigned(17 downto 0);
-  signal t826 : unsigned(17 downto 0);
-  signal t827 : unsigned(17 downto 0);
-  signal t828 : unsigned(17 downto 0);
-  signal t829 : unsigned(17 downto 0);
-  signal t830 : unsigned(17 downto 0);
-  signal t831 : unsigned(17 downto 0);
-  signal t832 : unsigned(17 downto 0);
-  signal t833 : unsigned(17 downto 0);
-  signal t834 : unsigned(17 downto 0);
-  signal t835 : unsigned(17 downto 0);
-  signal t836 : unsigned(17 downto 0);
-  signal t837 : unsigned(17 downto 0);
-  signal t838 : unsigned(15 downto 0);
-  signal t839 : unsigned(15 downto 0);
-  signal t840 : unsigned(15 downto 0);
-  signal t841 : unsigned(15 downto 0);
-  signal t842 : unsigned(15 downto 0);
-  signal t843 : unsigned(0 downto 0);
-  signal t844 : unsigned(0 downto 0);
-  signal t845 : unsigned(0 downto 0);
-  signal t846 : unsigned(0 downto 0);
-  signal t847 : unsigned(0 downto 0);
-  signal t848 : unsigned(0 downto 0);
-  signal t849 : unsigned(0 downto 0);
-  signal t850 : unsigned(0 downto 0);
-  signal t851 : unsigned(0 downto 0);
-  signal t852 : unsigned(0 downto 0);
-  signal t853 : unsigned(0 downto 0);
-  signal t854 : unsigned(0 downto 0);
-  signal t855 : unsigned(0 downto 0);
-  signal t856 : unsigned(0 downto 0);
-  signal t857 : unsigned(0 downto 0);
-  signal t858 : unsigned(0 downto 0);
-  signal t859 : unsigned(0 downto 0);
-  signal t860 : unsigned(0 downto 0);
-  signal t861 : unsigned(0 downto 0);
-  signal t862 : unsigned(0 downto 0);
-  signal t863 : unsigned(0 downto 0);
-  signal t864 : unsigned(0 downto 0);
-  signal t865 : unsigned(0 downto 0);
-  signal t866 : unsigned(0 downto 0);
-  signal t867 : unsigned(0 downto 0);
-  signal t868 : unsigned(0 downto 0);
-  signal t869 : unsigned(1 downto 0);
-  signal t870 : unsigned(2 downto 0);
-  signal t871 : unsigned(7 downto 0);
-  signal t872 : unsigned(0 downto 0);
-  signal t873 : unsigned(0 downto 0);
-  signal t874 : unsigned(0 downto 0);
-  signal t875 : unsigned(0 downto 0);
-  signal t876 : unsigned(0 downto 0);
-  signal t877 : unsigned(0 downto 0);
-  signal t878 : unsigned(0 downto 0);
-  signal t879 : unsigned(0 downto 0);
-  signal t880 : unsigned(0 downto 0);
-  signal t881 : unsigned(0 downto 0);
-  signal t882 : unsigned(15 downto 0);
-  signal t883 : unsigned(0 downto 0);
-  signal t884 : unsigned(0 downto 0);
-  signal t885 : unsigned(0 downto 0);
-  signal t886 : unsigned(0 downto 0);
-  signal t887 : unsigned(0 downto 0);
-  signal t888 : unsigned(0 downto 0);
-  signal t889 : unsigned(0 downto 0);
-  signal t890 : unsigned(0 downto 0);
-  signal t891 : unsigned(0 downto 0);
-  signal t892 : unsigned(0 downto 0);
-  signal t893 : unsigned(0 downto 0);
-  signal t894 : unsigned(0 downto 0);
-  signal t895 : unsigned(0 downto 0);
-  signal t896 : unsigned(0 downto 0);
-  signal t897 : unsigned(0 downto 0);
-  signal t898 : unsigned(0 downto 0);
-  signal t899 : unsigned(0 downto 0);
-  signal t900 : unsigned(0 downto 0);
-  signal t901 : unsigned(0 downto 0);
-  signal t902 : unsigned(0 downto 0);
-  signal t903 : unsigned(0 downto 0);
-  signal t904 : unsigned(0 downto 0);
-  signal t905 : unsigned(0 downto 0);
-  signal t906 : unsigned(0 downto 0);
-  signal t907 : unsigned(0 downto 0);
-  signal t908 : unsigned(0 downto 0);
+  signal t822 : unsigned(12 downto 0);
+  signal t823 : unsigned(22 downto 0);
+  signal t824 : unsigned(22 downto 0);
+  signal t825 : unsigned(22 downto 0);
+  signal t826 : unsigned(22 downto 0);
+  signal t827 : unsigned(22 downto 0);
+  signal t828 : unsigned(22 downto 0);
+  signal t829 : unsigned(22 downto 0);
+  signal t830 : unsigned(22 downto 0);
+  signal t831 : unsigned(22 downto 0);
+  signal t832 : unsigned(22 downto 0);
+  signal t833 : unsigned(22 downto 0);
+  signal t834 : unsigned(22 downto 0);
+  signal t835 : unsigned(22 downto 0);
+  signal t836 : unsigned(22 downto 0);
+  signal t837 : unsigned(22 downto 0);
+  signal t838 : unsigned(22 downto 0);
+  signal t839 : unsigned(22 downto 0);
+  signal t840 : unsigned(22 downto 0);
+  signal t841 : unsigned(22 downto 0);
+  signal t842 : unsigned(22 downto 0);
+  signal t843 : unsigned(22 downto 0);
+  signal t844 : unsigned(22 downto 0);
+  signal t845 : unsigned(22 downto 0);
+  signal t846 : unsigned(22 downto 0);
+  signal t847 : unsigned(22 downto 0);
+  signal t848 : unsigned(22 downto 0);
+  signal t849 : unsigned(22 downto 0);
+  signal t850 : unsigned(4 downto 0);
+  signal t851 : unsigned(22 downto 0);
+  signal t852 : unsigned(22 downto 0);
+  signal t853 : unsigned(22 downto 0);
+  signal t854 : unsigned(3 downto 0);
+  signal t855 : unsigned(22 downto 0);
+  signal t856 : unsigned(22 downto 0);
+  signal t857 : unsigned(22 downto 0);
+  signal t858 : unsigned(2 downto 0);
+  signal t859 : unsigned(22 downto 0);
+  signal t860 : unsigned(22 downto 0);
+  signal t861 : unsigned(22 downto 0);
+  signal t862 : unsigned(1 downto 0);
+  signal t863 : unsigned(22 downto 0);
+  signal t864 : unsigned(22 downto 0);
+  signal t865 : unsigned(22 downto 0);
+  signal t866 : unsigned(22 downto 0);
+  signal t867 : unsigned(16 downto 0);
+  signal t868 : unsigned(16 downto 0);
+  signal t869 : unsigned(17 downto 0);
+  signal t870 : unsigned(22 downto 0);
+  signal t871 : unsigned(22 downto 0);
+  signal t872 : unsigned(22 downto 0);
+  signal t873 : unsigned(22 downto 0);
+  signal t874 : unsigned(22 downto 0);
+  signal t875 : unsigned(22 downto 0);
+  signal t876 : unsigned(22 downto 0);
+  signal t877 : unsigned(22 downto 0);
+  signal t878 : unsigned(22 downto 0);
+  signal t879 : unsigned(22 downto 0);
+  signal t880 : unsigned(22 downto 0);
+  signal t881 : unsigned(22 downto 0);
+  signal t882 : unsigned(22 downto 0);
+  signal t883 : unsigned(22 downto 0);
+  signal t884 : unsigned(22 downto 0);
+  signal t885 : unsigned(22 downto 0);
+  signal t886 : unsigned(22 downto 0);
+  signal t887 : unsigned(22 downto 0);
+  signal t888 : unsigned(22 downto 0);
+  signal t889 : unsigned(17 downto 0);
+  signal t890 : unsigned(17 downto 0);
+  signal t891 : unsigned(17 downto 0);
+  signal t892 : unsigned(17 downto 0);
+  signal t893 : unsigned(17 downto 0);
+  signal t894 : unsigned(17 downto 0);
+  signal t895 : unsigned(17 downto 0);
+  signal t896 : unsigned(17 downto 0);
+  signal t897 : unsigned(17 downto 0);
+  signal t898 : unsigned(17 downto 0);
+  signal t899 : unsigned(17 downto 0);
+  signal t900 : unsigned(17 downto 0);
+  signal t901 : unsigned(17 downto 0);
+  signal t902 : unsigned(17 downto 0);
+  signal t903 : unsigned(17 downto 0);
+  signal t904 : unsigned(15 downto 0);
+  signal t905 : unsigned(15 downto 0);
+  signal t906 : unsigned(15 downto 0);
+  signal t907 : unsigned(15 downto 0);
+  signal t908 : unsigned(15 downto 0);
   signal t909 : unsigned(0 downto 0);
   signal t910 : unsigned(0 downto 0);
   signal t911 : unsigned(0 downto 0);
@@ -1257,20 +1258,20 @@ architecture rtl of ikcordic_top is
   signal t933 : unsigned(0 downto 0);
   signal t934 : unsigned(0 downto 0);
   signal t935 : unsigned(0 downto 0);
-  signal t936 : unsigned(0 downto 0);
-  signal t937 : unsigned(0 downto 0);
-  signal t938 : unsigned(0 downto 0);
+  signal t936 : unsigned(1 downto 0);
+  signal t937 : unsigned(2 downto 0);
+  signal t938 : unsigned(7 downto 0);
   signal t939 : unsigned(0 downto 0);
   signal t940 : unsigned(0 downto 0);
   signal t941 : unsigned(0 downto 0);
   signal t942 : unsigned(0 downto 0);
   signal t943 : unsigned(0 downto 0);
-  signal t944 : unsigned(0 downto 0);
-  signal t945 : unsigned(0 downto 0);
-  signal t946 : unsigned(0 downto 0);
+  signal t944 : unsigned(15 downto 0);
+  signal t945 : unsigned(9 downto 0);
+  signal t946 : unsigned(9 downto 0);
   signal t947 : unsigned(0 downto 0);
   signal t948 : unsigned(0 downto 0);
-  signal t949 : unsigned(0 downto 0);
+  signal t949 : unsigned(74 downto 0);
   signal t950 : unsigned(0 downto 0);
   signal t951 : unsigned(0 downto 0);
   signal t952 : unsigned(0 downto 0);
@@ -1347,20 +1348,20 @@ architecture rtl of ikcordic_top is
   signal t1023 : unsigned(0 downto 0);
   signal t1024 : unsigned(0 downto 0);
   signal t1025 : unsigned(0 downto 0);
-  signal t1026 : unsigned(1 downto 0);
-  signal t1027 : unsigned(1 downto 0);
-  signal t1028 : unsigned(1 downto 0);
+  signal t1026 : unsigned(0 downto 0);
+  signal t1027 : unsigned(0 downto 0);
+  signal t1028 : unsigned(0 downto 0);
   signal t1029 : unsigned(0 downto 0);
   signal t1030 : unsigned(0 downto 0);
   signal t1031 : unsigned(0 downto 0);
-  signal t1032 : unsigned(15 downto 0);
-  signal t1033 : unsigned(9 downto 0);
-  signal t1034 : unsigned(9 downto 0);
+  signal t1032 : unsigned(0 downto 0);
+  signal t1033 : unsigned(0 downto 0);
+  signal t1034 : unsigned(0 downto 0);
   signal t1035 : unsigned(0 downto 0);
   signal t1036 : unsigned(0 downto 0);
   signal t1037 : unsigned(0 downto 0);
   signal t1038 : unsigned(0 downto 0);
-  signal t1039 : unsigned(66 downto 0);
+  signal t1039 : unsigned(0 downto 0);
   signal t1040 : unsigned(0 downto 0);
   signal t1041 : unsigned(0 downto 0);
   signal t1042 : unsigned(0 downto 0);
@@ -2059,9 +2060,339 @@ architecture rtl of ikcordic_top is
   signal t1735 : unsigned(0 downto 0);
   signal t1736 : unsigned(0 downto 0);
   signal t1737 : unsigned(0 downto 0);
-  signal t1738 : unsigned(1 downto 0);
-  signal t1739 : unsigned(5 downto 0);
-  signal t1740 : unsigned(9 downto 0);
+  signal t1738 : unsigned(0 downto 0);
+  signal t1739 : unsigned(0 downto 0);
+  signal t1740 : unsigned(0 downto 0);
+  signal t1741 : unsigned(0 downto 0);
+  signal t1742 : unsigned(0 downto 0);
+  signal t1743 : unsigned(0 downto 0);
+  signal t1744 : unsigned(0 downto 0);
+  signal t1745 : unsigned(0 downto 0);
+  signal t1746 : unsigned(0 downto 0);
+  signal t1747 : unsigned(0 downto 0);
+  signal t1748 : unsigned(0 downto 0);
+  signal t1749 : unsigned(0 downto 0);
+  signal t1750 : unsigned(0 downto 0);
+  signal t1751 : unsigned(0 downto 0);
+  signal t1752 : unsigned(0 downto 0);
+  signal t1753 : unsigned(0 downto 0);
+  signal t1754 : unsigned(0 downto 0);
+  signal t1755 : unsigned(0 downto 0);
+  signal t1756 : unsigned(0 downto 0);
+  signal t1757 : unsigned(0 downto 0);
+  signal t1758 : unsigned(0 downto 0);
+  signal t1759 : unsigned(0 downto 0);
+  signal t1760 : unsigned(0 downto 0);
+  signal t1761 : unsigned(0 downto 0);
+  signal t1762 : unsigned(0 downto 0);
+  signal t1763 : unsigned(0 downto 0);
+  signal t1764 : unsigned(0 downto 0);
+  signal t1765 : unsigned(0 downto 0);
+  signal t1766 : unsigned(0 downto 0);
+  signal t1767 : unsigned(0 downto 0);
+  signal t1768 : unsigned(0 downto 0);
+  signal t1769 : unsigned(0 downto 0);
+  signal t1770 : unsigned(0 downto 0);
+  signal t1771 : unsigned(0 downto 0);
+  signal t1772 : unsigned(0 downto 0);
+  signal t1773 : unsigned(0 downto 0);
+  signal t1774 : unsigned(0 downto 0);
+  signal t1775 : unsigned(0 downto 0);
+  signal t1776 : unsigned(0 downto 0);
+  signal t1777 : unsigned(0 downto 0);
+  signal t1778 : unsigned(0 downto 0);
+  signal t1779 : unsigned(0 downto 0);
+  signal t1780 : unsigned(0 downto 0);
+  signal t1781 : unsigned(0 downto 0);
+  signal t1782 : unsigned(0 downto 0);
+  signal t1783 : unsigned(0 downto 0);
+  signal t1784 : unsigned(0 downto 0);
+  signal t1785 : unsigned(0 downto 0);
+  signal t1786 : unsigned(0 downto 0);
+  signal t1787 : unsigned(0 downto 0);
+  signal t1788 : unsigned(0 downto 0);
+  signal t1789 : unsigned(0 downto 0);
+  signal t1790 : unsigned(0 downto 0);
+  signal t1791 : unsigned(0 downto 0);
+  signal t1792 : unsigned(0 downto 0);
+  signal t1793 : unsigned(0 downto 0);
+  signal t1794 : unsigned(0 downto 0);
+  signal t1795 : unsigned(0 downto 0);
+  signal t1796 : unsigned(0 downto 0);
+  signal t1797 : unsigned(0 downto 0);
+  signal t1798 : unsigned(0 downto 0);
+  signal t1799 : unsigned(0 downto 0);
+  signal t1800 : unsigned(0 downto 0);
+  signal t1801 : unsigned(0 downto 0);
+  signal t1802 : unsigned(0 downto 0);
+  signal t1803 : unsigned(0 downto 0);
+  signal t1804 : unsigned(0 downto 0);
+  signal t1805 : unsigned(0 downto 0);
+  signal t1806 : unsigned(0 downto 0);
+  signal t1807 : unsigned(0 downto 0);
+  signal t1808 : unsigned(0 downto 0);
+  signal t1809 : unsigned(0 downto 0);
+  signal t1810 : unsigned(0 downto 0);
+  signal t1811 : unsigned(0 downto 0);
+  signal t1812 : unsigned(0 downto 0);
+  signal t1813 : unsigned(0 downto 0);
+  signal t1814 : unsigned(0 downto 0);
+  signal t1815 : unsigned(0 downto 0);
+  signal t1816 : unsigned(0 downto 0);
+  signal t1817 : unsigned(0 downto 0);
+  signal t1818 : unsigned(0 downto 0);
+  signal t1819 : unsigned(0 downto 0);
+  signal t1820 : unsigned(0 downto 0);
+  signal t1821 : unsigned(0 downto 0);
+  signal t1822 : unsigned(0 downto 0);
+  signal t1823 : unsigned(0 downto 0);
+  signal t1824 : unsigned(0 downto 0);
+  signal t1825 : unsigned(0 downto 0);
+  signal t1826 : unsigned(0 downto 0);
+  signal t1827 : unsigned(0 downto 0);
+  signal t1828 : unsigned(0 downto 0);
+  signal t1829 : unsigned(0 downto 0);
+  signal t1830 : unsigned(0 downto 0);
+  signal t1831 : unsigned(0 downto 0);
+  signal t1832 : unsigned(0 downto 0);
+  signal t1833 : unsigned(0 downto 0);
+  signal t1834 : unsigned(0 downto 0);
+  signal t1835 : unsigned(0 downto 0);
+  signal t1836 : unsigned(0 downto 0);
+  signal t1837 : unsigned(0 downto 0);
+  signal t1838 : unsigned(0 downto 0);
+  signal t1839 : unsigned(0 downto 0);
+  signal t1840 : unsigned(0 downto 0);
+  signal t1841 : unsigned(0 downto 0);
+  signal t1842 : unsigned(0 downto 0);
+  signal t1843 : unsigned(0 downto 0);
+  signal t1844 : unsigned(0 downto 0);
+  signal t1845 : unsigned(0 downto 0);
+  signal t1846 : unsigned(0 downto 0);
+  signal t1847 : unsigned(0 downto 0);
+  signal t1848 : unsigned(0 downto 0);
+  signal t1849 : unsigned(0 downto 0);
+  signal t1850 : unsigned(0 downto 0);
+  signal t1851 : unsigned(0 downto 0);
+  signal t1852 : unsigned(0 downto 0);
+  signal t1853 : unsigned(0 downto 0);
+  signal t1854 : unsigned(0 downto 0);
+  signal t1855 : unsigned(0 downto 0);
+  signal t1856 : unsigned(0 downto 0);
+  signal t1857 : unsigned(0 downto 0);
+  signal t1858 : unsigned(0 downto 0);
+  signal t1859 : unsigned(0 downto 0);
+  signal t1860 : unsigned(0 downto 0);
+  signal t1861 : unsigned(0 downto 0);
+  signal t1862 : unsigned(0 downto 0);
+  signal t1863 : unsigned(0 downto 0);
+  signal t1864 : unsigned(0 downto 0);
+  signal t1865 : unsigned(0 downto 0);
+  signal t1866 : unsigned(0 downto 0);
+  signal t1867 : unsigned(0 downto 0);
+  signal t1868 : unsigned(0 downto 0);
+  signal t1869 : unsigned(0 downto 0);
+  signal t1870 : unsigned(0 downto 0);
+  signal t1871 : unsigned(0 downto 0);
+  signal t1872 : unsigned(0 downto 0);
+  signal t1873 : unsigned(0 downto 0);
+  signal t1874 : unsigned(0 downto 0);
+  signal t1875 : unsigned(0 downto 0);
+  signal t1876 : unsigned(0 downto 0);
+  signal t1877 : unsigned(0 downto 0);
+  signal t1878 : unsigned(0 downto 0);
+  signal t1879 : unsigned(0 downto 0);
+  signal t1880 : unsigned(0 downto 0);
+  signal t1881 : unsigned(0 downto 0);
+  signal t1882 : unsigned(0 downto 0);
+  signal t1883 : unsigned(0 downto 0);
+  signal t1884 : unsigned(15 downto 0);
+  signal t1885 : unsigned(0 downto 0);
+  signal t1886 : unsigned(0 downto 0);
+  signal t1887 : unsigned(0 downto 0);
+  signal t1888 : unsigned(0 downto 0);
+  signal t1889 : unsigned(0 downto 0);
+  signal t1890 : unsigned(0 downto 0);
+  signal t1891 : unsigned(0 downto 0);
+  signal t1892 : unsigned(0 downto 0);
+  signal t1893 : unsigned(0 downto 0);
+  signal t1894 : unsigned(0 downto 0);
+  signal t1895 : unsigned(0 downto 0);
+  signal t1896 : unsigned(0 downto 0);
+  signal t1897 : unsigned(0 downto 0);
+  signal t1898 : unsigned(0 downto 0);
+  signal t1899 : unsigned(0 downto 0);
+  signal t1900 : unsigned(0 downto 0);
+  signal t1901 : unsigned(0 downto 0);
+  signal t1902 : unsigned(0 downto 0);
+  signal t1903 : unsigned(0 downto 0);
+  signal t1904 : unsigned(0 downto 0);
+  signal t1905 : unsigned(0 downto 0);
+  signal t1906 : unsigned(0 downto 0);
+  signal t1907 : unsigned(0 downto 0);
+  signal t1908 : unsigned(0 downto 0);
+  signal t1909 : unsigned(0 downto 0);
+  signal t1910 : unsigned(0 downto 0);
+  signal t1911 : unsigned(0 downto 0);
+  signal t1912 : unsigned(0 downto 0);
+  signal t1913 : unsigned(0 downto 0);
+  signal t1914 : unsigned(0 downto 0);
+  signal t1915 : unsigned(0 downto 0);
+  signal t1916 : unsigned(0 downto 0);
+  signal t1917 : unsigned(0 downto 0);
+  signal t1918 : unsigned(0 downto 0);
+  signal t1919 : unsigned(0 downto 0);
+  signal t1920 : unsigned(0 downto 0);
+  signal t1921 : unsigned(0 downto 0);
+  signal t1922 : unsigned(0 downto 0);
+  signal t1923 : unsigned(0 downto 0);
+  signal t1924 : unsigned(0 downto 0);
+  signal t1925 : unsigned(0 downto 0);
+  signal t1926 : unsigned(0 downto 0);
+  signal t1927 : unsigned(0 downto 0);
+  signal t1928 : unsigned(0 downto 0);
+  signal t1929 : unsigned(0 downto 0);
+  signal t1930 : unsigned(0 downto 0);
+  signal t1931 : unsigned(0 downto 0);
+  signal t1932 : unsigned(0 downto 0);
+  signal t1933 : unsigned(0 downto 0);
+  signal t1934 : unsigned(0 downto 0);
+  signal t1935 : unsigned(0 downto 0);
+  signal t1936 : unsigned(0 downto 0);
+  signal t1937 : unsigned(0 downto 0);
+  signal t1938 : unsigned(0 downto 0);
+  signal t1939 : unsigned(0 downto 0);
+  signal t1940 : unsigned(0 downto 0);
+  signal t1941 : unsigned(0 downto 0);
+  signal t1942 : unsigned(0 downto 0);
+  signal t1943 : unsigned(0 downto 0);
+  signal t1944 : unsigned(0 downto 0);
+  signal t1945 : unsigned(0 downto 0);
+  signal t1946 : unsigned(0 downto 0);
+  signal t1947 : unsigned(0 downto 0);
+  signal t1948 : unsigned(0 downto 0);
+  signal t1949 : unsigned(0 downto 0);
+  signal t1950 : unsigned(0 downto 0);
+  signal t1951 : unsigned(0 downto 0);
+  signal t1952 : unsigned(0 downto 0);
+  signal t1953 : unsigned(0 downto 0);
+  signal t1954 : unsigned(0 downto 0);
+  signal t1955 : unsigned(0 downto 0);
+  signal t1956 : unsigned(0 downto 0);
+  signal t1957 : unsigned(0 downto 0);
+  signal t1958 : unsigned(0 downto 0);
+  signal t1959 : unsigned(0 downto 0);
+  signal t1960 : unsigned(0 downto 0);
+  signal t1961 : unsigned(0 downto 0);
+  signal t1962 : unsigned(0 downto 0);
+  signal t1963 : unsigned(0 downto 0);
+  signal t1964 : unsigned(0 downto 0);
+  signal t1965 : unsigned(0 downto 0);
+  signal t1966 : unsigned(0 downto 0);
+  signal t1967 : unsigned(0 downto 0);
+  signal t1968 : unsigned(0 downto 0);
+  signal t1969 : unsigned(0 downto 0);
+  signal t1970 : unsigned(0 downto 0);
+  signal t1971 : unsigned(0 downto 0);
+  signal t1972 : unsigned(0 downto 0);
+  signal t1973 : unsigned(0 downto 0);
+  signal t1974 : unsigned(0 downto 0);
+  signal t1975 : unsigned(0 downto 0);
+  signal t1976 : unsigned(0 downto 0);
+  signal t1977 : unsigned(0 downto 0);
+  signal t1978 : unsigned(0 downto 0);
+  signal t1979 : unsigned(0 downto 0);
+  signal t1980 : unsigned(0 downto 0);
+  signal t1981 : unsigned(0 downto 0);
+  signal t1982 : unsigned(0 downto 0);
+  signal t1983 : unsigned(0 downto 0);
+  signal t1984 : unsigned(0 downto 0);
+  signal t1985 : unsigned(0 downto 0);
+  signal t1986 : unsigned(0 downto 0);
+  signal t1987 : unsigned(0 downto 0);
+  signal t1988 : unsigned(0 downto 0);
+  signal t1989 : unsigned(0 downto 0);
+  signal t1990 : unsigned(0 downto 0);
+  signal t1991 : unsigned(0 downto 0);
+  signal t1992 : unsigned(0 downto 0);
+  signal t1993 : unsigned(0 downto 0);
+  signal t1994 : unsigned(0 downto 0);
+  signal t1995 : unsigned(0 downto 0);
+  signal t1996 : unsigned(0 downto 0);
+  signal t1997 : unsigned(0 downto 0);
+  signal t1998 : unsigned(0 downto 0);
+  signal t1999 : unsigned(0 downto 0);
+  signal t2000 : unsigned(0 downto 0);
+  signal t2001 : unsigned(0 downto 0);
+  signal t2002 : unsigned(0 downto 0);
+  signal t2003 : unsigned(0 downto 0);
+  signal t2004 : unsigned(0 downto 0);
+  signal t2005 : unsigned(0 downto 0);
+  signal t2006 : unsigned(0 downto 0);
+  signal t2007 : unsigned(0 downto 0);
+  signal t2008 : unsigned(0 downto 0);
+  signal t2009 : unsigned(0 downto 0);
+  signal t2010 : unsigned(0 downto 0);
+  signal t2011 : unsigned(0 downto 0);
+  signal t2012 : unsigned(0 downto 0);
+  signal t2013 : unsigned(0 downto 0);
+  signal t2014 : unsigned(0 downto 0);
+  signal t2015 : unsigned(0 downto 0);
+  signal t2016 : unsigned(0 downto 0);
+  signal t2017 : unsigned(0 downto 0);
+  signal t2018 : unsigned(0 downto 0);
+  signal t2019 : unsigned(0 downto 0);
+  signal t2020 : unsigned(0 downto 0);
+  signal t2021 : unsigned(0 downto 0);
+  signal t2022 : unsigned(0 downto 0);
+  signal t2023 : unsigned(0 downto 0);
+  signal t2024 : unsigned(0 downto 0);
+  signal t2025 : unsigned(0 downto 0);
+  signal t2026 : unsigned(0 downto 0);
+  signal t2027 : unsigned(0 downto 0);
+  signal t2028 : unsigned(0 downto 0);
+  signal t2029 : unsigned(0 downto 0);
+  signal t2030 : unsigned(0 downto 0);
+  signal t2031 : unsigned(0 downto 0);
+  signal t2032 : unsigned(0 downto 0);
+  signal t2033 : unsigned(0 downto 0);
+  signal t2034 : unsigned(0 downto 0);
+  signal t2035 : unsigned(0 downto 0);
+  signal t2036 : unsigned(0 downto 0);
+  signal t2037 : unsigned(0 downto 0);
+  signal t2038 : unsigned(0 downto 0);
+  signal t2039 : unsigned(0 downto 0);
+  signal t2040 : unsigned(0 downto 0);
+  signal t2041 : unsigned(0 downto 0);
+  signal t2042 : unsigned(0 downto 0);
+  signal t2043 : unsigned(0 downto 0);
+  signal t2044 : unsigned(0 downto 0);
+  signal t2045 : unsigned(0 downto 0);
+  signal t2046 : unsigned(0 downto 0);
+  signal t2047 : unsigned(0 downto 0);
+  signal t2048 : unsigned(0 downto 0);
+  signal t2049 : unsigned(0 downto 0);
+  signal t2050 : unsigned(0 downto 0);
+  signal t2051 : unsigned(0 downto 0);
+  signal t2052 : unsigned(0 downto 0);
+  signal t2053 : unsigned(0 downto 0);
+  signal t2054 : unsigned(0 downto 0);
+  signal t2055 : unsigned(0 downto 0);
+  signal t2056 : unsigned(0 downto 0);
+  signal t2057 : unsigned(0 downto 0);
+  signal t2058 : unsigned(0 downto 0);
+  signal t2059 : unsigned(0 downto 0);
+  signal t2060 : unsigned(0 downto 0);
+  signal t2061 : unsigned(0 downto 0);
+  signal t2062 : unsigned(0 downto 0);
+  signal t2063 : unsigned(1 downto 0);
+  signal t2064 : unsigned(1 downto 0);
+  signal t2065 : unsigned(1 downto 0);
+  signal t2066 : unsigned(0 downto 0);
+  signal t2067 : unsigned(0 downto 0);
+  signal t2068 : unsigned(1 downto 0);
+  signal t2069 : unsigned(6 downto 0);
+  signal t2070 : unsigned(9 downto 0);
   signal v_a1x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_y : unsigned(15 downto 0) := "0000000000000000";
@@ -2074,6 +2405,37 @@ architecture rtl of ikcordic_top is
   signal v_C3_mag : unsigned(15 downto 0) := "0000000000000000";
   signal v_c_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_c_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_az : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_az_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_az_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_az_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_yz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_z : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_yz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_z : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_yz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_z : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur2 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur3 : unsigned(15 downto 0) := "0000000000000000";
@@ -2101,7 +2463,9 @@ architecture rtl of ikcordic_top is
   signal v_minus_H6 : unsigned(15 downto 0) := "0000000000000000";
   signal v_minus_ob_x : unsigned(15 downto 0) := "0000000000000000";
   signal v_minus_ob_y : unsigned(15 downto 0) := "0000000000000000";
+  signal v_mnx : unsigned(15 downto 0) := "0000000000000000";
   signal v_mny : unsigned(15 downto 0) := "0000000000000000";
+  signal v_mnz : unsigned(15 downto 0) := "0000000000000000";
   signal v_moy : unsigned(15 downto 0) := "0000000000000000";
   signal v_nb_y : unsigned(15 downto 0) := "0000000000000000";
   signal v_nb_z : unsigned(15 downto 0) := "0000000000000000";
@@ -2119,6 +2483,7 @@ architecture rtl of ikcordic_top is
   signal v_phi1_flip : unsigned(15 downto 0) := "0000000000000000";
   signal v_phi4 : unsigned(15 downto 0) := "0000000000000000";
   signal v_phi4_flip : unsigned(15 downto 0) := "0000000000000000";
+  signal v_pose_margin : unsigned(15 downto 0) := "0000000000000000";
   signal v_psi : unsigned(15 downto 0) := "0000000000000000";
   signal v_pwx : unsigned(15 downto 0) := "0000000000000000";
   signal v_pwy : unsigned(15 downto 0) := "0000000000000000";
@@ -2151,7 +2516,7 @@ architecture rtl of ikcordic_top is
   signal v_wrist_o : unsigned(15 downto 0) := "0000000000000000";
   signal v_wrist_rest : unsigned(15 downto 0) := "0000000000000000";
   signal v_wrist_sum : unsigned(15 downto 0) := "0000000000000000";
-  signal word : unsigned(66 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000";
+  signal word : unsigned(74 downto 0) := "000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal write_start : unsigned(0 downto 0);
 begin
   gdb_r <= gdb_r_reg;
@@ -2159,2757 +2524,3351 @@ begin
   done <= done_reg(0);
   err <= err_reg(0);
 
-  a_in <= v_px when t1434(0) = '1' else
-      v_py when t1433(0) = '1' else
-      v_pz when t1432(0) = '1' else
-      v_nx when t1431(0) = '1' else
-      v_ny when t1430(0) = '1' else
-      v_nz when t1429(0) = '1' else
-      v_ox when t1428(0) = '1' else
-      v_oy when t1427(0) = '1' else
-      v_oz when t1426(0) = '1' else
-      v_ax when t1425(0) = '1' else
-      v_ay when t1424(0) = '1' else
-      v_az when t1423(0) = '1' else
-      v_cur1 when t1422(0) = '1' else
-      v_cur2 when t1421(0) = '1' else
-      v_cur3 when t1420(0) = '1' else
-      v_cur4 when t1419(0) = '1' else
-      v_cur5 when t1418(0) = '1' else
-      v_cur6 when t1417(0) = '1' else
-      unsigned'("1111000000000000") when t1415(0) = '1' else
-      unsigned'("0000011100110011") when t1414(0) = '1' else
-      unsigned'("1111110100011111") when t1413(0) = '1' else
-      unsigned'("1110001100001010") when t1412(0) = '1' else
-      unsigned'("0001110011001101") when t1411(0) = '1' else
-      unsigned'("0001000000000000") when t87(0) = '1' else
-      unsigned'("0000100000000000") when t1409(0) = '1' else
-      unsigned'("1111100000000000") when t1408(0) = '1' else
-      unsigned'("0011001001000100") when t1407(0) = '1' else
-      unsigned'("0000000000000100") when t88(0) = '1' else
-      v_c_cur1 when t1404(0) = '1' else
-      v_s_cur1 when t1403(0) = '1' else
-      v_c_cur3 when t1402(0) = '1' else
-      v_s_cur4 when t1401(0) = '1' else
-      v_mc_cur4 when t1400(0) = '1' else
-      v_mny when t1399(0) = '1' else
-      v_moy when t1398(0) = '1' else
-      v_may when t1397(0) = '1' else
-      v_pwx when t1396(0) = '1' else
-      v_pwy when t1395(0) = '1' else
-      v_pwz when t1394(0) = '1' else
-      v_l1_minus_pwz when t1393(0) = '1' else
-      v_pwy_s_cur1 when t1392(0) = '1' else
-      v_u_shoulder when t1391(0) = '1' else
-      v_rho when t1390(0) = '1' else
-      v_phi1 when t1389(0) = '1' else
-      v_phi1_flip when t1388(0) = '1' else
-      v_theta1_reg when t1387(0) = '1' else
-      v_shoulder_margin when t1386(0) = '1' else
-      v_theta1 when t1385(0) = '1' else
-      v_H4 when t1384(0) = '1' else
-      v_H1_y when t1383(0) = '1' else
-      v_H1_xy when t1382(0) = '1' else
-      v_H1 when t1381(0) = '1' else
-      v_C3_mag when t1380(0) = '1' else
-      v_C3 when t1379(0) = '1' else
-      v_theta3 when t1378(0) = '1' else
-      v_H2 when t1377(0) = '1' else
-      v_H3 when t1376(0) = '1' else
-      v_minus_H3 when t1375(0) = '1' else
-      v_minus_H3_H4 when t1374(0) = '1' else
-      v_H5 when t1373(0) = '1' else
-      v_H3_g when t1372(0) = '1' else
-      v_H6 when t1371(0) = '1' else
-      v_minus_H5 when t1370(0) = '1' else
-      v_minus_H6 when t1369(0) = '1' else
-      v_theta2 when t1368(0) = '1' else
-      v_psi when t1367(0) = '1' else
-      v_H7 when t1366(0) = '1' else
-      v_nb_z when t1365(0) = '1' else
-      v_o1x when t1364(0) = '1' else
-      v_ob_z when t1363(0) = '1' else
-      v_a1x when t1362(0) = '1' else
-      v_ab_z when t1361(0) = '1' else
-      v_H8 when t1360(0) = '1' else
-      v_nb_y when t1359(0) = '1' else
-      v_ob_x when t1358(0) = '1' else
-      v_ob_y when t1357(0) = '1' else
-      v_ab_x when t1356(0) = '1' else
-      v_ab_y when t1355(0) = '1' else
-      v_abx_mc_cur4 when t1354(0) = '1' else
-      v_u_wrist when t1353(0) = '1' else
-      v_minus_ab_x when t1352(0) = '1' else
-      v_s5_mag when t1351(0) = '1' else
-      v_phi4 when t1350(0) = '1' else
-      v_phi4_flip when t1349(0) = '1' else
-      v_theta4_reg when t1348(0) = '1' else
-      v_S5 when t1347(0) = '1' else
-      v_theta5 when t1346(0) = '1' else
-      v_wrist_n when t1345(0) = '1' else
-      v_minus_ob_y when t1344(0) = '1' else
-      v_wrist_o when t1343(0) = '1' else
-      v_theta6_vec when t1342(0) = '1' else
-      v_wrist_margin when t1341(0) = '1' else
-      v_theta4 when t1340(0) = '1' else
-      v_sing_n when t1339(0) = '1' else
-      v_minus_ob_x when t1338(0) = '1' else
-      v_wrist_sum when t1337(0) = '1' else
-      v_wrist_rest when t1336(0) = '1' else
-      v_theta6_sing when t1335(0) = '1' else
-      v_theta6 when t1334(0) = '1' else
+  a_in <= v_px when t1467(0) = '1' else
+      v_py when t1466(0) = '1' else
+      v_pz when t1465(0) = '1' else
+      v_nx when t1464(0) = '1' else
+      v_ny when t1463(0) = '1' else
+      v_nz when t1462(0) = '1' else
+      v_ox when t1461(0) = '1' else
+      v_oy when t1460(0) = '1' else
+      v_oz when t1459(0) = '1' else
+      v_ax when t1458(0) = '1' else
+      v_ay when t1457(0) = '1' else
+      v_az when t1456(0) = '1' else
+      v_cur1 when t1455(0) = '1' else
+      v_cur2 when t1454(0) = '1' else
+      v_cur3 when t1453(0) = '1' else
+      v_cur4 when t1452(0) = '1' else
+      v_cur5 when t1451(0) = '1' else
+      v_cur6 when t1450(0) = '1' else
+      unsigned'("1111000000000000") when t1448(0) = '1' else
+      unsigned'("0000011100110011") when t1447(0) = '1' else
+      unsigned'("1111110100011111") when t1446(0) = '1' else
+      unsigned'("1110001100001010") when t1445(0) = '1' else
+      unsigned'("0001110011001101") when t1444(0) = '1' else
+      unsigned'("0001000000000000") when t133(0) = '1' else
+      unsigned'("0000100000000000") when t1442(0) = '1' else
+      unsigned'("1111100000000000") when t1441(0) = '1' else
+      unsigned'("0011001001000100") when t1440(0) = '1' else
+      unsigned'("0000000000000100") when t134(0) = '1' else
+      v_c_cur1 when t1436(0) = '1' else
+      v_s_cur1 when t1435(0) = '1' else
+      v_c_cur3 when t1434(0) = '1' else
+      v_s_cur4 when t1433(0) = '1' else
+      v_mc_cur4 when t1432(0) = '1' else
+      v_mny when t1431(0) = '1' else
+      v_moy when t1430(0) = '1' else
+      v_may when t1429(0) = '1' else
+      v_pwx when t1428(0) = '1' else
+      v_pwy when t1427(0) = '1' else
+      v_pwz when t1426(0) = '1' else
+      v_l1_minus_pwz when t1425(0) = '1' else
+      v_pwy_s_cur1 when t1424(0) = '1' else
+      v_u_shoulder when t1423(0) = '1' else
+      v_rho when t1422(0) = '1' else
+      v_phi1 when t1421(0) = '1' else
+      v_phi1_flip when t1420(0) = '1' else
+      v_theta1_reg when t1419(0) = '1' else
+      v_shoulder_margin when t1418(0) = '1' else
+      v_theta1 when t1417(0) = '1' else
+      v_H4 when t1416(0) = '1' else
+      v_H1_y when t1415(0) = '1' else
+      v_H1_xy when t1414(0) = '1' else
+      v_H1 when t1413(0) = '1' else
+      v_C3_mag when t1412(0) = '1' else
+      v_C3 when t1411(0) = '1' else
+      v_theta3 when t1410(0) = '1' else
+      v_H2 when t1409(0) = '1' else
+      v_H3 when t1408(0) = '1' else
+      v_minus_H3 when t1407(0) = '1' else
+      v_minus_H3_H4 when t1406(0) = '1' else
+      v_H5 when t1405(0) = '1' else
+      v_H3_g when t1404(0) = '1' else
+      v_H6 when t1403(0) = '1' else
+      v_minus_H5 when t1402(0) = '1' else
+      v_minus_H6 when t1401(0) = '1' else
+      v_theta2 when t1400(0) = '1' else
+      v_psi when t1399(0) = '1' else
+      v_H7 when t1398(0) = '1' else
+      v_nb_z when t1397(0) = '1' else
+      v_o1x when t1396(0) = '1' else
+      v_ob_z when t1395(0) = '1' else
+      v_a1x when t1394(0) = '1' else
+      v_ab_z when t1393(0) = '1' else
+      v_H8 when t1392(0) = '1' else
+      v_nb_y when t1391(0) = '1' else
+      v_ob_x when t1390(0) = '1' else
+      v_ob_y when t1389(0) = '1' else
+      v_ab_x when t1388(0) = '1' else
+      v_ab_y when t1387(0) = '1' else
+      v_abx_mc_cur4 when t1386(0) = '1' else
+      v_u_wrist when t1385(0) = '1' else
+      v_minus_ab_x when t1384(0) = '1' else
+      v_s5_mag when t1383(0) = '1' else
+      v_phi4 when t1382(0) = '1' else
+      v_phi4_flip when t1381(0) = '1' else
+      v_theta4_reg when t1380(0) = '1' else
+      v_S5 when t1379(0) = '1' else
+      v_theta5 when t1378(0) = '1' else
+      v_wrist_n when t1377(0) = '1' else
+      v_minus_ob_y when t1376(0) = '1' else
+      v_wrist_o when t1375(0) = '1' else
+      v_theta6_vec when t1374(0) = '1' else
+      v_wrist_margin when t1373(0) = '1' else
+      v_theta4 when t1372(0) = '1' else
+      v_sing_n when t1371(0) = '1' else
+      v_minus_ob_x when t1370(0) = '1' else
+      v_wrist_sum when t1369(0) = '1' else
+      v_wrist_rest when t1368(0) = '1' else
+      v_theta6_sing when t1367(0) = '1' else
+      v_theta6 when t1366(0) = '1' else
+      v_mnx when t1365(0) = '1' else
+      v_mnz when t1364(0) = '1' else
+      v_chk_nn_z when t1363(0) = '1' else
+      v_chk_nn_yz when t1362(0) = '1' else
+      v_chk_nn when t1361(0) = '1' else
+      v_chk_oo_z when t1360(0) = '1' else
+      v_chk_oo_yz when t1359(0) = '1' else
+      v_chk_oo when t1358(0) = '1' else
+      v_chk_no_z when t1357(0) = '1' else
+      v_chk_no_yz when t1356(0) = '1' else
+      v_chk_no when t1355(0) = '1' else
+      v_chk_ax_1 when t1354(0) = '1' else
+      v_chk_ax when t1353(0) = '1' else
+      v_chk_ay_1 when t1352(0) = '1' else
+      v_chk_ay when t1351(0) = '1' else
+      v_chk_az_1 when t1350(0) = '1' else
+      v_chk_az when t1349(0) = '1' else
+      v_chk_nn_abs when t1348(0) = '1' else
+      v_chk_nn_margin when t1347(0) = '1' else
+      v_chk_oo_abs when t1346(0) = '1' else
+      v_chk_oo_margin when t1345(0) = '1' else
+      v_chk_oo_fold when t1344(0) = '1' else
+      v_chk_no_abs when t1343(0) = '1' else
+      v_chk_no_margin when t1342(0) = '1' else
+      v_chk_no_fold when t1341(0) = '1' else
+      v_chk_ax_abs when t1340(0) = '1' else
+      v_chk_ax_margin when t1339(0) = '1' else
+      v_chk_ax_fold when t1338(0) = '1' else
+      v_chk_ay_abs when t1337(0) = '1' else
+      v_chk_ay_margin when t1336(0) = '1' else
+      v_chk_ay_fold when t1335(0) = '1' else
+      v_chk_az_abs when t1334(0) = '1' else
+      v_chk_az_margin when t1333(0) = '1' else
+      v_pose_margin when t1332(0) = '1' else
       unsigned'("0000000000000000");
-  arith_b_in <= v_px when t1333(0) = '1' else
-      v_py when t1332(0) = '1' else
-      v_pz when t1331(0) = '1' else
-      v_nx when t1330(0) = '1' else
-      v_ny when t1329(0) = '1' else
-      v_nz when t1328(0) = '1' else
-      v_ox when t1327(0) = '1' else
-      v_oy when t1326(0) = '1' else
-      v_oz when t1325(0) = '1' else
-      v_ax when t1324(0) = '1' else
-      v_ay when t1323(0) = '1' else
-      v_az when t1322(0) = '1' else
-      v_cur1 when t1321(0) = '1' else
-      v_cur2 when t1320(0) = '1' else
-      v_cur3 when t1319(0) = '1' else
-      v_cur4 when t1318(0) = '1' else
-      v_cur5 when t1317(0) = '1' else
-      v_cur6 when t1316(0) = '1' else
-      unsigned'("1111000000000000") when t1314(0) = '1' else
-      unsigned'("0000011100110011") when t1313(0) = '1' else
-      unsigned'("1111110100011111") when t1312(0) = '1' else
-      unsigned'("1110001100001010") when t1311(0) = '1' else
-      unsigned'("0001110011001101") when t1310(0) = '1' else
-      unsigned'("0001000000000000") when t89(0) = '1' else
-      unsigned'("0000100000000000") when t1308(0) = '1' else
-      unsigned'("1111100000000000") when t1307(0) = '1' else
-      unsigned'("0011001001000100") when t1306(0) = '1' else
-      unsigned'("0000000000000100") when t90(0) = '1' else
-      v_c_cur1 when t1303(0) = '1' else
-      v_s_cur1 when t1302(0) = '1' else
-      v_c_cur3 when t1301(0) = '1' else
-      v_s_cur4 when t1300(0) = '1' else
-      v_mc_cur4 when t1299(0) = '1' else
-      v_mny when t1298(0) = '1' else
-      v_moy when t1297(0) = '1' else
-      v_may when t1296(0) = '1' else
-      v_pwx when t1295(0) = '1' else
-      v_pwy when t1294(0) = '1' else
-      v_pwz when t1293(0) = '1' else
-      v_l1_minus_pwz when t1292(0) = '1' else
-      v_pwy_s_cur1 when t1291(0) = '1' else
-      v_u_shoulder when t1290(0) = '1' else
-      v_rho when t1289(0) = '1' else
-      v_phi1 when t1288(0) = '1' else
-      v_phi1_flip when t1287(0) = '1' else
-      v_theta1_reg when t1286(0) = '1' else
-      v_shoulder_margin when t1285(0) = '1' else
-      v_theta1 when t1284(0) = '1' else
-      v_H4 when t1283(0) = '1' else
-      v_H1_y when t1282(0) = '1' else
-      v_H1_xy when t1281(0) = '1' else
-      v_H1 when t1280(0) = '1' else
-      v_C3_mag when t1279(0) = '1' else
-      v_C3 when t1278(0) = '1' else
-      v_theta3 when t1277(0) = '1' else
-      v_H2 when t1276(0) = '1' else
-      v_H3 when t1275(0) = '1' else
-      v_minus_H3 when t1274(0) = '1' else
-      v_minus_H3_H4 when t1273(0) = '1' else
-      v_H5 when t1272(0) = '1' else
-      v_H3_g when t1271(0) = '1' else
-      v_H6 when t1270(0) = '1' else
-      v_minus_H5 when t1269(0) = '1' else
-      v_minus_H6 when t1268(0) = '1' else
-      v_theta2 when t1267(0) = '1' else
-      v_psi when t1266(0) = '1' else
-      v_H7 when t1265(0) = '1' else
-      v_nb_z when t1264(0) = '1' else
-      v_o1x when t1263(0) = '1' else
-      v_ob_z when t1262(0) = '1' else
-      v_a1x when t1261(0) = '1' else
-      v_ab_z when t1260(0) = '1' else
-      v_H8 when t1259(0) = '1' else
-      v_nb_y when t1258(0) = '1' else
-      v_ob_x when t1257(0) = '1' else
-      v_ob_y when t1256(0) = '1' else
-      v_ab_x when t1255(0) = '1' else
-      v_ab_y when t1254(0) = '1' else
-      v_abx_mc_cur4 when t1253(0) = '1' else
-      v_u_wrist when t1252(0) = '1' else
-      v_minus_ab_x when t1251(0) = '1' else
-      v_s5_mag when t1250(0) = '1' else
-      v_phi4 when t1249(0) = '1' else
-      v_phi4_flip when t1248(0) = '1' else
-      v_theta4_reg when t1247(0) = '1' else
-      v_S5 when t1246(0) = '1' else
-      v_theta5 when t1245(0) = '1' else
-      v_wrist_n when t1244(0) = '1' else
-      v_minus_ob_y when t1243(0) = '1' else
-      v_wrist_o when t1242(0) = '1' else
-      v_theta6_vec when t1241(0) = '1' else
-      v_wrist_margin when t1240(0) = '1' else
-      v_theta4 when t1239(0) = '1' else
-      v_sing_n when t1238(0) = '1' else
-      v_minus_ob_x when t1237(0) = '1' else
-      v_wrist_sum when t1236(0) = '1' else
-      v_wrist_rest when t1235(0) = '1' else
-      v_theta6_sing when t1234(0) = '1' else
-      v_theta6 when t1233(0) = '1' else
+  arith_b_in <= v_px when t1331(0) = '1' else
+      v_py when t1330(0) = '1' else
+      v_pz when t1329(0) = '1' else
+      v_nx when t1328(0) = '1' else
+      v_ny when t1327(0) = '1' else
+      v_nz when t1326(0) = '1' else
+      v_ox when t1325(0) = '1' else
+      v_oy when t1324(0) = '1' else
+      v_oz when t1323(0) = '1' else
+      v_ax when t1322(0) = '1' else
+      v_ay when t1321(0) = '1' else
+      v_az when t1320(0) = '1' else
+      v_cur1 when t1319(0) = '1' else
+      v_cur2 when t1318(0) = '1' else
+      v_cur3 when t1317(0) = '1' else
+      v_cur4 when t1316(0) = '1' else
+      v_cur5 when t1315(0) = '1' else
+      v_cur6 when t1314(0) = '1' else
+      unsigned'("1111000000000000") when t1312(0) = '1' else
+      unsigned'("0000011100110011") when t1311(0) = '1' else
+      unsigned'("1111110100011111") when t1310(0) = '1' else
+      unsigned'("1110001100001010") when t1309(0) = '1' else
+      unsigned'("0001110011001101") when t1308(0) = '1' else
+      unsigned'("0001000000000000") when t135(0) = '1' else
+      unsigned'("0000100000000000") when t1306(0) = '1' else
+      unsigned'("1111100000000000") when t1305(0) = '1' else
+      unsigned'("0011001001000100") when t1304(0) = '1' else
+      unsigned'("0000000000000100") when t136(0) = '1' else
+      v_c_cur1 when t1300(0) = '1' else
+      v_s_cur1 when t1299(0) = '1' else
+      v_c_cur3 when t1298(0) = '1' else
+      v_s_cur4 when t1297(0) = '1' else
+      v_mc_cur4 when t1296(0) = '1' else
+      v_mny when t1295(0) = '1' else
+      v_moy when t1294(0) = '1' else
+      v_may when t1293(0) = '1' else
+      v_pwx when t1292(0) = '1' else
+      v_pwy when t1291(0) = '1' else
+      v_pwz when t1290(0) = '1' else
+      v_l1_minus_pwz when t1289(0) = '1' else
+      v_pwy_s_cur1 when t1288(0) = '1' else
+      v_u_shoulder when t1287(0) = '1' else
+      v_rho when t1286(0) = '1' else
+      v_phi1 when t1285(0) = '1' else
+      v_phi1_flip when t1284(0) = '1' else
+      v_theta1_reg when t1283(0) = '1' else
+      v_shoulder_margin when t1282(0) = '1' else
+      v_theta1 when t1281(0) = '1' else
+      v_H4 when t1280(0) = '1' else
+      v_H1_y when t1279(0) = '1' else
+      v_H1_xy when t1278(0) = '1' else
+      v_H1 when t1277(0) = '1' else
+      v_C3_mag when t1276(0) = '1' else
+      v_C3 when t1275(0) = '1' else
+      v_theta3 when t1274(0) = '1' else
+      v_H2 when t1273(0) = '1' else
+      v_H3 when t1272(0) = '1' else
+      v_minus_H3 when t1271(0) = '1' else
+      v_minus_H3_H4 when t1270(0) = '1' else
+      v_H5 when t1269(0) = '1' else
+      v_H3_g when t1268(0) = '1' else
+      v_H6 when t1267(0) = '1' else
+      v_minus_H5 when t1266(0) = '1' else
+      v_minus_H6 when t1265(0) = '1' else
+      v_theta2 when t1264(0) = '1' else
+      v_psi when t1263(0) = '1' else
+      v_H7 when t1262(0) = '1' else
+      v_nb_z when t1261(0) = '1' else
+      v_o1x when t1260(0) = '1' else
+      v_ob_z when t1259(0) = '1' else
+      v_a1x when t1258(0) = '1' else
+      v_ab_z when t1257(0) = '1' else
+      v_H8 when t1256(0) = '1' else
+      v_nb_y when t1255(0) = '1' else
+      v_ob_x when t1254(0) = '1' else
+      v_ob_y when t1253(0) = '1' else
+      v_ab_x when t1252(0) = '1' else
+      v_ab_y when t1251(0) = '1' else
+      v_abx_mc_cur4 when t1250(0) = '1' else
+      v_u_wrist when t1249(0) = '1' else
+      v_minus_ab_x when t1248(0) = '1' else
+      v_s5_mag when t1247(0) = '1' else
+      v_phi4 when t1246(0) = '1' else
+      v_phi4_flip when t1245(0) = '1' else
+      v_theta4_reg when t1244(0) = '1' else
+      v_S5 when t1243(0) = '1' else
+      v_theta5 when t1242(0) = '1' else
+      v_wrist_n when t1241(0) = '1' else
+      v_minus_ob_y when t1240(0) = '1' else
+      v_wrist_o when t1239(0) = '1' else
+      v_theta6_vec when t1238(0) = '1' else
+      v_wrist_margin when t1237(0) = '1' else
+      v_theta4 when t1236(0) = '1' else
+      v_sing_n when t1235(0) = '1' else
+      v_minus_ob_x when t1234(0) = '1' else
+      v_wrist_sum when t1233(0) = '1' else
+      v_wrist_rest when t1232(0) = '1' else
+      v_theta6_sing when t1231(0) = '1' else
+      v_theta6 when t1230(0) = '1' else
+      v_mnx when t1229(0) = '1' else
+      v_mnz when t1228(0) = '1' else
+      v_chk_nn_z when t1227(0) = '1' else
+      v_chk_nn_yz when t1226(0) = '1' else
+      v_chk_nn when t1225(0) = '1' else
+      v_chk_oo_z when t1224(0) = '1' else
+      v_chk_oo_yz when t1223(0) = '1' else
+      v_chk_oo when t1222(0) = '1' else
+      v_chk_no_z when t1221(0) = '1' else
+      v_chk_no_yz when t1220(0) = '1' else
+      v_chk_no when t1219(0) = '1' else
+      v_chk_ax_1 when t1218(0) = '1' else
+      v_chk_ax when t1217(0) = '1' else
+      v_chk_ay_1 when t1216(0) = '1' else
+      v_chk_ay when t1215(0) = '1' else
+      v_chk_az_1 when t1214(0) = '1' else
+      v_chk_az when t1213(0) = '1' else
+      v_chk_nn_abs when t1212(0) = '1' else
+      v_chk_nn_margin when t1211(0) = '1' else
+      v_chk_oo_abs when t1210(0) = '1' else
+      v_chk_oo_margin when t1209(0) = '1' else
+      v_chk_oo_fold when t1208(0) = '1' else
+      v_chk_no_abs when t1207(0) = '1' else
+      v_chk_no_margin when t1206(0) = '1' else
+      v_chk_no_fold when t1205(0) = '1' else
+      v_chk_ax_abs when t1204(0) = '1' else
+      v_chk_ax_margin when t1203(0) = '1' else
+      v_chk_ax_fold when t1202(0) = '1' else
+      v_chk_ay_abs when t1201(0) = '1' else
+      v_chk_ay_margin when t1200(0) = '1' else
+      v_chk_ay_fold when t1199(0) = '1' else
+      v_chk_az_abs when t1198(0) = '1' else
+      v_chk_az_margin when t1197(0) = '1' else
+      v_pose_margin when t1196(0) = '1' else
       unsigned'("0000000000000000");
-  arith_c_in <= v_px when t1232(0) = '1' else
-      v_py when t1231(0) = '1' else
-      v_pz when t1230(0) = '1' else
-      v_nx when t1229(0) = '1' else
-      v_ny when t1228(0) = '1' else
-      v_nz when t1227(0) = '1' else
-      v_ox when t1226(0) = '1' else
-      v_oy when t1225(0) = '1' else
-      v_oz when t1224(0) = '1' else
-      v_ax when t1223(0) = '1' else
-      v_ay when t1222(0) = '1' else
-      v_az when t1221(0) = '1' else
-      v_cur1 when t1220(0) = '1' else
-      v_cur2 when t1219(0) = '1' else
-      v_cur3 when t1218(0) = '1' else
-      v_cur4 when t1217(0) = '1' else
-      v_cur5 when t1216(0) = '1' else
-      v_cur6 when t1215(0) = '1' else
-      unsigned'("1111000000000000") when t1213(0) = '1' else
-      unsigned'("0000011100110011") when t1212(0) = '1' else
-      unsigned'("1111110100011111") when t1211(0) = '1' else
-      unsigned'("1110001100001010") when t1210(0) = '1' else
-      unsigned'("0001110011001101") when t1209(0) = '1' else
-      unsigned'("0001000000000000") when t91(0) = '1' else
-      unsigned'("0000100000000000") when t1207(0) = '1' else
-      unsigned'("1111100000000000") when t1206(0) = '1' else
-      unsigned'("0011001001000100") when t1205(0) = '1' else
-      unsigned'("0000000000000100") when t92(0) = '1' else
-      v_c_cur1 when t1202(0) = '1' else
-      v_s_cur1 when t1201(0) = '1' else
-      v_c_cur3 when t1200(0) = '1' else
-      v_s_cur4 when t1199(0) = '1' else
-      v_mc_cur4 when t1198(0) = '1' else
-      v_mny when t1197(0) = '1' else
-      v_moy when t1196(0) = '1' else
-      v_may when t1195(0) = '1' else
-      v_pwx when t1194(0) = '1' else
-      v_pwy when t1193(0) = '1' else
-      v_pwz when t1192(0) = '1' else
-      v_l1_minus_pwz when t1191(0) = '1' else
-      v_pwy_s_cur1 when t1190(0) = '1' else
-      v_u_shoulder when t1189(0) = '1' else
-      v_rho when t1188(0) = '1' else
-      v_phi1 when t1187(0) = '1' else
-      v_phi1_flip when t1186(0) = '1' else
-      v_theta1_reg when t1185(0) = '1' else
-      v_shoulder_margin when t1184(0) = '1' else
-      v_theta1 when t1183(0) = '1' else
-      v_H4 when t1182(0) = '1' else
-      v_H1_y when t1181(0) = '1' else
-      v_H1_xy when t1180(0) = '1' else
-      v_H1 when t1179(0) = '1' else
-      v_C3_mag when t1178(0) = '1' else
-      v_C3 when t1177(0) = '1' else
-      v_theta3 when t1176(0) = '1' else
-      v_H2 when t1175(0) = '1' else
-      v_H3 when t1174(0) = '1' else
-      v_minus_H3 when t1173(0) = '1' else
-      v_minus_H3_H4 when t1172(0) = '1' else
-      v_H5 when t1171(0) = '1' else
-      v_H3_g when t1170(0) = '1' else
-      v_H6 when t1169(0) = '1' else
-      v_minus_H5 when t1168(0) = '1' else
-      v_minus_H6 when t1167(0) = '1' else
-      v_theta2 when t1166(0) = '1' else
-      v_psi when t1165(0) = '1' else
-      v_H7 when t1164(0) = '1' else
-      v_nb_z when t1163(0) = '1' else
-      v_o1x when t1162(0) = '1' else
-      v_ob_z when t1161(0) = '1' else
-      v_a1x when t1160(0) = '1' else
-      v_ab_z when t1159(0) = '1' else
-      v_H8 when t1158(0) = '1' else
-      v_nb_y when t1157(0) = '1' else
-      v_ob_x when t1156(0) = '1' else
-      v_ob_y when t1155(0) = '1' else
-      v_ab_x when t1154(0) = '1' else
-      v_ab_y when t1153(0) = '1' else
-      v_abx_mc_cur4 when t1152(0) = '1' else
-      v_u_wrist when t1151(0) = '1' else
-      v_minus_ab_x when t1150(0) = '1' else
-      v_s5_mag when t1149(0) = '1' else
-      v_phi4 when t1148(0) = '1' else
-      v_phi4_flip when t1147(0) = '1' else
-      v_theta4_reg when t1146(0) = '1' else
-      v_S5 when t1145(0) = '1' else
-      v_theta5 when t1144(0) = '1' else
-      v_wrist_n when t1143(0) = '1' else
-      v_minus_ob_y when t1142(0) = '1' else
-      v_wrist_o when t1141(0) = '1' else
-      v_theta6_vec when t1140(0) = '1' else
-      v_wrist_margin when t1139(0) = '1' else
-      v_theta4 when t1138(0) = '1' else
-      v_sing_n when t1137(0) = '1' else
-      v_minus_ob_x when t1136(0) = '1' else
-      v_wrist_sum when t1135(0) = '1' else
-      v_wrist_rest when t1134(0) = '1' else
-      v_theta6_sing when t1133(0) = '1' else
-      v_theta6 when t1132(0) = '1' else
+  arith_c_in <= v_px when t1195(0) = '1' else
+      v_py when t1194(0) = '1' else
+      v_pz when t1193(0) = '1' else
+      v_nx when t1192(0) = '1' else
+      v_ny when t1191(0) = '1' else
+      v_nz when t1190(0) = '1' else
+      v_ox when t1189(0) = '1' else
+      v_oy when t1188(0) = '1' else
+      v_oz when t1187(0) = '1' else
+      v_ax when t1186(0) = '1' else
+      v_ay when t1185(0) = '1' else
+      v_az when t1184(0) = '1' else
+      v_cur1 when t1183(0) = '1' else
+      v_cur2 when t1182(0) = '1' else
+      v_cur3 when t1181(0) = '1' else
+      v_cur4 when t1180(0) = '1' else
+      v_cur5 when t1179(0) = '1' else
+      v_cur6 when t1178(0) = '1' else
+      unsigned'("1111000000000000") when t1176(0) = '1' else
+      unsigned'("0000011100110011") when t1175(0) = '1' else
+      unsigned'("1111110100011111") when t1174(0) = '1' else
+      unsigned'("1110001100001010") when t1173(0) = '1' else
+      unsigned'("0001110011001101") when t1172(0) = '1' else
+      unsigned'("0001000000000000") when t137(0) = '1' else
+      unsigned'("0000100000000000") when t1170(0) = '1' else
+      unsigned'("1111100000000000") when t1169(0) = '1' else
+      unsigned'("0011001001000100") when t1168(0) = '1' else
+      unsigned'("0000000000000100") when t138(0) = '1' else
+      v_c_cur1 when t1164(0) = '1' else
+      v_s_cur1 when t1163(0) = '1' else
+      v_c_cur3 when t1162(0) = '1' else
+      v_s_cur4 when t1161(0) = '1' else
+      v_mc_cur4 when t1160(0) = '1' else
+      v_mny when t1159(0) = '1' else
+      v_moy when t1158(0) = '1' else
+      v_may when t1157(0) = '1' else
+      v_pwx when t1156(0) = '1' else
+      v_pwy when t1155(0) = '1' else
+      v_pwz when t1154(0) = '1' else
+      v_l1_minus_pwz when t1153(0) = '1' else
+      v_pwy_s_cur1 when t1152(0) = '1' else
+      v_u_shoulder when t1151(0) = '1' else
+      v_rho when t1150(0) = '1' else
+      v_phi1 when t1149(0) = '1' else
+      v_phi1_flip when t1148(0) = '1' else
+      v_theta1_reg when t1147(0) = '1' else
+      v_shoulder_margin when t1146(0) = '1' else
+      v_theta1 when t1145(0) = '1' else
+      v_H4 when t1144(0) = '1' else
+      v_H1_y when t1143(0) = '1' else
+      v_H1_xy when t1142(0) = '1' else
+      v_H1 when t1141(0) = '1' else
+      v_C3_mag when t1140(0) = '1' else
+      v_C3 when t1139(0) = '1' else
+      v_theta3 when t1138(0) = '1' else
+      v_H2 when t1137(0) = '1' else
+      v_H3 when t1136(0) = '1' else
+      v_minus_H3 when t1135(0) = '1' else
+      v_minus_H3_H4 when t1134(0) = '1' else
+      v_H5 when t1133(0) = '1' else
+      v_H3_g when t1132(0) = '1' else
+      v_H6 when t1131(0) = '1' else
+      v_minus_H5 when t1130(0) = '1' else
+      v_minus_H6 when t1129(0) = '1' else
+      v_theta2 when t1128(0) = '1' else
+      v_psi when t1127(0) = '1' else
+      v_H7 when t1126(0) = '1' else
+      v_nb_z when t1125(0) = '1' else
+      v_o1x when t1124(0) = '1' else
+      v_ob_z when t1123(0) = '1' else
+      v_a1x when t1122(0) = '1' else
+      v_ab_z when t1121(0) = '1' else
+      v_H8 when t1120(0) = '1' else
+      v_nb_y when t1119(0) = '1' else
+      v_ob_x when t1118(0) = '1' else
+      v_ob_y when t1117(0) = '1' else
+      v_ab_x when t1116(0) = '1' else
+      v_ab_y when t1115(0) = '1' else
+      v_abx_mc_cur4 when t1114(0) = '1' else
+      v_u_wrist when t1113(0) = '1' else
+      v_minus_ab_x when t1112(0) = '1' else
+      v_s5_mag when t1111(0) = '1' else
+      v_phi4 when t1110(0) = '1' else
+      v_phi4_flip when t1109(0) = '1' else
+      v_theta4_reg when t1108(0) = '1' else
+      v_S5 when t1107(0) = '1' else
+      v_theta5 when t1106(0) = '1' else
+      v_wrist_n when t1105(0) = '1' else
+      v_minus_ob_y when t1104(0) = '1' else
+      v_wrist_o when t1103(0) = '1' else
+      v_theta6_vec when t1102(0) = '1' else
+      v_wrist_margin when t1101(0) = '1' else
+      v_theta4 when t1100(0) = '1' else
+      v_sing_n when t1099(0) = '1' else
+      v_minus_ob_x when t1098(0) = '1' else
+      v_wrist_sum when t1097(0) = '1' else
+      v_wrist_rest when t1096(0) = '1' else
+      v_theta6_sing when t1095(0) = '1' else
+      v_theta6 when t1094(0) = '1' else
+      v_mnx when t1093(0) = '1' else
+      v_mnz when t1092(0) = '1' else
+      v_chk_nn_z when t1091(0) = '1' else
+      v_chk_nn_yz when t1090(0) = '1' else
+      v_chk_nn when t1089(0) = '1' else
+      v_chk_oo_z when t1088(0) = '1' else
+      v_chk_oo_yz when t1087(0) = '1' else
+      v_chk_oo when t1086(0) = '1' else
+      v_chk_no_z when t1085(0) = '1' else
+      v_chk_no_yz when t1084(0) = '1' else
+      v_chk_no when t1083(0) = '1' else
+      v_chk_ax_1 when t1082(0) = '1' else
+      v_chk_ax when t1081(0) = '1' else
+      v_chk_ay_1 when t1080(0) = '1' else
+      v_chk_ay when t1079(0) = '1' else
+      v_chk_az_1 when t1078(0) = '1' else
+      v_chk_az when t1077(0) = '1' else
+      v_chk_nn_abs when t1076(0) = '1' else
+      v_chk_nn_margin when t1075(0) = '1' else
+      v_chk_oo_abs when t1074(0) = '1' else
+      v_chk_oo_margin when t1073(0) = '1' else
+      v_chk_oo_fold when t1072(0) = '1' else
+      v_chk_no_abs when t1071(0) = '1' else
+      v_chk_no_margin when t1070(0) = '1' else
+      v_chk_no_fold when t1069(0) = '1' else
+      v_chk_ax_abs when t1068(0) = '1' else
+      v_chk_ax_margin when t1067(0) = '1' else
+      v_chk_ax_fold when t1066(0) = '1' else
+      v_chk_ay_abs when t1065(0) = '1' else
+      v_chk_ay_margin when t1064(0) = '1' else
+      v_chk_ay_fold when t1063(0) = '1' else
+      v_chk_az_abs when t1062(0) = '1' else
+      v_chk_az_margin when t1061(0) = '1' else
+      v_pose_margin when t1060(0) = '1' else
       unsigned'("0000000000000000");
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
-  arith_known <= unsigned'("1") when t80(0) = '1' else
-      t224 when t229(0) = '1' else
+  arith_known <= unsigned'("1") when t111(0) = '1' else
+      t290 when t295(0) = '1' else
       unsigned'("0");
-  arith_nd <= run and word(24 downto 24);
-  arith_over <= unsigned'("1") when t218(0) = '1' else t221;
-  arith_q_next <= arith_wrapped(16 downto 0) when t229(0) = '1' else
-      unsigned'(t238(15) & t238) when t230(0) = '1' else
-      t237 when t231(0) = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t215(0) = '1' else
-      t223 when t232(0) = '1' else
-      arith_diff when t233(0) = '1' else
-      t210 when t234(0) = '1' else
+  arith_nd <= run and word(27 downto 27);
+  arith_over <= unsigned'("1") when t284(0) = '1' else t287;
+  arith_q_next <= arith_wrapped(16 downto 0) when t295(0) = '1' else
+      unsigned'(t304(15) & t304) when t296(0) = '1' else
+      t303 when t297(0) = '1' else
+      unsigned'(arith_s0_c(15) & arith_s0_c) when t281(0) = '1' else
+      t289 when t298(0) = '1' else
+      arith_diff when t299(0) = '1' else
+      t276 when t300(0) = '1' else
       unsigned'("00000000000000000");
-  arith_r_next <= unsigned'("0111111111111111") when t218(0) = '1' else t228;
-  arith_wrap_bad <= t217 or t220;
-  arith_wrapped <= t235 when t216(0) = '1' else t236;
+  arith_r_next <= unsigned'("0111111111111111") when t284(0) = '1' else t294;
+  arith_wrap_bad <= t283 or t286;
+  arith_wrapped <= t301 when t282(0) = '1' else t302;
   cordic_nd <= run and word(0 downto 0);
-  cordic_norm_opx <= t829 when t573(0) = '1' else
-      t834 when t108(0) = '1' else
-      t824;
-  cordic_norm_opy <= t832 when t573(0) = '1' else
-      t837 when t108(0) = '1' else
-      t827;
-  cordic_norm_ovx <= t562 when t573(0) = '1' else
-      t564 when t108(0) = '1' else
-      t559;
-  cordic_norm_ovy <= t409 when t573(0) = '1' else
-      t408 when t108(0) = '1' else
-      t407;
-  cordic_norm_sat <= t567 or t411;
-  cordic_norm_t1 <= t396 when t77(0) = '1' else t395;
-  cordic_norm_xo <= unsigned'("0111111111111111") when t442(0) = '1' else t838;
-  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori(0) = '1' else t840;
-  cordic_norm_zo <= t842 when cordic_mul_ori(0) = '1' else unsigned'("0000000000000000");
-  cordic_pre_abs_y <= t523(15 downto 0) when t457(0) = '1' else cordic_in_y;
-  cordic_pre_dom_err <= t558 when t597(0) = '1' else
-      t557 when t598(0) = '1' else
-      t402 when t592(0) = '1' else
-      t556;
-  cordic_s00_pos <= t493 when cordic_scl_ori(0) = '1' else t414;
-  cordic_s01_pos <= t494 when cordic_s00_ori(0) = '1' else t415;
-  cordic_s02_pos <= t495 when cordic_s01_ori(0) = '1' else t416;
-  cordic_s03_pos <= t496 when cordic_s02_ori(0) = '1' else t417;
-  cordic_s04_pos <= t497 when cordic_s03_ori(0) = '1' else t418;
-  cordic_s05_pos <= t498 when cordic_s04_ori(0) = '1' else t419;
-  cordic_s06_pos <= t499 when cordic_s05_ori(0) = '1' else t420;
-  cordic_s07_pos <= t500 when cordic_s06_ori(0) = '1' else t421;
-  cordic_s08_pos <= t501 when cordic_s07_ori(0) = '1' else t422;
-  cordic_s09_pos <= t502 when cordic_s08_ori(0) = '1' else t423;
-  cordic_s10_pos <= t503 when cordic_s09_ori(0) = '1' else t424;
-  cordic_s11_pos <= t504 when cordic_s10_ori(0) = '1' else t425;
-  cordic_s12_pos <= t505 when cordic_s11_ori(0) = '1' else t426;
-  cordic_s13_pos <= t506 when cordic_s12_ori(0) = '1' else t427;
-  cordic_s14_pos <= t507 when cordic_s13_ori(0) = '1' else t428;
-  cordic_s15_pos <= t508 when cordic_s14_ori(0) = '1' else t429;
-  cordic_s16_pos <= t509 when cordic_s15_ori(0) = '1' else t430;
-  cordic_s17_pos <= t510 when cordic_s16_ori(0) = '1' else t431;
-  cordic_s18_pos <= t511 when cordic_s17_ori(0) = '1' else t432;
+  cordic_norm_opx <= t898 when t639(0) = '1' else
+      t903 when t139(0) = '1' else
+      t890;
+  cordic_norm_opy <= t901 when t639(0) = '1' else
+      t896 when t139(0) = '1' else
+      t893;
+  cordic_norm_ovx <= t629 when t639(0) = '1' else
+      t627 when t139(0) = '1' else
+      t625;
+  cordic_norm_ovy <= t475 when t639(0) = '1' else
+      t474 when t139(0) = '1' else
+      t473;
+  cordic_norm_sat <= t633 or t477;
+  cordic_norm_t1 <= t462 when t108(0) = '1' else t461;
+  cordic_norm_xo <= unsigned'("0111111111111111") when t510(0) = '1' else t904;
+  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori(0) = '1' else t906;
+  cordic_norm_zo <= t908 when cordic_mul_ori(0) = '1' else unsigned'("0000000000000000");
+  cordic_pre_abs_y <= t589(15 downto 0) when t523(0) = '1' else cordic_in_y;
+  cordic_pre_dom_err <= t624 when t663(0) = '1' else
+      t623 when t664(0) = '1' else
+      t468 when t658(0) = '1' else
+      t622;
+  cordic_s00_pos <= t559 when cordic_scl_ori(0) = '1' else t480;
+  cordic_s01_pos <= t560 when cordic_s00_ori(0) = '1' else t481;
+  cordic_s02_pos <= t561 when cordic_s01_ori(0) = '1' else t482;
+  cordic_s03_pos <= t562 when cordic_s02_ori(0) = '1' else t483;
+  cordic_s04_pos <= t563 when cordic_s03_ori(0) = '1' else t484;
+  cordic_s05_pos <= t564 when cordic_s04_ori(0) = '1' else t485;
+  cordic_s06_pos <= t565 when cordic_s05_ori(0) = '1' else t486;
+  cordic_s07_pos <= t566 when cordic_s06_ori(0) = '1' else t487;
+  cordic_s08_pos <= t567 when cordic_s07_ori(0) = '1' else t488;
+  cordic_s09_pos <= t568 when cordic_s08_ori(0) = '1' else t489;
+  cordic_s10_pos <= t569 when cordic_s09_ori(0) = '1' else t490;
+  cordic_s11_pos <= t570 when cordic_s10_ori(0) = '1' else t491;
+  cordic_s12_pos <= t571 when cordic_s11_ori(0) = '1' else t492;
+  cordic_s13_pos <= t572 when cordic_s12_ori(0) = '1' else t493;
+  cordic_s14_pos <= t573 when cordic_s13_ori(0) = '1' else t494;
+  cordic_s15_pos <= t574 when cordic_s14_ori(0) = '1' else t495;
+  cordic_s16_pos <= t575 when cordic_s15_ori(0) = '1' else t496;
+  cordic_s17_pos <= t576 when cordic_s16_ori(0) = '1' else t497;
+  cordic_s18_pos <= t577 when cordic_s17_ori(0) = '1' else t498;
   cordic_scl_a <= cordic_pre_x(16 downto 0) when cordic_scl_neg(0) = '1' else cordic_pre_y(16 downto 0);
   cordic_scl_a2 <= shift_left(cordic_scl_a, to_integer(unsigned'(cordic_scl_j & "0")));
   cordic_scl_b <= cordic_pre_y(16 downto 0) when cordic_scl_neg(0) = '1' else cordic_pre_x(16 downto 0);
-  cordic_scl_er <= t336 when t406(0) = '1' else unsigned'("0" & t585);
-  cordic_scl_j <= t318 + resize(t454, 4);
-  cordic_scl_kc <= t311 + resize(t477, 4);
-  cordic_scl_kh <= t331 + resize(t492, 4);
-  cordic_scl_mag <= t801 or t802;
+  cordic_scl_er <= t402 when t472(0) = '1' else unsigned'("0" & t651);
+  cordic_scl_j <= t384 + resize(t520, 4);
+  cordic_scl_kc <= t377 + resize(t543, 4);
+  cordic_scl_kh <= t397 + resize(t558, 4);
+  cordic_scl_mag <= t867 or t868;
   cordic_scl_neg <= "1" when signed(cordic_pre_y) > signed(cordic_pre_x) else "0";
-  cordic_x_in <= v_px when t1737(0) = '1' else
-      v_py when t1736(0) = '1' else
-      v_pz when t1735(0) = '1' else
-      v_nx when t1734(0) = '1' else
-      v_ny when t1733(0) = '1' else
-      v_nz when t1732(0) = '1' else
-      v_ox when t1731(0) = '1' else
-      v_oy when t1730(0) = '1' else
-      v_oz when t1729(0) = '1' else
-      v_ax when t1728(0) = '1' else
-      v_ay when t1727(0) = '1' else
-      v_az when t1726(0) = '1' else
-      v_cur1 when t1725(0) = '1' else
-      v_cur2 when t1724(0) = '1' else
-      v_cur3 when t1723(0) = '1' else
-      v_cur4 when t1722(0) = '1' else
-      v_cur5 when t1721(0) = '1' else
-      v_cur6 when t1720(0) = '1' else
-      unsigned'("1111000000000000") when t1718(0) = '1' else
-      unsigned'("0000011100110011") when t1717(0) = '1' else
-      unsigned'("1111110100011111") when t1716(0) = '1' else
-      unsigned'("1110001100001010") when t1715(0) = '1' else
-      unsigned'("0001110011001101") when t1714(0) = '1' else
-      unsigned'("0001000000000000") when t81(0) = '1' else
-      unsigned'("0000100000000000") when t1712(0) = '1' else
-      unsigned'("1111100000000000") when t1711(0) = '1' else
-      unsigned'("0011001001000100") when t1710(0) = '1' else
-      unsigned'("0000000000000100") when t82(0) = '1' else
-      v_c_cur1 when t1707(0) = '1' else
-      v_s_cur1 when t1706(0) = '1' else
-      v_c_cur3 when t1705(0) = '1' else
-      v_s_cur4 when t1704(0) = '1' else
-      v_mc_cur4 when t1703(0) = '1' else
-      v_mny when t1702(0) = '1' else
-      v_moy when t1701(0) = '1' else
-      v_may when t1700(0) = '1' else
-      v_pwx when t1699(0) = '1' else
-      v_pwy when t1698(0) = '1' else
-      v_pwz when t1697(0) = '1' else
-      v_l1_minus_pwz when t1696(0) = '1' else
-      v_pwy_s_cur1 when t1695(0) = '1' else
-      v_u_shoulder when t1694(0) = '1' else
-      v_rho when t1693(0) = '1' else
-      v_phi1 when t1692(0) = '1' else
-      v_phi1_flip when t1691(0) = '1' else
-      v_theta1_reg when t1690(0) = '1' else
-      v_shoulder_margin when t1689(0) = '1' else
-      v_theta1 when t1688(0) = '1' else
-      v_H4 when t1687(0) = '1' else
-      v_H1_y when t1686(0) = '1' else
-      v_H1_xy when t1685(0) = '1' else
-      v_H1 when t1684(0) = '1' else
-      v_C3_mag when t1683(0) = '1' else
-      v_C3 when t1682(0) = '1' else
-      v_theta3 when t1681(0) = '1' else
-      v_H2 when t1680(0) = '1' else
-      v_H3 when t1679(0) = '1' else
-      v_minus_H3 when t1678(0) = '1' else
-      v_minus_H3_H4 when t1677(0) = '1' else
-      v_H5 when t1676(0) = '1' else
-      v_H3_g when t1675(0) = '1' else
-      v_H6 when t1674(0) = '1' else
-      v_minus_H5 when t1673(0) = '1' else
-      v_minus_H6 when t1672(0) = '1' else
-      v_theta2 when t1671(0) = '1' else
-      v_psi when t1670(0) = '1' else
-      v_H7 when t1669(0) = '1' else
-      v_nb_z when t1668(0) = '1' else
-      v_o1x when t1667(0) = '1' else
-      v_ob_z when t1666(0) = '1' else
-      v_a1x when t1665(0) = '1' else
-      v_ab_z when t1664(0) = '1' else
-      v_H8 when t1663(0) = '1' else
-      v_nb_y when t1662(0) = '1' else
-      v_ob_x when t1661(0) = '1' else
-      v_ob_y when t1660(0) = '1' else
-      v_ab_x when t1659(0) = '1' else
-      v_ab_y when t1658(0) = '1' else
-      v_abx_mc_cur4 when t1657(0) = '1' else
-      v_u_wrist when t1656(0) = '1' else
-      v_minus_ab_x when t1655(0) = '1' else
-      v_s5_mag when t1654(0) = '1' else
-      v_phi4 when t1653(0) = '1' else
-      v_phi4_flip when t1652(0) = '1' else
-      v_theta4_reg when t1651(0) = '1' else
-      v_S5 when t1650(0) = '1' else
-      v_theta5 when t1649(0) = '1' else
-      v_wrist_n when t1648(0) = '1' else
-      v_minus_ob_y when t1647(0) = '1' else
-      v_wrist_o when t1646(0) = '1' else
-      v_theta6_vec when t1645(0) = '1' else
-      v_wrist_margin when t1644(0) = '1' else
-      v_theta4 when t1643(0) = '1' else
-      v_sing_n when t1642(0) = '1' else
-      v_minus_ob_x when t1641(0) = '1' else
-      v_wrist_sum when t1640(0) = '1' else
-      v_wrist_rest when t1639(0) = '1' else
-      v_theta6_sing when t1638(0) = '1' else
-      v_theta6 when t1637(0) = '1' else
+  cordic_x_in <= v_px when t1875(0) = '1' else
+      v_py when t1874(0) = '1' else
+      v_pz when t1873(0) = '1' else
+      v_nx when t1872(0) = '1' else
+      v_ny when t1871(0) = '1' else
+      v_nz when t1870(0) = '1' else
+      v_ox when t1869(0) = '1' else
+      v_oy when t1868(0) = '1' else
+      v_oz when t1867(0) = '1' else
+      v_ax when t1866(0) = '1' else
+      v_ay when t1865(0) = '1' else
+      v_az when t1864(0) = '1' else
+      v_cur1 when t1863(0) = '1' else
+      v_cur2 when t1862(0) = '1' else
+      v_cur3 when t1861(0) = '1' else
+      v_cur4 when t1860(0) = '1' else
+      v_cur5 when t1859(0) = '1' else
+      v_cur6 when t1858(0) = '1' else
+      unsigned'("1111000000000000") when t1856(0) = '1' else
+      unsigned'("0000011100110011") when t1855(0) = '1' else
+      unsigned'("1111110100011111") when t1854(0) = '1' else
+      unsigned'("1110001100001010") when t1853(0) = '1' else
+      unsigned'("0001110011001101") when t1852(0) = '1' else
+      unsigned'("0001000000000000") when t127(0) = '1' else
+      unsigned'("0000100000000000") when t1850(0) = '1' else
+      unsigned'("1111100000000000") when t1849(0) = '1' else
+      unsigned'("0011001001000100") when t1848(0) = '1' else
+      unsigned'("0000000000000100") when t128(0) = '1' else
+      v_c_cur1 when t1844(0) = '1' else
+      v_s_cur1 when t1843(0) = '1' else
+      v_c_cur3 when t1842(0) = '1' else
+      v_s_cur4 when t1841(0) = '1' else
+      v_mc_cur4 when t1840(0) = '1' else
+      v_mny when t1839(0) = '1' else
+      v_moy when t1838(0) = '1' else
+      v_may when t1837(0) = '1' else
+      v_pwx when t1836(0) = '1' else
+      v_pwy when t1835(0) = '1' else
+      v_pwz when t1834(0) = '1' else
+      v_l1_minus_pwz when t1833(0) = '1' else
+      v_pwy_s_cur1 when t1832(0) = '1' else
+      v_u_shoulder when t1831(0) = '1' else
+      v_rho when t1830(0) = '1' else
+      v_phi1 when t1829(0) = '1' else
+      v_phi1_flip when t1828(0) = '1' else
+      v_theta1_reg when t1827(0) = '1' else
+      v_shoulder_margin when t1826(0) = '1' else
+      v_theta1 when t1825(0) = '1' else
+      v_H4 when t1824(0) = '1' else
+      v_H1_y when t1823(0) = '1' else
+      v_H1_xy when t1822(0) = '1' else
+      v_H1 when t1821(0) = '1' else
+      v_C3_mag when t1820(0) = '1' else
+      v_C3 when t1819(0) = '1' else
+      v_theta3 when t1818(0) = '1' else
+      v_H2 when t1817(0) = '1' else
+      v_H3 when t1816(0) = '1' else
+      v_minus_H3 when t1815(0) = '1' else
+      v_minus_H3_H4 when t1814(0) = '1' else
+      v_H5 when t1813(0) = '1' else
+      v_H3_g when t1812(0) = '1' else
+      v_H6 when t1811(0) = '1' else
+      v_minus_H5 when t1810(0) = '1' else
+      v_minus_H6 when t1809(0) = '1' else
+      v_theta2 when t1808(0) = '1' else
+      v_psi when t1807(0) = '1' else
+      v_H7 when t1806(0) = '1' else
+      v_nb_z when t1805(0) = '1' else
+      v_o1x when t1804(0) = '1' else
+      v_ob_z when t1803(0) = '1' else
+      v_a1x when t1802(0) = '1' else
+      v_ab_z when t1801(0) = '1' else
+      v_H8 when t1800(0) = '1' else
+      v_nb_y when t1799(0) = '1' else
+      v_ob_x when t1798(0) = '1' else
+      v_ob_y when t1797(0) = '1' else
+      v_ab_x when t1796(0) = '1' else
+      v_ab_y when t1795(0) = '1' else
+      v_abx_mc_cur4 when t1794(0) = '1' else
+      v_u_wrist when t1793(0) = '1' else
+      v_minus_ab_x when t1792(0) = '1' else
+      v_s5_mag when t1791(0) = '1' else
+      v_phi4 when t1790(0) = '1' else
+      v_phi4_flip when t1789(0) = '1' else
+      v_theta4_reg when t1788(0) = '1' else
+      v_S5 when t1787(0) = '1' else
+      v_theta5 when t1786(0) = '1' else
+      v_wrist_n when t1785(0) = '1' else
+      v_minus_ob_y when t1784(0) = '1' else
+      v_wrist_o when t1783(0) = '1' else
+      v_theta6_vec when t1782(0) = '1' else
+      v_wrist_margin when t1781(0) = '1' else
+      v_theta4 when t1780(0) = '1' else
+      v_sing_n when t1779(0) = '1' else
+      v_minus_ob_x when t1778(0) = '1' else
+      v_wrist_sum when t1777(0) = '1' else
+      v_wrist_rest when t1776(0) = '1' else
+      v_theta6_sing when t1775(0) = '1' else
+      v_theta6 when t1774(0) = '1' else
+      v_mnx when t1773(0) = '1' else
+      v_mnz when t1772(0) = '1' else
+      v_chk_nn_z when t1771(0) = '1' else
+      v_chk_nn_yz when t1770(0) = '1' else
+      v_chk_nn when t1769(0) = '1' else
+      v_chk_oo_z when t1768(0) = '1' else
+      v_chk_oo_yz when t1767(0) = '1' else
+      v_chk_oo when t1766(0) = '1' else
+      v_chk_no_z when t1765(0) = '1' else
+      v_chk_no_yz when t1764(0) = '1' else
+      v_chk_no when t1763(0) = '1' else
+      v_chk_ax_1 when t1762(0) = '1' else
+      v_chk_ax when t1761(0) = '1' else
+      v_chk_ay_1 when t1760(0) = '1' else
+      v_chk_ay when t1759(0) = '1' else
+      v_chk_az_1 when t1758(0) = '1' else
+      v_chk_az when t1757(0) = '1' else
+      v_chk_nn_abs when t1756(0) = '1' else
+      v_chk_nn_margin when t1755(0) = '1' else
+      v_chk_oo_abs when t1754(0) = '1' else
+      v_chk_oo_margin when t1753(0) = '1' else
+      v_chk_oo_fold when t1752(0) = '1' else
+      v_chk_no_abs when t1751(0) = '1' else
+      v_chk_no_margin when t1750(0) = '1' else
+      v_chk_no_fold when t1749(0) = '1' else
+      v_chk_ax_abs when t1748(0) = '1' else
+      v_chk_ax_margin when t1747(0) = '1' else
+      v_chk_ax_fold when t1746(0) = '1' else
+      v_chk_ay_abs when t1745(0) = '1' else
+      v_chk_ay_margin when t1744(0) = '1' else
+      v_chk_ay_fold when t1743(0) = '1' else
+      v_chk_az_abs when t1742(0) = '1' else
+      v_chk_az_margin when t1741(0) = '1' else
+      v_pose_margin when t1740(0) = '1' else
       unsigned'("0000000000000000");
-  cordic_y_in <= v_px when t1636(0) = '1' else
-      v_py when t1635(0) = '1' else
-      v_pz when t1634(0) = '1' else
-      v_nx when t1633(0) = '1' else
-      v_ny when t1632(0) = '1' else
-      v_nz when t1631(0) = '1' else
-      v_ox when t1630(0) = '1' else
-      v_oy when t1629(0) = '1' else
-      v_oz when t1628(0) = '1' else
-      v_ax when t1627(0) = '1' else
-      v_ay when t1626(0) = '1' else
-      v_az when t1625(0) = '1' else
-      v_cur1 when t1624(0) = '1' else
-      v_cur2 when t1623(0) = '1' else
-      v_cur3 when t1622(0) = '1' else
-      v_cur4 when t1621(0) = '1' else
-      v_cur5 when t1620(0) = '1' else
-      v_cur6 when t1619(0) = '1' else
-      unsigned'("1111000000000000") when t1617(0) = '1' else
-      unsigned'("0000011100110011") when t1616(0) = '1' else
-      unsigned'("1111110100011111") when t1615(0) = '1' else
-      unsigned'("1110001100001010") when t1614(0) = '1' else
-      unsigned'("0001110011001101") when t1613(0) = '1' else
-      unsigned'("0001000000000000") when t83(0) = '1' else
-      unsigned'("0000100000000000") when t1611(0) = '1' else
-      unsigned'("1111100000000000") when t1610(0) = '1' else
-      unsigned'("0011001001000100") when t1609(0) = '1' else
-      unsigned'("0000000000000100") when t84(0) = '1' else
-      v_c_cur1 when t1606(0) = '1' else
-      v_s_cur1 when t1605(0) = '1' else
-      v_c_cur3 when t1604(0) = '1' else
-      v_s_cur4 when t1603(0) = '1' else
-      v_mc_cur4 when t1602(0) = '1' else
-      v_mny when t1601(0) = '1' else
-      v_moy when t1600(0) = '1' else
-      v_may when t1599(0) = '1' else
-      v_pwx when t1598(0) = '1' else
-      v_pwy when t1597(0) = '1' else
-      v_pwz when t1596(0) = '1' else
-      v_l1_minus_pwz when t1595(0) = '1' else
-      v_pwy_s_cur1 when t1594(0) = '1' else
-      v_u_shoulder when t1593(0) = '1' else
-      v_rho when t1592(0) = '1' else
-      v_phi1 when t1591(0) = '1' else
-      v_phi1_flip when t1590(0) = '1' else
-      v_theta1_reg when t1589(0) = '1' else
-      v_shoulder_margin when t1588(0) = '1' else
-      v_theta1 when t1587(0) = '1' else
-      v_H4 when t1586(0) = '1' else
-      v_H1_y when t1585(0) = '1' else
-      v_H1_xy when t1584(0) = '1' else
-      v_H1 when t1583(0) = '1' else
-      v_C3_mag when t1582(0) = '1' else
-      v_C3 when t1581(0) = '1' else
-      v_theta3 when t1580(0) = '1' else
-      v_H2 when t1579(0) = '1' else
-      v_H3 when t1578(0) = '1' else
-      v_minus_H3 when t1577(0) = '1' else
-      v_minus_H3_H4 when t1576(0) = '1' else
-      v_H5 when t1575(0) = '1' else
-      v_H3_g when t1574(0) = '1' else
-      v_H6 when t1573(0) = '1' else
-      v_minus_H5 when t1572(0) = '1' else
-      v_minus_H6 when t1571(0) = '1' else
-      v_theta2 when t1570(0) = '1' else
-      v_psi when t1569(0) = '1' else
-      v_H7 when t1568(0) = '1' else
-      v_nb_z when t1567(0) = '1' else
-      v_o1x when t1566(0) = '1' else
-      v_ob_z when t1565(0) = '1' else
-      v_a1x when t1564(0) = '1' else
-      v_ab_z when t1563(0) = '1' else
-      v_H8 when t1562(0) = '1' else
-      v_nb_y when t1561(0) = '1' else
-      v_ob_x when t1560(0) = '1' else
-      v_ob_y when t1559(0) = '1' else
-      v_ab_x when t1558(0) = '1' else
-      v_ab_y when t1557(0) = '1' else
-      v_abx_mc_cur4 when t1556(0) = '1' else
-      v_u_wrist when t1555(0) = '1' else
-      v_minus_ab_x when t1554(0) = '1' else
-      v_s5_mag when t1553(0) = '1' else
-      v_phi4 when t1552(0) = '1' else
-      v_phi4_flip when t1551(0) = '1' else
-      v_theta4_reg when t1550(0) = '1' else
-      v_S5 when t1549(0) = '1' else
-      v_theta5 when t1548(0) = '1' else
-      v_wrist_n when t1547(0) = '1' else
-      v_minus_ob_y when t1546(0) = '1' else
-      v_wrist_o when t1545(0) = '1' else
-      v_theta6_vec when t1544(0) = '1' else
-      v_wrist_margin when t1543(0) = '1' else
-      v_theta4 when t1542(0) = '1' else
-      v_sing_n when t1541(0) = '1' else
-      v_minus_ob_x when t1540(0) = '1' else
-      v_wrist_sum when t1539(0) = '1' else
-      v_wrist_rest when t1538(0) = '1' else
-      v_theta6_sing when t1537(0) = '1' else
-      v_theta6 when t1536(0) = '1' else
+  cordic_y_in <= v_px when t1739(0) = '1' else
+      v_py when t1738(0) = '1' else
+      v_pz when t1737(0) = '1' else
+      v_nx when t1736(0) = '1' else
+      v_ny when t1735(0) = '1' else
+      v_nz when t1734(0) = '1' else
+      v_ox when t1733(0) = '1' else
+      v_oy when t1732(0) = '1' else
+      v_oz when t1731(0) = '1' else
+      v_ax when t1730(0) = '1' else
+      v_ay when t1729(0) = '1' else
+      v_az when t1728(0) = '1' else
+      v_cur1 when t1727(0) = '1' else
+      v_cur2 when t1726(0) = '1' else
+      v_cur3 when t1725(0) = '1' else
+      v_cur4 when t1724(0) = '1' else
+      v_cur5 when t1723(0) = '1' else
+      v_cur6 when t1722(0) = '1' else
+      unsigned'("1111000000000000") when t1720(0) = '1' else
+      unsigned'("0000011100110011") when t1719(0) = '1' else
+      unsigned'("1111110100011111") when t1718(0) = '1' else
+      unsigned'("1110001100001010") when t1717(0) = '1' else
+      unsigned'("0001110011001101") when t1716(0) = '1' else
+      unsigned'("0001000000000000") when t129(0) = '1' else
+      unsigned'("0000100000000000") when t1714(0) = '1' else
+      unsigned'("1111100000000000") when t1713(0) = '1' else
+      unsigned'("0011001001000100") when t1712(0) = '1' else
+      unsigned'("0000000000000100") when t130(0) = '1' else
+      v_c_cur1 when t1708(0) = '1' else
+      v_s_cur1 when t1707(0) = '1' else
+      v_c_cur3 when t1706(0) = '1' else
+      v_s_cur4 when t1705(0) = '1' else
+      v_mc_cur4 when t1704(0) = '1' else
+      v_mny when t1703(0) = '1' else
+      v_moy when t1702(0) = '1' else
+      v_may when t1701(0) = '1' else
+      v_pwx when t1700(0) = '1' else
+      v_pwy when t1699(0) = '1' else
+      v_pwz when t1698(0) = '1' else
+      v_l1_minus_pwz when t1697(0) = '1' else
+      v_pwy_s_cur1 when t1696(0) = '1' else
+      v_u_shoulder when t1695(0) = '1' else
+      v_rho when t1694(0) = '1' else
+      v_phi1 when t1693(0) = '1' else
+      v_phi1_flip when t1692(0) = '1' else
+      v_theta1_reg when t1691(0) = '1' else
+      v_shoulder_margin when t1690(0) = '1' else
+      v_theta1 when t1689(0) = '1' else
+      v_H4 when t1688(0) = '1' else
+      v_H1_y when t1687(0) = '1' else
+      v_H1_xy when t1686(0) = '1' else
+      v_H1 when t1685(0) = '1' else
+      v_C3_mag when t1684(0) = '1' else
+      v_C3 when t1683(0) = '1' else
+      v_theta3 when t1682(0) = '1' else
+      v_H2 when t1681(0) = '1' else
+      v_H3 when t1680(0) = '1' else
+      v_minus_H3 when t1679(0) = '1' else
+      v_minus_H3_H4 when t1678(0) = '1' else
+      v_H5 when t1677(0) = '1' else
+      v_H3_g when t1676(0) = '1' else
+      v_H6 when t1675(0) = '1' else
+      v_minus_H5 when t1674(0) = '1' else
+      v_minus_H6 when t1673(0) = '1' else
+      v_theta2 when t1672(0) = '1' else
+      v_psi when t1671(0) = '1' else
+      v_H7 when t1670(0) = '1' else
+      v_nb_z when t1669(0) = '1' else
+      v_o1x when t1668(0) = '1' else
+      v_ob_z when t1667(0) = '1' else
+      v_a1x when t1666(0) = '1' else
+      v_ab_z when t1665(0) = '1' else
+      v_H8 when t1664(0) = '1' else
+      v_nb_y when t1663(0) = '1' else
+      v_ob_x when t1662(0) = '1' else
+      v_ob_y when t1661(0) = '1' else
+      v_ab_x when t1660(0) = '1' else
+      v_ab_y when t1659(0) = '1' else
+      v_abx_mc_cur4 when t1658(0) = '1' else
+      v_u_wrist when t1657(0) = '1' else
+      v_minus_ab_x when t1656(0) = '1' else
+      v_s5_mag when t1655(0) = '1' else
+      v_phi4 when t1654(0) = '1' else
+      v_phi4_flip when t1653(0) = '1' else
+      v_theta4_reg when t1652(0) = '1' else
+      v_S5 when t1651(0) = '1' else
+      v_theta5 when t1650(0) = '1' else
+      v_wrist_n when t1649(0) = '1' else
+      v_minus_ob_y when t1648(0) = '1' else
+      v_wrist_o when t1647(0) = '1' else
+      v_theta6_vec when t1646(0) = '1' else
+      v_wrist_margin when t1645(0) = '1' else
+      v_theta4 when t1644(0) = '1' else
+      v_sing_n when t1643(0) = '1' else
+      v_minus_ob_x when t1642(0) = '1' else
+      v_wrist_sum when t1641(0) = '1' else
+      v_wrist_rest when t1640(0) = '1' else
+      v_theta6_sing when t1639(0) = '1' else
+      v_theta6 when t1638(0) = '1' else
+      v_mnx when t1637(0) = '1' else
+      v_mnz when t1636(0) = '1' else
+      v_chk_nn_z when t1635(0) = '1' else
+      v_chk_nn_yz when t1634(0) = '1' else
+      v_chk_nn when t1633(0) = '1' else
+      v_chk_oo_z when t1632(0) = '1' else
+      v_chk_oo_yz when t1631(0) = '1' else
+      v_chk_oo when t1630(0) = '1' else
+      v_chk_no_z when t1629(0) = '1' else
+      v_chk_no_yz when t1628(0) = '1' else
+      v_chk_no when t1627(0) = '1' else
+      v_chk_ax_1 when t1626(0) = '1' else
+      v_chk_ax when t1625(0) = '1' else
+      v_chk_ay_1 when t1624(0) = '1' else
+      v_chk_ay when t1623(0) = '1' else
+      v_chk_az_1 when t1622(0) = '1' else
+      v_chk_az when t1621(0) = '1' else
+      v_chk_nn_abs when t1620(0) = '1' else
+      v_chk_nn_margin when t1619(0) = '1' else
+      v_chk_oo_abs when t1618(0) = '1' else
+      v_chk_oo_margin when t1617(0) = '1' else
+      v_chk_oo_fold when t1616(0) = '1' else
+      v_chk_no_abs when t1615(0) = '1' else
+      v_chk_no_margin when t1614(0) = '1' else
+      v_chk_no_fold when t1613(0) = '1' else
+      v_chk_ax_abs when t1612(0) = '1' else
+      v_chk_ax_margin when t1611(0) = '1' else
+      v_chk_ax_fold when t1610(0) = '1' else
+      v_chk_ay_abs when t1609(0) = '1' else
+      v_chk_ay_margin when t1608(0) = '1' else
+      v_chk_ay_fold when t1607(0) = '1' else
+      v_chk_az_abs when t1606(0) = '1' else
+      v_chk_az_margin when t1605(0) = '1' else
+      v_pose_margin when t1604(0) = '1' else
       unsigned'("0000000000000000");
-  cordic_z_in <= v_px when t1535(0) = '1' else
-      v_py when t1534(0) = '1' else
-      v_pz when t1533(0) = '1' else
-      v_nx when t1532(0) = '1' else
-      v_ny when t1531(0) = '1' else
-      v_nz when t1530(0) = '1' else
-      v_ox when t1529(0) = '1' else
-      v_oy when t1528(0) = '1' else
-      v_oz when t1527(0) = '1' else
-      v_ax when t1526(0) = '1' else
-      v_ay when t1525(0) = '1' else
-      v_az when t1524(0) = '1' else
-      v_cur1 when t1523(0) = '1' else
-      v_cur2 when t1522(0) = '1' else
-      v_cur3 when t1521(0) = '1' else
-      v_cur4 when t1520(0) = '1' else
-      v_cur5 when t1519(0) = '1' else
-      v_cur6 when t1518(0) = '1' else
-      unsigned'("1111000000000000") when t1516(0) = '1' else
-      unsigned'("0000011100110011") when t1515(0) = '1' else
-      unsigned'("1111110100011111") when t1514(0) = '1' else
-      unsigned'("1110001100001010") when t1513(0) = '1' else
-      unsigned'("0001110011001101") when t1512(0) = '1' else
-      unsigned'("0001000000000000") when t85(0) = '1' else
-      unsigned'("0000100000000000") when t1510(0) = '1' else
-      unsigned'("1111100000000000") when t1509(0) = '1' else
-      unsigned'("0011001001000100") when t1508(0) = '1' else
-      unsigned'("0000000000000100") when t86(0) = '1' else
-      v_c_cur1 when t1505(0) = '1' else
-      v_s_cur1 when t1504(0) = '1' else
-      v_c_cur3 when t1503(0) = '1' else
-      v_s_cur4 when t1502(0) = '1' else
-      v_mc_cur4 when t1501(0) = '1' else
-      v_mny when t1500(0) = '1' else
-      v_moy when t1499(0) = '1' else
-      v_may when t1498(0) = '1' else
-      v_pwx when t1497(0) = '1' else
-      v_pwy when t1496(0) = '1' else
-      v_pwz when t1495(0) = '1' else
-      v_l1_minus_pwz when t1494(0) = '1' else
-      v_pwy_s_cur1 when t1493(0) = '1' else
-      v_u_shoulder when t1492(0) = '1' else
-      v_rho when t1491(0) = '1' else
-      v_phi1 when t1490(0) = '1' else
-      v_phi1_flip when t1489(0) = '1' else
-      v_theta1_reg when t1488(0) = '1' else
-      v_shoulder_margin when t1487(0) = '1' else
-      v_theta1 when t1486(0) = '1' else
-      v_H4 when t1485(0) = '1' else
-      v_H1_y when t1484(0) = '1' else
-      v_H1_xy when t1483(0) = '1' else
-      v_H1 when t1482(0) = '1' else
-      v_C3_mag when t1481(0) = '1' else
-      v_C3 when t1480(0) = '1' else
-      v_theta3 when t1479(0) = '1' else
-      v_H2 when t1478(0) = '1' else
-      v_H3 when t1477(0) = '1' else
-      v_minus_H3 when t1476(0) = '1' else
-      v_minus_H3_H4 when t1475(0) = '1' else
-      v_H5 when t1474(0) = '1' else
-      v_H3_g when t1473(0) = '1' else
-      v_H6 when t1472(0) = '1' else
-      v_minus_H5 when t1471(0) = '1' else
-      v_minus_H6 when t1470(0) = '1' else
-      v_theta2 when t1469(0) = '1' else
-      v_psi when t1468(0) = '1' else
-      v_H7 when t1467(0) = '1' else
-      v_nb_z when t1466(0) = '1' else
-      v_o1x when t1465(0) = '1' else
-      v_ob_z when t1464(0) = '1' else
-      v_a1x when t1463(0) = '1' else
-      v_ab_z when t1462(0) = '1' else
-      v_H8 when t1461(0) = '1' else
-      v_nb_y when t1460(0) = '1' else
-      v_ob_x when t1459(0) = '1' else
-      v_ob_y when t1458(0) = '1' else
-      v_ab_x when t1457(0) = '1' else
-      v_ab_y when t1456(0) = '1' else
-      v_abx_mc_cur4 when t1455(0) = '1' else
-      v_u_wrist when t1454(0) = '1' else
-      v_minus_ab_x when t1453(0) = '1' else
-      v_s5_mag when t1452(0) = '1' else
-      v_phi4 when t1451(0) = '1' else
-      v_phi4_flip when t1450(0) = '1' else
-      v_theta4_reg when t1449(0) = '1' else
-      v_S5 when t1448(0) = '1' else
-      v_theta5 when t1447(0) = '1' else
-      v_wrist_n when t1446(0) = '1' else
-      v_minus_ob_y when t1445(0) = '1' else
-      v_wrist_o when t1444(0) = '1' else
-      v_theta6_vec when t1443(0) = '1' else
-      v_wrist_margin when t1442(0) = '1' else
-      v_theta4 when t1441(0) = '1' else
-      v_sing_n when t1440(0) = '1' else
-      v_minus_ob_x when t1439(0) = '1' else
-      v_wrist_sum when t1438(0) = '1' else
-      v_wrist_rest when t1437(0) = '1' else
-      v_theta6_sing when t1436(0) = '1' else
-      v_theta6 when t1435(0) = '1' else
+  cordic_z_in <= v_px when t1603(0) = '1' else
+      v_py when t1602(0) = '1' else
+      v_pz when t1601(0) = '1' else
+      v_nx when t1600(0) = '1' else
+      v_ny when t1599(0) = '1' else
+      v_nz when t1598(0) = '1' else
+      v_ox when t1597(0) = '1' else
+      v_oy when t1596(0) = '1' else
+      v_oz when t1595(0) = '1' else
+      v_ax when t1594(0) = '1' else
+      v_ay when t1593(0) = '1' else
+      v_az when t1592(0) = '1' else
+      v_cur1 when t1591(0) = '1' else
+      v_cur2 when t1590(0) = '1' else
+      v_cur3 when t1589(0) = '1' else
+      v_cur4 when t1588(0) = '1' else
+      v_cur5 when t1587(0) = '1' else
+      v_cur6 when t1586(0) = '1' else
+      unsigned'("1111000000000000") when t1584(0) = '1' else
+      unsigned'("0000011100110011") when t1583(0) = '1' else
+      unsigned'("1111110100011111") when t1582(0) = '1' else
+      unsigned'("1110001100001010") when t1581(0) = '1' else
+      unsigned'("0001110011001101") when t1580(0) = '1' else
+      unsigned'("0001000000000000") when t131(0) = '1' else
+      unsigned'("0000100000000000") when t1578(0) = '1' else
+      unsigned'("1111100000000000") when t1577(0) = '1' else
+      unsigned'("0011001001000100") when t1576(0) = '1' else
+      unsigned'("0000000000000100") when t132(0) = '1' else
+      v_c_cur1 when t1572(0) = '1' else
+      v_s_cur1 when t1571(0) = '1' else
+      v_c_cur3 when t1570(0) = '1' else
+      v_s_cur4 when t1569(0) = '1' else
+      v_mc_cur4 when t1568(0) = '1' else
+      v_mny when t1567(0) = '1' else
+      v_moy when t1566(0) = '1' else
+      v_may when t1565(0) = '1' else
+      v_pwx when t1564(0) = '1' else
+      v_pwy when t1563(0) = '1' else
+      v_pwz when t1562(0) = '1' else
+      v_l1_minus_pwz when t1561(0) = '1' else
+      v_pwy_s_cur1 when t1560(0) = '1' else
+      v_u_shoulder when t1559(0) = '1' else
+      v_rho when t1558(0) = '1' else
+      v_phi1 when t1557(0) = '1' else
+      v_phi1_flip when t1556(0) = '1' else
+      v_theta1_reg when t1555(0) = '1' else
+      v_shoulder_margin when t1554(0) = '1' else
+      v_theta1 when t1553(0) = '1' else
+      v_H4 when t1552(0) = '1' else
+      v_H1_y when t1551(0) = '1' else
+      v_H1_xy when t1550(0) = '1' else
+      v_H1 when t1549(0) = '1' else
+      v_C3_mag when t1548(0) = '1' else
+      v_C3 when t1547(0) = '1' else
+      v_theta3 when t1546(0) = '1' else
+      v_H2 when t1545(0) = '1' else
+      v_H3 when t1544(0) = '1' else
+      v_minus_H3 when t1543(0) = '1' else
+      v_minus_H3_H4 when t1542(0) = '1' else
+      v_H5 when t1541(0) = '1' else
+      v_H3_g when t1540(0) = '1' else
+      v_H6 when t1539(0) = '1' else
+      v_minus_H5 when t1538(0) = '1' else
+      v_minus_H6 when t1537(0) = '1' else
+      v_theta2 when t1536(0) = '1' else
+      v_psi when t1535(0) = '1' else
+      v_H7 when t1534(0) = '1' else
+      v_nb_z when t1533(0) = '1' else
+      v_o1x when t1532(0) = '1' else
+      v_ob_z when t1531(0) = '1' else
+      v_a1x when t1530(0) = '1' else
+      v_ab_z when t1529(0) = '1' else
+      v_H8 when t1528(0) = '1' else
+      v_nb_y when t1527(0) = '1' else
+      v_ob_x when t1526(0) = '1' else
+      v_ob_y when t1525(0) = '1' else
+      v_ab_x when t1524(0) = '1' else
+      v_ab_y when t1523(0) = '1' else
+      v_abx_mc_cur4 when t1522(0) = '1' else
+      v_u_wrist when t1521(0) = '1' else
+      v_minus_ab_x when t1520(0) = '1' else
+      v_s5_mag when t1519(0) = '1' else
+      v_phi4 when t1518(0) = '1' else
+      v_phi4_flip when t1517(0) = '1' else
+      v_theta4_reg when t1516(0) = '1' else
+      v_S5 when t1515(0) = '1' else
+      v_theta5 when t1514(0) = '1' else
+      v_wrist_n when t1513(0) = '1' else
+      v_minus_ob_y when t1512(0) = '1' else
+      v_wrist_o when t1511(0) = '1' else
+      v_theta6_vec when t1510(0) = '1' else
+      v_wrist_margin when t1509(0) = '1' else
+      v_theta4 when t1508(0) = '1' else
+      v_sing_n when t1507(0) = '1' else
+      v_minus_ob_x when t1506(0) = '1' else
+      v_wrist_sum when t1505(0) = '1' else
+      v_wrist_rest when t1504(0) = '1' else
+      v_theta6_sing when t1503(0) = '1' else
+      v_theta6 when t1502(0) = '1' else
+      v_mnx when t1501(0) = '1' else
+      v_mnz when t1500(0) = '1' else
+      v_chk_nn_z when t1499(0) = '1' else
+      v_chk_nn_yz when t1498(0) = '1' else
+      v_chk_nn when t1497(0) = '1' else
+      v_chk_oo_z when t1496(0) = '1' else
+      v_chk_oo_yz when t1495(0) = '1' else
+      v_chk_oo when t1494(0) = '1' else
+      v_chk_no_z when t1493(0) = '1' else
+      v_chk_no_yz when t1492(0) = '1' else
+      v_chk_no when t1491(0) = '1' else
+      v_chk_ax_1 when t1490(0) = '1' else
+      v_chk_ax when t1489(0) = '1' else
+      v_chk_ay_1 when t1488(0) = '1' else
+      v_chk_ay when t1487(0) = '1' else
+      v_chk_az_1 when t1486(0) = '1' else
+      v_chk_az when t1485(0) = '1' else
+      v_chk_nn_abs when t1484(0) = '1' else
+      v_chk_nn_margin when t1483(0) = '1' else
+      v_chk_oo_abs when t1482(0) = '1' else
+      v_chk_oo_margin when t1481(0) = '1' else
+      v_chk_oo_fold when t1480(0) = '1' else
+      v_chk_no_abs when t1479(0) = '1' else
+      v_chk_no_margin when t1478(0) = '1' else
+      v_chk_no_fold when t1477(0) = '1' else
+      v_chk_ax_abs when t1476(0) = '1' else
+      v_chk_ax_margin when t1475(0) = '1' else
+      v_chk_ax_fold when t1474(0) = '1' else
+      v_chk_ay_abs when t1473(0) = '1' else
+      v_chk_ay_margin when t1472(0) = '1' else
+      v_chk_ay_fold when t1471(0) = '1' else
+      v_chk_az_abs when t1470(0) = '1' else
+      v_chk_az_margin when t1469(0) = '1' else
+      v_pose_margin when t1468(0) = '1' else
       unsigned'("0000000000000000");
-  first <= t70 and t867;
-  rom_addr <= t3 when run(0) = '1' else unsigned'("00000000");
+  first <= t9 and t934;
+  rom_addr <= t6 when run(0) = '1' else unsigned'("00000000");
   run <= "1" when cm_state = unsigned'("01") else "0";
-  start_req <= t6 or write_start;
-  status <= t871 or resize(t2, 8);
-  t1 <= resize(unsigned'(flag_shoulder_singular & "000"), 6) + resize(unsigned'(flag_wrist_singular &
+  start_req <= t14 or write_start;
+  status <= t938 or t5;
+  t1 <= unsigned'("0100000000") + resize(t2069, 10);
+  t2 <= cycles + unsigned'("0000000000000001");
+  t3 <= resize(unsigned'(flag_shoulder_singular & "000"), 6) + resize(unsigned'(flag_wrist_singular &
         "0000"), 6);
-  t2 <= resize(t1, 7) + resize(unsigned'(flag_unreachable & "00000"), 7);
-  t3 <= t + unsigned'("00000001");
-  t4 <= unsigned'("0100000000") + resize(t1739, 10);
-  t5 <= cycles + unsigned'("0000000000000001");
-  t6 <= unsigned'(0 => start) and t866;
-  t7 <= run and t149;
-  t8 <= run and t150;
-  t9 <= run and t151;
-  t10 <= run and t152;
-  t11 <= run and t153;
-  t12 <= run and t154;
-  t13 <= run and t155;
-  t14 <= run and t156;
-  t15 <= run and t157;
-  t16 <= run and t158;
-  t17 <= run and t159;
-  t18 <= run and t160;
-  t19 <= run and t161;
-  t20 <= run and t162;
-  t21 <= run and t163;
-  t22 <= run and t164;
-  t23 <= run and t165;
-  t24 <= run and t166;
-  t25 <= run and t167;
-  t26 <= run and t168;
-  t27 <= run and t169;
-  t28 <= run and t170;
-  t29 <= run and t171;
-  t30 <= run and t172;
-  t31 <= run and t173;
-  t32 <= run and t174;
-  t33 <= run and t175;
-  t34 <= run and t176;
-  t35 <= run and t177;
-  t36 <= run and t178;
-  t37 <= run and t179;
-  t38 <= run and t180;
-  t39 <= run and t181;
-  t40 <= run and t182;
-  t41 <= run and t183;
-  t42 <= run and t184;
-  t43 <= run and t185;
-  t44 <= run and t186;
-  t45 <= run and t187;
-  t46 <= run and t188;
-  t47 <= run and t189;
-  t48 <= run and t190;
-  t49 <= run and t191;
-  t50 <= run and t192;
-  t51 <= run and t193;
-  t52 <= run and t194;
-  t53 <= run and t207;
-  t54 <= run and t195;
-  t55 <= run and t196;
-  t56 <= run and t197;
-  t57 <= run and t198;
-  t58 <= run and t199;
-  t59 <= run and t200;
-  t60 <= run and t201;
-  t61 <= run and t202;
-  t62 <= run and t203;
-  t63 <= run and t204;
-  t64 <= run and t205;
-  t65 <= run and t206;
-  t66 <= word(58 downto 58) and arith_err;
-  t67 <= t66 and t864;
-  t68 <= word(49 downto 49) and cordic_err;
-  t69 <= t68 and t865;
-  t70 <= unsigned'(0 => cs) and t874;
-  t71 <= first and unsigned'(0 => rd);
-  t72 <= first and unsigned'(0 => wr);
-  t73 <= t72 and t868;
-  t74 <= start_req and r75;
-  t77 <= "1" when unsigned'(t569 & t570) /= 0 else "0";
-  t78 <= "1" when unsigned'(t572 & t573) /= 0 else "0";
-  t79 <= "1" when unsigned'(t597 & t598) /= 0 else "0";
-  t80 <= "1" when unsigned'(t214 & t215 & t230 & t231 & t232 & t233 & t234) /= 0 else "0";
-  t81 <= "1" when unsigned'(t1719 & t1713) /= 0 else "0";
-  t82 <= "1" when unsigned'(t1709 & t1708) /= 0 else "0";
-  t83 <= "1" when unsigned'(t1618 & t1612) /= 0 else "0";
-  t84 <= "1" when unsigned'(t1608 & t1607) /= 0 else "0";
-  t85 <= "1" when unsigned'(t1517 & t1511) /= 0 else "0";
-  t86 <= "1" when unsigned'(t1507 & t1506) /= 0 else "0";
-  t87 <= "1" when unsigned'(t1416 & t1410) /= 0 else "0";
-  t88 <= "1" when unsigned'(t1406 & t1405) /= 0 else "0";
-  t89 <= "1" when unsigned'(t1315 & t1309) /= 0 else "0";
-  t90 <= "1" when unsigned'(t1305 & t1304) /= 0 else "0";
-  t91 <= "1" when unsigned'(t1214 & t1208) /= 0 else "0";
-  t92 <= "1" when unsigned'(t1204 & t1203) /= 0 else "0";
-  t93 <= "1" when unsigned'(t965 & t959) /= 0 else "0";
-  t94 <= "1" when unsigned'(t955 & t954) /= 0 else "0";
-  t95 <= "1" when unsigned'(t994 & t945) /= 0 else "0";
-  t96 <= "1" when unsigned'(t993 & t944) /= 0 else "0";
-  t97 <= "1" when unsigned'(t992 & t943) /= 0 else "0";
-  t98 <= "1" when unsigned'(t988 & t933) /= 0 else "0";
-  t99 <= "1" when unsigned'(t991 & t930) /= 0 else "0";
-  t100 <= "1" when unsigned'(t990 & t926) /= 0 else "0";
-  t101 <= "1" when unsigned'(t989 & t925) /= 0 else "0";
-  t102 <= "1" when unsigned'(t987 & t922) /= 0 else "0";
-  t103 <= "1" when unsigned'(t986 & t920) /= 0 else "0";
-  t104 <= "1" when unsigned'(t985 & t915) /= 0 else "0";
-  t105 <= "1" when unsigned'(t984 & t909) /= 0 else "0";
-  t106 <= "1" when unsigned'(t1025 & t1024 & t1023 & t1022 & t1021 & t1020 & t1019 & t1000 & t999 &
-        t998 & t997 & t996 & t995 & t994 & t993 & t992 & t991 & t990 & t989 & t988 & t987 & t986 &
-        t985 & t984 & t983 & t982 & t981 & t980 & t979 & t978 & t977 & t976 & t975 & t974 & t973 &
-        t972 & t971 & t970 & t969 & t968 & t967 & t966 & t880 & t965 & t964 & t963 & t962 & t961 &
-        t960 & t959 & t958 & t957 & t956 & t955 & t954 & t953 & t952 & t951 & t950 & t949 & t948 &
-        t947 & t946 & t945 & t944 & t943 & t942 & t941 & t940 & t939 & t938 & t937 & t936 & t935 &
-        t934 & t933 & t932 & t931 & t930 & t929 & t928 & t927 & t926 & t925 & t924 & t923 & t922 &
-        t921 & t920 & t919 & t918 & t917 & t916 & t915 & t914 & t913 & t912 & t911 & t910 & t909 &
-        t908 & t907 & t906 & t905 & t904 & t903 & t902 & t901 & t900 & t899 & t898 & t897 & t896 &
-        t895 & t894 & t893 & t892 & t891 & t890 & t889 & t888 & t887 & t886 & t885 & t884 & t883 &
-        t1018 & t1017 & t1016 & t1015 & t1014 & t1013 & t1012 & t1011 & t1010 & t1009 & t1008 &
-        t1007 & t1006 & t1005 & t1004 & t1003 & t1002 & t1001) /= 0 else "0";
-  t107 <= "1" when unsigned'(t1018 & t1017 & t1016 & t1015 & t1014 & t1013 & t1012 & t1011 & t1010 &
-        t1009 & t1008 & t1007 & t1006 & t1005 & t1004 & t1003 & t1002 & t1001) /= 0 else "0";
-  t108 <= "1" when unsigned'(t572 & t574) /= 0 else "0";
-  t109 <= "1" when unsigned'(t1036 & run) /= 0 else "0";
-  t110 <= "1" when unsigned'(run & t207 & t873 & t872) /= unsigned'("1000") else "0";
-  t111 <= "1" when unsigned'(t1037 & start_req) /= unsigned'("10") else "0";
-  t112 <= "1" when unsigned'(run & t1037 & t1036) /= 0 else "0";
-  t113 <= "1" when unsigned'(run & t872) /= unsigned'("11") else "0";
-  t114 <= "1" when unsigned'(run & t873) /= unsigned'("10") else "0";
-  t115 <= "1" when unsigned'(run & t1037) /= 0 else "0";
-  t116 <= "1" when unsigned'(t1037 & t1036) /= 0 else "0";
-  t117 <= "1" when unsigned'(t1037 & t109) /= 0 else "0";
-  t118 <= "1" when unsigned'(run & t873 & t872) /= unsigned'("100") else "0";
-  t119 <= "1" when unsigned'(t110 & t111 & t112) = unsigned'("111") else "0";
-  t120 <= "1" when unsigned'(t111 & t113 & t114 & t115) = unsigned'("1111") else "0";
-  t121 <= "1" when unsigned'(t111 & t116) = unsigned'("11") else "0";
-  t122 <= "1" when unsigned'(t111 & t115) = unsigned'("11") else "0";
-  t123 <= "1" when unsigned'(t111 & t117) = unsigned'("11") else "0";
-  t124 <= "1" when unsigned'(t111 & t115 & t118) = unsigned'("111") else "0";
-  t125 <= "1" when unsigned'(t111 & t112 & t118) = unsigned'("111") else "0";
-  t126 <= "1" when unsigned'(t1001 & t73) = unsigned'("11") else "0";
-  t127 <= "1" when unsigned'(t1002 & t73) = unsigned'("11") else "0";
-  t128 <= "1" when unsigned'(t1003 & t73) = unsigned'("11") else "0";
-  t129 <= "1" when unsigned'(t1004 & t73) = unsigned'("11") else "0";
-  t130 <= "1" when unsigned'(t1005 & t73) = unsigned'("11") else "0";
-  t131 <= "1" when unsigned'(t1006 & t73) = unsigned'("11") else "0";
-  t132 <= "1" when unsigned'(t1007 & t73) = unsigned'("11") else "0";
-  t133 <= "1" when unsigned'(t1008 & t73) = unsigned'("11") else "0";
-  t134 <= "1" when unsigned'(t1009 & t73) = unsigned'("11") else "0";
-  t135 <= "1" when unsigned'(t1010 & t73) = unsigned'("11") else "0";
-  t136 <= "1" when unsigned'(t1011 & t73) = unsigned'("11") else "0";
-  t137 <= "1" when unsigned'(t1012 & t73) = unsigned'("11") else "0";
-  t138 <= "1" when unsigned'(t1013 & t73) = unsigned'("11") else "0";
-  t139 <= "1" when unsigned'(t1014 & t73) = unsigned'("11") else "0";
-  t140 <= "1" when unsigned'(t1015 & t73) = unsigned'("11") else "0";
-  t141 <= "1" when unsigned'(t1016 & t73) = unsigned'("11") else "0";
-  t142 <= "1" when unsigned'(t1017 & t73) = unsigned'("11") else "0";
-  t143 <= "1" when unsigned'(t1018 & t73) = unsigned'("11") else "0";
-  t144 <= "1" when unsigned'(t1037 & start_req) = unsigned'("11") else "0";
-  t145 <= "1" when unsigned'(rst & t148) /= 0 else "0";
-  t146 <= "1" when unsigned'(arith_sclr & rst) /= 0 else "0";
-  t147 <= "1" when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else "0";
-  t148 <= not run;
-  t149 <= "1" when t = unsigned'("00011001") else "0";
-  t150 <= "1" when t = unsigned'("00011010") else "0";
-  t151 <= "1" when t = unsigned'("00001000") else "0";
-  t152 <= "1" when t = unsigned'("00001010") else "0";
-  t153 <= "1" when t = unsigned'("00000111") else "0";
-  t154 <= "1" when t = unsigned'("00000101") else "0";
-  t155 <= "1" when t = unsigned'("00000100") else "0";
-  t156 <= "1" when t = unsigned'("00000110") else "0";
-  t157 <= "1" when t = unsigned'("00001011") else "0";
-  t158 <= "1" when t = unsigned'("00011101") else "0";
-  t159 <= "1" when t = unsigned'("00100010") else "0";
-  t160 <= "1" when t = unsigned'("00011110") else "0";
-  t161 <= "1" when t = unsigned'("00100011") else "0";
-  t162 <= "1" when t = unsigned'("00101000") else "0";
-  t163 <= "1" when t = unsigned'("00100100") else "0";
-  t164 <= "1" when t = unsigned'("00101101") else "0";
-  t165 <= "1" when t = unsigned'("00100111") else "0";
-  t166 <= "1" when t = unsigned'("00001001") else "0";
-  t167 <= "1" when t = unsigned'("00001110") else "0";
-  t168 <= "1" when t = unsigned'("00010011") else "0";
-  t169 <= "1" when t = unsigned'("00101100") else "0";
-  t170 <= "1" when t = unsigned'("00110001") else "0";
-  t171 <= "1" when t = unsigned'("01001010") else "0";
-  t172 <= "1" when t = unsigned'("00011000") else "0";
-  t173 <= "1" when t = unsigned'("00110110") else "0";
-  t174 <= "1" when t = unsigned'("00110111") else "0";
-  t175 <= "1" when t = unsigned'("00111100") else "0";
-  t176 <= "1" when t = unsigned'("01000001") else "0";
-  t177 <= "1" when t = unsigned'("00111011") else "0";
-  t178 <= "1" when t = unsigned'("01000000") else "0";
-  t179 <= "1" when t = unsigned'("01000101") else "0";
-  t180 <= "1" when t = unsigned'("01011111") else "0";
-  t181 <= "1" when t = unsigned'("01100100") else "0";
-  t182 <= "1" when t = unsigned'("01000111") else "0";
-  t183 <= "1" when t = unsigned'("01001000") else "0";
-  t184 <= "1" when t = unsigned'("01000110") else "0";
-  t185 <= "1" when t = unsigned'("01111110") else "0";
-  t186 <= "1" when t = unsigned'("01111111") else "0";
-  t187 <= "1" when t = unsigned'("01111101") else "0";
-  t188 <= "1" when t = unsigned'("10000011") else "0";
-  t189 <= "1" when t = unsigned'("10001000") else "0";
-  t190 <= "1" when t = unsigned'("10000010") else "0";
-  t191 <= "1" when t = unsigned'("10011011") else "0";
-  t192 <= "1" when t = unsigned'("10100001") else "0";
-  t193 <= "1" when t = unsigned'("10100110") else "0";
-  t194 <= "1" when t = unsigned'("10100000") else "0";
-  t195 <= "1" when t = unsigned'("10001101") else "0";
-  t196 <= "1" when t = unsigned'("10000110") else "0";
-  t197 <= "1" when t = unsigned'("10001110") else "0";
-  t198 <= "1" when t = unsigned'("10100111") else "0";
-  t199 <= "1" when t = unsigned'("10100010") else "0";
-  t200 <= "1" when t = unsigned'("10101011") else "0";
-  t201 <= "1" when t = unsigned'("10000100") else "0";
-  t202 <= "1" when t = unsigned'("10000101") else "0";
-  t203 <= "1" when t = unsigned'("10011110") else "0";
-  t204 <= "1" when t = unsigned'("10100011") else "0";
-  t205 <= "1" when t = unsigned'("10101000") else "0";
-  t206 <= "1" when t = unsigned'("10101101") else "0";
-  t207 <= "1" when t = unsigned'("10111001") else "0";
-  t208 <= "1" when t1738 = unsigned'("01") else "0";
-  t209 <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
-  t210 <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
-  t211 <= unsigned(resize(signed(t239), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
+  t4 <= resize(t3, 7) + resize(unsigned'(flag_unreachable & "00000"), 7);
+  t5 <= resize(t4, 8) + resize(unsigned'(flag_invalid & "000000"), 8);
+  t6 <= t + unsigned'("00000001");
+  t7 <= word(55 downto 55) and cordic_err;
+  t8 <= t7 and t928;
+  t9 <= unsigned'(0 => cs) and t935;
+  t10 <= first and unsigned'(0 => rd);
+  t11 <= first and unsigned'(0 => wr);
+  t12 <= t11 and t932;
+  t13 <= start_req and r106;
+  t14 <= unsigned'(0 => start) and t933;
+  t15 <= run and t186;
+  t16 <= run and t187;
+  t17 <= run and t188;
+  t18 <= run and t189;
+  t19 <= run and t190;
+  t20 <= run and t191;
+  t21 <= run and t192;
+  t22 <= run and t193;
+  t23 <= run and t194;
+  t24 <= run and t195;
+  t25 <= run and t196;
+  t26 <= run and t197;
+  t27 <= run and t198;
+  t28 <= run and t199;
+  t29 <= run and t200;
+  t30 <= run and t201;
+  t31 <= run and t202;
+  t32 <= run and t203;
+  t33 <= run and t204;
+  t34 <= run and t205;
+  t35 <= run and t206;
+  t36 <= run and t207;
+  t37 <= run and t208;
+  t38 <= run and t209;
+  t39 <= run and t210;
+  t40 <= run and t211;
+  t41 <= run and t212;
+  t42 <= run and t213;
+  t43 <= run and t214;
+  t44 <= run and t215;
+  t45 <= run and t216;
+  t46 <= run and t217;
+  t47 <= run and t218;
+  t48 <= run and t219;
+  t49 <= run and t220;
+  t50 <= run and t221;
+  t51 <= run and t222;
+  t52 <= run and t223;
+  t53 <= run and t224;
+  t54 <= run and t225;
+  t55 <= run and t226;
+  t56 <= run and t227;
+  t57 <= run and t274;
+  t58 <= run and t228;
+  t59 <= run and t229;
+  t60 <= run and t230;
+  t61 <= run and t231;
+  t62 <= run and t232;
+  t63 <= run and t233;
+  t64 <= run and t234;
+  t65 <= run and t235;
+  t66 <= run and t236;
+  t67 <= run and t237;
+  t68 <= run and t238;
+  t69 <= run and t239;
+  t70 <= run and t240;
+  t71 <= run and t241;
+  t72 <= run and t242;
+  t73 <= run and t243;
+  t74 <= run and t244;
+  t75 <= run and t245;
+  t76 <= run and t246;
+  t77 <= run and t247;
+  t78 <= run and t248;
+  t79 <= run and t249;
+  t80 <= run and t250;
+  t81 <= run and t251;
+  t82 <= run and t252;
+  t83 <= run and t253;
+  t84 <= run and t254;
+  t85 <= run and t255;
+  t86 <= run and t256;
+  t87 <= run and t257;
+  t88 <= run and t258;
+  t89 <= run and t259;
+  t90 <= run and t260;
+  t91 <= run and t261;
+  t92 <= run and t262;
+  t93 <= run and t263;
+  t94 <= run and t264;
+  t95 <= run and t265;
+  t96 <= run and t266;
+  t97 <= run and t267;
+  t98 <= run and t268;
+  t99 <= run and t269;
+  t100 <= run and t270;
+  t101 <= run and t271;
+  t102 <= run and t272;
+  t103 <= run and t273;
+  t104 <= word(65 downto 65) and arith_err;
+  t105 <= t104 and t931;
+  t108 <= "1" when unsigned'(t635 & t636) /= 0 else "0";
+  t109 <= "1" when unsigned'(t638 & t639) /= 0 else "0";
+  t110 <= "1" when unsigned'(t663 & t664) /= 0 else "0";
+  t111 <= "1" when unsigned'(t280 & t281 & t296 & t297 & t298 & t299 & t300) /= 0 else "0";
+  t112 <= "1" when unsigned'(t2002 & t1996) /= 0 else "0";
+  t113 <= "1" when unsigned'(t1992 & t1991 & t1990) /= 0 else "0";
+  t114 <= "1" when unsigned'(t2031 & t1981) /= 0 else "0";
+  t115 <= "1" when unsigned'(t2030 & t1980) /= 0 else "0";
+  t116 <= "1" when unsigned'(t2029 & t1979) /= 0 else "0";
+  t117 <= "1" when unsigned'(t2025 & t1969) /= 0 else "0";
+  t118 <= "1" when unsigned'(t2028 & t1966) /= 0 else "0";
+  t119 <= "1" when unsigned'(t2027 & t1962) /= 0 else "0";
+  t120 <= "1" when unsigned'(t2026 & t1961) /= 0 else "0";
+  t121 <= "1" when unsigned'(t2024 & t1958) /= 0 else "0";
+  t122 <= "1" when unsigned'(t2023 & t1956) /= 0 else "0";
+  t123 <= "1" when unsigned'(t2022 & t1951) /= 0 else "0";
+  t124 <= "1" when unsigned'(t2021 & t1945) /= 0 else "0";
+  t125 <= "1" when unsigned'(t2062 & t2061 & t2060 & t2059 & t2058 & t2057 & t2056 & t2037 & t2036 &
+        t2035 & t2034 & t2033 & t2032 & t2031 & t2030 & t2029 & t2028 & t2027 & t2026 & t2025 &
+        t2024 & t2023 & t2022 & t2021 & t2020 & t2019 & t2018 & t2017 & t2016 & t2015 & t2014 &
+        t2013 & t2012 & t2011 & t2010 & t2009 & t2008 & t2007 & t2006 & t2005 & t2004 & t2003 &
+        t1882 & t2002 & t2001 & t2000 & t1999 & t1998 & t1997 & t1996 & t1995 & t1994 & t1993 &
+        t1992 & t1991 & t1990 & t1989 & t1988 & t1987 & t1986 & t1985 & t1984 & t1983 & t1982 &
+        t1981 & t1980 & t1979 & t1978 & t1977 & t1976 & t1975 & t1974 & t1973 & t1972 & t1971 &
+        t1970 & t1969 & t1968 & t1967 & t1966 & t1965 & t1964 & t1963 & t1962 & t1961 & t1960 &
+        t1959 & t1958 & t1957 & t1956 & t1955 & t1954 & t1953 & t1952 & t1951 & t1950 & t1949 &
+        t1948 & t1947 & t1946 & t1945 & t1944 & t1943 & t1942 & t1941 & t1940 & t1939 & t1938 &
+        t1937 & t1936 & t1935 & t1934 & t1933 & t1932 & t1931 & t1930 & t1929 & t1928 & t1927 &
+        t1926 & t1925 & t1924 & t1923 & t1922 & t1921 & t1920 & t1919 & t1918 & t1917 & t1916 &
+        t1915 & t1914 & t1913 & t1912 & t1911 & t1910 & t1909 & t1908 & t1907 & t1906 & t1905 &
+        t1904 & t1903 & t1902 & t1901 & t1900 & t1899 & t1898 & t1897 & t1896 & t1895 & t1894 &
+        t1893 & t1892 & t1891 & t1890 & t1889 & t1888 & t1887 & t1886 & t1885 & t2055 & t2054 &
+        t2053 & t2052 & t2051 & t2050 & t2049 & t2048 & t2047 & t2046 & t2045 & t2044 & t2043 &
+        t2042 & t2041 & t2040 & t2039 & t2038) /= 0 else "0";
+  t126 <= "1" when unsigned'(t2055 & t2054 & t2053 & t2052 & t2051 & t2050 & t2049 & t2048 & t2047 &
+        t2046 & t2045 & t2044 & t2043 & t2042 & t2041 & t2040 & t2039 & t2038) /= 0 else "0";
+  t127 <= "1" when unsigned'(t1857 & t1851) /= 0 else "0";
+  t128 <= "1" when unsigned'(t1847 & t1846 & t1845) /= 0 else "0";
+  t129 <= "1" when unsigned'(t1721 & t1715) /= 0 else "0";
+  t130 <= "1" when unsigned'(t1711 & t1710 & t1709) /= 0 else "0";
+  t131 <= "1" when unsigned'(t1585 & t1579) /= 0 else "0";
+  t132 <= "1" when unsigned'(t1575 & t1574 & t1573) /= 0 else "0";
+  t133 <= "1" when unsigned'(t1449 & t1443) /= 0 else "0";
+  t134 <= "1" when unsigned'(t1439 & t1438 & t1437) /= 0 else "0";
+  t135 <= "1" when unsigned'(t1313 & t1307) /= 0 else "0";
+  t136 <= "1" when unsigned'(t1303 & t1302 & t1301) /= 0 else "0";
+  t137 <= "1" when unsigned'(t1177 & t1171) /= 0 else "0";
+  t138 <= "1" when unsigned'(t1167 & t1166 & t1165) /= 0 else "0";
+  t139 <= "1" when unsigned'(t638 & t640) /= 0 else "0";
+  t140 <= "1" when unsigned'(t2066 & run) /= 0 else "0";
+  t141 <= "1" when unsigned'(t2067 & start_req) /= unsigned'("10") else "0";
+  t142 <= "1" when unsigned'(t2066 & v_pose_margin(15)) /= unsigned'("10") else "0";
+  t143 <= "1" when unsigned'(t2067 & t2066) /= 0 else "0";
+  t144 <= "1" when unsigned'(run & t939) /= unsigned'("11") else "0";
+  t145 <= "1" when unsigned'(run & t940) /= unsigned'("10") else "0";
+  t146 <= "1" when unsigned'(t2067 & run) /= 0 else "0";
+  t147 <= "1" when unsigned'(t2066 & v_pose_margin(15)) /= unsigned'("11") else "0";
+  t148 <= "1" when unsigned'(t2067 & t140) /= 0 else "0";
+  t149 <= "1" when unsigned'(run & t940 & t939) /= unsigned'("100") else "0";
+  t150 <= "1" when unsigned'(t2067 & run & t2066) /= 0 else "0";
+  t151 <= "1" when unsigned'(run & t274 & t940 & t939) /= unsigned'("1000") else "0";
+  t152 <= "1" when unsigned'(t141 & t142 & t143) = unsigned'("111") else "0";
+  t153 <= "1" when unsigned'(t141 & t144 & t145 & t146) = unsigned'("1111") else "0";
+  t154 <= "1" when unsigned'(t141 & t143 & t147) = unsigned'("111") else "0";
+  t155 <= "1" when unsigned'(t141 & t146) = unsigned'("11") else "0";
+  t156 <= "1" when unsigned'(t141 & t148) = unsigned'("11") else "0";
+  t157 <= "1" when unsigned'(t141 & t142 & t149 & t150) = unsigned'("1111") else "0";
+  t158 <= "1" when unsigned'(t141 & t149 & t150) = unsigned'("111") else "0";
+  t159 <= "1" when unsigned'(t141 & t150 & t151) = unsigned'("111") else "0";
+  t160 <= "1" when unsigned'(t2067 & start_req) = unsigned'("11") else "0";
+  t161 <= "1" when unsigned'(t2038 & t12) = unsigned'("11") else "0";
+  t162 <= "1" when unsigned'(t2039 & t12) = unsigned'("11") else "0";
+  t163 <= "1" when unsigned'(t2040 & t12) = unsigned'("11") else "0";
+  t164 <= "1" when unsigned'(t2041 & t12) = unsigned'("11") else "0";
+  t165 <= "1" when unsigned'(t2042 & t12) = unsigned'("11") else "0";
+  t166 <= "1" when unsigned'(t2043 & t12) = unsigned'("11") else "0";
+  t167 <= "1" when unsigned'(t2044 & t12) = unsigned'("11") else "0";
+  t168 <= "1" when unsigned'(t2045 & t12) = unsigned'("11") else "0";
+  t169 <= "1" when unsigned'(t2046 & t12) = unsigned'("11") else "0";
+  t170 <= "1" when unsigned'(t2047 & t12) = unsigned'("11") else "0";
+  t171 <= "1" when unsigned'(t2048 & t12) = unsigned'("11") else "0";
+  t172 <= "1" when unsigned'(t2049 & t12) = unsigned'("11") else "0";
+  t173 <= "1" when unsigned'(t2050 & t12) = unsigned'("11") else "0";
+  t174 <= "1" when unsigned'(t2051 & t12) = unsigned'("11") else "0";
+  t175 <= "1" when unsigned'(t2052 & t12) = unsigned'("11") else "0";
+  t176 <= "1" when unsigned'(t2053 & t12) = unsigned'("11") else "0";
+  t177 <= "1" when unsigned'(t2054 & t12) = unsigned'("11") else "0";
+  t178 <= "1" when unsigned'(t2055 & t12) = unsigned'("11") else "0";
+  t179 <= "1" when unsigned'(t2066 & t184) = unsigned'("11") else "0";
+  t180 <= "1" when unsigned'(rst & t183) /= 0 else "0";
+  t181 <= "1" when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else "0";
+  t182 <= "1" when unsigned'(arith_sclr & rst) /= 0 else "0";
+  t183 <= not run;
+  t184 <= not v_pose_margin(15 downto 15);
+  t185 <= "1" when t2068 = unsigned'("01") else "0";
+  t186 <= "1" when t = unsigned'("00001000") else "0";
+  t187 <= "1" when t = unsigned'("00001010") else "0";
+  t188 <= "1" when t = unsigned'("00000111") else "0";
+  t189 <= "1" when t = unsigned'("00000101") else "0";
+  t190 <= "1" when t = unsigned'("00000100") else "0";
+  t191 <= "1" when t = unsigned'("00000110") else "0";
+  t192 <= "1" when t = unsigned'("00001011") else "0";
+  t193 <= "1" when t = unsigned'("00011101") else "0";
+  t194 <= "1" when t = unsigned'("00100010") else "0";
+  t195 <= "1" when t = unsigned'("00100011") else "0";
+  t196 <= "1" when t = unsigned'("00101000") else "0";
+  t197 <= "1" when t = unsigned'("00100100") else "0";
+  t198 <= "1" when t = unsigned'("00101101") else "0";
+  t199 <= "1" when t = unsigned'("00100111") else "0";
+  t200 <= "1" when t = unsigned'("00001001") else "0";
+  t201 <= "1" when t = unsigned'("00001110") else "0";
+  t202 <= "1" when t = unsigned'("00010011") else "0";
+  t203 <= "1" when t = unsigned'("00110001") else "0";
+  t204 <= "1" when t = unsigned'("01001010") else "0";
+  t205 <= "1" when t = unsigned'("00011000") else "0";
+  t206 <= "1" when t = unsigned'("00110110") else "0";
+  t207 <= "1" when t = unsigned'("00110111") else "0";
+  t208 <= "1" when t = unsigned'("00111100") else "0";
+  t209 <= "1" when t = unsigned'("01000001") else "0";
+  t210 <= "1" when t = unsigned'("00111011") else "0";
+  t211 <= "1" when t = unsigned'("01000000") else "0";
+  t212 <= "1" when t = unsigned'("01000101") else "0";
+  t213 <= "1" when t = unsigned'("01011111") else "0";
+  t214 <= "1" when t = unsigned'("01100100") else "0";
+  t215 <= "1" when t = unsigned'("01000111") else "0";
+  t216 <= "1" when t = unsigned'("01001000") else "0";
+  t217 <= "1" when t = unsigned'("01000110") else "0";
+  t218 <= "1" when t = unsigned'("01111110") else "0";
+  t219 <= "1" when t = unsigned'("01111111") else "0";
+  t220 <= "1" when t = unsigned'("01111101") else "0";
+  t221 <= "1" when t = unsigned'("10000011") else "0";
+  t222 <= "1" when t = unsigned'("10001000") else "0";
+  t223 <= "1" when t = unsigned'("10000010") else "0";
+  t224 <= "1" when t = unsigned'("10011011") else "0";
+  t225 <= "1" when t = unsigned'("10100001") else "0";
+  t226 <= "1" when t = unsigned'("10100110") else "0";
+  t227 <= "1" when t = unsigned'("10100000") else "0";
+  t228 <= "1" when t = unsigned'("10001101") else "0";
+  t229 <= "1" when t = unsigned'("10000110") else "0";
+  t230 <= "1" when t = unsigned'("10001110") else "0";
+  t231 <= "1" when t = unsigned'("10100111") else "0";
+  t232 <= "1" when t = unsigned'("10100010") else "0";
+  t233 <= "1" when t = unsigned'("10101011") else "0";
+  t234 <= "1" when t = unsigned'("10000100") else "0";
+  t235 <= "1" when t = unsigned'("10000101") else "0";
+  t236 <= "1" when t = unsigned'("10011110") else "0";
+  t237 <= "1" when t = unsigned'("10100011") else "0";
+  t238 <= "1" when t = unsigned'("10101000") else "0";
+  t239 <= "1" when t = unsigned'("10101101") else "0";
+  t240 <= "1" when t = unsigned'("00100101") else "0";
+  t241 <= "1" when t = unsigned'("00010101") else "0";
+  t242 <= "1" when t = unsigned'("00001100") else "0";
+  t243 <= "1" when t = unsigned'("00010001") else "0";
+  t244 <= "1" when t = unsigned'("00010110") else "0";
+  t245 <= "1" when t = unsigned'("00001101") else "0";
+  t246 <= "1" when t = unsigned'("00010010") else "0";
+  t247 <= "1" when t = unsigned'("00010111") else "0";
+  t248 <= "1" when t = unsigned'("00001111") else "0";
+  t249 <= "1" when t = unsigned'("00010100") else "0";
+  t250 <= "1" when t = unsigned'("00011001") else "0";
+  t251 <= "1" when t = unsigned'("00010000") else "0";
+  t252 <= "1" when t = unsigned'("00011010") else "0";
+  t253 <= "1" when t = unsigned'("00011110") else "0";
+  t254 <= "1" when t = unsigned'("00100110") else "0";
+  t255 <= "1" when t = unsigned'("00101001") else "0";
+  t256 <= "1" when t = unsigned'("00101110") else "0";
+  t257 <= "1" when t = unsigned'("00011011") else "0";
+  t258 <= "1" when t = unsigned'("00100000") else "0";
+  t259 <= "1" when t = unsigned'("00011100") else "0";
+  t260 <= "1" when t = unsigned'("00100001") else "0";
+  t261 <= "1" when t = unsigned'("00101010") else "0";
+  t262 <= "1" when t = unsigned'("00011111") else "0";
+  t263 <= "1" when t = unsigned'("00101011") else "0";
+  t264 <= "1" when t = unsigned'("00110000") else "0";
+  t265 <= "1" when t = unsigned'("00101100") else "0";
+  t266 <= "1" when t = unsigned'("00110010") else "0";
+  t267 <= "1" when t = unsigned'("00111000") else "0";
+  t268 <= "1" when t = unsigned'("00101111") else "0";
+  t269 <= "1" when t = unsigned'("00110100") else "0";
+  t270 <= "1" when t = unsigned'("00111101") else "0";
+  t271 <= "1" when t = unsigned'("00110011") else "0";
+  t272 <= "1" when t = unsigned'("00111001") else "0";
+  t273 <= "1" when t = unsigned'("01000010") else "0";
+  t274 <= "1" when t = unsigned'("10111001") else "0";
+  t275 <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
+  t276 <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
+  t277 <= unsigned(resize(signed(t305), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
         "000000000000")), 33));
-  t212 <= t211 + unsigned'("000000000000000000000100000000000");
-  t213 <= arith_s2_valid and t226;
-  t214 <= "1" when r76 = unsigned'("011") else "0";
-  t215 <= "1" when r76 = unsigned'("100") else "0";
-  t216 <= "1" when signed(arith_diff) > signed(unsigned'("00011001001000100")) else "0";
-  t217 <= "1" when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else "0";
-  t218 <= "1" when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
-  t219 <= "1" when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else "0";
-  t220 <= "1" when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else "0";
-  t221 <= "1" when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
-  t222 <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
-  t223 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  t224 <= not arith_wrap_bad;
-  t225 <= not arith_known;
-  t226 <= arith_s2_bad or arith_over;
-  t227 <= t214 or t215;
-  t228 <= unsigned'("1000000000000000") when t221(0) = '1' else arith_s2_sum(27 downto 12);
-  t229 <= "1" when r76 = unsigned'("111") else "0";
-  t230 <= "1" when r76 = unsigned'("110") else "0";
-  t231 <= "1" when r76 = unsigned'("101") else "0";
-  t232 <= "1" when r76 = unsigned'("010") else "0";
-  t233 <= "1" when r76 = unsigned'("001") else "0";
-  t234 <= "1" when unsigned'("0" & r76) = 0 else "0";
-  t235 <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
-  t236 <= t209 when t219(0) = '1' else unsigned'(arith_diff(16) & arith_diff);
-  t237 <= t223 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  t238 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t239 <= arith_s1_p when arith_s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
-  t240 <= unsigned'("0000000000000000") when arith_s2_bad(0) = '1' else arith_r_next;
-  t241 <= cordic_scl_x + t805;
-  t242 <= cordic_scl_y + t806;
-  t243 <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t736)), 23));
-  t244 <= cordic_s00_x + t807;
-  t245 <= cordic_s00_y + t808;
-  t246 <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t740)), 23));
-  t247 <= cordic_s01_x + t809;
-  t248 <= cordic_s01_y + t810;
-  t249 <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t744)), 23));
-  t250 <= cordic_s02_x + t811;
-  t251 <= cordic_s02_y + t812;
-  t252 <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t748)), 23));
-  t253 <= cordic_s03_x + unsigned(resize(signed(t351(23 downto 4)), 23));
-  t254 <= cordic_s03_y + unsigned(resize(signed(t352(23 downto 4)), 23));
-  t255 <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t752)), 23));
-  t256 <= cordic_s04_x + unsigned(resize(signed(t353(23 downto 5)), 23));
-  t257 <= cordic_s04_y + unsigned(resize(signed(t354(23 downto 5)), 23));
-  t258 <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t756)), 23));
-  t259 <= cordic_s05_x + unsigned(resize(signed(t355(23 downto 6)), 23));
-  t260 <= cordic_s05_y + unsigned(resize(signed(t356(23 downto 6)), 23));
-  t261 <= cordic_s05_z + unsigned'("00000000000100000000000");
-  t262 <= cordic_s06_x + unsigned(resize(signed(t357(23 downto 7)), 23));
-  t263 <= cordic_s06_y + unsigned(resize(signed(t358(23 downto 7)), 23));
-  t264 <= cordic_s06_z + unsigned'("00000000000010000000000");
-  t265 <= cordic_s07_x + unsigned(resize(signed(t359(23 downto 8)), 23));
-  t266 <= cordic_s07_y + unsigned(resize(signed(t360(23 downto 8)), 23));
-  t267 <= cordic_s07_z + unsigned'("00000000000001000000000");
-  t268 <= cordic_s08_x + unsigned(resize(signed(t361(23 downto 9)), 23));
-  t269 <= cordic_s08_y + unsigned(resize(signed(t362(23 downto 9)), 23));
-  t270 <= cordic_s08_z + unsigned'("00000000000000100000000");
-  t271 <= cordic_s09_x + unsigned(resize(signed(t363(23 downto 10)), 23));
-  t272 <= cordic_s09_y + unsigned(resize(signed(t364(23 downto 10)), 23));
-  t273 <= cordic_s09_z + unsigned'("00000000000000010000000");
-  t274 <= cordic_s10_x + unsigned(resize(signed(t365(23 downto 11)), 23));
-  t275 <= cordic_s10_y + unsigned(resize(signed(t366(23 downto 11)), 23));
-  t276 <= cordic_s10_z + unsigned'("00000000000000001000000");
-  t277 <= cordic_s11_x + unsigned(resize(signed(t367(23 downto 12)), 23));
-  t278 <= cordic_s11_y + unsigned(resize(signed(t368(23 downto 12)), 23));
-  t279 <= cordic_s11_z + unsigned'("00000000000000000100000");
-  t280 <= cordic_s12_x + unsigned(resize(signed(t369(23 downto 13)), 23));
-  t281 <= cordic_s12_y + unsigned(resize(signed(t370(23 downto 13)), 23));
-  t282 <= cordic_s12_z + unsigned'("00000000000000000010000");
-  t283 <= cordic_s13_x + t813;
-  t284 <= cordic_s13_y + t814;
-  t285 <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t784)), 23));
-  t286 <= cordic_s14_x + t815;
-  t287 <= cordic_s14_y + t816;
-  t288 <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t788)), 23));
-  t289 <= cordic_s15_x + t817;
-  t290 <= cordic_s15_y + t818;
-  t291 <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t792)), 23));
-  t292 <= cordic_s16_x + t819;
-  t293 <= cordic_s16_y + t820;
-  t294 <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t796)), 23));
-  t295 <= cordic_s17_x + t821;
-  t296 <= cordic_s17_y + t822;
-  t297 <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t298 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t278 <= t277 + unsigned'("000000000000000000000100000000000");
+  t279 <= arith_s2_valid and t292;
+  t280 <= "1" when r107 = unsigned'("011") else "0";
+  t281 <= "1" when r107 = unsigned'("100") else "0";
+  t282 <= "1" when signed(arith_diff) > signed(unsigned'("00011001001000100")) else "0";
+  t283 <= "1" when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else "0";
+  t284 <= "1" when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
+  t285 <= "1" when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else "0";
+  t286 <= "1" when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else "0";
+  t287 <= "1" when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
+  t288 <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
+  t289 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  t290 <= not arith_wrap_bad;
+  t291 <= not arith_known;
+  t292 <= arith_s2_bad or arith_over;
+  t293 <= t280 or t281;
+  t294 <= unsigned'("1000000000000000") when t287(0) = '1' else arith_s2_sum(27 downto 12);
+  t295 <= "1" when r107 = unsigned'("111") else "0";
+  t296 <= "1" when r107 = unsigned'("110") else "0";
+  t297 <= "1" when r107 = unsigned'("101") else "0";
+  t298 <= "1" when r107 = unsigned'("010") else "0";
+  t299 <= "1" when r107 = unsigned'("001") else "0";
+  t300 <= "1" when unsigned'("0" & r107) = 0 else "0";
+  t301 <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
+  t302 <= t275 when t285(0) = '1' else unsigned'(arith_diff(16) & arith_diff);
+  t303 <= t289 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  t304 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
+  t305 <= arith_s1_p when arith_s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
+  t306 <= unsigned'("0000000000000000") when arith_s2_bad(0) = '1' else arith_r_next;
+  t307 <= cordic_scl_x + t871;
+  t308 <= cordic_scl_y + t872;
+  t309 <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t802)), 23));
+  t310 <= cordic_s00_x + t873;
+  t311 <= cordic_s00_y + t874;
+  t312 <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t806)), 23));
+  t313 <= cordic_s01_x + t875;
+  t314 <= cordic_s01_y + t876;
+  t315 <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t810)), 23));
+  t316 <= cordic_s02_x + t877;
+  t317 <= cordic_s02_y + t878;
+  t318 <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t814)), 23));
+  t319 <= cordic_s03_x + unsigned(resize(signed(t417(23 downto 4)), 23));
+  t320 <= cordic_s03_y + unsigned(resize(signed(t418(23 downto 4)), 23));
+  t321 <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t818)), 23));
+  t322 <= cordic_s04_x + unsigned(resize(signed(t419(23 downto 5)), 23));
+  t323 <= cordic_s04_y + unsigned(resize(signed(t420(23 downto 5)), 23));
+  t324 <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t822)), 23));
+  t325 <= cordic_s05_x + unsigned(resize(signed(t421(23 downto 6)), 23));
+  t326 <= cordic_s05_y + unsigned(resize(signed(t422(23 downto 6)), 23));
+  t327 <= cordic_s05_z + unsigned'("00000000000100000000000");
+  t328 <= cordic_s06_x + unsigned(resize(signed(t423(23 downto 7)), 23));
+  t329 <= cordic_s06_y + unsigned(resize(signed(t424(23 downto 7)), 23));
+  t330 <= cordic_s06_z + unsigned'("00000000000010000000000");
+  t331 <= cordic_s07_x + unsigned(resize(signed(t425(23 downto 8)), 23));
+  t332 <= cordic_s07_y + unsigned(resize(signed(t426(23 downto 8)), 23));
+  t333 <= cordic_s07_z + unsigned'("00000000000001000000000");
+  t334 <= cordic_s08_x + unsigned(resize(signed(t427(23 downto 9)), 23));
+  t335 <= cordic_s08_y + unsigned(resize(signed(t428(23 downto 9)), 23));
+  t336 <= cordic_s08_z + unsigned'("00000000000000100000000");
+  t337 <= cordic_s09_x + unsigned(resize(signed(t429(23 downto 10)), 23));
+  t338 <= cordic_s09_y + unsigned(resize(signed(t430(23 downto 10)), 23));
+  t339 <= cordic_s09_z + unsigned'("00000000000000010000000");
+  t340 <= cordic_s10_x + unsigned(resize(signed(t431(23 downto 11)), 23));
+  t341 <= cordic_s10_y + unsigned(resize(signed(t432(23 downto 11)), 23));
+  t342 <= cordic_s10_z + unsigned'("00000000000000001000000");
+  t343 <= cordic_s11_x + unsigned(resize(signed(t433(23 downto 12)), 23));
+  t344 <= cordic_s11_y + unsigned(resize(signed(t434(23 downto 12)), 23));
+  t345 <= cordic_s11_z + unsigned'("00000000000000000100000");
+  t346 <= cordic_s12_x + unsigned(resize(signed(t435(23 downto 13)), 23));
+  t347 <= cordic_s12_y + unsigned(resize(signed(t436(23 downto 13)), 23));
+  t348 <= cordic_s12_z + unsigned'("00000000000000000010000");
+  t349 <= cordic_s13_x + t879;
+  t350 <= cordic_s13_y + t880;
+  t351 <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t850)), 23));
+  t352 <= cordic_s14_x + t881;
+  t353 <= cordic_s14_y + t882;
+  t354 <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t854)), 23));
+  t355 <= cordic_s15_x + t883;
+  t356 <= cordic_s15_y + t884;
+  t357 <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t858)), 23));
+  t358 <= cordic_s16_x + t885;
+  t359 <= cordic_s16_y + t886;
+  t360 <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t862)), 23));
+  t361 <= cordic_s17_x + t887;
+  t362 <= cordic_s17_y + t888;
+  t363 <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  t364 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t299 <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
-  t300 <= resize(t464, 2) + resize(t465, 2);
-  t301 <= resize(unsigned'("0" & t300), 4) + resize(t466, 4);
-  t302 <= t301 + resize(t467, 4);
-  t303 <= t302 + resize(t468, 4);
-  t304 <= t303 + resize(t469, 4);
-  t305 <= t304 + resize(t470, 4);
-  t306 <= t305 + resize(t471, 4);
-  t307 <= t306 + resize(t472, 4);
-  t308 <= t307 + resize(t473, 4);
-  t309 <= t308 + resize(t474, 4);
-  t310 <= t309 + resize(t475, 4);
-  t311 <= t310 + resize(t476, 4);
-  t312 <= resize(t446, 2) + resize(t447, 2);
-  t313 <= resize(unsigned'("0" & t312), 4) + resize(t448, 4);
-  t314 <= t313 + resize(t449, 4);
-  t315 <= t314 + resize(t450, 4);
-  t316 <= t315 + resize(t451, 4);
-  t317 <= t316 + resize(t452, 4);
-  t318 <= t317 + resize(t453, 4);
-  t319 <= resize(t478, 2) + resize(t479, 2);
-  t320 <= resize(unsigned'("0" & t319), 4) + resize(t480, 4);
-  t321 <= t320 + resize(t481, 4);
-  t322 <= t321 + resize(t482, 4);
-  t323 <= t322 + resize(t483, 4);
-  t324 <= t323 + resize(t484, 4);
-  t325 <= t324 + resize(t485, 4);
-  t326 <= t325 + resize(t486, 4);
-  t327 <= t326 + resize(t487, 4);
-  t328 <= t327 + resize(t488, 4);
-  t329 <= t328 + resize(t489, 4);
-  t330 <= t329 + resize(t490, 4);
-  t331 <= t330 + resize(t491, 4);
-  t332 <= resize(cordic_scl_kc, 5) + unsigned'("00101");
-  t333 <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
-  t334 <= resize(cordic_scl_kh, 5) + unsigned'("00101");
-  t335 <= cordic_pre_z + unsigned(resize(signed(unsigned'("0" & t575)), 23));
-  t336 <= resize(cordic_scl_j, 5) + resize(cordic_scl_kh, 5);
-  t337 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t338 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t339 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t340 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t341 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t342 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t343 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t344 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t345 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t346 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t347 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t348 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t349 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t350 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t351 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  t352 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  t353 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  t354 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  t355 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  t356 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  t357 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  t358 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  t359 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  t360 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  t361 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  t362 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  t363 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  t364 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  t365 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  t366 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  t367 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  t368 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  t369 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  t370 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  t371 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t372 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t373 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t374 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t375 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t376 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t377 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t378 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t379 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t380 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t381 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t382 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t383 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t384 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t385 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t386 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t387 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t388 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t389 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t390 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t391 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t392 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t393 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t394 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t395 <= unsigned'("010001") + resize(cordic_mul_e, 6);
-  t396 <= unsigned'("010000") + resize(cordic_mul_e, 6);
-  t397 <= unsigned(resize(signed(t670), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t398 <= unsigned(resize(signed(t671), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t399 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t400 <= cordic_s17_mode and t547;
-  t401 <= cordic_mul_vld and t555;
-  t402 <= t455 and t456;
-  t403 <= cordic_pre_ori and t549;
-  t404 <= t403 and t550;
-  t405 <= cordic_pre_ori and cordic_pre_mode;
-  t406 <= t405 and t550;
-  t407 <= t560 and t551;
-  t408 <= t561 and t551;
-  t409 <= t563 and t551;
-  t410 <= t566 and t552;
-  t411 <= t568 and cordic_mul_ori;
-  t412 <= "1" when signed(unsigned'("0" &
+  t365 <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
+  t366 <= resize(t530, 2) + resize(t531, 2);
+  t367 <= resize(unsigned'("0" & t366), 4) + resize(t532, 4);
+  t368 <= t367 + resize(t533, 4);
+  t369 <= t368 + resize(t534, 4);
+  t370 <= t369 + resize(t535, 4);
+  t371 <= t370 + resize(t536, 4);
+  t372 <= t371 + resize(t537, 4);
+  t373 <= t372 + resize(t538, 4);
+  t374 <= t373 + resize(t539, 4);
+  t375 <= t374 + resize(t540, 4);
+  t376 <= t375 + resize(t541, 4);
+  t377 <= t376 + resize(t542, 4);
+  t378 <= resize(t512, 2) + resize(t513, 2);
+  t379 <= resize(unsigned'("0" & t378), 4) + resize(t514, 4);
+  t380 <= t379 + resize(t515, 4);
+  t381 <= t380 + resize(t516, 4);
+  t382 <= t381 + resize(t517, 4);
+  t383 <= t382 + resize(t518, 4);
+  t384 <= t383 + resize(t519, 4);
+  t385 <= resize(t544, 2) + resize(t545, 2);
+  t386 <= resize(unsigned'("0" & t385), 4) + resize(t546, 4);
+  t387 <= t386 + resize(t547, 4);
+  t388 <= t387 + resize(t548, 4);
+  t389 <= t388 + resize(t549, 4);
+  t390 <= t389 + resize(t550, 4);
+  t391 <= t390 + resize(t551, 4);
+  t392 <= t391 + resize(t552, 4);
+  t393 <= t392 + resize(t553, 4);
+  t394 <= t393 + resize(t554, 4);
+  t395 <= t394 + resize(t555, 4);
+  t396 <= t395 + resize(t556, 4);
+  t397 <= t396 + resize(t557, 4);
+  t398 <= resize(cordic_scl_kc, 5) + unsigned'("00101");
+  t399 <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
+  t400 <= resize(cordic_scl_kh, 5) + unsigned'("00101");
+  t401 <= cordic_pre_z + unsigned(resize(signed(unsigned'("0" & t641)), 23));
+  t402 <= resize(cordic_scl_j, 5) + resize(cordic_scl_kh, 5);
+  t403 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
+  t404 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
+  t405 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
+  t406 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
+  t407 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
+  t408 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
+  t409 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
+  t410 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
+  t411 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
+  t412 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
+  t413 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
+  t414 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
+  t415 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
+  t416 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
+  t417 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
+  t418 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
+  t419 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
+  t420 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
+  t421 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
+  t422 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
+  t423 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
+  t424 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
+  t425 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
+  t426 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
+  t427 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
+  t428 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
+  t429 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
+  t430 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
+  t431 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
+  t432 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
+  t433 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
+  t434 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
+  t435 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
+  t436 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
+  t437 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
+  t438 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
+  t439 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
+  t440 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
+  t441 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
+  t442 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
+  t443 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
+  t444 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
+  t445 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
+  t446 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
+  t447 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
+  t448 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
+  t449 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
+  t450 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
+  t451 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
+  t452 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
+  t453 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
+  t454 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
+  t455 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  t456 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t457 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t458 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
+  t459 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t460 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t461 <= unsigned'("010001") + resize(cordic_mul_e, 6);
+  t462 <= unsigned'("010000") + resize(cordic_mul_e, 6);
+  t463 <= unsigned(resize(signed(t736), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t464 <= unsigned(resize(signed(t737), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t465 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t466 <= cordic_s17_mode and t613;
+  t467 <= cordic_mul_vld and t621;
+  t468 <= t521 and t522;
+  t469 <= cordic_pre_ori and t615;
+  t470 <= t469 and t616;
+  t471 <= cordic_pre_ori and cordic_pre_mode;
+  t472 <= t471 and t616;
+  t473 <= t626 and t617;
+  t474 <= t628 and t617;
+  t475 <= t630 and t617;
+  t476 <= t632 and t618;
+  t477 <= t634 and cordic_mul_ori;
+  t478 <= "1" when signed(unsigned'("0" &
         cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else "0";
-  t413 <= "1" when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else "0";
-  t414 <= "1" when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t415 <= "1" when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t416 <= "1" when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t417 <= "1" when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t418 <= "1" when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t419 <= "1" when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t420 <= "1" when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t421 <= "1" when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t422 <= "1" when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t423 <= "1" when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t424 <= "1" when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t425 <= "1" when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t426 <= "1" when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t427 <= "1" when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t428 <= "1" when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t429 <= "1" when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t430 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t431 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t432 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t433 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000100")) else "0";
-  t434 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
-  t435 <= "1" when signed(unsigned'(cordic_in_z &
+  t479 <= "1" when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else "0";
+  t480 <= "1" when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t481 <= "1" when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t482 <= "1" when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t483 <= "1" when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t484 <= "1" when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t485 <= "1" when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t486 <= "1" when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t487 <= "1" when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t488 <= "1" when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t489 <= "1" when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t490 <= "1" when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t491 <= "1" when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t492 <= "1" when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t493 <= "1" when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t494 <= "1" when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t495 <= "1" when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t496 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t497 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t498 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t499 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000100")) else "0";
+  t500 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
+  t501 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else "0";
-  t436 <= "1" when signed(t389(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t437 <= "1" when signed(t390(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t438 <= "1" when signed(t391(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t439 <= "1" when signed(t392(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t440 <= "1" when signed(t393(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t441 <= "1" when signed(t394(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t442 <= "1" when signed(t397(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t443 <= "1" when signed(t398(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t444 <= "1" when signed(t399(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
-  t445 <= "1" when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else "0";
-  t446 <= "1" when unsigned'(cordic_scl_a & "00") <= resize(cordic_scl_b, 19) else "0";
-  t447 <= "1" when unsigned'(cordic_scl_a & "0000") <= resize(cordic_scl_b, 21) else "0";
-  t448 <= "1" when unsigned'(cordic_scl_a & "000000") <= resize(cordic_scl_b, 23) else "0";
-  t449 <= "1" when unsigned'(cordic_scl_a & "00000000") <= resize(cordic_scl_b, 25) else "0";
-  t450 <= "1" when unsigned'(cordic_scl_a & "0000000000") <= resize(cordic_scl_b, 27) else "0";
-  t451 <= "1" when unsigned'(cordic_scl_a & "000000000000") <= resize(cordic_scl_b, 29) else "0";
-  t452 <= "1" when unsigned'(cordic_scl_a & "00000000000000") <= resize(cordic_scl_b, 31) else "0";
-  t453 <= "1" when unsigned'(cordic_scl_a &
+  t502 <= "1" when signed(t455(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t503 <= "1" when signed(t456(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t504 <= "1" when signed(t459(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t505 <= "1" when signed(t460(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t506 <= "1" when signed(t457(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t507 <= "1" when signed(t458(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t508 <= "1" when signed(t464(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t509 <= "1" when signed(t465(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
+  t510 <= "1" when signed(t463(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t511 <= "1" when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else "0";
+  t512 <= "1" when unsigned'(cordic_scl_a & "00") <= resize(cordic_scl_b, 19) else "0";
+  t513 <= "1" when unsigned'(cordic_scl_a & "0000") <= resize(cordic_scl_b, 21) else "0";
+  t514 <= "1" when unsigned'(cordic_scl_a & "000000") <= resize(cordic_scl_b, 23) else "0";
+  t515 <= "1" when unsigned'(cordic_scl_a & "00000000") <= resize(cordic_scl_b, 25) else "0";
+  t516 <= "1" when unsigned'(cordic_scl_a & "0000000000") <= resize(cordic_scl_b, 27) else "0";
+  t517 <= "1" when unsigned'(cordic_scl_a & "000000000000") <= resize(cordic_scl_b, 29) else "0";
+  t518 <= "1" when unsigned'(cordic_scl_a & "00000000000000") <= resize(cordic_scl_b, 31) else "0";
+  t519 <= "1" when unsigned'(cordic_scl_a &
         "0000000000000000") <= resize(cordic_scl_b, 33) else "0";
-  t454 <= "1" when unsigned'(cordic_scl_a &
+  t520 <= "1" when unsigned'(cordic_scl_a &
         "000000000000000000") <= resize(cordic_scl_b, 35) else "0";
-  t455 <= "1" when cordic_in_x = 0 else "0";
-  t456 <= "1" when cordic_in_y = 0 else "0";
-  t457 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
-  t458 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111100")) else "0";
-  t459 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
-  t460 <= "1" when signed(unsigned'(cordic_in_z &
+  t521 <= "1" when cordic_in_x = 0 else "0";
+  t522 <= "1" when cordic_in_y = 0 else "0";
+  t523 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
+  t524 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111100")) else "0";
+  t525 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
+  t526 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else "0";
-  t461 <= "1" when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else "0";
-  t462 <= "1" when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
-  t463 <= "1" when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t464 <= "1" when cordic_scl_mag < unsigned'("00100000000000000") else "0";
-  t465 <= "1" when cordic_scl_mag < unsigned'("00010000000000000") else "0";
-  t466 <= "1" when cordic_scl_mag < unsigned'("00001000000000000") else "0";
-  t467 <= "1" when cordic_scl_mag < unsigned'("00000100000000000") else "0";
-  t468 <= "1" when cordic_scl_mag < unsigned'("00000010000000000") else "0";
-  t469 <= "1" when cordic_scl_mag < unsigned'("00000001000000000") else "0";
-  t470 <= "1" when cordic_scl_mag < unsigned'("00000000100000000") else "0";
-  t471 <= "1" when cordic_scl_mag < unsigned'("00000000010000000") else "0";
-  t472 <= "1" when cordic_scl_mag < unsigned'("00000000001000000") else "0";
-  t473 <= "1" when cordic_scl_mag < unsigned'("00000000000100000") else "0";
-  t474 <= "1" when cordic_scl_mag < unsigned'("00000000000010000") else "0";
-  t475 <= "1" when cordic_scl_mag < unsigned'("00000000000001000") else "0";
-  t476 <= "1" when cordic_scl_mag < unsigned'("00000000000000100") else "0";
-  t477 <= "1" when cordic_scl_mag < unsigned'("00000000000000010") else "0";
-  t478 <= "1" when cordic_scl_b < unsigned'("01000000000000000") else "0";
-  t479 <= "1" when cordic_scl_b < unsigned'("00100000000000000") else "0";
-  t480 <= "1" when cordic_scl_b < unsigned'("00010000000000000") else "0";
-  t481 <= "1" when cordic_scl_b < unsigned'("00001000000000000") else "0";
-  t482 <= "1" when cordic_scl_b < unsigned'("00000100000000000") else "0";
-  t483 <= "1" when cordic_scl_b < unsigned'("00000010000000000") else "0";
-  t484 <= "1" when cordic_scl_b < unsigned'("00000001000000000") else "0";
-  t485 <= "1" when cordic_scl_b < unsigned'("00000000100000000") else "0";
-  t486 <= "1" when cordic_scl_b < unsigned'("00000000010000000") else "0";
-  t487 <= "1" when cordic_scl_b < unsigned'("00000000001000000") else "0";
-  t488 <= "1" when cordic_scl_b < unsigned'("00000000000100000") else "0";
-  t489 <= "1" when cordic_scl_b < unsigned'("00000000000010000") else "0";
-  t490 <= "1" when cordic_scl_b < unsigned'("00000000000001000") else "0";
-  t491 <= "1" when cordic_scl_b < unsigned'("00000000000000100") else "0";
-  t492 <= "1" when cordic_scl_b < unsigned'("00000000000000010") else "0";
-  t493 <= "1" when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t494 <= "1" when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t495 <= "1" when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t496 <= "1" when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t497 <= "1" when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t498 <= "1" when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t499 <= "1" when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t500 <= "1" when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t501 <= "1" when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t502 <= "1" when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t503 <= "1" when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t504 <= "1" when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t505 <= "1" when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t506 <= "1" when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t507 <= "1" when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t508 <= "1" when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t509 <= "1" when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t510 <= "1" when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t511 <= "1" when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t512 <= "1" when signed(t389(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t513 <= "1" when signed(t390(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t514 <= "1" when signed(t391(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t515 <= "1" when signed(t392(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t516 <= "1" when signed(t393(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t517 <= "1" when signed(t394(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t518 <= "1" when signed(t397(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t519 <= "1" when signed(t398(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t520 <= "1" when signed(t399(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
-  t521 <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t571)));
-  t522 <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t571)));
-  t523 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
-  t524 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y & "00000")), 23));
-  t525 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x & "00000")), 23));
-  t526 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
-  t527 <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
-  t528 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
-  t529 <= not cordic_scl_mode;
-  t530 <= not cordic_s00_mode;
-  t531 <= not cordic_s01_mode;
-  t532 <= not cordic_s02_mode;
-  t533 <= not cordic_s03_mode;
-  t534 <= not cordic_s04_mode;
-  t535 <= not cordic_s05_mode;
-  t536 <= not cordic_s06_mode;
-  t537 <= not cordic_s07_mode;
-  t538 <= not cordic_s08_mode;
-  t539 <= not cordic_s09_mode;
-  t540 <= not cordic_s10_mode;
-  t541 <= not cordic_s11_mode;
-  t542 <= not cordic_s12_mode;
-  t543 <= not cordic_s13_mode;
-  t544 <= not cordic_s14_mode;
-  t545 <= not cordic_s15_mode;
-  t546 <= not cordic_s16_mode;
-  t547 <= not cordic_s17_err;
-  t548 <= not cordic_s17_mode;
-  t549 <= not cordic_pre_mode;
-  t550 <= not cordic_pre_err;
-  t551 <= not cordic_s18_ori;
-  t552 <= not cordic_mul_ori;
-  t553 <= cordic_s18_err or cordic_norm_ovx;
-  t554 <= t553 or cordic_norm_ovy;
-  t555 <= cordic_mul_err or cordic_norm_sat;
-  t556 <= t433 or t458;
-  t557 <= t434 or t459;
-  t558 <= t445 or t412;
-  t559 <= t436 or t512;
-  t560 <= t437 or t513;
-  t561 <= t439 or t515;
-  t562 <= t440 or t516;
-  t563 <= t441 or t517;
-  t564 <= t438 or t514;
-  t565 <= t442 or t518;
-  t566 <= t443 or t519;
-  t567 <= t565 or t410;
-  t568 <= t444 or t520;
-  t569 <= "1" when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else "0";
-  t570 <= "1" when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else "0";
-  t571 <= unsigned'("0100011111") when t78(0) = '1' else unsigned'("1011101010");
-  t572 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else "0";
-  t573 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else "0";
-  t574 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else "0";
-  t575 <= unsigned'("11000111101000000110") when t576(0) = '1' else
-      unsigned'("10110001011100100001") when t577(0) = '1' else
-      unsigned'("10011011010000111101") when t578(0) = '1' else
-      unsigned'("10000101000101011001") when t579(0) = '1' else
-      unsigned'("01101110111001110101") when t580(0) = '1' else
-      unsigned'("01011000101110010001") when t581(0) = '1' else
-      unsigned'("01000010100010101101") when t582(0) = '1' else
-      unsigned'("00101100010111001000") when t583(0) = '1' else
-      unsigned'("00010110001011100100") when t584(0) = '1' else
+  t527 <= "1" when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else "0";
+  t528 <= "1" when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
+  t529 <= "1" when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t530 <= "1" when cordic_scl_mag < unsigned'("00100000000000000") else "0";
+  t531 <= "1" when cordic_scl_mag < unsigned'("00010000000000000") else "0";
+  t532 <= "1" when cordic_scl_mag < unsigned'("00001000000000000") else "0";
+  t533 <= "1" when cordic_scl_mag < unsigned'("00000100000000000") else "0";
+  t534 <= "1" when cordic_scl_mag < unsigned'("00000010000000000") else "0";
+  t535 <= "1" when cordic_scl_mag < unsigned'("00000001000000000") else "0";
+  t536 <= "1" when cordic_scl_mag < unsigned'("00000000100000000") else "0";
+  t537 <= "1" when cordic_scl_mag < unsigned'("00000000010000000") else "0";
+  t538 <= "1" when cordic_scl_mag < unsigned'("00000000001000000") else "0";
+  t539 <= "1" when cordic_scl_mag < unsigned'("00000000000100000") else "0";
+  t540 <= "1" when cordic_scl_mag < unsigned'("00000000000010000") else "0";
+  t541 <= "1" when cordic_scl_mag < unsigned'("00000000000001000") else "0";
+  t542 <= "1" when cordic_scl_mag < unsigned'("00000000000000100") else "0";
+  t543 <= "1" when cordic_scl_mag < unsigned'("00000000000000010") else "0";
+  t544 <= "1" when cordic_scl_b < unsigned'("01000000000000000") else "0";
+  t545 <= "1" when cordic_scl_b < unsigned'("00100000000000000") else "0";
+  t546 <= "1" when cordic_scl_b < unsigned'("00010000000000000") else "0";
+  t547 <= "1" when cordic_scl_b < unsigned'("00001000000000000") else "0";
+  t548 <= "1" when cordic_scl_b < unsigned'("00000100000000000") else "0";
+  t549 <= "1" when cordic_scl_b < unsigned'("00000010000000000") else "0";
+  t550 <= "1" when cordic_scl_b < unsigned'("00000001000000000") else "0";
+  t551 <= "1" when cordic_scl_b < unsigned'("00000000100000000") else "0";
+  t552 <= "1" when cordic_scl_b < unsigned'("00000000010000000") else "0";
+  t553 <= "1" when cordic_scl_b < unsigned'("00000000001000000") else "0";
+  t554 <= "1" when cordic_scl_b < unsigned'("00000000000100000") else "0";
+  t555 <= "1" when cordic_scl_b < unsigned'("00000000000010000") else "0";
+  t556 <= "1" when cordic_scl_b < unsigned'("00000000000001000") else "0";
+  t557 <= "1" when cordic_scl_b < unsigned'("00000000000000100") else "0";
+  t558 <= "1" when cordic_scl_b < unsigned'("00000000000000010") else "0";
+  t559 <= "1" when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t560 <= "1" when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t561 <= "1" when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t562 <= "1" when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t563 <= "1" when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t564 <= "1" when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t565 <= "1" when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t566 <= "1" when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t567 <= "1" when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t568 <= "1" when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t569 <= "1" when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t570 <= "1" when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t571 <= "1" when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t572 <= "1" when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t573 <= "1" when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t574 <= "1" when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t575 <= "1" when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t576 <= "1" when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t577 <= "1" when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t578 <= "1" when signed(t455(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t579 <= "1" when signed(t456(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t580 <= "1" when signed(t459(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t581 <= "1" when signed(t460(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t582 <= "1" when signed(t457(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t583 <= "1" when signed(t458(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t584 <= "1" when signed(t464(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t585 <= "1" when signed(t465(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
+  t586 <= "1" when signed(t463(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t587 <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t637)));
+  t588 <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t637)));
+  t589 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
+  t590 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y & "00000")), 23));
+  t591 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x & "00000")), 23));
+  t592 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
+  t593 <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
+  t594 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
+  t595 <= not cordic_scl_mode;
+  t596 <= not cordic_s00_mode;
+  t597 <= not cordic_s01_mode;
+  t598 <= not cordic_s02_mode;
+  t599 <= not cordic_s03_mode;
+  t600 <= not cordic_s04_mode;
+  t601 <= not cordic_s05_mode;
+  t602 <= not cordic_s06_mode;
+  t603 <= not cordic_s07_mode;
+  t604 <= not cordic_s08_mode;
+  t605 <= not cordic_s09_mode;
+  t606 <= not cordic_s10_mode;
+  t607 <= not cordic_s11_mode;
+  t608 <= not cordic_s12_mode;
+  t609 <= not cordic_s13_mode;
+  t610 <= not cordic_s14_mode;
+  t611 <= not cordic_s15_mode;
+  t612 <= not cordic_s16_mode;
+  t613 <= not cordic_s17_err;
+  t614 <= not cordic_s17_mode;
+  t615 <= not cordic_pre_mode;
+  t616 <= not cordic_pre_err;
+  t617 <= not cordic_s18_ori;
+  t618 <= not cordic_mul_ori;
+  t619 <= cordic_s18_err or cordic_norm_ovx;
+  t620 <= t619 or cordic_norm_ovy;
+  t621 <= cordic_mul_err or cordic_norm_sat;
+  t622 <= t499 or t524;
+  t623 <= t500 or t525;
+  t624 <= t511 or t478;
+  t625 <= t502 or t578;
+  t626 <= t503 or t579;
+  t627 <= t506 or t582;
+  t628 <= t507 or t583;
+  t629 <= t504 or t580;
+  t630 <= t505 or t581;
+  t631 <= t510 or t586;
+  t632 <= t508 or t584;
+  t633 <= t631 or t476;
+  t634 <= t509 or t585;
+  t635 <= "1" when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else "0";
+  t636 <= "1" when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else "0";
+  t637 <= unsigned'("0100011111") when t109(0) = '1' else unsigned'("1011101010");
+  t638 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else "0";
+  t639 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else "0";
+  t640 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else "0";
+  t641 <= unsigned'("11000111101000000110") when t642(0) = '1' else
+      unsigned'("10110001011100100001") when t643(0) = '1' else
+      unsigned'("10011011010000111101") when t644(0) = '1' else
+      unsigned'("10000101000101011001") when t645(0) = '1' else
+      unsigned'("01101110111001110101") when t646(0) = '1' else
+      unsigned'("01011000101110010001") when t647(0) = '1' else
+      unsigned'("01000010100010101101") when t648(0) = '1' else
+      unsigned'("00101100010111001000") when t649(0) = '1' else
+      unsigned'("00010110001011100100") when t650(0) = '1' else
       unsigned'("00000000000000000000");
-  t576 <= "1" when cordic_scl_j = unsigned'("1001") else "0";
-  t577 <= "1" when cordic_scl_j = unsigned'("1000") else "0";
-  t578 <= "1" when cordic_scl_j = unsigned'("0111") else "0";
-  t579 <= "1" when cordic_scl_j = unsigned'("0110") else "0";
-  t580 <= "1" when cordic_scl_j = unsigned'("0101") else "0";
-  t581 <= "1" when cordic_scl_j = unsigned'("0100") else "0";
-  t582 <= "1" when cordic_scl_j = unsigned'("0011") else "0";
-  t583 <= "1" when cordic_scl_j = unsigned'("0010") else "0";
-  t584 <= "1" when cordic_scl_j = unsigned'("0001") else "0";
-  t585 <= cordic_scl_kc when t404(0) = '1' else unsigned'("0000");
-  t586 <= t804 when t406(0) = '1' else cordic_pre_z;
-  t587 <= t669 when t406(0) = '1' else t588;
-  t588 <= t667 when t404(0) = '1' else cordic_pre_y;
-  t589 <= t668 when t406(0) = '1' else t590;
-  t590 <= t666 when t404(0) = '1' else cordic_pre_x;
-  t591 <= unsigned'(t298(21) & t298) when t413(0) = '1' else unsigned'(t729(21) & t729);
-  t592 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else "0";
-  t593 <= t591 when t461(0) = '1' else unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
+  t642 <= "1" when cordic_scl_j = unsigned'("1001") else "0";
+  t643 <= "1" when cordic_scl_j = unsigned'("1000") else "0";
+  t644 <= "1" when cordic_scl_j = unsigned'("0111") else "0";
+  t645 <= "1" when cordic_scl_j = unsigned'("0110") else "0";
+  t646 <= "1" when cordic_scl_j = unsigned'("0101") else "0";
+  t647 <= "1" when cordic_scl_j = unsigned'("0100") else "0";
+  t648 <= "1" when cordic_scl_j = unsigned'("0011") else "0";
+  t649 <= "1" when cordic_scl_j = unsigned'("0010") else "0";
+  t650 <= "1" when cordic_scl_j = unsigned'("0001") else "0";
+  t651 <= cordic_scl_kc when t470(0) = '1' else unsigned'("0000");
+  t652 <= t870 when t472(0) = '1' else cordic_pre_z;
+  t653 <= t735 when t472(0) = '1' else t654;
+  t654 <= t733 when t470(0) = '1' else cordic_pre_y;
+  t655 <= t734 when t472(0) = '1' else t656;
+  t656 <= t732 when t470(0) = '1' else cordic_pre_x;
+  t657 <= unsigned'(t364(21) & t364) when t479(0) = '1' else unsigned'(t795(21) & t795);
+  t658 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else "0";
+  t659 <= t657 when t527(0) = '1' else unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
         "00000");
-  t594 <= unsigned'(t298(21) & t298) when t460(0) = '1' else unsigned'(cordic_in_z(15) &
+  t660 <= unsigned'(t364(21) & t364) when t526(0) = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  t595 <= unsigned'(t729(21) & t729) when t435(0) = '1' else t594;
-  t596 <= t593 when t592(0) = '1' else
-      unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z & "00000") when t79(0) = '1' else
-      t595;
-  t597 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else "0";
-  t598 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else "0";
-  t599 <= unsigned'(t526(16) & t526(16) & t526(16) & t526(16) & t526(16) & t526(16) &
-        t526) when t413(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+  t661 <= unsigned'(t795(21) & t795) when t501(0) = '1' else t660;
+  t662 <= t659 when t658(0) = '1' else
+      unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z & "00000") when t110(0) = '1' else
+      t661;
+  t663 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else "0";
+  t664 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else "0";
+  t665 <= unsigned'(t592(16) & t592(16) & t592(16) & t592(16) & t592(16) & t592(16) &
+        t592) when t479(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t600 <= t599 when t461(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+  t666 <= t665 when t527(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y);
-  t601 <= t525 when t460(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
+  t667 <= t591 when t526(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
         "00000");
-  t602 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000") when t435(0) = '1' else t601;
-  t603 <= unsigned'(t730(16) & t730(16) & t730(16) & t730(16) & t730(16) & t730(16) &
-        t730) when t597(0) = '1' else
-      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t598(0) = '1' else
-      t600 when t592(0) = '1' else
-      t602;
-  t604 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+  t668 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+        "00000") when t501(0) = '1' else t667;
+  t669 <= unsigned'(t796(16) & t796(16) & t796(16) & t796(16) & t796(16) & t796(16) &
+        t796) when t663(0) = '1' else
+      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t664(0) = '1' else
+      t666 when t658(0) = '1' else
+      t668;
+  t670 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y) when t413(0) = '1' else unsigned'(t523(16) & t523(16) & t523(16) & t523(16) &
-        t523(16) & t523(16) & t523);
-  t605 <= t604 when t461(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+        cordic_in_y) when t479(0) = '1' else unsigned'(t589(16) & t589(16) & t589(16) & t589(16) &
+        t589(16) & t589(16) & t589);
+  t671 <= t670 when t527(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t606 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000") when t460(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+  t672 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
+        "00000") when t526(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
         "00000");
-  t607 <= t524 when t435(0) = '1' else t606;
-  t608 <= unsigned'(t299(16) & t299(16) & t299(16) & t299(16) & t299(16) & t299(16) &
-        t299) when t597(0) = '1' else
-      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t598(0) = '1' else
-      t605 when t592(0) = '1' else
-      t607;
-  t609 <= t800 when t400(0) = '1' else cordic_s17_z;
-  t610 <= t799 when t400(0) = '1' else cordic_s17_y;
-  t611 <= t798 when t400(0) = '1' else cordic_s17_x;
-  t612 <= cordic_s16_z when cordic_s16_err(0) = '1' else t797;
-  t613 <= cordic_s16_y when cordic_s16_err(0) = '1' else t795;
-  t614 <= cordic_s16_x when cordic_s16_err(0) = '1' else t794;
-  t615 <= cordic_s15_z when cordic_s15_err(0) = '1' else t793;
-  t616 <= cordic_s15_y when cordic_s15_err(0) = '1' else t791;
-  t617 <= cordic_s15_x when cordic_s15_err(0) = '1' else t790;
-  t618 <= cordic_s14_z when cordic_s14_err(0) = '1' else t789;
-  t619 <= cordic_s14_y when cordic_s14_err(0) = '1' else t787;
-  t620 <= cordic_s14_x when cordic_s14_err(0) = '1' else t786;
-  t621 <= cordic_s13_z when cordic_s13_err(0) = '1' else t785;
-  t622 <= cordic_s13_y when cordic_s13_err(0) = '1' else t783;
-  t623 <= cordic_s13_x when cordic_s13_err(0) = '1' else t782;
-  t624 <= cordic_s12_z when cordic_s12_err(0) = '1' else t781;
-  t625 <= cordic_s12_y when cordic_s12_err(0) = '1' else t780;
-  t626 <= cordic_s12_x when cordic_s12_err(0) = '1' else t779;
-  t627 <= cordic_s11_z when cordic_s11_err(0) = '1' else t778;
-  t628 <= cordic_s11_y when cordic_s11_err(0) = '1' else t777;
-  t629 <= cordic_s11_x when cordic_s11_err(0) = '1' else t776;
-  t630 <= cordic_s10_z when cordic_s10_err(0) = '1' else t775;
-  t631 <= cordic_s10_y when cordic_s10_err(0) = '1' else t774;
-  t632 <= cordic_s10_x when cordic_s10_err(0) = '1' else t773;
-  t633 <= cordic_s09_z when cordic_s09_err(0) = '1' else t772;
-  t634 <= cordic_s09_y when cordic_s09_err(0) = '1' else t771;
-  t635 <= cordic_s09_x when cordic_s09_err(0) = '1' else t770;
-  t636 <= cordic_s08_z when cordic_s08_err(0) = '1' else t769;
-  t637 <= cordic_s08_y when cordic_s08_err(0) = '1' else t768;
-  t638 <= cordic_s08_x when cordic_s08_err(0) = '1' else t767;
-  t639 <= cordic_s07_z when cordic_s07_err(0) = '1' else t766;
-  t640 <= cordic_s07_y when cordic_s07_err(0) = '1' else t765;
-  t641 <= cordic_s07_x when cordic_s07_err(0) = '1' else t764;
-  t642 <= cordic_s06_z when cordic_s06_err(0) = '1' else t763;
-  t643 <= cordic_s06_y when cordic_s06_err(0) = '1' else t762;
-  t644 <= cordic_s06_x when cordic_s06_err(0) = '1' else t761;
-  t645 <= cordic_s05_z when cordic_s05_err(0) = '1' else t760;
-  t646 <= cordic_s05_y when cordic_s05_err(0) = '1' else t759;
-  t647 <= cordic_s05_x when cordic_s05_err(0) = '1' else t758;
-  t648 <= cordic_s04_z when cordic_s04_err(0) = '1' else t757;
-  t649 <= cordic_s04_y when cordic_s04_err(0) = '1' else t755;
-  t650 <= cordic_s04_x when cordic_s04_err(0) = '1' else t754;
-  t651 <= cordic_s03_z when cordic_s03_err(0) = '1' else t753;
-  t652 <= cordic_s03_y when cordic_s03_err(0) = '1' else t751;
-  t653 <= cordic_s03_x when cordic_s03_err(0) = '1' else t750;
-  t654 <= cordic_s02_z when cordic_s02_err(0) = '1' else t749;
-  t655 <= cordic_s02_y when cordic_s02_err(0) = '1' else t747;
-  t656 <= cordic_s02_x when cordic_s02_err(0) = '1' else t746;
-  t657 <= cordic_s01_z when cordic_s01_err(0) = '1' else t745;
-  t658 <= cordic_s01_y when cordic_s01_err(0) = '1' else t743;
-  t659 <= cordic_s01_x when cordic_s01_err(0) = '1' else t742;
-  t660 <= cordic_s00_z when cordic_s00_err(0) = '1' else t741;
-  t661 <= cordic_s00_y when cordic_s00_err(0) = '1' else t739;
-  t662 <= cordic_s00_x when cordic_s00_err(0) = '1' else t738;
-  t663 <= cordic_scl_z when cordic_scl_err(0) = '1' else t737;
-  t664 <= cordic_scl_y when cordic_scl_err(0) = '1' else t735;
-  t665 <= cordic_scl_x when cordic_scl_err(0) = '1' else t734;
-  t666 <= shift_left(cordic_pre_x, to_integer(t332));
-  t667 <= shift_left(cordic_pre_y, to_integer(t332));
-  t668 <= shift_left(resize(t333, 23), to_integer(t334));
-  t669 <= shift_left(unsigned(resize(signed(t803), 23)), to_integer(t334));
-  t670 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_norm_t1)));
-  t671 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_norm_t1)));
-  t672 <= cordic_scl_x - t805;
-  t673 <= cordic_scl_y - t806;
-  t674 <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t736)), 23));
-  t675 <= cordic_s00_x - t807;
-  t676 <= cordic_s00_y - t808;
-  t677 <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t740)), 23));
-  t678 <= cordic_s01_x - t809;
-  t679 <= cordic_s01_y - t810;
-  t680 <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t744)), 23));
-  t681 <= cordic_s02_x - t811;
-  t682 <= cordic_s02_y - t812;
-  t683 <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t748)), 23));
-  t684 <= cordic_s03_x - unsigned(resize(signed(t351(23 downto 4)), 23));
-  t685 <= cordic_s03_y - unsigned(resize(signed(t352(23 downto 4)), 23));
-  t686 <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t752)), 23));
-  t687 <= cordic_s04_x - unsigned(resize(signed(t353(23 downto 5)), 23));
-  t688 <= cordic_s04_y - unsigned(resize(signed(t354(23 downto 5)), 23));
-  t689 <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t756)), 23));
-  t690 <= cordic_s05_x - unsigned(resize(signed(t355(23 downto 6)), 23));
-  t691 <= cordic_s05_y - unsigned(resize(signed(t356(23 downto 6)), 23));
-  t692 <= cordic_s05_z - unsigned'("00000000000100000000000");
-  t693 <= cordic_s06_x - unsigned(resize(signed(t357(23 downto 7)), 23));
-  t694 <= cordic_s06_y - unsigned(resize(signed(t358(23 downto 7)), 23));
-  t695 <= cordic_s06_z - unsigned'("00000000000010000000000");
-  t696 <= cordic_s07_x - unsigned(resize(signed(t359(23 downto 8)), 23));
-  t697 <= cordic_s07_y - unsigned(resize(signed(t360(23 downto 8)), 23));
-  t698 <= cordic_s07_z - unsigned'("00000000000001000000000");
-  t699 <= cordic_s08_x - unsigned(resize(signed(t361(23 downto 9)), 23));
-  t700 <= cordic_s08_y - unsigned(resize(signed(t362(23 downto 9)), 23));
-  t701 <= cordic_s08_z - unsigned'("00000000000000100000000");
-  t702 <= cordic_s09_x - unsigned(resize(signed(t363(23 downto 10)), 23));
-  t703 <= cordic_s09_y - unsigned(resize(signed(t364(23 downto 10)), 23));
-  t704 <= cordic_s09_z - unsigned'("00000000000000010000000");
-  t705 <= cordic_s10_x - unsigned(resize(signed(t365(23 downto 11)), 23));
-  t706 <= cordic_s10_y - unsigned(resize(signed(t366(23 downto 11)), 23));
-  t707 <= cordic_s10_z - unsigned'("00000000000000001000000");
-  t708 <= cordic_s11_x - unsigned(resize(signed(t367(23 downto 12)), 23));
-  t709 <= cordic_s11_y - unsigned(resize(signed(t368(23 downto 12)), 23));
-  t710 <= cordic_s11_z - unsigned'("00000000000000000100000");
-  t711 <= cordic_s12_x - unsigned(resize(signed(t369(23 downto 13)), 23));
-  t712 <= cordic_s12_y - unsigned(resize(signed(t370(23 downto 13)), 23));
-  t713 <= cordic_s12_z - unsigned'("00000000000000000010000");
-  t714 <= cordic_s13_x - t813;
-  t715 <= cordic_s13_y - t814;
-  t716 <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t784)), 23));
-  t717 <= cordic_s14_x - t815;
-  t718 <= cordic_s14_y - t816;
-  t719 <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t788)), 23));
-  t720 <= cordic_s15_x - t817;
-  t721 <= cordic_s15_y - t818;
-  t722 <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t792)), 23));
-  t723 <= cordic_s16_x - t819;
-  t724 <= cordic_s16_y - t820;
-  t725 <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t796)), 23));
-  t726 <= cordic_s17_x - t821;
-  t727 <= cordic_s17_y - t822;
-  t728 <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t729 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t673 <= t590 when t501(0) = '1' else t672;
+  t674 <= unsigned'(t365(16) & t365(16) & t365(16) & t365(16) & t365(16) & t365(16) &
+        t365) when t663(0) = '1' else
+      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t664(0) = '1' else
+      t671 when t658(0) = '1' else
+      t673;
+  t675 <= t866 when t466(0) = '1' else cordic_s17_z;
+  t676 <= t865 when t466(0) = '1' else cordic_s17_y;
+  t677 <= t864 when t466(0) = '1' else cordic_s17_x;
+  t678 <= cordic_s16_z when cordic_s16_err(0) = '1' else t863;
+  t679 <= cordic_s16_y when cordic_s16_err(0) = '1' else t861;
+  t680 <= cordic_s16_x when cordic_s16_err(0) = '1' else t860;
+  t681 <= cordic_s15_z when cordic_s15_err(0) = '1' else t859;
+  t682 <= cordic_s15_y when cordic_s15_err(0) = '1' else t857;
+  t683 <= cordic_s15_x when cordic_s15_err(0) = '1' else t856;
+  t684 <= cordic_s14_z when cordic_s14_err(0) = '1' else t855;
+  t685 <= cordic_s14_y when cordic_s14_err(0) = '1' else t853;
+  t686 <= cordic_s14_x when cordic_s14_err(0) = '1' else t852;
+  t687 <= cordic_s13_z when cordic_s13_err(0) = '1' else t851;
+  t688 <= cordic_s13_y when cordic_s13_err(0) = '1' else t849;
+  t689 <= cordic_s13_x when cordic_s13_err(0) = '1' else t848;
+  t690 <= cordic_s12_z when cordic_s12_err(0) = '1' else t847;
+  t691 <= cordic_s12_y when cordic_s12_err(0) = '1' else t846;
+  t692 <= cordic_s12_x when cordic_s12_err(0) = '1' else t845;
+  t693 <= cordic_s11_z when cordic_s11_err(0) = '1' else t844;
+  t694 <= cordic_s11_y when cordic_s11_err(0) = '1' else t843;
+  t695 <= cordic_s11_x when cordic_s11_err(0) = '1' else t842;
+  t696 <= cordic_s10_z when cordic_s10_err(0) = '1' else t841;
+  t697 <= cordic_s10_y when cordic_s10_err(0) = '1' else t840;
+  t698 <= cordic_s10_x when cordic_s10_err(0) = '1' else t839;
+  t699 <= cordic_s09_z when cordic_s09_err(0) = '1' else t838;
+  t700 <= cordic_s09_y when cordic_s09_err(0) = '1' else t837;
+  t701 <= cordic_s09_x when cordic_s09_err(0) = '1' else t836;
+  t702 <= cordic_s08_z when cordic_s08_err(0) = '1' else t835;
+  t703 <= cordic_s08_y when cordic_s08_err(0) = '1' else t834;
+  t704 <= cordic_s08_x when cordic_s08_err(0) = '1' else t833;
+  t705 <= cordic_s07_z when cordic_s07_err(0) = '1' else t832;
+  t706 <= cordic_s07_y when cordic_s07_err(0) = '1' else t831;
+  t707 <= cordic_s07_x when cordic_s07_err(0) = '1' else t830;
+  t708 <= cordic_s06_z when cordic_s06_err(0) = '1' else t829;
+  t709 <= cordic_s06_y when cordic_s06_err(0) = '1' else t828;
+  t710 <= cordic_s06_x when cordic_s06_err(0) = '1' else t827;
+  t711 <= cordic_s05_z when cordic_s05_err(0) = '1' else t826;
+  t712 <= cordic_s05_y when cordic_s05_err(0) = '1' else t825;
+  t713 <= cordic_s05_x when cordic_s05_err(0) = '1' else t824;
+  t714 <= cordic_s04_z when cordic_s04_err(0) = '1' else t823;
+  t715 <= cordic_s04_y when cordic_s04_err(0) = '1' else t821;
+  t716 <= cordic_s04_x when cordic_s04_err(0) = '1' else t820;
+  t717 <= cordic_s03_z when cordic_s03_err(0) = '1' else t819;
+  t718 <= cordic_s03_y when cordic_s03_err(0) = '1' else t817;
+  t719 <= cordic_s03_x when cordic_s03_err(0) = '1' else t816;
+  t720 <= cordic_s02_z when cordic_s02_err(0) = '1' else t815;
+  t721 <= cordic_s02_y when cordic_s02_err(0) = '1' else t813;
+  t722 <= cordic_s02_x when cordic_s02_err(0) = '1' else t812;
+  t723 <= cordic_s01_z when cordic_s01_err(0) = '1' else t811;
+  t724 <= cordic_s01_y when cordic_s01_err(0) = '1' else t809;
+  t725 <= cordic_s01_x when cordic_s01_err(0) = '1' else t808;
+  t726 <= cordic_s00_z when cordic_s00_err(0) = '1' else t807;
+  t727 <= cordic_s00_y when cordic_s00_err(0) = '1' else t805;
+  t728 <= cordic_s00_x when cordic_s00_err(0) = '1' else t804;
+  t729 <= cordic_scl_z when cordic_scl_err(0) = '1' else t803;
+  t730 <= cordic_scl_y when cordic_scl_err(0) = '1' else t801;
+  t731 <= cordic_scl_x when cordic_scl_err(0) = '1' else t800;
+  t732 <= shift_left(cordic_pre_x, to_integer(t398));
+  t733 <= shift_left(cordic_pre_y, to_integer(t398));
+  t734 <= shift_left(resize(t399, 23), to_integer(t400));
+  t735 <= shift_left(unsigned(resize(signed(t869), 23)), to_integer(t400));
+  t736 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_norm_t1)));
+  t737 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_norm_t1)));
+  t738 <= cordic_scl_x - t871;
+  t739 <= cordic_scl_y - t872;
+  t740 <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t802)), 23));
+  t741 <= cordic_s00_x - t873;
+  t742 <= cordic_s00_y - t874;
+  t743 <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t806)), 23));
+  t744 <= cordic_s01_x - t875;
+  t745 <= cordic_s01_y - t876;
+  t746 <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t810)), 23));
+  t747 <= cordic_s02_x - t877;
+  t748 <= cordic_s02_y - t878;
+  t749 <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t814)), 23));
+  t750 <= cordic_s03_x - unsigned(resize(signed(t417(23 downto 4)), 23));
+  t751 <= cordic_s03_y - unsigned(resize(signed(t418(23 downto 4)), 23));
+  t752 <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t818)), 23));
+  t753 <= cordic_s04_x - unsigned(resize(signed(t419(23 downto 5)), 23));
+  t754 <= cordic_s04_y - unsigned(resize(signed(t420(23 downto 5)), 23));
+  t755 <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t822)), 23));
+  t756 <= cordic_s05_x - unsigned(resize(signed(t421(23 downto 6)), 23));
+  t757 <= cordic_s05_y - unsigned(resize(signed(t422(23 downto 6)), 23));
+  t758 <= cordic_s05_z - unsigned'("00000000000100000000000");
+  t759 <= cordic_s06_x - unsigned(resize(signed(t423(23 downto 7)), 23));
+  t760 <= cordic_s06_y - unsigned(resize(signed(t424(23 downto 7)), 23));
+  t761 <= cordic_s06_z - unsigned'("00000000000010000000000");
+  t762 <= cordic_s07_x - unsigned(resize(signed(t425(23 downto 8)), 23));
+  t763 <= cordic_s07_y - unsigned(resize(signed(t426(23 downto 8)), 23));
+  t764 <= cordic_s07_z - unsigned'("00000000000001000000000");
+  t765 <= cordic_s08_x - unsigned(resize(signed(t427(23 downto 9)), 23));
+  t766 <= cordic_s08_y - unsigned(resize(signed(t428(23 downto 9)), 23));
+  t767 <= cordic_s08_z - unsigned'("00000000000000100000000");
+  t768 <= cordic_s09_x - unsigned(resize(signed(t429(23 downto 10)), 23));
+  t769 <= cordic_s09_y - unsigned(resize(signed(t430(23 downto 10)), 23));
+  t770 <= cordic_s09_z - unsigned'("00000000000000010000000");
+  t771 <= cordic_s10_x - unsigned(resize(signed(t431(23 downto 11)), 23));
+  t772 <= cordic_s10_y - unsigned(resize(signed(t432(23 downto 11)), 23));
+  t773 <= cordic_s10_z - unsigned'("00000000000000001000000");
+  t774 <= cordic_s11_x - unsigned(resize(signed(t433(23 downto 12)), 23));
+  t775 <= cordic_s11_y - unsigned(resize(signed(t434(23 downto 12)), 23));
+  t776 <= cordic_s11_z - unsigned'("00000000000000000100000");
+  t777 <= cordic_s12_x - unsigned(resize(signed(t435(23 downto 13)), 23));
+  t778 <= cordic_s12_y - unsigned(resize(signed(t436(23 downto 13)), 23));
+  t779 <= cordic_s12_z - unsigned'("00000000000000000010000");
+  t780 <= cordic_s13_x - t879;
+  t781 <= cordic_s13_y - t880;
+  t782 <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t850)), 23));
+  t783 <= cordic_s14_x - t881;
+  t784 <= cordic_s14_y - t882;
+  t785 <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t854)), 23));
+  t786 <= cordic_s15_x - t883;
+  t787 <= cordic_s15_y - t884;
+  t788 <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t858)), 23));
+  t789 <= cordic_s16_x - t885;
+  t790 <= cordic_s16_y - t886;
+  t791 <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t862)), 23));
+  t792 <= cordic_s17_x - t887;
+  t793 <= cordic_s17_y - t888;
+  t794 <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  t795 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) - unsigned'("0000110010010000111111");
-  t730 <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
-  t731 <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
-  t732 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
-  t733 <= cordic_pre_z - unsigned(resize(signed(unsigned'("0" & t575)), 23));
-  t734 <= t241 when t843(0) = '1' else t672;
-  t735 <= t242 when cordic_s00_pos(0) = '1' else t673;
-  t736 <= unsigned'("0001100100111111") when cordic_scl_mode(0) = '1' else unsigned'("1001001000100000");
-  t737 <= t674 when cordic_s00_pos(0) = '1' else t243;
-  t738 <= t244 when t844(0) = '1' else t675;
-  t739 <= t245 when cordic_s01_pos(0) = '1' else t676;
-  t740 <= unsigned'("000001011000101") when cordic_s00_mode(0) = '1' else unsigned'("110110101100011");
-  t741 <= t677 when cordic_s01_pos(0) = '1' else t246;
-  t742 <= t247 when t845(0) = '1' else t678;
-  t743 <= t248 when cordic_s02_pos(0) = '1' else t679;
-  t744 <= unsigned'("00000001010110") when cordic_s01_mode(0) = '1' else unsigned'("11110101101110");
-  t745 <= t680 when cordic_s02_pos(0) = '1' else t249;
-  t746 <= t250 when t846(0) = '1' else t681;
-  t747 <= t251 when cordic_s03_pos(0) = '1' else t682;
-  t748 <= unsigned'("0000000001011") when cordic_s02_mode(0) = '1' else unsigned'("1111110101011");
-  t749 <= t683 when cordic_s03_pos(0) = '1' else t252;
-  t750 <= t253 when t847(0) = '1' else t684;
-  t751 <= t254 when cordic_s04_pos(0) = '1' else t685;
-  t752 <= unsigned'("10000000001011") when cordic_s03_mode(0) = '1' else unsigned'("01111111110101");
-  t753 <= t686 when cordic_s04_pos(0) = '1' else t255;
-  t754 <= t256 when t848(0) = '1' else t687;
-  t755 <= t257 when cordic_s05_pos(0) = '1' else t688;
-  t756 <= unsigned'("1000000000001") when cordic_s04_mode(0) = '1' else unsigned'("0111111111111");
-  t757 <= t689 when cordic_s05_pos(0) = '1' else t258;
-  t758 <= t259 when t849(0) = '1' else t690;
-  t759 <= t260 when cordic_s06_pos(0) = '1' else t691;
-  t760 <= t692 when cordic_s06_pos(0) = '1' else t261;
-  t761 <= t262 when t850(0) = '1' else t693;
-  t762 <= t263 when cordic_s07_pos(0) = '1' else t694;
-  t763 <= t695 when cordic_s07_pos(0) = '1' else t264;
-  t764 <= t265 when t851(0) = '1' else t696;
-  t765 <= t266 when cordic_s08_pos(0) = '1' else t697;
-  t766 <= t698 when cordic_s08_pos(0) = '1' else t267;
-  t767 <= t268 when t852(0) = '1' else t699;
-  t768 <= t269 when cordic_s09_pos(0) = '1' else t700;
-  t769 <= t701 when cordic_s09_pos(0) = '1' else t270;
-  t770 <= t271 when t853(0) = '1' else t702;
-  t771 <= t272 when cordic_s10_pos(0) = '1' else t703;
-  t772 <= t704 when cordic_s10_pos(0) = '1' else t273;
-  t773 <= t274 when t854(0) = '1' else t705;
-  t774 <= t275 when cordic_s11_pos(0) = '1' else t706;
-  t775 <= t707 when cordic_s11_pos(0) = '1' else t276;
-  t776 <= t277 when t855(0) = '1' else t708;
-  t777 <= t278 when cordic_s12_pos(0) = '1' else t709;
-  t778 <= t710 when cordic_s12_pos(0) = '1' else t279;
-  t779 <= t280 when t856(0) = '1' else t711;
-  t780 <= t281 when cordic_s13_pos(0) = '1' else t712;
-  t781 <= t713 when cordic_s13_pos(0) = '1' else t282;
-  t782 <= t283 when t857(0) = '1' else t714;
-  t783 <= t284 when cordic_s14_pos(0) = '1' else t715;
-  t784 <= unsigned'("10000") when cordic_s13_mode(0) = '1' else unsigned'("01000");
-  t785 <= t716 when cordic_s14_pos(0) = '1' else t285;
-  t786 <= t286 when t858(0) = '1' else t717;
-  t787 <= t287 when cordic_s15_pos(0) = '1' else t718;
-  t788 <= unsigned'("1000") when cordic_s14_mode(0) = '1' else unsigned'("0100");
-  t789 <= t719 when cordic_s15_pos(0) = '1' else t288;
-  t790 <= t289 when t859(0) = '1' else t720;
-  t791 <= t290 when cordic_s16_pos(0) = '1' else t721;
-  t792 <= unsigned'("100") when cordic_s15_mode(0) = '1' else unsigned'("010");
-  t793 <= t722 when cordic_s16_pos(0) = '1' else t291;
-  t794 <= t292 when t860(0) = '1' else t723;
-  t795 <= t293 when cordic_s17_pos(0) = '1' else t724;
-  t796 <= unsigned'("10") when cordic_s16_mode(0) = '1' else unsigned'("01");
-  t797 <= t725 when cordic_s17_pos(0) = '1' else t294;
-  t798 <= t295 when t861(0) = '1' else t726;
-  t799 <= t296 when cordic_s18_pos(0) = '1' else t727;
-  t800 <= t728 when cordic_s18_pos(0) = '1' else t297;
-  t801 <= t527 when t462(0) = '1' else cordic_pre_x(16 downto 0);
-  t802 <= t528 when t463(0) = '1' else cordic_pre_y(16 downto 0);
-  t803 <= t731 when cordic_scl_neg(0) = '1' else t732;
-  t804 <= t733 when cordic_scl_neg(0) = '1' else t335;
-  t805 <= t337(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_y;
-  t806 <= t338(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_x;
-  t807 <= unsigned'(t339(23) &
-        t339(23 downto 2)) when cordic_s00_mode(0) = '1' else t340(23 downto 1);
-  t808 <= unsigned'(t341(23) &
-        t341(23 downto 2)) when cordic_s00_mode(0) = '1' else t342(23 downto 1);
-  t809 <= unsigned'(t343(23) & t343(23) &
-        t343(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t344(23) &
-        t344(23 downto 2));
-  t810 <= unsigned'(t345(23) & t345(23) &
-        t345(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t346(23) &
-        t346(23 downto 2));
-  t811 <= unsigned'(t347(23) & t347(23) & t347(23) &
-        t347(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t348(23) & t348(23) &
-        t348(23 downto 3));
-  t812 <= unsigned'(t349(23) & t349(23) & t349(23) &
-        t349(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t350(23) & t350(23) &
-        t350(23 downto 3));
-  t813 <= unsigned'(t371(23) & t371(23) & t371(23) & t371(23) & t371(23) & t371(23) & t371(23) &
-        t371(23) & t371(23) & t371(23) & t371(23) & t371(23) &
-        t371(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t372(23) & t372(23) &
-        t372(23) & t372(23) & t372(23) & t372(23) & t372(23) & t372(23) & t372(23) & t372(23) &
-        t372(23) & t372(23) & t372(23) & t372(23 downto 14));
-  t814 <= unsigned'(t373(23) & t373(23) & t373(23) & t373(23) & t373(23) & t373(23) & t373(23) &
-        t373(23) & t373(23) & t373(23) & t373(23) & t373(23) &
-        t373(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t374(23) & t374(23) &
-        t374(23) & t374(23) & t374(23) & t374(23) & t374(23) & t374(23) & t374(23) & t374(23) &
-        t374(23) & t374(23) & t374(23) & t374(23 downto 14));
-  t815 <= unsigned'(t375(23) & t375(23) & t375(23) & t375(23) & t375(23) & t375(23) & t375(23) &
-        t375(23) & t375(23) & t375(23) & t375(23) & t375(23) & t375(23) &
-        t375(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t376(23) & t376(23) &
-        t376(23) & t376(23) & t376(23) & t376(23) & t376(23) & t376(23) & t376(23) & t376(23) &
-        t376(23) & t376(23) & t376(23) & t376(23) & t376(23 downto 15));
-  t816 <= unsigned'(t377(23) & t377(23) & t377(23) & t377(23) & t377(23) & t377(23) & t377(23) &
-        t377(23) & t377(23) & t377(23) & t377(23) & t377(23) & t377(23) &
-        t377(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t378(23) & t378(23) &
-        t378(23) & t378(23) & t378(23) & t378(23) & t378(23) & t378(23) & t378(23) & t378(23) &
-        t378(23) & t378(23) & t378(23) & t378(23) & t378(23 downto 15));
-  t817 <= unsigned'(t379(23) & t379(23) & t379(23) & t379(23) & t379(23) & t379(23) & t379(23) &
-        t379(23) & t379(23) & t379(23) & t379(23) & t379(23) & t379(23) & t379(23) &
-        t379(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t380(23) & t380(23) &
-        t380(23) & t380(23) & t380(23) & t380(23) & t380(23) & t380(23) & t380(23) & t380(23) &
-        t380(23) & t380(23) & t380(23) & t380(23) & t380(23) & t380(23 downto 16));
-  t818 <= unsigned'(t381(23) & t381(23) & t381(23) & t381(23) & t381(23) & t381(23) & t381(23) &
-        t381(23) & t381(23) & t381(23) & t381(23) & t381(23) & t381(23) & t381(23) &
-        t381(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t382(23) & t382(23) &
-        t382(23) & t382(23) & t382(23) & t382(23) & t382(23) & t382(23) & t382(23) & t382(23) &
-        t382(23) & t382(23) & t382(23) & t382(23) & t382(23) & t382(23 downto 16));
-  t819 <= unsigned'(t383(23) & t383(23) & t383(23) & t383(23) & t383(23) & t383(23) & t383(23) &
-        t383(23) & t383(23) & t383(23) & t383(23) & t383(23) & t383(23) & t383(23) & t383(23) &
-        t383(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t384(23) & t384(23) &
-        t384(23) & t384(23) & t384(23) & t384(23) & t384(23) & t384(23) & t384(23) & t384(23) &
-        t384(23) & t384(23) & t384(23) & t384(23) & t384(23) & t384(23) & t384(23 downto 17));
-  t820 <= unsigned'(t385(23) & t385(23) & t385(23) & t385(23) & t385(23) & t385(23) & t385(23) &
-        t385(23) & t385(23) & t385(23) & t385(23) & t385(23) & t385(23) & t385(23) & t385(23) &
-        t385(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t386(23) & t386(23) &
-        t386(23) & t386(23) & t386(23) & t386(23) & t386(23) & t386(23) & t386(23) & t386(23) &
-        t386(23) & t386(23) & t386(23) & t386(23) & t386(23) & t386(23) & t386(23 downto 17));
-  t821 <= unsigned'(t387(23) & t387(23) & t387(23) & t387(23) & t387(23) & t387(23) & t387(23) &
-        t387(23) & t387(23) & t387(23) & t387(23) & t387(23) & t387(23) & t387(23) & t387(23) &
-        t387(23) &
-        t387(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t822 <= unsigned'(t388(23) & t388(23) & t388(23) & t388(23) & t388(23) & t388(23) & t388(23) &
-        t388(23) & t388(23) & t388(23) & t388(23) & t388(23) & t388(23) & t388(23) & t388(23) &
-        t388(23) &
-        t388(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t823 <= unsigned'("100000000000000000") when t512(0) = '1' else t389(21 downto 4);
-  t824 <= unsigned'("011111111111111111") when t436(0) = '1' else t823;
-  t825 <= unsigned'("100000000000000000") when t513(0) = '1' else t390(21 downto 4);
-  t826 <= unsigned'("011111111111111111") when t437(0) = '1' else t825;
-  t827 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t826;
-  t828 <= unsigned'("100000000000000000") when t516(0) = '1' else t393(20 downto 3);
-  t829 <= unsigned'("011111111111111111") when t440(0) = '1' else t828;
-  t830 <= unsigned'("100000000000000000") when t517(0) = '1' else t394(20 downto 3);
-  t831 <= unsigned'("011111111111111111") when t441(0) = '1' else t830;
-  t832 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t831;
-  t833 <= unsigned'("100000000000000000") when t514(0) = '1' else t391(22 downto 5);
-  t834 <= unsigned'("011111111111111111") when t438(0) = '1' else t833;
-  t835 <= unsigned'("100000000000000000") when t515(0) = '1' else t392(22 downto 5);
-  t836 <= unsigned'("011111111111111111") when t439(0) = '1' else t835;
-  t837 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t836;
-  t838 <= unsigned'("1000000000000000") when t518(0) = '1' else t397(16 downto 1);
-  t839 <= unsigned'("1000000000000000") when t519(0) = '1' else t398(16 downto 1);
-  t840 <= unsigned'("0111111111111111") when t443(0) = '1' else t839;
-  t841 <= unsigned'("1000000000000000") when t520(0) = '1' else t399(20 downto 5);
-  t842 <= unsigned'("0111111111111111") when t444(0) = '1' else t841;
-  t843 <= cordic_s00_pos xor t529;
-  t844 <= cordic_s01_pos xor t530;
-  t845 <= cordic_s02_pos xor t531;
-  t846 <= cordic_s03_pos xor t532;
-  t847 <= cordic_s04_pos xor t533;
-  t848 <= cordic_s05_pos xor t534;
-  t849 <= cordic_s06_pos xor t535;
-  t850 <= cordic_s07_pos xor t536;
-  t851 <= cordic_s08_pos xor t537;
-  t852 <= cordic_s09_pos xor t538;
-  t853 <= cordic_s10_pos xor t539;
-  t854 <= cordic_s11_pos xor t540;
-  t855 <= cordic_s12_pos xor t541;
-  t856 <= cordic_s13_pos xor t542;
-  t857 <= cordic_s14_pos xor t543;
-  t858 <= cordic_s15_pos xor t544;
-  t859 <= cordic_s16_pos xor t545;
-  t860 <= cordic_s17_pos xor t546;
-  t861 <= cordic_s18_pos xor t548;
-  t862 <= "1" when word(49 downto 49) /= cordic_rdy else "0";
-  t863 <= "1" when word(58 downto 58) /= arith_rdy else "0";
-  t864 <= "1" when word(60 downto 59) /= unsigned'("10") else "0";
-  t865 <= "1" when word(51 downto 50) /= unsigned'("10") else "0";
-  t866 <= not start_prev;
-  t867 <= not acked;
-  t868 <= not unsigned'(0 => rd);
-  t869 <= resize(r75, 2) or unsigned'(done_reg & "0");
-  t870 <= resize(t869, 3) or unsigned'(err_reg & "00");
-  t871 <= resize(t870, 8) or unsigned'(bus_err & "0000000");
-  t872 <= t862 or t863;
-  t873 <= t69 or t67;
-  t874 <= unsigned'(0 => rd) or unsigned'(0 => wr);
-  t875 <= unsigned'("1") when t74(0) = '1' else t878;
-  t876 <= unsigned'("0") when gdb_w(1) = '1' else t881;
-  t877 <= t881 when t107(0) = '1' else
-      t876 when t1131(0) = '1' else
+  t796 <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
+  t797 <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
+  t798 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
+  t799 <= cordic_pre_z - unsigned(resize(signed(unsigned'("0" & t641)), 23));
+  t800 <= t307 when t909(0) = '1' else t738;
+  t801 <= t308 when cordic_s00_pos(0) = '1' else t739;
+  t802 <= unsigned'("0001100100111111") when cordic_scl_mode(0) = '1' else unsigned'("1001001000100000");
+  t803 <= t740 when cordic_s00_pos(0) = '1' else t309;
+  t804 <= t310 when t910(0) = '1' else t741;
+  t805 <= t311 when cordic_s01_pos(0) = '1' else t742;
+  t806 <= unsigned'("000001011000101") when cordic_s00_mode(0) = '1' else unsigned'("110110101100011");
+  t807 <= t743 when cordic_s01_pos(0) = '1' else t312;
+  t808 <= t313 when t911(0) = '1' else t744;
+  t809 <= t314 when cordic_s02_pos(0) = '1' else t745;
+  t810 <= unsigned'("00000001010110") when cordic_s01_mode(0) = '1' else unsigned'("11110101101110");
+  t811 <= t746 when cordic_s02_pos(0) = '1' else t315;
+  t812 <= t316 when t912(0) = '1' else t747;
+  t813 <= t317 when cordic_s03_pos(0) = '1' else t748;
+  t814 <= unsigned'("0000000001011") when cordic_s02_mode(0) = '1' else unsigned'("1111110101011");
+  t815 <= t749 when cordic_s03_pos(0) = '1' else t318;
+  t816 <= t319 when t913(0) = '1' else t750;
+  t817 <= t320 when cordic_s04_pos(0) = '1' else t751;
+  t818 <= unsigned'("10000000001011") when cordic_s03_mode(0) = '1' else unsigned'("01111111110101");
+  t819 <= t752 when cordic_s04_pos(0) = '1' else t321;
+  t820 <= t322 when t914(0) = '1' else t753;
+  t821 <= t323 when cordic_s05_pos(0) = '1' else t754;
+  t822 <= unsigned'("1000000000001") when cordic_s04_mode(0) = '1' else unsigned'("0111111111111");
+  t823 <= t755 when cordic_s05_pos(0) = '1' else t324;
+  t824 <= t325 when t915(0) = '1' else t756;
+  t825 <= t326 when cordic_s06_pos(0) = '1' else t757;
+  t826 <= t758 when cordic_s06_pos(0) = '1' else t327;
+  t827 <= t328 when t916(0) = '1' else t759;
+  t828 <= t329 when cordic_s07_pos(0) = '1' else t760;
+  t829 <= t761 when cordic_s07_pos(0) = '1' else t330;
+  t830 <= t331 when t917(0) = '1' else t762;
+  t831 <= t332 when cordic_s08_pos(0) = '1' else t763;
+  t832 <= t764 when cordic_s08_pos(0) = '1' else t333;
+  t833 <= t334 when t918(0) = '1' else t765;
+  t834 <= t335 when cordic_s09_pos(0) = '1' else t766;
+  t835 <= t767 when cordic_s09_pos(0) = '1' else t336;
+  t836 <= t337 when t919(0) = '1' else t768;
+  t837 <= t338 when cordic_s10_pos(0) = '1' else t769;
+  t838 <= t770 when cordic_s10_pos(0) = '1' else t339;
+  t839 <= t340 when t920(0) = '1' else t771;
+  t840 <= t341 when cordic_s11_pos(0) = '1' else t772;
+  t841 <= t773 when cordic_s11_pos(0) = '1' else t342;
+  t842 <= t343 when t921(0) = '1' else t774;
+  t843 <= t344 when cordic_s12_pos(0) = '1' else t775;
+  t844 <= t776 when cordic_s12_pos(0) = '1' else t345;
+  t845 <= t346 when t922(0) = '1' else t777;
+  t846 <= t347 when cordic_s13_pos(0) = '1' else t778;
+  t847 <= t779 when cordic_s13_pos(0) = '1' else t348;
+  t848 <= t349 when t923(0) = '1' else t780;
+  t849 <= t350 when cordic_s14_pos(0) = '1' else t781;
+  t850 <= unsigned'("10000") when cordic_s13_mode(0) = '1' else unsigned'("01000");
+  t851 <= t782 when cordic_s14_pos(0) = '1' else t351;
+  t852 <= t352 when t924(0) = '1' else t783;
+  t853 <= t353 when cordic_s15_pos(0) = '1' else t784;
+  t854 <= unsigned'("1000") when cordic_s14_mode(0) = '1' else unsigned'("0100");
+  t855 <= t785 when cordic_s15_pos(0) = '1' else t354;
+  t856 <= t355 when t925(0) = '1' else t786;
+  t857 <= t356 when cordic_s16_pos(0) = '1' else t787;
+  t858 <= unsigned'("100") when cordic_s15_mode(0) = '1' else unsigned'("010");
+  t859 <= t788 when cordic_s16_pos(0) = '1' else t357;
+  t860 <= t358 when t926(0) = '1' else t789;
+  t861 <= t359 when cordic_s17_pos(0) = '1' else t790;
+  t862 <= unsigned'("10") when cordic_s16_mode(0) = '1' else unsigned'("01");
+  t863 <= t791 when cordic_s17_pos(0) = '1' else t360;
+  t864 <= t361 when t927(0) = '1' else t792;
+  t865 <= t362 when cordic_s18_pos(0) = '1' else t793;
+  t866 <= t794 when cordic_s18_pos(0) = '1' else t363;
+  t867 <= t593 when t528(0) = '1' else cordic_pre_x(16 downto 0);
+  t868 <= t594 when t529(0) = '1' else cordic_pre_y(16 downto 0);
+  t869 <= t797 when cordic_scl_neg(0) = '1' else t798;
+  t870 <= t799 when cordic_scl_neg(0) = '1' else t401;
+  t871 <= t403(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_y;
+  t872 <= t404(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_x;
+  t873 <= unsigned'(t405(23) &
+        t405(23 downto 2)) when cordic_s00_mode(0) = '1' else t406(23 downto 1);
+  t874 <= unsigned'(t407(23) &
+        t407(23 downto 2)) when cordic_s00_mode(0) = '1' else t408(23 downto 1);
+  t875 <= unsigned'(t409(23) & t409(23) &
+        t409(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t410(23) &
+        t410(23 downto 2));
+  t876 <= unsigned'(t411(23) & t411(23) &
+        t411(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t412(23) &
+        t412(23 downto 2));
+  t877 <= unsigned'(t413(23) & t413(23) & t413(23) &
+        t413(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t414(23) & t414(23) &
+        t414(23 downto 3));
+  t878 <= unsigned'(t415(23) & t415(23) & t415(23) &
+        t415(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t416(23) & t416(23) &
+        t416(23 downto 3));
+  t879 <= unsigned'(t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
+        t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
+        t437(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t438(23) & t438(23) &
+        t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) &
+        t438(23) & t438(23) & t438(23) & t438(23 downto 14));
+  t880 <= unsigned'(t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
+        t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
+        t439(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t440(23) & t440(23) &
+        t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) &
+        t440(23) & t440(23) & t440(23) & t440(23 downto 14));
+  t881 <= unsigned'(t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
+        t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
+        t441(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t442(23) & t442(23) &
+        t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) &
+        t442(23) & t442(23) & t442(23) & t442(23) & t442(23 downto 15));
+  t882 <= unsigned'(t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
+        t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
+        t443(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t444(23) & t444(23) &
+        t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) &
+        t444(23) & t444(23) & t444(23) & t444(23) & t444(23 downto 15));
+  t883 <= unsigned'(t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
+        t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
+        t445(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t446(23) & t446(23) &
+        t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) &
+        t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23 downto 16));
+  t884 <= unsigned'(t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
+        t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
+        t447(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t448(23) & t448(23) &
+        t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) &
+        t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23 downto 16));
+  t885 <= unsigned'(t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) &
+        t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) &
+        t449(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t450(23) & t450(23) &
+        t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) &
+        t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23 downto 17));
+  t886 <= unsigned'(t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) &
+        t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) &
+        t451(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t452(23) & t452(23) &
+        t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) &
+        t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23 downto 17));
+  t887 <= unsigned'(t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) &
+        t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) &
+        t453(23) &
+        t453(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  t888 <= unsigned'(t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) &
+        t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) &
+        t454(23) &
+        t454(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  t889 <= unsigned'("100000000000000000") when t578(0) = '1' else t455(21 downto 4);
+  t890 <= unsigned'("011111111111111111") when t502(0) = '1' else t889;
+  t891 <= unsigned'("100000000000000000") when t579(0) = '1' else t456(21 downto 4);
+  t892 <= unsigned'("011111111111111111") when t503(0) = '1' else t891;
+  t893 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t892;
+  t894 <= unsigned'("100000000000000000") when t583(0) = '1' else t458(22 downto 5);
+  t895 <= unsigned'("011111111111111111") when t507(0) = '1' else t894;
+  t896 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t895;
+  t897 <= unsigned'("100000000000000000") when t580(0) = '1' else t459(20 downto 3);
+  t898 <= unsigned'("011111111111111111") when t504(0) = '1' else t897;
+  t899 <= unsigned'("100000000000000000") when t581(0) = '1' else t460(20 downto 3);
+  t900 <= unsigned'("011111111111111111") when t505(0) = '1' else t899;
+  t901 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t900;
+  t902 <= unsigned'("100000000000000000") when t582(0) = '1' else t457(22 downto 5);
+  t903 <= unsigned'("011111111111111111") when t506(0) = '1' else t902;
+  t904 <= unsigned'("1000000000000000") when t586(0) = '1' else t463(16 downto 1);
+  t905 <= unsigned'("1000000000000000") when t584(0) = '1' else t464(16 downto 1);
+  t906 <= unsigned'("0111111111111111") when t508(0) = '1' else t905;
+  t907 <= unsigned'("1000000000000000") when t585(0) = '1' else t465(20 downto 5);
+  t908 <= unsigned'("0111111111111111") when t509(0) = '1' else t907;
+  t909 <= cordic_s00_pos xor t595;
+  t910 <= cordic_s01_pos xor t596;
+  t911 <= cordic_s02_pos xor t597;
+  t912 <= cordic_s03_pos xor t598;
+  t913 <= cordic_s04_pos xor t599;
+  t914 <= cordic_s05_pos xor t600;
+  t915 <= cordic_s06_pos xor t601;
+  t916 <= cordic_s07_pos xor t602;
+  t917 <= cordic_s08_pos xor t603;
+  t918 <= cordic_s09_pos xor t604;
+  t919 <= cordic_s10_pos xor t605;
+  t920 <= cordic_s11_pos xor t606;
+  t921 <= cordic_s12_pos xor t607;
+  t922 <= cordic_s13_pos xor t608;
+  t923 <= cordic_s14_pos xor t609;
+  t924 <= cordic_s15_pos xor t610;
+  t925 <= cordic_s16_pos xor t611;
+  t926 <= cordic_s17_pos xor t612;
+  t927 <= cordic_s18_pos xor t614;
+  t928 <= "1" when word(57 downto 56) /= unsigned'("10") else "0";
+  t929 <= "1" when word(55 downto 55) /= cordic_rdy else "0";
+  t930 <= "1" when word(65 downto 65) /= arith_rdy else "0";
+  t931 <= "1" when word(67 downto 66) /= unsigned'("10") else "0";
+  t932 <= not unsigned'(0 => rd);
+  t933 <= not start_prev;
+  t934 <= not acked;
+  t935 <= unsigned'(0 => rd) or unsigned'(0 => wr);
+  t936 <= resize(r106, 2) or unsigned'(done_reg & "0");
+  t937 <= resize(t936, 3) or unsigned'(err_reg & "00");
+  t938 <= resize(t937, 8) or unsigned'(bus_err & "0000000");
+  t939 <= t929 or t930;
+  t940 <= t8 or t105;
+  t941 <= t185 when run(0) = '1' else unsigned'("0");
+  t942 <= v_wrist_margin(15 downto 15) when t2066(0) = '1' else unsigned'("0");
+  t943 <= v_shoulder_margin(15 downto 15) when t2066(0) = '1' else unsigned'("0");
+  t944 <= unsigned'("0000000000000001") when t2067(0) = '1' else t2;
+  t945 <= unsigned'("0000000010") when t939(0) = '1' else t2070;
+  t946 <= unsigned'("0000000011") when t2066(0) = '1' else
+      t945 when run(0) = '1' else
+      unsigned'("0000000000");
+  t947 <= unsigned'("0") when t140(0) = '1' else unsigned'("1");
+  t948 <= unsigned'("1") when t939(0) = '1' else t940;
+  t949 <= unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when t950(0) = '1' else
+      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when t951(0) = '1' else
+      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when t952(0) = '1' else
+      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when t953(0) = '1' else
+      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when t954(0) = '1' else
+      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when t955(0) = '1' else
+      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when t956(0) = '1' else
+      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when t957(0) = '1' else
+      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when t958(0) = '1' else
+      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when t959(0) = '1' else
+      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when t960(0) = '1' else
+      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when t961(0) = '1' else
+      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when t962(0) = '1' else
+      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when t963(0) = '1' else
+      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when t964(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when t965(0) = '1' else
+      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when t966(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when t967(0) = '1' else
+      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when t968(0) = '1' else
+      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when t969(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when t970(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when t971(0) = '1' else
+      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when t972(0) = '1' else
+      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when t973(0) = '1' else
+      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when t974(0) = '1' else
+      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when t975(0) = '1' else
+      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when t976(0) = '1' else
+      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when t977(0) = '1' else
+      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when t978(0) = '1' else
+      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when t979(0) = '1' else
+      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when t980(0) = '1' else
+      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when t981(0) = '1' else
+      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when t982(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when t983(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when t984(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when t985(0) = '1' else
+      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when t986(0) = '1' else
+      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when t987(0) = '1' else
+      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when t988(0) = '1' else
+      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when t989(0) = '1' else
+      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when t990(0) = '1' else
+      unsigned'("000000000001000110010000000000000000000000000000000100100100001001000011101") when t991(0) = '1' else
+      unsigned'("001111100101001010010000000000000000000000000000000000000000000000000000000") when t992(0) = '1' else
+      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when t993(0) = '1' else
+      unsigned'("101111010100000000000001001000010010001111110101000000000000000000000000000") when t994(0) = '1' else
+      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when t995(0) = '1' else
+      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when t996(0) = '1' else
+      unsigned'("000000000000000000001000011110000111100001011101000000000000000000000000000") when t997(0) = '1' else
+      unsigned'("101101110100000000000011111000101011001110111001000000000000000000000000000") when t998(0) = '1' else
+      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when t999(0) = '1' else
+      unsigned'("001110100100000000000000000000000000000000000000000000000000000000000000000") when t1000(0) = '1' else
+      unsigned'("101110110100000000001000010010000100100000101101000000000000000000000000000") when t1001(0) = '1' else
+      unsigned'("101100010100000000000001001000110100001111010111000000000000000000000000000") when t1002(0) = '1' else
+      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when t1003(0) = '1' else
+      unsigned'("001100100100000000000000000000000000000000000000000000000000000000000000000") when t1004(0) = '1' else
+      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when t1005(0) = '1' else
+      unsigned'("101101010100000000001000000110000001011111111101000000000000000000000000000") when t1006(0) = '1' else
+      unsigned'("101110010100000000000001001000011011001110010111000000000000000000000000000") when t1007(0) = '1' else
+      unsigned'("101011110100000000000001001000011010001110010111000100100011011100111001101") when t1008(0) = '1' else
+      unsigned'("001011000100000000000000000000000000000000000000000000000000000000000000000") when t1009(0) = '1' else
+      unsigned'("101010110100000000000001001010000011000111110011001100110010011000000110001") when t1010(0) = '1' else
+      unsigned'("101100110100000000000111011100010010011101111011001100110010010100000011001") when t1011(0) = '1' else
+      unsigned'("100110110100000000000001001010000000000111110011001100110010011100001001001") when t1012(0) = '1' else
+      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when t1013(0) = '1' else
+      unsigned'("101011010100101010110111111001111110011111001101000000000000000000000000000") when t1014(0) = '1' else
+      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when t1015(0) = '1' else
+      unsigned'("101001010100000000000111011000000111011001111001000000000000000000000000000") when t1016(0) = '1' else
+      unsigned'("100110010100000000000011001000001100001100011101000000000000000000000000000") when t1017(0) = '1' else
+      unsigned'("000111000100000000000111001100010010011100111011000000000000000000000000000") when t1018(0) = '1' else
+      unsigned'("001000100100000000000001001001111101000111110011000000000000000000000000000") when t1019(0) = '1' else
+      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when t1020(0) = '1' else
+      unsigned'("011110100100000000000000101100000110000001001001000000000000000000000000000") when t1021(0) = '1' else
+      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when t1022(0) = '1' else
+      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when t1023(0) = '1' else
+      unsigned'("000101100100000000000111010000000110011010001001000000000000000000000000000") when t1024(0) = '1' else
+      unsigned'("101000110100000000000001001000010010000000110101000000000000000000000000000") when t1025(0) = '1' else
+      unsigned'("100111110100000000000001001000011101001011100011000000000000000000000000000") when t1026(0) = '1' else
+      unsigned'("101001110100000000000001001000011100001011111111000000000000000000000000000") when t1027(0) = '1' else
+      unsigned'("100101010100011001010010110000100000001010001001000000000000000000000000000") when t1028(0) = '1' else
+      unsigned'("000101000100000000000001001001111010000111110011000000000000000000000000000") when t1029(0) = '1' else
+      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when t1030(0) = '1' else
+      unsigned'("100111010100000000000111000100010010011100011011000000000000000000000000000") when t1031(0) = '1' else
+      unsigned'("100100110100000100010000101000001000000000111001000000000000000000000000000") when t1032(0) = '1' else
+      unsigned'("100011110100000010010001001000100001001010010111000000000000000000000000000") when t1033(0) = '1' else
+      unsigned'("001100000100000000010110111000010010011011101011000000000000000000000000000") when t1034(0) = '1' else
+      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when t1035(0) = '1' else
+      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when t1036(0) = '1' else
+      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when t1037(0) = '1' else
+      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when t1038(0) = '1' else
+      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when t1039(0) = '1' else
+      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when t1040(0) = '1' else
+      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when t1041(0) = '1' else
+      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when t1042(0) = '1' else
+      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when t1043(0) = '1' else
+      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when t1044(0) = '1' else
+      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when t1045(0) = '1' else
+      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when t1046(0) = '1' else
+      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when t1047(0) = '1' else
+      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when t1048(0) = '1' else
+      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when t1049(0) = '1' else
+      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when t1050(0) = '1' else
+      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when t1051(0) = '1' else
+      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when t1052(0) = '1' else
+      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when t1053(0) = '1' else
+      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when t1054(0) = '1' else
+      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when t1055(0) = '1' else
+      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when t1056(0) = '1' else
+      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when t1057(0) = '1' else
+      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when t1058(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000000000000000000000000000000");
+  t950 <= "1" when rom_addr = unsigned'("10111001") else "0";
+  t951 <= "1" when rom_addr = unsigned'("10101101") else "0";
+  t952 <= "1" when rom_addr = unsigned'("10101011") else "0";
+  t953 <= "1" when rom_addr = unsigned'("10101001") else "0";
+  t954 <= "1" when rom_addr = unsigned'("10101000") else "0";
+  t955 <= "1" when rom_addr = unsigned'("10100111") else "0";
+  t956 <= "1" when rom_addr = unsigned'("10100110") else "0";
+  t957 <= "1" when rom_addr = unsigned'("10100100") else "0";
+  t958 <= "1" when rom_addr = unsigned'("10100011") else "0";
+  t959 <= "1" when rom_addr = unsigned'("10100010") else "0";
+  t960 <= "1" when rom_addr = unsigned'("10100001") else "0";
+  t961 <= "1" when rom_addr = unsigned'("10100000") else "0";
+  t962 <= "1" when rom_addr = unsigned'("10011111") else "0";
+  t963 <= "1" when rom_addr = unsigned'("10011110") else "0";
+  t964 <= "1" when rom_addr = unsigned'("10011101") else "0";
+  t965 <= "1" when rom_addr = unsigned'("10011100") else "0";
+  t966 <= "1" when rom_addr = unsigned'("10011011") else "0";
+  t967 <= "1" when rom_addr = unsigned'("10001111") else "0";
+  t968 <= "1" when rom_addr = unsigned'("10001110") else "0";
+  t969 <= "1" when rom_addr = unsigned'("10001101") else "0";
+  t970 <= "1" when rom_addr = unsigned'("10001010") else "0";
+  t971 <= "1" when rom_addr = unsigned'("10001001") else "0";
+  t972 <= "1" when rom_addr = unsigned'("10001000") else "0";
+  t973 <= "1" when rom_addr = unsigned'("10000110") else "0";
+  t974 <= "1" when rom_addr = unsigned'("10000101") else "0";
+  t975 <= "1" when rom_addr = unsigned'("10000100") else "0";
+  t976 <= "1" when rom_addr = unsigned'("10000011") else "0";
+  t977 <= "1" when rom_addr = unsigned'("10000010") else "0";
+  t978 <= "1" when rom_addr = unsigned'("10000001") else "0";
+  t979 <= "1" when rom_addr = unsigned'("10000000") else "0";
+  t980 <= "1" when rom_addr = unsigned'("01111111") else "0";
+  t981 <= "1" when rom_addr = unsigned'("01111110") else "0";
+  t982 <= "1" when rom_addr = unsigned'("01111101") else "0";
+  t983 <= "1" when rom_addr = unsigned'("01100111") else "0";
+  t984 <= "1" when rom_addr = unsigned'("01100110") else "0";
+  t985 <= "1" when rom_addr = unsigned'("01100101") else "0";
+  t986 <= "1" when rom_addr = unsigned'("01100100") else "0";
+  t987 <= "1" when rom_addr = unsigned'("01100000") else "0";
+  t988 <= "1" when rom_addr = unsigned'("01011111") else "0";
+  t989 <= "1" when rom_addr = unsigned'("01001010") else "0";
+  t990 <= "1" when rom_addr = unsigned'("01001000") else "0";
+  t991 <= "1" when rom_addr = unsigned'("01000111") else "0";
+  t992 <= "1" when rom_addr = unsigned'("01000110") else "0";
+  t993 <= "1" when rom_addr = unsigned'("01000101") else "0";
+  t994 <= "1" when rom_addr = unsigned'("01000010") else "0";
+  t995 <= "1" when rom_addr = unsigned'("01000001") else "0";
+  t996 <= "1" when rom_addr = unsigned'("01000000") else "0";
+  t997 <= "1" when rom_addr = unsigned'("00111110") else "0";
+  t998 <= "1" when rom_addr = unsigned'("00111101") else "0";
+  t999 <= "1" when rom_addr = unsigned'("00111100") else "0";
+  t1000 <= "1" when rom_addr = unsigned'("00111011") else "0";
+  t1001 <= "1" when rom_addr = unsigned'("00111001") else "0";
+  t1002 <= "1" when rom_addr = unsigned'("00111000") else "0";
+  t1003 <= "1" when rom_addr = unsigned'("00110111") else "0";
+  t1004 <= "1" when rom_addr = unsigned'("00110110") else "0";
+  t1005 <= "1" when rom_addr = unsigned'("00110101") else "0";
+  t1006 <= "1" when rom_addr = unsigned'("00110100") else "0";
+  t1007 <= "1" when rom_addr = unsigned'("00110011") else "0";
+  t1008 <= "1" when rom_addr = unsigned'("00110010") else "0";
+  t1009 <= "1" when rom_addr = unsigned'("00110001") else "0";
+  t1010 <= "1" when rom_addr = unsigned'("00110000") else "0";
+  t1011 <= "1" when rom_addr = unsigned'("00101111") else "0";
+  t1012 <= "1" when rom_addr = unsigned'("00101110") else "0";
+  t1013 <= "1" when rom_addr = unsigned'("00101101") else "0";
+  t1014 <= "1" when rom_addr = unsigned'("00101100") else "0";
+  t1015 <= "1" when rom_addr = unsigned'("00101011") else "0";
+  t1016 <= "1" when rom_addr = unsigned'("00101010") else "0";
+  t1017 <= "1" when rom_addr = unsigned'("00101001") else "0";
+  t1018 <= "1" when rom_addr = unsigned'("00101000") else "0";
+  t1019 <= "1" when rom_addr = unsigned'("00100111") else "0";
+  t1020 <= "1" when rom_addr = unsigned'("00100110") else "0";
+  t1021 <= "1" when rom_addr = unsigned'("00100101") else "0";
+  t1022 <= "1" when rom_addr = unsigned'("00100100") else "0";
+  t1023 <= "1" when rom_addr = unsigned'("00100011") else "0";
+  t1024 <= "1" when rom_addr = unsigned'("00100010") else "0";
+  t1025 <= "1" when rom_addr = unsigned'("00100001") else "0";
+  t1026 <= "1" when rom_addr = unsigned'("00100000") else "0";
+  t1027 <= "1" when rom_addr = unsigned'("00011111") else "0";
+  t1028 <= "1" when rom_addr = unsigned'("00011110") else "0";
+  t1029 <= "1" when rom_addr = unsigned'("00011101") else "0";
+  t1030 <= "1" when rom_addr = unsigned'("00011100") else "0";
+  t1031 <= "1" when rom_addr = unsigned'("00011011") else "0";
+  t1032 <= "1" when rom_addr = unsigned'("00011010") else "0";
+  t1033 <= "1" when rom_addr = unsigned'("00011001") else "0";
+  t1034 <= "1" when rom_addr = unsigned'("00011000") else "0";
+  t1035 <= "1" when rom_addr = unsigned'("00010111") else "0";
+  t1036 <= "1" when rom_addr = unsigned'("00010110") else "0";
+  t1037 <= "1" when rom_addr = unsigned'("00010101") else "0";
+  t1038 <= "1" when rom_addr = unsigned'("00010100") else "0";
+  t1039 <= "1" when rom_addr = unsigned'("00010011") else "0";
+  t1040 <= "1" when rom_addr = unsigned'("00010010") else "0";
+  t1041 <= "1" when rom_addr = unsigned'("00010001") else "0";
+  t1042 <= "1" when rom_addr = unsigned'("00010000") else "0";
+  t1043 <= "1" when rom_addr = unsigned'("00001111") else "0";
+  t1044 <= "1" when rom_addr = unsigned'("00001110") else "0";
+  t1045 <= "1" when rom_addr = unsigned'("00001101") else "0";
+  t1046 <= "1" when rom_addr = unsigned'("00001100") else "0";
+  t1047 <= "1" when rom_addr = unsigned'("00001011") else "0";
+  t1048 <= "1" when rom_addr = unsigned'("00001010") else "0";
+  t1049 <= "1" when rom_addr = unsigned'("00001001") else "0";
+  t1050 <= "1" when rom_addr = unsigned'("00001000") else "0";
+  t1051 <= "1" when rom_addr = unsigned'("00000111") else "0";
+  t1052 <= "1" when rom_addr = unsigned'("00000110") else "0";
+  t1053 <= "1" when rom_addr = unsigned'("00000101") else "0";
+  t1054 <= "1" when rom_addr = unsigned'("00000100") else "0";
+  t1055 <= "1" when rom_addr = unsigned'("00000011") else "0";
+  t1056 <= "1" when rom_addr = unsigned'("00000010") else "0";
+  t1057 <= "1" when rom_addr = unsigned'("00000001") else "0";
+  t1058 <= "1" when rom_addr = 0 else "0";
+  t1059 <= gdb_w(0 downto 0) when t1879(0) = '1' else unsigned'("0");
+  t1060 <= "1" when word(54 downto 47) = unsigned'("10001000") else "0";
+  t1061 <= "1" when word(54 downto 47) = unsigned'("10000111") else "0";
+  t1062 <= "1" when word(54 downto 47) = unsigned'("10000110") else "0";
+  t1063 <= "1" when word(54 downto 47) = unsigned'("10000101") else "0";
+  t1064 <= "1" when word(54 downto 47) = unsigned'("10000100") else "0";
+  t1065 <= "1" when word(54 downto 47) = unsigned'("10000011") else "0";
+  t1066 <= "1" when word(54 downto 47) = unsigned'("10000010") else "0";
+  t1067 <= "1" when word(54 downto 47) = unsigned'("10000001") else "0";
+  t1068 <= "1" when word(54 downto 47) = unsigned'("10000000") else "0";
+  t1069 <= "1" when word(54 downto 47) = unsigned'("01111111") else "0";
+  t1070 <= "1" when word(54 downto 47) = unsigned'("01111110") else "0";
+  t1071 <= "1" when word(54 downto 47) = unsigned'("01111101") else "0";
+  t1072 <= "1" when word(54 downto 47) = unsigned'("01111100") else "0";
+  t1073 <= "1" when word(54 downto 47) = unsigned'("01111011") else "0";
+  t1074 <= "1" when word(54 downto 47) = unsigned'("01111010") else "0";
+  t1075 <= "1" when word(54 downto 47) = unsigned'("01111001") else "0";
+  t1076 <= "1" when word(54 downto 47) = unsigned'("01111000") else "0";
+  t1077 <= "1" when word(54 downto 47) = unsigned'("01110111") else "0";
+  t1078 <= "1" when word(54 downto 47) = unsigned'("01110110") else "0";
+  t1079 <= "1" when word(54 downto 47) = unsigned'("01110101") else "0";
+  t1080 <= "1" when word(54 downto 47) = unsigned'("01110100") else "0";
+  t1081 <= "1" when word(54 downto 47) = unsigned'("01110011") else "0";
+  t1082 <= "1" when word(54 downto 47) = unsigned'("01110010") else "0";
+  t1083 <= "1" when word(54 downto 47) = unsigned'("01110001") else "0";
+  t1084 <= "1" when word(54 downto 47) = unsigned'("01110000") else "0";
+  t1085 <= "1" when word(54 downto 47) = unsigned'("01101111") else "0";
+  t1086 <= "1" when word(54 downto 47) = unsigned'("01101110") else "0";
+  t1087 <= "1" when word(54 downto 47) = unsigned'("01101101") else "0";
+  t1088 <= "1" when word(54 downto 47) = unsigned'("01101100") else "0";
+  t1089 <= "1" when word(54 downto 47) = unsigned'("01101011") else "0";
+  t1090 <= "1" when word(54 downto 47) = unsigned'("01101010") else "0";
+  t1091 <= "1" when word(54 downto 47) = unsigned'("01101001") else "0";
+  t1092 <= "1" when word(54 downto 47) = unsigned'("01101000") else "0";
+  t1093 <= "1" when word(54 downto 47) = unsigned'("01100111") else "0";
+  t1094 <= "1" when word(54 downto 47) = unsigned'("01100110") else "0";
+  t1095 <= "1" when word(54 downto 47) = unsigned'("01100101") else "0";
+  t1096 <= "1" when word(54 downto 47) = unsigned'("01100100") else "0";
+  t1097 <= "1" when word(54 downto 47) = unsigned'("01100011") else "0";
+  t1098 <= "1" when word(54 downto 47) = unsigned'("01100010") else "0";
+  t1099 <= "1" when word(54 downto 47) = unsigned'("01100001") else "0";
+  t1100 <= "1" when word(54 downto 47) = unsigned'("01100000") else "0";
+  t1101 <= "1" when word(54 downto 47) = unsigned'("01011111") else "0";
+  t1102 <= "1" when word(54 downto 47) = unsigned'("01011110") else "0";
+  t1103 <= "1" when word(54 downto 47) = unsigned'("01011101") else "0";
+  t1104 <= "1" when word(54 downto 47) = unsigned'("01011100") else "0";
+  t1105 <= "1" when word(54 downto 47) = unsigned'("01011011") else "0";
+  t1106 <= "1" when word(54 downto 47) = unsigned'("01011010") else "0";
+  t1107 <= "1" when word(54 downto 47) = unsigned'("01011001") else "0";
+  t1108 <= "1" when word(54 downto 47) = unsigned'("01011000") else "0";
+  t1109 <= "1" when word(54 downto 47) = unsigned'("01010111") else "0";
+  t1110 <= "1" when word(54 downto 47) = unsigned'("01010110") else "0";
+  t1111 <= "1" when word(54 downto 47) = unsigned'("01010101") else "0";
+  t1112 <= "1" when word(54 downto 47) = unsigned'("01010100") else "0";
+  t1113 <= "1" when word(54 downto 47) = unsigned'("01010011") else "0";
+  t1114 <= "1" when word(54 downto 47) = unsigned'("01010010") else "0";
+  t1115 <= "1" when word(54 downto 47) = unsigned'("01010001") else "0";
+  t1116 <= "1" when word(54 downto 47) = unsigned'("01010000") else "0";
+  t1117 <= "1" when word(54 downto 47) = unsigned'("01001111") else "0";
+  t1118 <= "1" when word(54 downto 47) = unsigned'("01001110") else "0";
+  t1119 <= "1" when word(54 downto 47) = unsigned'("01001101") else "0";
+  t1120 <= "1" when word(54 downto 47) = unsigned'("01001100") else "0";
+  t1121 <= "1" when word(54 downto 47) = unsigned'("01001011") else "0";
+  t1122 <= "1" when word(54 downto 47) = unsigned'("01001010") else "0";
+  t1123 <= "1" when word(54 downto 47) = unsigned'("01001001") else "0";
+  t1124 <= "1" when word(54 downto 47) = unsigned'("01001000") else "0";
+  t1125 <= "1" when word(54 downto 47) = unsigned'("01000111") else "0";
+  t1126 <= "1" when word(54 downto 47) = unsigned'("01000110") else "0";
+  t1127 <= "1" when word(54 downto 47) = unsigned'("01000101") else "0";
+  t1128 <= "1" when word(54 downto 47) = unsigned'("01000100") else "0";
+  t1129 <= "1" when word(54 downto 47) = unsigned'("01000011") else "0";
+  t1130 <= "1" when word(54 downto 47) = unsigned'("01000010") else "0";
+  t1131 <= "1" when word(54 downto 47) = unsigned'("01000001") else "0";
+  t1132 <= "1" when word(54 downto 47) = unsigned'("01000000") else "0";
+  t1133 <= "1" when word(54 downto 47) = unsigned'("00111111") else "0";
+  t1134 <= "1" when word(54 downto 47) = unsigned'("00111110") else "0";
+  t1135 <= "1" when word(54 downto 47) = unsigned'("00111101") else "0";
+  t1136 <= "1" when word(54 downto 47) = unsigned'("00111100") else "0";
+  t1137 <= "1" when word(54 downto 47) = unsigned'("00111011") else "0";
+  t1138 <= "1" when word(54 downto 47) = unsigned'("00111010") else "0";
+  t1139 <= "1" when word(54 downto 47) = unsigned'("00111001") else "0";
+  t1140 <= "1" when word(54 downto 47) = unsigned'("00111000") else "0";
+  t1141 <= "1" when word(54 downto 47) = unsigned'("00110111") else "0";
+  t1142 <= "1" when word(54 downto 47) = unsigned'("00110110") else "0";
+  t1143 <= "1" when word(54 downto 47) = unsigned'("00110101") else "0";
+  t1144 <= "1" when word(54 downto 47) = unsigned'("00110100") else "0";
+  t1145 <= "1" when word(54 downto 47) = unsigned'("00110011") else "0";
+  t1146 <= "1" when word(54 downto 47) = unsigned'("00110010") else "0";
+  t1147 <= "1" when word(54 downto 47) = unsigned'("00110001") else "0";
+  t1148 <= "1" when word(54 downto 47) = unsigned'("00110000") else "0";
+  t1149 <= "1" when word(54 downto 47) = unsigned'("00101111") else "0";
+  t1150 <= "1" when word(54 downto 47) = unsigned'("00101110") else "0";
+  t1151 <= "1" when word(54 downto 47) = unsigned'("00101101") else "0";
+  t1152 <= "1" when word(54 downto 47) = unsigned'("00101100") else "0";
+  t1153 <= "1" when word(54 downto 47) = unsigned'("00101011") else "0";
+  t1154 <= "1" when word(54 downto 47) = unsigned'("00101010") else "0";
+  t1155 <= "1" when word(54 downto 47) = unsigned'("00101001") else "0";
+  t1156 <= "1" when word(54 downto 47) = unsigned'("00101000") else "0";
+  t1157 <= "1" when word(54 downto 47) = unsigned'("00100111") else "0";
+  t1158 <= "1" when word(54 downto 47) = unsigned'("00100110") else "0";
+  t1159 <= "1" when word(54 downto 47) = unsigned'("00100101") else "0";
+  t1160 <= "1" when word(54 downto 47) = unsigned'("00100100") else "0";
+  t1161 <= "1" when word(54 downto 47) = unsigned'("00100011") else "0";
+  t1162 <= "1" when word(54 downto 47) = unsigned'("00100010") else "0";
+  t1163 <= "1" when word(54 downto 47) = unsigned'("00100001") else "0";
+  t1164 <= "1" when word(54 downto 47) = unsigned'("00100000") else "0";
+  t1165 <= "1" when word(54 downto 47) = unsigned'("00011111") else "0";
+  t1166 <= "1" when word(54 downto 47) = unsigned'("00011110") else "0";
+  t1167 <= "1" when word(54 downto 47) = unsigned'("00011101") else "0";
+  t1168 <= "1" when word(54 downto 47) = unsigned'("00011100") else "0";
+  t1169 <= "1" when word(54 downto 47) = unsigned'("00011011") else "0";
+  t1170 <= "1" when word(54 downto 47) = unsigned'("00011010") else "0";
+  t1171 <= "1" when word(54 downto 47) = unsigned'("00011001") else "0";
+  t1172 <= "1" when word(54 downto 47) = unsigned'("00011000") else "0";
+  t1173 <= "1" when word(54 downto 47) = unsigned'("00010111") else "0";
+  t1174 <= "1" when word(54 downto 47) = unsigned'("00010110") else "0";
+  t1175 <= "1" when word(54 downto 47) = unsigned'("00010101") else "0";
+  t1176 <= "1" when word(54 downto 47) = unsigned'("00010100") else "0";
+  t1177 <= "1" when word(54 downto 47) = unsigned'("00010011") else "0";
+  t1178 <= "1" when word(54 downto 47) = unsigned'("00010001") else "0";
+  t1179 <= "1" when word(54 downto 47) = unsigned'("00010000") else "0";
+  t1180 <= "1" when word(54 downto 47) = unsigned'("00001111") else "0";
+  t1181 <= "1" when word(54 downto 47) = unsigned'("00001110") else "0";
+  t1182 <= "1" when word(54 downto 47) = unsigned'("00001101") else "0";
+  t1183 <= "1" when word(54 downto 47) = unsigned'("00001100") else "0";
+  t1184 <= "1" when word(54 downto 47) = unsigned'("00001011") else "0";
+  t1185 <= "1" when word(54 downto 47) = unsigned'("00001010") else "0";
+  t1186 <= "1" when word(54 downto 47) = unsigned'("00001001") else "0";
+  t1187 <= "1" when word(54 downto 47) = unsigned'("00001000") else "0";
+  t1188 <= "1" when word(54 downto 47) = unsigned'("00000111") else "0";
+  t1189 <= "1" when word(54 downto 47) = unsigned'("00000110") else "0";
+  t1190 <= "1" when word(54 downto 47) = unsigned'("00000101") else "0";
+  t1191 <= "1" when word(54 downto 47) = unsigned'("00000100") else "0";
+  t1192 <= "1" when word(54 downto 47) = unsigned'("00000011") else "0";
+  t1193 <= "1" when word(54 downto 47) = unsigned'("00000010") else "0";
+  t1194 <= "1" when word(54 downto 47) = unsigned'("00000001") else "0";
+  t1195 <= "1" when word(54 downto 47) = 0 else "0";
+  t1196 <= "1" when word(46 downto 39) = unsigned'("10001000") else "0";
+  t1197 <= "1" when word(46 downto 39) = unsigned'("10000111") else "0";
+  t1198 <= "1" when word(46 downto 39) = unsigned'("10000110") else "0";
+  t1199 <= "1" when word(46 downto 39) = unsigned'("10000101") else "0";
+  t1200 <= "1" when word(46 downto 39) = unsigned'("10000100") else "0";
+  t1201 <= "1" when word(46 downto 39) = unsigned'("10000011") else "0";
+  t1202 <= "1" when word(46 downto 39) = unsigned'("10000010") else "0";
+  t1203 <= "1" when word(46 downto 39) = unsigned'("10000001") else "0";
+  t1204 <= "1" when word(46 downto 39) = unsigned'("10000000") else "0";
+  t1205 <= "1" when word(46 downto 39) = unsigned'("01111111") else "0";
+  t1206 <= "1" when word(46 downto 39) = unsigned'("01111110") else "0";
+  t1207 <= "1" when word(46 downto 39) = unsigned'("01111101") else "0";
+  t1208 <= "1" when word(46 downto 39) = unsigned'("01111100") else "0";
+  t1209 <= "1" when word(46 downto 39) = unsigned'("01111011") else "0";
+  t1210 <= "1" when word(46 downto 39) = unsigned'("01111010") else "0";
+  t1211 <= "1" when word(46 downto 39) = unsigned'("01111001") else "0";
+  t1212 <= "1" when word(46 downto 39) = unsigned'("01111000") else "0";
+  t1213 <= "1" when word(46 downto 39) = unsigned'("01110111") else "0";
+  t1214 <= "1" when word(46 downto 39) = unsigned'("01110110") else "0";
+  t1215 <= "1" when word(46 downto 39) = unsigned'("01110101") else "0";
+  t1216 <= "1" when word(46 downto 39) = unsigned'("01110100") else "0";
+  t1217 <= "1" when word(46 downto 39) = unsigned'("01110011") else "0";
+  t1218 <= "1" when word(46 downto 39) = unsigned'("01110010") else "0";
+  t1219 <= "1" when word(46 downto 39) = unsigned'("01110001") else "0";
+  t1220 <= "1" when word(46 downto 39) = unsigned'("01110000") else "0";
+  t1221 <= "1" when word(46 downto 39) = unsigned'("01101111") else "0";
+  t1222 <= "1" when word(46 downto 39) = unsigned'("01101110") else "0";
+  t1223 <= "1" when word(46 downto 39) = unsigned'("01101101") else "0";
+  t1224 <= "1" when word(46 downto 39) = unsigned'("01101100") else "0";
+  t1225 <= "1" when word(46 downto 39) = unsigned'("01101011") else "0";
+  t1226 <= "1" when word(46 downto 39) = unsigned'("01101010") else "0";
+  t1227 <= "1" when word(46 downto 39) = unsigned'("01101001") else "0";
+  t1228 <= "1" when word(46 downto 39) = unsigned'("01101000") else "0";
+  t1229 <= "1" when word(46 downto 39) = unsigned'("01100111") else "0";
+  t1230 <= "1" when word(46 downto 39) = unsigned'("01100110") else "0";
+  t1231 <= "1" when word(46 downto 39) = unsigned'("01100101") else "0";
+  t1232 <= "1" when word(46 downto 39) = unsigned'("01100100") else "0";
+  t1233 <= "1" when word(46 downto 39) = unsigned'("01100011") else "0";
+  t1234 <= "1" when word(46 downto 39) = unsigned'("01100010") else "0";
+  t1235 <= "1" when word(46 downto 39) = unsigned'("01100001") else "0";
+  t1236 <= "1" when word(46 downto 39) = unsigned'("01100000") else "0";
+  t1237 <= "1" when word(46 downto 39) = unsigned'("01011111") else "0";
+  t1238 <= "1" when word(46 downto 39) = unsigned'("01011110") else "0";
+  t1239 <= "1" when word(46 downto 39) = unsigned'("01011101") else "0";
+  t1240 <= "1" when word(46 downto 39) = unsigned'("01011100") else "0";
+  t1241 <= "1" when word(46 downto 39) = unsigned'("01011011") else "0";
+  t1242 <= "1" when word(46 downto 39) = unsigned'("01011010") else "0";
+  t1243 <= "1" when word(46 downto 39) = unsigned'("01011001") else "0";
+  t1244 <= "1" when word(46 downto 39) = unsigned'("01011000") else "0";
+  t1245 <= "1" when word(46 downto 39) = unsigned'("01010111") else "0";
+  t1246 <= "1" when word(46 downto 39) = unsigned'("01010110") else "0";
+  t1247 <= "1" when word(46 downto 39) = unsigned'("01010101") else "0";
+  t1248 <= "1" when word(46 downto 39) = unsigned'("01010100") else "0";
+  t1249 <= "1" when word(46 downto 39) = unsigned'("01010011") else "0";
+  t1250 <= "1" when word(46 downto 39) = unsigned'("01010010") else "0";
+  t1251 <= "1" when word(46 downto 39) = unsigned'("01010001") else "0";
+  t1252 <= "1" when word(46 downto 39) = unsigned'("01010000") else "0";
+  t1253 <= "1" when word(46 downto 39) = unsigned'("01001111") else "0";
+  t1254 <= "1" when word(46 downto 39) = unsigned'("01001110") else "0";
+  t1255 <= "1" when word(46 downto 39) = unsigned'("01001101") else "0";
+  t1256 <= "1" when word(46 downto 39) = unsigned'("01001100") else "0";
+  t1257 <= "1" when word(46 downto 39) = unsigned'("01001011") else "0";
+  t1258 <= "1" when word(46 downto 39) = unsigned'("01001010") else "0";
+  t1259 <= "1" when word(46 downto 39) = unsigned'("01001001") else "0";
+  t1260 <= "1" when word(46 downto 39) = unsigned'("01001000") else "0";
+  t1261 <= "1" when word(46 downto 39) = unsigned'("01000111") else "0";
+  t1262 <= "1" when word(46 downto 39) = unsigned'("01000110") else "0";
+  t1263 <= "1" when word(46 downto 39) = unsigned'("01000101") else "0";
+  t1264 <= "1" when word(46 downto 39) = unsigned'("01000100") else "0";
+  t1265 <= "1" when word(46 downto 39) = unsigned'("01000011") else "0";
+  t1266 <= "1" when word(46 downto 39) = unsigned'("01000010") else "0";
+  t1267 <= "1" when word(46 downto 39) = unsigned'("01000001") else "0";
+  t1268 <= "1" when word(46 downto 39) = unsigned'("01000000") else "0";
+  t1269 <= "1" when word(46 downto 39) = unsigned'("00111111") else "0";
+  t1270 <= "1" when word(46 downto 39) = unsigned'("00111110") else "0";
+  t1271 <= "1" when word(46 downto 39) = unsigned'("00111101") else "0";
+  t1272 <= "1" when word(46 downto 39) = unsigned'("00111100") else "0";
+  t1273 <= "1" when word(46 downto 39) = unsigned'("00111011") else "0";
+  t1274 <= "1" when word(46 downto 39) = unsigned'("00111010") else "0";
+  t1275 <= "1" when word(46 downto 39) = unsigned'("00111001") else "0";
+  t1276 <= "1" when word(46 downto 39) = unsigned'("00111000") else "0";
+  t1277 <= "1" when word(46 downto 39) = unsigned'("00110111") else "0";
+  t1278 <= "1" when word(46 downto 39) = unsigned'("00110110") else "0";
+  t1279 <= "1" when word(46 downto 39) = unsigned'("00110101") else "0";
+  t1280 <= "1" when word(46 downto 39) = unsigned'("00110100") else "0";
+  t1281 <= "1" when word(46 downto 39) = unsigned'("00110011") else "0";
+  t1282 <= "1" when word(46 downto 39) = unsigned'("00110010") else "0";
+  t1283 <= "1" when word(46 downto 39) = unsigned'("00110001") else "0";
+  t1284 <= "1" when word(46 downto 39) = unsigned'("00110000") else "0";
+  t1285 <= "1" when word(46 downto 39) = unsigned'("00101111") else "0";
+  t1286 <= "1" when word(46 downto 39) = unsigned'("00101110") else "0";
+  t1287 <= "1" when word(46 downto 39) = unsigned'("00101101") else "0";
+  t1288 <= "1" when word(46 downto 39) = unsigned'("00101100") else "0";
+  t1289 <= "1" when word(46 downto 39) = unsigned'("00101011") else "0";
+  t1290 <= "1" when word(46 downto 39) = unsigned'("00101010") else "0";
+  t1291 <= "1" when word(46 downto 39) = unsigned'("00101001") else "0";
+  t1292 <= "1" when word(46 downto 39) = unsigned'("00101000") else "0";
+  t1293 <= "1" when word(46 downto 39) = unsigned'("00100111") else "0";
+  t1294 <= "1" when word(46 downto 39) = unsigned'("00100110") else "0";
+  t1295 <= "1" when word(46 downto 39) = unsigned'("00100101") else "0";
+  t1296 <= "1" when word(46 downto 39) = unsigned'("00100100") else "0";
+  t1297 <= "1" when word(46 downto 39) = unsigned'("00100011") else "0";
+  t1298 <= "1" when word(46 downto 39) = unsigned'("00100010") else "0";
+  t1299 <= "1" when word(46 downto 39) = unsigned'("00100001") else "0";
+  t1300 <= "1" when word(46 downto 39) = unsigned'("00100000") else "0";
+  t1301 <= "1" when word(46 downto 39) = unsigned'("00011111") else "0";
+  t1302 <= "1" when word(46 downto 39) = unsigned'("00011110") else "0";
+  t1303 <= "1" when word(46 downto 39) = unsigned'("00011101") else "0";
+  t1304 <= "1" when word(46 downto 39) = unsigned'("00011100") else "0";
+  t1305 <= "1" when word(46 downto 39) = unsigned'("00011011") else "0";
+  t1306 <= "1" when word(46 downto 39) = unsigned'("00011010") else "0";
+  t1307 <= "1" when word(46 downto 39) = unsigned'("00011001") else "0";
+  t1308 <= "1" when word(46 downto 39) = unsigned'("00011000") else "0";
+  t1309 <= "1" when word(46 downto 39) = unsigned'("00010111") else "0";
+  t1310 <= "1" when word(46 downto 39) = unsigned'("00010110") else "0";
+  t1311 <= "1" when word(46 downto 39) = unsigned'("00010101") else "0";
+  t1312 <= "1" when word(46 downto 39) = unsigned'("00010100") else "0";
+  t1313 <= "1" when word(46 downto 39) = unsigned'("00010011") else "0";
+  t1314 <= "1" when word(46 downto 39) = unsigned'("00010001") else "0";
+  t1315 <= "1" when word(46 downto 39) = unsigned'("00010000") else "0";
+  t1316 <= "1" when word(46 downto 39) = unsigned'("00001111") else "0";
+  t1317 <= "1" when word(46 downto 39) = unsigned'("00001110") else "0";
+  t1318 <= "1" when word(46 downto 39) = unsigned'("00001101") else "0";
+  t1319 <= "1" when word(46 downto 39) = unsigned'("00001100") else "0";
+  t1320 <= "1" when word(46 downto 39) = unsigned'("00001011") else "0";
+  t1321 <= "1" when word(46 downto 39) = unsigned'("00001010") else "0";
+  t1322 <= "1" when word(46 downto 39) = unsigned'("00001001") else "0";
+  t1323 <= "1" when word(46 downto 39) = unsigned'("00001000") else "0";
+  t1324 <= "1" when word(46 downto 39) = unsigned'("00000111") else "0";
+  t1325 <= "1" when word(46 downto 39) = unsigned'("00000110") else "0";
+  t1326 <= "1" when word(46 downto 39) = unsigned'("00000101") else "0";
+  t1327 <= "1" when word(46 downto 39) = unsigned'("00000100") else "0";
+  t1328 <= "1" when word(46 downto 39) = unsigned'("00000011") else "0";
+  t1329 <= "1" when word(46 downto 39) = unsigned'("00000010") else "0";
+  t1330 <= "1" when word(46 downto 39) = unsigned'("00000001") else "0";
+  t1331 <= "1" when word(46 downto 39) = 0 else "0";
+  t1332 <= "1" when word(38 downto 31) = unsigned'("10001000") else "0";
+  t1333 <= "1" when word(38 downto 31) = unsigned'("10000111") else "0";
+  t1334 <= "1" when word(38 downto 31) = unsigned'("10000110") else "0";
+  t1335 <= "1" when word(38 downto 31) = unsigned'("10000101") else "0";
+  t1336 <= "1" when word(38 downto 31) = unsigned'("10000100") else "0";
+  t1337 <= "1" when word(38 downto 31) = unsigned'("10000011") else "0";
+  t1338 <= "1" when word(38 downto 31) = unsigned'("10000010") else "0";
+  t1339 <= "1" when word(38 downto 31) = unsigned'("10000001") else "0";
+  t1340 <= "1" when word(38 downto 31) = unsigned'("10000000") else "0";
+  t1341 <= "1" when word(38 downto 31) = unsigned'("01111111") else "0";
+  t1342 <= "1" when word(38 downto 31) = unsigned'("01111110") else "0";
+  t1343 <= "1" when word(38 downto 31) = unsigned'("01111101") else "0";
+  t1344 <= "1" when word(38 downto 31) = unsigned'("01111100") else "0";
+  t1345 <= "1" when word(38 downto 31) = unsigned'("01111011") else "0";
+  t1346 <= "1" when word(38 downto 31) = unsigned'("01111010") else "0";
+  t1347 <= "1" when word(38 downto 31) = unsigned'("01111001") else "0";
+  t1348 <= "1" when word(38 downto 31) = unsigned'("01111000") else "0";
+  t1349 <= "1" when word(38 downto 31) = unsigned'("01110111") else "0";
+  t1350 <= "1" when word(38 downto 31) = unsigned'("01110110") else "0";
+  t1351 <= "1" when word(38 downto 31) = unsigned'("01110101") else "0";
+  t1352 <= "1" when word(38 downto 31) = unsigned'("01110100") else "0";
+  t1353 <= "1" when word(38 downto 31) = unsigned'("01110011") else "0";
+  t1354 <= "1" when word(38 downto 31) = unsigned'("01110010") else "0";
+  t1355 <= "1" when word(38 downto 31) = unsigned'("01110001") else "0";
+  t1356 <= "1" when word(38 downto 31) = unsigned'("01110000") else "0";
+  t1357 <= "1" when word(38 downto 31) = unsigned'("01101111") else "0";
+  t1358 <= "1" when word(38 downto 31) = unsigned'("01101110") else "0";
+  t1359 <= "1" when word(38 downto 31) = unsigned'("01101101") else "0";
+  t1360 <= "1" when word(38 downto 31) = unsigned'("01101100") else "0";
+  t1361 <= "1" when word(38 downto 31) = unsigned'("01101011") else "0";
+  t1362 <= "1" when word(38 downto 31) = unsigned'("01101010") else "0";
+  t1363 <= "1" when word(38 downto 31) = unsigned'("01101001") else "0";
+  t1364 <= "1" when word(38 downto 31) = unsigned'("01101000") else "0";
+  t1365 <= "1" when word(38 downto 31) = unsigned'("01100111") else "0";
+  t1366 <= "1" when word(38 downto 31) = unsigned'("01100110") else "0";
+  t1367 <= "1" when word(38 downto 31) = unsigned'("01100101") else "0";
+  t1368 <= "1" when word(38 downto 31) = unsigned'("01100100") else "0";
+  t1369 <= "1" when word(38 downto 31) = unsigned'("01100011") else "0";
+  t1370 <= "1" when word(38 downto 31) = unsigned'("01100010") else "0";
+  t1371 <= "1" when word(38 downto 31) = unsigned'("01100001") else "0";
+  t1372 <= "1" when word(38 downto 31) = unsigned'("01100000") else "0";
+  t1373 <= "1" when word(38 downto 31) = unsigned'("01011111") else "0";
+  t1374 <= "1" when word(38 downto 31) = unsigned'("01011110") else "0";
+  t1375 <= "1" when word(38 downto 31) = unsigned'("01011101") else "0";
+  t1376 <= "1" when word(38 downto 31) = unsigned'("01011100") else "0";
+  t1377 <= "1" when word(38 downto 31) = unsigned'("01011011") else "0";
+  t1378 <= "1" when word(38 downto 31) = unsigned'("01011010") else "0";
+  t1379 <= "1" when word(38 downto 31) = unsigned'("01011001") else "0";
+  t1380 <= "1" when word(38 downto 31) = unsigned'("01011000") else "0";
+  t1381 <= "1" when word(38 downto 31) = unsigned'("01010111") else "0";
+  t1382 <= "1" when word(38 downto 31) = unsigned'("01010110") else "0";
+  t1383 <= "1" when word(38 downto 31) = unsigned'("01010101") else "0";
+  t1384 <= "1" when word(38 downto 31) = unsigned'("01010100") else "0";
+  t1385 <= "1" when word(38 downto 31) = unsigned'("01010011") else "0";
+  t1386 <= "1" when word(38 downto 31) = unsigned'("01010010") else "0";
+  t1387 <= "1" when word(38 downto 31) = unsigned'("01010001") else "0";
+  t1388 <= "1" when word(38 downto 31) = unsigned'("01010000") else "0";
+  t1389 <= "1" when word(38 downto 31) = unsigned'("01001111") else "0";
+  t1390 <= "1" when word(38 downto 31) = unsigned'("01001110") else "0";
+  t1391 <= "1" when word(38 downto 31) = unsigned'("01001101") else "0";
+  t1392 <= "1" when word(38 downto 31) = unsigned'("01001100") else "0";
+  t1393 <= "1" when word(38 downto 31) = unsigned'("01001011") else "0";
+  t1394 <= "1" when word(38 downto 31) = unsigned'("01001010") else "0";
+  t1395 <= "1" when word(38 downto 31) = unsigned'("01001001") else "0";
+  t1396 <= "1" when word(38 downto 31) = unsigned'("01001000") else "0";
+  t1397 <= "1" when word(38 downto 31) = unsigned'("01000111") else "0";
+  t1398 <= "1" when word(38 downto 31) = unsigned'("01000110") else "0";
+  t1399 <= "1" when word(38 downto 31) = unsigned'("01000101") else "0";
+  t1400 <= "1" when word(38 downto 31) = unsigned'("01000100") else "0";
+  t1401 <= "1" when word(38 downto 31) = unsigned'("01000011") else "0";
+  t1402 <= "1" when word(38 downto 31) = unsigned'("01000010") else "0";
+  t1403 <= "1" when word(38 downto 31) = unsigned'("01000001") else "0";
+  t1404 <= "1" when word(38 downto 31) = unsigned'("01000000") else "0";
+  t1405 <= "1" when word(38 downto 31) = unsigned'("00111111") else "0";
+  t1406 <= "1" when word(38 downto 31) = unsigned'("00111110") else "0";
+  t1407 <= "1" when word(38 downto 31) = unsigned'("00111101") else "0";
+  t1408 <= "1" when word(38 downto 31) = unsigned'("00111100") else "0";
+  t1409 <= "1" when word(38 downto 31) = unsigned'("00111011") else "0";
+  t1410 <= "1" when word(38 downto 31) = unsigned'("00111010") else "0";
+  t1411 <= "1" when word(38 downto 31) = unsigned'("00111001") else "0";
+  t1412 <= "1" when word(38 downto 31) = unsigned'("00111000") else "0";
+  t1413 <= "1" when word(38 downto 31) = unsigned'("00110111") else "0";
+  t1414 <= "1" when word(38 downto 31) = unsigned'("00110110") else "0";
+  t1415 <= "1" when word(38 downto 31) = unsigned'("00110101") else "0";
+  t1416 <= "1" when word(38 downto 31) = unsigned'("00110100") else "0";
+  t1417 <= "1" when word(38 downto 31) = unsigned'("00110011") else "0";
+  t1418 <= "1" when word(38 downto 31) = unsigned'("00110010") else "0";
+  t1419 <= "1" when word(38 downto 31) = unsigned'("00110001") else "0";
+  t1420 <= "1" when word(38 downto 31) = unsigned'("00110000") else "0";
+  t1421 <= "1" when word(38 downto 31) = unsigned'("00101111") else "0";
+  t1422 <= "1" when word(38 downto 31) = unsigned'("00101110") else "0";
+  t1423 <= "1" when word(38 downto 31) = unsigned'("00101101") else "0";
+  t1424 <= "1" when word(38 downto 31) = unsigned'("00101100") else "0";
+  t1425 <= "1" when word(38 downto 31) = unsigned'("00101011") else "0";
+  t1426 <= "1" when word(38 downto 31) = unsigned'("00101010") else "0";
+  t1427 <= "1" when word(38 downto 31) = unsigned'("00101001") else "0";
+  t1428 <= "1" when word(38 downto 31) = unsigned'("00101000") else "0";
+  t1429 <= "1" when word(38 downto 31) = unsigned'("00100111") else "0";
+  t1430 <= "1" when word(38 downto 31) = unsigned'("00100110") else "0";
+  t1431 <= "1" when word(38 downto 31) = unsigned'("00100101") else "0";
+  t1432 <= "1" when word(38 downto 31) = unsigned'("00100100") else "0";
+  t1433 <= "1" when word(38 downto 31) = unsigned'("00100011") else "0";
+  t1434 <= "1" when word(38 downto 31) = unsigned'("00100010") else "0";
+  t1435 <= "1" when word(38 downto 31) = unsigned'("00100001") else "0";
+  t1436 <= "1" when word(38 downto 31) = unsigned'("00100000") else "0";
+  t1437 <= "1" when word(38 downto 31) = unsigned'("00011111") else "0";
+  t1438 <= "1" when word(38 downto 31) = unsigned'("00011110") else "0";
+  t1439 <= "1" when word(38 downto 31) = unsigned'("00011101") else "0";
+  t1440 <= "1" when word(38 downto 31) = unsigned'("00011100") else "0";
+  t1441 <= "1" when word(38 downto 31) = unsigned'("00011011") else "0";
+  t1442 <= "1" when word(38 downto 31) = unsigned'("00011010") else "0";
+  t1443 <= "1" when word(38 downto 31) = unsigned'("00011001") else "0";
+  t1444 <= "1" when word(38 downto 31) = unsigned'("00011000") else "0";
+  t1445 <= "1" when word(38 downto 31) = unsigned'("00010111") else "0";
+  t1446 <= "1" when word(38 downto 31) = unsigned'("00010110") else "0";
+  t1447 <= "1" when word(38 downto 31) = unsigned'("00010101") else "0";
+  t1448 <= "1" when word(38 downto 31) = unsigned'("00010100") else "0";
+  t1449 <= "1" when word(38 downto 31) = unsigned'("00010011") else "0";
+  t1450 <= "1" when word(38 downto 31) = unsigned'("00010001") else "0";
+  t1451 <= "1" when word(38 downto 31) = unsigned'("00010000") else "0";
+  t1452 <= "1" when word(38 downto 31) = unsigned'("00001111") else "0";
+  t1453 <= "1" when word(38 downto 31) = unsigned'("00001110") else "0";
+  t1454 <= "1" when word(38 downto 31) = unsigned'("00001101") else "0";
+  t1455 <= "1" when word(38 downto 31) = unsigned'("00001100") else "0";
+  t1456 <= "1" when word(38 downto 31) = unsigned'("00001011") else "0";
+  t1457 <= "1" when word(38 downto 31) = unsigned'("00001010") else "0";
+  t1458 <= "1" when word(38 downto 31) = unsigned'("00001001") else "0";
+  t1459 <= "1" when word(38 downto 31) = unsigned'("00001000") else "0";
+  t1460 <= "1" when word(38 downto 31) = unsigned'("00000111") else "0";
+  t1461 <= "1" when word(38 downto 31) = unsigned'("00000110") else "0";
+  t1462 <= "1" when word(38 downto 31) = unsigned'("00000101") else "0";
+  t1463 <= "1" when word(38 downto 31) = unsigned'("00000100") else "0";
+  t1464 <= "1" when word(38 downto 31) = unsigned'("00000011") else "0";
+  t1465 <= "1" when word(38 downto 31) = unsigned'("00000010") else "0";
+  t1466 <= "1" when word(38 downto 31) = unsigned'("00000001") else "0";
+  t1467 <= "1" when word(38 downto 31) = 0 else "0";
+  t1468 <= "1" when word(26 downto 19) = unsigned'("10001000") else "0";
+  t1469 <= "1" when word(26 downto 19) = unsigned'("10000111") else "0";
+  t1470 <= "1" when word(26 downto 19) = unsigned'("10000110") else "0";
+  t1471 <= "1" when word(26 downto 19) = unsigned'("10000101") else "0";
+  t1472 <= "1" when word(26 downto 19) = unsigned'("10000100") else "0";
+  t1473 <= "1" when word(26 downto 19) = unsigned'("10000011") else "0";
+  t1474 <= "1" when word(26 downto 19) = unsigned'("10000010") else "0";
+  t1475 <= "1" when word(26 downto 19) = unsigned'("10000001") else "0";
+  t1476 <= "1" when word(26 downto 19) = unsigned'("10000000") else "0";
+  t1477 <= "1" when word(26 downto 19) = unsigned'("01111111") else "0";
+  t1478 <= "1" when word(26 downto 19) = unsigned'("01111110") else "0";
+  t1479 <= "1" when word(26 downto 19) = unsigned'("01111101") else "0";
+  t1480 <= "1" when word(26 downto 19) = unsigned'("01111100") else "0";
+  t1481 <= "1" when word(26 downto 19) = unsigned'("01111011") else "0";
+  t1482 <= "1" when word(26 downto 19) = unsigned'("01111010") else "0";
+  t1483 <= "1" when word(26 downto 19) = unsigned'("01111001") else "0";
+  t1484 <= "1" when word(26 downto 19) = unsigned'("01111000") else "0";
+  t1485 <= "1" when word(26 downto 19) = unsigned'("01110111") else "0";
+  t1486 <= "1" when word(26 downto 19) = unsigned'("01110110") else "0";
+  t1487 <= "1" when word(26 downto 19) = unsigned'("01110101") else "0";
+  t1488 <= "1" when word(26 downto 19) = unsigned'("01110100") else "0";
+  t1489 <= "1" when word(26 downto 19) = unsigned'("01110011") else "0";
+  t1490 <= "1" when word(26 downto 19) = unsigned'("01110010") else "0";
+  t1491 <= "1" when word(26 downto 19) = unsigned'("01110001") else "0";
+  t1492 <= "1" when word(26 downto 19) = unsigned'("01110000") else "0";
+  t1493 <= "1" when word(26 downto 19) = unsigned'("01101111") else "0";
+  t1494 <= "1" when word(26 downto 19) = unsigned'("01101110") else "0";
+  t1495 <= "1" when word(26 downto 19) = unsigned'("01101101") else "0";
+  t1496 <= "1" when word(26 downto 19) = unsigned'("01101100") else "0";
+  t1497 <= "1" when word(26 downto 19) = unsigned'("01101011") else "0";
+  t1498 <= "1" when word(26 downto 19) = unsigned'("01101010") else "0";
+  t1499 <= "1" when word(26 downto 19) = unsigned'("01101001") else "0";
+  t1500 <= "1" when word(26 downto 19) = unsigned'("01101000") else "0";
+  t1501 <= "1" when word(26 downto 19) = unsigned'("01100111") else "0";
+  t1502 <= "1" when word(26 downto 19) = unsigned'("01100110") else "0";
+  t1503 <= "1" when word(26 downto 19) = unsigned'("01100101") else "0";
+  t1504 <= "1" when word(26 downto 19) = unsigned'("01100100") else "0";
+  t1505 <= "1" when word(26 downto 19) = unsigned'("01100011") else "0";
+  t1506 <= "1" when word(26 downto 19) = unsigned'("01100010") else "0";
+  t1507 <= "1" when word(26 downto 19) = unsigned'("01100001") else "0";
+  t1508 <= "1" when word(26 downto 19) = unsigned'("01100000") else "0";
+  t1509 <= "1" when word(26 downto 19) = unsigned'("01011111") else "0";
+  t1510 <= "1" when word(26 downto 19) = unsigned'("01011110") else "0";
+  t1511 <= "1" when word(26 downto 19) = unsigned'("01011101") else "0";
+  t1512 <= "1" when word(26 downto 19) = unsigned'("01011100") else "0";
+  t1513 <= "1" when word(26 downto 19) = unsigned'("01011011") else "0";
+  t1514 <= "1" when word(26 downto 19) = unsigned'("01011010") else "0";
+  t1515 <= "1" when word(26 downto 19) = unsigned'("01011001") else "0";
+  t1516 <= "1" when word(26 downto 19) = unsigned'("01011000") else "0";
+  t1517 <= "1" when word(26 downto 19) = unsigned'("01010111") else "0";
+  t1518 <= "1" when word(26 downto 19) = unsigned'("01010110") else "0";
+  t1519 <= "1" when word(26 downto 19) = unsigned'("01010101") else "0";
+  t1520 <= "1" when word(26 downto 19) = unsigned'("01010100") else "0";
+  t1521 <= "1" when word(26 downto 19) = unsigned'("01010011") else "0";
+  t1522 <= "1" when word(26 downto 19) = unsigned'("01010010") else "0";
+  t1523 <= "1" when word(26 downto 19) = unsigned'("01010001") else "0";
+  t1524 <= "1" when word(26 downto 19) = unsigned'("01010000") else "0";
+  t1525 <= "1" when word(26 downto 19) = unsigned'("01001111") else "0";
+  t1526 <= "1" when word(26 downto 19) = unsigned'("01001110") else "0";
+  t1527 <= "1" when word(26 downto 19) = unsigned'("01001101") else "0";
+  t1528 <= "1" when word(26 downto 19) = unsigned'("01001100") else "0";
+  t1529 <= "1" when word(26 downto 19) = unsigned'("01001011") else "0";
+  t1530 <= "1" when word(26 downto 19) = unsigned'("01001010") else "0";
+  t1531 <= "1" when word(26 downto 19) = unsigned'("01001001") else "0";
+  t1532 <= "1" when word(26 downto 19) = unsigned'("01001000") else "0";
+  t1533 <= "1" when word(26 downto 19) = unsigned'("01000111") else "0";
+  t1534 <= "1" when word(26 downto 19) = unsigned'("01000110") else "0";
+  t1535 <= "1" when word(26 downto 19) = unsigned'("01000101") else "0";
+  t1536 <= "1" when word(26 downto 19) = unsigned'("01000100") else "0";
+  t1537 <= "1" when word(26 downto 19) = unsigned'("01000011") else "0";
+  t1538 <= "1" when word(26 downto 19) = unsigned'("01000010") else "0";
+  t1539 <= "1" when word(26 downto 19) = unsigned'("01000001") else "0";
+  t1540 <= "1" when word(26 downto 19) = unsigned'("01000000") else "0";
+  t1541 <= "1" when word(26 downto 19) = unsigned'("00111111") else "0";
+  t1542 <= "1" when word(26 downto 19) = unsigned'("00111110") else "0";
+  t1543 <= "1" when word(26 downto 19) = unsigned'("00111101") else "0";
+  t1544 <= "1" when word(26 downto 19) = unsigned'("00111100") else "0";
+  t1545 <= "1" when word(26 downto 19) = unsigned'("00111011") else "0";
+  t1546 <= "1" when word(26 downto 19) = unsigned'("00111010") else "0";
+  t1547 <= "1" when word(26 downto 19) = unsigned'("00111001") else "0";
+  t1548 <= "1" when word(26 downto 19) = unsigned'("00111000") else "0";
+  t1549 <= "1" when word(26 downto 19) = unsigned'("00110111") else "0";
+  t1550 <= "1" when word(26 downto 19) = unsigned'("00110110") else "0";
+  t1551 <= "1" when word(26 downto 19) = unsigned'("00110101") else "0";
+  t1552 <= "1" when word(26 downto 19) = unsigned'("00110100") else "0";
+  t1553 <= "1" when word(26 downto 19) = unsigned'("00110011") else "0";
+  t1554 <= "1" when word(26 downto 19) = unsigned'("00110010") else "0";
+  t1555 <= "1" when word(26 downto 19) = unsigned'("00110001") else "0";
+  t1556 <= "1" when word(26 downto 19) = unsigned'("00110000") else "0";
+  t1557 <= "1" when word(26 downto 19) = unsigned'("00101111") else "0";
+  t1558 <= "1" when word(26 downto 19) = unsigned'("00101110") else "0";
+  t1559 <= "1" when word(26 downto 19) = unsigned'("00101101") else "0";
+  t1560 <= "1" when word(26 downto 19) = unsigned'("00101100") else "0";
+  t1561 <= "1" when word(26 downto 19) = unsigned'("00101011") else "0";
+  t1562 <= "1" when word(26 downto 19) = unsigned'("00101010") else "0";
+  t1563 <= "1" when word(26 downto 19) = unsigned'("00101001") else "0";
+  t1564 <= "1" when word(26 downto 19) = unsigned'("00101000") else "0";
+  t1565 <= "1" when word(26 downto 19) = unsigned'("00100111") else "0";
+  t1566 <= "1" when word(26 downto 19) = unsigned'("00100110") else "0";
+  t1567 <= "1" when word(26 downto 19) = unsigned'("00100101") else "0";
+  t1568 <= "1" when word(26 downto 19) = unsigned'("00100100") else "0";
+  t1569 <= "1" when word(26 downto 19) = unsigned'("00100011") else "0";
+  t1570 <= "1" when word(26 downto 19) = unsigned'("00100010") else "0";
+  t1571 <= "1" when word(26 downto 19) = unsigned'("00100001") else "0";
+  t1572 <= "1" when word(26 downto 19) = unsigned'("00100000") else "0";
+  t1573 <= "1" when word(26 downto 19) = unsigned'("00011111") else "0";
+  t1574 <= "1" when word(26 downto 19) = unsigned'("00011110") else "0";
+  t1575 <= "1" when word(26 downto 19) = unsigned'("00011101") else "0";
+  t1576 <= "1" when word(26 downto 19) = unsigned'("00011100") else "0";
+  t1577 <= "1" when word(26 downto 19) = unsigned'("00011011") else "0";
+  t1578 <= "1" when word(26 downto 19) = unsigned'("00011010") else "0";
+  t1579 <= "1" when word(26 downto 19) = unsigned'("00011001") else "0";
+  t1580 <= "1" when word(26 downto 19) = unsigned'("00011000") else "0";
+  t1581 <= "1" when word(26 downto 19) = unsigned'("00010111") else "0";
+  t1582 <= "1" when word(26 downto 19) = unsigned'("00010110") else "0";
+  t1583 <= "1" when word(26 downto 19) = unsigned'("00010101") else "0";
+  t1584 <= "1" when word(26 downto 19) = unsigned'("00010100") else "0";
+  t1585 <= "1" when word(26 downto 19) = unsigned'("00010011") else "0";
+  t1586 <= "1" when word(26 downto 19) = unsigned'("00010001") else "0";
+  t1587 <= "1" when word(26 downto 19) = unsigned'("00010000") else "0";
+  t1588 <= "1" when word(26 downto 19) = unsigned'("00001111") else "0";
+  t1589 <= "1" when word(26 downto 19) = unsigned'("00001110") else "0";
+  t1590 <= "1" when word(26 downto 19) = unsigned'("00001101") else "0";
+  t1591 <= "1" when word(26 downto 19) = unsigned'("00001100") else "0";
+  t1592 <= "1" when word(26 downto 19) = unsigned'("00001011") else "0";
+  t1593 <= "1" when word(26 downto 19) = unsigned'("00001010") else "0";
+  t1594 <= "1" when word(26 downto 19) = unsigned'("00001001") else "0";
+  t1595 <= "1" when word(26 downto 19) = unsigned'("00001000") else "0";
+  t1596 <= "1" when word(26 downto 19) = unsigned'("00000111") else "0";
+  t1597 <= "1" when word(26 downto 19) = unsigned'("00000110") else "0";
+  t1598 <= "1" when word(26 downto 19) = unsigned'("00000101") else "0";
+  t1599 <= "1" when word(26 downto 19) = unsigned'("00000100") else "0";
+  t1600 <= "1" when word(26 downto 19) = unsigned'("00000011") else "0";
+  t1601 <= "1" when word(26 downto 19) = unsigned'("00000010") else "0";
+  t1602 <= "1" when word(26 downto 19) = unsigned'("00000001") else "0";
+  t1603 <= "1" when word(26 downto 19) = 0 else "0";
+  t1604 <= "1" when word(18 downto 11) = unsigned'("10001000") else "0";
+  t1605 <= "1" when word(18 downto 11) = unsigned'("10000111") else "0";
+  t1606 <= "1" when word(18 downto 11) = unsigned'("10000110") else "0";
+  t1607 <= "1" when word(18 downto 11) = unsigned'("10000101") else "0";
+  t1608 <= "1" when word(18 downto 11) = unsigned'("10000100") else "0";
+  t1609 <= "1" when word(18 downto 11) = unsigned'("10000011") else "0";
+  t1610 <= "1" when word(18 downto 11) = unsigned'("10000010") else "0";
+  t1611 <= "1" when word(18 downto 11) = unsigned'("10000001") else "0";
+  t1612 <= "1" when word(18 downto 11) = unsigned'("10000000") else "0";
+  t1613 <= "1" when word(18 downto 11) = unsigned'("01111111") else "0";
+  t1614 <= "1" when word(18 downto 11) = unsigned'("01111110") else "0";
+  t1615 <= "1" when word(18 downto 11) = unsigned'("01111101") else "0";
+  t1616 <= "1" when word(18 downto 11) = unsigned'("01111100") else "0";
+  t1617 <= "1" when word(18 downto 11) = unsigned'("01111011") else "0";
+  t1618 <= "1" when word(18 downto 11) = unsigned'("01111010") else "0";
+  t1619 <= "1" when word(18 downto 11) = unsigned'("01111001") else "0";
+  t1620 <= "1" when word(18 downto 11) = unsigned'("01111000") else "0";
+  t1621 <= "1" when word(18 downto 11) = unsigned'("01110111") else "0";
+  t1622 <= "1" when word(18 downto 11) = unsigned'("01110110") else "0";
+  t1623 <= "1" when word(18 downto 11) = unsigned'("01110101") else "0";
+  t1624 <= "1" when word(18 downto 11) = unsigned'("01110100") else "0";
+  t1625 <= "1" when word(18 downto 11) = unsigned'("01110011") else "0";
+  t1626 <= "1" when word(18 downto 11) = unsigned'("01110010") else "0";
+  t1627 <= "1" when word(18 downto 11) = unsigned'("01110001") else "0";
+  t1628 <= "1" when word(18 downto 11) = unsigned'("01110000") else "0";
+  t1629 <= "1" when word(18 downto 11) = unsigned'("01101111") else "0";
+  t1630 <= "1" when word(18 downto 11) = unsigned'("01101110") else "0";
+  t1631 <= "1" when word(18 downto 11) = unsigned'("01101101") else "0";
+  t1632 <= "1" when word(18 downto 11) = unsigned'("01101100") else "0";
+  t1633 <= "1" when word(18 downto 11) = unsigned'("01101011") else "0";
+  t1634 <= "1" when word(18 downto 11) = unsigned'("01101010") else "0";
+  t1635 <= "1" when word(18 downto 11) = unsigned'("01101001") else "0";
+  t1636 <= "1" when word(18 downto 11) = unsigned'("01101000") else "0";
+  t1637 <= "1" when word(18 downto 11) = unsigned'("01100111") else "0";
+  t1638 <= "1" when word(18 downto 11) = unsigned'("01100110") else "0";
+  t1639 <= "1" when word(18 downto 11) = unsigned'("01100101") else "0";
+  t1640 <= "1" when word(18 downto 11) = unsigned'("01100100") else "0";
+  t1641 <= "1" when word(18 downto 11) = unsigned'("01100011") else "0";
+  t1642 <= "1" when word(18 downto 11) = unsigned'("01100010") else "0";
+  t1643 <= "1" when word(18 downto 11) = unsigned'("01100001") else "0";
+  t1644 <= "1" when word(18 downto 11) = unsigned'("01100000") else "0";
+  t1645 <= "1" when word(18 downto 11) = unsigned'("01011111") else "0";
+  t1646 <= "1" when word(18 downto 11) = unsigned'("01011110") else "0";
+  t1647 <= "1" when word(18 downto 11) = unsigned'("01011101") else "0";
+  t1648 <= "1" when word(18 downto 11) = unsigned'("01011100") else "0";
+  t1649 <= "1" when word(18 downto 11) = unsigned'("01011011") else "0";
+  t1650 <= "1" when word(18 downto 11) = unsigned'("01011010") else "0";
+  t1651 <= "1" when word(18 downto 11) = unsigned'("01011001") else "0";
+  t1652 <= "1" when word(18 downto 11) = unsigned'("01011000") else "0";
+  t1653 <= "1" when word(18 downto 11) = unsigned'("01010111") else "0";
+  t1654 <= "1" when word(18 downto 11) = unsigned'("01010110") else "0";
+  t1655 <= "1" when word(18 downto 11) = unsigned'("01010101") else "0";
+  t1656 <= "1" when word(18 downto 11) = unsigned'("01010100") else "0";
+  t1657 <= "1" when word(18 downto 11) = unsigned'("01010011") else "0";
+  t1658 <= "1" when word(18 downto 11) = unsigned'("01010010") else "0";
+  t1659 <= "1" when word(18 downto 11) = unsigned'("01010001") else "0";
+  t1660 <= "1" when word(18 downto 11) = unsigned'("01010000") else "0";
+  t1661 <= "1" when word(18 downto 11) = unsigned'("01001111") else "0";
+  t1662 <= "1" when word(18 downto 11) = unsigned'("01001110") else "0";
+  t1663 <= "1" when word(18 downto 11) = unsigned'("01001101") else "0";
+  t1664 <= "1" when word(18 downto 11) = unsigned'("01001100") else "0";
+  t1665 <= "1" when word(18 downto 11) = unsigned'("01001011") else "0";
+  t1666 <= "1" when word(18 downto 11) = unsigned'("01001010") else "0";
+  t1667 <= "1" when word(18 downto 11) = unsigned'("01001001") else "0";
+  t1668 <= "1" when word(18 downto 11) = unsigned'("01001000") else "0";
+  t1669 <= "1" when word(18 downto 11) = unsigned'("01000111") else "0";
+  t1670 <= "1" when word(18 downto 11) = unsigned'("01000110") else "0";
+  t1671 <= "1" when word(18 downto 11) = unsigned'("01000101") else "0";
+  t1672 <= "1" when word(18 downto 11) = unsigned'("01000100") else "0";
+  t1673 <= "1" when word(18 downto 11) = unsigned'("01000011") else "0";
+  t1674 <= "1" when word(18 downto 11) = unsigned'("01000010") else "0";
+  t1675 <= "1" when word(18 downto 11) = unsigned'("01000001") else "0";
+  t1676 <= "1" when word(18 downto 11) = unsigned'("01000000") else "0";
+  t1677 <= "1" when word(18 downto 11) = unsigned'("00111111") else "0";
+  t1678 <= "1" when word(18 downto 11) = unsigned'("00111110") else "0";
+  t1679 <= "1" when word(18 downto 11) = unsigned'("00111101") else "0";
+  t1680 <= "1" when word(18 downto 11) = unsigned'("00111100") else "0";
+  t1681 <= "1" when word(18 downto 11) = unsigned'("00111011") else "0";
+  t1682 <= "1" when word(18 downto 11) = unsigned'("00111010") else "0";
+  t1683 <= "1" when word(18 downto 11) = unsigned'("00111001") else "0";
+  t1684 <= "1" when word(18 downto 11) = unsigned'("00111000") else "0";
+  t1685 <= "1" when word(18 downto 11) = unsigned'("00110111") else "0";
+  t1686 <= "1" when word(18 downto 11) = unsigned'("00110110") else "0";
+  t1687 <= "1" when word(18 downto 11) = unsigned'("00110101") else "0";
+  t1688 <= "1" when word(18 downto 11) = unsigned'("00110100") else "0";
+  t1689 <= "1" when word(18 downto 11) = unsigned'("00110011") else "0";
+  t1690 <= "1" when word(18 downto 11) = unsigned'("00110010") else "0";
+  t1691 <= "1" when word(18 downto 11) = unsigned'("00110001") else "0";
+  t1692 <= "1" when word(18 downto 11) = unsigned'("00110000") else "0";
+  t1693 <= "1" when word(18 downto 11) = unsigned'("00101111") else "0";
+  t1694 <= "1" when word(18 downto 11) = unsigned'("00101110") else "0";
+  t1695 <= "1" when word(18 downto 11) = unsigned'("00101101") else "0";
+  t1696 <= "1" when word(18 downto 11) = unsigned'("00101100") else "0";
+  t1697 <= "1" when word(18 downto 11) = unsigned'("00101011") else "0";
+  t1698 <= "1" when word(18 downto 11) = unsigned'("00101010") else "0";
+  t1699 <= "1" when word(18 downto 11) = unsigned'("00101001") else "0";
+  t1700 <= "1" when word(18 downto 11) = unsigned'("00101000") else "0";
+  t1701 <= "1" when word(18 downto 11) = unsigned'("00100111") else "0";
+  t1702 <= "1" when word(18 downto 11) = unsigned'("00100110") else "0";
+  t1703 <= "1" when word(18 downto 11) = unsigned'("00100101") else "0";
+  t1704 <= "1" when word(18 downto 11) = unsigned'("00100100") else "0";
+  t1705 <= "1" when word(18 downto 11) = unsigned'("00100011") else "0";
+  t1706 <= "1" when word(18 downto 11) = unsigned'("00100010") else "0";
+  t1707 <= "1" when word(18 downto 11) = unsigned'("00100001") else "0";
+  t1708 <= "1" when word(18 downto 11) = unsigned'("00100000") else "0";
+  t1709 <= "1" when word(18 downto 11) = unsigned'("00011111") else "0";
+  t1710 <= "1" when word(18 downto 11) = unsigned'("00011110") else "0";
+  t1711 <= "1" when word(18 downto 11) = unsigned'("00011101") else "0";
+  t1712 <= "1" when word(18 downto 11) = unsigned'("00011100") else "0";
+  t1713 <= "1" when word(18 downto 11) = unsigned'("00011011") else "0";
+  t1714 <= "1" when word(18 downto 11) = unsigned'("00011010") else "0";
+  t1715 <= "1" when word(18 downto 11) = unsigned'("00011001") else "0";
+  t1716 <= "1" when word(18 downto 11) = unsigned'("00011000") else "0";
+  t1717 <= "1" when word(18 downto 11) = unsigned'("00010111") else "0";
+  t1718 <= "1" when word(18 downto 11) = unsigned'("00010110") else "0";
+  t1719 <= "1" when word(18 downto 11) = unsigned'("00010101") else "0";
+  t1720 <= "1" when word(18 downto 11) = unsigned'("00010100") else "0";
+  t1721 <= "1" when word(18 downto 11) = unsigned'("00010011") else "0";
+  t1722 <= "1" when word(18 downto 11) = unsigned'("00010001") else "0";
+  t1723 <= "1" when word(18 downto 11) = unsigned'("00010000") else "0";
+  t1724 <= "1" when word(18 downto 11) = unsigned'("00001111") else "0";
+  t1725 <= "1" when word(18 downto 11) = unsigned'("00001110") else "0";
+  t1726 <= "1" when word(18 downto 11) = unsigned'("00001101") else "0";
+  t1727 <= "1" when word(18 downto 11) = unsigned'("00001100") else "0";
+  t1728 <= "1" when word(18 downto 11) = unsigned'("00001011") else "0";
+  t1729 <= "1" when word(18 downto 11) = unsigned'("00001010") else "0";
+  t1730 <= "1" when word(18 downto 11) = unsigned'("00001001") else "0";
+  t1731 <= "1" when word(18 downto 11) = unsigned'("00001000") else "0";
+  t1732 <= "1" when word(18 downto 11) = unsigned'("00000111") else "0";
+  t1733 <= "1" when word(18 downto 11) = unsigned'("00000110") else "0";
+  t1734 <= "1" when word(18 downto 11) = unsigned'("00000101") else "0";
+  t1735 <= "1" when word(18 downto 11) = unsigned'("00000100") else "0";
+  t1736 <= "1" when word(18 downto 11) = unsigned'("00000011") else "0";
+  t1737 <= "1" when word(18 downto 11) = unsigned'("00000010") else "0";
+  t1738 <= "1" when word(18 downto 11) = unsigned'("00000001") else "0";
+  t1739 <= "1" when word(18 downto 11) = 0 else "0";
+  t1740 <= "1" when word(10 downto 3) = unsigned'("10001000") else "0";
+  t1741 <= "1" when word(10 downto 3) = unsigned'("10000111") else "0";
+  t1742 <= "1" when word(10 downto 3) = unsigned'("10000110") else "0";
+  t1743 <= "1" when word(10 downto 3) = unsigned'("10000101") else "0";
+  t1744 <= "1" when word(10 downto 3) = unsigned'("10000100") else "0";
+  t1745 <= "1" when word(10 downto 3) = unsigned'("10000011") else "0";
+  t1746 <= "1" when word(10 downto 3) = unsigned'("10000010") else "0";
+  t1747 <= "1" when word(10 downto 3) = unsigned'("10000001") else "0";
+  t1748 <= "1" when word(10 downto 3) = unsigned'("10000000") else "0";
+  t1749 <= "1" when word(10 downto 3) = unsigned'("01111111") else "0";
+  t1750 <= "1" when word(10 downto 3) = unsigned'("01111110") else "0";
+  t1751 <= "1" when word(10 downto 3) = unsigned'("01111101") else "0";
+  t1752 <= "1" when word(10 downto 3) = unsigned'("01111100") else "0";
+  t1753 <= "1" when word(10 downto 3) = unsigned'("01111011") else "0";
+  t1754 <= "1" when word(10 downto 3) = unsigned'("01111010") else "0";
+  t1755 <= "1" when word(10 downto 3) = unsigned'("01111001") else "0";
+  t1756 <= "1" when word(10 downto 3) = unsigned'("01111000") else "0";
+  t1757 <= "1" when word(10 downto 3) = unsigned'("01110111") else "0";
+  t1758 <= "1" when word(10 downto 3) = unsigned'("01110110") else "0";
+  t1759 <= "1" when word(10 downto 3) = unsigned'("01110101") else "0";
+  t1760 <= "1" when word(10 downto 3) = unsigned'("01110100") else "0";
+  t1761 <= "1" when word(10 downto 3) = unsigned'("01110011") else "0";
+  t1762 <= "1" when word(10 downto 3) = unsigned'("01110010") else "0";
+  t1763 <= "1" when word(10 downto 3) = unsigned'("01110001") else "0";
+  t1764 <= "1" when word(10 downto 3) = unsigned'("01110000") else "0";
+  t1765 <= "1" when word(10 downto 3) = unsigned'("01101111") else "0";
+  t1766 <= "1" when word(10 downto 3) = unsigned'("01101110") else "0";
+  t1767 <= "1" when word(10 downto 3) = unsigned'("01101101") else "0";
+  t1768 <= "1" when word(10 downto 3) = unsigned'("01101100") else "0";
+  t1769 <= "1" when word(10 downto 3) = unsigned'("01101011") else "0";
+  t1770 <= "1" when word(10 downto 3) = unsigned'("01101010") else "0";
+  t1771 <= "1" when word(10 downto 3) = unsigned'("01101001") else "0";
+  t1772 <= "1" when word(10 downto 3) = unsigned'("01101000") else "0";
+  t1773 <= "1" when word(10 downto 3) = unsigned'("01100111") else "0";
+  t1774 <= "1" when word(10 downto 3) = unsigned'("01100110") else "0";
+  t1775 <= "1" when word(10 downto 3) = unsigned'("01100101") else "0";
+  t1776 <= "1" when word(10 downto 3) = unsigned'("01100100") else "0";
+  t1777 <= "1" when word(10 downto 3) = unsigned'("01100011") else "0";
+  t1778 <= "1" when word(10 downto 3) = unsigned'("01100010") else "0";
+  t1779 <= "1" when word(10 downto 3) = unsigned'("01100001") else "0";
+  t1780 <= "1" when word(10 downto 3) = unsigned'("01100000") else "0";
+  t1781 <= "1" when word(10 downto 3) = unsigned'("01011111") else "0";
+  t1782 <= "1" when word(10 downto 3) = unsigned'("01011110") else "0";
+  t1783 <= "1" when word(10 downto 3) = unsigned'("01011101") else "0";
+  t1784 <= "1" when word(10 downto 3) = unsigned'("01011100") else "0";
+  t1785 <= "1" when word(10 downto 3) = unsigned'("01011011") else "0";
+  t1786 <= "1" when word(10 downto 3) = unsigned'("01011010") else "0";
+  t1787 <= "1" when word(10 downto 3) = unsigned'("01011001") else "0";
+  t1788 <= "1" when word(10 downto 3) = unsigned'("01011000") else "0";
+  t1789 <= "1" when word(10 downto 3) = unsigned'("01010111") else "0";
+  t1790 <= "1" when word(10 downto 3) = unsigned'("01010110") else "0";
+  t1791 <= "1" when word(10 downto 3) = unsigned'("01010101") else "0";
+  t1792 <= "1" when word(10 downto 3) = unsigned'("01010100") else "0";
+  t1793 <= "1" when word(10 downto 3) = unsigned'("01010011") else "0";
+  t1794 <= "1" when word(10 downto 3) = unsigned'("01010010") else "0";
+  t1795 <= "1" when word(10 downto 3) = unsigned'("01010001") else "0";
+  t1796 <= "1" when word(10 downto 3) = unsigned'("01010000") else "0";
+  t1797 <= "1" when word(10 downto 3) = unsigned'("01001111") else "0";
+  t1798 <= "1" when word(10 downto 3) = unsigned'("01001110") else "0";
+  t1799 <= "1" when word(10 downto 3) = unsigned'("01001101") else "0";
+  t1800 <= "1" when word(10 downto 3) = unsigned'("01001100") else "0";
+  t1801 <= "1" when word(10 downto 3) = unsigned'("01001011") else "0";
+  t1802 <= "1" when word(10 downto 3) = unsigned'("01001010") else "0";
+  t1803 <= "1" when word(10 downto 3) = unsigned'("01001001") else "0";
+  t1804 <= "1" when word(10 downto 3) = unsigned'("01001000") else "0";
+  t1805 <= "1" when word(10 downto 3) = unsigned'("01000111") else "0";
+  t1806 <= "1" when word(10 downto 3) = unsigned'("01000110") else "0";
+  t1807 <= "1" when word(10 downto 3) = unsigned'("01000101") else "0";
+  t1808 <= "1" when word(10 downto 3) = unsigned'("01000100") else "0";
+  t1809 <= "1" when word(10 downto 3) = unsigned'("01000011") else "0";
+  t1810 <= "1" when word(10 downto 3) = unsigned'("01000010") else "0";
+  t1811 <= "1" when word(10 downto 3) = unsigned'("01000001") else "0";
+  t1812 <= "1" when word(10 downto 3) = unsigned'("01000000") else "0";
+  t1813 <= "1" when word(10 downto 3) = unsigned'("00111111") else "0";
+  t1814 <= "1" when word(10 downto 3) = unsigned'("00111110") else "0";
+  t1815 <= "1" when word(10 downto 3) = unsigned'("00111101") else "0";
+  t1816 <= "1" when word(10 downto 3) = unsigned'("00111100") else "0";
+  t1817 <= "1" when word(10 downto 3) = unsigned'("00111011") else "0";
+  t1818 <= "1" when word(10 downto 3) = unsigned'("00111010") else "0";
+  t1819 <= "1" when word(10 downto 3) = unsigned'("00111001") else "0";
+  t1820 <= "1" when word(10 downto 3) = unsigned'("00111000") else "0";
+  t1821 <= "1" when word(10 downto 3) = unsigned'("00110111") else "0";
+  t1822 <= "1" when word(10 downto 3) = unsigned'("00110110") else "0";
+  t1823 <= "1" when word(10 downto 3) = unsigned'("00110101") else "0";
+  t1824 <= "1" when word(10 downto 3) = unsigned'("00110100") else "0";
+  t1825 <= "1" when word(10 downto 3) = unsigned'("00110011") else "0";
+  t1826 <= "1" when word(10 downto 3) = unsigned'("00110010") else "0";
+  t1827 <= "1" when word(10 downto 3) = unsigned'("00110001") else "0";
+  t1828 <= "1" when word(10 downto 3) = unsigned'("00110000") else "0";
+  t1829 <= "1" when word(10 downto 3) = unsigned'("00101111") else "0";
+  t1830 <= "1" when word(10 downto 3) = unsigned'("00101110") else "0";
+  t1831 <= "1" when word(10 downto 3) = unsigned'("00101101") else "0";
+  t1832 <= "1" when word(10 downto 3) = unsigned'("00101100") else "0";
+  t1833 <= "1" when word(10 downto 3) = unsigned'("00101011") else "0";
+  t1834 <= "1" when word(10 downto 3) = unsigned'("00101010") else "0";
+  t1835 <= "1" when word(10 downto 3) = unsigned'("00101001") else "0";
+  t1836 <= "1" when word(10 downto 3) = unsigned'("00101000") else "0";
+  t1837 <= "1" when word(10 downto 3) = unsigned'("00100111") else "0";
+  t1838 <= "1" when word(10 downto 3) = unsigned'("00100110") else "0";
+  t1839 <= "1" when word(10 downto 3) = unsigned'("00100101") else "0";
+  t1840 <= "1" when word(10 downto 3) = unsigned'("00100100") else "0";
+  t1841 <= "1" when word(10 downto 3) = unsigned'("00100011") else "0";
+  t1842 <= "1" when word(10 downto 3) = unsigned'("00100010") else "0";
+  t1843 <= "1" when word(10 downto 3) = unsigned'("00100001") else "0";
+  t1844 <= "1" when word(10 downto 3) = unsigned'("00100000") else "0";
+  t1845 <= "1" when word(10 downto 3) = unsigned'("00011111") else "0";
+  t1846 <= "1" when word(10 downto 3) = unsigned'("00011110") else "0";
+  t1847 <= "1" when word(10 downto 3) = unsigned'("00011101") else "0";
+  t1848 <= "1" when word(10 downto 3) = unsigned'("00011100") else "0";
+  t1849 <= "1" when word(10 downto 3) = unsigned'("00011011") else "0";
+  t1850 <= "1" when word(10 downto 3) = unsigned'("00011010") else "0";
+  t1851 <= "1" when word(10 downto 3) = unsigned'("00011001") else "0";
+  t1852 <= "1" when word(10 downto 3) = unsigned'("00011000") else "0";
+  t1853 <= "1" when word(10 downto 3) = unsigned'("00010111") else "0";
+  t1854 <= "1" when word(10 downto 3) = unsigned'("00010110") else "0";
+  t1855 <= "1" when word(10 downto 3) = unsigned'("00010101") else "0";
+  t1856 <= "1" when word(10 downto 3) = unsigned'("00010100") else "0";
+  t1857 <= "1" when word(10 downto 3) = unsigned'("00010011") else "0";
+  t1858 <= "1" when word(10 downto 3) = unsigned'("00010001") else "0";
+  t1859 <= "1" when word(10 downto 3) = unsigned'("00010000") else "0";
+  t1860 <= "1" when word(10 downto 3) = unsigned'("00001111") else "0";
+  t1861 <= "1" when word(10 downto 3) = unsigned'("00001110") else "0";
+  t1862 <= "1" when word(10 downto 3) = unsigned'("00001101") else "0";
+  t1863 <= "1" when word(10 downto 3) = unsigned'("00001100") else "0";
+  t1864 <= "1" when word(10 downto 3) = unsigned'("00001011") else "0";
+  t1865 <= "1" when word(10 downto 3) = unsigned'("00001010") else "0";
+  t1866 <= "1" when word(10 downto 3) = unsigned'("00001001") else "0";
+  t1867 <= "1" when word(10 downto 3) = unsigned'("00001000") else "0";
+  t1868 <= "1" when word(10 downto 3) = unsigned'("00000111") else "0";
+  t1869 <= "1" when word(10 downto 3) = unsigned'("00000110") else "0";
+  t1870 <= "1" when word(10 downto 3) = unsigned'("00000101") else "0";
+  t1871 <= "1" when word(10 downto 3) = unsigned'("00000100") else "0";
+  t1872 <= "1" when word(10 downto 3) = unsigned'("00000011") else "0";
+  t1873 <= "1" when word(10 downto 3) = unsigned'("00000010") else "0";
+  t1874 <= "1" when word(10 downto 3) = unsigned'("00000001") else "0";
+  t1875 <= "1" when word(10 downto 3) = 0 else "0";
+  t1876 <= unsigned'("1") when t13(0) = '1' else t1880;
+  t1877 <= unsigned'("0") when gdb_w(1) = '1' else t1883;
+  t1878 <= t1883 when t126(0) = '1' else
+      t1877 when t1879(0) = '1' else
       unsigned'("1");
-  t878 <= t877 when t73(0) = '1' else t881;
-  t879 <= bus_err when t106(0) = '1' else unsigned'("1");
-  t880 <= "1" when gab = unsigned'("100010010") else "0";
-  t881 <= t879 when t71(0) = '1' else bus_err;
-  t882 <= unsigned'("0001110000001101") when t1025(0) = '1' else
-      unsigned'("0000000000000001") when t1024(0) = '1' else
-      unsigned'("0001000000001100") when t1023(0) = '1' else
-      unsigned'("1111001110101101") when t1022(0) = '1' else
-      unsigned'("00000000" & status) when t1021(0) = '1' else
-      err_code when t1020(0) = '1' else
-      cycles when t1019(0) = '1' else
-      h_px when t1018(0) = '1' else
-      h_py when t1017(0) = '1' else
-      h_pz when t1016(0) = '1' else
-      h_nx when t1015(0) = '1' else
-      h_ny when t1014(0) = '1' else
-      h_nz when t1013(0) = '1' else
-      h_ox when t1012(0) = '1' else
-      h_oy when t1011(0) = '1' else
-      h_oz when t1010(0) = '1' else
-      h_ax when t1009(0) = '1' else
-      h_ay when t1008(0) = '1' else
-      h_az when t1007(0) = '1' else
-      h_cur1 when t1006(0) = '1' else
-      h_cur2 when t1005(0) = '1' else
-      h_cur3 when t1004(0) = '1' else
-      h_cur4 when t1003(0) = '1' else
-      h_cur5 when t1002(0) = '1' else
-      h_cur6 when t1001(0) = '1' else
-      joint_q1 when t1000(0) = '1' else
-      joint_q2 when t999(0) = '1' else
-      joint_q3 when t998(0) = '1' else
-      joint_q4 when t997(0) = '1' else
-      joint_q5 when t996(0) = '1' else
-      joint_q6 when t995(0) = '1' else
-      v_px when t983(0) = '1' else
-      v_py when t982(0) = '1' else
-      v_pz when t981(0) = '1' else
-      v_nx when t980(0) = '1' else
-      v_ny when t979(0) = '1' else
-      v_nz when t978(0) = '1' else
-      v_ox when t977(0) = '1' else
-      v_oy when t976(0) = '1' else
-      v_oz when t975(0) = '1' else
-      v_ax when t974(0) = '1' else
-      v_ay when t973(0) = '1' else
-      v_az when t972(0) = '1' else
-      v_cur1 when t971(0) = '1' else
-      v_cur2 when t970(0) = '1' else
-      v_cur3 when t969(0) = '1' else
-      v_cur4 when t968(0) = '1' else
-      v_cur5 when t967(0) = '1' else
-      v_cur6 when t966(0) = '1' else
-      unsigned'("1111000000000000") when t964(0) = '1' else
-      unsigned'("0000011100110011") when t963(0) = '1' else
-      unsigned'("1111110100011111") when t962(0) = '1' else
-      unsigned'("1110001100001010") when t961(0) = '1' else
-      unsigned'("0001110011001101") when t960(0) = '1' else
-      unsigned'("0001000000000000") when t93(0) = '1' else
-      unsigned'("0000100000000000") when t958(0) = '1' else
-      unsigned'("1111100000000000") when t957(0) = '1' else
-      unsigned'("0011001001000100") when t956(0) = '1' else
-      unsigned'("0000000000000100") when t94(0) = '1' else
-      v_c_cur1 when t953(0) = '1' else
-      v_s_cur1 when t952(0) = '1' else
-      v_c_cur3 when t951(0) = '1' else
-      v_s_cur4 when t950(0) = '1' else
-      v_mc_cur4 when t949(0) = '1' else
-      v_mny when t948(0) = '1' else
-      v_moy when t947(0) = '1' else
-      v_may when t946(0) = '1' else
-      v_pwx when t95(0) = '1' else
-      v_pwy when t96(0) = '1' else
-      v_pwz when t97(0) = '1' else
-      v_l1_minus_pwz when t942(0) = '1' else
-      v_pwy_s_cur1 when t941(0) = '1' else
-      v_u_shoulder when t940(0) = '1' else
-      v_rho when t939(0) = '1' else
-      v_phi1 when t938(0) = '1' else
-      v_phi1_flip when t937(0) = '1' else
-      v_theta1_reg when t936(0) = '1' else
-      v_shoulder_margin when t935(0) = '1' else
-      v_theta1 when t934(0) = '1' else
-      v_H4 when t98(0) = '1' else
-      v_H1_y when t932(0) = '1' else
-      v_H1_xy when t931(0) = '1' else
-      v_H1 when t99(0) = '1' else
-      v_C3_mag when t929(0) = '1' else
-      v_C3 when t928(0) = '1' else
-      v_theta3 when t927(0) = '1' else
-      v_H2 when t100(0) = '1' else
-      v_H3 when t101(0) = '1' else
-      v_minus_H3 when t924(0) = '1' else
-      v_minus_H3_H4 when t923(0) = '1' else
-      v_H5 when t102(0) = '1' else
-      v_H3_g when t921(0) = '1' else
-      v_H6 when t103(0) = '1' else
-      v_minus_H5 when t919(0) = '1' else
-      v_minus_H6 when t918(0) = '1' else
-      v_theta2 when t917(0) = '1' else
-      v_psi when t916(0) = '1' else
-      v_H7 when t104(0) = '1' else
-      v_nb_z when t914(0) = '1' else
-      v_o1x when t913(0) = '1' else
-      v_ob_z when t912(0) = '1' else
-      v_a1x when t911(0) = '1' else
-      v_ab_z when t910(0) = '1' else
-      v_H8 when t105(0) = '1' else
-      v_nb_y when t908(0) = '1' else
-      v_ob_x when t907(0) = '1' else
-      v_ob_y when t906(0) = '1' else
-      v_ab_x when t905(0) = '1' else
-      v_ab_y when t904(0) = '1' else
-      v_abx_mc_cur4 when t903(0) = '1' else
-      v_u_wrist when t902(0) = '1' else
-      v_minus_ab_x when t901(0) = '1' else
-      v_s5_mag when t900(0) = '1' else
-      v_phi4 when t899(0) = '1' else
-      v_phi4_flip when t898(0) = '1' else
-      v_theta4_reg when t897(0) = '1' else
-      v_S5 when t896(0) = '1' else
-      v_theta5 when t895(0) = '1' else
-      v_wrist_n when t894(0) = '1' else
-      v_minus_ob_y when t893(0) = '1' else
-      v_wrist_o when t892(0) = '1' else
-      v_theta6_vec when t891(0) = '1' else
-      v_wrist_margin when t890(0) = '1' else
-      v_theta4 when t889(0) = '1' else
-      v_sing_n when t888(0) = '1' else
-      v_minus_ob_x when t887(0) = '1' else
-      v_wrist_sum when t886(0) = '1' else
-      v_wrist_rest when t885(0) = '1' else
-      v_theta6_sing when t884(0) = '1' else
-      v_theta6 when t883(0) = '1' else
+  t1879 <= "1" when gab = unsigned'("000000100") else "0";
+  t1880 <= t1878 when t12(0) = '1' else t1883;
+  t1881 <= bus_err when t125(0) = '1' else unsigned'("1");
+  t1882 <= "1" when gab = unsigned'("100010010") else "0";
+  t1883 <= t1881 when t10(0) = '1' else bus_err;
+  t1884 <= unsigned'("0001110000001101") when t2062(0) = '1' else
+      unsigned'("0000000000000001") when t2061(0) = '1' else
+      unsigned'("0001000000001100") when t2060(0) = '1' else
+      unsigned'("1111001110101101") when t2059(0) = '1' else
+      unsigned'("00000000" & status) when t2058(0) = '1' else
+      err_code when t2057(0) = '1' else
+      cycles when t2056(0) = '1' else
+      h_px when t2055(0) = '1' else
+      h_py when t2054(0) = '1' else
+      h_pz when t2053(0) = '1' else
+      h_nx when t2052(0) = '1' else
+      h_ny when t2051(0) = '1' else
+      h_nz when t2050(0) = '1' else
+      h_ox when t2049(0) = '1' else
+      h_oy when t2048(0) = '1' else
+      h_oz when t2047(0) = '1' else
+      h_ax when t2046(0) = '1' else
+      h_ay when t2045(0) = '1' else
+      h_az when t2044(0) = '1' else
+      h_cur1 when t2043(0) = '1' else
+      h_cur2 when t2042(0) = '1' else
+      h_cur3 when t2041(0) = '1' else
+      h_cur4 when t2040(0) = '1' else
+      h_cur5 when t2039(0) = '1' else
+      h_cur6 when t2038(0) = '1' else
+      joint_q1 when t2037(0) = '1' else
+      joint_q2 when t2036(0) = '1' else
+      joint_q3 when t2035(0) = '1' else
+      joint_q4 when t2034(0) = '1' else
+      joint_q5 when t2033(0) = '1' else
+      joint_q6 when t2032(0) = '1' else
+      v_px when t2020(0) = '1' else
+      v_py when t2019(0) = '1' else
+      v_pz when t2018(0) = '1' else
+      v_nx when t2017(0) = '1' else
+      v_ny when t2016(0) = '1' else
+      v_nz when t2015(0) = '1' else
+      v_ox when t2014(0) = '1' else
+      v_oy when t2013(0) = '1' else
+      v_oz when t2012(0) = '1' else
+      v_ax when t2011(0) = '1' else
+      v_ay when t2010(0) = '1' else
+      v_az when t2009(0) = '1' else
+      v_cur1 when t2008(0) = '1' else
+      v_cur2 when t2007(0) = '1' else
+      v_cur3 when t2006(0) = '1' else
+      v_cur4 when t2005(0) = '1' else
+      v_cur5 when t2004(0) = '1' else
+      v_cur6 when t2003(0) = '1' else
+      unsigned'("1111000000000000") when t2001(0) = '1' else
+      unsigned'("0000011100110011") when t2000(0) = '1' else
+      unsigned'("1111110100011111") when t1999(0) = '1' else
+      unsigned'("1110001100001010") when t1998(0) = '1' else
+      unsigned'("0001110011001101") when t1997(0) = '1' else
+      unsigned'("0001000000000000") when t112(0) = '1' else
+      unsigned'("0000100000000000") when t1995(0) = '1' else
+      unsigned'("1111100000000000") when t1994(0) = '1' else
+      unsigned'("0011001001000100") when t1993(0) = '1' else
+      unsigned'("0000000000000100") when t113(0) = '1' else
+      v_c_cur1 when t1989(0) = '1' else
+      v_s_cur1 when t1988(0) = '1' else
+      v_c_cur3 when t1987(0) = '1' else
+      v_s_cur4 when t1986(0) = '1' else
+      v_mc_cur4 when t1985(0) = '1' else
+      v_mny when t1984(0) = '1' else
+      v_moy when t1983(0) = '1' else
+      v_may when t1982(0) = '1' else
+      v_pwx when t114(0) = '1' else
+      v_pwy when t115(0) = '1' else
+      v_pwz when t116(0) = '1' else
+      v_l1_minus_pwz when t1978(0) = '1' else
+      v_pwy_s_cur1 when t1977(0) = '1' else
+      v_u_shoulder when t1976(0) = '1' else
+      v_rho when t1975(0) = '1' else
+      v_phi1 when t1974(0) = '1' else
+      v_phi1_flip when t1973(0) = '1' else
+      v_theta1_reg when t1972(0) = '1' else
+      v_shoulder_margin when t1971(0) = '1' else
+      v_theta1 when t1970(0) = '1' else
+      v_H4 when t117(0) = '1' else
+      v_H1_y when t1968(0) = '1' else
+      v_H1_xy when t1967(0) = '1' else
+      v_H1 when t118(0) = '1' else
+      v_C3_mag when t1965(0) = '1' else
+      v_C3 when t1964(0) = '1' else
+      v_theta3 when t1963(0) = '1' else
+      v_H2 when t119(0) = '1' else
+      v_H3 when t120(0) = '1' else
+      v_minus_H3 when t1960(0) = '1' else
+      v_minus_H3_H4 when t1959(0) = '1' else
+      v_H5 when t121(0) = '1' else
+      v_H3_g when t1957(0) = '1' else
+      v_H6 when t122(0) = '1' else
+      v_minus_H5 when t1955(0) = '1' else
+      v_minus_H6 when t1954(0) = '1' else
+      v_theta2 when t1953(0) = '1' else
+      v_psi when t1952(0) = '1' else
+      v_H7 when t123(0) = '1' else
+      v_nb_z when t1950(0) = '1' else
+      v_o1x when t1949(0) = '1' else
+      v_ob_z when t1948(0) = '1' else
+      v_a1x when t1947(0) = '1' else
+      v_ab_z when t1946(0) = '1' else
+      v_H8 when t124(0) = '1' else
+      v_nb_y when t1944(0) = '1' else
+      v_ob_x when t1943(0) = '1' else
+      v_ob_y when t1942(0) = '1' else
+      v_ab_x when t1941(0) = '1' else
+      v_ab_y when t1940(0) = '1' else
+      v_abx_mc_cur4 when t1939(0) = '1' else
+      v_u_wrist when t1938(0) = '1' else
+      v_minus_ab_x when t1937(0) = '1' else
+      v_s5_mag when t1936(0) = '1' else
+      v_phi4 when t1935(0) = '1' else
+      v_phi4_flip when t1934(0) = '1' else
+      v_theta4_reg when t1933(0) = '1' else
+      v_S5 when t1932(0) = '1' else
+      v_theta5 when t1931(0) = '1' else
+      v_wrist_n when t1930(0) = '1' else
+      v_minus_ob_y when t1929(0) = '1' else
+      v_wrist_o when t1928(0) = '1' else
+      v_theta6_vec when t1927(0) = '1' else
+      v_wrist_margin when t1926(0) = '1' else
+      v_theta4 when t1925(0) = '1' else
+      v_sing_n when t1924(0) = '1' else
+      v_minus_ob_x when t1923(0) = '1' else
+      v_wrist_sum when t1922(0) = '1' else
+      v_wrist_rest when t1921(0) = '1' else
+      v_theta6_sing when t1920(0) = '1' else
+      v_theta6 when t1919(0) = '1' else
+      v_mnx when t1918(0) = '1' else
+      v_mnz when t1917(0) = '1' else
+      v_chk_nn_z when t1916(0) = '1' else
+      v_chk_nn_yz when t1915(0) = '1' else
+      v_chk_nn when t1914(0) = '1' else
+      v_chk_oo_z when t1913(0) = '1' else
+      v_chk_oo_yz when t1912(0) = '1' else
+      v_chk_oo when t1911(0) = '1' else
+      v_chk_no_z when t1910(0) = '1' else
+      v_chk_no_yz when t1909(0) = '1' else
+      v_chk_no when t1908(0) = '1' else
+      v_chk_ax_1 when t1907(0) = '1' else
+      v_chk_ax when t1906(0) = '1' else
+      v_chk_ay_1 when t1905(0) = '1' else
+      v_chk_ay when t1904(0) = '1' else
+      v_chk_az_1 when t1903(0) = '1' else
+      v_chk_az when t1902(0) = '1' else
+      v_chk_nn_abs when t1901(0) = '1' else
+      v_chk_nn_margin when t1900(0) = '1' else
+      v_chk_oo_abs when t1899(0) = '1' else
+      v_chk_oo_margin when t1898(0) = '1' else
+      v_chk_oo_fold when t1897(0) = '1' else
+      v_chk_no_abs when t1896(0) = '1' else
+      v_chk_no_margin when t1895(0) = '1' else
+      v_chk_no_fold when t1894(0) = '1' else
+      v_chk_ax_abs when t1893(0) = '1' else
+      v_chk_ax_margin when t1892(0) = '1' else
+      v_chk_ax_fold when t1891(0) = '1' else
+      v_chk_ay_abs when t1890(0) = '1' else
+      v_chk_ay_margin when t1889(0) = '1' else
+      v_chk_ay_fold when t1888(0) = '1' else
+      v_chk_az_abs when t1887(0) = '1' else
+      v_chk_az_margin when t1886(0) = '1' else
+      v_pose_margin when t1885(0) = '1' else
       unsigned'("0000000000000000");
-  t883 <= "1" when gab = unsigned'("101100101") else "0";
-  t884 <= "1" when gab = unsigned'("101100100") else "0";
-  t885 <= "1" when gab = unsigned'("101100011") else "0";
-  t886 <= "1" when gab = unsigned'("101100010") else "0";
-  t887 <= "1" when gab = unsigned'("101100001") else "0";
-  t888 <= "1" when gab = unsigned'("101100000") else "0";
-  t889 <= "1" when gab = unsigned'("101011111") else "0";
-  t890 <= "1" when gab = unsigned'("101011110") else "0";
-  t891 <= "1" when gab = unsigned'("101011101") else "0";
-  t892 <= "1" when gab = unsigned'("101011100") else "0";
-  t893 <= "1" when gab = unsigned'("101011011") else "0";
-  t894 <= "1" when gab = unsigned'("101011010") else "0";
-  t895 <= "1" when gab = unsigned'("101011001") else "0";
-  t896 <= "1" when gab = unsigned'("101011000") else "0";
-  t897 <= "1" when gab = unsigned'("101010111") else "0";
-  t898 <= "1" when gab = unsigned'("101010110") else "0";
-  t899 <= "1" when gab = unsigned'("101010101") else "0";
-  t900 <= "1" when gab = unsigned'("101010100") else "0";
-  t901 <= "1" when gab = unsigned'("101010011") else "0";
-  t902 <= "1" when gab = unsigned'("101010010") else "0";
-  t903 <= "1" when gab = unsigned'("101010001") else "0";
-  t904 <= "1" when gab = unsigned'("101010000") else "0";
-  t905 <= "1" when gab = unsigned'("101001111") else "0";
-  t906 <= "1" when gab = unsigned'("101001110") else "0";
-  t907 <= "1" when gab = unsigned'("101001101") else "0";
-  t908 <= "1" when gab = unsigned'("101001100") else "0";
-  t909 <= "1" when gab = unsigned'("101001011") else "0";
-  t910 <= "1" when gab = unsigned'("101001010") else "0";
-  t911 <= "1" when gab = unsigned'("101001001") else "0";
-  t912 <= "1" when gab = unsigned'("101001000") else "0";
-  t913 <= "1" when gab = unsigned'("101000111") else "0";
-  t914 <= "1" when gab = unsigned'("101000110") else "0";
-  t915 <= "1" when gab = unsigned'("101000101") else "0";
-  t916 <= "1" when gab = unsigned'("101000100") else "0";
-  t917 <= "1" when gab = unsigned'("101000011") else "0";
-  t918 <= "1" when gab = unsigned'("101000010") else "0";
-  t919 <= "1" when gab = unsigned'("101000001") else "0";
-  t920 <= "1" when gab = unsigned'("101000000") else "0";
-  t921 <= "1" when gab = unsigned'("100111111") else "0";
-  t922 <= "1" when gab = unsigned'("100111110") else "0";
-  t923 <= "1" when gab = unsigned'("100111101") else "0";
-  t924 <= "1" when gab = unsigned'("100111100") else "0";
-  t925 <= "1" when gab = unsigned'("100111011") else "0";
-  t926 <= "1" when gab = unsigned'("100111010") else "0";
-  t927 <= "1" when gab = unsigned'("100111001") else "0";
-  t928 <= "1" when gab = unsigned'("100111000") else "0";
-  t929 <= "1" when gab = unsigned'("100110111") else "0";
-  t930 <= "1" when gab = unsigned'("100110110") else "0";
-  t931 <= "1" when gab = unsigned'("100110101") else "0";
-  t932 <= "1" when gab = unsigned'("100110100") else "0";
-  t933 <= "1" when gab = unsigned'("100110011") else "0";
-  t934 <= "1" when gab = unsigned'("100110010") else "0";
-  t935 <= "1" when gab = unsigned'("100110001") else "0";
-  t936 <= "1" when gab = unsigned'("100110000") else "0";
-  t937 <= "1" when gab = unsigned'("100101111") else "0";
-  t938 <= "1" when gab = unsigned'("100101110") else "0";
-  t939 <= "1" when gab = unsigned'("100101101") else "0";
-  t940 <= "1" when gab = unsigned'("100101100") else "0";
-  t941 <= "1" when gab = unsigned'("100101011") else "0";
-  t942 <= "1" when gab = unsigned'("100101010") else "0";
-  t943 <= "1" when gab = unsigned'("100101001") else "0";
-  t944 <= "1" when gab = unsigned'("100101000") else "0";
-  t945 <= "1" when gab = unsigned'("100100111") else "0";
-  t946 <= "1" when gab = unsigned'("100100110") else "0";
-  t947 <= "1" when gab = unsigned'("100100101") else "0";
-  t948 <= "1" when gab = unsigned'("100100100") else "0";
-  t949 <= "1" when gab = unsigned'("100100011") else "0";
-  t950 <= "1" when gab = unsigned'("100100010") else "0";
-  t951 <= "1" when gab = unsigned'("100100001") else "0";
-  t952 <= "1" when gab = unsigned'("100100000") else "0";
-  t953 <= "1" when gab = unsigned'("100011111") else "0";
-  t954 <= "1" when gab = unsigned'("100011110") else "0";
-  t955 <= "1" when gab = unsigned'("100011101") else "0";
-  t956 <= "1" when gab = unsigned'("100011100") else "0";
-  t957 <= "1" when gab = unsigned'("100011011") else "0";
-  t958 <= "1" when gab = unsigned'("100011010") else "0";
-  t959 <= "1" when gab = unsigned'("100011001") else "0";
-  t960 <= "1" when gab = unsigned'("100011000") else "0";
-  t961 <= "1" when gab = unsigned'("100010111") else "0";
-  t962 <= "1" when gab = unsigned'("100010110") else "0";
-  t963 <= "1" when gab = unsigned'("100010101") else "0";
-  t964 <= "1" when gab = unsigned'("100010100") else "0";
-  t965 <= "1" when gab = unsigned'("100010011") else "0";
-  t966 <= "1" when gab = unsigned'("100010001") else "0";
-  t967 <= "1" when gab = unsigned'("100010000") else "0";
-  t968 <= "1" when gab = unsigned'("100001111") else "0";
-  t969 <= "1" when gab = unsigned'("100001110") else "0";
-  t970 <= "1" when gab = unsigned'("100001101") else "0";
-  t971 <= "1" when gab = unsigned'("100001100") else "0";
-  t972 <= "1" when gab = unsigned'("100001011") else "0";
-  t973 <= "1" when gab = unsigned'("100001010") else "0";
-  t974 <= "1" when gab = unsigned'("100001001") else "0";
-  t975 <= "1" when gab = unsigned'("100001000") else "0";
-  t976 <= "1" when gab = unsigned'("100000111") else "0";
-  t977 <= "1" when gab = unsigned'("100000110") else "0";
-  t978 <= "1" when gab = unsigned'("100000101") else "0";
-  t979 <= "1" when gab = unsigned'("100000100") else "0";
-  t980 <= "1" when gab = unsigned'("100000011") else "0";
-  t981 <= "1" when gab = unsigned'("100000010") else "0";
-  t982 <= "1" when gab = unsigned'("100000001") else "0";
-  t983 <= "1" when gab = unsigned'("100000000") else "0";
-  t984 <= "1" when gab = unsigned'("001001010") else "0";
-  t985 <= "1" when gab = unsigned'("001001001") else "0";
-  t986 <= "1" when gab = unsigned'("001001000") else "0";
-  t987 <= "1" when gab = unsigned'("001000111") else "0";
-  t988 <= "1" when gab = unsigned'("001000110") else "0";
-  t989 <= "1" when gab = unsigned'("001000101") else "0";
-  t990 <= "1" when gab = unsigned'("001000100") else "0";
-  t991 <= "1" when gab = unsigned'("001000011") else "0";
-  t992 <= "1" when gab = unsigned'("001000010") else "0";
-  t993 <= "1" when gab = unsigned'("001000001") else "0";
-  t994 <= "1" when gab = unsigned'("001000000") else "0";
-  t995 <= "1" when gab = unsigned'("000110101") else "0";
-  t996 <= "1" when gab = unsigned'("000110100") else "0";
-  t997 <= "1" when gab = unsigned'("000110011") else "0";
-  t998 <= "1" when gab = unsigned'("000110010") else "0";
-  t999 <= "1" when gab = unsigned'("000110001") else "0";
-  t1000 <= "1" when gab = unsigned'("000110000") else "0";
-  t1001 <= "1" when gab = unsigned'("000100001") else "0";
-  t1002 <= "1" when gab = unsigned'("000100000") else "0";
-  t1003 <= "1" when gab = unsigned'("000011111") else "0";
-  t1004 <= "1" when gab = unsigned'("000011110") else "0";
-  t1005 <= "1" when gab = unsigned'("000011101") else "0";
-  t1006 <= "1" when gab = unsigned'("000011100") else "0";
-  t1007 <= "1" when gab = unsigned'("000011011") else "0";
-  t1008 <= "1" when gab = unsigned'("000011010") else "0";
-  t1009 <= "1" when gab = unsigned'("000011001") else "0";
-  t1010 <= "1" when gab = unsigned'("000011000") else "0";
-  t1011 <= "1" when gab = unsigned'("000010111") else "0";
-  t1012 <= "1" when gab = unsigned'("000010110") else "0";
-  t1013 <= "1" when gab = unsigned'("000010101") else "0";
-  t1014 <= "1" when gab = unsigned'("000010100") else "0";
-  t1015 <= "1" when gab = unsigned'("000010011") else "0";
-  t1016 <= "1" when gab = unsigned'("000010010") else "0";
-  t1017 <= "1" when gab = unsigned'("000010001") else "0";
-  t1018 <= "1" when gab = unsigned'("000010000") else "0";
-  t1019 <= "1" when gab = unsigned'("000000111") else "0";
-  t1020 <= "1" when gab = unsigned'("000000110") else "0";
-  t1021 <= "1" when gab = unsigned'("000000101") else "0";
-  t1022 <= "1" when gab = unsigned'("000000011") else "0";
-  t1023 <= "1" when gab = unsigned'("000000010") else "0";
-  t1024 <= "1" when gab = unsigned'("000000001") else "0";
-  t1025 <= "1" when gab = 0 else "0";
-  t1026 <= unsigned'("00") when t873(0) = '1' else unsigned'("10");
-  t1027 <= unsigned'("00") when t872(0) = '1' else t1026;
-  t1028 <= unsigned'("00") when t1036(0) = '1' else
-      t1027 when run(0) = '1' else
+  t1885 <= "1" when gab = unsigned'("110001000") else "0";
+  t1886 <= "1" when gab = unsigned'("110000111") else "0";
+  t1887 <= "1" when gab = unsigned'("110000110") else "0";
+  t1888 <= "1" when gab = unsigned'("110000101") else "0";
+  t1889 <= "1" when gab = unsigned'("110000100") else "0";
+  t1890 <= "1" when gab = unsigned'("110000011") else "0";
+  t1891 <= "1" when gab = unsigned'("110000010") else "0";
+  t1892 <= "1" when gab = unsigned'("110000001") else "0";
+  t1893 <= "1" when gab = unsigned'("110000000") else "0";
+  t1894 <= "1" when gab = unsigned'("101111111") else "0";
+  t1895 <= "1" when gab = unsigned'("101111110") else "0";
+  t1896 <= "1" when gab = unsigned'("101111101") else "0";
+  t1897 <= "1" when gab = unsigned'("101111100") else "0";
+  t1898 <= "1" when gab = unsigned'("101111011") else "0";
+  t1899 <= "1" when gab = unsigned'("101111010") else "0";
+  t1900 <= "1" when gab = unsigned'("101111001") else "0";
+  t1901 <= "1" when gab = unsigned'("101111000") else "0";
+  t1902 <= "1" when gab = unsigned'("101110111") else "0";
+  t1903 <= "1" when gab = unsigned'("101110110") else "0";
+  t1904 <= "1" when gab = unsigned'("101110101") else "0";
+  t1905 <= "1" when gab = unsigned'("101110100") else "0";
+  t1906 <= "1" when gab = unsigned'("101110011") else "0";
+  t1907 <= "1" when gab = unsigned'("101110010") else "0";
+  t1908 <= "1" when gab = unsigned'("101110001") else "0";
+  t1909 <= "1" when gab = unsigned'("101110000") else "0";
+  t1910 <= "1" when gab = unsigned'("101101111") else "0";
+  t1911 <= "1" when gab = unsigned'("101101110") else "0";
+  t1912 <= "1" when gab = unsigned'("101101101") else "0";
+  t1913 <= "1" when gab = unsigned'("101101100") else "0";
+  t1914 <= "1" when gab = unsigned'("101101011") else "0";
+  t1915 <= "1" when gab = unsigned'("101101010") else "0";
+  t1916 <= "1" when gab = unsigned'("101101001") else "0";
+  t1917 <= "1" when gab = unsigned'("101101000") else "0";
+  t1918 <= "1" when gab = unsigned'("101100111") else "0";
+  t1919 <= "1" when gab = unsigned'("101100110") else "0";
+  t1920 <= "1" when gab = unsigned'("101100101") else "0";
+  t1921 <= "1" when gab = unsigned'("101100100") else "0";
+  t1922 <= "1" when gab = unsigned'("101100011") else "0";
+  t1923 <= "1" when gab = unsigned'("101100010") else "0";
+  t1924 <= "1" when gab = unsigned'("101100001") else "0";
+  t1925 <= "1" when gab = unsigned'("101100000") else "0";
+  t1926 <= "1" when gab = unsigned'("101011111") else "0";
+  t1927 <= "1" when gab = unsigned'("101011110") else "0";
+  t1928 <= "1" when gab = unsigned'("101011101") else "0";
+  t1929 <= "1" when gab = unsigned'("101011100") else "0";
+  t1930 <= "1" when gab = unsigned'("101011011") else "0";
+  t1931 <= "1" when gab = unsigned'("101011010") else "0";
+  t1932 <= "1" when gab = unsigned'("101011001") else "0";
+  t1933 <= "1" when gab = unsigned'("101011000") else "0";
+  t1934 <= "1" when gab = unsigned'("101010111") else "0";
+  t1935 <= "1" when gab = unsigned'("101010110") else "0";
+  t1936 <= "1" when gab = unsigned'("101010101") else "0";
+  t1937 <= "1" when gab = unsigned'("101010100") else "0";
+  t1938 <= "1" when gab = unsigned'("101010011") else "0";
+  t1939 <= "1" when gab = unsigned'("101010010") else "0";
+  t1940 <= "1" when gab = unsigned'("101010001") else "0";
+  t1941 <= "1" when gab = unsigned'("101010000") else "0";
+  t1942 <= "1" when gab = unsigned'("101001111") else "0";
+  t1943 <= "1" when gab = unsigned'("101001110") else "0";
+  t1944 <= "1" when gab = unsigned'("101001101") else "0";
+  t1945 <= "1" when gab = unsigned'("101001100") else "0";
+  t1946 <= "1" when gab = unsigned'("101001011") else "0";
+  t1947 <= "1" when gab = unsigned'("101001010") else "0";
+  t1948 <= "1" when gab = unsigned'("101001001") else "0";
+  t1949 <= "1" when gab = unsigned'("101001000") else "0";
+  t1950 <= "1" when gab = unsigned'("101000111") else "0";
+  t1951 <= "1" when gab = unsigned'("101000110") else "0";
+  t1952 <= "1" when gab = unsigned'("101000101") else "0";
+  t1953 <= "1" when gab = unsigned'("101000100") else "0";
+  t1954 <= "1" when gab = unsigned'("101000011") else "0";
+  t1955 <= "1" when gab = unsigned'("101000010") else "0";
+  t1956 <= "1" when gab = unsigned'("101000001") else "0";
+  t1957 <= "1" when gab = unsigned'("101000000") else "0";
+  t1958 <= "1" when gab = unsigned'("100111111") else "0";
+  t1959 <= "1" when gab = unsigned'("100111110") else "0";
+  t1960 <= "1" when gab = unsigned'("100111101") else "0";
+  t1961 <= "1" when gab = unsigned'("100111100") else "0";
+  t1962 <= "1" when gab = unsigned'("100111011") else "0";
+  t1963 <= "1" when gab = unsigned'("100111010") else "0";
+  t1964 <= "1" when gab = unsigned'("100111001") else "0";
+  t1965 <= "1" when gab = unsigned'("100111000") else "0";
+  t1966 <= "1" when gab = unsigned'("100110111") else "0";
+  t1967 <= "1" when gab = unsigned'("100110110") else "0";
+  t1968 <= "1" when gab = unsigned'("100110101") else "0";
+  t1969 <= "1" when gab = unsigned'("100110100") else "0";
+  t1970 <= "1" when gab = unsigned'("100110011") else "0";
+  t1971 <= "1" when gab = unsigned'("100110010") else "0";
+  t1972 <= "1" when gab = unsigned'("100110001") else "0";
+  t1973 <= "1" when gab = unsigned'("100110000") else "0";
+  t1974 <= "1" when gab = unsigned'("100101111") else "0";
+  t1975 <= "1" when gab = unsigned'("100101110") else "0";
+  t1976 <= "1" when gab = unsigned'("100101101") else "0";
+  t1977 <= "1" when gab = unsigned'("100101100") else "0";
+  t1978 <= "1" when gab = unsigned'("100101011") else "0";
+  t1979 <= "1" when gab = unsigned'("100101010") else "0";
+  t1980 <= "1" when gab = unsigned'("100101001") else "0";
+  t1981 <= "1" when gab = unsigned'("100101000") else "0";
+  t1982 <= "1" when gab = unsigned'("100100111") else "0";
+  t1983 <= "1" when gab = unsigned'("100100110") else "0";
+  t1984 <= "1" when gab = unsigned'("100100101") else "0";
+  t1985 <= "1" when gab = unsigned'("100100100") else "0";
+  t1986 <= "1" when gab = unsigned'("100100011") else "0";
+  t1987 <= "1" when gab = unsigned'("100100010") else "0";
+  t1988 <= "1" when gab = unsigned'("100100001") else "0";
+  t1989 <= "1" when gab = unsigned'("100100000") else "0";
+  t1990 <= "1" when gab = unsigned'("100011111") else "0";
+  t1991 <= "1" when gab = unsigned'("100011110") else "0";
+  t1992 <= "1" when gab = unsigned'("100011101") else "0";
+  t1993 <= "1" when gab = unsigned'("100011100") else "0";
+  t1994 <= "1" when gab = unsigned'("100011011") else "0";
+  t1995 <= "1" when gab = unsigned'("100011010") else "0";
+  t1996 <= "1" when gab = unsigned'("100011001") else "0";
+  t1997 <= "1" when gab = unsigned'("100011000") else "0";
+  t1998 <= "1" when gab = unsigned'("100010111") else "0";
+  t1999 <= "1" when gab = unsigned'("100010110") else "0";
+  t2000 <= "1" when gab = unsigned'("100010101") else "0";
+  t2001 <= "1" when gab = unsigned'("100010100") else "0";
+  t2002 <= "1" when gab = unsigned'("100010011") else "0";
+  t2003 <= "1" when gab = unsigned'("100010001") else "0";
+  t2004 <= "1" when gab = unsigned'("100010000") else "0";
+  t2005 <= "1" when gab = unsigned'("100001111") else "0";
+  t2006 <= "1" when gab = unsigned'("100001110") else "0";
+  t2007 <= "1" when gab = unsigned'("100001101") else "0";
+  t2008 <= "1" when gab = unsigned'("100001100") else "0";
+  t2009 <= "1" when gab = unsigned'("100001011") else "0";
+  t2010 <= "1" when gab = unsigned'("100001010") else "0";
+  t2011 <= "1" when gab = unsigned'("100001001") else "0";
+  t2012 <= "1" when gab = unsigned'("100001000") else "0";
+  t2013 <= "1" when gab = unsigned'("100000111") else "0";
+  t2014 <= "1" when gab = unsigned'("100000110") else "0";
+  t2015 <= "1" when gab = unsigned'("100000101") else "0";
+  t2016 <= "1" when gab = unsigned'("100000100") else "0";
+  t2017 <= "1" when gab = unsigned'("100000011") else "0";
+  t2018 <= "1" when gab = unsigned'("100000010") else "0";
+  t2019 <= "1" when gab = unsigned'("100000001") else "0";
+  t2020 <= "1" when gab = unsigned'("100000000") else "0";
+  t2021 <= "1" when gab = unsigned'("001001010") else "0";
+  t2022 <= "1" when gab = unsigned'("001001001") else "0";
+  t2023 <= "1" when gab = unsigned'("001001000") else "0";
+  t2024 <= "1" when gab = unsigned'("001000111") else "0";
+  t2025 <= "1" when gab = unsigned'("001000110") else "0";
+  t2026 <= "1" when gab = unsigned'("001000101") else "0";
+  t2027 <= "1" when gab = unsigned'("001000100") else "0";
+  t2028 <= "1" when gab = unsigned'("001000011") else "0";
+  t2029 <= "1" when gab = unsigned'("001000010") else "0";
+  t2030 <= "1" when gab = unsigned'("001000001") else "0";
+  t2031 <= "1" when gab = unsigned'("001000000") else "0";
+  t2032 <= "1" when gab = unsigned'("000110101") else "0";
+  t2033 <= "1" when gab = unsigned'("000110100") else "0";
+  t2034 <= "1" when gab = unsigned'("000110011") else "0";
+  t2035 <= "1" when gab = unsigned'("000110010") else "0";
+  t2036 <= "1" when gab = unsigned'("000110001") else "0";
+  t2037 <= "1" when gab = unsigned'("000110000") else "0";
+  t2038 <= "1" when gab = unsigned'("000100001") else "0";
+  t2039 <= "1" when gab = unsigned'("000100000") else "0";
+  t2040 <= "1" when gab = unsigned'("000011111") else "0";
+  t2041 <= "1" when gab = unsigned'("000011110") else "0";
+  t2042 <= "1" when gab = unsigned'("000011101") else "0";
+  t2043 <= "1" when gab = unsigned'("000011100") else "0";
+  t2044 <= "1" when gab = unsigned'("000011011") else "0";
+  t2045 <= "1" when gab = unsigned'("000011010") else "0";
+  t2046 <= "1" when gab = unsigned'("000011001") else "0";
+  t2047 <= "1" when gab = unsigned'("000011000") else "0";
+  t2048 <= "1" when gab = unsigned'("000010111") else "0";
+  t2049 <= "1" when gab = unsigned'("000010110") else "0";
+  t2050 <= "1" when gab = unsigned'("000010101") else "0";
+  t2051 <= "1" when gab = unsigned'("000010100") else "0";
+  t2052 <= "1" when gab = unsigned'("000010011") else "0";
+  t2053 <= "1" when gab = unsigned'("000010010") else "0";
+  t2054 <= "1" when gab = unsigned'("000010001") else "0";
+  t2055 <= "1" when gab = unsigned'("000010000") else "0";
+  t2056 <= "1" when gab = unsigned'("000000111") else "0";
+  t2057 <= "1" when gab = unsigned'("000000110") else "0";
+  t2058 <= "1" when gab = unsigned'("000000101") else "0";
+  t2059 <= "1" when gab = unsigned'("000000011") else "0";
+  t2060 <= "1" when gab = unsigned'("000000010") else "0";
+  t2061 <= "1" when gab = unsigned'("000000001") else "0";
+  t2062 <= "1" when gab = 0 else "0";
+  t2063 <= unsigned'("00") when t940(0) = '1' else unsigned'("10");
+  t2064 <= unsigned'("00") when t939(0) = '1' else t2063;
+  t2065 <= unsigned'("00") when t2066(0) = '1' else
+      t2064 when run(0) = '1' else
       unsigned'("01");
-  t1029 <= t208 when run(0) = '1' else unsigned'("0");
-  t1030 <= v_wrist_margin(15 downto 15) when t1036(0) = '1' else unsigned'("0");
-  t1031 <= v_shoulder_margin(15 downto 15) when t1036(0) = '1' else unsigned'("0");
-  t1032 <= unsigned'("0000000000000001") when t1037(0) = '1' else t5;
-  t1033 <= unsigned'("0000000010") when t872(0) = '1' else t1740;
-  t1034 <= t1033 when run(0) = '1' else unsigned'("0000000000");
-  t1035 <= unsigned'("0") when t109(0) = '1' else unsigned'("1");
-  t1036 <= "1" when cm_state = unsigned'("10") else "0";
-  t1037 <= "1" when cm_state = 0 else "0";
-  t1038 <= unsigned'("1") when t872(0) = '1' else t873;
-  t1039 <= unsigned'("0000000001100000010000000000000000000000000000000000000000000000000") when t1040(0) = '1' else
-      unsigned'("1111000010000000000000000000000000000000000000000000000000000000000") when t1041(0) = '1' else
-      unsigned'("1101100010000000000000000000000000000000000000000000000000000000000") when t1042(0) = '1' else
-      unsigned'("0000000000000000001011110110010010111011101000000000000000000000000") when t1043(0) = '1' else
-      unsigned'("1110110010000000000000000000000000000000000000000000000000000000000") when t1044(0) = '1' else
-      unsigned'("0000000001101001011011110000111110101111101000000000000000000000000") when t1045(0) = '1' else
-      unsigned'("1011100010000000000000000000000000000000000000000000000000000000000") when t1046(0) = '1' else
-      unsigned'("0000000000000000001010000001001011000111011000000000000000000000000") when t1047(0) = '1' else
-      unsigned'("1110100010000000000000000000000000000000000000000000000000000000000") when t1048(0) = '1' else
-      unsigned'("1101010010000000001010010101011010101011101000000000000000000000000") when t1049(0) = '1' else
-      unsigned'("1011010010000000000000000000000000000000000001001010110001010000101") when t1050(0) = '1' else
-      unsigned'("1011110010000000000000000000000000000000000000000000000000000000000") when t1051(0) = '1' else
-      unsigned'("0000000000000000000010010000111111000101111000000000000000000000000") when t1052(0) = '1' else
-      unsigned'("0000000001110010010010010001111010101000011000000000000000000000000") when t1053(0) = '1' else
-      unsigned'("0000000000000000000010010001110010101011111000000000000000000000000") when t1054(0) = '1' else
-      unsigned'("0000000000000000001010010001001010101001011000000000000000000000000") when t1055(0) = '1' else
-      unsigned'("0000000001011001010000000000000000000000000000000000000000000000000") when t1056(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000001001010111001011010101") when t1057(0) = '1' else
-      unsigned'("1100110010000000000000000000000000000000000000000000000000000000000") when t1058(0) = '1' else
-      unsigned'("1100010010000000000000000000000000000000000000000000000000000000000") when t1059(0) = '1' else
-      unsigned'("0000000000000000001010010001001010110111011000000000000000000000000") when t1060(0) = '1' else
-      unsigned'("0000000000000000001010010001001010011001011000000000000000000000000") when t1061(0) = '1' else
-      unsigned'("1010100010000000000000000000000000000000000000000000000000000000000") when t1062(0) = '1' else
-      unsigned'("1100100010000000000000000000000000000000000001001011000011100000101") when t1063(0) = '1' else
-      unsigned'("1110000010000000000000000000000000000000000000000000000000000000000") when t1064(0) = '1' else
-      unsigned'("1101110010000000001010001010001010010101001000000000000000000000000") when t1065(0) = '1' else
-      unsigned'("1010010010000000000000000000000000000000000001001010010101010011101") when t1066(0) = '1' else
-      unsigned'("1010110010000000000010010001001010011100101000000000000000000000000") when t1067(0) = '1' else
-      unsigned'("0000000000000000000010010001001010011010101000000000000000000000000") when t1068(0) = '1' else
-      unsigned'("0000000000000000001010000001001010010111011000000000000000000000000") when t1069(0) = '1' else
-      unsigned'("0000000001001110010010010010001110011110111000000000000000000000000") when t1070(0) = '1' else
-      unsigned'("0000000001001100010010010001001010011110101000000000000000000000000") when t1071(0) = '1' else
-      unsigned'("0000000001010000010000000000000000000000000000000000000000000000000") when t1072(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000100010000010001000111001") when t1073(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000100010000001011000101001") when t1074(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000100010000010111001001001") when t1075(0) = '1' else
-      unsigned'("1000100010000000000000000000000000000000000000000000000000000000000") when t1076(0) = '1' else
-      unsigned'("0000000000000000000010010011100110000111111000000000000000000000000") when t1077(0) = '1' else
-      unsigned'("0000000001000010010000000000000000000000000000000000000000000000000") when t1078(0) = '1' else
-      unsigned'("0000000000101110010000000000000000000000000000000000000000000000000") when t1079(0) = '1' else
-      unsigned'("0000000001001000010000000000000000000000000000000000000000000000000") when t1080(0) = '1' else
-      unsigned'("0000000001000110010000000000000000000000000001001010000011000010101") when t1081(0) = '1' else
-      unsigned'("0111110011001010010000000000000000000000000000000000000000000000000") when t1082(0) = '1' else
-      unsigned'("1000000010000000000000000000000000000000000000000000000000000000000") when t1083(0) = '1' else
-      unsigned'("0000000000000000000010010001001001111100101000000000000000000000000") when t1084(0) = '1' else
-      unsigned'("0111000010000000000010010001001010000000101000000000000000000000000") when t1085(0) = '1' else
-      unsigned'("0111100010000000000000000000000000000000000000000000000000000000000") when t1086(0) = '1' else
-      unsigned'("0000000000000000000111101010101001110101001000000000000000000000000") when t1087(0) = '1' else
-      unsigned'("0110110010000000000111111011001101110101001000000000000000000000000") when t1088(0) = '1' else
-      unsigned'("0111010010000000000000000000000000000000000000000000000000000000000") when t1089(0) = '1' else
-      unsigned'("0000000000000000000010010011001101111000111000000000000000000000000") when t1090(0) = '1' else
-      unsigned'("0110100010000000000010010010101001110110111000000000000000000000000") when t1091(0) = '1' else
-      unsigned'("0110010010000000000000000000000000000000000000000000000000000000000") when t1092(0) = '1' else
-      unsigned'("0000000000000000000010010001101101110000111000000000000000000000000") when t1093(0) = '1' else
-      unsigned'("0000000000000000000010010001101001110000111001001001101100111000101") when t1094(0) = '1' else
-      unsigned'("0101100010000000000000000000000000000000000000000000000000000000000") when t1095(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000011001001001010000110001") when t1096(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000011001001001000000011001") when t1097(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000011001001001100001001001") when t1098(0) = '1' else
-      unsigned'("0100000010000000000100001001001001101111011000000000000000000000000") when t1099(0) = '1' else
-      unsigned'("0000000000101010110000000000000000000000000000000000000000000000000") when t1100(0) = '1' else
-      unsigned'("0000000000000000000110001000110001100001101000000000000000000000000") when t1101(0) = '1' else
-      unsigned'("0011100010000000000000000000000000000000000000000000000000000000000") when t1102(0) = '1' else
-      unsigned'("0100010010000000000000000000000000000000000000000000000000000000000") when t1103(0) = '1' else
-      unsigned'("0011110010000000000101100010111101011101101000000000000000000000000") when t1104(0) = '1' else
-      unsigned'("0011010010000000000101100001001001011011011000000000000000000000000") when t1105(0) = '1' else
-      unsigned'("0010110010000000000000000000000000000000000000000000000000000000000") when t1106(0) = '1' else
-      unsigned'("0000000000000000000010010001110101011010011000000000000000000000000") when t1107(0) = '1' else
-      unsigned'("0000000000000000000010010001110001011101111000000000000000000000000") when t1108(0) = '1' else
-      unsigned'("0000000000011001010101011001111101001111001000000000000000000000000") when t1109(0) = '1' else
-      unsigned'("0010100010000000000000000000000000000000000000000000000000000000000") when t1110(0) = '1' else
-      unsigned'("0000000000000100010000000000000000000000000000000000000000000000000") when t1111(0) = '1' else
-      unsigned'("0000000000000010010010010010000001010000111000000000000000000000000") when t1112(0) = '1' else
-      unsigned'("0110000010000000010000000000000000000000000000000000000000000000000") when t1113(0) = '1' else
-      unsigned'("0000000000000000000011001001101001101101001001001001101100011000111") when t1114(0) = '1' else
-      unsigned'("0101000110000000000000000000000000000000000000000000000000000000000") when t1115(0) = '1' else
-      unsigned'("0000000000000000000110101010101001010101001000000000000000000000000") when t1116(0) = '1' else
-      unsigned'("0100110110000000000000000000000000000000000000000000000000000000000") when t1117(0) = '1' else
-      unsigned'("0010010110000000000000000000000000000000000000000000000000000000000") when t1118(0) = '1' else
-      unsigned'("0001000010000000000110100010011101001111001000000000000000000000000") when t1119(0) = '1' else
-      unsigned'("0100100110000000000000000000000000000000000000000000000000000000000") when t1120(0) = '1' else
-      unsigned'("0000110010000000000000000000000000000000000000000000000000000000000") when t1121(0) = '1' else
-      unsigned'("0001010010000000000010010010100100101010011000000000000000000000000") when t1122(0) = '1' else
-      unsigned'("0010000110000000000010010001001000001110101001001001010000100111101") when t1123(0) = '1' else
-      unsigned'("0001100110000000000010111010100001010001001000000000000000000000000") when t1124(0) = '1' else
-      unsigned'("0001110110000000000010010001001000001000101000000000000000000000000") when t1125(0) = '1' else
-      unsigned'("0000000000000000000010010001001000010100101000000000000000000000000") when t1126(0) = '1' else
-      unsigned'("0000000000000000000000010000101100101101001000111100101000010010001") when t1127(0) = '1' else
-      unsigned'("0000000000000000000000000000100100101101001000111000100100010011001") when t1128(0) = '1' else
-      unsigned'("0000000000000000000000001000101000101101001000110000100100010011001") when t1129(0) = '1' else
-      unsigned'("0000000000000000000000000000000000000000000000000000000000000000000");
-  t1040 <= "1" when rom_addr = unsigned'("10111001") else "0";
-  t1041 <= "1" when rom_addr = unsigned'("10101101") else "0";
-  t1042 <= "1" when rom_addr = unsigned'("10101011") else "0";
-  t1043 <= "1" when rom_addr = unsigned'("10101001") else "0";
-  t1044 <= "1" when rom_addr = unsigned'("10101000") else "0";
-  t1045 <= "1" when rom_addr = unsigned'("10100111") else "0";
-  t1046 <= "1" when rom_addr = unsigned'("10100110") else "0";
-  t1047 <= "1" when rom_addr = unsigned'("10100100") else "0";
-  t1048 <= "1" when rom_addr = unsigned'("10100011") else "0";
-  t1049 <= "1" when rom_addr = unsigned'("10100010") else "0";
-  t1050 <= "1" when rom_addr = unsigned'("10100001") else "0";
-  t1051 <= "1" when rom_addr = unsigned'("10100000") else "0";
-  t1052 <= "1" when rom_addr = unsigned'("10011111") else "0";
-  t1053 <= "1" when rom_addr = unsigned'("10011110") else "0";
-  t1054 <= "1" when rom_addr = unsigned'("10011101") else "0";
-  t1055 <= "1" when rom_addr = unsigned'("10011100") else "0";
-  t1056 <= "1" when rom_addr = unsigned'("10011011") else "0";
-  t1057 <= "1" when rom_addr = unsigned'("10001111") else "0";
-  t1058 <= "1" when rom_addr = unsigned'("10001110") else "0";
-  t1059 <= "1" when rom_addr = unsigned'("10001101") else "0";
-  t1060 <= "1" when rom_addr = unsigned'("10001010") else "0";
-  t1061 <= "1" when rom_addr = unsigned'("10001001") else "0";
-  t1062 <= "1" when rom_addr = unsigned'("10001000") else "0";
-  t1063 <= "1" when rom_addr = unsigned'("10000110") else "0";
-  t1064 <= "1" when rom_addr = unsigned'("10000101") else "0";
-  t1065 <= "1" when rom_addr = unsigned'("10000100") else "0";
-  t1066 <= "1" when rom_addr = unsigned'("10000011") else "0";
-  t1067 <= "1" when rom_addr = unsigned'("10000010") else "0";
-  t1068 <= "1" when rom_addr = unsigned'("10000001") else "0";
-  t1069 <= "1" when rom_addr = unsigned'("10000000") else "0";
-  t1070 <= "1" when rom_addr = unsigned'("01111111") else "0";
-  t1071 <= "1" when rom_addr = unsigned'("01111110") else "0";
-  t1072 <= "1" when rom_addr = unsigned'("01111101") else "0";
-  t1073 <= "1" when rom_addr = unsigned'("01100111") else "0";
-  t1074 <= "1" when rom_addr = unsigned'("01100110") else "0";
-  t1075 <= "1" when rom_addr = unsigned'("01100101") else "0";
-  t1076 <= "1" when rom_addr = unsigned'("01100100") else "0";
-  t1077 <= "1" when rom_addr = unsigned'("01100000") else "0";
-  t1078 <= "1" when rom_addr = unsigned'("01011111") else "0";
-  t1079 <= "1" when rom_addr = unsigned'("01001010") else "0";
-  t1080 <= "1" when rom_addr = unsigned'("01001000") else "0";
-  t1081 <= "1" when rom_addr = unsigned'("01000111") else "0";
-  t1082 <= "1" when rom_addr = unsigned'("01000110") else "0";
-  t1083 <= "1" when rom_addr = unsigned'("01000101") else "0";
-  t1084 <= "1" when rom_addr = unsigned'("01000010") else "0";
-  t1085 <= "1" when rom_addr = unsigned'("01000001") else "0";
-  t1086 <= "1" when rom_addr = unsigned'("01000000") else "0";
-  t1087 <= "1" when rom_addr = unsigned'("00111101") else "0";
-  t1088 <= "1" when rom_addr = unsigned'("00111100") else "0";
-  t1089 <= "1" when rom_addr = unsigned'("00111011") else "0";
-  t1090 <= "1" when rom_addr = unsigned'("00111000") else "0";
-  t1091 <= "1" when rom_addr = unsigned'("00110111") else "0";
-  t1092 <= "1" when rom_addr = unsigned'("00110110") else "0";
-  t1093 <= "1" when rom_addr = unsigned'("00110011") else "0";
-  t1094 <= "1" when rom_addr = unsigned'("00110010") else "0";
-  t1095 <= "1" when rom_addr = unsigned'("00110001") else "0";
-  t1096 <= "1" when rom_addr = unsigned'("00110000") else "0";
-  t1097 <= "1" when rom_addr = unsigned'("00101111") else "0";
-  t1098 <= "1" when rom_addr = unsigned'("00101110") else "0";
-  t1099 <= "1" when rom_addr = unsigned'("00101101") else "0";
-  t1100 <= "1" when rom_addr = unsigned'("00101100") else "0";
-  t1101 <= "1" when rom_addr = unsigned'("00101001") else "0";
-  t1102 <= "1" when rom_addr = unsigned'("00101000") else "0";
-  t1103 <= "1" when rom_addr = unsigned'("00100111") else "0";
-  t1104 <= "1" when rom_addr = unsigned'("00100100") else "0";
-  t1105 <= "1" when rom_addr = unsigned'("00100011") else "0";
-  t1106 <= "1" when rom_addr = unsigned'("00100010") else "0";
-  t1107 <= "1" when rom_addr = unsigned'("00100000") else "0";
-  t1108 <= "1" when rom_addr = unsigned'("00011111") else "0";
-  t1109 <= "1" when rom_addr = unsigned'("00011110") else "0";
-  t1110 <= "1" when rom_addr = unsigned'("00011101") else "0";
-  t1111 <= "1" when rom_addr = unsigned'("00011010") else "0";
-  t1112 <= "1" when rom_addr = unsigned'("00011001") else "0";
-  t1113 <= "1" when rom_addr = unsigned'("00011000") else "0";
-  t1114 <= "1" when rom_addr = unsigned'("00010100") else "0";
-  t1115 <= "1" when rom_addr = unsigned'("00010011") else "0";
-  t1116 <= "1" when rom_addr = unsigned'("00001111") else "0";
-  t1117 <= "1" when rom_addr = unsigned'("00001110") else "0";
-  t1118 <= "1" when rom_addr = unsigned'("00001011") else "0";
-  t1119 <= "1" when rom_addr = unsigned'("00001010") else "0";
-  t1120 <= "1" when rom_addr = unsigned'("00001001") else "0";
-  t1121 <= "1" when rom_addr = unsigned'("00001000") else "0";
-  t1122 <= "1" when rom_addr = unsigned'("00000111") else "0";
-  t1123 <= "1" when rom_addr = unsigned'("00000110") else "0";
-  t1124 <= "1" when rom_addr = unsigned'("00000101") else "0";
-  t1125 <= "1" when rom_addr = unsigned'("00000100") else "0";
-  t1126 <= "1" when rom_addr = unsigned'("00000011") else "0";
-  t1127 <= "1" when rom_addr = unsigned'("00000010") else "0";
-  t1128 <= "1" when rom_addr = unsigned'("00000001") else "0";
-  t1129 <= "1" when rom_addr = 0 else "0";
-  t1130 <= gdb_w(0 downto 0) when t1131(0) = '1' else unsigned'("0");
-  t1131 <= "1" when gab = unsigned'("000000100") else "0";
-  t1132 <= "1" when word(48 downto 42) = unsigned'("1100101") else "0";
-  t1133 <= "1" when word(48 downto 42) = unsigned'("1100100") else "0";
-  t1134 <= "1" when word(48 downto 42) = unsigned'("1100011") else "0";
-  t1135 <= "1" when word(48 downto 42) = unsigned'("1100010") else "0";
-  t1136 <= "1" when word(48 downto 42) = unsigned'("1100001") else "0";
-  t1137 <= "1" when word(48 downto 42) = unsigned'("1100000") else "0";
-  t1138 <= "1" when word(48 downto 42) = unsigned'("1011111") else "0";
-  t1139 <= "1" when word(48 downto 42) = unsigned'("1011110") else "0";
-  t1140 <= "1" when word(48 downto 42) = unsigned'("1011101") else "0";
-  t1141 <= "1" when word(48 downto 42) = unsigned'("1011100") else "0";
-  t1142 <= "1" when word(48 downto 42) = unsigned'("1011011") else "0";
-  t1143 <= "1" when word(48 downto 42) = unsigned'("1011010") else "0";
-  t1144 <= "1" when word(48 downto 42) = unsigned'("1011001") else "0";
-  t1145 <= "1" when word(48 downto 42) = unsigned'("1011000") else "0";
-  t1146 <= "1" when word(48 downto 42) = unsigned'("1010111") else "0";
-  t1147 <= "1" when word(48 downto 42) = unsigned'("1010110") else "0";
-  t1148 <= "1" when word(48 downto 42) = unsigned'("1010101") else "0";
-  t1149 <= "1" when word(48 downto 42) = unsigned'("1010100") else "0";
-  t1150 <= "1" when word(48 downto 42) = unsigned'("1010011") else "0";
-  t1151 <= "1" when word(48 downto 42) = unsigned'("1010010") else "0";
-  t1152 <= "1" when word(48 downto 42) = unsigned'("1010001") else "0";
-  t1153 <= "1" when word(48 downto 42) = unsigned'("1010000") else "0";
-  t1154 <= "1" when word(48 downto 42) = unsigned'("1001111") else "0";
-  t1155 <= "1" when word(48 downto 42) = unsigned'("1001110") else "0";
-  t1156 <= "1" when word(48 downto 42) = unsigned'("1001101") else "0";
-  t1157 <= "1" when word(48 downto 42) = unsigned'("1001100") else "0";
-  t1158 <= "1" when word(48 downto 42) = unsigned'("1001011") else "0";
-  t1159 <= "1" when word(48 downto 42) = unsigned'("1001010") else "0";
-  t1160 <= "1" when word(48 downto 42) = unsigned'("1001001") else "0";
-  t1161 <= "1" when word(48 downto 42) = unsigned'("1001000") else "0";
-  t1162 <= "1" when word(48 downto 42) = unsigned'("1000111") else "0";
-  t1163 <= "1" when word(48 downto 42) = unsigned'("1000110") else "0";
-  t1164 <= "1" when word(48 downto 42) = unsigned'("1000101") else "0";
-  t1165 <= "1" when word(48 downto 42) = unsigned'("1000100") else "0";
-  t1166 <= "1" when word(48 downto 42) = unsigned'("1000011") else "0";
-  t1167 <= "1" when word(48 downto 42) = unsigned'("1000010") else "0";
-  t1168 <= "1" when word(48 downto 42) = unsigned'("1000001") else "0";
-  t1169 <= "1" when word(48 downto 42) = unsigned'("1000000") else "0";
-  t1170 <= "1" when word(48 downto 42) = unsigned'("0111111") else "0";
-  t1171 <= "1" when word(48 downto 42) = unsigned'("0111110") else "0";
-  t1172 <= "1" when word(48 downto 42) = unsigned'("0111101") else "0";
-  t1173 <= "1" when word(48 downto 42) = unsigned'("0111100") else "0";
-  t1174 <= "1" when word(48 downto 42) = unsigned'("0111011") else "0";
-  t1175 <= "1" when word(48 downto 42) = unsigned'("0111010") else "0";
-  t1176 <= "1" when word(48 downto 42) = unsigned'("0111001") else "0";
-  t1177 <= "1" when word(48 downto 42) = unsigned'("0111000") else "0";
-  t1178 <= "1" when word(48 downto 42) = unsigned'("0110111") else "0";
-  t1179 <= "1" when word(48 downto 42) = unsigned'("0110110") else "0";
-  t1180 <= "1" when word(48 downto 42) = unsigned'("0110101") else "0";
-  t1181 <= "1" when word(48 downto 42) = unsigned'("0110100") else "0";
-  t1182 <= "1" when word(48 downto 42) = unsigned'("0110011") else "0";
-  t1183 <= "1" when word(48 downto 42) = unsigned'("0110010") else "0";
-  t1184 <= "1" when word(48 downto 42) = unsigned'("0110001") else "0";
-  t1185 <= "1" when word(48 downto 42) = unsigned'("0110000") else "0";
-  t1186 <= "1" when word(48 downto 42) = unsigned'("0101111") else "0";
-  t1187 <= "1" when word(48 downto 42) = unsigned'("0101110") else "0";
-  t1188 <= "1" when word(48 downto 42) = unsigned'("0101101") else "0";
-  t1189 <= "1" when word(48 downto 42) = unsigned'("0101100") else "0";
-  t1190 <= "1" when word(48 downto 42) = unsigned'("0101011") else "0";
-  t1191 <= "1" when word(48 downto 42) = unsigned'("0101010") else "0";
-  t1192 <= "1" when word(48 downto 42) = unsigned'("0101001") else "0";
-  t1193 <= "1" when word(48 downto 42) = unsigned'("0101000") else "0";
-  t1194 <= "1" when word(48 downto 42) = unsigned'("0100111") else "0";
-  t1195 <= "1" when word(48 downto 42) = unsigned'("0100110") else "0";
-  t1196 <= "1" when word(48 downto 42) = unsigned'("0100101") else "0";
-  t1197 <= "1" when word(48 downto 42) = unsigned'("0100100") else "0";
-  t1198 <= "1" when word(48 downto 42) = unsigned'("0100011") else "0";
-  t1199 <= "1" when word(48 downto 42) = unsigned'("0100010") else "0";
-  t1200 <= "1" when word(48 downto 42) = unsigned'("0100001") else "0";
-  t1201 <= "1" when word(48 downto 42) = unsigned'("0100000") else "0";
-  t1202 <= "1" when word(48 downto 42) = unsigned'("0011111") else "0";
-  t1203 <= "1" when word(48 downto 42) = unsigned'("0011110") else "0";
-  t1204 <= "1" when word(48 downto 42) = unsigned'("0011101") else "0";
-  t1205 <= "1" when word(48 downto 42) = unsigned'("0011100") else "0";
-  t1206 <= "1" when word(48 downto 42) = unsigned'("0011011") else "0";
-  t1207 <= "1" when word(48 downto 42) = unsigned'("0011010") else "0";
-  t1208 <= "1" when word(48 downto 42) = unsigned'("0011001") else "0";
-  t1209 <= "1" when word(48 downto 42) = unsigned'("0011000") else "0";
-  t1210 <= "1" when word(48 downto 42) = unsigned'("0010111") else "0";
-  t1211 <= "1" when word(48 downto 42) = unsigned'("0010110") else "0";
-  t1212 <= "1" when word(48 downto 42) = unsigned'("0010101") else "0";
-  t1213 <= "1" when word(48 downto 42) = unsigned'("0010100") else "0";
-  t1214 <= "1" when word(48 downto 42) = unsigned'("0010011") else "0";
-  t1215 <= "1" when word(48 downto 42) = unsigned'("0010001") else "0";
-  t1216 <= "1" when word(48 downto 42) = unsigned'("0010000") else "0";
-  t1217 <= "1" when word(48 downto 42) = unsigned'("0001111") else "0";
-  t1218 <= "1" when word(48 downto 42) = unsigned'("0001110") else "0";
-  t1219 <= "1" when word(48 downto 42) = unsigned'("0001101") else "0";
-  t1220 <= "1" when word(48 downto 42) = unsigned'("0001100") else "0";
-  t1221 <= "1" when word(48 downto 42) = unsigned'("0001011") else "0";
-  t1222 <= "1" when word(48 downto 42) = unsigned'("0001010") else "0";
-  t1223 <= "1" when word(48 downto 42) = unsigned'("0001001") else "0";
-  t1224 <= "1" when word(48 downto 42) = unsigned'("0001000") else "0";
-  t1225 <= "1" when word(48 downto 42) = unsigned'("0000111") else "0";
-  t1226 <= "1" when word(48 downto 42) = unsigned'("0000110") else "0";
-  t1227 <= "1" when word(48 downto 42) = unsigned'("0000101") else "0";
-  t1228 <= "1" when word(48 downto 42) = unsigned'("0000100") else "0";
-  t1229 <= "1" when word(48 downto 42) = unsigned'("0000011") else "0";
-  t1230 <= "1" when word(48 downto 42) = unsigned'("0000010") else "0";
-  t1231 <= "1" when word(48 downto 42) = unsigned'("0000001") else "0";
-  t1232 <= "1" when word(48 downto 42) = 0 else "0";
-  t1233 <= "1" when word(41 downto 35) = unsigned'("1100101") else "0";
-  t1234 <= "1" when word(41 downto 35) = unsigned'("1100100") else "0";
-  t1235 <= "1" when word(41 downto 35) = unsigned'("1100011") else "0";
-  t1236 <= "1" when word(41 downto 35) = unsigned'("1100010") else "0";
-  t1237 <= "1" when word(41 downto 35) = unsigned'("1100001") else "0";
-  t1238 <= "1" when word(41 downto 35) = unsigned'("1100000") else "0";
-  t1239 <= "1" when word(41 downto 35) = unsigned'("1011111") else "0";
-  t1240 <= "1" when word(41 downto 35) = unsigned'("1011110") else "0";
-  t1241 <= "1" when word(41 downto 35) = unsigned'("1011101") else "0";
-  t1242 <= "1" when word(41 downto 35) = unsigned'("1011100") else "0";
-  t1243 <= "1" when word(41 downto 35) = unsigned'("1011011") else "0";
-  t1244 <= "1" when word(41 downto 35) = unsigned'("1011010") else "0";
-  t1245 <= "1" when word(41 downto 35) = unsigned'("1011001") else "0";
-  t1246 <= "1" when word(41 downto 35) = unsigned'("1011000") else "0";
-  t1247 <= "1" when word(41 downto 35) = unsigned'("1010111") else "0";
-  t1248 <= "1" when word(41 downto 35) = unsigned'("1010110") else "0";
-  t1249 <= "1" when word(41 downto 35) = unsigned'("1010101") else "0";
-  t1250 <= "1" when word(41 downto 35) = unsigned'("1010100") else "0";
-  t1251 <= "1" when word(41 downto 35) = unsigned'("1010011") else "0";
-  t1252 <= "1" when word(41 downto 35) = unsigned'("1010010") else "0";
-  t1253 <= "1" when word(41 downto 35) = unsigned'("1010001") else "0";
-  t1254 <= "1" when word(41 downto 35) = unsigned'("1010000") else "0";
-  t1255 <= "1" when word(41 downto 35) = unsigned'("1001111") else "0";
-  t1256 <= "1" when word(41 downto 35) = unsigned'("1001110") else "0";
-  t1257 <= "1" when word(41 downto 35) = unsigned'("1001101") else "0";
-  t1258 <= "1" when word(41 downto 35) = unsigned'("1001100") else "0";
-  t1259 <= "1" when word(41 downto 35) = unsigned'("1001011") else "0";
-  t1260 <= "1" when word(41 downto 35) = unsigned'("1001010") else "0";
-  t1261 <= "1" when word(41 downto 35) = unsigned'("1001001") else "0";
-  t1262 <= "1" when word(41 downto 35) = unsigned'("1001000") else "0";
-  t1263 <= "1" when word(41 downto 35) = unsigned'("1000111") else "0";
-  t1264 <= "1" when word(41 downto 35) = unsigned'("1000110") else "0";
-  t1265 <= "1" when word(41 downto 35) = unsigned'("1000101") else "0";
-  t1266 <= "1" when word(41 downto 35) = unsigned'("1000100") else "0";
-  t1267 <= "1" when word(41 downto 35) = unsigned'("1000011") else "0";
-  t1268 <= "1" when word(41 downto 35) = unsigned'("1000010") else "0";
-  t1269 <= "1" when word(41 downto 35) = unsigned'("1000001") else "0";
-  t1270 <= "1" when word(41 downto 35) = unsigned'("1000000") else "0";
-  t1271 <= "1" when word(41 downto 35) = unsigned'("0111111") else "0";
-  t1272 <= "1" when word(41 downto 35) = unsigned'("0111110") else "0";
-  t1273 <= "1" when word(41 downto 35) = unsigned'("0111101") else "0";
-  t1274 <= "1" when word(41 downto 35) = unsigned'("0111100") else "0";
-  t1275 <= "1" when word(41 downto 35) = unsigned'("0111011") else "0";
-  t1276 <= "1" when word(41 downto 35) = unsigned'("0111010") else "0";
-  t1277 <= "1" when word(41 downto 35) = unsigned'("0111001") else "0";
-  t1278 <= "1" when word(41 downto 35) = unsigned'("0111000") else "0";
-  t1279 <= "1" when word(41 downto 35) = unsigned'("0110111") else "0";
-  t1280 <= "1" when word(41 downto 35) = unsigned'("0110110") else "0";
-  t1281 <= "1" when word(41 downto 35) = unsigned'("0110101") else "0";
-  t1282 <= "1" when word(41 downto 35) = unsigned'("0110100") else "0";
-  t1283 <= "1" when word(41 downto 35) = unsigned'("0110011") else "0";
-  t1284 <= "1" when word(41 downto 35) = unsigned'("0110010") else "0";
-  t1285 <= "1" when word(41 downto 35) = unsigned'("0110001") else "0";
-  t1286 <= "1" when word(41 downto 35) = unsigned'("0110000") else "0";
-  t1287 <= "1" when word(41 downto 35) = unsigned'("0101111") else "0";
-  t1288 <= "1" when word(41 downto 35) = unsigned'("0101110") else "0";
-  t1289 <= "1" when word(41 downto 35) = unsigned'("0101101") else "0";
-  t1290 <= "1" when word(41 downto 35) = unsigned'("0101100") else "0";
-  t1291 <= "1" when word(41 downto 35) = unsigned'("0101011") else "0";
-  t1292 <= "1" when word(41 downto 35) = unsigned'("0101010") else "0";
-  t1293 <= "1" when word(41 downto 35) = unsigned'("0101001") else "0";
-  t1294 <= "1" when word(41 downto 35) = unsigned'("0101000") else "0";
-  t1295 <= "1" when word(41 downto 35) = unsigned'("0100111") else "0";
-  t1296 <= "1" when word(41 downto 35) = unsigned'("0100110") else "0";
-  t1297 <= "1" when word(41 downto 35) = unsigned'("0100101") else "0";
-  t1298 <= "1" when word(41 downto 35) = unsigned'("0100100") else "0";
-  t1299 <= "1" when word(41 downto 35) = unsigned'("0100011") else "0";
-  t1300 <= "1" when word(41 downto 35) = unsigned'("0100010") else "0";
-  t1301 <= "1" when word(41 downto 35) = unsigned'("0100001") else "0";
-  t1302 <= "1" when word(41 downto 35) = unsigned'("0100000") else "0";
-  t1303 <= "1" when word(41 downto 35) = unsigned'("0011111") else "0";
-  t1304 <= "1" when word(41 downto 35) = unsigned'("0011110") else "0";
-  t1305 <= "1" when word(41 downto 35) = unsigned'("0011101") else "0";
-  t1306 <= "1" when word(41 downto 35) = unsigned'("0011100") else "0";
-  t1307 <= "1" when word(41 downto 35) = unsigned'("0011011") else "0";
-  t1308 <= "1" when word(41 downto 35) = unsigned'("0011010") else "0";
-  t1309 <= "1" when word(41 downto 35) = unsigned'("0011001") else "0";
-  t1310 <= "1" when word(41 downto 35) = unsigned'("0011000") else "0";
-  t1311 <= "1" when word(41 downto 35) = unsigned'("0010111") else "0";
-  t1312 <= "1" when word(41 downto 35) = unsigned'("0010110") else "0";
-  t1313 <= "1" when word(41 downto 35) = unsigned'("0010101") else "0";
-  t1314 <= "1" when word(41 downto 35) = unsigned'("0010100") else "0";
-  t1315 <= "1" when word(41 downto 35) = unsigned'("0010011") else "0";
-  t1316 <= "1" when word(41 downto 35) = unsigned'("0010001") else "0";
-  t1317 <= "1" when word(41 downto 35) = unsigned'("0010000") else "0";
-  t1318 <= "1" when word(41 downto 35) = unsigned'("0001111") else "0";
-  t1319 <= "1" when word(41 downto 35) = unsigned'("0001110") else "0";
-  t1320 <= "1" when word(41 downto 35) = unsigned'("0001101") else "0";
-  t1321 <= "1" when word(41 downto 35) = unsigned'("0001100") else "0";
-  t1322 <= "1" when word(41 downto 35) = unsigned'("0001011") else "0";
-  t1323 <= "1" when word(41 downto 35) = unsigned'("0001010") else "0";
-  t1324 <= "1" when word(41 downto 35) = unsigned'("0001001") else "0";
-  t1325 <= "1" when word(41 downto 35) = unsigned'("0001000") else "0";
-  t1326 <= "1" when word(41 downto 35) = unsigned'("0000111") else "0";
-  t1327 <= "1" when word(41 downto 35) = unsigned'("0000110") else "0";
-  t1328 <= "1" when word(41 downto 35) = unsigned'("0000101") else "0";
-  t1329 <= "1" when word(41 downto 35) = unsigned'("0000100") else "0";
-  t1330 <= "1" when word(41 downto 35) = unsigned'("0000011") else "0";
-  t1331 <= "1" when word(41 downto 35) = unsigned'("0000010") else "0";
-  t1332 <= "1" when word(41 downto 35) = unsigned'("0000001") else "0";
-  t1333 <= "1" when word(41 downto 35) = 0 else "0";
-  t1334 <= "1" when word(34 downto 28) = unsigned'("1100101") else "0";
-  t1335 <= "1" when word(34 downto 28) = unsigned'("1100100") else "0";
-  t1336 <= "1" when word(34 downto 28) = unsigned'("1100011") else "0";
-  t1337 <= "1" when word(34 downto 28) = unsigned'("1100010") else "0";
-  t1338 <= "1" when word(34 downto 28) = unsigned'("1100001") else "0";
-  t1339 <= "1" when word(34 downto 28) = unsigned'("1100000") else "0";
-  t1340 <= "1" when word(34 downto 28) = unsigned'("1011111") else "0";
-  t1341 <= "1" when word(34 downto 28) = unsigned'("1011110") else "0";
-  t1342 <= "1" when word(34 downto 28) = unsigned'("1011101") else "0";
-  t1343 <= "1" when word(34 downto 28) = unsigned'("1011100") else "0";
-  t1344 <= "1" when word(34 downto 28) = unsigned'("1011011") else "0";
-  t1345 <= "1" when word(34 downto 28) = unsigned'("1011010") else "0";
-  t1346 <= "1" when word(34 downto 28) = unsigned'("1011001") else "0";
-  t1347 <= "1" when word(34 downto 28) = unsigned'("1011000") else "0";
-  t1348 <= "1" when word(34 downto 28) = unsigned'("1010111") else "0";
-  t1349 <= "1" when word(34 downto 28) = unsigned'("1010110") else "0";
-  t1350 <= "1" when word(34 downto 28) = unsigned'("1010101") else "0";
-  t1351 <= "1" when word(34 downto 28) = unsigned'("1010100") else "0";
-  t1352 <= "1" when word(34 downto 28) = unsigned'("1010011") else "0";
-  t1353 <= "1" when word(34 downto 28) = unsigned'("1010010") else "0";
-  t1354 <= "1" when word(34 downto 28) = unsigned'("1010001") else "0";
-  t1355 <= "1" when word(34 downto 28) = unsigned'("1010000") else "0";
-  t1356 <= "1" when word(34 downto 28) = unsigned'("1001111") else "0";
-  t1357 <= "1" when word(34 downto 28) = unsigned'("1001110") else "0";
-  t1358 <= "1" when word(34 downto 28) = unsigned'("1001101") else "0";
-  t1359 <= "1" when word(34 downto 28) = unsigned'("1001100") else "0";
-  t1360 <= "1" when word(34 downto 28) = unsigned'("1001011") else "0";
-  t1361 <= "1" when word(34 downto 28) = unsigned'("1001010") else "0";
-  t1362 <= "1" when word(34 downto 28) = unsigned'("1001001") else "0";
-  t1363 <= "1" when word(34 downto 28) = unsigned'("1001000") else "0";
-  t1364 <= "1" when word(34 downto 28) = unsigned'("1000111") else "0";
-  t1365 <= "1" when word(34 downto 28) = unsigned'("1000110") else "0";
-  t1366 <= "1" when word(34 downto 28) = unsigned'("1000101") else "0";
-  t1367 <= "1" when word(34 downto 28) = unsigned'("1000100") else "0";
-  t1368 <= "1" when word(34 downto 28) = unsigned'("1000011") else "0";
-  t1369 <= "1" when word(34 downto 28) = unsigned'("1000010") else "0";
-  t1370 <= "1" when word(34 downto 28) = unsigned'("1000001") else "0";
-  t1371 <= "1" when word(34 downto 28) = unsigned'("1000000") else "0";
-  t1372 <= "1" when word(34 downto 28) = unsigned'("0111111") else "0";
-  t1373 <= "1" when word(34 downto 28) = unsigned'("0111110") else "0";
-  t1374 <= "1" when word(34 downto 28) = unsigned'("0111101") else "0";
-  t1375 <= "1" when word(34 downto 28) = unsigned'("0111100") else "0";
-  t1376 <= "1" when word(34 downto 28) = unsigned'("0111011") else "0";
-  t1377 <= "1" when word(34 downto 28) = unsigned'("0111010") else "0";
-  t1378 <= "1" when word(34 downto 28) = unsigned'("0111001") else "0";
-  t1379 <= "1" when word(34 downto 28) = unsigned'("0111000") else "0";
-  t1380 <= "1" when word(34 downto 28) = unsigned'("0110111") else "0";
-  t1381 <= "1" when word(34 downto 28) = unsigned'("0110110") else "0";
-  t1382 <= "1" when word(34 downto 28) = unsigned'("0110101") else "0";
-  t1383 <= "1" when word(34 downto 28) = unsigned'("0110100") else "0";
-  t1384 <= "1" when word(34 downto 28) = unsigned'("0110011") else "0";
-  t1385 <= "1" when word(34 downto 28) = unsigned'("0110010") else "0";
-  t1386 <= "1" when word(34 downto 28) = unsigned'("0110001") else "0";
-  t1387 <= "1" when word(34 downto 28) = unsigned'("0110000") else "0";
-  t1388 <= "1" when word(34 downto 28) = unsigned'("0101111") else "0";
-  t1389 <= "1" when word(34 downto 28) = unsigned'("0101110") else "0";
-  t1390 <= "1" when word(34 downto 28) = unsigned'("0101101") else "0";
-  t1391 <= "1" when word(34 downto 28) = unsigned'("0101100") else "0";
-  t1392 <= "1" when word(34 downto 28) = unsigned'("0101011") else "0";
-  t1393 <= "1" when word(34 downto 28) = unsigned'("0101010") else "0";
-  t1394 <= "1" when word(34 downto 28) = unsigned'("0101001") else "0";
-  t1395 <= "1" when word(34 downto 28) = unsigned'("0101000") else "0";
-  t1396 <= "1" when word(34 downto 28) = unsigned'("0100111") else "0";
-  t1397 <= "1" when word(34 downto 28) = unsigned'("0100110") else "0";
-  t1398 <= "1" when word(34 downto 28) = unsigned'("0100101") else "0";
-  t1399 <= "1" when word(34 downto 28) = unsigned'("0100100") else "0";
-  t1400 <= "1" when word(34 downto 28) = unsigned'("0100011") else "0";
-  t1401 <= "1" when word(34 downto 28) = unsigned'("0100010") else "0";
-  t1402 <= "1" when word(34 downto 28) = unsigned'("0100001") else "0";
-  t1403 <= "1" when word(34 downto 28) = unsigned'("0100000") else "0";
-  t1404 <= "1" when word(34 downto 28) = unsigned'("0011111") else "0";
-  t1405 <= "1" when word(34 downto 28) = unsigned'("0011110") else "0";
-  t1406 <= "1" when word(34 downto 28) = unsigned'("0011101") else "0";
-  t1407 <= "1" when word(34 downto 28) = unsigned'("0011100") else "0";
-  t1408 <= "1" when word(34 downto 28) = unsigned'("0011011") else "0";
-  t1409 <= "1" when word(34 downto 28) = unsigned'("0011010") else "0";
-  t1410 <= "1" when word(34 downto 28) = unsigned'("0011001") else "0";
-  t1411 <= "1" when word(34 downto 28) = unsigned'("0011000") else "0";
-  t1412 <= "1" when word(34 downto 28) = unsigned'("0010111") else "0";
-  t1413 <= "1" when word(34 downto 28) = unsigned'("0010110") else "0";
-  t1414 <= "1" when word(34 downto 28) = unsigned'("0010101") else "0";
-  t1415 <= "1" when word(34 downto 28) = unsigned'("0010100") else "0";
-  t1416 <= "1" when word(34 downto 28) = unsigned'("0010011") else "0";
-  t1417 <= "1" when word(34 downto 28) = unsigned'("0010001") else "0";
-  t1418 <= "1" when word(34 downto 28) = unsigned'("0010000") else "0";
-  t1419 <= "1" when word(34 downto 28) = unsigned'("0001111") else "0";
-  t1420 <= "1" when word(34 downto 28) = unsigned'("0001110") else "0";
-  t1421 <= "1" when word(34 downto 28) = unsigned'("0001101") else "0";
-  t1422 <= "1" when word(34 downto 28) = unsigned'("0001100") else "0";
-  t1423 <= "1" when word(34 downto 28) = unsigned'("0001011") else "0";
-  t1424 <= "1" when word(34 downto 28) = unsigned'("0001010") else "0";
-  t1425 <= "1" when word(34 downto 28) = unsigned'("0001001") else "0";
-  t1426 <= "1" when word(34 downto 28) = unsigned'("0001000") else "0";
-  t1427 <= "1" when word(34 downto 28) = unsigned'("0000111") else "0";
-  t1428 <= "1" when word(34 downto 28) = unsigned'("0000110") else "0";
-  t1429 <= "1" when word(34 downto 28) = unsigned'("0000101") else "0";
-  t1430 <= "1" when word(34 downto 28) = unsigned'("0000100") else "0";
-  t1431 <= "1" when word(34 downto 28) = unsigned'("0000011") else "0";
-  t1432 <= "1" when word(34 downto 28) = unsigned'("0000010") else "0";
-  t1433 <= "1" when word(34 downto 28) = unsigned'("0000001") else "0";
-  t1434 <= "1" when word(34 downto 28) = 0 else "0";
-  t1435 <= "1" when word(23 downto 17) = unsigned'("1100101") else "0";
-  t1436 <= "1" when word(23 downto 17) = unsigned'("1100100") else "0";
-  t1437 <= "1" when word(23 downto 17) = unsigned'("1100011") else "0";
-  t1438 <= "1" when word(23 downto 17) = unsigned'("1100010") else "0";
-  t1439 <= "1" when word(23 downto 17) = unsigned'("1100001") else "0";
-  t1440 <= "1" when word(23 downto 17) = unsigned'("1100000") else "0";
-  t1441 <= "1" when word(23 downto 17) = unsigned'("1011111") else "0";
-  t1442 <= "1" when word(23 downto 17) = unsigned'("1011110") else "0";
-  t1443 <= "1" when word(23 downto 17) = unsigned'("1011101") else "0";
-  t1444 <= "1" when word(23 downto 17) = unsigned'("1011100") else "0";
-  t1445 <= "1" when word(23 downto 17) = unsigned'("1011011") else "0";
-  t1446 <= "1" when word(23 downto 17) = unsigned'("1011010") else "0";
-  t1447 <= "1" when word(23 downto 17) = unsigned'("1011001") else "0";
-  t1448 <= "1" when word(23 downto 17) = unsigned'("1011000") else "0";
-  t1449 <= "1" when word(23 downto 17) = unsigned'("1010111") else "0";
-  t1450 <= "1" when word(23 downto 17) = unsigned'("1010110") else "0";
-  t1451 <= "1" when word(23 downto 17) = unsigned'("1010101") else "0";
-  t1452 <= "1" when word(23 downto 17) = unsigned'("1010100") else "0";
-  t1453 <= "1" when word(23 downto 17) = unsigned'("1010011") else "0";
-  t1454 <= "1" when word(23 downto 17) = unsigned'("1010010") else "0";
-  t1455 <= "1" when word(23 downto 17) = unsigned'("1010001") else "0";
-  t1456 <= "1" when word(23 downto 17) = unsigned'("1010000") else "0";
-  t1457 <= "1" when word(23 downto 17) = unsigned'("1001111") else "0";
-  t1458 <= "1" when word(23 downto 17) = unsigned'("1001110") else "0";
-  t1459 <= "1" when word(23 downto 17) = unsigned'("1001101") else "0";
-  t1460 <= "1" when word(23 downto 17) = unsigned'("1001100") else "0";
-  t1461 <= "1" when word(23 downto 17) = unsigned'("1001011") else "0";
-  t1462 <= "1" when word(23 downto 17) = unsigned'("1001010") else "0";
-  t1463 <= "1" when word(23 downto 17) = unsigned'("1001001") else "0";
-  t1464 <= "1" when word(23 downto 17) = unsigned'("1001000") else "0";
-  t1465 <= "1" when word(23 downto 17) = unsigned'("1000111") else "0";
-  t1466 <= "1" when word(23 downto 17) = unsigned'("1000110") else "0";
-  t1467 <= "1" when word(23 downto 17) = unsigned'("1000101") else "0";
-  t1468 <= "1" when word(23 downto 17) = unsigned'("1000100") else "0";
-  t1469 <= "1" when word(23 downto 17) = unsigned'("1000011") else "0";
-  t1470 <= "1" when word(23 downto 17) = unsigned'("1000010") else "0";
-  t1471 <= "1" when word(23 downto 17) = unsigned'("1000001") else "0";
-  t1472 <= "1" when word(23 downto 17) = unsigned'("1000000") else "0";
-  t1473 <= "1" when word(23 downto 17) = unsigned'("0111111") else "0";
-  t1474 <= "1" when word(23 downto 17) = unsigned'("0111110") else "0";
-  t1475 <= "1" when word(23 downto 17) = unsigned'("0111101") else "0";
-  t1476 <= "1" when word(23 downto 17) = unsigned'("0111100") else "0";
-  t1477 <= "1" when word(23 downto 17) = unsigned'("0111011") else "0";
-  t1478 <= "1" when word(23 downto 17) = unsigned'("0111010") else "0";
-  t1479 <= "1" when word(23 downto 17) = unsigned'("0111001") else "0";
-  t1480 <= "1" when word(23 downto 17) = unsigned'("0111000") else "0";
-  t1481 <= "1" when word(23 downto 17) = unsigned'("0110111") else "0";
-  t1482 <= "1" when word(23 downto 17) = unsigned'("0110110") else "0";
-  t1483 <= "1" when word(23 downto 17) = unsigned'("0110101") else "0";
-  t1484 <= "1" when word(23 downto 17) = unsigned'("0110100") else "0";
-  t1485 <= "1" when word(23 downto 17) = unsigned'("0110011") else "0";
-  t1486 <= "1" when word(23 downto 17) = unsigned'("0110010") else "0";
-  t1487 <= "1" when word(23 downto 17) = unsigned'("0110001") else "0";
-  t1488 <= "1" when word(23 downto 17) = unsigned'("0110000") else "0";
-  t1489 <= "1" when word(23 downto 17) = unsigned'("0101111") else "0";
-  t1490 <= "1" when word(23 downto 17) = unsigned'("0101110") else "0";
-  t1491 <= "1" when word(23 downto 17) = unsigned'("0101101") else "0";
-  t1492 <= "1" when word(23 downto 17) = unsigned'("0101100") else "0";
-  t1493 <= "1" when word(23 downto 17) = unsigned'("0101011") else "0";
-  t1494 <= "1" when word(23 downto 17) = unsigned'("0101010") else "0";
-  t1495 <= "1" when word(23 downto 17) = unsigned'("0101001") else "0";
-  t1496 <= "1" when word(23 downto 17) = unsigned'("0101000") else "0";
-  t1497 <= "1" when word(23 downto 17) = unsigned'("0100111") else "0";
-  t1498 <= "1" when word(23 downto 17) = unsigned'("0100110") else "0";
-  t1499 <= "1" when word(23 downto 17) = unsigned'("0100101") else "0";
-  t1500 <= "1" when word(23 downto 17) = unsigned'("0100100") else "0";
-  t1501 <= "1" when word(23 downto 17) = unsigned'("0100011") else "0";
-  t1502 <= "1" when word(23 downto 17) = unsigned'("0100010") else "0";
-  t1503 <= "1" when word(23 downto 17) = unsigned'("0100001") else "0";
-  t1504 <= "1" when word(23 downto 17) = unsigned'("0100000") else "0";
-  t1505 <= "1" when word(23 downto 17) = unsigned'("0011111") else "0";
-  t1506 <= "1" when word(23 downto 17) = unsigned'("0011110") else "0";
-  t1507 <= "1" when word(23 downto 17) = unsigned'("0011101") else "0";
-  t1508 <= "1" when word(23 downto 17) = unsigned'("0011100") else "0";
-  t1509 <= "1" when word(23 downto 17) = unsigned'("0011011") else "0";
-  t1510 <= "1" when word(23 downto 17) = unsigned'("0011010") else "0";
-  t1511 <= "1" when word(23 downto 17) = unsigned'("0011001") else "0";
-  t1512 <= "1" when word(23 downto 17) = unsigned'("0011000") else "0";
-  t1513 <= "1" when word(23 downto 17) = unsigned'("0010111") else "0";
-  t1514 <= "1" when word(23 downto 17) = unsigned'("0010110") else "0";
-  t1515 <= "1" when word(23 downto 17) = unsigned'("0010101") else "0";
-  t1516 <= "1" when word(23 downto 17) = unsigned'("0010100") else "0";
-  t1517 <= "1" when word(23 downto 17) = unsigned'("0010011") else "0";
-  t1518 <= "1" when word(23 downto 17) = unsigned'("0010001") else "0";
-  t1519 <= "1" when word(23 downto 17) = unsigned'("0010000") else "0";
-  t1520 <= "1" when word(23 downto 17) = unsigned'("0001111") else "0";
-  t1521 <= "1" when word(23 downto 17) = unsigned'("0001110") else "0";
-  t1522 <= "1" when word(23 downto 17) = unsigned'("0001101") else "0";
-  t1523 <= "1" when word(23 downto 17) = unsigned'("0001100") else "0";
-  t1524 <= "1" when word(23 downto 17) = unsigned'("0001011") else "0";
-  t1525 <= "1" when word(23 downto 17) = unsigned'("0001010") else "0";
-  t1526 <= "1" when word(23 downto 17) = unsigned'("0001001") else "0";
-  t1527 <= "1" when word(23 downto 17) = unsigned'("0001000") else "0";
-  t1528 <= "1" when word(23 downto 17) = unsigned'("0000111") else "0";
-  t1529 <= "1" when word(23 downto 17) = unsigned'("0000110") else "0";
-  t1530 <= "1" when word(23 downto 17) = unsigned'("0000101") else "0";
-  t1531 <= "1" when word(23 downto 17) = unsigned'("0000100") else "0";
-  t1532 <= "1" when word(23 downto 17) = unsigned'("0000011") else "0";
-  t1533 <= "1" when word(23 downto 17) = unsigned'("0000010") else "0";
-  t1534 <= "1" when word(23 downto 17) = unsigned'("0000001") else "0";
-  t1535 <= "1" when word(23 downto 17) = 0 else "0";
-  t1536 <= "1" when word(16 downto 10) = unsigned'("1100101") else "0";
-  t1537 <= "1" when word(16 downto 10) = unsigned'("1100100") else "0";
-  t1538 <= "1" when word(16 downto 10) = unsigned'("1100011") else "0";
-  t1539 <= "1" when word(16 downto 10) = unsigned'("1100010") else "0";
-  t1540 <= "1" when word(16 downto 10) = unsigned'("1100001") else "0";
-  t1541 <= "1" when word(16 downto 10) = unsigned'("1100000") else "0";
-  t1542 <= "1" when word(16 downto 10) = unsigned'("1011111") else "0";
-  t1543 <= "1" when word(16 downto 10) = unsigned'("1011110") else "0";
-  t1544 <= "1" when word(16 downto 10) = unsigned'("1011101") else "0";
-  t1545 <= "1" when word(16 downto 10) = unsigned'("1011100") else "0";
-  t1546 <= "1" when word(16 downto 10) = unsigned'("1011011") else "0";
-  t1547 <= "1" when word(16 downto 10) = unsigned'("1011010") else "0";
-  t1548 <= "1" when word(16 downto 10) = unsigned'("1011001") else "0";
-  t1549 <= "1" when word(16 downto 10) = unsigned'("1011000") else "0";
-  t1550 <= "1" when word(16 downto 10) = unsigned'("1010111") else "0";
-  t1551 <= "1" when word(16 downto 10) = unsigned'("1010110") else "0";
-  t1552 <= "1" when word(16 downto 10) = unsigned'("1010101") else "0";
-  t1553 <= "1" when word(16 downto 10) = unsigned'("1010100") else "0";
-  t1554 <= "1" when word(16 downto 10) = unsigned'("1010011") else "0";
-  t1555 <= "1" when word(16 downto 10) = unsigned'("1010010") else "0";
-  t1556 <= "1" when word(16 downto 10) = unsigned'("1010001") else "0";
-  t1557 <= "1" when word(16 downto 10) = unsigned'("1010000") else "0";
-  t1558 <= "1" when word(16 downto 10) = unsigned'("1001111") else "0";
-  t1559 <= "1" when word(16 downto 10) = unsigned'("1001110") else "0";
-  t1560 <= "1" when word(16 downto 10) = unsigned'("1001101") else "0";
-  t1561 <= "1" when word(16 downto 10) = unsigned'("1001100") else "0";
-  t1562 <= "1" when word(16 downto 10) = unsigned'("1001011") else "0";
-  t1563 <= "1" when word(16 downto 10) = unsigned'("1001010") else "0";
-  t1564 <= "1" when word(16 downto 10) = unsigned'("1001001") else "0";
-  t1565 <= "1" when word(16 downto 10) = unsigned'("1001000") else "0";
-  t1566 <= "1" when word(16 downto 10) = unsigned'("1000111") else "0";
-  t1567 <= "1" when word(16 downto 10) = unsigned'("1000110") else "0";
-  t1568 <= "1" when word(16 downto 10) = unsigned'("1000101") else "0";
-  t1569 <= "1" when word(16 downto 10) = unsigned'("1000100") else "0";
-  t1570 <= "1" when word(16 downto 10) = unsigned'("1000011") else "0";
-  t1571 <= "1" when word(16 downto 10) = unsigned'("1000010") else "0";
-  t1572 <= "1" when word(16 downto 10) = unsigned'("1000001") else "0";
-  t1573 <= "1" when word(16 downto 10) = unsigned'("1000000") else "0";
-  t1574 <= "1" when word(16 downto 10) = unsigned'("0111111") else "0";
-  t1575 <= "1" when word(16 downto 10) = unsigned'("0111110") else "0";
-  t1576 <= "1" when word(16 downto 10) = unsigned'("0111101") else "0";
-  t1577 <= "1" when word(16 downto 10) = unsigned'("0111100") else "0";
-  t1578 <= "1" when word(16 downto 10) = unsigned'("0111011") else "0";
-  t1579 <= "1" when word(16 downto 10) = unsigned'("0111010") else "0";
-  t1580 <= "1" when word(16 downto 10) = unsigned'("0111001") else "0";
-  t1581 <= "1" when word(16 downto 10) = unsigned'("0111000") else "0";
-  t1582 <= "1" when word(16 downto 10) = unsigned'("0110111") else "0";
-  t1583 <= "1" when word(16 downto 10) = unsigned'("0110110") else "0";
-  t1584 <= "1" when word(16 downto 10) = unsigned'("0110101") else "0";
-  t1585 <= "1" when word(16 downto 10) = unsigned'("0110100") else "0";
-  t1586 <= "1" when word(16 downto 10) = unsigned'("0110011") else "0";
-  t1587 <= "1" when word(16 downto 10) = unsigned'("0110010") else "0";
-  t1588 <= "1" when word(16 downto 10) = unsigned'("0110001") else "0";
-  t1589 <= "1" when word(16 downto 10) = unsigned'("0110000") else "0";
-  t1590 <= "1" when word(16 downto 10) = unsigned'("0101111") else "0";
-  t1591 <= "1" when word(16 downto 10) = unsigned'("0101110") else "0";
-  t1592 <= "1" when word(16 downto 10) = unsigned'("0101101") else "0";
-  t1593 <= "1" when word(16 downto 10) = unsigned'("0101100") else "0";
-  t1594 <= "1" when word(16 downto 10) = unsigned'("0101011") else "0";
-  t1595 <= "1" when word(16 downto 10) = unsigned'("0101010") else "0";
-  t1596 <= "1" when word(16 downto 10) = unsigned'("0101001") else "0";
-  t1597 <= "1" when word(16 downto 10) = unsigned'("0101000") else "0";
-  t1598 <= "1" when word(16 downto 10) = unsigned'("0100111") else "0";
-  t1599 <= "1" when word(16 downto 10) = unsigned'("0100110") else "0";
-  t1600 <= "1" when word(16 downto 10) = unsigned'("0100101") else "0";
-  t1601 <= "1" when word(16 downto 10) = unsigned'("0100100") else "0";
-  t1602 <= "1" when word(16 downto 10) = unsigned'("0100011") else "0";
-  t1603 <= "1" when word(16 downto 10) = unsigned'("0100010") else "0";
-  t1604 <= "1" when word(16 downto 10) = unsigned'("0100001") else "0";
-  t1605 <= "1" when word(16 downto 10) = unsigned'("0100000") else "0";
-  t1606 <= "1" when word(16 downto 10) = unsigned'("0011111") else "0";
-  t1607 <= "1" when word(16 downto 10) = unsigned'("0011110") else "0";
-  t1608 <= "1" when word(16 downto 10) = unsigned'("0011101") else "0";
-  t1609 <= "1" when word(16 downto 10) = unsigned'("0011100") else "0";
-  t1610 <= "1" when word(16 downto 10) = unsigned'("0011011") else "0";
-  t1611 <= "1" when word(16 downto 10) = unsigned'("0011010") else "0";
-  t1612 <= "1" when word(16 downto 10) = unsigned'("0011001") else "0";
-  t1613 <= "1" when word(16 downto 10) = unsigned'("0011000") else "0";
-  t1614 <= "1" when word(16 downto 10) = unsigned'("0010111") else "0";
-  t1615 <= "1" when word(16 downto 10) = unsigned'("0010110") else "0";
-  t1616 <= "1" when word(16 downto 10) = unsigned'("0010101") else "0";
-  t1617 <= "1" when word(16 downto 10) = unsigned'("0010100") else "0";
-  t1618 <= "1" when word(16 downto 10) = unsigned'("0010011") else "0";
-  t1619 <= "1" when word(16 downto 10) = unsigned'("0010001") else "0";
-  t1620 <= "1" when word(16 downto 10) = unsigned'("0010000") else "0";
-  t1621 <= "1" when word(16 downto 10) = unsigned'("0001111") else "0";
-  t1622 <= "1" when word(16 downto 10) = unsigned'("0001110") else "0";
-  t1623 <= "1" when word(16 downto 10) = unsigned'("0001101") else "0";
-  t1624 <= "1" when word(16 downto 10) = unsigned'("0001100") else "0";
-  t1625 <= "1" when word(16 downto 10) = unsigned'("0001011") else "0";
-  t1626 <= "1" when word(16 downto 10) = unsigned'("0001010") else "0";
-  t1627 <= "1" when word(16 downto 10) = unsigned'("0001001") else "0";
-  t1628 <= "1" when word(16 downto 10) = unsigned'("0001000") else "0";
-  t1629 <= "1" when word(16 downto 10) = unsigned'("0000111") else "0";
-  t1630 <= "1" when word(16 downto 10) = unsigned'("0000110") else "0";
-  t1631 <= "1" when word(16 downto 10) = unsigned'("0000101") else "0";
-  t1632 <= "1" when word(16 downto 10) = unsigned'("0000100") else "0";
-  t1633 <= "1" when word(16 downto 10) = unsigned'("0000011") else "0";
-  t1634 <= "1" when word(16 downto 10) = unsigned'("0000010") else "0";
-  t1635 <= "1" when word(16 downto 10) = unsigned'("0000001") else "0";
-  t1636 <= "1" when word(16 downto 10) = 0 else "0";
-  t1637 <= "1" when word(9 downto 3) = unsigned'("1100101") else "0";
-  t1638 <= "1" when word(9 downto 3) = unsigned'("1100100") else "0";
-  t1639 <= "1" when word(9 downto 3) = unsigned'("1100011") else "0";
-  t1640 <= "1" when word(9 downto 3) = unsigned'("1100010") else "0";
-  t1641 <= "1" when word(9 downto 3) = unsigned'("1100001") else "0";
-  t1642 <= "1" when word(9 downto 3) = unsigned'("1100000") else "0";
-  t1643 <= "1" when word(9 downto 3) = unsigned'("1011111") else "0";
-  t1644 <= "1" when word(9 downto 3) = unsigned'("1011110") else "0";
-  t1645 <= "1" when word(9 downto 3) = unsigned'("1011101") else "0";
-  t1646 <= "1" when word(9 downto 3) = unsigned'("1011100") else "0";
-  t1647 <= "1" when word(9 downto 3) = unsigned'("1011011") else "0";
-  t1648 <= "1" when word(9 downto 3) = unsigned'("1011010") else "0";
-  t1649 <= "1" when word(9 downto 3) = unsigned'("1011001") else "0";
-  t1650 <= "1" when word(9 downto 3) = unsigned'("1011000") else "0";
-  t1651 <= "1" when word(9 downto 3) = unsigned'("1010111") else "0";
-  t1652 <= "1" when word(9 downto 3) = unsigned'("1010110") else "0";
-  t1653 <= "1" when word(9 downto 3) = unsigned'("1010101") else "0";
-  t1654 <= "1" when word(9 downto 3) = unsigned'("1010100") else "0";
-  t1655 <= "1" when word(9 downto 3) = unsigned'("1010011") else "0";
-  t1656 <= "1" when word(9 downto 3) = unsigned'("1010010") else "0";
-  t1657 <= "1" when word(9 downto 3) = unsigned'("1010001") else "0";
-  t1658 <= "1" when word(9 downto 3) = unsigned'("1010000") else "0";
-  t1659 <= "1" when word(9 downto 3) = unsigned'("1001111") else "0";
-  t1660 <= "1" when word(9 downto 3) = unsigned'("1001110") else "0";
-  t1661 <= "1" when word(9 downto 3) = unsigned'("1001101") else "0";
-  t1662 <= "1" when word(9 downto 3) = unsigned'("1001100") else "0";
-  t1663 <= "1" when word(9 downto 3) = unsigned'("1001011") else "0";
-  t1664 <= "1" when word(9 downto 3) = unsigned'("1001010") else "0";
-  t1665 <= "1" when word(9 downto 3) = unsigned'("1001001") else "0";
-  t1666 <= "1" when word(9 downto 3) = unsigned'("1001000") else "0";
-  t1667 <= "1" when word(9 downto 3) = unsigned'("1000111") else "0";
-  t1668 <= "1" when word(9 downto 3) = unsigned'("1000110") else "0";
-  t1669 <= "1" when word(9 downto 3) = unsigned'("1000101") else "0";
-  t1670 <= "1" when word(9 downto 3) = unsigned'("1000100") else "0";
-  t1671 <= "1" when word(9 downto 3) = unsigned'("1000011") else "0";
-  t1672 <= "1" when word(9 downto 3) = unsigned'("1000010") else "0";
-  t1673 <= "1" when word(9 downto 3) = unsigned'("1000001") else "0";
-  t1674 <= "1" when word(9 downto 3) = unsigned'("1000000") else "0";
-  t1675 <= "1" when word(9 downto 3) = unsigned'("0111111") else "0";
-  t1676 <= "1" when word(9 downto 3) = unsigned'("0111110") else "0";
-  t1677 <= "1" when word(9 downto 3) = unsigned'("0111101") else "0";
-  t1678 <= "1" when word(9 downto 3) = unsigned'("0111100") else "0";
-  t1679 <= "1" when word(9 downto 3) = unsigned'("0111011") else "0";
-  t1680 <= "1" when word(9 downto 3) = unsigned'("0111010") else "0";
-  t1681 <= "1" when word(9 downto 3) = unsigned'("0111001") else "0";
-  t1682 <= "1" when word(9 downto 3) = unsigned'("0111000") else "0";
-  t1683 <= "1" when word(9 downto 3) = unsigned'("0110111") else "0";
-  t1684 <= "1" when word(9 downto 3) = unsigned'("0110110") else "0";
-  t1685 <= "1" when word(9 downto 3) = unsigned'("0110101") else "0";
-  t1686 <= "1" when word(9 downto 3) = unsigned'("0110100") else "0";
-  t1687 <= "1" when word(9 downto 3) = unsigned'("0110011") else "0";
-  t1688 <= "1" when word(9 downto 3) = unsigned'("0110010") else "0";
-  t1689 <= "1" when word(9 downto 3) = unsigned'("0110001") else "0";
-  t1690 <= "1" when word(9 downto 3) = unsigned'("0110000") else "0";
-  t1691 <= "1" when word(9 downto 3) = unsigned'("0101111") else "0";
-  t1692 <= "1" when word(9 downto 3) = unsigned'("0101110") else "0";
-  t1693 <= "1" when word(9 downto 3) = unsigned'("0101101") else "0";
-  t1694 <= "1" when word(9 downto 3) = unsigned'("0101100") else "0";
-  t1695 <= "1" when word(9 downto 3) = unsigned'("0101011") else "0";
-  t1696 <= "1" when word(9 downto 3) = unsigned'("0101010") else "0";
-  t1697 <= "1" when word(9 downto 3) = unsigned'("0101001") else "0";
-  t1698 <= "1" when word(9 downto 3) = unsigned'("0101000") else "0";
-  t1699 <= "1" when word(9 downto 3) = unsigned'("0100111") else "0";
-  t1700 <= "1" when word(9 downto 3) = unsigned'("0100110") else "0";
-  t1701 <= "1" when word(9 downto 3) = unsigned'("0100101") else "0";
-  t1702 <= "1" when word(9 downto 3) = unsigned'("0100100") else "0";
-  t1703 <= "1" when word(9 downto 3) = unsigned'("0100011") else "0";
-  t1704 <= "1" when word(9 downto 3) = unsigned'("0100010") else "0";
-  t1705 <= "1" when word(9 downto 3) = unsigned'("0100001") else "0";
-  t1706 <= "1" when word(9 downto 3) = unsigned'("0100000") else "0";
-  t1707 <= "1" when word(9 downto 3) = unsigned'("0011111") else "0";
-  t1708 <= "1" when word(9 downto 3) = unsigned'("0011110") else "0";
-  t1709 <= "1" when word(9 downto 3) = unsigned'("0011101") else "0";
-  t1710 <= "1" when word(9 downto 3) = unsigned'("0011100") else "0";
-  t1711 <= "1" when word(9 downto 3) = unsigned'("0011011") else "0";
-  t1712 <= "1" when word(9 downto 3) = unsigned'("0011010") else "0";
-  t1713 <= "1" when word(9 downto 3) = unsigned'("0011001") else "0";
-  t1714 <= "1" when word(9 downto 3) = unsigned'("0011000") else "0";
-  t1715 <= "1" when word(9 downto 3) = unsigned'("0010111") else "0";
-  t1716 <= "1" when word(9 downto 3) = unsigned'("0010110") else "0";
-  t1717 <= "1" when word(9 downto 3) = unsigned'("0010101") else "0";
-  t1718 <= "1" when word(9 downto 3) = unsigned'("0010100") else "0";
-  t1719 <= "1" when word(9 downto 3) = unsigned'("0010011") else "0";
-  t1720 <= "1" when word(9 downto 3) = unsigned'("0010001") else "0";
-  t1721 <= "1" when word(9 downto 3) = unsigned'("0010000") else "0";
-  t1722 <= "1" when word(9 downto 3) = unsigned'("0001111") else "0";
-  t1723 <= "1" when word(9 downto 3) = unsigned'("0001110") else "0";
-  t1724 <= "1" when word(9 downto 3) = unsigned'("0001101") else "0";
-  t1725 <= "1" when word(9 downto 3) = unsigned'("0001100") else "0";
-  t1726 <= "1" when word(9 downto 3) = unsigned'("0001011") else "0";
-  t1727 <= "1" when word(9 downto 3) = unsigned'("0001010") else "0";
-  t1728 <= "1" when word(9 downto 3) = unsigned'("0001001") else "0";
-  t1729 <= "1" when word(9 downto 3) = unsigned'("0001000") else "0";
-  t1730 <= "1" when word(9 downto 3) = unsigned'("0000111") else "0";
-  t1731 <= "1" when word(9 downto 3) = unsigned'("0000110") else "0";
-  t1732 <= "1" when word(9 downto 3) = unsigned'("0000101") else "0";
-  t1733 <= "1" when word(9 downto 3) = unsigned'("0000100") else "0";
-  t1734 <= "1" when word(9 downto 3) = unsigned'("0000011") else "0";
-  t1735 <= "1" when word(9 downto 3) = unsigned'("0000010") else "0";
-  t1736 <= "1" when word(9 downto 3) = unsigned'("0000001") else "0";
-  t1737 <= "1" when word(9 downto 3) = 0 else "0";
-  t1738 <= word(51 downto 50) when t69(0) = '1' else word(60 downto 59);
-  t1739 <= word(57 downto 52) when t69(0) = '1' else word(66 downto 61);
-  t1740 <= unsigned'("0000000001") when t208(0) = '1' else t4;
-  write_start <= t1130 when t73(0) = '1' else unsigned'("0");
+  t2066 <= "1" when cm_state = unsigned'("10") else "0";
+  t2067 <= "1" when cm_state = 0 else "0";
+  t2068 <= word(57 downto 56) when t8(0) = '1' else word(67 downto 66);
+  t2069 <= word(64 downto 58) when t8(0) = '1' else word(74 downto 68);
+  t2070 <= unsigned'("0000000001") when t185(0) = '1' else t1;
+  write_start <= t1059 when t12(0) = '1' else unsigned'("0");
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t146(0) = '1' then
+      if t182(0) = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
-        r76 <= "000";
+        r107 <= "000";
       elsif arith_nd(0) = '1' then
         arith_s0_a <= a_in;
         arith_s0_b <= arith_b_in;
         arith_s0_c <= arith_c_in;
-        r76 <= word(27 downto 25);
+        r107 <= word(30 downto 28);
       end if;
     end if;
   end process;
@@ -4917,16 +5876,16 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t146(0) = '1' then
+      if t182(0) = '1' then
         arith_s1_bad <= "0";
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
         arith_s1_use_p <= "0";
       elsif arith_s0_valid(0) = '1' then
-        arith_s1_bad <= t225;
-        arith_s1_p <= t222;
+        arith_s1_bad <= t291;
+        arith_s1_p <= t288;
         arith_s1_q <= arith_q_next;
-        arith_s1_use_p <= t227;
+        arith_s1_use_p <= t293;
       end if;
     end if;
   end process;
@@ -4934,12 +5893,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t146(0) = '1' then
+      if t182(0) = '1' then
         arith_s2_bad <= "0";
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid(0) = '1' then
         arith_s2_bad <= arith_s1_bad;
-        arith_s2_sum <= t212;
+        arith_s2_sum <= t278;
       end if;
     end if;
   end process;
@@ -4947,10 +5906,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t146(0) = '1' then
+      if t182(0) = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid(0) = '1' then
-        arith_r_out <= t240;
+        arith_r_out <= t306;
       end if;
     end if;
   end process;
@@ -4958,7 +5917,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t146(0) = '1' then
+      if t182(0) = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -4973,7 +5932,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t146(0) = '1' then
+      if t182(0) = '1' then
         cordic_in_mode <= "0";
         cordic_in_ori <= "0";
         cordic_in_x <= "0000000000000000";
@@ -4993,9 +5952,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_moy <= "0000000000000000";
+        gdb_r_reg <= "0000000000000000";
       elsif t10(0) = '1' then
-        v_moy <= arith_r_out;
+        gdb_r_reg <= t1884;
       end if;
     end if;
   end process;
@@ -5004,19 +5963,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        joint_q1 <= "0000000000000000";
-        joint_q2 <= "0000000000000000";
-        joint_q3 <= "0000000000000000";
-        joint_q4 <= "0000000000000000";
-        joint_q5 <= "0000000000000000";
-        joint_q6 <= "0000000000000000";
-      elsif t1036(0) = '1' then
-        joint_q1 <= v_theta1;
-        joint_q2 <= v_theta2;
-        joint_q3 <= v_theta3;
-        joint_q4 <= v_theta4;
-        joint_q5 <= v_theta5;
-        joint_q6 <= v_theta6;
+        v_chk_ay_fold <= "0000000000000000";
+      elsif t100(0) = '1' then
+        v_chk_ay_fold <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5025,9 +5974,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_may <= "0000000000000000";
-      elsif t11(0) = '1' then
-        v_may <= arith_r_out;
+        v_chk_az_abs <= "0000000000000000";
+      elsif t101(0) = '1' then
+        v_chk_az_abs <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5036,9 +5985,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        cm_state <= "00";
-      elsif t119(0) = '1' then
-        cm_state <= t1028;
+        v_chk_az_margin <= "0000000000000000";
+      elsif t102(0) = '1' then
+        v_chk_az_margin <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5047,9 +5996,31 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_pwx <= "0000000000000000";
-      elsif t12(0) = '1' then
-        v_pwx <= arith_r_out;
+        v_pose_margin <= "0000000000000000";
+      elsif t103(0) = '1' then
+        v_pose_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_mny <= "0000000000000000";
+      elsif t15(0) = '1' then
+        v_mny <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        flag_invalid <= "0";
+      elsif t152(0) = '1' then
+        flag_invalid <= t2066;
       end if;
     end if;
   end process;
@@ -5059,8 +6030,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         flag_unreachable <= "0";
-      elsif t120(0) = '1' then
-        flag_unreachable <= t1029;
+      elsif t153(0) = '1' then
+        flag_unreachable <= t941;
       end if;
     end if;
   end process;
@@ -5072,10 +6043,10 @@ begin
         done_reg <= "0";
         flag_shoulder_singular <= "0";
         flag_wrist_singular <= "0";
-      elsif t121(0) = '1' then
-        done_reg <= t1036;
-        flag_shoulder_singular <= t1031;
-        flag_wrist_singular <= t1030;
+      elsif t154(0) = '1' then
+        done_reg <= t2066;
+        flag_shoulder_singular <= t943;
+        flag_wrist_singular <= t942;
       end if;
     end if;
   end process;
@@ -5085,7 +6056,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         t <= "00000000";
-      elsif t122(0) = '1' then
+      elsif t155(0) = '1' then
         t <= rom_addr;
       end if;
     end if;
@@ -5096,8 +6067,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         cycles <= "0000000000000000";
-      elsif t123(0) = '1' then
-        cycles <= t1032;
+      elsif t156(0) = '1' then
+        cycles <= t944;
       end if;
     end if;
   end process;
@@ -5108,9 +6079,9 @@ begin
       if rst = '1' then
         err_code <= "0000000000000000";
         err_reg <= "0";
-      elsif t124(0) = '1' then
-        err_code <= unsigned'("000000" & t1034);
-        err_reg <= run;
+      elsif t157(0) = '1' then
+        err_code <= unsigned'("000000" & t946);
+        err_reg <= t140;
       end if;
     end if;
   end process;
@@ -5119,9 +6090,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        r75 <= "0";
-      elsif t125(0) = '1' then
-        r75 <= t1035;
+        r106 <= "0";
+      elsif t158(0) = '1' then
+        r106 <= t947;
       end if;
     end if;
   end process;
@@ -5130,9 +6101,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur6 <= "0000000000000000";
-      elsif t126(0) = '1' then
-        h_cur6 <= gdb_w;
+        cm_state <= "00";
+      elsif t159(0) = '1' then
+        cm_state <= t2065;
       end if;
     end if;
   end process;
@@ -5141,207 +6112,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_cur5 <= "0000000000000000";
-      elsif t127(0) = '1' then
-        h_cur5 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur4 <= "0000000000000000";
-      elsif t128(0) = '1' then
-        h_cur4 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur3 <= "0000000000000000";
-      elsif t129(0) = '1' then
-        h_cur3 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwy <= "0000000000000000";
-      elsif t13(0) = '1' then
-        v_pwy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur2 <= "0000000000000000";
-      elsif t130(0) = '1' then
-        h_cur2 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur1 <= "0000000000000000";
-      elsif t131(0) = '1' then
-        h_cur1 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_az <= "0000000000000000";
-      elsif t132(0) = '1' then
-        h_az <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_ay <= "0000000000000000";
-      elsif t133(0) = '1' then
-        h_ay <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_ax <= "0000000000000000";
-      elsif t134(0) = '1' then
-        h_ax <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_oz <= "0000000000000000";
-      elsif t135(0) = '1' then
-        h_oz <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_oy <= "0000000000000000";
-      elsif t136(0) = '1' then
-        h_oy <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_ox <= "0000000000000000";
-      elsif t137(0) = '1' then
-        h_ox <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_nz <= "0000000000000000";
-      elsif t138(0) = '1' then
-        h_nz <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_ny <= "0000000000000000";
-      elsif t139(0) = '1' then
-        h_ny <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwz <= "0000000000000000";
-      elsif t14(0) = '1' then
-        v_pwz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_nx <= "0000000000000000";
-      elsif t140(0) = '1' then
-        h_nx <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_pz <= "0000000000000000";
-      elsif t141(0) = '1' then
-        h_pz <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_py <= "0000000000000000";
-      elsif t142(0) = '1' then
-        h_py <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_px <= "0000000000000000";
-      elsif t143(0) = '1' then
-        h_px <= gdb_w;
+        v_moy <= "0000000000000000";
+      elsif t16(0) = '1' then
+        v_moy <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5368,7 +6141,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t144(0) = '1' then
+      elsif t160(0) = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -5395,8 +6168,271 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        h_cur6 <= "0000000000000000";
+      elsif t161(0) = '1' then
+        h_cur6 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_cur5 <= "0000000000000000";
+      elsif t162(0) = '1' then
+        h_cur5 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_cur4 <= "0000000000000000";
+      elsif t163(0) = '1' then
+        h_cur4 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_cur3 <= "0000000000000000";
+      elsif t164(0) = '1' then
+        h_cur3 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_cur2 <= "0000000000000000";
+      elsif t165(0) = '1' then
+        h_cur2 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_cur1 <= "0000000000000000";
+      elsif t166(0) = '1' then
+        h_cur1 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_az <= "0000000000000000";
+      elsif t167(0) = '1' then
+        h_az <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_ay <= "0000000000000000";
+      elsif t168(0) = '1' then
+        h_ay <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_ax <= "0000000000000000";
+      elsif t169(0) = '1' then
+        h_ax <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_may <= "0000000000000000";
+      elsif t17(0) = '1' then
+        v_may <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_oz <= "0000000000000000";
+      elsif t170(0) = '1' then
+        h_oz <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_oy <= "0000000000000000";
+      elsif t171(0) = '1' then
+        h_oy <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_ox <= "0000000000000000";
+      elsif t172(0) = '1' then
+        h_ox <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_nz <= "0000000000000000";
+      elsif t173(0) = '1' then
+        h_nz <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_ny <= "0000000000000000";
+      elsif t174(0) = '1' then
+        h_ny <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_nx <= "0000000000000000";
+      elsif t175(0) = '1' then
+        h_nx <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_pz <= "0000000000000000";
+      elsif t176(0) = '1' then
+        h_pz <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_py <= "0000000000000000";
+      elsif t177(0) = '1' then
+        h_py <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_px <= "0000000000000000";
+      elsif t178(0) = '1' then
+        h_px <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        joint_q1 <= "0000000000000000";
+        joint_q2 <= "0000000000000000";
+        joint_q3 <= "0000000000000000";
+        joint_q4 <= "0000000000000000";
+        joint_q5 <= "0000000000000000";
+        joint_q6 <= "0000000000000000";
+      elsif t179(0) = '1' then
+        joint_q1 <= v_theta1;
+        joint_q2 <= v_theta2;
+        joint_q3 <= v_theta3;
+        joint_q4 <= v_theta4;
+        joint_q5 <= v_theta5;
+        joint_q6 <= v_theta6;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwx <= "0000000000000000";
+      elsif t18(0) = '1' then
+        v_pwx <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwy <= "0000000000000000";
+      elsif t19(0) = '1' then
+        v_pwy <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwz <= "0000000000000000";
+      elsif t20(0) = '1' then
+        v_pwz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         v_l1_minus_pwz <= "0000000000000000";
-      elsif t15(0) = '1' then
+      elsif t21(0) = '1' then
         v_l1_minus_pwz <= arith_r_out;
       end if;
     end if;
@@ -5407,7 +6443,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_pwy_s_cur1 <= "0000000000000000";
-      elsif t16(0) = '1' then
+      elsif t22(0) = '1' then
         v_pwy_s_cur1 <= arith_r_out;
       end if;
     end if;
@@ -5418,7 +6454,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_u_shoulder <= "0000000000000000";
-      elsif t17(0) = '1' then
+      elsif t23(0) = '1' then
         v_u_shoulder <= arith_r_out;
       end if;
     end if;
@@ -5428,21 +6464,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_phi1 <= "0000000000000000";
-        v_rho <= "0000000000000000";
-      elsif t18(0) = '1' then
-        v_phi1 <= cordic_z_out;
-        v_rho <= cordic_x_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         v_phi1_flip <= "0000000000000000";
-      elsif t19(0) = '1' then
+      elsif t24(0) = '1' then
         v_phi1_flip <= arith_r_out;
       end if;
     end if;
@@ -5453,7 +6476,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta1_reg <= "0000000000000000";
-      elsif t20(0) = '1' then
+      elsif t25(0) = '1' then
         v_theta1_reg <= arith_r_out;
       end if;
     end if;
@@ -5464,7 +6487,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_shoulder_margin <= "0000000000000000";
-      elsif t21(0) = '1' then
+      elsif t26(0) = '1' then
         v_shoulder_margin <= arith_r_out;
       end if;
     end if;
@@ -5475,7 +6498,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta1 <= "0000000000000000";
-      elsif t22(0) = '1' then
+      elsif t27(0) = '1' then
         v_theta1 <= arith_r_out;
       end if;
     end if;
@@ -5486,7 +6509,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H4 <= "0000000000000000";
-      elsif t23(0) = '1' then
+      elsif t28(0) = '1' then
         v_H4 <= arith_r_out;
       end if;
     end if;
@@ -5497,7 +6520,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H1_y <= "0000000000000000";
-      elsif t24(0) = '1' then
+      elsif t29(0) = '1' then
         v_H1_y <= arith_r_out;
       end if;
     end if;
@@ -5508,7 +6531,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H1_xy <= "0000000000000000";
-      elsif t25(0) = '1' then
+      elsif t30(0) = '1' then
         v_H1_xy <= arith_r_out;
       end if;
     end if;
@@ -5519,7 +6542,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H1 <= "0000000000000000";
-      elsif t26(0) = '1' then
+      elsif t31(0) = '1' then
         v_H1 <= arith_r_out;
       end if;
     end if;
@@ -5529,19 +6552,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_C3_mag <= "0000000000000000";
-      elsif t27(0) = '1' then
-        v_C3_mag <= cordic_x_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         v_C3 <= "0000000000000000";
-      elsif t28(0) = '1' then
+      elsif t32(0) = '1' then
         v_C3 <= arith_r_out;
       end if;
     end if;
@@ -5552,7 +6564,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta3 <= "0000000000000000";
-      elsif t29(0) = '1' then
+      elsif t33(0) = '1' then
         v_theta3 <= cordic_z_out;
       end if;
     end if;
@@ -5565,7 +6577,7 @@ begin
         v_c_cur1 <= "0000000000000000";
         v_H2 <= "0000000000000000";
         v_s_cur1 <= "0000000000000000";
-      elsif t30(0) = '1' then
+      elsif t34(0) = '1' then
         v_c_cur1 <= cordic_x_out;
         v_H2 <= arith_r_out;
         v_s_cur1 <= cordic_y_out;
@@ -5578,7 +6590,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H3 <= "0000000000000000";
-      elsif t31(0) = '1' then
+      elsif t35(0) = '1' then
         v_H3 <= arith_r_out;
       end if;
     end if;
@@ -5589,7 +6601,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_H3 <= "0000000000000000";
-      elsif t32(0) = '1' then
+      elsif t36(0) = '1' then
         v_minus_H3 <= arith_r_out;
       end if;
     end if;
@@ -5600,7 +6612,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_H3_H4 <= "0000000000000000";
-      elsif t33(0) = '1' then
+      elsif t37(0) = '1' then
         v_minus_H3_H4 <= arith_r_out;
       end if;
     end if;
@@ -5611,7 +6623,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H5 <= "0000000000000000";
-      elsif t34(0) = '1' then
+      elsif t38(0) = '1' then
         v_H5 <= arith_r_out;
       end if;
     end if;
@@ -5622,7 +6634,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H3_g <= "0000000000000000";
-      elsif t35(0) = '1' then
+      elsif t39(0) = '1' then
         v_H3_g <= arith_r_out;
       end if;
     end if;
@@ -5633,7 +6645,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H6 <= "0000000000000000";
-      elsif t36(0) = '1' then
+      elsif t40(0) = '1' then
         v_H6 <= arith_r_out;
       end if;
     end if;
@@ -5644,7 +6656,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_H6 <= "0000000000000000";
-      elsif t37(0) = '1' then
+      elsif t41(0) = '1' then
         v_minus_H6 <= arith_r_out;
       end if;
     end if;
@@ -5655,7 +6667,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta2 <= "0000000000000000";
-      elsif t38(0) = '1' then
+      elsif t42(0) = '1' then
         v_theta2 <= cordic_z_out;
       end if;
     end if;
@@ -5666,7 +6678,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_psi <= "0000000000000000";
-      elsif t39(0) = '1' then
+      elsif t43(0) = '1' then
         v_psi <= arith_r_out;
       end if;
     end if;
@@ -5678,7 +6690,7 @@ begin
       if rst = '1' then
         v_H7 <= "0000000000000000";
         v_nb_z <= "0000000000000000";
-      elsif t40(0) = '1' then
+      elsif t44(0) = '1' then
         v_H7 <= cordic_x_out;
         v_nb_z <= cordic_y_out;
       end if;
@@ -5691,7 +6703,7 @@ begin
       if rst = '1' then
         v_o1x <= "0000000000000000";
         v_ob_z <= "0000000000000000";
-      elsif t41(0) = '1' then
+      elsif t45(0) = '1' then
         v_o1x <= cordic_x_out;
         v_ob_z <= cordic_y_out;
       end if;
@@ -5705,7 +6717,7 @@ begin
         v_a1x <= "0000000000000000";
         v_ab_z <= "0000000000000000";
         v_minus_H5 <= "0000000000000000";
-      elsif t42(0) = '1' then
+      elsif t46(0) = '1' then
         v_a1x <= cordic_x_out;
         v_ab_z <= cordic_y_out;
         v_minus_H5 <= arith_r_out;
@@ -5719,7 +6731,7 @@ begin
       if rst = '1' then
         v_H8 <= "0000000000000000";
         v_nb_y <= "0000000000000000";
-      elsif t43(0) = '1' then
+      elsif t47(0) = '1' then
         v_H8 <= cordic_x_out;
         v_nb_y <= cordic_y_out;
       end if;
@@ -5732,7 +6744,7 @@ begin
       if rst = '1' then
         v_ob_x <= "0000000000000000";
         v_ob_y <= "0000000000000000";
-      elsif t44(0) = '1' then
+      elsif t48(0) = '1' then
         v_ob_x <= cordic_x_out;
         v_ob_y <= cordic_y_out;
       end if;
@@ -5745,7 +6757,7 @@ begin
       if rst = '1' then
         v_ab_x <= "0000000000000000";
         v_ab_y <= "0000000000000000";
-      elsif t45(0) = '1' then
+      elsif t49(0) = '1' then
         v_ab_x <= cordic_x_out;
         v_ab_y <= cordic_y_out;
       end if;
@@ -5757,7 +6769,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_abx_mc_cur4 <= "0000000000000000";
-      elsif t46(0) = '1' then
+      elsif t50(0) = '1' then
         v_abx_mc_cur4 <= arith_r_out;
       end if;
     end if;
@@ -5768,7 +6780,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_u_wrist <= "0000000000000000";
-      elsif t47(0) = '1' then
+      elsif t51(0) = '1' then
         v_u_wrist <= arith_r_out;
       end if;
     end if;
@@ -5779,7 +6791,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ab_x <= "0000000000000000";
-      elsif t48(0) = '1' then
+      elsif t52(0) = '1' then
         v_minus_ab_x <= arith_r_out;
       end if;
     end if;
@@ -5791,7 +6803,7 @@ begin
       if rst = '1' then
         v_phi4 <= "0000000000000000";
         v_s5_mag <= "0000000000000000";
-      elsif t49(0) = '1' then
+      elsif t53(0) = '1' then
         v_phi4 <= cordic_z_out;
         v_s5_mag <= cordic_x_out;
       end if;
@@ -5803,7 +6815,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_phi4_flip <= "0000000000000000";
-      elsif t50(0) = '1' then
+      elsif t54(0) = '1' then
         v_phi4_flip <= arith_r_out;
       end if;
     end if;
@@ -5814,7 +6826,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta4_reg <= "0000000000000000";
-      elsif t51(0) = '1' then
+      elsif t55(0) = '1' then
         v_theta4_reg <= arith_r_out;
       end if;
     end if;
@@ -5825,7 +6837,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_S5 <= "0000000000000000";
-      elsif t52(0) = '1' then
+      elsif t56(0) = '1' then
         v_S5 <= arith_r_out;
       end if;
     end if;
@@ -5836,7 +6848,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta5 <= "0000000000000000";
-      elsif t53(0) = '1' then
+      elsif t57(0) = '1' then
         v_theta5 <= cordic_z_out;
       end if;
     end if;
@@ -5847,7 +6859,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_n <= "0000000000000000";
-      elsif t54(0) = '1' then
+      elsif t58(0) = '1' then
         v_wrist_n <= arith_r_out;
       end if;
     end if;
@@ -5858,7 +6870,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ob_y <= "0000000000000000";
-      elsif t55(0) = '1' then
+      elsif t59(0) = '1' then
         v_minus_ob_y <= arith_r_out;
       end if;
     end if;
@@ -5869,7 +6881,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_o <= "0000000000000000";
-      elsif t56(0) = '1' then
+      elsif t60(0) = '1' then
         v_wrist_o <= arith_r_out;
       end if;
     end if;
@@ -5880,7 +6892,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6_vec <= "0000000000000000";
-      elsif t57(0) = '1' then
+      elsif t61(0) = '1' then
         v_theta6_vec <= cordic_z_out;
       end if;
     end if;
@@ -5891,7 +6903,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_margin <= "0000000000000000";
-      elsif t58(0) = '1' then
+      elsif t62(0) = '1' then
         v_wrist_margin <= arith_r_out;
       end if;
     end if;
@@ -5902,7 +6914,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta4 <= "0000000000000000";
-      elsif t59(0) = '1' then
+      elsif t63(0) = '1' then
         v_theta4 <= arith_r_out;
       end if;
     end if;
@@ -5913,7 +6925,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_sing_n <= "0000000000000000";
-      elsif t60(0) = '1' then
+      elsif t64(0) = '1' then
         v_sing_n <= arith_r_out;
       end if;
     end if;
@@ -5924,7 +6936,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ob_x <= "0000000000000000";
-      elsif t61(0) = '1' then
+      elsif t65(0) = '1' then
         v_minus_ob_x <= arith_r_out;
       end if;
     end if;
@@ -5935,7 +6947,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_sum <= "0000000000000000";
-      elsif t62(0) = '1' then
+      elsif t66(0) = '1' then
         v_wrist_sum <= cordic_z_out;
       end if;
     end if;
@@ -5946,7 +6958,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_rest <= "0000000000000000";
-      elsif t63(0) = '1' then
+      elsif t67(0) = '1' then
         v_wrist_rest <= arith_r_out;
       end if;
     end if;
@@ -5957,7 +6969,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6_sing <= "0000000000000000";
-      elsif t64(0) = '1' then
+      elsif t68(0) = '1' then
         v_theta6_sing <= arith_r_out;
       end if;
     end if;
@@ -5968,7 +6980,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6 <= "0000000000000000";
-      elsif t65(0) = '1' then
+      elsif t69(0) = '1' then
         v_theta6 <= arith_r_out;
       end if;
     end if;
@@ -5978,9 +6990,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_c_cur3 <= "0000000000000000";
-      elsif t7(0) = '1' then
-        v_c_cur3 <= cordic_x_out;
+        v_mnx <= "0000000000000000";
+      elsif t70(0) = '1' then
+        v_mnx <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5989,9 +7001,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        gdb_r_reg <= "0000000000000000";
+        v_mnz <= "0000000000000000";
       elsif t71(0) = '1' then
-        gdb_r_reg <= t882;
+        v_mnz <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6000,9 +7012,123 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        v_chk_nn_z <= "0000000000000000";
+      elsif t72(0) = '1' then
+        v_chk_nn_z <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn_yz <= "0000000000000000";
+      elsif t73(0) = '1' then
+        v_chk_nn_yz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn <= "0000000000000000";
+      elsif t74(0) = '1' then
+        v_chk_nn <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_z <= "0000000000000000";
+      elsif t75(0) = '1' then
+        v_chk_oo_z <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_yz <= "0000000000000000";
+      elsif t76(0) = '1' then
+        v_chk_oo_yz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo <= "0000000000000000";
+      elsif t77(0) = '1' then
+        v_chk_oo <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_z <= "0000000000000000";
+      elsif t78(0) = '1' then
+        v_chk_no_z <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_yz <= "0000000000000000";
+      elsif t79(0) = '1' then
+        v_chk_no_yz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_c_cur3 <= "0000000000000000";
+        v_chk_no <= "0000000000000000";
+      elsif t80(0) = '1' then
+        v_c_cur3 <= cordic_x_out;
+        v_chk_no <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ax_1 <= "0000000000000000";
+      elsif t81(0) = '1' then
+        v_chk_ax_1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ax <= "0000000000000000";
         v_mc_cur4 <= "0000000000000000";
         v_s_cur4 <= "0000000000000000";
-      elsif t8(0) = '1' then
+      elsif t82(0) = '1' then
+        v_chk_ax <= arith_r_out;
         v_mc_cur4 <= cordic_y_out;
         v_s_cur4 <= cordic_x_out;
       end if;
@@ -6013,9 +7139,191 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_mny <= "0000000000000000";
-      elsif t9(0) = '1' then
-        v_mny <= arith_r_out;
+        v_chk_ay_1 <= "0000000000000000";
+        v_phi1 <= "0000000000000000";
+        v_rho <= "0000000000000000";
+      elsif t83(0) = '1' then
+        v_chk_ay_1 <= arith_r_out;
+        v_phi1 <= cordic_z_out;
+        v_rho <= cordic_x_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ay <= "0000000000000000";
+      elsif t84(0) = '1' then
+        v_chk_ay <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_az_1 <= "0000000000000000";
+      elsif t85(0) = '1' then
+        v_chk_az_1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_az <= "0000000000000000";
+      elsif t86(0) = '1' then
+        v_chk_az <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn_abs <= "0000000000000000";
+      elsif t87(0) = '1' then
+        v_chk_nn_abs <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn_margin <= "0000000000000000";
+      elsif t88(0) = '1' then
+        v_chk_nn_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_abs <= "0000000000000000";
+      elsif t89(0) = '1' then
+        v_chk_oo_abs <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_margin <= "0000000000000000";
+      elsif t90(0) = '1' then
+        v_chk_oo_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_fold <= "0000000000000000";
+      elsif t91(0) = '1' then
+        v_chk_oo_fold <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_abs <= "0000000000000000";
+      elsif t92(0) = '1' then
+        v_chk_no_abs <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_margin <= "0000000000000000";
+      elsif t93(0) = '1' then
+        v_chk_no_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_fold <= "0000000000000000";
+      elsif t94(0) = '1' then
+        v_chk_no_fold <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_C3_mag <= "0000000000000000";
+        v_chk_ax_abs <= "0000000000000000";
+      elsif t95(0) = '1' then
+        v_C3_mag <= cordic_x_out;
+        v_chk_ax_abs <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ax_margin <= "0000000000000000";
+      elsif t96(0) = '1' then
+        v_chk_ax_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ax_fold <= "0000000000000000";
+      elsif t97(0) = '1' then
+        v_chk_ax_fold <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ay_abs <= "0000000000000000";
+      elsif t98(0) = '1' then
+        v_chk_ay_abs <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ay_margin <= "0000000000000000";
+      elsif t99(0) = '1' then
+        v_chk_ay_margin <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6027,12 +7335,12 @@ begin
         acked <= "0";
         bus_err <= "0";
         start_prev <= "0";
-        word <= "0000000000000000000000000000000000000000000000000000000000000000000";
+        word <= "000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
-        acked <= t70;
-        bus_err <= t875;
+        acked <= t9;
+        bus_err <= t1876;
         start_prev <= unsigned'(0 => start);
-        word <= t1039;
+        word <= t949;
       end if;
     end if;
   end process;
@@ -6040,10 +7348,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t145(0) = '1' then
+      if t180(0) = '1' then
         arith_sclr <= "0";
       else
-        arith_sclr <= t1038;
+        arith_sclr <= t948;
       end if;
     end if;
   end process;
@@ -6051,7 +7359,22 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t146(0) = '1' then
+      if t181(0) = '1' then
+        cordic_pre_x <= "00000000000000000000000";
+        cordic_pre_y <= "00000000000000000000000";
+        cordic_pre_z <= "00000000000000000000000";
+      else
+        cordic_pre_x <= t674;
+        cordic_pre_y <= t669;
+        cordic_pre_z <= t662;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t182(0) = '1' then
         arith_err <= "0";
         arith_rdy <= "0";
         arith_s0_valid <= "0";
@@ -6233,20 +7556,20 @@ begin
         cordic_scl_y <= "00000000000000000000000";
         cordic_scl_z <= "00000000000000000000000";
       else
-        arith_err <= t213;
+        arith_err <= t279;
         arith_rdy <= arith_s2_valid;
         arith_s0_valid <= arith_nd;
         arith_s1_valid <= arith_s0_valid;
         arith_s2_valid <= arith_s1_valid;
-        cordic_err <= t401;
+        cordic_err <= t467;
         cordic_in_vld <= cordic_nd;
         cordic_mul_e <= cordic_s18_e;
-        cordic_mul_err <= t554;
+        cordic_mul_err <= t620;
         cordic_mul_mode <= cordic_s18_mode;
         cordic_mul_ori <= cordic_s18_ori;
         cordic_mul_vld <= cordic_s18_vld;
-        cordic_mul_x <= t521;
-        cordic_mul_y <= t522;
+        cordic_mul_x <= t587;
+        cordic_mul_y <= t588;
         cordic_mul_z <= cordic_s18_z;
         cordic_pre_err <= cordic_pre_dom_err;
         cordic_pre_mode <= cordic_in_mode;
@@ -6258,176 +7581,161 @@ begin
         cordic_s00_mode <= cordic_scl_mode;
         cordic_s00_ori <= cordic_scl_ori;
         cordic_s00_vld <= cordic_scl_vld;
-        cordic_s00_x <= t665;
-        cordic_s00_y <= t664;
-        cordic_s00_z <= t663;
+        cordic_s00_x <= t731;
+        cordic_s00_y <= t730;
+        cordic_s00_z <= t729;
         cordic_s01_e <= cordic_s00_e;
         cordic_s01_err <= cordic_s00_err;
         cordic_s01_mode <= cordic_s00_mode;
         cordic_s01_ori <= cordic_s00_ori;
         cordic_s01_vld <= cordic_s00_vld;
-        cordic_s01_x <= t662;
-        cordic_s01_y <= t661;
-        cordic_s01_z <= t660;
+        cordic_s01_x <= t728;
+        cordic_s01_y <= t727;
+        cordic_s01_z <= t726;
         cordic_s02_e <= cordic_s01_e;
         cordic_s02_err <= cordic_s01_err;
         cordic_s02_mode <= cordic_s01_mode;
         cordic_s02_ori <= cordic_s01_ori;
         cordic_s02_vld <= cordic_s01_vld;
-        cordic_s02_x <= t659;
-        cordic_s02_y <= t658;
-        cordic_s02_z <= t657;
+        cordic_s02_x <= t725;
+        cordic_s02_y <= t724;
+        cordic_s02_z <= t723;
         cordic_s03_e <= cordic_s02_e;
         cordic_s03_err <= cordic_s02_err;
         cordic_s03_mode <= cordic_s02_mode;
         cordic_s03_ori <= cordic_s02_ori;
         cordic_s03_vld <= cordic_s02_vld;
-        cordic_s03_x <= t656;
-        cordic_s03_y <= t655;
-        cordic_s03_z <= t654;
+        cordic_s03_x <= t722;
+        cordic_s03_y <= t721;
+        cordic_s03_z <= t720;
         cordic_s04_e <= cordic_s03_e;
         cordic_s04_err <= cordic_s03_err;
         cordic_s04_mode <= cordic_s03_mode;
         cordic_s04_ori <= cordic_s03_ori;
         cordic_s04_vld <= cordic_s03_vld;
-        cordic_s04_x <= t653;
-        cordic_s04_y <= t652;
-        cordic_s04_z <= t651;
+        cordic_s04_x <= t719;
+        cordic_s04_y <= t718;
+        cordic_s04_z <= t717;
         cordic_s05_e <= cordic_s04_e;
         cordic_s05_err <= cordic_s04_err;
         cordic_s05_mode <= cordic_s04_mode;
         cordic_s05_ori <= cordic_s04_ori;
         cordic_s05_vld <= cordic_s04_vld;
-        cordic_s05_x <= t650;
-        cordic_s05_y <= t649;
-        cordic_s05_z <= t648;
+        cordic_s05_x <= t716;
+        cordic_s05_y <= t715;
+        cordic_s05_z <= t714;
         cordic_s06_e <= cordic_s05_e;
         cordic_s06_err <= cordic_s05_err;
         cordic_s06_mode <= cordic_s05_mode;
         cordic_s06_ori <= cordic_s05_ori;
         cordic_s06_vld <= cordic_s05_vld;
-        cordic_s06_x <= t647;
-        cordic_s06_y <= t646;
-        cordic_s06_z <= t645;
+        cordic_s06_x <= t713;
+        cordic_s06_y <= t712;
+        cordic_s06_z <= t711;
         cordic_s07_e <= cordic_s06_e;
         cordic_s07_err <= cordic_s06_err;
         cordic_s07_mode <= cordic_s06_mode;
         cordic_s07_ori <= cordic_s06_ori;
         cordic_s07_vld <= cordic_s06_vld;
-        cordic_s07_x <= t644;
-        cordic_s07_y <= t643;
-        cordic_s07_z <= t642;
+        cordic_s07_x <= t710;
+        cordic_s07_y <= t709;
+        cordic_s07_z <= t708;
         cordic_s08_e <= cordic_s07_e;
         cordic_s08_err <= cordic_s07_err;
         cordic_s08_mode <= cordic_s07_mode;
         cordic_s08_ori <= cordic_s07_ori;
         cordic_s08_vld <= cordic_s07_vld;
-        cordic_s08_x <= t641;
-        cordic_s08_y <= t640;
-        cordic_s08_z <= t639;
+        cordic_s08_x <= t707;
+        cordic_s08_y <= t706;
+        cordic_s08_z <= t705;
         cordic_s09_e <= cordic_s08_e;
         cordic_s09_err <= cordic_s08_err;
         cordic_s09_mode <= cordic_s08_mode;
         cordic_s09_ori <= cordic_s08_ori;
         cordic_s09_vld <= cordic_s08_vld;
-        cordic_s09_x <= t638;
-        cordic_s09_y <= t637;
-        cordic_s09_z <= t636;
+        cordic_s09_x <= t704;
+        cordic_s09_y <= t703;
+        cordic_s09_z <= t702;
         cordic_s10_e <= cordic_s09_e;
         cordic_s10_err <= cordic_s09_err;
         cordic_s10_mode <= cordic_s09_mode;
         cordic_s10_ori <= cordic_s09_ori;
         cordic_s10_vld <= cordic_s09_vld;
-        cordic_s10_x <= t635;
-        cordic_s10_y <= t634;
-        cordic_s10_z <= t633;
+        cordic_s10_x <= t701;
+        cordic_s10_y <= t700;
+        cordic_s10_z <= t699;
         cordic_s11_e <= cordic_s10_e;
         cordic_s11_err <= cordic_s10_err;
         cordic_s11_mode <= cordic_s10_mode;
         cordic_s11_ori <= cordic_s10_ori;
         cordic_s11_vld <= cordic_s10_vld;
-        cordic_s11_x <= t632;
-        cordic_s11_y <= t631;
-        cordic_s11_z <= t630;
+        cordic_s11_x <= t698;
+        cordic_s11_y <= t697;
+        cordic_s11_z <= t696;
         cordic_s12_e <= cordic_s11_e;
         cordic_s12_err <= cordic_s11_err;
         cordic_s12_mode <= cordic_s11_mode;
         cordic_s12_ori <= cordic_s11_ori;
         cordic_s12_vld <= cordic_s11_vld;
-        cordic_s12_x <= t629;
-        cordic_s12_y <= t628;
-        cordic_s12_z <= t627;
+        cordic_s12_x <= t695;
+        cordic_s12_y <= t694;
+        cordic_s12_z <= t693;
         cordic_s13_e <= cordic_s12_e;
         cordic_s13_err <= cordic_s12_err;
         cordic_s13_mode <= cordic_s12_mode;
         cordic_s13_ori <= cordic_s12_ori;
         cordic_s13_vld <= cordic_s12_vld;
-        cordic_s13_x <= t626;
-        cordic_s13_y <= t625;
-        cordic_s13_z <= t624;
+        cordic_s13_x <= t692;
+        cordic_s13_y <= t691;
+        cordic_s13_z <= t690;
         cordic_s14_e <= cordic_s13_e;
         cordic_s14_err <= cordic_s13_err;
         cordic_s14_mode <= cordic_s13_mode;
         cordic_s14_ori <= cordic_s13_ori;
         cordic_s14_vld <= cordic_s13_vld;
-        cordic_s14_x <= t623;
-        cordic_s14_y <= t622;
-        cordic_s14_z <= t621;
+        cordic_s14_x <= t689;
+        cordic_s14_y <= t688;
+        cordic_s14_z <= t687;
         cordic_s15_e <= cordic_s14_e;
         cordic_s15_err <= cordic_s14_err;
         cordic_s15_mode <= cordic_s14_mode;
         cordic_s15_ori <= cordic_s14_ori;
         cordic_s15_vld <= cordic_s14_vld;
-        cordic_s15_x <= t620;
-        cordic_s15_y <= t619;
-        cordic_s15_z <= t618;
+        cordic_s15_x <= t686;
+        cordic_s15_y <= t685;
+        cordic_s15_z <= t684;
         cordic_s16_e <= cordic_s15_e;
         cordic_s16_err <= cordic_s15_err;
         cordic_s16_mode <= cordic_s15_mode;
         cordic_s16_ori <= cordic_s15_ori;
         cordic_s16_vld <= cordic_s15_vld;
-        cordic_s16_x <= t617;
-        cordic_s16_y <= t616;
-        cordic_s16_z <= t615;
+        cordic_s16_x <= t683;
+        cordic_s16_y <= t682;
+        cordic_s16_z <= t681;
         cordic_s17_e <= cordic_s16_e;
         cordic_s17_err <= cordic_s16_err;
         cordic_s17_mode <= cordic_s16_mode;
         cordic_s17_ori <= cordic_s16_ori;
         cordic_s17_vld <= cordic_s16_vld;
-        cordic_s17_x <= t614;
-        cordic_s17_y <= t613;
-        cordic_s17_z <= t612;
+        cordic_s17_x <= t680;
+        cordic_s17_y <= t679;
+        cordic_s17_z <= t678;
         cordic_s18_e <= cordic_s17_e;
         cordic_s18_err <= cordic_s17_err;
         cordic_s18_mode <= cordic_s17_mode;
         cordic_s18_ori <= cordic_s17_ori;
         cordic_s18_vld <= cordic_s17_vld;
-        cordic_s18_x <= t611;
-        cordic_s18_y <= t610;
-        cordic_s18_z <= t609;
+        cordic_s18_x <= t677;
+        cordic_s18_y <= t676;
+        cordic_s18_z <= t675;
         cordic_scl_e <= cordic_scl_er;
         cordic_scl_err <= cordic_pre_err;
         cordic_scl_mode <= cordic_pre_mode;
         cordic_scl_ori <= cordic_pre_ori;
         cordic_scl_vld <= cordic_pre_vld;
-        cordic_scl_x <= t589;
-        cordic_scl_y <= t587;
-        cordic_scl_z <= t586;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t147(0) = '1' then
-        cordic_pre_x <= "00000000000000000000000";
-        cordic_pre_y <= "00000000000000000000000";
-        cordic_pre_z <= "00000000000000000000000";
-      else
-        cordic_pre_x <= t608;
-        cordic_pre_y <= t603;
-        cordic_pre_z <= t596;
+        cordic_scl_x <= t655;
+        cordic_scl_y <= t653;
+        cordic_scl_z <= t652;
       end if;
     end if;
   end process;

@@ -14,6 +14,23 @@ sign tests instead of angle comparisons:
 - wrist: theta4 or theta4 + pi, the one with cos(theta4 - cur4) >= 0.
 
 Away from branch boundaries this is the golden model's nearest branch (tested).
+
+Pose check (off the critical path; it needs only the pose and fills idle arithmetic slots):
+R = [n o a] is a rotation exactly when n and o are orthonormal and a = n x o (this also
+excludes reflections, det R = -1, which R^T R = I alone would not). The graph computes the
+six residuals
+
+    n.n - 1,  o.o - 1,  n.o,  a - n x o  (three components)
+
+with MAC chains, their magnitudes by CNEG(e, e) = |e|, and the margins ``ortho_tol - |e|``;
+SEL(m2, m1, m1) (m1 if m1 < 0 else m2) folds them into one value ``pose_margin`` that is
+negative iff some residual exceeds ``ortho_tol``. That value is the flag ``invalid_pose``.
+In fixed point the tolerance is ``ORTHO_TOL_LSB`` LSB (see ``model.graph_ik``): a true
+rotation rounded to the format gives residuals of at most about 3 LSB (each entry is off by
+up to half an LSB, each MAC rounds once), so it is never refused, while any matrix whose
+residuals exceed the tolerance is. The check nodes are ``covered``: a MAC saturates only for
+entries so far from a unit vector that a residual is far outside the tolerance anyway, and
+saturation keeps the sign the test needs.
 """
 
 from __future__ import annotations
@@ -21,17 +38,23 @@ from __future__ import annotations
 import math
 
 from .dataflow import Graph, GraphBuilder, Op
-from .model.float_ik import SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL
+from .model.float_ik import ORTHO_TOL, SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL
 from .robot import Robot
 
-__all__ = ["build_ik_graph", "POSE_INPUTS", "CURRENT_INPUTS"]
+__all__ = ["build_ik_graph", "POSE_INPUTS", "CURRENT_INPUTS", "POSE_CHECK_TOL"]
 
 POSE_INPUTS = ("px", "py", "pz", "nx", "ny", "nz", "ox", "oy", "oz", "ax", "ay", "az")
 CURRENT_INPUTS = ("cur1", "cur2", "cur3", "cur4", "cur5", "cur6")
 
+#: Float tolerance of the graph's pose check. The float models refuse non-rotations before
+#: the graph (``float_ik.pose_valid``, max |R^T R - I| <= ORTHO_TOL); a rotation that passes
+#: that has residuals a - n x o of up to about 3 ORTHO_TOL, so the graph's check is wider.
+POSE_CHECK_TOL = 4 * ORTHO_TOL
+
 
 def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
-                   wrist_tol: float = WRIST_SINGULAR_TOL) -> Graph:
+                   wrist_tol: float = WRIST_SINGULAR_TOL,
+                   ortho_tol: float = POSE_CHECK_TOL) -> Graph:
     g = GraphBuilder()
     A = g.arith
     px, py, pz, nx, ny, nz, ox, oy, oz, ax, ay, az = g.input(*POSE_INPUTS)
@@ -121,9 +144,42 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     t6s = A(Op.CNEG, "theta6_sing", A(Op.ASUB, "wrist_rest", phis, cur4), aby)
     t6 = A(Op.SEL, "theta6", t6v, t6s, wm)
 
+    margin = _pose_check(g, ortho_tol, (nx, ny, nz), (ox, oy, oz), (ax, ay, az), mny, mone)
+
     g.results.update(q1=t1, q2=t2, q3=t3, q4=t4, q5=t5, q6=t6)
     g.terms.update(pwx=pwx, pwy=pwy, pwz=pwz, H1=H1, H2=H2, H3=H3, H4=H4, H5=H5, H6=H6,
                    H7=H7, H8=H8)
-    g.flags.update(shoulder_singular=sh, wrist_singular=wm)
+    g.flags.update(shoulder_singular=sh, wrist_singular=wm, invalid_pose=margin)
     del cur2, cur5, cur6   # the branch rules need only cur1, cur3, cur4
     return g.build()
+
+
+def _pose_check(g: GraphBuilder, tol: float, n, o, a, mny: str, mone: str) -> str:
+    """The residuals of R = [n o a] against a rotation, folded into one margin that is < 0
+    iff some |residual| > tol (see the module docstring)."""
+    A = g.arith
+    k_tol = g.const("ortho_tol", tol)
+    chk = dict(on_err="covered", doc="pose check: saturates only far outside the tolerance")
+    nx, ny, nz = n
+    ox, oy, oz = o
+    ax, ay, az = a
+    mnx, mnz = A(Op.NEG, "mnx", nx), A(Op.NEG, "mnz", nz)
+    res = [
+        A(Op.MAC, "chk_nn", nx, nx, A(Op.MAC, "chk_nn_yz", ny, ny,
+                                      A(Op.MAC, "chk_nn_z", nz, nz, mone, **chk), **chk), **chk),
+        A(Op.MAC, "chk_oo", ox, ox, A(Op.MAC, "chk_oo_yz", oy, oy,
+                                      A(Op.MAC, "chk_oo_z", oz, oz, mone, **chk), **chk), **chk),
+        A(Op.MAC, "chk_no", nx, ox, A(Op.MAC, "chk_no_yz", ny, oy,
+                                      A(Op.MUL, "chk_no_z", nz, oz, **chk), **chk), **chk),
+        # a - n x o, one component each: a_x - ny oz + nz oy, a_y - nz ox + nx oz,
+        # a_z - nx oy + ny ox
+        A(Op.MAC, "chk_ax", mny, oz, A(Op.MAC, "chk_ax_1", nz, oy, ax, **chk), **chk),
+        A(Op.MAC, "chk_ay", mnz, ox, A(Op.MAC, "chk_ay_1", nx, oz, ay, **chk), **chk),
+        A(Op.MAC, "chk_az", mnx, oy, A(Op.MAC, "chk_az_1", ny, ox, az, **chk), **chk),
+    ]
+    margin = None
+    for i, e in enumerate(res):
+        m = A(Op.SUB, f"{e}_margin", k_tol, A(Op.CNEG, f"{e}_abs", e, e, **chk), **chk)
+        name = "pose_margin" if i == len(res) - 1 else f"{e}_fold"
+        margin = m if margin is None else A(Op.SEL, name, margin, m, m, **chk)
+    return margin

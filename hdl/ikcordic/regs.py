@@ -13,10 +13,11 @@ from dataclasses import asdict, dataclass
 
 from . import __version__
 from .fixed import CoreConfig
+from .model.graph_ik import ORTHO_TOL_LSB
 from .schedule import Schedule
 
 __all__ = ["Register", "RegisterMap", "STATUS_BITS", "CONTROL_BITS", "ERR_CODES", "ID_MAGIC",
-           "build_register_map"]
+           "MISUSE", "build_register_map"]
 
 ID_MAGIC = 0x1C0D
 
@@ -28,6 +29,9 @@ STATUS_BITS = {
     "SHOULDER_SINGULAR": (3, "wrist centre on the base axis: theta1 kept at the current value"),
     "WRIST_SINGULAR": (4, "sin(theta5) ~ 0: theta4 kept at the current value"),
     "UNREACHABLE": (5, "the pose is out of reach: no joints written"),
+    "INVALID": (6, "the rotation part is not a rotation (|n.n-1|, |o.o-1|, |n.o| or a "
+                   "component of |a - n x o| above the pose-check tolerance, "
+                   f"{ORTHO_TOL_LSB} LSB): Err, no joints written"),
     "BUS_ERR": (7, "sticky: a write to a read-only/undefined address, or Start while busy; "
                    "cleared by CONTROL.CLEAR"),
 }
@@ -37,8 +41,34 @@ CONTROL_BITS = {
     "CLEAR": (1, "clear STATUS.BUS_ERR"),
 }
 #: ERR_CODE values; 0x100 + k is "node k of the IK data flow raised err" (see the node table).
-ERR_CODES = {0: "none", 1: "unreachable pose", 2: "internal: core result out of step"}
+ERR_CODES = {0: "none", 1: "unreachable pose", 2: "internal: core result out of step",
+             3: "invalid pose"}
 NODE_ERR_BASE = 0x100
+
+#: What the co-processor does when the host misbehaves (tested in sim/cocotb_top.py and fuzzed
+#: in sim/cocotb_fuzz.py against sim/bus_model.py).
+MISUSE = [
+    ("Start while busy (pin edge or CONTROL.START)",
+     "ignored; sets BUS_ERR; the running computation is not disturbed"),
+    ("Start with no new inputs", "computes again on the inputs as they are: the same result"),
+    ("write of the pose or current joints while busy",
+     "allowed: inputs are latched at Start, the write goes to the next computation"),
+    ("read of JOINT_Qn while busy", "returns the previous computation's joints (JOINT_Qn "
+     "change only at End)"),
+    ("read of an undefined address", "returns 0; sets BUS_ERR"),
+    ("write to a read-only or undefined address", "ignored; sets BUS_ERR"),
+    ("reset (rst) in mid-computation", "back to the reset state at once: STATUS 0, End and "
+     "Err low, all registers 0, no End or Err afterwards; the next Start works normally"),
+    ("Err in mid-computation (unreachable pose, a core error)",
+     "the cores' pipelines are flushed (sclr) in the same cycle, so a Start right after Err "
+     "sees no stale result"),
+    ("rotation that is not a rotation", f"Err, ERR_CODE 3, STATUS.INVALID (tolerance "
+     f"{ORTHO_TOL_LSB} LSB per residual, decided at the end of the computation; a pose that "
+     "makes a core raise err first ends with that error instead), no joints written"),
+    ("current joint outside (-pi, pi]", "Err with the code of the CORDIC node that saw it"),
+    ("host wait states, strobe held longer than needed",
+     "any number works; a write takes effect once per access"),
+]
 
 POSE_BASE, CURRENT_BASE, RESULT_BASE, TERM_BASE, VALUE_BASE = 0x10, 0x1C, 0x30, 0x40, 0x100
 
@@ -98,13 +128,16 @@ class RegisterMap:
             lines.append(f"| 0x{r.addr:03X} | {r.name} | {r.access} | {r.format} | "
                          f"{cell(r.doc)} |")
         lines += ["", "## STATUS bits", "", "| bit | name | meaning |", "|---|---|---|"]
-        lines += [f"| {b} | {k} | {d} |" for k, (b, d) in STATUS_BITS.items()]
+        lines += [f"| {b} | {k} | {cell(d)} |" for k, (b, d) in STATUS_BITS.items()]
         lines += ["", "## CONTROL bits", "", "| bit | name | meaning |", "|---|---|---|"]
         lines += [f"| {b} | {k} | {d} |" for k, (b, d) in CONTROL_BITS.items()]
         lines += ["", "## ERR_CODE", "", "| code | meaning |", "|---|---|"]
         lines += [f"| 0x{k:03X} | {v} |" for k, v in ERR_CODES.items()]
         lines += [f"| 0x{NODE_ERR_BASE + i:03X} | err at data-flow node `{n}` |"
                   for i, n in enumerate(self.node_names)]
+        lines += ["", "## Behaviour under misuse", "", "| the host does | the co-processor |",
+                  "|---|---|"]
+        lines += [f"| {cell(a)} | {cell(b)} |" for a, b in MISUSE]
         return "\n".join(lines) + "\n"
 
     def to_c_header(self) -> str:

@@ -40,7 +40,7 @@ from .schedule import schedule
 
 __all__ = ["IKCoprocessor"]
 
-ERR_UNREACHABLE, ERR_INTERNAL = 1, 2
+ERR_UNREACHABLE, ERR_INTERNAL, ERR_INVALID = 1, 2, 3
 
 
 def _version_word() -> int:
@@ -87,7 +87,7 @@ class IKCoprocessor(wiring.Component):
         joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(6)]
         busy, done, err = Signal(), Signal(), Signal()
         flags = {k: Signal(name=f"flag_{k.lower()}") for k in
-                 ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE")}
+                 ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE", "INVALID")}
         bus_err = Signal()
         err_code = Signal(16)
         cycles = Signal(16)
@@ -174,12 +174,18 @@ class IKCoprocessor(wiring.Component):
                 with m.Elif(t == T - 1):
                     m.next = "FINISH"
             with m.State("FINISH"):
-                m.d.sync += [busy.eq(0), done.eq(1), cycles.eq(cycles + 1)]
-                for i in range(6):
-                    m.d.sync += joints[i].eq(file[regs[graph.results[f"q{i + 1}"]]])
-                for k, fl in (("SHOULDER_SINGULAR", "shoulder_singular"),
-                              ("WRIST_SINGULAR", "wrist_singular")):
-                    m.d.sync += flags[k].eq(file[regs[graph.flags[fl]]][w - 1])
+                m.d.sync += [busy.eq(0), cycles.eq(cycles + 1)]
+                # The pose check (graph flag invalid_pose) is decided here, at the end: a
+                # non-rotation ends with Err and writes no joints.
+                with m.If(file[regs[graph.flags["invalid_pose"]]][w - 1]):
+                    m.d.sync += [err.eq(1), err_code.eq(ERR_INVALID), flags["INVALID"].eq(1)]
+                with m.Else():
+                    m.d.sync += done.eq(1)
+                    for i in range(6):
+                        m.d.sync += joints[i].eq(file[regs[graph.results[f"q{i + 1}"]]])
+                    for k, fl in (("SHOULDER_SINGULAR", "shoulder_singular"),
+                                  ("WRIST_SINGULAR", "wrist_singular")):
+                        m.d.sync += flags[k].eq(file[regs[graph.flags[fl]]][w - 1])
                 m.next = "IDLE"
 
         # --- IO: host bus ------------------------------------------------------------------------

@@ -3,7 +3,10 @@
 The same wrapper serves every evaluator of the graph (float now; the bit-exact chain of the
 cores' models and the RTL later), so statuses are derived in one place:
 
-- ``invalid``: NaN/inf or a rotation that is not orthonormal (checked here, as the golden model);
+- ``invalid``: NaN/inf (and, for the float evaluation, a rotation that fails the golden
+  model's ``pose_valid``), or the graph's own pose check (flag ``invalid_pose``: the rotation
+  is not a rotation within the graph's tolerance), when no core raised err before; the
+  co-processor makes the same check, so the bit-exact model and the RTL agree;
 - ``unreachable``: a node with ``on_err="unreachable"`` raised err (no joints);
 - ``error``: a node with ``on_err="fail"`` raised err (an input outside a core's domain or an
   overflow the generator's checks should have excluded): no joints;
@@ -24,12 +27,18 @@ from .fk import pose_to_vector
 from .float_ik import SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL, Status, pose_valid, wrap_angle
 
 __all__ = ["GraphIKResult", "solve_float", "solve_fixed", "fixed_graph", "graph_inputs",
-           "fixed_inputs", "joint_codes", "statuses", "FixedSolver", "FIXED_TOL_LSB"]
+           "fixed_inputs", "joint_codes", "statuses", "FixedSolver", "FIXED_TOL_LSB",
+           "ORTHO_TOL_LSB"]
 
 #: In fixed point the singular tolerances are at least this many LSB: the magnitudes tested
 #: (|s5| after two rotations and a vectoring, the wrist centre's radius) carry a few LSB of
 #: rounding, so a smaller band would miss the singularity it is meant to catch.
 FIXED_TOL_LSB = 4
+#: Tolerance of the pose check in fixed point, in LSB of the format, for each of |n.n - 1|,
+#: |o.o - 1|, |n.o| and the components of |a - n x o| (see ``ik_graph``). Measured: a true
+#: rotation rounded to Q3.12 gives at most 3 LSB (1e6 random rotations), so 6 LSB never
+#: refuses one and refuses anything off by more than 6 LSB (1.5e-3 in Q3.12) in a residual.
+ORTHO_TOL_LSB = 4
 
 
 @dataclass
@@ -64,7 +73,11 @@ def statuses(graph: Graph, values, errs, valid) -> tuple[np.ndarray, np.ndarray,
             failed = np.where((failed < 0) & e, i, failed)
     solved = valid & ~unreachable & (failed < 0)
     status = np.zeros(n, dtype=np.int64)
-    status |= np.where(~valid, int(Status.INVALID), 0)
+    # The co-processor stops at the first core err; the pose check is read at the end.
+    stopped = unreachable | (failed >= 0)
+    bad_pose = ~stopped & (values[graph.flags["invalid_pose"]] < 0)
+    solved = solved & ~bad_pose
+    status |= np.where(~valid | (valid & bad_pose), int(Status.INVALID), 0)
     status |= np.where(valid & unreachable, int(Status.UNREACHABLE), 0)
     status |= np.where(valid & ~unreachable & (failed >= 0), int(Status.ERROR), 0)
     for flag, bit in (("shoulder_singular", Status.SHOULDER_SINGULAR),
@@ -91,7 +104,8 @@ def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
     check_fits(robot, cfg.fmt)
     tol = FIXED_TOL_LSB * cfg.fmt.lsb
     return build_ik_graph(robot, shoulder_tol=max(SHOULDER_SINGULAR_TOL, tol),
-                          wrist_tol=max(WRIST_SINGULAR_TOL, tol))
+                          wrist_tol=max(WRIST_SINGULAR_TOL, tol),
+                          ortho_tol=ORTHO_TOL_LSB * cfg.fmt.lsb)
 
 
 def _prepare(p, R, current):
@@ -123,9 +137,17 @@ def joint_codes(q, fmt) -> np.ndarray:
 
 
 def fixed_inputs(p, R, current, fmt) -> tuple[dict[str, np.ndarray], np.ndarray]:
-    """Codes of the graph's inputs and the mask of poses that can be sent at all: valid
-    (finite, orthonormal) and representable in ``fmt``. Rows outside the mask hold zeros."""
-    p, R, cur, valid = _prepare(p, R, current)
+    """Codes of the graph's inputs and the mask of poses that can be sent at all: finite and
+    representable in ``fmt``. Rows outside the mask hold zeros. Whether the rotation is a
+    rotation is the graph's (the co-processor's) check, not the host's."""
+    p = np.atleast_2d(np.asarray(p, dtype=np.float64))
+    R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
+    current = np.zeros((len(p), 6)) if current is None else current
+    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), 6))
+    valid = np.isfinite(p).all(1) & np.isfinite(R).all((1, 2)) & np.isfinite(cur).all(1)
+    p = np.where(valid[:, None], p, 0.0)
+    R = np.where(valid[:, None, None], R, 0.0)
+    cur = np.where(valid[:, None], cur, 0.0)
     v = pose_to_vector(p, R)
     for i in range(12):
         valid &= ~fmt.overflows(v[:, i])

@@ -2,8 +2,9 @@
 host bus by a cocotb host, one pose after the other.
 
 The host side does what a real host does before writing a pose: it refuses poses that are
-not finite or not orthonormal, or do not fit the register format (status ``invalid``, never
-sent); everything else is decided by the hardware and read back from STATUS and JOINT_Qn.
+not finite or do not fit the register format (status ``invalid``, never sent); everything
+else, a rotation that is not a rotation included (STATUS.INVALID), is decided by the
+hardware and read back from STATUS and JOINT_Qn.
 Inputs go in exactly as :func:`ikcordic.model.graph_ik.fixed_inputs` codes them, so for any
 input the result equals the bit-exact model's (`--model fixed`).
 """
@@ -48,6 +49,8 @@ def _status_of(row: dict) -> int:
         if st & (1 << STATUS_BITS["WRIST_SINGULAR"][0]):
             flags |= Status.WRIST_SINGULAR
         return int(flags)
+    if st & (1 << STATUS_BITS["INVALID"][0]):
+        return int(Status.INVALID)
     if st & (1 << STATUS_BITS["UNREACHABLE"][0]):
         return int(Status.UNREACHABLE)
     return int(Status.ERROR)

@@ -1,0 +1,215 @@
+"""A small Python model of `ikcordic_top` as the host sees it: the register file behind the
+bus, STATUS / ERR_CODE / CYCLES / JOINT_Qn, the End and Err lines, BUS_ERR and the CM's
+state machine (IDLE -> RUN -> FINISH -> IDLE), edge by edge. The fuzz test
+(sim/cocotb_fuzz.py) checks the RTL against it.
+
+Time is counted in rising clock edges. ``at(r)`` gives the state a bus read sampled at edge
+``r`` sees (the registers as they were after edge ``r - 1``). A computation started at edge
+``k`` keeps BUSY up to and including edge ``end = k + cycles - 1`` (the FINISH edge, or the
+edge on which an err stops the CM), with CYCLES counting ``r - k`` meanwhile; what it ends
+with comes from the bit-exact model (:class:`ikcordic.model.graph_ik.FixedSolver` through
+the data-flow graph), with the CM's rule that the first non-covered core err in cycle order
+stops it.
+
+Also here: :class:`OutputWatch`, the every-cycle X/U monitor of the output ports.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ikcordic.ik_graph import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.model.float_ik import Status
+from ikcordic.model.graph_ik import FixedSolver
+from ikcordic.regs import (CONTROL_BITS, CURRENT_BASE, ID_MAGIC, NODE_ERR_BASE, POSE_BASE,
+                           RESULT_BASE, STATUS_BITS, TERM_BASE, VALUE_BASE)
+from ikcordic.top import ERR_INVALID, ERR_UNREACHABLE, IKCoprocessor, _version_word
+
+INPUTS = POSE_INPUTS + CURRENT_INPUTS
+CONTROL, STATUS, ERR_CODE, CYCLES = 0x04, 0x05, 0x06, 0x07
+
+
+def bit(name: str) -> int:
+    return 1 << STATUS_BITS[name][0]
+
+
+@dataclass
+class Outcome:
+    cycles: int
+    status: int                 # STATUS bits at the end (BUS_ERR not included)
+    err_code: int
+    joints: list[int] | None    # codes, None when no joints are written
+
+
+def outcome(top: IKCoprocessor, solver: FixedSolver, codes: dict[str, int]) -> Outcome:
+    """What one computation on these input codes ends with (the CM's rules)."""
+    res = solver.solve_codes({k: np.array([v]) for k, v in codes.items()}, np.array([True]))
+    sched, graph = top.schedule, top.graph
+    stop, stop_node = None, None
+    for i, n in enumerate(graph.nodes):
+        if n.on_err != "covered" and res.errs[n.name][0]:
+            key = (sched.ready(n), n.op.core != "cordic")
+            if stop is None or key < stop:
+                stop, stop_node = key, i
+    if stop is not None:
+        unreachable = graph.nodes[stop_node].on_err == "unreachable"
+        return Outcome(1 + stop[0] + 1, bit("ERR") | (bit("UNREACHABLE") if unreachable else 0),
+                       ERR_UNREACHABLE if unreachable else NODE_ERR_BASE + stop_node, None)
+    st = int(res.status[0])
+    if st & Status.INVALID:
+        return Outcome(top.cycles, bit("ERR") | bit("INVALID"), ERR_INVALID, None)
+    flags = bit("DONE")
+    if st & Status.SHOULDER_SINGULAR:
+        flags |= bit("SHOULDER_SINGULAR")
+    if st & Status.WRIST_SINGULAR:
+        flags |= bit("WRIST_SINGULAR")
+    return Outcome(top.cycles, flags, 0,
+                   [int(res.values[graph.results[f"q{i}"]][0]) for i in range(1, 7)])
+
+
+@dataclass
+class _Run:
+    start: int      # edge of the Start
+    end: int        # last BUSY edge
+    out: Outcome
+
+
+@dataclass
+class BusModel:
+    top: IKCoprocessor
+    solver: FixedSolver
+    host: dict = field(default_factory=dict)
+    joints: list = field(default_factory=lambda: [0] * 6)
+    bus_err: int = 0
+    run: _Run | None = None
+    last: Outcome | None = None    # the finished computation whose results are visible
+    computations: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        self.width = self.top.cfg.width
+        self.mask = (1 << self.width) - 1
+        self.bus_mask = (1 << self.top.regmap.bus_width) - 1
+        self.reset()
+        rm = self.top.regmap
+        self.readable = set(rm.by_addr()) - {CONTROL}
+        self.writable = {POSE_BASE + i for i in range(len(POSE_INPUTS))} | \
+            {CURRENT_BASE + i for i in range(len(CURRENT_INPUTS))}
+        self.debug = {a for a in self.readable if a >= TERM_BASE}   # TERM_*, VALUE_*
+        cfg = self.top.cfg
+        self.consts = {0x00: ID_MAGIC, 0x01: _version_word(), 0x02: (cfg.width << 8) | cfg.frac,
+                       0x03: self.top.robot.constants_checksum()}
+
+    def reset(self):
+        self.host = {k: 0 for k in INPUTS}
+        self.joints = [0] * 6
+        self.bus_err = 0
+        self.run = None
+        self.last = None
+
+    def _settle(self, r: int):
+        """Apply a computation that has ended before the state edge ``r`` reads."""
+        if self.run is not None and r > self.run.end:
+            self.last = self.run.out
+            if self.last.joints is not None:
+                self.joints = list(self.last.joints)
+            self.run = None
+
+    def busy(self, r: int) -> bool:
+        self._settle(r)
+        return self.run is not None and self.run.start < r
+
+    def lines(self, r: int) -> tuple[int, int]:
+        """(done, err) as seen after edge r - 1."""
+        if self.busy(r) or self.last is None:
+            return 0, 0
+        return int(bool(self.last.status & bit("DONE"))), int(bool(self.last.status & bit("ERR")))
+
+    def status(self, r: int) -> int:
+        s = self.bus_err * bit("BUS_ERR")
+        if self.busy(r):
+            return s | bit("BUSY")
+        return s | (self.last.status if self.last else 0)
+
+    # --- events at an edge ------------------------------------------------------------------
+    def start(self, k: int):
+        """A Start request (pin edge or CONTROL.START) at edge k."""
+        if self.busy(k) or (self.run is not None and self.run.start == k):
+            self.bus_err = 1
+            return
+        codes = {n: self.host[n] for n in INPUTS}
+        key = tuple(codes.values())
+        out = self.computations.get(key)
+        if out is None:
+            out = self.computations[key] = outcome(self.top, self.solver, codes)
+        self.run = _Run(k, k + out.cycles - 1, out)
+
+    def read(self, r: int, addr: int) -> int | None:
+        """Expected read data at edge r (None: not predicted, a debug register)."""
+        self._settle(r)
+        if addr not in self.readable:
+            self.bus_err = 1
+            return 0
+        if addr in self.consts:
+            return self.consts[addr]
+        if addr == STATUS:
+            return self.status(r)
+        if addr == ERR_CODE:
+            return 0 if self.busy(r) or self.last is None else self.last.err_code
+        if addr == CYCLES:
+            if self.busy(r):
+                return r - self.run.start
+            return self.last.cycles if self.last else 0
+        if POSE_BASE <= addr < POSE_BASE + len(POSE_INPUTS):
+            return self.host[POSE_INPUTS[addr - POSE_BASE]] & self.mask
+        if CURRENT_BASE <= addr < CURRENT_BASE + len(CURRENT_INPUTS):
+            return self.host[CURRENT_INPUTS[addr - CURRENT_BASE]] & self.mask
+        if RESULT_BASE <= addr < RESULT_BASE + 6:
+            return self.joints[addr - RESULT_BASE] & self.mask
+        return None
+
+    def write(self, e: int, addr: int, data: int):
+        """A write access at edge e (after a Start at the same edge, which it cannot affect)."""
+        data &= self.bus_mask
+        if addr in self.writable:
+            v = data & self.mask
+            v -= (1 << self.width) if v >> (self.width - 1) else 0
+            names = POSE_INPUTS if addr < CURRENT_BASE else CURRENT_INPUTS
+            base = POSE_BASE if addr < CURRENT_BASE else CURRENT_BASE
+            self.host[names[addr - base]] = v
+        elif addr == CONTROL:
+            if data >> CONTROL_BITS["CLEAR"][0] & 1:
+                self.bus_err = 0
+            if data >> CONTROL_BITS["START"][0] & 1:
+                self.start(e)        # Start while busy sets BUS_ERR after CLEAR: it wins
+        else:
+            self.bus_err = 1
+
+
+class OutputWatch:
+    """Every output port, every cycle: only 0 and 1 (no X/Z from Icarus or Verilator, no
+    U/X/Z from GHDL). Started after the first reset release."""
+
+    PORTS = ("gdb_r", "hold", "done", "err")
+
+    def __init__(self, dut):
+        import cocotb
+
+        self.dut, self.bad, self.cycles = dut, [], 0
+        cocotb.start_soon(self._run())
+
+    async def _run(self):
+        from cocotb.triggers import ReadOnly, RisingEdge
+
+        while True:
+            await RisingEdge(self.dut.clk)
+            await ReadOnly()
+            self.cycles += 1
+            for name in self.PORTS:
+                v = getattr(self.dut, name)._handle.get_signal_val_binstr()
+                if set(v) - {"0", "1"} and len(self.bad) < 5:
+                    self.bad.append(f"cycle {self.cycles}: {name} = {v}")
+
+
+__all__ = ["BusModel", "Outcome", "outcome", "OutputWatch", "bit", "VALUE_BASE"]
