@@ -87,8 +87,11 @@ bench: $(STAMP)
 report: $(STAMP)
 	$(BIN)/python -m ikcordic.report -o docs/figures $(REPORT_ARGS)
 
-fuzz: $(STAMP)
-	@echo "make fuzz: not available yet (issue 6: bus fuzzing lands with the co-processor)" >&2; exit 2
+# Bus fuzzing on Verilator: FUZZ_N transactions (default 10000, about a minute), FUZZ_SEED
+# (default 1) reproduces a run; a failure prints both. FUZZ_SIM=icarus|ghdl for another simulator.
+fuzz: $(STAMP) simulators
+	FUZZ_LONG=1 FUZZ_N=$${FUZZ_N:-10000} FUZZ_SEED=$${FUZZ_SEED:-1} \
+	  $(BIN)/python -m pytest -q sim/test_fuzz.py -k test_fuzz_long -rA
 
 clean:
 	rm -rf build sim_build .pytest_cache .hypothesis

@@ -1,0 +1,37 @@
+"""pytest entry point: the seeded bus fuzz test (sim/cocotb_fuzz.py) as part of `make test`.
+
+`make fuzz` runs the long one (FUZZ_N, default 10 000 transactions, on Verilator;
+FUZZ_SEED picks the seed). A failure names the seed and the count to reproduce it.
+"""
+
+import os
+
+import pytest
+
+from . import harness
+
+# Transactions per run in `make test` (Verilator is the fast one).
+SHORT = {"verilator": 3000, "icarus": 800, "ghdl": 400}
+
+
+def _run(sim, n, seed, extra=None):
+    env = {"FUZZ_N": str(n), "FUZZ_SEED": str(seed), **(extra or {})}
+    harness.run_cocotb("ikcordic_top", sim, harness.CONFIGS["default"], "cocotb_fuzz",
+                       extra_env=env)
+
+
+@pytest.mark.parametrize("sim", [s for s in harness.SIMULATORS if s in SHORT])
+def test_fuzz_short(sim):
+    _run(sim, SHORT[sim], int(os.environ.get("FUZZ_SEED", 6)))
+
+
+def test_fuzz_catches_a_wrong_expectation():
+    """The model told to expect a wrong STATUS after each Start: the run must fail."""
+    with pytest.raises(AssertionError, match="cocotb tests failed"):
+        _run("icarus", 300, 6, {"FUZZ_SABOTAGE": "1"})
+
+
+@pytest.mark.skipif(not os.environ.get("FUZZ_LONG"), reason="make fuzz")
+def test_fuzz_long():
+    _run(os.environ.get("FUZZ_SIM", "verilator"), int(os.environ.get("FUZZ_N", 10000)),
+         int(os.environ.get("FUZZ_SEED", 1)))
