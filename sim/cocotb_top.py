@@ -324,24 +324,41 @@ async def top_misuse(dut):
         sb = TopScoreboard(dut, top)   # the register file is back at its reset values
         await run_pose(bus, top, sb, p[4], R[4], q0, f"after reset at {cut}")
 
-    # 3. An error in mid-computation (unreachable: HVEC err with both cores' pipelines full)
-    #    flushes the cores (sclr); a Start right at Err must see no stale result (the CM
-    #    would stop with ERR_CODE internal). The good pose is written while busy.
-    far = p[5] * 2.0
-    await write_inputs(bus, *pose_codes(top, far, R[5], q0))
-    await bus.write(0x04, 1)
-    await write_inputs(bus, *pose_codes(top, p[6], R[6], q0))
-    assert await wait_end(dut) is not None
-    assert int(dut.err.value) == 1
-    await FallingEdge(dut.clk)
-    await start_pin(bus)
-    assert await wait_end(dut) is not None
-    await FallingEdge(dut.clk)
-    got = {"status": await bus.read(0x05), "err_code": await bus.read(0x06),
-           "cycles": await bus.read(0x07),
-           "joints": [await bus.read(0x30 + i) for i in range(6)],
-           "terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]}
-    sb.check("good pose right after Err", p[6], R[6], q0, got)
+    # 3. An error in mid-computation flushes the cores (sclr); a Start right at Err must see
+    #    no stale result (the CM would stop with ERR_CODE internal). The good inputs are
+    #    written while busy, before the Err, with no wait states. A current joint outside
+    #    (-pi, pi] stops at c_cur1 (cycle 24) with CORDIC operations in flight (without the
+    #    flush this case fails: checked); an unreachable pose stops at C3_mag (cycle 44).
+    from ikcordic.regs import CURRENT_BASE
+    bus.wait_states = 0
+    cases = (("current joint out of range", p[5], p[5], 3.5),
+             ("unreachable", p[5] * 2.0, p[6], None))
+    for label, bad_p, good_p, bad_q1 in cases:
+        good_R = R[5] if bad_q1 is not None else R[6]
+        pose, current = pose_codes(top, bad_p, R[5], q0)
+        if bad_q1 is not None:
+            current[0] = int(cfg.fmt.to_code(bad_q1))
+        await write_inputs(bus, pose, current)
+        await bus.write(0x04, 1)
+        good_pose, good_cur = pose_codes(top, good_p, good_R, q0)
+        if bad_q1 is not None:
+            await bus.write(CURRENT_BASE, good_cur[0])
+        else:
+            await write_inputs(bus, good_pose, good_cur)
+        assert (await bus.read(0x05)) & bit("BUSY"), f"{label}: Err came before the writes"
+        assert await wait_end(dut) is not None
+        assert int(dut.err.value) == 1
+        await FallingEdge(dut.clk)
+        await start_pin(bus)
+        assert await wait_end(dut) is not None
+        await FallingEdge(dut.clk)
+        got = {"status": await bus.read(0x05), "err_code": await bus.read(0x06),
+               "cycles": await bus.read(0x07),
+               "joints": [await bus.read(0x30 + i) for i in range(6)],
+               "terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]}
+        sb.check(f"good pose right after Err ({label})", good_p, good_R, q0, got)
+        assert not sb.errors, "\n".join(sb.errors)
+    bus.wait_states = 1
 
     # 4. Start with no new inputs: the same answer, same cycles.
     await start_pin(bus)

@@ -18,3 +18,37 @@ def test_top_18_bit_on_icarus():
     """The 18-bit configuration (one MULT18X18 operand width) builds and is bit-exact too."""
     harness.run_cocotb("ikcordic_top", "icarus", harness.CONFIGS["w18"], "cocotb_top",
                        vectors=24)
+
+
+def test_pose_check_tolerance():
+    """The graph's pose check (bit-exact model, which the co-processor matches): no rotation
+    rounded to Q3.12 is refused; every rotation with one entry off by >= 13 LSB
+    (sqrt(3) (tolerance + 3 LSB of rounding)) and every reflection is, unless a core's err
+    stopped the computation first (then it is unreachable or an error, never solved)."""
+    import numpy as np
+
+    from ikcordic.model.fk import fk
+    from ikcordic.model.float_ik import Status
+    from ikcordic.model.graph_ik import ORTHO_TOL_LSB, FixedSolver
+    from ikcordic.robot import Robot
+
+    robot = Robot.load("paper")
+    solver = FixedSolver(robot)
+    lsb = solver.cfg.fmt.lsb
+    rng = np.random.default_rng(3)
+    n = 20000
+    q = rng.uniform(-np.pi, np.pi, (n, 6))
+    p, R = fk(robot, q)
+    ok = solver.solve(p, R, q)
+    assert not (ok.status & Status.INVALID).any()
+    assert max(int(np.abs(ok.values[k]).max()) for k in
+               ("chk_nn", "chk_oo", "chk_no", "chk_ax", "chk_ay", "chk_az")) < ORTHO_TOL_LSB
+    bad = R.copy()
+    i, j = rng.integers(0, 3, n), rng.integers(0, 3, n)
+    bad[np.arange(n), i, j] += rng.choice([-1, 1], n) * rng.uniform(13, 200, n) * lsb
+    refl = R.copy()
+    refl[:, :, 2] *= -1
+    for Rb in (bad, refl):
+        st = solver.solve(p, Rb, q).status
+        assert ((st & (Status.INVALID | Status.UNREACHABLE | Status.ERROR)) != 0).all()
+        assert (st & Status.INVALID).mean() > 0.8
