@@ -20,7 +20,8 @@ GEN = REPO / "gen"
 needs_ghdl = pytest.mark.skipif(not shutil.which("ghdl"),
                                 reason="verilog_to_vhdl checks with Debian's ghdl")
 
-FAST_FILES = ["MANIFEST", "ikcordic.core", "ikcordic.ucf", "ikcordic_regs.h", "regmap.json",
+FAST_FILES = ["MANIFEST", "ikcordic.core", "ikcordic.ucf", "ikcordic_regs.h", "ranges.json",
+              "regmap.json",
               "regmap.md", "verilog/arith.v", "verilog/cordic.v", "verilog/ikcordic_top.v",
               "vhdl/arith.vhd", "vhdl/cordic.vhd", "vhdl/ikcordic_top.vhd"]
 SYNTH_FILES = ["synth/arith.json", "synth/arith.txt", "synth/cordic.json", "synth/cordic.txt",

@@ -14,6 +14,7 @@ import numpy as np
 
 from . import __version__
 from .fit import FitError
+from .ranges import RangeError
 from .csvio import CsvError, Table, format_number, read_table, write_table
 from .model.circle import circle_poses
 from .model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
@@ -222,7 +223,7 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (CsvError, RobotError, UsageError, SimulationError, FitError) as e:
+    except (CsvError, RobotError, UsageError, SimulationError, FitError, RangeError) as e:
         print(f"ikcordic {args.command}: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:

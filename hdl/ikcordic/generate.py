@@ -11,6 +11,7 @@ Output (relative to ``out_dir``)::
     ikcordic.core           FuseSoC CAPI2 core of the top, ISE targets for xc3s2000-4fg676
     ikcordic.ucf            UCF template naming every port of ``ikcordic_top``
     regmap.md, regmap.json, ikcordic_regs.h   the register map for the host
+    ranges.json             interval analysis: every IK value's range and integer bits
     MANIFEST                one line per file: path, sha256, configuration, generator versions
 
 The output is reproducible: Amaranth is run with ``emit_src=False`` (no source locations), the
@@ -45,6 +46,7 @@ from amaranth.back import verilog
 
 from . import __version__
 from .fixed import CoreConfig, Fixed
+from .ranges import ranges_json
 from .robot import Robot
 
 __all__ = ["CORES", "TOP", "generate", "verilog_text", "vhdl_text", "synth_texts",
@@ -258,6 +260,7 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
     texts["regmap.md"] = top.regmap.to_markdown()
     texts["regmap.json"] = top.regmap.to_json()
     texts["ikcordic_regs.h"] = top.regmap.to_c_header()
+    texts["ranges.json"] = ranges_json(top.ranges, cfg.fmt)
     yosys_made = lambda rel: rel.startswith(("vhdl/", "synth/"))  # noqa: E731
     manifest = "".join(
         f"{rel} sha256={hashlib.sha256(text.encode()).hexdigest()} "

@@ -35,6 +35,7 @@ from .ik_graph import CURRENT_INPUTS, POSE_INPUTS
 from .model.graph_ik import fixed_graph
 from .regs import (CONTROL_BITS, CURRENT_BASE, ID_MAGIC, NODE_ERR_BASE, POSE_BASE, RESULT_BASE,
                    STATUS_BITS, TERM_BASE, VALUE_BASE, build_register_map)
+from .ranges import check_ranges
 from .robot import Robot
 from .schedule import schedule
 
@@ -57,7 +58,8 @@ class IKCoprocessor(wiring.Component):
         self._MustUse__silence = True
         self.cordic = Cordic(cfg)
         self.arith = Arith(cfg)
-        self.graph = fixed_graph(robot, cfg)
+        self.graph = fixed_graph(robot, cfg)          # refuses robots that do not fit
+        self.ranges = check_ranges(self.graph, robot, cfg.fmt)
         self.schedule = schedule(self.graph, {"cordic": self.cordic.latency,
                                               "arith": self.arith.latency})
         self.regmap = build_register_map(self.schedule, cfg, robot.constants_checksum())

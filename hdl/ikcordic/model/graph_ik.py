@@ -97,15 +97,20 @@ def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
     """The IK graph with the singular tolerances widened to FIXED_TOL_LSB of ``cfg``.
 
     Raises :class:`ikcordic.fit.FitError` if the robot's values do not fit the format (its
-    results would otherwise saturate, which the data flow would report as unreachable).
+    results would otherwise saturate, which the data flow would report as unreachable), and
+    :class:`ikcordic.ranges.RangeError` if the interval analysis finds a node that can
+    overflow.
     """
     from ..fit import check_fits
+    from ..ranges import check_ranges
 
     check_fits(robot, cfg.fmt)
     tol = FIXED_TOL_LSB * cfg.fmt.lsb
-    return build_ik_graph(robot, shoulder_tol=max(SHOULDER_SINGULAR_TOL, tol),
-                          wrist_tol=max(WRIST_SINGULAR_TOL, tol),
-                          ortho_tol=ORTHO_TOL_LSB * cfg.fmt.lsb)
+    graph = build_ik_graph(robot, shoulder_tol=max(SHOULDER_SINGULAR_TOL, tol),
+                           wrist_tol=max(WRIST_SINGULAR_TOL, tol),
+                           ortho_tol=ORTHO_TOL_LSB * cfg.fmt.lsb)
+    check_ranges(graph, robot, cfg.fmt)
+    return graph
 
 
 def _prepare(p, R, current):
