@@ -61,3 +61,18 @@ def test_missing_simulator_is_a_clear_error(tmp_path, monkeypatch, capsys):
                  str(tmp_path / "in.csv")]) == 2
     err = capsys.readouterr().err
     assert "icarus" in err and "iverilog" in err and not out.exists()
+
+
+def test_a_simulator_that_fails_to_build_names_itself_and_its_log(tmp_path, monkeypatch, capsys):
+    import ikcordic.generate as generate
+
+    monkeypatch.setenv("IKCORDIC_CACHE", str(tmp_path / "cache"))
+    monkeypatch.setattr(generate, "verilog_text",
+                        lambda *a, **k: "module ikcordic_top(input clk); syntax error here\n")
+    mixed_poses(tmp_path / "in.csv", np.random.default_rng(2))
+    out = tmp_path / "out.csv"
+    assert main(["ik", "--model", "rtl", "--sim", "icarus", "-o", str(out),
+                 str(tmp_path / "in.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "icarus" in err and "build.log" in err and not out.exists()
+    assert "Traceback" not in err

@@ -136,7 +136,7 @@ def build(sim: str, source: Path, toplevel: str, build_dir: Path):
                              build_args=opts["build_args"], build_dir=build_dir,
                              timescale=TIMESCALE if sim != "ghdl" else None, always=True,
                              log_file=log)
-        except (SystemExit, subprocess.CalledProcessError, OSError) as e:
+        except (SystemExit, subprocess.CalledProcessError, OSError, RuntimeError) as e:
             raise SimulationError(sim, f"building {toplevel} failed: {e}", log) from None
         stamp.write_text(digest)
     return runner
@@ -184,6 +184,8 @@ def _run_module(sim, source, toplevel, test_module, build_dir, env, testcase, lo
                     log_file=log)
     except SystemExit:
         pass   # the runner exits on failure under pytest; the results file says why
+    except (RuntimeError, OSError, subprocess.CalledProcessError) as e:
+        raise SimulationError(sim, f"the simulation of {toplevel} failed: {e}", log) from None
     try:
         tests, failed = get_results(results)
     except RuntimeError:
