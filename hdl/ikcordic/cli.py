@@ -201,22 +201,11 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--radius", type=float, default=0.4, help="metres (default 0.4)")
     sp.set_defaults(func=cmd_circle)
 
-    try:
-        from . import generate
-    except ImportError:
-        generate = None
+    from . import generate
     sp = sub.add_parser("generate", help="emit the HDL, register map and reports")
-    if generate is not None and hasattr(generate, "add_arguments"):
-        generate.add_arguments(sp)
-        sp.set_defaults(func=generate.run)
-    else:
-        sp.add_argument("-o", "--output", default="gen")
-        sp.set_defaults(func=lambda args: _fail("generate is not available yet (issue 3)"))
+    generate.add_arguments(sp)
+    sp.set_defaults(func=generate.run)
     return ap
-
-
-def _fail(message: str) -> int:
-    raise UsageError(message)
 
 
 def main(argv=None) -> int:

@@ -51,14 +51,14 @@ def _bits(n: int) -> int:
     return max(1, (n - 1).bit_length())
 
 
-def microcode(sched: Schedule, zero_reg: int | None = None) -> Microcode:
+def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
     """Microcode words for cycles 0 .. length-1 of the schedule."""
     from .arith import Op as ArithOp
 
     graph, regs = sched.graph, sched.registers
     reg_bits = _bits(len(regs))
     node_bits = _bits(len(graph.nodes))
-    zero = regs[zero_reg] if isinstance(zero_reg, str) else (zero_reg or 0)
+    zero_reg = regs[zero]   # unused operand ports read the constant 0
     empty = {k: 0 for k in micro_layout(reg_bits, node_bits).members}
     words = [dict(empty) for _ in range(sched.length)]
     writes = []
@@ -76,7 +76,7 @@ def microcode(sched: Schedule, zero_reg: int | None = None) -> Microcode:
                 if out is not None:
                     writes.append((sched.ready(node), port, regs[out]))
         else:
-            ports = dict.fromkeys("abc", zero)
+            ports = dict.fromkeys("abc", zero_reg)
             for p, arg in zip(ARITH_PORTS[node.op], node.args):
                 ports[p] = regs[arg]
             w.update(a_nd=1, a_op=ArithOp[node.op.name].value,

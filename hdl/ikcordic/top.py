@@ -63,7 +63,7 @@ class IKCoprocessor(wiring.Component):
         self.schedule = schedule(self.graph, {"cordic": self.cordic.latency,
                                               "arith": self.arith.latency})
         self.regmap = build_register_map(self.schedule, cfg, robot.constants_checksum())
-        self.ucode = microcode(self.schedule, zero_reg="zero")
+        self.ucode = microcode(self.schedule)
         self.const_codes = const_codes(self.graph, cfg.fmt)
         bw, ab = self.regmap.bus_width, self.regmap.addr_bits
         super().__init__({
@@ -165,12 +165,12 @@ class IKCoprocessor(wiring.Component):
                     m.d.sync += [err_code.eq(ERR_INTERNAL), err.eq(1), busy.eq(0), flush.eq(1)]
                     m.next = "IDLE"
                 with m.Elif(c_bad | a_bad):
-                    pol = self._first(c_bad, word.c_pol, word.a_pol)
-                    node = self._first(c_bad, word.c_node, word.a_node)
+                    pol = Mux(c_bad, word.c_pol, word.a_pol)
+                    node = Mux(c_bad, word.c_node, word.a_node)
                     unreachable = pol == POLICY["unreachable"]
                     m.d.sync += [err.eq(1), busy.eq(0), flush.eq(1),
                                  flags["UNREACHABLE"].eq(unreachable),
-                                 err_code.eq(self._first(unreachable, ERR_UNREACHABLE,
+                                 err_code.eq(Mux(unreachable, ERR_UNREACHABLE,
                                                          NODE_ERR_BASE + node))]
                     m.next = "IDLE"
                 with m.Elif(t == T - 1):
@@ -243,7 +243,3 @@ class IKCoprocessor(wiring.Component):
         with m.If(start_req & busy):
             m.d.sync += bus_err.eq(1)
         return m
-
-    @staticmethod
-    def _first(cond, a, b):
-        return Mux(cond, a, b)
