@@ -117,6 +117,51 @@ def test_limits_wrap_and_exclude():
     assert status_names(res.status) == ["unreachable"]
 
 
+def _mixed_poses(n, seed):
+    """Regular poses plus every kind of special case, with current joints nearby."""
+    rng = np.random.default_rng(seed)
+    q = rng.uniform(-np.pi, np.pi, (n, 6))
+    q[: n // 8, 4] = 0.0                          # wrist singular
+    q[n // 8: n // 4, 4] = np.pi
+    q[n // 4: n // 3, 2] = np.pi / 2              # elbow stretched: branches merge
+    q[n // 3: n // 2, :] = np.round(q[n // 3: n // 2] / (np.pi / 2)) * (np.pi / 2)   # axes
+    p, R = fk(ROBOT, q)
+    cur = q + rng.uniform(-0.3, 0.3, q.shape)
+    cur[-n // 8:] = rng.uniform(-np.pi, np.pi, (n // 8, 6))     # far from every branch
+    return p, R, cur
+
+
+def test_chosen_branch_is_the_nearest_of_all_eight():
+    # ik() gets the wrist flips' distances from identities; recompute them directly from
+    # the expanded joints of every branch.
+    p, R, cur = _mixed_poses(40_000, seed=11)
+    br = ik_branches(ROBOT, p, R, cur)
+    res = ik(ROBOT, p, R, cur)
+    d_all = np.abs(wrap_angle(br.q - cur[:, None, :])).max(2)
+    d_all = np.where(br.feasible, d_all, np.inf)
+    solved = res.solved
+    assert solved.mean() > 0.99
+    d_res = np.abs(wrap_angle(res.q[solved] - cur[solved])).max(1)
+    assert np.abs(d_res - d_all[solved].min(1)).max() <= 1e-12
+    assert np.array_equal(br.q[solved, res.branch[solved]], res.q[solved])
+    assert pose_error(ROBOT, res.q[solved], p[solved], R[solved]).max() <= 1e-6
+
+
+def test_wide_limits_give_the_same_answer_as_no_limits():
+    # Joints with limits take another code path (limits applied per value, plain distances).
+    toml = "[links]\nl1=0.45\nl2=1.0\nl3=0.9\nl4=0.18\n[limits]\n" + "\n".join(
+        f"q{j} = [-100.0, 100.0]" for j in range(1, 7))
+    wide = Robot.from_toml(toml)
+    p, R, cur = _mixed_poses(20_000, seed=12)
+    a, b = ik(ROBOT, p, R, cur), ik(wide, p, R, cur)
+    assert np.array_equal(a.status, b.status)
+    s = a.solved
+    assert np.abs(wrap_angle(a.q[s] - b.q[s])).max() <= 1e-12
+    assert np.abs(b.q[s] - cur[s]).max() <= np.pi + 1e-12      # nearest representative
+    regular = slice(10_000, 17_500)         # no merged branches there, so no exact ties
+    assert np.array_equal(a.branch[regular], b.branch[regular])
+
+
 def test_circle_is_solved_on_one_branch_and_tracks_the_path():
     p, R, q0 = circle_poses(ROBOT)
     assert len(p) == 400
