@@ -34,9 +34,10 @@ from pathlib import Path
 import numpy as np
 
 from .fixed import CoreConfig
+from .follow import follow as follow_path
 from .model.circle import circle_poses
 from .model.fk import fk
-from .model.float_ik import ik
+from .model.float_ik import ik, ik_branches
 from .robot import Robot
 
 __all__ = ["PAPER", "SIMULATORS", "follow", "circle_errors_mm", "run", "format_table", "main"]
@@ -56,22 +57,12 @@ def say(msg: str) -> None:
     print(f"ikcordic: {msg}", file=sys.stderr, flush=True)
 
 
-def follow(one, p, R, q0, label: str = "", progress: bool = True):
-    """Point to point, as ``ikcordic ik --follow``: each row's current joints are the previous
-    row's solution (the first row uses ``q0``). ``one(p, R, current) -> (q, status)``."""
-    n = len(p)
-    q = np.full((n, 6), np.nan)
-    status = np.zeros(n, dtype=np.int64)
-    here = np.asarray(q0, dtype=np.float64)[None, :]
-    step = max(10, n // 10)
-    for i in range(n):
-        if progress and label and i % step == 0:
-            say(f"{label}: {i}/{n} poses")
-        qi, si = one(p[i:i + 1], R[i:i + 1], here)
-        q[i], status[i] = qi[0], si[0]
-        if np.all(np.isfinite(qi[0])):
-            here = qi.copy()
-    return q, status
+def follow(robot: Robot, one, p, R, q0, label: str = "", progress: bool = True):
+    """Point to point, as ``ikcordic ik --follow`` (:func:`ikcordic.follow.follow`, seeded
+    with the golden model's eight branches)."""
+    tell = (lambda i, n: say(f"{label}: {i}/{n} poses")) if progress and label else None
+    seeds = ik_branches(robot, p, R, np.asarray(q0)[None]).q
+    return follow_path(one, p, R, q0, seeds, tell)
 
 
 def circle_errors_mm(robot: Robot, p, q) -> np.ndarray:
@@ -181,7 +172,7 @@ def circle_runs(robot: Robot, cfg: CoreConfig, points: int, progress: bool = Tru
 
     p, R, q0 = circle_poses(robot, points=points)
     t = time.perf_counter()
-    qf, sf = follow(lambda a, b, c: (lambda r: (r.q, r.status))(ik(robot, a, b, c)),
+    qf, sf = follow(robot, lambda a, b, c: (lambda r: (r.q, r.status))(ik(robot, a, b, c)),
                     p, R, q0, "float IK along the circle" if progress else "", progress)
     t_float = time.perf_counter() - t
     solver = FixedSolver(robot, cfg)
@@ -190,7 +181,8 @@ def circle_runs(robot: Robot, cfg: CoreConfig, points: int, progress: bool = Tru
         r = solver.solve(a, b, c)
         return r.q, r.status
     t = time.perf_counter()
-    qx, sx = follow(one, p, R, q0, "fixed model along the circle" if progress else "", progress)
+    qx, sx = follow(robot, one, p, R, q0, "fixed model along the circle" if progress else "",
+                    progress)
     t_fixed = time.perf_counter() - t
     return {"p": p, "R": R, "q0": q0, "float": (qf, sf), "fixed": (qx, sx),
             "t_float": t_float, "t_fixed": t_fixed}
@@ -379,7 +371,7 @@ def format_table(d: dict) -> str:
     else:
         rows.append(("  vs roboticstoolbox ik_LM", "not available", lm.get("reason", ""), ""))
     rows.append(("fixed model (poses/s)", f"{fx['poses_per_s']:,.0f} vectorised",
-                 f"{fx['follow_poses_per_s']:,.1f} point to point", ""))
+                 f"{fx['follow_poses_per_s']:,.0f} point to point", ""))
     rows.append(("RTL cycles Start->End", str(rtl["cycles_start_to_end"]),
                  f"lower bound {rtl['lower_bound']} (schedule {rtl['schedule_length']})",
                  f"{rtl['cycles_over_bound']:.3f}"))

@@ -14,11 +14,12 @@ import numpy as np
 
 from . import __version__
 from .fit import FitError
+from .follow import follow as follow_path
 from .ranges import RangeError
 from .csvio import CsvError, Table, format_number, read_table, write_table
 from .model.circle import circle_poses
 from .model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
-from .model.float_ik import ik as float_ik, status_names
+from .model.float_ik import ik as float_ik, ik_branches, status_names
 from .robot import Robot, RobotError
 from .rtl.run import SimulationError
 
@@ -32,29 +33,22 @@ class UsageError(ValueError):
 class _Solver:
     """IK for the CLI: ``solve(p, R, current, follow) -> (q (N, 6) with NaN rows, status)``."""
 
-    def __init__(self, one):
+    def __init__(self, robot, one):
+        self.robot = robot
         self.one = one   # (p, R, current) -> (q, status), vectorised
 
     def solve(self, p, R, current, follow):
         if not follow:
             return self.one(p, R, current)
-        n = len(p)
-        q = np.full((n, 6), np.nan)
-        status = np.zeros(n, dtype=np.int64)
-        here = current[:1].copy()
-        for i in range(n):
-            qi, si = self.one(p[i:i + 1], R[i:i + 1], here)
-            q[i], status[i] = qi[0], si[0]
-            if np.all(np.isfinite(qi[0])):
-                here = qi.copy()
-        return q, status
+        seeds = ik_branches(self.robot, p, R, current[:1]).q    # guesses: the eight branches
+        return follow_path(self.one, p, R, current[:1], seeds)
 
 
 def _float_solver(robot, args):
     def one(p, R, current):
         res = float_ik(robot, p, R, current)
         return res.q, res.status
-    return _Solver(one)
+    return _Solver(robot, one)
 
 
 def _core_config(args):
@@ -73,7 +67,7 @@ def _fixed_solver(robot, args):
     def one(p, R, current):
         res = solver.solve(p, R, current)
         return res.q, res.status
-    return _Solver(one)
+    return _Solver(robot, one)
 
 
 def _rtl_solver(robot, args):
