@@ -35,568 +35,577 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   input ce;
   wire ce;
   wire [23:0] \$1 ;
-  wire [24:0] \$10 ;
-  wire \$100 ;
+  wire [2:0] \$10 ;
+  wire [23:0] \$100 ;
   reg [22:0] \$1000 ;
-  reg [4:0] \$1001 ;
-  reg \$1002 ;
-  reg \$1003 ;
+  reg [22:0] \$1001 ;
+  reg [22:0] \$1002 ;
+  reg [4:0] \$1003 ;
   reg \$1004 ;
   reg \$1005 ;
-  reg [22:0] \$1006 ;
-  reg [22:0] \$1007 ;
+  reg \$1006 ;
+  reg \$1007 ;
   reg [22:0] \$1008 ;
-  reg [4:0] \$1009 ;
-  wire \$101 ;
-  reg \$1010 ;
-  reg \$1011 ;
+  reg [22:0] \$1009 ;
+  wire [23:0] \$101 ;
+  reg [22:0] \$1010 ;
+  reg [4:0] \$1011 ;
   reg \$1012 ;
   reg \$1013 ;
-  reg [22:0] \$1014 ;
-  reg [22:0] \$1015 ;
+  reg \$1014 ;
+  reg \$1015 ;
   reg [22:0] \$1016 ;
-  reg [4:0] \$1017 ;
-  reg \$1018 ;
-  reg \$1019 ;
+  reg [22:0] \$1017 ;
+  reg [22:0] \$1018 ;
+  reg [4:0] \$1019 ;
   wire \$102 ;
   reg \$1020 ;
   reg \$1021 ;
-  reg [22:0] \$1022 ;
-  reg [22:0] \$1023 ;
+  reg \$1022 ;
+  reg \$1023 ;
   reg [22:0] \$1024 ;
-  reg [4:0] \$1025 ;
-  reg \$1026 ;
-  reg \$1027 ;
+  reg [22:0] \$1025 ;
+  reg [22:0] \$1026 ;
+  reg [4:0] \$1027 ;
   reg \$1028 ;
   reg \$1029 ;
   wire \$103 ;
-  reg [22:0] \$1030 ;
-  reg [22:0] \$1031 ;
+  reg \$1030 ;
+  reg \$1031 ;
   reg [22:0] \$1032 ;
-  reg [4:0] \$1033 ;
-  reg \$1034 ;
-  reg \$1035 ;
+  reg [22:0] \$1033 ;
+  reg [22:0] \$1034 ;
+  reg [4:0] \$1035 ;
   reg \$1036 ;
   reg \$1037 ;
-  reg [22:0] \$1038 ;
-  reg [22:0] \$1039 ;
+  reg \$1038 ;
+  reg \$1039 ;
   wire \$104 ;
   reg [22:0] \$1040 ;
-  reg [4:0] \$1041 ;
-  reg \$1042 ;
-  reg \$1043 ;
+  reg [22:0] \$1041 ;
+  reg [22:0] \$1042 ;
+  reg [4:0] \$1043 ;
   reg \$1044 ;
   reg \$1045 ;
-  reg [22:0] \$1046 ;
-  reg [22:0] \$1047 ;
+  reg \$1046 ;
+  reg \$1047 ;
   reg [22:0] \$1048 ;
-  reg [4:0] \$1049 ;
-  wire [24:0] \$105 ;
-  reg \$1050 ;
-  reg \$1051 ;
+  reg [22:0] \$1049 ;
+  wire \$105 ;
+  reg [22:0] \$1050 ;
+  reg [4:0] \$1051 ;
   reg \$1052 ;
   reg \$1053 ;
-  reg [35:0] \$1054 ;
-  reg [35:0] \$1055 ;
+  reg \$1054 ;
+  reg \$1055 ;
   reg [22:0] \$1056 ;
-  reg [4:0] \$1057 ;
-  reg \$1058 ;
-  reg \$1059 ;
-  wire [24:0] \$106 ;
+  reg [22:0] \$1057 ;
+  reg [22:0] \$1058 ;
+  reg [4:0] \$1059 ;
+  wire \$106 ;
   reg \$1060 ;
   reg \$1061 ;
   reg \$1062 ;
   reg \$1063 ;
-  reg [15:0] \$1064 ;
-  reg [15:0] \$1065 ;
-  reg [15:0] \$1066 ;
+  reg [35:0] \$1064 ;
+  reg [35:0] \$1065 ;
+  reg [22:0] \$1066 ;
+  reg [5:0] \$1067 ;
+  reg \$1068 ;
+  reg \$1069 ;
   wire [24:0] \$107 ;
+  reg \$1070 ;
+  reg \$1071 ;
+  reg \$1072 ;
+  reg [15:0] \$1073 ;
+  reg [15:0] \$1074 ;
+  reg [15:0] \$1075 ;
   wire [24:0] \$108 ;
   wire [24:0] \$109 ;
-  wire [24:0] \$11 ;
+  wire \$11 ;
   wire [24:0] \$110 ;
-  wire [11:0] \$111 ;
-  wire [23:0] \$112 ;
-  wire [11:0] \$113 ;
+  wire [24:0] \$111 ;
+  wire [24:0] \$112 ;
+  wire [15:0] \$113 ;
   wire [23:0] \$114 ;
-  wire [23:0] \$115 ;
-  wire \$116 ;
-  wire \$117 ;
+  wire [15:0] \$115 ;
+  wire [23:0] \$116 ;
+  wire [23:0] \$117 ;
   wire \$118 ;
   wire \$119 ;
-  wire [24:0] \$12 ;
+  wire \$12 ;
   wire \$120 ;
-  wire [24:0] \$121 ;
-  wire [24:0] \$122 ;
+  wire \$121 ;
+  wire \$122 ;
   wire [24:0] \$123 ;
   wire [24:0] \$124 ;
   wire [24:0] \$125 ;
   wire [24:0] \$126 ;
-  wire [10:0] \$127 ;
-  wire [23:0] \$128 ;
-  wire [10:0] \$129 ;
-  wire [24:0] \$13 ;
+  wire [24:0] \$127 ;
+  wire [24:0] \$128 ;
+  wire [14:0] \$129 ;
+  wire [1:0] \$13 ;
   wire [23:0] \$130 ;
-  wire [23:0] \$131 ;
-  wire \$132 ;
-  wire \$133 ;
+  wire [14:0] \$131 ;
+  wire [23:0] \$132 ;
+  wire [23:0] \$133 ;
   wire \$134 ;
   wire \$135 ;
   wire \$136 ;
-  wire [24:0] \$137 ;
-  wire [24:0] \$138 ;
+  wire \$137 ;
+  wire \$138 ;
   wire [24:0] \$139 ;
-  wire [24:0] \$14 ;
+  wire \$14 ;
   wire [24:0] \$140 ;
   wire [24:0] \$141 ;
   wire [24:0] \$142 ;
-  wire [9:0] \$143 ;
-  wire [23:0] \$144 ;
-  wire [9:0] \$145 ;
+  wire [24:0] \$143 ;
+  wire [24:0] \$144 ;
+  wire [13:0] \$145 ;
   wire [23:0] \$146 ;
-  wire [23:0] \$147 ;
-  wire \$148 ;
-  wire \$149 ;
-  wire [16:0] \$15 ;
+  wire [13:0] \$147 ;
+  wire [23:0] \$148 ;
+  wire [23:0] \$149 ;
+  wire \$15 ;
   wire \$150 ;
   wire \$151 ;
   wire \$152 ;
-  wire [24:0] \$153 ;
-  wire [24:0] \$154 ;
+  wire \$153 ;
+  wire \$154 ;
   wire [24:0] \$155 ;
   wire [24:0] \$156 ;
   wire [24:0] \$157 ;
   wire [24:0] \$158 ;
-  wire [8:0] \$159 ;
-  wire [23:0] \$16 ;
-  wire [23:0] \$160 ;
-  wire [8:0] \$161 ;
+  wire [24:0] \$159 ;
+  wire [1:0] \$16 ;
+  wire [24:0] \$160 ;
+  wire [13:0] \$161 ;
   wire [23:0] \$162 ;
-  wire [23:0] \$163 ;
-  wire \$164 ;
-  wire \$165 ;
+  wire [13:0] \$163 ;
+  wire [23:0] \$164 ;
+  wire [23:0] \$165 ;
   wire \$166 ;
   wire \$167 ;
   wire \$168 ;
-  wire [24:0] \$169 ;
-  wire [16:0] \$17 ;
-  wire [24:0] \$170 ;
+  wire \$169 ;
+  wire [2:0] \$17 ;
+  wire \$170 ;
   wire [24:0] \$171 ;
   wire [24:0] \$172 ;
   wire [24:0] \$173 ;
   wire [24:0] \$174 ;
-  wire [7:0] \$175 ;
-  wire [23:0] \$176 ;
-  wire [7:0] \$177 ;
+  wire [24:0] \$175 ;
+  wire [24:0] \$176 ;
+  wire [12:0] \$177 ;
   wire [23:0] \$178 ;
-  wire [23:0] \$179 ;
-  wire [23:0] \$18 ;
-  wire \$180 ;
-  wire \$181 ;
+  wire [12:0] \$179 ;
+  wire [3:0] \$18 ;
+  wire [23:0] \$180 ;
+  wire [23:0] \$181 ;
   wire \$182 ;
   wire \$183 ;
   wire \$184 ;
-  wire [24:0] \$185 ;
-  wire [24:0] \$186 ;
+  wire \$185 ;
+  wire \$186 ;
   wire [24:0] \$187 ;
   wire [24:0] \$188 ;
   wire [24:0] \$189 ;
-  wire [23:0] \$19 ;
+  wire \$19 ;
   wire [24:0] \$190 ;
-  wire [6:0] \$191 ;
-  wire [23:0] \$192 ;
-  wire [6:0] \$193 ;
+  wire [24:0] \$191 ;
+  wire [24:0] \$192 ;
+  wire [11:0] \$193 ;
   wire [23:0] \$194 ;
-  wire [23:0] \$195 ;
-  wire \$196 ;
-  wire \$197 ;
+  wire [11:0] \$195 ;
+  wire [23:0] \$196 ;
+  wire [23:0] \$197 ;
   wire \$198 ;
   wire \$199 ;
   wire [23:0] \$2 ;
   wire \$20 ;
   wire \$200 ;
-  wire [24:0] \$201 ;
-  wire [24:0] \$202 ;
+  wire \$201 ;
+  wire \$202 ;
   wire [24:0] \$203 ;
   wire [24:0] \$204 ;
   wire [24:0] \$205 ;
   wire [24:0] \$206 ;
-  wire [5:0] \$207 ;
-  wire [23:0] \$208 ;
-  wire [5:0] \$209 ;
-  wire \$21 ;
+  wire [24:0] \$207 ;
+  wire [24:0] \$208 ;
+  wire [10:0] \$209 ;
+  wire [1:0] \$21 ;
   wire [23:0] \$210 ;
-  wire [23:0] \$211 ;
-  wire \$212 ;
-  wire \$213 ;
+  wire [10:0] \$211 ;
+  wire [23:0] \$212 ;
+  wire [23:0] \$213 ;
   wire \$214 ;
   wire \$215 ;
   wire \$216 ;
-  wire [24:0] \$217 ;
-  wire [24:0] \$218 ;
+  wire \$217 ;
+  wire \$218 ;
   wire [24:0] \$219 ;
   wire \$22 ;
   wire [24:0] \$220 ;
   wire [24:0] \$221 ;
   wire [24:0] \$222 ;
-  wire [4:0] \$223 ;
-  wire [23:0] \$224 ;
-  wire [4:0] \$225 ;
+  wire [24:0] \$223 ;
+  wire [24:0] \$224 ;
+  wire [9:0] \$225 ;
   wire [23:0] \$226 ;
-  wire [23:0] \$227 ;
-  wire \$228 ;
-  wire \$229 ;
+  wire [9:0] \$227 ;
+  wire [23:0] \$228 ;
+  wire [23:0] \$229 ;
   wire \$23 ;
   wire \$230 ;
   wire \$231 ;
   wire \$232 ;
-  wire [24:0] \$233 ;
-  wire [24:0] \$234 ;
+  wire \$233 ;
+  wire \$234 ;
   wire [24:0] \$235 ;
   wire [24:0] \$236 ;
   wire [24:0] \$237 ;
   wire [24:0] \$238 ;
-  wire [4:0] \$239 ;
-  wire \$24 ;
-  wire [23:0] \$240 ;
-  wire [4:0] \$241 ;
+  wire [24:0] \$239 ;
+  wire [1:0] \$24 ;
+  wire [24:0] \$240 ;
+  wire [8:0] \$241 ;
   wire [23:0] \$242 ;
-  wire [23:0] \$243 ;
-  wire \$244 ;
-  wire \$245 ;
+  wire [8:0] \$243 ;
+  wire [23:0] \$244 ;
+  wire [23:0] \$245 ;
   wire \$246 ;
   wire \$247 ;
   wire \$248 ;
-  wire [24:0] \$249 ;
-  wire [24:0] \$25 ;
-  wire [24:0] \$250 ;
+  wire \$249 ;
+  wire [2:0] \$25 ;
+  wire \$250 ;
   wire [24:0] \$251 ;
   wire [24:0] \$252 ;
   wire [24:0] \$253 ;
   wire [24:0] \$254 ;
-  wire [3:0] \$255 ;
-  wire [23:0] \$256 ;
-  wire [3:0] \$257 ;
+  wire [24:0] \$255 ;
+  wire [24:0] \$256 ;
+  wire [7:0] \$257 ;
   wire [23:0] \$258 ;
-  wire [23:0] \$259 ;
-  wire [24:0] \$26 ;
-  wire \$260 ;
-  wire \$261 ;
+  wire [7:0] \$259 ;
+  wire \$26 ;
+  wire [23:0] \$260 ;
+  wire [23:0] \$261 ;
   wire \$262 ;
   wire \$263 ;
   wire \$264 ;
-  wire [24:0] \$265 ;
-  wire [24:0] \$266 ;
+  wire \$265 ;
+  wire \$266 ;
   wire [24:0] \$267 ;
   wire [24:0] \$268 ;
   wire [24:0] \$269 ;
-  wire [24:0] \$27 ;
+  wire \$27 ;
   wire [24:0] \$270 ;
-  wire [2:0] \$271 ;
-  wire [23:0] \$272 ;
-  wire [2:0] \$273 ;
+  wire [24:0] \$271 ;
+  wire [24:0] \$272 ;
+  wire [6:0] \$273 ;
   wire [23:0] \$274 ;
-  wire [23:0] \$275 ;
-  wire \$276 ;
-  wire \$277 ;
+  wire [6:0] \$275 ;
+  wire [23:0] \$276 ;
+  wire [23:0] \$277 ;
   wire \$278 ;
   wire \$279 ;
-  wire [24:0] \$28 ;
+  wire [1:0] \$28 ;
   wire \$280 ;
-  wire [24:0] \$281 ;
-  wire [24:0] \$282 ;
+  wire \$281 ;
+  wire \$282 ;
   wire [24:0] \$283 ;
   wire [24:0] \$284 ;
   wire [24:0] \$285 ;
   wire [24:0] \$286 ;
-  wire [1:0] \$287 ;
-  wire [23:0] \$288 ;
-  wire [1:0] \$289 ;
-  wire [24:0] \$29 ;
+  wire [24:0] \$287 ;
+  wire [24:0] \$288 ;
+  wire [5:0] \$289 ;
+  wire [3:0] \$29 ;
   wire [23:0] \$290 ;
-  wire [23:0] \$291 ;
-  wire \$292 ;
-  wire \$293 ;
+  wire [5:0] \$291 ;
+  wire [23:0] \$292 ;
+  wire [23:0] \$293 ;
   wire \$294 ;
   wire \$295 ;
   wire \$296 ;
-  wire [24:0] \$297 ;
-  wire [24:0] \$298 ;
+  wire \$297 ;
+  wire \$298 ;
   wire [24:0] \$299 ;
   wire [23:0] \$3 ;
-  wire [24:0] \$30 ;
+  wire [4:0] \$30 ;
   wire [24:0] \$300 ;
   wire [24:0] \$301 ;
   wire [24:0] \$302 ;
-  wire \$303 ;
-  wire [23:0] \$304 ;
-  wire \$305 ;
+  wire [24:0] \$303 ;
+  wire [24:0] \$304 ;
+  wire [4:0] \$305 ;
   wire [23:0] \$306 ;
-  wire [23:0] \$307 ;
-  wire [35:0] \$308 ;
-  wire [35:0] \$309 ;
-  wire [15:0] \$31 ;
+  wire [4:0] \$307 ;
+  wire [23:0] \$308 ;
+  wire [23:0] \$309 ;
+  wire [19:0] \$31 ;
   wire \$310 ;
   wire \$311 ;
   wire \$312 ;
   wire \$313 ;
   wire \$314 ;
-  wire [16:0] \$315 ;
-  wire [16:0] \$316 ;
-  wire \$317 ;
-  wire \$318 ;
-  wire \$319 ;
-  wire [23:0] \$32 ;
-  wire \$320 ;
-  wire \$321 ;
-  wire \$322 ;
-  wire \$323 ;
-  wire \$324 ;
-  wire \$325 ;
+  wire [24:0] \$315 ;
+  wire [24:0] \$316 ;
+  wire [24:0] \$317 ;
+  wire [24:0] \$318 ;
+  wire [24:0] \$319 ;
+  wire \$32 ;
+  wire [24:0] \$320 ;
+  wire [4:0] \$321 ;
+  wire [23:0] \$322 ;
+  wire [4:0] \$323 ;
+  wire [23:0] \$324 ;
+  wire [23:0] \$325 ;
   wire \$326 ;
   wire \$327 ;
   wire \$328 ;
-  wire [22:0] \$329 ;
-  wire [15:0] \$33 ;
-  wire [22:0] \$330 ;
-  wire [22:0] \$331 ;
-  wire [22:0] \$332 ;
-  wire \$333 ;
-  wire [22:0] \$334 ;
-  wire \$335 ;
-  wire [22:0] \$336 ;
-  wire [23:0] \$337 ;
-  wire [22:0] \$338 ;
-  wire [22:0] \$339 ;
-  wire [23:0] \$34 ;
+  wire \$329 ;
+  wire [23:0] \$33 ;
+  wire \$330 ;
+  wire [24:0] \$331 ;
+  wire [24:0] \$332 ;
+  wire [24:0] \$333 ;
+  wire [24:0] \$334 ;
+  wire [24:0] \$335 ;
+  wire [24:0] \$336 ;
+  wire [3:0] \$337 ;
+  wire [23:0] \$338 ;
+  wire [3:0] \$339 ;
+  wire \$34 ;
   wire [23:0] \$340 ;
-  wire [22:0] \$341 ;
-  wire [22:0] \$342 ;
-  wire [23:0] \$343 ;
-  wire [22:0] \$344 ;
-  wire [23:0] \$345 ;
-  wire [22:0] \$346 ;
-  wire \$347 ;
-  wire \$348 ;
-  wire [16:0] \$349 ;
-  wire [23:0] \$35 ;
-  wire [22:0] \$350 ;
-  wire [23:0] \$351 ;
-  wire [16:0] \$352 ;
-  wire [22:0] \$353 ;
+  wire [23:0] \$341 ;
+  wire \$342 ;
+  wire \$343 ;
+  wire \$344 ;
+  wire \$345 ;
+  wire \$346 ;
+  wire [24:0] \$347 ;
+  wire [24:0] \$348 ;
+  wire [24:0] \$349 ;
+  wire [1:0] \$35 ;
+  wire [24:0] \$350 ;
+  wire [24:0] \$351 ;
+  wire [24:0] \$352 ;
+  wire [2:0] \$353 ;
   wire [23:0] \$354 ;
-  wire [22:0] \$355 ;
-  wire [22:0] \$356 ;
-  wire [22:0] \$357 ;
-  wire [16:0] \$358 ;
-  wire [16:0] \$359 ;
-  wire \$36 ;
-  wire [22:0] \$360 ;
+  wire [2:0] \$355 ;
+  wire [23:0] \$356 ;
+  wire [23:0] \$357 ;
+  wire \$358 ;
+  wire \$359 ;
+  wire [23:0] \$36 ;
+  wire \$360 ;
   wire \$361 ;
-  wire [23:0] \$362 ;
-  wire [23:0] \$363 ;
-  wire \$364 ;
-  wire [23:0] \$365 ;
-  wire [23:0] \$366 ;
-  wire [23:0] \$367 ;
-  wire \$368 ;
+  wire \$362 ;
+  wire [24:0] \$363 ;
+  wire [24:0] \$364 ;
+  wire [24:0] \$365 ;
+  wire [24:0] \$366 ;
+  wire [24:0] \$367 ;
+  wire [24:0] \$368 ;
   wire [1:0] \$369 ;
   wire \$37 ;
-  wire \$370 ;
-  wire [2:0] \$371 ;
-  wire \$372 ;
-  wire [3:0] \$373 ;
+  wire [23:0] \$370 ;
+  wire [1:0] \$371 ;
+  wire [23:0] \$372 ;
+  wire [23:0] \$373 ;
   wire \$374 ;
-  wire [4:0] \$375 ;
+  wire \$375 ;
   wire \$376 ;
-  wire [5:0] \$377 ;
+  wire \$377 ;
   wire \$378 ;
-  wire [6:0] \$379 ;
-  wire \$38 ;
-  wire \$380 ;
-  wire [7:0] \$381 ;
-  wire \$382 ;
-  wire [8:0] \$383 ;
-  wire \$384 ;
-  wire [9:0] \$385 ;
-  wire \$386 ;
-  wire [10:0] \$387 ;
-  wire \$388 ;
-  wire [11:0] \$389 ;
+  wire [24:0] \$379 ;
+  wire [31:0] \$38 ;
+  wire [24:0] \$380 ;
+  wire [24:0] \$381 ;
+  wire [24:0] \$382 ;
+  wire [24:0] \$383 ;
+  wire [24:0] \$384 ;
+  wire \$385 ;
+  wire [23:0] \$386 ;
+  wire \$387 ;
+  wire [23:0] \$388 ;
+  wire [23:0] \$389 ;
   wire \$39 ;
-  wire \$390 ;
-  wire [12:0] \$391 ;
+  wire [35:0] \$390 ;
+  wire [35:0] \$391 ;
   wire \$392 ;
-  wire [13:0] \$393 ;
+  wire \$393 ;
   wire \$394 ;
-  wire [14:0] \$395 ;
-  wire [22:0] \$396 ;
-  wire [22:0] \$397 ;
-  wire [19:0] \$398 ;
+  wire \$395 ;
+  wire \$396 ;
+  wire [16:0] \$397 ;
+  wire [16:0] \$398 ;
   wire \$399 ;
   wire \$4 ;
-  wire \$40 ;
-  wire [1:0] \$400 ;
-  wire [23:0] \$401 ;
+  wire [1:0] \$40 ;
+  wire \$400 ;
+  wire \$401 ;
   wire \$402 ;
-  wire [2:0] \$403 ;
-  wire [23:0] \$404 ;
+  wire \$403 ;
+  wire \$404 ;
   wire \$405 ;
-  wire [3:0] \$406 ;
-  wire [31:0] \$407 ;
+  wire \$406 ;
+  wire \$407 ;
   wire \$408 ;
-  wire [4:0] \$409 ;
-  wire [24:0] \$41 ;
-  wire [31:0] \$410 ;
-  wire \$411 ;
-  wire [5:0] \$412 ;
-  wire [31:0] \$413 ;
-  wire \$414 ;
-  wire [6:0] \$415 ;
-  wire [31:0] \$416 ;
+  wire \$409 ;
+  wire [2:0] \$41 ;
+  wire \$410 ;
+  wire [22:0] \$411 ;
+  wire [22:0] \$412 ;
+  wire [22:0] \$413 ;
+  wire [22:0] \$414 ;
+  wire \$415 ;
+  wire [22:0] \$416 ;
   wire \$417 ;
-  wire [7:0] \$418 ;
-  wire [47:0] \$419 ;
-  wire [24:0] \$42 ;
-  wire \$420 ;
-  wire [8:0] \$421 ;
-  wire [47:0] \$422 ;
-  wire \$423 ;
-  wire [9:0] \$424 ;
-  wire \$425 ;
-  wire [1:0] \$426 ;
-  wire \$427 ;
-  wire [2:0] \$428 ;
+  wire [22:0] \$418 ;
+  wire [23:0] \$419 ;
+  wire [31:0] \$42 ;
+  wire [22:0] \$420 ;
+  wire [22:0] \$421 ;
+  wire [23:0] \$422 ;
+  wire [22:0] \$423 ;
+  wire [22:0] \$424 ;
+  wire [23:0] \$425 ;
+  wire [22:0] \$426 ;
+  wire [23:0] \$427 ;
+  wire [22:0] \$428 ;
   wire \$429 ;
-  wire [24:0] \$43 ;
-  wire [3:0] \$430 ;
-  wire \$431 ;
-  wire [4:0] \$432 ;
-  wire \$433 ;
-  wire [5:0] \$434 ;
-  wire \$435 ;
-  wire [6:0] \$436 ;
-  wire \$437 ;
-  wire [7:0] \$438 ;
-  wire \$439 ;
-  wire [24:0] \$44 ;
-  wire [8:0] \$440 ;
-  wire \$441 ;
-  wire [9:0] \$442 ;
+  wire \$43 ;
+  wire \$430 ;
+  wire [16:0] \$431 ;
+  wire [22:0] \$432 ;
+  wire [23:0] \$433 ;
+  wire [16:0] \$434 ;
+  wire [22:0] \$435 ;
+  wire [23:0] \$436 ;
+  wire [22:0] \$437 ;
+  wire [22:0] \$438 ;
+  wire [22:0] \$439 ;
+  wire [31:0] \$44 ;
+  wire [16:0] \$440 ;
+  wire [16:0] \$441 ;
+  wire [22:0] \$442 ;
   wire \$443 ;
-  wire [10:0] \$444 ;
-  wire \$445 ;
-  wire [11:0] \$446 ;
-  wire \$447 ;
-  wire [12:0] \$448 ;
-  wire \$449 ;
-  wire [24:0] \$45 ;
-  wire [13:0] \$450 ;
-  wire \$451 ;
-  wire [14:0] \$452 ;
-  wire \$453 ;
-  wire [15:0] \$454 ;
-  wire [5:0] \$455 ;
-  wire [79:0] \$456 ;
+  wire [23:0] \$444 ;
+  wire [23:0] \$445 ;
+  wire \$446 ;
+  wire [23:0] \$447 ;
+  wire [23:0] \$448 ;
+  wire [23:0] \$449 ;
+  wire \$45 ;
+  wire [22:0] \$450 ;
+  wire [22:0] \$451 ;
+  wire [22:0] \$452 ;
+  wire [22:0] \$453 ;
+  wire [5:0] \$454 ;
+  wire [79:0] \$455 ;
+  wire \$456 ;
   wire \$457 ;
   wire \$458 ;
   wire \$459 ;
-  wire [24:0] \$46 ;
-  wire \$460 ;
-  wire [4:0] \$461 ;
-  wire [53:0] \$462 ;
-  wire [4:0] \$463 ;
-  wire [53:0] \$464 ;
+  wire [1:0] \$46 ;
+  wire [4:0] \$460 ;
+  wire [53:0] \$461 ;
+  wire [4:0] \$462 ;
+  wire [53:0] \$463 ;
+  wire \$464 ;
   wire \$465 ;
   wire \$466 ;
-  wire \$467 ;
-  wire [17:0] \$468 ;
-  wire [4:0] \$469 ;
-  wire [14:0] \$47 ;
-  wire [48:0] \$470 ;
+  wire [17:0] \$467 ;
+  wire [4:0] \$468 ;
+  wire [48:0] \$469 ;
+  wire [31:0] \$47 ;
+  wire [17:0] \$470 ;
   wire [17:0] \$471 ;
   wire [17:0] \$472 ;
-  wire [17:0] \$473 ;
-  wire [4:0] \$474 ;
-  wire [48:0] \$475 ;
+  wire [4:0] \$473 ;
+  wire [48:0] \$474 ;
+  wire [23:0] \$475 ;
   wire [23:0] \$476 ;
   wire [23:0] \$477 ;
-  wire [23:0] \$478 ;
-  wire [4:0] \$479 ;
-  wire [23:0] \$48 ;
+  wire [4:0] \$478 ;
+  wire [23:0] \$479 ;
+  wire \$48 ;
   wire [23:0] \$480 ;
   wire [23:0] \$481 ;
   wire [23:0] \$482 ;
-  wire [23:0] \$483 ;
+  wire \$483 ;
   wire \$484 ;
-  wire \$485 ;
+  wire [23:0] \$485 ;
   wire [23:0] \$486 ;
   wire [23:0] \$487 ;
   wire [23:0] \$488 ;
   wire [23:0] \$489 ;
-  wire [14:0] \$49 ;
+  wire [47:0] \$49 ;
   wire [23:0] \$490 ;
   wire [23:0] \$491 ;
   wire [23:0] \$492 ;
-  wire [23:0] \$493 ;
+  wire \$493 ;
   wire \$494 ;
-  wire \$495 ;
+  wire [23:0] \$495 ;
   wire [23:0] \$496 ;
   wire [23:0] \$497 ;
   wire [23:0] \$498 ;
   wire [23:0] \$499 ;
   wire \$5 ;
-  wire [23:0] \$50 ;
+  wire \$50 ;
   wire [23:0] \$500 ;
   wire [23:0] \$501 ;
   wire [23:0] \$502 ;
-  wire [23:0] \$503 ;
+  wire \$503 ;
   wire \$504 ;
-  wire \$505 ;
+  wire [23:0] \$505 ;
   wire [23:0] \$506 ;
   wire [23:0] \$507 ;
   wire [23:0] \$508 ;
   wire [23:0] \$509 ;
-  wire [23:0] \$51 ;
+  wire [1:0] \$51 ;
   wire [23:0] \$510 ;
   wire [23:0] \$511 ;
   wire [23:0] \$512 ;
-  wire [23:0] \$513 ;
+  wire \$513 ;
   wire \$514 ;
-  wire \$515 ;
+  wire [23:0] \$515 ;
   wire [23:0] \$516 ;
   wire [23:0] \$517 ;
   wire [23:0] \$518 ;
   wire [23:0] \$519 ;
-  wire \$52 ;
+  wire [2:0] \$52 ;
   wire [23:0] \$520 ;
   wire [23:0] \$521 ;
   wire [23:0] \$522 ;
-  wire [23:0] \$523 ;
+  wire \$523 ;
   wire \$524 ;
-  wire \$525 ;
+  wire [23:0] \$525 ;
   wire [23:0] \$526 ;
   wire [23:0] \$527 ;
   wire [23:0] \$528 ;
   wire [23:0] \$529 ;
-  wire \$53 ;
+  wire [3:0] \$53 ;
   wire [23:0] \$530 ;
   wire [23:0] \$531 ;
   wire [23:0] \$532 ;
-  wire [23:0] \$533 ;
+  wire \$533 ;
   wire \$534 ;
-  wire \$535 ;
+  wire [23:0] \$535 ;
   wire [23:0] \$536 ;
   wire [23:0] \$537 ;
   wire [23:0] \$538 ;
   wire [23:0] \$539 ;
-  wire \$54 ;
+  wire [47:0] \$54 ;
   wire [23:0] \$540 ;
   wire [23:0] \$541 ;
   wire [23:0] \$542 ;
-  wire [23:0] \$543 ;
+  wire \$543 ;
   wire \$544 ;
-  wire \$545 ;
+  wire [23:0] \$545 ;
   wire [23:0] \$546 ;
   wire [23:0] \$547 ;
   wire [23:0] \$548 ;
@@ -605,511 +614,525 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   wire [23:0] \$550 ;
   wire [23:0] \$551 ;
   wire [23:0] \$552 ;
-  wire [23:0] \$553 ;
+  wire \$553 ;
   wire \$554 ;
-  wire \$555 ;
+  wire [23:0] \$555 ;
   wire [23:0] \$556 ;
   wire [23:0] \$557 ;
   wire [23:0] \$558 ;
   wire [23:0] \$559 ;
-  wire \$56 ;
+  wire [4:0] \$56 ;
   wire [23:0] \$560 ;
   wire [23:0] \$561 ;
   wire [23:0] \$562 ;
-  wire [23:0] \$563 ;
+  wire \$563 ;
   wire \$564 ;
-  wire \$565 ;
+  wire [23:0] \$565 ;
   wire [23:0] \$566 ;
   wire [23:0] \$567 ;
   wire [23:0] \$568 ;
   wire [23:0] \$569 ;
-  wire [24:0] \$57 ;
+  wire \$57 ;
   wire [23:0] \$570 ;
   wire [23:0] \$571 ;
   wire [23:0] \$572 ;
-  wire [23:0] \$573 ;
+  wire \$573 ;
   wire \$574 ;
-  wire \$575 ;
+  wire [23:0] \$575 ;
   wire [23:0] \$576 ;
   wire [23:0] \$577 ;
   wire [23:0] \$578 ;
   wire [23:0] \$579 ;
-  wire [24:0] \$58 ;
+  wire \$58 ;
   wire [23:0] \$580 ;
   wire [23:0] \$581 ;
   wire [23:0] \$582 ;
-  wire [23:0] \$583 ;
+  wire \$583 ;
   wire \$584 ;
-  wire \$585 ;
+  wire [23:0] \$585 ;
   wire [23:0] \$586 ;
   wire [23:0] \$587 ;
   wire [23:0] \$588 ;
   wire [23:0] \$589 ;
-  wire [24:0] \$59 ;
+  wire [1:0] \$59 ;
   wire [23:0] \$590 ;
   wire [23:0] \$591 ;
   wire [23:0] \$592 ;
-  wire [23:0] \$593 ;
+  wire \$593 ;
   wire \$594 ;
-  wire \$595 ;
+  wire [23:0] \$595 ;
   wire [23:0] \$596 ;
   wire [23:0] \$597 ;
   wire [23:0] \$598 ;
   wire [23:0] \$599 ;
-  wire \$6 ;
-  wire [24:0] \$60 ;
+  wire [1:0] \$6 ;
+  wire \$60 ;
   wire [23:0] \$600 ;
   wire [23:0] \$601 ;
   wire [23:0] \$602 ;
-  wire [23:0] \$603 ;
+  wire \$603 ;
   wire \$604 ;
-  wire \$605 ;
+  wire [23:0] \$605 ;
   wire [23:0] \$606 ;
   wire [23:0] \$607 ;
   wire [23:0] \$608 ;
   wire [23:0] \$609 ;
-  wire [24:0] \$61 ;
+  wire \$61 ;
   wire [23:0] \$610 ;
   wire [23:0] \$611 ;
   wire [23:0] \$612 ;
-  wire [23:0] \$613 ;
+  wire \$613 ;
   wire \$614 ;
-  wire \$615 ;
+  wire [23:0] \$615 ;
   wire [23:0] \$616 ;
   wire [23:0] \$617 ;
   wire [23:0] \$618 ;
   wire [23:0] \$619 ;
-  wire [24:0] \$62 ;
+  wire [1:0] \$62 ;
   wire [23:0] \$620 ;
   wire [23:0] \$621 ;
   wire [23:0] \$622 ;
-  wire [23:0] \$623 ;
+  wire \$623 ;
   wire \$624 ;
-  wire \$625 ;
+  wire [23:0] \$625 ;
   wire [23:0] \$626 ;
   wire [23:0] \$627 ;
   wire [23:0] \$628 ;
   wire [23:0] \$629 ;
-  wire [13:0] \$63 ;
+  wire [2:0] \$63 ;
   wire [23:0] \$630 ;
   wire [23:0] \$631 ;
   wire [23:0] \$632 ;
-  wire [23:0] \$633 ;
+  wire \$633 ;
   wire \$634 ;
-  wire \$635 ;
+  wire [23:0] \$635 ;
   wire [23:0] \$636 ;
   wire [23:0] \$637 ;
   wire [23:0] \$638 ;
   wire [23:0] \$639 ;
-  wire [23:0] \$64 ;
+  wire \$64 ;
   wire [23:0] \$640 ;
   wire [23:0] \$641 ;
   wire [23:0] \$642 ;
-  wire [23:0] \$643 ;
+  wire \$643 ;
   wire \$644 ;
-  wire \$645 ;
+  wire [23:0] \$645 ;
   wire [23:0] \$646 ;
   wire [23:0] \$647 ;
   wire [23:0] \$648 ;
   wire [23:0] \$649 ;
-  wire [13:0] \$65 ;
+  wire \$65 ;
   wire [23:0] \$650 ;
   wire [23:0] \$651 ;
   wire [23:0] \$652 ;
-  wire [23:0] \$653 ;
+  wire \$653 ;
   wire \$654 ;
-  wire \$655 ;
+  wire [23:0] \$655 ;
   wire [23:0] \$656 ;
   wire [23:0] \$657 ;
   wire [23:0] \$658 ;
-  wire [23:0] \$659 ;
-  wire [23:0] \$66 ;
+  wire \$659 ;
+  wire [1:0] \$66 ;
   wire \$660 ;
-  wire \$661 ;
+  wire [23:0] \$661 ;
   wire [23:0] \$662 ;
-  wire [23:0] \$663 ;
-  wire \$664 ;
+  wire \$663 ;
+  wire [23:0] \$664 ;
   wire [23:0] \$665 ;
-  wire [23:0] \$666 ;
-  wire \$667 ;
+  wire \$666 ;
+  wire [23:0] \$667 ;
   wire [23:0] \$668 ;
   wire [23:0] \$669 ;
-  wire [23:0] \$67 ;
+  wire \$67 ;
   wire [23:0] \$670 ;
   wire [23:0] \$671 ;
   wire [23:0] \$672 ;
-  wire [23:0] \$673 ;
-  wire \$674 ;
+  wire \$673 ;
+  wire [23:0] \$674 ;
   wire [23:0] \$675 ;
-  wire [23:0] \$676 ;
+  wire \$676 ;
   wire \$677 ;
-  wire \$678 ;
+  wire [23:0] \$678 ;
   wire [23:0] \$679 ;
   wire \$68 ;
-  wire [23:0] \$680 ;
-  wire \$681 ;
+  wire \$680 ;
+  wire [23:0] \$681 ;
   wire [23:0] \$682 ;
-  wire [23:0] \$683 ;
-  wire \$684 ;
+  wire \$683 ;
+  wire [23:0] \$684 ;
   wire [23:0] \$685 ;
   wire [23:0] \$686 ;
   wire [23:0] \$687 ;
   wire [23:0] \$688 ;
   wire [23:0] \$689 ;
-  wire \$69 ;
+  wire [1:0] \$69 ;
   wire [23:0] \$690 ;
-  wire [23:0] \$691 ;
-  wire \$692 ;
+  wire \$691 ;
+  wire [23:0] \$692 ;
   wire [23:0] \$693 ;
-  wire [23:0] \$694 ;
+  wire \$694 ;
   wire \$695 ;
   wire \$696 ;
   wire \$697 ;
-  wire \$698 ;
+  wire [23:0] \$698 ;
   wire [23:0] \$699 ;
   wire \$7 ;
-  wire \$70 ;
-  wire [23:0] \$700 ;
-  wire \$701 ;
+  wire [2:0] \$70 ;
+  wire \$700 ;
+  wire [23:0] \$701 ;
   wire [23:0] \$702 ;
-  wire [23:0] \$703 ;
-  wire \$704 ;
+  wire \$703 ;
+  wire [23:0] \$704 ;
   wire [23:0] \$705 ;
   wire [23:0] \$706 ;
   wire [23:0] \$707 ;
   wire [23:0] \$708 ;
   wire [23:0] \$709 ;
-  wire \$71 ;
-  wire [23:0] \$710 ;
-  wire \$711 ;
+  wire [3:0] \$71 ;
+  wire \$710 ;
+  wire [23:0] \$711 ;
   wire [23:0] \$712 ;
-  wire [23:0] \$713 ;
+  wire \$713 ;
   wire \$714 ;
-  wire \$715 ;
+  wire [23:0] \$715 ;
   wire [23:0] \$716 ;
-  wire [23:0] \$717 ;
-  wire \$718 ;
+  wire \$717 ;
+  wire [23:0] \$718 ;
   wire [23:0] \$719 ;
   wire \$72 ;
-  wire [23:0] \$720 ;
-  wire \$721 ;
+  wire \$720 ;
+  wire [23:0] \$721 ;
   wire [23:0] \$722 ;
   wire [23:0] \$723 ;
   wire [23:0] \$724 ;
   wire [23:0] \$725 ;
   wire [23:0] \$726 ;
   wire [23:0] \$727 ;
-  wire [23:0] \$728 ;
-  wire \$729 ;
-  wire [24:0] \$73 ;
+  wire \$728 ;
+  wire [23:0] \$729 ;
+  wire \$73 ;
   wire [23:0] \$730 ;
-  wire [23:0] \$731 ;
+  wire \$731 ;
   wire \$732 ;
   wire \$733 ;
   wire \$734 ;
-  wire \$735 ;
+  wire [23:0] \$735 ;
   wire [23:0] \$736 ;
-  wire [23:0] \$737 ;
-  wire \$738 ;
+  wire \$737 ;
+  wire [23:0] \$738 ;
   wire [23:0] \$739 ;
-  wire [24:0] \$74 ;
-  wire [23:0] \$740 ;
-  wire \$741 ;
+  wire [1:0] \$74 ;
+  wire \$740 ;
+  wire [23:0] \$741 ;
   wire [23:0] \$742 ;
   wire [23:0] \$743 ;
   wire [23:0] \$744 ;
   wire [23:0] \$745 ;
   wire [23:0] \$746 ;
-  wire [23:0] \$747 ;
-  wire \$748 ;
+  wire \$747 ;
+  wire [23:0] \$748 ;
   wire [23:0] \$749 ;
-  wire [24:0] \$75 ;
-  wire [23:0] \$750 ;
+  wire \$75 ;
+  wire \$750 ;
   wire \$751 ;
-  wire \$752 ;
+  wire [23:0] \$752 ;
   wire [23:0] \$753 ;
-  wire [23:0] \$754 ;
-  wire \$755 ;
+  wire \$754 ;
+  wire [23:0] \$755 ;
   wire [23:0] \$756 ;
-  wire [23:0] \$757 ;
-  wire \$758 ;
+  wire \$757 ;
+  wire [23:0] \$758 ;
   wire [23:0] \$759 ;
-  wire [24:0] \$76 ;
+  wire \$76 ;
   wire [23:0] \$760 ;
   wire [23:0] \$761 ;
   wire [23:0] \$762 ;
   wire [23:0] \$763 ;
   wire [23:0] \$764 ;
-  wire [23:0] \$765 ;
-  wire \$766 ;
+  wire \$765 ;
+  wire [23:0] \$766 ;
   wire [23:0] \$767 ;
-  wire [23:0] \$768 ;
+  wire \$768 ;
   wire \$769 ;
-  wire [24:0] \$77 ;
+  wire [1:0] \$77 ;
   wire \$770 ;
   wire \$771 ;
-  wire \$772 ;
+  wire [23:0] \$772 ;
   wire [23:0] \$773 ;
-  wire [23:0] \$774 ;
-  wire \$775 ;
+  wire \$774 ;
+  wire [23:0] \$775 ;
   wire [23:0] \$776 ;
-  wire [23:0] \$777 ;
-  wire \$778 ;
+  wire \$777 ;
+  wire [23:0] \$778 ;
   wire [23:0] \$779 ;
-  wire [24:0] \$78 ;
+  wire [2:0] \$78 ;
   wire [23:0] \$780 ;
   wire [23:0] \$781 ;
   wire [23:0] \$782 ;
   wire [23:0] \$783 ;
-  wire [23:0] \$784 ;
-  wire \$785 ;
+  wire \$784 ;
+  wire [23:0] \$785 ;
   wire [23:0] \$786 ;
-  wire [23:0] \$787 ;
+  wire \$787 ;
   wire \$788 ;
-  wire \$789 ;
-  wire [13:0] \$79 ;
+  wire [23:0] \$789 ;
+  wire \$79 ;
   wire [23:0] \$790 ;
-  wire [23:0] \$791 ;
-  wire \$792 ;
+  wire \$791 ;
+  wire [23:0] \$792 ;
   wire [23:0] \$793 ;
-  wire [23:0] \$794 ;
-  wire \$795 ;
+  wire \$794 ;
+  wire [23:0] \$795 ;
   wire [23:0] \$796 ;
   wire [23:0] \$797 ;
   wire [23:0] \$798 ;
   wire [23:0] \$799 ;
   wire \$8 ;
-  wire [23:0] \$80 ;
+  wire \$80 ;
   wire [23:0] \$800 ;
   wire [23:0] \$801 ;
-  wire [23:0] \$802 ;
-  wire \$803 ;
+  wire \$802 ;
+  wire [23:0] \$803 ;
   wire [23:0] \$804 ;
-  wire [23:0] \$805 ;
+  wire \$805 ;
   wire \$806 ;
   wire \$807 ;
   wire \$808 ;
-  wire \$809 ;
-  wire [13:0] \$81 ;
+  wire [5:0] \$809 ;
+  wire [1:0] \$81 ;
   wire [5:0] \$810 ;
   wire [5:0] \$811 ;
   wire [5:0] \$812 ;
-  wire [5:0] \$813 ;
-  wire [35:0] \$814 ;
+  wire [35:0] \$813 ;
+  wire [36:0] \$814 ;
   wire [36:0] \$815 ;
-  wire [36:0] \$816 ;
-  wire \$817 ;
-  wire [35:0] \$818 ;
+  wire \$816 ;
+  wire [35:0] \$817 ;
+  wire [36:0] \$818 ;
   wire [36:0] \$819 ;
-  wire [23:0] \$82 ;
-  wire [36:0] \$820 ;
-  wire \$821 ;
-  wire [35:0] \$822 ;
+  wire \$82 ;
+  wire \$820 ;
+  wire [35:0] \$821 ;
+  wire [36:0] \$822 ;
   wire [36:0] \$823 ;
   wire [36:0] \$824 ;
   wire [36:0] \$825 ;
-  wire [36:0] \$826 ;
-  wire [35:0] \$827 ;
+  wire [35:0] \$826 ;
+  wire [36:0] \$827 ;
   wire [36:0] \$828 ;
-  wire [36:0] \$829 ;
-  wire [23:0] \$83 ;
-  wire \$830 ;
-  wire [35:0] \$831 ;
+  wire \$829 ;
+  wire [2:0] \$83 ;
+  wire [35:0] \$830 ;
+  wire [36:0] \$831 ;
   wire [36:0] \$832 ;
-  wire [36:0] \$833 ;
-  wire \$834 ;
-  wire [35:0] \$835 ;
+  wire \$833 ;
+  wire [35:0] \$834 ;
+  wire [36:0] \$835 ;
   wire [36:0] \$836 ;
   wire [36:0] \$837 ;
   wire [36:0] \$838 ;
   wire [36:0] \$839 ;
-  wire \$84 ;
-  wire [36:0] \$840 ;
+  wire [3:0] \$84 ;
+  wire [23:0] \$840 ;
   wire [23:0] \$841 ;
-  wire [23:0] \$842 ;
-  wire \$843 ;
+  wire \$842 ;
+  wire [23:0] \$843 ;
   wire [23:0] \$844 ;
-  wire [23:0] \$845 ;
-  wire \$846 ;
+  wire \$845 ;
+  wire [23:0] \$846 ;
   wire [23:0] \$847 ;
   wire [23:0] \$848 ;
   wire [23:0] \$849 ;
-  wire \$85 ;
+  wire [4:0] \$85 ;
   wire [23:0] \$850 ;
-  wire [23:0] \$851 ;
-  wire [35:0] \$852 ;
+  wire [35:0] \$851 ;
+  wire [36:0] \$852 ;
   wire [36:0] \$853 ;
-  wire [36:0] \$854 ;
-  wire \$855 ;
-  wire [35:0] \$856 ;
+  wire \$854 ;
+  wire [35:0] \$855 ;
+  wire [36:0] \$856 ;
   wire [36:0] \$857 ;
-  wire [36:0] \$858 ;
+  wire \$858 ;
   wire \$859 ;
   wire \$86 ;
-  wire \$860 ;
-  wire [35:0] \$861 ;
+  wire [35:0] \$860 ;
+  wire [36:0] \$861 ;
   wire [36:0] \$862 ;
-  wire [36:0] \$863 ;
-  wire \$864 ;
-  wire [35:0] \$865 ;
+  wire \$863 ;
+  wire [35:0] \$864 ;
+  wire [36:0] \$865 ;
   wire [36:0] \$866 ;
-  wire [36:0] \$867 ;
+  wire \$867 ;
   wire \$868 ;
   wire \$869 ;
   wire \$87 ;
   wire \$870 ;
   wire \$871 ;
-  wire \$872 ;
+  wire [23:0] \$872 ;
   wire [23:0] \$873 ;
-  wire [23:0] \$874 ;
-  wire \$875 ;
+  wire \$874 ;
+  wire [23:0] \$875 ;
   wire [23:0] \$876 ;
-  wire [23:0] \$877 ;
+  wire \$877 ;
   wire \$878 ;
   wire \$879 ;
   wire \$88 ;
-  wire \$880 ;
-  reg \$881 ;
+  reg \$880 ;
+  reg [15:0] \$881 ;
   reg [15:0] \$882 ;
   reg [15:0] \$883 ;
-  reg [15:0] \$884 ;
+  reg \$884 ;
   reg \$885 ;
-  reg \$886 ;
+  reg [22:0] \$886 ;
   reg [22:0] \$887 ;
   reg [22:0] \$888 ;
-  reg [22:0] \$889 ;
-  wire [24:0] \$89 ;
+  reg \$889 ;
+  wire \$89 ;
   reg \$890 ;
   reg \$891 ;
   reg \$892 ;
-  reg \$893 ;
+  reg [22:0] \$893 ;
   reg [22:0] \$894 ;
   reg [22:0] \$895 ;
-  reg [22:0] \$896 ;
-  reg [4:0] \$897 ;
+  reg \$896 ;
+  reg [3:0] \$897 ;
   reg \$898 ;
-  reg \$899 ;
-  wire [24:0] \$9 ;
-  wire [24:0] \$90 ;
-  reg \$900 ;
+  reg [3:0] \$899 ;
+  wire [1:0] \$9 ;
+  wire \$90 ;
+  reg [3:0] \$900 ;
   reg \$901 ;
-  reg [22:0] \$902 ;
-  reg [22:0] \$903 ;
+  reg \$902 ;
+  reg \$903 ;
   reg [22:0] \$904 ;
-  reg [4:0] \$905 ;
-  reg \$906 ;
-  reg \$907 ;
+  reg [22:0] \$905 ;
+  reg [22:0] \$906 ;
+  reg [4:0] \$907 ;
   reg \$908 ;
   reg \$909 ;
   wire [24:0] \$91 ;
-  reg [22:0] \$910 ;
-  reg [22:0] \$911 ;
+  reg \$910 ;
+  reg \$911 ;
   reg [22:0] \$912 ;
-  reg [4:0] \$913 ;
-  reg \$914 ;
-  reg \$915 ;
+  reg [22:0] \$913 ;
+  reg [22:0] \$914 ;
+  reg [4:0] \$915 ;
   reg \$916 ;
   reg \$917 ;
-  reg [22:0] \$918 ;
-  reg [22:0] \$919 ;
+  reg \$918 ;
+  reg \$919 ;
   wire [24:0] \$92 ;
   reg [22:0] \$920 ;
-  reg [4:0] \$921 ;
-  reg \$922 ;
-  reg \$923 ;
+  reg [22:0] \$921 ;
+  reg [22:0] \$922 ;
+  reg [4:0] \$923 ;
   reg \$924 ;
   reg \$925 ;
-  reg [22:0] \$926 ;
-  reg [22:0] \$927 ;
+  reg \$926 ;
+  reg \$927 ;
   reg [22:0] \$928 ;
-  reg [4:0] \$929 ;
+  reg [22:0] \$929 ;
   wire [24:0] \$93 ;
-  reg \$930 ;
-  reg \$931 ;
+  reg [22:0] \$930 ;
+  reg [4:0] \$931 ;
   reg \$932 ;
   reg \$933 ;
-  reg [22:0] \$934 ;
-  reg [22:0] \$935 ;
+  reg \$934 ;
+  reg \$935 ;
   reg [22:0] \$936 ;
-  reg [4:0] \$937 ;
-  reg \$938 ;
-  reg \$939 ;
+  reg [22:0] \$937 ;
+  reg [22:0] \$938 ;
+  reg [4:0] \$939 ;
   wire [24:0] \$94 ;
   reg \$940 ;
   reg \$941 ;
-  reg [22:0] \$942 ;
-  reg [22:0] \$943 ;
+  reg \$942 ;
+  reg \$943 ;
   reg [22:0] \$944 ;
-  reg [4:0] \$945 ;
-  reg \$946 ;
-  reg \$947 ;
+  reg [22:0] \$945 ;
+  reg [22:0] \$946 ;
+  reg [4:0] \$947 ;
   reg \$948 ;
   reg \$949 ;
-  wire [12:0] \$95 ;
-  reg [22:0] \$950 ;
-  reg [22:0] \$951 ;
+  wire [24:0] \$95 ;
+  reg \$950 ;
+  reg \$951 ;
   reg [22:0] \$952 ;
-  reg [4:0] \$953 ;
-  reg \$954 ;
-  reg \$955 ;
+  reg [22:0] \$953 ;
+  reg [22:0] \$954 ;
+  reg [4:0] \$955 ;
   reg \$956 ;
   reg \$957 ;
-  reg [22:0] \$958 ;
-  reg [22:0] \$959 ;
-  wire [23:0] \$96 ;
+  reg \$958 ;
+  reg \$959 ;
+  wire [24:0] \$96 ;
   reg [22:0] \$960 ;
-  reg [4:0] \$961 ;
-  reg \$962 ;
-  reg \$963 ;
+  reg [22:0] \$961 ;
+  reg [22:0] \$962 ;
+  reg [4:0] \$963 ;
   reg \$964 ;
   reg \$965 ;
-  reg [22:0] \$966 ;
-  reg [22:0] \$967 ;
+  reg \$966 ;
+  reg \$967 ;
   reg [22:0] \$968 ;
-  reg [4:0] \$969 ;
-  wire [12:0] \$97 ;
-  reg \$970 ;
-  reg \$971 ;
+  reg [22:0] \$969 ;
+  wire [16:0] \$97 ;
+  reg [22:0] \$970 ;
+  reg [4:0] \$971 ;
   reg \$972 ;
   reg \$973 ;
-  reg [22:0] \$974 ;
-  reg [22:0] \$975 ;
+  reg \$974 ;
+  reg \$975 ;
   reg [22:0] \$976 ;
-  reg [4:0] \$977 ;
-  reg \$978 ;
-  reg \$979 ;
+  reg [22:0] \$977 ;
+  reg [22:0] \$978 ;
+  reg [4:0] \$979 ;
   wire [23:0] \$98 ;
   reg \$980 ;
   reg \$981 ;
-  reg [22:0] \$982 ;
-  reg [22:0] \$983 ;
+  reg \$982 ;
+  reg \$983 ;
   reg [22:0] \$984 ;
-  reg [4:0] \$985 ;
-  reg \$986 ;
-  reg \$987 ;
+  reg [22:0] \$985 ;
+  reg [22:0] \$986 ;
+  reg [4:0] \$987 ;
   reg \$988 ;
   reg \$989 ;
-  wire [23:0] \$99 ;
-  reg [22:0] \$990 ;
-  reg [22:0] \$991 ;
+  wire [16:0] \$99 ;
+  reg \$990 ;
+  reg \$991 ;
   reg [22:0] \$992 ;
-  reg [4:0] \$993 ;
-  reg \$994 ;
-  reg \$995 ;
+  reg [22:0] \$993 ;
+  reg [22:0] \$994 ;
+  reg [4:0] \$995 ;
   reg \$996 ;
   reg \$997 ;
-  reg [22:0] \$998 ;
-  reg [22:0] \$999 ;
+  reg \$998 ;
+  reg \$999 ;
   reg in_mode = 1'h0;
   reg in_ori = 1'h0;
   reg in_vld = 1'h0;
   reg signed [15:0] in_x = 16'h0000;
   reg signed [15:0] in_y = 16'h0000;
   reg signed [15:0] in_z = 16'h0000;
-  reg [4:0] mul_e = 5'h00;
+  wire [16:0] msr_a;
+  wire [16:0] msr_b;
+  reg msr_err = 1'h0;
+  reg [3:0] msr_j = 4'h0;
+  reg [3:0] msr_kc = 4'h0;
+  reg [3:0] msr_kh = 4'h0;
+  wire [16:0] msr_mag;
+  reg msr_mode = 1'h0;
+  reg msr_neg = 1'h0;
+  wire msr_negc;
+  reg msr_ori = 1'h0;
+  reg msr_vld = 1'h0;
+  reg signed [22:0] msr_x = 23'h000000;
+  reg signed [22:0] msr_y = 23'h000000;
+  reg signed [22:0] msr_z = 23'h000000;
   reg mul_err = 1'h0;
-  reg mul_mode = 1'h0;
   reg mul_ori = 1'h0;
+  reg [5:0] mul_t = 6'h00;
   reg mul_vld = 1'h0;
   reg signed [35:0] mul_x = 36'h000000000;
   reg signed [35:0] mul_y = 36'h000000000;
@@ -1351,13 +1374,8 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   reg [4:0] scl_e = 5'h00;
   reg [4:0] scl_er;
   reg scl_err = 1'h0;
-  wire [3:0] scl_j;
-  wire [3:0] scl_kc;
-  wire [3:0] scl_kh;
   reg signed [22:0] scl_lnj;
-  wire [16:0] scl_mag;
   reg scl_mode = 1'h0;
-  wire scl_neg;
   reg scl_ori = 1'h0;
   reg scl_vld = 1'h0;
   reg signed [22:0] scl_x = 23'h000000;
@@ -1369,1127 +1387,1161 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   assign \$1  = pre_dom_err ? 24'h000000 : pre_xr;
   assign \$2  = pre_dom_err ? 24'h000000 : pre_yr;
   assign \$3  = pre_dom_err ? 24'h000000 : pre_zr;
-  assign \$5  = ~ scl_err;
-  assign \$7  = ~ scl_mode;
-  assign \$8  = s00_pos ^ \$7 ;
-  assign \$9  = $signed(scl_x) + $signed(s00_xs);
-  assign \$10  = $signed(scl_x) - $signed(s00_xs);
-  assign \$11  = \$8  ? \$9  : \$10 ;
-  assign \$12  = $signed(scl_y) + $signed(s00_ys);
-  assign \$13  = $signed(scl_y) - $signed(s00_ys);
-  assign \$14  = s00_pos ? \$12  : \$13 ;
-  assign \$15  = scl_mode ? 17'h1193f : 17'h19220;
-  assign \$16  = $signed(scl_z) - $signed({ 1'h0, \$15  });
-  assign \$17  = scl_mode ? 17'h1193f : 17'h19220;
-  assign \$18  = $signed(scl_z) + $signed({ 1'h0, \$17  });
-  assign \$19  = s00_pos ? \$16  : \$18 ;
-  assign \$21  = ~ s00_err;
-  assign \$23  = ~ s00_mode;
-  assign \$24  = s01_pos ^ \$23 ;
-  assign \$25  = $signed(s00_x) + $signed(s01_xs);
-  assign \$26  = $signed(s00_x) - $signed(s01_xs);
-  assign \$27  = \$24  ? \$25  : \$26 ;
-  assign \$28  = $signed(s00_y) + $signed(s01_ys);
-  assign \$29  = $signed(s00_y) - $signed(s01_ys);
-  assign \$30  = s01_pos ? \$28  : \$29 ;
-  assign \$31  = s00_mode ? 16'h82c5 : 16'hed63;
-  assign \$32  = $signed(s00_z) - $signed({ 1'h0, \$31  });
-  assign \$33  = s00_mode ? 16'h82c5 : 16'hed63;
-  assign \$34  = $signed(s00_z) + $signed({ 1'h0, \$33  });
-  assign \$35  = s01_pos ? \$32  : \$34 ;
-  assign \$37  = ~ s01_err;
-  assign \$39  = ~ s01_mode;
-  assign \$40  = s02_pos ^ \$39 ;
-  assign \$41  = $signed(s01_x) + $signed(s02_xs);
-  assign \$42  = $signed(s01_x) - $signed(s02_xs);
-  assign \$43  = \$40  ? \$41  : \$42 ;
-  assign \$44  = $signed(s01_y) + $signed(s02_ys);
-  assign \$45  = $signed(s01_y) - $signed(s02_ys);
-  assign \$46  = s02_pos ? \$44  : \$45 ;
-  assign \$47  = s01_mode ? 15'h4056 : 15'h7d6e;
-  assign \$48  = $signed(s01_z) - $signed({ 1'h0, \$47  });
-  assign \$49  = s01_mode ? 15'h4056 : 15'h7d6e;
-  assign \$50  = $signed(s01_z) + $signed({ 1'h0, \$49  });
-  assign \$51  = s02_pos ? \$48  : \$50 ;
-  assign \$53  = ~ s02_err;
-  assign \$55  = ~ s02_mode;
-  assign \$56  = s03_pos ^ \$55 ;
-  assign \$57  = $signed(s02_x) + $signed(s03_xs);
-  assign \$58  = $signed(s02_x) - $signed(s03_xs);
-  assign \$59  = \$56  ? \$57  : \$58 ;
-  assign \$60  = $signed(s02_y) + $signed(s03_ys);
-  assign \$61  = $signed(s02_y) - $signed(s03_ys);
-  assign \$62  = s03_pos ? \$60  : \$61 ;
-  assign \$63  = s02_mode ? 14'h200b : 14'h3fab;
-  assign \$64  = $signed(s02_z) - $signed({ 1'h0, \$63  });
-  assign \$65  = s02_mode ? 14'h200b : 14'h3fab;
-  assign \$66  = $signed(s02_z) + $signed({ 1'h0, \$65  });
-  assign \$67  = s03_pos ? \$64  : \$66 ;
-  assign \$69  = ~ s03_err;
-  assign \$71  = ~ s03_mode;
-  assign \$72  = s04_pos ^ \$71 ;
-  assign \$73  = $signed(s03_x) + $signed(s04_xs);
-  assign \$74  = $signed(s03_x) - $signed(s04_xs);
-  assign \$75  = \$72  ? \$73  : \$74 ;
-  assign \$76  = $signed(s03_y) + $signed(s04_ys);
-  assign \$77  = $signed(s03_y) - $signed(s04_ys);
-  assign \$78  = s04_pos ? \$76  : \$77 ;
-  assign \$79  = s03_mode ? 14'h200b : 14'h1ff5;
-  assign \$80  = $signed(s03_z) - $signed({ 1'h0, \$79  });
-  assign \$81  = s03_mode ? 14'h200b : 14'h1ff5;
-  assign \$82  = $signed(s03_z) + $signed({ 1'h0, \$81  });
-  assign \$83  = s04_pos ? \$80  : \$82 ;
-  assign \$85  = ~ s04_err;
-  assign \$87  = ~ s04_mode;
-  assign \$88  = s05_pos ^ \$87 ;
-  assign \$89  = $signed(s04_x) + $signed(s05_xs);
-  assign \$90  = $signed(s04_x) - $signed(s05_xs);
-  assign \$91  = \$88  ? \$89  : \$90 ;
-  assign \$92  = $signed(s04_y) + $signed(s05_ys);
-  assign \$93  = $signed(s04_y) - $signed(s05_ys);
-  assign \$94  = s05_pos ? \$92  : \$93 ;
-  assign \$95  = s04_mode ? 13'h1001 : 13'h0fff;
-  assign \$96  = $signed(s04_z) - $signed({ 1'h0, \$95  });
-  assign \$97  = s04_mode ? 13'h1001 : 13'h0fff;
-  assign \$98  = $signed(s04_z) + $signed({ 1'h0, \$97  });
-  assign \$99  = s05_pos ? \$96  : \$98 ;
-  assign \$101  = ~ s05_err;
-  assign \$103  = ~ s05_mode;
-  assign \$104  = s06_pos ^ \$103 ;
-  assign \$105  = $signed(s05_x) + $signed(s06_xs);
-  assign \$106  = $signed(s05_x) - $signed(s06_xs);
-  assign \$107  = \$104  ? \$105  : \$106 ;
-  assign \$108  = $signed(s05_y) + $signed(s06_ys);
-  assign \$109  = $signed(s05_y) - $signed(s06_ys);
-  assign \$110  = s06_pos ? \$108  : \$109 ;
-  assign \$112  = $signed(s05_z) - $signed(13'h0800);
-  assign \$114  = $signed(s05_z) + $signed(13'h0800);
-  assign \$115  = s06_pos ? \$112  : \$114 ;
-  assign \$117  = ~ s06_err;
-  assign \$119  = ~ s06_mode;
-  assign \$120  = s07_pos ^ \$119 ;
-  assign \$121  = $signed(s06_x) + $signed(s07_xs);
-  assign \$122  = $signed(s06_x) - $signed(s07_xs);
-  assign \$123  = \$120  ? \$121  : \$122 ;
-  assign \$124  = $signed(s06_y) + $signed(s07_ys);
-  assign \$125  = $signed(s06_y) - $signed(s07_ys);
-  assign \$126  = s07_pos ? \$124  : \$125 ;
-  assign \$128  = $signed(s06_z) - $signed(12'h400);
-  assign \$130  = $signed(s06_z) + $signed(12'h400);
-  assign \$131  = s07_pos ? \$128  : \$130 ;
-  assign \$133  = ~ s07_err;
-  assign \$135  = ~ s07_mode;
-  assign \$136  = s08_pos ^ \$135 ;
-  assign \$137  = $signed(s07_x) + $signed(s08_xs);
-  assign \$138  = $signed(s07_x) - $signed(s08_xs);
-  assign \$139  = \$136  ? \$137  : \$138 ;
-  assign \$140  = $signed(s07_y) + $signed(s08_ys);
-  assign \$141  = $signed(s07_y) - $signed(s08_ys);
-  assign \$142  = s08_pos ? \$140  : \$141 ;
-  assign \$144  = $signed(s07_z) - $signed(11'h200);
-  assign \$146  = $signed(s07_z) + $signed(11'h200);
-  assign \$147  = s08_pos ? \$144  : \$146 ;
-  assign \$149  = ~ s08_err;
-  assign \$151  = ~ s08_mode;
-  assign \$152  = s09_pos ^ \$151 ;
-  assign \$153  = $signed(s08_x) + $signed(s09_xs);
-  assign \$154  = $signed(s08_x) - $signed(s09_xs);
-  assign \$155  = \$152  ? \$153  : \$154 ;
-  assign \$156  = $signed(s08_y) + $signed(s09_ys);
-  assign \$157  = $signed(s08_y) - $signed(s09_ys);
-  assign \$158  = s09_pos ? \$156  : \$157 ;
-  assign \$160  = $signed(s08_z) - $signed(10'h100);
-  assign \$162  = $signed(s08_z) + $signed(10'h100);
-  assign \$163  = s09_pos ? \$160  : \$162 ;
-  assign \$165  = ~ s09_err;
-  assign \$167  = ~ s09_mode;
-  assign \$168  = s10_pos ^ \$167 ;
-  assign \$169  = $signed(s09_x) + $signed(s10_xs);
-  assign \$170  = $signed(s09_x) - $signed(s10_xs);
-  assign \$171  = \$168  ? \$169  : \$170 ;
-  assign \$172  = $signed(s09_y) + $signed(s10_ys);
-  assign \$173  = $signed(s09_y) - $signed(s10_ys);
-  assign \$174  = s10_pos ? \$172  : \$173 ;
-  assign \$176  = $signed(s09_z) - $signed(9'h080);
-  assign \$178  = $signed(s09_z) + $signed(9'h080);
-  assign \$179  = s10_pos ? \$176  : \$178 ;
-  assign \$181  = ~ s10_err;
-  assign \$183  = ~ s10_mode;
-  assign \$184  = s11_pos ^ \$183 ;
-  assign \$185  = $signed(s10_x) + $signed(s11_xs);
-  assign \$186  = $signed(s10_x) - $signed(s11_xs);
-  assign \$187  = \$184  ? \$185  : \$186 ;
-  assign \$188  = $signed(s10_y) + $signed(s11_ys);
-  assign \$189  = $signed(s10_y) - $signed(s11_ys);
-  assign \$190  = s11_pos ? \$188  : \$189 ;
-  assign \$192  = $signed(s10_z) - $signed(8'h40);
-  assign \$194  = $signed(s10_z) + $signed(8'h40);
-  assign \$195  = s11_pos ? \$192  : \$194 ;
-  assign \$197  = ~ s11_err;
-  assign \$199  = ~ s11_mode;
-  assign \$200  = s12_pos ^ \$199 ;
-  assign \$201  = $signed(s11_x) + $signed(s12_xs);
-  assign \$202  = $signed(s11_x) - $signed(s12_xs);
-  assign \$203  = \$200  ? \$201  : \$202 ;
-  assign \$204  = $signed(s11_y) + $signed(s12_ys);
-  assign \$205  = $signed(s11_y) - $signed(s12_ys);
-  assign \$206  = s12_pos ? \$204  : \$205 ;
-  assign \$208  = $signed(s11_z) - $signed(7'h20);
-  assign \$210  = $signed(s11_z) + $signed(7'h20);
-  assign \$211  = s12_pos ? \$208  : \$210 ;
-  assign \$213  = ~ s12_err;
-  assign \$215  = ~ s12_mode;
-  assign \$216  = s13_pos ^ \$215 ;
-  assign \$217  = $signed(s12_x) + $signed(s13_xs);
-  assign \$218  = $signed(s12_x) - $signed(s13_xs);
-  assign \$219  = \$216  ? \$217  : \$218 ;
-  assign \$220  = $signed(s12_y) + $signed(s13_ys);
-  assign \$221  = $signed(s12_y) - $signed(s13_ys);
-  assign \$222  = s13_pos ? \$220  : \$221 ;
-  assign \$224  = $signed(s12_z) - $signed(6'h10);
-  assign \$226  = $signed(s12_z) + $signed(6'h10);
-  assign \$227  = s13_pos ? \$224  : \$226 ;
-  assign \$229  = ~ s13_err;
-  assign \$231  = ~ s13_mode;
-  assign \$232  = s14_pos ^ \$231 ;
-  assign \$233  = $signed(s13_x) + $signed(s14_xs);
-  assign \$234  = $signed(s13_x) - $signed(s14_xs);
-  assign \$235  = \$232  ? \$233  : \$234 ;
-  assign \$236  = $signed(s13_y) + $signed(s14_ys);
-  assign \$237  = $signed(s13_y) - $signed(s14_ys);
-  assign \$238  = s14_pos ? \$236  : \$237 ;
-  assign \$239  = s13_mode ? 5'h10 : 5'h08;
-  assign \$240  = $signed(s13_z) - $signed({ 1'h0, \$239  });
-  assign \$241  = s13_mode ? 5'h10 : 5'h08;
-  assign \$242  = $signed(s13_z) + $signed({ 1'h0, \$241  });
-  assign \$243  = s14_pos ? \$240  : \$242 ;
-  assign \$245  = ~ s14_err;
-  assign \$247  = ~ s14_mode;
-  assign \$248  = s15_pos ^ \$247 ;
-  assign \$249  = $signed(s14_x) + $signed(s15_xs);
-  assign \$250  = $signed(s14_x) - $signed(s15_xs);
-  assign \$251  = \$248  ? \$249  : \$250 ;
-  assign \$252  = $signed(s14_y) + $signed(s15_ys);
-  assign \$253  = $signed(s14_y) - $signed(s15_ys);
-  assign \$254  = s15_pos ? \$252  : \$253 ;
-  assign \$255  = s14_mode ? 4'h8 : 4'h4;
-  assign \$256  = $signed(s14_z) - $signed({ 1'h0, \$255  });
-  assign \$257  = s14_mode ? 4'h8 : 4'h4;
-  assign \$258  = $signed(s14_z) + $signed({ 1'h0, \$257  });
-  assign \$259  = s15_pos ? \$256  : \$258 ;
-  assign \$261  = ~ s15_err;
-  assign \$263  = ~ s15_mode;
-  assign \$264  = s16_pos ^ \$263 ;
-  assign \$265  = $signed(s15_x) + $signed(s16_xs);
-  assign \$266  = $signed(s15_x) - $signed(s16_xs);
-  assign \$267  = \$264  ? \$265  : \$266 ;
-  assign \$268  = $signed(s15_y) + $signed(s16_ys);
-  assign \$269  = $signed(s15_y) - $signed(s16_ys);
-  assign \$270  = s16_pos ? \$268  : \$269 ;
-  assign \$271  = s15_mode ? 3'h4 : 3'h2;
-  assign \$272  = $signed(s15_z) - $signed({ 1'h0, \$271  });
-  assign \$273  = s15_mode ? 3'h4 : 3'h2;
-  assign \$274  = $signed(s15_z) + $signed({ 1'h0, \$273  });
-  assign \$275  = s16_pos ? \$272  : \$274 ;
-  assign \$277  = ~ s16_err;
-  assign \$279  = ~ s16_mode;
-  assign \$280  = s17_pos ^ \$279 ;
-  assign \$281  = $signed(s16_x) + $signed(s17_xs);
-  assign \$282  = $signed(s16_x) - $signed(s17_xs);
-  assign \$283  = \$280  ? \$281  : \$282 ;
-  assign \$284  = $signed(s16_y) + $signed(s17_ys);
-  assign \$285  = $signed(s16_y) - $signed(s17_ys);
-  assign \$286  = s17_pos ? \$284  : \$285 ;
-  assign \$287  = s16_mode ? 2'h2 : 2'h1;
-  assign \$288  = $signed(s16_z) - $signed({ 1'h0, \$287  });
-  assign \$289  = s16_mode ? 2'h2 : 2'h1;
-  assign \$290  = $signed(s16_z) + $signed({ 1'h0, \$289  });
-  assign \$291  = s17_pos ? \$288  : \$290 ;
-  assign \$292  = s17_mode ? 1'h1 : 1'h0;
-  assign \$293  = ~ s17_err;
-  assign \$294  = \$292  & \$293 ;
-  assign \$295  = ~ s17_mode;
-  assign \$296  = s18_pos ^ \$295 ;
-  assign \$297  = $signed(s17_x) + $signed(s18_xs);
-  assign \$298  = $signed(s17_x) - $signed(s18_xs);
-  assign \$299  = \$296  ? \$297  : \$298 ;
-  assign \$300  = $signed(s17_y) + $signed(s18_ys);
-  assign \$301  = $signed(s17_y) - $signed(s18_ys);
-  assign \$302  = s18_pos ? \$300  : \$301 ;
-  assign \$303  = s17_mode ? 1'h1 : 1'h0;
-  assign \$304  = $signed(s17_z) - $signed({ 1'h0, \$303  });
-  assign \$305  = s17_mode ? 1'h1 : 1'h0;
-  assign \$306  = $signed(s17_z) + $signed({ 1'h0, \$305  });
-  assign \$307  = s18_pos ? \$304  : \$306 ;
-  assign \$308  = $signed(norm_opx) * $signed(norm_coef);
-  assign \$309  = $signed(norm_opy) * $signed(norm_coef);
-  assign \$310  = s18_err | norm_ovx;
-  assign \$311  = \$310  | norm_ovy;
-  assign \$312  = mul_err | norm_sat;
-  assign \$313  = mul_vld & \$312 ;
-  assign \$314  = $signed(in_y) < $signed(1'h0);
-  assign \$315  = - $signed(in_y);
-  assign \$316  = \$314  ? \$315  : { in_y[15], in_y };
-  assign \$317  = $signed(in_z) > $signed(15'h3244);
-  assign \$318  = $signed(in_z) < $signed(15'h4dbc);
-  assign \$319  = \$317  | \$318 ;
-  assign \$320  = ! in_x;
-  assign \$321  = ! in_y;
-  assign \$322  = \$320  & \$321 ;
-  assign \$323  = $signed(in_z) > $signed(14'h11e4);
-  assign \$324  = $signed(in_z) < $signed(14'h2e1c);
-  assign \$325  = \$323  | \$324 ;
-  assign \$326  = $signed(in_x) <= $signed(1'h0);
-  assign \$327  = $signed({ 1'h0, \$316 [15:0] }) >= $signed(in_x);
-  assign \$328  = \$326  | \$327 ;
-  assign \$333  = $signed(\$332 ) > $signed(19'h3243f);
-  assign \$335  = $signed(\$334 ) < $signed(19'h4dbc1);
-  assign \$337  = - $signed(\$336 );
-  assign \$340  = $signed(\$339 ) - $signed(19'h3243f);
-  assign \$343  = - $signed(\$342 );
-  assign \$345  = $signed(\$344 ) + $signed(19'h3243f);
-  assign \$347  = $signed(in_x) < $signed(1'h0);
-  assign \$348  = $signed(in_y) >= $signed(1'h0);
-  assign \$349  = - $signed(in_x);
-  assign \$351  = $signed(\$350 ) + $signed(19'h3243f);
-  assign \$352  = - $signed(in_y);
-  assign \$354  = $signed(\$353 ) - $signed(19'h3243f);
-  assign \$358  = $signed(in_x) + $signed(in_y);
-  assign \$359  = $signed(in_x) - $signed(in_y);
-  assign \$361  = $signed(pre_x) < $signed(1'h0);
-  assign \$362  = - $signed(pre_x);
-  assign \$363  = \$361  ? \$362  : { pre_x[22], pre_x };
-  assign \$364  = $signed(pre_y) < $signed(1'h0);
-  assign \$365  = - $signed(pre_y);
-  assign \$366  = \$364  ? \$365  : { pre_y[22], pre_y };
-  assign \$367  = \$363  | \$366 ;
-  assign \$368  = \$367 [16:0] < 15'h4000;
-  assign \$369  = 1'h0 + \$368 ;
-  assign \$370  = \$367 [16:0] < 14'h2000;
-  assign \$371  = \$369  + \$370 ;
-  assign \$372  = \$367 [16:0] < 13'h1000;
-  assign \$373  = \$371  + \$372 ;
-  assign \$374  = \$367 [16:0] < 12'h800;
-  assign \$375  = \$373  + \$374 ;
-  assign \$376  = \$367 [16:0] < 11'h400;
-  assign \$377  = \$375  + \$376 ;
-  assign \$378  = \$367 [16:0] < 10'h200;
-  assign \$379  = \$377  + \$378 ;
-  assign \$380  = \$367 [16:0] < 9'h100;
-  assign \$381  = \$379  + \$380 ;
-  assign \$382  = \$367 [16:0] < 8'h80;
-  assign \$383  = \$381  + \$382 ;
-  assign \$384  = \$367 [16:0] < 7'h40;
-  assign \$385  = \$383  + \$384 ;
-  assign \$386  = \$367 [16:0] < 6'h20;
-  assign \$387  = \$385  + \$386 ;
-  assign \$388  = \$367 [16:0] < 5'h10;
-  assign \$389  = \$387  + \$388 ;
-  assign \$390  = \$367 [16:0] < 4'h8;
-  assign \$391  = \$389  + \$390 ;
-  assign \$392  = \$367 [16:0] < 3'h4;
-  assign \$393  = \$391  + \$392 ;
-  assign \$394  = \$367 [16:0] < 2'h2;
-  assign \$395  = \$393  + \$394 ;
-  assign scl_neg = $signed(pre_y) > $signed(pre_x);
-  assign \$396  = scl_neg ? pre_x : pre_y;
-  assign \$397  = scl_neg ? pre_y : pre_x;
-  assign \$399  = \$398  <= \$397 [16:0];
-  assign \$400  = 1'h0 + \$399 ;
-  assign \$402  = \$401  <= \$397 [16:0];
-  assign \$403  = \$400  + \$402 ;
-  assign \$405  = \$404  <= \$397 [16:0];
-  assign \$406  = \$403  + \$405 ;
-  assign \$408  = \$407  <= \$397 [16:0];
-  assign \$409  = \$406  + \$408 ;
-  assign \$411  = \$410  <= \$397 [16:0];
-  assign \$412  = \$409  + \$411 ;
-  assign \$414  = \$413  <= \$397 [16:0];
-  assign \$415  = \$412  + \$414 ;
-  assign \$417  = \$416  <= \$397 [16:0];
-  assign \$418  = \$415  + \$417 ;
-  assign \$420  = \$419  <= \$397 [16:0];
-  assign \$421  = \$418  + \$420 ;
-  assign \$423  = \$422  <= \$397 [16:0];
-  assign \$424  = \$421  + \$423 ;
-  assign \$425  = \$397 [16:0] < 16'h8000;
-  assign \$426  = 1'h0 + \$425 ;
-  assign \$427  = \$397 [16:0] < 15'h4000;
-  assign \$428  = \$426  + \$427 ;
-  assign \$429  = \$397 [16:0] < 14'h2000;
-  assign \$430  = \$428  + \$429 ;
-  assign \$431  = \$397 [16:0] < 13'h1000;
-  assign \$432  = \$430  + \$431 ;
-  assign \$433  = \$397 [16:0] < 12'h800;
-  assign \$434  = \$432  + \$433 ;
-  assign \$435  = \$397 [16:0] < 11'h400;
-  assign \$436  = \$434  + \$435 ;
-  assign \$437  = \$397 [16:0] < 10'h200;
-  assign \$438  = \$436  + \$437 ;
-  assign \$439  = \$397 [16:0] < 9'h100;
-  assign \$440  = \$438  + \$439 ;
-  assign \$441  = \$397 [16:0] < 8'h80;
-  assign \$442  = \$440  + \$441 ;
-  assign \$443  = \$397 [16:0] < 7'h40;
-  assign \$444  = \$442  + \$443 ;
-  assign \$445  = \$397 [16:0] < 6'h20;
-  assign \$446  = \$444  + \$445 ;
-  assign \$447  = \$397 [16:0] < 5'h10;
-  assign \$448  = \$446  + \$447 ;
-  assign \$449  = \$397 [16:0] < 4'h8;
-  assign \$450  = \$448  + \$449 ;
-  assign \$451  = \$397 [16:0] < 3'h4;
-  assign \$452  = \$450  + \$451 ;
-  assign \$453  = \$397 [16:0] < 2'h2;
-  assign \$454  = \$452  + \$453 ;
-  assign \$455  = 2'h2 * \$424 [3:0];
-  assign \$456  = \$396 [16:0] << \$455 ;
-  assign \$457  = ~ pre_mode;
-  assign \$458  = pre_ori & \$457 ;
-  assign \$459  = ~ pre_err;
-  assign \$460  = \$458  & \$459 ;
-  assign \$461  = \$395 [3:0] + 3'h5;
-  assign \$462  = $signed(pre_x) << \$461 ;
-  assign \$463  = \$395 [3:0] + 3'h5;
-  assign \$464  = $signed(pre_y) << \$463 ;
-  assign \$465  = pre_ori & pre_mode;
-  assign \$466  = ~ pre_err;
-  assign \$467  = \$465  & \$466 ;
-  assign \$468  = \$397 [16:0] + \$456 [16:0];
-  assign \$469  = \$454 [3:0] + 3'h5;
-  assign \$470  = \$468  << \$469 ;
-  assign \$471  = \$456 [16:0] - \$397 [16:0];
-  assign \$472  = \$397 [16:0] - \$456 [16:0];
-  assign \$473  = scl_neg ? \$471  : \$472 ;
-  assign \$474  = \$454 [3:0] + 3'h5;
-  assign \$475  = $signed(\$473 ) << \$474 ;
-  assign \$476  = $signed(pre_z) - $signed(scl_lnj);
-  assign \$477  = $signed(pre_z) + $signed(scl_lnj);
-  assign \$478  = scl_neg ? \$476  : \$477 ;
-  assign \$479  = \$424 [3:0] + \$454 [3:0];
-  assign \$480  = $signed(scl_y) + $signed(2'h1);
-  assign s00_xs = scl_mode ? \$481  : { scl_y[22], scl_y };
-  assign \$482  = $signed(scl_x) + $signed(2'h1);
-  assign s00_ys = scl_mode ? \$483  : { scl_x[22], scl_x };
-  assign \$484  = $signed(scl_y) < $signed(1'h0);
-  assign \$485  = $signed(scl_z) >= $signed(1'h0);
-  assign s00_pos = scl_ori ? \$484  : \$485 ;
-  assign \$486  = $signed(s00_y) + $signed(3'h2);
-  assign \$488  = $signed(s00_y) + $signed(2'h1);
-  assign s01_xs = s00_mode ? \$487  : \$489 ;
-  assign \$490  = $signed(s00_x) + $signed(3'h2);
-  assign \$492  = $signed(s00_x) + $signed(2'h1);
-  assign s01_ys = s00_mode ? \$491  : \$493 ;
-  assign \$494  = $signed(s00_y) < $signed(1'h0);
-  assign \$495  = $signed(s00_z) >= $signed(1'h0);
-  assign s01_pos = s00_ori ? \$494  : \$495 ;
-  assign \$496  = $signed(s01_y) + $signed(4'h4);
-  assign \$498  = $signed(s01_y) + $signed(3'h2);
-  assign s02_xs = s01_mode ? \$497  : \$499 ;
-  assign \$500  = $signed(s01_x) + $signed(4'h4);
-  assign \$502  = $signed(s01_x) + $signed(3'h2);
-  assign s02_ys = s01_mode ? \$501  : \$503 ;
-  assign \$504  = $signed(s01_y) < $signed(1'h0);
-  assign \$505  = $signed(s01_z) >= $signed(1'h0);
-  assign s02_pos = s01_ori ? \$504  : \$505 ;
-  assign \$506  = $signed(s02_y) + $signed(5'h08);
-  assign \$508  = $signed(s02_y) + $signed(4'h4);
-  assign s03_xs = s02_mode ? \$507  : \$509 ;
-  assign \$510  = $signed(s02_x) + $signed(5'h08);
-  assign \$512  = $signed(s02_x) + $signed(4'h4);
-  assign s03_ys = s02_mode ? \$511  : \$513 ;
-  assign \$514  = $signed(s02_y) < $signed(1'h0);
-  assign \$515  = $signed(s02_z) >= $signed(1'h0);
-  assign s03_pos = s02_ori ? \$514  : \$515 ;
-  assign \$516  = $signed(s03_y) + $signed(5'h08);
-  assign \$518  = $signed(s03_y) + $signed(5'h08);
-  assign s04_xs = s03_mode ? \$517  : \$519 ;
-  assign \$520  = $signed(s03_x) + $signed(5'h08);
-  assign \$522  = $signed(s03_x) + $signed(5'h08);
-  assign s04_ys = s03_mode ? \$521  : \$523 ;
-  assign \$524  = $signed(s03_y) < $signed(1'h0);
-  assign \$525  = $signed(s03_z) >= $signed(1'h0);
-  assign s04_pos = s03_ori ? \$524  : \$525 ;
-  assign \$526  = $signed(s04_y) + $signed(6'h10);
-  assign \$528  = $signed(s04_y) + $signed(6'h10);
-  assign s05_xs = s04_mode ? \$527  : \$529 ;
-  assign \$530  = $signed(s04_x) + $signed(6'h10);
-  assign \$532  = $signed(s04_x) + $signed(6'h10);
-  assign s05_ys = s04_mode ? \$531  : \$533 ;
-  assign \$534  = $signed(s04_y) < $signed(1'h0);
-  assign \$535  = $signed(s04_z) >= $signed(1'h0);
-  assign s05_pos = s04_ori ? \$534  : \$535 ;
-  assign \$536  = $signed(s05_y) + $signed(7'h20);
-  assign \$538  = $signed(s05_y) + $signed(7'h20);
-  assign s06_xs = s05_mode ? \$537  : \$539 ;
-  assign \$540  = $signed(s05_x) + $signed(7'h20);
-  assign \$542  = $signed(s05_x) + $signed(7'h20);
-  assign s06_ys = s05_mode ? \$541  : \$543 ;
-  assign \$544  = $signed(s05_y) < $signed(1'h0);
-  assign \$545  = $signed(s05_z) >= $signed(1'h0);
-  assign s06_pos = s05_ori ? \$544  : \$545 ;
-  assign \$546  = $signed(s06_y) + $signed(8'h40);
-  assign \$548  = $signed(s06_y) + $signed(8'h40);
-  assign s07_xs = s06_mode ? \$547  : \$549 ;
-  assign \$550  = $signed(s06_x) + $signed(8'h40);
-  assign \$552  = $signed(s06_x) + $signed(8'h40);
-  assign s07_ys = s06_mode ? \$551  : \$553 ;
-  assign \$554  = $signed(s06_y) < $signed(1'h0);
-  assign \$555  = $signed(s06_z) >= $signed(1'h0);
-  assign s07_pos = s06_ori ? \$554  : \$555 ;
-  assign \$556  = $signed(s07_y) + $signed(9'h080);
-  assign \$558  = $signed(s07_y) + $signed(9'h080);
-  assign s08_xs = s07_mode ? \$557  : \$559 ;
-  assign \$560  = $signed(s07_x) + $signed(9'h080);
-  assign \$562  = $signed(s07_x) + $signed(9'h080);
-  assign s08_ys = s07_mode ? \$561  : \$563 ;
-  assign \$564  = $signed(s07_y) < $signed(1'h0);
-  assign \$565  = $signed(s07_z) >= $signed(1'h0);
-  assign s08_pos = s07_ori ? \$564  : \$565 ;
-  assign \$566  = $signed(s08_y) + $signed(10'h100);
-  assign \$568  = $signed(s08_y) + $signed(10'h100);
-  assign s09_xs = s08_mode ? \$567  : \$569 ;
-  assign \$570  = $signed(s08_x) + $signed(10'h100);
-  assign \$572  = $signed(s08_x) + $signed(10'h100);
-  assign s09_ys = s08_mode ? \$571  : \$573 ;
-  assign \$574  = $signed(s08_y) < $signed(1'h0);
-  assign \$575  = $signed(s08_z) >= $signed(1'h0);
-  assign s09_pos = s08_ori ? \$574  : \$575 ;
-  assign \$576  = $signed(s09_y) + $signed(11'h200);
-  assign \$578  = $signed(s09_y) + $signed(11'h200);
-  assign s10_xs = s09_mode ? \$577  : \$579 ;
-  assign \$580  = $signed(s09_x) + $signed(11'h200);
-  assign \$582  = $signed(s09_x) + $signed(11'h200);
-  assign s10_ys = s09_mode ? \$581  : \$583 ;
-  assign \$584  = $signed(s09_y) < $signed(1'h0);
-  assign \$585  = $signed(s09_z) >= $signed(1'h0);
-  assign s10_pos = s09_ori ? \$584  : \$585 ;
-  assign \$586  = $signed(s10_y) + $signed(12'h400);
-  assign \$588  = $signed(s10_y) + $signed(12'h400);
-  assign s11_xs = s10_mode ? \$587  : \$589 ;
-  assign \$590  = $signed(s10_x) + $signed(12'h400);
-  assign \$592  = $signed(s10_x) + $signed(12'h400);
-  assign s11_ys = s10_mode ? \$591  : \$593 ;
-  assign \$594  = $signed(s10_y) < $signed(1'h0);
-  assign \$595  = $signed(s10_z) >= $signed(1'h0);
-  assign s11_pos = s10_ori ? \$594  : \$595 ;
-  assign \$596  = $signed(s11_y) + $signed(13'h0800);
-  assign \$598  = $signed(s11_y) + $signed(13'h0800);
-  assign s12_xs = s11_mode ? \$597  : \$599 ;
-  assign \$600  = $signed(s11_x) + $signed(13'h0800);
-  assign \$602  = $signed(s11_x) + $signed(13'h0800);
-  assign s12_ys = s11_mode ? \$601  : \$603 ;
-  assign \$604  = $signed(s11_y) < $signed(1'h0);
-  assign \$605  = $signed(s11_z) >= $signed(1'h0);
-  assign s12_pos = s11_ori ? \$604  : \$605 ;
-  assign \$606  = $signed(s12_y) + $signed(14'h1000);
-  assign \$608  = $signed(s12_y) + $signed(14'h1000);
-  assign s13_xs = s12_mode ? \$607  : \$609 ;
-  assign \$610  = $signed(s12_x) + $signed(14'h1000);
-  assign \$612  = $signed(s12_x) + $signed(14'h1000);
-  assign s13_ys = s12_mode ? \$611  : \$613 ;
-  assign \$614  = $signed(s12_y) < $signed(1'h0);
-  assign \$615  = $signed(s12_z) >= $signed(1'h0);
-  assign s13_pos = s12_ori ? \$614  : \$615 ;
-  assign \$616  = $signed(s13_y) + $signed(14'h1000);
-  assign \$618  = $signed(s13_y) + $signed(15'h2000);
-  assign s14_xs = s13_mode ? \$617  : \$619 ;
-  assign \$620  = $signed(s13_x) + $signed(14'h1000);
-  assign \$622  = $signed(s13_x) + $signed(15'h2000);
-  assign s14_ys = s13_mode ? \$621  : \$623 ;
-  assign \$624  = $signed(s13_y) < $signed(1'h0);
-  assign \$625  = $signed(s13_z) >= $signed(1'h0);
-  assign s14_pos = s13_ori ? \$624  : \$625 ;
-  assign \$626  = $signed(s14_y) + $signed(15'h2000);
-  assign \$628  = $signed(s14_y) + $signed(16'h4000);
-  assign s15_xs = s14_mode ? \$627  : \$629 ;
-  assign \$630  = $signed(s14_x) + $signed(15'h2000);
-  assign \$632  = $signed(s14_x) + $signed(16'h4000);
-  assign s15_ys = s14_mode ? \$631  : \$633 ;
-  assign \$634  = $signed(s14_y) < $signed(1'h0);
-  assign \$635  = $signed(s14_z) >= $signed(1'h0);
-  assign s15_pos = s14_ori ? \$634  : \$635 ;
-  assign \$636  = $signed(s15_y) + $signed(16'h4000);
-  assign \$638  = $signed(s15_y) + $signed(17'h08000);
-  assign s16_xs = s15_mode ? \$637  : \$639 ;
-  assign \$640  = $signed(s15_x) + $signed(16'h4000);
-  assign \$642  = $signed(s15_x) + $signed(17'h08000);
-  assign s16_ys = s15_mode ? \$641  : \$643 ;
-  assign \$644  = $signed(s15_y) < $signed(1'h0);
-  assign \$645  = $signed(s15_z) >= $signed(1'h0);
-  assign s16_pos = s15_ori ? \$644  : \$645 ;
-  assign \$646  = $signed(s16_y) + $signed(17'h08000);
-  assign \$648  = $signed(s16_y) + $signed(18'h10000);
-  assign s17_xs = s16_mode ? \$647  : \$649 ;
-  assign \$650  = $signed(s16_x) + $signed(17'h08000);
-  assign \$652  = $signed(s16_x) + $signed(18'h10000);
-  assign s17_ys = s16_mode ? \$651  : \$653 ;
-  assign \$654  = $signed(s16_y) < $signed(1'h0);
-  assign \$655  = $signed(s16_z) >= $signed(1'h0);
-  assign s17_pos = s16_ori ? \$654  : \$655 ;
-  assign \$656  = $signed(s17_y) + $signed(18'h10000);
-  assign s18_xs = s17_mode ? \$657  : 24'h000000;
-  assign \$658  = $signed(s17_x) + $signed(18'h10000);
-  assign s18_ys = s17_mode ? \$659  : 24'h000000;
-  assign \$660  = $signed(s17_y) < $signed(1'h0);
-  assign \$661  = $signed(s17_z) >= $signed(1'h0);
-  assign s18_pos = s17_ori ? \$660  : \$661 ;
-  assign \$662  = $signed(s18_x) + $signed(5'h08);
-  assign \$664  = $signed(\$663 ) > $signed(18'h1ffff);
-  assign \$665  = $signed(s18_x) + $signed(5'h08);
-  assign \$667  = $signed(\$666 ) < $signed(18'h20000);
-  assign \$668  = $signed(s18_x) + $signed(5'h08);
-  assign \$670  = \$667  ? 24'hfe0000 : \$669 ;
-  assign \$671  = \$664  ? 24'h01ffff : \$670 ;
-  assign \$672  = $signed(s18_x) + $signed(5'h08);
-  assign \$674  = $signed(\$673 ) > $signed(18'h1ffff);
-  assign \$675  = $signed(s18_x) + $signed(5'h08);
-  assign \$677  = $signed(\$676 ) < $signed(18'h20000);
-  assign \$678  = \$674  | \$677 ;
-  assign \$679  = $signed(s18_y) + $signed(5'h08);
-  assign \$681  = $signed(\$680 ) > $signed(18'h1ffff);
-  assign \$682  = $signed(s18_y) + $signed(5'h08);
-  assign \$684  = $signed(\$683 ) < $signed(18'h20000);
-  assign \$685  = $signed(s18_y) + $signed(5'h08);
-  assign \$687  = \$684  ? 24'hfe0000 : \$686 ;
-  assign \$688  = \$681  ? 24'h01ffff : \$687 ;
-  assign \$689  = s18_ori ? 24'h000000 : \$688 ;
-  assign \$690  = $signed(s18_y) + $signed(5'h08);
-  assign \$692  = $signed(\$691 ) > $signed(18'h1ffff);
-  assign \$693  = $signed(s18_y) + $signed(5'h08);
-  assign \$695  = $signed(\$694 ) < $signed(18'h20000);
-  assign \$696  = \$692  | \$695 ;
-  assign \$697  = ~ s18_ori;
-  assign \$698  = \$696  & \$697 ;
-  assign \$699  = $signed(s18_x) + $signed(6'h10);
-  assign \$701  = $signed(\$700 ) > $signed(18'h1ffff);
-  assign \$702  = $signed(s18_x) + $signed(6'h10);
-  assign \$704  = $signed(\$703 ) < $signed(18'h20000);
-  assign \$705  = $signed(s18_x) + $signed(6'h10);
-  assign \$707  = \$704  ? 24'hfe0000 : \$706 ;
-  assign \$708  = \$701  ? 24'h01ffff : \$707 ;
-  assign \$709  = $signed(s18_x) + $signed(6'h10);
-  assign \$711  = $signed(\$710 ) > $signed(18'h1ffff);
-  assign \$712  = $signed(s18_x) + $signed(6'h10);
-  assign \$714  = $signed(\$713 ) < $signed(18'h20000);
-  assign \$715  = \$711  | \$714 ;
-  assign \$716  = $signed(s18_y) + $signed(6'h10);
-  assign \$718  = $signed(\$717 ) > $signed(18'h1ffff);
-  assign \$719  = $signed(s18_y) + $signed(6'h10);
-  assign \$721  = $signed(\$720 ) < $signed(18'h20000);
-  assign \$722  = $signed(s18_y) + $signed(6'h10);
-  assign \$724  = \$721  ? 24'hfe0000 : \$723 ;
-  assign \$725  = \$718  ? 24'h01ffff : \$724 ;
-  assign \$726  = s18_ori ? 24'h000000 : \$725 ;
-  assign \$727  = $signed(s18_y) + $signed(6'h10);
-  assign \$729  = $signed(\$728 ) > $signed(18'h1ffff);
-  assign \$730  = $signed(s18_y) + $signed(6'h10);
-  assign \$732  = $signed(\$731 ) < $signed(18'h20000);
-  assign \$733  = \$729  | \$732 ;
-  assign \$734  = ~ s18_ori;
-  assign \$735  = \$733  & \$734 ;
-  assign \$736  = $signed(s18_x) + $signed(4'h4);
-  assign \$738  = $signed(\$737 ) > $signed(18'h1ffff);
-  assign \$739  = $signed(s18_x) + $signed(4'h4);
-  assign \$741  = $signed(\$740 ) < $signed(18'h20000);
-  assign \$742  = $signed(s18_x) + $signed(4'h4);
-  assign \$744  = \$741  ? 24'hfe0000 : \$743 ;
-  assign \$745  = \$738  ? 24'h01ffff : \$744 ;
-  assign \$746  = $signed(s18_x) + $signed(4'h4);
-  assign \$748  = $signed(\$747 ) > $signed(18'h1ffff);
-  assign \$749  = $signed(s18_x) + $signed(4'h4);
-  assign \$751  = $signed(\$750 ) < $signed(18'h20000);
-  assign \$752  = \$748  | \$751 ;
-  assign \$753  = $signed(s18_y) + $signed(4'h4);
-  assign \$755  = $signed(\$754 ) > $signed(18'h1ffff);
-  assign \$756  = $signed(s18_y) + $signed(4'h4);
-  assign \$758  = $signed(\$757 ) < $signed(18'h20000);
-  assign \$759  = $signed(s18_y) + $signed(4'h4);
-  assign \$761  = \$758  ? 24'hfe0000 : \$760 ;
-  assign \$762  = \$755  ? 24'h01ffff : \$761 ;
-  assign \$763  = s18_ori ? 24'h000000 : \$762 ;
-  assign \$764  = $signed(s18_y) + $signed(4'h4);
-  assign \$766  = $signed(\$765 ) > $signed(18'h1ffff);
-  assign \$767  = $signed(s18_y) + $signed(4'h4);
-  assign \$769  = $signed(\$768 ) < $signed(18'h20000);
-  assign \$770  = \$766  | \$769 ;
-  assign \$771  = ~ s18_ori;
-  assign \$772  = \$770  & \$771 ;
-  assign \$773  = $signed(s18_x) + $signed(6'h10);
-  assign \$775  = $signed(\$774 ) > $signed(18'h1ffff);
-  assign \$776  = $signed(s18_x) + $signed(6'h10);
-  assign \$778  = $signed(\$777 ) < $signed(18'h20000);
-  assign \$779  = $signed(s18_x) + $signed(6'h10);
-  assign \$781  = \$778  ? 24'hfe0000 : \$780 ;
-  assign \$782  = \$775  ? 24'h01ffff : \$781 ;
-  assign \$783  = $signed(s18_x) + $signed(6'h10);
-  assign \$785  = $signed(\$784 ) > $signed(18'h1ffff);
-  assign \$786  = $signed(s18_x) + $signed(6'h10);
-  assign \$788  = $signed(\$787 ) < $signed(18'h20000);
-  assign \$789  = \$785  | \$788 ;
-  assign \$790  = $signed(s18_y) + $signed(6'h10);
-  assign \$792  = $signed(\$791 ) > $signed(18'h1ffff);
-  assign \$793  = $signed(s18_y) + $signed(6'h10);
-  assign \$795  = $signed(\$794 ) < $signed(18'h20000);
-  assign \$796  = $signed(s18_y) + $signed(6'h10);
-  assign \$798  = \$795  ? 24'hfe0000 : \$797 ;
-  assign \$799  = \$792  ? 24'h01ffff : \$798 ;
-  assign \$800  = s18_ori ? 24'h000000 : \$799 ;
-  assign \$801  = $signed(s18_y) + $signed(6'h10);
-  assign \$803  = $signed(\$802 ) > $signed(18'h1ffff);
-  assign \$804  = $signed(s18_y) + $signed(6'h10);
-  assign \$806  = $signed(\$805 ) < $signed(18'h20000);
-  assign \$807  = \$803  | \$806 ;
-  assign \$808  = ~ s18_ori;
-  assign \$809  = \$807  & \$808 ;
-  assign \$810  = 5'h11 + mul_e;
-  assign \$811  = 5'h10 + mul_e;
-  assign \$812  = 5'h11 + mul_e;
-  assign \$813  = 5'h10 + mul_e;
-  assign \$814  = $signed(mul_x) >>> norm_t1;
-  assign \$815  = $signed(\$814 ) + $signed(2'h1);
-  assign \$817  = $signed(\$816 ) > $signed(16'h7fff);
-  assign \$818  = $signed(mul_x) >>> norm_t1;
-  assign \$819  = $signed(\$818 ) + $signed(2'h1);
-  assign \$821  = $signed(\$820 ) < $signed(16'h8000);
-  assign \$822  = $signed(mul_x) >>> norm_t1;
-  assign \$823  = $signed(\$822 ) + $signed(2'h1);
-  assign \$825  = \$821  ? 37'h1fffff8000 : \$824 ;
-  assign \$826  = \$817  ? 37'h0000007fff : \$825 ;
-  assign \$827  = $signed(mul_y) >>> norm_t1;
-  assign \$828  = $signed(\$827 ) + $signed(2'h1);
-  assign \$830  = $signed(\$829 ) > $signed(16'h7fff);
-  assign \$831  = $signed(mul_y) >>> norm_t1;
-  assign \$832  = $signed(\$831 ) + $signed(2'h1);
-  assign \$834  = $signed(\$833 ) < $signed(16'h8000);
-  assign \$835  = $signed(mul_y) >>> norm_t1;
-  assign \$836  = $signed(\$835 ) + $signed(2'h1);
-  assign \$838  = \$834  ? 37'h1fffff8000 : \$837 ;
-  assign \$839  = \$830  ? 37'h0000007fff : \$838 ;
-  assign \$840  = mul_ori ? 37'h0000000000 : \$839 ;
-  assign \$841  = $signed(mul_z) + $signed(6'h10);
-  assign \$843  = $signed(\$842 ) > $signed(16'h7fff);
-  assign \$844  = $signed(mul_z) + $signed(6'h10);
-  assign \$846  = $signed(\$845 ) < $signed(16'h8000);
-  assign \$847  = $signed(mul_z) + $signed(6'h10);
-  assign \$849  = \$846  ? 24'hff8000 : \$848 ;
-  assign \$850  = \$843  ? 24'h007fff : \$849 ;
-  assign \$851  = mul_ori ? \$850  : 24'h000000;
-  assign \$852  = $signed(mul_x) >>> norm_t1;
-  assign \$853  = $signed(\$852 ) + $signed(2'h1);
-  assign \$855  = $signed(\$854 ) > $signed(16'h7fff);
-  assign \$856  = $signed(mul_x) >>> norm_t1;
-  assign \$857  = $signed(\$856 ) + $signed(2'h1);
-  assign \$859  = $signed(\$858 ) < $signed(16'h8000);
-  assign \$860  = \$855  | \$859 ;
-  assign \$861  = $signed(mul_y) >>> norm_t1;
-  assign \$862  = $signed(\$861 ) + $signed(2'h1);
-  assign \$864  = $signed(\$863 ) > $signed(16'h7fff);
-  assign \$865  = $signed(mul_y) >>> norm_t1;
-  assign \$866  = $signed(\$865 ) + $signed(2'h1);
-  assign \$868  = $signed(\$867 ) < $signed(16'h8000);
-  assign \$869  = \$864  | \$868 ;
-  assign \$870  = ~ mul_ori;
-  assign \$871  = \$869  & \$870 ;
-  assign \$872  = \$860  | \$871 ;
-  assign \$873  = $signed(mul_z) + $signed(6'h10);
-  assign \$875  = $signed(\$874 ) > $signed(16'h7fff);
-  assign \$876  = $signed(mul_z) + $signed(6'h10);
-  assign \$878  = $signed(\$877 ) < $signed(16'h8000);
-  assign \$879  = \$875  | \$878 ;
-  assign \$880  = \$879  & mul_ori;
-  assign norm_sat = \$872  | \$880 ;
-  always @(posedge clk)
-    in_vld <= \$881 ;
-  always @(posedge clk)
-    in_x <= \$882 ;
-  always @(posedge clk)
-    in_y <= \$883 ;
-  always @(posedge clk)
-    in_z <= \$884 ;
-  always @(posedge clk)
-    in_mode <= \$885 ;
-  always @(posedge clk)
-    in_ori <= \$886 ;
-  always @(posedge clk)
-    pre_x <= \$887 ;
-  always @(posedge clk)
-    pre_y <= \$888 ;
-  always @(posedge clk)
-    pre_z <= \$889 ;
-  always @(posedge clk)
-    pre_err <= \$890 ;
-  always @(posedge clk)
-    pre_vld <= \$891 ;
-  always @(posedge clk)
-    pre_mode <= \$892 ;
-  always @(posedge clk)
-    pre_ori <= \$893 ;
-  always @(posedge clk)
-    scl_x <= \$894 ;
-  always @(posedge clk)
-    scl_y <= \$895 ;
-  always @(posedge clk)
-    scl_z <= \$896 ;
-  always @(posedge clk)
-    scl_e <= \$897 ;
-  always @(posedge clk)
-    scl_err <= \$898 ;
-  always @(posedge clk)
-    scl_vld <= \$899 ;
-  always @(posedge clk)
-    scl_mode <= \$900 ;
-  always @(posedge clk)
-    scl_ori <= \$901 ;
-  always @(posedge clk)
-    s00_x <= \$902 ;
-  always @(posedge clk)
-    s00_y <= \$903 ;
-  always @(posedge clk)
-    s00_z <= \$904 ;
-  always @(posedge clk)
-    s00_e <= \$905 ;
-  always @(posedge clk)
-    s00_err <= \$906 ;
-  always @(posedge clk)
-    s00_vld <= \$907 ;
-  always @(posedge clk)
-    s00_mode <= \$908 ;
-  always @(posedge clk)
-    s00_ori <= \$909 ;
-  always @(posedge clk)
-    s01_x <= \$910 ;
-  always @(posedge clk)
-    s01_y <= \$911 ;
-  always @(posedge clk)
-    s01_z <= \$912 ;
-  always @(posedge clk)
-    s01_e <= \$913 ;
-  always @(posedge clk)
-    s01_err <= \$914 ;
-  always @(posedge clk)
-    s01_vld <= \$915 ;
-  always @(posedge clk)
-    s01_mode <= \$916 ;
-  always @(posedge clk)
-    s01_ori <= \$917 ;
-  always @(posedge clk)
-    s02_x <= \$918 ;
-  always @(posedge clk)
-    s02_y <= \$919 ;
-  always @(posedge clk)
-    s02_z <= \$920 ;
-  always @(posedge clk)
-    s02_e <= \$921 ;
-  always @(posedge clk)
-    s02_err <= \$922 ;
-  always @(posedge clk)
-    s02_vld <= \$923 ;
-  always @(posedge clk)
-    s02_mode <= \$924 ;
-  always @(posedge clk)
-    s02_ori <= \$925 ;
-  always @(posedge clk)
-    s03_x <= \$926 ;
-  always @(posedge clk)
-    s03_y <= \$927 ;
-  always @(posedge clk)
-    s03_z <= \$928 ;
-  always @(posedge clk)
-    s03_e <= \$929 ;
-  always @(posedge clk)
-    s03_err <= \$930 ;
-  always @(posedge clk)
-    s03_vld <= \$931 ;
-  always @(posedge clk)
-    s03_mode <= \$932 ;
-  always @(posedge clk)
-    s03_ori <= \$933 ;
-  always @(posedge clk)
-    s04_x <= \$934 ;
-  always @(posedge clk)
-    s04_y <= \$935 ;
-  always @(posedge clk)
-    s04_z <= \$936 ;
-  always @(posedge clk)
-    s04_e <= \$937 ;
-  always @(posedge clk)
-    s04_err <= \$938 ;
-  always @(posedge clk)
-    s04_vld <= \$939 ;
-  always @(posedge clk)
-    s04_mode <= \$940 ;
-  always @(posedge clk)
-    s04_ori <= \$941 ;
-  always @(posedge clk)
-    s05_x <= \$942 ;
-  always @(posedge clk)
-    s05_y <= \$943 ;
-  always @(posedge clk)
-    s05_z <= \$944 ;
-  always @(posedge clk)
-    s05_e <= \$945 ;
-  always @(posedge clk)
-    s05_err <= \$946 ;
-  always @(posedge clk)
-    s05_vld <= \$947 ;
-  always @(posedge clk)
-    s05_mode <= \$948 ;
-  always @(posedge clk)
-    s05_ori <= \$949 ;
-  always @(posedge clk)
-    s06_x <= \$950 ;
-  always @(posedge clk)
-    s06_y <= \$951 ;
-  always @(posedge clk)
-    s06_z <= \$952 ;
-  always @(posedge clk)
-    s06_e <= \$953 ;
-  always @(posedge clk)
-    s06_err <= \$954 ;
-  always @(posedge clk)
-    s06_vld <= \$955 ;
-  always @(posedge clk)
-    s06_mode <= \$956 ;
-  always @(posedge clk)
-    s06_ori <= \$957 ;
-  always @(posedge clk)
-    s07_x <= \$958 ;
-  always @(posedge clk)
-    s07_y <= \$959 ;
-  always @(posedge clk)
-    s07_z <= \$960 ;
-  always @(posedge clk)
-    s07_e <= \$961 ;
-  always @(posedge clk)
-    s07_err <= \$962 ;
-  always @(posedge clk)
-    s07_vld <= \$963 ;
-  always @(posedge clk)
-    s07_mode <= \$964 ;
-  always @(posedge clk)
-    s07_ori <= \$965 ;
-  always @(posedge clk)
-    s08_x <= \$966 ;
-  always @(posedge clk)
-    s08_y <= \$967 ;
-  always @(posedge clk)
-    s08_z <= \$968 ;
-  always @(posedge clk)
-    s08_e <= \$969 ;
-  always @(posedge clk)
-    s08_err <= \$970 ;
-  always @(posedge clk)
-    s08_vld <= \$971 ;
-  always @(posedge clk)
-    s08_mode <= \$972 ;
-  always @(posedge clk)
-    s08_ori <= \$973 ;
-  always @(posedge clk)
-    s09_x <= \$974 ;
-  always @(posedge clk)
-    s09_y <= \$975 ;
-  always @(posedge clk)
-    s09_z <= \$976 ;
-  always @(posedge clk)
-    s09_e <= \$977 ;
-  always @(posedge clk)
-    s09_err <= \$978 ;
-  always @(posedge clk)
-    s09_vld <= \$979 ;
-  always @(posedge clk)
-    s09_mode <= \$980 ;
-  always @(posedge clk)
-    s09_ori <= \$981 ;
-  always @(posedge clk)
-    s10_x <= \$982 ;
-  always @(posedge clk)
-    s10_y <= \$983 ;
-  always @(posedge clk)
-    s10_z <= \$984 ;
-  always @(posedge clk)
-    s10_e <= \$985 ;
-  always @(posedge clk)
-    s10_err <= \$986 ;
-  always @(posedge clk)
-    s10_vld <= \$987 ;
-  always @(posedge clk)
-    s10_mode <= \$988 ;
-  always @(posedge clk)
-    s10_ori <= \$989 ;
-  always @(posedge clk)
-    s11_x <= \$990 ;
-  always @(posedge clk)
-    s11_y <= \$991 ;
-  always @(posedge clk)
-    s11_z <= \$992 ;
-  always @(posedge clk)
-    s11_e <= \$993 ;
-  always @(posedge clk)
-    s11_err <= \$994 ;
-  always @(posedge clk)
-    s11_vld <= \$995 ;
-  always @(posedge clk)
-    s11_mode <= \$996 ;
-  always @(posedge clk)
-    s11_ori <= \$997 ;
-  always @(posedge clk)
-    s12_x <= \$998 ;
-  always @(posedge clk)
-    s12_y <= \$999 ;
-  always @(posedge clk)
-    s12_z <= \$1000 ;
-  always @(posedge clk)
-    s12_e <= \$1001 ;
-  always @(posedge clk)
-    s12_err <= \$1002 ;
-  always @(posedge clk)
-    s12_vld <= \$1003 ;
-  always @(posedge clk)
-    s12_mode <= \$1004 ;
-  always @(posedge clk)
-    s12_ori <= \$1005 ;
-  always @(posedge clk)
-    s13_x <= \$1006 ;
-  always @(posedge clk)
-    s13_y <= \$1007 ;
-  always @(posedge clk)
-    s13_z <= \$1008 ;
-  always @(posedge clk)
-    s13_e <= \$1009 ;
-  always @(posedge clk)
-    s13_err <= \$1010 ;
-  always @(posedge clk)
-    s13_vld <= \$1011 ;
-  always @(posedge clk)
-    s13_mode <= \$1012 ;
-  always @(posedge clk)
-    s13_ori <= \$1013 ;
-  always @(posedge clk)
-    s14_x <= \$1014 ;
-  always @(posedge clk)
-    s14_y <= \$1015 ;
-  always @(posedge clk)
-    s14_z <= \$1016 ;
-  always @(posedge clk)
-    s14_e <= \$1017 ;
-  always @(posedge clk)
-    s14_err <= \$1018 ;
-  always @(posedge clk)
-    s14_vld <= \$1019 ;
-  always @(posedge clk)
-    s14_mode <= \$1020 ;
-  always @(posedge clk)
-    s14_ori <= \$1021 ;
-  always @(posedge clk)
-    s15_x <= \$1022 ;
-  always @(posedge clk)
-    s15_y <= \$1023 ;
-  always @(posedge clk)
-    s15_z <= \$1024 ;
-  always @(posedge clk)
-    s15_e <= \$1025 ;
-  always @(posedge clk)
-    s15_err <= \$1026 ;
-  always @(posedge clk)
-    s15_vld <= \$1027 ;
-  always @(posedge clk)
-    s15_mode <= \$1028 ;
-  always @(posedge clk)
-    s15_ori <= \$1029 ;
-  always @(posedge clk)
-    s16_x <= \$1030 ;
-  always @(posedge clk)
-    s16_y <= \$1031 ;
-  always @(posedge clk)
-    s16_z <= \$1032 ;
-  always @(posedge clk)
-    s16_e <= \$1033 ;
-  always @(posedge clk)
-    s16_err <= \$1034 ;
-  always @(posedge clk)
-    s16_vld <= \$1035 ;
-  always @(posedge clk)
-    s16_mode <= \$1036 ;
-  always @(posedge clk)
-    s16_ori <= \$1037 ;
-  always @(posedge clk)
-    s17_x <= \$1038 ;
-  always @(posedge clk)
-    s17_y <= \$1039 ;
-  always @(posedge clk)
-    s17_z <= \$1040 ;
-  always @(posedge clk)
-    s17_e <= \$1041 ;
-  always @(posedge clk)
-    s17_err <= \$1042 ;
-  always @(posedge clk)
-    s17_vld <= \$1043 ;
-  always @(posedge clk)
-    s17_mode <= \$1044 ;
-  always @(posedge clk)
-    s17_ori <= \$1045 ;
-  always @(posedge clk)
-    s18_x <= \$1046 ;
-  always @(posedge clk)
-    s18_y <= \$1047 ;
-  always @(posedge clk)
-    s18_z <= \$1048 ;
-  always @(posedge clk)
-    s18_e <= \$1049 ;
-  always @(posedge clk)
-    s18_err <= \$1050 ;
-  always @(posedge clk)
-    s18_vld <= \$1051 ;
-  always @(posedge clk)
-    s18_mode <= \$1052 ;
-  always @(posedge clk)
-    s18_ori <= \$1053 ;
-  always @(posedge clk)
-    mul_x <= \$1054 ;
-  always @(posedge clk)
-    mul_y <= \$1055 ;
-  always @(posedge clk)
-    mul_z <= \$1056 ;
-  always @(posedge clk)
-    mul_e <= \$1057 ;
-  always @(posedge clk)
-    mul_err <= \$1058 ;
-  always @(posedge clk)
-    mul_vld <= \$1059 ;
-  always @(posedge clk)
-    mul_mode <= \$1060 ;
-  always @(posedge clk)
-    mul_ori <= \$1061 ;
-  always @(posedge clk)
-    rdy <= \$1062 ;
-  always @(posedge clk)
-    err <= \$1063 ;
-  always @(posedge clk)
-    x_out <= \$1064 ;
-  always @(posedge clk)
-    y_out <= \$1065 ;
-  always @(posedge clk)
-    z_out <= \$1066 ;
+  assign \$4  = \$449 [16:0] < 15'h4000;
+  assign \$5  = \$449 [16:0] < 14'h2000;
+  assign \$6  = \$4  + \$5 ;
+  assign \$7  = \$449 [16:0] < 13'h1000;
+  assign \$8  = \$449 [16:0] < 12'h800;
+  assign \$9  = \$7  + \$8 ;
+  assign \$10  = \$6  + \$9 ;
+  assign \$11  = \$449 [16:0] < 11'h400;
+  assign \$12  = \$449 [16:0] < 10'h200;
+  assign \$13  = \$11  + \$12 ;
+  assign \$14  = \$449 [16:0] < 9'h100;
+  assign \$15  = \$449 [16:0] < 8'h80;
+  assign \$16  = \$14  + \$15 ;
+  assign \$17  = \$13  + \$16 ;
+  assign \$18  = \$10  + \$17 ;
+  assign \$19  = \$449 [16:0] < 7'h40;
+  assign \$20  = \$449 [16:0] < 6'h20;
+  assign \$21  = \$19  + \$20 ;
+  assign \$22  = \$449 [16:0] < 5'h10;
+  assign \$23  = \$449 [16:0] < 4'h8;
+  assign \$24  = \$22  + \$23 ;
+  assign \$25  = \$21  + \$24 ;
+  assign \$26  = \$449 [16:0] < 3'h4;
+  assign \$27  = \$449 [16:0] < 2'h2;
+  assign \$28  = \$26  + \$27 ;
+  assign \$29  = \$25  + \$28 ;
+  assign \$30  = \$18  + \$29 ;
+  assign \$32  = \$31  <= \$451 [16:0];
+  assign \$34  = \$33  <= \$451 [16:0];
+  assign \$35  = \$32  + \$34 ;
+  assign \$37  = \$36  <= \$451 [16:0];
+  assign \$39  = \$38  <= \$451 [16:0];
+  assign \$40  = \$37  + \$39 ;
+  assign \$41  = \$35  + \$40 ;
+  assign \$43  = \$42  <= \$451 [16:0];
+  assign \$45  = \$44  <= \$451 [16:0];
+  assign \$46  = \$43  + \$45 ;
+  assign \$48  = \$47  <= \$451 [16:0];
+  assign \$50  = \$49  <= \$451 [16:0];
+  assign \$51  = \$48  + \$50 ;
+  assign \$52  = \$46  + \$51 ;
+  assign \$53  = \$41  + \$52 ;
+  assign \$55  = \$54  <= \$451 [16:0];
+  assign \$56  = \$53  + \$55 ;
+  assign \$57  = \$451 [16:0] < 16'h8000;
+  assign \$58  = \$451 [16:0] < 15'h4000;
+  assign \$59  = \$57  + \$58 ;
+  assign \$60  = \$451 [16:0] < 14'h2000;
+  assign \$61  = \$451 [16:0] < 13'h1000;
+  assign \$62  = \$60  + \$61 ;
+  assign \$63  = \$59  + \$62 ;
+  assign \$64  = \$451 [16:0] < 12'h800;
+  assign \$65  = \$451 [16:0] < 11'h400;
+  assign \$66  = \$64  + \$65 ;
+  assign \$67  = \$451 [16:0] < 10'h200;
+  assign \$68  = \$451 [16:0] < 9'h100;
+  assign \$69  = \$67  + \$68 ;
+  assign \$70  = \$66  + \$69 ;
+  assign \$71  = \$63  + \$70 ;
+  assign \$72  = \$451 [16:0] < 8'h80;
+  assign \$73  = \$451 [16:0] < 7'h40;
+  assign \$74  = \$72  + \$73 ;
+  assign \$75  = \$451 [16:0] < 6'h20;
+  assign \$76  = \$451 [16:0] < 5'h10;
+  assign \$77  = \$75  + \$76 ;
+  assign \$78  = \$74  + \$77 ;
+  assign \$79  = \$451 [16:0] < 4'h8;
+  assign \$80  = \$451 [16:0] < 3'h4;
+  assign \$81  = \$79  + \$80 ;
+  assign \$82  = \$451 [16:0] < 2'h2;
+  assign \$83  = \$81  + \$82 ;
+  assign \$84  = \$78  + \$83 ;
+  assign \$85  = \$71  + \$84 ;
+  assign \$87  = ~ scl_err;
+  assign \$89  = ~ scl_mode;
+  assign \$90  = s00_pos ^ \$89 ;
+  assign \$91  = $signed(scl_x) + $signed(s00_xs);
+  assign \$92  = $signed(scl_x) - $signed(s00_xs);
+  assign \$93  = \$90  ? \$91  : \$92 ;
+  assign \$94  = $signed(scl_y) + $signed(s00_ys);
+  assign \$95  = $signed(scl_y) - $signed(s00_ys);
+  assign \$96  = s00_pos ? \$94  : \$95 ;
+  assign \$97  = scl_mode ? 17'h1193f : 17'h19220;
+  assign \$98  = $signed(scl_z) - $signed({ 1'h0, \$97  });
+  assign \$99  = scl_mode ? 17'h1193f : 17'h19220;
+  assign \$100  = $signed(scl_z) + $signed({ 1'h0, \$99  });
+  assign \$101  = s00_pos ? \$98  : \$100 ;
+  assign \$103  = ~ s00_err;
+  assign \$105  = ~ s00_mode;
+  assign \$106  = s01_pos ^ \$105 ;
+  assign \$107  = $signed(s00_x) + $signed(s01_xs);
+  assign \$108  = $signed(s00_x) - $signed(s01_xs);
+  assign \$109  = \$106  ? \$107  : \$108 ;
+  assign \$110  = $signed(s00_y) + $signed(s01_ys);
+  assign \$111  = $signed(s00_y) - $signed(s01_ys);
+  assign \$112  = s01_pos ? \$110  : \$111 ;
+  assign \$113  = s00_mode ? 16'h82c5 : 16'hed63;
+  assign \$114  = $signed(s00_z) - $signed({ 1'h0, \$113  });
+  assign \$115  = s00_mode ? 16'h82c5 : 16'hed63;
+  assign \$116  = $signed(s00_z) + $signed({ 1'h0, \$115  });
+  assign \$117  = s01_pos ? \$114  : \$116 ;
+  assign \$119  = ~ s01_err;
+  assign \$121  = ~ s01_mode;
+  assign \$122  = s02_pos ^ \$121 ;
+  assign \$123  = $signed(s01_x) + $signed(s02_xs);
+  assign \$124  = $signed(s01_x) - $signed(s02_xs);
+  assign \$125  = \$122  ? \$123  : \$124 ;
+  assign \$126  = $signed(s01_y) + $signed(s02_ys);
+  assign \$127  = $signed(s01_y) - $signed(s02_ys);
+  assign \$128  = s02_pos ? \$126  : \$127 ;
+  assign \$129  = s01_mode ? 15'h4056 : 15'h7d6e;
+  assign \$130  = $signed(s01_z) - $signed({ 1'h0, \$129  });
+  assign \$131  = s01_mode ? 15'h4056 : 15'h7d6e;
+  assign \$132  = $signed(s01_z) + $signed({ 1'h0, \$131  });
+  assign \$133  = s02_pos ? \$130  : \$132 ;
+  assign \$135  = ~ s02_err;
+  assign \$137  = ~ s02_mode;
+  assign \$138  = s03_pos ^ \$137 ;
+  assign \$139  = $signed(s02_x) + $signed(s03_xs);
+  assign \$140  = $signed(s02_x) - $signed(s03_xs);
+  assign \$141  = \$138  ? \$139  : \$140 ;
+  assign \$142  = $signed(s02_y) + $signed(s03_ys);
+  assign \$143  = $signed(s02_y) - $signed(s03_ys);
+  assign \$144  = s03_pos ? \$142  : \$143 ;
+  assign \$145  = s02_mode ? 14'h200b : 14'h3fab;
+  assign \$146  = $signed(s02_z) - $signed({ 1'h0, \$145  });
+  assign \$147  = s02_mode ? 14'h200b : 14'h3fab;
+  assign \$148  = $signed(s02_z) + $signed({ 1'h0, \$147  });
+  assign \$149  = s03_pos ? \$146  : \$148 ;
+  assign \$151  = ~ s03_err;
+  assign \$153  = ~ s03_mode;
+  assign \$154  = s04_pos ^ \$153 ;
+  assign \$155  = $signed(s03_x) + $signed(s04_xs);
+  assign \$156  = $signed(s03_x) - $signed(s04_xs);
+  assign \$157  = \$154  ? \$155  : \$156 ;
+  assign \$158  = $signed(s03_y) + $signed(s04_ys);
+  assign \$159  = $signed(s03_y) - $signed(s04_ys);
+  assign \$160  = s04_pos ? \$158  : \$159 ;
+  assign \$161  = s03_mode ? 14'h200b : 14'h1ff5;
+  assign \$162  = $signed(s03_z) - $signed({ 1'h0, \$161  });
+  assign \$163  = s03_mode ? 14'h200b : 14'h1ff5;
+  assign \$164  = $signed(s03_z) + $signed({ 1'h0, \$163  });
+  assign \$165  = s04_pos ? \$162  : \$164 ;
+  assign \$167  = ~ s04_err;
+  assign \$169  = ~ s04_mode;
+  assign \$170  = s05_pos ^ \$169 ;
+  assign \$171  = $signed(s04_x) + $signed(s05_xs);
+  assign \$172  = $signed(s04_x) - $signed(s05_xs);
+  assign \$173  = \$170  ? \$171  : \$172 ;
+  assign \$174  = $signed(s04_y) + $signed(s05_ys);
+  assign \$175  = $signed(s04_y) - $signed(s05_ys);
+  assign \$176  = s05_pos ? \$174  : \$175 ;
+  assign \$177  = s04_mode ? 13'h1001 : 13'h0fff;
+  assign \$178  = $signed(s04_z) - $signed({ 1'h0, \$177  });
+  assign \$179  = s04_mode ? 13'h1001 : 13'h0fff;
+  assign \$180  = $signed(s04_z) + $signed({ 1'h0, \$179  });
+  assign \$181  = s05_pos ? \$178  : \$180 ;
+  assign \$183  = ~ s05_err;
+  assign \$185  = ~ s05_mode;
+  assign \$186  = s06_pos ^ \$185 ;
+  assign \$187  = $signed(s05_x) + $signed(s06_xs);
+  assign \$188  = $signed(s05_x) - $signed(s06_xs);
+  assign \$189  = \$186  ? \$187  : \$188 ;
+  assign \$190  = $signed(s05_y) + $signed(s06_ys);
+  assign \$191  = $signed(s05_y) - $signed(s06_ys);
+  assign \$192  = s06_pos ? \$190  : \$191 ;
+  assign \$194  = $signed(s05_z) - $signed(13'h0800);
+  assign \$196  = $signed(s05_z) + $signed(13'h0800);
+  assign \$197  = s06_pos ? \$194  : \$196 ;
+  assign \$199  = ~ s06_err;
+  assign \$201  = ~ s06_mode;
+  assign \$202  = s07_pos ^ \$201 ;
+  assign \$203  = $signed(s06_x) + $signed(s07_xs);
+  assign \$204  = $signed(s06_x) - $signed(s07_xs);
+  assign \$205  = \$202  ? \$203  : \$204 ;
+  assign \$206  = $signed(s06_y) + $signed(s07_ys);
+  assign \$207  = $signed(s06_y) - $signed(s07_ys);
+  assign \$208  = s07_pos ? \$206  : \$207 ;
+  assign \$210  = $signed(s06_z) - $signed(12'h400);
+  assign \$212  = $signed(s06_z) + $signed(12'h400);
+  assign \$213  = s07_pos ? \$210  : \$212 ;
+  assign \$215  = ~ s07_err;
+  assign \$217  = ~ s07_mode;
+  assign \$218  = s08_pos ^ \$217 ;
+  assign \$219  = $signed(s07_x) + $signed(s08_xs);
+  assign \$220  = $signed(s07_x) - $signed(s08_xs);
+  assign \$221  = \$218  ? \$219  : \$220 ;
+  assign \$222  = $signed(s07_y) + $signed(s08_ys);
+  assign \$223  = $signed(s07_y) - $signed(s08_ys);
+  assign \$224  = s08_pos ? \$222  : \$223 ;
+  assign \$226  = $signed(s07_z) - $signed(11'h200);
+  assign \$228  = $signed(s07_z) + $signed(11'h200);
+  assign \$229  = s08_pos ? \$226  : \$228 ;
+  assign \$231  = ~ s08_err;
+  assign \$233  = ~ s08_mode;
+  assign \$234  = s09_pos ^ \$233 ;
+  assign \$235  = $signed(s08_x) + $signed(s09_xs);
+  assign \$236  = $signed(s08_x) - $signed(s09_xs);
+  assign \$237  = \$234  ? \$235  : \$236 ;
+  assign \$238  = $signed(s08_y) + $signed(s09_ys);
+  assign \$239  = $signed(s08_y) - $signed(s09_ys);
+  assign \$240  = s09_pos ? \$238  : \$239 ;
+  assign \$242  = $signed(s08_z) - $signed(10'h100);
+  assign \$244  = $signed(s08_z) + $signed(10'h100);
+  assign \$245  = s09_pos ? \$242  : \$244 ;
+  assign \$247  = ~ s09_err;
+  assign \$249  = ~ s09_mode;
+  assign \$250  = s10_pos ^ \$249 ;
+  assign \$251  = $signed(s09_x) + $signed(s10_xs);
+  assign \$252  = $signed(s09_x) - $signed(s10_xs);
+  assign \$253  = \$250  ? \$251  : \$252 ;
+  assign \$254  = $signed(s09_y) + $signed(s10_ys);
+  assign \$255  = $signed(s09_y) - $signed(s10_ys);
+  assign \$256  = s10_pos ? \$254  : \$255 ;
+  assign \$258  = $signed(s09_z) - $signed(9'h080);
+  assign \$260  = $signed(s09_z) + $signed(9'h080);
+  assign \$261  = s10_pos ? \$258  : \$260 ;
+  assign \$263  = ~ s10_err;
+  assign \$265  = ~ s10_mode;
+  assign \$266  = s11_pos ^ \$265 ;
+  assign \$267  = $signed(s10_x) + $signed(s11_xs);
+  assign \$268  = $signed(s10_x) - $signed(s11_xs);
+  assign \$269  = \$266  ? \$267  : \$268 ;
+  assign \$270  = $signed(s10_y) + $signed(s11_ys);
+  assign \$271  = $signed(s10_y) - $signed(s11_ys);
+  assign \$272  = s11_pos ? \$270  : \$271 ;
+  assign \$274  = $signed(s10_z) - $signed(8'h40);
+  assign \$276  = $signed(s10_z) + $signed(8'h40);
+  assign \$277  = s11_pos ? \$274  : \$276 ;
+  assign \$279  = ~ s11_err;
+  assign \$281  = ~ s11_mode;
+  assign \$282  = s12_pos ^ \$281 ;
+  assign \$283  = $signed(s11_x) + $signed(s12_xs);
+  assign \$284  = $signed(s11_x) - $signed(s12_xs);
+  assign \$285  = \$282  ? \$283  : \$284 ;
+  assign \$286  = $signed(s11_y) + $signed(s12_ys);
+  assign \$287  = $signed(s11_y) - $signed(s12_ys);
+  assign \$288  = s12_pos ? \$286  : \$287 ;
+  assign \$290  = $signed(s11_z) - $signed(7'h20);
+  assign \$292  = $signed(s11_z) + $signed(7'h20);
+  assign \$293  = s12_pos ? \$290  : \$292 ;
+  assign \$295  = ~ s12_err;
+  assign \$297  = ~ s12_mode;
+  assign \$298  = s13_pos ^ \$297 ;
+  assign \$299  = $signed(s12_x) + $signed(s13_xs);
+  assign \$300  = $signed(s12_x) - $signed(s13_xs);
+  assign \$301  = \$298  ? \$299  : \$300 ;
+  assign \$302  = $signed(s12_y) + $signed(s13_ys);
+  assign \$303  = $signed(s12_y) - $signed(s13_ys);
+  assign \$304  = s13_pos ? \$302  : \$303 ;
+  assign \$306  = $signed(s12_z) - $signed(6'h10);
+  assign \$308  = $signed(s12_z) + $signed(6'h10);
+  assign \$309  = s13_pos ? \$306  : \$308 ;
+  assign \$311  = ~ s13_err;
+  assign \$313  = ~ s13_mode;
+  assign \$314  = s14_pos ^ \$313 ;
+  assign \$315  = $signed(s13_x) + $signed(s14_xs);
+  assign \$316  = $signed(s13_x) - $signed(s14_xs);
+  assign \$317  = \$314  ? \$315  : \$316 ;
+  assign \$318  = $signed(s13_y) + $signed(s14_ys);
+  assign \$319  = $signed(s13_y) - $signed(s14_ys);
+  assign \$320  = s14_pos ? \$318  : \$319 ;
+  assign \$321  = s13_mode ? 5'h10 : 5'h08;
+  assign \$322  = $signed(s13_z) - $signed({ 1'h0, \$321  });
+  assign \$323  = s13_mode ? 5'h10 : 5'h08;
+  assign \$324  = $signed(s13_z) + $signed({ 1'h0, \$323  });
+  assign \$325  = s14_pos ? \$322  : \$324 ;
+  assign \$327  = ~ s14_err;
+  assign \$329  = ~ s14_mode;
+  assign \$330  = s15_pos ^ \$329 ;
+  assign \$331  = $signed(s14_x) + $signed(s15_xs);
+  assign \$332  = $signed(s14_x) - $signed(s15_xs);
+  assign \$333  = \$330  ? \$331  : \$332 ;
+  assign \$334  = $signed(s14_y) + $signed(s15_ys);
+  assign \$335  = $signed(s14_y) - $signed(s15_ys);
+  assign \$336  = s15_pos ? \$334  : \$335 ;
+  assign \$337  = s14_mode ? 4'h8 : 4'h4;
+  assign \$338  = $signed(s14_z) - $signed({ 1'h0, \$337  });
+  assign \$339  = s14_mode ? 4'h8 : 4'h4;
+  assign \$340  = $signed(s14_z) + $signed({ 1'h0, \$339  });
+  assign \$341  = s15_pos ? \$338  : \$340 ;
+  assign \$343  = ~ s15_err;
+  assign \$345  = ~ s15_mode;
+  assign \$346  = s16_pos ^ \$345 ;
+  assign \$347  = $signed(s15_x) + $signed(s16_xs);
+  assign \$348  = $signed(s15_x) - $signed(s16_xs);
+  assign \$349  = \$346  ? \$347  : \$348 ;
+  assign \$350  = $signed(s15_y) + $signed(s16_ys);
+  assign \$351  = $signed(s15_y) - $signed(s16_ys);
+  assign \$352  = s16_pos ? \$350  : \$351 ;
+  assign \$353  = s15_mode ? 3'h4 : 3'h2;
+  assign \$354  = $signed(s15_z) - $signed({ 1'h0, \$353  });
+  assign \$355  = s15_mode ? 3'h4 : 3'h2;
+  assign \$356  = $signed(s15_z) + $signed({ 1'h0, \$355  });
+  assign \$357  = s16_pos ? \$354  : \$356 ;
+  assign \$359  = ~ s16_err;
+  assign \$361  = ~ s16_mode;
+  assign \$362  = s17_pos ^ \$361 ;
+  assign \$363  = $signed(s16_x) + $signed(s17_xs);
+  assign \$364  = $signed(s16_x) - $signed(s17_xs);
+  assign \$365  = \$362  ? \$363  : \$364 ;
+  assign \$366  = $signed(s16_y) + $signed(s17_ys);
+  assign \$367  = $signed(s16_y) - $signed(s17_ys);
+  assign \$368  = s17_pos ? \$366  : \$367 ;
+  assign \$369  = s16_mode ? 2'h2 : 2'h1;
+  assign \$370  = $signed(s16_z) - $signed({ 1'h0, \$369  });
+  assign \$371  = s16_mode ? 2'h2 : 2'h1;
+  assign \$372  = $signed(s16_z) + $signed({ 1'h0, \$371  });
+  assign \$373  = s17_pos ? \$370  : \$372 ;
+  assign \$374  = s17_mode ? 1'h1 : 1'h0;
+  assign \$375  = ~ s17_err;
+  assign \$376  = \$374  & \$375 ;
+  assign \$377  = ~ s17_mode;
+  assign \$378  = s18_pos ^ \$377 ;
+  assign \$379  = $signed(s17_x) + $signed(s18_xs);
+  assign \$380  = $signed(s17_x) - $signed(s18_xs);
+  assign \$381  = \$378  ? \$379  : \$380 ;
+  assign \$382  = $signed(s17_y) + $signed(s18_ys);
+  assign \$383  = $signed(s17_y) - $signed(s18_ys);
+  assign \$384  = s18_pos ? \$382  : \$383 ;
+  assign \$385  = s17_mode ? 1'h1 : 1'h0;
+  assign \$386  = $signed(s17_z) - $signed({ 1'h0, \$385  });
+  assign \$387  = s17_mode ? 1'h1 : 1'h0;
+  assign \$388  = $signed(s17_z) + $signed({ 1'h0, \$387  });
+  assign \$389  = s18_pos ? \$386  : \$388 ;
+  assign \$390  = $signed(norm_opx) * $signed(norm_coef);
+  assign \$391  = $signed(norm_opy) * $signed(norm_coef);
+  assign \$392  = s18_err | norm_ovx;
+  assign \$393  = \$392  | norm_ovy;
+  assign \$394  = mul_err | norm_sat;
+  assign \$395  = mul_vld & \$394 ;
+  assign \$396  = $signed(in_y) < $signed(1'h0);
+  assign \$397  = - $signed(in_y);
+  assign \$398  = \$396  ? \$397  : { in_y[15], in_y };
+  assign \$399  = $signed(in_z) > $signed(15'h3244);
+  assign \$400  = $signed(in_z) < $signed(15'h4dbc);
+  assign \$401  = \$399  | \$400 ;
+  assign \$402  = ! in_x;
+  assign \$403  = ! in_y;
+  assign \$404  = \$402  & \$403 ;
+  assign \$405  = $signed(in_z) > $signed(14'h11e4);
+  assign \$406  = $signed(in_z) < $signed(14'h2e1c);
+  assign \$407  = \$405  | \$406 ;
+  assign \$408  = $signed(in_x) <= $signed(1'h0);
+  assign \$409  = $signed({ 1'h0, \$398 [15:0] }) >= $signed(in_x);
+  assign \$410  = \$408  | \$409 ;
+  assign \$415  = $signed(\$414 ) > $signed(19'h3243f);
+  assign \$417  = $signed(\$416 ) < $signed(19'h4dbc1);
+  assign \$419  = - $signed(\$418 );
+  assign \$422  = $signed(\$421 ) - $signed(19'h3243f);
+  assign \$425  = - $signed(\$424 );
+  assign \$427  = $signed(\$426 ) + $signed(19'h3243f);
+  assign \$429  = $signed(in_x) < $signed(1'h0);
+  assign \$430  = $signed(in_y) >= $signed(1'h0);
+  assign \$431  = - $signed(in_x);
+  assign \$433  = $signed(\$432 ) + $signed(19'h3243f);
+  assign \$434  = - $signed(in_y);
+  assign \$436  = $signed(\$435 ) - $signed(19'h3243f);
+  assign \$440  = $signed(in_x) + $signed(in_y);
+  assign \$441  = $signed(in_x) - $signed(in_y);
+  assign \$443  = $signed(pre_x) < $signed(1'h0);
+  assign \$444  = - $signed(pre_x);
+  assign \$445  = \$443  ? \$444  : { pre_x[22], pre_x };
+  assign \$446  = $signed(pre_y) < $signed(1'h0);
+  assign \$447  = - $signed(pre_y);
+  assign \$448  = \$446  ? \$447  : { pre_y[22], pre_y };
+  assign \$449  = \$445  | \$448 ;
+  assign msr_negc = $signed(pre_y) > $signed(pre_x);
+  assign \$450  = msr_negc ? pre_x : pre_y;
+  assign \$451  = msr_negc ? pre_y : pre_x;
+  assign \$452  = msr_neg ? msr_x : msr_y;
+  assign \$453  = msr_neg ? msr_y : msr_x;
+  assign \$454  = 2'h2 * msr_j;
+  assign \$455  = \$452 [16:0] << \$454 ;
+  assign \$456  = ~ msr_mode;
+  assign \$457  = msr_ori & \$456 ;
+  assign \$458  = ~ msr_err;
+  assign \$459  = \$457  & \$458 ;
+  assign \$460  = msr_kc + 3'h5;
+  assign \$461  = $signed(msr_x) << \$460 ;
+  assign \$462  = msr_kc + 3'h5;
+  assign \$463  = $signed(msr_y) << \$462 ;
+  assign \$464  = msr_ori & msr_mode;
+  assign \$465  = ~ msr_err;
+  assign \$466  = \$464  & \$465 ;
+  assign \$467  = \$453 [16:0] + \$455 [16:0];
+  assign \$468  = msr_kh + 3'h5;
+  assign \$469  = \$467  << \$468 ;
+  assign \$470  = \$455 [16:0] - \$453 [16:0];
+  assign \$471  = \$453 [16:0] - \$455 [16:0];
+  assign \$472  = msr_neg ? \$470  : \$471 ;
+  assign \$473  = msr_kh + 3'h5;
+  assign \$474  = $signed(\$472 ) << \$473 ;
+  assign \$475  = $signed(msr_z) - $signed(scl_lnj);
+  assign \$476  = $signed(msr_z) + $signed(scl_lnj);
+  assign \$477  = msr_neg ? \$475  : \$476 ;
+  assign \$478  = msr_j + msr_kh;
+  assign \$479  = $signed(scl_y) + $signed(2'h1);
+  assign s00_xs = scl_mode ? \$480  : { scl_y[22], scl_y };
+  assign \$481  = $signed(scl_x) + $signed(2'h1);
+  assign s00_ys = scl_mode ? \$482  : { scl_x[22], scl_x };
+  assign \$483  = $signed(scl_y) < $signed(1'h0);
+  assign \$484  = $signed(scl_z) >= $signed(1'h0);
+  assign s00_pos = scl_ori ? \$483  : \$484 ;
+  assign \$485  = $signed(s00_y) + $signed(3'h2);
+  assign \$487  = $signed(s00_y) + $signed(2'h1);
+  assign s01_xs = s00_mode ? \$486  : \$488 ;
+  assign \$489  = $signed(s00_x) + $signed(3'h2);
+  assign \$491  = $signed(s00_x) + $signed(2'h1);
+  assign s01_ys = s00_mode ? \$490  : \$492 ;
+  assign \$493  = $signed(s00_y) < $signed(1'h0);
+  assign \$494  = $signed(s00_z) >= $signed(1'h0);
+  assign s01_pos = s00_ori ? \$493  : \$494 ;
+  assign \$495  = $signed(s01_y) + $signed(4'h4);
+  assign \$497  = $signed(s01_y) + $signed(3'h2);
+  assign s02_xs = s01_mode ? \$496  : \$498 ;
+  assign \$499  = $signed(s01_x) + $signed(4'h4);
+  assign \$501  = $signed(s01_x) + $signed(3'h2);
+  assign s02_ys = s01_mode ? \$500  : \$502 ;
+  assign \$503  = $signed(s01_y) < $signed(1'h0);
+  assign \$504  = $signed(s01_z) >= $signed(1'h0);
+  assign s02_pos = s01_ori ? \$503  : \$504 ;
+  assign \$505  = $signed(s02_y) + $signed(5'h08);
+  assign \$507  = $signed(s02_y) + $signed(4'h4);
+  assign s03_xs = s02_mode ? \$506  : \$508 ;
+  assign \$509  = $signed(s02_x) + $signed(5'h08);
+  assign \$511  = $signed(s02_x) + $signed(4'h4);
+  assign s03_ys = s02_mode ? \$510  : \$512 ;
+  assign \$513  = $signed(s02_y) < $signed(1'h0);
+  assign \$514  = $signed(s02_z) >= $signed(1'h0);
+  assign s03_pos = s02_ori ? \$513  : \$514 ;
+  assign \$515  = $signed(s03_y) + $signed(5'h08);
+  assign \$517  = $signed(s03_y) + $signed(5'h08);
+  assign s04_xs = s03_mode ? \$516  : \$518 ;
+  assign \$519  = $signed(s03_x) + $signed(5'h08);
+  assign \$521  = $signed(s03_x) + $signed(5'h08);
+  assign s04_ys = s03_mode ? \$520  : \$522 ;
+  assign \$523  = $signed(s03_y) < $signed(1'h0);
+  assign \$524  = $signed(s03_z) >= $signed(1'h0);
+  assign s04_pos = s03_ori ? \$523  : \$524 ;
+  assign \$525  = $signed(s04_y) + $signed(6'h10);
+  assign \$527  = $signed(s04_y) + $signed(6'h10);
+  assign s05_xs = s04_mode ? \$526  : \$528 ;
+  assign \$529  = $signed(s04_x) + $signed(6'h10);
+  assign \$531  = $signed(s04_x) + $signed(6'h10);
+  assign s05_ys = s04_mode ? \$530  : \$532 ;
+  assign \$533  = $signed(s04_y) < $signed(1'h0);
+  assign \$534  = $signed(s04_z) >= $signed(1'h0);
+  assign s05_pos = s04_ori ? \$533  : \$534 ;
+  assign \$535  = $signed(s05_y) + $signed(7'h20);
+  assign \$537  = $signed(s05_y) + $signed(7'h20);
+  assign s06_xs = s05_mode ? \$536  : \$538 ;
+  assign \$539  = $signed(s05_x) + $signed(7'h20);
+  assign \$541  = $signed(s05_x) + $signed(7'h20);
+  assign s06_ys = s05_mode ? \$540  : \$542 ;
+  assign \$543  = $signed(s05_y) < $signed(1'h0);
+  assign \$544  = $signed(s05_z) >= $signed(1'h0);
+  assign s06_pos = s05_ori ? \$543  : \$544 ;
+  assign \$545  = $signed(s06_y) + $signed(8'h40);
+  assign \$547  = $signed(s06_y) + $signed(8'h40);
+  assign s07_xs = s06_mode ? \$546  : \$548 ;
+  assign \$549  = $signed(s06_x) + $signed(8'h40);
+  assign \$551  = $signed(s06_x) + $signed(8'h40);
+  assign s07_ys = s06_mode ? \$550  : \$552 ;
+  assign \$553  = $signed(s06_y) < $signed(1'h0);
+  assign \$554  = $signed(s06_z) >= $signed(1'h0);
+  assign s07_pos = s06_ori ? \$553  : \$554 ;
+  assign \$555  = $signed(s07_y) + $signed(9'h080);
+  assign \$557  = $signed(s07_y) + $signed(9'h080);
+  assign s08_xs = s07_mode ? \$556  : \$558 ;
+  assign \$559  = $signed(s07_x) + $signed(9'h080);
+  assign \$561  = $signed(s07_x) + $signed(9'h080);
+  assign s08_ys = s07_mode ? \$560  : \$562 ;
+  assign \$563  = $signed(s07_y) < $signed(1'h0);
+  assign \$564  = $signed(s07_z) >= $signed(1'h0);
+  assign s08_pos = s07_ori ? \$563  : \$564 ;
+  assign \$565  = $signed(s08_y) + $signed(10'h100);
+  assign \$567  = $signed(s08_y) + $signed(10'h100);
+  assign s09_xs = s08_mode ? \$566  : \$568 ;
+  assign \$569  = $signed(s08_x) + $signed(10'h100);
+  assign \$571  = $signed(s08_x) + $signed(10'h100);
+  assign s09_ys = s08_mode ? \$570  : \$572 ;
+  assign \$573  = $signed(s08_y) < $signed(1'h0);
+  assign \$574  = $signed(s08_z) >= $signed(1'h0);
+  assign s09_pos = s08_ori ? \$573  : \$574 ;
+  assign \$575  = $signed(s09_y) + $signed(11'h200);
+  assign \$577  = $signed(s09_y) + $signed(11'h200);
+  assign s10_xs = s09_mode ? \$576  : \$578 ;
+  assign \$579  = $signed(s09_x) + $signed(11'h200);
+  assign \$581  = $signed(s09_x) + $signed(11'h200);
+  assign s10_ys = s09_mode ? \$580  : \$582 ;
+  assign \$583  = $signed(s09_y) < $signed(1'h0);
+  assign \$584  = $signed(s09_z) >= $signed(1'h0);
+  assign s10_pos = s09_ori ? \$583  : \$584 ;
+  assign \$585  = $signed(s10_y) + $signed(12'h400);
+  assign \$587  = $signed(s10_y) + $signed(12'h400);
+  assign s11_xs = s10_mode ? \$586  : \$588 ;
+  assign \$589  = $signed(s10_x) + $signed(12'h400);
+  assign \$591  = $signed(s10_x) + $signed(12'h400);
+  assign s11_ys = s10_mode ? \$590  : \$592 ;
+  assign \$593  = $signed(s10_y) < $signed(1'h0);
+  assign \$594  = $signed(s10_z) >= $signed(1'h0);
+  assign s11_pos = s10_ori ? \$593  : \$594 ;
+  assign \$595  = $signed(s11_y) + $signed(13'h0800);
+  assign \$597  = $signed(s11_y) + $signed(13'h0800);
+  assign s12_xs = s11_mode ? \$596  : \$598 ;
+  assign \$599  = $signed(s11_x) + $signed(13'h0800);
+  assign \$601  = $signed(s11_x) + $signed(13'h0800);
+  assign s12_ys = s11_mode ? \$600  : \$602 ;
+  assign \$603  = $signed(s11_y) < $signed(1'h0);
+  assign \$604  = $signed(s11_z) >= $signed(1'h0);
+  assign s12_pos = s11_ori ? \$603  : \$604 ;
+  assign \$605  = $signed(s12_y) + $signed(14'h1000);
+  assign \$607  = $signed(s12_y) + $signed(14'h1000);
+  assign s13_xs = s12_mode ? \$606  : \$608 ;
+  assign \$609  = $signed(s12_x) + $signed(14'h1000);
+  assign \$611  = $signed(s12_x) + $signed(14'h1000);
+  assign s13_ys = s12_mode ? \$610  : \$612 ;
+  assign \$613  = $signed(s12_y) < $signed(1'h0);
+  assign \$614  = $signed(s12_z) >= $signed(1'h0);
+  assign s13_pos = s12_ori ? \$613  : \$614 ;
+  assign \$615  = $signed(s13_y) + $signed(14'h1000);
+  assign \$617  = $signed(s13_y) + $signed(15'h2000);
+  assign s14_xs = s13_mode ? \$616  : \$618 ;
+  assign \$619  = $signed(s13_x) + $signed(14'h1000);
+  assign \$621  = $signed(s13_x) + $signed(15'h2000);
+  assign s14_ys = s13_mode ? \$620  : \$622 ;
+  assign \$623  = $signed(s13_y) < $signed(1'h0);
+  assign \$624  = $signed(s13_z) >= $signed(1'h0);
+  assign s14_pos = s13_ori ? \$623  : \$624 ;
+  assign \$625  = $signed(s14_y) + $signed(15'h2000);
+  assign \$627  = $signed(s14_y) + $signed(16'h4000);
+  assign s15_xs = s14_mode ? \$626  : \$628 ;
+  assign \$629  = $signed(s14_x) + $signed(15'h2000);
+  assign \$631  = $signed(s14_x) + $signed(16'h4000);
+  assign s15_ys = s14_mode ? \$630  : \$632 ;
+  assign \$633  = $signed(s14_y) < $signed(1'h0);
+  assign \$634  = $signed(s14_z) >= $signed(1'h0);
+  assign s15_pos = s14_ori ? \$633  : \$634 ;
+  assign \$635  = $signed(s15_y) + $signed(16'h4000);
+  assign \$637  = $signed(s15_y) + $signed(17'h08000);
+  assign s16_xs = s15_mode ? \$636  : \$638 ;
+  assign \$639  = $signed(s15_x) + $signed(16'h4000);
+  assign \$641  = $signed(s15_x) + $signed(17'h08000);
+  assign s16_ys = s15_mode ? \$640  : \$642 ;
+  assign \$643  = $signed(s15_y) < $signed(1'h0);
+  assign \$644  = $signed(s15_z) >= $signed(1'h0);
+  assign s16_pos = s15_ori ? \$643  : \$644 ;
+  assign \$645  = $signed(s16_y) + $signed(17'h08000);
+  assign \$647  = $signed(s16_y) + $signed(18'h10000);
+  assign s17_xs = s16_mode ? \$646  : \$648 ;
+  assign \$649  = $signed(s16_x) + $signed(17'h08000);
+  assign \$651  = $signed(s16_x) + $signed(18'h10000);
+  assign s17_ys = s16_mode ? \$650  : \$652 ;
+  assign \$653  = $signed(s16_y) < $signed(1'h0);
+  assign \$654  = $signed(s16_z) >= $signed(1'h0);
+  assign s17_pos = s16_ori ? \$653  : \$654 ;
+  assign \$655  = $signed(s17_y) + $signed(18'h10000);
+  assign s18_xs = s17_mode ? \$656  : 24'h000000;
+  assign \$657  = $signed(s17_x) + $signed(18'h10000);
+  assign s18_ys = s17_mode ? \$658  : 24'h000000;
+  assign \$659  = $signed(s17_y) < $signed(1'h0);
+  assign \$660  = $signed(s17_z) >= $signed(1'h0);
+  assign s18_pos = s17_ori ? \$659  : \$660 ;
+  assign \$661  = $signed(s18_x) + $signed(5'h08);
+  assign \$663  = $signed(\$662 ) > $signed(18'h1ffff);
+  assign \$664  = $signed(s18_x) + $signed(5'h08);
+  assign \$666  = $signed(\$665 ) < $signed(18'h20000);
+  assign \$667  = $signed(s18_x) + $signed(5'h08);
+  assign \$669  = \$666  ? 24'hfe0000 : \$668 ;
+  assign \$670  = \$663  ? 24'h01ffff : \$669 ;
+  assign \$671  = $signed(s18_x) + $signed(5'h08);
+  assign \$673  = $signed(\$672 ) > $signed(18'h1ffff);
+  assign \$674  = $signed(s18_x) + $signed(5'h08);
+  assign \$676  = $signed(\$675 ) < $signed(18'h20000);
+  assign \$677  = \$673  | \$676 ;
+  assign \$678  = $signed(s18_y) + $signed(5'h08);
+  assign \$680  = $signed(\$679 ) > $signed(18'h1ffff);
+  assign \$681  = $signed(s18_y) + $signed(5'h08);
+  assign \$683  = $signed(\$682 ) < $signed(18'h20000);
+  assign \$684  = $signed(s18_y) + $signed(5'h08);
+  assign \$686  = \$683  ? 24'hfe0000 : \$685 ;
+  assign \$687  = \$680  ? 24'h01ffff : \$686 ;
+  assign \$688  = s18_ori ? 24'h000000 : \$687 ;
+  assign \$689  = $signed(s18_y) + $signed(5'h08);
+  assign \$691  = $signed(\$690 ) > $signed(18'h1ffff);
+  assign \$692  = $signed(s18_y) + $signed(5'h08);
+  assign \$694  = $signed(\$693 ) < $signed(18'h20000);
+  assign \$695  = \$691  | \$694 ;
+  assign \$696  = ~ s18_ori;
+  assign \$697  = \$695  & \$696 ;
+  assign \$698  = $signed(s18_x) + $signed(6'h10);
+  assign \$700  = $signed(\$699 ) > $signed(18'h1ffff);
+  assign \$701  = $signed(s18_x) + $signed(6'h10);
+  assign \$703  = $signed(\$702 ) < $signed(18'h20000);
+  assign \$704  = $signed(s18_x) + $signed(6'h10);
+  assign \$706  = \$703  ? 24'hfe0000 : \$705 ;
+  assign \$707  = \$700  ? 24'h01ffff : \$706 ;
+  assign \$708  = $signed(s18_x) + $signed(6'h10);
+  assign \$710  = $signed(\$709 ) > $signed(18'h1ffff);
+  assign \$711  = $signed(s18_x) + $signed(6'h10);
+  assign \$713  = $signed(\$712 ) < $signed(18'h20000);
+  assign \$714  = \$710  | \$713 ;
+  assign \$715  = $signed(s18_y) + $signed(6'h10);
+  assign \$717  = $signed(\$716 ) > $signed(18'h1ffff);
+  assign \$718  = $signed(s18_y) + $signed(6'h10);
+  assign \$720  = $signed(\$719 ) < $signed(18'h20000);
+  assign \$721  = $signed(s18_y) + $signed(6'h10);
+  assign \$723  = \$720  ? 24'hfe0000 : \$722 ;
+  assign \$724  = \$717  ? 24'h01ffff : \$723 ;
+  assign \$725  = s18_ori ? 24'h000000 : \$724 ;
+  assign \$726  = $signed(s18_y) + $signed(6'h10);
+  assign \$728  = $signed(\$727 ) > $signed(18'h1ffff);
+  assign \$729  = $signed(s18_y) + $signed(6'h10);
+  assign \$731  = $signed(\$730 ) < $signed(18'h20000);
+  assign \$732  = \$728  | \$731 ;
+  assign \$733  = ~ s18_ori;
+  assign \$734  = \$732  & \$733 ;
+  assign \$735  = $signed(s18_x) + $signed(4'h4);
+  assign \$737  = $signed(\$736 ) > $signed(18'h1ffff);
+  assign \$738  = $signed(s18_x) + $signed(4'h4);
+  assign \$740  = $signed(\$739 ) < $signed(18'h20000);
+  assign \$741  = $signed(s18_x) + $signed(4'h4);
+  assign \$743  = \$740  ? 24'hfe0000 : \$742 ;
+  assign \$744  = \$737  ? 24'h01ffff : \$743 ;
+  assign \$745  = $signed(s18_x) + $signed(4'h4);
+  assign \$747  = $signed(\$746 ) > $signed(18'h1ffff);
+  assign \$748  = $signed(s18_x) + $signed(4'h4);
+  assign \$750  = $signed(\$749 ) < $signed(18'h20000);
+  assign \$751  = \$747  | \$750 ;
+  assign \$752  = $signed(s18_y) + $signed(4'h4);
+  assign \$754  = $signed(\$753 ) > $signed(18'h1ffff);
+  assign \$755  = $signed(s18_y) + $signed(4'h4);
+  assign \$757  = $signed(\$756 ) < $signed(18'h20000);
+  assign \$758  = $signed(s18_y) + $signed(4'h4);
+  assign \$760  = \$757  ? 24'hfe0000 : \$759 ;
+  assign \$761  = \$754  ? 24'h01ffff : \$760 ;
+  assign \$762  = s18_ori ? 24'h000000 : \$761 ;
+  assign \$763  = $signed(s18_y) + $signed(4'h4);
+  assign \$765  = $signed(\$764 ) > $signed(18'h1ffff);
+  assign \$766  = $signed(s18_y) + $signed(4'h4);
+  assign \$768  = $signed(\$767 ) < $signed(18'h20000);
+  assign \$769  = \$765  | \$768 ;
+  assign \$770  = ~ s18_ori;
+  assign \$771  = \$769  & \$770 ;
+  assign \$772  = $signed(s18_x) + $signed(6'h10);
+  assign \$774  = $signed(\$773 ) > $signed(18'h1ffff);
+  assign \$775  = $signed(s18_x) + $signed(6'h10);
+  assign \$777  = $signed(\$776 ) < $signed(18'h20000);
+  assign \$778  = $signed(s18_x) + $signed(6'h10);
+  assign \$780  = \$777  ? 24'hfe0000 : \$779 ;
+  assign \$781  = \$774  ? 24'h01ffff : \$780 ;
+  assign \$782  = $signed(s18_x) + $signed(6'h10);
+  assign \$784  = $signed(\$783 ) > $signed(18'h1ffff);
+  assign \$785  = $signed(s18_x) + $signed(6'h10);
+  assign \$787  = $signed(\$786 ) < $signed(18'h20000);
+  assign \$788  = \$784  | \$787 ;
+  assign \$789  = $signed(s18_y) + $signed(6'h10);
+  assign \$791  = $signed(\$790 ) > $signed(18'h1ffff);
+  assign \$792  = $signed(s18_y) + $signed(6'h10);
+  assign \$794  = $signed(\$793 ) < $signed(18'h20000);
+  assign \$795  = $signed(s18_y) + $signed(6'h10);
+  assign \$797  = \$794  ? 24'hfe0000 : \$796 ;
+  assign \$798  = \$791  ? 24'h01ffff : \$797 ;
+  assign \$799  = s18_ori ? 24'h000000 : \$798 ;
+  assign \$800  = $signed(s18_y) + $signed(6'h10);
+  assign \$802  = $signed(\$801 ) > $signed(18'h1ffff);
+  assign \$803  = $signed(s18_y) + $signed(6'h10);
+  assign \$805  = $signed(\$804 ) < $signed(18'h20000);
+  assign \$806  = \$802  | \$805 ;
+  assign \$807  = ~ s18_ori;
+  assign \$808  = \$806  & \$807 ;
+  assign \$809  = 5'h11 + s18_e;
+  assign \$810  = 5'h10 + s18_e;
+  assign \$811  = 5'h11 + s18_e;
+  assign \$812  = 5'h10 + s18_e;
+  assign \$813  = $signed(mul_x) >>> mul_t;
+  assign \$814  = $signed(\$813 ) + $signed(2'h1);
+  assign \$816  = $signed(\$815 ) > $signed(16'h7fff);
+  assign \$817  = $signed(mul_x) >>> mul_t;
+  assign \$818  = $signed(\$817 ) + $signed(2'h1);
+  assign \$820  = $signed(\$819 ) < $signed(16'h8000);
+  assign \$821  = $signed(mul_x) >>> mul_t;
+  assign \$822  = $signed(\$821 ) + $signed(2'h1);
+  assign \$824  = \$820  ? 37'h1fffff8000 : \$823 ;
+  assign \$825  = \$816  ? 37'h0000007fff : \$824 ;
+  assign \$826  = $signed(mul_y) >>> mul_t;
+  assign \$827  = $signed(\$826 ) + $signed(2'h1);
+  assign \$829  = $signed(\$828 ) > $signed(16'h7fff);
+  assign \$830  = $signed(mul_y) >>> mul_t;
+  assign \$831  = $signed(\$830 ) + $signed(2'h1);
+  assign \$833  = $signed(\$832 ) < $signed(16'h8000);
+  assign \$834  = $signed(mul_y) >>> mul_t;
+  assign \$835  = $signed(\$834 ) + $signed(2'h1);
+  assign \$837  = \$833  ? 37'h1fffff8000 : \$836 ;
+  assign \$838  = \$829  ? 37'h0000007fff : \$837 ;
+  assign \$839  = mul_ori ? 37'h0000000000 : \$838 ;
+  assign \$840  = $signed(mul_z) + $signed(6'h10);
+  assign \$842  = $signed(\$841 ) > $signed(16'h7fff);
+  assign \$843  = $signed(mul_z) + $signed(6'h10);
+  assign \$845  = $signed(\$844 ) < $signed(16'h8000);
+  assign \$846  = $signed(mul_z) + $signed(6'h10);
+  assign \$848  = \$845  ? 24'hff8000 : \$847 ;
+  assign \$849  = \$842  ? 24'h007fff : \$848 ;
+  assign \$850  = mul_ori ? \$849  : 24'h000000;
+  assign \$851  = $signed(mul_x) >>> mul_t;
+  assign \$852  = $signed(\$851 ) + $signed(2'h1);
+  assign \$854  = $signed(\$853 ) > $signed(16'h7fff);
+  assign \$855  = $signed(mul_x) >>> mul_t;
+  assign \$856  = $signed(\$855 ) + $signed(2'h1);
+  assign \$858  = $signed(\$857 ) < $signed(16'h8000);
+  assign \$859  = \$854  | \$858 ;
+  assign \$860  = $signed(mul_y) >>> mul_t;
+  assign \$861  = $signed(\$860 ) + $signed(2'h1);
+  assign \$863  = $signed(\$862 ) > $signed(16'h7fff);
+  assign \$864  = $signed(mul_y) >>> mul_t;
+  assign \$865  = $signed(\$864 ) + $signed(2'h1);
+  assign \$867  = $signed(\$866 ) < $signed(16'h8000);
+  assign \$868  = \$863  | \$867 ;
+  assign \$869  = ~ mul_ori;
+  assign \$870  = \$868  & \$869 ;
+  assign \$871  = \$859  | \$870 ;
+  assign \$872  = $signed(mul_z) + $signed(6'h10);
+  assign \$874  = $signed(\$873 ) > $signed(16'h7fff);
+  assign \$875  = $signed(mul_z) + $signed(6'h10);
+  assign \$877  = $signed(\$876 ) < $signed(16'h8000);
+  assign \$878  = \$874  | \$877 ;
+  assign \$879  = \$878  & mul_ori;
+  assign norm_sat = \$871  | \$879 ;
+  always @(posedge clk)
+    in_vld <= \$880 ;
+  always @(posedge clk)
+    in_x <= \$881 ;
+  always @(posedge clk)
+    in_y <= \$882 ;
+  always @(posedge clk)
+    in_z <= \$883 ;
+  always @(posedge clk)
+    in_mode <= \$884 ;
+  always @(posedge clk)
+    in_ori <= \$885 ;
+  always @(posedge clk)
+    pre_x <= \$886 ;
+  always @(posedge clk)
+    pre_y <= \$887 ;
+  always @(posedge clk)
+    pre_z <= \$888 ;
+  always @(posedge clk)
+    pre_err <= \$889 ;
+  always @(posedge clk)
+    pre_vld <= \$890 ;
+  always @(posedge clk)
+    pre_mode <= \$891 ;
+  always @(posedge clk)
+    pre_ori <= \$892 ;
+  always @(posedge clk)
+    msr_x <= \$893 ;
+  always @(posedge clk)
+    msr_y <= \$894 ;
+  always @(posedge clk)
+    msr_z <= \$895 ;
+  always @(posedge clk)
+    msr_err <= \$896 ;
+  always @(posedge clk)
+    msr_kc <= \$897 ;
+  always @(posedge clk)
+    msr_neg <= \$898 ;
+  always @(posedge clk)
+    msr_j <= \$899 ;
+  always @(posedge clk)
+    msr_kh <= \$900 ;
+  always @(posedge clk)
+    msr_vld <= \$901 ;
+  always @(posedge clk)
+    msr_mode <= \$902 ;
+  always @(posedge clk)
+    msr_ori <= \$903 ;
+  always @(posedge clk)
+    scl_x <= \$904 ;
+  always @(posedge clk)
+    scl_y <= \$905 ;
+  always @(posedge clk)
+    scl_z <= \$906 ;
+  always @(posedge clk)
+    scl_e <= \$907 ;
+  always @(posedge clk)
+    scl_err <= \$908 ;
+  always @(posedge clk)
+    scl_vld <= \$909 ;
+  always @(posedge clk)
+    scl_mode <= \$910 ;
+  always @(posedge clk)
+    scl_ori <= \$911 ;
+  always @(posedge clk)
+    s00_x <= \$912 ;
+  always @(posedge clk)
+    s00_y <= \$913 ;
+  always @(posedge clk)
+    s00_z <= \$914 ;
+  always @(posedge clk)
+    s00_e <= \$915 ;
+  always @(posedge clk)
+    s00_err <= \$916 ;
+  always @(posedge clk)
+    s00_vld <= \$917 ;
+  always @(posedge clk)
+    s00_mode <= \$918 ;
+  always @(posedge clk)
+    s00_ori <= \$919 ;
+  always @(posedge clk)
+    s01_x <= \$920 ;
+  always @(posedge clk)
+    s01_y <= \$921 ;
+  always @(posedge clk)
+    s01_z <= \$922 ;
+  always @(posedge clk)
+    s01_e <= \$923 ;
+  always @(posedge clk)
+    s01_err <= \$924 ;
+  always @(posedge clk)
+    s01_vld <= \$925 ;
+  always @(posedge clk)
+    s01_mode <= \$926 ;
+  always @(posedge clk)
+    s01_ori <= \$927 ;
+  always @(posedge clk)
+    s02_x <= \$928 ;
+  always @(posedge clk)
+    s02_y <= \$929 ;
+  always @(posedge clk)
+    s02_z <= \$930 ;
+  always @(posedge clk)
+    s02_e <= \$931 ;
+  always @(posedge clk)
+    s02_err <= \$932 ;
+  always @(posedge clk)
+    s02_vld <= \$933 ;
+  always @(posedge clk)
+    s02_mode <= \$934 ;
+  always @(posedge clk)
+    s02_ori <= \$935 ;
+  always @(posedge clk)
+    s03_x <= \$936 ;
+  always @(posedge clk)
+    s03_y <= \$937 ;
+  always @(posedge clk)
+    s03_z <= \$938 ;
+  always @(posedge clk)
+    s03_e <= \$939 ;
+  always @(posedge clk)
+    s03_err <= \$940 ;
+  always @(posedge clk)
+    s03_vld <= \$941 ;
+  always @(posedge clk)
+    s03_mode <= \$942 ;
+  always @(posedge clk)
+    s03_ori <= \$943 ;
+  always @(posedge clk)
+    s04_x <= \$944 ;
+  always @(posedge clk)
+    s04_y <= \$945 ;
+  always @(posedge clk)
+    s04_z <= \$946 ;
+  always @(posedge clk)
+    s04_e <= \$947 ;
+  always @(posedge clk)
+    s04_err <= \$948 ;
+  always @(posedge clk)
+    s04_vld <= \$949 ;
+  always @(posedge clk)
+    s04_mode <= \$950 ;
+  always @(posedge clk)
+    s04_ori <= \$951 ;
+  always @(posedge clk)
+    s05_x <= \$952 ;
+  always @(posedge clk)
+    s05_y <= \$953 ;
+  always @(posedge clk)
+    s05_z <= \$954 ;
+  always @(posedge clk)
+    s05_e <= \$955 ;
+  always @(posedge clk)
+    s05_err <= \$956 ;
+  always @(posedge clk)
+    s05_vld <= \$957 ;
+  always @(posedge clk)
+    s05_mode <= \$958 ;
+  always @(posedge clk)
+    s05_ori <= \$959 ;
+  always @(posedge clk)
+    s06_x <= \$960 ;
+  always @(posedge clk)
+    s06_y <= \$961 ;
+  always @(posedge clk)
+    s06_z <= \$962 ;
+  always @(posedge clk)
+    s06_e <= \$963 ;
+  always @(posedge clk)
+    s06_err <= \$964 ;
+  always @(posedge clk)
+    s06_vld <= \$965 ;
+  always @(posedge clk)
+    s06_mode <= \$966 ;
+  always @(posedge clk)
+    s06_ori <= \$967 ;
+  always @(posedge clk)
+    s07_x <= \$968 ;
+  always @(posedge clk)
+    s07_y <= \$969 ;
+  always @(posedge clk)
+    s07_z <= \$970 ;
+  always @(posedge clk)
+    s07_e <= \$971 ;
+  always @(posedge clk)
+    s07_err <= \$972 ;
+  always @(posedge clk)
+    s07_vld <= \$973 ;
+  always @(posedge clk)
+    s07_mode <= \$974 ;
+  always @(posedge clk)
+    s07_ori <= \$975 ;
+  always @(posedge clk)
+    s08_x <= \$976 ;
+  always @(posedge clk)
+    s08_y <= \$977 ;
+  always @(posedge clk)
+    s08_z <= \$978 ;
+  always @(posedge clk)
+    s08_e <= \$979 ;
+  always @(posedge clk)
+    s08_err <= \$980 ;
+  always @(posedge clk)
+    s08_vld <= \$981 ;
+  always @(posedge clk)
+    s08_mode <= \$982 ;
+  always @(posedge clk)
+    s08_ori <= \$983 ;
+  always @(posedge clk)
+    s09_x <= \$984 ;
+  always @(posedge clk)
+    s09_y <= \$985 ;
+  always @(posedge clk)
+    s09_z <= \$986 ;
+  always @(posedge clk)
+    s09_e <= \$987 ;
+  always @(posedge clk)
+    s09_err <= \$988 ;
+  always @(posedge clk)
+    s09_vld <= \$989 ;
+  always @(posedge clk)
+    s09_mode <= \$990 ;
+  always @(posedge clk)
+    s09_ori <= \$991 ;
+  always @(posedge clk)
+    s10_x <= \$992 ;
+  always @(posedge clk)
+    s10_y <= \$993 ;
+  always @(posedge clk)
+    s10_z <= \$994 ;
+  always @(posedge clk)
+    s10_e <= \$995 ;
+  always @(posedge clk)
+    s10_err <= \$996 ;
+  always @(posedge clk)
+    s10_vld <= \$997 ;
+  always @(posedge clk)
+    s10_mode <= \$998 ;
+  always @(posedge clk)
+    s10_ori <= \$999 ;
+  always @(posedge clk)
+    s11_x <= \$1000 ;
+  always @(posedge clk)
+    s11_y <= \$1001 ;
+  always @(posedge clk)
+    s11_z <= \$1002 ;
+  always @(posedge clk)
+    s11_e <= \$1003 ;
+  always @(posedge clk)
+    s11_err <= \$1004 ;
+  always @(posedge clk)
+    s11_vld <= \$1005 ;
+  always @(posedge clk)
+    s11_mode <= \$1006 ;
+  always @(posedge clk)
+    s11_ori <= \$1007 ;
+  always @(posedge clk)
+    s12_x <= \$1008 ;
+  always @(posedge clk)
+    s12_y <= \$1009 ;
+  always @(posedge clk)
+    s12_z <= \$1010 ;
+  always @(posedge clk)
+    s12_e <= \$1011 ;
+  always @(posedge clk)
+    s12_err <= \$1012 ;
+  always @(posedge clk)
+    s12_vld <= \$1013 ;
+  always @(posedge clk)
+    s12_mode <= \$1014 ;
+  always @(posedge clk)
+    s12_ori <= \$1015 ;
+  always @(posedge clk)
+    s13_x <= \$1016 ;
+  always @(posedge clk)
+    s13_y <= \$1017 ;
+  always @(posedge clk)
+    s13_z <= \$1018 ;
+  always @(posedge clk)
+    s13_e <= \$1019 ;
+  always @(posedge clk)
+    s13_err <= \$1020 ;
+  always @(posedge clk)
+    s13_vld <= \$1021 ;
+  always @(posedge clk)
+    s13_mode <= \$1022 ;
+  always @(posedge clk)
+    s13_ori <= \$1023 ;
+  always @(posedge clk)
+    s14_x <= \$1024 ;
+  always @(posedge clk)
+    s14_y <= \$1025 ;
+  always @(posedge clk)
+    s14_z <= \$1026 ;
+  always @(posedge clk)
+    s14_e <= \$1027 ;
+  always @(posedge clk)
+    s14_err <= \$1028 ;
+  always @(posedge clk)
+    s14_vld <= \$1029 ;
+  always @(posedge clk)
+    s14_mode <= \$1030 ;
+  always @(posedge clk)
+    s14_ori <= \$1031 ;
+  always @(posedge clk)
+    s15_x <= \$1032 ;
+  always @(posedge clk)
+    s15_y <= \$1033 ;
+  always @(posedge clk)
+    s15_z <= \$1034 ;
+  always @(posedge clk)
+    s15_e <= \$1035 ;
+  always @(posedge clk)
+    s15_err <= \$1036 ;
+  always @(posedge clk)
+    s15_vld <= \$1037 ;
+  always @(posedge clk)
+    s15_mode <= \$1038 ;
+  always @(posedge clk)
+    s15_ori <= \$1039 ;
+  always @(posedge clk)
+    s16_x <= \$1040 ;
+  always @(posedge clk)
+    s16_y <= \$1041 ;
+  always @(posedge clk)
+    s16_z <= \$1042 ;
+  always @(posedge clk)
+    s16_e <= \$1043 ;
+  always @(posedge clk)
+    s16_err <= \$1044 ;
+  always @(posedge clk)
+    s16_vld <= \$1045 ;
+  always @(posedge clk)
+    s16_mode <= \$1046 ;
+  always @(posedge clk)
+    s16_ori <= \$1047 ;
+  always @(posedge clk)
+    s17_x <= \$1048 ;
+  always @(posedge clk)
+    s17_y <= \$1049 ;
+  always @(posedge clk)
+    s17_z <= \$1050 ;
+  always @(posedge clk)
+    s17_e <= \$1051 ;
+  always @(posedge clk)
+    s17_err <= \$1052 ;
+  always @(posedge clk)
+    s17_vld <= \$1053 ;
+  always @(posedge clk)
+    s17_mode <= \$1054 ;
+  always @(posedge clk)
+    s17_ori <= \$1055 ;
+  always @(posedge clk)
+    s18_x <= \$1056 ;
+  always @(posedge clk)
+    s18_y <= \$1057 ;
+  always @(posedge clk)
+    s18_z <= \$1058 ;
+  always @(posedge clk)
+    s18_e <= \$1059 ;
+  always @(posedge clk)
+    s18_err <= \$1060 ;
+  always @(posedge clk)
+    s18_vld <= \$1061 ;
+  always @(posedge clk)
+    s18_mode <= \$1062 ;
+  always @(posedge clk)
+    s18_ori <= \$1063 ;
+  always @(posedge clk)
+    mul_x <= \$1064 ;
+  always @(posedge clk)
+    mul_y <= \$1065 ;
+  always @(posedge clk)
+    mul_z <= \$1066 ;
+  always @(posedge clk)
+    mul_t <= \$1067 ;
+  always @(posedge clk)
+    mul_err <= \$1068 ;
+  always @(posedge clk)
+    mul_vld <= \$1069 ;
+  always @(posedge clk)
+    mul_ori <= \$1070 ;
+  always @(posedge clk)
+    rdy <= \$1071 ;
+  always @(posedge clk)
+    err <= \$1072 ;
+  always @(posedge clk)
+    x_out <= \$1073 ;
+  always @(posedge clk)
+    y_out <= \$1074 ;
+  always @(posedge clk)
+    z_out <= \$1075 ;
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$881  = in_vld;
+    \$880  = in_vld;
     if (ce) begin
-      \$881  = nd;
+      \$880  = nd;
     end
     if (sclr) begin
-      \$881  = 1'h0;
+      \$880  = 1'h0;
     end
     if (rst) begin
-      \$881  = 1'h0;
+      \$880  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$882  = in_x;
+    \$881  = in_x;
     if (ce) begin
       if (nd) begin
-        \$882  = x_in;
+        \$881  = x_in;
+      end
+    end
+    if (sclr) begin
+      \$881  = 16'h0000;
+    end
+    if (rst) begin
+      \$881  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$882  = in_y;
+    if (ce) begin
+      if (nd) begin
+        \$882  = y_in;
       end
     end
     if (sclr) begin
@@ -2501,10 +2553,10 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$883  = in_y;
+    \$883  = in_z;
     if (ce) begin
       if (nd) begin
-        \$883  = y_in;
+        \$883  = z_in;
       end
     end
     if (sclr) begin
@@ -2516,25 +2568,25 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$884  = in_z;
+    \$884  = in_mode;
     if (ce) begin
       if (nd) begin
-        \$884  = z_in;
+        \$884  = mode;
       end
     end
     if (sclr) begin
-      \$884  = 16'h0000;
+      \$884  = 1'h0;
     end
     if (rst) begin
-      \$884  = 16'h0000;
+      \$884  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$885  = in_mode;
+    \$885  = in_ori;
     if (ce) begin
       if (nd) begin
-        \$885  = mode;
+        \$885  = ori;
       end
     end
     if (sclr) begin
@@ -2546,24 +2598,22 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$886  = in_ori;
+    \$886  = pre_x;
     if (ce) begin
-      if (nd) begin
-        \$886  = ori;
-      end
+      \$886  = \$1 [22:0];
     end
     if (sclr) begin
-      \$886  = 1'h0;
+      \$886  = 23'h000000;
     end
     if (rst) begin
-      \$886  = 1'h0;
+      \$886  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$887  = pre_x;
+    \$887  = pre_y;
     if (ce) begin
-      \$887  = \$1 [22:0];
+      \$887  = \$2 [22:0];
     end
     if (sclr) begin
       \$887  = 23'h000000;
@@ -2574,9 +2624,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$888  = pre_y;
+    \$888  = pre_z;
     if (ce) begin
-      \$888  = \$2 [22:0];
+      \$888  = \$3 [22:0];
     end
     if (sclr) begin
       \$888  = 23'h000000;
@@ -2587,22 +2637,22 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$889  = pre_z;
+    \$889  = pre_err;
     if (ce) begin
-      \$889  = \$3 [22:0];
+      \$889  = pre_dom_err;
     end
     if (sclr) begin
-      \$889  = 23'h000000;
+      \$889  = 1'h0;
     end
     if (rst) begin
-      \$889  = 23'h000000;
+      \$889  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$890  = pre_err;
+    \$890  = pre_vld;
     if (ce) begin
-      \$890  = pre_dom_err;
+      \$890  = in_vld;
     end
     if (sclr) begin
       \$890  = 1'h0;
@@ -2613,9 +2663,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$891  = pre_vld;
+    \$891  = pre_mode;
     if (ce) begin
-      \$891  = in_vld;
+      \$891  = in_mode;
     end
     if (sclr) begin
       \$891  = 1'h0;
@@ -2626,9 +2676,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$892  = pre_mode;
+    \$892  = pre_ori;
     if (ce) begin
-      \$892  = in_mode;
+      \$892  = in_ori;
     end
     if (sclr) begin
       \$892  = 1'h0;
@@ -2639,22 +2689,22 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$893  = pre_ori;
+    \$893  = msr_x;
     if (ce) begin
-      \$893  = in_ori;
+      \$893  = pre_x;
     end
     if (sclr) begin
-      \$893  = 1'h0;
+      \$893  = 23'h000000;
     end
     if (rst) begin
-      \$893  = 1'h0;
+      \$893  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$894  = scl_x;
+    \$894  = msr_y;
     if (ce) begin
-      \$894  = scl_xr[22:0];
+      \$894  = pre_y;
     end
     if (sclr) begin
       \$894  = 23'h000000;
@@ -2665,9 +2715,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$895  = scl_y;
+    \$895  = msr_z;
     if (ce) begin
-      \$895  = scl_yr[22:0];
+      \$895  = pre_z;
     end
     if (sclr) begin
       \$895  = 23'h000000;
@@ -2678,35 +2728,35 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$896  = scl_z;
+    \$896  = msr_err;
     if (ce) begin
-      \$896  = scl_zr[22:0];
+      \$896  = pre_err;
     end
     if (sclr) begin
-      \$896  = 23'h000000;
+      \$896  = 1'h0;
     end
     if (rst) begin
-      \$896  = 23'h000000;
+      \$896  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$897  = scl_e;
+    \$897  = msr_kc;
     if (ce) begin
-      \$897  = scl_er;
+      \$897  = \$30 [3:0];
     end
     if (sclr) begin
-      \$897  = 5'h00;
+      \$897  = 4'h0;
     end
     if (rst) begin
-      \$897  = 5'h00;
+      \$897  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$898  = scl_err;
+    \$898  = msr_neg;
     if (ce) begin
-      \$898  = pre_err;
+      \$898  = msr_negc;
     end
     if (sclr) begin
       \$898  = 1'h0;
@@ -2717,35 +2767,35 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$899  = scl_vld;
+    \$899  = msr_j;
     if (ce) begin
-      \$899  = pre_vld;
+      \$899  = \$56 [3:0];
     end
     if (sclr) begin
-      \$899  = 1'h0;
+      \$899  = 4'h0;
     end
     if (rst) begin
-      \$899  = 1'h0;
+      \$899  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$900  = scl_mode;
+    \$900  = msr_kh;
     if (ce) begin
-      \$900  = pre_mode;
+      \$900  = \$85 [3:0];
     end
     if (sclr) begin
-      \$900  = 1'h0;
+      \$900  = 4'h0;
     end
     if (rst) begin
-      \$900  = 1'h0;
+      \$900  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$901  = scl_ori;
+    \$901  = msr_vld;
     if (ce) begin
-      \$901  = pre_ori;
+      \$901  = pre_vld;
     end
     if (sclr) begin
       \$901  = 1'h0;
@@ -2756,50 +2806,35 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$902  = s00_x;
+    \$902  = msr_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$6 ) begin
-        \$902  = \$11 [22:0];
-      end else begin
-        \$902  = scl_x;
-      end
+      \$902  = pre_mode;
     end
     if (sclr) begin
-      \$902  = 23'h000000;
+      \$902  = 1'h0;
     end
     if (rst) begin
-      \$902  = 23'h000000;
+      \$902  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$903  = s00_y;
+    \$903  = msr_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$6 ) begin
-        \$903  = \$14 [22:0];
-      end else begin
-        \$903  = scl_y;
-      end
+      \$903  = pre_ori;
     end
     if (sclr) begin
-      \$903  = 23'h000000;
+      \$903  = 1'h0;
     end
     if (rst) begin
-      \$903  = 23'h000000;
+      \$903  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$904  = s00_z;
+    \$904  = scl_x;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$6 ) begin
-        \$904  = \$19 [22:0];
-      end else begin
-        \$904  = scl_z;
-      end
+      \$904  = scl_xr[22:0];
     end
     if (sclr) begin
       \$904  = 23'h000000;
@@ -2810,48 +2845,48 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$905  = s00_e;
+    \$905  = scl_y;
     if (ce) begin
-      \$905  = scl_e;
+      \$905  = scl_yr[22:0];
     end
     if (sclr) begin
-      \$905  = 5'h00;
+      \$905  = 23'h000000;
     end
     if (rst) begin
-      \$905  = 5'h00;
+      \$905  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$906  = s00_err;
+    \$906  = scl_z;
     if (ce) begin
-      \$906  = scl_err;
+      \$906  = scl_zr[22:0];
     end
     if (sclr) begin
-      \$906  = 1'h0;
+      \$906  = 23'h000000;
     end
     if (rst) begin
-      \$906  = 1'h0;
+      \$906  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$907  = s00_vld;
+    \$907  = scl_e;
     if (ce) begin
-      \$907  = scl_vld;
+      \$907  = scl_er;
     end
     if (sclr) begin
-      \$907  = 1'h0;
+      \$907  = 5'h00;
     end
     if (rst) begin
-      \$907  = 1'h0;
+      \$907  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$908  = s00_mode;
+    \$908  = scl_err;
     if (ce) begin
-      \$908  = scl_mode;
+      \$908  = msr_err;
     end
     if (sclr) begin
       \$908  = 1'h0;
@@ -2862,9 +2897,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$909  = s00_ori;
+    \$909  = scl_vld;
     if (ce) begin
-      \$909  = scl_ori;
+      \$909  = msr_vld;
     end
     if (sclr) begin
       \$909  = 1'h0;
@@ -2875,49 +2910,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$910  = s01_x;
+    \$910  = scl_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$22 ) begin
-        \$910  = \$27 [22:0];
-      end else begin
-        \$910  = s00_x;
-      end
+      \$910  = msr_mode;
     end
     if (sclr) begin
-      \$910  = 23'h000000;
+      \$910  = 1'h0;
     end
     if (rst) begin
-      \$910  = 23'h000000;
+      \$910  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$911  = s01_y;
+    \$911  = scl_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$22 ) begin
-        \$911  = \$30 [22:0];
-      end else begin
-        \$911  = s00_y;
-      end
+      \$911  = msr_ori;
     end
     if (sclr) begin
-      \$911  = 23'h000000;
+      \$911  = 1'h0;
     end
     if (rst) begin
-      \$911  = 23'h000000;
+      \$911  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$912  = s01_z;
+    \$912  = s00_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$22 ) begin
-        \$912  = \$35 [22:0];
+      if (\$88 ) begin
+        \$912  = \$93 [22:0];
       end else begin
-        \$912  = s00_z;
+        \$912  = scl_x;
       end
     end
     if (sclr) begin
@@ -2929,48 +2954,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$913  = s01_e;
+    \$913  = s00_y;
     if (ce) begin
-      \$913  = s00_e;
+      (* full_case = 1 *)
+      if (\$88 ) begin
+        \$913  = \$96 [22:0];
+      end else begin
+        \$913  = scl_y;
+      end
     end
     if (sclr) begin
-      \$913  = 5'h00;
+      \$913  = 23'h000000;
     end
     if (rst) begin
-      \$913  = 5'h00;
+      \$913  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$914  = s01_err;
+    \$914  = s00_z;
     if (ce) begin
-      \$914  = s00_err;
+      (* full_case = 1 *)
+      if (\$88 ) begin
+        \$914  = \$101 [22:0];
+      end else begin
+        \$914  = scl_z;
+      end
     end
     if (sclr) begin
-      \$914  = 1'h0;
+      \$914  = 23'h000000;
     end
     if (rst) begin
-      \$914  = 1'h0;
+      \$914  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$915  = s01_vld;
+    \$915  = s00_e;
     if (ce) begin
-      \$915  = s00_vld;
+      \$915  = scl_e;
     end
     if (sclr) begin
-      \$915  = 1'h0;
+      \$915  = 5'h00;
     end
     if (rst) begin
-      \$915  = 1'h0;
+      \$915  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$916  = s01_mode;
+    \$916  = s00_err;
     if (ce) begin
-      \$916  = s00_mode;
+      \$916  = scl_err;
     end
     if (sclr) begin
       \$916  = 1'h0;
@@ -2981,9 +3016,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$917  = s01_ori;
+    \$917  = s00_vld;
     if (ce) begin
-      \$917  = s00_ori;
+      \$917  = scl_vld;
     end
     if (sclr) begin
       \$917  = 1'h0;
@@ -2994,49 +3029,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$918  = s02_x;
+    \$918  = s00_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$38 ) begin
-        \$918  = \$43 [22:0];
-      end else begin
-        \$918  = s01_x;
-      end
+      \$918  = scl_mode;
     end
     if (sclr) begin
-      \$918  = 23'h000000;
+      \$918  = 1'h0;
     end
     if (rst) begin
-      \$918  = 23'h000000;
+      \$918  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$919  = s02_y;
+    \$919  = s00_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$38 ) begin
-        \$919  = \$46 [22:0];
-      end else begin
-        \$919  = s01_y;
-      end
+      \$919  = scl_ori;
     end
     if (sclr) begin
-      \$919  = 23'h000000;
+      \$919  = 1'h0;
     end
     if (rst) begin
-      \$919  = 23'h000000;
+      \$919  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$920  = s02_z;
+    \$920  = s01_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$38 ) begin
-        \$920  = \$51 [22:0];
+      if (\$104 ) begin
+        \$920  = \$109 [22:0];
       end else begin
-        \$920  = s01_z;
+        \$920  = s00_x;
       end
     end
     if (sclr) begin
@@ -3048,48 +3073,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$921  = s02_e;
+    \$921  = s01_y;
     if (ce) begin
-      \$921  = s01_e;
+      (* full_case = 1 *)
+      if (\$104 ) begin
+        \$921  = \$112 [22:0];
+      end else begin
+        \$921  = s00_y;
+      end
     end
     if (sclr) begin
-      \$921  = 5'h00;
+      \$921  = 23'h000000;
     end
     if (rst) begin
-      \$921  = 5'h00;
+      \$921  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$922  = s02_err;
+    \$922  = s01_z;
     if (ce) begin
-      \$922  = s01_err;
+      (* full_case = 1 *)
+      if (\$104 ) begin
+        \$922  = \$117 [22:0];
+      end else begin
+        \$922  = s00_z;
+      end
     end
     if (sclr) begin
-      \$922  = 1'h0;
+      \$922  = 23'h000000;
     end
     if (rst) begin
-      \$922  = 1'h0;
+      \$922  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$923  = s02_vld;
+    \$923  = s01_e;
     if (ce) begin
-      \$923  = s01_vld;
+      \$923  = s00_e;
     end
     if (sclr) begin
-      \$923  = 1'h0;
+      \$923  = 5'h00;
     end
     if (rst) begin
-      \$923  = 1'h0;
+      \$923  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$924  = s02_mode;
+    \$924  = s01_err;
     if (ce) begin
-      \$924  = s01_mode;
+      \$924  = s00_err;
     end
     if (sclr) begin
       \$924  = 1'h0;
@@ -3100,9 +3135,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$925  = s02_ori;
+    \$925  = s01_vld;
     if (ce) begin
-      \$925  = s01_ori;
+      \$925  = s00_vld;
     end
     if (sclr) begin
       \$925  = 1'h0;
@@ -3113,49 +3148,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$926  = s03_x;
+    \$926  = s01_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$54 ) begin
-        \$926  = \$59 [22:0];
-      end else begin
-        \$926  = s02_x;
-      end
+      \$926  = s00_mode;
     end
     if (sclr) begin
-      \$926  = 23'h000000;
+      \$926  = 1'h0;
     end
     if (rst) begin
-      \$926  = 23'h000000;
+      \$926  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$927  = s03_y;
+    \$927  = s01_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$54 ) begin
-        \$927  = \$62 [22:0];
-      end else begin
-        \$927  = s02_y;
-      end
+      \$927  = s00_ori;
     end
     if (sclr) begin
-      \$927  = 23'h000000;
+      \$927  = 1'h0;
     end
     if (rst) begin
-      \$927  = 23'h000000;
+      \$927  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$928  = s03_z;
+    \$928  = s02_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$54 ) begin
-        \$928  = \$67 [22:0];
+      if (\$120 ) begin
+        \$928  = \$125 [22:0];
       end else begin
-        \$928  = s02_z;
+        \$928  = s01_x;
       end
     end
     if (sclr) begin
@@ -3167,48 +3192,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$929  = s03_e;
+    \$929  = s02_y;
     if (ce) begin
-      \$929  = s02_e;
+      (* full_case = 1 *)
+      if (\$120 ) begin
+        \$929  = \$128 [22:0];
+      end else begin
+        \$929  = s01_y;
+      end
     end
     if (sclr) begin
-      \$929  = 5'h00;
+      \$929  = 23'h000000;
     end
     if (rst) begin
-      \$929  = 5'h00;
+      \$929  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$930  = s03_err;
+    \$930  = s02_z;
     if (ce) begin
-      \$930  = s02_err;
+      (* full_case = 1 *)
+      if (\$120 ) begin
+        \$930  = \$133 [22:0];
+      end else begin
+        \$930  = s01_z;
+      end
     end
     if (sclr) begin
-      \$930  = 1'h0;
+      \$930  = 23'h000000;
     end
     if (rst) begin
-      \$930  = 1'h0;
+      \$930  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$931  = s03_vld;
+    \$931  = s02_e;
     if (ce) begin
-      \$931  = s02_vld;
+      \$931  = s01_e;
     end
     if (sclr) begin
-      \$931  = 1'h0;
+      \$931  = 5'h00;
     end
     if (rst) begin
-      \$931  = 1'h0;
+      \$931  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$932  = s03_mode;
+    \$932  = s02_err;
     if (ce) begin
-      \$932  = s02_mode;
+      \$932  = s01_err;
     end
     if (sclr) begin
       \$932  = 1'h0;
@@ -3219,9 +3254,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$933  = s03_ori;
+    \$933  = s02_vld;
     if (ce) begin
-      \$933  = s02_ori;
+      \$933  = s01_vld;
     end
     if (sclr) begin
       \$933  = 1'h0;
@@ -3232,49 +3267,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$934  = s04_x;
+    \$934  = s02_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$70 ) begin
-        \$934  = \$75 [22:0];
-      end else begin
-        \$934  = s03_x;
-      end
+      \$934  = s01_mode;
     end
     if (sclr) begin
-      \$934  = 23'h000000;
+      \$934  = 1'h0;
     end
     if (rst) begin
-      \$934  = 23'h000000;
+      \$934  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$935  = s04_y;
+    \$935  = s02_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$70 ) begin
-        \$935  = \$78 [22:0];
-      end else begin
-        \$935  = s03_y;
-      end
+      \$935  = s01_ori;
     end
     if (sclr) begin
-      \$935  = 23'h000000;
+      \$935  = 1'h0;
     end
     if (rst) begin
-      \$935  = 23'h000000;
+      \$935  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$936  = s04_z;
+    \$936  = s03_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$70 ) begin
-        \$936  = \$83 [22:0];
+      if (\$136 ) begin
+        \$936  = \$141 [22:0];
       end else begin
-        \$936  = s03_z;
+        \$936  = s02_x;
       end
     end
     if (sclr) begin
@@ -3286,48 +3311,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$937  = s04_e;
+    \$937  = s03_y;
     if (ce) begin
-      \$937  = s03_e;
+      (* full_case = 1 *)
+      if (\$136 ) begin
+        \$937  = \$144 [22:0];
+      end else begin
+        \$937  = s02_y;
+      end
     end
     if (sclr) begin
-      \$937  = 5'h00;
+      \$937  = 23'h000000;
     end
     if (rst) begin
-      \$937  = 5'h00;
+      \$937  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$938  = s04_err;
+    \$938  = s03_z;
     if (ce) begin
-      \$938  = s03_err;
+      (* full_case = 1 *)
+      if (\$136 ) begin
+        \$938  = \$149 [22:0];
+      end else begin
+        \$938  = s02_z;
+      end
     end
     if (sclr) begin
-      \$938  = 1'h0;
+      \$938  = 23'h000000;
     end
     if (rst) begin
-      \$938  = 1'h0;
+      \$938  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$939  = s04_vld;
+    \$939  = s03_e;
     if (ce) begin
-      \$939  = s03_vld;
+      \$939  = s02_e;
     end
     if (sclr) begin
-      \$939  = 1'h0;
+      \$939  = 5'h00;
     end
     if (rst) begin
-      \$939  = 1'h0;
+      \$939  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$940  = s04_mode;
+    \$940  = s03_err;
     if (ce) begin
-      \$940  = s03_mode;
+      \$940  = s02_err;
     end
     if (sclr) begin
       \$940  = 1'h0;
@@ -3338,9 +3373,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$941  = s04_ori;
+    \$941  = s03_vld;
     if (ce) begin
-      \$941  = s03_ori;
+      \$941  = s02_vld;
     end
     if (sclr) begin
       \$941  = 1'h0;
@@ -3351,49 +3386,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$942  = s05_x;
+    \$942  = s03_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$86 ) begin
-        \$942  = \$91 [22:0];
-      end else begin
-        \$942  = s04_x;
-      end
+      \$942  = s02_mode;
     end
     if (sclr) begin
-      \$942  = 23'h000000;
+      \$942  = 1'h0;
     end
     if (rst) begin
-      \$942  = 23'h000000;
+      \$942  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$943  = s05_y;
+    \$943  = s03_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$86 ) begin
-        \$943  = \$94 [22:0];
-      end else begin
-        \$943  = s04_y;
-      end
+      \$943  = s02_ori;
     end
     if (sclr) begin
-      \$943  = 23'h000000;
+      \$943  = 1'h0;
     end
     if (rst) begin
-      \$943  = 23'h000000;
+      \$943  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$944  = s05_z;
+    \$944  = s04_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$86 ) begin
-        \$944  = \$99 [22:0];
+      if (\$152 ) begin
+        \$944  = \$157 [22:0];
       end else begin
-        \$944  = s04_z;
+        \$944  = s03_x;
       end
     end
     if (sclr) begin
@@ -3405,48 +3430,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$945  = s05_e;
+    \$945  = s04_y;
     if (ce) begin
-      \$945  = s04_e;
+      (* full_case = 1 *)
+      if (\$152 ) begin
+        \$945  = \$160 [22:0];
+      end else begin
+        \$945  = s03_y;
+      end
     end
     if (sclr) begin
-      \$945  = 5'h00;
+      \$945  = 23'h000000;
     end
     if (rst) begin
-      \$945  = 5'h00;
+      \$945  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$946  = s05_err;
+    \$946  = s04_z;
     if (ce) begin
-      \$946  = s04_err;
+      (* full_case = 1 *)
+      if (\$152 ) begin
+        \$946  = \$165 [22:0];
+      end else begin
+        \$946  = s03_z;
+      end
     end
     if (sclr) begin
-      \$946  = 1'h0;
+      \$946  = 23'h000000;
     end
     if (rst) begin
-      \$946  = 1'h0;
+      \$946  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$947  = s05_vld;
+    \$947  = s04_e;
     if (ce) begin
-      \$947  = s04_vld;
+      \$947  = s03_e;
     end
     if (sclr) begin
-      \$947  = 1'h0;
+      \$947  = 5'h00;
     end
     if (rst) begin
-      \$947  = 1'h0;
+      \$947  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$948  = s05_mode;
+    \$948  = s04_err;
     if (ce) begin
-      \$948  = s04_mode;
+      \$948  = s03_err;
     end
     if (sclr) begin
       \$948  = 1'h0;
@@ -3457,9 +3492,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$949  = s05_ori;
+    \$949  = s04_vld;
     if (ce) begin
-      \$949  = s04_ori;
+      \$949  = s03_vld;
     end
     if (sclr) begin
       \$949  = 1'h0;
@@ -3470,49 +3505,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$950  = s06_x;
+    \$950  = s04_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$102 ) begin
-        \$950  = \$107 [22:0];
-      end else begin
-        \$950  = s05_x;
-      end
+      \$950  = s03_mode;
     end
     if (sclr) begin
-      \$950  = 23'h000000;
+      \$950  = 1'h0;
     end
     if (rst) begin
-      \$950  = 23'h000000;
+      \$950  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$951  = s06_y;
+    \$951  = s04_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$102 ) begin
-        \$951  = \$110 [22:0];
-      end else begin
-        \$951  = s05_y;
-      end
+      \$951  = s03_ori;
     end
     if (sclr) begin
-      \$951  = 23'h000000;
+      \$951  = 1'h0;
     end
     if (rst) begin
-      \$951  = 23'h000000;
+      \$951  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$952  = s06_z;
+    \$952  = s05_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$102 ) begin
-        \$952  = \$115 [22:0];
+      if (\$168 ) begin
+        \$952  = \$173 [22:0];
       end else begin
-        \$952  = s05_z;
+        \$952  = s04_x;
       end
     end
     if (sclr) begin
@@ -3524,48 +3549,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$953  = s06_e;
+    \$953  = s05_y;
     if (ce) begin
-      \$953  = s05_e;
+      (* full_case = 1 *)
+      if (\$168 ) begin
+        \$953  = \$176 [22:0];
+      end else begin
+        \$953  = s04_y;
+      end
     end
     if (sclr) begin
-      \$953  = 5'h00;
+      \$953  = 23'h000000;
     end
     if (rst) begin
-      \$953  = 5'h00;
+      \$953  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$954  = s06_err;
+    \$954  = s05_z;
     if (ce) begin
-      \$954  = s05_err;
+      (* full_case = 1 *)
+      if (\$168 ) begin
+        \$954  = \$181 [22:0];
+      end else begin
+        \$954  = s04_z;
+      end
     end
     if (sclr) begin
-      \$954  = 1'h0;
+      \$954  = 23'h000000;
     end
     if (rst) begin
-      \$954  = 1'h0;
+      \$954  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$955  = s06_vld;
+    \$955  = s05_e;
     if (ce) begin
-      \$955  = s05_vld;
+      \$955  = s04_e;
     end
     if (sclr) begin
-      \$955  = 1'h0;
+      \$955  = 5'h00;
     end
     if (rst) begin
-      \$955  = 1'h0;
+      \$955  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$956  = s06_mode;
+    \$956  = s05_err;
     if (ce) begin
-      \$956  = s05_mode;
+      \$956  = s04_err;
     end
     if (sclr) begin
       \$956  = 1'h0;
@@ -3576,9 +3611,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$957  = s06_ori;
+    \$957  = s05_vld;
     if (ce) begin
-      \$957  = s05_ori;
+      \$957  = s04_vld;
     end
     if (sclr) begin
       \$957  = 1'h0;
@@ -3589,49 +3624,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$958  = s07_x;
+    \$958  = s05_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$118 ) begin
-        \$958  = \$123 [22:0];
-      end else begin
-        \$958  = s06_x;
-      end
+      \$958  = s04_mode;
     end
     if (sclr) begin
-      \$958  = 23'h000000;
+      \$958  = 1'h0;
     end
     if (rst) begin
-      \$958  = 23'h000000;
+      \$958  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$959  = s07_y;
+    \$959  = s05_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$118 ) begin
-        \$959  = \$126 [22:0];
-      end else begin
-        \$959  = s06_y;
-      end
+      \$959  = s04_ori;
     end
     if (sclr) begin
-      \$959  = 23'h000000;
+      \$959  = 1'h0;
     end
     if (rst) begin
-      \$959  = 23'h000000;
+      \$959  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$960  = s07_z;
+    \$960  = s06_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$118 ) begin
-        \$960  = \$131 [22:0];
+      if (\$184 ) begin
+        \$960  = \$189 [22:0];
       end else begin
-        \$960  = s06_z;
+        \$960  = s05_x;
       end
     end
     if (sclr) begin
@@ -3643,48 +3668,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$961  = s07_e;
+    \$961  = s06_y;
     if (ce) begin
-      \$961  = s06_e;
+      (* full_case = 1 *)
+      if (\$184 ) begin
+        \$961  = \$192 [22:0];
+      end else begin
+        \$961  = s05_y;
+      end
     end
     if (sclr) begin
-      \$961  = 5'h00;
+      \$961  = 23'h000000;
     end
     if (rst) begin
-      \$961  = 5'h00;
+      \$961  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$962  = s07_err;
+    \$962  = s06_z;
     if (ce) begin
-      \$962  = s06_err;
+      (* full_case = 1 *)
+      if (\$184 ) begin
+        \$962  = \$197 [22:0];
+      end else begin
+        \$962  = s05_z;
+      end
     end
     if (sclr) begin
-      \$962  = 1'h0;
+      \$962  = 23'h000000;
     end
     if (rst) begin
-      \$962  = 1'h0;
+      \$962  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$963  = s07_vld;
+    \$963  = s06_e;
     if (ce) begin
-      \$963  = s06_vld;
+      \$963  = s05_e;
     end
     if (sclr) begin
-      \$963  = 1'h0;
+      \$963  = 5'h00;
     end
     if (rst) begin
-      \$963  = 1'h0;
+      \$963  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$964  = s07_mode;
+    \$964  = s06_err;
     if (ce) begin
-      \$964  = s06_mode;
+      \$964  = s05_err;
     end
     if (sclr) begin
       \$964  = 1'h0;
@@ -3695,9 +3730,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$965  = s07_ori;
+    \$965  = s06_vld;
     if (ce) begin
-      \$965  = s06_ori;
+      \$965  = s05_vld;
     end
     if (sclr) begin
       \$965  = 1'h0;
@@ -3708,49 +3743,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$966  = s08_x;
+    \$966  = s06_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$134 ) begin
-        \$966  = \$139 [22:0];
-      end else begin
-        \$966  = s07_x;
-      end
+      \$966  = s05_mode;
     end
     if (sclr) begin
-      \$966  = 23'h000000;
+      \$966  = 1'h0;
     end
     if (rst) begin
-      \$966  = 23'h000000;
+      \$966  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$967  = s08_y;
+    \$967  = s06_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$134 ) begin
-        \$967  = \$142 [22:0];
-      end else begin
-        \$967  = s07_y;
-      end
+      \$967  = s05_ori;
     end
     if (sclr) begin
-      \$967  = 23'h000000;
+      \$967  = 1'h0;
     end
     if (rst) begin
-      \$967  = 23'h000000;
+      \$967  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$968  = s08_z;
+    \$968  = s07_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$134 ) begin
-        \$968  = \$147 [22:0];
+      if (\$200 ) begin
+        \$968  = \$205 [22:0];
       end else begin
-        \$968  = s07_z;
+        \$968  = s06_x;
       end
     end
     if (sclr) begin
@@ -3762,48 +3787,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$969  = s08_e;
+    \$969  = s07_y;
     if (ce) begin
-      \$969  = s07_e;
+      (* full_case = 1 *)
+      if (\$200 ) begin
+        \$969  = \$208 [22:0];
+      end else begin
+        \$969  = s06_y;
+      end
     end
     if (sclr) begin
-      \$969  = 5'h00;
+      \$969  = 23'h000000;
     end
     if (rst) begin
-      \$969  = 5'h00;
+      \$969  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$970  = s08_err;
+    \$970  = s07_z;
     if (ce) begin
-      \$970  = s07_err;
+      (* full_case = 1 *)
+      if (\$200 ) begin
+        \$970  = \$213 [22:0];
+      end else begin
+        \$970  = s06_z;
+      end
     end
     if (sclr) begin
-      \$970  = 1'h0;
+      \$970  = 23'h000000;
     end
     if (rst) begin
-      \$970  = 1'h0;
+      \$970  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$971  = s08_vld;
+    \$971  = s07_e;
     if (ce) begin
-      \$971  = s07_vld;
+      \$971  = s06_e;
     end
     if (sclr) begin
-      \$971  = 1'h0;
+      \$971  = 5'h00;
     end
     if (rst) begin
-      \$971  = 1'h0;
+      \$971  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$972  = s08_mode;
+    \$972  = s07_err;
     if (ce) begin
-      \$972  = s07_mode;
+      \$972  = s06_err;
     end
     if (sclr) begin
       \$972  = 1'h0;
@@ -3814,9 +3849,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$973  = s08_ori;
+    \$973  = s07_vld;
     if (ce) begin
-      \$973  = s07_ori;
+      \$973  = s06_vld;
     end
     if (sclr) begin
       \$973  = 1'h0;
@@ -3827,49 +3862,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$974  = s09_x;
+    \$974  = s07_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$150 ) begin
-        \$974  = \$155 [22:0];
-      end else begin
-        \$974  = s08_x;
-      end
+      \$974  = s06_mode;
     end
     if (sclr) begin
-      \$974  = 23'h000000;
+      \$974  = 1'h0;
     end
     if (rst) begin
-      \$974  = 23'h000000;
+      \$974  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$975  = s09_y;
+    \$975  = s07_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$150 ) begin
-        \$975  = \$158 [22:0];
-      end else begin
-        \$975  = s08_y;
-      end
+      \$975  = s06_ori;
     end
     if (sclr) begin
-      \$975  = 23'h000000;
+      \$975  = 1'h0;
     end
     if (rst) begin
-      \$975  = 23'h000000;
+      \$975  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$976  = s09_z;
+    \$976  = s08_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$150 ) begin
-        \$976  = \$163 [22:0];
+      if (\$216 ) begin
+        \$976  = \$221 [22:0];
       end else begin
-        \$976  = s08_z;
+        \$976  = s07_x;
       end
     end
     if (sclr) begin
@@ -3881,48 +3906,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$977  = s09_e;
+    \$977  = s08_y;
     if (ce) begin
-      \$977  = s08_e;
+      (* full_case = 1 *)
+      if (\$216 ) begin
+        \$977  = \$224 [22:0];
+      end else begin
+        \$977  = s07_y;
+      end
     end
     if (sclr) begin
-      \$977  = 5'h00;
+      \$977  = 23'h000000;
     end
     if (rst) begin
-      \$977  = 5'h00;
+      \$977  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$978  = s09_err;
+    \$978  = s08_z;
     if (ce) begin
-      \$978  = s08_err;
+      (* full_case = 1 *)
+      if (\$216 ) begin
+        \$978  = \$229 [22:0];
+      end else begin
+        \$978  = s07_z;
+      end
     end
     if (sclr) begin
-      \$978  = 1'h0;
+      \$978  = 23'h000000;
     end
     if (rst) begin
-      \$978  = 1'h0;
+      \$978  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$979  = s09_vld;
+    \$979  = s08_e;
     if (ce) begin
-      \$979  = s08_vld;
+      \$979  = s07_e;
     end
     if (sclr) begin
-      \$979  = 1'h0;
+      \$979  = 5'h00;
     end
     if (rst) begin
-      \$979  = 1'h0;
+      \$979  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$980  = s09_mode;
+    \$980  = s08_err;
     if (ce) begin
-      \$980  = s08_mode;
+      \$980  = s07_err;
     end
     if (sclr) begin
       \$980  = 1'h0;
@@ -3933,9 +3968,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$981  = s09_ori;
+    \$981  = s08_vld;
     if (ce) begin
-      \$981  = s08_ori;
+      \$981  = s07_vld;
     end
     if (sclr) begin
       \$981  = 1'h0;
@@ -3946,49 +3981,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$982  = s10_x;
+    \$982  = s08_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$166 ) begin
-        \$982  = \$171 [22:0];
-      end else begin
-        \$982  = s09_x;
-      end
+      \$982  = s07_mode;
     end
     if (sclr) begin
-      \$982  = 23'h000000;
+      \$982  = 1'h0;
     end
     if (rst) begin
-      \$982  = 23'h000000;
+      \$982  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$983  = s10_y;
+    \$983  = s08_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$166 ) begin
-        \$983  = \$174 [22:0];
-      end else begin
-        \$983  = s09_y;
-      end
+      \$983  = s07_ori;
     end
     if (sclr) begin
-      \$983  = 23'h000000;
+      \$983  = 1'h0;
     end
     if (rst) begin
-      \$983  = 23'h000000;
+      \$983  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$984  = s10_z;
+    \$984  = s09_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$166 ) begin
-        \$984  = \$179 [22:0];
+      if (\$232 ) begin
+        \$984  = \$237 [22:0];
       end else begin
-        \$984  = s09_z;
+        \$984  = s08_x;
       end
     end
     if (sclr) begin
@@ -4000,48 +4025,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$985  = s10_e;
+    \$985  = s09_y;
     if (ce) begin
-      \$985  = s09_e;
+      (* full_case = 1 *)
+      if (\$232 ) begin
+        \$985  = \$240 [22:0];
+      end else begin
+        \$985  = s08_y;
+      end
     end
     if (sclr) begin
-      \$985  = 5'h00;
+      \$985  = 23'h000000;
     end
     if (rst) begin
-      \$985  = 5'h00;
+      \$985  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$986  = s10_err;
+    \$986  = s09_z;
     if (ce) begin
-      \$986  = s09_err;
+      (* full_case = 1 *)
+      if (\$232 ) begin
+        \$986  = \$245 [22:0];
+      end else begin
+        \$986  = s08_z;
+      end
     end
     if (sclr) begin
-      \$986  = 1'h0;
+      \$986  = 23'h000000;
     end
     if (rst) begin
-      \$986  = 1'h0;
+      \$986  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$987  = s10_vld;
+    \$987  = s09_e;
     if (ce) begin
-      \$987  = s09_vld;
+      \$987  = s08_e;
     end
     if (sclr) begin
-      \$987  = 1'h0;
+      \$987  = 5'h00;
     end
     if (rst) begin
-      \$987  = 1'h0;
+      \$987  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$988  = s10_mode;
+    \$988  = s09_err;
     if (ce) begin
-      \$988  = s09_mode;
+      \$988  = s08_err;
     end
     if (sclr) begin
       \$988  = 1'h0;
@@ -4052,9 +4087,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$989  = s10_ori;
+    \$989  = s09_vld;
     if (ce) begin
-      \$989  = s09_ori;
+      \$989  = s08_vld;
     end
     if (sclr) begin
       \$989  = 1'h0;
@@ -4065,49 +4100,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$990  = s11_x;
+    \$990  = s09_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$182 ) begin
-        \$990  = \$187 [22:0];
-      end else begin
-        \$990  = s10_x;
-      end
+      \$990  = s08_mode;
     end
     if (sclr) begin
-      \$990  = 23'h000000;
+      \$990  = 1'h0;
     end
     if (rst) begin
-      \$990  = 23'h000000;
+      \$990  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$991  = s11_y;
+    \$991  = s09_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$182 ) begin
-        \$991  = \$190 [22:0];
-      end else begin
-        \$991  = s10_y;
-      end
+      \$991  = s08_ori;
     end
     if (sclr) begin
-      \$991  = 23'h000000;
+      \$991  = 1'h0;
     end
     if (rst) begin
-      \$991  = 23'h000000;
+      \$991  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$992  = s11_z;
+    \$992  = s10_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$182 ) begin
-        \$992  = \$195 [22:0];
+      if (\$248 ) begin
+        \$992  = \$253 [22:0];
       end else begin
-        \$992  = s10_z;
+        \$992  = s09_x;
       end
     end
     if (sclr) begin
@@ -4119,48 +4144,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$993  = s11_e;
+    \$993  = s10_y;
     if (ce) begin
-      \$993  = s10_e;
+      (* full_case = 1 *)
+      if (\$248 ) begin
+        \$993  = \$256 [22:0];
+      end else begin
+        \$993  = s09_y;
+      end
     end
     if (sclr) begin
-      \$993  = 5'h00;
+      \$993  = 23'h000000;
     end
     if (rst) begin
-      \$993  = 5'h00;
+      \$993  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$994  = s11_err;
+    \$994  = s10_z;
     if (ce) begin
-      \$994  = s10_err;
+      (* full_case = 1 *)
+      if (\$248 ) begin
+        \$994  = \$261 [22:0];
+      end else begin
+        \$994  = s09_z;
+      end
     end
     if (sclr) begin
-      \$994  = 1'h0;
+      \$994  = 23'h000000;
     end
     if (rst) begin
-      \$994  = 1'h0;
+      \$994  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$995  = s11_vld;
+    \$995  = s10_e;
     if (ce) begin
-      \$995  = s10_vld;
+      \$995  = s09_e;
     end
     if (sclr) begin
-      \$995  = 1'h0;
+      \$995  = 5'h00;
     end
     if (rst) begin
-      \$995  = 1'h0;
+      \$995  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$996  = s11_mode;
+    \$996  = s10_err;
     if (ce) begin
-      \$996  = s10_mode;
+      \$996  = s09_err;
     end
     if (sclr) begin
       \$996  = 1'h0;
@@ -4171,9 +4206,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$997  = s11_ori;
+    \$997  = s10_vld;
     if (ce) begin
-      \$997  = s10_ori;
+      \$997  = s09_vld;
     end
     if (sclr) begin
       \$997  = 1'h0;
@@ -4184,49 +4219,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$998  = s12_x;
+    \$998  = s10_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$198 ) begin
-        \$998  = \$203 [22:0];
-      end else begin
-        \$998  = s11_x;
-      end
+      \$998  = s09_mode;
     end
     if (sclr) begin
-      \$998  = 23'h000000;
+      \$998  = 1'h0;
     end
     if (rst) begin
-      \$998  = 23'h000000;
+      \$998  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$999  = s12_y;
+    \$999  = s10_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$198 ) begin
-        \$999  = \$206 [22:0];
-      end else begin
-        \$999  = s11_y;
-      end
+      \$999  = s09_ori;
     end
     if (sclr) begin
-      \$999  = 23'h000000;
+      \$999  = 1'h0;
     end
     if (rst) begin
-      \$999  = 23'h000000;
+      \$999  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1000  = s12_z;
+    \$1000  = s11_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$198 ) begin
-        \$1000  = \$211 [22:0];
+      if (\$264 ) begin
+        \$1000  = \$269 [22:0];
       end else begin
-        \$1000  = s11_z;
+        \$1000  = s10_x;
       end
     end
     if (sclr) begin
@@ -4238,48 +4263,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1001  = s12_e;
+    \$1001  = s11_y;
     if (ce) begin
-      \$1001  = s11_e;
+      (* full_case = 1 *)
+      if (\$264 ) begin
+        \$1001  = \$272 [22:0];
+      end else begin
+        \$1001  = s10_y;
+      end
     end
     if (sclr) begin
-      \$1001  = 5'h00;
+      \$1001  = 23'h000000;
     end
     if (rst) begin
-      \$1001  = 5'h00;
+      \$1001  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1002  = s12_err;
+    \$1002  = s11_z;
     if (ce) begin
-      \$1002  = s11_err;
+      (* full_case = 1 *)
+      if (\$264 ) begin
+        \$1002  = \$277 [22:0];
+      end else begin
+        \$1002  = s10_z;
+      end
     end
     if (sclr) begin
-      \$1002  = 1'h0;
+      \$1002  = 23'h000000;
     end
     if (rst) begin
-      \$1002  = 1'h0;
+      \$1002  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1003  = s12_vld;
+    \$1003  = s11_e;
     if (ce) begin
-      \$1003  = s11_vld;
+      \$1003  = s10_e;
     end
     if (sclr) begin
-      \$1003  = 1'h0;
+      \$1003  = 5'h00;
     end
     if (rst) begin
-      \$1003  = 1'h0;
+      \$1003  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1004  = s12_mode;
+    \$1004  = s11_err;
     if (ce) begin
-      \$1004  = s11_mode;
+      \$1004  = s10_err;
     end
     if (sclr) begin
       \$1004  = 1'h0;
@@ -4290,9 +4325,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1005  = s12_ori;
+    \$1005  = s11_vld;
     if (ce) begin
-      \$1005  = s11_ori;
+      \$1005  = s10_vld;
     end
     if (sclr) begin
       \$1005  = 1'h0;
@@ -4303,49 +4338,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1006  = s13_x;
+    \$1006  = s11_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$214 ) begin
-        \$1006  = \$219 [22:0];
-      end else begin
-        \$1006  = s12_x;
-      end
+      \$1006  = s10_mode;
     end
     if (sclr) begin
-      \$1006  = 23'h000000;
+      \$1006  = 1'h0;
     end
     if (rst) begin
-      \$1006  = 23'h000000;
+      \$1006  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1007  = s13_y;
+    \$1007  = s11_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$214 ) begin
-        \$1007  = \$222 [22:0];
-      end else begin
-        \$1007  = s12_y;
-      end
+      \$1007  = s10_ori;
     end
     if (sclr) begin
-      \$1007  = 23'h000000;
+      \$1007  = 1'h0;
     end
     if (rst) begin
-      \$1007  = 23'h000000;
+      \$1007  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1008  = s13_z;
+    \$1008  = s12_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$214 ) begin
-        \$1008  = \$227 [22:0];
+      if (\$280 ) begin
+        \$1008  = \$285 [22:0];
       end else begin
-        \$1008  = s12_z;
+        \$1008  = s11_x;
       end
     end
     if (sclr) begin
@@ -4357,48 +4382,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1009  = s13_e;
+    \$1009  = s12_y;
     if (ce) begin
-      \$1009  = s12_e;
+      (* full_case = 1 *)
+      if (\$280 ) begin
+        \$1009  = \$288 [22:0];
+      end else begin
+        \$1009  = s11_y;
+      end
     end
     if (sclr) begin
-      \$1009  = 5'h00;
+      \$1009  = 23'h000000;
     end
     if (rst) begin
-      \$1009  = 5'h00;
+      \$1009  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1010  = s13_err;
+    \$1010  = s12_z;
     if (ce) begin
-      \$1010  = s12_err;
+      (* full_case = 1 *)
+      if (\$280 ) begin
+        \$1010  = \$293 [22:0];
+      end else begin
+        \$1010  = s11_z;
+      end
     end
     if (sclr) begin
-      \$1010  = 1'h0;
+      \$1010  = 23'h000000;
     end
     if (rst) begin
-      \$1010  = 1'h0;
+      \$1010  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1011  = s13_vld;
+    \$1011  = s12_e;
     if (ce) begin
-      \$1011  = s12_vld;
+      \$1011  = s11_e;
     end
     if (sclr) begin
-      \$1011  = 1'h0;
+      \$1011  = 5'h00;
     end
     if (rst) begin
-      \$1011  = 1'h0;
+      \$1011  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1012  = s13_mode;
+    \$1012  = s12_err;
     if (ce) begin
-      \$1012  = s12_mode;
+      \$1012  = s11_err;
     end
     if (sclr) begin
       \$1012  = 1'h0;
@@ -4409,9 +4444,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1013  = s13_ori;
+    \$1013  = s12_vld;
     if (ce) begin
-      \$1013  = s12_ori;
+      \$1013  = s11_vld;
     end
     if (sclr) begin
       \$1013  = 1'h0;
@@ -4422,49 +4457,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1014  = s14_x;
+    \$1014  = s12_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$230 ) begin
-        \$1014  = \$235 [22:0];
-      end else begin
-        \$1014  = s13_x;
-      end
+      \$1014  = s11_mode;
     end
     if (sclr) begin
-      \$1014  = 23'h000000;
+      \$1014  = 1'h0;
     end
     if (rst) begin
-      \$1014  = 23'h000000;
+      \$1014  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1015  = s14_y;
+    \$1015  = s12_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$230 ) begin
-        \$1015  = \$238 [22:0];
-      end else begin
-        \$1015  = s13_y;
-      end
+      \$1015  = s11_ori;
     end
     if (sclr) begin
-      \$1015  = 23'h000000;
+      \$1015  = 1'h0;
     end
     if (rst) begin
-      \$1015  = 23'h000000;
+      \$1015  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1016  = s14_z;
+    \$1016  = s13_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$230 ) begin
-        \$1016  = \$243 [22:0];
+      if (\$296 ) begin
+        \$1016  = \$301 [22:0];
       end else begin
-        \$1016  = s13_z;
+        \$1016  = s12_x;
       end
     end
     if (sclr) begin
@@ -4476,48 +4501,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1017  = s14_e;
+    \$1017  = s13_y;
     if (ce) begin
-      \$1017  = s13_e;
+      (* full_case = 1 *)
+      if (\$296 ) begin
+        \$1017  = \$304 [22:0];
+      end else begin
+        \$1017  = s12_y;
+      end
     end
     if (sclr) begin
-      \$1017  = 5'h00;
+      \$1017  = 23'h000000;
     end
     if (rst) begin
-      \$1017  = 5'h00;
+      \$1017  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1018  = s14_err;
+    \$1018  = s13_z;
     if (ce) begin
-      \$1018  = s13_err;
+      (* full_case = 1 *)
+      if (\$296 ) begin
+        \$1018  = \$309 [22:0];
+      end else begin
+        \$1018  = s12_z;
+      end
     end
     if (sclr) begin
-      \$1018  = 1'h0;
+      \$1018  = 23'h000000;
     end
     if (rst) begin
-      \$1018  = 1'h0;
+      \$1018  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1019  = s14_vld;
+    \$1019  = s13_e;
     if (ce) begin
-      \$1019  = s13_vld;
+      \$1019  = s12_e;
     end
     if (sclr) begin
-      \$1019  = 1'h0;
+      \$1019  = 5'h00;
     end
     if (rst) begin
-      \$1019  = 1'h0;
+      \$1019  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1020  = s14_mode;
+    \$1020  = s13_err;
     if (ce) begin
-      \$1020  = s13_mode;
+      \$1020  = s12_err;
     end
     if (sclr) begin
       \$1020  = 1'h0;
@@ -4528,9 +4563,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1021  = s14_ori;
+    \$1021  = s13_vld;
     if (ce) begin
-      \$1021  = s13_ori;
+      \$1021  = s12_vld;
     end
     if (sclr) begin
       \$1021  = 1'h0;
@@ -4541,49 +4576,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1022  = s15_x;
+    \$1022  = s13_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$246 ) begin
-        \$1022  = \$251 [22:0];
-      end else begin
-        \$1022  = s14_x;
-      end
+      \$1022  = s12_mode;
     end
     if (sclr) begin
-      \$1022  = 23'h000000;
+      \$1022  = 1'h0;
     end
     if (rst) begin
-      \$1022  = 23'h000000;
+      \$1022  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1023  = s15_y;
+    \$1023  = s13_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$246 ) begin
-        \$1023  = \$254 [22:0];
-      end else begin
-        \$1023  = s14_y;
-      end
+      \$1023  = s12_ori;
     end
     if (sclr) begin
-      \$1023  = 23'h000000;
+      \$1023  = 1'h0;
     end
     if (rst) begin
-      \$1023  = 23'h000000;
+      \$1023  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1024  = s15_z;
+    \$1024  = s14_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$246 ) begin
-        \$1024  = \$259 [22:0];
+      if (\$312 ) begin
+        \$1024  = \$317 [22:0];
       end else begin
-        \$1024  = s14_z;
+        \$1024  = s13_x;
       end
     end
     if (sclr) begin
@@ -4595,48 +4620,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1025  = s15_e;
+    \$1025  = s14_y;
     if (ce) begin
-      \$1025  = s14_e;
+      (* full_case = 1 *)
+      if (\$312 ) begin
+        \$1025  = \$320 [22:0];
+      end else begin
+        \$1025  = s13_y;
+      end
     end
     if (sclr) begin
-      \$1025  = 5'h00;
+      \$1025  = 23'h000000;
     end
     if (rst) begin
-      \$1025  = 5'h00;
+      \$1025  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1026  = s15_err;
+    \$1026  = s14_z;
     if (ce) begin
-      \$1026  = s14_err;
+      (* full_case = 1 *)
+      if (\$312 ) begin
+        \$1026  = \$325 [22:0];
+      end else begin
+        \$1026  = s13_z;
+      end
     end
     if (sclr) begin
-      \$1026  = 1'h0;
+      \$1026  = 23'h000000;
     end
     if (rst) begin
-      \$1026  = 1'h0;
+      \$1026  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1027  = s15_vld;
+    \$1027  = s14_e;
     if (ce) begin
-      \$1027  = s14_vld;
+      \$1027  = s13_e;
     end
     if (sclr) begin
-      \$1027  = 1'h0;
+      \$1027  = 5'h00;
     end
     if (rst) begin
-      \$1027  = 1'h0;
+      \$1027  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1028  = s15_mode;
+    \$1028  = s14_err;
     if (ce) begin
-      \$1028  = s14_mode;
+      \$1028  = s13_err;
     end
     if (sclr) begin
       \$1028  = 1'h0;
@@ -4647,9 +4682,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1029  = s15_ori;
+    \$1029  = s14_vld;
     if (ce) begin
-      \$1029  = s14_ori;
+      \$1029  = s13_vld;
     end
     if (sclr) begin
       \$1029  = 1'h0;
@@ -4660,49 +4695,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1030  = s16_x;
+    \$1030  = s14_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$262 ) begin
-        \$1030  = \$267 [22:0];
-      end else begin
-        \$1030  = s15_x;
-      end
+      \$1030  = s13_mode;
     end
     if (sclr) begin
-      \$1030  = 23'h000000;
+      \$1030  = 1'h0;
     end
     if (rst) begin
-      \$1030  = 23'h000000;
+      \$1030  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1031  = s16_y;
+    \$1031  = s14_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$262 ) begin
-        \$1031  = \$270 [22:0];
-      end else begin
-        \$1031  = s15_y;
-      end
+      \$1031  = s13_ori;
     end
     if (sclr) begin
-      \$1031  = 23'h000000;
+      \$1031  = 1'h0;
     end
     if (rst) begin
-      \$1031  = 23'h000000;
+      \$1031  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1032  = s16_z;
+    \$1032  = s15_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$262 ) begin
-        \$1032  = \$275 [22:0];
+      if (\$328 ) begin
+        \$1032  = \$333 [22:0];
       end else begin
-        \$1032  = s15_z;
+        \$1032  = s14_x;
       end
     end
     if (sclr) begin
@@ -4714,48 +4739,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1033  = s16_e;
+    \$1033  = s15_y;
     if (ce) begin
-      \$1033  = s15_e;
+      (* full_case = 1 *)
+      if (\$328 ) begin
+        \$1033  = \$336 [22:0];
+      end else begin
+        \$1033  = s14_y;
+      end
     end
     if (sclr) begin
-      \$1033  = 5'h00;
+      \$1033  = 23'h000000;
     end
     if (rst) begin
-      \$1033  = 5'h00;
+      \$1033  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1034  = s16_err;
+    \$1034  = s15_z;
     if (ce) begin
-      \$1034  = s15_err;
+      (* full_case = 1 *)
+      if (\$328 ) begin
+        \$1034  = \$341 [22:0];
+      end else begin
+        \$1034  = s14_z;
+      end
     end
     if (sclr) begin
-      \$1034  = 1'h0;
+      \$1034  = 23'h000000;
     end
     if (rst) begin
-      \$1034  = 1'h0;
+      \$1034  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1035  = s16_vld;
+    \$1035  = s15_e;
     if (ce) begin
-      \$1035  = s15_vld;
+      \$1035  = s14_e;
     end
     if (sclr) begin
-      \$1035  = 1'h0;
+      \$1035  = 5'h00;
     end
     if (rst) begin
-      \$1035  = 1'h0;
+      \$1035  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1036  = s16_mode;
+    \$1036  = s15_err;
     if (ce) begin
-      \$1036  = s15_mode;
+      \$1036  = s14_err;
     end
     if (sclr) begin
       \$1036  = 1'h0;
@@ -4766,9 +4801,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1037  = s16_ori;
+    \$1037  = s15_vld;
     if (ce) begin
-      \$1037  = s15_ori;
+      \$1037  = s14_vld;
     end
     if (sclr) begin
       \$1037  = 1'h0;
@@ -4779,49 +4814,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1038  = s17_x;
+    \$1038  = s15_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$278 ) begin
-        \$1038  = \$283 [22:0];
-      end else begin
-        \$1038  = s16_x;
-      end
+      \$1038  = s14_mode;
     end
     if (sclr) begin
-      \$1038  = 23'h000000;
+      \$1038  = 1'h0;
     end
     if (rst) begin
-      \$1038  = 23'h000000;
+      \$1038  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1039  = s17_y;
+    \$1039  = s15_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$278 ) begin
-        \$1039  = \$286 [22:0];
-      end else begin
-        \$1039  = s16_y;
-      end
+      \$1039  = s14_ori;
     end
     if (sclr) begin
-      \$1039  = 23'h000000;
+      \$1039  = 1'h0;
     end
     if (rst) begin
-      \$1039  = 23'h000000;
+      \$1039  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1040  = s17_z;
+    \$1040  = s16_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$278 ) begin
-        \$1040  = \$291 [22:0];
+      if (\$344 ) begin
+        \$1040  = \$349 [22:0];
       end else begin
-        \$1040  = s16_z;
+        \$1040  = s15_x;
       end
     end
     if (sclr) begin
@@ -4833,48 +4858,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1041  = s17_e;
+    \$1041  = s16_y;
     if (ce) begin
-      \$1041  = s16_e;
+      (* full_case = 1 *)
+      if (\$344 ) begin
+        \$1041  = \$352 [22:0];
+      end else begin
+        \$1041  = s15_y;
+      end
     end
     if (sclr) begin
-      \$1041  = 5'h00;
+      \$1041  = 23'h000000;
     end
     if (rst) begin
-      \$1041  = 5'h00;
+      \$1041  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1042  = s17_err;
+    \$1042  = s16_z;
     if (ce) begin
-      \$1042  = s16_err;
+      (* full_case = 1 *)
+      if (\$344 ) begin
+        \$1042  = \$357 [22:0];
+      end else begin
+        \$1042  = s15_z;
+      end
     end
     if (sclr) begin
-      \$1042  = 1'h0;
+      \$1042  = 23'h000000;
     end
     if (rst) begin
-      \$1042  = 1'h0;
+      \$1042  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1043  = s17_vld;
+    \$1043  = s16_e;
     if (ce) begin
-      \$1043  = s16_vld;
+      \$1043  = s15_e;
     end
     if (sclr) begin
-      \$1043  = 1'h0;
+      \$1043  = 5'h00;
     end
     if (rst) begin
-      \$1043  = 1'h0;
+      \$1043  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1044  = s17_mode;
+    \$1044  = s16_err;
     if (ce) begin
-      \$1044  = s16_mode;
+      \$1044  = s15_err;
     end
     if (sclr) begin
       \$1044  = 1'h0;
@@ -4885,9 +4920,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1045  = s17_ori;
+    \$1045  = s16_vld;
     if (ce) begin
-      \$1045  = s16_ori;
+      \$1045  = s15_vld;
     end
     if (sclr) begin
       \$1045  = 1'h0;
@@ -4898,49 +4933,39 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1046  = s18_x;
+    \$1046  = s16_mode;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$294 ) begin
-        \$1046  = \$299 [22:0];
-      end else begin
-        \$1046  = s17_x;
-      end
+      \$1046  = s15_mode;
     end
     if (sclr) begin
-      \$1046  = 23'h000000;
+      \$1046  = 1'h0;
     end
     if (rst) begin
-      \$1046  = 23'h000000;
+      \$1046  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1047  = s18_y;
+    \$1047  = s16_ori;
     if (ce) begin
-      (* full_case = 1 *)
-      if (\$294 ) begin
-        \$1047  = \$302 [22:0];
-      end else begin
-        \$1047  = s17_y;
-      end
+      \$1047  = s15_ori;
     end
     if (sclr) begin
-      \$1047  = 23'h000000;
+      \$1047  = 1'h0;
     end
     if (rst) begin
-      \$1047  = 23'h000000;
+      \$1047  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1048  = s18_z;
+    \$1048  = s17_x;
     if (ce) begin
       (* full_case = 1 *)
-      if (\$294 ) begin
-        \$1048  = \$307 [22:0];
+      if (\$360 ) begin
+        \$1048  = \$365 [22:0];
       end else begin
-        \$1048  = s17_z;
+        \$1048  = s16_x;
       end
     end
     if (sclr) begin
@@ -4952,48 +4977,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1049  = s18_e;
+    \$1049  = s17_y;
     if (ce) begin
-      \$1049  = s17_e;
+      (* full_case = 1 *)
+      if (\$360 ) begin
+        \$1049  = \$368 [22:0];
+      end else begin
+        \$1049  = s16_y;
+      end
     end
     if (sclr) begin
-      \$1049  = 5'h00;
+      \$1049  = 23'h000000;
     end
     if (rst) begin
-      \$1049  = 5'h00;
+      \$1049  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1050  = s18_err;
+    \$1050  = s17_z;
     if (ce) begin
-      \$1050  = s17_err;
+      (* full_case = 1 *)
+      if (\$360 ) begin
+        \$1050  = \$373 [22:0];
+      end else begin
+        \$1050  = s16_z;
+      end
     end
     if (sclr) begin
-      \$1050  = 1'h0;
+      \$1050  = 23'h000000;
     end
     if (rst) begin
-      \$1050  = 1'h0;
+      \$1050  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1051  = s18_vld;
+    \$1051  = s17_e;
     if (ce) begin
-      \$1051  = s17_vld;
+      \$1051  = s16_e;
     end
     if (sclr) begin
-      \$1051  = 1'h0;
+      \$1051  = 5'h00;
     end
     if (rst) begin
-      \$1051  = 1'h0;
+      \$1051  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1052  = s18_mode;
+    \$1052  = s17_err;
     if (ce) begin
-      \$1052  = s17_mode;
+      \$1052  = s16_err;
     end
     if (sclr) begin
       \$1052  = 1'h0;
@@ -5004,9 +5039,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1053  = s18_ori;
+    \$1053  = s17_vld;
     if (ce) begin
-      \$1053  = s17_ori;
+      \$1053  = s16_vld;
     end
     if (sclr) begin
       \$1053  = 1'h0;
@@ -5017,35 +5052,40 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1054  = mul_x;
+    \$1054  = s17_mode;
     if (ce) begin
-      \$1054  = \$308 ;
+      \$1054  = s16_mode;
     end
     if (sclr) begin
-      \$1054  = 36'h000000000;
+      \$1054  = 1'h0;
     end
     if (rst) begin
-      \$1054  = 36'h000000000;
+      \$1054  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1055  = mul_y;
+    \$1055  = s17_ori;
     if (ce) begin
-      \$1055  = \$309 ;
+      \$1055  = s16_ori;
     end
     if (sclr) begin
-      \$1055  = 36'h000000000;
+      \$1055  = 1'h0;
     end
     if (rst) begin
-      \$1055  = 36'h000000000;
+      \$1055  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1056  = mul_z;
+    \$1056  = s18_x;
     if (ce) begin
-      \$1056  = s18_z;
+      (* full_case = 1 *)
+      if (\$376 ) begin
+        \$1056  = \$381 [22:0];
+      end else begin
+        \$1056  = s17_x;
+      end
     end
     if (sclr) begin
       \$1056  = 23'h000000;
@@ -5056,48 +5096,58 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1057  = mul_e;
+    \$1057  = s18_y;
     if (ce) begin
-      \$1057  = s18_e;
+      (* full_case = 1 *)
+      if (\$376 ) begin
+        \$1057  = \$384 [22:0];
+      end else begin
+        \$1057  = s17_y;
+      end
     end
     if (sclr) begin
-      \$1057  = 5'h00;
+      \$1057  = 23'h000000;
     end
     if (rst) begin
-      \$1057  = 5'h00;
+      \$1057  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1058  = mul_err;
+    \$1058  = s18_z;
     if (ce) begin
-      \$1058  = \$311 ;
+      (* full_case = 1 *)
+      if (\$376 ) begin
+        \$1058  = \$389 [22:0];
+      end else begin
+        \$1058  = s17_z;
+      end
     end
     if (sclr) begin
-      \$1058  = 1'h0;
+      \$1058  = 23'h000000;
     end
     if (rst) begin
-      \$1058  = 1'h0;
+      \$1058  = 23'h000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1059  = mul_vld;
+    \$1059  = s18_e;
     if (ce) begin
-      \$1059  = s18_vld;
+      \$1059  = s17_e;
     end
     if (sclr) begin
-      \$1059  = 1'h0;
+      \$1059  = 5'h00;
     end
     if (rst) begin
-      \$1059  = 1'h0;
+      \$1059  = 5'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1060  = mul_mode;
+    \$1060  = s18_err;
     if (ce) begin
-      \$1060  = s18_mode;
+      \$1060  = s17_err;
     end
     if (sclr) begin
       \$1060  = 1'h0;
@@ -5108,9 +5158,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1061  = mul_ori;
+    \$1061  = s18_vld;
     if (ce) begin
-      \$1061  = s18_ori;
+      \$1061  = s17_vld;
     end
     if (sclr) begin
       \$1061  = 1'h0;
@@ -5121,9 +5171,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1062  = rdy;
+    \$1062  = s18_mode;
     if (ce) begin
-      \$1062  = mul_vld;
+      \$1062  = s17_mode;
     end
     if (sclr) begin
       \$1062  = 1'h0;
@@ -5134,9 +5184,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1063  = err;
+    \$1063  = s18_ori;
     if (ce) begin
-      \$1063  = \$313 ;
+      \$1063  = s17_ori;
     end
     if (sclr) begin
       \$1063  = 1'h0;
@@ -5147,47 +5197,164 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1064  = x_out;
+    \$1064  = mul_x;
     if (ce) begin
-      if (mul_vld) begin
-        \$1064  = \$826 [15:0];
-      end
+      \$1064  = \$390 ;
     end
     if (sclr) begin
-      \$1064  = 16'h0000;
+      \$1064  = 36'h000000000;
     end
     if (rst) begin
-      \$1064  = 16'h0000;
+      \$1064  = 36'h000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1065  = y_out;
+    \$1065  = mul_y;
     if (ce) begin
-      if (mul_vld) begin
-        \$1065  = \$840 [15:0];
-      end
+      \$1065  = \$391 ;
     end
     if (sclr) begin
-      \$1065  = 16'h0000;
+      \$1065  = 36'h000000000;
     end
     if (rst) begin
-      \$1065  = 16'h0000;
+      \$1065  = 36'h000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1066  = z_out;
+    \$1066  = mul_z;
+    if (ce) begin
+      \$1066  = s18_z;
+    end
+    if (sclr) begin
+      \$1066  = 23'h000000;
+    end
+    if (rst) begin
+      \$1066  = 23'h000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1067  = mul_t;
+    if (ce) begin
+      \$1067  = norm_t1;
+    end
+    if (sclr) begin
+      \$1067  = 6'h00;
+    end
+    if (rst) begin
+      \$1067  = 6'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1068  = mul_err;
+    if (ce) begin
+      \$1068  = \$393 ;
+    end
+    if (sclr) begin
+      \$1068  = 1'h0;
+    end
+    if (rst) begin
+      \$1068  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1069  = mul_vld;
+    if (ce) begin
+      \$1069  = s18_vld;
+    end
+    if (sclr) begin
+      \$1069  = 1'h0;
+    end
+    if (rst) begin
+      \$1069  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1070  = mul_ori;
+    if (ce) begin
+      \$1070  = s18_ori;
+    end
+    if (sclr) begin
+      \$1070  = 1'h0;
+    end
+    if (rst) begin
+      \$1070  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1071  = rdy;
+    if (ce) begin
+      \$1071  = mul_vld;
+    end
+    if (sclr) begin
+      \$1071  = 1'h0;
+    end
+    if (rst) begin
+      \$1071  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1072  = err;
+    if (ce) begin
+      \$1072  = \$395 ;
+    end
+    if (sclr) begin
+      \$1072  = 1'h0;
+    end
+    if (rst) begin
+      \$1072  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1073  = x_out;
     if (ce) begin
       if (mul_vld) begin
-        \$1066  = \$851 [15:0];
+        \$1073  = \$825 [15:0];
       end
     end
     if (sclr) begin
-      \$1066  = 16'h0000;
+      \$1073  = 16'h0000;
     end
     if (rst) begin
-      \$1066  = 16'h0000;
+      \$1073  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1074  = y_out;
+    if (ce) begin
+      if (mul_vld) begin
+        \$1074  = \$839 [15:0];
+      end
+    end
+    if (sclr) begin
+      \$1074  = 16'h0000;
+    end
+    if (rst) begin
+      \$1074  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1075  = z_out;
+    if (ce) begin
+      if (mul_vld) begin
+        \$1075  = \$850 [15:0];
+      end
+    end
+    if (sclr) begin
+      \$1075  = 16'h0000;
+    end
+    if (rst) begin
+      \$1075  = 16'h0000;
     end
   end
   always @* begin
@@ -5195,13 +5362,13 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     (* full_case = 1 *)
     casez ({ in_mode, in_ori })
       2'h0:
-          pre_dom_err = \$319 ;
+          pre_dom_err = \$401 ;
       2'h1:
-          pre_dom_err = \$322 ;
+          pre_dom_err = \$404 ;
       2'h2:
-          pre_dom_err = \$325 ;
+          pre_dom_err = \$407 ;
       2'h3:
-          pre_dom_err = \$328 ;
+          pre_dom_err = \$410 ;
     endcase
   end
   always @* begin
@@ -5210,29 +5377,29 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     casez ({ in_mode, in_ori })
       2'h0:
         begin
-          pre_xr = { \$329 [22], \$329  };
-          if (\$333 ) begin
-            pre_xr = \$337 ;
-          end else if (\$335 ) begin
-            pre_xr = { \$341 [22], \$341  };
+          pre_xr = { \$411 [22], \$411  };
+          if (\$415 ) begin
+            pre_xr = \$419 ;
+          end else if (\$417 ) begin
+            pre_xr = { \$423 [22], \$423  };
           end
         end
       2'h1:
         begin
           pre_xr = { in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x };
-          if (\$347 ) begin
+          if (\$429 ) begin
             (* full_case = 1 *)
-            if (\$348 ) begin
+            if (\$430 ) begin
               pre_xr = { in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y };
             end else begin
-              pre_xr = { \$352 [16], \$352 [16], \$352 [16], \$352 [16], \$352 [16], \$352 [16], \$352 [16], \$352  };
+              pre_xr = { \$434 [16], \$434 [16], \$434 [16], \$434 [16], \$434 [16], \$434 [16], \$434 [16], \$434  };
             end
           end
         end
       2'h2:
-          pre_xr = { \$355 [22], \$355  };
+          pre_xr = { \$437 [22], \$437  };
       2'h3:
-          pre_xr = { \$358 [16], \$358 [16], \$358 [16], \$358 [16], \$358 [16], \$358 [16], \$358 [16], \$358  };
+          pre_xr = { \$440 [16], \$440 [16], \$440 [16], \$440 [16], \$440 [16], \$440 [16], \$440 [16], \$440  };
     endcase
   end
   always @* begin
@@ -5241,29 +5408,29 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     casez ({ in_mode, in_ori })
       2'h0:
         begin
-          pre_yr = { \$330 [22], \$330  };
-          if (\$333 ) begin
-            pre_yr = { \$338 [22], \$338  };
-          end else if (\$335 ) begin
-            pre_yr = \$343 ;
+          pre_yr = { \$412 [22], \$412  };
+          if (\$415 ) begin
+            pre_yr = { \$420 [22], \$420  };
+          end else if (\$417 ) begin
+            pre_yr = \$425 ;
           end
         end
       2'h1:
         begin
           pre_yr = { in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y[15], in_y };
-          if (\$347 ) begin
+          if (\$429 ) begin
             (* full_case = 1 *)
-            if (\$348 ) begin
-              pre_yr = { \$349 [16], \$349 [16], \$349 [16], \$349 [16], \$349 [16], \$349 [16], \$349 [16], \$349  };
+            if (\$430 ) begin
+              pre_yr = { \$431 [16], \$431 [16], \$431 [16], \$431 [16], \$431 [16], \$431 [16], \$431 [16], \$431  };
             end else begin
               pre_yr = { in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x[15], in_x };
             end
           end
         end
       2'h2:
-          pre_yr = { \$356 [22], \$356  };
+          pre_yr = { \$438 [22], \$438  };
       2'h3:
-          pre_yr = { \$359 [16], \$359 [16], \$359 [16], \$359 [16], \$359 [16], \$359 [16], \$359 [16], \$359  };
+          pre_yr = { \$441 [16], \$441 [16], \$441 [16], \$441 [16], \$441 [16], \$441 [16], \$441 [16], \$441  };
     endcase
   end
   always @* begin
@@ -5272,72 +5439,72 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     casez ({ in_mode, in_ori })
       2'h0:
         begin
-          pre_zr = { \$331 [22], \$331  };
-          if (\$333 ) begin
-            pre_zr = \$340 ;
-          end else if (\$335 ) begin
-            pre_zr = \$345 ;
+          pre_zr = { \$413 [22], \$413  };
+          if (\$415 ) begin
+            pre_zr = \$422 ;
+          end else if (\$417 ) begin
+            pre_zr = \$427 ;
           end
         end
       2'h1:
         begin
-          pre_zr = { \$346 [22], \$346  };
-          if (\$347 ) begin
+          pre_zr = { \$428 [22], \$428  };
+          if (\$429 ) begin
             (* full_case = 1 *)
-            if (\$348 ) begin
-              pre_zr = \$351 ;
+            if (\$430 ) begin
+              pre_zr = \$433 ;
             end else begin
-              pre_zr = \$354 ;
+              pre_zr = \$436 ;
             end
           end
         end
       2'h2:
-          pre_zr = { \$357 [22], \$357  };
+          pre_zr = { \$439 [22], \$439  };
       2'h3:
-          pre_zr = { \$360 [22], \$360  };
+          pre_zr = { \$442 [22], \$442  };
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    scl_xr = { pre_x[22], pre_x };
-    if (\$460 ) begin
-      scl_xr = \$462 [23:0];
+    scl_xr = { msr_x[22], msr_x };
+    if (\$459 ) begin
+      scl_xr = \$461 [23:0];
     end
-    if (\$467 ) begin
-      scl_xr = \$470 [23:0];
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    scl_yr = { pre_y[22], pre_y };
-    if (\$460 ) begin
-      scl_yr = \$464 [23:0];
-    end
-    if (\$467 ) begin
-      scl_yr = \$475 [23:0];
+    if (\$466 ) begin
+      scl_xr = \$469 [23:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    scl_zr = { pre_z[22], pre_z };
-    if (\$467 ) begin
-      scl_zr = \$478 ;
+    scl_yr = { msr_y[22], msr_y };
+    if (\$459 ) begin
+      scl_yr = \$463 [23:0];
+    end
+    if (\$466 ) begin
+      scl_yr = \$474 [23:0];
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    scl_zr = { msr_z[22], msr_z };
+    if (\$466 ) begin
+      scl_zr = \$477 ;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     scl_er = 5'h00;
-    if (\$460 ) begin
-      scl_er = { 1'h0, \$395 [3:0] };
+    if (\$459 ) begin
+      scl_er = { 1'h0, msr_kc };
     end
-    if (\$467 ) begin
-      scl_er = \$479 ;
+    if (\$466 ) begin
+      scl_er = \$478 ;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     scl_lnj = 23'h000000;
-    casez (\$424 [3:0])
+    casez (msr_j)
       4'h0:
           scl_lnj = 23'h000000;
       4'h1:
@@ -5365,13 +5532,13 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     (* full_case = 1 *)
     casez ({ s18_mode, s18_ori })
       2'h0:
-          norm_opx = \$671 [17:0];
+          norm_opx = \$670 [17:0];
       2'h1:
-          norm_opx = \$708 [17:0];
+          norm_opx = \$707 [17:0];
       2'h2:
-          norm_opx = \$745 [17:0];
+          norm_opx = \$744 [17:0];
       2'h3:
-          norm_opx = \$782 [17:0];
+          norm_opx = \$781 [17:0];
     endcase
   end
   always @* begin
@@ -5379,13 +5546,13 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     (* full_case = 1 *)
     casez ({ s18_mode, s18_ori })
       2'h0:
-          norm_ovx = \$678 ;
+          norm_ovx = \$677 ;
       2'h1:
-          norm_ovx = \$715 ;
+          norm_ovx = \$714 ;
       2'h2:
-          norm_ovx = \$752 ;
+          norm_ovx = \$751 ;
       2'h3:
-          norm_ovx = \$789 ;
+          norm_ovx = \$788 ;
     endcase
   end
   always @* begin
@@ -5393,13 +5560,13 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     (* full_case = 1 *)
     casez ({ s18_mode, s18_ori })
       2'h0:
-          norm_opy = \$689 [17:0];
+          norm_opy = \$688 [17:0];
       2'h1:
-          norm_opy = \$726 [17:0];
+          norm_opy = \$725 [17:0];
       2'h2:
-          norm_opy = \$763 [17:0];
+          norm_opy = \$762 [17:0];
       2'h3:
-          norm_opy = \$800 [17:0];
+          norm_opy = \$799 [17:0];
     endcase
   end
   always @* begin
@@ -5407,13 +5574,13 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     (* full_case = 1 *)
     casez ({ s18_mode, s18_ori })
       2'h0:
-          norm_ovy = \$698 ;
+          norm_ovy = \$697 ;
       2'h1:
-          norm_ovy = \$735 ;
+          norm_ovy = \$734 ;
       2'h2:
-          norm_ovy = \$772 ;
+          norm_ovy = \$771 ;
       2'h3:
-          norm_ovy = \$809 ;
+          norm_ovy = \$808 ;
     endcase
   end
   always @* begin
@@ -5433,232 +5600,231 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     (* full_case = 1 *)
-    casez ({ mul_mode, mul_ori })
+    casez ({ s18_mode, s18_ori })
       2'h0:
+          norm_t1 = \$809 ;
+      2'h1:
           norm_t1 = \$810 ;
-      2'h1:
-          norm_t1 = \$811 ;
       2'h2:
-          norm_t1 = \$812 ;
+          norm_t1 = \$811 ;
       2'h3:
-          norm_t1 = \$813 ;
+          norm_t1 = \$812 ;
     endcase
   end
-  assign norm_xo = \$826 [15:0];
-  assign norm_yo = \$840 [15:0];
-  assign norm_zo = \$851 [15:0];
-  assign pre_abs_y = \$316 [15:0];
-  assign scl_mag = \$367 [16:0];
-  assign scl_kc = \$395 [3:0];
-  assign scl_a = \$396 [16:0];
-  assign scl_b = \$397 [16:0];
-  assign scl_j = \$424 [3:0];
-  assign scl_kh = \$454 [3:0];
-  assign scl_a2 = \$456 [16:0];
-  assign \$4  = 1'h1;
-  assign \$6  = \$5 ;
-  assign \$481  = { \$480 [23], \$480 [23:1] };
-  assign \$483  = { \$482 [23], \$482 [23:1] };
-  assign \$20  = 1'h1;
-  assign \$22  = \$21 ;
-  assign \$487  = { \$486 [23], \$486 [23], \$486 [23:2] };
-  assign \$489  = { \$488 [23], \$488 [23:1] };
-  assign \$491  = { \$490 [23], \$490 [23], \$490 [23:2] };
-  assign \$493  = { \$492 [23], \$492 [23:1] };
-  assign \$36  = 1'h1;
-  assign \$38  = \$37 ;
-  assign \$497  = { \$496 [23], \$496 [23], \$496 [23], \$496 [23:3] };
-  assign \$499  = { \$498 [23], \$498 [23], \$498 [23:2] };
-  assign \$501  = { \$500 [23], \$500 [23], \$500 [23], \$500 [23:3] };
-  assign \$503  = { \$502 [23], \$502 [23], \$502 [23:2] };
-  assign \$52  = 1'h1;
-  assign \$54  = \$53 ;
-  assign \$507  = { \$506 [23], \$506 [23], \$506 [23], \$506 [23], \$506 [23:4] };
-  assign \$509  = { \$508 [23], \$508 [23], \$508 [23], \$508 [23:3] };
-  assign \$511  = { \$510 [23], \$510 [23], \$510 [23], \$510 [23], \$510 [23:4] };
-  assign \$513  = { \$512 [23], \$512 [23], \$512 [23], \$512 [23:3] };
-  assign \$68  = 1'h1;
-  assign \$70  = \$69 ;
-  assign \$517  = { \$516 [23], \$516 [23], \$516 [23], \$516 [23], \$516 [23:4] };
-  assign \$519  = { \$518 [23], \$518 [23], \$518 [23], \$518 [23], \$518 [23:4] };
-  assign \$521  = { \$520 [23], \$520 [23], \$520 [23], \$520 [23], \$520 [23:4] };
-  assign \$523  = { \$522 [23], \$522 [23], \$522 [23], \$522 [23], \$522 [23:4] };
-  assign \$84  = 1'h1;
-  assign \$86  = \$85 ;
-  assign \$527  = { \$526 [23], \$526 [23], \$526 [23], \$526 [23], \$526 [23], \$526 [23:5] };
-  assign \$529  = { \$528 [23], \$528 [23], \$528 [23], \$528 [23], \$528 [23], \$528 [23:5] };
-  assign \$531  = { \$530 [23], \$530 [23], \$530 [23], \$530 [23], \$530 [23], \$530 [23:5] };
-  assign \$533  = { \$532 [23], \$532 [23], \$532 [23], \$532 [23], \$532 [23], \$532 [23:5] };
-  assign \$100  = 1'h1;
-  assign \$102  = \$101 ;
-  assign \$537  = { \$536 [23], \$536 [23], \$536 [23], \$536 [23], \$536 [23], \$536 [23], \$536 [23:6] };
-  assign \$539  = { \$538 [23], \$538 [23], \$538 [23], \$538 [23], \$538 [23], \$538 [23], \$538 [23:6] };
-  assign \$541  = { \$540 [23], \$540 [23], \$540 [23], \$540 [23], \$540 [23], \$540 [23], \$540 [23:6] };
-  assign \$543  = { \$542 [23], \$542 [23], \$542 [23], \$542 [23], \$542 [23], \$542 [23], \$542 [23:6] };
-  assign \$111  = 12'h800;
-  assign \$113  = 12'h800;
-  assign \$116  = 1'h1;
-  assign \$118  = \$117 ;
-  assign \$547  = { \$546 [23], \$546 [23], \$546 [23], \$546 [23], \$546 [23], \$546 [23], \$546 [23], \$546 [23:7] };
-  assign \$549  = { \$548 [23], \$548 [23], \$548 [23], \$548 [23], \$548 [23], \$548 [23], \$548 [23], \$548 [23:7] };
-  assign \$551  = { \$550 [23], \$550 [23], \$550 [23], \$550 [23], \$550 [23], \$550 [23], \$550 [23], \$550 [23:7] };
-  assign \$553  = { \$552 [23], \$552 [23], \$552 [23], \$552 [23], \$552 [23], \$552 [23], \$552 [23], \$552 [23:7] };
-  assign \$127  = 11'h400;
-  assign \$129  = 11'h400;
-  assign \$132  = 1'h1;
-  assign \$134  = \$133 ;
-  assign \$557  = { \$556 [23], \$556 [23], \$556 [23], \$556 [23], \$556 [23], \$556 [23], \$556 [23], \$556 [23], \$556 [23:8] };
-  assign \$559  = { \$558 [23], \$558 [23], \$558 [23], \$558 [23], \$558 [23], \$558 [23], \$558 [23], \$558 [23], \$558 [23:8] };
-  assign \$561  = { \$560 [23], \$560 [23], \$560 [23], \$560 [23], \$560 [23], \$560 [23], \$560 [23], \$560 [23], \$560 [23:8] };
-  assign \$563  = { \$562 [23], \$562 [23], \$562 [23], \$562 [23], \$562 [23], \$562 [23], \$562 [23], \$562 [23], \$562 [23:8] };
-  assign \$143  = 10'h200;
-  assign \$145  = 10'h200;
-  assign \$148  = 1'h1;
-  assign \$150  = \$149 ;
-  assign \$567  = { \$566 [23], \$566 [23], \$566 [23], \$566 [23], \$566 [23], \$566 [23], \$566 [23], \$566 [23], \$566 [23], \$566 [23:9] };
-  assign \$569  = { \$568 [23], \$568 [23], \$568 [23], \$568 [23], \$568 [23], \$568 [23], \$568 [23], \$568 [23], \$568 [23], \$568 [23:9] };
-  assign \$571  = { \$570 [23], \$570 [23], \$570 [23], \$570 [23], \$570 [23], \$570 [23], \$570 [23], \$570 [23], \$570 [23], \$570 [23:9] };
-  assign \$573  = { \$572 [23], \$572 [23], \$572 [23], \$572 [23], \$572 [23], \$572 [23], \$572 [23], \$572 [23], \$572 [23], \$572 [23:9] };
-  assign \$159  = 9'h100;
-  assign \$161  = 9'h100;
-  assign \$164  = 1'h1;
-  assign \$166  = \$165 ;
-  assign \$577  = { \$576 [23], \$576 [23], \$576 [23], \$576 [23], \$576 [23], \$576 [23], \$576 [23], \$576 [23], \$576 [23], \$576 [23], \$576 [23:10] };
-  assign \$579  = { \$578 [23], \$578 [23], \$578 [23], \$578 [23], \$578 [23], \$578 [23], \$578 [23], \$578 [23], \$578 [23], \$578 [23], \$578 [23:10] };
-  assign \$581  = { \$580 [23], \$580 [23], \$580 [23], \$580 [23], \$580 [23], \$580 [23], \$580 [23], \$580 [23], \$580 [23], \$580 [23], \$580 [23:10] };
-  assign \$583  = { \$582 [23], \$582 [23], \$582 [23], \$582 [23], \$582 [23], \$582 [23], \$582 [23], \$582 [23], \$582 [23], \$582 [23], \$582 [23:10] };
-  assign \$175  = 8'h80;
-  assign \$177  = 8'h80;
-  assign \$180  = 1'h1;
-  assign \$182  = \$181 ;
-  assign \$587  = { \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23], \$586 [23:11] };
-  assign \$589  = { \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23], \$588 [23:11] };
-  assign \$591  = { \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23], \$590 [23:11] };
-  assign \$593  = { \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23], \$592 [23:11] };
-  assign \$191  = 7'h40;
-  assign \$193  = 7'h40;
-  assign \$196  = 1'h1;
-  assign \$198  = \$197 ;
-  assign \$597  = { \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23], \$596 [23:12] };
-  assign \$599  = { \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23], \$598 [23:12] };
-  assign \$601  = { \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23], \$600 [23:12] };
-  assign \$603  = { \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23], \$602 [23:12] };
-  assign \$207  = 6'h20;
-  assign \$209  = 6'h20;
-  assign \$212  = 1'h1;
-  assign \$214  = \$213 ;
-  assign \$607  = { \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23], \$606 [23:13] };
-  assign \$609  = { \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23], \$608 [23:13] };
-  assign \$611  = { \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23], \$610 [23:13] };
-  assign \$613  = { \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23], \$612 [23:13] };
-  assign \$223  = 5'h10;
-  assign \$225  = 5'h10;
-  assign \$228  = 1'h1;
-  assign \$230  = \$229 ;
-  assign \$617  = { \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23], \$616 [23:13] };
-  assign \$619  = { \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23], \$618 [23:14] };
-  assign \$621  = { \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23], \$620 [23:13] };
-  assign \$623  = { \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23], \$622 [23:14] };
-  assign \$244  = 1'h1;
-  assign \$246  = \$245 ;
-  assign \$627  = { \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23], \$626 [23:14] };
-  assign \$629  = { \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23], \$628 [23:15] };
-  assign \$631  = { \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23], \$630 [23:14] };
-  assign \$633  = { \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23], \$632 [23:15] };
-  assign \$260  = 1'h1;
-  assign \$262  = \$261 ;
-  assign \$637  = { \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23], \$636 [23:15] };
-  assign \$639  = { \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23], \$638 [23:16] };
-  assign \$641  = { \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23], \$640 [23:15] };
-  assign \$643  = { \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23], \$642 [23:16] };
-  assign \$276  = 1'h1;
-  assign \$278  = \$277 ;
-  assign \$647  = { \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23], \$646 [23:16] };
-  assign \$649  = { \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23], \$648 [23:17] };
-  assign \$651  = { \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23], \$650 [23:16] };
-  assign \$653  = { \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23], \$652 [23:17] };
-  assign \$657  = { \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23], \$656 [23:17] };
-  assign \$659  = { \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23], \$658 [23:17] };
-  assign \$854  = { \$853 [36], \$853 [36:1] };
-  assign \$858  = { \$857 [36], \$857 [36:1] };
-  assign \$863  = { \$862 [36], \$862 [36:1] };
-  assign \$867  = { \$866 [36], \$866 [36:1] };
-  assign \$874  = { \$873 [23], \$873 [23], \$873 [23], \$873 [23], \$873 [23], \$873 [23:5] };
-  assign \$877  = { \$876 [23], \$876 [23], \$876 [23], \$876 [23], \$876 [23], \$876 [23:5] };
-  assign \$329  = { in_x[15], in_x[15], in_x, 5'h00 };
-  assign \$330  = { in_y[15], in_y[15], in_y, 5'h00 };
-  assign \$331  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$332  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$334  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$336  = { in_y[15], in_y[15], in_y, 5'h00 };
-  assign \$338  = { in_x[15], in_x[15], in_x, 5'h00 };
-  assign \$339  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$341  = { in_y[15], in_y[15], in_y, 5'h00 };
-  assign \$342  = { in_x[15], in_x[15], in_x, 5'h00 };
-  assign \$344  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$346  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$350  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$353  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$355  = { in_x[15], in_x[15], in_x, 5'h00 };
-  assign \$356  = { in_y[15], in_y[15], in_y, 5'h00 };
-  assign \$357  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$360  = { in_z[15], in_z[15], in_z, 5'h00 };
-  assign \$398  = { 1'h0, \$396 [16:0], 2'h0 };
-  assign \$401  = { 3'h0, \$396 [16:0], 4'h0 };
-  assign \$404  = { 1'h0, \$396 [16:0], 6'h00 };
-  assign \$407  = { 7'h00, \$396 [16:0], 8'h00 };
-  assign \$410  = { 5'h00, \$396 [16:0], 10'h000 };
-  assign \$413  = { 3'h0, \$396 [16:0], 12'h000 };
-  assign \$416  = { 1'h0, \$396 [16:0], 14'h0000 };
-  assign \$419  = { 15'h0000, \$396 [16:0], 16'h0000 };
-  assign \$422  = { 13'h0000, \$396 [16:0], 18'h00000 };
-  assign \$663  = { \$662 [23], \$662 [23], \$662 [23], \$662 [23], \$662 [23:4] };
-  assign \$666  = { \$665 [23], \$665 [23], \$665 [23], \$665 [23], \$665 [23:4] };
-  assign \$669  = { \$668 [23], \$668 [23], \$668 [23], \$668 [23], \$668 [23:4] };
-  assign \$673  = { \$672 [23], \$672 [23], \$672 [23], \$672 [23], \$672 [23:4] };
-  assign \$676  = { \$675 [23], \$675 [23], \$675 [23], \$675 [23], \$675 [23:4] };
-  assign \$680  = { \$679 [23], \$679 [23], \$679 [23], \$679 [23], \$679 [23:4] };
-  assign \$683  = { \$682 [23], \$682 [23], \$682 [23], \$682 [23], \$682 [23:4] };
-  assign \$686  = { \$685 [23], \$685 [23], \$685 [23], \$685 [23], \$685 [23:4] };
-  assign \$691  = { \$690 [23], \$690 [23], \$690 [23], \$690 [23], \$690 [23:4] };
-  assign \$694  = { \$693 [23], \$693 [23], \$693 [23], \$693 [23], \$693 [23:4] };
-  assign \$700  = { \$699 [23], \$699 [23], \$699 [23], \$699 [23], \$699 [23], \$699 [23:5] };
-  assign \$703  = { \$702 [23], \$702 [23], \$702 [23], \$702 [23], \$702 [23], \$702 [23:5] };
-  assign \$706  = { \$705 [23], \$705 [23], \$705 [23], \$705 [23], \$705 [23], \$705 [23:5] };
-  assign \$710  = { \$709 [23], \$709 [23], \$709 [23], \$709 [23], \$709 [23], \$709 [23:5] };
-  assign \$713  = { \$712 [23], \$712 [23], \$712 [23], \$712 [23], \$712 [23], \$712 [23:5] };
-  assign \$717  = { \$716 [23], \$716 [23], \$716 [23], \$716 [23], \$716 [23], \$716 [23:5] };
-  assign \$720  = { \$719 [23], \$719 [23], \$719 [23], \$719 [23], \$719 [23], \$719 [23:5] };
-  assign \$723  = { \$722 [23], \$722 [23], \$722 [23], \$722 [23], \$722 [23], \$722 [23:5] };
-  assign \$728  = { \$727 [23], \$727 [23], \$727 [23], \$727 [23], \$727 [23], \$727 [23:5] };
-  assign \$731  = { \$730 [23], \$730 [23], \$730 [23], \$730 [23], \$730 [23], \$730 [23:5] };
-  assign \$737  = { \$736 [23], \$736 [23], \$736 [23], \$736 [23:3] };
-  assign \$740  = { \$739 [23], \$739 [23], \$739 [23], \$739 [23:3] };
-  assign \$743  = { \$742 [23], \$742 [23], \$742 [23], \$742 [23:3] };
-  assign \$747  = { \$746 [23], \$746 [23], \$746 [23], \$746 [23:3] };
-  assign \$750  = { \$749 [23], \$749 [23], \$749 [23], \$749 [23:3] };
-  assign \$754  = { \$753 [23], \$753 [23], \$753 [23], \$753 [23:3] };
-  assign \$757  = { \$756 [23], \$756 [23], \$756 [23], \$756 [23:3] };
-  assign \$760  = { \$759 [23], \$759 [23], \$759 [23], \$759 [23:3] };
-  assign \$765  = { \$764 [23], \$764 [23], \$764 [23], \$764 [23:3] };
-  assign \$768  = { \$767 [23], \$767 [23], \$767 [23], \$767 [23:3] };
-  assign \$774  = { \$773 [23], \$773 [23], \$773 [23], \$773 [23], \$773 [23], \$773 [23:5] };
-  assign \$777  = { \$776 [23], \$776 [23], \$776 [23], \$776 [23], \$776 [23], \$776 [23:5] };
-  assign \$780  = { \$779 [23], \$779 [23], \$779 [23], \$779 [23], \$779 [23], \$779 [23:5] };
-  assign \$784  = { \$783 [23], \$783 [23], \$783 [23], \$783 [23], \$783 [23], \$783 [23:5] };
-  assign \$787  = { \$786 [23], \$786 [23], \$786 [23], \$786 [23], \$786 [23], \$786 [23:5] };
-  assign \$791  = { \$790 [23], \$790 [23], \$790 [23], \$790 [23], \$790 [23], \$790 [23:5] };
-  assign \$794  = { \$793 [23], \$793 [23], \$793 [23], \$793 [23], \$793 [23], \$793 [23:5] };
-  assign \$797  = { \$796 [23], \$796 [23], \$796 [23], \$796 [23], \$796 [23], \$796 [23:5] };
-  assign \$802  = { \$801 [23], \$801 [23], \$801 [23], \$801 [23], \$801 [23], \$801 [23:5] };
-  assign \$805  = { \$804 [23], \$804 [23], \$804 [23], \$804 [23], \$804 [23], \$804 [23:5] };
-  assign \$816  = { \$815 [36], \$815 [36:1] };
-  assign \$820  = { \$819 [36], \$819 [36:1] };
-  assign \$824  = { \$823 [36], \$823 [36:1] };
-  assign \$829  = { \$828 [36], \$828 [36:1] };
-  assign \$833  = { \$832 [36], \$832 [36:1] };
-  assign \$837  = { \$836 [36], \$836 [36:1] };
-  assign \$842  = { \$841 [23], \$841 [23], \$841 [23], \$841 [23], \$841 [23], \$841 [23:5] };
-  assign \$845  = { \$844 [23], \$844 [23], \$844 [23], \$844 [23], \$844 [23], \$844 [23:5] };
-  assign \$848  = { \$847 [23], \$847 [23], \$847 [23], \$847 [23], \$847 [23], \$847 [23:5] };
+  assign msr_mag = \$449 [16:0];
+  assign msr_a = \$450 [16:0];
+  assign msr_b = \$451 [16:0];
+  assign norm_xo = \$825 [15:0];
+  assign norm_yo = \$839 [15:0];
+  assign norm_zo = \$850 [15:0];
+  assign pre_abs_y = \$398 [15:0];
+  assign scl_a = \$452 [16:0];
+  assign scl_b = \$453 [16:0];
+  assign scl_a2 = \$455 [16:0];
+  assign \$31  = { 1'h0, \$450 [16:0], 2'h0 };
+  assign \$33  = { 3'h0, \$450 [16:0], 4'h0 };
+  assign \$36  = { 1'h0, \$450 [16:0], 6'h00 };
+  assign \$38  = { 7'h00, \$450 [16:0], 8'h00 };
+  assign \$42  = { 5'h00, \$450 [16:0], 10'h000 };
+  assign \$44  = { 3'h0, \$450 [16:0], 12'h000 };
+  assign \$47  = { 1'h0, \$450 [16:0], 14'h0000 };
+  assign \$49  = { 15'h0000, \$450 [16:0], 16'h0000 };
+  assign \$54  = { 13'h0000, \$450 [16:0], 18'h00000 };
+  assign \$86  = 1'h1;
+  assign \$88  = \$87 ;
+  assign \$480  = { \$479 [23], \$479 [23:1] };
+  assign \$482  = { \$481 [23], \$481 [23:1] };
+  assign \$102  = 1'h1;
+  assign \$104  = \$103 ;
+  assign \$486  = { \$485 [23], \$485 [23], \$485 [23:2] };
+  assign \$488  = { \$487 [23], \$487 [23:1] };
+  assign \$490  = { \$489 [23], \$489 [23], \$489 [23:2] };
+  assign \$492  = { \$491 [23], \$491 [23:1] };
+  assign \$118  = 1'h1;
+  assign \$120  = \$119 ;
+  assign \$496  = { \$495 [23], \$495 [23], \$495 [23], \$495 [23:3] };
+  assign \$498  = { \$497 [23], \$497 [23], \$497 [23:2] };
+  assign \$500  = { \$499 [23], \$499 [23], \$499 [23], \$499 [23:3] };
+  assign \$502  = { \$501 [23], \$501 [23], \$501 [23:2] };
+  assign \$134  = 1'h1;
+  assign \$136  = \$135 ;
+  assign \$506  = { \$505 [23], \$505 [23], \$505 [23], \$505 [23], \$505 [23:4] };
+  assign \$508  = { \$507 [23], \$507 [23], \$507 [23], \$507 [23:3] };
+  assign \$510  = { \$509 [23], \$509 [23], \$509 [23], \$509 [23], \$509 [23:4] };
+  assign \$512  = { \$511 [23], \$511 [23], \$511 [23], \$511 [23:3] };
+  assign \$150  = 1'h1;
+  assign \$152  = \$151 ;
+  assign \$516  = { \$515 [23], \$515 [23], \$515 [23], \$515 [23], \$515 [23:4] };
+  assign \$518  = { \$517 [23], \$517 [23], \$517 [23], \$517 [23], \$517 [23:4] };
+  assign \$520  = { \$519 [23], \$519 [23], \$519 [23], \$519 [23], \$519 [23:4] };
+  assign \$522  = { \$521 [23], \$521 [23], \$521 [23], \$521 [23], \$521 [23:4] };
+  assign \$166  = 1'h1;
+  assign \$168  = \$167 ;
+  assign \$526  = { \$525 [23], \$525 [23], \$525 [23], \$525 [23], \$525 [23], \$525 [23:5] };
+  assign \$528  = { \$527 [23], \$527 [23], \$527 [23], \$527 [23], \$527 [23], \$527 [23:5] };
+  assign \$530  = { \$529 [23], \$529 [23], \$529 [23], \$529 [23], \$529 [23], \$529 [23:5] };
+  assign \$532  = { \$531 [23], \$531 [23], \$531 [23], \$531 [23], \$531 [23], \$531 [23:5] };
+  assign \$182  = 1'h1;
+  assign \$184  = \$183 ;
+  assign \$536  = { \$535 [23], \$535 [23], \$535 [23], \$535 [23], \$535 [23], \$535 [23], \$535 [23:6] };
+  assign \$538  = { \$537 [23], \$537 [23], \$537 [23], \$537 [23], \$537 [23], \$537 [23], \$537 [23:6] };
+  assign \$540  = { \$539 [23], \$539 [23], \$539 [23], \$539 [23], \$539 [23], \$539 [23], \$539 [23:6] };
+  assign \$542  = { \$541 [23], \$541 [23], \$541 [23], \$541 [23], \$541 [23], \$541 [23], \$541 [23:6] };
+  assign \$193  = 12'h800;
+  assign \$195  = 12'h800;
+  assign \$198  = 1'h1;
+  assign \$200  = \$199 ;
+  assign \$546  = { \$545 [23], \$545 [23], \$545 [23], \$545 [23], \$545 [23], \$545 [23], \$545 [23], \$545 [23:7] };
+  assign \$548  = { \$547 [23], \$547 [23], \$547 [23], \$547 [23], \$547 [23], \$547 [23], \$547 [23], \$547 [23:7] };
+  assign \$550  = { \$549 [23], \$549 [23], \$549 [23], \$549 [23], \$549 [23], \$549 [23], \$549 [23], \$549 [23:7] };
+  assign \$552  = { \$551 [23], \$551 [23], \$551 [23], \$551 [23], \$551 [23], \$551 [23], \$551 [23], \$551 [23:7] };
+  assign \$209  = 11'h400;
+  assign \$211  = 11'h400;
+  assign \$214  = 1'h1;
+  assign \$216  = \$215 ;
+  assign \$556  = { \$555 [23], \$555 [23], \$555 [23], \$555 [23], \$555 [23], \$555 [23], \$555 [23], \$555 [23], \$555 [23:8] };
+  assign \$558  = { \$557 [23], \$557 [23], \$557 [23], \$557 [23], \$557 [23], \$557 [23], \$557 [23], \$557 [23], \$557 [23:8] };
+  assign \$560  = { \$559 [23], \$559 [23], \$559 [23], \$559 [23], \$559 [23], \$559 [23], \$559 [23], \$559 [23], \$559 [23:8] };
+  assign \$562  = { \$561 [23], \$561 [23], \$561 [23], \$561 [23], \$561 [23], \$561 [23], \$561 [23], \$561 [23], \$561 [23:8] };
+  assign \$225  = 10'h200;
+  assign \$227  = 10'h200;
+  assign \$230  = 1'h1;
+  assign \$232  = \$231 ;
+  assign \$566  = { \$565 [23], \$565 [23], \$565 [23], \$565 [23], \$565 [23], \$565 [23], \$565 [23], \$565 [23], \$565 [23], \$565 [23:9] };
+  assign \$568  = { \$567 [23], \$567 [23], \$567 [23], \$567 [23], \$567 [23], \$567 [23], \$567 [23], \$567 [23], \$567 [23], \$567 [23:9] };
+  assign \$570  = { \$569 [23], \$569 [23], \$569 [23], \$569 [23], \$569 [23], \$569 [23], \$569 [23], \$569 [23], \$569 [23], \$569 [23:9] };
+  assign \$572  = { \$571 [23], \$571 [23], \$571 [23], \$571 [23], \$571 [23], \$571 [23], \$571 [23], \$571 [23], \$571 [23], \$571 [23:9] };
+  assign \$241  = 9'h100;
+  assign \$243  = 9'h100;
+  assign \$246  = 1'h1;
+  assign \$248  = \$247 ;
+  assign \$576  = { \$575 [23], \$575 [23], \$575 [23], \$575 [23], \$575 [23], \$575 [23], \$575 [23], \$575 [23], \$575 [23], \$575 [23], \$575 [23:10] };
+  assign \$578  = { \$577 [23], \$577 [23], \$577 [23], \$577 [23], \$577 [23], \$577 [23], \$577 [23], \$577 [23], \$577 [23], \$577 [23], \$577 [23:10] };
+  assign \$580  = { \$579 [23], \$579 [23], \$579 [23], \$579 [23], \$579 [23], \$579 [23], \$579 [23], \$579 [23], \$579 [23], \$579 [23], \$579 [23:10] };
+  assign \$582  = { \$581 [23], \$581 [23], \$581 [23], \$581 [23], \$581 [23], \$581 [23], \$581 [23], \$581 [23], \$581 [23], \$581 [23], \$581 [23:10] };
+  assign \$257  = 8'h80;
+  assign \$259  = 8'h80;
+  assign \$262  = 1'h1;
+  assign \$264  = \$263 ;
+  assign \$586  = { \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23], \$585 [23:11] };
+  assign \$588  = { \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23], \$587 [23:11] };
+  assign \$590  = { \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23], \$589 [23:11] };
+  assign \$592  = { \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23], \$591 [23:11] };
+  assign \$273  = 7'h40;
+  assign \$275  = 7'h40;
+  assign \$278  = 1'h1;
+  assign \$280  = \$279 ;
+  assign \$596  = { \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23], \$595 [23:12] };
+  assign \$598  = { \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23], \$597 [23:12] };
+  assign \$600  = { \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23], \$599 [23:12] };
+  assign \$602  = { \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23], \$601 [23:12] };
+  assign \$289  = 6'h20;
+  assign \$291  = 6'h20;
+  assign \$294  = 1'h1;
+  assign \$296  = \$295 ;
+  assign \$606  = { \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23], \$605 [23:13] };
+  assign \$608  = { \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23], \$607 [23:13] };
+  assign \$610  = { \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23], \$609 [23:13] };
+  assign \$612  = { \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23], \$611 [23:13] };
+  assign \$305  = 5'h10;
+  assign \$307  = 5'h10;
+  assign \$310  = 1'h1;
+  assign \$312  = \$311 ;
+  assign \$616  = { \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23], \$615 [23:13] };
+  assign \$618  = { \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23], \$617 [23:14] };
+  assign \$620  = { \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23], \$619 [23:13] };
+  assign \$622  = { \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23], \$621 [23:14] };
+  assign \$326  = 1'h1;
+  assign \$328  = \$327 ;
+  assign \$626  = { \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23], \$625 [23:14] };
+  assign \$628  = { \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23], \$627 [23:15] };
+  assign \$630  = { \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23], \$629 [23:14] };
+  assign \$632  = { \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23], \$631 [23:15] };
+  assign \$342  = 1'h1;
+  assign \$344  = \$343 ;
+  assign \$636  = { \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23], \$635 [23:15] };
+  assign \$638  = { \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23], \$637 [23:16] };
+  assign \$640  = { \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23], \$639 [23:15] };
+  assign \$642  = { \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23], \$641 [23:16] };
+  assign \$358  = 1'h1;
+  assign \$360  = \$359 ;
+  assign \$646  = { \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23], \$645 [23:16] };
+  assign \$648  = { \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23], \$647 [23:17] };
+  assign \$650  = { \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23], \$649 [23:16] };
+  assign \$652  = { \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23], \$651 [23:17] };
+  assign \$656  = { \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23], \$655 [23:17] };
+  assign \$658  = { \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23], \$657 [23:17] };
+  assign \$853  = { \$852 [36], \$852 [36:1] };
+  assign \$857  = { \$856 [36], \$856 [36:1] };
+  assign \$862  = { \$861 [36], \$861 [36:1] };
+  assign \$866  = { \$865 [36], \$865 [36:1] };
+  assign \$873  = { \$872 [23], \$872 [23], \$872 [23], \$872 [23], \$872 [23], \$872 [23:5] };
+  assign \$876  = { \$875 [23], \$875 [23], \$875 [23], \$875 [23], \$875 [23], \$875 [23:5] };
+  assign \$411  = { in_x[15], in_x[15], in_x, 5'h00 };
+  assign \$412  = { in_y[15], in_y[15], in_y, 5'h00 };
+  assign \$413  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$414  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$416  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$418  = { in_y[15], in_y[15], in_y, 5'h00 };
+  assign \$420  = { in_x[15], in_x[15], in_x, 5'h00 };
+  assign \$421  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$423  = { in_y[15], in_y[15], in_y, 5'h00 };
+  assign \$424  = { in_x[15], in_x[15], in_x, 5'h00 };
+  assign \$426  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$428  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$432  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$435  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$437  = { in_x[15], in_x[15], in_x, 5'h00 };
+  assign \$438  = { in_y[15], in_y[15], in_y, 5'h00 };
+  assign \$439  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$442  = { in_z[15], in_z[15], in_z, 5'h00 };
+  assign \$662  = { \$661 [23], \$661 [23], \$661 [23], \$661 [23], \$661 [23:4] };
+  assign \$665  = { \$664 [23], \$664 [23], \$664 [23], \$664 [23], \$664 [23:4] };
+  assign \$668  = { \$667 [23], \$667 [23], \$667 [23], \$667 [23], \$667 [23:4] };
+  assign \$672  = { \$671 [23], \$671 [23], \$671 [23], \$671 [23], \$671 [23:4] };
+  assign \$675  = { \$674 [23], \$674 [23], \$674 [23], \$674 [23], \$674 [23:4] };
+  assign \$679  = { \$678 [23], \$678 [23], \$678 [23], \$678 [23], \$678 [23:4] };
+  assign \$682  = { \$681 [23], \$681 [23], \$681 [23], \$681 [23], \$681 [23:4] };
+  assign \$685  = { \$684 [23], \$684 [23], \$684 [23], \$684 [23], \$684 [23:4] };
+  assign \$690  = { \$689 [23], \$689 [23], \$689 [23], \$689 [23], \$689 [23:4] };
+  assign \$693  = { \$692 [23], \$692 [23], \$692 [23], \$692 [23], \$692 [23:4] };
+  assign \$699  = { \$698 [23], \$698 [23], \$698 [23], \$698 [23], \$698 [23], \$698 [23:5] };
+  assign \$702  = { \$701 [23], \$701 [23], \$701 [23], \$701 [23], \$701 [23], \$701 [23:5] };
+  assign \$705  = { \$704 [23], \$704 [23], \$704 [23], \$704 [23], \$704 [23], \$704 [23:5] };
+  assign \$709  = { \$708 [23], \$708 [23], \$708 [23], \$708 [23], \$708 [23], \$708 [23:5] };
+  assign \$712  = { \$711 [23], \$711 [23], \$711 [23], \$711 [23], \$711 [23], \$711 [23:5] };
+  assign \$716  = { \$715 [23], \$715 [23], \$715 [23], \$715 [23], \$715 [23], \$715 [23:5] };
+  assign \$719  = { \$718 [23], \$718 [23], \$718 [23], \$718 [23], \$718 [23], \$718 [23:5] };
+  assign \$722  = { \$721 [23], \$721 [23], \$721 [23], \$721 [23], \$721 [23], \$721 [23:5] };
+  assign \$727  = { \$726 [23], \$726 [23], \$726 [23], \$726 [23], \$726 [23], \$726 [23:5] };
+  assign \$730  = { \$729 [23], \$729 [23], \$729 [23], \$729 [23], \$729 [23], \$729 [23:5] };
+  assign \$736  = { \$735 [23], \$735 [23], \$735 [23], \$735 [23:3] };
+  assign \$739  = { \$738 [23], \$738 [23], \$738 [23], \$738 [23:3] };
+  assign \$742  = { \$741 [23], \$741 [23], \$741 [23], \$741 [23:3] };
+  assign \$746  = { \$745 [23], \$745 [23], \$745 [23], \$745 [23:3] };
+  assign \$749  = { \$748 [23], \$748 [23], \$748 [23], \$748 [23:3] };
+  assign \$753  = { \$752 [23], \$752 [23], \$752 [23], \$752 [23:3] };
+  assign \$756  = { \$755 [23], \$755 [23], \$755 [23], \$755 [23:3] };
+  assign \$759  = { \$758 [23], \$758 [23], \$758 [23], \$758 [23:3] };
+  assign \$764  = { \$763 [23], \$763 [23], \$763 [23], \$763 [23:3] };
+  assign \$767  = { \$766 [23], \$766 [23], \$766 [23], \$766 [23:3] };
+  assign \$773  = { \$772 [23], \$772 [23], \$772 [23], \$772 [23], \$772 [23], \$772 [23:5] };
+  assign \$776  = { \$775 [23], \$775 [23], \$775 [23], \$775 [23], \$775 [23], \$775 [23:5] };
+  assign \$779  = { \$778 [23], \$778 [23], \$778 [23], \$778 [23], \$778 [23], \$778 [23:5] };
+  assign \$783  = { \$782 [23], \$782 [23], \$782 [23], \$782 [23], \$782 [23], \$782 [23:5] };
+  assign \$786  = { \$785 [23], \$785 [23], \$785 [23], \$785 [23], \$785 [23], \$785 [23:5] };
+  assign \$790  = { \$789 [23], \$789 [23], \$789 [23], \$789 [23], \$789 [23], \$789 [23:5] };
+  assign \$793  = { \$792 [23], \$792 [23], \$792 [23], \$792 [23], \$792 [23], \$792 [23:5] };
+  assign \$796  = { \$795 [23], \$795 [23], \$795 [23], \$795 [23], \$795 [23], \$795 [23:5] };
+  assign \$801  = { \$800 [23], \$800 [23], \$800 [23], \$800 [23], \$800 [23], \$800 [23:5] };
+  assign \$804  = { \$803 [23], \$803 [23], \$803 [23], \$803 [23], \$803 [23], \$803 [23:5] };
+  assign \$815  = { \$814 [36], \$814 [36:1] };
+  assign \$819  = { \$818 [36], \$818 [36:1] };
+  assign \$823  = { \$822 [36], \$822 [36:1] };
+  assign \$828  = { \$827 [36], \$827 [36:1] };
+  assign \$832  = { \$831 [36], \$831 [36:1] };
+  assign \$836  = { \$835 [36], \$835 [36:1] };
+  assign \$841  = { \$840 [23], \$840 [23], \$840 [23], \$840 [23], \$840 [23], \$840 [23:5] };
+  assign \$844  = { \$843 [23], \$843 [23], \$843 [23], \$843 [23], \$843 [23], \$843 [23:5] };
+  assign \$847  = { \$846 [23], \$846 [23], \$846 [23], \$846 [23], \$846 [23], \$846 [23:5] };
 endmodule

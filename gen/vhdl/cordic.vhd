@@ -34,10 +34,24 @@ architecture rtl of cordic is
   signal in_x : unsigned(15 downto 0) := "0000000000000000";
   signal in_y : unsigned(15 downto 0) := "0000000000000000";
   signal in_z : unsigned(15 downto 0) := "0000000000000000";
-  signal mul_e : unsigned(4 downto 0) := "00000";
+  signal msr_a : unsigned(16 downto 0);
+  signal msr_b : unsigned(16 downto 0);
+  signal msr_err : unsigned(0 downto 0) := "0";
+  signal msr_j : unsigned(3 downto 0) := "0000";
+  signal msr_kc : unsigned(3 downto 0) := "0000";
+  signal msr_kh : unsigned(3 downto 0) := "0000";
+  signal msr_mag : unsigned(16 downto 0);
+  signal msr_mode : unsigned(0 downto 0) := "0";
+  signal msr_neg : unsigned(0 downto 0) := "0";
+  signal msr_negc : unsigned(0 downto 0);
+  signal msr_ori : unsigned(0 downto 0) := "0";
+  signal msr_vld : unsigned(0 downto 0) := "0";
+  signal msr_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal msr_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal msr_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal mul_err : unsigned(0 downto 0) := "0";
-  signal mul_mode : unsigned(0 downto 0) := "0";
   signal mul_ori : unsigned(0 downto 0) := "0";
+  signal mul_t : unsigned(5 downto 0) := "000000";
   signal mul_vld : unsigned(0 downto 0) := "0";
   signal mul_x : unsigned(35 downto 0) := "000000000000000000000000000000000000";
   signal mul_y : unsigned(35 downto 0) := "000000000000000000000000000000000000";
@@ -260,13 +274,8 @@ architecture rtl of cordic is
   signal scl_e : unsigned(4 downto 0) := "00000";
   signal scl_er : unsigned(4 downto 0);
   signal scl_err : unsigned(0 downto 0) := "0";
-  signal scl_j : unsigned(3 downto 0);
-  signal scl_kc : unsigned(3 downto 0);
-  signal scl_kh : unsigned(3 downto 0);
   signal scl_lnj : unsigned(19 downto 0);
-  signal scl_mag : unsigned(16 downto 0);
   signal scl_mode : unsigned(0 downto 0) := "0";
-  signal scl_neg : unsigned(0 downto 0);
   signal scl_ori : unsigned(0 downto 0) := "0";
   signal scl_vld : unsigned(0 downto 0) := "0";
   signal scl_x : unsigned(22 downto 0) := "00000000000000000000000";
@@ -275,41 +284,41 @@ architecture rtl of cordic is
   signal scl_yr : unsigned(22 downto 0);
   signal scl_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal scl_zr : unsigned(22 downto 0);
-  signal t1 : unsigned(22 downto 0);
-  signal t2 : unsigned(22 downto 0);
-  signal t3 : unsigned(22 downto 0);
-  signal t4 : unsigned(22 downto 0);
-  signal t5 : unsigned(22 downto 0);
-  signal t6 : unsigned(22 downto 0);
-  signal t7 : unsigned(22 downto 0);
-  signal t8 : unsigned(22 downto 0);
-  signal t9 : unsigned(22 downto 0);
-  signal t10 : unsigned(22 downto 0);
-  signal t11 : unsigned(22 downto 0);
-  signal t12 : unsigned(22 downto 0);
-  signal t13 : unsigned(22 downto 0);
-  signal t14 : unsigned(22 downto 0);
-  signal t15 : unsigned(22 downto 0);
-  signal t16 : unsigned(22 downto 0);
-  signal t17 : unsigned(22 downto 0);
-  signal t18 : unsigned(22 downto 0);
-  signal t19 : unsigned(22 downto 0);
-  signal t20 : unsigned(22 downto 0);
-  signal t21 : unsigned(22 downto 0);
-  signal t22 : unsigned(22 downto 0);
-  signal t23 : unsigned(22 downto 0);
-  signal t24 : unsigned(22 downto 0);
-  signal t25 : unsigned(22 downto 0);
-  signal t26 : unsigned(22 downto 0);
-  signal t27 : unsigned(22 downto 0);
-  signal t28 : unsigned(22 downto 0);
-  signal t29 : unsigned(22 downto 0);
-  signal t30 : unsigned(22 downto 0);
-  signal t31 : unsigned(22 downto 0);
-  signal t32 : unsigned(22 downto 0);
-  signal t33 : unsigned(22 downto 0);
-  signal t34 : unsigned(22 downto 0);
-  signal t35 : unsigned(22 downto 0);
+  signal t1 : unsigned(1 downto 0);
+  signal t2 : unsigned(1 downto 0);
+  signal t3 : unsigned(2 downto 0);
+  signal t4 : unsigned(1 downto 0);
+  signal t5 : unsigned(1 downto 0);
+  signal t6 : unsigned(2 downto 0);
+  signal t7 : unsigned(3 downto 0);
+  signal t8 : unsigned(1 downto 0);
+  signal t9 : unsigned(1 downto 0);
+  signal t10 : unsigned(2 downto 0);
+  signal t11 : unsigned(1 downto 0);
+  signal t12 : unsigned(3 downto 0);
+  signal t13 : unsigned(3 downto 0);
+  signal t14 : unsigned(1 downto 0);
+  signal t15 : unsigned(1 downto 0);
+  signal t16 : unsigned(2 downto 0);
+  signal t17 : unsigned(1 downto 0);
+  signal t18 : unsigned(1 downto 0);
+  signal t19 : unsigned(2 downto 0);
+  signal t20 : unsigned(3 downto 0);
+  signal t21 : unsigned(3 downto 0);
+  signal t22 : unsigned(1 downto 0);
+  signal t23 : unsigned(1 downto 0);
+  signal t24 : unsigned(2 downto 0);
+  signal t25 : unsigned(1 downto 0);
+  signal t26 : unsigned(1 downto 0);
+  signal t27 : unsigned(2 downto 0);
+  signal t28 : unsigned(3 downto 0);
+  signal t29 : unsigned(1 downto 0);
+  signal t30 : unsigned(1 downto 0);
+  signal t31 : unsigned(2 downto 0);
+  signal t32 : unsigned(1 downto 0);
+  signal t33 : unsigned(2 downto 0);
+  signal t34 : unsigned(3 downto 0);
+  signal t35 : unsigned(3 downto 0);
   signal t36 : unsigned(22 downto 0);
   signal t37 : unsigned(22 downto 0);
   signal t38 : unsigned(22 downto 0);
@@ -332,48 +341,48 @@ architecture rtl of cordic is
   signal t55 : unsigned(22 downto 0);
   signal t56 : unsigned(22 downto 0);
   signal t57 : unsigned(22 downto 0);
-  signal t58 : unsigned(21 downto 0);
-  signal t59 : unsigned(16 downto 0);
-  signal t60 : unsigned(1 downto 0);
-  signal t61 : unsigned(2 downto 0);
-  signal t62 : unsigned(3 downto 0);
-  signal t63 : unsigned(3 downto 0);
-  signal t64 : unsigned(3 downto 0);
-  signal t65 : unsigned(3 downto 0);
-  signal t66 : unsigned(3 downto 0);
-  signal t67 : unsigned(3 downto 0);
-  signal t68 : unsigned(3 downto 0);
-  signal t69 : unsigned(3 downto 0);
-  signal t70 : unsigned(3 downto 0);
-  signal t71 : unsigned(3 downto 0);
-  signal t72 : unsigned(1 downto 0);
-  signal t73 : unsigned(2 downto 0);
-  signal t74 : unsigned(3 downto 0);
-  signal t75 : unsigned(3 downto 0);
-  signal t76 : unsigned(3 downto 0);
-  signal t77 : unsigned(3 downto 0);
-  signal t78 : unsigned(3 downto 0);
-  signal t79 : unsigned(1 downto 0);
-  signal t80 : unsigned(2 downto 0);
-  signal t81 : unsigned(3 downto 0);
-  signal t82 : unsigned(3 downto 0);
-  signal t83 : unsigned(3 downto 0);
-  signal t84 : unsigned(3 downto 0);
-  signal t85 : unsigned(3 downto 0);
-  signal t86 : unsigned(3 downto 0);
-  signal t87 : unsigned(3 downto 0);
-  signal t88 : unsigned(3 downto 0);
-  signal t89 : unsigned(3 downto 0);
-  signal t90 : unsigned(3 downto 0);
-  signal t91 : unsigned(3 downto 0);
-  signal t92 : unsigned(4 downto 0);
-  signal t93 : unsigned(17 downto 0);
-  signal t94 : unsigned(4 downto 0);
-  signal t95 : unsigned(22 downto 0);
-  signal t96 : unsigned(4 downto 0);
-  signal t97 : unsigned(23 downto 0);
-  signal t98 : unsigned(23 downto 0);
-  signal t99 : unsigned(23 downto 0);
+  signal t58 : unsigned(22 downto 0);
+  signal t59 : unsigned(22 downto 0);
+  signal t60 : unsigned(22 downto 0);
+  signal t61 : unsigned(22 downto 0);
+  signal t62 : unsigned(22 downto 0);
+  signal t63 : unsigned(22 downto 0);
+  signal t64 : unsigned(22 downto 0);
+  signal t65 : unsigned(22 downto 0);
+  signal t66 : unsigned(22 downto 0);
+  signal t67 : unsigned(22 downto 0);
+  signal t68 : unsigned(22 downto 0);
+  signal t69 : unsigned(22 downto 0);
+  signal t70 : unsigned(22 downto 0);
+  signal t71 : unsigned(22 downto 0);
+  signal t72 : unsigned(22 downto 0);
+  signal t73 : unsigned(22 downto 0);
+  signal t74 : unsigned(22 downto 0);
+  signal t75 : unsigned(22 downto 0);
+  signal t76 : unsigned(22 downto 0);
+  signal t77 : unsigned(22 downto 0);
+  signal t78 : unsigned(22 downto 0);
+  signal t79 : unsigned(22 downto 0);
+  signal t80 : unsigned(22 downto 0);
+  signal t81 : unsigned(22 downto 0);
+  signal t82 : unsigned(22 downto 0);
+  signal t83 : unsigned(22 downto 0);
+  signal t84 : unsigned(22 downto 0);
+  signal t85 : unsigned(22 downto 0);
+  signal t86 : unsigned(22 downto 0);
+  signal t87 : unsigned(22 downto 0);
+  signal t88 : unsigned(22 downto 0);
+  signal t89 : unsigned(22 downto 0);
+  signal t90 : unsigned(22 downto 0);
+  signal t91 : unsigned(22 downto 0);
+  signal t92 : unsigned(22 downto 0);
+  signal t93 : unsigned(21 downto 0);
+  signal t94 : unsigned(16 downto 0);
+  signal t95 : unsigned(4 downto 0);
+  signal t96 : unsigned(17 downto 0);
+  signal t97 : unsigned(4 downto 0);
+  signal t98 : unsigned(22 downto 0);
+  signal t99 : unsigned(4 downto 0);
   signal t100 : unsigned(23 downto 0);
   signal t101 : unsigned(23 downto 0);
   signal t102 : unsigned(23 downto 0);
@@ -429,14 +438,14 @@ architecture rtl of cordic is
   signal t152 : unsigned(23 downto 0);
   signal t153 : unsigned(23 downto 0);
   signal t154 : unsigned(23 downto 0);
-  signal t155 : unsigned(5 downto 0);
-  signal t156 : unsigned(5 downto 0);
-  signal t157 : unsigned(36 downto 0);
-  signal t158 : unsigned(36 downto 0);
-  signal t159 : unsigned(23 downto 0);
-  signal t160 : unsigned(0 downto 0);
-  signal t161 : unsigned(0 downto 0);
-  signal t162 : unsigned(0 downto 0);
+  signal t155 : unsigned(23 downto 0);
+  signal t156 : unsigned(23 downto 0);
+  signal t157 : unsigned(23 downto 0);
+  signal t158 : unsigned(5 downto 0);
+  signal t159 : unsigned(5 downto 0);
+  signal t160 : unsigned(36 downto 0);
+  signal t161 : unsigned(36 downto 0);
+  signal t162 : unsigned(23 downto 0);
   signal t163 : unsigned(0 downto 0);
   signal t164 : unsigned(0 downto 0);
   signal t165 : unsigned(0 downto 0);
@@ -562,16 +571,16 @@ architecture rtl of cordic is
   signal t285 : unsigned(0 downto 0);
   signal t286 : unsigned(0 downto 0);
   signal t287 : unsigned(0 downto 0);
-  signal t288 : unsigned(35 downto 0);
-  signal t289 : unsigned(35 downto 0);
-  signal t290 : unsigned(22 downto 0);
-  signal t291 : unsigned(22 downto 0);
-  signal t292 : unsigned(16 downto 0);
-  signal t293 : unsigned(16 downto 0);
+  signal t288 : unsigned(0 downto 0);
+  signal t289 : unsigned(0 downto 0);
+  signal t290 : unsigned(35 downto 0);
+  signal t291 : unsigned(35 downto 0);
+  signal t292 : unsigned(22 downto 0);
+  signal t293 : unsigned(22 downto 0);
   signal t294 : unsigned(16 downto 0);
   signal t295 : unsigned(16 downto 0);
-  signal t296 : unsigned(0 downto 0);
-  signal t297 : unsigned(0 downto 0);
+  signal t296 : unsigned(16 downto 0);
+  signal t297 : unsigned(16 downto 0);
   signal t298 : unsigned(0 downto 0);
   signal t299 : unsigned(0 downto 0);
   signal t300 : unsigned(0 downto 0);
@@ -890,31 +899,35 @@ begin
   rdy <= rdy_reg(0);
   err <= err_reg(0);
 
-  norm_coef <= unsigned'("0100011111") when t173(0) = '1' else unsigned'("1011101010");
+  msr_a <= pre_x(16 downto 0) when msr_negc(0) = '1' else pre_y(16 downto 0);
+  msr_b <= pre_y(16 downto 0) when msr_negc(0) = '1' else pre_x(16 downto 0);
+  msr_mag <= t563 or t564;
+  msr_negc <= "1" when signed(pre_y) > signed(pre_x) else "0";
+  norm_coef <= unsigned'("0100011111") when t176(0) = '1' else unsigned'("1011101010");
   norm_opx <= t573 when t339(0) = '1' else
-      t578 when t175(0) = '1' else
+      t578 when t177(0) = '1' else
       t568;
   norm_opy <= t576 when t339(0) = '1' else
-      t581 when t175(0) = '1' else
+      t581 when t177(0) = '1' else
       t571;
-  norm_ovx <= t328 when t339(0) = '1' else
-      t330 when t175(0) = '1' else
-      t326;
-  norm_ovy <= t168 when t339(0) = '1' else
-      t169 when t175(0) = '1' else
-      t167;
-  norm_sat <= t334 or t171;
-  norm_t1 <= t156 when t174(0) = '1' else t155;
-  norm_xo <= unsigned'("0111111111111111") when t209(0) = '1' else t582;
+  norm_ovx <= t330 when t339(0) = '1' else
+      t332 when t177(0) = '1' else
+      t328;
+  norm_ovy <= t171 when t339(0) = '1' else
+      t172 when t177(0) = '1' else
+      t170;
+  norm_sat <= t336 or t174;
+  norm_t1 <= t159 when t177(0) = '1' else t158;
+  norm_xo <= unsigned'("0111111111111111") when t211(0) = '1' else t582;
   norm_yo <= unsigned'("0000000000000000") when mul_ori(0) = '1' else t584;
   norm_zo <= t586 when mul_ori(0) = '1' else unsigned'("0000000000000000");
-  pre_abs_y <= t293(15 downto 0) when t224(0) = '1' else in_y;
-  pre_dom_err <= t325 when t365(0) = '1' else
-      t324 when t366(0) = '1' else
-      t162 when t367(0) = '1' else
-      t323;
-  pre_xr <= unsigned'(t59(16) & t59(16) & t59(16) & t59(16) & t59(16) & t59(16) &
-        t59) when t365(0) = '1' else
+  pre_abs_y <= t295(15 downto 0) when t255(0) = '1' else in_y;
+  pre_dom_err <= t327 when t365(0) = '1' else
+      t326 when t366(0) = '1' else
+      t165 when t367(0) = '1' else
+      t325;
+  pre_xr <= unsigned'(t94(16) & t94(16) & t94(16) & t94(16) & t94(16) & t94(16) &
+        t94) when t365(0) = '1' else
       unsigned'(in_x(15) & in_x(15) & in_x & "00000") when t366(0) = '1' else
       t362 when t367(0) = '1' else
       t364;
@@ -924,96 +937,93 @@ begin
       t358 when t367(0) = '1' else
       t360;
   pre_zr <= t354 when t367(0) = '1' else
-      unsigned'(in_z(15) & in_z(15) & in_z & "00000") when t172(0) = '1' else
+      unsigned'(in_z(15) & in_z(15) & in_z & "00000") when t175(0) = '1' else
       t356;
-  s00_pos <= t260 when scl_ori(0) = '1' else t181;
-  s00_xs <= t97(23 downto 1) when scl_mode(0) = '1' else scl_y;
-  s00_ys <= t98(23 downto 1) when scl_mode(0) = '1' else scl_x;
-  s01_pos <= t261 when s00_ori(0) = '1' else t182;
-  s01_xs <= unsigned'(t99(23) & t99(23 downto 2)) when s00_mode(0) = '1' else t100(23 downto 1);
-  s01_ys <= unsigned'(t101(23) & t101(23 downto 2)) when s00_mode(0) = '1' else t102(23 downto 1);
-  s02_pos <= t262 when s01_ori(0) = '1' else t183;
-  s02_xs <= unsigned'(t103(23) & t103(23) &
-        t103(23 downto 3)) when s01_mode(0) = '1' else unsigned'(t104(23) & t104(23 downto 2));
-  s02_ys <= unsigned'(t105(23) & t105(23) &
-        t105(23 downto 3)) when s01_mode(0) = '1' else unsigned'(t106(23) & t106(23 downto 2));
-  s03_pos <= t263 when s02_ori(0) = '1' else t184;
-  s03_xs <= unsigned'(t107(23) & t107(23) & t107(23) &
-        t107(23 downto 4)) when s02_mode(0) = '1' else unsigned'(t108(23) & t108(23) &
-        t108(23 downto 3));
-  s03_ys <= unsigned'(t109(23) & t109(23) & t109(23) &
-        t109(23 downto 4)) when s02_mode(0) = '1' else unsigned'(t110(23) & t110(23) &
-        t110(23 downto 3));
-  s04_pos <= t264 when s03_ori(0) = '1' else t185;
-  s05_pos <= t265 when s04_ori(0) = '1' else t186;
-  s06_pos <= t266 when s05_ori(0) = '1' else t187;
-  s07_pos <= t267 when s06_ori(0) = '1' else t188;
-  s08_pos <= t268 when s07_ori(0) = '1' else t189;
-  s09_pos <= t269 when s08_ori(0) = '1' else t190;
-  s10_pos <= t270 when s09_ori(0) = '1' else t191;
-  s11_pos <= t271 when s10_ori(0) = '1' else t192;
-  s12_pos <= t272 when s11_ori(0) = '1' else t193;
-  s13_pos <= t273 when s12_ori(0) = '1' else t194;
-  s14_pos <= t274 when s13_ori(0) = '1' else t195;
-  s14_xs <= unsigned'(t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) &
-        t131(23) & t131(23) & t131(23) & t131(23) & t131(23) &
-        t131(23 downto 13)) when s13_mode(0) = '1' else unsigned'(t132(23) & t132(23) & t132(23) &
-        t132(23) & t132(23) & t132(23) & t132(23) & t132(23) & t132(23) & t132(23) & t132(23) &
-        t132(23) & t132(23) & t132(23 downto 14));
-  s14_ys <= unsigned'(t133(23) & t133(23) & t133(23) & t133(23) & t133(23) & t133(23) & t133(23) &
-        t133(23) & t133(23) & t133(23) & t133(23) & t133(23) &
-        t133(23 downto 13)) when s13_mode(0) = '1' else unsigned'(t134(23) & t134(23) & t134(23) &
-        t134(23) & t134(23) & t134(23) & t134(23) & t134(23) & t134(23) & t134(23) & t134(23) &
-        t134(23) & t134(23) & t134(23 downto 14));
-  s15_pos <= t275 when s14_ori(0) = '1' else t196;
-  s15_xs <= unsigned'(t135(23) & t135(23) & t135(23) & t135(23) & t135(23) & t135(23) & t135(23) &
-        t135(23) & t135(23) & t135(23) & t135(23) & t135(23) & t135(23) &
-        t135(23 downto 14)) when s14_mode(0) = '1' else unsigned'(t136(23) & t136(23) & t136(23) &
-        t136(23) & t136(23) & t136(23) & t136(23) & t136(23) & t136(23) & t136(23) & t136(23) &
-        t136(23) & t136(23) & t136(23) & t136(23 downto 15));
-  s15_ys <= unsigned'(t137(23) & t137(23) & t137(23) & t137(23) & t137(23) & t137(23) & t137(23) &
-        t137(23) & t137(23) & t137(23) & t137(23) & t137(23) & t137(23) &
-        t137(23 downto 14)) when s14_mode(0) = '1' else unsigned'(t138(23) & t138(23) & t138(23) &
-        t138(23) & t138(23) & t138(23) & t138(23) & t138(23) & t138(23) & t138(23) & t138(23) &
-        t138(23) & t138(23) & t138(23) & t138(23 downto 15));
-  s16_pos <= t276 when s15_ori(0) = '1' else t197;
-  s16_xs <= unsigned'(t139(23) & t139(23) & t139(23) & t139(23) & t139(23) & t139(23) & t139(23) &
-        t139(23) & t139(23) & t139(23) & t139(23) & t139(23) & t139(23) & t139(23) &
-        t139(23 downto 15)) when s15_mode(0) = '1' else unsigned'(t140(23) & t140(23) & t140(23) &
-        t140(23) & t140(23) & t140(23) & t140(23) & t140(23) & t140(23) & t140(23) & t140(23) &
-        t140(23) & t140(23) & t140(23) & t140(23) & t140(23 downto 16));
-  s16_ys <= unsigned'(t141(23) & t141(23) & t141(23) & t141(23) & t141(23) & t141(23) & t141(23) &
-        t141(23) & t141(23) & t141(23) & t141(23) & t141(23) & t141(23) & t141(23) &
-        t141(23 downto 15)) when s15_mode(0) = '1' else unsigned'(t142(23) & t142(23) & t142(23) &
-        t142(23) & t142(23) & t142(23) & t142(23) & t142(23) & t142(23) & t142(23) & t142(23) &
-        t142(23) & t142(23) & t142(23) & t142(23) & t142(23 downto 16));
-  s17_pos <= t277 when s16_ori(0) = '1' else t198;
-  s17_xs <= unsigned'(t143(23) & t143(23) & t143(23) & t143(23) & t143(23) & t143(23) & t143(23) &
+  s00_pos <= t262 when scl_ori(0) = '1' else t183;
+  s00_xs <= t100(23 downto 1) when scl_mode(0) = '1' else scl_y;
+  s00_ys <= t101(23 downto 1) when scl_mode(0) = '1' else scl_x;
+  s01_pos <= t263 when s00_ori(0) = '1' else t184;
+  s01_xs <= unsigned'(t102(23) & t102(23 downto 2)) when s00_mode(0) = '1' else t103(23 downto 1);
+  s01_ys <= unsigned'(t104(23) & t104(23 downto 2)) when s00_mode(0) = '1' else t105(23 downto 1);
+  s02_pos <= t264 when s01_ori(0) = '1' else t185;
+  s02_xs <= unsigned'(t106(23) & t106(23) &
+        t106(23 downto 3)) when s01_mode(0) = '1' else unsigned'(t107(23) & t107(23 downto 2));
+  s02_ys <= unsigned'(t108(23) & t108(23) &
+        t108(23 downto 3)) when s01_mode(0) = '1' else unsigned'(t109(23) & t109(23 downto 2));
+  s03_pos <= t265 when s02_ori(0) = '1' else t186;
+  s03_xs <= unsigned'(t110(23) & t110(23) & t110(23) &
+        t110(23 downto 4)) when s02_mode(0) = '1' else unsigned'(t111(23) & t111(23) &
+        t111(23 downto 3));
+  s03_ys <= unsigned'(t112(23) & t112(23) & t112(23) &
+        t112(23 downto 4)) when s02_mode(0) = '1' else unsigned'(t113(23) & t113(23) &
+        t113(23 downto 3));
+  s04_pos <= t266 when s03_ori(0) = '1' else t187;
+  s05_pos <= t267 when s04_ori(0) = '1' else t188;
+  s06_pos <= t268 when s05_ori(0) = '1' else t189;
+  s07_pos <= t269 when s06_ori(0) = '1' else t190;
+  s08_pos <= t270 when s07_ori(0) = '1' else t191;
+  s09_pos <= t271 when s08_ori(0) = '1' else t192;
+  s10_pos <= t272 when s09_ori(0) = '1' else t193;
+  s11_pos <= t273 when s10_ori(0) = '1' else t194;
+  s12_pos <= t274 when s11_ori(0) = '1' else t195;
+  s13_pos <= t275 when s12_ori(0) = '1' else t196;
+  s14_pos <= t276 when s13_ori(0) = '1' else t197;
+  s14_xs <= unsigned'(t134(23) & t134(23) & t134(23) & t134(23) & t134(23) & t134(23) & t134(23) &
+        t134(23) & t134(23) & t134(23) & t134(23) & t134(23) &
+        t134(23 downto 13)) when s13_mode(0) = '1' else unsigned'(t135(23) & t135(23) & t135(23) &
+        t135(23) & t135(23) & t135(23) & t135(23) & t135(23) & t135(23) & t135(23) & t135(23) &
+        t135(23) & t135(23) & t135(23 downto 14));
+  s14_ys <= unsigned'(t136(23) & t136(23) & t136(23) & t136(23) & t136(23) & t136(23) & t136(23) &
+        t136(23) & t136(23) & t136(23) & t136(23) & t136(23) &
+        t136(23 downto 13)) when s13_mode(0) = '1' else unsigned'(t137(23) & t137(23) & t137(23) &
+        t137(23) & t137(23) & t137(23) & t137(23) & t137(23) & t137(23) & t137(23) & t137(23) &
+        t137(23) & t137(23) & t137(23 downto 14));
+  s15_pos <= t277 when s14_ori(0) = '1' else t198;
+  s15_xs <= unsigned'(t138(23) & t138(23) & t138(23) & t138(23) & t138(23) & t138(23) & t138(23) &
+        t138(23) & t138(23) & t138(23) & t138(23) & t138(23) & t138(23) &
+        t138(23 downto 14)) when s14_mode(0) = '1' else unsigned'(t139(23) & t139(23) & t139(23) &
+        t139(23) & t139(23) & t139(23) & t139(23) & t139(23) & t139(23) & t139(23) & t139(23) &
+        t139(23) & t139(23) & t139(23) & t139(23 downto 15));
+  s15_ys <= unsigned'(t140(23) & t140(23) & t140(23) & t140(23) & t140(23) & t140(23) & t140(23) &
+        t140(23) & t140(23) & t140(23) & t140(23) & t140(23) & t140(23) &
+        t140(23 downto 14)) when s14_mode(0) = '1' else unsigned'(t141(23) & t141(23) & t141(23) &
+        t141(23) & t141(23) & t141(23) & t141(23) & t141(23) & t141(23) & t141(23) & t141(23) &
+        t141(23) & t141(23) & t141(23) & t141(23 downto 15));
+  s16_pos <= t278 when s15_ori(0) = '1' else t199;
+  s16_xs <= unsigned'(t142(23) & t142(23) & t142(23) & t142(23) & t142(23) & t142(23) & t142(23) &
+        t142(23) & t142(23) & t142(23) & t142(23) & t142(23) & t142(23) & t142(23) &
+        t142(23 downto 15)) when s15_mode(0) = '1' else unsigned'(t143(23) & t143(23) & t143(23) &
         t143(23) & t143(23) & t143(23) & t143(23) & t143(23) & t143(23) & t143(23) & t143(23) &
-        t143(23 downto 16)) when s16_mode(0) = '1' else unsigned'(t144(23) & t144(23) & t144(23) &
-        t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23) &
-        t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23 downto 17));
-  s17_ys <= unsigned'(t145(23) & t145(23) & t145(23) & t145(23) & t145(23) & t145(23) & t145(23) &
+        t143(23) & t143(23) & t143(23) & t143(23) & t143(23 downto 16));
+  s16_ys <= unsigned'(t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23) &
+        t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23) & t144(23) &
+        t144(23 downto 15)) when s15_mode(0) = '1' else unsigned'(t145(23) & t145(23) & t145(23) &
         t145(23) & t145(23) & t145(23) & t145(23) & t145(23) & t145(23) & t145(23) & t145(23) &
-        t145(23 downto 16)) when s16_mode(0) = '1' else unsigned'(t146(23) & t146(23) & t146(23) &
+        t145(23) & t145(23) & t145(23) & t145(23) & t145(23 downto 16));
+  s17_pos <= t279 when s16_ori(0) = '1' else t200;
+  s17_xs <= unsigned'(t146(23) & t146(23) & t146(23) & t146(23) & t146(23) & t146(23) & t146(23) &
         t146(23) & t146(23) & t146(23) & t146(23) & t146(23) & t146(23) & t146(23) & t146(23) &
-        t146(23) & t146(23) & t146(23) & t146(23) & t146(23) & t146(23 downto 17));
-  s18_pos <= t278 when s17_ori(0) = '1' else t199;
-  s18_xs <= unsigned'(t147(23) & t147(23) & t147(23) & t147(23) & t147(23) & t147(23) & t147(23) &
+        t146(23 downto 16)) when s16_mode(0) = '1' else unsigned'(t147(23) & t147(23) & t147(23) &
         t147(23) & t147(23) & t147(23) & t147(23) & t147(23) & t147(23) & t147(23) & t147(23) &
-        t147(23) &
-        t147(23 downto 17)) when s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  s18_ys <= unsigned'(t148(23) & t148(23) & t148(23) & t148(23) & t148(23) & t148(23) & t148(23) &
+        t147(23) & t147(23) & t147(23) & t147(23) & t147(23) & t147(23 downto 17));
+  s17_ys <= unsigned'(t148(23) & t148(23) & t148(23) & t148(23) & t148(23) & t148(23) & t148(23) &
         t148(23) & t148(23) & t148(23) & t148(23) & t148(23) & t148(23) & t148(23) & t148(23) &
-        t148(23) &
-        t148(23 downto 17)) when s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  scl_a <= pre_x(16 downto 0) when scl_neg(0) = '1' else pre_y(16 downto 0);
-  scl_a2 <= shift_left(scl_a, to_integer(unsigned'(scl_j & "0")));
-  scl_b <= pre_y(16 downto 0) when scl_neg(0) = '1' else pre_x(16 downto 0);
-  scl_er <= t96 when t166(0) = '1' else unsigned'("0" & t350);
-  scl_j <= t78 + resize(t221, 4);
-  scl_kc <= t71 + resize(t244, 4);
-  scl_kh <= t91 + resize(t259, 4);
+        t148(23 downto 16)) when s16_mode(0) = '1' else unsigned'(t149(23) & t149(23) & t149(23) &
+        t149(23) & t149(23) & t149(23) & t149(23) & t149(23) & t149(23) & t149(23) & t149(23) &
+        t149(23) & t149(23) & t149(23) & t149(23) & t149(23) & t149(23 downto 17));
+  s18_pos <= t280 when s17_ori(0) = '1' else t201;
+  s18_xs <= unsigned'(t150(23) & t150(23) & t150(23) & t150(23) & t150(23) & t150(23) & t150(23) &
+        t150(23) & t150(23) & t150(23) & t150(23) & t150(23) & t150(23) & t150(23) & t150(23) &
+        t150(23) &
+        t150(23 downto 17)) when s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  s18_ys <= unsigned'(t151(23) & t151(23) & t151(23) & t151(23) & t151(23) & t151(23) & t151(23) &
+        t151(23) & t151(23) & t151(23) & t151(23) & t151(23) & t151(23) & t151(23) & t151(23) &
+        t151(23) &
+        t151(23 downto 17)) when s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  scl_a <= msr_x(16 downto 0) when msr_neg(0) = '1' else msr_y(16 downto 0);
+  scl_a2 <= shift_left(scl_a, to_integer(unsigned'(msr_j & "0")));
+  scl_b <= msr_y(16 downto 0) when msr_neg(0) = '1' else msr_x(16 downto 0);
+  scl_er <= t99 when t169(0) = '1' else unsigned'("0" & t350);
   scl_lnj <= unsigned'("11000111101000000110") when t341(0) = '1' else
       unsigned'("10110001011100100001") when t342(0) = '1' else
       unsigned'("10011011010000111101") when t343(0) = '1' else
@@ -1024,393 +1034,391 @@ begin
       unsigned'("00101100010111001000") when t348(0) = '1' else
       unsigned'("00010110001011100100") when t349(0) = '1' else
       unsigned'("00000000000000000000");
-  scl_mag <= t563 or t564;
-  scl_neg <= "1" when signed(pre_y) > signed(pre_x) else "0";
-  scl_xr <= t427 when t166(0) = '1' else t352;
-  scl_yr <= t428 when t166(0) = '1' else t351;
-  scl_zr <= t566 when t166(0) = '1' else pre_z;
-  t1 <= scl_x + s00_xs;
-  t2 <= scl_y + s00_ys;
-  t3 <= scl_z + unsigned(resize(signed(unsigned'("01" & t498)), 23));
-  t4 <= s00_x + s01_xs;
-  t5 <= s00_y + s01_ys;
-  t6 <= s00_z + unsigned(resize(signed(unsigned'("01" & t502)), 23));
-  t7 <= s01_x + s02_xs;
-  t8 <= s01_y + s02_ys;
-  t9 <= s01_z + unsigned(resize(signed(unsigned'("01" & t506)), 23));
-  t10 <= s02_x + s03_xs;
-  t11 <= s02_y + s03_ys;
-  t12 <= s02_z + unsigned(resize(signed(unsigned'("01" & t510)), 23));
-  t13 <= s03_x + unsigned(resize(signed(t111(23 downto 4)), 23));
-  t14 <= s03_y + unsigned(resize(signed(t112(23 downto 4)), 23));
-  t15 <= s03_z + unsigned(resize(signed(unsigned'("0" & t514)), 23));
-  t16 <= s04_x + unsigned(resize(signed(t113(23 downto 5)), 23));
-  t17 <= s04_y + unsigned(resize(signed(t114(23 downto 5)), 23));
-  t18 <= s04_z + unsigned(resize(signed(unsigned'("0" & t518)), 23));
-  t19 <= s05_x + unsigned(resize(signed(t115(23 downto 6)), 23));
-  t20 <= s05_y + unsigned(resize(signed(t116(23 downto 6)), 23));
-  t21 <= s05_z + unsigned'("00000000000100000000000");
-  t22 <= s06_x + unsigned(resize(signed(t117(23 downto 7)), 23));
-  t23 <= s06_y + unsigned(resize(signed(t118(23 downto 7)), 23));
-  t24 <= s06_z + unsigned'("00000000000010000000000");
-  t25 <= s07_x + unsigned(resize(signed(t119(23 downto 8)), 23));
-  t26 <= s07_y + unsigned(resize(signed(t120(23 downto 8)), 23));
-  t27 <= s07_z + unsigned'("00000000000001000000000");
-  t28 <= s08_x + unsigned(resize(signed(t121(23 downto 9)), 23));
-  t29 <= s08_y + unsigned(resize(signed(t122(23 downto 9)), 23));
-  t30 <= s08_z + unsigned'("00000000000000100000000");
-  t31 <= s09_x + unsigned(resize(signed(t123(23 downto 10)), 23));
-  t32 <= s09_y + unsigned(resize(signed(t124(23 downto 10)), 23));
-  t33 <= s09_z + unsigned'("00000000000000010000000");
-  t34 <= s10_x + unsigned(resize(signed(t125(23 downto 11)), 23));
-  t35 <= s10_y + unsigned(resize(signed(t126(23 downto 11)), 23));
-  t36 <= s10_z + unsigned'("00000000000000001000000");
-  t37 <= s11_x + unsigned(resize(signed(t127(23 downto 12)), 23));
-  t38 <= s11_y + unsigned(resize(signed(t128(23 downto 12)), 23));
-  t39 <= s11_z + unsigned'("00000000000000000100000");
-  t40 <= s12_x + unsigned(resize(signed(t129(23 downto 13)), 23));
-  t41 <= s12_y + unsigned(resize(signed(t130(23 downto 13)), 23));
-  t42 <= s12_z + unsigned'("00000000000000000010000");
-  t43 <= s13_x + s14_xs;
-  t44 <= s13_y + s14_ys;
-  t45 <= s13_z + unsigned(resize(signed(unsigned'("0" & t546)), 23));
-  t46 <= s14_x + s15_xs;
-  t47 <= s14_y + s15_ys;
-  t48 <= s14_z + unsigned(resize(signed(unsigned'("0" & t550)), 23));
-  t49 <= s15_x + s16_xs;
-  t50 <= s15_y + s16_ys;
-  t51 <= s15_z + unsigned(resize(signed(unsigned'("0" & t554)), 23));
-  t52 <= s16_x + s17_xs;
-  t53 <= s16_y + s17_ys;
-  t54 <= s16_z + unsigned(resize(signed(unsigned'("0" & t558)), 23));
-  t55 <= s17_x + s18_xs;
-  t56 <= s17_y + s18_ys;
-  t57 <= s17_z + unsigned(resize(signed(unsigned'("0" & s17_mode)), 23));
-  t58 <= unsigned(resize(signed(unsigned'(in_z &
+  scl_xr <= t427 when t169(0) = '1' else t352;
+  scl_yr <= t428 when t169(0) = '1' else t351;
+  scl_zr <= t566 when t169(0) = '1' else msr_z;
+  t1 <= resize(t226, 2) + resize(t227, 2);
+  t2 <= resize(t228, 2) + resize(t229, 2);
+  t3 <= resize(t1, 3) + resize(t2, 3);
+  t4 <= resize(t230, 2) + resize(t231, 2);
+  t5 <= resize(t232, 2) + resize(t233, 2);
+  t6 <= resize(t4, 3) + resize(t5, 3);
+  t7 <= resize(t3, 4) + resize(t6, 4);
+  t8 <= resize(t234, 2) + resize(t235, 2);
+  t9 <= resize(t236, 2) + resize(t237, 2);
+  t10 <= resize(t8, 3) + resize(t9, 3);
+  t11 <= resize(t238, 2) + resize(t239, 2);
+  t12 <= resize(t10, 4) + resize(t11, 4);
+  t13 <= t7 + t12;
+  t14 <= resize(t214, 2) + resize(t215, 2);
+  t15 <= resize(t216, 2) + resize(t217, 2);
+  t16 <= resize(t14, 3) + resize(t15, 3);
+  t17 <= resize(t218, 2) + resize(t219, 2);
+  t18 <= resize(t220, 2) + resize(t221, 2);
+  t19 <= resize(t17, 3) + resize(t18, 3);
+  t20 <= resize(t16, 4) + resize(t19, 4);
+  t21 <= t20 + resize(t222, 4);
+  t22 <= resize(t240, 2) + resize(t241, 2);
+  t23 <= resize(t242, 2) + resize(t243, 2);
+  t24 <= resize(t22, 3) + resize(t23, 3);
+  t25 <= resize(t244, 2) + resize(t245, 2);
+  t26 <= resize(t246, 2) + resize(t247, 2);
+  t27 <= resize(t25, 3) + resize(t26, 3);
+  t28 <= resize(t24, 4) + resize(t27, 4);
+  t29 <= resize(t248, 2) + resize(t249, 2);
+  t30 <= resize(t250, 2) + resize(t251, 2);
+  t31 <= resize(t29, 3) + resize(t30, 3);
+  t32 <= resize(t252, 2) + resize(t253, 2);
+  t33 <= resize(t32, 3) + resize(t254, 3);
+  t34 <= resize(t31, 4) + resize(t33, 4);
+  t35 <= t28 + t34;
+  t36 <= scl_x + s00_xs;
+  t37 <= scl_y + s00_ys;
+  t38 <= scl_z + unsigned(resize(signed(unsigned'("01" & t498)), 23));
+  t39 <= s00_x + s01_xs;
+  t40 <= s00_y + s01_ys;
+  t41 <= s00_z + unsigned(resize(signed(unsigned'("01" & t502)), 23));
+  t42 <= s01_x + s02_xs;
+  t43 <= s01_y + s02_ys;
+  t44 <= s01_z + unsigned(resize(signed(unsigned'("01" & t506)), 23));
+  t45 <= s02_x + s03_xs;
+  t46 <= s02_y + s03_ys;
+  t47 <= s02_z + unsigned(resize(signed(unsigned'("01" & t510)), 23));
+  t48 <= s03_x + unsigned(resize(signed(t114(23 downto 4)), 23));
+  t49 <= s03_y + unsigned(resize(signed(t115(23 downto 4)), 23));
+  t50 <= s03_z + unsigned(resize(signed(unsigned'("0" & t514)), 23));
+  t51 <= s04_x + unsigned(resize(signed(t116(23 downto 5)), 23));
+  t52 <= s04_y + unsigned(resize(signed(t117(23 downto 5)), 23));
+  t53 <= s04_z + unsigned(resize(signed(unsigned'("0" & t518)), 23));
+  t54 <= s05_x + unsigned(resize(signed(t118(23 downto 6)), 23));
+  t55 <= s05_y + unsigned(resize(signed(t119(23 downto 6)), 23));
+  t56 <= s05_z + unsigned'("00000000000100000000000");
+  t57 <= s06_x + unsigned(resize(signed(t120(23 downto 7)), 23));
+  t58 <= s06_y + unsigned(resize(signed(t121(23 downto 7)), 23));
+  t59 <= s06_z + unsigned'("00000000000010000000000");
+  t60 <= s07_x + unsigned(resize(signed(t122(23 downto 8)), 23));
+  t61 <= s07_y + unsigned(resize(signed(t123(23 downto 8)), 23));
+  t62 <= s07_z + unsigned'("00000000000001000000000");
+  t63 <= s08_x + unsigned(resize(signed(t124(23 downto 9)), 23));
+  t64 <= s08_y + unsigned(resize(signed(t125(23 downto 9)), 23));
+  t65 <= s08_z + unsigned'("00000000000000100000000");
+  t66 <= s09_x + unsigned(resize(signed(t126(23 downto 10)), 23));
+  t67 <= s09_y + unsigned(resize(signed(t127(23 downto 10)), 23));
+  t68 <= s09_z + unsigned'("00000000000000010000000");
+  t69 <= s10_x + unsigned(resize(signed(t128(23 downto 11)), 23));
+  t70 <= s10_y + unsigned(resize(signed(t129(23 downto 11)), 23));
+  t71 <= s10_z + unsigned'("00000000000000001000000");
+  t72 <= s11_x + unsigned(resize(signed(t130(23 downto 12)), 23));
+  t73 <= s11_y + unsigned(resize(signed(t131(23 downto 12)), 23));
+  t74 <= s11_z + unsigned'("00000000000000000100000");
+  t75 <= s12_x + unsigned(resize(signed(t132(23 downto 13)), 23));
+  t76 <= s12_y + unsigned(resize(signed(t133(23 downto 13)), 23));
+  t77 <= s12_z + unsigned'("00000000000000000010000");
+  t78 <= s13_x + s14_xs;
+  t79 <= s13_y + s14_ys;
+  t80 <= s13_z + unsigned(resize(signed(unsigned'("0" & t546)), 23));
+  t81 <= s14_x + s15_xs;
+  t82 <= s14_y + s15_ys;
+  t83 <= s14_z + unsigned(resize(signed(unsigned'("0" & t550)), 23));
+  t84 <= s15_x + s16_xs;
+  t85 <= s15_y + s16_ys;
+  t86 <= s15_z + unsigned(resize(signed(unsigned'("0" & t554)), 23));
+  t87 <= s16_x + s17_xs;
+  t88 <= s16_y + s17_ys;
+  t89 <= s16_z + unsigned(resize(signed(unsigned'("0" & t558)), 23));
+  t90 <= s17_x + s18_xs;
+  t91 <= s17_y + s18_ys;
+  t92 <= s17_z + unsigned(resize(signed(unsigned'("0" & s17_mode)), 23));
+  t93 <= unsigned(resize(signed(unsigned'(in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t59 <= unsigned(resize(signed(in_x), 17)) + unsigned(resize(signed(in_y), 17));
-  t60 <= resize(t231, 2) + resize(t232, 2);
-  t61 <= resize(t60, 3) + resize(t233, 3);
-  t62 <= resize(t61, 4) + resize(t234, 4);
-  t63 <= t62 + resize(t235, 4);
-  t64 <= t63 + resize(t236, 4);
-  t65 <= t64 + resize(t237, 4);
-  t66 <= t65 + resize(t238, 4);
-  t67 <= t66 + resize(t239, 4);
-  t68 <= t67 + resize(t240, 4);
-  t69 <= t68 + resize(t241, 4);
-  t70 <= t69 + resize(t242, 4);
-  t71 <= t70 + resize(t243, 4);
-  t72 <= resize(t213, 2) + resize(t214, 2);
-  t73 <= resize(t72, 3) + resize(t215, 3);
-  t74 <= resize(t73, 4) + resize(t216, 4);
-  t75 <= t74 + resize(t217, 4);
-  t76 <= t75 + resize(t218, 4);
-  t77 <= t76 + resize(t219, 4);
-  t78 <= t77 + resize(t220, 4);
-  t79 <= resize(t245, 2) + resize(t246, 2);
-  t80 <= resize(t79, 3) + resize(t247, 3);
-  t81 <= resize(t80, 4) + resize(t248, 4);
-  t82 <= t81 + resize(t249, 4);
-  t83 <= t82 + resize(t250, 4);
-  t84 <= t83 + resize(t251, 4);
-  t85 <= t84 + resize(t252, 4);
-  t86 <= t85 + resize(t253, 4);
-  t87 <= t86 + resize(t254, 4);
-  t88 <= t87 + resize(t255, 4);
-  t89 <= t88 + resize(t256, 4);
-  t90 <= t89 + resize(t257, 4);
-  t91 <= t90 + resize(t258, 4);
-  t92 <= resize(scl_kc, 5) + unsigned'("00101");
-  t93 <= resize(scl_b, 18) + resize(scl_a2, 18);
-  t94 <= resize(scl_kh, 5) + unsigned'("00101");
-  t95 <= pre_z + unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
-  t96 <= resize(scl_j, 5) + resize(scl_kh, 5);
-  t97 <= unsigned(resize(signed(scl_y), 24)) + unsigned'("000000000000000000000001");
-  t98 <= unsigned(resize(signed(scl_x), 24)) + unsigned'("000000000000000000000001");
-  t99 <= unsigned(resize(signed(s00_y), 24)) + unsigned'("000000000000000000000010");
-  t100 <= unsigned(resize(signed(s00_y), 24)) + unsigned'("000000000000000000000001");
-  t101 <= unsigned(resize(signed(s00_x), 24)) + unsigned'("000000000000000000000010");
-  t102 <= unsigned(resize(signed(s00_x), 24)) + unsigned'("000000000000000000000001");
-  t103 <= unsigned(resize(signed(s01_y), 24)) + unsigned'("000000000000000000000100");
-  t104 <= unsigned(resize(signed(s01_y), 24)) + unsigned'("000000000000000000000010");
-  t105 <= unsigned(resize(signed(s01_x), 24)) + unsigned'("000000000000000000000100");
-  t106 <= unsigned(resize(signed(s01_x), 24)) + unsigned'("000000000000000000000010");
-  t107 <= unsigned(resize(signed(s02_y), 24)) + unsigned'("000000000000000000001000");
-  t108 <= unsigned(resize(signed(s02_y), 24)) + unsigned'("000000000000000000000100");
-  t109 <= unsigned(resize(signed(s02_x), 24)) + unsigned'("000000000000000000001000");
-  t110 <= unsigned(resize(signed(s02_x), 24)) + unsigned'("000000000000000000000100");
-  t111 <= unsigned(resize(signed(s03_y), 24)) + unsigned'("000000000000000000001000");
-  t112 <= unsigned(resize(signed(s03_x), 24)) + unsigned'("000000000000000000001000");
-  t113 <= unsigned(resize(signed(s04_y), 24)) + unsigned'("000000000000000000010000");
-  t114 <= unsigned(resize(signed(s04_x), 24)) + unsigned'("000000000000000000010000");
-  t115 <= unsigned(resize(signed(s05_y), 24)) + unsigned'("000000000000000000100000");
-  t116 <= unsigned(resize(signed(s05_x), 24)) + unsigned'("000000000000000000100000");
-  t117 <= unsigned(resize(signed(s06_y), 24)) + unsigned'("000000000000000001000000");
-  t118 <= unsigned(resize(signed(s06_x), 24)) + unsigned'("000000000000000001000000");
-  t119 <= unsigned(resize(signed(s07_y), 24)) + unsigned'("000000000000000010000000");
-  t120 <= unsigned(resize(signed(s07_x), 24)) + unsigned'("000000000000000010000000");
-  t121 <= unsigned(resize(signed(s08_y), 24)) + unsigned'("000000000000000100000000");
-  t122 <= unsigned(resize(signed(s08_x), 24)) + unsigned'("000000000000000100000000");
-  t123 <= unsigned(resize(signed(s09_y), 24)) + unsigned'("000000000000001000000000");
-  t124 <= unsigned(resize(signed(s09_x), 24)) + unsigned'("000000000000001000000000");
-  t125 <= unsigned(resize(signed(s10_y), 24)) + unsigned'("000000000000010000000000");
-  t126 <= unsigned(resize(signed(s10_x), 24)) + unsigned'("000000000000010000000000");
-  t127 <= unsigned(resize(signed(s11_y), 24)) + unsigned'("000000000000100000000000");
-  t128 <= unsigned(resize(signed(s11_x), 24)) + unsigned'("000000000000100000000000");
-  t129 <= unsigned(resize(signed(s12_y), 24)) + unsigned'("000000000001000000000000");
-  t130 <= unsigned(resize(signed(s12_x), 24)) + unsigned'("000000000001000000000000");
-  t131 <= unsigned(resize(signed(s13_y), 24)) + unsigned'("000000000001000000000000");
-  t132 <= unsigned(resize(signed(s13_y), 24)) + unsigned'("000000000010000000000000");
-  t133 <= unsigned(resize(signed(s13_x), 24)) + unsigned'("000000000001000000000000");
-  t134 <= unsigned(resize(signed(s13_x), 24)) + unsigned'("000000000010000000000000");
-  t135 <= unsigned(resize(signed(s14_y), 24)) + unsigned'("000000000010000000000000");
-  t136 <= unsigned(resize(signed(s14_y), 24)) + unsigned'("000000000100000000000000");
-  t137 <= unsigned(resize(signed(s14_x), 24)) + unsigned'("000000000010000000000000");
-  t138 <= unsigned(resize(signed(s14_x), 24)) + unsigned'("000000000100000000000000");
-  t139 <= unsigned(resize(signed(s15_y), 24)) + unsigned'("000000000100000000000000");
-  t140 <= unsigned(resize(signed(s15_y), 24)) + unsigned'("000000001000000000000000");
-  t141 <= unsigned(resize(signed(s15_x), 24)) + unsigned'("000000000100000000000000");
-  t142 <= unsigned(resize(signed(s15_x), 24)) + unsigned'("000000001000000000000000");
-  t143 <= unsigned(resize(signed(s16_y), 24)) + unsigned'("000000001000000000000000");
-  t144 <= unsigned(resize(signed(s16_y), 24)) + unsigned'("000000010000000000000000");
-  t145 <= unsigned(resize(signed(s16_x), 24)) + unsigned'("000000001000000000000000");
-  t146 <= unsigned(resize(signed(s16_x), 24)) + unsigned'("000000010000000000000000");
-  t147 <= unsigned(resize(signed(s17_y), 24)) + unsigned'("000000010000000000000000");
-  t148 <= unsigned(resize(signed(s17_x), 24)) + unsigned'("000000010000000000000000");
-  t149 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000001000");
-  t150 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000001000");
-  t151 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000000100");
-  t152 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000000100");
-  t153 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000010000");
-  t154 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000010000");
-  t155 <= unsigned'("010001") + resize(mul_e, 6);
-  t156 <= unsigned'("010000") + resize(mul_e, 6);
-  t157 <= unsigned(resize(signed(t429), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t158 <= unsigned(resize(signed(t430), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t159 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
-  t160 <= s17_mode and t314;
-  t161 <= mul_vld and t322;
-  t162 <= t222 and t223;
-  t163 <= pre_ori and t316;
-  t164 <= t163 and t317;
-  t165 <= pre_ori and pre_mode;
-  t166 <= t165 and t317;
-  t167 <= t327 and t318;
-  t168 <= t329 and t318;
-  t169 <= t331 and t318;
-  t170 <= t333 and t319;
-  t171 <= t335 and mul_ori;
-  t172 <= "1" when unsigned'(t366 & t365) /= 0 else "0";
-  t173 <= "1" when unsigned'(t339 & t338) /= 0 else "0";
-  t174 <= "1" when unsigned'(t337 & t336) /= 0 else "0";
-  t175 <= "1" when unsigned'(t340 & t338) /= 0 else "0";
-  t176 <= "1" when unsigned'(ce & nd) = unsigned'("11") else "0";
-  t177 <= "1" when unsigned'(mul_vld & ce) = unsigned'("11") else "0";
-  t178 <= "1" when unsigned'(rst & sclr) /= 0 else "0";
-  t179 <= "1" when signed(unsigned'("0" &
+  t94 <= unsigned(resize(signed(in_x), 17)) + unsigned(resize(signed(in_y), 17));
+  t95 <= resize(msr_kc, 5) + unsigned'("00101");
+  t96 <= resize(scl_b, 18) + resize(scl_a2, 18);
+  t97 <= resize(msr_kh, 5) + unsigned'("00101");
+  t98 <= msr_z + unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
+  t99 <= resize(msr_j, 5) + resize(msr_kh, 5);
+  t100 <= unsigned(resize(signed(scl_y), 24)) + unsigned'("000000000000000000000001");
+  t101 <= unsigned(resize(signed(scl_x), 24)) + unsigned'("000000000000000000000001");
+  t102 <= unsigned(resize(signed(s00_y), 24)) + unsigned'("000000000000000000000010");
+  t103 <= unsigned(resize(signed(s00_y), 24)) + unsigned'("000000000000000000000001");
+  t104 <= unsigned(resize(signed(s00_x), 24)) + unsigned'("000000000000000000000010");
+  t105 <= unsigned(resize(signed(s00_x), 24)) + unsigned'("000000000000000000000001");
+  t106 <= unsigned(resize(signed(s01_y), 24)) + unsigned'("000000000000000000000100");
+  t107 <= unsigned(resize(signed(s01_y), 24)) + unsigned'("000000000000000000000010");
+  t108 <= unsigned(resize(signed(s01_x), 24)) + unsigned'("000000000000000000000100");
+  t109 <= unsigned(resize(signed(s01_x), 24)) + unsigned'("000000000000000000000010");
+  t110 <= unsigned(resize(signed(s02_y), 24)) + unsigned'("000000000000000000001000");
+  t111 <= unsigned(resize(signed(s02_y), 24)) + unsigned'("000000000000000000000100");
+  t112 <= unsigned(resize(signed(s02_x), 24)) + unsigned'("000000000000000000001000");
+  t113 <= unsigned(resize(signed(s02_x), 24)) + unsigned'("000000000000000000000100");
+  t114 <= unsigned(resize(signed(s03_y), 24)) + unsigned'("000000000000000000001000");
+  t115 <= unsigned(resize(signed(s03_x), 24)) + unsigned'("000000000000000000001000");
+  t116 <= unsigned(resize(signed(s04_y), 24)) + unsigned'("000000000000000000010000");
+  t117 <= unsigned(resize(signed(s04_x), 24)) + unsigned'("000000000000000000010000");
+  t118 <= unsigned(resize(signed(s05_y), 24)) + unsigned'("000000000000000000100000");
+  t119 <= unsigned(resize(signed(s05_x), 24)) + unsigned'("000000000000000000100000");
+  t120 <= unsigned(resize(signed(s06_y), 24)) + unsigned'("000000000000000001000000");
+  t121 <= unsigned(resize(signed(s06_x), 24)) + unsigned'("000000000000000001000000");
+  t122 <= unsigned(resize(signed(s07_y), 24)) + unsigned'("000000000000000010000000");
+  t123 <= unsigned(resize(signed(s07_x), 24)) + unsigned'("000000000000000010000000");
+  t124 <= unsigned(resize(signed(s08_y), 24)) + unsigned'("000000000000000100000000");
+  t125 <= unsigned(resize(signed(s08_x), 24)) + unsigned'("000000000000000100000000");
+  t126 <= unsigned(resize(signed(s09_y), 24)) + unsigned'("000000000000001000000000");
+  t127 <= unsigned(resize(signed(s09_x), 24)) + unsigned'("000000000000001000000000");
+  t128 <= unsigned(resize(signed(s10_y), 24)) + unsigned'("000000000000010000000000");
+  t129 <= unsigned(resize(signed(s10_x), 24)) + unsigned'("000000000000010000000000");
+  t130 <= unsigned(resize(signed(s11_y), 24)) + unsigned'("000000000000100000000000");
+  t131 <= unsigned(resize(signed(s11_x), 24)) + unsigned'("000000000000100000000000");
+  t132 <= unsigned(resize(signed(s12_y), 24)) + unsigned'("000000000001000000000000");
+  t133 <= unsigned(resize(signed(s12_x), 24)) + unsigned'("000000000001000000000000");
+  t134 <= unsigned(resize(signed(s13_y), 24)) + unsigned'("000000000001000000000000");
+  t135 <= unsigned(resize(signed(s13_y), 24)) + unsigned'("000000000010000000000000");
+  t136 <= unsigned(resize(signed(s13_x), 24)) + unsigned'("000000000001000000000000");
+  t137 <= unsigned(resize(signed(s13_x), 24)) + unsigned'("000000000010000000000000");
+  t138 <= unsigned(resize(signed(s14_y), 24)) + unsigned'("000000000010000000000000");
+  t139 <= unsigned(resize(signed(s14_y), 24)) + unsigned'("000000000100000000000000");
+  t140 <= unsigned(resize(signed(s14_x), 24)) + unsigned'("000000000010000000000000");
+  t141 <= unsigned(resize(signed(s14_x), 24)) + unsigned'("000000000100000000000000");
+  t142 <= unsigned(resize(signed(s15_y), 24)) + unsigned'("000000000100000000000000");
+  t143 <= unsigned(resize(signed(s15_y), 24)) + unsigned'("000000001000000000000000");
+  t144 <= unsigned(resize(signed(s15_x), 24)) + unsigned'("000000000100000000000000");
+  t145 <= unsigned(resize(signed(s15_x), 24)) + unsigned'("000000001000000000000000");
+  t146 <= unsigned(resize(signed(s16_y), 24)) + unsigned'("000000001000000000000000");
+  t147 <= unsigned(resize(signed(s16_y), 24)) + unsigned'("000000010000000000000000");
+  t148 <= unsigned(resize(signed(s16_x), 24)) + unsigned'("000000001000000000000000");
+  t149 <= unsigned(resize(signed(s16_x), 24)) + unsigned'("000000010000000000000000");
+  t150 <= unsigned(resize(signed(s17_y), 24)) + unsigned'("000000010000000000000000");
+  t151 <= unsigned(resize(signed(s17_x), 24)) + unsigned'("000000010000000000000000");
+  t152 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000001000");
+  t153 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000001000");
+  t154 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000000100");
+  t155 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000000100");
+  t156 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000010000");
+  t157 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000010000");
+  t158 <= unsigned'("010001") + resize(s18_e, 6);
+  t159 <= unsigned'("010000") + resize(s18_e, 6);
+  t160 <= unsigned(resize(signed(t429), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t161 <= unsigned(resize(signed(t430), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t162 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
+  t163 <= s17_mode and t316;
+  t164 <= mul_vld and t324;
+  t165 <= t224 and t225;
+  t166 <= msr_ori and t318;
+  t167 <= t166 and t319;
+  t168 <= msr_ori and msr_mode;
+  t169 <= t168 and t319;
+  t170 <= t329 and t320;
+  t171 <= t331 and t320;
+  t172 <= t333 and t320;
+  t173 <= t335 and t321;
+  t174 <= t337 and mul_ori;
+  t175 <= "1" when unsigned'(t366 & t365) /= 0 else "0";
+  t176 <= "1" when unsigned'(t339 & t338) /= 0 else "0";
+  t177 <= "1" when unsigned'(t340 & t338) /= 0 else "0";
+  t178 <= "1" when unsigned'(ce & nd) = unsigned'("11") else "0";
+  t179 <= "1" when unsigned'(mul_vld & ce) = unsigned'("11") else "0";
+  t180 <= "1" when unsigned'(rst & sclr) /= 0 else "0";
+  t181 <= "1" when signed(unsigned'("0" &
         pre_abs_y)) >= signed(unsigned(resize(signed(in_x), 17))) else "0";
-  t180 <= "1" when signed(in_y) >= signed(unsigned'("0000000000000000")) else "0";
-  t181 <= "1" when signed(scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t182 <= "1" when signed(s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t183 <= "1" when signed(s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t184 <= "1" when signed(s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t185 <= "1" when signed(s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t186 <= "1" when signed(s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t187 <= "1" when signed(s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t188 <= "1" when signed(s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t189 <= "1" when signed(s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t190 <= "1" when signed(s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t191 <= "1" when signed(s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t192 <= "1" when signed(s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t193 <= "1" when signed(s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t194 <= "1" when signed(s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t195 <= "1" when signed(s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t196 <= "1" when signed(s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t197 <= "1" when signed(s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t198 <= "1" when signed(s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t199 <= "1" when signed(s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t200 <= "1" when signed(in_z) > signed(unsigned'("0011001001000100")) else "0";
-  t201 <= "1" when signed(in_z) > signed(unsigned'("0001000111100100")) else "0";
-  t202 <= "1" when signed(unsigned'(in_z &
+  t182 <= "1" when signed(in_y) >= signed(unsigned'("0000000000000000")) else "0";
+  t183 <= "1" when signed(scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t184 <= "1" when signed(s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t185 <= "1" when signed(s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t186 <= "1" when signed(s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t187 <= "1" when signed(s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t188 <= "1" when signed(s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t189 <= "1" when signed(s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t190 <= "1" when signed(s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t191 <= "1" when signed(s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t192 <= "1" when signed(s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t193 <= "1" when signed(s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t194 <= "1" when signed(s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t195 <= "1" when signed(s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t196 <= "1" when signed(s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t197 <= "1" when signed(s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t198 <= "1" when signed(s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t199 <= "1" when signed(s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t200 <= "1" when signed(s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t201 <= "1" when signed(s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t202 <= "1" when signed(in_z) > signed(unsigned'("0011001001000100")) else "0";
+  t203 <= "1" when signed(in_z) > signed(unsigned'("0001000111100100")) else "0";
+  t204 <= "1" when signed(unsigned'(in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else "0";
-  t203 <= "1" when signed(t149(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t204 <= "1" when signed(t150(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t205 <= "1" when signed(t151(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t206 <= "1" when signed(t152(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t207 <= "1" when signed(t153(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t208 <= "1" when signed(t154(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t209 <= "1" when signed(t157(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t210 <= "1" when signed(t158(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t211 <= "1" when signed(t159(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
-  t212 <= "1" when signed(in_x) <= signed(unsigned'("0000000000000000")) else "0";
-  t213 <= "1" when unsigned'(scl_a & "00") <= resize(scl_b, 19) else "0";
-  t214 <= "1" when unsigned'(scl_a & "0000") <= resize(scl_b, 21) else "0";
-  t215 <= "1" when unsigned'(scl_a & "000000") <= resize(scl_b, 23) else "0";
-  t216 <= "1" when unsigned'(scl_a & "00000000") <= resize(scl_b, 25) else "0";
-  t217 <= "1" when unsigned'(scl_a & "0000000000") <= resize(scl_b, 27) else "0";
-  t218 <= "1" when unsigned'(scl_a & "000000000000") <= resize(scl_b, 29) else "0";
-  t219 <= "1" when unsigned'(scl_a & "00000000000000") <= resize(scl_b, 31) else "0";
-  t220 <= "1" when unsigned'(scl_a & "0000000000000000") <= resize(scl_b, 33) else "0";
-  t221 <= "1" when unsigned'(scl_a & "000000000000000000") <= resize(scl_b, 35) else "0";
-  t222 <= "1" when in_x = 0 else "0";
-  t223 <= "1" when in_y = 0 else "0";
-  t224 <= "1" when signed(in_y) < signed(unsigned'("0000000000000000")) else "0";
-  t225 <= "1" when signed(in_z) < signed(unsigned'("1100110110111100")) else "0";
-  t226 <= "1" when signed(in_z) < signed(unsigned'("1110111000011100")) else "0";
-  t227 <= "1" when signed(unsigned'(in_z &
+  t205 <= "1" when signed(t152(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t206 <= "1" when signed(t153(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t207 <= "1" when signed(t154(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t208 <= "1" when signed(t155(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t209 <= "1" when signed(t156(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t210 <= "1" when signed(t157(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t211 <= "1" when signed(t160(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t212 <= "1" when signed(t161(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t213 <= "1" when signed(t162(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
+  t214 <= "1" when unsigned'(msr_a & "00") <= resize(msr_b, 19) else "0";
+  t215 <= "1" when unsigned'(msr_a & "0000") <= resize(msr_b, 21) else "0";
+  t216 <= "1" when unsigned'(msr_a & "000000") <= resize(msr_b, 23) else "0";
+  t217 <= "1" when unsigned'(msr_a & "00000000") <= resize(msr_b, 25) else "0";
+  t218 <= "1" when unsigned'(msr_a & "0000000000") <= resize(msr_b, 27) else "0";
+  t219 <= "1" when unsigned'(msr_a & "000000000000") <= resize(msr_b, 29) else "0";
+  t220 <= "1" when unsigned'(msr_a & "00000000000000") <= resize(msr_b, 31) else "0";
+  t221 <= "1" when unsigned'(msr_a & "0000000000000000") <= resize(msr_b, 33) else "0";
+  t222 <= "1" when unsigned'(msr_a & "000000000000000000") <= resize(msr_b, 35) else "0";
+  t223 <= "1" when signed(in_x) <= signed(unsigned'("0000000000000000")) else "0";
+  t224 <= "1" when in_x = 0 else "0";
+  t225 <= "1" when in_y = 0 else "0";
+  t226 <= "1" when msr_mag < unsigned'("00100000000000000") else "0";
+  t227 <= "1" when msr_mag < unsigned'("00010000000000000") else "0";
+  t228 <= "1" when msr_mag < unsigned'("00001000000000000") else "0";
+  t229 <= "1" when msr_mag < unsigned'("00000100000000000") else "0";
+  t230 <= "1" when msr_mag < unsigned'("00000010000000000") else "0";
+  t231 <= "1" when msr_mag < unsigned'("00000001000000000") else "0";
+  t232 <= "1" when msr_mag < unsigned'("00000000100000000") else "0";
+  t233 <= "1" when msr_mag < unsigned'("00000000010000000") else "0";
+  t234 <= "1" when msr_mag < unsigned'("00000000001000000") else "0";
+  t235 <= "1" when msr_mag < unsigned'("00000000000100000") else "0";
+  t236 <= "1" when msr_mag < unsigned'("00000000000010000") else "0";
+  t237 <= "1" when msr_mag < unsigned'("00000000000001000") else "0";
+  t238 <= "1" when msr_mag < unsigned'("00000000000000100") else "0";
+  t239 <= "1" when msr_mag < unsigned'("00000000000000010") else "0";
+  t240 <= "1" when msr_b < unsigned'("01000000000000000") else "0";
+  t241 <= "1" when msr_b < unsigned'("00100000000000000") else "0";
+  t242 <= "1" when msr_b < unsigned'("00010000000000000") else "0";
+  t243 <= "1" when msr_b < unsigned'("00001000000000000") else "0";
+  t244 <= "1" when msr_b < unsigned'("00000100000000000") else "0";
+  t245 <= "1" when msr_b < unsigned'("00000010000000000") else "0";
+  t246 <= "1" when msr_b < unsigned'("00000001000000000") else "0";
+  t247 <= "1" when msr_b < unsigned'("00000000100000000") else "0";
+  t248 <= "1" when msr_b < unsigned'("00000000010000000") else "0";
+  t249 <= "1" when msr_b < unsigned'("00000000001000000") else "0";
+  t250 <= "1" when msr_b < unsigned'("00000000000100000") else "0";
+  t251 <= "1" when msr_b < unsigned'("00000000000010000") else "0";
+  t252 <= "1" when msr_b < unsigned'("00000000000001000") else "0";
+  t253 <= "1" when msr_b < unsigned'("00000000000000100") else "0";
+  t254 <= "1" when msr_b < unsigned'("00000000000000010") else "0";
+  t255 <= "1" when signed(in_y) < signed(unsigned'("0000000000000000")) else "0";
+  t256 <= "1" when signed(in_z) < signed(unsigned'("1100110110111100")) else "0";
+  t257 <= "1" when signed(in_z) < signed(unsigned'("1110111000011100")) else "0";
+  t258 <= "1" when signed(unsigned'(in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else "0";
-  t228 <= "1" when signed(in_x) < signed(unsigned'("0000000000000000")) else "0";
-  t229 <= "1" when signed(pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
-  t230 <= "1" when signed(pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t231 <= "1" when scl_mag < unsigned'("00100000000000000") else "0";
-  t232 <= "1" when scl_mag < unsigned'("00010000000000000") else "0";
-  t233 <= "1" when scl_mag < unsigned'("00001000000000000") else "0";
-  t234 <= "1" when scl_mag < unsigned'("00000100000000000") else "0";
-  t235 <= "1" when scl_mag < unsigned'("00000010000000000") else "0";
-  t236 <= "1" when scl_mag < unsigned'("00000001000000000") else "0";
-  t237 <= "1" when scl_mag < unsigned'("00000000100000000") else "0";
-  t238 <= "1" when scl_mag < unsigned'("00000000010000000") else "0";
-  t239 <= "1" when scl_mag < unsigned'("00000000001000000") else "0";
-  t240 <= "1" when scl_mag < unsigned'("00000000000100000") else "0";
-  t241 <= "1" when scl_mag < unsigned'("00000000000010000") else "0";
-  t242 <= "1" when scl_mag < unsigned'("00000000000001000") else "0";
-  t243 <= "1" when scl_mag < unsigned'("00000000000000100") else "0";
-  t244 <= "1" when scl_mag < unsigned'("00000000000000010") else "0";
-  t245 <= "1" when scl_b < unsigned'("01000000000000000") else "0";
-  t246 <= "1" when scl_b < unsigned'("00100000000000000") else "0";
-  t247 <= "1" when scl_b < unsigned'("00010000000000000") else "0";
-  t248 <= "1" when scl_b < unsigned'("00001000000000000") else "0";
-  t249 <= "1" when scl_b < unsigned'("00000100000000000") else "0";
-  t250 <= "1" when scl_b < unsigned'("00000010000000000") else "0";
-  t251 <= "1" when scl_b < unsigned'("00000001000000000") else "0";
-  t252 <= "1" when scl_b < unsigned'("00000000100000000") else "0";
-  t253 <= "1" when scl_b < unsigned'("00000000010000000") else "0";
-  t254 <= "1" when scl_b < unsigned'("00000000001000000") else "0";
-  t255 <= "1" when scl_b < unsigned'("00000000000100000") else "0";
-  t256 <= "1" when scl_b < unsigned'("00000000000010000") else "0";
-  t257 <= "1" when scl_b < unsigned'("00000000000001000") else "0";
-  t258 <= "1" when scl_b < unsigned'("00000000000000100") else "0";
-  t259 <= "1" when scl_b < unsigned'("00000000000000010") else "0";
-  t260 <= "1" when signed(scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t261 <= "1" when signed(s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t262 <= "1" when signed(s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t263 <= "1" when signed(s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t264 <= "1" when signed(s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t265 <= "1" when signed(s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t266 <= "1" when signed(s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t267 <= "1" when signed(s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t268 <= "1" when signed(s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t269 <= "1" when signed(s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t270 <= "1" when signed(s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t271 <= "1" when signed(s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t272 <= "1" when signed(s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t273 <= "1" when signed(s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t274 <= "1" when signed(s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t275 <= "1" when signed(s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t276 <= "1" when signed(s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t277 <= "1" when signed(s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t278 <= "1" when signed(s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t279 <= "1" when signed(t149(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t280 <= "1" when signed(t150(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t281 <= "1" when signed(t151(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t282 <= "1" when signed(t152(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t283 <= "1" when signed(t153(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t284 <= "1" when signed(t154(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t285 <= "1" when signed(t157(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t286 <= "1" when signed(t158(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t287 <= "1" when signed(t159(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
-  t288 <= unsigned(signed(norm_opx) * signed(unsigned'("01001101" & norm_coef)));
-  t289 <= unsigned(signed(norm_opy) * signed(unsigned'("01001101" & norm_coef)));
-  t290 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(in_y & "00000")), 23));
-  t291 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(in_x & "00000")), 23));
-  t292 <= to_unsigned(0, 17) - unsigned(resize(signed(in_x), 17));
-  t293 <= to_unsigned(0, 17) - unsigned(resize(signed(in_y), 17));
-  t294 <= to_unsigned(0, 17) - pre_x(16 downto 0);
-  t295 <= to_unsigned(0, 17) - pre_y(16 downto 0);
-  t296 <= not scl_mode;
-  t297 <= not s00_mode;
-  t298 <= not s01_mode;
-  t299 <= not s02_mode;
-  t300 <= not s03_mode;
-  t301 <= not s04_mode;
-  t302 <= not s05_mode;
-  t303 <= not s06_mode;
-  t304 <= not s07_mode;
-  t305 <= not s08_mode;
-  t306 <= not s09_mode;
-  t307 <= not s10_mode;
-  t308 <= not s11_mode;
-  t309 <= not s12_mode;
-  t310 <= not s13_mode;
-  t311 <= not s14_mode;
-  t312 <= not s15_mode;
-  t313 <= not s16_mode;
-  t314 <= not s17_err;
-  t315 <= not s17_mode;
-  t316 <= not pre_mode;
-  t317 <= not pre_err;
-  t318 <= not s18_ori;
-  t319 <= not mul_ori;
-  t320 <= s18_err or norm_ovx;
-  t321 <= t320 or norm_ovy;
-  t322 <= mul_err or norm_sat;
-  t323 <= t200 or t225;
-  t324 <= t201 or t226;
-  t325 <= t212 or t179;
-  t326 <= t203 or t279;
-  t327 <= t204 or t280;
+  t259 <= "1" when signed(in_x) < signed(unsigned'("0000000000000000")) else "0";
+  t260 <= "1" when signed(pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
+  t261 <= "1" when signed(pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t262 <= "1" when signed(scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t263 <= "1" when signed(s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t264 <= "1" when signed(s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t265 <= "1" when signed(s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t266 <= "1" when signed(s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t267 <= "1" when signed(s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t268 <= "1" when signed(s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t269 <= "1" when signed(s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t270 <= "1" when signed(s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t271 <= "1" when signed(s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t272 <= "1" when signed(s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t273 <= "1" when signed(s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t274 <= "1" when signed(s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t275 <= "1" when signed(s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t276 <= "1" when signed(s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t277 <= "1" when signed(s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t278 <= "1" when signed(s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t279 <= "1" when signed(s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t280 <= "1" when signed(s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t281 <= "1" when signed(t152(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t282 <= "1" when signed(t153(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t283 <= "1" when signed(t154(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t284 <= "1" when signed(t155(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t285 <= "1" when signed(t156(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t286 <= "1" when signed(t157(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t287 <= "1" when signed(t160(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t288 <= "1" when signed(t161(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t289 <= "1" when signed(t162(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
+  t290 <= unsigned(signed(norm_opx) * signed(unsigned'("01001101" & norm_coef)));
+  t291 <= unsigned(signed(norm_opy) * signed(unsigned'("01001101" & norm_coef)));
+  t292 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(in_y & "00000")), 23));
+  t293 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(in_x & "00000")), 23));
+  t294 <= to_unsigned(0, 17) - unsigned(resize(signed(in_x), 17));
+  t295 <= to_unsigned(0, 17) - unsigned(resize(signed(in_y), 17));
+  t296 <= to_unsigned(0, 17) - pre_x(16 downto 0);
+  t297 <= to_unsigned(0, 17) - pre_y(16 downto 0);
+  t298 <= not scl_mode;
+  t299 <= not s00_mode;
+  t300 <= not s01_mode;
+  t301 <= not s02_mode;
+  t302 <= not s03_mode;
+  t303 <= not s04_mode;
+  t304 <= not s05_mode;
+  t305 <= not s06_mode;
+  t306 <= not s07_mode;
+  t307 <= not s08_mode;
+  t308 <= not s09_mode;
+  t309 <= not s10_mode;
+  t310 <= not s11_mode;
+  t311 <= not s12_mode;
+  t312 <= not s13_mode;
+  t313 <= not s14_mode;
+  t314 <= not s15_mode;
+  t315 <= not s16_mode;
+  t316 <= not s17_err;
+  t317 <= not s17_mode;
+  t318 <= not msr_mode;
+  t319 <= not msr_err;
+  t320 <= not s18_ori;
+  t321 <= not mul_ori;
+  t322 <= s18_err or norm_ovx;
+  t323 <= t322 or norm_ovy;
+  t324 <= mul_err or norm_sat;
+  t325 <= t202 or t256;
+  t326 <= t203 or t257;
+  t327 <= t223 or t181;
   t328 <= t205 or t281;
   t329 <= t206 or t282;
   t330 <= t207 or t283;
   t331 <= t208 or t284;
   t332 <= t209 or t285;
   t333 <= t210 or t286;
-  t334 <= t332 or t170;
-  t335 <= t211 or t287;
-  t336 <= "1" when unsigned'(mul_mode & mul_ori) = unsigned'("11") else "0";
-  t337 <= "1" when unsigned'(mul_mode & mul_ori) = unsigned'("01") else "0";
+  t334 <= t211 or t287;
+  t335 <= t212 or t288;
+  t336 <= t334 or t173;
+  t337 <= t213 or t289;
   t338 <= "1" when unsigned'(s18_mode & s18_ori) = unsigned'("11") else "0";
   t339 <= "1" when unsigned'(s18_mode & s18_ori) = unsigned'("10") else "0";
   t340 <= "1" when unsigned'(s18_mode & s18_ori) = unsigned'("01") else "0";
-  t341 <= "1" when scl_j = unsigned'("1001") else "0";
-  t342 <= "1" when scl_j = unsigned'("1000") else "0";
-  t343 <= "1" when scl_j = unsigned'("0111") else "0";
-  t344 <= "1" when scl_j = unsigned'("0110") else "0";
-  t345 <= "1" when scl_j = unsigned'("0101") else "0";
-  t346 <= "1" when scl_j = unsigned'("0100") else "0";
-  t347 <= "1" when scl_j = unsigned'("0011") else "0";
-  t348 <= "1" when scl_j = unsigned'("0010") else "0";
-  t349 <= "1" when scl_j = unsigned'("0001") else "0";
-  t350 <= scl_kc when t164(0) = '1' else unsigned'("0000");
-  t351 <= t426 when t164(0) = '1' else pre_y;
-  t352 <= t425 when t164(0) = '1' else pre_x;
-  t353 <= unsigned'(t58(21) & t58) when t180(0) = '1' else unsigned'(t488(21) & t488);
-  t354 <= t353 when t228(0) = '1' else unsigned'(in_z(15) & in_z(15) & in_z & "00000");
-  t355 <= unsigned'(t58(21) & t58) when t227(0) = '1' else unsigned'(in_z(15) & in_z(15) & in_z &
+  t341 <= "1" when msr_j = unsigned'("1001") else "0";
+  t342 <= "1" when msr_j = unsigned'("1000") else "0";
+  t343 <= "1" when msr_j = unsigned'("0111") else "0";
+  t344 <= "1" when msr_j = unsigned'("0110") else "0";
+  t345 <= "1" when msr_j = unsigned'("0101") else "0";
+  t346 <= "1" when msr_j = unsigned'("0100") else "0";
+  t347 <= "1" when msr_j = unsigned'("0011") else "0";
+  t348 <= "1" when msr_j = unsigned'("0010") else "0";
+  t349 <= "1" when msr_j = unsigned'("0001") else "0";
+  t350 <= msr_kc when t167(0) = '1' else unsigned'("0000");
+  t351 <= t426 when t167(0) = '1' else msr_y;
+  t352 <= t425 when t167(0) = '1' else msr_x;
+  t353 <= unsigned'(t93(21) & t93) when t182(0) = '1' else unsigned'(t488(21) & t488);
+  t354 <= t353 when t259(0) = '1' else unsigned'(in_z(15) & in_z(15) & in_z & "00000");
+  t355 <= unsigned'(t93(21) & t93) when t258(0) = '1' else unsigned'(in_z(15) & in_z(15) & in_z &
         "00000");
-  t356 <= unsigned'(t488(21) & t488) when t202(0) = '1' else t355;
-  t357 <= unsigned'(t292(16) & t292(16) & t292(16) & t292(16) & t292(16) & t292(16) &
-        t292) when t180(0) = '1' else unsigned'(in_x(15) & in_x(15) & in_x(15) & in_x(15) & in_x(15) &
+  t356 <= unsigned'(t488(21) & t488) when t204(0) = '1' else t355;
+  t357 <= unsigned'(t294(16) & t294(16) & t294(16) & t294(16) & t294(16) & t294(16) &
+        t294) when t182(0) = '1' else unsigned'(in_x(15) & in_x(15) & in_x(15) & in_x(15) & in_x(15) &
         in_x(15) & in_x(15) & in_x);
-  t358 <= t357 when t228(0) = '1' else unsigned'(in_y(15) & in_y(15) & in_y(15) & in_y(15) &
+  t358 <= t357 when t259(0) = '1' else unsigned'(in_y(15) & in_y(15) & in_y(15) & in_y(15) &
         in_y(15) & in_y(15) & in_y(15) & in_y);
-  t359 <= t291 when t227(0) = '1' else unsigned'(in_y(15) & in_y(15) & in_y & "00000");
-  t360 <= unsigned'(in_x(15) & in_x(15) & in_x & "00000") when t202(0) = '1' else t359;
+  t359 <= t293 when t258(0) = '1' else unsigned'(in_y(15) & in_y(15) & in_y & "00000");
+  t360 <= unsigned'(in_x(15) & in_x(15) & in_x & "00000") when t204(0) = '1' else t359;
   t361 <= unsigned'(in_y(15) & in_y(15) & in_y(15) & in_y(15) & in_y(15) & in_y(15) & in_y(15) &
-        in_y) when t180(0) = '1' else unsigned'(t293(16) & t293(16) & t293(16) & t293(16) & t293(16) &
-        t293(16) & t293);
-  t362 <= t361 when t228(0) = '1' else unsigned'(in_x(15) & in_x(15) & in_x(15) & in_x(15) &
+        in_y) when t182(0) = '1' else unsigned'(t295(16) & t295(16) & t295(16) & t295(16) & t295(16) &
+        t295(16) & t295);
+  t362 <= t361 when t259(0) = '1' else unsigned'(in_x(15) & in_x(15) & in_x(15) & in_x(15) &
         in_x(15) & in_x(15) & in_x(15) & in_x);
-  t363 <= unsigned'(in_y(15) & in_y(15) & in_y & "00000") when t227(0) = '1' else unsigned'(in_x(15) &
+  t363 <= unsigned'(in_y(15) & in_y(15) & in_y & "00000") when t258(0) = '1' else unsigned'(in_x(15) &
         in_x(15) & in_x & "00000");
-  t364 <= t290 when t202(0) = '1' else t363;
+  t364 <= t292 when t204(0) = '1' else t363;
   t365 <= "1" when unsigned'(in_mode & in_ori) = unsigned'("11") else "0";
   t366 <= "1" when unsigned'(in_mode & in_ori) = unsigned'("10") else "0";
   t367 <= "1" when unsigned'(in_mode & in_ori) = unsigned'("01") else "0";
-  t368 <= t562 when t160(0) = '1' else s17_z;
-  t369 <= t561 when t160(0) = '1' else s17_y;
-  t370 <= t560 when t160(0) = '1' else s17_x;
+  t368 <= t562 when t163(0) = '1' else s17_z;
+  t369 <= t561 when t163(0) = '1' else s17_y;
+  t370 <= t560 when t163(0) = '1' else s17_x;
   t371 <= s16_z when s16_err(0) = '1' else t559;
   t372 <= s16_y when s16_err(0) = '1' else t557;
   t373 <= s16_x when s16_err(0) = '1' else t556;
@@ -1465,12 +1473,12 @@ begin
   t422 <= scl_z when scl_err(0) = '1' else t499;
   t423 <= scl_y when scl_err(0) = '1' else t497;
   t424 <= scl_x when scl_err(0) = '1' else t496;
-  t425 <= shift_left(pre_x, to_integer(t92));
-  t426 <= shift_left(pre_y, to_integer(t92));
-  t427 <= shift_left(resize(t93, 23), to_integer(t94));
-  t428 <= shift_left(unsigned(resize(signed(t565), 23)), to_integer(t94));
-  t429 <= unsigned(shift_right(signed(mul_x), to_integer(norm_t1)));
-  t430 <= unsigned(shift_right(signed(mul_y), to_integer(norm_t1)));
+  t425 <= shift_left(msr_x, to_integer(t95));
+  t426 <= shift_left(msr_y, to_integer(t95));
+  t427 <= shift_left(resize(t96, 23), to_integer(t97));
+  t428 <= shift_left(unsigned(resize(signed(t565), 23)), to_integer(t97));
+  t429 <= unsigned(shift_right(signed(mul_x), to_integer(mul_t)));
+  t430 <= unsigned(shift_right(signed(mul_y), to_integer(mul_t)));
   t431 <= scl_x - s00_xs;
   t432 <= scl_y - s00_ys;
   t433 <= scl_z - unsigned(resize(signed(unsigned'("01" & t498)), 23));
@@ -1483,35 +1491,35 @@ begin
   t440 <= s02_x - s03_xs;
   t441 <= s02_y - s03_ys;
   t442 <= s02_z - unsigned(resize(signed(unsigned'("01" & t510)), 23));
-  t443 <= s03_x - unsigned(resize(signed(t111(23 downto 4)), 23));
-  t444 <= s03_y - unsigned(resize(signed(t112(23 downto 4)), 23));
+  t443 <= s03_x - unsigned(resize(signed(t114(23 downto 4)), 23));
+  t444 <= s03_y - unsigned(resize(signed(t115(23 downto 4)), 23));
   t445 <= s03_z - unsigned(resize(signed(unsigned'("0" & t514)), 23));
-  t446 <= s04_x - unsigned(resize(signed(t113(23 downto 5)), 23));
-  t447 <= s04_y - unsigned(resize(signed(t114(23 downto 5)), 23));
+  t446 <= s04_x - unsigned(resize(signed(t116(23 downto 5)), 23));
+  t447 <= s04_y - unsigned(resize(signed(t117(23 downto 5)), 23));
   t448 <= s04_z - unsigned(resize(signed(unsigned'("0" & t518)), 23));
-  t449 <= s05_x - unsigned(resize(signed(t115(23 downto 6)), 23));
-  t450 <= s05_y - unsigned(resize(signed(t116(23 downto 6)), 23));
+  t449 <= s05_x - unsigned(resize(signed(t118(23 downto 6)), 23));
+  t450 <= s05_y - unsigned(resize(signed(t119(23 downto 6)), 23));
   t451 <= s05_z - unsigned'("00000000000100000000000");
-  t452 <= s06_x - unsigned(resize(signed(t117(23 downto 7)), 23));
-  t453 <= s06_y - unsigned(resize(signed(t118(23 downto 7)), 23));
+  t452 <= s06_x - unsigned(resize(signed(t120(23 downto 7)), 23));
+  t453 <= s06_y - unsigned(resize(signed(t121(23 downto 7)), 23));
   t454 <= s06_z - unsigned'("00000000000010000000000");
-  t455 <= s07_x - unsigned(resize(signed(t119(23 downto 8)), 23));
-  t456 <= s07_y - unsigned(resize(signed(t120(23 downto 8)), 23));
+  t455 <= s07_x - unsigned(resize(signed(t122(23 downto 8)), 23));
+  t456 <= s07_y - unsigned(resize(signed(t123(23 downto 8)), 23));
   t457 <= s07_z - unsigned'("00000000000001000000000");
-  t458 <= s08_x - unsigned(resize(signed(t121(23 downto 9)), 23));
-  t459 <= s08_y - unsigned(resize(signed(t122(23 downto 9)), 23));
+  t458 <= s08_x - unsigned(resize(signed(t124(23 downto 9)), 23));
+  t459 <= s08_y - unsigned(resize(signed(t125(23 downto 9)), 23));
   t460 <= s08_z - unsigned'("00000000000000100000000");
-  t461 <= s09_x - unsigned(resize(signed(t123(23 downto 10)), 23));
-  t462 <= s09_y - unsigned(resize(signed(t124(23 downto 10)), 23));
+  t461 <= s09_x - unsigned(resize(signed(t126(23 downto 10)), 23));
+  t462 <= s09_y - unsigned(resize(signed(t127(23 downto 10)), 23));
   t463 <= s09_z - unsigned'("00000000000000010000000");
-  t464 <= s10_x - unsigned(resize(signed(t125(23 downto 11)), 23));
-  t465 <= s10_y - unsigned(resize(signed(t126(23 downto 11)), 23));
+  t464 <= s10_x - unsigned(resize(signed(t128(23 downto 11)), 23));
+  t465 <= s10_y - unsigned(resize(signed(t129(23 downto 11)), 23));
   t466 <= s10_z - unsigned'("00000000000000001000000");
-  t467 <= s11_x - unsigned(resize(signed(t127(23 downto 12)), 23));
-  t468 <= s11_y - unsigned(resize(signed(t128(23 downto 12)), 23));
+  t467 <= s11_x - unsigned(resize(signed(t130(23 downto 12)), 23));
+  t468 <= s11_y - unsigned(resize(signed(t131(23 downto 12)), 23));
   t469 <= s11_z - unsigned'("00000000000000000100000");
-  t470 <= s12_x - unsigned(resize(signed(t129(23 downto 13)), 23));
-  t471 <= s12_y - unsigned(resize(signed(t130(23 downto 13)), 23));
+  t470 <= s12_x - unsigned(resize(signed(t132(23 downto 13)), 23));
+  t471 <= s12_y - unsigned(resize(signed(t133(23 downto 13)), 23));
   t472 <= s12_z - unsigned'("00000000000000000010000");
   t473 <= s13_x - s14_xs;
   t474 <= s13_y - s14_ys;
@@ -1533,131 +1541,141 @@ begin
   t489 <= unsigned(resize(signed(in_x), 17)) - unsigned(resize(signed(in_y), 17));
   t490 <= resize(scl_a2, 18) - resize(scl_b, 18);
   t491 <= resize(scl_b, 18) - resize(scl_a2, 18);
-  t492 <= pre_z - unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
+  t492 <= msr_z - unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
   t493 <= unsigned'("00000000000000000000000") when pre_dom_err(0) = '1' else pre_xr;
   t494 <= unsigned'("00000000000000000000000") when pre_dom_err(0) = '1' else pre_yr;
   t495 <= unsigned'("00000000000000000000000") when pre_dom_err(0) = '1' else pre_zr;
-  t496 <= t1 when t587(0) = '1' else t431;
-  t497 <= t2 when s00_pos(0) = '1' else t432;
+  t496 <= t36 when t587(0) = '1' else t431;
+  t497 <= t37 when s00_pos(0) = '1' else t432;
   t498 <= unsigned'("0001100100111111") when scl_mode(0) = '1' else unsigned'("1001001000100000");
-  t499 <= t433 when s00_pos(0) = '1' else t3;
-  t500 <= t4 when t588(0) = '1' else t434;
-  t501 <= t5 when s01_pos(0) = '1' else t435;
+  t499 <= t433 when s00_pos(0) = '1' else t38;
+  t500 <= t39 when t588(0) = '1' else t434;
+  t501 <= t40 when s01_pos(0) = '1' else t435;
   t502 <= unsigned'("000001011000101") when s00_mode(0) = '1' else unsigned'("110110101100011");
-  t503 <= t436 when s01_pos(0) = '1' else t6;
-  t504 <= t7 when t589(0) = '1' else t437;
-  t505 <= t8 when s02_pos(0) = '1' else t438;
+  t503 <= t436 when s01_pos(0) = '1' else t41;
+  t504 <= t42 when t589(0) = '1' else t437;
+  t505 <= t43 when s02_pos(0) = '1' else t438;
   t506 <= unsigned'("00000001010110") when s01_mode(0) = '1' else unsigned'("11110101101110");
-  t507 <= t439 when s02_pos(0) = '1' else t9;
-  t508 <= t10 when t590(0) = '1' else t440;
-  t509 <= t11 when s03_pos(0) = '1' else t441;
+  t507 <= t439 when s02_pos(0) = '1' else t44;
+  t508 <= t45 when t590(0) = '1' else t440;
+  t509 <= t46 when s03_pos(0) = '1' else t441;
   t510 <= unsigned'("0000000001011") when s02_mode(0) = '1' else unsigned'("1111110101011");
-  t511 <= t442 when s03_pos(0) = '1' else t12;
-  t512 <= t13 when t591(0) = '1' else t443;
-  t513 <= t14 when s04_pos(0) = '1' else t444;
+  t511 <= t442 when s03_pos(0) = '1' else t47;
+  t512 <= t48 when t591(0) = '1' else t443;
+  t513 <= t49 when s04_pos(0) = '1' else t444;
   t514 <= unsigned'("10000000001011") when s03_mode(0) = '1' else unsigned'("01111111110101");
-  t515 <= t445 when s04_pos(0) = '1' else t15;
-  t516 <= t16 when t592(0) = '1' else t446;
-  t517 <= t17 when s05_pos(0) = '1' else t447;
+  t515 <= t445 when s04_pos(0) = '1' else t50;
+  t516 <= t51 when t592(0) = '1' else t446;
+  t517 <= t52 when s05_pos(0) = '1' else t447;
   t518 <= unsigned'("1000000000001") when s04_mode(0) = '1' else unsigned'("0111111111111");
-  t519 <= t448 when s05_pos(0) = '1' else t18;
-  t520 <= t19 when t593(0) = '1' else t449;
-  t521 <= t20 when s06_pos(0) = '1' else t450;
-  t522 <= t451 when s06_pos(0) = '1' else t21;
-  t523 <= t22 when t594(0) = '1' else t452;
-  t524 <= t23 when s07_pos(0) = '1' else t453;
-  t525 <= t454 when s07_pos(0) = '1' else t24;
-  t526 <= t25 when t595(0) = '1' else t455;
-  t527 <= t26 when s08_pos(0) = '1' else t456;
-  t528 <= t457 when s08_pos(0) = '1' else t27;
-  t529 <= t28 when t596(0) = '1' else t458;
-  t530 <= t29 when s09_pos(0) = '1' else t459;
-  t531 <= t460 when s09_pos(0) = '1' else t30;
-  t532 <= t31 when t597(0) = '1' else t461;
-  t533 <= t32 when s10_pos(0) = '1' else t462;
-  t534 <= t463 when s10_pos(0) = '1' else t33;
-  t535 <= t34 when t598(0) = '1' else t464;
-  t536 <= t35 when s11_pos(0) = '1' else t465;
-  t537 <= t466 when s11_pos(0) = '1' else t36;
-  t538 <= t37 when t599(0) = '1' else t467;
-  t539 <= t38 when s12_pos(0) = '1' else t468;
-  t540 <= t469 when s12_pos(0) = '1' else t39;
-  t541 <= t40 when t600(0) = '1' else t470;
-  t542 <= t41 when s13_pos(0) = '1' else t471;
-  t543 <= t472 when s13_pos(0) = '1' else t42;
-  t544 <= t43 when t601(0) = '1' else t473;
-  t545 <= t44 when s14_pos(0) = '1' else t474;
+  t519 <= t448 when s05_pos(0) = '1' else t53;
+  t520 <= t54 when t593(0) = '1' else t449;
+  t521 <= t55 when s06_pos(0) = '1' else t450;
+  t522 <= t451 when s06_pos(0) = '1' else t56;
+  t523 <= t57 when t594(0) = '1' else t452;
+  t524 <= t58 when s07_pos(0) = '1' else t453;
+  t525 <= t454 when s07_pos(0) = '1' else t59;
+  t526 <= t60 when t595(0) = '1' else t455;
+  t527 <= t61 when s08_pos(0) = '1' else t456;
+  t528 <= t457 when s08_pos(0) = '1' else t62;
+  t529 <= t63 when t596(0) = '1' else t458;
+  t530 <= t64 when s09_pos(0) = '1' else t459;
+  t531 <= t460 when s09_pos(0) = '1' else t65;
+  t532 <= t66 when t597(0) = '1' else t461;
+  t533 <= t67 when s10_pos(0) = '1' else t462;
+  t534 <= t463 when s10_pos(0) = '1' else t68;
+  t535 <= t69 when t598(0) = '1' else t464;
+  t536 <= t70 when s11_pos(0) = '1' else t465;
+  t537 <= t466 when s11_pos(0) = '1' else t71;
+  t538 <= t72 when t599(0) = '1' else t467;
+  t539 <= t73 when s12_pos(0) = '1' else t468;
+  t540 <= t469 when s12_pos(0) = '1' else t74;
+  t541 <= t75 when t600(0) = '1' else t470;
+  t542 <= t76 when s13_pos(0) = '1' else t471;
+  t543 <= t472 when s13_pos(0) = '1' else t77;
+  t544 <= t78 when t601(0) = '1' else t473;
+  t545 <= t79 when s14_pos(0) = '1' else t474;
   t546 <= unsigned'("10000") when s13_mode(0) = '1' else unsigned'("01000");
-  t547 <= t475 when s14_pos(0) = '1' else t45;
-  t548 <= t46 when t602(0) = '1' else t476;
-  t549 <= t47 when s15_pos(0) = '1' else t477;
+  t547 <= t475 when s14_pos(0) = '1' else t80;
+  t548 <= t81 when t602(0) = '1' else t476;
+  t549 <= t82 when s15_pos(0) = '1' else t477;
   t550 <= unsigned'("1000") when s14_mode(0) = '1' else unsigned'("0100");
-  t551 <= t478 when s15_pos(0) = '1' else t48;
-  t552 <= t49 when t603(0) = '1' else t479;
-  t553 <= t50 when s16_pos(0) = '1' else t480;
+  t551 <= t478 when s15_pos(0) = '1' else t83;
+  t552 <= t84 when t603(0) = '1' else t479;
+  t553 <= t85 when s16_pos(0) = '1' else t480;
   t554 <= unsigned'("100") when s15_mode(0) = '1' else unsigned'("010");
-  t555 <= t481 when s16_pos(0) = '1' else t51;
-  t556 <= t52 when t604(0) = '1' else t482;
-  t557 <= t53 when s17_pos(0) = '1' else t483;
+  t555 <= t481 when s16_pos(0) = '1' else t86;
+  t556 <= t87 when t604(0) = '1' else t482;
+  t557 <= t88 when s17_pos(0) = '1' else t483;
   t558 <= unsigned'("10") when s16_mode(0) = '1' else unsigned'("01");
-  t559 <= t484 when s17_pos(0) = '1' else t54;
-  t560 <= t55 when t605(0) = '1' else t485;
-  t561 <= t56 when s18_pos(0) = '1' else t486;
-  t562 <= t487 when s18_pos(0) = '1' else t57;
-  t563 <= t294 when t229(0) = '1' else pre_x(16 downto 0);
-  t564 <= t295 when t230(0) = '1' else pre_y(16 downto 0);
-  t565 <= t490 when scl_neg(0) = '1' else t491;
-  t566 <= t492 when scl_neg(0) = '1' else t95;
-  t567 <= unsigned'("100000000000000000") when t279(0) = '1' else t149(21 downto 4);
-  t568 <= unsigned'("011111111111111111") when t203(0) = '1' else t567;
-  t569 <= unsigned'("100000000000000000") when t280(0) = '1' else t150(21 downto 4);
-  t570 <= unsigned'("011111111111111111") when t204(0) = '1' else t569;
+  t559 <= t484 when s17_pos(0) = '1' else t89;
+  t560 <= t90 when t605(0) = '1' else t485;
+  t561 <= t91 when s18_pos(0) = '1' else t486;
+  t562 <= t487 when s18_pos(0) = '1' else t92;
+  t563 <= t296 when t260(0) = '1' else pre_x(16 downto 0);
+  t564 <= t297 when t261(0) = '1' else pre_y(16 downto 0);
+  t565 <= t490 when msr_neg(0) = '1' else t491;
+  t566 <= t492 when msr_neg(0) = '1' else t98;
+  t567 <= unsigned'("100000000000000000") when t281(0) = '1' else t152(21 downto 4);
+  t568 <= unsigned'("011111111111111111") when t205(0) = '1' else t567;
+  t569 <= unsigned'("100000000000000000") when t282(0) = '1' else t153(21 downto 4);
+  t570 <= unsigned'("011111111111111111") when t206(0) = '1' else t569;
   t571 <= unsigned'("000000000000000000") when s18_ori(0) = '1' else t570;
-  t572 <= unsigned'("100000000000000000") when t281(0) = '1' else t151(20 downto 3);
-  t573 <= unsigned'("011111111111111111") when t205(0) = '1' else t572;
-  t574 <= unsigned'("100000000000000000") when t282(0) = '1' else t152(20 downto 3);
-  t575 <= unsigned'("011111111111111111") when t206(0) = '1' else t574;
+  t572 <= unsigned'("100000000000000000") when t283(0) = '1' else t154(20 downto 3);
+  t573 <= unsigned'("011111111111111111") when t207(0) = '1' else t572;
+  t574 <= unsigned'("100000000000000000") when t284(0) = '1' else t155(20 downto 3);
+  t575 <= unsigned'("011111111111111111") when t208(0) = '1' else t574;
   t576 <= unsigned'("000000000000000000") when s18_ori(0) = '1' else t575;
-  t577 <= unsigned'("100000000000000000") when t283(0) = '1' else t153(22 downto 5);
-  t578 <= unsigned'("011111111111111111") when t207(0) = '1' else t577;
-  t579 <= unsigned'("100000000000000000") when t284(0) = '1' else t154(22 downto 5);
-  t580 <= unsigned'("011111111111111111") when t208(0) = '1' else t579;
+  t577 <= unsigned'("100000000000000000") when t285(0) = '1' else t156(22 downto 5);
+  t578 <= unsigned'("011111111111111111") when t209(0) = '1' else t577;
+  t579 <= unsigned'("100000000000000000") when t286(0) = '1' else t157(22 downto 5);
+  t580 <= unsigned'("011111111111111111") when t210(0) = '1' else t579;
   t581 <= unsigned'("000000000000000000") when s18_ori(0) = '1' else t580;
-  t582 <= unsigned'("1000000000000000") when t285(0) = '1' else t157(16 downto 1);
-  t583 <= unsigned'("1000000000000000") when t286(0) = '1' else t158(16 downto 1);
-  t584 <= unsigned'("0111111111111111") when t210(0) = '1' else t583;
-  t585 <= unsigned'("1000000000000000") when t287(0) = '1' else t159(20 downto 5);
-  t586 <= unsigned'("0111111111111111") when t211(0) = '1' else t585;
-  t587 <= s00_pos xor t296;
-  t588 <= s01_pos xor t297;
-  t589 <= s02_pos xor t298;
-  t590 <= s03_pos xor t299;
-  t591 <= s04_pos xor t300;
-  t592 <= s05_pos xor t301;
-  t593 <= s06_pos xor t302;
-  t594 <= s07_pos xor t303;
-  t595 <= s08_pos xor t304;
-  t596 <= s09_pos xor t305;
-  t597 <= s10_pos xor t306;
-  t598 <= s11_pos xor t307;
-  t599 <= s12_pos xor t308;
-  t600 <= s13_pos xor t309;
-  t601 <= s14_pos xor t310;
-  t602 <= s15_pos xor t311;
-  t603 <= s16_pos xor t312;
-  t604 <= s17_pos xor t313;
-  t605 <= s18_pos xor t315;
+  t582 <= unsigned'("1000000000000000") when t287(0) = '1' else t160(16 downto 1);
+  t583 <= unsigned'("1000000000000000") when t288(0) = '1' else t161(16 downto 1);
+  t584 <= unsigned'("0111111111111111") when t212(0) = '1' else t583;
+  t585 <= unsigned'("1000000000000000") when t289(0) = '1' else t162(20 downto 5);
+  t586 <= unsigned'("0111111111111111") when t213(0) = '1' else t585;
+  t587 <= s00_pos xor t298;
+  t588 <= s01_pos xor t299;
+  t589 <= s02_pos xor t300;
+  t590 <= s03_pos xor t301;
+  t591 <= s04_pos xor t302;
+  t592 <= s05_pos xor t303;
+  t593 <= s06_pos xor t304;
+  t594 <= s07_pos xor t305;
+  t595 <= s08_pos xor t306;
+  t596 <= s09_pos xor t307;
+  t597 <= s10_pos xor t308;
+  t598 <= s11_pos xor t309;
+  t599 <= s12_pos xor t310;
+  t600 <= s13_pos xor t311;
+  t601 <= s14_pos xor t312;
+  t602 <= s15_pos xor t313;
+  t603 <= s16_pos xor t314;
+  t604 <= s17_pos xor t315;
+  t605 <= s18_pos xor t317;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t178(0) = '1' then
+      if t180(0) = '1' then
         err_reg <= "0";
         in_vld <= "0";
-        mul_e <= "00000";
+        msr_err <= "0";
+        msr_j <= "0000";
+        msr_kc <= "0000";
+        msr_kh <= "0000";
+        msr_mode <= "0";
+        msr_neg <= "0";
+        msr_ori <= "0";
+        msr_vld <= "0";
+        msr_x <= "00000000000000000000000";
+        msr_y <= "00000000000000000000000";
+        msr_z <= "00000000000000000000000";
         mul_err <= "0";
-        mul_mode <= "0";
         mul_ori <= "0";
+        mul_t <= "000000";
         mul_vld <= "0";
         mul_x <= "000000000000000000000000000000000000";
         mul_y <= "000000000000000000000000000000000000";
@@ -1831,15 +1849,25 @@ begin
         scl_y <= "00000000000000000000000";
         scl_z <= "00000000000000000000000";
       elsif ce = '1' then
-        err_reg <= t161;
+        err_reg <= t164;
         in_vld <= unsigned'(0 => nd);
-        mul_e <= s18_e;
-        mul_err <= t321;
-        mul_mode <= s18_mode;
+        msr_err <= pre_err;
+        msr_j <= t21;
+        msr_kc <= t13;
+        msr_kh <= t35;
+        msr_mode <= pre_mode;
+        msr_neg <= msr_negc;
+        msr_ori <= pre_ori;
+        msr_vld <= pre_vld;
+        msr_x <= pre_x;
+        msr_y <= pre_y;
+        msr_z <= pre_z;
+        mul_err <= t323;
         mul_ori <= s18_ori;
+        mul_t <= norm_t1;
         mul_vld <= s18_vld;
-        mul_x <= t288;
-        mul_y <= t289;
+        mul_x <= t290;
+        mul_y <= t291;
         mul_z <= s18_z;
         pre_err <= pre_dom_err;
         pre_mode <= in_mode;
@@ -2002,10 +2030,10 @@ begin
         s18_y <= t369;
         s18_z <= t368;
         scl_e <= scl_er;
-        scl_err <= pre_err;
-        scl_mode <= pre_mode;
-        scl_ori <= pre_ori;
-        scl_vld <= pre_vld;
+        scl_err <= msr_err;
+        scl_mode <= msr_mode;
+        scl_ori <= msr_ori;
+        scl_vld <= msr_vld;
         scl_x <= scl_xr;
         scl_y <= scl_yr;
         scl_z <= scl_zr;
@@ -2016,13 +2044,13 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t178(0) = '1' then
+      if t180(0) = '1' then
         in_mode <= "0";
         in_ori <= "0";
         in_x <= "0000000000000000";
         in_y <= "0000000000000000";
         in_z <= "0000000000000000";
-      elsif t176(0) = '1' then
+      elsif t178(0) = '1' then
         in_mode <= unsigned'(0 => mode);
         in_ori <= unsigned'(0 => ori);
         in_x <= unsigned(x_in);
@@ -2035,11 +2063,11 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t178(0) = '1' then
+      if t180(0) = '1' then
         x_out_reg <= "0000000000000000";
         y_out_reg <= "0000000000000000";
         z_out_reg <= "0000000000000000";
-      elsif t177(0) = '1' then
+      elsif t179(0) = '1' then
         x_out_reg <= norm_xo;
         y_out_reg <= norm_yo;
         z_out_reg <= norm_zo;

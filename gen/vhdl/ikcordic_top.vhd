@@ -61,10 +61,24 @@ architecture rtl of ikcordic_top is
   signal cordic_in_x : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_in_y : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_in_z : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_mul_e : unsigned(4 downto 0) := "00000";
+  signal cordic_msr_a : unsigned(16 downto 0);
+  signal cordic_msr_b : unsigned(16 downto 0);
+  signal cordic_msr_err : unsigned(0 downto 0) := "0";
+  signal cordic_msr_j : unsigned(3 downto 0) := "0000";
+  signal cordic_msr_kc : unsigned(3 downto 0) := "0000";
+  signal cordic_msr_kh : unsigned(3 downto 0) := "0000";
+  signal cordic_msr_mag : unsigned(16 downto 0);
+  signal cordic_msr_mode : unsigned(0 downto 0) := "0";
+  signal cordic_msr_neg : unsigned(0 downto 0) := "0";
+  signal cordic_msr_negc : unsigned(0 downto 0);
+  signal cordic_msr_ori : unsigned(0 downto 0) := "0";
+  signal cordic_msr_vld : unsigned(0 downto 0) := "0";
+  signal cordic_msr_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_msr_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_msr_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_mul_err : unsigned(0 downto 0) := "0";
-  signal cordic_mul_mode : unsigned(0 downto 0) := "0";
   signal cordic_mul_ori : unsigned(0 downto 0) := "0";
+  signal cordic_mul_t : unsigned(5 downto 0) := "000000";
   signal cordic_mul_vld : unsigned(0 downto 0) := "0";
   signal cordic_mul_x : unsigned(35 downto 0) := "000000000000000000000000000000000000";
   signal cordic_mul_y : unsigned(35 downto 0) := "000000000000000000000000000000000000";
@@ -266,12 +280,7 @@ architecture rtl of ikcordic_top is
   signal cordic_scl_e : unsigned(4 downto 0) := "00000";
   signal cordic_scl_er : unsigned(4 downto 0);
   signal cordic_scl_err : unsigned(0 downto 0) := "0";
-  signal cordic_scl_j : unsigned(3 downto 0);
-  signal cordic_scl_kc : unsigned(3 downto 0);
-  signal cordic_scl_kh : unsigned(3 downto 0);
-  signal cordic_scl_mag : unsigned(16 downto 0);
   signal cordic_scl_mode : unsigned(0 downto 0) := "0";
-  signal cordic_scl_neg : unsigned(0 downto 0);
   signal cordic_scl_ori : unsigned(0 downto 0) := "0";
   signal cordic_scl_vld : unsigned(0 downto 0) := "0";
   signal cordic_scl_x : unsigned(22 downto 0) := "00000000000000000000000";
@@ -317,8 +326,8 @@ architecture rtl of ikcordic_top is
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal r106 : unsigned(0 downto 0) := "0";
-  signal r107 : unsigned(2 downto 0) := "000";
+  signal r107 : unsigned(0 downto 0) := "0";
+  signal r108 : unsigned(2 downto 0) := "000";
   signal rom_addr : unsigned(7 downto 0);
   signal run : unsigned(0 downto 0);
   signal start_prev : unsigned(0 downto 0) := "0";
@@ -430,7 +439,7 @@ architecture rtl of ikcordic_top is
   signal t103 : unsigned(0 downto 0);
   signal t104 : unsigned(0 downto 0);
   signal t105 : unsigned(0 downto 0);
-  signal t108 : unsigned(0 downto 0);
+  signal t106 : unsigned(0 downto 0);
   signal t109 : unsigned(0 downto 0);
   signal t110 : unsigned(0 downto 0);
   signal t111 : unsigned(0 downto 0);
@@ -597,11 +606,11 @@ architecture rtl of ikcordic_top is
   signal t272 : unsigned(0 downto 0);
   signal t273 : unsigned(0 downto 0);
   signal t274 : unsigned(0 downto 0);
-  signal t275 : unsigned(17 downto 0);
-  signal t276 : unsigned(16 downto 0);
-  signal t277 : unsigned(32 downto 0);
+  signal t275 : unsigned(0 downto 0);
+  signal t276 : unsigned(17 downto 0);
+  signal t277 : unsigned(16 downto 0);
   signal t278 : unsigned(32 downto 0);
-  signal t279 : unsigned(0 downto 0);
+  signal t279 : unsigned(32 downto 0);
   signal t280 : unsigned(0 downto 0);
   signal t281 : unsigned(0 downto 0);
   signal t282 : unsigned(0 downto 0);
@@ -610,61 +619,61 @@ architecture rtl of ikcordic_top is
   signal t285 : unsigned(0 downto 0);
   signal t286 : unsigned(0 downto 0);
   signal t287 : unsigned(0 downto 0);
-  signal t288 : unsigned(31 downto 0);
-  signal t289 : unsigned(16 downto 0);
-  signal t290 : unsigned(0 downto 0);
+  signal t288 : unsigned(0 downto 0);
+  signal t289 : unsigned(31 downto 0);
+  signal t290 : unsigned(16 downto 0);
   signal t291 : unsigned(0 downto 0);
   signal t292 : unsigned(0 downto 0);
   signal t293 : unsigned(0 downto 0);
-  signal t294 : unsigned(15 downto 0);
-  signal t295 : unsigned(0 downto 0);
+  signal t294 : unsigned(0 downto 0);
+  signal t295 : unsigned(15 downto 0);
   signal t296 : unsigned(0 downto 0);
   signal t297 : unsigned(0 downto 0);
   signal t298 : unsigned(0 downto 0);
   signal t299 : unsigned(0 downto 0);
   signal t300 : unsigned(0 downto 0);
-  signal t301 : unsigned(17 downto 0);
+  signal t301 : unsigned(0 downto 0);
   signal t302 : unsigned(17 downto 0);
-  signal t303 : unsigned(16 downto 0);
-  signal t304 : unsigned(15 downto 0);
-  signal t305 : unsigned(31 downto 0);
-  signal t306 : unsigned(15 downto 0);
-  signal t307 : unsigned(22 downto 0);
-  signal t308 : unsigned(22 downto 0);
-  signal t309 : unsigned(22 downto 0);
-  signal t310 : unsigned(22 downto 0);
-  signal t311 : unsigned(22 downto 0);
-  signal t312 : unsigned(22 downto 0);
-  signal t313 : unsigned(22 downto 0);
-  signal t314 : unsigned(22 downto 0);
-  signal t315 : unsigned(22 downto 0);
-  signal t316 : unsigned(22 downto 0);
-  signal t317 : unsigned(22 downto 0);
-  signal t318 : unsigned(22 downto 0);
-  signal t319 : unsigned(22 downto 0);
-  signal t320 : unsigned(22 downto 0);
-  signal t321 : unsigned(22 downto 0);
-  signal t322 : unsigned(22 downto 0);
-  signal t323 : unsigned(22 downto 0);
-  signal t324 : unsigned(22 downto 0);
-  signal t325 : unsigned(22 downto 0);
-  signal t326 : unsigned(22 downto 0);
-  signal t327 : unsigned(22 downto 0);
-  signal t328 : unsigned(22 downto 0);
-  signal t329 : unsigned(22 downto 0);
-  signal t330 : unsigned(22 downto 0);
-  signal t331 : unsigned(22 downto 0);
-  signal t332 : unsigned(22 downto 0);
-  signal t333 : unsigned(22 downto 0);
-  signal t334 : unsigned(22 downto 0);
-  signal t335 : unsigned(22 downto 0);
-  signal t336 : unsigned(22 downto 0);
-  signal t337 : unsigned(22 downto 0);
-  signal t338 : unsigned(22 downto 0);
-  signal t339 : unsigned(22 downto 0);
-  signal t340 : unsigned(22 downto 0);
-  signal t341 : unsigned(22 downto 0);
-  signal t342 : unsigned(22 downto 0);
+  signal t303 : unsigned(17 downto 0);
+  signal t304 : unsigned(16 downto 0);
+  signal t305 : unsigned(15 downto 0);
+  signal t306 : unsigned(31 downto 0);
+  signal t307 : unsigned(15 downto 0);
+  signal t308 : unsigned(1 downto 0);
+  signal t309 : unsigned(1 downto 0);
+  signal t310 : unsigned(2 downto 0);
+  signal t311 : unsigned(1 downto 0);
+  signal t312 : unsigned(1 downto 0);
+  signal t313 : unsigned(2 downto 0);
+  signal t314 : unsigned(3 downto 0);
+  signal t315 : unsigned(1 downto 0);
+  signal t316 : unsigned(1 downto 0);
+  signal t317 : unsigned(2 downto 0);
+  signal t318 : unsigned(1 downto 0);
+  signal t319 : unsigned(3 downto 0);
+  signal t320 : unsigned(3 downto 0);
+  signal t321 : unsigned(1 downto 0);
+  signal t322 : unsigned(1 downto 0);
+  signal t323 : unsigned(2 downto 0);
+  signal t324 : unsigned(1 downto 0);
+  signal t325 : unsigned(1 downto 0);
+  signal t326 : unsigned(2 downto 0);
+  signal t327 : unsigned(3 downto 0);
+  signal t328 : unsigned(3 downto 0);
+  signal t329 : unsigned(1 downto 0);
+  signal t330 : unsigned(1 downto 0);
+  signal t331 : unsigned(2 downto 0);
+  signal t332 : unsigned(1 downto 0);
+  signal t333 : unsigned(1 downto 0);
+  signal t334 : unsigned(2 downto 0);
+  signal t335 : unsigned(3 downto 0);
+  signal t336 : unsigned(1 downto 0);
+  signal t337 : unsigned(1 downto 0);
+  signal t338 : unsigned(2 downto 0);
+  signal t339 : unsigned(1 downto 0);
+  signal t340 : unsigned(2 downto 0);
+  signal t341 : unsigned(3 downto 0);
+  signal t342 : unsigned(3 downto 0);
   signal t343 : unsigned(22 downto 0);
   signal t344 : unsigned(22 downto 0);
   signal t345 : unsigned(22 downto 0);
@@ -686,49 +695,49 @@ architecture rtl of ikcordic_top is
   signal t361 : unsigned(22 downto 0);
   signal t362 : unsigned(22 downto 0);
   signal t363 : unsigned(22 downto 0);
-  signal t364 : unsigned(21 downto 0);
-  signal t365 : unsigned(16 downto 0);
-  signal t366 : unsigned(1 downto 0);
-  signal t367 : unsigned(3 downto 0);
-  signal t368 : unsigned(3 downto 0);
-  signal t369 : unsigned(3 downto 0);
-  signal t370 : unsigned(3 downto 0);
-  signal t371 : unsigned(3 downto 0);
-  signal t372 : unsigned(3 downto 0);
-  signal t373 : unsigned(3 downto 0);
-  signal t374 : unsigned(3 downto 0);
-  signal t375 : unsigned(3 downto 0);
-  signal t376 : unsigned(3 downto 0);
-  signal t377 : unsigned(3 downto 0);
-  signal t378 : unsigned(1 downto 0);
-  signal t379 : unsigned(3 downto 0);
-  signal t380 : unsigned(3 downto 0);
-  signal t381 : unsigned(3 downto 0);
-  signal t382 : unsigned(3 downto 0);
-  signal t383 : unsigned(3 downto 0);
-  signal t384 : unsigned(3 downto 0);
-  signal t385 : unsigned(1 downto 0);
-  signal t386 : unsigned(3 downto 0);
-  signal t387 : unsigned(3 downto 0);
-  signal t388 : unsigned(3 downto 0);
-  signal t389 : unsigned(3 downto 0);
-  signal t390 : unsigned(3 downto 0);
-  signal t391 : unsigned(3 downto 0);
-  signal t392 : unsigned(3 downto 0);
-  signal t393 : unsigned(3 downto 0);
-  signal t394 : unsigned(3 downto 0);
-  signal t395 : unsigned(3 downto 0);
-  signal t396 : unsigned(3 downto 0);
-  signal t397 : unsigned(3 downto 0);
-  signal t398 : unsigned(4 downto 0);
-  signal t399 : unsigned(17 downto 0);
-  signal t400 : unsigned(4 downto 0);
-  signal t401 : unsigned(22 downto 0);
+  signal t364 : unsigned(22 downto 0);
+  signal t365 : unsigned(22 downto 0);
+  signal t366 : unsigned(22 downto 0);
+  signal t367 : unsigned(22 downto 0);
+  signal t368 : unsigned(22 downto 0);
+  signal t369 : unsigned(22 downto 0);
+  signal t370 : unsigned(22 downto 0);
+  signal t371 : unsigned(22 downto 0);
+  signal t372 : unsigned(22 downto 0);
+  signal t373 : unsigned(22 downto 0);
+  signal t374 : unsigned(22 downto 0);
+  signal t375 : unsigned(22 downto 0);
+  signal t376 : unsigned(22 downto 0);
+  signal t377 : unsigned(22 downto 0);
+  signal t378 : unsigned(22 downto 0);
+  signal t379 : unsigned(22 downto 0);
+  signal t380 : unsigned(22 downto 0);
+  signal t381 : unsigned(22 downto 0);
+  signal t382 : unsigned(22 downto 0);
+  signal t383 : unsigned(22 downto 0);
+  signal t384 : unsigned(22 downto 0);
+  signal t385 : unsigned(22 downto 0);
+  signal t386 : unsigned(22 downto 0);
+  signal t387 : unsigned(22 downto 0);
+  signal t388 : unsigned(22 downto 0);
+  signal t389 : unsigned(22 downto 0);
+  signal t390 : unsigned(22 downto 0);
+  signal t391 : unsigned(22 downto 0);
+  signal t392 : unsigned(22 downto 0);
+  signal t393 : unsigned(22 downto 0);
+  signal t394 : unsigned(22 downto 0);
+  signal t395 : unsigned(22 downto 0);
+  signal t396 : unsigned(22 downto 0);
+  signal t397 : unsigned(22 downto 0);
+  signal t398 : unsigned(22 downto 0);
+  signal t399 : unsigned(22 downto 0);
+  signal t400 : unsigned(21 downto 0);
+  signal t401 : unsigned(16 downto 0);
   signal t402 : unsigned(4 downto 0);
-  signal t403 : unsigned(23 downto 0);
-  signal t404 : unsigned(23 downto 0);
-  signal t405 : unsigned(23 downto 0);
-  signal t406 : unsigned(23 downto 0);
+  signal t403 : unsigned(17 downto 0);
+  signal t404 : unsigned(4 downto 0);
+  signal t405 : unsigned(22 downto 0);
+  signal t406 : unsigned(4 downto 0);
   signal t407 : unsigned(23 downto 0);
   signal t408 : unsigned(23 downto 0);
   signal t409 : unsigned(23 downto 0);
@@ -783,15 +792,15 @@ architecture rtl of ikcordic_top is
   signal t458 : unsigned(23 downto 0);
   signal t459 : unsigned(23 downto 0);
   signal t460 : unsigned(23 downto 0);
-  signal t461 : unsigned(5 downto 0);
-  signal t462 : unsigned(5 downto 0);
-  signal t463 : unsigned(36 downto 0);
-  signal t464 : unsigned(36 downto 0);
-  signal t465 : unsigned(23 downto 0);
-  signal t466 : unsigned(0 downto 0);
-  signal t467 : unsigned(0 downto 0);
-  signal t468 : unsigned(0 downto 0);
-  signal t469 : unsigned(0 downto 0);
+  signal t461 : unsigned(23 downto 0);
+  signal t462 : unsigned(23 downto 0);
+  signal t463 : unsigned(23 downto 0);
+  signal t464 : unsigned(23 downto 0);
+  signal t465 : unsigned(5 downto 0);
+  signal t466 : unsigned(5 downto 0);
+  signal t467 : unsigned(36 downto 0);
+  signal t468 : unsigned(36 downto 0);
+  signal t469 : unsigned(23 downto 0);
   signal t470 : unsigned(0 downto 0);
   signal t471 : unsigned(0 downto 0);
   signal t472 : unsigned(0 downto 0);
@@ -909,18 +918,18 @@ architecture rtl of ikcordic_top is
   signal t584 : unsigned(0 downto 0);
   signal t585 : unsigned(0 downto 0);
   signal t586 : unsigned(0 downto 0);
-  signal t587 : unsigned(35 downto 0);
-  signal t588 : unsigned(35 downto 0);
-  signal t589 : unsigned(16 downto 0);
-  signal t590 : unsigned(22 downto 0);
-  signal t591 : unsigned(22 downto 0);
-  signal t592 : unsigned(16 downto 0);
+  signal t587 : unsigned(0 downto 0);
+  signal t588 : unsigned(0 downto 0);
+  signal t589 : unsigned(0 downto 0);
+  signal t590 : unsigned(0 downto 0);
+  signal t591 : unsigned(35 downto 0);
+  signal t592 : unsigned(35 downto 0);
   signal t593 : unsigned(16 downto 0);
-  signal t594 : unsigned(16 downto 0);
-  signal t595 : unsigned(0 downto 0);
-  signal t596 : unsigned(0 downto 0);
-  signal t597 : unsigned(0 downto 0);
-  signal t598 : unsigned(0 downto 0);
+  signal t594 : unsigned(22 downto 0);
+  signal t595 : unsigned(22 downto 0);
+  signal t596 : unsigned(16 downto 0);
+  signal t597 : unsigned(16 downto 0);
+  signal t598 : unsigned(16 downto 0);
   signal t599 : unsigned(0 downto 0);
   signal t600 : unsigned(0 downto 0);
   signal t601 : unsigned(0 downto 0);
@@ -959,13 +968,13 @@ architecture rtl of ikcordic_top is
   signal t634 : unsigned(0 downto 0);
   signal t635 : unsigned(0 downto 0);
   signal t636 : unsigned(0 downto 0);
-  signal t637 : unsigned(9 downto 0);
+  signal t637 : unsigned(0 downto 0);
   signal t638 : unsigned(0 downto 0);
   signal t639 : unsigned(0 downto 0);
   signal t640 : unsigned(0 downto 0);
-  signal t641 : unsigned(19 downto 0);
-  signal t642 : unsigned(0 downto 0);
-  signal t643 : unsigned(0 downto 0);
+  signal t641 : unsigned(0 downto 0);
+  signal t642 : unsigned(9 downto 0);
+  signal t643 : unsigned(19 downto 0);
   signal t644 : unsigned(0 downto 0);
   signal t645 : unsigned(0 downto 0);
   signal t646 : unsigned(0 downto 0);
@@ -973,22 +982,22 @@ architecture rtl of ikcordic_top is
   signal t648 : unsigned(0 downto 0);
   signal t649 : unsigned(0 downto 0);
   signal t650 : unsigned(0 downto 0);
-  signal t651 : unsigned(3 downto 0);
-  signal t652 : unsigned(22 downto 0);
-  signal t653 : unsigned(22 downto 0);
+  signal t651 : unsigned(0 downto 0);
+  signal t652 : unsigned(0 downto 0);
+  signal t653 : unsigned(3 downto 0);
   signal t654 : unsigned(22 downto 0);
   signal t655 : unsigned(22 downto 0);
   signal t656 : unsigned(22 downto 0);
   signal t657 : unsigned(22 downto 0);
-  signal t658 : unsigned(0 downto 0);
+  signal t658 : unsigned(22 downto 0);
   signal t659 : unsigned(22 downto 0);
-  signal t660 : unsigned(22 downto 0);
+  signal t660 : unsigned(0 downto 0);
   signal t661 : unsigned(22 downto 0);
   signal t662 : unsigned(22 downto 0);
-  signal t663 : unsigned(0 downto 0);
-  signal t664 : unsigned(0 downto 0);
-  signal t665 : unsigned(22 downto 0);
-  signal t666 : unsigned(22 downto 0);
+  signal t663 : unsigned(22 downto 0);
+  signal t664 : unsigned(22 downto 0);
+  signal t665 : unsigned(0 downto 0);
+  signal t666 : unsigned(0 downto 0);
   signal t667 : unsigned(22 downto 0);
   signal t668 : unsigned(22 downto 0);
   signal t669 : unsigned(22 downto 0);
@@ -1058,10 +1067,10 @@ architecture rtl of ikcordic_top is
   signal t733 : unsigned(22 downto 0);
   signal t734 : unsigned(22 downto 0);
   signal t735 : unsigned(22 downto 0);
-  signal t736 : unsigned(35 downto 0);
-  signal t737 : unsigned(35 downto 0);
-  signal t738 : unsigned(22 downto 0);
-  signal t739 : unsigned(22 downto 0);
+  signal t736 : unsigned(22 downto 0);
+  signal t737 : unsigned(22 downto 0);
+  signal t738 : unsigned(35 downto 0);
+  signal t739 : unsigned(35 downto 0);
   signal t740 : unsigned(22 downto 0);
   signal t741 : unsigned(22 downto 0);
   signal t742 : unsigned(22 downto 0);
@@ -1117,36 +1126,36 @@ architecture rtl of ikcordic_top is
   signal t792 : unsigned(22 downto 0);
   signal t793 : unsigned(22 downto 0);
   signal t794 : unsigned(22 downto 0);
-  signal t795 : unsigned(21 downto 0);
-  signal t796 : unsigned(16 downto 0);
-  signal t797 : unsigned(17 downto 0);
-  signal t798 : unsigned(17 downto 0);
-  signal t799 : unsigned(22 downto 0);
-  signal t800 : unsigned(22 downto 0);
+  signal t795 : unsigned(22 downto 0);
+  signal t796 : unsigned(22 downto 0);
+  signal t797 : unsigned(21 downto 0);
+  signal t798 : unsigned(16 downto 0);
+  signal t799 : unsigned(17 downto 0);
+  signal t800 : unsigned(17 downto 0);
   signal t801 : unsigned(22 downto 0);
-  signal t802 : unsigned(15 downto 0);
+  signal t802 : unsigned(22 downto 0);
   signal t803 : unsigned(22 downto 0);
-  signal t804 : unsigned(22 downto 0);
+  signal t804 : unsigned(15 downto 0);
   signal t805 : unsigned(22 downto 0);
-  signal t806 : unsigned(14 downto 0);
+  signal t806 : unsigned(22 downto 0);
   signal t807 : unsigned(22 downto 0);
-  signal t808 : unsigned(22 downto 0);
+  signal t808 : unsigned(14 downto 0);
   signal t809 : unsigned(22 downto 0);
-  signal t810 : unsigned(13 downto 0);
+  signal t810 : unsigned(22 downto 0);
   signal t811 : unsigned(22 downto 0);
-  signal t812 : unsigned(22 downto 0);
+  signal t812 : unsigned(13 downto 0);
   signal t813 : unsigned(22 downto 0);
-  signal t814 : unsigned(12 downto 0);
+  signal t814 : unsigned(22 downto 0);
   signal t815 : unsigned(22 downto 0);
-  signal t816 : unsigned(22 downto 0);
+  signal t816 : unsigned(12 downto 0);
   signal t817 : unsigned(22 downto 0);
-  signal t818 : unsigned(13 downto 0);
+  signal t818 : unsigned(22 downto 0);
   signal t819 : unsigned(22 downto 0);
-  signal t820 : unsigned(22 downto 0);
+  signal t820 : unsigned(13 downto 0);
   signal t821 : unsigned(22 downto 0);
-  signal t822 : unsigned(12 downto 0);
+  signal t822 : unsigned(22 downto 0);
   signal t823 : unsigned(22 downto 0);
-  signal t824 : unsigned(22 downto 0);
+  signal t824 : unsigned(12 downto 0);
   signal t825 : unsigned(22 downto 0);
   signal t826 : unsigned(22 downto 0);
   signal t827 : unsigned(22 downto 0);
@@ -1172,28 +1181,28 @@ architecture rtl of ikcordic_top is
   signal t847 : unsigned(22 downto 0);
   signal t848 : unsigned(22 downto 0);
   signal t849 : unsigned(22 downto 0);
-  signal t850 : unsigned(4 downto 0);
+  signal t850 : unsigned(22 downto 0);
   signal t851 : unsigned(22 downto 0);
-  signal t852 : unsigned(22 downto 0);
+  signal t852 : unsigned(4 downto 0);
   signal t853 : unsigned(22 downto 0);
-  signal t854 : unsigned(3 downto 0);
+  signal t854 : unsigned(22 downto 0);
   signal t855 : unsigned(22 downto 0);
-  signal t856 : unsigned(22 downto 0);
+  signal t856 : unsigned(3 downto 0);
   signal t857 : unsigned(22 downto 0);
-  signal t858 : unsigned(2 downto 0);
+  signal t858 : unsigned(22 downto 0);
   signal t859 : unsigned(22 downto 0);
-  signal t860 : unsigned(22 downto 0);
+  signal t860 : unsigned(2 downto 0);
   signal t861 : unsigned(22 downto 0);
-  signal t862 : unsigned(1 downto 0);
+  signal t862 : unsigned(22 downto 0);
   signal t863 : unsigned(22 downto 0);
-  signal t864 : unsigned(22 downto 0);
+  signal t864 : unsigned(1 downto 0);
   signal t865 : unsigned(22 downto 0);
   signal t866 : unsigned(22 downto 0);
-  signal t867 : unsigned(16 downto 0);
-  signal t868 : unsigned(16 downto 0);
-  signal t869 : unsigned(17 downto 0);
-  signal t870 : unsigned(22 downto 0);
-  signal t871 : unsigned(22 downto 0);
+  signal t867 : unsigned(22 downto 0);
+  signal t868 : unsigned(22 downto 0);
+  signal t869 : unsigned(16 downto 0);
+  signal t870 : unsigned(16 downto 0);
+  signal t871 : unsigned(17 downto 0);
   signal t872 : unsigned(22 downto 0);
   signal t873 : unsigned(22 downto 0);
   signal t874 : unsigned(22 downto 0);
@@ -1211,8 +1220,8 @@ architecture rtl of ikcordic_top is
   signal t886 : unsigned(22 downto 0);
   signal t887 : unsigned(22 downto 0);
   signal t888 : unsigned(22 downto 0);
-  signal t889 : unsigned(17 downto 0);
-  signal t890 : unsigned(17 downto 0);
+  signal t889 : unsigned(22 downto 0);
+  signal t890 : unsigned(22 downto 0);
   signal t891 : unsigned(17 downto 0);
   signal t892 : unsigned(17 downto 0);
   signal t893 : unsigned(17 downto 0);
@@ -1226,13 +1235,13 @@ architecture rtl of ikcordic_top is
   signal t901 : unsigned(17 downto 0);
   signal t902 : unsigned(17 downto 0);
   signal t903 : unsigned(17 downto 0);
-  signal t904 : unsigned(15 downto 0);
-  signal t905 : unsigned(15 downto 0);
+  signal t904 : unsigned(17 downto 0);
+  signal t905 : unsigned(17 downto 0);
   signal t906 : unsigned(15 downto 0);
   signal t907 : unsigned(15 downto 0);
   signal t908 : unsigned(15 downto 0);
-  signal t909 : unsigned(0 downto 0);
-  signal t910 : unsigned(0 downto 0);
+  signal t909 : unsigned(15 downto 0);
+  signal t910 : unsigned(15 downto 0);
   signal t911 : unsigned(0 downto 0);
   signal t912 : unsigned(0 downto 0);
   signal t913 : unsigned(0 downto 0);
@@ -1258,22 +1267,22 @@ architecture rtl of ikcordic_top is
   signal t933 : unsigned(0 downto 0);
   signal t934 : unsigned(0 downto 0);
   signal t935 : unsigned(0 downto 0);
-  signal t936 : unsigned(1 downto 0);
-  signal t937 : unsigned(2 downto 0);
-  signal t938 : unsigned(7 downto 0);
-  signal t939 : unsigned(0 downto 0);
-  signal t940 : unsigned(0 downto 0);
+  signal t936 : unsigned(0 downto 0);
+  signal t937 : unsigned(0 downto 0);
+  signal t938 : unsigned(1 downto 0);
+  signal t939 : unsigned(2 downto 0);
+  signal t940 : unsigned(7 downto 0);
   signal t941 : unsigned(0 downto 0);
   signal t942 : unsigned(0 downto 0);
   signal t943 : unsigned(0 downto 0);
-  signal t944 : unsigned(15 downto 0);
-  signal t945 : unsigned(9 downto 0);
-  signal t946 : unsigned(9 downto 0);
-  signal t947 : unsigned(0 downto 0);
-  signal t948 : unsigned(0 downto 0);
-  signal t949 : unsigned(74 downto 0);
+  signal t944 : unsigned(0 downto 0);
+  signal t945 : unsigned(0 downto 0);
+  signal t946 : unsigned(15 downto 0);
+  signal t947 : unsigned(9 downto 0);
+  signal t948 : unsigned(9 downto 0);
+  signal t949 : unsigned(0 downto 0);
   signal t950 : unsigned(0 downto 0);
-  signal t951 : unsigned(0 downto 0);
+  signal t951 : unsigned(74 downto 0);
   signal t952 : unsigned(0 downto 0);
   signal t953 : unsigned(0 downto 0);
   signal t954 : unsigned(0 downto 0);
@@ -2206,11 +2215,11 @@ architecture rtl of ikcordic_top is
   signal t1881 : unsigned(0 downto 0);
   signal t1882 : unsigned(0 downto 0);
   signal t1883 : unsigned(0 downto 0);
-  signal t1884 : unsigned(15 downto 0);
+  signal t1884 : unsigned(0 downto 0);
   signal t1885 : unsigned(0 downto 0);
   signal t1886 : unsigned(0 downto 0);
   signal t1887 : unsigned(0 downto 0);
-  signal t1888 : unsigned(0 downto 0);
+  signal t1888 : unsigned(15 downto 0);
   signal t1889 : unsigned(0 downto 0);
   signal t1890 : unsigned(0 downto 0);
   signal t1891 : unsigned(0 downto 0);
@@ -2385,14 +2394,18 @@ architecture rtl of ikcordic_top is
   signal t2060 : unsigned(0 downto 0);
   signal t2061 : unsigned(0 downto 0);
   signal t2062 : unsigned(0 downto 0);
-  signal t2063 : unsigned(1 downto 0);
-  signal t2064 : unsigned(1 downto 0);
-  signal t2065 : unsigned(1 downto 0);
+  signal t2063 : unsigned(0 downto 0);
+  signal t2064 : unsigned(0 downto 0);
+  signal t2065 : unsigned(0 downto 0);
   signal t2066 : unsigned(0 downto 0);
-  signal t2067 : unsigned(0 downto 0);
+  signal t2067 : unsigned(1 downto 0);
   signal t2068 : unsigned(1 downto 0);
-  signal t2069 : unsigned(6 downto 0);
-  signal t2070 : unsigned(9 downto 0);
+  signal t2069 : unsigned(1 downto 0);
+  signal t2070 : unsigned(0 downto 0);
+  signal t2071 : unsigned(0 downto 0);
+  signal t2072 : unsigned(1 downto 0);
+  signal t2073 : unsigned(6 downto 0);
+  signal t2074 : unsigned(9 downto 0);
   signal v_a1x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_y : unsigned(15 downto 0) := "0000000000000000";
@@ -2524,884 +2537,883 @@ begin
   done <= done_reg(0);
   err <= err_reg(0);
 
-  a_in <= v_px when t1467(0) = '1' else
-      v_py when t1466(0) = '1' else
-      v_pz when t1465(0) = '1' else
-      v_nx when t1464(0) = '1' else
-      v_ny when t1463(0) = '1' else
-      v_nz when t1462(0) = '1' else
-      v_ox when t1461(0) = '1' else
-      v_oy when t1460(0) = '1' else
-      v_oz when t1459(0) = '1' else
-      v_ax when t1458(0) = '1' else
-      v_ay when t1457(0) = '1' else
-      v_az when t1456(0) = '1' else
-      v_cur1 when t1455(0) = '1' else
-      v_cur2 when t1454(0) = '1' else
-      v_cur3 when t1453(0) = '1' else
-      v_cur4 when t1452(0) = '1' else
-      v_cur5 when t1451(0) = '1' else
-      v_cur6 when t1450(0) = '1' else
-      unsigned'("1111000000000000") when t1448(0) = '1' else
-      unsigned'("0000011100110011") when t1447(0) = '1' else
-      unsigned'("1111110100011111") when t1446(0) = '1' else
-      unsigned'("1110001100001010") when t1445(0) = '1' else
-      unsigned'("0001110011001101") when t1444(0) = '1' else
+  a_in <= v_px when t1471(0) = '1' else
+      v_py when t1470(0) = '1' else
+      v_pz when t1469(0) = '1' else
+      v_nx when t1468(0) = '1' else
+      v_ny when t1467(0) = '1' else
+      v_nz when t1466(0) = '1' else
+      v_ox when t1465(0) = '1' else
+      v_oy when t1464(0) = '1' else
+      v_oz when t1463(0) = '1' else
+      v_ax when t1462(0) = '1' else
+      v_ay when t1461(0) = '1' else
+      v_az when t1460(0) = '1' else
+      v_cur1 when t1459(0) = '1' else
+      v_cur2 when t1458(0) = '1' else
+      v_cur3 when t1457(0) = '1' else
+      v_cur4 when t1456(0) = '1' else
+      v_cur5 when t1455(0) = '1' else
+      v_cur6 when t1454(0) = '1' else
+      unsigned'("1111000000000000") when t1452(0) = '1' else
+      unsigned'("0000011100110011") when t1451(0) = '1' else
+      unsigned'("1111110100011111") when t1450(0) = '1' else
+      unsigned'("1110001100001010") when t1449(0) = '1' else
+      unsigned'("0001110011001101") when t1448(0) = '1' else
       unsigned'("0001000000000000") when t133(0) = '1' else
-      unsigned'("0000100000000000") when t1442(0) = '1' else
-      unsigned'("1111100000000000") when t1441(0) = '1' else
-      unsigned'("0011001001000100") when t1440(0) = '1' else
+      unsigned'("0000100000000000") when t1446(0) = '1' else
+      unsigned'("1111100000000000") when t1445(0) = '1' else
+      unsigned'("0011001001000100") when t1444(0) = '1' else
       unsigned'("0000000000000100") when t134(0) = '1' else
-      v_c_cur1 when t1436(0) = '1' else
-      v_s_cur1 when t1435(0) = '1' else
-      v_c_cur3 when t1434(0) = '1' else
-      v_s_cur4 when t1433(0) = '1' else
-      v_mc_cur4 when t1432(0) = '1' else
-      v_mny when t1431(0) = '1' else
-      v_moy when t1430(0) = '1' else
-      v_may when t1429(0) = '1' else
-      v_pwx when t1428(0) = '1' else
-      v_pwy when t1427(0) = '1' else
-      v_pwz when t1426(0) = '1' else
-      v_l1_minus_pwz when t1425(0) = '1' else
-      v_pwy_s_cur1 when t1424(0) = '1' else
-      v_u_shoulder when t1423(0) = '1' else
-      v_rho when t1422(0) = '1' else
-      v_phi1 when t1421(0) = '1' else
-      v_phi1_flip when t1420(0) = '1' else
-      v_theta1_reg when t1419(0) = '1' else
-      v_shoulder_margin when t1418(0) = '1' else
-      v_theta1 when t1417(0) = '1' else
-      v_H4 when t1416(0) = '1' else
-      v_H1_y when t1415(0) = '1' else
-      v_H1_xy when t1414(0) = '1' else
-      v_H1 when t1413(0) = '1' else
-      v_C3_mag when t1412(0) = '1' else
-      v_C3 when t1411(0) = '1' else
-      v_theta3 when t1410(0) = '1' else
-      v_H2 when t1409(0) = '1' else
-      v_H3 when t1408(0) = '1' else
-      v_minus_H3 when t1407(0) = '1' else
-      v_minus_H3_H4 when t1406(0) = '1' else
-      v_H5 when t1405(0) = '1' else
-      v_H3_g when t1404(0) = '1' else
-      v_H6 when t1403(0) = '1' else
-      v_minus_H5 when t1402(0) = '1' else
-      v_minus_H6 when t1401(0) = '1' else
-      v_theta2 when t1400(0) = '1' else
-      v_psi when t1399(0) = '1' else
-      v_H7 when t1398(0) = '1' else
-      v_nb_z when t1397(0) = '1' else
-      v_o1x when t1396(0) = '1' else
-      v_ob_z when t1395(0) = '1' else
-      v_a1x when t1394(0) = '1' else
-      v_ab_z when t1393(0) = '1' else
-      v_H8 when t1392(0) = '1' else
-      v_nb_y when t1391(0) = '1' else
-      v_ob_x when t1390(0) = '1' else
-      v_ob_y when t1389(0) = '1' else
-      v_ab_x when t1388(0) = '1' else
-      v_ab_y when t1387(0) = '1' else
-      v_abx_mc_cur4 when t1386(0) = '1' else
-      v_u_wrist when t1385(0) = '1' else
-      v_minus_ab_x when t1384(0) = '1' else
-      v_s5_mag when t1383(0) = '1' else
-      v_phi4 when t1382(0) = '1' else
-      v_phi4_flip when t1381(0) = '1' else
-      v_theta4_reg when t1380(0) = '1' else
-      v_S5 when t1379(0) = '1' else
-      v_theta5 when t1378(0) = '1' else
-      v_wrist_n when t1377(0) = '1' else
-      v_minus_ob_y when t1376(0) = '1' else
-      v_wrist_o when t1375(0) = '1' else
-      v_theta6_vec when t1374(0) = '1' else
-      v_wrist_margin when t1373(0) = '1' else
-      v_theta4 when t1372(0) = '1' else
-      v_sing_n when t1371(0) = '1' else
-      v_minus_ob_x when t1370(0) = '1' else
-      v_wrist_sum when t1369(0) = '1' else
-      v_wrist_rest when t1368(0) = '1' else
-      v_theta6_sing when t1367(0) = '1' else
-      v_theta6 when t1366(0) = '1' else
-      v_mnx when t1365(0) = '1' else
-      v_mnz when t1364(0) = '1' else
-      v_chk_nn_z when t1363(0) = '1' else
-      v_chk_nn_yz when t1362(0) = '1' else
-      v_chk_nn when t1361(0) = '1' else
-      v_chk_oo_z when t1360(0) = '1' else
-      v_chk_oo_yz when t1359(0) = '1' else
-      v_chk_oo when t1358(0) = '1' else
-      v_chk_no_z when t1357(0) = '1' else
-      v_chk_no_yz when t1356(0) = '1' else
-      v_chk_no when t1355(0) = '1' else
-      v_chk_ax_1 when t1354(0) = '1' else
-      v_chk_ax when t1353(0) = '1' else
-      v_chk_ay_1 when t1352(0) = '1' else
-      v_chk_ay when t1351(0) = '1' else
-      v_chk_az_1 when t1350(0) = '1' else
-      v_chk_az when t1349(0) = '1' else
-      v_chk_nn_abs when t1348(0) = '1' else
-      v_chk_nn_margin when t1347(0) = '1' else
-      v_chk_oo_abs when t1346(0) = '1' else
-      v_chk_oo_margin when t1345(0) = '1' else
-      v_chk_oo_fold when t1344(0) = '1' else
-      v_chk_no_abs when t1343(0) = '1' else
-      v_chk_no_margin when t1342(0) = '1' else
-      v_chk_no_fold when t1341(0) = '1' else
-      v_chk_ax_abs when t1340(0) = '1' else
-      v_chk_ax_margin when t1339(0) = '1' else
-      v_chk_ax_fold when t1338(0) = '1' else
-      v_chk_ay_abs when t1337(0) = '1' else
-      v_chk_ay_margin when t1336(0) = '1' else
-      v_chk_ay_fold when t1335(0) = '1' else
-      v_chk_az_abs when t1334(0) = '1' else
-      v_chk_az_margin when t1333(0) = '1' else
-      v_pose_margin when t1332(0) = '1' else
+      v_c_cur1 when t1440(0) = '1' else
+      v_s_cur1 when t1439(0) = '1' else
+      v_c_cur3 when t1438(0) = '1' else
+      v_s_cur4 when t1437(0) = '1' else
+      v_mc_cur4 when t1436(0) = '1' else
+      v_mny when t1435(0) = '1' else
+      v_moy when t1434(0) = '1' else
+      v_may when t1433(0) = '1' else
+      v_pwx when t1432(0) = '1' else
+      v_pwy when t1431(0) = '1' else
+      v_pwz when t1430(0) = '1' else
+      v_l1_minus_pwz when t1429(0) = '1' else
+      v_pwy_s_cur1 when t1428(0) = '1' else
+      v_u_shoulder when t1427(0) = '1' else
+      v_rho when t1426(0) = '1' else
+      v_phi1 when t1425(0) = '1' else
+      v_phi1_flip when t1424(0) = '1' else
+      v_theta1_reg when t1423(0) = '1' else
+      v_shoulder_margin when t1422(0) = '1' else
+      v_theta1 when t1421(0) = '1' else
+      v_H4 when t1420(0) = '1' else
+      v_H1_y when t1419(0) = '1' else
+      v_H1_xy when t1418(0) = '1' else
+      v_H1 when t1417(0) = '1' else
+      v_C3_mag when t1416(0) = '1' else
+      v_C3 when t1415(0) = '1' else
+      v_theta3 when t1414(0) = '1' else
+      v_H2 when t1413(0) = '1' else
+      v_H3 when t1412(0) = '1' else
+      v_minus_H3 when t1411(0) = '1' else
+      v_minus_H3_H4 when t1410(0) = '1' else
+      v_H5 when t1409(0) = '1' else
+      v_H3_g when t1408(0) = '1' else
+      v_H6 when t1407(0) = '1' else
+      v_minus_H5 when t1406(0) = '1' else
+      v_minus_H6 when t1405(0) = '1' else
+      v_theta2 when t1404(0) = '1' else
+      v_psi when t1403(0) = '1' else
+      v_H7 when t1402(0) = '1' else
+      v_nb_z when t1401(0) = '1' else
+      v_o1x when t1400(0) = '1' else
+      v_ob_z when t1399(0) = '1' else
+      v_a1x when t1398(0) = '1' else
+      v_ab_z when t1397(0) = '1' else
+      v_H8 when t1396(0) = '1' else
+      v_nb_y when t1395(0) = '1' else
+      v_ob_x when t1394(0) = '1' else
+      v_ob_y when t1393(0) = '1' else
+      v_ab_x when t1392(0) = '1' else
+      v_ab_y when t1391(0) = '1' else
+      v_abx_mc_cur4 when t1390(0) = '1' else
+      v_u_wrist when t1389(0) = '1' else
+      v_minus_ab_x when t1388(0) = '1' else
+      v_s5_mag when t1387(0) = '1' else
+      v_phi4 when t1386(0) = '1' else
+      v_phi4_flip when t1385(0) = '1' else
+      v_theta4_reg when t1384(0) = '1' else
+      v_S5 when t1383(0) = '1' else
+      v_theta5 when t1382(0) = '1' else
+      v_wrist_n when t1381(0) = '1' else
+      v_minus_ob_y when t1380(0) = '1' else
+      v_wrist_o when t1379(0) = '1' else
+      v_theta6_vec when t1378(0) = '1' else
+      v_wrist_margin when t1377(0) = '1' else
+      v_theta4 when t1376(0) = '1' else
+      v_sing_n when t1375(0) = '1' else
+      v_minus_ob_x when t1374(0) = '1' else
+      v_wrist_sum when t1373(0) = '1' else
+      v_wrist_rest when t1372(0) = '1' else
+      v_theta6_sing when t1371(0) = '1' else
+      v_theta6 when t1370(0) = '1' else
+      v_mnx when t1369(0) = '1' else
+      v_mnz when t1368(0) = '1' else
+      v_chk_nn_z when t1367(0) = '1' else
+      v_chk_nn_yz when t1366(0) = '1' else
+      v_chk_nn when t1365(0) = '1' else
+      v_chk_oo_z when t1364(0) = '1' else
+      v_chk_oo_yz when t1363(0) = '1' else
+      v_chk_oo when t1362(0) = '1' else
+      v_chk_no_z when t1361(0) = '1' else
+      v_chk_no_yz when t1360(0) = '1' else
+      v_chk_no when t1359(0) = '1' else
+      v_chk_ax_1 when t1358(0) = '1' else
+      v_chk_ax when t1357(0) = '1' else
+      v_chk_ay_1 when t1356(0) = '1' else
+      v_chk_ay when t1355(0) = '1' else
+      v_chk_az_1 when t1354(0) = '1' else
+      v_chk_az when t1353(0) = '1' else
+      v_chk_nn_abs when t1352(0) = '1' else
+      v_chk_nn_margin when t1351(0) = '1' else
+      v_chk_oo_abs when t1350(0) = '1' else
+      v_chk_oo_margin when t1349(0) = '1' else
+      v_chk_oo_fold when t1348(0) = '1' else
+      v_chk_no_abs when t1347(0) = '1' else
+      v_chk_no_margin when t1346(0) = '1' else
+      v_chk_no_fold when t1345(0) = '1' else
+      v_chk_ax_abs when t1344(0) = '1' else
+      v_chk_ax_margin when t1343(0) = '1' else
+      v_chk_ax_fold when t1342(0) = '1' else
+      v_chk_ay_abs when t1341(0) = '1' else
+      v_chk_ay_margin when t1340(0) = '1' else
+      v_chk_ay_fold when t1339(0) = '1' else
+      v_chk_az_abs when t1338(0) = '1' else
+      v_chk_az_margin when t1337(0) = '1' else
+      v_pose_margin when t1336(0) = '1' else
       unsigned'("0000000000000000");
-  arith_b_in <= v_px when t1331(0) = '1' else
-      v_py when t1330(0) = '1' else
-      v_pz when t1329(0) = '1' else
-      v_nx when t1328(0) = '1' else
-      v_ny when t1327(0) = '1' else
-      v_nz when t1326(0) = '1' else
-      v_ox when t1325(0) = '1' else
-      v_oy when t1324(0) = '1' else
-      v_oz when t1323(0) = '1' else
-      v_ax when t1322(0) = '1' else
-      v_ay when t1321(0) = '1' else
-      v_az when t1320(0) = '1' else
-      v_cur1 when t1319(0) = '1' else
-      v_cur2 when t1318(0) = '1' else
-      v_cur3 when t1317(0) = '1' else
-      v_cur4 when t1316(0) = '1' else
-      v_cur5 when t1315(0) = '1' else
-      v_cur6 when t1314(0) = '1' else
-      unsigned'("1111000000000000") when t1312(0) = '1' else
-      unsigned'("0000011100110011") when t1311(0) = '1' else
-      unsigned'("1111110100011111") when t1310(0) = '1' else
-      unsigned'("1110001100001010") when t1309(0) = '1' else
-      unsigned'("0001110011001101") when t1308(0) = '1' else
+  arith_b_in <= v_px when t1335(0) = '1' else
+      v_py when t1334(0) = '1' else
+      v_pz when t1333(0) = '1' else
+      v_nx when t1332(0) = '1' else
+      v_ny when t1331(0) = '1' else
+      v_nz when t1330(0) = '1' else
+      v_ox when t1329(0) = '1' else
+      v_oy when t1328(0) = '1' else
+      v_oz when t1327(0) = '1' else
+      v_ax when t1326(0) = '1' else
+      v_ay when t1325(0) = '1' else
+      v_az when t1324(0) = '1' else
+      v_cur1 when t1323(0) = '1' else
+      v_cur2 when t1322(0) = '1' else
+      v_cur3 when t1321(0) = '1' else
+      v_cur4 when t1320(0) = '1' else
+      v_cur5 when t1319(0) = '1' else
+      v_cur6 when t1318(0) = '1' else
+      unsigned'("1111000000000000") when t1316(0) = '1' else
+      unsigned'("0000011100110011") when t1315(0) = '1' else
+      unsigned'("1111110100011111") when t1314(0) = '1' else
+      unsigned'("1110001100001010") when t1313(0) = '1' else
+      unsigned'("0001110011001101") when t1312(0) = '1' else
       unsigned'("0001000000000000") when t135(0) = '1' else
-      unsigned'("0000100000000000") when t1306(0) = '1' else
-      unsigned'("1111100000000000") when t1305(0) = '1' else
-      unsigned'("0011001001000100") when t1304(0) = '1' else
+      unsigned'("0000100000000000") when t1310(0) = '1' else
+      unsigned'("1111100000000000") when t1309(0) = '1' else
+      unsigned'("0011001001000100") when t1308(0) = '1' else
       unsigned'("0000000000000100") when t136(0) = '1' else
-      v_c_cur1 when t1300(0) = '1' else
-      v_s_cur1 when t1299(0) = '1' else
-      v_c_cur3 when t1298(0) = '1' else
-      v_s_cur4 when t1297(0) = '1' else
-      v_mc_cur4 when t1296(0) = '1' else
-      v_mny when t1295(0) = '1' else
-      v_moy when t1294(0) = '1' else
-      v_may when t1293(0) = '1' else
-      v_pwx when t1292(0) = '1' else
-      v_pwy when t1291(0) = '1' else
-      v_pwz when t1290(0) = '1' else
-      v_l1_minus_pwz when t1289(0) = '1' else
-      v_pwy_s_cur1 when t1288(0) = '1' else
-      v_u_shoulder when t1287(0) = '1' else
-      v_rho when t1286(0) = '1' else
-      v_phi1 when t1285(0) = '1' else
-      v_phi1_flip when t1284(0) = '1' else
-      v_theta1_reg when t1283(0) = '1' else
-      v_shoulder_margin when t1282(0) = '1' else
-      v_theta1 when t1281(0) = '1' else
-      v_H4 when t1280(0) = '1' else
-      v_H1_y when t1279(0) = '1' else
-      v_H1_xy when t1278(0) = '1' else
-      v_H1 when t1277(0) = '1' else
-      v_C3_mag when t1276(0) = '1' else
-      v_C3 when t1275(0) = '1' else
-      v_theta3 when t1274(0) = '1' else
-      v_H2 when t1273(0) = '1' else
-      v_H3 when t1272(0) = '1' else
-      v_minus_H3 when t1271(0) = '1' else
-      v_minus_H3_H4 when t1270(0) = '1' else
-      v_H5 when t1269(0) = '1' else
-      v_H3_g when t1268(0) = '1' else
-      v_H6 when t1267(0) = '1' else
-      v_minus_H5 when t1266(0) = '1' else
-      v_minus_H6 when t1265(0) = '1' else
-      v_theta2 when t1264(0) = '1' else
-      v_psi when t1263(0) = '1' else
-      v_H7 when t1262(0) = '1' else
-      v_nb_z when t1261(0) = '1' else
-      v_o1x when t1260(0) = '1' else
-      v_ob_z when t1259(0) = '1' else
-      v_a1x when t1258(0) = '1' else
-      v_ab_z when t1257(0) = '1' else
-      v_H8 when t1256(0) = '1' else
-      v_nb_y when t1255(0) = '1' else
-      v_ob_x when t1254(0) = '1' else
-      v_ob_y when t1253(0) = '1' else
-      v_ab_x when t1252(0) = '1' else
-      v_ab_y when t1251(0) = '1' else
-      v_abx_mc_cur4 when t1250(0) = '1' else
-      v_u_wrist when t1249(0) = '1' else
-      v_minus_ab_x when t1248(0) = '1' else
-      v_s5_mag when t1247(0) = '1' else
-      v_phi4 when t1246(0) = '1' else
-      v_phi4_flip when t1245(0) = '1' else
-      v_theta4_reg when t1244(0) = '1' else
-      v_S5 when t1243(0) = '1' else
-      v_theta5 when t1242(0) = '1' else
-      v_wrist_n when t1241(0) = '1' else
-      v_minus_ob_y when t1240(0) = '1' else
-      v_wrist_o when t1239(0) = '1' else
-      v_theta6_vec when t1238(0) = '1' else
-      v_wrist_margin when t1237(0) = '1' else
-      v_theta4 when t1236(0) = '1' else
-      v_sing_n when t1235(0) = '1' else
-      v_minus_ob_x when t1234(0) = '1' else
-      v_wrist_sum when t1233(0) = '1' else
-      v_wrist_rest when t1232(0) = '1' else
-      v_theta6_sing when t1231(0) = '1' else
-      v_theta6 when t1230(0) = '1' else
-      v_mnx when t1229(0) = '1' else
-      v_mnz when t1228(0) = '1' else
-      v_chk_nn_z when t1227(0) = '1' else
-      v_chk_nn_yz when t1226(0) = '1' else
-      v_chk_nn when t1225(0) = '1' else
-      v_chk_oo_z when t1224(0) = '1' else
-      v_chk_oo_yz when t1223(0) = '1' else
-      v_chk_oo when t1222(0) = '1' else
-      v_chk_no_z when t1221(0) = '1' else
-      v_chk_no_yz when t1220(0) = '1' else
-      v_chk_no when t1219(0) = '1' else
-      v_chk_ax_1 when t1218(0) = '1' else
-      v_chk_ax when t1217(0) = '1' else
-      v_chk_ay_1 when t1216(0) = '1' else
-      v_chk_ay when t1215(0) = '1' else
-      v_chk_az_1 when t1214(0) = '1' else
-      v_chk_az when t1213(0) = '1' else
-      v_chk_nn_abs when t1212(0) = '1' else
-      v_chk_nn_margin when t1211(0) = '1' else
-      v_chk_oo_abs when t1210(0) = '1' else
-      v_chk_oo_margin when t1209(0) = '1' else
-      v_chk_oo_fold when t1208(0) = '1' else
-      v_chk_no_abs when t1207(0) = '1' else
-      v_chk_no_margin when t1206(0) = '1' else
-      v_chk_no_fold when t1205(0) = '1' else
-      v_chk_ax_abs when t1204(0) = '1' else
-      v_chk_ax_margin when t1203(0) = '1' else
-      v_chk_ax_fold when t1202(0) = '1' else
-      v_chk_ay_abs when t1201(0) = '1' else
-      v_chk_ay_margin when t1200(0) = '1' else
-      v_chk_ay_fold when t1199(0) = '1' else
-      v_chk_az_abs when t1198(0) = '1' else
-      v_chk_az_margin when t1197(0) = '1' else
-      v_pose_margin when t1196(0) = '1' else
+      v_c_cur1 when t1304(0) = '1' else
+      v_s_cur1 when t1303(0) = '1' else
+      v_c_cur3 when t1302(0) = '1' else
+      v_s_cur4 when t1301(0) = '1' else
+      v_mc_cur4 when t1300(0) = '1' else
+      v_mny when t1299(0) = '1' else
+      v_moy when t1298(0) = '1' else
+      v_may when t1297(0) = '1' else
+      v_pwx when t1296(0) = '1' else
+      v_pwy when t1295(0) = '1' else
+      v_pwz when t1294(0) = '1' else
+      v_l1_minus_pwz when t1293(0) = '1' else
+      v_pwy_s_cur1 when t1292(0) = '1' else
+      v_u_shoulder when t1291(0) = '1' else
+      v_rho when t1290(0) = '1' else
+      v_phi1 when t1289(0) = '1' else
+      v_phi1_flip when t1288(0) = '1' else
+      v_theta1_reg when t1287(0) = '1' else
+      v_shoulder_margin when t1286(0) = '1' else
+      v_theta1 when t1285(0) = '1' else
+      v_H4 when t1284(0) = '1' else
+      v_H1_y when t1283(0) = '1' else
+      v_H1_xy when t1282(0) = '1' else
+      v_H1 when t1281(0) = '1' else
+      v_C3_mag when t1280(0) = '1' else
+      v_C3 when t1279(0) = '1' else
+      v_theta3 when t1278(0) = '1' else
+      v_H2 when t1277(0) = '1' else
+      v_H3 when t1276(0) = '1' else
+      v_minus_H3 when t1275(0) = '1' else
+      v_minus_H3_H4 when t1274(0) = '1' else
+      v_H5 when t1273(0) = '1' else
+      v_H3_g when t1272(0) = '1' else
+      v_H6 when t1271(0) = '1' else
+      v_minus_H5 when t1270(0) = '1' else
+      v_minus_H6 when t1269(0) = '1' else
+      v_theta2 when t1268(0) = '1' else
+      v_psi when t1267(0) = '1' else
+      v_H7 when t1266(0) = '1' else
+      v_nb_z when t1265(0) = '1' else
+      v_o1x when t1264(0) = '1' else
+      v_ob_z when t1263(0) = '1' else
+      v_a1x when t1262(0) = '1' else
+      v_ab_z when t1261(0) = '1' else
+      v_H8 when t1260(0) = '1' else
+      v_nb_y when t1259(0) = '1' else
+      v_ob_x when t1258(0) = '1' else
+      v_ob_y when t1257(0) = '1' else
+      v_ab_x when t1256(0) = '1' else
+      v_ab_y when t1255(0) = '1' else
+      v_abx_mc_cur4 when t1254(0) = '1' else
+      v_u_wrist when t1253(0) = '1' else
+      v_minus_ab_x when t1252(0) = '1' else
+      v_s5_mag when t1251(0) = '1' else
+      v_phi4 when t1250(0) = '1' else
+      v_phi4_flip when t1249(0) = '1' else
+      v_theta4_reg when t1248(0) = '1' else
+      v_S5 when t1247(0) = '1' else
+      v_theta5 when t1246(0) = '1' else
+      v_wrist_n when t1245(0) = '1' else
+      v_minus_ob_y when t1244(0) = '1' else
+      v_wrist_o when t1243(0) = '1' else
+      v_theta6_vec when t1242(0) = '1' else
+      v_wrist_margin when t1241(0) = '1' else
+      v_theta4 when t1240(0) = '1' else
+      v_sing_n when t1239(0) = '1' else
+      v_minus_ob_x when t1238(0) = '1' else
+      v_wrist_sum when t1237(0) = '1' else
+      v_wrist_rest when t1236(0) = '1' else
+      v_theta6_sing when t1235(0) = '1' else
+      v_theta6 when t1234(0) = '1' else
+      v_mnx when t1233(0) = '1' else
+      v_mnz when t1232(0) = '1' else
+      v_chk_nn_z when t1231(0) = '1' else
+      v_chk_nn_yz when t1230(0) = '1' else
+      v_chk_nn when t1229(0) = '1' else
+      v_chk_oo_z when t1228(0) = '1' else
+      v_chk_oo_yz when t1227(0) = '1' else
+      v_chk_oo when t1226(0) = '1' else
+      v_chk_no_z when t1225(0) = '1' else
+      v_chk_no_yz when t1224(0) = '1' else
+      v_chk_no when t1223(0) = '1' else
+      v_chk_ax_1 when t1222(0) = '1' else
+      v_chk_ax when t1221(0) = '1' else
+      v_chk_ay_1 when t1220(0) = '1' else
+      v_chk_ay when t1219(0) = '1' else
+      v_chk_az_1 when t1218(0) = '1' else
+      v_chk_az when t1217(0) = '1' else
+      v_chk_nn_abs when t1216(0) = '1' else
+      v_chk_nn_margin when t1215(0) = '1' else
+      v_chk_oo_abs when t1214(0) = '1' else
+      v_chk_oo_margin when t1213(0) = '1' else
+      v_chk_oo_fold when t1212(0) = '1' else
+      v_chk_no_abs when t1211(0) = '1' else
+      v_chk_no_margin when t1210(0) = '1' else
+      v_chk_no_fold when t1209(0) = '1' else
+      v_chk_ax_abs when t1208(0) = '1' else
+      v_chk_ax_margin when t1207(0) = '1' else
+      v_chk_ax_fold when t1206(0) = '1' else
+      v_chk_ay_abs when t1205(0) = '1' else
+      v_chk_ay_margin when t1204(0) = '1' else
+      v_chk_ay_fold when t1203(0) = '1' else
+      v_chk_az_abs when t1202(0) = '1' else
+      v_chk_az_margin when t1201(0) = '1' else
+      v_pose_margin when t1200(0) = '1' else
       unsigned'("0000000000000000");
-  arith_c_in <= v_px when t1195(0) = '1' else
-      v_py when t1194(0) = '1' else
-      v_pz when t1193(0) = '1' else
-      v_nx when t1192(0) = '1' else
-      v_ny when t1191(0) = '1' else
-      v_nz when t1190(0) = '1' else
-      v_ox when t1189(0) = '1' else
-      v_oy when t1188(0) = '1' else
-      v_oz when t1187(0) = '1' else
-      v_ax when t1186(0) = '1' else
-      v_ay when t1185(0) = '1' else
-      v_az when t1184(0) = '1' else
-      v_cur1 when t1183(0) = '1' else
-      v_cur2 when t1182(0) = '1' else
-      v_cur3 when t1181(0) = '1' else
-      v_cur4 when t1180(0) = '1' else
-      v_cur5 when t1179(0) = '1' else
-      v_cur6 when t1178(0) = '1' else
-      unsigned'("1111000000000000") when t1176(0) = '1' else
-      unsigned'("0000011100110011") when t1175(0) = '1' else
-      unsigned'("1111110100011111") when t1174(0) = '1' else
-      unsigned'("1110001100001010") when t1173(0) = '1' else
-      unsigned'("0001110011001101") when t1172(0) = '1' else
+  arith_c_in <= v_px when t1199(0) = '1' else
+      v_py when t1198(0) = '1' else
+      v_pz when t1197(0) = '1' else
+      v_nx when t1196(0) = '1' else
+      v_ny when t1195(0) = '1' else
+      v_nz when t1194(0) = '1' else
+      v_ox when t1193(0) = '1' else
+      v_oy when t1192(0) = '1' else
+      v_oz when t1191(0) = '1' else
+      v_ax when t1190(0) = '1' else
+      v_ay when t1189(0) = '1' else
+      v_az when t1188(0) = '1' else
+      v_cur1 when t1187(0) = '1' else
+      v_cur2 when t1186(0) = '1' else
+      v_cur3 when t1185(0) = '1' else
+      v_cur4 when t1184(0) = '1' else
+      v_cur5 when t1183(0) = '1' else
+      v_cur6 when t1182(0) = '1' else
+      unsigned'("1111000000000000") when t1180(0) = '1' else
+      unsigned'("0000011100110011") when t1179(0) = '1' else
+      unsigned'("1111110100011111") when t1178(0) = '1' else
+      unsigned'("1110001100001010") when t1177(0) = '1' else
+      unsigned'("0001110011001101") when t1176(0) = '1' else
       unsigned'("0001000000000000") when t137(0) = '1' else
-      unsigned'("0000100000000000") when t1170(0) = '1' else
-      unsigned'("1111100000000000") when t1169(0) = '1' else
-      unsigned'("0011001001000100") when t1168(0) = '1' else
+      unsigned'("0000100000000000") when t1174(0) = '1' else
+      unsigned'("1111100000000000") when t1173(0) = '1' else
+      unsigned'("0011001001000100") when t1172(0) = '1' else
       unsigned'("0000000000000100") when t138(0) = '1' else
-      v_c_cur1 when t1164(0) = '1' else
-      v_s_cur1 when t1163(0) = '1' else
-      v_c_cur3 when t1162(0) = '1' else
-      v_s_cur4 when t1161(0) = '1' else
-      v_mc_cur4 when t1160(0) = '1' else
-      v_mny when t1159(0) = '1' else
-      v_moy when t1158(0) = '1' else
-      v_may when t1157(0) = '1' else
-      v_pwx when t1156(0) = '1' else
-      v_pwy when t1155(0) = '1' else
-      v_pwz when t1154(0) = '1' else
-      v_l1_minus_pwz when t1153(0) = '1' else
-      v_pwy_s_cur1 when t1152(0) = '1' else
-      v_u_shoulder when t1151(0) = '1' else
-      v_rho when t1150(0) = '1' else
-      v_phi1 when t1149(0) = '1' else
-      v_phi1_flip when t1148(0) = '1' else
-      v_theta1_reg when t1147(0) = '1' else
-      v_shoulder_margin when t1146(0) = '1' else
-      v_theta1 when t1145(0) = '1' else
-      v_H4 when t1144(0) = '1' else
-      v_H1_y when t1143(0) = '1' else
-      v_H1_xy when t1142(0) = '1' else
-      v_H1 when t1141(0) = '1' else
-      v_C3_mag when t1140(0) = '1' else
-      v_C3 when t1139(0) = '1' else
-      v_theta3 when t1138(0) = '1' else
-      v_H2 when t1137(0) = '1' else
-      v_H3 when t1136(0) = '1' else
-      v_minus_H3 when t1135(0) = '1' else
-      v_minus_H3_H4 when t1134(0) = '1' else
-      v_H5 when t1133(0) = '1' else
-      v_H3_g when t1132(0) = '1' else
-      v_H6 when t1131(0) = '1' else
-      v_minus_H5 when t1130(0) = '1' else
-      v_minus_H6 when t1129(0) = '1' else
-      v_theta2 when t1128(0) = '1' else
-      v_psi when t1127(0) = '1' else
-      v_H7 when t1126(0) = '1' else
-      v_nb_z when t1125(0) = '1' else
-      v_o1x when t1124(0) = '1' else
-      v_ob_z when t1123(0) = '1' else
-      v_a1x when t1122(0) = '1' else
-      v_ab_z when t1121(0) = '1' else
-      v_H8 when t1120(0) = '1' else
-      v_nb_y when t1119(0) = '1' else
-      v_ob_x when t1118(0) = '1' else
-      v_ob_y when t1117(0) = '1' else
-      v_ab_x when t1116(0) = '1' else
-      v_ab_y when t1115(0) = '1' else
-      v_abx_mc_cur4 when t1114(0) = '1' else
-      v_u_wrist when t1113(0) = '1' else
-      v_minus_ab_x when t1112(0) = '1' else
-      v_s5_mag when t1111(0) = '1' else
-      v_phi4 when t1110(0) = '1' else
-      v_phi4_flip when t1109(0) = '1' else
-      v_theta4_reg when t1108(0) = '1' else
-      v_S5 when t1107(0) = '1' else
-      v_theta5 when t1106(0) = '1' else
-      v_wrist_n when t1105(0) = '1' else
-      v_minus_ob_y when t1104(0) = '1' else
-      v_wrist_o when t1103(0) = '1' else
-      v_theta6_vec when t1102(0) = '1' else
-      v_wrist_margin when t1101(0) = '1' else
-      v_theta4 when t1100(0) = '1' else
-      v_sing_n when t1099(0) = '1' else
-      v_minus_ob_x when t1098(0) = '1' else
-      v_wrist_sum when t1097(0) = '1' else
-      v_wrist_rest when t1096(0) = '1' else
-      v_theta6_sing when t1095(0) = '1' else
-      v_theta6 when t1094(0) = '1' else
-      v_mnx when t1093(0) = '1' else
-      v_mnz when t1092(0) = '1' else
-      v_chk_nn_z when t1091(0) = '1' else
-      v_chk_nn_yz when t1090(0) = '1' else
-      v_chk_nn when t1089(0) = '1' else
-      v_chk_oo_z when t1088(0) = '1' else
-      v_chk_oo_yz when t1087(0) = '1' else
-      v_chk_oo when t1086(0) = '1' else
-      v_chk_no_z when t1085(0) = '1' else
-      v_chk_no_yz when t1084(0) = '1' else
-      v_chk_no when t1083(0) = '1' else
-      v_chk_ax_1 when t1082(0) = '1' else
-      v_chk_ax when t1081(0) = '1' else
-      v_chk_ay_1 when t1080(0) = '1' else
-      v_chk_ay when t1079(0) = '1' else
-      v_chk_az_1 when t1078(0) = '1' else
-      v_chk_az when t1077(0) = '1' else
-      v_chk_nn_abs when t1076(0) = '1' else
-      v_chk_nn_margin when t1075(0) = '1' else
-      v_chk_oo_abs when t1074(0) = '1' else
-      v_chk_oo_margin when t1073(0) = '1' else
-      v_chk_oo_fold when t1072(0) = '1' else
-      v_chk_no_abs when t1071(0) = '1' else
-      v_chk_no_margin when t1070(0) = '1' else
-      v_chk_no_fold when t1069(0) = '1' else
-      v_chk_ax_abs when t1068(0) = '1' else
-      v_chk_ax_margin when t1067(0) = '1' else
-      v_chk_ax_fold when t1066(0) = '1' else
-      v_chk_ay_abs when t1065(0) = '1' else
-      v_chk_ay_margin when t1064(0) = '1' else
-      v_chk_ay_fold when t1063(0) = '1' else
-      v_chk_az_abs when t1062(0) = '1' else
-      v_chk_az_margin when t1061(0) = '1' else
-      v_pose_margin when t1060(0) = '1' else
+      v_c_cur1 when t1168(0) = '1' else
+      v_s_cur1 when t1167(0) = '1' else
+      v_c_cur3 when t1166(0) = '1' else
+      v_s_cur4 when t1165(0) = '1' else
+      v_mc_cur4 when t1164(0) = '1' else
+      v_mny when t1163(0) = '1' else
+      v_moy when t1162(0) = '1' else
+      v_may when t1161(0) = '1' else
+      v_pwx when t1160(0) = '1' else
+      v_pwy when t1159(0) = '1' else
+      v_pwz when t1158(0) = '1' else
+      v_l1_minus_pwz when t1157(0) = '1' else
+      v_pwy_s_cur1 when t1156(0) = '1' else
+      v_u_shoulder when t1155(0) = '1' else
+      v_rho when t1154(0) = '1' else
+      v_phi1 when t1153(0) = '1' else
+      v_phi1_flip when t1152(0) = '1' else
+      v_theta1_reg when t1151(0) = '1' else
+      v_shoulder_margin when t1150(0) = '1' else
+      v_theta1 when t1149(0) = '1' else
+      v_H4 when t1148(0) = '1' else
+      v_H1_y when t1147(0) = '1' else
+      v_H1_xy when t1146(0) = '1' else
+      v_H1 when t1145(0) = '1' else
+      v_C3_mag when t1144(0) = '1' else
+      v_C3 when t1143(0) = '1' else
+      v_theta3 when t1142(0) = '1' else
+      v_H2 when t1141(0) = '1' else
+      v_H3 when t1140(0) = '1' else
+      v_minus_H3 when t1139(0) = '1' else
+      v_minus_H3_H4 when t1138(0) = '1' else
+      v_H5 when t1137(0) = '1' else
+      v_H3_g when t1136(0) = '1' else
+      v_H6 when t1135(0) = '1' else
+      v_minus_H5 when t1134(0) = '1' else
+      v_minus_H6 when t1133(0) = '1' else
+      v_theta2 when t1132(0) = '1' else
+      v_psi when t1131(0) = '1' else
+      v_H7 when t1130(0) = '1' else
+      v_nb_z when t1129(0) = '1' else
+      v_o1x when t1128(0) = '1' else
+      v_ob_z when t1127(0) = '1' else
+      v_a1x when t1126(0) = '1' else
+      v_ab_z when t1125(0) = '1' else
+      v_H8 when t1124(0) = '1' else
+      v_nb_y when t1123(0) = '1' else
+      v_ob_x when t1122(0) = '1' else
+      v_ob_y when t1121(0) = '1' else
+      v_ab_x when t1120(0) = '1' else
+      v_ab_y when t1119(0) = '1' else
+      v_abx_mc_cur4 when t1118(0) = '1' else
+      v_u_wrist when t1117(0) = '1' else
+      v_minus_ab_x when t1116(0) = '1' else
+      v_s5_mag when t1115(0) = '1' else
+      v_phi4 when t1114(0) = '1' else
+      v_phi4_flip when t1113(0) = '1' else
+      v_theta4_reg when t1112(0) = '1' else
+      v_S5 when t1111(0) = '1' else
+      v_theta5 when t1110(0) = '1' else
+      v_wrist_n when t1109(0) = '1' else
+      v_minus_ob_y when t1108(0) = '1' else
+      v_wrist_o when t1107(0) = '1' else
+      v_theta6_vec when t1106(0) = '1' else
+      v_wrist_margin when t1105(0) = '1' else
+      v_theta4 when t1104(0) = '1' else
+      v_sing_n when t1103(0) = '1' else
+      v_minus_ob_x when t1102(0) = '1' else
+      v_wrist_sum when t1101(0) = '1' else
+      v_wrist_rest when t1100(0) = '1' else
+      v_theta6_sing when t1099(0) = '1' else
+      v_theta6 when t1098(0) = '1' else
+      v_mnx when t1097(0) = '1' else
+      v_mnz when t1096(0) = '1' else
+      v_chk_nn_z when t1095(0) = '1' else
+      v_chk_nn_yz when t1094(0) = '1' else
+      v_chk_nn when t1093(0) = '1' else
+      v_chk_oo_z when t1092(0) = '1' else
+      v_chk_oo_yz when t1091(0) = '1' else
+      v_chk_oo when t1090(0) = '1' else
+      v_chk_no_z when t1089(0) = '1' else
+      v_chk_no_yz when t1088(0) = '1' else
+      v_chk_no when t1087(0) = '1' else
+      v_chk_ax_1 when t1086(0) = '1' else
+      v_chk_ax when t1085(0) = '1' else
+      v_chk_ay_1 when t1084(0) = '1' else
+      v_chk_ay when t1083(0) = '1' else
+      v_chk_az_1 when t1082(0) = '1' else
+      v_chk_az when t1081(0) = '1' else
+      v_chk_nn_abs when t1080(0) = '1' else
+      v_chk_nn_margin when t1079(0) = '1' else
+      v_chk_oo_abs when t1078(0) = '1' else
+      v_chk_oo_margin when t1077(0) = '1' else
+      v_chk_oo_fold when t1076(0) = '1' else
+      v_chk_no_abs when t1075(0) = '1' else
+      v_chk_no_margin when t1074(0) = '1' else
+      v_chk_no_fold when t1073(0) = '1' else
+      v_chk_ax_abs when t1072(0) = '1' else
+      v_chk_ax_margin when t1071(0) = '1' else
+      v_chk_ax_fold when t1070(0) = '1' else
+      v_chk_ay_abs when t1069(0) = '1' else
+      v_chk_ay_margin when t1068(0) = '1' else
+      v_chk_ay_fold when t1067(0) = '1' else
+      v_chk_az_abs when t1066(0) = '1' else
+      v_chk_az_margin when t1065(0) = '1' else
+      v_pose_margin when t1064(0) = '1' else
       unsigned'("0000000000000000");
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
   arith_known <= unsigned'("1") when t111(0) = '1' else
-      t290 when t295(0) = '1' else
+      t291 when t296(0) = '1' else
       unsigned'("0");
   arith_nd <= run and word(27 downto 27);
-  arith_over <= unsigned'("1") when t284(0) = '1' else t287;
-  arith_q_next <= arith_wrapped(16 downto 0) when t295(0) = '1' else
-      unsigned'(t304(15) & t304) when t296(0) = '1' else
-      t303 when t297(0) = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t281(0) = '1' else
-      t289 when t298(0) = '1' else
-      arith_diff when t299(0) = '1' else
-      t276 when t300(0) = '1' else
+  arith_over <= unsigned'("1") when t285(0) = '1' else t288;
+  arith_q_next <= arith_wrapped(16 downto 0) when t296(0) = '1' else
+      unsigned'(t305(15) & t305) when t297(0) = '1' else
+      t304 when t298(0) = '1' else
+      unsigned'(arith_s0_c(15) & arith_s0_c) when t282(0) = '1' else
+      t290 when t299(0) = '1' else
+      arith_diff when t300(0) = '1' else
+      t277 when t301(0) = '1' else
       unsigned'("00000000000000000");
-  arith_r_next <= unsigned'("0111111111111111") when t284(0) = '1' else t294;
-  arith_wrap_bad <= t283 or t286;
-  arith_wrapped <= t301 when t282(0) = '1' else t302;
+  arith_r_next <= unsigned'("0111111111111111") when t285(0) = '1' else t295;
+  arith_wrap_bad <= t284 or t287;
+  arith_wrapped <= t302 when t283(0) = '1' else t303;
+  cordic_msr_a <= cordic_pre_x(16 downto 0) when cordic_msr_negc(0) = '1' else cordic_pre_y(16 downto 0);
+  cordic_msr_b <= cordic_pre_y(16 downto 0) when cordic_msr_negc(0) = '1' else cordic_pre_x(16 downto 0);
+  cordic_msr_mag <= t869 or t870;
+  cordic_msr_negc <= "1" when signed(cordic_pre_y) > signed(cordic_pre_x) else "0";
   cordic_nd <= run and word(0 downto 0);
-  cordic_norm_opx <= t898 when t639(0) = '1' else
-      t903 when t139(0) = '1' else
-      t890;
-  cordic_norm_opy <= t901 when t639(0) = '1' else
-      t896 when t139(0) = '1' else
-      t893;
-  cordic_norm_ovx <= t629 when t639(0) = '1' else
-      t627 when t139(0) = '1' else
-      t625;
-  cordic_norm_ovy <= t475 when t639(0) = '1' else
-      t474 when t139(0) = '1' else
-      t473;
-  cordic_norm_sat <= t633 or t477;
-  cordic_norm_t1 <= t462 when t108(0) = '1' else t461;
-  cordic_norm_xo <= unsigned'("0111111111111111") when t510(0) = '1' else t904;
-  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori(0) = '1' else t906;
-  cordic_norm_zo <= t908 when cordic_mul_ori(0) = '1' else unsigned'("0000000000000000");
-  cordic_pre_abs_y <= t589(15 downto 0) when t523(0) = '1' else cordic_in_y;
-  cordic_pre_dom_err <= t624 when t663(0) = '1' else
-      t623 when t664(0) = '1' else
-      t468 when t658(0) = '1' else
-      t622;
-  cordic_s00_pos <= t559 when cordic_scl_ori(0) = '1' else t480;
-  cordic_s01_pos <= t560 when cordic_s00_ori(0) = '1' else t481;
-  cordic_s02_pos <= t561 when cordic_s01_ori(0) = '1' else t482;
-  cordic_s03_pos <= t562 when cordic_s02_ori(0) = '1' else t483;
-  cordic_s04_pos <= t563 when cordic_s03_ori(0) = '1' else t484;
-  cordic_s05_pos <= t564 when cordic_s04_ori(0) = '1' else t485;
-  cordic_s06_pos <= t565 when cordic_s05_ori(0) = '1' else t486;
-  cordic_s07_pos <= t566 when cordic_s06_ori(0) = '1' else t487;
-  cordic_s08_pos <= t567 when cordic_s07_ori(0) = '1' else t488;
-  cordic_s09_pos <= t568 when cordic_s08_ori(0) = '1' else t489;
-  cordic_s10_pos <= t569 when cordic_s09_ori(0) = '1' else t490;
-  cordic_s11_pos <= t570 when cordic_s10_ori(0) = '1' else t491;
-  cordic_s12_pos <= t571 when cordic_s11_ori(0) = '1' else t492;
-  cordic_s13_pos <= t572 when cordic_s12_ori(0) = '1' else t493;
-  cordic_s14_pos <= t573 when cordic_s13_ori(0) = '1' else t494;
-  cordic_s15_pos <= t574 when cordic_s14_ori(0) = '1' else t495;
-  cordic_s16_pos <= t575 when cordic_s15_ori(0) = '1' else t496;
-  cordic_s17_pos <= t576 when cordic_s16_ori(0) = '1' else t497;
-  cordic_s18_pos <= t577 when cordic_s17_ori(0) = '1' else t498;
-  cordic_scl_a <= cordic_pre_x(16 downto 0) when cordic_scl_neg(0) = '1' else cordic_pre_y(16 downto 0);
-  cordic_scl_a2 <= shift_left(cordic_scl_a, to_integer(unsigned'(cordic_scl_j & "0")));
-  cordic_scl_b <= cordic_pre_y(16 downto 0) when cordic_scl_neg(0) = '1' else cordic_pre_x(16 downto 0);
-  cordic_scl_er <= t402 when t472(0) = '1' else unsigned'("0" & t651);
-  cordic_scl_j <= t384 + resize(t520, 4);
-  cordic_scl_kc <= t377 + resize(t543, 4);
-  cordic_scl_kh <= t397 + resize(t558, 4);
-  cordic_scl_mag <= t867 or t868;
-  cordic_scl_neg <= "1" when signed(cordic_pre_y) > signed(cordic_pre_x) else "0";
-  cordic_x_in <= v_px when t1875(0) = '1' else
-      v_py when t1874(0) = '1' else
-      v_pz when t1873(0) = '1' else
-      v_nx when t1872(0) = '1' else
-      v_ny when t1871(0) = '1' else
-      v_nz when t1870(0) = '1' else
-      v_ox when t1869(0) = '1' else
-      v_oy when t1868(0) = '1' else
-      v_oz when t1867(0) = '1' else
-      v_ax when t1866(0) = '1' else
-      v_ay when t1865(0) = '1' else
-      v_az when t1864(0) = '1' else
-      v_cur1 when t1863(0) = '1' else
-      v_cur2 when t1862(0) = '1' else
-      v_cur3 when t1861(0) = '1' else
-      v_cur4 when t1860(0) = '1' else
-      v_cur5 when t1859(0) = '1' else
-      v_cur6 when t1858(0) = '1' else
-      unsigned'("1111000000000000") when t1856(0) = '1' else
-      unsigned'("0000011100110011") when t1855(0) = '1' else
-      unsigned'("1111110100011111") when t1854(0) = '1' else
-      unsigned'("1110001100001010") when t1853(0) = '1' else
-      unsigned'("0001110011001101") when t1852(0) = '1' else
+  cordic_norm_opx <= t900 when t640(0) = '1' else
+      t905 when t139(0) = '1' else
+      t892;
+  cordic_norm_opy <= t903 when t640(0) = '1' else
+      t898 when t139(0) = '1' else
+      t895;
+  cordic_norm_ovx <= t632 when t640(0) = '1' else
+      t634 when t139(0) = '1' else
+      t629;
+  cordic_norm_ovy <= t479 when t640(0) = '1' else
+      t478 when t139(0) = '1' else
+      t477;
+  cordic_norm_sat <= t637 or t481;
+  cordic_norm_t1 <= t466 when t139(0) = '1' else t465;
+  cordic_norm_xo <= unsigned'("0111111111111111") when t514(0) = '1' else t906;
+  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori(0) = '1' else t908;
+  cordic_norm_zo <= t910 when cordic_mul_ori(0) = '1' else unsigned'("0000000000000000");
+  cordic_pre_abs_y <= t593(15 downto 0) when t556(0) = '1' else cordic_in_y;
+  cordic_pre_dom_err <= t628 when t665(0) = '1' else
+      t627 when t666(0) = '1' else
+      t472 when t660(0) = '1' else
+      t626;
+  cordic_s00_pos <= t563 when cordic_scl_ori(0) = '1' else t484;
+  cordic_s01_pos <= t564 when cordic_s00_ori(0) = '1' else t485;
+  cordic_s02_pos <= t565 when cordic_s01_ori(0) = '1' else t486;
+  cordic_s03_pos <= t566 when cordic_s02_ori(0) = '1' else t487;
+  cordic_s04_pos <= t567 when cordic_s03_ori(0) = '1' else t488;
+  cordic_s05_pos <= t568 when cordic_s04_ori(0) = '1' else t489;
+  cordic_s06_pos <= t569 when cordic_s05_ori(0) = '1' else t490;
+  cordic_s07_pos <= t570 when cordic_s06_ori(0) = '1' else t491;
+  cordic_s08_pos <= t571 when cordic_s07_ori(0) = '1' else t492;
+  cordic_s09_pos <= t572 when cordic_s08_ori(0) = '1' else t493;
+  cordic_s10_pos <= t573 when cordic_s09_ori(0) = '1' else t494;
+  cordic_s11_pos <= t574 when cordic_s10_ori(0) = '1' else t495;
+  cordic_s12_pos <= t575 when cordic_s11_ori(0) = '1' else t496;
+  cordic_s13_pos <= t576 when cordic_s12_ori(0) = '1' else t497;
+  cordic_s14_pos <= t577 when cordic_s13_ori(0) = '1' else t498;
+  cordic_s15_pos <= t578 when cordic_s14_ori(0) = '1' else t499;
+  cordic_s16_pos <= t579 when cordic_s15_ori(0) = '1' else t500;
+  cordic_s17_pos <= t580 when cordic_s16_ori(0) = '1' else t501;
+  cordic_s18_pos <= t581 when cordic_s17_ori(0) = '1' else t502;
+  cordic_scl_a <= cordic_msr_x(16 downto 0) when cordic_msr_neg(0) = '1' else cordic_msr_y(16 downto 0);
+  cordic_scl_a2 <= shift_left(cordic_scl_a, to_integer(unsigned'(cordic_msr_j & "0")));
+  cordic_scl_b <= cordic_msr_y(16 downto 0) when cordic_msr_neg(0) = '1' else cordic_msr_x(16 downto 0);
+  cordic_scl_er <= t406 when t476(0) = '1' else unsigned'("0" & t653);
+  cordic_x_in <= v_px when t1879(0) = '1' else
+      v_py when t1878(0) = '1' else
+      v_pz when t1877(0) = '1' else
+      v_nx when t1876(0) = '1' else
+      v_ny when t1875(0) = '1' else
+      v_nz when t1874(0) = '1' else
+      v_ox when t1873(0) = '1' else
+      v_oy when t1872(0) = '1' else
+      v_oz when t1871(0) = '1' else
+      v_ax when t1870(0) = '1' else
+      v_ay when t1869(0) = '1' else
+      v_az when t1868(0) = '1' else
+      v_cur1 when t1867(0) = '1' else
+      v_cur2 when t1866(0) = '1' else
+      v_cur3 when t1865(0) = '1' else
+      v_cur4 when t1864(0) = '1' else
+      v_cur5 when t1863(0) = '1' else
+      v_cur6 when t1862(0) = '1' else
+      unsigned'("1111000000000000") when t1860(0) = '1' else
+      unsigned'("0000011100110011") when t1859(0) = '1' else
+      unsigned'("1111110100011111") when t1858(0) = '1' else
+      unsigned'("1110001100001010") when t1857(0) = '1' else
+      unsigned'("0001110011001101") when t1856(0) = '1' else
       unsigned'("0001000000000000") when t127(0) = '1' else
-      unsigned'("0000100000000000") when t1850(0) = '1' else
-      unsigned'("1111100000000000") when t1849(0) = '1' else
-      unsigned'("0011001001000100") when t1848(0) = '1' else
+      unsigned'("0000100000000000") when t1854(0) = '1' else
+      unsigned'("1111100000000000") when t1853(0) = '1' else
+      unsigned'("0011001001000100") when t1852(0) = '1' else
       unsigned'("0000000000000100") when t128(0) = '1' else
-      v_c_cur1 when t1844(0) = '1' else
-      v_s_cur1 when t1843(0) = '1' else
-      v_c_cur3 when t1842(0) = '1' else
-      v_s_cur4 when t1841(0) = '1' else
-      v_mc_cur4 when t1840(0) = '1' else
-      v_mny when t1839(0) = '1' else
-      v_moy when t1838(0) = '1' else
-      v_may when t1837(0) = '1' else
-      v_pwx when t1836(0) = '1' else
-      v_pwy when t1835(0) = '1' else
-      v_pwz when t1834(0) = '1' else
-      v_l1_minus_pwz when t1833(0) = '1' else
-      v_pwy_s_cur1 when t1832(0) = '1' else
-      v_u_shoulder when t1831(0) = '1' else
-      v_rho when t1830(0) = '1' else
-      v_phi1 when t1829(0) = '1' else
-      v_phi1_flip when t1828(0) = '1' else
-      v_theta1_reg when t1827(0) = '1' else
-      v_shoulder_margin when t1826(0) = '1' else
-      v_theta1 when t1825(0) = '1' else
-      v_H4 when t1824(0) = '1' else
-      v_H1_y when t1823(0) = '1' else
-      v_H1_xy when t1822(0) = '1' else
-      v_H1 when t1821(0) = '1' else
-      v_C3_mag when t1820(0) = '1' else
-      v_C3 when t1819(0) = '1' else
-      v_theta3 when t1818(0) = '1' else
-      v_H2 when t1817(0) = '1' else
-      v_H3 when t1816(0) = '1' else
-      v_minus_H3 when t1815(0) = '1' else
-      v_minus_H3_H4 when t1814(0) = '1' else
-      v_H5 when t1813(0) = '1' else
-      v_H3_g when t1812(0) = '1' else
-      v_H6 when t1811(0) = '1' else
-      v_minus_H5 when t1810(0) = '1' else
-      v_minus_H6 when t1809(0) = '1' else
-      v_theta2 when t1808(0) = '1' else
-      v_psi when t1807(0) = '1' else
-      v_H7 when t1806(0) = '1' else
-      v_nb_z when t1805(0) = '1' else
-      v_o1x when t1804(0) = '1' else
-      v_ob_z when t1803(0) = '1' else
-      v_a1x when t1802(0) = '1' else
-      v_ab_z when t1801(0) = '1' else
-      v_H8 when t1800(0) = '1' else
-      v_nb_y when t1799(0) = '1' else
-      v_ob_x when t1798(0) = '1' else
-      v_ob_y when t1797(0) = '1' else
-      v_ab_x when t1796(0) = '1' else
-      v_ab_y when t1795(0) = '1' else
-      v_abx_mc_cur4 when t1794(0) = '1' else
-      v_u_wrist when t1793(0) = '1' else
-      v_minus_ab_x when t1792(0) = '1' else
-      v_s5_mag when t1791(0) = '1' else
-      v_phi4 when t1790(0) = '1' else
-      v_phi4_flip when t1789(0) = '1' else
-      v_theta4_reg when t1788(0) = '1' else
-      v_S5 when t1787(0) = '1' else
-      v_theta5 when t1786(0) = '1' else
-      v_wrist_n when t1785(0) = '1' else
-      v_minus_ob_y when t1784(0) = '1' else
-      v_wrist_o when t1783(0) = '1' else
-      v_theta6_vec when t1782(0) = '1' else
-      v_wrist_margin when t1781(0) = '1' else
-      v_theta4 when t1780(0) = '1' else
-      v_sing_n when t1779(0) = '1' else
-      v_minus_ob_x when t1778(0) = '1' else
-      v_wrist_sum when t1777(0) = '1' else
-      v_wrist_rest when t1776(0) = '1' else
-      v_theta6_sing when t1775(0) = '1' else
-      v_theta6 when t1774(0) = '1' else
-      v_mnx when t1773(0) = '1' else
-      v_mnz when t1772(0) = '1' else
-      v_chk_nn_z when t1771(0) = '1' else
-      v_chk_nn_yz when t1770(0) = '1' else
-      v_chk_nn when t1769(0) = '1' else
-      v_chk_oo_z when t1768(0) = '1' else
-      v_chk_oo_yz when t1767(0) = '1' else
-      v_chk_oo when t1766(0) = '1' else
-      v_chk_no_z when t1765(0) = '1' else
-      v_chk_no_yz when t1764(0) = '1' else
-      v_chk_no when t1763(0) = '1' else
-      v_chk_ax_1 when t1762(0) = '1' else
-      v_chk_ax when t1761(0) = '1' else
-      v_chk_ay_1 when t1760(0) = '1' else
-      v_chk_ay when t1759(0) = '1' else
-      v_chk_az_1 when t1758(0) = '1' else
-      v_chk_az when t1757(0) = '1' else
-      v_chk_nn_abs when t1756(0) = '1' else
-      v_chk_nn_margin when t1755(0) = '1' else
-      v_chk_oo_abs when t1754(0) = '1' else
-      v_chk_oo_margin when t1753(0) = '1' else
-      v_chk_oo_fold when t1752(0) = '1' else
-      v_chk_no_abs when t1751(0) = '1' else
-      v_chk_no_margin when t1750(0) = '1' else
-      v_chk_no_fold when t1749(0) = '1' else
-      v_chk_ax_abs when t1748(0) = '1' else
-      v_chk_ax_margin when t1747(0) = '1' else
-      v_chk_ax_fold when t1746(0) = '1' else
-      v_chk_ay_abs when t1745(0) = '1' else
-      v_chk_ay_margin when t1744(0) = '1' else
-      v_chk_ay_fold when t1743(0) = '1' else
-      v_chk_az_abs when t1742(0) = '1' else
-      v_chk_az_margin when t1741(0) = '1' else
-      v_pose_margin when t1740(0) = '1' else
+      v_c_cur1 when t1848(0) = '1' else
+      v_s_cur1 when t1847(0) = '1' else
+      v_c_cur3 when t1846(0) = '1' else
+      v_s_cur4 when t1845(0) = '1' else
+      v_mc_cur4 when t1844(0) = '1' else
+      v_mny when t1843(0) = '1' else
+      v_moy when t1842(0) = '1' else
+      v_may when t1841(0) = '1' else
+      v_pwx when t1840(0) = '1' else
+      v_pwy when t1839(0) = '1' else
+      v_pwz when t1838(0) = '1' else
+      v_l1_minus_pwz when t1837(0) = '1' else
+      v_pwy_s_cur1 when t1836(0) = '1' else
+      v_u_shoulder when t1835(0) = '1' else
+      v_rho when t1834(0) = '1' else
+      v_phi1 when t1833(0) = '1' else
+      v_phi1_flip when t1832(0) = '1' else
+      v_theta1_reg when t1831(0) = '1' else
+      v_shoulder_margin when t1830(0) = '1' else
+      v_theta1 when t1829(0) = '1' else
+      v_H4 when t1828(0) = '1' else
+      v_H1_y when t1827(0) = '1' else
+      v_H1_xy when t1826(0) = '1' else
+      v_H1 when t1825(0) = '1' else
+      v_C3_mag when t1824(0) = '1' else
+      v_C3 when t1823(0) = '1' else
+      v_theta3 when t1822(0) = '1' else
+      v_H2 when t1821(0) = '1' else
+      v_H3 when t1820(0) = '1' else
+      v_minus_H3 when t1819(0) = '1' else
+      v_minus_H3_H4 when t1818(0) = '1' else
+      v_H5 when t1817(0) = '1' else
+      v_H3_g when t1816(0) = '1' else
+      v_H6 when t1815(0) = '1' else
+      v_minus_H5 when t1814(0) = '1' else
+      v_minus_H6 when t1813(0) = '1' else
+      v_theta2 when t1812(0) = '1' else
+      v_psi when t1811(0) = '1' else
+      v_H7 when t1810(0) = '1' else
+      v_nb_z when t1809(0) = '1' else
+      v_o1x when t1808(0) = '1' else
+      v_ob_z when t1807(0) = '1' else
+      v_a1x when t1806(0) = '1' else
+      v_ab_z when t1805(0) = '1' else
+      v_H8 when t1804(0) = '1' else
+      v_nb_y when t1803(0) = '1' else
+      v_ob_x when t1802(0) = '1' else
+      v_ob_y when t1801(0) = '1' else
+      v_ab_x when t1800(0) = '1' else
+      v_ab_y when t1799(0) = '1' else
+      v_abx_mc_cur4 when t1798(0) = '1' else
+      v_u_wrist when t1797(0) = '1' else
+      v_minus_ab_x when t1796(0) = '1' else
+      v_s5_mag when t1795(0) = '1' else
+      v_phi4 when t1794(0) = '1' else
+      v_phi4_flip when t1793(0) = '1' else
+      v_theta4_reg when t1792(0) = '1' else
+      v_S5 when t1791(0) = '1' else
+      v_theta5 when t1790(0) = '1' else
+      v_wrist_n when t1789(0) = '1' else
+      v_minus_ob_y when t1788(0) = '1' else
+      v_wrist_o when t1787(0) = '1' else
+      v_theta6_vec when t1786(0) = '1' else
+      v_wrist_margin when t1785(0) = '1' else
+      v_theta4 when t1784(0) = '1' else
+      v_sing_n when t1783(0) = '1' else
+      v_minus_ob_x when t1782(0) = '1' else
+      v_wrist_sum when t1781(0) = '1' else
+      v_wrist_rest when t1780(0) = '1' else
+      v_theta6_sing when t1779(0) = '1' else
+      v_theta6 when t1778(0) = '1' else
+      v_mnx when t1777(0) = '1' else
+      v_mnz when t1776(0) = '1' else
+      v_chk_nn_z when t1775(0) = '1' else
+      v_chk_nn_yz when t1774(0) = '1' else
+      v_chk_nn when t1773(0) = '1' else
+      v_chk_oo_z when t1772(0) = '1' else
+      v_chk_oo_yz when t1771(0) = '1' else
+      v_chk_oo when t1770(0) = '1' else
+      v_chk_no_z when t1769(0) = '1' else
+      v_chk_no_yz when t1768(0) = '1' else
+      v_chk_no when t1767(0) = '1' else
+      v_chk_ax_1 when t1766(0) = '1' else
+      v_chk_ax when t1765(0) = '1' else
+      v_chk_ay_1 when t1764(0) = '1' else
+      v_chk_ay when t1763(0) = '1' else
+      v_chk_az_1 when t1762(0) = '1' else
+      v_chk_az when t1761(0) = '1' else
+      v_chk_nn_abs when t1760(0) = '1' else
+      v_chk_nn_margin when t1759(0) = '1' else
+      v_chk_oo_abs when t1758(0) = '1' else
+      v_chk_oo_margin when t1757(0) = '1' else
+      v_chk_oo_fold when t1756(0) = '1' else
+      v_chk_no_abs when t1755(0) = '1' else
+      v_chk_no_margin when t1754(0) = '1' else
+      v_chk_no_fold when t1753(0) = '1' else
+      v_chk_ax_abs when t1752(0) = '1' else
+      v_chk_ax_margin when t1751(0) = '1' else
+      v_chk_ax_fold when t1750(0) = '1' else
+      v_chk_ay_abs when t1749(0) = '1' else
+      v_chk_ay_margin when t1748(0) = '1' else
+      v_chk_ay_fold when t1747(0) = '1' else
+      v_chk_az_abs when t1746(0) = '1' else
+      v_chk_az_margin when t1745(0) = '1' else
+      v_pose_margin when t1744(0) = '1' else
       unsigned'("0000000000000000");
-  cordic_y_in <= v_px when t1739(0) = '1' else
-      v_py when t1738(0) = '1' else
-      v_pz when t1737(0) = '1' else
-      v_nx when t1736(0) = '1' else
-      v_ny when t1735(0) = '1' else
-      v_nz when t1734(0) = '1' else
-      v_ox when t1733(0) = '1' else
-      v_oy when t1732(0) = '1' else
-      v_oz when t1731(0) = '1' else
-      v_ax when t1730(0) = '1' else
-      v_ay when t1729(0) = '1' else
-      v_az when t1728(0) = '1' else
-      v_cur1 when t1727(0) = '1' else
-      v_cur2 when t1726(0) = '1' else
-      v_cur3 when t1725(0) = '1' else
-      v_cur4 when t1724(0) = '1' else
-      v_cur5 when t1723(0) = '1' else
-      v_cur6 when t1722(0) = '1' else
-      unsigned'("1111000000000000") when t1720(0) = '1' else
-      unsigned'("0000011100110011") when t1719(0) = '1' else
-      unsigned'("1111110100011111") when t1718(0) = '1' else
-      unsigned'("1110001100001010") when t1717(0) = '1' else
-      unsigned'("0001110011001101") when t1716(0) = '1' else
+  cordic_y_in <= v_px when t1743(0) = '1' else
+      v_py when t1742(0) = '1' else
+      v_pz when t1741(0) = '1' else
+      v_nx when t1740(0) = '1' else
+      v_ny when t1739(0) = '1' else
+      v_nz when t1738(0) = '1' else
+      v_ox when t1737(0) = '1' else
+      v_oy when t1736(0) = '1' else
+      v_oz when t1735(0) = '1' else
+      v_ax when t1734(0) = '1' else
+      v_ay when t1733(0) = '1' else
+      v_az when t1732(0) = '1' else
+      v_cur1 when t1731(0) = '1' else
+      v_cur2 when t1730(0) = '1' else
+      v_cur3 when t1729(0) = '1' else
+      v_cur4 when t1728(0) = '1' else
+      v_cur5 when t1727(0) = '1' else
+      v_cur6 when t1726(0) = '1' else
+      unsigned'("1111000000000000") when t1724(0) = '1' else
+      unsigned'("0000011100110011") when t1723(0) = '1' else
+      unsigned'("1111110100011111") when t1722(0) = '1' else
+      unsigned'("1110001100001010") when t1721(0) = '1' else
+      unsigned'("0001110011001101") when t1720(0) = '1' else
       unsigned'("0001000000000000") when t129(0) = '1' else
-      unsigned'("0000100000000000") when t1714(0) = '1' else
-      unsigned'("1111100000000000") when t1713(0) = '1' else
-      unsigned'("0011001001000100") when t1712(0) = '1' else
+      unsigned'("0000100000000000") when t1718(0) = '1' else
+      unsigned'("1111100000000000") when t1717(0) = '1' else
+      unsigned'("0011001001000100") when t1716(0) = '1' else
       unsigned'("0000000000000100") when t130(0) = '1' else
-      v_c_cur1 when t1708(0) = '1' else
-      v_s_cur1 when t1707(0) = '1' else
-      v_c_cur3 when t1706(0) = '1' else
-      v_s_cur4 when t1705(0) = '1' else
-      v_mc_cur4 when t1704(0) = '1' else
-      v_mny when t1703(0) = '1' else
-      v_moy when t1702(0) = '1' else
-      v_may when t1701(0) = '1' else
-      v_pwx when t1700(0) = '1' else
-      v_pwy when t1699(0) = '1' else
-      v_pwz when t1698(0) = '1' else
-      v_l1_minus_pwz when t1697(0) = '1' else
-      v_pwy_s_cur1 when t1696(0) = '1' else
-      v_u_shoulder when t1695(0) = '1' else
-      v_rho when t1694(0) = '1' else
-      v_phi1 when t1693(0) = '1' else
-      v_phi1_flip when t1692(0) = '1' else
-      v_theta1_reg when t1691(0) = '1' else
-      v_shoulder_margin when t1690(0) = '1' else
-      v_theta1 when t1689(0) = '1' else
-      v_H4 when t1688(0) = '1' else
-      v_H1_y when t1687(0) = '1' else
-      v_H1_xy when t1686(0) = '1' else
-      v_H1 when t1685(0) = '1' else
-      v_C3_mag when t1684(0) = '1' else
-      v_C3 when t1683(0) = '1' else
-      v_theta3 when t1682(0) = '1' else
-      v_H2 when t1681(0) = '1' else
-      v_H3 when t1680(0) = '1' else
-      v_minus_H3 when t1679(0) = '1' else
-      v_minus_H3_H4 when t1678(0) = '1' else
-      v_H5 when t1677(0) = '1' else
-      v_H3_g when t1676(0) = '1' else
-      v_H6 when t1675(0) = '1' else
-      v_minus_H5 when t1674(0) = '1' else
-      v_minus_H6 when t1673(0) = '1' else
-      v_theta2 when t1672(0) = '1' else
-      v_psi when t1671(0) = '1' else
-      v_H7 when t1670(0) = '1' else
-      v_nb_z when t1669(0) = '1' else
-      v_o1x when t1668(0) = '1' else
-      v_ob_z when t1667(0) = '1' else
-      v_a1x when t1666(0) = '1' else
-      v_ab_z when t1665(0) = '1' else
-      v_H8 when t1664(0) = '1' else
-      v_nb_y when t1663(0) = '1' else
-      v_ob_x when t1662(0) = '1' else
-      v_ob_y when t1661(0) = '1' else
-      v_ab_x when t1660(0) = '1' else
-      v_ab_y when t1659(0) = '1' else
-      v_abx_mc_cur4 when t1658(0) = '1' else
-      v_u_wrist when t1657(0) = '1' else
-      v_minus_ab_x when t1656(0) = '1' else
-      v_s5_mag when t1655(0) = '1' else
-      v_phi4 when t1654(0) = '1' else
-      v_phi4_flip when t1653(0) = '1' else
-      v_theta4_reg when t1652(0) = '1' else
-      v_S5 when t1651(0) = '1' else
-      v_theta5 when t1650(0) = '1' else
-      v_wrist_n when t1649(0) = '1' else
-      v_minus_ob_y when t1648(0) = '1' else
-      v_wrist_o when t1647(0) = '1' else
-      v_theta6_vec when t1646(0) = '1' else
-      v_wrist_margin when t1645(0) = '1' else
-      v_theta4 when t1644(0) = '1' else
-      v_sing_n when t1643(0) = '1' else
-      v_minus_ob_x when t1642(0) = '1' else
-      v_wrist_sum when t1641(0) = '1' else
-      v_wrist_rest when t1640(0) = '1' else
-      v_theta6_sing when t1639(0) = '1' else
-      v_theta6 when t1638(0) = '1' else
-      v_mnx when t1637(0) = '1' else
-      v_mnz when t1636(0) = '1' else
-      v_chk_nn_z when t1635(0) = '1' else
-      v_chk_nn_yz when t1634(0) = '1' else
-      v_chk_nn when t1633(0) = '1' else
-      v_chk_oo_z when t1632(0) = '1' else
-      v_chk_oo_yz when t1631(0) = '1' else
-      v_chk_oo when t1630(0) = '1' else
-      v_chk_no_z when t1629(0) = '1' else
-      v_chk_no_yz when t1628(0) = '1' else
-      v_chk_no when t1627(0) = '1' else
-      v_chk_ax_1 when t1626(0) = '1' else
-      v_chk_ax when t1625(0) = '1' else
-      v_chk_ay_1 when t1624(0) = '1' else
-      v_chk_ay when t1623(0) = '1' else
-      v_chk_az_1 when t1622(0) = '1' else
-      v_chk_az when t1621(0) = '1' else
-      v_chk_nn_abs when t1620(0) = '1' else
-      v_chk_nn_margin when t1619(0) = '1' else
-      v_chk_oo_abs when t1618(0) = '1' else
-      v_chk_oo_margin when t1617(0) = '1' else
-      v_chk_oo_fold when t1616(0) = '1' else
-      v_chk_no_abs when t1615(0) = '1' else
-      v_chk_no_margin when t1614(0) = '1' else
-      v_chk_no_fold when t1613(0) = '1' else
-      v_chk_ax_abs when t1612(0) = '1' else
-      v_chk_ax_margin when t1611(0) = '1' else
-      v_chk_ax_fold when t1610(0) = '1' else
-      v_chk_ay_abs when t1609(0) = '1' else
-      v_chk_ay_margin when t1608(0) = '1' else
-      v_chk_ay_fold when t1607(0) = '1' else
-      v_chk_az_abs when t1606(0) = '1' else
-      v_chk_az_margin when t1605(0) = '1' else
-      v_pose_margin when t1604(0) = '1' else
+      v_c_cur1 when t1712(0) = '1' else
+      v_s_cur1 when t1711(0) = '1' else
+      v_c_cur3 when t1710(0) = '1' else
+      v_s_cur4 when t1709(0) = '1' else
+      v_mc_cur4 when t1708(0) = '1' else
+      v_mny when t1707(0) = '1' else
+      v_moy when t1706(0) = '1' else
+      v_may when t1705(0) = '1' else
+      v_pwx when t1704(0) = '1' else
+      v_pwy when t1703(0) = '1' else
+      v_pwz when t1702(0) = '1' else
+      v_l1_minus_pwz when t1701(0) = '1' else
+      v_pwy_s_cur1 when t1700(0) = '1' else
+      v_u_shoulder when t1699(0) = '1' else
+      v_rho when t1698(0) = '1' else
+      v_phi1 when t1697(0) = '1' else
+      v_phi1_flip when t1696(0) = '1' else
+      v_theta1_reg when t1695(0) = '1' else
+      v_shoulder_margin when t1694(0) = '1' else
+      v_theta1 when t1693(0) = '1' else
+      v_H4 when t1692(0) = '1' else
+      v_H1_y when t1691(0) = '1' else
+      v_H1_xy when t1690(0) = '1' else
+      v_H1 when t1689(0) = '1' else
+      v_C3_mag when t1688(0) = '1' else
+      v_C3 when t1687(0) = '1' else
+      v_theta3 when t1686(0) = '1' else
+      v_H2 when t1685(0) = '1' else
+      v_H3 when t1684(0) = '1' else
+      v_minus_H3 when t1683(0) = '1' else
+      v_minus_H3_H4 when t1682(0) = '1' else
+      v_H5 when t1681(0) = '1' else
+      v_H3_g when t1680(0) = '1' else
+      v_H6 when t1679(0) = '1' else
+      v_minus_H5 when t1678(0) = '1' else
+      v_minus_H6 when t1677(0) = '1' else
+      v_theta2 when t1676(0) = '1' else
+      v_psi when t1675(0) = '1' else
+      v_H7 when t1674(0) = '1' else
+      v_nb_z when t1673(0) = '1' else
+      v_o1x when t1672(0) = '1' else
+      v_ob_z when t1671(0) = '1' else
+      v_a1x when t1670(0) = '1' else
+      v_ab_z when t1669(0) = '1' else
+      v_H8 when t1668(0) = '1' else
+      v_nb_y when t1667(0) = '1' else
+      v_ob_x when t1666(0) = '1' else
+      v_ob_y when t1665(0) = '1' else
+      v_ab_x when t1664(0) = '1' else
+      v_ab_y when t1663(0) = '1' else
+      v_abx_mc_cur4 when t1662(0) = '1' else
+      v_u_wrist when t1661(0) = '1' else
+      v_minus_ab_x when t1660(0) = '1' else
+      v_s5_mag when t1659(0) = '1' else
+      v_phi4 when t1658(0) = '1' else
+      v_phi4_flip when t1657(0) = '1' else
+      v_theta4_reg when t1656(0) = '1' else
+      v_S5 when t1655(0) = '1' else
+      v_theta5 when t1654(0) = '1' else
+      v_wrist_n when t1653(0) = '1' else
+      v_minus_ob_y when t1652(0) = '1' else
+      v_wrist_o when t1651(0) = '1' else
+      v_theta6_vec when t1650(0) = '1' else
+      v_wrist_margin when t1649(0) = '1' else
+      v_theta4 when t1648(0) = '1' else
+      v_sing_n when t1647(0) = '1' else
+      v_minus_ob_x when t1646(0) = '1' else
+      v_wrist_sum when t1645(0) = '1' else
+      v_wrist_rest when t1644(0) = '1' else
+      v_theta6_sing when t1643(0) = '1' else
+      v_theta6 when t1642(0) = '1' else
+      v_mnx when t1641(0) = '1' else
+      v_mnz when t1640(0) = '1' else
+      v_chk_nn_z when t1639(0) = '1' else
+      v_chk_nn_yz when t1638(0) = '1' else
+      v_chk_nn when t1637(0) = '1' else
+      v_chk_oo_z when t1636(0) = '1' else
+      v_chk_oo_yz when t1635(0) = '1' else
+      v_chk_oo when t1634(0) = '1' else
+      v_chk_no_z when t1633(0) = '1' else
+      v_chk_no_yz when t1632(0) = '1' else
+      v_chk_no when t1631(0) = '1' else
+      v_chk_ax_1 when t1630(0) = '1' else
+      v_chk_ax when t1629(0) = '1' else
+      v_chk_ay_1 when t1628(0) = '1' else
+      v_chk_ay when t1627(0) = '1' else
+      v_chk_az_1 when t1626(0) = '1' else
+      v_chk_az when t1625(0) = '1' else
+      v_chk_nn_abs when t1624(0) = '1' else
+      v_chk_nn_margin when t1623(0) = '1' else
+      v_chk_oo_abs when t1622(0) = '1' else
+      v_chk_oo_margin when t1621(0) = '1' else
+      v_chk_oo_fold when t1620(0) = '1' else
+      v_chk_no_abs when t1619(0) = '1' else
+      v_chk_no_margin when t1618(0) = '1' else
+      v_chk_no_fold when t1617(0) = '1' else
+      v_chk_ax_abs when t1616(0) = '1' else
+      v_chk_ax_margin when t1615(0) = '1' else
+      v_chk_ax_fold when t1614(0) = '1' else
+      v_chk_ay_abs when t1613(0) = '1' else
+      v_chk_ay_margin when t1612(0) = '1' else
+      v_chk_ay_fold when t1611(0) = '1' else
+      v_chk_az_abs when t1610(0) = '1' else
+      v_chk_az_margin when t1609(0) = '1' else
+      v_pose_margin when t1608(0) = '1' else
       unsigned'("0000000000000000");
-  cordic_z_in <= v_px when t1603(0) = '1' else
-      v_py when t1602(0) = '1' else
-      v_pz when t1601(0) = '1' else
-      v_nx when t1600(0) = '1' else
-      v_ny when t1599(0) = '1' else
-      v_nz when t1598(0) = '1' else
-      v_ox when t1597(0) = '1' else
-      v_oy when t1596(0) = '1' else
-      v_oz when t1595(0) = '1' else
-      v_ax when t1594(0) = '1' else
-      v_ay when t1593(0) = '1' else
-      v_az when t1592(0) = '1' else
-      v_cur1 when t1591(0) = '1' else
-      v_cur2 when t1590(0) = '1' else
-      v_cur3 when t1589(0) = '1' else
-      v_cur4 when t1588(0) = '1' else
-      v_cur5 when t1587(0) = '1' else
-      v_cur6 when t1586(0) = '1' else
-      unsigned'("1111000000000000") when t1584(0) = '1' else
-      unsigned'("0000011100110011") when t1583(0) = '1' else
-      unsigned'("1111110100011111") when t1582(0) = '1' else
-      unsigned'("1110001100001010") when t1581(0) = '1' else
-      unsigned'("0001110011001101") when t1580(0) = '1' else
+  cordic_z_in <= v_px when t1607(0) = '1' else
+      v_py when t1606(0) = '1' else
+      v_pz when t1605(0) = '1' else
+      v_nx when t1604(0) = '1' else
+      v_ny when t1603(0) = '1' else
+      v_nz when t1602(0) = '1' else
+      v_ox when t1601(0) = '1' else
+      v_oy when t1600(0) = '1' else
+      v_oz when t1599(0) = '1' else
+      v_ax when t1598(0) = '1' else
+      v_ay when t1597(0) = '1' else
+      v_az when t1596(0) = '1' else
+      v_cur1 when t1595(0) = '1' else
+      v_cur2 when t1594(0) = '1' else
+      v_cur3 when t1593(0) = '1' else
+      v_cur4 when t1592(0) = '1' else
+      v_cur5 when t1591(0) = '1' else
+      v_cur6 when t1590(0) = '1' else
+      unsigned'("1111000000000000") when t1588(0) = '1' else
+      unsigned'("0000011100110011") when t1587(0) = '1' else
+      unsigned'("1111110100011111") when t1586(0) = '1' else
+      unsigned'("1110001100001010") when t1585(0) = '1' else
+      unsigned'("0001110011001101") when t1584(0) = '1' else
       unsigned'("0001000000000000") when t131(0) = '1' else
-      unsigned'("0000100000000000") when t1578(0) = '1' else
-      unsigned'("1111100000000000") when t1577(0) = '1' else
-      unsigned'("0011001001000100") when t1576(0) = '1' else
+      unsigned'("0000100000000000") when t1582(0) = '1' else
+      unsigned'("1111100000000000") when t1581(0) = '1' else
+      unsigned'("0011001001000100") when t1580(0) = '1' else
       unsigned'("0000000000000100") when t132(0) = '1' else
-      v_c_cur1 when t1572(0) = '1' else
-      v_s_cur1 when t1571(0) = '1' else
-      v_c_cur3 when t1570(0) = '1' else
-      v_s_cur4 when t1569(0) = '1' else
-      v_mc_cur4 when t1568(0) = '1' else
-      v_mny when t1567(0) = '1' else
-      v_moy when t1566(0) = '1' else
-      v_may when t1565(0) = '1' else
-      v_pwx when t1564(0) = '1' else
-      v_pwy when t1563(0) = '1' else
-      v_pwz when t1562(0) = '1' else
-      v_l1_minus_pwz when t1561(0) = '1' else
-      v_pwy_s_cur1 when t1560(0) = '1' else
-      v_u_shoulder when t1559(0) = '1' else
-      v_rho when t1558(0) = '1' else
-      v_phi1 when t1557(0) = '1' else
-      v_phi1_flip when t1556(0) = '1' else
-      v_theta1_reg when t1555(0) = '1' else
-      v_shoulder_margin when t1554(0) = '1' else
-      v_theta1 when t1553(0) = '1' else
-      v_H4 when t1552(0) = '1' else
-      v_H1_y when t1551(0) = '1' else
-      v_H1_xy when t1550(0) = '1' else
-      v_H1 when t1549(0) = '1' else
-      v_C3_mag when t1548(0) = '1' else
-      v_C3 when t1547(0) = '1' else
-      v_theta3 when t1546(0) = '1' else
-      v_H2 when t1545(0) = '1' else
-      v_H3 when t1544(0) = '1' else
-      v_minus_H3 when t1543(0) = '1' else
-      v_minus_H3_H4 when t1542(0) = '1' else
-      v_H5 when t1541(0) = '1' else
-      v_H3_g when t1540(0) = '1' else
-      v_H6 when t1539(0) = '1' else
-      v_minus_H5 when t1538(0) = '1' else
-      v_minus_H6 when t1537(0) = '1' else
-      v_theta2 when t1536(0) = '1' else
-      v_psi when t1535(0) = '1' else
-      v_H7 when t1534(0) = '1' else
-      v_nb_z when t1533(0) = '1' else
-      v_o1x when t1532(0) = '1' else
-      v_ob_z when t1531(0) = '1' else
-      v_a1x when t1530(0) = '1' else
-      v_ab_z when t1529(0) = '1' else
-      v_H8 when t1528(0) = '1' else
-      v_nb_y when t1527(0) = '1' else
-      v_ob_x when t1526(0) = '1' else
-      v_ob_y when t1525(0) = '1' else
-      v_ab_x when t1524(0) = '1' else
-      v_ab_y when t1523(0) = '1' else
-      v_abx_mc_cur4 when t1522(0) = '1' else
-      v_u_wrist when t1521(0) = '1' else
-      v_minus_ab_x when t1520(0) = '1' else
-      v_s5_mag when t1519(0) = '1' else
-      v_phi4 when t1518(0) = '1' else
-      v_phi4_flip when t1517(0) = '1' else
-      v_theta4_reg when t1516(0) = '1' else
-      v_S5 when t1515(0) = '1' else
-      v_theta5 when t1514(0) = '1' else
-      v_wrist_n when t1513(0) = '1' else
-      v_minus_ob_y when t1512(0) = '1' else
-      v_wrist_o when t1511(0) = '1' else
-      v_theta6_vec when t1510(0) = '1' else
-      v_wrist_margin when t1509(0) = '1' else
-      v_theta4 when t1508(0) = '1' else
-      v_sing_n when t1507(0) = '1' else
-      v_minus_ob_x when t1506(0) = '1' else
-      v_wrist_sum when t1505(0) = '1' else
-      v_wrist_rest when t1504(0) = '1' else
-      v_theta6_sing when t1503(0) = '1' else
-      v_theta6 when t1502(0) = '1' else
-      v_mnx when t1501(0) = '1' else
-      v_mnz when t1500(0) = '1' else
-      v_chk_nn_z when t1499(0) = '1' else
-      v_chk_nn_yz when t1498(0) = '1' else
-      v_chk_nn when t1497(0) = '1' else
-      v_chk_oo_z when t1496(0) = '1' else
-      v_chk_oo_yz when t1495(0) = '1' else
-      v_chk_oo when t1494(0) = '1' else
-      v_chk_no_z when t1493(0) = '1' else
-      v_chk_no_yz when t1492(0) = '1' else
-      v_chk_no when t1491(0) = '1' else
-      v_chk_ax_1 when t1490(0) = '1' else
-      v_chk_ax when t1489(0) = '1' else
-      v_chk_ay_1 when t1488(0) = '1' else
-      v_chk_ay when t1487(0) = '1' else
-      v_chk_az_1 when t1486(0) = '1' else
-      v_chk_az when t1485(0) = '1' else
-      v_chk_nn_abs when t1484(0) = '1' else
-      v_chk_nn_margin when t1483(0) = '1' else
-      v_chk_oo_abs when t1482(0) = '1' else
-      v_chk_oo_margin when t1481(0) = '1' else
-      v_chk_oo_fold when t1480(0) = '1' else
-      v_chk_no_abs when t1479(0) = '1' else
-      v_chk_no_margin when t1478(0) = '1' else
-      v_chk_no_fold when t1477(0) = '1' else
-      v_chk_ax_abs when t1476(0) = '1' else
-      v_chk_ax_margin when t1475(0) = '1' else
-      v_chk_ax_fold when t1474(0) = '1' else
-      v_chk_ay_abs when t1473(0) = '1' else
-      v_chk_ay_margin when t1472(0) = '1' else
-      v_chk_ay_fold when t1471(0) = '1' else
-      v_chk_az_abs when t1470(0) = '1' else
-      v_chk_az_margin when t1469(0) = '1' else
-      v_pose_margin when t1468(0) = '1' else
+      v_c_cur1 when t1576(0) = '1' else
+      v_s_cur1 when t1575(0) = '1' else
+      v_c_cur3 when t1574(0) = '1' else
+      v_s_cur4 when t1573(0) = '1' else
+      v_mc_cur4 when t1572(0) = '1' else
+      v_mny when t1571(0) = '1' else
+      v_moy when t1570(0) = '1' else
+      v_may when t1569(0) = '1' else
+      v_pwx when t1568(0) = '1' else
+      v_pwy when t1567(0) = '1' else
+      v_pwz when t1566(0) = '1' else
+      v_l1_minus_pwz when t1565(0) = '1' else
+      v_pwy_s_cur1 when t1564(0) = '1' else
+      v_u_shoulder when t1563(0) = '1' else
+      v_rho when t1562(0) = '1' else
+      v_phi1 when t1561(0) = '1' else
+      v_phi1_flip when t1560(0) = '1' else
+      v_theta1_reg when t1559(0) = '1' else
+      v_shoulder_margin when t1558(0) = '1' else
+      v_theta1 when t1557(0) = '1' else
+      v_H4 when t1556(0) = '1' else
+      v_H1_y when t1555(0) = '1' else
+      v_H1_xy when t1554(0) = '1' else
+      v_H1 when t1553(0) = '1' else
+      v_C3_mag when t1552(0) = '1' else
+      v_C3 when t1551(0) = '1' else
+      v_theta3 when t1550(0) = '1' else
+      v_H2 when t1549(0) = '1' else
+      v_H3 when t1548(0) = '1' else
+      v_minus_H3 when t1547(0) = '1' else
+      v_minus_H3_H4 when t1546(0) = '1' else
+      v_H5 when t1545(0) = '1' else
+      v_H3_g when t1544(0) = '1' else
+      v_H6 when t1543(0) = '1' else
+      v_minus_H5 when t1542(0) = '1' else
+      v_minus_H6 when t1541(0) = '1' else
+      v_theta2 when t1540(0) = '1' else
+      v_psi when t1539(0) = '1' else
+      v_H7 when t1538(0) = '1' else
+      v_nb_z when t1537(0) = '1' else
+      v_o1x when t1536(0) = '1' else
+      v_ob_z when t1535(0) = '1' else
+      v_a1x when t1534(0) = '1' else
+      v_ab_z when t1533(0) = '1' else
+      v_H8 when t1532(0) = '1' else
+      v_nb_y when t1531(0) = '1' else
+      v_ob_x when t1530(0) = '1' else
+      v_ob_y when t1529(0) = '1' else
+      v_ab_x when t1528(0) = '1' else
+      v_ab_y when t1527(0) = '1' else
+      v_abx_mc_cur4 when t1526(0) = '1' else
+      v_u_wrist when t1525(0) = '1' else
+      v_minus_ab_x when t1524(0) = '1' else
+      v_s5_mag when t1523(0) = '1' else
+      v_phi4 when t1522(0) = '1' else
+      v_phi4_flip when t1521(0) = '1' else
+      v_theta4_reg when t1520(0) = '1' else
+      v_S5 when t1519(0) = '1' else
+      v_theta5 when t1518(0) = '1' else
+      v_wrist_n when t1517(0) = '1' else
+      v_minus_ob_y when t1516(0) = '1' else
+      v_wrist_o when t1515(0) = '1' else
+      v_theta6_vec when t1514(0) = '1' else
+      v_wrist_margin when t1513(0) = '1' else
+      v_theta4 when t1512(0) = '1' else
+      v_sing_n when t1511(0) = '1' else
+      v_minus_ob_x when t1510(0) = '1' else
+      v_wrist_sum when t1509(0) = '1' else
+      v_wrist_rest when t1508(0) = '1' else
+      v_theta6_sing when t1507(0) = '1' else
+      v_theta6 when t1506(0) = '1' else
+      v_mnx when t1505(0) = '1' else
+      v_mnz when t1504(0) = '1' else
+      v_chk_nn_z when t1503(0) = '1' else
+      v_chk_nn_yz when t1502(0) = '1' else
+      v_chk_nn when t1501(0) = '1' else
+      v_chk_oo_z when t1500(0) = '1' else
+      v_chk_oo_yz when t1499(0) = '1' else
+      v_chk_oo when t1498(0) = '1' else
+      v_chk_no_z when t1497(0) = '1' else
+      v_chk_no_yz when t1496(0) = '1' else
+      v_chk_no when t1495(0) = '1' else
+      v_chk_ax_1 when t1494(0) = '1' else
+      v_chk_ax when t1493(0) = '1' else
+      v_chk_ay_1 when t1492(0) = '1' else
+      v_chk_ay when t1491(0) = '1' else
+      v_chk_az_1 when t1490(0) = '1' else
+      v_chk_az when t1489(0) = '1' else
+      v_chk_nn_abs when t1488(0) = '1' else
+      v_chk_nn_margin when t1487(0) = '1' else
+      v_chk_oo_abs when t1486(0) = '1' else
+      v_chk_oo_margin when t1485(0) = '1' else
+      v_chk_oo_fold when t1484(0) = '1' else
+      v_chk_no_abs when t1483(0) = '1' else
+      v_chk_no_margin when t1482(0) = '1' else
+      v_chk_no_fold when t1481(0) = '1' else
+      v_chk_ax_abs when t1480(0) = '1' else
+      v_chk_ax_margin when t1479(0) = '1' else
+      v_chk_ax_fold when t1478(0) = '1' else
+      v_chk_ay_abs when t1477(0) = '1' else
+      v_chk_ay_margin when t1476(0) = '1' else
+      v_chk_ay_fold when t1475(0) = '1' else
+      v_chk_az_abs when t1474(0) = '1' else
+      v_chk_az_margin when t1473(0) = '1' else
+      v_pose_margin when t1472(0) = '1' else
       unsigned'("0000000000000000");
-  first <= t9 and t934;
+  first <= t9 and t936;
   rom_addr <= t6 when run(0) = '1' else unsigned'("00000000");
   run <= "1" when cm_state = unsigned'("01") else "0";
   start_req <= t14 or write_start;
-  status <= t938 or t5;
-  t1 <= unsigned'("0100000000") + resize(t2069, 10);
+  status <= t940 or t5;
+  t1 <= unsigned'("0100000000") + resize(t2073, 10);
   t2 <= cycles + unsigned'("0000000000000001");
   t3 <= resize(unsigned'(flag_shoulder_singular & "000"), 6) + resize(unsigned'(flag_wrist_singular &
         "0000"), 6);
@@ -3409,13 +3421,13 @@ begin
   t5 <= resize(t4, 8) + resize(unsigned'(flag_invalid & "000000"), 8);
   t6 <= t + unsigned'("00000001");
   t7 <= word(55 downto 55) and cordic_err;
-  t8 <= t7 and t928;
-  t9 <= unsigned'(0 => cs) and t935;
+  t8 <= t7 and t930;
+  t9 <= unsigned'(0 => cs) and t937;
   t10 <= first and unsigned'(0 => rd);
   t11 <= first and unsigned'(0 => wr);
-  t12 <= t11 and t932;
-  t13 <= start_req and r106;
-  t14 <= unsigned'(0 => start) and t933;
+  t12 <= t11 and t934;
+  t13 <= start_req and r107;
+  t14 <= unsigned'(0 => start) and t935;
   t15 <= run and t186;
   t16 <= run and t187;
   t17 <= run and t188;
@@ -3458,8 +3470,8 @@ begin
   t54 <= run and t225;
   t55 <= run and t226;
   t56 <= run and t227;
-  t57 <= run and t274;
-  t58 <= run and t228;
+  t57 <= run and t228;
+  t58 <= run and t275;
   t59 <= run and t229;
   t60 <= run and t230;
   t61 <= run and t231;
@@ -3505,69 +3517,69 @@ begin
   t101 <= run and t271;
   t102 <= run and t272;
   t103 <= run and t273;
-  t104 <= word(65 downto 65) and arith_err;
-  t105 <= t104 and t931;
-  t108 <= "1" when unsigned'(t635 & t636) /= 0 else "0";
-  t109 <= "1" when unsigned'(t638 & t639) /= 0 else "0";
-  t110 <= "1" when unsigned'(t663 & t664) /= 0 else "0";
-  t111 <= "1" when unsigned'(t280 & t281 & t296 & t297 & t298 & t299 & t300) /= 0 else "0";
-  t112 <= "1" when unsigned'(t2002 & t1996) /= 0 else "0";
-  t113 <= "1" when unsigned'(t1992 & t1991 & t1990) /= 0 else "0";
-  t114 <= "1" when unsigned'(t2031 & t1981) /= 0 else "0";
-  t115 <= "1" when unsigned'(t2030 & t1980) /= 0 else "0";
-  t116 <= "1" when unsigned'(t2029 & t1979) /= 0 else "0";
-  t117 <= "1" when unsigned'(t2025 & t1969) /= 0 else "0";
-  t118 <= "1" when unsigned'(t2028 & t1966) /= 0 else "0";
-  t119 <= "1" when unsigned'(t2027 & t1962) /= 0 else "0";
-  t120 <= "1" when unsigned'(t2026 & t1961) /= 0 else "0";
-  t121 <= "1" when unsigned'(t2024 & t1958) /= 0 else "0";
-  t122 <= "1" when unsigned'(t2023 & t1956) /= 0 else "0";
-  t123 <= "1" when unsigned'(t2022 & t1951) /= 0 else "0";
-  t124 <= "1" when unsigned'(t2021 & t1945) /= 0 else "0";
-  t125 <= "1" when unsigned'(t2062 & t2061 & t2060 & t2059 & t2058 & t2057 & t2056 & t2037 & t2036 &
-        t2035 & t2034 & t2033 & t2032 & t2031 & t2030 & t2029 & t2028 & t2027 & t2026 & t2025 &
-        t2024 & t2023 & t2022 & t2021 & t2020 & t2019 & t2018 & t2017 & t2016 & t2015 & t2014 &
-        t2013 & t2012 & t2011 & t2010 & t2009 & t2008 & t2007 & t2006 & t2005 & t2004 & t2003 &
-        t1882 & t2002 & t2001 & t2000 & t1999 & t1998 & t1997 & t1996 & t1995 & t1994 & t1993 &
-        t1992 & t1991 & t1990 & t1989 & t1988 & t1987 & t1986 & t1985 & t1984 & t1983 & t1982 &
-        t1981 & t1980 & t1979 & t1978 & t1977 & t1976 & t1975 & t1974 & t1973 & t1972 & t1971 &
-        t1970 & t1969 & t1968 & t1967 & t1966 & t1965 & t1964 & t1963 & t1962 & t1961 & t1960 &
-        t1959 & t1958 & t1957 & t1956 & t1955 & t1954 & t1953 & t1952 & t1951 & t1950 & t1949 &
-        t1948 & t1947 & t1946 & t1945 & t1944 & t1943 & t1942 & t1941 & t1940 & t1939 & t1938 &
-        t1937 & t1936 & t1935 & t1934 & t1933 & t1932 & t1931 & t1930 & t1929 & t1928 & t1927 &
-        t1926 & t1925 & t1924 & t1923 & t1922 & t1921 & t1920 & t1919 & t1918 & t1917 & t1916 &
-        t1915 & t1914 & t1913 & t1912 & t1911 & t1910 & t1909 & t1908 & t1907 & t1906 & t1905 &
-        t1904 & t1903 & t1902 & t1901 & t1900 & t1899 & t1898 & t1897 & t1896 & t1895 & t1894 &
-        t1893 & t1892 & t1891 & t1890 & t1889 & t1888 & t1887 & t1886 & t1885 & t2055 & t2054 &
-        t2053 & t2052 & t2051 & t2050 & t2049 & t2048 & t2047 & t2046 & t2045 & t2044 & t2043 &
-        t2042 & t2041 & t2040 & t2039 & t2038) /= 0 else "0";
-  t126 <= "1" when unsigned'(t2055 & t2054 & t2053 & t2052 & t2051 & t2050 & t2049 & t2048 & t2047 &
-        t2046 & t2045 & t2044 & t2043 & t2042 & t2041 & t2040 & t2039 & t2038) /= 0 else "0";
-  t127 <= "1" when unsigned'(t1857 & t1851) /= 0 else "0";
-  t128 <= "1" when unsigned'(t1847 & t1846 & t1845) /= 0 else "0";
-  t129 <= "1" when unsigned'(t1721 & t1715) /= 0 else "0";
-  t130 <= "1" when unsigned'(t1711 & t1710 & t1709) /= 0 else "0";
-  t131 <= "1" when unsigned'(t1585 & t1579) /= 0 else "0";
-  t132 <= "1" when unsigned'(t1575 & t1574 & t1573) /= 0 else "0";
-  t133 <= "1" when unsigned'(t1449 & t1443) /= 0 else "0";
-  t134 <= "1" when unsigned'(t1439 & t1438 & t1437) /= 0 else "0";
-  t135 <= "1" when unsigned'(t1313 & t1307) /= 0 else "0";
-  t136 <= "1" when unsigned'(t1303 & t1302 & t1301) /= 0 else "0";
-  t137 <= "1" when unsigned'(t1177 & t1171) /= 0 else "0";
-  t138 <= "1" when unsigned'(t1167 & t1166 & t1165) /= 0 else "0";
-  t139 <= "1" when unsigned'(t638 & t640) /= 0 else "0";
-  t140 <= "1" when unsigned'(t2066 & run) /= 0 else "0";
-  t141 <= "1" when unsigned'(t2067 & start_req) /= unsigned'("10") else "0";
-  t142 <= "1" when unsigned'(t2066 & v_pose_margin(15)) /= unsigned'("10") else "0";
-  t143 <= "1" when unsigned'(t2067 & t2066) /= 0 else "0";
-  t144 <= "1" when unsigned'(run & t939) /= unsigned'("11") else "0";
-  t145 <= "1" when unsigned'(run & t940) /= unsigned'("10") else "0";
-  t146 <= "1" when unsigned'(t2067 & run) /= 0 else "0";
-  t147 <= "1" when unsigned'(t2066 & v_pose_margin(15)) /= unsigned'("11") else "0";
-  t148 <= "1" when unsigned'(t2067 & t140) /= 0 else "0";
-  t149 <= "1" when unsigned'(run & t940 & t939) /= unsigned'("100") else "0";
-  t150 <= "1" when unsigned'(t2067 & run & t2066) /= 0 else "0";
-  t151 <= "1" when unsigned'(run & t274 & t940 & t939) /= unsigned'("1000") else "0";
+  t104 <= run and t274;
+  t105 <= word(65 downto 65) and arith_err;
+  t106 <= t105 and t933;
+  t109 <= "1" when unsigned'(t639 & t640) /= 0 else "0";
+  t110 <= "1" when unsigned'(t665 & t666) /= 0 else "0";
+  t111 <= "1" when unsigned'(t281 & t282 & t297 & t298 & t299 & t300 & t301) /= 0 else "0";
+  t112 <= "1" when unsigned'(t2006 & t2000) /= 0 else "0";
+  t113 <= "1" when unsigned'(t1996 & t1995 & t1994) /= 0 else "0";
+  t114 <= "1" when unsigned'(t2035 & t1985) /= 0 else "0";
+  t115 <= "1" when unsigned'(t2034 & t1984) /= 0 else "0";
+  t116 <= "1" when unsigned'(t2033 & t1983) /= 0 else "0";
+  t117 <= "1" when unsigned'(t2029 & t1973) /= 0 else "0";
+  t118 <= "1" when unsigned'(t2032 & t1970) /= 0 else "0";
+  t119 <= "1" when unsigned'(t2031 & t1966) /= 0 else "0";
+  t120 <= "1" when unsigned'(t2030 & t1965) /= 0 else "0";
+  t121 <= "1" when unsigned'(t2028 & t1962) /= 0 else "0";
+  t122 <= "1" when unsigned'(t2027 & t1960) /= 0 else "0";
+  t123 <= "1" when unsigned'(t2026 & t1955) /= 0 else "0";
+  t124 <= "1" when unsigned'(t2025 & t1949) /= 0 else "0";
+  t125 <= "1" when unsigned'(t2066 & t2065 & t2064 & t2063 & t2062 & t2061 & t2060 & t2041 & t2040 &
+        t2039 & t2038 & t2037 & t2036 & t2035 & t2034 & t2033 & t2032 & t2031 & t2030 & t2029 &
+        t2028 & t2027 & t2026 & t2025 & t2024 & t2023 & t2022 & t2021 & t2020 & t2019 & t2018 &
+        t2017 & t2016 & t2015 & t2014 & t2013 & t2012 & t2011 & t2010 & t2009 & t2008 & t2007 &
+        t1886 & t2006 & t2005 & t2004 & t2003 & t2002 & t2001 & t2000 & t1999 & t1998 & t1997 &
+        t1996 & t1995 & t1994 & t1993 & t1992 & t1991 & t1990 & t1989 & t1988 & t1987 & t1986 &
+        t1985 & t1984 & t1983 & t1982 & t1981 & t1980 & t1979 & t1978 & t1977 & t1976 & t1975 &
+        t1974 & t1973 & t1972 & t1971 & t1970 & t1969 & t1968 & t1967 & t1966 & t1965 & t1964 &
+        t1963 & t1962 & t1961 & t1960 & t1959 & t1958 & t1957 & t1956 & t1955 & t1954 & t1953 &
+        t1952 & t1951 & t1950 & t1949 & t1948 & t1947 & t1946 & t1945 & t1944 & t1943 & t1942 &
+        t1941 & t1940 & t1939 & t1938 & t1937 & t1936 & t1935 & t1934 & t1933 & t1932 & t1931 &
+        t1930 & t1929 & t1928 & t1927 & t1926 & t1925 & t1924 & t1923 & t1922 & t1921 & t1920 &
+        t1919 & t1918 & t1917 & t1916 & t1915 & t1914 & t1913 & t1912 & t1911 & t1910 & t1909 &
+        t1908 & t1907 & t1906 & t1905 & t1904 & t1903 & t1902 & t1901 & t1900 & t1899 & t1898 &
+        t1897 & t1896 & t1895 & t1894 & t1893 & t1892 & t1891 & t1890 & t1889 & t2059 & t2058 &
+        t2057 & t2056 & t2055 & t2054 & t2053 & t2052 & t2051 & t2050 & t2049 & t2048 & t2047 &
+        t2046 & t2045 & t2044 & t2043 & t2042) /= 0 else "0";
+  t126 <= "1" when unsigned'(t2059 & t2058 & t2057 & t2056 & t2055 & t2054 & t2053 & t2052 & t2051 &
+        t2050 & t2049 & t2048 & t2047 & t2046 & t2045 & t2044 & t2043 & t2042) /= 0 else "0";
+  t127 <= "1" when unsigned'(t1861 & t1855) /= 0 else "0";
+  t128 <= "1" when unsigned'(t1851 & t1850 & t1849) /= 0 else "0";
+  t129 <= "1" when unsigned'(t1725 & t1719) /= 0 else "0";
+  t130 <= "1" when unsigned'(t1715 & t1714 & t1713) /= 0 else "0";
+  t131 <= "1" when unsigned'(t1589 & t1583) /= 0 else "0";
+  t132 <= "1" when unsigned'(t1579 & t1578 & t1577) /= 0 else "0";
+  t133 <= "1" when unsigned'(t1453 & t1447) /= 0 else "0";
+  t134 <= "1" when unsigned'(t1443 & t1442 & t1441) /= 0 else "0";
+  t135 <= "1" when unsigned'(t1317 & t1311) /= 0 else "0";
+  t136 <= "1" when unsigned'(t1307 & t1306 & t1305) /= 0 else "0";
+  t137 <= "1" when unsigned'(t1181 & t1175) /= 0 else "0";
+  t138 <= "1" when unsigned'(t1171 & t1170 & t1169) /= 0 else "0";
+  t139 <= "1" when unsigned'(t639 & t641) /= 0 else "0";
+  t140 <= "1" when unsigned'(t2070 & run) /= 0 else "0";
+  t141 <= "1" when unsigned'(t2071 & start_req) /= unsigned'("10") else "0";
+  t142 <= "1" when unsigned'(t2070 & v_pose_margin(15)) /= unsigned'("10") else "0";
+  t143 <= "1" when unsigned'(t2071 & t2070) /= 0 else "0";
+  t144 <= "1" when unsigned'(run & t941) /= unsigned'("11") else "0";
+  t145 <= "1" when unsigned'(run & t942) /= unsigned'("10") else "0";
+  t146 <= "1" when unsigned'(t2071 & run) /= 0 else "0";
+  t147 <= "1" when unsigned'(t2070 & v_pose_margin(15)) /= unsigned'("11") else "0";
+  t148 <= "1" when unsigned'(t2071 & t140) /= 0 else "0";
+  t149 <= "1" when unsigned'(run & t942 & t941) /= unsigned'("100") else "0";
+  t150 <= "1" when unsigned'(t2071 & run & t2070) /= 0 else "0";
+  t151 <= "1" when unsigned'(run & t275 & t942 & t941) /= unsigned'("1000") else "0";
   t152 <= "1" when unsigned'(t141 & t142 & t143) = unsigned'("111") else "0";
   t153 <= "1" when unsigned'(t141 & t144 & t145 & t146) = unsigned'("1111") else "0";
   t154 <= "1" when unsigned'(t141 & t143 & t147) = unsigned'("111") else "0";
@@ -3576,32 +3588,32 @@ begin
   t157 <= "1" when unsigned'(t141 & t142 & t149 & t150) = unsigned'("1111") else "0";
   t158 <= "1" when unsigned'(t141 & t149 & t150) = unsigned'("111") else "0";
   t159 <= "1" when unsigned'(t141 & t150 & t151) = unsigned'("111") else "0";
-  t160 <= "1" when unsigned'(t2067 & start_req) = unsigned'("11") else "0";
-  t161 <= "1" when unsigned'(t2038 & t12) = unsigned'("11") else "0";
-  t162 <= "1" when unsigned'(t2039 & t12) = unsigned'("11") else "0";
-  t163 <= "1" when unsigned'(t2040 & t12) = unsigned'("11") else "0";
-  t164 <= "1" when unsigned'(t2041 & t12) = unsigned'("11") else "0";
-  t165 <= "1" when unsigned'(t2042 & t12) = unsigned'("11") else "0";
-  t166 <= "1" when unsigned'(t2043 & t12) = unsigned'("11") else "0";
-  t167 <= "1" when unsigned'(t2044 & t12) = unsigned'("11") else "0";
-  t168 <= "1" when unsigned'(t2045 & t12) = unsigned'("11") else "0";
-  t169 <= "1" when unsigned'(t2046 & t12) = unsigned'("11") else "0";
-  t170 <= "1" when unsigned'(t2047 & t12) = unsigned'("11") else "0";
-  t171 <= "1" when unsigned'(t2048 & t12) = unsigned'("11") else "0";
-  t172 <= "1" when unsigned'(t2049 & t12) = unsigned'("11") else "0";
-  t173 <= "1" when unsigned'(t2050 & t12) = unsigned'("11") else "0";
-  t174 <= "1" when unsigned'(t2051 & t12) = unsigned'("11") else "0";
-  t175 <= "1" when unsigned'(t2052 & t12) = unsigned'("11") else "0";
-  t176 <= "1" when unsigned'(t2053 & t12) = unsigned'("11") else "0";
-  t177 <= "1" when unsigned'(t2054 & t12) = unsigned'("11") else "0";
-  t178 <= "1" when unsigned'(t2055 & t12) = unsigned'("11") else "0";
-  t179 <= "1" when unsigned'(t2066 & t184) = unsigned'("11") else "0";
+  t160 <= "1" when unsigned'(t2071 & start_req) = unsigned'("11") else "0";
+  t161 <= "1" when unsigned'(t2042 & t12) = unsigned'("11") else "0";
+  t162 <= "1" when unsigned'(t2043 & t12) = unsigned'("11") else "0";
+  t163 <= "1" when unsigned'(t2044 & t12) = unsigned'("11") else "0";
+  t164 <= "1" when unsigned'(t2045 & t12) = unsigned'("11") else "0";
+  t165 <= "1" when unsigned'(t2046 & t12) = unsigned'("11") else "0";
+  t166 <= "1" when unsigned'(t2047 & t12) = unsigned'("11") else "0";
+  t167 <= "1" when unsigned'(t2048 & t12) = unsigned'("11") else "0";
+  t168 <= "1" when unsigned'(t2049 & t12) = unsigned'("11") else "0";
+  t169 <= "1" when unsigned'(t2050 & t12) = unsigned'("11") else "0";
+  t170 <= "1" when unsigned'(t2051 & t12) = unsigned'("11") else "0";
+  t171 <= "1" when unsigned'(t2052 & t12) = unsigned'("11") else "0";
+  t172 <= "1" when unsigned'(t2053 & t12) = unsigned'("11") else "0";
+  t173 <= "1" when unsigned'(t2054 & t12) = unsigned'("11") else "0";
+  t174 <= "1" when unsigned'(t2055 & t12) = unsigned'("11") else "0";
+  t175 <= "1" when unsigned'(t2056 & t12) = unsigned'("11") else "0";
+  t176 <= "1" when unsigned'(t2057 & t12) = unsigned'("11") else "0";
+  t177 <= "1" when unsigned'(t2058 & t12) = unsigned'("11") else "0";
+  t178 <= "1" when unsigned'(t2059 & t12) = unsigned'("11") else "0";
+  t179 <= "1" when unsigned'(t2070 & t184) = unsigned'("11") else "0";
   t180 <= "1" when unsigned'(rst & t183) /= 0 else "0";
-  t181 <= "1" when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else "0";
-  t182 <= "1" when unsigned'(arith_sclr & rst) /= 0 else "0";
+  t181 <= "1" when unsigned'(arith_sclr & rst) /= 0 else "0";
+  t182 <= "1" when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else "0";
   t183 <= not run;
   t184 <= not v_pose_margin(15 downto 15);
-  t185 <= "1" when t2068 = unsigned'("01") else "0";
+  t185 <= "1" when t2072 = unsigned'("01") else "0";
   t186 <= "1" when t = unsigned'("00001000") else "0";
   t187 <= "1" when t = unsigned'("00001010") else "0";
   t188 <= "1" when t = unsigned'("00000111") else "0";
@@ -3609,2266 +3621,2272 @@ begin
   t190 <= "1" when t = unsigned'("00000100") else "0";
   t191 <= "1" when t = unsigned'("00000110") else "0";
   t192 <= "1" when t = unsigned'("00001011") else "0";
-  t193 <= "1" when t = unsigned'("00011101") else "0";
-  t194 <= "1" when t = unsigned'("00100010") else "0";
-  t195 <= "1" when t = unsigned'("00100011") else "0";
-  t196 <= "1" when t = unsigned'("00101000") else "0";
-  t197 <= "1" when t = unsigned'("00100100") else "0";
-  t198 <= "1" when t = unsigned'("00101101") else "0";
-  t199 <= "1" when t = unsigned'("00100111") else "0";
+  t193 <= "1" when t = unsigned'("00011110") else "0";
+  t194 <= "1" when t = unsigned'("00100011") else "0";
+  t195 <= "1" when t = unsigned'("00100100") else "0";
+  t196 <= "1" when t = unsigned'("00101001") else "0";
+  t197 <= "1" when t = unsigned'("00100101") else "0";
+  t198 <= "1" when t = unsigned'("00101110") else "0";
+  t199 <= "1" when t = unsigned'("00101000") else "0";
   t200 <= "1" when t = unsigned'("00001001") else "0";
   t201 <= "1" when t = unsigned'("00001110") else "0";
   t202 <= "1" when t = unsigned'("00010011") else "0";
-  t203 <= "1" when t = unsigned'("00110001") else "0";
-  t204 <= "1" when t = unsigned'("01001010") else "0";
+  t203 <= "1" when t = unsigned'("00110010") else "0";
+  t204 <= "1" when t = unsigned'("01001100") else "0";
   t205 <= "1" when t = unsigned'("00011000") else "0";
-  t206 <= "1" when t = unsigned'("00110110") else "0";
-  t207 <= "1" when t = unsigned'("00110111") else "0";
-  t208 <= "1" when t = unsigned'("00111100") else "0";
-  t209 <= "1" when t = unsigned'("01000001") else "0";
-  t210 <= "1" when t = unsigned'("00111011") else "0";
-  t211 <= "1" when t = unsigned'("01000000") else "0";
-  t212 <= "1" when t = unsigned'("01000101") else "0";
-  t213 <= "1" when t = unsigned'("01011111") else "0";
-  t214 <= "1" when t = unsigned'("01100100") else "0";
-  t215 <= "1" when t = unsigned'("01000111") else "0";
-  t216 <= "1" when t = unsigned'("01001000") else "0";
-  t217 <= "1" when t = unsigned'("01000110") else "0";
-  t218 <= "1" when t = unsigned'("01111110") else "0";
-  t219 <= "1" when t = unsigned'("01111111") else "0";
-  t220 <= "1" when t = unsigned'("01111101") else "0";
-  t221 <= "1" when t = unsigned'("10000011") else "0";
-  t222 <= "1" when t = unsigned'("10001000") else "0";
-  t223 <= "1" when t = unsigned'("10000010") else "0";
-  t224 <= "1" when t = unsigned'("10011011") else "0";
-  t225 <= "1" when t = unsigned'("10100001") else "0";
-  t226 <= "1" when t = unsigned'("10100110") else "0";
-  t227 <= "1" when t = unsigned'("10100000") else "0";
-  t228 <= "1" when t = unsigned'("10001101") else "0";
-  t229 <= "1" when t = unsigned'("10000110") else "0";
-  t230 <= "1" when t = unsigned'("10001110") else "0";
-  t231 <= "1" when t = unsigned'("10100111") else "0";
-  t232 <= "1" when t = unsigned'("10100010") else "0";
-  t233 <= "1" when t = unsigned'("10101011") else "0";
-  t234 <= "1" when t = unsigned'("10000100") else "0";
-  t235 <= "1" when t = unsigned'("10000101") else "0";
-  t236 <= "1" when t = unsigned'("10011110") else "0";
-  t237 <= "1" when t = unsigned'("10100011") else "0";
-  t238 <= "1" when t = unsigned'("10101000") else "0";
-  t239 <= "1" when t = unsigned'("10101101") else "0";
-  t240 <= "1" when t = unsigned'("00100101") else "0";
-  t241 <= "1" when t = unsigned'("00010101") else "0";
-  t242 <= "1" when t = unsigned'("00001100") else "0";
-  t243 <= "1" when t = unsigned'("00010001") else "0";
-  t244 <= "1" when t = unsigned'("00010110") else "0";
-  t245 <= "1" when t = unsigned'("00001101") else "0";
-  t246 <= "1" when t = unsigned'("00010010") else "0";
-  t247 <= "1" when t = unsigned'("00010111") else "0";
-  t248 <= "1" when t = unsigned'("00001111") else "0";
-  t249 <= "1" when t = unsigned'("00010100") else "0";
-  t250 <= "1" when t = unsigned'("00011001") else "0";
-  t251 <= "1" when t = unsigned'("00010000") else "0";
-  t252 <= "1" when t = unsigned'("00011010") else "0";
-  t253 <= "1" when t = unsigned'("00011110") else "0";
-  t254 <= "1" when t = unsigned'("00100110") else "0";
-  t255 <= "1" when t = unsigned'("00101001") else "0";
-  t256 <= "1" when t = unsigned'("00101110") else "0";
-  t257 <= "1" when t = unsigned'("00011011") else "0";
-  t258 <= "1" when t = unsigned'("00100000") else "0";
-  t259 <= "1" when t = unsigned'("00011100") else "0";
-  t260 <= "1" when t = unsigned'("00100001") else "0";
-  t261 <= "1" when t = unsigned'("00101010") else "0";
-  t262 <= "1" when t = unsigned'("00011111") else "0";
-  t263 <= "1" when t = unsigned'("00101011") else "0";
-  t264 <= "1" when t = unsigned'("00110000") else "0";
-  t265 <= "1" when t = unsigned'("00101100") else "0";
-  t266 <= "1" when t = unsigned'("00110010") else "0";
-  t267 <= "1" when t = unsigned'("00111000") else "0";
-  t268 <= "1" when t = unsigned'("00101111") else "0";
-  t269 <= "1" when t = unsigned'("00110100") else "0";
-  t270 <= "1" when t = unsigned'("00111101") else "0";
-  t271 <= "1" when t = unsigned'("00110011") else "0";
-  t272 <= "1" when t = unsigned'("00111001") else "0";
-  t273 <= "1" when t = unsigned'("01000010") else "0";
-  t274 <= "1" when t = unsigned'("10111001") else "0";
-  t275 <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
-  t276 <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
-  t277 <= unsigned(resize(signed(t305), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
+  t206 <= "1" when t = unsigned'("00110111") else "0";
+  t207 <= "1" when t = unsigned'("00111000") else "0";
+  t208 <= "1" when t = unsigned'("00111101") else "0";
+  t209 <= "1" when t = unsigned'("01000010") else "0";
+  t210 <= "1" when t = unsigned'("00111100") else "0";
+  t211 <= "1" when t = unsigned'("01000001") else "0";
+  t212 <= "1" when t = unsigned'("01000111") else "0";
+  t213 <= "1" when t = unsigned'("01000110") else "0";
+  t214 <= "1" when t = unsigned'("01100001") else "0";
+  t215 <= "1" when t = unsigned'("01100110") else "0";
+  t216 <= "1" when t = unsigned'("01001001") else "0";
+  t217 <= "1" when t = unsigned'("01001010") else "0";
+  t218 <= "1" when t = unsigned'("01001000") else "0";
+  t219 <= "1" when t = unsigned'("10000001") else "0";
+  t220 <= "1" when t = unsigned'("10000010") else "0";
+  t221 <= "1" when t = unsigned'("10000000") else "0";
+  t222 <= "1" when t = unsigned'("10000110") else "0";
+  t223 <= "1" when t = unsigned'("10001011") else "0";
+  t224 <= "1" when t = unsigned'("10000101") else "0";
+  t225 <= "1" when t = unsigned'("10011111") else "0";
+  t226 <= "1" when t = unsigned'("10100101") else "0";
+  t227 <= "1" when t = unsigned'("10101010") else "0";
+  t228 <= "1" when t = unsigned'("10100100") else "0";
+  t229 <= "1" when t = unsigned'("10010000") else "0";
+  t230 <= "1" when t = unsigned'("10001001") else "0";
+  t231 <= "1" when t = unsigned'("10010001") else "0";
+  t232 <= "1" when t = unsigned'("10101011") else "0";
+  t233 <= "1" when t = unsigned'("10100110") else "0";
+  t234 <= "1" when t = unsigned'("10101111") else "0";
+  t235 <= "1" when t = unsigned'("10000111") else "0";
+  t236 <= "1" when t = unsigned'("10001000") else "0";
+  t237 <= "1" when t = unsigned'("10100010") else "0";
+  t238 <= "1" when t = unsigned'("10100111") else "0";
+  t239 <= "1" when t = unsigned'("10101100") else "0";
+  t240 <= "1" when t = unsigned'("10110001") else "0";
+  t241 <= "1" when t = unsigned'("00100010") else "0";
+  t242 <= "1" when t = unsigned'("00010101") else "0";
+  t243 <= "1" when t = unsigned'("00001100") else "0";
+  t244 <= "1" when t = unsigned'("00010001") else "0";
+  t245 <= "1" when t = unsigned'("00010110") else "0";
+  t246 <= "1" when t = unsigned'("00001101") else "0";
+  t247 <= "1" when t = unsigned'("00010010") else "0";
+  t248 <= "1" when t = unsigned'("00010111") else "0";
+  t249 <= "1" when t = unsigned'("00001111") else "0";
+  t250 <= "1" when t = unsigned'("00010100") else "0";
+  t251 <= "1" when t = unsigned'("00011001") else "0";
+  t252 <= "1" when t = unsigned'("00010000") else "0";
+  t253 <= "1" when t = unsigned'("00011010") else "0";
+  t254 <= "1" when t = unsigned'("00011101") else "0";
+  t255 <= "1" when t = unsigned'("00100110") else "0";
+  t256 <= "1" when t = unsigned'("00100111") else "0";
+  t257 <= "1" when t = unsigned'("00101101") else "0";
+  t258 <= "1" when t = unsigned'("00011011") else "0";
+  t259 <= "1" when t = unsigned'("00100000") else "0";
+  t260 <= "1" when t = unsigned'("00011100") else "0";
+  t261 <= "1" when t = unsigned'("00100001") else "0";
+  t262 <= "1" when t = unsigned'("00101010") else "0";
+  t263 <= "1" when t = unsigned'("00011111") else "0";
+  t264 <= "1" when t = unsigned'("00101011") else "0";
+  t265 <= "1" when t = unsigned'("00110000") else "0";
+  t266 <= "1" when t = unsigned'("00101100") else "0";
+  t267 <= "1" when t = unsigned'("00110001") else "0";
+  t268 <= "1" when t = unsigned'("00110110") else "0";
+  t269 <= "1" when t = unsigned'("00101111") else "0";
+  t270 <= "1" when t = unsigned'("00110100") else "0";
+  t271 <= "1" when t = unsigned'("00111011") else "0";
+  t272 <= "1" when t = unsigned'("00110011") else "0";
+  t273 <= "1" when t = unsigned'("00111001") else "0";
+  t274 <= "1" when t = unsigned'("01000000") else "0";
+  t275 <= "1" when t = unsigned'("10111110") else "0";
+  t276 <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
+  t277 <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
+  t278 <= unsigned(resize(signed(t306), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
         "000000000000")), 33));
-  t278 <= t277 + unsigned'("000000000000000000000100000000000");
-  t279 <= arith_s2_valid and t292;
-  t280 <= "1" when r107 = unsigned'("011") else "0";
-  t281 <= "1" when r107 = unsigned'("100") else "0";
-  t282 <= "1" when signed(arith_diff) > signed(unsigned'("00011001001000100")) else "0";
-  t283 <= "1" when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else "0";
-  t284 <= "1" when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
-  t285 <= "1" when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else "0";
-  t286 <= "1" when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else "0";
-  t287 <= "1" when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
-  t288 <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
-  t289 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  t290 <= not arith_wrap_bad;
-  t291 <= not arith_known;
-  t292 <= arith_s2_bad or arith_over;
-  t293 <= t280 or t281;
-  t294 <= unsigned'("1000000000000000") when t287(0) = '1' else arith_s2_sum(27 downto 12);
-  t295 <= "1" when r107 = unsigned'("111") else "0";
-  t296 <= "1" when r107 = unsigned'("110") else "0";
-  t297 <= "1" when r107 = unsigned'("101") else "0";
-  t298 <= "1" when r107 = unsigned'("010") else "0";
-  t299 <= "1" when r107 = unsigned'("001") else "0";
-  t300 <= "1" when unsigned'("0" & r107) = 0 else "0";
-  t301 <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
-  t302 <= t275 when t285(0) = '1' else unsigned'(arith_diff(16) & arith_diff);
-  t303 <= t289 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  t304 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t305 <= arith_s1_p when arith_s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
-  t306 <= unsigned'("0000000000000000") when arith_s2_bad(0) = '1' else arith_r_next;
-  t307 <= cordic_scl_x + t871;
-  t308 <= cordic_scl_y + t872;
-  t309 <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t802)), 23));
-  t310 <= cordic_s00_x + t873;
-  t311 <= cordic_s00_y + t874;
-  t312 <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t806)), 23));
-  t313 <= cordic_s01_x + t875;
-  t314 <= cordic_s01_y + t876;
-  t315 <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t810)), 23));
-  t316 <= cordic_s02_x + t877;
-  t317 <= cordic_s02_y + t878;
-  t318 <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t814)), 23));
-  t319 <= cordic_s03_x + unsigned(resize(signed(t417(23 downto 4)), 23));
-  t320 <= cordic_s03_y + unsigned(resize(signed(t418(23 downto 4)), 23));
-  t321 <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t818)), 23));
-  t322 <= cordic_s04_x + unsigned(resize(signed(t419(23 downto 5)), 23));
-  t323 <= cordic_s04_y + unsigned(resize(signed(t420(23 downto 5)), 23));
-  t324 <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t822)), 23));
-  t325 <= cordic_s05_x + unsigned(resize(signed(t421(23 downto 6)), 23));
-  t326 <= cordic_s05_y + unsigned(resize(signed(t422(23 downto 6)), 23));
-  t327 <= cordic_s05_z + unsigned'("00000000000100000000000");
-  t328 <= cordic_s06_x + unsigned(resize(signed(t423(23 downto 7)), 23));
-  t329 <= cordic_s06_y + unsigned(resize(signed(t424(23 downto 7)), 23));
-  t330 <= cordic_s06_z + unsigned'("00000000000010000000000");
-  t331 <= cordic_s07_x + unsigned(resize(signed(t425(23 downto 8)), 23));
-  t332 <= cordic_s07_y + unsigned(resize(signed(t426(23 downto 8)), 23));
-  t333 <= cordic_s07_z + unsigned'("00000000000001000000000");
-  t334 <= cordic_s08_x + unsigned(resize(signed(t427(23 downto 9)), 23));
-  t335 <= cordic_s08_y + unsigned(resize(signed(t428(23 downto 9)), 23));
-  t336 <= cordic_s08_z + unsigned'("00000000000000100000000");
-  t337 <= cordic_s09_x + unsigned(resize(signed(t429(23 downto 10)), 23));
-  t338 <= cordic_s09_y + unsigned(resize(signed(t430(23 downto 10)), 23));
-  t339 <= cordic_s09_z + unsigned'("00000000000000010000000");
-  t340 <= cordic_s10_x + unsigned(resize(signed(t431(23 downto 11)), 23));
-  t341 <= cordic_s10_y + unsigned(resize(signed(t432(23 downto 11)), 23));
-  t342 <= cordic_s10_z + unsigned'("00000000000000001000000");
-  t343 <= cordic_s11_x + unsigned(resize(signed(t433(23 downto 12)), 23));
-  t344 <= cordic_s11_y + unsigned(resize(signed(t434(23 downto 12)), 23));
-  t345 <= cordic_s11_z + unsigned'("00000000000000000100000");
-  t346 <= cordic_s12_x + unsigned(resize(signed(t435(23 downto 13)), 23));
-  t347 <= cordic_s12_y + unsigned(resize(signed(t436(23 downto 13)), 23));
-  t348 <= cordic_s12_z + unsigned'("00000000000000000010000");
-  t349 <= cordic_s13_x + t879;
-  t350 <= cordic_s13_y + t880;
-  t351 <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t850)), 23));
-  t352 <= cordic_s14_x + t881;
-  t353 <= cordic_s14_y + t882;
-  t354 <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t854)), 23));
-  t355 <= cordic_s15_x + t883;
-  t356 <= cordic_s15_y + t884;
-  t357 <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t858)), 23));
-  t358 <= cordic_s16_x + t885;
-  t359 <= cordic_s16_y + t886;
-  t360 <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t862)), 23));
-  t361 <= cordic_s17_x + t887;
-  t362 <= cordic_s17_y + t888;
-  t363 <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t364 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t279 <= t278 + unsigned'("000000000000000000000100000000000");
+  t280 <= arith_s2_valid and t293;
+  t281 <= "1" when r108 = unsigned'("011") else "0";
+  t282 <= "1" when r108 = unsigned'("100") else "0";
+  t283 <= "1" when signed(arith_diff) > signed(unsigned'("00011001001000100")) else "0";
+  t284 <= "1" when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else "0";
+  t285 <= "1" when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
+  t286 <= "1" when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else "0";
+  t287 <= "1" when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else "0";
+  t288 <= "1" when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
+  t289 <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
+  t290 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  t291 <= not arith_wrap_bad;
+  t292 <= not arith_known;
+  t293 <= arith_s2_bad or arith_over;
+  t294 <= t281 or t282;
+  t295 <= unsigned'("1000000000000000") when t288(0) = '1' else arith_s2_sum(27 downto 12);
+  t296 <= "1" when r108 = unsigned'("111") else "0";
+  t297 <= "1" when r108 = unsigned'("110") else "0";
+  t298 <= "1" when r108 = unsigned'("101") else "0";
+  t299 <= "1" when r108 = unsigned'("010") else "0";
+  t300 <= "1" when r108 = unsigned'("001") else "0";
+  t301 <= "1" when unsigned'("0" & r108) = 0 else "0";
+  t302 <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
+  t303 <= t276 when t286(0) = '1' else unsigned'(arith_diff(16) & arith_diff);
+  t304 <= t290 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  t305 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
+  t306 <= arith_s1_p when arith_s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
+  t307 <= unsigned'("0000000000000000") when arith_s2_bad(0) = '1' else arith_r_next;
+  t308 <= resize(t527, 2) + resize(t528, 2);
+  t309 <= resize(t529, 2) + resize(t530, 2);
+  t310 <= resize(t308, 3) + resize(t309, 3);
+  t311 <= resize(t531, 2) + resize(t532, 2);
+  t312 <= resize(t533, 2) + resize(t534, 2);
+  t313 <= resize(t311, 3) + resize(t312, 3);
+  t314 <= resize(t310, 4) + resize(t313, 4);
+  t315 <= resize(t535, 2) + resize(t536, 2);
+  t316 <= resize(t537, 2) + resize(t538, 2);
+  t317 <= resize(t315, 3) + resize(t316, 3);
+  t318 <= resize(t539, 2) + resize(t540, 2);
+  t319 <= resize(t317, 4) + resize(t318, 4);
+  t320 <= t314 + t319;
+  t321 <= resize(t515, 2) + resize(t516, 2);
+  t322 <= resize(t517, 2) + resize(t518, 2);
+  t323 <= resize(t321, 3) + resize(t322, 3);
+  t324 <= resize(t519, 2) + resize(t520, 2);
+  t325 <= resize(t521, 2) + resize(t522, 2);
+  t326 <= resize(t324, 3) + resize(t325, 3);
+  t327 <= resize(t323, 4) + resize(t326, 4);
+  t328 <= t327 + resize(t523, 4);
+  t329 <= resize(t541, 2) + resize(t542, 2);
+  t330 <= resize(t543, 2) + resize(t544, 2);
+  t331 <= resize(t329, 3) + resize(t330, 3);
+  t332 <= resize(t545, 2) + resize(t546, 2);
+  t333 <= resize(t547, 2) + resize(t548, 2);
+  t334 <= resize(t332, 3) + resize(t333, 3);
+  t335 <= resize(t331, 4) + resize(t334, 4);
+  t336 <= resize(t549, 2) + resize(t550, 2);
+  t337 <= resize(t551, 2) + resize(t552, 2);
+  t338 <= resize(t336, 3) + resize(t337, 3);
+  t339 <= resize(t553, 2) + resize(t554, 2);
+  t340 <= resize(t339, 3) + resize(t555, 3);
+  t341 <= resize(t338, 4) + resize(t340, 4);
+  t342 <= t335 + t341;
+  t343 <= cordic_scl_x + t873;
+  t344 <= cordic_scl_y + t874;
+  t345 <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t804)), 23));
+  t346 <= cordic_s00_x + t875;
+  t347 <= cordic_s00_y + t876;
+  t348 <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t808)), 23));
+  t349 <= cordic_s01_x + t877;
+  t350 <= cordic_s01_y + t878;
+  t351 <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t812)), 23));
+  t352 <= cordic_s02_x + t879;
+  t353 <= cordic_s02_y + t880;
+  t354 <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t816)), 23));
+  t355 <= cordic_s03_x + unsigned(resize(signed(t421(23 downto 4)), 23));
+  t356 <= cordic_s03_y + unsigned(resize(signed(t422(23 downto 4)), 23));
+  t357 <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t820)), 23));
+  t358 <= cordic_s04_x + unsigned(resize(signed(t423(23 downto 5)), 23));
+  t359 <= cordic_s04_y + unsigned(resize(signed(t424(23 downto 5)), 23));
+  t360 <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t824)), 23));
+  t361 <= cordic_s05_x + unsigned(resize(signed(t425(23 downto 6)), 23));
+  t362 <= cordic_s05_y + unsigned(resize(signed(t426(23 downto 6)), 23));
+  t363 <= cordic_s05_z + unsigned'("00000000000100000000000");
+  t364 <= cordic_s06_x + unsigned(resize(signed(t427(23 downto 7)), 23));
+  t365 <= cordic_s06_y + unsigned(resize(signed(t428(23 downto 7)), 23));
+  t366 <= cordic_s06_z + unsigned'("00000000000010000000000");
+  t367 <= cordic_s07_x + unsigned(resize(signed(t429(23 downto 8)), 23));
+  t368 <= cordic_s07_y + unsigned(resize(signed(t430(23 downto 8)), 23));
+  t369 <= cordic_s07_z + unsigned'("00000000000001000000000");
+  t370 <= cordic_s08_x + unsigned(resize(signed(t431(23 downto 9)), 23));
+  t371 <= cordic_s08_y + unsigned(resize(signed(t432(23 downto 9)), 23));
+  t372 <= cordic_s08_z + unsigned'("00000000000000100000000");
+  t373 <= cordic_s09_x + unsigned(resize(signed(t433(23 downto 10)), 23));
+  t374 <= cordic_s09_y + unsigned(resize(signed(t434(23 downto 10)), 23));
+  t375 <= cordic_s09_z + unsigned'("00000000000000010000000");
+  t376 <= cordic_s10_x + unsigned(resize(signed(t435(23 downto 11)), 23));
+  t377 <= cordic_s10_y + unsigned(resize(signed(t436(23 downto 11)), 23));
+  t378 <= cordic_s10_z + unsigned'("00000000000000001000000");
+  t379 <= cordic_s11_x + unsigned(resize(signed(t437(23 downto 12)), 23));
+  t380 <= cordic_s11_y + unsigned(resize(signed(t438(23 downto 12)), 23));
+  t381 <= cordic_s11_z + unsigned'("00000000000000000100000");
+  t382 <= cordic_s12_x + unsigned(resize(signed(t439(23 downto 13)), 23));
+  t383 <= cordic_s12_y + unsigned(resize(signed(t440(23 downto 13)), 23));
+  t384 <= cordic_s12_z + unsigned'("00000000000000000010000");
+  t385 <= cordic_s13_x + t881;
+  t386 <= cordic_s13_y + t882;
+  t387 <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t852)), 23));
+  t388 <= cordic_s14_x + t883;
+  t389 <= cordic_s14_y + t884;
+  t390 <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t856)), 23));
+  t391 <= cordic_s15_x + t885;
+  t392 <= cordic_s15_y + t886;
+  t393 <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t860)), 23));
+  t394 <= cordic_s16_x + t887;
+  t395 <= cordic_s16_y + t888;
+  t396 <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t864)), 23));
+  t397 <= cordic_s17_x + t889;
+  t398 <= cordic_s17_y + t890;
+  t399 <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  t400 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t365 <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
-  t366 <= resize(t530, 2) + resize(t531, 2);
-  t367 <= resize(unsigned'("0" & t366), 4) + resize(t532, 4);
-  t368 <= t367 + resize(t533, 4);
-  t369 <= t368 + resize(t534, 4);
-  t370 <= t369 + resize(t535, 4);
-  t371 <= t370 + resize(t536, 4);
-  t372 <= t371 + resize(t537, 4);
-  t373 <= t372 + resize(t538, 4);
-  t374 <= t373 + resize(t539, 4);
-  t375 <= t374 + resize(t540, 4);
-  t376 <= t375 + resize(t541, 4);
-  t377 <= t376 + resize(t542, 4);
-  t378 <= resize(t512, 2) + resize(t513, 2);
-  t379 <= resize(unsigned'("0" & t378), 4) + resize(t514, 4);
-  t380 <= t379 + resize(t515, 4);
-  t381 <= t380 + resize(t516, 4);
-  t382 <= t381 + resize(t517, 4);
-  t383 <= t382 + resize(t518, 4);
-  t384 <= t383 + resize(t519, 4);
-  t385 <= resize(t544, 2) + resize(t545, 2);
-  t386 <= resize(unsigned'("0" & t385), 4) + resize(t546, 4);
-  t387 <= t386 + resize(t547, 4);
-  t388 <= t387 + resize(t548, 4);
-  t389 <= t388 + resize(t549, 4);
-  t390 <= t389 + resize(t550, 4);
-  t391 <= t390 + resize(t551, 4);
-  t392 <= t391 + resize(t552, 4);
-  t393 <= t392 + resize(t553, 4);
-  t394 <= t393 + resize(t554, 4);
-  t395 <= t394 + resize(t555, 4);
-  t396 <= t395 + resize(t556, 4);
-  t397 <= t396 + resize(t557, 4);
-  t398 <= resize(cordic_scl_kc, 5) + unsigned'("00101");
-  t399 <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
-  t400 <= resize(cordic_scl_kh, 5) + unsigned'("00101");
-  t401 <= cordic_pre_z + unsigned(resize(signed(unsigned'("0" & t641)), 23));
-  t402 <= resize(cordic_scl_j, 5) + resize(cordic_scl_kh, 5);
-  t403 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t404 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t405 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t406 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t407 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t408 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t409 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t410 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t411 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t412 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t413 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t414 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t415 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t416 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t417 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  t418 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  t419 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  t420 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  t421 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  t422 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  t423 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  t424 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  t425 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  t426 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  t427 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  t428 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  t429 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  t430 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  t431 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  t432 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  t433 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  t434 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  t435 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  t436 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  t437 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t438 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t439 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t440 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t441 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t442 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t443 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t444 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t445 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t446 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t447 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t448 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t449 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t450 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t451 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t452 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t453 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t454 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t455 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t456 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t457 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t458 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t459 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t460 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t461 <= unsigned'("010001") + resize(cordic_mul_e, 6);
-  t462 <= unsigned'("010000") + resize(cordic_mul_e, 6);
-  t463 <= unsigned(resize(signed(t736), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t464 <= unsigned(resize(signed(t737), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t465 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t466 <= cordic_s17_mode and t613;
-  t467 <= cordic_mul_vld and t621;
-  t468 <= t521 and t522;
-  t469 <= cordic_pre_ori and t615;
-  t470 <= t469 and t616;
-  t471 <= cordic_pre_ori and cordic_pre_mode;
-  t472 <= t471 and t616;
-  t473 <= t626 and t617;
-  t474 <= t628 and t617;
-  t475 <= t630 and t617;
-  t476 <= t632 and t618;
-  t477 <= t634 and cordic_mul_ori;
-  t478 <= "1" when signed(unsigned'("0" &
+  t401 <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
+  t402 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
+  t403 <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
+  t404 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
+  t405 <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t643)), 23));
+  t406 <= resize(cordic_msr_j, 5) + resize(cordic_msr_kh, 5);
+  t407 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
+  t408 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
+  t409 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
+  t410 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
+  t411 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
+  t412 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
+  t413 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
+  t414 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
+  t415 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
+  t416 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
+  t417 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
+  t418 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
+  t419 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
+  t420 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
+  t421 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
+  t422 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
+  t423 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
+  t424 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
+  t425 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
+  t426 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
+  t427 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
+  t428 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
+  t429 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
+  t430 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
+  t431 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
+  t432 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
+  t433 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
+  t434 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
+  t435 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
+  t436 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
+  t437 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
+  t438 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
+  t439 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
+  t440 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
+  t441 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
+  t442 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
+  t443 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
+  t444 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
+  t445 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
+  t446 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
+  t447 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
+  t448 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
+  t449 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
+  t450 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
+  t451 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
+  t452 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
+  t453 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
+  t454 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
+  t455 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
+  t456 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
+  t457 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
+  t458 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
+  t459 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  t460 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t461 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t462 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
+  t463 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t464 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t465 <= unsigned'("010001") + resize(cordic_s18_e, 6);
+  t466 <= unsigned'("010000") + resize(cordic_s18_e, 6);
+  t467 <= unsigned(resize(signed(t738), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t468 <= unsigned(resize(signed(t739), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t469 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t470 <= cordic_s17_mode and t617;
+  t471 <= cordic_mul_vld and t625;
+  t472 <= t525 and t526;
+  t473 <= cordic_msr_ori and t619;
+  t474 <= t473 and t620;
+  t475 <= cordic_msr_ori and cordic_msr_mode;
+  t476 <= t475 and t620;
+  t477 <= t630 and t621;
+  t478 <= t631 and t621;
+  t479 <= t633 and t621;
+  t480 <= t636 and t622;
+  t481 <= t638 and cordic_mul_ori;
+  t482 <= "1" when signed(unsigned'("0" &
         cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else "0";
-  t479 <= "1" when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else "0";
-  t480 <= "1" when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t481 <= "1" when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t482 <= "1" when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t483 <= "1" when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t484 <= "1" when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t485 <= "1" when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t486 <= "1" when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t487 <= "1" when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t488 <= "1" when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t489 <= "1" when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t490 <= "1" when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t491 <= "1" when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t492 <= "1" when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t493 <= "1" when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t494 <= "1" when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t495 <= "1" when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t496 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t497 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t498 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t499 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000100")) else "0";
-  t500 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
-  t501 <= "1" when signed(unsigned'(cordic_in_z &
+  t483 <= "1" when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else "0";
+  t484 <= "1" when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t485 <= "1" when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t486 <= "1" when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t487 <= "1" when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t488 <= "1" when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t489 <= "1" when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t490 <= "1" when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t491 <= "1" when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t492 <= "1" when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t493 <= "1" when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t494 <= "1" when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t495 <= "1" when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t496 <= "1" when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t497 <= "1" when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t498 <= "1" when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t499 <= "1" when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t500 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t501 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t502 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t503 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000100")) else "0";
+  t504 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
+  t505 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else "0";
-  t502 <= "1" when signed(t455(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t503 <= "1" when signed(t456(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t504 <= "1" when signed(t459(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t505 <= "1" when signed(t460(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t506 <= "1" when signed(t457(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t507 <= "1" when signed(t458(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t508 <= "1" when signed(t464(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t509 <= "1" when signed(t465(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
-  t510 <= "1" when signed(t463(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t511 <= "1" when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else "0";
-  t512 <= "1" when unsigned'(cordic_scl_a & "00") <= resize(cordic_scl_b, 19) else "0";
-  t513 <= "1" when unsigned'(cordic_scl_a & "0000") <= resize(cordic_scl_b, 21) else "0";
-  t514 <= "1" when unsigned'(cordic_scl_a & "000000") <= resize(cordic_scl_b, 23) else "0";
-  t515 <= "1" when unsigned'(cordic_scl_a & "00000000") <= resize(cordic_scl_b, 25) else "0";
-  t516 <= "1" when unsigned'(cordic_scl_a & "0000000000") <= resize(cordic_scl_b, 27) else "0";
-  t517 <= "1" when unsigned'(cordic_scl_a & "000000000000") <= resize(cordic_scl_b, 29) else "0";
-  t518 <= "1" when unsigned'(cordic_scl_a & "00000000000000") <= resize(cordic_scl_b, 31) else "0";
-  t519 <= "1" when unsigned'(cordic_scl_a &
-        "0000000000000000") <= resize(cordic_scl_b, 33) else "0";
-  t520 <= "1" when unsigned'(cordic_scl_a &
-        "000000000000000000") <= resize(cordic_scl_b, 35) else "0";
-  t521 <= "1" when cordic_in_x = 0 else "0";
-  t522 <= "1" when cordic_in_y = 0 else "0";
-  t523 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
-  t524 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111100")) else "0";
-  t525 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
-  t526 <= "1" when signed(unsigned'(cordic_in_z &
+  t506 <= "1" when signed(t459(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t507 <= "1" when signed(t460(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t508 <= "1" when signed(t463(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t509 <= "1" when signed(t464(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t510 <= "1" when signed(t461(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t511 <= "1" when signed(t462(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t512 <= "1" when signed(t468(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t513 <= "1" when signed(t469(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
+  t514 <= "1" when signed(t467(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t515 <= "1" when unsigned'(cordic_msr_a & "00") <= resize(cordic_msr_b, 19) else "0";
+  t516 <= "1" when unsigned'(cordic_msr_a & "0000") <= resize(cordic_msr_b, 21) else "0";
+  t517 <= "1" when unsigned'(cordic_msr_a & "000000") <= resize(cordic_msr_b, 23) else "0";
+  t518 <= "1" when unsigned'(cordic_msr_a & "00000000") <= resize(cordic_msr_b, 25) else "0";
+  t519 <= "1" when unsigned'(cordic_msr_a & "0000000000") <= resize(cordic_msr_b, 27) else "0";
+  t520 <= "1" when unsigned'(cordic_msr_a & "000000000000") <= resize(cordic_msr_b, 29) else "0";
+  t521 <= "1" when unsigned'(cordic_msr_a & "00000000000000") <= resize(cordic_msr_b, 31) else "0";
+  t522 <= "1" when unsigned'(cordic_msr_a &
+        "0000000000000000") <= resize(cordic_msr_b, 33) else "0";
+  t523 <= "1" when unsigned'(cordic_msr_a &
+        "000000000000000000") <= resize(cordic_msr_b, 35) else "0";
+  t524 <= "1" when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else "0";
+  t525 <= "1" when cordic_in_x = 0 else "0";
+  t526 <= "1" when cordic_in_y = 0 else "0";
+  t527 <= "1" when cordic_msr_mag < unsigned'("00100000000000000") else "0";
+  t528 <= "1" when cordic_msr_mag < unsigned'("00010000000000000") else "0";
+  t529 <= "1" when cordic_msr_mag < unsigned'("00001000000000000") else "0";
+  t530 <= "1" when cordic_msr_mag < unsigned'("00000100000000000") else "0";
+  t531 <= "1" when cordic_msr_mag < unsigned'("00000010000000000") else "0";
+  t532 <= "1" when cordic_msr_mag < unsigned'("00000001000000000") else "0";
+  t533 <= "1" when cordic_msr_mag < unsigned'("00000000100000000") else "0";
+  t534 <= "1" when cordic_msr_mag < unsigned'("00000000010000000") else "0";
+  t535 <= "1" when cordic_msr_mag < unsigned'("00000000001000000") else "0";
+  t536 <= "1" when cordic_msr_mag < unsigned'("00000000000100000") else "0";
+  t537 <= "1" when cordic_msr_mag < unsigned'("00000000000010000") else "0";
+  t538 <= "1" when cordic_msr_mag < unsigned'("00000000000001000") else "0";
+  t539 <= "1" when cordic_msr_mag < unsigned'("00000000000000100") else "0";
+  t540 <= "1" when cordic_msr_mag < unsigned'("00000000000000010") else "0";
+  t541 <= "1" when cordic_msr_b < unsigned'("01000000000000000") else "0";
+  t542 <= "1" when cordic_msr_b < unsigned'("00100000000000000") else "0";
+  t543 <= "1" when cordic_msr_b < unsigned'("00010000000000000") else "0";
+  t544 <= "1" when cordic_msr_b < unsigned'("00001000000000000") else "0";
+  t545 <= "1" when cordic_msr_b < unsigned'("00000100000000000") else "0";
+  t546 <= "1" when cordic_msr_b < unsigned'("00000010000000000") else "0";
+  t547 <= "1" when cordic_msr_b < unsigned'("00000001000000000") else "0";
+  t548 <= "1" when cordic_msr_b < unsigned'("00000000100000000") else "0";
+  t549 <= "1" when cordic_msr_b < unsigned'("00000000010000000") else "0";
+  t550 <= "1" when cordic_msr_b < unsigned'("00000000001000000") else "0";
+  t551 <= "1" when cordic_msr_b < unsigned'("00000000000100000") else "0";
+  t552 <= "1" when cordic_msr_b < unsigned'("00000000000010000") else "0";
+  t553 <= "1" when cordic_msr_b < unsigned'("00000000000001000") else "0";
+  t554 <= "1" when cordic_msr_b < unsigned'("00000000000000100") else "0";
+  t555 <= "1" when cordic_msr_b < unsigned'("00000000000000010") else "0";
+  t556 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
+  t557 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111100")) else "0";
+  t558 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
+  t559 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else "0";
-  t527 <= "1" when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else "0";
-  t528 <= "1" when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
-  t529 <= "1" when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t530 <= "1" when cordic_scl_mag < unsigned'("00100000000000000") else "0";
-  t531 <= "1" when cordic_scl_mag < unsigned'("00010000000000000") else "0";
-  t532 <= "1" when cordic_scl_mag < unsigned'("00001000000000000") else "0";
-  t533 <= "1" when cordic_scl_mag < unsigned'("00000100000000000") else "0";
-  t534 <= "1" when cordic_scl_mag < unsigned'("00000010000000000") else "0";
-  t535 <= "1" when cordic_scl_mag < unsigned'("00000001000000000") else "0";
-  t536 <= "1" when cordic_scl_mag < unsigned'("00000000100000000") else "0";
-  t537 <= "1" when cordic_scl_mag < unsigned'("00000000010000000") else "0";
-  t538 <= "1" when cordic_scl_mag < unsigned'("00000000001000000") else "0";
-  t539 <= "1" when cordic_scl_mag < unsigned'("00000000000100000") else "0";
-  t540 <= "1" when cordic_scl_mag < unsigned'("00000000000010000") else "0";
-  t541 <= "1" when cordic_scl_mag < unsigned'("00000000000001000") else "0";
-  t542 <= "1" when cordic_scl_mag < unsigned'("00000000000000100") else "0";
-  t543 <= "1" when cordic_scl_mag < unsigned'("00000000000000010") else "0";
-  t544 <= "1" when cordic_scl_b < unsigned'("01000000000000000") else "0";
-  t545 <= "1" when cordic_scl_b < unsigned'("00100000000000000") else "0";
-  t546 <= "1" when cordic_scl_b < unsigned'("00010000000000000") else "0";
-  t547 <= "1" when cordic_scl_b < unsigned'("00001000000000000") else "0";
-  t548 <= "1" when cordic_scl_b < unsigned'("00000100000000000") else "0";
-  t549 <= "1" when cordic_scl_b < unsigned'("00000010000000000") else "0";
-  t550 <= "1" when cordic_scl_b < unsigned'("00000001000000000") else "0";
-  t551 <= "1" when cordic_scl_b < unsigned'("00000000100000000") else "0";
-  t552 <= "1" when cordic_scl_b < unsigned'("00000000010000000") else "0";
-  t553 <= "1" when cordic_scl_b < unsigned'("00000000001000000") else "0";
-  t554 <= "1" when cordic_scl_b < unsigned'("00000000000100000") else "0";
-  t555 <= "1" when cordic_scl_b < unsigned'("00000000000010000") else "0";
-  t556 <= "1" when cordic_scl_b < unsigned'("00000000000001000") else "0";
-  t557 <= "1" when cordic_scl_b < unsigned'("00000000000000100") else "0";
-  t558 <= "1" when cordic_scl_b < unsigned'("00000000000000010") else "0";
-  t559 <= "1" when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t560 <= "1" when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t561 <= "1" when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t562 <= "1" when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t563 <= "1" when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t564 <= "1" when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t565 <= "1" when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t566 <= "1" when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t567 <= "1" when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t568 <= "1" when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t569 <= "1" when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t570 <= "1" when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t571 <= "1" when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t572 <= "1" when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t573 <= "1" when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t574 <= "1" when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t575 <= "1" when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t576 <= "1" when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t577 <= "1" when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t578 <= "1" when signed(t455(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t579 <= "1" when signed(t456(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t580 <= "1" when signed(t459(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t581 <= "1" when signed(t460(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t582 <= "1" when signed(t457(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t583 <= "1" when signed(t458(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t584 <= "1" when signed(t464(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t585 <= "1" when signed(t465(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
-  t586 <= "1" when signed(t463(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t587 <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t637)));
-  t588 <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t637)));
-  t589 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
-  t590 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y & "00000")), 23));
-  t591 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x & "00000")), 23));
-  t592 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
-  t593 <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
-  t594 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
-  t595 <= not cordic_scl_mode;
-  t596 <= not cordic_s00_mode;
-  t597 <= not cordic_s01_mode;
-  t598 <= not cordic_s02_mode;
-  t599 <= not cordic_s03_mode;
-  t600 <= not cordic_s04_mode;
-  t601 <= not cordic_s05_mode;
-  t602 <= not cordic_s06_mode;
-  t603 <= not cordic_s07_mode;
-  t604 <= not cordic_s08_mode;
-  t605 <= not cordic_s09_mode;
-  t606 <= not cordic_s10_mode;
-  t607 <= not cordic_s11_mode;
-  t608 <= not cordic_s12_mode;
-  t609 <= not cordic_s13_mode;
-  t610 <= not cordic_s14_mode;
-  t611 <= not cordic_s15_mode;
-  t612 <= not cordic_s16_mode;
-  t613 <= not cordic_s17_err;
-  t614 <= not cordic_s17_mode;
-  t615 <= not cordic_pre_mode;
-  t616 <= not cordic_pre_err;
-  t617 <= not cordic_s18_ori;
-  t618 <= not cordic_mul_ori;
-  t619 <= cordic_s18_err or cordic_norm_ovx;
-  t620 <= t619 or cordic_norm_ovy;
-  t621 <= cordic_mul_err or cordic_norm_sat;
-  t622 <= t499 or t524;
-  t623 <= t500 or t525;
-  t624 <= t511 or t478;
-  t625 <= t502 or t578;
-  t626 <= t503 or t579;
-  t627 <= t506 or t582;
-  t628 <= t507 or t583;
-  t629 <= t504 or t580;
-  t630 <= t505 or t581;
-  t631 <= t510 or t586;
+  t560 <= "1" when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else "0";
+  t561 <= "1" when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
+  t562 <= "1" when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t563 <= "1" when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t564 <= "1" when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t565 <= "1" when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t566 <= "1" when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t567 <= "1" when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t568 <= "1" when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t569 <= "1" when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t570 <= "1" when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t571 <= "1" when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t572 <= "1" when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t573 <= "1" when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t574 <= "1" when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t575 <= "1" when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t576 <= "1" when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t577 <= "1" when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t578 <= "1" when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t579 <= "1" when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t580 <= "1" when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t581 <= "1" when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t582 <= "1" when signed(t459(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t583 <= "1" when signed(t460(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t584 <= "1" when signed(t463(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t585 <= "1" when signed(t464(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t586 <= "1" when signed(t461(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t587 <= "1" when signed(t462(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t588 <= "1" when signed(t468(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t589 <= "1" when signed(t469(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
+  t590 <= "1" when signed(t467(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t591 <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t642)));
+  t592 <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t642)));
+  t593 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
+  t594 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y & "00000")), 23));
+  t595 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x & "00000")), 23));
+  t596 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
+  t597 <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
+  t598 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
+  t599 <= not cordic_scl_mode;
+  t600 <= not cordic_s00_mode;
+  t601 <= not cordic_s01_mode;
+  t602 <= not cordic_s02_mode;
+  t603 <= not cordic_s03_mode;
+  t604 <= not cordic_s04_mode;
+  t605 <= not cordic_s05_mode;
+  t606 <= not cordic_s06_mode;
+  t607 <= not cordic_s07_mode;
+  t608 <= not cordic_s08_mode;
+  t609 <= not cordic_s09_mode;
+  t610 <= not cordic_s10_mode;
+  t611 <= not cordic_s11_mode;
+  t612 <= not cordic_s12_mode;
+  t613 <= not cordic_s13_mode;
+  t614 <= not cordic_s14_mode;
+  t615 <= not cordic_s15_mode;
+  t616 <= not cordic_s16_mode;
+  t617 <= not cordic_s17_err;
+  t618 <= not cordic_s17_mode;
+  t619 <= not cordic_msr_mode;
+  t620 <= not cordic_msr_err;
+  t621 <= not cordic_s18_ori;
+  t622 <= not cordic_mul_ori;
+  t623 <= cordic_s18_err or cordic_norm_ovx;
+  t624 <= t623 or cordic_norm_ovy;
+  t625 <= cordic_mul_err or cordic_norm_sat;
+  t626 <= t503 or t557;
+  t627 <= t504 or t558;
+  t628 <= t524 or t482;
+  t629 <= t506 or t582;
+  t630 <= t507 or t583;
+  t631 <= t511 or t587;
   t632 <= t508 or t584;
-  t633 <= t631 or t476;
-  t634 <= t509 or t585;
-  t635 <= "1" when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else "0";
-  t636 <= "1" when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else "0";
-  t637 <= unsigned'("0100011111") when t109(0) = '1' else unsigned'("1011101010");
-  t638 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else "0";
-  t639 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else "0";
-  t640 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else "0";
-  t641 <= unsigned'("11000111101000000110") when t642(0) = '1' else
-      unsigned'("10110001011100100001") when t643(0) = '1' else
-      unsigned'("10011011010000111101") when t644(0) = '1' else
-      unsigned'("10000101000101011001") when t645(0) = '1' else
-      unsigned'("01101110111001110101") when t646(0) = '1' else
-      unsigned'("01011000101110010001") when t647(0) = '1' else
-      unsigned'("01000010100010101101") when t648(0) = '1' else
-      unsigned'("00101100010111001000") when t649(0) = '1' else
-      unsigned'("00010110001011100100") when t650(0) = '1' else
+  t633 <= t509 or t585;
+  t634 <= t510 or t586;
+  t635 <= t514 or t590;
+  t636 <= t512 or t588;
+  t637 <= t635 or t480;
+  t638 <= t513 or t589;
+  t639 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else "0";
+  t640 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else "0";
+  t641 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else "0";
+  t642 <= unsigned'("0100011111") when t109(0) = '1' else unsigned'("1011101010");
+  t643 <= unsigned'("11000111101000000110") when t644(0) = '1' else
+      unsigned'("10110001011100100001") when t645(0) = '1' else
+      unsigned'("10011011010000111101") when t646(0) = '1' else
+      unsigned'("10000101000101011001") when t647(0) = '1' else
+      unsigned'("01101110111001110101") when t648(0) = '1' else
+      unsigned'("01011000101110010001") when t649(0) = '1' else
+      unsigned'("01000010100010101101") when t650(0) = '1' else
+      unsigned'("00101100010111001000") when t651(0) = '1' else
+      unsigned'("00010110001011100100") when t652(0) = '1' else
       unsigned'("00000000000000000000");
-  t642 <= "1" when cordic_scl_j = unsigned'("1001") else "0";
-  t643 <= "1" when cordic_scl_j = unsigned'("1000") else "0";
-  t644 <= "1" when cordic_scl_j = unsigned'("0111") else "0";
-  t645 <= "1" when cordic_scl_j = unsigned'("0110") else "0";
-  t646 <= "1" when cordic_scl_j = unsigned'("0101") else "0";
-  t647 <= "1" when cordic_scl_j = unsigned'("0100") else "0";
-  t648 <= "1" when cordic_scl_j = unsigned'("0011") else "0";
-  t649 <= "1" when cordic_scl_j = unsigned'("0010") else "0";
-  t650 <= "1" when cordic_scl_j = unsigned'("0001") else "0";
-  t651 <= cordic_scl_kc when t470(0) = '1' else unsigned'("0000");
-  t652 <= t870 when t472(0) = '1' else cordic_pre_z;
-  t653 <= t735 when t472(0) = '1' else t654;
-  t654 <= t733 when t470(0) = '1' else cordic_pre_y;
-  t655 <= t734 when t472(0) = '1' else t656;
-  t656 <= t732 when t470(0) = '1' else cordic_pre_x;
-  t657 <= unsigned'(t364(21) & t364) when t479(0) = '1' else unsigned'(t795(21) & t795);
-  t658 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else "0";
-  t659 <= t657 when t527(0) = '1' else unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
+  t644 <= "1" when cordic_msr_j = unsigned'("1001") else "0";
+  t645 <= "1" when cordic_msr_j = unsigned'("1000") else "0";
+  t646 <= "1" when cordic_msr_j = unsigned'("0111") else "0";
+  t647 <= "1" when cordic_msr_j = unsigned'("0110") else "0";
+  t648 <= "1" when cordic_msr_j = unsigned'("0101") else "0";
+  t649 <= "1" when cordic_msr_j = unsigned'("0100") else "0";
+  t650 <= "1" when cordic_msr_j = unsigned'("0011") else "0";
+  t651 <= "1" when cordic_msr_j = unsigned'("0010") else "0";
+  t652 <= "1" when cordic_msr_j = unsigned'("0001") else "0";
+  t653 <= cordic_msr_kc when t474(0) = '1' else unsigned'("0000");
+  t654 <= t872 when t476(0) = '1' else cordic_msr_z;
+  t655 <= t737 when t476(0) = '1' else t656;
+  t656 <= t735 when t474(0) = '1' else cordic_msr_y;
+  t657 <= t736 when t476(0) = '1' else t658;
+  t658 <= t734 when t474(0) = '1' else cordic_msr_x;
+  t659 <= unsigned'(t400(21) & t400) when t483(0) = '1' else unsigned'(t797(21) & t797);
+  t660 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else "0";
+  t661 <= t659 when t560(0) = '1' else unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
         "00000");
-  t660 <= unsigned'(t364(21) & t364) when t526(0) = '1' else unsigned'(cordic_in_z(15) &
+  t662 <= unsigned'(t400(21) & t400) when t559(0) = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  t661 <= unsigned'(t795(21) & t795) when t501(0) = '1' else t660;
-  t662 <= t659 when t658(0) = '1' else
+  t663 <= unsigned'(t797(21) & t797) when t505(0) = '1' else t662;
+  t664 <= t661 when t660(0) = '1' else
       unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z & "00000") when t110(0) = '1' else
-      t661;
-  t663 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else "0";
-  t664 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else "0";
-  t665 <= unsigned'(t592(16) & t592(16) & t592(16) & t592(16) & t592(16) & t592(16) &
-        t592) when t479(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+      t663;
+  t665 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else "0";
+  t666 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else "0";
+  t667 <= unsigned'(t596(16) & t596(16) & t596(16) & t596(16) & t596(16) & t596(16) &
+        t596) when t483(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t666 <= t665 when t527(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+  t668 <= t667 when t560(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y);
-  t667 <= t591 when t526(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
+  t669 <= t595 when t559(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
         "00000");
-  t668 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000") when t501(0) = '1' else t667;
-  t669 <= unsigned'(t796(16) & t796(16) & t796(16) & t796(16) & t796(16) & t796(16) &
-        t796) when t663(0) = '1' else
-      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t664(0) = '1' else
-      t666 when t658(0) = '1' else
-      t668;
-  t670 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+  t670 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+        "00000") when t505(0) = '1' else t669;
+  t671 <= unsigned'(t798(16) & t798(16) & t798(16) & t798(16) & t798(16) & t798(16) &
+        t798) when t665(0) = '1' else
+      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t666(0) = '1' else
+      t668 when t660(0) = '1' else
+      t670;
+  t672 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y) when t479(0) = '1' else unsigned'(t589(16) & t589(16) & t589(16) & t589(16) &
-        t589(16) & t589(16) & t589);
-  t671 <= t670 when t527(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+        cordic_in_y) when t483(0) = '1' else unsigned'(t593(16) & t593(16) & t593(16) & t593(16) &
+        t593(16) & t593(16) & t593);
+  t673 <= t672 when t560(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t672 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000") when t526(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+  t674 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
+        "00000") when t559(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
         "00000");
-  t673 <= t590 when t501(0) = '1' else t672;
-  t674 <= unsigned'(t365(16) & t365(16) & t365(16) & t365(16) & t365(16) & t365(16) &
-        t365) when t663(0) = '1' else
-      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t664(0) = '1' else
-      t671 when t658(0) = '1' else
-      t673;
-  t675 <= t866 when t466(0) = '1' else cordic_s17_z;
-  t676 <= t865 when t466(0) = '1' else cordic_s17_y;
-  t677 <= t864 when t466(0) = '1' else cordic_s17_x;
-  t678 <= cordic_s16_z when cordic_s16_err(0) = '1' else t863;
-  t679 <= cordic_s16_y when cordic_s16_err(0) = '1' else t861;
-  t680 <= cordic_s16_x when cordic_s16_err(0) = '1' else t860;
-  t681 <= cordic_s15_z when cordic_s15_err(0) = '1' else t859;
-  t682 <= cordic_s15_y when cordic_s15_err(0) = '1' else t857;
-  t683 <= cordic_s15_x when cordic_s15_err(0) = '1' else t856;
-  t684 <= cordic_s14_z when cordic_s14_err(0) = '1' else t855;
-  t685 <= cordic_s14_y when cordic_s14_err(0) = '1' else t853;
-  t686 <= cordic_s14_x when cordic_s14_err(0) = '1' else t852;
-  t687 <= cordic_s13_z when cordic_s13_err(0) = '1' else t851;
-  t688 <= cordic_s13_y when cordic_s13_err(0) = '1' else t849;
-  t689 <= cordic_s13_x when cordic_s13_err(0) = '1' else t848;
-  t690 <= cordic_s12_z when cordic_s12_err(0) = '1' else t847;
-  t691 <= cordic_s12_y when cordic_s12_err(0) = '1' else t846;
-  t692 <= cordic_s12_x when cordic_s12_err(0) = '1' else t845;
-  t693 <= cordic_s11_z when cordic_s11_err(0) = '1' else t844;
-  t694 <= cordic_s11_y when cordic_s11_err(0) = '1' else t843;
-  t695 <= cordic_s11_x when cordic_s11_err(0) = '1' else t842;
-  t696 <= cordic_s10_z when cordic_s10_err(0) = '1' else t841;
-  t697 <= cordic_s10_y when cordic_s10_err(0) = '1' else t840;
-  t698 <= cordic_s10_x when cordic_s10_err(0) = '1' else t839;
-  t699 <= cordic_s09_z when cordic_s09_err(0) = '1' else t838;
-  t700 <= cordic_s09_y when cordic_s09_err(0) = '1' else t837;
-  t701 <= cordic_s09_x when cordic_s09_err(0) = '1' else t836;
-  t702 <= cordic_s08_z when cordic_s08_err(0) = '1' else t835;
-  t703 <= cordic_s08_y when cordic_s08_err(0) = '1' else t834;
-  t704 <= cordic_s08_x when cordic_s08_err(0) = '1' else t833;
-  t705 <= cordic_s07_z when cordic_s07_err(0) = '1' else t832;
-  t706 <= cordic_s07_y when cordic_s07_err(0) = '1' else t831;
-  t707 <= cordic_s07_x when cordic_s07_err(0) = '1' else t830;
-  t708 <= cordic_s06_z when cordic_s06_err(0) = '1' else t829;
-  t709 <= cordic_s06_y when cordic_s06_err(0) = '1' else t828;
-  t710 <= cordic_s06_x when cordic_s06_err(0) = '1' else t827;
-  t711 <= cordic_s05_z when cordic_s05_err(0) = '1' else t826;
-  t712 <= cordic_s05_y when cordic_s05_err(0) = '1' else t825;
-  t713 <= cordic_s05_x when cordic_s05_err(0) = '1' else t824;
-  t714 <= cordic_s04_z when cordic_s04_err(0) = '1' else t823;
-  t715 <= cordic_s04_y when cordic_s04_err(0) = '1' else t821;
-  t716 <= cordic_s04_x when cordic_s04_err(0) = '1' else t820;
-  t717 <= cordic_s03_z when cordic_s03_err(0) = '1' else t819;
-  t718 <= cordic_s03_y when cordic_s03_err(0) = '1' else t817;
-  t719 <= cordic_s03_x when cordic_s03_err(0) = '1' else t816;
-  t720 <= cordic_s02_z when cordic_s02_err(0) = '1' else t815;
-  t721 <= cordic_s02_y when cordic_s02_err(0) = '1' else t813;
-  t722 <= cordic_s02_x when cordic_s02_err(0) = '1' else t812;
-  t723 <= cordic_s01_z when cordic_s01_err(0) = '1' else t811;
-  t724 <= cordic_s01_y when cordic_s01_err(0) = '1' else t809;
-  t725 <= cordic_s01_x when cordic_s01_err(0) = '1' else t808;
-  t726 <= cordic_s00_z when cordic_s00_err(0) = '1' else t807;
-  t727 <= cordic_s00_y when cordic_s00_err(0) = '1' else t805;
-  t728 <= cordic_s00_x when cordic_s00_err(0) = '1' else t804;
-  t729 <= cordic_scl_z when cordic_scl_err(0) = '1' else t803;
-  t730 <= cordic_scl_y when cordic_scl_err(0) = '1' else t801;
-  t731 <= cordic_scl_x when cordic_scl_err(0) = '1' else t800;
-  t732 <= shift_left(cordic_pre_x, to_integer(t398));
-  t733 <= shift_left(cordic_pre_y, to_integer(t398));
-  t734 <= shift_left(resize(t399, 23), to_integer(t400));
-  t735 <= shift_left(unsigned(resize(signed(t869), 23)), to_integer(t400));
-  t736 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_norm_t1)));
-  t737 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_norm_t1)));
-  t738 <= cordic_scl_x - t871;
-  t739 <= cordic_scl_y - t872;
-  t740 <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t802)), 23));
-  t741 <= cordic_s00_x - t873;
-  t742 <= cordic_s00_y - t874;
-  t743 <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t806)), 23));
-  t744 <= cordic_s01_x - t875;
-  t745 <= cordic_s01_y - t876;
-  t746 <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t810)), 23));
-  t747 <= cordic_s02_x - t877;
-  t748 <= cordic_s02_y - t878;
-  t749 <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t814)), 23));
-  t750 <= cordic_s03_x - unsigned(resize(signed(t417(23 downto 4)), 23));
-  t751 <= cordic_s03_y - unsigned(resize(signed(t418(23 downto 4)), 23));
-  t752 <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t818)), 23));
-  t753 <= cordic_s04_x - unsigned(resize(signed(t419(23 downto 5)), 23));
-  t754 <= cordic_s04_y - unsigned(resize(signed(t420(23 downto 5)), 23));
-  t755 <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t822)), 23));
-  t756 <= cordic_s05_x - unsigned(resize(signed(t421(23 downto 6)), 23));
-  t757 <= cordic_s05_y - unsigned(resize(signed(t422(23 downto 6)), 23));
-  t758 <= cordic_s05_z - unsigned'("00000000000100000000000");
-  t759 <= cordic_s06_x - unsigned(resize(signed(t423(23 downto 7)), 23));
-  t760 <= cordic_s06_y - unsigned(resize(signed(t424(23 downto 7)), 23));
-  t761 <= cordic_s06_z - unsigned'("00000000000010000000000");
-  t762 <= cordic_s07_x - unsigned(resize(signed(t425(23 downto 8)), 23));
-  t763 <= cordic_s07_y - unsigned(resize(signed(t426(23 downto 8)), 23));
-  t764 <= cordic_s07_z - unsigned'("00000000000001000000000");
-  t765 <= cordic_s08_x - unsigned(resize(signed(t427(23 downto 9)), 23));
-  t766 <= cordic_s08_y - unsigned(resize(signed(t428(23 downto 9)), 23));
-  t767 <= cordic_s08_z - unsigned'("00000000000000100000000");
-  t768 <= cordic_s09_x - unsigned(resize(signed(t429(23 downto 10)), 23));
-  t769 <= cordic_s09_y - unsigned(resize(signed(t430(23 downto 10)), 23));
-  t770 <= cordic_s09_z - unsigned'("00000000000000010000000");
-  t771 <= cordic_s10_x - unsigned(resize(signed(t431(23 downto 11)), 23));
-  t772 <= cordic_s10_y - unsigned(resize(signed(t432(23 downto 11)), 23));
-  t773 <= cordic_s10_z - unsigned'("00000000000000001000000");
-  t774 <= cordic_s11_x - unsigned(resize(signed(t433(23 downto 12)), 23));
-  t775 <= cordic_s11_y - unsigned(resize(signed(t434(23 downto 12)), 23));
-  t776 <= cordic_s11_z - unsigned'("00000000000000000100000");
-  t777 <= cordic_s12_x - unsigned(resize(signed(t435(23 downto 13)), 23));
-  t778 <= cordic_s12_y - unsigned(resize(signed(t436(23 downto 13)), 23));
-  t779 <= cordic_s12_z - unsigned'("00000000000000000010000");
-  t780 <= cordic_s13_x - t879;
-  t781 <= cordic_s13_y - t880;
-  t782 <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t850)), 23));
-  t783 <= cordic_s14_x - t881;
-  t784 <= cordic_s14_y - t882;
-  t785 <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t854)), 23));
-  t786 <= cordic_s15_x - t883;
-  t787 <= cordic_s15_y - t884;
-  t788 <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t858)), 23));
-  t789 <= cordic_s16_x - t885;
-  t790 <= cordic_s16_y - t886;
-  t791 <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t862)), 23));
-  t792 <= cordic_s17_x - t887;
-  t793 <= cordic_s17_y - t888;
-  t794 <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t795 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t675 <= t594 when t505(0) = '1' else t674;
+  t676 <= unsigned'(t401(16) & t401(16) & t401(16) & t401(16) & t401(16) & t401(16) &
+        t401) when t665(0) = '1' else
+      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t666(0) = '1' else
+      t673 when t660(0) = '1' else
+      t675;
+  t677 <= t868 when t470(0) = '1' else cordic_s17_z;
+  t678 <= t867 when t470(0) = '1' else cordic_s17_y;
+  t679 <= t866 when t470(0) = '1' else cordic_s17_x;
+  t680 <= cordic_s16_z when cordic_s16_err(0) = '1' else t865;
+  t681 <= cordic_s16_y when cordic_s16_err(0) = '1' else t863;
+  t682 <= cordic_s16_x when cordic_s16_err(0) = '1' else t862;
+  t683 <= cordic_s15_z when cordic_s15_err(0) = '1' else t861;
+  t684 <= cordic_s15_y when cordic_s15_err(0) = '1' else t859;
+  t685 <= cordic_s15_x when cordic_s15_err(0) = '1' else t858;
+  t686 <= cordic_s14_z when cordic_s14_err(0) = '1' else t857;
+  t687 <= cordic_s14_y when cordic_s14_err(0) = '1' else t855;
+  t688 <= cordic_s14_x when cordic_s14_err(0) = '1' else t854;
+  t689 <= cordic_s13_z when cordic_s13_err(0) = '1' else t853;
+  t690 <= cordic_s13_y when cordic_s13_err(0) = '1' else t851;
+  t691 <= cordic_s13_x when cordic_s13_err(0) = '1' else t850;
+  t692 <= cordic_s12_z when cordic_s12_err(0) = '1' else t849;
+  t693 <= cordic_s12_y when cordic_s12_err(0) = '1' else t848;
+  t694 <= cordic_s12_x when cordic_s12_err(0) = '1' else t847;
+  t695 <= cordic_s11_z when cordic_s11_err(0) = '1' else t846;
+  t696 <= cordic_s11_y when cordic_s11_err(0) = '1' else t845;
+  t697 <= cordic_s11_x when cordic_s11_err(0) = '1' else t844;
+  t698 <= cordic_s10_z when cordic_s10_err(0) = '1' else t843;
+  t699 <= cordic_s10_y when cordic_s10_err(0) = '1' else t842;
+  t700 <= cordic_s10_x when cordic_s10_err(0) = '1' else t841;
+  t701 <= cordic_s09_z when cordic_s09_err(0) = '1' else t840;
+  t702 <= cordic_s09_y when cordic_s09_err(0) = '1' else t839;
+  t703 <= cordic_s09_x when cordic_s09_err(0) = '1' else t838;
+  t704 <= cordic_s08_z when cordic_s08_err(0) = '1' else t837;
+  t705 <= cordic_s08_y when cordic_s08_err(0) = '1' else t836;
+  t706 <= cordic_s08_x when cordic_s08_err(0) = '1' else t835;
+  t707 <= cordic_s07_z when cordic_s07_err(0) = '1' else t834;
+  t708 <= cordic_s07_y when cordic_s07_err(0) = '1' else t833;
+  t709 <= cordic_s07_x when cordic_s07_err(0) = '1' else t832;
+  t710 <= cordic_s06_z when cordic_s06_err(0) = '1' else t831;
+  t711 <= cordic_s06_y when cordic_s06_err(0) = '1' else t830;
+  t712 <= cordic_s06_x when cordic_s06_err(0) = '1' else t829;
+  t713 <= cordic_s05_z when cordic_s05_err(0) = '1' else t828;
+  t714 <= cordic_s05_y when cordic_s05_err(0) = '1' else t827;
+  t715 <= cordic_s05_x when cordic_s05_err(0) = '1' else t826;
+  t716 <= cordic_s04_z when cordic_s04_err(0) = '1' else t825;
+  t717 <= cordic_s04_y when cordic_s04_err(0) = '1' else t823;
+  t718 <= cordic_s04_x when cordic_s04_err(0) = '1' else t822;
+  t719 <= cordic_s03_z when cordic_s03_err(0) = '1' else t821;
+  t720 <= cordic_s03_y when cordic_s03_err(0) = '1' else t819;
+  t721 <= cordic_s03_x when cordic_s03_err(0) = '1' else t818;
+  t722 <= cordic_s02_z when cordic_s02_err(0) = '1' else t817;
+  t723 <= cordic_s02_y when cordic_s02_err(0) = '1' else t815;
+  t724 <= cordic_s02_x when cordic_s02_err(0) = '1' else t814;
+  t725 <= cordic_s01_z when cordic_s01_err(0) = '1' else t813;
+  t726 <= cordic_s01_y when cordic_s01_err(0) = '1' else t811;
+  t727 <= cordic_s01_x when cordic_s01_err(0) = '1' else t810;
+  t728 <= cordic_s00_z when cordic_s00_err(0) = '1' else t809;
+  t729 <= cordic_s00_y when cordic_s00_err(0) = '1' else t807;
+  t730 <= cordic_s00_x when cordic_s00_err(0) = '1' else t806;
+  t731 <= cordic_scl_z when cordic_scl_err(0) = '1' else t805;
+  t732 <= cordic_scl_y when cordic_scl_err(0) = '1' else t803;
+  t733 <= cordic_scl_x when cordic_scl_err(0) = '1' else t802;
+  t734 <= shift_left(cordic_msr_x, to_integer(t402));
+  t735 <= shift_left(cordic_msr_y, to_integer(t402));
+  t736 <= shift_left(resize(t403, 23), to_integer(t404));
+  t737 <= shift_left(unsigned(resize(signed(t871), 23)), to_integer(t404));
+  t738 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
+  t739 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
+  t740 <= cordic_scl_x - t873;
+  t741 <= cordic_scl_y - t874;
+  t742 <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t804)), 23));
+  t743 <= cordic_s00_x - t875;
+  t744 <= cordic_s00_y - t876;
+  t745 <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t808)), 23));
+  t746 <= cordic_s01_x - t877;
+  t747 <= cordic_s01_y - t878;
+  t748 <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t812)), 23));
+  t749 <= cordic_s02_x - t879;
+  t750 <= cordic_s02_y - t880;
+  t751 <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t816)), 23));
+  t752 <= cordic_s03_x - unsigned(resize(signed(t421(23 downto 4)), 23));
+  t753 <= cordic_s03_y - unsigned(resize(signed(t422(23 downto 4)), 23));
+  t754 <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t820)), 23));
+  t755 <= cordic_s04_x - unsigned(resize(signed(t423(23 downto 5)), 23));
+  t756 <= cordic_s04_y - unsigned(resize(signed(t424(23 downto 5)), 23));
+  t757 <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t824)), 23));
+  t758 <= cordic_s05_x - unsigned(resize(signed(t425(23 downto 6)), 23));
+  t759 <= cordic_s05_y - unsigned(resize(signed(t426(23 downto 6)), 23));
+  t760 <= cordic_s05_z - unsigned'("00000000000100000000000");
+  t761 <= cordic_s06_x - unsigned(resize(signed(t427(23 downto 7)), 23));
+  t762 <= cordic_s06_y - unsigned(resize(signed(t428(23 downto 7)), 23));
+  t763 <= cordic_s06_z - unsigned'("00000000000010000000000");
+  t764 <= cordic_s07_x - unsigned(resize(signed(t429(23 downto 8)), 23));
+  t765 <= cordic_s07_y - unsigned(resize(signed(t430(23 downto 8)), 23));
+  t766 <= cordic_s07_z - unsigned'("00000000000001000000000");
+  t767 <= cordic_s08_x - unsigned(resize(signed(t431(23 downto 9)), 23));
+  t768 <= cordic_s08_y - unsigned(resize(signed(t432(23 downto 9)), 23));
+  t769 <= cordic_s08_z - unsigned'("00000000000000100000000");
+  t770 <= cordic_s09_x - unsigned(resize(signed(t433(23 downto 10)), 23));
+  t771 <= cordic_s09_y - unsigned(resize(signed(t434(23 downto 10)), 23));
+  t772 <= cordic_s09_z - unsigned'("00000000000000010000000");
+  t773 <= cordic_s10_x - unsigned(resize(signed(t435(23 downto 11)), 23));
+  t774 <= cordic_s10_y - unsigned(resize(signed(t436(23 downto 11)), 23));
+  t775 <= cordic_s10_z - unsigned'("00000000000000001000000");
+  t776 <= cordic_s11_x - unsigned(resize(signed(t437(23 downto 12)), 23));
+  t777 <= cordic_s11_y - unsigned(resize(signed(t438(23 downto 12)), 23));
+  t778 <= cordic_s11_z - unsigned'("00000000000000000100000");
+  t779 <= cordic_s12_x - unsigned(resize(signed(t439(23 downto 13)), 23));
+  t780 <= cordic_s12_y - unsigned(resize(signed(t440(23 downto 13)), 23));
+  t781 <= cordic_s12_z - unsigned'("00000000000000000010000");
+  t782 <= cordic_s13_x - t881;
+  t783 <= cordic_s13_y - t882;
+  t784 <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t852)), 23));
+  t785 <= cordic_s14_x - t883;
+  t786 <= cordic_s14_y - t884;
+  t787 <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t856)), 23));
+  t788 <= cordic_s15_x - t885;
+  t789 <= cordic_s15_y - t886;
+  t790 <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t860)), 23));
+  t791 <= cordic_s16_x - t887;
+  t792 <= cordic_s16_y - t888;
+  t793 <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t864)), 23));
+  t794 <= cordic_s17_x - t889;
+  t795 <= cordic_s17_y - t890;
+  t796 <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  t797 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) - unsigned'("0000110010010000111111");
-  t796 <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
-  t797 <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
-  t798 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
-  t799 <= cordic_pre_z - unsigned(resize(signed(unsigned'("0" & t641)), 23));
-  t800 <= t307 when t909(0) = '1' else t738;
-  t801 <= t308 when cordic_s00_pos(0) = '1' else t739;
-  t802 <= unsigned'("0001100100111111") when cordic_scl_mode(0) = '1' else unsigned'("1001001000100000");
-  t803 <= t740 when cordic_s00_pos(0) = '1' else t309;
-  t804 <= t310 when t910(0) = '1' else t741;
-  t805 <= t311 when cordic_s01_pos(0) = '1' else t742;
-  t806 <= unsigned'("000001011000101") when cordic_s00_mode(0) = '1' else unsigned'("110110101100011");
-  t807 <= t743 when cordic_s01_pos(0) = '1' else t312;
-  t808 <= t313 when t911(0) = '1' else t744;
-  t809 <= t314 when cordic_s02_pos(0) = '1' else t745;
-  t810 <= unsigned'("00000001010110") when cordic_s01_mode(0) = '1' else unsigned'("11110101101110");
-  t811 <= t746 when cordic_s02_pos(0) = '1' else t315;
-  t812 <= t316 when t912(0) = '1' else t747;
-  t813 <= t317 when cordic_s03_pos(0) = '1' else t748;
-  t814 <= unsigned'("0000000001011") when cordic_s02_mode(0) = '1' else unsigned'("1111110101011");
-  t815 <= t749 when cordic_s03_pos(0) = '1' else t318;
-  t816 <= t319 when t913(0) = '1' else t750;
-  t817 <= t320 when cordic_s04_pos(0) = '1' else t751;
-  t818 <= unsigned'("10000000001011") when cordic_s03_mode(0) = '1' else unsigned'("01111111110101");
-  t819 <= t752 when cordic_s04_pos(0) = '1' else t321;
-  t820 <= t322 when t914(0) = '1' else t753;
-  t821 <= t323 when cordic_s05_pos(0) = '1' else t754;
-  t822 <= unsigned'("1000000000001") when cordic_s04_mode(0) = '1' else unsigned'("0111111111111");
-  t823 <= t755 when cordic_s05_pos(0) = '1' else t324;
-  t824 <= t325 when t915(0) = '1' else t756;
-  t825 <= t326 when cordic_s06_pos(0) = '1' else t757;
-  t826 <= t758 when cordic_s06_pos(0) = '1' else t327;
-  t827 <= t328 when t916(0) = '1' else t759;
-  t828 <= t329 when cordic_s07_pos(0) = '1' else t760;
-  t829 <= t761 when cordic_s07_pos(0) = '1' else t330;
-  t830 <= t331 when t917(0) = '1' else t762;
-  t831 <= t332 when cordic_s08_pos(0) = '1' else t763;
-  t832 <= t764 when cordic_s08_pos(0) = '1' else t333;
-  t833 <= t334 when t918(0) = '1' else t765;
-  t834 <= t335 when cordic_s09_pos(0) = '1' else t766;
-  t835 <= t767 when cordic_s09_pos(0) = '1' else t336;
-  t836 <= t337 when t919(0) = '1' else t768;
-  t837 <= t338 when cordic_s10_pos(0) = '1' else t769;
-  t838 <= t770 when cordic_s10_pos(0) = '1' else t339;
-  t839 <= t340 when t920(0) = '1' else t771;
-  t840 <= t341 when cordic_s11_pos(0) = '1' else t772;
-  t841 <= t773 when cordic_s11_pos(0) = '1' else t342;
-  t842 <= t343 when t921(0) = '1' else t774;
-  t843 <= t344 when cordic_s12_pos(0) = '1' else t775;
-  t844 <= t776 when cordic_s12_pos(0) = '1' else t345;
-  t845 <= t346 when t922(0) = '1' else t777;
-  t846 <= t347 when cordic_s13_pos(0) = '1' else t778;
-  t847 <= t779 when cordic_s13_pos(0) = '1' else t348;
-  t848 <= t349 when t923(0) = '1' else t780;
-  t849 <= t350 when cordic_s14_pos(0) = '1' else t781;
-  t850 <= unsigned'("10000") when cordic_s13_mode(0) = '1' else unsigned'("01000");
-  t851 <= t782 when cordic_s14_pos(0) = '1' else t351;
-  t852 <= t352 when t924(0) = '1' else t783;
-  t853 <= t353 when cordic_s15_pos(0) = '1' else t784;
-  t854 <= unsigned'("1000") when cordic_s14_mode(0) = '1' else unsigned'("0100");
-  t855 <= t785 when cordic_s15_pos(0) = '1' else t354;
-  t856 <= t355 when t925(0) = '1' else t786;
-  t857 <= t356 when cordic_s16_pos(0) = '1' else t787;
-  t858 <= unsigned'("100") when cordic_s15_mode(0) = '1' else unsigned'("010");
-  t859 <= t788 when cordic_s16_pos(0) = '1' else t357;
-  t860 <= t358 when t926(0) = '1' else t789;
-  t861 <= t359 when cordic_s17_pos(0) = '1' else t790;
-  t862 <= unsigned'("10") when cordic_s16_mode(0) = '1' else unsigned'("01");
-  t863 <= t791 when cordic_s17_pos(0) = '1' else t360;
-  t864 <= t361 when t927(0) = '1' else t792;
-  t865 <= t362 when cordic_s18_pos(0) = '1' else t793;
-  t866 <= t794 when cordic_s18_pos(0) = '1' else t363;
-  t867 <= t593 when t528(0) = '1' else cordic_pre_x(16 downto 0);
-  t868 <= t594 when t529(0) = '1' else cordic_pre_y(16 downto 0);
-  t869 <= t797 when cordic_scl_neg(0) = '1' else t798;
-  t870 <= t799 when cordic_scl_neg(0) = '1' else t401;
-  t871 <= t403(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_y;
-  t872 <= t404(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_x;
-  t873 <= unsigned'(t405(23) &
-        t405(23 downto 2)) when cordic_s00_mode(0) = '1' else t406(23 downto 1);
-  t874 <= unsigned'(t407(23) &
-        t407(23 downto 2)) when cordic_s00_mode(0) = '1' else t408(23 downto 1);
-  t875 <= unsigned'(t409(23) & t409(23) &
-        t409(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t410(23) &
-        t410(23 downto 2));
-  t876 <= unsigned'(t411(23) & t411(23) &
-        t411(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t412(23) &
-        t412(23 downto 2));
-  t877 <= unsigned'(t413(23) & t413(23) & t413(23) &
-        t413(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t414(23) & t414(23) &
-        t414(23 downto 3));
-  t878 <= unsigned'(t415(23) & t415(23) & t415(23) &
-        t415(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t416(23) & t416(23) &
-        t416(23 downto 3));
-  t879 <= unsigned'(t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
-        t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
-        t437(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t438(23) & t438(23) &
-        t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) &
-        t438(23) & t438(23) & t438(23) & t438(23 downto 14));
-  t880 <= unsigned'(t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
-        t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
-        t439(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t440(23) & t440(23) &
-        t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) &
-        t440(23) & t440(23) & t440(23) & t440(23 downto 14));
+  t798 <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
+  t799 <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
+  t800 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
+  t801 <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t643)), 23));
+  t802 <= t343 when t911(0) = '1' else t740;
+  t803 <= t344 when cordic_s00_pos(0) = '1' else t741;
+  t804 <= unsigned'("0001100100111111") when cordic_scl_mode(0) = '1' else unsigned'("1001001000100000");
+  t805 <= t742 when cordic_s00_pos(0) = '1' else t345;
+  t806 <= t346 when t912(0) = '1' else t743;
+  t807 <= t347 when cordic_s01_pos(0) = '1' else t744;
+  t808 <= unsigned'("000001011000101") when cordic_s00_mode(0) = '1' else unsigned'("110110101100011");
+  t809 <= t745 when cordic_s01_pos(0) = '1' else t348;
+  t810 <= t349 when t913(0) = '1' else t746;
+  t811 <= t350 when cordic_s02_pos(0) = '1' else t747;
+  t812 <= unsigned'("00000001010110") when cordic_s01_mode(0) = '1' else unsigned'("11110101101110");
+  t813 <= t748 when cordic_s02_pos(0) = '1' else t351;
+  t814 <= t352 when t914(0) = '1' else t749;
+  t815 <= t353 when cordic_s03_pos(0) = '1' else t750;
+  t816 <= unsigned'("0000000001011") when cordic_s02_mode(0) = '1' else unsigned'("1111110101011");
+  t817 <= t751 when cordic_s03_pos(0) = '1' else t354;
+  t818 <= t355 when t915(0) = '1' else t752;
+  t819 <= t356 when cordic_s04_pos(0) = '1' else t753;
+  t820 <= unsigned'("10000000001011") when cordic_s03_mode(0) = '1' else unsigned'("01111111110101");
+  t821 <= t754 when cordic_s04_pos(0) = '1' else t357;
+  t822 <= t358 when t916(0) = '1' else t755;
+  t823 <= t359 when cordic_s05_pos(0) = '1' else t756;
+  t824 <= unsigned'("1000000000001") when cordic_s04_mode(0) = '1' else unsigned'("0111111111111");
+  t825 <= t757 when cordic_s05_pos(0) = '1' else t360;
+  t826 <= t361 when t917(0) = '1' else t758;
+  t827 <= t362 when cordic_s06_pos(0) = '1' else t759;
+  t828 <= t760 when cordic_s06_pos(0) = '1' else t363;
+  t829 <= t364 when t918(0) = '1' else t761;
+  t830 <= t365 when cordic_s07_pos(0) = '1' else t762;
+  t831 <= t763 when cordic_s07_pos(0) = '1' else t366;
+  t832 <= t367 when t919(0) = '1' else t764;
+  t833 <= t368 when cordic_s08_pos(0) = '1' else t765;
+  t834 <= t766 when cordic_s08_pos(0) = '1' else t369;
+  t835 <= t370 when t920(0) = '1' else t767;
+  t836 <= t371 when cordic_s09_pos(0) = '1' else t768;
+  t837 <= t769 when cordic_s09_pos(0) = '1' else t372;
+  t838 <= t373 when t921(0) = '1' else t770;
+  t839 <= t374 when cordic_s10_pos(0) = '1' else t771;
+  t840 <= t772 when cordic_s10_pos(0) = '1' else t375;
+  t841 <= t376 when t922(0) = '1' else t773;
+  t842 <= t377 when cordic_s11_pos(0) = '1' else t774;
+  t843 <= t775 when cordic_s11_pos(0) = '1' else t378;
+  t844 <= t379 when t923(0) = '1' else t776;
+  t845 <= t380 when cordic_s12_pos(0) = '1' else t777;
+  t846 <= t778 when cordic_s12_pos(0) = '1' else t381;
+  t847 <= t382 when t924(0) = '1' else t779;
+  t848 <= t383 when cordic_s13_pos(0) = '1' else t780;
+  t849 <= t781 when cordic_s13_pos(0) = '1' else t384;
+  t850 <= t385 when t925(0) = '1' else t782;
+  t851 <= t386 when cordic_s14_pos(0) = '1' else t783;
+  t852 <= unsigned'("10000") when cordic_s13_mode(0) = '1' else unsigned'("01000");
+  t853 <= t784 when cordic_s14_pos(0) = '1' else t387;
+  t854 <= t388 when t926(0) = '1' else t785;
+  t855 <= t389 when cordic_s15_pos(0) = '1' else t786;
+  t856 <= unsigned'("1000") when cordic_s14_mode(0) = '1' else unsigned'("0100");
+  t857 <= t787 when cordic_s15_pos(0) = '1' else t390;
+  t858 <= t391 when t927(0) = '1' else t788;
+  t859 <= t392 when cordic_s16_pos(0) = '1' else t789;
+  t860 <= unsigned'("100") when cordic_s15_mode(0) = '1' else unsigned'("010");
+  t861 <= t790 when cordic_s16_pos(0) = '1' else t393;
+  t862 <= t394 when t928(0) = '1' else t791;
+  t863 <= t395 when cordic_s17_pos(0) = '1' else t792;
+  t864 <= unsigned'("10") when cordic_s16_mode(0) = '1' else unsigned'("01");
+  t865 <= t793 when cordic_s17_pos(0) = '1' else t396;
+  t866 <= t397 when t929(0) = '1' else t794;
+  t867 <= t398 when cordic_s18_pos(0) = '1' else t795;
+  t868 <= t796 when cordic_s18_pos(0) = '1' else t399;
+  t869 <= t597 when t561(0) = '1' else cordic_pre_x(16 downto 0);
+  t870 <= t598 when t562(0) = '1' else cordic_pre_y(16 downto 0);
+  t871 <= t799 when cordic_msr_neg(0) = '1' else t800;
+  t872 <= t801 when cordic_msr_neg(0) = '1' else t405;
+  t873 <= t407(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_y;
+  t874 <= t408(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_x;
+  t875 <= unsigned'(t409(23) &
+        t409(23 downto 2)) when cordic_s00_mode(0) = '1' else t410(23 downto 1);
+  t876 <= unsigned'(t411(23) &
+        t411(23 downto 2)) when cordic_s00_mode(0) = '1' else t412(23 downto 1);
+  t877 <= unsigned'(t413(23) & t413(23) &
+        t413(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t414(23) &
+        t414(23 downto 2));
+  t878 <= unsigned'(t415(23) & t415(23) &
+        t415(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t416(23) &
+        t416(23 downto 2));
+  t879 <= unsigned'(t417(23) & t417(23) & t417(23) &
+        t417(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t418(23) & t418(23) &
+        t418(23 downto 3));
+  t880 <= unsigned'(t419(23) & t419(23) & t419(23) &
+        t419(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t420(23) & t420(23) &
+        t420(23 downto 3));
   t881 <= unsigned'(t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
-        t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
-        t441(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t442(23) & t442(23) &
+        t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
+        t441(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t442(23) & t442(23) &
         t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) &
-        t442(23) & t442(23) & t442(23) & t442(23) & t442(23 downto 15));
+        t442(23) & t442(23) & t442(23) & t442(23 downto 14));
   t882 <= unsigned'(t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
-        t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
-        t443(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t444(23) & t444(23) &
+        t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
+        t443(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t444(23) & t444(23) &
         t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) &
-        t444(23) & t444(23) & t444(23) & t444(23) & t444(23 downto 15));
+        t444(23) & t444(23) & t444(23) & t444(23 downto 14));
   t883 <= unsigned'(t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
-        t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
-        t445(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t446(23) & t446(23) &
+        t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
+        t445(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t446(23) & t446(23) &
         t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) &
-        t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23 downto 16));
+        t446(23) & t446(23) & t446(23) & t446(23) & t446(23 downto 15));
   t884 <= unsigned'(t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
-        t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
-        t447(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t448(23) & t448(23) &
+        t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
+        t447(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t448(23) & t448(23) &
         t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) &
-        t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23 downto 16));
+        t448(23) & t448(23) & t448(23) & t448(23) & t448(23 downto 15));
   t885 <= unsigned'(t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) &
-        t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) &
-        t449(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t450(23) & t450(23) &
+        t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) & t449(23) &
+        t449(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t450(23) & t450(23) &
         t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) &
-        t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23 downto 17));
+        t450(23) & t450(23) & t450(23) & t450(23) & t450(23) & t450(23 downto 16));
   t886 <= unsigned'(t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) &
-        t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) &
-        t451(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t452(23) & t452(23) &
+        t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) & t451(23) &
+        t451(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t452(23) & t452(23) &
         t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) &
-        t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23 downto 17));
+        t452(23) & t452(23) & t452(23) & t452(23) & t452(23) & t452(23 downto 16));
   t887 <= unsigned'(t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) &
         t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) & t453(23) &
-        t453(23) &
-        t453(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t888 <= unsigned'(t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) &
+        t453(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t454(23) & t454(23) &
         t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) &
-        t454(23) &
-        t454(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t889 <= unsigned'("100000000000000000") when t578(0) = '1' else t455(21 downto 4);
-  t890 <= unsigned'("011111111111111111") when t502(0) = '1' else t889;
-  t891 <= unsigned'("100000000000000000") when t579(0) = '1' else t456(21 downto 4);
-  t892 <= unsigned'("011111111111111111") when t503(0) = '1' else t891;
-  t893 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t892;
-  t894 <= unsigned'("100000000000000000") when t583(0) = '1' else t458(22 downto 5);
-  t895 <= unsigned'("011111111111111111") when t507(0) = '1' else t894;
-  t896 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t895;
-  t897 <= unsigned'("100000000000000000") when t580(0) = '1' else t459(20 downto 3);
-  t898 <= unsigned'("011111111111111111") when t504(0) = '1' else t897;
-  t899 <= unsigned'("100000000000000000") when t581(0) = '1' else t460(20 downto 3);
-  t900 <= unsigned'("011111111111111111") when t505(0) = '1' else t899;
-  t901 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t900;
-  t902 <= unsigned'("100000000000000000") when t582(0) = '1' else t457(22 downto 5);
-  t903 <= unsigned'("011111111111111111") when t506(0) = '1' else t902;
-  t904 <= unsigned'("1000000000000000") when t586(0) = '1' else t463(16 downto 1);
-  t905 <= unsigned'("1000000000000000") when t584(0) = '1' else t464(16 downto 1);
-  t906 <= unsigned'("0111111111111111") when t508(0) = '1' else t905;
-  t907 <= unsigned'("1000000000000000") when t585(0) = '1' else t465(20 downto 5);
-  t908 <= unsigned'("0111111111111111") when t509(0) = '1' else t907;
-  t909 <= cordic_s00_pos xor t595;
-  t910 <= cordic_s01_pos xor t596;
-  t911 <= cordic_s02_pos xor t597;
-  t912 <= cordic_s03_pos xor t598;
-  t913 <= cordic_s04_pos xor t599;
-  t914 <= cordic_s05_pos xor t600;
-  t915 <= cordic_s06_pos xor t601;
-  t916 <= cordic_s07_pos xor t602;
-  t917 <= cordic_s08_pos xor t603;
-  t918 <= cordic_s09_pos xor t604;
-  t919 <= cordic_s10_pos xor t605;
-  t920 <= cordic_s11_pos xor t606;
-  t921 <= cordic_s12_pos xor t607;
-  t922 <= cordic_s13_pos xor t608;
-  t923 <= cordic_s14_pos xor t609;
-  t924 <= cordic_s15_pos xor t610;
-  t925 <= cordic_s16_pos xor t611;
-  t926 <= cordic_s17_pos xor t612;
-  t927 <= cordic_s18_pos xor t614;
-  t928 <= "1" when word(57 downto 56) /= unsigned'("10") else "0";
-  t929 <= "1" when word(55 downto 55) /= cordic_rdy else "0";
-  t930 <= "1" when word(65 downto 65) /= arith_rdy else "0";
-  t931 <= "1" when word(67 downto 66) /= unsigned'("10") else "0";
-  t932 <= not unsigned'(0 => rd);
-  t933 <= not start_prev;
-  t934 <= not acked;
-  t935 <= unsigned'(0 => rd) or unsigned'(0 => wr);
-  t936 <= resize(r106, 2) or unsigned'(done_reg & "0");
-  t937 <= resize(t936, 3) or unsigned'(err_reg & "00");
-  t938 <= resize(t937, 8) or unsigned'(bus_err & "0000000");
-  t939 <= t929 or t930;
-  t940 <= t8 or t105;
-  t941 <= t185 when run(0) = '1' else unsigned'("0");
-  t942 <= v_wrist_margin(15 downto 15) when t2066(0) = '1' else unsigned'("0");
-  t943 <= v_shoulder_margin(15 downto 15) when t2066(0) = '1' else unsigned'("0");
-  t944 <= unsigned'("0000000000000001") when t2067(0) = '1' else t2;
-  t945 <= unsigned'("0000000010") when t939(0) = '1' else t2070;
-  t946 <= unsigned'("0000000011") when t2066(0) = '1' else
-      t945 when run(0) = '1' else
+        t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23) & t454(23 downto 17));
+  t888 <= unsigned'(t455(23) & t455(23) & t455(23) & t455(23) & t455(23) & t455(23) & t455(23) &
+        t455(23) & t455(23) & t455(23) & t455(23) & t455(23) & t455(23) & t455(23) & t455(23) &
+        t455(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t456(23) & t456(23) &
+        t456(23) & t456(23) & t456(23) & t456(23) & t456(23) & t456(23) & t456(23) & t456(23) &
+        t456(23) & t456(23) & t456(23) & t456(23) & t456(23) & t456(23) & t456(23 downto 17));
+  t889 <= unsigned'(t457(23) & t457(23) & t457(23) & t457(23) & t457(23) & t457(23) & t457(23) &
+        t457(23) & t457(23) & t457(23) & t457(23) & t457(23) & t457(23) & t457(23) & t457(23) &
+        t457(23) &
+        t457(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  t890 <= unsigned'(t458(23) & t458(23) & t458(23) & t458(23) & t458(23) & t458(23) & t458(23) &
+        t458(23) & t458(23) & t458(23) & t458(23) & t458(23) & t458(23) & t458(23) & t458(23) &
+        t458(23) &
+        t458(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  t891 <= unsigned'("100000000000000000") when t582(0) = '1' else t459(21 downto 4);
+  t892 <= unsigned'("011111111111111111") when t506(0) = '1' else t891;
+  t893 <= unsigned'("100000000000000000") when t583(0) = '1' else t460(21 downto 4);
+  t894 <= unsigned'("011111111111111111") when t507(0) = '1' else t893;
+  t895 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t894;
+  t896 <= unsigned'("100000000000000000") when t587(0) = '1' else t462(22 downto 5);
+  t897 <= unsigned'("011111111111111111") when t511(0) = '1' else t896;
+  t898 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t897;
+  t899 <= unsigned'("100000000000000000") when t584(0) = '1' else t463(20 downto 3);
+  t900 <= unsigned'("011111111111111111") when t508(0) = '1' else t899;
+  t901 <= unsigned'("100000000000000000") when t585(0) = '1' else t464(20 downto 3);
+  t902 <= unsigned'("011111111111111111") when t509(0) = '1' else t901;
+  t903 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t902;
+  t904 <= unsigned'("100000000000000000") when t586(0) = '1' else t461(22 downto 5);
+  t905 <= unsigned'("011111111111111111") when t510(0) = '1' else t904;
+  t906 <= unsigned'("1000000000000000") when t590(0) = '1' else t467(16 downto 1);
+  t907 <= unsigned'("1000000000000000") when t588(0) = '1' else t468(16 downto 1);
+  t908 <= unsigned'("0111111111111111") when t512(0) = '1' else t907;
+  t909 <= unsigned'("1000000000000000") when t589(0) = '1' else t469(20 downto 5);
+  t910 <= unsigned'("0111111111111111") when t513(0) = '1' else t909;
+  t911 <= cordic_s00_pos xor t599;
+  t912 <= cordic_s01_pos xor t600;
+  t913 <= cordic_s02_pos xor t601;
+  t914 <= cordic_s03_pos xor t602;
+  t915 <= cordic_s04_pos xor t603;
+  t916 <= cordic_s05_pos xor t604;
+  t917 <= cordic_s06_pos xor t605;
+  t918 <= cordic_s07_pos xor t606;
+  t919 <= cordic_s08_pos xor t607;
+  t920 <= cordic_s09_pos xor t608;
+  t921 <= cordic_s10_pos xor t609;
+  t922 <= cordic_s11_pos xor t610;
+  t923 <= cordic_s12_pos xor t611;
+  t924 <= cordic_s13_pos xor t612;
+  t925 <= cordic_s14_pos xor t613;
+  t926 <= cordic_s15_pos xor t614;
+  t927 <= cordic_s16_pos xor t615;
+  t928 <= cordic_s17_pos xor t616;
+  t929 <= cordic_s18_pos xor t618;
+  t930 <= "1" when word(57 downto 56) /= unsigned'("10") else "0";
+  t931 <= "1" when word(55 downto 55) /= cordic_rdy else "0";
+  t932 <= "1" when word(65 downto 65) /= arith_rdy else "0";
+  t933 <= "1" when word(67 downto 66) /= unsigned'("10") else "0";
+  t934 <= not unsigned'(0 => rd);
+  t935 <= not start_prev;
+  t936 <= not acked;
+  t937 <= unsigned'(0 => rd) or unsigned'(0 => wr);
+  t938 <= resize(r107, 2) or unsigned'(done_reg & "0");
+  t939 <= resize(t938, 3) or unsigned'(err_reg & "00");
+  t940 <= resize(t939, 8) or unsigned'(bus_err & "0000000");
+  t941 <= t931 or t932;
+  t942 <= t8 or t106;
+  t943 <= t185 when run(0) = '1' else unsigned'("0");
+  t944 <= v_wrist_margin(15 downto 15) when t2070(0) = '1' else unsigned'("0");
+  t945 <= v_shoulder_margin(15 downto 15) when t2070(0) = '1' else unsigned'("0");
+  t946 <= unsigned'("0000000000000001") when t2071(0) = '1' else t2;
+  t947 <= unsigned'("0000000010") when t941(0) = '1' else t2074;
+  t948 <= unsigned'("0000000011") when t2070(0) = '1' else
+      t947 when run(0) = '1' else
       unsigned'("0000000000");
-  t947 <= unsigned'("0") when t140(0) = '1' else unsigned'("1");
-  t948 <= unsigned'("1") when t939(0) = '1' else t940;
-  t949 <= unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when t950(0) = '1' else
-      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when t951(0) = '1' else
-      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when t952(0) = '1' else
-      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when t953(0) = '1' else
-      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when t954(0) = '1' else
-      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when t955(0) = '1' else
-      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when t956(0) = '1' else
-      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when t957(0) = '1' else
-      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when t958(0) = '1' else
-      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when t959(0) = '1' else
-      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when t960(0) = '1' else
-      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when t961(0) = '1' else
-      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when t962(0) = '1' else
-      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when t963(0) = '1' else
-      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when t964(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when t965(0) = '1' else
-      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when t966(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when t967(0) = '1' else
-      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when t968(0) = '1' else
-      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when t969(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when t970(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when t971(0) = '1' else
-      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when t972(0) = '1' else
-      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when t973(0) = '1' else
-      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when t974(0) = '1' else
-      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when t975(0) = '1' else
-      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when t976(0) = '1' else
-      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when t977(0) = '1' else
-      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when t978(0) = '1' else
-      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when t979(0) = '1' else
-      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when t980(0) = '1' else
-      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when t981(0) = '1' else
-      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when t982(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when t983(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when t984(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when t985(0) = '1' else
-      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when t986(0) = '1' else
-      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when t987(0) = '1' else
-      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when t988(0) = '1' else
-      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when t989(0) = '1' else
-      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when t990(0) = '1' else
-      unsigned'("000000000001000110010000000000000000000000000000000100100100001001000011101") when t991(0) = '1' else
-      unsigned'("001111100101001010010000000000000000000000000000000000000000000000000000000") when t992(0) = '1' else
-      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when t993(0) = '1' else
-      unsigned'("101111010100000000000001001000010010001111110101000000000000000000000000000") when t994(0) = '1' else
-      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when t995(0) = '1' else
-      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when t996(0) = '1' else
-      unsigned'("000000000000000000001000011110000111100001011101000000000000000000000000000") when t997(0) = '1' else
-      unsigned'("101101110100000000000011111000101011001110111001000000000000000000000000000") when t998(0) = '1' else
-      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when t999(0) = '1' else
-      unsigned'("001110100100000000000000000000000000000000000000000000000000000000000000000") when t1000(0) = '1' else
-      unsigned'("101110110100000000001000010010000100100000101101000000000000000000000000000") when t1001(0) = '1' else
-      unsigned'("101100010100000000000001001000110100001111010111000000000000000000000000000") when t1002(0) = '1' else
-      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when t1003(0) = '1' else
-      unsigned'("001100100100000000000000000000000000000000000000000000000000000000000000000") when t1004(0) = '1' else
-      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when t1005(0) = '1' else
-      unsigned'("101101010100000000001000000110000001011111111101000000000000000000000000000") when t1006(0) = '1' else
-      unsigned'("101110010100000000000001001000011011001110010111000000000000000000000000000") when t1007(0) = '1' else
-      unsigned'("101011110100000000000001001000011010001110010111000100100011011100111001101") when t1008(0) = '1' else
-      unsigned'("001011000100000000000000000000000000000000000000000000000000000000000000000") when t1009(0) = '1' else
-      unsigned'("101010110100000000000001001010000011000111110011001100110010011000000110001") when t1010(0) = '1' else
-      unsigned'("101100110100000000000111011100010010011101111011001100110010010100000011001") when t1011(0) = '1' else
-      unsigned'("100110110100000000000001001010000000000111110011001100110010011100001001001") when t1012(0) = '1' else
-      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when t1013(0) = '1' else
-      unsigned'("101011010100101010110111111001111110011111001101000000000000000000000000000") when t1014(0) = '1' else
-      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when t1015(0) = '1' else
-      unsigned'("101001010100000000000111011000000111011001111001000000000000000000000000000") when t1016(0) = '1' else
-      unsigned'("100110010100000000000011001000001100001100011101000000000000000000000000000") when t1017(0) = '1' else
-      unsigned'("000111000100000000000111001100010010011100111011000000000000000000000000000") when t1018(0) = '1' else
-      unsigned'("001000100100000000000001001001111101000111110011000000000000000000000000000") when t1019(0) = '1' else
-      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when t1020(0) = '1' else
-      unsigned'("011110100100000000000000101100000110000001001001000000000000000000000000000") when t1021(0) = '1' else
-      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when t1022(0) = '1' else
-      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when t1023(0) = '1' else
-      unsigned'("000101100100000000000111010000000110011010001001000000000000000000000000000") when t1024(0) = '1' else
-      unsigned'("101000110100000000000001001000010010000000110101000000000000000000000000000") when t1025(0) = '1' else
-      unsigned'("100111110100000000000001001000011101001011100011000000000000000000000000000") when t1026(0) = '1' else
-      unsigned'("101001110100000000000001001000011100001011111111000000000000000000000000000") when t1027(0) = '1' else
-      unsigned'("100101010100011001010010110000100000001010001001000000000000000000000000000") when t1028(0) = '1' else
-      unsigned'("000101000100000000000001001001111010000111110011000000000000000000000000000") when t1029(0) = '1' else
-      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when t1030(0) = '1' else
-      unsigned'("100111010100000000000111000100010010011100011011000000000000000000000000000") when t1031(0) = '1' else
-      unsigned'("100100110100000100010000101000001000000000111001000000000000000000000000000") when t1032(0) = '1' else
-      unsigned'("100011110100000010010001001000100001001010010111000000000000000000000000000") when t1033(0) = '1' else
-      unsigned'("001100000100000000010110111000010010011011101011000000000000000000000000000") when t1034(0) = '1' else
-      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when t1035(0) = '1' else
-      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when t1036(0) = '1' else
-      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when t1037(0) = '1' else
-      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when t1038(0) = '1' else
-      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when t1039(0) = '1' else
-      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when t1040(0) = '1' else
-      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when t1041(0) = '1' else
-      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when t1042(0) = '1' else
-      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when t1043(0) = '1' else
-      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when t1044(0) = '1' else
-      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when t1045(0) = '1' else
-      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when t1046(0) = '1' else
-      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when t1047(0) = '1' else
-      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when t1048(0) = '1' else
-      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when t1049(0) = '1' else
-      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when t1050(0) = '1' else
-      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when t1051(0) = '1' else
-      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when t1052(0) = '1' else
-      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when t1053(0) = '1' else
-      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when t1054(0) = '1' else
-      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when t1055(0) = '1' else
-      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when t1056(0) = '1' else
-      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when t1057(0) = '1' else
-      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when t1058(0) = '1' else
+  t949 <= unsigned'("0") when t140(0) = '1' else unsigned'("1");
+  t950 <= unsigned'("1") when t941(0) = '1' else t942;
+  t951 <= unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when t952(0) = '1' else
+      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when t953(0) = '1' else
+      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when t954(0) = '1' else
+      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when t955(0) = '1' else
+      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when t956(0) = '1' else
+      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when t957(0) = '1' else
+      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when t958(0) = '1' else
+      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when t959(0) = '1' else
+      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when t960(0) = '1' else
+      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when t961(0) = '1' else
+      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when t962(0) = '1' else
+      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when t963(0) = '1' else
+      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when t964(0) = '1' else
+      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when t965(0) = '1' else
+      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when t966(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when t967(0) = '1' else
+      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when t968(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when t969(0) = '1' else
+      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when t970(0) = '1' else
+      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when t971(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when t972(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when t973(0) = '1' else
+      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when t974(0) = '1' else
+      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when t975(0) = '1' else
+      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when t976(0) = '1' else
+      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when t977(0) = '1' else
+      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when t978(0) = '1' else
+      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when t979(0) = '1' else
+      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when t980(0) = '1' else
+      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when t981(0) = '1' else
+      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when t982(0) = '1' else
+      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when t983(0) = '1' else
+      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when t984(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when t985(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when t986(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when t987(0) = '1' else
+      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when t988(0) = '1' else
+      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when t989(0) = '1' else
+      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when t990(0) = '1' else
+      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when t991(0) = '1' else
+      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when t992(0) = '1' else
+      unsigned'("000000000001000110010000000000000000000000000000000000000000000000000000000") when t993(0) = '1' else
+      unsigned'("000000000001001010010000000000000000000000000000000100100100001001000011101") when t994(0) = '1' else
+      unsigned'("001111100100000000000000000000000000000000000000000000000000000000000000000") when t995(0) = '1' else
+      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when t996(0) = '1' else
+      unsigned'("000000000000000000000001001000010010001111110101000000000000000000000000000") when t997(0) = '1' else
+      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when t998(0) = '1' else
+      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when t999(0) = '1' else
+      unsigned'("101111010100000000000000000000000000000000000000000000000000000000000000000") when t1000(0) = '1' else
+      unsigned'("000000000000000000000011111000101011001110111001000000000000000000000000000") when t1001(0) = '1' else
+      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when t1002(0) = '1' else
+      unsigned'("001110100100000000001000011110000111100001011101000000000000000000000000000") when t1003(0) = '1' else
+      unsigned'("101101110100000000000000000000000000000000000000000000000000000000000000000") when t1004(0) = '1' else
+      unsigned'("101110110100000000000001001000110100001111010111000000000000000000000000000") when t1005(0) = '1' else
+      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when t1006(0) = '1' else
+      unsigned'("001100100100000000001000010010000100100000101101000000000000000000000000000") when t1007(0) = '1' else
+      unsigned'("101100010100000000000000000000000000000000000000000000000000000000000000000") when t1008(0) = '1' else
+      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when t1009(0) = '1' else
+      unsigned'("101101010100000000000001001000011011001110010111000000000000000000000000000") when t1010(0) = '1' else
+      unsigned'("101110010100000000000001001000011010001110010111000100100011011100111001101") when t1011(0) = '1' else
+      unsigned'("001011000100000000001000000110000001011111111101000000000000000000000000000") when t1012(0) = '1' else
+      unsigned'("101011110100000000000000000000000000000000000000001100110010011000000110001") when t1013(0) = '1' else
+      unsigned'("101010110100000000000001001010000011000111110011001100110010010100000011001") when t1014(0) = '1' else
+      unsigned'("101100110100000000000111011100010010011101111011001100110010011100001001001") when t1015(0) = '1' else
+      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when t1016(0) = '1' else
+      unsigned'("100110110100101010110001001010000000000111110011000000000000000000000000000") when t1017(0) = '1' else
+      unsigned'("101011010100000000000111111001111110011111001101000000000000000000000000000") when t1018(0) = '1' else
+      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when t1019(0) = '1' else
+      unsigned'("101001010100000000000011001000001100001100011101000000000000000000000000000") when t1020(0) = '1' else
+      unsigned'("000111000100000000000111011000000111011001111001000000000000000000000000000") when t1021(0) = '1' else
+      unsigned'("001000100100000000000111001100010010011100111011000000000000000000000000000") when t1022(0) = '1' else
+      unsigned'("100110010100000000000001001001111101000111110011000000000000000000000000000") when t1023(0) = '1' else
+      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when t1024(0) = '1' else
+      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when t1025(0) = '1' else
+      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when t1026(0) = '1' else
+      unsigned'("000101100100000000000000101100000110000001001001000000000000000000000000000") when t1027(0) = '1' else
+      unsigned'("011110100100000000000111010000000110011010001001000000000000000000000000000") when t1028(0) = '1' else
+      unsigned'("101000110100000000000001001000011101001011100011000000000000000000000000000") when t1029(0) = '1' else
+      unsigned'("100111110100000000000001001000011100001011111111000000000000000000000000000") when t1030(0) = '1' else
+      unsigned'("101001110100011001010010110000100000001010001001000000000000000000000000000") when t1031(0) = '1' else
+      unsigned'("000101000100000000000001001000010010000000110101000000000000000000000000000") when t1032(0) = '1' else
+      unsigned'("100101010100000000000001001001111010000111110011000000000000000000000000000") when t1033(0) = '1' else
+      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when t1034(0) = '1' else
+      unsigned'("100111010100000100010111000100010010011100011011000000000000000000000000000") when t1035(0) = '1' else
+      unsigned'("100100110100000010010001001000100001001010010111000000000000000000000000000") when t1036(0) = '1' else
+      unsigned'("100011110100000000010000101000001000000000111001000000000000000000000000000") when t1037(0) = '1' else
+      unsigned'("001100000100000000000110111000010010011011101011000000000000000000000000000") when t1038(0) = '1' else
+      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when t1039(0) = '1' else
+      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when t1040(0) = '1' else
+      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when t1041(0) = '1' else
+      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when t1042(0) = '1' else
+      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when t1043(0) = '1' else
+      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when t1044(0) = '1' else
+      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when t1045(0) = '1' else
+      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when t1046(0) = '1' else
+      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when t1047(0) = '1' else
+      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when t1048(0) = '1' else
+      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when t1049(0) = '1' else
+      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when t1050(0) = '1' else
+      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when t1051(0) = '1' else
+      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when t1052(0) = '1' else
+      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when t1053(0) = '1' else
+      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when t1054(0) = '1' else
+      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when t1055(0) = '1' else
+      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when t1056(0) = '1' else
+      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when t1057(0) = '1' else
+      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when t1058(0) = '1' else
+      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when t1059(0) = '1' else
+      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when t1060(0) = '1' else
+      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when t1061(0) = '1' else
+      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when t1062(0) = '1' else
       unsigned'("000000000000000000000000000000000000000000000000000000000000000000000000000");
-  t950 <= "1" when rom_addr = unsigned'("10111001") else "0";
-  t951 <= "1" when rom_addr = unsigned'("10101101") else "0";
-  t952 <= "1" when rom_addr = unsigned'("10101011") else "0";
-  t953 <= "1" when rom_addr = unsigned'("10101001") else "0";
-  t954 <= "1" when rom_addr = unsigned'("10101000") else "0";
-  t955 <= "1" when rom_addr = unsigned'("10100111") else "0";
-  t956 <= "1" when rom_addr = unsigned'("10100110") else "0";
-  t957 <= "1" when rom_addr = unsigned'("10100100") else "0";
-  t958 <= "1" when rom_addr = unsigned'("10100011") else "0";
-  t959 <= "1" when rom_addr = unsigned'("10100010") else "0";
-  t960 <= "1" when rom_addr = unsigned'("10100001") else "0";
-  t961 <= "1" when rom_addr = unsigned'("10100000") else "0";
-  t962 <= "1" when rom_addr = unsigned'("10011111") else "0";
-  t963 <= "1" when rom_addr = unsigned'("10011110") else "0";
-  t964 <= "1" when rom_addr = unsigned'("10011101") else "0";
-  t965 <= "1" when rom_addr = unsigned'("10011100") else "0";
-  t966 <= "1" when rom_addr = unsigned'("10011011") else "0";
-  t967 <= "1" when rom_addr = unsigned'("10001111") else "0";
-  t968 <= "1" when rom_addr = unsigned'("10001110") else "0";
-  t969 <= "1" when rom_addr = unsigned'("10001101") else "0";
-  t970 <= "1" when rom_addr = unsigned'("10001010") else "0";
-  t971 <= "1" when rom_addr = unsigned'("10001001") else "0";
-  t972 <= "1" when rom_addr = unsigned'("10001000") else "0";
-  t973 <= "1" when rom_addr = unsigned'("10000110") else "0";
-  t974 <= "1" when rom_addr = unsigned'("10000101") else "0";
-  t975 <= "1" when rom_addr = unsigned'("10000100") else "0";
-  t976 <= "1" when rom_addr = unsigned'("10000011") else "0";
-  t977 <= "1" when rom_addr = unsigned'("10000010") else "0";
-  t978 <= "1" when rom_addr = unsigned'("10000001") else "0";
-  t979 <= "1" when rom_addr = unsigned'("10000000") else "0";
-  t980 <= "1" when rom_addr = unsigned'("01111111") else "0";
-  t981 <= "1" when rom_addr = unsigned'("01111110") else "0";
-  t982 <= "1" when rom_addr = unsigned'("01111101") else "0";
-  t983 <= "1" when rom_addr = unsigned'("01100111") else "0";
-  t984 <= "1" when rom_addr = unsigned'("01100110") else "0";
-  t985 <= "1" when rom_addr = unsigned'("01100101") else "0";
-  t986 <= "1" when rom_addr = unsigned'("01100100") else "0";
-  t987 <= "1" when rom_addr = unsigned'("01100000") else "0";
-  t988 <= "1" when rom_addr = unsigned'("01011111") else "0";
-  t989 <= "1" when rom_addr = unsigned'("01001010") else "0";
-  t990 <= "1" when rom_addr = unsigned'("01001000") else "0";
-  t991 <= "1" when rom_addr = unsigned'("01000111") else "0";
-  t992 <= "1" when rom_addr = unsigned'("01000110") else "0";
-  t993 <= "1" when rom_addr = unsigned'("01000101") else "0";
-  t994 <= "1" when rom_addr = unsigned'("01000010") else "0";
-  t995 <= "1" when rom_addr = unsigned'("01000001") else "0";
-  t996 <= "1" when rom_addr = unsigned'("01000000") else "0";
-  t997 <= "1" when rom_addr = unsigned'("00111110") else "0";
-  t998 <= "1" when rom_addr = unsigned'("00111101") else "0";
-  t999 <= "1" when rom_addr = unsigned'("00111100") else "0";
-  t1000 <= "1" when rom_addr = unsigned'("00111011") else "0";
-  t1001 <= "1" when rom_addr = unsigned'("00111001") else "0";
-  t1002 <= "1" when rom_addr = unsigned'("00111000") else "0";
-  t1003 <= "1" when rom_addr = unsigned'("00110111") else "0";
-  t1004 <= "1" when rom_addr = unsigned'("00110110") else "0";
-  t1005 <= "1" when rom_addr = unsigned'("00110101") else "0";
-  t1006 <= "1" when rom_addr = unsigned'("00110100") else "0";
-  t1007 <= "1" when rom_addr = unsigned'("00110011") else "0";
-  t1008 <= "1" when rom_addr = unsigned'("00110010") else "0";
-  t1009 <= "1" when rom_addr = unsigned'("00110001") else "0";
-  t1010 <= "1" when rom_addr = unsigned'("00110000") else "0";
-  t1011 <= "1" when rom_addr = unsigned'("00101111") else "0";
-  t1012 <= "1" when rom_addr = unsigned'("00101110") else "0";
-  t1013 <= "1" when rom_addr = unsigned'("00101101") else "0";
-  t1014 <= "1" when rom_addr = unsigned'("00101100") else "0";
-  t1015 <= "1" when rom_addr = unsigned'("00101011") else "0";
-  t1016 <= "1" when rom_addr = unsigned'("00101010") else "0";
-  t1017 <= "1" when rom_addr = unsigned'("00101001") else "0";
-  t1018 <= "1" when rom_addr = unsigned'("00101000") else "0";
-  t1019 <= "1" when rom_addr = unsigned'("00100111") else "0";
-  t1020 <= "1" when rom_addr = unsigned'("00100110") else "0";
-  t1021 <= "1" when rom_addr = unsigned'("00100101") else "0";
-  t1022 <= "1" when rom_addr = unsigned'("00100100") else "0";
-  t1023 <= "1" when rom_addr = unsigned'("00100011") else "0";
-  t1024 <= "1" when rom_addr = unsigned'("00100010") else "0";
-  t1025 <= "1" when rom_addr = unsigned'("00100001") else "0";
-  t1026 <= "1" when rom_addr = unsigned'("00100000") else "0";
-  t1027 <= "1" when rom_addr = unsigned'("00011111") else "0";
-  t1028 <= "1" when rom_addr = unsigned'("00011110") else "0";
-  t1029 <= "1" when rom_addr = unsigned'("00011101") else "0";
-  t1030 <= "1" when rom_addr = unsigned'("00011100") else "0";
-  t1031 <= "1" when rom_addr = unsigned'("00011011") else "0";
-  t1032 <= "1" when rom_addr = unsigned'("00011010") else "0";
-  t1033 <= "1" when rom_addr = unsigned'("00011001") else "0";
-  t1034 <= "1" when rom_addr = unsigned'("00011000") else "0";
-  t1035 <= "1" when rom_addr = unsigned'("00010111") else "0";
-  t1036 <= "1" when rom_addr = unsigned'("00010110") else "0";
-  t1037 <= "1" when rom_addr = unsigned'("00010101") else "0";
-  t1038 <= "1" when rom_addr = unsigned'("00010100") else "0";
-  t1039 <= "1" when rom_addr = unsigned'("00010011") else "0";
-  t1040 <= "1" when rom_addr = unsigned'("00010010") else "0";
-  t1041 <= "1" when rom_addr = unsigned'("00010001") else "0";
-  t1042 <= "1" when rom_addr = unsigned'("00010000") else "0";
-  t1043 <= "1" when rom_addr = unsigned'("00001111") else "0";
-  t1044 <= "1" when rom_addr = unsigned'("00001110") else "0";
-  t1045 <= "1" when rom_addr = unsigned'("00001101") else "0";
-  t1046 <= "1" when rom_addr = unsigned'("00001100") else "0";
-  t1047 <= "1" when rom_addr = unsigned'("00001011") else "0";
-  t1048 <= "1" when rom_addr = unsigned'("00001010") else "0";
-  t1049 <= "1" when rom_addr = unsigned'("00001001") else "0";
-  t1050 <= "1" when rom_addr = unsigned'("00001000") else "0";
-  t1051 <= "1" when rom_addr = unsigned'("00000111") else "0";
-  t1052 <= "1" when rom_addr = unsigned'("00000110") else "0";
-  t1053 <= "1" when rom_addr = unsigned'("00000101") else "0";
-  t1054 <= "1" when rom_addr = unsigned'("00000100") else "0";
-  t1055 <= "1" when rom_addr = unsigned'("00000011") else "0";
-  t1056 <= "1" when rom_addr = unsigned'("00000010") else "0";
-  t1057 <= "1" when rom_addr = unsigned'("00000001") else "0";
-  t1058 <= "1" when rom_addr = 0 else "0";
-  t1059 <= gdb_w(0 downto 0) when t1879(0) = '1' else unsigned'("0");
-  t1060 <= "1" when word(54 downto 47) = unsigned'("10001000") else "0";
-  t1061 <= "1" when word(54 downto 47) = unsigned'("10000111") else "0";
-  t1062 <= "1" when word(54 downto 47) = unsigned'("10000110") else "0";
-  t1063 <= "1" when word(54 downto 47) = unsigned'("10000101") else "0";
-  t1064 <= "1" when word(54 downto 47) = unsigned'("10000100") else "0";
-  t1065 <= "1" when word(54 downto 47) = unsigned'("10000011") else "0";
-  t1066 <= "1" when word(54 downto 47) = unsigned'("10000010") else "0";
-  t1067 <= "1" when word(54 downto 47) = unsigned'("10000001") else "0";
-  t1068 <= "1" when word(54 downto 47) = unsigned'("10000000") else "0";
-  t1069 <= "1" when word(54 downto 47) = unsigned'("01111111") else "0";
-  t1070 <= "1" when word(54 downto 47) = unsigned'("01111110") else "0";
-  t1071 <= "1" when word(54 downto 47) = unsigned'("01111101") else "0";
-  t1072 <= "1" when word(54 downto 47) = unsigned'("01111100") else "0";
-  t1073 <= "1" when word(54 downto 47) = unsigned'("01111011") else "0";
-  t1074 <= "1" when word(54 downto 47) = unsigned'("01111010") else "0";
-  t1075 <= "1" when word(54 downto 47) = unsigned'("01111001") else "0";
-  t1076 <= "1" when word(54 downto 47) = unsigned'("01111000") else "0";
-  t1077 <= "1" when word(54 downto 47) = unsigned'("01110111") else "0";
-  t1078 <= "1" when word(54 downto 47) = unsigned'("01110110") else "0";
-  t1079 <= "1" when word(54 downto 47) = unsigned'("01110101") else "0";
-  t1080 <= "1" when word(54 downto 47) = unsigned'("01110100") else "0";
-  t1081 <= "1" when word(54 downto 47) = unsigned'("01110011") else "0";
-  t1082 <= "1" when word(54 downto 47) = unsigned'("01110010") else "0";
-  t1083 <= "1" when word(54 downto 47) = unsigned'("01110001") else "0";
-  t1084 <= "1" when word(54 downto 47) = unsigned'("01110000") else "0";
-  t1085 <= "1" when word(54 downto 47) = unsigned'("01101111") else "0";
-  t1086 <= "1" when word(54 downto 47) = unsigned'("01101110") else "0";
-  t1087 <= "1" when word(54 downto 47) = unsigned'("01101101") else "0";
-  t1088 <= "1" when word(54 downto 47) = unsigned'("01101100") else "0";
-  t1089 <= "1" when word(54 downto 47) = unsigned'("01101011") else "0";
-  t1090 <= "1" when word(54 downto 47) = unsigned'("01101010") else "0";
-  t1091 <= "1" when word(54 downto 47) = unsigned'("01101001") else "0";
-  t1092 <= "1" when word(54 downto 47) = unsigned'("01101000") else "0";
-  t1093 <= "1" when word(54 downto 47) = unsigned'("01100111") else "0";
-  t1094 <= "1" when word(54 downto 47) = unsigned'("01100110") else "0";
-  t1095 <= "1" when word(54 downto 47) = unsigned'("01100101") else "0";
-  t1096 <= "1" when word(54 downto 47) = unsigned'("01100100") else "0";
-  t1097 <= "1" when word(54 downto 47) = unsigned'("01100011") else "0";
-  t1098 <= "1" when word(54 downto 47) = unsigned'("01100010") else "0";
-  t1099 <= "1" when word(54 downto 47) = unsigned'("01100001") else "0";
-  t1100 <= "1" when word(54 downto 47) = unsigned'("01100000") else "0";
-  t1101 <= "1" when word(54 downto 47) = unsigned'("01011111") else "0";
-  t1102 <= "1" when word(54 downto 47) = unsigned'("01011110") else "0";
-  t1103 <= "1" when word(54 downto 47) = unsigned'("01011101") else "0";
-  t1104 <= "1" when word(54 downto 47) = unsigned'("01011100") else "0";
-  t1105 <= "1" when word(54 downto 47) = unsigned'("01011011") else "0";
-  t1106 <= "1" when word(54 downto 47) = unsigned'("01011010") else "0";
-  t1107 <= "1" when word(54 downto 47) = unsigned'("01011001") else "0";
-  t1108 <= "1" when word(54 downto 47) = unsigned'("01011000") else "0";
-  t1109 <= "1" when word(54 downto 47) = unsigned'("01010111") else "0";
-  t1110 <= "1" when word(54 downto 47) = unsigned'("01010110") else "0";
-  t1111 <= "1" when word(54 downto 47) = unsigned'("01010101") else "0";
-  t1112 <= "1" when word(54 downto 47) = unsigned'("01010100") else "0";
-  t1113 <= "1" when word(54 downto 47) = unsigned'("01010011") else "0";
-  t1114 <= "1" when word(54 downto 47) = unsigned'("01010010") else "0";
-  t1115 <= "1" when word(54 downto 47) = unsigned'("01010001") else "0";
-  t1116 <= "1" when word(54 downto 47) = unsigned'("01010000") else "0";
-  t1117 <= "1" when word(54 downto 47) = unsigned'("01001111") else "0";
-  t1118 <= "1" when word(54 downto 47) = unsigned'("01001110") else "0";
-  t1119 <= "1" when word(54 downto 47) = unsigned'("01001101") else "0";
-  t1120 <= "1" when word(54 downto 47) = unsigned'("01001100") else "0";
-  t1121 <= "1" when word(54 downto 47) = unsigned'("01001011") else "0";
-  t1122 <= "1" when word(54 downto 47) = unsigned'("01001010") else "0";
-  t1123 <= "1" when word(54 downto 47) = unsigned'("01001001") else "0";
-  t1124 <= "1" when word(54 downto 47) = unsigned'("01001000") else "0";
-  t1125 <= "1" when word(54 downto 47) = unsigned'("01000111") else "0";
-  t1126 <= "1" when word(54 downto 47) = unsigned'("01000110") else "0";
-  t1127 <= "1" when word(54 downto 47) = unsigned'("01000101") else "0";
-  t1128 <= "1" when word(54 downto 47) = unsigned'("01000100") else "0";
-  t1129 <= "1" when word(54 downto 47) = unsigned'("01000011") else "0";
-  t1130 <= "1" when word(54 downto 47) = unsigned'("01000010") else "0";
-  t1131 <= "1" when word(54 downto 47) = unsigned'("01000001") else "0";
-  t1132 <= "1" when word(54 downto 47) = unsigned'("01000000") else "0";
-  t1133 <= "1" when word(54 downto 47) = unsigned'("00111111") else "0";
-  t1134 <= "1" when word(54 downto 47) = unsigned'("00111110") else "0";
-  t1135 <= "1" when word(54 downto 47) = unsigned'("00111101") else "0";
-  t1136 <= "1" when word(54 downto 47) = unsigned'("00111100") else "0";
-  t1137 <= "1" when word(54 downto 47) = unsigned'("00111011") else "0";
-  t1138 <= "1" when word(54 downto 47) = unsigned'("00111010") else "0";
-  t1139 <= "1" when word(54 downto 47) = unsigned'("00111001") else "0";
-  t1140 <= "1" when word(54 downto 47) = unsigned'("00111000") else "0";
-  t1141 <= "1" when word(54 downto 47) = unsigned'("00110111") else "0";
-  t1142 <= "1" when word(54 downto 47) = unsigned'("00110110") else "0";
-  t1143 <= "1" when word(54 downto 47) = unsigned'("00110101") else "0";
-  t1144 <= "1" when word(54 downto 47) = unsigned'("00110100") else "0";
-  t1145 <= "1" when word(54 downto 47) = unsigned'("00110011") else "0";
-  t1146 <= "1" when word(54 downto 47) = unsigned'("00110010") else "0";
-  t1147 <= "1" when word(54 downto 47) = unsigned'("00110001") else "0";
-  t1148 <= "1" when word(54 downto 47) = unsigned'("00110000") else "0";
-  t1149 <= "1" when word(54 downto 47) = unsigned'("00101111") else "0";
-  t1150 <= "1" when word(54 downto 47) = unsigned'("00101110") else "0";
-  t1151 <= "1" when word(54 downto 47) = unsigned'("00101101") else "0";
-  t1152 <= "1" when word(54 downto 47) = unsigned'("00101100") else "0";
-  t1153 <= "1" when word(54 downto 47) = unsigned'("00101011") else "0";
-  t1154 <= "1" when word(54 downto 47) = unsigned'("00101010") else "0";
-  t1155 <= "1" when word(54 downto 47) = unsigned'("00101001") else "0";
-  t1156 <= "1" when word(54 downto 47) = unsigned'("00101000") else "0";
-  t1157 <= "1" when word(54 downto 47) = unsigned'("00100111") else "0";
-  t1158 <= "1" when word(54 downto 47) = unsigned'("00100110") else "0";
-  t1159 <= "1" when word(54 downto 47) = unsigned'("00100101") else "0";
-  t1160 <= "1" when word(54 downto 47) = unsigned'("00100100") else "0";
-  t1161 <= "1" when word(54 downto 47) = unsigned'("00100011") else "0";
-  t1162 <= "1" when word(54 downto 47) = unsigned'("00100010") else "0";
-  t1163 <= "1" when word(54 downto 47) = unsigned'("00100001") else "0";
-  t1164 <= "1" when word(54 downto 47) = unsigned'("00100000") else "0";
-  t1165 <= "1" when word(54 downto 47) = unsigned'("00011111") else "0";
-  t1166 <= "1" when word(54 downto 47) = unsigned'("00011110") else "0";
-  t1167 <= "1" when word(54 downto 47) = unsigned'("00011101") else "0";
-  t1168 <= "1" when word(54 downto 47) = unsigned'("00011100") else "0";
-  t1169 <= "1" when word(54 downto 47) = unsigned'("00011011") else "0";
-  t1170 <= "1" when word(54 downto 47) = unsigned'("00011010") else "0";
-  t1171 <= "1" when word(54 downto 47) = unsigned'("00011001") else "0";
-  t1172 <= "1" when word(54 downto 47) = unsigned'("00011000") else "0";
-  t1173 <= "1" when word(54 downto 47) = unsigned'("00010111") else "0";
-  t1174 <= "1" when word(54 downto 47) = unsigned'("00010110") else "0";
-  t1175 <= "1" when word(54 downto 47) = unsigned'("00010101") else "0";
-  t1176 <= "1" when word(54 downto 47) = unsigned'("00010100") else "0";
-  t1177 <= "1" when word(54 downto 47) = unsigned'("00010011") else "0";
-  t1178 <= "1" when word(54 downto 47) = unsigned'("00010001") else "0";
-  t1179 <= "1" when word(54 downto 47) = unsigned'("00010000") else "0";
-  t1180 <= "1" when word(54 downto 47) = unsigned'("00001111") else "0";
-  t1181 <= "1" when word(54 downto 47) = unsigned'("00001110") else "0";
-  t1182 <= "1" when word(54 downto 47) = unsigned'("00001101") else "0";
-  t1183 <= "1" when word(54 downto 47) = unsigned'("00001100") else "0";
-  t1184 <= "1" when word(54 downto 47) = unsigned'("00001011") else "0";
-  t1185 <= "1" when word(54 downto 47) = unsigned'("00001010") else "0";
-  t1186 <= "1" when word(54 downto 47) = unsigned'("00001001") else "0";
-  t1187 <= "1" when word(54 downto 47) = unsigned'("00001000") else "0";
-  t1188 <= "1" when word(54 downto 47) = unsigned'("00000111") else "0";
-  t1189 <= "1" when word(54 downto 47) = unsigned'("00000110") else "0";
-  t1190 <= "1" when word(54 downto 47) = unsigned'("00000101") else "0";
-  t1191 <= "1" when word(54 downto 47) = unsigned'("00000100") else "0";
-  t1192 <= "1" when word(54 downto 47) = unsigned'("00000011") else "0";
-  t1193 <= "1" when word(54 downto 47) = unsigned'("00000010") else "0";
-  t1194 <= "1" when word(54 downto 47) = unsigned'("00000001") else "0";
-  t1195 <= "1" when word(54 downto 47) = 0 else "0";
-  t1196 <= "1" when word(46 downto 39) = unsigned'("10001000") else "0";
-  t1197 <= "1" when word(46 downto 39) = unsigned'("10000111") else "0";
-  t1198 <= "1" when word(46 downto 39) = unsigned'("10000110") else "0";
-  t1199 <= "1" when word(46 downto 39) = unsigned'("10000101") else "0";
-  t1200 <= "1" when word(46 downto 39) = unsigned'("10000100") else "0";
-  t1201 <= "1" when word(46 downto 39) = unsigned'("10000011") else "0";
-  t1202 <= "1" when word(46 downto 39) = unsigned'("10000010") else "0";
-  t1203 <= "1" when word(46 downto 39) = unsigned'("10000001") else "0";
-  t1204 <= "1" when word(46 downto 39) = unsigned'("10000000") else "0";
-  t1205 <= "1" when word(46 downto 39) = unsigned'("01111111") else "0";
-  t1206 <= "1" when word(46 downto 39) = unsigned'("01111110") else "0";
-  t1207 <= "1" when word(46 downto 39) = unsigned'("01111101") else "0";
-  t1208 <= "1" when word(46 downto 39) = unsigned'("01111100") else "0";
-  t1209 <= "1" when word(46 downto 39) = unsigned'("01111011") else "0";
-  t1210 <= "1" when word(46 downto 39) = unsigned'("01111010") else "0";
-  t1211 <= "1" when word(46 downto 39) = unsigned'("01111001") else "0";
-  t1212 <= "1" when word(46 downto 39) = unsigned'("01111000") else "0";
-  t1213 <= "1" when word(46 downto 39) = unsigned'("01110111") else "0";
-  t1214 <= "1" when word(46 downto 39) = unsigned'("01110110") else "0";
-  t1215 <= "1" when word(46 downto 39) = unsigned'("01110101") else "0";
-  t1216 <= "1" when word(46 downto 39) = unsigned'("01110100") else "0";
-  t1217 <= "1" when word(46 downto 39) = unsigned'("01110011") else "0";
-  t1218 <= "1" when word(46 downto 39) = unsigned'("01110010") else "0";
-  t1219 <= "1" when word(46 downto 39) = unsigned'("01110001") else "0";
-  t1220 <= "1" when word(46 downto 39) = unsigned'("01110000") else "0";
-  t1221 <= "1" when word(46 downto 39) = unsigned'("01101111") else "0";
-  t1222 <= "1" when word(46 downto 39) = unsigned'("01101110") else "0";
-  t1223 <= "1" when word(46 downto 39) = unsigned'("01101101") else "0";
-  t1224 <= "1" when word(46 downto 39) = unsigned'("01101100") else "0";
-  t1225 <= "1" when word(46 downto 39) = unsigned'("01101011") else "0";
-  t1226 <= "1" when word(46 downto 39) = unsigned'("01101010") else "0";
-  t1227 <= "1" when word(46 downto 39) = unsigned'("01101001") else "0";
-  t1228 <= "1" when word(46 downto 39) = unsigned'("01101000") else "0";
-  t1229 <= "1" when word(46 downto 39) = unsigned'("01100111") else "0";
-  t1230 <= "1" when word(46 downto 39) = unsigned'("01100110") else "0";
-  t1231 <= "1" when word(46 downto 39) = unsigned'("01100101") else "0";
-  t1232 <= "1" when word(46 downto 39) = unsigned'("01100100") else "0";
-  t1233 <= "1" when word(46 downto 39) = unsigned'("01100011") else "0";
-  t1234 <= "1" when word(46 downto 39) = unsigned'("01100010") else "0";
-  t1235 <= "1" when word(46 downto 39) = unsigned'("01100001") else "0";
-  t1236 <= "1" when word(46 downto 39) = unsigned'("01100000") else "0";
-  t1237 <= "1" when word(46 downto 39) = unsigned'("01011111") else "0";
-  t1238 <= "1" when word(46 downto 39) = unsigned'("01011110") else "0";
-  t1239 <= "1" when word(46 downto 39) = unsigned'("01011101") else "0";
-  t1240 <= "1" when word(46 downto 39) = unsigned'("01011100") else "0";
-  t1241 <= "1" when word(46 downto 39) = unsigned'("01011011") else "0";
-  t1242 <= "1" when word(46 downto 39) = unsigned'("01011010") else "0";
-  t1243 <= "1" when word(46 downto 39) = unsigned'("01011001") else "0";
-  t1244 <= "1" when word(46 downto 39) = unsigned'("01011000") else "0";
-  t1245 <= "1" when word(46 downto 39) = unsigned'("01010111") else "0";
-  t1246 <= "1" when word(46 downto 39) = unsigned'("01010110") else "0";
-  t1247 <= "1" when word(46 downto 39) = unsigned'("01010101") else "0";
-  t1248 <= "1" when word(46 downto 39) = unsigned'("01010100") else "0";
-  t1249 <= "1" when word(46 downto 39) = unsigned'("01010011") else "0";
-  t1250 <= "1" when word(46 downto 39) = unsigned'("01010010") else "0";
-  t1251 <= "1" when word(46 downto 39) = unsigned'("01010001") else "0";
-  t1252 <= "1" when word(46 downto 39) = unsigned'("01010000") else "0";
-  t1253 <= "1" when word(46 downto 39) = unsigned'("01001111") else "0";
-  t1254 <= "1" when word(46 downto 39) = unsigned'("01001110") else "0";
-  t1255 <= "1" when word(46 downto 39) = unsigned'("01001101") else "0";
-  t1256 <= "1" when word(46 downto 39) = unsigned'("01001100") else "0";
-  t1257 <= "1" when word(46 downto 39) = unsigned'("01001011") else "0";
-  t1258 <= "1" when word(46 downto 39) = unsigned'("01001010") else "0";
-  t1259 <= "1" when word(46 downto 39) = unsigned'("01001001") else "0";
-  t1260 <= "1" when word(46 downto 39) = unsigned'("01001000") else "0";
-  t1261 <= "1" when word(46 downto 39) = unsigned'("01000111") else "0";
-  t1262 <= "1" when word(46 downto 39) = unsigned'("01000110") else "0";
-  t1263 <= "1" when word(46 downto 39) = unsigned'("01000101") else "0";
-  t1264 <= "1" when word(46 downto 39) = unsigned'("01000100") else "0";
-  t1265 <= "1" when word(46 downto 39) = unsigned'("01000011") else "0";
-  t1266 <= "1" when word(46 downto 39) = unsigned'("01000010") else "0";
-  t1267 <= "1" when word(46 downto 39) = unsigned'("01000001") else "0";
-  t1268 <= "1" when word(46 downto 39) = unsigned'("01000000") else "0";
-  t1269 <= "1" when word(46 downto 39) = unsigned'("00111111") else "0";
-  t1270 <= "1" when word(46 downto 39) = unsigned'("00111110") else "0";
-  t1271 <= "1" when word(46 downto 39) = unsigned'("00111101") else "0";
-  t1272 <= "1" when word(46 downto 39) = unsigned'("00111100") else "0";
-  t1273 <= "1" when word(46 downto 39) = unsigned'("00111011") else "0";
-  t1274 <= "1" when word(46 downto 39) = unsigned'("00111010") else "0";
-  t1275 <= "1" when word(46 downto 39) = unsigned'("00111001") else "0";
-  t1276 <= "1" when word(46 downto 39) = unsigned'("00111000") else "0";
-  t1277 <= "1" when word(46 downto 39) = unsigned'("00110111") else "0";
-  t1278 <= "1" when word(46 downto 39) = unsigned'("00110110") else "0";
-  t1279 <= "1" when word(46 downto 39) = unsigned'("00110101") else "0";
-  t1280 <= "1" when word(46 downto 39) = unsigned'("00110100") else "0";
-  t1281 <= "1" when word(46 downto 39) = unsigned'("00110011") else "0";
-  t1282 <= "1" when word(46 downto 39) = unsigned'("00110010") else "0";
-  t1283 <= "1" when word(46 downto 39) = unsigned'("00110001") else "0";
-  t1284 <= "1" when word(46 downto 39) = unsigned'("00110000") else "0";
-  t1285 <= "1" when word(46 downto 39) = unsigned'("00101111") else "0";
-  t1286 <= "1" when word(46 downto 39) = unsigned'("00101110") else "0";
-  t1287 <= "1" when word(46 downto 39) = unsigned'("00101101") else "0";
-  t1288 <= "1" when word(46 downto 39) = unsigned'("00101100") else "0";
-  t1289 <= "1" when word(46 downto 39) = unsigned'("00101011") else "0";
-  t1290 <= "1" when word(46 downto 39) = unsigned'("00101010") else "0";
-  t1291 <= "1" when word(46 downto 39) = unsigned'("00101001") else "0";
-  t1292 <= "1" when word(46 downto 39) = unsigned'("00101000") else "0";
-  t1293 <= "1" when word(46 downto 39) = unsigned'("00100111") else "0";
-  t1294 <= "1" when word(46 downto 39) = unsigned'("00100110") else "0";
-  t1295 <= "1" when word(46 downto 39) = unsigned'("00100101") else "0";
-  t1296 <= "1" when word(46 downto 39) = unsigned'("00100100") else "0";
-  t1297 <= "1" when word(46 downto 39) = unsigned'("00100011") else "0";
-  t1298 <= "1" when word(46 downto 39) = unsigned'("00100010") else "0";
-  t1299 <= "1" when word(46 downto 39) = unsigned'("00100001") else "0";
-  t1300 <= "1" when word(46 downto 39) = unsigned'("00100000") else "0";
-  t1301 <= "1" when word(46 downto 39) = unsigned'("00011111") else "0";
-  t1302 <= "1" when word(46 downto 39) = unsigned'("00011110") else "0";
-  t1303 <= "1" when word(46 downto 39) = unsigned'("00011101") else "0";
-  t1304 <= "1" when word(46 downto 39) = unsigned'("00011100") else "0";
-  t1305 <= "1" when word(46 downto 39) = unsigned'("00011011") else "0";
-  t1306 <= "1" when word(46 downto 39) = unsigned'("00011010") else "0";
-  t1307 <= "1" when word(46 downto 39) = unsigned'("00011001") else "0";
-  t1308 <= "1" when word(46 downto 39) = unsigned'("00011000") else "0";
-  t1309 <= "1" when word(46 downto 39) = unsigned'("00010111") else "0";
-  t1310 <= "1" when word(46 downto 39) = unsigned'("00010110") else "0";
-  t1311 <= "1" when word(46 downto 39) = unsigned'("00010101") else "0";
-  t1312 <= "1" when word(46 downto 39) = unsigned'("00010100") else "0";
-  t1313 <= "1" when word(46 downto 39) = unsigned'("00010011") else "0";
-  t1314 <= "1" when word(46 downto 39) = unsigned'("00010001") else "0";
-  t1315 <= "1" when word(46 downto 39) = unsigned'("00010000") else "0";
-  t1316 <= "1" when word(46 downto 39) = unsigned'("00001111") else "0";
-  t1317 <= "1" when word(46 downto 39) = unsigned'("00001110") else "0";
-  t1318 <= "1" when word(46 downto 39) = unsigned'("00001101") else "0";
-  t1319 <= "1" when word(46 downto 39) = unsigned'("00001100") else "0";
-  t1320 <= "1" when word(46 downto 39) = unsigned'("00001011") else "0";
-  t1321 <= "1" when word(46 downto 39) = unsigned'("00001010") else "0";
-  t1322 <= "1" when word(46 downto 39) = unsigned'("00001001") else "0";
-  t1323 <= "1" when word(46 downto 39) = unsigned'("00001000") else "0";
-  t1324 <= "1" when word(46 downto 39) = unsigned'("00000111") else "0";
-  t1325 <= "1" when word(46 downto 39) = unsigned'("00000110") else "0";
-  t1326 <= "1" when word(46 downto 39) = unsigned'("00000101") else "0";
-  t1327 <= "1" when word(46 downto 39) = unsigned'("00000100") else "0";
-  t1328 <= "1" when word(46 downto 39) = unsigned'("00000011") else "0";
-  t1329 <= "1" when word(46 downto 39) = unsigned'("00000010") else "0";
-  t1330 <= "1" when word(46 downto 39) = unsigned'("00000001") else "0";
-  t1331 <= "1" when word(46 downto 39) = 0 else "0";
-  t1332 <= "1" when word(38 downto 31) = unsigned'("10001000") else "0";
-  t1333 <= "1" when word(38 downto 31) = unsigned'("10000111") else "0";
-  t1334 <= "1" when word(38 downto 31) = unsigned'("10000110") else "0";
-  t1335 <= "1" when word(38 downto 31) = unsigned'("10000101") else "0";
-  t1336 <= "1" when word(38 downto 31) = unsigned'("10000100") else "0";
-  t1337 <= "1" when word(38 downto 31) = unsigned'("10000011") else "0";
-  t1338 <= "1" when word(38 downto 31) = unsigned'("10000010") else "0";
-  t1339 <= "1" when word(38 downto 31) = unsigned'("10000001") else "0";
-  t1340 <= "1" when word(38 downto 31) = unsigned'("10000000") else "0";
-  t1341 <= "1" when word(38 downto 31) = unsigned'("01111111") else "0";
-  t1342 <= "1" when word(38 downto 31) = unsigned'("01111110") else "0";
-  t1343 <= "1" when word(38 downto 31) = unsigned'("01111101") else "0";
-  t1344 <= "1" when word(38 downto 31) = unsigned'("01111100") else "0";
-  t1345 <= "1" when word(38 downto 31) = unsigned'("01111011") else "0";
-  t1346 <= "1" when word(38 downto 31) = unsigned'("01111010") else "0";
-  t1347 <= "1" when word(38 downto 31) = unsigned'("01111001") else "0";
-  t1348 <= "1" when word(38 downto 31) = unsigned'("01111000") else "0";
-  t1349 <= "1" when word(38 downto 31) = unsigned'("01110111") else "0";
-  t1350 <= "1" when word(38 downto 31) = unsigned'("01110110") else "0";
-  t1351 <= "1" when word(38 downto 31) = unsigned'("01110101") else "0";
-  t1352 <= "1" when word(38 downto 31) = unsigned'("01110100") else "0";
-  t1353 <= "1" when word(38 downto 31) = unsigned'("01110011") else "0";
-  t1354 <= "1" when word(38 downto 31) = unsigned'("01110010") else "0";
-  t1355 <= "1" when word(38 downto 31) = unsigned'("01110001") else "0";
-  t1356 <= "1" when word(38 downto 31) = unsigned'("01110000") else "0";
-  t1357 <= "1" when word(38 downto 31) = unsigned'("01101111") else "0";
-  t1358 <= "1" when word(38 downto 31) = unsigned'("01101110") else "0";
-  t1359 <= "1" when word(38 downto 31) = unsigned'("01101101") else "0";
-  t1360 <= "1" when word(38 downto 31) = unsigned'("01101100") else "0";
-  t1361 <= "1" when word(38 downto 31) = unsigned'("01101011") else "0";
-  t1362 <= "1" when word(38 downto 31) = unsigned'("01101010") else "0";
-  t1363 <= "1" when word(38 downto 31) = unsigned'("01101001") else "0";
-  t1364 <= "1" when word(38 downto 31) = unsigned'("01101000") else "0";
-  t1365 <= "1" when word(38 downto 31) = unsigned'("01100111") else "0";
-  t1366 <= "1" when word(38 downto 31) = unsigned'("01100110") else "0";
-  t1367 <= "1" when word(38 downto 31) = unsigned'("01100101") else "0";
-  t1368 <= "1" when word(38 downto 31) = unsigned'("01100100") else "0";
-  t1369 <= "1" when word(38 downto 31) = unsigned'("01100011") else "0";
-  t1370 <= "1" when word(38 downto 31) = unsigned'("01100010") else "0";
-  t1371 <= "1" when word(38 downto 31) = unsigned'("01100001") else "0";
-  t1372 <= "1" when word(38 downto 31) = unsigned'("01100000") else "0";
-  t1373 <= "1" when word(38 downto 31) = unsigned'("01011111") else "0";
-  t1374 <= "1" when word(38 downto 31) = unsigned'("01011110") else "0";
-  t1375 <= "1" when word(38 downto 31) = unsigned'("01011101") else "0";
-  t1376 <= "1" when word(38 downto 31) = unsigned'("01011100") else "0";
-  t1377 <= "1" when word(38 downto 31) = unsigned'("01011011") else "0";
-  t1378 <= "1" when word(38 downto 31) = unsigned'("01011010") else "0";
-  t1379 <= "1" when word(38 downto 31) = unsigned'("01011001") else "0";
-  t1380 <= "1" when word(38 downto 31) = unsigned'("01011000") else "0";
-  t1381 <= "1" when word(38 downto 31) = unsigned'("01010111") else "0";
-  t1382 <= "1" when word(38 downto 31) = unsigned'("01010110") else "0";
-  t1383 <= "1" when word(38 downto 31) = unsigned'("01010101") else "0";
-  t1384 <= "1" when word(38 downto 31) = unsigned'("01010100") else "0";
-  t1385 <= "1" when word(38 downto 31) = unsigned'("01010011") else "0";
-  t1386 <= "1" when word(38 downto 31) = unsigned'("01010010") else "0";
-  t1387 <= "1" when word(38 downto 31) = unsigned'("01010001") else "0";
-  t1388 <= "1" when word(38 downto 31) = unsigned'("01010000") else "0";
-  t1389 <= "1" when word(38 downto 31) = unsigned'("01001111") else "0";
-  t1390 <= "1" when word(38 downto 31) = unsigned'("01001110") else "0";
-  t1391 <= "1" when word(38 downto 31) = unsigned'("01001101") else "0";
-  t1392 <= "1" when word(38 downto 31) = unsigned'("01001100") else "0";
-  t1393 <= "1" when word(38 downto 31) = unsigned'("01001011") else "0";
-  t1394 <= "1" when word(38 downto 31) = unsigned'("01001010") else "0";
-  t1395 <= "1" when word(38 downto 31) = unsigned'("01001001") else "0";
-  t1396 <= "1" when word(38 downto 31) = unsigned'("01001000") else "0";
-  t1397 <= "1" when word(38 downto 31) = unsigned'("01000111") else "0";
-  t1398 <= "1" when word(38 downto 31) = unsigned'("01000110") else "0";
-  t1399 <= "1" when word(38 downto 31) = unsigned'("01000101") else "0";
-  t1400 <= "1" when word(38 downto 31) = unsigned'("01000100") else "0";
-  t1401 <= "1" when word(38 downto 31) = unsigned'("01000011") else "0";
-  t1402 <= "1" when word(38 downto 31) = unsigned'("01000010") else "0";
-  t1403 <= "1" when word(38 downto 31) = unsigned'("01000001") else "0";
-  t1404 <= "1" when word(38 downto 31) = unsigned'("01000000") else "0";
-  t1405 <= "1" when word(38 downto 31) = unsigned'("00111111") else "0";
-  t1406 <= "1" when word(38 downto 31) = unsigned'("00111110") else "0";
-  t1407 <= "1" when word(38 downto 31) = unsigned'("00111101") else "0";
-  t1408 <= "1" when word(38 downto 31) = unsigned'("00111100") else "0";
-  t1409 <= "1" when word(38 downto 31) = unsigned'("00111011") else "0";
-  t1410 <= "1" when word(38 downto 31) = unsigned'("00111010") else "0";
-  t1411 <= "1" when word(38 downto 31) = unsigned'("00111001") else "0";
-  t1412 <= "1" when word(38 downto 31) = unsigned'("00111000") else "0";
-  t1413 <= "1" when word(38 downto 31) = unsigned'("00110111") else "0";
-  t1414 <= "1" when word(38 downto 31) = unsigned'("00110110") else "0";
-  t1415 <= "1" when word(38 downto 31) = unsigned'("00110101") else "0";
-  t1416 <= "1" when word(38 downto 31) = unsigned'("00110100") else "0";
-  t1417 <= "1" when word(38 downto 31) = unsigned'("00110011") else "0";
-  t1418 <= "1" when word(38 downto 31) = unsigned'("00110010") else "0";
-  t1419 <= "1" when word(38 downto 31) = unsigned'("00110001") else "0";
-  t1420 <= "1" when word(38 downto 31) = unsigned'("00110000") else "0";
-  t1421 <= "1" when word(38 downto 31) = unsigned'("00101111") else "0";
-  t1422 <= "1" when word(38 downto 31) = unsigned'("00101110") else "0";
-  t1423 <= "1" when word(38 downto 31) = unsigned'("00101101") else "0";
-  t1424 <= "1" when word(38 downto 31) = unsigned'("00101100") else "0";
-  t1425 <= "1" when word(38 downto 31) = unsigned'("00101011") else "0";
-  t1426 <= "1" when word(38 downto 31) = unsigned'("00101010") else "0";
-  t1427 <= "1" when word(38 downto 31) = unsigned'("00101001") else "0";
-  t1428 <= "1" when word(38 downto 31) = unsigned'("00101000") else "0";
-  t1429 <= "1" when word(38 downto 31) = unsigned'("00100111") else "0";
-  t1430 <= "1" when word(38 downto 31) = unsigned'("00100110") else "0";
-  t1431 <= "1" when word(38 downto 31) = unsigned'("00100101") else "0";
-  t1432 <= "1" when word(38 downto 31) = unsigned'("00100100") else "0";
-  t1433 <= "1" when word(38 downto 31) = unsigned'("00100011") else "0";
-  t1434 <= "1" when word(38 downto 31) = unsigned'("00100010") else "0";
-  t1435 <= "1" when word(38 downto 31) = unsigned'("00100001") else "0";
-  t1436 <= "1" when word(38 downto 31) = unsigned'("00100000") else "0";
-  t1437 <= "1" when word(38 downto 31) = unsigned'("00011111") else "0";
-  t1438 <= "1" when word(38 downto 31) = unsigned'("00011110") else "0";
-  t1439 <= "1" when word(38 downto 31) = unsigned'("00011101") else "0";
-  t1440 <= "1" when word(38 downto 31) = unsigned'("00011100") else "0";
-  t1441 <= "1" when word(38 downto 31) = unsigned'("00011011") else "0";
-  t1442 <= "1" when word(38 downto 31) = unsigned'("00011010") else "0";
-  t1443 <= "1" when word(38 downto 31) = unsigned'("00011001") else "0";
-  t1444 <= "1" when word(38 downto 31) = unsigned'("00011000") else "0";
-  t1445 <= "1" when word(38 downto 31) = unsigned'("00010111") else "0";
-  t1446 <= "1" when word(38 downto 31) = unsigned'("00010110") else "0";
-  t1447 <= "1" when word(38 downto 31) = unsigned'("00010101") else "0";
-  t1448 <= "1" when word(38 downto 31) = unsigned'("00010100") else "0";
-  t1449 <= "1" when word(38 downto 31) = unsigned'("00010011") else "0";
-  t1450 <= "1" when word(38 downto 31) = unsigned'("00010001") else "0";
-  t1451 <= "1" when word(38 downto 31) = unsigned'("00010000") else "0";
-  t1452 <= "1" when word(38 downto 31) = unsigned'("00001111") else "0";
-  t1453 <= "1" when word(38 downto 31) = unsigned'("00001110") else "0";
-  t1454 <= "1" when word(38 downto 31) = unsigned'("00001101") else "0";
-  t1455 <= "1" when word(38 downto 31) = unsigned'("00001100") else "0";
-  t1456 <= "1" when word(38 downto 31) = unsigned'("00001011") else "0";
-  t1457 <= "1" when word(38 downto 31) = unsigned'("00001010") else "0";
-  t1458 <= "1" when word(38 downto 31) = unsigned'("00001001") else "0";
-  t1459 <= "1" when word(38 downto 31) = unsigned'("00001000") else "0";
-  t1460 <= "1" when word(38 downto 31) = unsigned'("00000111") else "0";
-  t1461 <= "1" when word(38 downto 31) = unsigned'("00000110") else "0";
-  t1462 <= "1" when word(38 downto 31) = unsigned'("00000101") else "0";
-  t1463 <= "1" when word(38 downto 31) = unsigned'("00000100") else "0";
-  t1464 <= "1" when word(38 downto 31) = unsigned'("00000011") else "0";
-  t1465 <= "1" when word(38 downto 31) = unsigned'("00000010") else "0";
-  t1466 <= "1" when word(38 downto 31) = unsigned'("00000001") else "0";
-  t1467 <= "1" when word(38 downto 31) = 0 else "0";
-  t1468 <= "1" when word(26 downto 19) = unsigned'("10001000") else "0";
-  t1469 <= "1" when word(26 downto 19) = unsigned'("10000111") else "0";
-  t1470 <= "1" when word(26 downto 19) = unsigned'("10000110") else "0";
-  t1471 <= "1" when word(26 downto 19) = unsigned'("10000101") else "0";
-  t1472 <= "1" when word(26 downto 19) = unsigned'("10000100") else "0";
-  t1473 <= "1" when word(26 downto 19) = unsigned'("10000011") else "0";
-  t1474 <= "1" when word(26 downto 19) = unsigned'("10000010") else "0";
-  t1475 <= "1" when word(26 downto 19) = unsigned'("10000001") else "0";
-  t1476 <= "1" when word(26 downto 19) = unsigned'("10000000") else "0";
-  t1477 <= "1" when word(26 downto 19) = unsigned'("01111111") else "0";
-  t1478 <= "1" when word(26 downto 19) = unsigned'("01111110") else "0";
-  t1479 <= "1" when word(26 downto 19) = unsigned'("01111101") else "0";
-  t1480 <= "1" when word(26 downto 19) = unsigned'("01111100") else "0";
-  t1481 <= "1" when word(26 downto 19) = unsigned'("01111011") else "0";
-  t1482 <= "1" when word(26 downto 19) = unsigned'("01111010") else "0";
-  t1483 <= "1" when word(26 downto 19) = unsigned'("01111001") else "0";
-  t1484 <= "1" when word(26 downto 19) = unsigned'("01111000") else "0";
-  t1485 <= "1" when word(26 downto 19) = unsigned'("01110111") else "0";
-  t1486 <= "1" when word(26 downto 19) = unsigned'("01110110") else "0";
-  t1487 <= "1" when word(26 downto 19) = unsigned'("01110101") else "0";
-  t1488 <= "1" when word(26 downto 19) = unsigned'("01110100") else "0";
-  t1489 <= "1" when word(26 downto 19) = unsigned'("01110011") else "0";
-  t1490 <= "1" when word(26 downto 19) = unsigned'("01110010") else "0";
-  t1491 <= "1" when word(26 downto 19) = unsigned'("01110001") else "0";
-  t1492 <= "1" when word(26 downto 19) = unsigned'("01110000") else "0";
-  t1493 <= "1" when word(26 downto 19) = unsigned'("01101111") else "0";
-  t1494 <= "1" when word(26 downto 19) = unsigned'("01101110") else "0";
-  t1495 <= "1" when word(26 downto 19) = unsigned'("01101101") else "0";
-  t1496 <= "1" when word(26 downto 19) = unsigned'("01101100") else "0";
-  t1497 <= "1" when word(26 downto 19) = unsigned'("01101011") else "0";
-  t1498 <= "1" when word(26 downto 19) = unsigned'("01101010") else "0";
-  t1499 <= "1" when word(26 downto 19) = unsigned'("01101001") else "0";
-  t1500 <= "1" when word(26 downto 19) = unsigned'("01101000") else "0";
-  t1501 <= "1" when word(26 downto 19) = unsigned'("01100111") else "0";
-  t1502 <= "1" when word(26 downto 19) = unsigned'("01100110") else "0";
-  t1503 <= "1" when word(26 downto 19) = unsigned'("01100101") else "0";
-  t1504 <= "1" when word(26 downto 19) = unsigned'("01100100") else "0";
-  t1505 <= "1" when word(26 downto 19) = unsigned'("01100011") else "0";
-  t1506 <= "1" when word(26 downto 19) = unsigned'("01100010") else "0";
-  t1507 <= "1" when word(26 downto 19) = unsigned'("01100001") else "0";
-  t1508 <= "1" when word(26 downto 19) = unsigned'("01100000") else "0";
-  t1509 <= "1" when word(26 downto 19) = unsigned'("01011111") else "0";
-  t1510 <= "1" when word(26 downto 19) = unsigned'("01011110") else "0";
-  t1511 <= "1" when word(26 downto 19) = unsigned'("01011101") else "0";
-  t1512 <= "1" when word(26 downto 19) = unsigned'("01011100") else "0";
-  t1513 <= "1" when word(26 downto 19) = unsigned'("01011011") else "0";
-  t1514 <= "1" when word(26 downto 19) = unsigned'("01011010") else "0";
-  t1515 <= "1" when word(26 downto 19) = unsigned'("01011001") else "0";
-  t1516 <= "1" when word(26 downto 19) = unsigned'("01011000") else "0";
-  t1517 <= "1" when word(26 downto 19) = unsigned'("01010111") else "0";
-  t1518 <= "1" when word(26 downto 19) = unsigned'("01010110") else "0";
-  t1519 <= "1" when word(26 downto 19) = unsigned'("01010101") else "0";
-  t1520 <= "1" when word(26 downto 19) = unsigned'("01010100") else "0";
-  t1521 <= "1" when word(26 downto 19) = unsigned'("01010011") else "0";
-  t1522 <= "1" when word(26 downto 19) = unsigned'("01010010") else "0";
-  t1523 <= "1" when word(26 downto 19) = unsigned'("01010001") else "0";
-  t1524 <= "1" when word(26 downto 19) = unsigned'("01010000") else "0";
-  t1525 <= "1" when word(26 downto 19) = unsigned'("01001111") else "0";
-  t1526 <= "1" when word(26 downto 19) = unsigned'("01001110") else "0";
-  t1527 <= "1" when word(26 downto 19) = unsigned'("01001101") else "0";
-  t1528 <= "1" when word(26 downto 19) = unsigned'("01001100") else "0";
-  t1529 <= "1" when word(26 downto 19) = unsigned'("01001011") else "0";
-  t1530 <= "1" when word(26 downto 19) = unsigned'("01001010") else "0";
-  t1531 <= "1" when word(26 downto 19) = unsigned'("01001001") else "0";
-  t1532 <= "1" when word(26 downto 19) = unsigned'("01001000") else "0";
-  t1533 <= "1" when word(26 downto 19) = unsigned'("01000111") else "0";
-  t1534 <= "1" when word(26 downto 19) = unsigned'("01000110") else "0";
-  t1535 <= "1" when word(26 downto 19) = unsigned'("01000101") else "0";
-  t1536 <= "1" when word(26 downto 19) = unsigned'("01000100") else "0";
-  t1537 <= "1" when word(26 downto 19) = unsigned'("01000011") else "0";
-  t1538 <= "1" when word(26 downto 19) = unsigned'("01000010") else "0";
-  t1539 <= "1" when word(26 downto 19) = unsigned'("01000001") else "0";
-  t1540 <= "1" when word(26 downto 19) = unsigned'("01000000") else "0";
-  t1541 <= "1" when word(26 downto 19) = unsigned'("00111111") else "0";
-  t1542 <= "1" when word(26 downto 19) = unsigned'("00111110") else "0";
-  t1543 <= "1" when word(26 downto 19) = unsigned'("00111101") else "0";
-  t1544 <= "1" when word(26 downto 19) = unsigned'("00111100") else "0";
-  t1545 <= "1" when word(26 downto 19) = unsigned'("00111011") else "0";
-  t1546 <= "1" when word(26 downto 19) = unsigned'("00111010") else "0";
-  t1547 <= "1" when word(26 downto 19) = unsigned'("00111001") else "0";
-  t1548 <= "1" when word(26 downto 19) = unsigned'("00111000") else "0";
-  t1549 <= "1" when word(26 downto 19) = unsigned'("00110111") else "0";
-  t1550 <= "1" when word(26 downto 19) = unsigned'("00110110") else "0";
-  t1551 <= "1" when word(26 downto 19) = unsigned'("00110101") else "0";
-  t1552 <= "1" when word(26 downto 19) = unsigned'("00110100") else "0";
-  t1553 <= "1" when word(26 downto 19) = unsigned'("00110011") else "0";
-  t1554 <= "1" when word(26 downto 19) = unsigned'("00110010") else "0";
-  t1555 <= "1" when word(26 downto 19) = unsigned'("00110001") else "0";
-  t1556 <= "1" when word(26 downto 19) = unsigned'("00110000") else "0";
-  t1557 <= "1" when word(26 downto 19) = unsigned'("00101111") else "0";
-  t1558 <= "1" when word(26 downto 19) = unsigned'("00101110") else "0";
-  t1559 <= "1" when word(26 downto 19) = unsigned'("00101101") else "0";
-  t1560 <= "1" when word(26 downto 19) = unsigned'("00101100") else "0";
-  t1561 <= "1" when word(26 downto 19) = unsigned'("00101011") else "0";
-  t1562 <= "1" when word(26 downto 19) = unsigned'("00101010") else "0";
-  t1563 <= "1" when word(26 downto 19) = unsigned'("00101001") else "0";
-  t1564 <= "1" when word(26 downto 19) = unsigned'("00101000") else "0";
-  t1565 <= "1" when word(26 downto 19) = unsigned'("00100111") else "0";
-  t1566 <= "1" when word(26 downto 19) = unsigned'("00100110") else "0";
-  t1567 <= "1" when word(26 downto 19) = unsigned'("00100101") else "0";
-  t1568 <= "1" when word(26 downto 19) = unsigned'("00100100") else "0";
-  t1569 <= "1" when word(26 downto 19) = unsigned'("00100011") else "0";
-  t1570 <= "1" when word(26 downto 19) = unsigned'("00100010") else "0";
-  t1571 <= "1" when word(26 downto 19) = unsigned'("00100001") else "0";
-  t1572 <= "1" when word(26 downto 19) = unsigned'("00100000") else "0";
-  t1573 <= "1" when word(26 downto 19) = unsigned'("00011111") else "0";
-  t1574 <= "1" when word(26 downto 19) = unsigned'("00011110") else "0";
-  t1575 <= "1" when word(26 downto 19) = unsigned'("00011101") else "0";
-  t1576 <= "1" when word(26 downto 19) = unsigned'("00011100") else "0";
-  t1577 <= "1" when word(26 downto 19) = unsigned'("00011011") else "0";
-  t1578 <= "1" when word(26 downto 19) = unsigned'("00011010") else "0";
-  t1579 <= "1" when word(26 downto 19) = unsigned'("00011001") else "0";
-  t1580 <= "1" when word(26 downto 19) = unsigned'("00011000") else "0";
-  t1581 <= "1" when word(26 downto 19) = unsigned'("00010111") else "0";
-  t1582 <= "1" when word(26 downto 19) = unsigned'("00010110") else "0";
-  t1583 <= "1" when word(26 downto 19) = unsigned'("00010101") else "0";
-  t1584 <= "1" when word(26 downto 19) = unsigned'("00010100") else "0";
-  t1585 <= "1" when word(26 downto 19) = unsigned'("00010011") else "0";
-  t1586 <= "1" when word(26 downto 19) = unsigned'("00010001") else "0";
-  t1587 <= "1" when word(26 downto 19) = unsigned'("00010000") else "0";
-  t1588 <= "1" when word(26 downto 19) = unsigned'("00001111") else "0";
-  t1589 <= "1" when word(26 downto 19) = unsigned'("00001110") else "0";
-  t1590 <= "1" when word(26 downto 19) = unsigned'("00001101") else "0";
-  t1591 <= "1" when word(26 downto 19) = unsigned'("00001100") else "0";
-  t1592 <= "1" when word(26 downto 19) = unsigned'("00001011") else "0";
-  t1593 <= "1" when word(26 downto 19) = unsigned'("00001010") else "0";
-  t1594 <= "1" when word(26 downto 19) = unsigned'("00001001") else "0";
-  t1595 <= "1" when word(26 downto 19) = unsigned'("00001000") else "0";
-  t1596 <= "1" when word(26 downto 19) = unsigned'("00000111") else "0";
-  t1597 <= "1" when word(26 downto 19) = unsigned'("00000110") else "0";
-  t1598 <= "1" when word(26 downto 19) = unsigned'("00000101") else "0";
-  t1599 <= "1" when word(26 downto 19) = unsigned'("00000100") else "0";
-  t1600 <= "1" when word(26 downto 19) = unsigned'("00000011") else "0";
-  t1601 <= "1" when word(26 downto 19) = unsigned'("00000010") else "0";
-  t1602 <= "1" when word(26 downto 19) = unsigned'("00000001") else "0";
-  t1603 <= "1" when word(26 downto 19) = 0 else "0";
-  t1604 <= "1" when word(18 downto 11) = unsigned'("10001000") else "0";
-  t1605 <= "1" when word(18 downto 11) = unsigned'("10000111") else "0";
-  t1606 <= "1" when word(18 downto 11) = unsigned'("10000110") else "0";
-  t1607 <= "1" when word(18 downto 11) = unsigned'("10000101") else "0";
-  t1608 <= "1" when word(18 downto 11) = unsigned'("10000100") else "0";
-  t1609 <= "1" when word(18 downto 11) = unsigned'("10000011") else "0";
-  t1610 <= "1" when word(18 downto 11) = unsigned'("10000010") else "0";
-  t1611 <= "1" when word(18 downto 11) = unsigned'("10000001") else "0";
-  t1612 <= "1" when word(18 downto 11) = unsigned'("10000000") else "0";
-  t1613 <= "1" when word(18 downto 11) = unsigned'("01111111") else "0";
-  t1614 <= "1" when word(18 downto 11) = unsigned'("01111110") else "0";
-  t1615 <= "1" when word(18 downto 11) = unsigned'("01111101") else "0";
-  t1616 <= "1" when word(18 downto 11) = unsigned'("01111100") else "0";
-  t1617 <= "1" when word(18 downto 11) = unsigned'("01111011") else "0";
-  t1618 <= "1" when word(18 downto 11) = unsigned'("01111010") else "0";
-  t1619 <= "1" when word(18 downto 11) = unsigned'("01111001") else "0";
-  t1620 <= "1" when word(18 downto 11) = unsigned'("01111000") else "0";
-  t1621 <= "1" when word(18 downto 11) = unsigned'("01110111") else "0";
-  t1622 <= "1" when word(18 downto 11) = unsigned'("01110110") else "0";
-  t1623 <= "1" when word(18 downto 11) = unsigned'("01110101") else "0";
-  t1624 <= "1" when word(18 downto 11) = unsigned'("01110100") else "0";
-  t1625 <= "1" when word(18 downto 11) = unsigned'("01110011") else "0";
-  t1626 <= "1" when word(18 downto 11) = unsigned'("01110010") else "0";
-  t1627 <= "1" when word(18 downto 11) = unsigned'("01110001") else "0";
-  t1628 <= "1" when word(18 downto 11) = unsigned'("01110000") else "0";
-  t1629 <= "1" when word(18 downto 11) = unsigned'("01101111") else "0";
-  t1630 <= "1" when word(18 downto 11) = unsigned'("01101110") else "0";
-  t1631 <= "1" when word(18 downto 11) = unsigned'("01101101") else "0";
-  t1632 <= "1" when word(18 downto 11) = unsigned'("01101100") else "0";
-  t1633 <= "1" when word(18 downto 11) = unsigned'("01101011") else "0";
-  t1634 <= "1" when word(18 downto 11) = unsigned'("01101010") else "0";
-  t1635 <= "1" when word(18 downto 11) = unsigned'("01101001") else "0";
-  t1636 <= "1" when word(18 downto 11) = unsigned'("01101000") else "0";
-  t1637 <= "1" when word(18 downto 11) = unsigned'("01100111") else "0";
-  t1638 <= "1" when word(18 downto 11) = unsigned'("01100110") else "0";
-  t1639 <= "1" when word(18 downto 11) = unsigned'("01100101") else "0";
-  t1640 <= "1" when word(18 downto 11) = unsigned'("01100100") else "0";
-  t1641 <= "1" when word(18 downto 11) = unsigned'("01100011") else "0";
-  t1642 <= "1" when word(18 downto 11) = unsigned'("01100010") else "0";
-  t1643 <= "1" when word(18 downto 11) = unsigned'("01100001") else "0";
-  t1644 <= "1" when word(18 downto 11) = unsigned'("01100000") else "0";
-  t1645 <= "1" when word(18 downto 11) = unsigned'("01011111") else "0";
-  t1646 <= "1" when word(18 downto 11) = unsigned'("01011110") else "0";
-  t1647 <= "1" when word(18 downto 11) = unsigned'("01011101") else "0";
-  t1648 <= "1" when word(18 downto 11) = unsigned'("01011100") else "0";
-  t1649 <= "1" when word(18 downto 11) = unsigned'("01011011") else "0";
-  t1650 <= "1" when word(18 downto 11) = unsigned'("01011010") else "0";
-  t1651 <= "1" when word(18 downto 11) = unsigned'("01011001") else "0";
-  t1652 <= "1" when word(18 downto 11) = unsigned'("01011000") else "0";
-  t1653 <= "1" when word(18 downto 11) = unsigned'("01010111") else "0";
-  t1654 <= "1" when word(18 downto 11) = unsigned'("01010110") else "0";
-  t1655 <= "1" when word(18 downto 11) = unsigned'("01010101") else "0";
-  t1656 <= "1" when word(18 downto 11) = unsigned'("01010100") else "0";
-  t1657 <= "1" when word(18 downto 11) = unsigned'("01010011") else "0";
-  t1658 <= "1" when word(18 downto 11) = unsigned'("01010010") else "0";
-  t1659 <= "1" when word(18 downto 11) = unsigned'("01010001") else "0";
-  t1660 <= "1" when word(18 downto 11) = unsigned'("01010000") else "0";
-  t1661 <= "1" when word(18 downto 11) = unsigned'("01001111") else "0";
-  t1662 <= "1" when word(18 downto 11) = unsigned'("01001110") else "0";
-  t1663 <= "1" when word(18 downto 11) = unsigned'("01001101") else "0";
-  t1664 <= "1" when word(18 downto 11) = unsigned'("01001100") else "0";
-  t1665 <= "1" when word(18 downto 11) = unsigned'("01001011") else "0";
-  t1666 <= "1" when word(18 downto 11) = unsigned'("01001010") else "0";
-  t1667 <= "1" when word(18 downto 11) = unsigned'("01001001") else "0";
-  t1668 <= "1" when word(18 downto 11) = unsigned'("01001000") else "0";
-  t1669 <= "1" when word(18 downto 11) = unsigned'("01000111") else "0";
-  t1670 <= "1" when word(18 downto 11) = unsigned'("01000110") else "0";
-  t1671 <= "1" when word(18 downto 11) = unsigned'("01000101") else "0";
-  t1672 <= "1" when word(18 downto 11) = unsigned'("01000100") else "0";
-  t1673 <= "1" when word(18 downto 11) = unsigned'("01000011") else "0";
-  t1674 <= "1" when word(18 downto 11) = unsigned'("01000010") else "0";
-  t1675 <= "1" when word(18 downto 11) = unsigned'("01000001") else "0";
-  t1676 <= "1" when word(18 downto 11) = unsigned'("01000000") else "0";
-  t1677 <= "1" when word(18 downto 11) = unsigned'("00111111") else "0";
-  t1678 <= "1" when word(18 downto 11) = unsigned'("00111110") else "0";
-  t1679 <= "1" when word(18 downto 11) = unsigned'("00111101") else "0";
-  t1680 <= "1" when word(18 downto 11) = unsigned'("00111100") else "0";
-  t1681 <= "1" when word(18 downto 11) = unsigned'("00111011") else "0";
-  t1682 <= "1" when word(18 downto 11) = unsigned'("00111010") else "0";
-  t1683 <= "1" when word(18 downto 11) = unsigned'("00111001") else "0";
-  t1684 <= "1" when word(18 downto 11) = unsigned'("00111000") else "0";
-  t1685 <= "1" when word(18 downto 11) = unsigned'("00110111") else "0";
-  t1686 <= "1" when word(18 downto 11) = unsigned'("00110110") else "0";
-  t1687 <= "1" when word(18 downto 11) = unsigned'("00110101") else "0";
-  t1688 <= "1" when word(18 downto 11) = unsigned'("00110100") else "0";
-  t1689 <= "1" when word(18 downto 11) = unsigned'("00110011") else "0";
-  t1690 <= "1" when word(18 downto 11) = unsigned'("00110010") else "0";
-  t1691 <= "1" when word(18 downto 11) = unsigned'("00110001") else "0";
-  t1692 <= "1" when word(18 downto 11) = unsigned'("00110000") else "0";
-  t1693 <= "1" when word(18 downto 11) = unsigned'("00101111") else "0";
-  t1694 <= "1" when word(18 downto 11) = unsigned'("00101110") else "0";
-  t1695 <= "1" when word(18 downto 11) = unsigned'("00101101") else "0";
-  t1696 <= "1" when word(18 downto 11) = unsigned'("00101100") else "0";
-  t1697 <= "1" when word(18 downto 11) = unsigned'("00101011") else "0";
-  t1698 <= "1" when word(18 downto 11) = unsigned'("00101010") else "0";
-  t1699 <= "1" when word(18 downto 11) = unsigned'("00101001") else "0";
-  t1700 <= "1" when word(18 downto 11) = unsigned'("00101000") else "0";
-  t1701 <= "1" when word(18 downto 11) = unsigned'("00100111") else "0";
-  t1702 <= "1" when word(18 downto 11) = unsigned'("00100110") else "0";
-  t1703 <= "1" when word(18 downto 11) = unsigned'("00100101") else "0";
-  t1704 <= "1" when word(18 downto 11) = unsigned'("00100100") else "0";
-  t1705 <= "1" when word(18 downto 11) = unsigned'("00100011") else "0";
-  t1706 <= "1" when word(18 downto 11) = unsigned'("00100010") else "0";
-  t1707 <= "1" when word(18 downto 11) = unsigned'("00100001") else "0";
-  t1708 <= "1" when word(18 downto 11) = unsigned'("00100000") else "0";
-  t1709 <= "1" when word(18 downto 11) = unsigned'("00011111") else "0";
-  t1710 <= "1" when word(18 downto 11) = unsigned'("00011110") else "0";
-  t1711 <= "1" when word(18 downto 11) = unsigned'("00011101") else "0";
-  t1712 <= "1" when word(18 downto 11) = unsigned'("00011100") else "0";
-  t1713 <= "1" when word(18 downto 11) = unsigned'("00011011") else "0";
-  t1714 <= "1" when word(18 downto 11) = unsigned'("00011010") else "0";
-  t1715 <= "1" when word(18 downto 11) = unsigned'("00011001") else "0";
-  t1716 <= "1" when word(18 downto 11) = unsigned'("00011000") else "0";
-  t1717 <= "1" when word(18 downto 11) = unsigned'("00010111") else "0";
-  t1718 <= "1" when word(18 downto 11) = unsigned'("00010110") else "0";
-  t1719 <= "1" when word(18 downto 11) = unsigned'("00010101") else "0";
-  t1720 <= "1" when word(18 downto 11) = unsigned'("00010100") else "0";
-  t1721 <= "1" when word(18 downto 11) = unsigned'("00010011") else "0";
-  t1722 <= "1" when word(18 downto 11) = unsigned'("00010001") else "0";
-  t1723 <= "1" when word(18 downto 11) = unsigned'("00010000") else "0";
-  t1724 <= "1" when word(18 downto 11) = unsigned'("00001111") else "0";
-  t1725 <= "1" when word(18 downto 11) = unsigned'("00001110") else "0";
-  t1726 <= "1" when word(18 downto 11) = unsigned'("00001101") else "0";
-  t1727 <= "1" when word(18 downto 11) = unsigned'("00001100") else "0";
-  t1728 <= "1" when word(18 downto 11) = unsigned'("00001011") else "0";
-  t1729 <= "1" when word(18 downto 11) = unsigned'("00001010") else "0";
-  t1730 <= "1" when word(18 downto 11) = unsigned'("00001001") else "0";
-  t1731 <= "1" when word(18 downto 11) = unsigned'("00001000") else "0";
-  t1732 <= "1" when word(18 downto 11) = unsigned'("00000111") else "0";
-  t1733 <= "1" when word(18 downto 11) = unsigned'("00000110") else "0";
-  t1734 <= "1" when word(18 downto 11) = unsigned'("00000101") else "0";
-  t1735 <= "1" when word(18 downto 11) = unsigned'("00000100") else "0";
-  t1736 <= "1" when word(18 downto 11) = unsigned'("00000011") else "0";
-  t1737 <= "1" when word(18 downto 11) = unsigned'("00000010") else "0";
-  t1738 <= "1" when word(18 downto 11) = unsigned'("00000001") else "0";
-  t1739 <= "1" when word(18 downto 11) = 0 else "0";
-  t1740 <= "1" when word(10 downto 3) = unsigned'("10001000") else "0";
-  t1741 <= "1" when word(10 downto 3) = unsigned'("10000111") else "0";
-  t1742 <= "1" when word(10 downto 3) = unsigned'("10000110") else "0";
-  t1743 <= "1" when word(10 downto 3) = unsigned'("10000101") else "0";
-  t1744 <= "1" when word(10 downto 3) = unsigned'("10000100") else "0";
-  t1745 <= "1" when word(10 downto 3) = unsigned'("10000011") else "0";
-  t1746 <= "1" when word(10 downto 3) = unsigned'("10000010") else "0";
-  t1747 <= "1" when word(10 downto 3) = unsigned'("10000001") else "0";
-  t1748 <= "1" when word(10 downto 3) = unsigned'("10000000") else "0";
-  t1749 <= "1" when word(10 downto 3) = unsigned'("01111111") else "0";
-  t1750 <= "1" when word(10 downto 3) = unsigned'("01111110") else "0";
-  t1751 <= "1" when word(10 downto 3) = unsigned'("01111101") else "0";
-  t1752 <= "1" when word(10 downto 3) = unsigned'("01111100") else "0";
-  t1753 <= "1" when word(10 downto 3) = unsigned'("01111011") else "0";
-  t1754 <= "1" when word(10 downto 3) = unsigned'("01111010") else "0";
-  t1755 <= "1" when word(10 downto 3) = unsigned'("01111001") else "0";
-  t1756 <= "1" when word(10 downto 3) = unsigned'("01111000") else "0";
-  t1757 <= "1" when word(10 downto 3) = unsigned'("01110111") else "0";
-  t1758 <= "1" when word(10 downto 3) = unsigned'("01110110") else "0";
-  t1759 <= "1" when word(10 downto 3) = unsigned'("01110101") else "0";
-  t1760 <= "1" when word(10 downto 3) = unsigned'("01110100") else "0";
-  t1761 <= "1" when word(10 downto 3) = unsigned'("01110011") else "0";
-  t1762 <= "1" when word(10 downto 3) = unsigned'("01110010") else "0";
-  t1763 <= "1" when word(10 downto 3) = unsigned'("01110001") else "0";
-  t1764 <= "1" when word(10 downto 3) = unsigned'("01110000") else "0";
-  t1765 <= "1" when word(10 downto 3) = unsigned'("01101111") else "0";
-  t1766 <= "1" when word(10 downto 3) = unsigned'("01101110") else "0";
-  t1767 <= "1" when word(10 downto 3) = unsigned'("01101101") else "0";
-  t1768 <= "1" when word(10 downto 3) = unsigned'("01101100") else "0";
-  t1769 <= "1" when word(10 downto 3) = unsigned'("01101011") else "0";
-  t1770 <= "1" when word(10 downto 3) = unsigned'("01101010") else "0";
-  t1771 <= "1" when word(10 downto 3) = unsigned'("01101001") else "0";
-  t1772 <= "1" when word(10 downto 3) = unsigned'("01101000") else "0";
-  t1773 <= "1" when word(10 downto 3) = unsigned'("01100111") else "0";
-  t1774 <= "1" when word(10 downto 3) = unsigned'("01100110") else "0";
-  t1775 <= "1" when word(10 downto 3) = unsigned'("01100101") else "0";
-  t1776 <= "1" when word(10 downto 3) = unsigned'("01100100") else "0";
-  t1777 <= "1" when word(10 downto 3) = unsigned'("01100011") else "0";
-  t1778 <= "1" when word(10 downto 3) = unsigned'("01100010") else "0";
-  t1779 <= "1" when word(10 downto 3) = unsigned'("01100001") else "0";
-  t1780 <= "1" when word(10 downto 3) = unsigned'("01100000") else "0";
-  t1781 <= "1" when word(10 downto 3) = unsigned'("01011111") else "0";
-  t1782 <= "1" when word(10 downto 3) = unsigned'("01011110") else "0";
-  t1783 <= "1" when word(10 downto 3) = unsigned'("01011101") else "0";
-  t1784 <= "1" when word(10 downto 3) = unsigned'("01011100") else "0";
-  t1785 <= "1" when word(10 downto 3) = unsigned'("01011011") else "0";
-  t1786 <= "1" when word(10 downto 3) = unsigned'("01011010") else "0";
-  t1787 <= "1" when word(10 downto 3) = unsigned'("01011001") else "0";
-  t1788 <= "1" when word(10 downto 3) = unsigned'("01011000") else "0";
-  t1789 <= "1" when word(10 downto 3) = unsigned'("01010111") else "0";
-  t1790 <= "1" when word(10 downto 3) = unsigned'("01010110") else "0";
-  t1791 <= "1" when word(10 downto 3) = unsigned'("01010101") else "0";
-  t1792 <= "1" when word(10 downto 3) = unsigned'("01010100") else "0";
-  t1793 <= "1" when word(10 downto 3) = unsigned'("01010011") else "0";
-  t1794 <= "1" when word(10 downto 3) = unsigned'("01010010") else "0";
-  t1795 <= "1" when word(10 downto 3) = unsigned'("01010001") else "0";
-  t1796 <= "1" when word(10 downto 3) = unsigned'("01010000") else "0";
-  t1797 <= "1" when word(10 downto 3) = unsigned'("01001111") else "0";
-  t1798 <= "1" when word(10 downto 3) = unsigned'("01001110") else "0";
-  t1799 <= "1" when word(10 downto 3) = unsigned'("01001101") else "0";
-  t1800 <= "1" when word(10 downto 3) = unsigned'("01001100") else "0";
-  t1801 <= "1" when word(10 downto 3) = unsigned'("01001011") else "0";
-  t1802 <= "1" when word(10 downto 3) = unsigned'("01001010") else "0";
-  t1803 <= "1" when word(10 downto 3) = unsigned'("01001001") else "0";
-  t1804 <= "1" when word(10 downto 3) = unsigned'("01001000") else "0";
-  t1805 <= "1" when word(10 downto 3) = unsigned'("01000111") else "0";
-  t1806 <= "1" when word(10 downto 3) = unsigned'("01000110") else "0";
-  t1807 <= "1" when word(10 downto 3) = unsigned'("01000101") else "0";
-  t1808 <= "1" when word(10 downto 3) = unsigned'("01000100") else "0";
-  t1809 <= "1" when word(10 downto 3) = unsigned'("01000011") else "0";
-  t1810 <= "1" when word(10 downto 3) = unsigned'("01000010") else "0";
-  t1811 <= "1" when word(10 downto 3) = unsigned'("01000001") else "0";
-  t1812 <= "1" when word(10 downto 3) = unsigned'("01000000") else "0";
-  t1813 <= "1" when word(10 downto 3) = unsigned'("00111111") else "0";
-  t1814 <= "1" when word(10 downto 3) = unsigned'("00111110") else "0";
-  t1815 <= "1" when word(10 downto 3) = unsigned'("00111101") else "0";
-  t1816 <= "1" when word(10 downto 3) = unsigned'("00111100") else "0";
-  t1817 <= "1" when word(10 downto 3) = unsigned'("00111011") else "0";
-  t1818 <= "1" when word(10 downto 3) = unsigned'("00111010") else "0";
-  t1819 <= "1" when word(10 downto 3) = unsigned'("00111001") else "0";
-  t1820 <= "1" when word(10 downto 3) = unsigned'("00111000") else "0";
-  t1821 <= "1" when word(10 downto 3) = unsigned'("00110111") else "0";
-  t1822 <= "1" when word(10 downto 3) = unsigned'("00110110") else "0";
-  t1823 <= "1" when word(10 downto 3) = unsigned'("00110101") else "0";
-  t1824 <= "1" when word(10 downto 3) = unsigned'("00110100") else "0";
-  t1825 <= "1" when word(10 downto 3) = unsigned'("00110011") else "0";
-  t1826 <= "1" when word(10 downto 3) = unsigned'("00110010") else "0";
-  t1827 <= "1" when word(10 downto 3) = unsigned'("00110001") else "0";
-  t1828 <= "1" when word(10 downto 3) = unsigned'("00110000") else "0";
-  t1829 <= "1" when word(10 downto 3) = unsigned'("00101111") else "0";
-  t1830 <= "1" when word(10 downto 3) = unsigned'("00101110") else "0";
-  t1831 <= "1" when word(10 downto 3) = unsigned'("00101101") else "0";
-  t1832 <= "1" when word(10 downto 3) = unsigned'("00101100") else "0";
-  t1833 <= "1" when word(10 downto 3) = unsigned'("00101011") else "0";
-  t1834 <= "1" when word(10 downto 3) = unsigned'("00101010") else "0";
-  t1835 <= "1" when word(10 downto 3) = unsigned'("00101001") else "0";
-  t1836 <= "1" when word(10 downto 3) = unsigned'("00101000") else "0";
-  t1837 <= "1" when word(10 downto 3) = unsigned'("00100111") else "0";
-  t1838 <= "1" when word(10 downto 3) = unsigned'("00100110") else "0";
-  t1839 <= "1" when word(10 downto 3) = unsigned'("00100101") else "0";
-  t1840 <= "1" when word(10 downto 3) = unsigned'("00100100") else "0";
-  t1841 <= "1" when word(10 downto 3) = unsigned'("00100011") else "0";
-  t1842 <= "1" when word(10 downto 3) = unsigned'("00100010") else "0";
-  t1843 <= "1" when word(10 downto 3) = unsigned'("00100001") else "0";
-  t1844 <= "1" when word(10 downto 3) = unsigned'("00100000") else "0";
-  t1845 <= "1" when word(10 downto 3) = unsigned'("00011111") else "0";
-  t1846 <= "1" when word(10 downto 3) = unsigned'("00011110") else "0";
-  t1847 <= "1" when word(10 downto 3) = unsigned'("00011101") else "0";
-  t1848 <= "1" when word(10 downto 3) = unsigned'("00011100") else "0";
-  t1849 <= "1" when word(10 downto 3) = unsigned'("00011011") else "0";
-  t1850 <= "1" when word(10 downto 3) = unsigned'("00011010") else "0";
-  t1851 <= "1" when word(10 downto 3) = unsigned'("00011001") else "0";
-  t1852 <= "1" when word(10 downto 3) = unsigned'("00011000") else "0";
-  t1853 <= "1" when word(10 downto 3) = unsigned'("00010111") else "0";
-  t1854 <= "1" when word(10 downto 3) = unsigned'("00010110") else "0";
-  t1855 <= "1" when word(10 downto 3) = unsigned'("00010101") else "0";
-  t1856 <= "1" when word(10 downto 3) = unsigned'("00010100") else "0";
-  t1857 <= "1" when word(10 downto 3) = unsigned'("00010011") else "0";
-  t1858 <= "1" when word(10 downto 3) = unsigned'("00010001") else "0";
-  t1859 <= "1" when word(10 downto 3) = unsigned'("00010000") else "0";
-  t1860 <= "1" when word(10 downto 3) = unsigned'("00001111") else "0";
-  t1861 <= "1" when word(10 downto 3) = unsigned'("00001110") else "0";
-  t1862 <= "1" when word(10 downto 3) = unsigned'("00001101") else "0";
-  t1863 <= "1" when word(10 downto 3) = unsigned'("00001100") else "0";
-  t1864 <= "1" when word(10 downto 3) = unsigned'("00001011") else "0";
-  t1865 <= "1" when word(10 downto 3) = unsigned'("00001010") else "0";
-  t1866 <= "1" when word(10 downto 3) = unsigned'("00001001") else "0";
-  t1867 <= "1" when word(10 downto 3) = unsigned'("00001000") else "0";
-  t1868 <= "1" when word(10 downto 3) = unsigned'("00000111") else "0";
-  t1869 <= "1" when word(10 downto 3) = unsigned'("00000110") else "0";
-  t1870 <= "1" when word(10 downto 3) = unsigned'("00000101") else "0";
-  t1871 <= "1" when word(10 downto 3) = unsigned'("00000100") else "0";
-  t1872 <= "1" when word(10 downto 3) = unsigned'("00000011") else "0";
-  t1873 <= "1" when word(10 downto 3) = unsigned'("00000010") else "0";
-  t1874 <= "1" when word(10 downto 3) = unsigned'("00000001") else "0";
-  t1875 <= "1" when word(10 downto 3) = 0 else "0";
-  t1876 <= unsigned'("1") when t13(0) = '1' else t1880;
-  t1877 <= unsigned'("0") when gdb_w(1) = '1' else t1883;
-  t1878 <= t1883 when t126(0) = '1' else
-      t1877 when t1879(0) = '1' else
+  t952 <= "1" when rom_addr = unsigned'("10111110") else "0";
+  t953 <= "1" when rom_addr = unsigned'("10110001") else "0";
+  t954 <= "1" when rom_addr = unsigned'("10101111") else "0";
+  t955 <= "1" when rom_addr = unsigned'("10101101") else "0";
+  t956 <= "1" when rom_addr = unsigned'("10101100") else "0";
+  t957 <= "1" when rom_addr = unsigned'("10101011") else "0";
+  t958 <= "1" when rom_addr = unsigned'("10101010") else "0";
+  t959 <= "1" when rom_addr = unsigned'("10101000") else "0";
+  t960 <= "1" when rom_addr = unsigned'("10100111") else "0";
+  t961 <= "1" when rom_addr = unsigned'("10100110") else "0";
+  t962 <= "1" when rom_addr = unsigned'("10100101") else "0";
+  t963 <= "1" when rom_addr = unsigned'("10100100") else "0";
+  t964 <= "1" when rom_addr = unsigned'("10100011") else "0";
+  t965 <= "1" when rom_addr = unsigned'("10100010") else "0";
+  t966 <= "1" when rom_addr = unsigned'("10100001") else "0";
+  t967 <= "1" when rom_addr = unsigned'("10100000") else "0";
+  t968 <= "1" when rom_addr = unsigned'("10011111") else "0";
+  t969 <= "1" when rom_addr = unsigned'("10010010") else "0";
+  t970 <= "1" when rom_addr = unsigned'("10010001") else "0";
+  t971 <= "1" when rom_addr = unsigned'("10010000") else "0";
+  t972 <= "1" when rom_addr = unsigned'("10001101") else "0";
+  t973 <= "1" when rom_addr = unsigned'("10001100") else "0";
+  t974 <= "1" when rom_addr = unsigned'("10001011") else "0";
+  t975 <= "1" when rom_addr = unsigned'("10001001") else "0";
+  t976 <= "1" when rom_addr = unsigned'("10001000") else "0";
+  t977 <= "1" when rom_addr = unsigned'("10000111") else "0";
+  t978 <= "1" when rom_addr = unsigned'("10000110") else "0";
+  t979 <= "1" when rom_addr = unsigned'("10000101") else "0";
+  t980 <= "1" when rom_addr = unsigned'("10000100") else "0";
+  t981 <= "1" when rom_addr = unsigned'("10000011") else "0";
+  t982 <= "1" when rom_addr = unsigned'("10000010") else "0";
+  t983 <= "1" when rom_addr = unsigned'("10000001") else "0";
+  t984 <= "1" when rom_addr = unsigned'("10000000") else "0";
+  t985 <= "1" when rom_addr = unsigned'("01101001") else "0";
+  t986 <= "1" when rom_addr = unsigned'("01101000") else "0";
+  t987 <= "1" when rom_addr = unsigned'("01100111") else "0";
+  t988 <= "1" when rom_addr = unsigned'("01100110") else "0";
+  t989 <= "1" when rom_addr = unsigned'("01100010") else "0";
+  t990 <= "1" when rom_addr = unsigned'("01100001") else "0";
+  t991 <= "1" when rom_addr = unsigned'("01001100") else "0";
+  t992 <= "1" when rom_addr = unsigned'("01001010") else "0";
+  t993 <= "1" when rom_addr = unsigned'("01001001") else "0";
+  t994 <= "1" when rom_addr = unsigned'("01001000") else "0";
+  t995 <= "1" when rom_addr = unsigned'("01000111") else "0";
+  t996 <= "1" when rom_addr = unsigned'("01000110") else "0";
+  t997 <= "1" when rom_addr = unsigned'("01000011") else "0";
+  t998 <= "1" when rom_addr = unsigned'("01000010") else "0";
+  t999 <= "1" when rom_addr = unsigned'("01000001") else "0";
+  t1000 <= "1" when rom_addr = unsigned'("01000000") else "0";
+  t1001 <= "1" when rom_addr = unsigned'("00111110") else "0";
+  t1002 <= "1" when rom_addr = unsigned'("00111101") else "0";
+  t1003 <= "1" when rom_addr = unsigned'("00111100") else "0";
+  t1004 <= "1" when rom_addr = unsigned'("00111011") else "0";
+  t1005 <= "1" when rom_addr = unsigned'("00111001") else "0";
+  t1006 <= "1" when rom_addr = unsigned'("00111000") else "0";
+  t1007 <= "1" when rom_addr = unsigned'("00110111") else "0";
+  t1008 <= "1" when rom_addr = unsigned'("00110110") else "0";
+  t1009 <= "1" when rom_addr = unsigned'("00110101") else "0";
+  t1010 <= "1" when rom_addr = unsigned'("00110100") else "0";
+  t1011 <= "1" when rom_addr = unsigned'("00110011") else "0";
+  t1012 <= "1" when rom_addr = unsigned'("00110010") else "0";
+  t1013 <= "1" when rom_addr = unsigned'("00110001") else "0";
+  t1014 <= "1" when rom_addr = unsigned'("00110000") else "0";
+  t1015 <= "1" when rom_addr = unsigned'("00101111") else "0";
+  t1016 <= "1" when rom_addr = unsigned'("00101110") else "0";
+  t1017 <= "1" when rom_addr = unsigned'("00101101") else "0";
+  t1018 <= "1" when rom_addr = unsigned'("00101100") else "0";
+  t1019 <= "1" when rom_addr = unsigned'("00101011") else "0";
+  t1020 <= "1" when rom_addr = unsigned'("00101010") else "0";
+  t1021 <= "1" when rom_addr = unsigned'("00101001") else "0";
+  t1022 <= "1" when rom_addr = unsigned'("00101000") else "0";
+  t1023 <= "1" when rom_addr = unsigned'("00100111") else "0";
+  t1024 <= "1" when rom_addr = unsigned'("00100110") else "0";
+  t1025 <= "1" when rom_addr = unsigned'("00100101") else "0";
+  t1026 <= "1" when rom_addr = unsigned'("00100100") else "0";
+  t1027 <= "1" when rom_addr = unsigned'("00100011") else "0";
+  t1028 <= "1" when rom_addr = unsigned'("00100010") else "0";
+  t1029 <= "1" when rom_addr = unsigned'("00100001") else "0";
+  t1030 <= "1" when rom_addr = unsigned'("00100000") else "0";
+  t1031 <= "1" when rom_addr = unsigned'("00011111") else "0";
+  t1032 <= "1" when rom_addr = unsigned'("00011110") else "0";
+  t1033 <= "1" when rom_addr = unsigned'("00011101") else "0";
+  t1034 <= "1" when rom_addr = unsigned'("00011100") else "0";
+  t1035 <= "1" when rom_addr = unsigned'("00011011") else "0";
+  t1036 <= "1" when rom_addr = unsigned'("00011010") else "0";
+  t1037 <= "1" when rom_addr = unsigned'("00011001") else "0";
+  t1038 <= "1" when rom_addr = unsigned'("00011000") else "0";
+  t1039 <= "1" when rom_addr = unsigned'("00010111") else "0";
+  t1040 <= "1" when rom_addr = unsigned'("00010110") else "0";
+  t1041 <= "1" when rom_addr = unsigned'("00010101") else "0";
+  t1042 <= "1" when rom_addr = unsigned'("00010100") else "0";
+  t1043 <= "1" when rom_addr = unsigned'("00010011") else "0";
+  t1044 <= "1" when rom_addr = unsigned'("00010010") else "0";
+  t1045 <= "1" when rom_addr = unsigned'("00010001") else "0";
+  t1046 <= "1" when rom_addr = unsigned'("00010000") else "0";
+  t1047 <= "1" when rom_addr = unsigned'("00001111") else "0";
+  t1048 <= "1" when rom_addr = unsigned'("00001110") else "0";
+  t1049 <= "1" when rom_addr = unsigned'("00001101") else "0";
+  t1050 <= "1" when rom_addr = unsigned'("00001100") else "0";
+  t1051 <= "1" when rom_addr = unsigned'("00001011") else "0";
+  t1052 <= "1" when rom_addr = unsigned'("00001010") else "0";
+  t1053 <= "1" when rom_addr = unsigned'("00001001") else "0";
+  t1054 <= "1" when rom_addr = unsigned'("00001000") else "0";
+  t1055 <= "1" when rom_addr = unsigned'("00000111") else "0";
+  t1056 <= "1" when rom_addr = unsigned'("00000110") else "0";
+  t1057 <= "1" when rom_addr = unsigned'("00000101") else "0";
+  t1058 <= "1" when rom_addr = unsigned'("00000100") else "0";
+  t1059 <= "1" when rom_addr = unsigned'("00000011") else "0";
+  t1060 <= "1" when rom_addr = unsigned'("00000010") else "0";
+  t1061 <= "1" when rom_addr = unsigned'("00000001") else "0";
+  t1062 <= "1" when rom_addr = 0 else "0";
+  t1063 <= gdb_w(0 downto 0) when t1883(0) = '1' else unsigned'("0");
+  t1064 <= "1" when word(54 downto 47) = unsigned'("10001000") else "0";
+  t1065 <= "1" when word(54 downto 47) = unsigned'("10000111") else "0";
+  t1066 <= "1" when word(54 downto 47) = unsigned'("10000110") else "0";
+  t1067 <= "1" when word(54 downto 47) = unsigned'("10000101") else "0";
+  t1068 <= "1" when word(54 downto 47) = unsigned'("10000100") else "0";
+  t1069 <= "1" when word(54 downto 47) = unsigned'("10000011") else "0";
+  t1070 <= "1" when word(54 downto 47) = unsigned'("10000010") else "0";
+  t1071 <= "1" when word(54 downto 47) = unsigned'("10000001") else "0";
+  t1072 <= "1" when word(54 downto 47) = unsigned'("10000000") else "0";
+  t1073 <= "1" when word(54 downto 47) = unsigned'("01111111") else "0";
+  t1074 <= "1" when word(54 downto 47) = unsigned'("01111110") else "0";
+  t1075 <= "1" when word(54 downto 47) = unsigned'("01111101") else "0";
+  t1076 <= "1" when word(54 downto 47) = unsigned'("01111100") else "0";
+  t1077 <= "1" when word(54 downto 47) = unsigned'("01111011") else "0";
+  t1078 <= "1" when word(54 downto 47) = unsigned'("01111010") else "0";
+  t1079 <= "1" when word(54 downto 47) = unsigned'("01111001") else "0";
+  t1080 <= "1" when word(54 downto 47) = unsigned'("01111000") else "0";
+  t1081 <= "1" when word(54 downto 47) = unsigned'("01110111") else "0";
+  t1082 <= "1" when word(54 downto 47) = unsigned'("01110110") else "0";
+  t1083 <= "1" when word(54 downto 47) = unsigned'("01110101") else "0";
+  t1084 <= "1" when word(54 downto 47) = unsigned'("01110100") else "0";
+  t1085 <= "1" when word(54 downto 47) = unsigned'("01110011") else "0";
+  t1086 <= "1" when word(54 downto 47) = unsigned'("01110010") else "0";
+  t1087 <= "1" when word(54 downto 47) = unsigned'("01110001") else "0";
+  t1088 <= "1" when word(54 downto 47) = unsigned'("01110000") else "0";
+  t1089 <= "1" when word(54 downto 47) = unsigned'("01101111") else "0";
+  t1090 <= "1" when word(54 downto 47) = unsigned'("01101110") else "0";
+  t1091 <= "1" when word(54 downto 47) = unsigned'("01101101") else "0";
+  t1092 <= "1" when word(54 downto 47) = unsigned'("01101100") else "0";
+  t1093 <= "1" when word(54 downto 47) = unsigned'("01101011") else "0";
+  t1094 <= "1" when word(54 downto 47) = unsigned'("01101010") else "0";
+  t1095 <= "1" when word(54 downto 47) = unsigned'("01101001") else "0";
+  t1096 <= "1" when word(54 downto 47) = unsigned'("01101000") else "0";
+  t1097 <= "1" when word(54 downto 47) = unsigned'("01100111") else "0";
+  t1098 <= "1" when word(54 downto 47) = unsigned'("01100110") else "0";
+  t1099 <= "1" when word(54 downto 47) = unsigned'("01100101") else "0";
+  t1100 <= "1" when word(54 downto 47) = unsigned'("01100100") else "0";
+  t1101 <= "1" when word(54 downto 47) = unsigned'("01100011") else "0";
+  t1102 <= "1" when word(54 downto 47) = unsigned'("01100010") else "0";
+  t1103 <= "1" when word(54 downto 47) = unsigned'("01100001") else "0";
+  t1104 <= "1" when word(54 downto 47) = unsigned'("01100000") else "0";
+  t1105 <= "1" when word(54 downto 47) = unsigned'("01011111") else "0";
+  t1106 <= "1" when word(54 downto 47) = unsigned'("01011110") else "0";
+  t1107 <= "1" when word(54 downto 47) = unsigned'("01011101") else "0";
+  t1108 <= "1" when word(54 downto 47) = unsigned'("01011100") else "0";
+  t1109 <= "1" when word(54 downto 47) = unsigned'("01011011") else "0";
+  t1110 <= "1" when word(54 downto 47) = unsigned'("01011010") else "0";
+  t1111 <= "1" when word(54 downto 47) = unsigned'("01011001") else "0";
+  t1112 <= "1" when word(54 downto 47) = unsigned'("01011000") else "0";
+  t1113 <= "1" when word(54 downto 47) = unsigned'("01010111") else "0";
+  t1114 <= "1" when word(54 downto 47) = unsigned'("01010110") else "0";
+  t1115 <= "1" when word(54 downto 47) = unsigned'("01010101") else "0";
+  t1116 <= "1" when word(54 downto 47) = unsigned'("01010100") else "0";
+  t1117 <= "1" when word(54 downto 47) = unsigned'("01010011") else "0";
+  t1118 <= "1" when word(54 downto 47) = unsigned'("01010010") else "0";
+  t1119 <= "1" when word(54 downto 47) = unsigned'("01010001") else "0";
+  t1120 <= "1" when word(54 downto 47) = unsigned'("01010000") else "0";
+  t1121 <= "1" when word(54 downto 47) = unsigned'("01001111") else "0";
+  t1122 <= "1" when word(54 downto 47) = unsigned'("01001110") else "0";
+  t1123 <= "1" when word(54 downto 47) = unsigned'("01001101") else "0";
+  t1124 <= "1" when word(54 downto 47) = unsigned'("01001100") else "0";
+  t1125 <= "1" when word(54 downto 47) = unsigned'("01001011") else "0";
+  t1126 <= "1" when word(54 downto 47) = unsigned'("01001010") else "0";
+  t1127 <= "1" when word(54 downto 47) = unsigned'("01001001") else "0";
+  t1128 <= "1" when word(54 downto 47) = unsigned'("01001000") else "0";
+  t1129 <= "1" when word(54 downto 47) = unsigned'("01000111") else "0";
+  t1130 <= "1" when word(54 downto 47) = unsigned'("01000110") else "0";
+  t1131 <= "1" when word(54 downto 47) = unsigned'("01000101") else "0";
+  t1132 <= "1" when word(54 downto 47) = unsigned'("01000100") else "0";
+  t1133 <= "1" when word(54 downto 47) = unsigned'("01000011") else "0";
+  t1134 <= "1" when word(54 downto 47) = unsigned'("01000010") else "0";
+  t1135 <= "1" when word(54 downto 47) = unsigned'("01000001") else "0";
+  t1136 <= "1" when word(54 downto 47) = unsigned'("01000000") else "0";
+  t1137 <= "1" when word(54 downto 47) = unsigned'("00111111") else "0";
+  t1138 <= "1" when word(54 downto 47) = unsigned'("00111110") else "0";
+  t1139 <= "1" when word(54 downto 47) = unsigned'("00111101") else "0";
+  t1140 <= "1" when word(54 downto 47) = unsigned'("00111100") else "0";
+  t1141 <= "1" when word(54 downto 47) = unsigned'("00111011") else "0";
+  t1142 <= "1" when word(54 downto 47) = unsigned'("00111010") else "0";
+  t1143 <= "1" when word(54 downto 47) = unsigned'("00111001") else "0";
+  t1144 <= "1" when word(54 downto 47) = unsigned'("00111000") else "0";
+  t1145 <= "1" when word(54 downto 47) = unsigned'("00110111") else "0";
+  t1146 <= "1" when word(54 downto 47) = unsigned'("00110110") else "0";
+  t1147 <= "1" when word(54 downto 47) = unsigned'("00110101") else "0";
+  t1148 <= "1" when word(54 downto 47) = unsigned'("00110100") else "0";
+  t1149 <= "1" when word(54 downto 47) = unsigned'("00110011") else "0";
+  t1150 <= "1" when word(54 downto 47) = unsigned'("00110010") else "0";
+  t1151 <= "1" when word(54 downto 47) = unsigned'("00110001") else "0";
+  t1152 <= "1" when word(54 downto 47) = unsigned'("00110000") else "0";
+  t1153 <= "1" when word(54 downto 47) = unsigned'("00101111") else "0";
+  t1154 <= "1" when word(54 downto 47) = unsigned'("00101110") else "0";
+  t1155 <= "1" when word(54 downto 47) = unsigned'("00101101") else "0";
+  t1156 <= "1" when word(54 downto 47) = unsigned'("00101100") else "0";
+  t1157 <= "1" when word(54 downto 47) = unsigned'("00101011") else "0";
+  t1158 <= "1" when word(54 downto 47) = unsigned'("00101010") else "0";
+  t1159 <= "1" when word(54 downto 47) = unsigned'("00101001") else "0";
+  t1160 <= "1" when word(54 downto 47) = unsigned'("00101000") else "0";
+  t1161 <= "1" when word(54 downto 47) = unsigned'("00100111") else "0";
+  t1162 <= "1" when word(54 downto 47) = unsigned'("00100110") else "0";
+  t1163 <= "1" when word(54 downto 47) = unsigned'("00100101") else "0";
+  t1164 <= "1" when word(54 downto 47) = unsigned'("00100100") else "0";
+  t1165 <= "1" when word(54 downto 47) = unsigned'("00100011") else "0";
+  t1166 <= "1" when word(54 downto 47) = unsigned'("00100010") else "0";
+  t1167 <= "1" when word(54 downto 47) = unsigned'("00100001") else "0";
+  t1168 <= "1" when word(54 downto 47) = unsigned'("00100000") else "0";
+  t1169 <= "1" when word(54 downto 47) = unsigned'("00011111") else "0";
+  t1170 <= "1" when word(54 downto 47) = unsigned'("00011110") else "0";
+  t1171 <= "1" when word(54 downto 47) = unsigned'("00011101") else "0";
+  t1172 <= "1" when word(54 downto 47) = unsigned'("00011100") else "0";
+  t1173 <= "1" when word(54 downto 47) = unsigned'("00011011") else "0";
+  t1174 <= "1" when word(54 downto 47) = unsigned'("00011010") else "0";
+  t1175 <= "1" when word(54 downto 47) = unsigned'("00011001") else "0";
+  t1176 <= "1" when word(54 downto 47) = unsigned'("00011000") else "0";
+  t1177 <= "1" when word(54 downto 47) = unsigned'("00010111") else "0";
+  t1178 <= "1" when word(54 downto 47) = unsigned'("00010110") else "0";
+  t1179 <= "1" when word(54 downto 47) = unsigned'("00010101") else "0";
+  t1180 <= "1" when word(54 downto 47) = unsigned'("00010100") else "0";
+  t1181 <= "1" when word(54 downto 47) = unsigned'("00010011") else "0";
+  t1182 <= "1" when word(54 downto 47) = unsigned'("00010001") else "0";
+  t1183 <= "1" when word(54 downto 47) = unsigned'("00010000") else "0";
+  t1184 <= "1" when word(54 downto 47) = unsigned'("00001111") else "0";
+  t1185 <= "1" when word(54 downto 47) = unsigned'("00001110") else "0";
+  t1186 <= "1" when word(54 downto 47) = unsigned'("00001101") else "0";
+  t1187 <= "1" when word(54 downto 47) = unsigned'("00001100") else "0";
+  t1188 <= "1" when word(54 downto 47) = unsigned'("00001011") else "0";
+  t1189 <= "1" when word(54 downto 47) = unsigned'("00001010") else "0";
+  t1190 <= "1" when word(54 downto 47) = unsigned'("00001001") else "0";
+  t1191 <= "1" when word(54 downto 47) = unsigned'("00001000") else "0";
+  t1192 <= "1" when word(54 downto 47) = unsigned'("00000111") else "0";
+  t1193 <= "1" when word(54 downto 47) = unsigned'("00000110") else "0";
+  t1194 <= "1" when word(54 downto 47) = unsigned'("00000101") else "0";
+  t1195 <= "1" when word(54 downto 47) = unsigned'("00000100") else "0";
+  t1196 <= "1" when word(54 downto 47) = unsigned'("00000011") else "0";
+  t1197 <= "1" when word(54 downto 47) = unsigned'("00000010") else "0";
+  t1198 <= "1" when word(54 downto 47) = unsigned'("00000001") else "0";
+  t1199 <= "1" when word(54 downto 47) = 0 else "0";
+  t1200 <= "1" when word(46 downto 39) = unsigned'("10001000") else "0";
+  t1201 <= "1" when word(46 downto 39) = unsigned'("10000111") else "0";
+  t1202 <= "1" when word(46 downto 39) = unsigned'("10000110") else "0";
+  t1203 <= "1" when word(46 downto 39) = unsigned'("10000101") else "0";
+  t1204 <= "1" when word(46 downto 39) = unsigned'("10000100") else "0";
+  t1205 <= "1" when word(46 downto 39) = unsigned'("10000011") else "0";
+  t1206 <= "1" when word(46 downto 39) = unsigned'("10000010") else "0";
+  t1207 <= "1" when word(46 downto 39) = unsigned'("10000001") else "0";
+  t1208 <= "1" when word(46 downto 39) = unsigned'("10000000") else "0";
+  t1209 <= "1" when word(46 downto 39) = unsigned'("01111111") else "0";
+  t1210 <= "1" when word(46 downto 39) = unsigned'("01111110") else "0";
+  t1211 <= "1" when word(46 downto 39) = unsigned'("01111101") else "0";
+  t1212 <= "1" when word(46 downto 39) = unsigned'("01111100") else "0";
+  t1213 <= "1" when word(46 downto 39) = unsigned'("01111011") else "0";
+  t1214 <= "1" when word(46 downto 39) = unsigned'("01111010") else "0";
+  t1215 <= "1" when word(46 downto 39) = unsigned'("01111001") else "0";
+  t1216 <= "1" when word(46 downto 39) = unsigned'("01111000") else "0";
+  t1217 <= "1" when word(46 downto 39) = unsigned'("01110111") else "0";
+  t1218 <= "1" when word(46 downto 39) = unsigned'("01110110") else "0";
+  t1219 <= "1" when word(46 downto 39) = unsigned'("01110101") else "0";
+  t1220 <= "1" when word(46 downto 39) = unsigned'("01110100") else "0";
+  t1221 <= "1" when word(46 downto 39) = unsigned'("01110011") else "0";
+  t1222 <= "1" when word(46 downto 39) = unsigned'("01110010") else "0";
+  t1223 <= "1" when word(46 downto 39) = unsigned'("01110001") else "0";
+  t1224 <= "1" when word(46 downto 39) = unsigned'("01110000") else "0";
+  t1225 <= "1" when word(46 downto 39) = unsigned'("01101111") else "0";
+  t1226 <= "1" when word(46 downto 39) = unsigned'("01101110") else "0";
+  t1227 <= "1" when word(46 downto 39) = unsigned'("01101101") else "0";
+  t1228 <= "1" when word(46 downto 39) = unsigned'("01101100") else "0";
+  t1229 <= "1" when word(46 downto 39) = unsigned'("01101011") else "0";
+  t1230 <= "1" when word(46 downto 39) = unsigned'("01101010") else "0";
+  t1231 <= "1" when word(46 downto 39) = unsigned'("01101001") else "0";
+  t1232 <= "1" when word(46 downto 39) = unsigned'("01101000") else "0";
+  t1233 <= "1" when word(46 downto 39) = unsigned'("01100111") else "0";
+  t1234 <= "1" when word(46 downto 39) = unsigned'("01100110") else "0";
+  t1235 <= "1" when word(46 downto 39) = unsigned'("01100101") else "0";
+  t1236 <= "1" when word(46 downto 39) = unsigned'("01100100") else "0";
+  t1237 <= "1" when word(46 downto 39) = unsigned'("01100011") else "0";
+  t1238 <= "1" when word(46 downto 39) = unsigned'("01100010") else "0";
+  t1239 <= "1" when word(46 downto 39) = unsigned'("01100001") else "0";
+  t1240 <= "1" when word(46 downto 39) = unsigned'("01100000") else "0";
+  t1241 <= "1" when word(46 downto 39) = unsigned'("01011111") else "0";
+  t1242 <= "1" when word(46 downto 39) = unsigned'("01011110") else "0";
+  t1243 <= "1" when word(46 downto 39) = unsigned'("01011101") else "0";
+  t1244 <= "1" when word(46 downto 39) = unsigned'("01011100") else "0";
+  t1245 <= "1" when word(46 downto 39) = unsigned'("01011011") else "0";
+  t1246 <= "1" when word(46 downto 39) = unsigned'("01011010") else "0";
+  t1247 <= "1" when word(46 downto 39) = unsigned'("01011001") else "0";
+  t1248 <= "1" when word(46 downto 39) = unsigned'("01011000") else "0";
+  t1249 <= "1" when word(46 downto 39) = unsigned'("01010111") else "0";
+  t1250 <= "1" when word(46 downto 39) = unsigned'("01010110") else "0";
+  t1251 <= "1" when word(46 downto 39) = unsigned'("01010101") else "0";
+  t1252 <= "1" when word(46 downto 39) = unsigned'("01010100") else "0";
+  t1253 <= "1" when word(46 downto 39) = unsigned'("01010011") else "0";
+  t1254 <= "1" when word(46 downto 39) = unsigned'("01010010") else "0";
+  t1255 <= "1" when word(46 downto 39) = unsigned'("01010001") else "0";
+  t1256 <= "1" when word(46 downto 39) = unsigned'("01010000") else "0";
+  t1257 <= "1" when word(46 downto 39) = unsigned'("01001111") else "0";
+  t1258 <= "1" when word(46 downto 39) = unsigned'("01001110") else "0";
+  t1259 <= "1" when word(46 downto 39) = unsigned'("01001101") else "0";
+  t1260 <= "1" when word(46 downto 39) = unsigned'("01001100") else "0";
+  t1261 <= "1" when word(46 downto 39) = unsigned'("01001011") else "0";
+  t1262 <= "1" when word(46 downto 39) = unsigned'("01001010") else "0";
+  t1263 <= "1" when word(46 downto 39) = unsigned'("01001001") else "0";
+  t1264 <= "1" when word(46 downto 39) = unsigned'("01001000") else "0";
+  t1265 <= "1" when word(46 downto 39) = unsigned'("01000111") else "0";
+  t1266 <= "1" when word(46 downto 39) = unsigned'("01000110") else "0";
+  t1267 <= "1" when word(46 downto 39) = unsigned'("01000101") else "0";
+  t1268 <= "1" when word(46 downto 39) = unsigned'("01000100") else "0";
+  t1269 <= "1" when word(46 downto 39) = unsigned'("01000011") else "0";
+  t1270 <= "1" when word(46 downto 39) = unsigned'("01000010") else "0";
+  t1271 <= "1" when word(46 downto 39) = unsigned'("01000001") else "0";
+  t1272 <= "1" when word(46 downto 39) = unsigned'("01000000") else "0";
+  t1273 <= "1" when word(46 downto 39) = unsigned'("00111111") else "0";
+  t1274 <= "1" when word(46 downto 39) = unsigned'("00111110") else "0";
+  t1275 <= "1" when word(46 downto 39) = unsigned'("00111101") else "0";
+  t1276 <= "1" when word(46 downto 39) = unsigned'("00111100") else "0";
+  t1277 <= "1" when word(46 downto 39) = unsigned'("00111011") else "0";
+  t1278 <= "1" when word(46 downto 39) = unsigned'("00111010") else "0";
+  t1279 <= "1" when word(46 downto 39) = unsigned'("00111001") else "0";
+  t1280 <= "1" when word(46 downto 39) = unsigned'("00111000") else "0";
+  t1281 <= "1" when word(46 downto 39) = unsigned'("00110111") else "0";
+  t1282 <= "1" when word(46 downto 39) = unsigned'("00110110") else "0";
+  t1283 <= "1" when word(46 downto 39) = unsigned'("00110101") else "0";
+  t1284 <= "1" when word(46 downto 39) = unsigned'("00110100") else "0";
+  t1285 <= "1" when word(46 downto 39) = unsigned'("00110011") else "0";
+  t1286 <= "1" when word(46 downto 39) = unsigned'("00110010") else "0";
+  t1287 <= "1" when word(46 downto 39) = unsigned'("00110001") else "0";
+  t1288 <= "1" when word(46 downto 39) = unsigned'("00110000") else "0";
+  t1289 <= "1" when word(46 downto 39) = unsigned'("00101111") else "0";
+  t1290 <= "1" when word(46 downto 39) = unsigned'("00101110") else "0";
+  t1291 <= "1" when word(46 downto 39) = unsigned'("00101101") else "0";
+  t1292 <= "1" when word(46 downto 39) = unsigned'("00101100") else "0";
+  t1293 <= "1" when word(46 downto 39) = unsigned'("00101011") else "0";
+  t1294 <= "1" when word(46 downto 39) = unsigned'("00101010") else "0";
+  t1295 <= "1" when word(46 downto 39) = unsigned'("00101001") else "0";
+  t1296 <= "1" when word(46 downto 39) = unsigned'("00101000") else "0";
+  t1297 <= "1" when word(46 downto 39) = unsigned'("00100111") else "0";
+  t1298 <= "1" when word(46 downto 39) = unsigned'("00100110") else "0";
+  t1299 <= "1" when word(46 downto 39) = unsigned'("00100101") else "0";
+  t1300 <= "1" when word(46 downto 39) = unsigned'("00100100") else "0";
+  t1301 <= "1" when word(46 downto 39) = unsigned'("00100011") else "0";
+  t1302 <= "1" when word(46 downto 39) = unsigned'("00100010") else "0";
+  t1303 <= "1" when word(46 downto 39) = unsigned'("00100001") else "0";
+  t1304 <= "1" when word(46 downto 39) = unsigned'("00100000") else "0";
+  t1305 <= "1" when word(46 downto 39) = unsigned'("00011111") else "0";
+  t1306 <= "1" when word(46 downto 39) = unsigned'("00011110") else "0";
+  t1307 <= "1" when word(46 downto 39) = unsigned'("00011101") else "0";
+  t1308 <= "1" when word(46 downto 39) = unsigned'("00011100") else "0";
+  t1309 <= "1" when word(46 downto 39) = unsigned'("00011011") else "0";
+  t1310 <= "1" when word(46 downto 39) = unsigned'("00011010") else "0";
+  t1311 <= "1" when word(46 downto 39) = unsigned'("00011001") else "0";
+  t1312 <= "1" when word(46 downto 39) = unsigned'("00011000") else "0";
+  t1313 <= "1" when word(46 downto 39) = unsigned'("00010111") else "0";
+  t1314 <= "1" when word(46 downto 39) = unsigned'("00010110") else "0";
+  t1315 <= "1" when word(46 downto 39) = unsigned'("00010101") else "0";
+  t1316 <= "1" when word(46 downto 39) = unsigned'("00010100") else "0";
+  t1317 <= "1" when word(46 downto 39) = unsigned'("00010011") else "0";
+  t1318 <= "1" when word(46 downto 39) = unsigned'("00010001") else "0";
+  t1319 <= "1" when word(46 downto 39) = unsigned'("00010000") else "0";
+  t1320 <= "1" when word(46 downto 39) = unsigned'("00001111") else "0";
+  t1321 <= "1" when word(46 downto 39) = unsigned'("00001110") else "0";
+  t1322 <= "1" when word(46 downto 39) = unsigned'("00001101") else "0";
+  t1323 <= "1" when word(46 downto 39) = unsigned'("00001100") else "0";
+  t1324 <= "1" when word(46 downto 39) = unsigned'("00001011") else "0";
+  t1325 <= "1" when word(46 downto 39) = unsigned'("00001010") else "0";
+  t1326 <= "1" when word(46 downto 39) = unsigned'("00001001") else "0";
+  t1327 <= "1" when word(46 downto 39) = unsigned'("00001000") else "0";
+  t1328 <= "1" when word(46 downto 39) = unsigned'("00000111") else "0";
+  t1329 <= "1" when word(46 downto 39) = unsigned'("00000110") else "0";
+  t1330 <= "1" when word(46 downto 39) = unsigned'("00000101") else "0";
+  t1331 <= "1" when word(46 downto 39) = unsigned'("00000100") else "0";
+  t1332 <= "1" when word(46 downto 39) = unsigned'("00000011") else "0";
+  t1333 <= "1" when word(46 downto 39) = unsigned'("00000010") else "0";
+  t1334 <= "1" when word(46 downto 39) = unsigned'("00000001") else "0";
+  t1335 <= "1" when word(46 downto 39) = 0 else "0";
+  t1336 <= "1" when word(38 downto 31) = unsigned'("10001000") else "0";
+  t1337 <= "1" when word(38 downto 31) = unsigned'("10000111") else "0";
+  t1338 <= "1" when word(38 downto 31) = unsigned'("10000110") else "0";
+  t1339 <= "1" when word(38 downto 31) = unsigned'("10000101") else "0";
+  t1340 <= "1" when word(38 downto 31) = unsigned'("10000100") else "0";
+  t1341 <= "1" when word(38 downto 31) = unsigned'("10000011") else "0";
+  t1342 <= "1" when word(38 downto 31) = unsigned'("10000010") else "0";
+  t1343 <= "1" when word(38 downto 31) = unsigned'("10000001") else "0";
+  t1344 <= "1" when word(38 downto 31) = unsigned'("10000000") else "0";
+  t1345 <= "1" when word(38 downto 31) = unsigned'("01111111") else "0";
+  t1346 <= "1" when word(38 downto 31) = unsigned'("01111110") else "0";
+  t1347 <= "1" when word(38 downto 31) = unsigned'("01111101") else "0";
+  t1348 <= "1" when word(38 downto 31) = unsigned'("01111100") else "0";
+  t1349 <= "1" when word(38 downto 31) = unsigned'("01111011") else "0";
+  t1350 <= "1" when word(38 downto 31) = unsigned'("01111010") else "0";
+  t1351 <= "1" when word(38 downto 31) = unsigned'("01111001") else "0";
+  t1352 <= "1" when word(38 downto 31) = unsigned'("01111000") else "0";
+  t1353 <= "1" when word(38 downto 31) = unsigned'("01110111") else "0";
+  t1354 <= "1" when word(38 downto 31) = unsigned'("01110110") else "0";
+  t1355 <= "1" when word(38 downto 31) = unsigned'("01110101") else "0";
+  t1356 <= "1" when word(38 downto 31) = unsigned'("01110100") else "0";
+  t1357 <= "1" when word(38 downto 31) = unsigned'("01110011") else "0";
+  t1358 <= "1" when word(38 downto 31) = unsigned'("01110010") else "0";
+  t1359 <= "1" when word(38 downto 31) = unsigned'("01110001") else "0";
+  t1360 <= "1" when word(38 downto 31) = unsigned'("01110000") else "0";
+  t1361 <= "1" when word(38 downto 31) = unsigned'("01101111") else "0";
+  t1362 <= "1" when word(38 downto 31) = unsigned'("01101110") else "0";
+  t1363 <= "1" when word(38 downto 31) = unsigned'("01101101") else "0";
+  t1364 <= "1" when word(38 downto 31) = unsigned'("01101100") else "0";
+  t1365 <= "1" when word(38 downto 31) = unsigned'("01101011") else "0";
+  t1366 <= "1" when word(38 downto 31) = unsigned'("01101010") else "0";
+  t1367 <= "1" when word(38 downto 31) = unsigned'("01101001") else "0";
+  t1368 <= "1" when word(38 downto 31) = unsigned'("01101000") else "0";
+  t1369 <= "1" when word(38 downto 31) = unsigned'("01100111") else "0";
+  t1370 <= "1" when word(38 downto 31) = unsigned'("01100110") else "0";
+  t1371 <= "1" when word(38 downto 31) = unsigned'("01100101") else "0";
+  t1372 <= "1" when word(38 downto 31) = unsigned'("01100100") else "0";
+  t1373 <= "1" when word(38 downto 31) = unsigned'("01100011") else "0";
+  t1374 <= "1" when word(38 downto 31) = unsigned'("01100010") else "0";
+  t1375 <= "1" when word(38 downto 31) = unsigned'("01100001") else "0";
+  t1376 <= "1" when word(38 downto 31) = unsigned'("01100000") else "0";
+  t1377 <= "1" when word(38 downto 31) = unsigned'("01011111") else "0";
+  t1378 <= "1" when word(38 downto 31) = unsigned'("01011110") else "0";
+  t1379 <= "1" when word(38 downto 31) = unsigned'("01011101") else "0";
+  t1380 <= "1" when word(38 downto 31) = unsigned'("01011100") else "0";
+  t1381 <= "1" when word(38 downto 31) = unsigned'("01011011") else "0";
+  t1382 <= "1" when word(38 downto 31) = unsigned'("01011010") else "0";
+  t1383 <= "1" when word(38 downto 31) = unsigned'("01011001") else "0";
+  t1384 <= "1" when word(38 downto 31) = unsigned'("01011000") else "0";
+  t1385 <= "1" when word(38 downto 31) = unsigned'("01010111") else "0";
+  t1386 <= "1" when word(38 downto 31) = unsigned'("01010110") else "0";
+  t1387 <= "1" when word(38 downto 31) = unsigned'("01010101") else "0";
+  t1388 <= "1" when word(38 downto 31) = unsigned'("01010100") else "0";
+  t1389 <= "1" when word(38 downto 31) = unsigned'("01010011") else "0";
+  t1390 <= "1" when word(38 downto 31) = unsigned'("01010010") else "0";
+  t1391 <= "1" when word(38 downto 31) = unsigned'("01010001") else "0";
+  t1392 <= "1" when word(38 downto 31) = unsigned'("01010000") else "0";
+  t1393 <= "1" when word(38 downto 31) = unsigned'("01001111") else "0";
+  t1394 <= "1" when word(38 downto 31) = unsigned'("01001110") else "0";
+  t1395 <= "1" when word(38 downto 31) = unsigned'("01001101") else "0";
+  t1396 <= "1" when word(38 downto 31) = unsigned'("01001100") else "0";
+  t1397 <= "1" when word(38 downto 31) = unsigned'("01001011") else "0";
+  t1398 <= "1" when word(38 downto 31) = unsigned'("01001010") else "0";
+  t1399 <= "1" when word(38 downto 31) = unsigned'("01001001") else "0";
+  t1400 <= "1" when word(38 downto 31) = unsigned'("01001000") else "0";
+  t1401 <= "1" when word(38 downto 31) = unsigned'("01000111") else "0";
+  t1402 <= "1" when word(38 downto 31) = unsigned'("01000110") else "0";
+  t1403 <= "1" when word(38 downto 31) = unsigned'("01000101") else "0";
+  t1404 <= "1" when word(38 downto 31) = unsigned'("01000100") else "0";
+  t1405 <= "1" when word(38 downto 31) = unsigned'("01000011") else "0";
+  t1406 <= "1" when word(38 downto 31) = unsigned'("01000010") else "0";
+  t1407 <= "1" when word(38 downto 31) = unsigned'("01000001") else "0";
+  t1408 <= "1" when word(38 downto 31) = unsigned'("01000000") else "0";
+  t1409 <= "1" when word(38 downto 31) = unsigned'("00111111") else "0";
+  t1410 <= "1" when word(38 downto 31) = unsigned'("00111110") else "0";
+  t1411 <= "1" when word(38 downto 31) = unsigned'("00111101") else "0";
+  t1412 <= "1" when word(38 downto 31) = unsigned'("00111100") else "0";
+  t1413 <= "1" when word(38 downto 31) = unsigned'("00111011") else "0";
+  t1414 <= "1" when word(38 downto 31) = unsigned'("00111010") else "0";
+  t1415 <= "1" when word(38 downto 31) = unsigned'("00111001") else "0";
+  t1416 <= "1" when word(38 downto 31) = unsigned'("00111000") else "0";
+  t1417 <= "1" when word(38 downto 31) = unsigned'("00110111") else "0";
+  t1418 <= "1" when word(38 downto 31) = unsigned'("00110110") else "0";
+  t1419 <= "1" when word(38 downto 31) = unsigned'("00110101") else "0";
+  t1420 <= "1" when word(38 downto 31) = unsigned'("00110100") else "0";
+  t1421 <= "1" when word(38 downto 31) = unsigned'("00110011") else "0";
+  t1422 <= "1" when word(38 downto 31) = unsigned'("00110010") else "0";
+  t1423 <= "1" when word(38 downto 31) = unsigned'("00110001") else "0";
+  t1424 <= "1" when word(38 downto 31) = unsigned'("00110000") else "0";
+  t1425 <= "1" when word(38 downto 31) = unsigned'("00101111") else "0";
+  t1426 <= "1" when word(38 downto 31) = unsigned'("00101110") else "0";
+  t1427 <= "1" when word(38 downto 31) = unsigned'("00101101") else "0";
+  t1428 <= "1" when word(38 downto 31) = unsigned'("00101100") else "0";
+  t1429 <= "1" when word(38 downto 31) = unsigned'("00101011") else "0";
+  t1430 <= "1" when word(38 downto 31) = unsigned'("00101010") else "0";
+  t1431 <= "1" when word(38 downto 31) = unsigned'("00101001") else "0";
+  t1432 <= "1" when word(38 downto 31) = unsigned'("00101000") else "0";
+  t1433 <= "1" when word(38 downto 31) = unsigned'("00100111") else "0";
+  t1434 <= "1" when word(38 downto 31) = unsigned'("00100110") else "0";
+  t1435 <= "1" when word(38 downto 31) = unsigned'("00100101") else "0";
+  t1436 <= "1" when word(38 downto 31) = unsigned'("00100100") else "0";
+  t1437 <= "1" when word(38 downto 31) = unsigned'("00100011") else "0";
+  t1438 <= "1" when word(38 downto 31) = unsigned'("00100010") else "0";
+  t1439 <= "1" when word(38 downto 31) = unsigned'("00100001") else "0";
+  t1440 <= "1" when word(38 downto 31) = unsigned'("00100000") else "0";
+  t1441 <= "1" when word(38 downto 31) = unsigned'("00011111") else "0";
+  t1442 <= "1" when word(38 downto 31) = unsigned'("00011110") else "0";
+  t1443 <= "1" when word(38 downto 31) = unsigned'("00011101") else "0";
+  t1444 <= "1" when word(38 downto 31) = unsigned'("00011100") else "0";
+  t1445 <= "1" when word(38 downto 31) = unsigned'("00011011") else "0";
+  t1446 <= "1" when word(38 downto 31) = unsigned'("00011010") else "0";
+  t1447 <= "1" when word(38 downto 31) = unsigned'("00011001") else "0";
+  t1448 <= "1" when word(38 downto 31) = unsigned'("00011000") else "0";
+  t1449 <= "1" when word(38 downto 31) = unsigned'("00010111") else "0";
+  t1450 <= "1" when word(38 downto 31) = unsigned'("00010110") else "0";
+  t1451 <= "1" when word(38 downto 31) = unsigned'("00010101") else "0";
+  t1452 <= "1" when word(38 downto 31) = unsigned'("00010100") else "0";
+  t1453 <= "1" when word(38 downto 31) = unsigned'("00010011") else "0";
+  t1454 <= "1" when word(38 downto 31) = unsigned'("00010001") else "0";
+  t1455 <= "1" when word(38 downto 31) = unsigned'("00010000") else "0";
+  t1456 <= "1" when word(38 downto 31) = unsigned'("00001111") else "0";
+  t1457 <= "1" when word(38 downto 31) = unsigned'("00001110") else "0";
+  t1458 <= "1" when word(38 downto 31) = unsigned'("00001101") else "0";
+  t1459 <= "1" when word(38 downto 31) = unsigned'("00001100") else "0";
+  t1460 <= "1" when word(38 downto 31) = unsigned'("00001011") else "0";
+  t1461 <= "1" when word(38 downto 31) = unsigned'("00001010") else "0";
+  t1462 <= "1" when word(38 downto 31) = unsigned'("00001001") else "0";
+  t1463 <= "1" when word(38 downto 31) = unsigned'("00001000") else "0";
+  t1464 <= "1" when word(38 downto 31) = unsigned'("00000111") else "0";
+  t1465 <= "1" when word(38 downto 31) = unsigned'("00000110") else "0";
+  t1466 <= "1" when word(38 downto 31) = unsigned'("00000101") else "0";
+  t1467 <= "1" when word(38 downto 31) = unsigned'("00000100") else "0";
+  t1468 <= "1" when word(38 downto 31) = unsigned'("00000011") else "0";
+  t1469 <= "1" when word(38 downto 31) = unsigned'("00000010") else "0";
+  t1470 <= "1" when word(38 downto 31) = unsigned'("00000001") else "0";
+  t1471 <= "1" when word(38 downto 31) = 0 else "0";
+  t1472 <= "1" when word(26 downto 19) = unsigned'("10001000") else "0";
+  t1473 <= "1" when word(26 downto 19) = unsigned'("10000111") else "0";
+  t1474 <= "1" when word(26 downto 19) = unsigned'("10000110") else "0";
+  t1475 <= "1" when word(26 downto 19) = unsigned'("10000101") else "0";
+  t1476 <= "1" when word(26 downto 19) = unsigned'("10000100") else "0";
+  t1477 <= "1" when word(26 downto 19) = unsigned'("10000011") else "0";
+  t1478 <= "1" when word(26 downto 19) = unsigned'("10000010") else "0";
+  t1479 <= "1" when word(26 downto 19) = unsigned'("10000001") else "0";
+  t1480 <= "1" when word(26 downto 19) = unsigned'("10000000") else "0";
+  t1481 <= "1" when word(26 downto 19) = unsigned'("01111111") else "0";
+  t1482 <= "1" when word(26 downto 19) = unsigned'("01111110") else "0";
+  t1483 <= "1" when word(26 downto 19) = unsigned'("01111101") else "0";
+  t1484 <= "1" when word(26 downto 19) = unsigned'("01111100") else "0";
+  t1485 <= "1" when word(26 downto 19) = unsigned'("01111011") else "0";
+  t1486 <= "1" when word(26 downto 19) = unsigned'("01111010") else "0";
+  t1487 <= "1" when word(26 downto 19) = unsigned'("01111001") else "0";
+  t1488 <= "1" when word(26 downto 19) = unsigned'("01111000") else "0";
+  t1489 <= "1" when word(26 downto 19) = unsigned'("01110111") else "0";
+  t1490 <= "1" when word(26 downto 19) = unsigned'("01110110") else "0";
+  t1491 <= "1" when word(26 downto 19) = unsigned'("01110101") else "0";
+  t1492 <= "1" when word(26 downto 19) = unsigned'("01110100") else "0";
+  t1493 <= "1" when word(26 downto 19) = unsigned'("01110011") else "0";
+  t1494 <= "1" when word(26 downto 19) = unsigned'("01110010") else "0";
+  t1495 <= "1" when word(26 downto 19) = unsigned'("01110001") else "0";
+  t1496 <= "1" when word(26 downto 19) = unsigned'("01110000") else "0";
+  t1497 <= "1" when word(26 downto 19) = unsigned'("01101111") else "0";
+  t1498 <= "1" when word(26 downto 19) = unsigned'("01101110") else "0";
+  t1499 <= "1" when word(26 downto 19) = unsigned'("01101101") else "0";
+  t1500 <= "1" when word(26 downto 19) = unsigned'("01101100") else "0";
+  t1501 <= "1" when word(26 downto 19) = unsigned'("01101011") else "0";
+  t1502 <= "1" when word(26 downto 19) = unsigned'("01101010") else "0";
+  t1503 <= "1" when word(26 downto 19) = unsigned'("01101001") else "0";
+  t1504 <= "1" when word(26 downto 19) = unsigned'("01101000") else "0";
+  t1505 <= "1" when word(26 downto 19) = unsigned'("01100111") else "0";
+  t1506 <= "1" when word(26 downto 19) = unsigned'("01100110") else "0";
+  t1507 <= "1" when word(26 downto 19) = unsigned'("01100101") else "0";
+  t1508 <= "1" when word(26 downto 19) = unsigned'("01100100") else "0";
+  t1509 <= "1" when word(26 downto 19) = unsigned'("01100011") else "0";
+  t1510 <= "1" when word(26 downto 19) = unsigned'("01100010") else "0";
+  t1511 <= "1" when word(26 downto 19) = unsigned'("01100001") else "0";
+  t1512 <= "1" when word(26 downto 19) = unsigned'("01100000") else "0";
+  t1513 <= "1" when word(26 downto 19) = unsigned'("01011111") else "0";
+  t1514 <= "1" when word(26 downto 19) = unsigned'("01011110") else "0";
+  t1515 <= "1" when word(26 downto 19) = unsigned'("01011101") else "0";
+  t1516 <= "1" when word(26 downto 19) = unsigned'("01011100") else "0";
+  t1517 <= "1" when word(26 downto 19) = unsigned'("01011011") else "0";
+  t1518 <= "1" when word(26 downto 19) = unsigned'("01011010") else "0";
+  t1519 <= "1" when word(26 downto 19) = unsigned'("01011001") else "0";
+  t1520 <= "1" when word(26 downto 19) = unsigned'("01011000") else "0";
+  t1521 <= "1" when word(26 downto 19) = unsigned'("01010111") else "0";
+  t1522 <= "1" when word(26 downto 19) = unsigned'("01010110") else "0";
+  t1523 <= "1" when word(26 downto 19) = unsigned'("01010101") else "0";
+  t1524 <= "1" when word(26 downto 19) = unsigned'("01010100") else "0";
+  t1525 <= "1" when word(26 downto 19) = unsigned'("01010011") else "0";
+  t1526 <= "1" when word(26 downto 19) = unsigned'("01010010") else "0";
+  t1527 <= "1" when word(26 downto 19) = unsigned'("01010001") else "0";
+  t1528 <= "1" when word(26 downto 19) = unsigned'("01010000") else "0";
+  t1529 <= "1" when word(26 downto 19) = unsigned'("01001111") else "0";
+  t1530 <= "1" when word(26 downto 19) = unsigned'("01001110") else "0";
+  t1531 <= "1" when word(26 downto 19) = unsigned'("01001101") else "0";
+  t1532 <= "1" when word(26 downto 19) = unsigned'("01001100") else "0";
+  t1533 <= "1" when word(26 downto 19) = unsigned'("01001011") else "0";
+  t1534 <= "1" when word(26 downto 19) = unsigned'("01001010") else "0";
+  t1535 <= "1" when word(26 downto 19) = unsigned'("01001001") else "0";
+  t1536 <= "1" when word(26 downto 19) = unsigned'("01001000") else "0";
+  t1537 <= "1" when word(26 downto 19) = unsigned'("01000111") else "0";
+  t1538 <= "1" when word(26 downto 19) = unsigned'("01000110") else "0";
+  t1539 <= "1" when word(26 downto 19) = unsigned'("01000101") else "0";
+  t1540 <= "1" when word(26 downto 19) = unsigned'("01000100") else "0";
+  t1541 <= "1" when word(26 downto 19) = unsigned'("01000011") else "0";
+  t1542 <= "1" when word(26 downto 19) = unsigned'("01000010") else "0";
+  t1543 <= "1" when word(26 downto 19) = unsigned'("01000001") else "0";
+  t1544 <= "1" when word(26 downto 19) = unsigned'("01000000") else "0";
+  t1545 <= "1" when word(26 downto 19) = unsigned'("00111111") else "0";
+  t1546 <= "1" when word(26 downto 19) = unsigned'("00111110") else "0";
+  t1547 <= "1" when word(26 downto 19) = unsigned'("00111101") else "0";
+  t1548 <= "1" when word(26 downto 19) = unsigned'("00111100") else "0";
+  t1549 <= "1" when word(26 downto 19) = unsigned'("00111011") else "0";
+  t1550 <= "1" when word(26 downto 19) = unsigned'("00111010") else "0";
+  t1551 <= "1" when word(26 downto 19) = unsigned'("00111001") else "0";
+  t1552 <= "1" when word(26 downto 19) = unsigned'("00111000") else "0";
+  t1553 <= "1" when word(26 downto 19) = unsigned'("00110111") else "0";
+  t1554 <= "1" when word(26 downto 19) = unsigned'("00110110") else "0";
+  t1555 <= "1" when word(26 downto 19) = unsigned'("00110101") else "0";
+  t1556 <= "1" when word(26 downto 19) = unsigned'("00110100") else "0";
+  t1557 <= "1" when word(26 downto 19) = unsigned'("00110011") else "0";
+  t1558 <= "1" when word(26 downto 19) = unsigned'("00110010") else "0";
+  t1559 <= "1" when word(26 downto 19) = unsigned'("00110001") else "0";
+  t1560 <= "1" when word(26 downto 19) = unsigned'("00110000") else "0";
+  t1561 <= "1" when word(26 downto 19) = unsigned'("00101111") else "0";
+  t1562 <= "1" when word(26 downto 19) = unsigned'("00101110") else "0";
+  t1563 <= "1" when word(26 downto 19) = unsigned'("00101101") else "0";
+  t1564 <= "1" when word(26 downto 19) = unsigned'("00101100") else "0";
+  t1565 <= "1" when word(26 downto 19) = unsigned'("00101011") else "0";
+  t1566 <= "1" when word(26 downto 19) = unsigned'("00101010") else "0";
+  t1567 <= "1" when word(26 downto 19) = unsigned'("00101001") else "0";
+  t1568 <= "1" when word(26 downto 19) = unsigned'("00101000") else "0";
+  t1569 <= "1" when word(26 downto 19) = unsigned'("00100111") else "0";
+  t1570 <= "1" when word(26 downto 19) = unsigned'("00100110") else "0";
+  t1571 <= "1" when word(26 downto 19) = unsigned'("00100101") else "0";
+  t1572 <= "1" when word(26 downto 19) = unsigned'("00100100") else "0";
+  t1573 <= "1" when word(26 downto 19) = unsigned'("00100011") else "0";
+  t1574 <= "1" when word(26 downto 19) = unsigned'("00100010") else "0";
+  t1575 <= "1" when word(26 downto 19) = unsigned'("00100001") else "0";
+  t1576 <= "1" when word(26 downto 19) = unsigned'("00100000") else "0";
+  t1577 <= "1" when word(26 downto 19) = unsigned'("00011111") else "0";
+  t1578 <= "1" when word(26 downto 19) = unsigned'("00011110") else "0";
+  t1579 <= "1" when word(26 downto 19) = unsigned'("00011101") else "0";
+  t1580 <= "1" when word(26 downto 19) = unsigned'("00011100") else "0";
+  t1581 <= "1" when word(26 downto 19) = unsigned'("00011011") else "0";
+  t1582 <= "1" when word(26 downto 19) = unsigned'("00011010") else "0";
+  t1583 <= "1" when word(26 downto 19) = unsigned'("00011001") else "0";
+  t1584 <= "1" when word(26 downto 19) = unsigned'("00011000") else "0";
+  t1585 <= "1" when word(26 downto 19) = unsigned'("00010111") else "0";
+  t1586 <= "1" when word(26 downto 19) = unsigned'("00010110") else "0";
+  t1587 <= "1" when word(26 downto 19) = unsigned'("00010101") else "0";
+  t1588 <= "1" when word(26 downto 19) = unsigned'("00010100") else "0";
+  t1589 <= "1" when word(26 downto 19) = unsigned'("00010011") else "0";
+  t1590 <= "1" when word(26 downto 19) = unsigned'("00010001") else "0";
+  t1591 <= "1" when word(26 downto 19) = unsigned'("00010000") else "0";
+  t1592 <= "1" when word(26 downto 19) = unsigned'("00001111") else "0";
+  t1593 <= "1" when word(26 downto 19) = unsigned'("00001110") else "0";
+  t1594 <= "1" when word(26 downto 19) = unsigned'("00001101") else "0";
+  t1595 <= "1" when word(26 downto 19) = unsigned'("00001100") else "0";
+  t1596 <= "1" when word(26 downto 19) = unsigned'("00001011") else "0";
+  t1597 <= "1" when word(26 downto 19) = unsigned'("00001010") else "0";
+  t1598 <= "1" when word(26 downto 19) = unsigned'("00001001") else "0";
+  t1599 <= "1" when word(26 downto 19) = unsigned'("00001000") else "0";
+  t1600 <= "1" when word(26 downto 19) = unsigned'("00000111") else "0";
+  t1601 <= "1" when word(26 downto 19) = unsigned'("00000110") else "0";
+  t1602 <= "1" when word(26 downto 19) = unsigned'("00000101") else "0";
+  t1603 <= "1" when word(26 downto 19) = unsigned'("00000100") else "0";
+  t1604 <= "1" when word(26 downto 19) = unsigned'("00000011") else "0";
+  t1605 <= "1" when word(26 downto 19) = unsigned'("00000010") else "0";
+  t1606 <= "1" when word(26 downto 19) = unsigned'("00000001") else "0";
+  t1607 <= "1" when word(26 downto 19) = 0 else "0";
+  t1608 <= "1" when word(18 downto 11) = unsigned'("10001000") else "0";
+  t1609 <= "1" when word(18 downto 11) = unsigned'("10000111") else "0";
+  t1610 <= "1" when word(18 downto 11) = unsigned'("10000110") else "0";
+  t1611 <= "1" when word(18 downto 11) = unsigned'("10000101") else "0";
+  t1612 <= "1" when word(18 downto 11) = unsigned'("10000100") else "0";
+  t1613 <= "1" when word(18 downto 11) = unsigned'("10000011") else "0";
+  t1614 <= "1" when word(18 downto 11) = unsigned'("10000010") else "0";
+  t1615 <= "1" when word(18 downto 11) = unsigned'("10000001") else "0";
+  t1616 <= "1" when word(18 downto 11) = unsigned'("10000000") else "0";
+  t1617 <= "1" when word(18 downto 11) = unsigned'("01111111") else "0";
+  t1618 <= "1" when word(18 downto 11) = unsigned'("01111110") else "0";
+  t1619 <= "1" when word(18 downto 11) = unsigned'("01111101") else "0";
+  t1620 <= "1" when word(18 downto 11) = unsigned'("01111100") else "0";
+  t1621 <= "1" when word(18 downto 11) = unsigned'("01111011") else "0";
+  t1622 <= "1" when word(18 downto 11) = unsigned'("01111010") else "0";
+  t1623 <= "1" when word(18 downto 11) = unsigned'("01111001") else "0";
+  t1624 <= "1" when word(18 downto 11) = unsigned'("01111000") else "0";
+  t1625 <= "1" when word(18 downto 11) = unsigned'("01110111") else "0";
+  t1626 <= "1" when word(18 downto 11) = unsigned'("01110110") else "0";
+  t1627 <= "1" when word(18 downto 11) = unsigned'("01110101") else "0";
+  t1628 <= "1" when word(18 downto 11) = unsigned'("01110100") else "0";
+  t1629 <= "1" when word(18 downto 11) = unsigned'("01110011") else "0";
+  t1630 <= "1" when word(18 downto 11) = unsigned'("01110010") else "0";
+  t1631 <= "1" when word(18 downto 11) = unsigned'("01110001") else "0";
+  t1632 <= "1" when word(18 downto 11) = unsigned'("01110000") else "0";
+  t1633 <= "1" when word(18 downto 11) = unsigned'("01101111") else "0";
+  t1634 <= "1" when word(18 downto 11) = unsigned'("01101110") else "0";
+  t1635 <= "1" when word(18 downto 11) = unsigned'("01101101") else "0";
+  t1636 <= "1" when word(18 downto 11) = unsigned'("01101100") else "0";
+  t1637 <= "1" when word(18 downto 11) = unsigned'("01101011") else "0";
+  t1638 <= "1" when word(18 downto 11) = unsigned'("01101010") else "0";
+  t1639 <= "1" when word(18 downto 11) = unsigned'("01101001") else "0";
+  t1640 <= "1" when word(18 downto 11) = unsigned'("01101000") else "0";
+  t1641 <= "1" when word(18 downto 11) = unsigned'("01100111") else "0";
+  t1642 <= "1" when word(18 downto 11) = unsigned'("01100110") else "0";
+  t1643 <= "1" when word(18 downto 11) = unsigned'("01100101") else "0";
+  t1644 <= "1" when word(18 downto 11) = unsigned'("01100100") else "0";
+  t1645 <= "1" when word(18 downto 11) = unsigned'("01100011") else "0";
+  t1646 <= "1" when word(18 downto 11) = unsigned'("01100010") else "0";
+  t1647 <= "1" when word(18 downto 11) = unsigned'("01100001") else "0";
+  t1648 <= "1" when word(18 downto 11) = unsigned'("01100000") else "0";
+  t1649 <= "1" when word(18 downto 11) = unsigned'("01011111") else "0";
+  t1650 <= "1" when word(18 downto 11) = unsigned'("01011110") else "0";
+  t1651 <= "1" when word(18 downto 11) = unsigned'("01011101") else "0";
+  t1652 <= "1" when word(18 downto 11) = unsigned'("01011100") else "0";
+  t1653 <= "1" when word(18 downto 11) = unsigned'("01011011") else "0";
+  t1654 <= "1" when word(18 downto 11) = unsigned'("01011010") else "0";
+  t1655 <= "1" when word(18 downto 11) = unsigned'("01011001") else "0";
+  t1656 <= "1" when word(18 downto 11) = unsigned'("01011000") else "0";
+  t1657 <= "1" when word(18 downto 11) = unsigned'("01010111") else "0";
+  t1658 <= "1" when word(18 downto 11) = unsigned'("01010110") else "0";
+  t1659 <= "1" when word(18 downto 11) = unsigned'("01010101") else "0";
+  t1660 <= "1" when word(18 downto 11) = unsigned'("01010100") else "0";
+  t1661 <= "1" when word(18 downto 11) = unsigned'("01010011") else "0";
+  t1662 <= "1" when word(18 downto 11) = unsigned'("01010010") else "0";
+  t1663 <= "1" when word(18 downto 11) = unsigned'("01010001") else "0";
+  t1664 <= "1" when word(18 downto 11) = unsigned'("01010000") else "0";
+  t1665 <= "1" when word(18 downto 11) = unsigned'("01001111") else "0";
+  t1666 <= "1" when word(18 downto 11) = unsigned'("01001110") else "0";
+  t1667 <= "1" when word(18 downto 11) = unsigned'("01001101") else "0";
+  t1668 <= "1" when word(18 downto 11) = unsigned'("01001100") else "0";
+  t1669 <= "1" when word(18 downto 11) = unsigned'("01001011") else "0";
+  t1670 <= "1" when word(18 downto 11) = unsigned'("01001010") else "0";
+  t1671 <= "1" when word(18 downto 11) = unsigned'("01001001") else "0";
+  t1672 <= "1" when word(18 downto 11) = unsigned'("01001000") else "0";
+  t1673 <= "1" when word(18 downto 11) = unsigned'("01000111") else "0";
+  t1674 <= "1" when word(18 downto 11) = unsigned'("01000110") else "0";
+  t1675 <= "1" when word(18 downto 11) = unsigned'("01000101") else "0";
+  t1676 <= "1" when word(18 downto 11) = unsigned'("01000100") else "0";
+  t1677 <= "1" when word(18 downto 11) = unsigned'("01000011") else "0";
+  t1678 <= "1" when word(18 downto 11) = unsigned'("01000010") else "0";
+  t1679 <= "1" when word(18 downto 11) = unsigned'("01000001") else "0";
+  t1680 <= "1" when word(18 downto 11) = unsigned'("01000000") else "0";
+  t1681 <= "1" when word(18 downto 11) = unsigned'("00111111") else "0";
+  t1682 <= "1" when word(18 downto 11) = unsigned'("00111110") else "0";
+  t1683 <= "1" when word(18 downto 11) = unsigned'("00111101") else "0";
+  t1684 <= "1" when word(18 downto 11) = unsigned'("00111100") else "0";
+  t1685 <= "1" when word(18 downto 11) = unsigned'("00111011") else "0";
+  t1686 <= "1" when word(18 downto 11) = unsigned'("00111010") else "0";
+  t1687 <= "1" when word(18 downto 11) = unsigned'("00111001") else "0";
+  t1688 <= "1" when word(18 downto 11) = unsigned'("00111000") else "0";
+  t1689 <= "1" when word(18 downto 11) = unsigned'("00110111") else "0";
+  t1690 <= "1" when word(18 downto 11) = unsigned'("00110110") else "0";
+  t1691 <= "1" when word(18 downto 11) = unsigned'("00110101") else "0";
+  t1692 <= "1" when word(18 downto 11) = unsigned'("00110100") else "0";
+  t1693 <= "1" when word(18 downto 11) = unsigned'("00110011") else "0";
+  t1694 <= "1" when word(18 downto 11) = unsigned'("00110010") else "0";
+  t1695 <= "1" when word(18 downto 11) = unsigned'("00110001") else "0";
+  t1696 <= "1" when word(18 downto 11) = unsigned'("00110000") else "0";
+  t1697 <= "1" when word(18 downto 11) = unsigned'("00101111") else "0";
+  t1698 <= "1" when word(18 downto 11) = unsigned'("00101110") else "0";
+  t1699 <= "1" when word(18 downto 11) = unsigned'("00101101") else "0";
+  t1700 <= "1" when word(18 downto 11) = unsigned'("00101100") else "0";
+  t1701 <= "1" when word(18 downto 11) = unsigned'("00101011") else "0";
+  t1702 <= "1" when word(18 downto 11) = unsigned'("00101010") else "0";
+  t1703 <= "1" when word(18 downto 11) = unsigned'("00101001") else "0";
+  t1704 <= "1" when word(18 downto 11) = unsigned'("00101000") else "0";
+  t1705 <= "1" when word(18 downto 11) = unsigned'("00100111") else "0";
+  t1706 <= "1" when word(18 downto 11) = unsigned'("00100110") else "0";
+  t1707 <= "1" when word(18 downto 11) = unsigned'("00100101") else "0";
+  t1708 <= "1" when word(18 downto 11) = unsigned'("00100100") else "0";
+  t1709 <= "1" when word(18 downto 11) = unsigned'("00100011") else "0";
+  t1710 <= "1" when word(18 downto 11) = unsigned'("00100010") else "0";
+  t1711 <= "1" when word(18 downto 11) = unsigned'("00100001") else "0";
+  t1712 <= "1" when word(18 downto 11) = unsigned'("00100000") else "0";
+  t1713 <= "1" when word(18 downto 11) = unsigned'("00011111") else "0";
+  t1714 <= "1" when word(18 downto 11) = unsigned'("00011110") else "0";
+  t1715 <= "1" when word(18 downto 11) = unsigned'("00011101") else "0";
+  t1716 <= "1" when word(18 downto 11) = unsigned'("00011100") else "0";
+  t1717 <= "1" when word(18 downto 11) = unsigned'("00011011") else "0";
+  t1718 <= "1" when word(18 downto 11) = unsigned'("00011010") else "0";
+  t1719 <= "1" when word(18 downto 11) = unsigned'("00011001") else "0";
+  t1720 <= "1" when word(18 downto 11) = unsigned'("00011000") else "0";
+  t1721 <= "1" when word(18 downto 11) = unsigned'("00010111") else "0";
+  t1722 <= "1" when word(18 downto 11) = unsigned'("00010110") else "0";
+  t1723 <= "1" when word(18 downto 11) = unsigned'("00010101") else "0";
+  t1724 <= "1" when word(18 downto 11) = unsigned'("00010100") else "0";
+  t1725 <= "1" when word(18 downto 11) = unsigned'("00010011") else "0";
+  t1726 <= "1" when word(18 downto 11) = unsigned'("00010001") else "0";
+  t1727 <= "1" when word(18 downto 11) = unsigned'("00010000") else "0";
+  t1728 <= "1" when word(18 downto 11) = unsigned'("00001111") else "0";
+  t1729 <= "1" when word(18 downto 11) = unsigned'("00001110") else "0";
+  t1730 <= "1" when word(18 downto 11) = unsigned'("00001101") else "0";
+  t1731 <= "1" when word(18 downto 11) = unsigned'("00001100") else "0";
+  t1732 <= "1" when word(18 downto 11) = unsigned'("00001011") else "0";
+  t1733 <= "1" when word(18 downto 11) = unsigned'("00001010") else "0";
+  t1734 <= "1" when word(18 downto 11) = unsigned'("00001001") else "0";
+  t1735 <= "1" when word(18 downto 11) = unsigned'("00001000") else "0";
+  t1736 <= "1" when word(18 downto 11) = unsigned'("00000111") else "0";
+  t1737 <= "1" when word(18 downto 11) = unsigned'("00000110") else "0";
+  t1738 <= "1" when word(18 downto 11) = unsigned'("00000101") else "0";
+  t1739 <= "1" when word(18 downto 11) = unsigned'("00000100") else "0";
+  t1740 <= "1" when word(18 downto 11) = unsigned'("00000011") else "0";
+  t1741 <= "1" when word(18 downto 11) = unsigned'("00000010") else "0";
+  t1742 <= "1" when word(18 downto 11) = unsigned'("00000001") else "0";
+  t1743 <= "1" when word(18 downto 11) = 0 else "0";
+  t1744 <= "1" when word(10 downto 3) = unsigned'("10001000") else "0";
+  t1745 <= "1" when word(10 downto 3) = unsigned'("10000111") else "0";
+  t1746 <= "1" when word(10 downto 3) = unsigned'("10000110") else "0";
+  t1747 <= "1" when word(10 downto 3) = unsigned'("10000101") else "0";
+  t1748 <= "1" when word(10 downto 3) = unsigned'("10000100") else "0";
+  t1749 <= "1" when word(10 downto 3) = unsigned'("10000011") else "0";
+  t1750 <= "1" when word(10 downto 3) = unsigned'("10000010") else "0";
+  t1751 <= "1" when word(10 downto 3) = unsigned'("10000001") else "0";
+  t1752 <= "1" when word(10 downto 3) = unsigned'("10000000") else "0";
+  t1753 <= "1" when word(10 downto 3) = unsigned'("01111111") else "0";
+  t1754 <= "1" when word(10 downto 3) = unsigned'("01111110") else "0";
+  t1755 <= "1" when word(10 downto 3) = unsigned'("01111101") else "0";
+  t1756 <= "1" when word(10 downto 3) = unsigned'("01111100") else "0";
+  t1757 <= "1" when word(10 downto 3) = unsigned'("01111011") else "0";
+  t1758 <= "1" when word(10 downto 3) = unsigned'("01111010") else "0";
+  t1759 <= "1" when word(10 downto 3) = unsigned'("01111001") else "0";
+  t1760 <= "1" when word(10 downto 3) = unsigned'("01111000") else "0";
+  t1761 <= "1" when word(10 downto 3) = unsigned'("01110111") else "0";
+  t1762 <= "1" when word(10 downto 3) = unsigned'("01110110") else "0";
+  t1763 <= "1" when word(10 downto 3) = unsigned'("01110101") else "0";
+  t1764 <= "1" when word(10 downto 3) = unsigned'("01110100") else "0";
+  t1765 <= "1" when word(10 downto 3) = unsigned'("01110011") else "0";
+  t1766 <= "1" when word(10 downto 3) = unsigned'("01110010") else "0";
+  t1767 <= "1" when word(10 downto 3) = unsigned'("01110001") else "0";
+  t1768 <= "1" when word(10 downto 3) = unsigned'("01110000") else "0";
+  t1769 <= "1" when word(10 downto 3) = unsigned'("01101111") else "0";
+  t1770 <= "1" when word(10 downto 3) = unsigned'("01101110") else "0";
+  t1771 <= "1" when word(10 downto 3) = unsigned'("01101101") else "0";
+  t1772 <= "1" when word(10 downto 3) = unsigned'("01101100") else "0";
+  t1773 <= "1" when word(10 downto 3) = unsigned'("01101011") else "0";
+  t1774 <= "1" when word(10 downto 3) = unsigned'("01101010") else "0";
+  t1775 <= "1" when word(10 downto 3) = unsigned'("01101001") else "0";
+  t1776 <= "1" when word(10 downto 3) = unsigned'("01101000") else "0";
+  t1777 <= "1" when word(10 downto 3) = unsigned'("01100111") else "0";
+  t1778 <= "1" when word(10 downto 3) = unsigned'("01100110") else "0";
+  t1779 <= "1" when word(10 downto 3) = unsigned'("01100101") else "0";
+  t1780 <= "1" when word(10 downto 3) = unsigned'("01100100") else "0";
+  t1781 <= "1" when word(10 downto 3) = unsigned'("01100011") else "0";
+  t1782 <= "1" when word(10 downto 3) = unsigned'("01100010") else "0";
+  t1783 <= "1" when word(10 downto 3) = unsigned'("01100001") else "0";
+  t1784 <= "1" when word(10 downto 3) = unsigned'("01100000") else "0";
+  t1785 <= "1" when word(10 downto 3) = unsigned'("01011111") else "0";
+  t1786 <= "1" when word(10 downto 3) = unsigned'("01011110") else "0";
+  t1787 <= "1" when word(10 downto 3) = unsigned'("01011101") else "0";
+  t1788 <= "1" when word(10 downto 3) = unsigned'("01011100") else "0";
+  t1789 <= "1" when word(10 downto 3) = unsigned'("01011011") else "0";
+  t1790 <= "1" when word(10 downto 3) = unsigned'("01011010") else "0";
+  t1791 <= "1" when word(10 downto 3) = unsigned'("01011001") else "0";
+  t1792 <= "1" when word(10 downto 3) = unsigned'("01011000") else "0";
+  t1793 <= "1" when word(10 downto 3) = unsigned'("01010111") else "0";
+  t1794 <= "1" when word(10 downto 3) = unsigned'("01010110") else "0";
+  t1795 <= "1" when word(10 downto 3) = unsigned'("01010101") else "0";
+  t1796 <= "1" when word(10 downto 3) = unsigned'("01010100") else "0";
+  t1797 <= "1" when word(10 downto 3) = unsigned'("01010011") else "0";
+  t1798 <= "1" when word(10 downto 3) = unsigned'("01010010") else "0";
+  t1799 <= "1" when word(10 downto 3) = unsigned'("01010001") else "0";
+  t1800 <= "1" when word(10 downto 3) = unsigned'("01010000") else "0";
+  t1801 <= "1" when word(10 downto 3) = unsigned'("01001111") else "0";
+  t1802 <= "1" when word(10 downto 3) = unsigned'("01001110") else "0";
+  t1803 <= "1" when word(10 downto 3) = unsigned'("01001101") else "0";
+  t1804 <= "1" when word(10 downto 3) = unsigned'("01001100") else "0";
+  t1805 <= "1" when word(10 downto 3) = unsigned'("01001011") else "0";
+  t1806 <= "1" when word(10 downto 3) = unsigned'("01001010") else "0";
+  t1807 <= "1" when word(10 downto 3) = unsigned'("01001001") else "0";
+  t1808 <= "1" when word(10 downto 3) = unsigned'("01001000") else "0";
+  t1809 <= "1" when word(10 downto 3) = unsigned'("01000111") else "0";
+  t1810 <= "1" when word(10 downto 3) = unsigned'("01000110") else "0";
+  t1811 <= "1" when word(10 downto 3) = unsigned'("01000101") else "0";
+  t1812 <= "1" when word(10 downto 3) = unsigned'("01000100") else "0";
+  t1813 <= "1" when word(10 downto 3) = unsigned'("01000011") else "0";
+  t1814 <= "1" when word(10 downto 3) = unsigned'("01000010") else "0";
+  t1815 <= "1" when word(10 downto 3) = unsigned'("01000001") else "0";
+  t1816 <= "1" when word(10 downto 3) = unsigned'("01000000") else "0";
+  t1817 <= "1" when word(10 downto 3) = unsigned'("00111111") else "0";
+  t1818 <= "1" when word(10 downto 3) = unsigned'("00111110") else "0";
+  t1819 <= "1" when word(10 downto 3) = unsigned'("00111101") else "0";
+  t1820 <= "1" when word(10 downto 3) = unsigned'("00111100") else "0";
+  t1821 <= "1" when word(10 downto 3) = unsigned'("00111011") else "0";
+  t1822 <= "1" when word(10 downto 3) = unsigned'("00111010") else "0";
+  t1823 <= "1" when word(10 downto 3) = unsigned'("00111001") else "0";
+  t1824 <= "1" when word(10 downto 3) = unsigned'("00111000") else "0";
+  t1825 <= "1" when word(10 downto 3) = unsigned'("00110111") else "0";
+  t1826 <= "1" when word(10 downto 3) = unsigned'("00110110") else "0";
+  t1827 <= "1" when word(10 downto 3) = unsigned'("00110101") else "0";
+  t1828 <= "1" when word(10 downto 3) = unsigned'("00110100") else "0";
+  t1829 <= "1" when word(10 downto 3) = unsigned'("00110011") else "0";
+  t1830 <= "1" when word(10 downto 3) = unsigned'("00110010") else "0";
+  t1831 <= "1" when word(10 downto 3) = unsigned'("00110001") else "0";
+  t1832 <= "1" when word(10 downto 3) = unsigned'("00110000") else "0";
+  t1833 <= "1" when word(10 downto 3) = unsigned'("00101111") else "0";
+  t1834 <= "1" when word(10 downto 3) = unsigned'("00101110") else "0";
+  t1835 <= "1" when word(10 downto 3) = unsigned'("00101101") else "0";
+  t1836 <= "1" when word(10 downto 3) = unsigned'("00101100") else "0";
+  t1837 <= "1" when word(10 downto 3) = unsigned'("00101011") else "0";
+  t1838 <= "1" when word(10 downto 3) = unsigned'("00101010") else "0";
+  t1839 <= "1" when word(10 downto 3) = unsigned'("00101001") else "0";
+  t1840 <= "1" when word(10 downto 3) = unsigned'("00101000") else "0";
+  t1841 <= "1" when word(10 downto 3) = unsigned'("00100111") else "0";
+  t1842 <= "1" when word(10 downto 3) = unsigned'("00100110") else "0";
+  t1843 <= "1" when word(10 downto 3) = unsigned'("00100101") else "0";
+  t1844 <= "1" when word(10 downto 3) = unsigned'("00100100") else "0";
+  t1845 <= "1" when word(10 downto 3) = unsigned'("00100011") else "0";
+  t1846 <= "1" when word(10 downto 3) = unsigned'("00100010") else "0";
+  t1847 <= "1" when word(10 downto 3) = unsigned'("00100001") else "0";
+  t1848 <= "1" when word(10 downto 3) = unsigned'("00100000") else "0";
+  t1849 <= "1" when word(10 downto 3) = unsigned'("00011111") else "0";
+  t1850 <= "1" when word(10 downto 3) = unsigned'("00011110") else "0";
+  t1851 <= "1" when word(10 downto 3) = unsigned'("00011101") else "0";
+  t1852 <= "1" when word(10 downto 3) = unsigned'("00011100") else "0";
+  t1853 <= "1" when word(10 downto 3) = unsigned'("00011011") else "0";
+  t1854 <= "1" when word(10 downto 3) = unsigned'("00011010") else "0";
+  t1855 <= "1" when word(10 downto 3) = unsigned'("00011001") else "0";
+  t1856 <= "1" when word(10 downto 3) = unsigned'("00011000") else "0";
+  t1857 <= "1" when word(10 downto 3) = unsigned'("00010111") else "0";
+  t1858 <= "1" when word(10 downto 3) = unsigned'("00010110") else "0";
+  t1859 <= "1" when word(10 downto 3) = unsigned'("00010101") else "0";
+  t1860 <= "1" when word(10 downto 3) = unsigned'("00010100") else "0";
+  t1861 <= "1" when word(10 downto 3) = unsigned'("00010011") else "0";
+  t1862 <= "1" when word(10 downto 3) = unsigned'("00010001") else "0";
+  t1863 <= "1" when word(10 downto 3) = unsigned'("00010000") else "0";
+  t1864 <= "1" when word(10 downto 3) = unsigned'("00001111") else "0";
+  t1865 <= "1" when word(10 downto 3) = unsigned'("00001110") else "0";
+  t1866 <= "1" when word(10 downto 3) = unsigned'("00001101") else "0";
+  t1867 <= "1" when word(10 downto 3) = unsigned'("00001100") else "0";
+  t1868 <= "1" when word(10 downto 3) = unsigned'("00001011") else "0";
+  t1869 <= "1" when word(10 downto 3) = unsigned'("00001010") else "0";
+  t1870 <= "1" when word(10 downto 3) = unsigned'("00001001") else "0";
+  t1871 <= "1" when word(10 downto 3) = unsigned'("00001000") else "0";
+  t1872 <= "1" when word(10 downto 3) = unsigned'("00000111") else "0";
+  t1873 <= "1" when word(10 downto 3) = unsigned'("00000110") else "0";
+  t1874 <= "1" when word(10 downto 3) = unsigned'("00000101") else "0";
+  t1875 <= "1" when word(10 downto 3) = unsigned'("00000100") else "0";
+  t1876 <= "1" when word(10 downto 3) = unsigned'("00000011") else "0";
+  t1877 <= "1" when word(10 downto 3) = unsigned'("00000010") else "0";
+  t1878 <= "1" when word(10 downto 3) = unsigned'("00000001") else "0";
+  t1879 <= "1" when word(10 downto 3) = 0 else "0";
+  t1880 <= unsigned'("1") when t13(0) = '1' else t1884;
+  t1881 <= unsigned'("0") when gdb_w(1) = '1' else t1887;
+  t1882 <= t1887 when t126(0) = '1' else
+      t1881 when t1883(0) = '1' else
       unsigned'("1");
-  t1879 <= "1" when gab = unsigned'("000000100") else "0";
-  t1880 <= t1878 when t12(0) = '1' else t1883;
-  t1881 <= bus_err when t125(0) = '1' else unsigned'("1");
-  t1882 <= "1" when gab = unsigned'("100010010") else "0";
-  t1883 <= t1881 when t10(0) = '1' else bus_err;
-  t1884 <= unsigned'("0001110000001101") when t2062(0) = '1' else
-      unsigned'("0000000000000001") when t2061(0) = '1' else
-      unsigned'("0001000000001100") when t2060(0) = '1' else
-      unsigned'("1111001110101101") when t2059(0) = '1' else
-      unsigned'("00000000" & status) when t2058(0) = '1' else
-      err_code when t2057(0) = '1' else
-      cycles when t2056(0) = '1' else
-      h_px when t2055(0) = '1' else
-      h_py when t2054(0) = '1' else
-      h_pz when t2053(0) = '1' else
-      h_nx when t2052(0) = '1' else
-      h_ny when t2051(0) = '1' else
-      h_nz when t2050(0) = '1' else
-      h_ox when t2049(0) = '1' else
-      h_oy when t2048(0) = '1' else
-      h_oz when t2047(0) = '1' else
-      h_ax when t2046(0) = '1' else
-      h_ay when t2045(0) = '1' else
-      h_az when t2044(0) = '1' else
-      h_cur1 when t2043(0) = '1' else
-      h_cur2 when t2042(0) = '1' else
-      h_cur3 when t2041(0) = '1' else
-      h_cur4 when t2040(0) = '1' else
-      h_cur5 when t2039(0) = '1' else
-      h_cur6 when t2038(0) = '1' else
-      joint_q1 when t2037(0) = '1' else
-      joint_q2 when t2036(0) = '1' else
-      joint_q3 when t2035(0) = '1' else
-      joint_q4 when t2034(0) = '1' else
-      joint_q5 when t2033(0) = '1' else
-      joint_q6 when t2032(0) = '1' else
-      v_px when t2020(0) = '1' else
-      v_py when t2019(0) = '1' else
-      v_pz when t2018(0) = '1' else
-      v_nx when t2017(0) = '1' else
-      v_ny when t2016(0) = '1' else
-      v_nz when t2015(0) = '1' else
-      v_ox when t2014(0) = '1' else
-      v_oy when t2013(0) = '1' else
-      v_oz when t2012(0) = '1' else
-      v_ax when t2011(0) = '1' else
-      v_ay when t2010(0) = '1' else
-      v_az when t2009(0) = '1' else
-      v_cur1 when t2008(0) = '1' else
-      v_cur2 when t2007(0) = '1' else
-      v_cur3 when t2006(0) = '1' else
-      v_cur4 when t2005(0) = '1' else
-      v_cur5 when t2004(0) = '1' else
-      v_cur6 when t2003(0) = '1' else
-      unsigned'("1111000000000000") when t2001(0) = '1' else
-      unsigned'("0000011100110011") when t2000(0) = '1' else
-      unsigned'("1111110100011111") when t1999(0) = '1' else
-      unsigned'("1110001100001010") when t1998(0) = '1' else
-      unsigned'("0001110011001101") when t1997(0) = '1' else
+  t1883 <= "1" when gab = unsigned'("000000100") else "0";
+  t1884 <= t1882 when t12(0) = '1' else t1887;
+  t1885 <= bus_err when t125(0) = '1' else unsigned'("1");
+  t1886 <= "1" when gab = unsigned'("100010010") else "0";
+  t1887 <= t1885 when t10(0) = '1' else bus_err;
+  t1888 <= unsigned'("0001110000001101") when t2066(0) = '1' else
+      unsigned'("0000000000000001") when t2065(0) = '1' else
+      unsigned'("0001000000001100") when t2064(0) = '1' else
+      unsigned'("1111001110101101") when t2063(0) = '1' else
+      unsigned'("00000000" & status) when t2062(0) = '1' else
+      err_code when t2061(0) = '1' else
+      cycles when t2060(0) = '1' else
+      h_px when t2059(0) = '1' else
+      h_py when t2058(0) = '1' else
+      h_pz when t2057(0) = '1' else
+      h_nx when t2056(0) = '1' else
+      h_ny when t2055(0) = '1' else
+      h_nz when t2054(0) = '1' else
+      h_ox when t2053(0) = '1' else
+      h_oy when t2052(0) = '1' else
+      h_oz when t2051(0) = '1' else
+      h_ax when t2050(0) = '1' else
+      h_ay when t2049(0) = '1' else
+      h_az when t2048(0) = '1' else
+      h_cur1 when t2047(0) = '1' else
+      h_cur2 when t2046(0) = '1' else
+      h_cur3 when t2045(0) = '1' else
+      h_cur4 when t2044(0) = '1' else
+      h_cur5 when t2043(0) = '1' else
+      h_cur6 when t2042(0) = '1' else
+      joint_q1 when t2041(0) = '1' else
+      joint_q2 when t2040(0) = '1' else
+      joint_q3 when t2039(0) = '1' else
+      joint_q4 when t2038(0) = '1' else
+      joint_q5 when t2037(0) = '1' else
+      joint_q6 when t2036(0) = '1' else
+      v_px when t2024(0) = '1' else
+      v_py when t2023(0) = '1' else
+      v_pz when t2022(0) = '1' else
+      v_nx when t2021(0) = '1' else
+      v_ny when t2020(0) = '1' else
+      v_nz when t2019(0) = '1' else
+      v_ox when t2018(0) = '1' else
+      v_oy when t2017(0) = '1' else
+      v_oz when t2016(0) = '1' else
+      v_ax when t2015(0) = '1' else
+      v_ay when t2014(0) = '1' else
+      v_az when t2013(0) = '1' else
+      v_cur1 when t2012(0) = '1' else
+      v_cur2 when t2011(0) = '1' else
+      v_cur3 when t2010(0) = '1' else
+      v_cur4 when t2009(0) = '1' else
+      v_cur5 when t2008(0) = '1' else
+      v_cur6 when t2007(0) = '1' else
+      unsigned'("1111000000000000") when t2005(0) = '1' else
+      unsigned'("0000011100110011") when t2004(0) = '1' else
+      unsigned'("1111110100011111") when t2003(0) = '1' else
+      unsigned'("1110001100001010") when t2002(0) = '1' else
+      unsigned'("0001110011001101") when t2001(0) = '1' else
       unsigned'("0001000000000000") when t112(0) = '1' else
-      unsigned'("0000100000000000") when t1995(0) = '1' else
-      unsigned'("1111100000000000") when t1994(0) = '1' else
-      unsigned'("0011001001000100") when t1993(0) = '1' else
+      unsigned'("0000100000000000") when t1999(0) = '1' else
+      unsigned'("1111100000000000") when t1998(0) = '1' else
+      unsigned'("0011001001000100") when t1997(0) = '1' else
       unsigned'("0000000000000100") when t113(0) = '1' else
-      v_c_cur1 when t1989(0) = '1' else
-      v_s_cur1 when t1988(0) = '1' else
-      v_c_cur3 when t1987(0) = '1' else
-      v_s_cur4 when t1986(0) = '1' else
-      v_mc_cur4 when t1985(0) = '1' else
-      v_mny when t1984(0) = '1' else
-      v_moy when t1983(0) = '1' else
-      v_may when t1982(0) = '1' else
+      v_c_cur1 when t1993(0) = '1' else
+      v_s_cur1 when t1992(0) = '1' else
+      v_c_cur3 when t1991(0) = '1' else
+      v_s_cur4 when t1990(0) = '1' else
+      v_mc_cur4 when t1989(0) = '1' else
+      v_mny when t1988(0) = '1' else
+      v_moy when t1987(0) = '1' else
+      v_may when t1986(0) = '1' else
       v_pwx when t114(0) = '1' else
       v_pwy when t115(0) = '1' else
       v_pwz when t116(0) = '1' else
-      v_l1_minus_pwz when t1978(0) = '1' else
-      v_pwy_s_cur1 when t1977(0) = '1' else
-      v_u_shoulder when t1976(0) = '1' else
-      v_rho when t1975(0) = '1' else
-      v_phi1 when t1974(0) = '1' else
-      v_phi1_flip when t1973(0) = '1' else
-      v_theta1_reg when t1972(0) = '1' else
-      v_shoulder_margin when t1971(0) = '1' else
-      v_theta1 when t1970(0) = '1' else
+      v_l1_minus_pwz when t1982(0) = '1' else
+      v_pwy_s_cur1 when t1981(0) = '1' else
+      v_u_shoulder when t1980(0) = '1' else
+      v_rho when t1979(0) = '1' else
+      v_phi1 when t1978(0) = '1' else
+      v_phi1_flip when t1977(0) = '1' else
+      v_theta1_reg when t1976(0) = '1' else
+      v_shoulder_margin when t1975(0) = '1' else
+      v_theta1 when t1974(0) = '1' else
       v_H4 when t117(0) = '1' else
-      v_H1_y when t1968(0) = '1' else
-      v_H1_xy when t1967(0) = '1' else
+      v_H1_y when t1972(0) = '1' else
+      v_H1_xy when t1971(0) = '1' else
       v_H1 when t118(0) = '1' else
-      v_C3_mag when t1965(0) = '1' else
-      v_C3 when t1964(0) = '1' else
-      v_theta3 when t1963(0) = '1' else
+      v_C3_mag when t1969(0) = '1' else
+      v_C3 when t1968(0) = '1' else
+      v_theta3 when t1967(0) = '1' else
       v_H2 when t119(0) = '1' else
       v_H3 when t120(0) = '1' else
-      v_minus_H3 when t1960(0) = '1' else
-      v_minus_H3_H4 when t1959(0) = '1' else
+      v_minus_H3 when t1964(0) = '1' else
+      v_minus_H3_H4 when t1963(0) = '1' else
       v_H5 when t121(0) = '1' else
-      v_H3_g when t1957(0) = '1' else
+      v_H3_g when t1961(0) = '1' else
       v_H6 when t122(0) = '1' else
-      v_minus_H5 when t1955(0) = '1' else
-      v_minus_H6 when t1954(0) = '1' else
-      v_theta2 when t1953(0) = '1' else
-      v_psi when t1952(0) = '1' else
+      v_minus_H5 when t1959(0) = '1' else
+      v_minus_H6 when t1958(0) = '1' else
+      v_theta2 when t1957(0) = '1' else
+      v_psi when t1956(0) = '1' else
       v_H7 when t123(0) = '1' else
-      v_nb_z when t1950(0) = '1' else
-      v_o1x when t1949(0) = '1' else
-      v_ob_z when t1948(0) = '1' else
-      v_a1x when t1947(0) = '1' else
-      v_ab_z when t1946(0) = '1' else
+      v_nb_z when t1954(0) = '1' else
+      v_o1x when t1953(0) = '1' else
+      v_ob_z when t1952(0) = '1' else
+      v_a1x when t1951(0) = '1' else
+      v_ab_z when t1950(0) = '1' else
       v_H8 when t124(0) = '1' else
-      v_nb_y when t1944(0) = '1' else
-      v_ob_x when t1943(0) = '1' else
-      v_ob_y when t1942(0) = '1' else
-      v_ab_x when t1941(0) = '1' else
-      v_ab_y when t1940(0) = '1' else
-      v_abx_mc_cur4 when t1939(0) = '1' else
-      v_u_wrist when t1938(0) = '1' else
-      v_minus_ab_x when t1937(0) = '1' else
-      v_s5_mag when t1936(0) = '1' else
-      v_phi4 when t1935(0) = '1' else
-      v_phi4_flip when t1934(0) = '1' else
-      v_theta4_reg when t1933(0) = '1' else
-      v_S5 when t1932(0) = '1' else
-      v_theta5 when t1931(0) = '1' else
-      v_wrist_n when t1930(0) = '1' else
-      v_minus_ob_y when t1929(0) = '1' else
-      v_wrist_o when t1928(0) = '1' else
-      v_theta6_vec when t1927(0) = '1' else
-      v_wrist_margin when t1926(0) = '1' else
-      v_theta4 when t1925(0) = '1' else
-      v_sing_n when t1924(0) = '1' else
-      v_minus_ob_x when t1923(0) = '1' else
-      v_wrist_sum when t1922(0) = '1' else
-      v_wrist_rest when t1921(0) = '1' else
-      v_theta6_sing when t1920(0) = '1' else
-      v_theta6 when t1919(0) = '1' else
-      v_mnx when t1918(0) = '1' else
-      v_mnz when t1917(0) = '1' else
-      v_chk_nn_z when t1916(0) = '1' else
-      v_chk_nn_yz when t1915(0) = '1' else
-      v_chk_nn when t1914(0) = '1' else
-      v_chk_oo_z when t1913(0) = '1' else
-      v_chk_oo_yz when t1912(0) = '1' else
-      v_chk_oo when t1911(0) = '1' else
-      v_chk_no_z when t1910(0) = '1' else
-      v_chk_no_yz when t1909(0) = '1' else
-      v_chk_no when t1908(0) = '1' else
-      v_chk_ax_1 when t1907(0) = '1' else
-      v_chk_ax when t1906(0) = '1' else
-      v_chk_ay_1 when t1905(0) = '1' else
-      v_chk_ay when t1904(0) = '1' else
-      v_chk_az_1 when t1903(0) = '1' else
-      v_chk_az when t1902(0) = '1' else
-      v_chk_nn_abs when t1901(0) = '1' else
-      v_chk_nn_margin when t1900(0) = '1' else
-      v_chk_oo_abs when t1899(0) = '1' else
-      v_chk_oo_margin when t1898(0) = '1' else
-      v_chk_oo_fold when t1897(0) = '1' else
-      v_chk_no_abs when t1896(0) = '1' else
-      v_chk_no_margin when t1895(0) = '1' else
-      v_chk_no_fold when t1894(0) = '1' else
-      v_chk_ax_abs when t1893(0) = '1' else
-      v_chk_ax_margin when t1892(0) = '1' else
-      v_chk_ax_fold when t1891(0) = '1' else
-      v_chk_ay_abs when t1890(0) = '1' else
-      v_chk_ay_margin when t1889(0) = '1' else
-      v_chk_ay_fold when t1888(0) = '1' else
-      v_chk_az_abs when t1887(0) = '1' else
-      v_chk_az_margin when t1886(0) = '1' else
-      v_pose_margin when t1885(0) = '1' else
+      v_nb_y when t1948(0) = '1' else
+      v_ob_x when t1947(0) = '1' else
+      v_ob_y when t1946(0) = '1' else
+      v_ab_x when t1945(0) = '1' else
+      v_ab_y when t1944(0) = '1' else
+      v_abx_mc_cur4 when t1943(0) = '1' else
+      v_u_wrist when t1942(0) = '1' else
+      v_minus_ab_x when t1941(0) = '1' else
+      v_s5_mag when t1940(0) = '1' else
+      v_phi4 when t1939(0) = '1' else
+      v_phi4_flip when t1938(0) = '1' else
+      v_theta4_reg when t1937(0) = '1' else
+      v_S5 when t1936(0) = '1' else
+      v_theta5 when t1935(0) = '1' else
+      v_wrist_n when t1934(0) = '1' else
+      v_minus_ob_y when t1933(0) = '1' else
+      v_wrist_o when t1932(0) = '1' else
+      v_theta6_vec when t1931(0) = '1' else
+      v_wrist_margin when t1930(0) = '1' else
+      v_theta4 when t1929(0) = '1' else
+      v_sing_n when t1928(0) = '1' else
+      v_minus_ob_x when t1927(0) = '1' else
+      v_wrist_sum when t1926(0) = '1' else
+      v_wrist_rest when t1925(0) = '1' else
+      v_theta6_sing when t1924(0) = '1' else
+      v_theta6 when t1923(0) = '1' else
+      v_mnx when t1922(0) = '1' else
+      v_mnz when t1921(0) = '1' else
+      v_chk_nn_z when t1920(0) = '1' else
+      v_chk_nn_yz when t1919(0) = '1' else
+      v_chk_nn when t1918(0) = '1' else
+      v_chk_oo_z when t1917(0) = '1' else
+      v_chk_oo_yz when t1916(0) = '1' else
+      v_chk_oo when t1915(0) = '1' else
+      v_chk_no_z when t1914(0) = '1' else
+      v_chk_no_yz when t1913(0) = '1' else
+      v_chk_no when t1912(0) = '1' else
+      v_chk_ax_1 when t1911(0) = '1' else
+      v_chk_ax when t1910(0) = '1' else
+      v_chk_ay_1 when t1909(0) = '1' else
+      v_chk_ay when t1908(0) = '1' else
+      v_chk_az_1 when t1907(0) = '1' else
+      v_chk_az when t1906(0) = '1' else
+      v_chk_nn_abs when t1905(0) = '1' else
+      v_chk_nn_margin when t1904(0) = '1' else
+      v_chk_oo_abs when t1903(0) = '1' else
+      v_chk_oo_margin when t1902(0) = '1' else
+      v_chk_oo_fold when t1901(0) = '1' else
+      v_chk_no_abs when t1900(0) = '1' else
+      v_chk_no_margin when t1899(0) = '1' else
+      v_chk_no_fold when t1898(0) = '1' else
+      v_chk_ax_abs when t1897(0) = '1' else
+      v_chk_ax_margin when t1896(0) = '1' else
+      v_chk_ax_fold when t1895(0) = '1' else
+      v_chk_ay_abs when t1894(0) = '1' else
+      v_chk_ay_margin when t1893(0) = '1' else
+      v_chk_ay_fold when t1892(0) = '1' else
+      v_chk_az_abs when t1891(0) = '1' else
+      v_chk_az_margin when t1890(0) = '1' else
+      v_pose_margin when t1889(0) = '1' else
       unsigned'("0000000000000000");
-  t1885 <= "1" when gab = unsigned'("110001000") else "0";
-  t1886 <= "1" when gab = unsigned'("110000111") else "0";
-  t1887 <= "1" when gab = unsigned'("110000110") else "0";
-  t1888 <= "1" when gab = unsigned'("110000101") else "0";
-  t1889 <= "1" when gab = unsigned'("110000100") else "0";
-  t1890 <= "1" when gab = unsigned'("110000011") else "0";
-  t1891 <= "1" when gab = unsigned'("110000010") else "0";
-  t1892 <= "1" when gab = unsigned'("110000001") else "0";
-  t1893 <= "1" when gab = unsigned'("110000000") else "0";
-  t1894 <= "1" when gab = unsigned'("101111111") else "0";
-  t1895 <= "1" when gab = unsigned'("101111110") else "0";
-  t1896 <= "1" when gab = unsigned'("101111101") else "0";
-  t1897 <= "1" when gab = unsigned'("101111100") else "0";
-  t1898 <= "1" when gab = unsigned'("101111011") else "0";
-  t1899 <= "1" when gab = unsigned'("101111010") else "0";
-  t1900 <= "1" when gab = unsigned'("101111001") else "0";
-  t1901 <= "1" when gab = unsigned'("101111000") else "0";
-  t1902 <= "1" when gab = unsigned'("101110111") else "0";
-  t1903 <= "1" when gab = unsigned'("101110110") else "0";
-  t1904 <= "1" when gab = unsigned'("101110101") else "0";
-  t1905 <= "1" when gab = unsigned'("101110100") else "0";
-  t1906 <= "1" when gab = unsigned'("101110011") else "0";
-  t1907 <= "1" when gab = unsigned'("101110010") else "0";
-  t1908 <= "1" when gab = unsigned'("101110001") else "0";
-  t1909 <= "1" when gab = unsigned'("101110000") else "0";
-  t1910 <= "1" when gab = unsigned'("101101111") else "0";
-  t1911 <= "1" when gab = unsigned'("101101110") else "0";
-  t1912 <= "1" when gab = unsigned'("101101101") else "0";
-  t1913 <= "1" when gab = unsigned'("101101100") else "0";
-  t1914 <= "1" when gab = unsigned'("101101011") else "0";
-  t1915 <= "1" when gab = unsigned'("101101010") else "0";
-  t1916 <= "1" when gab = unsigned'("101101001") else "0";
-  t1917 <= "1" when gab = unsigned'("101101000") else "0";
-  t1918 <= "1" when gab = unsigned'("101100111") else "0";
-  t1919 <= "1" when gab = unsigned'("101100110") else "0";
-  t1920 <= "1" when gab = unsigned'("101100101") else "0";
-  t1921 <= "1" when gab = unsigned'("101100100") else "0";
-  t1922 <= "1" when gab = unsigned'("101100011") else "0";
-  t1923 <= "1" when gab = unsigned'("101100010") else "0";
-  t1924 <= "1" when gab = unsigned'("101100001") else "0";
-  t1925 <= "1" when gab = unsigned'("101100000") else "0";
-  t1926 <= "1" when gab = unsigned'("101011111") else "0";
-  t1927 <= "1" when gab = unsigned'("101011110") else "0";
-  t1928 <= "1" when gab = unsigned'("101011101") else "0";
-  t1929 <= "1" when gab = unsigned'("101011100") else "0";
-  t1930 <= "1" when gab = unsigned'("101011011") else "0";
-  t1931 <= "1" when gab = unsigned'("101011010") else "0";
-  t1932 <= "1" when gab = unsigned'("101011001") else "0";
-  t1933 <= "1" when gab = unsigned'("101011000") else "0";
-  t1934 <= "1" when gab = unsigned'("101010111") else "0";
-  t1935 <= "1" when gab = unsigned'("101010110") else "0";
-  t1936 <= "1" when gab = unsigned'("101010101") else "0";
-  t1937 <= "1" when gab = unsigned'("101010100") else "0";
-  t1938 <= "1" when gab = unsigned'("101010011") else "0";
-  t1939 <= "1" when gab = unsigned'("101010010") else "0";
-  t1940 <= "1" when gab = unsigned'("101010001") else "0";
-  t1941 <= "1" when gab = unsigned'("101010000") else "0";
-  t1942 <= "1" when gab = unsigned'("101001111") else "0";
-  t1943 <= "1" when gab = unsigned'("101001110") else "0";
-  t1944 <= "1" when gab = unsigned'("101001101") else "0";
-  t1945 <= "1" when gab = unsigned'("101001100") else "0";
-  t1946 <= "1" when gab = unsigned'("101001011") else "0";
-  t1947 <= "1" when gab = unsigned'("101001010") else "0";
-  t1948 <= "1" when gab = unsigned'("101001001") else "0";
-  t1949 <= "1" when gab = unsigned'("101001000") else "0";
-  t1950 <= "1" when gab = unsigned'("101000111") else "0";
-  t1951 <= "1" when gab = unsigned'("101000110") else "0";
-  t1952 <= "1" when gab = unsigned'("101000101") else "0";
-  t1953 <= "1" when gab = unsigned'("101000100") else "0";
-  t1954 <= "1" when gab = unsigned'("101000011") else "0";
-  t1955 <= "1" when gab = unsigned'("101000010") else "0";
-  t1956 <= "1" when gab = unsigned'("101000001") else "0";
-  t1957 <= "1" when gab = unsigned'("101000000") else "0";
-  t1958 <= "1" when gab = unsigned'("100111111") else "0";
-  t1959 <= "1" when gab = unsigned'("100111110") else "0";
-  t1960 <= "1" when gab = unsigned'("100111101") else "0";
-  t1961 <= "1" when gab = unsigned'("100111100") else "0";
-  t1962 <= "1" when gab = unsigned'("100111011") else "0";
-  t1963 <= "1" when gab = unsigned'("100111010") else "0";
-  t1964 <= "1" when gab = unsigned'("100111001") else "0";
-  t1965 <= "1" when gab = unsigned'("100111000") else "0";
-  t1966 <= "1" when gab = unsigned'("100110111") else "0";
-  t1967 <= "1" when gab = unsigned'("100110110") else "0";
-  t1968 <= "1" when gab = unsigned'("100110101") else "0";
-  t1969 <= "1" when gab = unsigned'("100110100") else "0";
-  t1970 <= "1" when gab = unsigned'("100110011") else "0";
-  t1971 <= "1" when gab = unsigned'("100110010") else "0";
-  t1972 <= "1" when gab = unsigned'("100110001") else "0";
-  t1973 <= "1" when gab = unsigned'("100110000") else "0";
-  t1974 <= "1" when gab = unsigned'("100101111") else "0";
-  t1975 <= "1" when gab = unsigned'("100101110") else "0";
-  t1976 <= "1" when gab = unsigned'("100101101") else "0";
-  t1977 <= "1" when gab = unsigned'("100101100") else "0";
-  t1978 <= "1" when gab = unsigned'("100101011") else "0";
-  t1979 <= "1" when gab = unsigned'("100101010") else "0";
-  t1980 <= "1" when gab = unsigned'("100101001") else "0";
-  t1981 <= "1" when gab = unsigned'("100101000") else "0";
-  t1982 <= "1" when gab = unsigned'("100100111") else "0";
-  t1983 <= "1" when gab = unsigned'("100100110") else "0";
-  t1984 <= "1" when gab = unsigned'("100100101") else "0";
-  t1985 <= "1" when gab = unsigned'("100100100") else "0";
-  t1986 <= "1" when gab = unsigned'("100100011") else "0";
-  t1987 <= "1" when gab = unsigned'("100100010") else "0";
-  t1988 <= "1" when gab = unsigned'("100100001") else "0";
-  t1989 <= "1" when gab = unsigned'("100100000") else "0";
-  t1990 <= "1" when gab = unsigned'("100011111") else "0";
-  t1991 <= "1" when gab = unsigned'("100011110") else "0";
-  t1992 <= "1" when gab = unsigned'("100011101") else "0";
-  t1993 <= "1" when gab = unsigned'("100011100") else "0";
-  t1994 <= "1" when gab = unsigned'("100011011") else "0";
-  t1995 <= "1" when gab = unsigned'("100011010") else "0";
-  t1996 <= "1" when gab = unsigned'("100011001") else "0";
-  t1997 <= "1" when gab = unsigned'("100011000") else "0";
-  t1998 <= "1" when gab = unsigned'("100010111") else "0";
-  t1999 <= "1" when gab = unsigned'("100010110") else "0";
-  t2000 <= "1" when gab = unsigned'("100010101") else "0";
-  t2001 <= "1" when gab = unsigned'("100010100") else "0";
-  t2002 <= "1" when gab = unsigned'("100010011") else "0";
-  t2003 <= "1" when gab = unsigned'("100010001") else "0";
-  t2004 <= "1" when gab = unsigned'("100010000") else "0";
-  t2005 <= "1" when gab = unsigned'("100001111") else "0";
-  t2006 <= "1" when gab = unsigned'("100001110") else "0";
-  t2007 <= "1" when gab = unsigned'("100001101") else "0";
-  t2008 <= "1" when gab = unsigned'("100001100") else "0";
-  t2009 <= "1" when gab = unsigned'("100001011") else "0";
-  t2010 <= "1" when gab = unsigned'("100001010") else "0";
-  t2011 <= "1" when gab = unsigned'("100001001") else "0";
-  t2012 <= "1" when gab = unsigned'("100001000") else "0";
-  t2013 <= "1" when gab = unsigned'("100000111") else "0";
-  t2014 <= "1" when gab = unsigned'("100000110") else "0";
-  t2015 <= "1" when gab = unsigned'("100000101") else "0";
-  t2016 <= "1" when gab = unsigned'("100000100") else "0";
-  t2017 <= "1" when gab = unsigned'("100000011") else "0";
-  t2018 <= "1" when gab = unsigned'("100000010") else "0";
-  t2019 <= "1" when gab = unsigned'("100000001") else "0";
-  t2020 <= "1" when gab = unsigned'("100000000") else "0";
-  t2021 <= "1" when gab = unsigned'("001001010") else "0";
-  t2022 <= "1" when gab = unsigned'("001001001") else "0";
-  t2023 <= "1" when gab = unsigned'("001001000") else "0";
-  t2024 <= "1" when gab = unsigned'("001000111") else "0";
-  t2025 <= "1" when gab = unsigned'("001000110") else "0";
-  t2026 <= "1" when gab = unsigned'("001000101") else "0";
-  t2027 <= "1" when gab = unsigned'("001000100") else "0";
-  t2028 <= "1" when gab = unsigned'("001000011") else "0";
-  t2029 <= "1" when gab = unsigned'("001000010") else "0";
-  t2030 <= "1" when gab = unsigned'("001000001") else "0";
-  t2031 <= "1" when gab = unsigned'("001000000") else "0";
-  t2032 <= "1" when gab = unsigned'("000110101") else "0";
-  t2033 <= "1" when gab = unsigned'("000110100") else "0";
-  t2034 <= "1" when gab = unsigned'("000110011") else "0";
-  t2035 <= "1" when gab = unsigned'("000110010") else "0";
-  t2036 <= "1" when gab = unsigned'("000110001") else "0";
-  t2037 <= "1" when gab = unsigned'("000110000") else "0";
-  t2038 <= "1" when gab = unsigned'("000100001") else "0";
-  t2039 <= "1" when gab = unsigned'("000100000") else "0";
-  t2040 <= "1" when gab = unsigned'("000011111") else "0";
-  t2041 <= "1" when gab = unsigned'("000011110") else "0";
-  t2042 <= "1" when gab = unsigned'("000011101") else "0";
-  t2043 <= "1" when gab = unsigned'("000011100") else "0";
-  t2044 <= "1" when gab = unsigned'("000011011") else "0";
-  t2045 <= "1" when gab = unsigned'("000011010") else "0";
-  t2046 <= "1" when gab = unsigned'("000011001") else "0";
-  t2047 <= "1" when gab = unsigned'("000011000") else "0";
-  t2048 <= "1" when gab = unsigned'("000010111") else "0";
-  t2049 <= "1" when gab = unsigned'("000010110") else "0";
-  t2050 <= "1" when gab = unsigned'("000010101") else "0";
-  t2051 <= "1" when gab = unsigned'("000010100") else "0";
-  t2052 <= "1" when gab = unsigned'("000010011") else "0";
-  t2053 <= "1" when gab = unsigned'("000010010") else "0";
-  t2054 <= "1" when gab = unsigned'("000010001") else "0";
-  t2055 <= "1" when gab = unsigned'("000010000") else "0";
-  t2056 <= "1" when gab = unsigned'("000000111") else "0";
-  t2057 <= "1" when gab = unsigned'("000000110") else "0";
-  t2058 <= "1" when gab = unsigned'("000000101") else "0";
-  t2059 <= "1" when gab = unsigned'("000000011") else "0";
-  t2060 <= "1" when gab = unsigned'("000000010") else "0";
-  t2061 <= "1" when gab = unsigned'("000000001") else "0";
-  t2062 <= "1" when gab = 0 else "0";
-  t2063 <= unsigned'("00") when t940(0) = '1' else unsigned'("10");
-  t2064 <= unsigned'("00") when t939(0) = '1' else t2063;
-  t2065 <= unsigned'("00") when t2066(0) = '1' else
-      t2064 when run(0) = '1' else
+  t1889 <= "1" when gab = unsigned'("110001000") else "0";
+  t1890 <= "1" when gab = unsigned'("110000111") else "0";
+  t1891 <= "1" when gab = unsigned'("110000110") else "0";
+  t1892 <= "1" when gab = unsigned'("110000101") else "0";
+  t1893 <= "1" when gab = unsigned'("110000100") else "0";
+  t1894 <= "1" when gab = unsigned'("110000011") else "0";
+  t1895 <= "1" when gab = unsigned'("110000010") else "0";
+  t1896 <= "1" when gab = unsigned'("110000001") else "0";
+  t1897 <= "1" when gab = unsigned'("110000000") else "0";
+  t1898 <= "1" when gab = unsigned'("101111111") else "0";
+  t1899 <= "1" when gab = unsigned'("101111110") else "0";
+  t1900 <= "1" when gab = unsigned'("101111101") else "0";
+  t1901 <= "1" when gab = unsigned'("101111100") else "0";
+  t1902 <= "1" when gab = unsigned'("101111011") else "0";
+  t1903 <= "1" when gab = unsigned'("101111010") else "0";
+  t1904 <= "1" when gab = unsigned'("101111001") else "0";
+  t1905 <= "1" when gab = unsigned'("101111000") else "0";
+  t1906 <= "1" when gab = unsigned'("101110111") else "0";
+  t1907 <= "1" when gab = unsigned'("101110110") else "0";
+  t1908 <= "1" when gab = unsigned'("101110101") else "0";
+  t1909 <= "1" when gab = unsigned'("101110100") else "0";
+  t1910 <= "1" when gab = unsigned'("101110011") else "0";
+  t1911 <= "1" when gab = unsigned'("101110010") else "0";
+  t1912 <= "1" when gab = unsigned'("101110001") else "0";
+  t1913 <= "1" when gab = unsigned'("101110000") else "0";
+  t1914 <= "1" when gab = unsigned'("101101111") else "0";
+  t1915 <= "1" when gab = unsigned'("101101110") else "0";
+  t1916 <= "1" when gab = unsigned'("101101101") else "0";
+  t1917 <= "1" when gab = unsigned'("101101100") else "0";
+  t1918 <= "1" when gab = unsigned'("101101011") else "0";
+  t1919 <= "1" when gab = unsigned'("101101010") else "0";
+  t1920 <= "1" when gab = unsigned'("101101001") else "0";
+  t1921 <= "1" when gab = unsigned'("101101000") else "0";
+  t1922 <= "1" when gab = unsigned'("101100111") else "0";
+  t1923 <= "1" when gab = unsigned'("101100110") else "0";
+  t1924 <= "1" when gab = unsigned'("101100101") else "0";
+  t1925 <= "1" when gab = unsigned'("101100100") else "0";
+  t1926 <= "1" when gab = unsigned'("101100011") else "0";
+  t1927 <= "1" when gab = unsigned'("101100010") else "0";
+  t1928 <= "1" when gab = unsigned'("101100001") else "0";
+  t1929 <= "1" when gab = unsigned'("101100000") else "0";
+  t1930 <= "1" when gab = unsigned'("101011111") else "0";
+  t1931 <= "1" when gab = unsigned'("101011110") else "0";
+  t1932 <= "1" when gab = unsigned'("101011101") else "0";
+  t1933 <= "1" when gab = unsigned'("101011100") else "0";
+  t1934 <= "1" when gab = unsigned'("101011011") else "0";
+  t1935 <= "1" when gab = unsigned'("101011010") else "0";
+  t1936 <= "1" when gab = unsigned'("101011001") else "0";
+  t1937 <= "1" when gab = unsigned'("101011000") else "0";
+  t1938 <= "1" when gab = unsigned'("101010111") else "0";
+  t1939 <= "1" when gab = unsigned'("101010110") else "0";
+  t1940 <= "1" when gab = unsigned'("101010101") else "0";
+  t1941 <= "1" when gab = unsigned'("101010100") else "0";
+  t1942 <= "1" when gab = unsigned'("101010011") else "0";
+  t1943 <= "1" when gab = unsigned'("101010010") else "0";
+  t1944 <= "1" when gab = unsigned'("101010001") else "0";
+  t1945 <= "1" when gab = unsigned'("101010000") else "0";
+  t1946 <= "1" when gab = unsigned'("101001111") else "0";
+  t1947 <= "1" when gab = unsigned'("101001110") else "0";
+  t1948 <= "1" when gab = unsigned'("101001101") else "0";
+  t1949 <= "1" when gab = unsigned'("101001100") else "0";
+  t1950 <= "1" when gab = unsigned'("101001011") else "0";
+  t1951 <= "1" when gab = unsigned'("101001010") else "0";
+  t1952 <= "1" when gab = unsigned'("101001001") else "0";
+  t1953 <= "1" when gab = unsigned'("101001000") else "0";
+  t1954 <= "1" when gab = unsigned'("101000111") else "0";
+  t1955 <= "1" when gab = unsigned'("101000110") else "0";
+  t1956 <= "1" when gab = unsigned'("101000101") else "0";
+  t1957 <= "1" when gab = unsigned'("101000100") else "0";
+  t1958 <= "1" when gab = unsigned'("101000011") else "0";
+  t1959 <= "1" when gab = unsigned'("101000010") else "0";
+  t1960 <= "1" when gab = unsigned'("101000001") else "0";
+  t1961 <= "1" when gab = unsigned'("101000000") else "0";
+  t1962 <= "1" when gab = unsigned'("100111111") else "0";
+  t1963 <= "1" when gab = unsigned'("100111110") else "0";
+  t1964 <= "1" when gab = unsigned'("100111101") else "0";
+  t1965 <= "1" when gab = unsigned'("100111100") else "0";
+  t1966 <= "1" when gab = unsigned'("100111011") else "0";
+  t1967 <= "1" when gab = unsigned'("100111010") else "0";
+  t1968 <= "1" when gab = unsigned'("100111001") else "0";
+  t1969 <= "1" when gab = unsigned'("100111000") else "0";
+  t1970 <= "1" when gab = unsigned'("100110111") else "0";
+  t1971 <= "1" when gab = unsigned'("100110110") else "0";
+  t1972 <= "1" when gab = unsigned'("100110101") else "0";
+  t1973 <= "1" when gab = unsigned'("100110100") else "0";
+  t1974 <= "1" when gab = unsigned'("100110011") else "0";
+  t1975 <= "1" when gab = unsigned'("100110010") else "0";
+  t1976 <= "1" when gab = unsigned'("100110001") else "0";
+  t1977 <= "1" when gab = unsigned'("100110000") else "0";
+  t1978 <= "1" when gab = unsigned'("100101111") else "0";
+  t1979 <= "1" when gab = unsigned'("100101110") else "0";
+  t1980 <= "1" when gab = unsigned'("100101101") else "0";
+  t1981 <= "1" when gab = unsigned'("100101100") else "0";
+  t1982 <= "1" when gab = unsigned'("100101011") else "0";
+  t1983 <= "1" when gab = unsigned'("100101010") else "0";
+  t1984 <= "1" when gab = unsigned'("100101001") else "0";
+  t1985 <= "1" when gab = unsigned'("100101000") else "0";
+  t1986 <= "1" when gab = unsigned'("100100111") else "0";
+  t1987 <= "1" when gab = unsigned'("100100110") else "0";
+  t1988 <= "1" when gab = unsigned'("100100101") else "0";
+  t1989 <= "1" when gab = unsigned'("100100100") else "0";
+  t1990 <= "1" when gab = unsigned'("100100011") else "0";
+  t1991 <= "1" when gab = unsigned'("100100010") else "0";
+  t1992 <= "1" when gab = unsigned'("100100001") else "0";
+  t1993 <= "1" when gab = unsigned'("100100000") else "0";
+  t1994 <= "1" when gab = unsigned'("100011111") else "0";
+  t1995 <= "1" when gab = unsigned'("100011110") else "0";
+  t1996 <= "1" when gab = unsigned'("100011101") else "0";
+  t1997 <= "1" when gab = unsigned'("100011100") else "0";
+  t1998 <= "1" when gab = unsigned'("100011011") else "0";
+  t1999 <= "1" when gab = unsigned'("100011010") else "0";
+  t2000 <= "1" when gab = unsigned'("100011001") else "0";
+  t2001 <= "1" when gab = unsigned'("100011000") else "0";
+  t2002 <= "1" when gab = unsigned'("100010111") else "0";
+  t2003 <= "1" when gab = unsigned'("100010110") else "0";
+  t2004 <= "1" when gab = unsigned'("100010101") else "0";
+  t2005 <= "1" when gab = unsigned'("100010100") else "0";
+  t2006 <= "1" when gab = unsigned'("100010011") else "0";
+  t2007 <= "1" when gab = unsigned'("100010001") else "0";
+  t2008 <= "1" when gab = unsigned'("100010000") else "0";
+  t2009 <= "1" when gab = unsigned'("100001111") else "0";
+  t2010 <= "1" when gab = unsigned'("100001110") else "0";
+  t2011 <= "1" when gab = unsigned'("100001101") else "0";
+  t2012 <= "1" when gab = unsigned'("100001100") else "0";
+  t2013 <= "1" when gab = unsigned'("100001011") else "0";
+  t2014 <= "1" when gab = unsigned'("100001010") else "0";
+  t2015 <= "1" when gab = unsigned'("100001001") else "0";
+  t2016 <= "1" when gab = unsigned'("100001000") else "0";
+  t2017 <= "1" when gab = unsigned'("100000111") else "0";
+  t2018 <= "1" when gab = unsigned'("100000110") else "0";
+  t2019 <= "1" when gab = unsigned'("100000101") else "0";
+  t2020 <= "1" when gab = unsigned'("100000100") else "0";
+  t2021 <= "1" when gab = unsigned'("100000011") else "0";
+  t2022 <= "1" when gab = unsigned'("100000010") else "0";
+  t2023 <= "1" when gab = unsigned'("100000001") else "0";
+  t2024 <= "1" when gab = unsigned'("100000000") else "0";
+  t2025 <= "1" when gab = unsigned'("001001010") else "0";
+  t2026 <= "1" when gab = unsigned'("001001001") else "0";
+  t2027 <= "1" when gab = unsigned'("001001000") else "0";
+  t2028 <= "1" when gab = unsigned'("001000111") else "0";
+  t2029 <= "1" when gab = unsigned'("001000110") else "0";
+  t2030 <= "1" when gab = unsigned'("001000101") else "0";
+  t2031 <= "1" when gab = unsigned'("001000100") else "0";
+  t2032 <= "1" when gab = unsigned'("001000011") else "0";
+  t2033 <= "1" when gab = unsigned'("001000010") else "0";
+  t2034 <= "1" when gab = unsigned'("001000001") else "0";
+  t2035 <= "1" when gab = unsigned'("001000000") else "0";
+  t2036 <= "1" when gab = unsigned'("000110101") else "0";
+  t2037 <= "1" when gab = unsigned'("000110100") else "0";
+  t2038 <= "1" when gab = unsigned'("000110011") else "0";
+  t2039 <= "1" when gab = unsigned'("000110010") else "0";
+  t2040 <= "1" when gab = unsigned'("000110001") else "0";
+  t2041 <= "1" when gab = unsigned'("000110000") else "0";
+  t2042 <= "1" when gab = unsigned'("000100001") else "0";
+  t2043 <= "1" when gab = unsigned'("000100000") else "0";
+  t2044 <= "1" when gab = unsigned'("000011111") else "0";
+  t2045 <= "1" when gab = unsigned'("000011110") else "0";
+  t2046 <= "1" when gab = unsigned'("000011101") else "0";
+  t2047 <= "1" when gab = unsigned'("000011100") else "0";
+  t2048 <= "1" when gab = unsigned'("000011011") else "0";
+  t2049 <= "1" when gab = unsigned'("000011010") else "0";
+  t2050 <= "1" when gab = unsigned'("000011001") else "0";
+  t2051 <= "1" when gab = unsigned'("000011000") else "0";
+  t2052 <= "1" when gab = unsigned'("000010111") else "0";
+  t2053 <= "1" when gab = unsigned'("000010110") else "0";
+  t2054 <= "1" when gab = unsigned'("000010101") else "0";
+  t2055 <= "1" when gab = unsigned'("000010100") else "0";
+  t2056 <= "1" when gab = unsigned'("000010011") else "0";
+  t2057 <= "1" when gab = unsigned'("000010010") else "0";
+  t2058 <= "1" when gab = unsigned'("000010001") else "0";
+  t2059 <= "1" when gab = unsigned'("000010000") else "0";
+  t2060 <= "1" when gab = unsigned'("000000111") else "0";
+  t2061 <= "1" when gab = unsigned'("000000110") else "0";
+  t2062 <= "1" when gab = unsigned'("000000101") else "0";
+  t2063 <= "1" when gab = unsigned'("000000011") else "0";
+  t2064 <= "1" when gab = unsigned'("000000010") else "0";
+  t2065 <= "1" when gab = unsigned'("000000001") else "0";
+  t2066 <= "1" when gab = 0 else "0";
+  t2067 <= unsigned'("00") when t942(0) = '1' else unsigned'("10");
+  t2068 <= unsigned'("00") when t941(0) = '1' else t2067;
+  t2069 <= unsigned'("00") when t2070(0) = '1' else
+      t2068 when run(0) = '1' else
       unsigned'("01");
-  t2066 <= "1" when cm_state = unsigned'("10") else "0";
-  t2067 <= "1" when cm_state = 0 else "0";
-  t2068 <= word(57 downto 56) when t8(0) = '1' else word(67 downto 66);
-  t2069 <= word(64 downto 58) when t8(0) = '1' else word(74 downto 68);
-  t2070 <= unsigned'("0000000001") when t185(0) = '1' else t1;
-  write_start <= t1059 when t12(0) = '1' else unsigned'("0");
+  t2070 <= "1" when cm_state = unsigned'("10") else "0";
+  t2071 <= "1" when cm_state = 0 else "0";
+  t2072 <= word(57 downto 56) when t8(0) = '1' else word(67 downto 66);
+  t2073 <= word(64 downto 58) when t8(0) = '1' else word(74 downto 68);
+  t2074 <= unsigned'("0000000001") when t185(0) = '1' else t1;
+  write_start <= t1063 when t12(0) = '1' else unsigned'("0");
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t182(0) = '1' then
+      if t181(0) = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
-        r107 <= "000";
+        r108 <= "000";
       elsif arith_nd(0) = '1' then
         arith_s0_a <= a_in;
         arith_s0_b <= arith_b_in;
         arith_s0_c <= arith_c_in;
-        r107 <= word(30 downto 28);
+        r108 <= word(30 downto 28);
       end if;
     end if;
   end process;
@@ -5876,16 +5894,16 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t182(0) = '1' then
+      if t181(0) = '1' then
         arith_s1_bad <= "0";
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
         arith_s1_use_p <= "0";
       elsif arith_s0_valid(0) = '1' then
-        arith_s1_bad <= t291;
-        arith_s1_p <= t288;
+        arith_s1_bad <= t292;
+        arith_s1_p <= t289;
         arith_s1_q <= arith_q_next;
-        arith_s1_use_p <= t293;
+        arith_s1_use_p <= t294;
       end if;
     end if;
   end process;
@@ -5893,12 +5911,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t182(0) = '1' then
+      if t181(0) = '1' then
         arith_s2_bad <= "0";
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid(0) = '1' then
         arith_s2_bad <= arith_s1_bad;
-        arith_s2_sum <= t278;
+        arith_s2_sum <= t279;
       end if;
     end if;
   end process;
@@ -5906,10 +5924,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t182(0) = '1' then
+      if t181(0) = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid(0) = '1' then
-        arith_r_out <= t306;
+        arith_r_out <= t307;
       end if;
     end if;
   end process;
@@ -5917,7 +5935,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t182(0) = '1' then
+      if t181(0) = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -5932,7 +5950,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t182(0) = '1' then
+      if t181(0) = '1' then
         cordic_in_mode <= "0";
         cordic_in_ori <= "0";
         cordic_in_x <= "0000000000000000";
@@ -5954,7 +5972,18 @@ begin
       if rst = '1' then
         gdb_r_reg <= "0000000000000000";
       elsif t10(0) = '1' then
-        gdb_r_reg <= t1884;
+        gdb_r_reg <= t1888;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ay_margin <= "0000000000000000";
+      elsif t100(0) = '1' then
+        v_chk_ay_margin <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5964,7 +5993,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_fold <= "0000000000000000";
-      elsif t100(0) = '1' then
+      elsif t101(0) = '1' then
         v_chk_ay_fold <= arith_r_out;
       end if;
     end if;
@@ -5975,7 +6004,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_az_abs <= "0000000000000000";
-      elsif t101(0) = '1' then
+      elsif t102(0) = '1' then
         v_chk_az_abs <= arith_r_out;
       end if;
     end if;
@@ -5986,7 +6015,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_az_margin <= "0000000000000000";
-      elsif t102(0) = '1' then
+      elsif t103(0) = '1' then
         v_chk_az_margin <= arith_r_out;
       end if;
     end if;
@@ -5997,7 +6026,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_pose_margin <= "0000000000000000";
-      elsif t103(0) = '1' then
+      elsif t104(0) = '1' then
         v_pose_margin <= arith_r_out;
       end if;
     end if;
@@ -6020,7 +6049,7 @@ begin
       if rst = '1' then
         flag_invalid <= "0";
       elsif t152(0) = '1' then
-        flag_invalid <= t2066;
+        flag_invalid <= t2070;
       end if;
     end if;
   end process;
@@ -6031,7 +6060,7 @@ begin
       if rst = '1' then
         flag_unreachable <= "0";
       elsif t153(0) = '1' then
-        flag_unreachable <= t941;
+        flag_unreachable <= t943;
       end if;
     end if;
   end process;
@@ -6044,9 +6073,9 @@ begin
         flag_shoulder_singular <= "0";
         flag_wrist_singular <= "0";
       elsif t154(0) = '1' then
-        done_reg <= t2066;
-        flag_shoulder_singular <= t943;
-        flag_wrist_singular <= t942;
+        done_reg <= t2070;
+        flag_shoulder_singular <= t945;
+        flag_wrist_singular <= t944;
       end if;
     end if;
   end process;
@@ -6068,7 +6097,7 @@ begin
       if rst = '1' then
         cycles <= "0000000000000000";
       elsif t156(0) = '1' then
-        cycles <= t944;
+        cycles <= t946;
       end if;
     end if;
   end process;
@@ -6080,7 +6109,7 @@ begin
         err_code <= "0000000000000000";
         err_reg <= "0";
       elsif t157(0) = '1' then
-        err_code <= unsigned'("000000" & t946);
+        err_code <= unsigned'("000000" & t948);
         err_reg <= t140;
       end if;
     end if;
@@ -6090,9 +6119,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        r106 <= "0";
+        r107 <= "0";
       elsif t158(0) = '1' then
-        r106 <= t947;
+        r107 <= t949;
       end if;
     end if;
   end process;
@@ -6103,7 +6132,7 @@ begin
       if rst = '1' then
         cm_state <= "00";
       elsif t159(0) = '1' then
-        cm_state <= t2065;
+        cm_state <= t2069;
       end if;
     end if;
   end process;
@@ -6574,13 +6603,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_c_cur1 <= "0000000000000000";
         v_H2 <= "0000000000000000";
-        v_s_cur1 <= "0000000000000000";
       elsif t34(0) = '1' then
-        v_c_cur1 <= cordic_x_out;
         v_H2 <= arith_r_out;
-        v_s_cur1 <= cordic_y_out;
       end if;
     end if;
   end process;
@@ -6655,8 +6680,19 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_minus_H6 <= "0000000000000000";
+        v_minus_H5 <= "0000000000000000";
       elsif t41(0) = '1' then
+        v_minus_H5 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_H6 <= "0000000000000000";
+      elsif t42(0) = '1' then
         v_minus_H6 <= arith_r_out;
       end if;
     end if;
@@ -6667,7 +6703,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta2 <= "0000000000000000";
-      elsif t42(0) = '1' then
+      elsif t43(0) = '1' then
         v_theta2 <= cordic_z_out;
       end if;
     end if;
@@ -6678,7 +6714,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_psi <= "0000000000000000";
-      elsif t43(0) = '1' then
+      elsif t44(0) = '1' then
         v_psi <= arith_r_out;
       end if;
     end if;
@@ -6690,7 +6726,7 @@ begin
       if rst = '1' then
         v_H7 <= "0000000000000000";
         v_nb_z <= "0000000000000000";
-      elsif t44(0) = '1' then
+      elsif t45(0) = '1' then
         v_H7 <= cordic_x_out;
         v_nb_z <= cordic_y_out;
       end if;
@@ -6703,7 +6739,7 @@ begin
       if rst = '1' then
         v_o1x <= "0000000000000000";
         v_ob_z <= "0000000000000000";
-      elsif t45(0) = '1' then
+      elsif t46(0) = '1' then
         v_o1x <= cordic_x_out;
         v_ob_z <= cordic_y_out;
       end if;
@@ -6716,11 +6752,9 @@ begin
       if rst = '1' then
         v_a1x <= "0000000000000000";
         v_ab_z <= "0000000000000000";
-        v_minus_H5 <= "0000000000000000";
-      elsif t46(0) = '1' then
+      elsif t47(0) = '1' then
         v_a1x <= cordic_x_out;
         v_ab_z <= cordic_y_out;
-        v_minus_H5 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6731,7 +6765,7 @@ begin
       if rst = '1' then
         v_H8 <= "0000000000000000";
         v_nb_y <= "0000000000000000";
-      elsif t47(0) = '1' then
+      elsif t48(0) = '1' then
         v_H8 <= cordic_x_out;
         v_nb_y <= cordic_y_out;
       end if;
@@ -6744,7 +6778,7 @@ begin
       if rst = '1' then
         v_ob_x <= "0000000000000000";
         v_ob_y <= "0000000000000000";
-      elsif t48(0) = '1' then
+      elsif t49(0) = '1' then
         v_ob_x <= cordic_x_out;
         v_ob_y <= cordic_y_out;
       end if;
@@ -6757,7 +6791,7 @@ begin
       if rst = '1' then
         v_ab_x <= "0000000000000000";
         v_ab_y <= "0000000000000000";
-      elsif t49(0) = '1' then
+      elsif t50(0) = '1' then
         v_ab_x <= cordic_x_out;
         v_ab_y <= cordic_y_out;
       end if;
@@ -6769,7 +6803,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_abx_mc_cur4 <= "0000000000000000";
-      elsif t50(0) = '1' then
+      elsif t51(0) = '1' then
         v_abx_mc_cur4 <= arith_r_out;
       end if;
     end if;
@@ -6780,7 +6814,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_u_wrist <= "0000000000000000";
-      elsif t51(0) = '1' then
+      elsif t52(0) = '1' then
         v_u_wrist <= arith_r_out;
       end if;
     end if;
@@ -6791,7 +6825,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ab_x <= "0000000000000000";
-      elsif t52(0) = '1' then
+      elsif t53(0) = '1' then
         v_minus_ab_x <= arith_r_out;
       end if;
     end if;
@@ -6803,7 +6837,7 @@ begin
       if rst = '1' then
         v_phi4 <= "0000000000000000";
         v_s5_mag <= "0000000000000000";
-      elsif t53(0) = '1' then
+      elsif t54(0) = '1' then
         v_phi4 <= cordic_z_out;
         v_s5_mag <= cordic_x_out;
       end if;
@@ -6815,7 +6849,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_phi4_flip <= "0000000000000000";
-      elsif t54(0) = '1' then
+      elsif t55(0) = '1' then
         v_phi4_flip <= arith_r_out;
       end if;
     end if;
@@ -6826,7 +6860,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta4_reg <= "0000000000000000";
-      elsif t55(0) = '1' then
+      elsif t56(0) = '1' then
         v_theta4_reg <= arith_r_out;
       end if;
     end if;
@@ -6837,7 +6871,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_S5 <= "0000000000000000";
-      elsif t56(0) = '1' then
+      elsif t57(0) = '1' then
         v_S5 <= arith_r_out;
       end if;
     end if;
@@ -6848,7 +6882,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta5 <= "0000000000000000";
-      elsif t57(0) = '1' then
+      elsif t58(0) = '1' then
         v_theta5 <= cordic_z_out;
       end if;
     end if;
@@ -6859,7 +6893,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_n <= "0000000000000000";
-      elsif t58(0) = '1' then
+      elsif t59(0) = '1' then
         v_wrist_n <= arith_r_out;
       end if;
     end if;
@@ -6870,7 +6904,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ob_y <= "0000000000000000";
-      elsif t59(0) = '1' then
+      elsif t60(0) = '1' then
         v_minus_ob_y <= arith_r_out;
       end if;
     end if;
@@ -6881,7 +6915,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_o <= "0000000000000000";
-      elsif t60(0) = '1' then
+      elsif t61(0) = '1' then
         v_wrist_o <= arith_r_out;
       end if;
     end if;
@@ -6892,7 +6926,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6_vec <= "0000000000000000";
-      elsif t61(0) = '1' then
+      elsif t62(0) = '1' then
         v_theta6_vec <= cordic_z_out;
       end if;
     end if;
@@ -6903,7 +6937,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_margin <= "0000000000000000";
-      elsif t62(0) = '1' then
+      elsif t63(0) = '1' then
         v_wrist_margin <= arith_r_out;
       end if;
     end if;
@@ -6914,7 +6948,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta4 <= "0000000000000000";
-      elsif t63(0) = '1' then
+      elsif t64(0) = '1' then
         v_theta4 <= arith_r_out;
       end if;
     end if;
@@ -6925,7 +6959,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_sing_n <= "0000000000000000";
-      elsif t64(0) = '1' then
+      elsif t65(0) = '1' then
         v_sing_n <= arith_r_out;
       end if;
     end if;
@@ -6936,7 +6970,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ob_x <= "0000000000000000";
-      elsif t65(0) = '1' then
+      elsif t66(0) = '1' then
         v_minus_ob_x <= arith_r_out;
       end if;
     end if;
@@ -6947,7 +6981,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_sum <= "0000000000000000";
-      elsif t66(0) = '1' then
+      elsif t67(0) = '1' then
         v_wrist_sum <= cordic_z_out;
       end if;
     end if;
@@ -6958,7 +6992,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_rest <= "0000000000000000";
-      elsif t67(0) = '1' then
+      elsif t68(0) = '1' then
         v_wrist_rest <= arith_r_out;
       end if;
     end if;
@@ -6969,7 +7003,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6_sing <= "0000000000000000";
-      elsif t68(0) = '1' then
+      elsif t69(0) = '1' then
         v_theta6_sing <= arith_r_out;
       end if;
     end if;
@@ -6980,7 +7014,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6 <= "0000000000000000";
-      elsif t69(0) = '1' then
+      elsif t70(0) = '1' then
         v_theta6 <= arith_r_out;
       end if;
     end if;
@@ -6991,7 +7025,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_mnx <= "0000000000000000";
-      elsif t70(0) = '1' then
+      elsif t71(0) = '1' then
         v_mnx <= arith_r_out;
       end if;
     end if;
@@ -7002,7 +7036,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_mnz <= "0000000000000000";
-      elsif t71(0) = '1' then
+      elsif t72(0) = '1' then
         v_mnz <= arith_r_out;
       end if;
     end if;
@@ -7013,7 +7047,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn_z <= "0000000000000000";
-      elsif t72(0) = '1' then
+      elsif t73(0) = '1' then
         v_chk_nn_z <= arith_r_out;
       end if;
     end if;
@@ -7024,7 +7058,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn_yz <= "0000000000000000";
-      elsif t73(0) = '1' then
+      elsif t74(0) = '1' then
         v_chk_nn_yz <= arith_r_out;
       end if;
     end if;
@@ -7035,7 +7069,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn <= "0000000000000000";
-      elsif t74(0) = '1' then
+      elsif t75(0) = '1' then
         v_chk_nn <= arith_r_out;
       end if;
     end if;
@@ -7046,7 +7080,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_z <= "0000000000000000";
-      elsif t75(0) = '1' then
+      elsif t76(0) = '1' then
         v_chk_oo_z <= arith_r_out;
       end if;
     end if;
@@ -7057,7 +7091,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_yz <= "0000000000000000";
-      elsif t76(0) = '1' then
+      elsif t77(0) = '1' then
         v_chk_oo_yz <= arith_r_out;
       end if;
     end if;
@@ -7068,7 +7102,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo <= "0000000000000000";
-      elsif t77(0) = '1' then
+      elsif t78(0) = '1' then
         v_chk_oo <= arith_r_out;
       end if;
     end if;
@@ -7079,7 +7113,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_z <= "0000000000000000";
-      elsif t78(0) = '1' then
+      elsif t79(0) = '1' then
         v_chk_no_z <= arith_r_out;
       end if;
     end if;
@@ -7090,7 +7124,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_yz <= "0000000000000000";
-      elsif t79(0) = '1' then
+      elsif t80(0) = '1' then
         v_chk_no_yz <= arith_r_out;
       end if;
     end if;
@@ -7100,11 +7134,13 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_c_cur3 <= "0000000000000000";
+        v_c_cur1 <= "0000000000000000";
         v_chk_no <= "0000000000000000";
-      elsif t80(0) = '1' then
-        v_c_cur3 <= cordic_x_out;
+        v_s_cur1 <= "0000000000000000";
+      elsif t81(0) = '1' then
+        v_c_cur1 <= cordic_x_out;
         v_chk_no <= arith_r_out;
+        v_s_cur1 <= cordic_y_out;
       end if;
     end if;
   end process;
@@ -7114,7 +7150,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ax_1 <= "0000000000000000";
-      elsif t81(0) = '1' then
+      elsif t82(0) = '1' then
         v_chk_ax_1 <= arith_r_out;
       end if;
     end if;
@@ -7124,13 +7160,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        v_c_cur3 <= "0000000000000000";
         v_chk_ax <= "0000000000000000";
-        v_mc_cur4 <= "0000000000000000";
-        v_s_cur4 <= "0000000000000000";
-      elsif t82(0) = '1' then
+      elsif t83(0) = '1' then
+        v_c_cur3 <= cordic_x_out;
         v_chk_ax <= arith_r_out;
-        v_mc_cur4 <= cordic_y_out;
-        v_s_cur4 <= cordic_x_out;
       end if;
     end if;
   end process;
@@ -7140,12 +7174,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_1 <= "0000000000000000";
-        v_phi1 <= "0000000000000000";
-        v_rho <= "0000000000000000";
-      elsif t83(0) = '1' then
+      elsif t84(0) = '1' then
         v_chk_ay_1 <= arith_r_out;
-        v_phi1 <= cordic_z_out;
-        v_rho <= cordic_x_out;
       end if;
     end if;
   end process;
@@ -7155,7 +7185,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay <= "0000000000000000";
-      elsif t84(0) = '1' then
+      elsif t85(0) = '1' then
         v_chk_ay <= arith_r_out;
       end if;
     end if;
@@ -7166,7 +7196,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_az_1 <= "0000000000000000";
-      elsif t85(0) = '1' then
+      elsif t86(0) = '1' then
         v_chk_az_1 <= arith_r_out;
       end if;
     end if;
@@ -7176,8 +7206,10 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        v_C3_mag <= "0000000000000000";
         v_chk_az <= "0000000000000000";
-      elsif t86(0) = '1' then
+      elsif t87(0) = '1' then
+        v_C3_mag <= cordic_x_out;
         v_chk_az <= arith_r_out;
       end if;
     end if;
@@ -7188,8 +7220,12 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn_abs <= "0000000000000000";
-      elsif t87(0) = '1' then
+        v_mc_cur4 <= "0000000000000000";
+        v_s_cur4 <= "0000000000000000";
+      elsif t88(0) = '1' then
         v_chk_nn_abs <= arith_r_out;
+        v_mc_cur4 <= cordic_y_out;
+        v_s_cur4 <= cordic_x_out;
       end if;
     end if;
   end process;
@@ -7199,7 +7235,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn_margin <= "0000000000000000";
-      elsif t88(0) = '1' then
+      elsif t89(0) = '1' then
         v_chk_nn_margin <= arith_r_out;
       end if;
     end if;
@@ -7210,7 +7246,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_abs <= "0000000000000000";
-      elsif t89(0) = '1' then
+      elsif t90(0) = '1' then
         v_chk_oo_abs <= arith_r_out;
       end if;
     end if;
@@ -7221,7 +7257,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_margin <= "0000000000000000";
-      elsif t90(0) = '1' then
+      elsif t91(0) = '1' then
         v_chk_oo_margin <= arith_r_out;
       end if;
     end if;
@@ -7232,7 +7268,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_fold <= "0000000000000000";
-      elsif t91(0) = '1' then
+      elsif t92(0) = '1' then
         v_chk_oo_fold <= arith_r_out;
       end if;
     end if;
@@ -7243,8 +7279,12 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_abs <= "0000000000000000";
-      elsif t92(0) = '1' then
+        v_phi1 <= "0000000000000000";
+        v_rho <= "0000000000000000";
+      elsif t93(0) = '1' then
         v_chk_no_abs <= arith_r_out;
+        v_phi1 <= cordic_z_out;
+        v_rho <= cordic_x_out;
       end if;
     end if;
   end process;
@@ -7254,7 +7294,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_margin <= "0000000000000000";
-      elsif t93(0) = '1' then
+      elsif t94(0) = '1' then
         v_chk_no_margin <= arith_r_out;
       end if;
     end if;
@@ -7265,7 +7305,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_fold <= "0000000000000000";
-      elsif t94(0) = '1' then
+      elsif t95(0) = '1' then
         v_chk_no_fold <= arith_r_out;
       end if;
     end if;
@@ -7275,10 +7315,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_C3_mag <= "0000000000000000";
         v_chk_ax_abs <= "0000000000000000";
-      elsif t95(0) = '1' then
-        v_C3_mag <= cordic_x_out;
+      elsif t96(0) = '1' then
         v_chk_ax_abs <= arith_r_out;
       end if;
     end if;
@@ -7289,7 +7327,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ax_margin <= "0000000000000000";
-      elsif t96(0) = '1' then
+      elsif t97(0) = '1' then
         v_chk_ax_margin <= arith_r_out;
       end if;
     end if;
@@ -7300,7 +7338,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ax_fold <= "0000000000000000";
-      elsif t97(0) = '1' then
+      elsif t98(0) = '1' then
         v_chk_ax_fold <= arith_r_out;
       end if;
     end if;
@@ -7311,19 +7349,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_abs <= "0000000000000000";
-      elsif t98(0) = '1' then
-        v_chk_ay_abs <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ay_margin <= "0000000000000000";
       elsif t99(0) = '1' then
-        v_chk_ay_margin <= arith_r_out;
+        v_chk_ay_abs <= arith_r_out;
       end if;
     end if;
   end process;
@@ -7338,9 +7365,9 @@ begin
         word <= "000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
         acked <= t9;
-        bus_err <= t1876;
+        bus_err <= t1880;
         start_prev <= unsigned'(0 => start);
-        word <= t949;
+        word <= t951;
       end if;
     end if;
   end process;
@@ -7351,7 +7378,7 @@ begin
       if t180(0) = '1' then
         arith_sclr <= "0";
       else
-        arith_sclr <= t948;
+        arith_sclr <= t950;
       end if;
     end if;
   end process;
@@ -7360,21 +7387,6 @@ begin
   begin
     if rising_edge(clk) then
       if t181(0) = '1' then
-        cordic_pre_x <= "00000000000000000000000";
-        cordic_pre_y <= "00000000000000000000000";
-        cordic_pre_z <= "00000000000000000000000";
-      else
-        cordic_pre_x <= t674;
-        cordic_pre_y <= t669;
-        cordic_pre_z <= t662;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t182(0) = '1' then
         arith_err <= "0";
         arith_rdy <= "0";
         arith_s0_valid <= "0";
@@ -7382,10 +7394,20 @@ begin
         arith_s2_valid <= "0";
         cordic_err <= "0";
         cordic_in_vld <= "0";
-        cordic_mul_e <= "00000";
+        cordic_msr_err <= "0";
+        cordic_msr_j <= "0000";
+        cordic_msr_kc <= "0000";
+        cordic_msr_kh <= "0000";
+        cordic_msr_mode <= "0";
+        cordic_msr_neg <= "0";
+        cordic_msr_ori <= "0";
+        cordic_msr_vld <= "0";
+        cordic_msr_x <= "00000000000000000000000";
+        cordic_msr_y <= "00000000000000000000000";
+        cordic_msr_z <= "00000000000000000000000";
         cordic_mul_err <= "0";
-        cordic_mul_mode <= "0";
         cordic_mul_ori <= "0";
+        cordic_mul_t <= "000000";
         cordic_mul_vld <= "0";
         cordic_mul_x <= "000000000000000000000000000000000000";
         cordic_mul_y <= "000000000000000000000000000000000000";
@@ -7556,20 +7578,30 @@ begin
         cordic_scl_y <= "00000000000000000000000";
         cordic_scl_z <= "00000000000000000000000";
       else
-        arith_err <= t279;
+        arith_err <= t280;
         arith_rdy <= arith_s2_valid;
         arith_s0_valid <= arith_nd;
         arith_s1_valid <= arith_s0_valid;
         arith_s2_valid <= arith_s1_valid;
-        cordic_err <= t467;
+        cordic_err <= t471;
         cordic_in_vld <= cordic_nd;
-        cordic_mul_e <= cordic_s18_e;
-        cordic_mul_err <= t620;
-        cordic_mul_mode <= cordic_s18_mode;
+        cordic_msr_err <= cordic_pre_err;
+        cordic_msr_j <= t328;
+        cordic_msr_kc <= t320;
+        cordic_msr_kh <= t342;
+        cordic_msr_mode <= cordic_pre_mode;
+        cordic_msr_neg <= cordic_msr_negc;
+        cordic_msr_ori <= cordic_pre_ori;
+        cordic_msr_vld <= cordic_pre_vld;
+        cordic_msr_x <= cordic_pre_x;
+        cordic_msr_y <= cordic_pre_y;
+        cordic_msr_z <= cordic_pre_z;
+        cordic_mul_err <= t624;
         cordic_mul_ori <= cordic_s18_ori;
+        cordic_mul_t <= cordic_norm_t1;
         cordic_mul_vld <= cordic_s18_vld;
-        cordic_mul_x <= t587;
-        cordic_mul_y <= t588;
+        cordic_mul_x <= t591;
+        cordic_mul_y <= t592;
         cordic_mul_z <= cordic_s18_z;
         cordic_pre_err <= cordic_pre_dom_err;
         cordic_pre_mode <= cordic_in_mode;
@@ -7581,161 +7613,176 @@ begin
         cordic_s00_mode <= cordic_scl_mode;
         cordic_s00_ori <= cordic_scl_ori;
         cordic_s00_vld <= cordic_scl_vld;
-        cordic_s00_x <= t731;
-        cordic_s00_y <= t730;
-        cordic_s00_z <= t729;
+        cordic_s00_x <= t733;
+        cordic_s00_y <= t732;
+        cordic_s00_z <= t731;
         cordic_s01_e <= cordic_s00_e;
         cordic_s01_err <= cordic_s00_err;
         cordic_s01_mode <= cordic_s00_mode;
         cordic_s01_ori <= cordic_s00_ori;
         cordic_s01_vld <= cordic_s00_vld;
-        cordic_s01_x <= t728;
-        cordic_s01_y <= t727;
-        cordic_s01_z <= t726;
+        cordic_s01_x <= t730;
+        cordic_s01_y <= t729;
+        cordic_s01_z <= t728;
         cordic_s02_e <= cordic_s01_e;
         cordic_s02_err <= cordic_s01_err;
         cordic_s02_mode <= cordic_s01_mode;
         cordic_s02_ori <= cordic_s01_ori;
         cordic_s02_vld <= cordic_s01_vld;
-        cordic_s02_x <= t725;
-        cordic_s02_y <= t724;
-        cordic_s02_z <= t723;
+        cordic_s02_x <= t727;
+        cordic_s02_y <= t726;
+        cordic_s02_z <= t725;
         cordic_s03_e <= cordic_s02_e;
         cordic_s03_err <= cordic_s02_err;
         cordic_s03_mode <= cordic_s02_mode;
         cordic_s03_ori <= cordic_s02_ori;
         cordic_s03_vld <= cordic_s02_vld;
-        cordic_s03_x <= t722;
-        cordic_s03_y <= t721;
-        cordic_s03_z <= t720;
+        cordic_s03_x <= t724;
+        cordic_s03_y <= t723;
+        cordic_s03_z <= t722;
         cordic_s04_e <= cordic_s03_e;
         cordic_s04_err <= cordic_s03_err;
         cordic_s04_mode <= cordic_s03_mode;
         cordic_s04_ori <= cordic_s03_ori;
         cordic_s04_vld <= cordic_s03_vld;
-        cordic_s04_x <= t719;
-        cordic_s04_y <= t718;
-        cordic_s04_z <= t717;
+        cordic_s04_x <= t721;
+        cordic_s04_y <= t720;
+        cordic_s04_z <= t719;
         cordic_s05_e <= cordic_s04_e;
         cordic_s05_err <= cordic_s04_err;
         cordic_s05_mode <= cordic_s04_mode;
         cordic_s05_ori <= cordic_s04_ori;
         cordic_s05_vld <= cordic_s04_vld;
-        cordic_s05_x <= t716;
-        cordic_s05_y <= t715;
-        cordic_s05_z <= t714;
+        cordic_s05_x <= t718;
+        cordic_s05_y <= t717;
+        cordic_s05_z <= t716;
         cordic_s06_e <= cordic_s05_e;
         cordic_s06_err <= cordic_s05_err;
         cordic_s06_mode <= cordic_s05_mode;
         cordic_s06_ori <= cordic_s05_ori;
         cordic_s06_vld <= cordic_s05_vld;
-        cordic_s06_x <= t713;
-        cordic_s06_y <= t712;
-        cordic_s06_z <= t711;
+        cordic_s06_x <= t715;
+        cordic_s06_y <= t714;
+        cordic_s06_z <= t713;
         cordic_s07_e <= cordic_s06_e;
         cordic_s07_err <= cordic_s06_err;
         cordic_s07_mode <= cordic_s06_mode;
         cordic_s07_ori <= cordic_s06_ori;
         cordic_s07_vld <= cordic_s06_vld;
-        cordic_s07_x <= t710;
-        cordic_s07_y <= t709;
-        cordic_s07_z <= t708;
+        cordic_s07_x <= t712;
+        cordic_s07_y <= t711;
+        cordic_s07_z <= t710;
         cordic_s08_e <= cordic_s07_e;
         cordic_s08_err <= cordic_s07_err;
         cordic_s08_mode <= cordic_s07_mode;
         cordic_s08_ori <= cordic_s07_ori;
         cordic_s08_vld <= cordic_s07_vld;
-        cordic_s08_x <= t707;
-        cordic_s08_y <= t706;
-        cordic_s08_z <= t705;
+        cordic_s08_x <= t709;
+        cordic_s08_y <= t708;
+        cordic_s08_z <= t707;
         cordic_s09_e <= cordic_s08_e;
         cordic_s09_err <= cordic_s08_err;
         cordic_s09_mode <= cordic_s08_mode;
         cordic_s09_ori <= cordic_s08_ori;
         cordic_s09_vld <= cordic_s08_vld;
-        cordic_s09_x <= t704;
-        cordic_s09_y <= t703;
-        cordic_s09_z <= t702;
+        cordic_s09_x <= t706;
+        cordic_s09_y <= t705;
+        cordic_s09_z <= t704;
         cordic_s10_e <= cordic_s09_e;
         cordic_s10_err <= cordic_s09_err;
         cordic_s10_mode <= cordic_s09_mode;
         cordic_s10_ori <= cordic_s09_ori;
         cordic_s10_vld <= cordic_s09_vld;
-        cordic_s10_x <= t701;
-        cordic_s10_y <= t700;
-        cordic_s10_z <= t699;
+        cordic_s10_x <= t703;
+        cordic_s10_y <= t702;
+        cordic_s10_z <= t701;
         cordic_s11_e <= cordic_s10_e;
         cordic_s11_err <= cordic_s10_err;
         cordic_s11_mode <= cordic_s10_mode;
         cordic_s11_ori <= cordic_s10_ori;
         cordic_s11_vld <= cordic_s10_vld;
-        cordic_s11_x <= t698;
-        cordic_s11_y <= t697;
-        cordic_s11_z <= t696;
+        cordic_s11_x <= t700;
+        cordic_s11_y <= t699;
+        cordic_s11_z <= t698;
         cordic_s12_e <= cordic_s11_e;
         cordic_s12_err <= cordic_s11_err;
         cordic_s12_mode <= cordic_s11_mode;
         cordic_s12_ori <= cordic_s11_ori;
         cordic_s12_vld <= cordic_s11_vld;
-        cordic_s12_x <= t695;
-        cordic_s12_y <= t694;
-        cordic_s12_z <= t693;
+        cordic_s12_x <= t697;
+        cordic_s12_y <= t696;
+        cordic_s12_z <= t695;
         cordic_s13_e <= cordic_s12_e;
         cordic_s13_err <= cordic_s12_err;
         cordic_s13_mode <= cordic_s12_mode;
         cordic_s13_ori <= cordic_s12_ori;
         cordic_s13_vld <= cordic_s12_vld;
-        cordic_s13_x <= t692;
-        cordic_s13_y <= t691;
-        cordic_s13_z <= t690;
+        cordic_s13_x <= t694;
+        cordic_s13_y <= t693;
+        cordic_s13_z <= t692;
         cordic_s14_e <= cordic_s13_e;
         cordic_s14_err <= cordic_s13_err;
         cordic_s14_mode <= cordic_s13_mode;
         cordic_s14_ori <= cordic_s13_ori;
         cordic_s14_vld <= cordic_s13_vld;
-        cordic_s14_x <= t689;
-        cordic_s14_y <= t688;
-        cordic_s14_z <= t687;
+        cordic_s14_x <= t691;
+        cordic_s14_y <= t690;
+        cordic_s14_z <= t689;
         cordic_s15_e <= cordic_s14_e;
         cordic_s15_err <= cordic_s14_err;
         cordic_s15_mode <= cordic_s14_mode;
         cordic_s15_ori <= cordic_s14_ori;
         cordic_s15_vld <= cordic_s14_vld;
-        cordic_s15_x <= t686;
-        cordic_s15_y <= t685;
-        cordic_s15_z <= t684;
+        cordic_s15_x <= t688;
+        cordic_s15_y <= t687;
+        cordic_s15_z <= t686;
         cordic_s16_e <= cordic_s15_e;
         cordic_s16_err <= cordic_s15_err;
         cordic_s16_mode <= cordic_s15_mode;
         cordic_s16_ori <= cordic_s15_ori;
         cordic_s16_vld <= cordic_s15_vld;
-        cordic_s16_x <= t683;
-        cordic_s16_y <= t682;
-        cordic_s16_z <= t681;
+        cordic_s16_x <= t685;
+        cordic_s16_y <= t684;
+        cordic_s16_z <= t683;
         cordic_s17_e <= cordic_s16_e;
         cordic_s17_err <= cordic_s16_err;
         cordic_s17_mode <= cordic_s16_mode;
         cordic_s17_ori <= cordic_s16_ori;
         cordic_s17_vld <= cordic_s16_vld;
-        cordic_s17_x <= t680;
-        cordic_s17_y <= t679;
-        cordic_s17_z <= t678;
+        cordic_s17_x <= t682;
+        cordic_s17_y <= t681;
+        cordic_s17_z <= t680;
         cordic_s18_e <= cordic_s17_e;
         cordic_s18_err <= cordic_s17_err;
         cordic_s18_mode <= cordic_s17_mode;
         cordic_s18_ori <= cordic_s17_ori;
         cordic_s18_vld <= cordic_s17_vld;
-        cordic_s18_x <= t677;
-        cordic_s18_y <= t676;
-        cordic_s18_z <= t675;
+        cordic_s18_x <= t679;
+        cordic_s18_y <= t678;
+        cordic_s18_z <= t677;
         cordic_scl_e <= cordic_scl_er;
-        cordic_scl_err <= cordic_pre_err;
-        cordic_scl_mode <= cordic_pre_mode;
-        cordic_scl_ori <= cordic_pre_ori;
-        cordic_scl_vld <= cordic_pre_vld;
-        cordic_scl_x <= t655;
-        cordic_scl_y <= t653;
-        cordic_scl_z <= t652;
+        cordic_scl_err <= cordic_msr_err;
+        cordic_scl_mode <= cordic_msr_mode;
+        cordic_scl_ori <= cordic_msr_ori;
+        cordic_scl_vld <= cordic_msr_vld;
+        cordic_scl_x <= t657;
+        cordic_scl_y <= t655;
+        cordic_scl_z <= t654;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t182(0) = '1' then
+        cordic_pre_x <= "00000000000000000000000";
+        cordic_pre_y <= "00000000000000000000000";
+        cordic_pre_z <= "00000000000000000000000";
+      else
+        cordic_pre_x <= t676;
+        cordic_pre_y <= t671;
+        cordic_pre_z <= t664;
       end if;
     end if;
   end process;

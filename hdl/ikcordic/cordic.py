@@ -196,9 +196,9 @@ class CordicPlan:
     def layout(self) -> list[list[tuple[str, int, bool]]]:
         W = self.cfg.width
 
-        def ctl(p, err=True):
-            bits = [(f"{p}_vld", 1, False), (f"{p}_mode", 1, False), (f"{p}_ori", 1, False)]
-            return bits + ([(f"{p}_err", 1, False)] if err else [])
+        def ctl(p, err=True, mode=True):
+            bits = [(f"{p}_vld", 1, False)] + ([(f"{p}_mode", 1, False)] if mode else [])
+            return bits + [(f"{p}_ori", 1, False)] + ([(f"{p}_err", 1, False)] if err else [])
 
         def data(p, e=True):
             regs = [(f"{p}_x", self.xy_width, True), (f"{p}_y", self.xy_width, True),
@@ -207,15 +207,25 @@ class CordicPlan:
 
         depths = [[("in_x", W, True), ("in_y", W, True), ("in_z", W, True)] + ctl("in", False)]
         depths.append(data("pre", e=False) + ctl("pre"))
+        depths.append(data("msr", e=False) + self._measures + ctl("msr"))
         depths.append(data("scl") + ctl("scl"))
         for k in range(len(self.stages)):
             depths.append(data(self.stage_prefix(k)) + ctl(self.stage_prefix(k)))
         depths.append([("mul_x", _PROD_WIDTH, True), ("mul_y", _PROD_WIDTH, True),
-                       ("mul_z", self.z_width, True), ("mul_e", self.e_width, False)]
-                      + ctl("mul"))
+                       ("mul_z", self.z_width, True),
+                       ("mul_t", (max(self.out_shift) + self.e_max).bit_length(), False)]
+                      + ctl("mul", mode=False))    # the output rank needs no mode
         depths.append([("x_out", W, True), ("y_out", W, True), ("z_out", W, True),
                        ("rdy", 1, False), ("err", 1, False)])
         return depths
+
+    @property
+    def _measures(self) -> list[tuple[str, int, bool]]:
+        """The "msr" rank's measurements for the "scl" rank (see Cordic.elaborate)."""
+        W = self.cfg.width
+        bits = lambda n: max(1, (n - 1).bit_length())      # as Signal(range(n))
+        return [("msr_kc", bits(W), False), ("msr_neg", 1, False),
+                ("msr_j", bits(self.j_max + 1), False), ("msr_kh", bits(W), False)]
 
     @staticmethod
     def stage_prefix(k: int) -> str:
@@ -351,7 +361,8 @@ class Cordic(wiring.Component):
 
         def advance(prev, cur):
             """Control bits travel with the sample."""
-            m.d.sync += [r[f"{cur}_{b}"].eq(r[f"{prev}_{b}"]) for b in ("vld", "mode", "ori")]
+            m.d.sync += [r[f"{cur}_{b}"].eq(r[f"{prev}_{b}"]) for b in ("vld", "mode", "ori")
+                         if f"{cur}_{b}" in r]
 
         # ==== Pipe-Control, rank "in": sample on nd (data held otherwise: no X gets in) ====
         with m.If(self.ce):
@@ -408,7 +419,7 @@ class Cordic(wiring.Component):
                          r["pre_z"].eq(Mux(dom_err, 0, pz)), r["pre_err"].eq(dom_err)]
             advance("in", "pre")
 
-        # ==== Pipe-Control, rank "scl": argument scaling of the vectoring modes ===========
+        # ==== Pipe-Control, ranks "msr" and "scl": argument scaling of the vectoring modes
         # Circular vectoring: shift (x, y) up by e so max(|x|, |y|) reaches FS/2..FS; atan2
         # is unchanged and the magnitude is shifted back by e in Post-Normalize, so tiny
         # vectors get full angle precision. Hyperbolic vectoring: with a = min(u, v),
@@ -416,25 +427,36 @@ class Cordic(wiring.Component):
         # scaling a by 4^j (a' in (b/4, b]) adds j ln2 to z and 2^j to the root; the CORDIC
         # then sees |y'/x'| = (b - a')/(b + a') < 0.6, well inside its 0.807 range, for any
         # |y| < x. A further common shift by k brings b near 2 FS.
+        # "msr" measures (the shift counts, which of u, v is smaller), "scl" shifts: in one
+        # rank the compares, counts, two variable shifts and an add were the core's deepest
+        # logic (27 LUT/MUXF levels, now two ranks of about half that).
         x, y, z = r["pre_x"], r["pre_y"], r["pre_z"]
-        hyp, vec = r["pre_mode"], r["pre_ori"]
+        mag = Signal(unsigned(W + 1), name="msr_mag")
+        m.d.comb += mag.eq(Mux(x < 0, -x, x) | Mux(y < 0, -y, y))
+        neg = Signal(name="msr_negc")
+        a = Signal(unsigned(W + 1), name="msr_a")
+        b = Signal(unsigned(W + 1), name="msr_b")
+        m.d.comb += [neg.eq(y > x), a.eq(Mux(neg, x, y)), b.eq(Mux(neg, y, x))]
+        with m.If(self.ce):
+            m.d.sync += [
+                r["msr_x"].eq(x), r["msr_y"].eq(y), r["msr_z"].eq(z), r["msr_err"].eq(r["pre_err"]),
+                r["msr_kc"].eq(_tree_sum(mag < (1 << (W - 1 - kk)) for kk in range(1, W - 1))),
+                r["msr_neg"].eq(neg),
+                r["msr_j"].eq(_tree_sum((a << (2 * jj)) <= b for jj in range(1, p.j_max + 1))),
+                r["msr_kh"].eq(_tree_sum(b < (1 << (W - kk)) for kk in range(1, W)))]
+            advance("pre", "msr")
+
+        x, y, z = r["msr_x"], r["msr_y"], r["msr_z"]
+        hyp, vec = r["msr_mode"], r["msr_ori"]
+        kc, neg, j, kh = r["msr_kc"], r["msr_neg"], r["msr_j"], r["msr_kh"]
         sx = Signal(signed(p.xy_width + 1), name="scl_xr")
         sy = Signal(signed(p.xy_width + 1), name="scl_yr")
         sz = Signal(signed(p.z_width + 1), name="scl_zr")
         se = Signal(unsigned(p.e_width), name="scl_er")
         m.d.comb += [sx.eq(x), sy.eq(y), sz.eq(z), se.eq(0)]
-        mag = Signal(unsigned(W + 1), name="scl_mag")
-        m.d.comb += mag.eq(Mux(x < 0, -x, x) | Mux(y < 0, -y, y))
-        kc = Signal(range(W), name="scl_kc")
-        m.d.comb += kc.eq(sum(mag < (1 << (W - 1 - kk)) for kk in range(1, W - 1)))
-        neg = Signal(name="scl_neg")
         a = Signal(unsigned(W + 1), name="scl_a")
         b = Signal(unsigned(W + 1), name="scl_b")
-        m.d.comb += [neg.eq(y > x), a.eq(Mux(neg, x, y)), b.eq(Mux(neg, y, x))]
-        j = Signal(range(p.j_max + 1), name="scl_j")
-        m.d.comb += j.eq(sum((a << (2 * jj)) <= b for jj in range(1, p.j_max + 1)))
-        kh = Signal(range(W), name="scl_kh")
-        m.d.comb += kh.eq(sum(b < (1 << (W - kk)) for kk in range(1, W)))
+        m.d.comb += [a.eq(Mux(neg, x, y)), b.eq(Mux(neg, y, x))]
         a2 = Signal(unsigned(W + 1), name="scl_a2")
         m.d.comb += a2.eq(a << (2 * j))
         lnj = Signal(signed(p.z_width), name="scl_lnj")
@@ -442,7 +464,7 @@ class Cordic(wiring.Component):
             for jj, code in enumerate(p.ln2):
                 with m.Case(jj):
                     m.d.comb += lnj.eq(code)
-        ok = ~r["pre_err"]
+        ok = ~r["msr_err"]
         with m.If(vec & ~hyp & ok):
             m.d.comb += [sx.eq(x << (kc + G)), sy.eq(y << (kc + G)), se.eq(kc)]
         with m.If(vec & hyp & ok):
@@ -451,8 +473,8 @@ class Cordic(wiring.Component):
                          sz.eq(Mux(neg, z - lnj, z + lnj)), se.eq(j + kh)]
         with m.If(self.ce):
             m.d.sync += [r["scl_x"].eq(sx), r["scl_y"].eq(sy), r["scl_z"].eq(sz),
-                         r["scl_e"].eq(se), r["scl_err"].eq(r["pre_err"])]
-            advance("pre", "scl")
+                         r["scl_e"].eq(se), r["scl_err"].eq(r["msr_err"])]
+            advance("msr", "scl")
 
         # ==== CORDIC-Pipe; the ArcTan/ArcTanh tables are per-rank constants =============
         prev = "scl"
@@ -505,20 +527,22 @@ class Cordic(wiring.Component):
                     vy, fy = _hw_saturate(_hw_round_shift(y, p.op_shift[k]), MULT_WIDTH)
                     m.d.comb += [opx.eq(vx), ovx.eq(fx), opy.eq(Mux(vec, 0, vy)),
                                  ovy.eq(fy & ~vec), coef.eq(p.const[k])]
+        # The output rank's shift, less one, computed here beside the multiplier (in the
+        # output rank it lengthened the deepest path there).
+        t1 = Signal(range(max(p.out_shift) + p.e_max + 1), name="norm_t1")
+        with m.Switch(cls):
+            for k in range(4):
+                with m.Case(k):
+                    m.d.comb += t1.eq(p.out_shift[k] - 1 + r[f"{prev}_e"])
         with m.If(self.ce):
             m.d.sync += [r["mul_x"].eq(opx * coef), r["mul_y"].eq(opy * coef),
-                         r["mul_z"].eq(z), r["mul_e"].eq(r[f"{prev}_e"]),
+                         r["mul_z"].eq(z), r["mul_t"].eq(t1),
                          r["mul_err"].eq(r[f"{prev}_err"] | ovx | ovy)]
             advance(prev, "mul")
 
         # ==== Post-Normalize, output rank: round, undo the scaling, saturate, err =========
         vec = r["mul_ori"]
-        cls = Cat(vec, r["mul_mode"])
-        t1 = Signal(range(max(p.out_shift) + p.e_max + 1), name="norm_t1")   # shift - 1
-        with m.Switch(cls):
-            for k in range(4):
-                with m.Case(k):
-                    m.d.comb += t1.eq(p.out_shift[k] - 1 + r["mul_e"])
+        t1 = r["mul_t"]
         # round_shift(v, t) = ((v >> (t - 1)) + 1) >> 1 for t >= 1: one rounding only
         xv, fx = _hw_saturate(((r["mul_x"] >> t1) + 1) >> 1, W)
         yv, fy = _hw_saturate(((r["mul_y"] >> t1) + 1) >> 1, W)
@@ -570,7 +594,8 @@ class Cordic(wiring.Component):
                 ovf |= wv != v
                 st[name] = wv
             st[f"{prefix}_vld"] = ones
-            st[f"{prefix}_mode"] = hyp.astype(np.int64)
+            if f"{prefix}_mode" in shapes:
+                st[f"{prefix}_mode"] = hyp.astype(np.int64)
             st[f"{prefix}_ori"] = vec.astype(np.int64)
             if err is not None:
                 st[f"{prefix}_err"] = err.astype(np.int64)
@@ -593,15 +618,20 @@ class Cordic(wiring.Component):
         X, Y, Z = put("pre", err, x=np.where(err, 0, px), y=np.where(err, 0, py),
                       z=np.where(err, 0, pz))
 
-        # Pipe-Control "scl": argument scaling of the vectoring modes
-        mag = np.abs(X) | np.abs(Y)
+        # Pipe-Control "msr" (measure) and "scl" (shift): argument scaling of the vectoring
+        # modes
+        mask = (1 << (W + 1)) - 1                                   # unsigned(W+1) as in RTL
+        mag = (np.abs(X) | np.abs(Y)) & mask
         kc = sum((mag < (1 << (W - 1 - kk))).astype(np.int64) for kk in range(1, W - 1))
         neg = Y > X
-        a, b = np.where(neg, X, Y), np.where(neg, Y, X)
-        a, b = a & ((1 << (W + 1)) - 1), b & ((1 << (W + 1)) - 1)   # unsigned(W+1) as in RTL
+        a, b = np.where(neg, X, Y) & mask, np.where(neg, Y, X) & mask
         j = sum(((a << (2 * jj)) <= b).astype(np.int64) for jj in range(1, p.j_max + 1))
         kh = sum((b < (1 << (W - kk))).astype(np.int64) for kk in range(1, W))
-        a2 = (a << (2 * j)) & ((1 << (W + 1)) - 1)
+        X, Y, Z, kc, neg, j, kh = put("msr", err, x=X, y=Y, z=Z, kc=kc, neg=neg.astype(np.int64),
+                                      j=j, kh=kh)
+        neg = neg.astype(bool)
+        a, b = np.where(neg, X, Y) & mask, np.where(neg, Y, X) & mask
+        a2 = (a << (2 * j)) & mask
         lnj = np.asarray(p.ln2, dtype=np.int64)[j]
         cvs, hvs = cv & ~err, hv & ~err
         sx = np.select([cvs, hvs], [X << (kc + G), (b + a2) << (kh + G)], X)
@@ -637,10 +667,11 @@ class Cordic(wiring.Component):
         opy, ovy = saturate(_shift_by(Y, sh), op_fmt)
         opy = np.where(vec, 0, opy)
         err = err | ovx | (ovy & ~vec)
-        MX, MY, MZ, ME = put("mul", err, x=opx * coef, y=opy * coef, z=Z, e=E)
+        MX, MY, MZ, MT = put("mul", err, x=opx * coef, y=opy * coef, z=Z,
+                             t=np.asarray(p.out_shift)[cls] - 1 + E)
 
         # Post-Normalize, output rank
-        t = np.asarray(p.out_shift)[cls] + ME
+        t = MT + 1
         xo, fx = saturate(_shift_by(MX, t), cfg.fmt)
         yo, fy = saturate(_shift_by(MY, t), cfg.fmt)
         zo, fz = saturate(round_shift(MZ, G), cfg.fmt)
@@ -648,6 +679,16 @@ class Cordic(wiring.Component):
         err = err | fx | (fy & ~vec) | (fz & vec)
         st.update(x_out=xo, y_out=yo, z_out=zo, rdy=ones, err=err.astype(np.int64))
         return CordicResult(x=xo, y=yo, z=zo, err=err, stages=st, overflow=ovf)
+
+
+def _tree_sum(terms):
+    """Sum as a balanced tree of adders: log2(n) adder levels instead of a chain of n - 1
+    (the thermometer counts of the "scl" rank were its deepest logic)."""
+    terms = list(terms)
+    while len(terms) > 1:
+        terms = [terms[i] + terms[i + 1] if i + 1 < len(terms) else terms[i]
+                 for i in range(0, len(terms), 2)]
+    return terms[0]
 
 
 def _shift_by(v: np.ndarray, shifts: np.ndarray) -> np.ndarray:

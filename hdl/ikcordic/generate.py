@@ -62,11 +62,13 @@ CORES: dict[str, tuple[str, str]] = {
 ROBOT_CORES = {"ikcordic_top"}
 TOP = "ikcordic_top"   # what the handoff (FuseSoC core, UCF) describes
 
-# The UCF's clock constraint. 40 ns because Yosys puts up to 28 LUT levels (plus a carry chain)
-# between registers in the CORDIC stages: at roughly 1 ns per level with routing on a -4 part
-# that is about 30 ns, so 50 MHz would very likely fail and 25 MHz should leave margin. It is
-# a starting point for the first ISE run, not a measured figure; the board's clock replaces it.
-UCF_CLOCK_MHZ = 25.0
+# The UCF's clock constraint: the paper's 48 MHz (20.8 ns), which the bench's calculation
+# period assumes. Yosys puts up to 20 LUT/MUXF levels between registers (gen/synth/summary.txt):
+# 4 LUT + 16 MUXF5-8 in the register file's read multiplexers, 7 LUT + 10 MUXF in the
+# CORDIC's deepest rank; the MUXFs are the slices' dedicated wide-mux stages, much faster than
+# a LUT plus its routing, so 48 MHz looks reachable on a -4 part. Not a timing result: ISE's
+# timing report decides.
+UCF_CLOCK_MHZ = 48.0
 
 
 def core_class(core: str):
