@@ -401,10 +401,11 @@ def ik_branches(robot: Robot, p, R, current=None) -> Branches:
 
 def _joint_distance(v, cur, lo=-np.inf, hi=np.inf):
     """|v - cur| per value; 2 pi wrapped for a joint without finite limits (v is then in
-    [-pi, pi], and the wrapped current joint in (-pi, pi])."""
+    [-pi, pi], and ``cur`` must be wrapped into (-pi, pi])."""
+    d = np.subtract(v, cur)
+    np.abs(d, out=d)
     if np.isfinite(lo) or np.isfinite(hi):
-        return np.abs(v - cur)
-    d = np.abs(v - wrap_angle(cur))
+        return d
     return np.minimum(d, 2 * np.pi - d, out=d)
 
 
@@ -413,6 +414,7 @@ def _branch_distance(br: Branches) -> np.ndarray:
     the branch is infeasible."""
     cur = br.current
     if br.limits is None:
+        cur = wrap_angle(cur)
         # Without limits the wrist flip's distances follow from the sigma = +1 branch's:
         # |wrap(t + pi - c)| = pi - |wrap(t - c)|.
         arm = np.maximum(_expand(_joint_distance(br.t1, cur[0]), 4),
@@ -428,7 +430,9 @@ def _branch_distance(br: Branches) -> np.ndarray:
                            np.maximum(np.maximum(arm, f4), np.maximum(f5, f6)))
         feasible = br.reachable
     else:
-        d = [_joint_distance(v, cur[j], *br.limits[j]) for j, v in enumerate(br.joints)]
+        bounded = np.isfinite(br.limits).any(1)
+        d = [_joint_distance(v, cur[j] if bounded[j] else wrap_angle(cur[j]), *br.limits[j])
+             for j, v in enumerate(br.joints)]
         dist = _expand(np.maximum(_expand(d[0], 4), np.maximum(d[1], d[2])))
         dist = np.maximum(np.maximum(dist, d[3]), np.maximum(d[4], d[5]), out=dist)
         feasible = br.feasible_t
