@@ -410,6 +410,8 @@ def test_synth_report_counts(report):
         assert r[key]["percent"] == pytest.approx(100 * r[key]["count"] / limit, abs=0.01)
     assert report["fits"] is True
     assert 2 <= report["logic_levels"] <= 60
+    assert report["lut_levels"] + report["muxf_levels"] == report["logic_levels"]
+    assert report["lut_levels"] >= 1
 
 
 def test_format_report_table(report):

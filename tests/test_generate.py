@@ -189,7 +189,8 @@ def _report(top, **over):
                "percent": round(100.0 * n / emit.XC3S2000[k], 2)} for k, n in counts.items()}
     bad = sorted(k for k, r in res.items() if r["count"] > r["available"])
     return {"top": top, "device": "xc3s2000", "yosys": "0.70", "resources": res,
-            "fits": not bad, "over": bad, "logic_levels": 7, "carry_cells_on_path": 3}
+            "fits": not bad, "over": bad, "logic_levels": 7, "lut_levels": 5, "muxf_levels": 2,
+            "carry_cells_on_path": 3}
 
 
 def test_summary_table_flags_a_design_that_does_not_fit():

@@ -309,7 +309,8 @@ def resources(gen: Path) -> dict:
         res = d.get("resources", {})
         out[d.get("top", f.stem)] = {
             "device": d.get("device"), "flow": d.get("flow"), "fits": d.get("fits"),
-            "logic_levels": d.get("logic_levels"),
+            "logic_levels": d.get("logic_levels"), "lut_levels": d.get("lut_levels"),
+            "muxf_levels": d.get("muxf_levels"),
             **{k: {"count": v.get("count"), "percent": v.get("percent")} for k, v in res.items()}}
     return out
 
@@ -418,7 +419,9 @@ def format_table(d: dict) -> str:
         rows.append((f"Spartan-3 {top}", f"{r['lut4']['count']} LUT4, {r['ff']['count']} FF, "
                      f"{r['mult18x18']['count']} MULT18X18, {r['ramb16']['count']} RAMB16",
                      f"{r['device']} ({r['lut4']['percent']:.1f}% LUT)",
-                     "fits" if r["fits"] else "DOES NOT FIT"))
+                     ("fits" if r["fits"] else "DOES NOT FIT")
+                     + (f"; {r['logic_levels']} levels ({r['lut_levels']} LUT + "
+                        f"{r['muxf_levels']} MUXF)" if r.get("lut_levels") is not None else "")))
     if not d["resources"]:
         rows.append(("Spartan-3", "n/a", "gen/synth/*.json missing: run make generate", ""))
     w = [max(len(r[i]) for r in rows) for i in range(4)]

@@ -169,15 +169,15 @@ def summary_text(reports: dict[str, dict], cfg: CoreConfig) -> str:
              ("ramb16", "RAMB16"), ("lutram_srl", "LUTRAM/SRL16")]
     yosys = sorted({r["yosys"] for r in reports.values()})
     head = f"{'design':<14}" + "".join(f"{label:>16}" for _, label in kinds) + \
-        f"{'levels':>8}{'carry':>7}  fits"
+        f"{'levels (LUT+MUXF)':>19}{'carry':>7}  fits"
     lines = [f"Spartan-3 figures, {cfg.fmt.name} {config_line(cfg)}: Yosys {', '.join(yosys)} "
              "synth_xilinx -family xc3s -flatten -noiopad",
              "(Yosys's mapping, not vendor synthesis; XST's counts will differ). Made by "
              "`make generate` (ikcordic generate -o gen).",
              "Each cell: count (% of the XC3S2000: " +
              ", ".join(f"{XC3S2000[k]} {label}" for k, label in kinds) + ").",
-             "levels: LUT/MUXF levels on the deepest register-to-register path; carry: "
-             "MUXCY/XORCY cells on it.",
+             "levels: LUT/MUXF levels on the deepest register-to-register path (a MUXF5-8 is "
+             "a slice's wide-mux stage, much faster than a LUT); carry: MUXCY/XORCY cells on it.",
              "", head, "-" * len(head)]
     for core, r in reports.items():
         row = f"{core:<14}"
@@ -185,7 +185,8 @@ def summary_text(reports: dict[str, dict], cfg: CoreConfig) -> str:
             res = r["resources"][kind]
             cell = f"{res['count']} ({res['percent']:.1f}%)"
             row += f"{cell + ('!' if kind in r['over'] else ''):>16}"
-        row += f"{r['logic_levels']:>8}{r['carry_cells_on_path']:>7}  "
+        levels = f"{r['logic_levels']} ({r['lut_levels']}+{r['muxf_levels']})"
+        row += f"{levels:>19}{r['carry_cells_on_path']:>7}  "
         row += "yes" if r["fits"] else "NO -- DOES NOT FIT (" + ", ".join(r["over"]) + ")"
         lines.append(row)
     if not all(r["fits"] for r in reports.values()):
