@@ -63,11 +63,11 @@ ROBOT_CORES = {"ikcordic_top"}
 TOP = "ikcordic_top"   # what the handoff (FuseSoC core, UCF) describes
 
 # The UCF's clock constraint: the paper's 48 MHz (20.8 ns), which the bench's calculation
-# period assumes. Yosys puts up to 20 LUT/MUXF levels between registers (gen/synth/summary.txt):
-# 4 LUT + 16 MUXF5-8 in the register file's read multiplexers, 7 LUT + 10 MUXF in the
-# CORDIC's deepest rank; the MUXFs are the slices' dedicated wide-mux stages, much faster than
-# a LUT plus its routing, so 48 MHz looks reachable on a -4 part. Not a timing result: ISE's
-# timing report decides.
+# period assumes. Yosys puts up to 17 LUT/MUXF levels between registers (gen/synth/summary.txt):
+# 7 LUT + 10 MUXF5-8 in the CORDIC's deepest rank, 4 LUT + 12 MUXF in the top's host-address
+# decode; the MUXFs are the slices' dedicated wide-mux stages, much faster than a LUT plus its
+# routing, so 48 MHz looks reachable on a -4 part. Not a timing result: ISE's timing report
+# decides.
 UCF_CLOCK_MHZ = 48.0
 
 

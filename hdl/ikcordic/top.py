@@ -21,7 +21,7 @@ are levels, cleared by the next Start. ``hold`` stands for the paper's wait sign
 
 from __future__ import annotations
 
-from amaranth.hdl import Array, Const, Module, Mux, Signal, signed
+from amaranth.hdl import Const, Module, Mux, Signal, signed
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
@@ -102,7 +102,7 @@ class IKCoprocessor(wiring.Component):
                 file[i] = Const(self.const_codes[name], signed(w))
             else:
                 file[i] = Signal(signed(w), name=f"v_{name}")
-        fa = Array(file)
+        read = lambda sel: _mux_tree(file, sel, w)
 
         # --- CM: microcode sequencer ---------------------------------------------------------
         T = len(ucode)
@@ -123,10 +123,11 @@ class IKCoprocessor(wiring.Component):
             cordic.ce.eq(1), arith.ce.eq(1),
             cordic.sclr.eq(flush), arith.sclr.eq(flush),
             cordic.nd.eq(run & word.c_nd), cordic.mode.eq(word.c_mode), cordic.ori.eq(word.c_ori),
-            cordic.x_in.eq(fa[word.c_x]), cordic.y_in.eq(fa[word.c_y]),
-            cordic.z_in.eq(fa[word.c_z]),
+            cordic.x_in.eq(read(word.c_x)), cordic.y_in.eq(read(word.c_y)),
+            cordic.z_in.eq(read(word.c_z)),
             arith.nd.eq(run & word.a_nd), arith.op.eq(word.a_op),
-            arith.a_in.eq(fa[word.a_a]), arith.b_in.eq(fa[word.a_b]), arith.c_in.eq(fa[word.a_c]),
+            arith.a_in.eq(read(word.a_a)), arith.b_in.eq(read(word.a_b)),
+            arith.c_in.eq(read(word.a_c)),
         ]
         # Results: each value's register is written from a fixed core output in a fixed cycle.
         ports = {"x_out": cordic.x_out, "y_out": cordic.y_out, "z_out": cordic.z_out,
@@ -243,3 +244,20 @@ class IKCoprocessor(wiring.Component):
         with m.If(start_req & busy):
             m.d.sync += bus_err.eq(1)
         return m
+
+
+def _mux_tree(values, sel, width):
+    """values[sel] as a balanced tree of 2:1 multiplexers on the bits of sel (0 beyond the
+    end). An Array index becomes a one-hot decoded AND-OR that Yosys maps to a 20-level
+    LUT/MUXF chain here; the tree is log2(len) levels of 2:1 muxes, which pack into LUT4s and
+    MUXF5s."""
+    level = list(values)
+    for bit in range(len(sel)):
+        if len(level) == 1:
+            break
+        if len(level) % 2:
+            level.append(Const(0, signed(width)))
+        level = [Mux(sel[bit], level[i + 1], level[i]) for i in range(0, len(level), 2)]
+    assert len(level) == 1, "select narrower than the register file"
+    return level[0]
+
