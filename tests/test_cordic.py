@@ -108,7 +108,7 @@ def test_domain_errors():
 
 
 def test_saturation_sets_err_and_clamps():
-    c, f = Cordic(DEFAULT), DEFAULT.fmt
+    f = DEFAULT.fmt
     # |(7, 7)| = 9.9 > 8: the magnitude saturates
     r = _run(DEFAULT, 7.0, 7.0, 0.0, 0, 1)
     assert r.err[0] and r.x[0] == f.max_code

@@ -130,7 +130,7 @@ class Arith(wiring.Component):
 
     def _stage_shapes(self) -> list[dict[str, object]]:
         """Register name -> shape, per depth. The single source of the pipeline layout."""
-        w, f = self.cfg.width, self.cfg.frac
+        w = self.cfg.width
         return [
             {"s0_op": Shape.cast(Op).width, "s0_a": signed(w), "s0_b": signed(w), "s0_c": signed(w)},
             # q holds a+b / a-b / -a / c: one bit more than the operands.

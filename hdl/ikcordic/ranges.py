@@ -153,7 +153,7 @@ def check_ranges(graph: Graph, robot: Robot, fmt: Fixed, margin_lsb: int = 16) -
                        f"integer bits")
     if bad:
         raise RangeError(f"{fmt.name} is too narrow for robot {robot.name!r}: "
-                         + "; ".join(bad) + f"; use fewer fraction bits (--frac) or a wider "
+                         + "; ".join(bad) + "; use fewer fraction bits (--frac) or a wider "
                          "--width")
     return res
 

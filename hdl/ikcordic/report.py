@@ -20,7 +20,6 @@ version or timestamp, so the same tools give the same bytes):
 from __future__ import annotations
 
 import argparse
-import math
 import sys
 import time
 from pathlib import Path
