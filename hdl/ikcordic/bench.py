@@ -34,10 +34,10 @@ from pathlib import Path
 import numpy as np
 
 from .fixed import CoreConfig
-from .follow import follow as follow_path
+from .follow import follow_seeded
 from .model.circle import circle_poses
 from .model.fk import fk
-from .model.float_ik import ik, ik_branches
+from .model.float_ik import ik
 from .robot import Robot
 
 __all__ = ["PAPER", "SIMULATORS", "follow", "circle_errors_mm", "run", "format_table", "main"]
@@ -61,8 +61,7 @@ def follow(robot: Robot, one, p, R, q0, label: str = "", progress: bool = True):
     """Point to point, as ``ikcordic ik --follow`` (:func:`ikcordic.follow.follow`, seeded
     with the golden model's eight branches)."""
     tell = (lambda i, n: say(f"{label}: {i}/{n} poses")) if progress and label else None
-    seeds = ik_branches(robot, p, R, np.asarray(q0)[None]).q
-    return follow_path(one, p, R, q0, seeds, tell)
+    return follow_seeded(robot, one, p, R, q0, tell)
 
 
 def circle_errors_mm(robot: Robot, p, q) -> np.ndarray:

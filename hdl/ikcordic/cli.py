@@ -14,12 +14,12 @@ import numpy as np
 
 from . import __version__
 from .fit import FitError
-from .follow import follow as follow_path
+from .follow import follow_seeded
 from .ranges import RangeError
 from .csvio import CsvError, Table, format_number, read_table, write_table
 from .model.circle import circle_poses
 from .model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
-from .model.float_ik import ik as float_ik, ik_branches, status_names
+from .model.float_ik import ik as float_ik, status_names
 from .robot import Robot, RobotError
 from .rtl.run import SimulationError
 
@@ -40,8 +40,7 @@ class _Solver:
     def solve(self, p, R, current, follow):
         if not follow:
             return self.one(p, R, current)
-        seeds = ik_branches(self.robot, p, R, current[:1]).q    # guesses: the eight branches
-        return follow_path(self.one, p, R, current[:1], seeds)
+        return follow_seeded(self.robot, self.one, p, R, current[:1])
 
 
 def _float_solver(robot, args):

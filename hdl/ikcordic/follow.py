@@ -24,7 +24,10 @@ from typing import Callable
 
 import numpy as np
 
-__all__ = ["follow", "WINDOW", "RUN"]
+from .model.float_ik import ik_branches
+from .robot import Robot
+
+__all__ = ["follow", "follow_seeded", "WINDOW", "RUN"]
 
 #: Rows per window (two calls of WINDOW x seeds poses each).
 WINDOW = 1024
@@ -51,6 +54,13 @@ def follow(one: Solve, p, R, q0, seeds=None, progress: Callable[[int, int], None
         here = _window(one, p[w], R[w], here, None if seeds is None else seeds[w],
                        q[w], status[w])
     return q, status
+
+
+def follow_seeded(robot: Robot, one: Solve, p, R, q0,
+                  progress: Callable[[int, int], None] | None = None):
+    """:func:`follow` with the golden model's eight branches of every row as the seeds."""
+    q0 = np.asarray(q0, dtype=np.float64).reshape(1, 6)
+    return follow(one, p, R, q0, ik_branches(robot, p, R, q0).q, progress)
 
 
 def _window(one: Solve, p, R, here, seeds, q, status):

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -220,32 +221,31 @@ class Branches:
     #: a = 0, 1, times sign for their shoulder flips a = 3, 2.
     term_values: dict
 
-    def __post_init__(self):
-        self._joints = None
+    @cached_property
+    def _per_branch(self) -> tuple[list, np.ndarray]:
+        """(joints, feasible_t), formed on first use."""
+        T4, T5, T6 = self.wrist
+        F4, F5, F6 = _wrist_flip(self.wrist, self.wrist_singular_a)
+        joints = [self.t1, self.t2, self.t3] + [_interleave(d, f) for d, f in
+                                                 ((T4, F4), (T5, F5), (T6, F6))]
+        feasible = np.broadcast_to(self.reachable, (8, len(self.valid)))
+        if self.limits is not None:
+            for j, (lo, hi) in enumerate(self.limits):
+                joints[j], ok = _into_limits(joints[j], self.current[j], lo, hi)
+                feasible = feasible & _expand(ok)
+        return joints, feasible
 
     @property
     def joints(self) -> list:
         """Six (m, N) arrays with one value per group of 8 // m branches (theta1 per
         shoulder, theta2/theta3 per arm configuration, theta4-6 per branch), moved into the
         joint limits."""
-        if self._joints is None:
-            T4, T5, T6 = self.wrist
-            F4, F5, F6 = _wrist_flip(self.wrist, self.wrist_singular_a)
-            joints = [self.t1, self.t2, self.t3] + [_interleave(d, f) for d, f in
-                                                     ((T4, F4), (T5, F5), (T6, F6))]
-            feasible = np.broadcast_to(self.reachable, (8, len(self.valid)))
-            if self.limits is not None:
-                for j, (lo, hi) in enumerate(self.limits):
-                    joints[j], ok = _into_limits(joints[j], self.current[j], lo, hi)
-                    feasible = feasible & _expand(ok)
-            self._joints, self._feasible = joints, feasible
-        return self._joints
+        return self._per_branch[0]
 
     @property
     def feasible_t(self) -> np.ndarray:
         """(8, N) bool: reachable and, with joint limits, within them."""
-        self.joints
-        return self._feasible
+        return self._per_branch[1]
 
     @property
     def feasible(self) -> np.ndarray:
