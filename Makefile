@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 PYTEST := $(BIN)/python -m pytest -n $(JOBS)
 
-.PHONY: help test sim generate bench report fuzz clean distclean simulators check-gen
+.PHONY: help test sim generate bench report fuzz sweep mutate accuracy clean distclean simulators check-gen
 
 help:
 	@echo "make generate   emit Verilog, VHDL, Spartan-3 figures, FuseSoC/UCF and register map into gen/"
@@ -17,6 +17,9 @@ help:
 	@echo "make sim        run only the cocotb simulations in sim/"
 	@echo "make bench      speed/accuracy benchmarks -> build/bench.json"
 	@echo "make report     figures -> docs/figures/"
+	@echo "make accuracy   measure the accuracy contract, rewrite its tables in docs/cordic.md and README.md"
+	@echo "make sweep      the accuracy contract on configurations drawn across the accepted space"
+	@echo "make mutate     deliberate consistent RTL+model mistakes; each must be caught by a test"
 	@echo "make clean      remove build outputs (keeps .venv); make distclean also removes .venv"
 
 # Debian's own python3 needs python3-venv for `-m venv` (installed when root).
@@ -59,10 +62,12 @@ test: $(STAMP) simulators
 sim: $(STAMP) simulators
 	$(PYTEST) sim
 
-# Writes gen/ (about a minute and a half: the Spartan-3 synthesis of the top dominates).
+# Writes gen/ (about a minute and a half: the Spartan-3 synthesis of the top dominates), then
+# the docs' tables made from it (ikcordic.docsections).
 generate: $(STAMP)
 	$(call need_debian,ghdl)
 	$(BIN)/ikcordic generate -o gen
+	$(BIN)/python -m ikcordic.docsections
 
 # CI: gen/ must be exactly what is committed: regenerate, then fail on any difference from HEAD
 # and on any file in gen/ that git does not track (ignored ones included). safe.directory: CI
@@ -92,6 +97,21 @@ report: $(STAMP)
 fuzz: $(STAMP) simulators
 	FUZZ_LONG=1 FUZZ_N=$${FUZZ_N:-10000} FUZZ_SEED=$${FUZZ_SEED:-1} \
 	  $(BIN)/python -m pytest -q sim/test_fuzz.py -k test_fuzz_long -rA
+
+# The accuracy contract (hdl/ikcordic/contract.py): its tables in docs/cordic.md and README.md
+# are the regression reference of tests/test_contract.py (a few seconds).
+accuracy: $(STAMP)
+	$(BIN)/python -m ikcordic.accuracy --write
+
+# SWEEP_K configurations per accepted width (default 20: 360 configurations, about 2 minutes),
+# SWEEP_SEED (default 1) reproduces a draw; exit 1 and the broken rows if any breaks the contract.
+sweep: $(STAMP)
+	$(BIN)/python -m ikcordic.accuracy --sweep $${SWEEP_K:-20} --seed $${SWEEP_SEED:-1}
+
+# Each mutation in tests/mutations.py applied to a copy of the package; the independent judges
+# (tests/test_contract.py, tests/test_fixed_ik.py) must fail on every one (about 6 minutes).
+mutate: $(STAMP)
+	$(BIN)/python tests/mutations.py
 
 clean:
 	rm -rf build sim_build .pytest_cache .hypothesis

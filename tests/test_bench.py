@@ -3,7 +3,6 @@ paths are exercised by `make bench` itself and by the tests of ikcordic.rtl)."""
 
 import json
 
-import pytest
 
 from ikcordic import bench
 
@@ -49,7 +48,6 @@ def test_report_quick_writes_reproducible_figures(tmp_path):
 
     from ikcordic import report
 
-    pytest.importorskip("matplotlib")
     a, b = tmp_path / "a", tmp_path / "b"
     assert report.main(["--quick", "-o", str(a)]) == 0
     for name in report.FIGURES:

@@ -15,7 +15,7 @@ from amaranth.back import verilog
 from amaranth.sim import Simulator
 
 from ikcordic.accuracy import MODES, measure
-from ikcordic.cordic import Cordic, Mode, Ori, arctan_table, arctanh_table, cordic_reference
+from ikcordic.cordic import ROT_Z_SLACK, Cordic, Mode, Ori, arctan_table, arctanh_table, cordic_reference
 from ikcordic.fixed import CoreConfig, Fixed
 
 DEFAULT = CoreConfig()
@@ -94,7 +94,9 @@ def test_domain_errors():
     c, f = Cordic(DEFAULT), DEFAULT.fmt
     pi = f.to_code(math.pi)
     cases = [  # (x, y, z, mode, ori, err)
-        (100, 50, pi, 0, 0, False), (100, 50, pi + 1, 0, 0, True), (100, 50, -pi - 1, 0, 0, True),
+        (100, 50, pi, 0, 0, False), (100, 50, pi + ROT_Z_SLACK, 0, 0, False),
+        (100, 50, -pi - ROT_Z_SLACK, 0, 0, False),
+        (100, 50, pi + ROT_Z_SLACK + 1, 0, 0, True), (100, 50, -pi - ROT_Z_SLACK - 1, 0, 0, True),
         (0, 0, 0, 0, 1, True), (0, 1, 0, 0, 1, False), (-1, 0, 0, 0, 1, False),
         (100, 99, 0, 1, 1, False), (100, 100, 0, 1, 1, True), (100, -100, 0, 1, 1, True),
         (0, 0, 0, 1, 1, True), (-100, 10, 0, 1, 1, True),

@@ -27,8 +27,14 @@ from amaranth.lib.wiring import In, Out
 from ikcordic.emit import (EmitError, XC3S2000, format_report, fusesoc_core, parse_ports,
                            spartan3_report, ucf_template, verilog_to_vhdl)
 
-pytestmark = pytest.mark.skipif(not (shutil.which("iverilog") and shutil.which("ghdl")),
-                                reason="needs Debian's iverilog and ghdl (make simulators)")
+@pytest.fixture(autouse=True)
+def _simulators():
+    """Debian's iverilog and ghdl are test dependencies (make test installs them): missing,
+    these tests fail rather than skip."""
+    missing = [t for t in ("iverilog", "ghdl") if not shutil.which(t)]
+    if missing:
+        pytest.fail(f"needs Debian's {' and '.join(missing)}: run make simulators (make test "
+                    f"installs them)")
 
 TOP = "standin"
 CYCLES = 400

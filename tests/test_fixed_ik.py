@@ -2,10 +2,12 @@
 
 import numpy as np
 
+from ikcordic.contract import default_config
 from ikcordic.fixed import CoreConfig, Fixed
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
-from ikcordic.model.float_ik import Status, ik, status_names
+from ikcordic.follow import follow_seeded
+from ikcordic.model.float_ik import Status, ik, status_names, wrap_angle
 from ikcordic.model.graph_ik import FixedSolver, joint_codes
 from kinhelp import ROBOT, random_regular_joints
 
@@ -32,16 +34,29 @@ def test_fixed_ik_reaches_random_poses_within_2mm():
     assert np.percentile(d[:, :3].max(1), 99.9) < 0.02
 
 
-def test_fixed_ik_on_the_paper_circle_beats_1mm():
+def test_fixed_ik_on_the_paper_circle_all_joints_and_orientation():
+    """The paper's circle followed point to point by the bit-exact IK and by the float golden
+    model: the tool point, every rotation entry and all six joints, in Q3.12 LSB, with bounds
+    about 25 % above the measured values (pos 1.61 / 0.96, rotation 12.2 / 1.80, joints max
+    1.6 14.5 29.2 20.4 15.1 16.0, mean 0.39 1.93 3.77 2.06 1.63 1.93; the circle starts with
+    the elbow near stretched, |cos theta3| = 0.064)."""
     p, R, q0 = circle_poses(ROBOT)
-    here, qs = q0[None], []
-    for i in range(len(p)):
-        r = SOLVER.solve(p[i:i + 1], R[i:i + 1], here)
-        assert r.status[0] == Status.OK, i
-        qs.append(r.q[0])
-        here = r.q
-    e = ee_error_mm(np.array(qs), p)
-    assert e.max() < 1.0, e.max()       # the issue's target; the paper reports < 3 mm
+    q, st = follow_seeded(ROBOT, lambda p, R, c: _codes(SOLVER.solve(p, R, c)), p, R, q0[None])
+    qg, stg = follow_seeded(ROBOT, lambda p, R, c: _codes(ik(ROBOT, p, R, c)), p, R, q0[None])
+    assert (st == Status.OK).all() and (stg == Status.OK).all()
+    lsb = CoreConfig().fmt.lsb
+    p2, R2 = fk(ROBOT, q)
+    e_p, e_r = np.abs(p2 - p).max(1) / lsb, np.abs(R2 - R).max((1, 2)) / lsb
+    assert e_p.max() < 2.0 and e_p.mean() < 1.2, (e_p.max(), e_p.mean())
+    assert e_r.max() < 15.0 and e_r.mean() < 2.25, (e_r.max(), e_r.mean())
+    e_q = np.abs(wrap_angle(q - qg)) / lsb
+    assert (e_q.max(0) < [2.0, 18, 36, 25, 19, 20]).all(), e_q.max(0)
+    assert (e_q.mean(0) < [0.5, 2.4, 4.7, 2.6, 2.05, 2.4]).all(), e_q.mean(0)
+    assert ee_error_mm(q, p).max() < 1.0       # the first target; the paper reports < 3 mm
+
+
+def _codes(res):
+    return res.q, res.status
 
 
 def test_fixed_statuses():
@@ -57,21 +72,22 @@ def test_fixed_statuses():
     cur[0, 3] = 1.0
     res = SOLVER.solve(p, R, cur)
     assert status_names(res.status) == ["wrist_singular", "unreachable", "invalid", "invalid"]
-    assert res.q[0, 3] == joint_codes(1.0, CoreConfig().fmt) / 4096
+    assert res.q[0, 3] == joint_codes(1.0, CoreConfig().fmt) * CoreConfig().fmt.lsb
     assert np.isnan(res.q[1:]).all()
 
 
 def test_joint_codes_wrap_only_outside_the_cordic_domain():
     fmt = Fixed(16, 12)
     P = int(fmt.to_code(np.pi))
-    c = joint_codes(np.array([0.0, np.pi, -np.pi, P / 4096, -P / 4096, 3.5, -3.5, 10.0]), fmt)
+    c = joint_codes(np.array([0.0, np.pi, -np.pi, P * fmt.lsb, -P * fmt.lsb, 3.5, -3.5, 10.0]),
+                    fmt)
     assert c[:5].tolist() == [0, P, -P, P, -P]                 # in [-pi, pi]: unchanged
     assert ((c[5:] > -P) & (c[5:] <= P)).all()
     assert c[5] == int(fmt.to_code(3.5)) - 2 * P
 
 
 def test_18_bit_configuration_is_more_precise():
-    cfg = CoreConfig(Fixed(18, 14), 20, 5)
+    cfg = default_config(18)
     solver = FixedSolver(ROBOT, cfg)
     rng = np.random.default_rng(9)
     q = random_regular_joints(rng, 2000)

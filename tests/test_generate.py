@@ -17,8 +17,19 @@ from ikcordic.fixed import CoreConfig, Fixed
 REPO = Path(__file__).resolve().parents[1]
 GEN = REPO / "gen"
 
-needs_ghdl = pytest.mark.skipif(not shutil.which("ghdl"),
-                                reason="verilog_to_vhdl checks with Debian's ghdl")
+def _require_ghdl():
+    if not shutil.which("ghdl"):
+        pytest.fail("verilog_to_vhdl checks with Debian's ghdl: run make simulators (make test "
+                    "installs it)")
+
+
+#: ghdl is a test dependency (make test installs it): missing, the test fails, never skips.
+needs_ghdl = pytest.mark.usefixtures("ghdl")
+
+
+@pytest.fixture
+def ghdl():
+    _require_ghdl()
 
 FAST_FILES = ["MANIFEST", "ikcordic.core", "ikcordic.ucf", "ikcordic_regs.h", "ranges.json",
               "regmap.json",
@@ -132,10 +143,12 @@ def test_another_robot_and_width_elsewhere_leave_gen_alone(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("argv, hint", [
-    (["--frac", "16"], "--frac 14 or less"),
-    (["--frac", "15"], "--frac 14 or less"),
-    (["--iterations", "8"], "--iterations 13 or more"),
-    (["--width", "18", "--frac", "14", "--iterations", "12"], "--iterations 15 or more"),
+    (["--frac", "16"], "use --frac 13 or less"),
+    (["--frac", "14"], "use --frac 13 or less"),
+    (["--iterations", "8"], "--iterations 8 is outside 17..19"),
+    (["--width", "18", "--frac", "14", "--iterations", "12"], "outside 19..21"),
+    (["--width", "40"], "--width 40 is outside 11..28"),
+    (["--guard-bits", "4"], "use --guard-bits 5"),
 ])
 def test_impossible_parameters_are_refused_and_nothing_is_written(tmp_path, capsys, argv, hint):
     out = tmp_path / "gen"
@@ -146,7 +159,7 @@ def test_impossible_parameters_are_refused_and_nothing_is_written(tmp_path, caps
 
 
 def test_generate_api_refuses_too_few_iterations(tmp_path):
-    with pytest.raises(ValueError, match="use --iterations 15 or more"):
+    with pytest.raises(ValueError, match="use --iterations 20"):
         gen.generate(tmp_path / "gen", CoreConfig(fmt=Fixed(18, 14), iterations=14))
     assert list(tmp_path.iterdir()) == []
 

@@ -1721,8 +1721,8 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   assign \$396  = $signed(in_y) < $signed(1'h0);
   assign \$397  = - $signed(in_y);
   assign \$398  = \$396  ? \$397  : { in_y[15], in_y };
-  assign \$399  = $signed(in_z) > $signed(15'h3244);
-  assign \$400  = $signed(in_z) < $signed(15'h4dbc);
+  assign \$399  = $signed(in_z) > $signed(15'h3246);
+  assign \$400  = $signed(in_z) < $signed(15'h4dba);
   assign \$401  = \$399  | \$400 ;
   assign \$402  = ! in_x;
   assign \$403  = ! in_y;

@@ -1240,7 +1240,7 @@ begin
   t199 <= "1" when signed(s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
   t200 <= "1" when signed(s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
   t201 <= "1" when signed(s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t202 <= "1" when signed(in_z) > signed(unsigned'("0011001001000100")) else "0";
+  t202 <= "1" when signed(in_z) > signed(unsigned'("0011001001000110")) else "0";
   t203 <= "1" when signed(in_z) > signed(unsigned'("0001000111100100")) else "0";
   t204 <= "1" when signed(unsigned'(in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else "0";
@@ -1295,7 +1295,7 @@ begin
   t253 <= "1" when msr_b < unsigned'("00000000000000100") else "0";
   t254 <= "1" when msr_b < unsigned'("00000000000000010") else "0";
   t255 <= "1" when signed(in_y) < signed(unsigned'("0000000000000000")) else "0";
-  t256 <= "1" when signed(in_z) < signed(unsigned'("1100110110111100")) else "0";
+  t256 <= "1" when signed(in_z) < signed(unsigned'("1100110110111010")) else "0";
   t257 <= "1" when signed(in_z) < signed(unsigned'("1110111000011100")) else "0";
   t258 <= "1" when signed(unsigned'(in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else "0";

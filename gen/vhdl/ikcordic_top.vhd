@@ -3135,7 +3135,7 @@ begin
   t488 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
   t489 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
   t490 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t491 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000100")) else "0";
+  t491 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000110")) else "0";
   t492 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
   t493 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else "0";
@@ -3192,7 +3192,7 @@ begin
   t542 <= "1" when cordic_msr_b < unsigned'("00000000000000100") else "0";
   t543 <= "1" when cordic_msr_b < unsigned'("00000000000000010") else "0";
   t544 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
-  t545 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111100")) else "0";
+  t545 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111010")) else "0";
   t546 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
   t547 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else "0";

@@ -7,17 +7,21 @@ Exit status: 0 on success (unreachable or singular rows are not errors: they get
 from __future__ import annotations
 
 import argparse
+import math
+import os
 import sys
 from collections import Counter
+from pathlib import Path
 
 import numpy as np
 
 from . import __version__
+from .contract import add_config_arguments, config_from_args
 from .fit import FitError
 from .follow import follow_seeded
 from .ranges import RangeError
 from .csvio import CsvError, Table, format_number, read_table, write_table
-from .model.circle import circle_poses
+from .model.circle import MAX_POINTS, circle_poses, max_radius
 from .model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
 from .model.float_ik import ik as float_ik, status_names
 from .robot import Robot, RobotError
@@ -51,11 +55,26 @@ def _float_solver(robot, args):
 
 
 def _core_config(args):
-    from .generate import make_config
     try:
-        return make_config(args.width, args.frac, args.iterations, args.guard_bits)
+        return config_from_args(args)
     except ValueError as e:
         raise UsageError(str(e)) from None
+
+
+def _check_output(path, option: str = "-o") -> None:
+    """Refuse an output path that cannot be written, before any work is done."""
+    if path in (None, "-"):
+        return
+    target = Path(path)
+    parent = target.parent if str(target.parent) else Path(".")
+    if target.is_dir():
+        raise UsageError(f"{option} {path}: is a directory; give the name of a file in it")
+    if not parent.is_dir():
+        what = "is not a directory" if parent.exists() else "does not exist"
+        raise UsageError(f"{option} {path}: the directory {str(parent)!r} {what}; create it "
+                         f"first or write elsewhere ('-' for stdout)")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise UsageError(f"{option} {path}: the directory {str(parent)!r} is not writable")
 
 
 def _fixed_solver(robot, args):
@@ -70,9 +89,16 @@ def _fixed_solver(robot, args):
 
 
 def _rtl_solver(robot, args):
+    from .model.graph_ik import fixed_graph
+    from .rtl import run as rtl_run
     from .rtl.solver import RtlSolver
 
-    return RtlSolver(robot, _core_config(args), sim=args.sim, wait_states=args.wait_states,
+    cfg = _core_config(args)
+    # Refuse what the bit-exact model refuses (the robot does not fit the format) and a
+    # missing simulator before any HDL is generated or simulated.
+    fixed_graph(robot, cfg)
+    rtl_run._check_simulator(args.sim)
+    return RtlSolver(robot, cfg, sim=args.sim, wait_states=args.wait_states,
                      progress=not args.quiet)
 
 
@@ -98,6 +124,7 @@ def _rows_with(table: Table, header, idx, values: list[list[str]]) -> list[list[
 
 def cmd_fk(args) -> int:
     robot = Robot.load(args.robot)
+    _check_output(args.output)
     table = read_table(args.input, required=JOINT_COLUMNS)
     q, _ = table.numbers(JOINT_COLUMNS, finite=True)
     p, R = fk(robot, q)
@@ -110,6 +137,8 @@ def cmd_fk(args) -> int:
 
 def cmd_ik(args) -> int:
     robot = Robot.load(args.robot)
+    _check_output(args.output)
+    _core_config(args)   # an impossible configuration is refused whatever the model
     solver = MODELS[args.model](robot, args)
     table = read_table(args.input, required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
     pose, _ = table.numbers(POSE_COLUMNS)
@@ -131,8 +160,28 @@ def cmd_ik(args) -> int:
     return 0
 
 
+def _check_circle_args(robot, points: int, radius: float) -> None:
+    if not 1 <= points <= MAX_POINTS:
+        raise UsageError(f"--points {points} is outside 1..{MAX_POINTS}: use a number of "
+                         f"points in that range (default: 400, as the paper)")
+    if not math.isfinite(radius) or radius <= 0:
+        raise UsageError(f"--radius {radius!r} is not a positive finite number of metres: "
+                         f"use a radius above 0 (default: 0.4, as the paper)")
+    try:
+        rmax = max_radius(robot)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    if radius > rmax:
+        raise UsageError(f"--radius {radius!r} takes the circle out of the reach of robot "
+                         f"{robot.name!r} (the wrist centre would pass l2 + l3 = "
+                         f"{robot.reach:g} m from the shoulder): use --radius "
+                         f"{max_radius(robot, digits=3):g} or less")
+
+
 def cmd_circle(args) -> int:
     robot = Robot.load(args.robot)
+    _check_output(args.output)
+    _check_circle_args(robot, args.points, args.radius)
     try:
         p, R, q0 = circle_poses(robot, points=args.points, radius=args.radius)
     except ValueError as e:
@@ -153,6 +202,10 @@ def _add_common(sp, *, robot=True, output=True):
     if output:
         sp.add_argument("-o", "--output", default=None,
                         help="output CSV file ('-' or omitted: stdout)")
+
+
+def _paper_max_radius() -> float:
+    return max_radius(Robot.load("paper"), digits=3)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -178,20 +231,18 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--wait-states", type=int, default=3, choices=range(8), metavar="0..7",
                     help="host-bus wait states for --model rtl (default: 3, as the paper)")
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress or summary")
-    from .fixed import CoreConfig
-    d = CoreConfig()
-    for opt, val in (("--width", d.width), ("--frac", d.frac), ("--iterations", d.iterations),
-                     ("--guard-bits", d.guard_bits)):
-        sp.add_argument(opt, type=int, default=val,
-                        help=f"core configuration for --model fixed/rtl (default: {val})")
+    add_config_arguments(sp, "for --model fixed/rtl")
     sp.add_argument("input", metavar="POSES.csv",
                     help="CSV with px..az (and optional current joints q1..q6); '-': stdin")
     sp.set_defaults(func=cmd_ik)
 
     sp = sub.add_parser("circle", help="the paper's circle experiment as a poses CSV")
     _add_common(sp)
-    sp.add_argument("--points", type=int, default=400)
-    sp.add_argument("--radius", type=float, default=0.4, help="metres (default 0.4)")
+    sp.add_argument("--points", type=int, default=400, metavar="N",
+                    help=f"points on the circle, 1..{MAX_POINTS} (default: 400)")
+    sp.add_argument("--radius", type=float, default=0.4, metavar="M",
+                    help="metres, above 0 and small enough that the robot reaches the whole "
+                         f"circle (paper robot: up to {_paper_max_radius():g}; default: 0.4)")
     sp.set_defaults(func=cmd_circle)
 
     from . import generate

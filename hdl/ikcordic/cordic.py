@@ -3,7 +3,7 @@
 One pipeline computes all four functions, chosen per sample by ``mode`` (0 circular, 1
 hyperbolic) and ``ori`` (0 rotation: drive Z to 0, 1 vectoring: drive Y to 0)::
 
-    circ rot  (x cos z - y sin z,  y cos z + x sin z,  0)        |z| <= pi
+    circ rot  (x cos z - y sin z,  y cos z + x sin z,  0)        |z| <= pi + 2 LSB
     circ vec  (sqrt(x^2 + y^2),    0,                  z + atan2(y, x))
     hyp  vec  (sqrt(x^2 - y^2),    0,                  z + atanh(y / x))   |y| < x
     hyp  rot  (x cosh z + y sinh z, y cosh z + x sinh z, 0)      |z| <= theta_hyp (1.118)
@@ -58,7 +58,7 @@ CLASS_NAMES = ("circular rotation", "circular vectoring", "hyperbolic rotation",
                "hyperbolic vectoring")
 
 MULT_WIDTH = 18       # Spartan-3 MULT18X18: both multiplier operands are 18-bit signed
-_PROD_WIDTH = 2 * MULT_WIDTH
+ROT_Z_SLACK = 2       # LSB beyond pi that circular rotation accepts (see CordicPlan.rot_zmax)
 
 
 # --------------------------------------------------------------------------------------
@@ -80,6 +80,18 @@ def hyperbolic_indices(cfg: CoreConfig) -> list[int]:
     return sorted(list(range(1, last + 1)) + _repeats(last))
 
 
+# The z path's fraction bits. A rotation by a z that is off by dz moves a vector of length r
+# by r * dz, so the angle must be finer than the output LSB by the largest r the format
+# holds (2^int_bits): with Q3.12's 3 integer bits, frac + guard bits do that; every further
+# integer bit needs one more angle bit. (Without it, Q17.12 rotations were ~1000 LSB off.)
+_ANGLE_INT_BITS = 3
+
+
+def z_frac(cfg: CoreConfig) -> int:
+    """Fraction bits of the internal angle (z) format."""
+    return cfg.frac + cfg.guard_bits + max(0, cfg.fmt.int_bits - _ANGLE_INT_BITS)
+
+
 def _angle_code(theta: float, frac: int) -> int:
     """Angle -> code in the internal z format, with the project's rounding (half up)."""
     return int(math.floor(theta * (1 << frac) + 0.5))
@@ -87,19 +99,19 @@ def _angle_code(theta: float, frac: int) -> int:
 
 def arctan_table(cfg: CoreConfig) -> list[int]:
     """ArcTan-Table: atan(2^-i) for i = 0 .. iterations-1, in internal z LSBs."""
-    fz = cfg.frac + cfg.guard_bits
+    fz = z_frac(cfg)
     return [_angle_code(math.atan(2.0 ** -i), fz) for i in range(cfg.iterations)]
 
 
 def arctanh_table(cfg: CoreConfig) -> list[int]:
     """ArcTanh-Table: atanh(2^-i) for every hyperbolic index, in internal z LSBs."""
-    fz = cfg.frac + cfg.guard_bits
+    fz = z_frac(cfg)
     return [_angle_code(math.atanh(2.0 ** -i), fz) for i in hyperbolic_indices(cfg)]
 
 
 def ln2_table(cfg: CoreConfig) -> list[int]:
     """j * ln 2 for the hyperbolic-vectoring argument scaling, j = 0 .. width/2 + 1."""
-    fz = cfg.frac + cfg.guard_bits
+    fz = z_frac(cfg)
     return [_angle_code(j * math.log(2), fz) for j in range(cfg.width // 2 + 2)]
 
 
@@ -154,10 +166,12 @@ class CordicPlan:
                         math.ceil(math.log2(k_hyp * math.exp(self.theta_hyp))), 2)
         self.xy_width = W + self.grow + G
         self.xy_frac = F + G
+        self.z_frac = z_frac(cfg)
+        self.z_shift = self.z_frac - F        # input/output z code <-> internal z
         # z: |z0| < FS plus the accumulated angle (pi/2 + theta_circ, or j*ln2 + theta_hyp).
         zmax = FS / (1 << F) + max(math.pi / 2 + self.theta_circ,
                                    self.j_max * math.log(2) + self.theta_hyp)
-        self.z_width = 2 + math.ceil(math.log2(zmax)) + F + G
+        self.z_width = 2 + math.ceil(math.log2(zmax)) + self.z_frac
         # Normalisation exponent: circular vectoring shifts by up to W-2, hyperbolic
         # vectoring by j (<= j_max) for the ratio plus up to W-1 for the size.
         self.e_max = self.j_max + W - 1
@@ -165,22 +179,32 @@ class CordicPlan:
 
         # Domain limits (input codes).
         self.pi_code = int(self.fmt.to_code(math.pi))
+        # Circular rotation accepts |z| up to pi plus ROT_Z_SLACK LSB: a vectoring result
+        # (atan2, within 1 LSB) is then always a valid rotation angle, e.g. theta1 = pi + 1 LSB
+        # fed back as the current joint. The quadrant pre-rotation covers far more.
+        self.rot_zmax = self.pi_code + ROT_Z_SLACK
         self.hyp_rot_zmax = int(math.floor(self.theta_hyp * (1 << F)))
-        self.half_pi = _angle_code(math.pi / 2, F + G)
+        self.half_pi = _angle_code(math.pi / 2, self.z_frac)
 
         # Post-Normalize: op = sat18(round_shift(x_n, op_shift)), then
         # out = round_shift(op * const, out_shift + e). op_shift is the smallest shift whose
         # 18-bit window covers the class's bound, so a saturated operand always means a
         # saturated output (reported as err).
         self.op_shift, self.const, self.out_shift = [], [], []
-        op_max = (1 << (MULT_WIDTH - 1)) - 1
+        # The multiplier operands carry two bits more than the output word (never fewer than
+        # one MULT18X18 takes): the operand's rounding and the constant's then stay a fixed
+        # fraction of an output LSB at every width. An 18-bit window at any width was the
+        # wide-word bug: at width 24 it left the result ~100 LSB off.
+        self.mult_width = max(MULT_WIDTH, W + 2)
+        MW = self.mult_width
+        op_max = (1 << (MW - 1)) - 1
         for g, b in zip(self.gain, bound):
             need = g * (b + 2) * 2.0 ** G                       # internal LSBs
             s = 0
             while need / 2.0 ** s > op_max:
                 s += 1
             c = 1.0 / g
-            q = MULT_WIDTH - 2 - math.floor(math.log2(c))        # c * 2^q in [2^16, 2^17)
+            q = MW - 2 - math.floor(math.log2(c))        # c * 2^q in [2^(MW-2), 2^(MW-1))
             code = int(math.floor(c * 2.0 ** q + 0.5))
             if code > op_max:
                 q -= 1
@@ -211,7 +235,7 @@ class CordicPlan:
         depths.append(data("scl") + ctl("scl"))
         for k in range(len(self.stages)):
             depths.append(data(self.stage_prefix(k)) + ctl(self.stage_prefix(k)))
-        depths.append([("mul_x", _PROD_WIDTH, True), ("mul_y", _PROD_WIDTH, True),
+        depths.append([("mul_x", 2 * self.mult_width, True), ("mul_y", 2 * self.mult_width, True),
                        ("mul_z", self.z_width, True),
                        ("mul_t", (max(self.out_shift) + self.e_max).bit_length(), False)]
                       + ctl("mul", mode=False))    # the output rank needs no mode
@@ -379,8 +403,8 @@ class Cordic(wiring.Component):
         m.d.comb += ay.eq(Mux(y < 0, -y, y))
         dom_err = Signal(name="pre_dom_err")
         with m.Switch(Cat(vec, hyp)):
-            with m.Case(0b00):   # circular rotation: |z| <= pi
-                m.d.comb += dom_err.eq((z > p.pi_code) | (z < -p.pi_code))
+            with m.Case(0b00):   # circular rotation: |z| <= pi (+ 2 LSB)
+                m.d.comb += dom_err.eq((z > p.rot_zmax) | (z < -p.rot_zmax))
             with m.Case(0b01):   # circular vectoring: not (0, 0)
                 m.d.comb += dom_err.eq((x == 0) & (y == 0))
             with m.Case(0b10):   # hyperbolic rotation: |z| <= theta_hyp
@@ -391,7 +415,7 @@ class Cordic(wiring.Component):
         py = Signal(signed(p.xy_width + 1), name="pre_yr")
         pz = Signal(signed(p.z_width + 1), name="pre_zr")
         hp = p.half_pi
-        zi = z << G
+        zi = z << p.z_shift
         with m.Switch(Cat(vec, hyp)):
             with m.Case(0b00):
                 # rotation: turn by -+pi/2 first so the CORDIC angle is within +-pi/2
@@ -516,15 +540,16 @@ class Cordic(wiring.Component):
         x, y, z = r[f"{prev}_x"], r[f"{prev}_y"], r[f"{prev}_z"]
         vec = r[f"{prev}_ori"]
         cls = Cat(vec, r[f"{prev}_mode"])
-        opx = Signal(signed(MULT_WIDTH), name="norm_opx")
-        opy = Signal(signed(MULT_WIDTH), name="norm_opy")
-        coef = Signal(signed(MULT_WIDTH), name="norm_coef")
+        MW = p.mult_width
+        opx = Signal(signed(MW), name="norm_opx")
+        opy = Signal(signed(MW), name="norm_opy")
+        coef = Signal(signed(MW), name="norm_coef")
         ovx, ovy = Signal(name="norm_ovx"), Signal(name="norm_ovy")
         with m.Switch(cls):
             for k in range(4):
                 with m.Case(k):
-                    vx, fx = _hw_saturate(_hw_round_shift(x, p.op_shift[k]), MULT_WIDTH)
-                    vy, fy = _hw_saturate(_hw_round_shift(y, p.op_shift[k]), MULT_WIDTH)
+                    vx, fx = _hw_saturate(_hw_round_shift(x, p.op_shift[k]), MW)
+                    vy, fy = _hw_saturate(_hw_round_shift(y, p.op_shift[k]), MW)
                     m.d.comb += [opx.eq(vx), ovx.eq(fx), opy.eq(Mux(vec, 0, vy)),
                                  ovy.eq(fy & ~vec), coef.eq(p.const[k])]
         # The output rank's shift, less one, computed here beside the multiplier (in the
@@ -546,7 +571,7 @@ class Cordic(wiring.Component):
         # round_shift(v, t) = ((v >> (t - 1)) + 1) >> 1 for t >= 1: one rounding only
         xv, fx = _hw_saturate(((r["mul_x"] >> t1) + 1) >> 1, W)
         yv, fy = _hw_saturate(((r["mul_y"] >> t1) + 1) >> 1, W)
-        zv, fz = _hw_saturate(_hw_round_shift(r["mul_z"], G), W)
+        zv, fz = _hw_saturate(_hw_round_shift(r["mul_z"], p.z_shift), W)
         xo, yo, zo = (Signal(signed(W), name=f"norm_{c}o") for c in "xyz")
         sat = Signal(name="norm_sat")
         m.d.comb += [xo.eq(xv), yo.eq(Mux(vec, 0, yv)), zo.eq(Mux(vec, zv, 0)),
@@ -606,10 +631,10 @@ class Cordic(wiring.Component):
         # Pipe-Control "pre": domain check and quadrant pre-rotation
         cr, cv, hr, hv = ~hyp & ~vec, ~hyp & vec, hyp & ~vec, hyp & vec
         err = np.select([cr, cv, hr, hv],
-                        [np.abs(z) > p.pi_code, (x == 0) & (y == 0),
+                        [np.abs(z) > p.rot_zmax, (x == 0) & (y == 0),
                          np.abs(z) > p.hyp_rot_zmax, (x <= 0) | (np.abs(y) >= x)],
                         False).astype(bool)
-        hp, zi = p.half_pi, z << G
+        hp, zi = p.half_pi, z << p.z_shift
         up, dn = cr & (zi > hp), cr & (zi < -hp)
         lu, ld = cv & (x < 0) & (y >= 0), cv & (x < 0) & (y < 0)
         px = np.select([up, dn, cr | hr, lu, ld, hv], [-(y << G), y << G, x << G, y, -y, x + y], x)
@@ -660,7 +685,7 @@ class Cordic(wiring.Component):
 
         # Post-Normalize "mul"
         cls = vec.astype(np.int64) + 2 * hyp.astype(np.int64)
-        op_fmt = Fixed(MULT_WIDTH, 0)
+        op_fmt = Fixed(p.mult_width, 0)
         sh = np.asarray(p.op_shift)[cls]
         coef = np.asarray(p.const, dtype=np.int64)[cls]
         opx, ovx = saturate(_shift_by(X, sh), op_fmt)
@@ -674,7 +699,7 @@ class Cordic(wiring.Component):
         t = MT + 1
         xo, fx = saturate(_shift_by(MX, t), cfg.fmt)
         yo, fy = saturate(_shift_by(MY, t), cfg.fmt)
-        zo, fz = saturate(round_shift(MZ, G), cfg.fmt)
+        zo, fz = saturate(round_shift(MZ, p.z_shift), cfg.fmt)
         yo, zo = np.where(vec, 0, yo), np.where(vec, zo, 0)
         err = err | fx | (fy & ~vec) | (fz & vec)
         st.update(x_out=xo, y_out=yo, z_out=zo, rdy=ones, err=err.astype(np.int64))

@@ -127,6 +127,15 @@ def format_number(x: float) -> str:
     return repr(x) if math.isfinite(x) else ("inf" if x > 0 else "-inf")
 
 
+def _file_mode(target: Path) -> int:
+    try:
+        return target.stat().st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0o022)
+        os.umask(umask)
+        return 0o666 & ~umask
+
+
 def write_table(path: str | None, header: list[str], rows: list[list[str]]) -> None:
     """Write the table to ``path`` atomically, or to stdout for ``None``/``-``."""
     buf = io.StringIO(newline="")
@@ -139,9 +148,15 @@ def write_table(path: str | None, header: list[str], rows: list[list[str]]) -> N
         sys.stdout.flush()
         return
     target = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
-                               dir=target.parent if str(target.parent) else ".")
     try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp",
+                                   dir=target.parent if str(target.parent) else ".")
+    except OSError as e:   # name the file asked for, not the temporary one
+        raise OSError(e.errno, e.strerror, str(target)) from None
+    try:
+        # mkstemp makes the file 0600; give it the mode a plain open() would have given it
+        # (the existing file's, or 0666 less the umask).
+        os.chmod(fd, _file_mode(target))
         with os.fdopen(fd, "w", newline="", encoding="utf-8") as f:
             f.write(text)
         os.replace(tmp, target)

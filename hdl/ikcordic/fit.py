@@ -16,7 +16,7 @@ fixed-point chain (measured: H1 exceeds its exact bound by up to ~4 LSB). Values
 only occur for unreachable poses, which the data flow reports as such
 (its position nodes treat saturation as "out of reach"). A robot is accepted when every bound
 fits the format; otherwise the message names the value and the integer bits it needs.
-The exhaustive interval analysis over every node is a later step (issue 6).
+The exhaustive interval analysis over every node is ``ikcordic.ranges``.
 """
 
 from __future__ import annotations
@@ -73,8 +73,15 @@ def check_fits(robot: Robot, fmt: Fixed) -> None:
                             f"{fmt.name}'s range "
                             f"+-{fmt.max_value:.4g} (needs {bits} integer bits)")
     if problems:
+        from .contract import SPACE
         frac = fmt.width - 1 - need
-        hint = (f"use --frac {frac} (Q{need}.{frac}) or a wider --width" if frac >= 1
-                else "use a wider --width")
+        width = need + 1 + max(fmt.frac, SPACE.min_frac)
+        if frac >= SPACE.min_frac:
+            hint = f"use --frac {frac} (Q{need}.{frac}) or a wider --width, or shorter links"
+        elif width <= SPACE.max_width:
+            hint = f"use --width {width} (Q{need}.{width - 1 - need}), or shorter links"
+        else:
+            hint = (f"no accepted format holds it ({need} integer bits and {SPACE.min_frac} "
+                    f"fraction bits exceed {SPACE.max_width} bits): use shorter links")
         raise FitError(f"robot {robot.name!r} does not fit {fmt.name}: " + "; ".join(problems)
-                       + f"; {hint}, or shorter links")
+                       + f"; {hint}")

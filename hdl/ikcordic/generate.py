@@ -45,12 +45,13 @@ import amaranth
 from amaranth.back import verilog
 
 from . import __version__
-from .fixed import CoreConfig, Fixed
+from .contract import accepted, add_config_arguments, config_from_args
+from .fixed import CoreConfig
 from .ranges import ranges_json
 from .robot import Robot
 
 __all__ = ["CORES", "TOP", "generate", "verilog_text", "vhdl_text", "synth_texts",
-           "summary_text", "handoff_texts", "make_config", "add_arguments", "run"]
+           "summary_text", "handoff_texts", "add_arguments", "run"]
 
 # Core name (= Verilog module name = file stem) -> (module, class). Imported lazily, so that
 # one core's import error names that core.
@@ -63,43 +64,14 @@ ROBOT_CORES = {"ikcordic_top"}
 TOP = "ikcordic_top"   # what the handoff (FuseSoC core, UCF) describes
 
 # The UCF's clock constraint: the paper's 48 MHz (20.8 ns), which the bench's calculation
-# period assumes. Yosys puts up to 17 LUT/MUXF levels between registers (gen/synth/summary.txt):
-# 7 LUT + 10 MUXF5-8 in the CORDIC's deepest rank, 4 LUT + 12 MUXF in the top's host-address
-# decode; the MUXFs are the slices' dedicated wide-mux stages, much faster than a LUT plus its
-# routing, so 48 MHz looks reachable on a -4 part. Not a timing result: ISE's timing report
-# decides.
+# period assumes. Not a timing result (gen/synth has Yosys's logic depth; ISE's timing report
+# decides).
 UCF_CLOCK_MHZ = 48.0
 
 
 def core_class(core: str):
     module, cls = CORES[core]
     return getattr(importlib.import_module(module), cls)
-
-
-def make_config(width: int = 16, frac: int = 12, iterations: int | None = None,
-                guard_bits: int | None = None) -> CoreConfig:
-    """A :class:`CoreConfig` from plain numbers, refusing impossible ones with a ValueError
-    that says what to change."""
-    default = CoreConfig()
-    iterations = default.iterations if iterations is None else iterations
-    guard_bits = default.guard_bits if guard_bits is None else guard_bits
-    if width < 4:
-        raise ValueError(f"--width {width} is too small: use --width 4 or more")
-    if frac >= width - 1:
-        raise ValueError(
-            f"--frac {frac} leaves no integer bit in a {width}-bit word (1 sign bit, at least "
-            f"1 integer bit): use --frac {width - 2} or less, or a --width above {frac + 1}")
-    if frac < 0:
-        raise ValueError(f"--frac must be >= 0, got {frac}")
-    # After n iterations the residual rotation angle is about 2^-(n-1) rad, so reaching one LSB
-    # (2^-frac) takes at least frac + 1 iterations.
-    if iterations < frac + 1:
-        raise ValueError(
-            f"--iterations {iterations} is too few for {frac} fraction bits: the result would be "
-            f"off by about 2^{frac + 1 - iterations} LSB; use --iterations {frac + 1} or more")
-    if guard_bits < 0:
-        raise ValueError(f"--guard-bits must be >= 0, got {guard_bits}")
-    return CoreConfig(fmt=Fixed(width, frac), iterations=iterations, guard_bits=guard_bits)
 
 
 def config_line(cfg: CoreConfig) -> str:
@@ -247,7 +219,7 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
     ValueError, having written nothing, if the parameters are impossible or a back-end tool
     fails (:class:`ikcordic.emit.EmitError`).
     """
-    cfg = make_config(cfg.width, cfg.frac, cfg.iterations, cfg.guard_bits)
+    cfg = accepted(cfg.width, cfg.frac, cfg.iterations, cfg.guard_bits)
     robot = robot or Robot.load("paper")
     out_dir = Path(out_dir)
     top = build_core("ikcordic_top", cfg, robot)
@@ -294,31 +266,47 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """Options of ``ikcordic generate``."""
-    d = CoreConfig()
     parser.add_argument("-o", "--out-dir", default="gen", metavar="DIR",
                         help="output directory (default: gen)")
     parser.add_argument("--robot", default="paper",
                         help="built-in robot name or a robot TOML file (default: paper)")
-    parser.add_argument("--width", type=int, default=d.width, metavar="W",
-                        help=f"word width in bits (default: {d.width})")
-    parser.add_argument("--frac", type=int, default=d.frac, metavar="F",
-                        help=f"fraction bits (default: {d.frac})")
-    parser.add_argument("--iterations", type=int, default=d.iterations, metavar="N",
-                        help=f"CORDIC iterations (default: {d.iterations})")
-    parser.add_argument("--guard-bits", type=int, default=d.guard_bits, metavar="G",
-                        help=f"CORDIC guard bits (default: {d.guard_bits})")
+    add_config_arguments(parser)
     parser.add_argument("--no-synth", dest="synth", action="store_false",
                         help="leave out the Spartan-3 figures (synth/, about a minute)")
     parser.add_argument("-j", "--jobs", type=int, default=2, metavar="N",
-                        help="Yosys runs at a time (default: 2)")
+                        help=f"Yosys runs at a time, 1..{2 * len(CORES)} (there are "
+                             f"{2 * len(CORES)} runs; default: 2)")
 
 
 def run(args: argparse.Namespace) -> int:
-    """Entry point of ``ikcordic generate``: 0 on success, 2 on refused parameters."""
+    """Entry point of ``ikcordic generate``: 0 on success, 2 on refused parameters.
+
+    Every parameter (jobs, configuration, robot, whether the robot fits the format, the
+    output directory) is checked before any HDL is built, so a refusal costs nothing."""
+    from .model.graph_ik import fixed_graph
+
+    max_jobs = 2 * len(CORES)   # one synthesis and one VHDL conversion per design
     try:
-        cfg = make_config(args.width, args.frac, args.iterations, args.guard_bits)
-        paths = generate(args.out_dir, cfg, Robot.load(args.robot), synth=args.synth,
-                         jobs=args.jobs)
+        if not 1 <= args.jobs <= max_jobs:
+            raise ValueError(f"--jobs {args.jobs} is outside 1..{max_jobs}: there are "
+                             f"{max_jobs} Yosys runs, so more gain nothing; use --jobs "
+                             f"{min(max(args.jobs, 1), max_jobs)}")
+        cfg = config_from_args(args)
+        robot = Robot.load(args.robot)
+        fixed_graph(robot, cfg)   # FitError / RangeError: the robot does not fit the format
+        out_dir = Path(args.out_dir)
+        if out_dir.exists() and not out_dir.is_dir():
+            raise ValueError(f"--out-dir {args.out_dir}: exists and is not a directory; "
+                             f"give a directory (it is created if missing)")
+        ancestor = out_dir.absolute().parent
+        while not ancestor.exists():
+            ancestor = ancestor.parent
+        if not ancestor.is_dir():
+            raise ValueError(f"--out-dir {args.out_dir}: {str(ancestor)!r} is not a directory, "
+                             f"so the output directory cannot be created there")
+        if not os.access(ancestor, os.W_OK | os.X_OK):
+            raise ValueError(f"--out-dir {args.out_dir}: {str(ancestor)!r} is not writable")
+        paths = generate(out_dir, cfg, robot, synth=args.synth, jobs=args.jobs)
     except ValueError as exc:
         print(f"ikcordic generate: error: {exc}", file=sys.stderr)
         return 2

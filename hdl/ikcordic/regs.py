@@ -65,7 +65,7 @@ MISUSE = [
     ("rotation that is not a rotation", f"Err, ERR_CODE 3, STATUS.INVALID (tolerance "
      f"{ORTHO_TOL_LSB} LSB per residual, decided at the end of the computation; a pose that "
      "makes a core raise err first ends with that error instead), no joints written"),
-    ("current joint outside (-pi, pi]", "Err with the code of the CORDIC node that saw it"),
+    ("current joint beyond pi (+ 2 LSB) in magnitude", "Err with the code of the CORDIC node that saw it"),
     ("host wait states, strobe held longer than needed",
      "any number works; a write takes effect once per access"),
 ]
