@@ -34,9 +34,16 @@ def bit(name):
     return 1 << STATUS_BITS[name][0]
 
 
-def poses(rng, n):
+def not_rotation_scale(lsb):
+    """A factor that makes a rotation a non-rotation in any format: n.n - 1 = 25 LSB (far
+    beyond the pose check's ORTHO_TOL_LSB; 1.003 at Q3.12, as the tests were written)."""
+    return 1.0 + 12.5 * lsb
+
+
+def poses(rng, n, lsb):
     """Reachable random poses (current joints near the truth), branch boundaries, both
-    singularities, unreachable poses and the start of the paper's circle."""
+    singularities, unreachable poses and the start of the paper's circle. ``lsb``: the
+    format's LSB (the non-rotations are off by a number of LSB)."""
     q = rng.uniform(-np.pi, np.pi, (n, 6))
     k = n // 8
     q[:k, 4] = rng.choice([0.0, np.pi], k)                       # wrist singular
@@ -47,12 +54,13 @@ def poses(rng, n):
     current = q + rng.uniform(-0.05, 0.05, q.shape)
     current[3 * k:4 * k] = rng.uniform(-np.pi, np.pi, (k, 6))   # far from any branch
     p[4 * k:5 * k] *= rng.uniform(1.6, 2.5, (k, 1))              # mostly out of reach
-    # Not rotations: one entry off by 2..40 LSB, scaled, a reflection (det -1).
+    # Not rotations: one entry off by 2..40 LSB, scaled by 1 + 12.5 LSB (n.n - 1 = 25 LSB,
+    # 1.003 at Q3.12), a reflection (det -1).
     j = 5 * k
     R[j:j + k // 2] += np.eye(3)[rng.integers(0, 3, k // 2)][:, :, None] * \
         np.eye(3)[rng.integers(0, 3, k // 2)][:, None, :] * \
-        (rng.choice([-1, 1], k // 2) * rng.uniform(2, 40, k // 2) / 4096)[:, None, None]
-    R[j + k // 2] *= 1.003
+        (rng.choice([-1, 1], k // 2) * rng.uniform(2, 40, k // 2) * lsb)[:, None, None]
+    R[j + k // 2] *= not_rotation_scale(lsb)
     R[j + k // 2 + 1, :, 2] *= -1
     pc, Rc, q0 = circle_poses(ROBOT, points=40)
     p = np.concatenate([pc[:4], p])
@@ -182,7 +190,7 @@ async def top_random_poses(dut):
     top = IKCoprocessor(ROBOT, cfg)
     rng = np.random.default_rng(harness.seed_from_env())
     n = harness.vectors_from_env(60)
-    p, R, cur = poses(rng, n)
+    p, R, cur = poses(rng, n, cfg.fmt.lsb)
     bus = await setup(dut, wait_states=int(rng.integers(0, 4)))
     sb = TopScoreboard(dut, top)
     for i in range(len(p)):
@@ -267,7 +275,8 @@ async def start_pin(bus):
 
 
 def pose_codes(top, p, R, cur):
-    codes, _ = fixed_inputs(p[None], R[None], cur[None], top.cfg.fmt)
+    codes, valid = fixed_inputs(p[None], R[None], cur[None], top.cfg.fmt)
+    assert valid[0], f"pose {p} not representable in {top.cfg.fmt.name} (codes would be 0)"
     return [int(codes[k][0]) for k in POSE_INPUTS], [int(codes[k][0]) for k in CURRENT_INPUTS]
 
 
@@ -325,11 +334,13 @@ async def top_misuse(dut):
         await run_pose(bus, top, sb, p[4], R[4], q0, f"after reset at {cut}")
 
     # 3. An error in mid-computation flushes the cores (sclr); a Start right at Err must see
-    #    no stale result (the CM would stop with ERR_CODE internal). The good inputs are
+    #    no stale result (the CM would stop with ERR_CODE internal). The good inputs (only the
+    #    registers that differ from the bad ones: the circle keeps its orientation) are
     #    written while busy, before the Err, with no wait states. A current joint outside
-    #    (-pi, pi] stops at c_cur1 (cycle 24) with CORDIC operations in flight (without the
-    #    flush this case fails: checked); an unreachable pose stops at C3_mag (cycle 44).
-    from ikcordic.regs import CURRENT_BASE
+    #    (-pi, pi] stops at c_cur1 (cycle 24 at Q3.12) with CORDIC operations in flight
+    #    (without the flush this case fails: checked); an unreachable pose stops at C3_mag
+    #    (cycle 44 at Q3.12, earlier in narrower formats: fewer CORDIC iterations).
+    from ikcordic.regs import CURRENT_BASE, POSE_BASE
     bus.wait_states = 0
     cases = (("current joint out of range", p[5], p[5], 3.5),
              ("unreachable", p[5] * 2.0, p[6], None))
@@ -341,10 +352,10 @@ async def top_misuse(dut):
         await write_inputs(bus, pose, current)
         await bus.write(0x04, 1)
         good_pose, good_cur = pose_codes(top, good_p, good_R, q0)
-        if bad_q1 is not None:
-            await bus.write(CURRENT_BASE, good_cur[0])
-        else:
-            await write_inputs(bus, good_pose, good_cur)
+        for base, new, old in ((POSE_BASE, good_pose, pose), (CURRENT_BASE, good_cur, current)):
+            for i, (a, b) in enumerate(zip(new, old)):
+                if a != b:
+                    await bus.write(base + i, a)
         assert (await bus.read(0x05)) & bit("BUSY"), f"{label}: Err came before the writes"
         assert await wait_end(dut) is not None
         assert int(dut.err.value) == 1
@@ -367,9 +378,9 @@ async def top_misuse(dut):
     assert [await bus.read(0x30 + i) for i in range(6)] == got["joints"]
     assert await bus.read(0x07) == got["cycles"]
 
-    # 5. A rotation that is not a rotation (scaled by 1.003: n.n - 1 is 25 LSB): Err,
+    # 5. A rotation that is not a rotation (scaled by 1 + 12.5 LSB: n.n - 1 is 25 LSB): Err,
     #    ERR_CODE invalid, STATUS.INVALID, full length, joints unchanged.
-    out = await bus.solve(*pose_codes(top, p[6], R[6] * 1.003, q0))
+    out = await bus.solve(*pose_codes(top, p[6], R[6] * not_rotation_scale(cfg.fmt.lsb), q0))
     assert out["status"] & ~bit("BUS_ERR") == bit("ERR") | bit("INVALID"), hex(out["status"])
     assert out["err_code"] == ERR_INVALID and out["cycles"] == top.cycles, out
     assert [await bus.read(0x30 + i) for i in range(6)] == got["joints"]

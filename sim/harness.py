@@ -26,7 +26,9 @@ Simulators:
 Use: ``.venv/bin/python -m pytest -n 2 sim`` (``make sim``). Environment knobs:
 ``IKCORDIC_SIM_SIMULATORS`` (comma list, default ``icarus,verilator,ghdl``),
 ``IKCORDIC_SIM_REGENERATE=1`` (simulate freshly generated Verilog / VHDL instead of ``gen/``),
-``IKCORDIC_SIM_SEED``. Logs: ``build/sim/<core>/<sim>/<config>/<test module>.log``.
+``IKCORDIC_SIM_SEED``, ``IKCORDIC_SIM_EXTREMES_SIM`` (the one simulator of the runs at the
+accepted extremes, :data:`EXTREMES`, default ``verilator``).
+Logs: ``build/sim/<core>/<sim>/<config>/<test module>.log``.
 
 The simulator's verdict is read from ``results.xml`` with
 ``cocotb_tools.check_results.get_results``; any failure (or no test at all) fails the pytest.
@@ -34,7 +36,6 @@ The simulator's verdict is read from ``results.xml`` with
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import os
 import sys
@@ -50,6 +51,7 @@ for _p in (str(SIM_DIR), str(REPO / "hdl")):
     if _p not in sys.path:  # the runner hands sys.path to the simulator's Python as PYTHONPATH
         sys.path.insert(0, _p)
 
+from ikcordic.contract import SPACE, accepted, default_config  # noqa: E402
 from ikcordic.fixed import CoreConfig, Fixed  # noqa: E402
 from ikcordic.rtl.run import SIM_OPTIONS, run_module  # noqa: E402
 
@@ -85,12 +87,55 @@ ENV_CONFIG = "IKCORDIC_SIM_CONFIG"
 ENV_VECTORS = "IKCORDIC_SIM_VECTORS"
 ENV_SEED = "IKCORDIC_SIM_SEED"
 
-# Named configurations of the pytest parametrisation.
+# Named configurations of the pytest parametrisation (every simulator in SIMULATORS).
 CONFIGS = {
-    "default": CoreConfig(),
-    # MULT18X18 width; iterations and guard bits as the default's
-    "w18": dataclasses.replace(CoreConfig(), fmt=Fixed(18, 14)),
+    "default": CoreConfig(),          # = default_config(16): the paper's Q3.12, 18 it., 5 guard
+    # the documented 18-bit configuration (MULT18X18 operand width): Q3.14, 20 iterations,
+    # 5 guard bits (docs/cordic.md, README's accuracy table)
+    "w18": default_config(18),
 }
+assert CONFIGS["default"] == default_config(16)
+
+# The edges of the accepted space (ikcordic.contract), run on one fast simulator with few
+# vectors (make_extremes_pytest). Derived from contract.SPACE, so they follow the contract:
+# the narrowest core is the minimum width with the minimum fraction bits, iterations and guard
+# bits (accepted(11, 8, 12, 5) with SPACE as of this writing); the widest is the documented
+# configuration of the maximum width (default_config(28): Q3.24, 30 iterations, 5 guard bits).
+def narrowest_config(width: int = SPACE.min_width) -> CoreConfig:
+    """The accepted configuration of ``width`` with the fewest fraction bits, iterations and
+    guard bits."""
+    return accepted(width, SPACE.min_frac, width + SPACE.extra_iterations,
+                    SPACE.min_guard_bits)
+
+
+EXTREMES = {
+    "narrowest": narrowest_config(),
+    "widest": default_config(SPACE.max_width),
+}
+
+
+def top_extremes(robot_name: str = "paper") -> dict[str, CoreConfig]:
+    """:data:`EXTREMES` for the co-processor of a robot: the top refuses formats in which a
+    value of the robot's IK can overflow (ikcordic.fit, ikcordic.ranges; e.g. the paper
+    robot's u_shoulder, +-3.8 plus a rounding margin of a few LSB, needs 3 integer bits at 6
+    fraction bits), so its narrowest is the narrowest width, at the minimum fraction bits,
+    iterations and guard bits, that the robot's IKCoprocessor accepts."""
+    from ikcordic.robot import Robot
+    from ikcordic.top import IKCoprocessor
+
+    robot = Robot.load(robot_name)
+    for width in range(SPACE.min_width, SPACE.max_width + 1):
+        cfg = narrowest_config(width)
+        try:
+            IKCoprocessor(robot, cfg)
+        except ValueError:          # FitError, RangeError: does not fit this format
+            continue
+        return {"narrowest": cfg, "widest": EXTREMES["widest"]}
+    raise AssertionError(f"robot {robot_name!r} fits no accepted width")
+
+
+# The one simulator of the extreme runs (IKCORDIC_SIM_EXTREMES_SIM overrides it).
+EXTREMES_SIM = os.environ.get("IKCORDIC_SIM_EXTREMES_SIM", "verilator")
 
 
 def config_id(cfg: CoreConfig) -> str:
@@ -178,5 +223,23 @@ def make_pytest(core: str, test_module: str, vectors: dict[str, int]):
     return test
 
 
-__all__ = ["make_pytest", "SIMULATORS", "CONFIGS", "run_cocotb", "config_from_env", "vectors_from_env",
-           "seed_from_env", "config_id", "hdl_source"]
+def make_extremes_pytest(core: str, test_module: str, vectors: int,
+                         configs: dict[str, CoreConfig] = EXTREMES):
+    """``test_module`` against ``core`` at each configuration of ``configs`` (the edges of the
+    accepted space) on :data:`EXTREMES_SIM` only, ``vectors`` vectors per mode: the RTL must
+    equal the model bit for bit there too."""
+    import pytest
+
+    @pytest.mark.parametrize("cfg_name", list(configs))
+    def test(cfg_name):
+        run_cocotb(core, EXTREMES_SIM, configs[cfg_name], test_module, vectors=vectors)
+
+    test.__name__ = test.__qualname__ = f"test_{core}_extremes"
+    test.__doc__ = (f"{test_module} against the {core} core at the accepted extremes "
+                    f"({', '.join(config_id(c) for c in configs.values())}) on {EXTREMES_SIM}")
+    return test
+
+
+__all__ = ["make_pytest", "make_extremes_pytest", "SIMULATORS", "CONFIGS", "EXTREMES",
+           "narrowest_config", "top_extremes", "EXTREMES_SIM", "run_cocotb", "config_from_env",
+           "vectors_from_env", "seed_from_env", "config_id", "hdl_source"]

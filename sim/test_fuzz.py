@@ -31,7 +31,8 @@ def test_fuzz_catches_a_wrong_expectation():
         _run("icarus", 300, 6, {"FUZZ_SABOTAGE": "1"})
 
 
-@pytest.mark.skipif(not os.environ.get("FUZZ_LONG"), reason="make fuzz")
+@pytest.mark.skipif(not os.environ.get("FUZZ_LONG"),
+                    reason="optional long bus fuzz (FUZZ_N transactions, about a minute): runs only with FUZZ_LONG=1, i.e. make fuzz")
 def test_fuzz_long():
     _run(os.environ.get("FUZZ_SIM", "verilator"), int(os.environ.get("FUZZ_N", 10000)),
          int(os.environ.get("FUZZ_SEED", 1)))

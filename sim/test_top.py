@@ -15,9 +15,25 @@ def test_top(sim):
 
 
 def test_top_18_bit_on_icarus():
-    """The 18-bit configuration (one MULT18X18 operand width) builds and is bit-exact too."""
-    harness.run_cocotb("ikcordic_top", "icarus", harness.CONFIGS["w18"], "cocotb_top",
-                       vectors=24)
+    """The documented 18-bit configuration (default_config(18): Q3.14, 20 iterations, 5 guard
+    bits; one MULT18X18 operand width) builds and is bit-exact too."""
+    cfg = harness.CONFIGS["w18"]
+    assert (cfg.width, cfg.frac, cfg.iterations, cfg.guard_bits) == (18, 14, 20, 5)
+    harness.run_cocotb("ikcordic_top", "icarus", cfg, "cocotb_top", vectors=24)
+
+
+# The paper robot's extremes (computed at collection: one IKCoprocessor per width tried).
+TOP_EXTREMES = harness.top_extremes("paper")
+
+
+@pytest.mark.parametrize("cfg_name", list(TOP_EXTREMES))
+def test_top_extremes(cfg_name):
+    """The paper robot's co-processor at the edges of what it accepts (harness.top_extremes:
+    the narrowest width whose format its IK values fit, at the minimum fraction bits,
+    iterations and guard bits; and 28-bit Q3.24): every register bit-exact with the model,
+    on one fast simulator."""
+    harness.run_cocotb("ikcordic_top", harness.EXTREMES_SIM, TOP_EXTREMES[cfg_name],
+                       "cocotb_top", vectors=24)
 
 
 def test_pose_check_tolerance():

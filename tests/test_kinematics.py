@@ -16,7 +16,13 @@ ROBOT = Robot.load("paper")
 
 
 def test_fk_matches_roboticstoolbox_oracle():
-    rtb = pytest.importorskip("roboticstoolbox")
+    # A test dependency (pyproject.toml [test]): missing, this fails instead of skipping.
+    try:
+        import roboticstoolbox as rtb
+    except ImportError as exc:
+        pytest.fail(f"roboticstoolbox is missing ({exc}): it is a test dependency, install it "
+                    f"with .venv/bin/python -m pip install -e '.[test]' (make test does)",
+                    pytrace=False)
     links = [rtb.RevoluteMDH(a=a, alpha=al, d=d) for a, al, d in ROBOT.dh]
     oracle = rtb.DHRobot(links)
     rng = np.random.default_rng(7)

@@ -1,0 +1,152 @@
+"""The README's cycle and latency figures, parsed out of its text and compared with the design.
+
+Each figure is found by the sentence or table row that states it; if the README is edited to
+a wrong number, or the design changes (schedule, microcode, a core's pipeline), this fails
+and names the figure. If a phrase is reworded, the pattern here must follow it (the failure
+says which one was not found).
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from functools import cache
+from pathlib import Path
+
+import pytest
+
+from ikcordic.arith import Arith
+from ikcordic.cordic import Cordic
+from ikcordic.fixed import CoreConfig, Fixed
+from ikcordic.generate import UCF_CLOCK_MHZ
+from ikcordic.robot import Robot
+from ikcordic.top import IKCoprocessor
+
+REPO = Path(__file__).resolve().parent.parent
+README = (REPO / "README.md").read_text(encoding="utf-8")
+
+
+@cache
+def top() -> IKCoprocessor:
+    """The default configuration's co-processor (the README's timing section is for it)."""
+    return IKCoprocessor(Robot.load("paper"), CoreConfig())
+
+
+def find(pattern: str, what: str, flags: int = 0) -> re.Match:
+    m = re.search(pattern, README, flags)
+    assert m, f"README: the {what} was not found (pattern {pattern!r}): reworded? update " \
+              f"tests/test_readme_figures.py"
+    return m
+
+
+def test_schedule_table():
+    """### Schedule and timing (default Q3.12 configuration): bound, microcode, Start -> End."""
+    find(r"### Schedule and timing \(default Q3\.12 configuration\)", "schedule section")
+    assert CoreConfig().fmt.name == "Q3.12"
+    t = top()
+    m = find(r"\| critical-path lower bound \(CORDIC (\d+) \+ 1, arith (\d+) \+ 1 per node\) "
+             r"\| (\d+) \|", "lower-bound row")
+    assert int(m[1]) == t.cordic.latency, f"README: CORDIC latency {m[1]} in the bound row, " \
+        f"the design's is {t.cordic.latency}"
+    assert int(m[2]) == t.arith.latency, f"README: arith latency {m[2]} in the bound row, " \
+        f"the design's is {t.arith.latency}"
+    assert int(m[3]) == t.schedule.bound, f"README: lower bound {m[3]}, schedule.bound is " \
+        f"{t.schedule.bound}"
+    m = find(r"\| scheduled microcode \| \*\*(\d+)\*\* \(([\d.]+) × the bound\) \|",
+             "microcode row")
+    assert int(m[1]) == t.schedule.length, f"README: microcode {m[1]} cycles, schedule.length " \
+        f"is {t.schedule.length}"
+    ratio = t.schedule.length / t.schedule.bound
+    assert m[2] == f"{ratio:.{len(m[2].split('.')[1])}f}", \
+        f"README: {m[2]} x the bound, the design's is {ratio:.4f}"
+    m = find(r"\| Start → End \(latch \+ microcode \+ finish\) \| \*\*(\d+)\*\* \(([\d.]+) µs at "
+             r"(\d+) MHz", "Start -> End row")
+    assert int(m[1]) == t.cycles, f"README: Start -> End {m[1]} cycles, IKCoprocessor.cycles " \
+        f"is {t.cycles}"
+    assert t.cycles == 1 + t.schedule.length + 1          # latch + microcode + finish
+    assert float(m[3]) == UCF_CLOCK_MHZ, f"README: {m[3]} MHz, the UCF's clock is {UCF_CLOCK_MHZ}"
+    us = t.cycles / UCF_CLOCK_MHZ
+    assert m[2] == f"{us:.{len(m[2].split('.')[1])}f}", f"README: {m[2]} µs, {t.cycles} cycles " \
+        f"at {UCF_CLOCK_MHZ:g} MHz are {us:.3f} µs"
+
+
+def test_the_readme_measuring_command_prints_the_table():
+    """The `python -c ...` the README gives under the table prints bound, length, cycles."""
+    m = find(r'Measured by `python -c "([^"`]+)"`', "measuring command")
+    out = subprocess.run([sys.executable, "-c", m[1]], capture_output=True, text=True,
+                         cwd=REPO, timeout=120, check=True).stdout.split()
+    t = top()
+    assert out == [str(t.schedule.bound), str(t.schedule.length), str(t.cycles)], out
+
+
+def test_benchmark_highlights_row():
+    m = find(r"\| co-processor, Start → End \| (\d+) cycles \| lower bound (\d+) \|",
+             "benchmark highlights row")
+    t = top()
+    assert (int(m[1]), int(m[2])) == (t.cycles, t.schedule.bound), \
+        f"README highlights: {m[1]} cycles, bound {m[2]}; the design: {t.cycles}, " \
+        f"{t.schedule.bound}"
+
+
+def test_block_diagram_figures():
+    """The block diagram: microcode words, CORDIC ranks, arithmetic core ranks, format."""
+    t = top()
+    m = find(r"RUN \((\d+) words\)", "diagram's microcode length")
+    assert int(m[1]) == len(t.ucode) == t.schedule.length, \
+        f"README diagram: {m[1]} microcode words, the design has {len(t.ucode)}"
+    m = find(r"\| CORDIC core \((\d+) ranks\)\s*\|", "diagram's CORDIC core")
+    assert int(m[1]) == t.cordic.latency, \
+        f"README diagram: CORDIC {m[1]} ranks, its latency is {t.cordic.latency}"
+    m = find(r"\| arithmetic core \((\d+)\)\s*\|", "diagram's arithmetic core")
+    assert int(m[1]) == t.arith.latency, \
+        f"README diagram: arithmetic core {m[1]} ranks, its latency is {t.arith.latency}"
+
+
+def test_cordic_latency_sentence():
+    m = find(r"Latency (\d+) \(Q(\d+)\.(\d+), (\d+) iterations, (\d+) guard bits\)",
+             "CORDIC core's latency sentence")
+    int_bits, frac = int(m[2]), int(m[3])
+    cfg = CoreConfig(Fixed(1 + int_bits + frac, frac), int(m[4]), int(m[5]))
+    assert cfg == CoreConfig(), "the README states the default configuration's latency"
+    assert int(m[1]) == Cordic(cfg).latency, \
+        f"README: CORDIC latency {m[1]} at {m[0]}, Cordic(...).latency is {Cordic(cfg).latency}"
+
+
+def test_arith_latency_sentence():
+    m = find(r"\*\*Arithmetic core\*\*[^*]*?Latency (\d+)\.", "arithmetic core's latency",
+             re.DOTALL)
+    assert int(m[1]) == Arith(CoreConfig()).latency, \
+        f"README: arith latency {m[1]}, Arith(...).latency is {Arith(CoreConfig()).latency}"
+
+
+def _contract_rows():
+    m = find(r"<!-- contract: generated[^\n]*-->\n(.*?)<!-- contract: end -->",
+             "contract table", re.DOTALL)
+    lines = [ln for ln in m[1].splitlines() if ln.startswith("|")]
+    head = [c.strip() for c in lines[0].strip("|").split("|")]
+    rows = [dict(zip(head, (c.strip() for c in ln.strip("|").split("|")))) for ln in lines[2:]]
+    assert rows and {"W", "F", "iter", "guard", "latency"} <= set(head), head
+    return rows
+
+
+def test_contract_table_latencies():
+    """The latency column of the accuracy-contract table, row by row."""
+    wrong = []
+    for row in _contract_rows():
+        cfg = CoreConfig(Fixed(int(row["W"]), int(row["F"])), int(row["iter"]),
+                         int(row["guard"]))
+        if int(row["latency"]) != Cordic(cfg).latency:
+            wrong.append(f"{row['configuration']}: {row['latency']} (design: "
+                         f"{Cordic(cfg).latency})")
+    assert not wrong, "README contract table, CORDIC latency: " + "; ".join(wrong)
+
+
+def test_a_wrong_figure_is_caught(monkeypatch):
+    """The check itself: the README with the Start -> End figure off by one fails."""
+    t = top()
+    bad = README.replace(f"| **{t.cycles}** (", f"| **{t.cycles + 1}** (", 1)
+    assert bad != README
+    monkeypatch.setattr(sys.modules[__name__], "README", bad)
+    with pytest.raises(AssertionError, match="Start -> End"):
+        test_schedule_table()
