@@ -63,11 +63,11 @@ sim: $(STAMP) simulators
 	$(PYTEST) sim
 
 # Writes gen/ (about a minute and a half: the Spartan-3 synthesis of the top dominates), then
-# the docs' tables made from it (ikcordic.docsections).
+# the docs' tables made from it (ikcordic.emit.docsections).
 generate: $(STAMP)
 	$(call need_debian,ghdl)
 	$(BIN)/ikcordic generate -o gen
-	$(BIN)/python -m ikcordic.docsections
+	$(BIN)/python -m ikcordic.emit.docsections
 
 # CI: gen/ must be exactly what is committed: regenerate, then fail on any difference from HEAD
 # and on any file in gen/ that git does not track (ignored ones included). safe.directory: CI
@@ -86,11 +86,11 @@ check-gen: generate
 # About 2 minutes; Icarus, Verilator and GHDL in one run (a simulator that cannot run is
 # reported as "not available"). BENCH_ARGS=--quick for tiny sizes.
 bench: $(STAMP)
-	$(BIN)/python -m ikcordic.bench -o build/bench.json $(BENCH_ARGS)
+	$(BIN)/python -m ikcordic.tools.bench -o build/bench.json $(BENCH_ARGS)
 
 # About a minute; the same tools give the same bytes. REPORT_ARGS=--rtl verilator overlays the RTL.
 report: $(STAMP)
-	$(BIN)/python -m ikcordic.report -o docs/figures $(REPORT_ARGS)
+	$(BIN)/python -m ikcordic.tools.report -o docs/figures $(REPORT_ARGS)
 
 # Bus fuzzing on Verilator: FUZZ_N transactions (default 10000, about a minute), FUZZ_SEED
 # (default 1) reproduces a run; a failure prints both. FUZZ_SIM=icarus|ghdl for another simulator.
@@ -101,15 +101,15 @@ fuzz: $(STAMP) simulators
 # The accuracy contract (hdl/ikcordic/contract.py): its tables in docs/cordic.md and README.md
 # are the regression reference of tests/test_contract.py (a few seconds).
 accuracy: $(STAMP)
-	$(BIN)/python -m ikcordic.accuracy --write
+	$(BIN)/python -m ikcordic.tools.accuracy --write
 
 # SWEEP_K configurations per accepted width (default 20: 360 configurations, about 2 minutes),
 # SWEEP_SEED (default 1) reproduces a draw; exit 1 and the broken rows if any breaks the contract.
 sweep: $(STAMP)
-	$(BIN)/python -m ikcordic.accuracy --sweep $${SWEEP_K:-20} --seed $${SWEEP_SEED:-1}
+	$(BIN)/python -m ikcordic.tools.accuracy --sweep $${SWEEP_K:-20} --seed $${SWEEP_SEED:-1}
 
 # Each mutation in tests/mutations.py applied to a copy of the package; the independent judges
-# (tests/test_contract.py, tests/test_fixed_ik.py) must fail on every one (about 6 minutes).
+# (tests/test_contract.py, tests/ik/test_solvers.py) must fail on every one (about 6 minutes).
 mutate: $(STAMP)
 	$(BIN)/python tests/mutations.py
 

@@ -7,9 +7,8 @@ Time is counted in rising clock edges. ``at(r)`` gives the state a bus read samp
 ``r`` sees (the registers as they were after edge ``r - 1``). A computation started at edge
 ``k`` keeps BUSY up to and including edge ``end = k + cycles - 1`` (the FINISH edge, or the
 edge on which an err stops the CM), with CYCLES counting ``r - k`` meanwhile; what it ends
-with comes from the bit-exact model (:class:`ikcordic.model.graph_ik.FixedSolver` through
-the data-flow graph), with the CM's rule that the first non-covered core err in cycle order
-stops it.
+with comes from the bit-exact model (:class:`ikcordic.ik.solvers.FixedSolver` through
+the data-flow graph) and the CM's rules (:func:`ikcordic.coproc.outcome.outcome`).
 
 Also here: :class:`OutputWatch`, the every-cycle X/U monitor of the output ports.
 """
@@ -20,53 +19,27 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ikcordic.ik_graph import CURRENT_INPUTS, POSE_INPUTS
-from ikcordic.model.float_ik import Status
-from ikcordic.model.graph_ik import FixedSolver
-from ikcordic.regs import (CONTROL_BITS, CURRENT_BASE, ID_MAGIC, NODE_ERR_BASE, POSE_BASE,
-                           RESULT_BASE, STATUS_BITS, TERM_BASE, VALUE_BASE)
-from ikcordic.top import ERR_INVALID, ERR_UNREACHABLE, IKCoprocessor, _version_word
+from ikcordic.coproc.outcome import Outcome, outcome
+from ikcordic.coproc.regmap import (
+    CURRENT_BASE,
+    ID_MAGIC,
+    POSE_BASE,
+    RESULT_BASE,
+    TERM_BASE,
+    VALUE_BASE,
+    ControlBit,
+    Reg,
+    StatusBit,
+)
+from ikcordic.coproc.top import IKCoprocessor, version_word
+from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.solvers import FixedSolver
 
 INPUTS = POSE_INPUTS + CURRENT_INPUTS
-CONTROL, STATUS, ERR_CODE, CYCLES = 0x04, 0x05, 0x06, 0x07
 
 
 def bit(name: str) -> int:
-    return 1 << STATUS_BITS[name][0]
-
-
-@dataclass
-class Outcome:
-    cycles: int
-    status: int                 # STATUS bits at the end (BUS_ERR not included)
-    err_code: int
-    joints: list[int] | None    # codes, None when no joints are written
-
-
-def outcome(top: IKCoprocessor, solver: FixedSolver, codes: dict[str, int]) -> Outcome:
-    """What one computation on these input codes ends with (the CM's rules)."""
-    res = solver.solve_codes({k: np.array([v]) for k, v in codes.items()}, np.array([True]))
-    sched, graph = top.schedule, top.graph
-    stop, stop_node = None, None
-    for i, n in enumerate(graph.nodes):
-        if n.on_err != "covered" and res.errs[n.name][0]:
-            key = (sched.ready(n), n.op.core != "cordic")
-            if stop is None or key < stop:
-                stop, stop_node = key, i
-    if stop is not None:
-        unreachable = graph.nodes[stop_node].on_err == "unreachable"
-        return Outcome(1 + stop[0] + 1, bit("ERR") | (bit("UNREACHABLE") if unreachable else 0),
-                       ERR_UNREACHABLE if unreachable else NODE_ERR_BASE + stop_node, None)
-    st = int(res.status[0])
-    if st & Status.INVALID:
-        return Outcome(top.cycles, bit("ERR") | bit("INVALID"), ERR_INVALID, None)
-    flags = bit("DONE")
-    if st & Status.SHOULDER_SINGULAR:
-        flags |= bit("SHOULDER_SINGULAR")
-    if st & Status.WRIST_SINGULAR:
-        flags |= bit("WRIST_SINGULAR")
-    return Outcome(top.cycles, flags, 0,
-                   [int(res.values[graph.results[f"q{i}"]][0]) for i in range(1, 7)])
+    return StatusBit[name].mask
 
 
 @dataclass
@@ -93,13 +66,13 @@ class BusModel:
         self.bus_mask = (1 << self.top.regmap.bus_width) - 1
         self.reset()
         rm = self.top.regmap
-        self.readable = set(rm.by_addr()) - {CONTROL}
-        self.writable = {POSE_BASE + i for i in range(len(POSE_INPUTS))} | \
-            {CURRENT_BASE + i for i in range(len(CURRENT_INPUTS))}
+        self.readable = {r.addr for r in rm.registers if r.access != "wo"}
+        self.writable = {r.addr for r in rm.registers if r.access == "rw"}
         self.debug = {a for a in self.readable if a >= TERM_BASE}   # TERM_*, VALUE_*
         cfg = self.top.cfg
-        self.consts = {0x00: ID_MAGIC, 0x01: _version_word(), 0x02: (cfg.width << 8) | cfg.frac,
-                       0x03: self.top.robot.constants_checksum()}
+        self.consts = {Reg.ID: ID_MAGIC, Reg.VERSION: version_word(),
+                       Reg.CONFIG: (cfg.width << 8) | cfg.frac,
+                       Reg.ROBOT_CRC: self.top.robot.constants_checksum()}
 
     def reset(self):
         self.host = {k: 0 for k in INPUTS}
@@ -142,7 +115,9 @@ class BusModel:
         key = tuple(codes.values())
         out = self.computations.get(key)
         if out is None:
-            out = self.computations[key] = outcome(self.top, self.solver, codes)
+            res = self.solver.solve_codes({k: np.array([v]) for k, v in codes.items()},
+                                          np.array([True]))
+            out = self.computations[key] = outcome(self.top, res)
         self.run = _Run(k, k + out.cycles - 1, out)
 
     def read(self, r: int, addr: int) -> int | None:
@@ -153,11 +128,11 @@ class BusModel:
             return 0
         if addr in self.consts:
             return self.consts[addr]
-        if addr == STATUS:
+        if addr == Reg.STATUS:
             return self.status(r)
-        if addr == ERR_CODE:
+        if addr == Reg.ERR_CODE:
             return 0 if self.busy(r) or self.last is None else self.last.err_code
-        if addr == CYCLES:
+        if addr == Reg.CYCLES:
             if self.busy(r):
                 return r - self.run.start
             return self.last.cycles if self.last else 0
@@ -178,10 +153,10 @@ class BusModel:
             names = POSE_INPUTS if addr < CURRENT_BASE else CURRENT_INPUTS
             base = POSE_BASE if addr < CURRENT_BASE else CURRENT_BASE
             self.host[names[addr - base]] = v
-        elif addr == CONTROL:
-            if data >> CONTROL_BITS["CLEAR"][0] & 1:
+        elif addr == Reg.CONTROL:
+            if data & ControlBit.CLEAR.mask:
                 self.bus_err = 0
-            if data >> CONTROL_BITS["START"][0] & 1:
+            if data & ControlBit.START.mask:
                 self.start(e)        # Start while busy sets BUS_ERR after CLEAR: it wins
         else:
             self.bus_err = 1
@@ -212,4 +187,4 @@ class OutputWatch:
                     self.bad.append(f"cycle {self.cycles}: {name} = {v}")
 
 
-__all__ = ["BusModel", "Outcome", "outcome", "OutputWatch", "bit", "VALUE_BASE"]
+__all__ = ["BusModel", "Outcome", "OutputWatch", "bit", "VALUE_BASE"]

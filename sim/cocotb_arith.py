@@ -1,12 +1,12 @@
 """cocotb tests of the arithmetic core (run through sim/test_arith.py, not directly)."""
 
+import cocotb
 import numpy as np
 
-import cocotb
+from ikcordic.cores.arith import Arith, Op
+
 import harness
 from tb_lib import CoreSpec, back_to_back, run_stream, scoreboard_catches_wrong_model
-
-from ikcordic.arith import Arith, Op
 
 UNDEFINED_OPS = (8, 12, 15)
 

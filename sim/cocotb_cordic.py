@@ -2,21 +2,16 @@
 
 import math
 
+import cocotb
 import numpy as np
 
-import cocotb
+from ikcordic.cores.cordic import Cordic, Function, hyperbolic_indices
+
 import harness
 from tb_lib import CoreSpec, back_to_back, run_stream, scoreboard_catches_wrong_model
 
-from ikcordic.cordic import Cordic, hyperbolic_indices
-
 # (mode, ori) of the four functions, named as in docs/cordic.md.
-FUNCTIONS = {
-    "circular rotation": (0, 0),
-    "circular vectoring": (0, 1),
-    "hyperbolic rotation": (1, 0),
-    "hyperbolic vectoring": (1, 1),
-}
+FUNCTIONS = {f.title: (int(f.mode), int(f.ori)) for f in Function}
 
 
 def _spec(cfg) -> CoreSpec:

@@ -17,20 +17,20 @@ fuzz test does catch a wrong expectation: the run must fail).
 
 import os
 
-import numpy as np
-
 import cocotb
-import harness
+import numpy as np
 from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 from cocotb.utils import get_sim_time
 
-from bus_model import INPUTS, BusModel, OutputWatch
+from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, ControlBit, Reg
+from ikcordic.coproc.top import IKCoprocessor
+from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.fk import fk
-from ikcordic.model.graph_ik import FixedSolver, fixed_inputs
-from ikcordic.regs import CURRENT_BASE, POSE_BASE
 from ikcordic.robot import Robot
-from ikcordic.top import IKCoprocessor
+
+import harness
+from bus_model import INPUTS, BusModel, OutputWatch
 
 ROBOT = Robot.load("paper")
 
@@ -154,7 +154,7 @@ async def fuzz_bus(dut):
         model.write(e, addr, data)
         if trace:
             dut._log.info("edge %d: write 0x%03X <- 0x%X (run %s)", e, addr, data, model.run)
-        if sabotage and addr == 0x04 and data & 1 and model.run is not None:
+        if sabotage and addr == Reg.CONTROL and data & ControlBit.START.mask and model.run is not None:
             model.run.out.status ^= 1 << 1
 
     while t < n:
@@ -168,7 +168,7 @@ async def fuzz_bus(dut):
         elif kind == "write":
             await write(rand_addr(), rand_data(), ws)
         elif kind == "control":
-            await write(0x04, int(rng.choice([1, 1, 2, 3, 0, 4, rand_data()])), ws)
+            await write(Reg.CONTROL, int(rng.choice([1, 1, 2, 3, 0, 4, rand_data()])), ws)
         elif kind == "pin":
             dut.start.value = 1
             await drv.tick()
@@ -190,7 +190,7 @@ async def fuzz_bus(dut):
             if end is not None:
                 if drv.edge != end:
                     await FallingEdge(dut.clk)
-                    code = await read(0x06, 0)
+                    code = await read(Reg.ERR_CODE, 0)
                     check(False, f"End/Err after edge {drv.edge}, model {end} (ERR_CODE "
                                  f"0x{code:X}, inputs {model.host})")
             await FallingEdge(dut.clk)

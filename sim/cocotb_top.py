@@ -1,37 +1,49 @@
 # amaranth: UnusedElaboratable=no
 """cocotb tests of the whole co-processor `ikcordic_top` (run through sim/test_top.py).
 
-The host-bus driver (`ikcordic.rtl.bus.HostBus`) writes pose and current joints, starts, waits
+The host-bus driver (`ikcordic.simulate.bus.HostBus`) writes pose and current joints, starts, waits
 for End/Err and reads back status, error code, cycle count, joints and H1..H8. The scoreboard
 compares all of it, and every register of the register file (every intermediate the CM
 wrote, read through the simulator hierarchy), bit for bit with the fixed model: the data-flow
 graph evaluated through the cores' `model()`s.
 """
 
-import numpy as np
-
 import cocotb
-import harness
+import numpy as np
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
 
-from ikcordic.ik_graph import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.coproc.outcome import outcome
+from ikcordic.coproc.regmap import (
+    CURRENT_BASE,
+    NODE_ERR_BASE,
+    POSE_BASE,
+    RESULT_BASE,
+    TERM_BASE,
+    ControlBit,
+    ErrCode,
+    Reg,
+    StatusBit,
+)
+from ikcordic.coproc.top import IKCoprocessor
+from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
-from ikcordic.model.float_ik import Status
-from ikcordic.model.graph_ik import FixedSolver, fixed_inputs
-from ikcordic.regs import NODE_ERR_BASE, STATUS_BITS, TERM_BASE
 from ikcordic.robot import Robot
-from ikcordic.rtl.bus import HostBus
+from ikcordic.simulate.bus import HostBus
 
+import harness
 from bus_model import OutputWatch
-from ikcordic.top import ERR_INVALID, ERR_UNREACHABLE, IKCoprocessor
 
 ROBOT = Robot.load("paper")
 
 
 def bit(name):
-    return 1 << STATUS_BITS[name][0]
+    return StatusBit[name].mask
+
+
+START, CLEAR = ControlBit.START.mask, ControlBit.CLEAR.mask
 
 
 def not_rotation_scale(lsb):
@@ -96,57 +108,34 @@ class TopScoreboard:
                 if o is not None:
                     self.write_cycle[o] = self.sched.ready(n)
 
-    def expect(self, p, R, current):
+    def check(self, label, p, R, current, got):
         res = self.solver.solve(p[None], R[None], current[None])
         codes = {k: int(v[0]) for k, v in
                  fixed_inputs(p[None], R[None], current[None], self.top.cfg.fmt)[0].items()}
-        # The first non-covered err, in cycle order, stops the CM (CORDIC before arith).
-        stop, stop_node = None, None
-        for i, n in enumerate(self.graph.nodes):
-            if n.on_err != "covered" and res.errs[n.name][0]:
-                key = (self.sched.ready(n), n.op.core != "cordic")
-                if stop is None or key < stop:
-                    stop, stop_node = key, i
-        return res, codes, stop, stop_node
-
-    def check(self, label, p, R, current, got):
-        res, codes, stop, stop_node = self.expect(p, R, current)
+        want = outcome(self.top, res)         # the CM's rules, written once
         err = []
         for name in POSE_INPUTS + CURRENT_INPUTS:
             self.mirror[name] = codes[name]
         for name in self.handles:
-            if name in self.write_cycle and (stop is None or self.write_cycle[name] <= stop[0]):
+            if name in self.write_cycle and (want.stop_cycle is None
+                                             or self.write_cycle[name] <= want.stop_cycle):
                 self.mirror[name] = int(res.values[name][0])
-        status = got["status"]
-        if stop is None and int(res.status[0]) & Status.INVALID:
-            # the pose check, read at the end: Err, ERR_CODE invalid, joints unchanged
-            want_status, want_code, kind = bit("ERR") | bit("INVALID"), ERR_INVALID, "invalid"
-        elif stop is None:
-            want_status = bit("DONE")
-            st = int(res.status[0])
-            if st & Status.SHOULDER_SINGULAR:
-                want_status |= bit("SHOULDER_SINGULAR")
-            if st & Status.WRIST_SINGULAR:
-                want_status |= bit("WRIST_SINGULAR")
-            self.joints = [int(res.values[self.graph.results[f"q{i}"]][0]) for i in range(1, 7)]
-            want_code = 0
+        if want.joints is not None:
+            self.joints = want.joints
             if got["joints"] != [j & self.mask for j in self.joints]:
                 err.append(f"joints {got['joints']} != model {self.joints}")
-            kind = "ok" if st == 0 else "singular"
-        else:
-            node = self.graph.nodes[stop_node]
-            unreachable = node.on_err == "unreachable"
-            want_status = bit("ERR") | (bit("UNREACHABLE") if unreachable else 0)
-            want_code = ERR_UNREACHABLE if unreachable else NODE_ERR_BASE + stop_node
-            kind = "unreachable" if unreachable else "error"
+        kind = ("invalid" if want.err_code == ErrCode.INVALID
+                else "unreachable" if want.err_code == ErrCode.UNREACHABLE
+                else "error" if want.err_code else "ok" if want.status == bit("DONE")
+                else "singular")
         self.counts[kind] = self.counts.get(kind, 0) + 1
-        if status & ~bit("BUS_ERR") != want_status:
-            err.append(f"STATUS 0x{status:04X} != 0x{want_status:04X}")
-        if got["err_code"] != want_code:
-            err.append(f"ERR_CODE 0x{got['err_code']:X} != 0x{want_code:X}")
-        want_cycles = self.top.cycles if stop is None else 1 + stop[0] + 1
-        if got["cycles"] != want_cycles:
-            err.append(f"CYCLES {got['cycles']} != {want_cycles}")
+        status = got["status"]
+        if status & ~bit("BUS_ERR") != want.status:
+            err.append(f"STATUS 0x{status:04X} != 0x{want.status:04X}")
+        if got["err_code"] != want.err_code:
+            err.append(f"ERR_CODE 0x{got['err_code']:X} != 0x{want.err_code:X}")
+        if got["cycles"] != want.cycles:
+            err.append(f"CYCLES {got['cycles']} != {want.cycles}")
         for name, h in self.handles.items():
             try:
                 v = int(h._handle.get_signal_val_binstr(), 2)
@@ -215,8 +204,8 @@ async def top_start_while_busy_and_back_to_back(dut):
     await run_pose(bus, top, sb, p[1], R[1], q0, "first")
     first = list(sb.joints)
     # Start, then Start again while busy: flagged, ignored; the result is the normal one.
-    await bus.write(0x04, 1)
-    await bus.write(0x04, 1)
+    await bus.write(Reg.CONTROL, START)
+    await bus.write(Reg.CONTROL, START)
     await ReadOnly()
     assert int(dut.done.value) == 0
     for _ in range(400):
@@ -225,21 +214,21 @@ async def top_start_while_busy_and_back_to_back(dut):
         if int(dut.done.value):
             break
     await FallingEdge(dut.clk)
-    status = await bus.read(0x05)
+    status = await bus.read(Reg.STATUS)
     assert status & bit("BUS_ERR") and status & bit("DONE"), hex(status)
-    joints = [await bus.read(0x30 + i) for i in range(6)]
+    joints = [await bus.read(RESULT_BASE + i) for i in range(6)]
     assert joints == [j & ((1 << cfg.width) - 1) for j in first], (joints, first)
-    await bus.write(0x04, 2)   # CLEAR
-    assert not (await bus.read(0x05)) & bit("BUS_ERR")
+    await bus.write(Reg.CONTROL, CLEAR)
+    assert not (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
     # Back to back: Start right after End, with no new inputs: the same result again.
     for k in range(3):
         await run_pose(bus, top, sb, p[1], R[1], q0, f"again {k}", use_pin=bool(k % 2))
     assert sb.joints == first
     # Writes to read-only and undefined addresses are flagged and change nothing.
-    await bus.write(0x30, 123)
-    await bus.write(0x0F, 1)
-    assert (await bus.read(0x05)) & bit("BUS_ERR")
-    assert (await bus.read(0x30)) == first[0] & ((1 << cfg.width) - 1)
+    await bus.write(RESULT_BASE, 123)           # read-only
+    await bus.write(POSE_BASE - 1, 1)           # undefined
+    assert (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
+    assert (await bus.read(RESULT_BASE)) == first[0] & ((1 << cfg.width) - 1)
     # A current joint outside (-pi, pi] (a host bug): the CORDIC's domain check stops the
     # computation with the error code of the node that saw it; no joint register changes.
     fmt = cfg.fmt
@@ -251,7 +240,7 @@ async def top_start_while_busy_and_back_to_back(dut):
     node = [n.name for n in top.graph.nodes].index("c_cur1")
     assert got["status"] & bit("ERR") and not got["status"] & bit("DONE"), hex(got["status"])
     assert got["err_code"] == NODE_ERR_BASE + node, hex(got["err_code"])
-    assert [await bus.read(0x30 + i) for i in range(6)] == joints
+    assert [await bus.read(RESULT_BASE + i) for i in range(6)] == joints
     assert not sb.errors, "\n".join(sb.errors)
 
 
@@ -281,7 +270,6 @@ def pose_codes(top, p, R, cur):
 
 
 async def write_inputs(bus, pose, current):
-    from ikcordic.regs import CURRENT_BASE, POSE_BASE
     for i, c in enumerate(pose):
         await bus.write(POSE_BASE + i, c)
     for i, c in enumerate(current):
@@ -305,9 +293,9 @@ async def top_misuse(dut):
     await run_pose(bus, top, sb, p[1], R[1], q0, "A")
     first = [j & mask for j in sb.joints]
     await write_inputs(bus, *pose_codes(top, p[3], R[3], q0))
-    await bus.write(0x04, 1)
-    during = [await bus.read(0x30 + i) for i in range(6)]
-    st = await bus.read(0x05)
+    await bus.write(Reg.CONTROL, START)
+    during = [await bus.read(RESULT_BASE + i) for i in range(6)]
+    st = await bus.read(Reg.STATUS)
     assert during == first, (during, first)
     assert st & ~bit("BUS_ERR") == bit("BUSY"), hex(st)
     assert await wait_end(dut) is not None
@@ -328,8 +316,8 @@ async def top_misuse(dut):
         assert int(dut.done.value) == 0 and int(dut.err.value) == 0
         assert await wait_end(dut, top.cycles + 50) is None, f"spurious End/Err after reset at {cut}"
         await FallingEdge(dut.clk)
-        assert await bus.read(0x05) == 0
-        assert [await bus.read(0x30 + i) for i in range(6)] == [0] * 6   # reset value
+        assert await bus.read(Reg.STATUS) == 0
+        assert [await bus.read(RESULT_BASE + i) for i in range(6)] == [0] * 6   # reset value
         sb = TopScoreboard(dut, top)   # the register file is back at its reset values
         await run_pose(bus, top, sb, p[4], R[4], q0, f"after reset at {cut}")
 
@@ -340,7 +328,6 @@ async def top_misuse(dut):
     #    (-pi, pi] stops at c_cur1 (cycle 24 at Q3.12) with CORDIC operations in flight
     #    (without the flush this case fails: checked); an unreachable pose stops at C3_mag
     #    (cycle 44 at Q3.12, earlier in narrower formats: fewer CORDIC iterations).
-    from ikcordic.regs import CURRENT_BASE, POSE_BASE
     bus.wait_states = 0
     cases = (("current joint out of range", p[5], p[5], 3.5),
              ("unreachable", p[5] * 2.0, p[6], None))
@@ -350,22 +337,22 @@ async def top_misuse(dut):
         if bad_q1 is not None:
             current[0] = int(cfg.fmt.to_code(bad_q1))
         await write_inputs(bus, pose, current)
-        await bus.write(0x04, 1)
+        await bus.write(Reg.CONTROL, START)
         good_pose, good_cur = pose_codes(top, good_p, good_R, q0)
         for base, new, old in ((POSE_BASE, good_pose, pose), (CURRENT_BASE, good_cur, current)):
             for i, (a, b) in enumerate(zip(new, old)):
                 if a != b:
                     await bus.write(base + i, a)
-        assert (await bus.read(0x05)) & bit("BUSY"), f"{label}: Err came before the writes"
+        assert (await bus.read(Reg.STATUS)) & bit("BUSY"), f"{label}: Err came before the writes"
         assert await wait_end(dut) is not None
         assert int(dut.err.value) == 1
         await FallingEdge(dut.clk)
         await start_pin(bus)
         assert await wait_end(dut) is not None
         await FallingEdge(dut.clk)
-        got = {"status": await bus.read(0x05), "err_code": await bus.read(0x06),
-               "cycles": await bus.read(0x07),
-               "joints": [await bus.read(0x30 + i) for i in range(6)],
+        got = {"status": await bus.read(Reg.STATUS), "err_code": await bus.read(Reg.ERR_CODE),
+               "cycles": await bus.read(Reg.CYCLES),
+               "joints": [await bus.read(RESULT_BASE + i) for i in range(6)],
                "terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]}
         sb.check(f"good pose right after Err ({label})", good_p, good_R, q0, got)
         assert not sb.errors, "\n".join(sb.errors)
@@ -375,15 +362,15 @@ async def top_misuse(dut):
     await start_pin(bus)
     assert await wait_end(dut) is not None
     await FallingEdge(dut.clk)
-    assert [await bus.read(0x30 + i) for i in range(6)] == got["joints"]
-    assert await bus.read(0x07) == got["cycles"]
+    assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
+    assert await bus.read(Reg.CYCLES) == got["cycles"]
 
     # 5. A rotation that is not a rotation (scaled by 1 + 12.5 LSB: n.n - 1 is 25 LSB): Err,
     #    ERR_CODE invalid, STATUS.INVALID, full length, joints unchanged.
     out = await bus.solve(*pose_codes(top, p[6], R[6] * not_rotation_scale(cfg.fmt.lsb), q0))
     assert out["status"] & ~bit("BUS_ERR") == bit("ERR") | bit("INVALID"), hex(out["status"])
-    assert out["err_code"] == ERR_INVALID and out["cycles"] == top.cycles, out
-    assert [await bus.read(0x30 + i) for i in range(6)] == got["joints"]
+    assert out["err_code"] == ErrCode.INVALID and out["cycles"] == top.cycles, out
+    assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
     # ... and the next good pose clears it.
     out = await bus.solve(*pose_codes(top, p[6], R[6], q0))
     assert out["status"] & ~bit("BUS_ERR") == bit("DONE") and out["err_code"] == 0, out

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from ikcordic.cli import main
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector
 from ikcordic.robot import Robot
+from ikcordic.tools.cli import main
 
 from . import harness
 
@@ -64,7 +64,7 @@ def test_missing_simulator_is_a_clear_error(tmp_path, monkeypatch, capsys):
 
 
 def test_a_simulator_that_fails_to_build_names_itself_and_its_log(tmp_path, monkeypatch, capsys):
-    import ikcordic.generate as generate
+    import ikcordic.emit.generate as generate
 
     monkeypatch.setenv("IKCORDIC_CACHE", str(tmp_path / "cache"))
     monkeypatch.setattr(generate, "verilog_text",

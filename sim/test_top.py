@@ -43,11 +43,10 @@ def test_pose_check_tolerance():
     stopped the computation first (then it is unreachable or an error, never solved)."""
     import numpy as np
 
+    from ikcordic.ik.solvers import ORTHO_TOL_LSB, FixedSolver
     from ikcordic.model.fk import fk
     from ikcordic.model.float_ik import Status
-    from ikcordic.model.graph_ik import ORTHO_TOL_LSB, FixedSolver
     from ikcordic.robot import Robot
-
     robot = Robot.load("paper")
     solver = FixedSolver(robot)
     lsb = solver.cfg.fmt.lsb

@@ -4,7 +4,7 @@ them (``make mutate``).
 A mistake written into both the RTL and its bit-exact ``model()`` passes every bit-exactness
 test; only a judge written apart from the fixed-point code can see it: the float references
 of tests/test_contract.py (CORDIC against the exact functions, fixed IK against the float
-golden model, every number of the committed accuracy table) and tests/test_fixed_ik.py (all
+golden model, every number of the committed accuracy table) and tests/ik/test_solvers.py (all
 six joints and the orientation). Each mutation below is applied to a copy of the package
 (``hdl/ikcordic``), the judge tests run against the copy (PYTHONPATH puts it first), and
 the mutation counts as caught when they fail. Exit status 0 when every mutation is caught.
@@ -22,47 +22,47 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-JUDGES = ["tests/test_contract.py", "tests/test_fixed_ik.py"]
+JUDGES = ["tests/test_contract.py", "tests/ik/test_solvers.py"]
 
 #: name -> (what it does, [(file under hdl/ikcordic, old text, new text), ...])
 MUTATIONS = {
     "truncate-x-out": (
         "x_out/y_out truncated instead of rounded (the audit's example)",
-        [("cordic.py", "xv, fx = _hw_saturate(((r[\"mul_x\"] >> t1) + 1) >> 1, W)",
+        [("cores/cordic.py", "xv, fx = _hw_saturate(((r[\"mul_x\"] >> t1) + 1) >> 1, W)",
           "xv, fx = _hw_saturate((r[\"mul_x\"] >> t1) >> 1, W)"),
-         ("cordic.py", "yv, fy = _hw_saturate(((r[\"mul_y\"] >> t1) + 1) >> 1, W)",
+         ("cores/cordic.py", "yv, fy = _hw_saturate(((r[\"mul_y\"] >> t1) + 1) >> 1, W)",
           "yv, fy = _hw_saturate((r[\"mul_y\"] >> t1) >> 1, W)"),
-         ("cordic.py", "xo, fx = saturate(_shift_by(MX, t), cfg.fmt)",
+         ("cores/cordic.py", "xo, fx = saturate(_shift_by(MX, t), cfg.fmt)",
           "xo, fx = saturate(MX >> t, cfg.fmt)"),
-         ("cordic.py", "yo, fy = saturate(_shift_by(MY, t), cfg.fmt)",
+         ("cores/cordic.py", "yo, fy = saturate(_shift_by(MY, t), cfg.fmt)",
           "yo, fy = saturate(MY >> t, cfg.fmt)")]),
     "atan-table-truncated": (
         "ArcTan/ArcTanh table entries truncated instead of rounded",
-        [("cordic.py", "return int(math.floor(theta * (1 << frac) + 0.5))",
+        [("cores/cordic.py", "return int(math.floor(theta * (1 << frac) + 0.5))",
           "return int(math.floor(theta * (1 << frac)))")]),
     "gain-constant-one-off": (
         "the post-normalisation constant 1/K one code too large",
-        [("cordic.py", "            self.const.append(code)\n",
+        [("cores/cordic.py", "            self.const.append(code)\n",
           "            self.const.append(code + 1)\n")]),
     "no-hyperbolic-repeats": (
         "hyperbolic iterations 4, 13, 40 not repeated",
-        [("cordic.py", "    out, k = [], 4\n    while k <= last:",
+        [("cores/cordic.py", "    out, k = [], 4\n    while k <= last:",
           "    out, k = [], 4\n    while False:")]),
     "18-bit-normalise-window": (
         "the original wide-word bug: an 18-bit post-normalise operand at every width",
-        [("cordic.py", "self.mult_width = max(MULT_WIDTH, W + 2)", "self.mult_width = MULT_WIDTH")]),
+        [("cores/cordic.py", "self.mult_width = max(MULT_WIDTH, W + 2)", "self.mult_width = MULT_WIDTH")]),
     "angle-bits-fixed": (
         "the angle path not widened with the integer bits (the other wide-word bug)",
-        [("cordic.py", "return cfg.frac + cfg.guard_bits + max(0, cfg.fmt.int_bits - _ANGLE_INT_BITS)",
+        [("cores/cordic.py", "return cfg.frac + cfg.guard_bits + max(0, cfg.fmt.int_bits - _ANGLE_INT_BITS)",
           "return cfg.frac + cfg.guard_bits")]),
     "arith-truncates": (
         "the arithmetic core truncates its results instead of rounding them",
-        [("arith.py", "        r, over = saturate(round_shift(total, f), fmt)\n",
+        [("cores/arith.py", "        r, over = saturate(round_shift(total, f), fmt)\n",
           "        r, over = saturate(total >> f, fmt)\n"),
-         ("arith.py", "        half = (1 << f) >> 1\n", "        half = 0\n")]),
+         ("cores/arith.py", "        half = (1 << f) >> 1\n", "        half = 0\n")]),
     "theta6-sign": (
         "theta6 from (n'_y, o'_y) instead of (n'_y, -o'_y): wrong orientation, same tool point",
-        [("ik_graph.py", "O = A(Op.CNEG, \"wrist_o\", A(Op.NEG, \"minus_ob_y\", oby), u4)",
+        [("ik/equations.py", "O = A(Op.CNEG, \"wrist_o\", A(Op.NEG, \"minus_ob_y\", oby), u4)",
           "O = A(Op.CNEG, \"wrist_o\", oby, u4)")]),
 }
 

@@ -7,12 +7,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ikcordic import accuracy as A
-from ikcordic.docsections import read_section
 from ikcordic.contract import SPACE, ConfigError, accepted, default_config, max_iterations
+from ikcordic.emit.docsections import read_section
+from ikcordic.ik.solvers import FixedSolver
 from ikcordic.model.fk import fk
-from ikcordic.model.graph_ik import FixedSolver
 from ikcordic.robot import Robot
+from ikcordic.tools import accuracy as A
 
 ROOT = Path(__file__).resolve().parent.parent
 PAPER = Robot.load("paper")
@@ -67,7 +67,7 @@ def test_measured_accuracy_matches_the_committed_table(measured):
         near(f"{row['label']} joint mean", max(a for _, a in ik["joints"]), r["joint_mean"],
              MARGIN["joint_mean"])
     assert not problems, ("accuracy differs from docs/cordic.md (a regression, or a stale "
-                          "table: python -m ikcordic.accuracy --write):\n" + "\n".join(problems))
+                          "table: python -m ikcordic.tools.accuracy --write):\n" + "\n".join(problems))
 
 
 def test_every_table_row_keeps_the_contract(measured):

@@ -16,12 +16,12 @@ from pathlib import Path
 
 import pytest
 
-from ikcordic.arith import Arith
-from ikcordic.cordic import Cordic
-from ikcordic.fixed import CoreConfig, Fixed
-from ikcordic.generate import UCF_CLOCK_MHZ
+from ikcordic.coproc.top import IKCoprocessor
+from ikcordic.cores.arith import Arith
+from ikcordic.cores.cordic import Cordic
+from ikcordic.cores.fixed import CoreConfig, Fixed
+from ikcordic.emit.generate import UCF_CLOCK_MHZ
 from ikcordic.robot import Robot
-from ikcordic.top import IKCoprocessor
 
 REPO = Path(__file__).resolve().parent.parent
 README = (REPO / "README.md").read_text(encoding="utf-8")

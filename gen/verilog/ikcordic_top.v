@@ -123,9 +123,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$1081 ;
   wire \$1082 ;
   wire \$1083 ;
-  wire \$1084 ;
-  wire [8:0] \$1085 ;
-  wire [16:0] \$1086 ;
+  wire [8:0] \$1084 ;
+  wire [16:0] \$1085 ;
+  wire \$1086 ;
   wire \$1087 ;
   wire \$1088 ;
   wire \$1089 ;
@@ -142,22 +142,22 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$1099 ;
   wire [15:0] \$11 ;
   wire [15:0] \$110 ;
-  wire \$1100 ;
-  wire [1:0] \$1101 ;
+  wire [1:0] \$1100 ;
+  wire \$1101 ;
   wire \$1102 ;
   wire \$1103 ;
   wire \$1104 ;
-  wire \$1105 ;
-  wire [1:0] \$1106 ;
+  wire [1:0] \$1105 ;
+  wire \$1106 ;
   wire \$1107 ;
   wire \$1108 ;
   wire \$1109 ;
   wire [15:0] \$111 ;
-  wire \$1110 ;
-  wire [6:0] \$1111 ;
+  wire [6:0] \$1110 ;
+  wire [9:0] \$1111 ;
   wire [9:0] \$1112 ;
-  wire [9:0] \$1113 ;
-  wire [16:0] \$1114 ;
+  wire [16:0] \$1113 ;
+  wire \$1114 ;
   wire \$1115 ;
   wire \$1116 ;
   wire \$1117 ;
@@ -165,8 +165,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$1119 ;
   wire [15:0] \$112 ;
   wire \$1120 ;
-  wire \$1121 ;
-  reg [74:0] \$1122 ;
+  reg [74:0] \$1121 ;
+  reg [15:0] \$1122 ;
   reg [15:0] \$1123 ;
   reg [15:0] \$1124 ;
   reg [15:0] \$1125 ;
@@ -282,20 +282,20 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$1224 ;
   reg [15:0] \$1225 ;
   reg [15:0] \$1226 ;
-  reg [15:0] \$1227 ;
+  reg \$1227 ;
   reg \$1228 ;
   reg \$1229 ;
   wire [15:0] \$123 ;
   reg \$1230 ;
   reg \$1231 ;
-  reg \$1232 ;
+  reg [15:0] \$1232 ;
   reg [15:0] \$1233 ;
-  reg [15:0] \$1234 ;
-  reg [7:0] \$1235 ;
+  reg [7:0] \$1234 ;
+  reg \$1235 ;
   reg \$1236 ;
   reg \$1237 ;
   reg \$1238 ;
-  reg \$1239 ;
+  reg [15:0] \$1239 ;
   wire [15:0] \$124 ;
   reg [15:0] \$1240 ;
   reg [15:0] \$1241 ;
@@ -315,18 +315,18 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$1254 ;
   reg [15:0] \$1255 ;
   reg [15:0] \$1256 ;
-  reg [15:0] \$1257 ;
-  reg [1:0] \$1258 ;
+  reg [1:0] \$1257 ;
+  reg [15:0] \$1258 ;
   reg [15:0] \$1259 ;
   wire [15:0] \$126 ;
   reg [15:0] \$1260 ;
   reg [15:0] \$1261 ;
   reg [15:0] \$1262 ;
   reg [15:0] \$1263 ;
-  reg [15:0] \$1264 ;
-  reg \$1265 ;
-  reg [15:0] \$1266 ;
-  reg \$1267 ;
+  reg \$1264 ;
+  reg [15:0] \$1265 ;
+  reg \$1266 ;
+  reg [15:0] \$1267 ;
   reg [15:0] \$1268 ;
   reg [15:0] \$1269 ;
   wire [15:0] \$127 ;
@@ -346,7 +346,6 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$1282 ;
   reg [15:0] \$1283 ;
   reg [15:0] \$1284 ;
-  reg [15:0] \$1285 ;
   wire [15:0] \$129 ;
   wire [15:0] \$13 ;
   wire [15:0] \$130 ;
@@ -1151,23 +1150,23 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$850 ;
   wire \$851 ;
   wire \$852 ;
-  wire [1:0] \$853 ;
-  wire [1:0] \$854 ;
-  wire [1:0] \$855 ;
-  wire [3:0] \$856 ;
-  wire [3:0] \$857 ;
-  wire [7:0] \$858 ;
+  wire [7:0] \$853 ;
+  wire [8:0] \$854 ;
+  wire [7:0] \$855 ;
+  wire [9:0] \$856 ;
+  wire [7:0] \$857 ;
+  wire [10:0] \$858 ;
   wire [7:0] \$859 ;
   wire [15:0] \$86 ;
-  wire [3:0] \$860 ;
-  wire [4:0] \$861 ;
-  wire [7:0] \$862 ;
-  wire [8:0] \$863 ;
-  wire [7:0] \$864 ;
-  wire [9:0] \$865 ;
-  wire [7:0] \$866 ;
-  wire [10:0] \$867 ;
-  wire [10:0] \$868 ;
+  wire [11:0] \$860 ;
+  wire [7:0] \$861 ;
+  wire [12:0] \$862 ;
+  wire [7:0] \$863 ;
+  wire [13:0] \$864 ;
+  wire [7:0] \$865 ;
+  wire [14:0] \$866 ;
+  wire [7:0] \$867 ;
+  wire \$868 ;
   wire \$869 ;
   wire [15:0] \$87 ;
   wire \$870 ;
@@ -1313,24 +1312,54 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$997 ;
   wire \$998 ;
   wire \$999 ;
-  (* init = 1'h0 *)
-  wire \$signal ;
-  reg \$signal$164  = 1'h0;
   wire signed [15:0] a_in;
-  reg acked = 1'h0;
+  wire signed [15:0] arith_a_in;
+  wire signed [15:0] arith_b_in;
+  wire signed [15:0] arith_c_in;
+  wire arith_err;
+  wire arith_nd;
+  (* enum_base_type = "Op" *)
+  (* enum_value_0000 = "ADD" *)
+  (* enum_value_0001 = "SUB" *)
+  (* enum_value_0010 = "NEG" *)
+  (* enum_value_0011 = "MUL" *)
+  (* enum_value_0100 = "MAC" *)
+  (* enum_value_0101 = "CNEG" *)
+  (* enum_value_0110 = "SEL" *)
+  (* enum_value_0111 = "ASUB" *)
+  wire [3:0] arith_op;
+  wire signed [15:0] arith_r_out;
+  wire arith_rdy;
   wire signed [15:0] b_in;
+  reg bus_acked = 1'h0;
   reg bus_err = 1'h0;
+  wire bus_first;
+  reg busy = 1'h0;
   wire signed [15:0] c_in;
   wire ce;
-  wire \ce$15 ;
+  wire \ce$154 ;
+  reg cm_run;
   reg [1:0] cm_state = 2'h0;
+  reg [7:0] cm_step = 8'h00;
+  wire cordic_err;
+  wire cordic_mode;
+  wire cordic_nd;
+  wire cordic_ori;
+  wire cordic_rdy;
+  wire signed [15:0] cordic_x_in;
+  wire signed [15:0] cordic_x_out;
+  wire signed [15:0] cordic_y_in;
+  wire signed [15:0] cordic_y_out;
+  wire signed [15:0] cordic_z_in;
+  wire signed [15:0] cordic_z_out;
   reg [15:0] cycles = 16'h0000;
   (* init = 1'h0 *)
-  wire \err$13 ;
-  wire \err$196 ;
-  wire \err$197 ;
+  wire done_flag;
+  wire \err$175 ;
+  wire \err$181 ;
   reg [15:0] err_code = 16'h0000;
-  wire first;
+  (* init = 1'h0 *)
+  wire err_flag;
   reg flag_invalid = 1'h0;
   reg flag_shoulder_singular = 1'h0;
   reg flag_unreachable = 1'h0;
@@ -1363,7 +1392,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] joint_q6 = 16'h0000;
   wire mode;
   wire nd;
-  wire \nd$150 ;
+  wire \nd$157 ;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -1377,16 +1406,14 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire ori;
   wire signed [15:0] r_out;
   wire rdy;
-  wire \rdy$195 ;
+  wire \rdy$179 ;
   reg [7:0] rom_addr;
-  reg run;
   reg sclr = 1'h0;
   (* init = 1'h0 *)
-  wire \sclr$18 ;
+  wire \sclr$155 ;
   reg start_prev = 1'h0;
   wire start_req;
   wire [15:0] status;
-  reg [7:0] t = 8'h00;
   reg signed [15:0] v_C3 = 16'h0000;
   reg signed [15:0] v_C3_mag = 16'h0000;
   reg signed [15:0] v_H1 = 16'h0000;
@@ -1535,7 +1562,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] y_out;
   wire signed [15:0] z_in;
   wire signed [15:0] z_out;
-  assign nd = run & word[0];
+  assign cordic_nd = cm_run & word[0];
   assign \$1  = word[3] ? 16'h0000 : v_pose_margin;
   assign \$2  = word[4] ? 16'h0000 : \$1 ;
   assign \$3  = word[5] ? 16'h0000 : \$2 ;
@@ -1676,7 +1703,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$139  = word[7] ? \$123  : \$138 ;
   assign \$140  = word[8] ? \$108  : \$139 ;
   assign \$141  = word[9] ? \$77  : \$140 ;
-  assign x_in = word[10] ? \$14  : \$141 ;
+  assign cordic_x_in = word[10] ? \$14  : \$141 ;
   assign \$142  = word[11] ? 16'h0000 : v_pose_margin;
   assign \$143  = word[12] ? 16'h0000 : \$142 ;
   assign \$144  = word[13] ? 16'h0000 : \$143 ;
@@ -1817,7 +1844,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$280  = word[15] ? \$264  : \$279 ;
   assign \$281  = word[16] ? \$249  : \$280 ;
   assign \$282  = word[17] ? \$218  : \$281 ;
-  assign y_in = word[18] ? \$155  : \$282 ;
+  assign cordic_y_in = word[18] ? \$155  : \$282 ;
   assign \$283  = word[19] ? 16'h0000 : v_pose_margin;
   assign \$284  = word[20] ? 16'h0000 : \$283 ;
   assign \$285  = word[21] ? 16'h0000 : \$284 ;
@@ -1958,8 +1985,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$421  = word[23] ? \$405  : \$420 ;
   assign \$422  = word[24] ? \$390  : \$421 ;
   assign \$423  = word[25] ? \$359  : \$422 ;
-  assign z_in = word[26] ? \$296  : \$423 ;
-  assign \nd$150  = run & word[27];
+  assign cordic_z_in = word[26] ? \$296  : \$423 ;
+  assign arith_nd = cm_run & word[27];
   assign \$424  = word[31] ? 16'h0000 : v_pose_margin;
   assign \$425  = word[32] ? 16'h0000 : \$424 ;
   assign \$426  = word[33] ? 16'h0000 : \$425 ;
@@ -2100,7 +2127,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$562  = word[35] ? \$546  : \$561 ;
   assign \$563  = word[36] ? \$531  : \$562 ;
   assign \$564  = word[37] ? \$500  : \$563 ;
-  assign a_in = word[38] ? \$437  : \$564 ;
+  assign arith_a_in = word[38] ? \$437  : \$564 ;
   assign \$565  = word[39] ? 16'h0000 : v_pose_margin;
   assign \$566  = word[40] ? 16'h0000 : \$565 ;
   assign \$567  = word[41] ? 16'h0000 : \$566 ;
@@ -2241,7 +2268,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$703  = word[43] ? \$687  : \$702 ;
   assign \$704  = word[44] ? \$672  : \$703 ;
   assign \$705  = word[45] ? \$641  : \$704 ;
-  assign b_in = word[46] ? \$578  : \$705 ;
+  assign arith_b_in = word[46] ? \$578  : \$705 ;
   assign \$706  = word[47] ? 16'h0000 : v_pose_margin;
   assign \$707  = word[48] ? 16'h0000 : \$706 ;
   assign \$708  = word[49] ? 16'h0000 : \$707 ;
@@ -2382,631 +2409,631 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$844  = word[51] ? \$828  : \$843 ;
   assign \$845  = word[52] ? \$813  : \$844 ;
   assign \$846  = word[53] ? \$782  : \$845 ;
-  assign c_in = word[54] ? \$719  : \$846 ;
+  assign arith_c_in = word[54] ? \$719  : \$846 ;
   assign \$847  = ~ start_prev;
   assign \$848  = start & \$847 ;
   assign start_req = \$848  | write_start;
-  assign \$849  = t + 1'h1;
+  assign \$849  = cm_step + 1'h1;
   assign \$850  = rd | wr;
   assign \$851  = cs & \$850 ;
-  assign \$852  = ~ acked;
+  assign \$852  = ~ bus_acked;
   assign hold = \$851  & \$852 ;
-  assign \$855  = \$853  | \$854 ;
-  assign \$857  = { 2'h0, \$855  } | \$856 ;
-  assign \$859  = { 4'h0, \$857  } | \$858 ;
-  assign \$861  = 1'h0 + \$860 ;
-  assign \$863  = \$861  + \$862 ;
-  assign \$865  = \$863  + \$864 ;
-  assign \$867  = \$865  + \$866 ;
-  assign \$868  = { 3'h0, \$859  } | \$867 ;
-  assign \$869  = hold & wr;
-  assign \$870  = ~ rd;
-  assign \$871  = \$869  & \$870 ;
-  assign \$872  = ! cm_state;
-  assign \$873  = cm_state == 1'h1;
-  assign \$874  = cm_state == 2'h2;
-  assign \$875  = t == 5'h19;
-  assign \$876  = run & \$875 ;
-  assign \$877  = t == 5'h19;
-  assign \$878  = run & \$877 ;
-  assign \$879  = t == 5'h1a;
-  assign \$880  = run & \$879 ;
-  assign \$881  = t == 5'h1b;
-  assign \$882  = run & \$881 ;
-  assign \$883  = t == 5'h1b;
-  assign \$884  = run & \$883 ;
-  assign \$885  = t == 4'h8;
-  assign \$886  = run & \$885 ;
-  assign \$887  = t == 4'ha;
-  assign \$888  = run & \$887 ;
-  assign \$889  = t == 3'h7;
-  assign \$890  = run & \$889 ;
-  assign \$891  = t == 3'h5;
-  assign \$892  = run & \$891 ;
-  assign \$893  = t == 3'h4;
-  assign \$894  = run & \$893 ;
-  assign \$895  = t == 3'h6;
-  assign \$896  = run & \$895 ;
-  assign \$897  = t == 4'hb;
-  assign \$898  = run & \$897 ;
-  assign \$899  = t == 5'h1e;
-  assign \$900  = run & \$899 ;
-  assign \$901  = t == 6'h23;
-  assign \$902  = run & \$901 ;
-  assign \$903  = t == 5'h1f;
-  assign \$904  = run & \$903 ;
-  assign \$905  = t == 5'h1f;
-  assign \$906  = run & \$905 ;
-  assign \$907  = t == 6'h24;
-  assign \$908  = run & \$907 ;
-  assign \$909  = t == 6'h29;
-  assign \$910  = run & \$909 ;
-  assign \$911  = t == 6'h25;
-  assign \$912  = run & \$911 ;
-  assign \$913  = t == 6'h2e;
-  assign \$914  = run & \$913 ;
-  assign \$915  = t == 6'h28;
-  assign \$916  = run & \$915 ;
-  assign \$917  = t == 4'h9;
-  assign \$918  = run & \$917 ;
-  assign \$919  = t == 4'he;
-  assign \$920  = run & \$919 ;
-  assign \$921  = t == 5'h13;
-  assign \$922  = run & \$921 ;
-  assign \$923  = t == 6'h2d;
-  assign \$924  = run & \$923 ;
-  assign \$925  = t == 6'h32;
-  assign \$926  = run & \$925 ;
-  assign \$927  = t == 7'h4c;
-  assign \$928  = run & \$927 ;
-  assign \$929  = t == 5'h18;
-  assign \$930  = run & \$929 ;
-  assign \$931  = t == 6'h37;
-  assign \$932  = run & \$931 ;
-  assign \$933  = t == 6'h38;
-  assign \$934  = run & \$933 ;
-  assign \$935  = t == 6'h3d;
-  assign \$936  = run & \$935 ;
-  assign \$937  = t == 7'h42;
-  assign \$938  = run & \$937 ;
-  assign \$939  = t == 6'h3c;
-  assign \$940  = run & \$939 ;
-  assign \$941  = t == 7'h41;
-  assign \$942  = run & \$941 ;
-  assign \$943  = t == 7'h47;
-  assign \$944  = run & \$943 ;
-  assign \$945  = t == 7'h46;
-  assign \$946  = run & \$945 ;
-  assign \$947  = t == 7'h61;
-  assign \$948  = run & \$947 ;
-  assign \$949  = t == 7'h66;
-  assign \$950  = run & \$949 ;
-  assign \$951  = t == 7'h49;
-  assign \$952  = run & \$951 ;
-  assign \$953  = t == 7'h49;
-  assign \$954  = run & \$953 ;
-  assign \$955  = t == 7'h4a;
-  assign \$956  = run & \$955 ;
-  assign \$957  = t == 7'h4a;
-  assign \$958  = run & \$957 ;
-  assign \$959  = t == 7'h48;
-  assign \$960  = run & \$959 ;
-  assign \$961  = t == 7'h48;
-  assign \$962  = run & \$961 ;
-  assign \$963  = t == 8'h81;
-  assign \$964  = run & \$963 ;
-  assign \$965  = t == 8'h81;
-  assign \$966  = run & \$965 ;
-  assign \$967  = t == 8'h82;
-  assign \$968  = run & \$967 ;
-  assign \$969  = t == 8'h82;
-  assign \$970  = run & \$969 ;
-  assign \$971  = t == 8'h80;
-  assign \$972  = run & \$971 ;
-  assign \$973  = t == 8'h80;
-  assign \$974  = run & \$973 ;
-  assign \$975  = t == 8'h86;
-  assign \$976  = run & \$975 ;
-  assign \$977  = t == 8'h8b;
-  assign \$978  = run & \$977 ;
-  assign \$979  = t == 8'h85;
-  assign \$980  = run & \$979 ;
-  assign \$981  = t == 8'h9f;
-  assign \$982  = run & \$981 ;
-  assign \$983  = t == 8'h9f;
-  assign \$984  = run & \$983 ;
-  assign \$985  = t == 8'ha5;
-  assign \$986  = run & \$985 ;
-  assign \$987  = t == 8'haa;
-  assign \$988  = run & \$987 ;
-  assign \$989  = t == 8'ha4;
-  assign \$990  = run & \$989 ;
-  assign \$991  = t == 8'hbe;
-  assign \$992  = run & \$991 ;
-  assign \$993  = t == 8'h90;
-  assign \$994  = run & \$993 ;
-  assign \$995  = t == 8'h89;
-  assign \$996  = run & \$995 ;
-  assign \$997  = t == 8'h91;
-  assign \$998  = run & \$997 ;
-  assign \$999  = t == 8'hab;
-  assign \$1000  = run & \$999 ;
-  assign \$1001  = t == 8'ha6;
-  assign \$1002  = run & \$1001 ;
-  assign \$1003  = t == 8'haf;
-  assign \$1004  = run & \$1003 ;
-  assign \$1005  = t == 8'h87;
-  assign \$1006  = run & \$1005 ;
-  assign \$1007  = t == 8'h88;
-  assign \$1008  = run & \$1007 ;
-  assign \$1009  = t == 8'ha2;
-  assign \$1010  = run & \$1009 ;
-  assign \$1011  = t == 8'ha7;
-  assign \$1012  = run & \$1011 ;
-  assign \$1013  = t == 8'hac;
-  assign \$1014  = run & \$1013 ;
-  assign \$1015  = t == 8'hb1;
-  assign \$1016  = run & \$1015 ;
-  assign \$1017  = t == 6'h22;
-  assign \$1018  = run & \$1017 ;
-  assign \$1019  = t == 5'h15;
-  assign \$1020  = run & \$1019 ;
-  assign \$1021  = t == 4'hc;
-  assign \$1022  = run & \$1021 ;
-  assign \$1023  = t == 5'h11;
-  assign \$1024  = run & \$1023 ;
-  assign \$1025  = t == 5'h16;
-  assign \$1026  = run & \$1025 ;
-  assign \$1027  = t == 4'hd;
-  assign \$1028  = run & \$1027 ;
-  assign \$1029  = t == 5'h12;
-  assign \$1030  = run & \$1029 ;
-  assign \$1031  = t == 5'h17;
-  assign \$1032  = run & \$1031 ;
-  assign \$1033  = t == 4'hf;
-  assign \$1034  = run & \$1033 ;
-  assign \$1035  = t == 5'h14;
-  assign \$1036  = run & \$1035 ;
-  assign \$1037  = t == 5'h19;
-  assign \$1038  = run & \$1037 ;
-  assign \$1039  = t == 5'h10;
-  assign \$1040  = run & \$1039 ;
-  assign \$1041  = t == 5'h1a;
-  assign \$1042  = run & \$1041 ;
-  assign \$1043  = t == 5'h1d;
-  assign \$1044  = run & \$1043 ;
-  assign \$1045  = t == 6'h26;
-  assign \$1046  = run & \$1045 ;
-  assign \$1047  = t == 6'h27;
-  assign \$1048  = run & \$1047 ;
-  assign \$1049  = t == 6'h2d;
-  assign \$1050  = run & \$1049 ;
-  assign \$1051  = t == 5'h1b;
-  assign \$1052  = run & \$1051 ;
-  assign \$1053  = t == 6'h20;
-  assign \$1054  = run & \$1053 ;
-  assign \$1055  = t == 5'h1c;
-  assign \$1056  = run & \$1055 ;
-  assign \$1057  = t == 6'h21;
-  assign \$1058  = run & \$1057 ;
-  assign \$1059  = t == 6'h2a;
-  assign \$1060  = run & \$1059 ;
-  assign \$1061  = t == 5'h1f;
-  assign \$1062  = run & \$1061 ;
-  assign \$1063  = t == 6'h2b;
-  assign \$1064  = run & \$1063 ;
-  assign \$1065  = t == 6'h30;
-  assign \$1066  = run & \$1065 ;
-  assign \$1067  = t == 6'h2c;
-  assign \$1068  = run & \$1067 ;
-  assign \$1069  = t == 6'h31;
-  assign \$1070  = run & \$1069 ;
-  assign \$1071  = t == 6'h36;
-  assign \$1072  = run & \$1071 ;
-  assign \$1073  = t == 6'h2f;
-  assign \$1074  = run & \$1073 ;
-  assign \$1075  = t == 6'h34;
-  assign \$1076  = run & \$1075 ;
-  assign \$1077  = t == 6'h3b;
-  assign \$1078  = run & \$1077 ;
-  assign \$1079  = t == 6'h33;
-  assign \$1080  = run & \$1079 ;
-  assign \$1081  = t == 6'h39;
-  assign \$1082  = run & \$1081 ;
-  assign \$1083  = t == 7'h40;
-  assign \$1084  = run & \$1083 ;
-  assign \$1085  = t + 1'h1;
-  assign \$1086  = cycles + 1'h1;
-  assign \$1087  = word[55] != rdy;
-  assign \$1088  = word[65] != \rdy$195 ;
-  assign \$1089  = \$1087  | \$1088 ;
-  assign \$1090  = word[55] & \err$196 ;
-  assign \$1091  = word[57:56] != 2'h2;
-  assign \$1092  = \$1090  & \$1091 ;
-  assign \$1093  = word[65] & \err$197 ;
-  assign \$1094  = word[67:66] != 2'h2;
-  assign \$1095  = \$1093  & \$1094 ;
-  assign \$1096  = \$1092  | \$1095 ;
-  assign \$1097  = t == 8'hbe;
-  assign \$1098  = word[55] & \err$196 ;
-  assign \$1099  = word[57:56] != 2'h2;
-  assign \$1100  = \$1098  & \$1099 ;
-  assign \$1101  = \$1100  ? word[57:56] : word[67:66];
-  assign \$1102  = \$1101  == 1'h1;
-  assign \$1103  = word[55] & \err$196 ;
-  assign \$1104  = word[57:56] != 2'h2;
-  assign \$1105  = \$1103  & \$1104 ;
-  assign \$1106  = \$1105  ? word[57:56] : word[67:66];
-  assign \$1107  = \$1106  == 1'h1;
-  assign \$1108  = word[55] & \err$196 ;
-  assign \$1109  = word[57:56] != 2'h2;
-  assign \$1110  = \$1108  & \$1109 ;
-  assign \$1111  = \$1110  ? word[64:58] : word[74:68];
-  assign \$1112  = 9'h100 + \$1111 ;
-  assign \$1113  = \$1107  ? 10'h001 : \$1112 ;
-  assign \$1114  = cycles + 1'h1;
-  assign \$1115  = rd | wr;
-  assign \$1116  = cs & \$1115 ;
-  assign \$1117  = hold & rd;
-  assign \$1118  = hold & wr;
-  assign \$1119  = ~ rd;
-  assign \$1120  = \$1118  & \$1119 ;
-  assign \$1121  = start_req & \$signal$164 ;
-  always @(posedge clk)
-    word <= \$1122 ;
-  always @(posedge clk)
-    v_c_cur1 <= \$1123 ;
-  always @(posedge clk)
-    v_s_cur1 <= \$1124 ;
-  always @(posedge clk)
-    v_c_cur3 <= \$1125 ;
-  always @(posedge clk)
-    v_s_cur4 <= \$1126 ;
-  always @(posedge clk)
-    v_mc_cur4 <= \$1127 ;
-  always @(posedge clk)
-    v_mny <= \$1128 ;
-  always @(posedge clk)
-    v_moy <= \$1129 ;
-  always @(posedge clk)
-    v_may <= \$1130 ;
-  always @(posedge clk)
-    v_pwx <= \$1131 ;
-  always @(posedge clk)
-    v_pwy <= \$1132 ;
-  always @(posedge clk)
-    v_pwz <= \$1133 ;
-  always @(posedge clk)
-    v_l1_minus_pwz <= \$1134 ;
-  always @(posedge clk)
-    v_pwy_s_cur1 <= \$1135 ;
-  always @(posedge clk)
-    v_u_shoulder <= \$1136 ;
-  always @(posedge clk)
-    v_rho <= \$1137 ;
-  always @(posedge clk)
-    v_phi1 <= \$1138 ;
-  always @(posedge clk)
-    v_phi1_flip <= \$1139 ;
-  always @(posedge clk)
-    v_theta1_reg <= \$1140 ;
-  always @(posedge clk)
-    v_shoulder_margin <= \$1141 ;
-  always @(posedge clk)
-    v_theta1 <= \$1142 ;
-  always @(posedge clk)
-    v_H4 <= \$1143 ;
-  always @(posedge clk)
-    v_H1_y <= \$1144 ;
-  always @(posedge clk)
-    v_H1_xy <= \$1145 ;
-  always @(posedge clk)
-    v_H1 <= \$1146 ;
-  always @(posedge clk)
-    v_C3_mag <= \$1147 ;
-  always @(posedge clk)
-    v_C3 <= \$1148 ;
-  always @(posedge clk)
-    v_theta3 <= \$1149 ;
-  always @(posedge clk)
-    v_H2 <= \$1150 ;
-  always @(posedge clk)
-    v_H3 <= \$1151 ;
-  always @(posedge clk)
-    v_minus_H3 <= \$1152 ;
+  assign \$854  = 1'h0 + \$853 ;
+  assign \$856  = \$854  + \$855 ;
+  assign \$858  = \$856  + \$857 ;
+  assign \$860  = \$858  + \$859 ;
+  assign \$862  = \$860  + \$861 ;
+  assign \$864  = \$862  + \$863 ;
+  assign \$866  = \$864  + \$865 ;
+  assign status = \$866  + \$867 ;
+  assign \$868  = hold & wr;
+  assign \$869  = ~ rd;
+  assign \$870  = \$868  & \$869 ;
+  assign \$871  = ! cm_state;
+  assign \$872  = cm_state == 1'h1;
+  assign \$873  = cm_state == 2'h2;
+  assign \$874  = cm_step == 5'h19;
+  assign \$875  = cm_run & \$874 ;
+  assign \$876  = cm_step == 5'h19;
+  assign \$877  = cm_run & \$876 ;
+  assign \$878  = cm_step == 5'h1a;
+  assign \$879  = cm_run & \$878 ;
+  assign \$880  = cm_step == 5'h1b;
+  assign \$881  = cm_run & \$880 ;
+  assign \$882  = cm_step == 5'h1b;
+  assign \$883  = cm_run & \$882 ;
+  assign \$884  = cm_step == 4'h8;
+  assign \$885  = cm_run & \$884 ;
+  assign \$886  = cm_step == 4'ha;
+  assign \$887  = cm_run & \$886 ;
+  assign \$888  = cm_step == 3'h7;
+  assign \$889  = cm_run & \$888 ;
+  assign \$890  = cm_step == 3'h5;
+  assign \$891  = cm_run & \$890 ;
+  assign \$892  = cm_step == 3'h4;
+  assign \$893  = cm_run & \$892 ;
+  assign \$894  = cm_step == 3'h6;
+  assign \$895  = cm_run & \$894 ;
+  assign \$896  = cm_step == 4'hb;
+  assign \$897  = cm_run & \$896 ;
+  assign \$898  = cm_step == 5'h1e;
+  assign \$899  = cm_run & \$898 ;
+  assign \$900  = cm_step == 6'h23;
+  assign \$901  = cm_run & \$900 ;
+  assign \$902  = cm_step == 5'h1f;
+  assign \$903  = cm_run & \$902 ;
+  assign \$904  = cm_step == 5'h1f;
+  assign \$905  = cm_run & \$904 ;
+  assign \$906  = cm_step == 6'h24;
+  assign \$907  = cm_run & \$906 ;
+  assign \$908  = cm_step == 6'h29;
+  assign \$909  = cm_run & \$908 ;
+  assign \$910  = cm_step == 6'h25;
+  assign \$911  = cm_run & \$910 ;
+  assign \$912  = cm_step == 6'h2e;
+  assign \$913  = cm_run & \$912 ;
+  assign \$914  = cm_step == 6'h28;
+  assign \$915  = cm_run & \$914 ;
+  assign \$916  = cm_step == 4'h9;
+  assign \$917  = cm_run & \$916 ;
+  assign \$918  = cm_step == 4'he;
+  assign \$919  = cm_run & \$918 ;
+  assign \$920  = cm_step == 5'h13;
+  assign \$921  = cm_run & \$920 ;
+  assign \$922  = cm_step == 6'h2d;
+  assign \$923  = cm_run & \$922 ;
+  assign \$924  = cm_step == 6'h32;
+  assign \$925  = cm_run & \$924 ;
+  assign \$926  = cm_step == 7'h4c;
+  assign \$927  = cm_run & \$926 ;
+  assign \$928  = cm_step == 5'h18;
+  assign \$929  = cm_run & \$928 ;
+  assign \$930  = cm_step == 6'h37;
+  assign \$931  = cm_run & \$930 ;
+  assign \$932  = cm_step == 6'h38;
+  assign \$933  = cm_run & \$932 ;
+  assign \$934  = cm_step == 6'h3d;
+  assign \$935  = cm_run & \$934 ;
+  assign \$936  = cm_step == 7'h42;
+  assign \$937  = cm_run & \$936 ;
+  assign \$938  = cm_step == 6'h3c;
+  assign \$939  = cm_run & \$938 ;
+  assign \$940  = cm_step == 7'h41;
+  assign \$941  = cm_run & \$940 ;
+  assign \$942  = cm_step == 7'h47;
+  assign \$943  = cm_run & \$942 ;
+  assign \$944  = cm_step == 7'h46;
+  assign \$945  = cm_run & \$944 ;
+  assign \$946  = cm_step == 7'h61;
+  assign \$947  = cm_run & \$946 ;
+  assign \$948  = cm_step == 7'h66;
+  assign \$949  = cm_run & \$948 ;
+  assign \$950  = cm_step == 7'h49;
+  assign \$951  = cm_run & \$950 ;
+  assign \$952  = cm_step == 7'h49;
+  assign \$953  = cm_run & \$952 ;
+  assign \$954  = cm_step == 7'h4a;
+  assign \$955  = cm_run & \$954 ;
+  assign \$956  = cm_step == 7'h4a;
+  assign \$957  = cm_run & \$956 ;
+  assign \$958  = cm_step == 7'h48;
+  assign \$959  = cm_run & \$958 ;
+  assign \$960  = cm_step == 7'h48;
+  assign \$961  = cm_run & \$960 ;
+  assign \$962  = cm_step == 8'h81;
+  assign \$963  = cm_run & \$962 ;
+  assign \$964  = cm_step == 8'h81;
+  assign \$965  = cm_run & \$964 ;
+  assign \$966  = cm_step == 8'h82;
+  assign \$967  = cm_run & \$966 ;
+  assign \$968  = cm_step == 8'h82;
+  assign \$969  = cm_run & \$968 ;
+  assign \$970  = cm_step == 8'h80;
+  assign \$971  = cm_run & \$970 ;
+  assign \$972  = cm_step == 8'h80;
+  assign \$973  = cm_run & \$972 ;
+  assign \$974  = cm_step == 8'h86;
+  assign \$975  = cm_run & \$974 ;
+  assign \$976  = cm_step == 8'h8b;
+  assign \$977  = cm_run & \$976 ;
+  assign \$978  = cm_step == 8'h85;
+  assign \$979  = cm_run & \$978 ;
+  assign \$980  = cm_step == 8'h9f;
+  assign \$981  = cm_run & \$980 ;
+  assign \$982  = cm_step == 8'h9f;
+  assign \$983  = cm_run & \$982 ;
+  assign \$984  = cm_step == 8'ha5;
+  assign \$985  = cm_run & \$984 ;
+  assign \$986  = cm_step == 8'haa;
+  assign \$987  = cm_run & \$986 ;
+  assign \$988  = cm_step == 8'ha4;
+  assign \$989  = cm_run & \$988 ;
+  assign \$990  = cm_step == 8'hbe;
+  assign \$991  = cm_run & \$990 ;
+  assign \$992  = cm_step == 8'h90;
+  assign \$993  = cm_run & \$992 ;
+  assign \$994  = cm_step == 8'h89;
+  assign \$995  = cm_run & \$994 ;
+  assign \$996  = cm_step == 8'h91;
+  assign \$997  = cm_run & \$996 ;
+  assign \$998  = cm_step == 8'hab;
+  assign \$999  = cm_run & \$998 ;
+  assign \$1000  = cm_step == 8'ha6;
+  assign \$1001  = cm_run & \$1000 ;
+  assign \$1002  = cm_step == 8'haf;
+  assign \$1003  = cm_run & \$1002 ;
+  assign \$1004  = cm_step == 8'h87;
+  assign \$1005  = cm_run & \$1004 ;
+  assign \$1006  = cm_step == 8'h88;
+  assign \$1007  = cm_run & \$1006 ;
+  assign \$1008  = cm_step == 8'ha2;
+  assign \$1009  = cm_run & \$1008 ;
+  assign \$1010  = cm_step == 8'ha7;
+  assign \$1011  = cm_run & \$1010 ;
+  assign \$1012  = cm_step == 8'hac;
+  assign \$1013  = cm_run & \$1012 ;
+  assign \$1014  = cm_step == 8'hb1;
+  assign \$1015  = cm_run & \$1014 ;
+  assign \$1016  = cm_step == 6'h22;
+  assign \$1017  = cm_run & \$1016 ;
+  assign \$1018  = cm_step == 5'h15;
+  assign \$1019  = cm_run & \$1018 ;
+  assign \$1020  = cm_step == 4'hc;
+  assign \$1021  = cm_run & \$1020 ;
+  assign \$1022  = cm_step == 5'h11;
+  assign \$1023  = cm_run & \$1022 ;
+  assign \$1024  = cm_step == 5'h16;
+  assign \$1025  = cm_run & \$1024 ;
+  assign \$1026  = cm_step == 4'hd;
+  assign \$1027  = cm_run & \$1026 ;
+  assign \$1028  = cm_step == 5'h12;
+  assign \$1029  = cm_run & \$1028 ;
+  assign \$1030  = cm_step == 5'h17;
+  assign \$1031  = cm_run & \$1030 ;
+  assign \$1032  = cm_step == 4'hf;
+  assign \$1033  = cm_run & \$1032 ;
+  assign \$1034  = cm_step == 5'h14;
+  assign \$1035  = cm_run & \$1034 ;
+  assign \$1036  = cm_step == 5'h19;
+  assign \$1037  = cm_run & \$1036 ;
+  assign \$1038  = cm_step == 5'h10;
+  assign \$1039  = cm_run & \$1038 ;
+  assign \$1040  = cm_step == 5'h1a;
+  assign \$1041  = cm_run & \$1040 ;
+  assign \$1042  = cm_step == 5'h1d;
+  assign \$1043  = cm_run & \$1042 ;
+  assign \$1044  = cm_step == 6'h26;
+  assign \$1045  = cm_run & \$1044 ;
+  assign \$1046  = cm_step == 6'h27;
+  assign \$1047  = cm_run & \$1046 ;
+  assign \$1048  = cm_step == 6'h2d;
+  assign \$1049  = cm_run & \$1048 ;
+  assign \$1050  = cm_step == 5'h1b;
+  assign \$1051  = cm_run & \$1050 ;
+  assign \$1052  = cm_step == 6'h20;
+  assign \$1053  = cm_run & \$1052 ;
+  assign \$1054  = cm_step == 5'h1c;
+  assign \$1055  = cm_run & \$1054 ;
+  assign \$1056  = cm_step == 6'h21;
+  assign \$1057  = cm_run & \$1056 ;
+  assign \$1058  = cm_step == 6'h2a;
+  assign \$1059  = cm_run & \$1058 ;
+  assign \$1060  = cm_step == 5'h1f;
+  assign \$1061  = cm_run & \$1060 ;
+  assign \$1062  = cm_step == 6'h2b;
+  assign \$1063  = cm_run & \$1062 ;
+  assign \$1064  = cm_step == 6'h30;
+  assign \$1065  = cm_run & \$1064 ;
+  assign \$1066  = cm_step == 6'h2c;
+  assign \$1067  = cm_run & \$1066 ;
+  assign \$1068  = cm_step == 6'h31;
+  assign \$1069  = cm_run & \$1068 ;
+  assign \$1070  = cm_step == 6'h36;
+  assign \$1071  = cm_run & \$1070 ;
+  assign \$1072  = cm_step == 6'h2f;
+  assign \$1073  = cm_run & \$1072 ;
+  assign \$1074  = cm_step == 6'h34;
+  assign \$1075  = cm_run & \$1074 ;
+  assign \$1076  = cm_step == 6'h3b;
+  assign \$1077  = cm_run & \$1076 ;
+  assign \$1078  = cm_step == 6'h33;
+  assign \$1079  = cm_run & \$1078 ;
+  assign \$1080  = cm_step == 6'h39;
+  assign \$1081  = cm_run & \$1080 ;
+  assign \$1082  = cm_step == 7'h40;
+  assign \$1083  = cm_run & \$1082 ;
+  assign \$1084  = cm_step + 1'h1;
+  assign \$1085  = cycles + 1'h1;
+  assign \$1086  = word[55] != cordic_rdy;
+  assign \$1087  = word[65] != arith_rdy;
+  assign \$1088  = \$1086  | \$1087 ;
+  assign \$1089  = word[55] & cordic_err;
+  assign \$1090  = word[57:56] != 2'h2;
+  assign \$1091  = \$1089  & \$1090 ;
+  assign \$1092  = word[65] & arith_err;
+  assign \$1093  = word[67:66] != 2'h2;
+  assign \$1094  = \$1092  & \$1093 ;
+  assign \$1095  = \$1091  | \$1094 ;
+  assign \$1096  = cm_step == 8'hbe;
+  assign \$1097  = word[55] & cordic_err;
+  assign \$1098  = word[57:56] != 2'h2;
+  assign \$1099  = \$1097  & \$1098 ;
+  assign \$1100  = \$1099  ? word[57:56] : word[67:66];
+  assign \$1101  = \$1100  == 1'h1;
+  assign \$1102  = word[55] & cordic_err;
+  assign \$1103  = word[57:56] != 2'h2;
+  assign \$1104  = \$1102  & \$1103 ;
+  assign \$1105  = \$1104  ? word[57:56] : word[67:66];
+  assign \$1106  = \$1105  == 1'h1;
+  assign \$1107  = word[55] & cordic_err;
+  assign \$1108  = word[57:56] != 2'h2;
+  assign \$1109  = \$1107  & \$1108 ;
+  assign \$1110  = \$1109  ? word[64:58] : word[74:68];
+  assign \$1111  = 9'h100 + \$1110 ;
+  assign \$1112  = \$1106  ? 10'h001 : \$1111 ;
+  assign \$1113  = cycles + 1'h1;
+  assign \$1114  = rd | wr;
+  assign \$1115  = cs & \$1114 ;
+  assign \$1116  = hold & rd;
+  assign \$1117  = hold & wr;
+  assign \$1118  = ~ rd;
+  assign \$1119  = \$1117  & \$1118 ;
+  assign \$1120  = start_req & busy;
+  always @(posedge clk)
+    word <= \$1121 ;
+  always @(posedge clk)
+    v_c_cur1 <= \$1122 ;
+  always @(posedge clk)
+    v_s_cur1 <= \$1123 ;
+  always @(posedge clk)
+    v_c_cur3 <= \$1124 ;
+  always @(posedge clk)
+    v_s_cur4 <= \$1125 ;
+  always @(posedge clk)
+    v_mc_cur4 <= \$1126 ;
+  always @(posedge clk)
+    v_mny <= \$1127 ;
+  always @(posedge clk)
+    v_moy <= \$1128 ;
+  always @(posedge clk)
+    v_may <= \$1129 ;
+  always @(posedge clk)
+    v_pwx <= \$1130 ;
+  always @(posedge clk)
+    v_pwy <= \$1131 ;
+  always @(posedge clk)
+    v_pwz <= \$1132 ;
+  always @(posedge clk)
+    v_l1_minus_pwz <= \$1133 ;
+  always @(posedge clk)
+    v_pwy_s_cur1 <= \$1134 ;
+  always @(posedge clk)
+    v_u_shoulder <= \$1135 ;
+  always @(posedge clk)
+    v_rho <= \$1136 ;
+  always @(posedge clk)
+    v_phi1 <= \$1137 ;
+  always @(posedge clk)
+    v_phi1_flip <= \$1138 ;
+  always @(posedge clk)
+    v_theta1_reg <= \$1139 ;
+  always @(posedge clk)
+    v_shoulder_margin <= \$1140 ;
+  always @(posedge clk)
+    v_theta1 <= \$1141 ;
+  always @(posedge clk)
+    v_H4 <= \$1142 ;
+  always @(posedge clk)
+    v_H1_y <= \$1143 ;
+  always @(posedge clk)
+    v_H1_xy <= \$1144 ;
+  always @(posedge clk)
+    v_H1 <= \$1145 ;
+  always @(posedge clk)
+    v_C3_mag <= \$1146 ;
+  always @(posedge clk)
+    v_C3 <= \$1147 ;
+  always @(posedge clk)
+    v_theta3 <= \$1148 ;
+  always @(posedge clk)
+    v_H2 <= \$1149 ;
+  always @(posedge clk)
+    v_H3 <= \$1150 ;
+  always @(posedge clk)
+    v_minus_H3 <= \$1151 ;
   always @(posedge clk)
-    v_minus_H3_H4 <= \$1153 ;
+    v_minus_H3_H4 <= \$1152 ;
   always @(posedge clk)
-    v_H5 <= \$1154 ;
+    v_H5 <= \$1153 ;
   always @(posedge clk)
-    v_H3_g <= \$1155 ;
+    v_H3_g <= \$1154 ;
   always @(posedge clk)
-    v_H6 <= \$1156 ;
+    v_H6 <= \$1155 ;
   always @(posedge clk)
-    v_minus_H5 <= \$1157 ;
+    v_minus_H5 <= \$1156 ;
   always @(posedge clk)
-    v_minus_H6 <= \$1158 ;
+    v_minus_H6 <= \$1157 ;
   always @(posedge clk)
-    v_theta2 <= \$1159 ;
+    v_theta2 <= \$1158 ;
   always @(posedge clk)
-    v_psi <= \$1160 ;
+    v_psi <= \$1159 ;
   always @(posedge clk)
-    v_H7 <= \$1161 ;
+    v_H7 <= \$1160 ;
   always @(posedge clk)
-    v_nb_z <= \$1162 ;
+    v_nb_z <= \$1161 ;
   always @(posedge clk)
-    v_o1x <= \$1163 ;
+    v_o1x <= \$1162 ;
   always @(posedge clk)
-    v_ob_z <= \$1164 ;
+    v_ob_z <= \$1163 ;
   always @(posedge clk)
-    v_a1x <= \$1165 ;
+    v_a1x <= \$1164 ;
   always @(posedge clk)
-    v_ab_z <= \$1166 ;
+    v_ab_z <= \$1165 ;
   always @(posedge clk)
-    v_H8 <= \$1167 ;
+    v_H8 <= \$1166 ;
   always @(posedge clk)
-    v_nb_y <= \$1168 ;
+    v_nb_y <= \$1167 ;
   always @(posedge clk)
-    v_ob_x <= \$1169 ;
+    v_ob_x <= \$1168 ;
   always @(posedge clk)
-    v_ob_y <= \$1170 ;
+    v_ob_y <= \$1169 ;
   always @(posedge clk)
-    v_ab_x <= \$1171 ;
+    v_ab_x <= \$1170 ;
   always @(posedge clk)
-    v_ab_y <= \$1172 ;
+    v_ab_y <= \$1171 ;
   always @(posedge clk)
-    v_abx_mc_cur4 <= \$1173 ;
+    v_abx_mc_cur4 <= \$1172 ;
   always @(posedge clk)
-    v_u_wrist <= \$1174 ;
+    v_u_wrist <= \$1173 ;
   always @(posedge clk)
-    v_minus_ab_x <= \$1175 ;
+    v_minus_ab_x <= \$1174 ;
   always @(posedge clk)
-    v_s5_mag <= \$1176 ;
+    v_s5_mag <= \$1175 ;
   always @(posedge clk)
-    v_phi4 <= \$1177 ;
+    v_phi4 <= \$1176 ;
   always @(posedge clk)
-    v_phi4_flip <= \$1178 ;
+    v_phi4_flip <= \$1177 ;
   always @(posedge clk)
-    v_theta4_reg <= \$1179 ;
+    v_theta4_reg <= \$1178 ;
   always @(posedge clk)
-    v_S5 <= \$1180 ;
+    v_S5 <= \$1179 ;
   always @(posedge clk)
-    v_theta5 <= \$1181 ;
+    v_theta5 <= \$1180 ;
   always @(posedge clk)
-    v_wrist_n <= \$1182 ;
+    v_wrist_n <= \$1181 ;
   always @(posedge clk)
-    v_minus_ob_y <= \$1183 ;
+    v_minus_ob_y <= \$1182 ;
   always @(posedge clk)
-    v_wrist_o <= \$1184 ;
+    v_wrist_o <= \$1183 ;
   always @(posedge clk)
-    v_theta6_vec <= \$1185 ;
+    v_theta6_vec <= \$1184 ;
   always @(posedge clk)
-    v_wrist_margin <= \$1186 ;
+    v_wrist_margin <= \$1185 ;
   always @(posedge clk)
-    v_theta4 <= \$1187 ;
+    v_theta4 <= \$1186 ;
   always @(posedge clk)
-    v_sing_n <= \$1188 ;
+    v_sing_n <= \$1187 ;
   always @(posedge clk)
-    v_minus_ob_x <= \$1189 ;
+    v_minus_ob_x <= \$1188 ;
   always @(posedge clk)
-    v_wrist_sum <= \$1190 ;
+    v_wrist_sum <= \$1189 ;
   always @(posedge clk)
-    v_wrist_rest <= \$1191 ;
+    v_wrist_rest <= \$1190 ;
   always @(posedge clk)
-    v_theta6_sing <= \$1192 ;
+    v_theta6_sing <= \$1191 ;
   always @(posedge clk)
-    v_theta6 <= \$1193 ;
+    v_theta6 <= \$1192 ;
   always @(posedge clk)
-    v_mnx <= \$1194 ;
+    v_mnx <= \$1193 ;
   always @(posedge clk)
-    v_mnz <= \$1195 ;
+    v_mnz <= \$1194 ;
   always @(posedge clk)
-    v_chk_nn_z <= \$1196 ;
+    v_chk_nn_z <= \$1195 ;
   always @(posedge clk)
-    v_chk_nn_yz <= \$1197 ;
+    v_chk_nn_yz <= \$1196 ;
   always @(posedge clk)
-    v_chk_nn <= \$1198 ;
+    v_chk_nn <= \$1197 ;
   always @(posedge clk)
-    v_chk_oo_z <= \$1199 ;
+    v_chk_oo_z <= \$1198 ;
   always @(posedge clk)
-    v_chk_oo_yz <= \$1200 ;
+    v_chk_oo_yz <= \$1199 ;
   always @(posedge clk)
-    v_chk_oo <= \$1201 ;
+    v_chk_oo <= \$1200 ;
   always @(posedge clk)
-    v_chk_no_z <= \$1202 ;
+    v_chk_no_z <= \$1201 ;
   always @(posedge clk)
-    v_chk_no_yz <= \$1203 ;
+    v_chk_no_yz <= \$1202 ;
   always @(posedge clk)
-    v_chk_no <= \$1204 ;
+    v_chk_no <= \$1203 ;
   always @(posedge clk)
-    v_chk_ax_1 <= \$1205 ;
+    v_chk_ax_1 <= \$1204 ;
   always @(posedge clk)
-    v_chk_ax <= \$1206 ;
+    v_chk_ax <= \$1205 ;
   always @(posedge clk)
-    v_chk_ay_1 <= \$1207 ;
+    v_chk_ay_1 <= \$1206 ;
   always @(posedge clk)
-    v_chk_ay <= \$1208 ;
+    v_chk_ay <= \$1207 ;
   always @(posedge clk)
-    v_chk_az_1 <= \$1209 ;
+    v_chk_az_1 <= \$1208 ;
   always @(posedge clk)
-    v_chk_az <= \$1210 ;
+    v_chk_az <= \$1209 ;
   always @(posedge clk)
-    v_chk_nn_abs <= \$1211 ;
+    v_chk_nn_abs <= \$1210 ;
   always @(posedge clk)
-    v_chk_nn_margin <= \$1212 ;
+    v_chk_nn_margin <= \$1211 ;
   always @(posedge clk)
-    v_chk_oo_abs <= \$1213 ;
+    v_chk_oo_abs <= \$1212 ;
   always @(posedge clk)
-    v_chk_oo_margin <= \$1214 ;
+    v_chk_oo_margin <= \$1213 ;
   always @(posedge clk)
-    v_chk_oo_fold <= \$1215 ;
+    v_chk_oo_fold <= \$1214 ;
   always @(posedge clk)
-    v_chk_no_abs <= \$1216 ;
+    v_chk_no_abs <= \$1215 ;
   always @(posedge clk)
-    v_chk_no_margin <= \$1217 ;
+    v_chk_no_margin <= \$1216 ;
   always @(posedge clk)
-    v_chk_no_fold <= \$1218 ;
+    v_chk_no_fold <= \$1217 ;
   always @(posedge clk)
-    v_chk_ax_abs <= \$1219 ;
+    v_chk_ax_abs <= \$1218 ;
   always @(posedge clk)
-    v_chk_ax_margin <= \$1220 ;
+    v_chk_ax_margin <= \$1219 ;
   always @(posedge clk)
-    v_chk_ax_fold <= \$1221 ;
+    v_chk_ax_fold <= \$1220 ;
   always @(posedge clk)
-    v_chk_ay_abs <= \$1222 ;
+    v_chk_ay_abs <= \$1221 ;
   always @(posedge clk)
-    v_chk_ay_margin <= \$1223 ;
+    v_chk_ay_margin <= \$1222 ;
   always @(posedge clk)
-    v_chk_ay_fold <= \$1224 ;
+    v_chk_ay_fold <= \$1223 ;
   always @(posedge clk)
-    v_chk_az_abs <= \$1225 ;
+    v_chk_az_abs <= \$1224 ;
   always @(posedge clk)
-    v_chk_az_margin <= \$1226 ;
+    v_chk_az_margin <= \$1225 ;
   always @(posedge clk)
-    v_pose_margin <= \$1227 ;
+    v_pose_margin <= \$1226 ;
   always @(posedge clk)
-    start_prev <= \$1228 ;
+    start_prev <= \$1227 ;
   always @(posedge clk)
-    sclr <= \$1229 ;
+    sclr <= \$1228 ;
   always @(posedge clk)
-    \$signal$164  <= \$1230 ;
+    busy <= \$1229 ;
   always @(posedge clk)
-    done <= \$1231 ;
+    done <= \$1230 ;
   always @(posedge clk)
-    err <= \$1232 ;
+    err <= \$1231 ;
   always @(posedge clk)
-    err_code <= \$1233 ;
+    err_code <= \$1232 ;
   always @(posedge clk)
-    cycles <= \$1234 ;
+    cycles <= \$1233 ;
   always @(posedge clk)
-    t <= \$1235 ;
+    cm_step <= \$1234 ;
   always @(posedge clk)
-    flag_shoulder_singular <= \$1236 ;
+    flag_shoulder_singular <= \$1235 ;
   always @(posedge clk)
-    flag_wrist_singular <= \$1237 ;
+    flag_wrist_singular <= \$1236 ;
   always @(posedge clk)
-    flag_unreachable <= \$1238 ;
+    flag_unreachable <= \$1237 ;
   always @(posedge clk)
-    flag_invalid <= \$1239 ;
+    flag_invalid <= \$1238 ;
   always @(posedge clk)
-    v_px <= \$1240 ;
+    v_px <= \$1239 ;
   always @(posedge clk)
-    v_py <= \$1241 ;
+    v_py <= \$1240 ;
   always @(posedge clk)
-    v_pz <= \$1242 ;
+    v_pz <= \$1241 ;
   always @(posedge clk)
-    v_nx <= \$1243 ;
+    v_nx <= \$1242 ;
   always @(posedge clk)
-    v_ny <= \$1244 ;
+    v_ny <= \$1243 ;
   always @(posedge clk)
-    v_nz <= \$1245 ;
+    v_nz <= \$1244 ;
   always @(posedge clk)
-    v_ox <= \$1246 ;
+    v_ox <= \$1245 ;
   always @(posedge clk)
-    v_oy <= \$1247 ;
+    v_oy <= \$1246 ;
   always @(posedge clk)
-    v_oz <= \$1248 ;
+    v_oz <= \$1247 ;
   always @(posedge clk)
-    v_ax <= \$1249 ;
+    v_ax <= \$1248 ;
   always @(posedge clk)
-    v_ay <= \$1250 ;
+    v_ay <= \$1249 ;
   always @(posedge clk)
-    v_az <= \$1251 ;
+    v_az <= \$1250 ;
   always @(posedge clk)
-    v_cur1 <= \$1252 ;
+    v_cur1 <= \$1251 ;
   always @(posedge clk)
-    v_cur2 <= \$1253 ;
+    v_cur2 <= \$1252 ;
   always @(posedge clk)
-    v_cur3 <= \$1254 ;
+    v_cur3 <= \$1253 ;
   always @(posedge clk)
-    v_cur4 <= \$1255 ;
+    v_cur4 <= \$1254 ;
   always @(posedge clk)
-    v_cur5 <= \$1256 ;
+    v_cur5 <= \$1255 ;
   always @(posedge clk)
-    v_cur6 <= \$1257 ;
+    v_cur6 <= \$1256 ;
   always @(posedge clk)
-    cm_state <= \$1258 ;
+    cm_state <= \$1257 ;
   always @(posedge clk)
-    joint_q1 <= \$1259 ;
+    joint_q1 <= \$1258 ;
   always @(posedge clk)
-    joint_q2 <= \$1260 ;
+    joint_q2 <= \$1259 ;
   always @(posedge clk)
-    joint_q3 <= \$1261 ;
+    joint_q3 <= \$1260 ;
   always @(posedge clk)
-    joint_q4 <= \$1262 ;
+    joint_q4 <= \$1261 ;
   always @(posedge clk)
-    joint_q5 <= \$1263 ;
+    joint_q5 <= \$1262 ;
   always @(posedge clk)
-    joint_q6 <= \$1264 ;
+    joint_q6 <= \$1263 ;
   always @(posedge clk)
-    acked <= \$1265 ;
+    bus_acked <= \$1264 ;
   always @(posedge clk)
-    gdb_r <= \$1266 ;
+    gdb_r <= \$1265 ;
   always @(posedge clk)
-    bus_err <= \$1267 ;
+    bus_err <= \$1266 ;
   always @(posedge clk)
-    h_px <= \$1268 ;
+    h_px <= \$1267 ;
   always @(posedge clk)
-    h_py <= \$1269 ;
+    h_py <= \$1268 ;
   always @(posedge clk)
-    h_pz <= \$1270 ;
+    h_pz <= \$1269 ;
   always @(posedge clk)
-    h_nx <= \$1271 ;
+    h_nx <= \$1270 ;
   always @(posedge clk)
-    h_ny <= \$1272 ;
+    h_ny <= \$1271 ;
   always @(posedge clk)
-    h_nz <= \$1273 ;
+    h_nz <= \$1272 ;
   always @(posedge clk)
-    h_ox <= \$1274 ;
+    h_ox <= \$1273 ;
   always @(posedge clk)
-    h_oy <= \$1275 ;
+    h_oy <= \$1274 ;
   always @(posedge clk)
-    h_oz <= \$1276 ;
+    h_oz <= \$1275 ;
   always @(posedge clk)
-    h_ax <= \$1277 ;
+    h_ax <= \$1276 ;
   always @(posedge clk)
-    h_ay <= \$1278 ;
+    h_ay <= \$1277 ;
   always @(posedge clk)
-    h_az <= \$1279 ;
+    h_az <= \$1278 ;
   always @(posedge clk)
-    h_cur1 <= \$1280 ;
+    h_cur1 <= \$1279 ;
   always @(posedge clk)
-    h_cur2 <= \$1281 ;
+    h_cur2 <= \$1280 ;
   always @(posedge clk)
-    h_cur3 <= \$1282 ;
+    h_cur3 <= \$1281 ;
   always @(posedge clk)
-    h_cur4 <= \$1283 ;
+    h_cur4 <= \$1282 ;
   always @(posedge clk)
-    h_cur5 <= \$1284 ;
+    h_cur5 <= \$1283 ;
   always @(posedge clk)
-    h_cur6 <= \$1285 ;
+    h_cur6 <= \$1284 ;
   \ikcordic_top.arith  arith (
-    .a_in(a_in),
-    .b_in(b_in),
-    .c_in(c_in),
+    .a_in(arith_a_in),
+    .b_in(arith_b_in),
+    .c_in(arith_c_in),
     .clk(clk),
-    .err(\err$197 ),
-    .nd(\nd$150 ),
+    .err(arith_err),
+    .nd(arith_nd),
     .\port$2858$28 (word[30:28]),
-    .r_out(r_out),
-    .rdy(\rdy$195 ),
+    .r_out(arith_r_out),
+    .rdy(arith_rdy),
     .rst(rst),
     .sclr(sclr)
   );
   \ikcordic_top.cordic  cordic (
     .clk(clk),
-    .err(\err$196 ),
-    .nd(nd),
+    .err(cordic_err),
+    .nd(cordic_nd),
     .\port$2858$1 (word[2:1]),
-    .rdy(rdy),
+    .rdy(cordic_rdy),
     .rst(rst),
     .sclr(sclr),
-    .x_in(x_in),
-    .x_out(x_out),
-    .y_in(y_in),
-    .y_out(y_out),
-    .z_in(z_in),
-    .z_out(z_out)
+    .x_in(cordic_x_in),
+    .x_out(cordic_x_out),
+    .y_in(cordic_y_in),
+    .y_out(cordic_y_out),
+    .z_in(cordic_z_in),
+    .z_out(cordic_z_out)
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
@@ -3020,18 +3047,18 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    run = 1'h0;
+    cm_run = 1'h0;
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
-          run = 1'h1;
+          cm_run = 1'h1;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     write_start = 1'h0;
-    if (\$871 ) begin
+    if (\$870 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -3079,399 +3106,409 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$1122  = 75'h0000000850b48609099;
+          \$1121  = 75'h0000000850b48609099;
       8'h01:
-          \$1122  = 75'h0000000048b48709099;
+          \$1121  = 75'h0000000048b48709099;
       8'h02:
-          \$1122  = 75'h0000001058b4878a091;
+          \$1121  = 75'h0000001058b4878a091;
       8'h03:
-          \$1122  = 75'h0000009090528000000;
+          \$1121  = 75'h0000009090528000000;
       8'h04:
-          \$1122  = 75'h0760009090228000000;
+          \$1121  = 75'h0760009090228000000;
       8'h05:
-          \$1122  = 75'h066000b9494c8000000;
+          \$1121  = 75'h066000b9494c8000000;
       8'h06:
-          \$1122  = 75'h08600090903a8914945;
+          \$1121  = 75'h08600090903a8914945;
       8'h07:
-          \$1122  = 75'h0520009150a98000000;
+          \$1121  = 75'h0520009150a98000000;
       8'h08:
-          \$1122  = 75'h032000a0282c8000000;
+          \$1121  = 75'h032000a0282c8000000;
       8'h09:
-          \$1122  = 75'h126000a040448000000;
+          \$1121  = 75'h126000a040448000000;
       8'h0a:
-          \$1122  = 75'h042001a941448000000;
+          \$1121  = 75'h042001a941448000000;
       8'h0b:
-          \$1122  = 75'h09600090402b8000000;
+          \$1121  = 75'h09600090402b8000000;
       8'h0c:
-          \$1122  = 75'h3fa00048382c8000000;
+          \$1121  = 75'h3fa00048382c8000000;
       8'h0d:
-          \$1122  = 75'h42a0034820248000000;
+          \$1121  = 75'h42a0034820248000000;
       8'h0e:
-          \$1122  = 75'h13600360383c8000000;
+          \$1121  = 75'h13600360383c8000000;
       8'h0f:
-          \$1122  = 75'h45a001b1595c8000000;
+          \$1121  = 75'h45a001b1595c8000000;
       8'h10:
-          \$1122  = 75'h48a0037838248000000;
+          \$1121  = 75'h48a0037838248000000;
       8'h11:
-          \$1122  = 75'h40a00090902a8000000;
+          \$1121  = 75'h40a00090902a8000000;
       8'h12:
-          \$1122  = 75'h43a00350181c8000000;
+          \$1121  = 75'h43a00350181c8000000;
       8'h13:
-          \$1122  = 75'h1460036830348000000;
+          \$1121  = 75'h1460036830348000000;
       8'h14:
-          \$1122  = 75'h46a000c8d1bc891b8c7;
+          \$1121  = 75'h46a000c8d1bc891b8c7;
       8'h15:
-          \$1122  = 75'h3e200380301c8000000;
+          \$1121  = 75'h3e200380301c8000000;
       8'h16:
-          \$1122  = 75'h41a00390412c8000000;
+          \$1121  = 75'h41a00390412c8000000;
       8'h17:
-          \$1122  = 75'h44a00358935d8000000;
+          \$1121  = 75'h44a00358935d8000000;
       8'h18:
-          \$1122  = 75'h1820037093758000000;
+          \$1121  = 75'h1820037093758000000;
       8'h19:
-          \$1122  = 75'h47a00850401c8000000;
+          \$1121  = 75'h47a00850401c8000000;
       8'h1a:
-          \$1122  = 75'h49a04891094b8000000;
+          \$1121  = 75'h49a04891094b8000000;
       8'h1b:
-          \$1122  = 75'h4ea08b88938d8000000;
+          \$1121  = 75'h4ea08b88938d8000000;
       8'h1c:
-          \$1122  = 75'h50a00093c0f98000000;
+          \$1121  = 75'h50a00093c0f98000000;
       8'h1d:
-          \$1122  = 75'h4aa00093d0f98000000;
+          \$1121  = 75'h4aa00093d0f98000000;
       8'h1e:
-          \$1122  = 75'h0a200090901a8000000;
+          \$1121  = 75'h0a200090901a8000000;
       8'h1f:
-          \$1122  = 75'h53a3296101448000000;
+          \$1121  = 75'h53a3296101448000000;
       8'h20:
-          \$1122  = 75'h4fa00090e17f8000000;
+          \$1121  = 75'h4fa00090e17f8000000;
       8'h21:
-          \$1122  = 75'h51a00090e9718000000;
+          \$1121  = 75'h51a00090e9718000000;
       8'h22:
-          \$1122  = 75'h3d2003a033448000000;
+          \$1121  = 75'h3d2003a033448000000;
       8'h23:
-          \$1122  = 75'h0b20005830248000000;
+          \$1121  = 75'h0b20005830248000000;
       8'h24:
-          \$1122  = 75'h0d20016891758000000;
+          \$1121  = 75'h0d20016891758000000;
       8'h25:
-          \$1122  = 75'h0f200169817e8000000;
+          \$1121  = 75'h0f200169817e8000000;
       8'h26:
-          \$1122  = 75'h4ba003dbdbce8000000;
+          \$1121  = 75'h4ba003dbdbce8000000;
       8'h27:
-          \$1122  = 75'h4ca00093e8f98000000;
+          \$1121  = 75'h4ca00093e8f98000000;
       8'h28:
-          \$1122  = 75'h11200398939d8000000;
+          \$1121  = 75'h11200398939d8000000;
       8'h29:
-          \$1122  = 75'h0e2003b03b3c8000000;
+          \$1121  = 75'h0e2003b03b3c8000000;
       8'h2a:
-          \$1122  = 75'h52a00190618e8000000;
+          \$1121  = 75'h52a00190618e8000000;
       8'h2b:
-          \$1122  = 75'h54a003a893ad8000000;
+          \$1121  = 75'h54a003a893ad8000000;
       8'h2c:
-          \$1122  = 75'h56a003f3f3e68000000;
+          \$1121  = 75'h56a003f3f3e68000000;
       8'h2d:
-          \$1122  = 75'h4da5589400f98000000;
+          \$1121  = 75'h4da5589400f98000000;
       8'h2e:
-          \$1122  = 75'h1020011091c58000000;
+          \$1121  = 75'h1020011091c58000000;
       8'h2f:
-          \$1122  = 75'h59a003b893bd9993849;
+          \$1121  = 75'h59a003b893bd9993849;
       8'h30:
-          \$1122  = 75'h55a0009418f99992819;
+          \$1121  = 75'h55a0009418f99992819;
       8'h31:
-          \$1122  = 75'h57a0000000001993031;
+          \$1121  = 75'h57a0000000001993031;
       8'h32:
-          \$1122  = 75'h1620040c0bfe8000000;
+          \$1121  = 75'h1620040c0bfe8000000;
       8'h33:
-          \$1122  = 75'h5ca00090d1cb891b9cd;
+          \$1121  = 75'h5ca00090d1cb891b9cd;
       8'h34:
-          \$1122  = 75'h5aa00090d9cb8000000;
+          \$1121  = 75'h5aa00090d9cb8000000;
       8'h35:
-          \$1122  = 75'h0000009430f98000000;
+          \$1121  = 75'h0000009430f98000000;
       8'h36:
-          \$1122  = 75'h58a0000000000000000;
+          \$1121  = 75'h58a0000000000000000;
       8'h37:
-          \$1122  = 75'h1920042424168000000;
+          \$1121  = 75'h1920042424168000000;
       8'h38:
-          \$1122  = 75'h1a20009159e38000000;
+          \$1121  = 75'h1a20009159e38000000;
       8'h39:
-          \$1122  = 75'h5da00091a1eb8000000;
+          \$1121  = 75'h5da00091a1eb8000000;
       8'h3a:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h3b:
-          \$1122  = 75'h5ba0000000000000000;
+          \$1121  = 75'h5ba0000000000000000;
       8'h3c:
-          \$1122  = 75'h1d20043c3c2e8000000;
+          \$1121  = 75'h1d20043c3c2e8000000;
       8'h3d:
-          \$1122  = 75'h1b200201a1dc8000000;
+          \$1121  = 75'h1b200201a1dc8000000;
       8'h3e:
-          \$1122  = 75'h000001f159dc8000000;
+          \$1121  = 75'h000001f159dc8000000;
       8'h3f:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h40:
-          \$1122  = 75'h5ea0000000000000000;
+          \$1121  = 75'h5ea0000000000000000;
       8'h41:
-          \$1122  = 75'h1e20000000000000000;
+          \$1121  = 75'h1e20000000000000000;
       8'h42:
-          \$1122  = 75'h1c200090920a8000000;
+          \$1121  = 75'h1c200090920a8000000;
       8'h43:
-          \$1122  = 75'h0000009091fa8000000;
+          \$1121  = 75'h0000009091fa8000000;
       8'h44:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h45:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h46:
-          \$1122  = 75'h2020000000000000000;
+          \$1121  = 75'h2020000000000000000;
       8'h47:
-          \$1122  = 75'h1f20000000000000000;
+          \$1121  = 75'h1f20000000000000000;
       8'h48:
-          \$1122  = 75'h000948000000092121d;
+          \$1121  = 75'h000948000000092121d;
       8'h49:
-          \$1122  = 75'h0008c80000000000000;
+          \$1121  = 75'h0008c80000000000000;
       8'h4a:
-          \$1122  = 75'h0009080000000000000;
+          \$1121  = 75'h0009080000000000000;
       8'h4b:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h4c:
-          \$1122  = 75'h0005c80000000000000;
+          \$1121  = 75'h0005c80000000000000;
       8'h4d:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h4e:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h4f:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h50:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h51:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h52:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h53:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h54:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h55:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h56:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h57:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h58:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h59:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h5a:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h5b:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h5c:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h5d:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h5e:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h5f:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h60:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h61:
-          \$1122  = 75'h0008480000000000000;
+          \$1121  = 75'h0008480000000000000;
       8'h62:
-          \$1122  = 75'h00000091d2278000000;
+          \$1121  = 75'h00000091d2278000000;
       8'h63:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h64:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h65:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h66:
-          \$1122  = 75'h2220000000000000000;
+          \$1121  = 75'h2220000000000000000;
       8'h67:
-          \$1122  = 75'h0000000000002285a51;
+          \$1121  = 75'h0000000000002285a51;
       8'h68:
-          \$1122  = 75'h0000000000002282a31;
+          \$1121  = 75'h0000000000002282a31;
       8'h69:
-          \$1122  = 75'h0000000000002284241;
+          \$1121  = 75'h0000000000002284241;
       8'h6a:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h6b:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h6c:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h6d:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h6e:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h6f:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h70:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h71:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h72:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h73:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h74:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h75:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h76:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h77:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h78:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h79:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h7a:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h7b:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h7c:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h7d:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h7e:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h7f:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h80:
-          \$1122  = 75'h000a080000000000000;
+          \$1121  = 75'h000a080000000000000;
       8'h81:
-          \$1122  = 75'h0009889092828000000;
+          \$1121  = 75'h0009889092828000000;
       8'h82:
-          \$1122  = 75'h0009c89122838000000;
+          \$1121  = 75'h0009c89122838000000;
       8'h83:
-          \$1122  = 75'h0000028892658000000;
+          \$1121  = 75'h0000028892658000000;
       8'h84:
-          \$1122  = 75'h0000009092728000000;
+          \$1121  = 75'h0000009092728000000;
       8'h85:
-          \$1122  = 75'h2b200090927a8000000;
+          \$1121  = 75'h2b200090927a8000000;
       8'h86:
-          \$1122  = 75'h2920000000000925aa5;
+          \$1121  = 75'h2920000000000925aa5;
       8'h87:
-          \$1122  = 75'h372002911a5c8000000;
+          \$1121  = 75'h372002911a5c8000000;
       8'h88:
-          \$1122  = 75'h3820000000000000000;
+          \$1121  = 75'h3820000000000000000;
       8'h89:
-          \$1122  = 75'h322000000000093130d;
+          \$1121  = 75'h322000000000093130d;
       8'h8a:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h8b:
-          \$1122  = 75'h2a20000000000000000;
+          \$1121  = 75'h2a20000000000000000;
       8'h8c:
-          \$1122  = 75'h00000298926d8000000;
+          \$1121  = 75'h00000298926d8000000;
       8'h8d:
-          \$1122  = 75'h0000029892e58000000;
+          \$1121  = 75'h0000029892e58000000;
       8'h8e:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h8f:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h90:
-          \$1122  = 75'h3120000000000000000;
+          \$1121  = 75'h3120000000000000000;
       8'h91:
-          \$1122  = 75'h3320000000000000000;
+          \$1121  = 75'h3320000000000000000;
       8'h92:
-          \$1122  = 75'h000000000000092eadd;
+          \$1121  = 75'h000000000000092eadd;
       8'h93:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h94:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h95:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h96:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h97:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h98:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h99:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h9a:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h9b:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h9c:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h9d:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h9e:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'h9f:
-          \$1122  = 75'h000b280000000000000;
+          \$1121  = 75'h000b280000000000000;
       8'ha0:
-          \$1122  = 75'h0000029892ad8000000;
+          \$1121  = 75'h0000029892ad8000000;
       8'ha1:
-          \$1122  = 75'h00000090e2b78000000;
+          \$1121  = 75'h00000090e2b78000000;
       8'ha2:
-          \$1122  = 75'h000e4890f2a98000000;
+          \$1121  = 75'h000e4890f2a98000000;
       8'ha3:
-          \$1122  = 75'h000000907b1f8000000;
+          \$1121  = 75'h000000907b1f8000000;
       8'ha4:
-          \$1122  = 75'h2f20000000000000000;
+          \$1121  = 75'h2f20000000000000000;
       8'ha5:
-          \$1122  = 75'h2d2000000000092ca8d;
+          \$1121  = 75'h2d2000000000092ca8d;
       8'ha6:
-          \$1122  = 75'h3520029abab68000000;
+          \$1121  = 75'h3520029abab68000000;
       8'ha7:
-          \$1122  = 75'h3a20000000000000000;
+          \$1121  = 75'h3a20000000000000000;
       8'ha8:
-          \$1122  = 75'h0000028893258000000;
+          \$1121  = 75'h0000028893258000000;
       8'ha9:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'haa:
-          \$1122  = 75'h2e20000000000000000;
+          \$1121  = 75'h2e20000000000000000;
       8'hab:
-          \$1122  = 75'h000d2af87ac68000000;
+          \$1121  = 75'h000d2af87ac68000000;
       8'hac:
-          \$1122  = 75'h3b20000000000000000;
+          \$1121  = 75'h3b20000000000000000;
       8'had:
-          \$1122  = 75'h000002fb2af68000000;
+          \$1121  = 75'h000002fb2af68000000;
       8'hae:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'haf:
-          \$1122  = 75'h3620000000000000000;
+          \$1121  = 75'h3620000000000000000;
       8'hb0:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb1:
-          \$1122  = 75'h3c20000000000000000;
+          \$1121  = 75'h3c20000000000000000;
       8'hb2:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb3:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb4:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb5:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb6:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb7:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb8:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hb9:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hba:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hbb:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hbc:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hbd:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
       8'hbe:
-          \$1122  = 75'h000c080000000000000;
+          \$1121  = 75'h000c080000000000000;
       default:
-          \$1122  = 75'h0000000000000000000;
+          \$1121  = 75'h0000000000000000000;
     endcase
     if (rst) begin
-      \$1122  = 75'h0000000000000000000;
+      \$1121  = 75'h0000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1123  = v_c_cur1;
-    if (\$876 ) begin
-      \$1123  = x_out;
+    \$1122  = v_c_cur1;
+    if (\$875 ) begin
+      \$1122  = cordic_x_out;
+    end
+    if (rst) begin
+      \$1122  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1123  = v_s_cur1;
+    if (\$877 ) begin
+      \$1123  = cordic_y_out;
     end
     if (rst) begin
       \$1123  = 16'h0000;
@@ -3479,9 +3516,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1124  = v_s_cur1;
-    if (\$878 ) begin
-      \$1124  = y_out;
+    \$1124  = v_c_cur3;
+    if (\$879 ) begin
+      \$1124  = cordic_x_out;
     end
     if (rst) begin
       \$1124  = 16'h0000;
@@ -3489,9 +3526,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1125  = v_c_cur3;
-    if (\$880 ) begin
-      \$1125  = x_out;
+    \$1125  = v_s_cur4;
+    if (\$881 ) begin
+      \$1125  = cordic_x_out;
     end
     if (rst) begin
       \$1125  = 16'h0000;
@@ -3499,9 +3536,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1126  = v_s_cur4;
-    if (\$882 ) begin
-      \$1126  = x_out;
+    \$1126  = v_mc_cur4;
+    if (\$883 ) begin
+      \$1126  = cordic_y_out;
     end
     if (rst) begin
       \$1126  = 16'h0000;
@@ -3509,9 +3546,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1127  = v_mc_cur4;
-    if (\$884 ) begin
-      \$1127  = y_out;
+    \$1127  = v_mny;
+    if (\$885 ) begin
+      \$1127  = arith_r_out;
     end
     if (rst) begin
       \$1127  = 16'h0000;
@@ -3519,9 +3556,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1128  = v_mny;
-    if (\$886 ) begin
-      \$1128  = r_out;
+    \$1128  = v_moy;
+    if (\$887 ) begin
+      \$1128  = arith_r_out;
     end
     if (rst) begin
       \$1128  = 16'h0000;
@@ -3529,9 +3566,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1129  = v_moy;
-    if (\$888 ) begin
-      \$1129  = r_out;
+    \$1129  = v_may;
+    if (\$889 ) begin
+      \$1129  = arith_r_out;
     end
     if (rst) begin
       \$1129  = 16'h0000;
@@ -3539,9 +3576,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1130  = v_may;
-    if (\$890 ) begin
-      \$1130  = r_out;
+    \$1130  = v_pwx;
+    if (\$891 ) begin
+      \$1130  = arith_r_out;
     end
     if (rst) begin
       \$1130  = 16'h0000;
@@ -3549,9 +3586,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1131  = v_pwx;
-    if (\$892 ) begin
-      \$1131  = r_out;
+    \$1131  = v_pwy;
+    if (\$893 ) begin
+      \$1131  = arith_r_out;
     end
     if (rst) begin
       \$1131  = 16'h0000;
@@ -3559,9 +3596,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1132  = v_pwy;
-    if (\$894 ) begin
-      \$1132  = r_out;
+    \$1132  = v_pwz;
+    if (\$895 ) begin
+      \$1132  = arith_r_out;
     end
     if (rst) begin
       \$1132  = 16'h0000;
@@ -3569,9 +3606,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1133  = v_pwz;
-    if (\$896 ) begin
-      \$1133  = r_out;
+    \$1133  = v_l1_minus_pwz;
+    if (\$897 ) begin
+      \$1133  = arith_r_out;
     end
     if (rst) begin
       \$1133  = 16'h0000;
@@ -3579,9 +3616,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1134  = v_l1_minus_pwz;
-    if (\$898 ) begin
-      \$1134  = r_out;
+    \$1134  = v_pwy_s_cur1;
+    if (\$899 ) begin
+      \$1134  = arith_r_out;
     end
     if (rst) begin
       \$1134  = 16'h0000;
@@ -3589,9 +3626,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1135  = v_pwy_s_cur1;
-    if (\$900 ) begin
-      \$1135  = r_out;
+    \$1135  = v_u_shoulder;
+    if (\$901 ) begin
+      \$1135  = arith_r_out;
     end
     if (rst) begin
       \$1135  = 16'h0000;
@@ -3599,9 +3636,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1136  = v_u_shoulder;
-    if (\$902 ) begin
-      \$1136  = r_out;
+    \$1136  = v_rho;
+    if (\$903 ) begin
+      \$1136  = cordic_x_out;
     end
     if (rst) begin
       \$1136  = 16'h0000;
@@ -3609,9 +3646,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1137  = v_rho;
-    if (\$904 ) begin
-      \$1137  = x_out;
+    \$1137  = v_phi1;
+    if (\$905 ) begin
+      \$1137  = cordic_z_out;
     end
     if (rst) begin
       \$1137  = 16'h0000;
@@ -3619,9 +3656,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1138  = v_phi1;
-    if (\$906 ) begin
-      \$1138  = z_out;
+    \$1138  = v_phi1_flip;
+    if (\$907 ) begin
+      \$1138  = arith_r_out;
     end
     if (rst) begin
       \$1138  = 16'h0000;
@@ -3629,9 +3666,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1139  = v_phi1_flip;
-    if (\$908 ) begin
-      \$1139  = r_out;
+    \$1139  = v_theta1_reg;
+    if (\$909 ) begin
+      \$1139  = arith_r_out;
     end
     if (rst) begin
       \$1139  = 16'h0000;
@@ -3639,9 +3676,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1140  = v_theta1_reg;
-    if (\$910 ) begin
-      \$1140  = r_out;
+    \$1140  = v_shoulder_margin;
+    if (\$911 ) begin
+      \$1140  = arith_r_out;
     end
     if (rst) begin
       \$1140  = 16'h0000;
@@ -3649,9 +3686,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1141  = v_shoulder_margin;
-    if (\$912 ) begin
-      \$1141  = r_out;
+    \$1141  = v_theta1;
+    if (\$913 ) begin
+      \$1141  = arith_r_out;
     end
     if (rst) begin
       \$1141  = 16'h0000;
@@ -3659,9 +3696,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1142  = v_theta1;
-    if (\$914 ) begin
-      \$1142  = r_out;
+    \$1142  = v_H4;
+    if (\$915 ) begin
+      \$1142  = arith_r_out;
     end
     if (rst) begin
       \$1142  = 16'h0000;
@@ -3669,9 +3706,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1143  = v_H4;
-    if (\$916 ) begin
-      \$1143  = r_out;
+    \$1143  = v_H1_y;
+    if (\$917 ) begin
+      \$1143  = arith_r_out;
     end
     if (rst) begin
       \$1143  = 16'h0000;
@@ -3679,9 +3716,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1144  = v_H1_y;
-    if (\$918 ) begin
-      \$1144  = r_out;
+    \$1144  = v_H1_xy;
+    if (\$919 ) begin
+      \$1144  = arith_r_out;
     end
     if (rst) begin
       \$1144  = 16'h0000;
@@ -3689,9 +3726,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1145  = v_H1_xy;
-    if (\$920 ) begin
-      \$1145  = r_out;
+    \$1145  = v_H1;
+    if (\$921 ) begin
+      \$1145  = arith_r_out;
     end
     if (rst) begin
       \$1145  = 16'h0000;
@@ -3699,9 +3736,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1146  = v_H1;
-    if (\$922 ) begin
-      \$1146  = r_out;
+    \$1146  = v_C3_mag;
+    if (\$923 ) begin
+      \$1146  = cordic_x_out;
     end
     if (rst) begin
       \$1146  = 16'h0000;
@@ -3709,9 +3746,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1147  = v_C3_mag;
-    if (\$924 ) begin
-      \$1147  = x_out;
+    \$1147  = v_C3;
+    if (\$925 ) begin
+      \$1147  = arith_r_out;
     end
     if (rst) begin
       \$1147  = 16'h0000;
@@ -3719,9 +3756,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1148  = v_C3;
-    if (\$926 ) begin
-      \$1148  = r_out;
+    \$1148  = v_theta3;
+    if (\$927 ) begin
+      \$1148  = cordic_z_out;
     end
     if (rst) begin
       \$1148  = 16'h0000;
@@ -3729,9 +3766,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1149  = v_theta3;
-    if (\$928 ) begin
-      \$1149  = z_out;
+    \$1149  = v_H2;
+    if (\$929 ) begin
+      \$1149  = arith_r_out;
     end
     if (rst) begin
       \$1149  = 16'h0000;
@@ -3739,9 +3776,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1150  = v_H2;
-    if (\$930 ) begin
-      \$1150  = r_out;
+    \$1150  = v_H3;
+    if (\$931 ) begin
+      \$1150  = arith_r_out;
     end
     if (rst) begin
       \$1150  = 16'h0000;
@@ -3749,9 +3786,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1151  = v_H3;
-    if (\$932 ) begin
-      \$1151  = r_out;
+    \$1151  = v_minus_H3;
+    if (\$933 ) begin
+      \$1151  = arith_r_out;
     end
     if (rst) begin
       \$1151  = 16'h0000;
@@ -3759,9 +3796,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1152  = v_minus_H3;
-    if (\$934 ) begin
-      \$1152  = r_out;
+    \$1152  = v_minus_H3_H4;
+    if (\$935 ) begin
+      \$1152  = arith_r_out;
     end
     if (rst) begin
       \$1152  = 16'h0000;
@@ -3769,9 +3806,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1153  = v_minus_H3_H4;
-    if (\$936 ) begin
-      \$1153  = r_out;
+    \$1153  = v_H5;
+    if (\$937 ) begin
+      \$1153  = arith_r_out;
     end
     if (rst) begin
       \$1153  = 16'h0000;
@@ -3779,9 +3816,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1154  = v_H5;
-    if (\$938 ) begin
-      \$1154  = r_out;
+    \$1154  = v_H3_g;
+    if (\$939 ) begin
+      \$1154  = arith_r_out;
     end
     if (rst) begin
       \$1154  = 16'h0000;
@@ -3789,9 +3826,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1155  = v_H3_g;
-    if (\$940 ) begin
-      \$1155  = r_out;
+    \$1155  = v_H6;
+    if (\$941 ) begin
+      \$1155  = arith_r_out;
     end
     if (rst) begin
       \$1155  = 16'h0000;
@@ -3799,9 +3836,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1156  = v_H6;
-    if (\$942 ) begin
-      \$1156  = r_out;
+    \$1156  = v_minus_H5;
+    if (\$943 ) begin
+      \$1156  = arith_r_out;
     end
     if (rst) begin
       \$1156  = 16'h0000;
@@ -3809,9 +3846,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1157  = v_minus_H5;
-    if (\$944 ) begin
-      \$1157  = r_out;
+    \$1157  = v_minus_H6;
+    if (\$945 ) begin
+      \$1157  = arith_r_out;
     end
     if (rst) begin
       \$1157  = 16'h0000;
@@ -3819,9 +3856,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1158  = v_minus_H6;
-    if (\$946 ) begin
-      \$1158  = r_out;
+    \$1158  = v_theta2;
+    if (\$947 ) begin
+      \$1158  = cordic_z_out;
     end
     if (rst) begin
       \$1158  = 16'h0000;
@@ -3829,9 +3866,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1159  = v_theta2;
-    if (\$948 ) begin
-      \$1159  = z_out;
+    \$1159  = v_psi;
+    if (\$949 ) begin
+      \$1159  = arith_r_out;
     end
     if (rst) begin
       \$1159  = 16'h0000;
@@ -3839,9 +3876,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1160  = v_psi;
-    if (\$950 ) begin
-      \$1160  = r_out;
+    \$1160  = v_H7;
+    if (\$951 ) begin
+      \$1160  = cordic_x_out;
     end
     if (rst) begin
       \$1160  = 16'h0000;
@@ -3849,9 +3886,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1161  = v_H7;
-    if (\$952 ) begin
-      \$1161  = x_out;
+    \$1161  = v_nb_z;
+    if (\$953 ) begin
+      \$1161  = cordic_y_out;
     end
     if (rst) begin
       \$1161  = 16'h0000;
@@ -3859,9 +3896,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1162  = v_nb_z;
-    if (\$954 ) begin
-      \$1162  = y_out;
+    \$1162  = v_o1x;
+    if (\$955 ) begin
+      \$1162  = cordic_x_out;
     end
     if (rst) begin
       \$1162  = 16'h0000;
@@ -3869,9 +3906,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1163  = v_o1x;
-    if (\$956 ) begin
-      \$1163  = x_out;
+    \$1163  = v_ob_z;
+    if (\$957 ) begin
+      \$1163  = cordic_y_out;
     end
     if (rst) begin
       \$1163  = 16'h0000;
@@ -3879,9 +3916,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1164  = v_ob_z;
-    if (\$958 ) begin
-      \$1164  = y_out;
+    \$1164  = v_a1x;
+    if (\$959 ) begin
+      \$1164  = cordic_x_out;
     end
     if (rst) begin
       \$1164  = 16'h0000;
@@ -3889,9 +3926,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1165  = v_a1x;
-    if (\$960 ) begin
-      \$1165  = x_out;
+    \$1165  = v_ab_z;
+    if (\$961 ) begin
+      \$1165  = cordic_y_out;
     end
     if (rst) begin
       \$1165  = 16'h0000;
@@ -3899,9 +3936,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1166  = v_ab_z;
-    if (\$962 ) begin
-      \$1166  = y_out;
+    \$1166  = v_H8;
+    if (\$963 ) begin
+      \$1166  = cordic_x_out;
     end
     if (rst) begin
       \$1166  = 16'h0000;
@@ -3909,9 +3946,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1167  = v_H8;
-    if (\$964 ) begin
-      \$1167  = x_out;
+    \$1167  = v_nb_y;
+    if (\$965 ) begin
+      \$1167  = cordic_y_out;
     end
     if (rst) begin
       \$1167  = 16'h0000;
@@ -3919,9 +3956,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1168  = v_nb_y;
-    if (\$966 ) begin
-      \$1168  = y_out;
+    \$1168  = v_ob_x;
+    if (\$967 ) begin
+      \$1168  = cordic_x_out;
     end
     if (rst) begin
       \$1168  = 16'h0000;
@@ -3929,9 +3966,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1169  = v_ob_x;
-    if (\$968 ) begin
-      \$1169  = x_out;
+    \$1169  = v_ob_y;
+    if (\$969 ) begin
+      \$1169  = cordic_y_out;
     end
     if (rst) begin
       \$1169  = 16'h0000;
@@ -3939,9 +3976,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1170  = v_ob_y;
-    if (\$970 ) begin
-      \$1170  = y_out;
+    \$1170  = v_ab_x;
+    if (\$971 ) begin
+      \$1170  = cordic_x_out;
     end
     if (rst) begin
       \$1170  = 16'h0000;
@@ -3949,9 +3986,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1171  = v_ab_x;
-    if (\$972 ) begin
-      \$1171  = x_out;
+    \$1171  = v_ab_y;
+    if (\$973 ) begin
+      \$1171  = cordic_y_out;
     end
     if (rst) begin
       \$1171  = 16'h0000;
@@ -3959,9 +3996,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1172  = v_ab_y;
-    if (\$974 ) begin
-      \$1172  = y_out;
+    \$1172  = v_abx_mc_cur4;
+    if (\$975 ) begin
+      \$1172  = arith_r_out;
     end
     if (rst) begin
       \$1172  = 16'h0000;
@@ -3969,9 +4006,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1173  = v_abx_mc_cur4;
-    if (\$976 ) begin
-      \$1173  = r_out;
+    \$1173  = v_u_wrist;
+    if (\$977 ) begin
+      \$1173  = arith_r_out;
     end
     if (rst) begin
       \$1173  = 16'h0000;
@@ -3979,9 +4016,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1174  = v_u_wrist;
-    if (\$978 ) begin
-      \$1174  = r_out;
+    \$1174  = v_minus_ab_x;
+    if (\$979 ) begin
+      \$1174  = arith_r_out;
     end
     if (rst) begin
       \$1174  = 16'h0000;
@@ -3989,9 +4026,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1175  = v_minus_ab_x;
-    if (\$980 ) begin
-      \$1175  = r_out;
+    \$1175  = v_s5_mag;
+    if (\$981 ) begin
+      \$1175  = cordic_x_out;
     end
     if (rst) begin
       \$1175  = 16'h0000;
@@ -3999,9 +4036,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1176  = v_s5_mag;
-    if (\$982 ) begin
-      \$1176  = x_out;
+    \$1176  = v_phi4;
+    if (\$983 ) begin
+      \$1176  = cordic_z_out;
     end
     if (rst) begin
       \$1176  = 16'h0000;
@@ -4009,9 +4046,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1177  = v_phi4;
-    if (\$984 ) begin
-      \$1177  = z_out;
+    \$1177  = v_phi4_flip;
+    if (\$985 ) begin
+      \$1177  = arith_r_out;
     end
     if (rst) begin
       \$1177  = 16'h0000;
@@ -4019,9 +4056,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1178  = v_phi4_flip;
-    if (\$986 ) begin
-      \$1178  = r_out;
+    \$1178  = v_theta4_reg;
+    if (\$987 ) begin
+      \$1178  = arith_r_out;
     end
     if (rst) begin
       \$1178  = 16'h0000;
@@ -4029,9 +4066,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1179  = v_theta4_reg;
-    if (\$988 ) begin
-      \$1179  = r_out;
+    \$1179  = v_S5;
+    if (\$989 ) begin
+      \$1179  = arith_r_out;
     end
     if (rst) begin
       \$1179  = 16'h0000;
@@ -4039,9 +4076,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1180  = v_S5;
-    if (\$990 ) begin
-      \$1180  = r_out;
+    \$1180  = v_theta5;
+    if (\$991 ) begin
+      \$1180  = cordic_z_out;
     end
     if (rst) begin
       \$1180  = 16'h0000;
@@ -4049,9 +4086,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1181  = v_theta5;
-    if (\$992 ) begin
-      \$1181  = z_out;
+    \$1181  = v_wrist_n;
+    if (\$993 ) begin
+      \$1181  = arith_r_out;
     end
     if (rst) begin
       \$1181  = 16'h0000;
@@ -4059,9 +4096,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1182  = v_wrist_n;
-    if (\$994 ) begin
-      \$1182  = r_out;
+    \$1182  = v_minus_ob_y;
+    if (\$995 ) begin
+      \$1182  = arith_r_out;
     end
     if (rst) begin
       \$1182  = 16'h0000;
@@ -4069,9 +4106,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1183  = v_minus_ob_y;
-    if (\$996 ) begin
-      \$1183  = r_out;
+    \$1183  = v_wrist_o;
+    if (\$997 ) begin
+      \$1183  = arith_r_out;
     end
     if (rst) begin
       \$1183  = 16'h0000;
@@ -4079,9 +4116,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1184  = v_wrist_o;
-    if (\$998 ) begin
-      \$1184  = r_out;
+    \$1184  = v_theta6_vec;
+    if (\$999 ) begin
+      \$1184  = cordic_z_out;
     end
     if (rst) begin
       \$1184  = 16'h0000;
@@ -4089,9 +4126,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1185  = v_theta6_vec;
-    if (\$1000 ) begin
-      \$1185  = z_out;
+    \$1185  = v_wrist_margin;
+    if (\$1001 ) begin
+      \$1185  = arith_r_out;
     end
     if (rst) begin
       \$1185  = 16'h0000;
@@ -4099,9 +4136,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1186  = v_wrist_margin;
-    if (\$1002 ) begin
-      \$1186  = r_out;
+    \$1186  = v_theta4;
+    if (\$1003 ) begin
+      \$1186  = arith_r_out;
     end
     if (rst) begin
       \$1186  = 16'h0000;
@@ -4109,9 +4146,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1187  = v_theta4;
-    if (\$1004 ) begin
-      \$1187  = r_out;
+    \$1187  = v_sing_n;
+    if (\$1005 ) begin
+      \$1187  = arith_r_out;
     end
     if (rst) begin
       \$1187  = 16'h0000;
@@ -4119,9 +4156,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1188  = v_sing_n;
-    if (\$1006 ) begin
-      \$1188  = r_out;
+    \$1188  = v_minus_ob_x;
+    if (\$1007 ) begin
+      \$1188  = arith_r_out;
     end
     if (rst) begin
       \$1188  = 16'h0000;
@@ -4129,9 +4166,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1189  = v_minus_ob_x;
-    if (\$1008 ) begin
-      \$1189  = r_out;
+    \$1189  = v_wrist_sum;
+    if (\$1009 ) begin
+      \$1189  = cordic_z_out;
     end
     if (rst) begin
       \$1189  = 16'h0000;
@@ -4139,9 +4176,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1190  = v_wrist_sum;
-    if (\$1010 ) begin
-      \$1190  = z_out;
+    \$1190  = v_wrist_rest;
+    if (\$1011 ) begin
+      \$1190  = arith_r_out;
     end
     if (rst) begin
       \$1190  = 16'h0000;
@@ -4149,9 +4186,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1191  = v_wrist_rest;
-    if (\$1012 ) begin
-      \$1191  = r_out;
+    \$1191  = v_theta6_sing;
+    if (\$1013 ) begin
+      \$1191  = arith_r_out;
     end
     if (rst) begin
       \$1191  = 16'h0000;
@@ -4159,9 +4196,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1192  = v_theta6_sing;
-    if (\$1014 ) begin
-      \$1192  = r_out;
+    \$1192  = v_theta6;
+    if (\$1015 ) begin
+      \$1192  = arith_r_out;
     end
     if (rst) begin
       \$1192  = 16'h0000;
@@ -4169,9 +4206,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1193  = v_theta6;
-    if (\$1016 ) begin
-      \$1193  = r_out;
+    \$1193  = v_mnx;
+    if (\$1017 ) begin
+      \$1193  = arith_r_out;
     end
     if (rst) begin
       \$1193  = 16'h0000;
@@ -4179,9 +4216,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1194  = v_mnx;
-    if (\$1018 ) begin
-      \$1194  = r_out;
+    \$1194  = v_mnz;
+    if (\$1019 ) begin
+      \$1194  = arith_r_out;
     end
     if (rst) begin
       \$1194  = 16'h0000;
@@ -4189,9 +4226,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1195  = v_mnz;
-    if (\$1020 ) begin
-      \$1195  = r_out;
+    \$1195  = v_chk_nn_z;
+    if (\$1021 ) begin
+      \$1195  = arith_r_out;
     end
     if (rst) begin
       \$1195  = 16'h0000;
@@ -4199,9 +4236,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1196  = v_chk_nn_z;
-    if (\$1022 ) begin
-      \$1196  = r_out;
+    \$1196  = v_chk_nn_yz;
+    if (\$1023 ) begin
+      \$1196  = arith_r_out;
     end
     if (rst) begin
       \$1196  = 16'h0000;
@@ -4209,9 +4246,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1197  = v_chk_nn_yz;
-    if (\$1024 ) begin
-      \$1197  = r_out;
+    \$1197  = v_chk_nn;
+    if (\$1025 ) begin
+      \$1197  = arith_r_out;
     end
     if (rst) begin
       \$1197  = 16'h0000;
@@ -4219,9 +4256,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1198  = v_chk_nn;
-    if (\$1026 ) begin
-      \$1198  = r_out;
+    \$1198  = v_chk_oo_z;
+    if (\$1027 ) begin
+      \$1198  = arith_r_out;
     end
     if (rst) begin
       \$1198  = 16'h0000;
@@ -4229,9 +4266,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1199  = v_chk_oo_z;
-    if (\$1028 ) begin
-      \$1199  = r_out;
+    \$1199  = v_chk_oo_yz;
+    if (\$1029 ) begin
+      \$1199  = arith_r_out;
     end
     if (rst) begin
       \$1199  = 16'h0000;
@@ -4239,9 +4276,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1200  = v_chk_oo_yz;
-    if (\$1030 ) begin
-      \$1200  = r_out;
+    \$1200  = v_chk_oo;
+    if (\$1031 ) begin
+      \$1200  = arith_r_out;
     end
     if (rst) begin
       \$1200  = 16'h0000;
@@ -4249,9 +4286,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1201  = v_chk_oo;
-    if (\$1032 ) begin
-      \$1201  = r_out;
+    \$1201  = v_chk_no_z;
+    if (\$1033 ) begin
+      \$1201  = arith_r_out;
     end
     if (rst) begin
       \$1201  = 16'h0000;
@@ -4259,9 +4296,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1202  = v_chk_no_z;
-    if (\$1034 ) begin
-      \$1202  = r_out;
+    \$1202  = v_chk_no_yz;
+    if (\$1035 ) begin
+      \$1202  = arith_r_out;
     end
     if (rst) begin
       \$1202  = 16'h0000;
@@ -4269,9 +4306,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1203  = v_chk_no_yz;
-    if (\$1036 ) begin
-      \$1203  = r_out;
+    \$1203  = v_chk_no;
+    if (\$1037 ) begin
+      \$1203  = arith_r_out;
     end
     if (rst) begin
       \$1203  = 16'h0000;
@@ -4279,9 +4316,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1204  = v_chk_no;
-    if (\$1038 ) begin
-      \$1204  = r_out;
+    \$1204  = v_chk_ax_1;
+    if (\$1039 ) begin
+      \$1204  = arith_r_out;
     end
     if (rst) begin
       \$1204  = 16'h0000;
@@ -4289,9 +4326,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1205  = v_chk_ax_1;
-    if (\$1040 ) begin
-      \$1205  = r_out;
+    \$1205  = v_chk_ax;
+    if (\$1041 ) begin
+      \$1205  = arith_r_out;
     end
     if (rst) begin
       \$1205  = 16'h0000;
@@ -4299,9 +4336,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1206  = v_chk_ax;
-    if (\$1042 ) begin
-      \$1206  = r_out;
+    \$1206  = v_chk_ay_1;
+    if (\$1043 ) begin
+      \$1206  = arith_r_out;
     end
     if (rst) begin
       \$1206  = 16'h0000;
@@ -4309,9 +4346,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1207  = v_chk_ay_1;
-    if (\$1044 ) begin
-      \$1207  = r_out;
+    \$1207  = v_chk_ay;
+    if (\$1045 ) begin
+      \$1207  = arith_r_out;
     end
     if (rst) begin
       \$1207  = 16'h0000;
@@ -4319,9 +4356,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1208  = v_chk_ay;
-    if (\$1046 ) begin
-      \$1208  = r_out;
+    \$1208  = v_chk_az_1;
+    if (\$1047 ) begin
+      \$1208  = arith_r_out;
     end
     if (rst) begin
       \$1208  = 16'h0000;
@@ -4329,9 +4366,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1209  = v_chk_az_1;
-    if (\$1048 ) begin
-      \$1209  = r_out;
+    \$1209  = v_chk_az;
+    if (\$1049 ) begin
+      \$1209  = arith_r_out;
     end
     if (rst) begin
       \$1209  = 16'h0000;
@@ -4339,9 +4376,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1210  = v_chk_az;
-    if (\$1050 ) begin
-      \$1210  = r_out;
+    \$1210  = v_chk_nn_abs;
+    if (\$1051 ) begin
+      \$1210  = arith_r_out;
     end
     if (rst) begin
       \$1210  = 16'h0000;
@@ -4349,9 +4386,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1211  = v_chk_nn_abs;
-    if (\$1052 ) begin
-      \$1211  = r_out;
+    \$1211  = v_chk_nn_margin;
+    if (\$1053 ) begin
+      \$1211  = arith_r_out;
     end
     if (rst) begin
       \$1211  = 16'h0000;
@@ -4359,9 +4396,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1212  = v_chk_nn_margin;
-    if (\$1054 ) begin
-      \$1212  = r_out;
+    \$1212  = v_chk_oo_abs;
+    if (\$1055 ) begin
+      \$1212  = arith_r_out;
     end
     if (rst) begin
       \$1212  = 16'h0000;
@@ -4369,9 +4406,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1213  = v_chk_oo_abs;
-    if (\$1056 ) begin
-      \$1213  = r_out;
+    \$1213  = v_chk_oo_margin;
+    if (\$1057 ) begin
+      \$1213  = arith_r_out;
     end
     if (rst) begin
       \$1213  = 16'h0000;
@@ -4379,9 +4416,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1214  = v_chk_oo_margin;
-    if (\$1058 ) begin
-      \$1214  = r_out;
+    \$1214  = v_chk_oo_fold;
+    if (\$1059 ) begin
+      \$1214  = arith_r_out;
     end
     if (rst) begin
       \$1214  = 16'h0000;
@@ -4389,9 +4426,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1215  = v_chk_oo_fold;
-    if (\$1060 ) begin
-      \$1215  = r_out;
+    \$1215  = v_chk_no_abs;
+    if (\$1061 ) begin
+      \$1215  = arith_r_out;
     end
     if (rst) begin
       \$1215  = 16'h0000;
@@ -4399,9 +4436,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1216  = v_chk_no_abs;
-    if (\$1062 ) begin
-      \$1216  = r_out;
+    \$1216  = v_chk_no_margin;
+    if (\$1063 ) begin
+      \$1216  = arith_r_out;
     end
     if (rst) begin
       \$1216  = 16'h0000;
@@ -4409,9 +4446,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1217  = v_chk_no_margin;
-    if (\$1064 ) begin
-      \$1217  = r_out;
+    \$1217  = v_chk_no_fold;
+    if (\$1065 ) begin
+      \$1217  = arith_r_out;
     end
     if (rst) begin
       \$1217  = 16'h0000;
@@ -4419,9 +4456,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1218  = v_chk_no_fold;
-    if (\$1066 ) begin
-      \$1218  = r_out;
+    \$1218  = v_chk_ax_abs;
+    if (\$1067 ) begin
+      \$1218  = arith_r_out;
     end
     if (rst) begin
       \$1218  = 16'h0000;
@@ -4429,9 +4466,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1219  = v_chk_ax_abs;
-    if (\$1068 ) begin
-      \$1219  = r_out;
+    \$1219  = v_chk_ax_margin;
+    if (\$1069 ) begin
+      \$1219  = arith_r_out;
     end
     if (rst) begin
       \$1219  = 16'h0000;
@@ -4439,9 +4476,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1220  = v_chk_ax_margin;
-    if (\$1070 ) begin
-      \$1220  = r_out;
+    \$1220  = v_chk_ax_fold;
+    if (\$1071 ) begin
+      \$1220  = arith_r_out;
     end
     if (rst) begin
       \$1220  = 16'h0000;
@@ -4449,9 +4486,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1221  = v_chk_ax_fold;
-    if (\$1072 ) begin
-      \$1221  = r_out;
+    \$1221  = v_chk_ay_abs;
+    if (\$1073 ) begin
+      \$1221  = arith_r_out;
     end
     if (rst) begin
       \$1221  = 16'h0000;
@@ -4459,9 +4496,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1222  = v_chk_ay_abs;
-    if (\$1074 ) begin
-      \$1222  = r_out;
+    \$1222  = v_chk_ay_margin;
+    if (\$1075 ) begin
+      \$1222  = arith_r_out;
     end
     if (rst) begin
       \$1222  = 16'h0000;
@@ -4469,9 +4506,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1223  = v_chk_ay_margin;
-    if (\$1076 ) begin
-      \$1223  = r_out;
+    \$1223  = v_chk_ay_fold;
+    if (\$1077 ) begin
+      \$1223  = arith_r_out;
     end
     if (rst) begin
       \$1223  = 16'h0000;
@@ -4479,9 +4516,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1224  = v_chk_ay_fold;
-    if (\$1078 ) begin
-      \$1224  = r_out;
+    \$1224  = v_chk_az_abs;
+    if (\$1079 ) begin
+      \$1224  = arith_r_out;
     end
     if (rst) begin
       \$1224  = 16'h0000;
@@ -4489,9 +4526,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1225  = v_chk_az_abs;
-    if (\$1080 ) begin
-      \$1225  = r_out;
+    \$1225  = v_chk_az_margin;
+    if (\$1081 ) begin
+      \$1225  = arith_r_out;
     end
     if (rst) begin
       \$1225  = 16'h0000;
@@ -4499,9 +4536,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1226  = v_chk_az_margin;
-    if (\$1082 ) begin
-      \$1226  = r_out;
+    \$1226  = v_pose_margin;
+    if (\$1083 ) begin
+      \$1226  = arith_r_out;
     end
     if (rst) begin
       \$1226  = 16'h0000;
@@ -4509,33 +4546,44 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1227  = v_pose_margin;
-    if (\$1084 ) begin
-      \$1227  = r_out;
-    end
+    \$1227  = start;
     if (rst) begin
-      \$1227  = 16'h0000;
+      \$1227  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1228  = start;
+    \$1228  = 1'h0;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          if (\$1088 ) begin
+            \$1228  = 1'h1;
+          end else if (\$1095 ) begin
+            \$1228  = 1'h1;
+          end
+    endcase
     if (rst) begin
       \$1228  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1229  = 1'h0;
+    \$1229  = busy;
     casez (cm_state)
       2'h0:
-          /* empty */;
-      2'h1:
-          if (\$1089 ) begin
-            \$1229  = 1'h1;
-          end else if (\$1096 ) begin
+          if (start_req) begin
             \$1229  = 1'h1;
           end
+      2'h1:
+          if (\$1088 ) begin
+            \$1229  = 1'h0;
+          end else if (\$1095 ) begin
+            \$1229  = 1'h0;
+          end
+      2'h2:
+          \$1229  = 1'h0;
     endcase
     if (rst) begin
       \$1229  = 1'h0;
@@ -4543,32 +4591,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1230  = \$signal$164 ;
+    \$1230  = done;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1230  = 1'h1;
-          end
-      2'h1:
-          if (\$1089 ) begin
             \$1230  = 1'h0;
-          end else if (\$1096 ) begin
-            \$1230  = 1'h0;
-          end
-      2'h2:
-          \$1230  = 1'h0;
-    endcase
-    if (rst) begin
-      \$1230  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1231  = done;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$1231  = 1'h0;
           end
       2'h1:
           /* empty */;
@@ -4576,6 +4603,29 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (v_pose_margin[15]) begin
           end else begin
+            \$1230  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$1230  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1231  = err;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$1231  = 1'h0;
+          end
+      2'h1:
+          if (\$1088 ) begin
+            \$1231  = 1'h1;
+          end else if (\$1095 ) begin
+            \$1231  = 1'h1;
+          end
+      2'h2:
+          if (v_pose_margin[15]) begin
             \$1231  = 1'h1;
           end
     endcase
@@ -4585,45 +4635,39 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1232  = err;
+    \$1232  = err_code;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1232  = 1'h0;
+            \$1232  = 16'h0000;
           end
       2'h1:
-          if (\$1089 ) begin
-            \$1232  = 1'h1;
-          end else if (\$1096 ) begin
-            \$1232  = 1'h1;
+          if (\$1088 ) begin
+            \$1232  = 16'h0002;
+          end else if (\$1095 ) begin
+            \$1232  = { 6'h00, \$1112  };
           end
       2'h2:
           if (v_pose_margin[15]) begin
-            \$1232  = 1'h1;
+            \$1232  = 16'h0003;
           end
     endcase
     if (rst) begin
-      \$1232  = 1'h0;
+      \$1232  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1233  = err_code;
+    \$1233  = cycles;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1233  = 16'h0000;
+            \$1233  = 16'h0001;
           end
       2'h1:
-          if (\$1089 ) begin
-            \$1233  = 16'h0002;
-          end else if (\$1096 ) begin
-            \$1233  = { 6'h00, \$1113  };
-          end
+          \$1233  = \$1085 [15:0];
       2'h2:
-          if (v_pose_margin[15]) begin
-            \$1233  = 16'h0003;
-          end
+          \$1233  = \$1113 [15:0];
     endcase
     if (rst) begin
       \$1233  = 16'h0000;
@@ -4631,39 +4675,43 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1234  = cycles;
+    \$1234  = cm_step;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1234  = 16'h0001;
+            \$1234  = 8'h00;
           end
       2'h1:
-          \$1234  = \$1086 [15:0];
+          \$1234  = \$1084 [7:0];
+    endcase
+    if (rst) begin
+      \$1234  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1235  = flag_shoulder_singular;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$1235  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
       2'h2:
-          \$1234  = \$1114 [15:0];
-    endcase
-    if (rst) begin
-      \$1234  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1235  = t;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$1235  = 8'h00;
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$1235  = v_shoulder_margin[15];
           end
-      2'h1:
-          \$1235  = \$1085 [7:0];
     endcase
     if (rst) begin
-      \$1235  = 8'h00;
+      \$1235  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1236  = flag_shoulder_singular;
+    \$1236  = flag_wrist_singular;
     casez (cm_state)
       2'h0:
           if (start_req) begin
@@ -4675,7 +4723,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (v_pose_margin[15]) begin
           end else begin
-            \$1236  = v_shoulder_margin[15];
+            \$1236  = v_wrist_margin[15];
           end
     endcase
     if (rst) begin
@@ -4684,19 +4732,16 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1237  = flag_wrist_singular;
+    \$1237  = flag_unreachable;
     casez (cm_state)
       2'h0:
           if (start_req) begin
             \$1237  = 1'h0;
           end
       2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
-          end else begin
-            \$1237  = v_wrist_margin[15];
+          if (\$1088 ) begin
+          end else if (\$1095 ) begin
+            \$1237  = \$1101 ;
           end
     endcase
     if (rst) begin
@@ -4705,16 +4750,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1238  = flag_unreachable;
+    \$1238  = flag_invalid;
     casez (cm_state)
       2'h0:
           if (start_req) begin
             \$1238  = 1'h0;
           end
       2'h1:
-          if (\$1089 ) begin
-          end else if (\$1096 ) begin
-            \$1238  = \$1102 ;
+          /* empty */;
+      2'h2:
+          if (v_pose_margin[15]) begin
+            \$1238  = 1'h1;
           end
     endcase
     if (rst) begin
@@ -4723,30 +4769,24 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1239  = flag_invalid;
+    \$1239  = v_px;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1239  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          if (v_pose_margin[15]) begin
-            \$1239  = 1'h1;
+            \$1239  = h_px;
           end
     endcase
     if (rst) begin
-      \$1239  = 1'h0;
+      \$1239  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1240  = v_px;
+    \$1240  = v_py;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1240  = h_px;
+            \$1240  = h_py;
           end
     endcase
     if (rst) begin
@@ -4755,11 +4795,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1241  = v_py;
+    \$1241  = v_pz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1241  = h_py;
+            \$1241  = h_pz;
           end
     endcase
     if (rst) begin
@@ -4768,11 +4808,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1242  = v_pz;
+    \$1242  = v_nx;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1242  = h_pz;
+            \$1242  = h_nx;
           end
     endcase
     if (rst) begin
@@ -4781,11 +4821,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1243  = v_nx;
+    \$1243  = v_ny;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1243  = h_nx;
+            \$1243  = h_ny;
           end
     endcase
     if (rst) begin
@@ -4794,11 +4834,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1244  = v_ny;
+    \$1244  = v_nz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1244  = h_ny;
+            \$1244  = h_nz;
           end
     endcase
     if (rst) begin
@@ -4807,11 +4847,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1245  = v_nz;
+    \$1245  = v_ox;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1245  = h_nz;
+            \$1245  = h_ox;
           end
     endcase
     if (rst) begin
@@ -4820,11 +4860,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1246  = v_ox;
+    \$1246  = v_oy;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1246  = h_ox;
+            \$1246  = h_oy;
           end
     endcase
     if (rst) begin
@@ -4833,11 +4873,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1247  = v_oy;
+    \$1247  = v_oz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1247  = h_oy;
+            \$1247  = h_oz;
           end
     endcase
     if (rst) begin
@@ -4846,11 +4886,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1248  = v_oz;
+    \$1248  = v_ax;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1248  = h_oz;
+            \$1248  = h_ax;
           end
     endcase
     if (rst) begin
@@ -4859,11 +4899,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1249  = v_ax;
+    \$1249  = v_ay;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1249  = h_ax;
+            \$1249  = h_ay;
           end
     endcase
     if (rst) begin
@@ -4872,11 +4912,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1250  = v_ay;
+    \$1250  = v_az;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1250  = h_ay;
+            \$1250  = h_az;
           end
     endcase
     if (rst) begin
@@ -4885,11 +4925,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1251  = v_az;
+    \$1251  = v_cur1;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1251  = h_az;
+            \$1251  = h_cur1;
           end
     endcase
     if (rst) begin
@@ -4898,11 +4938,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1252  = v_cur1;
+    \$1252  = v_cur2;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1252  = h_cur1;
+            \$1252  = h_cur2;
           end
     endcase
     if (rst) begin
@@ -4911,11 +4951,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1253  = v_cur2;
+    \$1253  = v_cur3;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1253  = h_cur2;
+            \$1253  = h_cur3;
           end
     endcase
     if (rst) begin
@@ -4924,11 +4964,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1254  = v_cur3;
+    \$1254  = v_cur4;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1254  = h_cur3;
+            \$1254  = h_cur4;
           end
     endcase
     if (rst) begin
@@ -4937,11 +4977,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1255  = v_cur4;
+    \$1255  = v_cur5;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1255  = h_cur4;
+            \$1255  = h_cur5;
           end
     endcase
     if (rst) begin
@@ -4950,11 +4990,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1256  = v_cur5;
+    \$1256  = v_cur6;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1256  = h_cur5;
+            \$1256  = h_cur6;
           end
     endcase
     if (rst) begin
@@ -4963,43 +5003,30 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1257  = v_cur6;
+    \$1257  = cm_state;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1257  = h_cur6;
-          end
-    endcase
-    if (rst) begin
-      \$1257  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1258  = cm_state;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$1258  = 2'h1;
+            \$1257  = 2'h1;
           end
       2'h1:
-          if (\$1089 ) begin
-            \$1258  = 2'h0;
+          if (\$1088 ) begin
+            \$1257  = 2'h0;
+          end else if (\$1095 ) begin
+            \$1257  = 2'h0;
           end else if (\$1096 ) begin
-            \$1258  = 2'h0;
-          end else if (\$1097 ) begin
-            \$1258  = 2'h2;
+            \$1257  = 2'h2;
           end
       2'h2:
-          \$1258  = 2'h0;
+          \$1257  = 2'h0;
     endcase
     if (rst) begin
-      \$1258  = 2'h0;
+      \$1257  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1259  = joint_q1;
+    \$1258  = joint_q1;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5009,7 +5036,26 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (v_pose_margin[15]) begin
           end else begin
-            \$1259  = v_theta1;
+            \$1258  = v_theta1;
+          end
+    endcase
+    if (rst) begin
+      \$1258  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1259  = joint_q2;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (v_pose_margin[15]) begin
+          end else begin
+            \$1259  = v_theta2;
           end
     endcase
     if (rst) begin
@@ -5018,7 +5064,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1260  = joint_q2;
+    \$1260  = joint_q3;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5028,7 +5074,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (v_pose_margin[15]) begin
           end else begin
-            \$1260  = v_theta2;
+            \$1260  = v_theta3;
           end
     endcase
     if (rst) begin
@@ -5037,7 +5083,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1261  = joint_q3;
+    \$1261  = joint_q4;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5047,7 +5093,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (v_pose_margin[15]) begin
           end else begin
-            \$1261  = v_theta3;
+            \$1261  = v_theta4;
           end
     endcase
     if (rst) begin
@@ -5056,7 +5102,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1262  = joint_q4;
+    \$1262  = joint_q5;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5066,7 +5112,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (v_pose_margin[15]) begin
           end else begin
-            \$1262  = v_theta4;
+            \$1262  = v_theta5;
           end
     endcase
     if (rst) begin
@@ -5075,7 +5121,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1263  = joint_q5;
+    \$1263  = joint_q6;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5085,7 +5131,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (v_pose_margin[15]) begin
           end else begin
-            \$1263  = v_theta5;
+            \$1263  = v_theta6;
           end
     endcase
     if (rst) begin
@@ -5094,406 +5140,387 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1264  = joint_q6;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
-          end else begin
-            \$1264  = v_theta6;
-          end
-    endcase
+    \$1264  = \$1115 ;
     if (rst) begin
-      \$1264  = 16'h0000;
+      \$1264  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1265  = \$1116 ;
-    if (rst) begin
-      \$1265  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1266  = gdb_r;
-    if (\$1117 ) begin
+    \$1265  = gdb_r;
+    if (\$1116 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
-            \$1266  = 16'h1c0d;
+            \$1265  = 16'h1c0d;
         9'h001:
-            \$1266  = 16'h0001;
+            \$1265  = 16'h0001;
         9'h002:
-            \$1266  = 16'h100c;
+            \$1265  = 16'h100c;
         9'h003:
-            \$1266  = 16'hf3ad;
+            \$1265  = 16'hf3ad;
         9'h005:
-            \$1266  = { 5'h00, \$868  };
+            \$1265  = status;
         9'h006:
-            \$1266  = err_code;
+            \$1265  = err_code;
         9'h007:
-            \$1266  = cycles;
+            \$1265  = cycles;
         9'h010:
-            \$1266  = h_px;
+            \$1265  = h_px;
         9'h011:
-            \$1266  = h_py;
+            \$1265  = h_py;
         9'h012:
-            \$1266  = h_pz;
+            \$1265  = h_pz;
         9'h013:
-            \$1266  = h_nx;
+            \$1265  = h_nx;
         9'h014:
-            \$1266  = h_ny;
+            \$1265  = h_ny;
         9'h015:
-            \$1266  = h_nz;
+            \$1265  = h_nz;
         9'h016:
-            \$1266  = h_ox;
+            \$1265  = h_ox;
         9'h017:
-            \$1266  = h_oy;
+            \$1265  = h_oy;
         9'h018:
-            \$1266  = h_oz;
+            \$1265  = h_oz;
         9'h019:
-            \$1266  = h_ax;
+            \$1265  = h_ax;
         9'h01a:
-            \$1266  = h_ay;
+            \$1265  = h_ay;
         9'h01b:
-            \$1266  = h_az;
+            \$1265  = h_az;
         9'h01c:
-            \$1266  = h_cur1;
+            \$1265  = h_cur1;
         9'h01d:
-            \$1266  = h_cur2;
+            \$1265  = h_cur2;
         9'h01e:
-            \$1266  = h_cur3;
+            \$1265  = h_cur3;
         9'h01f:
-            \$1266  = h_cur4;
+            \$1265  = h_cur4;
         9'h020:
-            \$1266  = h_cur5;
+            \$1265  = h_cur5;
         9'h021:
-            \$1266  = h_cur6;
+            \$1265  = h_cur6;
         9'h030:
-            \$1266  = joint_q1;
+            \$1265  = joint_q1;
         9'h031:
-            \$1266  = joint_q2;
+            \$1265  = joint_q2;
         9'h032:
-            \$1266  = joint_q3;
+            \$1265  = joint_q3;
         9'h033:
-            \$1266  = joint_q4;
+            \$1265  = joint_q4;
         9'h034:
-            \$1266  = joint_q5;
+            \$1265  = joint_q5;
         9'h035:
-            \$1266  = joint_q6;
+            \$1265  = joint_q6;
         9'h040:
-            \$1266  = v_pwx;
+            \$1265  = v_pwx;
         9'h041:
-            \$1266  = v_pwy;
+            \$1265  = v_pwy;
         9'h042:
-            \$1266  = v_pwz;
+            \$1265  = v_pwz;
         9'h043:
-            \$1266  = v_H1;
+            \$1265  = v_H1;
         9'h044:
-            \$1266  = v_H2;
+            \$1265  = v_H2;
         9'h045:
-            \$1266  = v_H3;
+            \$1265  = v_H3;
         9'h046:
-            \$1266  = v_H4;
+            \$1265  = v_H4;
         9'h047:
-            \$1266  = v_H5;
+            \$1265  = v_H5;
         9'h048:
-            \$1266  = v_H6;
+            \$1265  = v_H6;
         9'h049:
-            \$1266  = v_H7;
+            \$1265  = v_H7;
         9'h04a:
-            \$1266  = v_H8;
+            \$1265  = v_H8;
         9'h100:
-            \$1266  = v_px;
+            \$1265  = v_px;
         9'h101:
-            \$1266  = v_py;
+            \$1265  = v_py;
         9'h102:
-            \$1266  = v_pz;
+            \$1265  = v_pz;
         9'h103:
-            \$1266  = v_nx;
+            \$1265  = v_nx;
         9'h104:
-            \$1266  = v_ny;
+            \$1265  = v_ny;
         9'h105:
-            \$1266  = v_nz;
+            \$1265  = v_nz;
         9'h106:
-            \$1266  = v_ox;
+            \$1265  = v_ox;
         9'h107:
-            \$1266  = v_oy;
+            \$1265  = v_oy;
         9'h108:
-            \$1266  = v_oz;
+            \$1265  = v_oz;
         9'h109:
-            \$1266  = v_ax;
+            \$1265  = v_ax;
         9'h10a:
-            \$1266  = v_ay;
+            \$1265  = v_ay;
         9'h10b:
-            \$1266  = v_az;
+            \$1265  = v_az;
         9'h10c:
-            \$1266  = v_cur1;
+            \$1265  = v_cur1;
         9'h10d:
-            \$1266  = v_cur2;
+            \$1265  = v_cur2;
         9'h10e:
-            \$1266  = v_cur3;
+            \$1265  = v_cur3;
         9'h10f:
-            \$1266  = v_cur4;
+            \$1265  = v_cur4;
         9'h110:
-            \$1266  = v_cur5;
+            \$1265  = v_cur5;
         9'h111:
-            \$1266  = v_cur6;
+            \$1265  = v_cur6;
         9'h112:
-            \$1266  = 16'h0000;
+            \$1265  = 16'h0000;
         9'h113:
-            \$1266  = 16'h1000;
+            \$1265  = 16'h1000;
         9'h114:
-            \$1266  = 16'hf000;
+            \$1265  = 16'hf000;
         9'h115:
-            \$1266  = 16'h0733;
+            \$1265  = 16'h0733;
         9'h116:
-            \$1266  = 16'hfd1f;
+            \$1265  = 16'hfd1f;
         9'h117:
-            \$1266  = 16'he30a;
+            \$1265  = 16'he30a;
         9'h118:
-            \$1266  = 16'h1ccd;
+            \$1265  = 16'h1ccd;
         9'h119:
-            \$1266  = 16'h1000;
+            \$1265  = 16'h1000;
         9'h11a:
-            \$1266  = 16'h0800;
+            \$1265  = 16'h0800;
         9'h11b:
-            \$1266  = 16'hf800;
+            \$1265  = 16'hf800;
         9'h11c:
-            \$1266  = 16'h3244;
+            \$1265  = 16'h3244;
         9'h11d:
-            \$1266  = 16'h0004;
+            \$1265  = 16'h0004;
         9'h11e:
-            \$1266  = 16'h0004;
+            \$1265  = 16'h0004;
         9'h11f:
-            \$1266  = 16'h0004;
+            \$1265  = 16'h0004;
         9'h120:
-            \$1266  = v_c_cur1;
+            \$1265  = v_c_cur1;
         9'h121:
-            \$1266  = v_s_cur1;
+            \$1265  = v_s_cur1;
         9'h122:
-            \$1266  = v_c_cur3;
+            \$1265  = v_c_cur3;
         9'h123:
-            \$1266  = v_s_cur4;
+            \$1265  = v_s_cur4;
         9'h124:
-            \$1266  = v_mc_cur4;
+            \$1265  = v_mc_cur4;
         9'h125:
-            \$1266  = v_mny;
+            \$1265  = v_mny;
         9'h126:
-            \$1266  = v_moy;
+            \$1265  = v_moy;
         9'h127:
-            \$1266  = v_may;
+            \$1265  = v_may;
         9'h128:
-            \$1266  = v_pwx;
+            \$1265  = v_pwx;
         9'h129:
-            \$1266  = v_pwy;
+            \$1265  = v_pwy;
         9'h12a:
-            \$1266  = v_pwz;
+            \$1265  = v_pwz;
         9'h12b:
-            \$1266  = v_l1_minus_pwz;
+            \$1265  = v_l1_minus_pwz;
         9'h12c:
-            \$1266  = v_pwy_s_cur1;
+            \$1265  = v_pwy_s_cur1;
         9'h12d:
-            \$1266  = v_u_shoulder;
+            \$1265  = v_u_shoulder;
         9'h12e:
-            \$1266  = v_rho;
+            \$1265  = v_rho;
         9'h12f:
-            \$1266  = v_phi1;
+            \$1265  = v_phi1;
         9'h130:
-            \$1266  = v_phi1_flip;
+            \$1265  = v_phi1_flip;
         9'h131:
-            \$1266  = v_theta1_reg;
+            \$1265  = v_theta1_reg;
         9'h132:
-            \$1266  = v_shoulder_margin;
+            \$1265  = v_shoulder_margin;
         9'h133:
-            \$1266  = v_theta1;
+            \$1265  = v_theta1;
         9'h134:
-            \$1266  = v_H4;
+            \$1265  = v_H4;
         9'h135:
-            \$1266  = v_H1_y;
+            \$1265  = v_H1_y;
         9'h136:
-            \$1266  = v_H1_xy;
+            \$1265  = v_H1_xy;
         9'h137:
-            \$1266  = v_H1;
+            \$1265  = v_H1;
         9'h138:
-            \$1266  = v_C3_mag;
+            \$1265  = v_C3_mag;
         9'h139:
-            \$1266  = v_C3;
+            \$1265  = v_C3;
         9'h13a:
-            \$1266  = v_theta3;
+            \$1265  = v_theta3;
         9'h13b:
-            \$1266  = v_H2;
+            \$1265  = v_H2;
         9'h13c:
-            \$1266  = v_H3;
+            \$1265  = v_H3;
         9'h13d:
-            \$1266  = v_minus_H3;
+            \$1265  = v_minus_H3;
         9'h13e:
-            \$1266  = v_minus_H3_H4;
+            \$1265  = v_minus_H3_H4;
         9'h13f:
-            \$1266  = v_H5;
+            \$1265  = v_H5;
         9'h140:
-            \$1266  = v_H3_g;
+            \$1265  = v_H3_g;
         9'h141:
-            \$1266  = v_H6;
+            \$1265  = v_H6;
         9'h142:
-            \$1266  = v_minus_H5;
+            \$1265  = v_minus_H5;
         9'h143:
-            \$1266  = v_minus_H6;
+            \$1265  = v_minus_H6;
         9'h144:
-            \$1266  = v_theta2;
+            \$1265  = v_theta2;
         9'h145:
-            \$1266  = v_psi;
+            \$1265  = v_psi;
         9'h146:
-            \$1266  = v_H7;
+            \$1265  = v_H7;
         9'h147:
-            \$1266  = v_nb_z;
+            \$1265  = v_nb_z;
         9'h148:
-            \$1266  = v_o1x;
+            \$1265  = v_o1x;
         9'h149:
-            \$1266  = v_ob_z;
+            \$1265  = v_ob_z;
         9'h14a:
-            \$1266  = v_a1x;
+            \$1265  = v_a1x;
         9'h14b:
-            \$1266  = v_ab_z;
+            \$1265  = v_ab_z;
         9'h14c:
-            \$1266  = v_H8;
+            \$1265  = v_H8;
         9'h14d:
-            \$1266  = v_nb_y;
+            \$1265  = v_nb_y;
         9'h14e:
-            \$1266  = v_ob_x;
+            \$1265  = v_ob_x;
         9'h14f:
-            \$1266  = v_ob_y;
+            \$1265  = v_ob_y;
         9'h150:
-            \$1266  = v_ab_x;
+            \$1265  = v_ab_x;
         9'h151:
-            \$1266  = v_ab_y;
+            \$1265  = v_ab_y;
         9'h152:
-            \$1266  = v_abx_mc_cur4;
+            \$1265  = v_abx_mc_cur4;
         9'h153:
-            \$1266  = v_u_wrist;
+            \$1265  = v_u_wrist;
         9'h154:
-            \$1266  = v_minus_ab_x;
+            \$1265  = v_minus_ab_x;
         9'h155:
-            \$1266  = v_s5_mag;
+            \$1265  = v_s5_mag;
         9'h156:
-            \$1266  = v_phi4;
+            \$1265  = v_phi4;
         9'h157:
-            \$1266  = v_phi4_flip;
+            \$1265  = v_phi4_flip;
         9'h158:
-            \$1266  = v_theta4_reg;
+            \$1265  = v_theta4_reg;
         9'h159:
-            \$1266  = v_S5;
+            \$1265  = v_S5;
         9'h15a:
-            \$1266  = v_theta5;
+            \$1265  = v_theta5;
         9'h15b:
-            \$1266  = v_wrist_n;
+            \$1265  = v_wrist_n;
         9'h15c:
-            \$1266  = v_minus_ob_y;
+            \$1265  = v_minus_ob_y;
         9'h15d:
-            \$1266  = v_wrist_o;
+            \$1265  = v_wrist_o;
         9'h15e:
-            \$1266  = v_theta6_vec;
+            \$1265  = v_theta6_vec;
         9'h15f:
-            \$1266  = v_wrist_margin;
+            \$1265  = v_wrist_margin;
         9'h160:
-            \$1266  = v_theta4;
+            \$1265  = v_theta4;
         9'h161:
-            \$1266  = v_sing_n;
+            \$1265  = v_sing_n;
         9'h162:
-            \$1266  = v_minus_ob_x;
+            \$1265  = v_minus_ob_x;
         9'h163:
-            \$1266  = v_wrist_sum;
+            \$1265  = v_wrist_sum;
         9'h164:
-            \$1266  = v_wrist_rest;
+            \$1265  = v_wrist_rest;
         9'h165:
-            \$1266  = v_theta6_sing;
+            \$1265  = v_theta6_sing;
         9'h166:
-            \$1266  = v_theta6;
+            \$1265  = v_theta6;
         9'h167:
-            \$1266  = v_mnx;
+            \$1265  = v_mnx;
         9'h168:
-            \$1266  = v_mnz;
+            \$1265  = v_mnz;
         9'h169:
-            \$1266  = v_chk_nn_z;
+            \$1265  = v_chk_nn_z;
         9'h16a:
-            \$1266  = v_chk_nn_yz;
+            \$1265  = v_chk_nn_yz;
         9'h16b:
-            \$1266  = v_chk_nn;
+            \$1265  = v_chk_nn;
         9'h16c:
-            \$1266  = v_chk_oo_z;
+            \$1265  = v_chk_oo_z;
         9'h16d:
-            \$1266  = v_chk_oo_yz;
+            \$1265  = v_chk_oo_yz;
         9'h16e:
-            \$1266  = v_chk_oo;
+            \$1265  = v_chk_oo;
         9'h16f:
-            \$1266  = v_chk_no_z;
+            \$1265  = v_chk_no_z;
         9'h170:
-            \$1266  = v_chk_no_yz;
+            \$1265  = v_chk_no_yz;
         9'h171:
-            \$1266  = v_chk_no;
+            \$1265  = v_chk_no;
         9'h172:
-            \$1266  = v_chk_ax_1;
+            \$1265  = v_chk_ax_1;
         9'h173:
-            \$1266  = v_chk_ax;
+            \$1265  = v_chk_ax;
         9'h174:
-            \$1266  = v_chk_ay_1;
+            \$1265  = v_chk_ay_1;
         9'h175:
-            \$1266  = v_chk_ay;
+            \$1265  = v_chk_ay;
         9'h176:
-            \$1266  = v_chk_az_1;
+            \$1265  = v_chk_az_1;
         9'h177:
-            \$1266  = v_chk_az;
+            \$1265  = v_chk_az;
         9'h178:
-            \$1266  = v_chk_nn_abs;
+            \$1265  = v_chk_nn_abs;
         9'h179:
-            \$1266  = v_chk_nn_margin;
+            \$1265  = v_chk_nn_margin;
         9'h17a:
-            \$1266  = v_chk_oo_abs;
+            \$1265  = v_chk_oo_abs;
         9'h17b:
-            \$1266  = v_chk_oo_margin;
+            \$1265  = v_chk_oo_margin;
         9'h17c:
-            \$1266  = v_chk_oo_fold;
+            \$1265  = v_chk_oo_fold;
         9'h17d:
-            \$1266  = v_chk_no_abs;
+            \$1265  = v_chk_no_abs;
         9'h17e:
-            \$1266  = v_chk_no_margin;
+            \$1265  = v_chk_no_margin;
         9'h17f:
-            \$1266  = v_chk_no_fold;
+            \$1265  = v_chk_no_fold;
         9'h180:
-            \$1266  = v_chk_ax_abs;
+            \$1265  = v_chk_ax_abs;
         9'h181:
-            \$1266  = v_chk_ax_margin;
+            \$1265  = v_chk_ax_margin;
         9'h182:
-            \$1266  = v_chk_ax_fold;
+            \$1265  = v_chk_ax_fold;
         9'h183:
-            \$1266  = v_chk_ay_abs;
+            \$1265  = v_chk_ay_abs;
         9'h184:
-            \$1266  = v_chk_ay_margin;
+            \$1265  = v_chk_ay_margin;
         9'h185:
-            \$1266  = v_chk_ay_fold;
+            \$1265  = v_chk_ay_fold;
         9'h186:
-            \$1266  = v_chk_az_abs;
+            \$1265  = v_chk_az_abs;
         9'h187:
-            \$1266  = v_chk_az_margin;
+            \$1265  = v_chk_az_margin;
         9'h188:
-            \$1266  = v_pose_margin;
+            \$1265  = v_pose_margin;
         default:
-            \$1266  = 16'h0000;
+            \$1265  = 16'h0000;
       endcase
     end
     if (rst) begin
-      \$1266  = 16'h0000;
+      \$1265  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1267  = bus_err;
-    if (\$1117 ) begin
+    \$1266  = bus_err;
+    if (\$1116 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -5855,10 +5882,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h188:
             /* empty */;
         default:
-            \$1267  = 1'h1;
+            \$1266  = 1'h1;
       endcase
     end
-    if (\$1120 ) begin
+    if (\$1119 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h010:
@@ -5899,25 +5926,40 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
             /* empty */;
         9'h004:
             if (gdb_w[1]) begin
-              \$1267  = 1'h0;
+              \$1266  = 1'h0;
             end
         default:
-            \$1267  = 1'h1;
+            \$1266  = 1'h1;
       endcase
     end
-    if (\$1121 ) begin
-      \$1267  = 1'h1;
+    if (\$1120 ) begin
+      \$1266  = 1'h1;
     end
     if (rst) begin
-      \$1267  = 1'h0;
+      \$1266  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1268  = h_px;
-    if (\$1120 ) begin
+    \$1267  = h_px;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
+            \$1267  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$1267  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$1268  = h_py;
+    if (\$1119 ) begin
+      casez (gab)
+        9'h010:
+            /* empty */;
+        9'h011:
             \$1268  = gdb_w;
       endcase
     end
@@ -5927,12 +5969,14 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1269  = h_py;
-    if (\$1120 ) begin
+    \$1269  = h_pz;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
         9'h011:
+            /* empty */;
+        9'h012:
             \$1269  = gdb_w;
       endcase
     end
@@ -5942,14 +5986,16 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1270  = h_pz;
-    if (\$1120 ) begin
+    \$1270  = h_nx;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
         9'h011:
             /* empty */;
         9'h012:
+            /* empty */;
+        9'h013:
             \$1270  = gdb_w;
       endcase
     end
@@ -5959,27 +6005,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1271  = h_nx;
-    if (\$1120 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            \$1271  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$1271  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1272  = h_ny;
-    if (\$1120 ) begin
+    \$1271  = h_ny;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -5990,17 +6017,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h013:
             /* empty */;
         9'h014:
-            \$1272  = gdb_w;
+            \$1271  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1272  = 16'h0000;
+      \$1271  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1273  = h_nz;
-    if (\$1120 ) begin
+    \$1272  = h_nz;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6013,17 +6040,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h014:
             /* empty */;
         9'h015:
-            \$1273  = gdb_w;
+            \$1272  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1273  = 16'h0000;
+      \$1272  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1274  = h_ox;
-    if (\$1120 ) begin
+    \$1273  = h_ox;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6038,17 +6065,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h015:
             /* empty */;
         9'h016:
-            \$1274  = gdb_w;
+            \$1273  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1274  = 16'h0000;
+      \$1273  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1275  = h_oy;
-    if (\$1120 ) begin
+    \$1274  = h_oy;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6065,17 +6092,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h016:
             /* empty */;
         9'h017:
-            \$1275  = gdb_w;
+            \$1274  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1275  = 16'h0000;
+      \$1274  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1276  = h_oz;
-    if (\$1120 ) begin
+    \$1275  = h_oz;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6094,17 +6121,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h017:
             /* empty */;
         9'h018:
-            \$1276  = gdb_w;
+            \$1275  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1276  = 16'h0000;
+      \$1275  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1277  = h_ax;
-    if (\$1120 ) begin
+    \$1276  = h_ax;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6125,17 +6152,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h018:
             /* empty */;
         9'h019:
-            \$1277  = gdb_w;
+            \$1276  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1277  = 16'h0000;
+      \$1276  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1278  = h_ay;
-    if (\$1120 ) begin
+    \$1277  = h_ay;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6158,17 +6185,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h019:
             /* empty */;
         9'h01a:
-            \$1278  = gdb_w;
+            \$1277  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1278  = 16'h0000;
+      \$1277  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1279  = h_az;
-    if (\$1120 ) begin
+    \$1278  = h_az;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6193,17 +6220,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01a:
             /* empty */;
         9'h01b:
-            \$1279  = gdb_w;
+            \$1278  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1279  = 16'h0000;
+      \$1278  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1280  = h_cur1;
-    if (\$1120 ) begin
+    \$1279  = h_cur1;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6230,17 +6257,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01b:
             /* empty */;
         9'h01c:
-            \$1280  = gdb_w;
+            \$1279  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1280  = 16'h0000;
+      \$1279  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1281  = h_cur2;
-    if (\$1120 ) begin
+    \$1280  = h_cur2;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6269,17 +6296,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01c:
             /* empty */;
         9'h01d:
-            \$1281  = gdb_w;
+            \$1280  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1281  = 16'h0000;
+      \$1280  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1282  = h_cur3;
-    if (\$1120 ) begin
+    \$1281  = h_cur3;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6310,17 +6337,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01d:
             /* empty */;
         9'h01e:
-            \$1282  = gdb_w;
+            \$1281  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1282  = 16'h0000;
+      \$1281  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1283  = h_cur4;
-    if (\$1120 ) begin
+    \$1282  = h_cur4;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6353,17 +6380,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01e:
             /* empty */;
         9'h01f:
-            \$1283  = gdb_w;
+            \$1282  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1283  = 16'h0000;
+      \$1282  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1284  = h_cur5;
-    if (\$1120 ) begin
+    \$1283  = h_cur5;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6398,17 +6425,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01f:
             /* empty */;
         9'h020:
-            \$1284  = gdb_w;
+            \$1283  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1284  = 16'h0000;
+      \$1283  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$1285  = h_cur6;
-    if (\$1120 ) begin
+    \$1284  = h_cur6;
+    if (\$1119 ) begin
       casez (gab)
         9'h010:
             /* empty */;
@@ -6445,24 +6472,42 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h020:
             /* empty */;
         9'h021:
-            \$1285  = gdb_w;
+            \$1284  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1285  = 16'h0000;
+      \$1284  = 16'h0000;
     end
   end
-  assign \$signal  = done;
-  assign \err$13  = err;
+  assign done_flag = done;
+  assign err_flag = err;
   assign ce = 1'h1;
-  assign \ce$15  = 1'h1;
   assign flush = sclr;
-  assign \sclr$18  = sclr;
+  assign nd = cordic_nd;
+  assign cordic_mode = word[1];
   assign mode = word[1];
+  assign cordic_ori = word[2];
   assign ori = word[2];
+  assign x_in = cordic_x_in;
+  assign y_in = cordic_y_in;
+  assign z_in = cordic_z_in;
+  assign \ce$154  = 1'h1;
+  assign \sclr$155  = sclr;
+  assign \nd$157  = arith_nd;
+  assign arith_op = { 1'h0, word[30:28] };
   assign op = { 1'h0, word[30:28] };
-  assign first = hold;
-  assign status = { 5'h00, \$868  };
+  assign a_in = arith_a_in;
+  assign b_in = arith_b_in;
+  assign c_in = arith_c_in;
+  assign x_out = cordic_x_out;
+  assign y_out = cordic_y_out;
+  assign z_out = cordic_z_out;
+  assign rdy = cordic_rdy;
+  assign \err$175  = cordic_err;
+  assign r_out = arith_r_out;
+  assign \rdy$179  = arith_rdy;
+  assign \err$181  = arith_err;
+  assign bus_first = hold;
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
   assign \word.c_ori  = word[2];
@@ -6486,14 +6531,14 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$532  = 16'h0004;
   assign \$673  = 16'h0004;
   assign \$814  = 16'h0004;
-  assign \$853  = { 1'h0, \$signal$164  };
-  assign \$854  = { done, 1'h0 };
-  assign \$856  = { 1'h0, err, 2'h0 };
-  assign \$858  = { bus_err, 7'h00 };
-  assign \$860  = { flag_shoulder_singular, 3'h0 };
-  assign \$862  = { 3'h0, flag_wrist_singular, 4'h0 };
-  assign \$864  = { 2'h0, flag_unreachable, 5'h00 };
-  assign \$866  = { 1'h0, flag_invalid, 6'h00 };
+  assign \$853  = { 7'h00, busy };
+  assign \$855  = { 6'h00, done, 1'h0 };
+  assign \$857  = { 5'h00, err, 2'h0 };
+  assign \$859  = { bus_err, 7'h00 };
+  assign \$861  = { 4'h0, flag_shoulder_singular, 3'h0 };
+  assign \$863  = { 3'h0, flag_wrist_singular, 4'h0 };
+  assign \$865  = { 2'h0, flag_unreachable, 5'h00 };
+  assign \$867  = { 1'h0, flag_invalid, 6'h00 };
 endmodule
 
 (* generator = "Amaranth" *)

@@ -25,7 +25,6 @@ end entity ikcordic_top;
 
 architecture rtl of ikcordic_top is
   signal a_in : unsigned(15 downto 0);
-  signal acked : unsigned(0 downto 0) := "0";
   signal arith_b_in : unsigned(15 downto 0);
   signal arith_c_in : unsigned(15 downto 0);
   signal arith_diff : unsigned(16 downto 0);
@@ -52,8 +51,13 @@ architecture rtl of ikcordic_top is
   signal arith_sclr : unsigned(0 downto 0) := "0";
   signal arith_wrap_bad : unsigned(0 downto 0);
   signal arith_wrapped : unsigned(17 downto 0);
+  signal bus_acked : unsigned(0 downto 0) := "0";
   signal bus_err : unsigned(0 downto 0) := "0";
+  signal bus_first : unsigned(0 downto 0);
+  signal busy : unsigned(0 downto 0) := "0";
+  signal cm_run : unsigned(0 downto 0);
   signal cm_state : unsigned(1 downto 0) := "00";
+  signal cm_step : unsigned(7 downto 0) := "00000000";
   signal cordic_err : unsigned(0 downto 0) := "0";
   signal cordic_in_mode : unsigned(0 downto 0) := "0";
   signal cordic_in_ori : unsigned(0 downto 0) := "0";
@@ -293,10 +297,9 @@ architecture rtl of ikcordic_top is
   signal cordic_z_in : unsigned(15 downto 0);
   signal cordic_z_out : unsigned(15 downto 0) := "0000000000000000";
   signal cycles : unsigned(15 downto 0) := "0000000000000000";
-  signal done_reg : unsigned(0 downto 0) := "0";
+  signal done_flag : unsigned(0 downto 0) := "0";
   signal err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal err_reg : unsigned(0 downto 0) := "0";
-  signal first : unsigned(0 downto 0);
+  signal err_flag : unsigned(0 downto 0) := "0";
   signal flag_invalid : unsigned(0 downto 0) := "0";
   signal flag_shoulder_singular : unsigned(0 downto 0) := "0";
   signal flag_unreachable : unsigned(0 downto 0) := "0";
@@ -326,23 +329,20 @@ architecture rtl of ikcordic_top is
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal r107 : unsigned(0 downto 0) := "0";
-  signal r108 : unsigned(2 downto 0) := "000";
+  signal r110 : unsigned(2 downto 0) := "000";
   signal rom_addr : unsigned(7 downto 0);
-  signal run : unsigned(0 downto 0);
   signal start_prev : unsigned(0 downto 0) := "0";
   signal start_req : unsigned(0 downto 0);
-  signal status : unsigned(7 downto 0);
-  signal t : unsigned(7 downto 0) := "00000000";
-  signal t1 : unsigned(5 downto 0);
-  signal t2 : unsigned(6 downto 0);
-  signal t3 : unsigned(7 downto 0);
-  signal t4 : unsigned(7 downto 0);
-  signal t5 : unsigned(9 downto 0);
-  signal t6 : unsigned(15 downto 0);
-  signal t7 : unsigned(0 downto 0);
-  signal t8 : unsigned(0 downto 0);
-  signal t9 : unsigned(0 downto 0);
+  signal status : unsigned(12 downto 0);
+  signal t1 : unsigned(2 downto 0);
+  signal t2 : unsigned(3 downto 0);
+  signal t3 : unsigned(8 downto 0);
+  signal t4 : unsigned(9 downto 0);
+  signal t5 : unsigned(10 downto 0);
+  signal t6 : unsigned(11 downto 0);
+  signal t7 : unsigned(7 downto 0);
+  signal t8 : unsigned(9 downto 0);
+  signal t9 : unsigned(15 downto 0);
   signal t10 : unsigned(0 downto 0);
   signal t11 : unsigned(0 downto 0);
   signal t12 : unsigned(0 downto 0);
@@ -440,8 +440,9 @@ architecture rtl of ikcordic_top is
   signal t104 : unsigned(0 downto 0);
   signal t105 : unsigned(0 downto 0);
   signal t106 : unsigned(0 downto 0);
+  signal t107 : unsigned(0 downto 0);
+  signal t108 : unsigned(0 downto 0);
   signal t109 : unsigned(0 downto 0);
-  signal t110 : unsigned(0 downto 0);
   signal t111 : unsigned(0 downto 0);
   signal t112 : unsigned(0 downto 0);
   signal t113 : unsigned(0 downto 0);
@@ -595,12 +596,12 @@ architecture rtl of ikcordic_top is
   signal t261 : unsigned(0 downto 0);
   signal t262 : unsigned(0 downto 0);
   signal t263 : unsigned(0 downto 0);
-  signal t264 : unsigned(17 downto 0);
-  signal t265 : unsigned(16 downto 0);
-  signal t266 : unsigned(32 downto 0);
-  signal t267 : unsigned(32 downto 0);
-  signal t268 : unsigned(0 downto 0);
-  signal t269 : unsigned(0 downto 0);
+  signal t264 : unsigned(0 downto 0);
+  signal t265 : unsigned(0 downto 0);
+  signal t266 : unsigned(17 downto 0);
+  signal t267 : unsigned(16 downto 0);
+  signal t268 : unsigned(32 downto 0);
+  signal t269 : unsigned(32 downto 0);
   signal t270 : unsigned(0 downto 0);
   signal t271 : unsigned(0 downto 0);
   signal t272 : unsigned(0 downto 0);
@@ -608,62 +609,62 @@ architecture rtl of ikcordic_top is
   signal t274 : unsigned(0 downto 0);
   signal t275 : unsigned(0 downto 0);
   signal t276 : unsigned(0 downto 0);
-  signal t277 : unsigned(31 downto 0);
-  signal t278 : unsigned(16 downto 0);
-  signal t279 : unsigned(0 downto 0);
-  signal t280 : unsigned(0 downto 0);
+  signal t277 : unsigned(0 downto 0);
+  signal t278 : unsigned(0 downto 0);
+  signal t279 : unsigned(31 downto 0);
+  signal t280 : unsigned(16 downto 0);
   signal t281 : unsigned(0 downto 0);
   signal t282 : unsigned(0 downto 0);
-  signal t283 : unsigned(15 downto 0);
+  signal t283 : unsigned(0 downto 0);
   signal t284 : unsigned(0 downto 0);
-  signal t285 : unsigned(0 downto 0);
+  signal t285 : unsigned(15 downto 0);
   signal t286 : unsigned(0 downto 0);
   signal t287 : unsigned(0 downto 0);
   signal t288 : unsigned(0 downto 0);
   signal t289 : unsigned(0 downto 0);
-  signal t290 : unsigned(17 downto 0);
-  signal t291 : unsigned(17 downto 0);
-  signal t292 : unsigned(16 downto 0);
-  signal t293 : unsigned(15 downto 0);
-  signal t294 : unsigned(31 downto 0);
+  signal t290 : unsigned(0 downto 0);
+  signal t291 : unsigned(0 downto 0);
+  signal t292 : unsigned(17 downto 0);
+  signal t293 : unsigned(17 downto 0);
+  signal t294 : unsigned(16 downto 0);
   signal t295 : unsigned(15 downto 0);
-  signal t296 : unsigned(1 downto 0);
-  signal t297 : unsigned(1 downto 0);
-  signal t298 : unsigned(2 downto 0);
+  signal t296 : unsigned(31 downto 0);
+  signal t297 : unsigned(15 downto 0);
+  signal t298 : unsigned(1 downto 0);
   signal t299 : unsigned(1 downto 0);
-  signal t300 : unsigned(1 downto 0);
-  signal t301 : unsigned(2 downto 0);
-  signal t302 : unsigned(3 downto 0);
-  signal t303 : unsigned(1 downto 0);
-  signal t304 : unsigned(1 downto 0);
-  signal t305 : unsigned(2 downto 0);
+  signal t300 : unsigned(2 downto 0);
+  signal t301 : unsigned(1 downto 0);
+  signal t302 : unsigned(1 downto 0);
+  signal t303 : unsigned(2 downto 0);
+  signal t304 : unsigned(3 downto 0);
+  signal t305 : unsigned(1 downto 0);
   signal t306 : unsigned(1 downto 0);
-  signal t307 : unsigned(3 downto 0);
-  signal t308 : unsigned(3 downto 0);
-  signal t309 : unsigned(1 downto 0);
-  signal t310 : unsigned(1 downto 0);
-  signal t311 : unsigned(2 downto 0);
+  signal t307 : unsigned(2 downto 0);
+  signal t308 : unsigned(1 downto 0);
+  signal t309 : unsigned(3 downto 0);
+  signal t310 : unsigned(3 downto 0);
+  signal t311 : unsigned(1 downto 0);
   signal t312 : unsigned(1 downto 0);
-  signal t313 : unsigned(1 downto 0);
-  signal t314 : unsigned(2 downto 0);
-  signal t315 : unsigned(3 downto 0);
-  signal t316 : unsigned(3 downto 0);
-  signal t317 : unsigned(1 downto 0);
-  signal t318 : unsigned(1 downto 0);
-  signal t319 : unsigned(2 downto 0);
+  signal t313 : unsigned(2 downto 0);
+  signal t314 : unsigned(1 downto 0);
+  signal t315 : unsigned(1 downto 0);
+  signal t316 : unsigned(2 downto 0);
+  signal t317 : unsigned(3 downto 0);
+  signal t318 : unsigned(3 downto 0);
+  signal t319 : unsigned(1 downto 0);
   signal t320 : unsigned(1 downto 0);
-  signal t321 : unsigned(1 downto 0);
-  signal t322 : unsigned(2 downto 0);
-  signal t323 : unsigned(3 downto 0);
-  signal t324 : unsigned(1 downto 0);
-  signal t325 : unsigned(1 downto 0);
-  signal t326 : unsigned(2 downto 0);
+  signal t321 : unsigned(2 downto 0);
+  signal t322 : unsigned(1 downto 0);
+  signal t323 : unsigned(1 downto 0);
+  signal t324 : unsigned(2 downto 0);
+  signal t325 : unsigned(3 downto 0);
+  signal t326 : unsigned(1 downto 0);
   signal t327 : unsigned(1 downto 0);
   signal t328 : unsigned(2 downto 0);
-  signal t329 : unsigned(3 downto 0);
-  signal t330 : unsigned(3 downto 0);
-  signal t331 : unsigned(22 downto 0);
-  signal t332 : unsigned(22 downto 0);
+  signal t329 : unsigned(1 downto 0);
+  signal t330 : unsigned(2 downto 0);
+  signal t331 : unsigned(3 downto 0);
+  signal t332 : unsigned(3 downto 0);
   signal t333 : unsigned(22 downto 0);
   signal t334 : unsigned(22 downto 0);
   signal t335 : unsigned(22 downto 0);
@@ -719,15 +720,15 @@ architecture rtl of ikcordic_top is
   signal t385 : unsigned(22 downto 0);
   signal t386 : unsigned(22 downto 0);
   signal t387 : unsigned(22 downto 0);
-  signal t388 : unsigned(21 downto 0);
-  signal t389 : unsigned(16 downto 0);
-  signal t390 : unsigned(4 downto 0);
-  signal t391 : unsigned(17 downto 0);
+  signal t388 : unsigned(22 downto 0);
+  signal t389 : unsigned(22 downto 0);
+  signal t390 : unsigned(21 downto 0);
+  signal t391 : unsigned(16 downto 0);
   signal t392 : unsigned(4 downto 0);
-  signal t393 : unsigned(22 downto 0);
+  signal t393 : unsigned(17 downto 0);
   signal t394 : unsigned(4 downto 0);
-  signal t395 : unsigned(23 downto 0);
-  signal t396 : unsigned(23 downto 0);
+  signal t395 : unsigned(22 downto 0);
+  signal t396 : unsigned(4 downto 0);
   signal t397 : unsigned(23 downto 0);
   signal t398 : unsigned(23 downto 0);
   signal t399 : unsigned(23 downto 0);
@@ -784,13 +785,13 @@ architecture rtl of ikcordic_top is
   signal t450 : unsigned(23 downto 0);
   signal t451 : unsigned(23 downto 0);
   signal t452 : unsigned(23 downto 0);
-  signal t453 : unsigned(5 downto 0);
-  signal t454 : unsigned(5 downto 0);
-  signal t455 : unsigned(36 downto 0);
-  signal t456 : unsigned(36 downto 0);
-  signal t457 : unsigned(23 downto 0);
-  signal t458 : unsigned(0 downto 0);
-  signal t459 : unsigned(0 downto 0);
+  signal t453 : unsigned(23 downto 0);
+  signal t454 : unsigned(23 downto 0);
+  signal t455 : unsigned(5 downto 0);
+  signal t456 : unsigned(5 downto 0);
+  signal t457 : unsigned(36 downto 0);
+  signal t458 : unsigned(36 downto 0);
+  signal t459 : unsigned(23 downto 0);
   signal t460 : unsigned(0 downto 0);
   signal t461 : unsigned(0 downto 0);
   signal t462 : unsigned(0 downto 0);
@@ -910,16 +911,16 @@ architecture rtl of ikcordic_top is
   signal t576 : unsigned(0 downto 0);
   signal t577 : unsigned(0 downto 0);
   signal t578 : unsigned(0 downto 0);
-  signal t579 : unsigned(35 downto 0);
-  signal t580 : unsigned(35 downto 0);
-  signal t581 : unsigned(16 downto 0);
-  signal t582 : unsigned(22 downto 0);
-  signal t583 : unsigned(22 downto 0);
-  signal t584 : unsigned(16 downto 0);
-  signal t585 : unsigned(16 downto 0);
+  signal t579 : unsigned(0 downto 0);
+  signal t580 : unsigned(0 downto 0);
+  signal t581 : unsigned(35 downto 0);
+  signal t582 : unsigned(35 downto 0);
+  signal t583 : unsigned(16 downto 0);
+  signal t584 : unsigned(22 downto 0);
+  signal t585 : unsigned(22 downto 0);
   signal t586 : unsigned(16 downto 0);
-  signal t587 : unsigned(0 downto 0);
-  signal t588 : unsigned(0 downto 0);
+  signal t587 : unsigned(16 downto 0);
+  signal t588 : unsigned(16 downto 0);
   signal t589 : unsigned(0 downto 0);
   signal t590 : unsigned(0 downto 0);
   signal t591 : unsigned(0 downto 0);
@@ -961,10 +962,10 @@ architecture rtl of ikcordic_top is
   signal t627 : unsigned(0 downto 0);
   signal t628 : unsigned(0 downto 0);
   signal t629 : unsigned(0 downto 0);
-  signal t630 : unsigned(9 downto 0);
-  signal t631 : unsigned(19 downto 0);
-  signal t632 : unsigned(0 downto 0);
-  signal t633 : unsigned(0 downto 0);
+  signal t630 : unsigned(0 downto 0);
+  signal t631 : unsigned(0 downto 0);
+  signal t632 : unsigned(9 downto 0);
+  signal t633 : unsigned(19 downto 0);
   signal t634 : unsigned(0 downto 0);
   signal t635 : unsigned(0 downto 0);
   signal t636 : unsigned(0 downto 0);
@@ -972,22 +973,22 @@ architecture rtl of ikcordic_top is
   signal t638 : unsigned(0 downto 0);
   signal t639 : unsigned(0 downto 0);
   signal t640 : unsigned(0 downto 0);
-  signal t641 : unsigned(3 downto 0);
-  signal t642 : unsigned(22 downto 0);
-  signal t643 : unsigned(22 downto 0);
+  signal t641 : unsigned(0 downto 0);
+  signal t642 : unsigned(0 downto 0);
+  signal t643 : unsigned(3 downto 0);
   signal t644 : unsigned(22 downto 0);
   signal t645 : unsigned(22 downto 0);
   signal t646 : unsigned(22 downto 0);
   signal t647 : unsigned(22 downto 0);
-  signal t648 : unsigned(0 downto 0);
+  signal t648 : unsigned(22 downto 0);
   signal t649 : unsigned(22 downto 0);
-  signal t650 : unsigned(22 downto 0);
+  signal t650 : unsigned(0 downto 0);
   signal t651 : unsigned(22 downto 0);
   signal t652 : unsigned(22 downto 0);
-  signal t653 : unsigned(0 downto 0);
-  signal t654 : unsigned(0 downto 0);
-  signal t655 : unsigned(22 downto 0);
-  signal t656 : unsigned(22 downto 0);
+  signal t653 : unsigned(22 downto 0);
+  signal t654 : unsigned(22 downto 0);
+  signal t655 : unsigned(0 downto 0);
+  signal t656 : unsigned(0 downto 0);
   signal t657 : unsigned(22 downto 0);
   signal t658 : unsigned(22 downto 0);
   signal t659 : unsigned(22 downto 0);
@@ -1057,10 +1058,10 @@ architecture rtl of ikcordic_top is
   signal t723 : unsigned(22 downto 0);
   signal t724 : unsigned(22 downto 0);
   signal t725 : unsigned(22 downto 0);
-  signal t726 : unsigned(35 downto 0);
-  signal t727 : unsigned(35 downto 0);
-  signal t728 : unsigned(22 downto 0);
-  signal t729 : unsigned(22 downto 0);
+  signal t726 : unsigned(22 downto 0);
+  signal t727 : unsigned(22 downto 0);
+  signal t728 : unsigned(35 downto 0);
+  signal t729 : unsigned(35 downto 0);
   signal t730 : unsigned(22 downto 0);
   signal t731 : unsigned(22 downto 0);
   signal t732 : unsigned(22 downto 0);
@@ -1116,36 +1117,36 @@ architecture rtl of ikcordic_top is
   signal t782 : unsigned(22 downto 0);
   signal t783 : unsigned(22 downto 0);
   signal t784 : unsigned(22 downto 0);
-  signal t785 : unsigned(21 downto 0);
-  signal t786 : unsigned(16 downto 0);
-  signal t787 : unsigned(17 downto 0);
-  signal t788 : unsigned(17 downto 0);
-  signal t789 : unsigned(22 downto 0);
-  signal t790 : unsigned(22 downto 0);
+  signal t785 : unsigned(22 downto 0);
+  signal t786 : unsigned(22 downto 0);
+  signal t787 : unsigned(21 downto 0);
+  signal t788 : unsigned(16 downto 0);
+  signal t789 : unsigned(17 downto 0);
+  signal t790 : unsigned(17 downto 0);
   signal t791 : unsigned(22 downto 0);
-  signal t792 : unsigned(15 downto 0);
+  signal t792 : unsigned(22 downto 0);
   signal t793 : unsigned(22 downto 0);
-  signal t794 : unsigned(22 downto 0);
+  signal t794 : unsigned(15 downto 0);
   signal t795 : unsigned(22 downto 0);
-  signal t796 : unsigned(14 downto 0);
+  signal t796 : unsigned(22 downto 0);
   signal t797 : unsigned(22 downto 0);
-  signal t798 : unsigned(22 downto 0);
+  signal t798 : unsigned(14 downto 0);
   signal t799 : unsigned(22 downto 0);
-  signal t800 : unsigned(13 downto 0);
+  signal t800 : unsigned(22 downto 0);
   signal t801 : unsigned(22 downto 0);
-  signal t802 : unsigned(22 downto 0);
+  signal t802 : unsigned(13 downto 0);
   signal t803 : unsigned(22 downto 0);
-  signal t804 : unsigned(12 downto 0);
+  signal t804 : unsigned(22 downto 0);
   signal t805 : unsigned(22 downto 0);
-  signal t806 : unsigned(22 downto 0);
+  signal t806 : unsigned(12 downto 0);
   signal t807 : unsigned(22 downto 0);
-  signal t808 : unsigned(13 downto 0);
+  signal t808 : unsigned(22 downto 0);
   signal t809 : unsigned(22 downto 0);
-  signal t810 : unsigned(22 downto 0);
+  signal t810 : unsigned(13 downto 0);
   signal t811 : unsigned(22 downto 0);
-  signal t812 : unsigned(12 downto 0);
+  signal t812 : unsigned(22 downto 0);
   signal t813 : unsigned(22 downto 0);
-  signal t814 : unsigned(22 downto 0);
+  signal t814 : unsigned(12 downto 0);
   signal t815 : unsigned(22 downto 0);
   signal t816 : unsigned(22 downto 0);
   signal t817 : unsigned(22 downto 0);
@@ -1171,28 +1172,28 @@ architecture rtl of ikcordic_top is
   signal t837 : unsigned(22 downto 0);
   signal t838 : unsigned(22 downto 0);
   signal t839 : unsigned(22 downto 0);
-  signal t840 : unsigned(4 downto 0);
+  signal t840 : unsigned(22 downto 0);
   signal t841 : unsigned(22 downto 0);
-  signal t842 : unsigned(22 downto 0);
+  signal t842 : unsigned(4 downto 0);
   signal t843 : unsigned(22 downto 0);
-  signal t844 : unsigned(3 downto 0);
+  signal t844 : unsigned(22 downto 0);
   signal t845 : unsigned(22 downto 0);
-  signal t846 : unsigned(22 downto 0);
+  signal t846 : unsigned(3 downto 0);
   signal t847 : unsigned(22 downto 0);
-  signal t848 : unsigned(2 downto 0);
+  signal t848 : unsigned(22 downto 0);
   signal t849 : unsigned(22 downto 0);
-  signal t850 : unsigned(22 downto 0);
+  signal t850 : unsigned(2 downto 0);
   signal t851 : unsigned(22 downto 0);
-  signal t852 : unsigned(1 downto 0);
+  signal t852 : unsigned(22 downto 0);
   signal t853 : unsigned(22 downto 0);
-  signal t854 : unsigned(22 downto 0);
+  signal t854 : unsigned(1 downto 0);
   signal t855 : unsigned(22 downto 0);
   signal t856 : unsigned(22 downto 0);
-  signal t857 : unsigned(16 downto 0);
-  signal t858 : unsigned(16 downto 0);
-  signal t859 : unsigned(17 downto 0);
-  signal t860 : unsigned(22 downto 0);
-  signal t861 : unsigned(22 downto 0);
+  signal t857 : unsigned(22 downto 0);
+  signal t858 : unsigned(22 downto 0);
+  signal t859 : unsigned(16 downto 0);
+  signal t860 : unsigned(16 downto 0);
+  signal t861 : unsigned(17 downto 0);
   signal t862 : unsigned(22 downto 0);
   signal t863 : unsigned(22 downto 0);
   signal t864 : unsigned(22 downto 0);
@@ -1210,8 +1211,8 @@ architecture rtl of ikcordic_top is
   signal t876 : unsigned(22 downto 0);
   signal t877 : unsigned(22 downto 0);
   signal t878 : unsigned(22 downto 0);
-  signal t879 : unsigned(17 downto 0);
-  signal t880 : unsigned(17 downto 0);
+  signal t879 : unsigned(22 downto 0);
+  signal t880 : unsigned(22 downto 0);
   signal t881 : unsigned(17 downto 0);
   signal t882 : unsigned(17 downto 0);
   signal t883 : unsigned(17 downto 0);
@@ -1225,13 +1226,13 @@ architecture rtl of ikcordic_top is
   signal t891 : unsigned(17 downto 0);
   signal t892 : unsigned(17 downto 0);
   signal t893 : unsigned(17 downto 0);
-  signal t894 : unsigned(15 downto 0);
-  signal t895 : unsigned(15 downto 0);
+  signal t894 : unsigned(17 downto 0);
+  signal t895 : unsigned(17 downto 0);
   signal t896 : unsigned(15 downto 0);
   signal t897 : unsigned(15 downto 0);
   signal t898 : unsigned(15 downto 0);
-  signal t899 : unsigned(0 downto 0);
-  signal t900 : unsigned(0 downto 0);
+  signal t899 : unsigned(15 downto 0);
+  signal t900 : unsigned(15 downto 0);
   signal t901 : unsigned(0 downto 0);
   signal t902 : unsigned(0 downto 0);
   signal t903 : unsigned(0 downto 0);
@@ -1256,9 +1257,9 @@ architecture rtl of ikcordic_top is
   signal t922 : unsigned(0 downto 0);
   signal t923 : unsigned(0 downto 0);
   signal t924 : unsigned(0 downto 0);
-  signal t925 : unsigned(1 downto 0);
-  signal t926 : unsigned(2 downto 0);
-  signal t927 : unsigned(7 downto 0);
+  signal t925 : unsigned(0 downto 0);
+  signal t926 : unsigned(0 downto 0);
+  signal t927 : unsigned(0 downto 0);
   signal t928 : unsigned(0 downto 0);
   signal t929 : unsigned(0 downto 0);
   signal t930 : unsigned(0 downto 0);
@@ -1268,8 +1269,8 @@ architecture rtl of ikcordic_top is
   signal t934 : unsigned(0 downto 0);
   signal t935 : unsigned(0 downto 0);
   signal t936 : unsigned(0 downto 0);
-  signal t937 : unsigned(0 downto 0);
-  signal t938 : unsigned(15 downto 0);
+  signal t937 : unsigned(15 downto 0);
+  signal t938 : unsigned(0 downto 0);
   signal t939 : unsigned(0 downto 0);
   signal t940 : unsigned(0 downto 0);
   signal t941 : unsigned(0 downto 0);
@@ -1447,21 +1448,21 @@ architecture rtl of ikcordic_top is
   signal t1113 : unsigned(0 downto 0);
   signal t1114 : unsigned(0 downto 0);
   signal t1115 : unsigned(0 downto 0);
-  signal t1116 : unsigned(0 downto 0);
+  signal t1116 : unsigned(1 downto 0);
   signal t1117 : unsigned(1 downto 0);
   signal t1118 : unsigned(1 downto 0);
-  signal t1119 : unsigned(1 downto 0);
+  signal t1119 : unsigned(0 downto 0);
   signal t1120 : unsigned(0 downto 0);
   signal t1121 : unsigned(0 downto 0);
-  signal t1122 : unsigned(0 downto 0);
-  signal t1123 : unsigned(15 downto 0);
+  signal t1122 : unsigned(15 downto 0);
+  signal t1123 : unsigned(9 downto 0);
   signal t1124 : unsigned(9 downto 0);
-  signal t1125 : unsigned(9 downto 0);
+  signal t1125 : unsigned(0 downto 0);
   signal t1126 : unsigned(0 downto 0);
   signal t1127 : unsigned(0 downto 0);
   signal t1128 : unsigned(0 downto 0);
-  signal t1129 : unsigned(0 downto 0);
-  signal t1130 : unsigned(74 downto 0);
+  signal t1129 : unsigned(74 downto 0);
+  signal t1130 : unsigned(0 downto 0);
   signal t1131 : unsigned(0 downto 0);
   signal t1132 : unsigned(0 downto 0);
   signal t1133 : unsigned(0 downto 0);
@@ -1574,7 +1575,7 @@ architecture rtl of ikcordic_top is
   signal t1240 : unsigned(0 downto 0);
   signal t1241 : unsigned(0 downto 0);
   signal t1242 : unsigned(0 downto 0);
-  signal t1243 : unsigned(0 downto 0);
+  signal t1243 : unsigned(15 downto 0);
   signal t1244 : unsigned(15 downto 0);
   signal t1245 : unsigned(15 downto 0);
   signal t1246 : unsigned(15 downto 0);
@@ -1682,17 +1683,17 @@ architecture rtl of ikcordic_top is
   signal t1348 : unsigned(15 downto 0);
   signal t1349 : unsigned(15 downto 0);
   signal t1350 : unsigned(15 downto 0);
-  signal t1351 : unsigned(15 downto 0);
+  signal t1351 : unsigned(13 downto 0);
   signal t1352 : unsigned(13 downto 0);
-  signal t1353 : unsigned(13 downto 0);
-  signal t1354 : unsigned(15 downto 0);
-  signal t1355 : unsigned(11 downto 0);
+  signal t1353 : unsigned(15 downto 0);
+  signal t1354 : unsigned(11 downto 0);
+  signal t1355 : unsigned(15 downto 0);
   signal t1356 : unsigned(15 downto 0);
-  signal t1357 : unsigned(15 downto 0);
-  signal t1358 : unsigned(12 downto 0);
+  signal t1357 : unsigned(12 downto 0);
+  signal t1358 : unsigned(15 downto 0);
   signal t1359 : unsigned(15 downto 0);
-  signal t1360 : unsigned(15 downto 0);
-  signal t1361 : unsigned(12 downto 0);
+  signal t1360 : unsigned(12 downto 0);
+  signal t1361 : unsigned(15 downto 0);
   signal t1362 : unsigned(15 downto 0);
   signal t1363 : unsigned(15 downto 0);
   signal t1364 : unsigned(15 downto 0);
@@ -1822,17 +1823,17 @@ architecture rtl of ikcordic_top is
   signal t1488 : unsigned(15 downto 0);
   signal t1489 : unsigned(15 downto 0);
   signal t1490 : unsigned(15 downto 0);
-  signal t1491 : unsigned(15 downto 0);
+  signal t1491 : unsigned(13 downto 0);
   signal t1492 : unsigned(13 downto 0);
-  signal t1493 : unsigned(13 downto 0);
-  signal t1494 : unsigned(15 downto 0);
-  signal t1495 : unsigned(11 downto 0);
+  signal t1493 : unsigned(15 downto 0);
+  signal t1494 : unsigned(11 downto 0);
+  signal t1495 : unsigned(15 downto 0);
   signal t1496 : unsigned(15 downto 0);
-  signal t1497 : unsigned(15 downto 0);
-  signal t1498 : unsigned(12 downto 0);
+  signal t1497 : unsigned(12 downto 0);
+  signal t1498 : unsigned(15 downto 0);
   signal t1499 : unsigned(15 downto 0);
-  signal t1500 : unsigned(15 downto 0);
-  signal t1501 : unsigned(12 downto 0);
+  signal t1500 : unsigned(12 downto 0);
+  signal t1501 : unsigned(15 downto 0);
   signal t1502 : unsigned(15 downto 0);
   signal t1503 : unsigned(15 downto 0);
   signal t1504 : unsigned(15 downto 0);
@@ -1962,17 +1963,17 @@ architecture rtl of ikcordic_top is
   signal t1628 : unsigned(15 downto 0);
   signal t1629 : unsigned(15 downto 0);
   signal t1630 : unsigned(15 downto 0);
-  signal t1631 : unsigned(15 downto 0);
+  signal t1631 : unsigned(13 downto 0);
   signal t1632 : unsigned(13 downto 0);
-  signal t1633 : unsigned(13 downto 0);
-  signal t1634 : unsigned(15 downto 0);
-  signal t1635 : unsigned(11 downto 0);
+  signal t1633 : unsigned(15 downto 0);
+  signal t1634 : unsigned(11 downto 0);
+  signal t1635 : unsigned(15 downto 0);
   signal t1636 : unsigned(15 downto 0);
-  signal t1637 : unsigned(15 downto 0);
-  signal t1638 : unsigned(12 downto 0);
+  signal t1637 : unsigned(12 downto 0);
+  signal t1638 : unsigned(15 downto 0);
   signal t1639 : unsigned(15 downto 0);
-  signal t1640 : unsigned(15 downto 0);
-  signal t1641 : unsigned(12 downto 0);
+  signal t1640 : unsigned(12 downto 0);
+  signal t1641 : unsigned(15 downto 0);
   signal t1642 : unsigned(15 downto 0);
   signal t1643 : unsigned(15 downto 0);
   signal t1644 : unsigned(15 downto 0);
@@ -2102,17 +2103,17 @@ architecture rtl of ikcordic_top is
   signal t1768 : unsigned(15 downto 0);
   signal t1769 : unsigned(15 downto 0);
   signal t1770 : unsigned(15 downto 0);
-  signal t1771 : unsigned(15 downto 0);
+  signal t1771 : unsigned(13 downto 0);
   signal t1772 : unsigned(13 downto 0);
-  signal t1773 : unsigned(13 downto 0);
-  signal t1774 : unsigned(15 downto 0);
-  signal t1775 : unsigned(11 downto 0);
+  signal t1773 : unsigned(15 downto 0);
+  signal t1774 : unsigned(11 downto 0);
+  signal t1775 : unsigned(15 downto 0);
   signal t1776 : unsigned(15 downto 0);
-  signal t1777 : unsigned(15 downto 0);
-  signal t1778 : unsigned(12 downto 0);
+  signal t1777 : unsigned(12 downto 0);
+  signal t1778 : unsigned(15 downto 0);
   signal t1779 : unsigned(15 downto 0);
-  signal t1780 : unsigned(15 downto 0);
-  signal t1781 : unsigned(12 downto 0);
+  signal t1780 : unsigned(12 downto 0);
+  signal t1781 : unsigned(15 downto 0);
   signal t1782 : unsigned(15 downto 0);
   signal t1783 : unsigned(15 downto 0);
   signal t1784 : unsigned(15 downto 0);
@@ -2242,17 +2243,17 @@ architecture rtl of ikcordic_top is
   signal t1908 : unsigned(15 downto 0);
   signal t1909 : unsigned(15 downto 0);
   signal t1910 : unsigned(15 downto 0);
-  signal t1911 : unsigned(15 downto 0);
+  signal t1911 : unsigned(13 downto 0);
   signal t1912 : unsigned(13 downto 0);
-  signal t1913 : unsigned(13 downto 0);
-  signal t1914 : unsigned(15 downto 0);
-  signal t1915 : unsigned(11 downto 0);
+  signal t1913 : unsigned(15 downto 0);
+  signal t1914 : unsigned(11 downto 0);
+  signal t1915 : unsigned(15 downto 0);
   signal t1916 : unsigned(15 downto 0);
-  signal t1917 : unsigned(15 downto 0);
-  signal t1918 : unsigned(12 downto 0);
+  signal t1917 : unsigned(12 downto 0);
+  signal t1918 : unsigned(15 downto 0);
   signal t1919 : unsigned(15 downto 0);
-  signal t1920 : unsigned(15 downto 0);
-  signal t1921 : unsigned(12 downto 0);
+  signal t1920 : unsigned(12 downto 0);
+  signal t1921 : unsigned(15 downto 0);
   signal t1922 : unsigned(15 downto 0);
   signal t1923 : unsigned(15 downto 0);
   signal t1924 : unsigned(15 downto 0);
@@ -2382,17 +2383,17 @@ architecture rtl of ikcordic_top is
   signal t2048 : unsigned(15 downto 0);
   signal t2049 : unsigned(15 downto 0);
   signal t2050 : unsigned(15 downto 0);
-  signal t2051 : unsigned(15 downto 0);
+  signal t2051 : unsigned(13 downto 0);
   signal t2052 : unsigned(13 downto 0);
-  signal t2053 : unsigned(13 downto 0);
-  signal t2054 : unsigned(15 downto 0);
-  signal t2055 : unsigned(11 downto 0);
+  signal t2053 : unsigned(15 downto 0);
+  signal t2054 : unsigned(11 downto 0);
+  signal t2055 : unsigned(15 downto 0);
   signal t2056 : unsigned(15 downto 0);
-  signal t2057 : unsigned(15 downto 0);
-  signal t2058 : unsigned(12 downto 0);
+  signal t2057 : unsigned(12 downto 0);
+  signal t2058 : unsigned(15 downto 0);
   signal t2059 : unsigned(15 downto 0);
-  signal t2060 : unsigned(15 downto 0);
-  signal t2061 : unsigned(12 downto 0);
+  signal t2060 : unsigned(12 downto 0);
+  signal t2061 : unsigned(15 downto 0);
   signal t2062 : unsigned(15 downto 0);
   signal t2063 : unsigned(15 downto 0);
   signal t2064 : unsigned(15 downto 0);
@@ -2414,10 +2415,9 @@ architecture rtl of ikcordic_top is
   signal t2080 : unsigned(15 downto 0);
   signal t2081 : unsigned(15 downto 0);
   signal t2082 : unsigned(15 downto 0);
-  signal t2083 : unsigned(15 downto 0);
-  signal t2084 : unsigned(1 downto 0);
-  signal t2085 : unsigned(6 downto 0);
-  signal t2086 : unsigned(9 downto 0);
+  signal t2083 : unsigned(1 downto 0);
+  signal t2084 : unsigned(6 downto 0);
+  signal t2085 : unsigned(9 downto 0);
   signal v_a1x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_y : unsigned(15 downto 0) := "0000000000000000";
@@ -2545,2573 +2545,2572 @@ architecture rtl of ikcordic_top is
   signal write_start : unsigned(0 downto 0);
 begin
   gdb_r <= gdb_r_reg;
-  hold <= first(0);
-  done <= done_reg(0);
-  err <= err_reg(0);
+  hold <= bus_first(0);
+  done <= done_flag(0);
+  err <= err_flag(0);
 
-  a_in <= t1677 when word(38) = '1' else t1803;
-  arith_b_in <= t1817 when word(46) = '1' else t1943;
-  arith_c_in <= t1957 when word(54) = '1' else t2083;
+  a_in <= t1676 when word(38) = '1' else t1802;
+  arith_b_in <= t1816 when word(46) = '1' else t1942;
+  arith_c_in <= t1956 when word(54) = '1' else t2082;
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
-  arith_known <= unsigned'("1") when t111(0) = '1' else
-      t279 when t284(0) = '1' else
+  arith_known <= unsigned'("1") when t113(0) = '1' else
+      t281 when t286(0) = '1' else
       unsigned'("0");
-  arith_nd <= run and word(27 downto 27);
-  arith_over <= unsigned'("1") when t273(0) = '1' else t276;
-  arith_q_next <= arith_wrapped(16 downto 0) when t284(0) = '1' else
-      unsigned'(t293(15) & t293) when t285(0) = '1' else
-      t292 when t286(0) = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t270(0) = '1' else
-      t278 when t287(0) = '1' else
-      arith_diff when t288(0) = '1' else
-      t265 when t289(0) = '1' else
+  arith_nd <= cm_run and word(27 downto 27);
+  arith_over <= unsigned'("1") when t275(0) = '1' else t278;
+  arith_q_next <= arith_wrapped(16 downto 0) when t286(0) = '1' else
+      unsigned'(t295(15) & t295) when t287(0) = '1' else
+      t294 when t288(0) = '1' else
+      unsigned'(arith_s0_c(15) & arith_s0_c) when t272(0) = '1' else
+      t280 when t289(0) = '1' else
+      arith_diff when t290(0) = '1' else
+      t267 when t291(0) = '1' else
       unsigned'("00000000000000000");
-  arith_r_next <= unsigned'("0111111111111111") when t273(0) = '1' else t283;
-  arith_wrap_bad <= t272 or t275;
-  arith_wrapped <= t290 when t271(0) = '1' else t291;
+  arith_r_next <= unsigned'("0111111111111111") when t275(0) = '1' else t285;
+  arith_wrap_bad <= t274 or t277;
+  arith_wrapped <= t292 when t273(0) = '1' else t293;
+  bus_first <= t105 and t925;
+  cm_run <= "1" when cm_state = unsigned'("01") else "0";
   cordic_msr_a <= cordic_pre_x(16 downto 0) when cordic_msr_negc(0) = '1' else cordic_pre_y(16 downto 0);
   cordic_msr_b <= cordic_pre_y(16 downto 0) when cordic_msr_negc(0) = '1' else cordic_pre_x(16 downto 0);
-  cordic_msr_mag <= t857 or t858;
+  cordic_msr_mag <= t859 or t860;
   cordic_msr_negc <= "1" when signed(cordic_pre_y) > signed(cordic_pre_x) else "0";
-  cordic_nd <= run and word(0 downto 0);
-  cordic_norm_opx <= t888 when t628(0) = '1' else
-      t893 when t127(0) = '1' else
-      t880;
-  cordic_norm_opy <= t891 when t628(0) = '1' else
-      t886 when t127(0) = '1' else
-      t883;
-  cordic_norm_ovx <= t620 when t628(0) = '1' else
-      t622 when t127(0) = '1' else
-      t617;
-  cordic_norm_ovy <= t467 when t628(0) = '1' else
-      t466 when t127(0) = '1' else
-      t465;
-  cordic_norm_sat <= t625 or t469;
-  cordic_norm_t1 <= t454 when t127(0) = '1' else t453;
-  cordic_norm_xo <= unsigned'("0111111111111111") when t502(0) = '1' else t894;
-  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori(0) = '1' else t896;
-  cordic_norm_zo <= t898 when cordic_mul_ori(0) = '1' else unsigned'("0000000000000000");
-  cordic_pre_abs_y <= t581(15 downto 0) when t544(0) = '1' else cordic_in_y;
-  cordic_pre_dom_err <= t616 when t653(0) = '1' else
-      t615 when t654(0) = '1' else
-      t460 when t648(0) = '1' else
-      t614;
-  cordic_s00_pos <= t551 when cordic_scl_ori(0) = '1' else t472;
-  cordic_s01_pos <= t552 when cordic_s00_ori(0) = '1' else t473;
-  cordic_s02_pos <= t553 when cordic_s01_ori(0) = '1' else t474;
-  cordic_s03_pos <= t554 when cordic_s02_ori(0) = '1' else t475;
-  cordic_s04_pos <= t555 when cordic_s03_ori(0) = '1' else t476;
-  cordic_s05_pos <= t556 when cordic_s04_ori(0) = '1' else t477;
-  cordic_s06_pos <= t557 when cordic_s05_ori(0) = '1' else t478;
-  cordic_s07_pos <= t558 when cordic_s06_ori(0) = '1' else t479;
-  cordic_s08_pos <= t559 when cordic_s07_ori(0) = '1' else t480;
-  cordic_s09_pos <= t560 when cordic_s08_ori(0) = '1' else t481;
-  cordic_s10_pos <= t561 when cordic_s09_ori(0) = '1' else t482;
-  cordic_s11_pos <= t562 when cordic_s10_ori(0) = '1' else t483;
-  cordic_s12_pos <= t563 when cordic_s11_ori(0) = '1' else t484;
-  cordic_s13_pos <= t564 when cordic_s12_ori(0) = '1' else t485;
-  cordic_s14_pos <= t565 when cordic_s13_ori(0) = '1' else t486;
-  cordic_s15_pos <= t566 when cordic_s14_ori(0) = '1' else t487;
-  cordic_s16_pos <= t567 when cordic_s15_ori(0) = '1' else t488;
-  cordic_s17_pos <= t568 when cordic_s16_ori(0) = '1' else t489;
-  cordic_s18_pos <= t569 when cordic_s17_ori(0) = '1' else t490;
+  cordic_nd <= cm_run and word(0 downto 0);
+  cordic_norm_opx <= t890 when t630(0) = '1' else
+      t895 when t129(0) = '1' else
+      t882;
+  cordic_norm_opy <= t893 when t630(0) = '1' else
+      t888 when t129(0) = '1' else
+      t885;
+  cordic_norm_ovx <= t622 when t630(0) = '1' else
+      t624 when t129(0) = '1' else
+      t619;
+  cordic_norm_ovy <= t469 when t630(0) = '1' else
+      t468 when t129(0) = '1' else
+      t467;
+  cordic_norm_sat <= t627 or t471;
+  cordic_norm_t1 <= t456 when t129(0) = '1' else t455;
+  cordic_norm_xo <= unsigned'("0111111111111111") when t504(0) = '1' else t896;
+  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori(0) = '1' else t898;
+  cordic_norm_zo <= t900 when cordic_mul_ori(0) = '1' else unsigned'("0000000000000000");
+  cordic_pre_abs_y <= t583(15 downto 0) when t546(0) = '1' else cordic_in_y;
+  cordic_pre_dom_err <= t618 when t655(0) = '1' else
+      t617 when t656(0) = '1' else
+      t462 when t650(0) = '1' else
+      t616;
+  cordic_s00_pos <= t553 when cordic_scl_ori(0) = '1' else t474;
+  cordic_s01_pos <= t554 when cordic_s00_ori(0) = '1' else t475;
+  cordic_s02_pos <= t555 when cordic_s01_ori(0) = '1' else t476;
+  cordic_s03_pos <= t556 when cordic_s02_ori(0) = '1' else t477;
+  cordic_s04_pos <= t557 when cordic_s03_ori(0) = '1' else t478;
+  cordic_s05_pos <= t558 when cordic_s04_ori(0) = '1' else t479;
+  cordic_s06_pos <= t559 when cordic_s05_ori(0) = '1' else t480;
+  cordic_s07_pos <= t560 when cordic_s06_ori(0) = '1' else t481;
+  cordic_s08_pos <= t561 when cordic_s07_ori(0) = '1' else t482;
+  cordic_s09_pos <= t562 when cordic_s08_ori(0) = '1' else t483;
+  cordic_s10_pos <= t563 when cordic_s09_ori(0) = '1' else t484;
+  cordic_s11_pos <= t564 when cordic_s10_ori(0) = '1' else t485;
+  cordic_s12_pos <= t565 when cordic_s11_ori(0) = '1' else t486;
+  cordic_s13_pos <= t566 when cordic_s12_ori(0) = '1' else t487;
+  cordic_s14_pos <= t567 when cordic_s13_ori(0) = '1' else t488;
+  cordic_s15_pos <= t568 when cordic_s14_ori(0) = '1' else t489;
+  cordic_s16_pos <= t569 when cordic_s15_ori(0) = '1' else t490;
+  cordic_s17_pos <= t570 when cordic_s16_ori(0) = '1' else t491;
+  cordic_s18_pos <= t571 when cordic_s17_ori(0) = '1' else t492;
   cordic_scl_a <= cordic_msr_x(16 downto 0) when cordic_msr_neg(0) = '1' else cordic_msr_y(16 downto 0);
   cordic_scl_a2 <= shift_left(cordic_scl_a, to_integer(unsigned'(cordic_msr_j & "0")));
   cordic_scl_b <= cordic_msr_y(16 downto 0) when cordic_msr_neg(0) = '1' else cordic_msr_x(16 downto 0);
-  cordic_scl_er <= t394 when t464(0) = '1' else unsigned'("0" & t641);
-  cordic_x_in <= t1257 when word(10) = '1' else t1383;
-  cordic_y_in <= t1397 when word(18) = '1' else t1523;
-  cordic_z_in <= t1537 when word(26) = '1' else t1663;
-  first <= t102 and t923;
-  rom_addr <= t4 when run(0) = '1' else unsigned'("00000000");
-  run <= "1" when cm_state = unsigned'("01") else "0";
-  start_req <= t7 or write_start;
-  status <= t927 or t3;
-  t1 <= resize(unsigned'(flag_shoulder_singular & "000"), 6) + resize(unsigned'(flag_wrist_singular &
-        "0000"), 6);
-  t2 <= resize(t1, 7) + resize(unsigned'(flag_unreachable & "00000"), 7);
-  t3 <= resize(t2, 8) + resize(unsigned'(flag_invalid & "000000"), 8);
-  t4 <= t + unsigned'("00000001");
-  t5 <= unsigned'("0100000000") + resize(t2085, 10);
-  t6 <= cycles + unsigned'("0000000000000001");
-  t7 <= unsigned'(0 => start) and t922;
-  t8 <= run and t173;
-  t9 <= run and t174;
-  t10 <= run and t175;
-  t11 <= run and t176;
-  t12 <= run and t177;
-  t13 <= run and t178;
-  t14 <= run and t179;
-  t15 <= run and t180;
-  t16 <= run and t181;
-  t17 <= run and t182;
-  t18 <= run and t183;
-  t19 <= run and t184;
-  t20 <= run and t185;
-  t21 <= run and t186;
-  t22 <= run and t187;
-  t23 <= run and t188;
-  t24 <= run and t189;
-  t25 <= run and t190;
-  t26 <= run and t191;
-  t27 <= run and t192;
-  t28 <= run and t193;
-  t29 <= run and t194;
-  t30 <= run and t195;
-  t31 <= run and t196;
-  t32 <= run and t197;
-  t33 <= run and t198;
-  t34 <= run and t199;
-  t35 <= run and t200;
-  t36 <= run and t201;
-  t37 <= run and t202;
-  t38 <= run and t203;
-  t39 <= run and t204;
-  t40 <= run and t205;
-  t41 <= run and t206;
-  t42 <= run and t207;
-  t43 <= run and t208;
-  t44 <= run and t209;
-  t45 <= run and t210;
-  t46 <= run and t211;
-  t47 <= run and t212;
-  t48 <= run and t213;
-  t49 <= run and t214;
-  t50 <= run and t215;
-  t51 <= run and t262;
-  t52 <= run and t216;
-  t53 <= run and t217;
-  t54 <= run and t218;
-  t55 <= run and t219;
-  t56 <= run and t220;
-  t57 <= run and t221;
-  t58 <= run and t222;
-  t59 <= run and t223;
-  t60 <= run and t224;
-  t61 <= run and t225;
-  t62 <= run and t226;
-  t63 <= run and t227;
-  t64 <= run and t228;
-  t65 <= run and t229;
-  t66 <= run and t230;
-  t67 <= run and t231;
-  t68 <= run and t232;
-  t69 <= run and t233;
-  t70 <= run and t234;
-  t71 <= run and t235;
-  t72 <= run and t236;
-  t73 <= run and t237;
-  t74 <= run and t238;
-  t75 <= run and t239;
-  t76 <= run and t240;
-  t77 <= run and t241;
-  t78 <= run and t242;
-  t79 <= run and t243;
-  t80 <= run and t244;
-  t81 <= run and t245;
-  t82 <= run and t246;
-  t83 <= run and t247;
-  t84 <= run and t248;
-  t85 <= run and t249;
-  t86 <= run and t250;
-  t87 <= run and t251;
-  t88 <= run and t252;
-  t89 <= run and t253;
-  t90 <= run and t254;
-  t91 <= run and t255;
-  t92 <= run and t256;
-  t93 <= run and t257;
-  t94 <= run and t258;
-  t95 <= run and t259;
-  t96 <= run and t260;
-  t97 <= run and t261;
-  t98 <= word(65 downto 65) and arith_err;
-  t99 <= t98 and t920;
-  t100 <= word(55 downto 55) and cordic_err;
-  t101 <= t100 and t921;
-  t102 <= unsigned'(0 => cs) and t930;
-  t103 <= first and unsigned'(0 => rd);
-  t104 <= first and unsigned'(0 => wr);
-  t105 <= t104 and t924;
-  t106 <= start_req and r107;
-  t109 <= "1" when unsigned'(t627 & t628) /= 0 else "0";
-  t110 <= "1" when unsigned'(t653 & t654) /= 0 else "0";
-  t111 <= "1" when unsigned'(t269 & t270 & t285 & t286 & t287 & t288 & t289) /= 0 else "0";
-  t112 <= "1" when unsigned'(t1056 & t1050) /= 0 else "0";
-  t113 <= "1" when unsigned'(t1046 & t1045 & t1044) /= 0 else "0";
-  t114 <= "1" when unsigned'(t1085 & t1035) /= 0 else "0";
-  t115 <= "1" when unsigned'(t1084 & t1034) /= 0 else "0";
-  t116 <= "1" when unsigned'(t1083 & t1033) /= 0 else "0";
-  t117 <= "1" when unsigned'(t1079 & t1023) /= 0 else "0";
-  t118 <= "1" when unsigned'(t1082 & t1020) /= 0 else "0";
-  t119 <= "1" when unsigned'(t1081 & t1016) /= 0 else "0";
-  t120 <= "1" when unsigned'(t1080 & t1015) /= 0 else "0";
-  t121 <= "1" when unsigned'(t1078 & t1012) /= 0 else "0";
-  t122 <= "1" when unsigned'(t1077 & t1010) /= 0 else "0";
-  t123 <= "1" when unsigned'(t1076 & t1005) /= 0 else "0";
-  t124 <= "1" when unsigned'(t1075 & t999) /= 0 else "0";
-  t125 <= "1" when unsigned'(t1116 & t1115 & t1114 & t1113 & t1112 & t1111 & t1110 & t1091 & t1090 &
-        t1089 & t1088 & t1087 & t1086 & t1085 & t1084 & t1083 & t1082 & t1081 & t1080 & t1079 &
-        t1078 & t1077 & t1076 & t1075 & t1074 & t1073 & t1072 & t1071 & t1070 & t1069 & t1068 &
-        t1067 & t1066 & t1065 & t1064 & t1063 & t1062 & t1061 & t1060 & t1059 & t1058 & t1057 & t936 &
-        t1056 & t1055 & t1054 & t1053 & t1052 & t1051 & t1050 & t1049 & t1048 & t1047 & t1046 &
-        t1045 & t1044 & t1043 & t1042 & t1041 & t1040 & t1039 & t1038 & t1037 & t1036 & t1035 &
-        t1034 & t1033 & t1032 & t1031 & t1030 & t1029 & t1028 & t1027 & t1026 & t1025 & t1024 &
-        t1023 & t1022 & t1021 & t1020 & t1019 & t1018 & t1017 & t1016 & t1015 & t1014 & t1013 &
-        t1012 & t1011 & t1010 & t1009 & t1008 & t1007 & t1006 & t1005 & t1004 & t1003 & t1002 &
-        t1001 & t1000 & t999 & t998 & t997 & t996 & t995 & t994 & t993 & t992 & t991 & t990 & t989 &
-        t988 & t987 & t986 & t985 & t984 & t983 & t982 & t981 & t980 & t979 & t978 & t977 & t976 &
-        t975 & t974 & t973 & t972 & t971 & t970 & t969 & t968 & t967 & t966 & t965 & t964 & t963 &
-        t962 & t961 & t960 & t959 & t958 & t957 & t956 & t955 & t954 & t953 & t952 & t951 & t950 &
-        t949 & t948 & t947 & t946 & t945 & t944 & t943 & t942 & t941 & t940 & t939 & t1109 & t1108 &
-        t1107 & t1106 & t1105 & t1104 & t1103 & t1102 & t1101 & t1100 & t1099 & t1098 & t1097 &
-        t1096 & t1095 & t1094 & t1093 & t1092) /= 0 else "0";
-  t126 <= "1" when unsigned'(t1109 & t1108 & t1107 & t1106 & t1105 & t1104 & t1103 & t1102 & t1101 &
-        t1100 & t1099 & t1098 & t1097 & t1096 & t1095 & t1094 & t1093 & t1092) /= 0 else "0";
-  t127 <= "1" when unsigned'(t627 & t629) /= 0 else "0";
-  t128 <= "1" when unsigned'(t1127 & run) /= 0 else "0";
-  t129 <= "1" when unsigned'(run & t262 & t929 & t928) /= unsigned'("1000") else "0";
-  t130 <= "1" when unsigned'(t1128 & start_req) /= unsigned'("10") else "0";
-  t131 <= "1" when unsigned'(run & t1128 & t1127) /= 0 else "0";
-  t132 <= "1" when unsigned'(t1127 & v_pose_margin(15)) /= unsigned'("10") else "0";
-  t133 <= "1" when unsigned'(t1128 & t1127) /= 0 else "0";
-  t134 <= "1" when unsigned'(run & t928) /= unsigned'("11") else "0";
-  t135 <= "1" when unsigned'(run & t929) /= unsigned'("10") else "0";
-  t136 <= "1" when unsigned'(run & t1128) /= 0 else "0";
-  t137 <= "1" when unsigned'(t1127 & v_pose_margin(15)) /= unsigned'("11") else "0";
-  t138 <= "1" when unsigned'(t1128 & t128) /= 0 else "0";
-  t139 <= "1" when unsigned'(run & t929 & t928) /= unsigned'("100") else "0";
-  t140 <= "1" when unsigned'(t129 & t130 & t131) = unsigned'("111") else "0";
-  t141 <= "1" when unsigned'(t130 & t132 & t133) = unsigned'("111") else "0";
-  t142 <= "1" when unsigned'(t130 & t134 & t135 & t136) = unsigned'("1111") else "0";
-  t143 <= "1" when unsigned'(t130 & t133 & t137) = unsigned'("111") else "0";
-  t144 <= "1" when unsigned'(t130 & t136) = unsigned'("11") else "0";
-  t145 <= "1" when unsigned'(t130 & t138) = unsigned'("11") else "0";
-  t146 <= "1" when unsigned'(t130 & t131 & t132 & t139) = unsigned'("1111") else "0";
-  t147 <= "1" when unsigned'(t130 & t131 & t139) = unsigned'("111") else "0";
-  t148 <= "1" when unsigned'(t1092 & t105) = unsigned'("11") else "0";
-  t149 <= "1" when unsigned'(t1093 & t105) = unsigned'("11") else "0";
-  t150 <= "1" when unsigned'(t1094 & t105) = unsigned'("11") else "0";
-  t151 <= "1" when unsigned'(t1095 & t105) = unsigned'("11") else "0";
-  t152 <= "1" when unsigned'(t1096 & t105) = unsigned'("11") else "0";
-  t153 <= "1" when unsigned'(t1097 & t105) = unsigned'("11") else "0";
-  t154 <= "1" when unsigned'(t1098 & t105) = unsigned'("11") else "0";
-  t155 <= "1" when unsigned'(t1099 & t105) = unsigned'("11") else "0";
-  t156 <= "1" when unsigned'(t1100 & t105) = unsigned'("11") else "0";
-  t157 <= "1" when unsigned'(t1101 & t105) = unsigned'("11") else "0";
-  t158 <= "1" when unsigned'(t1102 & t105) = unsigned'("11") else "0";
-  t159 <= "1" when unsigned'(t1103 & t105) = unsigned'("11") else "0";
-  t160 <= "1" when unsigned'(t1104 & t105) = unsigned'("11") else "0";
-  t161 <= "1" when unsigned'(t1105 & t105) = unsigned'("11") else "0";
-  t162 <= "1" when unsigned'(t1106 & t105) = unsigned'("11") else "0";
-  t163 <= "1" when unsigned'(t1107 & t105) = unsigned'("11") else "0";
-  t164 <= "1" when unsigned'(t1108 & t105) = unsigned'("11") else "0";
-  t165 <= "1" when unsigned'(t1109 & t105) = unsigned'("11") else "0";
-  t166 <= "1" when unsigned'(t1127 & t172) = unsigned'("11") else "0";
-  t167 <= "1" when unsigned'(t1128 & start_req) = unsigned'("11") else "0";
-  t168 <= "1" when unsigned'(rst & t171) /= 0 else "0";
-  t169 <= "1" when unsigned'(arith_sclr & rst) /= 0 else "0";
-  t170 <= "1" when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else "0";
-  t171 <= not run;
-  t172 <= not v_pose_margin(15 downto 15);
-  t173 <= "1" when t = unsigned'("00001000") else "0";
-  t174 <= "1" when t = unsigned'("00001010") else "0";
-  t175 <= "1" when t = unsigned'("00000111") else "0";
-  t176 <= "1" when t = unsigned'("00000101") else "0";
-  t177 <= "1" when t = unsigned'("00000100") else "0";
-  t178 <= "1" when t = unsigned'("00000110") else "0";
-  t179 <= "1" when t = unsigned'("00001011") else "0";
-  t180 <= "1" when t = unsigned'("00011110") else "0";
-  t181 <= "1" when t = unsigned'("00100011") else "0";
-  t182 <= "1" when t = unsigned'("00100100") else "0";
-  t183 <= "1" when t = unsigned'("00101001") else "0";
-  t184 <= "1" when t = unsigned'("00100101") else "0";
-  t185 <= "1" when t = unsigned'("00101110") else "0";
-  t186 <= "1" when t = unsigned'("00101000") else "0";
-  t187 <= "1" when t = unsigned'("00001001") else "0";
-  t188 <= "1" when t = unsigned'("00001110") else "0";
-  t189 <= "1" when t = unsigned'("00010011") else "0";
-  t190 <= "1" when t = unsigned'("00110010") else "0";
-  t191 <= "1" when t = unsigned'("01001100") else "0";
-  t192 <= "1" when t = unsigned'("00011000") else "0";
-  t193 <= "1" when t = unsigned'("00110111") else "0";
-  t194 <= "1" when t = unsigned'("00111000") else "0";
-  t195 <= "1" when t = unsigned'("00111101") else "0";
-  t196 <= "1" when t = unsigned'("01000010") else "0";
-  t197 <= "1" when t = unsigned'("00111100") else "0";
-  t198 <= "1" when t = unsigned'("01000001") else "0";
-  t199 <= "1" when t = unsigned'("01000111") else "0";
-  t200 <= "1" when t = unsigned'("01000110") else "0";
-  t201 <= "1" when t = unsigned'("01100001") else "0";
-  t202 <= "1" when t = unsigned'("01100110") else "0";
-  t203 <= "1" when t = unsigned'("01001001") else "0";
-  t204 <= "1" when t = unsigned'("01001010") else "0";
-  t205 <= "1" when t = unsigned'("01001000") else "0";
-  t206 <= "1" when t = unsigned'("10000001") else "0";
-  t207 <= "1" when t = unsigned'("10000010") else "0";
-  t208 <= "1" when t = unsigned'("10000000") else "0";
-  t209 <= "1" when t = unsigned'("10000110") else "0";
-  t210 <= "1" when t = unsigned'("10001011") else "0";
-  t211 <= "1" when t = unsigned'("10000101") else "0";
-  t212 <= "1" when t = unsigned'("10011111") else "0";
-  t213 <= "1" when t = unsigned'("10100101") else "0";
-  t214 <= "1" when t = unsigned'("10101010") else "0";
-  t215 <= "1" when t = unsigned'("10100100") else "0";
-  t216 <= "1" when t = unsigned'("10010000") else "0";
-  t217 <= "1" when t = unsigned'("10001001") else "0";
-  t218 <= "1" when t = unsigned'("10010001") else "0";
-  t219 <= "1" when t = unsigned'("10101011") else "0";
-  t220 <= "1" when t = unsigned'("10100110") else "0";
-  t221 <= "1" when t = unsigned'("10101111") else "0";
-  t222 <= "1" when t = unsigned'("10000111") else "0";
-  t223 <= "1" when t = unsigned'("10001000") else "0";
-  t224 <= "1" when t = unsigned'("10100010") else "0";
-  t225 <= "1" when t = unsigned'("10100111") else "0";
-  t226 <= "1" when t = unsigned'("10101100") else "0";
-  t227 <= "1" when t = unsigned'("10110001") else "0";
-  t228 <= "1" when t = unsigned'("00100010") else "0";
-  t229 <= "1" when t = unsigned'("00010101") else "0";
-  t230 <= "1" when t = unsigned'("00001100") else "0";
-  t231 <= "1" when t = unsigned'("00010001") else "0";
-  t232 <= "1" when t = unsigned'("00010110") else "0";
-  t233 <= "1" when t = unsigned'("00001101") else "0";
-  t234 <= "1" when t = unsigned'("00010010") else "0";
-  t235 <= "1" when t = unsigned'("00010111") else "0";
-  t236 <= "1" when t = unsigned'("00001111") else "0";
-  t237 <= "1" when t = unsigned'("00010100") else "0";
-  t238 <= "1" when t = unsigned'("00011001") else "0";
-  t239 <= "1" when t = unsigned'("00010000") else "0";
-  t240 <= "1" when t = unsigned'("00011010") else "0";
-  t241 <= "1" when t = unsigned'("00011101") else "0";
-  t242 <= "1" when t = unsigned'("00100110") else "0";
-  t243 <= "1" when t = unsigned'("00100111") else "0";
-  t244 <= "1" when t = unsigned'("00101101") else "0";
-  t245 <= "1" when t = unsigned'("00011011") else "0";
-  t246 <= "1" when t = unsigned'("00100000") else "0";
-  t247 <= "1" when t = unsigned'("00011100") else "0";
-  t248 <= "1" when t = unsigned'("00100001") else "0";
-  t249 <= "1" when t = unsigned'("00101010") else "0";
-  t250 <= "1" when t = unsigned'("00011111") else "0";
-  t251 <= "1" when t = unsigned'("00101011") else "0";
-  t252 <= "1" when t = unsigned'("00110000") else "0";
-  t253 <= "1" when t = unsigned'("00101100") else "0";
-  t254 <= "1" when t = unsigned'("00110001") else "0";
-  t255 <= "1" when t = unsigned'("00110110") else "0";
-  t256 <= "1" when t = unsigned'("00101111") else "0";
-  t257 <= "1" when t = unsigned'("00110100") else "0";
-  t258 <= "1" when t = unsigned'("00111011") else "0";
-  t259 <= "1" when t = unsigned'("00110011") else "0";
-  t260 <= "1" when t = unsigned'("00111001") else "0";
-  t261 <= "1" when t = unsigned'("01000000") else "0";
-  t262 <= "1" when t = unsigned'("10111110") else "0";
-  t263 <= "1" when t2084 = unsigned'("01") else "0";
-  t264 <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
-  t265 <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
-  t266 <= unsigned(resize(signed(t294), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
+  cordic_scl_er <= t396 when t466(0) = '1' else unsigned'("0" & t643);
+  cordic_x_in <= t1256 when word(10) = '1' else t1382;
+  cordic_y_in <= t1396 when word(18) = '1' else t1522;
+  cordic_z_in <= t1536 when word(26) = '1' else t1662;
+  rom_addr <= t7 when cm_run(0) = '1' else unsigned'("00000000");
+  start_req <= t10 or write_start;
+  status <= resize(t6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
+  t1 <= resize(busy, 3) + resize(unsigned'(done_flag & "0"), 3);
+  t2 <= resize(t1, 4) + resize(unsigned'(err_flag & "00"), 4);
+  t3 <= resize(t2, 9) + resize(unsigned'(bus_err & "0000000"), 9);
+  t4 <= resize(t3, 10) + resize(unsigned'(flag_shoulder_singular & "000"), 10);
+  t5 <= resize(t4, 11) + resize(unsigned'(flag_wrist_singular & "0000"), 11);
+  t6 <= resize(t5, 12) + resize(unsigned'(flag_unreachable & "00000"), 12);
+  t7 <= cm_step + unsigned'("00000001");
+  t8 <= unsigned'("0100000000") + resize(t2084, 10);
+  t9 <= cycles + unsigned'("0000000000000001");
+  t10 <= unsigned'(0 => start) and t924;
+  t11 <= cm_run and t175;
+  t12 <= cm_run and t176;
+  t13 <= cm_run and t177;
+  t14 <= cm_run and t178;
+  t15 <= cm_run and t179;
+  t16 <= cm_run and t180;
+  t17 <= cm_run and t181;
+  t18 <= cm_run and t182;
+  t19 <= cm_run and t183;
+  t20 <= cm_run and t184;
+  t21 <= cm_run and t185;
+  t22 <= cm_run and t186;
+  t23 <= cm_run and t187;
+  t24 <= cm_run and t188;
+  t25 <= cm_run and t189;
+  t26 <= cm_run and t190;
+  t27 <= cm_run and t191;
+  t28 <= cm_run and t192;
+  t29 <= cm_run and t193;
+  t30 <= cm_run and t194;
+  t31 <= cm_run and t195;
+  t32 <= cm_run and t196;
+  t33 <= cm_run and t197;
+  t34 <= cm_run and t198;
+  t35 <= cm_run and t199;
+  t36 <= cm_run and t200;
+  t37 <= cm_run and t201;
+  t38 <= cm_run and t202;
+  t39 <= cm_run and t203;
+  t40 <= cm_run and t204;
+  t41 <= cm_run and t205;
+  t42 <= cm_run and t206;
+  t43 <= cm_run and t207;
+  t44 <= cm_run and t208;
+  t45 <= cm_run and t209;
+  t46 <= cm_run and t210;
+  t47 <= cm_run and t211;
+  t48 <= cm_run and t212;
+  t49 <= cm_run and t213;
+  t50 <= cm_run and t214;
+  t51 <= cm_run and t215;
+  t52 <= cm_run and t216;
+  t53 <= cm_run and t217;
+  t54 <= cm_run and t264;
+  t55 <= cm_run and t218;
+  t56 <= cm_run and t219;
+  t57 <= cm_run and t220;
+  t58 <= cm_run and t221;
+  t59 <= cm_run and t222;
+  t60 <= cm_run and t223;
+  t61 <= cm_run and t224;
+  t62 <= cm_run and t225;
+  t63 <= cm_run and t226;
+  t64 <= cm_run and t227;
+  t65 <= cm_run and t228;
+  t66 <= cm_run and t229;
+  t67 <= cm_run and t230;
+  t68 <= cm_run and t231;
+  t69 <= cm_run and t232;
+  t70 <= cm_run and t233;
+  t71 <= cm_run and t234;
+  t72 <= cm_run and t235;
+  t73 <= cm_run and t236;
+  t74 <= cm_run and t237;
+  t75 <= cm_run and t238;
+  t76 <= cm_run and t239;
+  t77 <= cm_run and t240;
+  t78 <= cm_run and t241;
+  t79 <= cm_run and t242;
+  t80 <= cm_run and t243;
+  t81 <= cm_run and t244;
+  t82 <= cm_run and t245;
+  t83 <= cm_run and t246;
+  t84 <= cm_run and t247;
+  t85 <= cm_run and t248;
+  t86 <= cm_run and t249;
+  t87 <= cm_run and t250;
+  t88 <= cm_run and t251;
+  t89 <= cm_run and t252;
+  t90 <= cm_run and t253;
+  t91 <= cm_run and t254;
+  t92 <= cm_run and t255;
+  t93 <= cm_run and t256;
+  t94 <= cm_run and t257;
+  t95 <= cm_run and t258;
+  t96 <= cm_run and t259;
+  t97 <= cm_run and t260;
+  t98 <= cm_run and t261;
+  t99 <= cm_run and t262;
+  t100 <= cm_run and t263;
+  t101 <= word(65 downto 65) and arith_err;
+  t102 <= t101 and t922;
+  t103 <= word(55 downto 55) and cordic_err;
+  t104 <= t103 and t923;
+  t105 <= unsigned'(0 => cs) and t929;
+  t106 <= bus_first and unsigned'(0 => rd);
+  t107 <= bus_first and unsigned'(0 => wr);
+  t108 <= t107 and t926;
+  t109 <= start_req and busy;
+  t111 <= "1" when unsigned'(t629 & t630) /= 0 else "0";
+  t112 <= "1" when unsigned'(t655 & t656) /= 0 else "0";
+  t113 <= "1" when unsigned'(t271 & t272 & t287 & t288 & t289 & t290 & t291) /= 0 else "0";
+  t114 <= "1" when unsigned'(t1055 & t1049) /= 0 else "0";
+  t115 <= "1" when unsigned'(t1045 & t1044 & t1043) /= 0 else "0";
+  t116 <= "1" when unsigned'(t1084 & t1034) /= 0 else "0";
+  t117 <= "1" when unsigned'(t1083 & t1033) /= 0 else "0";
+  t118 <= "1" when unsigned'(t1082 & t1032) /= 0 else "0";
+  t119 <= "1" when unsigned'(t1078 & t1022) /= 0 else "0";
+  t120 <= "1" when unsigned'(t1081 & t1019) /= 0 else "0";
+  t121 <= "1" when unsigned'(t1080 & t1015) /= 0 else "0";
+  t122 <= "1" when unsigned'(t1079 & t1014) /= 0 else "0";
+  t123 <= "1" when unsigned'(t1077 & t1011) /= 0 else "0";
+  t124 <= "1" when unsigned'(t1076 & t1009) /= 0 else "0";
+  t125 <= "1" when unsigned'(t1075 & t1004) /= 0 else "0";
+  t126 <= "1" when unsigned'(t1074 & t998) /= 0 else "0";
+  t127 <= "1" when unsigned'(t1115 & t1114 & t1113 & t1112 & t1111 & t1110 & t1109 & t1090 & t1089 &
+        t1088 & t1087 & t1086 & t1085 & t1084 & t1083 & t1082 & t1081 & t1080 & t1079 & t1078 &
+        t1077 & t1076 & t1075 & t1074 & t1073 & t1072 & t1071 & t1070 & t1069 & t1068 & t1067 &
+        t1066 & t1065 & t1064 & t1063 & t1062 & t1061 & t1060 & t1059 & t1058 & t1057 & t1056 & t935 &
+        t1055 & t1054 & t1053 & t1052 & t1051 & t1050 & t1049 & t1048 & t1047 & t1046 & t1045 &
+        t1044 & t1043 & t1042 & t1041 & t1040 & t1039 & t1038 & t1037 & t1036 & t1035 & t1034 &
+        t1033 & t1032 & t1031 & t1030 & t1029 & t1028 & t1027 & t1026 & t1025 & t1024 & t1023 &
+        t1022 & t1021 & t1020 & t1019 & t1018 & t1017 & t1016 & t1015 & t1014 & t1013 & t1012 &
+        t1011 & t1010 & t1009 & t1008 & t1007 & t1006 & t1005 & t1004 & t1003 & t1002 & t1001 &
+        t1000 & t999 & t998 & t997 & t996 & t995 & t994 & t993 & t992 & t991 & t990 & t989 & t988 &
+        t987 & t986 & t985 & t984 & t983 & t982 & t981 & t980 & t979 & t978 & t977 & t976 & t975 &
+        t974 & t973 & t972 & t971 & t970 & t969 & t968 & t967 & t966 & t965 & t964 & t963 & t962 &
+        t961 & t960 & t959 & t958 & t957 & t956 & t955 & t954 & t953 & t952 & t951 & t950 & t949 &
+        t948 & t947 & t946 & t945 & t944 & t943 & t942 & t941 & t940 & t939 & t938 & t1108 & t1107 &
+        t1106 & t1105 & t1104 & t1103 & t1102 & t1101 & t1100 & t1099 & t1098 & t1097 & t1096 &
+        t1095 & t1094 & t1093 & t1092 & t1091) /= 0 else "0";
+  t128 <= "1" when unsigned'(t1108 & t1107 & t1106 & t1105 & t1104 & t1103 & t1102 & t1101 & t1100 &
+        t1099 & t1098 & t1097 & t1096 & t1095 & t1094 & t1093 & t1092 & t1091) /= 0 else "0";
+  t129 <= "1" when unsigned'(t629 & t631) /= 0 else "0";
+  t130 <= "1" when unsigned'(t1126 & cm_run) /= 0 else "0";
+  t131 <= "1" when unsigned'(cm_run & t264 & t928 & t927) /= unsigned'("1000") else "0";
+  t132 <= "1" when unsigned'(t1127 & start_req) /= unsigned'("10") else "0";
+  t133 <= "1" when unsigned'(cm_run & t1127 & t1126) /= 0 else "0";
+  t134 <= "1" when unsigned'(t1126 & v_pose_margin(15)) /= unsigned'("10") else "0";
+  t135 <= "1" when unsigned'(t1127 & t1126) /= 0 else "0";
+  t136 <= "1" when unsigned'(cm_run & t927) /= unsigned'("11") else "0";
+  t137 <= "1" when unsigned'(cm_run & t928) /= unsigned'("10") else "0";
+  t138 <= "1" when unsigned'(cm_run & t1127) /= 0 else "0";
+  t139 <= "1" when unsigned'(t1126 & v_pose_margin(15)) /= unsigned'("11") else "0";
+  t140 <= "1" when unsigned'(t1127 & t130) /= 0 else "0";
+  t141 <= "1" when unsigned'(cm_run & t928 & t927) /= unsigned'("100") else "0";
+  t142 <= "1" when unsigned'(t131 & t132 & t133) = unsigned'("111") else "0";
+  t143 <= "1" when unsigned'(t132 & t134 & t135) = unsigned'("111") else "0";
+  t144 <= "1" when unsigned'(t132 & t136 & t137 & t138) = unsigned'("1111") else "0";
+  t145 <= "1" when unsigned'(t132 & t135 & t139) = unsigned'("111") else "0";
+  t146 <= "1" when unsigned'(t132 & t138) = unsigned'("11") else "0";
+  t147 <= "1" when unsigned'(t132 & t140) = unsigned'("11") else "0";
+  t148 <= "1" when unsigned'(t132 & t133 & t134 & t141) = unsigned'("1111") else "0";
+  t149 <= "1" when unsigned'(t132 & t133 & t141) = unsigned'("111") else "0";
+  t150 <= "1" when unsigned'(t1091 & t108) = unsigned'("11") else "0";
+  t151 <= "1" when unsigned'(t1092 & t108) = unsigned'("11") else "0";
+  t152 <= "1" when unsigned'(t1093 & t108) = unsigned'("11") else "0";
+  t153 <= "1" when unsigned'(t1094 & t108) = unsigned'("11") else "0";
+  t154 <= "1" when unsigned'(t1095 & t108) = unsigned'("11") else "0";
+  t155 <= "1" when unsigned'(t1096 & t108) = unsigned'("11") else "0";
+  t156 <= "1" when unsigned'(t1097 & t108) = unsigned'("11") else "0";
+  t157 <= "1" when unsigned'(t1098 & t108) = unsigned'("11") else "0";
+  t158 <= "1" when unsigned'(t1099 & t108) = unsigned'("11") else "0";
+  t159 <= "1" when unsigned'(t1100 & t108) = unsigned'("11") else "0";
+  t160 <= "1" when unsigned'(t1101 & t108) = unsigned'("11") else "0";
+  t161 <= "1" when unsigned'(t1102 & t108) = unsigned'("11") else "0";
+  t162 <= "1" when unsigned'(t1103 & t108) = unsigned'("11") else "0";
+  t163 <= "1" when unsigned'(t1104 & t108) = unsigned'("11") else "0";
+  t164 <= "1" when unsigned'(t1105 & t108) = unsigned'("11") else "0";
+  t165 <= "1" when unsigned'(t1106 & t108) = unsigned'("11") else "0";
+  t166 <= "1" when unsigned'(t1107 & t108) = unsigned'("11") else "0";
+  t167 <= "1" when unsigned'(t1108 & t108) = unsigned'("11") else "0";
+  t168 <= "1" when unsigned'(t1126 & t174) = unsigned'("11") else "0";
+  t169 <= "1" when unsigned'(t1127 & start_req) = unsigned'("11") else "0";
+  t170 <= "1" when unsigned'(rst & t173) /= 0 else "0";
+  t171 <= "1" when unsigned'(arith_sclr & rst) /= 0 else "0";
+  t172 <= "1" when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else "0";
+  t173 <= not cm_run;
+  t174 <= not v_pose_margin(15 downto 15);
+  t175 <= "1" when cm_step = unsigned'("00001000") else "0";
+  t176 <= "1" when cm_step = unsigned'("00001010") else "0";
+  t177 <= "1" when cm_step = unsigned'("00000111") else "0";
+  t178 <= "1" when cm_step = unsigned'("00000101") else "0";
+  t179 <= "1" when cm_step = unsigned'("00000100") else "0";
+  t180 <= "1" when cm_step = unsigned'("00000110") else "0";
+  t181 <= "1" when cm_step = unsigned'("00001011") else "0";
+  t182 <= "1" when cm_step = unsigned'("00011110") else "0";
+  t183 <= "1" when cm_step = unsigned'("00100011") else "0";
+  t184 <= "1" when cm_step = unsigned'("00100100") else "0";
+  t185 <= "1" when cm_step = unsigned'("00101001") else "0";
+  t186 <= "1" when cm_step = unsigned'("00100101") else "0";
+  t187 <= "1" when cm_step = unsigned'("00101110") else "0";
+  t188 <= "1" when cm_step = unsigned'("00101000") else "0";
+  t189 <= "1" when cm_step = unsigned'("00001001") else "0";
+  t190 <= "1" when cm_step = unsigned'("00001110") else "0";
+  t191 <= "1" when cm_step = unsigned'("00010011") else "0";
+  t192 <= "1" when cm_step = unsigned'("00110010") else "0";
+  t193 <= "1" when cm_step = unsigned'("01001100") else "0";
+  t194 <= "1" when cm_step = unsigned'("00011000") else "0";
+  t195 <= "1" when cm_step = unsigned'("00110111") else "0";
+  t196 <= "1" when cm_step = unsigned'("00111000") else "0";
+  t197 <= "1" when cm_step = unsigned'("00111101") else "0";
+  t198 <= "1" when cm_step = unsigned'("01000010") else "0";
+  t199 <= "1" when cm_step = unsigned'("00111100") else "0";
+  t200 <= "1" when cm_step = unsigned'("01000001") else "0";
+  t201 <= "1" when cm_step = unsigned'("01000111") else "0";
+  t202 <= "1" when cm_step = unsigned'("01000110") else "0";
+  t203 <= "1" when cm_step = unsigned'("01100001") else "0";
+  t204 <= "1" when cm_step = unsigned'("01100110") else "0";
+  t205 <= "1" when cm_step = unsigned'("01001001") else "0";
+  t206 <= "1" when cm_step = unsigned'("01001010") else "0";
+  t207 <= "1" when cm_step = unsigned'("01001000") else "0";
+  t208 <= "1" when cm_step = unsigned'("10000001") else "0";
+  t209 <= "1" when cm_step = unsigned'("10000010") else "0";
+  t210 <= "1" when cm_step = unsigned'("10000000") else "0";
+  t211 <= "1" when cm_step = unsigned'("10000110") else "0";
+  t212 <= "1" when cm_step = unsigned'("10001011") else "0";
+  t213 <= "1" when cm_step = unsigned'("10000101") else "0";
+  t214 <= "1" when cm_step = unsigned'("10011111") else "0";
+  t215 <= "1" when cm_step = unsigned'("10100101") else "0";
+  t216 <= "1" when cm_step = unsigned'("10101010") else "0";
+  t217 <= "1" when cm_step = unsigned'("10100100") else "0";
+  t218 <= "1" when cm_step = unsigned'("10010000") else "0";
+  t219 <= "1" when cm_step = unsigned'("10001001") else "0";
+  t220 <= "1" when cm_step = unsigned'("10010001") else "0";
+  t221 <= "1" when cm_step = unsigned'("10101011") else "0";
+  t222 <= "1" when cm_step = unsigned'("10100110") else "0";
+  t223 <= "1" when cm_step = unsigned'("10101111") else "0";
+  t224 <= "1" when cm_step = unsigned'("10000111") else "0";
+  t225 <= "1" when cm_step = unsigned'("10001000") else "0";
+  t226 <= "1" when cm_step = unsigned'("10100010") else "0";
+  t227 <= "1" when cm_step = unsigned'("10100111") else "0";
+  t228 <= "1" when cm_step = unsigned'("10101100") else "0";
+  t229 <= "1" when cm_step = unsigned'("10110001") else "0";
+  t230 <= "1" when cm_step = unsigned'("00100010") else "0";
+  t231 <= "1" when cm_step = unsigned'("00010101") else "0";
+  t232 <= "1" when cm_step = unsigned'("00001100") else "0";
+  t233 <= "1" when cm_step = unsigned'("00010001") else "0";
+  t234 <= "1" when cm_step = unsigned'("00010110") else "0";
+  t235 <= "1" when cm_step = unsigned'("00001101") else "0";
+  t236 <= "1" when cm_step = unsigned'("00010010") else "0";
+  t237 <= "1" when cm_step = unsigned'("00010111") else "0";
+  t238 <= "1" when cm_step = unsigned'("00001111") else "0";
+  t239 <= "1" when cm_step = unsigned'("00010100") else "0";
+  t240 <= "1" when cm_step = unsigned'("00011001") else "0";
+  t241 <= "1" when cm_step = unsigned'("00010000") else "0";
+  t242 <= "1" when cm_step = unsigned'("00011010") else "0";
+  t243 <= "1" when cm_step = unsigned'("00011101") else "0";
+  t244 <= "1" when cm_step = unsigned'("00100110") else "0";
+  t245 <= "1" when cm_step = unsigned'("00100111") else "0";
+  t246 <= "1" when cm_step = unsigned'("00101101") else "0";
+  t247 <= "1" when cm_step = unsigned'("00011011") else "0";
+  t248 <= "1" when cm_step = unsigned'("00100000") else "0";
+  t249 <= "1" when cm_step = unsigned'("00011100") else "0";
+  t250 <= "1" when cm_step = unsigned'("00100001") else "0";
+  t251 <= "1" when cm_step = unsigned'("00101010") else "0";
+  t252 <= "1" when cm_step = unsigned'("00011111") else "0";
+  t253 <= "1" when cm_step = unsigned'("00101011") else "0";
+  t254 <= "1" when cm_step = unsigned'("00110000") else "0";
+  t255 <= "1" when cm_step = unsigned'("00101100") else "0";
+  t256 <= "1" when cm_step = unsigned'("00110001") else "0";
+  t257 <= "1" when cm_step = unsigned'("00110110") else "0";
+  t258 <= "1" when cm_step = unsigned'("00101111") else "0";
+  t259 <= "1" when cm_step = unsigned'("00110100") else "0";
+  t260 <= "1" when cm_step = unsigned'("00111011") else "0";
+  t261 <= "1" when cm_step = unsigned'("00110011") else "0";
+  t262 <= "1" when cm_step = unsigned'("00111001") else "0";
+  t263 <= "1" when cm_step = unsigned'("01000000") else "0";
+  t264 <= "1" when cm_step = unsigned'("10111110") else "0";
+  t265 <= "1" when t2083 = unsigned'("01") else "0";
+  t266 <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
+  t267 <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
+  t268 <= unsigned(resize(signed(t296), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
         "000000000000")), 33));
-  t267 <= t266 + unsigned'("000000000000000000000100000000000");
-  t268 <= arith_s2_valid and t281;
-  t269 <= "1" when r108 = unsigned'("011") else "0";
-  t270 <= "1" when r108 = unsigned'("100") else "0";
-  t271 <= "1" when signed(arith_diff) > signed(unsigned'("00011001001000100")) else "0";
-  t272 <= "1" when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else "0";
-  t273 <= "1" when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
-  t274 <= "1" when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else "0";
-  t275 <= "1" when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else "0";
-  t276 <= "1" when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
-  t277 <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
-  t278 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  t279 <= not arith_wrap_bad;
-  t280 <= not arith_known;
-  t281 <= arith_s2_bad or arith_over;
-  t282 <= t269 or t270;
-  t283 <= unsigned'("1000000000000000") when t276(0) = '1' else arith_s2_sum(27 downto 12);
-  t284 <= "1" when r108 = unsigned'("111") else "0";
-  t285 <= "1" when r108 = unsigned'("110") else "0";
-  t286 <= "1" when r108 = unsigned'("101") else "0";
-  t287 <= "1" when r108 = unsigned'("010") else "0";
-  t288 <= "1" when r108 = unsigned'("001") else "0";
-  t289 <= "1" when unsigned'("0" & r108) = 0 else "0";
-  t290 <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
-  t291 <= t264 when t274(0) = '1' else unsigned'(arith_diff(16) & arith_diff);
-  t292 <= t278 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  t293 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t294 <= arith_s1_p when arith_s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
-  t295 <= unsigned'("0000000000000000") when arith_s2_bad(0) = '1' else arith_r_next;
-  t296 <= resize(t515, 2) + resize(t516, 2);
-  t297 <= resize(t517, 2) + resize(t518, 2);
-  t298 <= resize(t296, 3) + resize(t297, 3);
+  t269 <= t268 + unsigned'("000000000000000000000100000000000");
+  t270 <= arith_s2_valid and t283;
+  t271 <= "1" when r110 = unsigned'("011") else "0";
+  t272 <= "1" when r110 = unsigned'("100") else "0";
+  t273 <= "1" when signed(arith_diff) > signed(unsigned'("00011001001000100")) else "0";
+  t274 <= "1" when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else "0";
+  t275 <= "1" when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
+  t276 <= "1" when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else "0";
+  t277 <= "1" when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else "0";
+  t278 <= "1" when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
+  t279 <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
+  t280 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  t281 <= not arith_wrap_bad;
+  t282 <= not arith_known;
+  t283 <= arith_s2_bad or arith_over;
+  t284 <= t271 or t272;
+  t285 <= unsigned'("1000000000000000") when t278(0) = '1' else arith_s2_sum(27 downto 12);
+  t286 <= "1" when r110 = unsigned'("111") else "0";
+  t287 <= "1" when r110 = unsigned'("110") else "0";
+  t288 <= "1" when r110 = unsigned'("101") else "0";
+  t289 <= "1" when r110 = unsigned'("010") else "0";
+  t290 <= "1" when r110 = unsigned'("001") else "0";
+  t291 <= "1" when unsigned'("0" & r110) = 0 else "0";
+  t292 <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
+  t293 <= t266 when t276(0) = '1' else unsigned'(arith_diff(16) & arith_diff);
+  t294 <= t280 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  t295 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
+  t296 <= arith_s1_p when arith_s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
+  t297 <= unsigned'("0000000000000000") when arith_s2_bad(0) = '1' else arith_r_next;
+  t298 <= resize(t517, 2) + resize(t518, 2);
   t299 <= resize(t519, 2) + resize(t520, 2);
-  t300 <= resize(t521, 2) + resize(t522, 2);
-  t301 <= resize(t299, 3) + resize(t300, 3);
-  t302 <= resize(t298, 4) + resize(t301, 4);
-  t303 <= resize(t523, 2) + resize(t524, 2);
-  t304 <= resize(t525, 2) + resize(t526, 2);
-  t305 <= resize(t303, 3) + resize(t304, 3);
+  t300 <= resize(t298, 3) + resize(t299, 3);
+  t301 <= resize(t521, 2) + resize(t522, 2);
+  t302 <= resize(t523, 2) + resize(t524, 2);
+  t303 <= resize(t301, 3) + resize(t302, 3);
+  t304 <= resize(t300, 4) + resize(t303, 4);
+  t305 <= resize(t525, 2) + resize(t526, 2);
   t306 <= resize(t527, 2) + resize(t528, 2);
-  t307 <= resize(t305, 4) + resize(t306, 4);
-  t308 <= t302 + t307;
-  t309 <= resize(t503, 2) + resize(t504, 2);
-  t310 <= resize(t505, 2) + resize(t506, 2);
-  t311 <= resize(t309, 3) + resize(t310, 3);
+  t307 <= resize(t305, 3) + resize(t306, 3);
+  t308 <= resize(t529, 2) + resize(t530, 2);
+  t309 <= resize(t307, 4) + resize(t308, 4);
+  t310 <= t304 + t309;
+  t311 <= resize(t505, 2) + resize(t506, 2);
   t312 <= resize(t507, 2) + resize(t508, 2);
-  t313 <= resize(t509, 2) + resize(t510, 2);
-  t314 <= resize(t312, 3) + resize(t313, 3);
-  t315 <= resize(t311, 4) + resize(t314, 4);
-  t316 <= t315 + resize(t511, 4);
-  t317 <= resize(t529, 2) + resize(t530, 2);
-  t318 <= resize(t531, 2) + resize(t532, 2);
-  t319 <= resize(t317, 3) + resize(t318, 3);
+  t313 <= resize(t311, 3) + resize(t312, 3);
+  t314 <= resize(t509, 2) + resize(t510, 2);
+  t315 <= resize(t511, 2) + resize(t512, 2);
+  t316 <= resize(t314, 3) + resize(t315, 3);
+  t317 <= resize(t313, 4) + resize(t316, 4);
+  t318 <= t317 + resize(t513, 4);
+  t319 <= resize(t531, 2) + resize(t532, 2);
   t320 <= resize(t533, 2) + resize(t534, 2);
-  t321 <= resize(t535, 2) + resize(t536, 2);
-  t322 <= resize(t320, 3) + resize(t321, 3);
-  t323 <= resize(t319, 4) + resize(t322, 4);
-  t324 <= resize(t537, 2) + resize(t538, 2);
-  t325 <= resize(t539, 2) + resize(t540, 2);
-  t326 <= resize(t324, 3) + resize(t325, 3);
+  t321 <= resize(t319, 3) + resize(t320, 3);
+  t322 <= resize(t535, 2) + resize(t536, 2);
+  t323 <= resize(t537, 2) + resize(t538, 2);
+  t324 <= resize(t322, 3) + resize(t323, 3);
+  t325 <= resize(t321, 4) + resize(t324, 4);
+  t326 <= resize(t539, 2) + resize(t540, 2);
   t327 <= resize(t541, 2) + resize(t542, 2);
-  t328 <= resize(t327, 3) + resize(t543, 3);
-  t329 <= resize(t326, 4) + resize(t328, 4);
-  t330 <= t323 + t329;
-  t331 <= cordic_scl_x + t861;
-  t332 <= cordic_scl_y + t862;
-  t333 <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t792)), 23));
-  t334 <= cordic_s00_x + t863;
-  t335 <= cordic_s00_y + t864;
-  t336 <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t796)), 23));
-  t337 <= cordic_s01_x + t865;
-  t338 <= cordic_s01_y + t866;
-  t339 <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t800)), 23));
-  t340 <= cordic_s02_x + t867;
-  t341 <= cordic_s02_y + t868;
-  t342 <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t804)), 23));
-  t343 <= cordic_s03_x + unsigned(resize(signed(t409(23 downto 4)), 23));
-  t344 <= cordic_s03_y + unsigned(resize(signed(t410(23 downto 4)), 23));
-  t345 <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t808)), 23));
-  t346 <= cordic_s04_x + unsigned(resize(signed(t411(23 downto 5)), 23));
-  t347 <= cordic_s04_y + unsigned(resize(signed(t412(23 downto 5)), 23));
-  t348 <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t812)), 23));
-  t349 <= cordic_s05_x + unsigned(resize(signed(t413(23 downto 6)), 23));
-  t350 <= cordic_s05_y + unsigned(resize(signed(t414(23 downto 6)), 23));
-  t351 <= cordic_s05_z + unsigned'("00000000000100000000000");
-  t352 <= cordic_s06_x + unsigned(resize(signed(t415(23 downto 7)), 23));
-  t353 <= cordic_s06_y + unsigned(resize(signed(t416(23 downto 7)), 23));
-  t354 <= cordic_s06_z + unsigned'("00000000000010000000000");
-  t355 <= cordic_s07_x + unsigned(resize(signed(t417(23 downto 8)), 23));
-  t356 <= cordic_s07_y + unsigned(resize(signed(t418(23 downto 8)), 23));
-  t357 <= cordic_s07_z + unsigned'("00000000000001000000000");
-  t358 <= cordic_s08_x + unsigned(resize(signed(t419(23 downto 9)), 23));
-  t359 <= cordic_s08_y + unsigned(resize(signed(t420(23 downto 9)), 23));
-  t360 <= cordic_s08_z + unsigned'("00000000000000100000000");
-  t361 <= cordic_s09_x + unsigned(resize(signed(t421(23 downto 10)), 23));
-  t362 <= cordic_s09_y + unsigned(resize(signed(t422(23 downto 10)), 23));
-  t363 <= cordic_s09_z + unsigned'("00000000000000010000000");
-  t364 <= cordic_s10_x + unsigned(resize(signed(t423(23 downto 11)), 23));
-  t365 <= cordic_s10_y + unsigned(resize(signed(t424(23 downto 11)), 23));
-  t366 <= cordic_s10_z + unsigned'("00000000000000001000000");
-  t367 <= cordic_s11_x + unsigned(resize(signed(t425(23 downto 12)), 23));
-  t368 <= cordic_s11_y + unsigned(resize(signed(t426(23 downto 12)), 23));
-  t369 <= cordic_s11_z + unsigned'("00000000000000000100000");
-  t370 <= cordic_s12_x + unsigned(resize(signed(t427(23 downto 13)), 23));
-  t371 <= cordic_s12_y + unsigned(resize(signed(t428(23 downto 13)), 23));
-  t372 <= cordic_s12_z + unsigned'("00000000000000000010000");
-  t373 <= cordic_s13_x + t869;
-  t374 <= cordic_s13_y + t870;
-  t375 <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t840)), 23));
-  t376 <= cordic_s14_x + t871;
-  t377 <= cordic_s14_y + t872;
-  t378 <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t844)), 23));
-  t379 <= cordic_s15_x + t873;
-  t380 <= cordic_s15_y + t874;
-  t381 <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t848)), 23));
-  t382 <= cordic_s16_x + t875;
-  t383 <= cordic_s16_y + t876;
-  t384 <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t852)), 23));
-  t385 <= cordic_s17_x + t877;
-  t386 <= cordic_s17_y + t878;
-  t387 <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t388 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t328 <= resize(t326, 3) + resize(t327, 3);
+  t329 <= resize(t543, 2) + resize(t544, 2);
+  t330 <= resize(t329, 3) + resize(t545, 3);
+  t331 <= resize(t328, 4) + resize(t330, 4);
+  t332 <= t325 + t331;
+  t333 <= cordic_scl_x + t863;
+  t334 <= cordic_scl_y + t864;
+  t335 <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t794)), 23));
+  t336 <= cordic_s00_x + t865;
+  t337 <= cordic_s00_y + t866;
+  t338 <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t798)), 23));
+  t339 <= cordic_s01_x + t867;
+  t340 <= cordic_s01_y + t868;
+  t341 <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t802)), 23));
+  t342 <= cordic_s02_x + t869;
+  t343 <= cordic_s02_y + t870;
+  t344 <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t806)), 23));
+  t345 <= cordic_s03_x + unsigned(resize(signed(t411(23 downto 4)), 23));
+  t346 <= cordic_s03_y + unsigned(resize(signed(t412(23 downto 4)), 23));
+  t347 <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t810)), 23));
+  t348 <= cordic_s04_x + unsigned(resize(signed(t413(23 downto 5)), 23));
+  t349 <= cordic_s04_y + unsigned(resize(signed(t414(23 downto 5)), 23));
+  t350 <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t814)), 23));
+  t351 <= cordic_s05_x + unsigned(resize(signed(t415(23 downto 6)), 23));
+  t352 <= cordic_s05_y + unsigned(resize(signed(t416(23 downto 6)), 23));
+  t353 <= cordic_s05_z + unsigned'("00000000000100000000000");
+  t354 <= cordic_s06_x + unsigned(resize(signed(t417(23 downto 7)), 23));
+  t355 <= cordic_s06_y + unsigned(resize(signed(t418(23 downto 7)), 23));
+  t356 <= cordic_s06_z + unsigned'("00000000000010000000000");
+  t357 <= cordic_s07_x + unsigned(resize(signed(t419(23 downto 8)), 23));
+  t358 <= cordic_s07_y + unsigned(resize(signed(t420(23 downto 8)), 23));
+  t359 <= cordic_s07_z + unsigned'("00000000000001000000000");
+  t360 <= cordic_s08_x + unsigned(resize(signed(t421(23 downto 9)), 23));
+  t361 <= cordic_s08_y + unsigned(resize(signed(t422(23 downto 9)), 23));
+  t362 <= cordic_s08_z + unsigned'("00000000000000100000000");
+  t363 <= cordic_s09_x + unsigned(resize(signed(t423(23 downto 10)), 23));
+  t364 <= cordic_s09_y + unsigned(resize(signed(t424(23 downto 10)), 23));
+  t365 <= cordic_s09_z + unsigned'("00000000000000010000000");
+  t366 <= cordic_s10_x + unsigned(resize(signed(t425(23 downto 11)), 23));
+  t367 <= cordic_s10_y + unsigned(resize(signed(t426(23 downto 11)), 23));
+  t368 <= cordic_s10_z + unsigned'("00000000000000001000000");
+  t369 <= cordic_s11_x + unsigned(resize(signed(t427(23 downto 12)), 23));
+  t370 <= cordic_s11_y + unsigned(resize(signed(t428(23 downto 12)), 23));
+  t371 <= cordic_s11_z + unsigned'("00000000000000000100000");
+  t372 <= cordic_s12_x + unsigned(resize(signed(t429(23 downto 13)), 23));
+  t373 <= cordic_s12_y + unsigned(resize(signed(t430(23 downto 13)), 23));
+  t374 <= cordic_s12_z + unsigned'("00000000000000000010000");
+  t375 <= cordic_s13_x + t871;
+  t376 <= cordic_s13_y + t872;
+  t377 <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t842)), 23));
+  t378 <= cordic_s14_x + t873;
+  t379 <= cordic_s14_y + t874;
+  t380 <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t846)), 23));
+  t381 <= cordic_s15_x + t875;
+  t382 <= cordic_s15_y + t876;
+  t383 <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t850)), 23));
+  t384 <= cordic_s16_x + t877;
+  t385 <= cordic_s16_y + t878;
+  t386 <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t854)), 23));
+  t387 <= cordic_s17_x + t879;
+  t388 <= cordic_s17_y + t880;
+  t389 <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  t390 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t389 <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
-  t390 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
-  t391 <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
-  t392 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
-  t393 <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t631)), 23));
-  t394 <= resize(cordic_msr_j, 5) + resize(cordic_msr_kh, 5);
-  t395 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t396 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t397 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t398 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t399 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t400 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t401 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t402 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t403 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t404 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t405 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t406 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t407 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t408 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t409 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  t410 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  t411 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  t412 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  t413 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  t414 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  t415 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  t416 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  t417 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  t418 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  t419 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  t420 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  t421 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  t422 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  t423 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  t424 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  t425 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  t426 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  t427 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  t428 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  t429 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t430 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t431 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t432 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t433 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t434 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t435 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t436 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t437 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t438 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t439 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t440 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t441 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t442 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t443 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t444 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t445 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t446 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t447 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t448 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t449 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t450 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t451 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t452 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t453 <= unsigned'("010001") + resize(cordic_s18_e, 6);
-  t454 <= unsigned'("010000") + resize(cordic_s18_e, 6);
-  t455 <= unsigned(resize(signed(t726), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t456 <= unsigned(resize(signed(t727), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t457 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t458 <= cordic_s17_mode and t605;
-  t459 <= cordic_mul_vld and t613;
-  t460 <= t513 and t514;
-  t461 <= cordic_msr_ori and t607;
-  t462 <= t461 and t608;
-  t463 <= cordic_msr_ori and cordic_msr_mode;
-  t464 <= t463 and t608;
-  t465 <= t618 and t609;
-  t466 <= t619 and t609;
-  t467 <= t621 and t609;
-  t468 <= t624 and t610;
-  t469 <= t626 and cordic_mul_ori;
-  t470 <= "1" when signed(unsigned'("0" &
+  t391 <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
+  t392 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
+  t393 <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
+  t394 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
+  t395 <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t633)), 23));
+  t396 <= resize(cordic_msr_j, 5) + resize(cordic_msr_kh, 5);
+  t397 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
+  t398 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
+  t399 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
+  t400 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
+  t401 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
+  t402 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
+  t403 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
+  t404 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
+  t405 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
+  t406 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
+  t407 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
+  t408 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
+  t409 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
+  t410 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
+  t411 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
+  t412 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
+  t413 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
+  t414 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
+  t415 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
+  t416 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
+  t417 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
+  t418 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
+  t419 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
+  t420 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
+  t421 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
+  t422 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
+  t423 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
+  t424 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
+  t425 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
+  t426 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
+  t427 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
+  t428 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
+  t429 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
+  t430 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
+  t431 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
+  t432 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
+  t433 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
+  t434 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
+  t435 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
+  t436 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
+  t437 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
+  t438 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
+  t439 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
+  t440 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
+  t441 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
+  t442 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
+  t443 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
+  t444 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
+  t445 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
+  t446 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
+  t447 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
+  t448 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
+  t449 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  t450 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t451 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t452 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
+  t453 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t454 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t455 <= unsigned'("010001") + resize(cordic_s18_e, 6);
+  t456 <= unsigned'("010000") + resize(cordic_s18_e, 6);
+  t457 <= unsigned(resize(signed(t728), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t458 <= unsigned(resize(signed(t729), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t459 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t460 <= cordic_s17_mode and t607;
+  t461 <= cordic_mul_vld and t615;
+  t462 <= t515 and t516;
+  t463 <= cordic_msr_ori and t609;
+  t464 <= t463 and t610;
+  t465 <= cordic_msr_ori and cordic_msr_mode;
+  t466 <= t465 and t610;
+  t467 <= t620 and t611;
+  t468 <= t621 and t611;
+  t469 <= t623 and t611;
+  t470 <= t626 and t612;
+  t471 <= t628 and cordic_mul_ori;
+  t472 <= "1" when signed(unsigned'("0" &
         cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else "0";
-  t471 <= "1" when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else "0";
-  t472 <= "1" when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t473 <= "1" when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t474 <= "1" when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t475 <= "1" when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t476 <= "1" when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t477 <= "1" when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t478 <= "1" when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t479 <= "1" when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t480 <= "1" when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t481 <= "1" when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t482 <= "1" when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t483 <= "1" when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t484 <= "1" when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t485 <= "1" when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t486 <= "1" when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t487 <= "1" when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t488 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t489 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t490 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t491 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000110")) else "0";
-  t492 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
-  t493 <= "1" when signed(unsigned'(cordic_in_z &
+  t473 <= "1" when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else "0";
+  t474 <= "1" when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t475 <= "1" when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t476 <= "1" when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t477 <= "1" when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t478 <= "1" when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t479 <= "1" when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t480 <= "1" when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t481 <= "1" when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t482 <= "1" when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t483 <= "1" when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t484 <= "1" when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t485 <= "1" when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t486 <= "1" when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t487 <= "1" when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t488 <= "1" when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t489 <= "1" when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t490 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t491 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t492 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
+  t493 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000110")) else "0";
+  t494 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
+  t495 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else "0";
-  t494 <= "1" when signed(t447(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t495 <= "1" when signed(t448(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t496 <= "1" when signed(t451(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t497 <= "1" when signed(t452(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t498 <= "1" when signed(t449(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t499 <= "1" when signed(t450(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t500 <= "1" when signed(t456(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t501 <= "1" when signed(t457(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
-  t502 <= "1" when signed(t455(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t503 <= "1" when unsigned'(cordic_msr_a & "00") <= resize(cordic_msr_b, 19) else "0";
-  t504 <= "1" when unsigned'(cordic_msr_a & "0000") <= resize(cordic_msr_b, 21) else "0";
-  t505 <= "1" when unsigned'(cordic_msr_a & "000000") <= resize(cordic_msr_b, 23) else "0";
-  t506 <= "1" when unsigned'(cordic_msr_a & "00000000") <= resize(cordic_msr_b, 25) else "0";
-  t507 <= "1" when unsigned'(cordic_msr_a & "0000000000") <= resize(cordic_msr_b, 27) else "0";
-  t508 <= "1" when unsigned'(cordic_msr_a & "000000000000") <= resize(cordic_msr_b, 29) else "0";
-  t509 <= "1" when unsigned'(cordic_msr_a & "00000000000000") <= resize(cordic_msr_b, 31) else "0";
-  t510 <= "1" when unsigned'(cordic_msr_a &
+  t496 <= "1" when signed(t449(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t497 <= "1" when signed(t450(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
+  t498 <= "1" when signed(t453(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t499 <= "1" when signed(t454(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
+  t500 <= "1" when signed(t451(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t501 <= "1" when signed(t452(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
+  t502 <= "1" when signed(t458(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t503 <= "1" when signed(t459(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
+  t504 <= "1" when signed(t457(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
+  t505 <= "1" when unsigned'(cordic_msr_a & "00") <= resize(cordic_msr_b, 19) else "0";
+  t506 <= "1" when unsigned'(cordic_msr_a & "0000") <= resize(cordic_msr_b, 21) else "0";
+  t507 <= "1" when unsigned'(cordic_msr_a & "000000") <= resize(cordic_msr_b, 23) else "0";
+  t508 <= "1" when unsigned'(cordic_msr_a & "00000000") <= resize(cordic_msr_b, 25) else "0";
+  t509 <= "1" when unsigned'(cordic_msr_a & "0000000000") <= resize(cordic_msr_b, 27) else "0";
+  t510 <= "1" when unsigned'(cordic_msr_a & "000000000000") <= resize(cordic_msr_b, 29) else "0";
+  t511 <= "1" when unsigned'(cordic_msr_a & "00000000000000") <= resize(cordic_msr_b, 31) else "0";
+  t512 <= "1" when unsigned'(cordic_msr_a &
         "0000000000000000") <= resize(cordic_msr_b, 33) else "0";
-  t511 <= "1" when unsigned'(cordic_msr_a &
+  t513 <= "1" when unsigned'(cordic_msr_a &
         "000000000000000000") <= resize(cordic_msr_b, 35) else "0";
-  t512 <= "1" when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else "0";
-  t513 <= "1" when cordic_in_x = 0 else "0";
-  t514 <= "1" when cordic_in_y = 0 else "0";
-  t515 <= "1" when cordic_msr_mag < unsigned'("00100000000000000") else "0";
-  t516 <= "1" when cordic_msr_mag < unsigned'("00010000000000000") else "0";
-  t517 <= "1" when cordic_msr_mag < unsigned'("00001000000000000") else "0";
-  t518 <= "1" when cordic_msr_mag < unsigned'("00000100000000000") else "0";
-  t519 <= "1" when cordic_msr_mag < unsigned'("00000010000000000") else "0";
-  t520 <= "1" when cordic_msr_mag < unsigned'("00000001000000000") else "0";
-  t521 <= "1" when cordic_msr_mag < unsigned'("00000000100000000") else "0";
-  t522 <= "1" when cordic_msr_mag < unsigned'("00000000010000000") else "0";
-  t523 <= "1" when cordic_msr_mag < unsigned'("00000000001000000") else "0";
-  t524 <= "1" when cordic_msr_mag < unsigned'("00000000000100000") else "0";
-  t525 <= "1" when cordic_msr_mag < unsigned'("00000000000010000") else "0";
-  t526 <= "1" when cordic_msr_mag < unsigned'("00000000000001000") else "0";
-  t527 <= "1" when cordic_msr_mag < unsigned'("00000000000000100") else "0";
-  t528 <= "1" when cordic_msr_mag < unsigned'("00000000000000010") else "0";
-  t529 <= "1" when cordic_msr_b < unsigned'("01000000000000000") else "0";
-  t530 <= "1" when cordic_msr_b < unsigned'("00100000000000000") else "0";
-  t531 <= "1" when cordic_msr_b < unsigned'("00010000000000000") else "0";
-  t532 <= "1" when cordic_msr_b < unsigned'("00001000000000000") else "0";
-  t533 <= "1" when cordic_msr_b < unsigned'("00000100000000000") else "0";
-  t534 <= "1" when cordic_msr_b < unsigned'("00000010000000000") else "0";
-  t535 <= "1" when cordic_msr_b < unsigned'("00000001000000000") else "0";
-  t536 <= "1" when cordic_msr_b < unsigned'("00000000100000000") else "0";
-  t537 <= "1" when cordic_msr_b < unsigned'("00000000010000000") else "0";
-  t538 <= "1" when cordic_msr_b < unsigned'("00000000001000000") else "0";
-  t539 <= "1" when cordic_msr_b < unsigned'("00000000000100000") else "0";
-  t540 <= "1" when cordic_msr_b < unsigned'("00000000000010000") else "0";
-  t541 <= "1" when cordic_msr_b < unsigned'("00000000000001000") else "0";
-  t542 <= "1" when cordic_msr_b < unsigned'("00000000000000100") else "0";
-  t543 <= "1" when cordic_msr_b < unsigned'("00000000000000010") else "0";
-  t544 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
-  t545 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111010")) else "0";
-  t546 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
-  t547 <= "1" when signed(unsigned'(cordic_in_z &
+  t514 <= "1" when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else "0";
+  t515 <= "1" when cordic_in_x = 0 else "0";
+  t516 <= "1" when cordic_in_y = 0 else "0";
+  t517 <= "1" when cordic_msr_mag < unsigned'("00100000000000000") else "0";
+  t518 <= "1" when cordic_msr_mag < unsigned'("00010000000000000") else "0";
+  t519 <= "1" when cordic_msr_mag < unsigned'("00001000000000000") else "0";
+  t520 <= "1" when cordic_msr_mag < unsigned'("00000100000000000") else "0";
+  t521 <= "1" when cordic_msr_mag < unsigned'("00000010000000000") else "0";
+  t522 <= "1" when cordic_msr_mag < unsigned'("00000001000000000") else "0";
+  t523 <= "1" when cordic_msr_mag < unsigned'("00000000100000000") else "0";
+  t524 <= "1" when cordic_msr_mag < unsigned'("00000000010000000") else "0";
+  t525 <= "1" when cordic_msr_mag < unsigned'("00000000001000000") else "0";
+  t526 <= "1" when cordic_msr_mag < unsigned'("00000000000100000") else "0";
+  t527 <= "1" when cordic_msr_mag < unsigned'("00000000000010000") else "0";
+  t528 <= "1" when cordic_msr_mag < unsigned'("00000000000001000") else "0";
+  t529 <= "1" when cordic_msr_mag < unsigned'("00000000000000100") else "0";
+  t530 <= "1" when cordic_msr_mag < unsigned'("00000000000000010") else "0";
+  t531 <= "1" when cordic_msr_b < unsigned'("01000000000000000") else "0";
+  t532 <= "1" when cordic_msr_b < unsigned'("00100000000000000") else "0";
+  t533 <= "1" when cordic_msr_b < unsigned'("00010000000000000") else "0";
+  t534 <= "1" when cordic_msr_b < unsigned'("00001000000000000") else "0";
+  t535 <= "1" when cordic_msr_b < unsigned'("00000100000000000") else "0";
+  t536 <= "1" when cordic_msr_b < unsigned'("00000010000000000") else "0";
+  t537 <= "1" when cordic_msr_b < unsigned'("00000001000000000") else "0";
+  t538 <= "1" when cordic_msr_b < unsigned'("00000000100000000") else "0";
+  t539 <= "1" when cordic_msr_b < unsigned'("00000000010000000") else "0";
+  t540 <= "1" when cordic_msr_b < unsigned'("00000000001000000") else "0";
+  t541 <= "1" when cordic_msr_b < unsigned'("00000000000100000") else "0";
+  t542 <= "1" when cordic_msr_b < unsigned'("00000000000010000") else "0";
+  t543 <= "1" when cordic_msr_b < unsigned'("00000000000001000") else "0";
+  t544 <= "1" when cordic_msr_b < unsigned'("00000000000000100") else "0";
+  t545 <= "1" when cordic_msr_b < unsigned'("00000000000000010") else "0";
+  t546 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
+  t547 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111010")) else "0";
+  t548 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
+  t549 <= "1" when signed(unsigned'(cordic_in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else "0";
-  t548 <= "1" when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else "0";
-  t549 <= "1" when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
-  t550 <= "1" when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t551 <= "1" when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t552 <= "1" when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t553 <= "1" when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t554 <= "1" when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t555 <= "1" when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t556 <= "1" when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t557 <= "1" when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t558 <= "1" when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t559 <= "1" when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t560 <= "1" when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t561 <= "1" when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t562 <= "1" when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t563 <= "1" when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t564 <= "1" when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t565 <= "1" when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t566 <= "1" when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t567 <= "1" when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t568 <= "1" when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t569 <= "1" when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t570 <= "1" when signed(t447(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t571 <= "1" when signed(t448(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t572 <= "1" when signed(t451(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t573 <= "1" when signed(t452(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t574 <= "1" when signed(t449(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t575 <= "1" when signed(t450(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t576 <= "1" when signed(t456(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t577 <= "1" when signed(t457(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
-  t578 <= "1" when signed(t455(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t579 <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t630)));
-  t580 <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t630)));
-  t581 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
-  t582 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y & "00000")), 23));
-  t583 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x & "00000")), 23));
-  t584 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
-  t585 <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
-  t586 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
-  t587 <= not cordic_scl_mode;
-  t588 <= not cordic_s00_mode;
-  t589 <= not cordic_s01_mode;
-  t590 <= not cordic_s02_mode;
-  t591 <= not cordic_s03_mode;
-  t592 <= not cordic_s04_mode;
-  t593 <= not cordic_s05_mode;
-  t594 <= not cordic_s06_mode;
-  t595 <= not cordic_s07_mode;
-  t596 <= not cordic_s08_mode;
-  t597 <= not cordic_s09_mode;
-  t598 <= not cordic_s10_mode;
-  t599 <= not cordic_s11_mode;
-  t600 <= not cordic_s12_mode;
-  t601 <= not cordic_s13_mode;
-  t602 <= not cordic_s14_mode;
-  t603 <= not cordic_s15_mode;
-  t604 <= not cordic_s16_mode;
-  t605 <= not cordic_s17_err;
-  t606 <= not cordic_s17_mode;
-  t607 <= not cordic_msr_mode;
-  t608 <= not cordic_msr_err;
-  t609 <= not cordic_s18_ori;
-  t610 <= not cordic_mul_ori;
-  t611 <= cordic_s18_err or cordic_norm_ovx;
-  t612 <= t611 or cordic_norm_ovy;
-  t613 <= cordic_mul_err or cordic_norm_sat;
-  t614 <= t491 or t545;
-  t615 <= t492 or t546;
-  t616 <= t512 or t470;
-  t617 <= t494 or t570;
-  t618 <= t495 or t571;
-  t619 <= t499 or t575;
-  t620 <= t496 or t572;
-  t621 <= t497 or t573;
+  t550 <= "1" when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else "0";
+  t551 <= "1" when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
+  t552 <= "1" when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t553 <= "1" when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t554 <= "1" when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t555 <= "1" when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t556 <= "1" when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t557 <= "1" when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t558 <= "1" when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t559 <= "1" when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t560 <= "1" when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t561 <= "1" when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t562 <= "1" when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t563 <= "1" when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t564 <= "1" when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t565 <= "1" when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t566 <= "1" when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t567 <= "1" when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t568 <= "1" when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t569 <= "1" when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t570 <= "1" when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t571 <= "1" when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
+  t572 <= "1" when signed(t449(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t573 <= "1" when signed(t450(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
+  t574 <= "1" when signed(t453(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t575 <= "1" when signed(t454(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
+  t576 <= "1" when signed(t451(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t577 <= "1" when signed(t452(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
+  t578 <= "1" when signed(t458(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t579 <= "1" when signed(t459(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
+  t580 <= "1" when signed(t457(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
+  t581 <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t632)));
+  t582 <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t632)));
+  t583 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
+  t584 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y & "00000")), 23));
+  t585 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x & "00000")), 23));
+  t586 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
+  t587 <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
+  t588 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
+  t589 <= not cordic_scl_mode;
+  t590 <= not cordic_s00_mode;
+  t591 <= not cordic_s01_mode;
+  t592 <= not cordic_s02_mode;
+  t593 <= not cordic_s03_mode;
+  t594 <= not cordic_s04_mode;
+  t595 <= not cordic_s05_mode;
+  t596 <= not cordic_s06_mode;
+  t597 <= not cordic_s07_mode;
+  t598 <= not cordic_s08_mode;
+  t599 <= not cordic_s09_mode;
+  t600 <= not cordic_s10_mode;
+  t601 <= not cordic_s11_mode;
+  t602 <= not cordic_s12_mode;
+  t603 <= not cordic_s13_mode;
+  t604 <= not cordic_s14_mode;
+  t605 <= not cordic_s15_mode;
+  t606 <= not cordic_s16_mode;
+  t607 <= not cordic_s17_err;
+  t608 <= not cordic_s17_mode;
+  t609 <= not cordic_msr_mode;
+  t610 <= not cordic_msr_err;
+  t611 <= not cordic_s18_ori;
+  t612 <= not cordic_mul_ori;
+  t613 <= cordic_s18_err or cordic_norm_ovx;
+  t614 <= t613 or cordic_norm_ovy;
+  t615 <= cordic_mul_err or cordic_norm_sat;
+  t616 <= t493 or t547;
+  t617 <= t494 or t548;
+  t618 <= t514 or t472;
+  t619 <= t496 or t572;
+  t620 <= t497 or t573;
+  t621 <= t501 or t577;
   t622 <= t498 or t574;
-  t623 <= t502 or t578;
+  t623 <= t499 or t575;
   t624 <= t500 or t576;
-  t625 <= t623 or t468;
-  t626 <= t501 or t577;
-  t627 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else "0";
-  t628 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else "0";
-  t629 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else "0";
-  t630 <= unsigned'("0100011111") when t109(0) = '1' else unsigned'("1011101010");
-  t631 <= unsigned'("11000111101000000110") when t632(0) = '1' else
-      unsigned'("10110001011100100001") when t633(0) = '1' else
-      unsigned'("10011011010000111101") when t634(0) = '1' else
-      unsigned'("10000101000101011001") when t635(0) = '1' else
-      unsigned'("01101110111001110101") when t636(0) = '1' else
-      unsigned'("01011000101110010001") when t637(0) = '1' else
-      unsigned'("01000010100010101101") when t638(0) = '1' else
-      unsigned'("00101100010111001000") when t639(0) = '1' else
-      unsigned'("00010110001011100100") when t640(0) = '1' else
+  t625 <= t504 or t580;
+  t626 <= t502 or t578;
+  t627 <= t625 or t470;
+  t628 <= t503 or t579;
+  t629 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else "0";
+  t630 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else "0";
+  t631 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else "0";
+  t632 <= unsigned'("0100011111") when t111(0) = '1' else unsigned'("1011101010");
+  t633 <= unsigned'("11000111101000000110") when t634(0) = '1' else
+      unsigned'("10110001011100100001") when t635(0) = '1' else
+      unsigned'("10011011010000111101") when t636(0) = '1' else
+      unsigned'("10000101000101011001") when t637(0) = '1' else
+      unsigned'("01101110111001110101") when t638(0) = '1' else
+      unsigned'("01011000101110010001") when t639(0) = '1' else
+      unsigned'("01000010100010101101") when t640(0) = '1' else
+      unsigned'("00101100010111001000") when t641(0) = '1' else
+      unsigned'("00010110001011100100") when t642(0) = '1' else
       unsigned'("00000000000000000000");
-  t632 <= "1" when cordic_msr_j = unsigned'("1001") else "0";
-  t633 <= "1" when cordic_msr_j = unsigned'("1000") else "0";
-  t634 <= "1" when cordic_msr_j = unsigned'("0111") else "0";
-  t635 <= "1" when cordic_msr_j = unsigned'("0110") else "0";
-  t636 <= "1" when cordic_msr_j = unsigned'("0101") else "0";
-  t637 <= "1" when cordic_msr_j = unsigned'("0100") else "0";
-  t638 <= "1" when cordic_msr_j = unsigned'("0011") else "0";
-  t639 <= "1" when cordic_msr_j = unsigned'("0010") else "0";
-  t640 <= "1" when cordic_msr_j = unsigned'("0001") else "0";
-  t641 <= cordic_msr_kc when t462(0) = '1' else unsigned'("0000");
-  t642 <= t860 when t464(0) = '1' else cordic_msr_z;
-  t643 <= t725 when t464(0) = '1' else t644;
-  t644 <= t723 when t462(0) = '1' else cordic_msr_y;
-  t645 <= t724 when t464(0) = '1' else t646;
-  t646 <= t722 when t462(0) = '1' else cordic_msr_x;
-  t647 <= unsigned'(t388(21) & t388) when t471(0) = '1' else unsigned'(t785(21) & t785);
-  t648 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else "0";
-  t649 <= t647 when t548(0) = '1' else unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
+  t634 <= "1" when cordic_msr_j = unsigned'("1001") else "0";
+  t635 <= "1" when cordic_msr_j = unsigned'("1000") else "0";
+  t636 <= "1" when cordic_msr_j = unsigned'("0111") else "0";
+  t637 <= "1" when cordic_msr_j = unsigned'("0110") else "0";
+  t638 <= "1" when cordic_msr_j = unsigned'("0101") else "0";
+  t639 <= "1" when cordic_msr_j = unsigned'("0100") else "0";
+  t640 <= "1" when cordic_msr_j = unsigned'("0011") else "0";
+  t641 <= "1" when cordic_msr_j = unsigned'("0010") else "0";
+  t642 <= "1" when cordic_msr_j = unsigned'("0001") else "0";
+  t643 <= cordic_msr_kc when t464(0) = '1' else unsigned'("0000");
+  t644 <= t862 when t466(0) = '1' else cordic_msr_z;
+  t645 <= t727 when t466(0) = '1' else t646;
+  t646 <= t725 when t464(0) = '1' else cordic_msr_y;
+  t647 <= t726 when t466(0) = '1' else t648;
+  t648 <= t724 when t464(0) = '1' else cordic_msr_x;
+  t649 <= unsigned'(t390(21) & t390) when t473(0) = '1' else unsigned'(t787(21) & t787);
+  t650 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else "0";
+  t651 <= t649 when t550(0) = '1' else unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
         "00000");
-  t650 <= unsigned'(t388(21) & t388) when t547(0) = '1' else unsigned'(cordic_in_z(15) &
+  t652 <= unsigned'(t390(21) & t390) when t549(0) = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  t651 <= unsigned'(t785(21) & t785) when t493(0) = '1' else t650;
-  t652 <= t649 when t648(0) = '1' else
-      unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z & "00000") when t110(0) = '1' else
-      t651;
-  t653 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else "0";
-  t654 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else "0";
-  t655 <= unsigned'(t584(16) & t584(16) & t584(16) & t584(16) & t584(16) & t584(16) &
-        t584) when t471(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+  t653 <= unsigned'(t787(21) & t787) when t495(0) = '1' else t652;
+  t654 <= t651 when t650(0) = '1' else
+      unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z & "00000") when t112(0) = '1' else
+      t653;
+  t655 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else "0";
+  t656 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else "0";
+  t657 <= unsigned'(t586(16) & t586(16) & t586(16) & t586(16) & t586(16) & t586(16) &
+        t586) when t473(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t656 <= t655 when t548(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+  t658 <= t657 when t550(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y);
-  t657 <= t583 when t547(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
+  t659 <= t585 when t549(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
         "00000");
-  t658 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000") when t493(0) = '1' else t657;
-  t659 <= unsigned'(t786(16) & t786(16) & t786(16) & t786(16) & t786(16) & t786(16) &
-        t786) when t653(0) = '1' else
-      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t654(0) = '1' else
-      t656 when t648(0) = '1' else
-      t658;
-  t660 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+  t660 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+        "00000") when t495(0) = '1' else t659;
+  t661 <= unsigned'(t788(16) & t788(16) & t788(16) & t788(16) & t788(16) & t788(16) &
+        t788) when t655(0) = '1' else
+      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t656(0) = '1' else
+      t658 when t650(0) = '1' else
+      t660;
+  t662 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y) when t471(0) = '1' else unsigned'(t581(16) & t581(16) & t581(16) & t581(16) &
-        t581(16) & t581(16) & t581);
-  t661 <= t660 when t548(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+        cordic_in_y) when t473(0) = '1' else unsigned'(t583(16) & t583(16) & t583(16) & t583(16) &
+        t583(16) & t583(16) & t583);
+  t663 <= t662 when t550(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t662 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000") when t547(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+  t664 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
+        "00000") when t549(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
         "00000");
-  t663 <= t582 when t493(0) = '1' else t662;
-  t664 <= unsigned'(t389(16) & t389(16) & t389(16) & t389(16) & t389(16) & t389(16) &
-        t389) when t653(0) = '1' else
-      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t654(0) = '1' else
-      t661 when t648(0) = '1' else
-      t663;
-  t665 <= t856 when t458(0) = '1' else cordic_s17_z;
-  t666 <= t855 when t458(0) = '1' else cordic_s17_y;
-  t667 <= t854 when t458(0) = '1' else cordic_s17_x;
-  t668 <= cordic_s16_z when cordic_s16_err(0) = '1' else t853;
-  t669 <= cordic_s16_y when cordic_s16_err(0) = '1' else t851;
-  t670 <= cordic_s16_x when cordic_s16_err(0) = '1' else t850;
-  t671 <= cordic_s15_z when cordic_s15_err(0) = '1' else t849;
-  t672 <= cordic_s15_y when cordic_s15_err(0) = '1' else t847;
-  t673 <= cordic_s15_x when cordic_s15_err(0) = '1' else t846;
-  t674 <= cordic_s14_z when cordic_s14_err(0) = '1' else t845;
-  t675 <= cordic_s14_y when cordic_s14_err(0) = '1' else t843;
-  t676 <= cordic_s14_x when cordic_s14_err(0) = '1' else t842;
-  t677 <= cordic_s13_z when cordic_s13_err(0) = '1' else t841;
-  t678 <= cordic_s13_y when cordic_s13_err(0) = '1' else t839;
-  t679 <= cordic_s13_x when cordic_s13_err(0) = '1' else t838;
-  t680 <= cordic_s12_z when cordic_s12_err(0) = '1' else t837;
-  t681 <= cordic_s12_y when cordic_s12_err(0) = '1' else t836;
-  t682 <= cordic_s12_x when cordic_s12_err(0) = '1' else t835;
-  t683 <= cordic_s11_z when cordic_s11_err(0) = '1' else t834;
-  t684 <= cordic_s11_y when cordic_s11_err(0) = '1' else t833;
-  t685 <= cordic_s11_x when cordic_s11_err(0) = '1' else t832;
-  t686 <= cordic_s10_z when cordic_s10_err(0) = '1' else t831;
-  t687 <= cordic_s10_y when cordic_s10_err(0) = '1' else t830;
-  t688 <= cordic_s10_x when cordic_s10_err(0) = '1' else t829;
-  t689 <= cordic_s09_z when cordic_s09_err(0) = '1' else t828;
-  t690 <= cordic_s09_y when cordic_s09_err(0) = '1' else t827;
-  t691 <= cordic_s09_x when cordic_s09_err(0) = '1' else t826;
-  t692 <= cordic_s08_z when cordic_s08_err(0) = '1' else t825;
-  t693 <= cordic_s08_y when cordic_s08_err(0) = '1' else t824;
-  t694 <= cordic_s08_x when cordic_s08_err(0) = '1' else t823;
-  t695 <= cordic_s07_z when cordic_s07_err(0) = '1' else t822;
-  t696 <= cordic_s07_y when cordic_s07_err(0) = '1' else t821;
-  t697 <= cordic_s07_x when cordic_s07_err(0) = '1' else t820;
-  t698 <= cordic_s06_z when cordic_s06_err(0) = '1' else t819;
-  t699 <= cordic_s06_y when cordic_s06_err(0) = '1' else t818;
-  t700 <= cordic_s06_x when cordic_s06_err(0) = '1' else t817;
-  t701 <= cordic_s05_z when cordic_s05_err(0) = '1' else t816;
-  t702 <= cordic_s05_y when cordic_s05_err(0) = '1' else t815;
-  t703 <= cordic_s05_x when cordic_s05_err(0) = '1' else t814;
-  t704 <= cordic_s04_z when cordic_s04_err(0) = '1' else t813;
-  t705 <= cordic_s04_y when cordic_s04_err(0) = '1' else t811;
-  t706 <= cordic_s04_x when cordic_s04_err(0) = '1' else t810;
-  t707 <= cordic_s03_z when cordic_s03_err(0) = '1' else t809;
-  t708 <= cordic_s03_y when cordic_s03_err(0) = '1' else t807;
-  t709 <= cordic_s03_x when cordic_s03_err(0) = '1' else t806;
-  t710 <= cordic_s02_z when cordic_s02_err(0) = '1' else t805;
-  t711 <= cordic_s02_y when cordic_s02_err(0) = '1' else t803;
-  t712 <= cordic_s02_x when cordic_s02_err(0) = '1' else t802;
-  t713 <= cordic_s01_z when cordic_s01_err(0) = '1' else t801;
-  t714 <= cordic_s01_y when cordic_s01_err(0) = '1' else t799;
-  t715 <= cordic_s01_x when cordic_s01_err(0) = '1' else t798;
-  t716 <= cordic_s00_z when cordic_s00_err(0) = '1' else t797;
-  t717 <= cordic_s00_y when cordic_s00_err(0) = '1' else t795;
-  t718 <= cordic_s00_x when cordic_s00_err(0) = '1' else t794;
-  t719 <= cordic_scl_z when cordic_scl_err(0) = '1' else t793;
-  t720 <= cordic_scl_y when cordic_scl_err(0) = '1' else t791;
-  t721 <= cordic_scl_x when cordic_scl_err(0) = '1' else t790;
-  t722 <= shift_left(cordic_msr_x, to_integer(t390));
-  t723 <= shift_left(cordic_msr_y, to_integer(t390));
-  t724 <= shift_left(resize(t391, 23), to_integer(t392));
-  t725 <= shift_left(unsigned(resize(signed(t859), 23)), to_integer(t392));
-  t726 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
-  t727 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
-  t728 <= cordic_scl_x - t861;
-  t729 <= cordic_scl_y - t862;
-  t730 <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t792)), 23));
-  t731 <= cordic_s00_x - t863;
-  t732 <= cordic_s00_y - t864;
-  t733 <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t796)), 23));
-  t734 <= cordic_s01_x - t865;
-  t735 <= cordic_s01_y - t866;
-  t736 <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t800)), 23));
-  t737 <= cordic_s02_x - t867;
-  t738 <= cordic_s02_y - t868;
-  t739 <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t804)), 23));
-  t740 <= cordic_s03_x - unsigned(resize(signed(t409(23 downto 4)), 23));
-  t741 <= cordic_s03_y - unsigned(resize(signed(t410(23 downto 4)), 23));
-  t742 <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t808)), 23));
-  t743 <= cordic_s04_x - unsigned(resize(signed(t411(23 downto 5)), 23));
-  t744 <= cordic_s04_y - unsigned(resize(signed(t412(23 downto 5)), 23));
-  t745 <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t812)), 23));
-  t746 <= cordic_s05_x - unsigned(resize(signed(t413(23 downto 6)), 23));
-  t747 <= cordic_s05_y - unsigned(resize(signed(t414(23 downto 6)), 23));
-  t748 <= cordic_s05_z - unsigned'("00000000000100000000000");
-  t749 <= cordic_s06_x - unsigned(resize(signed(t415(23 downto 7)), 23));
-  t750 <= cordic_s06_y - unsigned(resize(signed(t416(23 downto 7)), 23));
-  t751 <= cordic_s06_z - unsigned'("00000000000010000000000");
-  t752 <= cordic_s07_x - unsigned(resize(signed(t417(23 downto 8)), 23));
-  t753 <= cordic_s07_y - unsigned(resize(signed(t418(23 downto 8)), 23));
-  t754 <= cordic_s07_z - unsigned'("00000000000001000000000");
-  t755 <= cordic_s08_x - unsigned(resize(signed(t419(23 downto 9)), 23));
-  t756 <= cordic_s08_y - unsigned(resize(signed(t420(23 downto 9)), 23));
-  t757 <= cordic_s08_z - unsigned'("00000000000000100000000");
-  t758 <= cordic_s09_x - unsigned(resize(signed(t421(23 downto 10)), 23));
-  t759 <= cordic_s09_y - unsigned(resize(signed(t422(23 downto 10)), 23));
-  t760 <= cordic_s09_z - unsigned'("00000000000000010000000");
-  t761 <= cordic_s10_x - unsigned(resize(signed(t423(23 downto 11)), 23));
-  t762 <= cordic_s10_y - unsigned(resize(signed(t424(23 downto 11)), 23));
-  t763 <= cordic_s10_z - unsigned'("00000000000000001000000");
-  t764 <= cordic_s11_x - unsigned(resize(signed(t425(23 downto 12)), 23));
-  t765 <= cordic_s11_y - unsigned(resize(signed(t426(23 downto 12)), 23));
-  t766 <= cordic_s11_z - unsigned'("00000000000000000100000");
-  t767 <= cordic_s12_x - unsigned(resize(signed(t427(23 downto 13)), 23));
-  t768 <= cordic_s12_y - unsigned(resize(signed(t428(23 downto 13)), 23));
-  t769 <= cordic_s12_z - unsigned'("00000000000000000010000");
-  t770 <= cordic_s13_x - t869;
-  t771 <= cordic_s13_y - t870;
-  t772 <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t840)), 23));
-  t773 <= cordic_s14_x - t871;
-  t774 <= cordic_s14_y - t872;
-  t775 <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t844)), 23));
-  t776 <= cordic_s15_x - t873;
-  t777 <= cordic_s15_y - t874;
-  t778 <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t848)), 23));
-  t779 <= cordic_s16_x - t875;
-  t780 <= cordic_s16_y - t876;
-  t781 <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t852)), 23));
-  t782 <= cordic_s17_x - t877;
-  t783 <= cordic_s17_y - t878;
-  t784 <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t785 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t665 <= t584 when t495(0) = '1' else t664;
+  t666 <= unsigned'(t391(16) & t391(16) & t391(16) & t391(16) & t391(16) & t391(16) &
+        t391) when t655(0) = '1' else
+      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t656(0) = '1' else
+      t663 when t650(0) = '1' else
+      t665;
+  t667 <= t858 when t460(0) = '1' else cordic_s17_z;
+  t668 <= t857 when t460(0) = '1' else cordic_s17_y;
+  t669 <= t856 when t460(0) = '1' else cordic_s17_x;
+  t670 <= cordic_s16_z when cordic_s16_err(0) = '1' else t855;
+  t671 <= cordic_s16_y when cordic_s16_err(0) = '1' else t853;
+  t672 <= cordic_s16_x when cordic_s16_err(0) = '1' else t852;
+  t673 <= cordic_s15_z when cordic_s15_err(0) = '1' else t851;
+  t674 <= cordic_s15_y when cordic_s15_err(0) = '1' else t849;
+  t675 <= cordic_s15_x when cordic_s15_err(0) = '1' else t848;
+  t676 <= cordic_s14_z when cordic_s14_err(0) = '1' else t847;
+  t677 <= cordic_s14_y when cordic_s14_err(0) = '1' else t845;
+  t678 <= cordic_s14_x when cordic_s14_err(0) = '1' else t844;
+  t679 <= cordic_s13_z when cordic_s13_err(0) = '1' else t843;
+  t680 <= cordic_s13_y when cordic_s13_err(0) = '1' else t841;
+  t681 <= cordic_s13_x when cordic_s13_err(0) = '1' else t840;
+  t682 <= cordic_s12_z when cordic_s12_err(0) = '1' else t839;
+  t683 <= cordic_s12_y when cordic_s12_err(0) = '1' else t838;
+  t684 <= cordic_s12_x when cordic_s12_err(0) = '1' else t837;
+  t685 <= cordic_s11_z when cordic_s11_err(0) = '1' else t836;
+  t686 <= cordic_s11_y when cordic_s11_err(0) = '1' else t835;
+  t687 <= cordic_s11_x when cordic_s11_err(0) = '1' else t834;
+  t688 <= cordic_s10_z when cordic_s10_err(0) = '1' else t833;
+  t689 <= cordic_s10_y when cordic_s10_err(0) = '1' else t832;
+  t690 <= cordic_s10_x when cordic_s10_err(0) = '1' else t831;
+  t691 <= cordic_s09_z when cordic_s09_err(0) = '1' else t830;
+  t692 <= cordic_s09_y when cordic_s09_err(0) = '1' else t829;
+  t693 <= cordic_s09_x when cordic_s09_err(0) = '1' else t828;
+  t694 <= cordic_s08_z when cordic_s08_err(0) = '1' else t827;
+  t695 <= cordic_s08_y when cordic_s08_err(0) = '1' else t826;
+  t696 <= cordic_s08_x when cordic_s08_err(0) = '1' else t825;
+  t697 <= cordic_s07_z when cordic_s07_err(0) = '1' else t824;
+  t698 <= cordic_s07_y when cordic_s07_err(0) = '1' else t823;
+  t699 <= cordic_s07_x when cordic_s07_err(0) = '1' else t822;
+  t700 <= cordic_s06_z when cordic_s06_err(0) = '1' else t821;
+  t701 <= cordic_s06_y when cordic_s06_err(0) = '1' else t820;
+  t702 <= cordic_s06_x when cordic_s06_err(0) = '1' else t819;
+  t703 <= cordic_s05_z when cordic_s05_err(0) = '1' else t818;
+  t704 <= cordic_s05_y when cordic_s05_err(0) = '1' else t817;
+  t705 <= cordic_s05_x when cordic_s05_err(0) = '1' else t816;
+  t706 <= cordic_s04_z when cordic_s04_err(0) = '1' else t815;
+  t707 <= cordic_s04_y when cordic_s04_err(0) = '1' else t813;
+  t708 <= cordic_s04_x when cordic_s04_err(0) = '1' else t812;
+  t709 <= cordic_s03_z when cordic_s03_err(0) = '1' else t811;
+  t710 <= cordic_s03_y when cordic_s03_err(0) = '1' else t809;
+  t711 <= cordic_s03_x when cordic_s03_err(0) = '1' else t808;
+  t712 <= cordic_s02_z when cordic_s02_err(0) = '1' else t807;
+  t713 <= cordic_s02_y when cordic_s02_err(0) = '1' else t805;
+  t714 <= cordic_s02_x when cordic_s02_err(0) = '1' else t804;
+  t715 <= cordic_s01_z when cordic_s01_err(0) = '1' else t803;
+  t716 <= cordic_s01_y when cordic_s01_err(0) = '1' else t801;
+  t717 <= cordic_s01_x when cordic_s01_err(0) = '1' else t800;
+  t718 <= cordic_s00_z when cordic_s00_err(0) = '1' else t799;
+  t719 <= cordic_s00_y when cordic_s00_err(0) = '1' else t797;
+  t720 <= cordic_s00_x when cordic_s00_err(0) = '1' else t796;
+  t721 <= cordic_scl_z when cordic_scl_err(0) = '1' else t795;
+  t722 <= cordic_scl_y when cordic_scl_err(0) = '1' else t793;
+  t723 <= cordic_scl_x when cordic_scl_err(0) = '1' else t792;
+  t724 <= shift_left(cordic_msr_x, to_integer(t392));
+  t725 <= shift_left(cordic_msr_y, to_integer(t392));
+  t726 <= shift_left(resize(t393, 23), to_integer(t394));
+  t727 <= shift_left(unsigned(resize(signed(t861), 23)), to_integer(t394));
+  t728 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
+  t729 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
+  t730 <= cordic_scl_x - t863;
+  t731 <= cordic_scl_y - t864;
+  t732 <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t794)), 23));
+  t733 <= cordic_s00_x - t865;
+  t734 <= cordic_s00_y - t866;
+  t735 <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t798)), 23));
+  t736 <= cordic_s01_x - t867;
+  t737 <= cordic_s01_y - t868;
+  t738 <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t802)), 23));
+  t739 <= cordic_s02_x - t869;
+  t740 <= cordic_s02_y - t870;
+  t741 <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t806)), 23));
+  t742 <= cordic_s03_x - unsigned(resize(signed(t411(23 downto 4)), 23));
+  t743 <= cordic_s03_y - unsigned(resize(signed(t412(23 downto 4)), 23));
+  t744 <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t810)), 23));
+  t745 <= cordic_s04_x - unsigned(resize(signed(t413(23 downto 5)), 23));
+  t746 <= cordic_s04_y - unsigned(resize(signed(t414(23 downto 5)), 23));
+  t747 <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t814)), 23));
+  t748 <= cordic_s05_x - unsigned(resize(signed(t415(23 downto 6)), 23));
+  t749 <= cordic_s05_y - unsigned(resize(signed(t416(23 downto 6)), 23));
+  t750 <= cordic_s05_z - unsigned'("00000000000100000000000");
+  t751 <= cordic_s06_x - unsigned(resize(signed(t417(23 downto 7)), 23));
+  t752 <= cordic_s06_y - unsigned(resize(signed(t418(23 downto 7)), 23));
+  t753 <= cordic_s06_z - unsigned'("00000000000010000000000");
+  t754 <= cordic_s07_x - unsigned(resize(signed(t419(23 downto 8)), 23));
+  t755 <= cordic_s07_y - unsigned(resize(signed(t420(23 downto 8)), 23));
+  t756 <= cordic_s07_z - unsigned'("00000000000001000000000");
+  t757 <= cordic_s08_x - unsigned(resize(signed(t421(23 downto 9)), 23));
+  t758 <= cordic_s08_y - unsigned(resize(signed(t422(23 downto 9)), 23));
+  t759 <= cordic_s08_z - unsigned'("00000000000000100000000");
+  t760 <= cordic_s09_x - unsigned(resize(signed(t423(23 downto 10)), 23));
+  t761 <= cordic_s09_y - unsigned(resize(signed(t424(23 downto 10)), 23));
+  t762 <= cordic_s09_z - unsigned'("00000000000000010000000");
+  t763 <= cordic_s10_x - unsigned(resize(signed(t425(23 downto 11)), 23));
+  t764 <= cordic_s10_y - unsigned(resize(signed(t426(23 downto 11)), 23));
+  t765 <= cordic_s10_z - unsigned'("00000000000000001000000");
+  t766 <= cordic_s11_x - unsigned(resize(signed(t427(23 downto 12)), 23));
+  t767 <= cordic_s11_y - unsigned(resize(signed(t428(23 downto 12)), 23));
+  t768 <= cordic_s11_z - unsigned'("00000000000000000100000");
+  t769 <= cordic_s12_x - unsigned(resize(signed(t429(23 downto 13)), 23));
+  t770 <= cordic_s12_y - unsigned(resize(signed(t430(23 downto 13)), 23));
+  t771 <= cordic_s12_z - unsigned'("00000000000000000010000");
+  t772 <= cordic_s13_x - t871;
+  t773 <= cordic_s13_y - t872;
+  t774 <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t842)), 23));
+  t775 <= cordic_s14_x - t873;
+  t776 <= cordic_s14_y - t874;
+  t777 <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t846)), 23));
+  t778 <= cordic_s15_x - t875;
+  t779 <= cordic_s15_y - t876;
+  t780 <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t850)), 23));
+  t781 <= cordic_s16_x - t877;
+  t782 <= cordic_s16_y - t878;
+  t783 <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t854)), 23));
+  t784 <= cordic_s17_x - t879;
+  t785 <= cordic_s17_y - t880;
+  t786 <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  t787 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) - unsigned'("0000110010010000111111");
-  t786 <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
-  t787 <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
-  t788 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
-  t789 <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t631)), 23));
-  t790 <= t331 when t899(0) = '1' else t728;
-  t791 <= t332 when cordic_s00_pos(0) = '1' else t729;
-  t792 <= unsigned'("0001100100111111") when cordic_scl_mode(0) = '1' else unsigned'("1001001000100000");
-  t793 <= t730 when cordic_s00_pos(0) = '1' else t333;
-  t794 <= t334 when t900(0) = '1' else t731;
-  t795 <= t335 when cordic_s01_pos(0) = '1' else t732;
-  t796 <= unsigned'("000001011000101") when cordic_s00_mode(0) = '1' else unsigned'("110110101100011");
-  t797 <= t733 when cordic_s01_pos(0) = '1' else t336;
-  t798 <= t337 when t901(0) = '1' else t734;
-  t799 <= t338 when cordic_s02_pos(0) = '1' else t735;
-  t800 <= unsigned'("00000001010110") when cordic_s01_mode(0) = '1' else unsigned'("11110101101110");
-  t801 <= t736 when cordic_s02_pos(0) = '1' else t339;
-  t802 <= t340 when t902(0) = '1' else t737;
-  t803 <= t341 when cordic_s03_pos(0) = '1' else t738;
-  t804 <= unsigned'("0000000001011") when cordic_s02_mode(0) = '1' else unsigned'("1111110101011");
-  t805 <= t739 when cordic_s03_pos(0) = '1' else t342;
-  t806 <= t343 when t903(0) = '1' else t740;
-  t807 <= t344 when cordic_s04_pos(0) = '1' else t741;
-  t808 <= unsigned'("10000000001011") when cordic_s03_mode(0) = '1' else unsigned'("01111111110101");
-  t809 <= t742 when cordic_s04_pos(0) = '1' else t345;
-  t810 <= t346 when t904(0) = '1' else t743;
-  t811 <= t347 when cordic_s05_pos(0) = '1' else t744;
-  t812 <= unsigned'("1000000000001") when cordic_s04_mode(0) = '1' else unsigned'("0111111111111");
-  t813 <= t745 when cordic_s05_pos(0) = '1' else t348;
-  t814 <= t349 when t905(0) = '1' else t746;
-  t815 <= t350 when cordic_s06_pos(0) = '1' else t747;
-  t816 <= t748 when cordic_s06_pos(0) = '1' else t351;
-  t817 <= t352 when t906(0) = '1' else t749;
-  t818 <= t353 when cordic_s07_pos(0) = '1' else t750;
-  t819 <= t751 when cordic_s07_pos(0) = '1' else t354;
-  t820 <= t355 when t907(0) = '1' else t752;
-  t821 <= t356 when cordic_s08_pos(0) = '1' else t753;
-  t822 <= t754 when cordic_s08_pos(0) = '1' else t357;
-  t823 <= t358 when t908(0) = '1' else t755;
-  t824 <= t359 when cordic_s09_pos(0) = '1' else t756;
-  t825 <= t757 when cordic_s09_pos(0) = '1' else t360;
-  t826 <= t361 when t909(0) = '1' else t758;
-  t827 <= t362 when cordic_s10_pos(0) = '1' else t759;
-  t828 <= t760 when cordic_s10_pos(0) = '1' else t363;
-  t829 <= t364 when t910(0) = '1' else t761;
-  t830 <= t365 when cordic_s11_pos(0) = '1' else t762;
-  t831 <= t763 when cordic_s11_pos(0) = '1' else t366;
-  t832 <= t367 when t911(0) = '1' else t764;
-  t833 <= t368 when cordic_s12_pos(0) = '1' else t765;
-  t834 <= t766 when cordic_s12_pos(0) = '1' else t369;
-  t835 <= t370 when t912(0) = '1' else t767;
-  t836 <= t371 when cordic_s13_pos(0) = '1' else t768;
-  t837 <= t769 when cordic_s13_pos(0) = '1' else t372;
-  t838 <= t373 when t913(0) = '1' else t770;
-  t839 <= t374 when cordic_s14_pos(0) = '1' else t771;
-  t840 <= unsigned'("10000") when cordic_s13_mode(0) = '1' else unsigned'("01000");
-  t841 <= t772 when cordic_s14_pos(0) = '1' else t375;
-  t842 <= t376 when t914(0) = '1' else t773;
-  t843 <= t377 when cordic_s15_pos(0) = '1' else t774;
-  t844 <= unsigned'("1000") when cordic_s14_mode(0) = '1' else unsigned'("0100");
-  t845 <= t775 when cordic_s15_pos(0) = '1' else t378;
-  t846 <= t379 when t915(0) = '1' else t776;
-  t847 <= t380 when cordic_s16_pos(0) = '1' else t777;
-  t848 <= unsigned'("100") when cordic_s15_mode(0) = '1' else unsigned'("010");
-  t849 <= t778 when cordic_s16_pos(0) = '1' else t381;
-  t850 <= t382 when t916(0) = '1' else t779;
-  t851 <= t383 when cordic_s17_pos(0) = '1' else t780;
-  t852 <= unsigned'("10") when cordic_s16_mode(0) = '1' else unsigned'("01");
-  t853 <= t781 when cordic_s17_pos(0) = '1' else t384;
-  t854 <= t385 when t917(0) = '1' else t782;
-  t855 <= t386 when cordic_s18_pos(0) = '1' else t783;
-  t856 <= t784 when cordic_s18_pos(0) = '1' else t387;
-  t857 <= t585 when t549(0) = '1' else cordic_pre_x(16 downto 0);
-  t858 <= t586 when t550(0) = '1' else cordic_pre_y(16 downto 0);
-  t859 <= t787 when cordic_msr_neg(0) = '1' else t788;
-  t860 <= t789 when cordic_msr_neg(0) = '1' else t393;
-  t861 <= t395(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_y;
-  t862 <= t396(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_x;
-  t863 <= unsigned'(t397(23) &
-        t397(23 downto 2)) when cordic_s00_mode(0) = '1' else t398(23 downto 1);
-  t864 <= unsigned'(t399(23) &
+  t788 <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
+  t789 <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
+  t790 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
+  t791 <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t633)), 23));
+  t792 <= t333 when t901(0) = '1' else t730;
+  t793 <= t334 when cordic_s00_pos(0) = '1' else t731;
+  t794 <= unsigned'("0001100100111111") when cordic_scl_mode(0) = '1' else unsigned'("1001001000100000");
+  t795 <= t732 when cordic_s00_pos(0) = '1' else t335;
+  t796 <= t336 when t902(0) = '1' else t733;
+  t797 <= t337 when cordic_s01_pos(0) = '1' else t734;
+  t798 <= unsigned'("000001011000101") when cordic_s00_mode(0) = '1' else unsigned'("110110101100011");
+  t799 <= t735 when cordic_s01_pos(0) = '1' else t338;
+  t800 <= t339 when t903(0) = '1' else t736;
+  t801 <= t340 when cordic_s02_pos(0) = '1' else t737;
+  t802 <= unsigned'("00000001010110") when cordic_s01_mode(0) = '1' else unsigned'("11110101101110");
+  t803 <= t738 when cordic_s02_pos(0) = '1' else t341;
+  t804 <= t342 when t904(0) = '1' else t739;
+  t805 <= t343 when cordic_s03_pos(0) = '1' else t740;
+  t806 <= unsigned'("0000000001011") when cordic_s02_mode(0) = '1' else unsigned'("1111110101011");
+  t807 <= t741 when cordic_s03_pos(0) = '1' else t344;
+  t808 <= t345 when t905(0) = '1' else t742;
+  t809 <= t346 when cordic_s04_pos(0) = '1' else t743;
+  t810 <= unsigned'("10000000001011") when cordic_s03_mode(0) = '1' else unsigned'("01111111110101");
+  t811 <= t744 when cordic_s04_pos(0) = '1' else t347;
+  t812 <= t348 when t906(0) = '1' else t745;
+  t813 <= t349 when cordic_s05_pos(0) = '1' else t746;
+  t814 <= unsigned'("1000000000001") when cordic_s04_mode(0) = '1' else unsigned'("0111111111111");
+  t815 <= t747 when cordic_s05_pos(0) = '1' else t350;
+  t816 <= t351 when t907(0) = '1' else t748;
+  t817 <= t352 when cordic_s06_pos(0) = '1' else t749;
+  t818 <= t750 when cordic_s06_pos(0) = '1' else t353;
+  t819 <= t354 when t908(0) = '1' else t751;
+  t820 <= t355 when cordic_s07_pos(0) = '1' else t752;
+  t821 <= t753 when cordic_s07_pos(0) = '1' else t356;
+  t822 <= t357 when t909(0) = '1' else t754;
+  t823 <= t358 when cordic_s08_pos(0) = '1' else t755;
+  t824 <= t756 when cordic_s08_pos(0) = '1' else t359;
+  t825 <= t360 when t910(0) = '1' else t757;
+  t826 <= t361 when cordic_s09_pos(0) = '1' else t758;
+  t827 <= t759 when cordic_s09_pos(0) = '1' else t362;
+  t828 <= t363 when t911(0) = '1' else t760;
+  t829 <= t364 when cordic_s10_pos(0) = '1' else t761;
+  t830 <= t762 when cordic_s10_pos(0) = '1' else t365;
+  t831 <= t366 when t912(0) = '1' else t763;
+  t832 <= t367 when cordic_s11_pos(0) = '1' else t764;
+  t833 <= t765 when cordic_s11_pos(0) = '1' else t368;
+  t834 <= t369 when t913(0) = '1' else t766;
+  t835 <= t370 when cordic_s12_pos(0) = '1' else t767;
+  t836 <= t768 when cordic_s12_pos(0) = '1' else t371;
+  t837 <= t372 when t914(0) = '1' else t769;
+  t838 <= t373 when cordic_s13_pos(0) = '1' else t770;
+  t839 <= t771 when cordic_s13_pos(0) = '1' else t374;
+  t840 <= t375 when t915(0) = '1' else t772;
+  t841 <= t376 when cordic_s14_pos(0) = '1' else t773;
+  t842 <= unsigned'("10000") when cordic_s13_mode(0) = '1' else unsigned'("01000");
+  t843 <= t774 when cordic_s14_pos(0) = '1' else t377;
+  t844 <= t378 when t916(0) = '1' else t775;
+  t845 <= t379 when cordic_s15_pos(0) = '1' else t776;
+  t846 <= unsigned'("1000") when cordic_s14_mode(0) = '1' else unsigned'("0100");
+  t847 <= t777 when cordic_s15_pos(0) = '1' else t380;
+  t848 <= t381 when t917(0) = '1' else t778;
+  t849 <= t382 when cordic_s16_pos(0) = '1' else t779;
+  t850 <= unsigned'("100") when cordic_s15_mode(0) = '1' else unsigned'("010");
+  t851 <= t780 when cordic_s16_pos(0) = '1' else t383;
+  t852 <= t384 when t918(0) = '1' else t781;
+  t853 <= t385 when cordic_s17_pos(0) = '1' else t782;
+  t854 <= unsigned'("10") when cordic_s16_mode(0) = '1' else unsigned'("01");
+  t855 <= t783 when cordic_s17_pos(0) = '1' else t386;
+  t856 <= t387 when t919(0) = '1' else t784;
+  t857 <= t388 when cordic_s18_pos(0) = '1' else t785;
+  t858 <= t786 when cordic_s18_pos(0) = '1' else t389;
+  t859 <= t587 when t551(0) = '1' else cordic_pre_x(16 downto 0);
+  t860 <= t588 when t552(0) = '1' else cordic_pre_y(16 downto 0);
+  t861 <= t789 when cordic_msr_neg(0) = '1' else t790;
+  t862 <= t791 when cordic_msr_neg(0) = '1' else t395;
+  t863 <= t397(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_y;
+  t864 <= t398(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_x;
+  t865 <= unsigned'(t399(23) &
         t399(23 downto 2)) when cordic_s00_mode(0) = '1' else t400(23 downto 1);
-  t865 <= unsigned'(t401(23) & t401(23) &
-        t401(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t402(23) &
-        t402(23 downto 2));
-  t866 <= unsigned'(t403(23) & t403(23) &
+  t866 <= unsigned'(t401(23) &
+        t401(23 downto 2)) when cordic_s00_mode(0) = '1' else t402(23 downto 1);
+  t867 <= unsigned'(t403(23) & t403(23) &
         t403(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t404(23) &
         t404(23 downto 2));
-  t867 <= unsigned'(t405(23) & t405(23) & t405(23) &
-        t405(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t406(23) & t406(23) &
-        t406(23 downto 3));
-  t868 <= unsigned'(t407(23) & t407(23) & t407(23) &
+  t868 <= unsigned'(t405(23) & t405(23) &
+        t405(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t406(23) &
+        t406(23 downto 2));
+  t869 <= unsigned'(t407(23) & t407(23) & t407(23) &
         t407(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t408(23) & t408(23) &
         t408(23 downto 3));
-  t869 <= unsigned'(t429(23) & t429(23) & t429(23) & t429(23) & t429(23) & t429(23) & t429(23) &
-        t429(23) & t429(23) & t429(23) & t429(23) & t429(23) &
-        t429(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t430(23) & t430(23) &
-        t430(23) & t430(23) & t430(23) & t430(23) & t430(23) & t430(23) & t430(23) & t430(23) &
-        t430(23) & t430(23) & t430(23) & t430(23 downto 14));
-  t870 <= unsigned'(t431(23) & t431(23) & t431(23) & t431(23) & t431(23) & t431(23) & t431(23) &
+  t870 <= unsigned'(t409(23) & t409(23) & t409(23) &
+        t409(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t410(23) & t410(23) &
+        t410(23 downto 3));
+  t871 <= unsigned'(t431(23) & t431(23) & t431(23) & t431(23) & t431(23) & t431(23) & t431(23) &
         t431(23) & t431(23) & t431(23) & t431(23) & t431(23) &
         t431(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t432(23) & t432(23) &
         t432(23) & t432(23) & t432(23) & t432(23) & t432(23) & t432(23) & t432(23) & t432(23) &
         t432(23) & t432(23) & t432(23) & t432(23 downto 14));
-  t871 <= unsigned'(t433(23) & t433(23) & t433(23) & t433(23) & t433(23) & t433(23) & t433(23) &
-        t433(23) & t433(23) & t433(23) & t433(23) & t433(23) & t433(23) &
-        t433(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t434(23) & t434(23) &
+  t872 <= unsigned'(t433(23) & t433(23) & t433(23) & t433(23) & t433(23) & t433(23) & t433(23) &
+        t433(23) & t433(23) & t433(23) & t433(23) & t433(23) &
+        t433(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t434(23) & t434(23) &
         t434(23) & t434(23) & t434(23) & t434(23) & t434(23) & t434(23) & t434(23) & t434(23) &
-        t434(23) & t434(23) & t434(23) & t434(23) & t434(23 downto 15));
-  t872 <= unsigned'(t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) &
+        t434(23) & t434(23) & t434(23) & t434(23 downto 14));
+  t873 <= unsigned'(t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) &
         t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) &
         t435(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t436(23) & t436(23) &
         t436(23) & t436(23) & t436(23) & t436(23) & t436(23) & t436(23) & t436(23) & t436(23) &
         t436(23) & t436(23) & t436(23) & t436(23) & t436(23 downto 15));
-  t873 <= unsigned'(t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
-        t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
-        t437(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t438(23) & t438(23) &
+  t874 <= unsigned'(t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
+        t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
+        t437(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t438(23) & t438(23) &
         t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) &
-        t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23 downto 16));
-  t874 <= unsigned'(t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
+        t438(23) & t438(23) & t438(23) & t438(23) & t438(23 downto 15));
+  t875 <= unsigned'(t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
         t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
         t439(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t440(23) & t440(23) &
         t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) &
         t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23 downto 16));
-  t875 <= unsigned'(t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
-        t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
-        t441(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t442(23) & t442(23) &
+  t876 <= unsigned'(t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
+        t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
+        t441(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t442(23) & t442(23) &
         t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) &
-        t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23 downto 17));
-  t876 <= unsigned'(t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
+        t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23 downto 16));
+  t877 <= unsigned'(t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
         t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
         t443(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t444(23) & t444(23) &
         t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) &
         t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23 downto 17));
-  t877 <= unsigned'(t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
+  t878 <= unsigned'(t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
         t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
-        t445(23) &
-        t445(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t878 <= unsigned'(t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) &
+        t445(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t446(23) & t446(23) &
         t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) &
-        t446(23) &
-        t446(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t879 <= unsigned'("100000000000000000") when t570(0) = '1' else t447(21 downto 4);
-  t880 <= unsigned'("011111111111111111") when t494(0) = '1' else t879;
-  t881 <= unsigned'("100000000000000000") when t571(0) = '1' else t448(21 downto 4);
-  t882 <= unsigned'("011111111111111111") when t495(0) = '1' else t881;
-  t883 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t882;
-  t884 <= unsigned'("100000000000000000") when t575(0) = '1' else t450(22 downto 5);
-  t885 <= unsigned'("011111111111111111") when t499(0) = '1' else t884;
-  t886 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t885;
-  t887 <= unsigned'("100000000000000000") when t572(0) = '1' else t451(20 downto 3);
-  t888 <= unsigned'("011111111111111111") when t496(0) = '1' else t887;
-  t889 <= unsigned'("100000000000000000") when t573(0) = '1' else t452(20 downto 3);
-  t890 <= unsigned'("011111111111111111") when t497(0) = '1' else t889;
-  t891 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t890;
-  t892 <= unsigned'("100000000000000000") when t574(0) = '1' else t449(22 downto 5);
-  t893 <= unsigned'("011111111111111111") when t498(0) = '1' else t892;
-  t894 <= unsigned'("1000000000000000") when t578(0) = '1' else t455(16 downto 1);
-  t895 <= unsigned'("1000000000000000") when t576(0) = '1' else t456(16 downto 1);
-  t896 <= unsigned'("0111111111111111") when t500(0) = '1' else t895;
-  t897 <= unsigned'("1000000000000000") when t577(0) = '1' else t457(20 downto 5);
-  t898 <= unsigned'("0111111111111111") when t501(0) = '1' else t897;
-  t899 <= cordic_s00_pos xor t587;
-  t900 <= cordic_s01_pos xor t588;
-  t901 <= cordic_s02_pos xor t589;
-  t902 <= cordic_s03_pos xor t590;
-  t903 <= cordic_s04_pos xor t591;
-  t904 <= cordic_s05_pos xor t592;
-  t905 <= cordic_s06_pos xor t593;
-  t906 <= cordic_s07_pos xor t594;
-  t907 <= cordic_s08_pos xor t595;
-  t908 <= cordic_s09_pos xor t596;
-  t909 <= cordic_s10_pos xor t597;
-  t910 <= cordic_s11_pos xor t598;
-  t911 <= cordic_s12_pos xor t599;
-  t912 <= cordic_s13_pos xor t600;
-  t913 <= cordic_s14_pos xor t601;
-  t914 <= cordic_s15_pos xor t602;
-  t915 <= cordic_s16_pos xor t603;
-  t916 <= cordic_s17_pos xor t604;
-  t917 <= cordic_s18_pos xor t606;
-  t918 <= "1" when word(55 downto 55) /= cordic_rdy else "0";
-  t919 <= "1" when word(65 downto 65) /= arith_rdy else "0";
-  t920 <= "1" when word(67 downto 66) /= unsigned'("10") else "0";
-  t921 <= "1" when word(57 downto 56) /= unsigned'("10") else "0";
-  t922 <= not start_prev;
-  t923 <= not acked;
-  t924 <= not unsigned'(0 => rd);
-  t925 <= resize(r107, 2) or unsigned'(done_reg & "0");
-  t926 <= resize(t925, 3) or unsigned'(err_reg & "00");
-  t927 <= resize(t926, 8) or unsigned'(bus_err & "0000000");
-  t928 <= t918 or t919;
-  t929 <= t101 or t99;
-  t930 <= unsigned'(0 => rd) or unsigned'(0 => wr);
-  t931 <= unsigned'("1") when t106(0) = '1' else t934;
-  t932 <= unsigned'("0") when gdb_w(1) = '1' else t937;
-  t933 <= t937 when t126(0) = '1' else
-      t932 when t1243(0) = '1' else
+        t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23 downto 17));
+  t879 <= unsigned'(t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
+        t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
+        t447(23) &
+        t447(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  t880 <= unsigned'(t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) &
+        t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) &
+        t448(23) &
+        t448(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
+  t881 <= unsigned'("100000000000000000") when t572(0) = '1' else t449(21 downto 4);
+  t882 <= unsigned'("011111111111111111") when t496(0) = '1' else t881;
+  t883 <= unsigned'("100000000000000000") when t573(0) = '1' else t450(21 downto 4);
+  t884 <= unsigned'("011111111111111111") when t497(0) = '1' else t883;
+  t885 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t884;
+  t886 <= unsigned'("100000000000000000") when t577(0) = '1' else t452(22 downto 5);
+  t887 <= unsigned'("011111111111111111") when t501(0) = '1' else t886;
+  t888 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t887;
+  t889 <= unsigned'("100000000000000000") when t574(0) = '1' else t453(20 downto 3);
+  t890 <= unsigned'("011111111111111111") when t498(0) = '1' else t889;
+  t891 <= unsigned'("100000000000000000") when t575(0) = '1' else t454(20 downto 3);
+  t892 <= unsigned'("011111111111111111") when t499(0) = '1' else t891;
+  t893 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t892;
+  t894 <= unsigned'("100000000000000000") when t576(0) = '1' else t451(22 downto 5);
+  t895 <= unsigned'("011111111111111111") when t500(0) = '1' else t894;
+  t896 <= unsigned'("1000000000000000") when t580(0) = '1' else t457(16 downto 1);
+  t897 <= unsigned'("1000000000000000") when t578(0) = '1' else t458(16 downto 1);
+  t898 <= unsigned'("0111111111111111") when t502(0) = '1' else t897;
+  t899 <= unsigned'("1000000000000000") when t579(0) = '1' else t459(20 downto 5);
+  t900 <= unsigned'("0111111111111111") when t503(0) = '1' else t899;
+  t901 <= cordic_s00_pos xor t589;
+  t902 <= cordic_s01_pos xor t590;
+  t903 <= cordic_s02_pos xor t591;
+  t904 <= cordic_s03_pos xor t592;
+  t905 <= cordic_s04_pos xor t593;
+  t906 <= cordic_s05_pos xor t594;
+  t907 <= cordic_s06_pos xor t595;
+  t908 <= cordic_s07_pos xor t596;
+  t909 <= cordic_s08_pos xor t597;
+  t910 <= cordic_s09_pos xor t598;
+  t911 <= cordic_s10_pos xor t599;
+  t912 <= cordic_s11_pos xor t600;
+  t913 <= cordic_s12_pos xor t601;
+  t914 <= cordic_s13_pos xor t602;
+  t915 <= cordic_s14_pos xor t603;
+  t916 <= cordic_s15_pos xor t604;
+  t917 <= cordic_s16_pos xor t605;
+  t918 <= cordic_s17_pos xor t606;
+  t919 <= cordic_s18_pos xor t608;
+  t920 <= "1" when word(55 downto 55) /= cordic_rdy else "0";
+  t921 <= "1" when word(65 downto 65) /= arith_rdy else "0";
+  t922 <= "1" when word(67 downto 66) /= unsigned'("10") else "0";
+  t923 <= "1" when word(57 downto 56) /= unsigned'("10") else "0";
+  t924 <= not start_prev;
+  t925 <= not bus_acked;
+  t926 <= not unsigned'(0 => rd);
+  t927 <= t920 or t921;
+  t928 <= t104 or t102;
+  t929 <= unsigned'(0 => rd) or unsigned'(0 => wr);
+  t930 <= unsigned'("1") when t109(0) = '1' else t933;
+  t931 <= unsigned'("0") when gdb_w(1) = '1' else t936;
+  t932 <= t936 when t128(0) = '1' else
+      t931 when t1242(0) = '1' else
       unsigned'("1");
-  t934 <= t933 when t105(0) = '1' else t937;
-  t935 <= bus_err when t125(0) = '1' else unsigned'("1");
-  t936 <= "1" when gab = unsigned'("100010010") else "0";
-  t937 <= t935 when t103(0) = '1' else bus_err;
-  t938 <= unsigned'("0001110000001101") when t1116(0) = '1' else
-      unsigned'("0000000000000001") when t1115(0) = '1' else
-      unsigned'("0001000000001100") when t1114(0) = '1' else
-      unsigned'("1111001110101101") when t1113(0) = '1' else
-      unsigned'("00000000" & status) when t1112(0) = '1' else
-      err_code when t1111(0) = '1' else
-      cycles when t1110(0) = '1' else
-      h_px when t1109(0) = '1' else
-      h_py when t1108(0) = '1' else
-      h_pz when t1107(0) = '1' else
-      h_nx when t1106(0) = '1' else
-      h_ny when t1105(0) = '1' else
-      h_nz when t1104(0) = '1' else
-      h_ox when t1103(0) = '1' else
-      h_oy when t1102(0) = '1' else
-      h_oz when t1101(0) = '1' else
-      h_ax when t1100(0) = '1' else
-      h_ay when t1099(0) = '1' else
-      h_az when t1098(0) = '1' else
-      h_cur1 when t1097(0) = '1' else
-      h_cur2 when t1096(0) = '1' else
-      h_cur3 when t1095(0) = '1' else
-      h_cur4 when t1094(0) = '1' else
-      h_cur5 when t1093(0) = '1' else
-      h_cur6 when t1092(0) = '1' else
-      joint_q1 when t1091(0) = '1' else
-      joint_q2 when t1090(0) = '1' else
-      joint_q3 when t1089(0) = '1' else
-      joint_q4 when t1088(0) = '1' else
-      joint_q5 when t1087(0) = '1' else
-      joint_q6 when t1086(0) = '1' else
-      v_px when t1074(0) = '1' else
-      v_py when t1073(0) = '1' else
-      v_pz when t1072(0) = '1' else
-      v_nx when t1071(0) = '1' else
-      v_ny when t1070(0) = '1' else
-      v_nz when t1069(0) = '1' else
-      v_ox when t1068(0) = '1' else
-      v_oy when t1067(0) = '1' else
-      v_oz when t1066(0) = '1' else
-      v_ax when t1065(0) = '1' else
-      v_ay when t1064(0) = '1' else
-      v_az when t1063(0) = '1' else
-      v_cur1 when t1062(0) = '1' else
-      v_cur2 when t1061(0) = '1' else
-      v_cur3 when t1060(0) = '1' else
-      v_cur4 when t1059(0) = '1' else
-      v_cur5 when t1058(0) = '1' else
-      v_cur6 when t1057(0) = '1' else
-      unsigned'("1111000000000000") when t1055(0) = '1' else
-      unsigned'("0000011100110011") when t1054(0) = '1' else
-      unsigned'("1111110100011111") when t1053(0) = '1' else
-      unsigned'("1110001100001010") when t1052(0) = '1' else
-      unsigned'("0001110011001101") when t1051(0) = '1' else
-      unsigned'("0001000000000000") when t112(0) = '1' else
-      unsigned'("0000100000000000") when t1049(0) = '1' else
-      unsigned'("1111100000000000") when t1048(0) = '1' else
-      unsigned'("0011001001000100") when t1047(0) = '1' else
-      unsigned'("0000000000000100") when t113(0) = '1' else
-      v_c_cur1 when t1043(0) = '1' else
-      v_s_cur1 when t1042(0) = '1' else
-      v_c_cur3 when t1041(0) = '1' else
-      v_s_cur4 when t1040(0) = '1' else
-      v_mc_cur4 when t1039(0) = '1' else
-      v_mny when t1038(0) = '1' else
-      v_moy when t1037(0) = '1' else
-      v_may when t1036(0) = '1' else
-      v_pwx when t114(0) = '1' else
-      v_pwy when t115(0) = '1' else
-      v_pwz when t116(0) = '1' else
-      v_l1_minus_pwz when t1032(0) = '1' else
-      v_pwy_s_cur1 when t1031(0) = '1' else
-      v_u_shoulder when t1030(0) = '1' else
-      v_rho when t1029(0) = '1' else
-      v_phi1 when t1028(0) = '1' else
-      v_phi1_flip when t1027(0) = '1' else
-      v_theta1_reg when t1026(0) = '1' else
-      v_shoulder_margin when t1025(0) = '1' else
-      v_theta1 when t1024(0) = '1' else
-      v_H4 when t117(0) = '1' else
-      v_H1_y when t1022(0) = '1' else
-      v_H1_xy when t1021(0) = '1' else
-      v_H1 when t118(0) = '1' else
-      v_C3_mag when t1019(0) = '1' else
-      v_C3 when t1018(0) = '1' else
-      v_theta3 when t1017(0) = '1' else
-      v_H2 when t119(0) = '1' else
-      v_H3 when t120(0) = '1' else
-      v_minus_H3 when t1014(0) = '1' else
-      v_minus_H3_H4 when t1013(0) = '1' else
-      v_H5 when t121(0) = '1' else
-      v_H3_g when t1011(0) = '1' else
-      v_H6 when t122(0) = '1' else
-      v_minus_H5 when t1009(0) = '1' else
-      v_minus_H6 when t1008(0) = '1' else
-      v_theta2 when t1007(0) = '1' else
-      v_psi when t1006(0) = '1' else
-      v_H7 when t123(0) = '1' else
-      v_nb_z when t1004(0) = '1' else
-      v_o1x when t1003(0) = '1' else
-      v_ob_z when t1002(0) = '1' else
-      v_a1x when t1001(0) = '1' else
-      v_ab_z when t1000(0) = '1' else
-      v_H8 when t124(0) = '1' else
-      v_nb_y when t998(0) = '1' else
-      v_ob_x when t997(0) = '1' else
-      v_ob_y when t996(0) = '1' else
-      v_ab_x when t995(0) = '1' else
-      v_ab_y when t994(0) = '1' else
-      v_abx_mc_cur4 when t993(0) = '1' else
-      v_u_wrist when t992(0) = '1' else
-      v_minus_ab_x when t991(0) = '1' else
-      v_s5_mag when t990(0) = '1' else
-      v_phi4 when t989(0) = '1' else
-      v_phi4_flip when t988(0) = '1' else
-      v_theta4_reg when t987(0) = '1' else
-      v_S5 when t986(0) = '1' else
-      v_theta5 when t985(0) = '1' else
-      v_wrist_n when t984(0) = '1' else
-      v_minus_ob_y when t983(0) = '1' else
-      v_wrist_o when t982(0) = '1' else
-      v_theta6_vec when t981(0) = '1' else
-      v_wrist_margin when t980(0) = '1' else
-      v_theta4 when t979(0) = '1' else
-      v_sing_n when t978(0) = '1' else
-      v_minus_ob_x when t977(0) = '1' else
-      v_wrist_sum when t976(0) = '1' else
-      v_wrist_rest when t975(0) = '1' else
-      v_theta6_sing when t974(0) = '1' else
-      v_theta6 when t973(0) = '1' else
-      v_mnx when t972(0) = '1' else
-      v_mnz when t971(0) = '1' else
-      v_chk_nn_z when t970(0) = '1' else
-      v_chk_nn_yz when t969(0) = '1' else
-      v_chk_nn when t968(0) = '1' else
-      v_chk_oo_z when t967(0) = '1' else
-      v_chk_oo_yz when t966(0) = '1' else
-      v_chk_oo when t965(0) = '1' else
-      v_chk_no_z when t964(0) = '1' else
-      v_chk_no_yz when t963(0) = '1' else
-      v_chk_no when t962(0) = '1' else
-      v_chk_ax_1 when t961(0) = '1' else
-      v_chk_ax when t960(0) = '1' else
-      v_chk_ay_1 when t959(0) = '1' else
-      v_chk_ay when t958(0) = '1' else
-      v_chk_az_1 when t957(0) = '1' else
-      v_chk_az when t956(0) = '1' else
-      v_chk_nn_abs when t955(0) = '1' else
-      v_chk_nn_margin when t954(0) = '1' else
-      v_chk_oo_abs when t953(0) = '1' else
-      v_chk_oo_margin when t952(0) = '1' else
-      v_chk_oo_fold when t951(0) = '1' else
-      v_chk_no_abs when t950(0) = '1' else
-      v_chk_no_margin when t949(0) = '1' else
-      v_chk_no_fold when t948(0) = '1' else
-      v_chk_ax_abs when t947(0) = '1' else
-      v_chk_ax_margin when t946(0) = '1' else
-      v_chk_ax_fold when t945(0) = '1' else
-      v_chk_ay_abs when t944(0) = '1' else
-      v_chk_ay_margin when t943(0) = '1' else
-      v_chk_ay_fold when t942(0) = '1' else
-      v_chk_az_abs when t941(0) = '1' else
-      v_chk_az_margin when t940(0) = '1' else
-      v_pose_margin when t939(0) = '1' else
+  t933 <= t932 when t108(0) = '1' else t936;
+  t934 <= bus_err when t127(0) = '1' else unsigned'("1");
+  t935 <= "1" when gab = unsigned'("100010010") else "0";
+  t936 <= t934 when t106(0) = '1' else bus_err;
+  t937 <= unsigned'("0001110000001101") when t1115(0) = '1' else
+      unsigned'("0000000000000001") when t1114(0) = '1' else
+      unsigned'("0001000000001100") when t1113(0) = '1' else
+      unsigned'("1111001110101101") when t1112(0) = '1' else
+      unsigned'("000" & status) when t1111(0) = '1' else
+      err_code when t1110(0) = '1' else
+      cycles when t1109(0) = '1' else
+      h_px when t1108(0) = '1' else
+      h_py when t1107(0) = '1' else
+      h_pz when t1106(0) = '1' else
+      h_nx when t1105(0) = '1' else
+      h_ny when t1104(0) = '1' else
+      h_nz when t1103(0) = '1' else
+      h_ox when t1102(0) = '1' else
+      h_oy when t1101(0) = '1' else
+      h_oz when t1100(0) = '1' else
+      h_ax when t1099(0) = '1' else
+      h_ay when t1098(0) = '1' else
+      h_az when t1097(0) = '1' else
+      h_cur1 when t1096(0) = '1' else
+      h_cur2 when t1095(0) = '1' else
+      h_cur3 when t1094(0) = '1' else
+      h_cur4 when t1093(0) = '1' else
+      h_cur5 when t1092(0) = '1' else
+      h_cur6 when t1091(0) = '1' else
+      joint_q1 when t1090(0) = '1' else
+      joint_q2 when t1089(0) = '1' else
+      joint_q3 when t1088(0) = '1' else
+      joint_q4 when t1087(0) = '1' else
+      joint_q5 when t1086(0) = '1' else
+      joint_q6 when t1085(0) = '1' else
+      v_px when t1073(0) = '1' else
+      v_py when t1072(0) = '1' else
+      v_pz when t1071(0) = '1' else
+      v_nx when t1070(0) = '1' else
+      v_ny when t1069(0) = '1' else
+      v_nz when t1068(0) = '1' else
+      v_ox when t1067(0) = '1' else
+      v_oy when t1066(0) = '1' else
+      v_oz when t1065(0) = '1' else
+      v_ax when t1064(0) = '1' else
+      v_ay when t1063(0) = '1' else
+      v_az when t1062(0) = '1' else
+      v_cur1 when t1061(0) = '1' else
+      v_cur2 when t1060(0) = '1' else
+      v_cur3 when t1059(0) = '1' else
+      v_cur4 when t1058(0) = '1' else
+      v_cur5 when t1057(0) = '1' else
+      v_cur6 when t1056(0) = '1' else
+      unsigned'("1111000000000000") when t1054(0) = '1' else
+      unsigned'("0000011100110011") when t1053(0) = '1' else
+      unsigned'("1111110100011111") when t1052(0) = '1' else
+      unsigned'("1110001100001010") when t1051(0) = '1' else
+      unsigned'("0001110011001101") when t1050(0) = '1' else
+      unsigned'("0001000000000000") when t114(0) = '1' else
+      unsigned'("0000100000000000") when t1048(0) = '1' else
+      unsigned'("1111100000000000") when t1047(0) = '1' else
+      unsigned'("0011001001000100") when t1046(0) = '1' else
+      unsigned'("0000000000000100") when t115(0) = '1' else
+      v_c_cur1 when t1042(0) = '1' else
+      v_s_cur1 when t1041(0) = '1' else
+      v_c_cur3 when t1040(0) = '1' else
+      v_s_cur4 when t1039(0) = '1' else
+      v_mc_cur4 when t1038(0) = '1' else
+      v_mny when t1037(0) = '1' else
+      v_moy when t1036(0) = '1' else
+      v_may when t1035(0) = '1' else
+      v_pwx when t116(0) = '1' else
+      v_pwy when t117(0) = '1' else
+      v_pwz when t118(0) = '1' else
+      v_l1_minus_pwz when t1031(0) = '1' else
+      v_pwy_s_cur1 when t1030(0) = '1' else
+      v_u_shoulder when t1029(0) = '1' else
+      v_rho when t1028(0) = '1' else
+      v_phi1 when t1027(0) = '1' else
+      v_phi1_flip when t1026(0) = '1' else
+      v_theta1_reg when t1025(0) = '1' else
+      v_shoulder_margin when t1024(0) = '1' else
+      v_theta1 when t1023(0) = '1' else
+      v_H4 when t119(0) = '1' else
+      v_H1_y when t1021(0) = '1' else
+      v_H1_xy when t1020(0) = '1' else
+      v_H1 when t120(0) = '1' else
+      v_C3_mag when t1018(0) = '1' else
+      v_C3 when t1017(0) = '1' else
+      v_theta3 when t1016(0) = '1' else
+      v_H2 when t121(0) = '1' else
+      v_H3 when t122(0) = '1' else
+      v_minus_H3 when t1013(0) = '1' else
+      v_minus_H3_H4 when t1012(0) = '1' else
+      v_H5 when t123(0) = '1' else
+      v_H3_g when t1010(0) = '1' else
+      v_H6 when t124(0) = '1' else
+      v_minus_H5 when t1008(0) = '1' else
+      v_minus_H6 when t1007(0) = '1' else
+      v_theta2 when t1006(0) = '1' else
+      v_psi when t1005(0) = '1' else
+      v_H7 when t125(0) = '1' else
+      v_nb_z when t1003(0) = '1' else
+      v_o1x when t1002(0) = '1' else
+      v_ob_z when t1001(0) = '1' else
+      v_a1x when t1000(0) = '1' else
+      v_ab_z when t999(0) = '1' else
+      v_H8 when t126(0) = '1' else
+      v_nb_y when t997(0) = '1' else
+      v_ob_x when t996(0) = '1' else
+      v_ob_y when t995(0) = '1' else
+      v_ab_x when t994(0) = '1' else
+      v_ab_y when t993(0) = '1' else
+      v_abx_mc_cur4 when t992(0) = '1' else
+      v_u_wrist when t991(0) = '1' else
+      v_minus_ab_x when t990(0) = '1' else
+      v_s5_mag when t989(0) = '1' else
+      v_phi4 when t988(0) = '1' else
+      v_phi4_flip when t987(0) = '1' else
+      v_theta4_reg when t986(0) = '1' else
+      v_S5 when t985(0) = '1' else
+      v_theta5 when t984(0) = '1' else
+      v_wrist_n when t983(0) = '1' else
+      v_minus_ob_y when t982(0) = '1' else
+      v_wrist_o when t981(0) = '1' else
+      v_theta6_vec when t980(0) = '1' else
+      v_wrist_margin when t979(0) = '1' else
+      v_theta4 when t978(0) = '1' else
+      v_sing_n when t977(0) = '1' else
+      v_minus_ob_x when t976(0) = '1' else
+      v_wrist_sum when t975(0) = '1' else
+      v_wrist_rest when t974(0) = '1' else
+      v_theta6_sing when t973(0) = '1' else
+      v_theta6 when t972(0) = '1' else
+      v_mnx when t971(0) = '1' else
+      v_mnz when t970(0) = '1' else
+      v_chk_nn_z when t969(0) = '1' else
+      v_chk_nn_yz when t968(0) = '1' else
+      v_chk_nn when t967(0) = '1' else
+      v_chk_oo_z when t966(0) = '1' else
+      v_chk_oo_yz when t965(0) = '1' else
+      v_chk_oo when t964(0) = '1' else
+      v_chk_no_z when t963(0) = '1' else
+      v_chk_no_yz when t962(0) = '1' else
+      v_chk_no when t961(0) = '1' else
+      v_chk_ax_1 when t960(0) = '1' else
+      v_chk_ax when t959(0) = '1' else
+      v_chk_ay_1 when t958(0) = '1' else
+      v_chk_ay when t957(0) = '1' else
+      v_chk_az_1 when t956(0) = '1' else
+      v_chk_az when t955(0) = '1' else
+      v_chk_nn_abs when t954(0) = '1' else
+      v_chk_nn_margin when t953(0) = '1' else
+      v_chk_oo_abs when t952(0) = '1' else
+      v_chk_oo_margin when t951(0) = '1' else
+      v_chk_oo_fold when t950(0) = '1' else
+      v_chk_no_abs when t949(0) = '1' else
+      v_chk_no_margin when t948(0) = '1' else
+      v_chk_no_fold when t947(0) = '1' else
+      v_chk_ax_abs when t946(0) = '1' else
+      v_chk_ax_margin when t945(0) = '1' else
+      v_chk_ax_fold when t944(0) = '1' else
+      v_chk_ay_abs when t943(0) = '1' else
+      v_chk_ay_margin when t942(0) = '1' else
+      v_chk_ay_fold when t941(0) = '1' else
+      v_chk_az_abs when t940(0) = '1' else
+      v_chk_az_margin when t939(0) = '1' else
+      v_pose_margin when t938(0) = '1' else
       unsigned'("0000000000000000");
-  t939 <= "1" when gab = unsigned'("110001000") else "0";
-  t940 <= "1" when gab = unsigned'("110000111") else "0";
-  t941 <= "1" when gab = unsigned'("110000110") else "0";
-  t942 <= "1" when gab = unsigned'("110000101") else "0";
-  t943 <= "1" when gab = unsigned'("110000100") else "0";
-  t944 <= "1" when gab = unsigned'("110000011") else "0";
-  t945 <= "1" when gab = unsigned'("110000010") else "0";
-  t946 <= "1" when gab = unsigned'("110000001") else "0";
-  t947 <= "1" when gab = unsigned'("110000000") else "0";
-  t948 <= "1" when gab = unsigned'("101111111") else "0";
-  t949 <= "1" when gab = unsigned'("101111110") else "0";
-  t950 <= "1" when gab = unsigned'("101111101") else "0";
-  t951 <= "1" when gab = unsigned'("101111100") else "0";
-  t952 <= "1" when gab = unsigned'("101111011") else "0";
-  t953 <= "1" when gab = unsigned'("101111010") else "0";
-  t954 <= "1" when gab = unsigned'("101111001") else "0";
-  t955 <= "1" when gab = unsigned'("101111000") else "0";
-  t956 <= "1" when gab = unsigned'("101110111") else "0";
-  t957 <= "1" when gab = unsigned'("101110110") else "0";
-  t958 <= "1" when gab = unsigned'("101110101") else "0";
-  t959 <= "1" when gab = unsigned'("101110100") else "0";
-  t960 <= "1" when gab = unsigned'("101110011") else "0";
-  t961 <= "1" when gab = unsigned'("101110010") else "0";
-  t962 <= "1" when gab = unsigned'("101110001") else "0";
-  t963 <= "1" when gab = unsigned'("101110000") else "0";
-  t964 <= "1" when gab = unsigned'("101101111") else "0";
-  t965 <= "1" when gab = unsigned'("101101110") else "0";
-  t966 <= "1" when gab = unsigned'("101101101") else "0";
-  t967 <= "1" when gab = unsigned'("101101100") else "0";
-  t968 <= "1" when gab = unsigned'("101101011") else "0";
-  t969 <= "1" when gab = unsigned'("101101010") else "0";
-  t970 <= "1" when gab = unsigned'("101101001") else "0";
-  t971 <= "1" when gab = unsigned'("101101000") else "0";
-  t972 <= "1" when gab = unsigned'("101100111") else "0";
-  t973 <= "1" when gab = unsigned'("101100110") else "0";
-  t974 <= "1" when gab = unsigned'("101100101") else "0";
-  t975 <= "1" when gab = unsigned'("101100100") else "0";
-  t976 <= "1" when gab = unsigned'("101100011") else "0";
-  t977 <= "1" when gab = unsigned'("101100010") else "0";
-  t978 <= "1" when gab = unsigned'("101100001") else "0";
-  t979 <= "1" when gab = unsigned'("101100000") else "0";
-  t980 <= "1" when gab = unsigned'("101011111") else "0";
-  t981 <= "1" when gab = unsigned'("101011110") else "0";
-  t982 <= "1" when gab = unsigned'("101011101") else "0";
-  t983 <= "1" when gab = unsigned'("101011100") else "0";
-  t984 <= "1" when gab = unsigned'("101011011") else "0";
-  t985 <= "1" when gab = unsigned'("101011010") else "0";
-  t986 <= "1" when gab = unsigned'("101011001") else "0";
-  t987 <= "1" when gab = unsigned'("101011000") else "0";
-  t988 <= "1" when gab = unsigned'("101010111") else "0";
-  t989 <= "1" when gab = unsigned'("101010110") else "0";
-  t990 <= "1" when gab = unsigned'("101010101") else "0";
-  t991 <= "1" when gab = unsigned'("101010100") else "0";
-  t992 <= "1" when gab = unsigned'("101010011") else "0";
-  t993 <= "1" when gab = unsigned'("101010010") else "0";
-  t994 <= "1" when gab = unsigned'("101010001") else "0";
-  t995 <= "1" when gab = unsigned'("101010000") else "0";
-  t996 <= "1" when gab = unsigned'("101001111") else "0";
-  t997 <= "1" when gab = unsigned'("101001110") else "0";
-  t998 <= "1" when gab = unsigned'("101001101") else "0";
-  t999 <= "1" when gab = unsigned'("101001100") else "0";
-  t1000 <= "1" when gab = unsigned'("101001011") else "0";
-  t1001 <= "1" when gab = unsigned'("101001010") else "0";
-  t1002 <= "1" when gab = unsigned'("101001001") else "0";
-  t1003 <= "1" when gab = unsigned'("101001000") else "0";
-  t1004 <= "1" when gab = unsigned'("101000111") else "0";
-  t1005 <= "1" when gab = unsigned'("101000110") else "0";
-  t1006 <= "1" when gab = unsigned'("101000101") else "0";
-  t1007 <= "1" when gab = unsigned'("101000100") else "0";
-  t1008 <= "1" when gab = unsigned'("101000011") else "0";
-  t1009 <= "1" when gab = unsigned'("101000010") else "0";
-  t1010 <= "1" when gab = unsigned'("101000001") else "0";
-  t1011 <= "1" when gab = unsigned'("101000000") else "0";
-  t1012 <= "1" when gab = unsigned'("100111111") else "0";
-  t1013 <= "1" when gab = unsigned'("100111110") else "0";
-  t1014 <= "1" when gab = unsigned'("100111101") else "0";
-  t1015 <= "1" when gab = unsigned'("100111100") else "0";
-  t1016 <= "1" when gab = unsigned'("100111011") else "0";
-  t1017 <= "1" when gab = unsigned'("100111010") else "0";
-  t1018 <= "1" when gab = unsigned'("100111001") else "0";
-  t1019 <= "1" when gab = unsigned'("100111000") else "0";
-  t1020 <= "1" when gab = unsigned'("100110111") else "0";
-  t1021 <= "1" when gab = unsigned'("100110110") else "0";
-  t1022 <= "1" when gab = unsigned'("100110101") else "0";
-  t1023 <= "1" when gab = unsigned'("100110100") else "0";
-  t1024 <= "1" when gab = unsigned'("100110011") else "0";
-  t1025 <= "1" when gab = unsigned'("100110010") else "0";
-  t1026 <= "1" when gab = unsigned'("100110001") else "0";
-  t1027 <= "1" when gab = unsigned'("100110000") else "0";
-  t1028 <= "1" when gab = unsigned'("100101111") else "0";
-  t1029 <= "1" when gab = unsigned'("100101110") else "0";
-  t1030 <= "1" when gab = unsigned'("100101101") else "0";
-  t1031 <= "1" when gab = unsigned'("100101100") else "0";
-  t1032 <= "1" when gab = unsigned'("100101011") else "0";
-  t1033 <= "1" when gab = unsigned'("100101010") else "0";
-  t1034 <= "1" when gab = unsigned'("100101001") else "0";
-  t1035 <= "1" when gab = unsigned'("100101000") else "0";
-  t1036 <= "1" when gab = unsigned'("100100111") else "0";
-  t1037 <= "1" when gab = unsigned'("100100110") else "0";
-  t1038 <= "1" when gab = unsigned'("100100101") else "0";
-  t1039 <= "1" when gab = unsigned'("100100100") else "0";
-  t1040 <= "1" when gab = unsigned'("100100011") else "0";
-  t1041 <= "1" when gab = unsigned'("100100010") else "0";
-  t1042 <= "1" when gab = unsigned'("100100001") else "0";
-  t1043 <= "1" when gab = unsigned'("100100000") else "0";
-  t1044 <= "1" when gab = unsigned'("100011111") else "0";
-  t1045 <= "1" when gab = unsigned'("100011110") else "0";
-  t1046 <= "1" when gab = unsigned'("100011101") else "0";
-  t1047 <= "1" when gab = unsigned'("100011100") else "0";
-  t1048 <= "1" when gab = unsigned'("100011011") else "0";
-  t1049 <= "1" when gab = unsigned'("100011010") else "0";
-  t1050 <= "1" when gab = unsigned'("100011001") else "0";
-  t1051 <= "1" when gab = unsigned'("100011000") else "0";
-  t1052 <= "1" when gab = unsigned'("100010111") else "0";
-  t1053 <= "1" when gab = unsigned'("100010110") else "0";
-  t1054 <= "1" when gab = unsigned'("100010101") else "0";
-  t1055 <= "1" when gab = unsigned'("100010100") else "0";
-  t1056 <= "1" when gab = unsigned'("100010011") else "0";
-  t1057 <= "1" when gab = unsigned'("100010001") else "0";
-  t1058 <= "1" when gab = unsigned'("100010000") else "0";
-  t1059 <= "1" when gab = unsigned'("100001111") else "0";
-  t1060 <= "1" when gab = unsigned'("100001110") else "0";
-  t1061 <= "1" when gab = unsigned'("100001101") else "0";
-  t1062 <= "1" when gab = unsigned'("100001100") else "0";
-  t1063 <= "1" when gab = unsigned'("100001011") else "0";
-  t1064 <= "1" when gab = unsigned'("100001010") else "0";
-  t1065 <= "1" when gab = unsigned'("100001001") else "0";
-  t1066 <= "1" when gab = unsigned'("100001000") else "0";
-  t1067 <= "1" when gab = unsigned'("100000111") else "0";
-  t1068 <= "1" when gab = unsigned'("100000110") else "0";
-  t1069 <= "1" when gab = unsigned'("100000101") else "0";
-  t1070 <= "1" when gab = unsigned'("100000100") else "0";
-  t1071 <= "1" when gab = unsigned'("100000011") else "0";
-  t1072 <= "1" when gab = unsigned'("100000010") else "0";
-  t1073 <= "1" when gab = unsigned'("100000001") else "0";
-  t1074 <= "1" when gab = unsigned'("100000000") else "0";
-  t1075 <= "1" when gab = unsigned'("001001010") else "0";
-  t1076 <= "1" when gab = unsigned'("001001001") else "0";
-  t1077 <= "1" when gab = unsigned'("001001000") else "0";
-  t1078 <= "1" when gab = unsigned'("001000111") else "0";
-  t1079 <= "1" when gab = unsigned'("001000110") else "0";
-  t1080 <= "1" when gab = unsigned'("001000101") else "0";
-  t1081 <= "1" when gab = unsigned'("001000100") else "0";
-  t1082 <= "1" when gab = unsigned'("001000011") else "0";
-  t1083 <= "1" when gab = unsigned'("001000010") else "0";
-  t1084 <= "1" when gab = unsigned'("001000001") else "0";
-  t1085 <= "1" when gab = unsigned'("001000000") else "0";
-  t1086 <= "1" when gab = unsigned'("000110101") else "0";
-  t1087 <= "1" when gab = unsigned'("000110100") else "0";
-  t1088 <= "1" when gab = unsigned'("000110011") else "0";
-  t1089 <= "1" when gab = unsigned'("000110010") else "0";
-  t1090 <= "1" when gab = unsigned'("000110001") else "0";
-  t1091 <= "1" when gab = unsigned'("000110000") else "0";
-  t1092 <= "1" when gab = unsigned'("000100001") else "0";
-  t1093 <= "1" when gab = unsigned'("000100000") else "0";
-  t1094 <= "1" when gab = unsigned'("000011111") else "0";
-  t1095 <= "1" when gab = unsigned'("000011110") else "0";
-  t1096 <= "1" when gab = unsigned'("000011101") else "0";
-  t1097 <= "1" when gab = unsigned'("000011100") else "0";
-  t1098 <= "1" when gab = unsigned'("000011011") else "0";
-  t1099 <= "1" when gab = unsigned'("000011010") else "0";
-  t1100 <= "1" when gab = unsigned'("000011001") else "0";
-  t1101 <= "1" when gab = unsigned'("000011000") else "0";
-  t1102 <= "1" when gab = unsigned'("000010111") else "0";
-  t1103 <= "1" when gab = unsigned'("000010110") else "0";
-  t1104 <= "1" when gab = unsigned'("000010101") else "0";
-  t1105 <= "1" when gab = unsigned'("000010100") else "0";
-  t1106 <= "1" when gab = unsigned'("000010011") else "0";
-  t1107 <= "1" when gab = unsigned'("000010010") else "0";
-  t1108 <= "1" when gab = unsigned'("000010001") else "0";
-  t1109 <= "1" when gab = unsigned'("000010000") else "0";
-  t1110 <= "1" when gab = unsigned'("000000111") else "0";
-  t1111 <= "1" when gab = unsigned'("000000110") else "0";
-  t1112 <= "1" when gab = unsigned'("000000101") else "0";
-  t1113 <= "1" when gab = unsigned'("000000011") else "0";
-  t1114 <= "1" when gab = unsigned'("000000010") else "0";
-  t1115 <= "1" when gab = unsigned'("000000001") else "0";
-  t1116 <= "1" when gab = 0 else "0";
-  t1117 <= unsigned'("00") when t929(0) = '1' else unsigned'("10");
-  t1118 <= unsigned'("00") when t928(0) = '1' else t1117;
-  t1119 <= unsigned'("00") when t1127(0) = '1' else
-      t1118 when run(0) = '1' else
+  t938 <= "1" when gab = unsigned'("110001000") else "0";
+  t939 <= "1" when gab = unsigned'("110000111") else "0";
+  t940 <= "1" when gab = unsigned'("110000110") else "0";
+  t941 <= "1" when gab = unsigned'("110000101") else "0";
+  t942 <= "1" when gab = unsigned'("110000100") else "0";
+  t943 <= "1" when gab = unsigned'("110000011") else "0";
+  t944 <= "1" when gab = unsigned'("110000010") else "0";
+  t945 <= "1" when gab = unsigned'("110000001") else "0";
+  t946 <= "1" when gab = unsigned'("110000000") else "0";
+  t947 <= "1" when gab = unsigned'("101111111") else "0";
+  t948 <= "1" when gab = unsigned'("101111110") else "0";
+  t949 <= "1" when gab = unsigned'("101111101") else "0";
+  t950 <= "1" when gab = unsigned'("101111100") else "0";
+  t951 <= "1" when gab = unsigned'("101111011") else "0";
+  t952 <= "1" when gab = unsigned'("101111010") else "0";
+  t953 <= "1" when gab = unsigned'("101111001") else "0";
+  t954 <= "1" when gab = unsigned'("101111000") else "0";
+  t955 <= "1" when gab = unsigned'("101110111") else "0";
+  t956 <= "1" when gab = unsigned'("101110110") else "0";
+  t957 <= "1" when gab = unsigned'("101110101") else "0";
+  t958 <= "1" when gab = unsigned'("101110100") else "0";
+  t959 <= "1" when gab = unsigned'("101110011") else "0";
+  t960 <= "1" when gab = unsigned'("101110010") else "0";
+  t961 <= "1" when gab = unsigned'("101110001") else "0";
+  t962 <= "1" when gab = unsigned'("101110000") else "0";
+  t963 <= "1" when gab = unsigned'("101101111") else "0";
+  t964 <= "1" when gab = unsigned'("101101110") else "0";
+  t965 <= "1" when gab = unsigned'("101101101") else "0";
+  t966 <= "1" when gab = unsigned'("101101100") else "0";
+  t967 <= "1" when gab = unsigned'("101101011") else "0";
+  t968 <= "1" when gab = unsigned'("101101010") else "0";
+  t969 <= "1" when gab = unsigned'("101101001") else "0";
+  t970 <= "1" when gab = unsigned'("101101000") else "0";
+  t971 <= "1" when gab = unsigned'("101100111") else "0";
+  t972 <= "1" when gab = unsigned'("101100110") else "0";
+  t973 <= "1" when gab = unsigned'("101100101") else "0";
+  t974 <= "1" when gab = unsigned'("101100100") else "0";
+  t975 <= "1" when gab = unsigned'("101100011") else "0";
+  t976 <= "1" when gab = unsigned'("101100010") else "0";
+  t977 <= "1" when gab = unsigned'("101100001") else "0";
+  t978 <= "1" when gab = unsigned'("101100000") else "0";
+  t979 <= "1" when gab = unsigned'("101011111") else "0";
+  t980 <= "1" when gab = unsigned'("101011110") else "0";
+  t981 <= "1" when gab = unsigned'("101011101") else "0";
+  t982 <= "1" when gab = unsigned'("101011100") else "0";
+  t983 <= "1" when gab = unsigned'("101011011") else "0";
+  t984 <= "1" when gab = unsigned'("101011010") else "0";
+  t985 <= "1" when gab = unsigned'("101011001") else "0";
+  t986 <= "1" when gab = unsigned'("101011000") else "0";
+  t987 <= "1" when gab = unsigned'("101010111") else "0";
+  t988 <= "1" when gab = unsigned'("101010110") else "0";
+  t989 <= "1" when gab = unsigned'("101010101") else "0";
+  t990 <= "1" when gab = unsigned'("101010100") else "0";
+  t991 <= "1" when gab = unsigned'("101010011") else "0";
+  t992 <= "1" when gab = unsigned'("101010010") else "0";
+  t993 <= "1" when gab = unsigned'("101010001") else "0";
+  t994 <= "1" when gab = unsigned'("101010000") else "0";
+  t995 <= "1" when gab = unsigned'("101001111") else "0";
+  t996 <= "1" when gab = unsigned'("101001110") else "0";
+  t997 <= "1" when gab = unsigned'("101001101") else "0";
+  t998 <= "1" when gab = unsigned'("101001100") else "0";
+  t999 <= "1" when gab = unsigned'("101001011") else "0";
+  t1000 <= "1" when gab = unsigned'("101001010") else "0";
+  t1001 <= "1" when gab = unsigned'("101001001") else "0";
+  t1002 <= "1" when gab = unsigned'("101001000") else "0";
+  t1003 <= "1" when gab = unsigned'("101000111") else "0";
+  t1004 <= "1" when gab = unsigned'("101000110") else "0";
+  t1005 <= "1" when gab = unsigned'("101000101") else "0";
+  t1006 <= "1" when gab = unsigned'("101000100") else "0";
+  t1007 <= "1" when gab = unsigned'("101000011") else "0";
+  t1008 <= "1" when gab = unsigned'("101000010") else "0";
+  t1009 <= "1" when gab = unsigned'("101000001") else "0";
+  t1010 <= "1" when gab = unsigned'("101000000") else "0";
+  t1011 <= "1" when gab = unsigned'("100111111") else "0";
+  t1012 <= "1" when gab = unsigned'("100111110") else "0";
+  t1013 <= "1" when gab = unsigned'("100111101") else "0";
+  t1014 <= "1" when gab = unsigned'("100111100") else "0";
+  t1015 <= "1" when gab = unsigned'("100111011") else "0";
+  t1016 <= "1" when gab = unsigned'("100111010") else "0";
+  t1017 <= "1" when gab = unsigned'("100111001") else "0";
+  t1018 <= "1" when gab = unsigned'("100111000") else "0";
+  t1019 <= "1" when gab = unsigned'("100110111") else "0";
+  t1020 <= "1" when gab = unsigned'("100110110") else "0";
+  t1021 <= "1" when gab = unsigned'("100110101") else "0";
+  t1022 <= "1" when gab = unsigned'("100110100") else "0";
+  t1023 <= "1" when gab = unsigned'("100110011") else "0";
+  t1024 <= "1" when gab = unsigned'("100110010") else "0";
+  t1025 <= "1" when gab = unsigned'("100110001") else "0";
+  t1026 <= "1" when gab = unsigned'("100110000") else "0";
+  t1027 <= "1" when gab = unsigned'("100101111") else "0";
+  t1028 <= "1" when gab = unsigned'("100101110") else "0";
+  t1029 <= "1" when gab = unsigned'("100101101") else "0";
+  t1030 <= "1" when gab = unsigned'("100101100") else "0";
+  t1031 <= "1" when gab = unsigned'("100101011") else "0";
+  t1032 <= "1" when gab = unsigned'("100101010") else "0";
+  t1033 <= "1" when gab = unsigned'("100101001") else "0";
+  t1034 <= "1" when gab = unsigned'("100101000") else "0";
+  t1035 <= "1" when gab = unsigned'("100100111") else "0";
+  t1036 <= "1" when gab = unsigned'("100100110") else "0";
+  t1037 <= "1" when gab = unsigned'("100100101") else "0";
+  t1038 <= "1" when gab = unsigned'("100100100") else "0";
+  t1039 <= "1" when gab = unsigned'("100100011") else "0";
+  t1040 <= "1" when gab = unsigned'("100100010") else "0";
+  t1041 <= "1" when gab = unsigned'("100100001") else "0";
+  t1042 <= "1" when gab = unsigned'("100100000") else "0";
+  t1043 <= "1" when gab = unsigned'("100011111") else "0";
+  t1044 <= "1" when gab = unsigned'("100011110") else "0";
+  t1045 <= "1" when gab = unsigned'("100011101") else "0";
+  t1046 <= "1" when gab = unsigned'("100011100") else "0";
+  t1047 <= "1" when gab = unsigned'("100011011") else "0";
+  t1048 <= "1" when gab = unsigned'("100011010") else "0";
+  t1049 <= "1" when gab = unsigned'("100011001") else "0";
+  t1050 <= "1" when gab = unsigned'("100011000") else "0";
+  t1051 <= "1" when gab = unsigned'("100010111") else "0";
+  t1052 <= "1" when gab = unsigned'("100010110") else "0";
+  t1053 <= "1" when gab = unsigned'("100010101") else "0";
+  t1054 <= "1" when gab = unsigned'("100010100") else "0";
+  t1055 <= "1" when gab = unsigned'("100010011") else "0";
+  t1056 <= "1" when gab = unsigned'("100010001") else "0";
+  t1057 <= "1" when gab = unsigned'("100010000") else "0";
+  t1058 <= "1" when gab = unsigned'("100001111") else "0";
+  t1059 <= "1" when gab = unsigned'("100001110") else "0";
+  t1060 <= "1" when gab = unsigned'("100001101") else "0";
+  t1061 <= "1" when gab = unsigned'("100001100") else "0";
+  t1062 <= "1" when gab = unsigned'("100001011") else "0";
+  t1063 <= "1" when gab = unsigned'("100001010") else "0";
+  t1064 <= "1" when gab = unsigned'("100001001") else "0";
+  t1065 <= "1" when gab = unsigned'("100001000") else "0";
+  t1066 <= "1" when gab = unsigned'("100000111") else "0";
+  t1067 <= "1" when gab = unsigned'("100000110") else "0";
+  t1068 <= "1" when gab = unsigned'("100000101") else "0";
+  t1069 <= "1" when gab = unsigned'("100000100") else "0";
+  t1070 <= "1" when gab = unsigned'("100000011") else "0";
+  t1071 <= "1" when gab = unsigned'("100000010") else "0";
+  t1072 <= "1" when gab = unsigned'("100000001") else "0";
+  t1073 <= "1" when gab = unsigned'("100000000") else "0";
+  t1074 <= "1" when gab = unsigned'("001001010") else "0";
+  t1075 <= "1" when gab = unsigned'("001001001") else "0";
+  t1076 <= "1" when gab = unsigned'("001001000") else "0";
+  t1077 <= "1" when gab = unsigned'("001000111") else "0";
+  t1078 <= "1" when gab = unsigned'("001000110") else "0";
+  t1079 <= "1" when gab = unsigned'("001000101") else "0";
+  t1080 <= "1" when gab = unsigned'("001000100") else "0";
+  t1081 <= "1" when gab = unsigned'("001000011") else "0";
+  t1082 <= "1" when gab = unsigned'("001000010") else "0";
+  t1083 <= "1" when gab = unsigned'("001000001") else "0";
+  t1084 <= "1" when gab = unsigned'("001000000") else "0";
+  t1085 <= "1" when gab = unsigned'("000110101") else "0";
+  t1086 <= "1" when gab = unsigned'("000110100") else "0";
+  t1087 <= "1" when gab = unsigned'("000110011") else "0";
+  t1088 <= "1" when gab = unsigned'("000110010") else "0";
+  t1089 <= "1" when gab = unsigned'("000110001") else "0";
+  t1090 <= "1" when gab = unsigned'("000110000") else "0";
+  t1091 <= "1" when gab = unsigned'("000100001") else "0";
+  t1092 <= "1" when gab = unsigned'("000100000") else "0";
+  t1093 <= "1" when gab = unsigned'("000011111") else "0";
+  t1094 <= "1" when gab = unsigned'("000011110") else "0";
+  t1095 <= "1" when gab = unsigned'("000011101") else "0";
+  t1096 <= "1" when gab = unsigned'("000011100") else "0";
+  t1097 <= "1" when gab = unsigned'("000011011") else "0";
+  t1098 <= "1" when gab = unsigned'("000011010") else "0";
+  t1099 <= "1" when gab = unsigned'("000011001") else "0";
+  t1100 <= "1" when gab = unsigned'("000011000") else "0";
+  t1101 <= "1" when gab = unsigned'("000010111") else "0";
+  t1102 <= "1" when gab = unsigned'("000010110") else "0";
+  t1103 <= "1" when gab = unsigned'("000010101") else "0";
+  t1104 <= "1" when gab = unsigned'("000010100") else "0";
+  t1105 <= "1" when gab = unsigned'("000010011") else "0";
+  t1106 <= "1" when gab = unsigned'("000010010") else "0";
+  t1107 <= "1" when gab = unsigned'("000010001") else "0";
+  t1108 <= "1" when gab = unsigned'("000010000") else "0";
+  t1109 <= "1" when gab = unsigned'("000000111") else "0";
+  t1110 <= "1" when gab = unsigned'("000000110") else "0";
+  t1111 <= "1" when gab = unsigned'("000000101") else "0";
+  t1112 <= "1" when gab = unsigned'("000000011") else "0";
+  t1113 <= "1" when gab = unsigned'("000000010") else "0";
+  t1114 <= "1" when gab = unsigned'("000000001") else "0";
+  t1115 <= "1" when gab = 0 else "0";
+  t1116 <= unsigned'("00") when t928(0) = '1' else unsigned'("10");
+  t1117 <= unsigned'("00") when t927(0) = '1' else t1116;
+  t1118 <= unsigned'("00") when t1126(0) = '1' else
+      t1117 when cm_run(0) = '1' else
       unsigned'("01");
-  t1120 <= t263 when run(0) = '1' else unsigned'("0");
-  t1121 <= v_wrist_margin(15 downto 15) when t1127(0) = '1' else unsigned'("0");
-  t1122 <= v_shoulder_margin(15 downto 15) when t1127(0) = '1' else unsigned'("0");
-  t1123 <= unsigned'("0000000000000001") when t1128(0) = '1' else t6;
-  t1124 <= unsigned'("0000000010") when t928(0) = '1' else t2086;
-  t1125 <= unsigned'("0000000011") when t1127(0) = '1' else
-      t1124 when run(0) = '1' else
+  t1119 <= t265 when cm_run(0) = '1' else unsigned'("0");
+  t1120 <= v_wrist_margin(15 downto 15) when t1126(0) = '1' else unsigned'("0");
+  t1121 <= v_shoulder_margin(15 downto 15) when t1126(0) = '1' else unsigned'("0");
+  t1122 <= unsigned'("0000000000000001") when t1127(0) = '1' else t9;
+  t1123 <= unsigned'("0000000010") when t927(0) = '1' else t2085;
+  t1124 <= unsigned'("0000000011") when t1126(0) = '1' else
+      t1123 when cm_run(0) = '1' else
       unsigned'("0000000000");
-  t1126 <= unsigned'("0") when t128(0) = '1' else unsigned'("1");
-  t1127 <= "1" when cm_state = unsigned'("10") else "0";
-  t1128 <= "1" when cm_state = 0 else "0";
-  t1129 <= unsigned'("1") when t928(0) = '1' else t929;
-  t1130 <= unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when t1131(0) = '1' else
-      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when t1132(0) = '1' else
-      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when t1133(0) = '1' else
-      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when t1134(0) = '1' else
-      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when t1135(0) = '1' else
-      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when t1136(0) = '1' else
-      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when t1137(0) = '1' else
-      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when t1138(0) = '1' else
-      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when t1139(0) = '1' else
-      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when t1140(0) = '1' else
-      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when t1141(0) = '1' else
-      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when t1142(0) = '1' else
-      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when t1143(0) = '1' else
-      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when t1144(0) = '1' else
-      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when t1145(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when t1146(0) = '1' else
-      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when t1147(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when t1148(0) = '1' else
-      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when t1149(0) = '1' else
-      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when t1150(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when t1151(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when t1152(0) = '1' else
-      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when t1153(0) = '1' else
-      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when t1154(0) = '1' else
-      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when t1155(0) = '1' else
-      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when t1156(0) = '1' else
-      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when t1157(0) = '1' else
-      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when t1158(0) = '1' else
-      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when t1159(0) = '1' else
-      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when t1160(0) = '1' else
-      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when t1161(0) = '1' else
-      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when t1162(0) = '1' else
-      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when t1163(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when t1164(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when t1165(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when t1166(0) = '1' else
-      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when t1167(0) = '1' else
-      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when t1168(0) = '1' else
-      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when t1169(0) = '1' else
-      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when t1170(0) = '1' else
-      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when t1171(0) = '1' else
-      unsigned'("000000000001000110010000000000000000000000000000000000000000000000000000000") when t1172(0) = '1' else
-      unsigned'("000000000001001010010000000000000000000000000000000100100100001001000011101") when t1173(0) = '1' else
-      unsigned'("001111100100000000000000000000000000000000000000000000000000000000000000000") when t1174(0) = '1' else
-      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when t1175(0) = '1' else
-      unsigned'("000000000000000000000001001000010010001111110101000000000000000000000000000") when t1176(0) = '1' else
-      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when t1177(0) = '1' else
-      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when t1178(0) = '1' else
-      unsigned'("101111010100000000000000000000000000000000000000000000000000000000000000000") when t1179(0) = '1' else
-      unsigned'("000000000000000000000011111000101011001110111001000000000000000000000000000") when t1180(0) = '1' else
-      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when t1181(0) = '1' else
-      unsigned'("001110100100000000001000011110000111100001011101000000000000000000000000000") when t1182(0) = '1' else
-      unsigned'("101101110100000000000000000000000000000000000000000000000000000000000000000") when t1183(0) = '1' else
-      unsigned'("101110110100000000000001001000110100001111010111000000000000000000000000000") when t1184(0) = '1' else
-      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when t1185(0) = '1' else
-      unsigned'("001100100100000000001000010010000100100000101101000000000000000000000000000") when t1186(0) = '1' else
-      unsigned'("101100010100000000000000000000000000000000000000000000000000000000000000000") when t1187(0) = '1' else
-      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when t1188(0) = '1' else
-      unsigned'("101101010100000000000001001000011011001110010111000000000000000000000000000") when t1189(0) = '1' else
-      unsigned'("101110010100000000000001001000011010001110010111000100100011011100111001101") when t1190(0) = '1' else
-      unsigned'("001011000100000000001000000110000001011111111101000000000000000000000000000") when t1191(0) = '1' else
-      unsigned'("101011110100000000000000000000000000000000000000001100110010011000000110001") when t1192(0) = '1' else
-      unsigned'("101010110100000000000001001010000011000111110011001100110010010100000011001") when t1193(0) = '1' else
-      unsigned'("101100110100000000000111011100010010011101111011001100110010011100001001001") when t1194(0) = '1' else
-      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when t1195(0) = '1' else
-      unsigned'("100110110100101010110001001010000000000111110011000000000000000000000000000") when t1196(0) = '1' else
-      unsigned'("101011010100000000000111111001111110011111001101000000000000000000000000000") when t1197(0) = '1' else
-      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when t1198(0) = '1' else
-      unsigned'("101001010100000000000011001000001100001100011101000000000000000000000000000") when t1199(0) = '1' else
-      unsigned'("000111000100000000000111011000000111011001111001000000000000000000000000000") when t1200(0) = '1' else
-      unsigned'("001000100100000000000111001100010010011100111011000000000000000000000000000") when t1201(0) = '1' else
-      unsigned'("100110010100000000000001001001111101000111110011000000000000000000000000000") when t1202(0) = '1' else
-      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when t1203(0) = '1' else
-      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when t1204(0) = '1' else
-      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when t1205(0) = '1' else
-      unsigned'("000101100100000000000000101100000110000001001001000000000000000000000000000") when t1206(0) = '1' else
-      unsigned'("011110100100000000000111010000000110011010001001000000000000000000000000000") when t1207(0) = '1' else
-      unsigned'("101000110100000000000001001000011101001011100011000000000000000000000000000") when t1208(0) = '1' else
-      unsigned'("100111110100000000000001001000011100001011111111000000000000000000000000000") when t1209(0) = '1' else
-      unsigned'("101001110100011001010010110000100000001010001001000000000000000000000000000") when t1210(0) = '1' else
-      unsigned'("000101000100000000000001001000010010000000110101000000000000000000000000000") when t1211(0) = '1' else
-      unsigned'("100101010100000000000001001001111010000111110011000000000000000000000000000") when t1212(0) = '1' else
-      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when t1213(0) = '1' else
-      unsigned'("100111010100000100010111000100010010011100011011000000000000000000000000000") when t1214(0) = '1' else
-      unsigned'("100100110100000010010001001000100001001010010111000000000000000000000000000") when t1215(0) = '1' else
-      unsigned'("100011110100000000010000101000001000000000111001000000000000000000000000000") when t1216(0) = '1' else
-      unsigned'("001100000100000000000110111000010010011011101011000000000000000000000000000") when t1217(0) = '1' else
-      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when t1218(0) = '1' else
-      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when t1219(0) = '1' else
-      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when t1220(0) = '1' else
-      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when t1221(0) = '1' else
-      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when t1222(0) = '1' else
-      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when t1223(0) = '1' else
-      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when t1224(0) = '1' else
-      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when t1225(0) = '1' else
-      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when t1226(0) = '1' else
-      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when t1227(0) = '1' else
-      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when t1228(0) = '1' else
-      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when t1229(0) = '1' else
-      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when t1230(0) = '1' else
-      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when t1231(0) = '1' else
-      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when t1232(0) = '1' else
-      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when t1233(0) = '1' else
-      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when t1234(0) = '1' else
-      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when t1235(0) = '1' else
-      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when t1236(0) = '1' else
-      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when t1237(0) = '1' else
-      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when t1238(0) = '1' else
-      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when t1239(0) = '1' else
-      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when t1240(0) = '1' else
-      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when t1241(0) = '1' else
+  t1125 <= unsigned'("0") when t130(0) = '1' else unsigned'("1");
+  t1126 <= "1" when cm_state = unsigned'("10") else "0";
+  t1127 <= "1" when cm_state = 0 else "0";
+  t1128 <= unsigned'("1") when t927(0) = '1' else t928;
+  t1129 <= unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when t1130(0) = '1' else
+      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when t1131(0) = '1' else
+      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when t1132(0) = '1' else
+      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when t1133(0) = '1' else
+      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when t1134(0) = '1' else
+      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when t1135(0) = '1' else
+      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when t1136(0) = '1' else
+      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when t1137(0) = '1' else
+      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when t1138(0) = '1' else
+      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when t1139(0) = '1' else
+      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when t1140(0) = '1' else
+      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when t1141(0) = '1' else
+      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when t1142(0) = '1' else
+      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when t1143(0) = '1' else
+      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when t1144(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when t1145(0) = '1' else
+      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when t1146(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when t1147(0) = '1' else
+      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when t1148(0) = '1' else
+      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when t1149(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when t1150(0) = '1' else
+      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when t1151(0) = '1' else
+      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when t1152(0) = '1' else
+      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when t1153(0) = '1' else
+      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when t1154(0) = '1' else
+      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when t1155(0) = '1' else
+      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when t1156(0) = '1' else
+      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when t1157(0) = '1' else
+      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when t1158(0) = '1' else
+      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when t1159(0) = '1' else
+      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when t1160(0) = '1' else
+      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when t1161(0) = '1' else
+      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when t1162(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when t1163(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when t1164(0) = '1' else
+      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when t1165(0) = '1' else
+      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when t1166(0) = '1' else
+      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when t1167(0) = '1' else
+      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when t1168(0) = '1' else
+      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when t1169(0) = '1' else
+      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when t1170(0) = '1' else
+      unsigned'("000000000001000110010000000000000000000000000000000000000000000000000000000") when t1171(0) = '1' else
+      unsigned'("000000000001001010010000000000000000000000000000000100100100001001000011101") when t1172(0) = '1' else
+      unsigned'("001111100100000000000000000000000000000000000000000000000000000000000000000") when t1173(0) = '1' else
+      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when t1174(0) = '1' else
+      unsigned'("000000000000000000000001001000010010001111110101000000000000000000000000000") when t1175(0) = '1' else
+      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when t1176(0) = '1' else
+      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when t1177(0) = '1' else
+      unsigned'("101111010100000000000000000000000000000000000000000000000000000000000000000") when t1178(0) = '1' else
+      unsigned'("000000000000000000000011111000101011001110111001000000000000000000000000000") when t1179(0) = '1' else
+      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when t1180(0) = '1' else
+      unsigned'("001110100100000000001000011110000111100001011101000000000000000000000000000") when t1181(0) = '1' else
+      unsigned'("101101110100000000000000000000000000000000000000000000000000000000000000000") when t1182(0) = '1' else
+      unsigned'("101110110100000000000001001000110100001111010111000000000000000000000000000") when t1183(0) = '1' else
+      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when t1184(0) = '1' else
+      unsigned'("001100100100000000001000010010000100100000101101000000000000000000000000000") when t1185(0) = '1' else
+      unsigned'("101100010100000000000000000000000000000000000000000000000000000000000000000") when t1186(0) = '1' else
+      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when t1187(0) = '1' else
+      unsigned'("101101010100000000000001001000011011001110010111000000000000000000000000000") when t1188(0) = '1' else
+      unsigned'("101110010100000000000001001000011010001110010111000100100011011100111001101") when t1189(0) = '1' else
+      unsigned'("001011000100000000001000000110000001011111111101000000000000000000000000000") when t1190(0) = '1' else
+      unsigned'("101011110100000000000000000000000000000000000000001100110010011000000110001") when t1191(0) = '1' else
+      unsigned'("101010110100000000000001001010000011000111110011001100110010010100000011001") when t1192(0) = '1' else
+      unsigned'("101100110100000000000111011100010010011101111011001100110010011100001001001") when t1193(0) = '1' else
+      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when t1194(0) = '1' else
+      unsigned'("100110110100101010110001001010000000000111110011000000000000000000000000000") when t1195(0) = '1' else
+      unsigned'("101011010100000000000111111001111110011111001101000000000000000000000000000") when t1196(0) = '1' else
+      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when t1197(0) = '1' else
+      unsigned'("101001010100000000000011001000001100001100011101000000000000000000000000000") when t1198(0) = '1' else
+      unsigned'("000111000100000000000111011000000111011001111001000000000000000000000000000") when t1199(0) = '1' else
+      unsigned'("001000100100000000000111001100010010011100111011000000000000000000000000000") when t1200(0) = '1' else
+      unsigned'("100110010100000000000001001001111101000111110011000000000000000000000000000") when t1201(0) = '1' else
+      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when t1202(0) = '1' else
+      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when t1203(0) = '1' else
+      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when t1204(0) = '1' else
+      unsigned'("000101100100000000000000101100000110000001001001000000000000000000000000000") when t1205(0) = '1' else
+      unsigned'("011110100100000000000111010000000110011010001001000000000000000000000000000") when t1206(0) = '1' else
+      unsigned'("101000110100000000000001001000011101001011100011000000000000000000000000000") when t1207(0) = '1' else
+      unsigned'("100111110100000000000001001000011100001011111111000000000000000000000000000") when t1208(0) = '1' else
+      unsigned'("101001110100011001010010110000100000001010001001000000000000000000000000000") when t1209(0) = '1' else
+      unsigned'("000101000100000000000001001000010010000000110101000000000000000000000000000") when t1210(0) = '1' else
+      unsigned'("100101010100000000000001001001111010000111110011000000000000000000000000000") when t1211(0) = '1' else
+      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when t1212(0) = '1' else
+      unsigned'("100111010100000100010111000100010010011100011011000000000000000000000000000") when t1213(0) = '1' else
+      unsigned'("100100110100000010010001001000100001001010010111000000000000000000000000000") when t1214(0) = '1' else
+      unsigned'("100011110100000000010000101000001000000000111001000000000000000000000000000") when t1215(0) = '1' else
+      unsigned'("001100000100000000000110111000010010011011101011000000000000000000000000000") when t1216(0) = '1' else
+      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when t1217(0) = '1' else
+      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when t1218(0) = '1' else
+      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when t1219(0) = '1' else
+      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when t1220(0) = '1' else
+      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when t1221(0) = '1' else
+      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when t1222(0) = '1' else
+      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when t1223(0) = '1' else
+      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when t1224(0) = '1' else
+      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when t1225(0) = '1' else
+      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when t1226(0) = '1' else
+      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when t1227(0) = '1' else
+      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when t1228(0) = '1' else
+      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when t1229(0) = '1' else
+      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when t1230(0) = '1' else
+      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when t1231(0) = '1' else
+      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when t1232(0) = '1' else
+      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when t1233(0) = '1' else
+      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when t1234(0) = '1' else
+      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when t1235(0) = '1' else
+      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when t1236(0) = '1' else
+      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when t1237(0) = '1' else
+      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when t1238(0) = '1' else
+      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when t1239(0) = '1' else
+      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when t1240(0) = '1' else
       unsigned'("000000000000000000000000000000000000000000000000000000000000000000000000000");
-  t1131 <= "1" when rom_addr = unsigned'("10111110") else "0";
-  t1132 <= "1" when rom_addr = unsigned'("10110001") else "0";
-  t1133 <= "1" when rom_addr = unsigned'("10101111") else "0";
-  t1134 <= "1" when rom_addr = unsigned'("10101101") else "0";
-  t1135 <= "1" when rom_addr = unsigned'("10101100") else "0";
-  t1136 <= "1" when rom_addr = unsigned'("10101011") else "0";
-  t1137 <= "1" when rom_addr = unsigned'("10101010") else "0";
-  t1138 <= "1" when rom_addr = unsigned'("10101000") else "0";
-  t1139 <= "1" when rom_addr = unsigned'("10100111") else "0";
-  t1140 <= "1" when rom_addr = unsigned'("10100110") else "0";
-  t1141 <= "1" when rom_addr = unsigned'("10100101") else "0";
-  t1142 <= "1" when rom_addr = unsigned'("10100100") else "0";
-  t1143 <= "1" when rom_addr = unsigned'("10100011") else "0";
-  t1144 <= "1" when rom_addr = unsigned'("10100010") else "0";
-  t1145 <= "1" when rom_addr = unsigned'("10100001") else "0";
-  t1146 <= "1" when rom_addr = unsigned'("10100000") else "0";
-  t1147 <= "1" when rom_addr = unsigned'("10011111") else "0";
-  t1148 <= "1" when rom_addr = unsigned'("10010010") else "0";
-  t1149 <= "1" when rom_addr = unsigned'("10010001") else "0";
-  t1150 <= "1" when rom_addr = unsigned'("10010000") else "0";
-  t1151 <= "1" when rom_addr = unsigned'("10001101") else "0";
-  t1152 <= "1" when rom_addr = unsigned'("10001100") else "0";
-  t1153 <= "1" when rom_addr = unsigned'("10001011") else "0";
-  t1154 <= "1" when rom_addr = unsigned'("10001001") else "0";
-  t1155 <= "1" when rom_addr = unsigned'("10001000") else "0";
-  t1156 <= "1" when rom_addr = unsigned'("10000111") else "0";
-  t1157 <= "1" when rom_addr = unsigned'("10000110") else "0";
-  t1158 <= "1" when rom_addr = unsigned'("10000101") else "0";
-  t1159 <= "1" when rom_addr = unsigned'("10000100") else "0";
-  t1160 <= "1" when rom_addr = unsigned'("10000011") else "0";
-  t1161 <= "1" when rom_addr = unsigned'("10000010") else "0";
-  t1162 <= "1" when rom_addr = unsigned'("10000001") else "0";
-  t1163 <= "1" when rom_addr = unsigned'("10000000") else "0";
-  t1164 <= "1" when rom_addr = unsigned'("01101001") else "0";
-  t1165 <= "1" when rom_addr = unsigned'("01101000") else "0";
-  t1166 <= "1" when rom_addr = unsigned'("01100111") else "0";
-  t1167 <= "1" when rom_addr = unsigned'("01100110") else "0";
-  t1168 <= "1" when rom_addr = unsigned'("01100010") else "0";
-  t1169 <= "1" when rom_addr = unsigned'("01100001") else "0";
-  t1170 <= "1" when rom_addr = unsigned'("01001100") else "0";
-  t1171 <= "1" when rom_addr = unsigned'("01001010") else "0";
-  t1172 <= "1" when rom_addr = unsigned'("01001001") else "0";
-  t1173 <= "1" when rom_addr = unsigned'("01001000") else "0";
-  t1174 <= "1" when rom_addr = unsigned'("01000111") else "0";
-  t1175 <= "1" when rom_addr = unsigned'("01000110") else "0";
-  t1176 <= "1" when rom_addr = unsigned'("01000011") else "0";
-  t1177 <= "1" when rom_addr = unsigned'("01000010") else "0";
-  t1178 <= "1" when rom_addr = unsigned'("01000001") else "0";
-  t1179 <= "1" when rom_addr = unsigned'("01000000") else "0";
-  t1180 <= "1" when rom_addr = unsigned'("00111110") else "0";
-  t1181 <= "1" when rom_addr = unsigned'("00111101") else "0";
-  t1182 <= "1" when rom_addr = unsigned'("00111100") else "0";
-  t1183 <= "1" when rom_addr = unsigned'("00111011") else "0";
-  t1184 <= "1" when rom_addr = unsigned'("00111001") else "0";
-  t1185 <= "1" when rom_addr = unsigned'("00111000") else "0";
-  t1186 <= "1" when rom_addr = unsigned'("00110111") else "0";
-  t1187 <= "1" when rom_addr = unsigned'("00110110") else "0";
-  t1188 <= "1" when rom_addr = unsigned'("00110101") else "0";
-  t1189 <= "1" when rom_addr = unsigned'("00110100") else "0";
-  t1190 <= "1" when rom_addr = unsigned'("00110011") else "0";
-  t1191 <= "1" when rom_addr = unsigned'("00110010") else "0";
-  t1192 <= "1" when rom_addr = unsigned'("00110001") else "0";
-  t1193 <= "1" when rom_addr = unsigned'("00110000") else "0";
-  t1194 <= "1" when rom_addr = unsigned'("00101111") else "0";
-  t1195 <= "1" when rom_addr = unsigned'("00101110") else "0";
-  t1196 <= "1" when rom_addr = unsigned'("00101101") else "0";
-  t1197 <= "1" when rom_addr = unsigned'("00101100") else "0";
-  t1198 <= "1" when rom_addr = unsigned'("00101011") else "0";
-  t1199 <= "1" when rom_addr = unsigned'("00101010") else "0";
-  t1200 <= "1" when rom_addr = unsigned'("00101001") else "0";
-  t1201 <= "1" when rom_addr = unsigned'("00101000") else "0";
-  t1202 <= "1" when rom_addr = unsigned'("00100111") else "0";
-  t1203 <= "1" when rom_addr = unsigned'("00100110") else "0";
-  t1204 <= "1" when rom_addr = unsigned'("00100101") else "0";
-  t1205 <= "1" when rom_addr = unsigned'("00100100") else "0";
-  t1206 <= "1" when rom_addr = unsigned'("00100011") else "0";
-  t1207 <= "1" when rom_addr = unsigned'("00100010") else "0";
-  t1208 <= "1" when rom_addr = unsigned'("00100001") else "0";
-  t1209 <= "1" when rom_addr = unsigned'("00100000") else "0";
-  t1210 <= "1" when rom_addr = unsigned'("00011111") else "0";
-  t1211 <= "1" when rom_addr = unsigned'("00011110") else "0";
-  t1212 <= "1" when rom_addr = unsigned'("00011101") else "0";
-  t1213 <= "1" when rom_addr = unsigned'("00011100") else "0";
-  t1214 <= "1" when rom_addr = unsigned'("00011011") else "0";
-  t1215 <= "1" when rom_addr = unsigned'("00011010") else "0";
-  t1216 <= "1" when rom_addr = unsigned'("00011001") else "0";
-  t1217 <= "1" when rom_addr = unsigned'("00011000") else "0";
-  t1218 <= "1" when rom_addr = unsigned'("00010111") else "0";
-  t1219 <= "1" when rom_addr = unsigned'("00010110") else "0";
-  t1220 <= "1" when rom_addr = unsigned'("00010101") else "0";
-  t1221 <= "1" when rom_addr = unsigned'("00010100") else "0";
-  t1222 <= "1" when rom_addr = unsigned'("00010011") else "0";
-  t1223 <= "1" when rom_addr = unsigned'("00010010") else "0";
-  t1224 <= "1" when rom_addr = unsigned'("00010001") else "0";
-  t1225 <= "1" when rom_addr = unsigned'("00010000") else "0";
-  t1226 <= "1" when rom_addr = unsigned'("00001111") else "0";
-  t1227 <= "1" when rom_addr = unsigned'("00001110") else "0";
-  t1228 <= "1" when rom_addr = unsigned'("00001101") else "0";
-  t1229 <= "1" when rom_addr = unsigned'("00001100") else "0";
-  t1230 <= "1" when rom_addr = unsigned'("00001011") else "0";
-  t1231 <= "1" when rom_addr = unsigned'("00001010") else "0";
-  t1232 <= "1" when rom_addr = unsigned'("00001001") else "0";
-  t1233 <= "1" when rom_addr = unsigned'("00001000") else "0";
-  t1234 <= "1" when rom_addr = unsigned'("00000111") else "0";
-  t1235 <= "1" when rom_addr = unsigned'("00000110") else "0";
-  t1236 <= "1" when rom_addr = unsigned'("00000101") else "0";
-  t1237 <= "1" when rom_addr = unsigned'("00000100") else "0";
-  t1238 <= "1" when rom_addr = unsigned'("00000011") else "0";
-  t1239 <= "1" when rom_addr = unsigned'("00000010") else "0";
-  t1240 <= "1" when rom_addr = unsigned'("00000001") else "0";
-  t1241 <= "1" when rom_addr = 0 else "0";
-  t1242 <= gdb_w(0 downto 0) when t1243(0) = '1' else unsigned'("0");
-  t1243 <= "1" when gab = unsigned'("000000100") else "0";
-  t1244 <= unsigned'("0000000000000000") when word(3) = '1' else v_pose_margin;
-  t1245 <= unsigned'("0000000000000000") when word(4) = '1' else t1244;
-  t1246 <= unsigned'("0000000000000000") when word(5) = '1' else t1245;
-  t1247 <= v_chk_az_margin when word(3) = '1' else v_chk_az_abs;
-  t1248 <= v_chk_ay_fold when word(3) = '1' else v_chk_ay_margin;
-  t1249 <= t1247 when word(4) = '1' else t1248;
-  t1250 <= v_chk_ay_abs when word(3) = '1' else v_chk_ax_fold;
-  t1251 <= v_chk_ax_margin when word(3) = '1' else v_chk_ax_abs;
-  t1252 <= t1250 when word(4) = '1' else t1251;
-  t1253 <= t1249 when word(5) = '1' else t1252;
-  t1254 <= t1246 when word(6) = '1' else t1253;
-  t1255 <= unsigned'("0000000000000000") when word(7) = '1' else t1254;
-  t1256 <= unsigned'("0000000000000000") when word(8) = '1' else t1255;
-  t1257 <= unsigned'("0000000000000000") when word(9) = '1' else t1256;
-  t1258 <= v_chk_no_fold when word(3) = '1' else v_chk_no_margin;
-  t1259 <= v_chk_no_abs when word(3) = '1' else v_chk_oo_fold;
-  t1260 <= t1258 when word(4) = '1' else t1259;
-  t1261 <= v_chk_oo_margin when word(3) = '1' else v_chk_oo_abs;
-  t1262 <= v_chk_nn_margin when word(3) = '1' else v_chk_nn_abs;
-  t1263 <= t1261 when word(4) = '1' else t1262;
-  t1264 <= t1260 when word(5) = '1' else t1263;
-  t1265 <= v_chk_az when word(3) = '1' else v_chk_az_1;
-  t1266 <= v_chk_ay when word(3) = '1' else v_chk_ay_1;
-  t1267 <= t1265 when word(4) = '1' else t1266;
-  t1268 <= v_chk_ax when word(3) = '1' else v_chk_ax_1;
-  t1269 <= v_chk_no when word(3) = '1' else v_chk_no_yz;
-  t1270 <= t1268 when word(4) = '1' else t1269;
-  t1271 <= t1267 when word(5) = '1' else t1270;
-  t1272 <= t1264 when word(6) = '1' else t1271;
-  t1273 <= v_chk_no_z when word(3) = '1' else v_chk_oo;
-  t1274 <= v_chk_oo_yz when word(3) = '1' else v_chk_oo_z;
-  t1275 <= t1273 when word(4) = '1' else t1274;
-  t1276 <= v_chk_nn when word(3) = '1' else v_chk_nn_yz;
-  t1277 <= v_chk_nn_z when word(3) = '1' else v_mnz;
-  t1278 <= t1276 when word(4) = '1' else t1277;
-  t1279 <= t1275 when word(5) = '1' else t1278;
-  t1280 <= v_mnx when word(3) = '1' else v_theta6;
-  t1281 <= v_theta6_sing when word(3) = '1' else v_wrist_rest;
-  t1282 <= t1280 when word(4) = '1' else t1281;
-  t1283 <= v_wrist_sum when word(3) = '1' else v_minus_ob_x;
-  t1284 <= v_sing_n when word(3) = '1' else v_theta4;
-  t1285 <= t1283 when word(4) = '1' else t1284;
-  t1286 <= t1282 when word(5) = '1' else t1285;
-  t1287 <= t1279 when word(6) = '1' else t1286;
-  t1288 <= t1272 when word(7) = '1' else t1287;
-  t1289 <= v_wrist_margin when word(3) = '1' else v_theta6_vec;
-  t1290 <= v_wrist_o when word(3) = '1' else v_minus_ob_y;
-  t1291 <= t1289 when word(4) = '1' else t1290;
-  t1292 <= v_wrist_n when word(3) = '1' else v_theta5;
-  t1293 <= v_S5 when word(3) = '1' else v_theta4_reg;
-  t1294 <= t1292 when word(4) = '1' else t1293;
-  t1295 <= t1291 when word(5) = '1' else t1294;
-  t1296 <= v_phi4_flip when word(3) = '1' else v_phi4;
-  t1297 <= v_s5_mag when word(3) = '1' else v_minus_ab_x;
-  t1298 <= t1296 when word(4) = '1' else t1297;
-  t1299 <= v_u_wrist when word(3) = '1' else v_abx_mc_cur4;
-  t1300 <= v_ab_y when word(3) = '1' else v_ab_x;
-  t1301 <= t1299 when word(4) = '1' else t1300;
-  t1302 <= t1298 when word(5) = '1' else t1301;
-  t1303 <= t1295 when word(6) = '1' else t1302;
-  t1304 <= v_ob_y when word(3) = '1' else v_ob_x;
-  t1305 <= v_nb_y when word(3) = '1' else v_H8;
-  t1306 <= t1304 when word(4) = '1' else t1305;
-  t1307 <= v_ab_z when word(3) = '1' else v_a1x;
-  t1308 <= v_ob_z when word(3) = '1' else v_o1x;
-  t1309 <= t1307 when word(4) = '1' else t1308;
-  t1310 <= t1306 when word(5) = '1' else t1309;
-  t1311 <= v_nb_z when word(3) = '1' else v_H7;
-  t1312 <= v_psi when word(3) = '1' else v_theta2;
-  t1313 <= t1311 when word(4) = '1' else t1312;
-  t1314 <= v_minus_H6 when word(3) = '1' else v_minus_H5;
-  t1315 <= v_H6 when word(3) = '1' else v_H3_g;
-  t1316 <= t1314 when word(4) = '1' else t1315;
-  t1317 <= t1313 when word(5) = '1' else t1316;
-  t1318 <= t1310 when word(6) = '1' else t1317;
-  t1319 <= t1303 when word(7) = '1' else t1318;
-  t1320 <= t1288 when word(8) = '1' else t1319;
-  t1321 <= v_H5 when word(3) = '1' else v_minus_H3_H4;
-  t1322 <= v_minus_H3 when word(3) = '1' else v_H3;
-  t1323 <= t1321 when word(4) = '1' else t1322;
-  t1324 <= v_H2 when word(3) = '1' else v_theta3;
-  t1325 <= v_C3 when word(3) = '1' else v_C3_mag;
-  t1326 <= t1324 when word(4) = '1' else t1325;
-  t1327 <= t1323 when word(5) = '1' else t1326;
-  t1328 <= v_H1 when word(3) = '1' else v_H1_xy;
-  t1329 <= v_H1_y when word(3) = '1' else v_H4;
-  t1330 <= t1328 when word(4) = '1' else t1329;
-  t1331 <= v_theta1 when word(3) = '1' else v_shoulder_margin;
-  t1332 <= v_theta1_reg when word(3) = '1' else v_phi1_flip;
-  t1333 <= t1331 when word(4) = '1' else t1332;
-  t1334 <= t1330 when word(5) = '1' else t1333;
-  t1335 <= t1327 when word(6) = '1' else t1334;
-  t1336 <= v_phi1 when word(3) = '1' else v_rho;
-  t1337 <= v_u_shoulder when word(3) = '1' else v_pwy_s_cur1;
-  t1338 <= t1336 when word(4) = '1' else t1337;
-  t1339 <= v_l1_minus_pwz when word(3) = '1' else v_pwz;
-  t1340 <= v_pwy when word(3) = '1' else v_pwx;
-  t1341 <= t1339 when word(4) = '1' else t1340;
-  t1342 <= t1338 when word(5) = '1' else t1341;
-  t1343 <= v_may when word(3) = '1' else v_moy;
-  t1344 <= v_mny when word(3) = '1' else v_mc_cur4;
-  t1345 <= t1343 when word(4) = '1' else t1344;
-  t1346 <= v_s_cur4 when word(3) = '1' else v_c_cur3;
-  t1347 <= v_s_cur1 when word(3) = '1' else v_c_cur1;
-  t1348 <= t1346 when word(4) = '1' else t1347;
-  t1349 <= t1345 when word(5) = '1' else t1348;
-  t1350 <= t1342 when word(6) = '1' else t1349;
-  t1351 <= t1335 when word(7) = '1' else t1350;
-  t1352 <= unsigned'("00000000000100") when word(3) = '1' else unsigned'("11001001000100");
-  t1353 <= unsigned'("00000000000100") when word(4) = '1' else t1352;
-  t1354 <= unsigned'("1111100000000000") when word(3) = '1' else unsigned'("0000100000000000");
-  t1355 <= unsigned'("000000000000") when word(3) = '1' else unsigned'("110011001101");
-  t1356 <= t1354 when word(4) = '1' else unsigned'("0001" & t1355);
-  t1357 <= unsigned'("00" & t1353) when word(5) = '1' else t1356;
-  t1358 <= unsigned'("0001100001010") when word(3) = '1' else unsigned'("1110100011111");
-  t1359 <= unsigned'("0000011100110011") when word(3) = '1' else unsigned'("1111000000000000");
-  t1360 <= unsigned'("111" & t1358) when word(4) = '1' else t1359;
-  t1361 <= unsigned'("1000000000000") when word(3) = '1' else unsigned'("0000000000000");
-  t1362 <= v_cur6 when word(3) = '1' else v_cur5;
-  t1363 <= unsigned'("000" & t1361) when word(4) = '1' else t1362;
-  t1364 <= t1360 when word(5) = '1' else t1363;
-  t1365 <= t1357 when word(6) = '1' else t1364;
-  t1366 <= v_cur4 when word(3) = '1' else v_cur3;
-  t1367 <= v_cur2 when word(3) = '1' else v_cur1;
-  t1368 <= t1366 when word(4) = '1' else t1367;
-  t1369 <= v_az when word(3) = '1' else v_ay;
-  t1370 <= v_ax when word(3) = '1' else v_oz;
-  t1371 <= t1369 when word(4) = '1' else t1370;
-  t1372 <= t1368 when word(5) = '1' else t1371;
-  t1373 <= v_oy when word(3) = '1' else v_ox;
-  t1374 <= v_nz when word(3) = '1' else v_ny;
-  t1375 <= t1373 when word(4) = '1' else t1374;
-  t1376 <= v_nx when word(3) = '1' else v_pz;
-  t1377 <= v_py when word(3) = '1' else v_px;
-  t1378 <= t1376 when word(4) = '1' else t1377;
-  t1379 <= t1375 when word(5) = '1' else t1378;
-  t1380 <= t1372 when word(6) = '1' else t1379;
-  t1381 <= t1365 when word(7) = '1' else t1380;
-  t1382 <= t1351 when word(8) = '1' else t1381;
-  t1383 <= t1320 when word(9) = '1' else t1382;
-  t1384 <= unsigned'("0000000000000000") when word(11) = '1' else v_pose_margin;
-  t1385 <= unsigned'("0000000000000000") when word(12) = '1' else t1384;
-  t1386 <= unsigned'("0000000000000000") when word(13) = '1' else t1385;
-  t1387 <= v_chk_az_margin when word(11) = '1' else v_chk_az_abs;
-  t1388 <= v_chk_ay_fold when word(11) = '1' else v_chk_ay_margin;
-  t1389 <= t1387 when word(12) = '1' else t1388;
-  t1390 <= v_chk_ay_abs when word(11) = '1' else v_chk_ax_fold;
-  t1391 <= v_chk_ax_margin when word(11) = '1' else v_chk_ax_abs;
-  t1392 <= t1390 when word(12) = '1' else t1391;
-  t1393 <= t1389 when word(13) = '1' else t1392;
-  t1394 <= t1386 when word(14) = '1' else t1393;
-  t1395 <= unsigned'("0000000000000000") when word(15) = '1' else t1394;
-  t1396 <= unsigned'("0000000000000000") when word(16) = '1' else t1395;
-  t1397 <= unsigned'("0000000000000000") when word(17) = '1' else t1396;
-  t1398 <= v_chk_no_fold when word(11) = '1' else v_chk_no_margin;
-  t1399 <= v_chk_no_abs when word(11) = '1' else v_chk_oo_fold;
-  t1400 <= t1398 when word(12) = '1' else t1399;
-  t1401 <= v_chk_oo_margin when word(11) = '1' else v_chk_oo_abs;
-  t1402 <= v_chk_nn_margin when word(11) = '1' else v_chk_nn_abs;
-  t1403 <= t1401 when word(12) = '1' else t1402;
-  t1404 <= t1400 when word(13) = '1' else t1403;
-  t1405 <= v_chk_az when word(11) = '1' else v_chk_az_1;
-  t1406 <= v_chk_ay when word(11) = '1' else v_chk_ay_1;
-  t1407 <= t1405 when word(12) = '1' else t1406;
-  t1408 <= v_chk_ax when word(11) = '1' else v_chk_ax_1;
-  t1409 <= v_chk_no when word(11) = '1' else v_chk_no_yz;
-  t1410 <= t1408 when word(12) = '1' else t1409;
-  t1411 <= t1407 when word(13) = '1' else t1410;
-  t1412 <= t1404 when word(14) = '1' else t1411;
-  t1413 <= v_chk_no_z when word(11) = '1' else v_chk_oo;
-  t1414 <= v_chk_oo_yz when word(11) = '1' else v_chk_oo_z;
-  t1415 <= t1413 when word(12) = '1' else t1414;
-  t1416 <= v_chk_nn when word(11) = '1' else v_chk_nn_yz;
-  t1417 <= v_chk_nn_z when word(11) = '1' else v_mnz;
-  t1418 <= t1416 when word(12) = '1' else t1417;
-  t1419 <= t1415 when word(13) = '1' else t1418;
-  t1420 <= v_mnx when word(11) = '1' else v_theta6;
-  t1421 <= v_theta6_sing when word(11) = '1' else v_wrist_rest;
-  t1422 <= t1420 when word(12) = '1' else t1421;
-  t1423 <= v_wrist_sum when word(11) = '1' else v_minus_ob_x;
-  t1424 <= v_sing_n when word(11) = '1' else v_theta4;
-  t1425 <= t1423 when word(12) = '1' else t1424;
-  t1426 <= t1422 when word(13) = '1' else t1425;
-  t1427 <= t1419 when word(14) = '1' else t1426;
-  t1428 <= t1412 when word(15) = '1' else t1427;
-  t1429 <= v_wrist_margin when word(11) = '1' else v_theta6_vec;
-  t1430 <= v_wrist_o when word(11) = '1' else v_minus_ob_y;
-  t1431 <= t1429 when word(12) = '1' else t1430;
-  t1432 <= v_wrist_n when word(11) = '1' else v_theta5;
-  t1433 <= v_S5 when word(11) = '1' else v_theta4_reg;
-  t1434 <= t1432 when word(12) = '1' else t1433;
-  t1435 <= t1431 when word(13) = '1' else t1434;
-  t1436 <= v_phi4_flip when word(11) = '1' else v_phi4;
-  t1437 <= v_s5_mag when word(11) = '1' else v_minus_ab_x;
-  t1438 <= t1436 when word(12) = '1' else t1437;
-  t1439 <= v_u_wrist when word(11) = '1' else v_abx_mc_cur4;
-  t1440 <= v_ab_y when word(11) = '1' else v_ab_x;
-  t1441 <= t1439 when word(12) = '1' else t1440;
-  t1442 <= t1438 when word(13) = '1' else t1441;
-  t1443 <= t1435 when word(14) = '1' else t1442;
-  t1444 <= v_ob_y when word(11) = '1' else v_ob_x;
-  t1445 <= v_nb_y when word(11) = '1' else v_H8;
-  t1446 <= t1444 when word(12) = '1' else t1445;
-  t1447 <= v_ab_z when word(11) = '1' else v_a1x;
-  t1448 <= v_ob_z when word(11) = '1' else v_o1x;
-  t1449 <= t1447 when word(12) = '1' else t1448;
-  t1450 <= t1446 when word(13) = '1' else t1449;
-  t1451 <= v_nb_z when word(11) = '1' else v_H7;
-  t1452 <= v_psi when word(11) = '1' else v_theta2;
-  t1453 <= t1451 when word(12) = '1' else t1452;
-  t1454 <= v_minus_H6 when word(11) = '1' else v_minus_H5;
-  t1455 <= v_H6 when word(11) = '1' else v_H3_g;
-  t1456 <= t1454 when word(12) = '1' else t1455;
-  t1457 <= t1453 when word(13) = '1' else t1456;
-  t1458 <= t1450 when word(14) = '1' else t1457;
-  t1459 <= t1443 when word(15) = '1' else t1458;
-  t1460 <= t1428 when word(16) = '1' else t1459;
-  t1461 <= v_H5 when word(11) = '1' else v_minus_H3_H4;
-  t1462 <= v_minus_H3 when word(11) = '1' else v_H3;
-  t1463 <= t1461 when word(12) = '1' else t1462;
-  t1464 <= v_H2 when word(11) = '1' else v_theta3;
-  t1465 <= v_C3 when word(11) = '1' else v_C3_mag;
-  t1466 <= t1464 when word(12) = '1' else t1465;
-  t1467 <= t1463 when word(13) = '1' else t1466;
-  t1468 <= v_H1 when word(11) = '1' else v_H1_xy;
-  t1469 <= v_H1_y when word(11) = '1' else v_H4;
-  t1470 <= t1468 when word(12) = '1' else t1469;
-  t1471 <= v_theta1 when word(11) = '1' else v_shoulder_margin;
-  t1472 <= v_theta1_reg when word(11) = '1' else v_phi1_flip;
-  t1473 <= t1471 when word(12) = '1' else t1472;
-  t1474 <= t1470 when word(13) = '1' else t1473;
-  t1475 <= t1467 when word(14) = '1' else t1474;
-  t1476 <= v_phi1 when word(11) = '1' else v_rho;
-  t1477 <= v_u_shoulder when word(11) = '1' else v_pwy_s_cur1;
-  t1478 <= t1476 when word(12) = '1' else t1477;
-  t1479 <= v_l1_minus_pwz when word(11) = '1' else v_pwz;
-  t1480 <= v_pwy when word(11) = '1' else v_pwx;
-  t1481 <= t1479 when word(12) = '1' else t1480;
-  t1482 <= t1478 when word(13) = '1' else t1481;
-  t1483 <= v_may when word(11) = '1' else v_moy;
-  t1484 <= v_mny when word(11) = '1' else v_mc_cur4;
-  t1485 <= t1483 when word(12) = '1' else t1484;
-  t1486 <= v_s_cur4 when word(11) = '1' else v_c_cur3;
-  t1487 <= v_s_cur1 when word(11) = '1' else v_c_cur1;
-  t1488 <= t1486 when word(12) = '1' else t1487;
-  t1489 <= t1485 when word(13) = '1' else t1488;
-  t1490 <= t1482 when word(14) = '1' else t1489;
-  t1491 <= t1475 when word(15) = '1' else t1490;
-  t1492 <= unsigned'("00000000000100") when word(11) = '1' else unsigned'("11001001000100");
-  t1493 <= unsigned'("00000000000100") when word(12) = '1' else t1492;
-  t1494 <= unsigned'("1111100000000000") when word(11) = '1' else unsigned'("0000100000000000");
-  t1495 <= unsigned'("000000000000") when word(11) = '1' else unsigned'("110011001101");
-  t1496 <= t1494 when word(12) = '1' else unsigned'("0001" & t1495);
-  t1497 <= unsigned'("00" & t1493) when word(13) = '1' else t1496;
-  t1498 <= unsigned'("0001100001010") when word(11) = '1' else unsigned'("1110100011111");
-  t1499 <= unsigned'("0000011100110011") when word(11) = '1' else unsigned'("1111000000000000");
-  t1500 <= unsigned'("111" & t1498) when word(12) = '1' else t1499;
-  t1501 <= unsigned'("1000000000000") when word(11) = '1' else unsigned'("0000000000000");
-  t1502 <= v_cur6 when word(11) = '1' else v_cur5;
-  t1503 <= unsigned'("000" & t1501) when word(12) = '1' else t1502;
-  t1504 <= t1500 when word(13) = '1' else t1503;
-  t1505 <= t1497 when word(14) = '1' else t1504;
-  t1506 <= v_cur4 when word(11) = '1' else v_cur3;
-  t1507 <= v_cur2 when word(11) = '1' else v_cur1;
-  t1508 <= t1506 when word(12) = '1' else t1507;
-  t1509 <= v_az when word(11) = '1' else v_ay;
-  t1510 <= v_ax when word(11) = '1' else v_oz;
-  t1511 <= t1509 when word(12) = '1' else t1510;
-  t1512 <= t1508 when word(13) = '1' else t1511;
-  t1513 <= v_oy when word(11) = '1' else v_ox;
-  t1514 <= v_nz when word(11) = '1' else v_ny;
-  t1515 <= t1513 when word(12) = '1' else t1514;
-  t1516 <= v_nx when word(11) = '1' else v_pz;
-  t1517 <= v_py when word(11) = '1' else v_px;
-  t1518 <= t1516 when word(12) = '1' else t1517;
-  t1519 <= t1515 when word(13) = '1' else t1518;
-  t1520 <= t1512 when word(14) = '1' else t1519;
-  t1521 <= t1505 when word(15) = '1' else t1520;
-  t1522 <= t1491 when word(16) = '1' else t1521;
-  t1523 <= t1460 when word(17) = '1' else t1522;
-  t1524 <= unsigned'("0000000000000000") when word(19) = '1' else v_pose_margin;
-  t1525 <= unsigned'("0000000000000000") when word(20) = '1' else t1524;
-  t1526 <= unsigned'("0000000000000000") when word(21) = '1' else t1525;
-  t1527 <= v_chk_az_margin when word(19) = '1' else v_chk_az_abs;
-  t1528 <= v_chk_ay_fold when word(19) = '1' else v_chk_ay_margin;
-  t1529 <= t1527 when word(20) = '1' else t1528;
-  t1530 <= v_chk_ay_abs when word(19) = '1' else v_chk_ax_fold;
-  t1531 <= v_chk_ax_margin when word(19) = '1' else v_chk_ax_abs;
-  t1532 <= t1530 when word(20) = '1' else t1531;
-  t1533 <= t1529 when word(21) = '1' else t1532;
-  t1534 <= t1526 when word(22) = '1' else t1533;
-  t1535 <= unsigned'("0000000000000000") when word(23) = '1' else t1534;
-  t1536 <= unsigned'("0000000000000000") when word(24) = '1' else t1535;
-  t1537 <= unsigned'("0000000000000000") when word(25) = '1' else t1536;
-  t1538 <= v_chk_no_fold when word(19) = '1' else v_chk_no_margin;
-  t1539 <= v_chk_no_abs when word(19) = '1' else v_chk_oo_fold;
-  t1540 <= t1538 when word(20) = '1' else t1539;
-  t1541 <= v_chk_oo_margin when word(19) = '1' else v_chk_oo_abs;
-  t1542 <= v_chk_nn_margin when word(19) = '1' else v_chk_nn_abs;
-  t1543 <= t1541 when word(20) = '1' else t1542;
-  t1544 <= t1540 when word(21) = '1' else t1543;
-  t1545 <= v_chk_az when word(19) = '1' else v_chk_az_1;
-  t1546 <= v_chk_ay when word(19) = '1' else v_chk_ay_1;
-  t1547 <= t1545 when word(20) = '1' else t1546;
-  t1548 <= v_chk_ax when word(19) = '1' else v_chk_ax_1;
-  t1549 <= v_chk_no when word(19) = '1' else v_chk_no_yz;
-  t1550 <= t1548 when word(20) = '1' else t1549;
-  t1551 <= t1547 when word(21) = '1' else t1550;
-  t1552 <= t1544 when word(22) = '1' else t1551;
-  t1553 <= v_chk_no_z when word(19) = '1' else v_chk_oo;
-  t1554 <= v_chk_oo_yz when word(19) = '1' else v_chk_oo_z;
-  t1555 <= t1553 when word(20) = '1' else t1554;
-  t1556 <= v_chk_nn when word(19) = '1' else v_chk_nn_yz;
-  t1557 <= v_chk_nn_z when word(19) = '1' else v_mnz;
-  t1558 <= t1556 when word(20) = '1' else t1557;
-  t1559 <= t1555 when word(21) = '1' else t1558;
-  t1560 <= v_mnx when word(19) = '1' else v_theta6;
-  t1561 <= v_theta6_sing when word(19) = '1' else v_wrist_rest;
-  t1562 <= t1560 when word(20) = '1' else t1561;
-  t1563 <= v_wrist_sum when word(19) = '1' else v_minus_ob_x;
-  t1564 <= v_sing_n when word(19) = '1' else v_theta4;
-  t1565 <= t1563 when word(20) = '1' else t1564;
-  t1566 <= t1562 when word(21) = '1' else t1565;
-  t1567 <= t1559 when word(22) = '1' else t1566;
-  t1568 <= t1552 when word(23) = '1' else t1567;
-  t1569 <= v_wrist_margin when word(19) = '1' else v_theta6_vec;
-  t1570 <= v_wrist_o when word(19) = '1' else v_minus_ob_y;
-  t1571 <= t1569 when word(20) = '1' else t1570;
-  t1572 <= v_wrist_n when word(19) = '1' else v_theta5;
-  t1573 <= v_S5 when word(19) = '1' else v_theta4_reg;
-  t1574 <= t1572 when word(20) = '1' else t1573;
-  t1575 <= t1571 when word(21) = '1' else t1574;
-  t1576 <= v_phi4_flip when word(19) = '1' else v_phi4;
-  t1577 <= v_s5_mag when word(19) = '1' else v_minus_ab_x;
-  t1578 <= t1576 when word(20) = '1' else t1577;
-  t1579 <= v_u_wrist when word(19) = '1' else v_abx_mc_cur4;
-  t1580 <= v_ab_y when word(19) = '1' else v_ab_x;
-  t1581 <= t1579 when word(20) = '1' else t1580;
-  t1582 <= t1578 when word(21) = '1' else t1581;
-  t1583 <= t1575 when word(22) = '1' else t1582;
-  t1584 <= v_ob_y when word(19) = '1' else v_ob_x;
-  t1585 <= v_nb_y when word(19) = '1' else v_H8;
-  t1586 <= t1584 when word(20) = '1' else t1585;
-  t1587 <= v_ab_z when word(19) = '1' else v_a1x;
-  t1588 <= v_ob_z when word(19) = '1' else v_o1x;
-  t1589 <= t1587 when word(20) = '1' else t1588;
-  t1590 <= t1586 when word(21) = '1' else t1589;
-  t1591 <= v_nb_z when word(19) = '1' else v_H7;
-  t1592 <= v_psi when word(19) = '1' else v_theta2;
-  t1593 <= t1591 when word(20) = '1' else t1592;
-  t1594 <= v_minus_H6 when word(19) = '1' else v_minus_H5;
-  t1595 <= v_H6 when word(19) = '1' else v_H3_g;
-  t1596 <= t1594 when word(20) = '1' else t1595;
-  t1597 <= t1593 when word(21) = '1' else t1596;
-  t1598 <= t1590 when word(22) = '1' else t1597;
-  t1599 <= t1583 when word(23) = '1' else t1598;
-  t1600 <= t1568 when word(24) = '1' else t1599;
-  t1601 <= v_H5 when word(19) = '1' else v_minus_H3_H4;
-  t1602 <= v_minus_H3 when word(19) = '1' else v_H3;
-  t1603 <= t1601 when word(20) = '1' else t1602;
-  t1604 <= v_H2 when word(19) = '1' else v_theta3;
-  t1605 <= v_C3 when word(19) = '1' else v_C3_mag;
-  t1606 <= t1604 when word(20) = '1' else t1605;
-  t1607 <= t1603 when word(21) = '1' else t1606;
-  t1608 <= v_H1 when word(19) = '1' else v_H1_xy;
-  t1609 <= v_H1_y when word(19) = '1' else v_H4;
-  t1610 <= t1608 when word(20) = '1' else t1609;
-  t1611 <= v_theta1 when word(19) = '1' else v_shoulder_margin;
-  t1612 <= v_theta1_reg when word(19) = '1' else v_phi1_flip;
-  t1613 <= t1611 when word(20) = '1' else t1612;
-  t1614 <= t1610 when word(21) = '1' else t1613;
-  t1615 <= t1607 when word(22) = '1' else t1614;
-  t1616 <= v_phi1 when word(19) = '1' else v_rho;
-  t1617 <= v_u_shoulder when word(19) = '1' else v_pwy_s_cur1;
-  t1618 <= t1616 when word(20) = '1' else t1617;
-  t1619 <= v_l1_minus_pwz when word(19) = '1' else v_pwz;
-  t1620 <= v_pwy when word(19) = '1' else v_pwx;
-  t1621 <= t1619 when word(20) = '1' else t1620;
-  t1622 <= t1618 when word(21) = '1' else t1621;
-  t1623 <= v_may when word(19) = '1' else v_moy;
-  t1624 <= v_mny when word(19) = '1' else v_mc_cur4;
-  t1625 <= t1623 when word(20) = '1' else t1624;
-  t1626 <= v_s_cur4 when word(19) = '1' else v_c_cur3;
-  t1627 <= v_s_cur1 when word(19) = '1' else v_c_cur1;
-  t1628 <= t1626 when word(20) = '1' else t1627;
-  t1629 <= t1625 when word(21) = '1' else t1628;
-  t1630 <= t1622 when word(22) = '1' else t1629;
-  t1631 <= t1615 when word(23) = '1' else t1630;
-  t1632 <= unsigned'("00000000000100") when word(19) = '1' else unsigned'("11001001000100");
-  t1633 <= unsigned'("00000000000100") when word(20) = '1' else t1632;
-  t1634 <= unsigned'("1111100000000000") when word(19) = '1' else unsigned'("0000100000000000");
-  t1635 <= unsigned'("000000000000") when word(19) = '1' else unsigned'("110011001101");
-  t1636 <= t1634 when word(20) = '1' else unsigned'("0001" & t1635);
-  t1637 <= unsigned'("00" & t1633) when word(21) = '1' else t1636;
-  t1638 <= unsigned'("0001100001010") when word(19) = '1' else unsigned'("1110100011111");
-  t1639 <= unsigned'("0000011100110011") when word(19) = '1' else unsigned'("1111000000000000");
-  t1640 <= unsigned'("111" & t1638) when word(20) = '1' else t1639;
-  t1641 <= unsigned'("1000000000000") when word(19) = '1' else unsigned'("0000000000000");
-  t1642 <= v_cur6 when word(19) = '1' else v_cur5;
-  t1643 <= unsigned'("000" & t1641) when word(20) = '1' else t1642;
-  t1644 <= t1640 when word(21) = '1' else t1643;
-  t1645 <= t1637 when word(22) = '1' else t1644;
-  t1646 <= v_cur4 when word(19) = '1' else v_cur3;
-  t1647 <= v_cur2 when word(19) = '1' else v_cur1;
-  t1648 <= t1646 when word(20) = '1' else t1647;
-  t1649 <= v_az when word(19) = '1' else v_ay;
-  t1650 <= v_ax when word(19) = '1' else v_oz;
-  t1651 <= t1649 when word(20) = '1' else t1650;
-  t1652 <= t1648 when word(21) = '1' else t1651;
-  t1653 <= v_oy when word(19) = '1' else v_ox;
-  t1654 <= v_nz when word(19) = '1' else v_ny;
-  t1655 <= t1653 when word(20) = '1' else t1654;
-  t1656 <= v_nx when word(19) = '1' else v_pz;
-  t1657 <= v_py when word(19) = '1' else v_px;
-  t1658 <= t1656 when word(20) = '1' else t1657;
-  t1659 <= t1655 when word(21) = '1' else t1658;
-  t1660 <= t1652 when word(22) = '1' else t1659;
-  t1661 <= t1645 when word(23) = '1' else t1660;
-  t1662 <= t1631 when word(24) = '1' else t1661;
-  t1663 <= t1600 when word(25) = '1' else t1662;
-  t1664 <= unsigned'("0000000000000000") when word(31) = '1' else v_pose_margin;
-  t1665 <= unsigned'("0000000000000000") when word(32) = '1' else t1664;
-  t1666 <= unsigned'("0000000000000000") when word(33) = '1' else t1665;
-  t1667 <= v_chk_az_margin when word(31) = '1' else v_chk_az_abs;
-  t1668 <= v_chk_ay_fold when word(31) = '1' else v_chk_ay_margin;
-  t1669 <= t1667 when word(32) = '1' else t1668;
-  t1670 <= v_chk_ay_abs when word(31) = '1' else v_chk_ax_fold;
-  t1671 <= v_chk_ax_margin when word(31) = '1' else v_chk_ax_abs;
-  t1672 <= t1670 when word(32) = '1' else t1671;
-  t1673 <= t1669 when word(33) = '1' else t1672;
-  t1674 <= t1666 when word(34) = '1' else t1673;
-  t1675 <= unsigned'("0000000000000000") when word(35) = '1' else t1674;
-  t1676 <= unsigned'("0000000000000000") when word(36) = '1' else t1675;
-  t1677 <= unsigned'("0000000000000000") when word(37) = '1' else t1676;
-  t1678 <= v_chk_no_fold when word(31) = '1' else v_chk_no_margin;
-  t1679 <= v_chk_no_abs when word(31) = '1' else v_chk_oo_fold;
-  t1680 <= t1678 when word(32) = '1' else t1679;
-  t1681 <= v_chk_oo_margin when word(31) = '1' else v_chk_oo_abs;
-  t1682 <= v_chk_nn_margin when word(31) = '1' else v_chk_nn_abs;
-  t1683 <= t1681 when word(32) = '1' else t1682;
-  t1684 <= t1680 when word(33) = '1' else t1683;
-  t1685 <= v_chk_az when word(31) = '1' else v_chk_az_1;
-  t1686 <= v_chk_ay when word(31) = '1' else v_chk_ay_1;
-  t1687 <= t1685 when word(32) = '1' else t1686;
-  t1688 <= v_chk_ax when word(31) = '1' else v_chk_ax_1;
-  t1689 <= v_chk_no when word(31) = '1' else v_chk_no_yz;
-  t1690 <= t1688 when word(32) = '1' else t1689;
-  t1691 <= t1687 when word(33) = '1' else t1690;
-  t1692 <= t1684 when word(34) = '1' else t1691;
-  t1693 <= v_chk_no_z when word(31) = '1' else v_chk_oo;
-  t1694 <= v_chk_oo_yz when word(31) = '1' else v_chk_oo_z;
-  t1695 <= t1693 when word(32) = '1' else t1694;
-  t1696 <= v_chk_nn when word(31) = '1' else v_chk_nn_yz;
-  t1697 <= v_chk_nn_z when word(31) = '1' else v_mnz;
-  t1698 <= t1696 when word(32) = '1' else t1697;
-  t1699 <= t1695 when word(33) = '1' else t1698;
-  t1700 <= v_mnx when word(31) = '1' else v_theta6;
-  t1701 <= v_theta6_sing when word(31) = '1' else v_wrist_rest;
-  t1702 <= t1700 when word(32) = '1' else t1701;
-  t1703 <= v_wrist_sum when word(31) = '1' else v_minus_ob_x;
-  t1704 <= v_sing_n when word(31) = '1' else v_theta4;
-  t1705 <= t1703 when word(32) = '1' else t1704;
-  t1706 <= t1702 when word(33) = '1' else t1705;
-  t1707 <= t1699 when word(34) = '1' else t1706;
-  t1708 <= t1692 when word(35) = '1' else t1707;
-  t1709 <= v_wrist_margin when word(31) = '1' else v_theta6_vec;
-  t1710 <= v_wrist_o when word(31) = '1' else v_minus_ob_y;
-  t1711 <= t1709 when word(32) = '1' else t1710;
-  t1712 <= v_wrist_n when word(31) = '1' else v_theta5;
-  t1713 <= v_S5 when word(31) = '1' else v_theta4_reg;
-  t1714 <= t1712 when word(32) = '1' else t1713;
-  t1715 <= t1711 when word(33) = '1' else t1714;
-  t1716 <= v_phi4_flip when word(31) = '1' else v_phi4;
-  t1717 <= v_s5_mag when word(31) = '1' else v_minus_ab_x;
-  t1718 <= t1716 when word(32) = '1' else t1717;
-  t1719 <= v_u_wrist when word(31) = '1' else v_abx_mc_cur4;
-  t1720 <= v_ab_y when word(31) = '1' else v_ab_x;
-  t1721 <= t1719 when word(32) = '1' else t1720;
-  t1722 <= t1718 when word(33) = '1' else t1721;
-  t1723 <= t1715 when word(34) = '1' else t1722;
-  t1724 <= v_ob_y when word(31) = '1' else v_ob_x;
-  t1725 <= v_nb_y when word(31) = '1' else v_H8;
-  t1726 <= t1724 when word(32) = '1' else t1725;
-  t1727 <= v_ab_z when word(31) = '1' else v_a1x;
-  t1728 <= v_ob_z when word(31) = '1' else v_o1x;
-  t1729 <= t1727 when word(32) = '1' else t1728;
-  t1730 <= t1726 when word(33) = '1' else t1729;
-  t1731 <= v_nb_z when word(31) = '1' else v_H7;
-  t1732 <= v_psi when word(31) = '1' else v_theta2;
-  t1733 <= t1731 when word(32) = '1' else t1732;
-  t1734 <= v_minus_H6 when word(31) = '1' else v_minus_H5;
-  t1735 <= v_H6 when word(31) = '1' else v_H3_g;
-  t1736 <= t1734 when word(32) = '1' else t1735;
-  t1737 <= t1733 when word(33) = '1' else t1736;
-  t1738 <= t1730 when word(34) = '1' else t1737;
-  t1739 <= t1723 when word(35) = '1' else t1738;
-  t1740 <= t1708 when word(36) = '1' else t1739;
-  t1741 <= v_H5 when word(31) = '1' else v_minus_H3_H4;
-  t1742 <= v_minus_H3 when word(31) = '1' else v_H3;
-  t1743 <= t1741 when word(32) = '1' else t1742;
-  t1744 <= v_H2 when word(31) = '1' else v_theta3;
-  t1745 <= v_C3 when word(31) = '1' else v_C3_mag;
-  t1746 <= t1744 when word(32) = '1' else t1745;
-  t1747 <= t1743 when word(33) = '1' else t1746;
-  t1748 <= v_H1 when word(31) = '1' else v_H1_xy;
-  t1749 <= v_H1_y when word(31) = '1' else v_H4;
-  t1750 <= t1748 when word(32) = '1' else t1749;
-  t1751 <= v_theta1 when word(31) = '1' else v_shoulder_margin;
-  t1752 <= v_theta1_reg when word(31) = '1' else v_phi1_flip;
-  t1753 <= t1751 when word(32) = '1' else t1752;
-  t1754 <= t1750 when word(33) = '1' else t1753;
-  t1755 <= t1747 when word(34) = '1' else t1754;
-  t1756 <= v_phi1 when word(31) = '1' else v_rho;
-  t1757 <= v_u_shoulder when word(31) = '1' else v_pwy_s_cur1;
-  t1758 <= t1756 when word(32) = '1' else t1757;
-  t1759 <= v_l1_minus_pwz when word(31) = '1' else v_pwz;
-  t1760 <= v_pwy when word(31) = '1' else v_pwx;
-  t1761 <= t1759 when word(32) = '1' else t1760;
-  t1762 <= t1758 when word(33) = '1' else t1761;
-  t1763 <= v_may when word(31) = '1' else v_moy;
-  t1764 <= v_mny when word(31) = '1' else v_mc_cur4;
-  t1765 <= t1763 when word(32) = '1' else t1764;
-  t1766 <= v_s_cur4 when word(31) = '1' else v_c_cur3;
-  t1767 <= v_s_cur1 when word(31) = '1' else v_c_cur1;
-  t1768 <= t1766 when word(32) = '1' else t1767;
-  t1769 <= t1765 when word(33) = '1' else t1768;
-  t1770 <= t1762 when word(34) = '1' else t1769;
-  t1771 <= t1755 when word(35) = '1' else t1770;
-  t1772 <= unsigned'("00000000000100") when word(31) = '1' else unsigned'("11001001000100");
-  t1773 <= unsigned'("00000000000100") when word(32) = '1' else t1772;
-  t1774 <= unsigned'("1111100000000000") when word(31) = '1' else unsigned'("0000100000000000");
-  t1775 <= unsigned'("000000000000") when word(31) = '1' else unsigned'("110011001101");
-  t1776 <= t1774 when word(32) = '1' else unsigned'("0001" & t1775);
-  t1777 <= unsigned'("00" & t1773) when word(33) = '1' else t1776;
-  t1778 <= unsigned'("0001100001010") when word(31) = '1' else unsigned'("1110100011111");
-  t1779 <= unsigned'("0000011100110011") when word(31) = '1' else unsigned'("1111000000000000");
-  t1780 <= unsigned'("111" & t1778) when word(32) = '1' else t1779;
-  t1781 <= unsigned'("1000000000000") when word(31) = '1' else unsigned'("0000000000000");
-  t1782 <= v_cur6 when word(31) = '1' else v_cur5;
-  t1783 <= unsigned'("000" & t1781) when word(32) = '1' else t1782;
-  t1784 <= t1780 when word(33) = '1' else t1783;
-  t1785 <= t1777 when word(34) = '1' else t1784;
-  t1786 <= v_cur4 when word(31) = '1' else v_cur3;
-  t1787 <= v_cur2 when word(31) = '1' else v_cur1;
-  t1788 <= t1786 when word(32) = '1' else t1787;
-  t1789 <= v_az when word(31) = '1' else v_ay;
-  t1790 <= v_ax when word(31) = '1' else v_oz;
-  t1791 <= t1789 when word(32) = '1' else t1790;
-  t1792 <= t1788 when word(33) = '1' else t1791;
-  t1793 <= v_oy when word(31) = '1' else v_ox;
-  t1794 <= v_nz when word(31) = '1' else v_ny;
-  t1795 <= t1793 when word(32) = '1' else t1794;
-  t1796 <= v_nx when word(31) = '1' else v_pz;
-  t1797 <= v_py when word(31) = '1' else v_px;
-  t1798 <= t1796 when word(32) = '1' else t1797;
-  t1799 <= t1795 when word(33) = '1' else t1798;
-  t1800 <= t1792 when word(34) = '1' else t1799;
-  t1801 <= t1785 when word(35) = '1' else t1800;
-  t1802 <= t1771 when word(36) = '1' else t1801;
-  t1803 <= t1740 when word(37) = '1' else t1802;
-  t1804 <= unsigned'("0000000000000000") when word(39) = '1' else v_pose_margin;
-  t1805 <= unsigned'("0000000000000000") when word(40) = '1' else t1804;
-  t1806 <= unsigned'("0000000000000000") when word(41) = '1' else t1805;
-  t1807 <= v_chk_az_margin when word(39) = '1' else v_chk_az_abs;
-  t1808 <= v_chk_ay_fold when word(39) = '1' else v_chk_ay_margin;
-  t1809 <= t1807 when word(40) = '1' else t1808;
-  t1810 <= v_chk_ay_abs when word(39) = '1' else v_chk_ax_fold;
-  t1811 <= v_chk_ax_margin when word(39) = '1' else v_chk_ax_abs;
-  t1812 <= t1810 when word(40) = '1' else t1811;
-  t1813 <= t1809 when word(41) = '1' else t1812;
-  t1814 <= t1806 when word(42) = '1' else t1813;
-  t1815 <= unsigned'("0000000000000000") when word(43) = '1' else t1814;
-  t1816 <= unsigned'("0000000000000000") when word(44) = '1' else t1815;
-  t1817 <= unsigned'("0000000000000000") when word(45) = '1' else t1816;
-  t1818 <= v_chk_no_fold when word(39) = '1' else v_chk_no_margin;
-  t1819 <= v_chk_no_abs when word(39) = '1' else v_chk_oo_fold;
-  t1820 <= t1818 when word(40) = '1' else t1819;
-  t1821 <= v_chk_oo_margin when word(39) = '1' else v_chk_oo_abs;
-  t1822 <= v_chk_nn_margin when word(39) = '1' else v_chk_nn_abs;
-  t1823 <= t1821 when word(40) = '1' else t1822;
-  t1824 <= t1820 when word(41) = '1' else t1823;
-  t1825 <= v_chk_az when word(39) = '1' else v_chk_az_1;
-  t1826 <= v_chk_ay when word(39) = '1' else v_chk_ay_1;
-  t1827 <= t1825 when word(40) = '1' else t1826;
-  t1828 <= v_chk_ax when word(39) = '1' else v_chk_ax_1;
-  t1829 <= v_chk_no when word(39) = '1' else v_chk_no_yz;
-  t1830 <= t1828 when word(40) = '1' else t1829;
-  t1831 <= t1827 when word(41) = '1' else t1830;
-  t1832 <= t1824 when word(42) = '1' else t1831;
-  t1833 <= v_chk_no_z when word(39) = '1' else v_chk_oo;
-  t1834 <= v_chk_oo_yz when word(39) = '1' else v_chk_oo_z;
-  t1835 <= t1833 when word(40) = '1' else t1834;
-  t1836 <= v_chk_nn when word(39) = '1' else v_chk_nn_yz;
-  t1837 <= v_chk_nn_z when word(39) = '1' else v_mnz;
-  t1838 <= t1836 when word(40) = '1' else t1837;
-  t1839 <= t1835 when word(41) = '1' else t1838;
-  t1840 <= v_mnx when word(39) = '1' else v_theta6;
-  t1841 <= v_theta6_sing when word(39) = '1' else v_wrist_rest;
-  t1842 <= t1840 when word(40) = '1' else t1841;
-  t1843 <= v_wrist_sum when word(39) = '1' else v_minus_ob_x;
-  t1844 <= v_sing_n when word(39) = '1' else v_theta4;
-  t1845 <= t1843 when word(40) = '1' else t1844;
-  t1846 <= t1842 when word(41) = '1' else t1845;
-  t1847 <= t1839 when word(42) = '1' else t1846;
-  t1848 <= t1832 when word(43) = '1' else t1847;
-  t1849 <= v_wrist_margin when word(39) = '1' else v_theta6_vec;
-  t1850 <= v_wrist_o when word(39) = '1' else v_minus_ob_y;
-  t1851 <= t1849 when word(40) = '1' else t1850;
-  t1852 <= v_wrist_n when word(39) = '1' else v_theta5;
-  t1853 <= v_S5 when word(39) = '1' else v_theta4_reg;
-  t1854 <= t1852 when word(40) = '1' else t1853;
-  t1855 <= t1851 when word(41) = '1' else t1854;
-  t1856 <= v_phi4_flip when word(39) = '1' else v_phi4;
-  t1857 <= v_s5_mag when word(39) = '1' else v_minus_ab_x;
-  t1858 <= t1856 when word(40) = '1' else t1857;
-  t1859 <= v_u_wrist when word(39) = '1' else v_abx_mc_cur4;
-  t1860 <= v_ab_y when word(39) = '1' else v_ab_x;
-  t1861 <= t1859 when word(40) = '1' else t1860;
-  t1862 <= t1858 when word(41) = '1' else t1861;
-  t1863 <= t1855 when word(42) = '1' else t1862;
-  t1864 <= v_ob_y when word(39) = '1' else v_ob_x;
-  t1865 <= v_nb_y when word(39) = '1' else v_H8;
-  t1866 <= t1864 when word(40) = '1' else t1865;
-  t1867 <= v_ab_z when word(39) = '1' else v_a1x;
-  t1868 <= v_ob_z when word(39) = '1' else v_o1x;
-  t1869 <= t1867 when word(40) = '1' else t1868;
-  t1870 <= t1866 when word(41) = '1' else t1869;
-  t1871 <= v_nb_z when word(39) = '1' else v_H7;
-  t1872 <= v_psi when word(39) = '1' else v_theta2;
-  t1873 <= t1871 when word(40) = '1' else t1872;
-  t1874 <= v_minus_H6 when word(39) = '1' else v_minus_H5;
-  t1875 <= v_H6 when word(39) = '1' else v_H3_g;
-  t1876 <= t1874 when word(40) = '1' else t1875;
-  t1877 <= t1873 when word(41) = '1' else t1876;
-  t1878 <= t1870 when word(42) = '1' else t1877;
-  t1879 <= t1863 when word(43) = '1' else t1878;
-  t1880 <= t1848 when word(44) = '1' else t1879;
-  t1881 <= v_H5 when word(39) = '1' else v_minus_H3_H4;
-  t1882 <= v_minus_H3 when word(39) = '1' else v_H3;
-  t1883 <= t1881 when word(40) = '1' else t1882;
-  t1884 <= v_H2 when word(39) = '1' else v_theta3;
-  t1885 <= v_C3 when word(39) = '1' else v_C3_mag;
-  t1886 <= t1884 when word(40) = '1' else t1885;
-  t1887 <= t1883 when word(41) = '1' else t1886;
-  t1888 <= v_H1 when word(39) = '1' else v_H1_xy;
-  t1889 <= v_H1_y when word(39) = '1' else v_H4;
-  t1890 <= t1888 when word(40) = '1' else t1889;
-  t1891 <= v_theta1 when word(39) = '1' else v_shoulder_margin;
-  t1892 <= v_theta1_reg when word(39) = '1' else v_phi1_flip;
-  t1893 <= t1891 when word(40) = '1' else t1892;
-  t1894 <= t1890 when word(41) = '1' else t1893;
-  t1895 <= t1887 when word(42) = '1' else t1894;
-  t1896 <= v_phi1 when word(39) = '1' else v_rho;
-  t1897 <= v_u_shoulder when word(39) = '1' else v_pwy_s_cur1;
-  t1898 <= t1896 when word(40) = '1' else t1897;
-  t1899 <= v_l1_minus_pwz when word(39) = '1' else v_pwz;
-  t1900 <= v_pwy when word(39) = '1' else v_pwx;
-  t1901 <= t1899 when word(40) = '1' else t1900;
-  t1902 <= t1898 when word(41) = '1' else t1901;
-  t1903 <= v_may when word(39) = '1' else v_moy;
-  t1904 <= v_mny when word(39) = '1' else v_mc_cur4;
-  t1905 <= t1903 when word(40) = '1' else t1904;
-  t1906 <= v_s_cur4 when word(39) = '1' else v_c_cur3;
-  t1907 <= v_s_cur1 when word(39) = '1' else v_c_cur1;
-  t1908 <= t1906 when word(40) = '1' else t1907;
-  t1909 <= t1905 when word(41) = '1' else t1908;
-  t1910 <= t1902 when word(42) = '1' else t1909;
-  t1911 <= t1895 when word(43) = '1' else t1910;
-  t1912 <= unsigned'("00000000000100") when word(39) = '1' else unsigned'("11001001000100");
-  t1913 <= unsigned'("00000000000100") when word(40) = '1' else t1912;
-  t1914 <= unsigned'("1111100000000000") when word(39) = '1' else unsigned'("0000100000000000");
-  t1915 <= unsigned'("000000000000") when word(39) = '1' else unsigned'("110011001101");
-  t1916 <= t1914 when word(40) = '1' else unsigned'("0001" & t1915);
-  t1917 <= unsigned'("00" & t1913) when word(41) = '1' else t1916;
-  t1918 <= unsigned'("0001100001010") when word(39) = '1' else unsigned'("1110100011111");
-  t1919 <= unsigned'("0000011100110011") when word(39) = '1' else unsigned'("1111000000000000");
-  t1920 <= unsigned'("111" & t1918) when word(40) = '1' else t1919;
-  t1921 <= unsigned'("1000000000000") when word(39) = '1' else unsigned'("0000000000000");
-  t1922 <= v_cur6 when word(39) = '1' else v_cur5;
-  t1923 <= unsigned'("000" & t1921) when word(40) = '1' else t1922;
-  t1924 <= t1920 when word(41) = '1' else t1923;
-  t1925 <= t1917 when word(42) = '1' else t1924;
-  t1926 <= v_cur4 when word(39) = '1' else v_cur3;
-  t1927 <= v_cur2 when word(39) = '1' else v_cur1;
-  t1928 <= t1926 when word(40) = '1' else t1927;
-  t1929 <= v_az when word(39) = '1' else v_ay;
-  t1930 <= v_ax when word(39) = '1' else v_oz;
-  t1931 <= t1929 when word(40) = '1' else t1930;
-  t1932 <= t1928 when word(41) = '1' else t1931;
-  t1933 <= v_oy when word(39) = '1' else v_ox;
-  t1934 <= v_nz when word(39) = '1' else v_ny;
-  t1935 <= t1933 when word(40) = '1' else t1934;
-  t1936 <= v_nx when word(39) = '1' else v_pz;
-  t1937 <= v_py when word(39) = '1' else v_px;
-  t1938 <= t1936 when word(40) = '1' else t1937;
-  t1939 <= t1935 when word(41) = '1' else t1938;
-  t1940 <= t1932 when word(42) = '1' else t1939;
-  t1941 <= t1925 when word(43) = '1' else t1940;
-  t1942 <= t1911 when word(44) = '1' else t1941;
-  t1943 <= t1880 when word(45) = '1' else t1942;
-  t1944 <= unsigned'("0000000000000000") when word(47) = '1' else v_pose_margin;
-  t1945 <= unsigned'("0000000000000000") when word(48) = '1' else t1944;
-  t1946 <= unsigned'("0000000000000000") when word(49) = '1' else t1945;
-  t1947 <= v_chk_az_margin when word(47) = '1' else v_chk_az_abs;
-  t1948 <= v_chk_ay_fold when word(47) = '1' else v_chk_ay_margin;
-  t1949 <= t1947 when word(48) = '1' else t1948;
-  t1950 <= v_chk_ay_abs when word(47) = '1' else v_chk_ax_fold;
-  t1951 <= v_chk_ax_margin when word(47) = '1' else v_chk_ax_abs;
-  t1952 <= t1950 when word(48) = '1' else t1951;
-  t1953 <= t1949 when word(49) = '1' else t1952;
-  t1954 <= t1946 when word(50) = '1' else t1953;
-  t1955 <= unsigned'("0000000000000000") when word(51) = '1' else t1954;
-  t1956 <= unsigned'("0000000000000000") when word(52) = '1' else t1955;
-  t1957 <= unsigned'("0000000000000000") when word(53) = '1' else t1956;
-  t1958 <= v_chk_no_fold when word(47) = '1' else v_chk_no_margin;
-  t1959 <= v_chk_no_abs when word(47) = '1' else v_chk_oo_fold;
-  t1960 <= t1958 when word(48) = '1' else t1959;
-  t1961 <= v_chk_oo_margin when word(47) = '1' else v_chk_oo_abs;
-  t1962 <= v_chk_nn_margin when word(47) = '1' else v_chk_nn_abs;
-  t1963 <= t1961 when word(48) = '1' else t1962;
-  t1964 <= t1960 when word(49) = '1' else t1963;
-  t1965 <= v_chk_az when word(47) = '1' else v_chk_az_1;
-  t1966 <= v_chk_ay when word(47) = '1' else v_chk_ay_1;
-  t1967 <= t1965 when word(48) = '1' else t1966;
-  t1968 <= v_chk_ax when word(47) = '1' else v_chk_ax_1;
-  t1969 <= v_chk_no when word(47) = '1' else v_chk_no_yz;
-  t1970 <= t1968 when word(48) = '1' else t1969;
-  t1971 <= t1967 when word(49) = '1' else t1970;
-  t1972 <= t1964 when word(50) = '1' else t1971;
-  t1973 <= v_chk_no_z when word(47) = '1' else v_chk_oo;
-  t1974 <= v_chk_oo_yz when word(47) = '1' else v_chk_oo_z;
-  t1975 <= t1973 when word(48) = '1' else t1974;
-  t1976 <= v_chk_nn when word(47) = '1' else v_chk_nn_yz;
-  t1977 <= v_chk_nn_z when word(47) = '1' else v_mnz;
-  t1978 <= t1976 when word(48) = '1' else t1977;
-  t1979 <= t1975 when word(49) = '1' else t1978;
-  t1980 <= v_mnx when word(47) = '1' else v_theta6;
-  t1981 <= v_theta6_sing when word(47) = '1' else v_wrist_rest;
-  t1982 <= t1980 when word(48) = '1' else t1981;
-  t1983 <= v_wrist_sum when word(47) = '1' else v_minus_ob_x;
-  t1984 <= v_sing_n when word(47) = '1' else v_theta4;
-  t1985 <= t1983 when word(48) = '1' else t1984;
-  t1986 <= t1982 when word(49) = '1' else t1985;
-  t1987 <= t1979 when word(50) = '1' else t1986;
-  t1988 <= t1972 when word(51) = '1' else t1987;
-  t1989 <= v_wrist_margin when word(47) = '1' else v_theta6_vec;
-  t1990 <= v_wrist_o when word(47) = '1' else v_minus_ob_y;
-  t1991 <= t1989 when word(48) = '1' else t1990;
-  t1992 <= v_wrist_n when word(47) = '1' else v_theta5;
-  t1993 <= v_S5 when word(47) = '1' else v_theta4_reg;
-  t1994 <= t1992 when word(48) = '1' else t1993;
-  t1995 <= t1991 when word(49) = '1' else t1994;
-  t1996 <= v_phi4_flip when word(47) = '1' else v_phi4;
-  t1997 <= v_s5_mag when word(47) = '1' else v_minus_ab_x;
-  t1998 <= t1996 when word(48) = '1' else t1997;
-  t1999 <= v_u_wrist when word(47) = '1' else v_abx_mc_cur4;
-  t2000 <= v_ab_y when word(47) = '1' else v_ab_x;
-  t2001 <= t1999 when word(48) = '1' else t2000;
-  t2002 <= t1998 when word(49) = '1' else t2001;
-  t2003 <= t1995 when word(50) = '1' else t2002;
-  t2004 <= v_ob_y when word(47) = '1' else v_ob_x;
-  t2005 <= v_nb_y when word(47) = '1' else v_H8;
-  t2006 <= t2004 when word(48) = '1' else t2005;
-  t2007 <= v_ab_z when word(47) = '1' else v_a1x;
-  t2008 <= v_ob_z when word(47) = '1' else v_o1x;
-  t2009 <= t2007 when word(48) = '1' else t2008;
-  t2010 <= t2006 when word(49) = '1' else t2009;
-  t2011 <= v_nb_z when word(47) = '1' else v_H7;
-  t2012 <= v_psi when word(47) = '1' else v_theta2;
-  t2013 <= t2011 when word(48) = '1' else t2012;
-  t2014 <= v_minus_H6 when word(47) = '1' else v_minus_H5;
-  t2015 <= v_H6 when word(47) = '1' else v_H3_g;
-  t2016 <= t2014 when word(48) = '1' else t2015;
-  t2017 <= t2013 when word(49) = '1' else t2016;
-  t2018 <= t2010 when word(50) = '1' else t2017;
-  t2019 <= t2003 when word(51) = '1' else t2018;
-  t2020 <= t1988 when word(52) = '1' else t2019;
-  t2021 <= v_H5 when word(47) = '1' else v_minus_H3_H4;
-  t2022 <= v_minus_H3 when word(47) = '1' else v_H3;
-  t2023 <= t2021 when word(48) = '1' else t2022;
-  t2024 <= v_H2 when word(47) = '1' else v_theta3;
-  t2025 <= v_C3 when word(47) = '1' else v_C3_mag;
-  t2026 <= t2024 when word(48) = '1' else t2025;
-  t2027 <= t2023 when word(49) = '1' else t2026;
-  t2028 <= v_H1 when word(47) = '1' else v_H1_xy;
-  t2029 <= v_H1_y when word(47) = '1' else v_H4;
-  t2030 <= t2028 when word(48) = '1' else t2029;
-  t2031 <= v_theta1 when word(47) = '1' else v_shoulder_margin;
-  t2032 <= v_theta1_reg when word(47) = '1' else v_phi1_flip;
-  t2033 <= t2031 when word(48) = '1' else t2032;
-  t2034 <= t2030 when word(49) = '1' else t2033;
-  t2035 <= t2027 when word(50) = '1' else t2034;
-  t2036 <= v_phi1 when word(47) = '1' else v_rho;
-  t2037 <= v_u_shoulder when word(47) = '1' else v_pwy_s_cur1;
-  t2038 <= t2036 when word(48) = '1' else t2037;
-  t2039 <= v_l1_minus_pwz when word(47) = '1' else v_pwz;
-  t2040 <= v_pwy when word(47) = '1' else v_pwx;
-  t2041 <= t2039 when word(48) = '1' else t2040;
-  t2042 <= t2038 when word(49) = '1' else t2041;
-  t2043 <= v_may when word(47) = '1' else v_moy;
-  t2044 <= v_mny when word(47) = '1' else v_mc_cur4;
-  t2045 <= t2043 when word(48) = '1' else t2044;
-  t2046 <= v_s_cur4 when word(47) = '1' else v_c_cur3;
-  t2047 <= v_s_cur1 when word(47) = '1' else v_c_cur1;
-  t2048 <= t2046 when word(48) = '1' else t2047;
-  t2049 <= t2045 when word(49) = '1' else t2048;
-  t2050 <= t2042 when word(50) = '1' else t2049;
-  t2051 <= t2035 when word(51) = '1' else t2050;
-  t2052 <= unsigned'("00000000000100") when word(47) = '1' else unsigned'("11001001000100");
-  t2053 <= unsigned'("00000000000100") when word(48) = '1' else t2052;
-  t2054 <= unsigned'("1111100000000000") when word(47) = '1' else unsigned'("0000100000000000");
-  t2055 <= unsigned'("000000000000") when word(47) = '1' else unsigned'("110011001101");
-  t2056 <= t2054 when word(48) = '1' else unsigned'("0001" & t2055);
-  t2057 <= unsigned'("00" & t2053) when word(49) = '1' else t2056;
-  t2058 <= unsigned'("0001100001010") when word(47) = '1' else unsigned'("1110100011111");
-  t2059 <= unsigned'("0000011100110011") when word(47) = '1' else unsigned'("1111000000000000");
-  t2060 <= unsigned'("111" & t2058) when word(48) = '1' else t2059;
-  t2061 <= unsigned'("1000000000000") when word(47) = '1' else unsigned'("0000000000000");
-  t2062 <= v_cur6 when word(47) = '1' else v_cur5;
-  t2063 <= unsigned'("000" & t2061) when word(48) = '1' else t2062;
-  t2064 <= t2060 when word(49) = '1' else t2063;
-  t2065 <= t2057 when word(50) = '1' else t2064;
-  t2066 <= v_cur4 when word(47) = '1' else v_cur3;
-  t2067 <= v_cur2 when word(47) = '1' else v_cur1;
-  t2068 <= t2066 when word(48) = '1' else t2067;
-  t2069 <= v_az when word(47) = '1' else v_ay;
-  t2070 <= v_ax when word(47) = '1' else v_oz;
-  t2071 <= t2069 when word(48) = '1' else t2070;
-  t2072 <= t2068 when word(49) = '1' else t2071;
-  t2073 <= v_oy when word(47) = '1' else v_ox;
-  t2074 <= v_nz when word(47) = '1' else v_ny;
-  t2075 <= t2073 when word(48) = '1' else t2074;
-  t2076 <= v_nx when word(47) = '1' else v_pz;
-  t2077 <= v_py when word(47) = '1' else v_px;
-  t2078 <= t2076 when word(48) = '1' else t2077;
-  t2079 <= t2075 when word(49) = '1' else t2078;
-  t2080 <= t2072 when word(50) = '1' else t2079;
-  t2081 <= t2065 when word(51) = '1' else t2080;
-  t2082 <= t2051 when word(52) = '1' else t2081;
-  t2083 <= t2020 when word(53) = '1' else t2082;
-  t2084 <= word(57 downto 56) when t101(0) = '1' else word(67 downto 66);
-  t2085 <= word(64 downto 58) when t101(0) = '1' else word(74 downto 68);
-  t2086 <= unsigned'("0000000001") when t263(0) = '1' else t5;
-  write_start <= t1242 when t105(0) = '1' else unsigned'("0");
+  t1130 <= "1" when rom_addr = unsigned'("10111110") else "0";
+  t1131 <= "1" when rom_addr = unsigned'("10110001") else "0";
+  t1132 <= "1" when rom_addr = unsigned'("10101111") else "0";
+  t1133 <= "1" when rom_addr = unsigned'("10101101") else "0";
+  t1134 <= "1" when rom_addr = unsigned'("10101100") else "0";
+  t1135 <= "1" when rom_addr = unsigned'("10101011") else "0";
+  t1136 <= "1" when rom_addr = unsigned'("10101010") else "0";
+  t1137 <= "1" when rom_addr = unsigned'("10101000") else "0";
+  t1138 <= "1" when rom_addr = unsigned'("10100111") else "0";
+  t1139 <= "1" when rom_addr = unsigned'("10100110") else "0";
+  t1140 <= "1" when rom_addr = unsigned'("10100101") else "0";
+  t1141 <= "1" when rom_addr = unsigned'("10100100") else "0";
+  t1142 <= "1" when rom_addr = unsigned'("10100011") else "0";
+  t1143 <= "1" when rom_addr = unsigned'("10100010") else "0";
+  t1144 <= "1" when rom_addr = unsigned'("10100001") else "0";
+  t1145 <= "1" when rom_addr = unsigned'("10100000") else "0";
+  t1146 <= "1" when rom_addr = unsigned'("10011111") else "0";
+  t1147 <= "1" when rom_addr = unsigned'("10010010") else "0";
+  t1148 <= "1" when rom_addr = unsigned'("10010001") else "0";
+  t1149 <= "1" when rom_addr = unsigned'("10010000") else "0";
+  t1150 <= "1" when rom_addr = unsigned'("10001101") else "0";
+  t1151 <= "1" when rom_addr = unsigned'("10001100") else "0";
+  t1152 <= "1" when rom_addr = unsigned'("10001011") else "0";
+  t1153 <= "1" when rom_addr = unsigned'("10001001") else "0";
+  t1154 <= "1" when rom_addr = unsigned'("10001000") else "0";
+  t1155 <= "1" when rom_addr = unsigned'("10000111") else "0";
+  t1156 <= "1" when rom_addr = unsigned'("10000110") else "0";
+  t1157 <= "1" when rom_addr = unsigned'("10000101") else "0";
+  t1158 <= "1" when rom_addr = unsigned'("10000100") else "0";
+  t1159 <= "1" when rom_addr = unsigned'("10000011") else "0";
+  t1160 <= "1" when rom_addr = unsigned'("10000010") else "0";
+  t1161 <= "1" when rom_addr = unsigned'("10000001") else "0";
+  t1162 <= "1" when rom_addr = unsigned'("10000000") else "0";
+  t1163 <= "1" when rom_addr = unsigned'("01101001") else "0";
+  t1164 <= "1" when rom_addr = unsigned'("01101000") else "0";
+  t1165 <= "1" when rom_addr = unsigned'("01100111") else "0";
+  t1166 <= "1" when rom_addr = unsigned'("01100110") else "0";
+  t1167 <= "1" when rom_addr = unsigned'("01100010") else "0";
+  t1168 <= "1" when rom_addr = unsigned'("01100001") else "0";
+  t1169 <= "1" when rom_addr = unsigned'("01001100") else "0";
+  t1170 <= "1" when rom_addr = unsigned'("01001010") else "0";
+  t1171 <= "1" when rom_addr = unsigned'("01001001") else "0";
+  t1172 <= "1" when rom_addr = unsigned'("01001000") else "0";
+  t1173 <= "1" when rom_addr = unsigned'("01000111") else "0";
+  t1174 <= "1" when rom_addr = unsigned'("01000110") else "0";
+  t1175 <= "1" when rom_addr = unsigned'("01000011") else "0";
+  t1176 <= "1" when rom_addr = unsigned'("01000010") else "0";
+  t1177 <= "1" when rom_addr = unsigned'("01000001") else "0";
+  t1178 <= "1" when rom_addr = unsigned'("01000000") else "0";
+  t1179 <= "1" when rom_addr = unsigned'("00111110") else "0";
+  t1180 <= "1" when rom_addr = unsigned'("00111101") else "0";
+  t1181 <= "1" when rom_addr = unsigned'("00111100") else "0";
+  t1182 <= "1" when rom_addr = unsigned'("00111011") else "0";
+  t1183 <= "1" when rom_addr = unsigned'("00111001") else "0";
+  t1184 <= "1" when rom_addr = unsigned'("00111000") else "0";
+  t1185 <= "1" when rom_addr = unsigned'("00110111") else "0";
+  t1186 <= "1" when rom_addr = unsigned'("00110110") else "0";
+  t1187 <= "1" when rom_addr = unsigned'("00110101") else "0";
+  t1188 <= "1" when rom_addr = unsigned'("00110100") else "0";
+  t1189 <= "1" when rom_addr = unsigned'("00110011") else "0";
+  t1190 <= "1" when rom_addr = unsigned'("00110010") else "0";
+  t1191 <= "1" when rom_addr = unsigned'("00110001") else "0";
+  t1192 <= "1" when rom_addr = unsigned'("00110000") else "0";
+  t1193 <= "1" when rom_addr = unsigned'("00101111") else "0";
+  t1194 <= "1" when rom_addr = unsigned'("00101110") else "0";
+  t1195 <= "1" when rom_addr = unsigned'("00101101") else "0";
+  t1196 <= "1" when rom_addr = unsigned'("00101100") else "0";
+  t1197 <= "1" when rom_addr = unsigned'("00101011") else "0";
+  t1198 <= "1" when rom_addr = unsigned'("00101010") else "0";
+  t1199 <= "1" when rom_addr = unsigned'("00101001") else "0";
+  t1200 <= "1" when rom_addr = unsigned'("00101000") else "0";
+  t1201 <= "1" when rom_addr = unsigned'("00100111") else "0";
+  t1202 <= "1" when rom_addr = unsigned'("00100110") else "0";
+  t1203 <= "1" when rom_addr = unsigned'("00100101") else "0";
+  t1204 <= "1" when rom_addr = unsigned'("00100100") else "0";
+  t1205 <= "1" when rom_addr = unsigned'("00100011") else "0";
+  t1206 <= "1" when rom_addr = unsigned'("00100010") else "0";
+  t1207 <= "1" when rom_addr = unsigned'("00100001") else "0";
+  t1208 <= "1" when rom_addr = unsigned'("00100000") else "0";
+  t1209 <= "1" when rom_addr = unsigned'("00011111") else "0";
+  t1210 <= "1" when rom_addr = unsigned'("00011110") else "0";
+  t1211 <= "1" when rom_addr = unsigned'("00011101") else "0";
+  t1212 <= "1" when rom_addr = unsigned'("00011100") else "0";
+  t1213 <= "1" when rom_addr = unsigned'("00011011") else "0";
+  t1214 <= "1" when rom_addr = unsigned'("00011010") else "0";
+  t1215 <= "1" when rom_addr = unsigned'("00011001") else "0";
+  t1216 <= "1" when rom_addr = unsigned'("00011000") else "0";
+  t1217 <= "1" when rom_addr = unsigned'("00010111") else "0";
+  t1218 <= "1" when rom_addr = unsigned'("00010110") else "0";
+  t1219 <= "1" when rom_addr = unsigned'("00010101") else "0";
+  t1220 <= "1" when rom_addr = unsigned'("00010100") else "0";
+  t1221 <= "1" when rom_addr = unsigned'("00010011") else "0";
+  t1222 <= "1" when rom_addr = unsigned'("00010010") else "0";
+  t1223 <= "1" when rom_addr = unsigned'("00010001") else "0";
+  t1224 <= "1" when rom_addr = unsigned'("00010000") else "0";
+  t1225 <= "1" when rom_addr = unsigned'("00001111") else "0";
+  t1226 <= "1" when rom_addr = unsigned'("00001110") else "0";
+  t1227 <= "1" when rom_addr = unsigned'("00001101") else "0";
+  t1228 <= "1" when rom_addr = unsigned'("00001100") else "0";
+  t1229 <= "1" when rom_addr = unsigned'("00001011") else "0";
+  t1230 <= "1" when rom_addr = unsigned'("00001010") else "0";
+  t1231 <= "1" when rom_addr = unsigned'("00001001") else "0";
+  t1232 <= "1" when rom_addr = unsigned'("00001000") else "0";
+  t1233 <= "1" when rom_addr = unsigned'("00000111") else "0";
+  t1234 <= "1" when rom_addr = unsigned'("00000110") else "0";
+  t1235 <= "1" when rom_addr = unsigned'("00000101") else "0";
+  t1236 <= "1" when rom_addr = unsigned'("00000100") else "0";
+  t1237 <= "1" when rom_addr = unsigned'("00000011") else "0";
+  t1238 <= "1" when rom_addr = unsigned'("00000010") else "0";
+  t1239 <= "1" when rom_addr = unsigned'("00000001") else "0";
+  t1240 <= "1" when rom_addr = 0 else "0";
+  t1241 <= gdb_w(0 downto 0) when t1242(0) = '1' else unsigned'("0");
+  t1242 <= "1" when gab = unsigned'("000000100") else "0";
+  t1243 <= unsigned'("0000000000000000") when word(3) = '1' else v_pose_margin;
+  t1244 <= unsigned'("0000000000000000") when word(4) = '1' else t1243;
+  t1245 <= unsigned'("0000000000000000") when word(5) = '1' else t1244;
+  t1246 <= v_chk_az_margin when word(3) = '1' else v_chk_az_abs;
+  t1247 <= v_chk_ay_fold when word(3) = '1' else v_chk_ay_margin;
+  t1248 <= t1246 when word(4) = '1' else t1247;
+  t1249 <= v_chk_ay_abs when word(3) = '1' else v_chk_ax_fold;
+  t1250 <= v_chk_ax_margin when word(3) = '1' else v_chk_ax_abs;
+  t1251 <= t1249 when word(4) = '1' else t1250;
+  t1252 <= t1248 when word(5) = '1' else t1251;
+  t1253 <= t1245 when word(6) = '1' else t1252;
+  t1254 <= unsigned'("0000000000000000") when word(7) = '1' else t1253;
+  t1255 <= unsigned'("0000000000000000") when word(8) = '1' else t1254;
+  t1256 <= unsigned'("0000000000000000") when word(9) = '1' else t1255;
+  t1257 <= v_chk_no_fold when word(3) = '1' else v_chk_no_margin;
+  t1258 <= v_chk_no_abs when word(3) = '1' else v_chk_oo_fold;
+  t1259 <= t1257 when word(4) = '1' else t1258;
+  t1260 <= v_chk_oo_margin when word(3) = '1' else v_chk_oo_abs;
+  t1261 <= v_chk_nn_margin when word(3) = '1' else v_chk_nn_abs;
+  t1262 <= t1260 when word(4) = '1' else t1261;
+  t1263 <= t1259 when word(5) = '1' else t1262;
+  t1264 <= v_chk_az when word(3) = '1' else v_chk_az_1;
+  t1265 <= v_chk_ay when word(3) = '1' else v_chk_ay_1;
+  t1266 <= t1264 when word(4) = '1' else t1265;
+  t1267 <= v_chk_ax when word(3) = '1' else v_chk_ax_1;
+  t1268 <= v_chk_no when word(3) = '1' else v_chk_no_yz;
+  t1269 <= t1267 when word(4) = '1' else t1268;
+  t1270 <= t1266 when word(5) = '1' else t1269;
+  t1271 <= t1263 when word(6) = '1' else t1270;
+  t1272 <= v_chk_no_z when word(3) = '1' else v_chk_oo;
+  t1273 <= v_chk_oo_yz when word(3) = '1' else v_chk_oo_z;
+  t1274 <= t1272 when word(4) = '1' else t1273;
+  t1275 <= v_chk_nn when word(3) = '1' else v_chk_nn_yz;
+  t1276 <= v_chk_nn_z when word(3) = '1' else v_mnz;
+  t1277 <= t1275 when word(4) = '1' else t1276;
+  t1278 <= t1274 when word(5) = '1' else t1277;
+  t1279 <= v_mnx when word(3) = '1' else v_theta6;
+  t1280 <= v_theta6_sing when word(3) = '1' else v_wrist_rest;
+  t1281 <= t1279 when word(4) = '1' else t1280;
+  t1282 <= v_wrist_sum when word(3) = '1' else v_minus_ob_x;
+  t1283 <= v_sing_n when word(3) = '1' else v_theta4;
+  t1284 <= t1282 when word(4) = '1' else t1283;
+  t1285 <= t1281 when word(5) = '1' else t1284;
+  t1286 <= t1278 when word(6) = '1' else t1285;
+  t1287 <= t1271 when word(7) = '1' else t1286;
+  t1288 <= v_wrist_margin when word(3) = '1' else v_theta6_vec;
+  t1289 <= v_wrist_o when word(3) = '1' else v_minus_ob_y;
+  t1290 <= t1288 when word(4) = '1' else t1289;
+  t1291 <= v_wrist_n when word(3) = '1' else v_theta5;
+  t1292 <= v_S5 when word(3) = '1' else v_theta4_reg;
+  t1293 <= t1291 when word(4) = '1' else t1292;
+  t1294 <= t1290 when word(5) = '1' else t1293;
+  t1295 <= v_phi4_flip when word(3) = '1' else v_phi4;
+  t1296 <= v_s5_mag when word(3) = '1' else v_minus_ab_x;
+  t1297 <= t1295 when word(4) = '1' else t1296;
+  t1298 <= v_u_wrist when word(3) = '1' else v_abx_mc_cur4;
+  t1299 <= v_ab_y when word(3) = '1' else v_ab_x;
+  t1300 <= t1298 when word(4) = '1' else t1299;
+  t1301 <= t1297 when word(5) = '1' else t1300;
+  t1302 <= t1294 when word(6) = '1' else t1301;
+  t1303 <= v_ob_y when word(3) = '1' else v_ob_x;
+  t1304 <= v_nb_y when word(3) = '1' else v_H8;
+  t1305 <= t1303 when word(4) = '1' else t1304;
+  t1306 <= v_ab_z when word(3) = '1' else v_a1x;
+  t1307 <= v_ob_z when word(3) = '1' else v_o1x;
+  t1308 <= t1306 when word(4) = '1' else t1307;
+  t1309 <= t1305 when word(5) = '1' else t1308;
+  t1310 <= v_nb_z when word(3) = '1' else v_H7;
+  t1311 <= v_psi when word(3) = '1' else v_theta2;
+  t1312 <= t1310 when word(4) = '1' else t1311;
+  t1313 <= v_minus_H6 when word(3) = '1' else v_minus_H5;
+  t1314 <= v_H6 when word(3) = '1' else v_H3_g;
+  t1315 <= t1313 when word(4) = '1' else t1314;
+  t1316 <= t1312 when word(5) = '1' else t1315;
+  t1317 <= t1309 when word(6) = '1' else t1316;
+  t1318 <= t1302 when word(7) = '1' else t1317;
+  t1319 <= t1287 when word(8) = '1' else t1318;
+  t1320 <= v_H5 when word(3) = '1' else v_minus_H3_H4;
+  t1321 <= v_minus_H3 when word(3) = '1' else v_H3;
+  t1322 <= t1320 when word(4) = '1' else t1321;
+  t1323 <= v_H2 when word(3) = '1' else v_theta3;
+  t1324 <= v_C3 when word(3) = '1' else v_C3_mag;
+  t1325 <= t1323 when word(4) = '1' else t1324;
+  t1326 <= t1322 when word(5) = '1' else t1325;
+  t1327 <= v_H1 when word(3) = '1' else v_H1_xy;
+  t1328 <= v_H1_y when word(3) = '1' else v_H4;
+  t1329 <= t1327 when word(4) = '1' else t1328;
+  t1330 <= v_theta1 when word(3) = '1' else v_shoulder_margin;
+  t1331 <= v_theta1_reg when word(3) = '1' else v_phi1_flip;
+  t1332 <= t1330 when word(4) = '1' else t1331;
+  t1333 <= t1329 when word(5) = '1' else t1332;
+  t1334 <= t1326 when word(6) = '1' else t1333;
+  t1335 <= v_phi1 when word(3) = '1' else v_rho;
+  t1336 <= v_u_shoulder when word(3) = '1' else v_pwy_s_cur1;
+  t1337 <= t1335 when word(4) = '1' else t1336;
+  t1338 <= v_l1_minus_pwz when word(3) = '1' else v_pwz;
+  t1339 <= v_pwy when word(3) = '1' else v_pwx;
+  t1340 <= t1338 when word(4) = '1' else t1339;
+  t1341 <= t1337 when word(5) = '1' else t1340;
+  t1342 <= v_may when word(3) = '1' else v_moy;
+  t1343 <= v_mny when word(3) = '1' else v_mc_cur4;
+  t1344 <= t1342 when word(4) = '1' else t1343;
+  t1345 <= v_s_cur4 when word(3) = '1' else v_c_cur3;
+  t1346 <= v_s_cur1 when word(3) = '1' else v_c_cur1;
+  t1347 <= t1345 when word(4) = '1' else t1346;
+  t1348 <= t1344 when word(5) = '1' else t1347;
+  t1349 <= t1341 when word(6) = '1' else t1348;
+  t1350 <= t1334 when word(7) = '1' else t1349;
+  t1351 <= unsigned'("00000000000100") when word(3) = '1' else unsigned'("11001001000100");
+  t1352 <= unsigned'("00000000000100") when word(4) = '1' else t1351;
+  t1353 <= unsigned'("1111100000000000") when word(3) = '1' else unsigned'("0000100000000000");
+  t1354 <= unsigned'("000000000000") when word(3) = '1' else unsigned'("110011001101");
+  t1355 <= t1353 when word(4) = '1' else unsigned'("0001" & t1354);
+  t1356 <= unsigned'("00" & t1352) when word(5) = '1' else t1355;
+  t1357 <= unsigned'("0001100001010") when word(3) = '1' else unsigned'("1110100011111");
+  t1358 <= unsigned'("0000011100110011") when word(3) = '1' else unsigned'("1111000000000000");
+  t1359 <= unsigned'("111" & t1357) when word(4) = '1' else t1358;
+  t1360 <= unsigned'("1000000000000") when word(3) = '1' else unsigned'("0000000000000");
+  t1361 <= v_cur6 when word(3) = '1' else v_cur5;
+  t1362 <= unsigned'("000" & t1360) when word(4) = '1' else t1361;
+  t1363 <= t1359 when word(5) = '1' else t1362;
+  t1364 <= t1356 when word(6) = '1' else t1363;
+  t1365 <= v_cur4 when word(3) = '1' else v_cur3;
+  t1366 <= v_cur2 when word(3) = '1' else v_cur1;
+  t1367 <= t1365 when word(4) = '1' else t1366;
+  t1368 <= v_az when word(3) = '1' else v_ay;
+  t1369 <= v_ax when word(3) = '1' else v_oz;
+  t1370 <= t1368 when word(4) = '1' else t1369;
+  t1371 <= t1367 when word(5) = '1' else t1370;
+  t1372 <= v_oy when word(3) = '1' else v_ox;
+  t1373 <= v_nz when word(3) = '1' else v_ny;
+  t1374 <= t1372 when word(4) = '1' else t1373;
+  t1375 <= v_nx when word(3) = '1' else v_pz;
+  t1376 <= v_py when word(3) = '1' else v_px;
+  t1377 <= t1375 when word(4) = '1' else t1376;
+  t1378 <= t1374 when word(5) = '1' else t1377;
+  t1379 <= t1371 when word(6) = '1' else t1378;
+  t1380 <= t1364 when word(7) = '1' else t1379;
+  t1381 <= t1350 when word(8) = '1' else t1380;
+  t1382 <= t1319 when word(9) = '1' else t1381;
+  t1383 <= unsigned'("0000000000000000") when word(11) = '1' else v_pose_margin;
+  t1384 <= unsigned'("0000000000000000") when word(12) = '1' else t1383;
+  t1385 <= unsigned'("0000000000000000") when word(13) = '1' else t1384;
+  t1386 <= v_chk_az_margin when word(11) = '1' else v_chk_az_abs;
+  t1387 <= v_chk_ay_fold when word(11) = '1' else v_chk_ay_margin;
+  t1388 <= t1386 when word(12) = '1' else t1387;
+  t1389 <= v_chk_ay_abs when word(11) = '1' else v_chk_ax_fold;
+  t1390 <= v_chk_ax_margin when word(11) = '1' else v_chk_ax_abs;
+  t1391 <= t1389 when word(12) = '1' else t1390;
+  t1392 <= t1388 when word(13) = '1' else t1391;
+  t1393 <= t1385 when word(14) = '1' else t1392;
+  t1394 <= unsigned'("0000000000000000") when word(15) = '1' else t1393;
+  t1395 <= unsigned'("0000000000000000") when word(16) = '1' else t1394;
+  t1396 <= unsigned'("0000000000000000") when word(17) = '1' else t1395;
+  t1397 <= v_chk_no_fold when word(11) = '1' else v_chk_no_margin;
+  t1398 <= v_chk_no_abs when word(11) = '1' else v_chk_oo_fold;
+  t1399 <= t1397 when word(12) = '1' else t1398;
+  t1400 <= v_chk_oo_margin when word(11) = '1' else v_chk_oo_abs;
+  t1401 <= v_chk_nn_margin when word(11) = '1' else v_chk_nn_abs;
+  t1402 <= t1400 when word(12) = '1' else t1401;
+  t1403 <= t1399 when word(13) = '1' else t1402;
+  t1404 <= v_chk_az when word(11) = '1' else v_chk_az_1;
+  t1405 <= v_chk_ay when word(11) = '1' else v_chk_ay_1;
+  t1406 <= t1404 when word(12) = '1' else t1405;
+  t1407 <= v_chk_ax when word(11) = '1' else v_chk_ax_1;
+  t1408 <= v_chk_no when word(11) = '1' else v_chk_no_yz;
+  t1409 <= t1407 when word(12) = '1' else t1408;
+  t1410 <= t1406 when word(13) = '1' else t1409;
+  t1411 <= t1403 when word(14) = '1' else t1410;
+  t1412 <= v_chk_no_z when word(11) = '1' else v_chk_oo;
+  t1413 <= v_chk_oo_yz when word(11) = '1' else v_chk_oo_z;
+  t1414 <= t1412 when word(12) = '1' else t1413;
+  t1415 <= v_chk_nn when word(11) = '1' else v_chk_nn_yz;
+  t1416 <= v_chk_nn_z when word(11) = '1' else v_mnz;
+  t1417 <= t1415 when word(12) = '1' else t1416;
+  t1418 <= t1414 when word(13) = '1' else t1417;
+  t1419 <= v_mnx when word(11) = '1' else v_theta6;
+  t1420 <= v_theta6_sing when word(11) = '1' else v_wrist_rest;
+  t1421 <= t1419 when word(12) = '1' else t1420;
+  t1422 <= v_wrist_sum when word(11) = '1' else v_minus_ob_x;
+  t1423 <= v_sing_n when word(11) = '1' else v_theta4;
+  t1424 <= t1422 when word(12) = '1' else t1423;
+  t1425 <= t1421 when word(13) = '1' else t1424;
+  t1426 <= t1418 when word(14) = '1' else t1425;
+  t1427 <= t1411 when word(15) = '1' else t1426;
+  t1428 <= v_wrist_margin when word(11) = '1' else v_theta6_vec;
+  t1429 <= v_wrist_o when word(11) = '1' else v_minus_ob_y;
+  t1430 <= t1428 when word(12) = '1' else t1429;
+  t1431 <= v_wrist_n when word(11) = '1' else v_theta5;
+  t1432 <= v_S5 when word(11) = '1' else v_theta4_reg;
+  t1433 <= t1431 when word(12) = '1' else t1432;
+  t1434 <= t1430 when word(13) = '1' else t1433;
+  t1435 <= v_phi4_flip when word(11) = '1' else v_phi4;
+  t1436 <= v_s5_mag when word(11) = '1' else v_minus_ab_x;
+  t1437 <= t1435 when word(12) = '1' else t1436;
+  t1438 <= v_u_wrist when word(11) = '1' else v_abx_mc_cur4;
+  t1439 <= v_ab_y when word(11) = '1' else v_ab_x;
+  t1440 <= t1438 when word(12) = '1' else t1439;
+  t1441 <= t1437 when word(13) = '1' else t1440;
+  t1442 <= t1434 when word(14) = '1' else t1441;
+  t1443 <= v_ob_y when word(11) = '1' else v_ob_x;
+  t1444 <= v_nb_y when word(11) = '1' else v_H8;
+  t1445 <= t1443 when word(12) = '1' else t1444;
+  t1446 <= v_ab_z when word(11) = '1' else v_a1x;
+  t1447 <= v_ob_z when word(11) = '1' else v_o1x;
+  t1448 <= t1446 when word(12) = '1' else t1447;
+  t1449 <= t1445 when word(13) = '1' else t1448;
+  t1450 <= v_nb_z when word(11) = '1' else v_H7;
+  t1451 <= v_psi when word(11) = '1' else v_theta2;
+  t1452 <= t1450 when word(12) = '1' else t1451;
+  t1453 <= v_minus_H6 when word(11) = '1' else v_minus_H5;
+  t1454 <= v_H6 when word(11) = '1' else v_H3_g;
+  t1455 <= t1453 when word(12) = '1' else t1454;
+  t1456 <= t1452 when word(13) = '1' else t1455;
+  t1457 <= t1449 when word(14) = '1' else t1456;
+  t1458 <= t1442 when word(15) = '1' else t1457;
+  t1459 <= t1427 when word(16) = '1' else t1458;
+  t1460 <= v_H5 when word(11) = '1' else v_minus_H3_H4;
+  t1461 <= v_minus_H3 when word(11) = '1' else v_H3;
+  t1462 <= t1460 when word(12) = '1' else t1461;
+  t1463 <= v_H2 when word(11) = '1' else v_theta3;
+  t1464 <= v_C3 when word(11) = '1' else v_C3_mag;
+  t1465 <= t1463 when word(12) = '1' else t1464;
+  t1466 <= t1462 when word(13) = '1' else t1465;
+  t1467 <= v_H1 when word(11) = '1' else v_H1_xy;
+  t1468 <= v_H1_y when word(11) = '1' else v_H4;
+  t1469 <= t1467 when word(12) = '1' else t1468;
+  t1470 <= v_theta1 when word(11) = '1' else v_shoulder_margin;
+  t1471 <= v_theta1_reg when word(11) = '1' else v_phi1_flip;
+  t1472 <= t1470 when word(12) = '1' else t1471;
+  t1473 <= t1469 when word(13) = '1' else t1472;
+  t1474 <= t1466 when word(14) = '1' else t1473;
+  t1475 <= v_phi1 when word(11) = '1' else v_rho;
+  t1476 <= v_u_shoulder when word(11) = '1' else v_pwy_s_cur1;
+  t1477 <= t1475 when word(12) = '1' else t1476;
+  t1478 <= v_l1_minus_pwz when word(11) = '1' else v_pwz;
+  t1479 <= v_pwy when word(11) = '1' else v_pwx;
+  t1480 <= t1478 when word(12) = '1' else t1479;
+  t1481 <= t1477 when word(13) = '1' else t1480;
+  t1482 <= v_may when word(11) = '1' else v_moy;
+  t1483 <= v_mny when word(11) = '1' else v_mc_cur4;
+  t1484 <= t1482 when word(12) = '1' else t1483;
+  t1485 <= v_s_cur4 when word(11) = '1' else v_c_cur3;
+  t1486 <= v_s_cur1 when word(11) = '1' else v_c_cur1;
+  t1487 <= t1485 when word(12) = '1' else t1486;
+  t1488 <= t1484 when word(13) = '1' else t1487;
+  t1489 <= t1481 when word(14) = '1' else t1488;
+  t1490 <= t1474 when word(15) = '1' else t1489;
+  t1491 <= unsigned'("00000000000100") when word(11) = '1' else unsigned'("11001001000100");
+  t1492 <= unsigned'("00000000000100") when word(12) = '1' else t1491;
+  t1493 <= unsigned'("1111100000000000") when word(11) = '1' else unsigned'("0000100000000000");
+  t1494 <= unsigned'("000000000000") when word(11) = '1' else unsigned'("110011001101");
+  t1495 <= t1493 when word(12) = '1' else unsigned'("0001" & t1494);
+  t1496 <= unsigned'("00" & t1492) when word(13) = '1' else t1495;
+  t1497 <= unsigned'("0001100001010") when word(11) = '1' else unsigned'("1110100011111");
+  t1498 <= unsigned'("0000011100110011") when word(11) = '1' else unsigned'("1111000000000000");
+  t1499 <= unsigned'("111" & t1497) when word(12) = '1' else t1498;
+  t1500 <= unsigned'("1000000000000") when word(11) = '1' else unsigned'("0000000000000");
+  t1501 <= v_cur6 when word(11) = '1' else v_cur5;
+  t1502 <= unsigned'("000" & t1500) when word(12) = '1' else t1501;
+  t1503 <= t1499 when word(13) = '1' else t1502;
+  t1504 <= t1496 when word(14) = '1' else t1503;
+  t1505 <= v_cur4 when word(11) = '1' else v_cur3;
+  t1506 <= v_cur2 when word(11) = '1' else v_cur1;
+  t1507 <= t1505 when word(12) = '1' else t1506;
+  t1508 <= v_az when word(11) = '1' else v_ay;
+  t1509 <= v_ax when word(11) = '1' else v_oz;
+  t1510 <= t1508 when word(12) = '1' else t1509;
+  t1511 <= t1507 when word(13) = '1' else t1510;
+  t1512 <= v_oy when word(11) = '1' else v_ox;
+  t1513 <= v_nz when word(11) = '1' else v_ny;
+  t1514 <= t1512 when word(12) = '1' else t1513;
+  t1515 <= v_nx when word(11) = '1' else v_pz;
+  t1516 <= v_py when word(11) = '1' else v_px;
+  t1517 <= t1515 when word(12) = '1' else t1516;
+  t1518 <= t1514 when word(13) = '1' else t1517;
+  t1519 <= t1511 when word(14) = '1' else t1518;
+  t1520 <= t1504 when word(15) = '1' else t1519;
+  t1521 <= t1490 when word(16) = '1' else t1520;
+  t1522 <= t1459 when word(17) = '1' else t1521;
+  t1523 <= unsigned'("0000000000000000") when word(19) = '1' else v_pose_margin;
+  t1524 <= unsigned'("0000000000000000") when word(20) = '1' else t1523;
+  t1525 <= unsigned'("0000000000000000") when word(21) = '1' else t1524;
+  t1526 <= v_chk_az_margin when word(19) = '1' else v_chk_az_abs;
+  t1527 <= v_chk_ay_fold when word(19) = '1' else v_chk_ay_margin;
+  t1528 <= t1526 when word(20) = '1' else t1527;
+  t1529 <= v_chk_ay_abs when word(19) = '1' else v_chk_ax_fold;
+  t1530 <= v_chk_ax_margin when word(19) = '1' else v_chk_ax_abs;
+  t1531 <= t1529 when word(20) = '1' else t1530;
+  t1532 <= t1528 when word(21) = '1' else t1531;
+  t1533 <= t1525 when word(22) = '1' else t1532;
+  t1534 <= unsigned'("0000000000000000") when word(23) = '1' else t1533;
+  t1535 <= unsigned'("0000000000000000") when word(24) = '1' else t1534;
+  t1536 <= unsigned'("0000000000000000") when word(25) = '1' else t1535;
+  t1537 <= v_chk_no_fold when word(19) = '1' else v_chk_no_margin;
+  t1538 <= v_chk_no_abs when word(19) = '1' else v_chk_oo_fold;
+  t1539 <= t1537 when word(20) = '1' else t1538;
+  t1540 <= v_chk_oo_margin when word(19) = '1' else v_chk_oo_abs;
+  t1541 <= v_chk_nn_margin when word(19) = '1' else v_chk_nn_abs;
+  t1542 <= t1540 when word(20) = '1' else t1541;
+  t1543 <= t1539 when word(21) = '1' else t1542;
+  t1544 <= v_chk_az when word(19) = '1' else v_chk_az_1;
+  t1545 <= v_chk_ay when word(19) = '1' else v_chk_ay_1;
+  t1546 <= t1544 when word(20) = '1' else t1545;
+  t1547 <= v_chk_ax when word(19) = '1' else v_chk_ax_1;
+  t1548 <= v_chk_no when word(19) = '1' else v_chk_no_yz;
+  t1549 <= t1547 when word(20) = '1' else t1548;
+  t1550 <= t1546 when word(21) = '1' else t1549;
+  t1551 <= t1543 when word(22) = '1' else t1550;
+  t1552 <= v_chk_no_z when word(19) = '1' else v_chk_oo;
+  t1553 <= v_chk_oo_yz when word(19) = '1' else v_chk_oo_z;
+  t1554 <= t1552 when word(20) = '1' else t1553;
+  t1555 <= v_chk_nn when word(19) = '1' else v_chk_nn_yz;
+  t1556 <= v_chk_nn_z when word(19) = '1' else v_mnz;
+  t1557 <= t1555 when word(20) = '1' else t1556;
+  t1558 <= t1554 when word(21) = '1' else t1557;
+  t1559 <= v_mnx when word(19) = '1' else v_theta6;
+  t1560 <= v_theta6_sing when word(19) = '1' else v_wrist_rest;
+  t1561 <= t1559 when word(20) = '1' else t1560;
+  t1562 <= v_wrist_sum when word(19) = '1' else v_minus_ob_x;
+  t1563 <= v_sing_n when word(19) = '1' else v_theta4;
+  t1564 <= t1562 when word(20) = '1' else t1563;
+  t1565 <= t1561 when word(21) = '1' else t1564;
+  t1566 <= t1558 when word(22) = '1' else t1565;
+  t1567 <= t1551 when word(23) = '1' else t1566;
+  t1568 <= v_wrist_margin when word(19) = '1' else v_theta6_vec;
+  t1569 <= v_wrist_o when word(19) = '1' else v_minus_ob_y;
+  t1570 <= t1568 when word(20) = '1' else t1569;
+  t1571 <= v_wrist_n when word(19) = '1' else v_theta5;
+  t1572 <= v_S5 when word(19) = '1' else v_theta4_reg;
+  t1573 <= t1571 when word(20) = '1' else t1572;
+  t1574 <= t1570 when word(21) = '1' else t1573;
+  t1575 <= v_phi4_flip when word(19) = '1' else v_phi4;
+  t1576 <= v_s5_mag when word(19) = '1' else v_minus_ab_x;
+  t1577 <= t1575 when word(20) = '1' else t1576;
+  t1578 <= v_u_wrist when word(19) = '1' else v_abx_mc_cur4;
+  t1579 <= v_ab_y when word(19) = '1' else v_ab_x;
+  t1580 <= t1578 when word(20) = '1' else t1579;
+  t1581 <= t1577 when word(21) = '1' else t1580;
+  t1582 <= t1574 when word(22) = '1' else t1581;
+  t1583 <= v_ob_y when word(19) = '1' else v_ob_x;
+  t1584 <= v_nb_y when word(19) = '1' else v_H8;
+  t1585 <= t1583 when word(20) = '1' else t1584;
+  t1586 <= v_ab_z when word(19) = '1' else v_a1x;
+  t1587 <= v_ob_z when word(19) = '1' else v_o1x;
+  t1588 <= t1586 when word(20) = '1' else t1587;
+  t1589 <= t1585 when word(21) = '1' else t1588;
+  t1590 <= v_nb_z when word(19) = '1' else v_H7;
+  t1591 <= v_psi when word(19) = '1' else v_theta2;
+  t1592 <= t1590 when word(20) = '1' else t1591;
+  t1593 <= v_minus_H6 when word(19) = '1' else v_minus_H5;
+  t1594 <= v_H6 when word(19) = '1' else v_H3_g;
+  t1595 <= t1593 when word(20) = '1' else t1594;
+  t1596 <= t1592 when word(21) = '1' else t1595;
+  t1597 <= t1589 when word(22) = '1' else t1596;
+  t1598 <= t1582 when word(23) = '1' else t1597;
+  t1599 <= t1567 when word(24) = '1' else t1598;
+  t1600 <= v_H5 when word(19) = '1' else v_minus_H3_H4;
+  t1601 <= v_minus_H3 when word(19) = '1' else v_H3;
+  t1602 <= t1600 when word(20) = '1' else t1601;
+  t1603 <= v_H2 when word(19) = '1' else v_theta3;
+  t1604 <= v_C3 when word(19) = '1' else v_C3_mag;
+  t1605 <= t1603 when word(20) = '1' else t1604;
+  t1606 <= t1602 when word(21) = '1' else t1605;
+  t1607 <= v_H1 when word(19) = '1' else v_H1_xy;
+  t1608 <= v_H1_y when word(19) = '1' else v_H4;
+  t1609 <= t1607 when word(20) = '1' else t1608;
+  t1610 <= v_theta1 when word(19) = '1' else v_shoulder_margin;
+  t1611 <= v_theta1_reg when word(19) = '1' else v_phi1_flip;
+  t1612 <= t1610 when word(20) = '1' else t1611;
+  t1613 <= t1609 when word(21) = '1' else t1612;
+  t1614 <= t1606 when word(22) = '1' else t1613;
+  t1615 <= v_phi1 when word(19) = '1' else v_rho;
+  t1616 <= v_u_shoulder when word(19) = '1' else v_pwy_s_cur1;
+  t1617 <= t1615 when word(20) = '1' else t1616;
+  t1618 <= v_l1_minus_pwz when word(19) = '1' else v_pwz;
+  t1619 <= v_pwy when word(19) = '1' else v_pwx;
+  t1620 <= t1618 when word(20) = '1' else t1619;
+  t1621 <= t1617 when word(21) = '1' else t1620;
+  t1622 <= v_may when word(19) = '1' else v_moy;
+  t1623 <= v_mny when word(19) = '1' else v_mc_cur4;
+  t1624 <= t1622 when word(20) = '1' else t1623;
+  t1625 <= v_s_cur4 when word(19) = '1' else v_c_cur3;
+  t1626 <= v_s_cur1 when word(19) = '1' else v_c_cur1;
+  t1627 <= t1625 when word(20) = '1' else t1626;
+  t1628 <= t1624 when word(21) = '1' else t1627;
+  t1629 <= t1621 when word(22) = '1' else t1628;
+  t1630 <= t1614 when word(23) = '1' else t1629;
+  t1631 <= unsigned'("00000000000100") when word(19) = '1' else unsigned'("11001001000100");
+  t1632 <= unsigned'("00000000000100") when word(20) = '1' else t1631;
+  t1633 <= unsigned'("1111100000000000") when word(19) = '1' else unsigned'("0000100000000000");
+  t1634 <= unsigned'("000000000000") when word(19) = '1' else unsigned'("110011001101");
+  t1635 <= t1633 when word(20) = '1' else unsigned'("0001" & t1634);
+  t1636 <= unsigned'("00" & t1632) when word(21) = '1' else t1635;
+  t1637 <= unsigned'("0001100001010") when word(19) = '1' else unsigned'("1110100011111");
+  t1638 <= unsigned'("0000011100110011") when word(19) = '1' else unsigned'("1111000000000000");
+  t1639 <= unsigned'("111" & t1637) when word(20) = '1' else t1638;
+  t1640 <= unsigned'("1000000000000") when word(19) = '1' else unsigned'("0000000000000");
+  t1641 <= v_cur6 when word(19) = '1' else v_cur5;
+  t1642 <= unsigned'("000" & t1640) when word(20) = '1' else t1641;
+  t1643 <= t1639 when word(21) = '1' else t1642;
+  t1644 <= t1636 when word(22) = '1' else t1643;
+  t1645 <= v_cur4 when word(19) = '1' else v_cur3;
+  t1646 <= v_cur2 when word(19) = '1' else v_cur1;
+  t1647 <= t1645 when word(20) = '1' else t1646;
+  t1648 <= v_az when word(19) = '1' else v_ay;
+  t1649 <= v_ax when word(19) = '1' else v_oz;
+  t1650 <= t1648 when word(20) = '1' else t1649;
+  t1651 <= t1647 when word(21) = '1' else t1650;
+  t1652 <= v_oy when word(19) = '1' else v_ox;
+  t1653 <= v_nz when word(19) = '1' else v_ny;
+  t1654 <= t1652 when word(20) = '1' else t1653;
+  t1655 <= v_nx when word(19) = '1' else v_pz;
+  t1656 <= v_py when word(19) = '1' else v_px;
+  t1657 <= t1655 when word(20) = '1' else t1656;
+  t1658 <= t1654 when word(21) = '1' else t1657;
+  t1659 <= t1651 when word(22) = '1' else t1658;
+  t1660 <= t1644 when word(23) = '1' else t1659;
+  t1661 <= t1630 when word(24) = '1' else t1660;
+  t1662 <= t1599 when word(25) = '1' else t1661;
+  t1663 <= unsigned'("0000000000000000") when word(31) = '1' else v_pose_margin;
+  t1664 <= unsigned'("0000000000000000") when word(32) = '1' else t1663;
+  t1665 <= unsigned'("0000000000000000") when word(33) = '1' else t1664;
+  t1666 <= v_chk_az_margin when word(31) = '1' else v_chk_az_abs;
+  t1667 <= v_chk_ay_fold when word(31) = '1' else v_chk_ay_margin;
+  t1668 <= t1666 when word(32) = '1' else t1667;
+  t1669 <= v_chk_ay_abs when word(31) = '1' else v_chk_ax_fold;
+  t1670 <= v_chk_ax_margin when word(31) = '1' else v_chk_ax_abs;
+  t1671 <= t1669 when word(32) = '1' else t1670;
+  t1672 <= t1668 when word(33) = '1' else t1671;
+  t1673 <= t1665 when word(34) = '1' else t1672;
+  t1674 <= unsigned'("0000000000000000") when word(35) = '1' else t1673;
+  t1675 <= unsigned'("0000000000000000") when word(36) = '1' else t1674;
+  t1676 <= unsigned'("0000000000000000") when word(37) = '1' else t1675;
+  t1677 <= v_chk_no_fold when word(31) = '1' else v_chk_no_margin;
+  t1678 <= v_chk_no_abs when word(31) = '1' else v_chk_oo_fold;
+  t1679 <= t1677 when word(32) = '1' else t1678;
+  t1680 <= v_chk_oo_margin when word(31) = '1' else v_chk_oo_abs;
+  t1681 <= v_chk_nn_margin when word(31) = '1' else v_chk_nn_abs;
+  t1682 <= t1680 when word(32) = '1' else t1681;
+  t1683 <= t1679 when word(33) = '1' else t1682;
+  t1684 <= v_chk_az when word(31) = '1' else v_chk_az_1;
+  t1685 <= v_chk_ay when word(31) = '1' else v_chk_ay_1;
+  t1686 <= t1684 when word(32) = '1' else t1685;
+  t1687 <= v_chk_ax when word(31) = '1' else v_chk_ax_1;
+  t1688 <= v_chk_no when word(31) = '1' else v_chk_no_yz;
+  t1689 <= t1687 when word(32) = '1' else t1688;
+  t1690 <= t1686 when word(33) = '1' else t1689;
+  t1691 <= t1683 when word(34) = '1' else t1690;
+  t1692 <= v_chk_no_z when word(31) = '1' else v_chk_oo;
+  t1693 <= v_chk_oo_yz when word(31) = '1' else v_chk_oo_z;
+  t1694 <= t1692 when word(32) = '1' else t1693;
+  t1695 <= v_chk_nn when word(31) = '1' else v_chk_nn_yz;
+  t1696 <= v_chk_nn_z when word(31) = '1' else v_mnz;
+  t1697 <= t1695 when word(32) = '1' else t1696;
+  t1698 <= t1694 when word(33) = '1' else t1697;
+  t1699 <= v_mnx when word(31) = '1' else v_theta6;
+  t1700 <= v_theta6_sing when word(31) = '1' else v_wrist_rest;
+  t1701 <= t1699 when word(32) = '1' else t1700;
+  t1702 <= v_wrist_sum when word(31) = '1' else v_minus_ob_x;
+  t1703 <= v_sing_n when word(31) = '1' else v_theta4;
+  t1704 <= t1702 when word(32) = '1' else t1703;
+  t1705 <= t1701 when word(33) = '1' else t1704;
+  t1706 <= t1698 when word(34) = '1' else t1705;
+  t1707 <= t1691 when word(35) = '1' else t1706;
+  t1708 <= v_wrist_margin when word(31) = '1' else v_theta6_vec;
+  t1709 <= v_wrist_o when word(31) = '1' else v_minus_ob_y;
+  t1710 <= t1708 when word(32) = '1' else t1709;
+  t1711 <= v_wrist_n when word(31) = '1' else v_theta5;
+  t1712 <= v_S5 when word(31) = '1' else v_theta4_reg;
+  t1713 <= t1711 when word(32) = '1' else t1712;
+  t1714 <= t1710 when word(33) = '1' else t1713;
+  t1715 <= v_phi4_flip when word(31) = '1' else v_phi4;
+  t1716 <= v_s5_mag when word(31) = '1' else v_minus_ab_x;
+  t1717 <= t1715 when word(32) = '1' else t1716;
+  t1718 <= v_u_wrist when word(31) = '1' else v_abx_mc_cur4;
+  t1719 <= v_ab_y when word(31) = '1' else v_ab_x;
+  t1720 <= t1718 when word(32) = '1' else t1719;
+  t1721 <= t1717 when word(33) = '1' else t1720;
+  t1722 <= t1714 when word(34) = '1' else t1721;
+  t1723 <= v_ob_y when word(31) = '1' else v_ob_x;
+  t1724 <= v_nb_y when word(31) = '1' else v_H8;
+  t1725 <= t1723 when word(32) = '1' else t1724;
+  t1726 <= v_ab_z when word(31) = '1' else v_a1x;
+  t1727 <= v_ob_z when word(31) = '1' else v_o1x;
+  t1728 <= t1726 when word(32) = '1' else t1727;
+  t1729 <= t1725 when word(33) = '1' else t1728;
+  t1730 <= v_nb_z when word(31) = '1' else v_H7;
+  t1731 <= v_psi when word(31) = '1' else v_theta2;
+  t1732 <= t1730 when word(32) = '1' else t1731;
+  t1733 <= v_minus_H6 when word(31) = '1' else v_minus_H5;
+  t1734 <= v_H6 when word(31) = '1' else v_H3_g;
+  t1735 <= t1733 when word(32) = '1' else t1734;
+  t1736 <= t1732 when word(33) = '1' else t1735;
+  t1737 <= t1729 when word(34) = '1' else t1736;
+  t1738 <= t1722 when word(35) = '1' else t1737;
+  t1739 <= t1707 when word(36) = '1' else t1738;
+  t1740 <= v_H5 when word(31) = '1' else v_minus_H3_H4;
+  t1741 <= v_minus_H3 when word(31) = '1' else v_H3;
+  t1742 <= t1740 when word(32) = '1' else t1741;
+  t1743 <= v_H2 when word(31) = '1' else v_theta3;
+  t1744 <= v_C3 when word(31) = '1' else v_C3_mag;
+  t1745 <= t1743 when word(32) = '1' else t1744;
+  t1746 <= t1742 when word(33) = '1' else t1745;
+  t1747 <= v_H1 when word(31) = '1' else v_H1_xy;
+  t1748 <= v_H1_y when word(31) = '1' else v_H4;
+  t1749 <= t1747 when word(32) = '1' else t1748;
+  t1750 <= v_theta1 when word(31) = '1' else v_shoulder_margin;
+  t1751 <= v_theta1_reg when word(31) = '1' else v_phi1_flip;
+  t1752 <= t1750 when word(32) = '1' else t1751;
+  t1753 <= t1749 when word(33) = '1' else t1752;
+  t1754 <= t1746 when word(34) = '1' else t1753;
+  t1755 <= v_phi1 when word(31) = '1' else v_rho;
+  t1756 <= v_u_shoulder when word(31) = '1' else v_pwy_s_cur1;
+  t1757 <= t1755 when word(32) = '1' else t1756;
+  t1758 <= v_l1_minus_pwz when word(31) = '1' else v_pwz;
+  t1759 <= v_pwy when word(31) = '1' else v_pwx;
+  t1760 <= t1758 when word(32) = '1' else t1759;
+  t1761 <= t1757 when word(33) = '1' else t1760;
+  t1762 <= v_may when word(31) = '1' else v_moy;
+  t1763 <= v_mny when word(31) = '1' else v_mc_cur4;
+  t1764 <= t1762 when word(32) = '1' else t1763;
+  t1765 <= v_s_cur4 when word(31) = '1' else v_c_cur3;
+  t1766 <= v_s_cur1 when word(31) = '1' else v_c_cur1;
+  t1767 <= t1765 when word(32) = '1' else t1766;
+  t1768 <= t1764 when word(33) = '1' else t1767;
+  t1769 <= t1761 when word(34) = '1' else t1768;
+  t1770 <= t1754 when word(35) = '1' else t1769;
+  t1771 <= unsigned'("00000000000100") when word(31) = '1' else unsigned'("11001001000100");
+  t1772 <= unsigned'("00000000000100") when word(32) = '1' else t1771;
+  t1773 <= unsigned'("1111100000000000") when word(31) = '1' else unsigned'("0000100000000000");
+  t1774 <= unsigned'("000000000000") when word(31) = '1' else unsigned'("110011001101");
+  t1775 <= t1773 when word(32) = '1' else unsigned'("0001" & t1774);
+  t1776 <= unsigned'("00" & t1772) when word(33) = '1' else t1775;
+  t1777 <= unsigned'("0001100001010") when word(31) = '1' else unsigned'("1110100011111");
+  t1778 <= unsigned'("0000011100110011") when word(31) = '1' else unsigned'("1111000000000000");
+  t1779 <= unsigned'("111" & t1777) when word(32) = '1' else t1778;
+  t1780 <= unsigned'("1000000000000") when word(31) = '1' else unsigned'("0000000000000");
+  t1781 <= v_cur6 when word(31) = '1' else v_cur5;
+  t1782 <= unsigned'("000" & t1780) when word(32) = '1' else t1781;
+  t1783 <= t1779 when word(33) = '1' else t1782;
+  t1784 <= t1776 when word(34) = '1' else t1783;
+  t1785 <= v_cur4 when word(31) = '1' else v_cur3;
+  t1786 <= v_cur2 when word(31) = '1' else v_cur1;
+  t1787 <= t1785 when word(32) = '1' else t1786;
+  t1788 <= v_az when word(31) = '1' else v_ay;
+  t1789 <= v_ax when word(31) = '1' else v_oz;
+  t1790 <= t1788 when word(32) = '1' else t1789;
+  t1791 <= t1787 when word(33) = '1' else t1790;
+  t1792 <= v_oy when word(31) = '1' else v_ox;
+  t1793 <= v_nz when word(31) = '1' else v_ny;
+  t1794 <= t1792 when word(32) = '1' else t1793;
+  t1795 <= v_nx when word(31) = '1' else v_pz;
+  t1796 <= v_py when word(31) = '1' else v_px;
+  t1797 <= t1795 when word(32) = '1' else t1796;
+  t1798 <= t1794 when word(33) = '1' else t1797;
+  t1799 <= t1791 when word(34) = '1' else t1798;
+  t1800 <= t1784 when word(35) = '1' else t1799;
+  t1801 <= t1770 when word(36) = '1' else t1800;
+  t1802 <= t1739 when word(37) = '1' else t1801;
+  t1803 <= unsigned'("0000000000000000") when word(39) = '1' else v_pose_margin;
+  t1804 <= unsigned'("0000000000000000") when word(40) = '1' else t1803;
+  t1805 <= unsigned'("0000000000000000") when word(41) = '1' else t1804;
+  t1806 <= v_chk_az_margin when word(39) = '1' else v_chk_az_abs;
+  t1807 <= v_chk_ay_fold when word(39) = '1' else v_chk_ay_margin;
+  t1808 <= t1806 when word(40) = '1' else t1807;
+  t1809 <= v_chk_ay_abs when word(39) = '1' else v_chk_ax_fold;
+  t1810 <= v_chk_ax_margin when word(39) = '1' else v_chk_ax_abs;
+  t1811 <= t1809 when word(40) = '1' else t1810;
+  t1812 <= t1808 when word(41) = '1' else t1811;
+  t1813 <= t1805 when word(42) = '1' else t1812;
+  t1814 <= unsigned'("0000000000000000") when word(43) = '1' else t1813;
+  t1815 <= unsigned'("0000000000000000") when word(44) = '1' else t1814;
+  t1816 <= unsigned'("0000000000000000") when word(45) = '1' else t1815;
+  t1817 <= v_chk_no_fold when word(39) = '1' else v_chk_no_margin;
+  t1818 <= v_chk_no_abs when word(39) = '1' else v_chk_oo_fold;
+  t1819 <= t1817 when word(40) = '1' else t1818;
+  t1820 <= v_chk_oo_margin when word(39) = '1' else v_chk_oo_abs;
+  t1821 <= v_chk_nn_margin when word(39) = '1' else v_chk_nn_abs;
+  t1822 <= t1820 when word(40) = '1' else t1821;
+  t1823 <= t1819 when word(41) = '1' else t1822;
+  t1824 <= v_chk_az when word(39) = '1' else v_chk_az_1;
+  t1825 <= v_chk_ay when word(39) = '1' else v_chk_ay_1;
+  t1826 <= t1824 when word(40) = '1' else t1825;
+  t1827 <= v_chk_ax when word(39) = '1' else v_chk_ax_1;
+  t1828 <= v_chk_no when word(39) = '1' else v_chk_no_yz;
+  t1829 <= t1827 when word(40) = '1' else t1828;
+  t1830 <= t1826 when word(41) = '1' else t1829;
+  t1831 <= t1823 when word(42) = '1' else t1830;
+  t1832 <= v_chk_no_z when word(39) = '1' else v_chk_oo;
+  t1833 <= v_chk_oo_yz when word(39) = '1' else v_chk_oo_z;
+  t1834 <= t1832 when word(40) = '1' else t1833;
+  t1835 <= v_chk_nn when word(39) = '1' else v_chk_nn_yz;
+  t1836 <= v_chk_nn_z when word(39) = '1' else v_mnz;
+  t1837 <= t1835 when word(40) = '1' else t1836;
+  t1838 <= t1834 when word(41) = '1' else t1837;
+  t1839 <= v_mnx when word(39) = '1' else v_theta6;
+  t1840 <= v_theta6_sing when word(39) = '1' else v_wrist_rest;
+  t1841 <= t1839 when word(40) = '1' else t1840;
+  t1842 <= v_wrist_sum when word(39) = '1' else v_minus_ob_x;
+  t1843 <= v_sing_n when word(39) = '1' else v_theta4;
+  t1844 <= t1842 when word(40) = '1' else t1843;
+  t1845 <= t1841 when word(41) = '1' else t1844;
+  t1846 <= t1838 when word(42) = '1' else t1845;
+  t1847 <= t1831 when word(43) = '1' else t1846;
+  t1848 <= v_wrist_margin when word(39) = '1' else v_theta6_vec;
+  t1849 <= v_wrist_o when word(39) = '1' else v_minus_ob_y;
+  t1850 <= t1848 when word(40) = '1' else t1849;
+  t1851 <= v_wrist_n when word(39) = '1' else v_theta5;
+  t1852 <= v_S5 when word(39) = '1' else v_theta4_reg;
+  t1853 <= t1851 when word(40) = '1' else t1852;
+  t1854 <= t1850 when word(41) = '1' else t1853;
+  t1855 <= v_phi4_flip when word(39) = '1' else v_phi4;
+  t1856 <= v_s5_mag when word(39) = '1' else v_minus_ab_x;
+  t1857 <= t1855 when word(40) = '1' else t1856;
+  t1858 <= v_u_wrist when word(39) = '1' else v_abx_mc_cur4;
+  t1859 <= v_ab_y when word(39) = '1' else v_ab_x;
+  t1860 <= t1858 when word(40) = '1' else t1859;
+  t1861 <= t1857 when word(41) = '1' else t1860;
+  t1862 <= t1854 when word(42) = '1' else t1861;
+  t1863 <= v_ob_y when word(39) = '1' else v_ob_x;
+  t1864 <= v_nb_y when word(39) = '1' else v_H8;
+  t1865 <= t1863 when word(40) = '1' else t1864;
+  t1866 <= v_ab_z when word(39) = '1' else v_a1x;
+  t1867 <= v_ob_z when word(39) = '1' else v_o1x;
+  t1868 <= t1866 when word(40) = '1' else t1867;
+  t1869 <= t1865 when word(41) = '1' else t1868;
+  t1870 <= v_nb_z when word(39) = '1' else v_H7;
+  t1871 <= v_psi when word(39) = '1' else v_theta2;
+  t1872 <= t1870 when word(40) = '1' else t1871;
+  t1873 <= v_minus_H6 when word(39) = '1' else v_minus_H5;
+  t1874 <= v_H6 when word(39) = '1' else v_H3_g;
+  t1875 <= t1873 when word(40) = '1' else t1874;
+  t1876 <= t1872 when word(41) = '1' else t1875;
+  t1877 <= t1869 when word(42) = '1' else t1876;
+  t1878 <= t1862 when word(43) = '1' else t1877;
+  t1879 <= t1847 when word(44) = '1' else t1878;
+  t1880 <= v_H5 when word(39) = '1' else v_minus_H3_H4;
+  t1881 <= v_minus_H3 when word(39) = '1' else v_H3;
+  t1882 <= t1880 when word(40) = '1' else t1881;
+  t1883 <= v_H2 when word(39) = '1' else v_theta3;
+  t1884 <= v_C3 when word(39) = '1' else v_C3_mag;
+  t1885 <= t1883 when word(40) = '1' else t1884;
+  t1886 <= t1882 when word(41) = '1' else t1885;
+  t1887 <= v_H1 when word(39) = '1' else v_H1_xy;
+  t1888 <= v_H1_y when word(39) = '1' else v_H4;
+  t1889 <= t1887 when word(40) = '1' else t1888;
+  t1890 <= v_theta1 when word(39) = '1' else v_shoulder_margin;
+  t1891 <= v_theta1_reg when word(39) = '1' else v_phi1_flip;
+  t1892 <= t1890 when word(40) = '1' else t1891;
+  t1893 <= t1889 when word(41) = '1' else t1892;
+  t1894 <= t1886 when word(42) = '1' else t1893;
+  t1895 <= v_phi1 when word(39) = '1' else v_rho;
+  t1896 <= v_u_shoulder when word(39) = '1' else v_pwy_s_cur1;
+  t1897 <= t1895 when word(40) = '1' else t1896;
+  t1898 <= v_l1_minus_pwz when word(39) = '1' else v_pwz;
+  t1899 <= v_pwy when word(39) = '1' else v_pwx;
+  t1900 <= t1898 when word(40) = '1' else t1899;
+  t1901 <= t1897 when word(41) = '1' else t1900;
+  t1902 <= v_may when word(39) = '1' else v_moy;
+  t1903 <= v_mny when word(39) = '1' else v_mc_cur4;
+  t1904 <= t1902 when word(40) = '1' else t1903;
+  t1905 <= v_s_cur4 when word(39) = '1' else v_c_cur3;
+  t1906 <= v_s_cur1 when word(39) = '1' else v_c_cur1;
+  t1907 <= t1905 when word(40) = '1' else t1906;
+  t1908 <= t1904 when word(41) = '1' else t1907;
+  t1909 <= t1901 when word(42) = '1' else t1908;
+  t1910 <= t1894 when word(43) = '1' else t1909;
+  t1911 <= unsigned'("00000000000100") when word(39) = '1' else unsigned'("11001001000100");
+  t1912 <= unsigned'("00000000000100") when word(40) = '1' else t1911;
+  t1913 <= unsigned'("1111100000000000") when word(39) = '1' else unsigned'("0000100000000000");
+  t1914 <= unsigned'("000000000000") when word(39) = '1' else unsigned'("110011001101");
+  t1915 <= t1913 when word(40) = '1' else unsigned'("0001" & t1914);
+  t1916 <= unsigned'("00" & t1912) when word(41) = '1' else t1915;
+  t1917 <= unsigned'("0001100001010") when word(39) = '1' else unsigned'("1110100011111");
+  t1918 <= unsigned'("0000011100110011") when word(39) = '1' else unsigned'("1111000000000000");
+  t1919 <= unsigned'("111" & t1917) when word(40) = '1' else t1918;
+  t1920 <= unsigned'("1000000000000") when word(39) = '1' else unsigned'("0000000000000");
+  t1921 <= v_cur6 when word(39) = '1' else v_cur5;
+  t1922 <= unsigned'("000" & t1920) when word(40) = '1' else t1921;
+  t1923 <= t1919 when word(41) = '1' else t1922;
+  t1924 <= t1916 when word(42) = '1' else t1923;
+  t1925 <= v_cur4 when word(39) = '1' else v_cur3;
+  t1926 <= v_cur2 when word(39) = '1' else v_cur1;
+  t1927 <= t1925 when word(40) = '1' else t1926;
+  t1928 <= v_az when word(39) = '1' else v_ay;
+  t1929 <= v_ax when word(39) = '1' else v_oz;
+  t1930 <= t1928 when word(40) = '1' else t1929;
+  t1931 <= t1927 when word(41) = '1' else t1930;
+  t1932 <= v_oy when word(39) = '1' else v_ox;
+  t1933 <= v_nz when word(39) = '1' else v_ny;
+  t1934 <= t1932 when word(40) = '1' else t1933;
+  t1935 <= v_nx when word(39) = '1' else v_pz;
+  t1936 <= v_py when word(39) = '1' else v_px;
+  t1937 <= t1935 when word(40) = '1' else t1936;
+  t1938 <= t1934 when word(41) = '1' else t1937;
+  t1939 <= t1931 when word(42) = '1' else t1938;
+  t1940 <= t1924 when word(43) = '1' else t1939;
+  t1941 <= t1910 when word(44) = '1' else t1940;
+  t1942 <= t1879 when word(45) = '1' else t1941;
+  t1943 <= unsigned'("0000000000000000") when word(47) = '1' else v_pose_margin;
+  t1944 <= unsigned'("0000000000000000") when word(48) = '1' else t1943;
+  t1945 <= unsigned'("0000000000000000") when word(49) = '1' else t1944;
+  t1946 <= v_chk_az_margin when word(47) = '1' else v_chk_az_abs;
+  t1947 <= v_chk_ay_fold when word(47) = '1' else v_chk_ay_margin;
+  t1948 <= t1946 when word(48) = '1' else t1947;
+  t1949 <= v_chk_ay_abs when word(47) = '1' else v_chk_ax_fold;
+  t1950 <= v_chk_ax_margin when word(47) = '1' else v_chk_ax_abs;
+  t1951 <= t1949 when word(48) = '1' else t1950;
+  t1952 <= t1948 when word(49) = '1' else t1951;
+  t1953 <= t1945 when word(50) = '1' else t1952;
+  t1954 <= unsigned'("0000000000000000") when word(51) = '1' else t1953;
+  t1955 <= unsigned'("0000000000000000") when word(52) = '1' else t1954;
+  t1956 <= unsigned'("0000000000000000") when word(53) = '1' else t1955;
+  t1957 <= v_chk_no_fold when word(47) = '1' else v_chk_no_margin;
+  t1958 <= v_chk_no_abs when word(47) = '1' else v_chk_oo_fold;
+  t1959 <= t1957 when word(48) = '1' else t1958;
+  t1960 <= v_chk_oo_margin when word(47) = '1' else v_chk_oo_abs;
+  t1961 <= v_chk_nn_margin when word(47) = '1' else v_chk_nn_abs;
+  t1962 <= t1960 when word(48) = '1' else t1961;
+  t1963 <= t1959 when word(49) = '1' else t1962;
+  t1964 <= v_chk_az when word(47) = '1' else v_chk_az_1;
+  t1965 <= v_chk_ay when word(47) = '1' else v_chk_ay_1;
+  t1966 <= t1964 when word(48) = '1' else t1965;
+  t1967 <= v_chk_ax when word(47) = '1' else v_chk_ax_1;
+  t1968 <= v_chk_no when word(47) = '1' else v_chk_no_yz;
+  t1969 <= t1967 when word(48) = '1' else t1968;
+  t1970 <= t1966 when word(49) = '1' else t1969;
+  t1971 <= t1963 when word(50) = '1' else t1970;
+  t1972 <= v_chk_no_z when word(47) = '1' else v_chk_oo;
+  t1973 <= v_chk_oo_yz when word(47) = '1' else v_chk_oo_z;
+  t1974 <= t1972 when word(48) = '1' else t1973;
+  t1975 <= v_chk_nn when word(47) = '1' else v_chk_nn_yz;
+  t1976 <= v_chk_nn_z when word(47) = '1' else v_mnz;
+  t1977 <= t1975 when word(48) = '1' else t1976;
+  t1978 <= t1974 when word(49) = '1' else t1977;
+  t1979 <= v_mnx when word(47) = '1' else v_theta6;
+  t1980 <= v_theta6_sing when word(47) = '1' else v_wrist_rest;
+  t1981 <= t1979 when word(48) = '1' else t1980;
+  t1982 <= v_wrist_sum when word(47) = '1' else v_minus_ob_x;
+  t1983 <= v_sing_n when word(47) = '1' else v_theta4;
+  t1984 <= t1982 when word(48) = '1' else t1983;
+  t1985 <= t1981 when word(49) = '1' else t1984;
+  t1986 <= t1978 when word(50) = '1' else t1985;
+  t1987 <= t1971 when word(51) = '1' else t1986;
+  t1988 <= v_wrist_margin when word(47) = '1' else v_theta6_vec;
+  t1989 <= v_wrist_o when word(47) = '1' else v_minus_ob_y;
+  t1990 <= t1988 when word(48) = '1' else t1989;
+  t1991 <= v_wrist_n when word(47) = '1' else v_theta5;
+  t1992 <= v_S5 when word(47) = '1' else v_theta4_reg;
+  t1993 <= t1991 when word(48) = '1' else t1992;
+  t1994 <= t1990 when word(49) = '1' else t1993;
+  t1995 <= v_phi4_flip when word(47) = '1' else v_phi4;
+  t1996 <= v_s5_mag when word(47) = '1' else v_minus_ab_x;
+  t1997 <= t1995 when word(48) = '1' else t1996;
+  t1998 <= v_u_wrist when word(47) = '1' else v_abx_mc_cur4;
+  t1999 <= v_ab_y when word(47) = '1' else v_ab_x;
+  t2000 <= t1998 when word(48) = '1' else t1999;
+  t2001 <= t1997 when word(49) = '1' else t2000;
+  t2002 <= t1994 when word(50) = '1' else t2001;
+  t2003 <= v_ob_y when word(47) = '1' else v_ob_x;
+  t2004 <= v_nb_y when word(47) = '1' else v_H8;
+  t2005 <= t2003 when word(48) = '1' else t2004;
+  t2006 <= v_ab_z when word(47) = '1' else v_a1x;
+  t2007 <= v_ob_z when word(47) = '1' else v_o1x;
+  t2008 <= t2006 when word(48) = '1' else t2007;
+  t2009 <= t2005 when word(49) = '1' else t2008;
+  t2010 <= v_nb_z when word(47) = '1' else v_H7;
+  t2011 <= v_psi when word(47) = '1' else v_theta2;
+  t2012 <= t2010 when word(48) = '1' else t2011;
+  t2013 <= v_minus_H6 when word(47) = '1' else v_minus_H5;
+  t2014 <= v_H6 when word(47) = '1' else v_H3_g;
+  t2015 <= t2013 when word(48) = '1' else t2014;
+  t2016 <= t2012 when word(49) = '1' else t2015;
+  t2017 <= t2009 when word(50) = '1' else t2016;
+  t2018 <= t2002 when word(51) = '1' else t2017;
+  t2019 <= t1987 when word(52) = '1' else t2018;
+  t2020 <= v_H5 when word(47) = '1' else v_minus_H3_H4;
+  t2021 <= v_minus_H3 when word(47) = '1' else v_H3;
+  t2022 <= t2020 when word(48) = '1' else t2021;
+  t2023 <= v_H2 when word(47) = '1' else v_theta3;
+  t2024 <= v_C3 when word(47) = '1' else v_C3_mag;
+  t2025 <= t2023 when word(48) = '1' else t2024;
+  t2026 <= t2022 when word(49) = '1' else t2025;
+  t2027 <= v_H1 when word(47) = '1' else v_H1_xy;
+  t2028 <= v_H1_y when word(47) = '1' else v_H4;
+  t2029 <= t2027 when word(48) = '1' else t2028;
+  t2030 <= v_theta1 when word(47) = '1' else v_shoulder_margin;
+  t2031 <= v_theta1_reg when word(47) = '1' else v_phi1_flip;
+  t2032 <= t2030 when word(48) = '1' else t2031;
+  t2033 <= t2029 when word(49) = '1' else t2032;
+  t2034 <= t2026 when word(50) = '1' else t2033;
+  t2035 <= v_phi1 when word(47) = '1' else v_rho;
+  t2036 <= v_u_shoulder when word(47) = '1' else v_pwy_s_cur1;
+  t2037 <= t2035 when word(48) = '1' else t2036;
+  t2038 <= v_l1_minus_pwz when word(47) = '1' else v_pwz;
+  t2039 <= v_pwy when word(47) = '1' else v_pwx;
+  t2040 <= t2038 when word(48) = '1' else t2039;
+  t2041 <= t2037 when word(49) = '1' else t2040;
+  t2042 <= v_may when word(47) = '1' else v_moy;
+  t2043 <= v_mny when word(47) = '1' else v_mc_cur4;
+  t2044 <= t2042 when word(48) = '1' else t2043;
+  t2045 <= v_s_cur4 when word(47) = '1' else v_c_cur3;
+  t2046 <= v_s_cur1 when word(47) = '1' else v_c_cur1;
+  t2047 <= t2045 when word(48) = '1' else t2046;
+  t2048 <= t2044 when word(49) = '1' else t2047;
+  t2049 <= t2041 when word(50) = '1' else t2048;
+  t2050 <= t2034 when word(51) = '1' else t2049;
+  t2051 <= unsigned'("00000000000100") when word(47) = '1' else unsigned'("11001001000100");
+  t2052 <= unsigned'("00000000000100") when word(48) = '1' else t2051;
+  t2053 <= unsigned'("1111100000000000") when word(47) = '1' else unsigned'("0000100000000000");
+  t2054 <= unsigned'("000000000000") when word(47) = '1' else unsigned'("110011001101");
+  t2055 <= t2053 when word(48) = '1' else unsigned'("0001" & t2054);
+  t2056 <= unsigned'("00" & t2052) when word(49) = '1' else t2055;
+  t2057 <= unsigned'("0001100001010") when word(47) = '1' else unsigned'("1110100011111");
+  t2058 <= unsigned'("0000011100110011") when word(47) = '1' else unsigned'("1111000000000000");
+  t2059 <= unsigned'("111" & t2057) when word(48) = '1' else t2058;
+  t2060 <= unsigned'("1000000000000") when word(47) = '1' else unsigned'("0000000000000");
+  t2061 <= v_cur6 when word(47) = '1' else v_cur5;
+  t2062 <= unsigned'("000" & t2060) when word(48) = '1' else t2061;
+  t2063 <= t2059 when word(49) = '1' else t2062;
+  t2064 <= t2056 when word(50) = '1' else t2063;
+  t2065 <= v_cur4 when word(47) = '1' else v_cur3;
+  t2066 <= v_cur2 when word(47) = '1' else v_cur1;
+  t2067 <= t2065 when word(48) = '1' else t2066;
+  t2068 <= v_az when word(47) = '1' else v_ay;
+  t2069 <= v_ax when word(47) = '1' else v_oz;
+  t2070 <= t2068 when word(48) = '1' else t2069;
+  t2071 <= t2067 when word(49) = '1' else t2070;
+  t2072 <= v_oy when word(47) = '1' else v_ox;
+  t2073 <= v_nz when word(47) = '1' else v_ny;
+  t2074 <= t2072 when word(48) = '1' else t2073;
+  t2075 <= v_nx when word(47) = '1' else v_pz;
+  t2076 <= v_py when word(47) = '1' else v_px;
+  t2077 <= t2075 when word(48) = '1' else t2076;
+  t2078 <= t2074 when word(49) = '1' else t2077;
+  t2079 <= t2071 when word(50) = '1' else t2078;
+  t2080 <= t2064 when word(51) = '1' else t2079;
+  t2081 <= t2050 when word(52) = '1' else t2080;
+  t2082 <= t2019 when word(53) = '1' else t2081;
+  t2083 <= word(57 downto 56) when t104(0) = '1' else word(67 downto 66);
+  t2084 <= word(64 downto 58) when t104(0) = '1' else word(74 downto 68);
+  t2085 <= unsigned'("0000000001") when t265(0) = '1' else t8;
+  write_start <= t1241 when t108(0) = '1' else unsigned'("0");
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t169(0) = '1' then
+      if t171(0) = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
-        r108 <= "000";
+        r110 <= "000";
       elsif arith_nd(0) = '1' then
         arith_s0_a <= a_in;
         arith_s0_b <= arith_b_in;
         arith_s0_c <= arith_c_in;
-        r108 <= word(30 downto 28);
+        r110 <= word(30 downto 28);
       end if;
     end if;
   end process;
@@ -5119,16 +5118,16 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t169(0) = '1' then
+      if t171(0) = '1' then
         arith_s1_bad <= "0";
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
         arith_s1_use_p <= "0";
       elsif arith_s0_valid(0) = '1' then
-        arith_s1_bad <= t280;
-        arith_s1_p <= t277;
+        arith_s1_bad <= t282;
+        arith_s1_p <= t279;
         arith_s1_q <= arith_q_next;
-        arith_s1_use_p <= t282;
+        arith_s1_use_p <= t284;
       end if;
     end if;
   end process;
@@ -5136,12 +5135,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t169(0) = '1' then
+      if t171(0) = '1' then
         arith_s2_bad <= "0";
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid(0) = '1' then
         arith_s2_bad <= arith_s1_bad;
-        arith_s2_sum <= t267;
+        arith_s2_sum <= t269;
       end if;
     end if;
   end process;
@@ -5149,10 +5148,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t169(0) = '1' then
+      if t171(0) = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid(0) = '1' then
-        arith_r_out <= t295;
+        arith_r_out <= t297;
       end if;
     end if;
   end process;
@@ -5160,7 +5159,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t169(0) = '1' then
+      if t171(0) = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -5175,7 +5174,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t169(0) = '1' then
+      if t171(0) = '1' then
         cordic_in_mode <= "0";
         cordic_in_ori <= "0";
         cordic_in_x <= "0000000000000000";
@@ -5195,9 +5194,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_may <= "0000000000000000";
-      elsif t10(0) = '1' then
-        v_may <= arith_r_out;
+        v_pose_margin <= "0000000000000000";
+      elsif t100(0) = '1' then
+        v_pose_margin <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5207,8 +5206,41 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         gdb_r_reg <= "0000000000000000";
-      elsif t103(0) = '1' then
-        gdb_r_reg <= t938;
+      elsif t106(0) = '1' then
+        gdb_r_reg <= t937;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_mny <= "0000000000000000";
+      elsif t11(0) = '1' then
+        v_mny <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_moy <= "0000000000000000";
+      elsif t12(0) = '1' then
+        v_moy <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_may <= "0000000000000000";
+      elsif t13(0) = '1' then
+        v_may <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5218,7 +5250,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_pwx <= "0000000000000000";
-      elsif t11(0) = '1' then
+      elsif t14(0) = '1' then
         v_pwx <= arith_r_out;
       end if;
     end if;
@@ -5228,42 +5260,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_pwy <= "0000000000000000";
-      elsif t12(0) = '1' then
-        v_pwy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwz <= "0000000000000000";
-      elsif t13(0) = '1' then
-        v_pwz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_l1_minus_pwz <= "0000000000000000";
-      elsif t14(0) = '1' then
-        v_l1_minus_pwz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         cm_state <= "00";
-      elsif t140(0) = '1' then
-        cm_state <= t1119;
+      elsif t142(0) = '1' then
+        cm_state <= t1118;
       end if;
     end if;
   end process;
@@ -5273,8 +5272,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         flag_invalid <= "0";
-      elsif t141(0) = '1' then
-        flag_invalid <= t1127;
+      elsif t143(0) = '1' then
+        flag_invalid <= t1126;
       end if;
     end if;
   end process;
@@ -5284,8 +5283,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         flag_unreachable <= "0";
-      elsif t142(0) = '1' then
-        flag_unreachable <= t1120;
+      elsif t144(0) = '1' then
+        flag_unreachable <= t1119;
       end if;
     end if;
   end process;
@@ -5294,13 +5293,13 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        done_reg <= "0";
+        done_flag <= "0";
         flag_shoulder_singular <= "0";
         flag_wrist_singular <= "0";
-      elsif t143(0) = '1' then
-        done_reg <= t1127;
-        flag_shoulder_singular <= t1122;
-        flag_wrist_singular <= t1121;
+      elsif t145(0) = '1' then
+        done_flag <= t1126;
+        flag_shoulder_singular <= t1121;
+        flag_wrist_singular <= t1120;
       end if;
     end if;
   end process;
@@ -5309,9 +5308,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        t <= "00000000";
-      elsif t144(0) = '1' then
-        t <= rom_addr;
+        cm_step <= "00000000";
+      elsif t146(0) = '1' then
+        cm_step <= rom_addr;
       end if;
     end if;
   end process;
@@ -5321,8 +5320,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         cycles <= "0000000000000000";
-      elsif t145(0) = '1' then
-        cycles <= t1123;
+      elsif t147(0) = '1' then
+        cycles <= t1122;
       end if;
     end if;
   end process;
@@ -5332,10 +5331,10 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         err_code <= "0000000000000000";
-        err_reg <= "0";
-      elsif t146(0) = '1' then
-        err_code <= unsigned'("000000" & t1125);
-        err_reg <= t128;
+        err_flag <= "0";
+      elsif t148(0) = '1' then
+        err_code <= unsigned'("000000" & t1124);
+        err_flag <= t130;
       end if;
     end if;
   end process;
@@ -5344,9 +5343,20 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        r107 <= "0";
-      elsif t147(0) = '1' then
-        r107 <= t1126;
+        busy <= "0";
+      elsif t149(0) = '1' then
+        busy <= t1125;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwy <= "0000000000000000";
+      elsif t15(0) = '1' then
+        v_pwy <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5356,7 +5366,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_cur6 <= "0000000000000000";
-      elsif t148(0) = '1' then
+      elsif t150(0) = '1' then
         h_cur6 <= gdb_w;
       end if;
     end if;
@@ -5367,7 +5377,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_cur5 <= "0000000000000000";
-      elsif t149(0) = '1' then
+      elsif t151(0) = '1' then
         h_cur5 <= gdb_w;
       end if;
     end if;
@@ -5377,19 +5387,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_pwy_s_cur1 <= "0000000000000000";
-      elsif t15(0) = '1' then
-        v_pwy_s_cur1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         h_cur4 <= "0000000000000000";
-      elsif t150(0) = '1' then
+      elsif t152(0) = '1' then
         h_cur4 <= gdb_w;
       end if;
     end if;
@@ -5400,7 +5399,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_cur3 <= "0000000000000000";
-      elsif t151(0) = '1' then
+      elsif t153(0) = '1' then
         h_cur3 <= gdb_w;
       end if;
     end if;
@@ -5411,7 +5410,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_cur2 <= "0000000000000000";
-      elsif t152(0) = '1' then
+      elsif t154(0) = '1' then
         h_cur2 <= gdb_w;
       end if;
     end if;
@@ -5422,7 +5421,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_cur1 <= "0000000000000000";
-      elsif t153(0) = '1' then
+      elsif t155(0) = '1' then
         h_cur1 <= gdb_w;
       end if;
     end if;
@@ -5433,7 +5432,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_az <= "0000000000000000";
-      elsif t154(0) = '1' then
+      elsif t156(0) = '1' then
         h_az <= gdb_w;
       end if;
     end if;
@@ -5444,7 +5443,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_ay <= "0000000000000000";
-      elsif t155(0) = '1' then
+      elsif t157(0) = '1' then
         h_ay <= gdb_w;
       end if;
     end if;
@@ -5455,7 +5454,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_ax <= "0000000000000000";
-      elsif t156(0) = '1' then
+      elsif t158(0) = '1' then
         h_ax <= gdb_w;
       end if;
     end if;
@@ -5466,7 +5465,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_oz <= "0000000000000000";
-      elsif t157(0) = '1' then
+      elsif t159(0) = '1' then
         h_oz <= gdb_w;
       end if;
     end if;
@@ -5476,8 +5475,19 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        v_pwz <= "0000000000000000";
+      elsif t16(0) = '1' then
+        v_pwz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         h_oy <= "0000000000000000";
-      elsif t158(0) = '1' then
+      elsif t160(0) = '1' then
         h_oy <= gdb_w;
       end if;
     end if;
@@ -5488,7 +5498,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_ox <= "0000000000000000";
-      elsif t159(0) = '1' then
+      elsif t161(0) = '1' then
         h_ox <= gdb_w;
       end if;
     end if;
@@ -5498,19 +5508,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_u_shoulder <= "0000000000000000";
-      elsif t16(0) = '1' then
-        v_u_shoulder <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         h_nz <= "0000000000000000";
-      elsif t160(0) = '1' then
+      elsif t162(0) = '1' then
         h_nz <= gdb_w;
       end if;
     end if;
@@ -5521,7 +5520,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_ny <= "0000000000000000";
-      elsif t161(0) = '1' then
+      elsif t163(0) = '1' then
         h_ny <= gdb_w;
       end if;
     end if;
@@ -5532,7 +5531,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_nx <= "0000000000000000";
-      elsif t162(0) = '1' then
+      elsif t164(0) = '1' then
         h_nx <= gdb_w;
       end if;
     end if;
@@ -5543,7 +5542,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_pz <= "0000000000000000";
-      elsif t163(0) = '1' then
+      elsif t165(0) = '1' then
         h_pz <= gdb_w;
       end if;
     end if;
@@ -5554,7 +5553,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_py <= "0000000000000000";
-      elsif t164(0) = '1' then
+      elsif t166(0) = '1' then
         h_py <= gdb_w;
       end if;
     end if;
@@ -5565,7 +5564,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_px <= "0000000000000000";
-      elsif t165(0) = '1' then
+      elsif t167(0) = '1' then
         h_px <= gdb_w;
       end if;
     end if;
@@ -5581,7 +5580,7 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t166(0) = '1' then
+      elsif t168(0) = '1' then
         joint_q1 <= v_theta1;
         joint_q2 <= v_theta2;
         joint_q3 <= v_theta3;
@@ -5614,7 +5613,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t167(0) = '1' then
+      elsif t169(0) = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -5641,8 +5640,41 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_phi1_flip <= "0000000000000000";
+        v_l1_minus_pwz <= "0000000000000000";
       elsif t17(0) = '1' then
+        v_l1_minus_pwz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwy_s_cur1 <= "0000000000000000";
+      elsif t18(0) = '1' then
+        v_pwy_s_cur1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_u_shoulder <= "0000000000000000";
+      elsif t19(0) = '1' then
+        v_u_shoulder <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_phi1_flip <= "0000000000000000";
+      elsif t20(0) = '1' then
         v_phi1_flip <= arith_r_out;
       end if;
     end if;
@@ -5653,7 +5685,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta1_reg <= "0000000000000000";
-      elsif t18(0) = '1' then
+      elsif t21(0) = '1' then
         v_theta1_reg <= arith_r_out;
       end if;
     end if;
@@ -5664,7 +5696,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_shoulder_margin <= "0000000000000000";
-      elsif t19(0) = '1' then
+      elsif t22(0) = '1' then
         v_shoulder_margin <= arith_r_out;
       end if;
     end if;
@@ -5675,7 +5707,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta1 <= "0000000000000000";
-      elsif t20(0) = '1' then
+      elsif t23(0) = '1' then
         v_theta1 <= arith_r_out;
       end if;
     end if;
@@ -5686,7 +5718,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H4 <= "0000000000000000";
-      elsif t21(0) = '1' then
+      elsif t24(0) = '1' then
         v_H4 <= arith_r_out;
       end if;
     end if;
@@ -5697,7 +5729,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H1_y <= "0000000000000000";
-      elsif t22(0) = '1' then
+      elsif t25(0) = '1' then
         v_H1_y <= arith_r_out;
       end if;
     end if;
@@ -5708,7 +5740,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H1_xy <= "0000000000000000";
-      elsif t23(0) = '1' then
+      elsif t26(0) = '1' then
         v_H1_xy <= arith_r_out;
       end if;
     end if;
@@ -5719,7 +5751,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H1 <= "0000000000000000";
-      elsif t24(0) = '1' then
+      elsif t27(0) = '1' then
         v_H1 <= arith_r_out;
       end if;
     end if;
@@ -5730,7 +5762,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_C3 <= "0000000000000000";
-      elsif t25(0) = '1' then
+      elsif t28(0) = '1' then
         v_C3 <= arith_r_out;
       end if;
     end if;
@@ -5741,7 +5773,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta3 <= "0000000000000000";
-      elsif t26(0) = '1' then
+      elsif t29(0) = '1' then
         v_theta3 <= cordic_z_out;
       end if;
     end if;
@@ -5752,7 +5784,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H2 <= "0000000000000000";
-      elsif t27(0) = '1' then
+      elsif t30(0) = '1' then
         v_H2 <= arith_r_out;
       end if;
     end if;
@@ -5763,7 +5795,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H3 <= "0000000000000000";
-      elsif t28(0) = '1' then
+      elsif t31(0) = '1' then
         v_H3 <= arith_r_out;
       end if;
     end if;
@@ -5774,7 +5806,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_H3 <= "0000000000000000";
-      elsif t29(0) = '1' then
+      elsif t32(0) = '1' then
         v_minus_H3 <= arith_r_out;
       end if;
     end if;
@@ -5785,7 +5817,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_H3_H4 <= "0000000000000000";
-      elsif t30(0) = '1' then
+      elsif t33(0) = '1' then
         v_minus_H3_H4 <= arith_r_out;
       end if;
     end if;
@@ -5796,7 +5828,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H5 <= "0000000000000000";
-      elsif t31(0) = '1' then
+      elsif t34(0) = '1' then
         v_H5 <= arith_r_out;
       end if;
     end if;
@@ -5807,7 +5839,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H3_g <= "0000000000000000";
-      elsif t32(0) = '1' then
+      elsif t35(0) = '1' then
         v_H3_g <= arith_r_out;
       end if;
     end if;
@@ -5818,7 +5850,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_H6 <= "0000000000000000";
-      elsif t33(0) = '1' then
+      elsif t36(0) = '1' then
         v_H6 <= arith_r_out;
       end if;
     end if;
@@ -5829,7 +5861,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_H5 <= "0000000000000000";
-      elsif t34(0) = '1' then
+      elsif t37(0) = '1' then
         v_minus_H5 <= arith_r_out;
       end if;
     end if;
@@ -5840,7 +5872,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_H6 <= "0000000000000000";
-      elsif t35(0) = '1' then
+      elsif t38(0) = '1' then
         v_minus_H6 <= arith_r_out;
       end if;
     end if;
@@ -5851,7 +5883,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta2 <= "0000000000000000";
-      elsif t36(0) = '1' then
+      elsif t39(0) = '1' then
         v_theta2 <= cordic_z_out;
       end if;
     end if;
@@ -5862,7 +5894,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_psi <= "0000000000000000";
-      elsif t37(0) = '1' then
+      elsif t40(0) = '1' then
         v_psi <= arith_r_out;
       end if;
     end if;
@@ -5874,7 +5906,7 @@ begin
       if rst = '1' then
         v_H7 <= "0000000000000000";
         v_nb_z <= "0000000000000000";
-      elsif t38(0) = '1' then
+      elsif t41(0) = '1' then
         v_H7 <= cordic_x_out;
         v_nb_z <= cordic_y_out;
       end if;
@@ -5887,7 +5919,7 @@ begin
       if rst = '1' then
         v_o1x <= "0000000000000000";
         v_ob_z <= "0000000000000000";
-      elsif t39(0) = '1' then
+      elsif t42(0) = '1' then
         v_o1x <= cordic_x_out;
         v_ob_z <= cordic_y_out;
       end if;
@@ -5900,7 +5932,7 @@ begin
       if rst = '1' then
         v_a1x <= "0000000000000000";
         v_ab_z <= "0000000000000000";
-      elsif t40(0) = '1' then
+      elsif t43(0) = '1' then
         v_a1x <= cordic_x_out;
         v_ab_z <= cordic_y_out;
       end if;
@@ -5913,7 +5945,7 @@ begin
       if rst = '1' then
         v_H8 <= "0000000000000000";
         v_nb_y <= "0000000000000000";
-      elsif t41(0) = '1' then
+      elsif t44(0) = '1' then
         v_H8 <= cordic_x_out;
         v_nb_y <= cordic_y_out;
       end if;
@@ -5926,7 +5958,7 @@ begin
       if rst = '1' then
         v_ob_x <= "0000000000000000";
         v_ob_y <= "0000000000000000";
-      elsif t42(0) = '1' then
+      elsif t45(0) = '1' then
         v_ob_x <= cordic_x_out;
         v_ob_y <= cordic_y_out;
       end if;
@@ -5939,7 +5971,7 @@ begin
       if rst = '1' then
         v_ab_x <= "0000000000000000";
         v_ab_y <= "0000000000000000";
-      elsif t43(0) = '1' then
+      elsif t46(0) = '1' then
         v_ab_x <= cordic_x_out;
         v_ab_y <= cordic_y_out;
       end if;
@@ -5951,7 +5983,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_abx_mc_cur4 <= "0000000000000000";
-      elsif t44(0) = '1' then
+      elsif t47(0) = '1' then
         v_abx_mc_cur4 <= arith_r_out;
       end if;
     end if;
@@ -5962,7 +5994,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_u_wrist <= "0000000000000000";
-      elsif t45(0) = '1' then
+      elsif t48(0) = '1' then
         v_u_wrist <= arith_r_out;
       end if;
     end if;
@@ -5973,7 +6005,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ab_x <= "0000000000000000";
-      elsif t46(0) = '1' then
+      elsif t49(0) = '1' then
         v_minus_ab_x <= arith_r_out;
       end if;
     end if;
@@ -5985,7 +6017,7 @@ begin
       if rst = '1' then
         v_phi4 <= "0000000000000000";
         v_s5_mag <= "0000000000000000";
-      elsif t47(0) = '1' then
+      elsif t50(0) = '1' then
         v_phi4 <= cordic_z_out;
         v_s5_mag <= cordic_x_out;
       end if;
@@ -5997,7 +6029,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_phi4_flip <= "0000000000000000";
-      elsif t48(0) = '1' then
+      elsif t51(0) = '1' then
         v_phi4_flip <= arith_r_out;
       end if;
     end if;
@@ -6008,7 +6040,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta4_reg <= "0000000000000000";
-      elsif t49(0) = '1' then
+      elsif t52(0) = '1' then
         v_theta4_reg <= arith_r_out;
       end if;
     end if;
@@ -6019,7 +6051,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_S5 <= "0000000000000000";
-      elsif t50(0) = '1' then
+      elsif t53(0) = '1' then
         v_S5 <= arith_r_out;
       end if;
     end if;
@@ -6030,7 +6062,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta5 <= "0000000000000000";
-      elsif t51(0) = '1' then
+      elsif t54(0) = '1' then
         v_theta5 <= cordic_z_out;
       end if;
     end if;
@@ -6041,7 +6073,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_n <= "0000000000000000";
-      elsif t52(0) = '1' then
+      elsif t55(0) = '1' then
         v_wrist_n <= arith_r_out;
       end if;
     end if;
@@ -6052,7 +6084,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ob_y <= "0000000000000000";
-      elsif t53(0) = '1' then
+      elsif t56(0) = '1' then
         v_minus_ob_y <= arith_r_out;
       end if;
     end if;
@@ -6063,7 +6095,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_o <= "0000000000000000";
-      elsif t54(0) = '1' then
+      elsif t57(0) = '1' then
         v_wrist_o <= arith_r_out;
       end if;
     end if;
@@ -6074,7 +6106,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6_vec <= "0000000000000000";
-      elsif t55(0) = '1' then
+      elsif t58(0) = '1' then
         v_theta6_vec <= cordic_z_out;
       end if;
     end if;
@@ -6085,7 +6117,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_margin <= "0000000000000000";
-      elsif t56(0) = '1' then
+      elsif t59(0) = '1' then
         v_wrist_margin <= arith_r_out;
       end if;
     end if;
@@ -6096,7 +6128,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta4 <= "0000000000000000";
-      elsif t57(0) = '1' then
+      elsif t60(0) = '1' then
         v_theta4 <= arith_r_out;
       end if;
     end if;
@@ -6107,7 +6139,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_sing_n <= "0000000000000000";
-      elsif t58(0) = '1' then
+      elsif t61(0) = '1' then
         v_sing_n <= arith_r_out;
       end if;
     end if;
@@ -6118,7 +6150,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_minus_ob_x <= "0000000000000000";
-      elsif t59(0) = '1' then
+      elsif t62(0) = '1' then
         v_minus_ob_x <= arith_r_out;
       end if;
     end if;
@@ -6129,7 +6161,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_sum <= "0000000000000000";
-      elsif t60(0) = '1' then
+      elsif t63(0) = '1' then
         v_wrist_sum <= cordic_z_out;
       end if;
     end if;
@@ -6140,7 +6172,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_wrist_rest <= "0000000000000000";
-      elsif t61(0) = '1' then
+      elsif t64(0) = '1' then
         v_wrist_rest <= arith_r_out;
       end if;
     end if;
@@ -6151,7 +6183,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6_sing <= "0000000000000000";
-      elsif t62(0) = '1' then
+      elsif t65(0) = '1' then
         v_theta6_sing <= arith_r_out;
       end if;
     end if;
@@ -6162,7 +6194,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_theta6 <= "0000000000000000";
-      elsif t63(0) = '1' then
+      elsif t66(0) = '1' then
         v_theta6 <= arith_r_out;
       end if;
     end if;
@@ -6173,7 +6205,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_mnx <= "0000000000000000";
-      elsif t64(0) = '1' then
+      elsif t67(0) = '1' then
         v_mnx <= arith_r_out;
       end if;
     end if;
@@ -6184,7 +6216,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_mnz <= "0000000000000000";
-      elsif t65(0) = '1' then
+      elsif t68(0) = '1' then
         v_mnz <= arith_r_out;
       end if;
     end if;
@@ -6195,7 +6227,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn_z <= "0000000000000000";
-      elsif t66(0) = '1' then
+      elsif t69(0) = '1' then
         v_chk_nn_z <= arith_r_out;
       end if;
     end if;
@@ -6206,7 +6238,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn_yz <= "0000000000000000";
-      elsif t67(0) = '1' then
+      elsif t70(0) = '1' then
         v_chk_nn_yz <= arith_r_out;
       end if;
     end if;
@@ -6217,7 +6249,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn <= "0000000000000000";
-      elsif t68(0) = '1' then
+      elsif t71(0) = '1' then
         v_chk_nn <= arith_r_out;
       end if;
     end if;
@@ -6228,7 +6260,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_z <= "0000000000000000";
-      elsif t69(0) = '1' then
+      elsif t72(0) = '1' then
         v_chk_oo_z <= arith_r_out;
       end if;
     end if;
@@ -6239,7 +6271,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_yz <= "0000000000000000";
-      elsif t70(0) = '1' then
+      elsif t73(0) = '1' then
         v_chk_oo_yz <= arith_r_out;
       end if;
     end if;
@@ -6250,7 +6282,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo <= "0000000000000000";
-      elsif t71(0) = '1' then
+      elsif t74(0) = '1' then
         v_chk_oo <= arith_r_out;
       end if;
     end if;
@@ -6261,7 +6293,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_z <= "0000000000000000";
-      elsif t72(0) = '1' then
+      elsif t75(0) = '1' then
         v_chk_no_z <= arith_r_out;
       end if;
     end if;
@@ -6272,7 +6304,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_yz <= "0000000000000000";
-      elsif t73(0) = '1' then
+      elsif t76(0) = '1' then
         v_chk_no_yz <= arith_r_out;
       end if;
     end if;
@@ -6285,7 +6317,7 @@ begin
         v_c_cur1 <= "0000000000000000";
         v_chk_no <= "0000000000000000";
         v_s_cur1 <= "0000000000000000";
-      elsif t74(0) = '1' then
+      elsif t77(0) = '1' then
         v_c_cur1 <= cordic_x_out;
         v_chk_no <= arith_r_out;
         v_s_cur1 <= cordic_y_out;
@@ -6298,7 +6330,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ax_1 <= "0000000000000000";
-      elsif t75(0) = '1' then
+      elsif t78(0) = '1' then
         v_chk_ax_1 <= arith_r_out;
       end if;
     end if;
@@ -6310,7 +6342,7 @@ begin
       if rst = '1' then
         v_c_cur3 <= "0000000000000000";
         v_chk_ax <= "0000000000000000";
-      elsif t76(0) = '1' then
+      elsif t79(0) = '1' then
         v_c_cur3 <= cordic_x_out;
         v_chk_ax <= arith_r_out;
       end if;
@@ -6322,7 +6354,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_1 <= "0000000000000000";
-      elsif t77(0) = '1' then
+      elsif t80(0) = '1' then
         v_chk_ay_1 <= arith_r_out;
       end if;
     end if;
@@ -6333,7 +6365,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay <= "0000000000000000";
-      elsif t78(0) = '1' then
+      elsif t81(0) = '1' then
         v_chk_ay <= arith_r_out;
       end if;
     end if;
@@ -6344,19 +6376,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_az_1 <= "0000000000000000";
-      elsif t79(0) = '1' then
+      elsif t82(0) = '1' then
         v_chk_az_1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_mny <= "0000000000000000";
-      elsif t8(0) = '1' then
-        v_mny <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6367,7 +6388,7 @@ begin
       if rst = '1' then
         v_C3_mag <= "0000000000000000";
         v_chk_az <= "0000000000000000";
-      elsif t80(0) = '1' then
+      elsif t83(0) = '1' then
         v_C3_mag <= cordic_x_out;
         v_chk_az <= arith_r_out;
       end if;
@@ -6381,7 +6402,7 @@ begin
         v_chk_nn_abs <= "0000000000000000";
         v_mc_cur4 <= "0000000000000000";
         v_s_cur4 <= "0000000000000000";
-      elsif t81(0) = '1' then
+      elsif t84(0) = '1' then
         v_chk_nn_abs <= arith_r_out;
         v_mc_cur4 <= cordic_y_out;
         v_s_cur4 <= cordic_x_out;
@@ -6394,7 +6415,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_nn_margin <= "0000000000000000";
-      elsif t82(0) = '1' then
+      elsif t85(0) = '1' then
         v_chk_nn_margin <= arith_r_out;
       end if;
     end if;
@@ -6405,7 +6426,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_abs <= "0000000000000000";
-      elsif t83(0) = '1' then
+      elsif t86(0) = '1' then
         v_chk_oo_abs <= arith_r_out;
       end if;
     end if;
@@ -6416,7 +6437,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_margin <= "0000000000000000";
-      elsif t84(0) = '1' then
+      elsif t87(0) = '1' then
         v_chk_oo_margin <= arith_r_out;
       end if;
     end if;
@@ -6427,7 +6448,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_oo_fold <= "0000000000000000";
-      elsif t85(0) = '1' then
+      elsif t88(0) = '1' then
         v_chk_oo_fold <= arith_r_out;
       end if;
     end if;
@@ -6440,7 +6461,7 @@ begin
         v_chk_no_abs <= "0000000000000000";
         v_phi1 <= "0000000000000000";
         v_rho <= "0000000000000000";
-      elsif t86(0) = '1' then
+      elsif t89(0) = '1' then
         v_chk_no_abs <= arith_r_out;
         v_phi1 <= cordic_z_out;
         v_rho <= cordic_x_out;
@@ -6453,7 +6474,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_margin <= "0000000000000000";
-      elsif t87(0) = '1' then
+      elsif t90(0) = '1' then
         v_chk_no_margin <= arith_r_out;
       end if;
     end if;
@@ -6464,7 +6485,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_no_fold <= "0000000000000000";
-      elsif t88(0) = '1' then
+      elsif t91(0) = '1' then
         v_chk_no_fold <= arith_r_out;
       end if;
     end if;
@@ -6475,7 +6496,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ax_abs <= "0000000000000000";
-      elsif t89(0) = '1' then
+      elsif t92(0) = '1' then
         v_chk_ax_abs <= arith_r_out;
       end if;
     end if;
@@ -6485,19 +6506,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_moy <= "0000000000000000";
-      elsif t9(0) = '1' then
-        v_moy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         v_chk_ax_margin <= "0000000000000000";
-      elsif t90(0) = '1' then
+      elsif t93(0) = '1' then
         v_chk_ax_margin <= arith_r_out;
       end if;
     end if;
@@ -6508,7 +6518,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ax_fold <= "0000000000000000";
-      elsif t91(0) = '1' then
+      elsif t94(0) = '1' then
         v_chk_ax_fold <= arith_r_out;
       end if;
     end if;
@@ -6519,7 +6529,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_abs <= "0000000000000000";
-      elsif t92(0) = '1' then
+      elsif t95(0) = '1' then
         v_chk_ay_abs <= arith_r_out;
       end if;
     end if;
@@ -6530,7 +6540,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_margin <= "0000000000000000";
-      elsif t93(0) = '1' then
+      elsif t96(0) = '1' then
         v_chk_ay_margin <= arith_r_out;
       end if;
     end if;
@@ -6541,7 +6551,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_fold <= "0000000000000000";
-      elsif t94(0) = '1' then
+      elsif t97(0) = '1' then
         v_chk_ay_fold <= arith_r_out;
       end if;
     end if;
@@ -6552,7 +6562,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_az_abs <= "0000000000000000";
-      elsif t95(0) = '1' then
+      elsif t98(0) = '1' then
         v_chk_az_abs <= arith_r_out;
       end if;
     end if;
@@ -6563,7 +6573,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_az_margin <= "0000000000000000";
-      elsif t96(0) = '1' then
+      elsif t99(0) = '1' then
         v_chk_az_margin <= arith_r_out;
       end if;
     end if;
@@ -6573,26 +6583,15 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_pose_margin <= "0000000000000000";
-      elsif t97(0) = '1' then
-        v_pose_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        acked <= "0";
+        bus_acked <= "0";
         bus_err <= "0";
         start_prev <= "0";
         word <= "000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
-        acked <= t102;
-        bus_err <= t931;
+        bus_acked <= t105;
+        bus_err <= t930;
         start_prev <= unsigned'(0 => start);
-        word <= t1130;
+        word <= t1129;
       end if;
     end if;
   end process;
@@ -6600,10 +6599,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t168(0) = '1' then
+      if t170(0) = '1' then
         arith_sclr <= "0";
       else
-        arith_sclr <= t1129;
+        arith_sclr <= t1128;
       end if;
     end if;
   end process;
@@ -6611,7 +6610,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t169(0) = '1' then
+      if t171(0) = '1' then
         arith_err <= "0";
         arith_rdy <= "0";
         arith_s0_valid <= "0";
@@ -6803,17 +6802,17 @@ begin
         cordic_scl_y <= "00000000000000000000000";
         cordic_scl_z <= "00000000000000000000000";
       else
-        arith_err <= t268;
+        arith_err <= t270;
         arith_rdy <= arith_s2_valid;
         arith_s0_valid <= arith_nd;
         arith_s1_valid <= arith_s0_valid;
         arith_s2_valid <= arith_s1_valid;
-        cordic_err <= t459;
+        cordic_err <= t461;
         cordic_in_vld <= cordic_nd;
         cordic_msr_err <= cordic_pre_err;
-        cordic_msr_j <= t316;
-        cordic_msr_kc <= t308;
-        cordic_msr_kh <= t330;
+        cordic_msr_j <= t318;
+        cordic_msr_kc <= t310;
+        cordic_msr_kh <= t332;
         cordic_msr_mode <= cordic_pre_mode;
         cordic_msr_neg <= cordic_msr_negc;
         cordic_msr_ori <= cordic_pre_ori;
@@ -6821,12 +6820,12 @@ begin
         cordic_msr_x <= cordic_pre_x;
         cordic_msr_y <= cordic_pre_y;
         cordic_msr_z <= cordic_pre_z;
-        cordic_mul_err <= t612;
+        cordic_mul_err <= t614;
         cordic_mul_ori <= cordic_s18_ori;
         cordic_mul_t <= cordic_norm_t1;
         cordic_mul_vld <= cordic_s18_vld;
-        cordic_mul_x <= t579;
-        cordic_mul_y <= t580;
+        cordic_mul_x <= t581;
+        cordic_mul_y <= t582;
         cordic_mul_z <= cordic_s18_z;
         cordic_pre_err <= cordic_pre_dom_err;
         cordic_pre_mode <= cordic_in_mode;
@@ -6838,161 +6837,161 @@ begin
         cordic_s00_mode <= cordic_scl_mode;
         cordic_s00_ori <= cordic_scl_ori;
         cordic_s00_vld <= cordic_scl_vld;
-        cordic_s00_x <= t721;
-        cordic_s00_y <= t720;
-        cordic_s00_z <= t719;
+        cordic_s00_x <= t723;
+        cordic_s00_y <= t722;
+        cordic_s00_z <= t721;
         cordic_s01_e <= cordic_s00_e;
         cordic_s01_err <= cordic_s00_err;
         cordic_s01_mode <= cordic_s00_mode;
         cordic_s01_ori <= cordic_s00_ori;
         cordic_s01_vld <= cordic_s00_vld;
-        cordic_s01_x <= t718;
-        cordic_s01_y <= t717;
-        cordic_s01_z <= t716;
+        cordic_s01_x <= t720;
+        cordic_s01_y <= t719;
+        cordic_s01_z <= t718;
         cordic_s02_e <= cordic_s01_e;
         cordic_s02_err <= cordic_s01_err;
         cordic_s02_mode <= cordic_s01_mode;
         cordic_s02_ori <= cordic_s01_ori;
         cordic_s02_vld <= cordic_s01_vld;
-        cordic_s02_x <= t715;
-        cordic_s02_y <= t714;
-        cordic_s02_z <= t713;
+        cordic_s02_x <= t717;
+        cordic_s02_y <= t716;
+        cordic_s02_z <= t715;
         cordic_s03_e <= cordic_s02_e;
         cordic_s03_err <= cordic_s02_err;
         cordic_s03_mode <= cordic_s02_mode;
         cordic_s03_ori <= cordic_s02_ori;
         cordic_s03_vld <= cordic_s02_vld;
-        cordic_s03_x <= t712;
-        cordic_s03_y <= t711;
-        cordic_s03_z <= t710;
+        cordic_s03_x <= t714;
+        cordic_s03_y <= t713;
+        cordic_s03_z <= t712;
         cordic_s04_e <= cordic_s03_e;
         cordic_s04_err <= cordic_s03_err;
         cordic_s04_mode <= cordic_s03_mode;
         cordic_s04_ori <= cordic_s03_ori;
         cordic_s04_vld <= cordic_s03_vld;
-        cordic_s04_x <= t709;
-        cordic_s04_y <= t708;
-        cordic_s04_z <= t707;
+        cordic_s04_x <= t711;
+        cordic_s04_y <= t710;
+        cordic_s04_z <= t709;
         cordic_s05_e <= cordic_s04_e;
         cordic_s05_err <= cordic_s04_err;
         cordic_s05_mode <= cordic_s04_mode;
         cordic_s05_ori <= cordic_s04_ori;
         cordic_s05_vld <= cordic_s04_vld;
-        cordic_s05_x <= t706;
-        cordic_s05_y <= t705;
-        cordic_s05_z <= t704;
+        cordic_s05_x <= t708;
+        cordic_s05_y <= t707;
+        cordic_s05_z <= t706;
         cordic_s06_e <= cordic_s05_e;
         cordic_s06_err <= cordic_s05_err;
         cordic_s06_mode <= cordic_s05_mode;
         cordic_s06_ori <= cordic_s05_ori;
         cordic_s06_vld <= cordic_s05_vld;
-        cordic_s06_x <= t703;
-        cordic_s06_y <= t702;
-        cordic_s06_z <= t701;
+        cordic_s06_x <= t705;
+        cordic_s06_y <= t704;
+        cordic_s06_z <= t703;
         cordic_s07_e <= cordic_s06_e;
         cordic_s07_err <= cordic_s06_err;
         cordic_s07_mode <= cordic_s06_mode;
         cordic_s07_ori <= cordic_s06_ori;
         cordic_s07_vld <= cordic_s06_vld;
-        cordic_s07_x <= t700;
-        cordic_s07_y <= t699;
-        cordic_s07_z <= t698;
+        cordic_s07_x <= t702;
+        cordic_s07_y <= t701;
+        cordic_s07_z <= t700;
         cordic_s08_e <= cordic_s07_e;
         cordic_s08_err <= cordic_s07_err;
         cordic_s08_mode <= cordic_s07_mode;
         cordic_s08_ori <= cordic_s07_ori;
         cordic_s08_vld <= cordic_s07_vld;
-        cordic_s08_x <= t697;
-        cordic_s08_y <= t696;
-        cordic_s08_z <= t695;
+        cordic_s08_x <= t699;
+        cordic_s08_y <= t698;
+        cordic_s08_z <= t697;
         cordic_s09_e <= cordic_s08_e;
         cordic_s09_err <= cordic_s08_err;
         cordic_s09_mode <= cordic_s08_mode;
         cordic_s09_ori <= cordic_s08_ori;
         cordic_s09_vld <= cordic_s08_vld;
-        cordic_s09_x <= t694;
-        cordic_s09_y <= t693;
-        cordic_s09_z <= t692;
+        cordic_s09_x <= t696;
+        cordic_s09_y <= t695;
+        cordic_s09_z <= t694;
         cordic_s10_e <= cordic_s09_e;
         cordic_s10_err <= cordic_s09_err;
         cordic_s10_mode <= cordic_s09_mode;
         cordic_s10_ori <= cordic_s09_ori;
         cordic_s10_vld <= cordic_s09_vld;
-        cordic_s10_x <= t691;
-        cordic_s10_y <= t690;
-        cordic_s10_z <= t689;
+        cordic_s10_x <= t693;
+        cordic_s10_y <= t692;
+        cordic_s10_z <= t691;
         cordic_s11_e <= cordic_s10_e;
         cordic_s11_err <= cordic_s10_err;
         cordic_s11_mode <= cordic_s10_mode;
         cordic_s11_ori <= cordic_s10_ori;
         cordic_s11_vld <= cordic_s10_vld;
-        cordic_s11_x <= t688;
-        cordic_s11_y <= t687;
-        cordic_s11_z <= t686;
+        cordic_s11_x <= t690;
+        cordic_s11_y <= t689;
+        cordic_s11_z <= t688;
         cordic_s12_e <= cordic_s11_e;
         cordic_s12_err <= cordic_s11_err;
         cordic_s12_mode <= cordic_s11_mode;
         cordic_s12_ori <= cordic_s11_ori;
         cordic_s12_vld <= cordic_s11_vld;
-        cordic_s12_x <= t685;
-        cordic_s12_y <= t684;
-        cordic_s12_z <= t683;
+        cordic_s12_x <= t687;
+        cordic_s12_y <= t686;
+        cordic_s12_z <= t685;
         cordic_s13_e <= cordic_s12_e;
         cordic_s13_err <= cordic_s12_err;
         cordic_s13_mode <= cordic_s12_mode;
         cordic_s13_ori <= cordic_s12_ori;
         cordic_s13_vld <= cordic_s12_vld;
-        cordic_s13_x <= t682;
-        cordic_s13_y <= t681;
-        cordic_s13_z <= t680;
+        cordic_s13_x <= t684;
+        cordic_s13_y <= t683;
+        cordic_s13_z <= t682;
         cordic_s14_e <= cordic_s13_e;
         cordic_s14_err <= cordic_s13_err;
         cordic_s14_mode <= cordic_s13_mode;
         cordic_s14_ori <= cordic_s13_ori;
         cordic_s14_vld <= cordic_s13_vld;
-        cordic_s14_x <= t679;
-        cordic_s14_y <= t678;
-        cordic_s14_z <= t677;
+        cordic_s14_x <= t681;
+        cordic_s14_y <= t680;
+        cordic_s14_z <= t679;
         cordic_s15_e <= cordic_s14_e;
         cordic_s15_err <= cordic_s14_err;
         cordic_s15_mode <= cordic_s14_mode;
         cordic_s15_ori <= cordic_s14_ori;
         cordic_s15_vld <= cordic_s14_vld;
-        cordic_s15_x <= t676;
-        cordic_s15_y <= t675;
-        cordic_s15_z <= t674;
+        cordic_s15_x <= t678;
+        cordic_s15_y <= t677;
+        cordic_s15_z <= t676;
         cordic_s16_e <= cordic_s15_e;
         cordic_s16_err <= cordic_s15_err;
         cordic_s16_mode <= cordic_s15_mode;
         cordic_s16_ori <= cordic_s15_ori;
         cordic_s16_vld <= cordic_s15_vld;
-        cordic_s16_x <= t673;
-        cordic_s16_y <= t672;
-        cordic_s16_z <= t671;
+        cordic_s16_x <= t675;
+        cordic_s16_y <= t674;
+        cordic_s16_z <= t673;
         cordic_s17_e <= cordic_s16_e;
         cordic_s17_err <= cordic_s16_err;
         cordic_s17_mode <= cordic_s16_mode;
         cordic_s17_ori <= cordic_s16_ori;
         cordic_s17_vld <= cordic_s16_vld;
-        cordic_s17_x <= t670;
-        cordic_s17_y <= t669;
-        cordic_s17_z <= t668;
+        cordic_s17_x <= t672;
+        cordic_s17_y <= t671;
+        cordic_s17_z <= t670;
         cordic_s18_e <= cordic_s17_e;
         cordic_s18_err <= cordic_s17_err;
         cordic_s18_mode <= cordic_s17_mode;
         cordic_s18_ori <= cordic_s17_ori;
         cordic_s18_vld <= cordic_s17_vld;
-        cordic_s18_x <= t667;
-        cordic_s18_y <= t666;
-        cordic_s18_z <= t665;
+        cordic_s18_x <= t669;
+        cordic_s18_y <= t668;
+        cordic_s18_z <= t667;
         cordic_scl_e <= cordic_scl_er;
         cordic_scl_err <= cordic_msr_err;
         cordic_scl_mode <= cordic_msr_mode;
         cordic_scl_ori <= cordic_msr_ori;
         cordic_scl_vld <= cordic_msr_vld;
-        cordic_scl_x <= t645;
-        cordic_scl_y <= t643;
-        cordic_scl_z <= t642;
+        cordic_scl_x <= t647;
+        cordic_scl_y <= t645;
+        cordic_scl_z <= t644;
       end if;
     end if;
   end process;
@@ -7000,14 +6999,14 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t170(0) = '1' then
+      if t172(0) = '1' then
         cordic_pre_x <= "00000000000000000000000";
         cordic_pre_y <= "00000000000000000000000";
         cordic_pre_z <= "00000000000000000000000";
       else
-        cordic_pre_x <= t664;
-        cordic_pre_y <= t659;
-        cordic_pre_z <= t652;
+        cordic_pre_x <= t666;
+        cordic_pre_y <= t661;
+        cordic_pre_z <= t654;
       end if;
     end if;
   end process;

@@ -2,7 +2,7 @@
 
 A configuration is (width, frac, iterations, guard bits). The tools (``ikcordic generate``,
 ``ik --model fixed|rtl``) accept exactly the configurations inside :data:`SPACE` (and, for
-a robot, those whose IK values fit: ``ikcordic.fit`` and ``ikcordic.ranges``). Every accepted
+a robot, those whose IK values fit: ``ikcordic.ik.fit`` and ``ikcordic.ik.ranges``). Every accepted
 configuration promises :data:`CORDIC_BOUND` and :data:`IK_BOUND`, in LSB of its own format,
 so more fraction bits always mean a smaller absolute error.
 
@@ -12,7 +12,7 @@ Why each limit (measured by ``python -m ikcordic.contract``, table in docs/cordi
   product has 2 * (width + 2) bits; 11 bits is the narrowest word with a sign, 2 integer
   bits and 8 fraction bits (below).
 - ``frac`` <= width - 3: two integer bits, for angles up to +-pi (the CORDIC's z).
-- ``frac`` >= 8: the fixed-point singular bands are 4 LSB wide (``graph_ik.FIXED_TOL_LSB``)
+- ``frac`` >= 8: the fixed-point singular bands are 4 LSB wide (``ik.solvers.FIXED_TOL_LSB``)
   and the workspace boundary is blurred by a few LSB of H1, i.e. by ~sqrt(LSB) in cos
   theta3: at frac 4, 13 % of regular poses came back singular, at frac 6 0.25 % (1.5 % for
   a half-size arm) unreachable.
@@ -28,7 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .fixed import CoreConfig, Fixed
+from ikcordic.cores.fixed import CoreConfig, Fixed
 
 __all__ = ["Space", "SPACE", "ConfigError", "CordicBound", "CORDIC_BOUND", "IKBound",
            "IK_BOUND", "accepted", "default_config", "max_iterations"]
@@ -58,7 +58,7 @@ SPACE = Space()
 
 def max_iterations(width: int, frac: int, guard_bits: int) -> int:
     """The last useful iteration count (see the module doc)."""
-    from .cordic import z_frac
+    from ikcordic.cores.cordic import z_frac
     return z_frac(CoreConfig(Fixed(width, frac), 1, guard_bits)) + 2
 
 

@@ -77,9 +77,9 @@ def run_yosys(verilog_text: str, script: str, outputs: list[str], what: str) -> 
         return result
 
 
-from .vhdl import verilog_to_vhdl  # noqa: E402  (the modules below use EmitError)
-from .synth import XC3S2000, spartan3_report, format_report  # noqa: E402
-from .handoff import Port, parse_ports, fusesoc_core, ucf_template  # noqa: E402
+from ikcordic.emit.handoff import Port, fusesoc_core, parse_ports, ucf_template  # noqa: E402
+from ikcordic.emit.synth import XC3S2000, format_report, spartan3_report  # noqa: E402
+from ikcordic.emit.vhdl import verilog_to_vhdl  # noqa: E402  (the modules below use EmitError)
 
 __all__ = [
     "EmitError",

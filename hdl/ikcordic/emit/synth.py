@@ -12,7 +12,7 @@ the split says more than the sum).
 import json
 import re
 
-from . import DESIGN_FILE, EmitError, run_yosys
+from ikcordic.emit import DESIGN_FILE, EmitError, run_yosys
 
 __all__ = ["XC3S2000", "spartan3_report", "format_report"]
 

@@ -16,7 +16,7 @@ import re
 import tempfile
 from pathlib import Path
 
-from . import DESIGN_FILE, EmitError, run_tool, run_yosys
+from ikcordic.emit import DESIGN_FILE, EmitError, run_tool, run_yosys
 
 __all__ = ["verilog_to_vhdl", "VHDL_RESERVED", "is_vhdl_identifier"]
 

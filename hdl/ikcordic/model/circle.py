@@ -19,8 +19,8 @@ import math
 
 import numpy as np
 
-from ..robot import Robot
-from .fk import fk
+from ikcordic.model.fk import fk
+from ikcordic.robot import Robot
 
 __all__ = ["PAPER_INITIAL_JOINTS_DEG", "MAX_POINTS", "paper_initial_joints", "circle_poses",
            "max_radius", "check_circle"]

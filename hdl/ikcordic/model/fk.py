@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..robot import Robot
+from ikcordic.robot import Robot
 
 __all__ = ["fk", "fk_matrix", "link_transforms", "pose_to_vector", "vector_to_pose",
            "POSE_COLUMNS", "JOINT_COLUMNS"]

@@ -36,7 +36,7 @@ from functools import cached_property
 
 import numpy as np
 
-from ..robot import Robot
+from ikcordic.robot import Robot
 
 __all__ = ["Status", "status_names", "status_from_names", "IKResult", "Branches",
            "ik", "ik_branches", "wrap_angle", "pose_valid", "TERM_NAMES",
@@ -320,7 +320,7 @@ def ik_branches(robot: Robot, p, R, current=None) -> Branches:
     centre, and R03 changes by RotY(pi), v' -> (-v'_x, v'_y, -v'_z); so its wrist is
     (theta4 + pi, theta5, theta6) and H3, H4, H6, H7, H8 change sign. Sines and cosines of
     theta1 and psi come from the arctangents' arguments. The FK round trip of every branch
-    (tests/test_kinematics.py) checks all of it.
+    (tests/model/test_kinematics.py) checks all of it.
     """
     p, R, current = _as_batch(robot, p, R, current)
     n = p.shape[0]

@@ -1,0 +1,1 @@
+"""The co-processor of Fig. 8: register map (IO), CM microcode and sequencer, top wiring."""

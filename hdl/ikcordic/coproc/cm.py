@@ -1,0 +1,152 @@
+"""CM (paper Fig. 8): the control module that runs the scheduled IK on the two cores.
+
+An FSM, IDLE -> RUN -> FINISH -> IDLE. Start latches the host's inputs into the register file;
+RUN steps the microcode ROM (``coproc.microcode``) one word per cycle, issuing to the cores
+and checking the results due in that cycle; FINISH decides the pose check and writes the
+joints. The first core ``err`` that a node's policy does not cover ends the computation with
+Err in that cycle and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules
+for the testbenches.
+"""
+
+from __future__ import annotations
+
+from amaranth.hdl import Mux, Signal
+
+from ikcordic.coproc.microcode import POLICY
+from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
+from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+
+__all__ = ["add_cm"]
+
+
+def add_cm(m, top, io) -> Signal:
+    """The CM of ``top`` (an ``IKCoprocessor``) on the IO state ``io``; returns the Start
+    request (a pin edge or a CONTROL.START write)."""
+    T = len(top.ucode)
+    word = _rom(m, top.ucode)
+    step = Signal(range(T + 1), name="cm_step")     # microcode cycle
+    run = Signal(name="cm_run")
+    flush = Signal(name="flush")                     # the cores' sclr: drop what is in flight
+    _drive_cores(m, top, io, word, run, flush)
+    outs = _core_outputs(m, top)
+    for cyc, port, idx in top.ucode.writes:          # each value: a fixed output, a fixed cycle
+        with m.If(run & (step == cyc)):
+            m.d.sync += io.file[idx].eq(outs[port])
+
+    # Error checks on the results due in this cycle.
+    covered = POLICY["covered"]
+    c_bad = word.c_due & outs["cordic_err"] & (word.c_pol != covered)
+    a_bad = word.a_due & outs["arith_err"] & (word.a_pol != covered)
+    out_of_step = (word.c_due != outs["cordic_rdy"]) | (word.a_due != outs["arith_rdy"])
+
+    start_prev, start_req = Signal(name="start_prev"), Signal(name="start_req")
+    m.d.sync += start_prev.eq(top.start)
+    m.d.comb += start_req.eq((top.start & ~start_prev) | io.write_start)
+
+    regs, graph, w = top.schedule.registers, top.graph, top.cfg.width
+    sign = lambda value: io.file[regs[value]][w - 1]       # noqa: E731  a flag value < 0
+    m.d.sync += flush.eq(0)
+    with m.FSM(name="cm"):
+        with m.State("IDLE"):
+            m.d.comb += word.addr.eq(0)
+            with m.If(start_req):
+                m.d.sync += [io.busy.eq(1), io.done.eq(0), io.err.eq(0), io.err_code.eq(0),
+                             io.cycles.eq(1), step.eq(0)]
+                m.d.sync += [f.eq(0) for f in io.flags.values()]
+                for name in POSE_INPUTS + CURRENT_INPUTS:   # latch the inputs
+                    m.d.sync += io.file[regs[name]].eq(io.host[name])
+                m.next = "RUN"
+        with m.State("RUN"):
+            m.d.comb += [run.eq(1), word.addr.eq(step + 1)]
+            m.d.sync += [step.eq(step + 1), io.cycles.eq(io.cycles + 1)]
+            with m.If(out_of_step):
+                m.d.sync += [io.err_code.eq(ErrCode.INTERNAL), io.err.eq(1), io.busy.eq(0),
+                             flush.eq(1)]
+                m.next = "IDLE"
+            with m.Elif(c_bad | a_bad):
+                unreachable = Mux(c_bad, word.c_pol, word.a_pol) == POLICY["unreachable"]
+                node = Mux(c_bad, word.c_node, word.a_node)
+                m.d.sync += [io.err.eq(1), io.busy.eq(0), flush.eq(1),
+                             io.flags["UNREACHABLE"].eq(unreachable),
+                             io.err_code.eq(Mux(unreachable, ErrCode.UNREACHABLE,
+                                                NODE_ERR_BASE + node))]
+                m.next = "IDLE"
+            with m.Elif(step == T - 1):
+                m.next = "FINISH"
+        with m.State("FINISH"):
+            m.d.sync += [io.busy.eq(0), io.cycles.eq(io.cycles + 1)]
+            # The pose check (graph flag invalid_pose) is decided here, at the end: a
+            # non-rotation ends with Err and writes no joints.
+            with m.If(sign(graph.flags["invalid_pose"])):
+                m.d.sync += [io.err.eq(1), io.err_code.eq(ErrCode.INVALID),
+                             io.flags["INVALID"].eq(1)]
+            with m.Else():
+                m.d.sync += io.done.eq(1)
+                for i in range(6):
+                    m.d.sync += io.joints[i].eq(io.file[regs[graph.results[f"q{i + 1}"]]])
+                for k in ("SHOULDER_SINGULAR", "WRIST_SINGULAR"):
+                    m.d.sync += io.flags[k].eq(sign(graph.flags[k.lower()]))
+            m.next = "IDLE"
+    return start_req
+
+
+class _Word:
+    """The registered microcode word and the ROM address that selects it."""
+
+    def __init__(self, sig, addr):
+        self.sig, self.addr = sig, addr
+
+    def __getattr__(self, field):
+        return getattr(self.sig, field)
+
+
+def _rom(m, ucode) -> _Word:
+    """The microcode as a registered case ROM (Yosys maps it to block RAM)."""
+    T = len(ucode)
+    word = Signal(ucode.layout, name="word")
+    addr = Signal(range(T + 1), name="rom_addr")
+    with m.Switch(addr):
+        for i, wd in enumerate(ucode.words):
+            with m.Case(i):
+                m.d.sync += word.eq(ucode.layout.const(wd))
+        with m.Default():
+            m.d.sync += word.eq(0)
+    return _Word(word, addr)
+
+
+def _drive_cores(m, top, io, word, run, flush) -> None:
+    """Operands from the register file, controls from the word. Every port is driven from a
+    signal named after it (cordic_x_in, arith_nd, ...), so the instances in the generated HDL
+    read as the design."""
+    drive = {
+        "cordic": (top.cordic, {"sclr": flush, "nd": run & word.c_nd, "mode": word.c_mode,
+                                "ori": word.c_ori, "x_in": io.read(word.c_x),
+                                "y_in": io.read(word.c_y), "z_in": io.read(word.c_z)}),
+        "arith": (top.arith, {"sclr": flush, "nd": run & word.a_nd, "op": word.a_op,
+                              "a_in": io.read(word.a_a), "b_in": io.read(word.a_b),
+                              "c_in": io.read(word.a_c)}),
+    }
+    for prefix, (core, ports) in drive.items():
+        m.d.comb += core.ce.eq(1)      # the CM issues every cycle; nothing stalls the cores
+        for port, value in ports.items():
+            sig = getattr(core, port)
+            if not isinstance(value, Signal):
+                named = Signal(sig.shape(), name=f"{prefix}_{port}")
+                m.d.comb += named.eq(value)
+                value = named
+            m.d.comb += sig.eq(value)
+
+
+def _core_outputs(m, top) -> dict:
+    """The cores' outputs under names of their own: x_out..z_out, r_out for the writes."""
+    outs = {}
+    for prefix, core, names in (("cordic", top.cordic, ("x_out", "y_out", "z_out", "rdy", "err")),
+                                ("arith", top.arith, ("r_out", "rdy", "err"))):
+        for port in names:
+            sig = getattr(core, port)
+            outs[f"{prefix}_{port}"] = Signal(sig.shape(), name=f"{prefix}_{port}")
+            m.d.comb += outs[f"{prefix}_{port}"].eq(sig)
+    for port in ("x_out", "y_out", "z_out"):
+        outs[port] = outs[f"cordic_{port}"]
+    outs["r_out"] = outs["arith_r_out"]
+    return outs

@@ -1,0 +1,88 @@
+"""CM, the control module: the microcode that steps the cores through the scheduled IK.
+
+The microcode is derived from the schedule (`ikcordic.ik.schedule`), one word per cycle of the
+RUN state. A word says what to issue to each core in that cycle (operands as register-file
+indices, mode/ori or op code) and which core result is due in that cycle, with the error
+policy and the node number for the error code. Where each result is written is not in the
+word: every value has its own register, written from a fixed core output in a fixed cycle,
+so the write enables decode the cycle counter and the data paths need no multiplexers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from amaranth.lib import data
+
+from ikcordic.ik.dataflow import ARITH_PORTS, CORDIC_MODES, ON_ERR
+from ikcordic.ik.schedule import Schedule
+
+__all__ = ["POLICY", "micro_layout", "Microcode", "microcode"]
+
+#: Error policy codes in the microcode (see dataflow.ON_ERR).
+POLICY = {name: i for i, name in enumerate(ON_ERR)}
+
+
+def micro_layout(reg_bits: int, node_bits: int, op_bits: int = 3) -> data.StructLayout:
+    return data.StructLayout({
+        "c_nd": 1, "c_mode": 1, "c_ori": 1,
+        "c_x": reg_bits, "c_y": reg_bits, "c_z": reg_bits,
+        "a_nd": 1, "a_op": op_bits,
+        "a_a": reg_bits, "a_b": reg_bits, "a_c": reg_bits,
+        "c_due": 1, "c_pol": 2, "c_node": node_bits,
+        "a_due": 1, "a_pol": 2, "a_node": node_bits,
+    })
+
+
+@dataclass
+class Microcode:
+    words: list[dict]
+    layout: data.StructLayout
+    #: (cycle, core output port, register index) for every value: core output -> register
+    writes: list[tuple[int, str, int]]
+    reg_bits: int
+    node_bits: int
+
+    def __len__(self) -> int:
+        return len(self.words)
+
+
+def _bits(n: int) -> int:
+    return max(1, (n - 1).bit_length())
+
+
+def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
+    """Microcode words for cycles 0 .. length-1 of the schedule."""
+    from ikcordic.cores.arith import Op as ArithOp
+    graph, regs = sched.graph, sched.registers
+    reg_bits = _bits(len(regs))
+    node_bits = _bits(len(graph.nodes))
+    zero_reg = regs[zero]   # unused operand ports read the constant 0
+    empty = {k: 0 for k in micro_layout(reg_bits, node_bits).members}
+    words = [dict(empty) for _ in range(sched.length)]
+    writes = []
+    index = {n.name: i for i, n in enumerate(graph.nodes)}
+    for node in graph.nodes:
+        t = sched.issue[node.name]
+        w = words[t]
+        if node.op.core == "cordic":
+            mode, ori = CORDIC_MODES[node.op].value
+            w.update(c_nd=1, c_mode=mode, c_ori=ori,
+                     c_x=regs[node.args[0]], c_y=regs[node.args[1]], c_z=regs[node.args[2]])
+            d = words[sched.ready(node)]
+            d.update(c_due=1, c_pol=POLICY[node.on_err], c_node=index[node.name])
+            for port, out in zip(("x_out", "y_out", "z_out"), node.outs):
+                if out is not None:
+                    writes.append((sched.ready(node), port, regs[out]))
+        else:
+            ports = dict.fromkeys("abc", zero_reg)
+            for p, arg in zip(ARITH_PORTS[node.op], node.args):
+                ports[p] = regs[arg]
+            w.update(a_nd=1, a_op=ArithOp[node.op.name].value,
+                     a_a=ports["a"], a_b=ports["b"], a_c=ports["c"])
+            d = words[sched.ready(node)]
+            d.update(a_due=1, a_pol=POLICY[node.on_err], a_node=index[node.name])
+            writes.append((sched.ready(node), "r_out", regs[node.outs[0]]))
+    return Microcode(words=words, layout=micro_layout(reg_bits, node_bits), writes=writes,
+                     reg_bits=reg_bits, node_bits=node_bits)
+

@@ -1,0 +1,306 @@
+"""The co-processor's register map, defined once: the IO module's hardware, the bus
+testbench, the docs (`gen/regmap.md`), `gen/regmap.json` and the C header all come from here.
+
+Word addresses on the host bus (GAB); data (GDB) is ``bus_width`` = max(16, width) bits.
+Fixed-point registers hold two's complement codes in the configuration's format (Q3.12 by
+default: metres for positions, radians for angles, plain numbers for rotation entries).
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+from dataclasses import asdict, dataclass
+
+from ikcordic import __version__
+from ikcordic.cores.fixed import CoreConfig
+from ikcordic.ik.schedule import Schedule
+from ikcordic.ik.solvers import ORTHO_TOL_LSB
+from ikcordic.model.float_ik import Status
+
+__all__ = ["Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "ErrCode", "STATUS_BITS",
+           "CONTROL_BITS", "ERR_CODES", "ID_MAGIC", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
+           "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
+           "build_register_map"]
+
+ID_MAGIC = 0x1C0D
+
+
+class Reg(enum.IntEnum):
+    """The fixed registers' word addresses (the blocks follow: POSE_BASE ... VALUE_BASE)."""
+    ID = 0x00
+    VERSION = 0x01
+    CONFIG = 0x02
+    ROBOT_CRC = 0x03
+    CONTROL = 0x04
+    STATUS = 0x05
+    ERR_CODE = 0x06
+    CYCLES = 0x07
+
+
+POSE_BASE, CURRENT_BASE, RESULT_BASE, TERM_BASE, VALUE_BASE = 0x10, 0x1C, 0x30, 0x40, 0x100
+
+
+class StatusBit(enum.IntEnum):
+    """STATUS register bit positions."""
+    BUSY = 0
+    DONE = 1
+    ERR = 2
+    SHOULDER_SINGULAR = 3
+    WRIST_SINGULAR = 4
+    UNREACHABLE = 5
+    INVALID = 6
+    BUS_ERR = 7
+
+    @property
+    def mask(self) -> int:
+        return 1 << self.value
+
+
+class ControlBit(enum.IntEnum):
+    """CONTROL register bits (write 1 to act; reads as 0)."""
+    START = 0
+    CLEAR = 1
+
+    @property
+    def mask(self) -> int:
+        return 1 << self.value
+
+
+class ErrCode(enum.IntEnum):
+    """ERR_CODE values; NODE_ERR_BASE + k is "node k of the IK data flow raised err"."""
+    NONE = 0
+    UNREACHABLE = 1
+    INTERNAL = 2
+    INVALID = 3
+
+
+NODE_ERR_BASE = 0x100
+
+_STATUS_DOCS = {
+    StatusBit.BUSY: "a computation is running (Start .. End/Err)",
+    StatusBit.DONE: "the last computation ended normally (mirrors the End line)",
+    StatusBit.ERR: "the last computation ended with an error (mirrors the Err line); see ERR_CODE",
+    StatusBit.SHOULDER_SINGULAR: "wrist centre on the base axis: theta1 kept at the current value",
+    StatusBit.WRIST_SINGULAR: "sin(theta5) ~ 0: theta4 kept at the current value",
+    StatusBit.UNREACHABLE: "the pose is out of reach: no joints written",
+    StatusBit.INVALID: ("the rotation part is not a rotation (|n.n-1|, |o.o-1|, |n.o| or a "
+                        "component of |a - n x o| above the pose-check tolerance, "
+                        f"{ORTHO_TOL_LSB} LSB): Err, no joints written"),
+    StatusBit.BUS_ERR: ("sticky: a write to a read-only/undefined address, or Start while busy; "
+                        "cleared by CONTROL.CLEAR"),
+}
+#: STATUS bits for the documents: name -> (bit, meaning).
+STATUS_BITS = {b.name: (b.value, _STATUS_DOCS[b]) for b in StatusBit}
+#: CONTROL bits for the documents.
+CONTROL_BITS = {
+    "START": (ControlBit.START.value, "start a computation on the pose and current joints "
+                                      "written so far"),
+    "CLEAR": (ControlBit.CLEAR.value, "clear STATUS.BUS_ERR"),
+}
+_ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
+             ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose"}
+ERR_CODES = {int(c): _ERR_DOCS[c] for c in ErrCode}
+
+#: The one map between the golden model's status flags and the STATUS register's result bits
+#: (after End or Err; BUSY and BUS_ERR are not results).
+_FLAG_BITS = ((Status.SHOULDER_SINGULAR, StatusBit.SHOULDER_SINGULAR),
+              (Status.WRIST_SINGULAR, StatusBit.WRIST_SINGULAR),
+              (Status.UNREACHABLE, StatusBit.UNREACHABLE), (Status.INVALID, StatusBit.INVALID))
+
+
+def status_word(status: int) -> int:
+    """STATUS (without BUSY, BUS_ERR) at the end of a computation with this outcome:
+    DONE with the singular flags when solved, ERR with the reason otherwise."""
+    status = Status(int(status))
+    word = sum(b.mask for flag, b in _FLAG_BITS if status & flag)
+    failed = status & (Status.UNREACHABLE | Status.INVALID | Status.ERROR)
+    return word | (StatusBit.ERR.mask if failed else StatusBit.DONE.mask)
+
+
+def status_of_word(word: int) -> Status:
+    """The inverse of :func:`status_word`: the golden model's status of a STATUS reading."""
+    flags = Status(0)
+    for flag, b in _FLAG_BITS:
+        if word & b.mask:
+            flags |= flag
+    if word & StatusBit.DONE.mask:
+        return flags & (Status.SHOULDER_SINGULAR | Status.WRIST_SINGULAR)
+    if flags & Status.INVALID:
+        return Status.INVALID
+    if flags & Status.UNREACHABLE:
+        return Status.UNREACHABLE
+    return Status.ERROR
+
+
+#: What the co-processor does when the host misbehaves (tested in sim/cocotb_top.py and fuzzed
+#: in sim/cocotb_fuzz.py against sim/bus_model.py).
+MISUSE = [
+    ("Start while busy (pin edge or CONTROL.START)",
+     "ignored; sets BUS_ERR; the running computation is not disturbed"),
+    ("Start with no new inputs", "computes again on the inputs as they are: the same result"),
+    ("write of the pose or current joints while busy",
+     "allowed: inputs are latched at Start, the write goes to the next computation"),
+    ("read of JOINT_Qn while busy", "returns the previous computation's joints (JOINT_Qn "
+     "change only at End)"),
+    ("read of an undefined address", "returns 0; sets BUS_ERR"),
+    ("write to a read-only or undefined address", "ignored; sets BUS_ERR"),
+    ("reset (rst) in mid-computation", "back to the reset state at once: STATUS 0, End and "
+     "Err low, all registers 0, no End or Err afterwards; the next Start works normally"),
+    ("Err in mid-computation (unreachable pose, a core error)",
+     "the cores' pipelines are flushed (sclr) in the same cycle, so a Start right after Err "
+     "sees no stale result"),
+    ("rotation that is not a rotation", f"Err, ERR_CODE 3, STATUS.INVALID (tolerance "
+     f"{ORTHO_TOL_LSB} LSB per residual, decided at the end of the computation; a pose that "
+     "makes a core raise err first ends with that error instead), no joints written"),
+    ("current joint beyond pi (+ 2 LSB) in magnitude", "Err with the code of the CORDIC node that saw it"),
+    ("host wait states, strobe held longer than needed",
+     "any number works; a write takes effect once per access"),
+]
+
+
+@dataclass(frozen=True)
+class Register:
+    name: str
+    addr: int
+    access: str       # "ro", "rw", "wo"
+    format: str       # "Q3.12" (fixed point), "uint16", "bits"
+    doc: str
+
+
+@dataclass
+class RegisterMap:
+    cfg: CoreConfig
+    registers: list[Register]
+    #: value name -> register file index (the VALUE_<name> registers are VALUE_BASE + index)
+    values: dict[str, int]
+    node_names: list[str]
+    addr_bits: int
+    bus_width: int
+
+    def __getitem__(self, name: str) -> Register:
+        for r in self.registers:
+            if r.name == name:
+                return r
+        raise KeyError(name)
+
+    def by_addr(self) -> dict[int, Register]:
+        return {r.addr: r for r in self.registers}
+
+    # --- emitted documents -------------------------------------------------------------
+    def to_json(self) -> str:
+        doc = {
+            "generator": f"ikcordic {__version__}",
+            "format": self.cfg.fmt.name, "width": self.cfg.width, "frac": self.cfg.frac,
+            "bus_width": self.bus_width, "addr_bits": self.addr_bits,
+            "status_bits": {k: v[0] for k, v in STATUS_BITS.items()},
+            "control_bits": {k: v[0] for k, v in CONTROL_BITS.items()},
+            "err_codes": {**{str(k): v for k, v in ERR_CODES.items()},
+                          **{str(NODE_ERR_BASE + i): f"err at node {n}"
+                             for i, n in enumerate(self.node_names)}},
+            "registers": [asdict(r) for r in self.registers],
+        }
+        return json.dumps(doc, indent=2) + "\n"
+
+    def to_markdown(self) -> str:
+        fmt = self.cfg.fmt.name
+        lines = [f"# ikcordic register map ({fmt}, {self.bus_width}-bit data, "
+                 f"{self.addr_bits}-bit word address)", "",
+                 f"Generated by ikcordic {__version__} (`make generate`); do not edit.", "",
+                 "| address | name | access | format | description |",
+                 "|---|---|---|---|---|"]
+        cell = lambda text: text.replace("|", "\\|")   # a bare | would end the cell
+        for r in self.registers:
+            lines.append(f"| 0x{r.addr:03X} | {r.name} | {r.access} | {r.format} | "
+                         f"{cell(r.doc)} |")
+        lines += ["", "## STATUS bits", "", "| bit | name | meaning |", "|---|---|---|"]
+        lines += [f"| {b} | {k} | {cell(d)} |" for k, (b, d) in STATUS_BITS.items()]
+        lines += ["", "## CONTROL bits", "", "| bit | name | meaning |", "|---|---|---|"]
+        lines += [f"| {b} | {k} | {d} |" for k, (b, d) in CONTROL_BITS.items()]
+        lines += ["", "## ERR_CODE", "", "| code | meaning |", "|---|---|"]
+        lines += [f"| 0x{k:03X} | {v} |" for k, v in ERR_CODES.items()]
+        lines += [f"| 0x{NODE_ERR_BASE + i:03X} | err at data-flow node `{n}` |"
+                  for i, n in enumerate(self.node_names)]
+        lines += ["", "## Behaviour under misuse", "", "| the host does | the co-processor |",
+                  "|---|---|"]
+        lines += [f"| {cell(a)} | {cell(b)} |" for a, b in MISUSE]
+        return "\n".join(lines) + "\n"
+
+    def to_c_header(self) -> str:
+        ctype = "int16_t" if self.bus_width <= 16 else "int32_t"
+        g = "IKCORDIC_REGS_H"
+        lo, hi = self.cfg.fmt.min_code, self.cfg.fmt.max_code
+        out = [f"/* ikcordic register map: generated by ikcordic {__version__}; do not edit. */",
+               f"#ifndef {g}", f"#define {g}", "", "#include <math.h>", "#include <stdint.h>", "",
+               f"#define IKC_FRAC_BITS {self.cfg.frac}",
+               f"#define IKC_WIDTH {self.cfg.width}",
+               f"#define IKC_ID_MAGIC 0x{ID_MAGIC:04X}u",
+               f"typedef {ctype} ikc_word_t;", "",
+               "/* double -> register code with the hardware's rule: round half up, saturate.",
+               "   *ok (if not NULL) is cleared when the value does not fit. */",
+               "static inline ikc_word_t ikc_to_fixed(double x, int *ok)",
+               "{",
+               "    double c = floor(x * (double)(1L << IKC_FRAC_BITS) + 0.5);",
+               f"    if (!(c >= {lo}.0 && c <= {hi}.0)) {{   /* also catches NaN */",
+               "        if (ok) *ok = 0;",
+               f"        return c > 0 ? {hi} : {lo};",
+               "    }",
+               "    return (ikc_word_t)c;",
+               "}",
+               "",
+               "static inline double ikc_to_double(ikc_word_t c)",
+               "{",
+               "    return (double)c / (double)(1L << IKC_FRAC_BITS);",
+               "}", ""]
+        for r in self.registers:
+            out.append(f"#define IKC_{r.name.upper()} 0x{r.addr:03X}u  /* {r.access} {r.format} */")
+        out.append("")
+        for k, (b, _) in STATUS_BITS.items():
+            out.append(f"#define IKC_STATUS_{k} (1u << {b})")
+        for k, (b, _) in CONTROL_BITS.items():
+            out.append(f"#define IKC_CONTROL_{k} (1u << {b})")
+        for k, v in ERR_CODES.items():
+            out.append(f"#define IKC_ERRCODE_{v.split(':')[0].upper().replace(' ', '_')} {k}u")
+        out.append(f"#define IKC_ERRCODE_NODE_BASE 0x{NODE_ERR_BASE:03X}u  "
+                   "/* + node index: see regmap.md */")
+        out += ["", f"#endif /* {g} */", ""]
+        return "\n".join(out)
+
+
+def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) -> RegisterMap:
+    from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+    graph = sched.graph
+    fmt = cfg.fmt.name
+    fixed_docs = {
+        Reg.ID: ("ro", "uint16", f"0x{ID_MAGIC:04X}"),
+        Reg.VERSION: ("ro", "uint16", "generator version, major << 8 | minor"),
+        Reg.CONFIG: ("ro", "uint16", "width << 8 | frac of the fixed-point format"),
+        Reg.ROBOT_CRC: ("ro", "uint16",
+                        f"checksum of the robot constants built in (0x{robot_checksum:04X})"),
+        Reg.CONTROL: ("wo", "bits", "START, CLEAR (write 1); reads as 0"),
+        Reg.STATUS: ("ro", "bits", "BUSY, DONE, ERR, flags (see below)"),
+        Reg.ERR_CODE: ("ro", "uint16", "why ERR was set (see below)"),
+        Reg.CYCLES: ("ro", "uint16", "clock cycles from Start to End/Err"),
+    }
+    regs = [Register(r.name, int(r), *fixed_docs[r]) for r in Reg]
+    units = {"p": "metres", "n": "unit vector n", "o": "unit vector o", "a": "unit vector a"}
+    for i, name in enumerate(POSE_INPUTS):
+        regs.append(Register(f"POSE_{name.upper()}", POSE_BASE + i, "rw", fmt,
+                             f"pose {name} ({units[name[0]]}), latched at Start"))
+    for i, name in enumerate(CURRENT_INPUTS):
+        regs.append(Register(f"CURRENT_Q{i + 1}", CURRENT_BASE + i, "rw", fmt,
+                             f"current joint {i + 1} (rad, in (-pi, pi]), latched at Start; "
+                             "chooses the branch"))
+    for i in range(6):
+        regs.append(Register(f"JOINT_Q{i + 1}", RESULT_BASE + i, "ro", fmt,
+                             f"solution joint {i + 1} (rad); updated only at End"))
+    for i, (term, value) in enumerate(graph.terms.items()):
+        regs.append(Register(f"TERM_{term.upper()}", TERM_BASE + i, "ro", fmt,
+                             f"{term} of the last computation (debug; = VALUE_{value.upper()})"))
+    for value, idx in sched.registers.items():
+        regs.append(Register(f"VALUE_{value.upper()}", VALUE_BASE + idx, "ro", fmt,
+                             "register file: data-flow value (debug)"))
+    top = max(r.addr for r in regs)
+    return RegisterMap(cfg=cfg, registers=regs, values=dict(sched.registers),
+                       node_names=[n.name for n in graph.nodes],
+                       addr_bits=max(9, top.bit_length()), bus_width=max(16, cfg.width))

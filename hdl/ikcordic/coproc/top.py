@@ -1,0 +1,87 @@
+"""`ikcordic_top`: the co-processor of the paper's Fig. 8 (CM, IO, CORDIC core, arithmetic core).
+
+Everything specific to the IK comes from the data-flow graph through the schedule: the
+register file (one register per value), the microcode ROM, the write enables and the
+register map. Nothing about the IK is written here.
+
+Host bus (GAB/GDB), all signals active high and synchronous to ``clk``:
+
+- an access is a pulse of ``cs & rd`` or ``cs & wr`` with ``gab`` (and ``gdb_w``) stable;
+- in the first cycle of every access ``hold`` is high (the co-processor holds the host, as the
+  paper's AT91M40800 ran with wait states); from the second cycle ``hold`` is low, a read's
+  ``gdb_r`` is valid, and a write has taken effect (once per access, however long the host
+  keeps the strobe);
+- the host must drop the strobe between accesses.
+
+``start`` (rising edge) or a write of CONTROL.START begins a computation; ``done`` is the
+paper's End line (``end`` is a reserved word in Verilog and VHDL), ``err`` its Err line; both
+are levels, cleared by the next Start. ``hold`` stands for the paper's wait signal
+(``wait`` is reserved too).
+"""
+
+from __future__ import annotations
+
+from amaranth.hdl import Module
+from amaranth.lib import wiring
+from amaranth.lib.wiring import In, Out
+
+from ikcordic import __version__
+from ikcordic.coproc.cm import add_cm
+from ikcordic.coproc.io import IO, add_host_bus
+from ikcordic.coproc.microcode import microcode
+from ikcordic.coproc.regmap import build_register_map
+from ikcordic.cores.arith import Arith
+from ikcordic.cores.cordic import Cordic
+from ikcordic.cores.fixed import CoreConfig
+from ikcordic.ik.dataflow import const_codes
+from ikcordic.ik.ranges import check_ranges
+from ikcordic.ik.schedule import schedule
+from ikcordic.ik.solvers import fixed_graph
+from ikcordic.robot import Robot
+
+__all__ = ["IKCoprocessor", "version_word"]
+
+
+def version_word() -> int:
+    """The VERSION register: major << 8 | minor of the generator."""
+    major, minor = (int(x) for x in __version__.split(".")[:2])
+    return (major << 8) | minor
+
+
+class IKCoprocessor(wiring.Component):
+    """The IK co-processor for one robot and one core configuration."""
+
+    def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig()):
+        self.robot, self.cfg = robot, cfg
+        # Also used as a descriptor (schedule, register map) without being elaborated.
+        self._MustUse__silence = True
+        self.cordic = Cordic(cfg)
+        self.arith = Arith(cfg)
+        self.graph = fixed_graph(robot, cfg)          # refuses robots that do not fit
+        self.ranges = check_ranges(self.graph, robot, cfg.fmt)
+        self.schedule = schedule(self.graph, {"cordic": self.cordic.latency,
+                                              "arith": self.arith.latency})
+        self.regmap = build_register_map(self.schedule, cfg, robot.constants_checksum())
+        self.ucode = microcode(self.schedule)
+        self.const_codes = const_codes(self.graph, cfg.fmt)
+        bw, ab = self.regmap.bus_width, self.regmap.addr_bits
+        super().__init__({
+            "gab": In(ab), "gdb_w": In(bw), "gdb_r": Out(bw),
+            "cs": In(1), "rd": In(1), "wr": In(1), "hold": Out(1),
+            "start": In(1), "done": Out(1), "err": Out(1),
+        })
+
+    @property
+    def cycles(self) -> int:
+        """Clock cycles from the Start edge to ``done``: latch + microcode + finish."""
+        return 1 + len(self.ucode) + 1
+
+    def elaborate(self, platform):
+        m = Module()
+        m.submodules.cordic = self.cordic
+        m.submodules.arith = self.arith
+        io = IO.for_top(self)
+        m.d.comb += [self.done.eq(io.done), self.err.eq(io.err)]
+        start_req = add_cm(m, self, io)
+        add_host_bus(m, self, io, start_req)
+        return m

@@ -1,0 +1,201 @@
+"""IK by evaluating the data-flow graph (`ikcordic.ik.equations`): poses in, joints and status out.
+
+The same wrapper serves every evaluator of the graph (float now; the bit-exact chain of the
+cores' models and the RTL later), so statuses are derived in one place:
+
+- ``invalid``: NaN/inf (and, for the float evaluation, a rotation that fails the golden
+  model's ``pose_valid``), or the graph's own pose check (flag ``invalid_pose``: the rotation
+  is not a rotation within the graph's tolerance), when no core raised err before; the
+  co-processor makes the same check, so the bit-exact model and the RTL agree;
+- ``unreachable``: a node with ``on_err="unreachable"`` raised err (no joints);
+- ``error``: a node with ``on_err="fail"`` raised err (an input outside a core's domain or an
+  overflow the generator's checks should have excluded): no joints;
+- ``shoulder_singular`` / ``wrist_singular``: the graph's flag values are negative.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ikcordic.cores.fixed import CoreConfig
+from ikcordic.ik.dataflow import Graph, eval_fixed, eval_float
+from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS, build_ik_graph
+from ikcordic.model.fk import pose_to_vector
+from ikcordic.model.float_ik import (
+    SHOULDER_SINGULAR_TOL,
+    WRIST_SINGULAR_TOL,
+    Status,
+    pose_valid,
+    wrap_angle,
+)
+from ikcordic.robot import Robot
+
+__all__ = ["GraphIKResult", "solve_float", "solve_fixed", "fixed_graph", "graph_inputs",
+           "fixed_inputs", "joint_codes", "statuses", "FixedSolver", "FIXED_TOL_LSB",
+           "ORTHO_TOL_LSB"]
+
+#: In fixed point the singular tolerances are at least this many LSB: the magnitudes tested
+#: (|s5| after two rotations and a vectoring, the wrist centre's radius) carry a few LSB of
+#: rounding, so a smaller band would miss the singularity it is meant to catch.
+FIXED_TOL_LSB = 4
+#: Tolerance of the pose check in fixed point, in LSB of the format, for each of |n.n - 1|,
+#: |o.o - 1|, |n.o| and the components of |a - n x o| (see ``ik.equations``). Measured: a true
+#: rotation rounded to Q3.12 gives at most 3 LSB (1e6 random rotations), so 6 LSB never
+#: refuses one and refuses anything off by more than 6 LSB (1.5e-3 in Q3.12) in a residual.
+ORTHO_TOL_LSB = 4
+
+
+@dataclass
+class GraphIKResult:
+    q: np.ndarray                 # (N, 6); NaN rows where there is no solution
+    status: np.ndarray            # (N,) Status flags
+    values: dict                  # every graph value by name, (N,)
+    errs: dict                    # CORDIC node name -> (N,) bool
+    failed_node: np.ndarray       # (N,) index of the first "fail" node that raised err, or -1
+
+
+def graph_inputs(p, R, current) -> dict[str, np.ndarray]:
+    v = pose_to_vector(p, R)
+    current = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(v), 6))
+    d = {k: v[:, i] for i, k in enumerate(POSE_INPUTS)}
+    d.update({k: wrap_angle(current[:, i]) for i, k in enumerate(CURRENT_INPUTS)})
+    return d
+
+
+def statuses(graph: Graph, values, errs, valid) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(status flags, failed node index or -1, solved mask) from one evaluation."""
+    n = len(valid)
+    unreachable = np.zeros(n, bool)
+    failed = np.full(n, -1)
+    for i, node in enumerate(graph.nodes):
+        e = errs.get(node.name)
+        if e is None:
+            continue
+        if node.on_err == "unreachable":
+            unreachable |= e
+        elif node.on_err == "fail":
+            failed = np.where((failed < 0) & e, i, failed)
+    solved = valid & ~unreachable & (failed < 0)
+    status = np.zeros(n, dtype=np.int64)
+    # The co-processor stops at the first core err; the pose check is read at the end.
+    stopped = unreachable | (failed >= 0)
+    bad_pose = ~stopped & (values[graph.flags["invalid_pose"]] < 0)
+    solved = solved & ~bad_pose
+    status |= np.where(~valid | (valid & bad_pose), int(Status.INVALID), 0)
+    status |= np.where(valid & unreachable, int(Status.UNREACHABLE), 0)
+    status |= np.where(valid & ~unreachable & (failed >= 0), int(Status.ERROR), 0)
+    for flag, bit in (("shoulder_singular", Status.SHOULDER_SINGULAR),
+                      ("wrist_singular", Status.WRIST_SINGULAR)):
+        status |= np.where(solved & (values[graph.flags[flag]] < 0), int(bit), 0)
+    return status, failed, solved
+
+
+def solve_float(robot: Robot, p, R, current=None, graph: Graph | None = None) -> GraphIKResult:
+    graph = graph or build_ik_graph(robot)
+    p, R, cur, valid = _prepare(p, R, current)
+    values, errs = eval_float(graph, graph_inputs(p, R, cur))
+    return _result(graph, values, errs, valid)
+
+
+def fixed_graph(robot: Robot, cfg: CoreConfig) -> Graph:
+    """The IK graph with the singular tolerances widened to FIXED_TOL_LSB of ``cfg``.
+
+    Raises :class:`ikcordic.ik.fit.FitError` if the robot's values do not fit the format (its
+    results would otherwise saturate, which the data flow would report as unreachable), and
+    :class:`ikcordic.ik.ranges.RangeError` if the interval analysis finds a node that can
+    overflow.
+    """
+    from ikcordic.ik.fit import check_fits
+    from ikcordic.ik.ranges import check_ranges
+    check_fits(robot, cfg.fmt)
+    tol = FIXED_TOL_LSB * cfg.fmt.lsb
+    graph = build_ik_graph(robot, shoulder_tol=max(SHOULDER_SINGULAR_TOL, tol),
+                           wrist_tol=max(WRIST_SINGULAR_TOL, tol),
+                           ortho_tol=ORTHO_TOL_LSB * cfg.fmt.lsb)
+    check_ranges(graph, robot, cfg.fmt)
+    return graph
+
+
+def _prepare(p, R, current):
+    p = np.atleast_2d(np.asarray(p, dtype=np.float64))
+    R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
+    current = np.zeros((len(p), 6)) if current is None else current
+    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), 6))
+    valid = pose_valid(p, R, cur)
+    p = np.where(valid[:, None], p, 0.0)
+    R = np.where(valid[:, None, None], R, np.eye(3))
+    return p, R, np.where(valid[:, None], cur, 0.0), valid
+
+
+def _result(graph, values, errs, valid, to_float=None) -> GraphIKResult:
+    status, failed, solved = statuses(graph, values, errs, valid)
+    q = np.stack([values[graph.results[f"q{i}"]] for i in range(1, 7)], axis=1)
+    q = q.astype(np.float64) if to_float is None else to_float(q)
+    q = np.where(solved[:, None], q, np.nan)
+    return GraphIKResult(q=q, status=status, values=values, errs=errs, failed_node=failed)
+
+
+def joint_codes(q, fmt) -> np.ndarray:
+    """Angles -> codes for the co-processor: quantised, and wrapped by twice the code of pi
+    into (-pi, pi] only where the code lies outside [-pi, pi] (the CORDIC's domain), so that
+    joints read back from the hardware go in again unchanged."""
+    P = int(fmt.to_code(np.pi))
+    c = fmt.to_code(np.clip(np.asarray(q, dtype=np.float64), -1e6, 1e6))
+    return np.where(np.abs(c) > P, np.mod(c + P - 1, 2 * P) - P + 1, c)
+
+
+def fixed_inputs(p, R, current, fmt) -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """Codes of the graph's inputs and the mask of poses that can be sent at all: finite and
+    representable in ``fmt``. Rows outside the mask hold zeros. Whether the rotation is a
+    rotation is the graph's (the co-processor's) check, not the host's."""
+    p = np.atleast_2d(np.asarray(p, dtype=np.float64))
+    R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
+    current = np.zeros((len(p), 6)) if current is None else current
+    cur = np.broadcast_to(np.asarray(current, dtype=np.float64), (len(p), 6))
+    valid = np.isfinite(p).all(1) & np.isfinite(R).all((1, 2)) & np.isfinite(cur).all(1)
+    p = np.where(valid[:, None], p, 0.0)
+    R = np.where(valid[:, None, None], R, 0.0)
+    cur = np.where(valid[:, None], cur, 0.0)
+    v = pose_to_vector(p, R)
+    for i in range(12):
+        valid &= ~fmt.overflows(v[:, i])
+    codes = {k: np.where(valid, fmt.to_code(np.where(valid, v[:, i], 0.0)), 0)
+             for i, k in enumerate(POSE_INPUTS)}
+    codes.update({k: np.where(valid, joint_codes(cur[:, i], fmt), 0)
+                  for i, k in enumerate(CURRENT_INPUTS)})
+    return codes, valid
+
+
+class FixedSolver:
+    """Bit-exact IK for one robot and configuration (graph and core models built once)."""
+
+    def __init__(self, robot: Robot, cfg: CoreConfig | None = None):
+        from ikcordic.cores.arith import Arith
+        from ikcordic.cores.cordic import Cordic
+        self.robot, self.cfg = robot, cfg or CoreConfig()
+        self.graph = fixed_graph(robot, self.cfg)
+        self.cordic, self.arith = Cordic(self.cfg), Arith(self.cfg)
+
+    def solve_codes(self, codes, valid, stages=False) -> GraphIKResult:
+        values, errs, node_stages = eval_fixed(self.graph, self.cordic, self.arith, codes,
+                                               stages)
+        res = _result(self.graph, values, errs, valid, self.cfg.fmt.to_float)
+        res.stages = node_stages
+        return res
+
+    def solve(self, p, R, current=None, stages=False) -> GraphIKResult:
+        """A pose that is invalid or does not fit the format is ``invalid`` (it cannot be
+        written to the co-processor's registers). ``values`` holds codes."""
+        codes, valid = fixed_inputs(p, R, current, self.cfg.fmt)
+        return self.solve_codes(codes, valid, stages)
+
+
+def solve_fixed(robot: Robot, p, R, current=None, cfg: CoreConfig | None = None,
+                graph: Graph | None = None, stages: bool = False) -> GraphIKResult:
+    """Bit-exact IK: the graph evaluated through the cores' ``model()``s (see FixedSolver)."""
+    solver = FixedSolver(robot, cfg)
+    if graph is not None:
+        solver.graph = graph
+    return solver.solve(p, R, current, stages)

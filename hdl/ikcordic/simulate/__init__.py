@@ -1,0 +1,1 @@
+"""Running the generated RTL under cocotb (Icarus, Verilator, GHDL) from Python."""

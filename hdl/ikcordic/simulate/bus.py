@@ -1,0 +1,103 @@
+"""cocotb driver for the co-processor's host bus (GAB/GDB, cs/rd/wr, hold) and its IK sequence.
+
+The host side of `ikcordic.coproc.top`: an access raises ``cs`` with ``rd`` or ``wr`` for at least
+1 + ``wait_states`` cycles and until ``hold`` is seen low at a rising edge, then drops the
+strobe for one cycle. ``wait_states`` models the AT91's programmable wait states (the paper
+ran with three).
+"""
+
+from __future__ import annotations
+
+from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
+
+from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, ControlBit, Reg, StatusBit
+
+
+def _bits(handle) -> int:
+    return int(handle._handle.get_signal_val_binstr(), 2)
+
+
+class HostBus:
+    def __init__(self, dut, width: int, wait_states: int = 0):
+        self.dut, self.width, self.wait_states = dut, width, wait_states
+        self.clk = dut.clk
+        self.accesses = 0
+        self.cycles = 0
+        for s in (dut.cs, dut.rd, dut.wr, dut.start):
+            s.value = 0
+        dut.gab.value = 0
+        dut.gdb_w.value = 0
+
+    async def tick(self, n: int = 1):
+        for _ in range(n):
+            await RisingEdge(self.clk)
+            self.cycles += 1
+
+    async def _access(self, addr: int, write: bool, data: int = 0) -> int:
+        d = self.dut
+        d.gab.value = addr
+        d.cs.value = 1
+        if write:
+            d.gdb_w.value = data & ((1 << len(d.gdb_w)) - 1)
+            d.wr.value = 1
+        else:
+            d.rd.value = 1
+        held = 0
+        while True:
+            await RisingEdge(self.clk)
+            self.cycles += 1
+            held += 1
+            await ReadOnly()
+            if held > self.wait_states and not _bits(d.hold):
+                value = _bits(d.gdb_r)
+                break
+            if held > 64:
+                raise TimeoutError(f"hold stuck high on access to 0x{addr:03X}")
+        await FallingEdge(self.clk)  # drop the strobe so that the next edge sees it low
+        d.cs.value = d.rd.value = d.wr.value = 0
+        await RisingEdge(self.clk)
+        self.cycles += 1
+        self.accesses += 1
+        return value
+
+    async def write(self, addr: int, value: int) -> None:
+        await self._access(addr, True, value)
+
+    async def read(self, addr: int) -> int:
+        return await self._access(addr, False)
+
+    async def read_signed(self, addr: int) -> int:
+        v = await self.read(addr) & ((1 << self.width) - 1)
+        return v - (1 << self.width) if v >> (self.width - 1) else v
+
+    async def solve(self, pose_codes, current_codes, use_pin: bool = False,
+                    timeout: int = 100_000) -> dict:
+        """Write pose and current joints, Start, wait for End or Err, read status and joints."""
+        for i, c in enumerate(pose_codes):
+            await self.write(POSE_BASE + i, int(c))
+        for i, c in enumerate(current_codes):
+            await self.write(CURRENT_BASE + i, int(c))
+        if use_pin:
+            self.dut.start.value = 1
+            await self.tick()
+            await FallingEdge(self.clk)
+            self.dut.start.value = 0
+        else:
+            await self.write(Reg.CONTROL, ControlBit.START.mask)
+        waited = 0
+        while True:
+            await ReadOnly()
+            if _bits(self.dut.done) or _bits(self.dut.err):
+                break
+            await RisingEdge(self.clk)
+            self.cycles += 1
+            waited += 1
+            if waited > timeout:
+                raise TimeoutError("neither End nor Err after Start")
+        await FallingEdge(self.clk)
+        status = await self.read(Reg.STATUS)
+        out = {"status": status, "err_code": await self.read(Reg.ERR_CODE),
+               "cycles": await self.read(Reg.CYCLES), "joints": None}
+        if status & StatusBit.DONE.mask:
+            out["joints"] = [await self.read_signed(RESULT_BASE + i) for i in range(6)]
+        return out

@@ -1,0 +1,39 @@
+"""cocotb module behind `ikcordic ik --model rtl`: a host that feeds a batch of poses to the
+simulated co-processor over its bus, as the paper's AT91 did, and records what it reads back.
+
+The job (JSON, path in $IKCORDIC_RTL_JOB) holds the pose and current-joint codes, which rows
+to send, ``follow`` and the bus wait states; one JSON line per row is appended to the
+job's ``out`` file as soon as the row is done (the caller shows progress from it).
+"""
+
+import json
+import os
+
+import cocotb
+from cocotb.clock import Clock
+from cocotb.triggers import ClockCycles, FallingEdge
+
+from ikcordic.simulate.bus import HostBus
+
+
+@cocotb.test()
+async def rtl_batch(dut):
+    job = json.loads(open(os.environ["IKCORDIC_RTL_JOB"]).read())
+    cocotb.start_soon(Clock(dut.clk, 10, unit="ns").start())
+    dut.rst.value = 1
+    bus = HostBus(dut, job["width"], job["wait_states"])
+    await ClockCycles(dut.clk, 3)
+    await FallingEdge(dut.clk)
+    dut.rst.value = 0
+    here = job["current"][0] if job["current"] else None   # --follow starts from row 1's
+    with open(job["out"], "w") as out:
+        for pose, current, send in zip(job["poses"], job["current"], job["send"]):
+            row = {"sent": bool(send)}
+            if send:
+                start = bus.cycles
+                got = await bus.solve(pose, here if job["follow"] else current)
+                row.update(got, bus_cycles=bus.cycles - start)
+                if got["joints"] is not None:
+                    here = got["joints"]
+            out.write(json.dumps(row) + "\n")
+            out.flush()

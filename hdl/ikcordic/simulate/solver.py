@@ -1,0 +1,119 @@
+"""`ikcordic ik --model rtl`: the generated co-processor in an HDL simulator, driven over its
+host bus by a cocotb host, one pose after the other.
+
+The host side does what a real host does before writing a pose: it refuses poses that are
+not finite or do not fit the register format (status ``invalid``, never sent); everything
+else, a rotation that is not a rotation included (STATUS.INVALID), is decided by the
+hardware and read back from STATUS and JOINT_Qn.
+Inputs go in exactly as :func:`ikcordic.ik.solvers.fixed_inputs` codes them, so for any
+input the result equals the bit-exact model's (`--model fixed`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import sys
+import tempfile
+import threading
+from pathlib import Path
+
+import numpy as np
+
+from ikcordic.coproc.regmap import status_of_word
+from ikcordic.cores.fixed import CoreConfig
+from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.solvers import fixed_inputs
+from ikcordic.model.float_ik import Status
+from ikcordic.robot import Robot
+from ikcordic.simulate.run import SimulationError, run_module
+
+__all__ = ["RtlSolver", "SimulationError", "default_cache"]
+
+
+def default_cache() -> Path:
+    root = os.environ.get("IKCORDIC_CACHE") or os.path.join(
+        os.environ.get("XDG_CACHE_HOME") or os.path.expanduser("~/.cache"), "ikcordic")
+    return Path(root) / "rtl"
+
+
+def _status_of(row: dict) -> int:
+    return int(status_of_word(row["status"])) if row["sent"] else int(Status.INVALID)
+
+
+class RtlSolver:
+    def __init__(self, robot: Robot, cfg: CoreConfig | None = None, sim: str = "icarus",
+                 cache: Path | None = None, wait_states: int = 3, progress: bool = True):
+        self.robot, self.cfg, self.sim = robot, cfg or CoreConfig(), sim
+        self.cache = Path(cache) if cache else default_cache()
+        self.wait_states, self.progress = wait_states, progress
+        self.last_rows: list[dict] = []
+
+    def _source(self) -> tuple[Path, Path]:
+        """The top's HDL for this robot and configuration (Verilog; VHDL for GHDL), in a
+        cache directory named by its hash, so that each design is built once."""
+        from ikcordic.emit.generate import verilog_text, vhdl_text
+        text = verilog_text("ikcordic_top", self.cfg, self.robot)
+        digest = hashlib.sha256(text.encode()).hexdigest()[:16]
+        build_dir = self.cache / self.sim / digest
+        src = build_dir / ("ikcordic_top.vhd" if self.sim == "ghdl" else "ikcordic_top.v")
+        if not src.is_file():
+            build_dir.mkdir(parents=True, exist_ok=True)
+            if self.sim == "ghdl":
+                text = vhdl_text("ikcordic_top", text, self.cfg)
+            tmp = src.with_suffix(".tmp")
+            tmp.write_text(text)
+            tmp.replace(src)
+        return src, build_dir
+
+    def solve(self, p, R, current, follow: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        fmt = self.cfg.fmt
+        codes, send = fixed_inputs(p, R, current, fmt)
+        n = len(send)
+        src, build_dir = self._source()
+        with tempfile.TemporaryDirectory(prefix="ikcordic-rtl-") as tmp:
+            out = Path(tmp) / "rows.jsonl"
+            job = Path(tmp) / "job.json"
+            job.write_text(json.dumps({
+                "width": self.cfg.width, "wait_states": self.wait_states, "follow": follow,
+                "poses": np.stack([codes[k] for k in POSE_INPUTS], 1).tolist(),
+                "current": np.stack([codes[k] for k in CURRENT_INPUTS], 1).tolist(),
+                "send": send.tolist(), "out": str(out)}))
+            result: dict = {}
+
+            def work():
+                try:
+                    result["r"] = run_module(self.sim, src, "ikcordic_top",
+                                             "ikcordic.simulate.cocotb_batch", build_dir,
+                                             env={"IKCORDIC_RTL_JOB": str(job)},
+                                             log_name="rtl_batch")
+                except BaseException as e:   # handed to the caller's thread
+                    result["e"] = e
+
+            t = threading.Thread(target=work, daemon=True)
+            t.start()
+            shown = -1
+            while t.is_alive():
+                t.join(0.5)
+                if self.progress and out.is_file():
+                    done = sum(1 for _ in open(out))
+                    step = max(1, n // 10)
+                    if done // step != shown and done < n:
+                        shown = done // step
+                        print(f"ikcordic ik --model rtl ({self.sim}): {done}/{n} poses",
+                              file=sys.stderr, flush=True)
+            if "e" in result:
+                raise result["e"]
+            tests, failed, log = result["r"]
+            rows = [json.loads(line) for line in open(out)] if out.is_file() else []
+        if failed or len(rows) != n:
+            raise SimulationError(self.sim, f"the simulated host stopped after {len(rows)} of "
+                                  f"{n} poses", log)
+        self.last_rows = rows
+        status = np.array([_status_of(r) for r in rows], dtype=np.int64)
+        q = np.full((n, 6), np.nan)
+        for i, r in enumerate(rows):
+            if r["sent"] and r["joints"] is not None:
+                q[i] = fmt.to_float(np.array(r["joints"]))
+        return q, status

@@ -1,0 +1,264 @@
+"""The ``ikcordic`` command line: fk, ik, circle, generate.
+
+Exit status: 0 on success (unreachable or singular rows are not errors: they get a status),
+2 for bad input or usage (the message names file, row and column; no output file is left).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+from ikcordic import __version__
+from ikcordic.contract import add_config_arguments, config_from_args
+from ikcordic.ik.fit import FitError
+from ikcordic.ik.ranges import RangeError
+from ikcordic.model.circle import MAX_POINTS, circle_poses, max_radius
+from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
+from ikcordic.model.float_ik import ik as float_ik
+from ikcordic.model.float_ik import status_names
+from ikcordic.robot import Robot, RobotError
+from ikcordic.simulate.run import SimulationError
+from ikcordic.tools.csvio import CsvError, Table, format_number, read_table, write_table
+from ikcordic.tools.follow import follow_seeded
+
+__all__ = ["main", "MODELS"]
+
+
+class UsageError(ValueError):
+    pass
+
+
+class _Solver:
+    """IK for the CLI: ``solve(p, R, current, follow) -> (q (N, 6) with NaN rows, status)``."""
+
+    def __init__(self, robot, one):
+        self.robot = robot
+        self.one = one   # (p, R, current) -> (q, status), vectorised
+
+    def solve(self, p, R, current, follow):
+        if not follow:
+            return self.one(p, R, current)
+        return follow_seeded(self.robot, self.one, p, R, current[:1])
+
+
+def _float_solver(robot, args):
+    def one(p, R, current):
+        res = float_ik(robot, p, R, current)
+        return res.q, res.status
+    return _Solver(robot, one)
+
+
+def _core_config(args):
+    try:
+        return config_from_args(args)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+
+
+def _check_output(path, option: str = "-o") -> None:
+    """Refuse an output path that cannot be written, before any work is done."""
+    if path in (None, "-"):
+        return
+    target = Path(path)
+    parent = target.parent if str(target.parent) else Path(".")
+    if target.is_dir():
+        raise UsageError(f"{option} {path}: is a directory; give the name of a file in it")
+    if not parent.is_dir():
+        what = "is not a directory" if parent.exists() else "does not exist"
+        raise UsageError(f"{option} {path}: the directory {str(parent)!r} {what}; create it "
+                         f"first or write elsewhere ('-' for stdout)")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise UsageError(f"{option} {path}: the directory {str(parent)!r} is not writable")
+
+
+def _fixed_solver(robot, args):
+    from ikcordic.ik.solvers import FixedSolver
+    solver = FixedSolver(robot, _core_config(args))
+
+    def one(p, R, current):
+        res = solver.solve(p, R, current)
+        return res.q, res.status
+    return _Solver(robot, one)
+
+
+def _rtl_solver(robot, args):
+    from ikcordic.ik.solvers import fixed_graph
+    from ikcordic.simulate import run as rtl_run
+    from ikcordic.simulate.solver import RtlSolver
+    cfg = _core_config(args)
+    # Refuse what the bit-exact model refuses (the robot does not fit the format) and a
+    # missing simulator before any HDL is generated or simulated.
+    fixed_graph(robot, cfg)
+    rtl_run._check_simulator(args.sim)
+    return RtlSolver(robot, cfg, sim=args.sim, wait_states=args.wait_states,
+                     progress=not args.quiet)
+
+
+#: --model name -> factory(robot, args) of an object with solve(p, R, current, follow)
+MODELS = {"float": _float_solver, "fixed": _fixed_solver, "rtl": _rtl_solver}
+
+
+def _with_columns(table: Table, names) -> tuple[list[str], list[int]]:
+    """Header with ``names`` appended where absent; the index of each name in it."""
+    header = list(table.header) + [n for n in names if n not in table.header]
+    return header, [header.index(n) for n in names]
+
+
+def _rows_with(table: Table, header, idx, values: list[list[str]]) -> list[list[str]]:
+    out = []
+    for row, vals in zip(table.rows, values):
+        new = list(row) + [""] * (len(header) - len(row))
+        for i, v in zip(idx, vals):
+            new[i] = v
+        out.append(new)
+    return out
+
+
+def cmd_fk(args) -> int:
+    robot = Robot.load(args.robot)
+    _check_output(args.output)
+    table = read_table(args.input, required=JOINT_COLUMNS)
+    q, _ = table.numbers(JOINT_COLUMNS, finite=True)
+    p, R = fk(robot, q)
+    v = pose_to_vector(p, R)
+    header, idx = _with_columns(table, POSE_COLUMNS)
+    rows = _rows_with(table, header, idx, [[format_number(x) for x in r] for r in v])
+    write_table(args.output, header, rows)
+    return 0
+
+
+def cmd_ik(args) -> int:
+    robot = Robot.load(args.robot)
+    _check_output(args.output)
+    _core_config(args)   # an impossible configuration is refused whatever the model
+    solver = MODELS[args.model](robot, args)
+    table = read_table(args.input, required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
+    pose, _ = table.numbers(POSE_COLUMNS)
+    p, R = vector_to_pose(pose)
+    n = len(table.rows)
+    current = np.zeros((n, 6))
+    if table.column_index("q1") is not None:
+        cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
+        current[present] = cur[present]
+    q, status = solver.solve(p, R, current, args.follow)
+    names = status_names(status)
+    header, idx = _with_columns(table, JOINT_COLUMNS + ("status",))
+    values = [[format_number(x) for x in qi] + [s] for qi, s in zip(q, names)]
+    write_table(args.output, header, _rows_with(table, header, idx, values))
+    if not args.quiet:
+        counts = Counter(names)
+        print(f"ikcordic ik: {n} rows: "
+              + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())), file=sys.stderr)
+    return 0
+
+
+def _check_circle_args(robot, points: int, radius: float) -> None:
+    if not 1 <= points <= MAX_POINTS:
+        raise UsageError(f"--points {points} is outside 1..{MAX_POINTS}: use a number of "
+                         f"points in that range (default: 400, as the paper)")
+    if not math.isfinite(radius) or radius <= 0:
+        raise UsageError(f"--radius {radius!r} is not a positive finite number of metres: "
+                         f"use a radius above 0 (default: 0.4, as the paper)")
+    try:
+        rmax = max_radius(robot)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    if radius > rmax:
+        raise UsageError(f"--radius {radius!r} takes the circle out of the reach of robot "
+                         f"{robot.name!r} (the wrist centre would pass l2 + l3 = "
+                         f"{robot.reach:g} m from the shoulder): use --radius "
+                         f"{max_radius(robot, digits=3):g} or less")
+
+
+def cmd_circle(args) -> int:
+    robot = Robot.load(args.robot)
+    _check_output(args.output)
+    _check_circle_args(robot, args.points, args.radius)
+    try:
+        p, R, q0 = circle_poses(robot, points=args.points, radius=args.radius)
+    except ValueError as e:
+        raise UsageError(str(e)) from None
+    v = pose_to_vector(p, R)
+    rows = []
+    for i, r in enumerate(v):
+        joints = [format_number(x) for x in q0] if i == 0 else [""] * 6
+        rows.append([format_number(x) for x in r] + joints)
+    write_table(args.output, list(POSE_COLUMNS + JOINT_COLUMNS), rows)
+    return 0
+
+
+def _add_common(sp, *, robot=True, output=True):
+    if robot:
+        sp.add_argument("--robot", default="paper",
+                        help="built-in robot name or a robot TOML file (default: paper)")
+    if output:
+        sp.add_argument("-o", "--output", default=None,
+                        help="output CSV file ('-' or omitted: stdout)")
+
+
+def _paper_max_radius() -> float:
+    return max_radius(Robot.load("paper"), digits=3)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog="ikcordic",
+        description="CORDIC inverse-kinematics co-processor generator and its golden models.")
+    ap.add_argument("--version", action="version", version=f"ikcordic {__version__}")
+    sub = ap.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    sp = sub.add_parser("fk", help="forward kinematics: joints CSV (q1..q6) -> poses")
+    _add_common(sp)
+    sp.add_argument("input", metavar="JOINTS.csv", help="CSV with q1..q6 in radians ('-': stdin)")
+    sp.set_defaults(func=cmd_fk)
+
+    sp = sub.add_parser("ik", help="inverse kinematics: poses CSV -> joints and status")
+    _add_common(sp)
+    sp.add_argument("--model", choices=sorted(MODELS), default="float",
+                    help="float (golden), fixed (bit-exact), rtl (simulated hardware)")
+    sp.add_argument("--follow", action="store_true",
+                    help="each row's solution becomes the next row's current joints")
+    sp.add_argument("--sim", choices=("icarus", "verilator", "ghdl"), default="icarus",
+                    help="simulator for --model rtl (default: icarus; ghdl runs the VHDL)")
+    sp.add_argument("--wait-states", type=int, default=3, choices=range(8), metavar="0..7",
+                    help="host-bus wait states for --model rtl (default: 3, as the paper)")
+    sp.add_argument("-q", "--quiet", action="store_true", help="no progress or summary")
+    add_config_arguments(sp, "for --model fixed/rtl")
+    sp.add_argument("input", metavar="POSES.csv",
+                    help="CSV with px..az (and optional current joints q1..q6); '-': stdin")
+    sp.set_defaults(func=cmd_ik)
+
+    sp = sub.add_parser("circle", help="the paper's circle experiment as a poses CSV")
+    _add_common(sp)
+    sp.add_argument("--points", type=int, default=400, metavar="N",
+                    help=f"points on the circle, 1..{MAX_POINTS} (default: 400)")
+    sp.add_argument("--radius", type=float, default=0.4, metavar="M",
+                    help="metres, above 0 and small enough that the robot reaches the whole "
+                         f"circle (paper robot: up to {_paper_max_radius():g}; default: 0.4)")
+    sp.set_defaults(func=cmd_circle)
+
+    from ikcordic.emit import generate
+    sp = sub.add_parser("generate", help="emit the HDL, register map and reports")
+    generate.add_arguments(sp)
+    sp.set_defaults(func=generate.run)
+    return ap
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (CsvError, RobotError, UsageError, SimulationError, FitError, RangeError) as e:
+        print(f"ikcordic {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"ikcordic {args.command}: error: {e.filename or ''}: {e.strerror or e}",
+              file=sys.stderr)
+        return 2

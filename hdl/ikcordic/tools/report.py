@@ -1,0 +1,290 @@
+"""`make report`: the figures of docs/benchmarks.md, reproducibly, into docs/figures/.
+
+``python -m ikcordic.tools.report [-o docs/figures] [--quick] [--rtl SIM]``
+
+Every figure is computed in the run from the models (fixed seeds; PNGs carry no software
+version or timestamp, so the same tools give the same bytes):
+
+- ``fig10_joints.png``: the paper's Fig. 10, the six joints along the 400-point circle,
+  float golden model and bit-exact fixed model (``--rtl SIM`` overlays the simulated RTL too;
+  `make bench` checks RTL = fixed on the whole circle);
+- ``fig11_path.png``: the paper's Fig. 11, the tool path, commanded against achieved
+  (FK of the fixed-model joints), in 3-D, seen from above and from the side;
+- ``ee_error.png``: tool-point error along the path and its histogram, with the paper's 3 mm;
+- ``cordic_error.png``: CORDIC error in LSB per mode against the argument;
+- ``guard_bits.png``: CORDIC accuracy against guard bits (Q3.12 and Q3.14);
+- ``schedule_gantt.png``: the CM microcode over the two cores, cycle by cycle, with the
+  critical path marked.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from ikcordic.cores.fixed import CoreConfig
+from ikcordic.robot import Robot
+from ikcordic.tools.bench import PAPER, circle_errors_mm, say
+
+__all__ = ["FIGURES", "make_figures", "main"]
+
+FIGURES = ("fig10_joints.png", "fig11_path.png", "ee_error.png", "cordic_error.png",
+           "guard_bits.png", "schedule_gantt.png")
+
+FULL = dict(circle_points=400, cordic_n=4000, guard_n=20000)
+QUICK = dict(circle_points=16, cordic_n=300, guard_n=300)
+
+CORE_COLOUR = {"cordic": "tab:blue", "arith": "tab:orange"}
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update({"figure.dpi": 100, "savefig.dpi": 100, "font.size": 9,
+                         "axes.grid": True, "grid.alpha": 0.3, "svg.hashsalt": "ikcordic"})
+    return plt
+
+
+def _save(plt, fig, path: Path) -> None:
+    # No "Software" (matplotlib version) entry, no creation time: same tools, same bytes.
+    fig.savefig(path, format="png", metadata={"Software": None})
+    plt.close(fig)
+    say(f"wrote {path}")
+
+
+# -- the circle (Figs. 10, 11 and the error) --------------------------------------------------
+
+def _unwrapped_deg(q: np.ndarray) -> np.ndarray:
+    # Joints come out in (-pi, pi]; a joint passing +-180 deg (theta4 at the start, theta6
+    # half way) would draw a 360 deg jump. Unwrapped along the path it is one smooth curve.
+    ok = np.all(np.isfinite(q), axis=1)
+    out = np.full_like(q, np.nan)
+    out[ok] = np.degrees(np.unwrap(q[ok], axis=0))
+    return out
+
+
+def fig10(plt, d: dict, path: Path) -> None:
+    qf, qx = _unwrapped_deg(d["float"][0]), _unwrapped_deg(d["fixed"][0])
+    k = np.arange(len(qf))
+    fig, axs = plt.subplots(3, 2, figsize=(10, 8), sharex=True)
+    for j, ax in enumerate(axs.T.flat):
+        ax.plot(k, qf[:, j], "-", color="tab:blue", lw=1.6, label="float golden model")
+        ax.plot(k, qx[:, j], "--", color="tab:red", lw=1.0, label="fixed (bit-exact) model")
+        if "rtl" in d:
+            qr = _unwrapped_deg(d["rtl"][0])
+            ax.plot(k[::8], qr[::8, j], "k.", ms=3, label=f"RTL ({d['rtl'][2]})")
+        ax.set_ylabel(f"θ{j + 1} (deg)")
+    for ax in axs[-1]:
+        ax.set_xlabel("planning point")
+    axs[0, 0].legend(loc="best", fontsize=8)
+    fig.suptitle(f"Fig. 10 reproduced: six joint angles along the {len(k)}-point circle "
+                 "(radius 0.4 m; angles unwrapped along the path)")
+    fig.tight_layout()
+    _save(plt, fig, path)
+
+
+def fig11(plt, d: dict, robot: Robot, path: Path) -> None:
+    from ikcordic.model.fk import fk
+    p = d["p"]
+    qx = d["fixed"][0]
+    ok = np.all(np.isfinite(qx), axis=1)
+    pa = np.full_like(p, np.nan)
+    pa[ok] = fk(robot, qx[ok])[0]
+    fig = plt.figure(figsize=(12, 4.2))
+    ax = fig.add_subplot(1, 3, 1, projection="3d")
+    ax.plot(*p.T, "-", color="tab:blue", lw=1.5, label="commanded")
+    ax.plot(*pa[::4].T, ".", color="tab:red", ms=3, label="achieved (fixed model)")
+    ax.plot([0, 0], [0, 0], [0, robot.l1], "k-", lw=3, label="base axis (z = 0 .. l1)")
+    ax.set_xlabel("x (m)"), ax.set_ylabel("y (m)"), ax.set_zlabel("z (m)")
+    ax.view_init(elev=25, azim=-60)
+    ax.legend(loc="upper left", fontsize=7)
+    for i, (a, b, name) in enumerate(((0, 1, "top view (x-y)"), (0, 2, "side view (x-z)"))):
+        ax2 = fig.add_subplot(1, 3, 2 + i)
+        ax2.plot(p[:, a], p[:, b], "-", color="tab:blue", lw=1.5, label="commanded")
+        ax2.plot(pa[::4, a], pa[::4, b], ".", color="tab:red", ms=3, label="achieved")
+        ax2.plot(p[0, a], p[0, b], "ko", ms=5, label="start")
+        ax2.set_xlabel("xyz"[a] + " (m)"), ax2.set_ylabel("xyz"[b] + " (m)")
+        ax2.set_title(name)
+        # Same scale on both axes: the path as a robot would trace it (the sub-mm
+        # deviations are in ee_error.png).
+        ax2.set_aspect("equal", adjustable="datalim")
+        ax2.legend(loc="best", fontsize=7)
+    fig.suptitle("Fig. 11 reproduced: tool path, commanded vs achieved")
+    fig.tight_layout()
+    _save(plt, fig, path)
+
+
+def ee_error(plt, d: dict, robot: Robot, path: Path) -> None:
+    p = d["p"]
+    ef = circle_errors_mm(robot, p, d["float"][0])
+    ex = circle_errors_mm(robot, p, d["fixed"][0])
+    k = np.arange(len(p))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4), gridspec_kw={"width_ratios": [2, 1]})
+    a1.semilogy(k, ex, "-", color="tab:red", lw=1, label="fixed (bit-exact) model")
+    a1.semilogy(k, np.maximum(ef, 1e-15), "-", color="tab:blue", lw=1, label="float golden model")
+    if "rtl" in d:
+        er = circle_errors_mm(robot, p[:len(d["rtl"][0])], d["rtl"][0])
+        a1.semilogy(k[:len(er)][::8], er[::8], "k.", ms=3, label=f"RTL ({d['rtl'][2]})")
+    a1.axhline(PAPER["accuracy_mm"], color="k", ls="--", lw=1,
+               label=f"paper: < {PAPER['accuracy_mm']:g} mm")
+    a1.set_xlabel("planning point"), a1.set_ylabel("|FK(q) − p| (mm)")
+    a1.set_title("tool-point error along the circle")
+    a1.legend(loc="center right", fontsize=8)
+    a2.hist(ex[np.isfinite(ex)], bins=30, color="tab:red", alpha=0.8, label="fixed model")
+    a2.axvline(PAPER["accuracy_mm"], color="k", ls="--", lw=1, label="paper: 3 mm")
+    a2.set_xlim(0, PAPER["accuracy_mm"] * 1.1)
+    a2.set_xlabel("error (mm)"), a2.set_ylabel("points")
+    a2.set_title(f"histogram (max {np.nanmax(ex):.3f} mm, mean {np.nanmean(ex):.3f} mm)")
+    a2.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    _save(plt, fig, path)
+
+
+# -- the CORDIC -------------------------------------------------------------------------------
+
+def cordic_error(plt, cfg: CoreConfig, n: int, path: Path) -> None:
+    from ikcordic.tools.accuracy import MODES, domain_samples, errors_lsb
+    rng = np.random.default_rng(1)
+    f = cfg.fmt
+    fig, axs = plt.subplots(2, 2, figsize=(10, 7))
+    labels = {"circ-rot": "z (rad)", "circ-vec": "atan2(y, x) (rad)",
+              "hyp-vec": "atanh(y / x)", "hyp-rot": "z (rad)"}
+    for ax, (name, (mode, ori)) in zip(axs.flat, MODES.items()):
+        x, y, z = domain_samples(cfg, name, n, rng)
+        err, _, fits, _ = errors_lsb(cfg, x, y, z, mode, ori)
+        xf, yf, zf = f.to_float(x), f.to_float(y), f.to_float(z)
+        arg = {"circ-rot": zf, "circ-vec": np.arctan2(yf, xf),
+               "hyp-vec": np.arctanh(np.clip(yf / np.where(xf > 0, xf, 1.0), -1 + 1e-12, 1 - 1e-12)),
+               "hyp-rot": zf}[name]
+        ax.plot(arg[fits], err[fits], ".", ms=2, alpha=0.4, color="tab:blue")
+        ax.set_title(f"{name}: max {err[fits].max():.2f}, mean {err[fits].mean():.2f} LSB "
+                     f"({fits.sum()} samples)")
+        ax.set_xlabel(labels[name]), ax.set_ylabel("error (LSB)")
+    fig.suptitle(f"CORDIC error against the argument ({f.name}, {cfg.iterations} iterations, "
+                 f"{cfg.guard_bits} guard bits; bit-exact model vs float reference)")
+    fig.tight_layout()
+    _save(plt, fig, path)
+
+
+def guard_bits(plt, n: int, path: Path) -> None:
+    from ikcordic.tools.accuracy import MODES, table
+    say(f"accuracy vs guard bits, {n} samples per mode and row")
+    rows = table(n=n, guard_bits=range(7), widths=(16, 18))
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for ax, w in zip(axs, (16, 18)):
+        rs = [r for r in rows if r["width"] == w]
+        g = [r["guard_bits"] for r in rs]
+        for i, m in enumerate(MODES):
+            c = f"C{i}"
+            ax.plot(g, [r["modes"][m]["max"] for r in rs], "o-", color=c, label=f"{m} max")
+            ax.plot(g, [r["modes"][m]["mean"] for r in rs], "s--", color=c, ms=3,
+                    label=f"{m} mean")
+        ax.axhline(2, color="k", lw=0.8, ls=":", label="project target: max 2, mean 1")
+        ax.axhline(1, color="k", lw=0.8, ls=":")
+        ax.axvline(CoreConfig().guard_bits, color="grey", lw=0.8)
+        ax.set_yscale("log")
+        ax.set_xlabel("guard bits"), ax.set_title(f"{rs[0]['format']}, {rs[0]['iterations']} "
+                                                  f"iterations")
+    axs[0].set_ylabel("error (LSB)")
+    axs[1].legend(fontsize=7, ncol=2, loc="upper right")
+    fig.suptitle("CORDIC accuracy against guard bits (grey line: the default)")
+    fig.tight_layout()
+    _save(plt, fig, path)
+
+
+# -- the schedule -----------------------------------------------------------------------------
+
+def schedule_gantt(plt, robot: Robot, cfg: CoreConfig, path: Path) -> None:
+    from ikcordic.coproc.top import IKCoprocessor
+    top = IKCoprocessor(robot, cfg)
+    s = top.schedule
+    crit = set(s.critical_path)
+    nodes = sorted(s.graph.nodes, key=lambda n: (s.issue[n.name], n.op.core))
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(13, 12), sharex=True,
+                                 gridspec_kw={"height_ratios": [9, 1]})
+    for i, n in enumerate(nodes):
+        t0, t1 = s.issue[n.name], s.ready(n)
+        on = n.name in crit
+        a1.barh(i, t1 - t0 + 1, left=t0, height=0.7, color=CORE_COLOUR[n.op.core],
+                alpha=0.9 if on else 0.45, edgecolor="red" if on else "none",
+                linewidth=1.5 if on else 0)
+        a1.plot([t0], [i], "k|", ms=6)
+    a1.set_yticks(range(len(nodes)))
+    a1.set_yticklabels([n.name for n in nodes], fontsize=6)
+    for lab in a1.get_yticklabels():
+        if lab.get_text() in crit:
+            lab.set_color("red")
+    a1.invert_yaxis()
+    a1.set_ylabel("operation (issue | ... result written)")
+    handles = [plt.Rectangle((0, 0), 1, 1, color=c, alpha=0.7) for c in CORE_COLOUR.values()]
+    handles.append(plt.Rectangle((0, 0), 1, 1, fc="white", ec="red", lw=1.5))
+    a1.legend(handles, [f"CORDIC core (latency {s.latency['cordic']})",
+                        f"arithmetic core (latency {s.latency['arith']})",
+                        f"critical path ({len(s.critical_path)} ops, bound {s.bound} cycles)"],
+              loc="upper right", fontsize=8)
+    a1.set_title(f"CM microcode: {len(nodes)} operations on two pipelined cores, schedule "
+                 f"{s.length} cycles (lower bound {s.bound}); Start→End {top.cycles} cycles "
+                 "incl. latch and finish")
+    for row, core in enumerate(("cordic", "arith")):
+        for n in s.graph.nodes:
+            if n.op.core == core:
+                t = s.issue[n.name]
+                a2.barh(row, 1, left=t, height=0.8, color=CORE_COLOUR[core],
+                        edgecolor="red" if n.name in crit else "none", linewidth=1.2)
+    a2.set_yticks([0, 1]), a2.set_yticklabels(["CORDIC issue", "arith issue"])
+    a2.invert_yaxis()
+    a2.set_xlabel("cycle after the Start latch")
+    a2.set_xlim(-1, s.length + 1)
+    fig.tight_layout()
+    _save(plt, fig, path)
+
+
+# -- the run ----------------------------------------------------------------------------------
+
+def make_figures(out: Path, quick: bool = False, rtl: str | None = None) -> list[Path]:
+    from ikcordic.tools.bench import circle_runs
+    sz = QUICK if quick else FULL
+    plt = _pyplot()
+    robot, cfg = Robot.load("paper"), CoreConfig()
+    out.mkdir(parents=True, exist_ok=True)
+    say(f"the circle: {sz['circle_points']} points, float and fixed, point to point")
+    d = circle_runs(robot, cfg, sz["circle_points"])
+    if rtl:
+        from ikcordic.simulate.solver import RtlSolver
+        say(f"the circle on the RTL ({rtl})")
+        q, st = RtlSolver(robot, cfg, sim=rtl).solve(d["p"], d["R"], d["q0"], follow=True)
+        d["rtl"] = (q, st, rtl)
+    paths = [out / f for f in FIGURES]
+    fig10(plt, d, paths[0])
+    fig11(plt, d, robot, paths[1])
+    ee_error(plt, d, robot, paths[2])
+    cordic_error(plt, cfg, sz["cordic_n"], paths[3])
+    guard_bits(plt, sz["guard_n"], paths[4])
+    schedule_gantt(plt, robot, cfg, paths[5])
+    return paths
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m ikcordic.tools.report",
+                                 description=__doc__.split("\n\n")[0])
+    ap.add_argument("-o", "--output", default="docs/figures", help="directory for the PNGs")
+    ap.add_argument("--quick", action="store_true", help="tiny sizes (smoke test)")
+    ap.add_argument("--rtl", metavar="SIM", choices=("icarus", "verilator", "ghdl"),
+                    help="also run the circle on the RTL in this simulator and overlay it")
+    a = ap.parse_args(argv)
+    t = time.perf_counter()
+    paths = make_figures(Path(a.output), a.quick, a.rtl)
+    print("\n".join(str(p) for p in paths))
+    print(f"{len(paths)} figures in {time.perf_counter() - t:.0f} s", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,56 @@
+"""The generated C header compiles, and the README's host example compiles against it."""
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _compile(tmp_path, body: str):
+    gcc = shutil.which("gcc") or shutil.which("cc")
+    if gcc is None:
+        pytest.fail("no C compiler on PATH (make test installs gcc)")
+    src = tmp_path / "host.c"
+    src.write_text(body)
+    r = subprocess.run([gcc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-I", str(REPO / "gen"),
+                        "-o", str(tmp_path / "host"), str(src), "-lm"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    return tmp_path / "host"
+
+
+def test_readme_example_compiles_against_the_generated_header(tmp_path):
+    blocks = re.findall(r"```c\n(.*?)```", (REPO / "README.md").read_text(), re.S)
+    assert blocks, "README has no C example"
+    static_regs = "static uint16_t regs[512];\n#define IKC_BASE regs\n"
+    body = blocks[0].replace('#include "ikcordic_regs.h"',
+                             '#include "ikcordic_regs.h"\n' + static_regs, 1)
+    body += ("\nint main(void) { double p[12] = {0}, c[6] = {0}, j[6];\n"
+             "  regs[IKC_STATUS] = IKC_STATUS_DONE; regs[IKC_JOINT_Q1] = 4096;\n"
+             "  uint16_t st = ikc_solve(p, c, j);\n"
+             "  return (st == IKC_STATUS_DONE && j[0] == 1.0 && regs[IKC_CONTROL] == 1) ? 0 : 1; }\n")
+    exe = _compile(tmp_path, body)
+    assert subprocess.run([str(exe)]).returncode == 0
+
+
+def test_header_conversion_matches_the_python_rounding(tmp_path):
+    import numpy as np
+
+    from ikcordic.cores.fixed import Q3_12
+    xs = [0.0, 1.0, -1.0, 0.5 / 4096, -0.5 / 4096, 1.5 / 4096, -1.5 / 4096, 3.14159, -7.99,
+          7.9999, 8.5, -9.0]
+    body = ('#include <stdio.h>\n#include "ikcordic_regs.h"\nint main(void) {\n'
+            f"  const double xs[] = {{{', '.join(repr(x) for x in xs)}}};\n"
+            f"  for (int i = 0; i < {len(xs)}; i++) {{ int ok = 1;\n"
+            '    int c = ikc_to_fixed(xs[i], &ok); printf("%d %d\\n", c, ok); }\n'
+            '  return 0; }\n')
+    exe = _compile(tmp_path, body)
+    out = subprocess.run([str(exe)], capture_output=True, text=True).stdout.split("\n")
+    got = [tuple(map(int, line.split())) for line in out if line]
+    want = [(int(Q3_12.to_code(x)), int(not Q3_12.overflows(x))) for x in xs]
+    assert got == want
+    assert np.all([g[1] == 0 for g in got[-2:]])

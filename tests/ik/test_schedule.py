@@ -1,0 +1,73 @@
+"""List schedule of the IK graph on the two cores, and the register map derived from it."""
+
+import json
+
+import pytest
+
+from ikcordic.coproc.regmap import build_register_map
+from ikcordic.cores.arith import Arith
+from ikcordic.cores.cordic import Cordic
+from ikcordic.cores.fixed import CoreConfig, Fixed
+from ikcordic.ik.equations import build_ik_graph
+from ikcordic.ik.schedule import schedule
+from ikcordic.robot import Robot
+
+ROBOT = Robot.load("paper")
+
+
+def latencies(cfg):
+    return {"cordic": Cordic(cfg).latency, "arith": Arith(cfg).latency}
+
+
+@pytest.mark.parametrize("cfg", [CoreConfig(), CoreConfig(Fixed(18, 14), 20, 5)],
+                         ids=["default", "w18"])
+def test_schedule_is_legal_and_near_the_bound(cfg):
+    g = build_ik_graph(ROBOT)
+    lat = latencies(cfg)
+    s = schedule(g, lat)
+    prod = g.producer()
+    per_cycle = {}
+    for n in g.nodes:
+        t = s.issue[n.name]
+        # one issue per core per cycle
+        assert (t, n.op.core) not in per_cycle, (n.name, per_cycle.get((t, n.op.core)))
+        per_cycle[(t, n.op.core)] = n.name
+        # operands written (rdy cycle of the producer) strictly before the issue
+        for a in n.args:
+            if a in prod:
+                assert t >= s.ready(prod[a]) + 1, (n.name, a)
+    assert s.length == max(s.ready(n) for n in g.nodes) + 1
+    assert s.bound <= s.length <= 1.2 * s.bound
+    if cfg == CoreConfig():
+        assert s.length <= 250
+
+
+def test_bound_is_a_real_path():
+    g = build_ik_graph(ROBOT)
+    lat = latencies(CoreConfig())
+    s = schedule(g, lat)
+    nodes = {n.name: n for n in g.nodes}
+    prod = g.producer()
+    path = s.critical_path
+    # consecutive nodes of the path are producer -> consumer, and the cycles add up
+    for a, b in zip(path, path[1:]):
+        assert any(prod.get(arg) is nodes[a] for arg in nodes[b].args), (a, b)
+    assert s.bound == sum(lat[nodes[k].op.core] + 1 for k in path)
+
+
+def test_register_map_is_consistent():
+    cfg = CoreConfig()
+    s = schedule(build_ik_graph(ROBOT), latencies(cfg))
+    rm = build_register_map(s, cfg, ROBOT.constants_checksum())
+    addrs = [r.addr for r in rm.registers]
+    assert len(addrs) == len(set(addrs))
+    assert max(addrs) < (1 << rm.addr_bits)
+    names = {r.name for r in rm.registers}
+    for required in ("ID", "STATUS", "CONTROL", "ERR_CODE", "POSE_PX", "POSE_AZ",
+                     "CURRENT_Q1", "CURRENT_Q6", "JOINT_Q1", "JOINT_Q6", "TERM_H1", "TERM_H8"):
+        assert required in names
+    doc = json.loads(rm.to_json())
+    assert {r["name"] for r in doc["registers"]} == names
+    header = rm.to_c_header()
+    assert "#define IKC_POSE_PX 0x010u" in header and "IKC_STATUS_DONE" in header
+    assert "| 0x030 | JOINT_Q1 | ro | Q3.12 |" in rm.to_markdown()
