@@ -34,6 +34,7 @@ from ikcordic.coproc.regmap import (
 from ikcordic.coproc.top import IKCoprocessor, version_word
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import FixedSolver
+from ikcordic.simulate.bus import raw_bits
 
 INPUTS = POSE_INPUTS + CURRENT_INPUTS
 
@@ -182,7 +183,7 @@ class OutputWatch:
             await ReadOnly()
             self.cycles += 1
             for name in self.PORTS:
-                v = getattr(self.dut, name)._handle.get_signal_val_binstr()
+                v = raw_bits(getattr(self.dut, name))
                 if set(v) - {"0", "1"} and len(self.bad) < 5:
                     self.bad.append(f"cycle {self.cycles}: {name} = {v}")
 

@@ -20,14 +20,14 @@ import os
 import cocotb
 import numpy as np
 from cocotb.clock import Clock
-from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
-from cocotb.utils import get_sim_time
+from cocotb.triggers import FallingEdge, ReadOnly
 
-from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, ControlBit, Reg
+from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, ControlBit, Reg, StatusBit
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.fk import fk
 from ikcordic.robot import Robot
+from ikcordic.simulate.bus import HostBus, raw_bits
 
 import harness
 from bus_model import INPUTS, BusModel, OutputWatch
@@ -35,50 +35,153 @@ from bus_model import INPUTS, BusModel, OutputWatch
 ROBOT = Robot.load("paper")
 
 
-def _bits(h) -> str:
-    return h._handle.get_signal_val_binstr()
-
-
 PERIOD_NS = 10
 
 
-class Driver:
-    """Pin wiggles for one transaction at a time. ``edge``: the number of the last rising
-    clock edge (from the simulation time, so that no edge goes uncounted)."""
+class BusFuzz:
+    """Random transactions against the RTL, each checked against :class:`BusModel`."""
 
-    def __init__(self, dut):
-        self.dut = dut
-        for s in (dut.cs, dut.rd, dut.wr, dut.start, dut.rst):
-            s.value = 0
-        dut.gab.value = 0
-        dut.gdb_w.value = 0
+    KINDS = ("read", "write", "control", "pin", "wait", "idle", "pose", "reset")
+    WEIGHTS = (0.38, 0.23, 0.1, 0.06, 0.1, 0.07, 0.03, 0.03)
 
-    @property
-    def edge(self) -> int:
-        return int(get_sim_time(unit="ns") // PERIOD_NS)
+    def __init__(self, dut, cfg, rng, sabotage=False, trace=False):
+        self.dut, self.rng, self.sabotage, self.trace = dut, rng, sabotage, trace
+        self.top = IKCoprocessor(ROBOT, cfg)
+        self.model = BusModel(self.top, FixedSolver(ROBOT, cfg))
+        regmap = self.top.regmap
+        self.defined = sorted(regmap.by_addr())
+        self.n_addr = 1 << regmap.addr_bits
+        self.bw = regmap.bus_width
+        self.errors, self.counts, self.t = [], {}, 0
+        self.drv = HostBus(dut, cfg.width, period_ns=PERIOD_NS)
+        dut.rst.value = 0
+        # A few valid poses (codes), written whole now and then so that computations succeed.
+        q = rng.uniform(-np.pi, np.pi, (32, 6))
+        p, R = fk(ROBOT, q)
+        codes, _ = fixed_inputs(p, R, q + rng.uniform(-0.05, 0.05, q.shape), cfg.fmt)
+        self.good = [[int(codes[k][i]) for k in INPUTS] for i in range(len(p))]
 
-    async def tick(self):
-        await RisingEdge(self.dut.clk)
+    def check(self, ok, msg):
+        if not ok and len(self.errors) < 10:
+            self.errors.append(f"transaction {self.t}, edge {self.drv.edge}: {msg}")
 
-    async def access(self, addr, write, data, wait_states, check):
-        """At a falling edge: raise the strobe; returns (edge of the access, read data)."""
-        d = self.dut
-        d.gab.value = addr
-        d.gdb_w.value = data
-        d.cs.value = 1
-        (d.wr if write else d.rd).value = 1
+    def log(self, fmt, *args):
+        if self.trace:
+            self.dut._log.info(fmt, *args)
+
+    async def reset(self, cycles):
+        await FallingEdge(self.dut.clk)
+        self.dut.rst.value = 1
+        for _ in range(cycles):
+            await self.drv.tick()
+        await FallingEdge(self.dut.clk)
+        self.dut.rst.value = 0
+        self.model.reset()
+
+    def rand_addr(self):
+        r = self.rng.random()
+        if r < 0.55:
+            return int(self.rng.choice(self.defined[:64]))    # ID .. results, terms: common
+        if r < 0.8:
+            return int(self.rng.choice(self.defined))
+        return int(self.rng.integers(0, self.n_addr))         # anything, undefined included
+
+    def rand_data(self):
+        r, bw = self.rng.random(), self.bw
+        if r < 0.3:
+            return int(self.rng.integers(-64, 64)) & ((1 << bw) - 1)
+        if r < 0.5:
+            return int(self.rng.choice([0, 1, 2, 3, 0x8000, 0x7FFF, 0xFFFF]))
+        return int(self.rng.integers(0, 1 << bw))
+
+    async def read(self, addr, ws):
+        e, v = await self.drv.access(addr, False, 0, wait_states=ws, idle=False,
+                                     check=self.check)
+        self.log("edge %d: read 0x%03X -> 0x%X", e, addr, v)
+        want = self.model.read(e, addr)
+        if want is not None:
+            self.check(v == want, f"read 0x{addr:03X} = 0x{v:X}, model 0x{want:X}")
+        return v
+
+    async def write(self, addr, data, ws):
+        e, _ = await self.drv.access(addr, True, data, wait_states=ws, idle=False,
+                                     check=self.check)
+        model = self.model
+        model.write(e, addr, data)
+        self.log("edge %d: write 0x%03X <- 0x%X (run %s)", e, addr, data, model.run)
+        if (self.sabotage and addr == Reg.CONTROL and data & ControlBit.START.mask
+                and model.run is not None):
+            model.run.out.status ^= StatusBit.DONE.mask      # a wrong expectation
+
+    async def pin(self):
+        """A Start on the pin, held high for a few cycles: one Start only."""
+        dut, drv = self.dut, self.drv
+        dut.start.value = 1
+        await drv.tick()
+        self.model.start(drv.edge)
+        self.log("edge %d: start pin (run %s)", drv.edge, self.model.run)
+        for _ in range(int(self.rng.integers(0, 4))):
+            await drv.tick()
+        await FallingEdge(dut.clk)
+        dut.start.value = 0
+
+    async def wait_end(self):
+        """Wait for End/Err, edge-exact against the model."""
+        dut, drv, model = self.dut, self.drv, self.model
+        model.busy(drv.edge + 1)
+        end = model.run.end if model.run is not None else None
+        for _ in range(self.top.cycles + 2):
+            await drv.tick()
+            await ReadOnly()
+            if raw_bits(dut.done) == "1" or raw_bits(dut.err) == "1":
+                break
+        if end is not None and drv.edge != end:
+            await FallingEdge(dut.clk)
+            code = await self.read(Reg.ERR_CODE, 0)
+            self.check(False, f"End/Err after edge {drv.edge}, model {end} (ERR_CODE "
+                              f"0x{code:X}, inputs {model.host})")
+        await FallingEdge(dut.clk)
+
+    async def pose(self):
+        """A whole valid pose and current joints (the computation after it succeeds)."""
+        row = self.good[int(self.rng.integers(0, len(self.good)))]
+        for i, c in enumerate(row):
+            await FallingEdge(self.dut.clk)
+            addr = (POSE_BASE + i) if i < 12 else (CURRENT_BASE + i - 12)
+            await self.write(addr, c & ((1 << self.bw) - 1), int(self.rng.integers(0, 3)))
+        self.t += len(row) - 1
+
+    async def step(self):
+        """One random transaction, then End/Err checked against the model."""
+        rng, dut = self.rng, self.dut
+        kind = str(rng.choice(self.KINDS, p=self.WEIGHTS))
+        self.counts[kind] = self.counts.get(kind, 0) + 1
+        ws = int(rng.integers(0, 8))
+        await FallingEdge(dut.clk)
+        if kind == "read":
+            await self.read(self.rand_addr(), ws)
+        elif kind == "write":
+            await self.write(self.rand_addr(), self.rand_data(), ws)
+        elif kind == "control":
+            await self.write(Reg.CONTROL, int(rng.choice([1, 1, 2, 3, 0, 4, self.rand_data()])),
+                             ws)
+        elif kind == "pin":
+            await self.pin()
+        elif kind == "wait":
+            await self.wait_end()
+        elif kind == "idle":
+            for _ in range(int(rng.integers(1, 40))):
+                await self.drv.tick()
+        elif kind == "pose":
+            await self.pose()
+        elif kind == "reset":
+            await self.reset(int(rng.integers(1, 4)))
         await ReadOnly()
-        check(_bits(d.hold) == "1", f"hold low before the access to 0x{addr:03X}")
-        await self.tick()
-        e = self.edge
-        await ReadOnly()
-        check(_bits(d.hold) == "0", f"hold high after the first cycle at 0x{addr:03X}")
-        value = int(_bits(d.gdb_r), 2)
-        for _ in range(wait_states):
-            await self.tick()
-        await FallingEdge(d.clk)
-        d.cs.value = d.rd.value = d.wr.value = 0
-        return e, value
+        done, err = self.model.lines(self.drv.edge + 1)
+        self.check((raw_bits(dut.done), raw_bits(dut.err)) == (str(done), str(err)),
+                   f"after {kind}: End/Err = {raw_bits(dut.done)}/{raw_bits(dut.err)}, "
+                   f"model {done}/{err}")
+        self.t += 1
 
 
 @cocotb.test()
@@ -86,138 +189,19 @@ async def fuzz_bus(dut):
     cfg = harness.config_from_env()
     seed = int(os.environ.get("FUZZ_SEED", harness.seed_from_env()))
     n = int(os.environ.get("FUZZ_N", harness.vectors_from_env(1000)))
-    sabotage = os.environ.get("FUZZ_SABOTAGE") == "1"
-    rng = np.random.default_rng(seed)
-    top = IKCoprocessor(ROBOT, cfg)
-    model = BusModel(top, FixedSolver(ROBOT, cfg))
-    regmap = top.regmap
-    defined = sorted(regmap.by_addr())
-    n_addr = 1 << regmap.addr_bits
-    bw = regmap.bus_width
-    errors, counts = [], {}
-
-    def check(ok, msg):
-        if not ok and len(errors) < 10:
-            errors.append(f"transaction {t}, edge {drv.edge}: {msg}")
-
     cocotb.start_soon(Clock(dut.clk, PERIOD_NS, unit="ns").start())
-    drv = Driver(dut)
-    t = 0
-
-    async def do_reset(cycles):
-        await FallingEdge(dut.clk)
-        dut.rst.value = 1
-        for _ in range(cycles):
-            await drv.tick()
-        await FallingEdge(dut.clk)
-        dut.rst.value = 0
-        model.reset()
-
-    await do_reset(3)
+    fz = BusFuzz(dut, cfg, np.random.default_rng(seed),
+                 sabotage=os.environ.get("FUZZ_SABOTAGE") == "1",
+                 trace=os.environ.get("FUZZ_TRACE") == "1")
+    await fz.reset(3)
     watch = OutputWatch(dut)
-
-    # A few valid poses (codes), written whole now and then so that computations succeed.
-    q = rng.uniform(-np.pi, np.pi, (32, 6))
-    p, R = fk(ROBOT, q)
-    codes, _ = fixed_inputs(p, R, q + rng.uniform(-0.05, 0.05, q.shape), cfg.fmt)
-    good = [[int(codes[k][i]) for k in INPUTS] for i in range(len(p))]
-
-    def rand_addr():
-        r = rng.random()
-        if r < 0.55:
-            return int(rng.choice(defined[:64]))          # ID .. results, terms: common
-        if r < 0.8:
-            return int(rng.choice(defined))
-        return int(rng.integers(0, n_addr))               # anything, undefined included
-
-    def rand_data():
-        r = rng.random()
-        if r < 0.3:
-            return int(rng.integers(-64, 64)) & ((1 << bw) - 1)
-        if r < 0.5:
-            return int(rng.choice([0, 1, 2, 3, 0x8000, 0x7FFF, 0xFFFF]))
-        return int(rng.integers(0, 1 << bw))
-
-    trace = os.environ.get("FUZZ_TRACE") == "1"
-
-    async def read(addr, ws):
-        e, v = await drv.access(addr, False, 0, ws, check)
-        if trace:
-            dut._log.info("edge %d: read 0x%03X -> 0x%X", e, addr, v)
-        want = model.read(e, addr)
-        if want is not None:
-            check(v == want, f"read 0x{addr:03X} = 0x{v:X}, model 0x{want:X}")
-        return v
-
-    async def write(addr, data, ws):
-        e, _ = await drv.access(addr, True, data, ws, check)
-        model.write(e, addr, data)
-        if trace:
-            dut._log.info("edge %d: write 0x%03X <- 0x%X (run %s)", e, addr, data, model.run)
-        if sabotage and addr == Reg.CONTROL and data & ControlBit.START.mask and model.run is not None:
-            model.run.out.status ^= 1 << 1
-
-    while t < n:
-        kind = str(rng.choice(["read", "write", "control", "pin", "wait", "idle", "pose", "reset"],
-                          p=[0.38, 0.23, 0.1, 0.06, 0.1, 0.07, 0.03, 0.03]))
-        counts[kind] = counts.get(kind, 0) + 1
-        ws = int(rng.integers(0, 8))
-        await FallingEdge(dut.clk)
-        if kind == "read":
-            await read(rand_addr(), ws)
-        elif kind == "write":
-            await write(rand_addr(), rand_data(), ws)
-        elif kind == "control":
-            await write(Reg.CONTROL, int(rng.choice([1, 1, 2, 3, 0, 4, rand_data()])), ws)
-        elif kind == "pin":
-            dut.start.value = 1
-            await drv.tick()
-            model.start(drv.edge)
-            if trace:
-                dut._log.info("edge %d: start pin (run %s)", drv.edge, model.run)
-            for _ in range(int(rng.integers(0, 4))):       # held high: one Start only
-                await drv.tick()
-            await FallingEdge(dut.clk)
-            dut.start.value = 0
-        elif kind == "wait":                                 # for End/Err, edge-exact
-            model.busy(drv.edge + 1)
-            end = model.run.end if model.run is not None else None
-            for _ in range(top.cycles + 2):
-                await drv.tick()
-                await ReadOnly()
-                if _bits(dut.done) == "1" or _bits(dut.err) == "1":
-                    break
-            if end is not None:
-                if drv.edge != end:
-                    await FallingEdge(dut.clk)
-                    code = await read(Reg.ERR_CODE, 0)
-                    check(False, f"End/Err after edge {drv.edge}, model {end} (ERR_CODE "
-                                 f"0x{code:X}, inputs {model.host})")
-            await FallingEdge(dut.clk)
-        elif kind == "idle":
-            for _ in range(int(rng.integers(1, 40))):
-                await drv.tick()
-        elif kind == "pose":
-            row = good[int(rng.integers(0, len(good)))]
-            for i, c in enumerate(row):
-                await FallingEdge(dut.clk)
-                addr = (POSE_BASE + i) if i < 12 else (CURRENT_BASE + i - 12)
-                await write(addr, c & ((1 << bw) - 1), int(rng.integers(0, 3)))
-            t += len(row) - 1
-        elif kind == "reset":
-            await do_reset(int(rng.integers(1, 4)))
-        await ReadOnly()
-        done, err = model.lines(drv.edge + 1)
-        check((_bits(dut.done), _bits(dut.err)) == (str(done), str(err)),
-              f"after {kind}: End/Err = {_bits(dut.done)}/{_bits(dut.err)}, model {done}/{err}")
-        t += 1
-        if errors:
-            break
-    errors += watch.bad
+    while fz.t < n and not fz.errors:
+        await fz.step()
+    errors = fz.errors + watch.bad
     ends = {}
-    for out in model.computations.values():
+    for out in fz.model.computations.values():
         k = "done" if out.joints is not None else f"err {out.err_code:#x}"
         ends[k] = ends.get(k, 0) + 1
     dut._log.info("fuzz seed %d: %d transactions, %d edges, %s; distinct computations: %s",
-                  seed, t, drv.edge, counts, ends)
+                  seed, fz.t, fz.drv.edge, fz.counts, ends)
     assert not errors, f"FUZZ_SEED={seed} FUZZ_N={n}:\n" + "\n".join(errors)

@@ -31,7 +31,7 @@ from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
 from ikcordic.robot import Robot
-from ikcordic.simulate.bus import HostBus
+from ikcordic.simulate.bus import HostBus, read_bits
 
 import harness
 from bus_model import OutputWatch
@@ -137,10 +137,7 @@ class TopScoreboard:
         if got["cycles"] != want.cycles:
             err.append(f"CYCLES {got['cycles']} != {want.cycles}")
         for name, h in self.handles.items():
-            try:
-                v = int(h._handle.get_signal_val_binstr(), 2)
-            except ValueError:   # X/Z/U bits
-                v = None
+            v = read_bits(h)      # None: X/Z/U bits
             if v is None or v != self.mirror[name] & self.mask:
                 err.append(f"register v_{name} = {v} != model {self.mirror[name] & self.mask}")
             self.checked_values += 1
@@ -325,9 +322,9 @@ async def top_misuse(dut):
     #    no stale result (the CM would stop with ERR_CODE internal). The good inputs (only the
     #    registers that differ from the bad ones: the circle keeps its orientation) are
     #    written while busy, before the Err, with no wait states. A current joint outside
-    #    (-pi, pi] stops at c_cur1 (cycle 24 at Q3.12) with CORDIC operations in flight
+    #    (-pi, pi] stops at c_cur1 (microcode cycle 25 at Q3.12) with CORDIC operations in flight
     #    (without the flush this case fails: checked); an unreachable pose stops at C3_mag
-    #    (cycle 44 at Q3.12, earlier in narrower formats: fewer CORDIC iterations).
+    #    (cycle 45 at Q3.12, earlier in narrower formats: fewer CORDIC iterations).
     bus.wait_states = 0
     cases = (("current joint out of range", p[5], p[5], 3.5),
              ("unreachable", p[5] * 2.0, p[6], None))

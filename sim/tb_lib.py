@@ -35,6 +35,8 @@ import numpy as np
 from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge
 
+from ikcordic.simulate.bus import read_bits
+
 CLOCK_NS = 10
 
 
@@ -159,19 +161,6 @@ class Driver:
             handle.value = values[index]
 
 
-def _read_bits(handle) -> int | None:
-    """The raw bit pattern of a signal as an int, or None if any bit is X/Z/U.
-
-    Reads the simulator's binary string directly: ``handle.value`` builds a LogicArray per
-    read, which made the whole run ~1.5x slower, and the scoreboard reads every occupied
-    stage register on every clock.
-    """
-    try:
-        return int(handle._handle.get_signal_val_binstr(), 2)
-    except ValueError:
-        return None
-
-
 class Monitor:
     """Reads ``rdy``, the outputs and chosen stage registers back as bit patterns."""
 
@@ -193,10 +182,10 @@ class Monitor:
         self.widths.update({name: len(h) for row in self.stage_handles for name, h in row})
 
     def outputs_now(self) -> dict[str, int | None]:
-        return {port: _read_bits(h) for port, h in self.outputs.items()}
+        return {port: read_bits(h) for port, h in self.outputs.items()}
 
     def stage_now(self, depth: int) -> list[tuple[str, int | None]]:
-        return [(name, _read_bits(h)) for name, h in self.stage_handles[depth]]
+        return [(name, read_bits(h)) for name, h in self.stage_handles[depth]]
 
 
 # --------------------------------------------------------------------------- scoreboard
@@ -253,7 +242,7 @@ class Scoreboard:
     def check(self, cycle: int, monitor: Monitor) -> None:
         """Compare the state after the last edge with the shadow."""
         outs = monitor.outputs_now()
-        rdy = _read_bits(monitor.rdy)
+        rdy = read_bits(monitor.rdy)
         if rdy is None or any(v is None for v in outs.values()):
             self.fail(f"cycle {cycle}: X/Z on an output: rdy={rdy} {outs}")
             return

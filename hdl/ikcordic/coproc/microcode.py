@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from amaranth.lib import data
 
-from ikcordic.ik.dataflow import ARITH_PORTS, CORDIC_MODES, ON_ERR
+from ikcordic.ik.dataflow import ON_ERR
 from ikcordic.ik.schedule import Schedule
 
 __all__ = ["POLICY", "micro_layout", "Microcode", "microcode"]
@@ -53,7 +53,6 @@ def _bits(n: int) -> int:
 
 def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
     """Microcode words for cycles 0 .. length-1 of the schedule."""
-    from ikcordic.cores.arith import Op as ArithOp
     graph, regs = sched.graph, sched.registers
     reg_bits = _bits(len(regs))
     node_bits = _bits(len(graph.nodes))
@@ -66,7 +65,7 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
         t = sched.issue[node.name]
         w = words[t]
         if node.op.core == "cordic":
-            mode, ori = CORDIC_MODES[node.op].value
+            mode, ori = node.op.value.value
             w.update(c_nd=1, c_mode=mode, c_ori=ori,
                      c_x=regs[node.args[0]], c_y=regs[node.args[1]], c_z=regs[node.args[2]])
             d = words[sched.ready(node)]
@@ -76,9 +75,9 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
                     writes.append((sched.ready(node), port, regs[out]))
         else:
             ports = dict.fromkeys("abc", zero_reg)
-            for p, arg in zip(ARITH_PORTS[node.op], node.args):
+            for p, arg in zip(node.op.ports, node.args):
                 ports[p] = regs[arg]
-            w.update(a_nd=1, a_op=ArithOp[node.op.name].value,
+            w.update(a_nd=1, a_op=node.op.value.value,
                      a_a=ports["a"], a_b=ports["b"], a_c=ports["c"])
             d = words[sched.ready(node)]
             d.update(a_due=1, a_pol=POLICY[node.on_err], a_node=index[node.name])

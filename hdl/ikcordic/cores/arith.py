@@ -59,6 +59,7 @@ from amaranth import Module, Mux, Shape, Signal, signed
 from amaranth.lib import enum, wiring
 from amaranth.lib.wiring import In, Out
 
+from ikcordic.angles import wrap_angle
 from ikcordic.cores.fixed import CoreConfig, Fixed, round_shift, saturate
 
 __all__ = ["Op", "Arith", "ArithResult", "arith_reference"]
@@ -301,4 +302,4 @@ def arith_reference(op, a, b, c):
          op == Op.MUL.value, op == Op.MAC.value, op == Op.CNEG.value, op == Op.SEL.value,
          op == Op.ASUB.value],
         [a + b, a - b, -a, a * b, a * b + c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b),
-         np.pi - np.mod(np.pi - (a - b), 2 * np.pi)], default=np.nan)
+         wrap_angle(a - b)], default=np.nan)

@@ -17,9 +17,11 @@ Pipeline (one depth = one register rank, all ranks advance together while ``ce``
 
     in     Pipe-Control: sample x_in/y_in/z_in/mode/ori on nd & ce
     pre    Pipe-Control: domain check, quadrant pre-rotation, scaling to the internal format
+    msr    Pipe-Control: measures for the argument scaling (shift counts, smaller of u, v)
     scl    Pipe-Control: argument scaling of the vectoring modes (hyperbolic range extension)
     sNN    CORDIC-Pipe: one micro-rotation per rank, angles from the ArcTan/ArcTanh tables
-    mul    Post-Normalize: 18 x 18 multiply by 1/gain (one MULT18X18 per output)
+    mul    Post-Normalize: multiply by 1/gain, width + 2 bits (one MULT18X18 per output up
+           to 16 bits)
     out    Post-Normalize: rounding, saturation, err; the output ports are this rank
 """
 
@@ -346,7 +348,8 @@ def _hw_saturate(v, width: int):
     return Mux(v > hi, hi, Mux(v < lo, lo, v)), over
 
 
-def _wrap(v, width: int) -> np.ndarray:
+def _as_width(v, width: int) -> np.ndarray:
+    """Integers reinterpreted as ``width``-bit two's complement (what a register holds)."""
     return Fixed(width, 0).wrap(v)
 
 
@@ -400,22 +403,32 @@ class Cordic(wiring.Component):
 
     def elaborate(self, platform):
         m = Module()
-        p, cfg = self.plan, self.cfg
-        W, G = cfg.width, cfg.guard_bits
         r = {}
-        for depth in p.layout[:-1]:
+        for depth in self.plan.layout[:-1]:
             for name, w, s in depth:
                 r[name] = Signal(signed(w) if s else unsigned(w), name=name)
         r.update(x_out=self.x_out, y_out=self.y_out, z_out=self.z_out,
                  rdy=self.rdy, err=self.err)
         self.stage_signals = r       # for amaranth.sim testbenches: name -> Signal
+        self._rank_in(m, r)
+        self._rank_pre(m, r)
+        self._ranks_scaling(m, r)
+        last = self._cordic_pipe(m, r)
+        self._rank_mul(m, r, last)
+        self._rank_out(m, r)
+        # sclr: synchronous clear of every register, regardless of ce
+        with m.If(self.sclr):
+            m.d.sync += [sig.eq(0) for sig in r.values()]
+        return m
 
-        def advance(prev, cur):
-            """Control bits travel with the sample."""
-            m.d.sync += [r[f"{cur}_{b}"].eq(r[f"{prev}_{b}"]) for b in ("vld", "mode", "ori")
-                         if f"{cur}_{b}" in r]
+    @staticmethod
+    def _advance(m, r, prev, cur):
+        """Control bits travel with the sample."""
+        m.d.sync += [r[f"{cur}_{b}"].eq(r[f"{prev}_{b}"]) for b in ("vld", "mode", "ori")
+                     if f"{cur}_{b}" in r]
 
-        # ==== Pipe-Control, rank "in": sample on nd (data held otherwise: no X gets in) ====
+    def _rank_in(self, m, r):
+        """Pipe-Control, rank "in": sample on nd (data held otherwise: no X gets in)."""
         with m.If(self.ce):
             m.d.sync += r["in_vld"].eq(self.nd)
             with m.If(self.nd):
@@ -423,7 +436,10 @@ class Cordic(wiring.Component):
                              r["in_z"].eq(self.z_in), r["in_mode"].eq(self.mode),
                              r["in_ori"].eq(self.ori)]
 
-        # ==== Pipe-Control, rank "pre": domain check and quadrant pre-rotation ============
+    def _rank_pre(self, m, r):
+        """Pipe-Control, rank "pre": domain check and quadrant pre-rotation."""
+        p, cfg = self.plan, self.cfg
+        W, G = cfg.width, cfg.guard_bits
         x, y, z = r["in_x"], r["in_y"], r["in_z"]
         hyp, vec = r["in_mode"], r["in_ori"]
         ay = Signal(unsigned(W), name="pre_abs_y")
@@ -468,9 +484,12 @@ class Cordic(wiring.Component):
         with m.If(self.ce):
             m.d.sync += [r["pre_x"].eq(Mux(dom_err, 0, px)), r["pre_y"].eq(Mux(dom_err, 0, py)),
                          r["pre_z"].eq(Mux(dom_err, 0, pz)), r["pre_err"].eq(dom_err)]
-            advance("in", "pre")
+            self._advance(m, r, "in", "pre")
 
-        # ==== Pipe-Control, ranks "msr" and "scl": argument scaling of the vectoring modes
+    def _ranks_scaling(self, m, r):
+        """Pipe-Control, ranks "msr" and "scl": argument scaling of the vectoring modes."""
+        p, cfg = self.plan, self.cfg
+        W, G = cfg.width, cfg.guard_bits
         # Circular vectoring: shift (x, y) up by e so max(|x|, |y|) reaches FS/2..FS; atan2
         # is unchanged and the magnitude is shifted back by e in Post-Normalize, so tiny
         # vectors get full angle precision. Hyperbolic vectoring: with a = min(u, v),
@@ -495,7 +514,7 @@ class Cordic(wiring.Component):
                 r["msr_neg"].eq(neg),
                 r["msr_j"].eq(_tree_sum((a << (2 * jj)) <= b for jj in range(1, p.j_max + 1))),
                 r["msr_kh"].eq(_tree_sum(b < (1 << (W - kk)) for kk in range(1, W)))]
-            advance("pre", "msr")
+            self._advance(m, r, "pre", "msr")
 
         x, y, z = r["msr_x"], r["msr_y"], r["msr_z"]
         hyp, vec = r["msr_mode"], r["msr_ori"]
@@ -525,9 +544,12 @@ class Cordic(wiring.Component):
         with m.If(self.ce):
             m.d.sync += [r["scl_x"].eq(sx), r["scl_y"].eq(sy), r["scl_z"].eq(sz),
                          r["scl_e"].eq(se), r["scl_err"].eq(r["msr_err"])]
-            advance("msr", "scl")
+            self._advance(m, r, "msr", "scl")
 
-        # ==== CORDIC-Pipe; the ArcTan/ArcTanh tables are per-rank constants =============
+    def _cordic_pipe(self, m, r):
+        """CORDIC-Pipe, one micro-rotation per rank; the ArcTan/ArcTanh tables are per-rank
+        constants. Returns the last rank's prefix."""
+        p = self.plan
         prev = "scl"
         for k, st in enumerate(p.stages):
             cur = p.stage_prefix(k)
@@ -560,10 +582,13 @@ class Cordic(wiring.Component):
                                  r[f"{cur}_z"].eq(z)]
                 m.d.sync += [r[f"{cur}_e"].eq(r[f"{prev}_e"]),
                              r[f"{cur}_err"].eq(r[f"{prev}_err"])]
-                advance(prev, cur)
+                self._advance(m, r, prev, cur)
             prev = cur
+        return prev
 
-        # ==== Post-Normalize, rank "mul": 18 x 18 multiply by 1/gain =======================
+    def _rank_mul(self, m, r, prev):
+        """Post-Normalize, rank "mul": multiply by 1/gain."""
+        p = self.plan
         x, y, z = r[f"{prev}_x"], r[f"{prev}_y"], r[f"{prev}_z"]
         vec = r[f"{prev}_ori"]
         cls = Cat(vec, r[f"{prev}_mode"])
@@ -590,9 +615,11 @@ class Cordic(wiring.Component):
             m.d.sync += [r["mul_x"].eq(opx * coef), r["mul_y"].eq(opy * coef),
                          r["mul_z"].eq(z), r["mul_t"].eq(t1),
                          r["mul_err"].eq(r[f"{prev}_err"] | ovx | ovy)]
-            advance(prev, "mul")
+            self._advance(m, r, prev, "mul")
 
-        # ==== Post-Normalize, output rank: round, undo the scaling, saturate, err =========
+    def _rank_out(self, m, r):
+        """Post-Normalize, output rank: round, undo the scaling, saturate, err."""
+        p, W = self.plan, self.cfg.width
         vec = r["mul_ori"]
         t1 = r["mul_t"]
         # round_shift(v, t) = ((v >> (t - 1)) + 1) >> 1 for t >= 1: one rounding only
@@ -609,11 +636,6 @@ class Cordic(wiring.Component):
             with m.If(r["mul_vld"]):
                 m.d.sync += [self.x_out.eq(xo), self.y_out.eq(yo), self.z_out.eq(zo)]
 
-        # ==== sclr: synchronous clear of every register, regardless of ce ================
-        with m.If(self.sclr):
-            m.d.sync += [sig.eq(0) for sig in r.values()]
-        return m
-
     # ---- bit-exact model --------------------------------------------------------------
 
     def model(self, x, y, z, mode, ori) -> CordicResult:
@@ -623,39 +645,54 @@ class Cordic(wiring.Component):
         ``err``, and ``stages``: the value of every register of :meth:`stage_registers` while
         the sample sits at that depth (signed as the register holds it). ``overflow`` marks
         samples for which some register wrapped around (never for in-domain input).
+        The ranks are the methods of :class:`_ModelRun`, one per rank of :meth:`elaborate`.
         """
-        p, cfg = self.plan, self.cfg
-        W, G = cfg.width, cfg.guard_bits
+        run = _ModelRun(self, x, y, z, mode, ori)
+        err, X, Y, Z = run.rank_pre()
+        X, Y, Z, E = run.ranks_scaling(err, X, Y, Z)
+        X, Y, Z, E = run.cordic_pipe(err, X, Y, Z, E)
+        return run.post_normalize(err, X, Y, Z, E)
+
+
+class _ModelRun:
+    """One vectorised pass of :meth:`Cordic.model`: the samples' mode and ori, and every
+    stage register as it is filled (:meth:`put`)."""
+
+    def __init__(self, core: Cordic, x, y, z, mode, ori):
+        self.p, self.cfg = core.plan, core.cfg
+        W = self.cfg.width
         x, y, z, hyp, vec = (np.atleast_1d(np.asarray(v, dtype=np.int64))
                              for v in np.broadcast_arrays(x, y, z, mode, ori))
-        hyp, vec = hyp.astype(bool), vec.astype(bool)
-        x, y, z = (_wrap(v, W) for v in (x, y, z))
-        n = x.shape[0]
-        ones = np.ones(n, dtype=np.int64)
-        st: dict[str, np.ndarray] = {}
-        shapes = self.stage_register_shapes()
-        ovf = np.zeros(n, dtype=bool)
+        self.hyp, self.vec = hyp.astype(bool), vec.astype(bool)
+        self.x, self.y, self.z = (_as_width(v, W) for v in (x, y, z))
+        n = self.x.shape[0]
+        self.ones = np.ones(n, dtype=np.int64)
+        self.st: dict[str, np.ndarray] = {}
+        self.shapes = core.stage_register_shapes()
+        self.ovf = np.zeros(n, dtype=bool)
+        self.put("in", x=self.x, y=self.y, z=self.z)
 
-        def put(prefix, err=None, **vals):
-            """Store one rank's registers, wrapped to their widths as the hardware does."""
-            nonlocal ovf
-            for key, v in vals.items():
-                name = f"{prefix}_{key}"
-                w, signed_ = shapes[name]
-                wv = _wrap(v, w) if signed_ else np.asarray(v, np.int64) & ((1 << w) - 1)
-                ovf |= wv != v
-                st[name] = wv
-            st[f"{prefix}_vld"] = ones
-            if f"{prefix}_mode" in shapes:
-                st[f"{prefix}_mode"] = hyp.astype(np.int64)
-            st[f"{prefix}_ori"] = vec.astype(np.int64)
-            if err is not None:
-                st[f"{prefix}_err"] = err.astype(np.int64)
-            return [st[f"{prefix}_{key}"] for key in vals]
+    def put(self, prefix, err=None, **vals):
+        """Store one rank's registers, wrapped to their widths as the hardware does."""
+        st, shapes = self.st, self.shapes
+        for key, v in vals.items():
+            name = f"{prefix}_{key}"
+            w, signed_ = shapes[name]
+            wv = _as_width(v, w) if signed_ else np.asarray(v, np.int64) & ((1 << w) - 1)
+            self.ovf |= wv != v
+            st[name] = wv
+        st[f"{prefix}_vld"] = self.ones
+        if f"{prefix}_mode" in shapes:
+            st[f"{prefix}_mode"] = self.hyp.astype(np.int64)
+        st[f"{prefix}_ori"] = self.vec.astype(np.int64)
+        if err is not None:
+            st[f"{prefix}_err"] = err.astype(np.int64)
+        return [st[f"{prefix}_{key}"] for key in vals]
 
-        put("in", x=x, y=y, z=z)
-
-        # Pipe-Control "pre": domain check and quadrant pre-rotation
+    def rank_pre(self):
+        """Pipe-Control "pre": domain check and quadrant pre-rotation."""
+        p, G = self.p, self.cfg.guard_bits
+        x, y, z, hyp, vec = self.x, self.y, self.z, self.hyp, self.vec
         cr, cv, hr, hv = ~hyp & ~vec, ~hyp & vec, hyp & ~vec, hyp & vec
         err = np.select([cr, cv, hr, hv],
                         [np.abs(z) > p.rot_zmax, (x == 0) & (y == 0),
@@ -667,11 +704,15 @@ class Cordic(wiring.Component):
         px = np.select([up, dn, cr | hr, lu, ld, hv], [-(y << G), y << G, x << G, y, -y, x + y], x)
         py = np.select([up, dn, cr | hr, lu, ld, hv], [x << G, -(x << G), y << G, -x, x, x - y], y)
         pz = np.select([up, dn, lu, ld], [zi - hp, zi + hp, zi + hp, zi - hp], zi)
-        X, Y, Z = put("pre", err, x=np.where(err, 0, px), y=np.where(err, 0, py),
-                      z=np.where(err, 0, pz))
+        X, Y, Z = self.put("pre", err, x=np.where(err, 0, px), y=np.where(err, 0, py),
+                           z=np.where(err, 0, pz))
+        return err, X, Y, Z
 
-        # Pipe-Control "msr" (measure) and "scl" (shift): argument scaling of the vectoring
-        # modes
+    def ranks_scaling(self, err, X, Y, Z):
+        """Pipe-Control "msr" (measure) and "scl" (shift): argument scaling of the vectoring
+        modes."""
+        p, W, G = self.p, self.cfg.width, self.cfg.guard_bits
+        cv, hv = ~self.hyp & self.vec, self.hyp & self.vec
         mask = (1 << (W + 1)) - 1                                   # unsigned(W+1) as in RTL
         mag = (np.abs(X) | np.abs(Y)) & mask
         kc = sum((mag < (1 << (W - 1 - kk))).astype(np.int64) for kk in range(1, W - 1))
@@ -679,8 +720,8 @@ class Cordic(wiring.Component):
         a, b = np.where(neg, X, Y) & mask, np.where(neg, Y, X) & mask
         j = sum(((a << (2 * jj)) <= b).astype(np.int64) for jj in range(1, p.j_max + 1))
         kh = sum((b < (1 << (W - kk))).astype(np.int64) for kk in range(1, W))
-        X, Y, Z, kc, neg, j, kh = put("msr", err, x=X, y=Y, z=Z, kc=kc, neg=neg.astype(np.int64),
-                                      j=j, kh=kh)
+        X, Y, Z, kc, neg, j, kh = self.put("msr", err, x=X, y=Y, z=Z, kc=kc,
+                                           neg=neg.astype(np.int64), j=j, kh=kh)
         neg = neg.astype(bool)
         a, b = np.where(neg, X, Y) & mask, np.where(neg, Y, X) & mask
         a2 = (a << (2 * j)) & mask
@@ -690,10 +731,12 @@ class Cordic(wiring.Component):
         sy = np.select([cvs, hvs], [Y << (kc + G), np.where(neg, a2 - b, b - a2) << (kh + G)], Y)
         sz = np.where(hvs, np.where(neg, Z - lnj, Z + lnj), Z)
         se = np.select([cvs, hvs], [kc, j + kh], 0)
-        X, Y, Z, E = put("scl", err, x=sx, y=sy, z=sz, e=se)
+        return self.put("scl", err, x=sx, y=sy, z=sz, e=se)
 
-        # CORDIC-Pipe
-        for k, s in enumerate(p.stages):
+    def cordic_pipe(self, err, X, Y, Z, E):
+        """CORDIC-Pipe: one micro-rotation per rank."""
+        hyp, vec = self.hyp, self.vec
+        for k, s in enumerate(self.p.stages):
             active = np.where(hyp, s.hyp is not None, s.circ is not None) & ~err
 
             def shifted(v, s=s):
@@ -707,10 +750,13 @@ class Cordic(wiring.Component):
             nx = np.where(x_add, X + xs, X - xs)
             ny = np.where(pos, Y + ys, Y - ys)
             nz = np.where(pos, Z - theta, Z + theta)
-            X, Y, Z, E = put(p.stage_prefix(k), err, x=np.where(active, nx, X),
-                             y=np.where(active, ny, Y), z=np.where(active, nz, Z), e=E)
+            X, Y, Z, E = self.put(self.p.stage_prefix(k), err, x=np.where(active, nx, X),
+                                  y=np.where(active, ny, Y), z=np.where(active, nz, Z), e=E)
+        return X, Y, Z, E
 
-        # Post-Normalize "mul"
+    def post_normalize(self, err, X, Y, Z, E) -> CordicResult:
+        """Post-Normalize: rank "mul" (multiply by 1/gain) and the output rank."""
+        p, fmt, hyp, vec = self.p, self.cfg.fmt, self.hyp, self.vec
         cls = vec.astype(np.int64) + 2 * hyp.astype(np.int64)
         op_fmt = Fixed(p.mult_width, 0)
         sh = np.asarray(p.op_shift)[cls]
@@ -719,18 +765,16 @@ class Cordic(wiring.Component):
         opy, ovy = saturate(_shift_by(Y, sh), op_fmt)
         opy = np.where(vec, 0, opy)
         err = err | ovx | (ovy & ~vec)
-        MX, MY, MZ, MT = put("mul", err, x=opx * coef, y=opy * coef, z=Z,
-                             t=np.asarray(p.out_shift)[cls] - 1 + E)
-
-        # Post-Normalize, output rank
+        MX, MY, MZ, MT = self.put("mul", err, x=opx * coef, y=opy * coef, z=Z,
+                                  t=np.asarray(p.out_shift)[cls] - 1 + E)
         t = MT + 1
-        xo, fx = saturate(_shift_by(MX, t), cfg.fmt)
-        yo, fy = saturate(_shift_by(MY, t), cfg.fmt)
-        zo, fz = saturate(round_shift(MZ, p.z_shift), cfg.fmt)
+        xo, fx = saturate(_shift_by(MX, t), fmt)
+        yo, fy = saturate(_shift_by(MY, t), fmt)
+        zo, fz = saturate(round_shift(MZ, p.z_shift), fmt)
         yo, zo = np.where(vec, 0, yo), np.where(vec, zo, 0)
         err = err | fx | (fy & ~vec) | (fz & vec)
-        st.update(x_out=xo, y_out=yo, z_out=zo, rdy=ones, err=err.astype(np.int64))
-        return CordicResult(x=xo, y=yo, z=zo, err=err, stages=st, overflow=ovf)
+        self.st.update(x_out=xo, y_out=yo, z_out=zo, rdy=self.ones, err=err.astype(np.int64))
+        return CordicResult(x=xo, y=yo, z=zo, err=err, stages=self.st, overflow=self.ovf)
 
 
 def _tree_sum(terms):

@@ -315,7 +315,7 @@ class _Writer:
                 self._ff(cname, cell)
             else:
                 stmt = f"  {cell['_sig']} <= {_simplify(self._comb(cname, cell))};"
-                self.comb.append((cell["_sig"], _wrap(stmt)))
+                self.comb.append((cell["_sig"], _wrap_line(stmt)))
         return self._text()
 
     def _comb(self, cname: str, cell: dict) -> str:
@@ -530,7 +530,7 @@ def _simplify(expr: str) -> str:
     return _DOUBLE_CAST.sub(r"\1", expr)
 
 
-def _wrap(stmt: str, limit: int = 100) -> str:
+def _wrap_line(stmt: str, limit: int = 100) -> str:
     """Break long lines after their ``&`` operators; VHDL does not care, readers do."""
     out = []
     for text in stmt.split("\n"):

@@ -27,31 +27,45 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ikcordic.cores.arith import Op as ArithOp, arith_reference
 from ikcordic.cores.cordic import Function
 
 __all__ = ["Op", "Node", "Graph", "GraphBuilder", "ON_ERR"]
 
 
 class Op(enum.Enum):
-    CROT = "crot"
-    CVEC = "cvec"
-    HVEC = "hvec"
-    ADD = "add"
-    SUB = "sub"
-    NEG = "neg"
-    MUL = "mul"
-    MAC = "mac"
-    CNEG = "cneg"
-    SEL = "sel"
-    ASUB = "asub"
+    """A graph operation, valued by what it is on its core: a CORDIC function (mode, ori) or
+    the arithmetic core's op code. The one table from the graph to the hardware."""
+
+    CROT = Function.CIRC_ROT
+    CVEC = Function.CIRC_VEC
+    HVEC = Function.HYP_VEC
+    ADD = ArithOp.ADD
+    SUB = ArithOp.SUB
+    NEG = ArithOp.NEG
+    MUL = ArithOp.MUL
+    MAC = ArithOp.MAC
+    CNEG = ArithOp.CNEG
+    SEL = ArithOp.SEL
+    ASUB = ArithOp.ASUB
 
     @property
     def core(self) -> str:
-        return "cordic" if self in (Op.CROT, Op.CVEC, Op.HVEC) else "arith"
+        return "cordic" if isinstance(self.value, Function) else "arith"
+
+    @property
+    def ports(self) -> str:
+        """The core input ports the arguments go to, in order (others get 0); the condition
+        of CNEG and SEL is always the arith core's port c."""
+        return "xyz" if self.core == "cordic" else _ARITH_PORTS[self.value]
 
     @property
     def arity(self) -> int:
-        return {Op.NEG: 1, Op.ADD: 2, Op.SUB: 2, Op.MUL: 2, Op.ASUB: 2, Op.CNEG: 2}.get(self, 3)
+        return len(self.ports)
+
+
+_ARITH_PORTS = {ArithOp.ADD: "ab", ArithOp.SUB: "ab", ArithOp.NEG: "a", ArithOp.MUL: "ab",
+                ArithOp.MAC: "abc", ArithOp.CNEG: "ac", ArithOp.SEL: "abc", ArithOp.ASUB: "ab"}
 
 
 #: What a CORDIC ``err`` (input outside the core's domain, or saturation) means at a node:
@@ -190,10 +204,6 @@ class GraphBuilder:
 
 # --- float evaluation --------------------------------------------------------------------------
 
-def _wrap(x):
-    return np.pi - np.mod(np.pi - x, 2 * np.pi)
-
-
 def eval_float(graph: Graph, inputs: dict[str, np.ndarray]) -> tuple[dict, dict]:
     """Evaluate with the true functions in float64, vectorised over N.
 
@@ -235,39 +245,17 @@ def eval_float(graph: Graph, inputs: dict[str, np.ndarray]) -> tuple[dict, dict]
 
 
 def _arith_float(op: Op, a):
-    if op is Op.ADD:
-        return a[0] + a[1]
-    if op is Op.SUB:
-        return a[0] - a[1]
-    if op is Op.NEG:
-        return -a[0]
-    if op is Op.MUL:
-        return a[0] * a[1]
-    if op is Op.MAC:
-        return a[0] * a[1] + a[2]
-    if op is Op.CNEG:
-        return np.where(a[1] >= 0, a[0], -a[0])
-    if op is Op.SEL:
-        return np.where(a[2] >= 0, a[0], a[1])
-    if op is Op.ASUB:
-        return _wrap(a[0] - a[1])
-    raise ValueError(op)
+    """An arith op in float: the arithmetic core's own reference on the op's ports."""
+    ports = dict(zip(op.ports, a))
+    zero = np.zeros_like(a[0])
+    return arith_reference(op.value.value, *(ports.get(p, zero) for p in "abc"))
 
 
 # --- how graph ops map onto the cores (used by the bit-exact evaluation and the CM) -----------
 
-#: CORDIC ops -> (mode, ori) as on the core's ports.
-#: the CORDIC function of each CORDIC operation
-CORDIC_MODES = {Op.CROT: Function.CIRC_ROT, Op.CVEC: Function.CIRC_VEC, Op.HVEC: Function.HYP_VEC}
-#: Arithmetic ops -> the core's operand ports their arguments go to, in order; ports not
-#: listed get 0. The condition of CNEG and SEL is always port c.
-ARITH_PORTS = {Op.ADD: "ab", Op.SUB: "ab", Op.NEG: "a", Op.MUL: "ab", Op.MAC: "abc",
-               Op.CNEG: "ac", Op.SEL: "abc", Op.ASUB: "ab"}
-
-
 def arith_operands(node: Node, val: dict) -> dict[str, np.ndarray]:
     """The values on the arith core's ports a, b, c for this node (0 where unused)."""
-    ports = ARITH_PORTS[node.op]
+    ports = node.op.ports
     some = val[node.args[0]]
     out = {p: np.zeros_like(some) for p in "abc"}
     for p, arg in zip(ports, node.args):
@@ -294,8 +282,6 @@ def eval_fixed(graph: Graph, cordic, arith, inputs: dict[str, np.ndarray],
     ``inputs`` are int64 codes. Returns (values, errs, node_stages): every value's code by
     name, per node the core's ``err``, and (with ``stages``) each node's pipeline registers.
     """
-    from ikcordic.cores.arith import Op as ArithOp  # the core's op codes share the graph's op names
-
     n = len(next(iter(inputs.values())))
     val = {k: np.asarray(v, dtype=np.int64) for k, v in inputs.items()}
     for k, c in const_codes(graph, cordic.cfg.fmt).items():
@@ -303,13 +289,13 @@ def eval_fixed(graph: Graph, cordic, arith, inputs: dict[str, np.ndarray],
     errs, node_stages = {}, {}
     for node in graph.nodes:
         if node.op.core == "cordic":
-            mode, ori = CORDIC_MODES[node.op].value
+            mode, ori = node.op.value.value
             x, y, z = (val[a] for a in node.args)
             r = cordic.model(x, y, z, np.full(n, mode), np.full(n, ori))
             res = (r.x, r.y, r.z)
         else:
             ops = arith_operands(node, val)
-            r = arith.model(np.full(n, ArithOp[node.op.name].value), ops["a"], ops["b"], ops["c"])
+            r = arith.model(np.full(n, node.op.value.value), ops["a"], ops["b"], ops["c"])
             res = (r.r,)
         errs[node.name] = np.asarray(r.err, dtype=bool)
         if stages:

@@ -22,11 +22,12 @@ The exhaustive interval analysis over every node is ``ikcordic.ik.ranges``.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from ikcordic.cores.fixed import Fixed
 from ikcordic.robot import Robot
 
-__all__ = ["bounds", "check_fits", "FitError", "MARGIN_REL", "MARGIN_LSB"]
+__all__ = ["Workspace", "bounds", "int_bits_for", "check_fits", "FitError", "MARGIN_REL", "MARGIN_LSB"]
 
 MARGIN_REL = 0.01
 MARGIN_LSB = 16
@@ -36,23 +37,36 @@ class FitError(ValueError):
     """The robot's IK values do not fit the format; the message says what to change."""
 
 
+@dataclass(frozen=True)
+class Workspace:
+    """The geometry every bound of a reachable pose comes from (here and in ik.ranges)."""
+    l1: float
+    R: float        # l2 + l3: the wrist centre is at most this far from the shoulder
+    K: float        # l2^2 + l3^2
+    k: float        # 2 l2 l3: |H1| <= k
+    reach: float    # R + l4: the tool point's distance from the shoulder
+
+    @classmethod
+    def of(cls, robot: Robot) -> "Workspace":
+        l2, l3 = robot.l2, robot.l3
+        return cls(robot.l1, l2 + l3, l2 * l2 + l3 * l3, 2 * l2 * l3, l2 + l3 + robot.l4)
+
+
 def bounds(robot: Robot) -> dict[str, float]:
     """Largest magnitude of each group of values, for reachable poses."""
-    l1, l2, l3, l4 = robot.l1, robot.l2, robot.l3, robot.l4
-    R = l2 + l3
-    K = l2 * l2 + l3 * l3
+    w = Workspace.of(robot)
     return {
-        "pose position (px, py, pz)": abs(l1) + R + l4,
-        "wrist centre (pwx, pwy, pwz)": abs(l1) + R,
-        "H1 partial sums (l2^2 + l3^2)": K,
-        "H1 = 2 l2 l3 s3": 2 * l2 * l3,
-        "H5, H6 (<= (l2 + l3)^2)": R * R,
-        "constant 1 / (2 l2)": 1 / (2 * l2),
+        "pose position (px, py, pz)": abs(w.l1) + w.reach,
+        "wrist centre (pwx, pwy, pwz)": abs(w.l1) + w.R,
+        "H1 partial sums (l2^2 + l3^2)": w.K,
+        "H1 = 2 l2 l3 s3": w.k,
+        "H5, H6 (<= (l2 + l3)^2)": w.R * w.R,
+        "constant 1 / (2 l2)": 1 / (2 * robot.l2),
         "angles (pi)": math.pi,
     }
 
 
-def _int_bits_for(v: float, frac: int) -> int:
+def int_bits_for(v: float, frac: int) -> int:
     """Integer bits (without sign) so that code(v) does not saturate."""
     bits = 1
     while Fixed(bits + 1 + frac, frac).overflows(v) or Fixed(bits + 1 + frac, frac).overflows(-v):
@@ -67,7 +81,7 @@ def check_fits(robot: Robot, fmt: Fixed) -> None:
     for name, exact in bounds(robot).items():
         b = exact * (1 + MARGIN_REL) + MARGIN_LSB * fmt.lsb
         if fmt.overflows(b) or fmt.overflows(-b):
-            bits = _int_bits_for(b, fmt.frac)
+            bits = int_bits_for(b, fmt.frac)
             need = max(need, bits)
             problems.append(f"{name} reaches {exact:.4g} (+ rounding margin), beyond "
                             f"{fmt.name}'s range "

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 from ikcordic.cores.fixed import Fixed
 from ikcordic.ik.dataflow import Graph, Op
+from ikcordic.ik.fit import Workspace, int_bits_for
 from ikcordic.robot import Robot
 
 __all__ = ["Range", "analyse", "check_ranges", "ranges_json", "RangeError"]
@@ -73,10 +74,9 @@ class Range:
 
 
 def _input_ranges(graph: Graph, robot: Robot) -> dict[str, Range]:
-    R = robot.l2 + robot.l3
-    reach = R + robot.l4
-    r = {"px": Range(-reach, reach), "py": Range(-reach, reach),
-         "pz": Range(robot.l1 - reach, robot.l1 + reach)}
+    w = Workspace.of(robot)
+    r = {"px": Range(-w.reach, w.reach), "py": Range(-w.reach, w.reach),
+         "pz": Range(w.l1 - w.reach, w.l1 + w.reach)}
     for k in graph.inputs:
         if k not in r:
             r[k] = Range(-math.pi, math.pi) if k.startswith("cur") else Range(-1.0, 1.0)
@@ -86,9 +86,10 @@ def _input_ranges(graph: Graph, robot: Robot) -> dict[str, Range]:
 def _reachable_bounds(robot: Robot) -> dict[str, Range]:
     """Geometric ranges of values of a reachable pose (derivations in ikcordic.ik.fit): the wrist
     centre within R of the shoulder, H1 = 2 l2 l3 s3, |rho| = |H4| <= R, and |H5|, |H6| <= R^2
-    by Cauchy-Schwarz ((H2, H3) and (l1 - pwz, H4) both have the shoulder-wrist length)."""
-    l1, l2, l3 = robot.l1, robot.l2, robot.l3
-    R, K, k = l2 + l3, l2 * l2 + l3 * l3, 2 * l2 * l3
+    by Cauchy-Schwarz ((H2, H3) and (l1 - pwz, H4) both have the shoulder-wrist length).
+    Keyed by value name: :func:`analyse` refuses a name the graph does not have."""
+    w = Workspace.of(robot)
+    R, K, k, l1 = w.R, w.K, w.k, w.l1
     return {"pwx": Range(-R, R), "pwy": Range(-R, R), "pwz": Range(l1 - R, l1 + R),
             "l1_minus_pwz": Range(-R, R), "H1_y": Range(-K, R * R - K),
             "H1_xy": Range(-K, R * R - K), "H1": Range(-k, k),
@@ -102,6 +103,10 @@ def analyse(graph: Graph, robot: Robot) -> dict[str, dict]:
     for k, v in graph.consts.items():
         rng[k] = Range(v, v)
     reach = _reachable_bounds(robot)
+    defined = {o for n in graph.nodes for o in n.outs if o is not None}
+    if set(reach) - defined:   # a renamed value would silently lose its bound
+        raise ValueError(f"geometric bounds for values the graph does not have: "
+                         f"{sorted(set(reach) - defined)}")
     out = {}
     for n in graph.nodes:
         a = [rng[x] for x in n.args]
@@ -132,13 +137,6 @@ def analyse(graph: Graph, robot: Robot) -> dict[str, dict]:
     return out
 
 
-def _int_bits(mag: float, frac: int) -> int:
-    bits = 1
-    while Fixed(bits + 1 + frac, frac).overflows(mag) or Fixed(bits + 1 + frac, frac).overflows(-mag):
-        bits += 1
-    return bits
-
-
 def check_ranges(graph: Graph, robot: Robot, fmt: Fixed, margin_lsb: int = 16) -> dict:
     """Analyse and refuse (RangeError) if a node that must not saturate can; returns the
     analysis with the integer bits each value needs."""
@@ -146,7 +144,7 @@ def check_ranges(graph: Graph, robot: Robot, fmt: Fixed, margin_lsb: int = 16) -
     bad = []
     for name, r in res.items():
         mag = max(abs(r["lo"]), abs(r["hi"])) + margin_lsb * fmt.lsb
-        r["int_bits"] = _int_bits(mag, fmt.frac)
+        r["int_bits"] = int_bits_for(mag, fmt.frac)
         r["fits"] = r["int_bits"] <= fmt.int_bits
         if not r["fits"] and r["on_err"] == "fail":
             bad.append(f"{name} (node {r['node']}) reaches +-{mag:.4g}, needs {r['int_bits']} "

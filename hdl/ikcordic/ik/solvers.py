@@ -1,7 +1,7 @@
 """IK by evaluating the data-flow graph (`ikcordic.ik.equations`): poses in, joints and status out.
 
-The same wrapper serves every evaluator of the graph (float now; the bit-exact chain of the
-cores' models and the RTL later), so statuses are derived in one place:
+The same wrapper serves every evaluator of the graph (float, and the bit-exact chain of the
+cores' models that the RTL equals bit for bit), so statuses are derived in one place:
 
 - ``invalid``: NaN/inf (and, for the float evaluation, a rotation that fails the golden
   model's ``pose_valid``), or the graph's own pose check (flag ``invalid_pose``: the rotation
@@ -42,8 +42,8 @@ __all__ = ["GraphIKResult", "solve_float", "solve_fixed", "fixed_graph", "graph_
 FIXED_TOL_LSB = 4
 #: Tolerance of the pose check in fixed point, in LSB of the format, for each of |n.n - 1|,
 #: |o.o - 1|, |n.o| and the components of |a - n x o| (see ``ik.equations``). Measured: a true
-#: rotation rounded to Q3.12 gives at most 3 LSB (1e6 random rotations), so 6 LSB never
-#: refuses one and refuses anything off by more than 6 LSB (1.5e-3 in Q3.12) in a residual.
+#: rotation rounded to Q3.12 gives at most 3 LSB (1e6 random rotations), so 4 LSB never
+#: refuses one and refuses anything off by more than 4 LSB (1e-3 in Q3.12) in a residual.
 ORTHO_TOL_LSB = 4
 
 

@@ -36,6 +36,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ikcordic.angles import wrap_angle
 from ikcordic.robot import Robot
 
 __all__ = ["Status", "status_names", "status_from_names", "IKResult", "Branches",
@@ -82,12 +83,6 @@ def status_names(flags) -> list[str]:
 def status_from_names(names) -> np.ndarray:
     lookup = {name: int(bit) for bit, name in _FLAG_NAMES}
     return np.array([0 if s == "ok" else sum(lookup[p] for p in s.split("+")) for s in names])
-
-
-def wrap_angle(x):
-    """Wrap to (-pi, pi]."""
-    x = np.asarray(x, dtype=np.float64)
-    return np.pi - np.mod(np.pi - x, 2 * np.pi)
 
 
 @dataclass

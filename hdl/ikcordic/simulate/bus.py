@@ -9,17 +9,36 @@ ran with three).
 from __future__ import annotations
 
 from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
+from cocotb.utils import get_sim_time
 
 from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, ControlBit, Reg, StatusBit
 
 
+def raw_bits(handle) -> str:
+    """A signal's bits as the simulator's string of 0/1/X/Z/U characters.
+
+    The one place that reads the simulator's binary string directly (cocotb's private
+    ``_handle``): ``handle.value`` builds a LogicArray per read, which made the scoreboards,
+    which read every occupied register every clock, ~1.5x slower."""
+    return handle._handle.get_signal_val_binstr()
+
+
+def read_bits(handle) -> int | None:
+    """The raw bit pattern of a signal as an int, or None if any bit is X/Z/U."""
+    try:
+        return int(raw_bits(handle), 2)
+    except ValueError:
+        return None
+
+
 def _bits(handle) -> int:
-    return int(handle._handle.get_signal_val_binstr(), 2)
+    return int(raw_bits(handle), 2)
 
 
 class HostBus:
-    def __init__(self, dut, width: int, wait_states: int = 0):
+    def __init__(self, dut, width: int, wait_states: int = 0, period_ns: int | None = None):
         self.dut, self.width, self.wait_states = dut, width, wait_states
+        self.period_ns = period_ns
         self.clk = dut.clk
         self.accesses = 0
         self.cycles = 0
@@ -28,13 +47,29 @@ class HostBus:
         dut.gab.value = 0
         dut.gdb_w.value = 0
 
+    @property
+    def edge(self) -> int:
+        """The number of the last rising clock edge: from the simulation time when the clock
+        period is known (no edge goes uncounted), else the edges this driver waited for."""
+        if self.period_ns:
+            return int(get_sim_time(unit="ns") // self.period_ns)
+        return self.cycles
+
     async def tick(self, n: int = 1):
         for _ in range(n):
             await RisingEdge(self.clk)
             self.cycles += 1
 
-    async def _access(self, addr: int, write: bool, data: int = 0) -> int:
+    async def access(self, addr: int, write: bool, data: int = 0, *,
+                     wait_states: int | None = None, idle: bool = True,
+                     check=None) -> tuple[int, int]:
+        """One access: strobe up now (call it after a falling edge), down at the falling edge
+        after ``1 + wait_states`` cycles with ``hold`` low, then (``idle``) one idle cycle.
+        ``check(ok, message)``, if given, is told whether ``hold`` was high in the first
+        cycle and low from the second (the bus rules). Returns (the number of the access's
+        first rising edge, counted by this driver, and the data on ``gdb_r`` there)."""
         d = self.dut
+        ws = self.wait_states if wait_states is None else wait_states
         d.gab.value = addr
         d.cs.value = 1
         if write:
@@ -42,23 +77,34 @@ class HostBus:
             d.wr.value = 1
         else:
             d.rd.value = 1
-        held = 0
+        await ReadOnly()
+        if check:
+            check(raw_bits(d.hold) == "1", f"hold low in the first cycle at 0x{addr:03X}")
+        held, first_edge, value = 0, None, None
         while True:
             await RisingEdge(self.clk)
             self.cycles += 1
             held += 1
             await ReadOnly()
-            if held > self.wait_states and not _bits(d.hold):
-                value = _bits(d.gdb_r)
+            if first_edge is None:
+                first_edge, value = self.edge, _bits(d.gdb_r)
+                if check:
+                    check(raw_bits(d.hold) == "0", f"hold high after the first cycle at "
+                                                   f"0x{addr:03X}")
+            if held > ws and not _bits(d.hold):
                 break
             if held > 64:
                 raise TimeoutError(f"hold stuck high on access to 0x{addr:03X}")
         await FallingEdge(self.clk)  # drop the strobe so that the next edge sees it low
         d.cs.value = d.rd.value = d.wr.value = 0
-        await RisingEdge(self.clk)
-        self.cycles += 1
+        if idle:
+            await RisingEdge(self.clk)
+            self.cycles += 1
         self.accesses += 1
-        return value
+        return first_edge, value
+
+    async def _access(self, addr: int, write: bool, data: int = 0) -> int:
+        return (await self.access(addr, write, data))[1]
 
     async def write(self, addr: int, value: int) -> None:
         await self._access(addr, True, value)
