@@ -25,144 +25,166 @@ end entity arith;
 
 architecture rtl of arith is
   signal diff : unsigned(16 downto 0);
-  signal err_reg : unsigned(0 downto 0) := "0";
-  signal known : unsigned(0 downto 0);
-  signal over : unsigned(0 downto 0);
+  signal err_and : std_logic;
+  signal err_or : std_logic;
+  signal err_reg : std_logic := '0';
+  signal known : std_logic;
+  signal known_eq : std_logic;
+  signal known_not : std_logic;
+  signal known_reduce_or : std_logic;
+  signal over : std_logic;
   signal q_next : unsigned(16 downto 0);
+  signal q_next_add : unsigned(16 downto 0);
+  signal q_next_mux : unsigned(16 downto 0);
+  signal q_next_mux_2 : unsigned(15 downto 0);
   signal r_next : unsigned(15 downto 0);
+  signal r_next_mux : unsigned(15 downto 0);
+  signal r_out_reduce_and : std_logic;
   signal r_out_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal rdy_reg : unsigned(0 downto 0) := "0";
+  signal r_out_reg_next : unsigned(15 downto 0);
+  signal rdy_reg : std_logic := '0';
   signal s0_a : unsigned(15 downto 0) := "0000000000000000";
   signal s0_b : unsigned(15 downto 0) := "0000000000000000";
   signal s0_c : unsigned(15 downto 0) := "0000000000000000";
   signal s0_op : unsigned(3 downto 0) := "0000";
-  signal s0_valid : unsigned(0 downto 0) := "0";
-  signal s1_bad : unsigned(0 downto 0) := "0";
+  signal s0_valid : std_logic := '0';
+  signal s1_bad : std_logic := '0';
+  signal s1_bad_next : std_logic;
   signal s1_p : unsigned(31 downto 0) := "00000000000000000000000000000000";
+  signal s1_p_next : unsigned(31 downto 0);
   signal s1_q : unsigned(16 downto 0) := "00000000000000000";
-  signal s1_use_p : unsigned(0 downto 0) := "0";
-  signal s1_valid : unsigned(0 downto 0) := "0";
-  signal s2_bad : unsigned(0 downto 0) := "0";
+  signal s1_use_p : std_logic := '0';
+  signal s1_use_p_eq : std_logic;
+  signal s1_use_p_eq_2 : std_logic;
+  signal s1_use_p_next : std_logic;
+  signal s1_valid : std_logic := '0';
+  signal s2_bad : std_logic := '0';
   signal s2_sum : unsigned(32 downto 0) := "000000000000000000000000000000000";
-  signal s2_valid : unsigned(0 downto 0) := "0";
-  signal t1 : unsigned(17 downto 0);
-  signal t2 : unsigned(16 downto 0);
-  signal t3 : unsigned(32 downto 0);
-  signal t4 : unsigned(32 downto 0);
-  signal t5 : unsigned(0 downto 0);
-  signal t6 : unsigned(0 downto 0);
-  signal t7 : unsigned(0 downto 0);
-  signal t8 : unsigned(0 downto 0);
-  signal t9 : unsigned(0 downto 0);
-  signal t10 : unsigned(0 downto 0);
-  signal t11 : unsigned(0 downto 0);
-  signal t12 : unsigned(0 downto 0);
-  signal t13 : unsigned(0 downto 0);
-  signal t14 : unsigned(0 downto 0);
-  signal t15 : unsigned(0 downto 0);
-  signal t16 : unsigned(0 downto 0);
-  signal t17 : unsigned(0 downto 0);
-  signal t18 : unsigned(0 downto 0);
-  signal t19 : unsigned(0 downto 0);
-  signal t20 : unsigned(31 downto 0);
-  signal t21 : unsigned(16 downto 0);
-  signal t22 : unsigned(0 downto 0);
-  signal t23 : unsigned(0 downto 0);
-  signal t24 : unsigned(0 downto 0);
-  signal t25 : unsigned(0 downto 0);
-  signal t26 : unsigned(15 downto 0);
-  signal t27 : unsigned(0 downto 0);
-  signal t28 : unsigned(0 downto 0);
-  signal t29 : unsigned(0 downto 0);
-  signal t30 : unsigned(0 downto 0);
-  signal t31 : unsigned(0 downto 0);
-  signal t32 : unsigned(0 downto 0);
-  signal t33 : unsigned(0 downto 0);
-  signal t34 : unsigned(0 downto 0);
-  signal t35 : unsigned(17 downto 0);
-  signal t36 : unsigned(17 downto 0);
-  signal t37 : unsigned(16 downto 0);
-  signal t38 : unsigned(15 downto 0);
-  signal t39 : unsigned(31 downto 0);
-  signal t40 : unsigned(15 downto 0);
-  signal wrap_bad : unsigned(0 downto 0);
+  signal s2_sum_add : unsigned(32 downto 0);
+  signal s2_sum_mux : unsigned(31 downto 0);
+  signal s2_sum_next : unsigned(32 downto 0);
+  signal s2_valid : std_logic := '0';
+  signal t1 : std_logic;
+  signal t2 : std_logic;
+  signal t3 : std_logic;
+  signal t4 : std_logic;
+  signal t5 : std_logic;
+  signal t6 : std_logic;
+  signal t7 : unsigned(16 downto 0);
+  signal t8 : std_logic;
+  signal t9 : std_logic;
+  signal t10 : std_logic;
+  signal t11 : std_logic;
+  signal t12 : std_logic;
+  signal t13 : std_logic;
+  signal t14 : std_logic;
+  signal wrap_bad : std_logic;
+  signal wrap_bad_gt : std_logic;
+  signal wrap_bad_le : std_logic;
   signal wrapped : unsigned(17 downto 0);
+  signal wrapped_add : unsigned(17 downto 0);
+  signal wrapped_gt : std_logic;
+  signal wrapped_le : std_logic;
+  signal wrapped_mux : unsigned(17 downto 0);
+  signal wrapped_sub : unsigned(17 downto 0);
 begin
   r_out <= signed(r_out_reg);
-  rdy <= rdy_reg(0);
-  err <= err_reg(0);
+  rdy <= rdy_reg;
+  err <= err_reg;
 
+
+  -- ==== diff ====
   diff <= unsigned(resize(signed(s0_a), 17)) - unsigned(resize(signed(s0_b), 17));
-  known <= unsigned'("1") when t6(0) = '1' else
-      t22 when t28(0) = '1' else
-      unsigned'("0");
-  over <= unsigned'("1") when t16(0) = '1' else t19;
-  q_next <= wrapped(16 downto 0) when t28(0) = '1' else
-      unsigned'(t38(15) & t38) when t29(0) = '1' else
-      t37 when t30(0) = '1' else
-      unsigned'(s0_c(15) & s0_c) when t31(0) = '1' else
-      t21 when t32(0) = '1' else
-      diff when t33(0) = '1' else
-      t2 when t34(0) = '1' else
+
+  -- ==== wrapped ====
+  wrapped_add <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
+  wrapped_gt <= '1' when signed(diff) > signed(unsigned'("00011001001000100")) else '0';
+  wrapped_le <= '1' when signed(diff) <= signed(unsigned'("11100110110111100")) else '0';
+  wrapped_mux <= wrapped_add when wrapped_le = '1' else unsigned'(diff(16) & diff);
+  wrapped_sub <= unsigned(resize(signed(diff), 18)) - unsigned'("000110010010001000");
+  wrapped <= wrapped_sub when wrapped_gt = '1' else wrapped_mux;
+
+  -- ==== wrap ====
+  wrap_bad_gt <= '1' when signed(wrapped) > signed(unsigned'("000011001001000100")) else '0';
+  wrap_bad_le <= '1' when signed(wrapped) <= signed(unsigned'("111100110110111100")) else '0';
+  wrap_bad <= wrap_bad_gt or wrap_bad_le;
+
+  -- ==== known ====
+  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  t8 <= '1' when s0_op = unsigned'("0111") else '0';
+  t9 <= '1' when s0_op = unsigned'("0110") else '0';
+  t10 <= '1' when s0_op = unsigned'("0101") else '0';
+  t11 <= '1' when s0_op = unsigned'("0100") else '0';
+  t12 <= '1' when s0_op = unsigned'("0010") else '0';
+  t13 <= '1' when s0_op = unsigned'("0001") else '0';
+  t14 <= '1' when s0_op = 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t14 & t13 & t12 & known_eq & t11 & t10 & t9) /= 0 else '0';
+  known_not <= not wrap_bad;
+  known <= '1' when known_reduce_or = '1' else
+      known_not when t8 = '1' else
+      '0';
+
+  -- ==== q ====
+  q_next_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
+  q_next_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
+  t7 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
+  q_next_mux <= t7 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
+  q_next <= wrapped(16 downto 0) when t8 = '1' else
+      unsigned'(q_next_mux_2(15) & q_next_mux_2) when t9 = '1' else
+      q_next_mux when t10 = '1' else
+      unsigned'(s0_c(15) & s0_c) when t11 = '1' else
+      t7 when t12 = '1' else
+      diff when t13 = '1' else
+      q_next_add when t14 = '1' else
       unsigned'("00000000000000000");
-  r_next <= unsigned'("0111111111111111") when t16(0) = '1' else t26;
-  t1 <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
-  t2 <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
-  t3 <= unsigned(resize(signed(t39), 33)) + unsigned(resize(signed(unsigned'(s1_q &
+
+  -- ==== s1 ====
+  s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
+  s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
+  s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
+  s1_bad_next <= not known;
+
+  -- ==== s2 ====
+  s2_sum_mux <= s1_p when s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
+  s2_sum_add <= unsigned(resize(signed(s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(s1_q &
         "000000000000")), 33));
-  t4 <= t3 + unsigned'("000000000000000000000100000000000");
-  t5 <= s2_valid and t24;
-  t6 <= "1" when unsigned'(t34 & t33 & t32 & t27 & t31 & t30 & t29) /= 0 else "0";
-  t7 <= "1" when unsigned'(s2_valid & ce) = unsigned'("11") else "0";
-  t8 <= "1" when unsigned'(ce & nd) = unsigned'("11") else "0";
-  t9 <= "1" when unsigned'(s0_valid & ce) = unsigned'("11") else "0";
-  t10 <= "1" when unsigned'(s1_valid & ce) = unsigned'("11") else "0";
-  t11 <= "1" when unsigned'(rst & sclr) /= 0 else "0";
-  t12 <= "1" when s0_op = unsigned'("0011") else "0";
-  t13 <= "1" when s0_op = unsigned'("0100") else "0";
-  t14 <= "1" when signed(diff) > signed(unsigned'("00011001001000100")) else "0";
-  t15 <= "1" when signed(wrapped) > signed(unsigned'("000011001001000100")) else "0";
-  t16 <= "1" when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
-  t17 <= "1" when signed(diff) <= signed(unsigned'("11100110110111100")) else "0";
-  t18 <= "1" when signed(wrapped) <= signed(unsigned'("111100110110111100")) else "0";
-  t19 <= "1" when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
-  t20 <= unsigned(signed(s0_a) * signed(s0_b));
-  t21 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
-  t22 <= not wrap_bad;
-  t23 <= not known;
-  t24 <= s2_bad or over;
-  t25 <= t12 or t13;
-  t26 <= unsigned'("1000000000000000") when t19(0) = '1' else s2_sum(27 downto 12);
-  t27 <= "1" when s0_op = unsigned'("0011") else "0";
-  t28 <= "1" when s0_op = unsigned'("0111") else "0";
-  t29 <= "1" when s0_op = unsigned'("0110") else "0";
-  t30 <= "1" when s0_op = unsigned'("0101") else "0";
-  t31 <= "1" when s0_op = unsigned'("0100") else "0";
-  t32 <= "1" when s0_op = unsigned'("0010") else "0";
-  t33 <= "1" when s0_op = unsigned'("0001") else "0";
-  t34 <= "1" when s0_op = 0 else "0";
-  t35 <= unsigned(resize(signed(diff), 18)) - unsigned'("000110010010001000");
-  t36 <= t1 when t17(0) = '1' else unsigned'(diff(16) & diff);
-  t37 <= t21 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
-  t38 <= s0_b when s0_c(15) = '1' else s0_a;
-  t39 <= s1_p when s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
-  t40 <= unsigned'("0000000000000000") when s2_bad(0) = '1' else r_next;
-  wrap_bad <= t15 or t18;
-  wrapped <= t35 when t14(0) = '1' else t36;
+  s2_sum_next <= s2_sum_add + unsigned'("000000000000000000000100000000000");
+
+  -- ==== other logic ====
+  t1 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
+  t2 <= '1' when unsigned'(s0_valid & ce) = unsigned'("11") else '0';
+  t3 <= '1' when unsigned'(s1_valid & ce) = unsigned'("11") else '0';
+  t4 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
+
+  -- ==== over ====
+  t5 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t6 <= '1' when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  over <= '1' when t5 = '1' else t6;
+
+  -- ==== r ====
+  r_out_reduce_and <= '1' when unsigned'(s2_valid & ce) = unsigned'("11") else '0';
+  r_next_mux <= unsigned'("1000000000000000") when t6 = '1' else s2_sum(27 downto 12);
+  r_next <= unsigned'("0111111111111111") when t5 = '1' else r_next_mux;
+  r_out_reg_next <= unsigned'("0000000000000000") when s2_bad = '1' else r_next;
+
+  -- ==== err ====
+  err_or <= s2_bad or over;
+  err_and <= s2_valid and err_or;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t11(0) = '1' then
-        err_reg <= "0";
-        rdy_reg <= "0";
-        s0_valid <= "0";
-        s1_valid <= "0";
-        s2_valid <= "0";
+      if t4 = '1' then
+        err_reg <= '0';
+        rdy_reg <= '0';
+        s0_valid <= '0';
+        s1_valid <= '0';
+        s2_valid <= '0';
       elsif ce = '1' then
-        err_reg <= t5;
+        err_reg <= err_and;
         rdy_reg <= s2_valid;
-        s0_valid <= unsigned'(0 => nd);
+        s0_valid <= nd;
         s1_valid <= s0_valid;
         s2_valid <= s1_valid;
       end if;
@@ -172,23 +194,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t11(0) = '1' then
-        s2_bad <= "0";
-        s2_sum <= "000000000000000000000000000000000";
-      elsif t10(0) = '1' then
-        s2_bad <= s1_bad;
-        s2_sum <= t4;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t11(0) = '1' then
+      if t4 = '1' then
         r_out_reg <= "0000000000000000";
-      elsif t7(0) = '1' then
-        r_out_reg <= t40;
+      elsif r_out_reduce_and = '1' then
+        r_out_reg <= r_out_reg_next;
       end if;
     end if;
   end process;
@@ -196,12 +205,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t11(0) = '1' then
+      if t4 = '1' then
         s0_a <= "0000000000000000";
         s0_b <= "0000000000000000";
         s0_c <= "0000000000000000";
         s0_op <= "0000";
-      elsif t8(0) = '1' then
+      elsif t1 = '1' then
         s0_a <= unsigned(a_in);
         s0_b <= unsigned(b_in);
         s0_c <= unsigned(c_in);
@@ -213,16 +222,29 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t11(0) = '1' then
-        s1_bad <= "0";
+      if t4 = '1' then
+        s1_bad <= '0';
         s1_p <= "00000000000000000000000000000000";
         s1_q <= "00000000000000000";
-        s1_use_p <= "0";
-      elsif t9(0) = '1' then
-        s1_bad <= t23;
-        s1_p <= t20;
+        s1_use_p <= '0';
+      elsif t2 = '1' then
+        s1_bad <= s1_bad_next;
+        s1_p <= s1_p_next;
         s1_q <= q_next;
-        s1_use_p <= t25;
+        s1_use_p <= s1_use_p_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t4 = '1' then
+        s2_bad <= '0';
+        s2_sum <= "000000000000000000000000000000000";
+      elsif t3 = '1' then
+        s2_bad <= s1_bad;
+        s2_sum <= s2_sum_next;
       end if;
     end if;
   end process;

@@ -25,2442 +25,2230 @@ end entity ikcordic_top;
 
 architecture rtl of ikcordic_top is
   signal a_in : unsigned(15 downto 0);
+  signal a_in_mux : unsigned(15 downto 0);
+  signal a_in_mux_2 : unsigned(15 downto 0);
+  signal a_in_mux_3 : unsigned(15 downto 0);
+  signal a_in_mux_4 : unsigned(15 downto 0);
+  signal a_in_mux_5 : unsigned(15 downto 0);
+  signal a_in_mux_6 : unsigned(15 downto 0);
+  signal a_in_mux_7 : unsigned(15 downto 0);
+  signal a_in_mux_8 : unsigned(15 downto 0);
+  signal a_in_mux_9 : unsigned(15 downto 0);
+  signal a_in_mux_10 : unsigned(15 downto 0);
+  signal a_in_mux_11 : unsigned(15 downto 0);
+  signal a_in_mux_12 : unsigned(15 downto 0);
+  signal a_in_mux_13 : unsigned(15 downto 0);
+  signal a_in_mux_14 : unsigned(15 downto 0);
+  signal a_in_mux_15 : unsigned(15 downto 0);
+  signal a_in_mux_16 : unsigned(15 downto 0);
+  signal a_in_mux_17 : unsigned(15 downto 0);
+  signal a_in_mux_18 : unsigned(15 downto 0);
+  signal a_in_mux_19 : unsigned(15 downto 0);
+  signal a_in_mux_20 : unsigned(15 downto 0);
+  signal a_in_mux_21 : unsigned(15 downto 0);
+  signal a_in_mux_22 : unsigned(15 downto 0);
+  signal a_in_mux_23 : unsigned(15 downto 0);
+  signal a_in_mux_24 : unsigned(15 downto 0);
+  signal a_in_mux_25 : unsigned(15 downto 0);
+  signal a_in_mux_26 : unsigned(15 downto 0);
+  signal a_in_mux_27 : unsigned(15 downto 0);
+  signal a_in_mux_28 : unsigned(15 downto 0);
+  signal a_in_mux_29 : unsigned(15 downto 0);
+  signal a_in_mux_30 : unsigned(15 downto 0);
+  signal a_in_mux_31 : unsigned(15 downto 0);
+  signal a_in_mux_32 : unsigned(15 downto 0);
+  signal a_in_mux_33 : unsigned(15 downto 0);
+  signal a_in_mux_34 : unsigned(15 downto 0);
+  signal a_in_mux_35 : unsigned(15 downto 0);
+  signal a_in_mux_36 : unsigned(15 downto 0);
+  signal a_in_mux_37 : unsigned(15 downto 0);
+  signal a_in_mux_38 : unsigned(15 downto 0);
+  signal a_in_mux_39 : unsigned(15 downto 0);
+  signal a_in_mux_40 : unsigned(15 downto 0);
+  signal a_in_mux_41 : unsigned(15 downto 0);
+  signal a_in_mux_42 : unsigned(15 downto 0);
+  signal a_in_mux_43 : unsigned(15 downto 0);
+  signal a_in_mux_44 : unsigned(15 downto 0);
+  signal a_in_mux_45 : unsigned(15 downto 0);
+  signal a_in_mux_46 : unsigned(15 downto 0);
+  signal a_in_mux_47 : unsigned(15 downto 0);
+  signal a_in_mux_48 : unsigned(15 downto 0);
+  signal a_in_mux_49 : unsigned(15 downto 0);
+  signal a_in_mux_50 : unsigned(15 downto 0);
+  signal a_in_mux_51 : unsigned(15 downto 0);
+  signal a_in_mux_52 : unsigned(15 downto 0);
+  signal a_in_mux_53 : unsigned(15 downto 0);
+  signal a_in_mux_54 : unsigned(15 downto 0);
+  signal a_in_mux_55 : unsigned(15 downto 0);
+  signal a_in_mux_56 : unsigned(15 downto 0);
+  signal a_in_mux_57 : unsigned(15 downto 0);
+  signal a_in_mux_58 : unsigned(15 downto 0);
+  signal a_in_mux_59 : unsigned(15 downto 0);
+  signal a_in_mux_60 : unsigned(15 downto 0);
+  signal a_in_mux_61 : unsigned(15 downto 0);
+  signal a_in_mux_62 : unsigned(15 downto 0);
+  signal a_in_mux_63 : unsigned(15 downto 0);
+  signal a_in_mux_64 : unsigned(15 downto 0);
+  signal a_in_mux_65 : unsigned(15 downto 0);
+  signal a_in_mux_66 : unsigned(15 downto 0);
+  signal a_in_mux_67 : unsigned(15 downto 0);
+  signal a_in_mux_68 : unsigned(15 downto 0);
+  signal a_in_mux_69 : unsigned(15 downto 0);
+  signal a_in_mux_70 : unsigned(15 downto 0);
+  signal a_in_mux_71 : unsigned(15 downto 0);
+  signal a_in_mux_72 : unsigned(15 downto 0);
+  signal a_in_mux_73 : unsigned(15 downto 0);
+  signal a_in_mux_74 : unsigned(15 downto 0);
+  signal a_in_mux_75 : unsigned(15 downto 0);
+  signal a_in_mux_76 : unsigned(15 downto 0);
+  signal a_in_mux_77 : unsigned(15 downto 0);
+  signal a_in_mux_78 : unsigned(15 downto 0);
+  signal a_in_mux_79 : unsigned(15 downto 0);
+  signal a_in_mux_80 : unsigned(15 downto 0);
+  signal a_in_mux_81 : unsigned(15 downto 0);
+  signal a_in_mux_82 : unsigned(15 downto 0);
+  signal a_in_mux_83 : unsigned(15 downto 0);
+  signal a_in_mux_84 : unsigned(15 downto 0);
+  signal a_in_mux_85 : unsigned(15 downto 0);
+  signal a_in_mux_86 : unsigned(15 downto 0);
+  signal a_in_mux_87 : unsigned(15 downto 0);
+  signal a_in_mux_88 : unsigned(15 downto 0);
+  signal a_in_mux_89 : unsigned(15 downto 0);
+  signal a_in_mux_90 : unsigned(15 downto 0);
+  signal a_in_mux_91 : unsigned(15 downto 0);
+  signal a_in_mux_92 : unsigned(15 downto 0);
+  signal a_in_mux_93 : unsigned(15 downto 0);
+  signal a_in_mux_94 : unsigned(15 downto 0);
+  signal a_in_mux_95 : unsigned(15 downto 0);
+  signal a_in_mux_96 : unsigned(15 downto 0);
+  signal a_in_mux_97 : unsigned(15 downto 0);
+  signal a_in_mux_98 : unsigned(15 downto 0);
+  signal a_in_mux_99 : unsigned(15 downto 0);
+  signal a_in_mux_100 : unsigned(15 downto 0);
+  signal a_in_mux_101 : unsigned(15 downto 0);
+  signal a_in_mux_102 : unsigned(15 downto 0);
+  signal a_in_mux_103 : unsigned(15 downto 0);
+  signal a_in_mux_104 : unsigned(15 downto 0);
+  signal a_in_mux_105 : unsigned(15 downto 0);
+  signal a_in_mux_106 : unsigned(15 downto 0);
+  signal a_in_mux_107 : unsigned(15 downto 0);
+  signal a_in_mux_108 : unsigned(15 downto 0);
+  signal a_in_mux_109 : unsigned(13 downto 0);
+  signal a_in_mux_110 : unsigned(13 downto 0);
+  signal a_in_mux_111 : unsigned(15 downto 0);
+  signal a_in_mux_112 : unsigned(11 downto 0);
+  signal a_in_mux_113 : unsigned(15 downto 0);
+  signal a_in_mux_114 : unsigned(15 downto 0);
+  signal a_in_mux_115 : unsigned(12 downto 0);
+  signal a_in_mux_116 : unsigned(15 downto 0);
+  signal a_in_mux_117 : unsigned(15 downto 0);
+  signal a_in_mux_118 : unsigned(12 downto 0);
+  signal a_in_mux_119 : unsigned(15 downto 0);
+  signal a_in_mux_120 : unsigned(15 downto 0);
+  signal a_in_mux_121 : unsigned(15 downto 0);
+  signal a_in_mux_122 : unsigned(15 downto 0);
+  signal a_in_mux_123 : unsigned(15 downto 0);
+  signal a_in_mux_124 : unsigned(15 downto 0);
+  signal a_in_mux_125 : unsigned(15 downto 0);
+  signal a_in_mux_126 : unsigned(15 downto 0);
+  signal a_in_mux_127 : unsigned(15 downto 0);
+  signal a_in_mux_128 : unsigned(15 downto 0);
+  signal a_in_mux_129 : unsigned(15 downto 0);
+  signal a_in_mux_130 : unsigned(15 downto 0);
+  signal a_in_mux_131 : unsigned(15 downto 0);
+  signal a_in_mux_132 : unsigned(15 downto 0);
+  signal a_in_mux_133 : unsigned(15 downto 0);
+  signal a_in_mux_134 : unsigned(15 downto 0);
+  signal a_in_mux_135 : unsigned(15 downto 0);
+  signal a_in_mux_136 : unsigned(15 downto 0);
+  signal a_in_mux_137 : unsigned(15 downto 0);
+  signal a_in_mux_138 : unsigned(15 downto 0);
+  signal a_in_mux_139 : unsigned(15 downto 0);
+  signal a_in_mux_140 : unsigned(15 downto 0);
   signal arith_b_in : unsigned(15 downto 0);
+  signal arith_b_in_mux : unsigned(15 downto 0);
+  signal arith_b_in_mux_2 : unsigned(15 downto 0);
+  signal arith_b_in_mux_3 : unsigned(15 downto 0);
+  signal arith_b_in_mux_4 : unsigned(15 downto 0);
+  signal arith_b_in_mux_5 : unsigned(15 downto 0);
+  signal arith_b_in_mux_6 : unsigned(15 downto 0);
+  signal arith_b_in_mux_7 : unsigned(15 downto 0);
+  signal arith_b_in_mux_8 : unsigned(15 downto 0);
+  signal arith_b_in_mux_9 : unsigned(15 downto 0);
+  signal arith_b_in_mux_10 : unsigned(15 downto 0);
+  signal arith_b_in_mux_11 : unsigned(15 downto 0);
+  signal arith_b_in_mux_12 : unsigned(15 downto 0);
+  signal arith_b_in_mux_13 : unsigned(15 downto 0);
+  signal arith_b_in_mux_14 : unsigned(15 downto 0);
+  signal arith_b_in_mux_15 : unsigned(15 downto 0);
+  signal arith_b_in_mux_16 : unsigned(15 downto 0);
+  signal arith_b_in_mux_17 : unsigned(15 downto 0);
+  signal arith_b_in_mux_18 : unsigned(15 downto 0);
+  signal arith_b_in_mux_19 : unsigned(15 downto 0);
+  signal arith_b_in_mux_20 : unsigned(15 downto 0);
+  signal arith_b_in_mux_21 : unsigned(15 downto 0);
+  signal arith_b_in_mux_22 : unsigned(15 downto 0);
+  signal arith_b_in_mux_23 : unsigned(15 downto 0);
+  signal arith_b_in_mux_24 : unsigned(15 downto 0);
+  signal arith_b_in_mux_25 : unsigned(15 downto 0);
+  signal arith_b_in_mux_26 : unsigned(15 downto 0);
+  signal arith_b_in_mux_27 : unsigned(15 downto 0);
+  signal arith_b_in_mux_28 : unsigned(15 downto 0);
+  signal arith_b_in_mux_29 : unsigned(15 downto 0);
+  signal arith_b_in_mux_30 : unsigned(15 downto 0);
+  signal arith_b_in_mux_31 : unsigned(15 downto 0);
+  signal arith_b_in_mux_32 : unsigned(15 downto 0);
+  signal arith_b_in_mux_33 : unsigned(15 downto 0);
+  signal arith_b_in_mux_34 : unsigned(15 downto 0);
+  signal arith_b_in_mux_35 : unsigned(15 downto 0);
+  signal arith_b_in_mux_36 : unsigned(15 downto 0);
+  signal arith_b_in_mux_37 : unsigned(15 downto 0);
+  signal arith_b_in_mux_38 : unsigned(15 downto 0);
+  signal arith_b_in_mux_39 : unsigned(15 downto 0);
+  signal arith_b_in_mux_40 : unsigned(15 downto 0);
+  signal arith_b_in_mux_41 : unsigned(15 downto 0);
+  signal arith_b_in_mux_42 : unsigned(15 downto 0);
+  signal arith_b_in_mux_43 : unsigned(15 downto 0);
+  signal arith_b_in_mux_44 : unsigned(15 downto 0);
+  signal arith_b_in_mux_45 : unsigned(15 downto 0);
+  signal arith_b_in_mux_46 : unsigned(15 downto 0);
+  signal arith_b_in_mux_47 : unsigned(15 downto 0);
+  signal arith_b_in_mux_48 : unsigned(15 downto 0);
+  signal arith_b_in_mux_49 : unsigned(15 downto 0);
+  signal arith_b_in_mux_50 : unsigned(15 downto 0);
+  signal arith_b_in_mux_51 : unsigned(15 downto 0);
+  signal arith_b_in_mux_52 : unsigned(15 downto 0);
+  signal arith_b_in_mux_53 : unsigned(15 downto 0);
+  signal arith_b_in_mux_54 : unsigned(15 downto 0);
+  signal arith_b_in_mux_55 : unsigned(15 downto 0);
+  signal arith_b_in_mux_56 : unsigned(15 downto 0);
+  signal arith_b_in_mux_57 : unsigned(15 downto 0);
+  signal arith_b_in_mux_58 : unsigned(15 downto 0);
+  signal arith_b_in_mux_59 : unsigned(15 downto 0);
+  signal arith_b_in_mux_60 : unsigned(15 downto 0);
+  signal arith_b_in_mux_61 : unsigned(15 downto 0);
+  signal arith_b_in_mux_62 : unsigned(15 downto 0);
+  signal arith_b_in_mux_63 : unsigned(15 downto 0);
+  signal arith_b_in_mux_64 : unsigned(15 downto 0);
+  signal arith_b_in_mux_65 : unsigned(15 downto 0);
+  signal arith_b_in_mux_66 : unsigned(15 downto 0);
+  signal arith_b_in_mux_67 : unsigned(15 downto 0);
+  signal arith_b_in_mux_68 : unsigned(15 downto 0);
+  signal arith_b_in_mux_69 : unsigned(15 downto 0);
+  signal arith_b_in_mux_70 : unsigned(15 downto 0);
+  signal arith_b_in_mux_71 : unsigned(15 downto 0);
+  signal arith_b_in_mux_72 : unsigned(15 downto 0);
+  signal arith_b_in_mux_73 : unsigned(15 downto 0);
+  signal arith_b_in_mux_74 : unsigned(15 downto 0);
+  signal arith_b_in_mux_75 : unsigned(15 downto 0);
+  signal arith_b_in_mux_76 : unsigned(15 downto 0);
+  signal arith_b_in_mux_77 : unsigned(15 downto 0);
+  signal arith_b_in_mux_78 : unsigned(15 downto 0);
+  signal arith_b_in_mux_79 : unsigned(15 downto 0);
+  signal arith_b_in_mux_80 : unsigned(15 downto 0);
+  signal arith_b_in_mux_81 : unsigned(15 downto 0);
+  signal arith_b_in_mux_82 : unsigned(15 downto 0);
+  signal arith_b_in_mux_83 : unsigned(15 downto 0);
+  signal arith_b_in_mux_84 : unsigned(15 downto 0);
+  signal arith_b_in_mux_85 : unsigned(15 downto 0);
+  signal arith_b_in_mux_86 : unsigned(15 downto 0);
+  signal arith_b_in_mux_87 : unsigned(15 downto 0);
+  signal arith_b_in_mux_88 : unsigned(15 downto 0);
+  signal arith_b_in_mux_89 : unsigned(15 downto 0);
+  signal arith_b_in_mux_90 : unsigned(15 downto 0);
+  signal arith_b_in_mux_91 : unsigned(15 downto 0);
+  signal arith_b_in_mux_92 : unsigned(15 downto 0);
+  signal arith_b_in_mux_93 : unsigned(15 downto 0);
+  signal arith_b_in_mux_94 : unsigned(15 downto 0);
+  signal arith_b_in_mux_95 : unsigned(15 downto 0);
+  signal arith_b_in_mux_96 : unsigned(15 downto 0);
+  signal arith_b_in_mux_97 : unsigned(15 downto 0);
+  signal arith_b_in_mux_98 : unsigned(15 downto 0);
+  signal arith_b_in_mux_99 : unsigned(15 downto 0);
+  signal arith_b_in_mux_100 : unsigned(15 downto 0);
+  signal arith_b_in_mux_101 : unsigned(15 downto 0);
+  signal arith_b_in_mux_102 : unsigned(15 downto 0);
+  signal arith_b_in_mux_103 : unsigned(15 downto 0);
+  signal arith_b_in_mux_104 : unsigned(15 downto 0);
+  signal arith_b_in_mux_105 : unsigned(15 downto 0);
+  signal arith_b_in_mux_106 : unsigned(15 downto 0);
+  signal arith_b_in_mux_107 : unsigned(15 downto 0);
+  signal arith_b_in_mux_108 : unsigned(15 downto 0);
+  signal arith_b_in_mux_109 : unsigned(13 downto 0);
+  signal arith_b_in_mux_110 : unsigned(13 downto 0);
+  signal arith_b_in_mux_111 : unsigned(15 downto 0);
+  signal arith_b_in_mux_112 : unsigned(11 downto 0);
+  signal arith_b_in_mux_113 : unsigned(15 downto 0);
+  signal arith_b_in_mux_114 : unsigned(15 downto 0);
+  signal arith_b_in_mux_115 : unsigned(12 downto 0);
+  signal arith_b_in_mux_116 : unsigned(15 downto 0);
+  signal arith_b_in_mux_117 : unsigned(15 downto 0);
+  signal arith_b_in_mux_118 : unsigned(12 downto 0);
+  signal arith_b_in_mux_119 : unsigned(15 downto 0);
+  signal arith_b_in_mux_120 : unsigned(15 downto 0);
+  signal arith_b_in_mux_121 : unsigned(15 downto 0);
+  signal arith_b_in_mux_122 : unsigned(15 downto 0);
+  signal arith_b_in_mux_123 : unsigned(15 downto 0);
+  signal arith_b_in_mux_124 : unsigned(15 downto 0);
+  signal arith_b_in_mux_125 : unsigned(15 downto 0);
+  signal arith_b_in_mux_126 : unsigned(15 downto 0);
+  signal arith_b_in_mux_127 : unsigned(15 downto 0);
+  signal arith_b_in_mux_128 : unsigned(15 downto 0);
+  signal arith_b_in_mux_129 : unsigned(15 downto 0);
+  signal arith_b_in_mux_130 : unsigned(15 downto 0);
+  signal arith_b_in_mux_131 : unsigned(15 downto 0);
+  signal arith_b_in_mux_132 : unsigned(15 downto 0);
+  signal arith_b_in_mux_133 : unsigned(15 downto 0);
+  signal arith_b_in_mux_134 : unsigned(15 downto 0);
+  signal arith_b_in_mux_135 : unsigned(15 downto 0);
+  signal arith_b_in_mux_136 : unsigned(15 downto 0);
+  signal arith_b_in_mux_137 : unsigned(15 downto 0);
+  signal arith_b_in_mux_138 : unsigned(15 downto 0);
+  signal arith_b_in_mux_139 : unsigned(15 downto 0);
+  signal arith_b_in_mux_140 : unsigned(15 downto 0);
   signal arith_c_in : unsigned(15 downto 0);
+  signal arith_c_in_mux : unsigned(15 downto 0);
+  signal arith_c_in_mux_2 : unsigned(15 downto 0);
+  signal arith_c_in_mux_3 : unsigned(15 downto 0);
+  signal arith_c_in_mux_4 : unsigned(15 downto 0);
+  signal arith_c_in_mux_5 : unsigned(15 downto 0);
+  signal arith_c_in_mux_6 : unsigned(15 downto 0);
+  signal arith_c_in_mux_7 : unsigned(15 downto 0);
+  signal arith_c_in_mux_8 : unsigned(15 downto 0);
+  signal arith_c_in_mux_9 : unsigned(15 downto 0);
+  signal arith_c_in_mux_10 : unsigned(15 downto 0);
+  signal arith_c_in_mux_11 : unsigned(15 downto 0);
+  signal arith_c_in_mux_12 : unsigned(15 downto 0);
+  signal arith_c_in_mux_13 : unsigned(15 downto 0);
+  signal arith_c_in_mux_14 : unsigned(15 downto 0);
+  signal arith_c_in_mux_15 : unsigned(15 downto 0);
+  signal arith_c_in_mux_16 : unsigned(15 downto 0);
+  signal arith_c_in_mux_17 : unsigned(15 downto 0);
+  signal arith_c_in_mux_18 : unsigned(15 downto 0);
+  signal arith_c_in_mux_19 : unsigned(15 downto 0);
+  signal arith_c_in_mux_20 : unsigned(15 downto 0);
+  signal arith_c_in_mux_21 : unsigned(15 downto 0);
+  signal arith_c_in_mux_22 : unsigned(15 downto 0);
+  signal arith_c_in_mux_23 : unsigned(15 downto 0);
+  signal arith_c_in_mux_24 : unsigned(15 downto 0);
+  signal arith_c_in_mux_25 : unsigned(15 downto 0);
+  signal arith_c_in_mux_26 : unsigned(15 downto 0);
+  signal arith_c_in_mux_27 : unsigned(15 downto 0);
+  signal arith_c_in_mux_28 : unsigned(15 downto 0);
+  signal arith_c_in_mux_29 : unsigned(15 downto 0);
+  signal arith_c_in_mux_30 : unsigned(15 downto 0);
+  signal arith_c_in_mux_31 : unsigned(15 downto 0);
+  signal arith_c_in_mux_32 : unsigned(15 downto 0);
+  signal arith_c_in_mux_33 : unsigned(15 downto 0);
+  signal arith_c_in_mux_34 : unsigned(15 downto 0);
+  signal arith_c_in_mux_35 : unsigned(15 downto 0);
+  signal arith_c_in_mux_36 : unsigned(15 downto 0);
+  signal arith_c_in_mux_37 : unsigned(15 downto 0);
+  signal arith_c_in_mux_38 : unsigned(15 downto 0);
+  signal arith_c_in_mux_39 : unsigned(15 downto 0);
+  signal arith_c_in_mux_40 : unsigned(15 downto 0);
+  signal arith_c_in_mux_41 : unsigned(15 downto 0);
+  signal arith_c_in_mux_42 : unsigned(15 downto 0);
+  signal arith_c_in_mux_43 : unsigned(15 downto 0);
+  signal arith_c_in_mux_44 : unsigned(15 downto 0);
+  signal arith_c_in_mux_45 : unsigned(15 downto 0);
+  signal arith_c_in_mux_46 : unsigned(15 downto 0);
+  signal arith_c_in_mux_47 : unsigned(15 downto 0);
+  signal arith_c_in_mux_48 : unsigned(15 downto 0);
+  signal arith_c_in_mux_49 : unsigned(15 downto 0);
+  signal arith_c_in_mux_50 : unsigned(15 downto 0);
+  signal arith_c_in_mux_51 : unsigned(15 downto 0);
+  signal arith_c_in_mux_52 : unsigned(15 downto 0);
+  signal arith_c_in_mux_53 : unsigned(15 downto 0);
+  signal arith_c_in_mux_54 : unsigned(15 downto 0);
+  signal arith_c_in_mux_55 : unsigned(15 downto 0);
+  signal arith_c_in_mux_56 : unsigned(15 downto 0);
+  signal arith_c_in_mux_57 : unsigned(15 downto 0);
+  signal arith_c_in_mux_58 : unsigned(15 downto 0);
+  signal arith_c_in_mux_59 : unsigned(15 downto 0);
+  signal arith_c_in_mux_60 : unsigned(15 downto 0);
+  signal arith_c_in_mux_61 : unsigned(15 downto 0);
+  signal arith_c_in_mux_62 : unsigned(15 downto 0);
+  signal arith_c_in_mux_63 : unsigned(15 downto 0);
+  signal arith_c_in_mux_64 : unsigned(15 downto 0);
+  signal arith_c_in_mux_65 : unsigned(15 downto 0);
+  signal arith_c_in_mux_66 : unsigned(15 downto 0);
+  signal arith_c_in_mux_67 : unsigned(15 downto 0);
+  signal arith_c_in_mux_68 : unsigned(15 downto 0);
+  signal arith_c_in_mux_69 : unsigned(15 downto 0);
+  signal arith_c_in_mux_70 : unsigned(15 downto 0);
+  signal arith_c_in_mux_71 : unsigned(15 downto 0);
+  signal arith_c_in_mux_72 : unsigned(15 downto 0);
+  signal arith_c_in_mux_73 : unsigned(15 downto 0);
+  signal arith_c_in_mux_74 : unsigned(15 downto 0);
+  signal arith_c_in_mux_75 : unsigned(15 downto 0);
+  signal arith_c_in_mux_76 : unsigned(15 downto 0);
+  signal arith_c_in_mux_77 : unsigned(15 downto 0);
+  signal arith_c_in_mux_78 : unsigned(15 downto 0);
+  signal arith_c_in_mux_79 : unsigned(15 downto 0);
+  signal arith_c_in_mux_80 : unsigned(15 downto 0);
+  signal arith_c_in_mux_81 : unsigned(15 downto 0);
+  signal arith_c_in_mux_82 : unsigned(15 downto 0);
+  signal arith_c_in_mux_83 : unsigned(15 downto 0);
+  signal arith_c_in_mux_84 : unsigned(15 downto 0);
+  signal arith_c_in_mux_85 : unsigned(15 downto 0);
+  signal arith_c_in_mux_86 : unsigned(15 downto 0);
+  signal arith_c_in_mux_87 : unsigned(15 downto 0);
+  signal arith_c_in_mux_88 : unsigned(15 downto 0);
+  signal arith_c_in_mux_89 : unsigned(15 downto 0);
+  signal arith_c_in_mux_90 : unsigned(15 downto 0);
+  signal arith_c_in_mux_91 : unsigned(15 downto 0);
+  signal arith_c_in_mux_92 : unsigned(15 downto 0);
+  signal arith_c_in_mux_93 : unsigned(15 downto 0);
+  signal arith_c_in_mux_94 : unsigned(15 downto 0);
+  signal arith_c_in_mux_95 : unsigned(15 downto 0);
+  signal arith_c_in_mux_96 : unsigned(15 downto 0);
+  signal arith_c_in_mux_97 : unsigned(15 downto 0);
+  signal arith_c_in_mux_98 : unsigned(15 downto 0);
+  signal arith_c_in_mux_99 : unsigned(15 downto 0);
+  signal arith_c_in_mux_100 : unsigned(15 downto 0);
+  signal arith_c_in_mux_101 : unsigned(15 downto 0);
+  signal arith_c_in_mux_102 : unsigned(15 downto 0);
+  signal arith_c_in_mux_103 : unsigned(15 downto 0);
+  signal arith_c_in_mux_104 : unsigned(15 downto 0);
+  signal arith_c_in_mux_105 : unsigned(15 downto 0);
+  signal arith_c_in_mux_106 : unsigned(15 downto 0);
+  signal arith_c_in_mux_107 : unsigned(15 downto 0);
+  signal arith_c_in_mux_108 : unsigned(15 downto 0);
+  signal arith_c_in_mux_109 : unsigned(13 downto 0);
+  signal arith_c_in_mux_110 : unsigned(13 downto 0);
+  signal arith_c_in_mux_111 : unsigned(15 downto 0);
+  signal arith_c_in_mux_112 : unsigned(11 downto 0);
+  signal arith_c_in_mux_113 : unsigned(15 downto 0);
+  signal arith_c_in_mux_114 : unsigned(15 downto 0);
+  signal arith_c_in_mux_115 : unsigned(12 downto 0);
+  signal arith_c_in_mux_116 : unsigned(15 downto 0);
+  signal arith_c_in_mux_117 : unsigned(15 downto 0);
+  signal arith_c_in_mux_118 : unsigned(12 downto 0);
+  signal arith_c_in_mux_119 : unsigned(15 downto 0);
+  signal arith_c_in_mux_120 : unsigned(15 downto 0);
+  signal arith_c_in_mux_121 : unsigned(15 downto 0);
+  signal arith_c_in_mux_122 : unsigned(15 downto 0);
+  signal arith_c_in_mux_123 : unsigned(15 downto 0);
+  signal arith_c_in_mux_124 : unsigned(15 downto 0);
+  signal arith_c_in_mux_125 : unsigned(15 downto 0);
+  signal arith_c_in_mux_126 : unsigned(15 downto 0);
+  signal arith_c_in_mux_127 : unsigned(15 downto 0);
+  signal arith_c_in_mux_128 : unsigned(15 downto 0);
+  signal arith_c_in_mux_129 : unsigned(15 downto 0);
+  signal arith_c_in_mux_130 : unsigned(15 downto 0);
+  signal arith_c_in_mux_131 : unsigned(15 downto 0);
+  signal arith_c_in_mux_132 : unsigned(15 downto 0);
+  signal arith_c_in_mux_133 : unsigned(15 downto 0);
+  signal arith_c_in_mux_134 : unsigned(15 downto 0);
+  signal arith_c_in_mux_135 : unsigned(15 downto 0);
+  signal arith_c_in_mux_136 : unsigned(15 downto 0);
+  signal arith_c_in_mux_137 : unsigned(15 downto 0);
+  signal arith_c_in_mux_138 : unsigned(15 downto 0);
+  signal arith_c_in_mux_139 : unsigned(15 downto 0);
+  signal arith_c_in_mux_140 : unsigned(15 downto 0);
   signal arith_diff : unsigned(16 downto 0);
-  signal arith_err : unsigned(0 downto 0) := "0";
-  signal arith_known : unsigned(0 downto 0);
-  signal arith_nd : unsigned(0 downto 0);
-  signal arith_over : unsigned(0 downto 0);
+  signal arith_err : std_logic := '0';
+  signal arith_err_next : std_logic;
+  signal arith_err_or : std_logic;
+  signal arith_known : std_logic;
+  signal arith_known_not : std_logic;
+  signal arith_known_reduce_or : std_logic;
+  signal arith_nd : std_logic;
+  signal arith_over : std_logic;
   signal arith_q_next : unsigned(16 downto 0);
+  signal arith_q_next_add : unsigned(16 downto 0);
+  signal arith_q_next_mux : unsigned(16 downto 0);
+  signal arith_q_next_mux_2 : unsigned(15 downto 0);
   signal arith_r_next : unsigned(15 downto 0);
+  signal arith_r_next_mux : unsigned(15 downto 0);
   signal arith_r_out : unsigned(15 downto 0) := "0000000000000000";
-  signal arith_rdy : unsigned(0 downto 0) := "0";
+  signal arith_r_out_next : unsigned(15 downto 0);
+  signal arith_rdy : std_logic := '0';
   signal arith_s0_a : unsigned(15 downto 0) := "0000000000000000";
   signal arith_s0_b : unsigned(15 downto 0) := "0000000000000000";
   signal arith_s0_c : unsigned(15 downto 0) := "0000000000000000";
-  signal arith_s0_valid : unsigned(0 downto 0) := "0";
-  signal arith_s1_bad : unsigned(0 downto 0) := "0";
+  signal arith_s0_valid : std_logic := '0';
+  signal arith_s1_bad : std_logic := '0';
+  signal arith_s1_bad_next : std_logic;
   signal arith_s1_p : unsigned(31 downto 0) := "00000000000000000000000000000000";
+  signal arith_s1_p_next : unsigned(31 downto 0);
   signal arith_s1_q : unsigned(16 downto 0) := "00000000000000000";
-  signal arith_s1_use_p : unsigned(0 downto 0) := "0";
-  signal arith_s1_valid : unsigned(0 downto 0) := "0";
-  signal arith_s2_bad : unsigned(0 downto 0) := "0";
+  signal arith_s1_use_p : std_logic := '0';
+  signal arith_s1_use_p_next : std_logic;
+  signal arith_s1_valid : std_logic := '0';
+  signal arith_s2_bad : std_logic := '0';
   signal arith_s2_sum : unsigned(32 downto 0) := "000000000000000000000000000000000";
-  signal arith_s2_valid : unsigned(0 downto 0) := "0";
-  signal arith_sclr : unsigned(0 downto 0) := "0";
-  signal arith_wrap_bad : unsigned(0 downto 0);
+  signal arith_s2_sum_add : unsigned(32 downto 0);
+  signal arith_s2_sum_mux : unsigned(31 downto 0);
+  signal arith_s2_sum_next : unsigned(32 downto 0);
+  signal arith_s2_valid : std_logic := '0';
+  signal arith_sclr : std_logic := '0';
+  signal arith_sclr_next : std_logic;
+  signal arith_sclr_not : std_logic;
+  signal arith_sclr_reduce_or : std_logic;
+  signal arith_wrap_bad : std_logic;
+  signal arith_wrap_bad_gt : std_logic;
+  signal arith_wrap_bad_le : std_logic;
   signal arith_wrapped : unsigned(17 downto 0);
-  signal bus_acked : unsigned(0 downto 0) := "0";
-  signal bus_err : unsigned(0 downto 0) := "0";
-  signal bus_first : unsigned(0 downto 0);
-  signal busy : unsigned(0 downto 0) := "0";
-  signal cm_run : unsigned(0 downto 0);
+  signal arith_wrapped_add : unsigned(17 downto 0);
+  signal arith_wrapped_gt : std_logic;
+  signal arith_wrapped_le : std_logic;
+  signal arith_wrapped_mux : unsigned(17 downto 0);
+  signal arith_wrapped_sub : unsigned(17 downto 0);
+  signal bus_acked : std_logic := '0';
+  signal bus_acked_next : std_logic;
+  signal bus_err : std_logic := '0';
+  signal bus_err_and : std_logic;
+  signal bus_err_mux : std_logic;
+  signal bus_err_mux_2 : std_logic;
+  signal bus_err_next : std_logic;
+  signal bus_err_pmux : std_logic;
+  signal bus_err_reduce_or : std_logic;
+  signal bus_first : std_logic;
+  signal bus_first_not : std_logic;
+  signal busy : std_logic := '0';
+  signal busy_next : std_logic;
+  signal busy_reduce_and : std_logic;
+  signal cm_run : std_logic;
   signal cm_state : unsigned(1 downto 0) := "00";
+  signal cm_state_mux : unsigned(1 downto 0);
+  signal cm_state_mux_2 : unsigned(1 downto 0);
+  signal cm_state_ne : std_logic;
+  signal cm_state_next : unsigned(1 downto 0);
+  signal cm_state_reduce_and : std_logic;
   signal cm_step : unsigned(7 downto 0) := "00000000";
-  signal cordic_err : unsigned(0 downto 0) := "0";
-  signal cordic_in_mode : unsigned(0 downto 0) := "0";
-  signal cordic_in_ori : unsigned(0 downto 0) := "0";
-  signal cordic_in_vld : unsigned(0 downto 0) := "0";
+  signal cm_step_reduce_and : std_logic;
+  signal cordic_err : std_logic := '0';
+  signal cordic_err_next : std_logic;
+  signal cordic_err_or : std_logic;
+  signal cordic_in_mode : std_logic := '0';
+  signal cordic_in_ori : std_logic := '0';
+  signal cordic_in_vld : std_logic := '0';
   signal cordic_in_x : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_in_y : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_in_z : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_msr_a : unsigned(16 downto 0);
   signal cordic_msr_b : unsigned(16 downto 0);
-  signal cordic_msr_err : unsigned(0 downto 0) := "0";
+  signal cordic_msr_err : std_logic := '0';
   signal cordic_msr_j : unsigned(3 downto 0) := "0000";
+  signal cordic_msr_j_add : unsigned(1 downto 0);
+  signal cordic_msr_j_add_2 : unsigned(1 downto 0);
+  signal cordic_msr_j_add_3 : unsigned(2 downto 0);
+  signal cordic_msr_j_add_4 : unsigned(1 downto 0);
+  signal cordic_msr_j_add_5 : unsigned(1 downto 0);
+  signal cordic_msr_j_add_6 : unsigned(2 downto 0);
+  signal cordic_msr_j_add_7 : unsigned(3 downto 0);
+  signal cordic_msr_j_le : std_logic;
+  signal cordic_msr_j_le_2 : std_logic;
+  signal cordic_msr_j_le_3 : std_logic;
+  signal cordic_msr_j_le_4 : std_logic;
+  signal cordic_msr_j_le_5 : std_logic;
+  signal cordic_msr_j_le_6 : std_logic;
+  signal cordic_msr_j_le_7 : std_logic;
+  signal cordic_msr_j_le_8 : std_logic;
+  signal cordic_msr_j_le_9 : std_logic;
+  signal cordic_msr_j_next : unsigned(3 downto 0);
   signal cordic_msr_kc : unsigned(3 downto 0) := "0000";
+  signal cordic_msr_kc_add : unsigned(1 downto 0);
+  signal cordic_msr_kc_add_2 : unsigned(1 downto 0);
+  signal cordic_msr_kc_add_3 : unsigned(2 downto 0);
+  signal cordic_msr_kc_add_4 : unsigned(1 downto 0);
+  signal cordic_msr_kc_add_5 : unsigned(1 downto 0);
+  signal cordic_msr_kc_add_6 : unsigned(2 downto 0);
+  signal cordic_msr_kc_add_7 : unsigned(3 downto 0);
+  signal cordic_msr_kc_add_8 : unsigned(1 downto 0);
+  signal cordic_msr_kc_add_9 : unsigned(1 downto 0);
+  signal cordic_msr_kc_add_10 : unsigned(2 downto 0);
+  signal cordic_msr_kc_add_11 : unsigned(1 downto 0);
+  signal cordic_msr_kc_add_12 : unsigned(3 downto 0);
+  signal cordic_msr_kc_lt : std_logic;
+  signal cordic_msr_kc_lt_2 : std_logic;
+  signal cordic_msr_kc_lt_3 : std_logic;
+  signal cordic_msr_kc_lt_4 : std_logic;
+  signal cordic_msr_kc_lt_5 : std_logic;
+  signal cordic_msr_kc_lt_6 : std_logic;
+  signal cordic_msr_kc_lt_7 : std_logic;
+  signal cordic_msr_kc_lt_8 : std_logic;
+  signal cordic_msr_kc_lt_9 : std_logic;
+  signal cordic_msr_kc_lt_10 : std_logic;
+  signal cordic_msr_kc_lt_11 : std_logic;
+  signal cordic_msr_kc_lt_12 : std_logic;
+  signal cordic_msr_kc_lt_13 : std_logic;
+  signal cordic_msr_kc_lt_14 : std_logic;
+  signal cordic_msr_kc_next : unsigned(3 downto 0);
   signal cordic_msr_kh : unsigned(3 downto 0) := "0000";
+  signal cordic_msr_kh_add : unsigned(1 downto 0);
+  signal cordic_msr_kh_add_2 : unsigned(1 downto 0);
+  signal cordic_msr_kh_add_3 : unsigned(2 downto 0);
+  signal cordic_msr_kh_add_4 : unsigned(1 downto 0);
+  signal cordic_msr_kh_add_5 : unsigned(1 downto 0);
+  signal cordic_msr_kh_add_6 : unsigned(2 downto 0);
+  signal cordic_msr_kh_add_7 : unsigned(3 downto 0);
+  signal cordic_msr_kh_add_8 : unsigned(1 downto 0);
+  signal cordic_msr_kh_add_9 : unsigned(1 downto 0);
+  signal cordic_msr_kh_add_10 : unsigned(2 downto 0);
+  signal cordic_msr_kh_add_11 : unsigned(1 downto 0);
+  signal cordic_msr_kh_add_12 : unsigned(2 downto 0);
+  signal cordic_msr_kh_add_13 : unsigned(3 downto 0);
+  signal cordic_msr_kh_lt : std_logic;
+  signal cordic_msr_kh_lt_2 : std_logic;
+  signal cordic_msr_kh_lt_3 : std_logic;
+  signal cordic_msr_kh_lt_4 : std_logic;
+  signal cordic_msr_kh_lt_5 : std_logic;
+  signal cordic_msr_kh_lt_6 : std_logic;
+  signal cordic_msr_kh_lt_7 : std_logic;
+  signal cordic_msr_kh_lt_8 : std_logic;
+  signal cordic_msr_kh_lt_9 : std_logic;
+  signal cordic_msr_kh_lt_10 : std_logic;
+  signal cordic_msr_kh_lt_11 : std_logic;
+  signal cordic_msr_kh_lt_12 : std_logic;
+  signal cordic_msr_kh_lt_13 : std_logic;
+  signal cordic_msr_kh_lt_14 : std_logic;
+  signal cordic_msr_kh_lt_15 : std_logic;
+  signal cordic_msr_kh_next : unsigned(3 downto 0);
   signal cordic_msr_mag : unsigned(16 downto 0);
-  signal cordic_msr_mode : unsigned(0 downto 0) := "0";
-  signal cordic_msr_neg : unsigned(0 downto 0) := "0";
-  signal cordic_msr_negc : unsigned(0 downto 0);
-  signal cordic_msr_ori : unsigned(0 downto 0) := "0";
-  signal cordic_msr_vld : unsigned(0 downto 0) := "0";
+  signal cordic_msr_mag_lt : std_logic;
+  signal cordic_msr_mag_lt_2 : std_logic;
+  signal cordic_msr_mag_mux : unsigned(16 downto 0);
+  signal cordic_msr_mag_mux_2 : unsigned(16 downto 0);
+  signal cordic_msr_mag_neg : unsigned(16 downto 0);
+  signal cordic_msr_mag_neg_2 : unsigned(16 downto 0);
+  signal cordic_msr_mode : std_logic := '0';
+  signal cordic_msr_neg : std_logic := '0';
+  signal cordic_msr_negc : std_logic;
+  signal cordic_msr_ori : std_logic := '0';
+  signal cordic_msr_vld : std_logic := '0';
   signal cordic_msr_x : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_msr_y : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_msr_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_mul_err : unsigned(0 downto 0) := "0";
-  signal cordic_mul_ori : unsigned(0 downto 0) := "0";
+  signal cordic_mul_err : std_logic := '0';
+  signal cordic_mul_err_next : std_logic;
+  signal cordic_mul_err_or : std_logic;
+  signal cordic_mul_ori : std_logic := '0';
   signal cordic_mul_t : unsigned(5 downto 0) := "000000";
-  signal cordic_mul_vld : unsigned(0 downto 0) := "0";
+  signal cordic_mul_vld : std_logic := '0';
   signal cordic_mul_x : unsigned(35 downto 0) := "000000000000000000000000000000000000";
+  signal cordic_mul_x_next : unsigned(35 downto 0);
   signal cordic_mul_y : unsigned(35 downto 0) := "000000000000000000000000000000000000";
+  signal cordic_mul_y_next : unsigned(35 downto 0);
   signal cordic_mul_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_nd : unsigned(0 downto 0);
+  signal cordic_nd : std_logic;
   signal cordic_norm_opx : unsigned(17 downto 0);
+  signal cordic_norm_opx_mux : unsigned(17 downto 0);
+  signal cordic_norm_opx_mux_2 : unsigned(17 downto 0);
+  signal cordic_norm_opx_mux_3 : unsigned(17 downto 0);
+  signal cordic_norm_opx_mux_4 : unsigned(17 downto 0);
+  signal cordic_norm_opx_mux_5 : unsigned(17 downto 0);
+  signal cordic_norm_opx_mux_6 : unsigned(17 downto 0);
   signal cordic_norm_opy : unsigned(17 downto 0);
-  signal cordic_norm_ovx : unsigned(0 downto 0);
-  signal cordic_norm_ovy : unsigned(0 downto 0);
-  signal cordic_norm_sat : unsigned(0 downto 0);
+  signal cordic_norm_opy_mux : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_2 : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_3 : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_4 : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_5 : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_6 : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_7 : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_8 : unsigned(17 downto 0);
+  signal cordic_norm_opy_mux_9 : unsigned(17 downto 0);
+  signal cordic_norm_ovx : std_logic;
+  signal cordic_norm_ovx_or : std_logic;
+  signal cordic_norm_ovx_or_2 : std_logic;
+  signal cordic_norm_ovx_or_3 : std_logic;
+  signal cordic_norm_ovy : std_logic;
+  signal cordic_norm_ovy_and : std_logic;
+  signal cordic_norm_ovy_and_2 : std_logic;
+  signal cordic_norm_ovy_and_3 : std_logic;
+  signal cordic_norm_ovy_or : std_logic;
+  signal cordic_norm_ovy_or_2 : std_logic;
+  signal cordic_norm_ovy_or_3 : std_logic;
+  signal cordic_norm_sat : std_logic;
+  signal cordic_norm_sat_and : std_logic;
+  signal cordic_norm_sat_and_2 : std_logic;
+  signal cordic_norm_sat_not : std_logic;
+  signal cordic_norm_sat_or : std_logic;
+  signal cordic_norm_sat_or_2 : std_logic;
+  signal cordic_norm_sat_or_3 : std_logic;
+  signal cordic_norm_sat_or_4 : std_logic;
   signal cordic_norm_t1 : unsigned(5 downto 0);
+  signal cordic_norm_t1_add : unsigned(5 downto 0);
+  signal cordic_norm_t1_add_2 : unsigned(5 downto 0);
   signal cordic_norm_xo : unsigned(15 downto 0);
+  signal cordic_norm_xo_mux : unsigned(15 downto 0);
   signal cordic_norm_yo : unsigned(15 downto 0);
+  signal cordic_norm_yo_mux : unsigned(15 downto 0);
+  signal cordic_norm_yo_mux_2 : unsigned(15 downto 0);
   signal cordic_norm_zo : unsigned(15 downto 0);
+  signal cordic_norm_zo_mux : unsigned(15 downto 0);
+  signal cordic_norm_zo_mux_2 : unsigned(15 downto 0);
   signal cordic_pre_abs_y : unsigned(15 downto 0);
-  signal cordic_pre_dom_err : unsigned(0 downto 0);
-  signal cordic_pre_err : unsigned(0 downto 0) := "0";
-  signal cordic_pre_mode : unsigned(0 downto 0) := "0";
-  signal cordic_pre_ori : unsigned(0 downto 0) := "0";
-  signal cordic_pre_vld : unsigned(0 downto 0) := "0";
+  signal cordic_pre_abs_y_lt : std_logic;
+  signal cordic_pre_dom_err : std_logic;
+  signal cordic_pre_dom_err_and : std_logic;
+  signal cordic_pre_dom_err_ge : std_logic;
+  signal cordic_pre_dom_err_gt : std_logic;
+  signal cordic_pre_dom_err_gt_2 : std_logic;
+  signal cordic_pre_dom_err_le : std_logic;
+  signal cordic_pre_dom_err_logic_not : std_logic;
+  signal cordic_pre_dom_err_logic_not_2 : std_logic;
+  signal cordic_pre_dom_err_lt : std_logic;
+  signal cordic_pre_dom_err_lt_2 : std_logic;
+  signal cordic_pre_dom_err_or : std_logic;
+  signal cordic_pre_dom_err_or_2 : std_logic;
+  signal cordic_pre_dom_err_or_3 : std_logic;
+  signal cordic_pre_err : std_logic := '0';
+  signal cordic_pre_mode : std_logic := '0';
+  signal cordic_pre_ori : std_logic := '0';
+  signal cordic_pre_vld : std_logic := '0';
   signal cordic_pre_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_pre_x_add : unsigned(16 downto 0);
+  signal cordic_pre_x_mux : unsigned(22 downto 0);
+  signal cordic_pre_x_mux_2 : unsigned(22 downto 0);
+  signal cordic_pre_x_mux_3 : unsigned(22 downto 0);
+  signal cordic_pre_x_mux_4 : unsigned(22 downto 0);
+  signal cordic_pre_x_neg : unsigned(22 downto 0);
+  signal cordic_pre_x_next : unsigned(22 downto 0);
   signal cordic_pre_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_pre_y_mux : unsigned(22 downto 0);
+  signal cordic_pre_y_mux_2 : unsigned(22 downto 0);
+  signal cordic_pre_y_mux_3 : unsigned(22 downto 0);
+  signal cordic_pre_y_mux_4 : unsigned(22 downto 0);
+  signal cordic_pre_y_neg : unsigned(22 downto 0);
+  signal cordic_pre_y_neg_2 : unsigned(16 downto 0);
+  signal cordic_pre_y_next : unsigned(22 downto 0);
+  signal cordic_pre_y_sub : unsigned(16 downto 0);
   signal cordic_pre_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_rdy : unsigned(0 downto 0) := "0";
+  signal cordic_pre_z_mux : unsigned(22 downto 0);
+  signal cordic_pre_z_mux_2 : unsigned(22 downto 0);
+  signal cordic_pre_z_mux_3 : unsigned(22 downto 0);
+  signal cordic_pre_z_mux_4 : unsigned(22 downto 0);
+  signal cordic_pre_z_next : unsigned(22 downto 0);
+  signal cordic_pre_z_reduce_or : std_logic;
+  signal cordic_rdy : std_logic := '0';
   signal cordic_s00_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s00_err : unsigned(0 downto 0) := "0";
-  signal cordic_s00_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s00_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s00_pos : unsigned(0 downto 0);
-  signal cordic_s00_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s00_err : std_logic := '0';
+  signal cordic_s00_ge : std_logic;
+  signal cordic_s00_lt : std_logic;
+  signal cordic_s00_mode : std_logic := '0';
+  signal cordic_s00_ori : std_logic := '0';
+  signal cordic_s00_pos : std_logic;
+  signal cordic_s00_vld : std_logic := '0';
   signal cordic_s00_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s00_x_add : unsigned(22 downto 0);
+  signal cordic_s00_x_mux : unsigned(22 downto 0);
+  signal cordic_s00_x_next : unsigned(22 downto 0);
+  signal cordic_s00_x_not : std_logic;
+  signal cordic_s00_x_sub : unsigned(22 downto 0);
+  signal cordic_s00_x_xor : std_logic;
   signal cordic_s00_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s00_y_add : unsigned(22 downto 0);
+  signal cordic_s00_y_mux : unsigned(22 downto 0);
+  signal cordic_s00_y_next : unsigned(22 downto 0);
+  signal cordic_s00_y_sub : unsigned(22 downto 0);
   signal cordic_s00_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s00_z_add : unsigned(22 downto 0);
+  signal cordic_s00_z_mux : unsigned(22 downto 0);
+  signal cordic_s00_z_next : unsigned(22 downto 0);
+  signal cordic_s00_z_sub : unsigned(22 downto 0);
   signal cordic_s01_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s01_err : unsigned(0 downto 0) := "0";
-  signal cordic_s01_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s01_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s01_pos : unsigned(0 downto 0);
-  signal cordic_s01_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s01_err : std_logic := '0';
+  signal cordic_s01_ge : std_logic;
+  signal cordic_s01_lt : std_logic;
+  signal cordic_s01_mode : std_logic := '0';
+  signal cordic_s01_ori : std_logic := '0';
+  signal cordic_s01_pos : std_logic;
+  signal cordic_s01_vld : std_logic := '0';
   signal cordic_s01_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s01_x_add : unsigned(22 downto 0);
+  signal cordic_s01_x_mux : unsigned(22 downto 0);
+  signal cordic_s01_x_next : unsigned(22 downto 0);
+  signal cordic_s01_x_not : std_logic;
+  signal cordic_s01_x_sub : unsigned(22 downto 0);
+  signal cordic_s01_x_xor : std_logic;
   signal cordic_s01_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s01_y_add : unsigned(22 downto 0);
+  signal cordic_s01_y_mux : unsigned(22 downto 0);
+  signal cordic_s01_y_next : unsigned(22 downto 0);
+  signal cordic_s01_y_sub : unsigned(22 downto 0);
   signal cordic_s01_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s01_z_add : unsigned(22 downto 0);
+  signal cordic_s01_z_mux : unsigned(22 downto 0);
+  signal cordic_s01_z_next : unsigned(22 downto 0);
+  signal cordic_s01_z_sub : unsigned(22 downto 0);
   signal cordic_s02_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s02_err : unsigned(0 downto 0) := "0";
-  signal cordic_s02_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s02_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s02_pos : unsigned(0 downto 0);
-  signal cordic_s02_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s02_err : std_logic := '0';
+  signal cordic_s02_ge : std_logic;
+  signal cordic_s02_lt : std_logic;
+  signal cordic_s02_mode : std_logic := '0';
+  signal cordic_s02_ori : std_logic := '0';
+  signal cordic_s02_pos : std_logic;
+  signal cordic_s02_vld : std_logic := '0';
   signal cordic_s02_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s02_x_add : unsigned(22 downto 0);
+  signal cordic_s02_x_mux : unsigned(22 downto 0);
+  signal cordic_s02_x_next : unsigned(22 downto 0);
+  signal cordic_s02_x_not : std_logic;
+  signal cordic_s02_x_sub : unsigned(22 downto 0);
+  signal cordic_s02_x_xor : std_logic;
   signal cordic_s02_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s02_y_add : unsigned(22 downto 0);
+  signal cordic_s02_y_mux : unsigned(22 downto 0);
+  signal cordic_s02_y_next : unsigned(22 downto 0);
+  signal cordic_s02_y_sub : unsigned(22 downto 0);
   signal cordic_s02_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s02_z_add : unsigned(22 downto 0);
+  signal cordic_s02_z_mux : unsigned(22 downto 0);
+  signal cordic_s02_z_next : unsigned(22 downto 0);
+  signal cordic_s02_z_sub : unsigned(22 downto 0);
   signal cordic_s03_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s03_err : unsigned(0 downto 0) := "0";
-  signal cordic_s03_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s03_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s03_pos : unsigned(0 downto 0);
-  signal cordic_s03_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s03_err : std_logic := '0';
+  signal cordic_s03_ge : std_logic;
+  signal cordic_s03_lt : std_logic;
+  signal cordic_s03_mode : std_logic := '0';
+  signal cordic_s03_ori : std_logic := '0';
+  signal cordic_s03_pos : std_logic;
+  signal cordic_s03_vld : std_logic := '0';
   signal cordic_s03_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s03_x_add : unsigned(22 downto 0);
+  signal cordic_s03_x_mux : unsigned(22 downto 0);
+  signal cordic_s03_x_next : unsigned(22 downto 0);
+  signal cordic_s03_x_not : std_logic;
+  signal cordic_s03_x_sub : unsigned(22 downto 0);
+  signal cordic_s03_x_xor : std_logic;
   signal cordic_s03_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s03_y_add : unsigned(22 downto 0);
+  signal cordic_s03_y_mux : unsigned(22 downto 0);
+  signal cordic_s03_y_next : unsigned(22 downto 0);
+  signal cordic_s03_y_sub : unsigned(22 downto 0);
   signal cordic_s03_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s03_z_add : unsigned(22 downto 0);
+  signal cordic_s03_z_mux : unsigned(22 downto 0);
+  signal cordic_s03_z_next : unsigned(22 downto 0);
+  signal cordic_s03_z_sub : unsigned(22 downto 0);
   signal cordic_s04_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s04_err : unsigned(0 downto 0) := "0";
-  signal cordic_s04_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s04_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s04_pos : unsigned(0 downto 0);
-  signal cordic_s04_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s04_err : std_logic := '0';
+  signal cordic_s04_ge : std_logic;
+  signal cordic_s04_lt : std_logic;
+  signal cordic_s04_mode : std_logic := '0';
+  signal cordic_s04_ori : std_logic := '0';
+  signal cordic_s04_pos : std_logic;
+  signal cordic_s04_vld : std_logic := '0';
   signal cordic_s04_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s04_x_add : unsigned(22 downto 0);
+  signal cordic_s04_x_mux : unsigned(22 downto 0);
+  signal cordic_s04_x_next : unsigned(22 downto 0);
+  signal cordic_s04_x_not : std_logic;
+  signal cordic_s04_x_sub : unsigned(22 downto 0);
+  signal cordic_s04_x_xor : std_logic;
   signal cordic_s04_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s04_y_add : unsigned(22 downto 0);
+  signal cordic_s04_y_mux : unsigned(22 downto 0);
+  signal cordic_s04_y_next : unsigned(22 downto 0);
+  signal cordic_s04_y_sub : unsigned(22 downto 0);
   signal cordic_s04_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s04_z_add : unsigned(22 downto 0);
+  signal cordic_s04_z_mux : unsigned(22 downto 0);
+  signal cordic_s04_z_next : unsigned(22 downto 0);
+  signal cordic_s04_z_sub : unsigned(22 downto 0);
   signal cordic_s05_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s05_err : unsigned(0 downto 0) := "0";
-  signal cordic_s05_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s05_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s05_pos : unsigned(0 downto 0);
-  signal cordic_s05_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s05_err : std_logic := '0';
+  signal cordic_s05_ge : std_logic;
+  signal cordic_s05_lt : std_logic;
+  signal cordic_s05_mode : std_logic := '0';
+  signal cordic_s05_ori : std_logic := '0';
+  signal cordic_s05_pos : std_logic;
+  signal cordic_s05_vld : std_logic := '0';
   signal cordic_s05_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s05_x_add : unsigned(22 downto 0);
+  signal cordic_s05_x_mux : unsigned(22 downto 0);
+  signal cordic_s05_x_next : unsigned(22 downto 0);
+  signal cordic_s05_x_not : std_logic;
+  signal cordic_s05_x_sub : unsigned(22 downto 0);
+  signal cordic_s05_x_xor : std_logic;
   signal cordic_s05_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s05_y_add : unsigned(22 downto 0);
+  signal cordic_s05_y_mux : unsigned(22 downto 0);
+  signal cordic_s05_y_next : unsigned(22 downto 0);
+  signal cordic_s05_y_sub : unsigned(22 downto 0);
   signal cordic_s05_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s05_z_add : unsigned(22 downto 0);
+  signal cordic_s05_z_mux : unsigned(22 downto 0);
+  signal cordic_s05_z_next : unsigned(22 downto 0);
+  signal cordic_s05_z_sub : unsigned(22 downto 0);
   signal cordic_s06_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s06_err : unsigned(0 downto 0) := "0";
-  signal cordic_s06_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s06_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s06_pos : unsigned(0 downto 0);
-  signal cordic_s06_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s06_err : std_logic := '0';
+  signal cordic_s06_ge : std_logic;
+  signal cordic_s06_lt : std_logic;
+  signal cordic_s06_mode : std_logic := '0';
+  signal cordic_s06_ori : std_logic := '0';
+  signal cordic_s06_pos : std_logic;
+  signal cordic_s06_vld : std_logic := '0';
   signal cordic_s06_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s06_x_add : unsigned(22 downto 0);
+  signal cordic_s06_x_mux : unsigned(22 downto 0);
+  signal cordic_s06_x_next : unsigned(22 downto 0);
+  signal cordic_s06_x_not : std_logic;
+  signal cordic_s06_x_sub : unsigned(22 downto 0);
+  signal cordic_s06_x_xor : std_logic;
   signal cordic_s06_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s06_y_add : unsigned(22 downto 0);
+  signal cordic_s06_y_mux : unsigned(22 downto 0);
+  signal cordic_s06_y_next : unsigned(22 downto 0);
+  signal cordic_s06_y_sub : unsigned(22 downto 0);
   signal cordic_s06_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s06_z_add : unsigned(22 downto 0);
+  signal cordic_s06_z_mux : unsigned(22 downto 0);
+  signal cordic_s06_z_next : unsigned(22 downto 0);
+  signal cordic_s06_z_sub : unsigned(22 downto 0);
   signal cordic_s07_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s07_err : unsigned(0 downto 0) := "0";
-  signal cordic_s07_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s07_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s07_pos : unsigned(0 downto 0);
-  signal cordic_s07_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s07_err : std_logic := '0';
+  signal cordic_s07_ge : std_logic;
+  signal cordic_s07_lt : std_logic;
+  signal cordic_s07_mode : std_logic := '0';
+  signal cordic_s07_ori : std_logic := '0';
+  signal cordic_s07_pos : std_logic;
+  signal cordic_s07_vld : std_logic := '0';
   signal cordic_s07_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s07_x_add : unsigned(22 downto 0);
+  signal cordic_s07_x_mux : unsigned(22 downto 0);
+  signal cordic_s07_x_next : unsigned(22 downto 0);
+  signal cordic_s07_x_not : std_logic;
+  signal cordic_s07_x_sub : unsigned(22 downto 0);
+  signal cordic_s07_x_xor : std_logic;
   signal cordic_s07_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s07_y_add : unsigned(22 downto 0);
+  signal cordic_s07_y_mux : unsigned(22 downto 0);
+  signal cordic_s07_y_next : unsigned(22 downto 0);
+  signal cordic_s07_y_sub : unsigned(22 downto 0);
   signal cordic_s07_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s07_z_add : unsigned(22 downto 0);
+  signal cordic_s07_z_mux : unsigned(22 downto 0);
+  signal cordic_s07_z_next : unsigned(22 downto 0);
+  signal cordic_s07_z_sub : unsigned(22 downto 0);
   signal cordic_s08_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s08_err : unsigned(0 downto 0) := "0";
-  signal cordic_s08_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s08_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s08_pos : unsigned(0 downto 0);
-  signal cordic_s08_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s08_err : std_logic := '0';
+  signal cordic_s08_ge : std_logic;
+  signal cordic_s08_lt : std_logic;
+  signal cordic_s08_mode : std_logic := '0';
+  signal cordic_s08_ori : std_logic := '0';
+  signal cordic_s08_pos : std_logic;
+  signal cordic_s08_vld : std_logic := '0';
   signal cordic_s08_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s08_x_add : unsigned(22 downto 0);
+  signal cordic_s08_x_mux : unsigned(22 downto 0);
+  signal cordic_s08_x_next : unsigned(22 downto 0);
+  signal cordic_s08_x_not : std_logic;
+  signal cordic_s08_x_sub : unsigned(22 downto 0);
+  signal cordic_s08_x_xor : std_logic;
   signal cordic_s08_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s08_y_add : unsigned(22 downto 0);
+  signal cordic_s08_y_mux : unsigned(22 downto 0);
+  signal cordic_s08_y_next : unsigned(22 downto 0);
+  signal cordic_s08_y_sub : unsigned(22 downto 0);
   signal cordic_s08_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s08_z_add : unsigned(22 downto 0);
+  signal cordic_s08_z_mux : unsigned(22 downto 0);
+  signal cordic_s08_z_next : unsigned(22 downto 0);
+  signal cordic_s08_z_sub : unsigned(22 downto 0);
   signal cordic_s09_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s09_err : unsigned(0 downto 0) := "0";
-  signal cordic_s09_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s09_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s09_pos : unsigned(0 downto 0);
-  signal cordic_s09_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s09_err : std_logic := '0';
+  signal cordic_s09_ge : std_logic;
+  signal cordic_s09_lt : std_logic;
+  signal cordic_s09_mode : std_logic := '0';
+  signal cordic_s09_ori : std_logic := '0';
+  signal cordic_s09_pos : std_logic;
+  signal cordic_s09_vld : std_logic := '0';
   signal cordic_s09_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s09_x_add : unsigned(22 downto 0);
+  signal cordic_s09_x_mux : unsigned(22 downto 0);
+  signal cordic_s09_x_next : unsigned(22 downto 0);
+  signal cordic_s09_x_not : std_logic;
+  signal cordic_s09_x_sub : unsigned(22 downto 0);
+  signal cordic_s09_x_xor : std_logic;
   signal cordic_s09_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s09_y_add : unsigned(22 downto 0);
+  signal cordic_s09_y_mux : unsigned(22 downto 0);
+  signal cordic_s09_y_next : unsigned(22 downto 0);
+  signal cordic_s09_y_sub : unsigned(22 downto 0);
   signal cordic_s09_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s09_z_add : unsigned(22 downto 0);
+  signal cordic_s09_z_mux : unsigned(22 downto 0);
+  signal cordic_s09_z_next : unsigned(22 downto 0);
+  signal cordic_s09_z_sub : unsigned(22 downto 0);
   signal cordic_s10_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s10_err : unsigned(0 downto 0) := "0";
-  signal cordic_s10_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s10_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s10_pos : unsigned(0 downto 0);
-  signal cordic_s10_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s10_err : std_logic := '0';
+  signal cordic_s10_ge : std_logic;
+  signal cordic_s10_lt : std_logic;
+  signal cordic_s10_mode : std_logic := '0';
+  signal cordic_s10_ori : std_logic := '0';
+  signal cordic_s10_pos : std_logic;
+  signal cordic_s10_vld : std_logic := '0';
   signal cordic_s10_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s10_x_add : unsigned(22 downto 0);
+  signal cordic_s10_x_mux : unsigned(22 downto 0);
+  signal cordic_s10_x_next : unsigned(22 downto 0);
+  signal cordic_s10_x_not : std_logic;
+  signal cordic_s10_x_sub : unsigned(22 downto 0);
+  signal cordic_s10_x_xor : std_logic;
   signal cordic_s10_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s10_y_add : unsigned(22 downto 0);
+  signal cordic_s10_y_mux : unsigned(22 downto 0);
+  signal cordic_s10_y_next : unsigned(22 downto 0);
+  signal cordic_s10_y_sub : unsigned(22 downto 0);
   signal cordic_s10_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s10_z_add : unsigned(22 downto 0);
+  signal cordic_s10_z_mux : unsigned(22 downto 0);
+  signal cordic_s10_z_next : unsigned(22 downto 0);
+  signal cordic_s10_z_sub : unsigned(22 downto 0);
   signal cordic_s11_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s11_err : unsigned(0 downto 0) := "0";
-  signal cordic_s11_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s11_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s11_pos : unsigned(0 downto 0);
-  signal cordic_s11_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s11_err : std_logic := '0';
+  signal cordic_s11_ge : std_logic;
+  signal cordic_s11_lt : std_logic;
+  signal cordic_s11_mode : std_logic := '0';
+  signal cordic_s11_ori : std_logic := '0';
+  signal cordic_s11_pos : std_logic;
+  signal cordic_s11_vld : std_logic := '0';
   signal cordic_s11_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s11_x_add : unsigned(22 downto 0);
+  signal cordic_s11_x_mux : unsigned(22 downto 0);
+  signal cordic_s11_x_next : unsigned(22 downto 0);
+  signal cordic_s11_x_not : std_logic;
+  signal cordic_s11_x_sub : unsigned(22 downto 0);
+  signal cordic_s11_x_xor : std_logic;
   signal cordic_s11_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s11_y_add : unsigned(22 downto 0);
+  signal cordic_s11_y_mux : unsigned(22 downto 0);
+  signal cordic_s11_y_next : unsigned(22 downto 0);
+  signal cordic_s11_y_sub : unsigned(22 downto 0);
   signal cordic_s11_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s11_z_add : unsigned(22 downto 0);
+  signal cordic_s11_z_mux : unsigned(22 downto 0);
+  signal cordic_s11_z_next : unsigned(22 downto 0);
+  signal cordic_s11_z_sub : unsigned(22 downto 0);
   signal cordic_s12_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s12_err : unsigned(0 downto 0) := "0";
-  signal cordic_s12_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s12_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s12_pos : unsigned(0 downto 0);
-  signal cordic_s12_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s12_err : std_logic := '0';
+  signal cordic_s12_ge : std_logic;
+  signal cordic_s12_lt : std_logic;
+  signal cordic_s12_mode : std_logic := '0';
+  signal cordic_s12_ori : std_logic := '0';
+  signal cordic_s12_pos : std_logic;
+  signal cordic_s12_vld : std_logic := '0';
   signal cordic_s12_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s12_x_add : unsigned(22 downto 0);
+  signal cordic_s12_x_mux : unsigned(22 downto 0);
+  signal cordic_s12_x_next : unsigned(22 downto 0);
+  signal cordic_s12_x_not : std_logic;
+  signal cordic_s12_x_sub : unsigned(22 downto 0);
+  signal cordic_s12_x_xor : std_logic;
   signal cordic_s12_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s12_y_add : unsigned(22 downto 0);
+  signal cordic_s12_y_mux : unsigned(22 downto 0);
+  signal cordic_s12_y_next : unsigned(22 downto 0);
+  signal cordic_s12_y_sub : unsigned(22 downto 0);
   signal cordic_s12_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s12_z_add : unsigned(22 downto 0);
+  signal cordic_s12_z_mux : unsigned(22 downto 0);
+  signal cordic_s12_z_next : unsigned(22 downto 0);
+  signal cordic_s12_z_sub : unsigned(22 downto 0);
   signal cordic_s13_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s13_err : unsigned(0 downto 0) := "0";
-  signal cordic_s13_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s13_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s13_pos : unsigned(0 downto 0);
-  signal cordic_s13_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s13_err : std_logic := '0';
+  signal cordic_s13_ge : std_logic;
+  signal cordic_s13_lt : std_logic;
+  signal cordic_s13_mode : std_logic := '0';
+  signal cordic_s13_ori : std_logic := '0';
+  signal cordic_s13_pos : std_logic;
+  signal cordic_s13_vld : std_logic := '0';
   signal cordic_s13_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s13_x_add : unsigned(22 downto 0);
+  signal cordic_s13_x_mux : unsigned(22 downto 0);
+  signal cordic_s13_x_next : unsigned(22 downto 0);
+  signal cordic_s13_x_not : std_logic;
+  signal cordic_s13_x_sub : unsigned(22 downto 0);
+  signal cordic_s13_x_xor : std_logic;
   signal cordic_s13_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s13_y_add : unsigned(22 downto 0);
+  signal cordic_s13_y_mux : unsigned(22 downto 0);
+  signal cordic_s13_y_next : unsigned(22 downto 0);
+  signal cordic_s13_y_sub : unsigned(22 downto 0);
   signal cordic_s13_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s13_z_add : unsigned(22 downto 0);
+  signal cordic_s13_z_mux : unsigned(22 downto 0);
+  signal cordic_s13_z_next : unsigned(22 downto 0);
+  signal cordic_s13_z_sub : unsigned(22 downto 0);
   signal cordic_s14_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s14_err : unsigned(0 downto 0) := "0";
-  signal cordic_s14_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s14_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s14_pos : unsigned(0 downto 0);
-  signal cordic_s14_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s14_err : std_logic := '0';
+  signal cordic_s14_ge : std_logic;
+  signal cordic_s14_lt : std_logic;
+  signal cordic_s14_mode : std_logic := '0';
+  signal cordic_s14_ori : std_logic := '0';
+  signal cordic_s14_pos : std_logic;
+  signal cordic_s14_vld : std_logic := '0';
   signal cordic_s14_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s14_x_add : unsigned(22 downto 0);
+  signal cordic_s14_x_mux : unsigned(22 downto 0);
+  signal cordic_s14_x_next : unsigned(22 downto 0);
+  signal cordic_s14_x_not : std_logic;
+  signal cordic_s14_x_sub : unsigned(22 downto 0);
+  signal cordic_s14_x_xor : std_logic;
   signal cordic_s14_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s14_y_add : unsigned(22 downto 0);
+  signal cordic_s14_y_mux : unsigned(22 downto 0);
+  signal cordic_s14_y_next : unsigned(22 downto 0);
+  signal cordic_s14_y_sub : unsigned(22 downto 0);
   signal cordic_s14_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s14_z_add : unsigned(22 downto 0);
+  signal cordic_s14_z_mux : unsigned(22 downto 0);
+  signal cordic_s14_z_next : unsigned(22 downto 0);
+  signal cordic_s14_z_sub : unsigned(22 downto 0);
   signal cordic_s15_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s15_err : unsigned(0 downto 0) := "0";
-  signal cordic_s15_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s15_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s15_pos : unsigned(0 downto 0);
-  signal cordic_s15_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s15_err : std_logic := '0';
+  signal cordic_s15_ge : std_logic;
+  signal cordic_s15_lt : std_logic;
+  signal cordic_s15_mode : std_logic := '0';
+  signal cordic_s15_ori : std_logic := '0';
+  signal cordic_s15_pos : std_logic;
+  signal cordic_s15_vld : std_logic := '0';
   signal cordic_s15_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s15_x_add : unsigned(22 downto 0);
+  signal cordic_s15_x_mux : unsigned(22 downto 0);
+  signal cordic_s15_x_next : unsigned(22 downto 0);
+  signal cordic_s15_x_not : std_logic;
+  signal cordic_s15_x_sub : unsigned(22 downto 0);
+  signal cordic_s15_x_xor : std_logic;
   signal cordic_s15_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s15_y_add : unsigned(22 downto 0);
+  signal cordic_s15_y_mux : unsigned(22 downto 0);
+  signal cordic_s15_y_next : unsigned(22 downto 0);
+  signal cordic_s15_y_sub : unsigned(22 downto 0);
   signal cordic_s15_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s15_z_add : unsigned(22 downto 0);
+  signal cordic_s15_z_mux : unsigned(22 downto 0);
+  signal cordic_s15_z_next : unsigned(22 downto 0);
+  signal cordic_s15_z_sub : unsigned(22 downto 0);
   signal cordic_s16_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s16_err : unsigned(0 downto 0) := "0";
-  signal cordic_s16_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s16_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s16_pos : unsigned(0 downto 0);
-  signal cordic_s16_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s16_err : std_logic := '0';
+  signal cordic_s16_ge : std_logic;
+  signal cordic_s16_lt : std_logic;
+  signal cordic_s16_mode : std_logic := '0';
+  signal cordic_s16_ori : std_logic := '0';
+  signal cordic_s16_pos : std_logic;
+  signal cordic_s16_vld : std_logic := '0';
   signal cordic_s16_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s16_x_add : unsigned(22 downto 0);
+  signal cordic_s16_x_mux : unsigned(22 downto 0);
+  signal cordic_s16_x_next : unsigned(22 downto 0);
+  signal cordic_s16_x_not : std_logic;
+  signal cordic_s16_x_sub : unsigned(22 downto 0);
+  signal cordic_s16_x_xor : std_logic;
   signal cordic_s16_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s16_y_add : unsigned(22 downto 0);
+  signal cordic_s16_y_mux : unsigned(22 downto 0);
+  signal cordic_s16_y_next : unsigned(22 downto 0);
+  signal cordic_s16_y_sub : unsigned(22 downto 0);
   signal cordic_s16_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s16_z_add : unsigned(22 downto 0);
+  signal cordic_s16_z_mux : unsigned(22 downto 0);
+  signal cordic_s16_z_next : unsigned(22 downto 0);
+  signal cordic_s16_z_sub : unsigned(22 downto 0);
   signal cordic_s17_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s17_err : unsigned(0 downto 0) := "0";
-  signal cordic_s17_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s17_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s17_pos : unsigned(0 downto 0);
-  signal cordic_s17_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s17_err : std_logic := '0';
+  signal cordic_s17_ge : std_logic;
+  signal cordic_s17_lt : std_logic;
+  signal cordic_s17_mode : std_logic := '0';
+  signal cordic_s17_ori : std_logic := '0';
+  signal cordic_s17_pos : std_logic;
+  signal cordic_s17_vld : std_logic := '0';
   signal cordic_s17_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s17_x_add : unsigned(22 downto 0);
+  signal cordic_s17_x_mux : unsigned(22 downto 0);
+  signal cordic_s17_x_next : unsigned(22 downto 0);
+  signal cordic_s17_x_not : std_logic;
+  signal cordic_s17_x_sub : unsigned(22 downto 0);
+  signal cordic_s17_x_xor : std_logic;
   signal cordic_s17_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s17_y_add : unsigned(22 downto 0);
+  signal cordic_s17_y_mux : unsigned(22 downto 0);
+  signal cordic_s17_y_next : unsigned(22 downto 0);
+  signal cordic_s17_y_sub : unsigned(22 downto 0);
   signal cordic_s17_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s17_z_add : unsigned(22 downto 0);
+  signal cordic_s17_z_mux : unsigned(22 downto 0);
+  signal cordic_s17_z_next : unsigned(22 downto 0);
+  signal cordic_s17_z_sub : unsigned(22 downto 0);
   signal cordic_s18_e : unsigned(4 downto 0) := "00000";
-  signal cordic_s18_err : unsigned(0 downto 0) := "0";
-  signal cordic_s18_mode : unsigned(0 downto 0) := "0";
-  signal cordic_s18_ori : unsigned(0 downto 0) := "0";
-  signal cordic_s18_pos : unsigned(0 downto 0);
-  signal cordic_s18_vld : unsigned(0 downto 0) := "0";
+  signal cordic_s18_err : std_logic := '0';
+  signal cordic_s18_ge : std_logic;
+  signal cordic_s18_lt : std_logic;
+  signal cordic_s18_mode : std_logic := '0';
+  signal cordic_s18_ori : std_logic := '0';
+  signal cordic_s18_pos : std_logic;
+  signal cordic_s18_vld : std_logic := '0';
   signal cordic_s18_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s18_x_add : unsigned(22 downto 0);
+  signal cordic_s18_x_mux : unsigned(22 downto 0);
+  signal cordic_s18_x_next : unsigned(22 downto 0);
+  signal cordic_s18_x_not : std_logic;
+  signal cordic_s18_x_sub : unsigned(22 downto 0);
+  signal cordic_s18_x_xor : std_logic;
   signal cordic_s18_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s18_y_add : unsigned(22 downto 0);
+  signal cordic_s18_y_mux : unsigned(22 downto 0);
+  signal cordic_s18_y_next : unsigned(22 downto 0);
+  signal cordic_s18_y_sub : unsigned(22 downto 0);
   signal cordic_s18_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_s18_z_add : unsigned(22 downto 0);
+  signal cordic_s18_z_mux : unsigned(22 downto 0);
+  signal cordic_s18_z_next : unsigned(22 downto 0);
+  signal cordic_s18_z_sub : unsigned(22 downto 0);
   signal cordic_scl_a : unsigned(16 downto 0);
   signal cordic_scl_a2 : unsigned(16 downto 0);
   signal cordic_scl_b : unsigned(16 downto 0);
   signal cordic_scl_e : unsigned(4 downto 0) := "00000";
   signal cordic_scl_er : unsigned(4 downto 0);
-  signal cordic_scl_err : unsigned(0 downto 0) := "0";
-  signal cordic_scl_mode : unsigned(0 downto 0) := "0";
-  signal cordic_scl_ori : unsigned(0 downto 0) := "0";
-  signal cordic_scl_vld : unsigned(0 downto 0) := "0";
+  signal cordic_scl_er_add : unsigned(4 downto 0);
+  signal cordic_scl_er_mux : unsigned(3 downto 0);
+  signal cordic_scl_err : std_logic := '0';
+  signal cordic_scl_mode : std_logic := '0';
+  signal cordic_scl_ori : std_logic := '0';
+  signal cordic_scl_vld : std_logic := '0';
   signal cordic_scl_x : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_scl_x_add : unsigned(17 downto 0);
+  signal cordic_scl_x_mux : unsigned(22 downto 0);
+  signal cordic_scl_x_next : unsigned(22 downto 0);
+  signal cordic_scl_x_shl : unsigned(22 downto 0);
+  signal cordic_scl_x_shl_2 : unsigned(22 downto 0);
   signal cordic_scl_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_scl_y_mux : unsigned(22 downto 0);
+  signal cordic_scl_y_mux_2 : unsigned(17 downto 0);
+  signal cordic_scl_y_next : unsigned(22 downto 0);
+  signal cordic_scl_y_shl : unsigned(22 downto 0);
+  signal cordic_scl_y_shl_2 : unsigned(22 downto 0);
+  signal cordic_scl_y_sub : unsigned(17 downto 0);
+  signal cordic_scl_y_sub_2 : unsigned(17 downto 0);
   signal cordic_scl_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_scl_z_add : unsigned(22 downto 0);
+  signal cordic_scl_z_mux : unsigned(22 downto 0);
+  signal cordic_scl_z_next : unsigned(22 downto 0);
+  signal cordic_scl_z_sub : unsigned(22 downto 0);
   signal cordic_x_in : unsigned(15 downto 0);
+  signal cordic_x_in_mux : unsigned(15 downto 0);
+  signal cordic_x_in_mux_2 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_3 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_4 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_5 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_6 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_7 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_8 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_9 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_10 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_11 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_12 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_13 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_14 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_15 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_16 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_17 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_18 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_19 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_20 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_21 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_22 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_23 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_24 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_25 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_26 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_27 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_28 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_29 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_30 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_31 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_32 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_33 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_34 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_35 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_36 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_37 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_38 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_39 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_40 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_41 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_42 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_43 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_44 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_45 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_46 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_47 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_48 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_49 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_50 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_51 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_52 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_53 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_54 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_55 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_56 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_57 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_58 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_59 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_60 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_61 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_62 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_63 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_64 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_65 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_66 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_67 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_68 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_69 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_70 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_71 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_72 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_73 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_74 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_75 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_76 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_77 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_78 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_79 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_80 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_81 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_82 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_83 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_84 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_85 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_86 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_87 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_88 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_89 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_90 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_91 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_92 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_93 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_94 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_95 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_96 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_97 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_98 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_99 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_100 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_101 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_102 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_103 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_104 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_105 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_106 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_107 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_108 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_109 : unsigned(13 downto 0);
+  signal cordic_x_in_mux_110 : unsigned(13 downto 0);
+  signal cordic_x_in_mux_111 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_112 : unsigned(11 downto 0);
+  signal cordic_x_in_mux_113 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_114 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_115 : unsigned(12 downto 0);
+  signal cordic_x_in_mux_116 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_117 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_118 : unsigned(12 downto 0);
+  signal cordic_x_in_mux_119 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_120 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_121 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_122 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_123 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_124 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_125 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_126 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_127 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_128 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_129 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_130 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_131 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_132 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_133 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_134 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_135 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_136 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_137 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_138 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_139 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_140 : unsigned(15 downto 0);
   signal cordic_x_out : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_y_in : unsigned(15 downto 0);
+  signal cordic_y_in_mux : unsigned(15 downto 0);
+  signal cordic_y_in_mux_2 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_3 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_4 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_5 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_6 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_7 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_8 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_9 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_10 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_11 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_12 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_13 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_14 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_15 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_16 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_17 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_18 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_19 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_20 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_21 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_22 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_23 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_24 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_25 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_26 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_27 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_28 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_29 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_30 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_31 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_32 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_33 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_34 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_35 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_36 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_37 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_38 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_39 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_40 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_41 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_42 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_43 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_44 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_45 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_46 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_47 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_48 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_49 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_50 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_51 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_52 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_53 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_54 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_55 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_56 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_57 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_58 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_59 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_60 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_61 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_62 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_63 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_64 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_65 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_66 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_67 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_68 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_69 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_70 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_71 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_72 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_73 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_74 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_75 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_76 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_77 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_78 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_79 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_80 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_81 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_82 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_83 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_84 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_85 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_86 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_87 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_88 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_89 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_90 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_91 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_92 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_93 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_94 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_95 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_96 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_97 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_98 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_99 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_100 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_101 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_102 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_103 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_104 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_105 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_106 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_107 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_108 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_109 : unsigned(13 downto 0);
+  signal cordic_y_in_mux_110 : unsigned(13 downto 0);
+  signal cordic_y_in_mux_111 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_112 : unsigned(11 downto 0);
+  signal cordic_y_in_mux_113 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_114 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_115 : unsigned(12 downto 0);
+  signal cordic_y_in_mux_116 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_117 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_118 : unsigned(12 downto 0);
+  signal cordic_y_in_mux_119 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_120 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_121 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_122 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_123 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_124 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_125 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_126 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_127 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_128 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_129 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_130 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_131 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_132 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_133 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_134 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_135 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_136 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_137 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_138 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_139 : unsigned(15 downto 0);
+  signal cordic_y_in_mux_140 : unsigned(15 downto 0);
   signal cordic_y_out : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_z_in : unsigned(15 downto 0);
+  signal cordic_z_in_mux : unsigned(15 downto 0);
+  signal cordic_z_in_mux_2 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_3 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_4 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_5 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_6 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_7 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_8 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_9 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_10 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_11 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_12 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_13 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_14 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_15 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_16 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_17 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_18 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_19 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_20 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_21 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_22 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_23 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_24 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_25 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_26 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_27 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_28 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_29 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_30 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_31 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_32 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_33 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_34 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_35 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_36 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_37 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_38 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_39 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_40 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_41 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_42 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_43 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_44 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_45 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_46 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_47 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_48 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_49 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_50 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_51 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_52 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_53 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_54 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_55 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_56 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_57 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_58 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_59 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_60 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_61 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_62 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_63 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_64 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_65 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_66 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_67 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_68 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_69 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_70 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_71 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_72 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_73 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_74 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_75 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_76 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_77 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_78 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_79 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_80 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_81 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_82 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_83 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_84 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_85 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_86 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_87 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_88 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_89 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_90 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_91 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_92 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_93 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_94 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_95 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_96 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_97 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_98 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_99 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_100 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_101 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_102 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_103 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_104 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_105 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_106 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_107 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_108 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_109 : unsigned(13 downto 0);
+  signal cordic_z_in_mux_110 : unsigned(13 downto 0);
+  signal cordic_z_in_mux_111 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_112 : unsigned(11 downto 0);
+  signal cordic_z_in_mux_113 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_114 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_115 : unsigned(12 downto 0);
+  signal cordic_z_in_mux_116 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_117 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_118 : unsigned(12 downto 0);
+  signal cordic_z_in_mux_119 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_120 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_121 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_122 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_123 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_124 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_125 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_126 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_127 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_128 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_129 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_130 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_131 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_132 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_133 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_134 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_135 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_136 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_137 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_138 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_139 : unsigned(15 downto 0);
+  signal cordic_z_in_mux_140 : unsigned(15 downto 0);
   signal cordic_z_out : unsigned(15 downto 0) := "0000000000000000";
   signal cycles : unsigned(15 downto 0) := "0000000000000000";
-  signal done_flag : unsigned(0 downto 0) := "0";
+  signal cycles_add : unsigned(15 downto 0);
+  signal cycles_next : unsigned(15 downto 0);
+  signal cycles_reduce_and : std_logic;
+  signal cycles_reduce_bool : std_logic;
+  signal done_flag : std_logic := '0';
+  signal done_flag_next : std_logic;
   signal err_code : unsigned(15 downto 0) := "0000000000000000";
-  signal err_flag : unsigned(0 downto 0) := "0";
-  signal flag_invalid : unsigned(0 downto 0) := "0";
-  signal flag_shoulder_singular : unsigned(0 downto 0) := "0";
-  signal flag_unreachable : unsigned(0 downto 0) := "0";
-  signal flag_wrist_singular : unsigned(0 downto 0) := "0";
+  signal err_code_add : unsigned(9 downto 0);
+  signal err_code_mux : unsigned(9 downto 0);
+  signal err_code_mux_2 : unsigned(6 downto 0);
+  signal err_code_mux_3 : unsigned(9 downto 0);
+  signal err_code_pmux : unsigned(9 downto 0);
+  signal err_flag : std_logic := '0';
+  signal err_flag_next : std_logic;
+  signal flag_invalid : std_logic := '0';
+  signal flag_invalid_reduce_and : std_logic;
+  signal flag_shoulder_singular : std_logic := '0';
+  signal flag_shoulder_singular_next : std_logic;
+  signal flag_unreachable : std_logic := '0';
+  signal flag_unreachable_ne : std_logic;
+  signal flag_unreachable_ne_2 : std_logic;
+  signal flag_unreachable_next : std_logic;
+  signal flag_unreachable_reduce_and : std_logic;
+  signal flag_wrist_singular : std_logic := '0';
+  signal flag_wrist_singular_next : std_logic;
+  signal gdb_r_reduce_or : std_logic;
+  signal gdb_r_reduce_or_2 : std_logic;
+  signal gdb_r_reduce_or_3 : std_logic;
+  signal gdb_r_reduce_or_4 : std_logic;
+  signal gdb_r_reduce_or_5 : std_logic;
+  signal gdb_r_reduce_or_6 : std_logic;
+  signal gdb_r_reduce_or_7 : std_logic;
+  signal gdb_r_reduce_or_8 : std_logic;
+  signal gdb_r_reduce_or_9 : std_logic;
+  signal gdb_r_reduce_or_10 : std_logic;
+  signal gdb_r_reduce_or_11 : std_logic;
+  signal gdb_r_reduce_or_12 : std_logic;
+  signal gdb_r_reduce_or_13 : std_logic;
   signal gdb_r_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal gdb_r_reg_next : unsigned(15 downto 0);
   signal h_ax : unsigned(15 downto 0) := "0000000000000000";
+  signal h_ax_reduce_and : std_logic;
   signal h_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal h_ay_reduce_and : std_logic;
   signal h_az : unsigned(15 downto 0) := "0000000000000000";
+  signal h_az_reduce_and : std_logic;
   signal h_cur1 : unsigned(15 downto 0) := "0000000000000000";
+  signal h_cur1_reduce_and : std_logic;
   signal h_cur2 : unsigned(15 downto 0) := "0000000000000000";
+  signal h_cur2_reduce_and : std_logic;
   signal h_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal h_cur3_reduce_and : std_logic;
   signal h_cur4 : unsigned(15 downto 0) := "0000000000000000";
+  signal h_cur4_reduce_and : std_logic;
   signal h_cur5 : unsigned(15 downto 0) := "0000000000000000";
+  signal h_cur5_reduce_and : std_logic;
   signal h_cur6 : unsigned(15 downto 0) := "0000000000000000";
+  signal h_cur6_reduce_and : std_logic;
   signal h_nx : unsigned(15 downto 0) := "0000000000000000";
+  signal h_nx_reduce_and : std_logic;
   signal h_ny : unsigned(15 downto 0) := "0000000000000000";
+  signal h_ny_reduce_and : std_logic;
   signal h_nz : unsigned(15 downto 0) := "0000000000000000";
+  signal h_nz_reduce_and : std_logic;
   signal h_ox : unsigned(15 downto 0) := "0000000000000000";
+  signal h_ox_reduce_and : std_logic;
   signal h_oy : unsigned(15 downto 0) := "0000000000000000";
+  signal h_oy_reduce_and : std_logic;
   signal h_oz : unsigned(15 downto 0) := "0000000000000000";
+  signal h_oz_reduce_and : std_logic;
   signal h_px : unsigned(15 downto 0) := "0000000000000000";
+  signal h_px_reduce_and : std_logic;
   signal h_py : unsigned(15 downto 0) := "0000000000000000";
+  signal h_py_reduce_and : std_logic;
   signal h_pz : unsigned(15 downto 0) := "0000000000000000";
+  signal h_pz_reduce_and : std_logic;
   signal joint_q1 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q2 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q3 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal r110 : unsigned(2 downto 0) := "000";
+  signal r20 : unsigned(2 downto 0) := "000";
   signal rom_addr : unsigned(7 downto 0);
-  signal start_prev : unsigned(0 downto 0) := "0";
-  signal start_req : unsigned(0 downto 0);
+  signal rom_addr_add : unsigned(7 downto 0);
+  signal start_prev : std_logic := '0';
+  signal start_req : std_logic;
+  signal start_req_and : std_logic;
+  signal start_req_not : std_logic;
   signal status : unsigned(12 downto 0);
-  signal t1 : unsigned(2 downto 0);
-  signal t2 : unsigned(3 downto 0);
-  signal t3 : unsigned(8 downto 0);
-  signal t4 : unsigned(9 downto 0);
-  signal t5 : unsigned(10 downto 0);
-  signal t6 : unsigned(11 downto 0);
-  signal t7 : unsigned(7 downto 0);
-  signal t8 : unsigned(9 downto 0);
-  signal t9 : unsigned(15 downto 0);
-  signal t10 : unsigned(0 downto 0);
-  signal t11 : unsigned(0 downto 0);
-  signal t12 : unsigned(0 downto 0);
-  signal t13 : unsigned(0 downto 0);
-  signal t14 : unsigned(0 downto 0);
-  signal t15 : unsigned(0 downto 0);
-  signal t16 : unsigned(0 downto 0);
-  signal t17 : unsigned(0 downto 0);
-  signal t18 : unsigned(0 downto 0);
-  signal t19 : unsigned(0 downto 0);
-  signal t20 : unsigned(0 downto 0);
-  signal t21 : unsigned(0 downto 0);
-  signal t22 : unsigned(0 downto 0);
-  signal t23 : unsigned(0 downto 0);
-  signal t24 : unsigned(0 downto 0);
-  signal t25 : unsigned(0 downto 0);
-  signal t26 : unsigned(0 downto 0);
-  signal t27 : unsigned(0 downto 0);
-  signal t28 : unsigned(0 downto 0);
-  signal t29 : unsigned(0 downto 0);
-  signal t30 : unsigned(0 downto 0);
-  signal t31 : unsigned(0 downto 0);
-  signal t32 : unsigned(0 downto 0);
-  signal t33 : unsigned(0 downto 0);
-  signal t34 : unsigned(0 downto 0);
-  signal t35 : unsigned(0 downto 0);
-  signal t36 : unsigned(0 downto 0);
-  signal t37 : unsigned(0 downto 0);
-  signal t38 : unsigned(0 downto 0);
-  signal t39 : unsigned(0 downto 0);
-  signal t40 : unsigned(0 downto 0);
-  signal t41 : unsigned(0 downto 0);
-  signal t42 : unsigned(0 downto 0);
-  signal t43 : unsigned(0 downto 0);
-  signal t44 : unsigned(0 downto 0);
-  signal t45 : unsigned(0 downto 0);
-  signal t46 : unsigned(0 downto 0);
-  signal t47 : unsigned(0 downto 0);
-  signal t48 : unsigned(0 downto 0);
-  signal t49 : unsigned(0 downto 0);
-  signal t50 : unsigned(0 downto 0);
-  signal t51 : unsigned(0 downto 0);
-  signal t52 : unsigned(0 downto 0);
-  signal t53 : unsigned(0 downto 0);
-  signal t54 : unsigned(0 downto 0);
-  signal t55 : unsigned(0 downto 0);
-  signal t56 : unsigned(0 downto 0);
-  signal t57 : unsigned(0 downto 0);
-  signal t58 : unsigned(0 downto 0);
-  signal t59 : unsigned(0 downto 0);
-  signal t60 : unsigned(0 downto 0);
-  signal t61 : unsigned(0 downto 0);
-  signal t62 : unsigned(0 downto 0);
-  signal t63 : unsigned(0 downto 0);
-  signal t64 : unsigned(0 downto 0);
-  signal t65 : unsigned(0 downto 0);
-  signal t66 : unsigned(0 downto 0);
-  signal t67 : unsigned(0 downto 0);
-  signal t68 : unsigned(0 downto 0);
-  signal t69 : unsigned(0 downto 0);
-  signal t70 : unsigned(0 downto 0);
-  signal t71 : unsigned(0 downto 0);
-  signal t72 : unsigned(0 downto 0);
-  signal t73 : unsigned(0 downto 0);
-  signal t74 : unsigned(0 downto 0);
-  signal t75 : unsigned(0 downto 0);
-  signal t76 : unsigned(0 downto 0);
-  signal t77 : unsigned(0 downto 0);
-  signal t78 : unsigned(0 downto 0);
-  signal t79 : unsigned(0 downto 0);
-  signal t80 : unsigned(0 downto 0);
-  signal t81 : unsigned(0 downto 0);
-  signal t82 : unsigned(0 downto 0);
-  signal t83 : unsigned(0 downto 0);
-  signal t84 : unsigned(0 downto 0);
-  signal t85 : unsigned(0 downto 0);
-  signal t86 : unsigned(0 downto 0);
-  signal t87 : unsigned(0 downto 0);
-  signal t88 : unsigned(0 downto 0);
-  signal t89 : unsigned(0 downto 0);
-  signal t90 : unsigned(0 downto 0);
-  signal t91 : unsigned(0 downto 0);
-  signal t92 : unsigned(0 downto 0);
-  signal t93 : unsigned(0 downto 0);
-  signal t94 : unsigned(0 downto 0);
-  signal t95 : unsigned(0 downto 0);
-  signal t96 : unsigned(0 downto 0);
-  signal t97 : unsigned(0 downto 0);
-  signal t98 : unsigned(0 downto 0);
-  signal t99 : unsigned(0 downto 0);
-  signal t100 : unsigned(0 downto 0);
-  signal t101 : unsigned(0 downto 0);
-  signal t102 : unsigned(0 downto 0);
-  signal t103 : unsigned(0 downto 0);
-  signal t104 : unsigned(0 downto 0);
-  signal t105 : unsigned(0 downto 0);
-  signal t106 : unsigned(0 downto 0);
-  signal t107 : unsigned(0 downto 0);
-  signal t108 : unsigned(0 downto 0);
-  signal t109 : unsigned(0 downto 0);
-  signal t111 : unsigned(0 downto 0);
-  signal t112 : unsigned(0 downto 0);
-  signal t113 : unsigned(0 downto 0);
-  signal t114 : unsigned(0 downto 0);
-  signal t115 : unsigned(0 downto 0);
-  signal t116 : unsigned(0 downto 0);
-  signal t117 : unsigned(0 downto 0);
-  signal t118 : unsigned(0 downto 0);
-  signal t119 : unsigned(0 downto 0);
-  signal t120 : unsigned(0 downto 0);
-  signal t121 : unsigned(0 downto 0);
-  signal t122 : unsigned(0 downto 0);
-  signal t123 : unsigned(0 downto 0);
-  signal t124 : unsigned(0 downto 0);
-  signal t125 : unsigned(0 downto 0);
-  signal t126 : unsigned(0 downto 0);
-  signal t127 : unsigned(0 downto 0);
-  signal t128 : unsigned(0 downto 0);
-  signal t129 : unsigned(0 downto 0);
-  signal t130 : unsigned(0 downto 0);
-  signal t131 : unsigned(0 downto 0);
-  signal t132 : unsigned(0 downto 0);
-  signal t133 : unsigned(0 downto 0);
-  signal t134 : unsigned(0 downto 0);
-  signal t135 : unsigned(0 downto 0);
-  signal t136 : unsigned(0 downto 0);
-  signal t137 : unsigned(0 downto 0);
-  signal t138 : unsigned(0 downto 0);
-  signal t139 : unsigned(0 downto 0);
-  signal t140 : unsigned(0 downto 0);
-  signal t141 : unsigned(0 downto 0);
-  signal t142 : unsigned(0 downto 0);
-  signal t143 : unsigned(0 downto 0);
-  signal t144 : unsigned(0 downto 0);
-  signal t145 : unsigned(0 downto 0);
-  signal t146 : unsigned(0 downto 0);
-  signal t147 : unsigned(0 downto 0);
-  signal t148 : unsigned(0 downto 0);
-  signal t149 : unsigned(0 downto 0);
-  signal t150 : unsigned(0 downto 0);
-  signal t151 : unsigned(0 downto 0);
-  signal t152 : unsigned(0 downto 0);
-  signal t153 : unsigned(0 downto 0);
-  signal t154 : unsigned(0 downto 0);
-  signal t155 : unsigned(0 downto 0);
-  signal t156 : unsigned(0 downto 0);
-  signal t157 : unsigned(0 downto 0);
-  signal t158 : unsigned(0 downto 0);
-  signal t159 : unsigned(0 downto 0);
-  signal t160 : unsigned(0 downto 0);
-  signal t161 : unsigned(0 downto 0);
-  signal t162 : unsigned(0 downto 0);
-  signal t163 : unsigned(0 downto 0);
-  signal t164 : unsigned(0 downto 0);
-  signal t165 : unsigned(0 downto 0);
-  signal t166 : unsigned(0 downto 0);
-  signal t167 : unsigned(0 downto 0);
-  signal t168 : unsigned(0 downto 0);
-  signal t169 : unsigned(0 downto 0);
-  signal t170 : unsigned(0 downto 0);
-  signal t171 : unsigned(0 downto 0);
-  signal t172 : unsigned(0 downto 0);
-  signal t173 : unsigned(0 downto 0);
-  signal t174 : unsigned(0 downto 0);
-  signal t175 : unsigned(0 downto 0);
-  signal t176 : unsigned(0 downto 0);
-  signal t177 : unsigned(0 downto 0);
-  signal t178 : unsigned(0 downto 0);
-  signal t179 : unsigned(0 downto 0);
-  signal t180 : unsigned(0 downto 0);
-  signal t181 : unsigned(0 downto 0);
-  signal t182 : unsigned(0 downto 0);
-  signal t183 : unsigned(0 downto 0);
-  signal t184 : unsigned(0 downto 0);
-  signal t185 : unsigned(0 downto 0);
-  signal t186 : unsigned(0 downto 0);
-  signal t187 : unsigned(0 downto 0);
-  signal t188 : unsigned(0 downto 0);
-  signal t189 : unsigned(0 downto 0);
-  signal t190 : unsigned(0 downto 0);
-  signal t191 : unsigned(0 downto 0);
-  signal t192 : unsigned(0 downto 0);
-  signal t193 : unsigned(0 downto 0);
-  signal t194 : unsigned(0 downto 0);
-  signal t195 : unsigned(0 downto 0);
-  signal t196 : unsigned(0 downto 0);
-  signal t197 : unsigned(0 downto 0);
-  signal t198 : unsigned(0 downto 0);
-  signal t199 : unsigned(0 downto 0);
-  signal t200 : unsigned(0 downto 0);
-  signal t201 : unsigned(0 downto 0);
-  signal t202 : unsigned(0 downto 0);
-  signal t203 : unsigned(0 downto 0);
-  signal t204 : unsigned(0 downto 0);
-  signal t205 : unsigned(0 downto 0);
-  signal t206 : unsigned(0 downto 0);
-  signal t207 : unsigned(0 downto 0);
-  signal t208 : unsigned(0 downto 0);
-  signal t209 : unsigned(0 downto 0);
-  signal t210 : unsigned(0 downto 0);
-  signal t211 : unsigned(0 downto 0);
-  signal t212 : unsigned(0 downto 0);
-  signal t213 : unsigned(0 downto 0);
-  signal t214 : unsigned(0 downto 0);
-  signal t215 : unsigned(0 downto 0);
-  signal t216 : unsigned(0 downto 0);
-  signal t217 : unsigned(0 downto 0);
-  signal t218 : unsigned(0 downto 0);
-  signal t219 : unsigned(0 downto 0);
-  signal t220 : unsigned(0 downto 0);
-  signal t221 : unsigned(0 downto 0);
-  signal t222 : unsigned(0 downto 0);
-  signal t223 : unsigned(0 downto 0);
-  signal t224 : unsigned(0 downto 0);
-  signal t225 : unsigned(0 downto 0);
-  signal t226 : unsigned(0 downto 0);
-  signal t227 : unsigned(0 downto 0);
-  signal t228 : unsigned(0 downto 0);
-  signal t229 : unsigned(0 downto 0);
-  signal t230 : unsigned(0 downto 0);
-  signal t231 : unsigned(0 downto 0);
-  signal t232 : unsigned(0 downto 0);
-  signal t233 : unsigned(0 downto 0);
-  signal t234 : unsigned(0 downto 0);
-  signal t235 : unsigned(0 downto 0);
-  signal t236 : unsigned(0 downto 0);
-  signal t237 : unsigned(0 downto 0);
-  signal t238 : unsigned(0 downto 0);
-  signal t239 : unsigned(0 downto 0);
-  signal t240 : unsigned(0 downto 0);
-  signal t241 : unsigned(0 downto 0);
-  signal t242 : unsigned(0 downto 0);
-  signal t243 : unsigned(0 downto 0);
-  signal t244 : unsigned(0 downto 0);
-  signal t245 : unsigned(0 downto 0);
-  signal t246 : unsigned(0 downto 0);
-  signal t247 : unsigned(0 downto 0);
-  signal t248 : unsigned(0 downto 0);
-  signal t249 : unsigned(0 downto 0);
-  signal t250 : unsigned(0 downto 0);
-  signal t251 : unsigned(0 downto 0);
-  signal t252 : unsigned(0 downto 0);
-  signal t253 : unsigned(0 downto 0);
-  signal t254 : unsigned(0 downto 0);
-  signal t255 : unsigned(0 downto 0);
-  signal t256 : unsigned(0 downto 0);
-  signal t257 : unsigned(0 downto 0);
-  signal t258 : unsigned(0 downto 0);
-  signal t259 : unsigned(0 downto 0);
-  signal t260 : unsigned(0 downto 0);
-  signal t261 : unsigned(0 downto 0);
-  signal t262 : unsigned(0 downto 0);
-  signal t263 : unsigned(0 downto 0);
-  signal t264 : unsigned(0 downto 0);
-  signal t265 : unsigned(0 downto 0);
-  signal t266 : unsigned(17 downto 0);
-  signal t267 : unsigned(16 downto 0);
-  signal t268 : unsigned(32 downto 0);
-  signal t269 : unsigned(32 downto 0);
-  signal t270 : unsigned(0 downto 0);
-  signal t271 : unsigned(0 downto 0);
-  signal t272 : unsigned(0 downto 0);
-  signal t273 : unsigned(0 downto 0);
-  signal t274 : unsigned(0 downto 0);
-  signal t275 : unsigned(0 downto 0);
-  signal t276 : unsigned(0 downto 0);
-  signal t277 : unsigned(0 downto 0);
-  signal t278 : unsigned(0 downto 0);
-  signal t279 : unsigned(31 downto 0);
-  signal t280 : unsigned(16 downto 0);
-  signal t281 : unsigned(0 downto 0);
-  signal t282 : unsigned(0 downto 0);
-  signal t283 : unsigned(0 downto 0);
-  signal t284 : unsigned(0 downto 0);
-  signal t285 : unsigned(15 downto 0);
-  signal t286 : unsigned(0 downto 0);
-  signal t287 : unsigned(0 downto 0);
-  signal t288 : unsigned(0 downto 0);
-  signal t289 : unsigned(0 downto 0);
-  signal t290 : unsigned(0 downto 0);
-  signal t291 : unsigned(0 downto 0);
-  signal t292 : unsigned(17 downto 0);
-  signal t293 : unsigned(17 downto 0);
-  signal t294 : unsigned(16 downto 0);
-  signal t295 : unsigned(15 downto 0);
-  signal t296 : unsigned(31 downto 0);
-  signal t297 : unsigned(15 downto 0);
-  signal t298 : unsigned(1 downto 0);
-  signal t299 : unsigned(1 downto 0);
-  signal t300 : unsigned(2 downto 0);
-  signal t301 : unsigned(1 downto 0);
-  signal t302 : unsigned(1 downto 0);
-  signal t303 : unsigned(2 downto 0);
-  signal t304 : unsigned(3 downto 0);
-  signal t305 : unsigned(1 downto 0);
-  signal t306 : unsigned(1 downto 0);
-  signal t307 : unsigned(2 downto 0);
-  signal t308 : unsigned(1 downto 0);
-  signal t309 : unsigned(3 downto 0);
-  signal t310 : unsigned(3 downto 0);
-  signal t311 : unsigned(1 downto 0);
-  signal t312 : unsigned(1 downto 0);
-  signal t313 : unsigned(2 downto 0);
-  signal t314 : unsigned(1 downto 0);
-  signal t315 : unsigned(1 downto 0);
-  signal t316 : unsigned(2 downto 0);
-  signal t317 : unsigned(3 downto 0);
-  signal t318 : unsigned(3 downto 0);
-  signal t319 : unsigned(1 downto 0);
-  signal t320 : unsigned(1 downto 0);
-  signal t321 : unsigned(2 downto 0);
-  signal t322 : unsigned(1 downto 0);
-  signal t323 : unsigned(1 downto 0);
-  signal t324 : unsigned(2 downto 0);
-  signal t325 : unsigned(3 downto 0);
-  signal t326 : unsigned(1 downto 0);
-  signal t327 : unsigned(1 downto 0);
-  signal t328 : unsigned(2 downto 0);
-  signal t329 : unsigned(1 downto 0);
-  signal t330 : unsigned(2 downto 0);
-  signal t331 : unsigned(3 downto 0);
-  signal t332 : unsigned(3 downto 0);
-  signal t333 : unsigned(22 downto 0);
-  signal t334 : unsigned(22 downto 0);
-  signal t335 : unsigned(22 downto 0);
-  signal t336 : unsigned(22 downto 0);
-  signal t337 : unsigned(22 downto 0);
-  signal t338 : unsigned(22 downto 0);
-  signal t339 : unsigned(22 downto 0);
-  signal t340 : unsigned(22 downto 0);
-  signal t341 : unsigned(22 downto 0);
-  signal t342 : unsigned(22 downto 0);
-  signal t343 : unsigned(22 downto 0);
-  signal t344 : unsigned(22 downto 0);
-  signal t345 : unsigned(22 downto 0);
-  signal t346 : unsigned(22 downto 0);
-  signal t347 : unsigned(22 downto 0);
-  signal t348 : unsigned(22 downto 0);
-  signal t349 : unsigned(22 downto 0);
-  signal t350 : unsigned(22 downto 0);
-  signal t351 : unsigned(22 downto 0);
-  signal t352 : unsigned(22 downto 0);
-  signal t353 : unsigned(22 downto 0);
-  signal t354 : unsigned(22 downto 0);
-  signal t355 : unsigned(22 downto 0);
-  signal t356 : unsigned(22 downto 0);
-  signal t357 : unsigned(22 downto 0);
-  signal t358 : unsigned(22 downto 0);
-  signal t359 : unsigned(22 downto 0);
-  signal t360 : unsigned(22 downto 0);
-  signal t361 : unsigned(22 downto 0);
-  signal t362 : unsigned(22 downto 0);
-  signal t363 : unsigned(22 downto 0);
-  signal t364 : unsigned(22 downto 0);
-  signal t365 : unsigned(22 downto 0);
-  signal t366 : unsigned(22 downto 0);
-  signal t367 : unsigned(22 downto 0);
-  signal t368 : unsigned(22 downto 0);
-  signal t369 : unsigned(22 downto 0);
-  signal t370 : unsigned(22 downto 0);
-  signal t371 : unsigned(22 downto 0);
-  signal t372 : unsigned(22 downto 0);
-  signal t373 : unsigned(22 downto 0);
-  signal t374 : unsigned(22 downto 0);
-  signal t375 : unsigned(22 downto 0);
-  signal t376 : unsigned(22 downto 0);
-  signal t377 : unsigned(22 downto 0);
-  signal t378 : unsigned(22 downto 0);
-  signal t379 : unsigned(22 downto 0);
-  signal t380 : unsigned(22 downto 0);
-  signal t381 : unsigned(22 downto 0);
-  signal t382 : unsigned(22 downto 0);
-  signal t383 : unsigned(22 downto 0);
-  signal t384 : unsigned(22 downto 0);
-  signal t385 : unsigned(22 downto 0);
-  signal t386 : unsigned(22 downto 0);
-  signal t387 : unsigned(22 downto 0);
-  signal t388 : unsigned(22 downto 0);
-  signal t389 : unsigned(22 downto 0);
-  signal t390 : unsigned(21 downto 0);
-  signal t391 : unsigned(16 downto 0);
-  signal t392 : unsigned(4 downto 0);
-  signal t393 : unsigned(17 downto 0);
-  signal t394 : unsigned(4 downto 0);
-  signal t395 : unsigned(22 downto 0);
-  signal t396 : unsigned(4 downto 0);
-  signal t397 : unsigned(23 downto 0);
-  signal t398 : unsigned(23 downto 0);
-  signal t399 : unsigned(23 downto 0);
-  signal t400 : unsigned(23 downto 0);
-  signal t401 : unsigned(23 downto 0);
-  signal t402 : unsigned(23 downto 0);
-  signal t403 : unsigned(23 downto 0);
-  signal t404 : unsigned(23 downto 0);
-  signal t405 : unsigned(23 downto 0);
-  signal t406 : unsigned(23 downto 0);
-  signal t407 : unsigned(23 downto 0);
-  signal t408 : unsigned(23 downto 0);
-  signal t409 : unsigned(23 downto 0);
-  signal t410 : unsigned(23 downto 0);
-  signal t411 : unsigned(23 downto 0);
-  signal t412 : unsigned(23 downto 0);
-  signal t413 : unsigned(23 downto 0);
-  signal t414 : unsigned(23 downto 0);
-  signal t415 : unsigned(23 downto 0);
-  signal t416 : unsigned(23 downto 0);
-  signal t417 : unsigned(23 downto 0);
-  signal t418 : unsigned(23 downto 0);
-  signal t419 : unsigned(23 downto 0);
-  signal t420 : unsigned(23 downto 0);
-  signal t421 : unsigned(23 downto 0);
-  signal t422 : unsigned(23 downto 0);
-  signal t423 : unsigned(23 downto 0);
-  signal t424 : unsigned(23 downto 0);
-  signal t425 : unsigned(23 downto 0);
-  signal t426 : unsigned(23 downto 0);
-  signal t427 : unsigned(23 downto 0);
-  signal t428 : unsigned(23 downto 0);
-  signal t429 : unsigned(23 downto 0);
-  signal t430 : unsigned(23 downto 0);
-  signal t431 : unsigned(23 downto 0);
-  signal t432 : unsigned(23 downto 0);
-  signal t433 : unsigned(23 downto 0);
-  signal t434 : unsigned(23 downto 0);
-  signal t435 : unsigned(23 downto 0);
-  signal t436 : unsigned(23 downto 0);
-  signal t437 : unsigned(23 downto 0);
-  signal t438 : unsigned(23 downto 0);
-  signal t439 : unsigned(23 downto 0);
-  signal t440 : unsigned(23 downto 0);
-  signal t441 : unsigned(23 downto 0);
-  signal t442 : unsigned(23 downto 0);
-  signal t443 : unsigned(23 downto 0);
-  signal t444 : unsigned(23 downto 0);
-  signal t445 : unsigned(23 downto 0);
-  signal t446 : unsigned(23 downto 0);
-  signal t447 : unsigned(23 downto 0);
-  signal t448 : unsigned(23 downto 0);
-  signal t449 : unsigned(23 downto 0);
-  signal t450 : unsigned(23 downto 0);
-  signal t451 : unsigned(23 downto 0);
-  signal t452 : unsigned(23 downto 0);
-  signal t453 : unsigned(23 downto 0);
-  signal t454 : unsigned(23 downto 0);
-  signal t455 : unsigned(5 downto 0);
-  signal t456 : unsigned(5 downto 0);
-  signal t457 : unsigned(36 downto 0);
-  signal t458 : unsigned(36 downto 0);
-  signal t459 : unsigned(23 downto 0);
-  signal t460 : unsigned(0 downto 0);
-  signal t461 : unsigned(0 downto 0);
-  signal t462 : unsigned(0 downto 0);
-  signal t463 : unsigned(0 downto 0);
-  signal t464 : unsigned(0 downto 0);
-  signal t465 : unsigned(0 downto 0);
-  signal t466 : unsigned(0 downto 0);
-  signal t467 : unsigned(0 downto 0);
-  signal t468 : unsigned(0 downto 0);
-  signal t469 : unsigned(0 downto 0);
-  signal t470 : unsigned(0 downto 0);
-  signal t471 : unsigned(0 downto 0);
-  signal t472 : unsigned(0 downto 0);
-  signal t473 : unsigned(0 downto 0);
-  signal t474 : unsigned(0 downto 0);
-  signal t475 : unsigned(0 downto 0);
-  signal t476 : unsigned(0 downto 0);
-  signal t477 : unsigned(0 downto 0);
-  signal t478 : unsigned(0 downto 0);
-  signal t479 : unsigned(0 downto 0);
-  signal t480 : unsigned(0 downto 0);
-  signal t481 : unsigned(0 downto 0);
-  signal t482 : unsigned(0 downto 0);
-  signal t483 : unsigned(0 downto 0);
-  signal t484 : unsigned(0 downto 0);
-  signal t485 : unsigned(0 downto 0);
-  signal t486 : unsigned(0 downto 0);
-  signal t487 : unsigned(0 downto 0);
-  signal t488 : unsigned(0 downto 0);
-  signal t489 : unsigned(0 downto 0);
-  signal t490 : unsigned(0 downto 0);
-  signal t491 : unsigned(0 downto 0);
-  signal t492 : unsigned(0 downto 0);
-  signal t493 : unsigned(0 downto 0);
-  signal t494 : unsigned(0 downto 0);
-  signal t495 : unsigned(0 downto 0);
-  signal t496 : unsigned(0 downto 0);
-  signal t497 : unsigned(0 downto 0);
-  signal t498 : unsigned(0 downto 0);
-  signal t499 : unsigned(0 downto 0);
-  signal t500 : unsigned(0 downto 0);
-  signal t501 : unsigned(0 downto 0);
-  signal t502 : unsigned(0 downto 0);
-  signal t503 : unsigned(0 downto 0);
-  signal t504 : unsigned(0 downto 0);
-  signal t505 : unsigned(0 downto 0);
-  signal t506 : unsigned(0 downto 0);
-  signal t507 : unsigned(0 downto 0);
-  signal t508 : unsigned(0 downto 0);
-  signal t509 : unsigned(0 downto 0);
-  signal t510 : unsigned(0 downto 0);
-  signal t511 : unsigned(0 downto 0);
-  signal t512 : unsigned(0 downto 0);
-  signal t513 : unsigned(0 downto 0);
-  signal t514 : unsigned(0 downto 0);
-  signal t515 : unsigned(0 downto 0);
-  signal t516 : unsigned(0 downto 0);
-  signal t517 : unsigned(0 downto 0);
-  signal t518 : unsigned(0 downto 0);
-  signal t519 : unsigned(0 downto 0);
-  signal t520 : unsigned(0 downto 0);
-  signal t521 : unsigned(0 downto 0);
-  signal t522 : unsigned(0 downto 0);
-  signal t523 : unsigned(0 downto 0);
-  signal t524 : unsigned(0 downto 0);
-  signal t525 : unsigned(0 downto 0);
-  signal t526 : unsigned(0 downto 0);
-  signal t527 : unsigned(0 downto 0);
-  signal t528 : unsigned(0 downto 0);
-  signal t529 : unsigned(0 downto 0);
-  signal t530 : unsigned(0 downto 0);
-  signal t531 : unsigned(0 downto 0);
-  signal t532 : unsigned(0 downto 0);
-  signal t533 : unsigned(0 downto 0);
-  signal t534 : unsigned(0 downto 0);
-  signal t535 : unsigned(0 downto 0);
-  signal t536 : unsigned(0 downto 0);
-  signal t537 : unsigned(0 downto 0);
-  signal t538 : unsigned(0 downto 0);
-  signal t539 : unsigned(0 downto 0);
-  signal t540 : unsigned(0 downto 0);
-  signal t541 : unsigned(0 downto 0);
-  signal t542 : unsigned(0 downto 0);
-  signal t543 : unsigned(0 downto 0);
-  signal t544 : unsigned(0 downto 0);
-  signal t545 : unsigned(0 downto 0);
-  signal t546 : unsigned(0 downto 0);
-  signal t547 : unsigned(0 downto 0);
-  signal t548 : unsigned(0 downto 0);
-  signal t549 : unsigned(0 downto 0);
-  signal t550 : unsigned(0 downto 0);
-  signal t551 : unsigned(0 downto 0);
-  signal t552 : unsigned(0 downto 0);
-  signal t553 : unsigned(0 downto 0);
-  signal t554 : unsigned(0 downto 0);
-  signal t555 : unsigned(0 downto 0);
-  signal t556 : unsigned(0 downto 0);
-  signal t557 : unsigned(0 downto 0);
-  signal t558 : unsigned(0 downto 0);
-  signal t559 : unsigned(0 downto 0);
-  signal t560 : unsigned(0 downto 0);
-  signal t561 : unsigned(0 downto 0);
-  signal t562 : unsigned(0 downto 0);
-  signal t563 : unsigned(0 downto 0);
-  signal t564 : unsigned(0 downto 0);
-  signal t565 : unsigned(0 downto 0);
-  signal t566 : unsigned(0 downto 0);
-  signal t567 : unsigned(0 downto 0);
-  signal t568 : unsigned(0 downto 0);
-  signal t569 : unsigned(0 downto 0);
-  signal t570 : unsigned(0 downto 0);
-  signal t571 : unsigned(0 downto 0);
-  signal t572 : unsigned(0 downto 0);
-  signal t573 : unsigned(0 downto 0);
-  signal t574 : unsigned(0 downto 0);
-  signal t575 : unsigned(0 downto 0);
-  signal t576 : unsigned(0 downto 0);
-  signal t577 : unsigned(0 downto 0);
-  signal t578 : unsigned(0 downto 0);
-  signal t579 : unsigned(0 downto 0);
-  signal t580 : unsigned(0 downto 0);
-  signal t581 : unsigned(35 downto 0);
-  signal t582 : unsigned(35 downto 0);
-  signal t583 : unsigned(16 downto 0);
-  signal t584 : unsigned(22 downto 0);
-  signal t585 : unsigned(22 downto 0);
-  signal t586 : unsigned(16 downto 0);
-  signal t587 : unsigned(16 downto 0);
-  signal t588 : unsigned(16 downto 0);
-  signal t589 : unsigned(0 downto 0);
-  signal t590 : unsigned(0 downto 0);
-  signal t591 : unsigned(0 downto 0);
-  signal t592 : unsigned(0 downto 0);
-  signal t593 : unsigned(0 downto 0);
-  signal t594 : unsigned(0 downto 0);
-  signal t595 : unsigned(0 downto 0);
-  signal t596 : unsigned(0 downto 0);
-  signal t597 : unsigned(0 downto 0);
-  signal t598 : unsigned(0 downto 0);
-  signal t599 : unsigned(0 downto 0);
-  signal t600 : unsigned(0 downto 0);
-  signal t601 : unsigned(0 downto 0);
-  signal t602 : unsigned(0 downto 0);
-  signal t603 : unsigned(0 downto 0);
-  signal t604 : unsigned(0 downto 0);
-  signal t605 : unsigned(0 downto 0);
-  signal t606 : unsigned(0 downto 0);
-  signal t607 : unsigned(0 downto 0);
-  signal t608 : unsigned(0 downto 0);
-  signal t609 : unsigned(0 downto 0);
-  signal t610 : unsigned(0 downto 0);
-  signal t611 : unsigned(0 downto 0);
-  signal t612 : unsigned(0 downto 0);
-  signal t613 : unsigned(0 downto 0);
-  signal t614 : unsigned(0 downto 0);
-  signal t615 : unsigned(0 downto 0);
-  signal t616 : unsigned(0 downto 0);
-  signal t617 : unsigned(0 downto 0);
-  signal t618 : unsigned(0 downto 0);
-  signal t619 : unsigned(0 downto 0);
-  signal t620 : unsigned(0 downto 0);
-  signal t621 : unsigned(0 downto 0);
-  signal t622 : unsigned(0 downto 0);
-  signal t623 : unsigned(0 downto 0);
-  signal t624 : unsigned(0 downto 0);
-  signal t625 : unsigned(0 downto 0);
-  signal t626 : unsigned(0 downto 0);
-  signal t627 : unsigned(0 downto 0);
-  signal t628 : unsigned(0 downto 0);
-  signal t629 : unsigned(0 downto 0);
-  signal t630 : unsigned(0 downto 0);
-  signal t631 : unsigned(0 downto 0);
-  signal t632 : unsigned(9 downto 0);
-  signal t633 : unsigned(19 downto 0);
-  signal t634 : unsigned(0 downto 0);
-  signal t635 : unsigned(0 downto 0);
-  signal t636 : unsigned(0 downto 0);
-  signal t637 : unsigned(0 downto 0);
-  signal t638 : unsigned(0 downto 0);
-  signal t639 : unsigned(0 downto 0);
-  signal t640 : unsigned(0 downto 0);
-  signal t641 : unsigned(0 downto 0);
-  signal t642 : unsigned(0 downto 0);
-  signal t643 : unsigned(3 downto 0);
-  signal t644 : unsigned(22 downto 0);
-  signal t645 : unsigned(22 downto 0);
-  signal t646 : unsigned(22 downto 0);
-  signal t647 : unsigned(22 downto 0);
-  signal t648 : unsigned(22 downto 0);
-  signal t649 : unsigned(22 downto 0);
-  signal t650 : unsigned(0 downto 0);
-  signal t651 : unsigned(22 downto 0);
-  signal t652 : unsigned(22 downto 0);
-  signal t653 : unsigned(22 downto 0);
-  signal t654 : unsigned(22 downto 0);
-  signal t655 : unsigned(0 downto 0);
-  signal t656 : unsigned(0 downto 0);
-  signal t657 : unsigned(22 downto 0);
-  signal t658 : unsigned(22 downto 0);
-  signal t659 : unsigned(22 downto 0);
-  signal t660 : unsigned(22 downto 0);
-  signal t661 : unsigned(22 downto 0);
-  signal t662 : unsigned(22 downto 0);
-  signal t663 : unsigned(22 downto 0);
-  signal t664 : unsigned(22 downto 0);
-  signal t665 : unsigned(22 downto 0);
-  signal t666 : unsigned(22 downto 0);
-  signal t667 : unsigned(22 downto 0);
-  signal t668 : unsigned(22 downto 0);
-  signal t669 : unsigned(22 downto 0);
-  signal t670 : unsigned(22 downto 0);
-  signal t671 : unsigned(22 downto 0);
-  signal t672 : unsigned(22 downto 0);
-  signal t673 : unsigned(22 downto 0);
-  signal t674 : unsigned(22 downto 0);
-  signal t675 : unsigned(22 downto 0);
-  signal t676 : unsigned(22 downto 0);
-  signal t677 : unsigned(22 downto 0);
-  signal t678 : unsigned(22 downto 0);
-  signal t679 : unsigned(22 downto 0);
-  signal t680 : unsigned(22 downto 0);
-  signal t681 : unsigned(22 downto 0);
-  signal t682 : unsigned(22 downto 0);
-  signal t683 : unsigned(22 downto 0);
-  signal t684 : unsigned(22 downto 0);
-  signal t685 : unsigned(22 downto 0);
-  signal t686 : unsigned(22 downto 0);
-  signal t687 : unsigned(22 downto 0);
-  signal t688 : unsigned(22 downto 0);
-  signal t689 : unsigned(22 downto 0);
-  signal t690 : unsigned(22 downto 0);
-  signal t691 : unsigned(22 downto 0);
-  signal t692 : unsigned(22 downto 0);
-  signal t693 : unsigned(22 downto 0);
-  signal t694 : unsigned(22 downto 0);
-  signal t695 : unsigned(22 downto 0);
-  signal t696 : unsigned(22 downto 0);
-  signal t697 : unsigned(22 downto 0);
-  signal t698 : unsigned(22 downto 0);
-  signal t699 : unsigned(22 downto 0);
-  signal t700 : unsigned(22 downto 0);
-  signal t701 : unsigned(22 downto 0);
-  signal t702 : unsigned(22 downto 0);
-  signal t703 : unsigned(22 downto 0);
-  signal t704 : unsigned(22 downto 0);
-  signal t705 : unsigned(22 downto 0);
-  signal t706 : unsigned(22 downto 0);
-  signal t707 : unsigned(22 downto 0);
-  signal t708 : unsigned(22 downto 0);
-  signal t709 : unsigned(22 downto 0);
-  signal t710 : unsigned(22 downto 0);
-  signal t711 : unsigned(22 downto 0);
-  signal t712 : unsigned(22 downto 0);
-  signal t713 : unsigned(22 downto 0);
-  signal t714 : unsigned(22 downto 0);
-  signal t715 : unsigned(22 downto 0);
-  signal t716 : unsigned(22 downto 0);
-  signal t717 : unsigned(22 downto 0);
-  signal t718 : unsigned(22 downto 0);
-  signal t719 : unsigned(22 downto 0);
-  signal t720 : unsigned(22 downto 0);
-  signal t721 : unsigned(22 downto 0);
-  signal t722 : unsigned(22 downto 0);
-  signal t723 : unsigned(22 downto 0);
-  signal t724 : unsigned(22 downto 0);
-  signal t725 : unsigned(22 downto 0);
-  signal t726 : unsigned(22 downto 0);
-  signal t727 : unsigned(22 downto 0);
-  signal t728 : unsigned(35 downto 0);
-  signal t729 : unsigned(35 downto 0);
-  signal t730 : unsigned(22 downto 0);
-  signal t731 : unsigned(22 downto 0);
-  signal t732 : unsigned(22 downto 0);
-  signal t733 : unsigned(22 downto 0);
-  signal t734 : unsigned(22 downto 0);
-  signal t735 : unsigned(22 downto 0);
-  signal t736 : unsigned(22 downto 0);
-  signal t737 : unsigned(22 downto 0);
-  signal t738 : unsigned(22 downto 0);
-  signal t739 : unsigned(22 downto 0);
-  signal t740 : unsigned(22 downto 0);
-  signal t741 : unsigned(22 downto 0);
-  signal t742 : unsigned(22 downto 0);
-  signal t743 : unsigned(22 downto 0);
-  signal t744 : unsigned(22 downto 0);
-  signal t745 : unsigned(22 downto 0);
-  signal t746 : unsigned(22 downto 0);
-  signal t747 : unsigned(22 downto 0);
-  signal t748 : unsigned(22 downto 0);
-  signal t749 : unsigned(22 downto 0);
-  signal t750 : unsigned(22 downto 0);
-  signal t751 : unsigned(22 downto 0);
-  signal t752 : unsigned(22 downto 0);
-  signal t753 : unsigned(22 downto 0);
-  signal t754 : unsigned(22 downto 0);
-  signal t755 : unsigned(22 downto 0);
-  signal t756 : unsigned(22 downto 0);
-  signal t757 : unsigned(22 downto 0);
-  signal t758 : unsigned(22 downto 0);
-  signal t759 : unsigned(22 downto 0);
-  signal t760 : unsigned(22 downto 0);
-  signal t761 : unsigned(22 downto 0);
-  signal t762 : unsigned(22 downto 0);
-  signal t763 : unsigned(22 downto 0);
-  signal t764 : unsigned(22 downto 0);
-  signal t765 : unsigned(22 downto 0);
-  signal t766 : unsigned(22 downto 0);
-  signal t767 : unsigned(22 downto 0);
-  signal t768 : unsigned(22 downto 0);
-  signal t769 : unsigned(22 downto 0);
-  signal t770 : unsigned(22 downto 0);
-  signal t771 : unsigned(22 downto 0);
-  signal t772 : unsigned(22 downto 0);
-  signal t773 : unsigned(22 downto 0);
-  signal t774 : unsigned(22 downto 0);
-  signal t775 : unsigned(22 downto 0);
-  signal t776 : unsigned(22 downto 0);
-  signal t777 : unsigned(22 downto 0);
-  signal t778 : unsigned(22 downto 0);
-  signal t779 : unsigned(22 downto 0);
-  signal t780 : unsigned(22 downto 0);
-  signal t781 : unsigned(22 downto 0);
-  signal t782 : unsigned(22 downto 0);
-  signal t783 : unsigned(22 downto 0);
-  signal t784 : unsigned(22 downto 0);
-  signal t785 : unsigned(22 downto 0);
-  signal t786 : unsigned(22 downto 0);
-  signal t787 : unsigned(21 downto 0);
-  signal t788 : unsigned(16 downto 0);
-  signal t789 : unsigned(17 downto 0);
-  signal t790 : unsigned(17 downto 0);
-  signal t791 : unsigned(22 downto 0);
-  signal t792 : unsigned(22 downto 0);
-  signal t793 : unsigned(22 downto 0);
-  signal t794 : unsigned(15 downto 0);
-  signal t795 : unsigned(22 downto 0);
-  signal t796 : unsigned(22 downto 0);
-  signal t797 : unsigned(22 downto 0);
-  signal t798 : unsigned(14 downto 0);
-  signal t799 : unsigned(22 downto 0);
-  signal t800 : unsigned(22 downto 0);
-  signal t801 : unsigned(22 downto 0);
-  signal t802 : unsigned(13 downto 0);
-  signal t803 : unsigned(22 downto 0);
-  signal t804 : unsigned(22 downto 0);
-  signal t805 : unsigned(22 downto 0);
-  signal t806 : unsigned(12 downto 0);
-  signal t807 : unsigned(22 downto 0);
-  signal t808 : unsigned(22 downto 0);
-  signal t809 : unsigned(22 downto 0);
-  signal t810 : unsigned(13 downto 0);
-  signal t811 : unsigned(22 downto 0);
-  signal t812 : unsigned(22 downto 0);
-  signal t813 : unsigned(22 downto 0);
-  signal t814 : unsigned(12 downto 0);
-  signal t815 : unsigned(22 downto 0);
-  signal t816 : unsigned(22 downto 0);
-  signal t817 : unsigned(22 downto 0);
-  signal t818 : unsigned(22 downto 0);
-  signal t819 : unsigned(22 downto 0);
-  signal t820 : unsigned(22 downto 0);
-  signal t821 : unsigned(22 downto 0);
-  signal t822 : unsigned(22 downto 0);
-  signal t823 : unsigned(22 downto 0);
-  signal t824 : unsigned(22 downto 0);
-  signal t825 : unsigned(22 downto 0);
-  signal t826 : unsigned(22 downto 0);
-  signal t827 : unsigned(22 downto 0);
-  signal t828 : unsigned(22 downto 0);
-  signal t829 : unsigned(22 downto 0);
-  signal t830 : unsigned(22 downto 0);
-  signal t831 : unsigned(22 downto 0);
-  signal t832 : unsigned(22 downto 0);
-  signal t833 : unsigned(22 downto 0);
-  signal t834 : unsigned(22 downto 0);
-  signal t835 : unsigned(22 downto 0);
-  signal t836 : unsigned(22 downto 0);
-  signal t837 : unsigned(22 downto 0);
-  signal t838 : unsigned(22 downto 0);
-  signal t839 : unsigned(22 downto 0);
-  signal t840 : unsigned(22 downto 0);
-  signal t841 : unsigned(22 downto 0);
-  signal t842 : unsigned(4 downto 0);
-  signal t843 : unsigned(22 downto 0);
-  signal t844 : unsigned(22 downto 0);
-  signal t845 : unsigned(22 downto 0);
-  signal t846 : unsigned(3 downto 0);
-  signal t847 : unsigned(22 downto 0);
-  signal t848 : unsigned(22 downto 0);
-  signal t849 : unsigned(22 downto 0);
-  signal t850 : unsigned(2 downto 0);
-  signal t851 : unsigned(22 downto 0);
-  signal t852 : unsigned(22 downto 0);
-  signal t853 : unsigned(22 downto 0);
-  signal t854 : unsigned(1 downto 0);
-  signal t855 : unsigned(22 downto 0);
-  signal t856 : unsigned(22 downto 0);
-  signal t857 : unsigned(22 downto 0);
-  signal t858 : unsigned(22 downto 0);
-  signal t859 : unsigned(16 downto 0);
-  signal t860 : unsigned(16 downto 0);
-  signal t861 : unsigned(17 downto 0);
-  signal t862 : unsigned(22 downto 0);
-  signal t863 : unsigned(22 downto 0);
-  signal t864 : unsigned(22 downto 0);
-  signal t865 : unsigned(22 downto 0);
-  signal t866 : unsigned(22 downto 0);
-  signal t867 : unsigned(22 downto 0);
-  signal t868 : unsigned(22 downto 0);
-  signal t869 : unsigned(22 downto 0);
-  signal t870 : unsigned(22 downto 0);
-  signal t871 : unsigned(22 downto 0);
-  signal t872 : unsigned(22 downto 0);
-  signal t873 : unsigned(22 downto 0);
-  signal t874 : unsigned(22 downto 0);
-  signal t875 : unsigned(22 downto 0);
-  signal t876 : unsigned(22 downto 0);
-  signal t877 : unsigned(22 downto 0);
-  signal t878 : unsigned(22 downto 0);
-  signal t879 : unsigned(22 downto 0);
-  signal t880 : unsigned(22 downto 0);
-  signal t881 : unsigned(17 downto 0);
-  signal t882 : unsigned(17 downto 0);
-  signal t883 : unsigned(17 downto 0);
-  signal t884 : unsigned(17 downto 0);
-  signal t885 : unsigned(17 downto 0);
-  signal t886 : unsigned(17 downto 0);
-  signal t887 : unsigned(17 downto 0);
-  signal t888 : unsigned(17 downto 0);
-  signal t889 : unsigned(17 downto 0);
-  signal t890 : unsigned(17 downto 0);
-  signal t891 : unsigned(17 downto 0);
-  signal t892 : unsigned(17 downto 0);
-  signal t893 : unsigned(17 downto 0);
-  signal t894 : unsigned(17 downto 0);
-  signal t895 : unsigned(17 downto 0);
-  signal t896 : unsigned(15 downto 0);
-  signal t897 : unsigned(15 downto 0);
-  signal t898 : unsigned(15 downto 0);
-  signal t899 : unsigned(15 downto 0);
-  signal t900 : unsigned(15 downto 0);
-  signal t901 : unsigned(0 downto 0);
-  signal t902 : unsigned(0 downto 0);
-  signal t903 : unsigned(0 downto 0);
-  signal t904 : unsigned(0 downto 0);
-  signal t905 : unsigned(0 downto 0);
-  signal t906 : unsigned(0 downto 0);
-  signal t907 : unsigned(0 downto 0);
-  signal t908 : unsigned(0 downto 0);
-  signal t909 : unsigned(0 downto 0);
-  signal t910 : unsigned(0 downto 0);
-  signal t911 : unsigned(0 downto 0);
-  signal t912 : unsigned(0 downto 0);
-  signal t913 : unsigned(0 downto 0);
-  signal t914 : unsigned(0 downto 0);
-  signal t915 : unsigned(0 downto 0);
-  signal t916 : unsigned(0 downto 0);
-  signal t917 : unsigned(0 downto 0);
-  signal t918 : unsigned(0 downto 0);
-  signal t919 : unsigned(0 downto 0);
-  signal t920 : unsigned(0 downto 0);
-  signal t921 : unsigned(0 downto 0);
-  signal t922 : unsigned(0 downto 0);
-  signal t923 : unsigned(0 downto 0);
-  signal t924 : unsigned(0 downto 0);
-  signal t925 : unsigned(0 downto 0);
-  signal t926 : unsigned(0 downto 0);
-  signal t927 : unsigned(0 downto 0);
-  signal t928 : unsigned(0 downto 0);
-  signal t929 : unsigned(0 downto 0);
-  signal t930 : unsigned(0 downto 0);
-  signal t931 : unsigned(0 downto 0);
-  signal t932 : unsigned(0 downto 0);
-  signal t933 : unsigned(0 downto 0);
-  signal t934 : unsigned(0 downto 0);
-  signal t935 : unsigned(0 downto 0);
-  signal t936 : unsigned(0 downto 0);
-  signal t937 : unsigned(15 downto 0);
-  signal t938 : unsigned(0 downto 0);
-  signal t939 : unsigned(0 downto 0);
-  signal t940 : unsigned(0 downto 0);
-  signal t941 : unsigned(0 downto 0);
-  signal t942 : unsigned(0 downto 0);
-  signal t943 : unsigned(0 downto 0);
-  signal t944 : unsigned(0 downto 0);
-  signal t945 : unsigned(0 downto 0);
-  signal t946 : unsigned(0 downto 0);
-  signal t947 : unsigned(0 downto 0);
-  signal t948 : unsigned(0 downto 0);
-  signal t949 : unsigned(0 downto 0);
-  signal t950 : unsigned(0 downto 0);
-  signal t951 : unsigned(0 downto 0);
-  signal t952 : unsigned(0 downto 0);
-  signal t953 : unsigned(0 downto 0);
-  signal t954 : unsigned(0 downto 0);
-  signal t955 : unsigned(0 downto 0);
-  signal t956 : unsigned(0 downto 0);
-  signal t957 : unsigned(0 downto 0);
-  signal t958 : unsigned(0 downto 0);
-  signal t959 : unsigned(0 downto 0);
-  signal t960 : unsigned(0 downto 0);
-  signal t961 : unsigned(0 downto 0);
-  signal t962 : unsigned(0 downto 0);
-  signal t963 : unsigned(0 downto 0);
-  signal t964 : unsigned(0 downto 0);
-  signal t965 : unsigned(0 downto 0);
-  signal t966 : unsigned(0 downto 0);
-  signal t967 : unsigned(0 downto 0);
-  signal t968 : unsigned(0 downto 0);
-  signal t969 : unsigned(0 downto 0);
-  signal t970 : unsigned(0 downto 0);
-  signal t971 : unsigned(0 downto 0);
-  signal t972 : unsigned(0 downto 0);
-  signal t973 : unsigned(0 downto 0);
-  signal t974 : unsigned(0 downto 0);
-  signal t975 : unsigned(0 downto 0);
-  signal t976 : unsigned(0 downto 0);
-  signal t977 : unsigned(0 downto 0);
-  signal t978 : unsigned(0 downto 0);
-  signal t979 : unsigned(0 downto 0);
-  signal t980 : unsigned(0 downto 0);
-  signal t981 : unsigned(0 downto 0);
-  signal t982 : unsigned(0 downto 0);
-  signal t983 : unsigned(0 downto 0);
-  signal t984 : unsigned(0 downto 0);
-  signal t985 : unsigned(0 downto 0);
-  signal t986 : unsigned(0 downto 0);
-  signal t987 : unsigned(0 downto 0);
-  signal t988 : unsigned(0 downto 0);
-  signal t989 : unsigned(0 downto 0);
-  signal t990 : unsigned(0 downto 0);
-  signal t991 : unsigned(0 downto 0);
-  signal t992 : unsigned(0 downto 0);
-  signal t993 : unsigned(0 downto 0);
-  signal t994 : unsigned(0 downto 0);
-  signal t995 : unsigned(0 downto 0);
-  signal t996 : unsigned(0 downto 0);
-  signal t997 : unsigned(0 downto 0);
-  signal t998 : unsigned(0 downto 0);
-  signal t999 : unsigned(0 downto 0);
-  signal t1000 : unsigned(0 downto 0);
-  signal t1001 : unsigned(0 downto 0);
-  signal t1002 : unsigned(0 downto 0);
-  signal t1003 : unsigned(0 downto 0);
-  signal t1004 : unsigned(0 downto 0);
-  signal t1005 : unsigned(0 downto 0);
-  signal t1006 : unsigned(0 downto 0);
-  signal t1007 : unsigned(0 downto 0);
-  signal t1008 : unsigned(0 downto 0);
-  signal t1009 : unsigned(0 downto 0);
-  signal t1010 : unsigned(0 downto 0);
-  signal t1011 : unsigned(0 downto 0);
-  signal t1012 : unsigned(0 downto 0);
-  signal t1013 : unsigned(0 downto 0);
-  signal t1014 : unsigned(0 downto 0);
-  signal t1015 : unsigned(0 downto 0);
-  signal t1016 : unsigned(0 downto 0);
-  signal t1017 : unsigned(0 downto 0);
-  signal t1018 : unsigned(0 downto 0);
-  signal t1019 : unsigned(0 downto 0);
-  signal t1020 : unsigned(0 downto 0);
-  signal t1021 : unsigned(0 downto 0);
-  signal t1022 : unsigned(0 downto 0);
-  signal t1023 : unsigned(0 downto 0);
-  signal t1024 : unsigned(0 downto 0);
-  signal t1025 : unsigned(0 downto 0);
-  signal t1026 : unsigned(0 downto 0);
-  signal t1027 : unsigned(0 downto 0);
-  signal t1028 : unsigned(0 downto 0);
-  signal t1029 : unsigned(0 downto 0);
-  signal t1030 : unsigned(0 downto 0);
-  signal t1031 : unsigned(0 downto 0);
-  signal t1032 : unsigned(0 downto 0);
-  signal t1033 : unsigned(0 downto 0);
-  signal t1034 : unsigned(0 downto 0);
-  signal t1035 : unsigned(0 downto 0);
-  signal t1036 : unsigned(0 downto 0);
-  signal t1037 : unsigned(0 downto 0);
-  signal t1038 : unsigned(0 downto 0);
-  signal t1039 : unsigned(0 downto 0);
-  signal t1040 : unsigned(0 downto 0);
-  signal t1041 : unsigned(0 downto 0);
-  signal t1042 : unsigned(0 downto 0);
-  signal t1043 : unsigned(0 downto 0);
-  signal t1044 : unsigned(0 downto 0);
-  signal t1045 : unsigned(0 downto 0);
-  signal t1046 : unsigned(0 downto 0);
-  signal t1047 : unsigned(0 downto 0);
-  signal t1048 : unsigned(0 downto 0);
-  signal t1049 : unsigned(0 downto 0);
-  signal t1050 : unsigned(0 downto 0);
-  signal t1051 : unsigned(0 downto 0);
-  signal t1052 : unsigned(0 downto 0);
-  signal t1053 : unsigned(0 downto 0);
-  signal t1054 : unsigned(0 downto 0);
-  signal t1055 : unsigned(0 downto 0);
-  signal t1056 : unsigned(0 downto 0);
-  signal t1057 : unsigned(0 downto 0);
-  signal t1058 : unsigned(0 downto 0);
-  signal t1059 : unsigned(0 downto 0);
-  signal t1060 : unsigned(0 downto 0);
-  signal t1061 : unsigned(0 downto 0);
-  signal t1062 : unsigned(0 downto 0);
-  signal t1063 : unsigned(0 downto 0);
-  signal t1064 : unsigned(0 downto 0);
-  signal t1065 : unsigned(0 downto 0);
-  signal t1066 : unsigned(0 downto 0);
-  signal t1067 : unsigned(0 downto 0);
-  signal t1068 : unsigned(0 downto 0);
-  signal t1069 : unsigned(0 downto 0);
-  signal t1070 : unsigned(0 downto 0);
-  signal t1071 : unsigned(0 downto 0);
-  signal t1072 : unsigned(0 downto 0);
-  signal t1073 : unsigned(0 downto 0);
-  signal t1074 : unsigned(0 downto 0);
-  signal t1075 : unsigned(0 downto 0);
-  signal t1076 : unsigned(0 downto 0);
-  signal t1077 : unsigned(0 downto 0);
-  signal t1078 : unsigned(0 downto 0);
-  signal t1079 : unsigned(0 downto 0);
-  signal t1080 : unsigned(0 downto 0);
-  signal t1081 : unsigned(0 downto 0);
-  signal t1082 : unsigned(0 downto 0);
-  signal t1083 : unsigned(0 downto 0);
-  signal t1084 : unsigned(0 downto 0);
-  signal t1085 : unsigned(0 downto 0);
-  signal t1086 : unsigned(0 downto 0);
-  signal t1087 : unsigned(0 downto 0);
-  signal t1088 : unsigned(0 downto 0);
-  signal t1089 : unsigned(0 downto 0);
-  signal t1090 : unsigned(0 downto 0);
-  signal t1091 : unsigned(0 downto 0);
-  signal t1092 : unsigned(0 downto 0);
-  signal t1093 : unsigned(0 downto 0);
-  signal t1094 : unsigned(0 downto 0);
-  signal t1095 : unsigned(0 downto 0);
-  signal t1096 : unsigned(0 downto 0);
-  signal t1097 : unsigned(0 downto 0);
-  signal t1098 : unsigned(0 downto 0);
-  signal t1099 : unsigned(0 downto 0);
-  signal t1100 : unsigned(0 downto 0);
-  signal t1101 : unsigned(0 downto 0);
-  signal t1102 : unsigned(0 downto 0);
-  signal t1103 : unsigned(0 downto 0);
-  signal t1104 : unsigned(0 downto 0);
-  signal t1105 : unsigned(0 downto 0);
-  signal t1106 : unsigned(0 downto 0);
-  signal t1107 : unsigned(0 downto 0);
-  signal t1108 : unsigned(0 downto 0);
-  signal t1109 : unsigned(0 downto 0);
-  signal t1110 : unsigned(0 downto 0);
-  signal t1111 : unsigned(0 downto 0);
-  signal t1112 : unsigned(0 downto 0);
-  signal t1113 : unsigned(0 downto 0);
-  signal t1114 : unsigned(0 downto 0);
-  signal t1115 : unsigned(0 downto 0);
-  signal t1116 : unsigned(1 downto 0);
-  signal t1117 : unsigned(1 downto 0);
-  signal t1118 : unsigned(1 downto 0);
-  signal t1119 : unsigned(0 downto 0);
-  signal t1120 : unsigned(0 downto 0);
-  signal t1121 : unsigned(0 downto 0);
-  signal t1122 : unsigned(15 downto 0);
-  signal t1123 : unsigned(9 downto 0);
-  signal t1124 : unsigned(9 downto 0);
-  signal t1125 : unsigned(0 downto 0);
-  signal t1126 : unsigned(0 downto 0);
-  signal t1127 : unsigned(0 downto 0);
-  signal t1128 : unsigned(0 downto 0);
-  signal t1129 : unsigned(74 downto 0);
-  signal t1130 : unsigned(0 downto 0);
-  signal t1131 : unsigned(0 downto 0);
-  signal t1132 : unsigned(0 downto 0);
-  signal t1133 : unsigned(0 downto 0);
-  signal t1134 : unsigned(0 downto 0);
-  signal t1135 : unsigned(0 downto 0);
-  signal t1136 : unsigned(0 downto 0);
-  signal t1137 : unsigned(0 downto 0);
-  signal t1138 : unsigned(0 downto 0);
-  signal t1139 : unsigned(0 downto 0);
-  signal t1140 : unsigned(0 downto 0);
-  signal t1141 : unsigned(0 downto 0);
-  signal t1142 : unsigned(0 downto 0);
-  signal t1143 : unsigned(0 downto 0);
-  signal t1144 : unsigned(0 downto 0);
-  signal t1145 : unsigned(0 downto 0);
-  signal t1146 : unsigned(0 downto 0);
-  signal t1147 : unsigned(0 downto 0);
-  signal t1148 : unsigned(0 downto 0);
-  signal t1149 : unsigned(0 downto 0);
-  signal t1150 : unsigned(0 downto 0);
-  signal t1151 : unsigned(0 downto 0);
-  signal t1152 : unsigned(0 downto 0);
-  signal t1153 : unsigned(0 downto 0);
-  signal t1154 : unsigned(0 downto 0);
-  signal t1155 : unsigned(0 downto 0);
-  signal t1156 : unsigned(0 downto 0);
-  signal t1157 : unsigned(0 downto 0);
-  signal t1158 : unsigned(0 downto 0);
-  signal t1159 : unsigned(0 downto 0);
-  signal t1160 : unsigned(0 downto 0);
-  signal t1161 : unsigned(0 downto 0);
-  signal t1162 : unsigned(0 downto 0);
-  signal t1163 : unsigned(0 downto 0);
-  signal t1164 : unsigned(0 downto 0);
-  signal t1165 : unsigned(0 downto 0);
-  signal t1166 : unsigned(0 downto 0);
-  signal t1167 : unsigned(0 downto 0);
-  signal t1168 : unsigned(0 downto 0);
-  signal t1169 : unsigned(0 downto 0);
-  signal t1170 : unsigned(0 downto 0);
-  signal t1171 : unsigned(0 downto 0);
-  signal t1172 : unsigned(0 downto 0);
-  signal t1173 : unsigned(0 downto 0);
-  signal t1174 : unsigned(0 downto 0);
-  signal t1175 : unsigned(0 downto 0);
-  signal t1176 : unsigned(0 downto 0);
-  signal t1177 : unsigned(0 downto 0);
-  signal t1178 : unsigned(0 downto 0);
-  signal t1179 : unsigned(0 downto 0);
-  signal t1180 : unsigned(0 downto 0);
-  signal t1181 : unsigned(0 downto 0);
-  signal t1182 : unsigned(0 downto 0);
-  signal t1183 : unsigned(0 downto 0);
-  signal t1184 : unsigned(0 downto 0);
-  signal t1185 : unsigned(0 downto 0);
-  signal t1186 : unsigned(0 downto 0);
-  signal t1187 : unsigned(0 downto 0);
-  signal t1188 : unsigned(0 downto 0);
-  signal t1189 : unsigned(0 downto 0);
-  signal t1190 : unsigned(0 downto 0);
-  signal t1191 : unsigned(0 downto 0);
-  signal t1192 : unsigned(0 downto 0);
-  signal t1193 : unsigned(0 downto 0);
-  signal t1194 : unsigned(0 downto 0);
-  signal t1195 : unsigned(0 downto 0);
-  signal t1196 : unsigned(0 downto 0);
-  signal t1197 : unsigned(0 downto 0);
-  signal t1198 : unsigned(0 downto 0);
-  signal t1199 : unsigned(0 downto 0);
-  signal t1200 : unsigned(0 downto 0);
-  signal t1201 : unsigned(0 downto 0);
-  signal t1202 : unsigned(0 downto 0);
-  signal t1203 : unsigned(0 downto 0);
-  signal t1204 : unsigned(0 downto 0);
-  signal t1205 : unsigned(0 downto 0);
-  signal t1206 : unsigned(0 downto 0);
-  signal t1207 : unsigned(0 downto 0);
-  signal t1208 : unsigned(0 downto 0);
-  signal t1209 : unsigned(0 downto 0);
-  signal t1210 : unsigned(0 downto 0);
-  signal t1211 : unsigned(0 downto 0);
-  signal t1212 : unsigned(0 downto 0);
-  signal t1213 : unsigned(0 downto 0);
-  signal t1214 : unsigned(0 downto 0);
-  signal t1215 : unsigned(0 downto 0);
-  signal t1216 : unsigned(0 downto 0);
-  signal t1217 : unsigned(0 downto 0);
-  signal t1218 : unsigned(0 downto 0);
-  signal t1219 : unsigned(0 downto 0);
-  signal t1220 : unsigned(0 downto 0);
-  signal t1221 : unsigned(0 downto 0);
-  signal t1222 : unsigned(0 downto 0);
-  signal t1223 : unsigned(0 downto 0);
-  signal t1224 : unsigned(0 downto 0);
-  signal t1225 : unsigned(0 downto 0);
-  signal t1226 : unsigned(0 downto 0);
-  signal t1227 : unsigned(0 downto 0);
-  signal t1228 : unsigned(0 downto 0);
-  signal t1229 : unsigned(0 downto 0);
-  signal t1230 : unsigned(0 downto 0);
-  signal t1231 : unsigned(0 downto 0);
-  signal t1232 : unsigned(0 downto 0);
-  signal t1233 : unsigned(0 downto 0);
-  signal t1234 : unsigned(0 downto 0);
-  signal t1235 : unsigned(0 downto 0);
-  signal t1236 : unsigned(0 downto 0);
-  signal t1237 : unsigned(0 downto 0);
-  signal t1238 : unsigned(0 downto 0);
-  signal t1239 : unsigned(0 downto 0);
-  signal t1240 : unsigned(0 downto 0);
-  signal t1241 : unsigned(0 downto 0);
-  signal t1242 : unsigned(0 downto 0);
-  signal t1243 : unsigned(15 downto 0);
-  signal t1244 : unsigned(15 downto 0);
-  signal t1245 : unsigned(15 downto 0);
-  signal t1246 : unsigned(15 downto 0);
-  signal t1247 : unsigned(15 downto 0);
-  signal t1248 : unsigned(15 downto 0);
-  signal t1249 : unsigned(15 downto 0);
-  signal t1250 : unsigned(15 downto 0);
-  signal t1251 : unsigned(15 downto 0);
-  signal t1252 : unsigned(15 downto 0);
-  signal t1253 : unsigned(15 downto 0);
-  signal t1254 : unsigned(15 downto 0);
-  signal t1255 : unsigned(15 downto 0);
-  signal t1256 : unsigned(15 downto 0);
-  signal t1257 : unsigned(15 downto 0);
-  signal t1258 : unsigned(15 downto 0);
-  signal t1259 : unsigned(15 downto 0);
-  signal t1260 : unsigned(15 downto 0);
-  signal t1261 : unsigned(15 downto 0);
-  signal t1262 : unsigned(15 downto 0);
-  signal t1263 : unsigned(15 downto 0);
-  signal t1264 : unsigned(15 downto 0);
-  signal t1265 : unsigned(15 downto 0);
-  signal t1266 : unsigned(15 downto 0);
-  signal t1267 : unsigned(15 downto 0);
-  signal t1268 : unsigned(15 downto 0);
-  signal t1269 : unsigned(15 downto 0);
-  signal t1270 : unsigned(15 downto 0);
-  signal t1271 : unsigned(15 downto 0);
-  signal t1272 : unsigned(15 downto 0);
-  signal t1273 : unsigned(15 downto 0);
-  signal t1274 : unsigned(15 downto 0);
-  signal t1275 : unsigned(15 downto 0);
-  signal t1276 : unsigned(15 downto 0);
-  signal t1277 : unsigned(15 downto 0);
-  signal t1278 : unsigned(15 downto 0);
-  signal t1279 : unsigned(15 downto 0);
-  signal t1280 : unsigned(15 downto 0);
-  signal t1281 : unsigned(15 downto 0);
-  signal t1282 : unsigned(15 downto 0);
-  signal t1283 : unsigned(15 downto 0);
-  signal t1284 : unsigned(15 downto 0);
-  signal t1285 : unsigned(15 downto 0);
-  signal t1286 : unsigned(15 downto 0);
-  signal t1287 : unsigned(15 downto 0);
-  signal t1288 : unsigned(15 downto 0);
-  signal t1289 : unsigned(15 downto 0);
-  signal t1290 : unsigned(15 downto 0);
-  signal t1291 : unsigned(15 downto 0);
-  signal t1292 : unsigned(15 downto 0);
-  signal t1293 : unsigned(15 downto 0);
-  signal t1294 : unsigned(15 downto 0);
-  signal t1295 : unsigned(15 downto 0);
-  signal t1296 : unsigned(15 downto 0);
-  signal t1297 : unsigned(15 downto 0);
-  signal t1298 : unsigned(15 downto 0);
-  signal t1299 : unsigned(15 downto 0);
-  signal t1300 : unsigned(15 downto 0);
-  signal t1301 : unsigned(15 downto 0);
-  signal t1302 : unsigned(15 downto 0);
-  signal t1303 : unsigned(15 downto 0);
-  signal t1304 : unsigned(15 downto 0);
-  signal t1305 : unsigned(15 downto 0);
-  signal t1306 : unsigned(15 downto 0);
-  signal t1307 : unsigned(15 downto 0);
-  signal t1308 : unsigned(15 downto 0);
-  signal t1309 : unsigned(15 downto 0);
-  signal t1310 : unsigned(15 downto 0);
-  signal t1311 : unsigned(15 downto 0);
-  signal t1312 : unsigned(15 downto 0);
-  signal t1313 : unsigned(15 downto 0);
-  signal t1314 : unsigned(15 downto 0);
-  signal t1315 : unsigned(15 downto 0);
-  signal t1316 : unsigned(15 downto 0);
-  signal t1317 : unsigned(15 downto 0);
-  signal t1318 : unsigned(15 downto 0);
-  signal t1319 : unsigned(15 downto 0);
-  signal t1320 : unsigned(15 downto 0);
-  signal t1321 : unsigned(15 downto 0);
-  signal t1322 : unsigned(15 downto 0);
-  signal t1323 : unsigned(15 downto 0);
-  signal t1324 : unsigned(15 downto 0);
-  signal t1325 : unsigned(15 downto 0);
-  signal t1326 : unsigned(15 downto 0);
-  signal t1327 : unsigned(15 downto 0);
-  signal t1328 : unsigned(15 downto 0);
-  signal t1329 : unsigned(15 downto 0);
-  signal t1330 : unsigned(15 downto 0);
-  signal t1331 : unsigned(15 downto 0);
-  signal t1332 : unsigned(15 downto 0);
-  signal t1333 : unsigned(15 downto 0);
-  signal t1334 : unsigned(15 downto 0);
-  signal t1335 : unsigned(15 downto 0);
-  signal t1336 : unsigned(15 downto 0);
-  signal t1337 : unsigned(15 downto 0);
-  signal t1338 : unsigned(15 downto 0);
-  signal t1339 : unsigned(15 downto 0);
-  signal t1340 : unsigned(15 downto 0);
-  signal t1341 : unsigned(15 downto 0);
-  signal t1342 : unsigned(15 downto 0);
-  signal t1343 : unsigned(15 downto 0);
-  signal t1344 : unsigned(15 downto 0);
-  signal t1345 : unsigned(15 downto 0);
-  signal t1346 : unsigned(15 downto 0);
-  signal t1347 : unsigned(15 downto 0);
-  signal t1348 : unsigned(15 downto 0);
-  signal t1349 : unsigned(15 downto 0);
-  signal t1350 : unsigned(15 downto 0);
-  signal t1351 : unsigned(13 downto 0);
-  signal t1352 : unsigned(13 downto 0);
-  signal t1353 : unsigned(15 downto 0);
-  signal t1354 : unsigned(11 downto 0);
-  signal t1355 : unsigned(15 downto 0);
-  signal t1356 : unsigned(15 downto 0);
-  signal t1357 : unsigned(12 downto 0);
-  signal t1358 : unsigned(15 downto 0);
-  signal t1359 : unsigned(15 downto 0);
-  signal t1360 : unsigned(12 downto 0);
-  signal t1361 : unsigned(15 downto 0);
-  signal t1362 : unsigned(15 downto 0);
-  signal t1363 : unsigned(15 downto 0);
-  signal t1364 : unsigned(15 downto 0);
-  signal t1365 : unsigned(15 downto 0);
-  signal t1366 : unsigned(15 downto 0);
-  signal t1367 : unsigned(15 downto 0);
-  signal t1368 : unsigned(15 downto 0);
-  signal t1369 : unsigned(15 downto 0);
-  signal t1370 : unsigned(15 downto 0);
-  signal t1371 : unsigned(15 downto 0);
-  signal t1372 : unsigned(15 downto 0);
-  signal t1373 : unsigned(15 downto 0);
-  signal t1374 : unsigned(15 downto 0);
-  signal t1375 : unsigned(15 downto 0);
-  signal t1376 : unsigned(15 downto 0);
-  signal t1377 : unsigned(15 downto 0);
-  signal t1378 : unsigned(15 downto 0);
-  signal t1379 : unsigned(15 downto 0);
-  signal t1380 : unsigned(15 downto 0);
-  signal t1381 : unsigned(15 downto 0);
-  signal t1382 : unsigned(15 downto 0);
-  signal t1383 : unsigned(15 downto 0);
-  signal t1384 : unsigned(15 downto 0);
-  signal t1385 : unsigned(15 downto 0);
-  signal t1386 : unsigned(15 downto 0);
-  signal t1387 : unsigned(15 downto 0);
-  signal t1388 : unsigned(15 downto 0);
-  signal t1389 : unsigned(15 downto 0);
-  signal t1390 : unsigned(15 downto 0);
-  signal t1391 : unsigned(15 downto 0);
-  signal t1392 : unsigned(15 downto 0);
-  signal t1393 : unsigned(15 downto 0);
-  signal t1394 : unsigned(15 downto 0);
-  signal t1395 : unsigned(15 downto 0);
-  signal t1396 : unsigned(15 downto 0);
-  signal t1397 : unsigned(15 downto 0);
-  signal t1398 : unsigned(15 downto 0);
-  signal t1399 : unsigned(15 downto 0);
-  signal t1400 : unsigned(15 downto 0);
-  signal t1401 : unsigned(15 downto 0);
-  signal t1402 : unsigned(15 downto 0);
-  signal t1403 : unsigned(15 downto 0);
-  signal t1404 : unsigned(15 downto 0);
-  signal t1405 : unsigned(15 downto 0);
-  signal t1406 : unsigned(15 downto 0);
-  signal t1407 : unsigned(15 downto 0);
-  signal t1408 : unsigned(15 downto 0);
-  signal t1409 : unsigned(15 downto 0);
-  signal t1410 : unsigned(15 downto 0);
-  signal t1411 : unsigned(15 downto 0);
-  signal t1412 : unsigned(15 downto 0);
-  signal t1413 : unsigned(15 downto 0);
-  signal t1414 : unsigned(15 downto 0);
-  signal t1415 : unsigned(15 downto 0);
-  signal t1416 : unsigned(15 downto 0);
-  signal t1417 : unsigned(15 downto 0);
-  signal t1418 : unsigned(15 downto 0);
-  signal t1419 : unsigned(15 downto 0);
-  signal t1420 : unsigned(15 downto 0);
-  signal t1421 : unsigned(15 downto 0);
-  signal t1422 : unsigned(15 downto 0);
-  signal t1423 : unsigned(15 downto 0);
-  signal t1424 : unsigned(15 downto 0);
-  signal t1425 : unsigned(15 downto 0);
-  signal t1426 : unsigned(15 downto 0);
-  signal t1427 : unsigned(15 downto 0);
-  signal t1428 : unsigned(15 downto 0);
-  signal t1429 : unsigned(15 downto 0);
-  signal t1430 : unsigned(15 downto 0);
-  signal t1431 : unsigned(15 downto 0);
-  signal t1432 : unsigned(15 downto 0);
-  signal t1433 : unsigned(15 downto 0);
-  signal t1434 : unsigned(15 downto 0);
-  signal t1435 : unsigned(15 downto 0);
-  signal t1436 : unsigned(15 downto 0);
-  signal t1437 : unsigned(15 downto 0);
-  signal t1438 : unsigned(15 downto 0);
-  signal t1439 : unsigned(15 downto 0);
-  signal t1440 : unsigned(15 downto 0);
-  signal t1441 : unsigned(15 downto 0);
-  signal t1442 : unsigned(15 downto 0);
-  signal t1443 : unsigned(15 downto 0);
-  signal t1444 : unsigned(15 downto 0);
-  signal t1445 : unsigned(15 downto 0);
-  signal t1446 : unsigned(15 downto 0);
-  signal t1447 : unsigned(15 downto 0);
-  signal t1448 : unsigned(15 downto 0);
-  signal t1449 : unsigned(15 downto 0);
-  signal t1450 : unsigned(15 downto 0);
-  signal t1451 : unsigned(15 downto 0);
-  signal t1452 : unsigned(15 downto 0);
-  signal t1453 : unsigned(15 downto 0);
-  signal t1454 : unsigned(15 downto 0);
-  signal t1455 : unsigned(15 downto 0);
-  signal t1456 : unsigned(15 downto 0);
-  signal t1457 : unsigned(15 downto 0);
-  signal t1458 : unsigned(15 downto 0);
-  signal t1459 : unsigned(15 downto 0);
-  signal t1460 : unsigned(15 downto 0);
-  signal t1461 : unsigned(15 downto 0);
-  signal t1462 : unsigned(15 downto 0);
-  signal t1463 : unsigned(15 downto 0);
-  signal t1464 : unsigned(15 downto 0);
-  signal t1465 : unsigned(15 downto 0);
-  signal t1466 : unsigned(15 downto 0);
-  signal t1467 : unsigned(15 downto 0);
-  signal t1468 : unsigned(15 downto 0);
-  signal t1469 : unsigned(15 downto 0);
-  signal t1470 : unsigned(15 downto 0);
-  signal t1471 : unsigned(15 downto 0);
-  signal t1472 : unsigned(15 downto 0);
-  signal t1473 : unsigned(15 downto 0);
-  signal t1474 : unsigned(15 downto 0);
-  signal t1475 : unsigned(15 downto 0);
-  signal t1476 : unsigned(15 downto 0);
-  signal t1477 : unsigned(15 downto 0);
-  signal t1478 : unsigned(15 downto 0);
-  signal t1479 : unsigned(15 downto 0);
-  signal t1480 : unsigned(15 downto 0);
-  signal t1481 : unsigned(15 downto 0);
-  signal t1482 : unsigned(15 downto 0);
-  signal t1483 : unsigned(15 downto 0);
-  signal t1484 : unsigned(15 downto 0);
-  signal t1485 : unsigned(15 downto 0);
-  signal t1486 : unsigned(15 downto 0);
-  signal t1487 : unsigned(15 downto 0);
-  signal t1488 : unsigned(15 downto 0);
-  signal t1489 : unsigned(15 downto 0);
-  signal t1490 : unsigned(15 downto 0);
-  signal t1491 : unsigned(13 downto 0);
-  signal t1492 : unsigned(13 downto 0);
-  signal t1493 : unsigned(15 downto 0);
-  signal t1494 : unsigned(11 downto 0);
-  signal t1495 : unsigned(15 downto 0);
-  signal t1496 : unsigned(15 downto 0);
-  signal t1497 : unsigned(12 downto 0);
-  signal t1498 : unsigned(15 downto 0);
-  signal t1499 : unsigned(15 downto 0);
-  signal t1500 : unsigned(12 downto 0);
-  signal t1501 : unsigned(15 downto 0);
-  signal t1502 : unsigned(15 downto 0);
-  signal t1503 : unsigned(15 downto 0);
-  signal t1504 : unsigned(15 downto 0);
-  signal t1505 : unsigned(15 downto 0);
-  signal t1506 : unsigned(15 downto 0);
-  signal t1507 : unsigned(15 downto 0);
-  signal t1508 : unsigned(15 downto 0);
-  signal t1509 : unsigned(15 downto 0);
-  signal t1510 : unsigned(15 downto 0);
-  signal t1511 : unsigned(15 downto 0);
-  signal t1512 : unsigned(15 downto 0);
-  signal t1513 : unsigned(15 downto 0);
-  signal t1514 : unsigned(15 downto 0);
-  signal t1515 : unsigned(15 downto 0);
-  signal t1516 : unsigned(15 downto 0);
-  signal t1517 : unsigned(15 downto 0);
-  signal t1518 : unsigned(15 downto 0);
-  signal t1519 : unsigned(15 downto 0);
-  signal t1520 : unsigned(15 downto 0);
-  signal t1521 : unsigned(15 downto 0);
-  signal t1522 : unsigned(15 downto 0);
-  signal t1523 : unsigned(15 downto 0);
-  signal t1524 : unsigned(15 downto 0);
-  signal t1525 : unsigned(15 downto 0);
-  signal t1526 : unsigned(15 downto 0);
-  signal t1527 : unsigned(15 downto 0);
-  signal t1528 : unsigned(15 downto 0);
-  signal t1529 : unsigned(15 downto 0);
-  signal t1530 : unsigned(15 downto 0);
-  signal t1531 : unsigned(15 downto 0);
-  signal t1532 : unsigned(15 downto 0);
-  signal t1533 : unsigned(15 downto 0);
-  signal t1534 : unsigned(15 downto 0);
-  signal t1535 : unsigned(15 downto 0);
-  signal t1536 : unsigned(15 downto 0);
-  signal t1537 : unsigned(15 downto 0);
-  signal t1538 : unsigned(15 downto 0);
-  signal t1539 : unsigned(15 downto 0);
-  signal t1540 : unsigned(15 downto 0);
-  signal t1541 : unsigned(15 downto 0);
-  signal t1542 : unsigned(15 downto 0);
-  signal t1543 : unsigned(15 downto 0);
-  signal t1544 : unsigned(15 downto 0);
-  signal t1545 : unsigned(15 downto 0);
-  signal t1546 : unsigned(15 downto 0);
-  signal t1547 : unsigned(15 downto 0);
-  signal t1548 : unsigned(15 downto 0);
-  signal t1549 : unsigned(15 downto 0);
-  signal t1550 : unsigned(15 downto 0);
-  signal t1551 : unsigned(15 downto 0);
-  signal t1552 : unsigned(15 downto 0);
-  signal t1553 : unsigned(15 downto 0);
-  signal t1554 : unsigned(15 downto 0);
-  signal t1555 : unsigned(15 downto 0);
-  signal t1556 : unsigned(15 downto 0);
-  signal t1557 : unsigned(15 downto 0);
-  signal t1558 : unsigned(15 downto 0);
-  signal t1559 : unsigned(15 downto 0);
-  signal t1560 : unsigned(15 downto 0);
-  signal t1561 : unsigned(15 downto 0);
-  signal t1562 : unsigned(15 downto 0);
-  signal t1563 : unsigned(15 downto 0);
-  signal t1564 : unsigned(15 downto 0);
-  signal t1565 : unsigned(15 downto 0);
-  signal t1566 : unsigned(15 downto 0);
-  signal t1567 : unsigned(15 downto 0);
-  signal t1568 : unsigned(15 downto 0);
-  signal t1569 : unsigned(15 downto 0);
-  signal t1570 : unsigned(15 downto 0);
-  signal t1571 : unsigned(15 downto 0);
-  signal t1572 : unsigned(15 downto 0);
-  signal t1573 : unsigned(15 downto 0);
-  signal t1574 : unsigned(15 downto 0);
-  signal t1575 : unsigned(15 downto 0);
-  signal t1576 : unsigned(15 downto 0);
-  signal t1577 : unsigned(15 downto 0);
-  signal t1578 : unsigned(15 downto 0);
-  signal t1579 : unsigned(15 downto 0);
-  signal t1580 : unsigned(15 downto 0);
-  signal t1581 : unsigned(15 downto 0);
-  signal t1582 : unsigned(15 downto 0);
-  signal t1583 : unsigned(15 downto 0);
-  signal t1584 : unsigned(15 downto 0);
-  signal t1585 : unsigned(15 downto 0);
-  signal t1586 : unsigned(15 downto 0);
-  signal t1587 : unsigned(15 downto 0);
-  signal t1588 : unsigned(15 downto 0);
-  signal t1589 : unsigned(15 downto 0);
-  signal t1590 : unsigned(15 downto 0);
-  signal t1591 : unsigned(15 downto 0);
-  signal t1592 : unsigned(15 downto 0);
-  signal t1593 : unsigned(15 downto 0);
-  signal t1594 : unsigned(15 downto 0);
-  signal t1595 : unsigned(15 downto 0);
-  signal t1596 : unsigned(15 downto 0);
-  signal t1597 : unsigned(15 downto 0);
-  signal t1598 : unsigned(15 downto 0);
-  signal t1599 : unsigned(15 downto 0);
-  signal t1600 : unsigned(15 downto 0);
-  signal t1601 : unsigned(15 downto 0);
-  signal t1602 : unsigned(15 downto 0);
-  signal t1603 : unsigned(15 downto 0);
-  signal t1604 : unsigned(15 downto 0);
-  signal t1605 : unsigned(15 downto 0);
-  signal t1606 : unsigned(15 downto 0);
-  signal t1607 : unsigned(15 downto 0);
-  signal t1608 : unsigned(15 downto 0);
-  signal t1609 : unsigned(15 downto 0);
-  signal t1610 : unsigned(15 downto 0);
-  signal t1611 : unsigned(15 downto 0);
-  signal t1612 : unsigned(15 downto 0);
-  signal t1613 : unsigned(15 downto 0);
-  signal t1614 : unsigned(15 downto 0);
-  signal t1615 : unsigned(15 downto 0);
-  signal t1616 : unsigned(15 downto 0);
-  signal t1617 : unsigned(15 downto 0);
-  signal t1618 : unsigned(15 downto 0);
-  signal t1619 : unsigned(15 downto 0);
-  signal t1620 : unsigned(15 downto 0);
-  signal t1621 : unsigned(15 downto 0);
-  signal t1622 : unsigned(15 downto 0);
-  signal t1623 : unsigned(15 downto 0);
-  signal t1624 : unsigned(15 downto 0);
-  signal t1625 : unsigned(15 downto 0);
-  signal t1626 : unsigned(15 downto 0);
-  signal t1627 : unsigned(15 downto 0);
-  signal t1628 : unsigned(15 downto 0);
-  signal t1629 : unsigned(15 downto 0);
-  signal t1630 : unsigned(15 downto 0);
-  signal t1631 : unsigned(13 downto 0);
-  signal t1632 : unsigned(13 downto 0);
-  signal t1633 : unsigned(15 downto 0);
-  signal t1634 : unsigned(11 downto 0);
-  signal t1635 : unsigned(15 downto 0);
-  signal t1636 : unsigned(15 downto 0);
-  signal t1637 : unsigned(12 downto 0);
-  signal t1638 : unsigned(15 downto 0);
-  signal t1639 : unsigned(15 downto 0);
-  signal t1640 : unsigned(12 downto 0);
-  signal t1641 : unsigned(15 downto 0);
-  signal t1642 : unsigned(15 downto 0);
-  signal t1643 : unsigned(15 downto 0);
-  signal t1644 : unsigned(15 downto 0);
-  signal t1645 : unsigned(15 downto 0);
-  signal t1646 : unsigned(15 downto 0);
-  signal t1647 : unsigned(15 downto 0);
-  signal t1648 : unsigned(15 downto 0);
-  signal t1649 : unsigned(15 downto 0);
-  signal t1650 : unsigned(15 downto 0);
-  signal t1651 : unsigned(15 downto 0);
-  signal t1652 : unsigned(15 downto 0);
-  signal t1653 : unsigned(15 downto 0);
-  signal t1654 : unsigned(15 downto 0);
-  signal t1655 : unsigned(15 downto 0);
-  signal t1656 : unsigned(15 downto 0);
-  signal t1657 : unsigned(15 downto 0);
-  signal t1658 : unsigned(15 downto 0);
-  signal t1659 : unsigned(15 downto 0);
-  signal t1660 : unsigned(15 downto 0);
-  signal t1661 : unsigned(15 downto 0);
-  signal t1662 : unsigned(15 downto 0);
-  signal t1663 : unsigned(15 downto 0);
-  signal t1664 : unsigned(15 downto 0);
-  signal t1665 : unsigned(15 downto 0);
-  signal t1666 : unsigned(15 downto 0);
-  signal t1667 : unsigned(15 downto 0);
-  signal t1668 : unsigned(15 downto 0);
-  signal t1669 : unsigned(15 downto 0);
-  signal t1670 : unsigned(15 downto 0);
-  signal t1671 : unsigned(15 downto 0);
-  signal t1672 : unsigned(15 downto 0);
-  signal t1673 : unsigned(15 downto 0);
-  signal t1674 : unsigned(15 downto 0);
-  signal t1675 : unsigned(15 downto 0);
-  signal t1676 : unsigned(15 downto 0);
-  signal t1677 : unsigned(15 downto 0);
-  signal t1678 : unsigned(15 downto 0);
-  signal t1679 : unsigned(15 downto 0);
-  signal t1680 : unsigned(15 downto 0);
-  signal t1681 : unsigned(15 downto 0);
-  signal t1682 : unsigned(15 downto 0);
-  signal t1683 : unsigned(15 downto 0);
-  signal t1684 : unsigned(15 downto 0);
-  signal t1685 : unsigned(15 downto 0);
-  signal t1686 : unsigned(15 downto 0);
-  signal t1687 : unsigned(15 downto 0);
-  signal t1688 : unsigned(15 downto 0);
-  signal t1689 : unsigned(15 downto 0);
-  signal t1690 : unsigned(15 downto 0);
-  signal t1691 : unsigned(15 downto 0);
-  signal t1692 : unsigned(15 downto 0);
-  signal t1693 : unsigned(15 downto 0);
-  signal t1694 : unsigned(15 downto 0);
-  signal t1695 : unsigned(15 downto 0);
-  signal t1696 : unsigned(15 downto 0);
-  signal t1697 : unsigned(15 downto 0);
-  signal t1698 : unsigned(15 downto 0);
-  signal t1699 : unsigned(15 downto 0);
-  signal t1700 : unsigned(15 downto 0);
-  signal t1701 : unsigned(15 downto 0);
-  signal t1702 : unsigned(15 downto 0);
-  signal t1703 : unsigned(15 downto 0);
-  signal t1704 : unsigned(15 downto 0);
-  signal t1705 : unsigned(15 downto 0);
-  signal t1706 : unsigned(15 downto 0);
-  signal t1707 : unsigned(15 downto 0);
-  signal t1708 : unsigned(15 downto 0);
-  signal t1709 : unsigned(15 downto 0);
-  signal t1710 : unsigned(15 downto 0);
-  signal t1711 : unsigned(15 downto 0);
-  signal t1712 : unsigned(15 downto 0);
-  signal t1713 : unsigned(15 downto 0);
-  signal t1714 : unsigned(15 downto 0);
-  signal t1715 : unsigned(15 downto 0);
-  signal t1716 : unsigned(15 downto 0);
-  signal t1717 : unsigned(15 downto 0);
-  signal t1718 : unsigned(15 downto 0);
-  signal t1719 : unsigned(15 downto 0);
-  signal t1720 : unsigned(15 downto 0);
-  signal t1721 : unsigned(15 downto 0);
-  signal t1722 : unsigned(15 downto 0);
-  signal t1723 : unsigned(15 downto 0);
-  signal t1724 : unsigned(15 downto 0);
-  signal t1725 : unsigned(15 downto 0);
-  signal t1726 : unsigned(15 downto 0);
-  signal t1727 : unsigned(15 downto 0);
-  signal t1728 : unsigned(15 downto 0);
-  signal t1729 : unsigned(15 downto 0);
-  signal t1730 : unsigned(15 downto 0);
-  signal t1731 : unsigned(15 downto 0);
-  signal t1732 : unsigned(15 downto 0);
-  signal t1733 : unsigned(15 downto 0);
-  signal t1734 : unsigned(15 downto 0);
-  signal t1735 : unsigned(15 downto 0);
-  signal t1736 : unsigned(15 downto 0);
-  signal t1737 : unsigned(15 downto 0);
-  signal t1738 : unsigned(15 downto 0);
-  signal t1739 : unsigned(15 downto 0);
-  signal t1740 : unsigned(15 downto 0);
-  signal t1741 : unsigned(15 downto 0);
-  signal t1742 : unsigned(15 downto 0);
-  signal t1743 : unsigned(15 downto 0);
-  signal t1744 : unsigned(15 downto 0);
-  signal t1745 : unsigned(15 downto 0);
-  signal t1746 : unsigned(15 downto 0);
-  signal t1747 : unsigned(15 downto 0);
-  signal t1748 : unsigned(15 downto 0);
-  signal t1749 : unsigned(15 downto 0);
-  signal t1750 : unsigned(15 downto 0);
-  signal t1751 : unsigned(15 downto 0);
-  signal t1752 : unsigned(15 downto 0);
-  signal t1753 : unsigned(15 downto 0);
-  signal t1754 : unsigned(15 downto 0);
-  signal t1755 : unsigned(15 downto 0);
-  signal t1756 : unsigned(15 downto 0);
-  signal t1757 : unsigned(15 downto 0);
-  signal t1758 : unsigned(15 downto 0);
-  signal t1759 : unsigned(15 downto 0);
-  signal t1760 : unsigned(15 downto 0);
-  signal t1761 : unsigned(15 downto 0);
-  signal t1762 : unsigned(15 downto 0);
-  signal t1763 : unsigned(15 downto 0);
-  signal t1764 : unsigned(15 downto 0);
-  signal t1765 : unsigned(15 downto 0);
-  signal t1766 : unsigned(15 downto 0);
-  signal t1767 : unsigned(15 downto 0);
-  signal t1768 : unsigned(15 downto 0);
-  signal t1769 : unsigned(15 downto 0);
-  signal t1770 : unsigned(15 downto 0);
-  signal t1771 : unsigned(13 downto 0);
-  signal t1772 : unsigned(13 downto 0);
-  signal t1773 : unsigned(15 downto 0);
-  signal t1774 : unsigned(11 downto 0);
-  signal t1775 : unsigned(15 downto 0);
-  signal t1776 : unsigned(15 downto 0);
-  signal t1777 : unsigned(12 downto 0);
-  signal t1778 : unsigned(15 downto 0);
-  signal t1779 : unsigned(15 downto 0);
-  signal t1780 : unsigned(12 downto 0);
-  signal t1781 : unsigned(15 downto 0);
-  signal t1782 : unsigned(15 downto 0);
-  signal t1783 : unsigned(15 downto 0);
-  signal t1784 : unsigned(15 downto 0);
-  signal t1785 : unsigned(15 downto 0);
-  signal t1786 : unsigned(15 downto 0);
-  signal t1787 : unsigned(15 downto 0);
-  signal t1788 : unsigned(15 downto 0);
-  signal t1789 : unsigned(15 downto 0);
-  signal t1790 : unsigned(15 downto 0);
-  signal t1791 : unsigned(15 downto 0);
-  signal t1792 : unsigned(15 downto 0);
-  signal t1793 : unsigned(15 downto 0);
-  signal t1794 : unsigned(15 downto 0);
-  signal t1795 : unsigned(15 downto 0);
-  signal t1796 : unsigned(15 downto 0);
-  signal t1797 : unsigned(15 downto 0);
-  signal t1798 : unsigned(15 downto 0);
-  signal t1799 : unsigned(15 downto 0);
-  signal t1800 : unsigned(15 downto 0);
-  signal t1801 : unsigned(15 downto 0);
-  signal t1802 : unsigned(15 downto 0);
-  signal t1803 : unsigned(15 downto 0);
-  signal t1804 : unsigned(15 downto 0);
-  signal t1805 : unsigned(15 downto 0);
-  signal t1806 : unsigned(15 downto 0);
-  signal t1807 : unsigned(15 downto 0);
-  signal t1808 : unsigned(15 downto 0);
-  signal t1809 : unsigned(15 downto 0);
-  signal t1810 : unsigned(15 downto 0);
-  signal t1811 : unsigned(15 downto 0);
-  signal t1812 : unsigned(15 downto 0);
-  signal t1813 : unsigned(15 downto 0);
-  signal t1814 : unsigned(15 downto 0);
-  signal t1815 : unsigned(15 downto 0);
-  signal t1816 : unsigned(15 downto 0);
-  signal t1817 : unsigned(15 downto 0);
-  signal t1818 : unsigned(15 downto 0);
-  signal t1819 : unsigned(15 downto 0);
-  signal t1820 : unsigned(15 downto 0);
-  signal t1821 : unsigned(15 downto 0);
-  signal t1822 : unsigned(15 downto 0);
-  signal t1823 : unsigned(15 downto 0);
-  signal t1824 : unsigned(15 downto 0);
-  signal t1825 : unsigned(15 downto 0);
-  signal t1826 : unsigned(15 downto 0);
-  signal t1827 : unsigned(15 downto 0);
-  signal t1828 : unsigned(15 downto 0);
-  signal t1829 : unsigned(15 downto 0);
-  signal t1830 : unsigned(15 downto 0);
-  signal t1831 : unsigned(15 downto 0);
-  signal t1832 : unsigned(15 downto 0);
-  signal t1833 : unsigned(15 downto 0);
-  signal t1834 : unsigned(15 downto 0);
-  signal t1835 : unsigned(15 downto 0);
-  signal t1836 : unsigned(15 downto 0);
-  signal t1837 : unsigned(15 downto 0);
-  signal t1838 : unsigned(15 downto 0);
-  signal t1839 : unsigned(15 downto 0);
-  signal t1840 : unsigned(15 downto 0);
-  signal t1841 : unsigned(15 downto 0);
-  signal t1842 : unsigned(15 downto 0);
-  signal t1843 : unsigned(15 downto 0);
-  signal t1844 : unsigned(15 downto 0);
-  signal t1845 : unsigned(15 downto 0);
-  signal t1846 : unsigned(15 downto 0);
-  signal t1847 : unsigned(15 downto 0);
-  signal t1848 : unsigned(15 downto 0);
-  signal t1849 : unsigned(15 downto 0);
-  signal t1850 : unsigned(15 downto 0);
-  signal t1851 : unsigned(15 downto 0);
-  signal t1852 : unsigned(15 downto 0);
-  signal t1853 : unsigned(15 downto 0);
-  signal t1854 : unsigned(15 downto 0);
-  signal t1855 : unsigned(15 downto 0);
-  signal t1856 : unsigned(15 downto 0);
-  signal t1857 : unsigned(15 downto 0);
-  signal t1858 : unsigned(15 downto 0);
-  signal t1859 : unsigned(15 downto 0);
-  signal t1860 : unsigned(15 downto 0);
-  signal t1861 : unsigned(15 downto 0);
-  signal t1862 : unsigned(15 downto 0);
-  signal t1863 : unsigned(15 downto 0);
-  signal t1864 : unsigned(15 downto 0);
-  signal t1865 : unsigned(15 downto 0);
-  signal t1866 : unsigned(15 downto 0);
-  signal t1867 : unsigned(15 downto 0);
-  signal t1868 : unsigned(15 downto 0);
-  signal t1869 : unsigned(15 downto 0);
-  signal t1870 : unsigned(15 downto 0);
-  signal t1871 : unsigned(15 downto 0);
-  signal t1872 : unsigned(15 downto 0);
-  signal t1873 : unsigned(15 downto 0);
-  signal t1874 : unsigned(15 downto 0);
-  signal t1875 : unsigned(15 downto 0);
-  signal t1876 : unsigned(15 downto 0);
-  signal t1877 : unsigned(15 downto 0);
-  signal t1878 : unsigned(15 downto 0);
-  signal t1879 : unsigned(15 downto 0);
-  signal t1880 : unsigned(15 downto 0);
-  signal t1881 : unsigned(15 downto 0);
-  signal t1882 : unsigned(15 downto 0);
-  signal t1883 : unsigned(15 downto 0);
-  signal t1884 : unsigned(15 downto 0);
-  signal t1885 : unsigned(15 downto 0);
-  signal t1886 : unsigned(15 downto 0);
-  signal t1887 : unsigned(15 downto 0);
-  signal t1888 : unsigned(15 downto 0);
-  signal t1889 : unsigned(15 downto 0);
-  signal t1890 : unsigned(15 downto 0);
-  signal t1891 : unsigned(15 downto 0);
-  signal t1892 : unsigned(15 downto 0);
-  signal t1893 : unsigned(15 downto 0);
-  signal t1894 : unsigned(15 downto 0);
-  signal t1895 : unsigned(15 downto 0);
-  signal t1896 : unsigned(15 downto 0);
-  signal t1897 : unsigned(15 downto 0);
-  signal t1898 : unsigned(15 downto 0);
-  signal t1899 : unsigned(15 downto 0);
-  signal t1900 : unsigned(15 downto 0);
-  signal t1901 : unsigned(15 downto 0);
-  signal t1902 : unsigned(15 downto 0);
-  signal t1903 : unsigned(15 downto 0);
-  signal t1904 : unsigned(15 downto 0);
-  signal t1905 : unsigned(15 downto 0);
-  signal t1906 : unsigned(15 downto 0);
-  signal t1907 : unsigned(15 downto 0);
-  signal t1908 : unsigned(15 downto 0);
-  signal t1909 : unsigned(15 downto 0);
-  signal t1910 : unsigned(15 downto 0);
-  signal t1911 : unsigned(13 downto 0);
-  signal t1912 : unsigned(13 downto 0);
-  signal t1913 : unsigned(15 downto 0);
-  signal t1914 : unsigned(11 downto 0);
-  signal t1915 : unsigned(15 downto 0);
-  signal t1916 : unsigned(15 downto 0);
-  signal t1917 : unsigned(12 downto 0);
-  signal t1918 : unsigned(15 downto 0);
-  signal t1919 : unsigned(15 downto 0);
-  signal t1920 : unsigned(12 downto 0);
-  signal t1921 : unsigned(15 downto 0);
-  signal t1922 : unsigned(15 downto 0);
-  signal t1923 : unsigned(15 downto 0);
-  signal t1924 : unsigned(15 downto 0);
-  signal t1925 : unsigned(15 downto 0);
-  signal t1926 : unsigned(15 downto 0);
-  signal t1927 : unsigned(15 downto 0);
-  signal t1928 : unsigned(15 downto 0);
-  signal t1929 : unsigned(15 downto 0);
-  signal t1930 : unsigned(15 downto 0);
-  signal t1931 : unsigned(15 downto 0);
-  signal t1932 : unsigned(15 downto 0);
-  signal t1933 : unsigned(15 downto 0);
-  signal t1934 : unsigned(15 downto 0);
-  signal t1935 : unsigned(15 downto 0);
-  signal t1936 : unsigned(15 downto 0);
-  signal t1937 : unsigned(15 downto 0);
-  signal t1938 : unsigned(15 downto 0);
-  signal t1939 : unsigned(15 downto 0);
-  signal t1940 : unsigned(15 downto 0);
-  signal t1941 : unsigned(15 downto 0);
-  signal t1942 : unsigned(15 downto 0);
-  signal t1943 : unsigned(15 downto 0);
-  signal t1944 : unsigned(15 downto 0);
-  signal t1945 : unsigned(15 downto 0);
-  signal t1946 : unsigned(15 downto 0);
-  signal t1947 : unsigned(15 downto 0);
-  signal t1948 : unsigned(15 downto 0);
-  signal t1949 : unsigned(15 downto 0);
-  signal t1950 : unsigned(15 downto 0);
-  signal t1951 : unsigned(15 downto 0);
-  signal t1952 : unsigned(15 downto 0);
-  signal t1953 : unsigned(15 downto 0);
-  signal t1954 : unsigned(15 downto 0);
-  signal t1955 : unsigned(15 downto 0);
-  signal t1956 : unsigned(15 downto 0);
-  signal t1957 : unsigned(15 downto 0);
-  signal t1958 : unsigned(15 downto 0);
-  signal t1959 : unsigned(15 downto 0);
-  signal t1960 : unsigned(15 downto 0);
-  signal t1961 : unsigned(15 downto 0);
-  signal t1962 : unsigned(15 downto 0);
-  signal t1963 : unsigned(15 downto 0);
-  signal t1964 : unsigned(15 downto 0);
-  signal t1965 : unsigned(15 downto 0);
-  signal t1966 : unsigned(15 downto 0);
-  signal t1967 : unsigned(15 downto 0);
-  signal t1968 : unsigned(15 downto 0);
-  signal t1969 : unsigned(15 downto 0);
-  signal t1970 : unsigned(15 downto 0);
-  signal t1971 : unsigned(15 downto 0);
-  signal t1972 : unsigned(15 downto 0);
-  signal t1973 : unsigned(15 downto 0);
-  signal t1974 : unsigned(15 downto 0);
-  signal t1975 : unsigned(15 downto 0);
-  signal t1976 : unsigned(15 downto 0);
-  signal t1977 : unsigned(15 downto 0);
-  signal t1978 : unsigned(15 downto 0);
-  signal t1979 : unsigned(15 downto 0);
-  signal t1980 : unsigned(15 downto 0);
-  signal t1981 : unsigned(15 downto 0);
-  signal t1982 : unsigned(15 downto 0);
-  signal t1983 : unsigned(15 downto 0);
-  signal t1984 : unsigned(15 downto 0);
-  signal t1985 : unsigned(15 downto 0);
-  signal t1986 : unsigned(15 downto 0);
-  signal t1987 : unsigned(15 downto 0);
-  signal t1988 : unsigned(15 downto 0);
-  signal t1989 : unsigned(15 downto 0);
-  signal t1990 : unsigned(15 downto 0);
-  signal t1991 : unsigned(15 downto 0);
-  signal t1992 : unsigned(15 downto 0);
-  signal t1993 : unsigned(15 downto 0);
-  signal t1994 : unsigned(15 downto 0);
-  signal t1995 : unsigned(15 downto 0);
-  signal t1996 : unsigned(15 downto 0);
-  signal t1997 : unsigned(15 downto 0);
-  signal t1998 : unsigned(15 downto 0);
-  signal t1999 : unsigned(15 downto 0);
-  signal t2000 : unsigned(15 downto 0);
-  signal t2001 : unsigned(15 downto 0);
-  signal t2002 : unsigned(15 downto 0);
-  signal t2003 : unsigned(15 downto 0);
-  signal t2004 : unsigned(15 downto 0);
-  signal t2005 : unsigned(15 downto 0);
-  signal t2006 : unsigned(15 downto 0);
-  signal t2007 : unsigned(15 downto 0);
-  signal t2008 : unsigned(15 downto 0);
-  signal t2009 : unsigned(15 downto 0);
-  signal t2010 : unsigned(15 downto 0);
-  signal t2011 : unsigned(15 downto 0);
-  signal t2012 : unsigned(15 downto 0);
-  signal t2013 : unsigned(15 downto 0);
-  signal t2014 : unsigned(15 downto 0);
-  signal t2015 : unsigned(15 downto 0);
-  signal t2016 : unsigned(15 downto 0);
-  signal t2017 : unsigned(15 downto 0);
-  signal t2018 : unsigned(15 downto 0);
-  signal t2019 : unsigned(15 downto 0);
-  signal t2020 : unsigned(15 downto 0);
-  signal t2021 : unsigned(15 downto 0);
-  signal t2022 : unsigned(15 downto 0);
-  signal t2023 : unsigned(15 downto 0);
-  signal t2024 : unsigned(15 downto 0);
-  signal t2025 : unsigned(15 downto 0);
-  signal t2026 : unsigned(15 downto 0);
-  signal t2027 : unsigned(15 downto 0);
-  signal t2028 : unsigned(15 downto 0);
-  signal t2029 : unsigned(15 downto 0);
-  signal t2030 : unsigned(15 downto 0);
-  signal t2031 : unsigned(15 downto 0);
-  signal t2032 : unsigned(15 downto 0);
-  signal t2033 : unsigned(15 downto 0);
-  signal t2034 : unsigned(15 downto 0);
-  signal t2035 : unsigned(15 downto 0);
-  signal t2036 : unsigned(15 downto 0);
-  signal t2037 : unsigned(15 downto 0);
-  signal t2038 : unsigned(15 downto 0);
-  signal t2039 : unsigned(15 downto 0);
-  signal t2040 : unsigned(15 downto 0);
-  signal t2041 : unsigned(15 downto 0);
-  signal t2042 : unsigned(15 downto 0);
-  signal t2043 : unsigned(15 downto 0);
-  signal t2044 : unsigned(15 downto 0);
-  signal t2045 : unsigned(15 downto 0);
-  signal t2046 : unsigned(15 downto 0);
-  signal t2047 : unsigned(15 downto 0);
-  signal t2048 : unsigned(15 downto 0);
-  signal t2049 : unsigned(15 downto 0);
-  signal t2050 : unsigned(15 downto 0);
-  signal t2051 : unsigned(13 downto 0);
-  signal t2052 : unsigned(13 downto 0);
-  signal t2053 : unsigned(15 downto 0);
-  signal t2054 : unsigned(11 downto 0);
-  signal t2055 : unsigned(15 downto 0);
-  signal t2056 : unsigned(15 downto 0);
-  signal t2057 : unsigned(12 downto 0);
-  signal t2058 : unsigned(15 downto 0);
-  signal t2059 : unsigned(15 downto 0);
-  signal t2060 : unsigned(12 downto 0);
-  signal t2061 : unsigned(15 downto 0);
-  signal t2062 : unsigned(15 downto 0);
-  signal t2063 : unsigned(15 downto 0);
-  signal t2064 : unsigned(15 downto 0);
-  signal t2065 : unsigned(15 downto 0);
-  signal t2066 : unsigned(15 downto 0);
-  signal t2067 : unsigned(15 downto 0);
-  signal t2068 : unsigned(15 downto 0);
-  signal t2069 : unsigned(15 downto 0);
-  signal t2070 : unsigned(15 downto 0);
-  signal t2071 : unsigned(15 downto 0);
-  signal t2072 : unsigned(15 downto 0);
-  signal t2073 : unsigned(15 downto 0);
-  signal t2074 : unsigned(15 downto 0);
-  signal t2075 : unsigned(15 downto 0);
-  signal t2076 : unsigned(15 downto 0);
-  signal t2077 : unsigned(15 downto 0);
-  signal t2078 : unsigned(15 downto 0);
-  signal t2079 : unsigned(15 downto 0);
-  signal t2080 : unsigned(15 downto 0);
-  signal t2081 : unsigned(15 downto 0);
-  signal t2082 : unsigned(15 downto 0);
-  signal t2083 : unsigned(1 downto 0);
-  signal t2084 : unsigned(6 downto 0);
-  signal t2085 : unsigned(9 downto 0);
+  signal status_add : unsigned(2 downto 0);
+  signal status_add_2 : unsigned(3 downto 0);
+  signal status_add_3 : unsigned(8 downto 0);
+  signal status_add_4 : unsigned(9 downto 0);
+  signal status_add_5 : unsigned(10 downto 0);
+  signal status_add_6 : unsigned(11 downto 0);
+  signal t1 : std_logic;
+  signal t2 : std_logic;
+  signal t3 : std_logic;
+  signal t4 : std_logic;
+  signal t5 : std_logic;
+  signal t6 : std_logic;
+  signal t7 : std_logic;
+  signal t8 : std_logic;
+  signal t9 : std_logic;
+  signal t10 : std_logic;
+  signal t11 : std_logic;
+  signal t12 : std_logic;
+  signal t13 : std_logic;
+  signal t14 : std_logic;
+  signal t15 : std_logic;
+  signal t16 : std_logic;
+  signal t17 : std_logic;
+  signal t18 : std_logic;
+  signal t19 : std_logic;
+  signal t21 : std_logic;
+  signal t22 : std_logic;
+  signal t23 : std_logic;
+  signal t24 : std_logic;
+  signal t25 : std_logic;
+  signal t26 : std_logic;
+  signal t27 : std_logic;
+  signal t28 : std_logic;
+  signal t29 : std_logic;
+  signal t30 : std_logic;
+  signal t31 : std_logic;
+  signal t32 : std_logic;
+  signal t33 : std_logic;
+  signal t34 : std_logic;
+  signal t35 : std_logic;
+  signal t36 : std_logic;
+  signal t37 : std_logic;
+  signal t38 : std_logic;
+  signal t39 : std_logic;
+  signal t40 : std_logic;
+  signal t41 : std_logic;
+  signal t42 : std_logic;
+  signal t43 : std_logic;
+  signal t44 : std_logic;
+  signal t45 : std_logic;
+  signal t46 : std_logic;
+  signal t47 : std_logic;
+  signal t48 : std_logic;
+  signal t49 : std_logic;
+  signal t50 : std_logic;
+  signal t51 : std_logic;
+  signal t52 : std_logic;
+  signal t53 : std_logic;
+  signal t54 : std_logic;
+  signal t55 : std_logic;
+  signal t56 : unsigned(16 downto 0);
+  signal t57 : std_logic;
+  signal t58 : std_logic;
+  signal t59 : std_logic;
+  signal t60 : std_logic;
+  signal t61 : std_logic;
+  signal t62 : std_logic;
+  signal t63 : unsigned(21 downto 0);
+  signal t64 : unsigned(4 downto 0);
+  signal t65 : unsigned(4 downto 0);
+  signal t66 : unsigned(23 downto 0);
+  signal t67 : unsigned(23 downto 0);
+  signal t68 : unsigned(23 downto 0);
+  signal t69 : unsigned(23 downto 0);
+  signal t70 : unsigned(23 downto 0);
+  signal t71 : unsigned(23 downto 0);
+  signal t72 : unsigned(23 downto 0);
+  signal t73 : unsigned(23 downto 0);
+  signal t74 : unsigned(23 downto 0);
+  signal t75 : unsigned(23 downto 0);
+  signal t76 : unsigned(23 downto 0);
+  signal t77 : unsigned(23 downto 0);
+  signal t78 : unsigned(23 downto 0);
+  signal t79 : unsigned(23 downto 0);
+  signal t80 : unsigned(23 downto 0);
+  signal t81 : unsigned(23 downto 0);
+  signal t82 : unsigned(23 downto 0);
+  signal t83 : unsigned(23 downto 0);
+  signal t84 : unsigned(23 downto 0);
+  signal t85 : unsigned(23 downto 0);
+  signal t86 : unsigned(23 downto 0);
+  signal t87 : unsigned(23 downto 0);
+  signal t88 : unsigned(23 downto 0);
+  signal t89 : unsigned(23 downto 0);
+  signal t90 : unsigned(23 downto 0);
+  signal t91 : unsigned(23 downto 0);
+  signal t92 : unsigned(23 downto 0);
+  signal t93 : unsigned(23 downto 0);
+  signal t94 : unsigned(23 downto 0);
+  signal t95 : unsigned(23 downto 0);
+  signal t96 : unsigned(23 downto 0);
+  signal t97 : unsigned(23 downto 0);
+  signal t98 : unsigned(23 downto 0);
+  signal t99 : unsigned(23 downto 0);
+  signal t100 : unsigned(23 downto 0);
+  signal t101 : unsigned(23 downto 0);
+  signal t102 : unsigned(23 downto 0);
+  signal t103 : unsigned(23 downto 0);
+  signal t104 : unsigned(23 downto 0);
+  signal t105 : unsigned(23 downto 0);
+  signal t106 : unsigned(23 downto 0);
+  signal t107 : unsigned(23 downto 0);
+  signal t108 : unsigned(23 downto 0);
+  signal t109 : unsigned(23 downto 0);
+  signal t110 : unsigned(23 downto 0);
+  signal t111 : unsigned(23 downto 0);
+  signal t112 : unsigned(23 downto 0);
+  signal t113 : unsigned(23 downto 0);
+  signal t114 : unsigned(23 downto 0);
+  signal t115 : unsigned(23 downto 0);
+  signal t116 : unsigned(23 downto 0);
+  signal t117 : unsigned(23 downto 0);
+  signal t118 : unsigned(23 downto 0);
+  signal t119 : unsigned(23 downto 0);
+  signal t120 : unsigned(23 downto 0);
+  signal t121 : unsigned(23 downto 0);
+  signal t122 : unsigned(23 downto 0);
+  signal t123 : unsigned(23 downto 0);
+  signal t124 : unsigned(36 downto 0);
+  signal t125 : unsigned(36 downto 0);
+  signal t126 : unsigned(23 downto 0);
+  signal t127 : std_logic;
+  signal t128 : std_logic;
+  signal t129 : std_logic;
+  signal t130 : std_logic;
+  signal t131 : std_logic;
+  signal t132 : std_logic;
+  signal t133 : std_logic;
+  signal t134 : std_logic;
+  signal t135 : std_logic;
+  signal t136 : std_logic;
+  signal t137 : std_logic;
+  signal t138 : std_logic;
+  signal t139 : std_logic;
+  signal t140 : std_logic;
+  signal t141 : std_logic;
+  signal t142 : std_logic;
+  signal t143 : std_logic;
+  signal t144 : std_logic;
+  signal t145 : std_logic;
+  signal t146 : std_logic;
+  signal t147 : std_logic;
+  signal t148 : std_logic;
+  signal t149 : std_logic;
+  signal t150 : std_logic;
+  signal t151 : std_logic;
+  signal t152 : std_logic;
+  signal t153 : std_logic;
+  signal t154 : unsigned(16 downto 0);
+  signal t155 : std_logic;
+  signal t156 : std_logic;
+  signal t157 : std_logic;
+  signal t158 : std_logic;
+  signal t159 : std_logic;
+  signal t160 : std_logic;
+  signal t161 : std_logic;
+  signal t162 : unsigned(9 downto 0);
+  signal t163 : unsigned(19 downto 0);
+  signal t164 : std_logic;
+  signal t165 : std_logic;
+  signal t166 : std_logic;
+  signal t167 : std_logic;
+  signal t168 : std_logic;
+  signal t169 : std_logic;
+  signal t170 : std_logic;
+  signal t171 : std_logic;
+  signal t172 : std_logic;
+  signal t173 : std_logic;
+  signal t174 : std_logic;
+  signal t175 : std_logic;
+  signal t176 : unsigned(35 downto 0);
+  signal t177 : unsigned(35 downto 0);
+  signal t178 : unsigned(21 downto 0);
+  signal t179 : unsigned(15 downto 0);
+  signal t180 : unsigned(14 downto 0);
+  signal t181 : unsigned(13 downto 0);
+  signal t182 : unsigned(12 downto 0);
+  signal t183 : unsigned(13 downto 0);
+  signal t184 : unsigned(12 downto 0);
+  signal t185 : unsigned(4 downto 0);
+  signal t186 : unsigned(3 downto 0);
+  signal t187 : unsigned(2 downto 0);
+  signal t188 : unsigned(1 downto 0);
+  signal t189 : unsigned(22 downto 0);
+  signal t190 : unsigned(22 downto 0);
+  signal t191 : unsigned(22 downto 0);
+  signal t192 : unsigned(22 downto 0);
+  signal t193 : unsigned(22 downto 0);
+  signal t194 : unsigned(22 downto 0);
+  signal t195 : unsigned(22 downto 0);
+  signal t196 : unsigned(22 downto 0);
+  signal t197 : unsigned(22 downto 0);
+  signal t198 : unsigned(22 downto 0);
+  signal t199 : unsigned(22 downto 0);
+  signal t200 : unsigned(22 downto 0);
+  signal t201 : unsigned(22 downto 0);
+  signal t202 : unsigned(22 downto 0);
+  signal t203 : unsigned(22 downto 0);
+  signal t204 : unsigned(22 downto 0);
+  signal t205 : unsigned(22 downto 0);
+  signal t206 : unsigned(22 downto 0);
+  signal t207 : std_logic;
+  signal t208 : std_logic;
+  signal t209 : std_logic;
+  signal t210 : std_logic;
+  signal t211 : std_logic;
+  signal t212 : std_logic;
+  signal t213 : std_logic;
+  signal t214 : std_logic;
+  signal t215 : std_logic;
+  signal t216 : std_logic;
+  signal t217 : std_logic;
+  signal t218 : std_logic;
+  signal t219 : std_logic;
+  signal t220 : std_logic;
+  signal t221 : std_logic;
+  signal t222 : std_logic;
+  signal t223 : std_logic;
+  signal t224 : std_logic;
+  signal t225 : std_logic;
+  signal t226 : std_logic;
+  signal t227 : std_logic;
+  signal t228 : std_logic;
+  signal t229 : std_logic;
+  signal t230 : std_logic;
+  signal t231 : std_logic;
+  signal t232 : std_logic;
+  signal t233 : std_logic;
+  signal t234 : std_logic;
+  signal t235 : std_logic;
+  signal t236 : std_logic;
+  signal t237 : std_logic;
+  signal t238 : std_logic;
+  signal t239 : std_logic;
+  signal t240 : std_logic;
+  signal t241 : std_logic;
+  signal t242 : std_logic;
+  signal t243 : std_logic;
+  signal t244 : std_logic;
+  signal t245 : std_logic;
+  signal t246 : std_logic;
+  signal t247 : std_logic;
+  signal t248 : std_logic;
+  signal t249 : std_logic;
+  signal t250 : std_logic;
+  signal t251 : std_logic;
+  signal t252 : std_logic;
+  signal t253 : std_logic;
+  signal t254 : std_logic;
+  signal t255 : std_logic;
+  signal t256 : std_logic;
+  signal t257 : std_logic;
+  signal t258 : std_logic;
+  signal t259 : std_logic;
+  signal t260 : std_logic;
+  signal t261 : std_logic;
+  signal t262 : std_logic;
+  signal t263 : std_logic;
+  signal t264 : std_logic;
+  signal t265 : std_logic;
+  signal t266 : std_logic;
+  signal t267 : std_logic;
+  signal t268 : std_logic;
+  signal t269 : std_logic;
+  signal t270 : std_logic;
+  signal t271 : std_logic;
+  signal t272 : std_logic;
+  signal t273 : std_logic;
+  signal t274 : std_logic;
+  signal t275 : std_logic;
+  signal t276 : std_logic;
+  signal t277 : std_logic;
+  signal t278 : std_logic;
+  signal t279 : std_logic;
+  signal t280 : std_logic;
+  signal t281 : std_logic;
+  signal t282 : std_logic;
+  signal t283 : std_logic;
+  signal t284 : std_logic;
+  signal t285 : std_logic;
+  signal t286 : std_logic;
+  signal t287 : std_logic;
+  signal t288 : std_logic;
+  signal t289 : std_logic;
+  signal t290 : std_logic;
+  signal t291 : std_logic;
+  signal t292 : std_logic;
+  signal t293 : std_logic;
+  signal t294 : std_logic;
+  signal t295 : std_logic;
+  signal t296 : std_logic;
+  signal t297 : std_logic;
+  signal t298 : std_logic;
+  signal t299 : std_logic;
+  signal t300 : std_logic;
+  signal t301 : std_logic;
+  signal t302 : std_logic;
+  signal t303 : std_logic;
+  signal t304 : std_logic;
+  signal t305 : std_logic;
+  signal t306 : std_logic;
+  signal t307 : std_logic;
+  signal t308 : std_logic;
+  signal t309 : std_logic;
+  signal t310 : std_logic;
+  signal t311 : std_logic;
+  signal t312 : std_logic;
+  signal t313 : std_logic;
+  signal t314 : std_logic;
+  signal t315 : std_logic;
+  signal t316 : std_logic;
+  signal t317 : std_logic;
+  signal t318 : std_logic;
+  signal t319 : std_logic;
+  signal t320 : std_logic;
+  signal t321 : std_logic;
+  signal t322 : std_logic;
+  signal t323 : std_logic;
+  signal t324 : std_logic;
+  signal t325 : std_logic;
+  signal t326 : std_logic;
+  signal t327 : std_logic;
+  signal t328 : std_logic;
+  signal t329 : std_logic;
+  signal t330 : std_logic;
+  signal t331 : std_logic;
+  signal t332 : std_logic;
+  signal t333 : std_logic;
+  signal t334 : std_logic;
+  signal t335 : std_logic;
+  signal t336 : std_logic;
+  signal t337 : std_logic;
+  signal t338 : std_logic;
+  signal t339 : std_logic;
+  signal t340 : std_logic;
+  signal t341 : std_logic;
+  signal t342 : std_logic;
+  signal t343 : std_logic;
+  signal t344 : std_logic;
+  signal t345 : std_logic;
+  signal t346 : std_logic;
+  signal t347 : std_logic;
+  signal t348 : std_logic;
+  signal t349 : std_logic;
+  signal t350 : std_logic;
+  signal t351 : std_logic;
+  signal t352 : std_logic;
+  signal t353 : std_logic;
+  signal t354 : std_logic;
+  signal t355 : std_logic;
+  signal t356 : std_logic;
+  signal t357 : std_logic;
+  signal t358 : std_logic;
+  signal t359 : std_logic;
+  signal t360 : std_logic;
+  signal t361 : std_logic;
+  signal t362 : std_logic;
+  signal t363 : std_logic;
+  signal t364 : std_logic;
+  signal t365 : std_logic;
+  signal t366 : std_logic;
+  signal t367 : std_logic;
+  signal t368 : std_logic;
+  signal t369 : std_logic;
+  signal t370 : std_logic;
+  signal t371 : std_logic;
+  signal t372 : std_logic;
+  signal t373 : std_logic;
+  signal t374 : std_logic;
+  signal t375 : std_logic;
+  signal t376 : std_logic;
+  signal t377 : std_logic;
+  signal t378 : std_logic;
+  signal t379 : std_logic;
+  signal t380 : std_logic;
+  signal t381 : std_logic;
+  signal t382 : std_logic;
+  signal t383 : std_logic;
+  signal t384 : std_logic;
+  signal t385 : std_logic;
+  signal t386 : std_logic;
+  signal t387 : std_logic;
+  signal t388 : std_logic;
+  signal t389 : std_logic;
+  signal t390 : std_logic;
+  signal t391 : std_logic;
+  signal t392 : std_logic;
+  signal t393 : std_logic;
+  signal t394 : std_logic;
+  signal t395 : std_logic;
+  signal t396 : std_logic;
+  signal t397 : std_logic;
+  signal t398 : unsigned(1 downto 0);
   signal v_a1x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_y : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_z : unsigned(15 downto 0) := "0000000000000000";
   signal v_abx_mc_cur4 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_abx_mc_cur4_and : std_logic;
+  signal v_abx_mc_cur4_eq : std_logic;
   signal v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal v_ay : unsigned(15 downto 0) := "0000000000000000";
   signal v_az : unsigned(15 downto 0) := "0000000000000000";
   signal v_C3 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_C3_and : std_logic;
+  signal v_C3_eq : std_logic;
   signal v_C3_mag : unsigned(15 downto 0) := "0000000000000000";
   signal v_c_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_c_cur3 : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_ax : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_ax_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_1_and : std_logic;
+  signal v_chk_ax_1_eq : std_logic;
   signal v_chk_ax_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_abs_and : std_logic;
+  signal v_chk_ax_abs_eq : std_logic;
   signal v_chk_ax_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_fold_and : std_logic;
+  signal v_chk_ax_fold_eq : std_logic;
   signal v_chk_ax_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ax_margin_and : std_logic;
+  signal v_chk_ax_margin_eq : std_logic;
   signal v_chk_ay : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_ay_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_1_and : std_logic;
+  signal v_chk_ay_1_eq : std_logic;
   signal v_chk_ay_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_abs_and : std_logic;
+  signal v_chk_ay_abs_eq : std_logic;
+  signal v_chk_ay_and : std_logic;
+  signal v_chk_ay_eq : std_logic;
   signal v_chk_ay_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_fold_and : std_logic;
+  signal v_chk_ay_fold_eq : std_logic;
   signal v_chk_ay_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_ay_margin_and : std_logic;
+  signal v_chk_ay_margin_eq : std_logic;
   signal v_chk_az : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_az_1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_az_1_and : std_logic;
+  signal v_chk_az_1_eq : std_logic;
   signal v_chk_az_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_az_abs_and : std_logic;
+  signal v_chk_az_abs_eq : std_logic;
   signal v_chk_az_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_az_margin_and : std_logic;
+  signal v_chk_az_margin_eq : std_logic;
   signal v_chk_nn : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_nn_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_and : std_logic;
+  signal v_chk_nn_eq : std_logic;
   signal v_chk_nn_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_margin_and : std_logic;
+  signal v_chk_nn_margin_eq : std_logic;
   signal v_chk_nn_yz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_yz_and : std_logic;
+  signal v_chk_nn_yz_eq : std_logic;
   signal v_chk_nn_z : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_nn_z_and : std_logic;
+  signal v_chk_nn_z_eq : std_logic;
   signal v_chk_no : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_no_abs : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_no_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_fold_and : std_logic;
+  signal v_chk_no_fold_eq : std_logic;
   signal v_chk_no_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_margin_and : std_logic;
+  signal v_chk_no_margin_eq : std_logic;
   signal v_chk_no_yz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_yz_and : std_logic;
+  signal v_chk_no_yz_eq : std_logic;
   signal v_chk_no_z : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_no_z_and : std_logic;
+  signal v_chk_no_z_eq : std_logic;
   signal v_chk_oo : unsigned(15 downto 0) := "0000000000000000";
   signal v_chk_oo_abs : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_abs_and : std_logic;
+  signal v_chk_oo_abs_eq : std_logic;
+  signal v_chk_oo_and : std_logic;
+  signal v_chk_oo_eq : std_logic;
   signal v_chk_oo_fold : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_fold_and : std_logic;
+  signal v_chk_oo_fold_eq : std_logic;
   signal v_chk_oo_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_margin_and : std_logic;
+  signal v_chk_oo_margin_eq : std_logic;
   signal v_chk_oo_yz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_yz_and : std_logic;
+  signal v_chk_oo_yz_eq : std_logic;
   signal v_chk_oo_z : unsigned(15 downto 0) := "0000000000000000";
+  signal v_chk_oo_z_and : std_logic;
+  signal v_chk_oo_z_eq : std_logic;
   signal v_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur2 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur3 : unsigned(15 downto 0) := "0000000000000000";
@@ -2468,30 +2256,74 @@ architecture rtl of ikcordic_top is
   signal v_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur6 : unsigned(15 downto 0) := "0000000000000000";
   signal v_H1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H1_and : std_logic;
+  signal v_H1_eq : std_logic;
   signal v_H1_xy : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H1_xy_and : std_logic;
+  signal v_H1_xy_eq : std_logic;
   signal v_H1_y : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H1_y_and : std_logic;
+  signal v_H1_y_eq : std_logic;
   signal v_H2 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H2_and : std_logic;
+  signal v_H2_eq : std_logic;
   signal v_H3 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H3_and : std_logic;
+  signal v_H3_eq : std_logic;
   signal v_H3_g : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H3_g_and : std_logic;
+  signal v_H3_g_eq : std_logic;
   signal v_H4 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H4_and : std_logic;
+  signal v_H4_eq : std_logic;
   signal v_H5 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H5_and : std_logic;
+  signal v_H5_eq : std_logic;
   signal v_H6 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_H6_and : std_logic;
+  signal v_H6_eq : std_logic;
   signal v_H7 : unsigned(15 downto 0) := "0000000000000000";
   signal v_H8 : unsigned(15 downto 0) := "0000000000000000";
   signal v_l1_minus_pwz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_l1_minus_pwz_and : std_logic;
+  signal v_l1_minus_pwz_eq : std_logic;
   signal v_may : unsigned(15 downto 0) := "0000000000000000";
+  signal v_may_and : std_logic;
+  signal v_may_eq : std_logic;
   signal v_mc_cur4 : unsigned(15 downto 0) := "0000000000000000";
   signal v_minus_ab_x : unsigned(15 downto 0) := "0000000000000000";
+  signal v_minus_ab_x_and : std_logic;
+  signal v_minus_ab_x_eq : std_logic;
   signal v_minus_H3 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_minus_H3_and : std_logic;
+  signal v_minus_H3_eq : std_logic;
   signal v_minus_H3_H4 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_minus_H3_H4_and : std_logic;
+  signal v_minus_H3_H4_eq : std_logic;
   signal v_minus_H5 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_minus_H5_and : std_logic;
+  signal v_minus_H5_eq : std_logic;
   signal v_minus_H6 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_minus_H6_and : std_logic;
+  signal v_minus_H6_eq : std_logic;
   signal v_minus_ob_x : unsigned(15 downto 0) := "0000000000000000";
+  signal v_minus_ob_x_and : std_logic;
+  signal v_minus_ob_x_eq : std_logic;
   signal v_minus_ob_y : unsigned(15 downto 0) := "0000000000000000";
+  signal v_minus_ob_y_and : std_logic;
+  signal v_minus_ob_y_eq : std_logic;
   signal v_mnx : unsigned(15 downto 0) := "0000000000000000";
+  signal v_mnx_and : std_logic;
+  signal v_mnx_eq : std_logic;
   signal v_mny : unsigned(15 downto 0) := "0000000000000000";
+  signal v_mny_and : std_logic;
+  signal v_mny_eq : std_logic;
   signal v_mnz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_mnz_and : std_logic;
+  signal v_mnz_eq : std_logic;
   signal v_moy : unsigned(15 downto 0) := "0000000000000000";
+  signal v_moy_and : std_logic;
+  signal v_moy_eq : std_logic;
   signal v_nb_y : unsigned(15 downto 0) := "0000000000000000";
   signal v_nb_z : unsigned(15 downto 0) := "0000000000000000";
   signal v_nx : unsigned(15 downto 0) := "0000000000000000";
@@ -2506,2611 +2338,3040 @@ architecture rtl of ikcordic_top is
   signal v_oz : unsigned(15 downto 0) := "0000000000000000";
   signal v_phi1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_phi1_flip : unsigned(15 downto 0) := "0000000000000000";
+  signal v_phi1_flip_and : std_logic;
+  signal v_phi1_flip_eq : std_logic;
   signal v_phi4 : unsigned(15 downto 0) := "0000000000000000";
   signal v_phi4_flip : unsigned(15 downto 0) := "0000000000000000";
+  signal v_phi4_flip_and : std_logic;
+  signal v_phi4_flip_eq : std_logic;
   signal v_pose_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_pose_margin_and : std_logic;
+  signal v_pose_margin_eq : std_logic;
   signal v_psi : unsigned(15 downto 0) := "0000000000000000";
+  signal v_psi_and : std_logic;
+  signal v_psi_eq : std_logic;
   signal v_pwx : unsigned(15 downto 0) := "0000000000000000";
+  signal v_pwx_and : std_logic;
+  signal v_pwx_eq : std_logic;
   signal v_pwy : unsigned(15 downto 0) := "0000000000000000";
+  signal v_pwy_and : std_logic;
+  signal v_pwy_eq : std_logic;
   signal v_pwy_s_cur1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_pwy_s_cur1_and : std_logic;
+  signal v_pwy_s_cur1_eq : std_logic;
   signal v_pwz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_pwz_and : std_logic;
+  signal v_pwz_eq : std_logic;
   signal v_px : unsigned(15 downto 0) := "0000000000000000";
   signal v_py : unsigned(15 downto 0) := "0000000000000000";
   signal v_pz : unsigned(15 downto 0) := "0000000000000000";
   signal v_rho : unsigned(15 downto 0) := "0000000000000000";
   signal v_S5 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_S5_and : std_logic;
+  signal v_S5_eq : std_logic;
   signal v_s5_mag : unsigned(15 downto 0) := "0000000000000000";
   signal v_s_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_s_cur4 : unsigned(15 downto 0) := "0000000000000000";
   signal v_shoulder_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_shoulder_margin_and : std_logic;
+  signal v_shoulder_margin_eq : std_logic;
   signal v_sing_n : unsigned(15 downto 0) := "0000000000000000";
+  signal v_sing_n_and : std_logic;
+  signal v_sing_n_eq : std_logic;
   signal v_theta1 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta1_and : std_logic;
+  signal v_theta1_eq : std_logic;
   signal v_theta1_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta1_reg_and : std_logic;
+  signal v_theta1_reg_eq : std_logic;
   signal v_theta2 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta2_and : std_logic;
+  signal v_theta2_eq : std_logic;
   signal v_theta3 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta3_and : std_logic;
+  signal v_theta3_eq : std_logic;
   signal v_theta4 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta4_and : std_logic;
+  signal v_theta4_eq : std_logic;
   signal v_theta4_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta4_reg_and : std_logic;
+  signal v_theta4_reg_eq : std_logic;
   signal v_theta5 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta5_and : std_logic;
   signal v_theta6 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta6_and : std_logic;
+  signal v_theta6_eq : std_logic;
   signal v_theta6_sing : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta6_sing_and : std_logic;
+  signal v_theta6_sing_eq : std_logic;
   signal v_theta6_vec : unsigned(15 downto 0) := "0000000000000000";
+  signal v_theta6_vec_and : std_logic;
+  signal v_theta6_vec_eq : std_logic;
   signal v_u_shoulder : unsigned(15 downto 0) := "0000000000000000";
+  signal v_u_shoulder_and : std_logic;
+  signal v_u_shoulder_eq : std_logic;
   signal v_u_wrist : unsigned(15 downto 0) := "0000000000000000";
+  signal v_u_wrist_and : std_logic;
+  signal v_u_wrist_eq : std_logic;
   signal v_wrist_margin : unsigned(15 downto 0) := "0000000000000000";
+  signal v_wrist_margin_and : std_logic;
+  signal v_wrist_margin_eq : std_logic;
   signal v_wrist_n : unsigned(15 downto 0) := "0000000000000000";
+  signal v_wrist_n_and : std_logic;
+  signal v_wrist_n_eq : std_logic;
   signal v_wrist_o : unsigned(15 downto 0) := "0000000000000000";
+  signal v_wrist_o_and : std_logic;
+  signal v_wrist_o_eq : std_logic;
   signal v_wrist_rest : unsigned(15 downto 0) := "0000000000000000";
+  signal v_wrist_rest_and : std_logic;
+  signal v_wrist_rest_eq : std_logic;
   signal v_wrist_sum : unsigned(15 downto 0) := "0000000000000000";
+  signal v_wrist_sum_and : std_logic;
+  signal v_wrist_sum_eq : std_logic;
   signal word : unsigned(74 downto 0) := "000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal write_start : unsigned(0 downto 0);
+  signal word_eq : std_logic;
+  signal word_eq_2 : std_logic;
+  signal word_eq_3 : std_logic;
+  signal word_eq_4 : std_logic;
+  signal word_eq_5 : std_logic;
+  signal word_eq_6 : std_logic;
+  signal word_eq_7 : std_logic;
+  signal word_eq_8 : std_logic;
+  signal word_eq_9 : std_logic;
+  signal word_eq_10 : std_logic;
+  signal word_eq_11 : std_logic;
+  signal word_eq_12 : std_logic;
+  signal word_eq_13 : std_logic;
+  signal word_eq_14 : std_logic;
+  signal word_eq_15 : std_logic;
+  signal word_eq_16 : std_logic;
+  signal word_eq_17 : std_logic;
+  signal word_eq_18 : std_logic;
+  signal word_eq_19 : std_logic;
+  signal word_eq_20 : std_logic;
+  signal word_eq_21 : std_logic;
+  signal word_eq_22 : std_logic;
+  signal word_eq_23 : std_logic;
+  signal word_eq_24 : std_logic;
+  signal word_eq_25 : std_logic;
+  signal word_eq_26 : std_logic;
+  signal word_eq_27 : std_logic;
+  signal word_eq_28 : std_logic;
+  signal word_eq_29 : std_logic;
+  signal word_eq_30 : std_logic;
+  signal word_eq_31 : std_logic;
+  signal word_eq_32 : std_logic;
+  signal word_eq_33 : std_logic;
+  signal word_eq_34 : std_logic;
+  signal word_eq_35 : std_logic;
+  signal word_eq_36 : std_logic;
+  signal word_eq_37 : std_logic;
+  signal word_eq_38 : std_logic;
+  signal word_eq_39 : std_logic;
+  signal word_eq_40 : std_logic;
+  signal word_eq_41 : std_logic;
+  signal word_eq_42 : std_logic;
+  signal word_eq_43 : std_logic;
+  signal word_eq_44 : std_logic;
+  signal word_eq_45 : std_logic;
+  signal word_eq_46 : std_logic;
+  signal word_eq_47 : std_logic;
+  signal word_eq_48 : std_logic;
+  signal word_eq_49 : std_logic;
+  signal word_eq_50 : std_logic;
+  signal word_eq_51 : std_logic;
+  signal word_eq_52 : std_logic;
+  signal word_eq_53 : std_logic;
+  signal word_eq_54 : std_logic;
+  signal word_eq_55 : std_logic;
+  signal word_eq_56 : std_logic;
+  signal word_eq_57 : std_logic;
+  signal word_eq_58 : std_logic;
+  signal word_eq_59 : std_logic;
+  signal word_eq_60 : std_logic;
+  signal word_eq_61 : std_logic;
+  signal word_eq_62 : std_logic;
+  signal word_eq_63 : std_logic;
+  signal word_eq_64 : std_logic;
+  signal word_eq_65 : std_logic;
+  signal word_eq_66 : std_logic;
+  signal word_eq_67 : std_logic;
+  signal word_eq_68 : std_logic;
+  signal word_eq_69 : std_logic;
+  signal word_eq_70 : std_logic;
+  signal word_eq_71 : std_logic;
+  signal word_eq_72 : std_logic;
+  signal word_eq_73 : std_logic;
+  signal word_eq_74 : std_logic;
+  signal word_eq_75 : std_logic;
+  signal word_eq_76 : std_logic;
+  signal word_eq_77 : std_logic;
+  signal word_eq_78 : std_logic;
+  signal word_eq_79 : std_logic;
+  signal word_eq_80 : std_logic;
+  signal word_eq_81 : std_logic;
+  signal word_eq_82 : std_logic;
+  signal word_eq_83 : std_logic;
+  signal word_eq_84 : std_logic;
+  signal word_eq_85 : std_logic;
+  signal word_eq_86 : std_logic;
+  signal word_eq_87 : std_logic;
+  signal word_eq_88 : std_logic;
+  signal word_eq_89 : std_logic;
+  signal word_eq_90 : std_logic;
+  signal word_eq_91 : std_logic;
+  signal word_eq_92 : std_logic;
+  signal word_eq_93 : std_logic;
+  signal word_eq_94 : std_logic;
+  signal word_eq_95 : std_logic;
+  signal word_eq_96 : std_logic;
+  signal word_eq_97 : std_logic;
+  signal word_eq_98 : std_logic;
+  signal word_eq_99 : std_logic;
+  signal word_eq_100 : std_logic;
+  signal word_eq_101 : std_logic;
+  signal word_eq_102 : std_logic;
+  signal word_eq_103 : std_logic;
+  signal word_eq_104 : std_logic;
+  signal word_eq_105 : std_logic;
+  signal word_eq_106 : std_logic;
+  signal word_eq_107 : std_logic;
+  signal word_eq_108 : std_logic;
+  signal word_eq_109 : std_logic;
+  signal word_eq_110 : std_logic;
+  signal word_logic_not : std_logic;
+  signal word_next : unsigned(74 downto 0);
+  signal write_start : std_logic;
+  signal write_start_mux : std_logic;
 begin
   gdb_r <= gdb_r_reg;
-  hold <= bus_first(0);
-  done <= done_flag(0);
-  err <= err_flag(0);
+  hold <= bus_first;
+  done <= done_flag;
+  err <= err_flag;
 
-  a_in <= t1676 when word(38) = '1' else t1802;
-  arith_b_in <= t1816 when word(46) = '1' else t1942;
-  arith_c_in <= t1956 when word(54) = '1' else t2082;
-  arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
-  arith_known <= unsigned'("1") when t113(0) = '1' else
-      t281 when t286(0) = '1' else
-      unsigned'("0");
-  arith_nd <= cm_run and word(27 downto 27);
-  arith_over <= unsigned'("1") when t275(0) = '1' else t278;
-  arith_q_next <= arith_wrapped(16 downto 0) when t286(0) = '1' else
-      unsigned'(t295(15) & t295) when t287(0) = '1' else
-      t294 when t288(0) = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t272(0) = '1' else
-      t280 when t289(0) = '1' else
-      arith_diff when t290(0) = '1' else
-      t267 when t291(0) = '1' else
-      unsigned'("00000000000000000");
-  arith_r_next <= unsigned'("0111111111111111") when t275(0) = '1' else t285;
-  arith_wrap_bad <= t274 or t277;
-  arith_wrapped <= t292 when t273(0) = '1' else t293;
-  bus_first <= t105 and t925;
-  cm_run <= "1" when cm_state = unsigned'("01") else "0";
-  cordic_msr_a <= cordic_pre_x(16 downto 0) when cordic_msr_negc(0) = '1' else cordic_pre_y(16 downto 0);
-  cordic_msr_b <= cordic_pre_y(16 downto 0) when cordic_msr_negc(0) = '1' else cordic_pre_x(16 downto 0);
-  cordic_msr_mag <= t859 or t860;
-  cordic_msr_negc <= "1" when signed(cordic_pre_y) > signed(cordic_pre_x) else "0";
-  cordic_nd <= cm_run and word(0 downto 0);
-  cordic_norm_opx <= t890 when t630(0) = '1' else
-      t895 when t129(0) = '1' else
-      t882;
-  cordic_norm_opy <= t893 when t630(0) = '1' else
-      t888 when t129(0) = '1' else
-      t885;
-  cordic_norm_ovx <= t622 when t630(0) = '1' else
-      t624 when t129(0) = '1' else
-      t619;
-  cordic_norm_ovy <= t469 when t630(0) = '1' else
-      t468 when t129(0) = '1' else
-      t467;
-  cordic_norm_sat <= t627 or t471;
-  cordic_norm_t1 <= t456 when t129(0) = '1' else t455;
-  cordic_norm_xo <= unsigned'("0111111111111111") when t504(0) = '1' else t896;
-  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori(0) = '1' else t898;
-  cordic_norm_zo <= t900 when cordic_mul_ori(0) = '1' else unsigned'("0000000000000000");
-  cordic_pre_abs_y <= t583(15 downto 0) when t546(0) = '1' else cordic_in_y;
-  cordic_pre_dom_err <= t618 when t655(0) = '1' else
-      t617 when t656(0) = '1' else
-      t462 when t650(0) = '1' else
-      t616;
-  cordic_s00_pos <= t553 when cordic_scl_ori(0) = '1' else t474;
-  cordic_s01_pos <= t554 when cordic_s00_ori(0) = '1' else t475;
-  cordic_s02_pos <= t555 when cordic_s01_ori(0) = '1' else t476;
-  cordic_s03_pos <= t556 when cordic_s02_ori(0) = '1' else t477;
-  cordic_s04_pos <= t557 when cordic_s03_ori(0) = '1' else t478;
-  cordic_s05_pos <= t558 when cordic_s04_ori(0) = '1' else t479;
-  cordic_s06_pos <= t559 when cordic_s05_ori(0) = '1' else t480;
-  cordic_s07_pos <= t560 when cordic_s06_ori(0) = '1' else t481;
-  cordic_s08_pos <= t561 when cordic_s07_ori(0) = '1' else t482;
-  cordic_s09_pos <= t562 when cordic_s08_ori(0) = '1' else t483;
-  cordic_s10_pos <= t563 when cordic_s09_ori(0) = '1' else t484;
-  cordic_s11_pos <= t564 when cordic_s10_ori(0) = '1' else t485;
-  cordic_s12_pos <= t565 when cordic_s11_ori(0) = '1' else t486;
-  cordic_s13_pos <= t566 when cordic_s12_ori(0) = '1' else t487;
-  cordic_s14_pos <= t567 when cordic_s13_ori(0) = '1' else t488;
-  cordic_s15_pos <= t568 when cordic_s14_ori(0) = '1' else t489;
-  cordic_s16_pos <= t569 when cordic_s15_ori(0) = '1' else t490;
-  cordic_s17_pos <= t570 when cordic_s16_ori(0) = '1' else t491;
-  cordic_s18_pos <= t571 when cordic_s17_ori(0) = '1' else t492;
-  cordic_scl_a <= cordic_msr_x(16 downto 0) when cordic_msr_neg(0) = '1' else cordic_msr_y(16 downto 0);
-  cordic_scl_a2 <= shift_left(cordic_scl_a, to_integer(unsigned'(cordic_msr_j & "0")));
-  cordic_scl_b <= cordic_msr_y(16 downto 0) when cordic_msr_neg(0) = '1' else cordic_msr_x(16 downto 0);
-  cordic_scl_er <= t396 when t466(0) = '1' else unsigned'("0" & t643);
-  cordic_x_in <= t1256 when word(10) = '1' else t1382;
-  cordic_y_in <= t1396 when word(18) = '1' else t1522;
-  cordic_z_in <= t1536 when word(26) = '1' else t1662;
-  rom_addr <= t7 when cm_run(0) = '1' else unsigned'("00000000");
-  start_req <= t10 or write_start;
-  status <= resize(t6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
-  t1 <= resize(busy, 3) + resize(unsigned'(done_flag & "0"), 3);
-  t2 <= resize(t1, 4) + resize(unsigned'(err_flag & "00"), 4);
-  t3 <= resize(t2, 9) + resize(unsigned'(bus_err & "0000000"), 9);
-  t4 <= resize(t3, 10) + resize(unsigned'(flag_shoulder_singular & "000"), 10);
-  t5 <= resize(t4, 11) + resize(unsigned'(flag_wrist_singular & "0000"), 11);
-  t6 <= resize(t5, 12) + resize(unsigned'(flag_unreachable & "00000"), 12);
-  t7 <= cm_step + unsigned'("00000001");
-  t8 <= unsigned'("0100000000") + resize(t2084, 10);
-  t9 <= cycles + unsigned'("0000000000000001");
-  t10 <= unsigned'(0 => start) and t924;
-  t11 <= cm_run and t175;
-  t12 <= cm_run and t176;
-  t13 <= cm_run and t177;
-  t14 <= cm_run and t178;
-  t15 <= cm_run and t179;
-  t16 <= cm_run and t180;
-  t17 <= cm_run and t181;
-  t18 <= cm_run and t182;
-  t19 <= cm_run and t183;
-  t20 <= cm_run and t184;
-  t21 <= cm_run and t185;
-  t22 <= cm_run and t186;
-  t23 <= cm_run and t187;
-  t24 <= cm_run and t188;
-  t25 <= cm_run and t189;
-  t26 <= cm_run and t190;
-  t27 <= cm_run and t191;
-  t28 <= cm_run and t192;
-  t29 <= cm_run and t193;
-  t30 <= cm_run and t194;
-  t31 <= cm_run and t195;
-  t32 <= cm_run and t196;
-  t33 <= cm_run and t197;
-  t34 <= cm_run and t198;
-  t35 <= cm_run and t199;
-  t36 <= cm_run and t200;
-  t37 <= cm_run and t201;
-  t38 <= cm_run and t202;
-  t39 <= cm_run and t203;
-  t40 <= cm_run and t204;
-  t41 <= cm_run and t205;
-  t42 <= cm_run and t206;
-  t43 <= cm_run and t207;
-  t44 <= cm_run and t208;
-  t45 <= cm_run and t209;
-  t46 <= cm_run and t210;
-  t47 <= cm_run and t211;
-  t48 <= cm_run and t212;
-  t49 <= cm_run and t213;
-  t50 <= cm_run and t214;
-  t51 <= cm_run and t215;
-  t52 <= cm_run and t216;
-  t53 <= cm_run and t217;
-  t54 <= cm_run and t264;
-  t55 <= cm_run and t218;
-  t56 <= cm_run and t219;
-  t57 <= cm_run and t220;
-  t58 <= cm_run and t221;
-  t59 <= cm_run and t222;
-  t60 <= cm_run and t223;
-  t61 <= cm_run and t224;
-  t62 <= cm_run and t225;
-  t63 <= cm_run and t226;
-  t64 <= cm_run and t227;
-  t65 <= cm_run and t228;
-  t66 <= cm_run and t229;
-  t67 <= cm_run and t230;
-  t68 <= cm_run and t231;
-  t69 <= cm_run and t232;
-  t70 <= cm_run and t233;
-  t71 <= cm_run and t234;
-  t72 <= cm_run and t235;
-  t73 <= cm_run and t236;
-  t74 <= cm_run and t237;
-  t75 <= cm_run and t238;
-  t76 <= cm_run and t239;
-  t77 <= cm_run and t240;
-  t78 <= cm_run and t241;
-  t79 <= cm_run and t242;
-  t80 <= cm_run and t243;
-  t81 <= cm_run and t244;
-  t82 <= cm_run and t245;
-  t83 <= cm_run and t246;
-  t84 <= cm_run and t247;
-  t85 <= cm_run and t248;
-  t86 <= cm_run and t249;
-  t87 <= cm_run and t250;
-  t88 <= cm_run and t251;
-  t89 <= cm_run and t252;
-  t90 <= cm_run and t253;
-  t91 <= cm_run and t254;
-  t92 <= cm_run and t255;
-  t93 <= cm_run and t256;
-  t94 <= cm_run and t257;
-  t95 <= cm_run and t258;
-  t96 <= cm_run and t259;
-  t97 <= cm_run and t260;
-  t98 <= cm_run and t261;
-  t99 <= cm_run and t262;
-  t100 <= cm_run and t263;
-  t101 <= word(65 downto 65) and arith_err;
-  t102 <= t101 and t922;
-  t103 <= word(55 downto 55) and cordic_err;
-  t104 <= t103 and t923;
-  t105 <= unsigned'(0 => cs) and t929;
-  t106 <= bus_first and unsigned'(0 => rd);
-  t107 <= bus_first and unsigned'(0 => wr);
-  t108 <= t107 and t926;
-  t109 <= start_req and busy;
-  t111 <= "1" when unsigned'(t629 & t630) /= 0 else "0";
-  t112 <= "1" when unsigned'(t655 & t656) /= 0 else "0";
-  t113 <= "1" when unsigned'(t271 & t272 & t287 & t288 & t289 & t290 & t291) /= 0 else "0";
-  t114 <= "1" when unsigned'(t1055 & t1049) /= 0 else "0";
-  t115 <= "1" when unsigned'(t1045 & t1044 & t1043) /= 0 else "0";
-  t116 <= "1" when unsigned'(t1084 & t1034) /= 0 else "0";
-  t117 <= "1" when unsigned'(t1083 & t1033) /= 0 else "0";
-  t118 <= "1" when unsigned'(t1082 & t1032) /= 0 else "0";
-  t119 <= "1" when unsigned'(t1078 & t1022) /= 0 else "0";
-  t120 <= "1" when unsigned'(t1081 & t1019) /= 0 else "0";
-  t121 <= "1" when unsigned'(t1080 & t1015) /= 0 else "0";
-  t122 <= "1" when unsigned'(t1079 & t1014) /= 0 else "0";
-  t123 <= "1" when unsigned'(t1077 & t1011) /= 0 else "0";
-  t124 <= "1" when unsigned'(t1076 & t1009) /= 0 else "0";
-  t125 <= "1" when unsigned'(t1075 & t1004) /= 0 else "0";
-  t126 <= "1" when unsigned'(t1074 & t998) /= 0 else "0";
-  t127 <= "1" when unsigned'(t1115 & t1114 & t1113 & t1112 & t1111 & t1110 & t1109 & t1090 & t1089 &
-        t1088 & t1087 & t1086 & t1085 & t1084 & t1083 & t1082 & t1081 & t1080 & t1079 & t1078 &
-        t1077 & t1076 & t1075 & t1074 & t1073 & t1072 & t1071 & t1070 & t1069 & t1068 & t1067 &
-        t1066 & t1065 & t1064 & t1063 & t1062 & t1061 & t1060 & t1059 & t1058 & t1057 & t1056 & t935 &
-        t1055 & t1054 & t1053 & t1052 & t1051 & t1050 & t1049 & t1048 & t1047 & t1046 & t1045 &
-        t1044 & t1043 & t1042 & t1041 & t1040 & t1039 & t1038 & t1037 & t1036 & t1035 & t1034 &
-        t1033 & t1032 & t1031 & t1030 & t1029 & t1028 & t1027 & t1026 & t1025 & t1024 & t1023 &
-        t1022 & t1021 & t1020 & t1019 & t1018 & t1017 & t1016 & t1015 & t1014 & t1013 & t1012 &
-        t1011 & t1010 & t1009 & t1008 & t1007 & t1006 & t1005 & t1004 & t1003 & t1002 & t1001 &
-        t1000 & t999 & t998 & t997 & t996 & t995 & t994 & t993 & t992 & t991 & t990 & t989 & t988 &
-        t987 & t986 & t985 & t984 & t983 & t982 & t981 & t980 & t979 & t978 & t977 & t976 & t975 &
-        t974 & t973 & t972 & t971 & t970 & t969 & t968 & t967 & t966 & t965 & t964 & t963 & t962 &
-        t961 & t960 & t959 & t958 & t957 & t956 & t955 & t954 & t953 & t952 & t951 & t950 & t949 &
-        t948 & t947 & t946 & t945 & t944 & t943 & t942 & t941 & t940 & t939 & t938 & t1108 & t1107 &
-        t1106 & t1105 & t1104 & t1103 & t1102 & t1101 & t1100 & t1099 & t1098 & t1097 & t1096 &
-        t1095 & t1094 & t1093 & t1092 & t1091) /= 0 else "0";
-  t128 <= "1" when unsigned'(t1108 & t1107 & t1106 & t1105 & t1104 & t1103 & t1102 & t1101 & t1100 &
-        t1099 & t1098 & t1097 & t1096 & t1095 & t1094 & t1093 & t1092 & t1091) /= 0 else "0";
-  t129 <= "1" when unsigned'(t629 & t631) /= 0 else "0";
-  t130 <= "1" when unsigned'(t1126 & cm_run) /= 0 else "0";
-  t131 <= "1" when unsigned'(cm_run & t264 & t928 & t927) /= unsigned'("1000") else "0";
-  t132 <= "1" when unsigned'(t1127 & start_req) /= unsigned'("10") else "0";
-  t133 <= "1" when unsigned'(cm_run & t1127 & t1126) /= 0 else "0";
-  t134 <= "1" when unsigned'(t1126 & v_pose_margin(15)) /= unsigned'("10") else "0";
-  t135 <= "1" when unsigned'(t1127 & t1126) /= 0 else "0";
-  t136 <= "1" when unsigned'(cm_run & t927) /= unsigned'("11") else "0";
-  t137 <= "1" when unsigned'(cm_run & t928) /= unsigned'("10") else "0";
-  t138 <= "1" when unsigned'(cm_run & t1127) /= 0 else "0";
-  t139 <= "1" when unsigned'(t1126 & v_pose_margin(15)) /= unsigned'("11") else "0";
-  t140 <= "1" when unsigned'(t1127 & t130) /= 0 else "0";
-  t141 <= "1" when unsigned'(cm_run & t928 & t927) /= unsigned'("100") else "0";
-  t142 <= "1" when unsigned'(t131 & t132 & t133) = unsigned'("111") else "0";
-  t143 <= "1" when unsigned'(t132 & t134 & t135) = unsigned'("111") else "0";
-  t144 <= "1" when unsigned'(t132 & t136 & t137 & t138) = unsigned'("1111") else "0";
-  t145 <= "1" when unsigned'(t132 & t135 & t139) = unsigned'("111") else "0";
-  t146 <= "1" when unsigned'(t132 & t138) = unsigned'("11") else "0";
-  t147 <= "1" when unsigned'(t132 & t140) = unsigned'("11") else "0";
-  t148 <= "1" when unsigned'(t132 & t133 & t134 & t141) = unsigned'("1111") else "0";
-  t149 <= "1" when unsigned'(t132 & t133 & t141) = unsigned'("111") else "0";
-  t150 <= "1" when unsigned'(t1091 & t108) = unsigned'("11") else "0";
-  t151 <= "1" when unsigned'(t1092 & t108) = unsigned'("11") else "0";
-  t152 <= "1" when unsigned'(t1093 & t108) = unsigned'("11") else "0";
-  t153 <= "1" when unsigned'(t1094 & t108) = unsigned'("11") else "0";
-  t154 <= "1" when unsigned'(t1095 & t108) = unsigned'("11") else "0";
-  t155 <= "1" when unsigned'(t1096 & t108) = unsigned'("11") else "0";
-  t156 <= "1" when unsigned'(t1097 & t108) = unsigned'("11") else "0";
-  t157 <= "1" when unsigned'(t1098 & t108) = unsigned'("11") else "0";
-  t158 <= "1" when unsigned'(t1099 & t108) = unsigned'("11") else "0";
-  t159 <= "1" when unsigned'(t1100 & t108) = unsigned'("11") else "0";
-  t160 <= "1" when unsigned'(t1101 & t108) = unsigned'("11") else "0";
-  t161 <= "1" when unsigned'(t1102 & t108) = unsigned'("11") else "0";
-  t162 <= "1" when unsigned'(t1103 & t108) = unsigned'("11") else "0";
-  t163 <= "1" when unsigned'(t1104 & t108) = unsigned'("11") else "0";
-  t164 <= "1" when unsigned'(t1105 & t108) = unsigned'("11") else "0";
-  t165 <= "1" when unsigned'(t1106 & t108) = unsigned'("11") else "0";
-  t166 <= "1" when unsigned'(t1107 & t108) = unsigned'("11") else "0";
-  t167 <= "1" when unsigned'(t1108 & t108) = unsigned'("11") else "0";
-  t168 <= "1" when unsigned'(t1126 & t174) = unsigned'("11") else "0";
-  t169 <= "1" when unsigned'(t1127 & start_req) = unsigned'("11") else "0";
-  t170 <= "1" when unsigned'(rst & t173) /= 0 else "0";
-  t171 <= "1" when unsigned'(arith_sclr & rst) /= 0 else "0";
-  t172 <= "1" when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else "0";
-  t173 <= not cm_run;
-  t174 <= not v_pose_margin(15 downto 15);
-  t175 <= "1" when cm_step = unsigned'("00001000") else "0";
-  t176 <= "1" when cm_step = unsigned'("00001010") else "0";
-  t177 <= "1" when cm_step = unsigned'("00000111") else "0";
-  t178 <= "1" when cm_step = unsigned'("00000101") else "0";
-  t179 <= "1" when cm_step = unsigned'("00000100") else "0";
-  t180 <= "1" when cm_step = unsigned'("00000110") else "0";
-  t181 <= "1" when cm_step = unsigned'("00001011") else "0";
-  t182 <= "1" when cm_step = unsigned'("00011110") else "0";
-  t183 <= "1" when cm_step = unsigned'("00100011") else "0";
-  t184 <= "1" when cm_step = unsigned'("00100100") else "0";
-  t185 <= "1" when cm_step = unsigned'("00101001") else "0";
-  t186 <= "1" when cm_step = unsigned'("00100101") else "0";
-  t187 <= "1" when cm_step = unsigned'("00101110") else "0";
-  t188 <= "1" when cm_step = unsigned'("00101000") else "0";
-  t189 <= "1" when cm_step = unsigned'("00001001") else "0";
-  t190 <= "1" when cm_step = unsigned'("00001110") else "0";
-  t191 <= "1" when cm_step = unsigned'("00010011") else "0";
-  t192 <= "1" when cm_step = unsigned'("00110010") else "0";
-  t193 <= "1" when cm_step = unsigned'("01001100") else "0";
-  t194 <= "1" when cm_step = unsigned'("00011000") else "0";
-  t195 <= "1" when cm_step = unsigned'("00110111") else "0";
-  t196 <= "1" when cm_step = unsigned'("00111000") else "0";
-  t197 <= "1" when cm_step = unsigned'("00111101") else "0";
-  t198 <= "1" when cm_step = unsigned'("01000010") else "0";
-  t199 <= "1" when cm_step = unsigned'("00111100") else "0";
-  t200 <= "1" when cm_step = unsigned'("01000001") else "0";
-  t201 <= "1" when cm_step = unsigned'("01000111") else "0";
-  t202 <= "1" when cm_step = unsigned'("01000110") else "0";
-  t203 <= "1" when cm_step = unsigned'("01100001") else "0";
-  t204 <= "1" when cm_step = unsigned'("01100110") else "0";
-  t205 <= "1" when cm_step = unsigned'("01001001") else "0";
-  t206 <= "1" when cm_step = unsigned'("01001010") else "0";
-  t207 <= "1" when cm_step = unsigned'("01001000") else "0";
-  t208 <= "1" when cm_step = unsigned'("10000001") else "0";
-  t209 <= "1" when cm_step = unsigned'("10000010") else "0";
-  t210 <= "1" when cm_step = unsigned'("10000000") else "0";
-  t211 <= "1" when cm_step = unsigned'("10000110") else "0";
-  t212 <= "1" when cm_step = unsigned'("10001011") else "0";
-  t213 <= "1" when cm_step = unsigned'("10000101") else "0";
-  t214 <= "1" when cm_step = unsigned'("10011111") else "0";
-  t215 <= "1" when cm_step = unsigned'("10100101") else "0";
-  t216 <= "1" when cm_step = unsigned'("10101010") else "0";
-  t217 <= "1" when cm_step = unsigned'("10100100") else "0";
-  t218 <= "1" when cm_step = unsigned'("10010000") else "0";
-  t219 <= "1" when cm_step = unsigned'("10001001") else "0";
-  t220 <= "1" when cm_step = unsigned'("10010001") else "0";
-  t221 <= "1" when cm_step = unsigned'("10101011") else "0";
-  t222 <= "1" when cm_step = unsigned'("10100110") else "0";
-  t223 <= "1" when cm_step = unsigned'("10101111") else "0";
-  t224 <= "1" when cm_step = unsigned'("10000111") else "0";
-  t225 <= "1" when cm_step = unsigned'("10001000") else "0";
-  t226 <= "1" when cm_step = unsigned'("10100010") else "0";
-  t227 <= "1" when cm_step = unsigned'("10100111") else "0";
-  t228 <= "1" when cm_step = unsigned'("10101100") else "0";
-  t229 <= "1" when cm_step = unsigned'("10110001") else "0";
-  t230 <= "1" when cm_step = unsigned'("00100010") else "0";
-  t231 <= "1" when cm_step = unsigned'("00010101") else "0";
-  t232 <= "1" when cm_step = unsigned'("00001100") else "0";
-  t233 <= "1" when cm_step = unsigned'("00010001") else "0";
-  t234 <= "1" when cm_step = unsigned'("00010110") else "0";
-  t235 <= "1" when cm_step = unsigned'("00001101") else "0";
-  t236 <= "1" when cm_step = unsigned'("00010010") else "0";
-  t237 <= "1" when cm_step = unsigned'("00010111") else "0";
-  t238 <= "1" when cm_step = unsigned'("00001111") else "0";
-  t239 <= "1" when cm_step = unsigned'("00010100") else "0";
-  t240 <= "1" when cm_step = unsigned'("00011001") else "0";
-  t241 <= "1" when cm_step = unsigned'("00010000") else "0";
-  t242 <= "1" when cm_step = unsigned'("00011010") else "0";
-  t243 <= "1" when cm_step = unsigned'("00011101") else "0";
-  t244 <= "1" when cm_step = unsigned'("00100110") else "0";
-  t245 <= "1" when cm_step = unsigned'("00100111") else "0";
-  t246 <= "1" when cm_step = unsigned'("00101101") else "0";
-  t247 <= "1" when cm_step = unsigned'("00011011") else "0";
-  t248 <= "1" when cm_step = unsigned'("00100000") else "0";
-  t249 <= "1" when cm_step = unsigned'("00011100") else "0";
-  t250 <= "1" when cm_step = unsigned'("00100001") else "0";
-  t251 <= "1" when cm_step = unsigned'("00101010") else "0";
-  t252 <= "1" when cm_step = unsigned'("00011111") else "0";
-  t253 <= "1" when cm_step = unsigned'("00101011") else "0";
-  t254 <= "1" when cm_step = unsigned'("00110000") else "0";
-  t255 <= "1" when cm_step = unsigned'("00101100") else "0";
-  t256 <= "1" when cm_step = unsigned'("00110001") else "0";
-  t257 <= "1" when cm_step = unsigned'("00110110") else "0";
-  t258 <= "1" when cm_step = unsigned'("00101111") else "0";
-  t259 <= "1" when cm_step = unsigned'("00110100") else "0";
-  t260 <= "1" when cm_step = unsigned'("00111011") else "0";
-  t261 <= "1" when cm_step = unsigned'("00110011") else "0";
-  t262 <= "1" when cm_step = unsigned'("00111001") else "0";
-  t263 <= "1" when cm_step = unsigned'("01000000") else "0";
-  t264 <= "1" when cm_step = unsigned'("10111110") else "0";
-  t265 <= "1" when t2083 = unsigned'("01") else "0";
-  t266 <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
-  t267 <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
-  t268 <= unsigned(resize(signed(t296), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
-        "000000000000")), 33));
-  t269 <= t268 + unsigned'("000000000000000000000100000000000");
-  t270 <= arith_s2_valid and t283;
-  t271 <= "1" when r110 = unsigned'("011") else "0";
-  t272 <= "1" when r110 = unsigned'("100") else "0";
-  t273 <= "1" when signed(arith_diff) > signed(unsigned'("00011001001000100")) else "0";
-  t274 <= "1" when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else "0";
-  t275 <= "1" when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else "0";
-  t276 <= "1" when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else "0";
-  t277 <= "1" when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else "0";
-  t278 <= "1" when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else "0";
-  t279 <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
-  t280 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  t281 <= not arith_wrap_bad;
-  t282 <= not arith_known;
-  t283 <= arith_s2_bad or arith_over;
-  t284 <= t271 or t272;
-  t285 <= unsigned'("1000000000000000") when t278(0) = '1' else arith_s2_sum(27 downto 12);
-  t286 <= "1" when r110 = unsigned'("111") else "0";
-  t287 <= "1" when r110 = unsigned'("110") else "0";
-  t288 <= "1" when r110 = unsigned'("101") else "0";
-  t289 <= "1" when r110 = unsigned'("010") else "0";
-  t290 <= "1" when r110 = unsigned'("001") else "0";
-  t291 <= "1" when unsigned'("0" & r110) = 0 else "0";
-  t292 <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
-  t293 <= t266 when t276(0) = '1' else unsigned'(arith_diff(16) & arith_diff);
-  t294 <= t280 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  t295 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t296 <= arith_s1_p when arith_s1_use_p(0) = '1' else unsigned'("00000000000000000000000000000000");
-  t297 <= unsigned'("0000000000000000") when arith_s2_bad(0) = '1' else arith_r_next;
-  t298 <= resize(t517, 2) + resize(t518, 2);
-  t299 <= resize(t519, 2) + resize(t520, 2);
-  t300 <= resize(t298, 3) + resize(t299, 3);
-  t301 <= resize(t521, 2) + resize(t522, 2);
-  t302 <= resize(t523, 2) + resize(t524, 2);
-  t303 <= resize(t301, 3) + resize(t302, 3);
-  t304 <= resize(t300, 4) + resize(t303, 4);
-  t305 <= resize(t525, 2) + resize(t526, 2);
-  t306 <= resize(t527, 2) + resize(t528, 2);
-  t307 <= resize(t305, 3) + resize(t306, 3);
-  t308 <= resize(t529, 2) + resize(t530, 2);
-  t309 <= resize(t307, 4) + resize(t308, 4);
-  t310 <= t304 + t309;
-  t311 <= resize(t505, 2) + resize(t506, 2);
-  t312 <= resize(t507, 2) + resize(t508, 2);
-  t313 <= resize(t311, 3) + resize(t312, 3);
-  t314 <= resize(t509, 2) + resize(t510, 2);
-  t315 <= resize(t511, 2) + resize(t512, 2);
-  t316 <= resize(t314, 3) + resize(t315, 3);
-  t317 <= resize(t313, 4) + resize(t316, 4);
-  t318 <= t317 + resize(t513, 4);
-  t319 <= resize(t531, 2) + resize(t532, 2);
-  t320 <= resize(t533, 2) + resize(t534, 2);
-  t321 <= resize(t319, 3) + resize(t320, 3);
-  t322 <= resize(t535, 2) + resize(t536, 2);
-  t323 <= resize(t537, 2) + resize(t538, 2);
-  t324 <= resize(t322, 3) + resize(t323, 3);
-  t325 <= resize(t321, 4) + resize(t324, 4);
-  t326 <= resize(t539, 2) + resize(t540, 2);
-  t327 <= resize(t541, 2) + resize(t542, 2);
-  t328 <= resize(t326, 3) + resize(t327, 3);
-  t329 <= resize(t543, 2) + resize(t544, 2);
-  t330 <= resize(t329, 3) + resize(t545, 3);
-  t331 <= resize(t328, 4) + resize(t330, 4);
-  t332 <= t325 + t331;
-  t333 <= cordic_scl_x + t863;
-  t334 <= cordic_scl_y + t864;
-  t335 <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t794)), 23));
-  t336 <= cordic_s00_x + t865;
-  t337 <= cordic_s00_y + t866;
-  t338 <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t798)), 23));
-  t339 <= cordic_s01_x + t867;
-  t340 <= cordic_s01_y + t868;
-  t341 <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t802)), 23));
-  t342 <= cordic_s02_x + t869;
-  t343 <= cordic_s02_y + t870;
-  t344 <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t806)), 23));
-  t345 <= cordic_s03_x + unsigned(resize(signed(t411(23 downto 4)), 23));
-  t346 <= cordic_s03_y + unsigned(resize(signed(t412(23 downto 4)), 23));
-  t347 <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t810)), 23));
-  t348 <= cordic_s04_x + unsigned(resize(signed(t413(23 downto 5)), 23));
-  t349 <= cordic_s04_y + unsigned(resize(signed(t414(23 downto 5)), 23));
-  t350 <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t814)), 23));
-  t351 <= cordic_s05_x + unsigned(resize(signed(t415(23 downto 6)), 23));
-  t352 <= cordic_s05_y + unsigned(resize(signed(t416(23 downto 6)), 23));
-  t353 <= cordic_s05_z + unsigned'("00000000000100000000000");
-  t354 <= cordic_s06_x + unsigned(resize(signed(t417(23 downto 7)), 23));
-  t355 <= cordic_s06_y + unsigned(resize(signed(t418(23 downto 7)), 23));
-  t356 <= cordic_s06_z + unsigned'("00000000000010000000000");
-  t357 <= cordic_s07_x + unsigned(resize(signed(t419(23 downto 8)), 23));
-  t358 <= cordic_s07_y + unsigned(resize(signed(t420(23 downto 8)), 23));
-  t359 <= cordic_s07_z + unsigned'("00000000000001000000000");
-  t360 <= cordic_s08_x + unsigned(resize(signed(t421(23 downto 9)), 23));
-  t361 <= cordic_s08_y + unsigned(resize(signed(t422(23 downto 9)), 23));
-  t362 <= cordic_s08_z + unsigned'("00000000000000100000000");
-  t363 <= cordic_s09_x + unsigned(resize(signed(t423(23 downto 10)), 23));
-  t364 <= cordic_s09_y + unsigned(resize(signed(t424(23 downto 10)), 23));
-  t365 <= cordic_s09_z + unsigned'("00000000000000010000000");
-  t366 <= cordic_s10_x + unsigned(resize(signed(t425(23 downto 11)), 23));
-  t367 <= cordic_s10_y + unsigned(resize(signed(t426(23 downto 11)), 23));
-  t368 <= cordic_s10_z + unsigned'("00000000000000001000000");
-  t369 <= cordic_s11_x + unsigned(resize(signed(t427(23 downto 12)), 23));
-  t370 <= cordic_s11_y + unsigned(resize(signed(t428(23 downto 12)), 23));
-  t371 <= cordic_s11_z + unsigned'("00000000000000000100000");
-  t372 <= cordic_s12_x + unsigned(resize(signed(t429(23 downto 13)), 23));
-  t373 <= cordic_s12_y + unsigned(resize(signed(t430(23 downto 13)), 23));
-  t374 <= cordic_s12_z + unsigned'("00000000000000000010000");
-  t375 <= cordic_s13_x + t871;
-  t376 <= cordic_s13_y + t872;
-  t377 <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t842)), 23));
-  t378 <= cordic_s14_x + t873;
-  t379 <= cordic_s14_y + t874;
-  t380 <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t846)), 23));
-  t381 <= cordic_s15_x + t875;
-  t382 <= cordic_s15_y + t876;
-  t383 <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t850)), 23));
-  t384 <= cordic_s16_x + t877;
-  t385 <= cordic_s16_y + t878;
-  t386 <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t854)), 23));
-  t387 <= cordic_s17_x + t879;
-  t388 <= cordic_s17_y + t880;
-  t389 <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t390 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+
+  -- ==== cordic pre ====
+  cordic_pre_abs_y_lt <= '1' when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else '0';
+  cordic_pre_dom_err_gt <= '1' when signed(cordic_in_z) > signed(unsigned'("0011001001000110")) else '0';
+  cordic_pre_dom_err_gt_2 <= '1' when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else '0';
+  cordic_pre_dom_err_le <= '1' when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else '0';
+  cordic_pre_dom_err_logic_not <= '1' when cordic_in_x = 0 else '0';
+  cordic_pre_dom_err_logic_not_2 <= '1' when cordic_in_y = 0 else '0';
+  cordic_pre_dom_err_and <= cordic_pre_dom_err_logic_not and cordic_pre_dom_err_logic_not_2;
+  cordic_pre_dom_err_lt <= '1' when signed(cordic_in_z) < signed(unsigned'("1100110110111010")) else '0';
+  cordic_pre_dom_err_lt_2 <= '1' when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else '0';
+  cordic_pre_dom_err_or <= cordic_pre_dom_err_gt or cordic_pre_dom_err_lt;
+  cordic_pre_dom_err_or_2 <= cordic_pre_dom_err_gt_2 or cordic_pre_dom_err_lt_2;
+  cordic_pre_x_add <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
+  cordic_pre_x_neg <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y &
+        "00000")), 23));
+  cordic_pre_y_neg <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x &
+        "00000")), 23));
+  cordic_pre_y_neg_2 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
+  cordic_pre_y_sub <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
+  t63 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t391 <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
-  t392 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
-  t393 <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
-  t394 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
-  t395 <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t633)), 23));
-  t396 <= resize(cordic_msr_j, 5) + resize(cordic_msr_kh, 5);
-  t397 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t398 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t399 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t400 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t401 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t402 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t403 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t404 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t405 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t406 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t407 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t408 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t409 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t410 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t411 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  t412 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  t413 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  t414 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  t415 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  t416 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  t417 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  t418 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  t419 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  t420 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  t421 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  t422 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  t423 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  t424 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  t425 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  t426 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  t427 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  t428 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  t429 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  t430 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  t431 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t432 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t433 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t434 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t435 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t436 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t437 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t438 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t439 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t440 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t441 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t442 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t443 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t444 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t445 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t446 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t447 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t448 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t449 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t450 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t451 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t452 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t453 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t454 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t455 <= unsigned'("010001") + resize(cordic_s18_e, 6);
-  t456 <= unsigned'("010000") + resize(cordic_s18_e, 6);
-  t457 <= unsigned(resize(signed(t728), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t458 <= unsigned(resize(signed(t729), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t459 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t460 <= cordic_s17_mode and t607;
-  t461 <= cordic_mul_vld and t615;
-  t462 <= t515 and t516;
-  t463 <= cordic_msr_ori and t609;
-  t464 <= t463 and t610;
-  t465 <= cordic_msr_ori and cordic_msr_mode;
-  t466 <= t465 and t610;
-  t467 <= t620 and t611;
-  t468 <= t621 and t611;
-  t469 <= t623 and t611;
-  t470 <= t626 and t612;
-  t471 <= t628 and cordic_mul_ori;
-  t472 <= "1" when signed(unsigned'("0" &
-        cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else "0";
-  t473 <= "1" when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else "0";
-  t474 <= "1" when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t475 <= "1" when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t476 <= "1" when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t477 <= "1" when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t478 <= "1" when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t479 <= "1" when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t480 <= "1" when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t481 <= "1" when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t482 <= "1" when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t483 <= "1" when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t484 <= "1" when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t485 <= "1" when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t486 <= "1" when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t487 <= "1" when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t488 <= "1" when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t489 <= "1" when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t490 <= "1" when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t491 <= "1" when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t492 <= "1" when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else "0";
-  t493 <= "1" when signed(cordic_in_z) > signed(unsigned'("0011001001000110")) else "0";
-  t494 <= "1" when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else "0";
-  t495 <= "1" when signed(unsigned'(cordic_in_z &
-        "00000")) > signed(unsigned'("000110010010000111111")) else "0";
-  t496 <= "1" when signed(t449(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t497 <= "1" when signed(t450(23 downto 4)) > signed(unsigned'("00011111111111111111")) else "0";
-  t498 <= "1" when signed(t453(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t499 <= "1" when signed(t454(23 downto 3)) > signed(unsigned'("000011111111111111111")) else "0";
-  t500 <= "1" when signed(t451(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t501 <= "1" when signed(t452(23 downto 5)) > signed(unsigned'("0011111111111111111")) else "0";
-  t502 <= "1" when signed(t458(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t503 <= "1" when signed(t459(23 downto 5)) > signed(unsigned'("0000111111111111111")) else "0";
-  t504 <= "1" when signed(t457(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else "0";
-  t505 <= "1" when unsigned'(cordic_msr_a & "00") <= resize(cordic_msr_b, 19) else "0";
-  t506 <= "1" when unsigned'(cordic_msr_a & "0000") <= resize(cordic_msr_b, 21) else "0";
-  t507 <= "1" when unsigned'(cordic_msr_a & "000000") <= resize(cordic_msr_b, 23) else "0";
-  t508 <= "1" when unsigned'(cordic_msr_a & "00000000") <= resize(cordic_msr_b, 25) else "0";
-  t509 <= "1" when unsigned'(cordic_msr_a & "0000000000") <= resize(cordic_msr_b, 27) else "0";
-  t510 <= "1" when unsigned'(cordic_msr_a & "000000000000") <= resize(cordic_msr_b, 29) else "0";
-  t511 <= "1" when unsigned'(cordic_msr_a & "00000000000000") <= resize(cordic_msr_b, 31) else "0";
-  t512 <= "1" when unsigned'(cordic_msr_a &
-        "0000000000000000") <= resize(cordic_msr_b, 33) else "0";
-  t513 <= "1" when unsigned'(cordic_msr_a &
-        "000000000000000000") <= resize(cordic_msr_b, 35) else "0";
-  t514 <= "1" when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else "0";
-  t515 <= "1" when cordic_in_x = 0 else "0";
-  t516 <= "1" when cordic_in_y = 0 else "0";
-  t517 <= "1" when cordic_msr_mag < unsigned'("00100000000000000") else "0";
-  t518 <= "1" when cordic_msr_mag < unsigned'("00010000000000000") else "0";
-  t519 <= "1" when cordic_msr_mag < unsigned'("00001000000000000") else "0";
-  t520 <= "1" when cordic_msr_mag < unsigned'("00000100000000000") else "0";
-  t521 <= "1" when cordic_msr_mag < unsigned'("00000010000000000") else "0";
-  t522 <= "1" when cordic_msr_mag < unsigned'("00000001000000000") else "0";
-  t523 <= "1" when cordic_msr_mag < unsigned'("00000000100000000") else "0";
-  t524 <= "1" when cordic_msr_mag < unsigned'("00000000010000000") else "0";
-  t525 <= "1" when cordic_msr_mag < unsigned'("00000000001000000") else "0";
-  t526 <= "1" when cordic_msr_mag < unsigned'("00000000000100000") else "0";
-  t527 <= "1" when cordic_msr_mag < unsigned'("00000000000010000") else "0";
-  t528 <= "1" when cordic_msr_mag < unsigned'("00000000000001000") else "0";
-  t529 <= "1" when cordic_msr_mag < unsigned'("00000000000000100") else "0";
-  t530 <= "1" when cordic_msr_mag < unsigned'("00000000000000010") else "0";
-  t531 <= "1" when cordic_msr_b < unsigned'("01000000000000000") else "0";
-  t532 <= "1" when cordic_msr_b < unsigned'("00100000000000000") else "0";
-  t533 <= "1" when cordic_msr_b < unsigned'("00010000000000000") else "0";
-  t534 <= "1" when cordic_msr_b < unsigned'("00001000000000000") else "0";
-  t535 <= "1" when cordic_msr_b < unsigned'("00000100000000000") else "0";
-  t536 <= "1" when cordic_msr_b < unsigned'("00000010000000000") else "0";
-  t537 <= "1" when cordic_msr_b < unsigned'("00000001000000000") else "0";
-  t538 <= "1" when cordic_msr_b < unsigned'("00000000100000000") else "0";
-  t539 <= "1" when cordic_msr_b < unsigned'("00000000010000000") else "0";
-  t540 <= "1" when cordic_msr_b < unsigned'("00000000001000000") else "0";
-  t541 <= "1" when cordic_msr_b < unsigned'("00000000000100000") else "0";
-  t542 <= "1" when cordic_msr_b < unsigned'("00000000000010000") else "0";
-  t543 <= "1" when cordic_msr_b < unsigned'("00000000000001000") else "0";
-  t544 <= "1" when cordic_msr_b < unsigned'("00000000000000100") else "0";
-  t545 <= "1" when cordic_msr_b < unsigned'("00000000000000010") else "0";
-  t546 <= "1" when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else "0";
-  t547 <= "1" when signed(cordic_in_z) < signed(unsigned'("1100110110111010")) else "0";
-  t548 <= "1" when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else "0";
-  t549 <= "1" when signed(unsigned'(cordic_in_z &
-        "00000")) < signed(unsigned'("111001101101111000001")) else "0";
-  t550 <= "1" when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else "0";
-  t551 <= "1" when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else "0";
-  t552 <= "1" when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t553 <= "1" when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t554 <= "1" when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t555 <= "1" when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t556 <= "1" when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t557 <= "1" when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t558 <= "1" when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t559 <= "1" when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t560 <= "1" when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t561 <= "1" when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t562 <= "1" when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t563 <= "1" when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t564 <= "1" when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t565 <= "1" when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t566 <= "1" when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t567 <= "1" when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t568 <= "1" when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t569 <= "1" when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t570 <= "1" when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t571 <= "1" when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else "0";
-  t572 <= "1" when signed(t449(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t573 <= "1" when signed(t450(23 downto 4)) < signed(unsigned'("11100000000000000000")) else "0";
-  t574 <= "1" when signed(t453(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t575 <= "1" when signed(t454(23 downto 3)) < signed(unsigned'("111100000000000000000")) else "0";
-  t576 <= "1" when signed(t451(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t577 <= "1" when signed(t452(23 downto 5)) < signed(unsigned'("1100000000000000000")) else "0";
-  t578 <= "1" when signed(t458(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t579 <= "1" when signed(t459(23 downto 5)) < signed(unsigned'("1111000000000000000")) else "0";
-  t580 <= "1" when signed(t457(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else "0";
-  t581 <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t632)));
-  t582 <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t632)));
-  t583 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
-  t584 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y & "00000")), 23));
-  t585 <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x & "00000")), 23));
-  t586 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
-  t587 <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
-  t588 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
-  t589 <= not cordic_scl_mode;
-  t590 <= not cordic_s00_mode;
-  t591 <= not cordic_s01_mode;
-  t592 <= not cordic_s02_mode;
-  t593 <= not cordic_s03_mode;
-  t594 <= not cordic_s04_mode;
-  t595 <= not cordic_s05_mode;
-  t596 <= not cordic_s06_mode;
-  t597 <= not cordic_s07_mode;
-  t598 <= not cordic_s08_mode;
-  t599 <= not cordic_s09_mode;
-  t600 <= not cordic_s10_mode;
-  t601 <= not cordic_s11_mode;
-  t602 <= not cordic_s12_mode;
-  t603 <= not cordic_s13_mode;
-  t604 <= not cordic_s14_mode;
-  t605 <= not cordic_s15_mode;
-  t606 <= not cordic_s16_mode;
-  t607 <= not cordic_s17_err;
-  t608 <= not cordic_s17_mode;
-  t609 <= not cordic_msr_mode;
-  t610 <= not cordic_msr_err;
-  t611 <= not cordic_s18_ori;
-  t612 <= not cordic_mul_ori;
-  t613 <= cordic_s18_err or cordic_norm_ovx;
-  t614 <= t613 or cordic_norm_ovy;
-  t615 <= cordic_mul_err or cordic_norm_sat;
-  t616 <= t493 or t547;
-  t617 <= t494 or t548;
-  t618 <= t514 or t472;
-  t619 <= t496 or t572;
-  t620 <= t497 or t573;
-  t621 <= t501 or t577;
-  t622 <= t498 or t574;
-  t623 <= t499 or t575;
-  t624 <= t500 or t576;
-  t625 <= t504 or t580;
-  t626 <= t502 or t578;
-  t627 <= t625 or t470;
-  t628 <= t503 or t579;
-  t629 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else "0";
-  t630 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else "0";
-  t631 <= "1" when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else "0";
-  t632 <= unsigned'("0100011111") when t111(0) = '1' else unsigned'("1011101010");
-  t633 <= unsigned'("11000111101000000110") when t634(0) = '1' else
-      unsigned'("10110001011100100001") when t635(0) = '1' else
-      unsigned'("10011011010000111101") when t636(0) = '1' else
-      unsigned'("10000101000101011001") when t637(0) = '1' else
-      unsigned'("01101110111001110101") when t638(0) = '1' else
-      unsigned'("01011000101110010001") when t639(0) = '1' else
-      unsigned'("01000010100010101101") when t640(0) = '1' else
-      unsigned'("00101100010111001000") when t641(0) = '1' else
-      unsigned'("00010110001011100100") when t642(0) = '1' else
-      unsigned'("00000000000000000000");
-  t634 <= "1" when cordic_msr_j = unsigned'("1001") else "0";
-  t635 <= "1" when cordic_msr_j = unsigned'("1000") else "0";
-  t636 <= "1" when cordic_msr_j = unsigned'("0111") else "0";
-  t637 <= "1" when cordic_msr_j = unsigned'("0110") else "0";
-  t638 <= "1" when cordic_msr_j = unsigned'("0101") else "0";
-  t639 <= "1" when cordic_msr_j = unsigned'("0100") else "0";
-  t640 <= "1" when cordic_msr_j = unsigned'("0011") else "0";
-  t641 <= "1" when cordic_msr_j = unsigned'("0010") else "0";
-  t642 <= "1" when cordic_msr_j = unsigned'("0001") else "0";
-  t643 <= cordic_msr_kc when t464(0) = '1' else unsigned'("0000");
-  t644 <= t862 when t466(0) = '1' else cordic_msr_z;
-  t645 <= t727 when t466(0) = '1' else t646;
-  t646 <= t725 when t464(0) = '1' else cordic_msr_y;
-  t647 <= t726 when t466(0) = '1' else t648;
-  t648 <= t724 when t464(0) = '1' else cordic_msr_x;
-  t649 <= unsigned'(t390(21) & t390) when t473(0) = '1' else unsigned'(t787(21) & t787);
-  t650 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else "0";
-  t651 <= t649 when t550(0) = '1' else unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
+  t132 <= '1' when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
+  cordic_pre_y_mux <= unsigned'(cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
+        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
+        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2) when t132 = '1' else unsigned'(cordic_in_x(15) &
+        cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+        cordic_in_x(15) & cordic_in_x);
+  t133 <= '1' when signed(unsigned'(cordic_in_z &
+        "00000")) > signed(unsigned'("000110010010000111111")) else '0';
+  t143 <= '1' when signed(unsigned'(cordic_in_z &
+        "00000")) < signed(unsigned'("111001101101111000001")) else '0';
+  cordic_pre_x_mux_3 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
+        "00000") when t143 = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
         "00000");
-  t652 <= unsigned'(t390(21) & t390) when t549(0) = '1' else unsigned'(cordic_in_z(15) &
+  cordic_pre_x_mux_4 <= cordic_pre_x_neg when t133 = '1' else cordic_pre_x_mux_3;
+  cordic_pre_y_mux_3 <= cordic_pre_y_neg when t143 = '1' else unsigned'(cordic_in_y(15) &
+        cordic_in_y(15) & cordic_in_y & "00000");
+  cordic_pre_y_mux_4 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+        "00000") when t133 = '1' else cordic_pre_y_mux_3;
+  cordic_pre_z_mux_3 <= unsigned'(t63(21) & t63) when t143 = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  t653 <= unsigned'(t787(21) & t787) when t495(0) = '1' else t652;
-  t654 <= t651 when t650(0) = '1' else
-      unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z & "00000") when t112(0) = '1' else
-      t653;
-  t655 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else "0";
-  t656 <= "1" when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else "0";
-  t657 <= unsigned'(t586(16) & t586(16) & t586(16) & t586(16) & t586(16) & t586(16) &
-        t586) when t473(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
-        cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t658 <= t657 when t550(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y);
-  t659 <= t585 when t549(0) = '1' else unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000");
-  t660 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000") when t495(0) = '1' else t659;
-  t661 <= unsigned'(t788(16) & t788(16) & t788(16) & t788(16) & t788(16) & t788(16) &
-        t788) when t655(0) = '1' else
-      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t656(0) = '1' else
-      t658 when t650(0) = '1' else
-      t660;
-  t662 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y) when t473(0) = '1' else unsigned'(t583(16) & t583(16) & t583(16) & t583(16) &
-        t583(16) & t583(16) & t583);
-  t663 <= t662 when t550(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
-        cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x);
-  t664 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000") when t549(0) = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000");
-  t665 <= t584 when t495(0) = '1' else t664;
-  t666 <= unsigned'(t391(16) & t391(16) & t391(16) & t391(16) & t391(16) & t391(16) &
-        t391) when t655(0) = '1' else
-      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t656(0) = '1' else
-      t663 when t650(0) = '1' else
-      t665;
-  t667 <= t858 when t460(0) = '1' else cordic_s17_z;
-  t668 <= t857 when t460(0) = '1' else cordic_s17_y;
-  t669 <= t856 when t460(0) = '1' else cordic_s17_x;
-  t670 <= cordic_s16_z when cordic_s16_err(0) = '1' else t855;
-  t671 <= cordic_s16_y when cordic_s16_err(0) = '1' else t853;
-  t672 <= cordic_s16_x when cordic_s16_err(0) = '1' else t852;
-  t673 <= cordic_s15_z when cordic_s15_err(0) = '1' else t851;
-  t674 <= cordic_s15_y when cordic_s15_err(0) = '1' else t849;
-  t675 <= cordic_s15_x when cordic_s15_err(0) = '1' else t848;
-  t676 <= cordic_s14_z when cordic_s14_err(0) = '1' else t847;
-  t677 <= cordic_s14_y when cordic_s14_err(0) = '1' else t845;
-  t678 <= cordic_s14_x when cordic_s14_err(0) = '1' else t844;
-  t679 <= cordic_s13_z when cordic_s13_err(0) = '1' else t843;
-  t680 <= cordic_s13_y when cordic_s13_err(0) = '1' else t841;
-  t681 <= cordic_s13_x when cordic_s13_err(0) = '1' else t840;
-  t682 <= cordic_s12_z when cordic_s12_err(0) = '1' else t839;
-  t683 <= cordic_s12_y when cordic_s12_err(0) = '1' else t838;
-  t684 <= cordic_s12_x when cordic_s12_err(0) = '1' else t837;
-  t685 <= cordic_s11_z when cordic_s11_err(0) = '1' else t836;
-  t686 <= cordic_s11_y when cordic_s11_err(0) = '1' else t835;
-  t687 <= cordic_s11_x when cordic_s11_err(0) = '1' else t834;
-  t688 <= cordic_s10_z when cordic_s10_err(0) = '1' else t833;
-  t689 <= cordic_s10_y when cordic_s10_err(0) = '1' else t832;
-  t690 <= cordic_s10_x when cordic_s10_err(0) = '1' else t831;
-  t691 <= cordic_s09_z when cordic_s09_err(0) = '1' else t830;
-  t692 <= cordic_s09_y when cordic_s09_err(0) = '1' else t829;
-  t693 <= cordic_s09_x when cordic_s09_err(0) = '1' else t828;
-  t694 <= cordic_s08_z when cordic_s08_err(0) = '1' else t827;
-  t695 <= cordic_s08_y when cordic_s08_err(0) = '1' else t826;
-  t696 <= cordic_s08_x when cordic_s08_err(0) = '1' else t825;
-  t697 <= cordic_s07_z when cordic_s07_err(0) = '1' else t824;
-  t698 <= cordic_s07_y when cordic_s07_err(0) = '1' else t823;
-  t699 <= cordic_s07_x when cordic_s07_err(0) = '1' else t822;
-  t700 <= cordic_s06_z when cordic_s06_err(0) = '1' else t821;
-  t701 <= cordic_s06_y when cordic_s06_err(0) = '1' else t820;
-  t702 <= cordic_s06_x when cordic_s06_err(0) = '1' else t819;
-  t703 <= cordic_s05_z when cordic_s05_err(0) = '1' else t818;
-  t704 <= cordic_s05_y when cordic_s05_err(0) = '1' else t817;
-  t705 <= cordic_s05_x when cordic_s05_err(0) = '1' else t816;
-  t706 <= cordic_s04_z when cordic_s04_err(0) = '1' else t815;
-  t707 <= cordic_s04_y when cordic_s04_err(0) = '1' else t813;
-  t708 <= cordic_s04_x when cordic_s04_err(0) = '1' else t812;
-  t709 <= cordic_s03_z when cordic_s03_err(0) = '1' else t811;
-  t710 <= cordic_s03_y when cordic_s03_err(0) = '1' else t809;
-  t711 <= cordic_s03_x when cordic_s03_err(0) = '1' else t808;
-  t712 <= cordic_s02_z when cordic_s02_err(0) = '1' else t807;
-  t713 <= cordic_s02_y when cordic_s02_err(0) = '1' else t805;
-  t714 <= cordic_s02_x when cordic_s02_err(0) = '1' else t804;
-  t715 <= cordic_s01_z when cordic_s01_err(0) = '1' else t803;
-  t716 <= cordic_s01_y when cordic_s01_err(0) = '1' else t801;
-  t717 <= cordic_s01_x when cordic_s01_err(0) = '1' else t800;
-  t718 <= cordic_s00_z when cordic_s00_err(0) = '1' else t799;
-  t719 <= cordic_s00_y when cordic_s00_err(0) = '1' else t797;
-  t720 <= cordic_s00_x when cordic_s00_err(0) = '1' else t796;
-  t721 <= cordic_scl_z when cordic_scl_err(0) = '1' else t795;
-  t722 <= cordic_scl_y when cordic_scl_err(0) = '1' else t793;
-  t723 <= cordic_scl_x when cordic_scl_err(0) = '1' else t792;
-  t724 <= shift_left(cordic_msr_x, to_integer(t392));
-  t725 <= shift_left(cordic_msr_y, to_integer(t392));
-  t726 <= shift_left(resize(t393, 23), to_integer(t394));
-  t727 <= shift_left(unsigned(resize(signed(t861), 23)), to_integer(t394));
-  t728 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
-  t729 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
-  t730 <= cordic_scl_x - t863;
-  t731 <= cordic_scl_y - t864;
-  t732 <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t794)), 23));
-  t733 <= cordic_s00_x - t865;
-  t734 <= cordic_s00_y - t866;
-  t735 <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t798)), 23));
-  t736 <= cordic_s01_x - t867;
-  t737 <= cordic_s01_y - t868;
-  t738 <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t802)), 23));
-  t739 <= cordic_s02_x - t869;
-  t740 <= cordic_s02_y - t870;
-  t741 <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t806)), 23));
-  t742 <= cordic_s03_x - unsigned(resize(signed(t411(23 downto 4)), 23));
-  t743 <= cordic_s03_y - unsigned(resize(signed(t412(23 downto 4)), 23));
-  t744 <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t810)), 23));
-  t745 <= cordic_s04_x - unsigned(resize(signed(t413(23 downto 5)), 23));
-  t746 <= cordic_s04_y - unsigned(resize(signed(t414(23 downto 5)), 23));
-  t747 <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t814)), 23));
-  t748 <= cordic_s05_x - unsigned(resize(signed(t415(23 downto 6)), 23));
-  t749 <= cordic_s05_y - unsigned(resize(signed(t416(23 downto 6)), 23));
-  t750 <= cordic_s05_z - unsigned'("00000000000100000000000");
-  t751 <= cordic_s06_x - unsigned(resize(signed(t417(23 downto 7)), 23));
-  t752 <= cordic_s06_y - unsigned(resize(signed(t418(23 downto 7)), 23));
-  t753 <= cordic_s06_z - unsigned'("00000000000010000000000");
-  t754 <= cordic_s07_x - unsigned(resize(signed(t419(23 downto 8)), 23));
-  t755 <= cordic_s07_y - unsigned(resize(signed(t420(23 downto 8)), 23));
-  t756 <= cordic_s07_z - unsigned'("00000000000001000000000");
-  t757 <= cordic_s08_x - unsigned(resize(signed(t421(23 downto 9)), 23));
-  t758 <= cordic_s08_y - unsigned(resize(signed(t422(23 downto 9)), 23));
-  t759 <= cordic_s08_z - unsigned'("00000000000000100000000");
-  t760 <= cordic_s09_x - unsigned(resize(signed(t423(23 downto 10)), 23));
-  t761 <= cordic_s09_y - unsigned(resize(signed(t424(23 downto 10)), 23));
-  t762 <= cordic_s09_z - unsigned'("00000000000000010000000");
-  t763 <= cordic_s10_x - unsigned(resize(signed(t425(23 downto 11)), 23));
-  t764 <= cordic_s10_y - unsigned(resize(signed(t426(23 downto 11)), 23));
-  t765 <= cordic_s10_z - unsigned'("00000000000000001000000");
-  t766 <= cordic_s11_x - unsigned(resize(signed(t427(23 downto 12)), 23));
-  t767 <= cordic_s11_y - unsigned(resize(signed(t428(23 downto 12)), 23));
-  t768 <= cordic_s11_z - unsigned'("00000000000000000100000");
-  t769 <= cordic_s12_x - unsigned(resize(signed(t429(23 downto 13)), 23));
-  t770 <= cordic_s12_y - unsigned(resize(signed(t430(23 downto 13)), 23));
-  t771 <= cordic_s12_z - unsigned'("00000000000000000010000");
-  t772 <= cordic_s13_x - t871;
-  t773 <= cordic_s13_y - t872;
-  t774 <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t842)), 23));
-  t775 <= cordic_s14_x - t873;
-  t776 <= cordic_s14_y - t874;
-  t777 <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t846)), 23));
-  t778 <= cordic_s15_x - t875;
-  t779 <= cordic_s15_y - t876;
-  t780 <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t850)), 23));
-  t781 <= cordic_s16_x - t877;
-  t782 <= cordic_s16_y - t878;
-  t783 <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t854)), 23));
-  t784 <= cordic_s17_x - t879;
-  t785 <= cordic_s17_y - t880;
-  t786 <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  t787 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t144 <= '1' when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
+  cordic_pre_y_mux_2 <= cordic_pre_y_mux when t144 = '1' else unsigned'(cordic_in_y(15) &
+        cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+        cordic_in_y(15) & cordic_in_y);
+  t154 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
+  cordic_pre_abs_y <= t154(15 downto 0) when cordic_pre_abs_y_lt = '1' else cordic_in_y;
+  cordic_pre_dom_err_ge <= '1' when signed(unsigned'("0" &
+        cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else '0';
+  cordic_pre_dom_err_or_3 <= cordic_pre_dom_err_le or cordic_pre_dom_err_ge;
+  cordic_pre_x_mux <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+        cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
+        cordic_in_y) when t132 = '1' else unsigned'(t154(16) & t154(16) & t154(16) & t154(16) &
+        t154(16) & t154(16) & t154);
+  cordic_pre_x_mux_2 <= cordic_pre_x_mux when t144 = '1' else unsigned'(cordic_in_x(15) &
+        cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
+        cordic_in_x(15) & cordic_in_x);
+  t173 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else '0';
+  t174 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else '0';
+  t175 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else '0';
+  cordic_pre_dom_err <= cordic_pre_dom_err_or_3 when t174 = '1' else
+      cordic_pre_dom_err_or_2 when t175 = '1' else
+      cordic_pre_dom_err_and when t173 = '1' else
+      cordic_pre_dom_err_or;
+  cordic_pre_x_next <= unsigned'(cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
+        cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
+        cordic_pre_x_add) when t174 = '1' else
+      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t175 = '1' else
+      cordic_pre_x_mux_2 when t173 = '1' else
+      cordic_pre_x_mux_4;
+  cordic_pre_y_next <= unsigned'(cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
+        cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
+        cordic_pre_y_sub) when t174 = '1' else
+      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t175 = '1' else
+      cordic_pre_y_mux_2 when t173 = '1' else
+      cordic_pre_y_mux_4;
+  cordic_pre_z_reduce_or <= '1' when unsigned'(t174 & t175) /= 0 else '0';
+  t178 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) - unsigned'("0000110010010000111111");
-  t788 <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
-  t789 <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
-  t790 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
-  t791 <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t633)), 23));
-  t792 <= t333 when t901(0) = '1' else t730;
-  t793 <= t334 when cordic_s00_pos(0) = '1' else t731;
-  t794 <= unsigned'("0001100100111111") when cordic_scl_mode(0) = '1' else unsigned'("1001001000100000");
-  t795 <= t732 when cordic_s00_pos(0) = '1' else t335;
-  t796 <= t336 when t902(0) = '1' else t733;
-  t797 <= t337 when cordic_s01_pos(0) = '1' else t734;
-  t798 <= unsigned'("000001011000101") when cordic_s00_mode(0) = '1' else unsigned'("110110101100011");
-  t799 <= t735 when cordic_s01_pos(0) = '1' else t338;
-  t800 <= t339 when t903(0) = '1' else t736;
-  t801 <= t340 when cordic_s02_pos(0) = '1' else t737;
-  t802 <= unsigned'("00000001010110") when cordic_s01_mode(0) = '1' else unsigned'("11110101101110");
-  t803 <= t738 when cordic_s02_pos(0) = '1' else t341;
-  t804 <= t342 when t904(0) = '1' else t739;
-  t805 <= t343 when cordic_s03_pos(0) = '1' else t740;
-  t806 <= unsigned'("0000000001011") when cordic_s02_mode(0) = '1' else unsigned'("1111110101011");
-  t807 <= t741 when cordic_s03_pos(0) = '1' else t344;
-  t808 <= t345 when t905(0) = '1' else t742;
-  t809 <= t346 when cordic_s04_pos(0) = '1' else t743;
-  t810 <= unsigned'("10000000001011") when cordic_s03_mode(0) = '1' else unsigned'("01111111110101");
-  t811 <= t744 when cordic_s04_pos(0) = '1' else t347;
-  t812 <= t348 when t906(0) = '1' else t745;
-  t813 <= t349 when cordic_s05_pos(0) = '1' else t746;
-  t814 <= unsigned'("1000000000001") when cordic_s04_mode(0) = '1' else unsigned'("0111111111111");
-  t815 <= t747 when cordic_s05_pos(0) = '1' else t350;
-  t816 <= t351 when t907(0) = '1' else t748;
-  t817 <= t352 when cordic_s06_pos(0) = '1' else t749;
-  t818 <= t750 when cordic_s06_pos(0) = '1' else t353;
-  t819 <= t354 when t908(0) = '1' else t751;
-  t820 <= t355 when cordic_s07_pos(0) = '1' else t752;
-  t821 <= t753 when cordic_s07_pos(0) = '1' else t356;
-  t822 <= t357 when t909(0) = '1' else t754;
-  t823 <= t358 when cordic_s08_pos(0) = '1' else t755;
-  t824 <= t756 when cordic_s08_pos(0) = '1' else t359;
-  t825 <= t360 when t910(0) = '1' else t757;
-  t826 <= t361 when cordic_s09_pos(0) = '1' else t758;
-  t827 <= t759 when cordic_s09_pos(0) = '1' else t362;
-  t828 <= t363 when t911(0) = '1' else t760;
-  t829 <= t364 when cordic_s10_pos(0) = '1' else t761;
-  t830 <= t762 when cordic_s10_pos(0) = '1' else t365;
-  t831 <= t366 when t912(0) = '1' else t763;
-  t832 <= t367 when cordic_s11_pos(0) = '1' else t764;
-  t833 <= t765 when cordic_s11_pos(0) = '1' else t368;
-  t834 <= t369 when t913(0) = '1' else t766;
-  t835 <= t370 when cordic_s12_pos(0) = '1' else t767;
-  t836 <= t768 when cordic_s12_pos(0) = '1' else t371;
-  t837 <= t372 when t914(0) = '1' else t769;
-  t838 <= t373 when cordic_s13_pos(0) = '1' else t770;
-  t839 <= t771 when cordic_s13_pos(0) = '1' else t374;
-  t840 <= t375 when t915(0) = '1' else t772;
-  t841 <= t376 when cordic_s14_pos(0) = '1' else t773;
-  t842 <= unsigned'("10000") when cordic_s13_mode(0) = '1' else unsigned'("01000");
-  t843 <= t774 when cordic_s14_pos(0) = '1' else t377;
-  t844 <= t378 when t916(0) = '1' else t775;
-  t845 <= t379 when cordic_s15_pos(0) = '1' else t776;
-  t846 <= unsigned'("1000") when cordic_s14_mode(0) = '1' else unsigned'("0100");
-  t847 <= t777 when cordic_s15_pos(0) = '1' else t380;
-  t848 <= t381 when t917(0) = '1' else t778;
-  t849 <= t382 when cordic_s16_pos(0) = '1' else t779;
-  t850 <= unsigned'("100") when cordic_s15_mode(0) = '1' else unsigned'("010");
-  t851 <= t780 when cordic_s16_pos(0) = '1' else t383;
-  t852 <= t384 when t918(0) = '1' else t781;
-  t853 <= t385 when cordic_s17_pos(0) = '1' else t782;
-  t854 <= unsigned'("10") when cordic_s16_mode(0) = '1' else unsigned'("01");
-  t855 <= t783 when cordic_s17_pos(0) = '1' else t386;
-  t856 <= t387 when t919(0) = '1' else t784;
-  t857 <= t388 when cordic_s18_pos(0) = '1' else t785;
-  t858 <= t786 when cordic_s18_pos(0) = '1' else t389;
-  t859 <= t587 when t551(0) = '1' else cordic_pre_x(16 downto 0);
-  t860 <= t588 when t552(0) = '1' else cordic_pre_y(16 downto 0);
-  t861 <= t789 when cordic_msr_neg(0) = '1' else t790;
-  t862 <= t791 when cordic_msr_neg(0) = '1' else t395;
-  t863 <= t397(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_y;
-  t864 <= t398(23 downto 1) when cordic_scl_mode(0) = '1' else cordic_scl_x;
-  t865 <= unsigned'(t399(23) &
-        t399(23 downto 2)) when cordic_s00_mode(0) = '1' else t400(23 downto 1);
-  t866 <= unsigned'(t401(23) &
-        t401(23 downto 2)) when cordic_s00_mode(0) = '1' else t402(23 downto 1);
-  t867 <= unsigned'(t403(23) & t403(23) &
-        t403(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t404(23) &
-        t404(23 downto 2));
-  t868 <= unsigned'(t405(23) & t405(23) &
-        t405(23 downto 3)) when cordic_s01_mode(0) = '1' else unsigned'(t406(23) &
-        t406(23 downto 2));
-  t869 <= unsigned'(t407(23) & t407(23) & t407(23) &
-        t407(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t408(23) & t408(23) &
-        t408(23 downto 3));
-  t870 <= unsigned'(t409(23) & t409(23) & t409(23) &
-        t409(23 downto 4)) when cordic_s02_mode(0) = '1' else unsigned'(t410(23) & t410(23) &
-        t410(23 downto 3));
-  t871 <= unsigned'(t431(23) & t431(23) & t431(23) & t431(23) & t431(23) & t431(23) & t431(23) &
-        t431(23) & t431(23) & t431(23) & t431(23) & t431(23) &
-        t431(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t432(23) & t432(23) &
-        t432(23) & t432(23) & t432(23) & t432(23) & t432(23) & t432(23) & t432(23) & t432(23) &
-        t432(23) & t432(23) & t432(23) & t432(23 downto 14));
-  t872 <= unsigned'(t433(23) & t433(23) & t433(23) & t433(23) & t433(23) & t433(23) & t433(23) &
-        t433(23) & t433(23) & t433(23) & t433(23) & t433(23) &
-        t433(23 downto 13)) when cordic_s13_mode(0) = '1' else unsigned'(t434(23) & t434(23) &
-        t434(23) & t434(23) & t434(23) & t434(23) & t434(23) & t434(23) & t434(23) & t434(23) &
-        t434(23) & t434(23) & t434(23) & t434(23 downto 14));
-  t873 <= unsigned'(t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) &
-        t435(23) & t435(23) & t435(23) & t435(23) & t435(23) & t435(23) &
-        t435(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t436(23) & t436(23) &
-        t436(23) & t436(23) & t436(23) & t436(23) & t436(23) & t436(23) & t436(23) & t436(23) &
-        t436(23) & t436(23) & t436(23) & t436(23) & t436(23 downto 15));
-  t874 <= unsigned'(t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
-        t437(23) & t437(23) & t437(23) & t437(23) & t437(23) & t437(23) &
-        t437(23 downto 14)) when cordic_s14_mode(0) = '1' else unsigned'(t438(23) & t438(23) &
-        t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) & t438(23) &
-        t438(23) & t438(23) & t438(23) & t438(23) & t438(23 downto 15));
-  t875 <= unsigned'(t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
-        t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) & t439(23) &
-        t439(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t440(23) & t440(23) &
-        t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23) &
-        t440(23) & t440(23) & t440(23) & t440(23) & t440(23) & t440(23 downto 16));
-  t876 <= unsigned'(t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
-        t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) & t441(23) &
-        t441(23 downto 15)) when cordic_s15_mode(0) = '1' else unsigned'(t442(23) & t442(23) &
-        t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23) &
-        t442(23) & t442(23) & t442(23) & t442(23) & t442(23) & t442(23 downto 16));
-  t877 <= unsigned'(t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
-        t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) & t443(23) &
-        t443(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t444(23) & t444(23) &
-        t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) &
-        t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23) & t444(23 downto 17));
-  t878 <= unsigned'(t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
-        t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) & t445(23) &
-        t445(23 downto 16)) when cordic_s16_mode(0) = '1' else unsigned'(t446(23) & t446(23) &
-        t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) &
-        t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23) & t446(23 downto 17));
-  t879 <= unsigned'(t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
-        t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) & t447(23) &
-        t447(23) &
-        t447(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t880 <= unsigned'(t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) &
-        t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) & t448(23) &
-        t448(23) &
-        t448(23 downto 17)) when cordic_s17_mode(0) = '1' else unsigned'("00000000000000000000000");
-  t881 <= unsigned'("100000000000000000") when t572(0) = '1' else t449(21 downto 4);
-  t882 <= unsigned'("011111111111111111") when t496(0) = '1' else t881;
-  t883 <= unsigned'("100000000000000000") when t573(0) = '1' else t450(21 downto 4);
-  t884 <= unsigned'("011111111111111111") when t497(0) = '1' else t883;
-  t885 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t884;
-  t886 <= unsigned'("100000000000000000") when t577(0) = '1' else t452(22 downto 5);
-  t887 <= unsigned'("011111111111111111") when t501(0) = '1' else t886;
-  t888 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t887;
-  t889 <= unsigned'("100000000000000000") when t574(0) = '1' else t453(20 downto 3);
-  t890 <= unsigned'("011111111111111111") when t498(0) = '1' else t889;
-  t891 <= unsigned'("100000000000000000") when t575(0) = '1' else t454(20 downto 3);
-  t892 <= unsigned'("011111111111111111") when t499(0) = '1' else t891;
-  t893 <= unsigned'("000000000000000000") when cordic_s18_ori(0) = '1' else t892;
-  t894 <= unsigned'("100000000000000000") when t576(0) = '1' else t451(22 downto 5);
-  t895 <= unsigned'("011111111111111111") when t500(0) = '1' else t894;
-  t896 <= unsigned'("1000000000000000") when t580(0) = '1' else t457(16 downto 1);
-  t897 <= unsigned'("1000000000000000") when t578(0) = '1' else t458(16 downto 1);
-  t898 <= unsigned'("0111111111111111") when t502(0) = '1' else t897;
-  t899 <= unsigned'("1000000000000000") when t579(0) = '1' else t459(20 downto 5);
-  t900 <= unsigned'("0111111111111111") when t503(0) = '1' else t899;
-  t901 <= cordic_s00_pos xor t589;
-  t902 <= cordic_s01_pos xor t590;
-  t903 <= cordic_s02_pos xor t591;
-  t904 <= cordic_s03_pos xor t592;
-  t905 <= cordic_s04_pos xor t593;
-  t906 <= cordic_s05_pos xor t594;
-  t907 <= cordic_s06_pos xor t595;
-  t908 <= cordic_s07_pos xor t596;
-  t909 <= cordic_s08_pos xor t597;
-  t910 <= cordic_s09_pos xor t598;
-  t911 <= cordic_s10_pos xor t599;
-  t912 <= cordic_s11_pos xor t600;
-  t913 <= cordic_s12_pos xor t601;
-  t914 <= cordic_s13_pos xor t602;
-  t915 <= cordic_s14_pos xor t603;
-  t916 <= cordic_s15_pos xor t604;
-  t917 <= cordic_s16_pos xor t605;
-  t918 <= cordic_s17_pos xor t606;
-  t919 <= cordic_s18_pos xor t608;
-  t920 <= "1" when word(55 downto 55) /= cordic_rdy else "0";
-  t921 <= "1" when word(65 downto 65) /= arith_rdy else "0";
-  t922 <= "1" when word(67 downto 66) /= unsigned'("10") else "0";
-  t923 <= "1" when word(57 downto 56) /= unsigned'("10") else "0";
-  t924 <= not start_prev;
-  t925 <= not bus_acked;
-  t926 <= not unsigned'(0 => rd);
-  t927 <= t920 or t921;
-  t928 <= t104 or t102;
-  t929 <= unsigned'(0 => rd) or unsigned'(0 => wr);
-  t930 <= unsigned'("1") when t109(0) = '1' else t933;
-  t931 <= unsigned'("0") when gdb_w(1) = '1' else t936;
-  t932 <= t936 when t128(0) = '1' else
-      t931 when t1242(0) = '1' else
-      unsigned'("1");
-  t933 <= t932 when t108(0) = '1' else t936;
-  t934 <= bus_err when t127(0) = '1' else unsigned'("1");
-  t935 <= "1" when gab = unsigned'("100010010") else "0";
-  t936 <= t934 when t106(0) = '1' else bus_err;
-  t937 <= unsigned'("0001110000001101") when t1115(0) = '1' else
-      unsigned'("0000000000000001") when t1114(0) = '1' else
-      unsigned'("0001000000001100") when t1113(0) = '1' else
-      unsigned'("1111001110101101") when t1112(0) = '1' else
-      unsigned'("000" & status) when t1111(0) = '1' else
-      err_code when t1110(0) = '1' else
-      cycles when t1109(0) = '1' else
-      h_px when t1108(0) = '1' else
-      h_py when t1107(0) = '1' else
-      h_pz when t1106(0) = '1' else
-      h_nx when t1105(0) = '1' else
-      h_ny when t1104(0) = '1' else
-      h_nz when t1103(0) = '1' else
-      h_ox when t1102(0) = '1' else
-      h_oy when t1101(0) = '1' else
-      h_oz when t1100(0) = '1' else
-      h_ax when t1099(0) = '1' else
-      h_ay when t1098(0) = '1' else
-      h_az when t1097(0) = '1' else
-      h_cur1 when t1096(0) = '1' else
-      h_cur2 when t1095(0) = '1' else
-      h_cur3 when t1094(0) = '1' else
-      h_cur4 when t1093(0) = '1' else
-      h_cur5 when t1092(0) = '1' else
-      h_cur6 when t1091(0) = '1' else
-      joint_q1 when t1090(0) = '1' else
-      joint_q2 when t1089(0) = '1' else
-      joint_q3 when t1088(0) = '1' else
-      joint_q4 when t1087(0) = '1' else
-      joint_q5 when t1086(0) = '1' else
-      joint_q6 when t1085(0) = '1' else
-      v_px when t1073(0) = '1' else
-      v_py when t1072(0) = '1' else
-      v_pz when t1071(0) = '1' else
-      v_nx when t1070(0) = '1' else
-      v_ny when t1069(0) = '1' else
-      v_nz when t1068(0) = '1' else
-      v_ox when t1067(0) = '1' else
-      v_oy when t1066(0) = '1' else
-      v_oz when t1065(0) = '1' else
-      v_ax when t1064(0) = '1' else
-      v_ay when t1063(0) = '1' else
-      v_az when t1062(0) = '1' else
-      v_cur1 when t1061(0) = '1' else
-      v_cur2 when t1060(0) = '1' else
-      v_cur3 when t1059(0) = '1' else
-      v_cur4 when t1058(0) = '1' else
-      v_cur5 when t1057(0) = '1' else
-      v_cur6 when t1056(0) = '1' else
-      unsigned'("1111000000000000") when t1054(0) = '1' else
-      unsigned'("0000011100110011") when t1053(0) = '1' else
-      unsigned'("1111110100011111") when t1052(0) = '1' else
-      unsigned'("1110001100001010") when t1051(0) = '1' else
-      unsigned'("0001110011001101") when t1050(0) = '1' else
-      unsigned'("0001000000000000") when t114(0) = '1' else
-      unsigned'("0000100000000000") when t1048(0) = '1' else
-      unsigned'("1111100000000000") when t1047(0) = '1' else
-      unsigned'("0011001001000100") when t1046(0) = '1' else
-      unsigned'("0000000000000100") when t115(0) = '1' else
-      v_c_cur1 when t1042(0) = '1' else
-      v_s_cur1 when t1041(0) = '1' else
-      v_c_cur3 when t1040(0) = '1' else
-      v_s_cur4 when t1039(0) = '1' else
-      v_mc_cur4 when t1038(0) = '1' else
-      v_mny when t1037(0) = '1' else
-      v_moy when t1036(0) = '1' else
-      v_may when t1035(0) = '1' else
-      v_pwx when t116(0) = '1' else
-      v_pwy when t117(0) = '1' else
-      v_pwz when t118(0) = '1' else
-      v_l1_minus_pwz when t1031(0) = '1' else
-      v_pwy_s_cur1 when t1030(0) = '1' else
-      v_u_shoulder when t1029(0) = '1' else
-      v_rho when t1028(0) = '1' else
-      v_phi1 when t1027(0) = '1' else
-      v_phi1_flip when t1026(0) = '1' else
-      v_theta1_reg when t1025(0) = '1' else
-      v_shoulder_margin when t1024(0) = '1' else
-      v_theta1 when t1023(0) = '1' else
-      v_H4 when t119(0) = '1' else
-      v_H1_y when t1021(0) = '1' else
-      v_H1_xy when t1020(0) = '1' else
-      v_H1 when t120(0) = '1' else
-      v_C3_mag when t1018(0) = '1' else
-      v_C3 when t1017(0) = '1' else
-      v_theta3 when t1016(0) = '1' else
-      v_H2 when t121(0) = '1' else
-      v_H3 when t122(0) = '1' else
-      v_minus_H3 when t1013(0) = '1' else
-      v_minus_H3_H4 when t1012(0) = '1' else
-      v_H5 when t123(0) = '1' else
-      v_H3_g when t1010(0) = '1' else
-      v_H6 when t124(0) = '1' else
-      v_minus_H5 when t1008(0) = '1' else
-      v_minus_H6 when t1007(0) = '1' else
-      v_theta2 when t1006(0) = '1' else
-      v_psi when t1005(0) = '1' else
-      v_H7 when t125(0) = '1' else
-      v_nb_z when t1003(0) = '1' else
-      v_o1x when t1002(0) = '1' else
-      v_ob_z when t1001(0) = '1' else
-      v_a1x when t1000(0) = '1' else
-      v_ab_z when t999(0) = '1' else
-      v_H8 when t126(0) = '1' else
-      v_nb_y when t997(0) = '1' else
-      v_ob_x when t996(0) = '1' else
-      v_ob_y when t995(0) = '1' else
-      v_ab_x when t994(0) = '1' else
-      v_ab_y when t993(0) = '1' else
-      v_abx_mc_cur4 when t992(0) = '1' else
-      v_u_wrist when t991(0) = '1' else
-      v_minus_ab_x when t990(0) = '1' else
-      v_s5_mag when t989(0) = '1' else
-      v_phi4 when t988(0) = '1' else
-      v_phi4_flip when t987(0) = '1' else
-      v_theta4_reg when t986(0) = '1' else
-      v_S5 when t985(0) = '1' else
-      v_theta5 when t984(0) = '1' else
-      v_wrist_n when t983(0) = '1' else
-      v_minus_ob_y when t982(0) = '1' else
-      v_wrist_o when t981(0) = '1' else
-      v_theta6_vec when t980(0) = '1' else
-      v_wrist_margin when t979(0) = '1' else
-      v_theta4 when t978(0) = '1' else
-      v_sing_n when t977(0) = '1' else
-      v_minus_ob_x when t976(0) = '1' else
-      v_wrist_sum when t975(0) = '1' else
-      v_wrist_rest when t974(0) = '1' else
-      v_theta6_sing when t973(0) = '1' else
-      v_theta6 when t972(0) = '1' else
-      v_mnx when t971(0) = '1' else
-      v_mnz when t970(0) = '1' else
-      v_chk_nn_z when t969(0) = '1' else
-      v_chk_nn_yz when t968(0) = '1' else
-      v_chk_nn when t967(0) = '1' else
-      v_chk_oo_z when t966(0) = '1' else
-      v_chk_oo_yz when t965(0) = '1' else
-      v_chk_oo when t964(0) = '1' else
-      v_chk_no_z when t963(0) = '1' else
-      v_chk_no_yz when t962(0) = '1' else
-      v_chk_no when t961(0) = '1' else
-      v_chk_ax_1 when t960(0) = '1' else
-      v_chk_ax when t959(0) = '1' else
-      v_chk_ay_1 when t958(0) = '1' else
-      v_chk_ay when t957(0) = '1' else
-      v_chk_az_1 when t956(0) = '1' else
-      v_chk_az when t955(0) = '1' else
-      v_chk_nn_abs when t954(0) = '1' else
-      v_chk_nn_margin when t953(0) = '1' else
-      v_chk_oo_abs when t952(0) = '1' else
-      v_chk_oo_margin when t951(0) = '1' else
-      v_chk_oo_fold when t950(0) = '1' else
-      v_chk_no_abs when t949(0) = '1' else
-      v_chk_no_margin when t948(0) = '1' else
-      v_chk_no_fold when t947(0) = '1' else
-      v_chk_ax_abs when t946(0) = '1' else
-      v_chk_ax_margin when t945(0) = '1' else
-      v_chk_ax_fold when t944(0) = '1' else
-      v_chk_ay_abs when t943(0) = '1' else
-      v_chk_ay_margin when t942(0) = '1' else
-      v_chk_ay_fold when t941(0) = '1' else
-      v_chk_az_abs when t940(0) = '1' else
-      v_chk_az_margin when t939(0) = '1' else
-      v_pose_margin when t938(0) = '1' else
-      unsigned'("0000000000000000");
-  t938 <= "1" when gab = unsigned'("110001000") else "0";
-  t939 <= "1" when gab = unsigned'("110000111") else "0";
-  t940 <= "1" when gab = unsigned'("110000110") else "0";
-  t941 <= "1" when gab = unsigned'("110000101") else "0";
-  t942 <= "1" when gab = unsigned'("110000100") else "0";
-  t943 <= "1" when gab = unsigned'("110000011") else "0";
-  t944 <= "1" when gab = unsigned'("110000010") else "0";
-  t945 <= "1" when gab = unsigned'("110000001") else "0";
-  t946 <= "1" when gab = unsigned'("110000000") else "0";
-  t947 <= "1" when gab = unsigned'("101111111") else "0";
-  t948 <= "1" when gab = unsigned'("101111110") else "0";
-  t949 <= "1" when gab = unsigned'("101111101") else "0";
-  t950 <= "1" when gab = unsigned'("101111100") else "0";
-  t951 <= "1" when gab = unsigned'("101111011") else "0";
-  t952 <= "1" when gab = unsigned'("101111010") else "0";
-  t953 <= "1" when gab = unsigned'("101111001") else "0";
-  t954 <= "1" when gab = unsigned'("101111000") else "0";
-  t955 <= "1" when gab = unsigned'("101110111") else "0";
-  t956 <= "1" when gab = unsigned'("101110110") else "0";
-  t957 <= "1" when gab = unsigned'("101110101") else "0";
-  t958 <= "1" when gab = unsigned'("101110100") else "0";
-  t959 <= "1" when gab = unsigned'("101110011") else "0";
-  t960 <= "1" when gab = unsigned'("101110010") else "0";
-  t961 <= "1" when gab = unsigned'("101110001") else "0";
-  t962 <= "1" when gab = unsigned'("101110000") else "0";
-  t963 <= "1" when gab = unsigned'("101101111") else "0";
-  t964 <= "1" when gab = unsigned'("101101110") else "0";
-  t965 <= "1" when gab = unsigned'("101101101") else "0";
-  t966 <= "1" when gab = unsigned'("101101100") else "0";
-  t967 <= "1" when gab = unsigned'("101101011") else "0";
-  t968 <= "1" when gab = unsigned'("101101010") else "0";
-  t969 <= "1" when gab = unsigned'("101101001") else "0";
-  t970 <= "1" when gab = unsigned'("101101000") else "0";
-  t971 <= "1" when gab = unsigned'("101100111") else "0";
-  t972 <= "1" when gab = unsigned'("101100110") else "0";
-  t973 <= "1" when gab = unsigned'("101100101") else "0";
-  t974 <= "1" when gab = unsigned'("101100100") else "0";
-  t975 <= "1" when gab = unsigned'("101100011") else "0";
-  t976 <= "1" when gab = unsigned'("101100010") else "0";
-  t977 <= "1" when gab = unsigned'("101100001") else "0";
-  t978 <= "1" when gab = unsigned'("101100000") else "0";
-  t979 <= "1" when gab = unsigned'("101011111") else "0";
-  t980 <= "1" when gab = unsigned'("101011110") else "0";
-  t981 <= "1" when gab = unsigned'("101011101") else "0";
-  t982 <= "1" when gab = unsigned'("101011100") else "0";
-  t983 <= "1" when gab = unsigned'("101011011") else "0";
-  t984 <= "1" when gab = unsigned'("101011010") else "0";
-  t985 <= "1" when gab = unsigned'("101011001") else "0";
-  t986 <= "1" when gab = unsigned'("101011000") else "0";
-  t987 <= "1" when gab = unsigned'("101010111") else "0";
-  t988 <= "1" when gab = unsigned'("101010110") else "0";
-  t989 <= "1" when gab = unsigned'("101010101") else "0";
-  t990 <= "1" when gab = unsigned'("101010100") else "0";
-  t991 <= "1" when gab = unsigned'("101010011") else "0";
-  t992 <= "1" when gab = unsigned'("101010010") else "0";
-  t993 <= "1" when gab = unsigned'("101010001") else "0";
-  t994 <= "1" when gab = unsigned'("101010000") else "0";
-  t995 <= "1" when gab = unsigned'("101001111") else "0";
-  t996 <= "1" when gab = unsigned'("101001110") else "0";
-  t997 <= "1" when gab = unsigned'("101001101") else "0";
-  t998 <= "1" when gab = unsigned'("101001100") else "0";
-  t999 <= "1" when gab = unsigned'("101001011") else "0";
-  t1000 <= "1" when gab = unsigned'("101001010") else "0";
-  t1001 <= "1" when gab = unsigned'("101001001") else "0";
-  t1002 <= "1" when gab = unsigned'("101001000") else "0";
-  t1003 <= "1" when gab = unsigned'("101000111") else "0";
-  t1004 <= "1" when gab = unsigned'("101000110") else "0";
-  t1005 <= "1" when gab = unsigned'("101000101") else "0";
-  t1006 <= "1" when gab = unsigned'("101000100") else "0";
-  t1007 <= "1" when gab = unsigned'("101000011") else "0";
-  t1008 <= "1" when gab = unsigned'("101000010") else "0";
-  t1009 <= "1" when gab = unsigned'("101000001") else "0";
-  t1010 <= "1" when gab = unsigned'("101000000") else "0";
-  t1011 <= "1" when gab = unsigned'("100111111") else "0";
-  t1012 <= "1" when gab = unsigned'("100111110") else "0";
-  t1013 <= "1" when gab = unsigned'("100111101") else "0";
-  t1014 <= "1" when gab = unsigned'("100111100") else "0";
-  t1015 <= "1" when gab = unsigned'("100111011") else "0";
-  t1016 <= "1" when gab = unsigned'("100111010") else "0";
-  t1017 <= "1" when gab = unsigned'("100111001") else "0";
-  t1018 <= "1" when gab = unsigned'("100111000") else "0";
-  t1019 <= "1" when gab = unsigned'("100110111") else "0";
-  t1020 <= "1" when gab = unsigned'("100110110") else "0";
-  t1021 <= "1" when gab = unsigned'("100110101") else "0";
-  t1022 <= "1" when gab = unsigned'("100110100") else "0";
-  t1023 <= "1" when gab = unsigned'("100110011") else "0";
-  t1024 <= "1" when gab = unsigned'("100110010") else "0";
-  t1025 <= "1" when gab = unsigned'("100110001") else "0";
-  t1026 <= "1" when gab = unsigned'("100110000") else "0";
-  t1027 <= "1" when gab = unsigned'("100101111") else "0";
-  t1028 <= "1" when gab = unsigned'("100101110") else "0";
-  t1029 <= "1" when gab = unsigned'("100101101") else "0";
-  t1030 <= "1" when gab = unsigned'("100101100") else "0";
-  t1031 <= "1" when gab = unsigned'("100101011") else "0";
-  t1032 <= "1" when gab = unsigned'("100101010") else "0";
-  t1033 <= "1" when gab = unsigned'("100101001") else "0";
-  t1034 <= "1" when gab = unsigned'("100101000") else "0";
-  t1035 <= "1" when gab = unsigned'("100100111") else "0";
-  t1036 <= "1" when gab = unsigned'("100100110") else "0";
-  t1037 <= "1" when gab = unsigned'("100100101") else "0";
-  t1038 <= "1" when gab = unsigned'("100100100") else "0";
-  t1039 <= "1" when gab = unsigned'("100100011") else "0";
-  t1040 <= "1" when gab = unsigned'("100100010") else "0";
-  t1041 <= "1" when gab = unsigned'("100100001") else "0";
-  t1042 <= "1" when gab = unsigned'("100100000") else "0";
-  t1043 <= "1" when gab = unsigned'("100011111") else "0";
-  t1044 <= "1" when gab = unsigned'("100011110") else "0";
-  t1045 <= "1" when gab = unsigned'("100011101") else "0";
-  t1046 <= "1" when gab = unsigned'("100011100") else "0";
-  t1047 <= "1" when gab = unsigned'("100011011") else "0";
-  t1048 <= "1" when gab = unsigned'("100011010") else "0";
-  t1049 <= "1" when gab = unsigned'("100011001") else "0";
-  t1050 <= "1" when gab = unsigned'("100011000") else "0";
-  t1051 <= "1" when gab = unsigned'("100010111") else "0";
-  t1052 <= "1" when gab = unsigned'("100010110") else "0";
-  t1053 <= "1" when gab = unsigned'("100010101") else "0";
-  t1054 <= "1" when gab = unsigned'("100010100") else "0";
-  t1055 <= "1" when gab = unsigned'("100010011") else "0";
-  t1056 <= "1" when gab = unsigned'("100010001") else "0";
-  t1057 <= "1" when gab = unsigned'("100010000") else "0";
-  t1058 <= "1" when gab = unsigned'("100001111") else "0";
-  t1059 <= "1" when gab = unsigned'("100001110") else "0";
-  t1060 <= "1" when gab = unsigned'("100001101") else "0";
-  t1061 <= "1" when gab = unsigned'("100001100") else "0";
-  t1062 <= "1" when gab = unsigned'("100001011") else "0";
-  t1063 <= "1" when gab = unsigned'("100001010") else "0";
-  t1064 <= "1" when gab = unsigned'("100001001") else "0";
-  t1065 <= "1" when gab = unsigned'("100001000") else "0";
-  t1066 <= "1" when gab = unsigned'("100000111") else "0";
-  t1067 <= "1" when gab = unsigned'("100000110") else "0";
-  t1068 <= "1" when gab = unsigned'("100000101") else "0";
-  t1069 <= "1" when gab = unsigned'("100000100") else "0";
-  t1070 <= "1" when gab = unsigned'("100000011") else "0";
-  t1071 <= "1" when gab = unsigned'("100000010") else "0";
-  t1072 <= "1" when gab = unsigned'("100000001") else "0";
-  t1073 <= "1" when gab = unsigned'("100000000") else "0";
-  t1074 <= "1" when gab = unsigned'("001001010") else "0";
-  t1075 <= "1" when gab = unsigned'("001001001") else "0";
-  t1076 <= "1" when gab = unsigned'("001001000") else "0";
-  t1077 <= "1" when gab = unsigned'("001000111") else "0";
-  t1078 <= "1" when gab = unsigned'("001000110") else "0";
-  t1079 <= "1" when gab = unsigned'("001000101") else "0";
-  t1080 <= "1" when gab = unsigned'("001000100") else "0";
-  t1081 <= "1" when gab = unsigned'("001000011") else "0";
-  t1082 <= "1" when gab = unsigned'("001000010") else "0";
-  t1083 <= "1" when gab = unsigned'("001000001") else "0";
-  t1084 <= "1" when gab = unsigned'("001000000") else "0";
-  t1085 <= "1" when gab = unsigned'("000110101") else "0";
-  t1086 <= "1" when gab = unsigned'("000110100") else "0";
-  t1087 <= "1" when gab = unsigned'("000110011") else "0";
-  t1088 <= "1" when gab = unsigned'("000110010") else "0";
-  t1089 <= "1" when gab = unsigned'("000110001") else "0";
-  t1090 <= "1" when gab = unsigned'("000110000") else "0";
-  t1091 <= "1" when gab = unsigned'("000100001") else "0";
-  t1092 <= "1" when gab = unsigned'("000100000") else "0";
-  t1093 <= "1" when gab = unsigned'("000011111") else "0";
-  t1094 <= "1" when gab = unsigned'("000011110") else "0";
-  t1095 <= "1" when gab = unsigned'("000011101") else "0";
-  t1096 <= "1" when gab = unsigned'("000011100") else "0";
-  t1097 <= "1" when gab = unsigned'("000011011") else "0";
-  t1098 <= "1" when gab = unsigned'("000011010") else "0";
-  t1099 <= "1" when gab = unsigned'("000011001") else "0";
-  t1100 <= "1" when gab = unsigned'("000011000") else "0";
-  t1101 <= "1" when gab = unsigned'("000010111") else "0";
-  t1102 <= "1" when gab = unsigned'("000010110") else "0";
-  t1103 <= "1" when gab = unsigned'("000010101") else "0";
-  t1104 <= "1" when gab = unsigned'("000010100") else "0";
-  t1105 <= "1" when gab = unsigned'("000010011") else "0";
-  t1106 <= "1" when gab = unsigned'("000010010") else "0";
-  t1107 <= "1" when gab = unsigned'("000010001") else "0";
-  t1108 <= "1" when gab = unsigned'("000010000") else "0";
-  t1109 <= "1" when gab = unsigned'("000000111") else "0";
-  t1110 <= "1" when gab = unsigned'("000000110") else "0";
-  t1111 <= "1" when gab = unsigned'("000000101") else "0";
-  t1112 <= "1" when gab = unsigned'("000000011") else "0";
-  t1113 <= "1" when gab = unsigned'("000000010") else "0";
-  t1114 <= "1" when gab = unsigned'("000000001") else "0";
-  t1115 <= "1" when gab = 0 else "0";
-  t1116 <= unsigned'("00") when t928(0) = '1' else unsigned'("10");
-  t1117 <= unsigned'("00") when t927(0) = '1' else t1116;
-  t1118 <= unsigned'("00") when t1126(0) = '1' else
-      t1117 when cm_run(0) = '1' else
+  cordic_pre_z_mux <= unsigned'(t63(21) & t63) when t132 = '1' else unsigned'(t178(21) & t178);
+  cordic_pre_z_mux_2 <= cordic_pre_z_mux when t144 = '1' else unsigned'(cordic_in_z(15) &
+        cordic_in_z(15) & cordic_in_z & "00000");
+  cordic_pre_z_mux_4 <= unsigned'(t178(21) & t178) when t133 = '1' else cordic_pre_z_mux_3;
+  cordic_pre_z_next <= cordic_pre_z_mux_2 when t173 = '1' else
+      unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
+        "00000") when cordic_pre_z_reduce_or = '1' else
+      cordic_pre_z_mux_4;
+
+  -- ==== cordic msr ====
+  cordic_msr_mag_lt <= '1' when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_msr_mag_lt_2 <= '1' when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_msr_mag_neg <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
+  cordic_msr_mag_mux <= cordic_msr_mag_neg when cordic_msr_mag_lt = '1' else cordic_pre_x(16 downto 0);
+  cordic_msr_mag_neg_2 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
+  cordic_msr_mag_mux_2 <= cordic_msr_mag_neg_2 when cordic_msr_mag_lt_2 = '1' else cordic_pre_y(16 downto 0);
+  cordic_msr_mag <= cordic_msr_mag_mux or cordic_msr_mag_mux_2;
+  cordic_msr_kc_lt <= '1' when cordic_msr_mag < unsigned'("00100000000000000") else '0';
+  cordic_msr_kc_lt_2 <= '1' when cordic_msr_mag < unsigned'("00010000000000000") else '0';
+  cordic_msr_kc_add <= resize(unsigned'(0 => cordic_msr_kc_lt), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_2), 2);
+  cordic_msr_kc_lt_3 <= '1' when cordic_msr_mag < unsigned'("00001000000000000") else '0';
+  cordic_msr_kc_lt_4 <= '1' when cordic_msr_mag < unsigned'("00000100000000000") else '0';
+  cordic_msr_kc_add_2 <= resize(unsigned'(0 => cordic_msr_kc_lt_3), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_4), 2);
+  cordic_msr_kc_add_3 <= resize(cordic_msr_kc_add, 3) + resize(cordic_msr_kc_add_2, 3);
+  cordic_msr_kc_lt_5 <= '1' when cordic_msr_mag < unsigned'("00000010000000000") else '0';
+  cordic_msr_kc_lt_6 <= '1' when cordic_msr_mag < unsigned'("00000001000000000") else '0';
+  cordic_msr_kc_add_4 <= resize(unsigned'(0 => cordic_msr_kc_lt_5), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_6), 2);
+  cordic_msr_kc_lt_7 <= '1' when cordic_msr_mag < unsigned'("00000000100000000") else '0';
+  cordic_msr_kc_lt_8 <= '1' when cordic_msr_mag < unsigned'("00000000010000000") else '0';
+  cordic_msr_kc_add_5 <= resize(unsigned'(0 => cordic_msr_kc_lt_7), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_8), 2);
+  cordic_msr_kc_add_6 <= resize(cordic_msr_kc_add_4, 3) + resize(cordic_msr_kc_add_5, 3);
+  cordic_msr_kc_add_7 <= resize(cordic_msr_kc_add_3, 4) + resize(cordic_msr_kc_add_6, 4);
+  cordic_msr_kc_lt_9 <= '1' when cordic_msr_mag < unsigned'("00000000001000000") else '0';
+  cordic_msr_kc_lt_10 <= '1' when cordic_msr_mag < unsigned'("00000000000100000") else '0';
+  cordic_msr_kc_add_8 <= resize(unsigned'(0 => cordic_msr_kc_lt_9), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_10), 2);
+  cordic_msr_kc_lt_11 <= '1' when cordic_msr_mag < unsigned'("00000000000010000") else '0';
+  cordic_msr_kc_lt_12 <= '1' when cordic_msr_mag < unsigned'("00000000000001000") else '0';
+  cordic_msr_kc_add_9 <= resize(unsigned'(0 => cordic_msr_kc_lt_11), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_12), 2);
+  cordic_msr_kc_add_10 <= resize(cordic_msr_kc_add_8, 3) + resize(cordic_msr_kc_add_9, 3);
+  cordic_msr_kc_lt_13 <= '1' when cordic_msr_mag < unsigned'("00000000000000100") else '0';
+  cordic_msr_kc_lt_14 <= '1' when cordic_msr_mag < unsigned'("00000000000000010") else '0';
+  cordic_msr_kc_add_11 <= resize(unsigned'(0 => cordic_msr_kc_lt_13), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_14), 2);
+  cordic_msr_kc_add_12 <= resize(cordic_msr_kc_add_10, 4) + resize(cordic_msr_kc_add_11, 4);
+  cordic_msr_kc_next <= cordic_msr_kc_add_7 + cordic_msr_kc_add_12;
+  cordic_msr_negc <= '1' when signed(cordic_pre_y) > signed(cordic_pre_x) else '0';
+  cordic_msr_a <= cordic_pre_x(16 downto 0) when cordic_msr_negc = '1' else cordic_pre_y(16 downto 0);
+  cordic_msr_b <= cordic_pre_y(16 downto 0) when cordic_msr_negc = '1' else cordic_pre_x(16 downto 0);
+  cordic_msr_j_le <= '1' when unsigned'(cordic_msr_a & "00") <= resize(cordic_msr_b, 19) else '0';
+  cordic_msr_j_le_2 <= '1' when unsigned'(cordic_msr_a &
+        "0000") <= resize(cordic_msr_b, 21) else '0';
+  cordic_msr_j_add <= resize(unsigned'(0 => cordic_msr_j_le), 2) + resize(unsigned'(0 => cordic_msr_j_le_2), 2);
+  cordic_msr_j_le_3 <= '1' when unsigned'(cordic_msr_a &
+        "000000") <= resize(cordic_msr_b, 23) else '0';
+  cordic_msr_j_le_4 <= '1' when unsigned'(cordic_msr_a &
+        "00000000") <= resize(cordic_msr_b, 25) else '0';
+  cordic_msr_j_add_2 <= resize(unsigned'(0 => cordic_msr_j_le_3), 2) + resize(unsigned'(0 => cordic_msr_j_le_4), 2);
+  cordic_msr_j_add_3 <= resize(cordic_msr_j_add, 3) + resize(cordic_msr_j_add_2, 3);
+  cordic_msr_j_le_5 <= '1' when unsigned'(cordic_msr_a &
+        "0000000000") <= resize(cordic_msr_b, 27) else '0';
+  cordic_msr_j_le_6 <= '1' when unsigned'(cordic_msr_a &
+        "000000000000") <= resize(cordic_msr_b, 29) else '0';
+  cordic_msr_j_add_4 <= resize(unsigned'(0 => cordic_msr_j_le_5), 2) + resize(unsigned'(0 => cordic_msr_j_le_6), 2);
+  cordic_msr_j_le_7 <= '1' when unsigned'(cordic_msr_a &
+        "00000000000000") <= resize(cordic_msr_b, 31) else '0';
+  cordic_msr_j_le_8 <= '1' when unsigned'(cordic_msr_a &
+        "0000000000000000") <= resize(cordic_msr_b, 33) else '0';
+  cordic_msr_j_add_5 <= resize(unsigned'(0 => cordic_msr_j_le_7), 2) + resize(unsigned'(0 => cordic_msr_j_le_8), 2);
+  cordic_msr_j_add_6 <= resize(cordic_msr_j_add_4, 3) + resize(cordic_msr_j_add_5, 3);
+  cordic_msr_j_add_7 <= resize(cordic_msr_j_add_3, 4) + resize(cordic_msr_j_add_6, 4);
+  cordic_msr_j_le_9 <= '1' when unsigned'(cordic_msr_a &
+        "000000000000000000") <= resize(cordic_msr_b, 35) else '0';
+  cordic_msr_j_next <= cordic_msr_j_add_7 + resize(unsigned'(0 => cordic_msr_j_le_9), 4);
+  cordic_msr_kh_lt <= '1' when cordic_msr_b < unsigned'("01000000000000000") else '0';
+  cordic_msr_kh_lt_2 <= '1' when cordic_msr_b < unsigned'("00100000000000000") else '0';
+  cordic_msr_kh_add <= resize(unsigned'(0 => cordic_msr_kh_lt), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_2), 2);
+  cordic_msr_kh_lt_3 <= '1' when cordic_msr_b < unsigned'("00010000000000000") else '0';
+  cordic_msr_kh_lt_4 <= '1' when cordic_msr_b < unsigned'("00001000000000000") else '0';
+  cordic_msr_kh_add_2 <= resize(unsigned'(0 => cordic_msr_kh_lt_3), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_4), 2);
+  cordic_msr_kh_add_3 <= resize(cordic_msr_kh_add, 3) + resize(cordic_msr_kh_add_2, 3);
+  cordic_msr_kh_lt_5 <= '1' when cordic_msr_b < unsigned'("00000100000000000") else '0';
+  cordic_msr_kh_lt_6 <= '1' when cordic_msr_b < unsigned'("00000010000000000") else '0';
+  cordic_msr_kh_add_4 <= resize(unsigned'(0 => cordic_msr_kh_lt_5), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_6), 2);
+  cordic_msr_kh_lt_7 <= '1' when cordic_msr_b < unsigned'("00000001000000000") else '0';
+  cordic_msr_kh_lt_8 <= '1' when cordic_msr_b < unsigned'("00000000100000000") else '0';
+  cordic_msr_kh_add_5 <= resize(unsigned'(0 => cordic_msr_kh_lt_7), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_8), 2);
+  cordic_msr_kh_add_6 <= resize(cordic_msr_kh_add_4, 3) + resize(cordic_msr_kh_add_5, 3);
+  cordic_msr_kh_add_7 <= resize(cordic_msr_kh_add_3, 4) + resize(cordic_msr_kh_add_6, 4);
+  cordic_msr_kh_lt_9 <= '1' when cordic_msr_b < unsigned'("00000000010000000") else '0';
+  cordic_msr_kh_lt_10 <= '1' when cordic_msr_b < unsigned'("00000000001000000") else '0';
+  cordic_msr_kh_add_8 <= resize(unsigned'(0 => cordic_msr_kh_lt_9), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_10), 2);
+  cordic_msr_kh_lt_11 <= '1' when cordic_msr_b < unsigned'("00000000000100000") else '0';
+  cordic_msr_kh_lt_12 <= '1' when cordic_msr_b < unsigned'("00000000000010000") else '0';
+  cordic_msr_kh_add_9 <= resize(unsigned'(0 => cordic_msr_kh_lt_11), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_12), 2);
+  cordic_msr_kh_add_10 <= resize(cordic_msr_kh_add_8, 3) + resize(cordic_msr_kh_add_9, 3);
+  cordic_msr_kh_lt_13 <= '1' when cordic_msr_b < unsigned'("00000000000001000") else '0';
+  cordic_msr_kh_lt_14 <= '1' when cordic_msr_b < unsigned'("00000000000000100") else '0';
+  cordic_msr_kh_add_11 <= resize(unsigned'(0 => cordic_msr_kh_lt_13), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_14), 2);
+  cordic_msr_kh_lt_15 <= '1' when cordic_msr_b < unsigned'("00000000000000010") else '0';
+  cordic_msr_kh_add_12 <= resize(cordic_msr_kh_add_11, 3) + resize(unsigned'(0 => cordic_msr_kh_lt_15), 3);
+  cordic_msr_kh_add_13 <= resize(cordic_msr_kh_add_10, 4) + resize(cordic_msr_kh_add_12, 4);
+  cordic_msr_kh_next <= cordic_msr_kh_add_7 + cordic_msr_kh_add_13;
+
+  -- ==== cordic scl ====
+  cordic_scl_a <= cordic_msr_x(16 downto 0) when cordic_msr_neg = '1' else cordic_msr_y(16 downto 0);
+  cordic_scl_a2 <= shift_left(cordic_scl_a, to_integer(unsigned'(cordic_msr_j & "0")));
+  cordic_scl_b <= cordic_msr_y(16 downto 0) when cordic_msr_neg = '1' else cordic_msr_x(16 downto 0);
+  cordic_scl_er_add <= resize(cordic_msr_j, 5) + resize(cordic_msr_kh, 5);
+  cordic_scl_x_add <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
+  cordic_scl_y_sub <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
+  cordic_scl_y_sub_2 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
+  cordic_scl_y_mux_2 <= cordic_scl_y_sub when cordic_msr_neg = '1' else cordic_scl_y_sub_2;
+  t64 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
+  cordic_scl_x_shl <= shift_left(cordic_msr_x, to_integer(t64));
+  cordic_scl_y_shl <= shift_left(cordic_msr_y, to_integer(t64));
+  t65 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
+  cordic_scl_x_shl_2 <= shift_left(resize(cordic_scl_x_add, 23), to_integer(t65));
+  cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(cordic_scl_y_mux_2), 23)), to_integer(t65));
+  t130 <= cordic_msr_ori and cordic_msr_mode;
+  t156 <= not cordic_msr_mode;
+  t128 <= cordic_msr_ori and t156;
+  t157 <= not cordic_msr_err;
+  t129 <= t128 and t157;
+  cordic_scl_er_mux <= cordic_msr_kc when t129 = '1' else unsigned'("0000");
+  cordic_scl_x_mux <= cordic_scl_x_shl when t129 = '1' else cordic_msr_x;
+  cordic_scl_y_mux <= cordic_scl_y_shl when t129 = '1' else cordic_msr_y;
+  t131 <= t130 and t157;
+  cordic_scl_er <= cordic_scl_er_add when t131 = '1' else unsigned'("0" & cordic_scl_er_mux);
+  cordic_scl_x_next <= cordic_scl_x_shl_2 when t131 = '1' else cordic_scl_x_mux;
+  cordic_scl_y_next <= cordic_scl_y_shl_2 when t131 = '1' else cordic_scl_y_mux;
+  t164 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
+  t165 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
+  t166 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
+  t167 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
+  t168 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
+  t169 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
+  t170 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
+  t171 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
+  t172 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
+  t163 <= unsigned'("11000111101000000110") when t164 = '1' else
+      unsigned'("10110001011100100001") when t165 = '1' else
+      unsigned'("10011011010000111101") when t166 = '1' else
+      unsigned'("10000101000101011001") when t167 = '1' else
+      unsigned'("01101110111001110101") when t168 = '1' else
+      unsigned'("01011000101110010001") when t169 = '1' else
+      unsigned'("01000010100010101101") when t170 = '1' else
+      unsigned'("00101100010111001000") when t171 = '1' else
+      unsigned'("00010110001011100100") when t172 = '1' else
+      unsigned'("00000000000000000000");
+  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t163)), 23));
+  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t163)), 23));
+  cordic_scl_z_mux <= cordic_scl_z_sub when cordic_msr_neg = '1' else cordic_scl_z_add;
+  cordic_scl_z_next <= cordic_scl_z_mux when t131 = '1' else cordic_msr_z;
+
+  -- ==== cordic s00 ====
+  cordic_s00_ge <= '1' when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s00_lt <= '1' when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s00_pos <= cordic_s00_lt when cordic_scl_ori = '1' else cordic_s00_ge;
+  cordic_s00_x_not <= not cordic_scl_mode;
+  cordic_s00_x_xor <= cordic_s00_pos xor cordic_s00_x_not;
+  t66 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
+  t67 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
+  t179 <= unsigned'("0001100100111111") when cordic_scl_mode = '1' else unsigned'("1001001000100000");
+  cordic_s00_z_add <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t179)), 23));
+  cordic_s00_z_sub <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t179)), 23));
+  cordic_s00_z_mux <= cordic_s00_z_sub when cordic_s00_pos = '1' else cordic_s00_z_add;
+  cordic_s00_z_next <= cordic_scl_z when cordic_scl_err = '1' else cordic_s00_z_mux;
+  t189 <= t66(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_y;
+  cordic_s00_x_add <= cordic_scl_x + t189;
+  cordic_s00_x_sub <= cordic_scl_x - t189;
+  cordic_s00_x_mux <= cordic_s00_x_add when cordic_s00_x_xor = '1' else cordic_s00_x_sub;
+  cordic_s00_x_next <= cordic_scl_x when cordic_scl_err = '1' else cordic_s00_x_mux;
+  t190 <= t67(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_x;
+  cordic_s00_y_add <= cordic_scl_y + t190;
+  cordic_s00_y_sub <= cordic_scl_y - t190;
+  cordic_s00_y_mux <= cordic_s00_y_add when cordic_s00_pos = '1' else cordic_s00_y_sub;
+  cordic_s00_y_next <= cordic_scl_y when cordic_scl_err = '1' else cordic_s00_y_mux;
+
+  -- ==== cordic s01 ====
+  cordic_s01_ge <= '1' when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s01_lt <= '1' when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s01_pos <= cordic_s01_lt when cordic_s00_ori = '1' else cordic_s01_ge;
+  cordic_s01_x_not <= not cordic_s00_mode;
+  cordic_s01_x_xor <= cordic_s01_pos xor cordic_s01_x_not;
+  t68 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
+  t69 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
+  t70 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
+  t71 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
+  t180 <= unsigned'("000001011000101") when cordic_s00_mode = '1' else unsigned'("110110101100011");
+  cordic_s01_z_add <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t180)), 23));
+  cordic_s01_z_sub <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t180)), 23));
+  cordic_s01_z_mux <= cordic_s01_z_sub when cordic_s01_pos = '1' else cordic_s01_z_add;
+  cordic_s01_z_next <= cordic_s00_z when cordic_s00_err = '1' else cordic_s01_z_mux;
+  t191 <= unsigned'(t68(23) & t68(23 downto 2)) when cordic_s00_mode = '1' else t69(23 downto 1);
+  cordic_s01_x_add <= cordic_s00_x + t191;
+  cordic_s01_x_sub <= cordic_s00_x - t191;
+  cordic_s01_x_mux <= cordic_s01_x_add when cordic_s01_x_xor = '1' else cordic_s01_x_sub;
+  cordic_s01_x_next <= cordic_s00_x when cordic_s00_err = '1' else cordic_s01_x_mux;
+  t192 <= unsigned'(t70(23) & t70(23 downto 2)) when cordic_s00_mode = '1' else t71(23 downto 1);
+  cordic_s01_y_add <= cordic_s00_y + t192;
+  cordic_s01_y_sub <= cordic_s00_y - t192;
+  cordic_s01_y_mux <= cordic_s01_y_add when cordic_s01_pos = '1' else cordic_s01_y_sub;
+  cordic_s01_y_next <= cordic_s00_y when cordic_s00_err = '1' else cordic_s01_y_mux;
+
+  -- ==== cordic s02 ====
+  cordic_s02_ge <= '1' when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s02_lt <= '1' when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s02_pos <= cordic_s02_lt when cordic_s01_ori = '1' else cordic_s02_ge;
+  cordic_s02_x_not <= not cordic_s01_mode;
+  cordic_s02_x_xor <= cordic_s02_pos xor cordic_s02_x_not;
+  t72 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
+  t73 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
+  t74 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
+  t75 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
+  t181 <= unsigned'("00000001010110") when cordic_s01_mode = '1' else unsigned'("11110101101110");
+  cordic_s02_z_add <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t181)), 23));
+  cordic_s02_z_sub <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t181)), 23));
+  cordic_s02_z_mux <= cordic_s02_z_sub when cordic_s02_pos = '1' else cordic_s02_z_add;
+  cordic_s02_z_next <= cordic_s01_z when cordic_s01_err = '1' else cordic_s02_z_mux;
+  t193 <= unsigned'(t72(23) & t72(23) &
+        t72(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t73(23) & t73(23 downto 2));
+  cordic_s02_x_add <= cordic_s01_x + t193;
+  cordic_s02_x_sub <= cordic_s01_x - t193;
+  cordic_s02_x_mux <= cordic_s02_x_add when cordic_s02_x_xor = '1' else cordic_s02_x_sub;
+  cordic_s02_x_next <= cordic_s01_x when cordic_s01_err = '1' else cordic_s02_x_mux;
+  t194 <= unsigned'(t74(23) & t74(23) &
+        t74(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t75(23) & t75(23 downto 2));
+  cordic_s02_y_add <= cordic_s01_y + t194;
+  cordic_s02_y_sub <= cordic_s01_y - t194;
+  cordic_s02_y_mux <= cordic_s02_y_add when cordic_s02_pos = '1' else cordic_s02_y_sub;
+  cordic_s02_y_next <= cordic_s01_y when cordic_s01_err = '1' else cordic_s02_y_mux;
+
+  -- ==== cordic s03 ====
+  cordic_s03_ge <= '1' when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s03_lt <= '1' when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s03_pos <= cordic_s03_lt when cordic_s02_ori = '1' else cordic_s03_ge;
+  cordic_s03_x_not <= not cordic_s02_mode;
+  cordic_s03_x_xor <= cordic_s03_pos xor cordic_s03_x_not;
+  t76 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
+  t77 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
+  t78 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
+  t79 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
+  t182 <= unsigned'("0000000001011") when cordic_s02_mode = '1' else unsigned'("1111110101011");
+  cordic_s03_z_add <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t182)), 23));
+  cordic_s03_z_sub <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t182)), 23));
+  cordic_s03_z_mux <= cordic_s03_z_sub when cordic_s03_pos = '1' else cordic_s03_z_add;
+  cordic_s03_z_next <= cordic_s02_z when cordic_s02_err = '1' else cordic_s03_z_mux;
+  t195 <= unsigned'(t76(23) & t76(23) & t76(23) &
+        t76(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t77(23) & t77(23) &
+        t77(23 downto 3));
+  cordic_s03_x_add <= cordic_s02_x + t195;
+  cordic_s03_x_sub <= cordic_s02_x - t195;
+  cordic_s03_x_mux <= cordic_s03_x_add when cordic_s03_x_xor = '1' else cordic_s03_x_sub;
+  cordic_s03_x_next <= cordic_s02_x when cordic_s02_err = '1' else cordic_s03_x_mux;
+  t196 <= unsigned'(t78(23) & t78(23) & t78(23) &
+        t78(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t79(23) & t79(23) &
+        t79(23 downto 3));
+  cordic_s03_y_add <= cordic_s02_y + t196;
+  cordic_s03_y_sub <= cordic_s02_y - t196;
+  cordic_s03_y_mux <= cordic_s03_y_add when cordic_s03_pos = '1' else cordic_s03_y_sub;
+  cordic_s03_y_next <= cordic_s02_y when cordic_s02_err = '1' else cordic_s03_y_mux;
+
+  -- ==== cordic s04 ====
+  cordic_s04_ge <= '1' when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s04_lt <= '1' when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s04_pos <= cordic_s04_lt when cordic_s03_ori = '1' else cordic_s04_ge;
+  cordic_s04_x_not <= not cordic_s03_mode;
+  cordic_s04_x_xor <= cordic_s04_pos xor cordic_s04_x_not;
+  t80 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
+  cordic_s04_x_add <= cordic_s03_x + unsigned(resize(signed(t80(23 downto 4)), 23));
+  cordic_s04_x_sub <= cordic_s03_x - unsigned(resize(signed(t80(23 downto 4)), 23));
+  cordic_s04_x_mux <= cordic_s04_x_add when cordic_s04_x_xor = '1' else cordic_s04_x_sub;
+  cordic_s04_x_next <= cordic_s03_x when cordic_s03_err = '1' else cordic_s04_x_mux;
+  t81 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
+  cordic_s04_y_add <= cordic_s03_y + unsigned(resize(signed(t81(23 downto 4)), 23));
+  cordic_s04_y_sub <= cordic_s03_y - unsigned(resize(signed(t81(23 downto 4)), 23));
+  cordic_s04_y_mux <= cordic_s04_y_add when cordic_s04_pos = '1' else cordic_s04_y_sub;
+  cordic_s04_y_next <= cordic_s03_y when cordic_s03_err = '1' else cordic_s04_y_mux;
+  t183 <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("01111111110101");
+  cordic_s04_z_add <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t183)), 23));
+  cordic_s04_z_sub <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t183)), 23));
+  cordic_s04_z_mux <= cordic_s04_z_sub when cordic_s04_pos = '1' else cordic_s04_z_add;
+  cordic_s04_z_next <= cordic_s03_z when cordic_s03_err = '1' else cordic_s04_z_mux;
+
+  -- ==== cordic s05 ====
+  cordic_s05_ge <= '1' when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s05_lt <= '1' when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s05_pos <= cordic_s05_lt when cordic_s04_ori = '1' else cordic_s05_ge;
+  cordic_s05_x_not <= not cordic_s04_mode;
+  cordic_s05_x_xor <= cordic_s05_pos xor cordic_s05_x_not;
+  t82 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
+  cordic_s05_x_add <= cordic_s04_x + unsigned(resize(signed(t82(23 downto 5)), 23));
+  cordic_s05_x_sub <= cordic_s04_x - unsigned(resize(signed(t82(23 downto 5)), 23));
+  cordic_s05_x_mux <= cordic_s05_x_add when cordic_s05_x_xor = '1' else cordic_s05_x_sub;
+  cordic_s05_x_next <= cordic_s04_x when cordic_s04_err = '1' else cordic_s05_x_mux;
+  t83 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
+  cordic_s05_y_add <= cordic_s04_y + unsigned(resize(signed(t83(23 downto 5)), 23));
+  cordic_s05_y_sub <= cordic_s04_y - unsigned(resize(signed(t83(23 downto 5)), 23));
+  cordic_s05_y_mux <= cordic_s05_y_add when cordic_s05_pos = '1' else cordic_s05_y_sub;
+  cordic_s05_y_next <= cordic_s04_y when cordic_s04_err = '1' else cordic_s05_y_mux;
+  t184 <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
+  cordic_s05_z_add <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t184)), 23));
+  cordic_s05_z_sub <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t184)), 23));
+  cordic_s05_z_mux <= cordic_s05_z_sub when cordic_s05_pos = '1' else cordic_s05_z_add;
+  cordic_s05_z_next <= cordic_s04_z when cordic_s04_err = '1' else cordic_s05_z_mux;
+
+  -- ==== cordic s06 ====
+  cordic_s06_ge <= '1' when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s06_lt <= '1' when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s06_pos <= cordic_s06_lt when cordic_s05_ori = '1' else cordic_s06_ge;
+  cordic_s06_x_not <= not cordic_s05_mode;
+  cordic_s06_x_xor <= cordic_s06_pos xor cordic_s06_x_not;
+  cordic_s06_z_add <= cordic_s05_z + unsigned'("00000000000100000000000");
+  cordic_s06_z_sub <= cordic_s05_z - unsigned'("00000000000100000000000");
+  cordic_s06_z_mux <= cordic_s06_z_sub when cordic_s06_pos = '1' else cordic_s06_z_add;
+  cordic_s06_z_next <= cordic_s05_z when cordic_s05_err = '1' else cordic_s06_z_mux;
+  t84 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
+  cordic_s06_x_add <= cordic_s05_x + unsigned(resize(signed(t84(23 downto 6)), 23));
+  cordic_s06_x_sub <= cordic_s05_x - unsigned(resize(signed(t84(23 downto 6)), 23));
+  cordic_s06_x_mux <= cordic_s06_x_add when cordic_s06_x_xor = '1' else cordic_s06_x_sub;
+  cordic_s06_x_next <= cordic_s05_x when cordic_s05_err = '1' else cordic_s06_x_mux;
+  t85 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
+  cordic_s06_y_add <= cordic_s05_y + unsigned(resize(signed(t85(23 downto 6)), 23));
+  cordic_s06_y_sub <= cordic_s05_y - unsigned(resize(signed(t85(23 downto 6)), 23));
+  cordic_s06_y_mux <= cordic_s06_y_add when cordic_s06_pos = '1' else cordic_s06_y_sub;
+  cordic_s06_y_next <= cordic_s05_y when cordic_s05_err = '1' else cordic_s06_y_mux;
+
+  -- ==== cordic s07 ====
+  cordic_s07_ge <= '1' when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s07_lt <= '1' when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s07_pos <= cordic_s07_lt when cordic_s06_ori = '1' else cordic_s07_ge;
+  cordic_s07_x_not <= not cordic_s06_mode;
+  cordic_s07_x_xor <= cordic_s07_pos xor cordic_s07_x_not;
+  cordic_s07_z_add <= cordic_s06_z + unsigned'("00000000000010000000000");
+  cordic_s07_z_sub <= cordic_s06_z - unsigned'("00000000000010000000000");
+  cordic_s07_z_mux <= cordic_s07_z_sub when cordic_s07_pos = '1' else cordic_s07_z_add;
+  cordic_s07_z_next <= cordic_s06_z when cordic_s06_err = '1' else cordic_s07_z_mux;
+  t86 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
+  cordic_s07_x_add <= cordic_s06_x + unsigned(resize(signed(t86(23 downto 7)), 23));
+  cordic_s07_x_sub <= cordic_s06_x - unsigned(resize(signed(t86(23 downto 7)), 23));
+  cordic_s07_x_mux <= cordic_s07_x_add when cordic_s07_x_xor = '1' else cordic_s07_x_sub;
+  cordic_s07_x_next <= cordic_s06_x when cordic_s06_err = '1' else cordic_s07_x_mux;
+  t87 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
+  cordic_s07_y_add <= cordic_s06_y + unsigned(resize(signed(t87(23 downto 7)), 23));
+  cordic_s07_y_sub <= cordic_s06_y - unsigned(resize(signed(t87(23 downto 7)), 23));
+  cordic_s07_y_mux <= cordic_s07_y_add when cordic_s07_pos = '1' else cordic_s07_y_sub;
+  cordic_s07_y_next <= cordic_s06_y when cordic_s06_err = '1' else cordic_s07_y_mux;
+
+  -- ==== cordic s08 ====
+  cordic_s08_ge <= '1' when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s08_lt <= '1' when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s08_pos <= cordic_s08_lt when cordic_s07_ori = '1' else cordic_s08_ge;
+  cordic_s08_x_not <= not cordic_s07_mode;
+  cordic_s08_x_xor <= cordic_s08_pos xor cordic_s08_x_not;
+  cordic_s08_z_add <= cordic_s07_z + unsigned'("00000000000001000000000");
+  cordic_s08_z_sub <= cordic_s07_z - unsigned'("00000000000001000000000");
+  cordic_s08_z_mux <= cordic_s08_z_sub when cordic_s08_pos = '1' else cordic_s08_z_add;
+  cordic_s08_z_next <= cordic_s07_z when cordic_s07_err = '1' else cordic_s08_z_mux;
+  t88 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
+  cordic_s08_x_add <= cordic_s07_x + unsigned(resize(signed(t88(23 downto 8)), 23));
+  cordic_s08_x_sub <= cordic_s07_x - unsigned(resize(signed(t88(23 downto 8)), 23));
+  cordic_s08_x_mux <= cordic_s08_x_add when cordic_s08_x_xor = '1' else cordic_s08_x_sub;
+  cordic_s08_x_next <= cordic_s07_x when cordic_s07_err = '1' else cordic_s08_x_mux;
+  t89 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
+  cordic_s08_y_add <= cordic_s07_y + unsigned(resize(signed(t89(23 downto 8)), 23));
+  cordic_s08_y_sub <= cordic_s07_y - unsigned(resize(signed(t89(23 downto 8)), 23));
+  cordic_s08_y_mux <= cordic_s08_y_add when cordic_s08_pos = '1' else cordic_s08_y_sub;
+  cordic_s08_y_next <= cordic_s07_y when cordic_s07_err = '1' else cordic_s08_y_mux;
+
+  -- ==== cordic s09 ====
+  cordic_s09_ge <= '1' when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s09_lt <= '1' when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s09_pos <= cordic_s09_lt when cordic_s08_ori = '1' else cordic_s09_ge;
+  cordic_s09_x_not <= not cordic_s08_mode;
+  cordic_s09_x_xor <= cordic_s09_pos xor cordic_s09_x_not;
+  cordic_s09_z_add <= cordic_s08_z + unsigned'("00000000000000100000000");
+  cordic_s09_z_sub <= cordic_s08_z - unsigned'("00000000000000100000000");
+  cordic_s09_z_mux <= cordic_s09_z_sub when cordic_s09_pos = '1' else cordic_s09_z_add;
+  cordic_s09_z_next <= cordic_s08_z when cordic_s08_err = '1' else cordic_s09_z_mux;
+  t90 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
+  cordic_s09_x_add <= cordic_s08_x + unsigned(resize(signed(t90(23 downto 9)), 23));
+  cordic_s09_x_sub <= cordic_s08_x - unsigned(resize(signed(t90(23 downto 9)), 23));
+  cordic_s09_x_mux <= cordic_s09_x_add when cordic_s09_x_xor = '1' else cordic_s09_x_sub;
+  cordic_s09_x_next <= cordic_s08_x when cordic_s08_err = '1' else cordic_s09_x_mux;
+  t91 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
+  cordic_s09_y_add <= cordic_s08_y + unsigned(resize(signed(t91(23 downto 9)), 23));
+  cordic_s09_y_sub <= cordic_s08_y - unsigned(resize(signed(t91(23 downto 9)), 23));
+  cordic_s09_y_mux <= cordic_s09_y_add when cordic_s09_pos = '1' else cordic_s09_y_sub;
+  cordic_s09_y_next <= cordic_s08_y when cordic_s08_err = '1' else cordic_s09_y_mux;
+
+  -- ==== cordic s10 ====
+  cordic_s10_ge <= '1' when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s10_lt <= '1' when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s10_pos <= cordic_s10_lt when cordic_s09_ori = '1' else cordic_s10_ge;
+  cordic_s10_x_not <= not cordic_s09_mode;
+  cordic_s10_x_xor <= cordic_s10_pos xor cordic_s10_x_not;
+  cordic_s10_z_add <= cordic_s09_z + unsigned'("00000000000000010000000");
+  cordic_s10_z_sub <= cordic_s09_z - unsigned'("00000000000000010000000");
+  cordic_s10_z_mux <= cordic_s10_z_sub when cordic_s10_pos = '1' else cordic_s10_z_add;
+  cordic_s10_z_next <= cordic_s09_z when cordic_s09_err = '1' else cordic_s10_z_mux;
+  t92 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
+  cordic_s10_x_add <= cordic_s09_x + unsigned(resize(signed(t92(23 downto 10)), 23));
+  cordic_s10_x_sub <= cordic_s09_x - unsigned(resize(signed(t92(23 downto 10)), 23));
+  cordic_s10_x_mux <= cordic_s10_x_add when cordic_s10_x_xor = '1' else cordic_s10_x_sub;
+  cordic_s10_x_next <= cordic_s09_x when cordic_s09_err = '1' else cordic_s10_x_mux;
+  t93 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
+  cordic_s10_y_add <= cordic_s09_y + unsigned(resize(signed(t93(23 downto 10)), 23));
+  cordic_s10_y_sub <= cordic_s09_y - unsigned(resize(signed(t93(23 downto 10)), 23));
+  cordic_s10_y_mux <= cordic_s10_y_add when cordic_s10_pos = '1' else cordic_s10_y_sub;
+  cordic_s10_y_next <= cordic_s09_y when cordic_s09_err = '1' else cordic_s10_y_mux;
+
+  -- ==== cordic s11 ====
+  cordic_s11_ge <= '1' when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s11_lt <= '1' when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s11_pos <= cordic_s11_lt when cordic_s10_ori = '1' else cordic_s11_ge;
+  cordic_s11_x_not <= not cordic_s10_mode;
+  cordic_s11_x_xor <= cordic_s11_pos xor cordic_s11_x_not;
+  cordic_s11_z_add <= cordic_s10_z + unsigned'("00000000000000001000000");
+  cordic_s11_z_sub <= cordic_s10_z - unsigned'("00000000000000001000000");
+  cordic_s11_z_mux <= cordic_s11_z_sub when cordic_s11_pos = '1' else cordic_s11_z_add;
+  cordic_s11_z_next <= cordic_s10_z when cordic_s10_err = '1' else cordic_s11_z_mux;
+  t94 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
+  cordic_s11_x_add <= cordic_s10_x + unsigned(resize(signed(t94(23 downto 11)), 23));
+  cordic_s11_x_sub <= cordic_s10_x - unsigned(resize(signed(t94(23 downto 11)), 23));
+  cordic_s11_x_mux <= cordic_s11_x_add when cordic_s11_x_xor = '1' else cordic_s11_x_sub;
+  cordic_s11_x_next <= cordic_s10_x when cordic_s10_err = '1' else cordic_s11_x_mux;
+  t95 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
+  cordic_s11_y_add <= cordic_s10_y + unsigned(resize(signed(t95(23 downto 11)), 23));
+  cordic_s11_y_sub <= cordic_s10_y - unsigned(resize(signed(t95(23 downto 11)), 23));
+  cordic_s11_y_mux <= cordic_s11_y_add when cordic_s11_pos = '1' else cordic_s11_y_sub;
+  cordic_s11_y_next <= cordic_s10_y when cordic_s10_err = '1' else cordic_s11_y_mux;
+
+  -- ==== cordic s12 ====
+  cordic_s12_ge <= '1' when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s12_lt <= '1' when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s12_pos <= cordic_s12_lt when cordic_s11_ori = '1' else cordic_s12_ge;
+  cordic_s12_x_not <= not cordic_s11_mode;
+  cordic_s12_x_xor <= cordic_s12_pos xor cordic_s12_x_not;
+  cordic_s12_z_add <= cordic_s11_z + unsigned'("00000000000000000100000");
+  cordic_s12_z_sub <= cordic_s11_z - unsigned'("00000000000000000100000");
+  cordic_s12_z_mux <= cordic_s12_z_sub when cordic_s12_pos = '1' else cordic_s12_z_add;
+  cordic_s12_z_next <= cordic_s11_z when cordic_s11_err = '1' else cordic_s12_z_mux;
+  t96 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
+  cordic_s12_x_add <= cordic_s11_x + unsigned(resize(signed(t96(23 downto 12)), 23));
+  cordic_s12_x_sub <= cordic_s11_x - unsigned(resize(signed(t96(23 downto 12)), 23));
+  cordic_s12_x_mux <= cordic_s12_x_add when cordic_s12_x_xor = '1' else cordic_s12_x_sub;
+  cordic_s12_x_next <= cordic_s11_x when cordic_s11_err = '1' else cordic_s12_x_mux;
+  t97 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
+  cordic_s12_y_add <= cordic_s11_y + unsigned(resize(signed(t97(23 downto 12)), 23));
+  cordic_s12_y_sub <= cordic_s11_y - unsigned(resize(signed(t97(23 downto 12)), 23));
+  cordic_s12_y_mux <= cordic_s12_y_add when cordic_s12_pos = '1' else cordic_s12_y_sub;
+  cordic_s12_y_next <= cordic_s11_y when cordic_s11_err = '1' else cordic_s12_y_mux;
+
+  -- ==== cordic s13 ====
+  cordic_s13_ge <= '1' when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s13_lt <= '1' when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s13_pos <= cordic_s13_lt when cordic_s12_ori = '1' else cordic_s13_ge;
+  cordic_s13_x_not <= not cordic_s12_mode;
+  cordic_s13_x_xor <= cordic_s13_pos xor cordic_s13_x_not;
+  cordic_s13_z_add <= cordic_s12_z + unsigned'("00000000000000000010000");
+  cordic_s13_z_sub <= cordic_s12_z - unsigned'("00000000000000000010000");
+  cordic_s13_z_mux <= cordic_s13_z_sub when cordic_s13_pos = '1' else cordic_s13_z_add;
+  cordic_s13_z_next <= cordic_s12_z when cordic_s12_err = '1' else cordic_s13_z_mux;
+  t98 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
+  cordic_s13_x_add <= cordic_s12_x + unsigned(resize(signed(t98(23 downto 13)), 23));
+  cordic_s13_x_sub <= cordic_s12_x - unsigned(resize(signed(t98(23 downto 13)), 23));
+  cordic_s13_x_mux <= cordic_s13_x_add when cordic_s13_x_xor = '1' else cordic_s13_x_sub;
+  cordic_s13_x_next <= cordic_s12_x when cordic_s12_err = '1' else cordic_s13_x_mux;
+  t99 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
+  cordic_s13_y_add <= cordic_s12_y + unsigned(resize(signed(t99(23 downto 13)), 23));
+  cordic_s13_y_sub <= cordic_s12_y - unsigned(resize(signed(t99(23 downto 13)), 23));
+  cordic_s13_y_mux <= cordic_s13_y_add when cordic_s13_pos = '1' else cordic_s13_y_sub;
+  cordic_s13_y_next <= cordic_s12_y when cordic_s12_err = '1' else cordic_s13_y_mux;
+
+  -- ==== cordic s14 ====
+  cordic_s14_ge <= '1' when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s14_lt <= '1' when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s14_pos <= cordic_s14_lt when cordic_s13_ori = '1' else cordic_s14_ge;
+  cordic_s14_x_not <= not cordic_s13_mode;
+  cordic_s14_x_xor <= cordic_s14_pos xor cordic_s14_x_not;
+  t100 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
+  t101 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
+  t102 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
+  t103 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
+  t185 <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("01000");
+  cordic_s14_z_add <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t185)), 23));
+  cordic_s14_z_sub <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t185)), 23));
+  cordic_s14_z_mux <= cordic_s14_z_sub when cordic_s14_pos = '1' else cordic_s14_z_add;
+  cordic_s14_z_next <= cordic_s13_z when cordic_s13_err = '1' else cordic_s14_z_mux;
+  t197 <= unsigned'(t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) &
+        t100(23) & t100(23) & t100(23) & t100(23) & t100(23) &
+        t100(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t101(23) & t101(23) & t101(23) &
+        t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) &
+        t101(23) & t101(23) & t101(23 downto 14));
+  cordic_s14_x_add <= cordic_s13_x + t197;
+  cordic_s14_x_sub <= cordic_s13_x - t197;
+  cordic_s14_x_mux <= cordic_s14_x_add when cordic_s14_x_xor = '1' else cordic_s14_x_sub;
+  cordic_s14_x_next <= cordic_s13_x when cordic_s13_err = '1' else cordic_s14_x_mux;
+  t198 <= unsigned'(t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
+        t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
+        t102(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t103(23) & t103(23) & t103(23) &
+        t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) &
+        t103(23) & t103(23) & t103(23 downto 14));
+  cordic_s14_y_add <= cordic_s13_y + t198;
+  cordic_s14_y_sub <= cordic_s13_y - t198;
+  cordic_s14_y_mux <= cordic_s14_y_add when cordic_s14_pos = '1' else cordic_s14_y_sub;
+  cordic_s14_y_next <= cordic_s13_y when cordic_s13_err = '1' else cordic_s14_y_mux;
+
+  -- ==== cordic s15 ====
+  cordic_s15_ge <= '1' when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s15_lt <= '1' when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s15_pos <= cordic_s15_lt when cordic_s14_ori = '1' else cordic_s15_ge;
+  cordic_s15_x_not <= not cordic_s14_mode;
+  cordic_s15_x_xor <= cordic_s15_pos xor cordic_s15_x_not;
+  t104 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
+  t105 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
+  t106 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
+  t107 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
+  t186 <= unsigned'("1000") when cordic_s14_mode = '1' else unsigned'("0100");
+  cordic_s15_z_add <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t186)), 23));
+  cordic_s15_z_sub <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t186)), 23));
+  cordic_s15_z_mux <= cordic_s15_z_sub when cordic_s15_pos = '1' else cordic_s15_z_add;
+  cordic_s15_z_next <= cordic_s14_z when cordic_s14_err = '1' else cordic_s15_z_mux;
+  t199 <= unsigned'(t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) &
+        t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) &
+        t104(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t105(23) & t105(23) & t105(23) &
+        t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) &
+        t105(23) & t105(23) & t105(23) & t105(23 downto 15));
+  cordic_s15_x_add <= cordic_s14_x + t199;
+  cordic_s15_x_sub <= cordic_s14_x - t199;
+  cordic_s15_x_mux <= cordic_s15_x_add when cordic_s15_x_xor = '1' else cordic_s15_x_sub;
+  cordic_s15_x_next <= cordic_s14_x when cordic_s14_err = '1' else cordic_s15_x_mux;
+  t200 <= unsigned'(t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
+        t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
+        t106(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t107(23) & t107(23) & t107(23) &
+        t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) &
+        t107(23) & t107(23) & t107(23) & t107(23 downto 15));
+  cordic_s15_y_add <= cordic_s14_y + t200;
+  cordic_s15_y_sub <= cordic_s14_y - t200;
+  cordic_s15_y_mux <= cordic_s15_y_add when cordic_s15_pos = '1' else cordic_s15_y_sub;
+  cordic_s15_y_next <= cordic_s14_y when cordic_s14_err = '1' else cordic_s15_y_mux;
+
+  -- ==== cordic s16 ====
+  cordic_s16_ge <= '1' when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s16_lt <= '1' when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s16_pos <= cordic_s16_lt when cordic_s15_ori = '1' else cordic_s16_ge;
+  cordic_s16_x_not <= not cordic_s15_mode;
+  cordic_s16_x_xor <= cordic_s16_pos xor cordic_s16_x_not;
+  t108 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
+  t109 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
+  t110 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
+  t111 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
+  t187 <= unsigned'("100") when cordic_s15_mode = '1' else unsigned'("010");
+  cordic_s16_z_add <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t187)), 23));
+  cordic_s16_z_sub <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t187)), 23));
+  cordic_s16_z_mux <= cordic_s16_z_sub when cordic_s16_pos = '1' else cordic_s16_z_add;
+  cordic_s16_z_next <= cordic_s15_z when cordic_s15_err = '1' else cordic_s16_z_mux;
+  t201 <= unsigned'(t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) &
+        t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) &
+        t108(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t109(23) & t109(23) & t109(23) &
+        t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) &
+        t109(23) & t109(23) & t109(23) & t109(23) & t109(23 downto 16));
+  cordic_s16_x_add <= cordic_s15_x + t201;
+  cordic_s16_x_sub <= cordic_s15_x - t201;
+  cordic_s16_x_mux <= cordic_s16_x_add when cordic_s16_x_xor = '1' else cordic_s16_x_sub;
+  cordic_s16_x_next <= cordic_s15_x when cordic_s15_err = '1' else cordic_s16_x_mux;
+  t202 <= unsigned'(t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
+        t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
+        t110(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t111(23) & t111(23) & t111(23) &
+        t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) &
+        t111(23) & t111(23) & t111(23) & t111(23) & t111(23 downto 16));
+  cordic_s16_y_add <= cordic_s15_y + t202;
+  cordic_s16_y_sub <= cordic_s15_y - t202;
+  cordic_s16_y_mux <= cordic_s16_y_add when cordic_s16_pos = '1' else cordic_s16_y_sub;
+  cordic_s16_y_next <= cordic_s15_y when cordic_s15_err = '1' else cordic_s16_y_mux;
+
+  -- ==== cordic s17 ====
+  cordic_s17_ge <= '1' when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s17_lt <= '1' when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s17_pos <= cordic_s17_lt when cordic_s16_ori = '1' else cordic_s17_ge;
+  cordic_s17_x_not <= not cordic_s16_mode;
+  cordic_s17_x_xor <= cordic_s17_pos xor cordic_s17_x_not;
+  t112 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
+  t113 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
+  t114 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
+  t115 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
+  t188 <= unsigned'("10") when cordic_s16_mode = '1' else unsigned'("01");
+  cordic_s17_z_add <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t188)), 23));
+  cordic_s17_z_sub <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t188)), 23));
+  cordic_s17_z_mux <= cordic_s17_z_sub when cordic_s17_pos = '1' else cordic_s17_z_add;
+  cordic_s17_z_next <= cordic_s16_z when cordic_s16_err = '1' else cordic_s17_z_mux;
+  t203 <= unsigned'(t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) &
+        t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) &
+        t112(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t113(23) & t113(23) & t113(23) &
+        t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) &
+        t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23 downto 17));
+  cordic_s17_x_add <= cordic_s16_x + t203;
+  cordic_s17_x_sub <= cordic_s16_x - t203;
+  cordic_s17_x_mux <= cordic_s17_x_add when cordic_s17_x_xor = '1' else cordic_s17_x_sub;
+  cordic_s17_x_next <= cordic_s16_x when cordic_s16_err = '1' else cordic_s17_x_mux;
+  t204 <= unsigned'(t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
+        t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
+        t114(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t115(23) & t115(23) & t115(23) &
+        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
+        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23 downto 17));
+  cordic_s17_y_add <= cordic_s16_y + t204;
+  cordic_s17_y_sub <= cordic_s16_y - t204;
+  cordic_s17_y_mux <= cordic_s17_y_add when cordic_s17_pos = '1' else cordic_s17_y_sub;
+  cordic_s17_y_next <= cordic_s16_y when cordic_s16_err = '1' else cordic_s17_y_mux;
+
+  -- ==== cordic s18 ====
+  cordic_s18_ge <= '1' when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s18_lt <= '1' when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else '0';
+  cordic_s18_pos <= cordic_s18_lt when cordic_s17_ori = '1' else cordic_s18_ge;
+  cordic_s18_x_not <= not cordic_s17_mode;
+  cordic_s18_x_xor <= cordic_s18_pos xor cordic_s18_x_not;
+  cordic_s18_z_add <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  cordic_s18_z_sub <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
+  cordic_s18_z_mux <= cordic_s18_z_sub when cordic_s18_pos = '1' else cordic_s18_z_add;
+  t116 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
+  t117 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
+  t155 <= not cordic_s17_err;
+  t127 <= cordic_s17_mode and t155;
+  cordic_s18_z_next <= cordic_s18_z_mux when t127 = '1' else cordic_s17_z;
+  t205 <= unsigned'(t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
+        t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
+        t116(23) &
+        t116(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  cordic_s18_x_add <= cordic_s17_x + t205;
+  cordic_s18_x_sub <= cordic_s17_x - t205;
+  cordic_s18_x_mux <= cordic_s18_x_add when cordic_s18_x_xor = '1' else cordic_s18_x_sub;
+  cordic_s18_x_next <= cordic_s18_x_mux when t127 = '1' else cordic_s17_x;
+  t206 <= unsigned'(t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) &
+        t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) &
+        t117(23) &
+        t117(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  cordic_s18_y_add <= cordic_s17_y + t206;
+  cordic_s18_y_sub <= cordic_s17_y - t206;
+  cordic_s18_y_mux <= cordic_s18_y_add when cordic_s18_pos = '1' else cordic_s18_y_sub;
+  cordic_s18_y_next <= cordic_s18_y_mux when t127 = '1' else cordic_s17_y;
+
+  -- ==== a ====
+  a_in_mux <= unsigned'("0000000000000000") when word(31) = '1' else v_pose_margin;
+  a_in_mux_2 <= unsigned'("0000000000000000") when word(32) = '1' else a_in_mux;
+  a_in_mux_3 <= unsigned'("0000000000000000") when word(33) = '1' else a_in_mux_2;
+  a_in_mux_4 <= v_chk_az_margin when word(31) = '1' else v_chk_az_abs;
+  a_in_mux_5 <= v_chk_ay_fold when word(31) = '1' else v_chk_ay_margin;
+  a_in_mux_6 <= a_in_mux_4 when word(32) = '1' else a_in_mux_5;
+  a_in_mux_7 <= v_chk_ay_abs when word(31) = '1' else v_chk_ax_fold;
+  a_in_mux_8 <= v_chk_ax_margin when word(31) = '1' else v_chk_ax_abs;
+  a_in_mux_9 <= a_in_mux_7 when word(32) = '1' else a_in_mux_8;
+  a_in_mux_10 <= a_in_mux_6 when word(33) = '1' else a_in_mux_9;
+  a_in_mux_11 <= a_in_mux_3 when word(34) = '1' else a_in_mux_10;
+  a_in_mux_12 <= unsigned'("0000000000000000") when word(35) = '1' else a_in_mux_11;
+  a_in_mux_13 <= unsigned'("0000000000000000") when word(36) = '1' else a_in_mux_12;
+  a_in_mux_14 <= unsigned'("0000000000000000") when word(37) = '1' else a_in_mux_13;
+  a_in_mux_15 <= v_chk_no_fold when word(31) = '1' else v_chk_no_margin;
+  a_in_mux_16 <= v_chk_no_abs when word(31) = '1' else v_chk_oo_fold;
+  a_in_mux_17 <= a_in_mux_15 when word(32) = '1' else a_in_mux_16;
+  a_in_mux_18 <= v_chk_oo_margin when word(31) = '1' else v_chk_oo_abs;
+  a_in_mux_19 <= v_chk_nn_margin when word(31) = '1' else v_chk_nn_abs;
+  a_in_mux_20 <= a_in_mux_18 when word(32) = '1' else a_in_mux_19;
+  a_in_mux_21 <= a_in_mux_17 when word(33) = '1' else a_in_mux_20;
+  a_in_mux_22 <= v_chk_az when word(31) = '1' else v_chk_az_1;
+  a_in_mux_23 <= v_chk_ay when word(31) = '1' else v_chk_ay_1;
+  a_in_mux_24 <= a_in_mux_22 when word(32) = '1' else a_in_mux_23;
+  a_in_mux_25 <= v_chk_ax when word(31) = '1' else v_chk_ax_1;
+  a_in_mux_26 <= v_chk_no when word(31) = '1' else v_chk_no_yz;
+  a_in_mux_27 <= a_in_mux_25 when word(32) = '1' else a_in_mux_26;
+  a_in_mux_28 <= a_in_mux_24 when word(33) = '1' else a_in_mux_27;
+  a_in_mux_29 <= a_in_mux_21 when word(34) = '1' else a_in_mux_28;
+  a_in_mux_30 <= v_chk_no_z when word(31) = '1' else v_chk_oo;
+  a_in_mux_31 <= v_chk_oo_yz when word(31) = '1' else v_chk_oo_z;
+  a_in_mux_32 <= a_in_mux_30 when word(32) = '1' else a_in_mux_31;
+  a_in_mux_33 <= v_chk_nn when word(31) = '1' else v_chk_nn_yz;
+  a_in_mux_34 <= v_chk_nn_z when word(31) = '1' else v_mnz;
+  a_in_mux_35 <= a_in_mux_33 when word(32) = '1' else a_in_mux_34;
+  a_in_mux_36 <= a_in_mux_32 when word(33) = '1' else a_in_mux_35;
+  a_in_mux_37 <= v_mnx when word(31) = '1' else v_theta6;
+  a_in_mux_38 <= v_theta6_sing when word(31) = '1' else v_wrist_rest;
+  a_in_mux_39 <= a_in_mux_37 when word(32) = '1' else a_in_mux_38;
+  a_in_mux_40 <= v_wrist_sum when word(31) = '1' else v_minus_ob_x;
+  a_in_mux_41 <= v_sing_n when word(31) = '1' else v_theta4;
+  a_in_mux_42 <= a_in_mux_40 when word(32) = '1' else a_in_mux_41;
+  a_in_mux_43 <= a_in_mux_39 when word(33) = '1' else a_in_mux_42;
+  a_in_mux_44 <= a_in_mux_36 when word(34) = '1' else a_in_mux_43;
+  a_in_mux_45 <= a_in_mux_29 when word(35) = '1' else a_in_mux_44;
+  a_in_mux_46 <= v_wrist_margin when word(31) = '1' else v_theta6_vec;
+  a_in_mux_47 <= v_wrist_o when word(31) = '1' else v_minus_ob_y;
+  a_in_mux_48 <= a_in_mux_46 when word(32) = '1' else a_in_mux_47;
+  a_in_mux_49 <= v_wrist_n when word(31) = '1' else v_theta5;
+  a_in_mux_50 <= v_S5 when word(31) = '1' else v_theta4_reg;
+  a_in_mux_51 <= a_in_mux_49 when word(32) = '1' else a_in_mux_50;
+  a_in_mux_52 <= a_in_mux_48 when word(33) = '1' else a_in_mux_51;
+  a_in_mux_53 <= v_phi4_flip when word(31) = '1' else v_phi4;
+  a_in_mux_54 <= v_s5_mag when word(31) = '1' else v_minus_ab_x;
+  a_in_mux_55 <= a_in_mux_53 when word(32) = '1' else a_in_mux_54;
+  a_in_mux_56 <= v_u_wrist when word(31) = '1' else v_abx_mc_cur4;
+  a_in_mux_57 <= v_ab_y when word(31) = '1' else v_ab_x;
+  a_in_mux_58 <= a_in_mux_56 when word(32) = '1' else a_in_mux_57;
+  a_in_mux_59 <= a_in_mux_55 when word(33) = '1' else a_in_mux_58;
+  a_in_mux_60 <= a_in_mux_52 when word(34) = '1' else a_in_mux_59;
+  a_in_mux_61 <= v_ob_y when word(31) = '1' else v_ob_x;
+  a_in_mux_62 <= v_nb_y when word(31) = '1' else v_H8;
+  a_in_mux_63 <= a_in_mux_61 when word(32) = '1' else a_in_mux_62;
+  a_in_mux_64 <= v_ab_z when word(31) = '1' else v_a1x;
+  a_in_mux_65 <= v_ob_z when word(31) = '1' else v_o1x;
+  a_in_mux_66 <= a_in_mux_64 when word(32) = '1' else a_in_mux_65;
+  a_in_mux_67 <= a_in_mux_63 when word(33) = '1' else a_in_mux_66;
+  a_in_mux_68 <= v_nb_z when word(31) = '1' else v_H7;
+  a_in_mux_69 <= v_psi when word(31) = '1' else v_theta2;
+  a_in_mux_70 <= a_in_mux_68 when word(32) = '1' else a_in_mux_69;
+  a_in_mux_71 <= v_minus_H6 when word(31) = '1' else v_minus_H5;
+  a_in_mux_72 <= v_H6 when word(31) = '1' else v_H3_g;
+  a_in_mux_73 <= a_in_mux_71 when word(32) = '1' else a_in_mux_72;
+  a_in_mux_74 <= a_in_mux_70 when word(33) = '1' else a_in_mux_73;
+  a_in_mux_75 <= a_in_mux_67 when word(34) = '1' else a_in_mux_74;
+  a_in_mux_76 <= a_in_mux_60 when word(35) = '1' else a_in_mux_75;
+  a_in_mux_77 <= a_in_mux_45 when word(36) = '1' else a_in_mux_76;
+  a_in_mux_78 <= v_H5 when word(31) = '1' else v_minus_H3_H4;
+  a_in_mux_79 <= v_minus_H3 when word(31) = '1' else v_H3;
+  a_in_mux_80 <= a_in_mux_78 when word(32) = '1' else a_in_mux_79;
+  a_in_mux_81 <= v_H2 when word(31) = '1' else v_theta3;
+  a_in_mux_82 <= v_C3 when word(31) = '1' else v_C3_mag;
+  a_in_mux_83 <= a_in_mux_81 when word(32) = '1' else a_in_mux_82;
+  a_in_mux_84 <= a_in_mux_80 when word(33) = '1' else a_in_mux_83;
+  a_in_mux_85 <= v_H1 when word(31) = '1' else v_H1_xy;
+  a_in_mux_86 <= v_H1_y when word(31) = '1' else v_H4;
+  a_in_mux_87 <= a_in_mux_85 when word(32) = '1' else a_in_mux_86;
+  a_in_mux_88 <= v_theta1 when word(31) = '1' else v_shoulder_margin;
+  a_in_mux_89 <= v_theta1_reg when word(31) = '1' else v_phi1_flip;
+  a_in_mux_90 <= a_in_mux_88 when word(32) = '1' else a_in_mux_89;
+  a_in_mux_91 <= a_in_mux_87 when word(33) = '1' else a_in_mux_90;
+  a_in_mux_92 <= a_in_mux_84 when word(34) = '1' else a_in_mux_91;
+  a_in_mux_93 <= v_phi1 when word(31) = '1' else v_rho;
+  a_in_mux_94 <= v_u_shoulder when word(31) = '1' else v_pwy_s_cur1;
+  a_in_mux_95 <= a_in_mux_93 when word(32) = '1' else a_in_mux_94;
+  a_in_mux_96 <= v_l1_minus_pwz when word(31) = '1' else v_pwz;
+  a_in_mux_97 <= v_pwy when word(31) = '1' else v_pwx;
+  a_in_mux_98 <= a_in_mux_96 when word(32) = '1' else a_in_mux_97;
+  a_in_mux_99 <= a_in_mux_95 when word(33) = '1' else a_in_mux_98;
+  a_in_mux_100 <= v_may when word(31) = '1' else v_moy;
+  a_in_mux_101 <= v_mny when word(31) = '1' else v_mc_cur4;
+  a_in_mux_102 <= a_in_mux_100 when word(32) = '1' else a_in_mux_101;
+  a_in_mux_103 <= v_s_cur4 when word(31) = '1' else v_c_cur3;
+  a_in_mux_104 <= v_s_cur1 when word(31) = '1' else v_c_cur1;
+  a_in_mux_105 <= a_in_mux_103 when word(32) = '1' else a_in_mux_104;
+  a_in_mux_106 <= a_in_mux_102 when word(33) = '1' else a_in_mux_105;
+  a_in_mux_107 <= a_in_mux_99 when word(34) = '1' else a_in_mux_106;
+  a_in_mux_108 <= a_in_mux_92 when word(35) = '1' else a_in_mux_107;
+  a_in_mux_109 <= unsigned'("00000000000100") when word(31) = '1' else unsigned'("11001001000100");
+  a_in_mux_110 <= unsigned'("00000000000100") when word(32) = '1' else a_in_mux_109;
+  a_in_mux_111 <= unsigned'("1111100000000000") when word(31) = '1' else unsigned'("0000100000000000");
+  a_in_mux_112 <= unsigned'("000000000000") when word(31) = '1' else unsigned'("110011001101");
+  a_in_mux_113 <= a_in_mux_111 when word(32) = '1' else unsigned'("0001" & a_in_mux_112);
+  a_in_mux_114 <= unsigned'("00" & a_in_mux_110) when word(33) = '1' else a_in_mux_113;
+  a_in_mux_115 <= unsigned'("0001100001010") when word(31) = '1' else unsigned'("1110100011111");
+  a_in_mux_116 <= unsigned'("0000011100110011") when word(31) = '1' else unsigned'("1111000000000000");
+  a_in_mux_117 <= unsigned'("111" & a_in_mux_115) when word(32) = '1' else a_in_mux_116;
+  a_in_mux_118 <= unsigned'("1000000000000") when word(31) = '1' else unsigned'("0000000000000");
+  a_in_mux_119 <= v_cur6 when word(31) = '1' else v_cur5;
+  a_in_mux_120 <= unsigned'("000" & a_in_mux_118) when word(32) = '1' else a_in_mux_119;
+  a_in_mux_121 <= a_in_mux_117 when word(33) = '1' else a_in_mux_120;
+  a_in_mux_122 <= a_in_mux_114 when word(34) = '1' else a_in_mux_121;
+  a_in_mux_123 <= v_cur4 when word(31) = '1' else v_cur3;
+  a_in_mux_124 <= v_cur2 when word(31) = '1' else v_cur1;
+  a_in_mux_125 <= a_in_mux_123 when word(32) = '1' else a_in_mux_124;
+  a_in_mux_126 <= v_az when word(31) = '1' else v_ay;
+  a_in_mux_127 <= v_ax when word(31) = '1' else v_oz;
+  a_in_mux_128 <= a_in_mux_126 when word(32) = '1' else a_in_mux_127;
+  a_in_mux_129 <= a_in_mux_125 when word(33) = '1' else a_in_mux_128;
+  a_in_mux_130 <= v_oy when word(31) = '1' else v_ox;
+  a_in_mux_131 <= v_nz when word(31) = '1' else v_ny;
+  a_in_mux_132 <= a_in_mux_130 when word(32) = '1' else a_in_mux_131;
+  a_in_mux_133 <= v_nx when word(31) = '1' else v_pz;
+  a_in_mux_134 <= v_py when word(31) = '1' else v_px;
+  a_in_mux_135 <= a_in_mux_133 when word(32) = '1' else a_in_mux_134;
+  a_in_mux_136 <= a_in_mux_132 when word(33) = '1' else a_in_mux_135;
+  a_in_mux_137 <= a_in_mux_129 when word(34) = '1' else a_in_mux_136;
+  a_in_mux_138 <= a_in_mux_122 when word(35) = '1' else a_in_mux_137;
+  a_in_mux_139 <= a_in_mux_108 when word(36) = '1' else a_in_mux_138;
+  a_in_mux_140 <= a_in_mux_77 when word(37) = '1' else a_in_mux_139;
+  a_in <= a_in_mux_14 when word(38) = '1' else a_in_mux_140;
+
+  -- ==== arith b ====
+  arith_b_in_mux <= unsigned'("0000000000000000") when word(39) = '1' else v_pose_margin;
+  arith_b_in_mux_2 <= unsigned'("0000000000000000") when word(40) = '1' else arith_b_in_mux;
+  arith_b_in_mux_3 <= unsigned'("0000000000000000") when word(41) = '1' else arith_b_in_mux_2;
+  arith_b_in_mux_4 <= v_chk_az_margin when word(39) = '1' else v_chk_az_abs;
+  arith_b_in_mux_5 <= v_chk_ay_fold when word(39) = '1' else v_chk_ay_margin;
+  arith_b_in_mux_6 <= arith_b_in_mux_4 when word(40) = '1' else arith_b_in_mux_5;
+  arith_b_in_mux_7 <= v_chk_ay_abs when word(39) = '1' else v_chk_ax_fold;
+  arith_b_in_mux_8 <= v_chk_ax_margin when word(39) = '1' else v_chk_ax_abs;
+  arith_b_in_mux_9 <= arith_b_in_mux_7 when word(40) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux_10 <= arith_b_in_mux_6 when word(41) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= arith_b_in_mux_3 when word(42) = '1' else arith_b_in_mux_10;
+  arith_b_in_mux_12 <= unsigned'("0000000000000000") when word(43) = '1' else arith_b_in_mux_11;
+  arith_b_in_mux_13 <= unsigned'("0000000000000000") when word(44) = '1' else arith_b_in_mux_12;
+  arith_b_in_mux_14 <= unsigned'("0000000000000000") when word(45) = '1' else arith_b_in_mux_13;
+  arith_b_in_mux_15 <= v_chk_no_fold when word(39) = '1' else v_chk_no_margin;
+  arith_b_in_mux_16 <= v_chk_no_abs when word(39) = '1' else v_chk_oo_fold;
+  arith_b_in_mux_17 <= arith_b_in_mux_15 when word(40) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= v_chk_oo_margin when word(39) = '1' else v_chk_oo_abs;
+  arith_b_in_mux_19 <= v_chk_nn_margin when word(39) = '1' else v_chk_nn_abs;
+  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(40) = '1' else arith_b_in_mux_19;
+  arith_b_in_mux_21 <= arith_b_in_mux_17 when word(41) = '1' else arith_b_in_mux_20;
+  arith_b_in_mux_22 <= v_chk_az when word(39) = '1' else v_chk_az_1;
+  arith_b_in_mux_23 <= v_chk_ay when word(39) = '1' else v_chk_ay_1;
+  arith_b_in_mux_24 <= arith_b_in_mux_22 when word(40) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= v_chk_ax when word(39) = '1' else v_chk_ax_1;
+  arith_b_in_mux_26 <= v_chk_no when word(39) = '1' else v_chk_no_yz;
+  arith_b_in_mux_27 <= arith_b_in_mux_25 when word(40) = '1' else arith_b_in_mux_26;
+  arith_b_in_mux_28 <= arith_b_in_mux_24 when word(41) = '1' else arith_b_in_mux_27;
+  arith_b_in_mux_29 <= arith_b_in_mux_21 when word(42) = '1' else arith_b_in_mux_28;
+  arith_b_in_mux_30 <= v_chk_no_z when word(39) = '1' else v_chk_oo;
+  arith_b_in_mux_31 <= v_chk_oo_yz when word(39) = '1' else v_chk_oo_z;
+  arith_b_in_mux_32 <= arith_b_in_mux_30 when word(40) = '1' else arith_b_in_mux_31;
+  arith_b_in_mux_33 <= v_chk_nn when word(39) = '1' else v_chk_nn_yz;
+  arith_b_in_mux_34 <= v_chk_nn_z when word(39) = '1' else v_mnz;
+  arith_b_in_mux_35 <= arith_b_in_mux_33 when word(40) = '1' else arith_b_in_mux_34;
+  arith_b_in_mux_36 <= arith_b_in_mux_32 when word(41) = '1' else arith_b_in_mux_35;
+  arith_b_in_mux_37 <= v_mnx when word(39) = '1' else v_theta6;
+  arith_b_in_mux_38 <= v_theta6_sing when word(39) = '1' else v_wrist_rest;
+  arith_b_in_mux_39 <= arith_b_in_mux_37 when word(40) = '1' else arith_b_in_mux_38;
+  arith_b_in_mux_40 <= v_wrist_sum when word(39) = '1' else v_minus_ob_x;
+  arith_b_in_mux_41 <= v_sing_n when word(39) = '1' else v_theta4;
+  arith_b_in_mux_42 <= arith_b_in_mux_40 when word(40) = '1' else arith_b_in_mux_41;
+  arith_b_in_mux_43 <= arith_b_in_mux_39 when word(41) = '1' else arith_b_in_mux_42;
+  arith_b_in_mux_44 <= arith_b_in_mux_36 when word(42) = '1' else arith_b_in_mux_43;
+  arith_b_in_mux_45 <= arith_b_in_mux_29 when word(43) = '1' else arith_b_in_mux_44;
+  arith_b_in_mux_46 <= v_wrist_margin when word(39) = '1' else v_theta6_vec;
+  arith_b_in_mux_47 <= v_wrist_o when word(39) = '1' else v_minus_ob_y;
+  arith_b_in_mux_48 <= arith_b_in_mux_46 when word(40) = '1' else arith_b_in_mux_47;
+  arith_b_in_mux_49 <= v_wrist_n when word(39) = '1' else v_theta5;
+  arith_b_in_mux_50 <= v_S5 when word(39) = '1' else v_theta4_reg;
+  arith_b_in_mux_51 <= arith_b_in_mux_49 when word(40) = '1' else arith_b_in_mux_50;
+  arith_b_in_mux_52 <= arith_b_in_mux_48 when word(41) = '1' else arith_b_in_mux_51;
+  arith_b_in_mux_53 <= v_phi4_flip when word(39) = '1' else v_phi4;
+  arith_b_in_mux_54 <= v_s5_mag when word(39) = '1' else v_minus_ab_x;
+  arith_b_in_mux_55 <= arith_b_in_mux_53 when word(40) = '1' else arith_b_in_mux_54;
+  arith_b_in_mux_56 <= v_u_wrist when word(39) = '1' else v_abx_mc_cur4;
+  arith_b_in_mux_57 <= v_ab_y when word(39) = '1' else v_ab_x;
+  arith_b_in_mux_58 <= arith_b_in_mux_56 when word(40) = '1' else arith_b_in_mux_57;
+  arith_b_in_mux_59 <= arith_b_in_mux_55 when word(41) = '1' else arith_b_in_mux_58;
+  arith_b_in_mux_60 <= arith_b_in_mux_52 when word(42) = '1' else arith_b_in_mux_59;
+  arith_b_in_mux_61 <= v_ob_y when word(39) = '1' else v_ob_x;
+  arith_b_in_mux_62 <= v_nb_y when word(39) = '1' else v_H8;
+  arith_b_in_mux_63 <= arith_b_in_mux_61 when word(40) = '1' else arith_b_in_mux_62;
+  arith_b_in_mux_64 <= v_ab_z when word(39) = '1' else v_a1x;
+  arith_b_in_mux_65 <= v_ob_z when word(39) = '1' else v_o1x;
+  arith_b_in_mux_66 <= arith_b_in_mux_64 when word(40) = '1' else arith_b_in_mux_65;
+  arith_b_in_mux_67 <= arith_b_in_mux_63 when word(41) = '1' else arith_b_in_mux_66;
+  arith_b_in_mux_68 <= v_nb_z when word(39) = '1' else v_H7;
+  arith_b_in_mux_69 <= v_psi when word(39) = '1' else v_theta2;
+  arith_b_in_mux_70 <= arith_b_in_mux_68 when word(40) = '1' else arith_b_in_mux_69;
+  arith_b_in_mux_71 <= v_minus_H6 when word(39) = '1' else v_minus_H5;
+  arith_b_in_mux_72 <= v_H6 when word(39) = '1' else v_H3_g;
+  arith_b_in_mux_73 <= arith_b_in_mux_71 when word(40) = '1' else arith_b_in_mux_72;
+  arith_b_in_mux_74 <= arith_b_in_mux_70 when word(41) = '1' else arith_b_in_mux_73;
+  arith_b_in_mux_75 <= arith_b_in_mux_67 when word(42) = '1' else arith_b_in_mux_74;
+  arith_b_in_mux_76 <= arith_b_in_mux_60 when word(43) = '1' else arith_b_in_mux_75;
+  arith_b_in_mux_77 <= arith_b_in_mux_45 when word(44) = '1' else arith_b_in_mux_76;
+  arith_b_in_mux_78 <= v_H5 when word(39) = '1' else v_minus_H3_H4;
+  arith_b_in_mux_79 <= v_minus_H3 when word(39) = '1' else v_H3;
+  arith_b_in_mux_80 <= arith_b_in_mux_78 when word(40) = '1' else arith_b_in_mux_79;
+  arith_b_in_mux_81 <= v_H2 when word(39) = '1' else v_theta3;
+  arith_b_in_mux_82 <= v_C3 when word(39) = '1' else v_C3_mag;
+  arith_b_in_mux_83 <= arith_b_in_mux_81 when word(40) = '1' else arith_b_in_mux_82;
+  arith_b_in_mux_84 <= arith_b_in_mux_80 when word(41) = '1' else arith_b_in_mux_83;
+  arith_b_in_mux_85 <= v_H1 when word(39) = '1' else v_H1_xy;
+  arith_b_in_mux_86 <= v_H1_y when word(39) = '1' else v_H4;
+  arith_b_in_mux_87 <= arith_b_in_mux_85 when word(40) = '1' else arith_b_in_mux_86;
+  arith_b_in_mux_88 <= v_theta1 when word(39) = '1' else v_shoulder_margin;
+  arith_b_in_mux_89 <= v_theta1_reg when word(39) = '1' else v_phi1_flip;
+  arith_b_in_mux_90 <= arith_b_in_mux_88 when word(40) = '1' else arith_b_in_mux_89;
+  arith_b_in_mux_91 <= arith_b_in_mux_87 when word(41) = '1' else arith_b_in_mux_90;
+  arith_b_in_mux_92 <= arith_b_in_mux_84 when word(42) = '1' else arith_b_in_mux_91;
+  arith_b_in_mux_93 <= v_phi1 when word(39) = '1' else v_rho;
+  arith_b_in_mux_94 <= v_u_shoulder when word(39) = '1' else v_pwy_s_cur1;
+  arith_b_in_mux_95 <= arith_b_in_mux_93 when word(40) = '1' else arith_b_in_mux_94;
+  arith_b_in_mux_96 <= v_l1_minus_pwz when word(39) = '1' else v_pwz;
+  arith_b_in_mux_97 <= v_pwy when word(39) = '1' else v_pwx;
+  arith_b_in_mux_98 <= arith_b_in_mux_96 when word(40) = '1' else arith_b_in_mux_97;
+  arith_b_in_mux_99 <= arith_b_in_mux_95 when word(41) = '1' else arith_b_in_mux_98;
+  arith_b_in_mux_100 <= v_may when word(39) = '1' else v_moy;
+  arith_b_in_mux_101 <= v_mny when word(39) = '1' else v_mc_cur4;
+  arith_b_in_mux_102 <= arith_b_in_mux_100 when word(40) = '1' else arith_b_in_mux_101;
+  arith_b_in_mux_103 <= v_s_cur4 when word(39) = '1' else v_c_cur3;
+  arith_b_in_mux_104 <= v_s_cur1 when word(39) = '1' else v_c_cur1;
+  arith_b_in_mux_105 <= arith_b_in_mux_103 when word(40) = '1' else arith_b_in_mux_104;
+  arith_b_in_mux_106 <= arith_b_in_mux_102 when word(41) = '1' else arith_b_in_mux_105;
+  arith_b_in_mux_107 <= arith_b_in_mux_99 when word(42) = '1' else arith_b_in_mux_106;
+  arith_b_in_mux_108 <= arith_b_in_mux_92 when word(43) = '1' else arith_b_in_mux_107;
+  arith_b_in_mux_109 <= unsigned'("00000000000100") when word(39) = '1' else unsigned'("11001001000100");
+  arith_b_in_mux_110 <= unsigned'("00000000000100") when word(40) = '1' else arith_b_in_mux_109;
+  arith_b_in_mux_111 <= unsigned'("1111100000000000") when word(39) = '1' else unsigned'("0000100000000000");
+  arith_b_in_mux_112 <= unsigned'("000000000000") when word(39) = '1' else unsigned'("110011001101");
+  arith_b_in_mux_113 <= arith_b_in_mux_111 when word(40) = '1' else unsigned'("0001" &
+        arith_b_in_mux_112);
+  arith_b_in_mux_114 <= unsigned'("00" &
+        arith_b_in_mux_110) when word(41) = '1' else arith_b_in_mux_113;
+  arith_b_in_mux_115 <= unsigned'("0001100001010") when word(39) = '1' else unsigned'("1110100011111");
+  arith_b_in_mux_116 <= unsigned'("0000011100110011") when word(39) = '1' else unsigned'("1111000000000000");
+  arith_b_in_mux_117 <= unsigned'("111" &
+        arith_b_in_mux_115) when word(40) = '1' else arith_b_in_mux_116;
+  arith_b_in_mux_118 <= unsigned'("1000000000000") when word(39) = '1' else unsigned'("0000000000000");
+  arith_b_in_mux_119 <= v_cur6 when word(39) = '1' else v_cur5;
+  arith_b_in_mux_120 <= unsigned'("000" &
+        arith_b_in_mux_118) when word(40) = '1' else arith_b_in_mux_119;
+  arith_b_in_mux_121 <= arith_b_in_mux_117 when word(41) = '1' else arith_b_in_mux_120;
+  arith_b_in_mux_122 <= arith_b_in_mux_114 when word(42) = '1' else arith_b_in_mux_121;
+  arith_b_in_mux_123 <= v_cur4 when word(39) = '1' else v_cur3;
+  arith_b_in_mux_124 <= v_cur2 when word(39) = '1' else v_cur1;
+  arith_b_in_mux_125 <= arith_b_in_mux_123 when word(40) = '1' else arith_b_in_mux_124;
+  arith_b_in_mux_126 <= v_az when word(39) = '1' else v_ay;
+  arith_b_in_mux_127 <= v_ax when word(39) = '1' else v_oz;
+  arith_b_in_mux_128 <= arith_b_in_mux_126 when word(40) = '1' else arith_b_in_mux_127;
+  arith_b_in_mux_129 <= arith_b_in_mux_125 when word(41) = '1' else arith_b_in_mux_128;
+  arith_b_in_mux_130 <= v_oy when word(39) = '1' else v_ox;
+  arith_b_in_mux_131 <= v_nz when word(39) = '1' else v_ny;
+  arith_b_in_mux_132 <= arith_b_in_mux_130 when word(40) = '1' else arith_b_in_mux_131;
+  arith_b_in_mux_133 <= v_nx when word(39) = '1' else v_pz;
+  arith_b_in_mux_134 <= v_py when word(39) = '1' else v_px;
+  arith_b_in_mux_135 <= arith_b_in_mux_133 when word(40) = '1' else arith_b_in_mux_134;
+  arith_b_in_mux_136 <= arith_b_in_mux_132 when word(41) = '1' else arith_b_in_mux_135;
+  arith_b_in_mux_137 <= arith_b_in_mux_129 when word(42) = '1' else arith_b_in_mux_136;
+  arith_b_in_mux_138 <= arith_b_in_mux_122 when word(43) = '1' else arith_b_in_mux_137;
+  arith_b_in_mux_139 <= arith_b_in_mux_108 when word(44) = '1' else arith_b_in_mux_138;
+  arith_b_in_mux_140 <= arith_b_in_mux_77 when word(45) = '1' else arith_b_in_mux_139;
+  arith_b_in <= arith_b_in_mux_14 when word(46) = '1' else arith_b_in_mux_140;
+
+  -- ==== arith c ====
+  arith_c_in_mux <= unsigned'("0000000000000000") when word(47) = '1' else v_pose_margin;
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(48) = '1' else arith_c_in_mux;
+  arith_c_in_mux_3 <= unsigned'("0000000000000000") when word(49) = '1' else arith_c_in_mux_2;
+  arith_c_in_mux_4 <= v_chk_az_margin when word(47) = '1' else v_chk_az_abs;
+  arith_c_in_mux_5 <= v_chk_ay_fold when word(47) = '1' else v_chk_ay_margin;
+  arith_c_in_mux_6 <= arith_c_in_mux_4 when word(48) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= v_chk_ay_abs when word(47) = '1' else v_chk_ax_fold;
+  arith_c_in_mux_8 <= v_chk_ax_margin when word(47) = '1' else v_chk_ax_abs;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(48) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= arith_c_in_mux_6 when word(49) = '1' else arith_c_in_mux_9;
+  arith_c_in_mux_11 <= arith_c_in_mux_3 when word(50) = '1' else arith_c_in_mux_10;
+  arith_c_in_mux_12 <= unsigned'("0000000000000000") when word(51) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= unsigned'("0000000000000000") when word(52) = '1' else arith_c_in_mux_12;
+  arith_c_in_mux_14 <= unsigned'("0000000000000000") when word(53) = '1' else arith_c_in_mux_13;
+  arith_c_in_mux_15 <= v_chk_no_fold when word(47) = '1' else v_chk_no_margin;
+  arith_c_in_mux_16 <= v_chk_no_abs when word(47) = '1' else v_chk_oo_fold;
+  arith_c_in_mux_17 <= arith_c_in_mux_15 when word(48) = '1' else arith_c_in_mux_16;
+  arith_c_in_mux_18 <= v_chk_oo_margin when word(47) = '1' else v_chk_oo_abs;
+  arith_c_in_mux_19 <= v_chk_nn_margin when word(47) = '1' else v_chk_nn_abs;
+  arith_c_in_mux_20 <= arith_c_in_mux_18 when word(48) = '1' else arith_c_in_mux_19;
+  arith_c_in_mux_21 <= arith_c_in_mux_17 when word(49) = '1' else arith_c_in_mux_20;
+  arith_c_in_mux_22 <= v_chk_az when word(47) = '1' else v_chk_az_1;
+  arith_c_in_mux_23 <= v_chk_ay when word(47) = '1' else v_chk_ay_1;
+  arith_c_in_mux_24 <= arith_c_in_mux_22 when word(48) = '1' else arith_c_in_mux_23;
+  arith_c_in_mux_25 <= v_chk_ax when word(47) = '1' else v_chk_ax_1;
+  arith_c_in_mux_26 <= v_chk_no when word(47) = '1' else v_chk_no_yz;
+  arith_c_in_mux_27 <= arith_c_in_mux_25 when word(48) = '1' else arith_c_in_mux_26;
+  arith_c_in_mux_28 <= arith_c_in_mux_24 when word(49) = '1' else arith_c_in_mux_27;
+  arith_c_in_mux_29 <= arith_c_in_mux_21 when word(50) = '1' else arith_c_in_mux_28;
+  arith_c_in_mux_30 <= v_chk_no_z when word(47) = '1' else v_chk_oo;
+  arith_c_in_mux_31 <= v_chk_oo_yz when word(47) = '1' else v_chk_oo_z;
+  arith_c_in_mux_32 <= arith_c_in_mux_30 when word(48) = '1' else arith_c_in_mux_31;
+  arith_c_in_mux_33 <= v_chk_nn when word(47) = '1' else v_chk_nn_yz;
+  arith_c_in_mux_34 <= v_chk_nn_z when word(47) = '1' else v_mnz;
+  arith_c_in_mux_35 <= arith_c_in_mux_33 when word(48) = '1' else arith_c_in_mux_34;
+  arith_c_in_mux_36 <= arith_c_in_mux_32 when word(49) = '1' else arith_c_in_mux_35;
+  arith_c_in_mux_37 <= v_mnx when word(47) = '1' else v_theta6;
+  arith_c_in_mux_38 <= v_theta6_sing when word(47) = '1' else v_wrist_rest;
+  arith_c_in_mux_39 <= arith_c_in_mux_37 when word(48) = '1' else arith_c_in_mux_38;
+  arith_c_in_mux_40 <= v_wrist_sum when word(47) = '1' else v_minus_ob_x;
+  arith_c_in_mux_41 <= v_sing_n when word(47) = '1' else v_theta4;
+  arith_c_in_mux_42 <= arith_c_in_mux_40 when word(48) = '1' else arith_c_in_mux_41;
+  arith_c_in_mux_43 <= arith_c_in_mux_39 when word(49) = '1' else arith_c_in_mux_42;
+  arith_c_in_mux_44 <= arith_c_in_mux_36 when word(50) = '1' else arith_c_in_mux_43;
+  arith_c_in_mux_45 <= arith_c_in_mux_29 when word(51) = '1' else arith_c_in_mux_44;
+  arith_c_in_mux_46 <= v_wrist_margin when word(47) = '1' else v_theta6_vec;
+  arith_c_in_mux_47 <= v_wrist_o when word(47) = '1' else v_minus_ob_y;
+  arith_c_in_mux_48 <= arith_c_in_mux_46 when word(48) = '1' else arith_c_in_mux_47;
+  arith_c_in_mux_49 <= v_wrist_n when word(47) = '1' else v_theta5;
+  arith_c_in_mux_50 <= v_S5 when word(47) = '1' else v_theta4_reg;
+  arith_c_in_mux_51 <= arith_c_in_mux_49 when word(48) = '1' else arith_c_in_mux_50;
+  arith_c_in_mux_52 <= arith_c_in_mux_48 when word(49) = '1' else arith_c_in_mux_51;
+  arith_c_in_mux_53 <= v_phi4_flip when word(47) = '1' else v_phi4;
+  arith_c_in_mux_54 <= v_s5_mag when word(47) = '1' else v_minus_ab_x;
+  arith_c_in_mux_55 <= arith_c_in_mux_53 when word(48) = '1' else arith_c_in_mux_54;
+  arith_c_in_mux_56 <= v_u_wrist when word(47) = '1' else v_abx_mc_cur4;
+  arith_c_in_mux_57 <= v_ab_y when word(47) = '1' else v_ab_x;
+  arith_c_in_mux_58 <= arith_c_in_mux_56 when word(48) = '1' else arith_c_in_mux_57;
+  arith_c_in_mux_59 <= arith_c_in_mux_55 when word(49) = '1' else arith_c_in_mux_58;
+  arith_c_in_mux_60 <= arith_c_in_mux_52 when word(50) = '1' else arith_c_in_mux_59;
+  arith_c_in_mux_61 <= v_ob_y when word(47) = '1' else v_ob_x;
+  arith_c_in_mux_62 <= v_nb_y when word(47) = '1' else v_H8;
+  arith_c_in_mux_63 <= arith_c_in_mux_61 when word(48) = '1' else arith_c_in_mux_62;
+  arith_c_in_mux_64 <= v_ab_z when word(47) = '1' else v_a1x;
+  arith_c_in_mux_65 <= v_ob_z when word(47) = '1' else v_o1x;
+  arith_c_in_mux_66 <= arith_c_in_mux_64 when word(48) = '1' else arith_c_in_mux_65;
+  arith_c_in_mux_67 <= arith_c_in_mux_63 when word(49) = '1' else arith_c_in_mux_66;
+  arith_c_in_mux_68 <= v_nb_z when word(47) = '1' else v_H7;
+  arith_c_in_mux_69 <= v_psi when word(47) = '1' else v_theta2;
+  arith_c_in_mux_70 <= arith_c_in_mux_68 when word(48) = '1' else arith_c_in_mux_69;
+  arith_c_in_mux_71 <= v_minus_H6 when word(47) = '1' else v_minus_H5;
+  arith_c_in_mux_72 <= v_H6 when word(47) = '1' else v_H3_g;
+  arith_c_in_mux_73 <= arith_c_in_mux_71 when word(48) = '1' else arith_c_in_mux_72;
+  arith_c_in_mux_74 <= arith_c_in_mux_70 when word(49) = '1' else arith_c_in_mux_73;
+  arith_c_in_mux_75 <= arith_c_in_mux_67 when word(50) = '1' else arith_c_in_mux_74;
+  arith_c_in_mux_76 <= arith_c_in_mux_60 when word(51) = '1' else arith_c_in_mux_75;
+  arith_c_in_mux_77 <= arith_c_in_mux_45 when word(52) = '1' else arith_c_in_mux_76;
+  arith_c_in_mux_78 <= v_H5 when word(47) = '1' else v_minus_H3_H4;
+  arith_c_in_mux_79 <= v_minus_H3 when word(47) = '1' else v_H3;
+  arith_c_in_mux_80 <= arith_c_in_mux_78 when word(48) = '1' else arith_c_in_mux_79;
+  arith_c_in_mux_81 <= v_H2 when word(47) = '1' else v_theta3;
+  arith_c_in_mux_82 <= v_C3 when word(47) = '1' else v_C3_mag;
+  arith_c_in_mux_83 <= arith_c_in_mux_81 when word(48) = '1' else arith_c_in_mux_82;
+  arith_c_in_mux_84 <= arith_c_in_mux_80 when word(49) = '1' else arith_c_in_mux_83;
+  arith_c_in_mux_85 <= v_H1 when word(47) = '1' else v_H1_xy;
+  arith_c_in_mux_86 <= v_H1_y when word(47) = '1' else v_H4;
+  arith_c_in_mux_87 <= arith_c_in_mux_85 when word(48) = '1' else arith_c_in_mux_86;
+  arith_c_in_mux_88 <= v_theta1 when word(47) = '1' else v_shoulder_margin;
+  arith_c_in_mux_89 <= v_theta1_reg when word(47) = '1' else v_phi1_flip;
+  arith_c_in_mux_90 <= arith_c_in_mux_88 when word(48) = '1' else arith_c_in_mux_89;
+  arith_c_in_mux_91 <= arith_c_in_mux_87 when word(49) = '1' else arith_c_in_mux_90;
+  arith_c_in_mux_92 <= arith_c_in_mux_84 when word(50) = '1' else arith_c_in_mux_91;
+  arith_c_in_mux_93 <= v_phi1 when word(47) = '1' else v_rho;
+  arith_c_in_mux_94 <= v_u_shoulder when word(47) = '1' else v_pwy_s_cur1;
+  arith_c_in_mux_95 <= arith_c_in_mux_93 when word(48) = '1' else arith_c_in_mux_94;
+  arith_c_in_mux_96 <= v_l1_minus_pwz when word(47) = '1' else v_pwz;
+  arith_c_in_mux_97 <= v_pwy when word(47) = '1' else v_pwx;
+  arith_c_in_mux_98 <= arith_c_in_mux_96 when word(48) = '1' else arith_c_in_mux_97;
+  arith_c_in_mux_99 <= arith_c_in_mux_95 when word(49) = '1' else arith_c_in_mux_98;
+  arith_c_in_mux_100 <= v_may when word(47) = '1' else v_moy;
+  arith_c_in_mux_101 <= v_mny when word(47) = '1' else v_mc_cur4;
+  arith_c_in_mux_102 <= arith_c_in_mux_100 when word(48) = '1' else arith_c_in_mux_101;
+  arith_c_in_mux_103 <= v_s_cur4 when word(47) = '1' else v_c_cur3;
+  arith_c_in_mux_104 <= v_s_cur1 when word(47) = '1' else v_c_cur1;
+  arith_c_in_mux_105 <= arith_c_in_mux_103 when word(48) = '1' else arith_c_in_mux_104;
+  arith_c_in_mux_106 <= arith_c_in_mux_102 when word(49) = '1' else arith_c_in_mux_105;
+  arith_c_in_mux_107 <= arith_c_in_mux_99 when word(50) = '1' else arith_c_in_mux_106;
+  arith_c_in_mux_108 <= arith_c_in_mux_92 when word(51) = '1' else arith_c_in_mux_107;
+  arith_c_in_mux_109 <= unsigned'("00000000000100") when word(47) = '1' else unsigned'("11001001000100");
+  arith_c_in_mux_110 <= unsigned'("00000000000100") when word(48) = '1' else arith_c_in_mux_109;
+  arith_c_in_mux_111 <= unsigned'("1111100000000000") when word(47) = '1' else unsigned'("0000100000000000");
+  arith_c_in_mux_112 <= unsigned'("000000000000") when word(47) = '1' else unsigned'("110011001101");
+  arith_c_in_mux_113 <= arith_c_in_mux_111 when word(48) = '1' else unsigned'("0001" &
+        arith_c_in_mux_112);
+  arith_c_in_mux_114 <= unsigned'("00" &
+        arith_c_in_mux_110) when word(49) = '1' else arith_c_in_mux_113;
+  arith_c_in_mux_115 <= unsigned'("0001100001010") when word(47) = '1' else unsigned'("1110100011111");
+  arith_c_in_mux_116 <= unsigned'("0000011100110011") when word(47) = '1' else unsigned'("1111000000000000");
+  arith_c_in_mux_117 <= unsigned'("111" &
+        arith_c_in_mux_115) when word(48) = '1' else arith_c_in_mux_116;
+  arith_c_in_mux_118 <= unsigned'("1000000000000") when word(47) = '1' else unsigned'("0000000000000");
+  arith_c_in_mux_119 <= v_cur6 when word(47) = '1' else v_cur5;
+  arith_c_in_mux_120 <= unsigned'("000" &
+        arith_c_in_mux_118) when word(48) = '1' else arith_c_in_mux_119;
+  arith_c_in_mux_121 <= arith_c_in_mux_117 when word(49) = '1' else arith_c_in_mux_120;
+  arith_c_in_mux_122 <= arith_c_in_mux_114 when word(50) = '1' else arith_c_in_mux_121;
+  arith_c_in_mux_123 <= v_cur4 when word(47) = '1' else v_cur3;
+  arith_c_in_mux_124 <= v_cur2 when word(47) = '1' else v_cur1;
+  arith_c_in_mux_125 <= arith_c_in_mux_123 when word(48) = '1' else arith_c_in_mux_124;
+  arith_c_in_mux_126 <= v_az when word(47) = '1' else v_ay;
+  arith_c_in_mux_127 <= v_ax when word(47) = '1' else v_oz;
+  arith_c_in_mux_128 <= arith_c_in_mux_126 when word(48) = '1' else arith_c_in_mux_127;
+  arith_c_in_mux_129 <= arith_c_in_mux_125 when word(49) = '1' else arith_c_in_mux_128;
+  arith_c_in_mux_130 <= v_oy when word(47) = '1' else v_ox;
+  arith_c_in_mux_131 <= v_nz when word(47) = '1' else v_ny;
+  arith_c_in_mux_132 <= arith_c_in_mux_130 when word(48) = '1' else arith_c_in_mux_131;
+  arith_c_in_mux_133 <= v_nx when word(47) = '1' else v_pz;
+  arith_c_in_mux_134 <= v_py when word(47) = '1' else v_px;
+  arith_c_in_mux_135 <= arith_c_in_mux_133 when word(48) = '1' else arith_c_in_mux_134;
+  arith_c_in_mux_136 <= arith_c_in_mux_132 when word(49) = '1' else arith_c_in_mux_135;
+  arith_c_in_mux_137 <= arith_c_in_mux_129 when word(50) = '1' else arith_c_in_mux_136;
+  arith_c_in_mux_138 <= arith_c_in_mux_122 when word(51) = '1' else arith_c_in_mux_137;
+  arith_c_in_mux_139 <= arith_c_in_mux_108 when word(52) = '1' else arith_c_in_mux_138;
+  arith_c_in_mux_140 <= arith_c_in_mux_77 when word(53) = '1' else arith_c_in_mux_139;
+  arith_c_in <= arith_c_in_mux_14 when word(54) = '1' else arith_c_in_mux_140;
+
+  -- ==== arith ====
+  arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
+  arith_wrapped <= arith_wrapped_sub when arith_wrapped_gt = '1' else arith_wrapped_mux;
+  arith_nd <= cm_run and word(27);
+  t54 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t55 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  arith_over <= '1' when t54 = '1' else t55;
+  t57 <= '1' when r20 = unsigned'("111") else '0';
+  arith_known <= '1' when arith_known_reduce_or = '1' else
+      arith_known_not when t57 = '1' else
+      '0';
+
+  -- ==== arith wrapped ====
+  arith_wrapped_add <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
+  arith_wrapped_gt <= '1' when signed(arith_diff) > signed(unsigned'("00011001001000100")) else '0';
+  arith_wrapped_le <= '1' when signed(arith_diff) <= signed(unsigned'("11100110110111100")) else '0';
+  arith_wrapped_mux <= arith_wrapped_add when arith_wrapped_le = '1' else unsigned'(arith_diff(16) &
+        arith_diff);
+  arith_wrapped_sub <= unsigned(resize(signed(arith_diff), 18)) - unsigned'("000110010010001000");
+
+  -- ==== arith wrap ====
+  arith_wrap_bad_gt <= '1' when signed(arith_wrapped) > signed(unsigned'("000011001001000100")) else '0';
+  arith_wrap_bad_le <= '1' when signed(arith_wrapped) <= signed(unsigned'("111100110110111100")) else '0';
+  arith_wrap_bad <= arith_wrap_bad_gt or arith_wrap_bad_le;
+
+  -- ==== arith known ====
+  arith_known_not <= not arith_wrap_bad;
+  t52 <= '1' when r20 = unsigned'("011") else '0';
+  t53 <= '1' when r20 = unsigned'("100") else '0';
+  t58 <= '1' when r20 = unsigned'("110") else '0';
+  t59 <= '1' when r20 = unsigned'("101") else '0';
+  t60 <= '1' when r20 = unsigned'("010") else '0';
+  t61 <= '1' when r20 = unsigned'("001") else '0';
+  t62 <= '1' when unsigned'("0" & r20) = 0 else '0';
+  arith_known_reduce_or <= '1' when unsigned'(t52 & t53 & t58 & t59 & t60 & t61 &
+        t62) /= 0 else '0';
+
+  -- ==== arith q ====
+  arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
+  arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
+  t56 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  arith_q_next_mux <= t56 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  arith_q_next <= arith_wrapped(16 downto 0) when t57 = '1' else
+      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t58 = '1' else
+      arith_q_next_mux when t59 = '1' else
+      unsigned'(arith_s0_c(15) & arith_s0_c) when t53 = '1' else
+      t56 when t60 = '1' else
+      arith_diff when t61 = '1' else
+      arith_q_next_add when t62 = '1' else
+      unsigned'("00000000000000000");
+
+  -- ==== arith s1 ====
+  arith_s1_p_next <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
+  arith_s1_use_p_next <= t52 or t53;
+  arith_s1_bad_next <= not arith_known;
+
+  -- ==== arith s2 ====
+  arith_s2_sum_mux <= arith_s1_p when arith_s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
+  arith_s2_sum_add <= unsigned(resize(signed(arith_s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
+        "000000000000")), 33));
+  arith_s2_sum_next <= arith_s2_sum_add + unsigned'("000000000000000000000100000000000");
+
+  -- ==== arith err ====
+  arith_err_or <= arith_s2_bad or arith_over;
+  arith_err_next <= arith_s2_valid and arith_err_or;
+
+  -- ==== arith r ====
+  arith_r_next_mux <= unsigned'("1000000000000000") when t55 = '1' else arith_s2_sum(27 downto 12);
+  arith_r_next <= unsigned'("0111111111111111") when t54 = '1' else arith_r_next_mux;
+  arith_r_out_next <= unsigned'("0000000000000000") when arith_s2_bad = '1' else arith_r_next;
+
+  -- ==== bus ====
+  bus_first_not <= not bus_acked;
+  t211 <= not rd;
+  t214 <= rd or wr;
+  bus_acked_next <= cs and t214;
+  bus_first <= bus_acked_next and bus_first_not;
+  t17 <= bus_first and rd;
+  t18 <= bus_first and wr;
+  t19 <= t18 and t211;
+  t216 <= '1' when gab = unsigned'("100010010") else '0';
+  t371 <= '1' when gab = unsigned'("000100001") else '0';
+  t372 <= '1' when gab = unsigned'("000100000") else '0';
+  t373 <= '1' when gab = unsigned'("000011111") else '0';
+  t374 <= '1' when gab = unsigned'("000011110") else '0';
+  t375 <= '1' when gab = unsigned'("000011101") else '0';
+  t376 <= '1' when gab = unsigned'("000011100") else '0';
+  t377 <= '1' when gab = unsigned'("000011011") else '0';
+  t378 <= '1' when gab = unsigned'("000011010") else '0';
+  t379 <= '1' when gab = unsigned'("000011001") else '0';
+  t380 <= '1' when gab = unsigned'("000011000") else '0';
+  t381 <= '1' when gab = unsigned'("000010111") else '0';
+  t382 <= '1' when gab = unsigned'("000010110") else '0';
+  t383 <= '1' when gab = unsigned'("000010101") else '0';
+  t384 <= '1' when gab = unsigned'("000010100") else '0';
+  t385 <= '1' when gab = unsigned'("000010011") else '0';
+  t386 <= '1' when gab = unsigned'("000010010") else '0';
+  t387 <= '1' when gab = unsigned'("000010001") else '0';
+  t388 <= '1' when gab = unsigned'("000010000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t388 & t387 & t386 & t385 & t384 & t383 & t382 & t381 &
+        t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371) /= 0 else '0';
+  t22 <= '1' when unsigned'(t395 & t394 & t393 & t392 & t391 & t390 & t389 & t370 & t369 & t368 &
+        t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 &
+        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 &
+        t341 & t340 & t339 & t338 & t337 & t336 & t216 & t335 & t334 & t333 & t332 & t331 & t330 &
+        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 &
+        t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 &
+        t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 &
+        t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 & t279 & t278 &
+        t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 & t265 &
+        t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 &
+        t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 &
+        t238 & t237 & t236 & t235 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 &
+        t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t388 & t387 & t386 & t385 & t384 &
+        t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 &
+        t371) /= 0 else '0';
+  t215 <= bus_err when t22 = '1' else '1';
+  t217 <= t215 when t17 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t217;
+  t397 <= '1' when gab = unsigned'("000000100") else '0';
+  bus_err_pmux <= t217 when bus_err_reduce_or = '1' else
+      bus_err_mux when t397 = '1' else
+      '1';
+  bus_err_mux_2 <= bus_err_pmux when t19 = '1' else t217;
+  bus_err_and <= start_req and busy;
+  bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
+
+  -- ==== h ====
+  h_cur6_reduce_and <= '1' when unsigned'(t371 & t19) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t372 & t19) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t373 & t19) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t374 & t19) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t375 & t19) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t376 & t19) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t377 & t19) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t378 & t19) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t379 & t19) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t380 & t19) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t381 & t19) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t382 & t19) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t383 & t19) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t384 & t19) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t385 & t19) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t386 & t19) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t387 & t19) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t388 & t19) = unsigned'("11") else '0';
+
+  -- ==== write ====
+  write_start_mux <= gdb_w(0) when t397 = '1' else '0';
+  write_start <= write_start_mux when t19 = '1' else '0';
+
+  -- ==== start ====
+  start_req_not <= not start_prev;
+  start_req_and <= start and start_req_not;
+  start_req <= start_req_and or write_start;
+
+  -- ==== cm ====
+  cm_run <= '1' when cm_state = unsigned'("01") else '0';
+  t50 <= '1' when cm_step = unsigned'("10111110") else '0';
+  cm_state_mux <= unsigned'("00") when t213 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t212 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & t50 & t213 & t212) /= unsigned'("1000") else '0';
+  cm_state_next <= unsigned'("00") when done_flag_next = '1' else
+      cm_state_mux_2 when cm_run = '1' else
       unsigned'("01");
-  t1119 <= t265 when cm_run(0) = '1' else unsigned'("0");
-  t1120 <= v_wrist_margin(15 downto 15) when t1126(0) = '1' else unsigned'("0");
-  t1121 <= v_shoulder_margin(15 downto 15) when t1126(0) = '1' else unsigned'("0");
-  t1122 <= unsigned'("0000000000000001") when t1127(0) = '1' else t9;
-  t1123 <= unsigned'("0000000010") when t927(0) = '1' else t2085;
-  t1124 <= unsigned'("0000000011") when t1126(0) = '1' else
-      t1123 when cm_run(0) = '1' else
-      unsigned'("0000000000");
-  t1125 <= unsigned'("0") when t130(0) = '1' else unsigned'("1");
-  t1126 <= "1" when cm_state = unsigned'("10") else "0";
-  t1127 <= "1" when cm_state = 0 else "0";
-  t1128 <= unsigned'("1") when t927(0) = '1' else t928;
-  t1129 <= unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when t1130(0) = '1' else
-      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when t1131(0) = '1' else
-      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when t1132(0) = '1' else
-      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when t1133(0) = '1' else
-      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when t1134(0) = '1' else
-      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when t1135(0) = '1' else
-      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when t1136(0) = '1' else
-      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when t1137(0) = '1' else
-      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when t1138(0) = '1' else
-      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when t1139(0) = '1' else
-      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when t1140(0) = '1' else
-      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when t1141(0) = '1' else
-      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when t1142(0) = '1' else
-      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when t1143(0) = '1' else
-      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when t1144(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when t1145(0) = '1' else
-      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when t1146(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when t1147(0) = '1' else
-      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when t1148(0) = '1' else
-      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when t1149(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when t1150(0) = '1' else
-      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when t1151(0) = '1' else
-      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when t1152(0) = '1' else
-      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when t1153(0) = '1' else
-      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when t1154(0) = '1' else
-      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when t1155(0) = '1' else
-      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when t1156(0) = '1' else
-      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when t1157(0) = '1' else
-      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when t1158(0) = '1' else
-      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when t1159(0) = '1' else
-      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when t1160(0) = '1' else
-      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when t1161(0) = '1' else
-      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when t1162(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when t1163(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when t1164(0) = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when t1165(0) = '1' else
-      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when t1166(0) = '1' else
-      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when t1167(0) = '1' else
-      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when t1168(0) = '1' else
-      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when t1169(0) = '1' else
-      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when t1170(0) = '1' else
-      unsigned'("000000000001000110010000000000000000000000000000000000000000000000000000000") when t1171(0) = '1' else
-      unsigned'("000000000001001010010000000000000000000000000000000100100100001001000011101") when t1172(0) = '1' else
-      unsigned'("001111100100000000000000000000000000000000000000000000000000000000000000000") when t1173(0) = '1' else
-      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when t1174(0) = '1' else
-      unsigned'("000000000000000000000001001000010010001111110101000000000000000000000000000") when t1175(0) = '1' else
-      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when t1176(0) = '1' else
-      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when t1177(0) = '1' else
-      unsigned'("101111010100000000000000000000000000000000000000000000000000000000000000000") when t1178(0) = '1' else
-      unsigned'("000000000000000000000011111000101011001110111001000000000000000000000000000") when t1179(0) = '1' else
-      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when t1180(0) = '1' else
-      unsigned'("001110100100000000001000011110000111100001011101000000000000000000000000000") when t1181(0) = '1' else
-      unsigned'("101101110100000000000000000000000000000000000000000000000000000000000000000") when t1182(0) = '1' else
-      unsigned'("101110110100000000000001001000110100001111010111000000000000000000000000000") when t1183(0) = '1' else
-      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when t1184(0) = '1' else
-      unsigned'("001100100100000000001000010010000100100000101101000000000000000000000000000") when t1185(0) = '1' else
-      unsigned'("101100010100000000000000000000000000000000000000000000000000000000000000000") when t1186(0) = '1' else
-      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when t1187(0) = '1' else
-      unsigned'("101101010100000000000001001000011011001110010111000000000000000000000000000") when t1188(0) = '1' else
-      unsigned'("101110010100000000000001001000011010001110010111000100100011011100111001101") when t1189(0) = '1' else
-      unsigned'("001011000100000000001000000110000001011111111101000000000000000000000000000") when t1190(0) = '1' else
-      unsigned'("101011110100000000000000000000000000000000000000001100110010011000000110001") when t1191(0) = '1' else
-      unsigned'("101010110100000000000001001010000011000111110011001100110010010100000011001") when t1192(0) = '1' else
-      unsigned'("101100110100000000000111011100010010011101111011001100110010011100001001001") when t1193(0) = '1' else
-      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when t1194(0) = '1' else
-      unsigned'("100110110100101010110001001010000000000111110011000000000000000000000000000") when t1195(0) = '1' else
-      unsigned'("101011010100000000000111111001111110011111001101000000000000000000000000000") when t1196(0) = '1' else
-      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when t1197(0) = '1' else
-      unsigned'("101001010100000000000011001000001100001100011101000000000000000000000000000") when t1198(0) = '1' else
-      unsigned'("000111000100000000000111011000000111011001111001000000000000000000000000000") when t1199(0) = '1' else
-      unsigned'("001000100100000000000111001100010010011100111011000000000000000000000000000") when t1200(0) = '1' else
-      unsigned'("100110010100000000000001001001111101000111110011000000000000000000000000000") when t1201(0) = '1' else
-      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when t1202(0) = '1' else
-      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when t1203(0) = '1' else
-      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when t1204(0) = '1' else
-      unsigned'("000101100100000000000000101100000110000001001001000000000000000000000000000") when t1205(0) = '1' else
-      unsigned'("011110100100000000000111010000000110011010001001000000000000000000000000000") when t1206(0) = '1' else
-      unsigned'("101000110100000000000001001000011101001011100011000000000000000000000000000") when t1207(0) = '1' else
-      unsigned'("100111110100000000000001001000011100001011111111000000000000000000000000000") when t1208(0) = '1' else
-      unsigned'("101001110100011001010010110000100000001010001001000000000000000000000000000") when t1209(0) = '1' else
-      unsigned'("000101000100000000000001001000010010000000110101000000000000000000000000000") when t1210(0) = '1' else
-      unsigned'("100101010100000000000001001001111010000111110011000000000000000000000000000") when t1211(0) = '1' else
-      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when t1212(0) = '1' else
-      unsigned'("100111010100000100010111000100010010011100011011000000000000000000000000000") when t1213(0) = '1' else
-      unsigned'("100100110100000010010001001000100001001010010111000000000000000000000000000") when t1214(0) = '1' else
-      unsigned'("100011110100000000010000101000001000000000111001000000000000000000000000000") when t1215(0) = '1' else
-      unsigned'("001100000100000000000110111000010010011011101011000000000000000000000000000") when t1216(0) = '1' else
-      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when t1217(0) = '1' else
-      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when t1218(0) = '1' else
-      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when t1219(0) = '1' else
-      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when t1220(0) = '1' else
-      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when t1221(0) = '1' else
-      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when t1222(0) = '1' else
-      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when t1223(0) = '1' else
-      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when t1224(0) = '1' else
-      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when t1225(0) = '1' else
-      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when t1226(0) = '1' else
-      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when t1227(0) = '1' else
-      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when t1228(0) = '1' else
-      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when t1229(0) = '1' else
-      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when t1230(0) = '1' else
-      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when t1231(0) = '1' else
-      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when t1232(0) = '1' else
-      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when t1233(0) = '1' else
-      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when t1234(0) = '1' else
-      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when t1235(0) = '1' else
-      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when t1236(0) = '1' else
-      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when t1237(0) = '1' else
-      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when t1238(0) = '1' else
-      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when t1239(0) = '1' else
-      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when t1240(0) = '1' else
+  t28 <= '1' when unsigned'(cm_run & t396) /= 0 else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t24 & t25) = unsigned'("111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t24 & t28) = unsigned'("11") else '0';
+
+  -- ==== done ====
+  done_flag_next <= '1' when cm_state = unsigned'("10") else '0';
+
+  -- ==== rom ====
+  rom_addr_add <= cm_step + unsigned'("00000001");
+  rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000000");
+
+  -- ==== v ====
+  v_abx_mc_cur4_eq <= '1' when cm_step = unsigned'("10000110") else '0';
+  v_abx_mc_cur4_and <= cm_run and v_abx_mc_cur4_eq;
+  v_C3_eq <= '1' when cm_step = unsigned'("00110010") else '0';
+  v_C3_and <= cm_run and v_C3_eq;
+  v_chk_ax_1_eq <= '1' when cm_step = unsigned'("00010000") else '0';
+  v_chk_ax_1_and <= cm_run and v_chk_ax_1_eq;
+  v_chk_ax_abs_eq <= '1' when cm_step = unsigned'("00101100") else '0';
+  v_chk_ax_abs_and <= cm_run and v_chk_ax_abs_eq;
+  v_chk_ax_fold_eq <= '1' when cm_step = unsigned'("00110110") else '0';
+  v_chk_ax_fold_and <= cm_run and v_chk_ax_fold_eq;
+  v_chk_ax_margin_eq <= '1' when cm_step = unsigned'("00110001") else '0';
+  v_chk_ax_margin_and <= cm_run and v_chk_ax_margin_eq;
+  v_chk_ay_1_eq <= '1' when cm_step = unsigned'("00011101") else '0';
+  v_chk_ay_1_and <= cm_run and v_chk_ay_1_eq;
+  v_chk_ay_abs_eq <= '1' when cm_step = unsigned'("00101111") else '0';
+  v_chk_ay_abs_and <= cm_run and v_chk_ay_abs_eq;
+  v_chk_ay_eq <= '1' when cm_step = unsigned'("00100110") else '0';
+  v_chk_ay_and <= cm_run and v_chk_ay_eq;
+  v_chk_ay_fold_eq <= '1' when cm_step = unsigned'("00111011") else '0';
+  v_chk_ay_fold_and <= cm_run and v_chk_ay_fold_eq;
+  v_chk_ay_margin_eq <= '1' when cm_step = unsigned'("00110100") else '0';
+  v_chk_ay_margin_and <= cm_run and v_chk_ay_margin_eq;
+  v_chk_az_1_eq <= '1' when cm_step = unsigned'("00100111") else '0';
+  v_chk_az_1_and <= cm_run and v_chk_az_1_eq;
+  v_chk_az_abs_eq <= '1' when cm_step = unsigned'("00110011") else '0';
+  v_chk_az_abs_and <= cm_run and v_chk_az_abs_eq;
+  v_chk_az_margin_eq <= '1' when cm_step = unsigned'("00111001") else '0';
+  v_chk_az_margin_and <= cm_run and v_chk_az_margin_eq;
+  v_chk_nn_eq <= '1' when cm_step = unsigned'("00010110") else '0';
+  v_chk_nn_and <= cm_run and v_chk_nn_eq;
+  v_chk_nn_margin_eq <= '1' when cm_step = unsigned'("00100000") else '0';
+  v_chk_nn_margin_and <= cm_run and v_chk_nn_margin_eq;
+  v_chk_nn_yz_eq <= '1' when cm_step = unsigned'("00010001") else '0';
+  v_chk_nn_yz_and <= cm_run and v_chk_nn_yz_eq;
+  v_chk_nn_z_eq <= '1' when cm_step = unsigned'("00001100") else '0';
+  v_chk_nn_z_and <= cm_run and v_chk_nn_z_eq;
+  v_chk_no_fold_eq <= '1' when cm_step = unsigned'("00110000") else '0';
+  v_chk_no_fold_and <= cm_run and v_chk_no_fold_eq;
+  v_chk_no_margin_eq <= '1' when cm_step = unsigned'("00101011") else '0';
+  v_chk_no_margin_and <= cm_run and v_chk_no_margin_eq;
+  v_chk_no_yz_eq <= '1' when cm_step = unsigned'("00010100") else '0';
+  v_chk_no_yz_and <= cm_run and v_chk_no_yz_eq;
+  v_chk_no_z_eq <= '1' when cm_step = unsigned'("00001111") else '0';
+  v_chk_no_z_and <= cm_run and v_chk_no_z_eq;
+  v_chk_oo_abs_eq <= '1' when cm_step = unsigned'("00011100") else '0';
+  v_chk_oo_abs_and <= cm_run and v_chk_oo_abs_eq;
+  v_chk_oo_eq <= '1' when cm_step = unsigned'("00010111") else '0';
+  v_chk_oo_and <= cm_run and v_chk_oo_eq;
+  v_chk_oo_fold_eq <= '1' when cm_step = unsigned'("00101010") else '0';
+  v_chk_oo_fold_and <= cm_run and v_chk_oo_fold_eq;
+  v_chk_oo_margin_eq <= '1' when cm_step = unsigned'("00100001") else '0';
+  v_chk_oo_margin_and <= cm_run and v_chk_oo_margin_eq;
+  v_chk_oo_yz_eq <= '1' when cm_step = unsigned'("00010010") else '0';
+  v_chk_oo_yz_and <= cm_run and v_chk_oo_yz_eq;
+  v_chk_oo_z_eq <= '1' when cm_step = unsigned'("00001101") else '0';
+  v_chk_oo_z_and <= cm_run and v_chk_oo_z_eq;
+  v_H1_eq <= '1' when cm_step = unsigned'("00010011") else '0';
+  v_H1_and <= cm_run and v_H1_eq;
+  v_H1_xy_eq <= '1' when cm_step = unsigned'("00001110") else '0';
+  v_H1_xy_and <= cm_run and v_H1_xy_eq;
+  v_H1_y_eq <= '1' when cm_step = unsigned'("00001001") else '0';
+  v_H1_y_and <= cm_run and v_H1_y_eq;
+  v_H2_eq <= '1' when cm_step = unsigned'("00011000") else '0';
+  v_H2_and <= cm_run and v_H2_eq;
+  v_H3_eq <= '1' when cm_step = unsigned'("00110111") else '0';
+  v_H3_and <= cm_run and v_H3_eq;
+  v_H3_g_eq <= '1' when cm_step = unsigned'("00111100") else '0';
+  v_H3_g_and <= cm_run and v_H3_g_eq;
+  v_H4_eq <= '1' when cm_step = unsigned'("00101000") else '0';
+  v_H4_and <= cm_run and v_H4_eq;
+  v_H5_eq <= '1' when cm_step = unsigned'("01000010") else '0';
+  v_H5_and <= cm_run and v_H5_eq;
+  v_H6_eq <= '1' when cm_step = unsigned'("01000001") else '0';
+  v_H6_and <= cm_run and v_H6_eq;
+  v_l1_minus_pwz_eq <= '1' when cm_step = unsigned'("00001011") else '0';
+  v_l1_minus_pwz_and <= cm_run and v_l1_minus_pwz_eq;
+  v_may_eq <= '1' when cm_step = unsigned'("00000111") else '0';
+  v_may_and <= cm_run and v_may_eq;
+  v_minus_ab_x_eq <= '1' when cm_step = unsigned'("10000101") else '0';
+  v_minus_ab_x_and <= cm_run and v_minus_ab_x_eq;
+  v_minus_H3_eq <= '1' when cm_step = unsigned'("00111000") else '0';
+  v_minus_H3_and <= cm_run and v_minus_H3_eq;
+  v_minus_H3_H4_eq <= '1' when cm_step = unsigned'("00111101") else '0';
+  v_minus_H3_H4_and <= cm_run and v_minus_H3_H4_eq;
+  v_minus_H5_eq <= '1' when cm_step = unsigned'("01000111") else '0';
+  v_minus_H5_and <= cm_run and v_minus_H5_eq;
+  v_minus_H6_eq <= '1' when cm_step = unsigned'("01000110") else '0';
+  v_minus_H6_and <= cm_run and v_minus_H6_eq;
+  v_minus_ob_x_eq <= '1' when cm_step = unsigned'("10001000") else '0';
+  v_minus_ob_x_and <= cm_run and v_minus_ob_x_eq;
+  v_minus_ob_y_eq <= '1' when cm_step = unsigned'("10001001") else '0';
+  v_minus_ob_y_and <= cm_run and v_minus_ob_y_eq;
+  v_mnx_eq <= '1' when cm_step = unsigned'("00100010") else '0';
+  v_mnx_and <= cm_run and v_mnx_eq;
+  v_mny_eq <= '1' when cm_step = unsigned'("00001000") else '0';
+  v_mny_and <= cm_run and v_mny_eq;
+  v_mnz_eq <= '1' when cm_step = unsigned'("00010101") else '0';
+  v_mnz_and <= cm_run and v_mnz_eq;
+  v_moy_eq <= '1' when cm_step = unsigned'("00001010") else '0';
+  v_moy_and <= cm_run and v_moy_eq;
+  v_phi1_flip_eq <= '1' when cm_step = unsigned'("00100100") else '0';
+  v_phi1_flip_and <= cm_run and v_phi1_flip_eq;
+  v_phi4_flip_eq <= '1' when cm_step = unsigned'("10100101") else '0';
+  v_phi4_flip_and <= cm_run and v_phi4_flip_eq;
+  v_pose_margin_eq <= '1' when cm_step = unsigned'("01000000") else '0';
+  v_pose_margin_and <= cm_run and v_pose_margin_eq;
+  v_psi_eq <= '1' when cm_step = unsigned'("01100110") else '0';
+  v_psi_and <= cm_run and v_psi_eq;
+  v_pwx_eq <= '1' when cm_step = unsigned'("00000101") else '0';
+  v_pwx_and <= cm_run and v_pwx_eq;
+  v_pwy_eq <= '1' when cm_step = unsigned'("00000100") else '0';
+  v_pwy_and <= cm_run and v_pwy_eq;
+  v_pwy_s_cur1_eq <= '1' when cm_step = unsigned'("00011110") else '0';
+  v_pwy_s_cur1_and <= cm_run and v_pwy_s_cur1_eq;
+  v_pwz_eq <= '1' when cm_step = unsigned'("00000110") else '0';
+  v_pwz_and <= cm_run and v_pwz_eq;
+  v_S5_eq <= '1' when cm_step = unsigned'("10100100") else '0';
+  v_S5_and <= cm_run and v_S5_eq;
+  v_shoulder_margin_eq <= '1' when cm_step = unsigned'("00100101") else '0';
+  v_shoulder_margin_and <= cm_run and v_shoulder_margin_eq;
+  v_sing_n_eq <= '1' when cm_step = unsigned'("10000111") else '0';
+  v_sing_n_and <= cm_run and v_sing_n_eq;
+  v_theta1_eq <= '1' when cm_step = unsigned'("00101110") else '0';
+  v_theta1_and <= cm_run and v_theta1_eq;
+  v_theta1_reg_eq <= '1' when cm_step = unsigned'("00101001") else '0';
+  v_theta1_reg_and <= cm_run and v_theta1_reg_eq;
+  v_theta2_eq <= '1' when cm_step = unsigned'("01100001") else '0';
+  v_theta2_and <= cm_run and v_theta2_eq;
+  v_theta3_eq <= '1' when cm_step = unsigned'("01001100") else '0';
+  v_theta3_and <= cm_run and v_theta3_eq;
+  v_theta4_eq <= '1' when cm_step = unsigned'("10101111") else '0';
+  v_theta4_and <= cm_run and v_theta4_eq;
+  v_theta4_reg_eq <= '1' when cm_step = unsigned'("10101010") else '0';
+  v_theta4_reg_and <= cm_run and v_theta4_reg_eq;
+  v_theta5_and <= cm_run and t50;
+  v_theta6_eq <= '1' when cm_step = unsigned'("10110001") else '0';
+  v_theta6_and <= cm_run and v_theta6_eq;
+  v_theta6_sing_eq <= '1' when cm_step = unsigned'("10101100") else '0';
+  v_theta6_sing_and <= cm_run and v_theta6_sing_eq;
+  v_theta6_vec_eq <= '1' when cm_step = unsigned'("10101011") else '0';
+  v_theta6_vec_and <= cm_run and v_theta6_vec_eq;
+  v_u_shoulder_eq <= '1' when cm_step = unsigned'("00100011") else '0';
+  v_u_shoulder_and <= cm_run and v_u_shoulder_eq;
+  v_u_wrist_eq <= '1' when cm_step = unsigned'("10001011") else '0';
+  v_u_wrist_and <= cm_run and v_u_wrist_eq;
+  v_wrist_margin_eq <= '1' when cm_step = unsigned'("10100110") else '0';
+  v_wrist_margin_and <= cm_run and v_wrist_margin_eq;
+  v_wrist_n_eq <= '1' when cm_step = unsigned'("10010000") else '0';
+  v_wrist_n_and <= cm_run and v_wrist_n_eq;
+  v_wrist_o_eq <= '1' when cm_step = unsigned'("10010001") else '0';
+  v_wrist_o_and <= cm_run and v_wrist_o_eq;
+  v_wrist_rest_eq <= '1' when cm_step = unsigned'("10100111") else '0';
+  v_wrist_rest_and <= cm_run and v_wrist_rest_eq;
+  v_wrist_sum_eq <= '1' when cm_step = unsigned'("10100010") else '0';
+  v_wrist_sum_and <= cm_run and v_wrist_sum_eq;
+
+  -- ==== word ====
+  word_eq <= '1' when rom_addr = unsigned'("10111110") else '0';
+  word_eq_2 <= '1' when rom_addr = unsigned'("10110001") else '0';
+  word_eq_3 <= '1' when rom_addr = unsigned'("10101111") else '0';
+  word_eq_4 <= '1' when rom_addr = unsigned'("10101101") else '0';
+  word_eq_5 <= '1' when rom_addr = unsigned'("10101100") else '0';
+  word_eq_6 <= '1' when rom_addr = unsigned'("10101011") else '0';
+  word_eq_7 <= '1' when rom_addr = unsigned'("10101010") else '0';
+  word_eq_8 <= '1' when rom_addr = unsigned'("10101000") else '0';
+  word_eq_9 <= '1' when rom_addr = unsigned'("10100111") else '0';
+  word_eq_10 <= '1' when rom_addr = unsigned'("10100110") else '0';
+  word_eq_11 <= '1' when rom_addr = unsigned'("10100101") else '0';
+  word_eq_12 <= '1' when rom_addr = unsigned'("10100100") else '0';
+  word_eq_13 <= '1' when rom_addr = unsigned'("10100011") else '0';
+  word_eq_14 <= '1' when rom_addr = unsigned'("10100010") else '0';
+  word_eq_15 <= '1' when rom_addr = unsigned'("10100001") else '0';
+  word_eq_16 <= '1' when rom_addr = unsigned'("10100000") else '0';
+  word_eq_17 <= '1' when rom_addr = unsigned'("10011111") else '0';
+  word_eq_18 <= '1' when rom_addr = unsigned'("10010010") else '0';
+  word_eq_19 <= '1' when rom_addr = unsigned'("10010001") else '0';
+  word_eq_20 <= '1' when rom_addr = unsigned'("10010000") else '0';
+  word_eq_21 <= '1' when rom_addr = unsigned'("10001101") else '0';
+  word_eq_22 <= '1' when rom_addr = unsigned'("10001100") else '0';
+  word_eq_23 <= '1' when rom_addr = unsigned'("10001011") else '0';
+  word_eq_24 <= '1' when rom_addr = unsigned'("10001001") else '0';
+  word_eq_25 <= '1' when rom_addr = unsigned'("10001000") else '0';
+  word_eq_26 <= '1' when rom_addr = unsigned'("10000111") else '0';
+  word_eq_27 <= '1' when rom_addr = unsigned'("10000110") else '0';
+  word_eq_28 <= '1' when rom_addr = unsigned'("10000101") else '0';
+  word_eq_29 <= '1' when rom_addr = unsigned'("10000100") else '0';
+  word_eq_30 <= '1' when rom_addr = unsigned'("10000011") else '0';
+  word_eq_31 <= '1' when rom_addr = unsigned'("10000010") else '0';
+  word_eq_32 <= '1' when rom_addr = unsigned'("10000001") else '0';
+  word_eq_33 <= '1' when rom_addr = unsigned'("10000000") else '0';
+  word_eq_34 <= '1' when rom_addr = unsigned'("01101001") else '0';
+  word_eq_35 <= '1' when rom_addr = unsigned'("01101000") else '0';
+  word_eq_36 <= '1' when rom_addr = unsigned'("01100111") else '0';
+  word_eq_37 <= '1' when rom_addr = unsigned'("01100110") else '0';
+  word_eq_38 <= '1' when rom_addr = unsigned'("01100010") else '0';
+  word_eq_39 <= '1' when rom_addr = unsigned'("01100001") else '0';
+  word_eq_40 <= '1' when rom_addr = unsigned'("01001100") else '0';
+  word_eq_41 <= '1' when rom_addr = unsigned'("01001010") else '0';
+  word_eq_42 <= '1' when rom_addr = unsigned'("01001001") else '0';
+  word_eq_43 <= '1' when rom_addr = unsigned'("01001000") else '0';
+  word_eq_44 <= '1' when rom_addr = unsigned'("01000111") else '0';
+  word_eq_45 <= '1' when rom_addr = unsigned'("01000110") else '0';
+  word_eq_46 <= '1' when rom_addr = unsigned'("01000011") else '0';
+  word_eq_47 <= '1' when rom_addr = unsigned'("01000010") else '0';
+  word_eq_48 <= '1' when rom_addr = unsigned'("01000001") else '0';
+  word_eq_49 <= '1' when rom_addr = unsigned'("01000000") else '0';
+  word_eq_50 <= '1' when rom_addr = unsigned'("00111110") else '0';
+  word_eq_51 <= '1' when rom_addr = unsigned'("00111101") else '0';
+  word_eq_52 <= '1' when rom_addr = unsigned'("00111100") else '0';
+  word_eq_53 <= '1' when rom_addr = unsigned'("00111011") else '0';
+  word_eq_54 <= '1' when rom_addr = unsigned'("00111001") else '0';
+  word_eq_55 <= '1' when rom_addr = unsigned'("00111000") else '0';
+  word_eq_56 <= '1' when rom_addr = unsigned'("00110111") else '0';
+  word_eq_57 <= '1' when rom_addr = unsigned'("00110110") else '0';
+  word_eq_58 <= '1' when rom_addr = unsigned'("00110101") else '0';
+  word_eq_59 <= '1' when rom_addr = unsigned'("00110100") else '0';
+  word_eq_60 <= '1' when rom_addr = unsigned'("00110011") else '0';
+  word_eq_61 <= '1' when rom_addr = unsigned'("00110010") else '0';
+  word_eq_62 <= '1' when rom_addr = unsigned'("00110001") else '0';
+  word_eq_63 <= '1' when rom_addr = unsigned'("00110000") else '0';
+  word_eq_64 <= '1' when rom_addr = unsigned'("00101111") else '0';
+  word_eq_65 <= '1' when rom_addr = unsigned'("00101110") else '0';
+  word_eq_66 <= '1' when rom_addr = unsigned'("00101101") else '0';
+  word_eq_67 <= '1' when rom_addr = unsigned'("00101100") else '0';
+  word_eq_68 <= '1' when rom_addr = unsigned'("00101011") else '0';
+  word_eq_69 <= '1' when rom_addr = unsigned'("00101010") else '0';
+  word_eq_70 <= '1' when rom_addr = unsigned'("00101001") else '0';
+  word_eq_71 <= '1' when rom_addr = unsigned'("00101000") else '0';
+  word_eq_72 <= '1' when rom_addr = unsigned'("00100111") else '0';
+  word_eq_73 <= '1' when rom_addr = unsigned'("00100110") else '0';
+  word_eq_74 <= '1' when rom_addr = unsigned'("00100101") else '0';
+  word_eq_75 <= '1' when rom_addr = unsigned'("00100100") else '0';
+  word_eq_76 <= '1' when rom_addr = unsigned'("00100011") else '0';
+  word_eq_77 <= '1' when rom_addr = unsigned'("00100010") else '0';
+  word_eq_78 <= '1' when rom_addr = unsigned'("00100001") else '0';
+  word_eq_79 <= '1' when rom_addr = unsigned'("00100000") else '0';
+  word_eq_80 <= '1' when rom_addr = unsigned'("00011111") else '0';
+  word_eq_81 <= '1' when rom_addr = unsigned'("00011110") else '0';
+  word_eq_82 <= '1' when rom_addr = unsigned'("00011101") else '0';
+  word_eq_83 <= '1' when rom_addr = unsigned'("00011100") else '0';
+  word_eq_84 <= '1' when rom_addr = unsigned'("00011011") else '0';
+  word_eq_85 <= '1' when rom_addr = unsigned'("00011010") else '0';
+  word_eq_86 <= '1' when rom_addr = unsigned'("00011001") else '0';
+  word_eq_87 <= '1' when rom_addr = unsigned'("00011000") else '0';
+  word_eq_88 <= '1' when rom_addr = unsigned'("00010111") else '0';
+  word_eq_89 <= '1' when rom_addr = unsigned'("00010110") else '0';
+  word_eq_90 <= '1' when rom_addr = unsigned'("00010101") else '0';
+  word_eq_91 <= '1' when rom_addr = unsigned'("00010100") else '0';
+  word_eq_92 <= '1' when rom_addr = unsigned'("00010011") else '0';
+  word_eq_93 <= '1' when rom_addr = unsigned'("00010010") else '0';
+  word_eq_94 <= '1' when rom_addr = unsigned'("00010001") else '0';
+  word_eq_95 <= '1' when rom_addr = unsigned'("00010000") else '0';
+  word_eq_96 <= '1' when rom_addr = unsigned'("00001111") else '0';
+  word_eq_97 <= '1' when rom_addr = unsigned'("00001110") else '0';
+  word_eq_98 <= '1' when rom_addr = unsigned'("00001101") else '0';
+  word_eq_99 <= '1' when rom_addr = unsigned'("00001100") else '0';
+  word_eq_100 <= '1' when rom_addr = unsigned'("00001011") else '0';
+  word_eq_101 <= '1' when rom_addr = unsigned'("00001010") else '0';
+  word_eq_102 <= '1' when rom_addr = unsigned'("00001001") else '0';
+  word_eq_103 <= '1' when rom_addr = unsigned'("00001000") else '0';
+  word_eq_104 <= '1' when rom_addr = unsigned'("00000111") else '0';
+  word_eq_105 <= '1' when rom_addr = unsigned'("00000110") else '0';
+  word_eq_106 <= '1' when rom_addr = unsigned'("00000101") else '0';
+  word_eq_107 <= '1' when rom_addr = unsigned'("00000100") else '0';
+  word_eq_108 <= '1' when rom_addr = unsigned'("00000011") else '0';
+  word_eq_109 <= '1' when rom_addr = unsigned'("00000010") else '0';
+  word_eq_110 <= '1' when rom_addr = unsigned'("00000001") else '0';
+  word_logic_not <= '1' when rom_addr = 0 else '0';
+  word_next <=
+      -- word 190: cordic result due: theta5 (fail)
+      unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when word_eq = '1' else
+      -- word 177: arith result due: theta6 (fail)
+      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_2 = '1' else
+      -- word 175: arith result due: theta4 (fail)
+      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_3 = '1' else
+      -- word 173: arith sel(theta6_vec, theta6_sing, wrist_margin)
+      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when word_eq_4 = '1' else
+      -- word 172: arith result due: theta6_sing (fail)
+      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_5 = '1' else
+      -- word 171: arith sel(theta4_reg, cur4, wrist_margin); cordic result due: theta6_vec (covered)
+      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when word_eq_6 = '1' else
+      -- word 170: arith result due: theta4_reg (fail)
+      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_7 = '1' else
+      -- word 168: arith cneg(wrist_rest, zero, ab_y)
+      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when word_eq_8 = '1' else
+      -- word 167: arith result due: wrist_rest (fail)
+      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_9 = '1' else
+      -- word 166: arith sel(phi4, phi4_flip, u_wrist); arith result due: wrist_margin (fail)
+      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when word_eq_10 = '1' else
+      -- word 165: cordic circ-vec(ab_y, S5, zero); arith result due: phi4_flip (fail)
+      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when word_eq_11 = '1' else
+      -- word 164: arith result due: S5 (fail)
+      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_12 = '1' else
+      -- word 163: arith asub(wrist_sum, cur4, zero)
+      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when word_eq_13 = '1' else
+      -- word 162: arith sub(s5_mag, wrist_tol, zero); cordic result due: wrist_sum (fail)
+      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when word_eq_14 = '1' else
+      -- word 161: arith asub(phi4, pi, zero)
+      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when word_eq_15 = '1' else
+      -- word 160: arith cneg(s5_mag, zero, u_wrist)
+      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when word_eq_16 = '1' else
+      -- word 159: cordic result due: phi4 (covered)
+      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when word_eq_17 = '1' else
+      -- word 146: cordic circ-vec(wrist_n, wrist_o, zero)
+      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when word_eq_18 = '1' else
+      -- word 145: arith result due: wrist_o (fail)
+      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_19 = '1' else
+      -- word 144: arith result due: wrist_n (fail)
+      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_20 = '1' else
+      -- word 141: arith cneg(minus_ob_y, zero, u_wrist)
+      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when word_eq_21 = '1' else
+      -- word 140: arith cneg(nb_y, zero, u_wrist)
+      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when word_eq_22 = '1' else
+      -- word 139: arith result due: u_wrist (fail)
+      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_23 = '1' else
+      -- word 137: cordic circ-vec(sing_n, minus_ob_x, zero); arith result due: minus_ob_y (fail)
+      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when word_eq_24 = '1' else
+      -- word 136: arith result due: minus_ob_x (fail)
+      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_25 = '1' else
+      -- word 135: arith mac(ab_z, s_cur4, abx_mc_cur4); arith result due: sing_n (fail)
+      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when word_eq_26 = '1' else
+      -- word 134: cordic circ-vec(minus_ab_x, ab_z, zero); arith result due: abx_mc_cur4 (fail)
+      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when word_eq_27 = '1' else
+      -- word 133: arith neg(ob_y, zero, zero); arith result due: minus_ab_x (fail)
+      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when word_eq_28 = '1' else
+      -- word 132: arith neg(ob_x, zero, zero)
+      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when word_eq_29 = '1' else
+      -- word 131: arith cneg(H8, zero, ab_y)
+      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when word_eq_30 = '1' else
+      -- word 130: arith mul(ab_x, mc_cur4, zero); cordic result due: ob_x (fail)
+      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when word_eq_31 = '1' else
+      -- word 129: arith neg(ab_x, zero, zero); cordic result due: H8 (fail)
+      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when word_eq_32 = '1' else
+      -- word 128: cordic result due: ab_x (fail)
+      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when word_eq_33 = '1' else
+      -- word 105: cordic circ-rot(o1x, oz, psi)
+      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when word_eq_34 = '1' else
+      -- word 104: cordic circ-rot(H7, nz, psi)
+      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when word_eq_35 = '1' else
+      -- word 103: cordic circ-rot(a1x, az, psi)
+      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when word_eq_36 = '1' else
+      -- word 102: arith result due: psi (fail)
+      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_37 = '1' else
+      -- word 98: arith asub(theta2, theta3, zero)
+      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when word_eq_38 = '1' else
+      -- word 97: cordic result due: theta2 (fail)
+      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when word_eq_39 = '1' else
+      -- word 76: cordic result due: theta3 (fail)
+      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when word_eq_40 = '1' else
+      -- word 74: cordic result due: o1x (fail)
+      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when word_eq_41 = '1' else
+      -- word 73: cordic result due: H7 (fail)
+      unsigned'("000000000001000110010000000000000000000000000000000000000000000000000000000") when word_eq_42 = '1' else
+      -- word 72: cordic circ-vec(minus_H6, minus_H5, zero); cordic result due: a1x (fail)
+      unsigned'("000000000001001010010000000000000000000000000000000100100100001001000011101") when word_eq_43 = '1' else
+      -- word 71: arith result due: minus_H5 (fail)
+      unsigned'("001111100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_44 = '1' else
+      -- word 70: arith result due: minus_H6 (fail)
+      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_45 = '1' else
+      -- word 67: arith neg(H5, zero, zero)
+      unsigned'("000000000000000000000001001000010010001111110101000000000000000000000000000") when word_eq_46 = '1' else
+      -- word 66: arith neg(H6, zero, zero); arith result due: H5 (fail)
+      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when word_eq_47 = '1' else
+      -- word 65: arith result due: H6 (fail)
+      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_48 = '1' else
+      -- word 64: arith result due: pose_margin (covered)
+      unsigned'("101111010100000000000000000000000000000000000000000000000000000000000000000") when word_eq_49 = '1' else
+      -- word 62: arith mac(H2, l1_minus_pwz, minus_H3_H4)
+      unsigned'("000000000000000000000011111000101011001110111001000000000000000000000000000") when word_eq_50 = '1' else
+      -- word 61: arith mac(H2, H4, H3_g); arith result due: minus_H3_H4 (fail)
+      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when word_eq_51 = '1' else
+      -- word 60: arith sel(chk_ay_fold, chk_az_margin, chk_az_margin); arith result due: H3_g (fail)
+      unsigned'("001110100100000000001000011110000111100001011101000000000000000000000000000") when word_eq_52 = '1' else
+      -- word 59: arith result due: chk_ay_fold (covered)
+      unsigned'("101101110100000000000000000000000000000000000000000000000000000000000000000") when word_eq_53 = '1' else
+      -- word 57: arith mul(minus_H3, H4, zero); arith result due: chk_az_margin (covered)
+      unsigned'("101110110100000000000001001000110100001111010111000000000000000000000000000") when word_eq_54 = '1' else
+      -- word 56: arith mul(H3, l1_minus_pwz, zero); arith result due: minus_H3 (fail)
+      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when word_eq_55 = '1' else
+      -- word 55: arith sel(chk_ax_fold, chk_ay_margin, chk_ay_margin); arith result due: H3 (fail)
+      unsigned'("001100100100000000001000010010000100100000101101000000000000000000000000000") when word_eq_56 = '1' else
+      -- word 54: arith result due: chk_ax_fold (covered)
+      unsigned'("101100010100000000000000000000000000000000000000000000000000000000000000000") when word_eq_57 = '1' else
+      -- word 53: arith sub(ortho_tol, chk_az_abs, zero)
+      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when word_eq_58 = '1' else
+      -- word 52: arith mul(C3, minus_l3_over_two_l2l3, zero); arith result due: chk_ay_margin (covered)
+      unsigned'("101101010100000000000001001000011011001110010111000000000000000000000000000") when word_eq_59 = '1' else
+      -- word 51: cordic circ-vec(C3, H1, zero); arith mul(C3, l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered)
+      unsigned'("101110010100000000000001001000011010001110010111000100100011011100111001101") when word_eq_60 = '1' else
+      -- word 50: arith sel(chk_no_fold, chk_ax_margin, chk_ax_margin); arith result due: C3 (fail)
+      unsigned'("001011000100000000001000000110000001011111111101000000000000000000000000000") when word_eq_61 = '1' else
+      -- word 49: cordic circ-rot(ox, moy, theta1); arith result due: chk_ax_margin (covered)
+      unsigned'("101011110100000000000000000000000000000000000000001100110010011000000110001") when word_eq_62 = '1' else
+      -- word 48: cordic circ-rot(nx, mny, theta1); arith sub(ortho_tol, chk_ay_abs, zero); arith result due: chk_no_fold (covered)
+      unsigned'("101010110100000000000001001010000011000111110011001100110010010100000011001") when word_eq_63 = '1' else
+      -- word 47: cordic circ-rot(ax, may, theta1); arith cneg(chk_az, zero, chk_az); arith result due: chk_ay_abs (covered)
+      unsigned'("101100110100000000000111011100010010011101111011001100110010011100001001001") when word_eq_64 = '1' else
+      -- word 46: arith cneg(C3_mag, zero, c_cur3); arith result due: theta1 (fail)
+      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when word_eq_65 = '1' else
+      -- word 45: arith sub(ortho_tol, chk_ax_abs, zero); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered)
+      unsigned'("100110110100101010110001001010000000000111110011000000000000000000000000000") when word_eq_66 = '1' else
+      -- word 44: arith sel(chk_oo_fold, chk_no_margin, chk_no_margin); arith result due: chk_ax_abs (covered)
+      unsigned'("101011010100000000000111111001111110011111001101000000000000000000000000000") when word_eq_67 = '1' else
+      -- word 43: arith cneg(chk_ay, zero, chk_ay); arith result due: chk_no_margin (covered)
+      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when word_eq_68 = '1' else
+      -- word 42: arith sel(theta1_reg, cur1, shoulder_margin); arith result due: chk_oo_fold (covered)
+      unsigned'("101001010100000000000011001000001100001100011101000000000000000000000000000") when word_eq_69 = '1' else
+      -- word 41: arith mac(mnx, oy, chk_az_1); arith result due: theta1_reg (fail)
+      unsigned'("000111000100000000000111011000000111011001111001000000000000000000000000000") when word_eq_70 = '1' else
+      -- word 40: arith cneg(chk_ax, zero, chk_ax); arith result due: H4 (fail)
+      unsigned'("001000100100000000000111001100010010011100111011000000000000000000000000000") when word_eq_71 = '1' else
+      -- word 39: arith sub(ortho_tol, chk_no_abs, zero); arith result due: chk_az_1 (covered)
+      unsigned'("100110010100000000000001001001111101000111110011000000000000000000000000000") when word_eq_72 = '1' else
+      -- word 38: arith sel(chk_nn_margin, chk_oo_margin, chk_oo_margin); arith result due: chk_ay (covered)
+      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when word_eq_73 = '1' else
+      -- word 37: arith sel(phi1, phi1_flip, u_shoulder); arith result due: shoulder_margin (fail)
+      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when word_eq_74 = '1' else
+      -- word 36: arith cneg(rho, zero, u_shoulder); arith result due: phi1_flip (fail)
+      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when word_eq_75 = '1' else
+      -- word 35: arith mac(ny, ox, az); arith result due: u_shoulder (fail)
+      unsigned'("000101100100000000000000101100000110000001001001000000000000000000000000000") when word_eq_76 = '1' else
+      -- word 34: arith mac(mnz, ox, chk_ay_1); arith result due: mnx (fail)
+      unsigned'("011110100100000000000111010000000110011010001001000000000000000000000000000") when word_eq_77 = '1' else
+      -- word 33: arith sub(rho, shoulder_tol, zero); arith result due: chk_oo_margin (covered)
+      unsigned'("101000110100000000000001001000011101001011100011000000000000000000000000000") when word_eq_78 = '1' else
+      -- word 32: arith asub(phi1, pi, zero); arith result due: chk_nn_margin (covered)
+      unsigned'("100111110100000000000001001000011100001011111111000000000000000000000000000") when word_eq_79 = '1' else
+      -- word 31: arith mac(pwx, c_cur1, pwy_s_cur1); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered)
+      unsigned'("101001110100011001010010110000100000001010001001000000000000000000000000000") when word_eq_80 = '1' else
+      -- word 30: arith neg(nx, zero, zero); arith result due: pwy_s_cur1 (fail)
+      unsigned'("000101000100000000000001001000010010000000110101000000000000000000000000000") when word_eq_81 = '1' else
+      -- word 29: arith sub(ortho_tol, chk_oo_abs, zero); arith result due: chk_ay_1 (covered)
+      unsigned'("100101010100000000000001001001111010000111110011000000000000000000000000000") when word_eq_82 = '1' else
+      -- word 28: arith sub(ortho_tol, chk_nn_abs, zero); arith result due: chk_oo_abs (covered)
+      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when word_eq_83 = '1' else
+      -- word 27: arith cneg(chk_no, zero, chk_no); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered)
+      unsigned'("100111010100000100010111000100010010011100011011000000000000000000000000000") when word_eq_84 = '1' else
+      -- word 26: arith mul(pwy, s_cur1, zero); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered)
+      unsigned'("100100110100000010010001001000100001001010010111000000000000000000000000000") when word_eq_85 = '1' else
+      -- word 25: arith mac(nx, oz, ay); cordic result due: c_cur1 (fail); arith result due: chk_no (covered)
+      unsigned'("100011110100000000010000101000001000000000111001000000000000000000000000000") when word_eq_86 = '1' else
+      -- word 24: arith cneg(chk_oo, zero, chk_oo); arith result due: H2 (fail)
+      unsigned'("001100000100000000000110111000010010011011101011000000000000000000000000000") when word_eq_87 = '1' else
+      -- word 23: arith cneg(chk_nn, zero, chk_nn); arith result due: chk_oo (covered)
+      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when word_eq_88 = '1' else
+      -- word 22: arith mac(mny, oz, chk_ax_1); arith result due: chk_nn (covered)
+      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when word_eq_89 = '1' else
+      -- word 21: arith mac(nx, ox, chk_no_yz); arith result due: mnz (fail)
+      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when word_eq_90 = '1' else
+      -- word 20: cordic hyp-vec(two_l2_l3, H1, zero); arith mac(H1, l3_over_two_l2l3, l2); arith result due: chk_no_yz (covered)
+      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when word_eq_91 = '1' else
+      -- word 19: arith mac(ox, ox, chk_oo_yz); arith result due: H1 (unreachable)
+      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when word_eq_92 = '1' else
+      -- word 18: arith mac(nx, nx, chk_nn_yz); arith result due: chk_oo_yz (covered)
+      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when word_eq_93 = '1' else
+      -- word 17: arith neg(nz, zero, zero); arith result due: chk_nn_yz (covered)
+      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when word_eq_94 = '1' else
+      -- word 16: arith mac(ny, oy, chk_no_z); arith result due: chk_ax_1 (covered)
+      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when word_eq_95 = '1' else
+      -- word 15: arith mac(l1_minus_pwz, l1_minus_pwz, H1_xy); arith result due: chk_no_z (covered)
+      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when word_eq_96 = '1' else
+      -- word 14: arith mac(oy, oy, chk_oo_z); arith result due: H1_xy (unreachable)
+      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when word_eq_97 = '1' else
+      -- word 13: arith mac(ny, ny, chk_nn_z); arith result due: chk_oo_z (covered)
+      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when word_eq_98 = '1' else
+      -- word 12: arith mac(nz, oy, ax); arith result due: chk_nn_z (covered)
+      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when word_eq_99 = '1' else
+      -- word 11: arith mul(nz, oz, zero); arith result due: l1_minus_pwz (unreachable)
+      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when word_eq_100 = '1' else
+      -- word 10: arith mac(pwx, pwx, H1_y); arith result due: moy (fail)
+      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when word_eq_101 = '1' else
+      -- word 9: arith mac(oz, oz, minus_one); arith result due: H1_y (unreachable)
+      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when word_eq_102 = '1' else
+      -- word 8: arith mac(nz, nz, minus_one); arith result due: mny (fail)
+      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when word_eq_103 = '1' else
+      -- word 7: arith sub(l1, pwz, zero); arith result due: may (fail)
+      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when word_eq_104 = '1' else
+      -- word 6: cordic circ-vec(pwx, pwy, zero); arith neg(oy, zero, zero); arith result due: pwz (unreachable)
+      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when word_eq_105 = '1' else
+      -- word 5: arith mac(pwy, pwy, minus_l2sq_plus_l3sq); arith result due: pwx (unreachable)
+      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when word_eq_106 = '1' else
+      -- word 4: arith neg(ny, zero, zero); arith result due: pwy (unreachable)
+      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when word_eq_107 = '1' else
+      -- word 3: arith neg(ay, zero, zero)
+      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when word_eq_108 = '1' else
+      -- word 2: cordic circ-rot(zero, minus_one, cur4); arith mac(minus_l4, az, pz)
+      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when word_eq_109 = '1' else
+      -- word 1: cordic circ-rot(one, zero, cur3); arith mac(minus_l4, ax, px)
+      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when word_eq_110 = '1' else
+      -- word: cordic circ-rot(one, zero, cur1); arith mac(minus_l4, ay, py)
+      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when word_logic_not = '1' else
       unsigned'("000000000000000000000000000000000000000000000000000000000000000000000000000");
-  t1130 <= "1" when rom_addr = unsigned'("10111110") else "0";
-  t1131 <= "1" when rom_addr = unsigned'("10110001") else "0";
-  t1132 <= "1" when rom_addr = unsigned'("10101111") else "0";
-  t1133 <= "1" when rom_addr = unsigned'("10101101") else "0";
-  t1134 <= "1" when rom_addr = unsigned'("10101100") else "0";
-  t1135 <= "1" when rom_addr = unsigned'("10101011") else "0";
-  t1136 <= "1" when rom_addr = unsigned'("10101010") else "0";
-  t1137 <= "1" when rom_addr = unsigned'("10101000") else "0";
-  t1138 <= "1" when rom_addr = unsigned'("10100111") else "0";
-  t1139 <= "1" when rom_addr = unsigned'("10100110") else "0";
-  t1140 <= "1" when rom_addr = unsigned'("10100101") else "0";
-  t1141 <= "1" when rom_addr = unsigned'("10100100") else "0";
-  t1142 <= "1" when rom_addr = unsigned'("10100011") else "0";
-  t1143 <= "1" when rom_addr = unsigned'("10100010") else "0";
-  t1144 <= "1" when rom_addr = unsigned'("10100001") else "0";
-  t1145 <= "1" when rom_addr = unsigned'("10100000") else "0";
-  t1146 <= "1" when rom_addr = unsigned'("10011111") else "0";
-  t1147 <= "1" when rom_addr = unsigned'("10010010") else "0";
-  t1148 <= "1" when rom_addr = unsigned'("10010001") else "0";
-  t1149 <= "1" when rom_addr = unsigned'("10010000") else "0";
-  t1150 <= "1" when rom_addr = unsigned'("10001101") else "0";
-  t1151 <= "1" when rom_addr = unsigned'("10001100") else "0";
-  t1152 <= "1" when rom_addr = unsigned'("10001011") else "0";
-  t1153 <= "1" when rom_addr = unsigned'("10001001") else "0";
-  t1154 <= "1" when rom_addr = unsigned'("10001000") else "0";
-  t1155 <= "1" when rom_addr = unsigned'("10000111") else "0";
-  t1156 <= "1" when rom_addr = unsigned'("10000110") else "0";
-  t1157 <= "1" when rom_addr = unsigned'("10000101") else "0";
-  t1158 <= "1" when rom_addr = unsigned'("10000100") else "0";
-  t1159 <= "1" when rom_addr = unsigned'("10000011") else "0";
-  t1160 <= "1" when rom_addr = unsigned'("10000010") else "0";
-  t1161 <= "1" when rom_addr = unsigned'("10000001") else "0";
-  t1162 <= "1" when rom_addr = unsigned'("10000000") else "0";
-  t1163 <= "1" when rom_addr = unsigned'("01101001") else "0";
-  t1164 <= "1" when rom_addr = unsigned'("01101000") else "0";
-  t1165 <= "1" when rom_addr = unsigned'("01100111") else "0";
-  t1166 <= "1" when rom_addr = unsigned'("01100110") else "0";
-  t1167 <= "1" when rom_addr = unsigned'("01100010") else "0";
-  t1168 <= "1" when rom_addr = unsigned'("01100001") else "0";
-  t1169 <= "1" when rom_addr = unsigned'("01001100") else "0";
-  t1170 <= "1" when rom_addr = unsigned'("01001010") else "0";
-  t1171 <= "1" when rom_addr = unsigned'("01001001") else "0";
-  t1172 <= "1" when rom_addr = unsigned'("01001000") else "0";
-  t1173 <= "1" when rom_addr = unsigned'("01000111") else "0";
-  t1174 <= "1" when rom_addr = unsigned'("01000110") else "0";
-  t1175 <= "1" when rom_addr = unsigned'("01000011") else "0";
-  t1176 <= "1" when rom_addr = unsigned'("01000010") else "0";
-  t1177 <= "1" when rom_addr = unsigned'("01000001") else "0";
-  t1178 <= "1" when rom_addr = unsigned'("01000000") else "0";
-  t1179 <= "1" when rom_addr = unsigned'("00111110") else "0";
-  t1180 <= "1" when rom_addr = unsigned'("00111101") else "0";
-  t1181 <= "1" when rom_addr = unsigned'("00111100") else "0";
-  t1182 <= "1" when rom_addr = unsigned'("00111011") else "0";
-  t1183 <= "1" when rom_addr = unsigned'("00111001") else "0";
-  t1184 <= "1" when rom_addr = unsigned'("00111000") else "0";
-  t1185 <= "1" when rom_addr = unsigned'("00110111") else "0";
-  t1186 <= "1" when rom_addr = unsigned'("00110110") else "0";
-  t1187 <= "1" when rom_addr = unsigned'("00110101") else "0";
-  t1188 <= "1" when rom_addr = unsigned'("00110100") else "0";
-  t1189 <= "1" when rom_addr = unsigned'("00110011") else "0";
-  t1190 <= "1" when rom_addr = unsigned'("00110010") else "0";
-  t1191 <= "1" when rom_addr = unsigned'("00110001") else "0";
-  t1192 <= "1" when rom_addr = unsigned'("00110000") else "0";
-  t1193 <= "1" when rom_addr = unsigned'("00101111") else "0";
-  t1194 <= "1" when rom_addr = unsigned'("00101110") else "0";
-  t1195 <= "1" when rom_addr = unsigned'("00101101") else "0";
-  t1196 <= "1" when rom_addr = unsigned'("00101100") else "0";
-  t1197 <= "1" when rom_addr = unsigned'("00101011") else "0";
-  t1198 <= "1" when rom_addr = unsigned'("00101010") else "0";
-  t1199 <= "1" when rom_addr = unsigned'("00101001") else "0";
-  t1200 <= "1" when rom_addr = unsigned'("00101000") else "0";
-  t1201 <= "1" when rom_addr = unsigned'("00100111") else "0";
-  t1202 <= "1" when rom_addr = unsigned'("00100110") else "0";
-  t1203 <= "1" when rom_addr = unsigned'("00100101") else "0";
-  t1204 <= "1" when rom_addr = unsigned'("00100100") else "0";
-  t1205 <= "1" when rom_addr = unsigned'("00100011") else "0";
-  t1206 <= "1" when rom_addr = unsigned'("00100010") else "0";
-  t1207 <= "1" when rom_addr = unsigned'("00100001") else "0";
-  t1208 <= "1" when rom_addr = unsigned'("00100000") else "0";
-  t1209 <= "1" when rom_addr = unsigned'("00011111") else "0";
-  t1210 <= "1" when rom_addr = unsigned'("00011110") else "0";
-  t1211 <= "1" when rom_addr = unsigned'("00011101") else "0";
-  t1212 <= "1" when rom_addr = unsigned'("00011100") else "0";
-  t1213 <= "1" when rom_addr = unsigned'("00011011") else "0";
-  t1214 <= "1" when rom_addr = unsigned'("00011010") else "0";
-  t1215 <= "1" when rom_addr = unsigned'("00011001") else "0";
-  t1216 <= "1" when rom_addr = unsigned'("00011000") else "0";
-  t1217 <= "1" when rom_addr = unsigned'("00010111") else "0";
-  t1218 <= "1" when rom_addr = unsigned'("00010110") else "0";
-  t1219 <= "1" when rom_addr = unsigned'("00010101") else "0";
-  t1220 <= "1" when rom_addr = unsigned'("00010100") else "0";
-  t1221 <= "1" when rom_addr = unsigned'("00010011") else "0";
-  t1222 <= "1" when rom_addr = unsigned'("00010010") else "0";
-  t1223 <= "1" when rom_addr = unsigned'("00010001") else "0";
-  t1224 <= "1" when rom_addr = unsigned'("00010000") else "0";
-  t1225 <= "1" when rom_addr = unsigned'("00001111") else "0";
-  t1226 <= "1" when rom_addr = unsigned'("00001110") else "0";
-  t1227 <= "1" when rom_addr = unsigned'("00001101") else "0";
-  t1228 <= "1" when rom_addr = unsigned'("00001100") else "0";
-  t1229 <= "1" when rom_addr = unsigned'("00001011") else "0";
-  t1230 <= "1" when rom_addr = unsigned'("00001010") else "0";
-  t1231 <= "1" when rom_addr = unsigned'("00001001") else "0";
-  t1232 <= "1" when rom_addr = unsigned'("00001000") else "0";
-  t1233 <= "1" when rom_addr = unsigned'("00000111") else "0";
-  t1234 <= "1" when rom_addr = unsigned'("00000110") else "0";
-  t1235 <= "1" when rom_addr = unsigned'("00000101") else "0";
-  t1236 <= "1" when rom_addr = unsigned'("00000100") else "0";
-  t1237 <= "1" when rom_addr = unsigned'("00000011") else "0";
-  t1238 <= "1" when rom_addr = unsigned'("00000010") else "0";
-  t1239 <= "1" when rom_addr = unsigned'("00000001") else "0";
-  t1240 <= "1" when rom_addr = 0 else "0";
-  t1241 <= gdb_w(0 downto 0) when t1242(0) = '1' else unsigned'("0");
-  t1242 <= "1" when gab = unsigned'("000000100") else "0";
-  t1243 <= unsigned'("0000000000000000") when word(3) = '1' else v_pose_margin;
-  t1244 <= unsigned'("0000000000000000") when word(4) = '1' else t1243;
-  t1245 <= unsigned'("0000000000000000") when word(5) = '1' else t1244;
-  t1246 <= v_chk_az_margin when word(3) = '1' else v_chk_az_abs;
-  t1247 <= v_chk_ay_fold when word(3) = '1' else v_chk_ay_margin;
-  t1248 <= t1246 when word(4) = '1' else t1247;
-  t1249 <= v_chk_ay_abs when word(3) = '1' else v_chk_ax_fold;
-  t1250 <= v_chk_ax_margin when word(3) = '1' else v_chk_ax_abs;
-  t1251 <= t1249 when word(4) = '1' else t1250;
-  t1252 <= t1248 when word(5) = '1' else t1251;
-  t1253 <= t1245 when word(6) = '1' else t1252;
-  t1254 <= unsigned'("0000000000000000") when word(7) = '1' else t1253;
-  t1255 <= unsigned'("0000000000000000") when word(8) = '1' else t1254;
-  t1256 <= unsigned'("0000000000000000") when word(9) = '1' else t1255;
-  t1257 <= v_chk_no_fold when word(3) = '1' else v_chk_no_margin;
-  t1258 <= v_chk_no_abs when word(3) = '1' else v_chk_oo_fold;
-  t1259 <= t1257 when word(4) = '1' else t1258;
-  t1260 <= v_chk_oo_margin when word(3) = '1' else v_chk_oo_abs;
-  t1261 <= v_chk_nn_margin when word(3) = '1' else v_chk_nn_abs;
-  t1262 <= t1260 when word(4) = '1' else t1261;
-  t1263 <= t1259 when word(5) = '1' else t1262;
-  t1264 <= v_chk_az when word(3) = '1' else v_chk_az_1;
-  t1265 <= v_chk_ay when word(3) = '1' else v_chk_ay_1;
-  t1266 <= t1264 when word(4) = '1' else t1265;
-  t1267 <= v_chk_ax when word(3) = '1' else v_chk_ax_1;
-  t1268 <= v_chk_no when word(3) = '1' else v_chk_no_yz;
-  t1269 <= t1267 when word(4) = '1' else t1268;
-  t1270 <= t1266 when word(5) = '1' else t1269;
-  t1271 <= t1263 when word(6) = '1' else t1270;
-  t1272 <= v_chk_no_z when word(3) = '1' else v_chk_oo;
-  t1273 <= v_chk_oo_yz when word(3) = '1' else v_chk_oo_z;
-  t1274 <= t1272 when word(4) = '1' else t1273;
-  t1275 <= v_chk_nn when word(3) = '1' else v_chk_nn_yz;
-  t1276 <= v_chk_nn_z when word(3) = '1' else v_mnz;
-  t1277 <= t1275 when word(4) = '1' else t1276;
-  t1278 <= t1274 when word(5) = '1' else t1277;
-  t1279 <= v_mnx when word(3) = '1' else v_theta6;
-  t1280 <= v_theta6_sing when word(3) = '1' else v_wrist_rest;
-  t1281 <= t1279 when word(4) = '1' else t1280;
-  t1282 <= v_wrist_sum when word(3) = '1' else v_minus_ob_x;
-  t1283 <= v_sing_n when word(3) = '1' else v_theta4;
-  t1284 <= t1282 when word(4) = '1' else t1283;
-  t1285 <= t1281 when word(5) = '1' else t1284;
-  t1286 <= t1278 when word(6) = '1' else t1285;
-  t1287 <= t1271 when word(7) = '1' else t1286;
-  t1288 <= v_wrist_margin when word(3) = '1' else v_theta6_vec;
-  t1289 <= v_wrist_o when word(3) = '1' else v_minus_ob_y;
-  t1290 <= t1288 when word(4) = '1' else t1289;
-  t1291 <= v_wrist_n when word(3) = '1' else v_theta5;
-  t1292 <= v_S5 when word(3) = '1' else v_theta4_reg;
-  t1293 <= t1291 when word(4) = '1' else t1292;
-  t1294 <= t1290 when word(5) = '1' else t1293;
-  t1295 <= v_phi4_flip when word(3) = '1' else v_phi4;
-  t1296 <= v_s5_mag when word(3) = '1' else v_minus_ab_x;
-  t1297 <= t1295 when word(4) = '1' else t1296;
-  t1298 <= v_u_wrist when word(3) = '1' else v_abx_mc_cur4;
-  t1299 <= v_ab_y when word(3) = '1' else v_ab_x;
-  t1300 <= t1298 when word(4) = '1' else t1299;
-  t1301 <= t1297 when word(5) = '1' else t1300;
-  t1302 <= t1294 when word(6) = '1' else t1301;
-  t1303 <= v_ob_y when word(3) = '1' else v_ob_x;
-  t1304 <= v_nb_y when word(3) = '1' else v_H8;
-  t1305 <= t1303 when word(4) = '1' else t1304;
-  t1306 <= v_ab_z when word(3) = '1' else v_a1x;
-  t1307 <= v_ob_z when word(3) = '1' else v_o1x;
-  t1308 <= t1306 when word(4) = '1' else t1307;
-  t1309 <= t1305 when word(5) = '1' else t1308;
-  t1310 <= v_nb_z when word(3) = '1' else v_H7;
-  t1311 <= v_psi when word(3) = '1' else v_theta2;
-  t1312 <= t1310 when word(4) = '1' else t1311;
-  t1313 <= v_minus_H6 when word(3) = '1' else v_minus_H5;
-  t1314 <= v_H6 when word(3) = '1' else v_H3_g;
-  t1315 <= t1313 when word(4) = '1' else t1314;
-  t1316 <= t1312 when word(5) = '1' else t1315;
-  t1317 <= t1309 when word(6) = '1' else t1316;
-  t1318 <= t1302 when word(7) = '1' else t1317;
-  t1319 <= t1287 when word(8) = '1' else t1318;
-  t1320 <= v_H5 when word(3) = '1' else v_minus_H3_H4;
-  t1321 <= v_minus_H3 when word(3) = '1' else v_H3;
-  t1322 <= t1320 when word(4) = '1' else t1321;
-  t1323 <= v_H2 when word(3) = '1' else v_theta3;
-  t1324 <= v_C3 when word(3) = '1' else v_C3_mag;
-  t1325 <= t1323 when word(4) = '1' else t1324;
-  t1326 <= t1322 when word(5) = '1' else t1325;
-  t1327 <= v_H1 when word(3) = '1' else v_H1_xy;
-  t1328 <= v_H1_y when word(3) = '1' else v_H4;
-  t1329 <= t1327 when word(4) = '1' else t1328;
-  t1330 <= v_theta1 when word(3) = '1' else v_shoulder_margin;
-  t1331 <= v_theta1_reg when word(3) = '1' else v_phi1_flip;
-  t1332 <= t1330 when word(4) = '1' else t1331;
-  t1333 <= t1329 when word(5) = '1' else t1332;
-  t1334 <= t1326 when word(6) = '1' else t1333;
-  t1335 <= v_phi1 when word(3) = '1' else v_rho;
-  t1336 <= v_u_shoulder when word(3) = '1' else v_pwy_s_cur1;
-  t1337 <= t1335 when word(4) = '1' else t1336;
-  t1338 <= v_l1_minus_pwz when word(3) = '1' else v_pwz;
-  t1339 <= v_pwy when word(3) = '1' else v_pwx;
-  t1340 <= t1338 when word(4) = '1' else t1339;
-  t1341 <= t1337 when word(5) = '1' else t1340;
-  t1342 <= v_may when word(3) = '1' else v_moy;
-  t1343 <= v_mny when word(3) = '1' else v_mc_cur4;
-  t1344 <= t1342 when word(4) = '1' else t1343;
-  t1345 <= v_s_cur4 when word(3) = '1' else v_c_cur3;
-  t1346 <= v_s_cur1 when word(3) = '1' else v_c_cur1;
-  t1347 <= t1345 when word(4) = '1' else t1346;
-  t1348 <= t1344 when word(5) = '1' else t1347;
-  t1349 <= t1341 when word(6) = '1' else t1348;
-  t1350 <= t1334 when word(7) = '1' else t1349;
-  t1351 <= unsigned'("00000000000100") when word(3) = '1' else unsigned'("11001001000100");
-  t1352 <= unsigned'("00000000000100") when word(4) = '1' else t1351;
-  t1353 <= unsigned'("1111100000000000") when word(3) = '1' else unsigned'("0000100000000000");
-  t1354 <= unsigned'("000000000000") when word(3) = '1' else unsigned'("110011001101");
-  t1355 <= t1353 when word(4) = '1' else unsigned'("0001" & t1354);
-  t1356 <= unsigned'("00" & t1352) when word(5) = '1' else t1355;
-  t1357 <= unsigned'("0001100001010") when word(3) = '1' else unsigned'("1110100011111");
-  t1358 <= unsigned'("0000011100110011") when word(3) = '1' else unsigned'("1111000000000000");
-  t1359 <= unsigned'("111" & t1357) when word(4) = '1' else t1358;
-  t1360 <= unsigned'("1000000000000") when word(3) = '1' else unsigned'("0000000000000");
-  t1361 <= v_cur6 when word(3) = '1' else v_cur5;
-  t1362 <= unsigned'("000" & t1360) when word(4) = '1' else t1361;
-  t1363 <= t1359 when word(5) = '1' else t1362;
-  t1364 <= t1356 when word(6) = '1' else t1363;
-  t1365 <= v_cur4 when word(3) = '1' else v_cur3;
-  t1366 <= v_cur2 when word(3) = '1' else v_cur1;
-  t1367 <= t1365 when word(4) = '1' else t1366;
-  t1368 <= v_az when word(3) = '1' else v_ay;
-  t1369 <= v_ax when word(3) = '1' else v_oz;
-  t1370 <= t1368 when word(4) = '1' else t1369;
-  t1371 <= t1367 when word(5) = '1' else t1370;
-  t1372 <= v_oy when word(3) = '1' else v_ox;
-  t1373 <= v_nz when word(3) = '1' else v_ny;
-  t1374 <= t1372 when word(4) = '1' else t1373;
-  t1375 <= v_nx when word(3) = '1' else v_pz;
-  t1376 <= v_py when word(3) = '1' else v_px;
-  t1377 <= t1375 when word(4) = '1' else t1376;
-  t1378 <= t1374 when word(5) = '1' else t1377;
-  t1379 <= t1371 when word(6) = '1' else t1378;
-  t1380 <= t1364 when word(7) = '1' else t1379;
-  t1381 <= t1350 when word(8) = '1' else t1380;
-  t1382 <= t1319 when word(9) = '1' else t1381;
-  t1383 <= unsigned'("0000000000000000") when word(11) = '1' else v_pose_margin;
-  t1384 <= unsigned'("0000000000000000") when word(12) = '1' else t1383;
-  t1385 <= unsigned'("0000000000000000") when word(13) = '1' else t1384;
-  t1386 <= v_chk_az_margin when word(11) = '1' else v_chk_az_abs;
-  t1387 <= v_chk_ay_fold when word(11) = '1' else v_chk_ay_margin;
-  t1388 <= t1386 when word(12) = '1' else t1387;
-  t1389 <= v_chk_ay_abs when word(11) = '1' else v_chk_ax_fold;
-  t1390 <= v_chk_ax_margin when word(11) = '1' else v_chk_ax_abs;
-  t1391 <= t1389 when word(12) = '1' else t1390;
-  t1392 <= t1388 when word(13) = '1' else t1391;
-  t1393 <= t1385 when word(14) = '1' else t1392;
-  t1394 <= unsigned'("0000000000000000") when word(15) = '1' else t1393;
-  t1395 <= unsigned'("0000000000000000") when word(16) = '1' else t1394;
-  t1396 <= unsigned'("0000000000000000") when word(17) = '1' else t1395;
-  t1397 <= v_chk_no_fold when word(11) = '1' else v_chk_no_margin;
-  t1398 <= v_chk_no_abs when word(11) = '1' else v_chk_oo_fold;
-  t1399 <= t1397 when word(12) = '1' else t1398;
-  t1400 <= v_chk_oo_margin when word(11) = '1' else v_chk_oo_abs;
-  t1401 <= v_chk_nn_margin when word(11) = '1' else v_chk_nn_abs;
-  t1402 <= t1400 when word(12) = '1' else t1401;
-  t1403 <= t1399 when word(13) = '1' else t1402;
-  t1404 <= v_chk_az when word(11) = '1' else v_chk_az_1;
-  t1405 <= v_chk_ay when word(11) = '1' else v_chk_ay_1;
-  t1406 <= t1404 when word(12) = '1' else t1405;
-  t1407 <= v_chk_ax when word(11) = '1' else v_chk_ax_1;
-  t1408 <= v_chk_no when word(11) = '1' else v_chk_no_yz;
-  t1409 <= t1407 when word(12) = '1' else t1408;
-  t1410 <= t1406 when word(13) = '1' else t1409;
-  t1411 <= t1403 when word(14) = '1' else t1410;
-  t1412 <= v_chk_no_z when word(11) = '1' else v_chk_oo;
-  t1413 <= v_chk_oo_yz when word(11) = '1' else v_chk_oo_z;
-  t1414 <= t1412 when word(12) = '1' else t1413;
-  t1415 <= v_chk_nn when word(11) = '1' else v_chk_nn_yz;
-  t1416 <= v_chk_nn_z when word(11) = '1' else v_mnz;
-  t1417 <= t1415 when word(12) = '1' else t1416;
-  t1418 <= t1414 when word(13) = '1' else t1417;
-  t1419 <= v_mnx when word(11) = '1' else v_theta6;
-  t1420 <= v_theta6_sing when word(11) = '1' else v_wrist_rest;
-  t1421 <= t1419 when word(12) = '1' else t1420;
-  t1422 <= v_wrist_sum when word(11) = '1' else v_minus_ob_x;
-  t1423 <= v_sing_n when word(11) = '1' else v_theta4;
-  t1424 <= t1422 when word(12) = '1' else t1423;
-  t1425 <= t1421 when word(13) = '1' else t1424;
-  t1426 <= t1418 when word(14) = '1' else t1425;
-  t1427 <= t1411 when word(15) = '1' else t1426;
-  t1428 <= v_wrist_margin when word(11) = '1' else v_theta6_vec;
-  t1429 <= v_wrist_o when word(11) = '1' else v_minus_ob_y;
-  t1430 <= t1428 when word(12) = '1' else t1429;
-  t1431 <= v_wrist_n when word(11) = '1' else v_theta5;
-  t1432 <= v_S5 when word(11) = '1' else v_theta4_reg;
-  t1433 <= t1431 when word(12) = '1' else t1432;
-  t1434 <= t1430 when word(13) = '1' else t1433;
-  t1435 <= v_phi4_flip when word(11) = '1' else v_phi4;
-  t1436 <= v_s5_mag when word(11) = '1' else v_minus_ab_x;
-  t1437 <= t1435 when word(12) = '1' else t1436;
-  t1438 <= v_u_wrist when word(11) = '1' else v_abx_mc_cur4;
-  t1439 <= v_ab_y when word(11) = '1' else v_ab_x;
-  t1440 <= t1438 when word(12) = '1' else t1439;
-  t1441 <= t1437 when word(13) = '1' else t1440;
-  t1442 <= t1434 when word(14) = '1' else t1441;
-  t1443 <= v_ob_y when word(11) = '1' else v_ob_x;
-  t1444 <= v_nb_y when word(11) = '1' else v_H8;
-  t1445 <= t1443 when word(12) = '1' else t1444;
-  t1446 <= v_ab_z when word(11) = '1' else v_a1x;
-  t1447 <= v_ob_z when word(11) = '1' else v_o1x;
-  t1448 <= t1446 when word(12) = '1' else t1447;
-  t1449 <= t1445 when word(13) = '1' else t1448;
-  t1450 <= v_nb_z when word(11) = '1' else v_H7;
-  t1451 <= v_psi when word(11) = '1' else v_theta2;
-  t1452 <= t1450 when word(12) = '1' else t1451;
-  t1453 <= v_minus_H6 when word(11) = '1' else v_minus_H5;
-  t1454 <= v_H6 when word(11) = '1' else v_H3_g;
-  t1455 <= t1453 when word(12) = '1' else t1454;
-  t1456 <= t1452 when word(13) = '1' else t1455;
-  t1457 <= t1449 when word(14) = '1' else t1456;
-  t1458 <= t1442 when word(15) = '1' else t1457;
-  t1459 <= t1427 when word(16) = '1' else t1458;
-  t1460 <= v_H5 when word(11) = '1' else v_minus_H3_H4;
-  t1461 <= v_minus_H3 when word(11) = '1' else v_H3;
-  t1462 <= t1460 when word(12) = '1' else t1461;
-  t1463 <= v_H2 when word(11) = '1' else v_theta3;
-  t1464 <= v_C3 when word(11) = '1' else v_C3_mag;
-  t1465 <= t1463 when word(12) = '1' else t1464;
-  t1466 <= t1462 when word(13) = '1' else t1465;
-  t1467 <= v_H1 when word(11) = '1' else v_H1_xy;
-  t1468 <= v_H1_y when word(11) = '1' else v_H4;
-  t1469 <= t1467 when word(12) = '1' else t1468;
-  t1470 <= v_theta1 when word(11) = '1' else v_shoulder_margin;
-  t1471 <= v_theta1_reg when word(11) = '1' else v_phi1_flip;
-  t1472 <= t1470 when word(12) = '1' else t1471;
-  t1473 <= t1469 when word(13) = '1' else t1472;
-  t1474 <= t1466 when word(14) = '1' else t1473;
-  t1475 <= v_phi1 when word(11) = '1' else v_rho;
-  t1476 <= v_u_shoulder when word(11) = '1' else v_pwy_s_cur1;
-  t1477 <= t1475 when word(12) = '1' else t1476;
-  t1478 <= v_l1_minus_pwz when word(11) = '1' else v_pwz;
-  t1479 <= v_pwy when word(11) = '1' else v_pwx;
-  t1480 <= t1478 when word(12) = '1' else t1479;
-  t1481 <= t1477 when word(13) = '1' else t1480;
-  t1482 <= v_may when word(11) = '1' else v_moy;
-  t1483 <= v_mny when word(11) = '1' else v_mc_cur4;
-  t1484 <= t1482 when word(12) = '1' else t1483;
-  t1485 <= v_s_cur4 when word(11) = '1' else v_c_cur3;
-  t1486 <= v_s_cur1 when word(11) = '1' else v_c_cur1;
-  t1487 <= t1485 when word(12) = '1' else t1486;
-  t1488 <= t1484 when word(13) = '1' else t1487;
-  t1489 <= t1481 when word(14) = '1' else t1488;
-  t1490 <= t1474 when word(15) = '1' else t1489;
-  t1491 <= unsigned'("00000000000100") when word(11) = '1' else unsigned'("11001001000100");
-  t1492 <= unsigned'("00000000000100") when word(12) = '1' else t1491;
-  t1493 <= unsigned'("1111100000000000") when word(11) = '1' else unsigned'("0000100000000000");
-  t1494 <= unsigned'("000000000000") when word(11) = '1' else unsigned'("110011001101");
-  t1495 <= t1493 when word(12) = '1' else unsigned'("0001" & t1494);
-  t1496 <= unsigned'("00" & t1492) when word(13) = '1' else t1495;
-  t1497 <= unsigned'("0001100001010") when word(11) = '1' else unsigned'("1110100011111");
-  t1498 <= unsigned'("0000011100110011") when word(11) = '1' else unsigned'("1111000000000000");
-  t1499 <= unsigned'("111" & t1497) when word(12) = '1' else t1498;
-  t1500 <= unsigned'("1000000000000") when word(11) = '1' else unsigned'("0000000000000");
-  t1501 <= v_cur6 when word(11) = '1' else v_cur5;
-  t1502 <= unsigned'("000" & t1500) when word(12) = '1' else t1501;
-  t1503 <= t1499 when word(13) = '1' else t1502;
-  t1504 <= t1496 when word(14) = '1' else t1503;
-  t1505 <= v_cur4 when word(11) = '1' else v_cur3;
-  t1506 <= v_cur2 when word(11) = '1' else v_cur1;
-  t1507 <= t1505 when word(12) = '1' else t1506;
-  t1508 <= v_az when word(11) = '1' else v_ay;
-  t1509 <= v_ax when word(11) = '1' else v_oz;
-  t1510 <= t1508 when word(12) = '1' else t1509;
-  t1511 <= t1507 when word(13) = '1' else t1510;
-  t1512 <= v_oy when word(11) = '1' else v_ox;
-  t1513 <= v_nz when word(11) = '1' else v_ny;
-  t1514 <= t1512 when word(12) = '1' else t1513;
-  t1515 <= v_nx when word(11) = '1' else v_pz;
-  t1516 <= v_py when word(11) = '1' else v_px;
-  t1517 <= t1515 when word(12) = '1' else t1516;
-  t1518 <= t1514 when word(13) = '1' else t1517;
-  t1519 <= t1511 when word(14) = '1' else t1518;
-  t1520 <= t1504 when word(15) = '1' else t1519;
-  t1521 <= t1490 when word(16) = '1' else t1520;
-  t1522 <= t1459 when word(17) = '1' else t1521;
-  t1523 <= unsigned'("0000000000000000") when word(19) = '1' else v_pose_margin;
-  t1524 <= unsigned'("0000000000000000") when word(20) = '1' else t1523;
-  t1525 <= unsigned'("0000000000000000") when word(21) = '1' else t1524;
-  t1526 <= v_chk_az_margin when word(19) = '1' else v_chk_az_abs;
-  t1527 <= v_chk_ay_fold when word(19) = '1' else v_chk_ay_margin;
-  t1528 <= t1526 when word(20) = '1' else t1527;
-  t1529 <= v_chk_ay_abs when word(19) = '1' else v_chk_ax_fold;
-  t1530 <= v_chk_ax_margin when word(19) = '1' else v_chk_ax_abs;
-  t1531 <= t1529 when word(20) = '1' else t1530;
-  t1532 <= t1528 when word(21) = '1' else t1531;
-  t1533 <= t1525 when word(22) = '1' else t1532;
-  t1534 <= unsigned'("0000000000000000") when word(23) = '1' else t1533;
-  t1535 <= unsigned'("0000000000000000") when word(24) = '1' else t1534;
-  t1536 <= unsigned'("0000000000000000") when word(25) = '1' else t1535;
-  t1537 <= v_chk_no_fold when word(19) = '1' else v_chk_no_margin;
-  t1538 <= v_chk_no_abs when word(19) = '1' else v_chk_oo_fold;
-  t1539 <= t1537 when word(20) = '1' else t1538;
-  t1540 <= v_chk_oo_margin when word(19) = '1' else v_chk_oo_abs;
-  t1541 <= v_chk_nn_margin when word(19) = '1' else v_chk_nn_abs;
-  t1542 <= t1540 when word(20) = '1' else t1541;
-  t1543 <= t1539 when word(21) = '1' else t1542;
-  t1544 <= v_chk_az when word(19) = '1' else v_chk_az_1;
-  t1545 <= v_chk_ay when word(19) = '1' else v_chk_ay_1;
-  t1546 <= t1544 when word(20) = '1' else t1545;
-  t1547 <= v_chk_ax when word(19) = '1' else v_chk_ax_1;
-  t1548 <= v_chk_no when word(19) = '1' else v_chk_no_yz;
-  t1549 <= t1547 when word(20) = '1' else t1548;
-  t1550 <= t1546 when word(21) = '1' else t1549;
-  t1551 <= t1543 when word(22) = '1' else t1550;
-  t1552 <= v_chk_no_z when word(19) = '1' else v_chk_oo;
-  t1553 <= v_chk_oo_yz when word(19) = '1' else v_chk_oo_z;
-  t1554 <= t1552 when word(20) = '1' else t1553;
-  t1555 <= v_chk_nn when word(19) = '1' else v_chk_nn_yz;
-  t1556 <= v_chk_nn_z when word(19) = '1' else v_mnz;
-  t1557 <= t1555 when word(20) = '1' else t1556;
-  t1558 <= t1554 when word(21) = '1' else t1557;
-  t1559 <= v_mnx when word(19) = '1' else v_theta6;
-  t1560 <= v_theta6_sing when word(19) = '1' else v_wrist_rest;
-  t1561 <= t1559 when word(20) = '1' else t1560;
-  t1562 <= v_wrist_sum when word(19) = '1' else v_minus_ob_x;
-  t1563 <= v_sing_n when word(19) = '1' else v_theta4;
-  t1564 <= t1562 when word(20) = '1' else t1563;
-  t1565 <= t1561 when word(21) = '1' else t1564;
-  t1566 <= t1558 when word(22) = '1' else t1565;
-  t1567 <= t1551 when word(23) = '1' else t1566;
-  t1568 <= v_wrist_margin when word(19) = '1' else v_theta6_vec;
-  t1569 <= v_wrist_o when word(19) = '1' else v_minus_ob_y;
-  t1570 <= t1568 when word(20) = '1' else t1569;
-  t1571 <= v_wrist_n when word(19) = '1' else v_theta5;
-  t1572 <= v_S5 when word(19) = '1' else v_theta4_reg;
-  t1573 <= t1571 when word(20) = '1' else t1572;
-  t1574 <= t1570 when word(21) = '1' else t1573;
-  t1575 <= v_phi4_flip when word(19) = '1' else v_phi4;
-  t1576 <= v_s5_mag when word(19) = '1' else v_minus_ab_x;
-  t1577 <= t1575 when word(20) = '1' else t1576;
-  t1578 <= v_u_wrist when word(19) = '1' else v_abx_mc_cur4;
-  t1579 <= v_ab_y when word(19) = '1' else v_ab_x;
-  t1580 <= t1578 when word(20) = '1' else t1579;
-  t1581 <= t1577 when word(21) = '1' else t1580;
-  t1582 <= t1574 when word(22) = '1' else t1581;
-  t1583 <= v_ob_y when word(19) = '1' else v_ob_x;
-  t1584 <= v_nb_y when word(19) = '1' else v_H8;
-  t1585 <= t1583 when word(20) = '1' else t1584;
-  t1586 <= v_ab_z when word(19) = '1' else v_a1x;
-  t1587 <= v_ob_z when word(19) = '1' else v_o1x;
-  t1588 <= t1586 when word(20) = '1' else t1587;
-  t1589 <= t1585 when word(21) = '1' else t1588;
-  t1590 <= v_nb_z when word(19) = '1' else v_H7;
-  t1591 <= v_psi when word(19) = '1' else v_theta2;
-  t1592 <= t1590 when word(20) = '1' else t1591;
-  t1593 <= v_minus_H6 when word(19) = '1' else v_minus_H5;
-  t1594 <= v_H6 when word(19) = '1' else v_H3_g;
-  t1595 <= t1593 when word(20) = '1' else t1594;
-  t1596 <= t1592 when word(21) = '1' else t1595;
-  t1597 <= t1589 when word(22) = '1' else t1596;
-  t1598 <= t1582 when word(23) = '1' else t1597;
-  t1599 <= t1567 when word(24) = '1' else t1598;
-  t1600 <= v_H5 when word(19) = '1' else v_minus_H3_H4;
-  t1601 <= v_minus_H3 when word(19) = '1' else v_H3;
-  t1602 <= t1600 when word(20) = '1' else t1601;
-  t1603 <= v_H2 when word(19) = '1' else v_theta3;
-  t1604 <= v_C3 when word(19) = '1' else v_C3_mag;
-  t1605 <= t1603 when word(20) = '1' else t1604;
-  t1606 <= t1602 when word(21) = '1' else t1605;
-  t1607 <= v_H1 when word(19) = '1' else v_H1_xy;
-  t1608 <= v_H1_y when word(19) = '1' else v_H4;
-  t1609 <= t1607 when word(20) = '1' else t1608;
-  t1610 <= v_theta1 when word(19) = '1' else v_shoulder_margin;
-  t1611 <= v_theta1_reg when word(19) = '1' else v_phi1_flip;
-  t1612 <= t1610 when word(20) = '1' else t1611;
-  t1613 <= t1609 when word(21) = '1' else t1612;
-  t1614 <= t1606 when word(22) = '1' else t1613;
-  t1615 <= v_phi1 when word(19) = '1' else v_rho;
-  t1616 <= v_u_shoulder when word(19) = '1' else v_pwy_s_cur1;
-  t1617 <= t1615 when word(20) = '1' else t1616;
-  t1618 <= v_l1_minus_pwz when word(19) = '1' else v_pwz;
-  t1619 <= v_pwy when word(19) = '1' else v_pwx;
-  t1620 <= t1618 when word(20) = '1' else t1619;
-  t1621 <= t1617 when word(21) = '1' else t1620;
-  t1622 <= v_may when word(19) = '1' else v_moy;
-  t1623 <= v_mny when word(19) = '1' else v_mc_cur4;
-  t1624 <= t1622 when word(20) = '1' else t1623;
-  t1625 <= v_s_cur4 when word(19) = '1' else v_c_cur3;
-  t1626 <= v_s_cur1 when word(19) = '1' else v_c_cur1;
-  t1627 <= t1625 when word(20) = '1' else t1626;
-  t1628 <= t1624 when word(21) = '1' else t1627;
-  t1629 <= t1621 when word(22) = '1' else t1628;
-  t1630 <= t1614 when word(23) = '1' else t1629;
-  t1631 <= unsigned'("00000000000100") when word(19) = '1' else unsigned'("11001001000100");
-  t1632 <= unsigned'("00000000000100") when word(20) = '1' else t1631;
-  t1633 <= unsigned'("1111100000000000") when word(19) = '1' else unsigned'("0000100000000000");
-  t1634 <= unsigned'("000000000000") when word(19) = '1' else unsigned'("110011001101");
-  t1635 <= t1633 when word(20) = '1' else unsigned'("0001" & t1634);
-  t1636 <= unsigned'("00" & t1632) when word(21) = '1' else t1635;
-  t1637 <= unsigned'("0001100001010") when word(19) = '1' else unsigned'("1110100011111");
-  t1638 <= unsigned'("0000011100110011") when word(19) = '1' else unsigned'("1111000000000000");
-  t1639 <= unsigned'("111" & t1637) when word(20) = '1' else t1638;
-  t1640 <= unsigned'("1000000000000") when word(19) = '1' else unsigned'("0000000000000");
-  t1641 <= v_cur6 when word(19) = '1' else v_cur5;
-  t1642 <= unsigned'("000" & t1640) when word(20) = '1' else t1641;
-  t1643 <= t1639 when word(21) = '1' else t1642;
-  t1644 <= t1636 when word(22) = '1' else t1643;
-  t1645 <= v_cur4 when word(19) = '1' else v_cur3;
-  t1646 <= v_cur2 when word(19) = '1' else v_cur1;
-  t1647 <= t1645 when word(20) = '1' else t1646;
-  t1648 <= v_az when word(19) = '1' else v_ay;
-  t1649 <= v_ax when word(19) = '1' else v_oz;
-  t1650 <= t1648 when word(20) = '1' else t1649;
-  t1651 <= t1647 when word(21) = '1' else t1650;
-  t1652 <= v_oy when word(19) = '1' else v_ox;
-  t1653 <= v_nz when word(19) = '1' else v_ny;
-  t1654 <= t1652 when word(20) = '1' else t1653;
-  t1655 <= v_nx when word(19) = '1' else v_pz;
-  t1656 <= v_py when word(19) = '1' else v_px;
-  t1657 <= t1655 when word(20) = '1' else t1656;
-  t1658 <= t1654 when word(21) = '1' else t1657;
-  t1659 <= t1651 when word(22) = '1' else t1658;
-  t1660 <= t1644 when word(23) = '1' else t1659;
-  t1661 <= t1630 when word(24) = '1' else t1660;
-  t1662 <= t1599 when word(25) = '1' else t1661;
-  t1663 <= unsigned'("0000000000000000") when word(31) = '1' else v_pose_margin;
-  t1664 <= unsigned'("0000000000000000") when word(32) = '1' else t1663;
-  t1665 <= unsigned'("0000000000000000") when word(33) = '1' else t1664;
-  t1666 <= v_chk_az_margin when word(31) = '1' else v_chk_az_abs;
-  t1667 <= v_chk_ay_fold when word(31) = '1' else v_chk_ay_margin;
-  t1668 <= t1666 when word(32) = '1' else t1667;
-  t1669 <= v_chk_ay_abs when word(31) = '1' else v_chk_ax_fold;
-  t1670 <= v_chk_ax_margin when word(31) = '1' else v_chk_ax_abs;
-  t1671 <= t1669 when word(32) = '1' else t1670;
-  t1672 <= t1668 when word(33) = '1' else t1671;
-  t1673 <= t1665 when word(34) = '1' else t1672;
-  t1674 <= unsigned'("0000000000000000") when word(35) = '1' else t1673;
-  t1675 <= unsigned'("0000000000000000") when word(36) = '1' else t1674;
-  t1676 <= unsigned'("0000000000000000") when word(37) = '1' else t1675;
-  t1677 <= v_chk_no_fold when word(31) = '1' else v_chk_no_margin;
-  t1678 <= v_chk_no_abs when word(31) = '1' else v_chk_oo_fold;
-  t1679 <= t1677 when word(32) = '1' else t1678;
-  t1680 <= v_chk_oo_margin when word(31) = '1' else v_chk_oo_abs;
-  t1681 <= v_chk_nn_margin when word(31) = '1' else v_chk_nn_abs;
-  t1682 <= t1680 when word(32) = '1' else t1681;
-  t1683 <= t1679 when word(33) = '1' else t1682;
-  t1684 <= v_chk_az when word(31) = '1' else v_chk_az_1;
-  t1685 <= v_chk_ay when word(31) = '1' else v_chk_ay_1;
-  t1686 <= t1684 when word(32) = '1' else t1685;
-  t1687 <= v_chk_ax when word(31) = '1' else v_chk_ax_1;
-  t1688 <= v_chk_no when word(31) = '1' else v_chk_no_yz;
-  t1689 <= t1687 when word(32) = '1' else t1688;
-  t1690 <= t1686 when word(33) = '1' else t1689;
-  t1691 <= t1683 when word(34) = '1' else t1690;
-  t1692 <= v_chk_no_z when word(31) = '1' else v_chk_oo;
-  t1693 <= v_chk_oo_yz when word(31) = '1' else v_chk_oo_z;
-  t1694 <= t1692 when word(32) = '1' else t1693;
-  t1695 <= v_chk_nn when word(31) = '1' else v_chk_nn_yz;
-  t1696 <= v_chk_nn_z when word(31) = '1' else v_mnz;
-  t1697 <= t1695 when word(32) = '1' else t1696;
-  t1698 <= t1694 when word(33) = '1' else t1697;
-  t1699 <= v_mnx when word(31) = '1' else v_theta6;
-  t1700 <= v_theta6_sing when word(31) = '1' else v_wrist_rest;
-  t1701 <= t1699 when word(32) = '1' else t1700;
-  t1702 <= v_wrist_sum when word(31) = '1' else v_minus_ob_x;
-  t1703 <= v_sing_n when word(31) = '1' else v_theta4;
-  t1704 <= t1702 when word(32) = '1' else t1703;
-  t1705 <= t1701 when word(33) = '1' else t1704;
-  t1706 <= t1698 when word(34) = '1' else t1705;
-  t1707 <= t1691 when word(35) = '1' else t1706;
-  t1708 <= v_wrist_margin when word(31) = '1' else v_theta6_vec;
-  t1709 <= v_wrist_o when word(31) = '1' else v_minus_ob_y;
-  t1710 <= t1708 when word(32) = '1' else t1709;
-  t1711 <= v_wrist_n when word(31) = '1' else v_theta5;
-  t1712 <= v_S5 when word(31) = '1' else v_theta4_reg;
-  t1713 <= t1711 when word(32) = '1' else t1712;
-  t1714 <= t1710 when word(33) = '1' else t1713;
-  t1715 <= v_phi4_flip when word(31) = '1' else v_phi4;
-  t1716 <= v_s5_mag when word(31) = '1' else v_minus_ab_x;
-  t1717 <= t1715 when word(32) = '1' else t1716;
-  t1718 <= v_u_wrist when word(31) = '1' else v_abx_mc_cur4;
-  t1719 <= v_ab_y when word(31) = '1' else v_ab_x;
-  t1720 <= t1718 when word(32) = '1' else t1719;
-  t1721 <= t1717 when word(33) = '1' else t1720;
-  t1722 <= t1714 when word(34) = '1' else t1721;
-  t1723 <= v_ob_y when word(31) = '1' else v_ob_x;
-  t1724 <= v_nb_y when word(31) = '1' else v_H8;
-  t1725 <= t1723 when word(32) = '1' else t1724;
-  t1726 <= v_ab_z when word(31) = '1' else v_a1x;
-  t1727 <= v_ob_z when word(31) = '1' else v_o1x;
-  t1728 <= t1726 when word(32) = '1' else t1727;
-  t1729 <= t1725 when word(33) = '1' else t1728;
-  t1730 <= v_nb_z when word(31) = '1' else v_H7;
-  t1731 <= v_psi when word(31) = '1' else v_theta2;
-  t1732 <= t1730 when word(32) = '1' else t1731;
-  t1733 <= v_minus_H6 when word(31) = '1' else v_minus_H5;
-  t1734 <= v_H6 when word(31) = '1' else v_H3_g;
-  t1735 <= t1733 when word(32) = '1' else t1734;
-  t1736 <= t1732 when word(33) = '1' else t1735;
-  t1737 <= t1729 when word(34) = '1' else t1736;
-  t1738 <= t1722 when word(35) = '1' else t1737;
-  t1739 <= t1707 when word(36) = '1' else t1738;
-  t1740 <= v_H5 when word(31) = '1' else v_minus_H3_H4;
-  t1741 <= v_minus_H3 when word(31) = '1' else v_H3;
-  t1742 <= t1740 when word(32) = '1' else t1741;
-  t1743 <= v_H2 when word(31) = '1' else v_theta3;
-  t1744 <= v_C3 when word(31) = '1' else v_C3_mag;
-  t1745 <= t1743 when word(32) = '1' else t1744;
-  t1746 <= t1742 when word(33) = '1' else t1745;
-  t1747 <= v_H1 when word(31) = '1' else v_H1_xy;
-  t1748 <= v_H1_y when word(31) = '1' else v_H4;
-  t1749 <= t1747 when word(32) = '1' else t1748;
-  t1750 <= v_theta1 when word(31) = '1' else v_shoulder_margin;
-  t1751 <= v_theta1_reg when word(31) = '1' else v_phi1_flip;
-  t1752 <= t1750 when word(32) = '1' else t1751;
-  t1753 <= t1749 when word(33) = '1' else t1752;
-  t1754 <= t1746 when word(34) = '1' else t1753;
-  t1755 <= v_phi1 when word(31) = '1' else v_rho;
-  t1756 <= v_u_shoulder when word(31) = '1' else v_pwy_s_cur1;
-  t1757 <= t1755 when word(32) = '1' else t1756;
-  t1758 <= v_l1_minus_pwz when word(31) = '1' else v_pwz;
-  t1759 <= v_pwy when word(31) = '1' else v_pwx;
-  t1760 <= t1758 when word(32) = '1' else t1759;
-  t1761 <= t1757 when word(33) = '1' else t1760;
-  t1762 <= v_may when word(31) = '1' else v_moy;
-  t1763 <= v_mny when word(31) = '1' else v_mc_cur4;
-  t1764 <= t1762 when word(32) = '1' else t1763;
-  t1765 <= v_s_cur4 when word(31) = '1' else v_c_cur3;
-  t1766 <= v_s_cur1 when word(31) = '1' else v_c_cur1;
-  t1767 <= t1765 when word(32) = '1' else t1766;
-  t1768 <= t1764 when word(33) = '1' else t1767;
-  t1769 <= t1761 when word(34) = '1' else t1768;
-  t1770 <= t1754 when word(35) = '1' else t1769;
-  t1771 <= unsigned'("00000000000100") when word(31) = '1' else unsigned'("11001001000100");
-  t1772 <= unsigned'("00000000000100") when word(32) = '1' else t1771;
-  t1773 <= unsigned'("1111100000000000") when word(31) = '1' else unsigned'("0000100000000000");
-  t1774 <= unsigned'("000000000000") when word(31) = '1' else unsigned'("110011001101");
-  t1775 <= t1773 when word(32) = '1' else unsigned'("0001" & t1774);
-  t1776 <= unsigned'("00" & t1772) when word(33) = '1' else t1775;
-  t1777 <= unsigned'("0001100001010") when word(31) = '1' else unsigned'("1110100011111");
-  t1778 <= unsigned'("0000011100110011") when word(31) = '1' else unsigned'("1111000000000000");
-  t1779 <= unsigned'("111" & t1777) when word(32) = '1' else t1778;
-  t1780 <= unsigned'("1000000000000") when word(31) = '1' else unsigned'("0000000000000");
-  t1781 <= v_cur6 when word(31) = '1' else v_cur5;
-  t1782 <= unsigned'("000" & t1780) when word(32) = '1' else t1781;
-  t1783 <= t1779 when word(33) = '1' else t1782;
-  t1784 <= t1776 when word(34) = '1' else t1783;
-  t1785 <= v_cur4 when word(31) = '1' else v_cur3;
-  t1786 <= v_cur2 when word(31) = '1' else v_cur1;
-  t1787 <= t1785 when word(32) = '1' else t1786;
-  t1788 <= v_az when word(31) = '1' else v_ay;
-  t1789 <= v_ax when word(31) = '1' else v_oz;
-  t1790 <= t1788 when word(32) = '1' else t1789;
-  t1791 <= t1787 when word(33) = '1' else t1790;
-  t1792 <= v_oy when word(31) = '1' else v_ox;
-  t1793 <= v_nz when word(31) = '1' else v_ny;
-  t1794 <= t1792 when word(32) = '1' else t1793;
-  t1795 <= v_nx when word(31) = '1' else v_pz;
-  t1796 <= v_py when word(31) = '1' else v_px;
-  t1797 <= t1795 when word(32) = '1' else t1796;
-  t1798 <= t1794 when word(33) = '1' else t1797;
-  t1799 <= t1791 when word(34) = '1' else t1798;
-  t1800 <= t1784 when word(35) = '1' else t1799;
-  t1801 <= t1770 when word(36) = '1' else t1800;
-  t1802 <= t1739 when word(37) = '1' else t1801;
-  t1803 <= unsigned'("0000000000000000") when word(39) = '1' else v_pose_margin;
-  t1804 <= unsigned'("0000000000000000") when word(40) = '1' else t1803;
-  t1805 <= unsigned'("0000000000000000") when word(41) = '1' else t1804;
-  t1806 <= v_chk_az_margin when word(39) = '1' else v_chk_az_abs;
-  t1807 <= v_chk_ay_fold when word(39) = '1' else v_chk_ay_margin;
-  t1808 <= t1806 when word(40) = '1' else t1807;
-  t1809 <= v_chk_ay_abs when word(39) = '1' else v_chk_ax_fold;
-  t1810 <= v_chk_ax_margin when word(39) = '1' else v_chk_ax_abs;
-  t1811 <= t1809 when word(40) = '1' else t1810;
-  t1812 <= t1808 when word(41) = '1' else t1811;
-  t1813 <= t1805 when word(42) = '1' else t1812;
-  t1814 <= unsigned'("0000000000000000") when word(43) = '1' else t1813;
-  t1815 <= unsigned'("0000000000000000") when word(44) = '1' else t1814;
-  t1816 <= unsigned'("0000000000000000") when word(45) = '1' else t1815;
-  t1817 <= v_chk_no_fold when word(39) = '1' else v_chk_no_margin;
-  t1818 <= v_chk_no_abs when word(39) = '1' else v_chk_oo_fold;
-  t1819 <= t1817 when word(40) = '1' else t1818;
-  t1820 <= v_chk_oo_margin when word(39) = '1' else v_chk_oo_abs;
-  t1821 <= v_chk_nn_margin when word(39) = '1' else v_chk_nn_abs;
-  t1822 <= t1820 when word(40) = '1' else t1821;
-  t1823 <= t1819 when word(41) = '1' else t1822;
-  t1824 <= v_chk_az when word(39) = '1' else v_chk_az_1;
-  t1825 <= v_chk_ay when word(39) = '1' else v_chk_ay_1;
-  t1826 <= t1824 when word(40) = '1' else t1825;
-  t1827 <= v_chk_ax when word(39) = '1' else v_chk_ax_1;
-  t1828 <= v_chk_no when word(39) = '1' else v_chk_no_yz;
-  t1829 <= t1827 when word(40) = '1' else t1828;
-  t1830 <= t1826 when word(41) = '1' else t1829;
-  t1831 <= t1823 when word(42) = '1' else t1830;
-  t1832 <= v_chk_no_z when word(39) = '1' else v_chk_oo;
-  t1833 <= v_chk_oo_yz when word(39) = '1' else v_chk_oo_z;
-  t1834 <= t1832 when word(40) = '1' else t1833;
-  t1835 <= v_chk_nn when word(39) = '1' else v_chk_nn_yz;
-  t1836 <= v_chk_nn_z when word(39) = '1' else v_mnz;
-  t1837 <= t1835 when word(40) = '1' else t1836;
-  t1838 <= t1834 when word(41) = '1' else t1837;
-  t1839 <= v_mnx when word(39) = '1' else v_theta6;
-  t1840 <= v_theta6_sing when word(39) = '1' else v_wrist_rest;
-  t1841 <= t1839 when word(40) = '1' else t1840;
-  t1842 <= v_wrist_sum when word(39) = '1' else v_minus_ob_x;
-  t1843 <= v_sing_n when word(39) = '1' else v_theta4;
-  t1844 <= t1842 when word(40) = '1' else t1843;
-  t1845 <= t1841 when word(41) = '1' else t1844;
-  t1846 <= t1838 when word(42) = '1' else t1845;
-  t1847 <= t1831 when word(43) = '1' else t1846;
-  t1848 <= v_wrist_margin when word(39) = '1' else v_theta6_vec;
-  t1849 <= v_wrist_o when word(39) = '1' else v_minus_ob_y;
-  t1850 <= t1848 when word(40) = '1' else t1849;
-  t1851 <= v_wrist_n when word(39) = '1' else v_theta5;
-  t1852 <= v_S5 when word(39) = '1' else v_theta4_reg;
-  t1853 <= t1851 when word(40) = '1' else t1852;
-  t1854 <= t1850 when word(41) = '1' else t1853;
-  t1855 <= v_phi4_flip when word(39) = '1' else v_phi4;
-  t1856 <= v_s5_mag when word(39) = '1' else v_minus_ab_x;
-  t1857 <= t1855 when word(40) = '1' else t1856;
-  t1858 <= v_u_wrist when word(39) = '1' else v_abx_mc_cur4;
-  t1859 <= v_ab_y when word(39) = '1' else v_ab_x;
-  t1860 <= t1858 when word(40) = '1' else t1859;
-  t1861 <= t1857 when word(41) = '1' else t1860;
-  t1862 <= t1854 when word(42) = '1' else t1861;
-  t1863 <= v_ob_y when word(39) = '1' else v_ob_x;
-  t1864 <= v_nb_y when word(39) = '1' else v_H8;
-  t1865 <= t1863 when word(40) = '1' else t1864;
-  t1866 <= v_ab_z when word(39) = '1' else v_a1x;
-  t1867 <= v_ob_z when word(39) = '1' else v_o1x;
-  t1868 <= t1866 when word(40) = '1' else t1867;
-  t1869 <= t1865 when word(41) = '1' else t1868;
-  t1870 <= v_nb_z when word(39) = '1' else v_H7;
-  t1871 <= v_psi when word(39) = '1' else v_theta2;
-  t1872 <= t1870 when word(40) = '1' else t1871;
-  t1873 <= v_minus_H6 when word(39) = '1' else v_minus_H5;
-  t1874 <= v_H6 when word(39) = '1' else v_H3_g;
-  t1875 <= t1873 when word(40) = '1' else t1874;
-  t1876 <= t1872 when word(41) = '1' else t1875;
-  t1877 <= t1869 when word(42) = '1' else t1876;
-  t1878 <= t1862 when word(43) = '1' else t1877;
-  t1879 <= t1847 when word(44) = '1' else t1878;
-  t1880 <= v_H5 when word(39) = '1' else v_minus_H3_H4;
-  t1881 <= v_minus_H3 when word(39) = '1' else v_H3;
-  t1882 <= t1880 when word(40) = '1' else t1881;
-  t1883 <= v_H2 when word(39) = '1' else v_theta3;
-  t1884 <= v_C3 when word(39) = '1' else v_C3_mag;
-  t1885 <= t1883 when word(40) = '1' else t1884;
-  t1886 <= t1882 when word(41) = '1' else t1885;
-  t1887 <= v_H1 when word(39) = '1' else v_H1_xy;
-  t1888 <= v_H1_y when word(39) = '1' else v_H4;
-  t1889 <= t1887 when word(40) = '1' else t1888;
-  t1890 <= v_theta1 when word(39) = '1' else v_shoulder_margin;
-  t1891 <= v_theta1_reg when word(39) = '1' else v_phi1_flip;
-  t1892 <= t1890 when word(40) = '1' else t1891;
-  t1893 <= t1889 when word(41) = '1' else t1892;
-  t1894 <= t1886 when word(42) = '1' else t1893;
-  t1895 <= v_phi1 when word(39) = '1' else v_rho;
-  t1896 <= v_u_shoulder when word(39) = '1' else v_pwy_s_cur1;
-  t1897 <= t1895 when word(40) = '1' else t1896;
-  t1898 <= v_l1_minus_pwz when word(39) = '1' else v_pwz;
-  t1899 <= v_pwy when word(39) = '1' else v_pwx;
-  t1900 <= t1898 when word(40) = '1' else t1899;
-  t1901 <= t1897 when word(41) = '1' else t1900;
-  t1902 <= v_may when word(39) = '1' else v_moy;
-  t1903 <= v_mny when word(39) = '1' else v_mc_cur4;
-  t1904 <= t1902 when word(40) = '1' else t1903;
-  t1905 <= v_s_cur4 when word(39) = '1' else v_c_cur3;
-  t1906 <= v_s_cur1 when word(39) = '1' else v_c_cur1;
-  t1907 <= t1905 when word(40) = '1' else t1906;
-  t1908 <= t1904 when word(41) = '1' else t1907;
-  t1909 <= t1901 when word(42) = '1' else t1908;
-  t1910 <= t1894 when word(43) = '1' else t1909;
-  t1911 <= unsigned'("00000000000100") when word(39) = '1' else unsigned'("11001001000100");
-  t1912 <= unsigned'("00000000000100") when word(40) = '1' else t1911;
-  t1913 <= unsigned'("1111100000000000") when word(39) = '1' else unsigned'("0000100000000000");
-  t1914 <= unsigned'("000000000000") when word(39) = '1' else unsigned'("110011001101");
-  t1915 <= t1913 when word(40) = '1' else unsigned'("0001" & t1914);
-  t1916 <= unsigned'("00" & t1912) when word(41) = '1' else t1915;
-  t1917 <= unsigned'("0001100001010") when word(39) = '1' else unsigned'("1110100011111");
-  t1918 <= unsigned'("0000011100110011") when word(39) = '1' else unsigned'("1111000000000000");
-  t1919 <= unsigned'("111" & t1917) when word(40) = '1' else t1918;
-  t1920 <= unsigned'("1000000000000") when word(39) = '1' else unsigned'("0000000000000");
-  t1921 <= v_cur6 when word(39) = '1' else v_cur5;
-  t1922 <= unsigned'("000" & t1920) when word(40) = '1' else t1921;
-  t1923 <= t1919 when word(41) = '1' else t1922;
-  t1924 <= t1916 when word(42) = '1' else t1923;
-  t1925 <= v_cur4 when word(39) = '1' else v_cur3;
-  t1926 <= v_cur2 when word(39) = '1' else v_cur1;
-  t1927 <= t1925 when word(40) = '1' else t1926;
-  t1928 <= v_az when word(39) = '1' else v_ay;
-  t1929 <= v_ax when word(39) = '1' else v_oz;
-  t1930 <= t1928 when word(40) = '1' else t1929;
-  t1931 <= t1927 when word(41) = '1' else t1930;
-  t1932 <= v_oy when word(39) = '1' else v_ox;
-  t1933 <= v_nz when word(39) = '1' else v_ny;
-  t1934 <= t1932 when word(40) = '1' else t1933;
-  t1935 <= v_nx when word(39) = '1' else v_pz;
-  t1936 <= v_py when word(39) = '1' else v_px;
-  t1937 <= t1935 when word(40) = '1' else t1936;
-  t1938 <= t1934 when word(41) = '1' else t1937;
-  t1939 <= t1931 when word(42) = '1' else t1938;
-  t1940 <= t1924 when word(43) = '1' else t1939;
-  t1941 <= t1910 when word(44) = '1' else t1940;
-  t1942 <= t1879 when word(45) = '1' else t1941;
-  t1943 <= unsigned'("0000000000000000") when word(47) = '1' else v_pose_margin;
-  t1944 <= unsigned'("0000000000000000") when word(48) = '1' else t1943;
-  t1945 <= unsigned'("0000000000000000") when word(49) = '1' else t1944;
-  t1946 <= v_chk_az_margin when word(47) = '1' else v_chk_az_abs;
-  t1947 <= v_chk_ay_fold when word(47) = '1' else v_chk_ay_margin;
-  t1948 <= t1946 when word(48) = '1' else t1947;
-  t1949 <= v_chk_ay_abs when word(47) = '1' else v_chk_ax_fold;
-  t1950 <= v_chk_ax_margin when word(47) = '1' else v_chk_ax_abs;
-  t1951 <= t1949 when word(48) = '1' else t1950;
-  t1952 <= t1948 when word(49) = '1' else t1951;
-  t1953 <= t1945 when word(50) = '1' else t1952;
-  t1954 <= unsigned'("0000000000000000") when word(51) = '1' else t1953;
-  t1955 <= unsigned'("0000000000000000") when word(52) = '1' else t1954;
-  t1956 <= unsigned'("0000000000000000") when word(53) = '1' else t1955;
-  t1957 <= v_chk_no_fold when word(47) = '1' else v_chk_no_margin;
-  t1958 <= v_chk_no_abs when word(47) = '1' else v_chk_oo_fold;
-  t1959 <= t1957 when word(48) = '1' else t1958;
-  t1960 <= v_chk_oo_margin when word(47) = '1' else v_chk_oo_abs;
-  t1961 <= v_chk_nn_margin when word(47) = '1' else v_chk_nn_abs;
-  t1962 <= t1960 when word(48) = '1' else t1961;
-  t1963 <= t1959 when word(49) = '1' else t1962;
-  t1964 <= v_chk_az when word(47) = '1' else v_chk_az_1;
-  t1965 <= v_chk_ay when word(47) = '1' else v_chk_ay_1;
-  t1966 <= t1964 when word(48) = '1' else t1965;
-  t1967 <= v_chk_ax when word(47) = '1' else v_chk_ax_1;
-  t1968 <= v_chk_no when word(47) = '1' else v_chk_no_yz;
-  t1969 <= t1967 when word(48) = '1' else t1968;
-  t1970 <= t1966 when word(49) = '1' else t1969;
-  t1971 <= t1963 when word(50) = '1' else t1970;
-  t1972 <= v_chk_no_z when word(47) = '1' else v_chk_oo;
-  t1973 <= v_chk_oo_yz when word(47) = '1' else v_chk_oo_z;
-  t1974 <= t1972 when word(48) = '1' else t1973;
-  t1975 <= v_chk_nn when word(47) = '1' else v_chk_nn_yz;
-  t1976 <= v_chk_nn_z when word(47) = '1' else v_mnz;
-  t1977 <= t1975 when word(48) = '1' else t1976;
-  t1978 <= t1974 when word(49) = '1' else t1977;
-  t1979 <= v_mnx when word(47) = '1' else v_theta6;
-  t1980 <= v_theta6_sing when word(47) = '1' else v_wrist_rest;
-  t1981 <= t1979 when word(48) = '1' else t1980;
-  t1982 <= v_wrist_sum when word(47) = '1' else v_minus_ob_x;
-  t1983 <= v_sing_n when word(47) = '1' else v_theta4;
-  t1984 <= t1982 when word(48) = '1' else t1983;
-  t1985 <= t1981 when word(49) = '1' else t1984;
-  t1986 <= t1978 when word(50) = '1' else t1985;
-  t1987 <= t1971 when word(51) = '1' else t1986;
-  t1988 <= v_wrist_margin when word(47) = '1' else v_theta6_vec;
-  t1989 <= v_wrist_o when word(47) = '1' else v_minus_ob_y;
-  t1990 <= t1988 when word(48) = '1' else t1989;
-  t1991 <= v_wrist_n when word(47) = '1' else v_theta5;
-  t1992 <= v_S5 when word(47) = '1' else v_theta4_reg;
-  t1993 <= t1991 when word(48) = '1' else t1992;
-  t1994 <= t1990 when word(49) = '1' else t1993;
-  t1995 <= v_phi4_flip when word(47) = '1' else v_phi4;
-  t1996 <= v_s5_mag when word(47) = '1' else v_minus_ab_x;
-  t1997 <= t1995 when word(48) = '1' else t1996;
-  t1998 <= v_u_wrist when word(47) = '1' else v_abx_mc_cur4;
-  t1999 <= v_ab_y when word(47) = '1' else v_ab_x;
-  t2000 <= t1998 when word(48) = '1' else t1999;
-  t2001 <= t1997 when word(49) = '1' else t2000;
-  t2002 <= t1994 when word(50) = '1' else t2001;
-  t2003 <= v_ob_y when word(47) = '1' else v_ob_x;
-  t2004 <= v_nb_y when word(47) = '1' else v_H8;
-  t2005 <= t2003 when word(48) = '1' else t2004;
-  t2006 <= v_ab_z when word(47) = '1' else v_a1x;
-  t2007 <= v_ob_z when word(47) = '1' else v_o1x;
-  t2008 <= t2006 when word(48) = '1' else t2007;
-  t2009 <= t2005 when word(49) = '1' else t2008;
-  t2010 <= v_nb_z when word(47) = '1' else v_H7;
-  t2011 <= v_psi when word(47) = '1' else v_theta2;
-  t2012 <= t2010 when word(48) = '1' else t2011;
-  t2013 <= v_minus_H6 when word(47) = '1' else v_minus_H5;
-  t2014 <= v_H6 when word(47) = '1' else v_H3_g;
-  t2015 <= t2013 when word(48) = '1' else t2014;
-  t2016 <= t2012 when word(49) = '1' else t2015;
-  t2017 <= t2009 when word(50) = '1' else t2016;
-  t2018 <= t2002 when word(51) = '1' else t2017;
-  t2019 <= t1987 when word(52) = '1' else t2018;
-  t2020 <= v_H5 when word(47) = '1' else v_minus_H3_H4;
-  t2021 <= v_minus_H3 when word(47) = '1' else v_H3;
-  t2022 <= t2020 when word(48) = '1' else t2021;
-  t2023 <= v_H2 when word(47) = '1' else v_theta3;
-  t2024 <= v_C3 when word(47) = '1' else v_C3_mag;
-  t2025 <= t2023 when word(48) = '1' else t2024;
-  t2026 <= t2022 when word(49) = '1' else t2025;
-  t2027 <= v_H1 when word(47) = '1' else v_H1_xy;
-  t2028 <= v_H1_y when word(47) = '1' else v_H4;
-  t2029 <= t2027 when word(48) = '1' else t2028;
-  t2030 <= v_theta1 when word(47) = '1' else v_shoulder_margin;
-  t2031 <= v_theta1_reg when word(47) = '1' else v_phi1_flip;
-  t2032 <= t2030 when word(48) = '1' else t2031;
-  t2033 <= t2029 when word(49) = '1' else t2032;
-  t2034 <= t2026 when word(50) = '1' else t2033;
-  t2035 <= v_phi1 when word(47) = '1' else v_rho;
-  t2036 <= v_u_shoulder when word(47) = '1' else v_pwy_s_cur1;
-  t2037 <= t2035 when word(48) = '1' else t2036;
-  t2038 <= v_l1_minus_pwz when word(47) = '1' else v_pwz;
-  t2039 <= v_pwy when word(47) = '1' else v_pwx;
-  t2040 <= t2038 when word(48) = '1' else t2039;
-  t2041 <= t2037 when word(49) = '1' else t2040;
-  t2042 <= v_may when word(47) = '1' else v_moy;
-  t2043 <= v_mny when word(47) = '1' else v_mc_cur4;
-  t2044 <= t2042 when word(48) = '1' else t2043;
-  t2045 <= v_s_cur4 when word(47) = '1' else v_c_cur3;
-  t2046 <= v_s_cur1 when word(47) = '1' else v_c_cur1;
-  t2047 <= t2045 when word(48) = '1' else t2046;
-  t2048 <= t2044 when word(49) = '1' else t2047;
-  t2049 <= t2041 when word(50) = '1' else t2048;
-  t2050 <= t2034 when word(51) = '1' else t2049;
-  t2051 <= unsigned'("00000000000100") when word(47) = '1' else unsigned'("11001001000100");
-  t2052 <= unsigned'("00000000000100") when word(48) = '1' else t2051;
-  t2053 <= unsigned'("1111100000000000") when word(47) = '1' else unsigned'("0000100000000000");
-  t2054 <= unsigned'("000000000000") when word(47) = '1' else unsigned'("110011001101");
-  t2055 <= t2053 when word(48) = '1' else unsigned'("0001" & t2054);
-  t2056 <= unsigned'("00" & t2052) when word(49) = '1' else t2055;
-  t2057 <= unsigned'("0001100001010") when word(47) = '1' else unsigned'("1110100011111");
-  t2058 <= unsigned'("0000011100110011") when word(47) = '1' else unsigned'("1111000000000000");
-  t2059 <= unsigned'("111" & t2057) when word(48) = '1' else t2058;
-  t2060 <= unsigned'("1000000000000") when word(47) = '1' else unsigned'("0000000000000");
-  t2061 <= v_cur6 when word(47) = '1' else v_cur5;
-  t2062 <= unsigned'("000" & t2060) when word(48) = '1' else t2061;
-  t2063 <= t2059 when word(49) = '1' else t2062;
-  t2064 <= t2056 when word(50) = '1' else t2063;
-  t2065 <= v_cur4 when word(47) = '1' else v_cur3;
-  t2066 <= v_cur2 when word(47) = '1' else v_cur1;
-  t2067 <= t2065 when word(48) = '1' else t2066;
-  t2068 <= v_az when word(47) = '1' else v_ay;
-  t2069 <= v_ax when word(47) = '1' else v_oz;
-  t2070 <= t2068 when word(48) = '1' else t2069;
-  t2071 <= t2067 when word(49) = '1' else t2070;
-  t2072 <= v_oy when word(47) = '1' else v_ox;
-  t2073 <= v_nz when word(47) = '1' else v_ny;
-  t2074 <= t2072 when word(48) = '1' else t2073;
-  t2075 <= v_nx when word(47) = '1' else v_pz;
-  t2076 <= v_py when word(47) = '1' else v_px;
-  t2077 <= t2075 when word(48) = '1' else t2076;
-  t2078 <= t2074 when word(49) = '1' else t2077;
-  t2079 <= t2071 when word(50) = '1' else t2078;
-  t2080 <= t2064 when word(51) = '1' else t2079;
-  t2081 <= t2050 when word(52) = '1' else t2080;
-  t2082 <= t2019 when word(53) = '1' else t2081;
-  t2083 <= word(57 downto 56) when t104(0) = '1' else word(67 downto 66);
-  t2084 <= word(64 downto 58) when t104(0) = '1' else word(74 downto 68);
-  t2085 <= unsigned'("0000000001") when t265(0) = '1' else t8;
-  write_start <= t1241 when t108(0) = '1' else unsigned'("0");
+
+  -- ==== cordic ====
+  cordic_nd <= cm_run and word(0);
+
+  -- ==== cordic x ====
+  cordic_x_in_mux <= unsigned'("0000000000000000") when word(3) = '1' else v_pose_margin;
+  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux;
+  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(5) = '1' else cordic_x_in_mux_2;
+  cordic_x_in_mux_4 <= v_chk_az_margin when word(3) = '1' else v_chk_az_abs;
+  cordic_x_in_mux_5 <= v_chk_ay_fold when word(3) = '1' else v_chk_ay_margin;
+  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(4) = '1' else cordic_x_in_mux_5;
+  cordic_x_in_mux_7 <= v_chk_ay_abs when word(3) = '1' else v_chk_ax_fold;
+  cordic_x_in_mux_8 <= v_chk_ax_margin when word(3) = '1' else v_chk_ax_abs;
+  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(4) = '1' else cordic_x_in_mux_8;
+  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(5) = '1' else cordic_x_in_mux_9;
+  cordic_x_in_mux_11 <= cordic_x_in_mux_3 when word(6) = '1' else cordic_x_in_mux_10;
+  cordic_x_in_mux_12 <= unsigned'("0000000000000000") when word(7) = '1' else cordic_x_in_mux_11;
+  cordic_x_in_mux_13 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_x_in_mux_12;
+  cordic_x_in_mux_14 <= unsigned'("0000000000000000") when word(9) = '1' else cordic_x_in_mux_13;
+  cordic_x_in_mux_15 <= v_chk_no_fold when word(3) = '1' else v_chk_no_margin;
+  cordic_x_in_mux_16 <= v_chk_no_abs when word(3) = '1' else v_chk_oo_fold;
+  cordic_x_in_mux_17 <= cordic_x_in_mux_15 when word(4) = '1' else cordic_x_in_mux_16;
+  cordic_x_in_mux_18 <= v_chk_oo_margin when word(3) = '1' else v_chk_oo_abs;
+  cordic_x_in_mux_19 <= v_chk_nn_margin when word(3) = '1' else v_chk_nn_abs;
+  cordic_x_in_mux_20 <= cordic_x_in_mux_18 when word(4) = '1' else cordic_x_in_mux_19;
+  cordic_x_in_mux_21 <= cordic_x_in_mux_17 when word(5) = '1' else cordic_x_in_mux_20;
+  cordic_x_in_mux_22 <= v_chk_az when word(3) = '1' else v_chk_az_1;
+  cordic_x_in_mux_23 <= v_chk_ay when word(3) = '1' else v_chk_ay_1;
+  cordic_x_in_mux_24 <= cordic_x_in_mux_22 when word(4) = '1' else cordic_x_in_mux_23;
+  cordic_x_in_mux_25 <= v_chk_ax when word(3) = '1' else v_chk_ax_1;
+  cordic_x_in_mux_26 <= v_chk_no when word(3) = '1' else v_chk_no_yz;
+  cordic_x_in_mux_27 <= cordic_x_in_mux_25 when word(4) = '1' else cordic_x_in_mux_26;
+  cordic_x_in_mux_28 <= cordic_x_in_mux_24 when word(5) = '1' else cordic_x_in_mux_27;
+  cordic_x_in_mux_29 <= cordic_x_in_mux_21 when word(6) = '1' else cordic_x_in_mux_28;
+  cordic_x_in_mux_30 <= v_chk_no_z when word(3) = '1' else v_chk_oo;
+  cordic_x_in_mux_31 <= v_chk_oo_yz when word(3) = '1' else v_chk_oo_z;
+  cordic_x_in_mux_32 <= cordic_x_in_mux_30 when word(4) = '1' else cordic_x_in_mux_31;
+  cordic_x_in_mux_33 <= v_chk_nn when word(3) = '1' else v_chk_nn_yz;
+  cordic_x_in_mux_34 <= v_chk_nn_z when word(3) = '1' else v_mnz;
+  cordic_x_in_mux_35 <= cordic_x_in_mux_33 when word(4) = '1' else cordic_x_in_mux_34;
+  cordic_x_in_mux_36 <= cordic_x_in_mux_32 when word(5) = '1' else cordic_x_in_mux_35;
+  cordic_x_in_mux_37 <= v_mnx when word(3) = '1' else v_theta6;
+  cordic_x_in_mux_38 <= v_theta6_sing when word(3) = '1' else v_wrist_rest;
+  cordic_x_in_mux_39 <= cordic_x_in_mux_37 when word(4) = '1' else cordic_x_in_mux_38;
+  cordic_x_in_mux_40 <= v_wrist_sum when word(3) = '1' else v_minus_ob_x;
+  cordic_x_in_mux_41 <= v_sing_n when word(3) = '1' else v_theta4;
+  cordic_x_in_mux_42 <= cordic_x_in_mux_40 when word(4) = '1' else cordic_x_in_mux_41;
+  cordic_x_in_mux_43 <= cordic_x_in_mux_39 when word(5) = '1' else cordic_x_in_mux_42;
+  cordic_x_in_mux_44 <= cordic_x_in_mux_36 when word(6) = '1' else cordic_x_in_mux_43;
+  cordic_x_in_mux_45 <= cordic_x_in_mux_29 when word(7) = '1' else cordic_x_in_mux_44;
+  cordic_x_in_mux_46 <= v_wrist_margin when word(3) = '1' else v_theta6_vec;
+  cordic_x_in_mux_47 <= v_wrist_o when word(3) = '1' else v_minus_ob_y;
+  cordic_x_in_mux_48 <= cordic_x_in_mux_46 when word(4) = '1' else cordic_x_in_mux_47;
+  cordic_x_in_mux_49 <= v_wrist_n when word(3) = '1' else v_theta5;
+  cordic_x_in_mux_50 <= v_S5 when word(3) = '1' else v_theta4_reg;
+  cordic_x_in_mux_51 <= cordic_x_in_mux_49 when word(4) = '1' else cordic_x_in_mux_50;
+  cordic_x_in_mux_52 <= cordic_x_in_mux_48 when word(5) = '1' else cordic_x_in_mux_51;
+  cordic_x_in_mux_53 <= v_phi4_flip when word(3) = '1' else v_phi4;
+  cordic_x_in_mux_54 <= v_s5_mag when word(3) = '1' else v_minus_ab_x;
+  cordic_x_in_mux_55 <= cordic_x_in_mux_53 when word(4) = '1' else cordic_x_in_mux_54;
+  cordic_x_in_mux_56 <= v_u_wrist when word(3) = '1' else v_abx_mc_cur4;
+  cordic_x_in_mux_57 <= v_ab_y when word(3) = '1' else v_ab_x;
+  cordic_x_in_mux_58 <= cordic_x_in_mux_56 when word(4) = '1' else cordic_x_in_mux_57;
+  cordic_x_in_mux_59 <= cordic_x_in_mux_55 when word(5) = '1' else cordic_x_in_mux_58;
+  cordic_x_in_mux_60 <= cordic_x_in_mux_52 when word(6) = '1' else cordic_x_in_mux_59;
+  cordic_x_in_mux_61 <= v_ob_y when word(3) = '1' else v_ob_x;
+  cordic_x_in_mux_62 <= v_nb_y when word(3) = '1' else v_H8;
+  cordic_x_in_mux_63 <= cordic_x_in_mux_61 when word(4) = '1' else cordic_x_in_mux_62;
+  cordic_x_in_mux_64 <= v_ab_z when word(3) = '1' else v_a1x;
+  cordic_x_in_mux_65 <= v_ob_z when word(3) = '1' else v_o1x;
+  cordic_x_in_mux_66 <= cordic_x_in_mux_64 when word(4) = '1' else cordic_x_in_mux_65;
+  cordic_x_in_mux_67 <= cordic_x_in_mux_63 when word(5) = '1' else cordic_x_in_mux_66;
+  cordic_x_in_mux_68 <= v_nb_z when word(3) = '1' else v_H7;
+  cordic_x_in_mux_69 <= v_psi when word(3) = '1' else v_theta2;
+  cordic_x_in_mux_70 <= cordic_x_in_mux_68 when word(4) = '1' else cordic_x_in_mux_69;
+  cordic_x_in_mux_71 <= v_minus_H6 when word(3) = '1' else v_minus_H5;
+  cordic_x_in_mux_72 <= v_H6 when word(3) = '1' else v_H3_g;
+  cordic_x_in_mux_73 <= cordic_x_in_mux_71 when word(4) = '1' else cordic_x_in_mux_72;
+  cordic_x_in_mux_74 <= cordic_x_in_mux_70 when word(5) = '1' else cordic_x_in_mux_73;
+  cordic_x_in_mux_75 <= cordic_x_in_mux_67 when word(6) = '1' else cordic_x_in_mux_74;
+  cordic_x_in_mux_76 <= cordic_x_in_mux_60 when word(7) = '1' else cordic_x_in_mux_75;
+  cordic_x_in_mux_77 <= cordic_x_in_mux_45 when word(8) = '1' else cordic_x_in_mux_76;
+  cordic_x_in_mux_78 <= v_H5 when word(3) = '1' else v_minus_H3_H4;
+  cordic_x_in_mux_79 <= v_minus_H3 when word(3) = '1' else v_H3;
+  cordic_x_in_mux_80 <= cordic_x_in_mux_78 when word(4) = '1' else cordic_x_in_mux_79;
+  cordic_x_in_mux_81 <= v_H2 when word(3) = '1' else v_theta3;
+  cordic_x_in_mux_82 <= v_C3 when word(3) = '1' else v_C3_mag;
+  cordic_x_in_mux_83 <= cordic_x_in_mux_81 when word(4) = '1' else cordic_x_in_mux_82;
+  cordic_x_in_mux_84 <= cordic_x_in_mux_80 when word(5) = '1' else cordic_x_in_mux_83;
+  cordic_x_in_mux_85 <= v_H1 when word(3) = '1' else v_H1_xy;
+  cordic_x_in_mux_86 <= v_H1_y when word(3) = '1' else v_H4;
+  cordic_x_in_mux_87 <= cordic_x_in_mux_85 when word(4) = '1' else cordic_x_in_mux_86;
+  cordic_x_in_mux_88 <= v_theta1 when word(3) = '1' else v_shoulder_margin;
+  cordic_x_in_mux_89 <= v_theta1_reg when word(3) = '1' else v_phi1_flip;
+  cordic_x_in_mux_90 <= cordic_x_in_mux_88 when word(4) = '1' else cordic_x_in_mux_89;
+  cordic_x_in_mux_91 <= cordic_x_in_mux_87 when word(5) = '1' else cordic_x_in_mux_90;
+  cordic_x_in_mux_92 <= cordic_x_in_mux_84 when word(6) = '1' else cordic_x_in_mux_91;
+  cordic_x_in_mux_93 <= v_phi1 when word(3) = '1' else v_rho;
+  cordic_x_in_mux_94 <= v_u_shoulder when word(3) = '1' else v_pwy_s_cur1;
+  cordic_x_in_mux_95 <= cordic_x_in_mux_93 when word(4) = '1' else cordic_x_in_mux_94;
+  cordic_x_in_mux_96 <= v_l1_minus_pwz when word(3) = '1' else v_pwz;
+  cordic_x_in_mux_97 <= v_pwy when word(3) = '1' else v_pwx;
+  cordic_x_in_mux_98 <= cordic_x_in_mux_96 when word(4) = '1' else cordic_x_in_mux_97;
+  cordic_x_in_mux_99 <= cordic_x_in_mux_95 when word(5) = '1' else cordic_x_in_mux_98;
+  cordic_x_in_mux_100 <= v_may when word(3) = '1' else v_moy;
+  cordic_x_in_mux_101 <= v_mny when word(3) = '1' else v_mc_cur4;
+  cordic_x_in_mux_102 <= cordic_x_in_mux_100 when word(4) = '1' else cordic_x_in_mux_101;
+  cordic_x_in_mux_103 <= v_s_cur4 when word(3) = '1' else v_c_cur3;
+  cordic_x_in_mux_104 <= v_s_cur1 when word(3) = '1' else v_c_cur1;
+  cordic_x_in_mux_105 <= cordic_x_in_mux_103 when word(4) = '1' else cordic_x_in_mux_104;
+  cordic_x_in_mux_106 <= cordic_x_in_mux_102 when word(5) = '1' else cordic_x_in_mux_105;
+  cordic_x_in_mux_107 <= cordic_x_in_mux_99 when word(6) = '1' else cordic_x_in_mux_106;
+  cordic_x_in_mux_108 <= cordic_x_in_mux_92 when word(7) = '1' else cordic_x_in_mux_107;
+  cordic_x_in_mux_109 <= unsigned'("00000000000100") when word(3) = '1' else unsigned'("11001001000100");
+  cordic_x_in_mux_110 <= unsigned'("00000000000100") when word(4) = '1' else cordic_x_in_mux_109;
+  cordic_x_in_mux_111 <= unsigned'("1111100000000000") when word(3) = '1' else unsigned'("0000100000000000");
+  cordic_x_in_mux_112 <= unsigned'("000000000000") when word(3) = '1' else unsigned'("110011001101");
+  cordic_x_in_mux_113 <= cordic_x_in_mux_111 when word(4) = '1' else unsigned'("0001" &
+        cordic_x_in_mux_112);
+  cordic_x_in_mux_114 <= unsigned'("00" &
+        cordic_x_in_mux_110) when word(5) = '1' else cordic_x_in_mux_113;
+  cordic_x_in_mux_115 <= unsigned'("0001100001010") when word(3) = '1' else unsigned'("1110100011111");
+  cordic_x_in_mux_116 <= unsigned'("0000011100110011") when word(3) = '1' else unsigned'("1111000000000000");
+  cordic_x_in_mux_117 <= unsigned'("111" &
+        cordic_x_in_mux_115) when word(4) = '1' else cordic_x_in_mux_116;
+  cordic_x_in_mux_118 <= unsigned'("1000000000000") when word(3) = '1' else unsigned'("0000000000000");
+  cordic_x_in_mux_119 <= v_cur6 when word(3) = '1' else v_cur5;
+  cordic_x_in_mux_120 <= unsigned'("000" &
+        cordic_x_in_mux_118) when word(4) = '1' else cordic_x_in_mux_119;
+  cordic_x_in_mux_121 <= cordic_x_in_mux_117 when word(5) = '1' else cordic_x_in_mux_120;
+  cordic_x_in_mux_122 <= cordic_x_in_mux_114 when word(6) = '1' else cordic_x_in_mux_121;
+  cordic_x_in_mux_123 <= v_cur4 when word(3) = '1' else v_cur3;
+  cordic_x_in_mux_124 <= v_cur2 when word(3) = '1' else v_cur1;
+  cordic_x_in_mux_125 <= cordic_x_in_mux_123 when word(4) = '1' else cordic_x_in_mux_124;
+  cordic_x_in_mux_126 <= v_az when word(3) = '1' else v_ay;
+  cordic_x_in_mux_127 <= v_ax when word(3) = '1' else v_oz;
+  cordic_x_in_mux_128 <= cordic_x_in_mux_126 when word(4) = '1' else cordic_x_in_mux_127;
+  cordic_x_in_mux_129 <= cordic_x_in_mux_125 when word(5) = '1' else cordic_x_in_mux_128;
+  cordic_x_in_mux_130 <= v_oy when word(3) = '1' else v_ox;
+  cordic_x_in_mux_131 <= v_nz when word(3) = '1' else v_ny;
+  cordic_x_in_mux_132 <= cordic_x_in_mux_130 when word(4) = '1' else cordic_x_in_mux_131;
+  cordic_x_in_mux_133 <= v_nx when word(3) = '1' else v_pz;
+  cordic_x_in_mux_134 <= v_py when word(3) = '1' else v_px;
+  cordic_x_in_mux_135 <= cordic_x_in_mux_133 when word(4) = '1' else cordic_x_in_mux_134;
+  cordic_x_in_mux_136 <= cordic_x_in_mux_132 when word(5) = '1' else cordic_x_in_mux_135;
+  cordic_x_in_mux_137 <= cordic_x_in_mux_129 when word(6) = '1' else cordic_x_in_mux_136;
+  cordic_x_in_mux_138 <= cordic_x_in_mux_122 when word(7) = '1' else cordic_x_in_mux_137;
+  cordic_x_in_mux_139 <= cordic_x_in_mux_108 when word(8) = '1' else cordic_x_in_mux_138;
+  cordic_x_in_mux_140 <= cordic_x_in_mux_77 when word(9) = '1' else cordic_x_in_mux_139;
+  cordic_x_in <= cordic_x_in_mux_14 when word(10) = '1' else cordic_x_in_mux_140;
+
+  -- ==== cordic y ====
+  cordic_y_in_mux <= unsigned'("0000000000000000") when word(11) = '1' else v_pose_margin;
+  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when word(12) = '1' else cordic_y_in_mux;
+  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when word(13) = '1' else cordic_y_in_mux_2;
+  cordic_y_in_mux_4 <= v_chk_az_margin when word(11) = '1' else v_chk_az_abs;
+  cordic_y_in_mux_5 <= v_chk_ay_fold when word(11) = '1' else v_chk_ay_margin;
+  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when word(12) = '1' else cordic_y_in_mux_5;
+  cordic_y_in_mux_7 <= v_chk_ay_abs when word(11) = '1' else v_chk_ax_fold;
+  cordic_y_in_mux_8 <= v_chk_ax_margin when word(11) = '1' else v_chk_ax_abs;
+  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when word(12) = '1' else cordic_y_in_mux_8;
+  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when word(13) = '1' else cordic_y_in_mux_9;
+  cordic_y_in_mux_11 <= cordic_y_in_mux_3 when word(14) = '1' else cordic_y_in_mux_10;
+  cordic_y_in_mux_12 <= unsigned'("0000000000000000") when word(15) = '1' else cordic_y_in_mux_11;
+  cordic_y_in_mux_13 <= unsigned'("0000000000000000") when word(16) = '1' else cordic_y_in_mux_12;
+  cordic_y_in_mux_14 <= unsigned'("0000000000000000") when word(17) = '1' else cordic_y_in_mux_13;
+  cordic_y_in_mux_15 <= v_chk_no_fold when word(11) = '1' else v_chk_no_margin;
+  cordic_y_in_mux_16 <= v_chk_no_abs when word(11) = '1' else v_chk_oo_fold;
+  cordic_y_in_mux_17 <= cordic_y_in_mux_15 when word(12) = '1' else cordic_y_in_mux_16;
+  cordic_y_in_mux_18 <= v_chk_oo_margin when word(11) = '1' else v_chk_oo_abs;
+  cordic_y_in_mux_19 <= v_chk_nn_margin when word(11) = '1' else v_chk_nn_abs;
+  cordic_y_in_mux_20 <= cordic_y_in_mux_18 when word(12) = '1' else cordic_y_in_mux_19;
+  cordic_y_in_mux_21 <= cordic_y_in_mux_17 when word(13) = '1' else cordic_y_in_mux_20;
+  cordic_y_in_mux_22 <= v_chk_az when word(11) = '1' else v_chk_az_1;
+  cordic_y_in_mux_23 <= v_chk_ay when word(11) = '1' else v_chk_ay_1;
+  cordic_y_in_mux_24 <= cordic_y_in_mux_22 when word(12) = '1' else cordic_y_in_mux_23;
+  cordic_y_in_mux_25 <= v_chk_ax when word(11) = '1' else v_chk_ax_1;
+  cordic_y_in_mux_26 <= v_chk_no when word(11) = '1' else v_chk_no_yz;
+  cordic_y_in_mux_27 <= cordic_y_in_mux_25 when word(12) = '1' else cordic_y_in_mux_26;
+  cordic_y_in_mux_28 <= cordic_y_in_mux_24 when word(13) = '1' else cordic_y_in_mux_27;
+  cordic_y_in_mux_29 <= cordic_y_in_mux_21 when word(14) = '1' else cordic_y_in_mux_28;
+  cordic_y_in_mux_30 <= v_chk_no_z when word(11) = '1' else v_chk_oo;
+  cordic_y_in_mux_31 <= v_chk_oo_yz when word(11) = '1' else v_chk_oo_z;
+  cordic_y_in_mux_32 <= cordic_y_in_mux_30 when word(12) = '1' else cordic_y_in_mux_31;
+  cordic_y_in_mux_33 <= v_chk_nn when word(11) = '1' else v_chk_nn_yz;
+  cordic_y_in_mux_34 <= v_chk_nn_z when word(11) = '1' else v_mnz;
+  cordic_y_in_mux_35 <= cordic_y_in_mux_33 when word(12) = '1' else cordic_y_in_mux_34;
+  cordic_y_in_mux_36 <= cordic_y_in_mux_32 when word(13) = '1' else cordic_y_in_mux_35;
+  cordic_y_in_mux_37 <= v_mnx when word(11) = '1' else v_theta6;
+  cordic_y_in_mux_38 <= v_theta6_sing when word(11) = '1' else v_wrist_rest;
+  cordic_y_in_mux_39 <= cordic_y_in_mux_37 when word(12) = '1' else cordic_y_in_mux_38;
+  cordic_y_in_mux_40 <= v_wrist_sum when word(11) = '1' else v_minus_ob_x;
+  cordic_y_in_mux_41 <= v_sing_n when word(11) = '1' else v_theta4;
+  cordic_y_in_mux_42 <= cordic_y_in_mux_40 when word(12) = '1' else cordic_y_in_mux_41;
+  cordic_y_in_mux_43 <= cordic_y_in_mux_39 when word(13) = '1' else cordic_y_in_mux_42;
+  cordic_y_in_mux_44 <= cordic_y_in_mux_36 when word(14) = '1' else cordic_y_in_mux_43;
+  cordic_y_in_mux_45 <= cordic_y_in_mux_29 when word(15) = '1' else cordic_y_in_mux_44;
+  cordic_y_in_mux_46 <= v_wrist_margin when word(11) = '1' else v_theta6_vec;
+  cordic_y_in_mux_47 <= v_wrist_o when word(11) = '1' else v_minus_ob_y;
+  cordic_y_in_mux_48 <= cordic_y_in_mux_46 when word(12) = '1' else cordic_y_in_mux_47;
+  cordic_y_in_mux_49 <= v_wrist_n when word(11) = '1' else v_theta5;
+  cordic_y_in_mux_50 <= v_S5 when word(11) = '1' else v_theta4_reg;
+  cordic_y_in_mux_51 <= cordic_y_in_mux_49 when word(12) = '1' else cordic_y_in_mux_50;
+  cordic_y_in_mux_52 <= cordic_y_in_mux_48 when word(13) = '1' else cordic_y_in_mux_51;
+  cordic_y_in_mux_53 <= v_phi4_flip when word(11) = '1' else v_phi4;
+  cordic_y_in_mux_54 <= v_s5_mag when word(11) = '1' else v_minus_ab_x;
+  cordic_y_in_mux_55 <= cordic_y_in_mux_53 when word(12) = '1' else cordic_y_in_mux_54;
+  cordic_y_in_mux_56 <= v_u_wrist when word(11) = '1' else v_abx_mc_cur4;
+  cordic_y_in_mux_57 <= v_ab_y when word(11) = '1' else v_ab_x;
+  cordic_y_in_mux_58 <= cordic_y_in_mux_56 when word(12) = '1' else cordic_y_in_mux_57;
+  cordic_y_in_mux_59 <= cordic_y_in_mux_55 when word(13) = '1' else cordic_y_in_mux_58;
+  cordic_y_in_mux_60 <= cordic_y_in_mux_52 when word(14) = '1' else cordic_y_in_mux_59;
+  cordic_y_in_mux_61 <= v_ob_y when word(11) = '1' else v_ob_x;
+  cordic_y_in_mux_62 <= v_nb_y when word(11) = '1' else v_H8;
+  cordic_y_in_mux_63 <= cordic_y_in_mux_61 when word(12) = '1' else cordic_y_in_mux_62;
+  cordic_y_in_mux_64 <= v_ab_z when word(11) = '1' else v_a1x;
+  cordic_y_in_mux_65 <= v_ob_z when word(11) = '1' else v_o1x;
+  cordic_y_in_mux_66 <= cordic_y_in_mux_64 when word(12) = '1' else cordic_y_in_mux_65;
+  cordic_y_in_mux_67 <= cordic_y_in_mux_63 when word(13) = '1' else cordic_y_in_mux_66;
+  cordic_y_in_mux_68 <= v_nb_z when word(11) = '1' else v_H7;
+  cordic_y_in_mux_69 <= v_psi when word(11) = '1' else v_theta2;
+  cordic_y_in_mux_70 <= cordic_y_in_mux_68 when word(12) = '1' else cordic_y_in_mux_69;
+  cordic_y_in_mux_71 <= v_minus_H6 when word(11) = '1' else v_minus_H5;
+  cordic_y_in_mux_72 <= v_H6 when word(11) = '1' else v_H3_g;
+  cordic_y_in_mux_73 <= cordic_y_in_mux_71 when word(12) = '1' else cordic_y_in_mux_72;
+  cordic_y_in_mux_74 <= cordic_y_in_mux_70 when word(13) = '1' else cordic_y_in_mux_73;
+  cordic_y_in_mux_75 <= cordic_y_in_mux_67 when word(14) = '1' else cordic_y_in_mux_74;
+  cordic_y_in_mux_76 <= cordic_y_in_mux_60 when word(15) = '1' else cordic_y_in_mux_75;
+  cordic_y_in_mux_77 <= cordic_y_in_mux_45 when word(16) = '1' else cordic_y_in_mux_76;
+  cordic_y_in_mux_78 <= v_H5 when word(11) = '1' else v_minus_H3_H4;
+  cordic_y_in_mux_79 <= v_minus_H3 when word(11) = '1' else v_H3;
+  cordic_y_in_mux_80 <= cordic_y_in_mux_78 when word(12) = '1' else cordic_y_in_mux_79;
+  cordic_y_in_mux_81 <= v_H2 when word(11) = '1' else v_theta3;
+  cordic_y_in_mux_82 <= v_C3 when word(11) = '1' else v_C3_mag;
+  cordic_y_in_mux_83 <= cordic_y_in_mux_81 when word(12) = '1' else cordic_y_in_mux_82;
+  cordic_y_in_mux_84 <= cordic_y_in_mux_80 when word(13) = '1' else cordic_y_in_mux_83;
+  cordic_y_in_mux_85 <= v_H1 when word(11) = '1' else v_H1_xy;
+  cordic_y_in_mux_86 <= v_H1_y when word(11) = '1' else v_H4;
+  cordic_y_in_mux_87 <= cordic_y_in_mux_85 when word(12) = '1' else cordic_y_in_mux_86;
+  cordic_y_in_mux_88 <= v_theta1 when word(11) = '1' else v_shoulder_margin;
+  cordic_y_in_mux_89 <= v_theta1_reg when word(11) = '1' else v_phi1_flip;
+  cordic_y_in_mux_90 <= cordic_y_in_mux_88 when word(12) = '1' else cordic_y_in_mux_89;
+  cordic_y_in_mux_91 <= cordic_y_in_mux_87 when word(13) = '1' else cordic_y_in_mux_90;
+  cordic_y_in_mux_92 <= cordic_y_in_mux_84 when word(14) = '1' else cordic_y_in_mux_91;
+  cordic_y_in_mux_93 <= v_phi1 when word(11) = '1' else v_rho;
+  cordic_y_in_mux_94 <= v_u_shoulder when word(11) = '1' else v_pwy_s_cur1;
+  cordic_y_in_mux_95 <= cordic_y_in_mux_93 when word(12) = '1' else cordic_y_in_mux_94;
+  cordic_y_in_mux_96 <= v_l1_minus_pwz when word(11) = '1' else v_pwz;
+  cordic_y_in_mux_97 <= v_pwy when word(11) = '1' else v_pwx;
+  cordic_y_in_mux_98 <= cordic_y_in_mux_96 when word(12) = '1' else cordic_y_in_mux_97;
+  cordic_y_in_mux_99 <= cordic_y_in_mux_95 when word(13) = '1' else cordic_y_in_mux_98;
+  cordic_y_in_mux_100 <= v_may when word(11) = '1' else v_moy;
+  cordic_y_in_mux_101 <= v_mny when word(11) = '1' else v_mc_cur4;
+  cordic_y_in_mux_102 <= cordic_y_in_mux_100 when word(12) = '1' else cordic_y_in_mux_101;
+  cordic_y_in_mux_103 <= v_s_cur4 when word(11) = '1' else v_c_cur3;
+  cordic_y_in_mux_104 <= v_s_cur1 when word(11) = '1' else v_c_cur1;
+  cordic_y_in_mux_105 <= cordic_y_in_mux_103 when word(12) = '1' else cordic_y_in_mux_104;
+  cordic_y_in_mux_106 <= cordic_y_in_mux_102 when word(13) = '1' else cordic_y_in_mux_105;
+  cordic_y_in_mux_107 <= cordic_y_in_mux_99 when word(14) = '1' else cordic_y_in_mux_106;
+  cordic_y_in_mux_108 <= cordic_y_in_mux_92 when word(15) = '1' else cordic_y_in_mux_107;
+  cordic_y_in_mux_109 <= unsigned'("00000000000100") when word(11) = '1' else unsigned'("11001001000100");
+  cordic_y_in_mux_110 <= unsigned'("00000000000100") when word(12) = '1' else cordic_y_in_mux_109;
+  cordic_y_in_mux_111 <= unsigned'("1111100000000000") when word(11) = '1' else unsigned'("0000100000000000");
+  cordic_y_in_mux_112 <= unsigned'("000000000000") when word(11) = '1' else unsigned'("110011001101");
+  cordic_y_in_mux_113 <= cordic_y_in_mux_111 when word(12) = '1' else unsigned'("0001" &
+        cordic_y_in_mux_112);
+  cordic_y_in_mux_114 <= unsigned'("00" &
+        cordic_y_in_mux_110) when word(13) = '1' else cordic_y_in_mux_113;
+  cordic_y_in_mux_115 <= unsigned'("0001100001010") when word(11) = '1' else unsigned'("1110100011111");
+  cordic_y_in_mux_116 <= unsigned'("0000011100110011") when word(11) = '1' else unsigned'("1111000000000000");
+  cordic_y_in_mux_117 <= unsigned'("111" &
+        cordic_y_in_mux_115) when word(12) = '1' else cordic_y_in_mux_116;
+  cordic_y_in_mux_118 <= unsigned'("1000000000000") when word(11) = '1' else unsigned'("0000000000000");
+  cordic_y_in_mux_119 <= v_cur6 when word(11) = '1' else v_cur5;
+  cordic_y_in_mux_120 <= unsigned'("000" &
+        cordic_y_in_mux_118) when word(12) = '1' else cordic_y_in_mux_119;
+  cordic_y_in_mux_121 <= cordic_y_in_mux_117 when word(13) = '1' else cordic_y_in_mux_120;
+  cordic_y_in_mux_122 <= cordic_y_in_mux_114 when word(14) = '1' else cordic_y_in_mux_121;
+  cordic_y_in_mux_123 <= v_cur4 when word(11) = '1' else v_cur3;
+  cordic_y_in_mux_124 <= v_cur2 when word(11) = '1' else v_cur1;
+  cordic_y_in_mux_125 <= cordic_y_in_mux_123 when word(12) = '1' else cordic_y_in_mux_124;
+  cordic_y_in_mux_126 <= v_az when word(11) = '1' else v_ay;
+  cordic_y_in_mux_127 <= v_ax when word(11) = '1' else v_oz;
+  cordic_y_in_mux_128 <= cordic_y_in_mux_126 when word(12) = '1' else cordic_y_in_mux_127;
+  cordic_y_in_mux_129 <= cordic_y_in_mux_125 when word(13) = '1' else cordic_y_in_mux_128;
+  cordic_y_in_mux_130 <= v_oy when word(11) = '1' else v_ox;
+  cordic_y_in_mux_131 <= v_nz when word(11) = '1' else v_ny;
+  cordic_y_in_mux_132 <= cordic_y_in_mux_130 when word(12) = '1' else cordic_y_in_mux_131;
+  cordic_y_in_mux_133 <= v_nx when word(11) = '1' else v_pz;
+  cordic_y_in_mux_134 <= v_py when word(11) = '1' else v_px;
+  cordic_y_in_mux_135 <= cordic_y_in_mux_133 when word(12) = '1' else cordic_y_in_mux_134;
+  cordic_y_in_mux_136 <= cordic_y_in_mux_132 when word(13) = '1' else cordic_y_in_mux_135;
+  cordic_y_in_mux_137 <= cordic_y_in_mux_129 when word(14) = '1' else cordic_y_in_mux_136;
+  cordic_y_in_mux_138 <= cordic_y_in_mux_122 when word(15) = '1' else cordic_y_in_mux_137;
+  cordic_y_in_mux_139 <= cordic_y_in_mux_108 when word(16) = '1' else cordic_y_in_mux_138;
+  cordic_y_in_mux_140 <= cordic_y_in_mux_77 when word(17) = '1' else cordic_y_in_mux_139;
+  cordic_y_in <= cordic_y_in_mux_14 when word(18) = '1' else cordic_y_in_mux_140;
+
+  -- ==== cordic z ====
+  cordic_z_in_mux <= unsigned'("0000000000000000") when word(19) = '1' else v_pose_margin;
+  cordic_z_in_mux_2 <= unsigned'("0000000000000000") when word(20) = '1' else cordic_z_in_mux;
+  cordic_z_in_mux_3 <= unsigned'("0000000000000000") when word(21) = '1' else cordic_z_in_mux_2;
+  cordic_z_in_mux_4 <= v_chk_az_margin when word(19) = '1' else v_chk_az_abs;
+  cordic_z_in_mux_5 <= v_chk_ay_fold when word(19) = '1' else v_chk_ay_margin;
+  cordic_z_in_mux_6 <= cordic_z_in_mux_4 when word(20) = '1' else cordic_z_in_mux_5;
+  cordic_z_in_mux_7 <= v_chk_ay_abs when word(19) = '1' else v_chk_ax_fold;
+  cordic_z_in_mux_8 <= v_chk_ax_margin when word(19) = '1' else v_chk_ax_abs;
+  cordic_z_in_mux_9 <= cordic_z_in_mux_7 when word(20) = '1' else cordic_z_in_mux_8;
+  cordic_z_in_mux_10 <= cordic_z_in_mux_6 when word(21) = '1' else cordic_z_in_mux_9;
+  cordic_z_in_mux_11 <= cordic_z_in_mux_3 when word(22) = '1' else cordic_z_in_mux_10;
+  cordic_z_in_mux_12 <= unsigned'("0000000000000000") when word(23) = '1' else cordic_z_in_mux_11;
+  cordic_z_in_mux_13 <= unsigned'("0000000000000000") when word(24) = '1' else cordic_z_in_mux_12;
+  cordic_z_in_mux_14 <= unsigned'("0000000000000000") when word(25) = '1' else cordic_z_in_mux_13;
+  cordic_z_in_mux_15 <= v_chk_no_fold when word(19) = '1' else v_chk_no_margin;
+  cordic_z_in_mux_16 <= v_chk_no_abs when word(19) = '1' else v_chk_oo_fold;
+  cordic_z_in_mux_17 <= cordic_z_in_mux_15 when word(20) = '1' else cordic_z_in_mux_16;
+  cordic_z_in_mux_18 <= v_chk_oo_margin when word(19) = '1' else v_chk_oo_abs;
+  cordic_z_in_mux_19 <= v_chk_nn_margin when word(19) = '1' else v_chk_nn_abs;
+  cordic_z_in_mux_20 <= cordic_z_in_mux_18 when word(20) = '1' else cordic_z_in_mux_19;
+  cordic_z_in_mux_21 <= cordic_z_in_mux_17 when word(21) = '1' else cordic_z_in_mux_20;
+  cordic_z_in_mux_22 <= v_chk_az when word(19) = '1' else v_chk_az_1;
+  cordic_z_in_mux_23 <= v_chk_ay when word(19) = '1' else v_chk_ay_1;
+  cordic_z_in_mux_24 <= cordic_z_in_mux_22 when word(20) = '1' else cordic_z_in_mux_23;
+  cordic_z_in_mux_25 <= v_chk_ax when word(19) = '1' else v_chk_ax_1;
+  cordic_z_in_mux_26 <= v_chk_no when word(19) = '1' else v_chk_no_yz;
+  cordic_z_in_mux_27 <= cordic_z_in_mux_25 when word(20) = '1' else cordic_z_in_mux_26;
+  cordic_z_in_mux_28 <= cordic_z_in_mux_24 when word(21) = '1' else cordic_z_in_mux_27;
+  cordic_z_in_mux_29 <= cordic_z_in_mux_21 when word(22) = '1' else cordic_z_in_mux_28;
+  cordic_z_in_mux_30 <= v_chk_no_z when word(19) = '1' else v_chk_oo;
+  cordic_z_in_mux_31 <= v_chk_oo_yz when word(19) = '1' else v_chk_oo_z;
+  cordic_z_in_mux_32 <= cordic_z_in_mux_30 when word(20) = '1' else cordic_z_in_mux_31;
+  cordic_z_in_mux_33 <= v_chk_nn when word(19) = '1' else v_chk_nn_yz;
+  cordic_z_in_mux_34 <= v_chk_nn_z when word(19) = '1' else v_mnz;
+  cordic_z_in_mux_35 <= cordic_z_in_mux_33 when word(20) = '1' else cordic_z_in_mux_34;
+  cordic_z_in_mux_36 <= cordic_z_in_mux_32 when word(21) = '1' else cordic_z_in_mux_35;
+  cordic_z_in_mux_37 <= v_mnx when word(19) = '1' else v_theta6;
+  cordic_z_in_mux_38 <= v_theta6_sing when word(19) = '1' else v_wrist_rest;
+  cordic_z_in_mux_39 <= cordic_z_in_mux_37 when word(20) = '1' else cordic_z_in_mux_38;
+  cordic_z_in_mux_40 <= v_wrist_sum when word(19) = '1' else v_minus_ob_x;
+  cordic_z_in_mux_41 <= v_sing_n when word(19) = '1' else v_theta4;
+  cordic_z_in_mux_42 <= cordic_z_in_mux_40 when word(20) = '1' else cordic_z_in_mux_41;
+  cordic_z_in_mux_43 <= cordic_z_in_mux_39 when word(21) = '1' else cordic_z_in_mux_42;
+  cordic_z_in_mux_44 <= cordic_z_in_mux_36 when word(22) = '1' else cordic_z_in_mux_43;
+  cordic_z_in_mux_45 <= cordic_z_in_mux_29 when word(23) = '1' else cordic_z_in_mux_44;
+  cordic_z_in_mux_46 <= v_wrist_margin when word(19) = '1' else v_theta6_vec;
+  cordic_z_in_mux_47 <= v_wrist_o when word(19) = '1' else v_minus_ob_y;
+  cordic_z_in_mux_48 <= cordic_z_in_mux_46 when word(20) = '1' else cordic_z_in_mux_47;
+  cordic_z_in_mux_49 <= v_wrist_n when word(19) = '1' else v_theta5;
+  cordic_z_in_mux_50 <= v_S5 when word(19) = '1' else v_theta4_reg;
+  cordic_z_in_mux_51 <= cordic_z_in_mux_49 when word(20) = '1' else cordic_z_in_mux_50;
+  cordic_z_in_mux_52 <= cordic_z_in_mux_48 when word(21) = '1' else cordic_z_in_mux_51;
+  cordic_z_in_mux_53 <= v_phi4_flip when word(19) = '1' else v_phi4;
+  cordic_z_in_mux_54 <= v_s5_mag when word(19) = '1' else v_minus_ab_x;
+  cordic_z_in_mux_55 <= cordic_z_in_mux_53 when word(20) = '1' else cordic_z_in_mux_54;
+  cordic_z_in_mux_56 <= v_u_wrist when word(19) = '1' else v_abx_mc_cur4;
+  cordic_z_in_mux_57 <= v_ab_y when word(19) = '1' else v_ab_x;
+  cordic_z_in_mux_58 <= cordic_z_in_mux_56 when word(20) = '1' else cordic_z_in_mux_57;
+  cordic_z_in_mux_59 <= cordic_z_in_mux_55 when word(21) = '1' else cordic_z_in_mux_58;
+  cordic_z_in_mux_60 <= cordic_z_in_mux_52 when word(22) = '1' else cordic_z_in_mux_59;
+  cordic_z_in_mux_61 <= v_ob_y when word(19) = '1' else v_ob_x;
+  cordic_z_in_mux_62 <= v_nb_y when word(19) = '1' else v_H8;
+  cordic_z_in_mux_63 <= cordic_z_in_mux_61 when word(20) = '1' else cordic_z_in_mux_62;
+  cordic_z_in_mux_64 <= v_ab_z when word(19) = '1' else v_a1x;
+  cordic_z_in_mux_65 <= v_ob_z when word(19) = '1' else v_o1x;
+  cordic_z_in_mux_66 <= cordic_z_in_mux_64 when word(20) = '1' else cordic_z_in_mux_65;
+  cordic_z_in_mux_67 <= cordic_z_in_mux_63 when word(21) = '1' else cordic_z_in_mux_66;
+  cordic_z_in_mux_68 <= v_nb_z when word(19) = '1' else v_H7;
+  cordic_z_in_mux_69 <= v_psi when word(19) = '1' else v_theta2;
+  cordic_z_in_mux_70 <= cordic_z_in_mux_68 when word(20) = '1' else cordic_z_in_mux_69;
+  cordic_z_in_mux_71 <= v_minus_H6 when word(19) = '1' else v_minus_H5;
+  cordic_z_in_mux_72 <= v_H6 when word(19) = '1' else v_H3_g;
+  cordic_z_in_mux_73 <= cordic_z_in_mux_71 when word(20) = '1' else cordic_z_in_mux_72;
+  cordic_z_in_mux_74 <= cordic_z_in_mux_70 when word(21) = '1' else cordic_z_in_mux_73;
+  cordic_z_in_mux_75 <= cordic_z_in_mux_67 when word(22) = '1' else cordic_z_in_mux_74;
+  cordic_z_in_mux_76 <= cordic_z_in_mux_60 when word(23) = '1' else cordic_z_in_mux_75;
+  cordic_z_in_mux_77 <= cordic_z_in_mux_45 when word(24) = '1' else cordic_z_in_mux_76;
+  cordic_z_in_mux_78 <= v_H5 when word(19) = '1' else v_minus_H3_H4;
+  cordic_z_in_mux_79 <= v_minus_H3 when word(19) = '1' else v_H3;
+  cordic_z_in_mux_80 <= cordic_z_in_mux_78 when word(20) = '1' else cordic_z_in_mux_79;
+  cordic_z_in_mux_81 <= v_H2 when word(19) = '1' else v_theta3;
+  cordic_z_in_mux_82 <= v_C3 when word(19) = '1' else v_C3_mag;
+  cordic_z_in_mux_83 <= cordic_z_in_mux_81 when word(20) = '1' else cordic_z_in_mux_82;
+  cordic_z_in_mux_84 <= cordic_z_in_mux_80 when word(21) = '1' else cordic_z_in_mux_83;
+  cordic_z_in_mux_85 <= v_H1 when word(19) = '1' else v_H1_xy;
+  cordic_z_in_mux_86 <= v_H1_y when word(19) = '1' else v_H4;
+  cordic_z_in_mux_87 <= cordic_z_in_mux_85 when word(20) = '1' else cordic_z_in_mux_86;
+  cordic_z_in_mux_88 <= v_theta1 when word(19) = '1' else v_shoulder_margin;
+  cordic_z_in_mux_89 <= v_theta1_reg when word(19) = '1' else v_phi1_flip;
+  cordic_z_in_mux_90 <= cordic_z_in_mux_88 when word(20) = '1' else cordic_z_in_mux_89;
+  cordic_z_in_mux_91 <= cordic_z_in_mux_87 when word(21) = '1' else cordic_z_in_mux_90;
+  cordic_z_in_mux_92 <= cordic_z_in_mux_84 when word(22) = '1' else cordic_z_in_mux_91;
+  cordic_z_in_mux_93 <= v_phi1 when word(19) = '1' else v_rho;
+  cordic_z_in_mux_94 <= v_u_shoulder when word(19) = '1' else v_pwy_s_cur1;
+  cordic_z_in_mux_95 <= cordic_z_in_mux_93 when word(20) = '1' else cordic_z_in_mux_94;
+  cordic_z_in_mux_96 <= v_l1_minus_pwz when word(19) = '1' else v_pwz;
+  cordic_z_in_mux_97 <= v_pwy when word(19) = '1' else v_pwx;
+  cordic_z_in_mux_98 <= cordic_z_in_mux_96 when word(20) = '1' else cordic_z_in_mux_97;
+  cordic_z_in_mux_99 <= cordic_z_in_mux_95 when word(21) = '1' else cordic_z_in_mux_98;
+  cordic_z_in_mux_100 <= v_may when word(19) = '1' else v_moy;
+  cordic_z_in_mux_101 <= v_mny when word(19) = '1' else v_mc_cur4;
+  cordic_z_in_mux_102 <= cordic_z_in_mux_100 when word(20) = '1' else cordic_z_in_mux_101;
+  cordic_z_in_mux_103 <= v_s_cur4 when word(19) = '1' else v_c_cur3;
+  cordic_z_in_mux_104 <= v_s_cur1 when word(19) = '1' else v_c_cur1;
+  cordic_z_in_mux_105 <= cordic_z_in_mux_103 when word(20) = '1' else cordic_z_in_mux_104;
+  cordic_z_in_mux_106 <= cordic_z_in_mux_102 when word(21) = '1' else cordic_z_in_mux_105;
+  cordic_z_in_mux_107 <= cordic_z_in_mux_99 when word(22) = '1' else cordic_z_in_mux_106;
+  cordic_z_in_mux_108 <= cordic_z_in_mux_92 when word(23) = '1' else cordic_z_in_mux_107;
+  cordic_z_in_mux_109 <= unsigned'("00000000000100") when word(19) = '1' else unsigned'("11001001000100");
+  cordic_z_in_mux_110 <= unsigned'("00000000000100") when word(20) = '1' else cordic_z_in_mux_109;
+  cordic_z_in_mux_111 <= unsigned'("1111100000000000") when word(19) = '1' else unsigned'("0000100000000000");
+  cordic_z_in_mux_112 <= unsigned'("000000000000") when word(19) = '1' else unsigned'("110011001101");
+  cordic_z_in_mux_113 <= cordic_z_in_mux_111 when word(20) = '1' else unsigned'("0001" &
+        cordic_z_in_mux_112);
+  cordic_z_in_mux_114 <= unsigned'("00" &
+        cordic_z_in_mux_110) when word(21) = '1' else cordic_z_in_mux_113;
+  cordic_z_in_mux_115 <= unsigned'("0001100001010") when word(19) = '1' else unsigned'("1110100011111");
+  cordic_z_in_mux_116 <= unsigned'("0000011100110011") when word(19) = '1' else unsigned'("1111000000000000");
+  cordic_z_in_mux_117 <= unsigned'("111" &
+        cordic_z_in_mux_115) when word(20) = '1' else cordic_z_in_mux_116;
+  cordic_z_in_mux_118 <= unsigned'("1000000000000") when word(19) = '1' else unsigned'("0000000000000");
+  cordic_z_in_mux_119 <= v_cur6 when word(19) = '1' else v_cur5;
+  cordic_z_in_mux_120 <= unsigned'("000" &
+        cordic_z_in_mux_118) when word(20) = '1' else cordic_z_in_mux_119;
+  cordic_z_in_mux_121 <= cordic_z_in_mux_117 when word(21) = '1' else cordic_z_in_mux_120;
+  cordic_z_in_mux_122 <= cordic_z_in_mux_114 when word(22) = '1' else cordic_z_in_mux_121;
+  cordic_z_in_mux_123 <= v_cur4 when word(19) = '1' else v_cur3;
+  cordic_z_in_mux_124 <= v_cur2 when word(19) = '1' else v_cur1;
+  cordic_z_in_mux_125 <= cordic_z_in_mux_123 when word(20) = '1' else cordic_z_in_mux_124;
+  cordic_z_in_mux_126 <= v_az when word(19) = '1' else v_ay;
+  cordic_z_in_mux_127 <= v_ax when word(19) = '1' else v_oz;
+  cordic_z_in_mux_128 <= cordic_z_in_mux_126 when word(20) = '1' else cordic_z_in_mux_127;
+  cordic_z_in_mux_129 <= cordic_z_in_mux_125 when word(21) = '1' else cordic_z_in_mux_128;
+  cordic_z_in_mux_130 <= v_oy when word(19) = '1' else v_ox;
+  cordic_z_in_mux_131 <= v_nz when word(19) = '1' else v_ny;
+  cordic_z_in_mux_132 <= cordic_z_in_mux_130 when word(20) = '1' else cordic_z_in_mux_131;
+  cordic_z_in_mux_133 <= v_nx when word(19) = '1' else v_pz;
+  cordic_z_in_mux_134 <= v_py when word(19) = '1' else v_px;
+  cordic_z_in_mux_135 <= cordic_z_in_mux_133 when word(20) = '1' else cordic_z_in_mux_134;
+  cordic_z_in_mux_136 <= cordic_z_in_mux_132 when word(21) = '1' else cordic_z_in_mux_135;
+  cordic_z_in_mux_137 <= cordic_z_in_mux_129 when word(22) = '1' else cordic_z_in_mux_136;
+  cordic_z_in_mux_138 <= cordic_z_in_mux_122 when word(23) = '1' else cordic_z_in_mux_137;
+  cordic_z_in_mux_139 <= cordic_z_in_mux_108 when word(24) = '1' else cordic_z_in_mux_138;
+  cordic_z_in_mux_140 <= cordic_z_in_mux_77 when word(25) = '1' else cordic_z_in_mux_139;
+  cordic_z_in <= cordic_z_in_mux_14 when word(26) = '1' else cordic_z_in_mux_140;
+
+  -- ==== arith sclr ====
+  arith_sclr_not <= not cm_run;
+  arith_sclr_reduce_or <= '1' when unsigned'(rst & arith_sclr_not) /= 0 else '0';
+  t13 <= word(65) and arith_err;
+  t207 <= '1' when word(55 downto 55) /= unsigned'(0 => cordic_rdy) else '0';
+  t208 <= '1' when word(65 downto 65) /= unsigned'(0 => arith_rdy) else '0';
+  t209 <= '1' when word(67 downto 66) /= unsigned'("10") else '0';
+  t14 <= t13 and t209;
+  t212 <= t207 or t208;
+  t213 <= t16 or t14;
+  arith_sclr_next <= '1' when t212 = '1' else t213;
+
+  -- ==== err ====
+  err_flag_next <= '1' when unsigned'(done_flag_next & cm_run) /= 0 else '0';
+  t15 <= word(55) and cordic_err;
+  t210 <= '1' when word(57 downto 56) /= unsigned'("10") else '0';
+  t16 <= t15 and t210;
+  err_code_mux_2 <= word(64 downto 58) when t16 = '1' else word(74 downto 68);
+  err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
+  t398 <= word(57 downto 56) when t16 = '1' else word(67 downto 66);
+  t51 <= '1' when t398 = unsigned'("01") else '0';
+  err_code_mux_3 <= unsigned'("0000000001") when t51 = '1' else err_code_add;
+  err_code_mux <= unsigned'("0000000010") when t212 = '1' else err_code_mux_3;
+  err_code_pmux <= unsigned'("0000000011") when done_flag_next = '1' else
+      err_code_mux when cm_run = '1' else
+      unsigned'("0000000000");
+
+  -- ==== cordic norm ====
+  cordic_norm_sat_not <= not cordic_mul_ori;
+  cordic_norm_t1_add <= unsigned'("010001") + resize(cordic_s18_e, 6);
+  cordic_norm_t1_add_2 <= unsigned'("010000") + resize(cordic_s18_e, 6);
+  t118 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  t119 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t120 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t121 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
+  t122 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t123 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t126 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t134 <= '1' when signed(t118(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t135 <= '1' when signed(t119(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t136 <= '1' when signed(t122(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t137 <= '1' when signed(t123(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t138 <= '1' when signed(t120(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t139 <= '1' when signed(t121(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t141 <= '1' when signed(t126(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t145 <= '1' when signed(t118(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_norm_opx_mux <= unsigned'("100000000000000000") when t145 = '1' else t118(21 downto 4);
+  cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t134 = '1' else cordic_norm_opx_mux;
+  cordic_norm_ovx_or <= t134 or t145;
+  t146 <= '1' when signed(t119(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_norm_opy_mux <= unsigned'("100000000000000000") when t146 = '1' else t119(21 downto 4);
+  cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t135 = '1' else cordic_norm_opy_mux;
+  cordic_norm_opy_mux_3 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_2;
+  cordic_norm_ovy_or <= t135 or t146;
+  t147 <= '1' when signed(t122(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t147 = '1' else t122(20 downto 3);
+  cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t136 = '1' else cordic_norm_opx_mux_3;
+  cordic_norm_ovx_or_2 <= t136 or t147;
+  t148 <= '1' when signed(t123(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t148 = '1' else t123(20 downto 3);
+  cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t137 = '1' else cordic_norm_opy_mux_7;
+  cordic_norm_opy_mux_9 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_8;
+  cordic_norm_ovy_or_3 <= t137 or t148;
+  t149 <= '1' when signed(t120(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t149 = '1' else t120(22 downto 5);
+  cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t138 = '1' else cordic_norm_opx_mux_5;
+  cordic_norm_ovx_or_3 <= t138 or t149;
+  t150 <= '1' when signed(t121(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t150 = '1' else t121(22 downto 5);
+  cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t139 = '1' else cordic_norm_opy_mux_4;
+  cordic_norm_opy_mux_6 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_5;
+  cordic_norm_ovy_or_2 <= t139 or t150;
+  t152 <= '1' when signed(t126(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_4 <= t141 or t152;
+  cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
+  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t152 = '1' else t126(20 downto 5);
+  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t141 = '1' else cordic_norm_zo_mux;
+  cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
+  t158 <= not cordic_s18_ori;
+  cordic_norm_ovy_and <= cordic_norm_ovy_or and t158;
+  cordic_norm_ovy_and_2 <= cordic_norm_ovy_or_2 and t158;
+  cordic_norm_ovy_and_3 <= cordic_norm_ovy_or_3 and t158;
+  t160 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
+  t161 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else '0';
+  t23 <= '1' when unsigned'(t159 & t161) /= 0 else '0';
+  cordic_norm_opx <= cordic_norm_opx_mux_4 when t160 = '1' else
+      cordic_norm_opx_mux_6 when t23 = '1' else
+      cordic_norm_opx_mux_2;
+  cordic_norm_opy <= cordic_norm_opy_mux_9 when t160 = '1' else
+      cordic_norm_opy_mux_6 when t23 = '1' else
+      cordic_norm_opy_mux_3;
+  cordic_norm_ovx <= cordic_norm_ovx_or_2 when t160 = '1' else
+      cordic_norm_ovx_or_3 when t23 = '1' else
+      cordic_norm_ovx_or;
+  cordic_norm_ovy <= cordic_norm_ovy_and_3 when t160 = '1' else
+      cordic_norm_ovy_and_2 when t23 = '1' else
+      cordic_norm_ovy_and;
+  cordic_norm_t1 <= cordic_norm_t1_add_2 when t23 = '1' else cordic_norm_t1_add;
+  t176 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
+  t124 <= unsigned(resize(signed(t176), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t142 <= '1' when signed(t124(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t153 <= '1' when signed(t124(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  cordic_norm_sat_or <= t142 or t153;
+  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t153 = '1' else t124(16 downto 1);
+  cordic_norm_xo <= unsigned'("0111111111111111") when t142 = '1' else cordic_norm_xo_mux;
+  t177 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
+  t125 <= unsigned(resize(signed(t177), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t140 <= '1' when signed(t125(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t151 <= '1' when signed(t125(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  cordic_norm_sat_or_2 <= t140 or t151;
+  cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
+  cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
+  cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
+  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t151 = '1' else t125(16 downto 1);
+  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t140 = '1' else cordic_norm_yo_mux;
+  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
+
+  -- ==== cordic mul ====
+  t159 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
+  t21 <= '1' when unsigned'(t159 & t160) /= 0 else '0';
+  cordic_mul_err_or <= cordic_s18_err or cordic_norm_ovx;
+  cordic_mul_err_next <= cordic_mul_err_or or cordic_norm_ovy;
+  t162 <= unsigned'("0100011111") when t21 = '1' else unsigned'("1011101010");
+  cordic_mul_x_next <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t162)));
+  cordic_mul_y_next <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t162)));
+
+  -- ==== cordic err ====
+  cordic_err_or <= cordic_mul_err or cordic_norm_sat;
+  cordic_err_next <= cordic_mul_vld and cordic_err_or;
+
+  -- ==== cycles ====
+  cycles_add <= cycles + unsigned'("0000000000000001");
+  t396 <= '1' when cm_state = 0 else '0';
+  cycles_next <= unsigned'("0000000000000001") when t396 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t396 & err_flag_next) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t24 & cycles_reduce_bool) = unsigned'("11") else '0';
+
+  -- ==== busy ====
+  busy_next <= '0' when err_flag_next = '1' else '1';
+  t30 <= '1' when unsigned'(cm_run & t213 & t212) /= unsigned'("100") else '0';
+  t25 <= '1' when unsigned'(cm_run & t396 & done_flag_next) /= 0 else '0';
+  t24 <= '1' when unsigned'(t396 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t24 & t25 & t30) = unsigned'("111") else '0';
+
+  -- ==== flag ====
+  flag_shoulder_singular_next <= v_shoulder_margin(15) when done_flag_next = '1' else '0';
+  flag_wrist_singular_next <= v_wrist_margin(15) when done_flag_next = '1' else '0';
+  t26 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("10") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t212) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t213) /= unsigned'("10") else '0';
+  t27 <= '1' when unsigned'(t396 & done_flag_next) /= 0 else '0';
+  flag_unreachable_next <= t51 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t24 & t26 & t27) = unsigned'("111") else '0';
+  flag_unreachable_reduce_and <= '1' when unsigned'(t24 & flag_unreachable_ne &
+        flag_unreachable_ne_2 & t28) = unsigned'("1111") else '0';
+
+  -- ==== status ====
+  status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
+  status_add_2 <= resize(status_add, 4) + resize(unsigned'(err_flag & "00"), 4);
+  status_add_3 <= resize(status_add_2, 9) + resize(unsigned'(bus_err & "0000000"), 9);
+  status_add_4 <= resize(status_add_3, 10) + resize(unsigned'(flag_shoulder_singular & "000"), 10);
+  status_add_5 <= resize(status_add_4, 11) + resize(unsigned'(flag_wrist_singular & "0000"), 11);
+  status_add_6 <= resize(status_add_5, 12) + resize(unsigned'(flag_unreachable & "00000"), 12);
+  status <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
+
+  -- ==== other logic ====
+  t29 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("11") else '0';
+  t35 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t37 <= not v_pose_margin(15);
+  t33 <= '1' when unsigned'(done_flag_next & t37) = unsigned'("11") else '0';
+  t38 <= '1' when cm_step = unsigned'("01001001") else '0';
+  t1 <= cm_run and t38;
+  t39 <= '1' when cm_step = unsigned'("01001010") else '0';
+  t2 <= cm_run and t39;
+  t40 <= '1' when cm_step = unsigned'("01001000") else '0';
+  t3 <= cm_run and t40;
+  t41 <= '1' when cm_step = unsigned'("10000001") else '0';
+  t4 <= cm_run and t41;
+  t42 <= '1' when cm_step = unsigned'("10000010") else '0';
+  t5 <= cm_run and t42;
+  t43 <= '1' when cm_step = unsigned'("10000000") else '0';
+  t6 <= cm_run and t43;
+  t44 <= '1' when cm_step = unsigned'("10011111") else '0';
+  t7 <= cm_run and t44;
+  t45 <= '1' when cm_step = unsigned'("00011001") else '0';
+  t8 <= cm_run and t45;
+  t46 <= '1' when cm_step = unsigned'("00011010") else '0';
+  t9 <= cm_run and t46;
+  t47 <= '1' when cm_step = unsigned'("00101101") else '0';
+  t10 <= cm_run and t47;
+  t48 <= '1' when cm_step = unsigned'("00011011") else '0';
+  t11 <= cm_run and t48;
+  t49 <= '1' when cm_step = unsigned'("00011111") else '0';
+  t12 <= cm_run and t49;
+  t36 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
+  t31 <= '1' when unsigned'(t24 & t27 & t29) = unsigned'("111") else '0';
+  t32 <= '1' when unsigned'(t24 & t25 & t26 & t30) = unsigned'("1111") else '0';
+  t34 <= '1' when unsigned'(t396 & start_req) = unsigned'("11") else '0';
+
+  -- ==== gdb ====
+  t218 <= '1' when gab = unsigned'("110001000") else '0';
+  t219 <= '1' when gab = unsigned'("110000111") else '0';
+  t220 <= '1' when gab = unsigned'("110000110") else '0';
+  t221 <= '1' when gab = unsigned'("110000101") else '0';
+  t222 <= '1' when gab = unsigned'("110000100") else '0';
+  t223 <= '1' when gab = unsigned'("110000011") else '0';
+  t224 <= '1' when gab = unsigned'("110000010") else '0';
+  t225 <= '1' when gab = unsigned'("110000001") else '0';
+  t226 <= '1' when gab = unsigned'("110000000") else '0';
+  t227 <= '1' when gab = unsigned'("101111111") else '0';
+  t228 <= '1' when gab = unsigned'("101111110") else '0';
+  t229 <= '1' when gab = unsigned'("101111101") else '0';
+  t230 <= '1' when gab = unsigned'("101111100") else '0';
+  t231 <= '1' when gab = unsigned'("101111011") else '0';
+  t232 <= '1' when gab = unsigned'("101111010") else '0';
+  t233 <= '1' when gab = unsigned'("101111001") else '0';
+  t234 <= '1' when gab = unsigned'("101111000") else '0';
+  t235 <= '1' when gab = unsigned'("101110111") else '0';
+  t236 <= '1' when gab = unsigned'("101110110") else '0';
+  t237 <= '1' when gab = unsigned'("101110101") else '0';
+  t238 <= '1' when gab = unsigned'("101110100") else '0';
+  t239 <= '1' when gab = unsigned'("101110011") else '0';
+  t240 <= '1' when gab = unsigned'("101110010") else '0';
+  t241 <= '1' when gab = unsigned'("101110001") else '0';
+  t242 <= '1' when gab = unsigned'("101110000") else '0';
+  t243 <= '1' when gab = unsigned'("101101111") else '0';
+  t244 <= '1' when gab = unsigned'("101101110") else '0';
+  t245 <= '1' when gab = unsigned'("101101101") else '0';
+  t246 <= '1' when gab = unsigned'("101101100") else '0';
+  t247 <= '1' when gab = unsigned'("101101011") else '0';
+  t248 <= '1' when gab = unsigned'("101101010") else '0';
+  t249 <= '1' when gab = unsigned'("101101001") else '0';
+  t250 <= '1' when gab = unsigned'("101101000") else '0';
+  t251 <= '1' when gab = unsigned'("101100111") else '0';
+  t252 <= '1' when gab = unsigned'("101100110") else '0';
+  t253 <= '1' when gab = unsigned'("101100101") else '0';
+  t254 <= '1' when gab = unsigned'("101100100") else '0';
+  t255 <= '1' when gab = unsigned'("101100011") else '0';
+  t256 <= '1' when gab = unsigned'("101100010") else '0';
+  t257 <= '1' when gab = unsigned'("101100001") else '0';
+  t258 <= '1' when gab = unsigned'("101100000") else '0';
+  t259 <= '1' when gab = unsigned'("101011111") else '0';
+  t260 <= '1' when gab = unsigned'("101011110") else '0';
+  t261 <= '1' when gab = unsigned'("101011101") else '0';
+  t262 <= '1' when gab = unsigned'("101011100") else '0';
+  t263 <= '1' when gab = unsigned'("101011011") else '0';
+  t264 <= '1' when gab = unsigned'("101011010") else '0';
+  t265 <= '1' when gab = unsigned'("101011001") else '0';
+  t266 <= '1' when gab = unsigned'("101011000") else '0';
+  t267 <= '1' when gab = unsigned'("101010111") else '0';
+  t268 <= '1' when gab = unsigned'("101010110") else '0';
+  t269 <= '1' when gab = unsigned'("101010101") else '0';
+  t270 <= '1' when gab = unsigned'("101010100") else '0';
+  t271 <= '1' when gab = unsigned'("101010011") else '0';
+  t272 <= '1' when gab = unsigned'("101010010") else '0';
+  t273 <= '1' when gab = unsigned'("101010001") else '0';
+  t274 <= '1' when gab = unsigned'("101010000") else '0';
+  t275 <= '1' when gab = unsigned'("101001111") else '0';
+  t276 <= '1' when gab = unsigned'("101001110") else '0';
+  t277 <= '1' when gab = unsigned'("101001101") else '0';
+  t278 <= '1' when gab = unsigned'("101001100") else '0';
+  t279 <= '1' when gab = unsigned'("101001011") else '0';
+  t280 <= '1' when gab = unsigned'("101001010") else '0';
+  t281 <= '1' when gab = unsigned'("101001001") else '0';
+  t282 <= '1' when gab = unsigned'("101001000") else '0';
+  t283 <= '1' when gab = unsigned'("101000111") else '0';
+  t284 <= '1' when gab = unsigned'("101000110") else '0';
+  t285 <= '1' when gab = unsigned'("101000101") else '0';
+  t286 <= '1' when gab = unsigned'("101000100") else '0';
+  t287 <= '1' when gab = unsigned'("101000011") else '0';
+  t288 <= '1' when gab = unsigned'("101000010") else '0';
+  t289 <= '1' when gab = unsigned'("101000001") else '0';
+  t290 <= '1' when gab = unsigned'("101000000") else '0';
+  t291 <= '1' when gab = unsigned'("100111111") else '0';
+  t292 <= '1' when gab = unsigned'("100111110") else '0';
+  t293 <= '1' when gab = unsigned'("100111101") else '0';
+  t294 <= '1' when gab = unsigned'("100111100") else '0';
+  t295 <= '1' when gab = unsigned'("100111011") else '0';
+  t296 <= '1' when gab = unsigned'("100111010") else '0';
+  t297 <= '1' when gab = unsigned'("100111001") else '0';
+  t298 <= '1' when gab = unsigned'("100111000") else '0';
+  t299 <= '1' when gab = unsigned'("100110111") else '0';
+  t300 <= '1' when gab = unsigned'("100110110") else '0';
+  t301 <= '1' when gab = unsigned'("100110101") else '0';
+  t302 <= '1' when gab = unsigned'("100110100") else '0';
+  t303 <= '1' when gab = unsigned'("100110011") else '0';
+  t304 <= '1' when gab = unsigned'("100110010") else '0';
+  t305 <= '1' when gab = unsigned'("100110001") else '0';
+  t306 <= '1' when gab = unsigned'("100110000") else '0';
+  t307 <= '1' when gab = unsigned'("100101111") else '0';
+  t308 <= '1' when gab = unsigned'("100101110") else '0';
+  t309 <= '1' when gab = unsigned'("100101101") else '0';
+  t310 <= '1' when gab = unsigned'("100101100") else '0';
+  t311 <= '1' when gab = unsigned'("100101011") else '0';
+  t312 <= '1' when gab = unsigned'("100101010") else '0';
+  t313 <= '1' when gab = unsigned'("100101001") else '0';
+  t314 <= '1' when gab = unsigned'("100101000") else '0';
+  t315 <= '1' when gab = unsigned'("100100111") else '0';
+  t316 <= '1' when gab = unsigned'("100100110") else '0';
+  t317 <= '1' when gab = unsigned'("100100101") else '0';
+  t318 <= '1' when gab = unsigned'("100100100") else '0';
+  t319 <= '1' when gab = unsigned'("100100011") else '0';
+  t320 <= '1' when gab = unsigned'("100100010") else '0';
+  t321 <= '1' when gab = unsigned'("100100001") else '0';
+  t322 <= '1' when gab = unsigned'("100100000") else '0';
+  t323 <= '1' when gab = unsigned'("100011111") else '0';
+  t324 <= '1' when gab = unsigned'("100011110") else '0';
+  t325 <= '1' when gab = unsigned'("100011101") else '0';
+  gdb_r_reduce_or_2 <= '1' when unsigned'(t325 & t324 & t323) /= 0 else '0';
+  t326 <= '1' when gab = unsigned'("100011100") else '0';
+  t327 <= '1' when gab = unsigned'("100011011") else '0';
+  t328 <= '1' when gab = unsigned'("100011010") else '0';
+  t329 <= '1' when gab = unsigned'("100011001") else '0';
+  t330 <= '1' when gab = unsigned'("100011000") else '0';
+  t331 <= '1' when gab = unsigned'("100010111") else '0';
+  t332 <= '1' when gab = unsigned'("100010110") else '0';
+  t333 <= '1' when gab = unsigned'("100010101") else '0';
+  t334 <= '1' when gab = unsigned'("100010100") else '0';
+  t335 <= '1' when gab = unsigned'("100010011") else '0';
+  gdb_r_reduce_or <= '1' when unsigned'(t335 & t329) /= 0 else '0';
+  t336 <= '1' when gab = unsigned'("100010001") else '0';
+  t337 <= '1' when gab = unsigned'("100010000") else '0';
+  t338 <= '1' when gab = unsigned'("100001111") else '0';
+  t339 <= '1' when gab = unsigned'("100001110") else '0';
+  t340 <= '1' when gab = unsigned'("100001101") else '0';
+  t341 <= '1' when gab = unsigned'("100001100") else '0';
+  t342 <= '1' when gab = unsigned'("100001011") else '0';
+  t343 <= '1' when gab = unsigned'("100001010") else '0';
+  t344 <= '1' when gab = unsigned'("100001001") else '0';
+  t345 <= '1' when gab = unsigned'("100001000") else '0';
+  t346 <= '1' when gab = unsigned'("100000111") else '0';
+  t347 <= '1' when gab = unsigned'("100000110") else '0';
+  t348 <= '1' when gab = unsigned'("100000101") else '0';
+  t349 <= '1' when gab = unsigned'("100000100") else '0';
+  t350 <= '1' when gab = unsigned'("100000011") else '0';
+  t351 <= '1' when gab = unsigned'("100000010") else '0';
+  t352 <= '1' when gab = unsigned'("100000001") else '0';
+  t353 <= '1' when gab = unsigned'("100000000") else '0';
+  t354 <= '1' when gab = unsigned'("001001010") else '0';
+  gdb_r_reduce_or_13 <= '1' when unsigned'(t354 & t278) /= 0 else '0';
+  t355 <= '1' when gab = unsigned'("001001001") else '0';
+  gdb_r_reduce_or_12 <= '1' when unsigned'(t355 & t284) /= 0 else '0';
+  t356 <= '1' when gab = unsigned'("001001000") else '0';
+  gdb_r_reduce_or_11 <= '1' when unsigned'(t356 & t289) /= 0 else '0';
+  t357 <= '1' when gab = unsigned'("001000111") else '0';
+  gdb_r_reduce_or_10 <= '1' when unsigned'(t357 & t291) /= 0 else '0';
+  t358 <= '1' when gab = unsigned'("001000110") else '0';
+  gdb_r_reduce_or_6 <= '1' when unsigned'(t358 & t302) /= 0 else '0';
+  t359 <= '1' when gab = unsigned'("001000101") else '0';
+  gdb_r_reduce_or_9 <= '1' when unsigned'(t359 & t294) /= 0 else '0';
+  t360 <= '1' when gab = unsigned'("001000100") else '0';
+  gdb_r_reduce_or_8 <= '1' when unsigned'(t360 & t295) /= 0 else '0';
+  t361 <= '1' when gab = unsigned'("001000011") else '0';
+  gdb_r_reduce_or_7 <= '1' when unsigned'(t361 & t299) /= 0 else '0';
+  t362 <= '1' when gab = unsigned'("001000010") else '0';
+  gdb_r_reduce_or_5 <= '1' when unsigned'(t362 & t312) /= 0 else '0';
+  t363 <= '1' when gab = unsigned'("001000001") else '0';
+  gdb_r_reduce_or_4 <= '1' when unsigned'(t363 & t313) /= 0 else '0';
+  t364 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_r_reduce_or_3 <= '1' when unsigned'(t364 & t314) /= 0 else '0';
+  t365 <= '1' when gab = unsigned'("000110101") else '0';
+  t366 <= '1' when gab = unsigned'("000110100") else '0';
+  t367 <= '1' when gab = unsigned'("000110011") else '0';
+  t368 <= '1' when gab = unsigned'("000110010") else '0';
+  t369 <= '1' when gab = unsigned'("000110001") else '0';
+  t370 <= '1' when gab = unsigned'("000110000") else '0';
+  t389 <= '1' when gab = unsigned'("000000111") else '0';
+  t390 <= '1' when gab = unsigned'("000000110") else '0';
+  t391 <= '1' when gab = unsigned'("000000101") else '0';
+  t392 <= '1' when gab = unsigned'("000000011") else '0';
+  t393 <= '1' when gab = unsigned'("000000010") else '0';
+  t394 <= '1' when gab = unsigned'("000000001") else '0';
+  t395 <= '1' when gab = 0 else '0';
+  gdb_r_reg_next <= unsigned'("0001110000001101") when t395 = '1' else
+      unsigned'("0000000000000001") when t394 = '1' else
+      unsigned'("0001000000001100") when t393 = '1' else
+      unsigned'("1111001110101101") when t392 = '1' else
+      unsigned'("000" & status) when t391 = '1' else
+      err_code when t390 = '1' else
+      cycles when t389 = '1' else
+      h_px when t388 = '1' else
+      h_py when t387 = '1' else
+      h_pz when t386 = '1' else
+      h_nx when t385 = '1' else
+      h_ny when t384 = '1' else
+      h_nz when t383 = '1' else
+      h_ox when t382 = '1' else
+      h_oy when t381 = '1' else
+      h_oz when t380 = '1' else
+      h_ax when t379 = '1' else
+      h_ay when t378 = '1' else
+      h_az when t377 = '1' else
+      h_cur1 when t376 = '1' else
+      h_cur2 when t375 = '1' else
+      h_cur3 when t374 = '1' else
+      h_cur4 when t373 = '1' else
+      h_cur5 when t372 = '1' else
+      h_cur6 when t371 = '1' else
+      joint_q1 when t370 = '1' else
+      joint_q2 when t369 = '1' else
+      joint_q3 when t368 = '1' else
+      joint_q4 when t367 = '1' else
+      joint_q5 when t366 = '1' else
+      joint_q6 when t365 = '1' else
+      v_px when t353 = '1' else
+      v_py when t352 = '1' else
+      v_pz when t351 = '1' else
+      v_nx when t350 = '1' else
+      v_ny when t349 = '1' else
+      v_nz when t348 = '1' else
+      v_ox when t347 = '1' else
+      v_oy when t346 = '1' else
+      v_oz when t345 = '1' else
+      v_ax when t344 = '1' else
+      v_ay when t343 = '1' else
+      v_az when t342 = '1' else
+      v_cur1 when t341 = '1' else
+      v_cur2 when t340 = '1' else
+      v_cur3 when t339 = '1' else
+      v_cur4 when t338 = '1' else
+      v_cur5 when t337 = '1' else
+      v_cur6 when t336 = '1' else
+      unsigned'("1111000000000000") when t334 = '1' else
+      unsigned'("0000011100110011") when t333 = '1' else
+      unsigned'("1111110100011111") when t332 = '1' else
+      unsigned'("1110001100001010") when t331 = '1' else
+      unsigned'("0001110011001101") when t330 = '1' else
+      unsigned'("0001000000000000") when gdb_r_reduce_or = '1' else
+      unsigned'("0000100000000000") when t328 = '1' else
+      unsigned'("1111100000000000") when t327 = '1' else
+      unsigned'("0011001001000100") when t326 = '1' else
+      unsigned'("0000000000000100") when gdb_r_reduce_or_2 = '1' else
+      v_c_cur1 when t322 = '1' else
+      v_s_cur1 when t321 = '1' else
+      v_c_cur3 when t320 = '1' else
+      v_s_cur4 when t319 = '1' else
+      v_mc_cur4 when t318 = '1' else
+      v_mny when t317 = '1' else
+      v_moy when t316 = '1' else
+      v_may when t315 = '1' else
+      v_pwx when gdb_r_reduce_or_3 = '1' else
+      v_pwy when gdb_r_reduce_or_4 = '1' else
+      v_pwz when gdb_r_reduce_or_5 = '1' else
+      v_l1_minus_pwz when t311 = '1' else
+      v_pwy_s_cur1 when t310 = '1' else
+      v_u_shoulder when t309 = '1' else
+      v_rho when t308 = '1' else
+      v_phi1 when t307 = '1' else
+      v_phi1_flip when t306 = '1' else
+      v_theta1_reg when t305 = '1' else
+      v_shoulder_margin when t304 = '1' else
+      v_theta1 when t303 = '1' else
+      v_H4 when gdb_r_reduce_or_6 = '1' else
+      v_H1_y when t301 = '1' else
+      v_H1_xy when t300 = '1' else
+      v_H1 when gdb_r_reduce_or_7 = '1' else
+      v_C3_mag when t298 = '1' else
+      v_C3 when t297 = '1' else
+      v_theta3 when t296 = '1' else
+      v_H2 when gdb_r_reduce_or_8 = '1' else
+      v_H3 when gdb_r_reduce_or_9 = '1' else
+      v_minus_H3 when t293 = '1' else
+      v_minus_H3_H4 when t292 = '1' else
+      v_H5 when gdb_r_reduce_or_10 = '1' else
+      v_H3_g when t290 = '1' else
+      v_H6 when gdb_r_reduce_or_11 = '1' else
+      v_minus_H5 when t288 = '1' else
+      v_minus_H6 when t287 = '1' else
+      v_theta2 when t286 = '1' else
+      v_psi when t285 = '1' else
+      v_H7 when gdb_r_reduce_or_12 = '1' else
+      v_nb_z when t283 = '1' else
+      v_o1x when t282 = '1' else
+      v_ob_z when t281 = '1' else
+      v_a1x when t280 = '1' else
+      v_ab_z when t279 = '1' else
+      v_H8 when gdb_r_reduce_or_13 = '1' else
+      v_nb_y when t277 = '1' else
+      v_ob_x when t276 = '1' else
+      v_ob_y when t275 = '1' else
+      v_ab_x when t274 = '1' else
+      v_ab_y when t273 = '1' else
+      v_abx_mc_cur4 when t272 = '1' else
+      v_u_wrist when t271 = '1' else
+      v_minus_ab_x when t270 = '1' else
+      v_s5_mag when t269 = '1' else
+      v_phi4 when t268 = '1' else
+      v_phi4_flip when t267 = '1' else
+      v_theta4_reg when t266 = '1' else
+      v_S5 when t265 = '1' else
+      v_theta5 when t264 = '1' else
+      v_wrist_n when t263 = '1' else
+      v_minus_ob_y when t262 = '1' else
+      v_wrist_o when t261 = '1' else
+      v_theta6_vec when t260 = '1' else
+      v_wrist_margin when t259 = '1' else
+      v_theta4 when t258 = '1' else
+      v_sing_n when t257 = '1' else
+      v_minus_ob_x when t256 = '1' else
+      v_wrist_sum when t255 = '1' else
+      v_wrist_rest when t254 = '1' else
+      v_theta6_sing when t253 = '1' else
+      v_theta6 when t252 = '1' else
+      v_mnx when t251 = '1' else
+      v_mnz when t250 = '1' else
+      v_chk_nn_z when t249 = '1' else
+      v_chk_nn_yz when t248 = '1' else
+      v_chk_nn when t247 = '1' else
+      v_chk_oo_z when t246 = '1' else
+      v_chk_oo_yz when t245 = '1' else
+      v_chk_oo when t244 = '1' else
+      v_chk_no_z when t243 = '1' else
+      v_chk_no_yz when t242 = '1' else
+      v_chk_no when t241 = '1' else
+      v_chk_ax_1 when t240 = '1' else
+      v_chk_ax when t239 = '1' else
+      v_chk_ay_1 when t238 = '1' else
+      v_chk_ay when t237 = '1' else
+      v_chk_az_1 when t236 = '1' else
+      v_chk_az when t235 = '1' else
+      v_chk_nn_abs when t234 = '1' else
+      v_chk_nn_margin when t233 = '1' else
+      v_chk_oo_abs when t232 = '1' else
+      v_chk_oo_margin when t231 = '1' else
+      v_chk_oo_fold when t230 = '1' else
+      v_chk_no_abs when t229 = '1' else
+      v_chk_no_margin when t228 = '1' else
+      v_chk_no_fold when t227 = '1' else
+      v_chk_ax_abs when t226 = '1' else
+      v_chk_ax_margin when t225 = '1' else
+      v_chk_ax_fold when t224 = '1' else
+      v_chk_ay_abs when t223 = '1' else
+      v_chk_ay_margin when t222 = '1' else
+      v_chk_ay_fold when t221 = '1' else
+      v_chk_az_abs when t220 = '1' else
+      v_chk_az_margin when t219 = '1' else
+      v_pose_margin when t218 = '1' else
+      unsigned'("0000000000000000");
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t171(0) = '1' then
+      if t35 = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
-        r110 <= "000";
-      elsif arith_nd(0) = '1' then
+        r20 <= "000";
+      elsif arith_nd = '1' then
         arith_s0_a <= a_in;
         arith_s0_b <= arith_b_in;
         arith_s0_c <= arith_c_in;
-        r110 <= word(30 downto 28);
+        r20 <= word(30 downto 28);
       end if;
     end if;
   end process;
@@ -5118,16 +5379,16 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t171(0) = '1' then
-        arith_s1_bad <= "0";
+      if t35 = '1' then
+        arith_s1_bad <= '0';
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
-        arith_s1_use_p <= "0";
-      elsif arith_s0_valid(0) = '1' then
-        arith_s1_bad <= t282;
-        arith_s1_p <= t279;
+        arith_s1_use_p <= '0';
+      elsif arith_s0_valid = '1' then
+        arith_s1_bad <= arith_s1_bad_next;
+        arith_s1_p <= arith_s1_p_next;
         arith_s1_q <= arith_q_next;
-        arith_s1_use_p <= t284;
+        arith_s1_use_p <= arith_s1_use_p_next;
       end if;
     end if;
   end process;
@@ -5135,12 +5396,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t171(0) = '1' then
-        arith_s2_bad <= "0";
+      if t35 = '1' then
+        arith_s2_bad <= '0';
         arith_s2_sum <= "000000000000000000000000000000000";
-      elsif arith_s1_valid(0) = '1' then
+      elsif arith_s1_valid = '1' then
         arith_s2_bad <= arith_s1_bad;
-        arith_s2_sum <= t269;
+        arith_s2_sum <= arith_s2_sum_next;
       end if;
     end if;
   end process;
@@ -5148,10 +5409,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t171(0) = '1' then
+      if t35 = '1' then
         arith_r_out <= "0000000000000000";
-      elsif arith_s2_valid(0) = '1' then
-        arith_r_out <= t297;
+      elsif arith_s2_valid = '1' then
+        arith_r_out <= arith_r_out_next;
       end if;
     end if;
   end process;
@@ -5159,11 +5420,44 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t171(0) = '1' then
+      if rst = '1' then
+        busy <= '0';
+      elsif busy_reduce_and = '1' then
+        busy <= busy_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_state <= "00";
+      elsif cm_state_reduce_and = '1' then
+        cm_state <= cm_state_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_step <= "00000000";
+      elsif cm_step_reduce_and = '1' then
+        cm_step <= rom_addr;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t35 = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
-      elsif cordic_mul_vld(0) = '1' then
+      elsif cordic_mul_vld = '1' then
         cordic_x_out <= cordic_norm_xo;
         cordic_y_out <= cordic_norm_yo;
         cordic_z_out <= cordic_norm_zo;
@@ -5174,15 +5468,15 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t171(0) = '1' then
-        cordic_in_mode <= "0";
-        cordic_in_ori <= "0";
+      if t35 = '1' then
+        cordic_in_mode <= '0';
+        cordic_in_ori <= '0';
         cordic_in_x <= "0000000000000000";
         cordic_in_y <= "0000000000000000";
         cordic_in_z <= "0000000000000000";
-      elsif cordic_nd(0) = '1' then
-        cordic_in_mode <= word(1 downto 1);
-        cordic_in_ori <= word(2 downto 2);
+      elsif cordic_nd = '1' then
+        cordic_in_mode <= word(1);
+        cordic_in_ori <= word(2);
         cordic_in_x <= cordic_x_in;
         cordic_in_y <= cordic_y_in;
         cordic_in_z <= cordic_z_in;
@@ -5194,134 +5488,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_pose_margin <= "0000000000000000";
-      elsif t100(0) = '1' then
-        v_pose_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        gdb_r_reg <= "0000000000000000";
-      elsif t106(0) = '1' then
-        gdb_r_reg <= t937;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_mny <= "0000000000000000";
-      elsif t11(0) = '1' then
-        v_mny <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_moy <= "0000000000000000";
-      elsif t12(0) = '1' then
-        v_moy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_may <= "0000000000000000";
-      elsif t13(0) = '1' then
-        v_may <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwx <= "0000000000000000";
-      elsif t14(0) = '1' then
-        v_pwx <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_state <= "00";
-      elsif t142(0) = '1' then
-        cm_state <= t1118;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        flag_invalid <= "0";
-      elsif t143(0) = '1' then
-        flag_invalid <= t1126;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        flag_unreachable <= "0";
-      elsif t144(0) = '1' then
-        flag_unreachable <= t1119;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        done_flag <= "0";
-        flag_shoulder_singular <= "0";
-        flag_wrist_singular <= "0";
-      elsif t145(0) = '1' then
-        done_flag <= t1126;
-        flag_shoulder_singular <= t1121;
-        flag_wrist_singular <= t1120;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        cm_step <= "00000000";
-      elsif t146(0) = '1' then
-        cm_step <= rom_addr;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         cycles <= "0000000000000000";
-      elsif t147(0) = '1' then
-        cycles <= t1122;
+      elsif cycles_reduce_and = '1' then
+        cycles <= cycles_next;
       end if;
     end if;
   end process;
@@ -5330,11 +5499,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        err_code <= "0000000000000000";
-        err_flag <= "0";
-      elsif t148(0) = '1' then
-        err_code <= unsigned'("000000" & t1124);
-        err_flag <= t130;
+        flag_invalid <= '0';
+      elsif flag_invalid_reduce_and = '1' then
+        flag_invalid <= done_flag_next;
       end if;
     end if;
   end process;
@@ -5343,108 +5510,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        busy <= "0";
-      elsif t149(0) = '1' then
-        busy <= t1125;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwy <= "0000000000000000";
-      elsif t15(0) = '1' then
-        v_pwy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur6 <= "0000000000000000";
-      elsif t150(0) = '1' then
-        h_cur6 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur5 <= "0000000000000000";
-      elsif t151(0) = '1' then
-        h_cur5 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur4 <= "0000000000000000";
-      elsif t152(0) = '1' then
-        h_cur4 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur3 <= "0000000000000000";
-      elsif t153(0) = '1' then
-        h_cur3 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur2 <= "0000000000000000";
-      elsif t154(0) = '1' then
-        h_cur2 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_cur1 <= "0000000000000000";
-      elsif t155(0) = '1' then
-        h_cur1 <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_az <= "0000000000000000";
-      elsif t156(0) = '1' then
-        h_az <= gdb_w;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        h_ay <= "0000000000000000";
-      elsif t157(0) = '1' then
-        h_ay <= gdb_w;
+        flag_unreachable <= '0';
+      elsif flag_unreachable_reduce_and = '1' then
+        flag_unreachable <= flag_unreachable_next;
       end if;
     end if;
   end process;
@@ -5454,7 +5522,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_ax <= "0000000000000000";
-      elsif t158(0) = '1' then
+      elsif h_ax_reduce_and = '1' then
         h_ax <= gdb_w;
       end if;
     end if;
@@ -5464,9 +5532,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_oz <= "0000000000000000";
-      elsif t159(0) = '1' then
-        h_oz <= gdb_w;
+        h_ay <= "0000000000000000";
+      elsif h_ay_reduce_and = '1' then
+        h_ay <= gdb_w;
       end if;
     end if;
   end process;
@@ -5475,9 +5543,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_pwz <= "0000000000000000";
-      elsif t16(0) = '1' then
-        v_pwz <= arith_r_out;
+        h_az <= "0000000000000000";
+      elsif h_az_reduce_and = '1' then
+        h_az <= gdb_w;
       end if;
     end if;
   end process;
@@ -5486,9 +5554,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_oy <= "0000000000000000";
-      elsif t160(0) = '1' then
-        h_oy <= gdb_w;
+        h_cur1 <= "0000000000000000";
+      elsif h_cur1_reduce_and = '1' then
+        h_cur1 <= gdb_w;
       end if;
     end if;
   end process;
@@ -5497,9 +5565,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_ox <= "0000000000000000";
-      elsif t161(0) = '1' then
-        h_ox <= gdb_w;
+        h_cur2 <= "0000000000000000";
+      elsif h_cur2_reduce_and = '1' then
+        h_cur2 <= gdb_w;
       end if;
     end if;
   end process;
@@ -5508,9 +5576,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_nz <= "0000000000000000";
-      elsif t162(0) = '1' then
-        h_nz <= gdb_w;
+        h_cur3 <= "0000000000000000";
+      elsif h_cur3_reduce_and = '1' then
+        h_cur3 <= gdb_w;
       end if;
     end if;
   end process;
@@ -5519,9 +5587,31 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_ny <= "0000000000000000";
-      elsif t163(0) = '1' then
-        h_ny <= gdb_w;
+        h_cur4 <= "0000000000000000";
+      elsif h_cur4_reduce_and = '1' then
+        h_cur4 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_cur5 <= "0000000000000000";
+      elsif h_cur5_reduce_and = '1' then
+        h_cur5 <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_cur6 <= "0000000000000000";
+      elsif h_cur6_reduce_and = '1' then
+        h_cur6 <= gdb_w;
       end if;
     end if;
   end process;
@@ -5531,7 +5621,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_nx <= "0000000000000000";
-      elsif t164(0) = '1' then
+      elsif h_nx_reduce_and = '1' then
         h_nx <= gdb_w;
       end if;
     end if;
@@ -5541,9 +5631,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_pz <= "0000000000000000";
-      elsif t165(0) = '1' then
-        h_pz <= gdb_w;
+        h_ny <= "0000000000000000";
+      elsif h_ny_reduce_and = '1' then
+        h_ny <= gdb_w;
       end if;
     end if;
   end process;
@@ -5552,9 +5642,42 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        h_py <= "0000000000000000";
-      elsif t166(0) = '1' then
-        h_py <= gdb_w;
+        h_nz <= "0000000000000000";
+      elsif h_nz_reduce_and = '1' then
+        h_nz <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_ox <= "0000000000000000";
+      elsif h_ox_reduce_and = '1' then
+        h_ox <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_oy <= "0000000000000000";
+      elsif h_oy_reduce_and = '1' then
+        h_oy <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_oz <= "0000000000000000";
+      elsif h_oz_reduce_and = '1' then
+        h_oz <= gdb_w;
       end if;
     end if;
   end process;
@@ -5564,8 +5687,151 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         h_px <= "0000000000000000";
-      elsif t167(0) = '1' then
+      elsif h_px_reduce_and = '1' then
         h_px <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_py <= "0000000000000000";
+      elsif h_py_reduce_and = '1' then
+        h_py <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        h_pz <= "0000000000000000";
+      elsif h_pz_reduce_and = '1' then
+        h_pz <= gdb_w;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_H7 <= "0000000000000000";
+        v_nb_z <= "0000000000000000";
+      elsif t1 = '1' then
+        v_H7 <= cordic_x_out;
+        v_nb_z <= cordic_y_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_C3_mag <= "0000000000000000";
+        v_chk_az <= "0000000000000000";
+      elsif t10 = '1' then
+        v_C3_mag <= cordic_x_out;
+        v_chk_az <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn_abs <= "0000000000000000";
+        v_mc_cur4 <= "0000000000000000";
+        v_s_cur4 <= "0000000000000000";
+      elsif t11 = '1' then
+        v_chk_nn_abs <= arith_r_out;
+        v_mc_cur4 <= cordic_y_out;
+        v_s_cur4 <= cordic_x_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_abs <= "0000000000000000";
+        v_phi1 <= "0000000000000000";
+        v_rho <= "0000000000000000";
+      elsif t12 = '1' then
+        v_chk_no_abs <= arith_r_out;
+        v_phi1 <= cordic_z_out;
+        v_rho <= cordic_x_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        gdb_r_reg <= "0000000000000000";
+      elsif t17 = '1' then
+        gdb_r_reg <= gdb_r_reg_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_o1x <= "0000000000000000";
+        v_ob_z <= "0000000000000000";
+      elsif t2 = '1' then
+        v_o1x <= cordic_x_out;
+        v_ob_z <= cordic_y_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_a1x <= "0000000000000000";
+        v_ab_z <= "0000000000000000";
+      elsif t3 = '1' then
+        v_a1x <= cordic_x_out;
+        v_ab_z <= cordic_y_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        done_flag <= '0';
+        flag_shoulder_singular <= '0';
+        flag_wrist_singular <= '0';
+      elsif t31 = '1' then
+        done_flag <= done_flag_next;
+        flag_shoulder_singular <= flag_shoulder_singular_next;
+        flag_wrist_singular <= flag_wrist_singular_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        err_code <= "0000000000000000";
+        err_flag <= '0';
+      elsif t32 = '1' then
+        err_code <= unsigned'("000000" & err_code_pmux);
+        err_flag <= err_flag_next;
       end if;
     end if;
   end process;
@@ -5580,7 +5846,7 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t168(0) = '1' then
+      elsif t33 = '1' then
         joint_q1 <= v_theta1;
         joint_q2 <= v_theta2;
         joint_q3 <= v_theta3;
@@ -5613,7 +5879,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t169(0) = '1' then
+      elsif t34 = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -5640,312 +5906,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_l1_minus_pwz <= "0000000000000000";
-      elsif t17(0) = '1' then
-        v_l1_minus_pwz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwy_s_cur1 <= "0000000000000000";
-      elsif t18(0) = '1' then
-        v_pwy_s_cur1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_u_shoulder <= "0000000000000000";
-      elsif t19(0) = '1' then
-        v_u_shoulder <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_phi1_flip <= "0000000000000000";
-      elsif t20(0) = '1' then
-        v_phi1_flip <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta1_reg <= "0000000000000000";
-      elsif t21(0) = '1' then
-        v_theta1_reg <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_shoulder_margin <= "0000000000000000";
-      elsif t22(0) = '1' then
-        v_shoulder_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta1 <= "0000000000000000";
-      elsif t23(0) = '1' then
-        v_theta1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H4 <= "0000000000000000";
-      elsif t24(0) = '1' then
-        v_H4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H1_y <= "0000000000000000";
-      elsif t25(0) = '1' then
-        v_H1_y <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H1_xy <= "0000000000000000";
-      elsif t26(0) = '1' then
-        v_H1_xy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H1 <= "0000000000000000";
-      elsif t27(0) = '1' then
-        v_H1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_C3 <= "0000000000000000";
-      elsif t28(0) = '1' then
-        v_C3 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta3 <= "0000000000000000";
-      elsif t29(0) = '1' then
-        v_theta3 <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H2 <= "0000000000000000";
-      elsif t30(0) = '1' then
-        v_H2 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H3 <= "0000000000000000";
-      elsif t31(0) = '1' then
-        v_H3 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H3 <= "0000000000000000";
-      elsif t32(0) = '1' then
-        v_minus_H3 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H3_H4 <= "0000000000000000";
-      elsif t33(0) = '1' then
-        v_minus_H3_H4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H5 <= "0000000000000000";
-      elsif t34(0) = '1' then
-        v_H5 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H3_g <= "0000000000000000";
-      elsif t35(0) = '1' then
-        v_H3_g <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H6 <= "0000000000000000";
-      elsif t36(0) = '1' then
-        v_H6 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H5 <= "0000000000000000";
-      elsif t37(0) = '1' then
-        v_minus_H5 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H6 <= "0000000000000000";
-      elsif t38(0) = '1' then
-        v_minus_H6 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta2 <= "0000000000000000";
-      elsif t39(0) = '1' then
-        v_theta2 <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_psi <= "0000000000000000";
-      elsif t40(0) = '1' then
-        v_psi <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H7 <= "0000000000000000";
-        v_nb_z <= "0000000000000000";
-      elsif t41(0) = '1' then
-        v_H7 <= cordic_x_out;
-        v_nb_z <= cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_o1x <= "0000000000000000";
-        v_ob_z <= "0000000000000000";
-      elsif t42(0) = '1' then
-        v_o1x <= cordic_x_out;
-        v_ob_z <= cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_a1x <= "0000000000000000";
-        v_ab_z <= "0000000000000000";
-      elsif t43(0) = '1' then
-        v_a1x <= cordic_x_out;
-        v_ab_z <= cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         v_H8 <= "0000000000000000";
         v_nb_y <= "0000000000000000";
-      elsif t44(0) = '1' then
+      elsif t4 = '1' then
         v_H8 <= cordic_x_out;
         v_nb_y <= cordic_y_out;
       end if;
@@ -5958,7 +5921,7 @@ begin
       if rst = '1' then
         v_ob_x <= "0000000000000000";
         v_ob_y <= "0000000000000000";
-      elsif t45(0) = '1' then
+      elsif t5 = '1' then
         v_ob_x <= cordic_x_out;
         v_ob_y <= cordic_y_out;
       end if;
@@ -5971,7 +5934,7 @@ begin
       if rst = '1' then
         v_ab_x <= "0000000000000000";
         v_ab_y <= "0000000000000000";
-      elsif t46(0) = '1' then
+      elsif t6 = '1' then
         v_ab_x <= cordic_x_out;
         v_ab_y <= cordic_y_out;
       end if;
@@ -5982,330 +5945,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_abx_mc_cur4 <= "0000000000000000";
-      elsif t47(0) = '1' then
-        v_abx_mc_cur4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_u_wrist <= "0000000000000000";
-      elsif t48(0) = '1' then
-        v_u_wrist <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_ab_x <= "0000000000000000";
-      elsif t49(0) = '1' then
-        v_minus_ab_x <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         v_phi4 <= "0000000000000000";
         v_s5_mag <= "0000000000000000";
-      elsif t50(0) = '1' then
+      elsif t7 = '1' then
         v_phi4 <= cordic_z_out;
         v_s5_mag <= cordic_x_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_phi4_flip <= "0000000000000000";
-      elsif t51(0) = '1' then
-        v_phi4_flip <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta4_reg <= "0000000000000000";
-      elsif t52(0) = '1' then
-        v_theta4_reg <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_S5 <= "0000000000000000";
-      elsif t53(0) = '1' then
-        v_S5 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta5 <= "0000000000000000";
-      elsif t54(0) = '1' then
-        v_theta5 <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_n <= "0000000000000000";
-      elsif t55(0) = '1' then
-        v_wrist_n <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_ob_y <= "0000000000000000";
-      elsif t56(0) = '1' then
-        v_minus_ob_y <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_o <= "0000000000000000";
-      elsif t57(0) = '1' then
-        v_wrist_o <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta6_vec <= "0000000000000000";
-      elsif t58(0) = '1' then
-        v_theta6_vec <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_margin <= "0000000000000000";
-      elsif t59(0) = '1' then
-        v_wrist_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta4 <= "0000000000000000";
-      elsif t60(0) = '1' then
-        v_theta4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_sing_n <= "0000000000000000";
-      elsif t61(0) = '1' then
-        v_sing_n <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_ob_x <= "0000000000000000";
-      elsif t62(0) = '1' then
-        v_minus_ob_x <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_sum <= "0000000000000000";
-      elsif t63(0) = '1' then
-        v_wrist_sum <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_rest <= "0000000000000000";
-      elsif t64(0) = '1' then
-        v_wrist_rest <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta6_sing <= "0000000000000000";
-      elsif t65(0) = '1' then
-        v_theta6_sing <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta6 <= "0000000000000000";
-      elsif t66(0) = '1' then
-        v_theta6 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_mnx <= "0000000000000000";
-      elsif t67(0) = '1' then
-        v_mnx <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_mnz <= "0000000000000000";
-      elsif t68(0) = '1' then
-        v_mnz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_nn_z <= "0000000000000000";
-      elsif t69(0) = '1' then
-        v_chk_nn_z <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_nn_yz <= "0000000000000000";
-      elsif t70(0) = '1' then
-        v_chk_nn_yz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_nn <= "0000000000000000";
-      elsif t71(0) = '1' then
-        v_chk_nn <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo_z <= "0000000000000000";
-      elsif t72(0) = '1' then
-        v_chk_oo_z <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo_yz <= "0000000000000000";
-      elsif t73(0) = '1' then
-        v_chk_oo_yz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo <= "0000000000000000";
-      elsif t74(0) = '1' then
-        v_chk_oo <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_no_z <= "0000000000000000";
-      elsif t75(0) = '1' then
-        v_chk_no_z <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_no_yz <= "0000000000000000";
-      elsif t76(0) = '1' then
-        v_chk_no_yz <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6317,7 +5961,7 @@ begin
         v_c_cur1 <= "0000000000000000";
         v_chk_no <= "0000000000000000";
         v_s_cur1 <= "0000000000000000";
-      elsif t77(0) = '1' then
+      elsif t8 = '1' then
         v_c_cur1 <= cordic_x_out;
         v_chk_no <= arith_r_out;
         v_s_cur1 <= cordic_y_out;
@@ -6329,20 +5973,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_ax_1 <= "0000000000000000";
-      elsif t78(0) = '1' then
-        v_chk_ax_1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         v_c_cur3 <= "0000000000000000";
         v_chk_ax <= "0000000000000000";
-      elsif t79(0) = '1' then
+      elsif t9 = '1' then
         v_c_cur3 <= cordic_x_out;
         v_chk_ax <= arith_r_out;
       end if;
@@ -6353,9 +5986,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_ay_1 <= "0000000000000000";
-      elsif t80(0) = '1' then
-        v_chk_ay_1 <= arith_r_out;
+        v_C3 <= "0000000000000000";
+      elsif v_C3_and = '1' then
+        v_C3 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6364,9 +5997,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_ay <= "0000000000000000";
-      elsif t81(0) = '1' then
-        v_chk_ay <= arith_r_out;
+        v_H1 <= "0000000000000000";
+      elsif v_H1_and = '1' then
+        v_H1 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6375,9 +6008,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_az_1 <= "0000000000000000";
-      elsif t82(0) = '1' then
-        v_chk_az_1 <= arith_r_out;
+        v_H1_xy <= "0000000000000000";
+      elsif v_H1_xy_and = '1' then
+        v_H1_xy <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6386,11 +6019,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_C3_mag <= "0000000000000000";
-        v_chk_az <= "0000000000000000";
-      elsif t83(0) = '1' then
-        v_C3_mag <= cordic_x_out;
-        v_chk_az <= arith_r_out;
+        v_H1_y <= "0000000000000000";
+      elsif v_H1_y_and = '1' then
+        v_H1_y <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6399,13 +6030,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_nn_abs <= "0000000000000000";
-        v_mc_cur4 <= "0000000000000000";
-        v_s_cur4 <= "0000000000000000";
-      elsif t84(0) = '1' then
-        v_chk_nn_abs <= arith_r_out;
-        v_mc_cur4 <= cordic_y_out;
-        v_s_cur4 <= cordic_x_out;
+        v_H2 <= "0000000000000000";
+      elsif v_H2_and = '1' then
+        v_H2 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6414,9 +6041,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_nn_margin <= "0000000000000000";
-      elsif t85(0) = '1' then
-        v_chk_nn_margin <= arith_r_out;
+        v_H3 <= "0000000000000000";
+      elsif v_H3_and = '1' then
+        v_H3 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6425,9 +6052,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_oo_abs <= "0000000000000000";
-      elsif t86(0) = '1' then
-        v_chk_oo_abs <= arith_r_out;
+        v_H3_g <= "0000000000000000";
+      elsif v_H3_g_and = '1' then
+        v_H3_g <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6436,9 +6063,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_oo_margin <= "0000000000000000";
-      elsif t87(0) = '1' then
-        v_chk_oo_margin <= arith_r_out;
+        v_H4 <= "0000000000000000";
+      elsif v_H4_and = '1' then
+        v_H4 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6447,9 +6074,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_oo_fold <= "0000000000000000";
-      elsif t88(0) = '1' then
-        v_chk_oo_fold <= arith_r_out;
+        v_H5 <= "0000000000000000";
+      elsif v_H5_and = '1' then
+        v_H5 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6458,13 +6085,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_no_abs <= "0000000000000000";
-        v_phi1 <= "0000000000000000";
-        v_rho <= "0000000000000000";
-      elsif t89(0) = '1' then
-        v_chk_no_abs <= arith_r_out;
-        v_phi1 <= cordic_z_out;
-        v_rho <= cordic_x_out;
+        v_H6 <= "0000000000000000";
+      elsif v_H6_and = '1' then
+        v_H6 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6473,9 +6096,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_no_margin <= "0000000000000000";
-      elsif t90(0) = '1' then
-        v_chk_no_margin <= arith_r_out;
+        v_S5 <= "0000000000000000";
+      elsif v_S5_and = '1' then
+        v_S5 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6484,9 +6107,20 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_no_fold <= "0000000000000000";
-      elsif t91(0) = '1' then
-        v_chk_no_fold <= arith_r_out;
+        v_abx_mc_cur4 <= "0000000000000000";
+      elsif v_abx_mc_cur4_and = '1' then
+        v_abx_mc_cur4 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ax_1 <= "0000000000000000";
+      elsif v_chk_ax_1_and = '1' then
+        v_chk_ax_1 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6496,7 +6130,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ax_abs <= "0000000000000000";
-      elsif t92(0) = '1' then
+      elsif v_chk_ax_abs_and = '1' then
         v_chk_ax_abs <= arith_r_out;
       end if;
     end if;
@@ -6506,19 +6140,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_ax_margin <= "0000000000000000";
-      elsif t93(0) = '1' then
-        v_chk_ax_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         v_chk_ax_fold <= "0000000000000000";
-      elsif t94(0) = '1' then
+      elsif v_chk_ax_fold_and = '1' then
         v_chk_ax_fold <= arith_r_out;
       end if;
     end if;
@@ -6528,8 +6151,30 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        v_chk_ax_margin <= "0000000000000000";
+      elsif v_chk_ax_margin_and = '1' then
+        v_chk_ax_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_ay_1 <= "0000000000000000";
+      elsif v_chk_ay_1_and = '1' then
+        v_chk_ay_1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         v_chk_ay_abs <= "0000000000000000";
-      elsif t95(0) = '1' then
+      elsif v_chk_ay_abs_and = '1' then
         v_chk_ay_abs <= arith_r_out;
       end if;
     end if;
@@ -6539,9 +6184,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_ay_margin <= "0000000000000000";
-      elsif t96(0) = '1' then
-        v_chk_ay_margin <= arith_r_out;
+        v_chk_ay <= "0000000000000000";
+      elsif v_chk_ay_and = '1' then
+        v_chk_ay <= arith_r_out;
       end if;
     end if;
   end process;
@@ -6551,7 +6196,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_ay_fold <= "0000000000000000";
-      elsif t97(0) = '1' then
+      elsif v_chk_ay_fold_and = '1' then
         v_chk_ay_fold <= arith_r_out;
       end if;
     end if;
@@ -6561,8 +6206,30 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        v_chk_ay_margin <= "0000000000000000";
+      elsif v_chk_ay_margin_and = '1' then
+        v_chk_ay_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_az_1 <= "0000000000000000";
+      elsif v_chk_az_1_and = '1' then
+        v_chk_az_1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         v_chk_az_abs <= "0000000000000000";
-      elsif t98(0) = '1' then
+      elsif v_chk_az_abs_and = '1' then
         v_chk_az_abs <= arith_r_out;
       end if;
     end if;
@@ -6573,7 +6240,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         v_chk_az_margin <= "0000000000000000";
-      elsif t99(0) = '1' then
+      elsif v_chk_az_margin_and = '1' then
         v_chk_az_margin <= arith_r_out;
       end if;
     end if;
@@ -6583,15 +6250,620 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        bus_acked <= "0";
-        bus_err <= "0";
-        start_prev <= "0";
+        v_chk_nn <= "0000000000000000";
+      elsif v_chk_nn_and = '1' then
+        v_chk_nn <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn_margin <= "0000000000000000";
+      elsif v_chk_nn_margin_and = '1' then
+        v_chk_nn_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn_yz <= "0000000000000000";
+      elsif v_chk_nn_yz_and = '1' then
+        v_chk_nn_yz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_nn_z <= "0000000000000000";
+      elsif v_chk_nn_z_and = '1' then
+        v_chk_nn_z <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_fold <= "0000000000000000";
+      elsif v_chk_no_fold_and = '1' then
+        v_chk_no_fold <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_margin <= "0000000000000000";
+      elsif v_chk_no_margin_and = '1' then
+        v_chk_no_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_yz <= "0000000000000000";
+      elsif v_chk_no_yz_and = '1' then
+        v_chk_no_yz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_no_z <= "0000000000000000";
+      elsif v_chk_no_z_and = '1' then
+        v_chk_no_z <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_abs <= "0000000000000000";
+      elsif v_chk_oo_abs_and = '1' then
+        v_chk_oo_abs <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo <= "0000000000000000";
+      elsif v_chk_oo_and = '1' then
+        v_chk_oo <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_fold <= "0000000000000000";
+      elsif v_chk_oo_fold_and = '1' then
+        v_chk_oo_fold <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_margin <= "0000000000000000";
+      elsif v_chk_oo_margin_and = '1' then
+        v_chk_oo_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_yz <= "0000000000000000";
+      elsif v_chk_oo_yz_and = '1' then
+        v_chk_oo_yz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_chk_oo_z <= "0000000000000000";
+      elsif v_chk_oo_z_and = '1' then
+        v_chk_oo_z <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_l1_minus_pwz <= "0000000000000000";
+      elsif v_l1_minus_pwz_and = '1' then
+        v_l1_minus_pwz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_may <= "0000000000000000";
+      elsif v_may_and = '1' then
+        v_may <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_H3_H4 <= "0000000000000000";
+      elsif v_minus_H3_H4_and = '1' then
+        v_minus_H3_H4 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_H3 <= "0000000000000000";
+      elsif v_minus_H3_and = '1' then
+        v_minus_H3 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_H5 <= "0000000000000000";
+      elsif v_minus_H5_and = '1' then
+        v_minus_H5 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_H6 <= "0000000000000000";
+      elsif v_minus_H6_and = '1' then
+        v_minus_H6 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_ab_x <= "0000000000000000";
+      elsif v_minus_ab_x_and = '1' then
+        v_minus_ab_x <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_ob_x <= "0000000000000000";
+      elsif v_minus_ob_x_and = '1' then
+        v_minus_ob_x <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_minus_ob_y <= "0000000000000000";
+      elsif v_minus_ob_y_and = '1' then
+        v_minus_ob_y <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_mnx <= "0000000000000000";
+      elsif v_mnx_and = '1' then
+        v_mnx <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_mny <= "0000000000000000";
+      elsif v_mny_and = '1' then
+        v_mny <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_mnz <= "0000000000000000";
+      elsif v_mnz_and = '1' then
+        v_mnz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_moy <= "0000000000000000";
+      elsif v_moy_and = '1' then
+        v_moy <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_phi1_flip <= "0000000000000000";
+      elsif v_phi1_flip_and = '1' then
+        v_phi1_flip <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_phi4_flip <= "0000000000000000";
+      elsif v_phi4_flip_and = '1' then
+        v_phi4_flip <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pose_margin <= "0000000000000000";
+      elsif v_pose_margin_and = '1' then
+        v_pose_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_psi <= "0000000000000000";
+      elsif v_psi_and = '1' then
+        v_psi <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwx <= "0000000000000000";
+      elsif v_pwx_and = '1' then
+        v_pwx <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwy <= "0000000000000000";
+      elsif v_pwy_and = '1' then
+        v_pwy <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwy_s_cur1 <= "0000000000000000";
+      elsif v_pwy_s_cur1_and = '1' then
+        v_pwy_s_cur1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_pwz <= "0000000000000000";
+      elsif v_pwz_and = '1' then
+        v_pwz <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_shoulder_margin <= "0000000000000000";
+      elsif v_shoulder_margin_and = '1' then
+        v_shoulder_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_sing_n <= "0000000000000000";
+      elsif v_sing_n_and = '1' then
+        v_sing_n <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta1 <= "0000000000000000";
+      elsif v_theta1_and = '1' then
+        v_theta1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta1_reg <= "0000000000000000";
+      elsif v_theta1_reg_and = '1' then
+        v_theta1_reg <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta2 <= "0000000000000000";
+      elsif v_theta2_and = '1' then
+        v_theta2 <= cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta3 <= "0000000000000000";
+      elsif v_theta3_and = '1' then
+        v_theta3 <= cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta4 <= "0000000000000000";
+      elsif v_theta4_and = '1' then
+        v_theta4 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta4_reg <= "0000000000000000";
+      elsif v_theta4_reg_and = '1' then
+        v_theta4_reg <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta5 <= "0000000000000000";
+      elsif v_theta5_and = '1' then
+        v_theta5 <= cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta6 <= "0000000000000000";
+      elsif v_theta6_and = '1' then
+        v_theta6 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta6_sing <= "0000000000000000";
+      elsif v_theta6_sing_and = '1' then
+        v_theta6_sing <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_theta6_vec <= "0000000000000000";
+      elsif v_theta6_vec_and = '1' then
+        v_theta6_vec <= cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_u_shoulder <= "0000000000000000";
+      elsif v_u_shoulder_and = '1' then
+        v_u_shoulder <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_u_wrist <= "0000000000000000";
+      elsif v_u_wrist_and = '1' then
+        v_u_wrist <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_wrist_margin <= "0000000000000000";
+      elsif v_wrist_margin_and = '1' then
+        v_wrist_margin <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_wrist_n <= "0000000000000000";
+      elsif v_wrist_n_and = '1' then
+        v_wrist_n <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_wrist_o <= "0000000000000000";
+      elsif v_wrist_o_and = '1' then
+        v_wrist_o <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_wrist_rest <= "0000000000000000";
+      elsif v_wrist_rest_and = '1' then
+        v_wrist_rest <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        v_wrist_sum <= "0000000000000000";
+      elsif v_wrist_sum_and = '1' then
+        v_wrist_sum <= cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if arith_sclr_reduce_or = '1' then
+        arith_sclr <= '0';
+      else
+        arith_sclr <= arith_sclr_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        bus_acked <= '0';
+        bus_err <= '0';
+        start_prev <= '0';
         word <= "000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
-        bus_acked <= t105;
-        bus_err <= t930;
-        start_prev <= unsigned'(0 => start);
-        word <= t1129;
+        bus_acked <= bus_acked_next;
+        bus_err <= bus_err_next;
+        start_prev <= start;
+        word <= word_next;
       end if;
     end if;
   end process;
@@ -6599,220 +6871,209 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t170(0) = '1' then
-        arith_sclr <= "0";
-      else
-        arith_sclr <= t1128;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t171(0) = '1' then
-        arith_err <= "0";
-        arith_rdy <= "0";
-        arith_s0_valid <= "0";
-        arith_s1_valid <= "0";
-        arith_s2_valid <= "0";
-        cordic_err <= "0";
-        cordic_in_vld <= "0";
-        cordic_msr_err <= "0";
+      if t35 = '1' then
+        arith_err <= '0';
+        arith_rdy <= '0';
+        arith_s0_valid <= '0';
+        arith_s1_valid <= '0';
+        arith_s2_valid <= '0';
+        cordic_err <= '0';
+        cordic_in_vld <= '0';
+        cordic_msr_err <= '0';
         cordic_msr_j <= "0000";
         cordic_msr_kc <= "0000";
         cordic_msr_kh <= "0000";
-        cordic_msr_mode <= "0";
-        cordic_msr_neg <= "0";
-        cordic_msr_ori <= "0";
-        cordic_msr_vld <= "0";
+        cordic_msr_mode <= '0';
+        cordic_msr_neg <= '0';
+        cordic_msr_ori <= '0';
+        cordic_msr_vld <= '0';
         cordic_msr_x <= "00000000000000000000000";
         cordic_msr_y <= "00000000000000000000000";
         cordic_msr_z <= "00000000000000000000000";
-        cordic_mul_err <= "0";
-        cordic_mul_ori <= "0";
+        cordic_mul_err <= '0';
+        cordic_mul_ori <= '0';
         cordic_mul_t <= "000000";
-        cordic_mul_vld <= "0";
+        cordic_mul_vld <= '0';
         cordic_mul_x <= "000000000000000000000000000000000000";
         cordic_mul_y <= "000000000000000000000000000000000000";
         cordic_mul_z <= "00000000000000000000000";
-        cordic_pre_err <= "0";
-        cordic_pre_mode <= "0";
-        cordic_pre_ori <= "0";
-        cordic_pre_vld <= "0";
-        cordic_rdy <= "0";
+        cordic_pre_err <= '0';
+        cordic_pre_mode <= '0';
+        cordic_pre_ori <= '0';
+        cordic_pre_vld <= '0';
+        cordic_rdy <= '0';
         cordic_s00_e <= "00000";
-        cordic_s00_err <= "0";
-        cordic_s00_mode <= "0";
-        cordic_s00_ori <= "0";
-        cordic_s00_vld <= "0";
+        cordic_s00_err <= '0';
+        cordic_s00_mode <= '0';
+        cordic_s00_ori <= '0';
+        cordic_s00_vld <= '0';
         cordic_s00_x <= "00000000000000000000000";
         cordic_s00_y <= "00000000000000000000000";
         cordic_s00_z <= "00000000000000000000000";
         cordic_s01_e <= "00000";
-        cordic_s01_err <= "0";
-        cordic_s01_mode <= "0";
-        cordic_s01_ori <= "0";
-        cordic_s01_vld <= "0";
+        cordic_s01_err <= '0';
+        cordic_s01_mode <= '0';
+        cordic_s01_ori <= '0';
+        cordic_s01_vld <= '0';
         cordic_s01_x <= "00000000000000000000000";
         cordic_s01_y <= "00000000000000000000000";
         cordic_s01_z <= "00000000000000000000000";
         cordic_s02_e <= "00000";
-        cordic_s02_err <= "0";
-        cordic_s02_mode <= "0";
-        cordic_s02_ori <= "0";
-        cordic_s02_vld <= "0";
+        cordic_s02_err <= '0';
+        cordic_s02_mode <= '0';
+        cordic_s02_ori <= '0';
+        cordic_s02_vld <= '0';
         cordic_s02_x <= "00000000000000000000000";
         cordic_s02_y <= "00000000000000000000000";
         cordic_s02_z <= "00000000000000000000000";
         cordic_s03_e <= "00000";
-        cordic_s03_err <= "0";
-        cordic_s03_mode <= "0";
-        cordic_s03_ori <= "0";
-        cordic_s03_vld <= "0";
+        cordic_s03_err <= '0';
+        cordic_s03_mode <= '0';
+        cordic_s03_ori <= '0';
+        cordic_s03_vld <= '0';
         cordic_s03_x <= "00000000000000000000000";
         cordic_s03_y <= "00000000000000000000000";
         cordic_s03_z <= "00000000000000000000000";
         cordic_s04_e <= "00000";
-        cordic_s04_err <= "0";
-        cordic_s04_mode <= "0";
-        cordic_s04_ori <= "0";
-        cordic_s04_vld <= "0";
+        cordic_s04_err <= '0';
+        cordic_s04_mode <= '0';
+        cordic_s04_ori <= '0';
+        cordic_s04_vld <= '0';
         cordic_s04_x <= "00000000000000000000000";
         cordic_s04_y <= "00000000000000000000000";
         cordic_s04_z <= "00000000000000000000000";
         cordic_s05_e <= "00000";
-        cordic_s05_err <= "0";
-        cordic_s05_mode <= "0";
-        cordic_s05_ori <= "0";
-        cordic_s05_vld <= "0";
+        cordic_s05_err <= '0';
+        cordic_s05_mode <= '0';
+        cordic_s05_ori <= '0';
+        cordic_s05_vld <= '0';
         cordic_s05_x <= "00000000000000000000000";
         cordic_s05_y <= "00000000000000000000000";
         cordic_s05_z <= "00000000000000000000000";
         cordic_s06_e <= "00000";
-        cordic_s06_err <= "0";
-        cordic_s06_mode <= "0";
-        cordic_s06_ori <= "0";
-        cordic_s06_vld <= "0";
+        cordic_s06_err <= '0';
+        cordic_s06_mode <= '0';
+        cordic_s06_ori <= '0';
+        cordic_s06_vld <= '0';
         cordic_s06_x <= "00000000000000000000000";
         cordic_s06_y <= "00000000000000000000000";
         cordic_s06_z <= "00000000000000000000000";
         cordic_s07_e <= "00000";
-        cordic_s07_err <= "0";
-        cordic_s07_mode <= "0";
-        cordic_s07_ori <= "0";
-        cordic_s07_vld <= "0";
+        cordic_s07_err <= '0';
+        cordic_s07_mode <= '0';
+        cordic_s07_ori <= '0';
+        cordic_s07_vld <= '0';
         cordic_s07_x <= "00000000000000000000000";
         cordic_s07_y <= "00000000000000000000000";
         cordic_s07_z <= "00000000000000000000000";
         cordic_s08_e <= "00000";
-        cordic_s08_err <= "0";
-        cordic_s08_mode <= "0";
-        cordic_s08_ori <= "0";
-        cordic_s08_vld <= "0";
+        cordic_s08_err <= '0';
+        cordic_s08_mode <= '0';
+        cordic_s08_ori <= '0';
+        cordic_s08_vld <= '0';
         cordic_s08_x <= "00000000000000000000000";
         cordic_s08_y <= "00000000000000000000000";
         cordic_s08_z <= "00000000000000000000000";
         cordic_s09_e <= "00000";
-        cordic_s09_err <= "0";
-        cordic_s09_mode <= "0";
-        cordic_s09_ori <= "0";
-        cordic_s09_vld <= "0";
+        cordic_s09_err <= '0';
+        cordic_s09_mode <= '0';
+        cordic_s09_ori <= '0';
+        cordic_s09_vld <= '0';
         cordic_s09_x <= "00000000000000000000000";
         cordic_s09_y <= "00000000000000000000000";
         cordic_s09_z <= "00000000000000000000000";
         cordic_s10_e <= "00000";
-        cordic_s10_err <= "0";
-        cordic_s10_mode <= "0";
-        cordic_s10_ori <= "0";
-        cordic_s10_vld <= "0";
+        cordic_s10_err <= '0';
+        cordic_s10_mode <= '0';
+        cordic_s10_ori <= '0';
+        cordic_s10_vld <= '0';
         cordic_s10_x <= "00000000000000000000000";
         cordic_s10_y <= "00000000000000000000000";
         cordic_s10_z <= "00000000000000000000000";
         cordic_s11_e <= "00000";
-        cordic_s11_err <= "0";
-        cordic_s11_mode <= "0";
-        cordic_s11_ori <= "0";
-        cordic_s11_vld <= "0";
+        cordic_s11_err <= '0';
+        cordic_s11_mode <= '0';
+        cordic_s11_ori <= '0';
+        cordic_s11_vld <= '0';
         cordic_s11_x <= "00000000000000000000000";
         cordic_s11_y <= "00000000000000000000000";
         cordic_s11_z <= "00000000000000000000000";
         cordic_s12_e <= "00000";
-        cordic_s12_err <= "0";
-        cordic_s12_mode <= "0";
-        cordic_s12_ori <= "0";
-        cordic_s12_vld <= "0";
+        cordic_s12_err <= '0';
+        cordic_s12_mode <= '0';
+        cordic_s12_ori <= '0';
+        cordic_s12_vld <= '0';
         cordic_s12_x <= "00000000000000000000000";
         cordic_s12_y <= "00000000000000000000000";
         cordic_s12_z <= "00000000000000000000000";
         cordic_s13_e <= "00000";
-        cordic_s13_err <= "0";
-        cordic_s13_mode <= "0";
-        cordic_s13_ori <= "0";
-        cordic_s13_vld <= "0";
+        cordic_s13_err <= '0';
+        cordic_s13_mode <= '0';
+        cordic_s13_ori <= '0';
+        cordic_s13_vld <= '0';
         cordic_s13_x <= "00000000000000000000000";
         cordic_s13_y <= "00000000000000000000000";
         cordic_s13_z <= "00000000000000000000000";
         cordic_s14_e <= "00000";
-        cordic_s14_err <= "0";
-        cordic_s14_mode <= "0";
-        cordic_s14_ori <= "0";
-        cordic_s14_vld <= "0";
+        cordic_s14_err <= '0';
+        cordic_s14_mode <= '0';
+        cordic_s14_ori <= '0';
+        cordic_s14_vld <= '0';
         cordic_s14_x <= "00000000000000000000000";
         cordic_s14_y <= "00000000000000000000000";
         cordic_s14_z <= "00000000000000000000000";
         cordic_s15_e <= "00000";
-        cordic_s15_err <= "0";
-        cordic_s15_mode <= "0";
-        cordic_s15_ori <= "0";
-        cordic_s15_vld <= "0";
+        cordic_s15_err <= '0';
+        cordic_s15_mode <= '0';
+        cordic_s15_ori <= '0';
+        cordic_s15_vld <= '0';
         cordic_s15_x <= "00000000000000000000000";
         cordic_s15_y <= "00000000000000000000000";
         cordic_s15_z <= "00000000000000000000000";
         cordic_s16_e <= "00000";
-        cordic_s16_err <= "0";
-        cordic_s16_mode <= "0";
-        cordic_s16_ori <= "0";
-        cordic_s16_vld <= "0";
+        cordic_s16_err <= '0';
+        cordic_s16_mode <= '0';
+        cordic_s16_ori <= '0';
+        cordic_s16_vld <= '0';
         cordic_s16_x <= "00000000000000000000000";
         cordic_s16_y <= "00000000000000000000000";
         cordic_s16_z <= "00000000000000000000000";
         cordic_s17_e <= "00000";
-        cordic_s17_err <= "0";
-        cordic_s17_mode <= "0";
-        cordic_s17_ori <= "0";
-        cordic_s17_vld <= "0";
+        cordic_s17_err <= '0';
+        cordic_s17_mode <= '0';
+        cordic_s17_ori <= '0';
+        cordic_s17_vld <= '0';
         cordic_s17_x <= "00000000000000000000000";
         cordic_s17_y <= "00000000000000000000000";
         cordic_s17_z <= "00000000000000000000000";
         cordic_s18_e <= "00000";
-        cordic_s18_err <= "0";
-        cordic_s18_mode <= "0";
-        cordic_s18_ori <= "0";
-        cordic_s18_vld <= "0";
+        cordic_s18_err <= '0';
+        cordic_s18_mode <= '0';
+        cordic_s18_ori <= '0';
+        cordic_s18_vld <= '0';
         cordic_s18_x <= "00000000000000000000000";
         cordic_s18_y <= "00000000000000000000000";
         cordic_s18_z <= "00000000000000000000000";
         cordic_scl_e <= "00000";
-        cordic_scl_err <= "0";
-        cordic_scl_mode <= "0";
-        cordic_scl_ori <= "0";
-        cordic_scl_vld <= "0";
+        cordic_scl_err <= '0';
+        cordic_scl_mode <= '0';
+        cordic_scl_ori <= '0';
+        cordic_scl_vld <= '0';
         cordic_scl_x <= "00000000000000000000000";
         cordic_scl_y <= "00000000000000000000000";
         cordic_scl_z <= "00000000000000000000000";
       else
-        arith_err <= t270;
+        arith_err <= arith_err_next;
         arith_rdy <= arith_s2_valid;
         arith_s0_valid <= arith_nd;
         arith_s1_valid <= arith_s0_valid;
         arith_s2_valid <= arith_s1_valid;
-        cordic_err <= t461;
+        cordic_err <= cordic_err_next;
         cordic_in_vld <= cordic_nd;
         cordic_msr_err <= cordic_pre_err;
-        cordic_msr_j <= t318;
-        cordic_msr_kc <= t310;
-        cordic_msr_kh <= t332;
+        cordic_msr_j <= cordic_msr_j_next;
+        cordic_msr_kc <= cordic_msr_kc_next;
+        cordic_msr_kh <= cordic_msr_kh_next;
         cordic_msr_mode <= cordic_pre_mode;
         cordic_msr_neg <= cordic_msr_negc;
         cordic_msr_ori <= cordic_pre_ori;
@@ -6820,12 +7081,12 @@ begin
         cordic_msr_x <= cordic_pre_x;
         cordic_msr_y <= cordic_pre_y;
         cordic_msr_z <= cordic_pre_z;
-        cordic_mul_err <= t614;
+        cordic_mul_err <= cordic_mul_err_next;
         cordic_mul_ori <= cordic_s18_ori;
         cordic_mul_t <= cordic_norm_t1;
         cordic_mul_vld <= cordic_s18_vld;
-        cordic_mul_x <= t581;
-        cordic_mul_y <= t582;
+        cordic_mul_x <= cordic_mul_x_next;
+        cordic_mul_y <= cordic_mul_y_next;
         cordic_mul_z <= cordic_s18_z;
         cordic_pre_err <= cordic_pre_dom_err;
         cordic_pre_mode <= cordic_in_mode;
@@ -6837,161 +7098,161 @@ begin
         cordic_s00_mode <= cordic_scl_mode;
         cordic_s00_ori <= cordic_scl_ori;
         cordic_s00_vld <= cordic_scl_vld;
-        cordic_s00_x <= t723;
-        cordic_s00_y <= t722;
-        cordic_s00_z <= t721;
+        cordic_s00_x <= cordic_s00_x_next;
+        cordic_s00_y <= cordic_s00_y_next;
+        cordic_s00_z <= cordic_s00_z_next;
         cordic_s01_e <= cordic_s00_e;
         cordic_s01_err <= cordic_s00_err;
         cordic_s01_mode <= cordic_s00_mode;
         cordic_s01_ori <= cordic_s00_ori;
         cordic_s01_vld <= cordic_s00_vld;
-        cordic_s01_x <= t720;
-        cordic_s01_y <= t719;
-        cordic_s01_z <= t718;
+        cordic_s01_x <= cordic_s01_x_next;
+        cordic_s01_y <= cordic_s01_y_next;
+        cordic_s01_z <= cordic_s01_z_next;
         cordic_s02_e <= cordic_s01_e;
         cordic_s02_err <= cordic_s01_err;
         cordic_s02_mode <= cordic_s01_mode;
         cordic_s02_ori <= cordic_s01_ori;
         cordic_s02_vld <= cordic_s01_vld;
-        cordic_s02_x <= t717;
-        cordic_s02_y <= t716;
-        cordic_s02_z <= t715;
+        cordic_s02_x <= cordic_s02_x_next;
+        cordic_s02_y <= cordic_s02_y_next;
+        cordic_s02_z <= cordic_s02_z_next;
         cordic_s03_e <= cordic_s02_e;
         cordic_s03_err <= cordic_s02_err;
         cordic_s03_mode <= cordic_s02_mode;
         cordic_s03_ori <= cordic_s02_ori;
         cordic_s03_vld <= cordic_s02_vld;
-        cordic_s03_x <= t714;
-        cordic_s03_y <= t713;
-        cordic_s03_z <= t712;
+        cordic_s03_x <= cordic_s03_x_next;
+        cordic_s03_y <= cordic_s03_y_next;
+        cordic_s03_z <= cordic_s03_z_next;
         cordic_s04_e <= cordic_s03_e;
         cordic_s04_err <= cordic_s03_err;
         cordic_s04_mode <= cordic_s03_mode;
         cordic_s04_ori <= cordic_s03_ori;
         cordic_s04_vld <= cordic_s03_vld;
-        cordic_s04_x <= t711;
-        cordic_s04_y <= t710;
-        cordic_s04_z <= t709;
+        cordic_s04_x <= cordic_s04_x_next;
+        cordic_s04_y <= cordic_s04_y_next;
+        cordic_s04_z <= cordic_s04_z_next;
         cordic_s05_e <= cordic_s04_e;
         cordic_s05_err <= cordic_s04_err;
         cordic_s05_mode <= cordic_s04_mode;
         cordic_s05_ori <= cordic_s04_ori;
         cordic_s05_vld <= cordic_s04_vld;
-        cordic_s05_x <= t708;
-        cordic_s05_y <= t707;
-        cordic_s05_z <= t706;
+        cordic_s05_x <= cordic_s05_x_next;
+        cordic_s05_y <= cordic_s05_y_next;
+        cordic_s05_z <= cordic_s05_z_next;
         cordic_s06_e <= cordic_s05_e;
         cordic_s06_err <= cordic_s05_err;
         cordic_s06_mode <= cordic_s05_mode;
         cordic_s06_ori <= cordic_s05_ori;
         cordic_s06_vld <= cordic_s05_vld;
-        cordic_s06_x <= t705;
-        cordic_s06_y <= t704;
-        cordic_s06_z <= t703;
+        cordic_s06_x <= cordic_s06_x_next;
+        cordic_s06_y <= cordic_s06_y_next;
+        cordic_s06_z <= cordic_s06_z_next;
         cordic_s07_e <= cordic_s06_e;
         cordic_s07_err <= cordic_s06_err;
         cordic_s07_mode <= cordic_s06_mode;
         cordic_s07_ori <= cordic_s06_ori;
         cordic_s07_vld <= cordic_s06_vld;
-        cordic_s07_x <= t702;
-        cordic_s07_y <= t701;
-        cordic_s07_z <= t700;
+        cordic_s07_x <= cordic_s07_x_next;
+        cordic_s07_y <= cordic_s07_y_next;
+        cordic_s07_z <= cordic_s07_z_next;
         cordic_s08_e <= cordic_s07_e;
         cordic_s08_err <= cordic_s07_err;
         cordic_s08_mode <= cordic_s07_mode;
         cordic_s08_ori <= cordic_s07_ori;
         cordic_s08_vld <= cordic_s07_vld;
-        cordic_s08_x <= t699;
-        cordic_s08_y <= t698;
-        cordic_s08_z <= t697;
+        cordic_s08_x <= cordic_s08_x_next;
+        cordic_s08_y <= cordic_s08_y_next;
+        cordic_s08_z <= cordic_s08_z_next;
         cordic_s09_e <= cordic_s08_e;
         cordic_s09_err <= cordic_s08_err;
         cordic_s09_mode <= cordic_s08_mode;
         cordic_s09_ori <= cordic_s08_ori;
         cordic_s09_vld <= cordic_s08_vld;
-        cordic_s09_x <= t696;
-        cordic_s09_y <= t695;
-        cordic_s09_z <= t694;
+        cordic_s09_x <= cordic_s09_x_next;
+        cordic_s09_y <= cordic_s09_y_next;
+        cordic_s09_z <= cordic_s09_z_next;
         cordic_s10_e <= cordic_s09_e;
         cordic_s10_err <= cordic_s09_err;
         cordic_s10_mode <= cordic_s09_mode;
         cordic_s10_ori <= cordic_s09_ori;
         cordic_s10_vld <= cordic_s09_vld;
-        cordic_s10_x <= t693;
-        cordic_s10_y <= t692;
-        cordic_s10_z <= t691;
+        cordic_s10_x <= cordic_s10_x_next;
+        cordic_s10_y <= cordic_s10_y_next;
+        cordic_s10_z <= cordic_s10_z_next;
         cordic_s11_e <= cordic_s10_e;
         cordic_s11_err <= cordic_s10_err;
         cordic_s11_mode <= cordic_s10_mode;
         cordic_s11_ori <= cordic_s10_ori;
         cordic_s11_vld <= cordic_s10_vld;
-        cordic_s11_x <= t690;
-        cordic_s11_y <= t689;
-        cordic_s11_z <= t688;
+        cordic_s11_x <= cordic_s11_x_next;
+        cordic_s11_y <= cordic_s11_y_next;
+        cordic_s11_z <= cordic_s11_z_next;
         cordic_s12_e <= cordic_s11_e;
         cordic_s12_err <= cordic_s11_err;
         cordic_s12_mode <= cordic_s11_mode;
         cordic_s12_ori <= cordic_s11_ori;
         cordic_s12_vld <= cordic_s11_vld;
-        cordic_s12_x <= t687;
-        cordic_s12_y <= t686;
-        cordic_s12_z <= t685;
+        cordic_s12_x <= cordic_s12_x_next;
+        cordic_s12_y <= cordic_s12_y_next;
+        cordic_s12_z <= cordic_s12_z_next;
         cordic_s13_e <= cordic_s12_e;
         cordic_s13_err <= cordic_s12_err;
         cordic_s13_mode <= cordic_s12_mode;
         cordic_s13_ori <= cordic_s12_ori;
         cordic_s13_vld <= cordic_s12_vld;
-        cordic_s13_x <= t684;
-        cordic_s13_y <= t683;
-        cordic_s13_z <= t682;
+        cordic_s13_x <= cordic_s13_x_next;
+        cordic_s13_y <= cordic_s13_y_next;
+        cordic_s13_z <= cordic_s13_z_next;
         cordic_s14_e <= cordic_s13_e;
         cordic_s14_err <= cordic_s13_err;
         cordic_s14_mode <= cordic_s13_mode;
         cordic_s14_ori <= cordic_s13_ori;
         cordic_s14_vld <= cordic_s13_vld;
-        cordic_s14_x <= t681;
-        cordic_s14_y <= t680;
-        cordic_s14_z <= t679;
+        cordic_s14_x <= cordic_s14_x_next;
+        cordic_s14_y <= cordic_s14_y_next;
+        cordic_s14_z <= cordic_s14_z_next;
         cordic_s15_e <= cordic_s14_e;
         cordic_s15_err <= cordic_s14_err;
         cordic_s15_mode <= cordic_s14_mode;
         cordic_s15_ori <= cordic_s14_ori;
         cordic_s15_vld <= cordic_s14_vld;
-        cordic_s15_x <= t678;
-        cordic_s15_y <= t677;
-        cordic_s15_z <= t676;
+        cordic_s15_x <= cordic_s15_x_next;
+        cordic_s15_y <= cordic_s15_y_next;
+        cordic_s15_z <= cordic_s15_z_next;
         cordic_s16_e <= cordic_s15_e;
         cordic_s16_err <= cordic_s15_err;
         cordic_s16_mode <= cordic_s15_mode;
         cordic_s16_ori <= cordic_s15_ori;
         cordic_s16_vld <= cordic_s15_vld;
-        cordic_s16_x <= t675;
-        cordic_s16_y <= t674;
-        cordic_s16_z <= t673;
+        cordic_s16_x <= cordic_s16_x_next;
+        cordic_s16_y <= cordic_s16_y_next;
+        cordic_s16_z <= cordic_s16_z_next;
         cordic_s17_e <= cordic_s16_e;
         cordic_s17_err <= cordic_s16_err;
         cordic_s17_mode <= cordic_s16_mode;
         cordic_s17_ori <= cordic_s16_ori;
         cordic_s17_vld <= cordic_s16_vld;
-        cordic_s17_x <= t672;
-        cordic_s17_y <= t671;
-        cordic_s17_z <= t670;
+        cordic_s17_x <= cordic_s17_x_next;
+        cordic_s17_y <= cordic_s17_y_next;
+        cordic_s17_z <= cordic_s17_z_next;
         cordic_s18_e <= cordic_s17_e;
         cordic_s18_err <= cordic_s17_err;
         cordic_s18_mode <= cordic_s17_mode;
         cordic_s18_ori <= cordic_s17_ori;
         cordic_s18_vld <= cordic_s17_vld;
-        cordic_s18_x <= t669;
-        cordic_s18_y <= t668;
-        cordic_s18_z <= t667;
+        cordic_s18_x <= cordic_s18_x_next;
+        cordic_s18_y <= cordic_s18_y_next;
+        cordic_s18_z <= cordic_s18_z_next;
         cordic_scl_e <= cordic_scl_er;
         cordic_scl_err <= cordic_msr_err;
         cordic_scl_mode <= cordic_msr_mode;
         cordic_scl_ori <= cordic_msr_ori;
         cordic_scl_vld <= cordic_msr_vld;
-        cordic_scl_x <= t647;
-        cordic_scl_y <= t645;
-        cordic_scl_z <= t644;
+        cordic_scl_x <= cordic_scl_x_next;
+        cordic_scl_y <= cordic_scl_y_next;
+        cordic_scl_z <= cordic_scl_z_next;
       end if;
     end if;
   end process;
@@ -6999,14 +7260,14 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t172(0) = '1' then
+      if t36 = '1' then
         cordic_pre_x <= "00000000000000000000000";
         cordic_pre_y <= "00000000000000000000000";
         cordic_pre_z <= "00000000000000000000000";
       else
-        cordic_pre_x <= t666;
-        cordic_pre_y <= t661;
-        cordic_pre_z <= t654;
+        cordic_pre_x <= cordic_pre_x_next;
+        cordic_pre_y <= cordic_pre_y_next;
+        cordic_pre_z <= cordic_pre_z_next;
       end if;
     end if;
   end process;

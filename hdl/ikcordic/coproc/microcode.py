@@ -10,10 +10,12 @@ so the write enables decode the cycle counter and the data paths need no multipl
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from amaranth.lib import data
 
+from ikcordic.cores.arith import Op as ArithOp
+from ikcordic.cores.cordic import Function, Mode, Ori
 from ikcordic.ik.dataflow import ON_ERR
 from ikcordic.ik.schedule import Schedule
 
@@ -42,9 +44,30 @@ class Microcode:
     writes: list[tuple[int, str, int]]
     reg_bits: int
     node_bits: int
+    #: register-file index -> value name, node index -> node name (for :meth:`describe`)
+    reg_names: list[str] = field(default_factory=list)
+    node_names: list[str] = field(default_factory=list)
 
     def __len__(self) -> int:
         return len(self.words)
+
+    def describe(self, packed: int) -> str:
+        """A word (as the ROM holds it, packed by :attr:`layout`) in words: what it issues
+        to each core and which result is due (the generated VHDL's ROM comments)."""
+        f = {name: (packed >> fld.offset) & ((1 << fld.width) - 1) for name, fld in self.layout}
+        reg = lambda i: self.reg_names[i] if i < len(self.reg_names) else str(i)  # noqa: E731
+        parts = []
+        if f["c_nd"]:
+            fn = Function((Mode(f["c_mode"]), Ori(f["c_ori"]))).label
+            parts.append(f"cordic {fn}({reg(f['c_x'])}, {reg(f['c_y'])}, {reg(f['c_z'])})")
+        if f["a_nd"]:
+            op = ArithOp(f["a_op"]).name.lower()
+            parts.append(f"arith {op}({reg(f['a_a'])}, {reg(f['a_b'])}, {reg(f['a_c'])})")
+        for core, key in (("cordic", "c"), ("arith", "a")):
+            if f[f"{key}_due"]:
+                parts.append(f"{core} result due: {self.node_names[f[f'{key}_node']]} "
+                             f"({ON_ERR[f[f'{key}_pol']]})")
+        return "; ".join(parts) or "nothing issued or due"
 
 
 def _bits(n: int) -> int:
@@ -82,6 +105,10 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
             d = words[sched.ready(node)]
             d.update(a_due=1, a_pol=POLICY[node.on_err], a_node=index[node.name])
             writes.append((sched.ready(node), "r_out", regs[node.outs[0]]))
+    names = [""] * len(regs)
+    for name, i in regs.items():
+        names[i] = name
     return Microcode(words=words, layout=micro_layout(reg_bits, node_bits), writes=writes,
-                     reg_bits=reg_bits, node_bits=node_bits)
+                     reg_bits=reg_bits, node_bits=node_bits, reg_names=names,
+                     node_names=[n.name for n in graph.nodes])
 
