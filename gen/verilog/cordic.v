@@ -1124,8 +1124,8 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   wire [16:0] msr_mag;
   reg msr_mode = 1'h0;
   reg msr_neg = 1'h0;
-  wire msr_negc;
   reg msr_ori = 1'h0;
+  wire msr_u_smaller;
   reg msr_vld = 1'h0;
   reg signed [22:0] msr_x = 23'h000000;
   reg signed [22:0] msr_y = 23'h000000;
@@ -1754,9 +1754,9 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
   assign \$447  = - $signed(pre_y);
   assign \$448  = \$446  ? \$447  : { pre_y[22], pre_y };
   assign \$449  = \$445  | \$448 ;
-  assign msr_negc = $signed(pre_y) > $signed(pre_x);
-  assign \$450  = msr_negc ? pre_x : pre_y;
-  assign \$451  = msr_negc ? pre_y : pre_x;
+  assign msr_u_smaller = $signed(pre_y) > $signed(pre_x);
+  assign \$450  = msr_u_smaller ? pre_x : pre_y;
+  assign \$451  = msr_u_smaller ? pre_y : pre_x;
   assign \$452  = msr_neg ? msr_x : msr_y;
   assign \$453  = msr_neg ? msr_y : msr_x;
   assign \$454  = 2'h2 * msr_j;
@@ -2756,7 +2756,7 @@ module cordic(nd, mode, ori, sclr, x_in, y_in, z_in, clk, rst, x_out, y_out, z_o
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     \$898  = msr_neg;
     if (ce) begin
-      \$898  = msr_negc;
+      \$898  = msr_u_smaller;
     end
     if (sclr) begin
       \$898  = 1'h0;

@@ -165,7 +165,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$1119 ;
   wire [15:0] \$112 ;
   wire \$1120 ;
-  reg [74:0] \$1121 ;
+  reg [75:0] \$1121 ;
   reg [15:0] \$1122 ;
   reg [15:0] \$1123 ;
   reg [15:0] \$1124 ;
@@ -1537,14 +1537,14 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] v_wrist_o = 16'h0000;
   reg signed [15:0] v_wrist_rest = 16'h0000;
   reg signed [15:0] v_wrist_sum = 16'h0000;
-  reg [74:0] word = 75'h0000000000000000000;
+  reg [75:0] word = 76'h0000000000000000000;
   wire [7:0] \word.a_a ;
   wire [7:0] \word.a_b ;
   wire [7:0] \word.a_c ;
   wire \word.a_due ;
   wire \word.a_nd ;
   wire [6:0] \word.a_node ;
-  wire [2:0] \word.a_op ;
+  wire [3:0] \word.a_op ;
   wire [1:0] \word.a_pol ;
   wire \word.c_due ;
   wire \word.c_mode ;
@@ -1563,147 +1563,147 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire signed [15:0] z_in;
   wire signed [15:0] z_out;
   assign cordic_nd = cm_run & word[0];
-  assign \$1  = word[3] ? 16'h0000 : v_pose_margin;
-  assign \$2  = word[4] ? 16'h0000 : \$1 ;
-  assign \$3  = word[5] ? 16'h0000 : \$2 ;
-  assign \$4  = word[3] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$5  = word[3] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$6  = word[4] ? \$4  : \$5 ;
-  assign \$7  = word[3] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$8  = word[3] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$9  = word[4] ? \$7  : \$8 ;
-  assign \$10  = word[5] ? \$6  : \$9 ;
-  assign \$11  = word[6] ? \$3  : \$10 ;
-  assign \$12  = word[7] ? 16'h0000 : \$11 ;
-  assign \$13  = word[8] ? 16'h0000 : \$12 ;
-  assign \$14  = word[9] ? 16'h0000 : \$13 ;
-  assign \$15  = word[3] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$16  = word[3] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$17  = word[4] ? \$15  : \$16 ;
-  assign \$18  = word[3] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$19  = word[3] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$20  = word[4] ? \$18  : \$19 ;
-  assign \$21  = word[5] ? \$17  : \$20 ;
-  assign \$22  = word[3] ? v_chk_az : v_chk_az_1;
-  assign \$23  = word[3] ? v_chk_ay : v_chk_ay_1;
-  assign \$24  = word[4] ? \$22  : \$23 ;
-  assign \$25  = word[3] ? v_chk_ax : v_chk_ax_1;
-  assign \$26  = word[3] ? v_chk_no : v_chk_no_yz;
-  assign \$27  = word[4] ? \$25  : \$26 ;
-  assign \$28  = word[5] ? \$24  : \$27 ;
-  assign \$29  = word[6] ? \$21  : \$28 ;
-  assign \$30  = word[3] ? v_chk_no_z : v_chk_oo;
-  assign \$31  = word[3] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$32  = word[4] ? \$30  : \$31 ;
-  assign \$33  = word[3] ? v_chk_nn : v_chk_nn_yz;
-  assign \$34  = word[3] ? v_chk_nn_z : v_mnz;
-  assign \$35  = word[4] ? \$33  : \$34 ;
-  assign \$36  = word[5] ? \$32  : \$35 ;
-  assign \$37  = word[3] ? v_mnx : v_theta6;
-  assign \$38  = word[3] ? v_theta6_sing : v_wrist_rest;
-  assign \$39  = word[4] ? \$37  : \$38 ;
-  assign \$40  = word[3] ? v_wrist_sum : v_minus_ob_x;
-  assign \$41  = word[3] ? v_sing_n : v_theta4;
-  assign \$42  = word[4] ? \$40  : \$41 ;
-  assign \$43  = word[5] ? \$39  : \$42 ;
-  assign \$44  = word[6] ? \$36  : \$43 ;
-  assign \$45  = word[7] ? \$29  : \$44 ;
-  assign \$46  = word[3] ? v_wrist_margin : v_theta6_vec;
-  assign \$47  = word[3] ? v_wrist_o : v_minus_ob_y;
-  assign \$48  = word[4] ? \$46  : \$47 ;
-  assign \$49  = word[3] ? v_wrist_n : v_theta5;
-  assign \$50  = word[3] ? v_S5 : v_theta4_reg;
-  assign \$51  = word[4] ? \$49  : \$50 ;
-  assign \$52  = word[5] ? \$48  : \$51 ;
-  assign \$53  = word[3] ? v_phi4_flip : v_phi4;
-  assign \$54  = word[3] ? v_s5_mag : v_minus_ab_x;
-  assign \$55  = word[4] ? \$53  : \$54 ;
-  assign \$56  = word[3] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$57  = word[3] ? v_ab_y : v_ab_x;
-  assign \$58  = word[4] ? \$56  : \$57 ;
-  assign \$59  = word[5] ? \$55  : \$58 ;
-  assign \$60  = word[6] ? \$52  : \$59 ;
-  assign \$61  = word[3] ? v_ob_y : v_ob_x;
-  assign \$62  = word[3] ? v_nb_y : v_H8;
-  assign \$63  = word[4] ? \$61  : \$62 ;
-  assign \$64  = word[3] ? v_ab_z : v_a1x;
-  assign \$65  = word[3] ? v_ob_z : v_o1x;
-  assign \$66  = word[4] ? \$64  : \$65 ;
-  assign \$67  = word[5] ? \$63  : \$66 ;
-  assign \$68  = word[3] ? v_nb_z : v_H7;
-  assign \$69  = word[3] ? v_psi : v_theta2;
-  assign \$70  = word[4] ? \$68  : \$69 ;
-  assign \$71  = word[3] ? v_minus_H6 : v_minus_H5;
-  assign \$72  = word[3] ? v_H6 : v_H3_g;
-  assign \$73  = word[4] ? \$71  : \$72 ;
-  assign \$74  = word[5] ? \$70  : \$73 ;
-  assign \$75  = word[6] ? \$67  : \$74 ;
-  assign \$76  = word[7] ? \$60  : \$75 ;
-  assign \$77  = word[8] ? \$45  : \$76 ;
-  assign \$78  = word[3] ? v_H5 : v_minus_H3_H4;
-  assign \$79  = word[3] ? v_minus_H3 : v_H3;
-  assign \$80  = word[4] ? \$78  : \$79 ;
-  assign \$81  = word[3] ? v_H2 : v_theta3;
-  assign \$82  = word[3] ? v_C3 : v_C3_mag;
-  assign \$83  = word[4] ? \$81  : \$82 ;
-  assign \$84  = word[5] ? \$80  : \$83 ;
-  assign \$85  = word[3] ? v_H1 : v_H1_xy;
-  assign \$86  = word[3] ? v_H1_y : v_H4;
-  assign \$87  = word[4] ? \$85  : \$86 ;
-  assign \$88  = word[3] ? v_theta1 : v_shoulder_margin;
-  assign \$89  = word[3] ? v_theta1_reg : v_phi1_flip;
-  assign \$90  = word[4] ? \$88  : \$89 ;
-  assign \$91  = word[5] ? \$87  : \$90 ;
-  assign \$92  = word[6] ? \$84  : \$91 ;
-  assign \$93  = word[3] ? v_phi1 : v_rho;
-  assign \$94  = word[3] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$95  = word[4] ? \$93  : \$94 ;
-  assign \$96  = word[3] ? v_l1_minus_pwz : v_pwz;
-  assign \$97  = word[3] ? v_pwy : v_pwx;
-  assign \$98  = word[4] ? \$96  : \$97 ;
-  assign \$99  = word[5] ? \$95  : \$98 ;
-  assign \$100  = word[3] ? v_may : v_moy;
-  assign \$101  = word[3] ? v_mny : v_mc_cur4;
-  assign \$102  = word[4] ? \$100  : \$101 ;
-  assign \$103  = word[3] ? v_s_cur4 : v_c_cur3;
-  assign \$104  = word[3] ? v_s_cur1 : v_c_cur1;
-  assign \$105  = word[4] ? \$103  : \$104 ;
-  assign \$106  = word[5] ? \$102  : \$105 ;
-  assign \$107  = word[6] ? \$99  : \$106 ;
-  assign \$108  = word[7] ? \$92  : \$107 ;
-  assign \$110  = word[3] ? 16'h0004 : 16'h3244;
-  assign \$111  = word[4] ? 16'h0004 : \$110 ;
-  assign \$112  = word[3] ? 16'hf800 : 16'h0800;
-  assign \$113  = word[3] ? 16'h1000 : 16'h1ccd;
-  assign \$114  = word[4] ? \$112  : \$113 ;
-  assign \$115  = word[5] ? \$111  : \$114 ;
-  assign \$116  = word[3] ? 16'he30a : 16'hfd1f;
-  assign \$117  = word[3] ? 16'h0733 : 16'hf000;
-  assign \$118  = word[4] ? \$116  : \$117 ;
-  assign \$119  = word[3] ? 16'h1000 : 16'h0000;
-  assign \$120  = word[3] ? v_cur6 : v_cur5;
-  assign \$121  = word[4] ? \$119  : \$120 ;
-  assign \$122  = word[5] ? \$118  : \$121 ;
-  assign \$123  = word[6] ? \$115  : \$122 ;
-  assign \$124  = word[3] ? v_cur4 : v_cur3;
-  assign \$125  = word[3] ? v_cur2 : v_cur1;
-  assign \$126  = word[4] ? \$124  : \$125 ;
-  assign \$127  = word[3] ? v_az : v_ay;
-  assign \$128  = word[3] ? v_ax : v_oz;
-  assign \$129  = word[4] ? \$127  : \$128 ;
-  assign \$130  = word[5] ? \$126  : \$129 ;
-  assign \$131  = word[3] ? v_oy : v_ox;
-  assign \$132  = word[3] ? v_nz : v_ny;
-  assign \$133  = word[4] ? \$131  : \$132 ;
-  assign \$134  = word[3] ? v_nx : v_pz;
-  assign \$135  = word[3] ? v_py : v_px;
-  assign \$136  = word[4] ? \$134  : \$135 ;
-  assign \$137  = word[5] ? \$133  : \$136 ;
-  assign \$138  = word[6] ? \$130  : \$137 ;
-  assign \$139  = word[7] ? \$123  : \$138 ;
-  assign \$140  = word[8] ? \$108  : \$139 ;
-  assign \$141  = word[9] ? \$77  : \$140 ;
-  assign cordic_x_in = word[10] ? \$14  : \$141 ;
+  assign \$1  = word[2] ? 16'h0000 : v_pose_margin;
+  assign \$2  = word[3] ? 16'h0000 : \$1 ;
+  assign \$3  = word[4] ? 16'h0000 : \$2 ;
+  assign \$4  = word[2] ? v_chk_az_margin : v_chk_az_abs;
+  assign \$5  = word[2] ? v_chk_ay_fold : v_chk_ay_margin;
+  assign \$6  = word[3] ? \$4  : \$5 ;
+  assign \$7  = word[2] ? v_chk_ay_abs : v_chk_ax_fold;
+  assign \$8  = word[2] ? v_chk_ax_margin : v_chk_ax_abs;
+  assign \$9  = word[3] ? \$7  : \$8 ;
+  assign \$10  = word[4] ? \$6  : \$9 ;
+  assign \$11  = word[5] ? \$3  : \$10 ;
+  assign \$12  = word[6] ? 16'h0000 : \$11 ;
+  assign \$13  = word[7] ? 16'h0000 : \$12 ;
+  assign \$14  = word[8] ? 16'h0000 : \$13 ;
+  assign \$15  = word[2] ? v_chk_no_fold : v_chk_no_margin;
+  assign \$16  = word[2] ? v_chk_no_abs : v_chk_oo_fold;
+  assign \$17  = word[3] ? \$15  : \$16 ;
+  assign \$18  = word[2] ? v_chk_oo_margin : v_chk_oo_abs;
+  assign \$19  = word[2] ? v_chk_nn_margin : v_chk_nn_abs;
+  assign \$20  = word[3] ? \$18  : \$19 ;
+  assign \$21  = word[4] ? \$17  : \$20 ;
+  assign \$22  = word[2] ? v_chk_az : v_chk_az_1;
+  assign \$23  = word[2] ? v_chk_ay : v_chk_ay_1;
+  assign \$24  = word[3] ? \$22  : \$23 ;
+  assign \$25  = word[2] ? v_chk_ax : v_chk_ax_1;
+  assign \$26  = word[2] ? v_chk_no : v_chk_no_yz;
+  assign \$27  = word[3] ? \$25  : \$26 ;
+  assign \$28  = word[4] ? \$24  : \$27 ;
+  assign \$29  = word[5] ? \$21  : \$28 ;
+  assign \$30  = word[2] ? v_chk_no_z : v_chk_oo;
+  assign \$31  = word[2] ? v_chk_oo_yz : v_chk_oo_z;
+  assign \$32  = word[3] ? \$30  : \$31 ;
+  assign \$33  = word[2] ? v_chk_nn : v_chk_nn_yz;
+  assign \$34  = word[2] ? v_chk_nn_z : v_mnz;
+  assign \$35  = word[3] ? \$33  : \$34 ;
+  assign \$36  = word[4] ? \$32  : \$35 ;
+  assign \$37  = word[2] ? v_mnx : v_theta6;
+  assign \$38  = word[2] ? v_theta6_sing : v_wrist_rest;
+  assign \$39  = word[3] ? \$37  : \$38 ;
+  assign \$40  = word[2] ? v_wrist_sum : v_minus_ob_x;
+  assign \$41  = word[2] ? v_sing_n : v_theta4;
+  assign \$42  = word[3] ? \$40  : \$41 ;
+  assign \$43  = word[4] ? \$39  : \$42 ;
+  assign \$44  = word[5] ? \$36  : \$43 ;
+  assign \$45  = word[6] ? \$29  : \$44 ;
+  assign \$46  = word[2] ? v_wrist_margin : v_theta6_vec;
+  assign \$47  = word[2] ? v_wrist_o : v_minus_ob_y;
+  assign \$48  = word[3] ? \$46  : \$47 ;
+  assign \$49  = word[2] ? v_wrist_n : v_theta5;
+  assign \$50  = word[2] ? v_S5 : v_theta4_reg;
+  assign \$51  = word[3] ? \$49  : \$50 ;
+  assign \$52  = word[4] ? \$48  : \$51 ;
+  assign \$53  = word[2] ? v_phi4_flip : v_phi4;
+  assign \$54  = word[2] ? v_s5_mag : v_minus_ab_x;
+  assign \$55  = word[3] ? \$53  : \$54 ;
+  assign \$56  = word[2] ? v_u_wrist : v_abx_mc_cur4;
+  assign \$57  = word[2] ? v_ab_y : v_ab_x;
+  assign \$58  = word[3] ? \$56  : \$57 ;
+  assign \$59  = word[4] ? \$55  : \$58 ;
+  assign \$60  = word[5] ? \$52  : \$59 ;
+  assign \$61  = word[2] ? v_ob_y : v_ob_x;
+  assign \$62  = word[2] ? v_nb_y : v_H8;
+  assign \$63  = word[3] ? \$61  : \$62 ;
+  assign \$64  = word[2] ? v_ab_z : v_a1x;
+  assign \$65  = word[2] ? v_ob_z : v_o1x;
+  assign \$66  = word[3] ? \$64  : \$65 ;
+  assign \$67  = word[4] ? \$63  : \$66 ;
+  assign \$68  = word[2] ? v_nb_z : v_H7;
+  assign \$69  = word[2] ? v_psi : v_theta2;
+  assign \$70  = word[3] ? \$68  : \$69 ;
+  assign \$71  = word[2] ? v_minus_H6 : v_minus_H5;
+  assign \$72  = word[2] ? v_H6 : v_H3_g;
+  assign \$73  = word[3] ? \$71  : \$72 ;
+  assign \$74  = word[4] ? \$70  : \$73 ;
+  assign \$75  = word[5] ? \$67  : \$74 ;
+  assign \$76  = word[6] ? \$60  : \$75 ;
+  assign \$77  = word[7] ? \$45  : \$76 ;
+  assign \$78  = word[2] ? v_H5 : v_minus_H3_H4;
+  assign \$79  = word[2] ? v_minus_H3 : v_H3;
+  assign \$80  = word[3] ? \$78  : \$79 ;
+  assign \$81  = word[2] ? v_H2 : v_theta3;
+  assign \$82  = word[2] ? v_C3 : v_C3_mag;
+  assign \$83  = word[3] ? \$81  : \$82 ;
+  assign \$84  = word[4] ? \$80  : \$83 ;
+  assign \$85  = word[2] ? v_H1 : v_H1_xy;
+  assign \$86  = word[2] ? v_H1_y : v_H4;
+  assign \$87  = word[3] ? \$85  : \$86 ;
+  assign \$88  = word[2] ? v_theta1 : v_shoulder_margin;
+  assign \$89  = word[2] ? v_theta1_reg : v_phi1_flip;
+  assign \$90  = word[3] ? \$88  : \$89 ;
+  assign \$91  = word[4] ? \$87  : \$90 ;
+  assign \$92  = word[5] ? \$84  : \$91 ;
+  assign \$93  = word[2] ? v_phi1 : v_rho;
+  assign \$94  = word[2] ? v_u_shoulder : v_pwy_s_cur1;
+  assign \$95  = word[3] ? \$93  : \$94 ;
+  assign \$96  = word[2] ? v_l1_minus_pwz : v_pwz;
+  assign \$97  = word[2] ? v_pwy : v_pwx;
+  assign \$98  = word[3] ? \$96  : \$97 ;
+  assign \$99  = word[4] ? \$95  : \$98 ;
+  assign \$100  = word[2] ? v_may : v_moy;
+  assign \$101  = word[2] ? v_mny : v_mc_cur4;
+  assign \$102  = word[3] ? \$100  : \$101 ;
+  assign \$103  = word[2] ? v_s_cur4 : v_c_cur3;
+  assign \$104  = word[2] ? v_s_cur1 : v_c_cur1;
+  assign \$105  = word[3] ? \$103  : \$104 ;
+  assign \$106  = word[4] ? \$102  : \$105 ;
+  assign \$107  = word[5] ? \$99  : \$106 ;
+  assign \$108  = word[6] ? \$92  : \$107 ;
+  assign \$110  = word[2] ? 16'h0004 : 16'h3244;
+  assign \$111  = word[3] ? 16'h0004 : \$110 ;
+  assign \$112  = word[2] ? 16'hf800 : 16'h0800;
+  assign \$113  = word[2] ? 16'h1000 : 16'h1ccd;
+  assign \$114  = word[3] ? \$112  : \$113 ;
+  assign \$115  = word[4] ? \$111  : \$114 ;
+  assign \$116  = word[2] ? 16'he30a : 16'hfd1f;
+  assign \$117  = word[2] ? 16'h0733 : 16'hf000;
+  assign \$118  = word[3] ? \$116  : \$117 ;
+  assign \$119  = word[2] ? 16'h1000 : 16'h0000;
+  assign \$120  = word[2] ? v_cur6 : v_cur5;
+  assign \$121  = word[3] ? \$119  : \$120 ;
+  assign \$122  = word[4] ? \$118  : \$121 ;
+  assign \$123  = word[5] ? \$115  : \$122 ;
+  assign \$124  = word[2] ? v_cur4 : v_cur3;
+  assign \$125  = word[2] ? v_cur2 : v_cur1;
+  assign \$126  = word[3] ? \$124  : \$125 ;
+  assign \$127  = word[2] ? v_az : v_ay;
+  assign \$128  = word[2] ? v_ax : v_oz;
+  assign \$129  = word[3] ? \$127  : \$128 ;
+  assign \$130  = word[4] ? \$126  : \$129 ;
+  assign \$131  = word[2] ? v_oy : v_ox;
+  assign \$132  = word[2] ? v_nz : v_ny;
+  assign \$133  = word[3] ? \$131  : \$132 ;
+  assign \$134  = word[2] ? v_nx : v_pz;
+  assign \$135  = word[2] ? v_py : v_px;
+  assign \$136  = word[3] ? \$134  : \$135 ;
+  assign \$137  = word[4] ? \$133  : \$136 ;
+  assign \$138  = word[5] ? \$130  : \$137 ;
+  assign \$139  = word[6] ? \$123  : \$138 ;
+  assign \$140  = word[7] ? \$108  : \$139 ;
+  assign \$141  = word[8] ? \$77  : \$140 ;
+  assign cordic_x_in = word[9] ? \$14  : \$141 ;
   assign \$142  = word[11] ? 16'h0000 : v_pose_margin;
   assign \$143  = word[12] ? 16'h0000 : \$142 ;
   assign \$144  = word[13] ? 16'h0000 : \$143 ;
@@ -1987,429 +1987,429 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$423  = word[25] ? \$359  : \$422 ;
   assign cordic_z_in = word[26] ? \$296  : \$423 ;
   assign arith_nd = cm_run & word[27];
-  assign \$424  = word[31] ? 16'h0000 : v_pose_margin;
-  assign \$425  = word[32] ? 16'h0000 : \$424 ;
-  assign \$426  = word[33] ? 16'h0000 : \$425 ;
-  assign \$427  = word[31] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$428  = word[31] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$429  = word[32] ? \$427  : \$428 ;
-  assign \$430  = word[31] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$431  = word[31] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$432  = word[32] ? \$430  : \$431 ;
-  assign \$433  = word[33] ? \$429  : \$432 ;
-  assign \$434  = word[34] ? \$426  : \$433 ;
-  assign \$435  = word[35] ? 16'h0000 : \$434 ;
-  assign \$436  = word[36] ? 16'h0000 : \$435 ;
-  assign \$437  = word[37] ? 16'h0000 : \$436 ;
-  assign \$438  = word[31] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$439  = word[31] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$440  = word[32] ? \$438  : \$439 ;
-  assign \$441  = word[31] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$442  = word[31] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$443  = word[32] ? \$441  : \$442 ;
-  assign \$444  = word[33] ? \$440  : \$443 ;
-  assign \$445  = word[31] ? v_chk_az : v_chk_az_1;
-  assign \$446  = word[31] ? v_chk_ay : v_chk_ay_1;
-  assign \$447  = word[32] ? \$445  : \$446 ;
-  assign \$448  = word[31] ? v_chk_ax : v_chk_ax_1;
-  assign \$449  = word[31] ? v_chk_no : v_chk_no_yz;
-  assign \$450  = word[32] ? \$448  : \$449 ;
-  assign \$451  = word[33] ? \$447  : \$450 ;
-  assign \$452  = word[34] ? \$444  : \$451 ;
-  assign \$453  = word[31] ? v_chk_no_z : v_chk_oo;
-  assign \$454  = word[31] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$455  = word[32] ? \$453  : \$454 ;
-  assign \$456  = word[31] ? v_chk_nn : v_chk_nn_yz;
-  assign \$457  = word[31] ? v_chk_nn_z : v_mnz;
-  assign \$458  = word[32] ? \$456  : \$457 ;
-  assign \$459  = word[33] ? \$455  : \$458 ;
-  assign \$460  = word[31] ? v_mnx : v_theta6;
-  assign \$461  = word[31] ? v_theta6_sing : v_wrist_rest;
-  assign \$462  = word[32] ? \$460  : \$461 ;
-  assign \$463  = word[31] ? v_wrist_sum : v_minus_ob_x;
-  assign \$464  = word[31] ? v_sing_n : v_theta4;
-  assign \$465  = word[32] ? \$463  : \$464 ;
-  assign \$466  = word[33] ? \$462  : \$465 ;
-  assign \$467  = word[34] ? \$459  : \$466 ;
-  assign \$468  = word[35] ? \$452  : \$467 ;
-  assign \$469  = word[31] ? v_wrist_margin : v_theta6_vec;
-  assign \$470  = word[31] ? v_wrist_o : v_minus_ob_y;
-  assign \$471  = word[32] ? \$469  : \$470 ;
-  assign \$472  = word[31] ? v_wrist_n : v_theta5;
-  assign \$473  = word[31] ? v_S5 : v_theta4_reg;
-  assign \$474  = word[32] ? \$472  : \$473 ;
-  assign \$475  = word[33] ? \$471  : \$474 ;
-  assign \$476  = word[31] ? v_phi4_flip : v_phi4;
-  assign \$477  = word[31] ? v_s5_mag : v_minus_ab_x;
-  assign \$478  = word[32] ? \$476  : \$477 ;
-  assign \$479  = word[31] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$480  = word[31] ? v_ab_y : v_ab_x;
-  assign \$481  = word[32] ? \$479  : \$480 ;
-  assign \$482  = word[33] ? \$478  : \$481 ;
-  assign \$483  = word[34] ? \$475  : \$482 ;
-  assign \$484  = word[31] ? v_ob_y : v_ob_x;
-  assign \$485  = word[31] ? v_nb_y : v_H8;
-  assign \$486  = word[32] ? \$484  : \$485 ;
-  assign \$487  = word[31] ? v_ab_z : v_a1x;
-  assign \$488  = word[31] ? v_ob_z : v_o1x;
-  assign \$489  = word[32] ? \$487  : \$488 ;
-  assign \$490  = word[33] ? \$486  : \$489 ;
-  assign \$491  = word[31] ? v_nb_z : v_H7;
-  assign \$492  = word[31] ? v_psi : v_theta2;
-  assign \$493  = word[32] ? \$491  : \$492 ;
-  assign \$494  = word[31] ? v_minus_H6 : v_minus_H5;
-  assign \$495  = word[31] ? v_H6 : v_H3_g;
-  assign \$496  = word[32] ? \$494  : \$495 ;
-  assign \$497  = word[33] ? \$493  : \$496 ;
-  assign \$498  = word[34] ? \$490  : \$497 ;
-  assign \$499  = word[35] ? \$483  : \$498 ;
-  assign \$500  = word[36] ? \$468  : \$499 ;
-  assign \$501  = word[31] ? v_H5 : v_minus_H3_H4;
-  assign \$502  = word[31] ? v_minus_H3 : v_H3;
-  assign \$503  = word[32] ? \$501  : \$502 ;
-  assign \$504  = word[31] ? v_H2 : v_theta3;
-  assign \$505  = word[31] ? v_C3 : v_C3_mag;
-  assign \$506  = word[32] ? \$504  : \$505 ;
-  assign \$507  = word[33] ? \$503  : \$506 ;
-  assign \$508  = word[31] ? v_H1 : v_H1_xy;
-  assign \$509  = word[31] ? v_H1_y : v_H4;
-  assign \$510  = word[32] ? \$508  : \$509 ;
-  assign \$511  = word[31] ? v_theta1 : v_shoulder_margin;
-  assign \$512  = word[31] ? v_theta1_reg : v_phi1_flip;
-  assign \$513  = word[32] ? \$511  : \$512 ;
-  assign \$514  = word[33] ? \$510  : \$513 ;
-  assign \$515  = word[34] ? \$507  : \$514 ;
-  assign \$516  = word[31] ? v_phi1 : v_rho;
-  assign \$517  = word[31] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$518  = word[32] ? \$516  : \$517 ;
-  assign \$519  = word[31] ? v_l1_minus_pwz : v_pwz;
-  assign \$520  = word[31] ? v_pwy : v_pwx;
-  assign \$521  = word[32] ? \$519  : \$520 ;
-  assign \$522  = word[33] ? \$518  : \$521 ;
-  assign \$523  = word[31] ? v_may : v_moy;
-  assign \$524  = word[31] ? v_mny : v_mc_cur4;
-  assign \$525  = word[32] ? \$523  : \$524 ;
-  assign \$526  = word[31] ? v_s_cur4 : v_c_cur3;
-  assign \$527  = word[31] ? v_s_cur1 : v_c_cur1;
-  assign \$528  = word[32] ? \$526  : \$527 ;
-  assign \$529  = word[33] ? \$525  : \$528 ;
-  assign \$530  = word[34] ? \$522  : \$529 ;
-  assign \$531  = word[35] ? \$515  : \$530 ;
-  assign \$533  = word[31] ? 16'h0004 : 16'h3244;
-  assign \$534  = word[32] ? 16'h0004 : \$533 ;
-  assign \$535  = word[31] ? 16'hf800 : 16'h0800;
-  assign \$536  = word[31] ? 16'h1000 : 16'h1ccd;
-  assign \$537  = word[32] ? \$535  : \$536 ;
-  assign \$538  = word[33] ? \$534  : \$537 ;
-  assign \$539  = word[31] ? 16'he30a : 16'hfd1f;
-  assign \$540  = word[31] ? 16'h0733 : 16'hf000;
-  assign \$541  = word[32] ? \$539  : \$540 ;
-  assign \$542  = word[31] ? 16'h1000 : 16'h0000;
-  assign \$543  = word[31] ? v_cur6 : v_cur5;
-  assign \$544  = word[32] ? \$542  : \$543 ;
-  assign \$545  = word[33] ? \$541  : \$544 ;
-  assign \$546  = word[34] ? \$538  : \$545 ;
-  assign \$547  = word[31] ? v_cur4 : v_cur3;
-  assign \$548  = word[31] ? v_cur2 : v_cur1;
-  assign \$549  = word[32] ? \$547  : \$548 ;
-  assign \$550  = word[31] ? v_az : v_ay;
-  assign \$551  = word[31] ? v_ax : v_oz;
-  assign \$552  = word[32] ? \$550  : \$551 ;
-  assign \$553  = word[33] ? \$549  : \$552 ;
-  assign \$554  = word[31] ? v_oy : v_ox;
-  assign \$555  = word[31] ? v_nz : v_ny;
-  assign \$556  = word[32] ? \$554  : \$555 ;
-  assign \$557  = word[31] ? v_nx : v_pz;
-  assign \$558  = word[31] ? v_py : v_px;
-  assign \$559  = word[32] ? \$557  : \$558 ;
-  assign \$560  = word[33] ? \$556  : \$559 ;
-  assign \$561  = word[34] ? \$553  : \$560 ;
-  assign \$562  = word[35] ? \$546  : \$561 ;
-  assign \$563  = word[36] ? \$531  : \$562 ;
-  assign \$564  = word[37] ? \$500  : \$563 ;
-  assign arith_a_in = word[38] ? \$437  : \$564 ;
-  assign \$565  = word[39] ? 16'h0000 : v_pose_margin;
-  assign \$566  = word[40] ? 16'h0000 : \$565 ;
-  assign \$567  = word[41] ? 16'h0000 : \$566 ;
-  assign \$568  = word[39] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$569  = word[39] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$570  = word[40] ? \$568  : \$569 ;
-  assign \$571  = word[39] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$572  = word[39] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$573  = word[40] ? \$571  : \$572 ;
-  assign \$574  = word[41] ? \$570  : \$573 ;
-  assign \$575  = word[42] ? \$567  : \$574 ;
-  assign \$576  = word[43] ? 16'h0000 : \$575 ;
-  assign \$577  = word[44] ? 16'h0000 : \$576 ;
-  assign \$578  = word[45] ? 16'h0000 : \$577 ;
-  assign \$579  = word[39] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$580  = word[39] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$581  = word[40] ? \$579  : \$580 ;
-  assign \$582  = word[39] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$583  = word[39] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$584  = word[40] ? \$582  : \$583 ;
-  assign \$585  = word[41] ? \$581  : \$584 ;
-  assign \$586  = word[39] ? v_chk_az : v_chk_az_1;
-  assign \$587  = word[39] ? v_chk_ay : v_chk_ay_1;
-  assign \$588  = word[40] ? \$586  : \$587 ;
-  assign \$589  = word[39] ? v_chk_ax : v_chk_ax_1;
-  assign \$590  = word[39] ? v_chk_no : v_chk_no_yz;
-  assign \$591  = word[40] ? \$589  : \$590 ;
-  assign \$592  = word[41] ? \$588  : \$591 ;
-  assign \$593  = word[42] ? \$585  : \$592 ;
-  assign \$594  = word[39] ? v_chk_no_z : v_chk_oo;
-  assign \$595  = word[39] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$596  = word[40] ? \$594  : \$595 ;
-  assign \$597  = word[39] ? v_chk_nn : v_chk_nn_yz;
-  assign \$598  = word[39] ? v_chk_nn_z : v_mnz;
-  assign \$599  = word[40] ? \$597  : \$598 ;
-  assign \$600  = word[41] ? \$596  : \$599 ;
-  assign \$601  = word[39] ? v_mnx : v_theta6;
-  assign \$602  = word[39] ? v_theta6_sing : v_wrist_rest;
-  assign \$603  = word[40] ? \$601  : \$602 ;
-  assign \$604  = word[39] ? v_wrist_sum : v_minus_ob_x;
-  assign \$605  = word[39] ? v_sing_n : v_theta4;
-  assign \$606  = word[40] ? \$604  : \$605 ;
-  assign \$607  = word[41] ? \$603  : \$606 ;
-  assign \$608  = word[42] ? \$600  : \$607 ;
-  assign \$609  = word[43] ? \$593  : \$608 ;
-  assign \$610  = word[39] ? v_wrist_margin : v_theta6_vec;
-  assign \$611  = word[39] ? v_wrist_o : v_minus_ob_y;
-  assign \$612  = word[40] ? \$610  : \$611 ;
-  assign \$613  = word[39] ? v_wrist_n : v_theta5;
-  assign \$614  = word[39] ? v_S5 : v_theta4_reg;
-  assign \$615  = word[40] ? \$613  : \$614 ;
-  assign \$616  = word[41] ? \$612  : \$615 ;
-  assign \$617  = word[39] ? v_phi4_flip : v_phi4;
-  assign \$618  = word[39] ? v_s5_mag : v_minus_ab_x;
-  assign \$619  = word[40] ? \$617  : \$618 ;
-  assign \$620  = word[39] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$621  = word[39] ? v_ab_y : v_ab_x;
-  assign \$622  = word[40] ? \$620  : \$621 ;
-  assign \$623  = word[41] ? \$619  : \$622 ;
-  assign \$624  = word[42] ? \$616  : \$623 ;
-  assign \$625  = word[39] ? v_ob_y : v_ob_x;
-  assign \$626  = word[39] ? v_nb_y : v_H8;
-  assign \$627  = word[40] ? \$625  : \$626 ;
-  assign \$628  = word[39] ? v_ab_z : v_a1x;
-  assign \$629  = word[39] ? v_ob_z : v_o1x;
-  assign \$630  = word[40] ? \$628  : \$629 ;
-  assign \$631  = word[41] ? \$627  : \$630 ;
-  assign \$632  = word[39] ? v_nb_z : v_H7;
-  assign \$633  = word[39] ? v_psi : v_theta2;
-  assign \$634  = word[40] ? \$632  : \$633 ;
-  assign \$635  = word[39] ? v_minus_H6 : v_minus_H5;
-  assign \$636  = word[39] ? v_H6 : v_H3_g;
-  assign \$637  = word[40] ? \$635  : \$636 ;
-  assign \$638  = word[41] ? \$634  : \$637 ;
-  assign \$639  = word[42] ? \$631  : \$638 ;
-  assign \$640  = word[43] ? \$624  : \$639 ;
-  assign \$641  = word[44] ? \$609  : \$640 ;
-  assign \$642  = word[39] ? v_H5 : v_minus_H3_H4;
-  assign \$643  = word[39] ? v_minus_H3 : v_H3;
-  assign \$644  = word[40] ? \$642  : \$643 ;
-  assign \$645  = word[39] ? v_H2 : v_theta3;
-  assign \$646  = word[39] ? v_C3 : v_C3_mag;
-  assign \$647  = word[40] ? \$645  : \$646 ;
-  assign \$648  = word[41] ? \$644  : \$647 ;
-  assign \$649  = word[39] ? v_H1 : v_H1_xy;
-  assign \$650  = word[39] ? v_H1_y : v_H4;
-  assign \$651  = word[40] ? \$649  : \$650 ;
-  assign \$652  = word[39] ? v_theta1 : v_shoulder_margin;
-  assign \$653  = word[39] ? v_theta1_reg : v_phi1_flip;
-  assign \$654  = word[40] ? \$652  : \$653 ;
-  assign \$655  = word[41] ? \$651  : \$654 ;
-  assign \$656  = word[42] ? \$648  : \$655 ;
-  assign \$657  = word[39] ? v_phi1 : v_rho;
-  assign \$658  = word[39] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$659  = word[40] ? \$657  : \$658 ;
-  assign \$660  = word[39] ? v_l1_minus_pwz : v_pwz;
-  assign \$661  = word[39] ? v_pwy : v_pwx;
-  assign \$662  = word[40] ? \$660  : \$661 ;
-  assign \$663  = word[41] ? \$659  : \$662 ;
-  assign \$664  = word[39] ? v_may : v_moy;
-  assign \$665  = word[39] ? v_mny : v_mc_cur4;
-  assign \$666  = word[40] ? \$664  : \$665 ;
-  assign \$667  = word[39] ? v_s_cur4 : v_c_cur3;
-  assign \$668  = word[39] ? v_s_cur1 : v_c_cur1;
-  assign \$669  = word[40] ? \$667  : \$668 ;
-  assign \$670  = word[41] ? \$666  : \$669 ;
-  assign \$671  = word[42] ? \$663  : \$670 ;
-  assign \$672  = word[43] ? \$656  : \$671 ;
-  assign \$674  = word[39] ? 16'h0004 : 16'h3244;
-  assign \$675  = word[40] ? 16'h0004 : \$674 ;
-  assign \$676  = word[39] ? 16'hf800 : 16'h0800;
-  assign \$677  = word[39] ? 16'h1000 : 16'h1ccd;
-  assign \$678  = word[40] ? \$676  : \$677 ;
-  assign \$679  = word[41] ? \$675  : \$678 ;
-  assign \$680  = word[39] ? 16'he30a : 16'hfd1f;
-  assign \$681  = word[39] ? 16'h0733 : 16'hf000;
-  assign \$682  = word[40] ? \$680  : \$681 ;
-  assign \$683  = word[39] ? 16'h1000 : 16'h0000;
-  assign \$684  = word[39] ? v_cur6 : v_cur5;
-  assign \$685  = word[40] ? \$683  : \$684 ;
-  assign \$686  = word[41] ? \$682  : \$685 ;
-  assign \$687  = word[42] ? \$679  : \$686 ;
-  assign \$688  = word[39] ? v_cur4 : v_cur3;
-  assign \$689  = word[39] ? v_cur2 : v_cur1;
-  assign \$690  = word[40] ? \$688  : \$689 ;
-  assign \$691  = word[39] ? v_az : v_ay;
-  assign \$692  = word[39] ? v_ax : v_oz;
-  assign \$693  = word[40] ? \$691  : \$692 ;
-  assign \$694  = word[41] ? \$690  : \$693 ;
-  assign \$695  = word[39] ? v_oy : v_ox;
-  assign \$696  = word[39] ? v_nz : v_ny;
-  assign \$697  = word[40] ? \$695  : \$696 ;
-  assign \$698  = word[39] ? v_nx : v_pz;
-  assign \$699  = word[39] ? v_py : v_px;
-  assign \$700  = word[40] ? \$698  : \$699 ;
-  assign \$701  = word[41] ? \$697  : \$700 ;
-  assign \$702  = word[42] ? \$694  : \$701 ;
-  assign \$703  = word[43] ? \$687  : \$702 ;
-  assign \$704  = word[44] ? \$672  : \$703 ;
-  assign \$705  = word[45] ? \$641  : \$704 ;
-  assign arith_b_in = word[46] ? \$578  : \$705 ;
-  assign \$706  = word[47] ? 16'h0000 : v_pose_margin;
-  assign \$707  = word[48] ? 16'h0000 : \$706 ;
-  assign \$708  = word[49] ? 16'h0000 : \$707 ;
-  assign \$709  = word[47] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$710  = word[47] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$711  = word[48] ? \$709  : \$710 ;
-  assign \$712  = word[47] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$713  = word[47] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$714  = word[48] ? \$712  : \$713 ;
-  assign \$715  = word[49] ? \$711  : \$714 ;
-  assign \$716  = word[50] ? \$708  : \$715 ;
-  assign \$717  = word[51] ? 16'h0000 : \$716 ;
-  assign \$718  = word[52] ? 16'h0000 : \$717 ;
-  assign \$719  = word[53] ? 16'h0000 : \$718 ;
-  assign \$720  = word[47] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$721  = word[47] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$722  = word[48] ? \$720  : \$721 ;
-  assign \$723  = word[47] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$724  = word[47] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$725  = word[48] ? \$723  : \$724 ;
-  assign \$726  = word[49] ? \$722  : \$725 ;
-  assign \$727  = word[47] ? v_chk_az : v_chk_az_1;
-  assign \$728  = word[47] ? v_chk_ay : v_chk_ay_1;
-  assign \$729  = word[48] ? \$727  : \$728 ;
-  assign \$730  = word[47] ? v_chk_ax : v_chk_ax_1;
-  assign \$731  = word[47] ? v_chk_no : v_chk_no_yz;
-  assign \$732  = word[48] ? \$730  : \$731 ;
-  assign \$733  = word[49] ? \$729  : \$732 ;
-  assign \$734  = word[50] ? \$726  : \$733 ;
-  assign \$735  = word[47] ? v_chk_no_z : v_chk_oo;
-  assign \$736  = word[47] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$737  = word[48] ? \$735  : \$736 ;
-  assign \$738  = word[47] ? v_chk_nn : v_chk_nn_yz;
-  assign \$739  = word[47] ? v_chk_nn_z : v_mnz;
-  assign \$740  = word[48] ? \$738  : \$739 ;
-  assign \$741  = word[49] ? \$737  : \$740 ;
-  assign \$742  = word[47] ? v_mnx : v_theta6;
-  assign \$743  = word[47] ? v_theta6_sing : v_wrist_rest;
-  assign \$744  = word[48] ? \$742  : \$743 ;
-  assign \$745  = word[47] ? v_wrist_sum : v_minus_ob_x;
-  assign \$746  = word[47] ? v_sing_n : v_theta4;
-  assign \$747  = word[48] ? \$745  : \$746 ;
-  assign \$748  = word[49] ? \$744  : \$747 ;
-  assign \$749  = word[50] ? \$741  : \$748 ;
-  assign \$750  = word[51] ? \$734  : \$749 ;
-  assign \$751  = word[47] ? v_wrist_margin : v_theta6_vec;
-  assign \$752  = word[47] ? v_wrist_o : v_minus_ob_y;
-  assign \$753  = word[48] ? \$751  : \$752 ;
-  assign \$754  = word[47] ? v_wrist_n : v_theta5;
-  assign \$755  = word[47] ? v_S5 : v_theta4_reg;
-  assign \$756  = word[48] ? \$754  : \$755 ;
-  assign \$757  = word[49] ? \$753  : \$756 ;
-  assign \$758  = word[47] ? v_phi4_flip : v_phi4;
-  assign \$759  = word[47] ? v_s5_mag : v_minus_ab_x;
-  assign \$760  = word[48] ? \$758  : \$759 ;
-  assign \$761  = word[47] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$762  = word[47] ? v_ab_y : v_ab_x;
-  assign \$763  = word[48] ? \$761  : \$762 ;
-  assign \$764  = word[49] ? \$760  : \$763 ;
-  assign \$765  = word[50] ? \$757  : \$764 ;
-  assign \$766  = word[47] ? v_ob_y : v_ob_x;
-  assign \$767  = word[47] ? v_nb_y : v_H8;
-  assign \$768  = word[48] ? \$766  : \$767 ;
-  assign \$769  = word[47] ? v_ab_z : v_a1x;
-  assign \$770  = word[47] ? v_ob_z : v_o1x;
-  assign \$771  = word[48] ? \$769  : \$770 ;
-  assign \$772  = word[49] ? \$768  : \$771 ;
-  assign \$773  = word[47] ? v_nb_z : v_H7;
-  assign \$774  = word[47] ? v_psi : v_theta2;
-  assign \$775  = word[48] ? \$773  : \$774 ;
-  assign \$776  = word[47] ? v_minus_H6 : v_minus_H5;
-  assign \$777  = word[47] ? v_H6 : v_H3_g;
-  assign \$778  = word[48] ? \$776  : \$777 ;
-  assign \$779  = word[49] ? \$775  : \$778 ;
-  assign \$780  = word[50] ? \$772  : \$779 ;
-  assign \$781  = word[51] ? \$765  : \$780 ;
-  assign \$782  = word[52] ? \$750  : \$781 ;
-  assign \$783  = word[47] ? v_H5 : v_minus_H3_H4;
-  assign \$784  = word[47] ? v_minus_H3 : v_H3;
-  assign \$785  = word[48] ? \$783  : \$784 ;
-  assign \$786  = word[47] ? v_H2 : v_theta3;
-  assign \$787  = word[47] ? v_C3 : v_C3_mag;
-  assign \$788  = word[48] ? \$786  : \$787 ;
-  assign \$789  = word[49] ? \$785  : \$788 ;
-  assign \$790  = word[47] ? v_H1 : v_H1_xy;
-  assign \$791  = word[47] ? v_H1_y : v_H4;
-  assign \$792  = word[48] ? \$790  : \$791 ;
-  assign \$793  = word[47] ? v_theta1 : v_shoulder_margin;
-  assign \$794  = word[47] ? v_theta1_reg : v_phi1_flip;
-  assign \$795  = word[48] ? \$793  : \$794 ;
-  assign \$796  = word[49] ? \$792  : \$795 ;
-  assign \$797  = word[50] ? \$789  : \$796 ;
-  assign \$798  = word[47] ? v_phi1 : v_rho;
-  assign \$799  = word[47] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$800  = word[48] ? \$798  : \$799 ;
-  assign \$801  = word[47] ? v_l1_minus_pwz : v_pwz;
-  assign \$802  = word[47] ? v_pwy : v_pwx;
-  assign \$803  = word[48] ? \$801  : \$802 ;
-  assign \$804  = word[49] ? \$800  : \$803 ;
-  assign \$805  = word[47] ? v_may : v_moy;
-  assign \$806  = word[47] ? v_mny : v_mc_cur4;
-  assign \$807  = word[48] ? \$805  : \$806 ;
-  assign \$808  = word[47] ? v_s_cur4 : v_c_cur3;
-  assign \$809  = word[47] ? v_s_cur1 : v_c_cur1;
-  assign \$810  = word[48] ? \$808  : \$809 ;
-  assign \$811  = word[49] ? \$807  : \$810 ;
-  assign \$812  = word[50] ? \$804  : \$811 ;
-  assign \$813  = word[51] ? \$797  : \$812 ;
-  assign \$815  = word[47] ? 16'h0004 : 16'h3244;
-  assign \$816  = word[48] ? 16'h0004 : \$815 ;
-  assign \$817  = word[47] ? 16'hf800 : 16'h0800;
-  assign \$818  = word[47] ? 16'h1000 : 16'h1ccd;
-  assign \$819  = word[48] ? \$817  : \$818 ;
-  assign \$820  = word[49] ? \$816  : \$819 ;
-  assign \$821  = word[47] ? 16'he30a : 16'hfd1f;
-  assign \$822  = word[47] ? 16'h0733 : 16'hf000;
-  assign \$823  = word[48] ? \$821  : \$822 ;
-  assign \$824  = word[47] ? 16'h1000 : 16'h0000;
-  assign \$825  = word[47] ? v_cur6 : v_cur5;
-  assign \$826  = word[48] ? \$824  : \$825 ;
-  assign \$827  = word[49] ? \$823  : \$826 ;
-  assign \$828  = word[50] ? \$820  : \$827 ;
-  assign \$829  = word[47] ? v_cur4 : v_cur3;
-  assign \$830  = word[47] ? v_cur2 : v_cur1;
-  assign \$831  = word[48] ? \$829  : \$830 ;
-  assign \$832  = word[47] ? v_az : v_ay;
-  assign \$833  = word[47] ? v_ax : v_oz;
-  assign \$834  = word[48] ? \$832  : \$833 ;
-  assign \$835  = word[49] ? \$831  : \$834 ;
-  assign \$836  = word[47] ? v_oy : v_ox;
-  assign \$837  = word[47] ? v_nz : v_ny;
-  assign \$838  = word[48] ? \$836  : \$837 ;
-  assign \$839  = word[47] ? v_nx : v_pz;
-  assign \$840  = word[47] ? v_py : v_px;
-  assign \$841  = word[48] ? \$839  : \$840 ;
-  assign \$842  = word[49] ? \$838  : \$841 ;
-  assign \$843  = word[50] ? \$835  : \$842 ;
-  assign \$844  = word[51] ? \$828  : \$843 ;
-  assign \$845  = word[52] ? \$813  : \$844 ;
-  assign \$846  = word[53] ? \$782  : \$845 ;
-  assign arith_c_in = word[54] ? \$719  : \$846 ;
+  assign \$424  = word[28] ? 16'h0000 : v_pose_margin;
+  assign \$425  = word[29] ? 16'h0000 : \$424 ;
+  assign \$426  = word[30] ? 16'h0000 : \$425 ;
+  assign \$427  = word[28] ? v_chk_az_margin : v_chk_az_abs;
+  assign \$428  = word[28] ? v_chk_ay_fold : v_chk_ay_margin;
+  assign \$429  = word[29] ? \$427  : \$428 ;
+  assign \$430  = word[28] ? v_chk_ay_abs : v_chk_ax_fold;
+  assign \$431  = word[28] ? v_chk_ax_margin : v_chk_ax_abs;
+  assign \$432  = word[29] ? \$430  : \$431 ;
+  assign \$433  = word[30] ? \$429  : \$432 ;
+  assign \$434  = word[31] ? \$426  : \$433 ;
+  assign \$435  = word[32] ? 16'h0000 : \$434 ;
+  assign \$436  = word[33] ? 16'h0000 : \$435 ;
+  assign \$437  = word[34] ? 16'h0000 : \$436 ;
+  assign \$438  = word[28] ? v_chk_no_fold : v_chk_no_margin;
+  assign \$439  = word[28] ? v_chk_no_abs : v_chk_oo_fold;
+  assign \$440  = word[29] ? \$438  : \$439 ;
+  assign \$441  = word[28] ? v_chk_oo_margin : v_chk_oo_abs;
+  assign \$442  = word[28] ? v_chk_nn_margin : v_chk_nn_abs;
+  assign \$443  = word[29] ? \$441  : \$442 ;
+  assign \$444  = word[30] ? \$440  : \$443 ;
+  assign \$445  = word[28] ? v_chk_az : v_chk_az_1;
+  assign \$446  = word[28] ? v_chk_ay : v_chk_ay_1;
+  assign \$447  = word[29] ? \$445  : \$446 ;
+  assign \$448  = word[28] ? v_chk_ax : v_chk_ax_1;
+  assign \$449  = word[28] ? v_chk_no : v_chk_no_yz;
+  assign \$450  = word[29] ? \$448  : \$449 ;
+  assign \$451  = word[30] ? \$447  : \$450 ;
+  assign \$452  = word[31] ? \$444  : \$451 ;
+  assign \$453  = word[28] ? v_chk_no_z : v_chk_oo;
+  assign \$454  = word[28] ? v_chk_oo_yz : v_chk_oo_z;
+  assign \$455  = word[29] ? \$453  : \$454 ;
+  assign \$456  = word[28] ? v_chk_nn : v_chk_nn_yz;
+  assign \$457  = word[28] ? v_chk_nn_z : v_mnz;
+  assign \$458  = word[29] ? \$456  : \$457 ;
+  assign \$459  = word[30] ? \$455  : \$458 ;
+  assign \$460  = word[28] ? v_mnx : v_theta6;
+  assign \$461  = word[28] ? v_theta6_sing : v_wrist_rest;
+  assign \$462  = word[29] ? \$460  : \$461 ;
+  assign \$463  = word[28] ? v_wrist_sum : v_minus_ob_x;
+  assign \$464  = word[28] ? v_sing_n : v_theta4;
+  assign \$465  = word[29] ? \$463  : \$464 ;
+  assign \$466  = word[30] ? \$462  : \$465 ;
+  assign \$467  = word[31] ? \$459  : \$466 ;
+  assign \$468  = word[32] ? \$452  : \$467 ;
+  assign \$469  = word[28] ? v_wrist_margin : v_theta6_vec;
+  assign \$470  = word[28] ? v_wrist_o : v_minus_ob_y;
+  assign \$471  = word[29] ? \$469  : \$470 ;
+  assign \$472  = word[28] ? v_wrist_n : v_theta5;
+  assign \$473  = word[28] ? v_S5 : v_theta4_reg;
+  assign \$474  = word[29] ? \$472  : \$473 ;
+  assign \$475  = word[30] ? \$471  : \$474 ;
+  assign \$476  = word[28] ? v_phi4_flip : v_phi4;
+  assign \$477  = word[28] ? v_s5_mag : v_minus_ab_x;
+  assign \$478  = word[29] ? \$476  : \$477 ;
+  assign \$479  = word[28] ? v_u_wrist : v_abx_mc_cur4;
+  assign \$480  = word[28] ? v_ab_y : v_ab_x;
+  assign \$481  = word[29] ? \$479  : \$480 ;
+  assign \$482  = word[30] ? \$478  : \$481 ;
+  assign \$483  = word[31] ? \$475  : \$482 ;
+  assign \$484  = word[28] ? v_ob_y : v_ob_x;
+  assign \$485  = word[28] ? v_nb_y : v_H8;
+  assign \$486  = word[29] ? \$484  : \$485 ;
+  assign \$487  = word[28] ? v_ab_z : v_a1x;
+  assign \$488  = word[28] ? v_ob_z : v_o1x;
+  assign \$489  = word[29] ? \$487  : \$488 ;
+  assign \$490  = word[30] ? \$486  : \$489 ;
+  assign \$491  = word[28] ? v_nb_z : v_H7;
+  assign \$492  = word[28] ? v_psi : v_theta2;
+  assign \$493  = word[29] ? \$491  : \$492 ;
+  assign \$494  = word[28] ? v_minus_H6 : v_minus_H5;
+  assign \$495  = word[28] ? v_H6 : v_H3_g;
+  assign \$496  = word[29] ? \$494  : \$495 ;
+  assign \$497  = word[30] ? \$493  : \$496 ;
+  assign \$498  = word[31] ? \$490  : \$497 ;
+  assign \$499  = word[32] ? \$483  : \$498 ;
+  assign \$500  = word[33] ? \$468  : \$499 ;
+  assign \$501  = word[28] ? v_H5 : v_minus_H3_H4;
+  assign \$502  = word[28] ? v_minus_H3 : v_H3;
+  assign \$503  = word[29] ? \$501  : \$502 ;
+  assign \$504  = word[28] ? v_H2 : v_theta3;
+  assign \$505  = word[28] ? v_C3 : v_C3_mag;
+  assign \$506  = word[29] ? \$504  : \$505 ;
+  assign \$507  = word[30] ? \$503  : \$506 ;
+  assign \$508  = word[28] ? v_H1 : v_H1_xy;
+  assign \$509  = word[28] ? v_H1_y : v_H4;
+  assign \$510  = word[29] ? \$508  : \$509 ;
+  assign \$511  = word[28] ? v_theta1 : v_shoulder_margin;
+  assign \$512  = word[28] ? v_theta1_reg : v_phi1_flip;
+  assign \$513  = word[29] ? \$511  : \$512 ;
+  assign \$514  = word[30] ? \$510  : \$513 ;
+  assign \$515  = word[31] ? \$507  : \$514 ;
+  assign \$516  = word[28] ? v_phi1 : v_rho;
+  assign \$517  = word[28] ? v_u_shoulder : v_pwy_s_cur1;
+  assign \$518  = word[29] ? \$516  : \$517 ;
+  assign \$519  = word[28] ? v_l1_minus_pwz : v_pwz;
+  assign \$520  = word[28] ? v_pwy : v_pwx;
+  assign \$521  = word[29] ? \$519  : \$520 ;
+  assign \$522  = word[30] ? \$518  : \$521 ;
+  assign \$523  = word[28] ? v_may : v_moy;
+  assign \$524  = word[28] ? v_mny : v_mc_cur4;
+  assign \$525  = word[29] ? \$523  : \$524 ;
+  assign \$526  = word[28] ? v_s_cur4 : v_c_cur3;
+  assign \$527  = word[28] ? v_s_cur1 : v_c_cur1;
+  assign \$528  = word[29] ? \$526  : \$527 ;
+  assign \$529  = word[30] ? \$525  : \$528 ;
+  assign \$530  = word[31] ? \$522  : \$529 ;
+  assign \$531  = word[32] ? \$515  : \$530 ;
+  assign \$533  = word[28] ? 16'h0004 : 16'h3244;
+  assign \$534  = word[29] ? 16'h0004 : \$533 ;
+  assign \$535  = word[28] ? 16'hf800 : 16'h0800;
+  assign \$536  = word[28] ? 16'h1000 : 16'h1ccd;
+  assign \$537  = word[29] ? \$535  : \$536 ;
+  assign \$538  = word[30] ? \$534  : \$537 ;
+  assign \$539  = word[28] ? 16'he30a : 16'hfd1f;
+  assign \$540  = word[28] ? 16'h0733 : 16'hf000;
+  assign \$541  = word[29] ? \$539  : \$540 ;
+  assign \$542  = word[28] ? 16'h1000 : 16'h0000;
+  assign \$543  = word[28] ? v_cur6 : v_cur5;
+  assign \$544  = word[29] ? \$542  : \$543 ;
+  assign \$545  = word[30] ? \$541  : \$544 ;
+  assign \$546  = word[31] ? \$538  : \$545 ;
+  assign \$547  = word[28] ? v_cur4 : v_cur3;
+  assign \$548  = word[28] ? v_cur2 : v_cur1;
+  assign \$549  = word[29] ? \$547  : \$548 ;
+  assign \$550  = word[28] ? v_az : v_ay;
+  assign \$551  = word[28] ? v_ax : v_oz;
+  assign \$552  = word[29] ? \$550  : \$551 ;
+  assign \$553  = word[30] ? \$549  : \$552 ;
+  assign \$554  = word[28] ? v_oy : v_ox;
+  assign \$555  = word[28] ? v_nz : v_ny;
+  assign \$556  = word[29] ? \$554  : \$555 ;
+  assign \$557  = word[28] ? v_nx : v_pz;
+  assign \$558  = word[28] ? v_py : v_px;
+  assign \$559  = word[29] ? \$557  : \$558 ;
+  assign \$560  = word[30] ? \$556  : \$559 ;
+  assign \$561  = word[31] ? \$553  : \$560 ;
+  assign \$562  = word[32] ? \$546  : \$561 ;
+  assign \$563  = word[33] ? \$531  : \$562 ;
+  assign \$564  = word[34] ? \$500  : \$563 ;
+  assign arith_a_in = word[35] ? \$437  : \$564 ;
+  assign \$565  = word[40] ? 16'h0000 : v_pose_margin;
+  assign \$566  = word[41] ? 16'h0000 : \$565 ;
+  assign \$567  = word[42] ? 16'h0000 : \$566 ;
+  assign \$568  = word[40] ? v_chk_az_margin : v_chk_az_abs;
+  assign \$569  = word[40] ? v_chk_ay_fold : v_chk_ay_margin;
+  assign \$570  = word[41] ? \$568  : \$569 ;
+  assign \$571  = word[40] ? v_chk_ay_abs : v_chk_ax_fold;
+  assign \$572  = word[40] ? v_chk_ax_margin : v_chk_ax_abs;
+  assign \$573  = word[41] ? \$571  : \$572 ;
+  assign \$574  = word[42] ? \$570  : \$573 ;
+  assign \$575  = word[43] ? \$567  : \$574 ;
+  assign \$576  = word[44] ? 16'h0000 : \$575 ;
+  assign \$577  = word[45] ? 16'h0000 : \$576 ;
+  assign \$578  = word[46] ? 16'h0000 : \$577 ;
+  assign \$579  = word[40] ? v_chk_no_fold : v_chk_no_margin;
+  assign \$580  = word[40] ? v_chk_no_abs : v_chk_oo_fold;
+  assign \$581  = word[41] ? \$579  : \$580 ;
+  assign \$582  = word[40] ? v_chk_oo_margin : v_chk_oo_abs;
+  assign \$583  = word[40] ? v_chk_nn_margin : v_chk_nn_abs;
+  assign \$584  = word[41] ? \$582  : \$583 ;
+  assign \$585  = word[42] ? \$581  : \$584 ;
+  assign \$586  = word[40] ? v_chk_az : v_chk_az_1;
+  assign \$587  = word[40] ? v_chk_ay : v_chk_ay_1;
+  assign \$588  = word[41] ? \$586  : \$587 ;
+  assign \$589  = word[40] ? v_chk_ax : v_chk_ax_1;
+  assign \$590  = word[40] ? v_chk_no : v_chk_no_yz;
+  assign \$591  = word[41] ? \$589  : \$590 ;
+  assign \$592  = word[42] ? \$588  : \$591 ;
+  assign \$593  = word[43] ? \$585  : \$592 ;
+  assign \$594  = word[40] ? v_chk_no_z : v_chk_oo;
+  assign \$595  = word[40] ? v_chk_oo_yz : v_chk_oo_z;
+  assign \$596  = word[41] ? \$594  : \$595 ;
+  assign \$597  = word[40] ? v_chk_nn : v_chk_nn_yz;
+  assign \$598  = word[40] ? v_chk_nn_z : v_mnz;
+  assign \$599  = word[41] ? \$597  : \$598 ;
+  assign \$600  = word[42] ? \$596  : \$599 ;
+  assign \$601  = word[40] ? v_mnx : v_theta6;
+  assign \$602  = word[40] ? v_theta6_sing : v_wrist_rest;
+  assign \$603  = word[41] ? \$601  : \$602 ;
+  assign \$604  = word[40] ? v_wrist_sum : v_minus_ob_x;
+  assign \$605  = word[40] ? v_sing_n : v_theta4;
+  assign \$606  = word[41] ? \$604  : \$605 ;
+  assign \$607  = word[42] ? \$603  : \$606 ;
+  assign \$608  = word[43] ? \$600  : \$607 ;
+  assign \$609  = word[44] ? \$593  : \$608 ;
+  assign \$610  = word[40] ? v_wrist_margin : v_theta6_vec;
+  assign \$611  = word[40] ? v_wrist_o : v_minus_ob_y;
+  assign \$612  = word[41] ? \$610  : \$611 ;
+  assign \$613  = word[40] ? v_wrist_n : v_theta5;
+  assign \$614  = word[40] ? v_S5 : v_theta4_reg;
+  assign \$615  = word[41] ? \$613  : \$614 ;
+  assign \$616  = word[42] ? \$612  : \$615 ;
+  assign \$617  = word[40] ? v_phi4_flip : v_phi4;
+  assign \$618  = word[40] ? v_s5_mag : v_minus_ab_x;
+  assign \$619  = word[41] ? \$617  : \$618 ;
+  assign \$620  = word[40] ? v_u_wrist : v_abx_mc_cur4;
+  assign \$621  = word[40] ? v_ab_y : v_ab_x;
+  assign \$622  = word[41] ? \$620  : \$621 ;
+  assign \$623  = word[42] ? \$619  : \$622 ;
+  assign \$624  = word[43] ? \$616  : \$623 ;
+  assign \$625  = word[40] ? v_ob_y : v_ob_x;
+  assign \$626  = word[40] ? v_nb_y : v_H8;
+  assign \$627  = word[41] ? \$625  : \$626 ;
+  assign \$628  = word[40] ? v_ab_z : v_a1x;
+  assign \$629  = word[40] ? v_ob_z : v_o1x;
+  assign \$630  = word[41] ? \$628  : \$629 ;
+  assign \$631  = word[42] ? \$627  : \$630 ;
+  assign \$632  = word[40] ? v_nb_z : v_H7;
+  assign \$633  = word[40] ? v_psi : v_theta2;
+  assign \$634  = word[41] ? \$632  : \$633 ;
+  assign \$635  = word[40] ? v_minus_H6 : v_minus_H5;
+  assign \$636  = word[40] ? v_H6 : v_H3_g;
+  assign \$637  = word[41] ? \$635  : \$636 ;
+  assign \$638  = word[42] ? \$634  : \$637 ;
+  assign \$639  = word[43] ? \$631  : \$638 ;
+  assign \$640  = word[44] ? \$624  : \$639 ;
+  assign \$641  = word[45] ? \$609  : \$640 ;
+  assign \$642  = word[40] ? v_H5 : v_minus_H3_H4;
+  assign \$643  = word[40] ? v_minus_H3 : v_H3;
+  assign \$644  = word[41] ? \$642  : \$643 ;
+  assign \$645  = word[40] ? v_H2 : v_theta3;
+  assign \$646  = word[40] ? v_C3 : v_C3_mag;
+  assign \$647  = word[41] ? \$645  : \$646 ;
+  assign \$648  = word[42] ? \$644  : \$647 ;
+  assign \$649  = word[40] ? v_H1 : v_H1_xy;
+  assign \$650  = word[40] ? v_H1_y : v_H4;
+  assign \$651  = word[41] ? \$649  : \$650 ;
+  assign \$652  = word[40] ? v_theta1 : v_shoulder_margin;
+  assign \$653  = word[40] ? v_theta1_reg : v_phi1_flip;
+  assign \$654  = word[41] ? \$652  : \$653 ;
+  assign \$655  = word[42] ? \$651  : \$654 ;
+  assign \$656  = word[43] ? \$648  : \$655 ;
+  assign \$657  = word[40] ? v_phi1 : v_rho;
+  assign \$658  = word[40] ? v_u_shoulder : v_pwy_s_cur1;
+  assign \$659  = word[41] ? \$657  : \$658 ;
+  assign \$660  = word[40] ? v_l1_minus_pwz : v_pwz;
+  assign \$661  = word[40] ? v_pwy : v_pwx;
+  assign \$662  = word[41] ? \$660  : \$661 ;
+  assign \$663  = word[42] ? \$659  : \$662 ;
+  assign \$664  = word[40] ? v_may : v_moy;
+  assign \$665  = word[40] ? v_mny : v_mc_cur4;
+  assign \$666  = word[41] ? \$664  : \$665 ;
+  assign \$667  = word[40] ? v_s_cur4 : v_c_cur3;
+  assign \$668  = word[40] ? v_s_cur1 : v_c_cur1;
+  assign \$669  = word[41] ? \$667  : \$668 ;
+  assign \$670  = word[42] ? \$666  : \$669 ;
+  assign \$671  = word[43] ? \$663  : \$670 ;
+  assign \$672  = word[44] ? \$656  : \$671 ;
+  assign \$674  = word[40] ? 16'h0004 : 16'h3244;
+  assign \$675  = word[41] ? 16'h0004 : \$674 ;
+  assign \$676  = word[40] ? 16'hf800 : 16'h0800;
+  assign \$677  = word[40] ? 16'h1000 : 16'h1ccd;
+  assign \$678  = word[41] ? \$676  : \$677 ;
+  assign \$679  = word[42] ? \$675  : \$678 ;
+  assign \$680  = word[40] ? 16'he30a : 16'hfd1f;
+  assign \$681  = word[40] ? 16'h0733 : 16'hf000;
+  assign \$682  = word[41] ? \$680  : \$681 ;
+  assign \$683  = word[40] ? 16'h1000 : 16'h0000;
+  assign \$684  = word[40] ? v_cur6 : v_cur5;
+  assign \$685  = word[41] ? \$683  : \$684 ;
+  assign \$686  = word[42] ? \$682  : \$685 ;
+  assign \$687  = word[43] ? \$679  : \$686 ;
+  assign \$688  = word[40] ? v_cur4 : v_cur3;
+  assign \$689  = word[40] ? v_cur2 : v_cur1;
+  assign \$690  = word[41] ? \$688  : \$689 ;
+  assign \$691  = word[40] ? v_az : v_ay;
+  assign \$692  = word[40] ? v_ax : v_oz;
+  assign \$693  = word[41] ? \$691  : \$692 ;
+  assign \$694  = word[42] ? \$690  : \$693 ;
+  assign \$695  = word[40] ? v_oy : v_ox;
+  assign \$696  = word[40] ? v_nz : v_ny;
+  assign \$697  = word[41] ? \$695  : \$696 ;
+  assign \$698  = word[40] ? v_nx : v_pz;
+  assign \$699  = word[40] ? v_py : v_px;
+  assign \$700  = word[41] ? \$698  : \$699 ;
+  assign \$701  = word[42] ? \$697  : \$700 ;
+  assign \$702  = word[43] ? \$694  : \$701 ;
+  assign \$703  = word[44] ? \$687  : \$702 ;
+  assign \$704  = word[45] ? \$672  : \$703 ;
+  assign \$705  = word[46] ? \$641  : \$704 ;
+  assign arith_b_in = word[47] ? \$578  : \$705 ;
+  assign \$706  = word[48] ? 16'h0000 : v_pose_margin;
+  assign \$707  = word[49] ? 16'h0000 : \$706 ;
+  assign \$708  = word[50] ? 16'h0000 : \$707 ;
+  assign \$709  = word[48] ? v_chk_az_margin : v_chk_az_abs;
+  assign \$710  = word[48] ? v_chk_ay_fold : v_chk_ay_margin;
+  assign \$711  = word[49] ? \$709  : \$710 ;
+  assign \$712  = word[48] ? v_chk_ay_abs : v_chk_ax_fold;
+  assign \$713  = word[48] ? v_chk_ax_margin : v_chk_ax_abs;
+  assign \$714  = word[49] ? \$712  : \$713 ;
+  assign \$715  = word[50] ? \$711  : \$714 ;
+  assign \$716  = word[51] ? \$708  : \$715 ;
+  assign \$717  = word[52] ? 16'h0000 : \$716 ;
+  assign \$718  = word[53] ? 16'h0000 : \$717 ;
+  assign \$719  = word[54] ? 16'h0000 : \$718 ;
+  assign \$720  = word[48] ? v_chk_no_fold : v_chk_no_margin;
+  assign \$721  = word[48] ? v_chk_no_abs : v_chk_oo_fold;
+  assign \$722  = word[49] ? \$720  : \$721 ;
+  assign \$723  = word[48] ? v_chk_oo_margin : v_chk_oo_abs;
+  assign \$724  = word[48] ? v_chk_nn_margin : v_chk_nn_abs;
+  assign \$725  = word[49] ? \$723  : \$724 ;
+  assign \$726  = word[50] ? \$722  : \$725 ;
+  assign \$727  = word[48] ? v_chk_az : v_chk_az_1;
+  assign \$728  = word[48] ? v_chk_ay : v_chk_ay_1;
+  assign \$729  = word[49] ? \$727  : \$728 ;
+  assign \$730  = word[48] ? v_chk_ax : v_chk_ax_1;
+  assign \$731  = word[48] ? v_chk_no : v_chk_no_yz;
+  assign \$732  = word[49] ? \$730  : \$731 ;
+  assign \$733  = word[50] ? \$729  : \$732 ;
+  assign \$734  = word[51] ? \$726  : \$733 ;
+  assign \$735  = word[48] ? v_chk_no_z : v_chk_oo;
+  assign \$736  = word[48] ? v_chk_oo_yz : v_chk_oo_z;
+  assign \$737  = word[49] ? \$735  : \$736 ;
+  assign \$738  = word[48] ? v_chk_nn : v_chk_nn_yz;
+  assign \$739  = word[48] ? v_chk_nn_z : v_mnz;
+  assign \$740  = word[49] ? \$738  : \$739 ;
+  assign \$741  = word[50] ? \$737  : \$740 ;
+  assign \$742  = word[48] ? v_mnx : v_theta6;
+  assign \$743  = word[48] ? v_theta6_sing : v_wrist_rest;
+  assign \$744  = word[49] ? \$742  : \$743 ;
+  assign \$745  = word[48] ? v_wrist_sum : v_minus_ob_x;
+  assign \$746  = word[48] ? v_sing_n : v_theta4;
+  assign \$747  = word[49] ? \$745  : \$746 ;
+  assign \$748  = word[50] ? \$744  : \$747 ;
+  assign \$749  = word[51] ? \$741  : \$748 ;
+  assign \$750  = word[52] ? \$734  : \$749 ;
+  assign \$751  = word[48] ? v_wrist_margin : v_theta6_vec;
+  assign \$752  = word[48] ? v_wrist_o : v_minus_ob_y;
+  assign \$753  = word[49] ? \$751  : \$752 ;
+  assign \$754  = word[48] ? v_wrist_n : v_theta5;
+  assign \$755  = word[48] ? v_S5 : v_theta4_reg;
+  assign \$756  = word[49] ? \$754  : \$755 ;
+  assign \$757  = word[50] ? \$753  : \$756 ;
+  assign \$758  = word[48] ? v_phi4_flip : v_phi4;
+  assign \$759  = word[48] ? v_s5_mag : v_minus_ab_x;
+  assign \$760  = word[49] ? \$758  : \$759 ;
+  assign \$761  = word[48] ? v_u_wrist : v_abx_mc_cur4;
+  assign \$762  = word[48] ? v_ab_y : v_ab_x;
+  assign \$763  = word[49] ? \$761  : \$762 ;
+  assign \$764  = word[50] ? \$760  : \$763 ;
+  assign \$765  = word[51] ? \$757  : \$764 ;
+  assign \$766  = word[48] ? v_ob_y : v_ob_x;
+  assign \$767  = word[48] ? v_nb_y : v_H8;
+  assign \$768  = word[49] ? \$766  : \$767 ;
+  assign \$769  = word[48] ? v_ab_z : v_a1x;
+  assign \$770  = word[48] ? v_ob_z : v_o1x;
+  assign \$771  = word[49] ? \$769  : \$770 ;
+  assign \$772  = word[50] ? \$768  : \$771 ;
+  assign \$773  = word[48] ? v_nb_z : v_H7;
+  assign \$774  = word[48] ? v_psi : v_theta2;
+  assign \$775  = word[49] ? \$773  : \$774 ;
+  assign \$776  = word[48] ? v_minus_H6 : v_minus_H5;
+  assign \$777  = word[48] ? v_H6 : v_H3_g;
+  assign \$778  = word[49] ? \$776  : \$777 ;
+  assign \$779  = word[50] ? \$775  : \$778 ;
+  assign \$780  = word[51] ? \$772  : \$779 ;
+  assign \$781  = word[52] ? \$765  : \$780 ;
+  assign \$782  = word[53] ? \$750  : \$781 ;
+  assign \$783  = word[48] ? v_H5 : v_minus_H3_H4;
+  assign \$784  = word[48] ? v_minus_H3 : v_H3;
+  assign \$785  = word[49] ? \$783  : \$784 ;
+  assign \$786  = word[48] ? v_H2 : v_theta3;
+  assign \$787  = word[48] ? v_C3 : v_C3_mag;
+  assign \$788  = word[49] ? \$786  : \$787 ;
+  assign \$789  = word[50] ? \$785  : \$788 ;
+  assign \$790  = word[48] ? v_H1 : v_H1_xy;
+  assign \$791  = word[48] ? v_H1_y : v_H4;
+  assign \$792  = word[49] ? \$790  : \$791 ;
+  assign \$793  = word[48] ? v_theta1 : v_shoulder_margin;
+  assign \$794  = word[48] ? v_theta1_reg : v_phi1_flip;
+  assign \$795  = word[49] ? \$793  : \$794 ;
+  assign \$796  = word[50] ? \$792  : \$795 ;
+  assign \$797  = word[51] ? \$789  : \$796 ;
+  assign \$798  = word[48] ? v_phi1 : v_rho;
+  assign \$799  = word[48] ? v_u_shoulder : v_pwy_s_cur1;
+  assign \$800  = word[49] ? \$798  : \$799 ;
+  assign \$801  = word[48] ? v_l1_minus_pwz : v_pwz;
+  assign \$802  = word[48] ? v_pwy : v_pwx;
+  assign \$803  = word[49] ? \$801  : \$802 ;
+  assign \$804  = word[50] ? \$800  : \$803 ;
+  assign \$805  = word[48] ? v_may : v_moy;
+  assign \$806  = word[48] ? v_mny : v_mc_cur4;
+  assign \$807  = word[49] ? \$805  : \$806 ;
+  assign \$808  = word[48] ? v_s_cur4 : v_c_cur3;
+  assign \$809  = word[48] ? v_s_cur1 : v_c_cur1;
+  assign \$810  = word[49] ? \$808  : \$809 ;
+  assign \$811  = word[50] ? \$807  : \$810 ;
+  assign \$812  = word[51] ? \$804  : \$811 ;
+  assign \$813  = word[52] ? \$797  : \$812 ;
+  assign \$815  = word[48] ? 16'h0004 : 16'h3244;
+  assign \$816  = word[49] ? 16'h0004 : \$815 ;
+  assign \$817  = word[48] ? 16'hf800 : 16'h0800;
+  assign \$818  = word[48] ? 16'h1000 : 16'h1ccd;
+  assign \$819  = word[49] ? \$817  : \$818 ;
+  assign \$820  = word[50] ? \$816  : \$819 ;
+  assign \$821  = word[48] ? 16'he30a : 16'hfd1f;
+  assign \$822  = word[48] ? 16'h0733 : 16'hf000;
+  assign \$823  = word[49] ? \$821  : \$822 ;
+  assign \$824  = word[48] ? 16'h1000 : 16'h0000;
+  assign \$825  = word[48] ? v_cur6 : v_cur5;
+  assign \$826  = word[49] ? \$824  : \$825 ;
+  assign \$827  = word[50] ? \$823  : \$826 ;
+  assign \$828  = word[51] ? \$820  : \$827 ;
+  assign \$829  = word[48] ? v_cur4 : v_cur3;
+  assign \$830  = word[48] ? v_cur2 : v_cur1;
+  assign \$831  = word[49] ? \$829  : \$830 ;
+  assign \$832  = word[48] ? v_az : v_ay;
+  assign \$833  = word[48] ? v_ax : v_oz;
+  assign \$834  = word[49] ? \$832  : \$833 ;
+  assign \$835  = word[50] ? \$831  : \$834 ;
+  assign \$836  = word[48] ? v_oy : v_ox;
+  assign \$837  = word[48] ? v_nz : v_ny;
+  assign \$838  = word[49] ? \$836  : \$837 ;
+  assign \$839  = word[48] ? v_nx : v_pz;
+  assign \$840  = word[48] ? v_py : v_px;
+  assign \$841  = word[49] ? \$839  : \$840 ;
+  assign \$842  = word[50] ? \$838  : \$841 ;
+  assign \$843  = word[51] ? \$835  : \$842 ;
+  assign \$844  = word[52] ? \$828  : \$843 ;
+  assign \$845  = word[53] ? \$813  : \$844 ;
+  assign \$846  = word[54] ? \$782  : \$845 ;
+  assign arith_c_in = word[55] ? \$719  : \$846 ;
   assign \$847  = ~ start_prev;
   assign \$848  = start & \$847 ;
   assign start_req = \$848  | write_start;
@@ -2644,31 +2644,31 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$1083  = cm_run & \$1082 ;
   assign \$1084  = cm_step + 1'h1;
   assign \$1085  = cycles + 1'h1;
-  assign \$1086  = word[55] != cordic_rdy;
-  assign \$1087  = word[65] != arith_rdy;
+  assign \$1086  = word[56] != cordic_rdy;
+  assign \$1087  = word[66] != arith_rdy;
   assign \$1088  = \$1086  | \$1087 ;
-  assign \$1089  = word[55] & cordic_err;
-  assign \$1090  = word[57:56] != 2'h2;
+  assign \$1089  = word[56] & cordic_err;
+  assign \$1090  = word[58:57] != 2'h2;
   assign \$1091  = \$1089  & \$1090 ;
-  assign \$1092  = word[65] & arith_err;
-  assign \$1093  = word[67:66] != 2'h2;
+  assign \$1092  = word[66] & arith_err;
+  assign \$1093  = word[68:67] != 2'h2;
   assign \$1094  = \$1092  & \$1093 ;
   assign \$1095  = \$1091  | \$1094 ;
   assign \$1096  = cm_step == 8'hbe;
-  assign \$1097  = word[55] & cordic_err;
-  assign \$1098  = word[57:56] != 2'h2;
+  assign \$1097  = word[56] & cordic_err;
+  assign \$1098  = word[58:57] != 2'h2;
   assign \$1099  = \$1097  & \$1098 ;
-  assign \$1100  = \$1099  ? word[57:56] : word[67:66];
+  assign \$1100  = \$1099  ? word[58:57] : word[68:67];
   assign \$1101  = \$1100  == 1'h1;
-  assign \$1102  = word[55] & cordic_err;
-  assign \$1103  = word[57:56] != 2'h2;
+  assign \$1102  = word[56] & cordic_err;
+  assign \$1103  = word[58:57] != 2'h2;
   assign \$1104  = \$1102  & \$1103 ;
-  assign \$1105  = \$1104  ? word[57:56] : word[67:66];
+  assign \$1105  = \$1104  ? word[58:57] : word[68:67];
   assign \$1106  = \$1105  == 1'h1;
-  assign \$1107  = word[55] & cordic_err;
-  assign \$1108  = word[57:56] != 2'h2;
+  assign \$1107  = word[56] & cordic_err;
+  assign \$1108  = word[58:57] != 2'h2;
   assign \$1109  = \$1107  & \$1108 ;
-  assign \$1110  = \$1109  ? word[64:58] : word[74:68];
+  assign \$1110  = \$1109  ? word[65:59] : word[75:69];
   assign \$1111  = 9'h100 + \$1110 ;
   assign \$1112  = \$1106  ? 10'h001 : \$1111 ;
   assign \$1113  = cycles + 1'h1;
@@ -3014,7 +3014,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .clk(clk),
     .err(arith_err),
     .nd(arith_nd),
-    .\port$2858$28 (word[30:28]),
+    .op(word[39:36]),
     .r_out(arith_r_out),
     .rdy(arith_rdy),
     .rst(rst),
@@ -3023,8 +3023,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   \ikcordic_top.cordic  cordic (
     .clk(clk),
     .err(cordic_err),
+    .mode(word[1]),
     .nd(cordic_nd),
-    .\port$2858$1 (word[2:1]),
+    .ori(word[10]),
     .rdy(cordic_rdy),
     .rst(rst),
     .sclr(sclr),
@@ -3106,392 +3107,392 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$1121  = 75'h0000000850b48609099;
+          \$1121  = 76'h00000010a416860904d;
       8'h01:
-          \$1121  = 75'h0000000048b48709099;
+          \$1121  = 76'h000000009416870904d;
       8'h02:
-          \$1121  = 75'h0000001058b4878a091;
+          \$1121  = 76'h00000020b416878a049;
       8'h03:
-          \$1121  = 75'h0000009090528000000;
+          \$1121  = 76'h00000121220a8000000;
       8'h04:
-          \$1121  = 75'h0760009090228000000;
+          \$1121  = 76'h0ec0012122048000000;
       8'h05:
-          \$1121  = 75'h066000b9494c8000000;
+          \$1121  = 76'h0cc0017294298000000;
       8'h06:
-          \$1121  = 75'h08600090903a8914945;
+          \$1121  = 76'h10c0012122078914ca1;
       8'h07:
-          \$1121  = 75'h0520009150a98000000;
+          \$1121  = 76'h0a400122a1158000000;
       8'h08:
-          \$1121  = 75'h032000a0282c8000000;
+          \$1121  = 76'h0640014054058000000;
       8'h09:
-          \$1121  = 75'h126000a040448000000;
+          \$1121  = 76'h24c0014084088000000;
       8'h0a:
-          \$1121  = 75'h042001a941448000000;
+          \$1121  = 76'h0840035284288000000;
       8'h0b:
-          \$1121  = 75'h09600090402b8000000;
+          \$1121  = 76'h12c0012083058000000;
       8'h0c:
-          \$1121  = 75'h3fa00048382c8000000;
+          \$1121  = 76'h7f40009074058000000;
       8'h0d:
-          \$1121  = 75'h42a0034820248000000;
+          \$1121  = 76'h8540069044048000000;
       8'h0e:
-          \$1121  = 75'h13600360383c8000000;
+          \$1121  = 76'h26c006c074078000000;
       8'h0f:
-          \$1121  = 75'h45a001b1595c8000000;
+          \$1121  = 76'h8b400362b42b8000000;
       8'h10:
-          \$1121  = 75'h48a0037838248000000;
+          \$1121  = 76'h914006f074048000000;
       8'h11:
-          \$1121  = 75'h40a00090902a8000000;
+          \$1121  = 76'h8140012122058000000;
       8'h12:
-          \$1121  = 75'h43a00350181c8000000;
+          \$1121  = 76'h874006a034038000000;
       8'h13:
-          \$1121  = 75'h1460036830348000000;
+          \$1121  = 76'h28c006d064068000000;
       8'h14:
-          \$1121  = 75'h46a000c8d1bc891b8c7;
+          \$1121  = 76'h8d400191a437891bc63;
       8'h15:
-          \$1121  = 75'h3e200380301c8000000;
+          \$1121  = 76'h7c40070064038000000;
       8'h16:
-          \$1121  = 75'h41a00390412c8000000;
+          \$1121  = 76'h8340072084258000000;
       8'h17:
-          \$1121  = 75'h44a00358935d8000000;
+          \$1121  = 76'h894006b1256b8000000;
       8'h18:
-          \$1121  = 75'h1820037093758000000;
+          \$1121  = 76'h304006e1256e8000000;
       8'h19:
-          \$1121  = 75'h47a00850401c8000000;
+          \$1121  = 76'h8f4010a084038000000;
       8'h1a:
-          \$1121  = 75'h49a04891094b8000000;
+          \$1121  = 76'h9340912213298000000;
       8'h1b:
-          \$1121  = 75'h4ea08b88938d8000000;
+          \$1121  = 76'h9d41171125718000000;
       8'h1c:
-          \$1121  = 75'h50a00093c0f98000000;
+          \$1121  = 76'ha1400127811f8000000;
       8'h1d:
-          \$1121  = 75'h4aa00093d0f98000000;
+          \$1121  = 76'h95400127a11f8000000;
       8'h1e:
-          \$1121  = 75'h0a200090901a8000000;
+          \$1121  = 76'h1440012122038000000;
       8'h1f:
-          \$1121  = 75'h53a3296101448000000;
+          \$1121  = 76'ha74652c204288000000;
       8'h20:
-          \$1121  = 75'h4fa00090e17f8000000;
+          \$1121  = 76'h9f400121c72f8000000;
       8'h21:
-          \$1121  = 75'h51a00090e9718000000;
+          \$1121  = 76'ha3400121d12e8000000;
       8'h22:
-          \$1121  = 75'h3d2003a033448000000;
+          \$1121  = 76'h7a40074064688000000;
       8'h23:
-          \$1121  = 75'h0b20005830248000000;
+          \$1121  = 76'h164000b064048000000;
       8'h24:
-          \$1121  = 75'h0d20016891758000000;
+          \$1121  = 76'h1a4002d1252e8000000;
       8'h25:
-          \$1121  = 75'h0f200169817e8000000;
+          \$1121  = 76'h1e4002d3062f8000000;
       8'h26:
-          \$1121  = 75'h4ba003dbdbce8000000;
+          \$1121  = 76'h974007b7b6798000000;
       8'h27:
-          \$1121  = 75'h4ca00093e8f98000000;
+          \$1121  = 76'h99400127d11f8000000;
       8'h28:
-          \$1121  = 75'h11200398939d8000000;
+          \$1121  = 76'h2240073125738000000;
       8'h29:
-          \$1121  = 75'h0e2003b03b3c8000000;
+          \$1121  = 76'h1c40076074678000000;
       8'h2a:
-          \$1121  = 75'h52a00190618e8000000;
+          \$1121  = 76'ha5400320c6318000000;
       8'h2b:
-          \$1121  = 75'h54a003a893ad8000000;
+          \$1121  = 76'ha940075125758000000;
       8'h2c:
-          \$1121  = 75'h56a003f3f3e68000000;
+          \$1121  = 76'had4007e7e67c8000000;
       8'h2d:
-          \$1121  = 75'h4da5589400f98000000;
+          \$1121  = 76'h9b4ab128011f8000000;
       8'h2e:
-          \$1121  = 75'h1020011091c58000000;
+          \$1121  = 76'h2040022125388000000;
       8'h2f:
-          \$1121  = 75'h59a003b893bd9993849;
+          \$1121  = 76'hb340077125779993825;
       8'h30:
-          \$1121  = 75'h55a0009418f99992819;
+          \$1121  = 76'hab400128311f999280d;
       8'h31:
-          \$1121  = 75'h57a0000000001993031;
+          \$1121  = 76'haf40000000001993019;
       8'h32:
-          \$1121  = 75'h1620040c0bfe8000000;
+          \$1121  = 76'h2c400818167f8000000;
       8'h33:
-          \$1121  = 75'h5ca00090d1cb891b9cd;
+          \$1121  = 76'hb9400121a339891bce5;
       8'h34:
-          \$1121  = 75'h5aa00090d9cb8000000;
+          \$1121  = 76'hb5400121b3398000000;
       8'h35:
-          \$1121  = 75'h0000009430f98000000;
+          \$1121  = 76'h00000128611f8000000;
       8'h36:
-          \$1121  = 75'h58a0000000000000000;
+          \$1121  = 76'hb140000000000000000;
       8'h37:
-          \$1121  = 75'h1920042424168000000;
+          \$1121  = 76'h3240084846828000000;
       8'h38:
-          \$1121  = 75'h1a20009159e38000000;
+          \$1121  = 76'h34400122b33c8000000;
       8'h39:
-          \$1121  = 75'h5da00091a1eb8000000;
+          \$1121  = 76'hbb400123433d8000000;
       8'h3a:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h3b:
-          \$1121  = 75'h5ba0000000000000000;
+          \$1121  = 76'hb740000000000000000;
       8'h3c:
-          \$1121  = 75'h1d20043c3c2e8000000;
+          \$1121  = 76'h3a40087876858000000;
       8'h3d:
-          \$1121  = 75'h1b200201a1dc8000000;
+          \$1121  = 76'h36400403443b8000000;
       8'h3e:
-          \$1121  = 75'h000001f159dc8000000;
+          \$1121  = 76'h000003e2b43b8000000;
       8'h3f:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h40:
-          \$1121  = 75'h5ea0000000000000000;
+          \$1121  = 76'hbd40000000000000000;
       8'h41:
-          \$1121  = 75'h1e20000000000000000;
+          \$1121  = 76'h3c40000000000000000;
       8'h42:
-          \$1121  = 75'h1c200090920a8000000;
+          \$1121  = 76'h3840012122418000000;
       8'h43:
-          \$1121  = 75'h0000009091fa8000000;
+          \$1121  = 76'h00000121223f8000000;
       8'h44:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h45:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h46:
-          \$1121  = 75'h2020000000000000000;
+          \$1121  = 76'h4040000000000000000;
       8'h47:
-          \$1121  = 75'h1f20000000000000000;
+          \$1121  = 76'h3e40000000000000000;
       8'h48:
-          \$1121  = 75'h000948000000092121d;
+          \$1121  = 76'h001290000000092150d;
       8'h49:
-          \$1121  = 75'h0008c80000000000000;
+          \$1121  = 76'h0011900000000000000;
       8'h4a:
-          \$1121  = 75'h0009080000000000000;
+          \$1121  = 76'h0012100000000000000;
       8'h4b:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h4c:
-          \$1121  = 75'h0005c80000000000000;
+          \$1121  = 76'h000b900000000000000;
       8'h4d:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h4e:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h4f:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h50:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h51:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h52:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h53:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h54:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h55:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h56:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h57:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h58:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h59:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h5a:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h5b:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h5c:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h5d:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h5e:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h5f:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h60:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h61:
-          \$1121  = 75'h0008480000000000000;
+          \$1121  = 76'h0010900000000000000;
       8'h62:
-          \$1121  = 75'h00000091d2278000000;
+          \$1121  = 76'h00000123a7448000000;
       8'h63:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h64:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h65:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h66:
-          \$1121  = 75'h2220000000000000000;
+          \$1121  = 76'h4440000000000000000;
       8'h67:
-          \$1121  = 75'h0000000000002285a51;
+          \$1121  = 76'h0000000000002285929;
       8'h68:
-          \$1121  = 75'h0000000000002282a31;
+          \$1121  = 76'h0000000000002282919;
       8'h69:
-          \$1121  = 75'h0000000000002284241;
+          \$1121  = 76'h0000000000002284121;
       8'h6a:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h6b:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h6c:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h6d:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h6e:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h6f:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h70:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h71:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h72:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h73:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h74:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h75:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h76:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h77:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h78:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h79:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h7a:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h7b:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h7c:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h7d:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h7e:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h7f:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h80:
-          \$1121  = 75'h000a080000000000000;
+          \$1121  = 76'h0014100000000000000;
       8'h81:
-          \$1121  = 75'h0009889092828000000;
+          \$1121  = 76'h0013112122508000000;
       8'h82:
-          \$1121  = 75'h0009c89122838000000;
+          \$1121  = 76'h0013912243508000000;
       8'h83:
-          \$1121  = 75'h0000028892658000000;
+          \$1121  = 76'h00000511254c8000000;
       8'h84:
-          \$1121  = 75'h0000009092728000000;
+          \$1121  = 76'h00000121224e8000000;
       8'h85:
-          \$1121  = 75'h2b200090927a8000000;
+          \$1121  = 76'h56400121224f8000000;
       8'h86:
-          \$1121  = 75'h2920000000000925aa5;
+          \$1121  = 76'h5240000000000925d51;
       8'h87:
-          \$1121  = 75'h372002911a5c8000000;
+          \$1121  = 76'h6e400522344b8000000;
       8'h88:
-          \$1121  = 75'h3820000000000000000;
+          \$1121  = 76'h7040000000000000000;
       8'h89:
-          \$1121  = 75'h322000000000093130d;
+          \$1121  = 76'h6440000000000931585;
       8'h8a:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h8b:
-          \$1121  = 75'h2a20000000000000000;
+          \$1121  = 76'h5440000000000000000;
       8'h8c:
-          \$1121  = 75'h00000298926d8000000;
+          \$1121  = 76'h00000531254d8000000;
       8'h8d:
-          \$1121  = 75'h0000029892e58000000;
+          \$1121  = 76'h00000531255c8000000;
       8'h8e:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h8f:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h90:
-          \$1121  = 75'h3120000000000000000;
+          \$1121  = 76'h6240000000000000000;
       8'h91:
-          \$1121  = 75'h3320000000000000000;
+          \$1121  = 76'h6640000000000000000;
       8'h92:
-          \$1121  = 75'h000000000000092eadd;
+          \$1121  = 76'h000000000000092ed6d;
       8'h93:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h94:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h95:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h96:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h97:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h98:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h99:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h9a:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h9b:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h9c:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h9d:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h9e:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'h9f:
-          \$1121  = 75'h000b280000000000000;
+          \$1121  = 76'h0016500000000000000;
       8'ha0:
-          \$1121  = 75'h0000029892ad8000000;
+          \$1121  = 76'h0000053125558000000;
       8'ha1:
-          \$1121  = 75'h00000090e2b78000000;
+          \$1121  = 76'h00000121c7568000000;
       8'ha2:
-          \$1121  = 75'h000e4890f2a98000000;
+          \$1121  = 76'h001c9121e1558000000;
       8'ha3:
-          \$1121  = 75'h000000907b1f8000000;
+          \$1121  = 76'h00000120f7638000000;
       8'ha4:
-          \$1121  = 75'h2f20000000000000000;
+          \$1121  = 76'h5e40000000000000000;
       8'ha5:
-          \$1121  = 75'h2d2000000000092ca8d;
+          \$1121  = 76'h5a4000000000092cd45;
       8'ha6:
-          \$1121  = 75'h3520029abab68000000;
+          \$1121  = 76'h6a40053576568000000;
       8'ha7:
-          \$1121  = 75'h3a20000000000000000;
+          \$1121  = 76'h7440000000000000000;
       8'ha8:
-          \$1121  = 75'h0000028893258000000;
+          \$1121  = 76'h0000051125648000000;
       8'ha9:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'haa:
-          \$1121  = 75'h2e20000000000000000;
+          \$1121  = 76'h5c40000000000000000;
       8'hab:
-          \$1121  = 75'h000d2af87ac68000000;
+          \$1121  = 76'h001a55f0f6588000000;
       8'hac:
-          \$1121  = 75'h3b20000000000000000;
+          \$1121  = 76'h7640000000000000000;
       8'had:
-          \$1121  = 75'h000002fb2af68000000;
+          \$1121  = 76'h000005f6565e8000000;
       8'hae:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'haf:
-          \$1121  = 75'h3620000000000000000;
+          \$1121  = 76'h6c40000000000000000;
       8'hb0:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb1:
-          \$1121  = 75'h3c20000000000000000;
+          \$1121  = 76'h7840000000000000000;
       8'hb2:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb3:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb4:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb5:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb6:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb7:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb8:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hb9:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hba:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hbb:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hbc:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hbd:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
       8'hbe:
-          \$1121  = 75'h000c080000000000000;
+          \$1121  = 76'h0018100000000000000;
       default:
-          \$1121  = 75'h0000000000000000000;
+          \$1121  = 76'h0000000000000000000;
     endcase
     if (rst) begin
-      \$1121  = 75'h0000000000000000000;
+      \$1121  = 76'h0000000000000000000;
     end
   end
   always @* begin
@@ -6486,16 +6487,16 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign nd = cordic_nd;
   assign cordic_mode = word[1];
   assign mode = word[1];
-  assign cordic_ori = word[2];
-  assign ori = word[2];
+  assign cordic_ori = word[10];
+  assign ori = word[10];
   assign x_in = cordic_x_in;
   assign y_in = cordic_y_in;
   assign z_in = cordic_z_in;
   assign \ce$154  = 1'h1;
   assign \sclr$155  = sclr;
   assign \nd$157  = arith_nd;
-  assign arith_op = { 1'h0, word[30:28] };
-  assign op = { 1'h0, word[30:28] };
+  assign arith_op = word[39:36];
+  assign op = word[39:36];
   assign a_in = arith_a_in;
   assign b_in = arith_b_in;
   assign c_in = arith_c_in;
@@ -6510,21 +6511,21 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign bus_first = hold;
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
-  assign \word.c_ori  = word[2];
-  assign \word.c_x  = word[10:3];
+  assign \word.c_x  = word[9:2];
+  assign \word.c_ori  = word[10];
   assign \word.c_y  = word[18:11];
   assign \word.c_z  = word[26:19];
   assign \word.a_nd  = word[27];
-  assign \word.a_op  = word[30:28];
-  assign \word.a_a  = word[38:31];
-  assign \word.a_b  = word[46:39];
-  assign \word.a_c  = word[54:47];
-  assign \word.c_due  = word[55];
-  assign \word.c_pol  = word[57:56];
-  assign \word.c_node  = word[64:58];
-  assign \word.a_due  = word[65];
-  assign \word.a_pol  = word[67:66];
-  assign \word.a_node  = word[74:68];
+  assign \word.a_a  = word[35:28];
+  assign \word.a_op  = word[39:36];
+  assign \word.a_b  = word[47:40];
+  assign \word.a_c  = word[55:48];
+  assign \word.c_due  = word[56];
+  assign \word.c_pol  = word[58:57];
+  assign \word.c_node  = word[65:59];
+  assign \word.a_due  = word[66];
+  assign \word.a_pol  = word[68:67];
+  assign \word.a_node  = word[75:69];
   assign \$109  = 16'h0004;
   assign \$250  = 16'h0004;
   assign \$391  = 16'h0004;
@@ -6542,7 +6543,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2858$28 , sclr, r_out, err, rdy, clk);
+module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, op, sclr, r_out, err, rdy, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$2  = 0;
   input rst;
   wire rst;
@@ -6554,8 +6555,17 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2858$28 , sclr, r_o
   wire signed [15:0] b_in;
   input signed [15:0] c_in;
   wire signed [15:0] c_in;
-  input [2:0] \port$2858$28 ;
-  wire [2:0] \port$2858$28 ;
+  (* enum_base_type = "Op" *)
+  (* enum_value_0000 = "ADD" *)
+  (* enum_value_0001 = "SUB" *)
+  (* enum_value_0010 = "NEG" *)
+  (* enum_value_0011 = "MUL" *)
+  (* enum_value_0100 = "MAC" *)
+  (* enum_value_0101 = "CNEG" *)
+  (* enum_value_0110 = "SEL" *)
+  (* enum_value_0111 = "ASUB" *)
+  input [3:0] op;
+  wire [3:0] op;
   input sclr;
   wire sclr;
   output signed [15:0] r_out;
@@ -6616,16 +6626,6 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2858$28 , sclr, r_o
   wire ce;
   wire signed [16:0] diff;
   reg known;
-  (* enum_base_type = "Op" *)
-  (* enum_value_0000 = "ADD" *)
-  (* enum_value_0001 = "SUB" *)
-  (* enum_value_0010 = "NEG" *)
-  (* enum_value_0011 = "MUL" *)
-  (* enum_value_0100 = "MAC" *)
-  (* enum_value_0101 = "CNEG" *)
-  (* enum_value_0110 = "SEL" *)
-  (* enum_value_0111 = "ASUB" *)
-  wire [3:0] op;
   reg over;
   reg signed [16:0] q_next;
   reg signed [15:0] r_next;
@@ -6898,7 +6898,7 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2858$28 , sclr, r_o
       \$32  = 4'h0;
     end else if (1'h1) begin
       if (nd) begin
-        \$32  = { 1'h0, \port$2858$28  };
+        \$32  = op;
       end
     end
     if (rst) begin
@@ -6996,7 +6996,6 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2858$28 , sclr, r_o
     end
   end
   assign ce = 1'h1;
-  assign op = { 1'h0, \port$2858$28  };
   assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
   assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
   assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
@@ -7004,7 +7003,7 @@ module \ikcordic_top.arith (rst, nd, a_in, b_in, c_in, \port$2858$28 , sclr, r_o
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy, err, x_out, y_out, z_out, clk);
+module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, mode, ori, sclr, rdy, err, x_out, y_out, z_out, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$3  = 0;
   input rst;
   wire rst;
@@ -7016,8 +7015,10 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
   wire signed [15:0] y_in;
   input signed [15:0] z_in;
   wire signed [15:0] z_in;
-  input [1:0] \port$2858$1 ;
-  wire [1:0] \port$2858$1 ;
+  input mode;
+  wire mode;
+  input ori;
+  wire ori;
   input sclr;
   wire sclr;
   output rdy;
@@ -8114,7 +8115,6 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
   reg signed [15:0] in_x = 16'h0000;
   reg signed [15:0] in_y = 16'h0000;
   reg signed [15:0] in_z = 16'h0000;
-  wire mode;
   wire [16:0] msr_a;
   wire [16:0] msr_b;
   reg msr_err = 1'h0;
@@ -8124,8 +8124,8 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
   wire [16:0] msr_mag;
   reg msr_mode = 1'h0;
   reg msr_neg = 1'h0;
-  wire msr_negc;
   reg msr_ori = 1'h0;
+  wire msr_u_smaller;
   reg msr_vld = 1'h0;
   reg signed [22:0] msr_x = 23'h000000;
   reg signed [22:0] msr_y = 23'h000000;
@@ -8147,7 +8147,6 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
   wire signed [15:0] norm_xo;
   wire signed [15:0] norm_yo;
   wire signed [15:0] norm_zo;
-  wire ori;
   wire [15:0] pre_abs_y;
   reg pre_dom_err;
   reg pre_err = 1'h0;
@@ -8755,9 +8754,9 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
   assign \$447  = - $signed(pre_y);
   assign \$448  = \$446  ? \$447  : { pre_y[22], pre_y };
   assign \$449  = \$445  | \$448 ;
-  assign msr_negc = $signed(pre_y) > $signed(pre_x);
-  assign \$450  = msr_negc ? pre_x : pre_y;
-  assign \$451  = msr_negc ? pre_y : pre_x;
+  assign msr_u_smaller = $signed(pre_y) > $signed(pre_x);
+  assign \$450  = msr_u_smaller ? pre_x : pre_y;
+  assign \$451  = msr_u_smaller ? pre_y : pre_x;
   assign \$452  = msr_neg ? msr_x : msr_y;
   assign \$453  = msr_neg ? msr_y : msr_x;
   assign \$454  = 2'h2 * msr_j;
@@ -9562,7 +9561,7 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
     \$884  = in_mode;
     if (nd) begin
-      \$884  = \port$2858$1 [0];
+      \$884  = mode;
     end
     if (sclr) begin
       \$884  = 1'h0;
@@ -9575,7 +9574,7 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
     \$885  = in_ori;
     if (nd) begin
-      \$885  = \port$2858$1 [1];
+      \$885  = ori;
     end
     if (sclr) begin
       \$885  = 1'h0;
@@ -9706,7 +9705,7 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$898  = msr_negc;
+    \$898  = msr_u_smaller;
     if (sclr) begin
       \$898  = 1'h0;
     end
@@ -12033,8 +12032,6 @@ module \ikcordic_top.cordic (rst, nd, x_in, y_in, z_in, \port$2858$1 , sclr, rdy
     endcase
   end
   assign ce = 1'h1;
-  assign mode = \port$2858$1 [0];
-  assign ori = \port$2858$1 [1];
   assign msr_mag = \$449 [16:0];
   assign msr_a = \$450 [16:0];
   assign msr_b = \$451 [16:0];

@@ -124,8 +124,8 @@ architecture rtl of cordic is
   signal msr_mag_neg_2 : unsigned(16 downto 0);
   signal msr_mode : std_logic := '0';
   signal msr_neg : std_logic := '0';
-  signal msr_negc : std_logic;
   signal msr_ori : std_logic := '0';
+  signal msr_u_smaller : std_logic;
   signal msr_vld : std_logic := '0';
   signal msr_x : unsigned(22 downto 0) := "00000000000000000000000";
   signal msr_y : unsigned(22 downto 0) := "00000000000000000000000";
@@ -1012,9 +1012,9 @@ begin
   msr_kc_add_11 <= resize(unsigned'(0 => msr_kc_lt_13), 2) + resize(unsigned'(0 => msr_kc_lt_14), 2);
   msr_kc_add_12 <= resize(msr_kc_add_10, 4) + resize(msr_kc_add_11, 4);
   msr_kc_next <= msr_kc_add_7 + msr_kc_add_12;
-  msr_negc <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  msr_a <= pre_x(16 downto 0) when msr_negc = '1' else pre_y(16 downto 0);
-  msr_b <= pre_y(16 downto 0) when msr_negc = '1' else pre_x(16 downto 0);
+  msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
+  msr_a <= pre_x(16 downto 0) when msr_u_smaller = '1' else pre_y(16 downto 0);
+  msr_b <= pre_y(16 downto 0) when msr_u_smaller = '1' else pre_x(16 downto 0);
   msr_j_le <= '1' when unsigned'(msr_a & "00") <= resize(msr_b, 19) else '0';
   msr_j_le_2 <= '1' when unsigned'(msr_a & "0000") <= resize(msr_b, 21) else '0';
   msr_j_add <= resize(unsigned'(0 => msr_j_le), 2) + resize(unsigned'(0 => msr_j_le_2), 2);
@@ -1936,7 +1936,7 @@ begin
         msr_kc <= msr_kc_next;
         msr_kh <= msr_kh_next;
         msr_mode <= pre_mode;
-        msr_neg <= msr_negc;
+        msr_neg <= msr_u_smaller;
         msr_ori <= pre_ori;
         msr_vld <= pre_vld;
         msr_x <= pre_x;

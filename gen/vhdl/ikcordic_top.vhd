@@ -452,6 +452,7 @@ architecture rtl of ikcordic_top is
   signal arith_err_next : std_logic;
   signal arith_err_or : std_logic;
   signal arith_known : std_logic;
+  signal arith_known_eq : std_logic;
   signal arith_known_not : std_logic;
   signal arith_known_reduce_or : std_logic;
   signal arith_nd : std_logic;
@@ -468,6 +469,7 @@ architecture rtl of ikcordic_top is
   signal arith_s0_a : unsigned(15 downto 0) := "0000000000000000";
   signal arith_s0_b : unsigned(15 downto 0) := "0000000000000000";
   signal arith_s0_c : unsigned(15 downto 0) := "0000000000000000";
+  signal arith_s0_op : unsigned(3 downto 0) := "0000";
   signal arith_s0_valid : std_logic := '0';
   signal arith_s1_bad : std_logic := '0';
   signal arith_s1_bad_next : std_logic;
@@ -475,6 +477,8 @@ architecture rtl of ikcordic_top is
   signal arith_s1_p_next : unsigned(31 downto 0);
   signal arith_s1_q : unsigned(16 downto 0) := "00000000000000000";
   signal arith_s1_use_p : std_logic := '0';
+  signal arith_s1_use_p_eq : std_logic;
+  signal arith_s1_use_p_eq_2 : std_logic;
   signal arith_s1_use_p_next : std_logic;
   signal arith_s1_valid : std_logic := '0';
   signal arith_s2_bad : std_logic := '0';
@@ -616,8 +620,8 @@ architecture rtl of ikcordic_top is
   signal cordic_msr_mag_neg_2 : unsigned(16 downto 0);
   signal cordic_msr_mode : std_logic := '0';
   signal cordic_msr_neg : std_logic := '0';
-  signal cordic_msr_negc : std_logic;
   signal cordic_msr_ori : std_logic := '0';
+  signal cordic_msr_u_smaller : std_logic;
   signal cordic_msr_vld : std_logic := '0';
   signal cordic_msr_x : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_msr_y : unsigned(22 downto 0) := "00000000000000000000000";
@@ -1739,7 +1743,6 @@ architecture rtl of ikcordic_top is
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal r20 : unsigned(2 downto 0) := "000";
   signal rom_addr : unsigned(7 downto 0);
   signal rom_addr_add : unsigned(7 downto 0);
   signal start_prev : std_logic := '0';
@@ -1772,6 +1775,7 @@ architecture rtl of ikcordic_top is
   signal t17 : std_logic;
   signal t18 : std_logic;
   signal t19 : std_logic;
+  signal t20 : std_logic;
   signal t21 : std_logic;
   signal t22 : std_logic;
   signal t23 : std_logic;
@@ -1804,19 +1808,19 @@ architecture rtl of ikcordic_top is
   signal t50 : std_logic;
   signal t51 : std_logic;
   signal t52 : std_logic;
-  signal t53 : std_logic;
+  signal t53 : unsigned(16 downto 0);
   signal t54 : std_logic;
   signal t55 : std_logic;
-  signal t56 : unsigned(16 downto 0);
+  signal t56 : std_logic;
   signal t57 : std_logic;
   signal t58 : std_logic;
   signal t59 : std_logic;
   signal t60 : std_logic;
-  signal t61 : std_logic;
-  signal t62 : std_logic;
-  signal t63 : unsigned(21 downto 0);
-  signal t64 : unsigned(4 downto 0);
-  signal t65 : unsigned(4 downto 0);
+  signal t61 : unsigned(21 downto 0);
+  signal t62 : unsigned(4 downto 0);
+  signal t63 : unsigned(4 downto 0);
+  signal t64 : unsigned(23 downto 0);
+  signal t65 : unsigned(23 downto 0);
   signal t66 : unsigned(23 downto 0);
   signal t67 : unsigned(23 downto 0);
   signal t68 : unsigned(23 downto 0);
@@ -1873,11 +1877,11 @@ architecture rtl of ikcordic_top is
   signal t119 : unsigned(23 downto 0);
   signal t120 : unsigned(23 downto 0);
   signal t121 : unsigned(23 downto 0);
-  signal t122 : unsigned(23 downto 0);
-  signal t123 : unsigned(23 downto 0);
-  signal t124 : unsigned(36 downto 0);
-  signal t125 : unsigned(36 downto 0);
-  signal t126 : unsigned(23 downto 0);
+  signal t122 : unsigned(36 downto 0);
+  signal t123 : unsigned(36 downto 0);
+  signal t124 : unsigned(23 downto 0);
+  signal t125 : std_logic;
+  signal t126 : std_logic;
   signal t127 : std_logic;
   signal t128 : std_logic;
   signal t129 : std_logic;
@@ -1903,18 +1907,18 @@ architecture rtl of ikcordic_top is
   signal t149 : std_logic;
   signal t150 : std_logic;
   signal t151 : std_logic;
-  signal t152 : std_logic;
+  signal t152 : unsigned(16 downto 0);
   signal t153 : std_logic;
-  signal t154 : unsigned(16 downto 0);
+  signal t154 : std_logic;
   signal t155 : std_logic;
   signal t156 : std_logic;
   signal t157 : std_logic;
   signal t158 : std_logic;
   signal t159 : std_logic;
-  signal t160 : std_logic;
-  signal t161 : std_logic;
-  signal t162 : unsigned(9 downto 0);
-  signal t163 : unsigned(19 downto 0);
+  signal t160 : unsigned(9 downto 0);
+  signal t161 : unsigned(19 downto 0);
+  signal t162 : std_logic;
+  signal t163 : std_logic;
   signal t164 : std_logic;
   signal t165 : std_logic;
   signal t166 : std_logic;
@@ -1925,21 +1929,21 @@ architecture rtl of ikcordic_top is
   signal t171 : std_logic;
   signal t172 : std_logic;
   signal t173 : std_logic;
-  signal t174 : std_logic;
-  signal t175 : std_logic;
-  signal t176 : unsigned(35 downto 0);
-  signal t177 : unsigned(35 downto 0);
-  signal t178 : unsigned(21 downto 0);
-  signal t179 : unsigned(15 downto 0);
-  signal t180 : unsigned(14 downto 0);
+  signal t174 : unsigned(35 downto 0);
+  signal t175 : unsigned(35 downto 0);
+  signal t176 : unsigned(21 downto 0);
+  signal t177 : unsigned(15 downto 0);
+  signal t178 : unsigned(14 downto 0);
+  signal t179 : unsigned(13 downto 0);
+  signal t180 : unsigned(12 downto 0);
   signal t181 : unsigned(13 downto 0);
   signal t182 : unsigned(12 downto 0);
-  signal t183 : unsigned(13 downto 0);
-  signal t184 : unsigned(12 downto 0);
-  signal t185 : unsigned(4 downto 0);
-  signal t186 : unsigned(3 downto 0);
-  signal t187 : unsigned(2 downto 0);
-  signal t188 : unsigned(1 downto 0);
+  signal t183 : unsigned(4 downto 0);
+  signal t184 : unsigned(3 downto 0);
+  signal t185 : unsigned(2 downto 0);
+  signal t186 : unsigned(1 downto 0);
+  signal t187 : unsigned(22 downto 0);
+  signal t188 : unsigned(22 downto 0);
   signal t189 : unsigned(22 downto 0);
   signal t190 : unsigned(22 downto 0);
   signal t191 : unsigned(22 downto 0);
@@ -1956,8 +1960,8 @@ architecture rtl of ikcordic_top is
   signal t202 : unsigned(22 downto 0);
   signal t203 : unsigned(22 downto 0);
   signal t204 : unsigned(22 downto 0);
-  signal t205 : unsigned(22 downto 0);
-  signal t206 : unsigned(22 downto 0);
+  signal t205 : std_logic;
+  signal t206 : std_logic;
   signal t207 : std_logic;
   signal t208 : std_logic;
   signal t209 : std_logic;
@@ -2147,9 +2151,7 @@ architecture rtl of ikcordic_top is
   signal t393 : std_logic;
   signal t394 : std_logic;
   signal t395 : std_logic;
-  signal t396 : std_logic;
-  signal t397 : std_logic;
-  signal t398 : unsigned(1 downto 0);
+  signal t396 : unsigned(1 downto 0);
   signal v_a1x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_x : unsigned(15 downto 0) := "0000000000000000";
   signal v_ab_y : unsigned(15 downto 0) := "0000000000000000";
@@ -2428,7 +2430,7 @@ architecture rtl of ikcordic_top is
   signal v_wrist_sum : unsigned(15 downto 0) := "0000000000000000";
   signal v_wrist_sum_and : std_logic;
   signal v_wrist_sum_eq : std_logic;
-  signal word : unsigned(74 downto 0) := "000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal word : unsigned(75 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal word_eq : std_logic;
   signal word_eq_2 : std_logic;
   signal word_eq_3 : std_logic;
@@ -2540,7 +2542,7 @@ architecture rtl of ikcordic_top is
   signal word_eq_109 : std_logic;
   signal word_eq_110 : std_logic;
   signal word_logic_not : std_logic;
-  signal word_next : unsigned(74 downto 0);
+  signal word_next : unsigned(75 downto 0);
   signal write_start : std_logic;
   signal write_start_mux : std_logic;
 begin
@@ -2569,71 +2571,71 @@ begin
         "00000")), 23));
   cordic_pre_y_neg_2 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
   cordic_pre_y_sub <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
-  t63 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t61 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t132 <= '1' when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
+  t130 <= '1' when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
   cordic_pre_y_mux <= unsigned'(cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
         cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
-        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2) when t132 = '1' else unsigned'(cordic_in_x(15) &
+        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2) when t130 = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x);
-  t133 <= '1' when signed(unsigned'(cordic_in_z &
+  t131 <= '1' when signed(unsigned'(cordic_in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else '0';
-  t143 <= '1' when signed(unsigned'(cordic_in_z &
+  t141 <= '1' when signed(unsigned'(cordic_in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else '0';
   cordic_pre_x_mux_3 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000") when t143 = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+        "00000") when t141 = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
         "00000");
-  cordic_pre_x_mux_4 <= cordic_pre_x_neg when t133 = '1' else cordic_pre_x_mux_3;
-  cordic_pre_y_mux_3 <= cordic_pre_y_neg when t143 = '1' else unsigned'(cordic_in_y(15) &
+  cordic_pre_x_mux_4 <= cordic_pre_x_neg when t131 = '1' else cordic_pre_x_mux_3;
+  cordic_pre_y_mux_3 <= cordic_pre_y_neg when t141 = '1' else unsigned'(cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y & "00000");
   cordic_pre_y_mux_4 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000") when t133 = '1' else cordic_pre_y_mux_3;
-  cordic_pre_z_mux_3 <= unsigned'(t63(21) & t63) when t143 = '1' else unsigned'(cordic_in_z(15) &
+        "00000") when t131 = '1' else cordic_pre_y_mux_3;
+  cordic_pre_z_mux_3 <= unsigned'(t61(21) & t61) when t141 = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  t144 <= '1' when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
-  cordic_pre_y_mux_2 <= cordic_pre_y_mux when t144 = '1' else unsigned'(cordic_in_y(15) &
+  t142 <= '1' when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
+  cordic_pre_y_mux_2 <= cordic_pre_y_mux when t142 = '1' else unsigned'(cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y);
-  t154 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
-  cordic_pre_abs_y <= t154(15 downto 0) when cordic_pre_abs_y_lt = '1' else cordic_in_y;
+  t152 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
+  cordic_pre_abs_y <= t152(15 downto 0) when cordic_pre_abs_y_lt = '1' else cordic_in_y;
   cordic_pre_dom_err_ge <= '1' when signed(unsigned'("0" &
         cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else '0';
   cordic_pre_dom_err_or_3 <= cordic_pre_dom_err_le or cordic_pre_dom_err_ge;
   cordic_pre_x_mux <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y) when t132 = '1' else unsigned'(t154(16) & t154(16) & t154(16) & t154(16) &
-        t154(16) & t154(16) & t154);
-  cordic_pre_x_mux_2 <= cordic_pre_x_mux when t144 = '1' else unsigned'(cordic_in_x(15) &
+        cordic_in_y) when t130 = '1' else unsigned'(t152(16) & t152(16) & t152(16) & t152(16) &
+        t152(16) & t152(16) & t152);
+  cordic_pre_x_mux_2 <= cordic_pre_x_mux when t142 = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x);
-  t173 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else '0';
-  t174 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else '0';
-  t175 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else '0';
-  cordic_pre_dom_err <= cordic_pre_dom_err_or_3 when t174 = '1' else
-      cordic_pre_dom_err_or_2 when t175 = '1' else
-      cordic_pre_dom_err_and when t173 = '1' else
+  t171 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else '0';
+  t172 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else '0';
+  t173 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else '0';
+  cordic_pre_dom_err <= cordic_pre_dom_err_or_3 when t172 = '1' else
+      cordic_pre_dom_err_or_2 when t173 = '1' else
+      cordic_pre_dom_err_and when t171 = '1' else
       cordic_pre_dom_err_or;
   cordic_pre_x_next <= unsigned'(cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
         cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
-        cordic_pre_x_add) when t174 = '1' else
-      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t175 = '1' else
-      cordic_pre_x_mux_2 when t173 = '1' else
+        cordic_pre_x_add) when t172 = '1' else
+      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t173 = '1' else
+      cordic_pre_x_mux_2 when t171 = '1' else
       cordic_pre_x_mux_4;
   cordic_pre_y_next <= unsigned'(cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
         cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
-        cordic_pre_y_sub) when t174 = '1' else
-      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t175 = '1' else
-      cordic_pre_y_mux_2 when t173 = '1' else
+        cordic_pre_y_sub) when t172 = '1' else
+      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t173 = '1' else
+      cordic_pre_y_mux_2 when t171 = '1' else
       cordic_pre_y_mux_4;
-  cordic_pre_z_reduce_or <= '1' when unsigned'(t174 & t175) /= 0 else '0';
-  t178 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  cordic_pre_z_reduce_or <= '1' when unsigned'(t172 & t173) /= 0 else '0';
+  t176 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) - unsigned'("0000110010010000111111");
-  cordic_pre_z_mux <= unsigned'(t63(21) & t63) when t132 = '1' else unsigned'(t178(21) & t178);
-  cordic_pre_z_mux_2 <= cordic_pre_z_mux when t144 = '1' else unsigned'(cordic_in_z(15) &
+  cordic_pre_z_mux <= unsigned'(t61(21) & t61) when t130 = '1' else unsigned'(t176(21) & t176);
+  cordic_pre_z_mux_2 <= cordic_pre_z_mux when t142 = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  cordic_pre_z_mux_4 <= unsigned'(t178(21) & t178) when t133 = '1' else cordic_pre_z_mux_3;
-  cordic_pre_z_next <= cordic_pre_z_mux_2 when t173 = '1' else
+  cordic_pre_z_mux_4 <= unsigned'(t176(21) & t176) when t131 = '1' else cordic_pre_z_mux_3;
+  cordic_pre_z_next <= cordic_pre_z_mux_2 when t171 = '1' else
       unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
         "00000") when cordic_pre_z_reduce_or = '1' else
       cordic_pre_z_mux_4;
@@ -2673,9 +2675,9 @@ begin
   cordic_msr_kc_add_11 <= resize(unsigned'(0 => cordic_msr_kc_lt_13), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_14), 2);
   cordic_msr_kc_add_12 <= resize(cordic_msr_kc_add_10, 4) + resize(cordic_msr_kc_add_11, 4);
   cordic_msr_kc_next <= cordic_msr_kc_add_7 + cordic_msr_kc_add_12;
-  cordic_msr_negc <= '1' when signed(cordic_pre_y) > signed(cordic_pre_x) else '0';
-  cordic_msr_a <= cordic_pre_x(16 downto 0) when cordic_msr_negc = '1' else cordic_pre_y(16 downto 0);
-  cordic_msr_b <= cordic_pre_y(16 downto 0) when cordic_msr_negc = '1' else cordic_pre_x(16 downto 0);
+  cordic_msr_u_smaller <= '1' when signed(cordic_pre_y) > signed(cordic_pre_x) else '0';
+  cordic_msr_a <= cordic_pre_x(16 downto 0) when cordic_msr_u_smaller = '1' else cordic_pre_y(16 downto 0);
+  cordic_msr_b <= cordic_pre_y(16 downto 0) when cordic_msr_u_smaller = '1' else cordic_pre_x(16 downto 0);
   cordic_msr_j_le <= '1' when unsigned'(cordic_msr_a & "00") <= resize(cordic_msr_b, 19) else '0';
   cordic_msr_j_le_2 <= '1' when unsigned'(cordic_msr_a &
         "0000") <= resize(cordic_msr_b, 21) else '0';
@@ -2740,47 +2742,47 @@ begin
   cordic_scl_y_sub <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
   cordic_scl_y_sub_2 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
   cordic_scl_y_mux_2 <= cordic_scl_y_sub when cordic_msr_neg = '1' else cordic_scl_y_sub_2;
-  t64 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
-  cordic_scl_x_shl <= shift_left(cordic_msr_x, to_integer(t64));
-  cordic_scl_y_shl <= shift_left(cordic_msr_y, to_integer(t64));
-  t65 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
-  cordic_scl_x_shl_2 <= shift_left(resize(cordic_scl_x_add, 23), to_integer(t65));
-  cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(cordic_scl_y_mux_2), 23)), to_integer(t65));
-  t130 <= cordic_msr_ori and cordic_msr_mode;
-  t156 <= not cordic_msr_mode;
-  t128 <= cordic_msr_ori and t156;
-  t157 <= not cordic_msr_err;
-  t129 <= t128 and t157;
-  cordic_scl_er_mux <= cordic_msr_kc when t129 = '1' else unsigned'("0000");
-  cordic_scl_x_mux <= cordic_scl_x_shl when t129 = '1' else cordic_msr_x;
-  cordic_scl_y_mux <= cordic_scl_y_shl when t129 = '1' else cordic_msr_y;
-  t131 <= t130 and t157;
-  cordic_scl_er <= cordic_scl_er_add when t131 = '1' else unsigned'("0" & cordic_scl_er_mux);
-  cordic_scl_x_next <= cordic_scl_x_shl_2 when t131 = '1' else cordic_scl_x_mux;
-  cordic_scl_y_next <= cordic_scl_y_shl_2 when t131 = '1' else cordic_scl_y_mux;
-  t164 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
-  t165 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
-  t166 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
-  t167 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
-  t168 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
-  t169 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
-  t170 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
-  t171 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
-  t172 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
-  t163 <= unsigned'("11000111101000000110") when t164 = '1' else
-      unsigned'("10110001011100100001") when t165 = '1' else
-      unsigned'("10011011010000111101") when t166 = '1' else
-      unsigned'("10000101000101011001") when t167 = '1' else
-      unsigned'("01101110111001110101") when t168 = '1' else
-      unsigned'("01011000101110010001") when t169 = '1' else
-      unsigned'("01000010100010101101") when t170 = '1' else
-      unsigned'("00101100010111001000") when t171 = '1' else
-      unsigned'("00010110001011100100") when t172 = '1' else
+  t62 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
+  cordic_scl_x_shl <= shift_left(cordic_msr_x, to_integer(t62));
+  cordic_scl_y_shl <= shift_left(cordic_msr_y, to_integer(t62));
+  t63 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
+  cordic_scl_x_shl_2 <= shift_left(resize(cordic_scl_x_add, 23), to_integer(t63));
+  cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(cordic_scl_y_mux_2), 23)), to_integer(t63));
+  t128 <= cordic_msr_ori and cordic_msr_mode;
+  t154 <= not cordic_msr_mode;
+  t126 <= cordic_msr_ori and t154;
+  t155 <= not cordic_msr_err;
+  t127 <= t126 and t155;
+  cordic_scl_er_mux <= cordic_msr_kc when t127 = '1' else unsigned'("0000");
+  cordic_scl_x_mux <= cordic_scl_x_shl when t127 = '1' else cordic_msr_x;
+  cordic_scl_y_mux <= cordic_scl_y_shl when t127 = '1' else cordic_msr_y;
+  t129 <= t128 and t155;
+  cordic_scl_er <= cordic_scl_er_add when t129 = '1' else unsigned'("0" & cordic_scl_er_mux);
+  cordic_scl_x_next <= cordic_scl_x_shl_2 when t129 = '1' else cordic_scl_x_mux;
+  cordic_scl_y_next <= cordic_scl_y_shl_2 when t129 = '1' else cordic_scl_y_mux;
+  t162 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
+  t163 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
+  t164 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
+  t165 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
+  t166 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
+  t167 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
+  t168 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
+  t169 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
+  t170 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
+  t161 <= unsigned'("11000111101000000110") when t162 = '1' else
+      unsigned'("10110001011100100001") when t163 = '1' else
+      unsigned'("10011011010000111101") when t164 = '1' else
+      unsigned'("10000101000101011001") when t165 = '1' else
+      unsigned'("01101110111001110101") when t166 = '1' else
+      unsigned'("01011000101110010001") when t167 = '1' else
+      unsigned'("01000010100010101101") when t168 = '1' else
+      unsigned'("00101100010111001000") when t169 = '1' else
+      unsigned'("00010110001011100100") when t170 = '1' else
       unsigned'("00000000000000000000");
-  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t163)), 23));
-  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t163)), 23));
+  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t161)), 23));
+  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t161)), 23));
   cordic_scl_z_mux <= cordic_scl_z_sub when cordic_msr_neg = '1' else cordic_scl_z_add;
-  cordic_scl_z_next <= cordic_scl_z_mux when t131 = '1' else cordic_msr_z;
+  cordic_scl_z_next <= cordic_scl_z_mux when t129 = '1' else cordic_msr_z;
 
   -- ==== cordic s00 ====
   cordic_s00_ge <= '1' when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else '0';
@@ -2788,21 +2790,21 @@ begin
   cordic_s00_pos <= cordic_s00_lt when cordic_scl_ori = '1' else cordic_s00_ge;
   cordic_s00_x_not <= not cordic_scl_mode;
   cordic_s00_x_xor <= cordic_s00_pos xor cordic_s00_x_not;
-  t66 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t67 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t179 <= unsigned'("0001100100111111") when cordic_scl_mode = '1' else unsigned'("1001001000100000");
-  cordic_s00_z_add <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t179)), 23));
-  cordic_s00_z_sub <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t179)), 23));
+  t64 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
+  t65 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
+  t177 <= unsigned'("0001100100111111") when cordic_scl_mode = '1' else unsigned'("1001001000100000");
+  cordic_s00_z_add <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t177)), 23));
+  cordic_s00_z_sub <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t177)), 23));
   cordic_s00_z_mux <= cordic_s00_z_sub when cordic_s00_pos = '1' else cordic_s00_z_add;
   cordic_s00_z_next <= cordic_scl_z when cordic_scl_err = '1' else cordic_s00_z_mux;
-  t189 <= t66(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_y;
-  cordic_s00_x_add <= cordic_scl_x + t189;
-  cordic_s00_x_sub <= cordic_scl_x - t189;
+  t187 <= t64(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_y;
+  cordic_s00_x_add <= cordic_scl_x + t187;
+  cordic_s00_x_sub <= cordic_scl_x - t187;
   cordic_s00_x_mux <= cordic_s00_x_add when cordic_s00_x_xor = '1' else cordic_s00_x_sub;
   cordic_s00_x_next <= cordic_scl_x when cordic_scl_err = '1' else cordic_s00_x_mux;
-  t190 <= t67(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_x;
-  cordic_s00_y_add <= cordic_scl_y + t190;
-  cordic_s00_y_sub <= cordic_scl_y - t190;
+  t188 <= t65(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_x;
+  cordic_s00_y_add <= cordic_scl_y + t188;
+  cordic_s00_y_sub <= cordic_scl_y - t188;
   cordic_s00_y_mux <= cordic_s00_y_add when cordic_s00_pos = '1' else cordic_s00_y_sub;
   cordic_s00_y_next <= cordic_scl_y when cordic_scl_err = '1' else cordic_s00_y_mux;
 
@@ -2812,23 +2814,23 @@ begin
   cordic_s01_pos <= cordic_s01_lt when cordic_s00_ori = '1' else cordic_s01_ge;
   cordic_s01_x_not <= not cordic_s00_mode;
   cordic_s01_x_xor <= cordic_s01_pos xor cordic_s01_x_not;
-  t68 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t69 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t70 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t71 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t180 <= unsigned'("000001011000101") when cordic_s00_mode = '1' else unsigned'("110110101100011");
-  cordic_s01_z_add <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t180)), 23));
-  cordic_s01_z_sub <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t180)), 23));
+  t66 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
+  t67 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
+  t68 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
+  t69 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
+  t178 <= unsigned'("000001011000101") when cordic_s00_mode = '1' else unsigned'("110110101100011");
+  cordic_s01_z_add <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t178)), 23));
+  cordic_s01_z_sub <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t178)), 23));
   cordic_s01_z_mux <= cordic_s01_z_sub when cordic_s01_pos = '1' else cordic_s01_z_add;
   cordic_s01_z_next <= cordic_s00_z when cordic_s00_err = '1' else cordic_s01_z_mux;
-  t191 <= unsigned'(t68(23) & t68(23 downto 2)) when cordic_s00_mode = '1' else t69(23 downto 1);
-  cordic_s01_x_add <= cordic_s00_x + t191;
-  cordic_s01_x_sub <= cordic_s00_x - t191;
+  t189 <= unsigned'(t66(23) & t66(23 downto 2)) when cordic_s00_mode = '1' else t67(23 downto 1);
+  cordic_s01_x_add <= cordic_s00_x + t189;
+  cordic_s01_x_sub <= cordic_s00_x - t189;
   cordic_s01_x_mux <= cordic_s01_x_add when cordic_s01_x_xor = '1' else cordic_s01_x_sub;
   cordic_s01_x_next <= cordic_s00_x when cordic_s00_err = '1' else cordic_s01_x_mux;
-  t192 <= unsigned'(t70(23) & t70(23 downto 2)) when cordic_s00_mode = '1' else t71(23 downto 1);
-  cordic_s01_y_add <= cordic_s00_y + t192;
-  cordic_s01_y_sub <= cordic_s00_y - t192;
+  t190 <= unsigned'(t68(23) & t68(23 downto 2)) when cordic_s00_mode = '1' else t69(23 downto 1);
+  cordic_s01_y_add <= cordic_s00_y + t190;
+  cordic_s01_y_sub <= cordic_s00_y - t190;
   cordic_s01_y_mux <= cordic_s01_y_add when cordic_s01_pos = '1' else cordic_s01_y_sub;
   cordic_s01_y_next <= cordic_s00_y when cordic_s00_err = '1' else cordic_s01_y_mux;
 
@@ -2838,25 +2840,25 @@ begin
   cordic_s02_pos <= cordic_s02_lt when cordic_s01_ori = '1' else cordic_s02_ge;
   cordic_s02_x_not <= not cordic_s01_mode;
   cordic_s02_x_xor <= cordic_s02_pos xor cordic_s02_x_not;
-  t72 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t73 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t74 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t75 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t181 <= unsigned'("00000001010110") when cordic_s01_mode = '1' else unsigned'("11110101101110");
-  cordic_s02_z_add <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t181)), 23));
-  cordic_s02_z_sub <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t181)), 23));
+  t70 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
+  t71 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
+  t72 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
+  t73 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
+  t179 <= unsigned'("00000001010110") when cordic_s01_mode = '1' else unsigned'("11110101101110");
+  cordic_s02_z_add <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t179)), 23));
+  cordic_s02_z_sub <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t179)), 23));
   cordic_s02_z_mux <= cordic_s02_z_sub when cordic_s02_pos = '1' else cordic_s02_z_add;
   cordic_s02_z_next <= cordic_s01_z when cordic_s01_err = '1' else cordic_s02_z_mux;
-  t193 <= unsigned'(t72(23) & t72(23) &
-        t72(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t73(23) & t73(23 downto 2));
-  cordic_s02_x_add <= cordic_s01_x + t193;
-  cordic_s02_x_sub <= cordic_s01_x - t193;
+  t191 <= unsigned'(t70(23) & t70(23) &
+        t70(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t71(23) & t71(23 downto 2));
+  cordic_s02_x_add <= cordic_s01_x + t191;
+  cordic_s02_x_sub <= cordic_s01_x - t191;
   cordic_s02_x_mux <= cordic_s02_x_add when cordic_s02_x_xor = '1' else cordic_s02_x_sub;
   cordic_s02_x_next <= cordic_s01_x when cordic_s01_err = '1' else cordic_s02_x_mux;
-  t194 <= unsigned'(t74(23) & t74(23) &
-        t74(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t75(23) & t75(23 downto 2));
-  cordic_s02_y_add <= cordic_s01_y + t194;
-  cordic_s02_y_sub <= cordic_s01_y - t194;
+  t192 <= unsigned'(t72(23) & t72(23) &
+        t72(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t73(23) & t73(23 downto 2));
+  cordic_s02_y_add <= cordic_s01_y + t192;
+  cordic_s02_y_sub <= cordic_s01_y - t192;
   cordic_s02_y_mux <= cordic_s02_y_add when cordic_s02_pos = '1' else cordic_s02_y_sub;
   cordic_s02_y_next <= cordic_s01_y when cordic_s01_err = '1' else cordic_s02_y_mux;
 
@@ -2866,27 +2868,27 @@ begin
   cordic_s03_pos <= cordic_s03_lt when cordic_s02_ori = '1' else cordic_s03_ge;
   cordic_s03_x_not <= not cordic_s02_mode;
   cordic_s03_x_xor <= cordic_s03_pos xor cordic_s03_x_not;
-  t76 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t77 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t78 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t79 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t182 <= unsigned'("0000000001011") when cordic_s02_mode = '1' else unsigned'("1111110101011");
-  cordic_s03_z_add <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t182)), 23));
-  cordic_s03_z_sub <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t182)), 23));
+  t74 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
+  t75 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
+  t76 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
+  t77 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
+  t180 <= unsigned'("0000000001011") when cordic_s02_mode = '1' else unsigned'("1111110101011");
+  cordic_s03_z_add <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t180)), 23));
+  cordic_s03_z_sub <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t180)), 23));
   cordic_s03_z_mux <= cordic_s03_z_sub when cordic_s03_pos = '1' else cordic_s03_z_add;
   cordic_s03_z_next <= cordic_s02_z when cordic_s02_err = '1' else cordic_s03_z_mux;
-  t195 <= unsigned'(t76(23) & t76(23) & t76(23) &
-        t76(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t77(23) & t77(23) &
-        t77(23 downto 3));
-  cordic_s03_x_add <= cordic_s02_x + t195;
-  cordic_s03_x_sub <= cordic_s02_x - t195;
+  t193 <= unsigned'(t74(23) & t74(23) & t74(23) &
+        t74(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t75(23) & t75(23) &
+        t75(23 downto 3));
+  cordic_s03_x_add <= cordic_s02_x + t193;
+  cordic_s03_x_sub <= cordic_s02_x - t193;
   cordic_s03_x_mux <= cordic_s03_x_add when cordic_s03_x_xor = '1' else cordic_s03_x_sub;
   cordic_s03_x_next <= cordic_s02_x when cordic_s02_err = '1' else cordic_s03_x_mux;
-  t196 <= unsigned'(t78(23) & t78(23) & t78(23) &
-        t78(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t79(23) & t79(23) &
-        t79(23 downto 3));
-  cordic_s03_y_add <= cordic_s02_y + t196;
-  cordic_s03_y_sub <= cordic_s02_y - t196;
+  t194 <= unsigned'(t76(23) & t76(23) & t76(23) &
+        t76(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t77(23) & t77(23) &
+        t77(23 downto 3));
+  cordic_s03_y_add <= cordic_s02_y + t194;
+  cordic_s03_y_sub <= cordic_s02_y - t194;
   cordic_s03_y_mux <= cordic_s03_y_add when cordic_s03_pos = '1' else cordic_s03_y_sub;
   cordic_s03_y_next <= cordic_s02_y when cordic_s02_err = '1' else cordic_s03_y_mux;
 
@@ -2896,19 +2898,19 @@ begin
   cordic_s04_pos <= cordic_s04_lt when cordic_s03_ori = '1' else cordic_s04_ge;
   cordic_s04_x_not <= not cordic_s03_mode;
   cordic_s04_x_xor <= cordic_s04_pos xor cordic_s04_x_not;
-  t80 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  cordic_s04_x_add <= cordic_s03_x + unsigned(resize(signed(t80(23 downto 4)), 23));
-  cordic_s04_x_sub <= cordic_s03_x - unsigned(resize(signed(t80(23 downto 4)), 23));
+  t78 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
+  cordic_s04_x_add <= cordic_s03_x + unsigned(resize(signed(t78(23 downto 4)), 23));
+  cordic_s04_x_sub <= cordic_s03_x - unsigned(resize(signed(t78(23 downto 4)), 23));
   cordic_s04_x_mux <= cordic_s04_x_add when cordic_s04_x_xor = '1' else cordic_s04_x_sub;
   cordic_s04_x_next <= cordic_s03_x when cordic_s03_err = '1' else cordic_s04_x_mux;
-  t81 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  cordic_s04_y_add <= cordic_s03_y + unsigned(resize(signed(t81(23 downto 4)), 23));
-  cordic_s04_y_sub <= cordic_s03_y - unsigned(resize(signed(t81(23 downto 4)), 23));
+  t79 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
+  cordic_s04_y_add <= cordic_s03_y + unsigned(resize(signed(t79(23 downto 4)), 23));
+  cordic_s04_y_sub <= cordic_s03_y - unsigned(resize(signed(t79(23 downto 4)), 23));
   cordic_s04_y_mux <= cordic_s04_y_add when cordic_s04_pos = '1' else cordic_s04_y_sub;
   cordic_s04_y_next <= cordic_s03_y when cordic_s03_err = '1' else cordic_s04_y_mux;
-  t183 <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("01111111110101");
-  cordic_s04_z_add <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t183)), 23));
-  cordic_s04_z_sub <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t183)), 23));
+  t181 <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("01111111110101");
+  cordic_s04_z_add <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t181)), 23));
+  cordic_s04_z_sub <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t181)), 23));
   cordic_s04_z_mux <= cordic_s04_z_sub when cordic_s04_pos = '1' else cordic_s04_z_add;
   cordic_s04_z_next <= cordic_s03_z when cordic_s03_err = '1' else cordic_s04_z_mux;
 
@@ -2918,19 +2920,19 @@ begin
   cordic_s05_pos <= cordic_s05_lt when cordic_s04_ori = '1' else cordic_s05_ge;
   cordic_s05_x_not <= not cordic_s04_mode;
   cordic_s05_x_xor <= cordic_s05_pos xor cordic_s05_x_not;
-  t82 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  cordic_s05_x_add <= cordic_s04_x + unsigned(resize(signed(t82(23 downto 5)), 23));
-  cordic_s05_x_sub <= cordic_s04_x - unsigned(resize(signed(t82(23 downto 5)), 23));
+  t80 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
+  cordic_s05_x_add <= cordic_s04_x + unsigned(resize(signed(t80(23 downto 5)), 23));
+  cordic_s05_x_sub <= cordic_s04_x - unsigned(resize(signed(t80(23 downto 5)), 23));
   cordic_s05_x_mux <= cordic_s05_x_add when cordic_s05_x_xor = '1' else cordic_s05_x_sub;
   cordic_s05_x_next <= cordic_s04_x when cordic_s04_err = '1' else cordic_s05_x_mux;
-  t83 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  cordic_s05_y_add <= cordic_s04_y + unsigned(resize(signed(t83(23 downto 5)), 23));
-  cordic_s05_y_sub <= cordic_s04_y - unsigned(resize(signed(t83(23 downto 5)), 23));
+  t81 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
+  cordic_s05_y_add <= cordic_s04_y + unsigned(resize(signed(t81(23 downto 5)), 23));
+  cordic_s05_y_sub <= cordic_s04_y - unsigned(resize(signed(t81(23 downto 5)), 23));
   cordic_s05_y_mux <= cordic_s05_y_add when cordic_s05_pos = '1' else cordic_s05_y_sub;
   cordic_s05_y_next <= cordic_s04_y when cordic_s04_err = '1' else cordic_s05_y_mux;
-  t184 <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
-  cordic_s05_z_add <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t184)), 23));
-  cordic_s05_z_sub <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t184)), 23));
+  t182 <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
+  cordic_s05_z_add <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t182)), 23));
+  cordic_s05_z_sub <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t182)), 23));
   cordic_s05_z_mux <= cordic_s05_z_sub when cordic_s05_pos = '1' else cordic_s05_z_add;
   cordic_s05_z_next <= cordic_s04_z when cordic_s04_err = '1' else cordic_s05_z_mux;
 
@@ -2944,14 +2946,14 @@ begin
   cordic_s06_z_sub <= cordic_s05_z - unsigned'("00000000000100000000000");
   cordic_s06_z_mux <= cordic_s06_z_sub when cordic_s06_pos = '1' else cordic_s06_z_add;
   cordic_s06_z_next <= cordic_s05_z when cordic_s05_err = '1' else cordic_s06_z_mux;
-  t84 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  cordic_s06_x_add <= cordic_s05_x + unsigned(resize(signed(t84(23 downto 6)), 23));
-  cordic_s06_x_sub <= cordic_s05_x - unsigned(resize(signed(t84(23 downto 6)), 23));
+  t82 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
+  cordic_s06_x_add <= cordic_s05_x + unsigned(resize(signed(t82(23 downto 6)), 23));
+  cordic_s06_x_sub <= cordic_s05_x - unsigned(resize(signed(t82(23 downto 6)), 23));
   cordic_s06_x_mux <= cordic_s06_x_add when cordic_s06_x_xor = '1' else cordic_s06_x_sub;
   cordic_s06_x_next <= cordic_s05_x when cordic_s05_err = '1' else cordic_s06_x_mux;
-  t85 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  cordic_s06_y_add <= cordic_s05_y + unsigned(resize(signed(t85(23 downto 6)), 23));
-  cordic_s06_y_sub <= cordic_s05_y - unsigned(resize(signed(t85(23 downto 6)), 23));
+  t83 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
+  cordic_s06_y_add <= cordic_s05_y + unsigned(resize(signed(t83(23 downto 6)), 23));
+  cordic_s06_y_sub <= cordic_s05_y - unsigned(resize(signed(t83(23 downto 6)), 23));
   cordic_s06_y_mux <= cordic_s06_y_add when cordic_s06_pos = '1' else cordic_s06_y_sub;
   cordic_s06_y_next <= cordic_s05_y when cordic_s05_err = '1' else cordic_s06_y_mux;
 
@@ -2965,14 +2967,14 @@ begin
   cordic_s07_z_sub <= cordic_s06_z - unsigned'("00000000000010000000000");
   cordic_s07_z_mux <= cordic_s07_z_sub when cordic_s07_pos = '1' else cordic_s07_z_add;
   cordic_s07_z_next <= cordic_s06_z when cordic_s06_err = '1' else cordic_s07_z_mux;
-  t86 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  cordic_s07_x_add <= cordic_s06_x + unsigned(resize(signed(t86(23 downto 7)), 23));
-  cordic_s07_x_sub <= cordic_s06_x - unsigned(resize(signed(t86(23 downto 7)), 23));
+  t84 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
+  cordic_s07_x_add <= cordic_s06_x + unsigned(resize(signed(t84(23 downto 7)), 23));
+  cordic_s07_x_sub <= cordic_s06_x - unsigned(resize(signed(t84(23 downto 7)), 23));
   cordic_s07_x_mux <= cordic_s07_x_add when cordic_s07_x_xor = '1' else cordic_s07_x_sub;
   cordic_s07_x_next <= cordic_s06_x when cordic_s06_err = '1' else cordic_s07_x_mux;
-  t87 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  cordic_s07_y_add <= cordic_s06_y + unsigned(resize(signed(t87(23 downto 7)), 23));
-  cordic_s07_y_sub <= cordic_s06_y - unsigned(resize(signed(t87(23 downto 7)), 23));
+  t85 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
+  cordic_s07_y_add <= cordic_s06_y + unsigned(resize(signed(t85(23 downto 7)), 23));
+  cordic_s07_y_sub <= cordic_s06_y - unsigned(resize(signed(t85(23 downto 7)), 23));
   cordic_s07_y_mux <= cordic_s07_y_add when cordic_s07_pos = '1' else cordic_s07_y_sub;
   cordic_s07_y_next <= cordic_s06_y when cordic_s06_err = '1' else cordic_s07_y_mux;
 
@@ -2986,14 +2988,14 @@ begin
   cordic_s08_z_sub <= cordic_s07_z - unsigned'("00000000000001000000000");
   cordic_s08_z_mux <= cordic_s08_z_sub when cordic_s08_pos = '1' else cordic_s08_z_add;
   cordic_s08_z_next <= cordic_s07_z when cordic_s07_err = '1' else cordic_s08_z_mux;
-  t88 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  cordic_s08_x_add <= cordic_s07_x + unsigned(resize(signed(t88(23 downto 8)), 23));
-  cordic_s08_x_sub <= cordic_s07_x - unsigned(resize(signed(t88(23 downto 8)), 23));
+  t86 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
+  cordic_s08_x_add <= cordic_s07_x + unsigned(resize(signed(t86(23 downto 8)), 23));
+  cordic_s08_x_sub <= cordic_s07_x - unsigned(resize(signed(t86(23 downto 8)), 23));
   cordic_s08_x_mux <= cordic_s08_x_add when cordic_s08_x_xor = '1' else cordic_s08_x_sub;
   cordic_s08_x_next <= cordic_s07_x when cordic_s07_err = '1' else cordic_s08_x_mux;
-  t89 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  cordic_s08_y_add <= cordic_s07_y + unsigned(resize(signed(t89(23 downto 8)), 23));
-  cordic_s08_y_sub <= cordic_s07_y - unsigned(resize(signed(t89(23 downto 8)), 23));
+  t87 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
+  cordic_s08_y_add <= cordic_s07_y + unsigned(resize(signed(t87(23 downto 8)), 23));
+  cordic_s08_y_sub <= cordic_s07_y - unsigned(resize(signed(t87(23 downto 8)), 23));
   cordic_s08_y_mux <= cordic_s08_y_add when cordic_s08_pos = '1' else cordic_s08_y_sub;
   cordic_s08_y_next <= cordic_s07_y when cordic_s07_err = '1' else cordic_s08_y_mux;
 
@@ -3007,14 +3009,14 @@ begin
   cordic_s09_z_sub <= cordic_s08_z - unsigned'("00000000000000100000000");
   cordic_s09_z_mux <= cordic_s09_z_sub when cordic_s09_pos = '1' else cordic_s09_z_add;
   cordic_s09_z_next <= cordic_s08_z when cordic_s08_err = '1' else cordic_s09_z_mux;
-  t90 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  cordic_s09_x_add <= cordic_s08_x + unsigned(resize(signed(t90(23 downto 9)), 23));
-  cordic_s09_x_sub <= cordic_s08_x - unsigned(resize(signed(t90(23 downto 9)), 23));
+  t88 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
+  cordic_s09_x_add <= cordic_s08_x + unsigned(resize(signed(t88(23 downto 9)), 23));
+  cordic_s09_x_sub <= cordic_s08_x - unsigned(resize(signed(t88(23 downto 9)), 23));
   cordic_s09_x_mux <= cordic_s09_x_add when cordic_s09_x_xor = '1' else cordic_s09_x_sub;
   cordic_s09_x_next <= cordic_s08_x when cordic_s08_err = '1' else cordic_s09_x_mux;
-  t91 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  cordic_s09_y_add <= cordic_s08_y + unsigned(resize(signed(t91(23 downto 9)), 23));
-  cordic_s09_y_sub <= cordic_s08_y - unsigned(resize(signed(t91(23 downto 9)), 23));
+  t89 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
+  cordic_s09_y_add <= cordic_s08_y + unsigned(resize(signed(t89(23 downto 9)), 23));
+  cordic_s09_y_sub <= cordic_s08_y - unsigned(resize(signed(t89(23 downto 9)), 23));
   cordic_s09_y_mux <= cordic_s09_y_add when cordic_s09_pos = '1' else cordic_s09_y_sub;
   cordic_s09_y_next <= cordic_s08_y when cordic_s08_err = '1' else cordic_s09_y_mux;
 
@@ -3028,14 +3030,14 @@ begin
   cordic_s10_z_sub <= cordic_s09_z - unsigned'("00000000000000010000000");
   cordic_s10_z_mux <= cordic_s10_z_sub when cordic_s10_pos = '1' else cordic_s10_z_add;
   cordic_s10_z_next <= cordic_s09_z when cordic_s09_err = '1' else cordic_s10_z_mux;
-  t92 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  cordic_s10_x_add <= cordic_s09_x + unsigned(resize(signed(t92(23 downto 10)), 23));
-  cordic_s10_x_sub <= cordic_s09_x - unsigned(resize(signed(t92(23 downto 10)), 23));
+  t90 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
+  cordic_s10_x_add <= cordic_s09_x + unsigned(resize(signed(t90(23 downto 10)), 23));
+  cordic_s10_x_sub <= cordic_s09_x - unsigned(resize(signed(t90(23 downto 10)), 23));
   cordic_s10_x_mux <= cordic_s10_x_add when cordic_s10_x_xor = '1' else cordic_s10_x_sub;
   cordic_s10_x_next <= cordic_s09_x when cordic_s09_err = '1' else cordic_s10_x_mux;
-  t93 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  cordic_s10_y_add <= cordic_s09_y + unsigned(resize(signed(t93(23 downto 10)), 23));
-  cordic_s10_y_sub <= cordic_s09_y - unsigned(resize(signed(t93(23 downto 10)), 23));
+  t91 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
+  cordic_s10_y_add <= cordic_s09_y + unsigned(resize(signed(t91(23 downto 10)), 23));
+  cordic_s10_y_sub <= cordic_s09_y - unsigned(resize(signed(t91(23 downto 10)), 23));
   cordic_s10_y_mux <= cordic_s10_y_add when cordic_s10_pos = '1' else cordic_s10_y_sub;
   cordic_s10_y_next <= cordic_s09_y when cordic_s09_err = '1' else cordic_s10_y_mux;
 
@@ -3049,14 +3051,14 @@ begin
   cordic_s11_z_sub <= cordic_s10_z - unsigned'("00000000000000001000000");
   cordic_s11_z_mux <= cordic_s11_z_sub when cordic_s11_pos = '1' else cordic_s11_z_add;
   cordic_s11_z_next <= cordic_s10_z when cordic_s10_err = '1' else cordic_s11_z_mux;
-  t94 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  cordic_s11_x_add <= cordic_s10_x + unsigned(resize(signed(t94(23 downto 11)), 23));
-  cordic_s11_x_sub <= cordic_s10_x - unsigned(resize(signed(t94(23 downto 11)), 23));
+  t92 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
+  cordic_s11_x_add <= cordic_s10_x + unsigned(resize(signed(t92(23 downto 11)), 23));
+  cordic_s11_x_sub <= cordic_s10_x - unsigned(resize(signed(t92(23 downto 11)), 23));
   cordic_s11_x_mux <= cordic_s11_x_add when cordic_s11_x_xor = '1' else cordic_s11_x_sub;
   cordic_s11_x_next <= cordic_s10_x when cordic_s10_err = '1' else cordic_s11_x_mux;
-  t95 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  cordic_s11_y_add <= cordic_s10_y + unsigned(resize(signed(t95(23 downto 11)), 23));
-  cordic_s11_y_sub <= cordic_s10_y - unsigned(resize(signed(t95(23 downto 11)), 23));
+  t93 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
+  cordic_s11_y_add <= cordic_s10_y + unsigned(resize(signed(t93(23 downto 11)), 23));
+  cordic_s11_y_sub <= cordic_s10_y - unsigned(resize(signed(t93(23 downto 11)), 23));
   cordic_s11_y_mux <= cordic_s11_y_add when cordic_s11_pos = '1' else cordic_s11_y_sub;
   cordic_s11_y_next <= cordic_s10_y when cordic_s10_err = '1' else cordic_s11_y_mux;
 
@@ -3070,14 +3072,14 @@ begin
   cordic_s12_z_sub <= cordic_s11_z - unsigned'("00000000000000000100000");
   cordic_s12_z_mux <= cordic_s12_z_sub when cordic_s12_pos = '1' else cordic_s12_z_add;
   cordic_s12_z_next <= cordic_s11_z when cordic_s11_err = '1' else cordic_s12_z_mux;
-  t96 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  cordic_s12_x_add <= cordic_s11_x + unsigned(resize(signed(t96(23 downto 12)), 23));
-  cordic_s12_x_sub <= cordic_s11_x - unsigned(resize(signed(t96(23 downto 12)), 23));
+  t94 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
+  cordic_s12_x_add <= cordic_s11_x + unsigned(resize(signed(t94(23 downto 12)), 23));
+  cordic_s12_x_sub <= cordic_s11_x - unsigned(resize(signed(t94(23 downto 12)), 23));
   cordic_s12_x_mux <= cordic_s12_x_add when cordic_s12_x_xor = '1' else cordic_s12_x_sub;
   cordic_s12_x_next <= cordic_s11_x when cordic_s11_err = '1' else cordic_s12_x_mux;
-  t97 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  cordic_s12_y_add <= cordic_s11_y + unsigned(resize(signed(t97(23 downto 12)), 23));
-  cordic_s12_y_sub <= cordic_s11_y - unsigned(resize(signed(t97(23 downto 12)), 23));
+  t95 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
+  cordic_s12_y_add <= cordic_s11_y + unsigned(resize(signed(t95(23 downto 12)), 23));
+  cordic_s12_y_sub <= cordic_s11_y - unsigned(resize(signed(t95(23 downto 12)), 23));
   cordic_s12_y_mux <= cordic_s12_y_add when cordic_s12_pos = '1' else cordic_s12_y_sub;
   cordic_s12_y_next <= cordic_s11_y when cordic_s11_err = '1' else cordic_s12_y_mux;
 
@@ -3091,14 +3093,14 @@ begin
   cordic_s13_z_sub <= cordic_s12_z - unsigned'("00000000000000000010000");
   cordic_s13_z_mux <= cordic_s13_z_sub when cordic_s13_pos = '1' else cordic_s13_z_add;
   cordic_s13_z_next <= cordic_s12_z when cordic_s12_err = '1' else cordic_s13_z_mux;
-  t98 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  cordic_s13_x_add <= cordic_s12_x + unsigned(resize(signed(t98(23 downto 13)), 23));
-  cordic_s13_x_sub <= cordic_s12_x - unsigned(resize(signed(t98(23 downto 13)), 23));
+  t96 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
+  cordic_s13_x_add <= cordic_s12_x + unsigned(resize(signed(t96(23 downto 13)), 23));
+  cordic_s13_x_sub <= cordic_s12_x - unsigned(resize(signed(t96(23 downto 13)), 23));
   cordic_s13_x_mux <= cordic_s13_x_add when cordic_s13_x_xor = '1' else cordic_s13_x_sub;
   cordic_s13_x_next <= cordic_s12_x when cordic_s12_err = '1' else cordic_s13_x_mux;
-  t99 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  cordic_s13_y_add <= cordic_s12_y + unsigned(resize(signed(t99(23 downto 13)), 23));
-  cordic_s13_y_sub <= cordic_s12_y - unsigned(resize(signed(t99(23 downto 13)), 23));
+  t97 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
+  cordic_s13_y_add <= cordic_s12_y + unsigned(resize(signed(t97(23 downto 13)), 23));
+  cordic_s13_y_sub <= cordic_s12_y - unsigned(resize(signed(t97(23 downto 13)), 23));
   cordic_s13_y_mux <= cordic_s13_y_add when cordic_s13_pos = '1' else cordic_s13_y_sub;
   cordic_s13_y_next <= cordic_s12_y when cordic_s12_err = '1' else cordic_s13_y_mux;
 
@@ -3108,31 +3110,31 @@ begin
   cordic_s14_pos <= cordic_s14_lt when cordic_s13_ori = '1' else cordic_s14_ge;
   cordic_s14_x_not <= not cordic_s13_mode;
   cordic_s14_x_xor <= cordic_s14_pos xor cordic_s14_x_not;
-  t100 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t101 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t102 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t103 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t185 <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("01000");
-  cordic_s14_z_add <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t185)), 23));
-  cordic_s14_z_sub <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t185)), 23));
+  t98 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
+  t99 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
+  t100 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
+  t101 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
+  t183 <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("01000");
+  cordic_s14_z_add <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t183)), 23));
+  cordic_s14_z_sub <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t183)), 23));
   cordic_s14_z_mux <= cordic_s14_z_sub when cordic_s14_pos = '1' else cordic_s14_z_add;
   cordic_s14_z_next <= cordic_s13_z when cordic_s13_err = '1' else cordic_s14_z_mux;
-  t197 <= unsigned'(t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) &
+  t195 <= unsigned'(t98(23) & t98(23) & t98(23) & t98(23) & t98(23) & t98(23) & t98(23) & t98(23) &
+        t98(23) & t98(23) & t98(23) & t98(23) &
+        t98(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t99(23) & t99(23) & t99(23) &
+        t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) &
+        t99(23) & t99(23 downto 14));
+  cordic_s14_x_add <= cordic_s13_x + t195;
+  cordic_s14_x_sub <= cordic_s13_x - t195;
+  cordic_s14_x_mux <= cordic_s14_x_add when cordic_s14_x_xor = '1' else cordic_s14_x_sub;
+  cordic_s14_x_next <= cordic_s13_x when cordic_s13_err = '1' else cordic_s14_x_mux;
+  t196 <= unsigned'(t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) &
         t100(23) & t100(23) & t100(23) & t100(23) & t100(23) &
         t100(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t101(23) & t101(23) & t101(23) &
         t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) &
         t101(23) & t101(23) & t101(23 downto 14));
-  cordic_s14_x_add <= cordic_s13_x + t197;
-  cordic_s14_x_sub <= cordic_s13_x - t197;
-  cordic_s14_x_mux <= cordic_s14_x_add when cordic_s14_x_xor = '1' else cordic_s14_x_sub;
-  cordic_s14_x_next <= cordic_s13_x when cordic_s13_err = '1' else cordic_s14_x_mux;
-  t198 <= unsigned'(t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
-        t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
-        t102(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t103(23) & t103(23) & t103(23) &
-        t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) &
-        t103(23) & t103(23) & t103(23 downto 14));
-  cordic_s14_y_add <= cordic_s13_y + t198;
-  cordic_s14_y_sub <= cordic_s13_y - t198;
+  cordic_s14_y_add <= cordic_s13_y + t196;
+  cordic_s14_y_sub <= cordic_s13_y - t196;
   cordic_s14_y_mux <= cordic_s14_y_add when cordic_s14_pos = '1' else cordic_s14_y_sub;
   cordic_s14_y_next <= cordic_s13_y when cordic_s13_err = '1' else cordic_s14_y_mux;
 
@@ -3142,31 +3144,31 @@ begin
   cordic_s15_pos <= cordic_s15_lt when cordic_s14_ori = '1' else cordic_s15_ge;
   cordic_s15_x_not <= not cordic_s14_mode;
   cordic_s15_x_xor <= cordic_s15_pos xor cordic_s15_x_not;
-  t104 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t105 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t106 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t107 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t186 <= unsigned'("1000") when cordic_s14_mode = '1' else unsigned'("0100");
-  cordic_s15_z_add <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t186)), 23));
-  cordic_s15_z_sub <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t186)), 23));
+  t102 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
+  t103 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
+  t104 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
+  t105 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
+  t184 <= unsigned'("1000") when cordic_s14_mode = '1' else unsigned'("0100");
+  cordic_s15_z_add <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t184)), 23));
+  cordic_s15_z_sub <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t184)), 23));
   cordic_s15_z_mux <= cordic_s15_z_sub when cordic_s15_pos = '1' else cordic_s15_z_add;
   cordic_s15_z_next <= cordic_s14_z when cordic_s14_err = '1' else cordic_s15_z_mux;
-  t199 <= unsigned'(t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) &
+  t197 <= unsigned'(t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
+        t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
+        t102(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t103(23) & t103(23) & t103(23) &
+        t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) &
+        t103(23) & t103(23) & t103(23) & t103(23 downto 15));
+  cordic_s15_x_add <= cordic_s14_x + t197;
+  cordic_s15_x_sub <= cordic_s14_x - t197;
+  cordic_s15_x_mux <= cordic_s15_x_add when cordic_s15_x_xor = '1' else cordic_s15_x_sub;
+  cordic_s15_x_next <= cordic_s14_x when cordic_s14_err = '1' else cordic_s15_x_mux;
+  t198 <= unsigned'(t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) &
         t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) &
         t104(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t105(23) & t105(23) & t105(23) &
         t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) &
         t105(23) & t105(23) & t105(23) & t105(23 downto 15));
-  cordic_s15_x_add <= cordic_s14_x + t199;
-  cordic_s15_x_sub <= cordic_s14_x - t199;
-  cordic_s15_x_mux <= cordic_s15_x_add when cordic_s15_x_xor = '1' else cordic_s15_x_sub;
-  cordic_s15_x_next <= cordic_s14_x when cordic_s14_err = '1' else cordic_s15_x_mux;
-  t200 <= unsigned'(t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
-        t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
-        t106(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t107(23) & t107(23) & t107(23) &
-        t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) &
-        t107(23) & t107(23) & t107(23) & t107(23 downto 15));
-  cordic_s15_y_add <= cordic_s14_y + t200;
-  cordic_s15_y_sub <= cordic_s14_y - t200;
+  cordic_s15_y_add <= cordic_s14_y + t198;
+  cordic_s15_y_sub <= cordic_s14_y - t198;
   cordic_s15_y_mux <= cordic_s15_y_add when cordic_s15_pos = '1' else cordic_s15_y_sub;
   cordic_s15_y_next <= cordic_s14_y when cordic_s14_err = '1' else cordic_s15_y_mux;
 
@@ -3176,31 +3178,31 @@ begin
   cordic_s16_pos <= cordic_s16_lt when cordic_s15_ori = '1' else cordic_s16_ge;
   cordic_s16_x_not <= not cordic_s15_mode;
   cordic_s16_x_xor <= cordic_s16_pos xor cordic_s16_x_not;
-  t108 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t109 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t110 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t111 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t187 <= unsigned'("100") when cordic_s15_mode = '1' else unsigned'("010");
-  cordic_s16_z_add <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t187)), 23));
-  cordic_s16_z_sub <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t187)), 23));
+  t106 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
+  t107 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
+  t108 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
+  t109 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
+  t185 <= unsigned'("100") when cordic_s15_mode = '1' else unsigned'("010");
+  cordic_s16_z_add <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t185)), 23));
+  cordic_s16_z_sub <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t185)), 23));
   cordic_s16_z_mux <= cordic_s16_z_sub when cordic_s16_pos = '1' else cordic_s16_z_add;
   cordic_s16_z_next <= cordic_s15_z when cordic_s15_err = '1' else cordic_s16_z_mux;
-  t201 <= unsigned'(t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) &
+  t199 <= unsigned'(t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
+        t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
+        t106(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t107(23) & t107(23) & t107(23) &
+        t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) &
+        t107(23) & t107(23) & t107(23) & t107(23) & t107(23 downto 16));
+  cordic_s16_x_add <= cordic_s15_x + t199;
+  cordic_s16_x_sub <= cordic_s15_x - t199;
+  cordic_s16_x_mux <= cordic_s16_x_add when cordic_s16_x_xor = '1' else cordic_s16_x_sub;
+  cordic_s16_x_next <= cordic_s15_x when cordic_s15_err = '1' else cordic_s16_x_mux;
+  t200 <= unsigned'(t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) &
         t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) &
         t108(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t109(23) & t109(23) & t109(23) &
         t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) &
         t109(23) & t109(23) & t109(23) & t109(23) & t109(23 downto 16));
-  cordic_s16_x_add <= cordic_s15_x + t201;
-  cordic_s16_x_sub <= cordic_s15_x - t201;
-  cordic_s16_x_mux <= cordic_s16_x_add when cordic_s16_x_xor = '1' else cordic_s16_x_sub;
-  cordic_s16_x_next <= cordic_s15_x when cordic_s15_err = '1' else cordic_s16_x_mux;
-  t202 <= unsigned'(t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
-        t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
-        t110(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t111(23) & t111(23) & t111(23) &
-        t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) &
-        t111(23) & t111(23) & t111(23) & t111(23) & t111(23 downto 16));
-  cordic_s16_y_add <= cordic_s15_y + t202;
-  cordic_s16_y_sub <= cordic_s15_y - t202;
+  cordic_s16_y_add <= cordic_s15_y + t200;
+  cordic_s16_y_sub <= cordic_s15_y - t200;
   cordic_s16_y_mux <= cordic_s16_y_add when cordic_s16_pos = '1' else cordic_s16_y_sub;
   cordic_s16_y_next <= cordic_s15_y when cordic_s15_err = '1' else cordic_s16_y_mux;
 
@@ -3210,31 +3212,31 @@ begin
   cordic_s17_pos <= cordic_s17_lt when cordic_s16_ori = '1' else cordic_s17_ge;
   cordic_s17_x_not <= not cordic_s16_mode;
   cordic_s17_x_xor <= cordic_s17_pos xor cordic_s17_x_not;
-  t112 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t113 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t114 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t115 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t188 <= unsigned'("10") when cordic_s16_mode = '1' else unsigned'("01");
-  cordic_s17_z_add <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t188)), 23));
-  cordic_s17_z_sub <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t188)), 23));
+  t110 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
+  t111 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
+  t112 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
+  t113 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
+  t186 <= unsigned'("10") when cordic_s16_mode = '1' else unsigned'("01");
+  cordic_s17_z_add <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t186)), 23));
+  cordic_s17_z_sub <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t186)), 23));
   cordic_s17_z_mux <= cordic_s17_z_sub when cordic_s17_pos = '1' else cordic_s17_z_add;
   cordic_s17_z_next <= cordic_s16_z when cordic_s16_err = '1' else cordic_s17_z_mux;
-  t203 <= unsigned'(t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) &
+  t201 <= unsigned'(t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
+        t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
+        t110(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t111(23) & t111(23) & t111(23) &
+        t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) &
+        t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23 downto 17));
+  cordic_s17_x_add <= cordic_s16_x + t201;
+  cordic_s17_x_sub <= cordic_s16_x - t201;
+  cordic_s17_x_mux <= cordic_s17_x_add when cordic_s17_x_xor = '1' else cordic_s17_x_sub;
+  cordic_s17_x_next <= cordic_s16_x when cordic_s16_err = '1' else cordic_s17_x_mux;
+  t202 <= unsigned'(t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) &
         t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) &
         t112(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t113(23) & t113(23) & t113(23) &
         t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) &
         t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23 downto 17));
-  cordic_s17_x_add <= cordic_s16_x + t203;
-  cordic_s17_x_sub <= cordic_s16_x - t203;
-  cordic_s17_x_mux <= cordic_s17_x_add when cordic_s17_x_xor = '1' else cordic_s17_x_sub;
-  cordic_s17_x_next <= cordic_s16_x when cordic_s16_err = '1' else cordic_s17_x_mux;
-  t204 <= unsigned'(t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
-        t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
-        t114(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t115(23) & t115(23) & t115(23) &
-        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
-        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23 downto 17));
-  cordic_s17_y_add <= cordic_s16_y + t204;
-  cordic_s17_y_sub <= cordic_s16_y - t204;
+  cordic_s17_y_add <= cordic_s16_y + t202;
+  cordic_s17_y_sub <= cordic_s16_y - t202;
   cordic_s17_y_mux <= cordic_s17_y_add when cordic_s17_pos = '1' else cordic_s17_y_sub;
   cordic_s17_y_next <= cordic_s16_y when cordic_s16_err = '1' else cordic_s17_y_mux;
 
@@ -3247,476 +3249,489 @@ begin
   cordic_s18_z_add <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
   cordic_s18_z_sub <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
   cordic_s18_z_mux <= cordic_s18_z_sub when cordic_s18_pos = '1' else cordic_s18_z_add;
-  t116 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t117 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t155 <= not cordic_s17_err;
-  t127 <= cordic_s17_mode and t155;
-  cordic_s18_z_next <= cordic_s18_z_mux when t127 = '1' else cordic_s17_z;
-  t205 <= unsigned'(t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
-        t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
-        t116(23) &
-        t116(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  cordic_s18_x_add <= cordic_s17_x + t205;
-  cordic_s18_x_sub <= cordic_s17_x - t205;
+  t114 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
+  t115 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
+  t153 <= not cordic_s17_err;
+  t125 <= cordic_s17_mode and t153;
+  cordic_s18_z_next <= cordic_s18_z_mux when t125 = '1' else cordic_s17_z;
+  t203 <= unsigned'(t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
+        t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
+        t114(23) &
+        t114(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  cordic_s18_x_add <= cordic_s17_x + t203;
+  cordic_s18_x_sub <= cordic_s17_x - t203;
   cordic_s18_x_mux <= cordic_s18_x_add when cordic_s18_x_xor = '1' else cordic_s18_x_sub;
-  cordic_s18_x_next <= cordic_s18_x_mux when t127 = '1' else cordic_s17_x;
-  t206 <= unsigned'(t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) &
-        t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) &
-        t117(23) &
-        t117(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  cordic_s18_y_add <= cordic_s17_y + t206;
-  cordic_s18_y_sub <= cordic_s17_y - t206;
+  cordic_s18_x_next <= cordic_s18_x_mux when t125 = '1' else cordic_s17_x;
+  t204 <= unsigned'(t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
+        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
+        t115(23) &
+        t115(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  cordic_s18_y_add <= cordic_s17_y + t204;
+  cordic_s18_y_sub <= cordic_s17_y - t204;
   cordic_s18_y_mux <= cordic_s18_y_add when cordic_s18_pos = '1' else cordic_s18_y_sub;
-  cordic_s18_y_next <= cordic_s18_y_mux when t127 = '1' else cordic_s17_y;
+  cordic_s18_y_next <= cordic_s18_y_mux when t125 = '1' else cordic_s17_y;
 
   -- ==== a ====
-  a_in_mux <= unsigned'("0000000000000000") when word(31) = '1' else v_pose_margin;
-  a_in_mux_2 <= unsigned'("0000000000000000") when word(32) = '1' else a_in_mux;
-  a_in_mux_3 <= unsigned'("0000000000000000") when word(33) = '1' else a_in_mux_2;
-  a_in_mux_4 <= v_chk_az_margin when word(31) = '1' else v_chk_az_abs;
-  a_in_mux_5 <= v_chk_ay_fold when word(31) = '1' else v_chk_ay_margin;
-  a_in_mux_6 <= a_in_mux_4 when word(32) = '1' else a_in_mux_5;
-  a_in_mux_7 <= v_chk_ay_abs when word(31) = '1' else v_chk_ax_fold;
-  a_in_mux_8 <= v_chk_ax_margin when word(31) = '1' else v_chk_ax_abs;
-  a_in_mux_9 <= a_in_mux_7 when word(32) = '1' else a_in_mux_8;
-  a_in_mux_10 <= a_in_mux_6 when word(33) = '1' else a_in_mux_9;
-  a_in_mux_11 <= a_in_mux_3 when word(34) = '1' else a_in_mux_10;
-  a_in_mux_12 <= unsigned'("0000000000000000") when word(35) = '1' else a_in_mux_11;
-  a_in_mux_13 <= unsigned'("0000000000000000") when word(36) = '1' else a_in_mux_12;
-  a_in_mux_14 <= unsigned'("0000000000000000") when word(37) = '1' else a_in_mux_13;
-  a_in_mux_15 <= v_chk_no_fold when word(31) = '1' else v_chk_no_margin;
-  a_in_mux_16 <= v_chk_no_abs when word(31) = '1' else v_chk_oo_fold;
-  a_in_mux_17 <= a_in_mux_15 when word(32) = '1' else a_in_mux_16;
-  a_in_mux_18 <= v_chk_oo_margin when word(31) = '1' else v_chk_oo_abs;
-  a_in_mux_19 <= v_chk_nn_margin when word(31) = '1' else v_chk_nn_abs;
-  a_in_mux_20 <= a_in_mux_18 when word(32) = '1' else a_in_mux_19;
-  a_in_mux_21 <= a_in_mux_17 when word(33) = '1' else a_in_mux_20;
-  a_in_mux_22 <= v_chk_az when word(31) = '1' else v_chk_az_1;
-  a_in_mux_23 <= v_chk_ay when word(31) = '1' else v_chk_ay_1;
-  a_in_mux_24 <= a_in_mux_22 when word(32) = '1' else a_in_mux_23;
-  a_in_mux_25 <= v_chk_ax when word(31) = '1' else v_chk_ax_1;
-  a_in_mux_26 <= v_chk_no when word(31) = '1' else v_chk_no_yz;
-  a_in_mux_27 <= a_in_mux_25 when word(32) = '1' else a_in_mux_26;
-  a_in_mux_28 <= a_in_mux_24 when word(33) = '1' else a_in_mux_27;
-  a_in_mux_29 <= a_in_mux_21 when word(34) = '1' else a_in_mux_28;
-  a_in_mux_30 <= v_chk_no_z when word(31) = '1' else v_chk_oo;
-  a_in_mux_31 <= v_chk_oo_yz when word(31) = '1' else v_chk_oo_z;
-  a_in_mux_32 <= a_in_mux_30 when word(32) = '1' else a_in_mux_31;
-  a_in_mux_33 <= v_chk_nn when word(31) = '1' else v_chk_nn_yz;
-  a_in_mux_34 <= v_chk_nn_z when word(31) = '1' else v_mnz;
-  a_in_mux_35 <= a_in_mux_33 when word(32) = '1' else a_in_mux_34;
-  a_in_mux_36 <= a_in_mux_32 when word(33) = '1' else a_in_mux_35;
-  a_in_mux_37 <= v_mnx when word(31) = '1' else v_theta6;
-  a_in_mux_38 <= v_theta6_sing when word(31) = '1' else v_wrist_rest;
-  a_in_mux_39 <= a_in_mux_37 when word(32) = '1' else a_in_mux_38;
-  a_in_mux_40 <= v_wrist_sum when word(31) = '1' else v_minus_ob_x;
-  a_in_mux_41 <= v_sing_n when word(31) = '1' else v_theta4;
-  a_in_mux_42 <= a_in_mux_40 when word(32) = '1' else a_in_mux_41;
-  a_in_mux_43 <= a_in_mux_39 when word(33) = '1' else a_in_mux_42;
-  a_in_mux_44 <= a_in_mux_36 when word(34) = '1' else a_in_mux_43;
-  a_in_mux_45 <= a_in_mux_29 when word(35) = '1' else a_in_mux_44;
-  a_in_mux_46 <= v_wrist_margin when word(31) = '1' else v_theta6_vec;
-  a_in_mux_47 <= v_wrist_o when word(31) = '1' else v_minus_ob_y;
-  a_in_mux_48 <= a_in_mux_46 when word(32) = '1' else a_in_mux_47;
-  a_in_mux_49 <= v_wrist_n when word(31) = '1' else v_theta5;
-  a_in_mux_50 <= v_S5 when word(31) = '1' else v_theta4_reg;
-  a_in_mux_51 <= a_in_mux_49 when word(32) = '1' else a_in_mux_50;
-  a_in_mux_52 <= a_in_mux_48 when word(33) = '1' else a_in_mux_51;
-  a_in_mux_53 <= v_phi4_flip when word(31) = '1' else v_phi4;
-  a_in_mux_54 <= v_s5_mag when word(31) = '1' else v_minus_ab_x;
-  a_in_mux_55 <= a_in_mux_53 when word(32) = '1' else a_in_mux_54;
-  a_in_mux_56 <= v_u_wrist when word(31) = '1' else v_abx_mc_cur4;
-  a_in_mux_57 <= v_ab_y when word(31) = '1' else v_ab_x;
-  a_in_mux_58 <= a_in_mux_56 when word(32) = '1' else a_in_mux_57;
-  a_in_mux_59 <= a_in_mux_55 when word(33) = '1' else a_in_mux_58;
-  a_in_mux_60 <= a_in_mux_52 when word(34) = '1' else a_in_mux_59;
-  a_in_mux_61 <= v_ob_y when word(31) = '1' else v_ob_x;
-  a_in_mux_62 <= v_nb_y when word(31) = '1' else v_H8;
-  a_in_mux_63 <= a_in_mux_61 when word(32) = '1' else a_in_mux_62;
-  a_in_mux_64 <= v_ab_z when word(31) = '1' else v_a1x;
-  a_in_mux_65 <= v_ob_z when word(31) = '1' else v_o1x;
-  a_in_mux_66 <= a_in_mux_64 when word(32) = '1' else a_in_mux_65;
-  a_in_mux_67 <= a_in_mux_63 when word(33) = '1' else a_in_mux_66;
-  a_in_mux_68 <= v_nb_z when word(31) = '1' else v_H7;
-  a_in_mux_69 <= v_psi when word(31) = '1' else v_theta2;
-  a_in_mux_70 <= a_in_mux_68 when word(32) = '1' else a_in_mux_69;
-  a_in_mux_71 <= v_minus_H6 when word(31) = '1' else v_minus_H5;
-  a_in_mux_72 <= v_H6 when word(31) = '1' else v_H3_g;
-  a_in_mux_73 <= a_in_mux_71 when word(32) = '1' else a_in_mux_72;
-  a_in_mux_74 <= a_in_mux_70 when word(33) = '1' else a_in_mux_73;
-  a_in_mux_75 <= a_in_mux_67 when word(34) = '1' else a_in_mux_74;
-  a_in_mux_76 <= a_in_mux_60 when word(35) = '1' else a_in_mux_75;
-  a_in_mux_77 <= a_in_mux_45 when word(36) = '1' else a_in_mux_76;
-  a_in_mux_78 <= v_H5 when word(31) = '1' else v_minus_H3_H4;
-  a_in_mux_79 <= v_minus_H3 when word(31) = '1' else v_H3;
-  a_in_mux_80 <= a_in_mux_78 when word(32) = '1' else a_in_mux_79;
-  a_in_mux_81 <= v_H2 when word(31) = '1' else v_theta3;
-  a_in_mux_82 <= v_C3 when word(31) = '1' else v_C3_mag;
-  a_in_mux_83 <= a_in_mux_81 when word(32) = '1' else a_in_mux_82;
-  a_in_mux_84 <= a_in_mux_80 when word(33) = '1' else a_in_mux_83;
-  a_in_mux_85 <= v_H1 when word(31) = '1' else v_H1_xy;
-  a_in_mux_86 <= v_H1_y when word(31) = '1' else v_H4;
-  a_in_mux_87 <= a_in_mux_85 when word(32) = '1' else a_in_mux_86;
-  a_in_mux_88 <= v_theta1 when word(31) = '1' else v_shoulder_margin;
-  a_in_mux_89 <= v_theta1_reg when word(31) = '1' else v_phi1_flip;
-  a_in_mux_90 <= a_in_mux_88 when word(32) = '1' else a_in_mux_89;
-  a_in_mux_91 <= a_in_mux_87 when word(33) = '1' else a_in_mux_90;
-  a_in_mux_92 <= a_in_mux_84 when word(34) = '1' else a_in_mux_91;
-  a_in_mux_93 <= v_phi1 when word(31) = '1' else v_rho;
-  a_in_mux_94 <= v_u_shoulder when word(31) = '1' else v_pwy_s_cur1;
-  a_in_mux_95 <= a_in_mux_93 when word(32) = '1' else a_in_mux_94;
-  a_in_mux_96 <= v_l1_minus_pwz when word(31) = '1' else v_pwz;
-  a_in_mux_97 <= v_pwy when word(31) = '1' else v_pwx;
-  a_in_mux_98 <= a_in_mux_96 when word(32) = '1' else a_in_mux_97;
-  a_in_mux_99 <= a_in_mux_95 when word(33) = '1' else a_in_mux_98;
-  a_in_mux_100 <= v_may when word(31) = '1' else v_moy;
-  a_in_mux_101 <= v_mny when word(31) = '1' else v_mc_cur4;
-  a_in_mux_102 <= a_in_mux_100 when word(32) = '1' else a_in_mux_101;
-  a_in_mux_103 <= v_s_cur4 when word(31) = '1' else v_c_cur3;
-  a_in_mux_104 <= v_s_cur1 when word(31) = '1' else v_c_cur1;
-  a_in_mux_105 <= a_in_mux_103 when word(32) = '1' else a_in_mux_104;
-  a_in_mux_106 <= a_in_mux_102 when word(33) = '1' else a_in_mux_105;
-  a_in_mux_107 <= a_in_mux_99 when word(34) = '1' else a_in_mux_106;
-  a_in_mux_108 <= a_in_mux_92 when word(35) = '1' else a_in_mux_107;
-  a_in_mux_109 <= unsigned'("00000000000100") when word(31) = '1' else unsigned'("11001001000100");
-  a_in_mux_110 <= unsigned'("00000000000100") when word(32) = '1' else a_in_mux_109;
-  a_in_mux_111 <= unsigned'("1111100000000000") when word(31) = '1' else unsigned'("0000100000000000");
-  a_in_mux_112 <= unsigned'("000000000000") when word(31) = '1' else unsigned'("110011001101");
-  a_in_mux_113 <= a_in_mux_111 when word(32) = '1' else unsigned'("0001" & a_in_mux_112);
-  a_in_mux_114 <= unsigned'("00" & a_in_mux_110) when word(33) = '1' else a_in_mux_113;
-  a_in_mux_115 <= unsigned'("0001100001010") when word(31) = '1' else unsigned'("1110100011111");
-  a_in_mux_116 <= unsigned'("0000011100110011") when word(31) = '1' else unsigned'("1111000000000000");
-  a_in_mux_117 <= unsigned'("111" & a_in_mux_115) when word(32) = '1' else a_in_mux_116;
-  a_in_mux_118 <= unsigned'("1000000000000") when word(31) = '1' else unsigned'("0000000000000");
-  a_in_mux_119 <= v_cur6 when word(31) = '1' else v_cur5;
-  a_in_mux_120 <= unsigned'("000" & a_in_mux_118) when word(32) = '1' else a_in_mux_119;
-  a_in_mux_121 <= a_in_mux_117 when word(33) = '1' else a_in_mux_120;
-  a_in_mux_122 <= a_in_mux_114 when word(34) = '1' else a_in_mux_121;
-  a_in_mux_123 <= v_cur4 when word(31) = '1' else v_cur3;
-  a_in_mux_124 <= v_cur2 when word(31) = '1' else v_cur1;
-  a_in_mux_125 <= a_in_mux_123 when word(32) = '1' else a_in_mux_124;
-  a_in_mux_126 <= v_az when word(31) = '1' else v_ay;
-  a_in_mux_127 <= v_ax when word(31) = '1' else v_oz;
-  a_in_mux_128 <= a_in_mux_126 when word(32) = '1' else a_in_mux_127;
-  a_in_mux_129 <= a_in_mux_125 when word(33) = '1' else a_in_mux_128;
-  a_in_mux_130 <= v_oy when word(31) = '1' else v_ox;
-  a_in_mux_131 <= v_nz when word(31) = '1' else v_ny;
-  a_in_mux_132 <= a_in_mux_130 when word(32) = '1' else a_in_mux_131;
-  a_in_mux_133 <= v_nx when word(31) = '1' else v_pz;
-  a_in_mux_134 <= v_py when word(31) = '1' else v_px;
-  a_in_mux_135 <= a_in_mux_133 when word(32) = '1' else a_in_mux_134;
-  a_in_mux_136 <= a_in_mux_132 when word(33) = '1' else a_in_mux_135;
-  a_in_mux_137 <= a_in_mux_129 when word(34) = '1' else a_in_mux_136;
-  a_in_mux_138 <= a_in_mux_122 when word(35) = '1' else a_in_mux_137;
-  a_in_mux_139 <= a_in_mux_108 when word(36) = '1' else a_in_mux_138;
-  a_in_mux_140 <= a_in_mux_77 when word(37) = '1' else a_in_mux_139;
-  a_in <= a_in_mux_14 when word(38) = '1' else a_in_mux_140;
+  a_in_mux <= unsigned'("0000000000000000") when word(28) = '1' else v_pose_margin;
+  a_in_mux_2 <= unsigned'("0000000000000000") when word(29) = '1' else a_in_mux;
+  a_in_mux_3 <= unsigned'("0000000000000000") when word(30) = '1' else a_in_mux_2;
+  a_in_mux_4 <= v_chk_az_margin when word(28) = '1' else v_chk_az_abs;
+  a_in_mux_5 <= v_chk_ay_fold when word(28) = '1' else v_chk_ay_margin;
+  a_in_mux_6 <= a_in_mux_4 when word(29) = '1' else a_in_mux_5;
+  a_in_mux_7 <= v_chk_ay_abs when word(28) = '1' else v_chk_ax_fold;
+  a_in_mux_8 <= v_chk_ax_margin when word(28) = '1' else v_chk_ax_abs;
+  a_in_mux_9 <= a_in_mux_7 when word(29) = '1' else a_in_mux_8;
+  a_in_mux_10 <= a_in_mux_6 when word(30) = '1' else a_in_mux_9;
+  a_in_mux_11 <= a_in_mux_3 when word(31) = '1' else a_in_mux_10;
+  a_in_mux_12 <= unsigned'("0000000000000000") when word(32) = '1' else a_in_mux_11;
+  a_in_mux_13 <= unsigned'("0000000000000000") when word(33) = '1' else a_in_mux_12;
+  a_in_mux_14 <= unsigned'("0000000000000000") when word(34) = '1' else a_in_mux_13;
+  a_in_mux_15 <= v_chk_no_fold when word(28) = '1' else v_chk_no_margin;
+  a_in_mux_16 <= v_chk_no_abs when word(28) = '1' else v_chk_oo_fold;
+  a_in_mux_17 <= a_in_mux_15 when word(29) = '1' else a_in_mux_16;
+  a_in_mux_18 <= v_chk_oo_margin when word(28) = '1' else v_chk_oo_abs;
+  a_in_mux_19 <= v_chk_nn_margin when word(28) = '1' else v_chk_nn_abs;
+  a_in_mux_20 <= a_in_mux_18 when word(29) = '1' else a_in_mux_19;
+  a_in_mux_21 <= a_in_mux_17 when word(30) = '1' else a_in_mux_20;
+  a_in_mux_22 <= v_chk_az when word(28) = '1' else v_chk_az_1;
+  a_in_mux_23 <= v_chk_ay when word(28) = '1' else v_chk_ay_1;
+  a_in_mux_24 <= a_in_mux_22 when word(29) = '1' else a_in_mux_23;
+  a_in_mux_25 <= v_chk_ax when word(28) = '1' else v_chk_ax_1;
+  a_in_mux_26 <= v_chk_no when word(28) = '1' else v_chk_no_yz;
+  a_in_mux_27 <= a_in_mux_25 when word(29) = '1' else a_in_mux_26;
+  a_in_mux_28 <= a_in_mux_24 when word(30) = '1' else a_in_mux_27;
+  a_in_mux_29 <= a_in_mux_21 when word(31) = '1' else a_in_mux_28;
+  a_in_mux_30 <= v_chk_no_z when word(28) = '1' else v_chk_oo;
+  a_in_mux_31 <= v_chk_oo_yz when word(28) = '1' else v_chk_oo_z;
+  a_in_mux_32 <= a_in_mux_30 when word(29) = '1' else a_in_mux_31;
+  a_in_mux_33 <= v_chk_nn when word(28) = '1' else v_chk_nn_yz;
+  a_in_mux_34 <= v_chk_nn_z when word(28) = '1' else v_mnz;
+  a_in_mux_35 <= a_in_mux_33 when word(29) = '1' else a_in_mux_34;
+  a_in_mux_36 <= a_in_mux_32 when word(30) = '1' else a_in_mux_35;
+  a_in_mux_37 <= v_mnx when word(28) = '1' else v_theta6;
+  a_in_mux_38 <= v_theta6_sing when word(28) = '1' else v_wrist_rest;
+  a_in_mux_39 <= a_in_mux_37 when word(29) = '1' else a_in_mux_38;
+  a_in_mux_40 <= v_wrist_sum when word(28) = '1' else v_minus_ob_x;
+  a_in_mux_41 <= v_sing_n when word(28) = '1' else v_theta4;
+  a_in_mux_42 <= a_in_mux_40 when word(29) = '1' else a_in_mux_41;
+  a_in_mux_43 <= a_in_mux_39 when word(30) = '1' else a_in_mux_42;
+  a_in_mux_44 <= a_in_mux_36 when word(31) = '1' else a_in_mux_43;
+  a_in_mux_45 <= a_in_mux_29 when word(32) = '1' else a_in_mux_44;
+  a_in_mux_46 <= v_wrist_margin when word(28) = '1' else v_theta6_vec;
+  a_in_mux_47 <= v_wrist_o when word(28) = '1' else v_minus_ob_y;
+  a_in_mux_48 <= a_in_mux_46 when word(29) = '1' else a_in_mux_47;
+  a_in_mux_49 <= v_wrist_n when word(28) = '1' else v_theta5;
+  a_in_mux_50 <= v_S5 when word(28) = '1' else v_theta4_reg;
+  a_in_mux_51 <= a_in_mux_49 when word(29) = '1' else a_in_mux_50;
+  a_in_mux_52 <= a_in_mux_48 when word(30) = '1' else a_in_mux_51;
+  a_in_mux_53 <= v_phi4_flip when word(28) = '1' else v_phi4;
+  a_in_mux_54 <= v_s5_mag when word(28) = '1' else v_minus_ab_x;
+  a_in_mux_55 <= a_in_mux_53 when word(29) = '1' else a_in_mux_54;
+  a_in_mux_56 <= v_u_wrist when word(28) = '1' else v_abx_mc_cur4;
+  a_in_mux_57 <= v_ab_y when word(28) = '1' else v_ab_x;
+  a_in_mux_58 <= a_in_mux_56 when word(29) = '1' else a_in_mux_57;
+  a_in_mux_59 <= a_in_mux_55 when word(30) = '1' else a_in_mux_58;
+  a_in_mux_60 <= a_in_mux_52 when word(31) = '1' else a_in_mux_59;
+  a_in_mux_61 <= v_ob_y when word(28) = '1' else v_ob_x;
+  a_in_mux_62 <= v_nb_y when word(28) = '1' else v_H8;
+  a_in_mux_63 <= a_in_mux_61 when word(29) = '1' else a_in_mux_62;
+  a_in_mux_64 <= v_ab_z when word(28) = '1' else v_a1x;
+  a_in_mux_65 <= v_ob_z when word(28) = '1' else v_o1x;
+  a_in_mux_66 <= a_in_mux_64 when word(29) = '1' else a_in_mux_65;
+  a_in_mux_67 <= a_in_mux_63 when word(30) = '1' else a_in_mux_66;
+  a_in_mux_68 <= v_nb_z when word(28) = '1' else v_H7;
+  a_in_mux_69 <= v_psi when word(28) = '1' else v_theta2;
+  a_in_mux_70 <= a_in_mux_68 when word(29) = '1' else a_in_mux_69;
+  a_in_mux_71 <= v_minus_H6 when word(28) = '1' else v_minus_H5;
+  a_in_mux_72 <= v_H6 when word(28) = '1' else v_H3_g;
+  a_in_mux_73 <= a_in_mux_71 when word(29) = '1' else a_in_mux_72;
+  a_in_mux_74 <= a_in_mux_70 when word(30) = '1' else a_in_mux_73;
+  a_in_mux_75 <= a_in_mux_67 when word(31) = '1' else a_in_mux_74;
+  a_in_mux_76 <= a_in_mux_60 when word(32) = '1' else a_in_mux_75;
+  a_in_mux_77 <= a_in_mux_45 when word(33) = '1' else a_in_mux_76;
+  a_in_mux_78 <= v_H5 when word(28) = '1' else v_minus_H3_H4;
+  a_in_mux_79 <= v_minus_H3 when word(28) = '1' else v_H3;
+  a_in_mux_80 <= a_in_mux_78 when word(29) = '1' else a_in_mux_79;
+  a_in_mux_81 <= v_H2 when word(28) = '1' else v_theta3;
+  a_in_mux_82 <= v_C3 when word(28) = '1' else v_C3_mag;
+  a_in_mux_83 <= a_in_mux_81 when word(29) = '1' else a_in_mux_82;
+  a_in_mux_84 <= a_in_mux_80 when word(30) = '1' else a_in_mux_83;
+  a_in_mux_85 <= v_H1 when word(28) = '1' else v_H1_xy;
+  a_in_mux_86 <= v_H1_y when word(28) = '1' else v_H4;
+  a_in_mux_87 <= a_in_mux_85 when word(29) = '1' else a_in_mux_86;
+  a_in_mux_88 <= v_theta1 when word(28) = '1' else v_shoulder_margin;
+  a_in_mux_89 <= v_theta1_reg when word(28) = '1' else v_phi1_flip;
+  a_in_mux_90 <= a_in_mux_88 when word(29) = '1' else a_in_mux_89;
+  a_in_mux_91 <= a_in_mux_87 when word(30) = '1' else a_in_mux_90;
+  a_in_mux_92 <= a_in_mux_84 when word(31) = '1' else a_in_mux_91;
+  a_in_mux_93 <= v_phi1 when word(28) = '1' else v_rho;
+  a_in_mux_94 <= v_u_shoulder when word(28) = '1' else v_pwy_s_cur1;
+  a_in_mux_95 <= a_in_mux_93 when word(29) = '1' else a_in_mux_94;
+  a_in_mux_96 <= v_l1_minus_pwz when word(28) = '1' else v_pwz;
+  a_in_mux_97 <= v_pwy when word(28) = '1' else v_pwx;
+  a_in_mux_98 <= a_in_mux_96 when word(29) = '1' else a_in_mux_97;
+  a_in_mux_99 <= a_in_mux_95 when word(30) = '1' else a_in_mux_98;
+  a_in_mux_100 <= v_may when word(28) = '1' else v_moy;
+  a_in_mux_101 <= v_mny when word(28) = '1' else v_mc_cur4;
+  a_in_mux_102 <= a_in_mux_100 when word(29) = '1' else a_in_mux_101;
+  a_in_mux_103 <= v_s_cur4 when word(28) = '1' else v_c_cur3;
+  a_in_mux_104 <= v_s_cur1 when word(28) = '1' else v_c_cur1;
+  a_in_mux_105 <= a_in_mux_103 when word(29) = '1' else a_in_mux_104;
+  a_in_mux_106 <= a_in_mux_102 when word(30) = '1' else a_in_mux_105;
+  a_in_mux_107 <= a_in_mux_99 when word(31) = '1' else a_in_mux_106;
+  a_in_mux_108 <= a_in_mux_92 when word(32) = '1' else a_in_mux_107;
+  a_in_mux_109 <= unsigned'("00000000000100") when word(28) = '1' else unsigned'("11001001000100");
+  a_in_mux_110 <= unsigned'("00000000000100") when word(29) = '1' else a_in_mux_109;
+  a_in_mux_111 <= unsigned'("1111100000000000") when word(28) = '1' else unsigned'("0000100000000000");
+  a_in_mux_112 <= unsigned'("000000000000") when word(28) = '1' else unsigned'("110011001101");
+  a_in_mux_113 <= a_in_mux_111 when word(29) = '1' else unsigned'("0001" & a_in_mux_112);
+  a_in_mux_114 <= unsigned'("00" & a_in_mux_110) when word(30) = '1' else a_in_mux_113;
+  a_in_mux_115 <= unsigned'("0001100001010") when word(28) = '1' else unsigned'("1110100011111");
+  a_in_mux_116 <= unsigned'("0000011100110011") when word(28) = '1' else unsigned'("1111000000000000");
+  a_in_mux_117 <= unsigned'("111" & a_in_mux_115) when word(29) = '1' else a_in_mux_116;
+  a_in_mux_118 <= unsigned'("1000000000000") when word(28) = '1' else unsigned'("0000000000000");
+  a_in_mux_119 <= v_cur6 when word(28) = '1' else v_cur5;
+  a_in_mux_120 <= unsigned'("000" & a_in_mux_118) when word(29) = '1' else a_in_mux_119;
+  a_in_mux_121 <= a_in_mux_117 when word(30) = '1' else a_in_mux_120;
+  a_in_mux_122 <= a_in_mux_114 when word(31) = '1' else a_in_mux_121;
+  a_in_mux_123 <= v_cur4 when word(28) = '1' else v_cur3;
+  a_in_mux_124 <= v_cur2 when word(28) = '1' else v_cur1;
+  a_in_mux_125 <= a_in_mux_123 when word(29) = '1' else a_in_mux_124;
+  a_in_mux_126 <= v_az when word(28) = '1' else v_ay;
+  a_in_mux_127 <= v_ax when word(28) = '1' else v_oz;
+  a_in_mux_128 <= a_in_mux_126 when word(29) = '1' else a_in_mux_127;
+  a_in_mux_129 <= a_in_mux_125 when word(30) = '1' else a_in_mux_128;
+  a_in_mux_130 <= v_oy when word(28) = '1' else v_ox;
+  a_in_mux_131 <= v_nz when word(28) = '1' else v_ny;
+  a_in_mux_132 <= a_in_mux_130 when word(29) = '1' else a_in_mux_131;
+  a_in_mux_133 <= v_nx when word(28) = '1' else v_pz;
+  a_in_mux_134 <= v_py when word(28) = '1' else v_px;
+  a_in_mux_135 <= a_in_mux_133 when word(29) = '1' else a_in_mux_134;
+  a_in_mux_136 <= a_in_mux_132 when word(30) = '1' else a_in_mux_135;
+  a_in_mux_137 <= a_in_mux_129 when word(31) = '1' else a_in_mux_136;
+  a_in_mux_138 <= a_in_mux_122 when word(32) = '1' else a_in_mux_137;
+  a_in_mux_139 <= a_in_mux_108 when word(33) = '1' else a_in_mux_138;
+  a_in_mux_140 <= a_in_mux_77 when word(34) = '1' else a_in_mux_139;
+  a_in <= a_in_mux_14 when word(35) = '1' else a_in_mux_140;
 
   -- ==== arith b ====
-  arith_b_in_mux <= unsigned'("0000000000000000") when word(39) = '1' else v_pose_margin;
-  arith_b_in_mux_2 <= unsigned'("0000000000000000") when word(40) = '1' else arith_b_in_mux;
-  arith_b_in_mux_3 <= unsigned'("0000000000000000") when word(41) = '1' else arith_b_in_mux_2;
-  arith_b_in_mux_4 <= v_chk_az_margin when word(39) = '1' else v_chk_az_abs;
-  arith_b_in_mux_5 <= v_chk_ay_fold when word(39) = '1' else v_chk_ay_margin;
-  arith_b_in_mux_6 <= arith_b_in_mux_4 when word(40) = '1' else arith_b_in_mux_5;
-  arith_b_in_mux_7 <= v_chk_ay_abs when word(39) = '1' else v_chk_ax_fold;
-  arith_b_in_mux_8 <= v_chk_ax_margin when word(39) = '1' else v_chk_ax_abs;
-  arith_b_in_mux_9 <= arith_b_in_mux_7 when word(40) = '1' else arith_b_in_mux_8;
-  arith_b_in_mux_10 <= arith_b_in_mux_6 when word(41) = '1' else arith_b_in_mux_9;
-  arith_b_in_mux_11 <= arith_b_in_mux_3 when word(42) = '1' else arith_b_in_mux_10;
-  arith_b_in_mux_12 <= unsigned'("0000000000000000") when word(43) = '1' else arith_b_in_mux_11;
-  arith_b_in_mux_13 <= unsigned'("0000000000000000") when word(44) = '1' else arith_b_in_mux_12;
-  arith_b_in_mux_14 <= unsigned'("0000000000000000") when word(45) = '1' else arith_b_in_mux_13;
-  arith_b_in_mux_15 <= v_chk_no_fold when word(39) = '1' else v_chk_no_margin;
-  arith_b_in_mux_16 <= v_chk_no_abs when word(39) = '1' else v_chk_oo_fold;
-  arith_b_in_mux_17 <= arith_b_in_mux_15 when word(40) = '1' else arith_b_in_mux_16;
-  arith_b_in_mux_18 <= v_chk_oo_margin when word(39) = '1' else v_chk_oo_abs;
-  arith_b_in_mux_19 <= v_chk_nn_margin when word(39) = '1' else v_chk_nn_abs;
-  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(40) = '1' else arith_b_in_mux_19;
-  arith_b_in_mux_21 <= arith_b_in_mux_17 when word(41) = '1' else arith_b_in_mux_20;
-  arith_b_in_mux_22 <= v_chk_az when word(39) = '1' else v_chk_az_1;
-  arith_b_in_mux_23 <= v_chk_ay when word(39) = '1' else v_chk_ay_1;
-  arith_b_in_mux_24 <= arith_b_in_mux_22 when word(40) = '1' else arith_b_in_mux_23;
-  arith_b_in_mux_25 <= v_chk_ax when word(39) = '1' else v_chk_ax_1;
-  arith_b_in_mux_26 <= v_chk_no when word(39) = '1' else v_chk_no_yz;
-  arith_b_in_mux_27 <= arith_b_in_mux_25 when word(40) = '1' else arith_b_in_mux_26;
-  arith_b_in_mux_28 <= arith_b_in_mux_24 when word(41) = '1' else arith_b_in_mux_27;
-  arith_b_in_mux_29 <= arith_b_in_mux_21 when word(42) = '1' else arith_b_in_mux_28;
-  arith_b_in_mux_30 <= v_chk_no_z when word(39) = '1' else v_chk_oo;
-  arith_b_in_mux_31 <= v_chk_oo_yz when word(39) = '1' else v_chk_oo_z;
-  arith_b_in_mux_32 <= arith_b_in_mux_30 when word(40) = '1' else arith_b_in_mux_31;
-  arith_b_in_mux_33 <= v_chk_nn when word(39) = '1' else v_chk_nn_yz;
-  arith_b_in_mux_34 <= v_chk_nn_z when word(39) = '1' else v_mnz;
-  arith_b_in_mux_35 <= arith_b_in_mux_33 when word(40) = '1' else arith_b_in_mux_34;
-  arith_b_in_mux_36 <= arith_b_in_mux_32 when word(41) = '1' else arith_b_in_mux_35;
-  arith_b_in_mux_37 <= v_mnx when word(39) = '1' else v_theta6;
-  arith_b_in_mux_38 <= v_theta6_sing when word(39) = '1' else v_wrist_rest;
-  arith_b_in_mux_39 <= arith_b_in_mux_37 when word(40) = '1' else arith_b_in_mux_38;
-  arith_b_in_mux_40 <= v_wrist_sum when word(39) = '1' else v_minus_ob_x;
-  arith_b_in_mux_41 <= v_sing_n when word(39) = '1' else v_theta4;
-  arith_b_in_mux_42 <= arith_b_in_mux_40 when word(40) = '1' else arith_b_in_mux_41;
-  arith_b_in_mux_43 <= arith_b_in_mux_39 when word(41) = '1' else arith_b_in_mux_42;
-  arith_b_in_mux_44 <= arith_b_in_mux_36 when word(42) = '1' else arith_b_in_mux_43;
-  arith_b_in_mux_45 <= arith_b_in_mux_29 when word(43) = '1' else arith_b_in_mux_44;
-  arith_b_in_mux_46 <= v_wrist_margin when word(39) = '1' else v_theta6_vec;
-  arith_b_in_mux_47 <= v_wrist_o when word(39) = '1' else v_minus_ob_y;
-  arith_b_in_mux_48 <= arith_b_in_mux_46 when word(40) = '1' else arith_b_in_mux_47;
-  arith_b_in_mux_49 <= v_wrist_n when word(39) = '1' else v_theta5;
-  arith_b_in_mux_50 <= v_S5 when word(39) = '1' else v_theta4_reg;
-  arith_b_in_mux_51 <= arith_b_in_mux_49 when word(40) = '1' else arith_b_in_mux_50;
-  arith_b_in_mux_52 <= arith_b_in_mux_48 when word(41) = '1' else arith_b_in_mux_51;
-  arith_b_in_mux_53 <= v_phi4_flip when word(39) = '1' else v_phi4;
-  arith_b_in_mux_54 <= v_s5_mag when word(39) = '1' else v_minus_ab_x;
-  arith_b_in_mux_55 <= arith_b_in_mux_53 when word(40) = '1' else arith_b_in_mux_54;
-  arith_b_in_mux_56 <= v_u_wrist when word(39) = '1' else v_abx_mc_cur4;
-  arith_b_in_mux_57 <= v_ab_y when word(39) = '1' else v_ab_x;
-  arith_b_in_mux_58 <= arith_b_in_mux_56 when word(40) = '1' else arith_b_in_mux_57;
-  arith_b_in_mux_59 <= arith_b_in_mux_55 when word(41) = '1' else arith_b_in_mux_58;
-  arith_b_in_mux_60 <= arith_b_in_mux_52 when word(42) = '1' else arith_b_in_mux_59;
-  arith_b_in_mux_61 <= v_ob_y when word(39) = '1' else v_ob_x;
-  arith_b_in_mux_62 <= v_nb_y when word(39) = '1' else v_H8;
-  arith_b_in_mux_63 <= arith_b_in_mux_61 when word(40) = '1' else arith_b_in_mux_62;
-  arith_b_in_mux_64 <= v_ab_z when word(39) = '1' else v_a1x;
-  arith_b_in_mux_65 <= v_ob_z when word(39) = '1' else v_o1x;
-  arith_b_in_mux_66 <= arith_b_in_mux_64 when word(40) = '1' else arith_b_in_mux_65;
-  arith_b_in_mux_67 <= arith_b_in_mux_63 when word(41) = '1' else arith_b_in_mux_66;
-  arith_b_in_mux_68 <= v_nb_z when word(39) = '1' else v_H7;
-  arith_b_in_mux_69 <= v_psi when word(39) = '1' else v_theta2;
-  arith_b_in_mux_70 <= arith_b_in_mux_68 when word(40) = '1' else arith_b_in_mux_69;
-  arith_b_in_mux_71 <= v_minus_H6 when word(39) = '1' else v_minus_H5;
-  arith_b_in_mux_72 <= v_H6 when word(39) = '1' else v_H3_g;
-  arith_b_in_mux_73 <= arith_b_in_mux_71 when word(40) = '1' else arith_b_in_mux_72;
-  arith_b_in_mux_74 <= arith_b_in_mux_70 when word(41) = '1' else arith_b_in_mux_73;
-  arith_b_in_mux_75 <= arith_b_in_mux_67 when word(42) = '1' else arith_b_in_mux_74;
-  arith_b_in_mux_76 <= arith_b_in_mux_60 when word(43) = '1' else arith_b_in_mux_75;
-  arith_b_in_mux_77 <= arith_b_in_mux_45 when word(44) = '1' else arith_b_in_mux_76;
-  arith_b_in_mux_78 <= v_H5 when word(39) = '1' else v_minus_H3_H4;
-  arith_b_in_mux_79 <= v_minus_H3 when word(39) = '1' else v_H3;
-  arith_b_in_mux_80 <= arith_b_in_mux_78 when word(40) = '1' else arith_b_in_mux_79;
-  arith_b_in_mux_81 <= v_H2 when word(39) = '1' else v_theta3;
-  arith_b_in_mux_82 <= v_C3 when word(39) = '1' else v_C3_mag;
-  arith_b_in_mux_83 <= arith_b_in_mux_81 when word(40) = '1' else arith_b_in_mux_82;
-  arith_b_in_mux_84 <= arith_b_in_mux_80 when word(41) = '1' else arith_b_in_mux_83;
-  arith_b_in_mux_85 <= v_H1 when word(39) = '1' else v_H1_xy;
-  arith_b_in_mux_86 <= v_H1_y when word(39) = '1' else v_H4;
-  arith_b_in_mux_87 <= arith_b_in_mux_85 when word(40) = '1' else arith_b_in_mux_86;
-  arith_b_in_mux_88 <= v_theta1 when word(39) = '1' else v_shoulder_margin;
-  arith_b_in_mux_89 <= v_theta1_reg when word(39) = '1' else v_phi1_flip;
-  arith_b_in_mux_90 <= arith_b_in_mux_88 when word(40) = '1' else arith_b_in_mux_89;
-  arith_b_in_mux_91 <= arith_b_in_mux_87 when word(41) = '1' else arith_b_in_mux_90;
-  arith_b_in_mux_92 <= arith_b_in_mux_84 when word(42) = '1' else arith_b_in_mux_91;
-  arith_b_in_mux_93 <= v_phi1 when word(39) = '1' else v_rho;
-  arith_b_in_mux_94 <= v_u_shoulder when word(39) = '1' else v_pwy_s_cur1;
-  arith_b_in_mux_95 <= arith_b_in_mux_93 when word(40) = '1' else arith_b_in_mux_94;
-  arith_b_in_mux_96 <= v_l1_minus_pwz when word(39) = '1' else v_pwz;
-  arith_b_in_mux_97 <= v_pwy when word(39) = '1' else v_pwx;
-  arith_b_in_mux_98 <= arith_b_in_mux_96 when word(40) = '1' else arith_b_in_mux_97;
-  arith_b_in_mux_99 <= arith_b_in_mux_95 when word(41) = '1' else arith_b_in_mux_98;
-  arith_b_in_mux_100 <= v_may when word(39) = '1' else v_moy;
-  arith_b_in_mux_101 <= v_mny when word(39) = '1' else v_mc_cur4;
-  arith_b_in_mux_102 <= arith_b_in_mux_100 when word(40) = '1' else arith_b_in_mux_101;
-  arith_b_in_mux_103 <= v_s_cur4 when word(39) = '1' else v_c_cur3;
-  arith_b_in_mux_104 <= v_s_cur1 when word(39) = '1' else v_c_cur1;
-  arith_b_in_mux_105 <= arith_b_in_mux_103 when word(40) = '1' else arith_b_in_mux_104;
-  arith_b_in_mux_106 <= arith_b_in_mux_102 when word(41) = '1' else arith_b_in_mux_105;
-  arith_b_in_mux_107 <= arith_b_in_mux_99 when word(42) = '1' else arith_b_in_mux_106;
-  arith_b_in_mux_108 <= arith_b_in_mux_92 when word(43) = '1' else arith_b_in_mux_107;
-  arith_b_in_mux_109 <= unsigned'("00000000000100") when word(39) = '1' else unsigned'("11001001000100");
-  arith_b_in_mux_110 <= unsigned'("00000000000100") when word(40) = '1' else arith_b_in_mux_109;
-  arith_b_in_mux_111 <= unsigned'("1111100000000000") when word(39) = '1' else unsigned'("0000100000000000");
-  arith_b_in_mux_112 <= unsigned'("000000000000") when word(39) = '1' else unsigned'("110011001101");
-  arith_b_in_mux_113 <= arith_b_in_mux_111 when word(40) = '1' else unsigned'("0001" &
+  arith_b_in_mux <= unsigned'("0000000000000000") when word(40) = '1' else v_pose_margin;
+  arith_b_in_mux_2 <= unsigned'("0000000000000000") when word(41) = '1' else arith_b_in_mux;
+  arith_b_in_mux_3 <= unsigned'("0000000000000000") when word(42) = '1' else arith_b_in_mux_2;
+  arith_b_in_mux_4 <= v_chk_az_margin when word(40) = '1' else v_chk_az_abs;
+  arith_b_in_mux_5 <= v_chk_ay_fold when word(40) = '1' else v_chk_ay_margin;
+  arith_b_in_mux_6 <= arith_b_in_mux_4 when word(41) = '1' else arith_b_in_mux_5;
+  arith_b_in_mux_7 <= v_chk_ay_abs when word(40) = '1' else v_chk_ax_fold;
+  arith_b_in_mux_8 <= v_chk_ax_margin when word(40) = '1' else v_chk_ax_abs;
+  arith_b_in_mux_9 <= arith_b_in_mux_7 when word(41) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux_10 <= arith_b_in_mux_6 when word(42) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= arith_b_in_mux_3 when word(43) = '1' else arith_b_in_mux_10;
+  arith_b_in_mux_12 <= unsigned'("0000000000000000") when word(44) = '1' else arith_b_in_mux_11;
+  arith_b_in_mux_13 <= unsigned'("0000000000000000") when word(45) = '1' else arith_b_in_mux_12;
+  arith_b_in_mux_14 <= unsigned'("0000000000000000") when word(46) = '1' else arith_b_in_mux_13;
+  arith_b_in_mux_15 <= v_chk_no_fold when word(40) = '1' else v_chk_no_margin;
+  arith_b_in_mux_16 <= v_chk_no_abs when word(40) = '1' else v_chk_oo_fold;
+  arith_b_in_mux_17 <= arith_b_in_mux_15 when word(41) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= v_chk_oo_margin when word(40) = '1' else v_chk_oo_abs;
+  arith_b_in_mux_19 <= v_chk_nn_margin when word(40) = '1' else v_chk_nn_abs;
+  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(41) = '1' else arith_b_in_mux_19;
+  arith_b_in_mux_21 <= arith_b_in_mux_17 when word(42) = '1' else arith_b_in_mux_20;
+  arith_b_in_mux_22 <= v_chk_az when word(40) = '1' else v_chk_az_1;
+  arith_b_in_mux_23 <= v_chk_ay when word(40) = '1' else v_chk_ay_1;
+  arith_b_in_mux_24 <= arith_b_in_mux_22 when word(41) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= v_chk_ax when word(40) = '1' else v_chk_ax_1;
+  arith_b_in_mux_26 <= v_chk_no when word(40) = '1' else v_chk_no_yz;
+  arith_b_in_mux_27 <= arith_b_in_mux_25 when word(41) = '1' else arith_b_in_mux_26;
+  arith_b_in_mux_28 <= arith_b_in_mux_24 when word(42) = '1' else arith_b_in_mux_27;
+  arith_b_in_mux_29 <= arith_b_in_mux_21 when word(43) = '1' else arith_b_in_mux_28;
+  arith_b_in_mux_30 <= v_chk_no_z when word(40) = '1' else v_chk_oo;
+  arith_b_in_mux_31 <= v_chk_oo_yz when word(40) = '1' else v_chk_oo_z;
+  arith_b_in_mux_32 <= arith_b_in_mux_30 when word(41) = '1' else arith_b_in_mux_31;
+  arith_b_in_mux_33 <= v_chk_nn when word(40) = '1' else v_chk_nn_yz;
+  arith_b_in_mux_34 <= v_chk_nn_z when word(40) = '1' else v_mnz;
+  arith_b_in_mux_35 <= arith_b_in_mux_33 when word(41) = '1' else arith_b_in_mux_34;
+  arith_b_in_mux_36 <= arith_b_in_mux_32 when word(42) = '1' else arith_b_in_mux_35;
+  arith_b_in_mux_37 <= v_mnx when word(40) = '1' else v_theta6;
+  arith_b_in_mux_38 <= v_theta6_sing when word(40) = '1' else v_wrist_rest;
+  arith_b_in_mux_39 <= arith_b_in_mux_37 when word(41) = '1' else arith_b_in_mux_38;
+  arith_b_in_mux_40 <= v_wrist_sum when word(40) = '1' else v_minus_ob_x;
+  arith_b_in_mux_41 <= v_sing_n when word(40) = '1' else v_theta4;
+  arith_b_in_mux_42 <= arith_b_in_mux_40 when word(41) = '1' else arith_b_in_mux_41;
+  arith_b_in_mux_43 <= arith_b_in_mux_39 when word(42) = '1' else arith_b_in_mux_42;
+  arith_b_in_mux_44 <= arith_b_in_mux_36 when word(43) = '1' else arith_b_in_mux_43;
+  arith_b_in_mux_45 <= arith_b_in_mux_29 when word(44) = '1' else arith_b_in_mux_44;
+  arith_b_in_mux_46 <= v_wrist_margin when word(40) = '1' else v_theta6_vec;
+  arith_b_in_mux_47 <= v_wrist_o when word(40) = '1' else v_minus_ob_y;
+  arith_b_in_mux_48 <= arith_b_in_mux_46 when word(41) = '1' else arith_b_in_mux_47;
+  arith_b_in_mux_49 <= v_wrist_n when word(40) = '1' else v_theta5;
+  arith_b_in_mux_50 <= v_S5 when word(40) = '1' else v_theta4_reg;
+  arith_b_in_mux_51 <= arith_b_in_mux_49 when word(41) = '1' else arith_b_in_mux_50;
+  arith_b_in_mux_52 <= arith_b_in_mux_48 when word(42) = '1' else arith_b_in_mux_51;
+  arith_b_in_mux_53 <= v_phi4_flip when word(40) = '1' else v_phi4;
+  arith_b_in_mux_54 <= v_s5_mag when word(40) = '1' else v_minus_ab_x;
+  arith_b_in_mux_55 <= arith_b_in_mux_53 when word(41) = '1' else arith_b_in_mux_54;
+  arith_b_in_mux_56 <= v_u_wrist when word(40) = '1' else v_abx_mc_cur4;
+  arith_b_in_mux_57 <= v_ab_y when word(40) = '1' else v_ab_x;
+  arith_b_in_mux_58 <= arith_b_in_mux_56 when word(41) = '1' else arith_b_in_mux_57;
+  arith_b_in_mux_59 <= arith_b_in_mux_55 when word(42) = '1' else arith_b_in_mux_58;
+  arith_b_in_mux_60 <= arith_b_in_mux_52 when word(43) = '1' else arith_b_in_mux_59;
+  arith_b_in_mux_61 <= v_ob_y when word(40) = '1' else v_ob_x;
+  arith_b_in_mux_62 <= v_nb_y when word(40) = '1' else v_H8;
+  arith_b_in_mux_63 <= arith_b_in_mux_61 when word(41) = '1' else arith_b_in_mux_62;
+  arith_b_in_mux_64 <= v_ab_z when word(40) = '1' else v_a1x;
+  arith_b_in_mux_65 <= v_ob_z when word(40) = '1' else v_o1x;
+  arith_b_in_mux_66 <= arith_b_in_mux_64 when word(41) = '1' else arith_b_in_mux_65;
+  arith_b_in_mux_67 <= arith_b_in_mux_63 when word(42) = '1' else arith_b_in_mux_66;
+  arith_b_in_mux_68 <= v_nb_z when word(40) = '1' else v_H7;
+  arith_b_in_mux_69 <= v_psi when word(40) = '1' else v_theta2;
+  arith_b_in_mux_70 <= arith_b_in_mux_68 when word(41) = '1' else arith_b_in_mux_69;
+  arith_b_in_mux_71 <= v_minus_H6 when word(40) = '1' else v_minus_H5;
+  arith_b_in_mux_72 <= v_H6 when word(40) = '1' else v_H3_g;
+  arith_b_in_mux_73 <= arith_b_in_mux_71 when word(41) = '1' else arith_b_in_mux_72;
+  arith_b_in_mux_74 <= arith_b_in_mux_70 when word(42) = '1' else arith_b_in_mux_73;
+  arith_b_in_mux_75 <= arith_b_in_mux_67 when word(43) = '1' else arith_b_in_mux_74;
+  arith_b_in_mux_76 <= arith_b_in_mux_60 when word(44) = '1' else arith_b_in_mux_75;
+  arith_b_in_mux_77 <= arith_b_in_mux_45 when word(45) = '1' else arith_b_in_mux_76;
+  arith_b_in_mux_78 <= v_H5 when word(40) = '1' else v_minus_H3_H4;
+  arith_b_in_mux_79 <= v_minus_H3 when word(40) = '1' else v_H3;
+  arith_b_in_mux_80 <= arith_b_in_mux_78 when word(41) = '1' else arith_b_in_mux_79;
+  arith_b_in_mux_81 <= v_H2 when word(40) = '1' else v_theta3;
+  arith_b_in_mux_82 <= v_C3 when word(40) = '1' else v_C3_mag;
+  arith_b_in_mux_83 <= arith_b_in_mux_81 when word(41) = '1' else arith_b_in_mux_82;
+  arith_b_in_mux_84 <= arith_b_in_mux_80 when word(42) = '1' else arith_b_in_mux_83;
+  arith_b_in_mux_85 <= v_H1 when word(40) = '1' else v_H1_xy;
+  arith_b_in_mux_86 <= v_H1_y when word(40) = '1' else v_H4;
+  arith_b_in_mux_87 <= arith_b_in_mux_85 when word(41) = '1' else arith_b_in_mux_86;
+  arith_b_in_mux_88 <= v_theta1 when word(40) = '1' else v_shoulder_margin;
+  arith_b_in_mux_89 <= v_theta1_reg when word(40) = '1' else v_phi1_flip;
+  arith_b_in_mux_90 <= arith_b_in_mux_88 when word(41) = '1' else arith_b_in_mux_89;
+  arith_b_in_mux_91 <= arith_b_in_mux_87 when word(42) = '1' else arith_b_in_mux_90;
+  arith_b_in_mux_92 <= arith_b_in_mux_84 when word(43) = '1' else arith_b_in_mux_91;
+  arith_b_in_mux_93 <= v_phi1 when word(40) = '1' else v_rho;
+  arith_b_in_mux_94 <= v_u_shoulder when word(40) = '1' else v_pwy_s_cur1;
+  arith_b_in_mux_95 <= arith_b_in_mux_93 when word(41) = '1' else arith_b_in_mux_94;
+  arith_b_in_mux_96 <= v_l1_minus_pwz when word(40) = '1' else v_pwz;
+  arith_b_in_mux_97 <= v_pwy when word(40) = '1' else v_pwx;
+  arith_b_in_mux_98 <= arith_b_in_mux_96 when word(41) = '1' else arith_b_in_mux_97;
+  arith_b_in_mux_99 <= arith_b_in_mux_95 when word(42) = '1' else arith_b_in_mux_98;
+  arith_b_in_mux_100 <= v_may when word(40) = '1' else v_moy;
+  arith_b_in_mux_101 <= v_mny when word(40) = '1' else v_mc_cur4;
+  arith_b_in_mux_102 <= arith_b_in_mux_100 when word(41) = '1' else arith_b_in_mux_101;
+  arith_b_in_mux_103 <= v_s_cur4 when word(40) = '1' else v_c_cur3;
+  arith_b_in_mux_104 <= v_s_cur1 when word(40) = '1' else v_c_cur1;
+  arith_b_in_mux_105 <= arith_b_in_mux_103 when word(41) = '1' else arith_b_in_mux_104;
+  arith_b_in_mux_106 <= arith_b_in_mux_102 when word(42) = '1' else arith_b_in_mux_105;
+  arith_b_in_mux_107 <= arith_b_in_mux_99 when word(43) = '1' else arith_b_in_mux_106;
+  arith_b_in_mux_108 <= arith_b_in_mux_92 when word(44) = '1' else arith_b_in_mux_107;
+  arith_b_in_mux_109 <= unsigned'("00000000000100") when word(40) = '1' else unsigned'("11001001000100");
+  arith_b_in_mux_110 <= unsigned'("00000000000100") when word(41) = '1' else arith_b_in_mux_109;
+  arith_b_in_mux_111 <= unsigned'("1111100000000000") when word(40) = '1' else unsigned'("0000100000000000");
+  arith_b_in_mux_112 <= unsigned'("000000000000") when word(40) = '1' else unsigned'("110011001101");
+  arith_b_in_mux_113 <= arith_b_in_mux_111 when word(41) = '1' else unsigned'("0001" &
         arith_b_in_mux_112);
   arith_b_in_mux_114 <= unsigned'("00" &
-        arith_b_in_mux_110) when word(41) = '1' else arith_b_in_mux_113;
-  arith_b_in_mux_115 <= unsigned'("0001100001010") when word(39) = '1' else unsigned'("1110100011111");
-  arith_b_in_mux_116 <= unsigned'("0000011100110011") when word(39) = '1' else unsigned'("1111000000000000");
+        arith_b_in_mux_110) when word(42) = '1' else arith_b_in_mux_113;
+  arith_b_in_mux_115 <= unsigned'("0001100001010") when word(40) = '1' else unsigned'("1110100011111");
+  arith_b_in_mux_116 <= unsigned'("0000011100110011") when word(40) = '1' else unsigned'("1111000000000000");
   arith_b_in_mux_117 <= unsigned'("111" &
-        arith_b_in_mux_115) when word(40) = '1' else arith_b_in_mux_116;
-  arith_b_in_mux_118 <= unsigned'("1000000000000") when word(39) = '1' else unsigned'("0000000000000");
-  arith_b_in_mux_119 <= v_cur6 when word(39) = '1' else v_cur5;
+        arith_b_in_mux_115) when word(41) = '1' else arith_b_in_mux_116;
+  arith_b_in_mux_118 <= unsigned'("1000000000000") when word(40) = '1' else unsigned'("0000000000000");
+  arith_b_in_mux_119 <= v_cur6 when word(40) = '1' else v_cur5;
   arith_b_in_mux_120 <= unsigned'("000" &
-        arith_b_in_mux_118) when word(40) = '1' else arith_b_in_mux_119;
-  arith_b_in_mux_121 <= arith_b_in_mux_117 when word(41) = '1' else arith_b_in_mux_120;
-  arith_b_in_mux_122 <= arith_b_in_mux_114 when word(42) = '1' else arith_b_in_mux_121;
-  arith_b_in_mux_123 <= v_cur4 when word(39) = '1' else v_cur3;
-  arith_b_in_mux_124 <= v_cur2 when word(39) = '1' else v_cur1;
-  arith_b_in_mux_125 <= arith_b_in_mux_123 when word(40) = '1' else arith_b_in_mux_124;
-  arith_b_in_mux_126 <= v_az when word(39) = '1' else v_ay;
-  arith_b_in_mux_127 <= v_ax when word(39) = '1' else v_oz;
-  arith_b_in_mux_128 <= arith_b_in_mux_126 when word(40) = '1' else arith_b_in_mux_127;
-  arith_b_in_mux_129 <= arith_b_in_mux_125 when word(41) = '1' else arith_b_in_mux_128;
-  arith_b_in_mux_130 <= v_oy when word(39) = '1' else v_ox;
-  arith_b_in_mux_131 <= v_nz when word(39) = '1' else v_ny;
-  arith_b_in_mux_132 <= arith_b_in_mux_130 when word(40) = '1' else arith_b_in_mux_131;
-  arith_b_in_mux_133 <= v_nx when word(39) = '1' else v_pz;
-  arith_b_in_mux_134 <= v_py when word(39) = '1' else v_px;
-  arith_b_in_mux_135 <= arith_b_in_mux_133 when word(40) = '1' else arith_b_in_mux_134;
-  arith_b_in_mux_136 <= arith_b_in_mux_132 when word(41) = '1' else arith_b_in_mux_135;
-  arith_b_in_mux_137 <= arith_b_in_mux_129 when word(42) = '1' else arith_b_in_mux_136;
-  arith_b_in_mux_138 <= arith_b_in_mux_122 when word(43) = '1' else arith_b_in_mux_137;
-  arith_b_in_mux_139 <= arith_b_in_mux_108 when word(44) = '1' else arith_b_in_mux_138;
-  arith_b_in_mux_140 <= arith_b_in_mux_77 when word(45) = '1' else arith_b_in_mux_139;
-  arith_b_in <= arith_b_in_mux_14 when word(46) = '1' else arith_b_in_mux_140;
+        arith_b_in_mux_118) when word(41) = '1' else arith_b_in_mux_119;
+  arith_b_in_mux_121 <= arith_b_in_mux_117 when word(42) = '1' else arith_b_in_mux_120;
+  arith_b_in_mux_122 <= arith_b_in_mux_114 when word(43) = '1' else arith_b_in_mux_121;
+  arith_b_in_mux_123 <= v_cur4 when word(40) = '1' else v_cur3;
+  arith_b_in_mux_124 <= v_cur2 when word(40) = '1' else v_cur1;
+  arith_b_in_mux_125 <= arith_b_in_mux_123 when word(41) = '1' else arith_b_in_mux_124;
+  arith_b_in_mux_126 <= v_az when word(40) = '1' else v_ay;
+  arith_b_in_mux_127 <= v_ax when word(40) = '1' else v_oz;
+  arith_b_in_mux_128 <= arith_b_in_mux_126 when word(41) = '1' else arith_b_in_mux_127;
+  arith_b_in_mux_129 <= arith_b_in_mux_125 when word(42) = '1' else arith_b_in_mux_128;
+  arith_b_in_mux_130 <= v_oy when word(40) = '1' else v_ox;
+  arith_b_in_mux_131 <= v_nz when word(40) = '1' else v_ny;
+  arith_b_in_mux_132 <= arith_b_in_mux_130 when word(41) = '1' else arith_b_in_mux_131;
+  arith_b_in_mux_133 <= v_nx when word(40) = '1' else v_pz;
+  arith_b_in_mux_134 <= v_py when word(40) = '1' else v_px;
+  arith_b_in_mux_135 <= arith_b_in_mux_133 when word(41) = '1' else arith_b_in_mux_134;
+  arith_b_in_mux_136 <= arith_b_in_mux_132 when word(42) = '1' else arith_b_in_mux_135;
+  arith_b_in_mux_137 <= arith_b_in_mux_129 when word(43) = '1' else arith_b_in_mux_136;
+  arith_b_in_mux_138 <= arith_b_in_mux_122 when word(44) = '1' else arith_b_in_mux_137;
+  arith_b_in_mux_139 <= arith_b_in_mux_108 when word(45) = '1' else arith_b_in_mux_138;
+  arith_b_in_mux_140 <= arith_b_in_mux_77 when word(46) = '1' else arith_b_in_mux_139;
+  arith_b_in <= arith_b_in_mux_14 when word(47) = '1' else arith_b_in_mux_140;
 
   -- ==== arith c ====
-  arith_c_in_mux <= unsigned'("0000000000000000") when word(47) = '1' else v_pose_margin;
-  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(48) = '1' else arith_c_in_mux;
-  arith_c_in_mux_3 <= unsigned'("0000000000000000") when word(49) = '1' else arith_c_in_mux_2;
-  arith_c_in_mux_4 <= v_chk_az_margin when word(47) = '1' else v_chk_az_abs;
-  arith_c_in_mux_5 <= v_chk_ay_fold when word(47) = '1' else v_chk_ay_margin;
-  arith_c_in_mux_6 <= arith_c_in_mux_4 when word(48) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= v_chk_ay_abs when word(47) = '1' else v_chk_ax_fold;
-  arith_c_in_mux_8 <= v_chk_ax_margin when word(47) = '1' else v_chk_ax_abs;
-  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(48) = '1' else arith_c_in_mux_8;
-  arith_c_in_mux_10 <= arith_c_in_mux_6 when word(49) = '1' else arith_c_in_mux_9;
-  arith_c_in_mux_11 <= arith_c_in_mux_3 when word(50) = '1' else arith_c_in_mux_10;
-  arith_c_in_mux_12 <= unsigned'("0000000000000000") when word(51) = '1' else arith_c_in_mux_11;
-  arith_c_in_mux_13 <= unsigned'("0000000000000000") when word(52) = '1' else arith_c_in_mux_12;
-  arith_c_in_mux_14 <= unsigned'("0000000000000000") when word(53) = '1' else arith_c_in_mux_13;
-  arith_c_in_mux_15 <= v_chk_no_fold when word(47) = '1' else v_chk_no_margin;
-  arith_c_in_mux_16 <= v_chk_no_abs when word(47) = '1' else v_chk_oo_fold;
-  arith_c_in_mux_17 <= arith_c_in_mux_15 when word(48) = '1' else arith_c_in_mux_16;
-  arith_c_in_mux_18 <= v_chk_oo_margin when word(47) = '1' else v_chk_oo_abs;
-  arith_c_in_mux_19 <= v_chk_nn_margin when word(47) = '1' else v_chk_nn_abs;
-  arith_c_in_mux_20 <= arith_c_in_mux_18 when word(48) = '1' else arith_c_in_mux_19;
-  arith_c_in_mux_21 <= arith_c_in_mux_17 when word(49) = '1' else arith_c_in_mux_20;
-  arith_c_in_mux_22 <= v_chk_az when word(47) = '1' else v_chk_az_1;
-  arith_c_in_mux_23 <= v_chk_ay when word(47) = '1' else v_chk_ay_1;
-  arith_c_in_mux_24 <= arith_c_in_mux_22 when word(48) = '1' else arith_c_in_mux_23;
-  arith_c_in_mux_25 <= v_chk_ax when word(47) = '1' else v_chk_ax_1;
-  arith_c_in_mux_26 <= v_chk_no when word(47) = '1' else v_chk_no_yz;
-  arith_c_in_mux_27 <= arith_c_in_mux_25 when word(48) = '1' else arith_c_in_mux_26;
-  arith_c_in_mux_28 <= arith_c_in_mux_24 when word(49) = '1' else arith_c_in_mux_27;
-  arith_c_in_mux_29 <= arith_c_in_mux_21 when word(50) = '1' else arith_c_in_mux_28;
-  arith_c_in_mux_30 <= v_chk_no_z when word(47) = '1' else v_chk_oo;
-  arith_c_in_mux_31 <= v_chk_oo_yz when word(47) = '1' else v_chk_oo_z;
-  arith_c_in_mux_32 <= arith_c_in_mux_30 when word(48) = '1' else arith_c_in_mux_31;
-  arith_c_in_mux_33 <= v_chk_nn when word(47) = '1' else v_chk_nn_yz;
-  arith_c_in_mux_34 <= v_chk_nn_z when word(47) = '1' else v_mnz;
-  arith_c_in_mux_35 <= arith_c_in_mux_33 when word(48) = '1' else arith_c_in_mux_34;
-  arith_c_in_mux_36 <= arith_c_in_mux_32 when word(49) = '1' else arith_c_in_mux_35;
-  arith_c_in_mux_37 <= v_mnx when word(47) = '1' else v_theta6;
-  arith_c_in_mux_38 <= v_theta6_sing when word(47) = '1' else v_wrist_rest;
-  arith_c_in_mux_39 <= arith_c_in_mux_37 when word(48) = '1' else arith_c_in_mux_38;
-  arith_c_in_mux_40 <= v_wrist_sum when word(47) = '1' else v_minus_ob_x;
-  arith_c_in_mux_41 <= v_sing_n when word(47) = '1' else v_theta4;
-  arith_c_in_mux_42 <= arith_c_in_mux_40 when word(48) = '1' else arith_c_in_mux_41;
-  arith_c_in_mux_43 <= arith_c_in_mux_39 when word(49) = '1' else arith_c_in_mux_42;
-  arith_c_in_mux_44 <= arith_c_in_mux_36 when word(50) = '1' else arith_c_in_mux_43;
-  arith_c_in_mux_45 <= arith_c_in_mux_29 when word(51) = '1' else arith_c_in_mux_44;
-  arith_c_in_mux_46 <= v_wrist_margin when word(47) = '1' else v_theta6_vec;
-  arith_c_in_mux_47 <= v_wrist_o when word(47) = '1' else v_minus_ob_y;
-  arith_c_in_mux_48 <= arith_c_in_mux_46 when word(48) = '1' else arith_c_in_mux_47;
-  arith_c_in_mux_49 <= v_wrist_n when word(47) = '1' else v_theta5;
-  arith_c_in_mux_50 <= v_S5 when word(47) = '1' else v_theta4_reg;
-  arith_c_in_mux_51 <= arith_c_in_mux_49 when word(48) = '1' else arith_c_in_mux_50;
-  arith_c_in_mux_52 <= arith_c_in_mux_48 when word(49) = '1' else arith_c_in_mux_51;
-  arith_c_in_mux_53 <= v_phi4_flip when word(47) = '1' else v_phi4;
-  arith_c_in_mux_54 <= v_s5_mag when word(47) = '1' else v_minus_ab_x;
-  arith_c_in_mux_55 <= arith_c_in_mux_53 when word(48) = '1' else arith_c_in_mux_54;
-  arith_c_in_mux_56 <= v_u_wrist when word(47) = '1' else v_abx_mc_cur4;
-  arith_c_in_mux_57 <= v_ab_y when word(47) = '1' else v_ab_x;
-  arith_c_in_mux_58 <= arith_c_in_mux_56 when word(48) = '1' else arith_c_in_mux_57;
-  arith_c_in_mux_59 <= arith_c_in_mux_55 when word(49) = '1' else arith_c_in_mux_58;
-  arith_c_in_mux_60 <= arith_c_in_mux_52 when word(50) = '1' else arith_c_in_mux_59;
-  arith_c_in_mux_61 <= v_ob_y when word(47) = '1' else v_ob_x;
-  arith_c_in_mux_62 <= v_nb_y when word(47) = '1' else v_H8;
-  arith_c_in_mux_63 <= arith_c_in_mux_61 when word(48) = '1' else arith_c_in_mux_62;
-  arith_c_in_mux_64 <= v_ab_z when word(47) = '1' else v_a1x;
-  arith_c_in_mux_65 <= v_ob_z when word(47) = '1' else v_o1x;
-  arith_c_in_mux_66 <= arith_c_in_mux_64 when word(48) = '1' else arith_c_in_mux_65;
-  arith_c_in_mux_67 <= arith_c_in_mux_63 when word(49) = '1' else arith_c_in_mux_66;
-  arith_c_in_mux_68 <= v_nb_z when word(47) = '1' else v_H7;
-  arith_c_in_mux_69 <= v_psi when word(47) = '1' else v_theta2;
-  arith_c_in_mux_70 <= arith_c_in_mux_68 when word(48) = '1' else arith_c_in_mux_69;
-  arith_c_in_mux_71 <= v_minus_H6 when word(47) = '1' else v_minus_H5;
-  arith_c_in_mux_72 <= v_H6 when word(47) = '1' else v_H3_g;
-  arith_c_in_mux_73 <= arith_c_in_mux_71 when word(48) = '1' else arith_c_in_mux_72;
-  arith_c_in_mux_74 <= arith_c_in_mux_70 when word(49) = '1' else arith_c_in_mux_73;
-  arith_c_in_mux_75 <= arith_c_in_mux_67 when word(50) = '1' else arith_c_in_mux_74;
-  arith_c_in_mux_76 <= arith_c_in_mux_60 when word(51) = '1' else arith_c_in_mux_75;
-  arith_c_in_mux_77 <= arith_c_in_mux_45 when word(52) = '1' else arith_c_in_mux_76;
-  arith_c_in_mux_78 <= v_H5 when word(47) = '1' else v_minus_H3_H4;
-  arith_c_in_mux_79 <= v_minus_H3 when word(47) = '1' else v_H3;
-  arith_c_in_mux_80 <= arith_c_in_mux_78 when word(48) = '1' else arith_c_in_mux_79;
-  arith_c_in_mux_81 <= v_H2 when word(47) = '1' else v_theta3;
-  arith_c_in_mux_82 <= v_C3 when word(47) = '1' else v_C3_mag;
-  arith_c_in_mux_83 <= arith_c_in_mux_81 when word(48) = '1' else arith_c_in_mux_82;
-  arith_c_in_mux_84 <= arith_c_in_mux_80 when word(49) = '1' else arith_c_in_mux_83;
-  arith_c_in_mux_85 <= v_H1 when word(47) = '1' else v_H1_xy;
-  arith_c_in_mux_86 <= v_H1_y when word(47) = '1' else v_H4;
-  arith_c_in_mux_87 <= arith_c_in_mux_85 when word(48) = '1' else arith_c_in_mux_86;
-  arith_c_in_mux_88 <= v_theta1 when word(47) = '1' else v_shoulder_margin;
-  arith_c_in_mux_89 <= v_theta1_reg when word(47) = '1' else v_phi1_flip;
-  arith_c_in_mux_90 <= arith_c_in_mux_88 when word(48) = '1' else arith_c_in_mux_89;
-  arith_c_in_mux_91 <= arith_c_in_mux_87 when word(49) = '1' else arith_c_in_mux_90;
-  arith_c_in_mux_92 <= arith_c_in_mux_84 when word(50) = '1' else arith_c_in_mux_91;
-  arith_c_in_mux_93 <= v_phi1 when word(47) = '1' else v_rho;
-  arith_c_in_mux_94 <= v_u_shoulder when word(47) = '1' else v_pwy_s_cur1;
-  arith_c_in_mux_95 <= arith_c_in_mux_93 when word(48) = '1' else arith_c_in_mux_94;
-  arith_c_in_mux_96 <= v_l1_minus_pwz when word(47) = '1' else v_pwz;
-  arith_c_in_mux_97 <= v_pwy when word(47) = '1' else v_pwx;
-  arith_c_in_mux_98 <= arith_c_in_mux_96 when word(48) = '1' else arith_c_in_mux_97;
-  arith_c_in_mux_99 <= arith_c_in_mux_95 when word(49) = '1' else arith_c_in_mux_98;
-  arith_c_in_mux_100 <= v_may when word(47) = '1' else v_moy;
-  arith_c_in_mux_101 <= v_mny when word(47) = '1' else v_mc_cur4;
-  arith_c_in_mux_102 <= arith_c_in_mux_100 when word(48) = '1' else arith_c_in_mux_101;
-  arith_c_in_mux_103 <= v_s_cur4 when word(47) = '1' else v_c_cur3;
-  arith_c_in_mux_104 <= v_s_cur1 when word(47) = '1' else v_c_cur1;
-  arith_c_in_mux_105 <= arith_c_in_mux_103 when word(48) = '1' else arith_c_in_mux_104;
-  arith_c_in_mux_106 <= arith_c_in_mux_102 when word(49) = '1' else arith_c_in_mux_105;
-  arith_c_in_mux_107 <= arith_c_in_mux_99 when word(50) = '1' else arith_c_in_mux_106;
-  arith_c_in_mux_108 <= arith_c_in_mux_92 when word(51) = '1' else arith_c_in_mux_107;
-  arith_c_in_mux_109 <= unsigned'("00000000000100") when word(47) = '1' else unsigned'("11001001000100");
-  arith_c_in_mux_110 <= unsigned'("00000000000100") when word(48) = '1' else arith_c_in_mux_109;
-  arith_c_in_mux_111 <= unsigned'("1111100000000000") when word(47) = '1' else unsigned'("0000100000000000");
-  arith_c_in_mux_112 <= unsigned'("000000000000") when word(47) = '1' else unsigned'("110011001101");
-  arith_c_in_mux_113 <= arith_c_in_mux_111 when word(48) = '1' else unsigned'("0001" &
+  arith_c_in_mux <= unsigned'("0000000000000000") when word(48) = '1' else v_pose_margin;
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(49) = '1' else arith_c_in_mux;
+  arith_c_in_mux_3 <= unsigned'("0000000000000000") when word(50) = '1' else arith_c_in_mux_2;
+  arith_c_in_mux_4 <= v_chk_az_margin when word(48) = '1' else v_chk_az_abs;
+  arith_c_in_mux_5 <= v_chk_ay_fold when word(48) = '1' else v_chk_ay_margin;
+  arith_c_in_mux_6 <= arith_c_in_mux_4 when word(49) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= v_chk_ay_abs when word(48) = '1' else v_chk_ax_fold;
+  arith_c_in_mux_8 <= v_chk_ax_margin when word(48) = '1' else v_chk_ax_abs;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(49) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= arith_c_in_mux_6 when word(50) = '1' else arith_c_in_mux_9;
+  arith_c_in_mux_11 <= arith_c_in_mux_3 when word(51) = '1' else arith_c_in_mux_10;
+  arith_c_in_mux_12 <= unsigned'("0000000000000000") when word(52) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= unsigned'("0000000000000000") when word(53) = '1' else arith_c_in_mux_12;
+  arith_c_in_mux_14 <= unsigned'("0000000000000000") when word(54) = '1' else arith_c_in_mux_13;
+  arith_c_in_mux_15 <= v_chk_no_fold when word(48) = '1' else v_chk_no_margin;
+  arith_c_in_mux_16 <= v_chk_no_abs when word(48) = '1' else v_chk_oo_fold;
+  arith_c_in_mux_17 <= arith_c_in_mux_15 when word(49) = '1' else arith_c_in_mux_16;
+  arith_c_in_mux_18 <= v_chk_oo_margin when word(48) = '1' else v_chk_oo_abs;
+  arith_c_in_mux_19 <= v_chk_nn_margin when word(48) = '1' else v_chk_nn_abs;
+  arith_c_in_mux_20 <= arith_c_in_mux_18 when word(49) = '1' else arith_c_in_mux_19;
+  arith_c_in_mux_21 <= arith_c_in_mux_17 when word(50) = '1' else arith_c_in_mux_20;
+  arith_c_in_mux_22 <= v_chk_az when word(48) = '1' else v_chk_az_1;
+  arith_c_in_mux_23 <= v_chk_ay when word(48) = '1' else v_chk_ay_1;
+  arith_c_in_mux_24 <= arith_c_in_mux_22 when word(49) = '1' else arith_c_in_mux_23;
+  arith_c_in_mux_25 <= v_chk_ax when word(48) = '1' else v_chk_ax_1;
+  arith_c_in_mux_26 <= v_chk_no when word(48) = '1' else v_chk_no_yz;
+  arith_c_in_mux_27 <= arith_c_in_mux_25 when word(49) = '1' else arith_c_in_mux_26;
+  arith_c_in_mux_28 <= arith_c_in_mux_24 when word(50) = '1' else arith_c_in_mux_27;
+  arith_c_in_mux_29 <= arith_c_in_mux_21 when word(51) = '1' else arith_c_in_mux_28;
+  arith_c_in_mux_30 <= v_chk_no_z when word(48) = '1' else v_chk_oo;
+  arith_c_in_mux_31 <= v_chk_oo_yz when word(48) = '1' else v_chk_oo_z;
+  arith_c_in_mux_32 <= arith_c_in_mux_30 when word(49) = '1' else arith_c_in_mux_31;
+  arith_c_in_mux_33 <= v_chk_nn when word(48) = '1' else v_chk_nn_yz;
+  arith_c_in_mux_34 <= v_chk_nn_z when word(48) = '1' else v_mnz;
+  arith_c_in_mux_35 <= arith_c_in_mux_33 when word(49) = '1' else arith_c_in_mux_34;
+  arith_c_in_mux_36 <= arith_c_in_mux_32 when word(50) = '1' else arith_c_in_mux_35;
+  arith_c_in_mux_37 <= v_mnx when word(48) = '1' else v_theta6;
+  arith_c_in_mux_38 <= v_theta6_sing when word(48) = '1' else v_wrist_rest;
+  arith_c_in_mux_39 <= arith_c_in_mux_37 when word(49) = '1' else arith_c_in_mux_38;
+  arith_c_in_mux_40 <= v_wrist_sum when word(48) = '1' else v_minus_ob_x;
+  arith_c_in_mux_41 <= v_sing_n when word(48) = '1' else v_theta4;
+  arith_c_in_mux_42 <= arith_c_in_mux_40 when word(49) = '1' else arith_c_in_mux_41;
+  arith_c_in_mux_43 <= arith_c_in_mux_39 when word(50) = '1' else arith_c_in_mux_42;
+  arith_c_in_mux_44 <= arith_c_in_mux_36 when word(51) = '1' else arith_c_in_mux_43;
+  arith_c_in_mux_45 <= arith_c_in_mux_29 when word(52) = '1' else arith_c_in_mux_44;
+  arith_c_in_mux_46 <= v_wrist_margin when word(48) = '1' else v_theta6_vec;
+  arith_c_in_mux_47 <= v_wrist_o when word(48) = '1' else v_minus_ob_y;
+  arith_c_in_mux_48 <= arith_c_in_mux_46 when word(49) = '1' else arith_c_in_mux_47;
+  arith_c_in_mux_49 <= v_wrist_n when word(48) = '1' else v_theta5;
+  arith_c_in_mux_50 <= v_S5 when word(48) = '1' else v_theta4_reg;
+  arith_c_in_mux_51 <= arith_c_in_mux_49 when word(49) = '1' else arith_c_in_mux_50;
+  arith_c_in_mux_52 <= arith_c_in_mux_48 when word(50) = '1' else arith_c_in_mux_51;
+  arith_c_in_mux_53 <= v_phi4_flip when word(48) = '1' else v_phi4;
+  arith_c_in_mux_54 <= v_s5_mag when word(48) = '1' else v_minus_ab_x;
+  arith_c_in_mux_55 <= arith_c_in_mux_53 when word(49) = '1' else arith_c_in_mux_54;
+  arith_c_in_mux_56 <= v_u_wrist when word(48) = '1' else v_abx_mc_cur4;
+  arith_c_in_mux_57 <= v_ab_y when word(48) = '1' else v_ab_x;
+  arith_c_in_mux_58 <= arith_c_in_mux_56 when word(49) = '1' else arith_c_in_mux_57;
+  arith_c_in_mux_59 <= arith_c_in_mux_55 when word(50) = '1' else arith_c_in_mux_58;
+  arith_c_in_mux_60 <= arith_c_in_mux_52 when word(51) = '1' else arith_c_in_mux_59;
+  arith_c_in_mux_61 <= v_ob_y when word(48) = '1' else v_ob_x;
+  arith_c_in_mux_62 <= v_nb_y when word(48) = '1' else v_H8;
+  arith_c_in_mux_63 <= arith_c_in_mux_61 when word(49) = '1' else arith_c_in_mux_62;
+  arith_c_in_mux_64 <= v_ab_z when word(48) = '1' else v_a1x;
+  arith_c_in_mux_65 <= v_ob_z when word(48) = '1' else v_o1x;
+  arith_c_in_mux_66 <= arith_c_in_mux_64 when word(49) = '1' else arith_c_in_mux_65;
+  arith_c_in_mux_67 <= arith_c_in_mux_63 when word(50) = '1' else arith_c_in_mux_66;
+  arith_c_in_mux_68 <= v_nb_z when word(48) = '1' else v_H7;
+  arith_c_in_mux_69 <= v_psi when word(48) = '1' else v_theta2;
+  arith_c_in_mux_70 <= arith_c_in_mux_68 when word(49) = '1' else arith_c_in_mux_69;
+  arith_c_in_mux_71 <= v_minus_H6 when word(48) = '1' else v_minus_H5;
+  arith_c_in_mux_72 <= v_H6 when word(48) = '1' else v_H3_g;
+  arith_c_in_mux_73 <= arith_c_in_mux_71 when word(49) = '1' else arith_c_in_mux_72;
+  arith_c_in_mux_74 <= arith_c_in_mux_70 when word(50) = '1' else arith_c_in_mux_73;
+  arith_c_in_mux_75 <= arith_c_in_mux_67 when word(51) = '1' else arith_c_in_mux_74;
+  arith_c_in_mux_76 <= arith_c_in_mux_60 when word(52) = '1' else arith_c_in_mux_75;
+  arith_c_in_mux_77 <= arith_c_in_mux_45 when word(53) = '1' else arith_c_in_mux_76;
+  arith_c_in_mux_78 <= v_H5 when word(48) = '1' else v_minus_H3_H4;
+  arith_c_in_mux_79 <= v_minus_H3 when word(48) = '1' else v_H3;
+  arith_c_in_mux_80 <= arith_c_in_mux_78 when word(49) = '1' else arith_c_in_mux_79;
+  arith_c_in_mux_81 <= v_H2 when word(48) = '1' else v_theta3;
+  arith_c_in_mux_82 <= v_C3 when word(48) = '1' else v_C3_mag;
+  arith_c_in_mux_83 <= arith_c_in_mux_81 when word(49) = '1' else arith_c_in_mux_82;
+  arith_c_in_mux_84 <= arith_c_in_mux_80 when word(50) = '1' else arith_c_in_mux_83;
+  arith_c_in_mux_85 <= v_H1 when word(48) = '1' else v_H1_xy;
+  arith_c_in_mux_86 <= v_H1_y when word(48) = '1' else v_H4;
+  arith_c_in_mux_87 <= arith_c_in_mux_85 when word(49) = '1' else arith_c_in_mux_86;
+  arith_c_in_mux_88 <= v_theta1 when word(48) = '1' else v_shoulder_margin;
+  arith_c_in_mux_89 <= v_theta1_reg when word(48) = '1' else v_phi1_flip;
+  arith_c_in_mux_90 <= arith_c_in_mux_88 when word(49) = '1' else arith_c_in_mux_89;
+  arith_c_in_mux_91 <= arith_c_in_mux_87 when word(50) = '1' else arith_c_in_mux_90;
+  arith_c_in_mux_92 <= arith_c_in_mux_84 when word(51) = '1' else arith_c_in_mux_91;
+  arith_c_in_mux_93 <= v_phi1 when word(48) = '1' else v_rho;
+  arith_c_in_mux_94 <= v_u_shoulder when word(48) = '1' else v_pwy_s_cur1;
+  arith_c_in_mux_95 <= arith_c_in_mux_93 when word(49) = '1' else arith_c_in_mux_94;
+  arith_c_in_mux_96 <= v_l1_minus_pwz when word(48) = '1' else v_pwz;
+  arith_c_in_mux_97 <= v_pwy when word(48) = '1' else v_pwx;
+  arith_c_in_mux_98 <= arith_c_in_mux_96 when word(49) = '1' else arith_c_in_mux_97;
+  arith_c_in_mux_99 <= arith_c_in_mux_95 when word(50) = '1' else arith_c_in_mux_98;
+  arith_c_in_mux_100 <= v_may when word(48) = '1' else v_moy;
+  arith_c_in_mux_101 <= v_mny when word(48) = '1' else v_mc_cur4;
+  arith_c_in_mux_102 <= arith_c_in_mux_100 when word(49) = '1' else arith_c_in_mux_101;
+  arith_c_in_mux_103 <= v_s_cur4 when word(48) = '1' else v_c_cur3;
+  arith_c_in_mux_104 <= v_s_cur1 when word(48) = '1' else v_c_cur1;
+  arith_c_in_mux_105 <= arith_c_in_mux_103 when word(49) = '1' else arith_c_in_mux_104;
+  arith_c_in_mux_106 <= arith_c_in_mux_102 when word(50) = '1' else arith_c_in_mux_105;
+  arith_c_in_mux_107 <= arith_c_in_mux_99 when word(51) = '1' else arith_c_in_mux_106;
+  arith_c_in_mux_108 <= arith_c_in_mux_92 when word(52) = '1' else arith_c_in_mux_107;
+  arith_c_in_mux_109 <= unsigned'("00000000000100") when word(48) = '1' else unsigned'("11001001000100");
+  arith_c_in_mux_110 <= unsigned'("00000000000100") when word(49) = '1' else arith_c_in_mux_109;
+  arith_c_in_mux_111 <= unsigned'("1111100000000000") when word(48) = '1' else unsigned'("0000100000000000");
+  arith_c_in_mux_112 <= unsigned'("000000000000") when word(48) = '1' else unsigned'("110011001101");
+  arith_c_in_mux_113 <= arith_c_in_mux_111 when word(49) = '1' else unsigned'("0001" &
         arith_c_in_mux_112);
   arith_c_in_mux_114 <= unsigned'("00" &
-        arith_c_in_mux_110) when word(49) = '1' else arith_c_in_mux_113;
-  arith_c_in_mux_115 <= unsigned'("0001100001010") when word(47) = '1' else unsigned'("1110100011111");
-  arith_c_in_mux_116 <= unsigned'("0000011100110011") when word(47) = '1' else unsigned'("1111000000000000");
+        arith_c_in_mux_110) when word(50) = '1' else arith_c_in_mux_113;
+  arith_c_in_mux_115 <= unsigned'("0001100001010") when word(48) = '1' else unsigned'("1110100011111");
+  arith_c_in_mux_116 <= unsigned'("0000011100110011") when word(48) = '1' else unsigned'("1111000000000000");
   arith_c_in_mux_117 <= unsigned'("111" &
-        arith_c_in_mux_115) when word(48) = '1' else arith_c_in_mux_116;
-  arith_c_in_mux_118 <= unsigned'("1000000000000") when word(47) = '1' else unsigned'("0000000000000");
-  arith_c_in_mux_119 <= v_cur6 when word(47) = '1' else v_cur5;
+        arith_c_in_mux_115) when word(49) = '1' else arith_c_in_mux_116;
+  arith_c_in_mux_118 <= unsigned'("1000000000000") when word(48) = '1' else unsigned'("0000000000000");
+  arith_c_in_mux_119 <= v_cur6 when word(48) = '1' else v_cur5;
   arith_c_in_mux_120 <= unsigned'("000" &
-        arith_c_in_mux_118) when word(48) = '1' else arith_c_in_mux_119;
-  arith_c_in_mux_121 <= arith_c_in_mux_117 when word(49) = '1' else arith_c_in_mux_120;
-  arith_c_in_mux_122 <= arith_c_in_mux_114 when word(50) = '1' else arith_c_in_mux_121;
-  arith_c_in_mux_123 <= v_cur4 when word(47) = '1' else v_cur3;
-  arith_c_in_mux_124 <= v_cur2 when word(47) = '1' else v_cur1;
-  arith_c_in_mux_125 <= arith_c_in_mux_123 when word(48) = '1' else arith_c_in_mux_124;
-  arith_c_in_mux_126 <= v_az when word(47) = '1' else v_ay;
-  arith_c_in_mux_127 <= v_ax when word(47) = '1' else v_oz;
-  arith_c_in_mux_128 <= arith_c_in_mux_126 when word(48) = '1' else arith_c_in_mux_127;
-  arith_c_in_mux_129 <= arith_c_in_mux_125 when word(49) = '1' else arith_c_in_mux_128;
-  arith_c_in_mux_130 <= v_oy when word(47) = '1' else v_ox;
-  arith_c_in_mux_131 <= v_nz when word(47) = '1' else v_ny;
-  arith_c_in_mux_132 <= arith_c_in_mux_130 when word(48) = '1' else arith_c_in_mux_131;
-  arith_c_in_mux_133 <= v_nx when word(47) = '1' else v_pz;
-  arith_c_in_mux_134 <= v_py when word(47) = '1' else v_px;
-  arith_c_in_mux_135 <= arith_c_in_mux_133 when word(48) = '1' else arith_c_in_mux_134;
-  arith_c_in_mux_136 <= arith_c_in_mux_132 when word(49) = '1' else arith_c_in_mux_135;
-  arith_c_in_mux_137 <= arith_c_in_mux_129 when word(50) = '1' else arith_c_in_mux_136;
-  arith_c_in_mux_138 <= arith_c_in_mux_122 when word(51) = '1' else arith_c_in_mux_137;
-  arith_c_in_mux_139 <= arith_c_in_mux_108 when word(52) = '1' else arith_c_in_mux_138;
-  arith_c_in_mux_140 <= arith_c_in_mux_77 when word(53) = '1' else arith_c_in_mux_139;
-  arith_c_in <= arith_c_in_mux_14 when word(54) = '1' else arith_c_in_mux_140;
+        arith_c_in_mux_118) when word(49) = '1' else arith_c_in_mux_119;
+  arith_c_in_mux_121 <= arith_c_in_mux_117 when word(50) = '1' else arith_c_in_mux_120;
+  arith_c_in_mux_122 <= arith_c_in_mux_114 when word(51) = '1' else arith_c_in_mux_121;
+  arith_c_in_mux_123 <= v_cur4 when word(48) = '1' else v_cur3;
+  arith_c_in_mux_124 <= v_cur2 when word(48) = '1' else v_cur1;
+  arith_c_in_mux_125 <= arith_c_in_mux_123 when word(49) = '1' else arith_c_in_mux_124;
+  arith_c_in_mux_126 <= v_az when word(48) = '1' else v_ay;
+  arith_c_in_mux_127 <= v_ax when word(48) = '1' else v_oz;
+  arith_c_in_mux_128 <= arith_c_in_mux_126 when word(49) = '1' else arith_c_in_mux_127;
+  arith_c_in_mux_129 <= arith_c_in_mux_125 when word(50) = '1' else arith_c_in_mux_128;
+  arith_c_in_mux_130 <= v_oy when word(48) = '1' else v_ox;
+  arith_c_in_mux_131 <= v_nz when word(48) = '1' else v_ny;
+  arith_c_in_mux_132 <= arith_c_in_mux_130 when word(49) = '1' else arith_c_in_mux_131;
+  arith_c_in_mux_133 <= v_nx when word(48) = '1' else v_pz;
+  arith_c_in_mux_134 <= v_py when word(48) = '1' else v_px;
+  arith_c_in_mux_135 <= arith_c_in_mux_133 when word(49) = '1' else arith_c_in_mux_134;
+  arith_c_in_mux_136 <= arith_c_in_mux_132 when word(50) = '1' else arith_c_in_mux_135;
+  arith_c_in_mux_137 <= arith_c_in_mux_129 when word(51) = '1' else arith_c_in_mux_136;
+  arith_c_in_mux_138 <= arith_c_in_mux_122 when word(52) = '1' else arith_c_in_mux_137;
+  arith_c_in_mux_139 <= arith_c_in_mux_108 when word(53) = '1' else arith_c_in_mux_138;
+  arith_c_in_mux_140 <= arith_c_in_mux_77 when word(54) = '1' else arith_c_in_mux_139;
+  arith_c_in <= arith_c_in_mux_14 when word(55) = '1' else arith_c_in_mux_140;
 
   -- ==== arith ====
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
   arith_wrapped <= arith_wrapped_sub when arith_wrapped_gt = '1' else arith_wrapped_mux;
   arith_nd <= cm_run and word(27);
-  t54 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t55 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  arith_over <= '1' when t54 = '1' else t55;
-  t57 <= '1' when r20 = unsigned'("111") else '0';
+  t51 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t52 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  arith_over <= '1' when t51 = '1' else t52;
+  t54 <= '1' when arith_s0_op = unsigned'("0111") else '0';
   arith_known <= '1' when arith_known_reduce_or = '1' else
-      arith_known_not when t57 = '1' else
+      arith_known_not when t54 = '1' else
       '0';
+
+  -- ==== arith s1 ====
+  arith_s1_p_next <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
+  arith_s1_use_p_eq <= '1' when arith_s0_op = unsigned'("0011") else '0';
+  arith_s1_use_p_eq_2 <= '1' when arith_s0_op = unsigned'("0100") else '0';
+  arith_s1_use_p_next <= arith_s1_use_p_eq or arith_s1_use_p_eq_2;
+  arith_s1_bad_next <= not arith_known;
+
+  -- ==== arith s2 ====
+  arith_s2_sum_mux <= arith_s1_p when arith_s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
+  arith_s2_sum_add <= unsigned(resize(signed(arith_s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
+        "000000000000")), 33));
+  arith_s2_sum_next <= arith_s2_sum_add + unsigned'("000000000000000000000100000000000");
 
   -- ==== arith wrapped ====
   arith_wrapped_add <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
@@ -3732,129 +3747,118 @@ begin
   arith_wrap_bad <= arith_wrap_bad_gt or arith_wrap_bad_le;
 
   -- ==== arith known ====
+  arith_known_eq <= '1' when arith_s0_op = unsigned'("0011") else '0';
   arith_known_not <= not arith_wrap_bad;
-  t52 <= '1' when r20 = unsigned'("011") else '0';
-  t53 <= '1' when r20 = unsigned'("100") else '0';
-  t58 <= '1' when r20 = unsigned'("110") else '0';
-  t59 <= '1' when r20 = unsigned'("101") else '0';
-  t60 <= '1' when r20 = unsigned'("010") else '0';
-  t61 <= '1' when r20 = unsigned'("001") else '0';
-  t62 <= '1' when unsigned'("0" & r20) = 0 else '0';
-  arith_known_reduce_or <= '1' when unsigned'(t52 & t53 & t58 & t59 & t60 & t61 &
-        t62) /= 0 else '0';
+  t55 <= '1' when arith_s0_op = unsigned'("0110") else '0';
+  t56 <= '1' when arith_s0_op = unsigned'("0101") else '0';
+  t57 <= '1' when arith_s0_op = unsigned'("0100") else '0';
+  t58 <= '1' when arith_s0_op = unsigned'("0010") else '0';
+  t59 <= '1' when arith_s0_op = unsigned'("0001") else '0';
+  t60 <= '1' when arith_s0_op = 0 else '0';
+  arith_known_reduce_or <= '1' when unsigned'(t55 & t56 & t57 & arith_known_eq & t58 & t59 &
+        t60) /= 0 else '0';
 
   -- ==== arith q ====
   arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
   arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t56 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  arith_q_next_mux <= t56 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  arith_q_next <= arith_wrapped(16 downto 0) when t57 = '1' else
-      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t58 = '1' else
-      arith_q_next_mux when t59 = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t53 = '1' else
-      t56 when t60 = '1' else
-      arith_diff when t61 = '1' else
-      arith_q_next_add when t62 = '1' else
+  t53 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  arith_q_next_mux <= t53 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  arith_q_next <= arith_wrapped(16 downto 0) when t54 = '1' else
+      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t55 = '1' else
+      arith_q_next_mux when t56 = '1' else
+      unsigned'(arith_s0_c(15) & arith_s0_c) when t57 = '1' else
+      t53 when t58 = '1' else
+      arith_diff when t59 = '1' else
+      arith_q_next_add when t60 = '1' else
       unsigned'("00000000000000000");
-
-  -- ==== arith s1 ====
-  arith_s1_p_next <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
-  arith_s1_use_p_next <= t52 or t53;
-  arith_s1_bad_next <= not arith_known;
-
-  -- ==== arith s2 ====
-  arith_s2_sum_mux <= arith_s1_p when arith_s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
-  arith_s2_sum_add <= unsigned(resize(signed(arith_s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
-        "000000000000")), 33));
-  arith_s2_sum_next <= arith_s2_sum_add + unsigned'("000000000000000000000100000000000");
 
   -- ==== arith err ====
   arith_err_or <= arith_s2_bad or arith_over;
   arith_err_next <= arith_s2_valid and arith_err_or;
 
   -- ==== arith r ====
-  arith_r_next_mux <= unsigned'("1000000000000000") when t55 = '1' else arith_s2_sum(27 downto 12);
-  arith_r_next <= unsigned'("0111111111111111") when t54 = '1' else arith_r_next_mux;
+  arith_r_next_mux <= unsigned'("1000000000000000") when t52 = '1' else arith_s2_sum(27 downto 12);
+  arith_r_next <= unsigned'("0111111111111111") when t51 = '1' else arith_r_next_mux;
   arith_r_out_next <= unsigned'("0000000000000000") when arith_s2_bad = '1' else arith_r_next;
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t211 <= not rd;
-  t214 <= rd or wr;
-  bus_acked_next <= cs and t214;
+  t209 <= not rd;
+  t212 <= rd or wr;
+  bus_acked_next <= cs and t212;
   bus_first <= bus_acked_next and bus_first_not;
   t17 <= bus_first and rd;
   t18 <= bus_first and wr;
-  t19 <= t18 and t211;
-  t216 <= '1' when gab = unsigned'("100010010") else '0';
-  t371 <= '1' when gab = unsigned'("000100001") else '0';
-  t372 <= '1' when gab = unsigned'("000100000") else '0';
-  t373 <= '1' when gab = unsigned'("000011111") else '0';
-  t374 <= '1' when gab = unsigned'("000011110") else '0';
-  t375 <= '1' when gab = unsigned'("000011101") else '0';
-  t376 <= '1' when gab = unsigned'("000011100") else '0';
-  t377 <= '1' when gab = unsigned'("000011011") else '0';
-  t378 <= '1' when gab = unsigned'("000011010") else '0';
-  t379 <= '1' when gab = unsigned'("000011001") else '0';
-  t380 <= '1' when gab = unsigned'("000011000") else '0';
-  t381 <= '1' when gab = unsigned'("000010111") else '0';
-  t382 <= '1' when gab = unsigned'("000010110") else '0';
-  t383 <= '1' when gab = unsigned'("000010101") else '0';
-  t384 <= '1' when gab = unsigned'("000010100") else '0';
-  t385 <= '1' when gab = unsigned'("000010011") else '0';
-  t386 <= '1' when gab = unsigned'("000010010") else '0';
-  t387 <= '1' when gab = unsigned'("000010001") else '0';
-  t388 <= '1' when gab = unsigned'("000010000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t388 & t387 & t386 & t385 & t384 & t383 & t382 & t381 &
-        t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371) /= 0 else '0';
-  t22 <= '1' when unsigned'(t395 & t394 & t393 & t392 & t391 & t390 & t389 & t370 & t369 & t368 &
-        t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 &
-        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 &
-        t341 & t340 & t339 & t338 & t337 & t336 & t216 & t335 & t334 & t333 & t332 & t331 & t330 &
-        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 &
-        t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 &
-        t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 &
-        t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 & t279 & t278 &
-        t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 & t265 &
-        t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 &
-        t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 &
-        t238 & t237 & t236 & t235 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 &
-        t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t388 & t387 & t386 & t385 & t384 &
-        t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 &
-        t371) /= 0 else '0';
-  t215 <= bus_err when t22 = '1' else '1';
-  t217 <= t215 when t17 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t217;
-  t397 <= '1' when gab = unsigned'("000000100") else '0';
-  bus_err_pmux <= t217 when bus_err_reduce_or = '1' else
-      bus_err_mux when t397 = '1' else
+  t19 <= t18 and t209;
+  t214 <= '1' when gab = unsigned'("100010010") else '0';
+  t369 <= '1' when gab = unsigned'("000100001") else '0';
+  t370 <= '1' when gab = unsigned'("000100000") else '0';
+  t371 <= '1' when gab = unsigned'("000011111") else '0';
+  t372 <= '1' when gab = unsigned'("000011110") else '0';
+  t373 <= '1' when gab = unsigned'("000011101") else '0';
+  t374 <= '1' when gab = unsigned'("000011100") else '0';
+  t375 <= '1' when gab = unsigned'("000011011") else '0';
+  t376 <= '1' when gab = unsigned'("000011010") else '0';
+  t377 <= '1' when gab = unsigned'("000011001") else '0';
+  t378 <= '1' when gab = unsigned'("000011000") else '0';
+  t379 <= '1' when gab = unsigned'("000010111") else '0';
+  t380 <= '1' when gab = unsigned'("000010110") else '0';
+  t381 <= '1' when gab = unsigned'("000010101") else '0';
+  t382 <= '1' when gab = unsigned'("000010100") else '0';
+  t383 <= '1' when gab = unsigned'("000010011") else '0';
+  t384 <= '1' when gab = unsigned'("000010010") else '0';
+  t385 <= '1' when gab = unsigned'("000010001") else '0';
+  t386 <= '1' when gab = unsigned'("000010000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t386 & t385 & t384 & t383 & t382 & t381 & t380 & t379 &
+        t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369) /= 0 else '0';
+  t21 <= '1' when unsigned'(t393 & t392 & t391 & t390 & t389 & t388 & t387 & t368 & t367 & t366 &
+        t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 &
+        t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 &
+        t339 & t338 & t337 & t336 & t335 & t334 & t214 & t333 & t332 & t331 & t330 & t329 & t328 &
+        t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t315 &
+        t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 &
+        t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 &
+        t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 & t279 & t278 & t277 & t276 &
+        t275 & t274 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 & t265 & t264 & t263 &
+        t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 &
+        t249 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 & t237 &
+        t236 & t235 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 &
+        t223 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t386 & t385 & t384 & t383 & t382 &
+        t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 &
+        t369) /= 0 else '0';
+  t213 <= bus_err when t21 = '1' else '1';
+  t215 <= t213 when t17 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t215;
+  t395 <= '1' when gab = unsigned'("000000100") else '0';
+  bus_err_pmux <= t215 when bus_err_reduce_or = '1' else
+      bus_err_mux when t395 = '1' else
       '1';
-  bus_err_mux_2 <= bus_err_pmux when t19 = '1' else t217;
+  bus_err_mux_2 <= bus_err_pmux when t19 = '1' else t215;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
   -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t371 & t19) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t372 & t19) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t373 & t19) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t374 & t19) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t375 & t19) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t376 & t19) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t377 & t19) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t378 & t19) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t379 & t19) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t380 & t19) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t381 & t19) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t382 & t19) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t383 & t19) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t384 & t19) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t385 & t19) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t386 & t19) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t387 & t19) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t388 & t19) = unsigned'("11") else '0';
+  h_cur6_reduce_and <= '1' when unsigned'(t369 & t19) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t370 & t19) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t371 & t19) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t372 & t19) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t373 & t19) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t374 & t19) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t375 & t19) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t376 & t19) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t377 & t19) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t378 & t19) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t379 & t19) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t380 & t19) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t381 & t19) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t382 & t19) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t383 & t19) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t384 & t19) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t385 & t19) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t386 & t19) = unsigned'("11") else '0';
 
   -- ==== write ====
-  write_start_mux <= gdb_w(0) when t397 = '1' else '0';
+  write_start_mux <= gdb_w(0) when t395 = '1' else '0';
   write_start <= write_start_mux when t19 = '1' else '0';
 
   -- ==== start ====
@@ -3864,16 +3868,16 @@ begin
 
   -- ==== cm ====
   cm_run <= '1' when cm_state = unsigned'("01") else '0';
-  t50 <= '1' when cm_step = unsigned'("10111110") else '0';
-  cm_state_mux <= unsigned'("00") when t213 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t212 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & t50 & t213 & t212) /= unsigned'("1000") else '0';
+  t49 <= '1' when cm_step = unsigned'("10111110") else '0';
+  cm_state_mux <= unsigned'("00") when t211 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t210 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & t49 & t211 & t210) /= unsigned'("1000") else '0';
   cm_state_next <= unsigned'("00") when done_flag_next = '1' else
       cm_state_mux_2 when cm_run = '1' else
       unsigned'("01");
-  t28 <= '1' when unsigned'(cm_run & t396) /= 0 else '0';
-  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t24 & t25) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t24 & t28) = unsigned'("11") else '0';
+  t27 <= '1' when unsigned'(cm_run & t394) /= 0 else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t23 & t24) = unsigned'("111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t23 & t27) = unsigned'("11") else '0';
 
   -- ==== done ====
   done_flag_next <= '1' when cm_state = unsigned'("10") else '0';
@@ -4017,7 +4021,7 @@ begin
   v_theta4_and <= cm_run and v_theta4_eq;
   v_theta4_reg_eq <= '1' when cm_step = unsigned'("10101010") else '0';
   v_theta4_reg_and <= cm_run and v_theta4_reg_eq;
-  v_theta5_and <= cm_run and t50;
+  v_theta5_and <= cm_run and t49;
   v_theta6_eq <= '1' when cm_step = unsigned'("10110001") else '0';
   v_theta6_and <= cm_run and v_theta6_eq;
   v_theta6_sing_eq <= '1' when cm_step = unsigned'("10101100") else '0';
@@ -4153,378 +4157,378 @@ begin
   word_logic_not <= '1' when rom_addr = 0 else '0';
   word_next <=
       -- word 190: cordic result due: theta5 (fail)
-      unsigned'("000000000001100000010000000000000000000000000000000000000000000000000000000") when word_eq = '1' else
+      unsigned'("0000000000011000000100000000000000000000000000000000000000000000000000000000") when word_eq = '1' else
       -- word 177: arith result due: theta6 (fail)
-      unsigned'("011110000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_2 = '1' else
+      unsigned'("0111100001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_2 = '1' else
       -- word 175: arith result due: theta4 (fail)
-      unsigned'("011011000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_3 = '1' else
+      unsigned'("0110110001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_3 = '1' else
       -- word 173: arith sel(theta6_vec, theta6_sing, wrist_margin)
-      unsigned'("000000000000000000000101111101100101010111101101000000000000000000000000000") when word_eq_4 = '1' else
+      unsigned'("0000000000000000000001011111011001010110010111101000000000000000000000000000") when word_eq_4 = '1' else
       -- word 172: arith result due: theta6_sing (fail)
-      unsigned'("011101100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_5 = '1' else
+      unsigned'("0111011001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_5 = '1' else
       -- word 171: arith sel(theta4_reg, cur4, wrist_margin); cordic result due: theta6_vec (covered)
-      unsigned'("000000000001101001010101111100001111010110001101000000000000000000000000000") when word_eq_6 = '1' else
+      unsigned'("0000000000011010010101011111000011110110010110001000000000000000000000000000") when word_eq_6 = '1' else
       -- word 170: arith result due: theta4_reg (fail)
-      unsigned'("010111000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_7 = '1' else
+      unsigned'("0101110001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_7 = '1' else
       -- word 168: arith cneg(wrist_rest, zero, ab_y)
-      unsigned'("000000000000000000000101000100010010011001001011000000000000000000000000000") when word_eq_8 = '1' else
+      unsigned'("0000000000000000000001010001000100100101011001001000000000000000000000000000") when word_eq_8 = '1' else
       -- word 167: arith result due: wrist_rest (fail)
-      unsigned'("011101000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_9 = '1' else
+      unsigned'("0111010001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_9 = '1' else
       -- word 166: arith sel(phi4, phi4_flip, u_wrist); arith result due: wrist_margin (fail)
-      unsigned'("011010100100000000000101001101010111010101101101000000000000000000000000000") when word_eq_10 = '1' else
+      unsigned'("0110101001000000000001010011010101110110010101101000000000000000000000000000") when word_eq_10 = '1' else
       -- word 165: cordic circ-vec(ab_y, S5, zero); arith result due: phi4_flip (fail)
-      unsigned'("010110100100000000000000000000000000000000000000000100100101100101010001101") when word_eq_11 = '1' else
+      unsigned'("0101101001000000000000000000000000000000000000000000100100101100110101000101") when word_eq_11 = '1' else
       -- word 164: arith result due: S5 (fail)
-      unsigned'("010111100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_12 = '1' else
+      unsigned'("0101111001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_12 = '1' else
       -- word 163: arith asub(wrist_sum, cur4, zero)
-      unsigned'("000000000000000000000001001000001111011000111111000000000000000000000000000") when word_eq_13 = '1' else
+      unsigned'("0000000000000000000000010010000011110111011000111000000000000000000000000000") when word_eq_13 = '1' else
       -- word 162: arith sub(s5_mag, wrist_tol, zero); cordic result due: wrist_sum (fail)
-      unsigned'("000000000001110010010001001000011110010101010011000000000000000000000000000") when word_eq_14 = '1' else
+      unsigned'("0000000000011100100100010010000111100001010101011000000000000000000000000000") when word_eq_14 = '1' else
       -- word 161: arith asub(phi4, pi, zero)
-      unsigned'("000000000000000000000001001000011100010101101111000000000000000000000000000") when word_eq_15 = '1' else
+      unsigned'("0000000000000000000000010010000111000111010101101000000000000000000000000000") when word_eq_15 = '1' else
       -- word 160: arith cneg(s5_mag, zero, u_wrist)
-      unsigned'("000000000000000000000101001100010010010101011011000000000000000000000000000") when word_eq_16 = '1' else
+      unsigned'("0000000000000000000001010011000100100101010101011000000000000000000000000000") when word_eq_16 = '1' else
       -- word 159: cordic result due: phi4 (covered)
-      unsigned'("000000000001011001010000000000000000000000000000000000000000000000000000000") when word_eq_17 = '1' else
+      unsigned'("0000000000010110010100000000000000000000000000000000000000000000000000000000") when word_eq_17 = '1' else
       -- word 146: cordic circ-vec(wrist_n, wrist_o, zero)
-      unsigned'("000000000000000000000000000000000000000000000000000100100101110101011011101") when word_eq_18 = '1' else
+      unsigned'("0000000000000000000000000000000000000000000000000000100100101110110101101101") when word_eq_18 = '1' else
       -- word 145: arith result due: wrist_o (fail)
-      unsigned'("011001100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_19 = '1' else
+      unsigned'("0110011001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_19 = '1' else
       -- word 144: arith result due: wrist_n (fail)
-      unsigned'("011000100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_20 = '1' else
+      unsigned'("0110001001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_20 = '1' else
       -- word 141: arith cneg(minus_ob_y, zero, u_wrist)
-      unsigned'("000000000000000000000101001100010010010111001011000000000000000000000000000") when word_eq_21 = '1' else
+      unsigned'("0000000000000000000001010011000100100101010111001000000000000000000000000000") when word_eq_21 = '1' else
       -- word 140: arith cneg(nb_y, zero, u_wrist)
-      unsigned'("000000000000000000000101001100010010010011011011000000000000000000000000000") when word_eq_22 = '1' else
+      unsigned'("0000000000000000000001010011000100100101010011011000000000000000000000000000") when word_eq_22 = '1' else
       -- word 139: arith result due: u_wrist (fail)
-      unsigned'("010101000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_23 = '1' else
+      unsigned'("0101010001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_23 = '1' else
       -- word 137: cordic circ-vec(sing_n, minus_ob_x, zero); arith result due: minus_ob_y (fail)
-      unsigned'("011001000100000000000000000000000000000000000000000100100110001001100001101") when word_eq_24 = '1' else
+      unsigned'("0110010001000000000000000000000000000000000000000000100100110001010110000101") when word_eq_24 = '1' else
       -- word 136: arith result due: minus_ob_x (fail)
-      unsigned'("011100000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_25 = '1' else
+      unsigned'("0111000001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_25 = '1' else
       -- word 135: arith mac(ab_z, s_cur4, abx_mc_cur4); arith result due: sing_n (fail)
-      unsigned'("011011100100000000000101001000100011010010111001000000000000000000000000000") when word_eq_26 = '1' else
+      unsigned'("0110111001000000000001010010001000110100010010111000000000000000000000000000") when word_eq_26 = '1' else
       -- word 134: cordic circ-vec(minus_ab_x, ab_z, zero); arith result due: abx_mc_cur4 (fail)
-      unsigned'("010100100100000000000000000000000000000000000000000100100100101101010100101") when word_eq_27 = '1' else
+      unsigned'("0101001001000000000000000000000000000000000000000000100100100101110101010001") when word_eq_27 = '1' else
       -- word 133: arith neg(ob_y, zero, zero); arith result due: minus_ab_x (fail)
-      unsigned'("010101100100000000000001001000010010010011110101000000000000000000000000000") when word_eq_28 = '1' else
+      unsigned'("0101011001000000000000010010000100100010010011111000000000000000000000000000") when word_eq_28 = '1' else
       -- word 132: arith neg(ob_x, zero, zero)
-      unsigned'("000000000000000000000001001000010010010011100101000000000000000000000000000") when word_eq_29 = '1' else
+      unsigned'("0000000000000000000000010010000100100010010011101000000000000000000000000000") when word_eq_29 = '1' else
       -- word 131: arith cneg(H8, zero, ab_y)
-      unsigned'("000000000000000000000101000100010010010011001011000000000000000000000000000") when word_eq_30 = '1' else
+      unsigned'("0000000000000000000001010001000100100101010011001000000000000000000000000000") when word_eq_30 = '1' else
       -- word 130: arith mul(ab_x, mc_cur4, zero); cordic result due: ob_x (fail)
-      unsigned'("000000000001001110010001001000100100010100000111000000000000000000000000000") when word_eq_31 = '1' else
+      unsigned'("0000000000010011100100010010001001000011010100001000000000000000000000000000") when word_eq_31 = '1' else
       -- word 129: arith neg(ab_x, zero, zero); cordic result due: H8 (fail)
-      unsigned'("000000000001001100010001001000010010010100000101000000000000000000000000000") when word_eq_32 = '1' else
+      unsigned'("0000000000010011000100010010000100100010010100001000000000000000000000000000") when word_eq_32 = '1' else
       -- word 128: cordic result due: ab_x (fail)
-      unsigned'("000000000001010000010000000000000000000000000000000000000000000000000000000") when word_eq_33 = '1' else
+      unsigned'("0000000000010100000100000000000000000000000000000000000000000000000000000000") when word_eq_33 = '1' else
       -- word 105: cordic circ-rot(o1x, oz, psi)
-      unsigned'("000000000000000000000000000000000000000000000000010001010000100001001000001") when word_eq_34 = '1' else
+      unsigned'("0000000000000000000000000000000000000000000000000010001010000100000100100001") when word_eq_34 = '1' else
       -- word 104: cordic circ-rot(H7, nz, psi)
-      unsigned'("000000000000000000000000000000000000000000000000010001010000010101000110001") when word_eq_35 = '1' else
+      unsigned'("0000000000000000000000000000000000000000000000000010001010000010100100011001") when word_eq_35 = '1' else
       -- word 103: cordic circ-rot(a1x, az, psi)
-      unsigned'("000000000000000000000000000000000000000000000000010001010000101101001010001") when word_eq_36 = '1' else
+      unsigned'("0000000000000000000000000000000000000000000000000010001010000101100100101001") when word_eq_36 = '1' else
       -- word 102: arith result due: psi (fail)
-      unsigned'("010001000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_37 = '1' else
+      unsigned'("0100010001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_37 = '1' else
       -- word 98: arith asub(theta2, theta3, zero)
-      unsigned'("000000000000000000000001001000111010010001001111000000000000000000000000000") when word_eq_38 = '1' else
+      unsigned'("0000000000000000000000010010001110100111010001001000000000000000000000000000") when word_eq_38 = '1' else
       -- word 97: cordic result due: theta2 (fail)
-      unsigned'("000000000001000010010000000000000000000000000000000000000000000000000000000") when word_eq_39 = '1' else
+      unsigned'("0000000000010000100100000000000000000000000000000000000000000000000000000000") when word_eq_39 = '1' else
       -- word 76: cordic result due: theta3 (fail)
-      unsigned'("000000000000101110010000000000000000000000000000000000000000000000000000000") when word_eq_40 = '1' else
+      unsigned'("0000000000001011100100000000000000000000000000000000000000000000000000000000") when word_eq_40 = '1' else
       -- word 74: cordic result due: o1x (fail)
-      unsigned'("000000000001001000010000000000000000000000000000000000000000000000000000000") when word_eq_41 = '1' else
+      unsigned'("0000000000010010000100000000000000000000000000000000000000000000000000000000") when word_eq_41 = '1' else
       -- word 73: cordic result due: H7 (fail)
-      unsigned'("000000000001000110010000000000000000000000000000000000000000000000000000000") when word_eq_42 = '1' else
+      unsigned'("0000000000010001100100000000000000000000000000000000000000000000000000000000") when word_eq_42 = '1' else
       -- word 72: cordic circ-vec(minus_H6, minus_H5, zero); cordic result due: a1x (fail)
-      unsigned'("000000000001001010010000000000000000000000000000000100100100001001000011101") when word_eq_43 = '1' else
+      unsigned'("0000000000010010100100000000000000000000000000000000100100100001010100001101") when word_eq_43 = '1' else
       -- word 71: arith result due: minus_H5 (fail)
-      unsigned'("001111100100000000000000000000000000000000000000000000000000000000000000000") when word_eq_44 = '1' else
+      unsigned'("0011111001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_44 = '1' else
       -- word 70: arith result due: minus_H6 (fail)
-      unsigned'("010000000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_45 = '1' else
+      unsigned'("0100000001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_45 = '1' else
       -- word 67: arith neg(H5, zero, zero)
-      unsigned'("000000000000000000000001001000010010001111110101000000000000000000000000000") when word_eq_46 = '1' else
+      unsigned'("0000000000000000000000010010000100100010001111111000000000000000000000000000") when word_eq_46 = '1' else
       -- word 66: arith neg(H6, zero, zero); arith result due: H5 (fail)
-      unsigned'("001110000100000000000001001000010010010000010101000000000000000000000000000") when word_eq_47 = '1' else
+      unsigned'("0011100001000000000000010010000100100010010000011000000000000000000000000000") when word_eq_47 = '1' else
       -- word 65: arith result due: H6 (fail)
-      unsigned'("001111000100000000000000000000000000000000000000000000000000000000000000000") when word_eq_48 = '1' else
+      unsigned'("0011110001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_48 = '1' else
       -- word 64: arith result due: pose_margin (covered)
-      unsigned'("101111010100000000000000000000000000000000000000000000000000000000000000000") when word_eq_49 = '1' else
+      unsigned'("1011110101000000000000000000000000000000000000000000000000000000000000000000") when word_eq_49 = '1' else
       -- word 62: arith mac(H2, l1_minus_pwz, minus_H3_H4)
-      unsigned'("000000000000000000000011111000101011001110111001000000000000000000000000000") when word_eq_50 = '1' else
+      unsigned'("0000000000000000000000111110001010110100001110111000000000000000000000000000") when word_eq_50 = '1' else
       -- word 61: arith mac(H2, H4, H3_g); arith result due: minus_H3_H4 (fail)
-      unsigned'("001101100100000000000100000000110100001110111001000000000000000000000000000") when word_eq_51 = '1' else
+      unsigned'("0011011001000000000001000000001101000100001110111000000000000000000000000000") when word_eq_51 = '1' else
       -- word 60: arith sel(chk_ay_fold, chk_az_margin, chk_az_margin); arith result due: H3_g (fail)
-      unsigned'("001110100100000000001000011110000111100001011101000000000000000000000000000") when word_eq_52 = '1' else
+      unsigned'("0011101001000000000010000111100001110110100001011000000000000000000000000000") when word_eq_52 = '1' else
       -- word 59: arith result due: chk_ay_fold (covered)
-      unsigned'("101101110100000000000000000000000000000000000000000000000000000000000000000") when word_eq_53 = '1' else
+      unsigned'("1011011101000000000000000000000000000000000000000000000000000000000000000000") when word_eq_53 = '1' else
       -- word 57: arith mul(minus_H3, H4, zero); arith result due: chk_az_margin (covered)
-      unsigned'("101110110100000000000001001000110100001111010111000000000000000000000000000") when word_eq_54 = '1' else
+      unsigned'("1011101101000000000000010010001101000011001111011000000000000000000000000000") when word_eq_54 = '1' else
       -- word 56: arith mul(H3, l1_minus_pwz, zero); arith result due: minus_H3 (fail)
-      unsigned'("001101000100000000000001001000101011001111000111000000000000000000000000000") when word_eq_55 = '1' else
+      unsigned'("0011010001000000000000010010001010110011001111001000000000000000000000000000") when word_eq_55 = '1' else
       -- word 55: arith sel(chk_ax_fold, chk_ay_margin, chk_ay_margin); arith result due: H3 (fail)
-      unsigned'("001100100100000000001000010010000100100000101101000000000000000000000000000") when word_eq_56 = '1' else
+      unsigned'("0011001001000000000010000100100001000110100000101000000000000000000000000000") when word_eq_56 = '1' else
       -- word 54: arith result due: chk_ax_fold (covered)
-      unsigned'("101100010100000000000000000000000000000000000000000000000000000000000000000") when word_eq_57 = '1' else
+      unsigned'("1011000101000000000000000000000000000000000000000000000000000000000000000000") when word_eq_57 = '1' else
       -- word 53: arith sub(ortho_tol, chk_az_abs, zero)
-      unsigned'("000000000000000000000001001010000110000111110011000000000000000000000000000") when word_eq_58 = '1' else
+      unsigned'("0000000000000000000000010010100001100001000111111000000000000000000000000000") when word_eq_58 = '1' else
       -- word 52: arith mul(C3, minus_l3_over_two_l2l3, zero); arith result due: chk_ay_margin (covered)
-      unsigned'("101101010100000000000001001000011011001110010111000000000000000000000000000") when word_eq_59 = '1' else
+      unsigned'("1011010101000000000000010010000110110011001110011000000000000000000000000000") when word_eq_59 = '1' else
       -- word 51: cordic circ-vec(C3, H1, zero); arith mul(C3, l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered)
-      unsigned'("101110010100000000000001001000011010001110010111000100100011011100111001101") when word_eq_60 = '1' else
+      unsigned'("1011100101000000000000010010000110100011001110011000100100011011110011100101") when word_eq_60 = '1' else
       -- word 50: arith sel(chk_no_fold, chk_ax_margin, chk_ax_margin); arith result due: C3 (fail)
-      unsigned'("001011000100000000001000000110000001011111111101000000000000000000000000000") when word_eq_61 = '1' else
+      unsigned'("0010110001000000000010000001100000010110011111111000000000000000000000000000") when word_eq_61 = '1' else
       -- word 49: cordic circ-rot(ox, moy, theta1); arith result due: chk_ax_margin (covered)
-      unsigned'("101011110100000000000000000000000000000000000000001100110010011000000110001") when word_eq_62 = '1' else
+      unsigned'("1010111101000000000000000000000000000000000000000001100110010011000000011001") when word_eq_62 = '1' else
       -- word 48: cordic circ-rot(nx, mny, theta1); arith sub(ortho_tol, chk_ay_abs, zero); arith result due: chk_no_fold (covered)
-      unsigned'("101010110100000000000001001010000011000111110011001100110010010100000011001") when word_eq_63 = '1' else
+      unsigned'("1010101101000000000000010010100000110001000111111001100110010010100000001101") when word_eq_63 = '1' else
       -- word 47: cordic circ-rot(ax, may, theta1); arith cneg(chk_az, zero, chk_az); arith result due: chk_ay_abs (covered)
-      unsigned'("101100110100000000000111011100010010011101111011001100110010011100001001001") when word_eq_64 = '1' else
+      unsigned'("1011001101000000000001110111000100100101011101111001100110010011100000100101") when word_eq_64 = '1' else
       -- word 46: arith cneg(C3_mag, zero, c_cur3); arith result due: theta1 (fail)
-      unsigned'("001000000100000000000010001000010010001110001011000000000000000000000000000") when word_eq_65 = '1' else
+      unsigned'("0010000001000000000000100010000100100101001110001000000000000000000000000000") when word_eq_65 = '1' else
       -- word 45: arith sub(ortho_tol, chk_ax_abs, zero); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered)
-      unsigned'("100110110100101010110001001010000000000111110011000000000000000000000000000") when word_eq_66 = '1' else
+      unsigned'("1001101101001010101100010010100000000001000111111000000000000000000000000000") when word_eq_66 = '1' else
       -- word 44: arith sel(chk_oo_fold, chk_no_margin, chk_no_margin); arith result due: chk_ax_abs (covered)
-      unsigned'("101011010100000000000111111001111110011111001101000000000000000000000000000") when word_eq_67 = '1' else
+      unsigned'("1010110101000000000001111110011111100110011111001000000000000000000000000000") when word_eq_67 = '1' else
       -- word 43: arith cneg(chk_ay, zero, chk_ay); arith result due: chk_no_margin (covered)
-      unsigned'("101010010100000000000111010100010010011101011011000000000000000000000000000") when word_eq_68 = '1' else
+      unsigned'("1010100101000000000001110101000100100101011101011000000000000000000000000000") when word_eq_68 = '1' else
       -- word 42: arith sel(theta1_reg, cur1, shoulder_margin); arith result due: chk_oo_fold (covered)
-      unsigned'("101001010100000000000011001000001100001100011101000000000000000000000000000") when word_eq_69 = '1' else
+      unsigned'("1010010101000000000000110010000011000110001100011000000000000000000000000000") when word_eq_69 = '1' else
       -- word 41: arith mac(mnx, oy, chk_az_1); arith result due: theta1_reg (fail)
-      unsigned'("000111000100000000000111011000000111011001111001000000000000000000000000000") when word_eq_70 = '1' else
+      unsigned'("0001110001000000000001110110000001110100011001111000000000000000000000000000") when word_eq_70 = '1' else
       -- word 40: arith cneg(chk_ax, zero, chk_ax); arith result due: H4 (fail)
-      unsigned'("001000100100000000000111001100010010011100111011000000000000000000000000000") when word_eq_71 = '1' else
+      unsigned'("0010001001000000000001110011000100100101011100111000000000000000000000000000") when word_eq_71 = '1' else
       -- word 39: arith sub(ortho_tol, chk_no_abs, zero); arith result due: chk_az_1 (covered)
-      unsigned'("100110010100000000000001001001111101000111110011000000000000000000000000000") when word_eq_72 = '1' else
+      unsigned'("1001100101000000000000010010011111010001000111111000000000000000000000000000") when word_eq_72 = '1' else
       -- word 38: arith sel(chk_nn_margin, chk_oo_margin, chk_oo_margin); arith result due: chk_ay (covered)
-      unsigned'("100101110100000000000111101101111011011110011101000000000000000000000000000") when word_eq_73 = '1' else
+      unsigned'("1001011101000000000001111011011110110110011110011000000000000000000000000000") when word_eq_73 = '1' else
       -- word 37: arith sel(phi1, phi1_flip, u_shoulder); arith result due: shoulder_margin (fail)
-      unsigned'("000111100100000000000010110100110000001011111101000000000000000000000000000") when word_eq_74 = '1' else
+      unsigned'("0001111001000000000000101101001100000110001011111000000000000000000000000000") when word_eq_74 = '1' else
       -- word 36: arith cneg(rho, zero, u_shoulder); arith result due: phi1_flip (fail)
-      unsigned'("000110100100000000000010110100010010001011101011000000000000000000000000000") when word_eq_75 = '1' else
+      unsigned'("0001101001000000000000101101000100100101001011101000000000000000000000000000") when word_eq_75 = '1' else
       -- word 35: arith mac(ny, ox, az); arith result due: u_shoulder (fail)
-      unsigned'("000101100100000000000000101100000110000001001001000000000000000000000000000") when word_eq_76 = '1' else
+      unsigned'("0001011001000000000000001011000001100100000001001000000000000000000000000000") when word_eq_76 = '1' else
       -- word 34: arith mac(mnz, ox, chk_ay_1); arith result due: mnx (fail)
-      unsigned'("011110100100000000000111010000000110011010001001000000000000000000000000000") when word_eq_77 = '1' else
+      unsigned'("0111101001000000000001110100000001100100011010001000000000000000000000000000") when word_eq_77 = '1' else
       -- word 33: arith sub(rho, shoulder_tol, zero); arith result due: chk_oo_margin (covered)
-      unsigned'("101000110100000000000001001000011101001011100011000000000000000000000000000") when word_eq_78 = '1' else
+      unsigned'("1010001101000000000000010010000111010001001011101000000000000000000000000000") when word_eq_78 = '1' else
       -- word 32: arith asub(phi1, pi, zero); arith result due: chk_nn_margin (covered)
-      unsigned'("100111110100000000000001001000011100001011111111000000000000000000000000000") when word_eq_79 = '1' else
+      unsigned'("1001111101000000000000010010000111000111001011111000000000000000000000000000") when word_eq_79 = '1' else
       -- word 31: arith mac(pwx, c_cur1, pwy_s_cur1); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered)
-      unsigned'("101001110100011001010010110000100000001010001001000000000000000000000000000") when word_eq_80 = '1' else
+      unsigned'("1010011101000110010100101100001000000100001010001000000000000000000000000000") when word_eq_80 = '1' else
       -- word 30: arith neg(nx, zero, zero); arith result due: pwy_s_cur1 (fail)
-      unsigned'("000101000100000000000001001000010010000000110101000000000000000000000000000") when word_eq_81 = '1' else
+      unsigned'("0001010001000000000000010010000100100010000000111000000000000000000000000000") when word_eq_81 = '1' else
       -- word 29: arith sub(ortho_tol, chk_oo_abs, zero); arith result due: chk_ay_1 (covered)
-      unsigned'("100101010100000000000001001001111010000111110011000000000000000000000000000") when word_eq_82 = '1' else
+      unsigned'("1001010101000000000000010010011110100001000111111000000000000000000000000000") when word_eq_82 = '1' else
       -- word 28: arith sub(ortho_tol, chk_nn_abs, zero); arith result due: chk_oo_abs (covered)
-      unsigned'("101000010100000000000001001001111000000111110011000000000000000000000000000") when word_eq_83 = '1' else
+      unsigned'("1010000101000000000000010010011110000001000111111000000000000000000000000000") when word_eq_83 = '1' else
       -- word 27: arith cneg(chk_no, zero, chk_no); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered)
-      unsigned'("100111010100000100010111000100010010011100011011000000000000000000000000000") when word_eq_84 = '1' else
+      unsigned'("1001110101000001000101110001000100100101011100011000000000000000000000000000") when word_eq_84 = '1' else
       -- word 26: arith mul(pwy, s_cur1, zero); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered)
-      unsigned'("100100110100000010010001001000100001001010010111000000000000000000000000000") when word_eq_85 = '1' else
+      unsigned'("1001001101000000100100010010001000010011001010011000000000000000000000000000") when word_eq_85 = '1' else
       -- word 25: arith mac(nx, oz, ay); cordic result due: c_cur1 (fail); arith result due: chk_no (covered)
-      unsigned'("100011110100000000010000101000001000000000111001000000000000000000000000000") when word_eq_86 = '1' else
+      unsigned'("1000111101000000000100001010000010000100000000111000000000000000000000000000") when word_eq_86 = '1' else
       -- word 24: arith cneg(chk_oo, zero, chk_oo); arith result due: H2 (fail)
-      unsigned'("001100000100000000000110111000010010011011101011000000000000000000000000000") when word_eq_87 = '1' else
+      unsigned'("0011000001000000000001101110000100100101011011101000000000000000000000000000") when word_eq_87 = '1' else
       -- word 23: arith cneg(chk_nn, zero, chk_nn); arith result due: chk_oo (covered)
-      unsigned'("100010010100000000000110101100010010011010111011000000000000000000000000000") when word_eq_88 = '1' else
+      unsigned'("1000100101000000000001101011000100100101011010111000000000000000000000000000") when word_eq_88 = '1' else
       -- word 22: arith mac(mny, oz, chk_ax_1); arith result due: chk_nn (covered)
-      unsigned'("100000110100000000000111001000001000001001011001000000000000000000000000000") when word_eq_89 = '1' else
+      unsigned'("1000001101000000000001110010000010000100001001011000000000000000000000000000") when word_eq_89 = '1' else
       -- word 21: arith mac(nx, ox, chk_no_yz); arith result due: mnz (fail)
-      unsigned'("011111000100000000000111000000000110000000111001000000000000000000000000000") when word_eq_90 = '1' else
+      unsigned'("0111110001000000000001110000000001100100000000111000000000000000000000000000") when word_eq_90 = '1' else
       -- word 20: cordic hyp-vec(two_l2_l3, H1, zero); arith mac(H1, l3_over_two_l2l3, l2); arith result due: chk_no_yz (covered)
-      unsigned'("100011010100000000000001100100011010001101111001000100100011011100011000111") when word_eq_91 = '1' else
+      unsigned'("1000110101000000000000011001000110100100001101111000100100011011110001100011") when word_eq_91 = '1' else
       -- word 19: arith mac(ox, ox, chk_oo_yz); arith result due: H1 (unreachable)
-      unsigned'("001010001100000000000110110100000110000001101001000000000000000000000000000") when word_eq_92 = '1' else
+      unsigned'("0010100011000000000001101101000001100100000001101000000000000000000000000000") when word_eq_92 = '1' else
       -- word 18: arith mac(nx, nx, chk_nn_yz); arith result due: chk_oo_yz (covered)
-      unsigned'("100001110100000000000110101000000011000000111001000000000000000000000000000") when word_eq_93 = '1' else
+      unsigned'("1000011101000000000001101010000000110100000000111000000000000000000000000000") when word_eq_93 = '1' else
       -- word 17: arith neg(nz, zero, zero); arith result due: chk_nn_yz (covered)
-      unsigned'("100000010100000000000001001000010010000001010101000000000000000000000000000") when word_eq_94 = '1' else
+      unsigned'("1000000101000000000000010010000100100010000001011000000000000000000000000000") when word_eq_94 = '1' else
       -- word 16: arith mac(ny, oy, chk_no_z); arith result due: chk_ax_1 (covered)
-      unsigned'("100100010100000000000110111100000111000001001001000000000000000000000000000") when word_eq_95 = '1' else
+      unsigned'("1001000101000000000001101111000001110100000001001000000000000000000000000000") when word_eq_95 = '1' else
       -- word 15: arith mac(l1_minus_pwz, l1_minus_pwz, H1_xy); arith result due: chk_no_z (covered)
-      unsigned'("100010110100000000000011011000101011001010111001000000000000000000000000000") when word_eq_96 = '1' else
+      unsigned'("1000101101000000000000110110001010110100001010111000000000000000000000000000") when word_eq_96 = '1' else
       -- word 14: arith mac(oy, oy, chk_oo_z); arith result due: H1_xy (unreachable)
-      unsigned'("001001101100000000000110110000000111000001111001000000000000000000000000000") when word_eq_97 = '1' else
+      unsigned'("0010011011000000000001101100000001110100000001111000000000000000000000000000") when word_eq_97 = '1' else
       -- word 13: arith mac(ny, ny, chk_nn_z); arith result due: chk_oo_z (covered)
-      unsigned'("100001010100000000000110100100000100000001001001000000000000000000000000000") when word_eq_98 = '1' else
+      unsigned'("1000010101000000000001101001000001000100000001001000000000000000000000000000") when word_eq_98 = '1' else
       -- word 12: arith mac(nz, oy, ax); arith result due: chk_nn_z (covered)
-      unsigned'("011111110100000000000000100100000111000001011001000000000000000000000000000") when word_eq_99 = '1' else
+      unsigned'("0111111101000000000000001001000001110100000001011000000000000000000000000000") when word_eq_99 = '1' else
       -- word 11: arith mul(nz, oz, zero); arith result due: l1_minus_pwz (unreachable)
-      unsigned'("000100101100000000000001001000001000000001010111000000000000000000000000000") when word_eq_100 = '1' else
+      unsigned'("0001001011000000000000010010000010000011000001011000000000000000000000000000") when word_eq_100 = '1' else
       -- word 10: arith mac(pwx, pwx, H1_y); arith result due: moy (fail)
-      unsigned'("000010000100000000000011010100101000001010001001000000000000000000000000000") when word_eq_101 = '1' else
+      unsigned'("0000100001000000000000110101001010000100001010001000000000000000000000000000") when word_eq_101 = '1' else
       -- word 9: arith mac(oz, oz, minus_one); arith result due: H1_y (unreachable)
-      unsigned'("001001001100000000000001010000001000000010001001000000000000000000000000000") when word_eq_102 = '1' else
+      unsigned'("0010010011000000000000010100000010000100000010001000000000000000000000000000") when word_eq_102 = '1' else
       -- word 8: arith mac(nz, nz, minus_one); arith result due: mny (fail)
-      unsigned'("000001100100000000000001010000000101000001011001000000000000000000000000000") when word_eq_103 = '1' else
+      unsigned'("0000011001000000000000010100000001010100000001011000000000000000000000000000") when word_eq_103 = '1' else
       -- word 7: arith sub(l1, pwz, zero); arith result due: may (fail)
-      unsigned'("000010100100000000000001001000101010000101010011000000000000000000000000000") when word_eq_104 = '1' else
+      unsigned'("0000101001000000000000010010001010100001000101011000000000000000000000000000") when word_eq_104 = '1' else
       -- word 6: cordic circ-vec(pwx, pwy, zero); arith neg(oy, zero, zero); arith result due: pwz (unreachable)
-      unsigned'("000100001100000000000001001000010010000001110101000100100010100100101000101") when word_eq_105 = '1' else
+      unsigned'("0001000011000000000000010010000100100010000001111000100100010100110010100001") when word_eq_105 = '1' else
       -- word 5: arith mac(pwy, pwy, minus_l2sq_plus_l3sq); arith result due: pwx (unreachable)
-      unsigned'("000011001100000000000001011100101001001010011001000000000000000000000000000") when word_eq_106 = '1' else
+      unsigned'("0000110011000000000000010111001010010100001010011000000000000000000000000000") when word_eq_106 = '1' else
       -- word 4: arith neg(ny, zero, zero); arith result due: pwy (unreachable)
-      unsigned'("000011101100000000000001001000010010000001000101000000000000000000000000000") when word_eq_107 = '1' else
+      unsigned'("0000111011000000000000010010000100100010000001001000000000000000000000000000") when word_eq_107 = '1' else
       -- word 3: arith neg(ay, zero, zero)
-      unsigned'("000000000000000000000001001000010010000010100101000000000000000000000000000") when word_eq_108 = '1' else
+      unsigned'("0000000000000000000000010010000100100010000010101000000000000000000000000000") when word_eq_108 = '1' else
       -- word 2: cordic circ-rot(zero, minus_one, cur4); arith mac(minus_l4, az, pz)
-      unsigned'("000000000000000000000000001000001011000101101001000011110001010000010010001") when word_eq_109 = '1' else
+      unsigned'("0000000000000000000000000010000010110100000101101000011110001010000001001001") when word_eq_109 = '1' else
       -- word 1: cordic circ-rot(one, zero, cur3); arith mac(minus_l4, ax, px)
-      unsigned'("000000000000000000000000000000001001000101101001000011100001001000010011001") when word_eq_110 = '1' else
+      unsigned'("0000000000000000000000000000000010010100000101101000011100001001000001001101") when word_eq_110 = '1' else
       -- word: cordic circ-rot(one, zero, cur1); arith mac(minus_l4, ay, py)
-      unsigned'("000000000000000000000000000100001010000101101001000011000001001000010011001") when word_logic_not = '1' else
-      unsigned'("000000000000000000000000000000000000000000000000000000000000000000000000000");
+      unsigned'("0000000000000000000000000001000010100100000101101000011000001001000001001101") when word_logic_not = '1' else
+      unsigned'("0000000000000000000000000000000000000000000000000000000000000000000000000000");
 
   -- ==== cordic ====
   cordic_nd <= cm_run and word(0);
 
   -- ==== cordic x ====
-  cordic_x_in_mux <= unsigned'("0000000000000000") when word(3) = '1' else v_pose_margin;
-  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux;
-  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(5) = '1' else cordic_x_in_mux_2;
-  cordic_x_in_mux_4 <= v_chk_az_margin when word(3) = '1' else v_chk_az_abs;
-  cordic_x_in_mux_5 <= v_chk_ay_fold when word(3) = '1' else v_chk_ay_margin;
-  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(4) = '1' else cordic_x_in_mux_5;
-  cordic_x_in_mux_7 <= v_chk_ay_abs when word(3) = '1' else v_chk_ax_fold;
-  cordic_x_in_mux_8 <= v_chk_ax_margin when word(3) = '1' else v_chk_ax_abs;
-  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(4) = '1' else cordic_x_in_mux_8;
-  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(5) = '1' else cordic_x_in_mux_9;
-  cordic_x_in_mux_11 <= cordic_x_in_mux_3 when word(6) = '1' else cordic_x_in_mux_10;
-  cordic_x_in_mux_12 <= unsigned'("0000000000000000") when word(7) = '1' else cordic_x_in_mux_11;
-  cordic_x_in_mux_13 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_x_in_mux_12;
-  cordic_x_in_mux_14 <= unsigned'("0000000000000000") when word(9) = '1' else cordic_x_in_mux_13;
-  cordic_x_in_mux_15 <= v_chk_no_fold when word(3) = '1' else v_chk_no_margin;
-  cordic_x_in_mux_16 <= v_chk_no_abs when word(3) = '1' else v_chk_oo_fold;
-  cordic_x_in_mux_17 <= cordic_x_in_mux_15 when word(4) = '1' else cordic_x_in_mux_16;
-  cordic_x_in_mux_18 <= v_chk_oo_margin when word(3) = '1' else v_chk_oo_abs;
-  cordic_x_in_mux_19 <= v_chk_nn_margin when word(3) = '1' else v_chk_nn_abs;
-  cordic_x_in_mux_20 <= cordic_x_in_mux_18 when word(4) = '1' else cordic_x_in_mux_19;
-  cordic_x_in_mux_21 <= cordic_x_in_mux_17 when word(5) = '1' else cordic_x_in_mux_20;
-  cordic_x_in_mux_22 <= v_chk_az when word(3) = '1' else v_chk_az_1;
-  cordic_x_in_mux_23 <= v_chk_ay when word(3) = '1' else v_chk_ay_1;
-  cordic_x_in_mux_24 <= cordic_x_in_mux_22 when word(4) = '1' else cordic_x_in_mux_23;
-  cordic_x_in_mux_25 <= v_chk_ax when word(3) = '1' else v_chk_ax_1;
-  cordic_x_in_mux_26 <= v_chk_no when word(3) = '1' else v_chk_no_yz;
-  cordic_x_in_mux_27 <= cordic_x_in_mux_25 when word(4) = '1' else cordic_x_in_mux_26;
-  cordic_x_in_mux_28 <= cordic_x_in_mux_24 when word(5) = '1' else cordic_x_in_mux_27;
-  cordic_x_in_mux_29 <= cordic_x_in_mux_21 when word(6) = '1' else cordic_x_in_mux_28;
-  cordic_x_in_mux_30 <= v_chk_no_z when word(3) = '1' else v_chk_oo;
-  cordic_x_in_mux_31 <= v_chk_oo_yz when word(3) = '1' else v_chk_oo_z;
-  cordic_x_in_mux_32 <= cordic_x_in_mux_30 when word(4) = '1' else cordic_x_in_mux_31;
-  cordic_x_in_mux_33 <= v_chk_nn when word(3) = '1' else v_chk_nn_yz;
-  cordic_x_in_mux_34 <= v_chk_nn_z when word(3) = '1' else v_mnz;
-  cordic_x_in_mux_35 <= cordic_x_in_mux_33 when word(4) = '1' else cordic_x_in_mux_34;
-  cordic_x_in_mux_36 <= cordic_x_in_mux_32 when word(5) = '1' else cordic_x_in_mux_35;
-  cordic_x_in_mux_37 <= v_mnx when word(3) = '1' else v_theta6;
-  cordic_x_in_mux_38 <= v_theta6_sing when word(3) = '1' else v_wrist_rest;
-  cordic_x_in_mux_39 <= cordic_x_in_mux_37 when word(4) = '1' else cordic_x_in_mux_38;
-  cordic_x_in_mux_40 <= v_wrist_sum when word(3) = '1' else v_minus_ob_x;
-  cordic_x_in_mux_41 <= v_sing_n when word(3) = '1' else v_theta4;
-  cordic_x_in_mux_42 <= cordic_x_in_mux_40 when word(4) = '1' else cordic_x_in_mux_41;
-  cordic_x_in_mux_43 <= cordic_x_in_mux_39 when word(5) = '1' else cordic_x_in_mux_42;
-  cordic_x_in_mux_44 <= cordic_x_in_mux_36 when word(6) = '1' else cordic_x_in_mux_43;
-  cordic_x_in_mux_45 <= cordic_x_in_mux_29 when word(7) = '1' else cordic_x_in_mux_44;
-  cordic_x_in_mux_46 <= v_wrist_margin when word(3) = '1' else v_theta6_vec;
-  cordic_x_in_mux_47 <= v_wrist_o when word(3) = '1' else v_minus_ob_y;
-  cordic_x_in_mux_48 <= cordic_x_in_mux_46 when word(4) = '1' else cordic_x_in_mux_47;
-  cordic_x_in_mux_49 <= v_wrist_n when word(3) = '1' else v_theta5;
-  cordic_x_in_mux_50 <= v_S5 when word(3) = '1' else v_theta4_reg;
-  cordic_x_in_mux_51 <= cordic_x_in_mux_49 when word(4) = '1' else cordic_x_in_mux_50;
-  cordic_x_in_mux_52 <= cordic_x_in_mux_48 when word(5) = '1' else cordic_x_in_mux_51;
-  cordic_x_in_mux_53 <= v_phi4_flip when word(3) = '1' else v_phi4;
-  cordic_x_in_mux_54 <= v_s5_mag when word(3) = '1' else v_minus_ab_x;
-  cordic_x_in_mux_55 <= cordic_x_in_mux_53 when word(4) = '1' else cordic_x_in_mux_54;
-  cordic_x_in_mux_56 <= v_u_wrist when word(3) = '1' else v_abx_mc_cur4;
-  cordic_x_in_mux_57 <= v_ab_y when word(3) = '1' else v_ab_x;
-  cordic_x_in_mux_58 <= cordic_x_in_mux_56 when word(4) = '1' else cordic_x_in_mux_57;
-  cordic_x_in_mux_59 <= cordic_x_in_mux_55 when word(5) = '1' else cordic_x_in_mux_58;
-  cordic_x_in_mux_60 <= cordic_x_in_mux_52 when word(6) = '1' else cordic_x_in_mux_59;
-  cordic_x_in_mux_61 <= v_ob_y when word(3) = '1' else v_ob_x;
-  cordic_x_in_mux_62 <= v_nb_y when word(3) = '1' else v_H8;
-  cordic_x_in_mux_63 <= cordic_x_in_mux_61 when word(4) = '1' else cordic_x_in_mux_62;
-  cordic_x_in_mux_64 <= v_ab_z when word(3) = '1' else v_a1x;
-  cordic_x_in_mux_65 <= v_ob_z when word(3) = '1' else v_o1x;
-  cordic_x_in_mux_66 <= cordic_x_in_mux_64 when word(4) = '1' else cordic_x_in_mux_65;
-  cordic_x_in_mux_67 <= cordic_x_in_mux_63 when word(5) = '1' else cordic_x_in_mux_66;
-  cordic_x_in_mux_68 <= v_nb_z when word(3) = '1' else v_H7;
-  cordic_x_in_mux_69 <= v_psi when word(3) = '1' else v_theta2;
-  cordic_x_in_mux_70 <= cordic_x_in_mux_68 when word(4) = '1' else cordic_x_in_mux_69;
-  cordic_x_in_mux_71 <= v_minus_H6 when word(3) = '1' else v_minus_H5;
-  cordic_x_in_mux_72 <= v_H6 when word(3) = '1' else v_H3_g;
-  cordic_x_in_mux_73 <= cordic_x_in_mux_71 when word(4) = '1' else cordic_x_in_mux_72;
-  cordic_x_in_mux_74 <= cordic_x_in_mux_70 when word(5) = '1' else cordic_x_in_mux_73;
-  cordic_x_in_mux_75 <= cordic_x_in_mux_67 when word(6) = '1' else cordic_x_in_mux_74;
-  cordic_x_in_mux_76 <= cordic_x_in_mux_60 when word(7) = '1' else cordic_x_in_mux_75;
-  cordic_x_in_mux_77 <= cordic_x_in_mux_45 when word(8) = '1' else cordic_x_in_mux_76;
-  cordic_x_in_mux_78 <= v_H5 when word(3) = '1' else v_minus_H3_H4;
-  cordic_x_in_mux_79 <= v_minus_H3 when word(3) = '1' else v_H3;
-  cordic_x_in_mux_80 <= cordic_x_in_mux_78 when word(4) = '1' else cordic_x_in_mux_79;
-  cordic_x_in_mux_81 <= v_H2 when word(3) = '1' else v_theta3;
-  cordic_x_in_mux_82 <= v_C3 when word(3) = '1' else v_C3_mag;
-  cordic_x_in_mux_83 <= cordic_x_in_mux_81 when word(4) = '1' else cordic_x_in_mux_82;
-  cordic_x_in_mux_84 <= cordic_x_in_mux_80 when word(5) = '1' else cordic_x_in_mux_83;
-  cordic_x_in_mux_85 <= v_H1 when word(3) = '1' else v_H1_xy;
-  cordic_x_in_mux_86 <= v_H1_y when word(3) = '1' else v_H4;
-  cordic_x_in_mux_87 <= cordic_x_in_mux_85 when word(4) = '1' else cordic_x_in_mux_86;
-  cordic_x_in_mux_88 <= v_theta1 when word(3) = '1' else v_shoulder_margin;
-  cordic_x_in_mux_89 <= v_theta1_reg when word(3) = '1' else v_phi1_flip;
-  cordic_x_in_mux_90 <= cordic_x_in_mux_88 when word(4) = '1' else cordic_x_in_mux_89;
-  cordic_x_in_mux_91 <= cordic_x_in_mux_87 when word(5) = '1' else cordic_x_in_mux_90;
-  cordic_x_in_mux_92 <= cordic_x_in_mux_84 when word(6) = '1' else cordic_x_in_mux_91;
-  cordic_x_in_mux_93 <= v_phi1 when word(3) = '1' else v_rho;
-  cordic_x_in_mux_94 <= v_u_shoulder when word(3) = '1' else v_pwy_s_cur1;
-  cordic_x_in_mux_95 <= cordic_x_in_mux_93 when word(4) = '1' else cordic_x_in_mux_94;
-  cordic_x_in_mux_96 <= v_l1_minus_pwz when word(3) = '1' else v_pwz;
-  cordic_x_in_mux_97 <= v_pwy when word(3) = '1' else v_pwx;
-  cordic_x_in_mux_98 <= cordic_x_in_mux_96 when word(4) = '1' else cordic_x_in_mux_97;
-  cordic_x_in_mux_99 <= cordic_x_in_mux_95 when word(5) = '1' else cordic_x_in_mux_98;
-  cordic_x_in_mux_100 <= v_may when word(3) = '1' else v_moy;
-  cordic_x_in_mux_101 <= v_mny when word(3) = '1' else v_mc_cur4;
-  cordic_x_in_mux_102 <= cordic_x_in_mux_100 when word(4) = '1' else cordic_x_in_mux_101;
-  cordic_x_in_mux_103 <= v_s_cur4 when word(3) = '1' else v_c_cur3;
-  cordic_x_in_mux_104 <= v_s_cur1 when word(3) = '1' else v_c_cur1;
-  cordic_x_in_mux_105 <= cordic_x_in_mux_103 when word(4) = '1' else cordic_x_in_mux_104;
-  cordic_x_in_mux_106 <= cordic_x_in_mux_102 when word(5) = '1' else cordic_x_in_mux_105;
-  cordic_x_in_mux_107 <= cordic_x_in_mux_99 when word(6) = '1' else cordic_x_in_mux_106;
-  cordic_x_in_mux_108 <= cordic_x_in_mux_92 when word(7) = '1' else cordic_x_in_mux_107;
-  cordic_x_in_mux_109 <= unsigned'("00000000000100") when word(3) = '1' else unsigned'("11001001000100");
-  cordic_x_in_mux_110 <= unsigned'("00000000000100") when word(4) = '1' else cordic_x_in_mux_109;
-  cordic_x_in_mux_111 <= unsigned'("1111100000000000") when word(3) = '1' else unsigned'("0000100000000000");
-  cordic_x_in_mux_112 <= unsigned'("000000000000") when word(3) = '1' else unsigned'("110011001101");
-  cordic_x_in_mux_113 <= cordic_x_in_mux_111 when word(4) = '1' else unsigned'("0001" &
+  cordic_x_in_mux <= unsigned'("0000000000000000") when word(2) = '1' else v_pose_margin;
+  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(3) = '1' else cordic_x_in_mux;
+  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux_2;
+  cordic_x_in_mux_4 <= v_chk_az_margin when word(2) = '1' else v_chk_az_abs;
+  cordic_x_in_mux_5 <= v_chk_ay_fold when word(2) = '1' else v_chk_ay_margin;
+  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
+  cordic_x_in_mux_7 <= v_chk_ay_abs when word(2) = '1' else v_chk_ax_fold;
+  cordic_x_in_mux_8 <= v_chk_ax_margin when word(2) = '1' else v_chk_ax_abs;
+  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(3) = '1' else cordic_x_in_mux_8;
+  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(4) = '1' else cordic_x_in_mux_9;
+  cordic_x_in_mux_11 <= cordic_x_in_mux_3 when word(5) = '1' else cordic_x_in_mux_10;
+  cordic_x_in_mux_12 <= unsigned'("0000000000000000") when word(6) = '1' else cordic_x_in_mux_11;
+  cordic_x_in_mux_13 <= unsigned'("0000000000000000") when word(7) = '1' else cordic_x_in_mux_12;
+  cordic_x_in_mux_14 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_x_in_mux_13;
+  cordic_x_in_mux_15 <= v_chk_no_fold when word(2) = '1' else v_chk_no_margin;
+  cordic_x_in_mux_16 <= v_chk_no_abs when word(2) = '1' else v_chk_oo_fold;
+  cordic_x_in_mux_17 <= cordic_x_in_mux_15 when word(3) = '1' else cordic_x_in_mux_16;
+  cordic_x_in_mux_18 <= v_chk_oo_margin when word(2) = '1' else v_chk_oo_abs;
+  cordic_x_in_mux_19 <= v_chk_nn_margin when word(2) = '1' else v_chk_nn_abs;
+  cordic_x_in_mux_20 <= cordic_x_in_mux_18 when word(3) = '1' else cordic_x_in_mux_19;
+  cordic_x_in_mux_21 <= cordic_x_in_mux_17 when word(4) = '1' else cordic_x_in_mux_20;
+  cordic_x_in_mux_22 <= v_chk_az when word(2) = '1' else v_chk_az_1;
+  cordic_x_in_mux_23 <= v_chk_ay when word(2) = '1' else v_chk_ay_1;
+  cordic_x_in_mux_24 <= cordic_x_in_mux_22 when word(3) = '1' else cordic_x_in_mux_23;
+  cordic_x_in_mux_25 <= v_chk_ax when word(2) = '1' else v_chk_ax_1;
+  cordic_x_in_mux_26 <= v_chk_no when word(2) = '1' else v_chk_no_yz;
+  cordic_x_in_mux_27 <= cordic_x_in_mux_25 when word(3) = '1' else cordic_x_in_mux_26;
+  cordic_x_in_mux_28 <= cordic_x_in_mux_24 when word(4) = '1' else cordic_x_in_mux_27;
+  cordic_x_in_mux_29 <= cordic_x_in_mux_21 when word(5) = '1' else cordic_x_in_mux_28;
+  cordic_x_in_mux_30 <= v_chk_no_z when word(2) = '1' else v_chk_oo;
+  cordic_x_in_mux_31 <= v_chk_oo_yz when word(2) = '1' else v_chk_oo_z;
+  cordic_x_in_mux_32 <= cordic_x_in_mux_30 when word(3) = '1' else cordic_x_in_mux_31;
+  cordic_x_in_mux_33 <= v_chk_nn when word(2) = '1' else v_chk_nn_yz;
+  cordic_x_in_mux_34 <= v_chk_nn_z when word(2) = '1' else v_mnz;
+  cordic_x_in_mux_35 <= cordic_x_in_mux_33 when word(3) = '1' else cordic_x_in_mux_34;
+  cordic_x_in_mux_36 <= cordic_x_in_mux_32 when word(4) = '1' else cordic_x_in_mux_35;
+  cordic_x_in_mux_37 <= v_mnx when word(2) = '1' else v_theta6;
+  cordic_x_in_mux_38 <= v_theta6_sing when word(2) = '1' else v_wrist_rest;
+  cordic_x_in_mux_39 <= cordic_x_in_mux_37 when word(3) = '1' else cordic_x_in_mux_38;
+  cordic_x_in_mux_40 <= v_wrist_sum when word(2) = '1' else v_minus_ob_x;
+  cordic_x_in_mux_41 <= v_sing_n when word(2) = '1' else v_theta4;
+  cordic_x_in_mux_42 <= cordic_x_in_mux_40 when word(3) = '1' else cordic_x_in_mux_41;
+  cordic_x_in_mux_43 <= cordic_x_in_mux_39 when word(4) = '1' else cordic_x_in_mux_42;
+  cordic_x_in_mux_44 <= cordic_x_in_mux_36 when word(5) = '1' else cordic_x_in_mux_43;
+  cordic_x_in_mux_45 <= cordic_x_in_mux_29 when word(6) = '1' else cordic_x_in_mux_44;
+  cordic_x_in_mux_46 <= v_wrist_margin when word(2) = '1' else v_theta6_vec;
+  cordic_x_in_mux_47 <= v_wrist_o when word(2) = '1' else v_minus_ob_y;
+  cordic_x_in_mux_48 <= cordic_x_in_mux_46 when word(3) = '1' else cordic_x_in_mux_47;
+  cordic_x_in_mux_49 <= v_wrist_n when word(2) = '1' else v_theta5;
+  cordic_x_in_mux_50 <= v_S5 when word(2) = '1' else v_theta4_reg;
+  cordic_x_in_mux_51 <= cordic_x_in_mux_49 when word(3) = '1' else cordic_x_in_mux_50;
+  cordic_x_in_mux_52 <= cordic_x_in_mux_48 when word(4) = '1' else cordic_x_in_mux_51;
+  cordic_x_in_mux_53 <= v_phi4_flip when word(2) = '1' else v_phi4;
+  cordic_x_in_mux_54 <= v_s5_mag when word(2) = '1' else v_minus_ab_x;
+  cordic_x_in_mux_55 <= cordic_x_in_mux_53 when word(3) = '1' else cordic_x_in_mux_54;
+  cordic_x_in_mux_56 <= v_u_wrist when word(2) = '1' else v_abx_mc_cur4;
+  cordic_x_in_mux_57 <= v_ab_y when word(2) = '1' else v_ab_x;
+  cordic_x_in_mux_58 <= cordic_x_in_mux_56 when word(3) = '1' else cordic_x_in_mux_57;
+  cordic_x_in_mux_59 <= cordic_x_in_mux_55 when word(4) = '1' else cordic_x_in_mux_58;
+  cordic_x_in_mux_60 <= cordic_x_in_mux_52 when word(5) = '1' else cordic_x_in_mux_59;
+  cordic_x_in_mux_61 <= v_ob_y when word(2) = '1' else v_ob_x;
+  cordic_x_in_mux_62 <= v_nb_y when word(2) = '1' else v_H8;
+  cordic_x_in_mux_63 <= cordic_x_in_mux_61 when word(3) = '1' else cordic_x_in_mux_62;
+  cordic_x_in_mux_64 <= v_ab_z when word(2) = '1' else v_a1x;
+  cordic_x_in_mux_65 <= v_ob_z when word(2) = '1' else v_o1x;
+  cordic_x_in_mux_66 <= cordic_x_in_mux_64 when word(3) = '1' else cordic_x_in_mux_65;
+  cordic_x_in_mux_67 <= cordic_x_in_mux_63 when word(4) = '1' else cordic_x_in_mux_66;
+  cordic_x_in_mux_68 <= v_nb_z when word(2) = '1' else v_H7;
+  cordic_x_in_mux_69 <= v_psi when word(2) = '1' else v_theta2;
+  cordic_x_in_mux_70 <= cordic_x_in_mux_68 when word(3) = '1' else cordic_x_in_mux_69;
+  cordic_x_in_mux_71 <= v_minus_H6 when word(2) = '1' else v_minus_H5;
+  cordic_x_in_mux_72 <= v_H6 when word(2) = '1' else v_H3_g;
+  cordic_x_in_mux_73 <= cordic_x_in_mux_71 when word(3) = '1' else cordic_x_in_mux_72;
+  cordic_x_in_mux_74 <= cordic_x_in_mux_70 when word(4) = '1' else cordic_x_in_mux_73;
+  cordic_x_in_mux_75 <= cordic_x_in_mux_67 when word(5) = '1' else cordic_x_in_mux_74;
+  cordic_x_in_mux_76 <= cordic_x_in_mux_60 when word(6) = '1' else cordic_x_in_mux_75;
+  cordic_x_in_mux_77 <= cordic_x_in_mux_45 when word(7) = '1' else cordic_x_in_mux_76;
+  cordic_x_in_mux_78 <= v_H5 when word(2) = '1' else v_minus_H3_H4;
+  cordic_x_in_mux_79 <= v_minus_H3 when word(2) = '1' else v_H3;
+  cordic_x_in_mux_80 <= cordic_x_in_mux_78 when word(3) = '1' else cordic_x_in_mux_79;
+  cordic_x_in_mux_81 <= v_H2 when word(2) = '1' else v_theta3;
+  cordic_x_in_mux_82 <= v_C3 when word(2) = '1' else v_C3_mag;
+  cordic_x_in_mux_83 <= cordic_x_in_mux_81 when word(3) = '1' else cordic_x_in_mux_82;
+  cordic_x_in_mux_84 <= cordic_x_in_mux_80 when word(4) = '1' else cordic_x_in_mux_83;
+  cordic_x_in_mux_85 <= v_H1 when word(2) = '1' else v_H1_xy;
+  cordic_x_in_mux_86 <= v_H1_y when word(2) = '1' else v_H4;
+  cordic_x_in_mux_87 <= cordic_x_in_mux_85 when word(3) = '1' else cordic_x_in_mux_86;
+  cordic_x_in_mux_88 <= v_theta1 when word(2) = '1' else v_shoulder_margin;
+  cordic_x_in_mux_89 <= v_theta1_reg when word(2) = '1' else v_phi1_flip;
+  cordic_x_in_mux_90 <= cordic_x_in_mux_88 when word(3) = '1' else cordic_x_in_mux_89;
+  cordic_x_in_mux_91 <= cordic_x_in_mux_87 when word(4) = '1' else cordic_x_in_mux_90;
+  cordic_x_in_mux_92 <= cordic_x_in_mux_84 when word(5) = '1' else cordic_x_in_mux_91;
+  cordic_x_in_mux_93 <= v_phi1 when word(2) = '1' else v_rho;
+  cordic_x_in_mux_94 <= v_u_shoulder when word(2) = '1' else v_pwy_s_cur1;
+  cordic_x_in_mux_95 <= cordic_x_in_mux_93 when word(3) = '1' else cordic_x_in_mux_94;
+  cordic_x_in_mux_96 <= v_l1_minus_pwz when word(2) = '1' else v_pwz;
+  cordic_x_in_mux_97 <= v_pwy when word(2) = '1' else v_pwx;
+  cordic_x_in_mux_98 <= cordic_x_in_mux_96 when word(3) = '1' else cordic_x_in_mux_97;
+  cordic_x_in_mux_99 <= cordic_x_in_mux_95 when word(4) = '1' else cordic_x_in_mux_98;
+  cordic_x_in_mux_100 <= v_may when word(2) = '1' else v_moy;
+  cordic_x_in_mux_101 <= v_mny when word(2) = '1' else v_mc_cur4;
+  cordic_x_in_mux_102 <= cordic_x_in_mux_100 when word(3) = '1' else cordic_x_in_mux_101;
+  cordic_x_in_mux_103 <= v_s_cur4 when word(2) = '1' else v_c_cur3;
+  cordic_x_in_mux_104 <= v_s_cur1 when word(2) = '1' else v_c_cur1;
+  cordic_x_in_mux_105 <= cordic_x_in_mux_103 when word(3) = '1' else cordic_x_in_mux_104;
+  cordic_x_in_mux_106 <= cordic_x_in_mux_102 when word(4) = '1' else cordic_x_in_mux_105;
+  cordic_x_in_mux_107 <= cordic_x_in_mux_99 when word(5) = '1' else cordic_x_in_mux_106;
+  cordic_x_in_mux_108 <= cordic_x_in_mux_92 when word(6) = '1' else cordic_x_in_mux_107;
+  cordic_x_in_mux_109 <= unsigned'("00000000000100") when word(2) = '1' else unsigned'("11001001000100");
+  cordic_x_in_mux_110 <= unsigned'("00000000000100") when word(3) = '1' else cordic_x_in_mux_109;
+  cordic_x_in_mux_111 <= unsigned'("1111100000000000") when word(2) = '1' else unsigned'("0000100000000000");
+  cordic_x_in_mux_112 <= unsigned'("000000000000") when word(2) = '1' else unsigned'("110011001101");
+  cordic_x_in_mux_113 <= cordic_x_in_mux_111 when word(3) = '1' else unsigned'("0001" &
         cordic_x_in_mux_112);
   cordic_x_in_mux_114 <= unsigned'("00" &
-        cordic_x_in_mux_110) when word(5) = '1' else cordic_x_in_mux_113;
-  cordic_x_in_mux_115 <= unsigned'("0001100001010") when word(3) = '1' else unsigned'("1110100011111");
-  cordic_x_in_mux_116 <= unsigned'("0000011100110011") when word(3) = '1' else unsigned'("1111000000000000");
+        cordic_x_in_mux_110) when word(4) = '1' else cordic_x_in_mux_113;
+  cordic_x_in_mux_115 <= unsigned'("0001100001010") when word(2) = '1' else unsigned'("1110100011111");
+  cordic_x_in_mux_116 <= unsigned'("0000011100110011") when word(2) = '1' else unsigned'("1111000000000000");
   cordic_x_in_mux_117 <= unsigned'("111" &
-        cordic_x_in_mux_115) when word(4) = '1' else cordic_x_in_mux_116;
-  cordic_x_in_mux_118 <= unsigned'("1000000000000") when word(3) = '1' else unsigned'("0000000000000");
-  cordic_x_in_mux_119 <= v_cur6 when word(3) = '1' else v_cur5;
+        cordic_x_in_mux_115) when word(3) = '1' else cordic_x_in_mux_116;
+  cordic_x_in_mux_118 <= unsigned'("1000000000000") when word(2) = '1' else unsigned'("0000000000000");
+  cordic_x_in_mux_119 <= v_cur6 when word(2) = '1' else v_cur5;
   cordic_x_in_mux_120 <= unsigned'("000" &
-        cordic_x_in_mux_118) when word(4) = '1' else cordic_x_in_mux_119;
-  cordic_x_in_mux_121 <= cordic_x_in_mux_117 when word(5) = '1' else cordic_x_in_mux_120;
-  cordic_x_in_mux_122 <= cordic_x_in_mux_114 when word(6) = '1' else cordic_x_in_mux_121;
-  cordic_x_in_mux_123 <= v_cur4 when word(3) = '1' else v_cur3;
-  cordic_x_in_mux_124 <= v_cur2 when word(3) = '1' else v_cur1;
-  cordic_x_in_mux_125 <= cordic_x_in_mux_123 when word(4) = '1' else cordic_x_in_mux_124;
-  cordic_x_in_mux_126 <= v_az when word(3) = '1' else v_ay;
-  cordic_x_in_mux_127 <= v_ax when word(3) = '1' else v_oz;
-  cordic_x_in_mux_128 <= cordic_x_in_mux_126 when word(4) = '1' else cordic_x_in_mux_127;
-  cordic_x_in_mux_129 <= cordic_x_in_mux_125 when word(5) = '1' else cordic_x_in_mux_128;
-  cordic_x_in_mux_130 <= v_oy when word(3) = '1' else v_ox;
-  cordic_x_in_mux_131 <= v_nz when word(3) = '1' else v_ny;
-  cordic_x_in_mux_132 <= cordic_x_in_mux_130 when word(4) = '1' else cordic_x_in_mux_131;
-  cordic_x_in_mux_133 <= v_nx when word(3) = '1' else v_pz;
-  cordic_x_in_mux_134 <= v_py when word(3) = '1' else v_px;
-  cordic_x_in_mux_135 <= cordic_x_in_mux_133 when word(4) = '1' else cordic_x_in_mux_134;
-  cordic_x_in_mux_136 <= cordic_x_in_mux_132 when word(5) = '1' else cordic_x_in_mux_135;
-  cordic_x_in_mux_137 <= cordic_x_in_mux_129 when word(6) = '1' else cordic_x_in_mux_136;
-  cordic_x_in_mux_138 <= cordic_x_in_mux_122 when word(7) = '1' else cordic_x_in_mux_137;
-  cordic_x_in_mux_139 <= cordic_x_in_mux_108 when word(8) = '1' else cordic_x_in_mux_138;
-  cordic_x_in_mux_140 <= cordic_x_in_mux_77 when word(9) = '1' else cordic_x_in_mux_139;
-  cordic_x_in <= cordic_x_in_mux_14 when word(10) = '1' else cordic_x_in_mux_140;
+        cordic_x_in_mux_118) when word(3) = '1' else cordic_x_in_mux_119;
+  cordic_x_in_mux_121 <= cordic_x_in_mux_117 when word(4) = '1' else cordic_x_in_mux_120;
+  cordic_x_in_mux_122 <= cordic_x_in_mux_114 when word(5) = '1' else cordic_x_in_mux_121;
+  cordic_x_in_mux_123 <= v_cur4 when word(2) = '1' else v_cur3;
+  cordic_x_in_mux_124 <= v_cur2 when word(2) = '1' else v_cur1;
+  cordic_x_in_mux_125 <= cordic_x_in_mux_123 when word(3) = '1' else cordic_x_in_mux_124;
+  cordic_x_in_mux_126 <= v_az when word(2) = '1' else v_ay;
+  cordic_x_in_mux_127 <= v_ax when word(2) = '1' else v_oz;
+  cordic_x_in_mux_128 <= cordic_x_in_mux_126 when word(3) = '1' else cordic_x_in_mux_127;
+  cordic_x_in_mux_129 <= cordic_x_in_mux_125 when word(4) = '1' else cordic_x_in_mux_128;
+  cordic_x_in_mux_130 <= v_oy when word(2) = '1' else v_ox;
+  cordic_x_in_mux_131 <= v_nz when word(2) = '1' else v_ny;
+  cordic_x_in_mux_132 <= cordic_x_in_mux_130 when word(3) = '1' else cordic_x_in_mux_131;
+  cordic_x_in_mux_133 <= v_nx when word(2) = '1' else v_pz;
+  cordic_x_in_mux_134 <= v_py when word(2) = '1' else v_px;
+  cordic_x_in_mux_135 <= cordic_x_in_mux_133 when word(3) = '1' else cordic_x_in_mux_134;
+  cordic_x_in_mux_136 <= cordic_x_in_mux_132 when word(4) = '1' else cordic_x_in_mux_135;
+  cordic_x_in_mux_137 <= cordic_x_in_mux_129 when word(5) = '1' else cordic_x_in_mux_136;
+  cordic_x_in_mux_138 <= cordic_x_in_mux_122 when word(6) = '1' else cordic_x_in_mux_137;
+  cordic_x_in_mux_139 <= cordic_x_in_mux_108 when word(7) = '1' else cordic_x_in_mux_138;
+  cordic_x_in_mux_140 <= cordic_x_in_mux_77 when word(8) = '1' else cordic_x_in_mux_139;
+  cordic_x_in <= cordic_x_in_mux_14 when word(9) = '1' else cordic_x_in_mux_140;
 
   -- ==== cordic y ====
   cordic_y_in_mux <= unsigned'("0000000000000000") when word(11) = '1' else v_pose_margin;
@@ -4823,26 +4827,26 @@ begin
   -- ==== arith sclr ====
   arith_sclr_not <= not cm_run;
   arith_sclr_reduce_or <= '1' when unsigned'(rst & arith_sclr_not) /= 0 else '0';
-  t13 <= word(65) and arith_err;
-  t207 <= '1' when word(55 downto 55) /= unsigned'(0 => cordic_rdy) else '0';
-  t208 <= '1' when word(65 downto 65) /= unsigned'(0 => arith_rdy) else '0';
-  t209 <= '1' when word(67 downto 66) /= unsigned'("10") else '0';
-  t14 <= t13 and t209;
-  t212 <= t207 or t208;
-  t213 <= t16 or t14;
-  arith_sclr_next <= '1' when t212 = '1' else t213;
+  t13 <= word(66) and arith_err;
+  t205 <= '1' when word(56 downto 56) /= unsigned'(0 => cordic_rdy) else '0';
+  t206 <= '1' when word(66 downto 66) /= unsigned'(0 => arith_rdy) else '0';
+  t207 <= '1' when word(68 downto 67) /= unsigned'("10") else '0';
+  t14 <= t13 and t207;
+  t210 <= t205 or t206;
+  t211 <= t16 or t14;
+  arith_sclr_next <= '1' when t210 = '1' else t211;
 
   -- ==== err ====
   err_flag_next <= '1' when unsigned'(done_flag_next & cm_run) /= 0 else '0';
-  t15 <= word(55) and cordic_err;
-  t210 <= '1' when word(57 downto 56) /= unsigned'("10") else '0';
-  t16 <= t15 and t210;
-  err_code_mux_2 <= word(64 downto 58) when t16 = '1' else word(74 downto 68);
+  t15 <= word(56) and cordic_err;
+  t208 <= '1' when word(58 downto 57) /= unsigned'("10") else '0';
+  t16 <= t15 and t208;
+  err_code_mux_2 <= word(65 downto 59) when t16 = '1' else word(75 downto 69);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
-  t398 <= word(57 downto 56) when t16 = '1' else word(67 downto 66);
-  t51 <= '1' when t398 = unsigned'("01") else '0';
-  err_code_mux_3 <= unsigned'("0000000001") when t51 = '1' else err_code_add;
-  err_code_mux <= unsigned'("0000000010") when t212 = '1' else err_code_mux_3;
+  t396 <= word(58 downto 57) when t16 = '1' else word(68 downto 67);
+  t50 <= '1' when t396 = unsigned'("01") else '0';
+  err_code_mux_3 <= unsigned'("0000000001") when t50 = '1' else err_code_add;
+  err_code_mux <= unsigned'("0000000010") when t210 = '1' else err_code_mux_3;
   err_code_pmux <= unsigned'("0000000011") when done_flag_next = '1' else
       err_code_mux when cm_run = '1' else
       unsigned'("0000000000");
@@ -4851,100 +4855,100 @@ begin
   cordic_norm_sat_not <= not cordic_mul_ori;
   cordic_norm_t1_add <= unsigned'("010001") + resize(cordic_s18_e, 6);
   cordic_norm_t1_add_2 <= unsigned'("010000") + resize(cordic_s18_e, 6);
-  t118 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t119 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t120 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t121 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t122 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t123 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t126 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t134 <= '1' when signed(t118(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t135 <= '1' when signed(t119(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t136 <= '1' when signed(t122(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t137 <= '1' when signed(t123(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t138 <= '1' when signed(t120(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t139 <= '1' when signed(t121(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t141 <= '1' when signed(t126(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t145 <= '1' when signed(t118(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_norm_opx_mux <= unsigned'("100000000000000000") when t145 = '1' else t118(21 downto 4);
-  cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t134 = '1' else cordic_norm_opx_mux;
-  cordic_norm_ovx_or <= t134 or t145;
-  t146 <= '1' when signed(t119(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_norm_opy_mux <= unsigned'("100000000000000000") when t146 = '1' else t119(21 downto 4);
-  cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t135 = '1' else cordic_norm_opy_mux;
+  t116 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  t117 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t118 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t119 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
+  t120 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t121 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t124 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t132 <= '1' when signed(t116(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t133 <= '1' when signed(t117(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t134 <= '1' when signed(t120(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t135 <= '1' when signed(t121(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t136 <= '1' when signed(t118(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t137 <= '1' when signed(t119(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t139 <= '1' when signed(t124(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t143 <= '1' when signed(t116(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_norm_opx_mux <= unsigned'("100000000000000000") when t143 = '1' else t116(21 downto 4);
+  cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t132 = '1' else cordic_norm_opx_mux;
+  cordic_norm_ovx_or <= t132 or t143;
+  t144 <= '1' when signed(t117(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_norm_opy_mux <= unsigned'("100000000000000000") when t144 = '1' else t117(21 downto 4);
+  cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t133 = '1' else cordic_norm_opy_mux;
   cordic_norm_opy_mux_3 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_2;
-  cordic_norm_ovy_or <= t135 or t146;
-  t147 <= '1' when signed(t122(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t147 = '1' else t122(20 downto 3);
-  cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t136 = '1' else cordic_norm_opx_mux_3;
-  cordic_norm_ovx_or_2 <= t136 or t147;
-  t148 <= '1' when signed(t123(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t148 = '1' else t123(20 downto 3);
-  cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t137 = '1' else cordic_norm_opy_mux_7;
+  cordic_norm_ovy_or <= t133 or t144;
+  t145 <= '1' when signed(t120(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t145 = '1' else t120(20 downto 3);
+  cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t134 = '1' else cordic_norm_opx_mux_3;
+  cordic_norm_ovx_or_2 <= t134 or t145;
+  t146 <= '1' when signed(t121(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t146 = '1' else t121(20 downto 3);
+  cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t135 = '1' else cordic_norm_opy_mux_7;
   cordic_norm_opy_mux_9 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_8;
-  cordic_norm_ovy_or_3 <= t137 or t148;
-  t149 <= '1' when signed(t120(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t149 = '1' else t120(22 downto 5);
-  cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t138 = '1' else cordic_norm_opx_mux_5;
-  cordic_norm_ovx_or_3 <= t138 or t149;
-  t150 <= '1' when signed(t121(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t150 = '1' else t121(22 downto 5);
-  cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t139 = '1' else cordic_norm_opy_mux_4;
+  cordic_norm_ovy_or_3 <= t135 or t146;
+  t147 <= '1' when signed(t118(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t147 = '1' else t118(22 downto 5);
+  cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t136 = '1' else cordic_norm_opx_mux_5;
+  cordic_norm_ovx_or_3 <= t136 or t147;
+  t148 <= '1' when signed(t119(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t148 = '1' else t119(22 downto 5);
+  cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t137 = '1' else cordic_norm_opy_mux_4;
   cordic_norm_opy_mux_6 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_5;
-  cordic_norm_ovy_or_2 <= t139 or t150;
-  t152 <= '1' when signed(t126(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_4 <= t141 or t152;
+  cordic_norm_ovy_or_2 <= t137 or t148;
+  t150 <= '1' when signed(t124(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_4 <= t139 or t150;
   cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
-  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t152 = '1' else t126(20 downto 5);
-  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t141 = '1' else cordic_norm_zo_mux;
+  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t150 = '1' else t124(20 downto 5);
+  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t139 = '1' else cordic_norm_zo_mux;
   cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t158 <= not cordic_s18_ori;
-  cordic_norm_ovy_and <= cordic_norm_ovy_or and t158;
-  cordic_norm_ovy_and_2 <= cordic_norm_ovy_or_2 and t158;
-  cordic_norm_ovy_and_3 <= cordic_norm_ovy_or_3 and t158;
-  t160 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
-  t161 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else '0';
-  t23 <= '1' when unsigned'(t159 & t161) /= 0 else '0';
-  cordic_norm_opx <= cordic_norm_opx_mux_4 when t160 = '1' else
-      cordic_norm_opx_mux_6 when t23 = '1' else
+  t156 <= not cordic_s18_ori;
+  cordic_norm_ovy_and <= cordic_norm_ovy_or and t156;
+  cordic_norm_ovy_and_2 <= cordic_norm_ovy_or_2 and t156;
+  cordic_norm_ovy_and_3 <= cordic_norm_ovy_or_3 and t156;
+  t158 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
+  t159 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else '0';
+  t22 <= '1' when unsigned'(t157 & t159) /= 0 else '0';
+  cordic_norm_opx <= cordic_norm_opx_mux_4 when t158 = '1' else
+      cordic_norm_opx_mux_6 when t22 = '1' else
       cordic_norm_opx_mux_2;
-  cordic_norm_opy <= cordic_norm_opy_mux_9 when t160 = '1' else
-      cordic_norm_opy_mux_6 when t23 = '1' else
+  cordic_norm_opy <= cordic_norm_opy_mux_9 when t158 = '1' else
+      cordic_norm_opy_mux_6 when t22 = '1' else
       cordic_norm_opy_mux_3;
-  cordic_norm_ovx <= cordic_norm_ovx_or_2 when t160 = '1' else
-      cordic_norm_ovx_or_3 when t23 = '1' else
+  cordic_norm_ovx <= cordic_norm_ovx_or_2 when t158 = '1' else
+      cordic_norm_ovx_or_3 when t22 = '1' else
       cordic_norm_ovx_or;
-  cordic_norm_ovy <= cordic_norm_ovy_and_3 when t160 = '1' else
-      cordic_norm_ovy_and_2 when t23 = '1' else
+  cordic_norm_ovy <= cordic_norm_ovy_and_3 when t158 = '1' else
+      cordic_norm_ovy_and_2 when t22 = '1' else
       cordic_norm_ovy_and;
-  cordic_norm_t1 <= cordic_norm_t1_add_2 when t23 = '1' else cordic_norm_t1_add;
-  t176 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
-  t124 <= unsigned(resize(signed(t176), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t142 <= '1' when signed(t124(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t153 <= '1' when signed(t124(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  cordic_norm_sat_or <= t142 or t153;
-  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t153 = '1' else t124(16 downto 1);
-  cordic_norm_xo <= unsigned'("0111111111111111") when t142 = '1' else cordic_norm_xo_mux;
-  t177 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
-  t125 <= unsigned(resize(signed(t177), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t140 <= '1' when signed(t125(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t151 <= '1' when signed(t125(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  cordic_norm_sat_or_2 <= t140 or t151;
+  cordic_norm_t1 <= cordic_norm_t1_add_2 when t22 = '1' else cordic_norm_t1_add;
+  t174 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
+  t122 <= unsigned(resize(signed(t174), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t140 <= '1' when signed(t122(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t151 <= '1' when signed(t122(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  cordic_norm_sat_or <= t140 or t151;
+  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t151 = '1' else t122(16 downto 1);
+  cordic_norm_xo <= unsigned'("0111111111111111") when t140 = '1' else cordic_norm_xo_mux;
+  t175 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
+  t123 <= unsigned(resize(signed(t175), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t138 <= '1' when signed(t123(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t149 <= '1' when signed(t123(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  cordic_norm_sat_or_2 <= t138 or t149;
   cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
   cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
   cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
-  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t151 = '1' else t125(16 downto 1);
-  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t140 = '1' else cordic_norm_yo_mux;
+  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t149 = '1' else t123(16 downto 1);
+  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t138 = '1' else cordic_norm_yo_mux;
   cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
 
   -- ==== cordic mul ====
-  t159 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
-  t21 <= '1' when unsigned'(t159 & t160) /= 0 else '0';
+  t157 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
+  t20 <= '1' when unsigned'(t157 & t158) /= 0 else '0';
   cordic_mul_err_or <= cordic_s18_err or cordic_norm_ovx;
   cordic_mul_err_next <= cordic_mul_err_or or cordic_norm_ovy;
-  t162 <= unsigned'("0100011111") when t21 = '1' else unsigned'("1011101010");
-  cordic_mul_x_next <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t162)));
-  cordic_mul_y_next <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t162)));
+  t160 <= unsigned'("0100011111") when t20 = '1' else unsigned'("1011101010");
+  cordic_mul_x_next <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t160)));
+  cordic_mul_y_next <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t160)));
 
   -- ==== cordic err ====
   cordic_err_or <= cordic_mul_err or cordic_norm_sat;
@@ -4952,29 +4956,29 @@ begin
 
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  t396 <= '1' when cm_state = 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t396 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t396 & err_flag_next) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t24 & cycles_reduce_bool) = unsigned'("11") else '0';
+  t394 <= '1' when cm_state = 0 else '0';
+  cycles_next <= unsigned'("0000000000000001") when t394 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t394 & err_flag_next) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t23 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t30 <= '1' when unsigned'(cm_run & t213 & t212) /= unsigned'("100") else '0';
-  t25 <= '1' when unsigned'(cm_run & t396 & done_flag_next) /= 0 else '0';
-  t24 <= '1' when unsigned'(t396 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t24 & t25 & t30) = unsigned'("111") else '0';
+  t29 <= '1' when unsigned'(cm_run & t211 & t210) /= unsigned'("100") else '0';
+  t24 <= '1' when unsigned'(cm_run & t394 & done_flag_next) /= 0 else '0';
+  t23 <= '1' when unsigned'(t394 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t23 & t24 & t29) = unsigned'("111") else '0';
 
   -- ==== flag ====
   flag_shoulder_singular_next <= v_shoulder_margin(15) when done_flag_next = '1' else '0';
   flag_wrist_singular_next <= v_wrist_margin(15) when done_flag_next = '1' else '0';
-  t26 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("10") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t212) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t213) /= unsigned'("10") else '0';
-  t27 <= '1' when unsigned'(t396 & done_flag_next) /= 0 else '0';
-  flag_unreachable_next <= t51 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t24 & t26 & t27) = unsigned'("111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(t24 & flag_unreachable_ne &
-        flag_unreachable_ne_2 & t28) = unsigned'("1111") else '0';
+  t25 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("10") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t210) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t211) /= unsigned'("10") else '0';
+  t26 <= '1' when unsigned'(t394 & done_flag_next) /= 0 else '0';
+  flag_unreachable_next <= t50 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t23 & t25 & t26) = unsigned'("111") else '0';
+  flag_unreachable_reduce_and <= '1' when unsigned'(t23 & flag_unreachable_ne &
+        flag_unreachable_ne_2 & t27) = unsigned'("1111") else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -4986,392 +4990,392 @@ begin
   status <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
 
   -- ==== other logic ====
-  t29 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("11") else '0';
-  t35 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
-  t37 <= not v_pose_margin(15);
-  t33 <= '1' when unsigned'(done_flag_next & t37) = unsigned'("11") else '0';
-  t38 <= '1' when cm_step = unsigned'("01001001") else '0';
-  t1 <= cm_run and t38;
-  t39 <= '1' when cm_step = unsigned'("01001010") else '0';
-  t2 <= cm_run and t39;
-  t40 <= '1' when cm_step = unsigned'("01001000") else '0';
-  t3 <= cm_run and t40;
-  t41 <= '1' when cm_step = unsigned'("10000001") else '0';
-  t4 <= cm_run and t41;
-  t42 <= '1' when cm_step = unsigned'("10000010") else '0';
-  t5 <= cm_run and t42;
-  t43 <= '1' when cm_step = unsigned'("10000000") else '0';
-  t6 <= cm_run and t43;
-  t44 <= '1' when cm_step = unsigned'("10011111") else '0';
-  t7 <= cm_run and t44;
-  t45 <= '1' when cm_step = unsigned'("00011001") else '0';
-  t8 <= cm_run and t45;
-  t46 <= '1' when cm_step = unsigned'("00011010") else '0';
-  t9 <= cm_run and t46;
-  t47 <= '1' when cm_step = unsigned'("00101101") else '0';
-  t10 <= cm_run and t47;
-  t48 <= '1' when cm_step = unsigned'("00011011") else '0';
-  t11 <= cm_run and t48;
-  t49 <= '1' when cm_step = unsigned'("00011111") else '0';
-  t12 <= cm_run and t49;
-  t36 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
-  t31 <= '1' when unsigned'(t24 & t27 & t29) = unsigned'("111") else '0';
-  t32 <= '1' when unsigned'(t24 & t25 & t26 & t30) = unsigned'("1111") else '0';
-  t34 <= '1' when unsigned'(t396 & start_req) = unsigned'("11") else '0';
+  t28 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("11") else '0';
+  t34 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t36 <= not v_pose_margin(15);
+  t32 <= '1' when unsigned'(done_flag_next & t36) = unsigned'("11") else '0';
+  t37 <= '1' when cm_step = unsigned'("01001001") else '0';
+  t1 <= cm_run and t37;
+  t38 <= '1' when cm_step = unsigned'("01001010") else '0';
+  t2 <= cm_run and t38;
+  t39 <= '1' when cm_step = unsigned'("01001000") else '0';
+  t3 <= cm_run and t39;
+  t40 <= '1' when cm_step = unsigned'("10000001") else '0';
+  t4 <= cm_run and t40;
+  t41 <= '1' when cm_step = unsigned'("10000010") else '0';
+  t5 <= cm_run and t41;
+  t42 <= '1' when cm_step = unsigned'("10000000") else '0';
+  t6 <= cm_run and t42;
+  t43 <= '1' when cm_step = unsigned'("10011111") else '0';
+  t7 <= cm_run and t43;
+  t44 <= '1' when cm_step = unsigned'("00011001") else '0';
+  t8 <= cm_run and t44;
+  t45 <= '1' when cm_step = unsigned'("00011010") else '0';
+  t9 <= cm_run and t45;
+  t46 <= '1' when cm_step = unsigned'("00101101") else '0';
+  t10 <= cm_run and t46;
+  t47 <= '1' when cm_step = unsigned'("00011011") else '0';
+  t11 <= cm_run and t47;
+  t48 <= '1' when cm_step = unsigned'("00011111") else '0';
+  t12 <= cm_run and t48;
+  t35 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
+  t30 <= '1' when unsigned'(t23 & t26 & t28) = unsigned'("111") else '0';
+  t31 <= '1' when unsigned'(t23 & t24 & t25 & t29) = unsigned'("1111") else '0';
+  t33 <= '1' when unsigned'(t394 & start_req) = unsigned'("11") else '0';
 
   -- ==== gdb ====
-  t218 <= '1' when gab = unsigned'("110001000") else '0';
-  t219 <= '1' when gab = unsigned'("110000111") else '0';
-  t220 <= '1' when gab = unsigned'("110000110") else '0';
-  t221 <= '1' when gab = unsigned'("110000101") else '0';
-  t222 <= '1' when gab = unsigned'("110000100") else '0';
-  t223 <= '1' when gab = unsigned'("110000011") else '0';
-  t224 <= '1' when gab = unsigned'("110000010") else '0';
-  t225 <= '1' when gab = unsigned'("110000001") else '0';
-  t226 <= '1' when gab = unsigned'("110000000") else '0';
-  t227 <= '1' when gab = unsigned'("101111111") else '0';
-  t228 <= '1' when gab = unsigned'("101111110") else '0';
-  t229 <= '1' when gab = unsigned'("101111101") else '0';
-  t230 <= '1' when gab = unsigned'("101111100") else '0';
-  t231 <= '1' when gab = unsigned'("101111011") else '0';
-  t232 <= '1' when gab = unsigned'("101111010") else '0';
-  t233 <= '1' when gab = unsigned'("101111001") else '0';
-  t234 <= '1' when gab = unsigned'("101111000") else '0';
-  t235 <= '1' when gab = unsigned'("101110111") else '0';
-  t236 <= '1' when gab = unsigned'("101110110") else '0';
-  t237 <= '1' when gab = unsigned'("101110101") else '0';
-  t238 <= '1' when gab = unsigned'("101110100") else '0';
-  t239 <= '1' when gab = unsigned'("101110011") else '0';
-  t240 <= '1' when gab = unsigned'("101110010") else '0';
-  t241 <= '1' when gab = unsigned'("101110001") else '0';
-  t242 <= '1' when gab = unsigned'("101110000") else '0';
-  t243 <= '1' when gab = unsigned'("101101111") else '0';
-  t244 <= '1' when gab = unsigned'("101101110") else '0';
-  t245 <= '1' when gab = unsigned'("101101101") else '0';
-  t246 <= '1' when gab = unsigned'("101101100") else '0';
-  t247 <= '1' when gab = unsigned'("101101011") else '0';
-  t248 <= '1' when gab = unsigned'("101101010") else '0';
-  t249 <= '1' when gab = unsigned'("101101001") else '0';
-  t250 <= '1' when gab = unsigned'("101101000") else '0';
-  t251 <= '1' when gab = unsigned'("101100111") else '0';
-  t252 <= '1' when gab = unsigned'("101100110") else '0';
-  t253 <= '1' when gab = unsigned'("101100101") else '0';
-  t254 <= '1' when gab = unsigned'("101100100") else '0';
-  t255 <= '1' when gab = unsigned'("101100011") else '0';
-  t256 <= '1' when gab = unsigned'("101100010") else '0';
-  t257 <= '1' when gab = unsigned'("101100001") else '0';
-  t258 <= '1' when gab = unsigned'("101100000") else '0';
-  t259 <= '1' when gab = unsigned'("101011111") else '0';
-  t260 <= '1' when gab = unsigned'("101011110") else '0';
-  t261 <= '1' when gab = unsigned'("101011101") else '0';
-  t262 <= '1' when gab = unsigned'("101011100") else '0';
-  t263 <= '1' when gab = unsigned'("101011011") else '0';
-  t264 <= '1' when gab = unsigned'("101011010") else '0';
-  t265 <= '1' when gab = unsigned'("101011001") else '0';
-  t266 <= '1' when gab = unsigned'("101011000") else '0';
-  t267 <= '1' when gab = unsigned'("101010111") else '0';
-  t268 <= '1' when gab = unsigned'("101010110") else '0';
-  t269 <= '1' when gab = unsigned'("101010101") else '0';
-  t270 <= '1' when gab = unsigned'("101010100") else '0';
-  t271 <= '1' when gab = unsigned'("101010011") else '0';
-  t272 <= '1' when gab = unsigned'("101010010") else '0';
-  t273 <= '1' when gab = unsigned'("101010001") else '0';
-  t274 <= '1' when gab = unsigned'("101010000") else '0';
-  t275 <= '1' when gab = unsigned'("101001111") else '0';
-  t276 <= '1' when gab = unsigned'("101001110") else '0';
-  t277 <= '1' when gab = unsigned'("101001101") else '0';
-  t278 <= '1' when gab = unsigned'("101001100") else '0';
-  t279 <= '1' when gab = unsigned'("101001011") else '0';
-  t280 <= '1' when gab = unsigned'("101001010") else '0';
-  t281 <= '1' when gab = unsigned'("101001001") else '0';
-  t282 <= '1' when gab = unsigned'("101001000") else '0';
-  t283 <= '1' when gab = unsigned'("101000111") else '0';
-  t284 <= '1' when gab = unsigned'("101000110") else '0';
-  t285 <= '1' when gab = unsigned'("101000101") else '0';
-  t286 <= '1' when gab = unsigned'("101000100") else '0';
-  t287 <= '1' when gab = unsigned'("101000011") else '0';
-  t288 <= '1' when gab = unsigned'("101000010") else '0';
-  t289 <= '1' when gab = unsigned'("101000001") else '0';
-  t290 <= '1' when gab = unsigned'("101000000") else '0';
-  t291 <= '1' when gab = unsigned'("100111111") else '0';
-  t292 <= '1' when gab = unsigned'("100111110") else '0';
-  t293 <= '1' when gab = unsigned'("100111101") else '0';
-  t294 <= '1' when gab = unsigned'("100111100") else '0';
-  t295 <= '1' when gab = unsigned'("100111011") else '0';
-  t296 <= '1' when gab = unsigned'("100111010") else '0';
-  t297 <= '1' when gab = unsigned'("100111001") else '0';
-  t298 <= '1' when gab = unsigned'("100111000") else '0';
-  t299 <= '1' when gab = unsigned'("100110111") else '0';
-  t300 <= '1' when gab = unsigned'("100110110") else '0';
-  t301 <= '1' when gab = unsigned'("100110101") else '0';
-  t302 <= '1' when gab = unsigned'("100110100") else '0';
-  t303 <= '1' when gab = unsigned'("100110011") else '0';
-  t304 <= '1' when gab = unsigned'("100110010") else '0';
-  t305 <= '1' when gab = unsigned'("100110001") else '0';
-  t306 <= '1' when gab = unsigned'("100110000") else '0';
-  t307 <= '1' when gab = unsigned'("100101111") else '0';
-  t308 <= '1' when gab = unsigned'("100101110") else '0';
-  t309 <= '1' when gab = unsigned'("100101101") else '0';
-  t310 <= '1' when gab = unsigned'("100101100") else '0';
-  t311 <= '1' when gab = unsigned'("100101011") else '0';
-  t312 <= '1' when gab = unsigned'("100101010") else '0';
-  t313 <= '1' when gab = unsigned'("100101001") else '0';
-  t314 <= '1' when gab = unsigned'("100101000") else '0';
-  t315 <= '1' when gab = unsigned'("100100111") else '0';
-  t316 <= '1' when gab = unsigned'("100100110") else '0';
-  t317 <= '1' when gab = unsigned'("100100101") else '0';
-  t318 <= '1' when gab = unsigned'("100100100") else '0';
-  t319 <= '1' when gab = unsigned'("100100011") else '0';
-  t320 <= '1' when gab = unsigned'("100100010") else '0';
-  t321 <= '1' when gab = unsigned'("100100001") else '0';
-  t322 <= '1' when gab = unsigned'("100100000") else '0';
-  t323 <= '1' when gab = unsigned'("100011111") else '0';
-  t324 <= '1' when gab = unsigned'("100011110") else '0';
-  t325 <= '1' when gab = unsigned'("100011101") else '0';
-  gdb_r_reduce_or_2 <= '1' when unsigned'(t325 & t324 & t323) /= 0 else '0';
-  t326 <= '1' when gab = unsigned'("100011100") else '0';
-  t327 <= '1' when gab = unsigned'("100011011") else '0';
-  t328 <= '1' when gab = unsigned'("100011010") else '0';
-  t329 <= '1' when gab = unsigned'("100011001") else '0';
-  t330 <= '1' when gab = unsigned'("100011000") else '0';
-  t331 <= '1' when gab = unsigned'("100010111") else '0';
-  t332 <= '1' when gab = unsigned'("100010110") else '0';
-  t333 <= '1' when gab = unsigned'("100010101") else '0';
-  t334 <= '1' when gab = unsigned'("100010100") else '0';
-  t335 <= '1' when gab = unsigned'("100010011") else '0';
-  gdb_r_reduce_or <= '1' when unsigned'(t335 & t329) /= 0 else '0';
-  t336 <= '1' when gab = unsigned'("100010001") else '0';
-  t337 <= '1' when gab = unsigned'("100010000") else '0';
-  t338 <= '1' when gab = unsigned'("100001111") else '0';
-  t339 <= '1' when gab = unsigned'("100001110") else '0';
-  t340 <= '1' when gab = unsigned'("100001101") else '0';
-  t341 <= '1' when gab = unsigned'("100001100") else '0';
-  t342 <= '1' when gab = unsigned'("100001011") else '0';
-  t343 <= '1' when gab = unsigned'("100001010") else '0';
-  t344 <= '1' when gab = unsigned'("100001001") else '0';
-  t345 <= '1' when gab = unsigned'("100001000") else '0';
-  t346 <= '1' when gab = unsigned'("100000111") else '0';
-  t347 <= '1' when gab = unsigned'("100000110") else '0';
-  t348 <= '1' when gab = unsigned'("100000101") else '0';
-  t349 <= '1' when gab = unsigned'("100000100") else '0';
-  t350 <= '1' when gab = unsigned'("100000011") else '0';
-  t351 <= '1' when gab = unsigned'("100000010") else '0';
-  t352 <= '1' when gab = unsigned'("100000001") else '0';
-  t353 <= '1' when gab = unsigned'("100000000") else '0';
-  t354 <= '1' when gab = unsigned'("001001010") else '0';
-  gdb_r_reduce_or_13 <= '1' when unsigned'(t354 & t278) /= 0 else '0';
-  t355 <= '1' when gab = unsigned'("001001001") else '0';
-  gdb_r_reduce_or_12 <= '1' when unsigned'(t355 & t284) /= 0 else '0';
-  t356 <= '1' when gab = unsigned'("001001000") else '0';
-  gdb_r_reduce_or_11 <= '1' when unsigned'(t356 & t289) /= 0 else '0';
-  t357 <= '1' when gab = unsigned'("001000111") else '0';
-  gdb_r_reduce_or_10 <= '1' when unsigned'(t357 & t291) /= 0 else '0';
-  t358 <= '1' when gab = unsigned'("001000110") else '0';
-  gdb_r_reduce_or_6 <= '1' when unsigned'(t358 & t302) /= 0 else '0';
-  t359 <= '1' when gab = unsigned'("001000101") else '0';
-  gdb_r_reduce_or_9 <= '1' when unsigned'(t359 & t294) /= 0 else '0';
-  t360 <= '1' when gab = unsigned'("001000100") else '0';
-  gdb_r_reduce_or_8 <= '1' when unsigned'(t360 & t295) /= 0 else '0';
-  t361 <= '1' when gab = unsigned'("001000011") else '0';
-  gdb_r_reduce_or_7 <= '1' when unsigned'(t361 & t299) /= 0 else '0';
-  t362 <= '1' when gab = unsigned'("001000010") else '0';
-  gdb_r_reduce_or_5 <= '1' when unsigned'(t362 & t312) /= 0 else '0';
-  t363 <= '1' when gab = unsigned'("001000001") else '0';
-  gdb_r_reduce_or_4 <= '1' when unsigned'(t363 & t313) /= 0 else '0';
-  t364 <= '1' when gab = unsigned'("001000000") else '0';
-  gdb_r_reduce_or_3 <= '1' when unsigned'(t364 & t314) /= 0 else '0';
-  t365 <= '1' when gab = unsigned'("000110101") else '0';
-  t366 <= '1' when gab = unsigned'("000110100") else '0';
-  t367 <= '1' when gab = unsigned'("000110011") else '0';
-  t368 <= '1' when gab = unsigned'("000110010") else '0';
-  t369 <= '1' when gab = unsigned'("000110001") else '0';
-  t370 <= '1' when gab = unsigned'("000110000") else '0';
-  t389 <= '1' when gab = unsigned'("000000111") else '0';
-  t390 <= '1' when gab = unsigned'("000000110") else '0';
-  t391 <= '1' when gab = unsigned'("000000101") else '0';
-  t392 <= '1' when gab = unsigned'("000000011") else '0';
-  t393 <= '1' when gab = unsigned'("000000010") else '0';
-  t394 <= '1' when gab = unsigned'("000000001") else '0';
-  t395 <= '1' when gab = 0 else '0';
-  gdb_r_reg_next <= unsigned'("0001110000001101") when t395 = '1' else
-      unsigned'("0000000000000001") when t394 = '1' else
-      unsigned'("0001000000001100") when t393 = '1' else
-      unsigned'("1111001110101101") when t392 = '1' else
-      unsigned'("000" & status) when t391 = '1' else
-      err_code when t390 = '1' else
-      cycles when t389 = '1' else
-      h_px when t388 = '1' else
-      h_py when t387 = '1' else
-      h_pz when t386 = '1' else
-      h_nx when t385 = '1' else
-      h_ny when t384 = '1' else
-      h_nz when t383 = '1' else
-      h_ox when t382 = '1' else
-      h_oy when t381 = '1' else
-      h_oz when t380 = '1' else
-      h_ax when t379 = '1' else
-      h_ay when t378 = '1' else
-      h_az when t377 = '1' else
-      h_cur1 when t376 = '1' else
-      h_cur2 when t375 = '1' else
-      h_cur3 when t374 = '1' else
-      h_cur4 when t373 = '1' else
-      h_cur5 when t372 = '1' else
-      h_cur6 when t371 = '1' else
-      joint_q1 when t370 = '1' else
-      joint_q2 when t369 = '1' else
-      joint_q3 when t368 = '1' else
-      joint_q4 when t367 = '1' else
-      joint_q5 when t366 = '1' else
-      joint_q6 when t365 = '1' else
-      v_px when t353 = '1' else
-      v_py when t352 = '1' else
-      v_pz when t351 = '1' else
-      v_nx when t350 = '1' else
-      v_ny when t349 = '1' else
-      v_nz when t348 = '1' else
-      v_ox when t347 = '1' else
-      v_oy when t346 = '1' else
-      v_oz when t345 = '1' else
-      v_ax when t344 = '1' else
-      v_ay when t343 = '1' else
-      v_az when t342 = '1' else
-      v_cur1 when t341 = '1' else
-      v_cur2 when t340 = '1' else
-      v_cur3 when t339 = '1' else
-      v_cur4 when t338 = '1' else
-      v_cur5 when t337 = '1' else
-      v_cur6 when t336 = '1' else
-      unsigned'("1111000000000000") when t334 = '1' else
-      unsigned'("0000011100110011") when t333 = '1' else
-      unsigned'("1111110100011111") when t332 = '1' else
-      unsigned'("1110001100001010") when t331 = '1' else
-      unsigned'("0001110011001101") when t330 = '1' else
+  t216 <= '1' when gab = unsigned'("110001000") else '0';
+  t217 <= '1' when gab = unsigned'("110000111") else '0';
+  t218 <= '1' when gab = unsigned'("110000110") else '0';
+  t219 <= '1' when gab = unsigned'("110000101") else '0';
+  t220 <= '1' when gab = unsigned'("110000100") else '0';
+  t221 <= '1' when gab = unsigned'("110000011") else '0';
+  t222 <= '1' when gab = unsigned'("110000010") else '0';
+  t223 <= '1' when gab = unsigned'("110000001") else '0';
+  t224 <= '1' when gab = unsigned'("110000000") else '0';
+  t225 <= '1' when gab = unsigned'("101111111") else '0';
+  t226 <= '1' when gab = unsigned'("101111110") else '0';
+  t227 <= '1' when gab = unsigned'("101111101") else '0';
+  t228 <= '1' when gab = unsigned'("101111100") else '0';
+  t229 <= '1' when gab = unsigned'("101111011") else '0';
+  t230 <= '1' when gab = unsigned'("101111010") else '0';
+  t231 <= '1' when gab = unsigned'("101111001") else '0';
+  t232 <= '1' when gab = unsigned'("101111000") else '0';
+  t233 <= '1' when gab = unsigned'("101110111") else '0';
+  t234 <= '1' when gab = unsigned'("101110110") else '0';
+  t235 <= '1' when gab = unsigned'("101110101") else '0';
+  t236 <= '1' when gab = unsigned'("101110100") else '0';
+  t237 <= '1' when gab = unsigned'("101110011") else '0';
+  t238 <= '1' when gab = unsigned'("101110010") else '0';
+  t239 <= '1' when gab = unsigned'("101110001") else '0';
+  t240 <= '1' when gab = unsigned'("101110000") else '0';
+  t241 <= '1' when gab = unsigned'("101101111") else '0';
+  t242 <= '1' when gab = unsigned'("101101110") else '0';
+  t243 <= '1' when gab = unsigned'("101101101") else '0';
+  t244 <= '1' when gab = unsigned'("101101100") else '0';
+  t245 <= '1' when gab = unsigned'("101101011") else '0';
+  t246 <= '1' when gab = unsigned'("101101010") else '0';
+  t247 <= '1' when gab = unsigned'("101101001") else '0';
+  t248 <= '1' when gab = unsigned'("101101000") else '0';
+  t249 <= '1' when gab = unsigned'("101100111") else '0';
+  t250 <= '1' when gab = unsigned'("101100110") else '0';
+  t251 <= '1' when gab = unsigned'("101100101") else '0';
+  t252 <= '1' when gab = unsigned'("101100100") else '0';
+  t253 <= '1' when gab = unsigned'("101100011") else '0';
+  t254 <= '1' when gab = unsigned'("101100010") else '0';
+  t255 <= '1' when gab = unsigned'("101100001") else '0';
+  t256 <= '1' when gab = unsigned'("101100000") else '0';
+  t257 <= '1' when gab = unsigned'("101011111") else '0';
+  t258 <= '1' when gab = unsigned'("101011110") else '0';
+  t259 <= '1' when gab = unsigned'("101011101") else '0';
+  t260 <= '1' when gab = unsigned'("101011100") else '0';
+  t261 <= '1' when gab = unsigned'("101011011") else '0';
+  t262 <= '1' when gab = unsigned'("101011010") else '0';
+  t263 <= '1' when gab = unsigned'("101011001") else '0';
+  t264 <= '1' when gab = unsigned'("101011000") else '0';
+  t265 <= '1' when gab = unsigned'("101010111") else '0';
+  t266 <= '1' when gab = unsigned'("101010110") else '0';
+  t267 <= '1' when gab = unsigned'("101010101") else '0';
+  t268 <= '1' when gab = unsigned'("101010100") else '0';
+  t269 <= '1' when gab = unsigned'("101010011") else '0';
+  t270 <= '1' when gab = unsigned'("101010010") else '0';
+  t271 <= '1' when gab = unsigned'("101010001") else '0';
+  t272 <= '1' when gab = unsigned'("101010000") else '0';
+  t273 <= '1' when gab = unsigned'("101001111") else '0';
+  t274 <= '1' when gab = unsigned'("101001110") else '0';
+  t275 <= '1' when gab = unsigned'("101001101") else '0';
+  t276 <= '1' when gab = unsigned'("101001100") else '0';
+  t277 <= '1' when gab = unsigned'("101001011") else '0';
+  t278 <= '1' when gab = unsigned'("101001010") else '0';
+  t279 <= '1' when gab = unsigned'("101001001") else '0';
+  t280 <= '1' when gab = unsigned'("101001000") else '0';
+  t281 <= '1' when gab = unsigned'("101000111") else '0';
+  t282 <= '1' when gab = unsigned'("101000110") else '0';
+  t283 <= '1' when gab = unsigned'("101000101") else '0';
+  t284 <= '1' when gab = unsigned'("101000100") else '0';
+  t285 <= '1' when gab = unsigned'("101000011") else '0';
+  t286 <= '1' when gab = unsigned'("101000010") else '0';
+  t287 <= '1' when gab = unsigned'("101000001") else '0';
+  t288 <= '1' when gab = unsigned'("101000000") else '0';
+  t289 <= '1' when gab = unsigned'("100111111") else '0';
+  t290 <= '1' when gab = unsigned'("100111110") else '0';
+  t291 <= '1' when gab = unsigned'("100111101") else '0';
+  t292 <= '1' when gab = unsigned'("100111100") else '0';
+  t293 <= '1' when gab = unsigned'("100111011") else '0';
+  t294 <= '1' when gab = unsigned'("100111010") else '0';
+  t295 <= '1' when gab = unsigned'("100111001") else '0';
+  t296 <= '1' when gab = unsigned'("100111000") else '0';
+  t297 <= '1' when gab = unsigned'("100110111") else '0';
+  t298 <= '1' when gab = unsigned'("100110110") else '0';
+  t299 <= '1' when gab = unsigned'("100110101") else '0';
+  t300 <= '1' when gab = unsigned'("100110100") else '0';
+  t301 <= '1' when gab = unsigned'("100110011") else '0';
+  t302 <= '1' when gab = unsigned'("100110010") else '0';
+  t303 <= '1' when gab = unsigned'("100110001") else '0';
+  t304 <= '1' when gab = unsigned'("100110000") else '0';
+  t305 <= '1' when gab = unsigned'("100101111") else '0';
+  t306 <= '1' when gab = unsigned'("100101110") else '0';
+  t307 <= '1' when gab = unsigned'("100101101") else '0';
+  t308 <= '1' when gab = unsigned'("100101100") else '0';
+  t309 <= '1' when gab = unsigned'("100101011") else '0';
+  t310 <= '1' when gab = unsigned'("100101010") else '0';
+  t311 <= '1' when gab = unsigned'("100101001") else '0';
+  t312 <= '1' when gab = unsigned'("100101000") else '0';
+  t313 <= '1' when gab = unsigned'("100100111") else '0';
+  t314 <= '1' when gab = unsigned'("100100110") else '0';
+  t315 <= '1' when gab = unsigned'("100100101") else '0';
+  t316 <= '1' when gab = unsigned'("100100100") else '0';
+  t317 <= '1' when gab = unsigned'("100100011") else '0';
+  t318 <= '1' when gab = unsigned'("100100010") else '0';
+  t319 <= '1' when gab = unsigned'("100100001") else '0';
+  t320 <= '1' when gab = unsigned'("100100000") else '0';
+  t321 <= '1' when gab = unsigned'("100011111") else '0';
+  t322 <= '1' when gab = unsigned'("100011110") else '0';
+  t323 <= '1' when gab = unsigned'("100011101") else '0';
+  gdb_r_reduce_or_2 <= '1' when unsigned'(t323 & t322 & t321) /= 0 else '0';
+  t324 <= '1' when gab = unsigned'("100011100") else '0';
+  t325 <= '1' when gab = unsigned'("100011011") else '0';
+  t326 <= '1' when gab = unsigned'("100011010") else '0';
+  t327 <= '1' when gab = unsigned'("100011001") else '0';
+  t328 <= '1' when gab = unsigned'("100011000") else '0';
+  t329 <= '1' when gab = unsigned'("100010111") else '0';
+  t330 <= '1' when gab = unsigned'("100010110") else '0';
+  t331 <= '1' when gab = unsigned'("100010101") else '0';
+  t332 <= '1' when gab = unsigned'("100010100") else '0';
+  t333 <= '1' when gab = unsigned'("100010011") else '0';
+  gdb_r_reduce_or <= '1' when unsigned'(t333 & t327) /= 0 else '0';
+  t334 <= '1' when gab = unsigned'("100010001") else '0';
+  t335 <= '1' when gab = unsigned'("100010000") else '0';
+  t336 <= '1' when gab = unsigned'("100001111") else '0';
+  t337 <= '1' when gab = unsigned'("100001110") else '0';
+  t338 <= '1' when gab = unsigned'("100001101") else '0';
+  t339 <= '1' when gab = unsigned'("100001100") else '0';
+  t340 <= '1' when gab = unsigned'("100001011") else '0';
+  t341 <= '1' when gab = unsigned'("100001010") else '0';
+  t342 <= '1' when gab = unsigned'("100001001") else '0';
+  t343 <= '1' when gab = unsigned'("100001000") else '0';
+  t344 <= '1' when gab = unsigned'("100000111") else '0';
+  t345 <= '1' when gab = unsigned'("100000110") else '0';
+  t346 <= '1' when gab = unsigned'("100000101") else '0';
+  t347 <= '1' when gab = unsigned'("100000100") else '0';
+  t348 <= '1' when gab = unsigned'("100000011") else '0';
+  t349 <= '1' when gab = unsigned'("100000010") else '0';
+  t350 <= '1' when gab = unsigned'("100000001") else '0';
+  t351 <= '1' when gab = unsigned'("100000000") else '0';
+  t352 <= '1' when gab = unsigned'("001001010") else '0';
+  gdb_r_reduce_or_13 <= '1' when unsigned'(t352 & t276) /= 0 else '0';
+  t353 <= '1' when gab = unsigned'("001001001") else '0';
+  gdb_r_reduce_or_12 <= '1' when unsigned'(t353 & t282) /= 0 else '0';
+  t354 <= '1' when gab = unsigned'("001001000") else '0';
+  gdb_r_reduce_or_11 <= '1' when unsigned'(t354 & t287) /= 0 else '0';
+  t355 <= '1' when gab = unsigned'("001000111") else '0';
+  gdb_r_reduce_or_10 <= '1' when unsigned'(t355 & t289) /= 0 else '0';
+  t356 <= '1' when gab = unsigned'("001000110") else '0';
+  gdb_r_reduce_or_6 <= '1' when unsigned'(t356 & t300) /= 0 else '0';
+  t357 <= '1' when gab = unsigned'("001000101") else '0';
+  gdb_r_reduce_or_9 <= '1' when unsigned'(t357 & t292) /= 0 else '0';
+  t358 <= '1' when gab = unsigned'("001000100") else '0';
+  gdb_r_reduce_or_8 <= '1' when unsigned'(t358 & t293) /= 0 else '0';
+  t359 <= '1' when gab = unsigned'("001000011") else '0';
+  gdb_r_reduce_or_7 <= '1' when unsigned'(t359 & t297) /= 0 else '0';
+  t360 <= '1' when gab = unsigned'("001000010") else '0';
+  gdb_r_reduce_or_5 <= '1' when unsigned'(t360 & t310) /= 0 else '0';
+  t361 <= '1' when gab = unsigned'("001000001") else '0';
+  gdb_r_reduce_or_4 <= '1' when unsigned'(t361 & t311) /= 0 else '0';
+  t362 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_r_reduce_or_3 <= '1' when unsigned'(t362 & t312) /= 0 else '0';
+  t363 <= '1' when gab = unsigned'("000110101") else '0';
+  t364 <= '1' when gab = unsigned'("000110100") else '0';
+  t365 <= '1' when gab = unsigned'("000110011") else '0';
+  t366 <= '1' when gab = unsigned'("000110010") else '0';
+  t367 <= '1' when gab = unsigned'("000110001") else '0';
+  t368 <= '1' when gab = unsigned'("000110000") else '0';
+  t387 <= '1' when gab = unsigned'("000000111") else '0';
+  t388 <= '1' when gab = unsigned'("000000110") else '0';
+  t389 <= '1' when gab = unsigned'("000000101") else '0';
+  t390 <= '1' when gab = unsigned'("000000011") else '0';
+  t391 <= '1' when gab = unsigned'("000000010") else '0';
+  t392 <= '1' when gab = unsigned'("000000001") else '0';
+  t393 <= '1' when gab = 0 else '0';
+  gdb_r_reg_next <= unsigned'("0001110000001101") when t393 = '1' else
+      unsigned'("0000000000000001") when t392 = '1' else
+      unsigned'("0001000000001100") when t391 = '1' else
+      unsigned'("1111001110101101") when t390 = '1' else
+      unsigned'("000" & status) when t389 = '1' else
+      err_code when t388 = '1' else
+      cycles when t387 = '1' else
+      h_px when t386 = '1' else
+      h_py when t385 = '1' else
+      h_pz when t384 = '1' else
+      h_nx when t383 = '1' else
+      h_ny when t382 = '1' else
+      h_nz when t381 = '1' else
+      h_ox when t380 = '1' else
+      h_oy when t379 = '1' else
+      h_oz when t378 = '1' else
+      h_ax when t377 = '1' else
+      h_ay when t376 = '1' else
+      h_az when t375 = '1' else
+      h_cur1 when t374 = '1' else
+      h_cur2 when t373 = '1' else
+      h_cur3 when t372 = '1' else
+      h_cur4 when t371 = '1' else
+      h_cur5 when t370 = '1' else
+      h_cur6 when t369 = '1' else
+      joint_q1 when t368 = '1' else
+      joint_q2 when t367 = '1' else
+      joint_q3 when t366 = '1' else
+      joint_q4 when t365 = '1' else
+      joint_q5 when t364 = '1' else
+      joint_q6 when t363 = '1' else
+      v_px when t351 = '1' else
+      v_py when t350 = '1' else
+      v_pz when t349 = '1' else
+      v_nx when t348 = '1' else
+      v_ny when t347 = '1' else
+      v_nz when t346 = '1' else
+      v_ox when t345 = '1' else
+      v_oy when t344 = '1' else
+      v_oz when t343 = '1' else
+      v_ax when t342 = '1' else
+      v_ay when t341 = '1' else
+      v_az when t340 = '1' else
+      v_cur1 when t339 = '1' else
+      v_cur2 when t338 = '1' else
+      v_cur3 when t337 = '1' else
+      v_cur4 when t336 = '1' else
+      v_cur5 when t335 = '1' else
+      v_cur6 when t334 = '1' else
+      unsigned'("1111000000000000") when t332 = '1' else
+      unsigned'("0000011100110011") when t331 = '1' else
+      unsigned'("1111110100011111") when t330 = '1' else
+      unsigned'("1110001100001010") when t329 = '1' else
+      unsigned'("0001110011001101") when t328 = '1' else
       unsigned'("0001000000000000") when gdb_r_reduce_or = '1' else
-      unsigned'("0000100000000000") when t328 = '1' else
-      unsigned'("1111100000000000") when t327 = '1' else
-      unsigned'("0011001001000100") when t326 = '1' else
+      unsigned'("0000100000000000") when t326 = '1' else
+      unsigned'("1111100000000000") when t325 = '1' else
+      unsigned'("0011001001000100") when t324 = '1' else
       unsigned'("0000000000000100") when gdb_r_reduce_or_2 = '1' else
-      v_c_cur1 when t322 = '1' else
-      v_s_cur1 when t321 = '1' else
-      v_c_cur3 when t320 = '1' else
-      v_s_cur4 when t319 = '1' else
-      v_mc_cur4 when t318 = '1' else
-      v_mny when t317 = '1' else
-      v_moy when t316 = '1' else
-      v_may when t315 = '1' else
+      v_c_cur1 when t320 = '1' else
+      v_s_cur1 when t319 = '1' else
+      v_c_cur3 when t318 = '1' else
+      v_s_cur4 when t317 = '1' else
+      v_mc_cur4 when t316 = '1' else
+      v_mny when t315 = '1' else
+      v_moy when t314 = '1' else
+      v_may when t313 = '1' else
       v_pwx when gdb_r_reduce_or_3 = '1' else
       v_pwy when gdb_r_reduce_or_4 = '1' else
       v_pwz when gdb_r_reduce_or_5 = '1' else
-      v_l1_minus_pwz when t311 = '1' else
-      v_pwy_s_cur1 when t310 = '1' else
-      v_u_shoulder when t309 = '1' else
-      v_rho when t308 = '1' else
-      v_phi1 when t307 = '1' else
-      v_phi1_flip when t306 = '1' else
-      v_theta1_reg when t305 = '1' else
-      v_shoulder_margin when t304 = '1' else
-      v_theta1 when t303 = '1' else
+      v_l1_minus_pwz when t309 = '1' else
+      v_pwy_s_cur1 when t308 = '1' else
+      v_u_shoulder when t307 = '1' else
+      v_rho when t306 = '1' else
+      v_phi1 when t305 = '1' else
+      v_phi1_flip when t304 = '1' else
+      v_theta1_reg when t303 = '1' else
+      v_shoulder_margin when t302 = '1' else
+      v_theta1 when t301 = '1' else
       v_H4 when gdb_r_reduce_or_6 = '1' else
-      v_H1_y when t301 = '1' else
-      v_H1_xy when t300 = '1' else
+      v_H1_y when t299 = '1' else
+      v_H1_xy when t298 = '1' else
       v_H1 when gdb_r_reduce_or_7 = '1' else
-      v_C3_mag when t298 = '1' else
-      v_C3 when t297 = '1' else
-      v_theta3 when t296 = '1' else
+      v_C3_mag when t296 = '1' else
+      v_C3 when t295 = '1' else
+      v_theta3 when t294 = '1' else
       v_H2 when gdb_r_reduce_or_8 = '1' else
       v_H3 when gdb_r_reduce_or_9 = '1' else
-      v_minus_H3 when t293 = '1' else
-      v_minus_H3_H4 when t292 = '1' else
+      v_minus_H3 when t291 = '1' else
+      v_minus_H3_H4 when t290 = '1' else
       v_H5 when gdb_r_reduce_or_10 = '1' else
-      v_H3_g when t290 = '1' else
+      v_H3_g when t288 = '1' else
       v_H6 when gdb_r_reduce_or_11 = '1' else
-      v_minus_H5 when t288 = '1' else
-      v_minus_H6 when t287 = '1' else
-      v_theta2 when t286 = '1' else
-      v_psi when t285 = '1' else
+      v_minus_H5 when t286 = '1' else
+      v_minus_H6 when t285 = '1' else
+      v_theta2 when t284 = '1' else
+      v_psi when t283 = '1' else
       v_H7 when gdb_r_reduce_or_12 = '1' else
-      v_nb_z when t283 = '1' else
-      v_o1x when t282 = '1' else
-      v_ob_z when t281 = '1' else
-      v_a1x when t280 = '1' else
-      v_ab_z when t279 = '1' else
+      v_nb_z when t281 = '1' else
+      v_o1x when t280 = '1' else
+      v_ob_z when t279 = '1' else
+      v_a1x when t278 = '1' else
+      v_ab_z when t277 = '1' else
       v_H8 when gdb_r_reduce_or_13 = '1' else
-      v_nb_y when t277 = '1' else
-      v_ob_x when t276 = '1' else
-      v_ob_y when t275 = '1' else
-      v_ab_x when t274 = '1' else
-      v_ab_y when t273 = '1' else
-      v_abx_mc_cur4 when t272 = '1' else
-      v_u_wrist when t271 = '1' else
-      v_minus_ab_x when t270 = '1' else
-      v_s5_mag when t269 = '1' else
-      v_phi4 when t268 = '1' else
-      v_phi4_flip when t267 = '1' else
-      v_theta4_reg when t266 = '1' else
-      v_S5 when t265 = '1' else
-      v_theta5 when t264 = '1' else
-      v_wrist_n when t263 = '1' else
-      v_minus_ob_y when t262 = '1' else
-      v_wrist_o when t261 = '1' else
-      v_theta6_vec when t260 = '1' else
-      v_wrist_margin when t259 = '1' else
-      v_theta4 when t258 = '1' else
-      v_sing_n when t257 = '1' else
-      v_minus_ob_x when t256 = '1' else
-      v_wrist_sum when t255 = '1' else
-      v_wrist_rest when t254 = '1' else
-      v_theta6_sing when t253 = '1' else
-      v_theta6 when t252 = '1' else
-      v_mnx when t251 = '1' else
-      v_mnz when t250 = '1' else
-      v_chk_nn_z when t249 = '1' else
-      v_chk_nn_yz when t248 = '1' else
-      v_chk_nn when t247 = '1' else
-      v_chk_oo_z when t246 = '1' else
-      v_chk_oo_yz when t245 = '1' else
-      v_chk_oo when t244 = '1' else
-      v_chk_no_z when t243 = '1' else
-      v_chk_no_yz when t242 = '1' else
-      v_chk_no when t241 = '1' else
-      v_chk_ax_1 when t240 = '1' else
-      v_chk_ax when t239 = '1' else
-      v_chk_ay_1 when t238 = '1' else
-      v_chk_ay when t237 = '1' else
-      v_chk_az_1 when t236 = '1' else
-      v_chk_az when t235 = '1' else
-      v_chk_nn_abs when t234 = '1' else
-      v_chk_nn_margin when t233 = '1' else
-      v_chk_oo_abs when t232 = '1' else
-      v_chk_oo_margin when t231 = '1' else
-      v_chk_oo_fold when t230 = '1' else
-      v_chk_no_abs when t229 = '1' else
-      v_chk_no_margin when t228 = '1' else
-      v_chk_no_fold when t227 = '1' else
-      v_chk_ax_abs when t226 = '1' else
-      v_chk_ax_margin when t225 = '1' else
-      v_chk_ax_fold when t224 = '1' else
-      v_chk_ay_abs when t223 = '1' else
-      v_chk_ay_margin when t222 = '1' else
-      v_chk_ay_fold when t221 = '1' else
-      v_chk_az_abs when t220 = '1' else
-      v_chk_az_margin when t219 = '1' else
-      v_pose_margin when t218 = '1' else
+      v_nb_y when t275 = '1' else
+      v_ob_x when t274 = '1' else
+      v_ob_y when t273 = '1' else
+      v_ab_x when t272 = '1' else
+      v_ab_y when t271 = '1' else
+      v_abx_mc_cur4 when t270 = '1' else
+      v_u_wrist when t269 = '1' else
+      v_minus_ab_x when t268 = '1' else
+      v_s5_mag when t267 = '1' else
+      v_phi4 when t266 = '1' else
+      v_phi4_flip when t265 = '1' else
+      v_theta4_reg when t264 = '1' else
+      v_S5 when t263 = '1' else
+      v_theta5 when t262 = '1' else
+      v_wrist_n when t261 = '1' else
+      v_minus_ob_y when t260 = '1' else
+      v_wrist_o when t259 = '1' else
+      v_theta6_vec when t258 = '1' else
+      v_wrist_margin when t257 = '1' else
+      v_theta4 when t256 = '1' else
+      v_sing_n when t255 = '1' else
+      v_minus_ob_x when t254 = '1' else
+      v_wrist_sum when t253 = '1' else
+      v_wrist_rest when t252 = '1' else
+      v_theta6_sing when t251 = '1' else
+      v_theta6 when t250 = '1' else
+      v_mnx when t249 = '1' else
+      v_mnz when t248 = '1' else
+      v_chk_nn_z when t247 = '1' else
+      v_chk_nn_yz when t246 = '1' else
+      v_chk_nn when t245 = '1' else
+      v_chk_oo_z when t244 = '1' else
+      v_chk_oo_yz when t243 = '1' else
+      v_chk_oo when t242 = '1' else
+      v_chk_no_z when t241 = '1' else
+      v_chk_no_yz when t240 = '1' else
+      v_chk_no when t239 = '1' else
+      v_chk_ax_1 when t238 = '1' else
+      v_chk_ax when t237 = '1' else
+      v_chk_ay_1 when t236 = '1' else
+      v_chk_ay when t235 = '1' else
+      v_chk_az_1 when t234 = '1' else
+      v_chk_az when t233 = '1' else
+      v_chk_nn_abs when t232 = '1' else
+      v_chk_nn_margin when t231 = '1' else
+      v_chk_oo_abs when t230 = '1' else
+      v_chk_oo_margin when t229 = '1' else
+      v_chk_oo_fold when t228 = '1' else
+      v_chk_no_abs when t227 = '1' else
+      v_chk_no_margin when t226 = '1' else
+      v_chk_no_fold when t225 = '1' else
+      v_chk_ax_abs when t224 = '1' else
+      v_chk_ax_margin when t223 = '1' else
+      v_chk_ax_fold when t222 = '1' else
+      v_chk_ay_abs when t221 = '1' else
+      v_chk_ay_margin when t220 = '1' else
+      v_chk_ay_fold when t219 = '1' else
+      v_chk_az_abs when t218 = '1' else
+      v_chk_az_margin when t217 = '1' else
+      v_pose_margin when t216 = '1' else
       unsigned'("0000000000000000");
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
+      if t34 = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
-        r20 <= "000";
+        arith_s0_op <= "0000";
       elsif arith_nd = '1' then
         arith_s0_a <= a_in;
         arith_s0_b <= arith_b_in;
         arith_s0_c <= arith_c_in;
-        r20 <= word(30 downto 28);
+        arith_s0_op <= word(39 downto 36);
       end if;
     end if;
   end process;
@@ -5379,7 +5383,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
+      if t34 = '1' then
         arith_s1_bad <= '0';
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
@@ -5396,7 +5400,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
+      if t34 = '1' then
         arith_s2_bad <= '0';
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid = '1' then
@@ -5409,7 +5413,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
+      if t34 = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid = '1' then
         arith_r_out <= arith_r_out_next;
@@ -5453,7 +5457,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
+      if t34 = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -5468,7 +5472,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
+      if t34 = '1' then
         cordic_in_mode <= '0';
         cordic_in_ori <= '0';
         cordic_in_x <= "0000000000000000";
@@ -5476,7 +5480,7 @@ begin
         cordic_in_z <= "0000000000000000";
       elsif cordic_nd = '1' then
         cordic_in_mode <= word(1);
-        cordic_in_ori <= word(2);
+        cordic_in_ori <= word(10);
         cordic_in_x <= cordic_x_in;
         cordic_in_y <= cordic_y_in;
         cordic_in_z <= cordic_z_in;
@@ -5815,7 +5819,7 @@ begin
         done_flag <= '0';
         flag_shoulder_singular <= '0';
         flag_wrist_singular <= '0';
-      elsif t31 = '1' then
+      elsif t30 = '1' then
         done_flag <= done_flag_next;
         flag_shoulder_singular <= flag_shoulder_singular_next;
         flag_wrist_singular <= flag_wrist_singular_next;
@@ -5829,7 +5833,7 @@ begin
       if rst = '1' then
         err_code <= "0000000000000000";
         err_flag <= '0';
-      elsif t32 = '1' then
+      elsif t31 = '1' then
         err_code <= unsigned'("000000" & err_code_pmux);
         err_flag <= err_flag_next;
       end if;
@@ -5846,7 +5850,7 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t33 = '1' then
+      elsif t32 = '1' then
         joint_q1 <= v_theta1;
         joint_q2 <= v_theta2;
         joint_q3 <= v_theta3;
@@ -5879,7 +5883,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t34 = '1' then
+      elsif t33 = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -6858,7 +6862,7 @@ begin
         bus_acked <= '0';
         bus_err <= '0';
         start_prev <= '0';
-        word <= "000000000000000000000000000000000000000000000000000000000000000000000000000";
+        word <= "0000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
         bus_acked <= bus_acked_next;
         bus_err <= bus_err_next;
@@ -6871,7 +6875,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
+      if t34 = '1' then
         arith_err <= '0';
         arith_rdy <= '0';
         arith_s0_valid <= '0';
@@ -7075,7 +7079,7 @@ begin
         cordic_msr_kc <= cordic_msr_kc_next;
         cordic_msr_kh <= cordic_msr_kh_next;
         cordic_msr_mode <= cordic_pre_mode;
-        cordic_msr_neg <= cordic_msr_negc;
+        cordic_msr_neg <= cordic_msr_u_smaller;
         cordic_msr_ori <= cordic_pre_ori;
         cordic_msr_vld <= cordic_pre_vld;
         cordic_msr_x <= cordic_pre_x;
@@ -7260,7 +7264,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t36 = '1' then
+      if t35 = '1' then
         cordic_pre_x <= "00000000000000000000000";
         cordic_pre_y <= "00000000000000000000000";
         cordic_pre_z <= "00000000000000000000000";

@@ -184,13 +184,13 @@ def test_circle_is_solved_on_one_branch_and_tracks_the_path():
     assert np.ptp(p[:, 2]) < 1e-15                                    # horizontal
     centre = p.mean(0)
     assert np.allclose(np.linalg.norm(p - centre, axis=1), 0.4, atol=1e-12)
-    qs, branches, here = [], [], q0[None]
+    qs, branches, current = [], [], q0[None]
     for i in range(len(p)):
-        r = ik(ROBOT, p[i:i + 1], R[i:i + 1], here)
+        r = ik(ROBOT, p[i:i + 1], R[i:i + 1], current)
         assert r.status[0] == Status.OK, i
         qs.append(r.q[0])
         branches.append(r.branch[0])
-        here = r.q
+        current = r.q
     qs = np.array(qs)
     assert np.abs(wrap_angle(qs[0] - q0)).max() < 1e-9
     assert len(set(branches)) == 1                 # no branch flip from point to point

@@ -17,12 +17,12 @@ def loop(one, p, R, q0):
     """The definition: one row at a time, the current joints carried from the last solution."""
     q = np.full((len(p), 6), np.nan)
     status = np.zeros(len(p), dtype=np.int64)
-    here = np.asarray(q0, dtype=np.float64).reshape(1, 6)
+    current = np.asarray(q0, dtype=np.float64).reshape(1, 6)
     for i in range(len(p)):
-        qi, si = one(p[i:i + 1], R[i:i + 1], here)
+        qi, si = one(p[i:i + 1], R[i:i + 1], current)
         q[i], status[i] = qi[0], si[0]
         if np.isfinite(qi[0]).all():
-            here = qi.copy()
+            current = qi.copy()
     return q, status
 
 

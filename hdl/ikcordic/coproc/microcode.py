@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from amaranth.hdl import Shape
 from amaranth.lib import data
 
 from ikcordic.cores.arith import Op as ArithOp
@@ -25,12 +26,16 @@ __all__ = ["POLICY", "micro_layout", "Microcode", "microcode"]
 POLICY = {name: i for i, name in enumerate(ON_ERR)}
 
 
-def micro_layout(reg_bits: int, node_bits: int, op_bits: int = 3) -> data.StructLayout:
+def micro_layout(reg_bits: int, node_bits: int) -> data.StructLayout:
+    op_bits = Shape.cast(ArithOp).width     # the core's whole op port (a narrower field would
+    #                                         leave a constant bit and an anonymous port)
+    # mode and ori apart, and op not next to them: adjacent bits driving adjacent core ports
+    # would merge into one anonymous port of the core's instance in the generated HDL
     return data.StructLayout({
-        "c_nd": 1, "c_mode": 1, "c_ori": 1,
-        "c_x": reg_bits, "c_y": reg_bits, "c_z": reg_bits,
-        "a_nd": 1, "a_op": op_bits,
-        "a_a": reg_bits, "a_b": reg_bits, "a_c": reg_bits,
+        "c_nd": 1, "c_mode": 1, "c_x": reg_bits, "c_ori": 1,
+        "c_y": reg_bits, "c_z": reg_bits,
+        "a_nd": 1, "a_a": reg_bits, "a_op": op_bits,
+        "a_b": reg_bits, "a_c": reg_bits,
         "c_due": 1, "c_pol": 2, "c_node": node_bits,
         "a_due": 1, "a_pol": 2, "a_node": node_bits,
     })

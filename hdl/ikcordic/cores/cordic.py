@@ -503,7 +503,7 @@ class Cordic(wiring.Component):
         x, y, z = r["pre_x"], r["pre_y"], r["pre_z"]
         mag = Signal(unsigned(W + 1), name="msr_mag")
         m.d.comb += mag.eq(Mux(x < 0, -x, x) | Mux(y < 0, -y, y))
-        neg = Signal(name="msr_negc")
+        neg = Signal(name="msr_u_smaller")   # u < v: a = u, b = v
         a = Signal(unsigned(W + 1), name="msr_a")
         b = Signal(unsigned(W + 1), name="msr_b")
         m.d.comb += [neg.eq(y > x), a.eq(Mux(neg, x, y)), b.eq(Mux(neg, y, x))]

@@ -63,7 +63,7 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     zero, one, mone = g.const("zero", 0.0), g.const("one", 1.0), g.const("minus_one", -1.0)
     k_l1 = g.const("l1", l1)
     k_ml4 = g.const("minus_l4", -l4)
-    k_mK = g.const("minus_l2sq_plus_l3sq", -(l2 * l2 + l3 * l3))
+    k_minus_K = g.const("minus_l2sq_plus_l3sq", -(l2 * l2 + l3 * l3))
     k_2l2l3 = g.const("two_l2_l3", 2 * l2 * l3)
     k_l2 = g.const("l2", l2)
     k_s3 = g.const("l3_over_two_l2l3", l3 / (2 * l2 * l3))    # H1 -> l3 s3, C3 -> l3 c3
@@ -84,21 +84,21 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     pwx = A(Op.MAC, "pwx", k_ml4, ax, px, **far)
     pwy = A(Op.MAC, "pwy", k_ml4, ay, py, **far)
     pwz = A(Op.MAC, "pwz", k_ml4, az, pz, **far)
-    g_ = A(Op.SUB, "l1_minus_pwz", k_l1, pwz, **far)
+    l1_pwz = A(Op.SUB, "l1_minus_pwz", k_l1, pwz, **far)
 
     # Shoulder (eq. 2): vector (pwx, pwy) while u decides between phi1 and phi1 + pi.
     u = A(Op.MAC, "u_shoulder", pwx, c1c, A(Op.MUL, "pwy_s_cur1", pwy, s1c))
     rho, phi1 = g.cvec(pwx, pwy, zero, ("rho", "phi1"), on_err="covered",
                        doc="(0, 0) only at the shoulder singularity, where SEL takes cur1")
-    t1r = A(Op.SEL, "theta1_reg", phi1, A(Op.ASUB, "phi1_flip", phi1, k_pi), u)
-    sh = A(Op.SUB, "shoulder_margin", rho, k_stol)
-    t1 = A(Op.SEL, "theta1", t1r, cur1, sh)
+    t1_regular = A(Op.SEL, "theta1_reg", phi1, A(Op.ASUB, "phi1_flip", phi1, k_pi), u)
+    shoulder_margin = A(Op.SUB, "shoulder_margin", rho, k_stol)
+    t1 = A(Op.SEL, "theta1", t1_regular, cur1, shoulder_margin)
     H4 = A(Op.CNEG, "H4", rho, u)
 
     # Elbow (eq. 3): H1 = 2 l2 l3 s3, 2 l2 l3 |c3| by hyperbolic vectoring.
     # (l1 - pwz)^2 goes in last: it is one subtraction later than pwx and pwy.
-    H1 = A(Op.MAC, "H1", g_, g_,
-           A(Op.MAC, "H1_xy", pwx, pwx, A(Op.MAC, "H1_y", pwy, pwy, k_mK, **far), **far), **far)
+    H1 = A(Op.MAC, "H1", l1_pwz, l1_pwz,
+           A(Op.MAC, "H1_xy", pwx, pwx, A(Op.MAC, "H1_y", pwy, pwy, k_minus_K, **far), **far), **far)
     C3m, _ = g.hvec(k_2l2l3, H1, zero, ("C3_mag", None), on_err="unreachable",
                     doc="|H1| >= 2 l2 l3: the wrist centre is out of reach")
     C3 = A(Op.CNEG, "C3", C3m, c3c)
@@ -108,8 +108,8 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     mH3 = A(Op.MUL, "minus_H3", C3, k_ms3)
 
     # Upper arm (eq. 4): theta2 = atan2(-H5, -H6).
-    H5 = A(Op.MAC, "H5", H2, g_, A(Op.MUL, "minus_H3_H4", mH3, H4))
-    H6 = A(Op.MAC, "H6", H2, H4, A(Op.MUL, "H3_g", H3, g_))
+    H5 = A(Op.MAC, "H5", H2, l1_pwz, A(Op.MUL, "minus_H3_H4", mH3, H4))
+    H6 = A(Op.MAC, "H6", H2, H4, A(Op.MUL, "H3_g", H3, l1_pwz))
     mH5 = A(Op.NEG, "minus_H5", H5)
     mH6 = A(Op.NEG, "minus_H6", H6)
     _, t2 = g.cvec(mH6, mH5, zero, (None, "theta2"))
@@ -128,7 +128,7 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     s5m, phi4 = g.cvec(A(Op.NEG, "minus_ab_x", abx), abz, zero, ("s5_mag", "phi4"),
                        on_err="covered",
                        doc="(0, 0) only at the wrist singularity, where SEL takes cur4")
-    t4r = A(Op.SEL, "theta4_reg", phi4, A(Op.ASUB, "phi4_flip", phi4, k_pi), u4)
+    t4_regular = A(Op.SEL, "theta4_reg", phi4, A(Op.ASUB, "phi4_flip", phi4, k_pi), u4)
     S5 = A(Op.CNEG, "S5", s5m, u4)
     _, t5 = g.cvec(aby, S5, zero, (None, "theta5"))
     N = A(Op.CNEG, "wrist_n", nby, u4)
@@ -137,19 +137,19 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
                     doc="(0, 0) only at the wrist singularity")
     # Singular wrist: theta4 = cur4 and theta6 takes the rest:
     #   c5 > 0: theta6 = atan2(-o'_x, n'_x) - theta4;  c5 < 0: theta6 = theta4 - atan2(-o'_x, -n'_x)
-    wm = A(Op.SUB, "wrist_margin", s5m, k_wtol)
-    t4 = A(Op.SEL, "theta4", t4r, cur4, wm)
+    wrist_margin = A(Op.SUB, "wrist_margin", s5m, k_wtol)
+    t4 = A(Op.SEL, "theta4", t4_regular, cur4, wrist_margin)
     Nx = A(Op.CNEG, "sing_n", H8, aby)      # H8 = n'_x
     _, phis = g.cvec(Nx, A(Op.NEG, "minus_ob_x", obx), zero, (None, "wrist_sum"))
     t6s = A(Op.CNEG, "theta6_sing", A(Op.ASUB, "wrist_rest", phis, cur4), aby)
-    t6 = A(Op.SEL, "theta6", t6v, t6s, wm)
+    t6 = A(Op.SEL, "theta6", t6v, t6s, wrist_margin)
 
     margin = _pose_check(g, ortho_tol, (nx, ny, nz), (ox, oy, oz), (ax, ay, az), mny, mone)
 
     g.results.update(q1=t1, q2=t2, q3=t3, q4=t4, q5=t5, q6=t6)
     g.terms.update(pwx=pwx, pwy=pwy, pwz=pwz, H1=H1, H2=H2, H3=H3, H4=H4, H5=H5, H6=H6,
                    H7=H7, H8=H8)
-    g.flags.update(shoulder_singular=sh, wrist_singular=wm, invalid_pose=margin)
+    g.flags.update(shoulder_singular=shoulder_margin, wrist_singular=wrist_margin, invalid_pose=margin)
     del cur2, cur5, cur6   # the branch rules need only cur1, cur3, cur4
     return g.build()
 

@@ -25,15 +25,15 @@ async def rtl_batch(dut):
     await ClockCycles(dut.clk, 3)
     await FallingEdge(dut.clk)
     dut.rst.value = 0
-    here = job["current"][0] if job["current"] else None   # --follow starts from row 1's
+    followed = job["current"][0] if job["current"] else None   # --follow starts from row 1's
     with open(job["out"], "w") as out:
         for pose, current, send in zip(job["poses"], job["current"], job["send"]):
             row = {"sent": bool(send)}
             if send:
                 start = bus.cycles
-                got = await bus.solve(pose, here if job["follow"] else current)
+                got = await bus.solve(pose, followed if job["follow"] else current)
                 row.update(got, bus_cycles=bus.cycles - start)
                 if got["joints"] is not None:
-                    here = got["joints"]
+                    followed = got["joints"]
             out.write(json.dumps(row) + "\n")
             out.flush()

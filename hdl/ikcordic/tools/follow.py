@@ -43,7 +43,7 @@ def follow(one: Solve, p, R, q0, seeds=None, progress: Callable[[int, int], None
     Returns (q, status) as the row-by-row loop would."""
     p = np.atleast_2d(np.asarray(p, dtype=np.float64))
     R = np.asarray(R, dtype=np.float64).reshape(-1, 3, 3)
-    here = np.asarray(q0, dtype=np.float64).reshape(6)
+    current = np.asarray(q0, dtype=np.float64).reshape(6)
     n = len(p)
     q = np.full((n, 6), np.nan)
     status = np.zeros(n, dtype=np.int64)
@@ -51,7 +51,7 @@ def follow(one: Solve, p, R, q0, seeds=None, progress: Callable[[int, int], None
         if progress:
             progress(start, n)
         w = slice(start, min(n, start + WINDOW))
-        here = _window(one, p[w], R[w], here, None if seeds is None else seeds[w],
+        current = _window(one, p[w], R[w], current, None if seeds is None else seeds[w],
                        q[w], status[w])
     return q, status
 
@@ -63,7 +63,7 @@ def follow_seeded(robot: Robot, one: Solve, p, R, q0,
     return follow(one, p, R, q0, ik_branches(robot, p, R, q0).q, progress)
 
 
-def _window(one: Solve, p, R, here, seeds, q, status):
+def _window(one: Solve, p, R, current, seeds, q, status):
     """Fill q, status of one window; returns the current joints after it."""
     m = len(p)
     table = None
@@ -78,21 +78,21 @@ def _window(one: Solve, p, R, here, seeds, q, status):
     while i < m:
         if table is not None and i > 0:
             C, T, Ts = table
-            hit = np.nonzero((C[i - 1] == here).all(1))[0]
+            hit = np.nonzero((C[i - 1] == current).all(1))[0]
             if len(hit):
                 q[i], status[i] = T[i - 1, hit[0]], Ts[i - 1, hit[0]]
                 if np.isfinite(q[i]).all():
-                    here = q[i].copy()
+                    current = q[i].copy()
                 i += 1
                 continue
         # No table entry: solve the next rows with the current joints held; they are right
         # up to and including the first one that has a solution.
         j = min(m, i + RUN)
-        qs, ss = one(p[i:j], R[i:j], np.repeat(here[None], j - i, 0))
+        qs, ss = one(p[i:j], R[i:j], np.repeat(current[None], j - i, 0))
         solved = np.nonzero(np.isfinite(qs).all(1))[0]
         take = solved[0] + 1 if len(solved) else j - i
         q[i:i + take], status[i:i + take] = qs[:take], ss[:take]
         if len(solved):
-            here = qs[solved[0]].copy()
+            current = qs[solved[0]].copy()
         i += take
-    return here
+    return current
