@@ -273,6 +273,116 @@ async def write_inputs(bus, pose, current):
         await bus.write(CURRENT_BASE + i, c)
 
 
+class _Misuse:
+    """The misuse scenarios of :func:`top_misuse`, sharing one bus, scoreboard and poses."""
+
+    def __init__(self, dut, top, bus, sb):
+        self.dut, self.top, self.bus, self.sb = dut, top, bus, sb
+        self.cfg = top.cfg
+        self.p, self.R, self.q0 = circle_poses(ROBOT, points=8)
+
+    async def reads_while_busy(self):
+        dut, top, bus, sb, cfg = self.dut, self.top, self.bus, self.sb, self.cfg
+        p, R, q0 = self.p, self.R, self.q0
+        mask = (1 << cfg.width) - 1
+        # 1. Reads of results while busy return the previous results; STATUS shows only BUSY.
+        await run_pose(bus, top, sb, p[1], R[1], q0, "A")
+        first = [j & mask for j in sb.joints]
+        await write_inputs(bus, *pose_codes(top, p[3], R[3], q0))
+        await bus.write(Reg.CONTROL, START)
+        during = [await bus.read(RESULT_BASE + i) for i in range(6)]
+        st = await bus.read(Reg.STATUS)
+        assert during == first, (during, first)
+        assert st & ~bit("BUS_ERR") == bit("BUSY"), hex(st)
+        assert await wait_end(dut) is not None
+        await FallingEdge(dut.clk)
+
+    async def reset_mid_computation(self):
+        dut, top, bus = self.dut, self.top, self.bus
+        p, R, q0 = self.p, self.R, self.q0
+        # 2. Reset in mid-computation, at several points: clean idle (STATUS 0, End/Err low,
+        #    no End or Err afterwards), and the next computation is correct.
+        for cut in (1, 30, 100, top.cycles - 2):
+            await write_inputs(bus, *pose_codes(top, p[2], R[2], q0))
+            await start_pin(bus)
+            await ClockCycles(dut.clk, cut)
+            await FallingEdge(dut.clk)
+            dut.rst.value = 1
+            await ClockCycles(dut.clk, 2)
+            await FallingEdge(dut.clk)
+            dut.rst.value = 0
+            await ReadOnly()
+            assert int(dut.done.value) == 0 and int(dut.err.value) == 0
+            assert await wait_end(dut, top.cycles + 50) is None, f"spurious End/Err after reset at {cut}"
+            await FallingEdge(dut.clk)
+            assert await bus.read(Reg.STATUS) == 0
+            assert [await bus.read(RESULT_BASE + i) for i in range(6)] == [0] * 6   # reset value
+            sb = TopScoreboard(dut, top)   # the register file is back at its reset values
+            await run_pose(bus, top, sb, p[4], R[4], q0, f"after reset at {cut}")
+        self.sb = sb
+
+    async def err_then_start(self):
+        dut, top, bus, sb, cfg = self.dut, self.top, self.bus, self.sb, self.cfg
+        p, R, q0 = self.p, self.R, self.q0
+        # 3. An error in mid-computation flushes the cores (sclr); a Start right at Err must see
+        #    no stale result (the CM would stop with ERR_CODE internal). The good inputs (only the
+        #    registers that differ from the bad ones: the circle keeps its orientation) are
+        #    written while busy, before the Err, with no wait states. A current joint outside
+        #    (-pi, pi] stops at c_cur1 (microcode cycle 25 at Q3.12) with CORDIC operations in flight
+        #    (without the flush this case fails: checked); an unreachable pose stops at C3_mag
+        #    (cycle 45 at Q3.12, earlier in narrower formats: fewer CORDIC iterations).
+        bus.wait_states = 0
+        cases = (("current joint out of range", p[5], p[5], 3.5),
+                 ("unreachable", p[5] * 2.0, p[6], None))
+        for label, bad_p, good_p, bad_q1 in cases:
+            good_R = R[5] if bad_q1 is not None else R[6]
+            pose, current = pose_codes(top, bad_p, R[5], q0)
+            if bad_q1 is not None:
+                current[0] = int(cfg.fmt.to_code(bad_q1))
+            await write_inputs(bus, pose, current)
+            await bus.write(Reg.CONTROL, START)
+            good_pose, good_cur = pose_codes(top, good_p, good_R, q0)
+            for base, new, old in ((POSE_BASE, good_pose, pose), (CURRENT_BASE, good_cur, current)):
+                for i, (a, b) in enumerate(zip(new, old)):
+                    if a != b:
+                        await bus.write(base + i, a)
+            assert (await bus.read(Reg.STATUS)) & bit("BUSY"), f"{label}: Err came before the writes"
+            assert await wait_end(dut) is not None
+            assert int(dut.err.value) == 1
+            await FallingEdge(dut.clk)
+            await start_pin(bus)
+            assert await wait_end(dut) is not None
+            await FallingEdge(dut.clk)
+            got = {"status": await bus.read(Reg.STATUS), "err_code": await bus.read(Reg.ERR_CODE),
+                   "cycles": await bus.read(Reg.CYCLES),
+                   "joints": [await bus.read(RESULT_BASE + i) for i in range(6)],
+                   "terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]}
+            sb.check(f"good pose right after Err ({label})", good_p, good_R, q0, got)
+            assert not sb.errors, "\n".join(sb.errors)
+        bus.wait_states = 1
+        return got
+
+    async def restart_and_invalid(self, got):
+        dut, top, bus, cfg = self.dut, self.top, self.bus, self.cfg
+        p, R, q0 = self.p, self.R, self.q0
+        # 4. Start with no new inputs: the same answer, same cycles.
+        await start_pin(bus)
+        assert await wait_end(dut) is not None
+        await FallingEdge(dut.clk)
+        assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
+        assert await bus.read(Reg.CYCLES) == got["cycles"]
+
+        # 5. A rotation that is not a rotation (scaled by 1 + 12.5 LSB: n.n - 1 is 25 LSB): Err,
+        #    ERR_CODE invalid, STATUS.INVALID, full length, joints unchanged.
+        out = await bus.solve(*pose_codes(top, p[6], R[6] * not_rotation_scale(cfg.fmt.lsb), q0))
+        assert out["status"] & ~bit("BUS_ERR") == bit("ERR") | bit("INVALID"), hex(out["status"])
+        assert out["err_code"] == ErrCode.INVALID and out["cycles"] == top.cycles, out
+        assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
+        # ... and the next good pose clears it.
+        out = await bus.solve(*pose_codes(top, p[6], R[6], q0))
+        assert out["status"] & ~bit("BUS_ERR") == bit("DONE") and out["err_code"] == 0, out
+
+
 @cocotb.test()
 async def top_misuse(dut):
     """Reads while busy, reset in mid-computation, an error (and the cores' sclr flush) in
@@ -280,98 +390,13 @@ async def top_misuse(dut):
     output throughout."""
     cfg = harness.config_from_env()
     top = IKCoprocessor(ROBOT, cfg)
-    mask = (1 << cfg.width) - 1
     bus = await setup(dut, wait_states=1)
     watch = OutputWatch(dut)
-    sb = TopScoreboard(dut, top)
-    p, R, q0 = circle_poses(ROBOT, points=8)
-
-    # 1. Reads of results while busy return the previous results; STATUS shows only BUSY.
-    await run_pose(bus, top, sb, p[1], R[1], q0, "A")
-    first = [j & mask for j in sb.joints]
-    await write_inputs(bus, *pose_codes(top, p[3], R[3], q0))
-    await bus.write(Reg.CONTROL, START)
-    during = [await bus.read(RESULT_BASE + i) for i in range(6)]
-    st = await bus.read(Reg.STATUS)
-    assert during == first, (during, first)
-    assert st & ~bit("BUS_ERR") == bit("BUSY"), hex(st)
-    assert await wait_end(dut) is not None
-    await FallingEdge(dut.clk)
-
-    # 2. Reset in mid-computation, at several points: clean idle (STATUS 0, End/Err low,
-    #    no End or Err afterwards), and the next computation is correct.
-    for cut in (1, 30, 100, top.cycles - 2):
-        await write_inputs(bus, *pose_codes(top, p[2], R[2], q0))
-        await start_pin(bus)
-        await ClockCycles(dut.clk, cut)
-        await FallingEdge(dut.clk)
-        dut.rst.value = 1
-        await ClockCycles(dut.clk, 2)
-        await FallingEdge(dut.clk)
-        dut.rst.value = 0
-        await ReadOnly()
-        assert int(dut.done.value) == 0 and int(dut.err.value) == 0
-        assert await wait_end(dut, top.cycles + 50) is None, f"spurious End/Err after reset at {cut}"
-        await FallingEdge(dut.clk)
-        assert await bus.read(Reg.STATUS) == 0
-        assert [await bus.read(RESULT_BASE + i) for i in range(6)] == [0] * 6   # reset value
-        sb = TopScoreboard(dut, top)   # the register file is back at its reset values
-        await run_pose(bus, top, sb, p[4], R[4], q0, f"after reset at {cut}")
-
-    # 3. An error in mid-computation flushes the cores (sclr); a Start right at Err must see
-    #    no stale result (the CM would stop with ERR_CODE internal). The good inputs (only the
-    #    registers that differ from the bad ones: the circle keeps its orientation) are
-    #    written while busy, before the Err, with no wait states. A current joint outside
-    #    (-pi, pi] stops at c_cur1 (microcode cycle 25 at Q3.12) with CORDIC operations in flight
-    #    (without the flush this case fails: checked); an unreachable pose stops at C3_mag
-    #    (cycle 45 at Q3.12, earlier in narrower formats: fewer CORDIC iterations).
-    bus.wait_states = 0
-    cases = (("current joint out of range", p[5], p[5], 3.5),
-             ("unreachable", p[5] * 2.0, p[6], None))
-    for label, bad_p, good_p, bad_q1 in cases:
-        good_R = R[5] if bad_q1 is not None else R[6]
-        pose, current = pose_codes(top, bad_p, R[5], q0)
-        if bad_q1 is not None:
-            current[0] = int(cfg.fmt.to_code(bad_q1))
-        await write_inputs(bus, pose, current)
-        await bus.write(Reg.CONTROL, START)
-        good_pose, good_cur = pose_codes(top, good_p, good_R, q0)
-        for base, new, old in ((POSE_BASE, good_pose, pose), (CURRENT_BASE, good_cur, current)):
-            for i, (a, b) in enumerate(zip(new, old)):
-                if a != b:
-                    await bus.write(base + i, a)
-        assert (await bus.read(Reg.STATUS)) & bit("BUSY"), f"{label}: Err came before the writes"
-        assert await wait_end(dut) is not None
-        assert int(dut.err.value) == 1
-        await FallingEdge(dut.clk)
-        await start_pin(bus)
-        assert await wait_end(dut) is not None
-        await FallingEdge(dut.clk)
-        got = {"status": await bus.read(Reg.STATUS), "err_code": await bus.read(Reg.ERR_CODE),
-               "cycles": await bus.read(Reg.CYCLES),
-               "joints": [await bus.read(RESULT_BASE + i) for i in range(6)],
-               "terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]}
-        sb.check(f"good pose right after Err ({label})", good_p, good_R, q0, got)
-        assert not sb.errors, "\n".join(sb.errors)
-    bus.wait_states = 1
-
-    # 4. Start with no new inputs: the same answer, same cycles.
-    await start_pin(bus)
-    assert await wait_end(dut) is not None
-    await FallingEdge(dut.clk)
-    assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
-    assert await bus.read(Reg.CYCLES) == got["cycles"]
-
-    # 5. A rotation that is not a rotation (scaled by 1 + 12.5 LSB: n.n - 1 is 25 LSB): Err,
-    #    ERR_CODE invalid, STATUS.INVALID, full length, joints unchanged.
-    out = await bus.solve(*pose_codes(top, p[6], R[6] * not_rotation_scale(cfg.fmt.lsb), q0))
-    assert out["status"] & ~bit("BUS_ERR") == bit("ERR") | bit("INVALID"), hex(out["status"])
-    assert out["err_code"] == ErrCode.INVALID and out["cycles"] == top.cycles, out
-    assert [await bus.read(RESULT_BASE + i) for i in range(6)] == got["joints"]
-    # ... and the next good pose clears it.
-    out = await bus.solve(*pose_codes(top, p[6], R[6], q0))
-    assert out["status"] & ~bit("BUS_ERR") == bit("DONE") and out["err_code"] == 0, out
-
-    assert not sb.errors, "\n".join(sb.errors)
+    m = _Misuse(dut, top, bus, TopScoreboard(dut, top))
+    await m.reads_while_busy()
+    await m.reset_mid_computation()
+    got = await m.err_then_start()
+    await m.restart_and_invalid(got)
+    assert not m.sb.errors, "\n".join(m.sb.errors)
     assert not watch.bad, "\n".join(watch.bad)
     dut._log.info("misuse: %d cycles watched, %d bus accesses", watch.cycles, bus.accesses)

@@ -14,6 +14,7 @@ import pytest
 from amaranth.back import verilog
 from amaranth.sim import Simulator
 
+from ikcordic.contract import CORDIC_BOUND, default_config
 from ikcordic.cores.cordic import (
     ROT_Z_SLACK,
     Cordic,
@@ -27,12 +28,14 @@ from ikcordic.cores.fixed import CoreConfig, Fixed
 from ikcordic.tools.accuracy import MODES, measure
 
 DEFAULT = CoreConfig()
-WIDE = CoreConfig(fmt=Fixed(18, 14), iterations=20, guard_bits=5)   # the 18-bit build
-SMALL = CoreConfig(fmt=Fixed(8, 4), iterations=6, guard_bits=2)     # fast RTL simulation
+WIDE = default_config(18)                                           # the 18-bit build
+# Outside the accepted space (the tools refuse it): only for a fast RTL simulation of the
+# pipeline's mechanics (stalls, bubbles, sclr), which do not depend on the size.
+SMALL = CoreConfig(fmt=Fixed(8, 4), iterations=6, guard_bits=2)
 
-# Stated tolerances, in output LSB (max, mean), over each mode's documented domain.
-TOL_DEFAULT = {m: (2.0, 1.0) for m in MODES}
-TOL_WIDE = {m: (3.0, 1.0) for m in MODES}     # 18-bit: the 18x18 multiplier operand limits it
+# The accuracy contract's bounds, in output LSB (max, mean), over each mode's domain (the
+# committed per-configuration figures are checked much tighter by tests/test_contract.py).
+TOL_DEFAULT = TOL_WIDE = {m: (CORDIC_BOUND.max_lsb, CORDIC_BOUND.mean_lsb) for m in MODES}
 
 
 # ------------------------------------------------------------------ model vs float reference
