@@ -41,7 +41,15 @@ class Reg(enum.IntEnum):
 POSE_BASE, CURRENT_BASE, RESULT_BASE, TERM_BASE, VALUE_BASE = 0x10, 0x1C, 0x30, 0x40, 0x100
 
 
-class StatusBit(enum.IntEnum):
+class _Bit(enum.IntEnum):
+    """A register bit by position, with its mask."""
+
+    @property
+    def mask(self) -> int:
+        return 1 << self.value
+
+
+class StatusBit(_Bit):
     """STATUS register bit positions."""
     BUSY = 0
     DONE = 1
@@ -52,19 +60,11 @@ class StatusBit(enum.IntEnum):
     INVALID = 6
     BUS_ERR = 7
 
-    @property
-    def mask(self) -> int:
-        return 1 << self.value
 
-
-class ControlBit(enum.IntEnum):
+class ControlBit(_Bit):
     """CONTROL register bits (write 1 to act; reads as 0)."""
     START = 0
     CLEAR = 1
-
-    @property
-    def mask(self) -> int:
-        return 1 << self.value
 
 
 class ErrCode(enum.IntEnum):

@@ -176,6 +176,7 @@ def cordic_error(plt, cfg: CoreConfig, n: int, path: Path) -> None:
 def guard_bits(plt, n: int, path: Path) -> None:
     from ikcordic.tools.accuracy import MODES, table
     say(f"accuracy vs guard bits, {n} samples per mode and row")
+    from ikcordic.contract import CORDIC_BOUND, SPACE
     rows = table(n=n, guard_bits=range(7), widths=(16, 18))
     fig, axs = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
     for ax, w in zip(axs, (16, 18)):
@@ -186,15 +187,18 @@ def guard_bits(plt, n: int, path: Path) -> None:
             ax.plot(g, [r["modes"][m]["max"] for r in rs], "o-", color=c, label=f"{m} max")
             ax.plot(g, [r["modes"][m]["mean"] for r in rs], "s--", color=c, ms=3,
                     label=f"{m} mean")
-        ax.axhline(2, color="k", lw=0.8, ls=":", label="project target: max 2, mean 1")
-        ax.axhline(1, color="k", lw=0.8, ls=":")
+        cb = CORDIC_BOUND
+        ax.axhline(cb.max_lsb, color="k", lw=0.8, ls=":",
+                   label=f"contract: max {cb.max_lsb:g}, mean {cb.mean_lsb:g}")
+        ax.axhline(cb.mean_lsb, color="k", lw=0.8, ls=":")
+        ax.axvspan(-0.5, SPACE.min_guard_bits - 0.5, color="0.9", zorder=0)   # refused
         ax.axvline(CoreConfig().guard_bits, color="grey", lw=0.8)
         ax.set_yscale("log")
         ax.set_xlabel("guard bits"), ax.set_title(f"{rs[0]['format']}, {rs[0]['iterations']} "
                                                   f"iterations")
     axs[0].set_ylabel("error (LSB)")
     axs[1].legend(fontsize=7, ncol=2, loc="upper right")
-    fig.suptitle("CORDIC accuracy against guard bits (grey line: the default)")
+    fig.suptitle("CORDIC accuracy against guard bits (grey line: the default; shaded: refused)")
     fig.tight_layout()
     _save(plt, fig, path)
 
