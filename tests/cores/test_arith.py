@@ -10,6 +10,8 @@ from amaranth.sim import Simulator
 from ikcordic.cores.arith import Arith, Op, arith_reference
 from ikcordic.cores.fixed import CoreConfig, Fixed
 
+from pipecheck import advance, as_signed, compare_depths
+
 CONFIGS = [CoreConfig(), CoreConfig(fmt=Fixed(18, 14)), CoreConfig(fmt=Fixed(8, 4))]
 
 
@@ -137,10 +139,7 @@ def test_amaranth_sim_bit_exact_small_config():
                 ctx.set(dut.b_in, int(b[i]))
                 ctx.set(dut.c_in, int(c[i]))
             await ctx.tick()
-            if sclr:  # clears whether or not ce is high
-                shadow = [None] * dut.latency
-            elif ce[t]:
-                shadow = [i if offer else None] + shadow[:-1]
+            shadow = advance(shadow, ce=ce[t], sample=i if offer else None, sclr=sclr)
             if offer and ce[t]:
                 i += 1
             out = shadow[-1]
@@ -271,9 +270,7 @@ def _simulate(cfg, *, n, seed, ce_prob=1.0, nd_prob=1.0, sclr_at=None, check_all
     compared = set()   # (sample, register name) pairs compared at least once
 
     def raw(v, name):
-        w, s = shapes[name]
-        v = int(v)
-        return v - (1 << w) if s and v >= 1 << (w - 1) else v
+        return as_signed(v, *shapes[name])
 
     async def tb(ctx):
         slots = [None] * L
@@ -301,11 +298,9 @@ def _simulate(cfg, *, n, seed, ce_prob=1.0, nd_prob=1.0, sclr_at=None, check_all
             if sclr:  # clears whether or not ce is high; a sample offered now is dropped too
                 # (the output rank's sample was delivered when it got there)
                 dropped.extend(s for s in slots[:-1] if s is not None)
-                slots = [None] * L
                 if ce and nd:
                     dropped.append(i)
-            elif ce:
-                slots = [i if nd else None] + slots[:-1]
+            slots = advance(slots, ce=ce, sample=i if nd else None, sclr=sclr)
             if ce and nd:
                 i += 1
             cycle += 1
@@ -327,20 +322,10 @@ def _simulate(cfg, *, n, seed, ce_prob=1.0, nd_prob=1.0, sclr_at=None, check_all
             if ce and not sclr and slots[-1] is not None:  # just reached the output
                 delivered.append(slots[-1])
                 outputs.append((raw(ctx.get(dut.r_out), "r_out"), err))
-            for d, s in enumerate(slots):
-                if s is None:
-                    if d < L - 1 and ctx.get(regs[valid[d]]):
-                        problems.append(f"cycle {cycle}: depth {d} valid without a sample")
-                    continue
-                if d < L - 1 and not ctx.get(regs[valid[d]]):
-                    problems.append(f"cycle {cycle}: depth {d} holds sample {s}, valid low")
-                for nm in names[d]:
-                    compared.add((s, nm))
-                    got = raw(ctx.get(regs[nm]), nm)
-                    exp = int(want.stages[nm][s])
-                    if got != exp:
-                        problems.append(f"cycle {cycle}: sample {s} (op {op[s]}) depth {d} "
-                                        f"{nm}={got}, model {exp}")
+            problems.extend(compare_depths(
+                ctx, regs, names, shapes, want.stages, slots, cycle, compared=compared,
+                valid_of=lambda d: regs[valid[d]] if d < L - 1 else None,
+                describe=lambda s: f"sample {s} (op {op[s]})"))
             if len(problems) > 10 or cycle > 20 * (n + L):
                 break
         if not injected:

@@ -27,6 +27,8 @@ from ikcordic.cores.cordic import (
 from ikcordic.cores.fixed import CoreConfig, Fixed
 from ikcordic.tools.accuracy import MODES, measure
 
+from pipecheck import advance, compare_depths
+
 DEFAULT = CoreConfig()
 WIDE = default_config(18)                                           # the 18-bit build
 # Outside the accepted space (the tools refuse it): only for a fast RTL simulation of the
@@ -218,13 +220,11 @@ def _simulate(cfg, *, n, ce_prob=1.0, nd_prob=1.0, sclr_at=(), seed=0, check_all
     sim.add_clock(1e-6)
     delivered, problems = [], []
 
-    def raw(v, name):
-        w, s = shapes[name]
-        v = int(v)
-        return v - (1 << w) if s and v >= 1 << (w - 1) else v
-
     async def tb(ctx):
         regs = dut.stage_signals
+
+        def valid_of(d):
+            return dut.rdy if d == L - 1 else regs[f"{names[d][0][:-2]}_vld"]
         slots = [None] * L
         i = cycle = 0
         while i < n or any(s is not None for s in slots):
@@ -241,10 +241,7 @@ def _simulate(cfg, *, n, ce_prob=1.0, nd_prob=1.0, sclr_at=(), seed=0, check_all
             else:  # garbage on the data pins while nd is low must not matter
                 ctx.set(dut.x_in, int(rng.integers(-100, 100)))
             await ctx.tick()
-            if sclr:
-                slots = [None] * L
-            elif ce:
-                slots = [i if nd else None] + slots[:-1]
+            slots = advance(slots, ce=ce, sample=i if nd else None, sclr=sclr)
             if ce and nd and not sclr:
                 i += 1
             elif sclr and nd and ce:
@@ -261,19 +258,8 @@ def _simulate(cfg, *, n, ce_prob=1.0, nd_prob=1.0, sclr_at=(), seed=0, check_all
                 problems.append(f"cycle {cycle}: rdy={rdy}, want sample {slots[-1]}")
             if ce and rdy and slots[-1] is not None:
                 delivered.append(slots[-1])
-            for d, s in enumerate(slots):
-                if s is None:
-                    vld = names[d][-1] if d == L - 1 else f"{names[d][0][:-2]}_vld"
-                    sig = dut.rdy if d == L - 1 else regs[vld]
-                    if ctx.get(sig):
-                        problems.append(f"cycle {cycle}: depth {d} valid without a sample")
-                    continue
-                for nm in names[d]:
-                    got = raw(ctx.get(regs[nm]), nm)
-                    exp = int(want.stages[nm][s])
-                    if got != exp:
-                        problems.append(f"cycle {cycle}: sample {s} depth {d} {nm}={got}, "
-                                        f"model {exp}")
+            problems.extend(compare_depths(ctx, regs, names, shapes, want.stages, slots, cycle,
+                                           valid_of=valid_of))
             if len(problems) > 10 or cycle > 20 * (n + L):
                 break
 
