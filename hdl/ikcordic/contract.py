@@ -2,11 +2,12 @@
 
 A configuration is (width, frac, iterations, guard bits). The tools (``ikcordic generate``,
 ``ik --model fixed|rtl``) accept exactly the configurations inside :data:`SPACE` (and, for
-a robot, those whose IK values fit: ``ikcordic.ik.fit`` and ``ikcordic.ik.ranges``). Every accepted
-configuration promises :data:`CORDIC_BOUND` and :data:`IK_BOUND`, in LSB of its own format,
+a robot, those whose IK values fit: ``ikcordic.ik.fit`` and ``ikcordic.ik.ranges``). Every
+accepted configuration promises :data:`CORDIC_BOUND` and :data:`IK_BOUND`, in LSB of its own format,
 so more fraction bits always mean a smaller absolute error.
 
-Why each limit (measured by ``python -m ikcordic.contract``, table in docs/cordic.md):
+Why each limit (measured with ``ikcordic.tools.accuracy``: ``make accuracy`` writes the table
+in docs/cordic.md, ``make sweep`` checks configurations drawn across the space):
 
 - ``width`` 11..28: the bit-exact models compute in int64 and the CORDIC's post-normalising
   product has 2 * (width + 2) bits; 11 bits is the narrowest word with a sign, 2 integer
@@ -31,7 +32,8 @@ from dataclasses import dataclass
 from ikcordic.cores.fixed import CoreConfig, Fixed
 
 __all__ = ["Space", "SPACE", "ConfigError", "CordicBound", "CORDIC_BOUND", "IKBound",
-           "IK_BOUND", "accepted", "default_config", "max_iterations"]
+           "IK_BOUND", "Regular", "REGULAR", "accepted", "default_config", "default_frac",
+           "max_iterations", "add_config_arguments", "config_from_args"]
 
 
 class ConfigError(ValueError):
