@@ -238,7 +238,7 @@ def bench_rtl(robot: Robot, cfg: CoreConfig, circle: dict, sims, sz: dict,
            "ops": ops, "paper_ops": PAPER["ops"], "ops_over_paper": ops["total"] / PAPER["ops"],
            "clock_mhz": PAPER["clock_mhz"], "wait_states": PAPER["wait_states"],
            "compute_us": top.cycles / PAPER["clock_mhz"], "sims": {}, "period": None,
-           "circle": None}
+           "circle": None, "routed": _routed(top.cycles)}
     p, R, q0 = circle["p"], circle["R"], circle["q0"]
     from ikcordic.simulate.solver import RtlSolver
     runs: dict[str, list] = {}
@@ -373,6 +373,15 @@ def format_table(d: dict) -> str:
     ops = rtl["ops"]
     rows.append(("ops (CORDIC + arith)", f"{ops['total']} ({ops['cordic']} + {ops['arith']})",
                  f"paper: about {rtl['paper_ops']}", f"{rtl['ops_over_paper']:.2f}"))
+    routed = rtl.get("routed") or {}
+    if routed.get("fmax_mhz"):
+        rows.append((f"us per IK at routed Fmax ({routed['device']})",
+                     f"{routed['us_per_ik']:.2f} us at {routed['fmax_mhz']:.2f} MHz",
+                     f"{rtl['cycles_start_to_end']} cycles; make fpga, seed {routed['seed']}",
+                     f"paper: {PAPER['period_ms']} ms"))
+    else:
+        rows.append(("us per IK at routed Fmax", "not measured",
+                     routed.get("reason", "run make fpga (build/fpga/ikcordic_top)"), ""))
     per = rtl["period"]
     if per:
         rows.append((f"period incl. bus, {rtl['clock_mhz']:g} MHz, {rtl['wait_states']} ws",
@@ -437,6 +446,22 @@ def _jsonable(x):
     if isinstance(x, np.generic):
         return x.item()
     return x
+
+
+def _routed(cycles: int, report: str = "build/fpga/ikcordic_top/report.json") -> dict:
+    """µs per IK at the Fmax that ``make fpga`` measured (placed and routed), if it ran for
+    this design: the report's cycle count must be today's."""
+    path = Path(report)
+    if not path.exists():
+        return {"reason": "run make fpga first (no build/fpga/ikcordic_top/report.json)"}
+    r = json.loads(path.read_text())
+    if r.get("ik", {}).get("cycles") != cycles:
+        return {"reason": f"stale: that run had {r.get('ik', {}).get('cycles')} cycles, the design "
+                          f"now {cycles}; rerun make fpga"}
+    fmax = r["fmax_mhz"]
+    return {"fmax_mhz": fmax, "us_per_ik": cycles / fmax, "device": r.get("device", "ECP5"),
+            "seed": r.get("seed"), "constraint_mhz": r.get("freq_constraint_mhz"),
+            "source": str(path)}
 
 
 def main(argv=None) -> int:
