@@ -30,8 +30,9 @@ from ikcordic.coproc.regmap import (
     ControlBit,
     Reg,
     StatusBit,
+    version_word,
 )
-from ikcordic.coproc.top import IKCoprocessor, version_word
+from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import FixedSolver
 from ikcordic.simulate.bus import raw_bits

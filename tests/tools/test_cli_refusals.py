@@ -87,7 +87,7 @@ def no_simulation_no_synthesis(monkeypatch):
         def fail(*a, **k):
             raise AssertionError(f"{what} reached: the refusal came too late")
         return fail
-    monkeypatch.setattr(rtl_run, "_check_simulator", reached("the simulator check"))
+    monkeypatch.setattr(rtl_run, "check_simulator", reached("the simulator check"))
     monkeypatch.setattr(rtl_solver.RtlSolver, "__init__", reached("RtlSolver"))
     monkeypatch.setattr(gen, "generate", reached("generate()"))
     real_circle_poses = cli.circle_poses
@@ -170,7 +170,7 @@ def test_ik_rtl_without_simulator_is_refused_before_building(tmp_path, capsys, c
                                                              monkeypatch):
     def missing(sim):
         raise rtl_run.SimulationError(sim, "'iverilog' is not on PATH")
-    monkeypatch.setattr(rtl_run, "_check_simulator", missing)
+    monkeypatch.setattr(rtl_run, "check_simulator", missing)
     out = tmp_path / "out.csv"
     assert_refused(["ik", "--model", "rtl", "-o", out, circle_csv], capsys, tmp_path,
                    [circle_csv], "icarus", "iverilog")

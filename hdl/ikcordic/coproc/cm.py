@@ -23,7 +23,7 @@ def add_cm(m, top, io) -> Signal:
     """The CM of ``top`` (an ``IKCoprocessor``) on the IO state ``io``; returns the Start
     request (a pin edge or a CONTROL.START write)."""
     T = len(top.ucode)
-    word = _rom(m, top.ucode)
+    word, rom_addr = _rom(m, top.ucode)
     step = Signal(range(T + 1), name="cm_step")     # microcode cycle
     run = Signal(name="cm_run")
     flush = Signal(name="flush")                     # the cores' sclr: drop what is in flight
@@ -48,7 +48,7 @@ def add_cm(m, top, io) -> Signal:
     m.d.sync += flush.eq(0)
     with m.FSM(name="cm"):
         with m.State("IDLE"):
-            m.d.comb += word.addr.eq(0)
+            m.d.comb += rom_addr.eq(0)
             with m.If(start_req):
                 m.d.sync += [io.busy.eq(1), io.done.eq(0), io.err.eq(0), io.err_code.eq(0),
                              io.cycles.eq(1), step.eq(0)]
@@ -57,7 +57,7 @@ def add_cm(m, top, io) -> Signal:
                     m.d.sync += io.file[regs[name]].eq(io.host[name])
                 m.next = "RUN"
         with m.State("RUN"):
-            m.d.comb += [run.eq(1), word.addr.eq(step + 1)]
+            m.d.comb += [run.eq(1), rom_addr.eq(step + 1)]
             m.d.sync += [step.eq(step + 1), io.cycles.eq(io.cycles + 1)]
             with m.If(out_of_step):
                 m.d.sync += [io.err_code.eq(ErrCode.INTERNAL), io.err.eq(1), io.busy.eq(0),
@@ -90,18 +90,9 @@ def add_cm(m, top, io) -> Signal:
     return start_req
 
 
-class _Word:
-    """The registered microcode word and the ROM address that selects it."""
-
-    def __init__(self, sig, addr):
-        self.sig, self.addr = sig, addr
-
-    def __getattr__(self, field):
-        return getattr(self.sig, field)
-
-
-def _rom(m, ucode) -> _Word:
-    """The microcode as a registered case ROM (Yosys maps it to block RAM)."""
+def _rom(m, ucode):
+    """The microcode as a registered case ROM (Yosys maps it to block RAM): (the word, the
+    address that selects it)."""
     T = len(ucode)
     word = Signal(ucode.layout, name="word")
     addr = Signal(range(T + 1), name="rom_addr")
@@ -111,7 +102,7 @@ def _rom(m, ucode) -> _Word:
                 m.d.sync += word.eq(ucode.layout.const(wd))
         with m.Default():
             m.d.sync += word.eq(0)
-    return _Word(word, addr)
+    return word, addr
 
 
 def _drive_cores(m, top, io, word, run, flush) -> None:

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 from amaranth.hdl import Const, Mux, Signal, signed
 
-from ikcordic.coproc.regmap import ID_MAGIC, ControlBit, Reg, StatusBit
+from ikcordic.coproc.regmap import ID_MAGIC, ControlBit, Reg, StatusBit, version_word
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 
 __all__ = ["IO", "add_host_bus", "mux_tree"]
@@ -62,8 +62,6 @@ class IO:
 
 def _sources(top, io) -> dict:
     """Register name (as in the register map) -> the signal or constant behind it."""
-    from ikcordic.coproc.top import version_word
-
     cfg, regs, graph = top.cfg, top.schedule.registers, top.graph
     status = Signal(16, name="status")
     src = {Reg.ID.name: Const(ID_MAGIC, 16), Reg.VERSION.name: Const(version_word(), 16),

@@ -19,11 +19,17 @@ from ikcordic.ik.solvers import ORTHO_TOL_LSB
 from ikcordic.model.float_ik import Status
 
 __all__ = ["Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "ErrCode", "STATUS_BITS",
-           "CONTROL_BITS", "ERR_CODES", "ID_MAGIC", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
+           "CONTROL_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
            "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
            "build_register_map"]
 
 ID_MAGIC = 0x1C0D
+
+
+def version_word() -> int:
+    """The VERSION register: major << 8 | minor of the generator."""
+    major, minor = (int(x) for x in __version__.split(".")[:2])
+    return (major << 8) | minor
 
 
 class Reg(enum.IntEnum):

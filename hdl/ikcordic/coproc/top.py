@@ -25,7 +25,6 @@ from amaranth.hdl import Module
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
-from ikcordic import __version__
 from ikcordic.coproc.cm import add_cm
 from ikcordic.coproc.io import IO, add_host_bus
 from ikcordic.coproc.microcode import microcode
@@ -39,13 +38,7 @@ from ikcordic.ik.schedule import schedule
 from ikcordic.ik.solvers import fixed_graph
 from ikcordic.robot import Robot
 
-__all__ = ["IKCoprocessor", "version_word"]
-
-
-def version_word() -> int:
-    """The VERSION register: major << 8 | minor of the generator."""
-    major, minor = (int(x) for x in __version__.split(".")[:2])
-    return (major << 8) | minor
+__all__ = ["IKCoprocessor"]
 
 
 class IKCoprocessor(wiring.Component):

@@ -12,6 +12,7 @@ bit) or ``signed``/``unsigned`` as the Verilog declares them; internal signals a
 (1 bit) or ``unsigned``.
 """
 
+import heapq
 import json
 import re
 import tempfile
@@ -112,6 +113,7 @@ class _Writer:
         self.need_bit = False
         self._reads = None     # while a statement is written: the signals it reads
         self.deps = {}         # comb signal -> the signals its statement reads
+        self.ff_deps = {}      # register -> the signals its D input reads
         self.ffs = set()       # register signal names
         self.driver = {}       # bit id -> ("sig", name, index) | ("pvec", name, index, signed)
         self.counter = 0       #            | ("pbit", name)
@@ -550,7 +552,10 @@ class _Writer:
             key["arst"] = ctrl("ARST", "ARST_POLARITY")
             reset = _const_text(str(cell["parameters"]["ARST_VALUE"]), width)
         group = tuple(sorted(key.items()))
+        self._reads = set()
         d = self.bit(conn["D"][0]) if width == 1 else self.vec(conn["D"])
+        self.ff_deps[cell["_sig"]] = self._reads
+        self._reads = None
         self.ff_groups.setdefault(group, []).append((cell["_sig"], reset, d))
 
     # -- text ----------------------------------------------------------------------------------
@@ -619,13 +624,11 @@ class _Writer:
         comb = set(text)
         order, placed = [], set()
         pending = {n: {d for d in self.deps[n] if d in comb and d != n} for n in comb}
-        ready = sorted((n for n, d in pending.items() if not d), key=_natural)
         users = {}
         for n, ds in pending.items():
             for d in ds:
                 users.setdefault(d, []).append(n)
-        import heapq
-        heap = [(_natural(n), n) for n in ready]
+        heap = [(_natural(n), n) for n, d in pending.items() if not d]
         heapq.heapify(heap)
         while heap:
             _, n = heapq.heappop(heap)
@@ -640,13 +643,9 @@ class _Writer:
         order += sorted(comb - placed, key=_natural)      # (a loop cannot occur in a netlist)
         # rank labels: named signals by prefix, anonymous ones from their first reader
         readers = {}
-        for n in comb:
-            for d in self.deps[n]:
+        for n, ds in (*self.deps.items(), *self.ff_deps.items()):
+            for d in ds:
                 readers.setdefault(d, []).append(n)
-        for reg_sig, _, d_expr in (r for regs in self.ff_groups.values() for r in regs):
-            for name in re.findall(r"[A-Za-z][A-Za-z0-9_]*", d_expr):
-                if name in comb:
-                    readers.setdefault(name, []).append(reg_sig)
         label = {}
         for n in reversed(order):
             if not _ANON.fullmatch(n):

@@ -106,7 +106,7 @@ def build_environment(sim: str):
             os.environ["MAKEFLAGS"] = saved
 
 
-def _check_simulator(sim: str) -> None:
+def check_simulator(sim: str) -> None:
     if sim not in SIM_OPTIONS:
         raise SimulationError(sim, f"unknown simulator; known: {', '.join(SIM_OPTIONS)}")
     if sim == "verilator":
@@ -120,7 +120,7 @@ def build(sim: str, source: Path, toplevel: str, build_dir: Path):
     """Build ``source`` (reusing an unchanged build); returns the cocotb runner."""
     from cocotb_tools.runner import get_runner
 
-    _check_simulator(sim)
+    check_simulator(sim)
     opts = SIM_OPTIONS[sim]
     build_dir.mkdir(parents=True, exist_ok=True)
     runner = get_runner(sim)

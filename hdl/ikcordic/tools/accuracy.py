@@ -278,7 +278,6 @@ def draw_configs(rng: np.random.Generator, per_width: int = 1) -> list[tuple[Cor
     paper arm or the half-size one at random (the half-size one where the paper arm does not
     fit the format)."""
     from ikcordic.ik.fit import FitError, check_fits
-    from ikcordic.ik.ranges import RangeError
     paper = Robot.load("paper")
     half = scaled_robot(paper, 0.5)
     out = []
@@ -291,7 +290,7 @@ def draw_configs(rng: np.random.Generator, per_width: int = 1) -> list[tuple[Cor
             robot = half if rng.random() < 0.5 else paper
             try:
                 check_fits(robot, cfg.fmt)
-            except (FitError, RangeError):
+            except FitError:
                 robot = half
             out.append((cfg, robot))
     return out

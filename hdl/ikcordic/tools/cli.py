@@ -96,7 +96,7 @@ def _rtl_solver(robot, args):
     # Refuse what the bit-exact model refuses (the robot does not fit the format) and a
     # missing simulator before any HDL is generated or simulated.
     fixed_graph(robot, cfg)
-    rtl_run._check_simulator(args.sim)
+    rtl_run.check_simulator(args.sim)
     return RtlSolver(robot, cfg, sim=args.sim, wait_states=args.wait_states,
                      progress=not args.quiet)
 
