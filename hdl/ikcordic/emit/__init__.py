@@ -46,8 +46,9 @@ def find_tool(name: str) -> str:
     return path
 
 
-def run_tool(tool: str, argv: list[str], cwd: Path, what: str) -> str:
-    """Run a tool in ``cwd``; return its output, or raise EmitError with the output."""
+def run_tool(tool: str, argv: list[str], cwd: Path, what: str, *, stdout_only: bool = False) -> str:
+    """Run a tool in ``cwd``; return its output (``stdout_only``: without what it wrote to
+    stderr, for a tool that writes its result to stdout), or raise EmitError with the output."""
     try:
         proc = subprocess.run([find_tool(tool), *argv], cwd=cwd, capture_output=True,
                               text=True, timeout=900)
@@ -56,7 +57,7 @@ def run_tool(tool: str, argv: list[str], cwd: Path, what: str) -> str:
     log = proc.stdout + proc.stderr
     if proc.returncode != 0:
         raise EmitError(tool, f"{what} failed (exit {proc.returncode})", log)
-    return log
+    return proc.stdout if stdout_only else log
 
 
 def run_yosys(verilog_text: str, script: str, outputs: list[str], what: str) -> dict[str, str]:

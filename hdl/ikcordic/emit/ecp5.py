@@ -47,6 +47,7 @@ from importlib import metadata
 from pathlib import Path
 
 from ikcordic.emit import DESIGN_FILE, EmitError
+from ikcordic.emit.docsections import write_results
 from ikcordic.emit.handoff import Port, parse_ports
 
 __all__ = [
@@ -69,9 +70,10 @@ __all__ = [
     "run",
     "strip_cell_name",
     "summarise",
-    "write_doc",
+    "write_docs",
 ]
 
+ROOT = Path(__file__).resolve().parents[3]       # the checkout: gen/, README.md, docs/
 DEVICE = {"family": "ecp5", "device": "LFE5U-85F", "package": "CABGA381", "speed": 6,
           "board": "ULX3S v3"}
 _NEXTPNR_PART = ["--85k", "--package", "CABGA381", "--speed", "6"]
@@ -316,6 +318,8 @@ def format_report(r: dict) -> str:
     if "run_time_s" in r:
         lines.append("  run time: " + ", ".join(f"{k} {v:.1f} s"
                                                 for k, v in r["run_time_s"].items()))
+    if "bitstream_bytes" in r:
+        lines.append(f"  bitstream: {r['bitstream']}, {r['bitstream_bytes']} bytes")
     if "command" in r:
         lines.append(f"  command: {r['command']}")
     return "\n".join(lines) + "\n"
@@ -410,6 +414,8 @@ def report_only(design: str, out: Path) -> dict:
     for k in ("pins", "tools", "run_time_s", "command", "bitstream"):
         if k in old:
             report[k] = old[k]
+    if (d / f"{design}.bit").exists():
+        report["bitstream_bytes"] = (d / f"{design}.bit").stat().st_size
     tmp = d / "report.json.tmp"
     tmp.write_text(json.dumps(report, indent=2) + "\n")
     (d / "report.txt").write_text(format_report(report))
@@ -473,6 +479,7 @@ def run(design: str, verilog_dir: Path, out: Path, freq_mhz: float = 48.0, seed:
         report["run_time_s"] = {k: round(v, 1) for k, v in times.items()}
         report["command"] = command
         report["bitstream"] = f"{design}.bit"
+        report["bitstream_bytes"] = (tmp / f"{design}.bit").stat().st_size
         (tmp / "report.json").write_text(json.dumps(report, indent=2) + "\n")
         (tmp / "report.txt").write_text(format_report(report))
     except BaseException:
@@ -487,14 +494,11 @@ def run(design: str, verilog_dir: Path, out: Path, freq_mhz: float = 48.0, seed:
     return report
 
 
-DOC_BEGIN, DOC_END = "<!-- ecp5-results:begin -->", "<!-- ecp5-results:end -->"
-
-
 def markdown_results(reports: list[dict]) -> str:
     """The measured figures of ``reports`` as the Markdown table of docs/fpga_ecp5.md."""
     rows = [("| design | Fmax (MHz) | constraint | critical path | LUT4 | CCU2C | TRELLIS_FF | "
-             "DP16KD | MULT18X18D | us per IK | run time |"),
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "DP16KD | MULT18X18D | us per IK | bitstream | run time |"),
+            "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 
     def u(r, k):
         x = r["utilisation"][k]
@@ -508,7 +512,7 @@ def markdown_results(reports: list[dict]) -> str:
             f"{'met' if r['timing_met'] else 'NOT met'} | `{cp.get('start', '?')}` -> "
             f"`{cp.get('end', '?')}` | {u(r, 'LUT4')} | {u(r, 'CCU2C')} | {u(r, 'TRELLIS_FF')} | "
             f"{u(r, 'DP16KD')} | {u(r, 'MULT18X18D')} | {ik} | "
-            f"{r['run_time_s']['total']:.0f} s |")
+            f"{r.get('bitstream_bytes', 0) / 1e6:.2f} MB | {r['run_time_s']['total']:.0f} s |")
     first = reports[0] if reports else {}
     tools = ", ".join(f"{k} {v}" for k, v in first.get("tools", {}).items())
     rows += ["", f"Seed {first.get('seed')}; tools: {tools}. Commands:", ""]
@@ -516,21 +520,16 @@ def markdown_results(reports: list[dict]) -> str:
     return "\n".join(rows) + "\n"
 
 
-def write_doc(doc: Path, out: Path) -> None:
-    """Replace the marked results section of ``doc`` with the reports found under ``out``."""
+def write_docs(out: Path, root: Path = ROOT) -> list[Path]:
+    """Rewrite the ``ecp5-results`` section of the docs (README.md, docs/fpga_ecp5.md) from the
+    reports found under ``out``; the files changed."""
     reports = [json.loads((out / d / "report.json").read_text())
                for d in DESIGNS if (out / d / "report.json").exists()]
-    if not reports:
-        raise EmitError("ecp5", f"no report.json under {out}: run the flow first")
-    text = doc.read_text()
-    a, b = text.find(DOC_BEGIN), text.find(DOC_END)
-    if a < 0 or b < a:
-        raise EmitError("ecp5", f"{doc} has no {DOC_BEGIN} ... {DOC_END} section")
-    doc.write_text(text[:a + len(DOC_BEGIN)] + "\n" + markdown_results(reports) + text[b:])
+    return write_results(root, "ecp5-results", reports, markdown_results, "ecp5")
 
 
 def _repo_gen() -> Path:
-    return Path(__file__).resolve().parents[3] / "gen" / "verilog"
+    return ROOT / "gen" / "verilog"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -542,9 +541,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("-o", "--out", type=Path, default=Path("build/fpga"))
     ap.add_argument("--verilog-dir", type=Path, default=None,
                     help="where <design>.v is read (gen/verilog of this checkout)")
-    ap.add_argument("--write-doc", type=Path, default=None, metavar="MD",
-                    help="do not run: rewrite the results section of MD (docs/fpga_ecp5.md) "
-                         "from the report.json files under -o")
+    ap.add_argument("--write-docs", action="store_true",
+                    help="do not run: rewrite the results tables of README.md and "
+                         "docs/fpga_ecp5.md from the report.json files under -o")
     ap.add_argument("--report-only", action="store_true",
                     help="do not run the tools: redo the report of the finished run in -o")
     args = ap.parse_args(argv)
@@ -556,13 +555,14 @@ def main(argv: list[str] | None = None) -> int:
             return 2
         print(format_report(report), end="")
         return 0
-    if args.write_doc is not None:
+    if args.write_docs:
         try:
-            write_doc(args.write_doc, args.out)
+            changed = write_docs(args.out)
         except EmitError as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
-        print(f"written: {args.write_doc}")
+        print("written: " + (", ".join(str(p.relative_to(ROOT)) for p in changed) or "nothing "
+                             "changed"))
         return 0
     command = (f"python -m ikcordic.emit.ecp5 --design {args.design} --freq {args.freq:g} "
                f"--seed {args.seed} -o {args.out}")
