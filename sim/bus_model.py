@@ -1,6 +1,7 @@
-"""A small Python model of `ikcordic_top` as the host sees it: the register file behind the
-bus, STATUS / ERR_CODE / CYCLES / JOINT_Qn, the End and Err lines, BUS_ERR and the CM's
-state machine (IDLE -> RUN -> FINISH -> IDLE), edge by edge. The fuzz test
+"""A small Python model of `ikcordic_top` as the host sees it: the registers behind the bus
+(STATUS / ERR_CODE / CYCLES / JOINT_Qn, the VALUE_* and TERM_* debug registers: latched
+inputs, constants and the trace RAM), the End and Err lines, BUS_ERR and the CM's state
+machine (IDLE -> RUN -> FINISH -> IDLE), edge by edge. The fuzz test
 (sim/cocotb_fuzz.py) checks the RTL against it.
 
 Time is counted in rising clock edges. ``at(r)`` gives the state a bus read sampled at edge
@@ -49,6 +50,7 @@ class _Run:
     start: int      # edge of the Start
     end: int        # last BUSY edge
     out: Outcome
+    values: dict    # produced value -> its code in this computation
 
 
 @dataclass
@@ -61,6 +63,12 @@ class BusModel:
     run: _Run | None = None
     last: Outcome | None = None    # the finished computation whose results are visible
     computations: dict = field(default_factory=dict)
+    #: the VALUE_* debug registers: inputs as latched (before and after the last Start), the
+    #: trace RAM's rows (None: not predicted, after a reset that cut a computation short)
+    latched: dict = field(default_factory=dict)
+    latched_before: dict = field(default_factory=dict)
+    latch_edge: int = -1
+    trace: dict = field(default_factory=dict)
 
     def __post_init__(self):
         self.width = self.top.cfg.width
@@ -70,7 +78,15 @@ class BusModel:
         rm = self.top.regmap
         self.readable = {r.addr for r in rm.registers if r.access != "wo"}
         self.writable = {r.addr for r in rm.registers if r.access == "rw"}
-        self.debug = {a for a in self.readable if a >= TERM_BASE}   # TERM_*, VALUE_*
+        # debug registers: address -> the value it reads
+        self.debug = {r.addr: r.name[len("VALUE_"):].lower() for r in rm.registers
+                      if r.name.startswith("VALUE_")}
+        names = {n.upper(): n for n in rm.values}
+        self.debug = {a: names[v.upper()] for a, v in self.debug.items()}
+        self.debug.update({TERM_BASE + i: v for i, v in enumerate(self.top.graph.terms.values())})
+        self.trace = {v: 0 for v in rm.trace_rows}          # block RAM: 0 at power-up
+        self.write_cycle = {o: self.top.schedule.ready(n) for n in self.top.graph.nodes
+                            for o in n.outs if o is not None}
         cfg = self.top.cfg
         self.consts = {Reg.ID: ID_MAGIC, Reg.VERSION: version_word(),
                        Reg.CONFIG: (cfg.width << 8) | cfg.frac,
@@ -80,8 +96,13 @@ class BusModel:
         self.host = {k: 0 for k in INPUTS}
         self.joints = [0] * 6
         self.bus_err = 0
+        if self.run is not None:        # cut short (or ended unseen): rows not predicted
+            self.trace = dict.fromkeys(self.trace)
         self.run = None
         self.last = None
+        self.latched = dict(self.host)
+        self.latched_before = dict(self.host)
+        self.latch_edge = -1
 
     def _settle(self, r: int):
         """Apply a computation that has ended before the state edge ``r`` reads."""
@@ -89,6 +110,10 @@ class BusModel:
             self.last = self.run.out
             if self.last.joints is not None:
                 self.joints = list(self.last.joints)
+            stop = self.last.stop_cycle
+            for v, code in self.run.values.items():
+                if stop is None or self.write_cycle[v] <= stop:
+                    self.trace[v] = code
             self.run = None
 
     def busy(self, r: int) -> bool:
@@ -115,12 +140,14 @@ class BusModel:
             return
         codes = {n: self.host[n] for n in INPUTS}
         key = tuple(codes.values())
-        out = self.computations.get(key)
-        if out is None:
+        if key not in self.computations:
             res = self.solver.solve_codes({k: np.array([v]) for k, v in codes.items()},
                                           np.array([True]))
-            out = self.computations[key] = outcome(self.top, res)
-        self.run = _Run(k, k + out.cycles - 1, out)
+            self.computations[key] = (outcome(self.top, res),
+                                      {v: int(res.values[v][0]) for v in self.trace})
+        out, values = self.computations[key]
+        self.run = _Run(k, k + out.cycles - 1, out, values)
+        self.latched_before, self.latched, self.latch_edge = self.latched, codes, k
 
     def read(self, r: int, addr: int) -> int | None:
         """Expected read data at edge r (None: not predicted, a debug register)."""
@@ -144,7 +171,20 @@ class BusModel:
             return self.host[CURRENT_INPUTS[addr - CURRENT_BASE]] & self.mask
         if RESULT_BASE <= addr < RESULT_BASE + 6:
             return self.joints[addr - RESULT_BASE] & self.mask
-        return None
+        return self._debug(r, self.debug[addr])
+
+    def _debug(self, r: int, value: str) -> int | None:
+        """A VALUE_*/TERM_* read: the latched input, the constant, or the trace row (None
+        while a computation runs: it may be writing that row)."""
+        if value in self.latched:
+            latched = self.latched if r > self.latch_edge else self.latched_before
+            return latched[value] & self.mask
+        if value in self.top.const_codes:
+            return self.top.const_codes[value] & self.mask
+        if self.run is not None and self.run.start < r:
+            return None
+        code = self.trace[value]
+        return None if code is None else code & self.mask
 
     def write(self, e: int, addr: int, data: int):
         """A write access at edge e (after a Start at the same edge, which it cannot affect)."""

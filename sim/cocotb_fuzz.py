@@ -6,8 +6,8 @@ random data, random wait states and gaps, Start by the pin and by CONTROL (often
 busy), waits for End/Err, idle stretches, resets at random moments (also mid-computation),
 and whole valid poses now and then so that computations also succeed. Every read, the End
 and Err lines after every transaction and the edge on which a computation ends are checked
-against `bus_model.BusModel` (register file, STATUS/ERR_CODE/CYCLES, the CM's state machine,
-results from the bit-exact model); `hold` is checked on every access and every output port on
+against `bus_model.BusModel` (STATUS/ERR_CODE/CYCLES, joints, the VALUE_*/TERM_* debug
+registers when idle, the CM's state machine, results from the bit-exact model); `hold` is checked on every access and every output port on
 every cycle for X/U.
 
 ``FUZZ_SEED`` and ``FUZZ_N`` (transactions) reproduce a run; the seed is in the failure message.
@@ -53,6 +53,7 @@ class BusFuzz:
         self.n_addr = 1 << regmap.addr_bits
         self.bw = regmap.bus_width
         self.errors, self.counts, self.t = [], {}, 0
+        self.debug_checked = 0      # VALUE_*/TERM_* reads the model predicted
         self.drv = HostBus(dut, cfg.width, period_ns=PERIOD_NS)
         dut.rst.value = 0
         # A few valid poses (codes), written whole now and then so that computations succeed.
@@ -101,6 +102,7 @@ class BusFuzz:
         want = self.model.read(e, addr)
         if want is not None:
             self.check(v == want, f"read 0x{addr:03X} = 0x{v:X}, model 0x{want:X}")
+            self.debug_checked += addr in self.model.debug
         return v
 
     async def write(self, addr, data, ws):
@@ -199,9 +201,10 @@ async def fuzz_bus(dut):
         await fz.step()
     errors = fz.errors + watch.bad
     ends = {}
-    for out in fz.model.computations.values():
+    for out, _ in fz.model.computations.values():
         k = "done" if out.joints is not None else f"err {out.err_code:#x}"
         ends[k] = ends.get(k, 0) + 1
-    dut._log.info("fuzz seed %d: %d transactions, %d edges, %s; distinct computations: %s",
-                  seed, fz.t, fz.drv.edge, fz.counts, ends)
+    dut._log.info("fuzz seed %d: %d transactions, %d edges, %s; distinct computations: %s; "
+                  "%d VALUE_*/TERM_* reads checked", seed, fz.t, fz.drv.edge, fz.counts, ends,
+                  fz.debug_checked)
     assert not errors, f"FUZZ_SEED={seed} FUZZ_N={n}:\n" + "\n".join(errors)

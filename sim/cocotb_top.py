@@ -2,10 +2,10 @@
 """cocotb tests of the whole co-processor `ikcordic_top` (run through sim/test_top.py).
 
 The host-bus driver (`ikcordic.simulate.bus.HostBus`) writes pose and current joints, starts, waits
-for End/Err and reads back status, error code, cycle count, joints and H1..H8. The scoreboard
-compares all of it, and every register of the register file (every intermediate the CM
-wrote, read through the simulator hierarchy), bit for bit with the fixed model: the data-flow
-graph evaluated through the cores' `model()`s.
+for End/Err and reads back status, error code, cycle count, joints, the TERM_* registers and
+every VALUE_* register (the latched inputs, the constants and, from the trace RAM, every
+intermediate the CM produced). The scoreboard compares all of it bit for bit with the fixed
+model: the data-flow graph evaluated through the cores' `model()`s.
 """
 
 import cocotb
@@ -20,6 +20,7 @@ from ikcordic.coproc.regmap import (
     POSE_BASE,
     RESULT_BASE,
     TERM_BASE,
+    VALUE_BASE,
     ControlBit,
     ErrCode,
     Reg,
@@ -31,7 +32,7 @@ from ikcordic.ik.solvers import FixedSolver, fixed_inputs
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
 from ikcordic.robot import Robot
-from ikcordic.simulate.bus import HostBus, read_bits
+from ikcordic.simulate.bus import HostBus
 
 import harness
 from bus_model import OutputWatch
@@ -82,7 +83,8 @@ def poses(rng, n, lsb):
 
 
 class TopScoreboard:
-    """Mirror of the register file and joint registers; expected values from the fixed model."""
+    """Mirror of the VALUE_* registers (latched inputs, constants, the trace) and the joint
+    registers; expected values from the fixed model."""
 
     def __init__(self, dut, top: IKCoprocessor):
         self.dut, self.top = dut, top
@@ -90,11 +92,10 @@ class TopScoreboard:
         self.graph = top.graph
         self.solver = FixedSolver(ROBOT, top.cfg)
         assert self.solver.graph.nodes == top.graph.nodes
-        self.handles = {}
-        for name, idx in self.sched.registers.items():
-            if name not in top.const_codes:
-                self.handles[name] = getattr(dut, f"v_{name}")
-        self.mirror = {name: 0 for name in self.handles}
+        self.values = top.regmap.values          # value name -> VALUE index
+        # a trace row the CM never wrote reads 0 (block RAM initialised to 0); so does an
+        # input register after reset
+        self.mirror = {name: top.const_codes.get(name, 0) for name in self.values}
         self.joints = [0] * 6
         self.errors = []
         self.checked_values = 0
@@ -116,7 +117,7 @@ class TopScoreboard:
         err = []
         for name in POSE_INPUTS + CURRENT_INPUTS:
             self.mirror[name] = codes[name]
-        for name in self.handles:
+        for name in self.values:
             if name in self.write_cycle and (want.stop_cycle is None
                                              or self.write_cycle[name] <= want.stop_cycle):
                 self.mirror[name] = int(res.values[name][0])
@@ -136,10 +137,10 @@ class TopScoreboard:
             err.append(f"ERR_CODE 0x{got['err_code']:X} != 0x{want.err_code:X}")
         if got["cycles"] != want.cycles:
             err.append(f"CYCLES {got['cycles']} != {want.cycles}")
-        for name, h in self.handles.items():
-            v = read_bits(h)      # None: X/Z/U bits
-            if v is None or v != self.mirror[name] & self.mask:
-                err.append(f"register v_{name} = {v} != model {self.mirror[name] & self.mask}")
+        for name, idx in self.values.items():
+            v = got["values"][idx]
+            if v != self.mirror[name] & self.mask:
+                err.append(f"VALUE_{name.upper()} = {v} != model {self.mirror[name] & self.mask}")
             self.checked_values += 1
         for i, term in enumerate(self.graph.terms.values()):
             t = got["terms"][i]
@@ -159,11 +160,17 @@ async def setup(dut, wait_states=0):
     return bus
 
 
+async def read_debug(bus, top):
+    """TERM_* and every VALUE_* (in VALUE index order) as the host reads them."""
+    return {"terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))],
+            "values": [await bus.read(VALUE_BASE + i) for i in range(len(top.regmap.values))]}
+
+
 async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False):
     codes, _ = fixed_inputs(p[None], R[None], cur[None], top.cfg.fmt)
     got = await bus.solve([int(codes[k][0]) for k in POSE_INPUTS],
                           [int(codes[k][0]) for k in CURRENT_INPUTS], use_pin=use_pin)
-    got["terms"] = [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]
+    got.update(await read_debug(bus, top))
     if got["joints"] is not None:
         got["joints"] = [j & ((1 << top.cfg.width) - 1) for j in got["joints"]]
     sb.check(label, p, R, cur, got)
@@ -356,7 +363,7 @@ class _Misuse:
             got = {"status": await bus.read(Reg.STATUS), "err_code": await bus.read(Reg.ERR_CODE),
                    "cycles": await bus.read(Reg.CYCLES),
                    "joints": [await bus.read(RESULT_BASE + i) for i in range(6)],
-                   "terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))]}
+                   **(await read_debug(bus, top))}
             sb.check(f"good pose right after Err ({label})", good_p, good_R, q0, got)
             assert not sb.errors, "\n".join(sb.errors)
         bus.wait_states = 1

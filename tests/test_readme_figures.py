@@ -21,6 +21,7 @@ from ikcordic.cores.arith import Arith
 from ikcordic.cores.cordic import Cordic
 from ikcordic.cores.fixed import CoreConfig, Fixed
 from ikcordic.emit.generate import UCF_CLOCK_MHZ
+from ikcordic.ik.schedule import READ_AHEAD
 from ikcordic.robot import Robot
 
 REPO = Path(__file__).resolve().parent.parent
@@ -45,13 +46,15 @@ def test_schedule_table():
     find(r"### Schedule and timing \(default Q3\.12 configuration\)", "schedule section")
     assert CoreConfig().fmt.name == "Q3.12"
     t = top()
-    m = find(r"\| critical-path lower bound \(CORDIC (\d+) \+ 1, arith (\d+) \+ 1 per node\) "
-             r"\| (\d+) \|", "lower-bound row")
-    assert int(m[1]) == t.cordic.latency, f"README: CORDIC latency {m[1]} in the bound row, " \
+    m = find(r"\| critical-path lower bound \(operand load (\d+), CORDIC (\d+) \+ 1, arith (\d+) "
+             r"\+ 1 per node\) \| (\d+) \|", "lower-bound row")
+    assert int(m[1]) == READ_AHEAD, f"README: operand load {m[1]} in the bound row, the " \
+        f"schedule's READ_AHEAD is {READ_AHEAD}"
+    assert int(m[2]) == t.cordic.latency, f"README: CORDIC latency {m[2]} in the bound row, " \
         f"the design's is {t.cordic.latency}"
-    assert int(m[2]) == t.arith.latency, f"README: arith latency {m[2]} in the bound row, " \
+    assert int(m[3]) == t.arith.latency, f"README: arith latency {m[3]} in the bound row, " \
         f"the design's is {t.arith.latency}"
-    assert int(m[3]) == t.schedule.bound, f"README: lower bound {m[3]}, schedule.bound is " \
+    assert int(m[4]) == t.schedule.bound, f"README: lower bound {m[4]}, schedule.bound is " \
         f"{t.schedule.bound}"
     m = find(r"\| scheduled microcode \| \*\*(\d+)\*\* \(([\d.]+) × the bound\) \|",
              "microcode row")

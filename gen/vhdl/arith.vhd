@@ -152,8 +152,8 @@ begin
   s2_sum_next <= s2_sum_add + unsigned'("000000000000000000000100000000000");
 
   -- ==== other logic ====
-  t1 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
-  t2 <= '1' when unsigned'(s0_valid & ce) = unsigned'("11") else '0';
+  t1 <= '1' when unsigned'(s0_valid & ce) = unsigned'("11") else '0';
+  t2 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
   t3 <= '1' when unsigned'(s1_valid & ce) = unsigned'("11") else '0';
   t4 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
 
@@ -206,15 +206,15 @@ begin
   begin
     if rising_edge(clk) then
       if t4 = '1' then
-        s0_a <= "0000000000000000";
-        s0_b <= "0000000000000000";
-        s0_c <= "0000000000000000";
-        s0_op <= "0000";
+        s1_bad <= '0';
+        s1_p <= "00000000000000000000000000000000";
+        s1_q <= "00000000000000000";
+        s1_use_p <= '0';
       elsif t1 = '1' then
-        s0_a <= unsigned(a_in);
-        s0_b <= unsigned(b_in);
-        s0_c <= unsigned(c_in);
-        s0_op <= op;
+        s1_bad <= s1_bad_next;
+        s1_p <= s1_p_next;
+        s1_q <= q_next;
+        s1_use_p <= s1_use_p_next;
       end if;
     end if;
   end process;
@@ -223,15 +223,15 @@ begin
   begin
     if rising_edge(clk) then
       if t4 = '1' then
-        s1_bad <= '0';
-        s1_p <= "00000000000000000000000000000000";
-        s1_q <= "00000000000000000";
-        s1_use_p <= '0';
+        s0_a <= "0000000000000000";
+        s0_b <= "0000000000000000";
+        s0_c <= "0000000000000000";
+        s0_op <= "0000";
       elsif t2 = '1' then
-        s1_bad <= s1_bad_next;
-        s1_p <= s1_p_next;
-        s1_q <= q_next;
-        s1_use_p <= s1_use_p_next;
+        s0_a <= unsigned(a_in);
+        s0_b <= unsigned(b_in);
+        s0_c <= unsigned(c_in);
+        s0_op <= op;
       end if;
     end if;
   end process;

@@ -24,7 +24,15 @@ entity ikcordic_top is
 end entity ikcordic_top;
 
 architecture rtl of ikcordic_top is
-  signal a_in : unsigned(15 downto 0);
+  type trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal trace_r_out : trace_r_out_t := (others => (others => '0'));
+  type trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal trace_x_out : trace_x_out_t := (others => (others => '0'));
+  type trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal trace_y_out : trace_y_out_t := (others => (others => '0'));
+  type trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal trace_z_out : trace_z_out_t := (others => (others => '0'));
+  signal a_in : unsigned(15 downto 0) := "0000000000000000";
   signal a_in_mux : unsigned(15 downto 0);
   signal a_in_mux_2 : unsigned(15 downto 0);
   signal a_in_mux_3 : unsigned(15 downto 0);
@@ -45,132 +53,13 @@ architecture rtl of ikcordic_top is
   signal a_in_mux_18 : unsigned(15 downto 0);
   signal a_in_mux_19 : unsigned(15 downto 0);
   signal a_in_mux_20 : unsigned(15 downto 0);
-  signal a_in_mux_21 : unsigned(15 downto 0);
-  signal a_in_mux_22 : unsigned(15 downto 0);
-  signal a_in_mux_23 : unsigned(15 downto 0);
-  signal a_in_mux_24 : unsigned(15 downto 0);
-  signal a_in_mux_25 : unsigned(15 downto 0);
-  signal a_in_mux_26 : unsigned(15 downto 0);
-  signal a_in_mux_27 : unsigned(15 downto 0);
-  signal a_in_mux_28 : unsigned(15 downto 0);
-  signal a_in_mux_29 : unsigned(15 downto 0);
-  signal a_in_mux_30 : unsigned(15 downto 0);
-  signal a_in_mux_31 : unsigned(15 downto 0);
-  signal a_in_mux_32 : unsigned(15 downto 0);
-  signal a_in_mux_33 : unsigned(15 downto 0);
-  signal a_in_mux_34 : unsigned(15 downto 0);
-  signal a_in_mux_35 : unsigned(15 downto 0);
-  signal a_in_mux_36 : unsigned(15 downto 0);
-  signal a_in_mux_37 : unsigned(15 downto 0);
-  signal a_in_mux_38 : unsigned(15 downto 0);
-  signal a_in_mux_39 : unsigned(15 downto 0);
-  signal a_in_mux_40 : unsigned(15 downto 0);
-  signal a_in_mux_41 : unsigned(15 downto 0);
-  signal a_in_mux_42 : unsigned(15 downto 0);
-  signal a_in_mux_43 : unsigned(15 downto 0);
-  signal a_in_mux_44 : unsigned(15 downto 0);
-  signal a_in_mux_45 : unsigned(15 downto 0);
-  signal a_in_mux_46 : unsigned(15 downto 0);
-  signal a_in_mux_47 : unsigned(15 downto 0);
-  signal a_in_mux_48 : unsigned(15 downto 0);
-  signal a_in_mux_49 : unsigned(15 downto 0);
-  signal a_in_mux_50 : unsigned(15 downto 0);
-  signal a_in_mux_51 : unsigned(15 downto 0);
-  signal a_in_mux_52 : unsigned(15 downto 0);
-  signal a_in_mux_53 : unsigned(15 downto 0);
-  signal a_in_mux_54 : unsigned(15 downto 0);
-  signal a_in_mux_55 : unsigned(15 downto 0);
-  signal a_in_mux_56 : unsigned(15 downto 0);
-  signal a_in_mux_57 : unsigned(15 downto 0);
-  signal a_in_mux_58 : unsigned(15 downto 0);
-  signal a_in_mux_59 : unsigned(15 downto 0);
-  signal a_in_mux_60 : unsigned(15 downto 0);
-  signal a_in_mux_61 : unsigned(15 downto 0);
-  signal a_in_mux_62 : unsigned(15 downto 0);
-  signal a_in_mux_63 : unsigned(15 downto 0);
-  signal a_in_mux_64 : unsigned(15 downto 0);
-  signal a_in_mux_65 : unsigned(15 downto 0);
-  signal a_in_mux_66 : unsigned(15 downto 0);
-  signal a_in_mux_67 : unsigned(15 downto 0);
-  signal a_in_mux_68 : unsigned(15 downto 0);
-  signal a_in_mux_69 : unsigned(15 downto 0);
-  signal a_in_mux_70 : unsigned(15 downto 0);
-  signal a_in_mux_71 : unsigned(15 downto 0);
-  signal a_in_mux_72 : unsigned(15 downto 0);
-  signal a_in_mux_73 : unsigned(15 downto 0);
-  signal a_in_mux_74 : unsigned(15 downto 0);
-  signal a_in_mux_75 : unsigned(15 downto 0);
-  signal a_in_mux_76 : unsigned(15 downto 0);
-  signal a_in_mux_77 : unsigned(15 downto 0);
-  signal a_in_mux_78 : unsigned(15 downto 0);
-  signal a_in_mux_79 : unsigned(15 downto 0);
-  signal a_in_mux_80 : unsigned(15 downto 0);
-  signal a_in_mux_81 : unsigned(15 downto 0);
-  signal a_in_mux_82 : unsigned(15 downto 0);
-  signal a_in_mux_83 : unsigned(15 downto 0);
-  signal a_in_mux_84 : unsigned(15 downto 0);
-  signal a_in_mux_85 : unsigned(15 downto 0);
-  signal a_in_mux_86 : unsigned(15 downto 0);
-  signal a_in_mux_87 : unsigned(15 downto 0);
-  signal a_in_mux_88 : unsigned(15 downto 0);
-  signal a_in_mux_89 : unsigned(15 downto 0);
-  signal a_in_mux_90 : unsigned(15 downto 0);
-  signal a_in_mux_91 : unsigned(15 downto 0);
-  signal a_in_mux_92 : unsigned(15 downto 0);
-  signal a_in_mux_93 : unsigned(15 downto 0);
-  signal a_in_mux_94 : unsigned(15 downto 0);
-  signal a_in_mux_95 : unsigned(15 downto 0);
-  signal a_in_mux_96 : unsigned(15 downto 0);
-  signal a_in_mux_97 : unsigned(15 downto 0);
-  signal a_in_mux_98 : unsigned(15 downto 0);
-  signal a_in_mux_99 : unsigned(15 downto 0);
-  signal a_in_mux_100 : unsigned(15 downto 0);
-  signal a_in_mux_101 : unsigned(15 downto 0);
-  signal a_in_mux_102 : unsigned(15 downto 0);
-  signal a_in_mux_103 : unsigned(15 downto 0);
-  signal a_in_mux_104 : unsigned(15 downto 0);
-  signal a_in_mux_105 : unsigned(15 downto 0);
-  signal a_in_mux_106 : unsigned(15 downto 0);
-  signal a_in_mux_107 : unsigned(15 downto 0);
-  signal a_in_mux_108 : unsigned(15 downto 0);
-  signal a_in_mux_109 : unsigned(13 downto 0);
-  signal a_in_mux_110 : unsigned(13 downto 0);
-  signal a_in_mux_111 : unsigned(15 downto 0);
-  signal a_in_mux_112 : unsigned(11 downto 0);
-  signal a_in_mux_113 : unsigned(15 downto 0);
-  signal a_in_mux_114 : unsigned(15 downto 0);
-  signal a_in_mux_115 : unsigned(12 downto 0);
-  signal a_in_mux_116 : unsigned(15 downto 0);
-  signal a_in_mux_117 : unsigned(15 downto 0);
-  signal a_in_mux_118 : unsigned(12 downto 0);
-  signal a_in_mux_119 : unsigned(15 downto 0);
-  signal a_in_mux_120 : unsigned(15 downto 0);
-  signal a_in_mux_121 : unsigned(15 downto 0);
-  signal a_in_mux_122 : unsigned(15 downto 0);
-  signal a_in_mux_123 : unsigned(15 downto 0);
-  signal a_in_mux_124 : unsigned(15 downto 0);
-  signal a_in_mux_125 : unsigned(15 downto 0);
-  signal a_in_mux_126 : unsigned(15 downto 0);
-  signal a_in_mux_127 : unsigned(15 downto 0);
-  signal a_in_mux_128 : unsigned(15 downto 0);
-  signal a_in_mux_129 : unsigned(15 downto 0);
-  signal a_in_mux_130 : unsigned(15 downto 0);
-  signal a_in_mux_131 : unsigned(15 downto 0);
-  signal a_in_mux_132 : unsigned(15 downto 0);
-  signal a_in_mux_133 : unsigned(15 downto 0);
-  signal a_in_mux_134 : unsigned(15 downto 0);
-  signal a_in_mux_135 : unsigned(15 downto 0);
-  signal a_in_mux_136 : unsigned(15 downto 0);
-  signal a_in_mux_137 : unsigned(15 downto 0);
-  signal a_in_mux_138 : unsigned(15 downto 0);
-  signal a_in_mux_139 : unsigned(15 downto 0);
-  signal a_in_mux_140 : unsigned(15 downto 0);
-  signal arith_b_in : unsigned(15 downto 0);
-  signal arith_b_in_mux : unsigned(15 downto 0);
-  signal arith_b_in_mux_2 : unsigned(15 downto 0);
-  signal arith_b_in_mux_3 : unsigned(15 downto 0);
+  signal a_in_next : unsigned(15 downto 0);
+  signal arith_b_in : unsigned(15 downto 0) := "0000000000000000";
+  signal arith_b_in_mux : unsigned(2 downto 0);
+  signal arith_b_in_mux_2 : unsigned(2 downto 0);
+  signal arith_b_in_mux_3 : unsigned(2 downto 0);
   signal arith_b_in_mux_4 : unsigned(15 downto 0);
-  signal arith_b_in_mux_5 : unsigned(15 downto 0);
+  signal arith_b_in_mux_5 : unsigned(13 downto 0);
   signal arith_b_in_mux_6 : unsigned(15 downto 0);
   signal arith_b_in_mux_7 : unsigned(15 downto 0);
   signal arith_b_in_mux_8 : unsigned(15 downto 0);
@@ -192,121 +81,8 @@ architecture rtl of ikcordic_top is
   signal arith_b_in_mux_24 : unsigned(15 downto 0);
   signal arith_b_in_mux_25 : unsigned(15 downto 0);
   signal arith_b_in_mux_26 : unsigned(15 downto 0);
-  signal arith_b_in_mux_27 : unsigned(15 downto 0);
-  signal arith_b_in_mux_28 : unsigned(15 downto 0);
-  signal arith_b_in_mux_29 : unsigned(15 downto 0);
-  signal arith_b_in_mux_30 : unsigned(15 downto 0);
-  signal arith_b_in_mux_31 : unsigned(15 downto 0);
-  signal arith_b_in_mux_32 : unsigned(15 downto 0);
-  signal arith_b_in_mux_33 : unsigned(15 downto 0);
-  signal arith_b_in_mux_34 : unsigned(15 downto 0);
-  signal arith_b_in_mux_35 : unsigned(15 downto 0);
-  signal arith_b_in_mux_36 : unsigned(15 downto 0);
-  signal arith_b_in_mux_37 : unsigned(15 downto 0);
-  signal arith_b_in_mux_38 : unsigned(15 downto 0);
-  signal arith_b_in_mux_39 : unsigned(15 downto 0);
-  signal arith_b_in_mux_40 : unsigned(15 downto 0);
-  signal arith_b_in_mux_41 : unsigned(15 downto 0);
-  signal arith_b_in_mux_42 : unsigned(15 downto 0);
-  signal arith_b_in_mux_43 : unsigned(15 downto 0);
-  signal arith_b_in_mux_44 : unsigned(15 downto 0);
-  signal arith_b_in_mux_45 : unsigned(15 downto 0);
-  signal arith_b_in_mux_46 : unsigned(15 downto 0);
-  signal arith_b_in_mux_47 : unsigned(15 downto 0);
-  signal arith_b_in_mux_48 : unsigned(15 downto 0);
-  signal arith_b_in_mux_49 : unsigned(15 downto 0);
-  signal arith_b_in_mux_50 : unsigned(15 downto 0);
-  signal arith_b_in_mux_51 : unsigned(15 downto 0);
-  signal arith_b_in_mux_52 : unsigned(15 downto 0);
-  signal arith_b_in_mux_53 : unsigned(15 downto 0);
-  signal arith_b_in_mux_54 : unsigned(15 downto 0);
-  signal arith_b_in_mux_55 : unsigned(15 downto 0);
-  signal arith_b_in_mux_56 : unsigned(15 downto 0);
-  signal arith_b_in_mux_57 : unsigned(15 downto 0);
-  signal arith_b_in_mux_58 : unsigned(15 downto 0);
-  signal arith_b_in_mux_59 : unsigned(15 downto 0);
-  signal arith_b_in_mux_60 : unsigned(15 downto 0);
-  signal arith_b_in_mux_61 : unsigned(15 downto 0);
-  signal arith_b_in_mux_62 : unsigned(15 downto 0);
-  signal arith_b_in_mux_63 : unsigned(15 downto 0);
-  signal arith_b_in_mux_64 : unsigned(15 downto 0);
-  signal arith_b_in_mux_65 : unsigned(15 downto 0);
-  signal arith_b_in_mux_66 : unsigned(15 downto 0);
-  signal arith_b_in_mux_67 : unsigned(15 downto 0);
-  signal arith_b_in_mux_68 : unsigned(15 downto 0);
-  signal arith_b_in_mux_69 : unsigned(15 downto 0);
-  signal arith_b_in_mux_70 : unsigned(15 downto 0);
-  signal arith_b_in_mux_71 : unsigned(15 downto 0);
-  signal arith_b_in_mux_72 : unsigned(15 downto 0);
-  signal arith_b_in_mux_73 : unsigned(15 downto 0);
-  signal arith_b_in_mux_74 : unsigned(15 downto 0);
-  signal arith_b_in_mux_75 : unsigned(15 downto 0);
-  signal arith_b_in_mux_76 : unsigned(15 downto 0);
-  signal arith_b_in_mux_77 : unsigned(15 downto 0);
-  signal arith_b_in_mux_78 : unsigned(15 downto 0);
-  signal arith_b_in_mux_79 : unsigned(15 downto 0);
-  signal arith_b_in_mux_80 : unsigned(15 downto 0);
-  signal arith_b_in_mux_81 : unsigned(15 downto 0);
-  signal arith_b_in_mux_82 : unsigned(15 downto 0);
-  signal arith_b_in_mux_83 : unsigned(15 downto 0);
-  signal arith_b_in_mux_84 : unsigned(15 downto 0);
-  signal arith_b_in_mux_85 : unsigned(15 downto 0);
-  signal arith_b_in_mux_86 : unsigned(15 downto 0);
-  signal arith_b_in_mux_87 : unsigned(15 downto 0);
-  signal arith_b_in_mux_88 : unsigned(15 downto 0);
-  signal arith_b_in_mux_89 : unsigned(15 downto 0);
-  signal arith_b_in_mux_90 : unsigned(15 downto 0);
-  signal arith_b_in_mux_91 : unsigned(15 downto 0);
-  signal arith_b_in_mux_92 : unsigned(15 downto 0);
-  signal arith_b_in_mux_93 : unsigned(15 downto 0);
-  signal arith_b_in_mux_94 : unsigned(15 downto 0);
-  signal arith_b_in_mux_95 : unsigned(15 downto 0);
-  signal arith_b_in_mux_96 : unsigned(15 downto 0);
-  signal arith_b_in_mux_97 : unsigned(15 downto 0);
-  signal arith_b_in_mux_98 : unsigned(15 downto 0);
-  signal arith_b_in_mux_99 : unsigned(15 downto 0);
-  signal arith_b_in_mux_100 : unsigned(15 downto 0);
-  signal arith_b_in_mux_101 : unsigned(15 downto 0);
-  signal arith_b_in_mux_102 : unsigned(15 downto 0);
-  signal arith_b_in_mux_103 : unsigned(15 downto 0);
-  signal arith_b_in_mux_104 : unsigned(15 downto 0);
-  signal arith_b_in_mux_105 : unsigned(15 downto 0);
-  signal arith_b_in_mux_106 : unsigned(15 downto 0);
-  signal arith_b_in_mux_107 : unsigned(15 downto 0);
-  signal arith_b_in_mux_108 : unsigned(15 downto 0);
-  signal arith_b_in_mux_109 : unsigned(13 downto 0);
-  signal arith_b_in_mux_110 : unsigned(13 downto 0);
-  signal arith_b_in_mux_111 : unsigned(15 downto 0);
-  signal arith_b_in_mux_112 : unsigned(11 downto 0);
-  signal arith_b_in_mux_113 : unsigned(15 downto 0);
-  signal arith_b_in_mux_114 : unsigned(15 downto 0);
-  signal arith_b_in_mux_115 : unsigned(12 downto 0);
-  signal arith_b_in_mux_116 : unsigned(15 downto 0);
-  signal arith_b_in_mux_117 : unsigned(15 downto 0);
-  signal arith_b_in_mux_118 : unsigned(12 downto 0);
-  signal arith_b_in_mux_119 : unsigned(15 downto 0);
-  signal arith_b_in_mux_120 : unsigned(15 downto 0);
-  signal arith_b_in_mux_121 : unsigned(15 downto 0);
-  signal arith_b_in_mux_122 : unsigned(15 downto 0);
-  signal arith_b_in_mux_123 : unsigned(15 downto 0);
-  signal arith_b_in_mux_124 : unsigned(15 downto 0);
-  signal arith_b_in_mux_125 : unsigned(15 downto 0);
-  signal arith_b_in_mux_126 : unsigned(15 downto 0);
-  signal arith_b_in_mux_127 : unsigned(15 downto 0);
-  signal arith_b_in_mux_128 : unsigned(15 downto 0);
-  signal arith_b_in_mux_129 : unsigned(15 downto 0);
-  signal arith_b_in_mux_130 : unsigned(15 downto 0);
-  signal arith_b_in_mux_131 : unsigned(15 downto 0);
-  signal arith_b_in_mux_132 : unsigned(15 downto 0);
-  signal arith_b_in_mux_133 : unsigned(15 downto 0);
-  signal arith_b_in_mux_134 : unsigned(15 downto 0);
-  signal arith_b_in_mux_135 : unsigned(15 downto 0);
-  signal arith_b_in_mux_136 : unsigned(15 downto 0);
-  signal arith_b_in_mux_137 : unsigned(15 downto 0);
-  signal arith_b_in_mux_138 : unsigned(15 downto 0);
-  signal arith_b_in_mux_139 : unsigned(15 downto 0);
-  signal arith_b_in_mux_140 : unsigned(15 downto 0);
-  signal arith_c_in : unsigned(15 downto 0);
+  signal arith_b_in_next : unsigned(15 downto 0);
+  signal arith_c_in : unsigned(15 downto 0) := "0000000000000000";
   signal arith_c_in_mux : unsigned(15 downto 0);
   signal arith_c_in_mux_2 : unsigned(15 downto 0);
   signal arith_c_in_mux_3 : unsigned(15 downto 0);
@@ -320,133 +96,7 @@ architecture rtl of ikcordic_top is
   signal arith_c_in_mux_11 : unsigned(15 downto 0);
   signal arith_c_in_mux_12 : unsigned(15 downto 0);
   signal arith_c_in_mux_13 : unsigned(15 downto 0);
-  signal arith_c_in_mux_14 : unsigned(15 downto 0);
-  signal arith_c_in_mux_15 : unsigned(15 downto 0);
-  signal arith_c_in_mux_16 : unsigned(15 downto 0);
-  signal arith_c_in_mux_17 : unsigned(15 downto 0);
-  signal arith_c_in_mux_18 : unsigned(15 downto 0);
-  signal arith_c_in_mux_19 : unsigned(15 downto 0);
-  signal arith_c_in_mux_20 : unsigned(15 downto 0);
-  signal arith_c_in_mux_21 : unsigned(15 downto 0);
-  signal arith_c_in_mux_22 : unsigned(15 downto 0);
-  signal arith_c_in_mux_23 : unsigned(15 downto 0);
-  signal arith_c_in_mux_24 : unsigned(15 downto 0);
-  signal arith_c_in_mux_25 : unsigned(15 downto 0);
-  signal arith_c_in_mux_26 : unsigned(15 downto 0);
-  signal arith_c_in_mux_27 : unsigned(15 downto 0);
-  signal arith_c_in_mux_28 : unsigned(15 downto 0);
-  signal arith_c_in_mux_29 : unsigned(15 downto 0);
-  signal arith_c_in_mux_30 : unsigned(15 downto 0);
-  signal arith_c_in_mux_31 : unsigned(15 downto 0);
-  signal arith_c_in_mux_32 : unsigned(15 downto 0);
-  signal arith_c_in_mux_33 : unsigned(15 downto 0);
-  signal arith_c_in_mux_34 : unsigned(15 downto 0);
-  signal arith_c_in_mux_35 : unsigned(15 downto 0);
-  signal arith_c_in_mux_36 : unsigned(15 downto 0);
-  signal arith_c_in_mux_37 : unsigned(15 downto 0);
-  signal arith_c_in_mux_38 : unsigned(15 downto 0);
-  signal arith_c_in_mux_39 : unsigned(15 downto 0);
-  signal arith_c_in_mux_40 : unsigned(15 downto 0);
-  signal arith_c_in_mux_41 : unsigned(15 downto 0);
-  signal arith_c_in_mux_42 : unsigned(15 downto 0);
-  signal arith_c_in_mux_43 : unsigned(15 downto 0);
-  signal arith_c_in_mux_44 : unsigned(15 downto 0);
-  signal arith_c_in_mux_45 : unsigned(15 downto 0);
-  signal arith_c_in_mux_46 : unsigned(15 downto 0);
-  signal arith_c_in_mux_47 : unsigned(15 downto 0);
-  signal arith_c_in_mux_48 : unsigned(15 downto 0);
-  signal arith_c_in_mux_49 : unsigned(15 downto 0);
-  signal arith_c_in_mux_50 : unsigned(15 downto 0);
-  signal arith_c_in_mux_51 : unsigned(15 downto 0);
-  signal arith_c_in_mux_52 : unsigned(15 downto 0);
-  signal arith_c_in_mux_53 : unsigned(15 downto 0);
-  signal arith_c_in_mux_54 : unsigned(15 downto 0);
-  signal arith_c_in_mux_55 : unsigned(15 downto 0);
-  signal arith_c_in_mux_56 : unsigned(15 downto 0);
-  signal arith_c_in_mux_57 : unsigned(15 downto 0);
-  signal arith_c_in_mux_58 : unsigned(15 downto 0);
-  signal arith_c_in_mux_59 : unsigned(15 downto 0);
-  signal arith_c_in_mux_60 : unsigned(15 downto 0);
-  signal arith_c_in_mux_61 : unsigned(15 downto 0);
-  signal arith_c_in_mux_62 : unsigned(15 downto 0);
-  signal arith_c_in_mux_63 : unsigned(15 downto 0);
-  signal arith_c_in_mux_64 : unsigned(15 downto 0);
-  signal arith_c_in_mux_65 : unsigned(15 downto 0);
-  signal arith_c_in_mux_66 : unsigned(15 downto 0);
-  signal arith_c_in_mux_67 : unsigned(15 downto 0);
-  signal arith_c_in_mux_68 : unsigned(15 downto 0);
-  signal arith_c_in_mux_69 : unsigned(15 downto 0);
-  signal arith_c_in_mux_70 : unsigned(15 downto 0);
-  signal arith_c_in_mux_71 : unsigned(15 downto 0);
-  signal arith_c_in_mux_72 : unsigned(15 downto 0);
-  signal arith_c_in_mux_73 : unsigned(15 downto 0);
-  signal arith_c_in_mux_74 : unsigned(15 downto 0);
-  signal arith_c_in_mux_75 : unsigned(15 downto 0);
-  signal arith_c_in_mux_76 : unsigned(15 downto 0);
-  signal arith_c_in_mux_77 : unsigned(15 downto 0);
-  signal arith_c_in_mux_78 : unsigned(15 downto 0);
-  signal arith_c_in_mux_79 : unsigned(15 downto 0);
-  signal arith_c_in_mux_80 : unsigned(15 downto 0);
-  signal arith_c_in_mux_81 : unsigned(15 downto 0);
-  signal arith_c_in_mux_82 : unsigned(15 downto 0);
-  signal arith_c_in_mux_83 : unsigned(15 downto 0);
-  signal arith_c_in_mux_84 : unsigned(15 downto 0);
-  signal arith_c_in_mux_85 : unsigned(15 downto 0);
-  signal arith_c_in_mux_86 : unsigned(15 downto 0);
-  signal arith_c_in_mux_87 : unsigned(15 downto 0);
-  signal arith_c_in_mux_88 : unsigned(15 downto 0);
-  signal arith_c_in_mux_89 : unsigned(15 downto 0);
-  signal arith_c_in_mux_90 : unsigned(15 downto 0);
-  signal arith_c_in_mux_91 : unsigned(15 downto 0);
-  signal arith_c_in_mux_92 : unsigned(15 downto 0);
-  signal arith_c_in_mux_93 : unsigned(15 downto 0);
-  signal arith_c_in_mux_94 : unsigned(15 downto 0);
-  signal arith_c_in_mux_95 : unsigned(15 downto 0);
-  signal arith_c_in_mux_96 : unsigned(15 downto 0);
-  signal arith_c_in_mux_97 : unsigned(15 downto 0);
-  signal arith_c_in_mux_98 : unsigned(15 downto 0);
-  signal arith_c_in_mux_99 : unsigned(15 downto 0);
-  signal arith_c_in_mux_100 : unsigned(15 downto 0);
-  signal arith_c_in_mux_101 : unsigned(15 downto 0);
-  signal arith_c_in_mux_102 : unsigned(15 downto 0);
-  signal arith_c_in_mux_103 : unsigned(15 downto 0);
-  signal arith_c_in_mux_104 : unsigned(15 downto 0);
-  signal arith_c_in_mux_105 : unsigned(15 downto 0);
-  signal arith_c_in_mux_106 : unsigned(15 downto 0);
-  signal arith_c_in_mux_107 : unsigned(15 downto 0);
-  signal arith_c_in_mux_108 : unsigned(15 downto 0);
-  signal arith_c_in_mux_109 : unsigned(13 downto 0);
-  signal arith_c_in_mux_110 : unsigned(13 downto 0);
-  signal arith_c_in_mux_111 : unsigned(15 downto 0);
-  signal arith_c_in_mux_112 : unsigned(11 downto 0);
-  signal arith_c_in_mux_113 : unsigned(15 downto 0);
-  signal arith_c_in_mux_114 : unsigned(15 downto 0);
-  signal arith_c_in_mux_115 : unsigned(12 downto 0);
-  signal arith_c_in_mux_116 : unsigned(15 downto 0);
-  signal arith_c_in_mux_117 : unsigned(15 downto 0);
-  signal arith_c_in_mux_118 : unsigned(12 downto 0);
-  signal arith_c_in_mux_119 : unsigned(15 downto 0);
-  signal arith_c_in_mux_120 : unsigned(15 downto 0);
-  signal arith_c_in_mux_121 : unsigned(15 downto 0);
-  signal arith_c_in_mux_122 : unsigned(15 downto 0);
-  signal arith_c_in_mux_123 : unsigned(15 downto 0);
-  signal arith_c_in_mux_124 : unsigned(15 downto 0);
-  signal arith_c_in_mux_125 : unsigned(15 downto 0);
-  signal arith_c_in_mux_126 : unsigned(15 downto 0);
-  signal arith_c_in_mux_127 : unsigned(15 downto 0);
-  signal arith_c_in_mux_128 : unsigned(15 downto 0);
-  signal arith_c_in_mux_129 : unsigned(15 downto 0);
-  signal arith_c_in_mux_130 : unsigned(15 downto 0);
-  signal arith_c_in_mux_131 : unsigned(15 downto 0);
-  signal arith_c_in_mux_132 : unsigned(15 downto 0);
-  signal arith_c_in_mux_133 : unsigned(15 downto 0);
-  signal arith_c_in_mux_134 : unsigned(15 downto 0);
-  signal arith_c_in_mux_135 : unsigned(15 downto 0);
-  signal arith_c_in_mux_136 : unsigned(15 downto 0);
-  signal arith_c_in_mux_137 : unsigned(15 downto 0);
-  signal arith_c_in_mux_138 : unsigned(15 downto 0);
-  signal arith_c_in_mux_139 : unsigned(15 downto 0);
-  signal arith_c_in_mux_140 : unsigned(15 downto 0);
+  signal arith_c_in_next : unsigned(15 downto 0);
   signal arith_diff : unsigned(16 downto 0);
   signal arith_err : std_logic := '0';
   signal arith_err_next : std_logic;
@@ -516,6 +166,7 @@ architecture rtl of ikcordic_top is
   signal busy_reduce_and : std_logic;
   signal cm_run : std_logic;
   signal cm_state : unsigned(1 downto 0) := "00";
+  signal cm_state_eq : std_logic;
   signal cm_state_mux : unsigned(1 downto 0);
   signal cm_state_mux_2 : unsigned(1 downto 0);
   signal cm_state_ne : std_logic;
@@ -1234,149 +885,16 @@ architecture rtl of ikcordic_top is
   signal cordic_scl_z_mux : unsigned(22 downto 0);
   signal cordic_scl_z_next : unsigned(22 downto 0);
   signal cordic_scl_z_sub : unsigned(22 downto 0);
-  signal cordic_x_in : unsigned(15 downto 0);
-  signal cordic_x_in_mux : unsigned(15 downto 0);
+  signal cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
+  signal cordic_x_in_mux : unsigned(12 downto 0);
   signal cordic_x_in_mux_2 : unsigned(15 downto 0);
   signal cordic_x_in_mux_3 : unsigned(15 downto 0);
   signal cordic_x_in_mux_4 : unsigned(15 downto 0);
   signal cordic_x_in_mux_5 : unsigned(15 downto 0);
   signal cordic_x_in_mux_6 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_7 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_8 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_9 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_10 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_11 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_12 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_13 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_14 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_15 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_16 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_17 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_18 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_19 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_20 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_21 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_22 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_23 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_24 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_25 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_26 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_27 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_28 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_29 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_30 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_31 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_32 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_33 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_34 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_35 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_36 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_37 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_38 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_39 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_40 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_41 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_42 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_43 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_44 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_45 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_46 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_47 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_48 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_49 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_50 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_51 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_52 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_53 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_54 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_55 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_56 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_57 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_58 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_59 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_60 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_61 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_62 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_63 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_64 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_65 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_66 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_67 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_68 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_69 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_70 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_71 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_72 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_73 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_74 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_75 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_76 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_77 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_78 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_79 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_80 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_81 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_82 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_83 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_84 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_85 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_86 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_87 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_88 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_89 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_90 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_91 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_92 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_93 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_94 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_95 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_96 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_97 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_98 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_99 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_100 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_101 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_102 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_103 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_104 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_105 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_106 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_107 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_108 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_109 : unsigned(13 downto 0);
-  signal cordic_x_in_mux_110 : unsigned(13 downto 0);
-  signal cordic_x_in_mux_111 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_112 : unsigned(11 downto 0);
-  signal cordic_x_in_mux_113 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_114 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_115 : unsigned(12 downto 0);
-  signal cordic_x_in_mux_116 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_117 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_118 : unsigned(12 downto 0);
-  signal cordic_x_in_mux_119 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_120 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_121 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_122 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_123 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_124 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_125 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_126 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_127 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_128 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_129 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_130 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_131 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_132 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_133 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_134 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_135 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_136 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_137 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_138 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_139 : unsigned(15 downto 0);
-  signal cordic_x_in_mux_140 : unsigned(15 downto 0);
+  signal cordic_x_in_next : unsigned(15 downto 0);
   signal cordic_x_out : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_y_in : unsigned(15 downto 0);
+  signal cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_y_in_mux : unsigned(15 downto 0);
   signal cordic_y_in_mux_2 : unsigned(15 downto 0);
   signal cordic_y_in_mux_3 : unsigned(15 downto 0);
@@ -1388,277 +906,15 @@ architecture rtl of ikcordic_top is
   signal cordic_y_in_mux_9 : unsigned(15 downto 0);
   signal cordic_y_in_mux_10 : unsigned(15 downto 0);
   signal cordic_y_in_mux_11 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_12 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_13 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_14 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_15 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_16 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_17 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_18 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_19 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_20 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_21 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_22 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_23 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_24 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_25 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_26 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_27 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_28 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_29 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_30 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_31 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_32 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_33 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_34 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_35 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_36 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_37 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_38 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_39 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_40 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_41 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_42 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_43 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_44 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_45 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_46 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_47 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_48 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_49 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_50 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_51 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_52 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_53 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_54 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_55 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_56 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_57 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_58 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_59 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_60 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_61 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_62 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_63 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_64 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_65 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_66 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_67 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_68 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_69 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_70 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_71 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_72 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_73 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_74 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_75 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_76 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_77 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_78 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_79 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_80 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_81 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_82 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_83 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_84 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_85 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_86 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_87 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_88 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_89 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_90 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_91 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_92 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_93 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_94 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_95 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_96 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_97 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_98 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_99 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_100 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_101 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_102 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_103 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_104 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_105 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_106 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_107 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_108 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_109 : unsigned(13 downto 0);
-  signal cordic_y_in_mux_110 : unsigned(13 downto 0);
-  signal cordic_y_in_mux_111 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_112 : unsigned(11 downto 0);
-  signal cordic_y_in_mux_113 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_114 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_115 : unsigned(12 downto 0);
-  signal cordic_y_in_mux_116 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_117 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_118 : unsigned(12 downto 0);
-  signal cordic_y_in_mux_119 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_120 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_121 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_122 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_123 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_124 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_125 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_126 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_127 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_128 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_129 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_130 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_131 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_132 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_133 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_134 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_135 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_136 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_137 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_138 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_139 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_140 : unsigned(15 downto 0);
+  signal cordic_y_in_next : unsigned(15 downto 0);
   signal cordic_y_out : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_z_in : unsigned(15 downto 0);
+  signal cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_z_in_mux : unsigned(15 downto 0);
   signal cordic_z_in_mux_2 : unsigned(15 downto 0);
   signal cordic_z_in_mux_3 : unsigned(15 downto 0);
   signal cordic_z_in_mux_4 : unsigned(15 downto 0);
   signal cordic_z_in_mux_5 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_6 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_7 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_8 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_9 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_10 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_11 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_12 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_13 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_14 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_15 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_16 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_17 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_18 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_19 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_20 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_21 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_22 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_23 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_24 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_25 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_26 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_27 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_28 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_29 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_30 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_31 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_32 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_33 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_34 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_35 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_36 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_37 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_38 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_39 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_40 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_41 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_42 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_43 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_44 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_45 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_46 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_47 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_48 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_49 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_50 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_51 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_52 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_53 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_54 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_55 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_56 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_57 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_58 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_59 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_60 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_61 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_62 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_63 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_64 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_65 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_66 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_67 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_68 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_69 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_70 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_71 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_72 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_73 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_74 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_75 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_76 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_77 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_78 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_79 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_80 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_81 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_82 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_83 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_84 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_85 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_86 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_87 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_88 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_89 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_90 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_91 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_92 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_93 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_94 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_95 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_96 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_97 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_98 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_99 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_100 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_101 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_102 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_103 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_104 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_105 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_106 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_107 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_108 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_109 : unsigned(13 downto 0);
-  signal cordic_z_in_mux_110 : unsigned(13 downto 0);
-  signal cordic_z_in_mux_111 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_112 : unsigned(11 downto 0);
-  signal cordic_z_in_mux_113 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_114 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_115 : unsigned(12 downto 0);
-  signal cordic_z_in_mux_116 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_117 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_118 : unsigned(12 downto 0);
-  signal cordic_z_in_mux_119 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_120 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_121 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_122 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_123 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_124 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_125 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_126 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_127 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_128 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_129 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_130 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_131 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_132 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_133 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_134 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_135 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_136 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_137 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_138 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_139 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_140 : unsigned(15 downto 0);
+  signal cordic_z_in_next : unsigned(15 downto 0);
   signal cordic_z_out : unsigned(15 downto 0) := "0000000000000000";
   signal cycles : unsigned(15 downto 0) := "0000000000000000";
   signal cycles_add : unsigned(15 downto 0);
@@ -1686,21 +942,21 @@ architecture rtl of ikcordic_top is
   signal flag_unreachable_reduce_and : std_logic;
   signal flag_wrist_singular : std_logic := '0';
   signal flag_wrist_singular_next : std_logic;
-  signal gdb_r_reduce_or : std_logic;
-  signal gdb_r_reduce_or_2 : std_logic;
-  signal gdb_r_reduce_or_3 : std_logic;
-  signal gdb_r_reduce_or_4 : std_logic;
-  signal gdb_r_reduce_or_5 : std_logic;
-  signal gdb_r_reduce_or_6 : std_logic;
-  signal gdb_r_reduce_or_7 : std_logic;
-  signal gdb_r_reduce_or_8 : std_logic;
-  signal gdb_r_reduce_or_9 : std_logic;
-  signal gdb_r_reduce_or_10 : std_logic;
-  signal gdb_r_reduce_or_11 : std_logic;
-  signal gdb_r_reduce_or_12 : std_logic;
-  signal gdb_r_reduce_or_13 : std_logic;
-  signal gdb_r_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal gdb_r_reg_next : unsigned(15 downto 0);
+  signal gdb_from_trace : std_logic := '0';
+  signal gdb_from_trace_next : std_logic;
+  signal gdb_r_int : unsigned(15 downto 0);
+  signal gdb_r_mem_v2_and : std_logic;
+  signal gdb_r_mem_v2_and_2 : std_logic;
+  signal gdb_r_mem_v2_and_3 : std_logic;
+  signal gdb_r_or : unsigned(15 downto 0);
+  signal gdb_r_or_2 : unsigned(15 downto 0);
+  signal gdb_r_or_3 : unsigned(15 downto 0);
+  signal gdb_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal gdb_reg_next : unsigned(15 downto 0);
+  signal gdb_reg_not : std_logic;
+  signal gdb_reg_reduce_and : std_logic;
+  signal gdb_reg_reduce_or : std_logic;
+  signal gdb_reg_reduce_or_2 : std_logic;
   signal h_ax : unsigned(15 downto 0) := "0000000000000000";
   signal h_ax_reduce_and : std_logic;
   signal h_ay : unsigned(15 downto 0) := "0000000000000000";
@@ -1743,8 +999,80 @@ architecture rtl of ikcordic_top is
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf0 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf0_mux : unsigned(15 downto 0);
+  signal rf0_next : unsigned(15 downto 0);
+  signal rf1 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf1_mux : unsigned(15 downto 0);
+  signal rf1_next : unsigned(15 downto 0);
+  signal rf2 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf2_mux : unsigned(15 downto 0);
+  signal rf2_next : unsigned(15 downto 0);
+  signal rf3 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf3_mux : unsigned(15 downto 0);
+  signal rf3_next : unsigned(15 downto 0);
+  signal rf4 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf4_mux : unsigned(15 downto 0);
+  signal rf4_next : unsigned(15 downto 0);
+  signal rf5 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf5_mux : unsigned(15 downto 0);
+  signal rf5_next : unsigned(15 downto 0);
+  signal rf6 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf6_mux : unsigned(15 downto 0);
+  signal rf6_next : unsigned(15 downto 0);
+  signal rf7 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf8 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf8_mux : unsigned(15 downto 0);
+  signal rf8_next : unsigned(15 downto 0);
+  signal rf9 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf9_mux : unsigned(15 downto 0);
+  signal rf9_next : unsigned(15 downto 0);
+  signal rf10 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf11 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf12 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf13 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf14 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf15 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf15_and : std_logic;
+  signal rf15_eq : std_logic;
+  signal rf16 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf16_and : std_logic;
+  signal rf16_eq : std_logic;
+  signal rf17 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf17_and : std_logic;
+  signal rf17_eq : std_logic;
+  signal rf18 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf18_and : std_logic;
+  signal rf18_eq : std_logic;
+  signal rf19 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf19_and : std_logic;
+  signal rf19_eq : std_logic;
+  signal rf19_next : unsigned(15 downto 0);
+  signal rf19_reduce_bool : std_logic;
+  signal rf20 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf20_and : std_logic;
+  signal rf20_eq : std_logic;
+  signal rf21 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf21_and : std_logic;
+  signal rf21_eq : std_logic;
+  signal rf22 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf22_and : std_logic;
+  signal rf22_eq : std_logic;
+  signal rf23 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf23_and : std_logic;
+  signal rf23_eq : std_logic;
+  signal rf24 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf24_and : std_logic;
+  signal rf24_eq : std_logic;
+  signal rf25 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf25_and : std_logic;
+  signal rf25_eq : std_logic;
   signal rom_addr : unsigned(7 downto 0);
   signal rom_addr_add : unsigned(7 downto 0);
+  signal rp_addr : unsigned(7 downto 0);
+  signal rp_addr_pmux : unsigned(7 downto 0);
+  signal rp_data : unsigned(15 downto 0);
+  signal rp_en : std_logic;
   signal start_prev : std_logic := '0';
   signal start_req : std_logic;
   signal start_req_and : std_logic;
@@ -1756,10 +1084,10 @@ architecture rtl of ikcordic_top is
   signal status_add_4 : unsigned(9 downto 0);
   signal status_add_5 : unsigned(10 downto 0);
   signal status_add_6 : unsigned(11 downto 0);
-  signal t1 : std_logic;
-  signal t2 : std_logic;
-  signal t3 : std_logic;
-  signal t4 : std_logic;
+  signal t1 : unsigned(7 downto 0);
+  signal t2 : unsigned(7 downto 0);
+  signal t3 : unsigned(7 downto 0);
+  signal t4 : unsigned(7 downto 0);
   signal t5 : std_logic;
   signal t6 : std_logic;
   signal t7 : std_logic;
@@ -1808,7 +1136,7 @@ architecture rtl of ikcordic_top is
   signal t50 : std_logic;
   signal t51 : std_logic;
   signal t52 : std_logic;
-  signal t53 : unsigned(16 downto 0);
+  signal t53 : std_logic;
   signal t54 : std_logic;
   signal t55 : std_logic;
   signal t56 : std_logic;
@@ -1816,25 +1144,25 @@ architecture rtl of ikcordic_top is
   signal t58 : std_logic;
   signal t59 : std_logic;
   signal t60 : std_logic;
-  signal t61 : unsigned(21 downto 0);
-  signal t62 : unsigned(4 downto 0);
-  signal t63 : unsigned(4 downto 0);
-  signal t64 : unsigned(23 downto 0);
-  signal t65 : unsigned(23 downto 0);
-  signal t66 : unsigned(23 downto 0);
-  signal t67 : unsigned(23 downto 0);
-  signal t68 : unsigned(23 downto 0);
-  signal t69 : unsigned(23 downto 0);
-  signal t70 : unsigned(23 downto 0);
-  signal t71 : unsigned(23 downto 0);
-  signal t72 : unsigned(23 downto 0);
-  signal t73 : unsigned(23 downto 0);
-  signal t74 : unsigned(23 downto 0);
-  signal t75 : unsigned(23 downto 0);
-  signal t76 : unsigned(23 downto 0);
-  signal t77 : unsigned(23 downto 0);
-  signal t78 : unsigned(23 downto 0);
-  signal t79 : unsigned(23 downto 0);
+  signal t61 : std_logic;
+  signal t62 : std_logic;
+  signal t63 : std_logic;
+  signal t64 : std_logic;
+  signal t65 : std_logic;
+  signal t66 : std_logic;
+  signal t67 : std_logic;
+  signal t68 : std_logic;
+  signal t69 : unsigned(16 downto 0);
+  signal t70 : std_logic;
+  signal t71 : std_logic;
+  signal t72 : std_logic;
+  signal t73 : std_logic;
+  signal t74 : std_logic;
+  signal t75 : std_logic;
+  signal t76 : std_logic;
+  signal t77 : unsigned(21 downto 0);
+  signal t78 : unsigned(4 downto 0);
+  signal t79 : unsigned(4 downto 0);
   signal t80 : unsigned(23 downto 0);
   signal t81 : unsigned(23 downto 0);
   signal t82 : unsigned(23 downto 0);
@@ -1877,25 +1205,25 @@ architecture rtl of ikcordic_top is
   signal t119 : unsigned(23 downto 0);
   signal t120 : unsigned(23 downto 0);
   signal t121 : unsigned(23 downto 0);
-  signal t122 : unsigned(36 downto 0);
-  signal t123 : unsigned(36 downto 0);
+  signal t122 : unsigned(23 downto 0);
+  signal t123 : unsigned(23 downto 0);
   signal t124 : unsigned(23 downto 0);
-  signal t125 : std_logic;
-  signal t126 : std_logic;
-  signal t127 : std_logic;
-  signal t128 : std_logic;
-  signal t129 : std_logic;
-  signal t130 : std_logic;
-  signal t131 : std_logic;
-  signal t132 : std_logic;
-  signal t133 : std_logic;
-  signal t134 : std_logic;
-  signal t135 : std_logic;
-  signal t136 : std_logic;
-  signal t137 : std_logic;
-  signal t138 : std_logic;
-  signal t139 : std_logic;
-  signal t140 : std_logic;
+  signal t125 : unsigned(23 downto 0);
+  signal t126 : unsigned(23 downto 0);
+  signal t127 : unsigned(23 downto 0);
+  signal t128 : unsigned(23 downto 0);
+  signal t129 : unsigned(23 downto 0);
+  signal t130 : unsigned(23 downto 0);
+  signal t131 : unsigned(23 downto 0);
+  signal t132 : unsigned(23 downto 0);
+  signal t133 : unsigned(23 downto 0);
+  signal t134 : unsigned(23 downto 0);
+  signal t135 : unsigned(23 downto 0);
+  signal t136 : unsigned(23 downto 0);
+  signal t137 : unsigned(23 downto 0);
+  signal t138 : unsigned(36 downto 0);
+  signal t139 : unsigned(36 downto 0);
+  signal t140 : unsigned(23 downto 0);
   signal t141 : std_logic;
   signal t142 : std_logic;
   signal t143 : std_logic;
@@ -1907,7 +1235,7 @@ architecture rtl of ikcordic_top is
   signal t149 : std_logic;
   signal t150 : std_logic;
   signal t151 : std_logic;
-  signal t152 : unsigned(16 downto 0);
+  signal t152 : std_logic;
   signal t153 : std_logic;
   signal t154 : std_logic;
   signal t155 : std_logic;
@@ -1915,67 +1243,67 @@ architecture rtl of ikcordic_top is
   signal t157 : std_logic;
   signal t158 : std_logic;
   signal t159 : std_logic;
-  signal t160 : unsigned(9 downto 0);
-  signal t161 : unsigned(19 downto 0);
+  signal t160 : std_logic;
+  signal t161 : std_logic;
   signal t162 : std_logic;
   signal t163 : std_logic;
   signal t164 : std_logic;
   signal t165 : std_logic;
   signal t166 : std_logic;
   signal t167 : std_logic;
-  signal t168 : std_logic;
+  signal t168 : unsigned(16 downto 0);
   signal t169 : std_logic;
   signal t170 : std_logic;
   signal t171 : std_logic;
   signal t172 : std_logic;
-  signal t173 : std_logic;
-  signal t174 : unsigned(35 downto 0);
-  signal t175 : unsigned(35 downto 0);
-  signal t176 : unsigned(21 downto 0);
-  signal t177 : unsigned(15 downto 0);
-  signal t178 : unsigned(14 downto 0);
-  signal t179 : unsigned(13 downto 0);
-  signal t180 : unsigned(12 downto 0);
-  signal t181 : unsigned(13 downto 0);
-  signal t182 : unsigned(12 downto 0);
-  signal t183 : unsigned(4 downto 0);
-  signal t184 : unsigned(3 downto 0);
-  signal t185 : unsigned(2 downto 0);
-  signal t186 : unsigned(1 downto 0);
-  signal t187 : unsigned(22 downto 0);
-  signal t188 : unsigned(22 downto 0);
-  signal t189 : unsigned(22 downto 0);
-  signal t190 : unsigned(22 downto 0);
-  signal t191 : unsigned(22 downto 0);
-  signal t192 : unsigned(22 downto 0);
-  signal t193 : unsigned(22 downto 0);
-  signal t194 : unsigned(22 downto 0);
-  signal t195 : unsigned(22 downto 0);
-  signal t196 : unsigned(22 downto 0);
-  signal t197 : unsigned(22 downto 0);
-  signal t198 : unsigned(22 downto 0);
-  signal t199 : unsigned(22 downto 0);
-  signal t200 : unsigned(22 downto 0);
-  signal t201 : unsigned(22 downto 0);
-  signal t202 : unsigned(22 downto 0);
+  signal t173 : unsigned(9 downto 0);
+  signal t174 : std_logic;
+  signal t175 : std_logic;
+  signal t176 : std_logic;
+  signal t177 : unsigned(19 downto 0);
+  signal t178 : std_logic;
+  signal t179 : std_logic;
+  signal t180 : std_logic;
+  signal t181 : std_logic;
+  signal t182 : std_logic;
+  signal t183 : std_logic;
+  signal t184 : std_logic;
+  signal t185 : std_logic;
+  signal t186 : std_logic;
+  signal t187 : std_logic;
+  signal t188 : std_logic;
+  signal t189 : std_logic;
+  signal t190 : unsigned(35 downto 0);
+  signal t191 : unsigned(35 downto 0);
+  signal t192 : unsigned(21 downto 0);
+  signal t193 : unsigned(15 downto 0);
+  signal t194 : unsigned(14 downto 0);
+  signal t195 : unsigned(13 downto 0);
+  signal t196 : unsigned(12 downto 0);
+  signal t197 : unsigned(13 downto 0);
+  signal t198 : unsigned(12 downto 0);
+  signal t199 : unsigned(4 downto 0);
+  signal t200 : unsigned(3 downto 0);
+  signal t201 : unsigned(2 downto 0);
+  signal t202 : unsigned(1 downto 0);
   signal t203 : unsigned(22 downto 0);
   signal t204 : unsigned(22 downto 0);
-  signal t205 : std_logic;
-  signal t206 : std_logic;
-  signal t207 : std_logic;
-  signal t208 : std_logic;
-  signal t209 : std_logic;
-  signal t210 : std_logic;
-  signal t211 : std_logic;
-  signal t212 : std_logic;
-  signal t213 : std_logic;
-  signal t214 : std_logic;
-  signal t215 : std_logic;
-  signal t216 : std_logic;
-  signal t217 : std_logic;
-  signal t218 : std_logic;
-  signal t219 : std_logic;
-  signal t220 : std_logic;
+  signal t205 : unsigned(22 downto 0);
+  signal t206 : unsigned(22 downto 0);
+  signal t207 : unsigned(22 downto 0);
+  signal t208 : unsigned(22 downto 0);
+  signal t209 : unsigned(22 downto 0);
+  signal t210 : unsigned(22 downto 0);
+  signal t211 : unsigned(22 downto 0);
+  signal t212 : unsigned(22 downto 0);
+  signal t213 : unsigned(22 downto 0);
+  signal t214 : unsigned(22 downto 0);
+  signal t215 : unsigned(22 downto 0);
+  signal t216 : unsigned(22 downto 0);
+  signal t217 : unsigned(22 downto 0);
+  signal t218 : unsigned(22 downto 0);
+  signal t219 : unsigned(22 downto 0);
+  signal t220 : unsigned(22 downto 0);
   signal t221 : std_logic;
   signal t222 : std_logic;
   signal t223 : std_logic;
@@ -2050,24 +1378,24 @@ architecture rtl of ikcordic_top is
   signal t292 : std_logic;
   signal t293 : std_logic;
   signal t294 : std_logic;
-  signal t295 : std_logic;
-  signal t296 : std_logic;
-  signal t297 : std_logic;
-  signal t298 : std_logic;
-  signal t299 : std_logic;
-  signal t300 : std_logic;
-  signal t301 : std_logic;
-  signal t302 : std_logic;
-  signal t303 : std_logic;
-  signal t304 : std_logic;
-  signal t305 : std_logic;
-  signal t306 : std_logic;
-  signal t307 : std_logic;
-  signal t308 : std_logic;
-  signal t309 : std_logic;
-  signal t310 : std_logic;
+  signal t295 : unsigned(7 downto 0);
+  signal t296 : unsigned(15 downto 0);
+  signal t297 : unsigned(15 downto 0);
+  signal t298 : unsigned(15 downto 0);
+  signal t299 : unsigned(15 downto 0);
+  signal t300 : unsigned(15 downto 0);
+  signal t301 : unsigned(15 downto 0);
+  signal t302 : unsigned(15 downto 0);
+  signal t303 : unsigned(15 downto 0);
+  signal t304 : unsigned(15 downto 0);
+  signal t305 : unsigned(15 downto 0);
+  signal t306 : unsigned(15 downto 0);
+  signal t307 : unsigned(15 downto 0);
+  signal t308 : unsigned(15 downto 0);
+  signal t309 : unsigned(15 downto 0);
+  signal t310 : unsigned(15 downto 0);
   signal t311 : std_logic;
-  signal t312 : std_logic;
+  signal t312 : unsigned(15 downto 0);
   signal t313 : std_logic;
   signal t314 : std_logic;
   signal t315 : std_logic;
@@ -2151,286 +1479,61 @@ architecture rtl of ikcordic_top is
   signal t393 : std_logic;
   signal t394 : std_logic;
   signal t395 : std_logic;
-  signal t396 : unsigned(1 downto 0);
-  signal v_a1x : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ab_x : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ab_y : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ab_z : unsigned(15 downto 0) := "0000000000000000";
-  signal v_abx_mc_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_abx_mc_cur4_and : std_logic;
-  signal v_abx_mc_cur4_eq : std_logic;
+  signal t396 : std_logic;
+  signal t397 : std_logic;
+  signal t398 : std_logic;
+  signal t399 : std_logic;
+  signal t400 : std_logic;
+  signal t401 : std_logic;
+  signal t402 : std_logic;
+  signal t403 : std_logic;
+  signal t404 : std_logic;
+  signal t405 : std_logic;
+  signal t406 : std_logic;
+  signal t407 : std_logic;
+  signal t408 : std_logic;
+  signal t409 : std_logic;
+  signal t410 : std_logic;
+  signal t411 : std_logic;
+  signal t412 : std_logic;
+  signal t413 : std_logic;
+  signal t414 : std_logic;
+  signal t415 : std_logic;
+  signal t416 : std_logic;
+  signal t417 : std_logic;
+  signal t418 : std_logic;
+  signal t419 : std_logic;
+  signal t420 : std_logic;
+  signal t421 : std_logic;
+  signal t422 : std_logic;
+  signal t423 : std_logic;
+  signal t424 : std_logic;
+  signal t425 : std_logic;
+  signal t426 : std_logic;
+  signal t427 : std_logic;
+  signal t428 : std_logic;
+  signal t429 : std_logic;
+  signal t430 : unsigned(7 downto 0);
+  signal t431 : unsigned(1 downto 0);
+  signal trace_r_out_rdata : unsigned(15 downto 0);
+  signal trace_row : unsigned(7 downto 0) := "00000000";
+  signal trace_row_mux : unsigned(7 downto 0);
+  signal trace_row_next : unsigned(7 downto 0);
+  signal trace_y_out_rdata : unsigned(15 downto 0);
+  signal trace_z_out_rdata : unsigned(15 downto 0);
   signal v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal v_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal v_az : unsigned(15 downto 0) := "0000000000000000";
-  signal v_C3 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_C3_and : std_logic;
-  signal v_C3_eq : std_logic;
-  signal v_C3_mag : unsigned(15 downto 0) := "0000000000000000";
-  signal v_c_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_c_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ax : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ax_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ax_1_and : std_logic;
-  signal v_chk_ax_1_eq : std_logic;
-  signal v_chk_ax_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ax_abs_and : std_logic;
-  signal v_chk_ax_abs_eq : std_logic;
-  signal v_chk_ax_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ax_fold_and : std_logic;
-  signal v_chk_ax_fold_eq : std_logic;
-  signal v_chk_ax_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ax_margin_and : std_logic;
-  signal v_chk_ax_margin_eq : std_logic;
-  signal v_chk_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ay_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ay_1_and : std_logic;
-  signal v_chk_ay_1_eq : std_logic;
-  signal v_chk_ay_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ay_abs_and : std_logic;
-  signal v_chk_ay_abs_eq : std_logic;
-  signal v_chk_ay_and : std_logic;
-  signal v_chk_ay_eq : std_logic;
-  signal v_chk_ay_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ay_fold_and : std_logic;
-  signal v_chk_ay_fold_eq : std_logic;
-  signal v_chk_ay_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_ay_margin_and : std_logic;
-  signal v_chk_ay_margin_eq : std_logic;
-  signal v_chk_az : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_az_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_az_1_and : std_logic;
-  signal v_chk_az_1_eq : std_logic;
-  signal v_chk_az_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_az_abs_and : std_logic;
-  signal v_chk_az_abs_eq : std_logic;
-  signal v_chk_az_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_az_margin_and : std_logic;
-  signal v_chk_az_margin_eq : std_logic;
-  signal v_chk_nn : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_nn_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_nn_and : std_logic;
-  signal v_chk_nn_eq : std_logic;
-  signal v_chk_nn_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_nn_margin_and : std_logic;
-  signal v_chk_nn_margin_eq : std_logic;
-  signal v_chk_nn_yz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_nn_yz_and : std_logic;
-  signal v_chk_nn_yz_eq : std_logic;
-  signal v_chk_nn_z : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_nn_z_and : std_logic;
-  signal v_chk_nn_z_eq : std_logic;
-  signal v_chk_no : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_no_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_no_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_no_fold_and : std_logic;
-  signal v_chk_no_fold_eq : std_logic;
-  signal v_chk_no_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_no_margin_and : std_logic;
-  signal v_chk_no_margin_eq : std_logic;
-  signal v_chk_no_yz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_no_yz_and : std_logic;
-  signal v_chk_no_yz_eq : std_logic;
-  signal v_chk_no_z : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_no_z_and : std_logic;
-  signal v_chk_no_z_eq : std_logic;
-  signal v_chk_oo : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_oo_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_oo_abs_and : std_logic;
-  signal v_chk_oo_abs_eq : std_logic;
-  signal v_chk_oo_and : std_logic;
-  signal v_chk_oo_eq : std_logic;
-  signal v_chk_oo_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_oo_fold_and : std_logic;
-  signal v_chk_oo_fold_eq : std_logic;
-  signal v_chk_oo_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_oo_margin_and : std_logic;
-  signal v_chk_oo_margin_eq : std_logic;
-  signal v_chk_oo_yz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_oo_yz_and : std_logic;
-  signal v_chk_oo_yz_eq : std_logic;
-  signal v_chk_oo_z : unsigned(15 downto 0) := "0000000000000000";
-  signal v_chk_oo_z_and : std_logic;
-  signal v_chk_oo_z_eq : std_logic;
-  signal v_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur2 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_cur4 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur6 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H1_and : std_logic;
-  signal v_H1_eq : std_logic;
-  signal v_H1_xy : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H1_xy_and : std_logic;
-  signal v_H1_xy_eq : std_logic;
-  signal v_H1_y : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H1_y_and : std_logic;
-  signal v_H1_y_eq : std_logic;
-  signal v_H2 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H2_and : std_logic;
-  signal v_H2_eq : std_logic;
-  signal v_H3 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H3_and : std_logic;
-  signal v_H3_eq : std_logic;
-  signal v_H3_g : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H3_g_and : std_logic;
-  signal v_H3_g_eq : std_logic;
-  signal v_H4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H4_and : std_logic;
-  signal v_H4_eq : std_logic;
-  signal v_H5 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H5_and : std_logic;
-  signal v_H5_eq : std_logic;
-  signal v_H6 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H6_and : std_logic;
-  signal v_H6_eq : std_logic;
-  signal v_H7 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_H8 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_l1_minus_pwz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_l1_minus_pwz_and : std_logic;
-  signal v_l1_minus_pwz_eq : std_logic;
-  signal v_may : unsigned(15 downto 0) := "0000000000000000";
-  signal v_may_and : std_logic;
-  signal v_may_eq : std_logic;
-  signal v_mc_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_ab_x : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_ab_x_and : std_logic;
-  signal v_minus_ab_x_eq : std_logic;
-  signal v_minus_H3 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_H3_and : std_logic;
-  signal v_minus_H3_eq : std_logic;
-  signal v_minus_H3_H4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_H3_H4_and : std_logic;
-  signal v_minus_H3_H4_eq : std_logic;
-  signal v_minus_H5 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_H5_and : std_logic;
-  signal v_minus_H5_eq : std_logic;
-  signal v_minus_H6 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_H6_and : std_logic;
-  signal v_minus_H6_eq : std_logic;
-  signal v_minus_ob_x : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_ob_x_and : std_logic;
-  signal v_minus_ob_x_eq : std_logic;
-  signal v_minus_ob_y : unsigned(15 downto 0) := "0000000000000000";
-  signal v_minus_ob_y_and : std_logic;
-  signal v_minus_ob_y_eq : std_logic;
-  signal v_mnx : unsigned(15 downto 0) := "0000000000000000";
-  signal v_mnx_and : std_logic;
-  signal v_mnx_eq : std_logic;
-  signal v_mny : unsigned(15 downto 0) := "0000000000000000";
-  signal v_mny_and : std_logic;
-  signal v_mny_eq : std_logic;
-  signal v_mnz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_mnz_and : std_logic;
-  signal v_mnz_eq : std_logic;
-  signal v_moy : unsigned(15 downto 0) := "0000000000000000";
-  signal v_moy_and : std_logic;
-  signal v_moy_eq : std_logic;
-  signal v_nb_y : unsigned(15 downto 0) := "0000000000000000";
-  signal v_nb_z : unsigned(15 downto 0) := "0000000000000000";
   signal v_nx : unsigned(15 downto 0) := "0000000000000000";
   signal v_ny : unsigned(15 downto 0) := "0000000000000000";
-  signal v_nz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_o1x : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ob_x : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ob_y : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ob_z : unsigned(15 downto 0) := "0000000000000000";
-  signal v_ox : unsigned(15 downto 0) := "0000000000000000";
   signal v_oy : unsigned(15 downto 0) := "0000000000000000";
-  signal v_oz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_phi1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_phi1_flip : unsigned(15 downto 0) := "0000000000000000";
-  signal v_phi1_flip_and : std_logic;
-  signal v_phi1_flip_eq : std_logic;
-  signal v_phi4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_phi4_flip : unsigned(15 downto 0) := "0000000000000000";
-  signal v_phi4_flip_and : std_logic;
-  signal v_phi4_flip_eq : std_logic;
-  signal v_pose_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_pose_margin_and : std_logic;
-  signal v_pose_margin_eq : std_logic;
-  signal v_psi : unsigned(15 downto 0) := "0000000000000000";
-  signal v_psi_and : std_logic;
-  signal v_psi_eq : std_logic;
-  signal v_pwx : unsigned(15 downto 0) := "0000000000000000";
-  signal v_pwx_and : std_logic;
-  signal v_pwx_eq : std_logic;
-  signal v_pwy : unsigned(15 downto 0) := "0000000000000000";
-  signal v_pwy_and : std_logic;
-  signal v_pwy_eq : std_logic;
-  signal v_pwy_s_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_pwy_s_cur1_and : std_logic;
-  signal v_pwy_s_cur1_eq : std_logic;
-  signal v_pwz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_pwz_and : std_logic;
-  signal v_pwz_eq : std_logic;
   signal v_px : unsigned(15 downto 0) := "0000000000000000";
   signal v_py : unsigned(15 downto 0) := "0000000000000000";
   signal v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal v_rho : unsigned(15 downto 0) := "0000000000000000";
-  signal v_S5 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_S5_and : std_logic;
-  signal v_S5_eq : std_logic;
-  signal v_s5_mag : unsigned(15 downto 0) := "0000000000000000";
-  signal v_s_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_s_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_shoulder_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_shoulder_margin_and : std_logic;
-  signal v_shoulder_margin_eq : std_logic;
-  signal v_sing_n : unsigned(15 downto 0) := "0000000000000000";
-  signal v_sing_n_and : std_logic;
-  signal v_sing_n_eq : std_logic;
-  signal v_theta1 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta1_and : std_logic;
-  signal v_theta1_eq : std_logic;
-  signal v_theta1_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta1_reg_and : std_logic;
-  signal v_theta1_reg_eq : std_logic;
-  signal v_theta2 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta2_and : std_logic;
-  signal v_theta2_eq : std_logic;
-  signal v_theta3 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta3_and : std_logic;
-  signal v_theta3_eq : std_logic;
-  signal v_theta4 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta4_and : std_logic;
-  signal v_theta4_eq : std_logic;
-  signal v_theta4_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta4_reg_and : std_logic;
-  signal v_theta4_reg_eq : std_logic;
-  signal v_theta5 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta5_and : std_logic;
-  signal v_theta6 : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta6_and : std_logic;
-  signal v_theta6_eq : std_logic;
-  signal v_theta6_sing : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta6_sing_and : std_logic;
-  signal v_theta6_sing_eq : std_logic;
-  signal v_theta6_vec : unsigned(15 downto 0) := "0000000000000000";
-  signal v_theta6_vec_and : std_logic;
-  signal v_theta6_vec_eq : std_logic;
-  signal v_u_shoulder : unsigned(15 downto 0) := "0000000000000000";
-  signal v_u_shoulder_and : std_logic;
-  signal v_u_shoulder_eq : std_logic;
-  signal v_u_wrist : unsigned(15 downto 0) := "0000000000000000";
-  signal v_u_wrist_and : std_logic;
-  signal v_u_wrist_eq : std_logic;
-  signal v_wrist_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal v_wrist_margin_and : std_logic;
-  signal v_wrist_margin_eq : std_logic;
-  signal v_wrist_n : unsigned(15 downto 0) := "0000000000000000";
-  signal v_wrist_n_and : std_logic;
-  signal v_wrist_n_eq : std_logic;
-  signal v_wrist_o : unsigned(15 downto 0) := "0000000000000000";
-  signal v_wrist_o_and : std_logic;
-  signal v_wrist_o_eq : std_logic;
-  signal v_wrist_rest : unsigned(15 downto 0) := "0000000000000000";
-  signal v_wrist_rest_and : std_logic;
-  signal v_wrist_rest_eq : std_logic;
-  signal v_wrist_sum : unsigned(15 downto 0) := "0000000000000000";
-  signal v_wrist_sum_and : std_logic;
-  signal v_wrist_sum_eq : std_logic;
-  signal word : unsigned(75 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal word : unsigned(79 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal word_eq : std_logic;
   signal word_eq_2 : std_logic;
   signal word_eq_3 : std_logic;
@@ -2541,12 +1644,97 @@ architecture rtl of ikcordic_top is
   signal word_eq_108 : std_logic;
   signal word_eq_109 : std_logic;
   signal word_eq_110 : std_logic;
+  signal word_eq_111 : std_logic;
+  signal word_eq_112 : std_logic;
+  signal word_eq_113 : std_logic;
+  signal word_eq_114 : std_logic;
+  signal word_eq_115 : std_logic;
+  signal word_eq_116 : std_logic;
+  signal word_eq_117 : std_logic;
+  signal word_eq_118 : std_logic;
+  signal word_eq_119 : std_logic;
+  signal word_eq_120 : std_logic;
+  signal word_eq_121 : std_logic;
+  signal word_eq_122 : std_logic;
+  signal word_eq_123 : std_logic;
+  signal word_eq_124 : std_logic;
+  signal word_eq_125 : std_logic;
+  signal word_eq_126 : std_logic;
+  signal word_eq_127 : std_logic;
+  signal word_eq_128 : std_logic;
+  signal word_eq_129 : std_logic;
+  signal word_eq_130 : std_logic;
+  signal word_eq_131 : std_logic;
+  signal word_eq_132 : std_logic;
+  signal word_eq_133 : std_logic;
+  signal word_eq_134 : std_logic;
+  signal word_eq_135 : std_logic;
+  signal word_eq_136 : std_logic;
+  signal word_eq_137 : std_logic;
+  signal word_eq_138 : std_logic;
+  signal word_eq_139 : std_logic;
+  signal word_eq_140 : std_logic;
+  signal word_eq_141 : std_logic;
+  signal word_eq_142 : std_logic;
+  signal word_eq_143 : std_logic;
+  signal word_eq_144 : std_logic;
+  signal word_eq_145 : std_logic;
+  signal word_eq_146 : std_logic;
+  signal word_eq_147 : std_logic;
+  signal word_eq_148 : std_logic;
+  signal word_eq_149 : std_logic;
+  signal word_eq_150 : std_logic;
+  signal word_eq_151 : std_logic;
+  signal word_eq_152 : std_logic;
+  signal word_eq_153 : std_logic;
+  signal word_eq_154 : std_logic;
+  signal word_eq_155 : std_logic;
+  signal word_eq_156 : std_logic;
+  signal word_eq_157 : std_logic;
+  signal word_eq_158 : std_logic;
+  signal word_eq_159 : std_logic;
+  signal word_eq_160 : std_logic;
+  signal word_eq_161 : std_logic;
+  signal word_eq_162 : std_logic;
+  signal word_eq_163 : std_logic;
+  signal word_eq_164 : std_logic;
+  signal word_eq_165 : std_logic;
+  signal word_eq_166 : std_logic;
+  signal word_eq_167 : std_logic;
+  signal word_eq_168 : std_logic;
+  signal word_eq_169 : std_logic;
+  signal word_eq_170 : std_logic;
+  signal word_eq_171 : std_logic;
+  signal word_eq_172 : std_logic;
+  signal word_eq_173 : std_logic;
+  signal word_eq_174 : std_logic;
+  signal word_eq_175 : std_logic;
+  signal word_eq_176 : std_logic;
+  signal word_eq_177 : std_logic;
+  signal word_eq_178 : std_logic;
+  signal word_eq_179 : std_logic;
+  signal word_eq_180 : std_logic;
+  signal word_eq_181 : std_logic;
+  signal word_eq_182 : std_logic;
+  signal word_eq_183 : std_logic;
+  signal word_eq_184 : std_logic;
+  signal word_eq_185 : std_logic;
+  signal word_eq_186 : std_logic;
+  signal word_eq_187 : std_logic;
+  signal word_eq_188 : std_logic;
+  signal word_eq_189 : std_logic;
+  signal word_eq_190 : std_logic;
+  signal word_eq_191 : std_logic;
   signal word_logic_not : std_logic;
-  signal word_next : unsigned(75 downto 0);
+  signal word_next : unsigned(79 downto 0);
+  signal word_reduce_or : std_logic;
+  signal word_reduce_or_2 : std_logic;
+  signal word_reduce_or_3 : std_logic;
+  signal wp_en : std_logic;
   signal write_start : std_logic;
   signal write_start_mux : std_logic;
 begin
-  gdb_r <= gdb_r_reg;
+  gdb_r <= gdb_r_int;
   hold <= bus_first;
   done <= done_flag;
   err <= err_flag;
@@ -2571,71 +1759,71 @@ begin
         "00000")), 23));
   cordic_pre_y_neg_2 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
   cordic_pre_y_sub <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
-  t61 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t77 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t130 <= '1' when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
+  t146 <= '1' when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
   cordic_pre_y_mux <= unsigned'(cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
         cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
-        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2) when t130 = '1' else unsigned'(cordic_in_x(15) &
+        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2) when t146 = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x);
-  t131 <= '1' when signed(unsigned'(cordic_in_z &
+  t147 <= '1' when signed(unsigned'(cordic_in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else '0';
-  t141 <= '1' when signed(unsigned'(cordic_in_z &
+  t157 <= '1' when signed(unsigned'(cordic_in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else '0';
   cordic_pre_x_mux_3 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000") when t141 = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
+        "00000") when t157 = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
         "00000");
-  cordic_pre_x_mux_4 <= cordic_pre_x_neg when t131 = '1' else cordic_pre_x_mux_3;
-  cordic_pre_y_mux_3 <= cordic_pre_y_neg when t141 = '1' else unsigned'(cordic_in_y(15) &
+  cordic_pre_x_mux_4 <= cordic_pre_x_neg when t147 = '1' else cordic_pre_x_mux_3;
+  cordic_pre_y_mux_3 <= cordic_pre_y_neg when t157 = '1' else unsigned'(cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y & "00000");
   cordic_pre_y_mux_4 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000") when t131 = '1' else cordic_pre_y_mux_3;
-  cordic_pre_z_mux_3 <= unsigned'(t61(21) & t61) when t141 = '1' else unsigned'(cordic_in_z(15) &
+        "00000") when t147 = '1' else cordic_pre_y_mux_3;
+  cordic_pre_z_mux_3 <= unsigned'(t77(21) & t77) when t157 = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  t142 <= '1' when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
-  cordic_pre_y_mux_2 <= cordic_pre_y_mux when t142 = '1' else unsigned'(cordic_in_y(15) &
+  t158 <= '1' when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
+  cordic_pre_y_mux_2 <= cordic_pre_y_mux when t158 = '1' else unsigned'(cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y);
-  t152 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
-  cordic_pre_abs_y <= t152(15 downto 0) when cordic_pre_abs_y_lt = '1' else cordic_in_y;
+  t168 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
+  cordic_pre_abs_y <= t168(15 downto 0) when cordic_pre_abs_y_lt = '1' else cordic_in_y;
   cordic_pre_dom_err_ge <= '1' when signed(unsigned'("0" &
         cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else '0';
   cordic_pre_dom_err_or_3 <= cordic_pre_dom_err_le or cordic_pre_dom_err_ge;
   cordic_pre_x_mux <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
         cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y) when t130 = '1' else unsigned'(t152(16) & t152(16) & t152(16) & t152(16) &
-        t152(16) & t152(16) & t152);
-  cordic_pre_x_mux_2 <= cordic_pre_x_mux when t142 = '1' else unsigned'(cordic_in_x(15) &
+        cordic_in_y) when t146 = '1' else unsigned'(t168(16) & t168(16) & t168(16) & t168(16) &
+        t168(16) & t168(16) & t168);
+  cordic_pre_x_mux_2 <= cordic_pre_x_mux when t158 = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
         cordic_in_x(15) & cordic_in_x);
-  t171 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else '0';
-  t172 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else '0';
-  t173 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else '0';
-  cordic_pre_dom_err <= cordic_pre_dom_err_or_3 when t172 = '1' else
-      cordic_pre_dom_err_or_2 when t173 = '1' else
-      cordic_pre_dom_err_and when t171 = '1' else
+  t187 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else '0';
+  t188 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else '0';
+  cordic_pre_z_reduce_or <= '1' when unsigned'(t187 & t188) /= 0 else '0';
+  t189 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else '0';
+  cordic_pre_dom_err <= cordic_pre_dom_err_or_3 when t187 = '1' else
+      cordic_pre_dom_err_or_2 when t188 = '1' else
+      cordic_pre_dom_err_and when t189 = '1' else
       cordic_pre_dom_err_or;
   cordic_pre_x_next <= unsigned'(cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
         cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
-        cordic_pre_x_add) when t172 = '1' else
-      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t173 = '1' else
-      cordic_pre_x_mux_2 when t171 = '1' else
+        cordic_pre_x_add) when t187 = '1' else
+      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t188 = '1' else
+      cordic_pre_x_mux_2 when t189 = '1' else
       cordic_pre_x_mux_4;
   cordic_pre_y_next <= unsigned'(cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
         cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
-        cordic_pre_y_sub) when t172 = '1' else
-      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t173 = '1' else
-      cordic_pre_y_mux_2 when t171 = '1' else
+        cordic_pre_y_sub) when t187 = '1' else
+      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t188 = '1' else
+      cordic_pre_y_mux_2 when t189 = '1' else
       cordic_pre_y_mux_4;
-  cordic_pre_z_reduce_or <= '1' when unsigned'(t172 & t173) /= 0 else '0';
-  t176 <= unsigned(resize(signed(unsigned'(cordic_in_z &
+  t192 <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 22)) - unsigned'("0000110010010000111111");
-  cordic_pre_z_mux <= unsigned'(t61(21) & t61) when t130 = '1' else unsigned'(t176(21) & t176);
-  cordic_pre_z_mux_2 <= cordic_pre_z_mux when t142 = '1' else unsigned'(cordic_in_z(15) &
+  cordic_pre_z_mux <= unsigned'(t77(21) & t77) when t146 = '1' else unsigned'(t192(21) & t192);
+  cordic_pre_z_mux_2 <= cordic_pre_z_mux when t158 = '1' else unsigned'(cordic_in_z(15) &
         cordic_in_z(15) & cordic_in_z & "00000");
-  cordic_pre_z_mux_4 <= unsigned'(t176(21) & t176) when t131 = '1' else cordic_pre_z_mux_3;
-  cordic_pre_z_next <= cordic_pre_z_mux_2 when t171 = '1' else
+  cordic_pre_z_mux_4 <= unsigned'(t192(21) & t192) when t147 = '1' else cordic_pre_z_mux_3;
+  cordic_pre_z_next <= cordic_pre_z_mux_2 when t189 = '1' else
       unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
         "00000") when cordic_pre_z_reduce_or = '1' else
       cordic_pre_z_mux_4;
@@ -2742,47 +1930,47 @@ begin
   cordic_scl_y_sub <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
   cordic_scl_y_sub_2 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
   cordic_scl_y_mux_2 <= cordic_scl_y_sub when cordic_msr_neg = '1' else cordic_scl_y_sub_2;
-  t62 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
-  cordic_scl_x_shl <= shift_left(cordic_msr_x, to_integer(t62));
-  cordic_scl_y_shl <= shift_left(cordic_msr_y, to_integer(t62));
-  t63 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
-  cordic_scl_x_shl_2 <= shift_left(resize(cordic_scl_x_add, 23), to_integer(t63));
-  cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(cordic_scl_y_mux_2), 23)), to_integer(t63));
-  t128 <= cordic_msr_ori and cordic_msr_mode;
-  t154 <= not cordic_msr_mode;
-  t126 <= cordic_msr_ori and t154;
-  t155 <= not cordic_msr_err;
-  t127 <= t126 and t155;
-  cordic_scl_er_mux <= cordic_msr_kc when t127 = '1' else unsigned'("0000");
-  cordic_scl_x_mux <= cordic_scl_x_shl when t127 = '1' else cordic_msr_x;
-  cordic_scl_y_mux <= cordic_scl_y_shl when t127 = '1' else cordic_msr_y;
-  t129 <= t128 and t155;
-  cordic_scl_er <= cordic_scl_er_add when t129 = '1' else unsigned'("0" & cordic_scl_er_mux);
-  cordic_scl_x_next <= cordic_scl_x_shl_2 when t129 = '1' else cordic_scl_x_mux;
-  cordic_scl_y_next <= cordic_scl_y_shl_2 when t129 = '1' else cordic_scl_y_mux;
-  t162 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
-  t163 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
-  t164 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
-  t165 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
-  t166 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
-  t167 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
-  t168 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
-  t169 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
-  t170 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
-  t161 <= unsigned'("11000111101000000110") when t162 = '1' else
-      unsigned'("10110001011100100001") when t163 = '1' else
-      unsigned'("10011011010000111101") when t164 = '1' else
-      unsigned'("10000101000101011001") when t165 = '1' else
-      unsigned'("01101110111001110101") when t166 = '1' else
-      unsigned'("01011000101110010001") when t167 = '1' else
-      unsigned'("01000010100010101101") when t168 = '1' else
-      unsigned'("00101100010111001000") when t169 = '1' else
-      unsigned'("00010110001011100100") when t170 = '1' else
+  t78 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
+  cordic_scl_x_shl <= shift_left(cordic_msr_x, to_integer(t78));
+  cordic_scl_y_shl <= shift_left(cordic_msr_y, to_integer(t78));
+  t79 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
+  cordic_scl_x_shl_2 <= shift_left(resize(cordic_scl_x_add, 23), to_integer(t79));
+  cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(cordic_scl_y_mux_2), 23)), to_integer(t79));
+  t144 <= cordic_msr_ori and cordic_msr_mode;
+  t170 <= not cordic_msr_mode;
+  t142 <= cordic_msr_ori and t170;
+  t171 <= not cordic_msr_err;
+  t143 <= t142 and t171;
+  cordic_scl_er_mux <= cordic_msr_kc when t143 = '1' else unsigned'("0000");
+  cordic_scl_x_mux <= cordic_scl_x_shl when t143 = '1' else cordic_msr_x;
+  cordic_scl_y_mux <= cordic_scl_y_shl when t143 = '1' else cordic_msr_y;
+  t145 <= t144 and t171;
+  cordic_scl_er <= cordic_scl_er_add when t145 = '1' else unsigned'("0" & cordic_scl_er_mux);
+  cordic_scl_x_next <= cordic_scl_x_shl_2 when t145 = '1' else cordic_scl_x_mux;
+  cordic_scl_y_next <= cordic_scl_y_shl_2 when t145 = '1' else cordic_scl_y_mux;
+  t178 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
+  t179 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
+  t180 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
+  t181 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
+  t182 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
+  t183 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
+  t184 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
+  t185 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
+  t186 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
+  t177 <= unsigned'("11000111101000000110") when t178 = '1' else
+      unsigned'("10110001011100100001") when t179 = '1' else
+      unsigned'("10011011010000111101") when t180 = '1' else
+      unsigned'("10000101000101011001") when t181 = '1' else
+      unsigned'("01101110111001110101") when t182 = '1' else
+      unsigned'("01011000101110010001") when t183 = '1' else
+      unsigned'("01000010100010101101") when t184 = '1' else
+      unsigned'("00101100010111001000") when t185 = '1' else
+      unsigned'("00010110001011100100") when t186 = '1' else
       unsigned'("00000000000000000000");
-  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t161)), 23));
-  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t161)), 23));
+  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t177)), 23));
+  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t177)), 23));
   cordic_scl_z_mux <= cordic_scl_z_sub when cordic_msr_neg = '1' else cordic_scl_z_add;
-  cordic_scl_z_next <= cordic_scl_z_mux when t129 = '1' else cordic_msr_z;
+  cordic_scl_z_next <= cordic_scl_z_mux when t145 = '1' else cordic_msr_z;
 
   -- ==== cordic s00 ====
   cordic_s00_ge <= '1' when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else '0';
@@ -2790,21 +1978,21 @@ begin
   cordic_s00_pos <= cordic_s00_lt when cordic_scl_ori = '1' else cordic_s00_ge;
   cordic_s00_x_not <= not cordic_scl_mode;
   cordic_s00_x_xor <= cordic_s00_pos xor cordic_s00_x_not;
-  t64 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t65 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t177 <= unsigned'("0001100100111111") when cordic_scl_mode = '1' else unsigned'("1001001000100000");
-  cordic_s00_z_add <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t177)), 23));
-  cordic_s00_z_sub <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t177)), 23));
+  t80 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
+  t81 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
+  t193 <= unsigned'("0001100100111111") when cordic_scl_mode = '1' else unsigned'("1001001000100000");
+  cordic_s00_z_add <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t193)), 23));
+  cordic_s00_z_sub <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t193)), 23));
   cordic_s00_z_mux <= cordic_s00_z_sub when cordic_s00_pos = '1' else cordic_s00_z_add;
   cordic_s00_z_next <= cordic_scl_z when cordic_scl_err = '1' else cordic_s00_z_mux;
-  t187 <= t64(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_y;
-  cordic_s00_x_add <= cordic_scl_x + t187;
-  cordic_s00_x_sub <= cordic_scl_x - t187;
+  t203 <= t80(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_y;
+  cordic_s00_x_add <= cordic_scl_x + t203;
+  cordic_s00_x_sub <= cordic_scl_x - t203;
   cordic_s00_x_mux <= cordic_s00_x_add when cordic_s00_x_xor = '1' else cordic_s00_x_sub;
   cordic_s00_x_next <= cordic_scl_x when cordic_scl_err = '1' else cordic_s00_x_mux;
-  t188 <= t65(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_x;
-  cordic_s00_y_add <= cordic_scl_y + t188;
-  cordic_s00_y_sub <= cordic_scl_y - t188;
+  t204 <= t81(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_x;
+  cordic_s00_y_add <= cordic_scl_y + t204;
+  cordic_s00_y_sub <= cordic_scl_y - t204;
   cordic_s00_y_mux <= cordic_s00_y_add when cordic_s00_pos = '1' else cordic_s00_y_sub;
   cordic_s00_y_next <= cordic_scl_y when cordic_scl_err = '1' else cordic_s00_y_mux;
 
@@ -2814,23 +2002,23 @@ begin
   cordic_s01_pos <= cordic_s01_lt when cordic_s00_ori = '1' else cordic_s01_ge;
   cordic_s01_x_not <= not cordic_s00_mode;
   cordic_s01_x_xor <= cordic_s01_pos xor cordic_s01_x_not;
-  t66 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t67 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t68 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t69 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t178 <= unsigned'("000001011000101") when cordic_s00_mode = '1' else unsigned'("110110101100011");
-  cordic_s01_z_add <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t178)), 23));
-  cordic_s01_z_sub <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t178)), 23));
+  t82 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
+  t83 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
+  t84 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
+  t85 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
+  t194 <= unsigned'("000001011000101") when cordic_s00_mode = '1' else unsigned'("110110101100011");
+  cordic_s01_z_add <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t194)), 23));
+  cordic_s01_z_sub <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t194)), 23));
   cordic_s01_z_mux <= cordic_s01_z_sub when cordic_s01_pos = '1' else cordic_s01_z_add;
   cordic_s01_z_next <= cordic_s00_z when cordic_s00_err = '1' else cordic_s01_z_mux;
-  t189 <= unsigned'(t66(23) & t66(23 downto 2)) when cordic_s00_mode = '1' else t67(23 downto 1);
-  cordic_s01_x_add <= cordic_s00_x + t189;
-  cordic_s01_x_sub <= cordic_s00_x - t189;
+  t205 <= unsigned'(t82(23) & t82(23 downto 2)) when cordic_s00_mode = '1' else t83(23 downto 1);
+  cordic_s01_x_add <= cordic_s00_x + t205;
+  cordic_s01_x_sub <= cordic_s00_x - t205;
   cordic_s01_x_mux <= cordic_s01_x_add when cordic_s01_x_xor = '1' else cordic_s01_x_sub;
   cordic_s01_x_next <= cordic_s00_x when cordic_s00_err = '1' else cordic_s01_x_mux;
-  t190 <= unsigned'(t68(23) & t68(23 downto 2)) when cordic_s00_mode = '1' else t69(23 downto 1);
-  cordic_s01_y_add <= cordic_s00_y + t190;
-  cordic_s01_y_sub <= cordic_s00_y - t190;
+  t206 <= unsigned'(t84(23) & t84(23 downto 2)) when cordic_s00_mode = '1' else t85(23 downto 1);
+  cordic_s01_y_add <= cordic_s00_y + t206;
+  cordic_s01_y_sub <= cordic_s00_y - t206;
   cordic_s01_y_mux <= cordic_s01_y_add when cordic_s01_pos = '1' else cordic_s01_y_sub;
   cordic_s01_y_next <= cordic_s00_y when cordic_s00_err = '1' else cordic_s01_y_mux;
 
@@ -2840,25 +2028,25 @@ begin
   cordic_s02_pos <= cordic_s02_lt when cordic_s01_ori = '1' else cordic_s02_ge;
   cordic_s02_x_not <= not cordic_s01_mode;
   cordic_s02_x_xor <= cordic_s02_pos xor cordic_s02_x_not;
-  t70 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t71 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t72 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t73 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t179 <= unsigned'("00000001010110") when cordic_s01_mode = '1' else unsigned'("11110101101110");
-  cordic_s02_z_add <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t179)), 23));
-  cordic_s02_z_sub <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t179)), 23));
+  t86 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
+  t87 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
+  t88 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
+  t89 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
+  t195 <= unsigned'("00000001010110") when cordic_s01_mode = '1' else unsigned'("11110101101110");
+  cordic_s02_z_add <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t195)), 23));
+  cordic_s02_z_sub <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t195)), 23));
   cordic_s02_z_mux <= cordic_s02_z_sub when cordic_s02_pos = '1' else cordic_s02_z_add;
   cordic_s02_z_next <= cordic_s01_z when cordic_s01_err = '1' else cordic_s02_z_mux;
-  t191 <= unsigned'(t70(23) & t70(23) &
-        t70(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t71(23) & t71(23 downto 2));
-  cordic_s02_x_add <= cordic_s01_x + t191;
-  cordic_s02_x_sub <= cordic_s01_x - t191;
+  t207 <= unsigned'(t86(23) & t86(23) &
+        t86(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t87(23) & t87(23 downto 2));
+  cordic_s02_x_add <= cordic_s01_x + t207;
+  cordic_s02_x_sub <= cordic_s01_x - t207;
   cordic_s02_x_mux <= cordic_s02_x_add when cordic_s02_x_xor = '1' else cordic_s02_x_sub;
   cordic_s02_x_next <= cordic_s01_x when cordic_s01_err = '1' else cordic_s02_x_mux;
-  t192 <= unsigned'(t72(23) & t72(23) &
-        t72(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t73(23) & t73(23 downto 2));
-  cordic_s02_y_add <= cordic_s01_y + t192;
-  cordic_s02_y_sub <= cordic_s01_y - t192;
+  t208 <= unsigned'(t88(23) & t88(23) &
+        t88(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t89(23) & t89(23 downto 2));
+  cordic_s02_y_add <= cordic_s01_y + t208;
+  cordic_s02_y_sub <= cordic_s01_y - t208;
   cordic_s02_y_mux <= cordic_s02_y_add when cordic_s02_pos = '1' else cordic_s02_y_sub;
   cordic_s02_y_next <= cordic_s01_y when cordic_s01_err = '1' else cordic_s02_y_mux;
 
@@ -2868,27 +2056,27 @@ begin
   cordic_s03_pos <= cordic_s03_lt when cordic_s02_ori = '1' else cordic_s03_ge;
   cordic_s03_x_not <= not cordic_s02_mode;
   cordic_s03_x_xor <= cordic_s03_pos xor cordic_s03_x_not;
-  t74 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t75 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t76 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t77 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t180 <= unsigned'("0000000001011") when cordic_s02_mode = '1' else unsigned'("1111110101011");
-  cordic_s03_z_add <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t180)), 23));
-  cordic_s03_z_sub <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t180)), 23));
+  t90 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
+  t91 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
+  t92 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
+  t93 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
+  t196 <= unsigned'("0000000001011") when cordic_s02_mode = '1' else unsigned'("1111110101011");
+  cordic_s03_z_add <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t196)), 23));
+  cordic_s03_z_sub <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t196)), 23));
   cordic_s03_z_mux <= cordic_s03_z_sub when cordic_s03_pos = '1' else cordic_s03_z_add;
   cordic_s03_z_next <= cordic_s02_z when cordic_s02_err = '1' else cordic_s03_z_mux;
-  t193 <= unsigned'(t74(23) & t74(23) & t74(23) &
-        t74(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t75(23) & t75(23) &
-        t75(23 downto 3));
-  cordic_s03_x_add <= cordic_s02_x + t193;
-  cordic_s03_x_sub <= cordic_s02_x - t193;
+  t209 <= unsigned'(t90(23) & t90(23) & t90(23) &
+        t90(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t91(23) & t91(23) &
+        t91(23 downto 3));
+  cordic_s03_x_add <= cordic_s02_x + t209;
+  cordic_s03_x_sub <= cordic_s02_x - t209;
   cordic_s03_x_mux <= cordic_s03_x_add when cordic_s03_x_xor = '1' else cordic_s03_x_sub;
   cordic_s03_x_next <= cordic_s02_x when cordic_s02_err = '1' else cordic_s03_x_mux;
-  t194 <= unsigned'(t76(23) & t76(23) & t76(23) &
-        t76(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t77(23) & t77(23) &
-        t77(23 downto 3));
-  cordic_s03_y_add <= cordic_s02_y + t194;
-  cordic_s03_y_sub <= cordic_s02_y - t194;
+  t210 <= unsigned'(t92(23) & t92(23) & t92(23) &
+        t92(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t93(23) & t93(23) &
+        t93(23 downto 3));
+  cordic_s03_y_add <= cordic_s02_y + t210;
+  cordic_s03_y_sub <= cordic_s02_y - t210;
   cordic_s03_y_mux <= cordic_s03_y_add when cordic_s03_pos = '1' else cordic_s03_y_sub;
   cordic_s03_y_next <= cordic_s02_y when cordic_s02_err = '1' else cordic_s03_y_mux;
 
@@ -2898,19 +2086,19 @@ begin
   cordic_s04_pos <= cordic_s04_lt when cordic_s03_ori = '1' else cordic_s04_ge;
   cordic_s04_x_not <= not cordic_s03_mode;
   cordic_s04_x_xor <= cordic_s04_pos xor cordic_s04_x_not;
-  t78 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  cordic_s04_x_add <= cordic_s03_x + unsigned(resize(signed(t78(23 downto 4)), 23));
-  cordic_s04_x_sub <= cordic_s03_x - unsigned(resize(signed(t78(23 downto 4)), 23));
+  t94 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
+  cordic_s04_x_add <= cordic_s03_x + unsigned(resize(signed(t94(23 downto 4)), 23));
+  cordic_s04_x_sub <= cordic_s03_x - unsigned(resize(signed(t94(23 downto 4)), 23));
   cordic_s04_x_mux <= cordic_s04_x_add when cordic_s04_x_xor = '1' else cordic_s04_x_sub;
   cordic_s04_x_next <= cordic_s03_x when cordic_s03_err = '1' else cordic_s04_x_mux;
-  t79 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  cordic_s04_y_add <= cordic_s03_y + unsigned(resize(signed(t79(23 downto 4)), 23));
-  cordic_s04_y_sub <= cordic_s03_y - unsigned(resize(signed(t79(23 downto 4)), 23));
+  t95 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
+  cordic_s04_y_add <= cordic_s03_y + unsigned(resize(signed(t95(23 downto 4)), 23));
+  cordic_s04_y_sub <= cordic_s03_y - unsigned(resize(signed(t95(23 downto 4)), 23));
   cordic_s04_y_mux <= cordic_s04_y_add when cordic_s04_pos = '1' else cordic_s04_y_sub;
   cordic_s04_y_next <= cordic_s03_y when cordic_s03_err = '1' else cordic_s04_y_mux;
-  t181 <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("01111111110101");
-  cordic_s04_z_add <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t181)), 23));
-  cordic_s04_z_sub <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t181)), 23));
+  t197 <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("01111111110101");
+  cordic_s04_z_add <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t197)), 23));
+  cordic_s04_z_sub <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t197)), 23));
   cordic_s04_z_mux <= cordic_s04_z_sub when cordic_s04_pos = '1' else cordic_s04_z_add;
   cordic_s04_z_next <= cordic_s03_z when cordic_s03_err = '1' else cordic_s04_z_mux;
 
@@ -2920,19 +2108,19 @@ begin
   cordic_s05_pos <= cordic_s05_lt when cordic_s04_ori = '1' else cordic_s05_ge;
   cordic_s05_x_not <= not cordic_s04_mode;
   cordic_s05_x_xor <= cordic_s05_pos xor cordic_s05_x_not;
-  t80 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  cordic_s05_x_add <= cordic_s04_x + unsigned(resize(signed(t80(23 downto 5)), 23));
-  cordic_s05_x_sub <= cordic_s04_x - unsigned(resize(signed(t80(23 downto 5)), 23));
+  t96 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
+  cordic_s05_x_add <= cordic_s04_x + unsigned(resize(signed(t96(23 downto 5)), 23));
+  cordic_s05_x_sub <= cordic_s04_x - unsigned(resize(signed(t96(23 downto 5)), 23));
   cordic_s05_x_mux <= cordic_s05_x_add when cordic_s05_x_xor = '1' else cordic_s05_x_sub;
   cordic_s05_x_next <= cordic_s04_x when cordic_s04_err = '1' else cordic_s05_x_mux;
-  t81 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  cordic_s05_y_add <= cordic_s04_y + unsigned(resize(signed(t81(23 downto 5)), 23));
-  cordic_s05_y_sub <= cordic_s04_y - unsigned(resize(signed(t81(23 downto 5)), 23));
+  t97 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
+  cordic_s05_y_add <= cordic_s04_y + unsigned(resize(signed(t97(23 downto 5)), 23));
+  cordic_s05_y_sub <= cordic_s04_y - unsigned(resize(signed(t97(23 downto 5)), 23));
   cordic_s05_y_mux <= cordic_s05_y_add when cordic_s05_pos = '1' else cordic_s05_y_sub;
   cordic_s05_y_next <= cordic_s04_y when cordic_s04_err = '1' else cordic_s05_y_mux;
-  t182 <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
-  cordic_s05_z_add <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t182)), 23));
-  cordic_s05_z_sub <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t182)), 23));
+  t198 <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
+  cordic_s05_z_add <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t198)), 23));
+  cordic_s05_z_sub <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t198)), 23));
   cordic_s05_z_mux <= cordic_s05_z_sub when cordic_s05_pos = '1' else cordic_s05_z_add;
   cordic_s05_z_next <= cordic_s04_z when cordic_s04_err = '1' else cordic_s05_z_mux;
 
@@ -2946,14 +2134,14 @@ begin
   cordic_s06_z_sub <= cordic_s05_z - unsigned'("00000000000100000000000");
   cordic_s06_z_mux <= cordic_s06_z_sub when cordic_s06_pos = '1' else cordic_s06_z_add;
   cordic_s06_z_next <= cordic_s05_z when cordic_s05_err = '1' else cordic_s06_z_mux;
-  t82 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  cordic_s06_x_add <= cordic_s05_x + unsigned(resize(signed(t82(23 downto 6)), 23));
-  cordic_s06_x_sub <= cordic_s05_x - unsigned(resize(signed(t82(23 downto 6)), 23));
+  t98 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
+  cordic_s06_x_add <= cordic_s05_x + unsigned(resize(signed(t98(23 downto 6)), 23));
+  cordic_s06_x_sub <= cordic_s05_x - unsigned(resize(signed(t98(23 downto 6)), 23));
   cordic_s06_x_mux <= cordic_s06_x_add when cordic_s06_x_xor = '1' else cordic_s06_x_sub;
   cordic_s06_x_next <= cordic_s05_x when cordic_s05_err = '1' else cordic_s06_x_mux;
-  t83 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  cordic_s06_y_add <= cordic_s05_y + unsigned(resize(signed(t83(23 downto 6)), 23));
-  cordic_s06_y_sub <= cordic_s05_y - unsigned(resize(signed(t83(23 downto 6)), 23));
+  t99 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
+  cordic_s06_y_add <= cordic_s05_y + unsigned(resize(signed(t99(23 downto 6)), 23));
+  cordic_s06_y_sub <= cordic_s05_y - unsigned(resize(signed(t99(23 downto 6)), 23));
   cordic_s06_y_mux <= cordic_s06_y_add when cordic_s06_pos = '1' else cordic_s06_y_sub;
   cordic_s06_y_next <= cordic_s05_y when cordic_s05_err = '1' else cordic_s06_y_mux;
 
@@ -2967,14 +2155,14 @@ begin
   cordic_s07_z_sub <= cordic_s06_z - unsigned'("00000000000010000000000");
   cordic_s07_z_mux <= cordic_s07_z_sub when cordic_s07_pos = '1' else cordic_s07_z_add;
   cordic_s07_z_next <= cordic_s06_z when cordic_s06_err = '1' else cordic_s07_z_mux;
-  t84 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  cordic_s07_x_add <= cordic_s06_x + unsigned(resize(signed(t84(23 downto 7)), 23));
-  cordic_s07_x_sub <= cordic_s06_x - unsigned(resize(signed(t84(23 downto 7)), 23));
+  t100 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
+  cordic_s07_x_add <= cordic_s06_x + unsigned(resize(signed(t100(23 downto 7)), 23));
+  cordic_s07_x_sub <= cordic_s06_x - unsigned(resize(signed(t100(23 downto 7)), 23));
   cordic_s07_x_mux <= cordic_s07_x_add when cordic_s07_x_xor = '1' else cordic_s07_x_sub;
   cordic_s07_x_next <= cordic_s06_x when cordic_s06_err = '1' else cordic_s07_x_mux;
-  t85 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  cordic_s07_y_add <= cordic_s06_y + unsigned(resize(signed(t85(23 downto 7)), 23));
-  cordic_s07_y_sub <= cordic_s06_y - unsigned(resize(signed(t85(23 downto 7)), 23));
+  t101 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
+  cordic_s07_y_add <= cordic_s06_y + unsigned(resize(signed(t101(23 downto 7)), 23));
+  cordic_s07_y_sub <= cordic_s06_y - unsigned(resize(signed(t101(23 downto 7)), 23));
   cordic_s07_y_mux <= cordic_s07_y_add when cordic_s07_pos = '1' else cordic_s07_y_sub;
   cordic_s07_y_next <= cordic_s06_y when cordic_s06_err = '1' else cordic_s07_y_mux;
 
@@ -2988,14 +2176,14 @@ begin
   cordic_s08_z_sub <= cordic_s07_z - unsigned'("00000000000001000000000");
   cordic_s08_z_mux <= cordic_s08_z_sub when cordic_s08_pos = '1' else cordic_s08_z_add;
   cordic_s08_z_next <= cordic_s07_z when cordic_s07_err = '1' else cordic_s08_z_mux;
-  t86 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  cordic_s08_x_add <= cordic_s07_x + unsigned(resize(signed(t86(23 downto 8)), 23));
-  cordic_s08_x_sub <= cordic_s07_x - unsigned(resize(signed(t86(23 downto 8)), 23));
+  t102 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
+  cordic_s08_x_add <= cordic_s07_x + unsigned(resize(signed(t102(23 downto 8)), 23));
+  cordic_s08_x_sub <= cordic_s07_x - unsigned(resize(signed(t102(23 downto 8)), 23));
   cordic_s08_x_mux <= cordic_s08_x_add when cordic_s08_x_xor = '1' else cordic_s08_x_sub;
   cordic_s08_x_next <= cordic_s07_x when cordic_s07_err = '1' else cordic_s08_x_mux;
-  t87 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  cordic_s08_y_add <= cordic_s07_y + unsigned(resize(signed(t87(23 downto 8)), 23));
-  cordic_s08_y_sub <= cordic_s07_y - unsigned(resize(signed(t87(23 downto 8)), 23));
+  t103 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
+  cordic_s08_y_add <= cordic_s07_y + unsigned(resize(signed(t103(23 downto 8)), 23));
+  cordic_s08_y_sub <= cordic_s07_y - unsigned(resize(signed(t103(23 downto 8)), 23));
   cordic_s08_y_mux <= cordic_s08_y_add when cordic_s08_pos = '1' else cordic_s08_y_sub;
   cordic_s08_y_next <= cordic_s07_y when cordic_s07_err = '1' else cordic_s08_y_mux;
 
@@ -3009,14 +2197,14 @@ begin
   cordic_s09_z_sub <= cordic_s08_z - unsigned'("00000000000000100000000");
   cordic_s09_z_mux <= cordic_s09_z_sub when cordic_s09_pos = '1' else cordic_s09_z_add;
   cordic_s09_z_next <= cordic_s08_z when cordic_s08_err = '1' else cordic_s09_z_mux;
-  t88 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  cordic_s09_x_add <= cordic_s08_x + unsigned(resize(signed(t88(23 downto 9)), 23));
-  cordic_s09_x_sub <= cordic_s08_x - unsigned(resize(signed(t88(23 downto 9)), 23));
+  t104 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
+  cordic_s09_x_add <= cordic_s08_x + unsigned(resize(signed(t104(23 downto 9)), 23));
+  cordic_s09_x_sub <= cordic_s08_x - unsigned(resize(signed(t104(23 downto 9)), 23));
   cordic_s09_x_mux <= cordic_s09_x_add when cordic_s09_x_xor = '1' else cordic_s09_x_sub;
   cordic_s09_x_next <= cordic_s08_x when cordic_s08_err = '1' else cordic_s09_x_mux;
-  t89 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  cordic_s09_y_add <= cordic_s08_y + unsigned(resize(signed(t89(23 downto 9)), 23));
-  cordic_s09_y_sub <= cordic_s08_y - unsigned(resize(signed(t89(23 downto 9)), 23));
+  t105 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
+  cordic_s09_y_add <= cordic_s08_y + unsigned(resize(signed(t105(23 downto 9)), 23));
+  cordic_s09_y_sub <= cordic_s08_y - unsigned(resize(signed(t105(23 downto 9)), 23));
   cordic_s09_y_mux <= cordic_s09_y_add when cordic_s09_pos = '1' else cordic_s09_y_sub;
   cordic_s09_y_next <= cordic_s08_y when cordic_s08_err = '1' else cordic_s09_y_mux;
 
@@ -3030,14 +2218,14 @@ begin
   cordic_s10_z_sub <= cordic_s09_z - unsigned'("00000000000000010000000");
   cordic_s10_z_mux <= cordic_s10_z_sub when cordic_s10_pos = '1' else cordic_s10_z_add;
   cordic_s10_z_next <= cordic_s09_z when cordic_s09_err = '1' else cordic_s10_z_mux;
-  t90 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  cordic_s10_x_add <= cordic_s09_x + unsigned(resize(signed(t90(23 downto 10)), 23));
-  cordic_s10_x_sub <= cordic_s09_x - unsigned(resize(signed(t90(23 downto 10)), 23));
+  t106 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
+  cordic_s10_x_add <= cordic_s09_x + unsigned(resize(signed(t106(23 downto 10)), 23));
+  cordic_s10_x_sub <= cordic_s09_x - unsigned(resize(signed(t106(23 downto 10)), 23));
   cordic_s10_x_mux <= cordic_s10_x_add when cordic_s10_x_xor = '1' else cordic_s10_x_sub;
   cordic_s10_x_next <= cordic_s09_x when cordic_s09_err = '1' else cordic_s10_x_mux;
-  t91 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  cordic_s10_y_add <= cordic_s09_y + unsigned(resize(signed(t91(23 downto 10)), 23));
-  cordic_s10_y_sub <= cordic_s09_y - unsigned(resize(signed(t91(23 downto 10)), 23));
+  t107 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
+  cordic_s10_y_add <= cordic_s09_y + unsigned(resize(signed(t107(23 downto 10)), 23));
+  cordic_s10_y_sub <= cordic_s09_y - unsigned(resize(signed(t107(23 downto 10)), 23));
   cordic_s10_y_mux <= cordic_s10_y_add when cordic_s10_pos = '1' else cordic_s10_y_sub;
   cordic_s10_y_next <= cordic_s09_y when cordic_s09_err = '1' else cordic_s10_y_mux;
 
@@ -3051,14 +2239,14 @@ begin
   cordic_s11_z_sub <= cordic_s10_z - unsigned'("00000000000000001000000");
   cordic_s11_z_mux <= cordic_s11_z_sub when cordic_s11_pos = '1' else cordic_s11_z_add;
   cordic_s11_z_next <= cordic_s10_z when cordic_s10_err = '1' else cordic_s11_z_mux;
-  t92 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  cordic_s11_x_add <= cordic_s10_x + unsigned(resize(signed(t92(23 downto 11)), 23));
-  cordic_s11_x_sub <= cordic_s10_x - unsigned(resize(signed(t92(23 downto 11)), 23));
+  t108 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
+  cordic_s11_x_add <= cordic_s10_x + unsigned(resize(signed(t108(23 downto 11)), 23));
+  cordic_s11_x_sub <= cordic_s10_x - unsigned(resize(signed(t108(23 downto 11)), 23));
   cordic_s11_x_mux <= cordic_s11_x_add when cordic_s11_x_xor = '1' else cordic_s11_x_sub;
   cordic_s11_x_next <= cordic_s10_x when cordic_s10_err = '1' else cordic_s11_x_mux;
-  t93 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  cordic_s11_y_add <= cordic_s10_y + unsigned(resize(signed(t93(23 downto 11)), 23));
-  cordic_s11_y_sub <= cordic_s10_y - unsigned(resize(signed(t93(23 downto 11)), 23));
+  t109 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
+  cordic_s11_y_add <= cordic_s10_y + unsigned(resize(signed(t109(23 downto 11)), 23));
+  cordic_s11_y_sub <= cordic_s10_y - unsigned(resize(signed(t109(23 downto 11)), 23));
   cordic_s11_y_mux <= cordic_s11_y_add when cordic_s11_pos = '1' else cordic_s11_y_sub;
   cordic_s11_y_next <= cordic_s10_y when cordic_s10_err = '1' else cordic_s11_y_mux;
 
@@ -3072,14 +2260,14 @@ begin
   cordic_s12_z_sub <= cordic_s11_z - unsigned'("00000000000000000100000");
   cordic_s12_z_mux <= cordic_s12_z_sub when cordic_s12_pos = '1' else cordic_s12_z_add;
   cordic_s12_z_next <= cordic_s11_z when cordic_s11_err = '1' else cordic_s12_z_mux;
-  t94 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  cordic_s12_x_add <= cordic_s11_x + unsigned(resize(signed(t94(23 downto 12)), 23));
-  cordic_s12_x_sub <= cordic_s11_x - unsigned(resize(signed(t94(23 downto 12)), 23));
+  t110 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
+  cordic_s12_x_add <= cordic_s11_x + unsigned(resize(signed(t110(23 downto 12)), 23));
+  cordic_s12_x_sub <= cordic_s11_x - unsigned(resize(signed(t110(23 downto 12)), 23));
   cordic_s12_x_mux <= cordic_s12_x_add when cordic_s12_x_xor = '1' else cordic_s12_x_sub;
   cordic_s12_x_next <= cordic_s11_x when cordic_s11_err = '1' else cordic_s12_x_mux;
-  t95 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  cordic_s12_y_add <= cordic_s11_y + unsigned(resize(signed(t95(23 downto 12)), 23));
-  cordic_s12_y_sub <= cordic_s11_y - unsigned(resize(signed(t95(23 downto 12)), 23));
+  t111 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
+  cordic_s12_y_add <= cordic_s11_y + unsigned(resize(signed(t111(23 downto 12)), 23));
+  cordic_s12_y_sub <= cordic_s11_y - unsigned(resize(signed(t111(23 downto 12)), 23));
   cordic_s12_y_mux <= cordic_s12_y_add when cordic_s12_pos = '1' else cordic_s12_y_sub;
   cordic_s12_y_next <= cordic_s11_y when cordic_s11_err = '1' else cordic_s12_y_mux;
 
@@ -3093,14 +2281,14 @@ begin
   cordic_s13_z_sub <= cordic_s12_z - unsigned'("00000000000000000010000");
   cordic_s13_z_mux <= cordic_s13_z_sub when cordic_s13_pos = '1' else cordic_s13_z_add;
   cordic_s13_z_next <= cordic_s12_z when cordic_s12_err = '1' else cordic_s13_z_mux;
-  t96 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  cordic_s13_x_add <= cordic_s12_x + unsigned(resize(signed(t96(23 downto 13)), 23));
-  cordic_s13_x_sub <= cordic_s12_x - unsigned(resize(signed(t96(23 downto 13)), 23));
+  t112 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
+  cordic_s13_x_add <= cordic_s12_x + unsigned(resize(signed(t112(23 downto 13)), 23));
+  cordic_s13_x_sub <= cordic_s12_x - unsigned(resize(signed(t112(23 downto 13)), 23));
   cordic_s13_x_mux <= cordic_s13_x_add when cordic_s13_x_xor = '1' else cordic_s13_x_sub;
   cordic_s13_x_next <= cordic_s12_x when cordic_s12_err = '1' else cordic_s13_x_mux;
-  t97 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  cordic_s13_y_add <= cordic_s12_y + unsigned(resize(signed(t97(23 downto 13)), 23));
-  cordic_s13_y_sub <= cordic_s12_y - unsigned(resize(signed(t97(23 downto 13)), 23));
+  t113 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
+  cordic_s13_y_add <= cordic_s12_y + unsigned(resize(signed(t113(23 downto 13)), 23));
+  cordic_s13_y_sub <= cordic_s12_y - unsigned(resize(signed(t113(23 downto 13)), 23));
   cordic_s13_y_mux <= cordic_s13_y_add when cordic_s13_pos = '1' else cordic_s13_y_sub;
   cordic_s13_y_next <= cordic_s12_y when cordic_s12_err = '1' else cordic_s13_y_mux;
 
@@ -3110,31 +2298,31 @@ begin
   cordic_s14_pos <= cordic_s14_lt when cordic_s13_ori = '1' else cordic_s14_ge;
   cordic_s14_x_not <= not cordic_s13_mode;
   cordic_s14_x_xor <= cordic_s14_pos xor cordic_s14_x_not;
-  t98 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t99 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t100 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t101 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t183 <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("01000");
-  cordic_s14_z_add <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t183)), 23));
-  cordic_s14_z_sub <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t183)), 23));
+  t114 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
+  t115 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
+  t116 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
+  t117 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
+  t199 <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("01000");
+  cordic_s14_z_add <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t199)), 23));
+  cordic_s14_z_sub <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t199)), 23));
   cordic_s14_z_mux <= cordic_s14_z_sub when cordic_s14_pos = '1' else cordic_s14_z_add;
   cordic_s14_z_next <= cordic_s13_z when cordic_s13_err = '1' else cordic_s14_z_mux;
-  t195 <= unsigned'(t98(23) & t98(23) & t98(23) & t98(23) & t98(23) & t98(23) & t98(23) & t98(23) &
-        t98(23) & t98(23) & t98(23) & t98(23) &
-        t98(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t99(23) & t99(23) & t99(23) &
-        t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) & t99(23) &
-        t99(23) & t99(23 downto 14));
-  cordic_s14_x_add <= cordic_s13_x + t195;
-  cordic_s14_x_sub <= cordic_s13_x - t195;
+  t211 <= unsigned'(t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
+        t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
+        t114(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t115(23) & t115(23) & t115(23) &
+        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
+        t115(23) & t115(23) & t115(23 downto 14));
+  cordic_s14_x_add <= cordic_s13_x + t211;
+  cordic_s14_x_sub <= cordic_s13_x - t211;
   cordic_s14_x_mux <= cordic_s14_x_add when cordic_s14_x_xor = '1' else cordic_s14_x_sub;
   cordic_s14_x_next <= cordic_s13_x when cordic_s13_err = '1' else cordic_s14_x_mux;
-  t196 <= unsigned'(t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) & t100(23) &
-        t100(23) & t100(23) & t100(23) & t100(23) & t100(23) &
-        t100(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t101(23) & t101(23) & t101(23) &
-        t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) & t101(23) &
-        t101(23) & t101(23) & t101(23 downto 14));
-  cordic_s14_y_add <= cordic_s13_y + t196;
-  cordic_s14_y_sub <= cordic_s13_y - t196;
+  t212 <= unsigned'(t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
+        t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
+        t116(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t117(23) & t117(23) & t117(23) &
+        t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) &
+        t117(23) & t117(23) & t117(23 downto 14));
+  cordic_s14_y_add <= cordic_s13_y + t212;
+  cordic_s14_y_sub <= cordic_s13_y - t212;
   cordic_s14_y_mux <= cordic_s14_y_add when cordic_s14_pos = '1' else cordic_s14_y_sub;
   cordic_s14_y_next <= cordic_s13_y when cordic_s13_err = '1' else cordic_s14_y_mux;
 
@@ -3144,31 +2332,31 @@ begin
   cordic_s15_pos <= cordic_s15_lt when cordic_s14_ori = '1' else cordic_s15_ge;
   cordic_s15_x_not <= not cordic_s14_mode;
   cordic_s15_x_xor <= cordic_s15_pos xor cordic_s15_x_not;
-  t102 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t103 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t104 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t105 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t184 <= unsigned'("1000") when cordic_s14_mode = '1' else unsigned'("0100");
-  cordic_s15_z_add <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t184)), 23));
-  cordic_s15_z_sub <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t184)), 23));
+  t118 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
+  t119 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
+  t120 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
+  t121 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
+  t200 <= unsigned'("1000") when cordic_s14_mode = '1' else unsigned'("0100");
+  cordic_s15_z_add <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t200)), 23));
+  cordic_s15_z_sub <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t200)), 23));
   cordic_s15_z_mux <= cordic_s15_z_sub when cordic_s15_pos = '1' else cordic_s15_z_add;
   cordic_s15_z_next <= cordic_s14_z when cordic_s14_err = '1' else cordic_s15_z_mux;
-  t197 <= unsigned'(t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
-        t102(23) & t102(23) & t102(23) & t102(23) & t102(23) & t102(23) &
-        t102(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t103(23) & t103(23) & t103(23) &
-        t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) & t103(23) &
-        t103(23) & t103(23) & t103(23) & t103(23 downto 15));
-  cordic_s15_x_add <= cordic_s14_x + t197;
-  cordic_s15_x_sub <= cordic_s14_x - t197;
+  t213 <= unsigned'(t118(23) & t118(23) & t118(23) & t118(23) & t118(23) & t118(23) & t118(23) &
+        t118(23) & t118(23) & t118(23) & t118(23) & t118(23) & t118(23) &
+        t118(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t119(23) & t119(23) & t119(23) &
+        t119(23) & t119(23) & t119(23) & t119(23) & t119(23) & t119(23) & t119(23) & t119(23) &
+        t119(23) & t119(23) & t119(23) & t119(23 downto 15));
+  cordic_s15_x_add <= cordic_s14_x + t213;
+  cordic_s15_x_sub <= cordic_s14_x - t213;
   cordic_s15_x_mux <= cordic_s15_x_add when cordic_s15_x_xor = '1' else cordic_s15_x_sub;
   cordic_s15_x_next <= cordic_s14_x when cordic_s14_err = '1' else cordic_s15_x_mux;
-  t198 <= unsigned'(t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) &
-        t104(23) & t104(23) & t104(23) & t104(23) & t104(23) & t104(23) &
-        t104(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t105(23) & t105(23) & t105(23) &
-        t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) & t105(23) &
-        t105(23) & t105(23) & t105(23) & t105(23 downto 15));
-  cordic_s15_y_add <= cordic_s14_y + t198;
-  cordic_s15_y_sub <= cordic_s14_y - t198;
+  t214 <= unsigned'(t120(23) & t120(23) & t120(23) & t120(23) & t120(23) & t120(23) & t120(23) &
+        t120(23) & t120(23) & t120(23) & t120(23) & t120(23) & t120(23) &
+        t120(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t121(23) & t121(23) & t121(23) &
+        t121(23) & t121(23) & t121(23) & t121(23) & t121(23) & t121(23) & t121(23) & t121(23) &
+        t121(23) & t121(23) & t121(23) & t121(23 downto 15));
+  cordic_s15_y_add <= cordic_s14_y + t214;
+  cordic_s15_y_sub <= cordic_s14_y - t214;
   cordic_s15_y_mux <= cordic_s15_y_add when cordic_s15_pos = '1' else cordic_s15_y_sub;
   cordic_s15_y_next <= cordic_s14_y when cordic_s14_err = '1' else cordic_s15_y_mux;
 
@@ -3178,31 +2366,31 @@ begin
   cordic_s16_pos <= cordic_s16_lt when cordic_s15_ori = '1' else cordic_s16_ge;
   cordic_s16_x_not <= not cordic_s15_mode;
   cordic_s16_x_xor <= cordic_s16_pos xor cordic_s16_x_not;
-  t106 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t107 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t108 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t109 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t185 <= unsigned'("100") when cordic_s15_mode = '1' else unsigned'("010");
-  cordic_s16_z_add <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t185)), 23));
-  cordic_s16_z_sub <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t185)), 23));
+  t122 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
+  t123 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
+  t124 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
+  t125 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
+  t201 <= unsigned'("100") when cordic_s15_mode = '1' else unsigned'("010");
+  cordic_s16_z_add <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t201)), 23));
+  cordic_s16_z_sub <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t201)), 23));
   cordic_s16_z_mux <= cordic_s16_z_sub when cordic_s16_pos = '1' else cordic_s16_z_add;
   cordic_s16_z_next <= cordic_s15_z when cordic_s15_err = '1' else cordic_s16_z_mux;
-  t199 <= unsigned'(t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
-        t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) & t106(23) &
-        t106(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t107(23) & t107(23) & t107(23) &
-        t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) & t107(23) &
-        t107(23) & t107(23) & t107(23) & t107(23) & t107(23 downto 16));
-  cordic_s16_x_add <= cordic_s15_x + t199;
-  cordic_s16_x_sub <= cordic_s15_x - t199;
+  t215 <= unsigned'(t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) &
+        t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) &
+        t122(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t123(23) & t123(23) & t123(23) &
+        t123(23) & t123(23) & t123(23) & t123(23) & t123(23) & t123(23) & t123(23) & t123(23) &
+        t123(23) & t123(23) & t123(23) & t123(23) & t123(23 downto 16));
+  cordic_s16_x_add <= cordic_s15_x + t215;
+  cordic_s16_x_sub <= cordic_s15_x - t215;
   cordic_s16_x_mux <= cordic_s16_x_add when cordic_s16_x_xor = '1' else cordic_s16_x_sub;
   cordic_s16_x_next <= cordic_s15_x when cordic_s15_err = '1' else cordic_s16_x_mux;
-  t200 <= unsigned'(t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) &
-        t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) & t108(23) &
-        t108(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t109(23) & t109(23) & t109(23) &
-        t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) & t109(23) &
-        t109(23) & t109(23) & t109(23) & t109(23) & t109(23 downto 16));
-  cordic_s16_y_add <= cordic_s15_y + t200;
-  cordic_s16_y_sub <= cordic_s15_y - t200;
+  t216 <= unsigned'(t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) &
+        t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) &
+        t124(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t125(23) & t125(23) & t125(23) &
+        t125(23) & t125(23) & t125(23) & t125(23) & t125(23) & t125(23) & t125(23) & t125(23) &
+        t125(23) & t125(23) & t125(23) & t125(23) & t125(23 downto 16));
+  cordic_s16_y_add <= cordic_s15_y + t216;
+  cordic_s16_y_sub <= cordic_s15_y - t216;
   cordic_s16_y_mux <= cordic_s16_y_add when cordic_s16_pos = '1' else cordic_s16_y_sub;
   cordic_s16_y_next <= cordic_s15_y when cordic_s15_err = '1' else cordic_s16_y_mux;
 
@@ -3212,31 +2400,31 @@ begin
   cordic_s17_pos <= cordic_s17_lt when cordic_s16_ori = '1' else cordic_s17_ge;
   cordic_s17_x_not <= not cordic_s16_mode;
   cordic_s17_x_xor <= cordic_s17_pos xor cordic_s17_x_not;
-  t110 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t111 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t112 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t113 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t186 <= unsigned'("10") when cordic_s16_mode = '1' else unsigned'("01");
-  cordic_s17_z_add <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t186)), 23));
-  cordic_s17_z_sub <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t186)), 23));
+  t126 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
+  t127 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
+  t128 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
+  t129 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
+  t202 <= unsigned'("10") when cordic_s16_mode = '1' else unsigned'("01");
+  cordic_s17_z_add <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t202)), 23));
+  cordic_s17_z_sub <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t202)), 23));
   cordic_s17_z_mux <= cordic_s17_z_sub when cordic_s17_pos = '1' else cordic_s17_z_add;
   cordic_s17_z_next <= cordic_s16_z when cordic_s16_err = '1' else cordic_s17_z_mux;
-  t201 <= unsigned'(t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
-        t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) & t110(23) &
-        t110(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t111(23) & t111(23) & t111(23) &
-        t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23) &
-        t111(23) & t111(23) & t111(23) & t111(23) & t111(23) & t111(23 downto 17));
-  cordic_s17_x_add <= cordic_s16_x + t201;
-  cordic_s17_x_sub <= cordic_s16_x - t201;
+  t217 <= unsigned'(t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) &
+        t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) &
+        t126(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t127(23) & t127(23) & t127(23) &
+        t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23) &
+        t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23 downto 17));
+  cordic_s17_x_add <= cordic_s16_x + t217;
+  cordic_s17_x_sub <= cordic_s16_x - t217;
   cordic_s17_x_mux <= cordic_s17_x_add when cordic_s17_x_xor = '1' else cordic_s17_x_sub;
   cordic_s17_x_next <= cordic_s16_x when cordic_s16_err = '1' else cordic_s17_x_mux;
-  t202 <= unsigned'(t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) &
-        t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) & t112(23) &
-        t112(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t113(23) & t113(23) & t113(23) &
-        t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23) &
-        t113(23) & t113(23) & t113(23) & t113(23) & t113(23) & t113(23 downto 17));
-  cordic_s17_y_add <= cordic_s16_y + t202;
-  cordic_s17_y_sub <= cordic_s16_y - t202;
+  t218 <= unsigned'(t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) &
+        t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) &
+        t128(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t129(23) & t129(23) & t129(23) &
+        t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23) &
+        t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23 downto 17));
+  cordic_s17_y_add <= cordic_s16_y + t218;
+  cordic_s17_y_sub <= cordic_s16_y - t218;
   cordic_s17_y_mux <= cordic_s17_y_add when cordic_s17_pos = '1' else cordic_s17_y_sub;
   cordic_s17_y_next <= cordic_s16_y when cordic_s16_err = '1' else cordic_s17_y_mux;
 
@@ -3249,475 +2437,107 @@ begin
   cordic_s18_z_add <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
   cordic_s18_z_sub <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
   cordic_s18_z_mux <= cordic_s18_z_sub when cordic_s18_pos = '1' else cordic_s18_z_add;
-  t114 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t115 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t153 <= not cordic_s17_err;
-  t125 <= cordic_s17_mode and t153;
-  cordic_s18_z_next <= cordic_s18_z_mux when t125 = '1' else cordic_s17_z;
-  t203 <= unsigned'(t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
-        t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
-        t114(23) &
-        t114(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  cordic_s18_x_add <= cordic_s17_x + t203;
-  cordic_s18_x_sub <= cordic_s17_x - t203;
+  t130 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
+  t131 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
+  t169 <= not cordic_s17_err;
+  t141 <= cordic_s17_mode and t169;
+  cordic_s18_z_next <= cordic_s18_z_mux when t141 = '1' else cordic_s17_z;
+  t219 <= unsigned'(t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) &
+        t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) &
+        t130(23) &
+        t130(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  cordic_s18_x_add <= cordic_s17_x + t219;
+  cordic_s18_x_sub <= cordic_s17_x - t219;
   cordic_s18_x_mux <= cordic_s18_x_add when cordic_s18_x_xor = '1' else cordic_s18_x_sub;
-  cordic_s18_x_next <= cordic_s18_x_mux when t125 = '1' else cordic_s17_x;
-  t204 <= unsigned'(t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
-        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
-        t115(23) &
-        t115(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  cordic_s18_y_add <= cordic_s17_y + t204;
-  cordic_s18_y_sub <= cordic_s17_y - t204;
+  cordic_s18_x_next <= cordic_s18_x_mux when t141 = '1' else cordic_s17_x;
+  t220 <= unsigned'(t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) &
+        t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) &
+        t131(23) &
+        t131(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  cordic_s18_y_add <= cordic_s17_y + t220;
+  cordic_s18_y_sub <= cordic_s17_y - t220;
   cordic_s18_y_mux <= cordic_s18_y_add when cordic_s18_pos = '1' else cordic_s18_y_sub;
-  cordic_s18_y_next <= cordic_s18_y_mux when t125 = '1' else cordic_s17_y;
+  cordic_s18_y_next <= cordic_s18_y_mux when t141 = '1' else cordic_s17_y;
 
   -- ==== a ====
-  a_in_mux <= unsigned'("0000000000000000") when word(28) = '1' else v_pose_margin;
-  a_in_mux_2 <= unsigned'("0000000000000000") when word(29) = '1' else a_in_mux;
-  a_in_mux_3 <= unsigned'("0000000000000000") when word(30) = '1' else a_in_mux_2;
-  a_in_mux_4 <= v_chk_az_margin when word(28) = '1' else v_chk_az_abs;
-  a_in_mux_5 <= v_chk_ay_fold when word(28) = '1' else v_chk_ay_margin;
-  a_in_mux_6 <= a_in_mux_4 when word(29) = '1' else a_in_mux_5;
-  a_in_mux_7 <= v_chk_ay_abs when word(28) = '1' else v_chk_ax_fold;
-  a_in_mux_8 <= v_chk_ax_margin when word(28) = '1' else v_chk_ax_abs;
-  a_in_mux_9 <= a_in_mux_7 when word(29) = '1' else a_in_mux_8;
-  a_in_mux_10 <= a_in_mux_6 when word(30) = '1' else a_in_mux_9;
-  a_in_mux_11 <= a_in_mux_3 when word(31) = '1' else a_in_mux_10;
-  a_in_mux_12 <= unsigned'("0000000000000000") when word(32) = '1' else a_in_mux_11;
-  a_in_mux_13 <= unsigned'("0000000000000000") when word(33) = '1' else a_in_mux_12;
-  a_in_mux_14 <= unsigned'("0000000000000000") when word(34) = '1' else a_in_mux_13;
-  a_in_mux_15 <= v_chk_no_fold when word(28) = '1' else v_chk_no_margin;
-  a_in_mux_16 <= v_chk_no_abs when word(28) = '1' else v_chk_oo_fold;
-  a_in_mux_17 <= a_in_mux_15 when word(29) = '1' else a_in_mux_16;
-  a_in_mux_18 <= v_chk_oo_margin when word(28) = '1' else v_chk_oo_abs;
-  a_in_mux_19 <= v_chk_nn_margin when word(28) = '1' else v_chk_nn_abs;
-  a_in_mux_20 <= a_in_mux_18 when word(29) = '1' else a_in_mux_19;
-  a_in_mux_21 <= a_in_mux_17 when word(30) = '1' else a_in_mux_20;
-  a_in_mux_22 <= v_chk_az when word(28) = '1' else v_chk_az_1;
-  a_in_mux_23 <= v_chk_ay when word(28) = '1' else v_chk_ay_1;
-  a_in_mux_24 <= a_in_mux_22 when word(29) = '1' else a_in_mux_23;
-  a_in_mux_25 <= v_chk_ax when word(28) = '1' else v_chk_ax_1;
-  a_in_mux_26 <= v_chk_no when word(28) = '1' else v_chk_no_yz;
-  a_in_mux_27 <= a_in_mux_25 when word(29) = '1' else a_in_mux_26;
-  a_in_mux_28 <= a_in_mux_24 when word(30) = '1' else a_in_mux_27;
-  a_in_mux_29 <= a_in_mux_21 when word(31) = '1' else a_in_mux_28;
-  a_in_mux_30 <= v_chk_no_z when word(28) = '1' else v_chk_oo;
-  a_in_mux_31 <= v_chk_oo_yz when word(28) = '1' else v_chk_oo_z;
-  a_in_mux_32 <= a_in_mux_30 when word(29) = '1' else a_in_mux_31;
-  a_in_mux_33 <= v_chk_nn when word(28) = '1' else v_chk_nn_yz;
-  a_in_mux_34 <= v_chk_nn_z when word(28) = '1' else v_mnz;
-  a_in_mux_35 <= a_in_mux_33 when word(29) = '1' else a_in_mux_34;
-  a_in_mux_36 <= a_in_mux_32 when word(30) = '1' else a_in_mux_35;
-  a_in_mux_37 <= v_mnx when word(28) = '1' else v_theta6;
-  a_in_mux_38 <= v_theta6_sing when word(28) = '1' else v_wrist_rest;
-  a_in_mux_39 <= a_in_mux_37 when word(29) = '1' else a_in_mux_38;
-  a_in_mux_40 <= v_wrist_sum when word(28) = '1' else v_minus_ob_x;
-  a_in_mux_41 <= v_sing_n when word(28) = '1' else v_theta4;
-  a_in_mux_42 <= a_in_mux_40 when word(29) = '1' else a_in_mux_41;
-  a_in_mux_43 <= a_in_mux_39 when word(30) = '1' else a_in_mux_42;
-  a_in_mux_44 <= a_in_mux_36 when word(31) = '1' else a_in_mux_43;
-  a_in_mux_45 <= a_in_mux_29 when word(32) = '1' else a_in_mux_44;
-  a_in_mux_46 <= v_wrist_margin when word(28) = '1' else v_theta6_vec;
-  a_in_mux_47 <= v_wrist_o when word(28) = '1' else v_minus_ob_y;
-  a_in_mux_48 <= a_in_mux_46 when word(29) = '1' else a_in_mux_47;
-  a_in_mux_49 <= v_wrist_n when word(28) = '1' else v_theta5;
-  a_in_mux_50 <= v_S5 when word(28) = '1' else v_theta4_reg;
-  a_in_mux_51 <= a_in_mux_49 when word(29) = '1' else a_in_mux_50;
-  a_in_mux_52 <= a_in_mux_48 when word(30) = '1' else a_in_mux_51;
-  a_in_mux_53 <= v_phi4_flip when word(28) = '1' else v_phi4;
-  a_in_mux_54 <= v_s5_mag when word(28) = '1' else v_minus_ab_x;
-  a_in_mux_55 <= a_in_mux_53 when word(29) = '1' else a_in_mux_54;
-  a_in_mux_56 <= v_u_wrist when word(28) = '1' else v_abx_mc_cur4;
-  a_in_mux_57 <= v_ab_y when word(28) = '1' else v_ab_x;
-  a_in_mux_58 <= a_in_mux_56 when word(29) = '1' else a_in_mux_57;
-  a_in_mux_59 <= a_in_mux_55 when word(30) = '1' else a_in_mux_58;
-  a_in_mux_60 <= a_in_mux_52 when word(31) = '1' else a_in_mux_59;
-  a_in_mux_61 <= v_ob_y when word(28) = '1' else v_ob_x;
-  a_in_mux_62 <= v_nb_y when word(28) = '1' else v_H8;
-  a_in_mux_63 <= a_in_mux_61 when word(29) = '1' else a_in_mux_62;
-  a_in_mux_64 <= v_ab_z when word(28) = '1' else v_a1x;
-  a_in_mux_65 <= v_ob_z when word(28) = '1' else v_o1x;
-  a_in_mux_66 <= a_in_mux_64 when word(29) = '1' else a_in_mux_65;
-  a_in_mux_67 <= a_in_mux_63 when word(30) = '1' else a_in_mux_66;
-  a_in_mux_68 <= v_nb_z when word(28) = '1' else v_H7;
-  a_in_mux_69 <= v_psi when word(28) = '1' else v_theta2;
-  a_in_mux_70 <= a_in_mux_68 when word(29) = '1' else a_in_mux_69;
-  a_in_mux_71 <= v_minus_H6 when word(28) = '1' else v_minus_H5;
-  a_in_mux_72 <= v_H6 when word(28) = '1' else v_H3_g;
-  a_in_mux_73 <= a_in_mux_71 when word(29) = '1' else a_in_mux_72;
-  a_in_mux_74 <= a_in_mux_70 when word(30) = '1' else a_in_mux_73;
-  a_in_mux_75 <= a_in_mux_67 when word(31) = '1' else a_in_mux_74;
-  a_in_mux_76 <= a_in_mux_60 when word(32) = '1' else a_in_mux_75;
-  a_in_mux_77 <= a_in_mux_45 when word(33) = '1' else a_in_mux_76;
-  a_in_mux_78 <= v_H5 when word(28) = '1' else v_minus_H3_H4;
-  a_in_mux_79 <= v_minus_H3 when word(28) = '1' else v_H3;
-  a_in_mux_80 <= a_in_mux_78 when word(29) = '1' else a_in_mux_79;
-  a_in_mux_81 <= v_H2 when word(28) = '1' else v_theta3;
-  a_in_mux_82 <= v_C3 when word(28) = '1' else v_C3_mag;
-  a_in_mux_83 <= a_in_mux_81 when word(29) = '1' else a_in_mux_82;
-  a_in_mux_84 <= a_in_mux_80 when word(30) = '1' else a_in_mux_83;
-  a_in_mux_85 <= v_H1 when word(28) = '1' else v_H1_xy;
-  a_in_mux_86 <= v_H1_y when word(28) = '1' else v_H4;
-  a_in_mux_87 <= a_in_mux_85 when word(29) = '1' else a_in_mux_86;
-  a_in_mux_88 <= v_theta1 when word(28) = '1' else v_shoulder_margin;
-  a_in_mux_89 <= v_theta1_reg when word(28) = '1' else v_phi1_flip;
-  a_in_mux_90 <= a_in_mux_88 when word(29) = '1' else a_in_mux_89;
-  a_in_mux_91 <= a_in_mux_87 when word(30) = '1' else a_in_mux_90;
-  a_in_mux_92 <= a_in_mux_84 when word(31) = '1' else a_in_mux_91;
-  a_in_mux_93 <= v_phi1 when word(28) = '1' else v_rho;
-  a_in_mux_94 <= v_u_shoulder when word(28) = '1' else v_pwy_s_cur1;
-  a_in_mux_95 <= a_in_mux_93 when word(29) = '1' else a_in_mux_94;
-  a_in_mux_96 <= v_l1_minus_pwz when word(28) = '1' else v_pwz;
-  a_in_mux_97 <= v_pwy when word(28) = '1' else v_pwx;
-  a_in_mux_98 <= a_in_mux_96 when word(29) = '1' else a_in_mux_97;
-  a_in_mux_99 <= a_in_mux_95 when word(30) = '1' else a_in_mux_98;
-  a_in_mux_100 <= v_may when word(28) = '1' else v_moy;
-  a_in_mux_101 <= v_mny when word(28) = '1' else v_mc_cur4;
-  a_in_mux_102 <= a_in_mux_100 when word(29) = '1' else a_in_mux_101;
-  a_in_mux_103 <= v_s_cur4 when word(28) = '1' else v_c_cur3;
-  a_in_mux_104 <= v_s_cur1 when word(28) = '1' else v_c_cur1;
-  a_in_mux_105 <= a_in_mux_103 when word(29) = '1' else a_in_mux_104;
-  a_in_mux_106 <= a_in_mux_102 when word(30) = '1' else a_in_mux_105;
-  a_in_mux_107 <= a_in_mux_99 when word(31) = '1' else a_in_mux_106;
-  a_in_mux_108 <= a_in_mux_92 when word(32) = '1' else a_in_mux_107;
-  a_in_mux_109 <= unsigned'("00000000000100") when word(28) = '1' else unsigned'("11001001000100");
-  a_in_mux_110 <= unsigned'("00000000000100") when word(29) = '1' else a_in_mux_109;
-  a_in_mux_111 <= unsigned'("1111100000000000") when word(28) = '1' else unsigned'("0000100000000000");
-  a_in_mux_112 <= unsigned'("000000000000") when word(28) = '1' else unsigned'("110011001101");
-  a_in_mux_113 <= a_in_mux_111 when word(29) = '1' else unsigned'("0001" & a_in_mux_112);
-  a_in_mux_114 <= unsigned'("00" & a_in_mux_110) when word(30) = '1' else a_in_mux_113;
-  a_in_mux_115 <= unsigned'("0001100001010") when word(28) = '1' else unsigned'("1110100011111");
-  a_in_mux_116 <= unsigned'("0000011100110011") when word(28) = '1' else unsigned'("1111000000000000");
-  a_in_mux_117 <= unsigned'("111" & a_in_mux_115) when word(29) = '1' else a_in_mux_116;
-  a_in_mux_118 <= unsigned'("1000000000000") when word(28) = '1' else unsigned'("0000000000000");
-  a_in_mux_119 <= v_cur6 when word(28) = '1' else v_cur5;
-  a_in_mux_120 <= unsigned'("000" & a_in_mux_118) when word(29) = '1' else a_in_mux_119;
-  a_in_mux_121 <= a_in_mux_117 when word(30) = '1' else a_in_mux_120;
-  a_in_mux_122 <= a_in_mux_114 when word(31) = '1' else a_in_mux_121;
-  a_in_mux_123 <= v_cur4 when word(28) = '1' else v_cur3;
-  a_in_mux_124 <= v_cur2 when word(28) = '1' else v_cur1;
-  a_in_mux_125 <= a_in_mux_123 when word(29) = '1' else a_in_mux_124;
-  a_in_mux_126 <= v_az when word(28) = '1' else v_ay;
-  a_in_mux_127 <= v_ax when word(28) = '1' else v_oz;
-  a_in_mux_128 <= a_in_mux_126 when word(29) = '1' else a_in_mux_127;
-  a_in_mux_129 <= a_in_mux_125 when word(30) = '1' else a_in_mux_128;
-  a_in_mux_130 <= v_oy when word(28) = '1' else v_ox;
-  a_in_mux_131 <= v_nz when word(28) = '1' else v_ny;
-  a_in_mux_132 <= a_in_mux_130 when word(29) = '1' else a_in_mux_131;
-  a_in_mux_133 <= v_nx when word(28) = '1' else v_pz;
-  a_in_mux_134 <= v_py when word(28) = '1' else v_px;
-  a_in_mux_135 <= a_in_mux_133 when word(29) = '1' else a_in_mux_134;
-  a_in_mux_136 <= a_in_mux_132 when word(30) = '1' else a_in_mux_135;
-  a_in_mux_137 <= a_in_mux_129 when word(31) = '1' else a_in_mux_136;
-  a_in_mux_138 <= a_in_mux_122 when word(32) = '1' else a_in_mux_137;
-  a_in_mux_139 <= a_in_mux_108 when word(33) = '1' else a_in_mux_138;
-  a_in_mux_140 <= a_in_mux_77 when word(34) = '1' else a_in_mux_139;
-  a_in <= a_in_mux_14 when word(35) = '1' else a_in_mux_140;
+  a_in_mux <= unsigned'("0000000000000100") when word(14) = '1' else unsigned'("1111110100011111");
+  a_in_mux_2 <= unsigned'("0000011100110011") when word(14) = '1' else cordic_z_out;
+  a_in_mux_3 <= a_in_mux when word(15) = '1' else a_in_mux_2;
+  a_in_mux_4 <= unsigned'("0000000000000000") when word(16) = '1' else a_in_mux_3;
+  a_in_mux_5 <= unsigned'("0000000000000000") when word(17) = '1' else a_in_mux_4;
+  a_in_mux_6 <= cordic_x_out when word(14) = '1' else arith_r_out;
+  a_in_mux_7 <= rf25 when word(14) = '1' else rf19;
+  a_in_mux_8 <= a_in_mux_6 when word(15) = '1' else a_in_mux_7;
+  a_in_mux_9 <= rf17 when word(14) = '1' else rf16;
+  a_in_mux_10 <= rf13 when word(14) = '1' else rf12;
+  a_in_mux_11 <= a_in_mux_9 when word(15) = '1' else a_in_mux_10;
+  a_in_mux_12 <= a_in_mux_8 when word(16) = '1' else a_in_mux_11;
+  a_in_mux_13 <= rf10 when word(14) = '1' else rf9;
+  a_in_mux_14 <= rf6 when word(14) = '1' else rf5;
+  a_in_mux_15 <= a_in_mux_13 when word(15) = '1' else a_in_mux_14;
+  a_in_mux_16 <= rf4 when word(14) = '1' else rf3;
+  a_in_mux_17 <= rf1 when word(14) = '1' else rf0;
+  a_in_mux_18 <= a_in_mux_16 when word(15) = '1' else a_in_mux_17;
+  a_in_mux_19 <= a_in_mux_15 when word(16) = '1' else a_in_mux_18;
+  a_in_mux_20 <= a_in_mux_12 when word(17) = '1' else a_in_mux_19;
+  a_in_next <= a_in_mux_5 when word(18) = '1' else a_in_mux_20;
 
   -- ==== arith b ====
-  arith_b_in_mux <= unsigned'("0000000000000000") when word(40) = '1' else v_pose_margin;
-  arith_b_in_mux_2 <= unsigned'("0000000000000000") when word(41) = '1' else arith_b_in_mux;
-  arith_b_in_mux_3 <= unsigned'("0000000000000000") when word(42) = '1' else arith_b_in_mux_2;
-  arith_b_in_mux_4 <= v_chk_az_margin when word(40) = '1' else v_chk_az_abs;
-  arith_b_in_mux_5 <= v_chk_ay_fold when word(40) = '1' else v_chk_ay_margin;
-  arith_b_in_mux_6 <= arith_b_in_mux_4 when word(41) = '1' else arith_b_in_mux_5;
-  arith_b_in_mux_7 <= v_chk_ay_abs when word(40) = '1' else v_chk_ax_fold;
-  arith_b_in_mux_8 <= v_chk_ax_margin when word(40) = '1' else v_chk_ax_abs;
-  arith_b_in_mux_9 <= arith_b_in_mux_7 when word(41) = '1' else arith_b_in_mux_8;
-  arith_b_in_mux_10 <= arith_b_in_mux_6 when word(42) = '1' else arith_b_in_mux_9;
-  arith_b_in_mux_11 <= arith_b_in_mux_3 when word(43) = '1' else arith_b_in_mux_10;
-  arith_b_in_mux_12 <= unsigned'("0000000000000000") when word(44) = '1' else arith_b_in_mux_11;
-  arith_b_in_mux_13 <= unsigned'("0000000000000000") when word(45) = '1' else arith_b_in_mux_12;
-  arith_b_in_mux_14 <= unsigned'("0000000000000000") when word(46) = '1' else arith_b_in_mux_13;
-  arith_b_in_mux_15 <= v_chk_no_fold when word(40) = '1' else v_chk_no_margin;
-  arith_b_in_mux_16 <= v_chk_no_abs when word(40) = '1' else v_chk_oo_fold;
-  arith_b_in_mux_17 <= arith_b_in_mux_15 when word(41) = '1' else arith_b_in_mux_16;
-  arith_b_in_mux_18 <= v_chk_oo_margin when word(40) = '1' else v_chk_oo_abs;
-  arith_b_in_mux_19 <= v_chk_nn_margin when word(40) = '1' else v_chk_nn_abs;
-  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(41) = '1' else arith_b_in_mux_19;
-  arith_b_in_mux_21 <= arith_b_in_mux_17 when word(42) = '1' else arith_b_in_mux_20;
-  arith_b_in_mux_22 <= v_chk_az when word(40) = '1' else v_chk_az_1;
-  arith_b_in_mux_23 <= v_chk_ay when word(40) = '1' else v_chk_ay_1;
-  arith_b_in_mux_24 <= arith_b_in_mux_22 when word(41) = '1' else arith_b_in_mux_23;
-  arith_b_in_mux_25 <= v_chk_ax when word(40) = '1' else v_chk_ax_1;
-  arith_b_in_mux_26 <= v_chk_no when word(40) = '1' else v_chk_no_yz;
-  arith_b_in_mux_27 <= arith_b_in_mux_25 when word(41) = '1' else arith_b_in_mux_26;
-  arith_b_in_mux_28 <= arith_b_in_mux_24 when word(42) = '1' else arith_b_in_mux_27;
-  arith_b_in_mux_29 <= arith_b_in_mux_21 when word(43) = '1' else arith_b_in_mux_28;
-  arith_b_in_mux_30 <= v_chk_no_z when word(40) = '1' else v_chk_oo;
-  arith_b_in_mux_31 <= v_chk_oo_yz when word(40) = '1' else v_chk_oo_z;
-  arith_b_in_mux_32 <= arith_b_in_mux_30 when word(41) = '1' else arith_b_in_mux_31;
-  arith_b_in_mux_33 <= v_chk_nn when word(40) = '1' else v_chk_nn_yz;
-  arith_b_in_mux_34 <= v_chk_nn_z when word(40) = '1' else v_mnz;
-  arith_b_in_mux_35 <= arith_b_in_mux_33 when word(41) = '1' else arith_b_in_mux_34;
-  arith_b_in_mux_36 <= arith_b_in_mux_32 when word(42) = '1' else arith_b_in_mux_35;
-  arith_b_in_mux_37 <= v_mnx when word(40) = '1' else v_theta6;
-  arith_b_in_mux_38 <= v_theta6_sing when word(40) = '1' else v_wrist_rest;
-  arith_b_in_mux_39 <= arith_b_in_mux_37 when word(41) = '1' else arith_b_in_mux_38;
-  arith_b_in_mux_40 <= v_wrist_sum when word(40) = '1' else v_minus_ob_x;
-  arith_b_in_mux_41 <= v_sing_n when word(40) = '1' else v_theta4;
-  arith_b_in_mux_42 <= arith_b_in_mux_40 when word(41) = '1' else arith_b_in_mux_41;
-  arith_b_in_mux_43 <= arith_b_in_mux_39 when word(42) = '1' else arith_b_in_mux_42;
-  arith_b_in_mux_44 <= arith_b_in_mux_36 when word(43) = '1' else arith_b_in_mux_43;
-  arith_b_in_mux_45 <= arith_b_in_mux_29 when word(44) = '1' else arith_b_in_mux_44;
-  arith_b_in_mux_46 <= v_wrist_margin when word(40) = '1' else v_theta6_vec;
-  arith_b_in_mux_47 <= v_wrist_o when word(40) = '1' else v_minus_ob_y;
-  arith_b_in_mux_48 <= arith_b_in_mux_46 when word(41) = '1' else arith_b_in_mux_47;
-  arith_b_in_mux_49 <= v_wrist_n when word(40) = '1' else v_theta5;
-  arith_b_in_mux_50 <= v_S5 when word(40) = '1' else v_theta4_reg;
-  arith_b_in_mux_51 <= arith_b_in_mux_49 when word(41) = '1' else arith_b_in_mux_50;
-  arith_b_in_mux_52 <= arith_b_in_mux_48 when word(42) = '1' else arith_b_in_mux_51;
-  arith_b_in_mux_53 <= v_phi4_flip when word(40) = '1' else v_phi4;
-  arith_b_in_mux_54 <= v_s5_mag when word(40) = '1' else v_minus_ab_x;
-  arith_b_in_mux_55 <= arith_b_in_mux_53 when word(41) = '1' else arith_b_in_mux_54;
-  arith_b_in_mux_56 <= v_u_wrist when word(40) = '1' else v_abx_mc_cur4;
-  arith_b_in_mux_57 <= v_ab_y when word(40) = '1' else v_ab_x;
-  arith_b_in_mux_58 <= arith_b_in_mux_56 when word(41) = '1' else arith_b_in_mux_57;
-  arith_b_in_mux_59 <= arith_b_in_mux_55 when word(42) = '1' else arith_b_in_mux_58;
-  arith_b_in_mux_60 <= arith_b_in_mux_52 when word(43) = '1' else arith_b_in_mux_59;
-  arith_b_in_mux_61 <= v_ob_y when word(40) = '1' else v_ob_x;
-  arith_b_in_mux_62 <= v_nb_y when word(40) = '1' else v_H8;
-  arith_b_in_mux_63 <= arith_b_in_mux_61 when word(41) = '1' else arith_b_in_mux_62;
-  arith_b_in_mux_64 <= v_ab_z when word(40) = '1' else v_a1x;
-  arith_b_in_mux_65 <= v_ob_z when word(40) = '1' else v_o1x;
-  arith_b_in_mux_66 <= arith_b_in_mux_64 when word(41) = '1' else arith_b_in_mux_65;
-  arith_b_in_mux_67 <= arith_b_in_mux_63 when word(42) = '1' else arith_b_in_mux_66;
-  arith_b_in_mux_68 <= v_nb_z when word(40) = '1' else v_H7;
-  arith_b_in_mux_69 <= v_psi when word(40) = '1' else v_theta2;
-  arith_b_in_mux_70 <= arith_b_in_mux_68 when word(41) = '1' else arith_b_in_mux_69;
-  arith_b_in_mux_71 <= v_minus_H6 when word(40) = '1' else v_minus_H5;
-  arith_b_in_mux_72 <= v_H6 when word(40) = '1' else v_H3_g;
-  arith_b_in_mux_73 <= arith_b_in_mux_71 when word(41) = '1' else arith_b_in_mux_72;
-  arith_b_in_mux_74 <= arith_b_in_mux_70 when word(42) = '1' else arith_b_in_mux_73;
-  arith_b_in_mux_75 <= arith_b_in_mux_67 when word(43) = '1' else arith_b_in_mux_74;
-  arith_b_in_mux_76 <= arith_b_in_mux_60 when word(44) = '1' else arith_b_in_mux_75;
-  arith_b_in_mux_77 <= arith_b_in_mux_45 when word(45) = '1' else arith_b_in_mux_76;
-  arith_b_in_mux_78 <= v_H5 when word(40) = '1' else v_minus_H3_H4;
-  arith_b_in_mux_79 <= v_minus_H3 when word(40) = '1' else v_H3;
-  arith_b_in_mux_80 <= arith_b_in_mux_78 when word(41) = '1' else arith_b_in_mux_79;
-  arith_b_in_mux_81 <= v_H2 when word(40) = '1' else v_theta3;
-  arith_b_in_mux_82 <= v_C3 when word(40) = '1' else v_C3_mag;
-  arith_b_in_mux_83 <= arith_b_in_mux_81 when word(41) = '1' else arith_b_in_mux_82;
-  arith_b_in_mux_84 <= arith_b_in_mux_80 when word(42) = '1' else arith_b_in_mux_83;
-  arith_b_in_mux_85 <= v_H1 when word(40) = '1' else v_H1_xy;
-  arith_b_in_mux_86 <= v_H1_y when word(40) = '1' else v_H4;
-  arith_b_in_mux_87 <= arith_b_in_mux_85 when word(41) = '1' else arith_b_in_mux_86;
-  arith_b_in_mux_88 <= v_theta1 when word(40) = '1' else v_shoulder_margin;
-  arith_b_in_mux_89 <= v_theta1_reg when word(40) = '1' else v_phi1_flip;
-  arith_b_in_mux_90 <= arith_b_in_mux_88 when word(41) = '1' else arith_b_in_mux_89;
-  arith_b_in_mux_91 <= arith_b_in_mux_87 when word(42) = '1' else arith_b_in_mux_90;
-  arith_b_in_mux_92 <= arith_b_in_mux_84 when word(43) = '1' else arith_b_in_mux_91;
-  arith_b_in_mux_93 <= v_phi1 when word(40) = '1' else v_rho;
-  arith_b_in_mux_94 <= v_u_shoulder when word(40) = '1' else v_pwy_s_cur1;
-  arith_b_in_mux_95 <= arith_b_in_mux_93 when word(41) = '1' else arith_b_in_mux_94;
-  arith_b_in_mux_96 <= v_l1_minus_pwz when word(40) = '1' else v_pwz;
-  arith_b_in_mux_97 <= v_pwy when word(40) = '1' else v_pwx;
-  arith_b_in_mux_98 <= arith_b_in_mux_96 when word(41) = '1' else arith_b_in_mux_97;
-  arith_b_in_mux_99 <= arith_b_in_mux_95 when word(42) = '1' else arith_b_in_mux_98;
-  arith_b_in_mux_100 <= v_may when word(40) = '1' else v_moy;
-  arith_b_in_mux_101 <= v_mny when word(40) = '1' else v_mc_cur4;
-  arith_b_in_mux_102 <= arith_b_in_mux_100 when word(41) = '1' else arith_b_in_mux_101;
-  arith_b_in_mux_103 <= v_s_cur4 when word(40) = '1' else v_c_cur3;
-  arith_b_in_mux_104 <= v_s_cur1 when word(40) = '1' else v_c_cur1;
-  arith_b_in_mux_105 <= arith_b_in_mux_103 when word(41) = '1' else arith_b_in_mux_104;
-  arith_b_in_mux_106 <= arith_b_in_mux_102 when word(42) = '1' else arith_b_in_mux_105;
-  arith_b_in_mux_107 <= arith_b_in_mux_99 when word(43) = '1' else arith_b_in_mux_106;
-  arith_b_in_mux_108 <= arith_b_in_mux_92 when word(44) = '1' else arith_b_in_mux_107;
-  arith_b_in_mux_109 <= unsigned'("00000000000100") when word(40) = '1' else unsigned'("11001001000100");
-  arith_b_in_mux_110 <= unsigned'("00000000000100") when word(41) = '1' else arith_b_in_mux_109;
-  arith_b_in_mux_111 <= unsigned'("1111100000000000") when word(40) = '1' else unsigned'("0000100000000000");
-  arith_b_in_mux_112 <= unsigned'("000000000000") when word(40) = '1' else unsigned'("110011001101");
-  arith_b_in_mux_113 <= arith_b_in_mux_111 when word(41) = '1' else unsigned'("0001" &
-        arith_b_in_mux_112);
-  arith_b_in_mux_114 <= unsigned'("00" &
-        arith_b_in_mux_110) when word(42) = '1' else arith_b_in_mux_113;
-  arith_b_in_mux_115 <= unsigned'("0001100001010") when word(40) = '1' else unsigned'("1110100011111");
-  arith_b_in_mux_116 <= unsigned'("0000011100110011") when word(40) = '1' else unsigned'("1111000000000000");
-  arith_b_in_mux_117 <= unsigned'("111" &
-        arith_b_in_mux_115) when word(41) = '1' else arith_b_in_mux_116;
-  arith_b_in_mux_118 <= unsigned'("1000000000000") when word(40) = '1' else unsigned'("0000000000000");
-  arith_b_in_mux_119 <= v_cur6 when word(40) = '1' else v_cur5;
-  arith_b_in_mux_120 <= unsigned'("000" &
-        arith_b_in_mux_118) when word(41) = '1' else arith_b_in_mux_119;
-  arith_b_in_mux_121 <= arith_b_in_mux_117 when word(42) = '1' else arith_b_in_mux_120;
-  arith_b_in_mux_122 <= arith_b_in_mux_114 when word(43) = '1' else arith_b_in_mux_121;
-  arith_b_in_mux_123 <= v_cur4 when word(40) = '1' else v_cur3;
-  arith_b_in_mux_124 <= v_cur2 when word(40) = '1' else v_cur1;
-  arith_b_in_mux_125 <= arith_b_in_mux_123 when word(41) = '1' else arith_b_in_mux_124;
-  arith_b_in_mux_126 <= v_az when word(40) = '1' else v_ay;
-  arith_b_in_mux_127 <= v_ax when word(40) = '1' else v_oz;
-  arith_b_in_mux_128 <= arith_b_in_mux_126 when word(41) = '1' else arith_b_in_mux_127;
-  arith_b_in_mux_129 <= arith_b_in_mux_125 when word(42) = '1' else arith_b_in_mux_128;
-  arith_b_in_mux_130 <= v_oy when word(40) = '1' else v_ox;
-  arith_b_in_mux_131 <= v_nz when word(40) = '1' else v_ny;
-  arith_b_in_mux_132 <= arith_b_in_mux_130 when word(41) = '1' else arith_b_in_mux_131;
-  arith_b_in_mux_133 <= v_nx when word(40) = '1' else v_pz;
-  arith_b_in_mux_134 <= v_py when word(40) = '1' else v_px;
-  arith_b_in_mux_135 <= arith_b_in_mux_133 when word(41) = '1' else arith_b_in_mux_134;
-  arith_b_in_mux_136 <= arith_b_in_mux_132 when word(42) = '1' else arith_b_in_mux_135;
-  arith_b_in_mux_137 <= arith_b_in_mux_129 when word(43) = '1' else arith_b_in_mux_136;
-  arith_b_in_mux_138 <= arith_b_in_mux_122 when word(44) = '1' else arith_b_in_mux_137;
-  arith_b_in_mux_139 <= arith_b_in_mux_108 when word(45) = '1' else arith_b_in_mux_138;
-  arith_b_in_mux_140 <= arith_b_in_mux_77 when word(46) = '1' else arith_b_in_mux_139;
-  arith_b_in <= arith_b_in_mux_14 when word(47) = '1' else arith_b_in_mux_140;
+  arith_b_in_mux <= unsigned'("000") when word(23) = '1' else unsigned'("100");
+  arith_b_in_mux_2 <= unsigned'("000") when word(24) = '1' else arith_b_in_mux;
+  arith_b_in_mux_3 <= unsigned'("000") when word(25) = '1' else arith_b_in_mux_2;
+  arith_b_in_mux_4 <= unsigned'("0000000000000100") when word(23) = '1' else unsigned'("1111100000000000");
+  arith_b_in_mux_5 <= unsigned'("00100000000000") when word(23) = '1' else unsigned'("11001001000100");
+  arith_b_in_mux_6 <= arith_b_in_mux_4 when word(24) = '1' else unsigned'("00" & arith_b_in_mux_5);
+  arith_b_in_mux_7 <= cordic_y_out when word(23) = '1' else arith_r_out;
+  arith_b_in_mux_8 <= rf24 when word(23) = '1' else rf22;
+  arith_b_in_mux_9 <= arith_b_in_mux_7 when word(24) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux_10 <= arith_b_in_mux_6 when word(25) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= unsigned'("0000000000000" &
+        arith_b_in_mux_3) when word(26) = '1' else arith_b_in_mux_10;
+  arith_b_in_mux_12 <= rf21 when word(23) = '1' else rf19;
+  arith_b_in_mux_13 <= rf17 when word(23) = '1' else rf16;
+  arith_b_in_mux_14 <= arith_b_in_mux_12 when word(24) = '1' else arith_b_in_mux_13;
+  arith_b_in_mux_15 <= rf14 when word(23) = '1' else rf13;
+  arith_b_in_mux_16 <= rf12 when word(23) = '1' else rf11;
+  arith_b_in_mux_17 <= arith_b_in_mux_15 when word(24) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= arith_b_in_mux_14 when word(25) = '1' else arith_b_in_mux_17;
+  arith_b_in_mux_19 <= rf10 when word(23) = '1' else rf9;
+  arith_b_in_mux_20 <= rf8 when word(23) = '1' else rf7;
+  arith_b_in_mux_21 <= arith_b_in_mux_19 when word(24) = '1' else arith_b_in_mux_20;
+  arith_b_in_mux_22 <= rf6 when word(23) = '1' else rf5;
+  arith_b_in_mux_23 <= rf4 when word(23) = '1' else rf1;
+  arith_b_in_mux_24 <= arith_b_in_mux_22 when word(24) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= arith_b_in_mux_21 when word(25) = '1' else arith_b_in_mux_24;
+  arith_b_in_mux_26 <= arith_b_in_mux_18 when word(26) = '1' else arith_b_in_mux_25;
+  arith_b_in_next <= arith_b_in_mux_11 when word(27) = '1' else arith_b_in_mux_26;
 
   -- ==== arith c ====
-  arith_c_in_mux <= unsigned'("0000000000000000") when word(48) = '1' else v_pose_margin;
-  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(49) = '1' else arith_c_in_mux;
-  arith_c_in_mux_3 <= unsigned'("0000000000000000") when word(50) = '1' else arith_c_in_mux_2;
-  arith_c_in_mux_4 <= v_chk_az_margin when word(48) = '1' else v_chk_az_abs;
-  arith_c_in_mux_5 <= v_chk_ay_fold when word(48) = '1' else v_chk_ay_margin;
-  arith_c_in_mux_6 <= arith_c_in_mux_4 when word(49) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= v_chk_ay_abs when word(48) = '1' else v_chk_ax_fold;
-  arith_c_in_mux_8 <= v_chk_ax_margin when word(48) = '1' else v_chk_ax_abs;
-  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(49) = '1' else arith_c_in_mux_8;
-  arith_c_in_mux_10 <= arith_c_in_mux_6 when word(50) = '1' else arith_c_in_mux_9;
-  arith_c_in_mux_11 <= arith_c_in_mux_3 when word(51) = '1' else arith_c_in_mux_10;
-  arith_c_in_mux_12 <= unsigned'("0000000000000000") when word(52) = '1' else arith_c_in_mux_11;
-  arith_c_in_mux_13 <= unsigned'("0000000000000000") when word(53) = '1' else arith_c_in_mux_12;
-  arith_c_in_mux_14 <= unsigned'("0000000000000000") when word(54) = '1' else arith_c_in_mux_13;
-  arith_c_in_mux_15 <= v_chk_no_fold when word(48) = '1' else v_chk_no_margin;
-  arith_c_in_mux_16 <= v_chk_no_abs when word(48) = '1' else v_chk_oo_fold;
-  arith_c_in_mux_17 <= arith_c_in_mux_15 when word(49) = '1' else arith_c_in_mux_16;
-  arith_c_in_mux_18 <= v_chk_oo_margin when word(48) = '1' else v_chk_oo_abs;
-  arith_c_in_mux_19 <= v_chk_nn_margin when word(48) = '1' else v_chk_nn_abs;
-  arith_c_in_mux_20 <= arith_c_in_mux_18 when word(49) = '1' else arith_c_in_mux_19;
-  arith_c_in_mux_21 <= arith_c_in_mux_17 when word(50) = '1' else arith_c_in_mux_20;
-  arith_c_in_mux_22 <= v_chk_az when word(48) = '1' else v_chk_az_1;
-  arith_c_in_mux_23 <= v_chk_ay when word(48) = '1' else v_chk_ay_1;
-  arith_c_in_mux_24 <= arith_c_in_mux_22 when word(49) = '1' else arith_c_in_mux_23;
-  arith_c_in_mux_25 <= v_chk_ax when word(48) = '1' else v_chk_ax_1;
-  arith_c_in_mux_26 <= v_chk_no when word(48) = '1' else v_chk_no_yz;
-  arith_c_in_mux_27 <= arith_c_in_mux_25 when word(49) = '1' else arith_c_in_mux_26;
-  arith_c_in_mux_28 <= arith_c_in_mux_24 when word(50) = '1' else arith_c_in_mux_27;
-  arith_c_in_mux_29 <= arith_c_in_mux_21 when word(51) = '1' else arith_c_in_mux_28;
-  arith_c_in_mux_30 <= v_chk_no_z when word(48) = '1' else v_chk_oo;
-  arith_c_in_mux_31 <= v_chk_oo_yz when word(48) = '1' else v_chk_oo_z;
-  arith_c_in_mux_32 <= arith_c_in_mux_30 when word(49) = '1' else arith_c_in_mux_31;
-  arith_c_in_mux_33 <= v_chk_nn when word(48) = '1' else v_chk_nn_yz;
-  arith_c_in_mux_34 <= v_chk_nn_z when word(48) = '1' else v_mnz;
-  arith_c_in_mux_35 <= arith_c_in_mux_33 when word(49) = '1' else arith_c_in_mux_34;
-  arith_c_in_mux_36 <= arith_c_in_mux_32 when word(50) = '1' else arith_c_in_mux_35;
-  arith_c_in_mux_37 <= v_mnx when word(48) = '1' else v_theta6;
-  arith_c_in_mux_38 <= v_theta6_sing when word(48) = '1' else v_wrist_rest;
-  arith_c_in_mux_39 <= arith_c_in_mux_37 when word(49) = '1' else arith_c_in_mux_38;
-  arith_c_in_mux_40 <= v_wrist_sum when word(48) = '1' else v_minus_ob_x;
-  arith_c_in_mux_41 <= v_sing_n when word(48) = '1' else v_theta4;
-  arith_c_in_mux_42 <= arith_c_in_mux_40 when word(49) = '1' else arith_c_in_mux_41;
-  arith_c_in_mux_43 <= arith_c_in_mux_39 when word(50) = '1' else arith_c_in_mux_42;
-  arith_c_in_mux_44 <= arith_c_in_mux_36 when word(51) = '1' else arith_c_in_mux_43;
-  arith_c_in_mux_45 <= arith_c_in_mux_29 when word(52) = '1' else arith_c_in_mux_44;
-  arith_c_in_mux_46 <= v_wrist_margin when word(48) = '1' else v_theta6_vec;
-  arith_c_in_mux_47 <= v_wrist_o when word(48) = '1' else v_minus_ob_y;
-  arith_c_in_mux_48 <= arith_c_in_mux_46 when word(49) = '1' else arith_c_in_mux_47;
-  arith_c_in_mux_49 <= v_wrist_n when word(48) = '1' else v_theta5;
-  arith_c_in_mux_50 <= v_S5 when word(48) = '1' else v_theta4_reg;
-  arith_c_in_mux_51 <= arith_c_in_mux_49 when word(49) = '1' else arith_c_in_mux_50;
-  arith_c_in_mux_52 <= arith_c_in_mux_48 when word(50) = '1' else arith_c_in_mux_51;
-  arith_c_in_mux_53 <= v_phi4_flip when word(48) = '1' else v_phi4;
-  arith_c_in_mux_54 <= v_s5_mag when word(48) = '1' else v_minus_ab_x;
-  arith_c_in_mux_55 <= arith_c_in_mux_53 when word(49) = '1' else arith_c_in_mux_54;
-  arith_c_in_mux_56 <= v_u_wrist when word(48) = '1' else v_abx_mc_cur4;
-  arith_c_in_mux_57 <= v_ab_y when word(48) = '1' else v_ab_x;
-  arith_c_in_mux_58 <= arith_c_in_mux_56 when word(49) = '1' else arith_c_in_mux_57;
-  arith_c_in_mux_59 <= arith_c_in_mux_55 when word(50) = '1' else arith_c_in_mux_58;
-  arith_c_in_mux_60 <= arith_c_in_mux_52 when word(51) = '1' else arith_c_in_mux_59;
-  arith_c_in_mux_61 <= v_ob_y when word(48) = '1' else v_ob_x;
-  arith_c_in_mux_62 <= v_nb_y when word(48) = '1' else v_H8;
-  arith_c_in_mux_63 <= arith_c_in_mux_61 when word(49) = '1' else arith_c_in_mux_62;
-  arith_c_in_mux_64 <= v_ab_z when word(48) = '1' else v_a1x;
-  arith_c_in_mux_65 <= v_ob_z when word(48) = '1' else v_o1x;
-  arith_c_in_mux_66 <= arith_c_in_mux_64 when word(49) = '1' else arith_c_in_mux_65;
-  arith_c_in_mux_67 <= arith_c_in_mux_63 when word(50) = '1' else arith_c_in_mux_66;
-  arith_c_in_mux_68 <= v_nb_z when word(48) = '1' else v_H7;
-  arith_c_in_mux_69 <= v_psi when word(48) = '1' else v_theta2;
-  arith_c_in_mux_70 <= arith_c_in_mux_68 when word(49) = '1' else arith_c_in_mux_69;
-  arith_c_in_mux_71 <= v_minus_H6 when word(48) = '1' else v_minus_H5;
-  arith_c_in_mux_72 <= v_H6 when word(48) = '1' else v_H3_g;
-  arith_c_in_mux_73 <= arith_c_in_mux_71 when word(49) = '1' else arith_c_in_mux_72;
-  arith_c_in_mux_74 <= arith_c_in_mux_70 when word(50) = '1' else arith_c_in_mux_73;
-  arith_c_in_mux_75 <= arith_c_in_mux_67 when word(51) = '1' else arith_c_in_mux_74;
-  arith_c_in_mux_76 <= arith_c_in_mux_60 when word(52) = '1' else arith_c_in_mux_75;
-  arith_c_in_mux_77 <= arith_c_in_mux_45 when word(53) = '1' else arith_c_in_mux_76;
-  arith_c_in_mux_78 <= v_H5 when word(48) = '1' else v_minus_H3_H4;
-  arith_c_in_mux_79 <= v_minus_H3 when word(48) = '1' else v_H3;
-  arith_c_in_mux_80 <= arith_c_in_mux_78 when word(49) = '1' else arith_c_in_mux_79;
-  arith_c_in_mux_81 <= v_H2 when word(48) = '1' else v_theta3;
-  arith_c_in_mux_82 <= v_C3 when word(48) = '1' else v_C3_mag;
-  arith_c_in_mux_83 <= arith_c_in_mux_81 when word(49) = '1' else arith_c_in_mux_82;
-  arith_c_in_mux_84 <= arith_c_in_mux_80 when word(50) = '1' else arith_c_in_mux_83;
-  arith_c_in_mux_85 <= v_H1 when word(48) = '1' else v_H1_xy;
-  arith_c_in_mux_86 <= v_H1_y when word(48) = '1' else v_H4;
-  arith_c_in_mux_87 <= arith_c_in_mux_85 when word(49) = '1' else arith_c_in_mux_86;
-  arith_c_in_mux_88 <= v_theta1 when word(48) = '1' else v_shoulder_margin;
-  arith_c_in_mux_89 <= v_theta1_reg when word(48) = '1' else v_phi1_flip;
-  arith_c_in_mux_90 <= arith_c_in_mux_88 when word(49) = '1' else arith_c_in_mux_89;
-  arith_c_in_mux_91 <= arith_c_in_mux_87 when word(50) = '1' else arith_c_in_mux_90;
-  arith_c_in_mux_92 <= arith_c_in_mux_84 when word(51) = '1' else arith_c_in_mux_91;
-  arith_c_in_mux_93 <= v_phi1 when word(48) = '1' else v_rho;
-  arith_c_in_mux_94 <= v_u_shoulder when word(48) = '1' else v_pwy_s_cur1;
-  arith_c_in_mux_95 <= arith_c_in_mux_93 when word(49) = '1' else arith_c_in_mux_94;
-  arith_c_in_mux_96 <= v_l1_minus_pwz when word(48) = '1' else v_pwz;
-  arith_c_in_mux_97 <= v_pwy when word(48) = '1' else v_pwx;
-  arith_c_in_mux_98 <= arith_c_in_mux_96 when word(49) = '1' else arith_c_in_mux_97;
-  arith_c_in_mux_99 <= arith_c_in_mux_95 when word(50) = '1' else arith_c_in_mux_98;
-  arith_c_in_mux_100 <= v_may when word(48) = '1' else v_moy;
-  arith_c_in_mux_101 <= v_mny when word(48) = '1' else v_mc_cur4;
-  arith_c_in_mux_102 <= arith_c_in_mux_100 when word(49) = '1' else arith_c_in_mux_101;
-  arith_c_in_mux_103 <= v_s_cur4 when word(48) = '1' else v_c_cur3;
-  arith_c_in_mux_104 <= v_s_cur1 when word(48) = '1' else v_c_cur1;
-  arith_c_in_mux_105 <= arith_c_in_mux_103 when word(49) = '1' else arith_c_in_mux_104;
-  arith_c_in_mux_106 <= arith_c_in_mux_102 when word(50) = '1' else arith_c_in_mux_105;
-  arith_c_in_mux_107 <= arith_c_in_mux_99 when word(51) = '1' else arith_c_in_mux_106;
-  arith_c_in_mux_108 <= arith_c_in_mux_92 when word(52) = '1' else arith_c_in_mux_107;
-  arith_c_in_mux_109 <= unsigned'("00000000000100") when word(48) = '1' else unsigned'("11001001000100");
-  arith_c_in_mux_110 <= unsigned'("00000000000100") when word(49) = '1' else arith_c_in_mux_109;
-  arith_c_in_mux_111 <= unsigned'("1111100000000000") when word(48) = '1' else unsigned'("0000100000000000");
-  arith_c_in_mux_112 <= unsigned'("000000000000") when word(48) = '1' else unsigned'("110011001101");
-  arith_c_in_mux_113 <= arith_c_in_mux_111 when word(49) = '1' else unsigned'("0001" &
-        arith_c_in_mux_112);
-  arith_c_in_mux_114 <= unsigned'("00" &
-        arith_c_in_mux_110) when word(50) = '1' else arith_c_in_mux_113;
-  arith_c_in_mux_115 <= unsigned'("0001100001010") when word(48) = '1' else unsigned'("1110100011111");
-  arith_c_in_mux_116 <= unsigned'("0000011100110011") when word(48) = '1' else unsigned'("1111000000000000");
-  arith_c_in_mux_117 <= unsigned'("111" &
-        arith_c_in_mux_115) when word(49) = '1' else arith_c_in_mux_116;
-  arith_c_in_mux_118 <= unsigned'("1000000000000") when word(48) = '1' else unsigned'("0000000000000");
-  arith_c_in_mux_119 <= v_cur6 when word(48) = '1' else v_cur5;
-  arith_c_in_mux_120 <= unsigned'("000" &
-        arith_c_in_mux_118) when word(49) = '1' else arith_c_in_mux_119;
-  arith_c_in_mux_121 <= arith_c_in_mux_117 when word(50) = '1' else arith_c_in_mux_120;
-  arith_c_in_mux_122 <= arith_c_in_mux_114 when word(51) = '1' else arith_c_in_mux_121;
-  arith_c_in_mux_123 <= v_cur4 when word(48) = '1' else v_cur3;
-  arith_c_in_mux_124 <= v_cur2 when word(48) = '1' else v_cur1;
-  arith_c_in_mux_125 <= arith_c_in_mux_123 when word(49) = '1' else arith_c_in_mux_124;
-  arith_c_in_mux_126 <= v_az when word(48) = '1' else v_ay;
-  arith_c_in_mux_127 <= v_ax when word(48) = '1' else v_oz;
-  arith_c_in_mux_128 <= arith_c_in_mux_126 when word(49) = '1' else arith_c_in_mux_127;
-  arith_c_in_mux_129 <= arith_c_in_mux_125 when word(50) = '1' else arith_c_in_mux_128;
-  arith_c_in_mux_130 <= v_oy when word(48) = '1' else v_ox;
-  arith_c_in_mux_131 <= v_nz when word(48) = '1' else v_ny;
-  arith_c_in_mux_132 <= arith_c_in_mux_130 when word(49) = '1' else arith_c_in_mux_131;
-  arith_c_in_mux_133 <= v_nx when word(48) = '1' else v_pz;
-  arith_c_in_mux_134 <= v_py when word(48) = '1' else v_px;
-  arith_c_in_mux_135 <= arith_c_in_mux_133 when word(49) = '1' else arith_c_in_mux_134;
-  arith_c_in_mux_136 <= arith_c_in_mux_132 when word(50) = '1' else arith_c_in_mux_135;
-  arith_c_in_mux_137 <= arith_c_in_mux_129 when word(51) = '1' else arith_c_in_mux_136;
-  arith_c_in_mux_138 <= arith_c_in_mux_122 when word(52) = '1' else arith_c_in_mux_137;
-  arith_c_in_mux_139 <= arith_c_in_mux_108 when word(53) = '1' else arith_c_in_mux_138;
-  arith_c_in_mux_140 <= arith_c_in_mux_77 when word(54) = '1' else arith_c_in_mux_139;
-  arith_c_in <= arith_c_in_mux_14 when word(55) = '1' else arith_c_in_mux_140;
+  arith_c_in_mux <= unsigned'("0000000000000000") when word(28) = '1' else unsigned'("1111000000000000");
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(29) = '1' else arith_c_in_mux;
+  arith_c_in_mux_3 <= unsigned'("1110001100001010") when word(28) = '1' else unsigned'("0001000000000000");
+  arith_c_in_mux_4 <= arith_r_out when word(28) = '1' else rf23;
+  arith_c_in_mux_5 <= arith_c_in_mux_3 when word(29) = '1' else arith_c_in_mux_4;
+  arith_c_in_mux_6 <= arith_c_in_mux_2 when word(30) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= rf20 when word(28) = '1' else rf17;
+  arith_c_in_mux_8 <= rf11 when word(28) = '1' else rf8;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(29) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= rf4 when word(28) = '1' else rf3;
+  arith_c_in_mux_11 <= rf1 when word(28) = '1' else rf0;
+  arith_c_in_mux_12 <= arith_c_in_mux_10 when word(29) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= arith_c_in_mux_9 when word(30) = '1' else arith_c_in_mux_12;
+  arith_c_in_next <= arith_c_in_mux_6 when word(31) = '1' else arith_c_in_mux_13;
 
   -- ==== arith ====
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
   arith_wrapped <= arith_wrapped_sub when arith_wrapped_gt = '1' else arith_wrapped_mux;
-  arith_nd <= cm_run and word(27);
-  t51 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t52 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  arith_over <= '1' when t51 = '1' else t52;
-  t54 <= '1' when arith_s0_op = unsigned'("0111") else '0';
+  arith_nd <= cm_run and word(13);
+  t67 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t68 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  arith_over <= '1' when t67 = '1' else t68;
+  t70 <= '1' when arith_s0_op = unsigned'("0111") else '0';
   arith_known <= '1' when arith_known_reduce_or = '1' else
-      arith_known_not when t54 = '1' else
+      arith_known_not when t70 = '1' else
       '0';
 
   -- ==== arith s1 ====
@@ -3749,27 +2569,27 @@ begin
   -- ==== arith known ====
   arith_known_eq <= '1' when arith_s0_op = unsigned'("0011") else '0';
   arith_known_not <= not arith_wrap_bad;
-  t55 <= '1' when arith_s0_op = unsigned'("0110") else '0';
-  t56 <= '1' when arith_s0_op = unsigned'("0101") else '0';
-  t57 <= '1' when arith_s0_op = unsigned'("0100") else '0';
-  t58 <= '1' when arith_s0_op = unsigned'("0010") else '0';
-  t59 <= '1' when arith_s0_op = unsigned'("0001") else '0';
-  t60 <= '1' when arith_s0_op = 0 else '0';
-  arith_known_reduce_or <= '1' when unsigned'(t55 & t56 & t57 & arith_known_eq & t58 & t59 &
-        t60) /= 0 else '0';
+  t71 <= '1' when arith_s0_op = unsigned'("0110") else '0';
+  t72 <= '1' when arith_s0_op = unsigned'("0101") else '0';
+  t73 <= '1' when arith_s0_op = unsigned'("0100") else '0';
+  t74 <= '1' when arith_s0_op = unsigned'("0010") else '0';
+  t75 <= '1' when arith_s0_op = unsigned'("0001") else '0';
+  t76 <= '1' when arith_s0_op = 0 else '0';
+  arith_known_reduce_or <= '1' when unsigned'(t71 & t72 & t73 & arith_known_eq & t74 & t75 &
+        t76) /= 0 else '0';
 
   -- ==== arith q ====
   arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
   arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t53 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  arith_q_next_mux <= t53 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  arith_q_next <= arith_wrapped(16 downto 0) when t54 = '1' else
-      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t55 = '1' else
-      arith_q_next_mux when t56 = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t57 = '1' else
-      t53 when t58 = '1' else
-      arith_diff when t59 = '1' else
-      arith_q_next_add when t60 = '1' else
+  t69 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  arith_q_next_mux <= t69 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  arith_q_next <= arith_wrapped(16 downto 0) when t70 = '1' else
+      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t71 = '1' else
+      arith_q_next_mux when t72 = '1' else
+      unsigned'(arith_s0_c(15) & arith_s0_c) when t73 = '1' else
+      t69 when t74 = '1' else
+      arith_diff when t75 = '1' else
+      arith_q_next_add when t76 = '1' else
       unsigned'("00000000000000000");
 
   -- ==== arith err ====
@@ -3777,89 +2597,88 @@ begin
   arith_err_next <= arith_s2_valid and arith_err_or;
 
   -- ==== arith r ====
-  arith_r_next_mux <= unsigned'("1000000000000000") when t52 = '1' else arith_s2_sum(27 downto 12);
-  arith_r_next <= unsigned'("0111111111111111") when t51 = '1' else arith_r_next_mux;
+  arith_r_next_mux <= unsigned'("1000000000000000") when t68 = '1' else arith_s2_sum(27 downto 12);
+  arith_r_next <= unsigned'("0111111111111111") when t67 = '1' else arith_r_next_mux;
   arith_r_out_next <= unsigned'("0000000000000000") when arith_s2_bad = '1' else arith_r_next;
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t209 <= not rd;
-  t212 <= rd or wr;
-  bus_acked_next <= cs and t212;
+  t226 <= not rd;
+  t229 <= rd or wr;
+  bus_acked_next <= cs and t229;
   bus_first <= bus_acked_next and bus_first_not;
-  t17 <= bus_first and rd;
-  t18 <= bus_first and wr;
-  t19 <= t18 and t209;
-  t214 <= '1' when gab = unsigned'("100010010") else '0';
-  t369 <= '1' when gab = unsigned'("000100001") else '0';
-  t370 <= '1' when gab = unsigned'("000100000") else '0';
-  t371 <= '1' when gab = unsigned'("000011111") else '0';
-  t372 <= '1' when gab = unsigned'("000011110") else '0';
-  t373 <= '1' when gab = unsigned'("000011101") else '0';
-  t374 <= '1' when gab = unsigned'("000011100") else '0';
-  t375 <= '1' when gab = unsigned'("000011011") else '0';
-  t376 <= '1' when gab = unsigned'("000011010") else '0';
-  t377 <= '1' when gab = unsigned'("000011001") else '0';
-  t378 <= '1' when gab = unsigned'("000011000") else '0';
-  t379 <= '1' when gab = unsigned'("000010111") else '0';
-  t380 <= '1' when gab = unsigned'("000010110") else '0';
-  t381 <= '1' when gab = unsigned'("000010101") else '0';
-  t382 <= '1' when gab = unsigned'("000010100") else '0';
-  t383 <= '1' when gab = unsigned'("000010011") else '0';
-  t384 <= '1' when gab = unsigned'("000010010") else '0';
-  t385 <= '1' when gab = unsigned'("000010001") else '0';
-  t386 <= '1' when gab = unsigned'("000010000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t386 & t385 & t384 & t383 & t382 & t381 & t380 & t379 &
-        t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369) /= 0 else '0';
-  t21 <= '1' when unsigned'(t393 & t392 & t391 & t390 & t389 & t388 & t387 & t368 & t367 & t366 &
-        t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 &
-        t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 &
-        t339 & t338 & t337 & t336 & t335 & t334 & t214 & t333 & t332 & t331 & t330 & t329 & t328 &
-        t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t315 &
-        t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 &
-        t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 &
-        t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 & t279 & t278 & t277 & t276 &
-        t275 & t274 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 & t265 & t264 & t263 &
-        t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 &
-        t249 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 & t237 &
-        t236 & t235 & t234 & t233 & t232 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 &
-        t223 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t386 & t385 & t384 & t383 & t382 &
-        t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 &
-        t369) /= 0 else '0';
-  t213 <= bus_err when t21 = '1' else '1';
-  t215 <= t213 when t17 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t215;
-  t395 <= '1' when gab = unsigned'("000000100") else '0';
-  bus_err_pmux <= t215 when bus_err_reduce_or = '1' else
-      bus_err_mux when t395 = '1' else
+  t31 <= bus_first and wr;
+  t32 <= t31 and t226;
+  t231 <= '1' when gab = unsigned'("100010010") else '0';
+  t270 <= '1' when gab = unsigned'("000100001") else '0';
+  t271 <= '1' when gab = unsigned'("000100000") else '0';
+  t272 <= '1' when gab = unsigned'("000011111") else '0';
+  t273 <= '1' when gab = unsigned'("000011110") else '0';
+  t274 <= '1' when gab = unsigned'("000011101") else '0';
+  t275 <= '1' when gab = unsigned'("000011100") else '0';
+  t276 <= '1' when gab = unsigned'("000011011") else '0';
+  t277 <= '1' when gab = unsigned'("000011010") else '0';
+  t278 <= '1' when gab = unsigned'("000011001") else '0';
+  t279 <= '1' when gab = unsigned'("000011000") else '0';
+  t280 <= '1' when gab = unsigned'("000010111") else '0';
+  t281 <= '1' when gab = unsigned'("000010110") else '0';
+  t282 <= '1' when gab = unsigned'("000010101") else '0';
+  t283 <= '1' when gab = unsigned'("000010100") else '0';
+  t284 <= '1' when gab = unsigned'("000010011") else '0';
+  t285 <= '1' when gab = unsigned'("000010010") else '0';
+  t286 <= '1' when gab = unsigned'("000010001") else '0';
+  t287 <= '1' when gab = unsigned'("000010000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 &
+        t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270) /= 0 else '0';
+  t313 <= '1' when gab = unsigned'("000000100") else '0';
+  t33 <= '1' when unsigned'(t294 & t293 & t292 & t291 & t290 & t289 & t288 & t269 & t268 & t267 &
+        t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 &
+        t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t231 & t245 & t244 & t243 & t242 &
+        t241 & t240 & t239 & t238 & t237 & t236 & t235 & t234 & t233 & t321 & t320 & t319 & t318 &
+        t317 & t418 & t417 & t416 & t415 & t414 & t413 & t412 & t411 & t410 & t409 & t407 & t406 &
+        t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 &
+        t391 & t390 & t389 & t388 & t387 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 &
+        t377 & t376 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t363 &
+        t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t352 & t351 & t350 & t349 &
+        t348 & t347 & t346 & t345 & t344 & t343 & t341 & t340 & t339 & t338 & t337 & t336 & t335 &
+        t334 & t333 & t332 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t316 &
+        t408 & t397 & t386 & t375 & t364 & t353 & t342 & t331 & t315 & t314 & t429 & t428 & t427 &
+        t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t287 & t286 & t285 & t284 & t283 &
+        t282 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 &
+        t270) /= 0 else '0';
+  t230 <= bus_err when t33 = '1' else '1';
+  t232 <= t230 when t30 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t232;
+  bus_err_pmux <= t232 when bus_err_reduce_or = '1' else
+      bus_err_mux when t313 = '1' else
       '1';
-  bus_err_mux_2 <= bus_err_pmux when t19 = '1' else t215;
+  bus_err_mux_2 <= bus_err_pmux when t32 = '1' else t232;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
   -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t369 & t19) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t370 & t19) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t371 & t19) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t372 & t19) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t373 & t19) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t374 & t19) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t375 & t19) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t376 & t19) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t377 & t19) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t378 & t19) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t379 & t19) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t380 & t19) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t381 & t19) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t382 & t19) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t383 & t19) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t384 & t19) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t385 & t19) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t386 & t19) = unsigned'("11") else '0';
+  h_cur6_reduce_and <= '1' when unsigned'(t270 & t32) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t271 & t32) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t272 & t32) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t273 & t32) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t274 & t32) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t275 & t32) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t276 & t32) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t277 & t32) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t278 & t32) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t279 & t32) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t280 & t32) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t281 & t32) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t282 & t32) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t283 & t32) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t284 & t32) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t285 & t32) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t286 & t32) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t287 & t32) = unsigned'("11") else '0';
 
   -- ==== write ====
-  write_start_mux <= gdb_w(0) when t395 = '1' else '0';
-  write_start <= write_start_mux when t19 = '1' else '0';
+  write_start_mux <= gdb_w(0) when t313 = '1' else '0';
+  write_start <= write_start_mux when t32 = '1' else '0';
 
   -- ==== start ====
   start_req_not <= not start_prev;
@@ -3868,16 +2687,17 @@ begin
 
   -- ==== cm ====
   cm_run <= '1' when cm_state = unsigned'("01") else '0';
-  t49 <= '1' when cm_step = unsigned'("10111110") else '0';
-  cm_state_mux <= unsigned'("00") when t211 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t210 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & t49 & t211 & t210) /= unsigned'("1000") else '0';
+  cm_state_eq <= '1' when cm_step = unsigned'("10111111") else '0';
+  cm_state_mux <= unsigned'("00") when t228 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t227 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t228 &
+        t227) /= unsigned'("1000") else '0';
   cm_state_next <= unsigned'("00") when done_flag_next = '1' else
       cm_state_mux_2 when cm_run = '1' else
       unsigned'("01");
-  t27 <= '1' when unsigned'(cm_run & t394) /= 0 else '0';
-  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t23 & t24) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t23 & t27) = unsigned'("11") else '0';
+  t36 <= '1' when unsigned'(cm_run & t311) /= 0 else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t41 & t42) = unsigned'("111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t41 & t36) = unsigned'("11") else '0';
 
   -- ==== done ====
   done_flag_next <= '1' when cm_state = unsigned'("10") else '0';
@@ -3886,967 +2706,502 @@ begin
   rom_addr_add <= cm_step + unsigned'("00000001");
   rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000000");
 
-  -- ==== v ====
-  v_abx_mc_cur4_eq <= '1' when cm_step = unsigned'("10000110") else '0';
-  v_abx_mc_cur4_and <= cm_run and v_abx_mc_cur4_eq;
-  v_C3_eq <= '1' when cm_step = unsigned'("00110010") else '0';
-  v_C3_and <= cm_run and v_C3_eq;
-  v_chk_ax_1_eq <= '1' when cm_step = unsigned'("00010000") else '0';
-  v_chk_ax_1_and <= cm_run and v_chk_ax_1_eq;
-  v_chk_ax_abs_eq <= '1' when cm_step = unsigned'("00101100") else '0';
-  v_chk_ax_abs_and <= cm_run and v_chk_ax_abs_eq;
-  v_chk_ax_fold_eq <= '1' when cm_step = unsigned'("00110110") else '0';
-  v_chk_ax_fold_and <= cm_run and v_chk_ax_fold_eq;
-  v_chk_ax_margin_eq <= '1' when cm_step = unsigned'("00110001") else '0';
-  v_chk_ax_margin_and <= cm_run and v_chk_ax_margin_eq;
-  v_chk_ay_1_eq <= '1' when cm_step = unsigned'("00011101") else '0';
-  v_chk_ay_1_and <= cm_run and v_chk_ay_1_eq;
-  v_chk_ay_abs_eq <= '1' when cm_step = unsigned'("00101111") else '0';
-  v_chk_ay_abs_and <= cm_run and v_chk_ay_abs_eq;
-  v_chk_ay_eq <= '1' when cm_step = unsigned'("00100110") else '0';
-  v_chk_ay_and <= cm_run and v_chk_ay_eq;
-  v_chk_ay_fold_eq <= '1' when cm_step = unsigned'("00111011") else '0';
-  v_chk_ay_fold_and <= cm_run and v_chk_ay_fold_eq;
-  v_chk_ay_margin_eq <= '1' when cm_step = unsigned'("00110100") else '0';
-  v_chk_ay_margin_and <= cm_run and v_chk_ay_margin_eq;
-  v_chk_az_1_eq <= '1' when cm_step = unsigned'("00100111") else '0';
-  v_chk_az_1_and <= cm_run and v_chk_az_1_eq;
-  v_chk_az_abs_eq <= '1' when cm_step = unsigned'("00110011") else '0';
-  v_chk_az_abs_and <= cm_run and v_chk_az_abs_eq;
-  v_chk_az_margin_eq <= '1' when cm_step = unsigned'("00111001") else '0';
-  v_chk_az_margin_and <= cm_run and v_chk_az_margin_eq;
-  v_chk_nn_eq <= '1' when cm_step = unsigned'("00010110") else '0';
-  v_chk_nn_and <= cm_run and v_chk_nn_eq;
-  v_chk_nn_margin_eq <= '1' when cm_step = unsigned'("00100000") else '0';
-  v_chk_nn_margin_and <= cm_run and v_chk_nn_margin_eq;
-  v_chk_nn_yz_eq <= '1' when cm_step = unsigned'("00010001") else '0';
-  v_chk_nn_yz_and <= cm_run and v_chk_nn_yz_eq;
-  v_chk_nn_z_eq <= '1' when cm_step = unsigned'("00001100") else '0';
-  v_chk_nn_z_and <= cm_run and v_chk_nn_z_eq;
-  v_chk_no_fold_eq <= '1' when cm_step = unsigned'("00110000") else '0';
-  v_chk_no_fold_and <= cm_run and v_chk_no_fold_eq;
-  v_chk_no_margin_eq <= '1' when cm_step = unsigned'("00101011") else '0';
-  v_chk_no_margin_and <= cm_run and v_chk_no_margin_eq;
-  v_chk_no_yz_eq <= '1' when cm_step = unsigned'("00010100") else '0';
-  v_chk_no_yz_and <= cm_run and v_chk_no_yz_eq;
-  v_chk_no_z_eq <= '1' when cm_step = unsigned'("00001111") else '0';
-  v_chk_no_z_and <= cm_run and v_chk_no_z_eq;
-  v_chk_oo_abs_eq <= '1' when cm_step = unsigned'("00011100") else '0';
-  v_chk_oo_abs_and <= cm_run and v_chk_oo_abs_eq;
-  v_chk_oo_eq <= '1' when cm_step = unsigned'("00010111") else '0';
-  v_chk_oo_and <= cm_run and v_chk_oo_eq;
-  v_chk_oo_fold_eq <= '1' when cm_step = unsigned'("00101010") else '0';
-  v_chk_oo_fold_and <= cm_run and v_chk_oo_fold_eq;
-  v_chk_oo_margin_eq <= '1' when cm_step = unsigned'("00100001") else '0';
-  v_chk_oo_margin_and <= cm_run and v_chk_oo_margin_eq;
-  v_chk_oo_yz_eq <= '1' when cm_step = unsigned'("00010010") else '0';
-  v_chk_oo_yz_and <= cm_run and v_chk_oo_yz_eq;
-  v_chk_oo_z_eq <= '1' when cm_step = unsigned'("00001101") else '0';
-  v_chk_oo_z_and <= cm_run and v_chk_oo_z_eq;
-  v_H1_eq <= '1' when cm_step = unsigned'("00010011") else '0';
-  v_H1_and <= cm_run and v_H1_eq;
-  v_H1_xy_eq <= '1' when cm_step = unsigned'("00001110") else '0';
-  v_H1_xy_and <= cm_run and v_H1_xy_eq;
-  v_H1_y_eq <= '1' when cm_step = unsigned'("00001001") else '0';
-  v_H1_y_and <= cm_run and v_H1_y_eq;
-  v_H2_eq <= '1' when cm_step = unsigned'("00011000") else '0';
-  v_H2_and <= cm_run and v_H2_eq;
-  v_H3_eq <= '1' when cm_step = unsigned'("00110111") else '0';
-  v_H3_and <= cm_run and v_H3_eq;
-  v_H3_g_eq <= '1' when cm_step = unsigned'("00111100") else '0';
-  v_H3_g_and <= cm_run and v_H3_g_eq;
-  v_H4_eq <= '1' when cm_step = unsigned'("00101000") else '0';
-  v_H4_and <= cm_run and v_H4_eq;
-  v_H5_eq <= '1' when cm_step = unsigned'("01000010") else '0';
-  v_H5_and <= cm_run and v_H5_eq;
-  v_H6_eq <= '1' when cm_step = unsigned'("01000001") else '0';
-  v_H6_and <= cm_run and v_H6_eq;
-  v_l1_minus_pwz_eq <= '1' when cm_step = unsigned'("00001011") else '0';
-  v_l1_minus_pwz_and <= cm_run and v_l1_minus_pwz_eq;
-  v_may_eq <= '1' when cm_step = unsigned'("00000111") else '0';
-  v_may_and <= cm_run and v_may_eq;
-  v_minus_ab_x_eq <= '1' when cm_step = unsigned'("10000101") else '0';
-  v_minus_ab_x_and <= cm_run and v_minus_ab_x_eq;
-  v_minus_H3_eq <= '1' when cm_step = unsigned'("00111000") else '0';
-  v_minus_H3_and <= cm_run and v_minus_H3_eq;
-  v_minus_H3_H4_eq <= '1' when cm_step = unsigned'("00111101") else '0';
-  v_minus_H3_H4_and <= cm_run and v_minus_H3_H4_eq;
-  v_minus_H5_eq <= '1' when cm_step = unsigned'("01000111") else '0';
-  v_minus_H5_and <= cm_run and v_minus_H5_eq;
-  v_minus_H6_eq <= '1' when cm_step = unsigned'("01000110") else '0';
-  v_minus_H6_and <= cm_run and v_minus_H6_eq;
-  v_minus_ob_x_eq <= '1' when cm_step = unsigned'("10001000") else '0';
-  v_minus_ob_x_and <= cm_run and v_minus_ob_x_eq;
-  v_minus_ob_y_eq <= '1' when cm_step = unsigned'("10001001") else '0';
-  v_minus_ob_y_and <= cm_run and v_minus_ob_y_eq;
-  v_mnx_eq <= '1' when cm_step = unsigned'("00100010") else '0';
-  v_mnx_and <= cm_run and v_mnx_eq;
-  v_mny_eq <= '1' when cm_step = unsigned'("00001000") else '0';
-  v_mny_and <= cm_run and v_mny_eq;
-  v_mnz_eq <= '1' when cm_step = unsigned'("00010101") else '0';
-  v_mnz_and <= cm_run and v_mnz_eq;
-  v_moy_eq <= '1' when cm_step = unsigned'("00001010") else '0';
-  v_moy_and <= cm_run and v_moy_eq;
-  v_phi1_flip_eq <= '1' when cm_step = unsigned'("00100100") else '0';
-  v_phi1_flip_and <= cm_run and v_phi1_flip_eq;
-  v_phi4_flip_eq <= '1' when cm_step = unsigned'("10100101") else '0';
-  v_phi4_flip_and <= cm_run and v_phi4_flip_eq;
-  v_pose_margin_eq <= '1' when cm_step = unsigned'("01000000") else '0';
-  v_pose_margin_and <= cm_run and v_pose_margin_eq;
-  v_psi_eq <= '1' when cm_step = unsigned'("01100110") else '0';
-  v_psi_and <= cm_run and v_psi_eq;
-  v_pwx_eq <= '1' when cm_step = unsigned'("00000101") else '0';
-  v_pwx_and <= cm_run and v_pwx_eq;
-  v_pwy_eq <= '1' when cm_step = unsigned'("00000100") else '0';
-  v_pwy_and <= cm_run and v_pwy_eq;
-  v_pwy_s_cur1_eq <= '1' when cm_step = unsigned'("00011110") else '0';
-  v_pwy_s_cur1_and <= cm_run and v_pwy_s_cur1_eq;
-  v_pwz_eq <= '1' when cm_step = unsigned'("00000110") else '0';
-  v_pwz_and <= cm_run and v_pwz_eq;
-  v_S5_eq <= '1' when cm_step = unsigned'("10100100") else '0';
-  v_S5_and <= cm_run and v_S5_eq;
-  v_shoulder_margin_eq <= '1' when cm_step = unsigned'("00100101") else '0';
-  v_shoulder_margin_and <= cm_run and v_shoulder_margin_eq;
-  v_sing_n_eq <= '1' when cm_step = unsigned'("10000111") else '0';
-  v_sing_n_and <= cm_run and v_sing_n_eq;
-  v_theta1_eq <= '1' when cm_step = unsigned'("00101110") else '0';
-  v_theta1_and <= cm_run and v_theta1_eq;
-  v_theta1_reg_eq <= '1' when cm_step = unsigned'("00101001") else '0';
-  v_theta1_reg_and <= cm_run and v_theta1_reg_eq;
-  v_theta2_eq <= '1' when cm_step = unsigned'("01100001") else '0';
-  v_theta2_and <= cm_run and v_theta2_eq;
-  v_theta3_eq <= '1' when cm_step = unsigned'("01001100") else '0';
-  v_theta3_and <= cm_run and v_theta3_eq;
-  v_theta4_eq <= '1' when cm_step = unsigned'("10101111") else '0';
-  v_theta4_and <= cm_run and v_theta4_eq;
-  v_theta4_reg_eq <= '1' when cm_step = unsigned'("10101010") else '0';
-  v_theta4_reg_and <= cm_run and v_theta4_reg_eq;
-  v_theta5_and <= cm_run and t49;
-  v_theta6_eq <= '1' when cm_step = unsigned'("10110001") else '0';
-  v_theta6_and <= cm_run and v_theta6_eq;
-  v_theta6_sing_eq <= '1' when cm_step = unsigned'("10101100") else '0';
-  v_theta6_sing_and <= cm_run and v_theta6_sing_eq;
-  v_theta6_vec_eq <= '1' when cm_step = unsigned'("10101011") else '0';
-  v_theta6_vec_and <= cm_run and v_theta6_vec_eq;
-  v_u_shoulder_eq <= '1' when cm_step = unsigned'("00100011") else '0';
-  v_u_shoulder_and <= cm_run and v_u_shoulder_eq;
-  v_u_wrist_eq <= '1' when cm_step = unsigned'("10001011") else '0';
-  v_u_wrist_and <= cm_run and v_u_wrist_eq;
-  v_wrist_margin_eq <= '1' when cm_step = unsigned'("10100110") else '0';
-  v_wrist_margin_and <= cm_run and v_wrist_margin_eq;
-  v_wrist_n_eq <= '1' when cm_step = unsigned'("10010000") else '0';
-  v_wrist_n_and <= cm_run and v_wrist_n_eq;
-  v_wrist_o_eq <= '1' when cm_step = unsigned'("10010001") else '0';
-  v_wrist_o_and <= cm_run and v_wrist_o_eq;
-  v_wrist_rest_eq <= '1' when cm_step = unsigned'("10100111") else '0';
-  v_wrist_rest_and <= cm_run and v_wrist_rest_eq;
-  v_wrist_sum_eq <= '1' when cm_step = unsigned'("10100010") else '0';
-  v_wrist_sum_and <= cm_run and v_wrist_sum_eq;
-
   -- ==== word ====
-  word_eq <= '1' when rom_addr = unsigned'("10111110") else '0';
-  word_eq_2 <= '1' when rom_addr = unsigned'("10110001") else '0';
-  word_eq_3 <= '1' when rom_addr = unsigned'("10101111") else '0';
-  word_eq_4 <= '1' when rom_addr = unsigned'("10101101") else '0';
-  word_eq_5 <= '1' when rom_addr = unsigned'("10101100") else '0';
-  word_eq_6 <= '1' when rom_addr = unsigned'("10101011") else '0';
-  word_eq_7 <= '1' when rom_addr = unsigned'("10101010") else '0';
-  word_eq_8 <= '1' when rom_addr = unsigned'("10101000") else '0';
-  word_eq_9 <= '1' when rom_addr = unsigned'("10100111") else '0';
-  word_eq_10 <= '1' when rom_addr = unsigned'("10100110") else '0';
-  word_eq_11 <= '1' when rom_addr = unsigned'("10100101") else '0';
-  word_eq_12 <= '1' when rom_addr = unsigned'("10100100") else '0';
-  word_eq_13 <= '1' when rom_addr = unsigned'("10100011") else '0';
-  word_eq_14 <= '1' when rom_addr = unsigned'("10100010") else '0';
-  word_eq_15 <= '1' when rom_addr = unsigned'("10100001") else '0';
-  word_eq_16 <= '1' when rom_addr = unsigned'("10100000") else '0';
-  word_eq_17 <= '1' when rom_addr = unsigned'("10011111") else '0';
-  word_eq_18 <= '1' when rom_addr = unsigned'("10010010") else '0';
-  word_eq_19 <= '1' when rom_addr = unsigned'("10010001") else '0';
-  word_eq_20 <= '1' when rom_addr = unsigned'("10010000") else '0';
-  word_eq_21 <= '1' when rom_addr = unsigned'("10001101") else '0';
-  word_eq_22 <= '1' when rom_addr = unsigned'("10001100") else '0';
-  word_eq_23 <= '1' when rom_addr = unsigned'("10001011") else '0';
-  word_eq_24 <= '1' when rom_addr = unsigned'("10001001") else '0';
-  word_eq_25 <= '1' when rom_addr = unsigned'("10001000") else '0';
-  word_eq_26 <= '1' when rom_addr = unsigned'("10000111") else '0';
-  word_eq_27 <= '1' when rom_addr = unsigned'("10000110") else '0';
-  word_eq_28 <= '1' when rom_addr = unsigned'("10000101") else '0';
-  word_eq_29 <= '1' when rom_addr = unsigned'("10000100") else '0';
-  word_eq_30 <= '1' when rom_addr = unsigned'("10000011") else '0';
-  word_eq_31 <= '1' when rom_addr = unsigned'("10000010") else '0';
-  word_eq_32 <= '1' when rom_addr = unsigned'("10000001") else '0';
-  word_eq_33 <= '1' when rom_addr = unsigned'("10000000") else '0';
-  word_eq_34 <= '1' when rom_addr = unsigned'("01101001") else '0';
-  word_eq_35 <= '1' when rom_addr = unsigned'("01101000") else '0';
-  word_eq_36 <= '1' when rom_addr = unsigned'("01100111") else '0';
-  word_eq_37 <= '1' when rom_addr = unsigned'("01100110") else '0';
-  word_eq_38 <= '1' when rom_addr = unsigned'("01100010") else '0';
-  word_eq_39 <= '1' when rom_addr = unsigned'("01100001") else '0';
-  word_eq_40 <= '1' when rom_addr = unsigned'("01001100") else '0';
-  word_eq_41 <= '1' when rom_addr = unsigned'("01001010") else '0';
-  word_eq_42 <= '1' when rom_addr = unsigned'("01001001") else '0';
-  word_eq_43 <= '1' when rom_addr = unsigned'("01001000") else '0';
-  word_eq_44 <= '1' when rom_addr = unsigned'("01000111") else '0';
-  word_eq_45 <= '1' when rom_addr = unsigned'("01000110") else '0';
-  word_eq_46 <= '1' when rom_addr = unsigned'("01000011") else '0';
-  word_eq_47 <= '1' when rom_addr = unsigned'("01000010") else '0';
-  word_eq_48 <= '1' when rom_addr = unsigned'("01000001") else '0';
-  word_eq_49 <= '1' when rom_addr = unsigned'("01000000") else '0';
-  word_eq_50 <= '1' when rom_addr = unsigned'("00111110") else '0';
-  word_eq_51 <= '1' when rom_addr = unsigned'("00111101") else '0';
-  word_eq_52 <= '1' when rom_addr = unsigned'("00111100") else '0';
-  word_eq_53 <= '1' when rom_addr = unsigned'("00111011") else '0';
-  word_eq_54 <= '1' when rom_addr = unsigned'("00111001") else '0';
-  word_eq_55 <= '1' when rom_addr = unsigned'("00111000") else '0';
-  word_eq_56 <= '1' when rom_addr = unsigned'("00110111") else '0';
-  word_eq_57 <= '1' when rom_addr = unsigned'("00110110") else '0';
-  word_eq_58 <= '1' when rom_addr = unsigned'("00110101") else '0';
-  word_eq_59 <= '1' when rom_addr = unsigned'("00110100") else '0';
-  word_eq_60 <= '1' when rom_addr = unsigned'("00110011") else '0';
-  word_eq_61 <= '1' when rom_addr = unsigned'("00110010") else '0';
-  word_eq_62 <= '1' when rom_addr = unsigned'("00110001") else '0';
-  word_eq_63 <= '1' when rom_addr = unsigned'("00110000") else '0';
-  word_eq_64 <= '1' when rom_addr = unsigned'("00101111") else '0';
-  word_eq_65 <= '1' when rom_addr = unsigned'("00101110") else '0';
-  word_eq_66 <= '1' when rom_addr = unsigned'("00101101") else '0';
-  word_eq_67 <= '1' when rom_addr = unsigned'("00101100") else '0';
-  word_eq_68 <= '1' when rom_addr = unsigned'("00101011") else '0';
-  word_eq_69 <= '1' when rom_addr = unsigned'("00101010") else '0';
-  word_eq_70 <= '1' when rom_addr = unsigned'("00101001") else '0';
-  word_eq_71 <= '1' when rom_addr = unsigned'("00101000") else '0';
-  word_eq_72 <= '1' when rom_addr = unsigned'("00100111") else '0';
-  word_eq_73 <= '1' when rom_addr = unsigned'("00100110") else '0';
-  word_eq_74 <= '1' when rom_addr = unsigned'("00100101") else '0';
-  word_eq_75 <= '1' when rom_addr = unsigned'("00100100") else '0';
-  word_eq_76 <= '1' when rom_addr = unsigned'("00100011") else '0';
-  word_eq_77 <= '1' when rom_addr = unsigned'("00100010") else '0';
-  word_eq_78 <= '1' when rom_addr = unsigned'("00100001") else '0';
-  word_eq_79 <= '1' when rom_addr = unsigned'("00100000") else '0';
-  word_eq_80 <= '1' when rom_addr = unsigned'("00011111") else '0';
-  word_eq_81 <= '1' when rom_addr = unsigned'("00011110") else '0';
-  word_eq_82 <= '1' when rom_addr = unsigned'("00011101") else '0';
-  word_eq_83 <= '1' when rom_addr = unsigned'("00011100") else '0';
-  word_eq_84 <= '1' when rom_addr = unsigned'("00011011") else '0';
-  word_eq_85 <= '1' when rom_addr = unsigned'("00011010") else '0';
-  word_eq_86 <= '1' when rom_addr = unsigned'("00011001") else '0';
-  word_eq_87 <= '1' when rom_addr = unsigned'("00011000") else '0';
-  word_eq_88 <= '1' when rom_addr = unsigned'("00010111") else '0';
-  word_eq_89 <= '1' when rom_addr = unsigned'("00010110") else '0';
-  word_eq_90 <= '1' when rom_addr = unsigned'("00010101") else '0';
-  word_eq_91 <= '1' when rom_addr = unsigned'("00010100") else '0';
-  word_eq_92 <= '1' when rom_addr = unsigned'("00010011") else '0';
-  word_eq_93 <= '1' when rom_addr = unsigned'("00010010") else '0';
-  word_eq_94 <= '1' when rom_addr = unsigned'("00010001") else '0';
-  word_eq_95 <= '1' when rom_addr = unsigned'("00010000") else '0';
-  word_eq_96 <= '1' when rom_addr = unsigned'("00001111") else '0';
-  word_eq_97 <= '1' when rom_addr = unsigned'("00001110") else '0';
-  word_eq_98 <= '1' when rom_addr = unsigned'("00001101") else '0';
-  word_eq_99 <= '1' when rom_addr = unsigned'("00001100") else '0';
-  word_eq_100 <= '1' when rom_addr = unsigned'("00001011") else '0';
-  word_eq_101 <= '1' when rom_addr = unsigned'("00001010") else '0';
-  word_eq_102 <= '1' when rom_addr = unsigned'("00001001") else '0';
-  word_eq_103 <= '1' when rom_addr = unsigned'("00001000") else '0';
-  word_eq_104 <= '1' when rom_addr = unsigned'("00000111") else '0';
-  word_eq_105 <= '1' when rom_addr = unsigned'("00000110") else '0';
-  word_eq_106 <= '1' when rom_addr = unsigned'("00000101") else '0';
-  word_eq_107 <= '1' when rom_addr = unsigned'("00000100") else '0';
-  word_eq_108 <= '1' when rom_addr = unsigned'("00000011") else '0';
-  word_eq_109 <= '1' when rom_addr = unsigned'("00000010") else '0';
-  word_eq_110 <= '1' when rom_addr = unsigned'("00000001") else '0';
+  word_eq <= '1' when rom_addr = unsigned'("10111111") else '0';
+  word_eq_2 <= '1' when rom_addr = unsigned'("10111110") else '0';
+  word_eq_3 <= '1' when rom_addr = unsigned'("10111101") else '0';
+  word_eq_4 <= '1' when rom_addr = unsigned'("10111100") else '0';
+  word_eq_5 <= '1' when rom_addr = unsigned'("10111011") else '0';
+  word_eq_6 <= '1' when rom_addr = unsigned'("10111010") else '0';
+  word_eq_7 <= '1' when rom_addr = unsigned'("10111001") else '0';
+  word_eq_8 <= '1' when rom_addr = unsigned'("10111000") else '0';
+  word_eq_9 <= '1' when rom_addr = unsigned'("10110111") else '0';
+  word_eq_10 <= '1' when rom_addr = unsigned'("10110110") else '0';
+  word_eq_11 <= '1' when rom_addr = unsigned'("10110101") else '0';
+  word_eq_12 <= '1' when rom_addr = unsigned'("10110100") else '0';
+  word_eq_13 <= '1' when rom_addr = unsigned'("10110011") else '0';
+  word_eq_14 <= '1' when rom_addr = unsigned'("10110010") else '0';
+  word_eq_15 <= '1' when rom_addr = unsigned'("10110001") else '0';
+  word_eq_16 <= '1' when rom_addr = unsigned'("10110000") else '0';
+  word_eq_17 <= '1' when rom_addr = unsigned'("10101111") else '0';
+  word_eq_18 <= '1' when rom_addr = unsigned'("10101110") else '0';
+  word_eq_19 <= '1' when rom_addr = unsigned'("10101101") else '0';
+  word_eq_20 <= '1' when rom_addr = unsigned'("10101100") else '0';
+  word_eq_21 <= '1' when rom_addr = unsigned'("10101011") else '0';
+  word_eq_22 <= '1' when rom_addr = unsigned'("10101010") else '0';
+  word_eq_23 <= '1' when rom_addr = unsigned'("10101001") else '0';
+  word_eq_24 <= '1' when rom_addr = unsigned'("10101000") else '0';
+  word_eq_25 <= '1' when rom_addr = unsigned'("10100111") else '0';
+  word_eq_26 <= '1' when rom_addr = unsigned'("10100110") else '0';
+  word_eq_27 <= '1' when rom_addr = unsigned'("10100101") else '0';
+  word_eq_28 <= '1' when rom_addr = unsigned'("10100100") else '0';
+  word_eq_29 <= '1' when rom_addr = unsigned'("10100011") else '0';
+  word_eq_30 <= '1' when rom_addr = unsigned'("10100010") else '0';
+  word_eq_31 <= '1' when rom_addr = unsigned'("10100001") else '0';
+  word_eq_32 <= '1' when rom_addr = unsigned'("10100000") else '0';
+  word_eq_33 <= '1' when rom_addr = unsigned'("10011111") else '0';
+  word_eq_34 <= '1' when rom_addr = unsigned'("10011110") else '0';
+  word_eq_35 <= '1' when rom_addr = unsigned'("10011101") else '0';
+  word_eq_36 <= '1' when rom_addr = unsigned'("10011100") else '0';
+  word_eq_37 <= '1' when rom_addr = unsigned'("10011011") else '0';
+  word_eq_38 <= '1' when rom_addr = unsigned'("10011010") else '0';
+  word_eq_39 <= '1' when rom_addr = unsigned'("10011001") else '0';
+  word_eq_40 <= '1' when rom_addr = unsigned'("10011000") else '0';
+  word_eq_41 <= '1' when rom_addr = unsigned'("10010111") else '0';
+  word_eq_42 <= '1' when rom_addr = unsigned'("10010110") else '0';
+  word_eq_43 <= '1' when rom_addr = unsigned'("10010101") else '0';
+  word_eq_44 <= '1' when rom_addr = unsigned'("10010100") else '0';
+  word_eq_45 <= '1' when rom_addr = unsigned'("10010011") else '0';
+  word_eq_46 <= '1' when rom_addr = unsigned'("10010010") else '0';
+  word_eq_47 <= '1' when rom_addr = unsigned'("10010001") else '0';
+  word_eq_48 <= '1' when rom_addr = unsigned'("10010000") else '0';
+  word_eq_49 <= '1' when rom_addr = unsigned'("10001111") else '0';
+  word_eq_50 <= '1' when rom_addr = unsigned'("10001110") else '0';
+  word_eq_51 <= '1' when rom_addr = unsigned'("10001101") else '0';
+  word_eq_52 <= '1' when rom_addr = unsigned'("10001100") else '0';
+  word_eq_53 <= '1' when rom_addr = unsigned'("10001011") else '0';
+  word_eq_54 <= '1' when rom_addr = unsigned'("10001010") else '0';
+  word_eq_55 <= '1' when rom_addr = unsigned'("10001001") else '0';
+  word_eq_56 <= '1' when rom_addr = unsigned'("10001000") else '0';
+  word_eq_57 <= '1' when rom_addr = unsigned'("10000111") else '0';
+  word_eq_58 <= '1' when rom_addr = unsigned'("10000110") else '0';
+  word_eq_59 <= '1' when rom_addr = unsigned'("10000101") else '0';
+  word_eq_60 <= '1' when rom_addr = unsigned'("10000100") else '0';
+  word_eq_61 <= '1' when rom_addr = unsigned'("10000011") else '0';
+  word_eq_62 <= '1' when rom_addr = unsigned'("10000010") else '0';
+  word_eq_63 <= '1' when rom_addr = unsigned'("10000001") else '0';
+  word_eq_64 <= '1' when rom_addr = unsigned'("10000000") else '0';
+  word_eq_65 <= '1' when rom_addr = unsigned'("01111111") else '0';
+  word_eq_66 <= '1' when rom_addr = unsigned'("01111110") else '0';
+  word_eq_67 <= '1' when rom_addr = unsigned'("01111101") else '0';
+  word_eq_68 <= '1' when rom_addr = unsigned'("01111100") else '0';
+  word_eq_69 <= '1' when rom_addr = unsigned'("01111011") else '0';
+  word_eq_70 <= '1' when rom_addr = unsigned'("01111010") else '0';
+  word_eq_71 <= '1' when rom_addr = unsigned'("01111001") else '0';
+  word_eq_72 <= '1' when rom_addr = unsigned'("01111000") else '0';
+  word_eq_73 <= '1' when rom_addr = unsigned'("01110111") else '0';
+  word_eq_74 <= '1' when rom_addr = unsigned'("01110110") else '0';
+  word_eq_75 <= '1' when rom_addr = unsigned'("01110101") else '0';
+  word_eq_76 <= '1' when rom_addr = unsigned'("01110100") else '0';
+  word_eq_77 <= '1' when rom_addr = unsigned'("01110011") else '0';
+  word_eq_78 <= '1' when rom_addr = unsigned'("01110010") else '0';
+  word_eq_79 <= '1' when rom_addr = unsigned'("01110001") else '0';
+  word_eq_80 <= '1' when rom_addr = unsigned'("01110000") else '0';
+  word_eq_81 <= '1' when rom_addr = unsigned'("01101111") else '0';
+  word_eq_82 <= '1' when rom_addr = unsigned'("01101110") else '0';
+  word_eq_83 <= '1' when rom_addr = unsigned'("01101101") else '0';
+  word_eq_84 <= '1' when rom_addr = unsigned'("01101100") else '0';
+  word_eq_85 <= '1' when rom_addr = unsigned'("01101011") else '0';
+  word_eq_86 <= '1' when rom_addr = unsigned'("01101010") else '0';
+  word_eq_87 <= '1' when rom_addr = unsigned'("01101001") else '0';
+  word_eq_88 <= '1' when rom_addr = unsigned'("01101000") else '0';
+  word_eq_89 <= '1' when rom_addr = unsigned'("01100111") else '0';
+  word_eq_90 <= '1' when rom_addr = unsigned'("01100110") else '0';
+  word_eq_91 <= '1' when rom_addr = unsigned'("01100101") else '0';
+  word_eq_92 <= '1' when rom_addr = unsigned'("01100100") else '0';
+  word_eq_93 <= '1' when rom_addr = unsigned'("01100011") else '0';
+  word_eq_94 <= '1' when rom_addr = unsigned'("01100010") else '0';
+  word_eq_95 <= '1' when rom_addr = unsigned'("01100001") else '0';
+  word_eq_96 <= '1' when rom_addr = unsigned'("01100000") else '0';
+  word_eq_97 <= '1' when rom_addr = unsigned'("01011111") else '0';
+  word_eq_98 <= '1' when rom_addr = unsigned'("01011110") else '0';
+  word_eq_99 <= '1' when rom_addr = unsigned'("01011101") else '0';
+  word_eq_100 <= '1' when rom_addr = unsigned'("01011100") else '0';
+  word_eq_101 <= '1' when rom_addr = unsigned'("01011011") else '0';
+  word_eq_102 <= '1' when rom_addr = unsigned'("01011010") else '0';
+  word_eq_103 <= '1' when rom_addr = unsigned'("01011001") else '0';
+  word_eq_104 <= '1' when rom_addr = unsigned'("01011000") else '0';
+  word_eq_105 <= '1' when rom_addr = unsigned'("01010111") else '0';
+  word_eq_106 <= '1' when rom_addr = unsigned'("01010110") else '0';
+  word_eq_107 <= '1' when rom_addr = unsigned'("01010101") else '0';
+  word_eq_108 <= '1' when rom_addr = unsigned'("01010100") else '0';
+  word_eq_109 <= '1' when rom_addr = unsigned'("01010011") else '0';
+  word_eq_110 <= '1' when rom_addr = unsigned'("01010010") else '0';
+  word_eq_111 <= '1' when rom_addr = unsigned'("01010001") else '0';
+  word_eq_112 <= '1' when rom_addr = unsigned'("01010000") else '0';
+  word_eq_113 <= '1' when rom_addr = unsigned'("01001111") else '0';
+  word_eq_114 <= '1' when rom_addr = unsigned'("01001110") else '0';
+  word_eq_115 <= '1' when rom_addr = unsigned'("01001101") else '0';
+  word_eq_116 <= '1' when rom_addr = unsigned'("01001100") else '0';
+  word_eq_117 <= '1' when rom_addr = unsigned'("01001011") else '0';
+  word_eq_118 <= '1' when rom_addr = unsigned'("01001010") else '0';
+  word_eq_119 <= '1' when rom_addr = unsigned'("01001001") else '0';
+  word_eq_120 <= '1' when rom_addr = unsigned'("01001000") else '0';
+  word_eq_121 <= '1' when rom_addr = unsigned'("01000111") else '0';
+  word_eq_122 <= '1' when rom_addr = unsigned'("01000110") else '0';
+  word_eq_123 <= '1' when rom_addr = unsigned'("01000101") else '0';
+  word_eq_124 <= '1' when rom_addr = unsigned'("01000100") else '0';
+  word_eq_125 <= '1' when rom_addr = unsigned'("01000011") else '0';
+  word_eq_126 <= '1' when rom_addr = unsigned'("01000010") else '0';
+  word_eq_127 <= '1' when rom_addr = unsigned'("01000001") else '0';
+  word_eq_128 <= '1' when rom_addr = unsigned'("01000000") else '0';
+  word_eq_129 <= '1' when rom_addr = unsigned'("00111111") else '0';
+  word_eq_130 <= '1' when rom_addr = unsigned'("00111110") else '0';
+  word_eq_131 <= '1' when rom_addr = unsigned'("00111101") else '0';
+  word_eq_132 <= '1' when rom_addr = unsigned'("00111100") else '0';
+  word_eq_133 <= '1' when rom_addr = unsigned'("00111011") else '0';
+  word_eq_134 <= '1' when rom_addr = unsigned'("00111010") else '0';
+  word_eq_135 <= '1' when rom_addr = unsigned'("00111001") else '0';
+  word_eq_136 <= '1' when rom_addr = unsigned'("00111000") else '0';
+  word_eq_137 <= '1' when rom_addr = unsigned'("00110111") else '0';
+  word_eq_138 <= '1' when rom_addr = unsigned'("00110110") else '0';
+  word_eq_139 <= '1' when rom_addr = unsigned'("00110101") else '0';
+  word_eq_140 <= '1' when rom_addr = unsigned'("00110100") else '0';
+  word_eq_141 <= '1' when rom_addr = unsigned'("00110011") else '0';
+  word_eq_142 <= '1' when rom_addr = unsigned'("00110010") else '0';
+  word_eq_143 <= '1' when rom_addr = unsigned'("00110001") else '0';
+  word_eq_144 <= '1' when rom_addr = unsigned'("00110000") else '0';
+  word_eq_145 <= '1' when rom_addr = unsigned'("00101111") else '0';
+  word_eq_146 <= '1' when rom_addr = unsigned'("00101110") else '0';
+  word_eq_147 <= '1' when rom_addr = unsigned'("00101101") else '0';
+  word_eq_148 <= '1' when rom_addr = unsigned'("00101100") else '0';
+  word_eq_149 <= '1' when rom_addr = unsigned'("00101011") else '0';
+  word_eq_150 <= '1' when rom_addr = unsigned'("00101010") else '0';
+  word_eq_151 <= '1' when rom_addr = unsigned'("00101001") else '0';
+  word_eq_152 <= '1' when rom_addr = unsigned'("00101000") else '0';
+  word_eq_153 <= '1' when rom_addr = unsigned'("00100111") else '0';
+  word_eq_154 <= '1' when rom_addr = unsigned'("00100110") else '0';
+  word_eq_155 <= '1' when rom_addr = unsigned'("00100101") else '0';
+  word_eq_156 <= '1' when rom_addr = unsigned'("00100100") else '0';
+  word_eq_157 <= '1' when rom_addr = unsigned'("00100011") else '0';
+  word_eq_158 <= '1' when rom_addr = unsigned'("00100010") else '0';
+  word_eq_159 <= '1' when rom_addr = unsigned'("00100001") else '0';
+  word_eq_160 <= '1' when rom_addr = unsigned'("00100000") else '0';
+  word_eq_161 <= '1' when rom_addr = unsigned'("00011111") else '0';
+  word_eq_162 <= '1' when rom_addr = unsigned'("00011110") else '0';
+  word_eq_163 <= '1' when rom_addr = unsigned'("00011101") else '0';
+  word_eq_164 <= '1' when rom_addr = unsigned'("00011100") else '0';
+  word_eq_165 <= '1' when rom_addr = unsigned'("00011011") else '0';
+  word_eq_166 <= '1' when rom_addr = unsigned'("00011010") else '0';
+  word_eq_167 <= '1' when rom_addr = unsigned'("00011001") else '0';
+  word_eq_168 <= '1' when rom_addr = unsigned'("00011000") else '0';
+  word_eq_169 <= '1' when rom_addr = unsigned'("00010111") else '0';
+  word_eq_170 <= '1' when rom_addr = unsigned'("00010110") else '0';
+  word_eq_171 <= '1' when rom_addr = unsigned'("00010101") else '0';
+  word_eq_172 <= '1' when rom_addr = unsigned'("00010100") else '0';
+  word_eq_173 <= '1' when rom_addr = unsigned'("00010011") else '0';
+  word_eq_174 <= '1' when rom_addr = unsigned'("00010010") else '0';
+  word_eq_175 <= '1' when rom_addr = unsigned'("00010001") else '0';
+  word_eq_176 <= '1' when rom_addr = unsigned'("00010000") else '0';
+  word_eq_177 <= '1' when rom_addr = unsigned'("00001111") else '0';
+  word_eq_178 <= '1' when rom_addr = unsigned'("00001110") else '0';
+  word_eq_179 <= '1' when rom_addr = unsigned'("00001101") else '0';
+  word_eq_180 <= '1' when rom_addr = unsigned'("00001100") else '0';
+  word_eq_181 <= '1' when rom_addr = unsigned'("00001011") else '0';
+  word_eq_182 <= '1' when rom_addr = unsigned'("00001010") else '0';
+  word_eq_183 <= '1' when rom_addr = unsigned'("00001001") else '0';
+  word_eq_184 <= '1' when rom_addr = unsigned'("00001000") else '0';
+  word_eq_185 <= '1' when rom_addr = unsigned'("00000111") else '0';
+  word_eq_186 <= '1' when rom_addr = unsigned'("00000110") else '0';
+  word_eq_187 <= '1' when rom_addr = unsigned'("00000101") else '0';
+  word_eq_188 <= '1' when rom_addr = unsigned'("00000100") else '0';
+  word_eq_189 <= '1' when rom_addr = unsigned'("00000011") else '0';
+  word_eq_190 <= '1' when rom_addr = unsigned'("00000010") else '0';
+  word_eq_191 <= '1' when rom_addr = unsigned'("00000001") else '0';
   word_logic_not <= '1' when rom_addr = 0 else '0';
+  word_reduce_or <= '1' when unsigned'(word_eq_93 & word_eq_28) /= 0 else '0';
+  word_reduce_or_2 <= '1' when unsigned'(word_eq_50 & word_eq_23) /= 0 else '0';
+  word_reduce_or_3 <= '1' when unsigned'(word_eq_133 & word_eq_128 & word_eq_123 & word_eq_122 &
+        word_eq_116 & word_eq_114 & word_eq_113 & word_eq_112 & word_eq_111 & word_eq_110 &
+        word_eq_109 & word_eq_108 & word_eq_107 & word_eq_106 & word_eq_105 & word_eq_104 &
+        word_eq_103 & word_eq_102 & word_eq_101 & word_eq_100 & word_eq_99 & word_eq_98 & word_eq_97 &
+        word_eq_96 & word_eq_95 & word_eq_92 & word_eq_91 & word_eq_90 & word_eq_85 & word_eq_84 &
+        word_eq_83 & word_eq_82 & word_eq_81 & word_eq_80 & word_eq_79 & word_eq_78 & word_eq_77 &
+        word_eq_76 & word_eq_75 & word_eq_74 & word_eq_73 & word_eq_72 & word_eq_71 & word_eq_70 &
+        word_eq_69 & word_eq_68 & word_eq_67 & word_eq_66 & word_eq_65 & word_eq_64 & word_eq_53 &
+        word_eq_49 & word_eq_48 & word_eq_44 & word_eq_43 & word_eq_42 & word_eq_41 & word_eq_40 &
+        word_eq_39 & word_eq_38 & word_eq_37 & word_eq_36 & word_eq_35 & word_eq_34 & word_eq_33 &
+        word_eq_22 & word_eq_17 & word_eq_15 & word_eq_13 & word_eq_12 & word_eq_11 & word_eq_10 &
+        word_eq_9 & word_eq_8 & word_eq_7 & word_eq_6 & word_eq_5 & word_eq_4 & word_eq_3 &
+        word_eq_2) /= 0 else '0';
   word_next <=
-      -- word 190: cordic result due: theta5 (fail)
-      unsigned'("0000000000011000000100000000000000000000000000000000000000000000000000000000") when word_eq = '1' else
-      -- word 177: arith result due: theta6 (fail)
-      unsigned'("0111100001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_2 = '1' else
-      -- word 175: arith result due: theta4 (fail)
-      unsigned'("0110110001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_3 = '1' else
-      -- word 173: arith sel(theta6_vec, theta6_sing, wrist_margin)
-      unsigned'("0000000000000000000001011111011001010110010111101000000000000000000000000000") when word_eq_4 = '1' else
-      -- word 172: arith result due: theta6_sing (fail)
-      unsigned'("0111011001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_5 = '1' else
-      -- word 171: arith sel(theta4_reg, cur4, wrist_margin); cordic result due: theta6_vec (covered)
-      unsigned'("0000000000011010010101011111000011110110010110001000000000000000000000000000") when word_eq_6 = '1' else
-      -- word 170: arith result due: theta4_reg (fail)
-      unsigned'("0101110001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_7 = '1' else
-      -- word 168: arith cneg(wrist_rest, zero, ab_y)
-      unsigned'("0000000000000000000001010001000100100101011001001000000000000000000000000000") when word_eq_8 = '1' else
-      -- word 167: arith result due: wrist_rest (fail)
-      unsigned'("0111010001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_9 = '1' else
-      -- word 166: arith sel(phi4, phi4_flip, u_wrist); arith result due: wrist_margin (fail)
-      unsigned'("0110101001000000000001010011010101110110010101101000000000000000000000000000") when word_eq_10 = '1' else
-      -- word 165: cordic circ-vec(ab_y, S5, zero); arith result due: phi4_flip (fail)
-      unsigned'("0101101001000000000000000000000000000000000000000000100100101100110101000101") when word_eq_11 = '1' else
-      -- word 164: arith result due: S5 (fail)
-      unsigned'("0101111001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_12 = '1' else
-      -- word 163: arith asub(wrist_sum, cur4, zero)
-      unsigned'("0000000000000000000000010010000011110111011000111000000000000000000000000000") when word_eq_13 = '1' else
-      -- word 162: arith sub(s5_mag, wrist_tol, zero); cordic result due: wrist_sum (fail)
-      unsigned'("0000000000011100100100010010000111100001010101011000000000000000000000000000") when word_eq_14 = '1' else
-      -- word 161: arith asub(phi4, pi, zero)
-      unsigned'("0000000000000000000000010010000111000111010101101000000000000000000000000000") when word_eq_15 = '1' else
-      -- word 160: arith cneg(s5_mag, zero, u_wrist)
-      unsigned'("0000000000000000000001010011000100100101010101011000000000000000000000000000") when word_eq_16 = '1' else
-      -- word 159: cordic result due: phi4 (covered)
-      unsigned'("0000000000010110010100000000000000000000000000000000000000000000000000000000") when word_eq_17 = '1' else
-      -- word 146: cordic circ-vec(wrist_n, wrist_o, zero)
-      unsigned'("0000000000000000000000000000000000000000000000000000100100101110110101101101") when word_eq_18 = '1' else
-      -- word 145: arith result due: wrist_o (fail)
-      unsigned'("0110011001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_19 = '1' else
-      -- word 144: arith result due: wrist_n (fail)
-      unsigned'("0110001001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_20 = '1' else
-      -- word 141: arith cneg(minus_ob_y, zero, u_wrist)
-      unsigned'("0000000000000000000001010011000100100101010111001000000000000000000000000000") when word_eq_21 = '1' else
-      -- word 140: arith cneg(nb_y, zero, u_wrist)
-      unsigned'("0000000000000000000001010011000100100101010011011000000000000000000000000000") when word_eq_22 = '1' else
-      -- word 139: arith result due: u_wrist (fail)
-      unsigned'("0101010001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_23 = '1' else
-      -- word 137: cordic circ-vec(sing_n, minus_ob_x, zero); arith result due: minus_ob_y (fail)
-      unsigned'("0110010001000000000000000000000000000000000000000000100100110001010110000101") when word_eq_24 = '1' else
-      -- word 136: arith result due: minus_ob_x (fail)
-      unsigned'("0111000001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_25 = '1' else
-      -- word 135: arith mac(ab_z, s_cur4, abx_mc_cur4); arith result due: sing_n (fail)
-      unsigned'("0110111001000000000001010010001000110100010010111000000000000000000000000000") when word_eq_26 = '1' else
-      -- word 134: cordic circ-vec(minus_ab_x, ab_z, zero); arith result due: abx_mc_cur4 (fail)
-      unsigned'("0101001001000000000000000000000000000000000000000000100100100101110101010001") when word_eq_27 = '1' else
-      -- word 133: arith neg(ob_y, zero, zero); arith result due: minus_ab_x (fail)
-      unsigned'("0101011001000000000000010010000100100010010011111000000000000000000000000000") when word_eq_28 = '1' else
-      -- word 132: arith neg(ob_x, zero, zero)
-      unsigned'("0000000000000000000000010010000100100010010011101000000000000000000000000000") when word_eq_29 = '1' else
-      -- word 131: arith cneg(H8, zero, ab_y)
-      unsigned'("0000000000000000000001010001000100100101010011001000000000000000000000000000") when word_eq_30 = '1' else
-      -- word 130: arith mul(ab_x, mc_cur4, zero); cordic result due: ob_x (fail)
-      unsigned'("0000000000010011100100010010001001000011010100001000000000000000000000000000") when word_eq_31 = '1' else
-      -- word 129: arith neg(ab_x, zero, zero); cordic result due: H8 (fail)
-      unsigned'("0000000000010011000100010010000100100010010100001000000000000000000000000000") when word_eq_32 = '1' else
-      -- word 128: cordic result due: ab_x (fail)
-      unsigned'("0000000000010100000100000000000000000000000000000000000000000000000000000000") when word_eq_33 = '1' else
-      -- word 105: cordic circ-rot(o1x, oz, psi)
-      unsigned'("0000000000000000000000000000000000000000000000000010001010000100000100100001") when word_eq_34 = '1' else
-      -- word 104: cordic circ-rot(H7, nz, psi)
-      unsigned'("0000000000000000000000000000000000000000000000000010001010000010100100011001") when word_eq_35 = '1' else
-      -- word 103: cordic circ-rot(a1x, az, psi)
-      unsigned'("0000000000000000000000000000000000000000000000000010001010000101100100101001") when word_eq_36 = '1' else
-      -- word 102: arith result due: psi (fail)
-      unsigned'("0100010001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_37 = '1' else
-      -- word 98: arith asub(theta2, theta3, zero)
-      unsigned'("0000000000000000000000010010001110100111010001001000000000000000000000000000") when word_eq_38 = '1' else
-      -- word 97: cordic result due: theta2 (fail)
-      unsigned'("0000000000010000100100000000000000000000000000000000000000000000000000000000") when word_eq_39 = '1' else
-      -- word 76: cordic result due: theta3 (fail)
-      unsigned'("0000000000001011100100000000000000000000000000000000000000000000000000000000") when word_eq_40 = '1' else
-      -- word 74: cordic result due: o1x (fail)
-      unsigned'("0000000000010010000100000000000000000000000000000000000000000000000000000000") when word_eq_41 = '1' else
-      -- word 73: cordic result due: H7 (fail)
-      unsigned'("0000000000010001100100000000000000000000000000000000000000000000000000000000") when word_eq_42 = '1' else
-      -- word 72: cordic circ-vec(minus_H6, minus_H5, zero); cordic result due: a1x (fail)
-      unsigned'("0000000000010010100100000000000000000000000000000000100100100001010100001101") when word_eq_43 = '1' else
-      -- word 71: arith result due: minus_H5 (fail)
-      unsigned'("0011111001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_44 = '1' else
-      -- word 70: arith result due: minus_H6 (fail)
-      unsigned'("0100000001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_45 = '1' else
-      -- word 67: arith neg(H5, zero, zero)
-      unsigned'("0000000000000000000000010010000100100010001111111000000000000000000000000000") when word_eq_46 = '1' else
-      -- word 66: arith neg(H6, zero, zero); arith result due: H5 (fail)
-      unsigned'("0011100001000000000000010010000100100010010000011000000000000000000000000000") when word_eq_47 = '1' else
-      -- word 65: arith result due: H6 (fail)
-      unsigned'("0011110001000000000000000000000000000000000000000000000000000000000000000000") when word_eq_48 = '1' else
-      -- word 64: arith result due: pose_margin (covered)
-      unsigned'("1011110101000000000000000000000000000000000000000000000000000000000000000000") when word_eq_49 = '1' else
-      -- word 62: arith mac(H2, l1_minus_pwz, minus_H3_H4)
-      unsigned'("0000000000000000000000111110001010110100001110111000000000000000000000000000") when word_eq_50 = '1' else
-      -- word 61: arith mac(H2, H4, H3_g); arith result due: minus_H3_H4 (fail)
-      unsigned'("0011011001000000000001000000001101000100001110111000000000000000000000000000") when word_eq_51 = '1' else
-      -- word 60: arith sel(chk_ay_fold, chk_az_margin, chk_az_margin); arith result due: H3_g (fail)
-      unsigned'("0011101001000000000010000111100001110110100001011000000000000000000000000000") when word_eq_52 = '1' else
-      -- word 59: arith result due: chk_ay_fold (covered)
-      unsigned'("1011011101000000000000000000000000000000000000000000000000000000000000000000") when word_eq_53 = '1' else
-      -- word 57: arith mul(minus_H3, H4, zero); arith result due: chk_az_margin (covered)
-      unsigned'("1011101101000000000000010010001101000011001111011000000000000000000000000000") when word_eq_54 = '1' else
-      -- word 56: arith mul(H3, l1_minus_pwz, zero); arith result due: minus_H3 (fail)
-      unsigned'("0011010001000000000000010010001010110011001111001000000000000000000000000000") when word_eq_55 = '1' else
-      -- word 55: arith sel(chk_ax_fold, chk_ay_margin, chk_ay_margin); arith result due: H3 (fail)
-      unsigned'("0011001001000000000010000100100001000110100000101000000000000000000000000000") when word_eq_56 = '1' else
-      -- word 54: arith result due: chk_ax_fold (covered)
-      unsigned'("1011000101000000000000000000000000000000000000000000000000000000000000000000") when word_eq_57 = '1' else
-      -- word 53: arith sub(ortho_tol, chk_az_abs, zero)
-      unsigned'("0000000000000000000000010010100001100001000111111000000000000000000000000000") when word_eq_58 = '1' else
-      -- word 52: arith mul(C3, minus_l3_over_two_l2l3, zero); arith result due: chk_ay_margin (covered)
-      unsigned'("1011010101000000000000010010000110110011001110011000000000000000000000000000") when word_eq_59 = '1' else
-      -- word 51: cordic circ-vec(C3, H1, zero); arith mul(C3, l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered)
-      unsigned'("1011100101000000000000010010000110100011001110011000100100011011110011100101") when word_eq_60 = '1' else
-      -- word 50: arith sel(chk_no_fold, chk_ax_margin, chk_ax_margin); arith result due: C3 (fail)
-      unsigned'("0010110001000000000010000001100000010110011111111000000000000000000000000000") when word_eq_61 = '1' else
-      -- word 49: cordic circ-rot(ox, moy, theta1); arith result due: chk_ax_margin (covered)
-      unsigned'("1010111101000000000000000000000000000000000000000001100110010011000000011001") when word_eq_62 = '1' else
-      -- word 48: cordic circ-rot(nx, mny, theta1); arith sub(ortho_tol, chk_ay_abs, zero); arith result due: chk_no_fold (covered)
-      unsigned'("1010101101000000000000010010100000110001000111111001100110010010100000001101") when word_eq_63 = '1' else
-      -- word 47: cordic circ-rot(ax, may, theta1); arith cneg(chk_az, zero, chk_az); arith result due: chk_ay_abs (covered)
-      unsigned'("1011001101000000000001110111000100100101011101111001100110010011100000100101") when word_eq_64 = '1' else
-      -- word 46: arith cneg(C3_mag, zero, c_cur3); arith result due: theta1 (fail)
-      unsigned'("0010000001000000000000100010000100100101001110001000000000000000000000000000") when word_eq_65 = '1' else
-      -- word 45: arith sub(ortho_tol, chk_ax_abs, zero); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered)
-      unsigned'("1001101101001010101100010010100000000001000111111000000000000000000000000000") when word_eq_66 = '1' else
-      -- word 44: arith sel(chk_oo_fold, chk_no_margin, chk_no_margin); arith result due: chk_ax_abs (covered)
-      unsigned'("1010110101000000000001111110011111100110011111001000000000000000000000000000") when word_eq_67 = '1' else
-      -- word 43: arith cneg(chk_ay, zero, chk_ay); arith result due: chk_no_margin (covered)
-      unsigned'("1010100101000000000001110101000100100101011101011000000000000000000000000000") when word_eq_68 = '1' else
-      -- word 42: arith sel(theta1_reg, cur1, shoulder_margin); arith result due: chk_oo_fold (covered)
-      unsigned'("1010010101000000000000110010000011000110001100011000000000000000000000000000") when word_eq_69 = '1' else
-      -- word 41: arith mac(mnx, oy, chk_az_1); arith result due: theta1_reg (fail)
-      unsigned'("0001110001000000000001110110000001110100011001111000000000000000000000000000") when word_eq_70 = '1' else
-      -- word 40: arith cneg(chk_ax, zero, chk_ax); arith result due: H4 (fail)
-      unsigned'("0010001001000000000001110011000100100101011100111000000000000000000000000000") when word_eq_71 = '1' else
-      -- word 39: arith sub(ortho_tol, chk_no_abs, zero); arith result due: chk_az_1 (covered)
-      unsigned'("1001100101000000000000010010011111010001000111111000000000000000000000000000") when word_eq_72 = '1' else
-      -- word 38: arith sel(chk_nn_margin, chk_oo_margin, chk_oo_margin); arith result due: chk_ay (covered)
-      unsigned'("1001011101000000000001111011011110110110011110011000000000000000000000000000") when word_eq_73 = '1' else
-      -- word 37: arith sel(phi1, phi1_flip, u_shoulder); arith result due: shoulder_margin (fail)
-      unsigned'("0001111001000000000000101101001100000110001011111000000000000000000000000000") when word_eq_74 = '1' else
-      -- word 36: arith cneg(rho, zero, u_shoulder); arith result due: phi1_flip (fail)
-      unsigned'("0001101001000000000000101101000100100101001011101000000000000000000000000000") when word_eq_75 = '1' else
-      -- word 35: arith mac(ny, ox, az); arith result due: u_shoulder (fail)
-      unsigned'("0001011001000000000000001011000001100100000001001000000000000000000000000000") when word_eq_76 = '1' else
-      -- word 34: arith mac(mnz, ox, chk_ay_1); arith result due: mnx (fail)
-      unsigned'("0111101001000000000001110100000001100100011010001000000000000000000000000000") when word_eq_77 = '1' else
-      -- word 33: arith sub(rho, shoulder_tol, zero); arith result due: chk_oo_margin (covered)
-      unsigned'("1010001101000000000000010010000111010001001011101000000000000000000000000000") when word_eq_78 = '1' else
-      -- word 32: arith asub(phi1, pi, zero); arith result due: chk_nn_margin (covered)
-      unsigned'("1001111101000000000000010010000111000111001011111000000000000000000000000000") when word_eq_79 = '1' else
-      -- word 31: arith mac(pwx, c_cur1, pwy_s_cur1); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered)
-      unsigned'("1010011101000110010100101100001000000100001010001000000000000000000000000000") when word_eq_80 = '1' else
-      -- word 30: arith neg(nx, zero, zero); arith result due: pwy_s_cur1 (fail)
-      unsigned'("0001010001000000000000010010000100100010000000111000000000000000000000000000") when word_eq_81 = '1' else
-      -- word 29: arith sub(ortho_tol, chk_oo_abs, zero); arith result due: chk_ay_1 (covered)
-      unsigned'("1001010101000000000000010010011110100001000111111000000000000000000000000000") when word_eq_82 = '1' else
-      -- word 28: arith sub(ortho_tol, chk_nn_abs, zero); arith result due: chk_oo_abs (covered)
-      unsigned'("1010000101000000000000010010011110000001000111111000000000000000000000000000") when word_eq_83 = '1' else
-      -- word 27: arith cneg(chk_no, zero, chk_no); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered)
-      unsigned'("1001110101000001000101110001000100100101011100011000000000000000000000000000") when word_eq_84 = '1' else
-      -- word 26: arith mul(pwy, s_cur1, zero); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered)
-      unsigned'("1001001101000000100100010010001000010011001010011000000000000000000000000000") when word_eq_85 = '1' else
-      -- word 25: arith mac(nx, oz, ay); cordic result due: c_cur1 (fail); arith result due: chk_no (covered)
-      unsigned'("1000111101000000000100001010000010000100000000111000000000000000000000000000") when word_eq_86 = '1' else
-      -- word 24: arith cneg(chk_oo, zero, chk_oo); arith result due: H2 (fail)
-      unsigned'("0011000001000000000001101110000100100101011011101000000000000000000000000000") when word_eq_87 = '1' else
-      -- word 23: arith cneg(chk_nn, zero, chk_nn); arith result due: chk_oo (covered)
-      unsigned'("1000100101000000000001101011000100100101011010111000000000000000000000000000") when word_eq_88 = '1' else
-      -- word 22: arith mac(mny, oz, chk_ax_1); arith result due: chk_nn (covered)
-      unsigned'("1000001101000000000001110010000010000100001001011000000000000000000000000000") when word_eq_89 = '1' else
-      -- word 21: arith mac(nx, ox, chk_no_yz); arith result due: mnz (fail)
-      unsigned'("0111110001000000000001110000000001100100000000111000000000000000000000000000") when word_eq_90 = '1' else
-      -- word 20: cordic hyp-vec(two_l2_l3, H1, zero); arith mac(H1, l3_over_two_l2l3, l2); arith result due: chk_no_yz (covered)
-      unsigned'("1000110101000000000000011001000110100100001101111000100100011011110001100011") when word_eq_91 = '1' else
-      -- word 19: arith mac(ox, ox, chk_oo_yz); arith result due: H1 (unreachable)
-      unsigned'("0010100011000000000001101101000001100100000001101000000000000000000000000000") when word_eq_92 = '1' else
-      -- word 18: arith mac(nx, nx, chk_nn_yz); arith result due: chk_oo_yz (covered)
-      unsigned'("1000011101000000000001101010000000110100000000111000000000000000000000000000") when word_eq_93 = '1' else
-      -- word 17: arith neg(nz, zero, zero); arith result due: chk_nn_yz (covered)
-      unsigned'("1000000101000000000000010010000100100010000001011000000000000000000000000000") when word_eq_94 = '1' else
-      -- word 16: arith mac(ny, oy, chk_no_z); arith result due: chk_ax_1 (covered)
-      unsigned'("1001000101000000000001101111000001110100000001001000000000000000000000000000") when word_eq_95 = '1' else
-      -- word 15: arith mac(l1_minus_pwz, l1_minus_pwz, H1_xy); arith result due: chk_no_z (covered)
-      unsigned'("1000101101000000000000110110001010110100001010111000000000000000000000000000") when word_eq_96 = '1' else
-      -- word 14: arith mac(oy, oy, chk_oo_z); arith result due: H1_xy (unreachable)
-      unsigned'("0010011011000000000001101100000001110100000001111000000000000000000000000000") when word_eq_97 = '1' else
-      -- word 13: arith mac(ny, ny, chk_nn_z); arith result due: chk_oo_z (covered)
-      unsigned'("1000010101000000000001101001000001000100000001001000000000000000000000000000") when word_eq_98 = '1' else
-      -- word 12: arith mac(nz, oy, ax); arith result due: chk_nn_z (covered)
-      unsigned'("0111111101000000000000001001000001110100000001011000000000000000000000000000") when word_eq_99 = '1' else
-      -- word 11: arith mul(nz, oz, zero); arith result due: l1_minus_pwz (unreachable)
-      unsigned'("0001001011000000000000010010000010000011000001011000000000000000000000000000") when word_eq_100 = '1' else
-      -- word 10: arith mac(pwx, pwx, H1_y); arith result due: moy (fail)
-      unsigned'("0000100001000000000000110101001010000100001010001000000000000000000000000000") when word_eq_101 = '1' else
-      -- word 9: arith mac(oz, oz, minus_one); arith result due: H1_y (unreachable)
-      unsigned'("0010010011000000000000010100000010000100000010001000000000000000000000000000") when word_eq_102 = '1' else
-      -- word 8: arith mac(nz, nz, minus_one); arith result due: mny (fail)
-      unsigned'("0000011001000000000000010100000001010100000001011000000000000000000000000000") when word_eq_103 = '1' else
-      -- word 7: arith sub(l1, pwz, zero); arith result due: may (fail)
-      unsigned'("0000101001000000000000010010001010100001000101011000000000000000000000000000") when word_eq_104 = '1' else
-      -- word 6: cordic circ-vec(pwx, pwy, zero); arith neg(oy, zero, zero); arith result due: pwz (unreachable)
-      unsigned'("0001000011000000000000010010000100100010000001111000100100010100110010100001") when word_eq_105 = '1' else
-      -- word 5: arith mac(pwy, pwy, minus_l2sq_plus_l3sq); arith result due: pwx (unreachable)
-      unsigned'("0000110011000000000000010111001010010100001010011000000000000000000000000000") when word_eq_106 = '1' else
-      -- word 4: arith neg(ny, zero, zero); arith result due: pwy (unreachable)
-      unsigned'("0000111011000000000000010010000100100010000001001000000000000000000000000000") when word_eq_107 = '1' else
-      -- word 3: arith neg(ay, zero, zero)
-      unsigned'("0000000000000000000000010010000100100010000010101000000000000000000000000000") when word_eq_108 = '1' else
-      -- word 2: cordic circ-rot(zero, minus_one, cur4); arith mac(minus_l4, az, pz)
-      unsigned'("0000000000000000000000000010000010110100000101101000011110001010000001001001") when word_eq_109 = '1' else
-      -- word 1: cordic circ-rot(one, zero, cur3); arith mac(minus_l4, ax, px)
-      unsigned'("0000000000000000000000000000000010010100000101101000011100001001000001001101") when word_eq_110 = '1' else
-      -- word: cordic circ-rot(one, zero, cur1); arith mac(minus_l4, ay, py)
-      unsigned'("0000000000000000000000000001000010100100000101101000011000001001000001001101") when word_logic_not = '1' else
-      unsigned'("0000000000000000000000000000000000000000000000000000000000000000000000000000");
+      -- word: next operands cordic (one, zero, r7), arith (minus_l4, r4, r0)
+      unsigned'("00000000000000000000000000000000000000000000000000000000100001001000101011010100") when word_logic_not = '1' else
+      -- word 1: cordic circ-rot; arith mac; next operands cordic (one, zero, r2), arith (minus_l4, r8, r1)
+      unsigned'("00000000000000000000000000000000000000000000000000010010101001001010001011010101") when word_eq_191 = '1' else
+      -- word 2: cordic circ-rot; arith mac; next operands cordic (zero, minus_one, r14), arith (minus_l4, r11, r3)
+      unsigned'("00000000000000000000000000000000000000000000000000100100001001001010111010011101") when word_eq_190 = '1' else
+      -- word 3: cordic circ-rot; arith mac; next operands cordic (zero, zero, zero), arith (r4, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101000001111011011011101") when word_eq_189 = '1' else
+      -- word 4: arith neg; next operands cordic (zero, zero, zero), arith (r5, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100010011011011011100") when word_eq_188 = '1' else
+      -- word 5: arith neg; next operands cordic (zero, zero, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      unsigned'("00000110000000000000000000000000111011000000000010111001000100111011011011011100") when word_eq_187 = '1' else
+      -- word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000000110011000000000011011100101000010111010000010000") when word_eq_186 = '1' else
+      -- word 7: cordic circ-vec; arith neg; next operands cordic (zero, zero, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000001000011000000000011011001000101000111011011111101") when word_eq_185 = '1' else
+      -- word 8: arith sub; next operands cordic (zero, zero, zero), arith (r12, r12, minus_one); arith result due: may (fail); r_out -> trace + r2
+      unsigned'("00010110000000000000000000000000101001000000000011000100100010100011011011011100") when word_eq_184 = '1' else
+      -- word 9: arith mac; next operands cordic (zero, zero, zero), arith (r13, r13, minus_one); arith result due: mny (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000000011001000000000011000101001000100111011011011100") when word_eq_183 = '1' else
+      -- word 10: arith mac; next operands cordic (zero, zero, zero), arith (r1, r1, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000010010011000000000010010000001000000111011011011100") when word_eq_182 = '1' else
+      -- word 11: arith mac; next operands cordic (zero, zero, zero), arith (r12, r13, zero); arith result due: moy (fail); r_out -> trace + r15
+      unsigned'("01111110000000000000000000000000100001000000000011010101001000100011011011011100") when word_eq_181 = '1' else
+      -- word 12: arith mul; next operands cordic (zero, zero, zero), arith (r12, r6, r8); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r16
+      unsigned'("10000110000000000000000000000001001011000000000001000001100110100011011011011100") when word_eq_180 = '1' else
+      -- word 13: arith mac; next operands cordic (zero, zero, zero), arith (r5, r5, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000000111111101000000000010010001001000010011011011011100") when word_eq_179 = '1' else
+      -- word 14: arith mac; next operands cordic (zero, zero, zero), arith (r6, r6, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000010101000000000010010001101000010111011011011100") when word_eq_178 = '1' else
+      -- word 15: arith mac; next operands cordic (zero, zero, zero), arith (r16, r16, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000010011011000000000010010110001000101011011011011100") when word_eq_177 = '1' else
+      -- word 16: arith mac; next operands cordic (zero, zero, zero), arith (r5, r6, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000101101000000000010010001101000010011011011011100") when word_eq_176 = '1' else
+      -- word 17: arith mac; next operands cordic (zero, zero, zero), arith (r12, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001001000101000000000011011100101000100011011011011100") when word_eq_175 = '1' else
+      -- word 18: arith neg; next operands cordic (zero, zero, zero), arith (r9, r9, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000000101000000000010010011000100011011011011011100") when word_eq_174 = '1' else
+      -- word 19: arith mac; next operands cordic (zero, zero, zero), arith (r10, r10, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000011101000000000010010011101000011111011011011100") when word_eq_173 = '1' else
+      -- word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r18
+      unsigned'("10010110000000000000000000000010100011000000000010101010101000111011011001011000") when word_eq_172 = '1' else
+      -- word 21: cordic hyp-vec; arith mac; next operands cordic (zero, zero, zero), arith (r9, r10, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000110101000000000010010011101000011011011011111111") when word_eq_171 = '1' else
+      -- word 22: arith mac; next operands cordic (zero, zero, zero), arith (r3, r13, r17); arith result due: mnz (fail); r_out -> trace + r17
+      unsigned'("10001110000000000000000000000111110001000000000001100101001000001011011011011100") when word_eq_170 = '1' else
+      -- word 23: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000001101000000000010011100101000111011011011011100") when word_eq_169 = '1' else
+      -- word 24: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000100101000000000010011100101010111011011011011100") when word_eq_168 = '1' else
+      -- word 25: arith cneg; next operands cordic (zero, zero, zero), arith (r9, r13, r4); arith result due: H2 (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000011000001000000000000110101001010011011011011011100") when word_eq_167 = '1' else
+      -- word 26: arith mac; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_no (covered); x_out -> trace + r19; y_out -> trace; r_out -> trace + r0
+      unsigned'("00000110000000000000110011111000111101000000000111011001101000000011011011011100") when word_eq_166 = '1' else
+      -- word 27: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, r0); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered); x_out -> trace + r20; r_out -> trace + r0
+      unsigned'("00000110000000000000010100111001001101000000100100001100100110000011011011011100") when word_eq_165 = '1' else
+      -- word 28: arith cneg; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
+      unsigned'("00000010000000101011110110111001110101000001000111011001001011001111011011011100") when word_eq_164 = '1' else
+      -- word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010000101000000000011011001000011001111011011011100") when word_eq_163 = '1' else
+      -- word 30: arith sub; next operands cordic (zero, zero, zero), arith (r9, zero, zero); arith result due: chk_ay_1 (covered); r_out -> trace + r23
+      unsigned'("10111110000000000000000000001001010101000000000011011100100010011011011011011100") when word_eq_162 = '1' else
+      -- word 31: arith neg; next operands cordic (zero, zero, zero), arith (r1, r19, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001010001000000000010010111000100000111011011011100") when word_eq_161 = '1' else
+      -- word 32: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r1; z_out -> trace + r19; r_out -> trace + r24
+      unsigned'("11000111001111000000000001111010011101000110010111011010001001000011011011011100") when word_eq_160 = '1' else
+      -- word 33: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_nn_margin (covered); r_out -> trace + r25
+      unsigned'("11001110000000000000000000001001111101000000000011011011101110000111011011011100") when word_eq_159 = '1' else
+      -- word 34: arith sub; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_oo_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001010001101000000000010000011100010101111011011011100") when word_eq_158 = '1' else
+      -- word 35: arith mac; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00101110000000000000000000000111101001000000000001010011101000010011011011011100") when word_eq_157 = '1' else
+      -- word 36: arith mac; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001011001000000000010011100101000000111011011011100") when word_eq_156 = '1' else
+      -- word 37: arith cneg; next operands cordic (zero, zero, zero), arith (r19, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001101001000000000000011001001010110011011011011100") when word_eq_155 = '1' else
+      -- word 38: arith sel; next operands cordic (zero, zero, zero), arith (r25, r17, r17); arith result due: shoulder_margin (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001111001000000000001100110101100110111011011011100") when word_eq_154 = '1' else
+      -- word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r24, zero); arith result due: chk_ay (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001001011101000000000011011000101101001111011011011100") when word_eq_153 = '1' else
+      -- word 40: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: chk_az_1 (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001001100101000000000000001100100010000011011011011100") when word_eq_152 = '1' else
+      -- word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r0); arith result due: H4 (fail); r_out -> trace + r5
+      unsigned'("00101110000000000000000000000010001001000000000000000001101010010011011011011100") when word_eq_151 = '1' else
+      -- word 42: arith mac; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001110001000000000000010010001000111011011011011100") when word_eq_150 = '1' else
+      -- word 43: arith sel; next operands cordic (zero, zero, zero), arith (r17, zero, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001010010101000000000001101100101100101111011011011100") when word_eq_149 = '1' else
+      -- word 44: arith cneg; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010100101000000000010011001001010000011011011011100") when word_eq_148 = '1' else
+      -- word 45: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010110101000000000011011001001101001111011011011100") when word_eq_147 = '1' else
+      -- word 46: arith sub; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered); x_out -> trace; r_out -> trace + r0
+      unsigned'("00000110000000000000000000011001101101001010101101111100100010111111011011011100") when word_eq_146 = '1' else
+      -- word 47: arith cneg; next operands cordic (r8, r2, r_out), arith (r0, zero, r0); arith result due: theta1 (fail); r_out -> trace + r2
+      unsigned'("00010110000000000000000000000010000001000000000000001100101010000011000001000100") when word_eq_145 = '1' else
+      -- word 48: cordic circ-rot; arith cneg; next operands cordic (r9, r3, r2), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011001101000000000011011001001011001110000010001001") when word_eq_144 = '1' else
+      -- word 49: cordic circ-rot; arith sub; next operands cordic (r10, r15, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001010101101000000000011011100100010000010000111001101") when word_eq_143 = '1' else
+      -- word 50: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010111101000000000010011001000000000001011011011101") when word_eq_142 = '1' else
+      -- word 51: arith sel; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r0
+      unsigned'("00000110000000000000000000000010110001000000000011011010101100111011011000010000") when word_eq_141 = '1' else
+      -- word 52: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r0, minus_l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011100101000000000011011011000110000011011011111101") when word_eq_140 = '1' else
+      -- word 53: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011010101000000000011010110100111001111011011011100") when word_eq_139 = '1' else
+      -- word 54: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100010000011011011011100") when word_eq_138 = '1' else
+      -- word 55: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ax_fold (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011000101000000000001100110100000111001011011011100") when word_eq_137 = '1' else
+      -- word 56: arith sel; next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011001001000000000011010110001100111011011011011100") when word_eq_136 = '1' else
+      -- word 57: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r5, zero); arith result due: minus_H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011010001000000000011010001000110111011011011011100") when word_eq_135 = '1' else
+      -- word 58: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011101101000000000011011100100110000011011011011100") when word_eq_134 = '1' else
+      -- word 60: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ay_fold (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011011101000000000001100110100000111001011011011100") when word_eq_132 = '1' else
+      -- word 61: arith sel; next operands cordic (zero, zero, zero), arith (r4, r5, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011101001000000000010010001001100001111011011011100") when word_eq_131 = '1' else
+      -- word 62: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011011001000000000010010110001000001111011011011100") when word_eq_130 = '1' else
+      -- word 63: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101000000011011011011100") when word_eq_129 = '1' else
+      -- word 65: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001011110101000000000011011100100000000001011011011100") when word_eq_127 = '1' else
+      -- word 66: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011110001000000000011011100100000111001011011011100") when word_eq_126 = '1' else
+      -- word 67: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011100001000000000011011100100100111011011011011100") when word_eq_125 = '1' else
+      -- word 68: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100000011011011011100") when word_eq_124 = '1' else
+      -- word 71: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100000001000000000011011100100000000001011011011100") when word_eq_121 = '1' else
+      -- word 72: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011111001000000000011011100100000000001011001000000") when word_eq_120 = '1' else
+      -- word 73: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
+      unsigned'("00000000000000001001100011110000000000010010100111011100100000000001011011111101") when word_eq_119 = '1' else
+      -- word 74: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
+      unsigned'("00000000000000000000101000110000000000010001100111011100100000000001011011011100") when word_eq_118 = '1' else
+      -- word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
+      unsigned'("00000000000000000000101001110000000000010010000111011100100000000001011011011100") when word_eq_117 = '1' else
+      -- word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r19
+      unsigned'("00000001001111000000000000000000000000001011100111011100100000000001011011011100") when word_eq_115 = '1' else
+      -- word 98: next operands cordic (zero, zero, zero), arith (z_out, r19, zero); cordic result due: theta2 (fail); z_out -> trace + r5
+      unsigned'("00000000010111000000000000000000000000010000100111010111000001000001011011011100") when word_eq_94 = '1' else
+      -- word 103: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100010001000000000011011100100000000001000100000000") when word_eq_89 = '1' else
+      -- word 104: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010101000101") when word_eq_88 = '1' else
+      -- word 105: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010110001001") when word_eq_87 = '1' else
+      -- word 106: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011101") when word_eq_86 = '1' else
+      -- word 129: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
+      unsigned'("00000000000000010001100011110000000000010100000111011100100000111101011011011100") when word_eq_63 = '1' else
+      -- word 130: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
+      unsigned'("00000000000000001101100011110000000000010011000111010111100100001011011011011100") when word_eq_62 = '1' else
+      -- word 131: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
+      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when word_eq_61 = '1' else
+      -- word 132: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101010001011011011011100") when word_eq_60 = '1' else
+      -- word 133: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100011011011011011100") when word_eq_59 = '1' else
+      -- word 134: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101011001000000000011011100100100000011010011010000") when word_eq_58 = '1' else
+      -- word 135: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101001001000000000010011000000000001101011011111101") when word_eq_57 = '1' else
+      -- word 136: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110111001000000000011011100101000000011011011011100") when word_eq_56 = '1' else
+      -- word 137: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111000001000000000011011100100000000001011001000000") when word_eq_55 = '1' else
+      -- word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110010001000000000011011100100000000001011011111101") when word_eq_54 = '1' else
+      -- word 140: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000101010001000000000010011100100000010101011011011100") when word_eq_52 = '1' else
+      -- word 141: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
+      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when word_eq_51 = '1' else
+      -- word 145: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110001001000000000011011100100000000001011011011100") when word_eq_47 = '1' else
+      -- word 146: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000110011001000000000011011100100000000001011001000000") when word_eq_46 = '1' else
+      -- word 147: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011111101") when word_eq_45 = '1' else
+      -- word 160: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
+      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when word_eq_32 = '1' else
+      -- word 161: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011010001010010111011011011100") when word_eq_31 = '1' else
+      -- word 162: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100001110001011011011011100") when word_eq_30 = '1' else
+      -- word 163: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000001000000000000000000000000011100100111010101100011000011011011011100") when word_eq_29 = '1' else
+      -- word: arith asub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101110000011011011011100") when word_reduce_or = '1' else
+      -- word 165: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101111001000000000011011100100000000001011001000100") when word_eq_27 = '1' else
+      -- word 166: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when word_eq_26 = '1' else
+      -- word 167: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110101001000000000011011100101100000011011011011100") when word_eq_25 = '1' else
+      -- word 168: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when word_eq_24 = '1' else
+      -- word: arith cneg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101010000011011011011100") when word_reduce_or_2 = '1' else
+      -- word 171: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101110001000000000000100101100000111001011011011100") when word_eq_21 = '1' else
+      -- word 172: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011010010111011100101100000011011011011100") when word_eq_20 = '1' else
+      -- word 173: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when word_eq_19 = '1' else
+      -- word 174: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101100000011011011011100") when word_eq_18 = '1' else
+      -- word 176: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000110110001000000000011011100100000000001011011011100") when word_eq_16 = '1' else
+      -- word 178: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
+      unsigned'("01111110000000000000000000000111100001000000000011011100100000000001011011011100") when word_eq_14 = '1' else
+      -- word: next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011100") when word_reduce_or_3 = '1' else
+      -- word 191: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011000000111011100100000000001011011011100") when word_eq = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000");
 
   -- ==== cordic ====
   cordic_nd <= cm_run and word(0);
 
-  -- ==== cordic x ====
-  cordic_x_in_mux <= unsigned'("0000000000000000") when word(2) = '1' else v_pose_margin;
-  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(3) = '1' else cordic_x_in_mux;
-  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux_2;
-  cordic_x_in_mux_4 <= v_chk_az_margin when word(2) = '1' else v_chk_az_abs;
-  cordic_x_in_mux_5 <= v_chk_ay_fold when word(2) = '1' else v_chk_ay_margin;
-  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
-  cordic_x_in_mux_7 <= v_chk_ay_abs when word(2) = '1' else v_chk_ax_fold;
-  cordic_x_in_mux_8 <= v_chk_ax_margin when word(2) = '1' else v_chk_ax_abs;
-  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(3) = '1' else cordic_x_in_mux_8;
-  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(4) = '1' else cordic_x_in_mux_9;
-  cordic_x_in_mux_11 <= cordic_x_in_mux_3 when word(5) = '1' else cordic_x_in_mux_10;
-  cordic_x_in_mux_12 <= unsigned'("0000000000000000") when word(6) = '1' else cordic_x_in_mux_11;
-  cordic_x_in_mux_13 <= unsigned'("0000000000000000") when word(7) = '1' else cordic_x_in_mux_12;
-  cordic_x_in_mux_14 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_x_in_mux_13;
-  cordic_x_in_mux_15 <= v_chk_no_fold when word(2) = '1' else v_chk_no_margin;
-  cordic_x_in_mux_16 <= v_chk_no_abs when word(2) = '1' else v_chk_oo_fold;
-  cordic_x_in_mux_17 <= cordic_x_in_mux_15 when word(3) = '1' else cordic_x_in_mux_16;
-  cordic_x_in_mux_18 <= v_chk_oo_margin when word(2) = '1' else v_chk_oo_abs;
-  cordic_x_in_mux_19 <= v_chk_nn_margin when word(2) = '1' else v_chk_nn_abs;
-  cordic_x_in_mux_20 <= cordic_x_in_mux_18 when word(3) = '1' else cordic_x_in_mux_19;
-  cordic_x_in_mux_21 <= cordic_x_in_mux_17 when word(4) = '1' else cordic_x_in_mux_20;
-  cordic_x_in_mux_22 <= v_chk_az when word(2) = '1' else v_chk_az_1;
-  cordic_x_in_mux_23 <= v_chk_ay when word(2) = '1' else v_chk_ay_1;
-  cordic_x_in_mux_24 <= cordic_x_in_mux_22 when word(3) = '1' else cordic_x_in_mux_23;
-  cordic_x_in_mux_25 <= v_chk_ax when word(2) = '1' else v_chk_ax_1;
-  cordic_x_in_mux_26 <= v_chk_no when word(2) = '1' else v_chk_no_yz;
-  cordic_x_in_mux_27 <= cordic_x_in_mux_25 when word(3) = '1' else cordic_x_in_mux_26;
-  cordic_x_in_mux_28 <= cordic_x_in_mux_24 when word(4) = '1' else cordic_x_in_mux_27;
-  cordic_x_in_mux_29 <= cordic_x_in_mux_21 when word(5) = '1' else cordic_x_in_mux_28;
-  cordic_x_in_mux_30 <= v_chk_no_z when word(2) = '1' else v_chk_oo;
-  cordic_x_in_mux_31 <= v_chk_oo_yz when word(2) = '1' else v_chk_oo_z;
-  cordic_x_in_mux_32 <= cordic_x_in_mux_30 when word(3) = '1' else cordic_x_in_mux_31;
-  cordic_x_in_mux_33 <= v_chk_nn when word(2) = '1' else v_chk_nn_yz;
-  cordic_x_in_mux_34 <= v_chk_nn_z when word(2) = '1' else v_mnz;
-  cordic_x_in_mux_35 <= cordic_x_in_mux_33 when word(3) = '1' else cordic_x_in_mux_34;
-  cordic_x_in_mux_36 <= cordic_x_in_mux_32 when word(4) = '1' else cordic_x_in_mux_35;
-  cordic_x_in_mux_37 <= v_mnx when word(2) = '1' else v_theta6;
-  cordic_x_in_mux_38 <= v_theta6_sing when word(2) = '1' else v_wrist_rest;
-  cordic_x_in_mux_39 <= cordic_x_in_mux_37 when word(3) = '1' else cordic_x_in_mux_38;
-  cordic_x_in_mux_40 <= v_wrist_sum when word(2) = '1' else v_minus_ob_x;
-  cordic_x_in_mux_41 <= v_sing_n when word(2) = '1' else v_theta4;
-  cordic_x_in_mux_42 <= cordic_x_in_mux_40 when word(3) = '1' else cordic_x_in_mux_41;
-  cordic_x_in_mux_43 <= cordic_x_in_mux_39 when word(4) = '1' else cordic_x_in_mux_42;
-  cordic_x_in_mux_44 <= cordic_x_in_mux_36 when word(5) = '1' else cordic_x_in_mux_43;
-  cordic_x_in_mux_45 <= cordic_x_in_mux_29 when word(6) = '1' else cordic_x_in_mux_44;
-  cordic_x_in_mux_46 <= v_wrist_margin when word(2) = '1' else v_theta6_vec;
-  cordic_x_in_mux_47 <= v_wrist_o when word(2) = '1' else v_minus_ob_y;
-  cordic_x_in_mux_48 <= cordic_x_in_mux_46 when word(3) = '1' else cordic_x_in_mux_47;
-  cordic_x_in_mux_49 <= v_wrist_n when word(2) = '1' else v_theta5;
-  cordic_x_in_mux_50 <= v_S5 when word(2) = '1' else v_theta4_reg;
-  cordic_x_in_mux_51 <= cordic_x_in_mux_49 when word(3) = '1' else cordic_x_in_mux_50;
-  cordic_x_in_mux_52 <= cordic_x_in_mux_48 when word(4) = '1' else cordic_x_in_mux_51;
-  cordic_x_in_mux_53 <= v_phi4_flip when word(2) = '1' else v_phi4;
-  cordic_x_in_mux_54 <= v_s5_mag when word(2) = '1' else v_minus_ab_x;
-  cordic_x_in_mux_55 <= cordic_x_in_mux_53 when word(3) = '1' else cordic_x_in_mux_54;
-  cordic_x_in_mux_56 <= v_u_wrist when word(2) = '1' else v_abx_mc_cur4;
-  cordic_x_in_mux_57 <= v_ab_y when word(2) = '1' else v_ab_x;
-  cordic_x_in_mux_58 <= cordic_x_in_mux_56 when word(3) = '1' else cordic_x_in_mux_57;
-  cordic_x_in_mux_59 <= cordic_x_in_mux_55 when word(4) = '1' else cordic_x_in_mux_58;
-  cordic_x_in_mux_60 <= cordic_x_in_mux_52 when word(5) = '1' else cordic_x_in_mux_59;
-  cordic_x_in_mux_61 <= v_ob_y when word(2) = '1' else v_ob_x;
-  cordic_x_in_mux_62 <= v_nb_y when word(2) = '1' else v_H8;
-  cordic_x_in_mux_63 <= cordic_x_in_mux_61 when word(3) = '1' else cordic_x_in_mux_62;
-  cordic_x_in_mux_64 <= v_ab_z when word(2) = '1' else v_a1x;
-  cordic_x_in_mux_65 <= v_ob_z when word(2) = '1' else v_o1x;
-  cordic_x_in_mux_66 <= cordic_x_in_mux_64 when word(3) = '1' else cordic_x_in_mux_65;
-  cordic_x_in_mux_67 <= cordic_x_in_mux_63 when word(4) = '1' else cordic_x_in_mux_66;
-  cordic_x_in_mux_68 <= v_nb_z when word(2) = '1' else v_H7;
-  cordic_x_in_mux_69 <= v_psi when word(2) = '1' else v_theta2;
-  cordic_x_in_mux_70 <= cordic_x_in_mux_68 when word(3) = '1' else cordic_x_in_mux_69;
-  cordic_x_in_mux_71 <= v_minus_H6 when word(2) = '1' else v_minus_H5;
-  cordic_x_in_mux_72 <= v_H6 when word(2) = '1' else v_H3_g;
-  cordic_x_in_mux_73 <= cordic_x_in_mux_71 when word(3) = '1' else cordic_x_in_mux_72;
-  cordic_x_in_mux_74 <= cordic_x_in_mux_70 when word(4) = '1' else cordic_x_in_mux_73;
-  cordic_x_in_mux_75 <= cordic_x_in_mux_67 when word(5) = '1' else cordic_x_in_mux_74;
-  cordic_x_in_mux_76 <= cordic_x_in_mux_60 when word(6) = '1' else cordic_x_in_mux_75;
-  cordic_x_in_mux_77 <= cordic_x_in_mux_45 when word(7) = '1' else cordic_x_in_mux_76;
-  cordic_x_in_mux_78 <= v_H5 when word(2) = '1' else v_minus_H3_H4;
-  cordic_x_in_mux_79 <= v_minus_H3 when word(2) = '1' else v_H3;
-  cordic_x_in_mux_80 <= cordic_x_in_mux_78 when word(3) = '1' else cordic_x_in_mux_79;
-  cordic_x_in_mux_81 <= v_H2 when word(2) = '1' else v_theta3;
-  cordic_x_in_mux_82 <= v_C3 when word(2) = '1' else v_C3_mag;
-  cordic_x_in_mux_83 <= cordic_x_in_mux_81 when word(3) = '1' else cordic_x_in_mux_82;
-  cordic_x_in_mux_84 <= cordic_x_in_mux_80 when word(4) = '1' else cordic_x_in_mux_83;
-  cordic_x_in_mux_85 <= v_H1 when word(2) = '1' else v_H1_xy;
-  cordic_x_in_mux_86 <= v_H1_y when word(2) = '1' else v_H4;
-  cordic_x_in_mux_87 <= cordic_x_in_mux_85 when word(3) = '1' else cordic_x_in_mux_86;
-  cordic_x_in_mux_88 <= v_theta1 when word(2) = '1' else v_shoulder_margin;
-  cordic_x_in_mux_89 <= v_theta1_reg when word(2) = '1' else v_phi1_flip;
-  cordic_x_in_mux_90 <= cordic_x_in_mux_88 when word(3) = '1' else cordic_x_in_mux_89;
-  cordic_x_in_mux_91 <= cordic_x_in_mux_87 when word(4) = '1' else cordic_x_in_mux_90;
-  cordic_x_in_mux_92 <= cordic_x_in_mux_84 when word(5) = '1' else cordic_x_in_mux_91;
-  cordic_x_in_mux_93 <= v_phi1 when word(2) = '1' else v_rho;
-  cordic_x_in_mux_94 <= v_u_shoulder when word(2) = '1' else v_pwy_s_cur1;
-  cordic_x_in_mux_95 <= cordic_x_in_mux_93 when word(3) = '1' else cordic_x_in_mux_94;
-  cordic_x_in_mux_96 <= v_l1_minus_pwz when word(2) = '1' else v_pwz;
-  cordic_x_in_mux_97 <= v_pwy when word(2) = '1' else v_pwx;
-  cordic_x_in_mux_98 <= cordic_x_in_mux_96 when word(3) = '1' else cordic_x_in_mux_97;
-  cordic_x_in_mux_99 <= cordic_x_in_mux_95 when word(4) = '1' else cordic_x_in_mux_98;
-  cordic_x_in_mux_100 <= v_may when word(2) = '1' else v_moy;
-  cordic_x_in_mux_101 <= v_mny when word(2) = '1' else v_mc_cur4;
-  cordic_x_in_mux_102 <= cordic_x_in_mux_100 when word(3) = '1' else cordic_x_in_mux_101;
-  cordic_x_in_mux_103 <= v_s_cur4 when word(2) = '1' else v_c_cur3;
-  cordic_x_in_mux_104 <= v_s_cur1 when word(2) = '1' else v_c_cur1;
-  cordic_x_in_mux_105 <= cordic_x_in_mux_103 when word(3) = '1' else cordic_x_in_mux_104;
-  cordic_x_in_mux_106 <= cordic_x_in_mux_102 when word(4) = '1' else cordic_x_in_mux_105;
-  cordic_x_in_mux_107 <= cordic_x_in_mux_99 when word(5) = '1' else cordic_x_in_mux_106;
-  cordic_x_in_mux_108 <= cordic_x_in_mux_92 when word(6) = '1' else cordic_x_in_mux_107;
-  cordic_x_in_mux_109 <= unsigned'("00000000000100") when word(2) = '1' else unsigned'("11001001000100");
-  cordic_x_in_mux_110 <= unsigned'("00000000000100") when word(3) = '1' else cordic_x_in_mux_109;
-  cordic_x_in_mux_111 <= unsigned'("1111100000000000") when word(2) = '1' else unsigned'("0000100000000000");
-  cordic_x_in_mux_112 <= unsigned'("000000000000") when word(2) = '1' else unsigned'("110011001101");
-  cordic_x_in_mux_113 <= cordic_x_in_mux_111 when word(3) = '1' else unsigned'("0001" &
-        cordic_x_in_mux_112);
-  cordic_x_in_mux_114 <= unsigned'("00" &
-        cordic_x_in_mux_110) when word(4) = '1' else cordic_x_in_mux_113;
-  cordic_x_in_mux_115 <= unsigned'("0001100001010") when word(2) = '1' else unsigned'("1110100011111");
-  cordic_x_in_mux_116 <= unsigned'("0000011100110011") when word(2) = '1' else unsigned'("1111000000000000");
-  cordic_x_in_mux_117 <= unsigned'("111" &
-        cordic_x_in_mux_115) when word(3) = '1' else cordic_x_in_mux_116;
-  cordic_x_in_mux_118 <= unsigned'("1000000000000") when word(2) = '1' else unsigned'("0000000000000");
-  cordic_x_in_mux_119 <= v_cur6 when word(2) = '1' else v_cur5;
-  cordic_x_in_mux_120 <= unsigned'("000" &
-        cordic_x_in_mux_118) when word(3) = '1' else cordic_x_in_mux_119;
-  cordic_x_in_mux_121 <= cordic_x_in_mux_117 when word(4) = '1' else cordic_x_in_mux_120;
-  cordic_x_in_mux_122 <= cordic_x_in_mux_114 when word(5) = '1' else cordic_x_in_mux_121;
-  cordic_x_in_mux_123 <= v_cur4 when word(2) = '1' else v_cur3;
-  cordic_x_in_mux_124 <= v_cur2 when word(2) = '1' else v_cur1;
-  cordic_x_in_mux_125 <= cordic_x_in_mux_123 when word(3) = '1' else cordic_x_in_mux_124;
-  cordic_x_in_mux_126 <= v_az when word(2) = '1' else v_ay;
-  cordic_x_in_mux_127 <= v_ax when word(2) = '1' else v_oz;
-  cordic_x_in_mux_128 <= cordic_x_in_mux_126 when word(3) = '1' else cordic_x_in_mux_127;
-  cordic_x_in_mux_129 <= cordic_x_in_mux_125 when word(4) = '1' else cordic_x_in_mux_128;
-  cordic_x_in_mux_130 <= v_oy when word(2) = '1' else v_ox;
-  cordic_x_in_mux_131 <= v_nz when word(2) = '1' else v_ny;
-  cordic_x_in_mux_132 <= cordic_x_in_mux_130 when word(3) = '1' else cordic_x_in_mux_131;
-  cordic_x_in_mux_133 <= v_nx when word(2) = '1' else v_pz;
-  cordic_x_in_mux_134 <= v_py when word(2) = '1' else v_px;
-  cordic_x_in_mux_135 <= cordic_x_in_mux_133 when word(3) = '1' else cordic_x_in_mux_134;
-  cordic_x_in_mux_136 <= cordic_x_in_mux_132 when word(4) = '1' else cordic_x_in_mux_135;
-  cordic_x_in_mux_137 <= cordic_x_in_mux_129 when word(5) = '1' else cordic_x_in_mux_136;
-  cordic_x_in_mux_138 <= cordic_x_in_mux_122 when word(6) = '1' else cordic_x_in_mux_137;
-  cordic_x_in_mux_139 <= cordic_x_in_mux_108 when word(7) = '1' else cordic_x_in_mux_138;
-  cordic_x_in_mux_140 <= cordic_x_in_mux_77 when word(8) = '1' else cordic_x_in_mux_139;
-  cordic_x_in <= cordic_x_in_mux_14 when word(9) = '1' else cordic_x_in_mux_140;
+  -- ==== rf15 ====
+  rf15_eq <= '1' when word(79 downto 75) = unsigned'("01111") else '0';
+  t25 <= cm_run and word(74);
+  rf15_and <= t25 and rf15_eq;
 
-  -- ==== cordic y ====
-  cordic_y_in_mux <= unsigned'("0000000000000000") when word(11) = '1' else v_pose_margin;
-  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when word(12) = '1' else cordic_y_in_mux;
-  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when word(13) = '1' else cordic_y_in_mux_2;
-  cordic_y_in_mux_4 <= v_chk_az_margin when word(11) = '1' else v_chk_az_abs;
-  cordic_y_in_mux_5 <= v_chk_ay_fold when word(11) = '1' else v_chk_ay_margin;
-  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when word(12) = '1' else cordic_y_in_mux_5;
-  cordic_y_in_mux_7 <= v_chk_ay_abs when word(11) = '1' else v_chk_ax_fold;
-  cordic_y_in_mux_8 <= v_chk_ax_margin when word(11) = '1' else v_chk_ax_abs;
-  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when word(12) = '1' else cordic_y_in_mux_8;
-  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when word(13) = '1' else cordic_y_in_mux_9;
-  cordic_y_in_mux_11 <= cordic_y_in_mux_3 when word(14) = '1' else cordic_y_in_mux_10;
-  cordic_y_in_mux_12 <= unsigned'("0000000000000000") when word(15) = '1' else cordic_y_in_mux_11;
-  cordic_y_in_mux_13 <= unsigned'("0000000000000000") when word(16) = '1' else cordic_y_in_mux_12;
-  cordic_y_in_mux_14 <= unsigned'("0000000000000000") when word(17) = '1' else cordic_y_in_mux_13;
-  cordic_y_in_mux_15 <= v_chk_no_fold when word(11) = '1' else v_chk_no_margin;
-  cordic_y_in_mux_16 <= v_chk_no_abs when word(11) = '1' else v_chk_oo_fold;
-  cordic_y_in_mux_17 <= cordic_y_in_mux_15 when word(12) = '1' else cordic_y_in_mux_16;
-  cordic_y_in_mux_18 <= v_chk_oo_margin when word(11) = '1' else v_chk_oo_abs;
-  cordic_y_in_mux_19 <= v_chk_nn_margin when word(11) = '1' else v_chk_nn_abs;
-  cordic_y_in_mux_20 <= cordic_y_in_mux_18 when word(12) = '1' else cordic_y_in_mux_19;
-  cordic_y_in_mux_21 <= cordic_y_in_mux_17 when word(13) = '1' else cordic_y_in_mux_20;
-  cordic_y_in_mux_22 <= v_chk_az when word(11) = '1' else v_chk_az_1;
-  cordic_y_in_mux_23 <= v_chk_ay when word(11) = '1' else v_chk_ay_1;
-  cordic_y_in_mux_24 <= cordic_y_in_mux_22 when word(12) = '1' else cordic_y_in_mux_23;
-  cordic_y_in_mux_25 <= v_chk_ax when word(11) = '1' else v_chk_ax_1;
-  cordic_y_in_mux_26 <= v_chk_no when word(11) = '1' else v_chk_no_yz;
-  cordic_y_in_mux_27 <= cordic_y_in_mux_25 when word(12) = '1' else cordic_y_in_mux_26;
-  cordic_y_in_mux_28 <= cordic_y_in_mux_24 when word(13) = '1' else cordic_y_in_mux_27;
-  cordic_y_in_mux_29 <= cordic_y_in_mux_21 when word(14) = '1' else cordic_y_in_mux_28;
-  cordic_y_in_mux_30 <= v_chk_no_z when word(11) = '1' else v_chk_oo;
-  cordic_y_in_mux_31 <= v_chk_oo_yz when word(11) = '1' else v_chk_oo_z;
-  cordic_y_in_mux_32 <= cordic_y_in_mux_30 when word(12) = '1' else cordic_y_in_mux_31;
-  cordic_y_in_mux_33 <= v_chk_nn when word(11) = '1' else v_chk_nn_yz;
-  cordic_y_in_mux_34 <= v_chk_nn_z when word(11) = '1' else v_mnz;
-  cordic_y_in_mux_35 <= cordic_y_in_mux_33 when word(12) = '1' else cordic_y_in_mux_34;
-  cordic_y_in_mux_36 <= cordic_y_in_mux_32 when word(13) = '1' else cordic_y_in_mux_35;
-  cordic_y_in_mux_37 <= v_mnx when word(11) = '1' else v_theta6;
-  cordic_y_in_mux_38 <= v_theta6_sing when word(11) = '1' else v_wrist_rest;
-  cordic_y_in_mux_39 <= cordic_y_in_mux_37 when word(12) = '1' else cordic_y_in_mux_38;
-  cordic_y_in_mux_40 <= v_wrist_sum when word(11) = '1' else v_minus_ob_x;
-  cordic_y_in_mux_41 <= v_sing_n when word(11) = '1' else v_theta4;
-  cordic_y_in_mux_42 <= cordic_y_in_mux_40 when word(12) = '1' else cordic_y_in_mux_41;
-  cordic_y_in_mux_43 <= cordic_y_in_mux_39 when word(13) = '1' else cordic_y_in_mux_42;
-  cordic_y_in_mux_44 <= cordic_y_in_mux_36 when word(14) = '1' else cordic_y_in_mux_43;
-  cordic_y_in_mux_45 <= cordic_y_in_mux_29 when word(15) = '1' else cordic_y_in_mux_44;
-  cordic_y_in_mux_46 <= v_wrist_margin when word(11) = '1' else v_theta6_vec;
-  cordic_y_in_mux_47 <= v_wrist_o when word(11) = '1' else v_minus_ob_y;
-  cordic_y_in_mux_48 <= cordic_y_in_mux_46 when word(12) = '1' else cordic_y_in_mux_47;
-  cordic_y_in_mux_49 <= v_wrist_n when word(11) = '1' else v_theta5;
-  cordic_y_in_mux_50 <= v_S5 when word(11) = '1' else v_theta4_reg;
-  cordic_y_in_mux_51 <= cordic_y_in_mux_49 when word(12) = '1' else cordic_y_in_mux_50;
-  cordic_y_in_mux_52 <= cordic_y_in_mux_48 when word(13) = '1' else cordic_y_in_mux_51;
-  cordic_y_in_mux_53 <= v_phi4_flip when word(11) = '1' else v_phi4;
-  cordic_y_in_mux_54 <= v_s5_mag when word(11) = '1' else v_minus_ab_x;
-  cordic_y_in_mux_55 <= cordic_y_in_mux_53 when word(12) = '1' else cordic_y_in_mux_54;
-  cordic_y_in_mux_56 <= v_u_wrist when word(11) = '1' else v_abx_mc_cur4;
-  cordic_y_in_mux_57 <= v_ab_y when word(11) = '1' else v_ab_x;
-  cordic_y_in_mux_58 <= cordic_y_in_mux_56 when word(12) = '1' else cordic_y_in_mux_57;
-  cordic_y_in_mux_59 <= cordic_y_in_mux_55 when word(13) = '1' else cordic_y_in_mux_58;
-  cordic_y_in_mux_60 <= cordic_y_in_mux_52 when word(14) = '1' else cordic_y_in_mux_59;
-  cordic_y_in_mux_61 <= v_ob_y when word(11) = '1' else v_ob_x;
-  cordic_y_in_mux_62 <= v_nb_y when word(11) = '1' else v_H8;
-  cordic_y_in_mux_63 <= cordic_y_in_mux_61 when word(12) = '1' else cordic_y_in_mux_62;
-  cordic_y_in_mux_64 <= v_ab_z when word(11) = '1' else v_a1x;
-  cordic_y_in_mux_65 <= v_ob_z when word(11) = '1' else v_o1x;
-  cordic_y_in_mux_66 <= cordic_y_in_mux_64 when word(12) = '1' else cordic_y_in_mux_65;
-  cordic_y_in_mux_67 <= cordic_y_in_mux_63 when word(13) = '1' else cordic_y_in_mux_66;
-  cordic_y_in_mux_68 <= v_nb_z when word(11) = '1' else v_H7;
-  cordic_y_in_mux_69 <= v_psi when word(11) = '1' else v_theta2;
-  cordic_y_in_mux_70 <= cordic_y_in_mux_68 when word(12) = '1' else cordic_y_in_mux_69;
-  cordic_y_in_mux_71 <= v_minus_H6 when word(11) = '1' else v_minus_H5;
-  cordic_y_in_mux_72 <= v_H6 when word(11) = '1' else v_H3_g;
-  cordic_y_in_mux_73 <= cordic_y_in_mux_71 when word(12) = '1' else cordic_y_in_mux_72;
-  cordic_y_in_mux_74 <= cordic_y_in_mux_70 when word(13) = '1' else cordic_y_in_mux_73;
-  cordic_y_in_mux_75 <= cordic_y_in_mux_67 when word(14) = '1' else cordic_y_in_mux_74;
-  cordic_y_in_mux_76 <= cordic_y_in_mux_60 when word(15) = '1' else cordic_y_in_mux_75;
-  cordic_y_in_mux_77 <= cordic_y_in_mux_45 when word(16) = '1' else cordic_y_in_mux_76;
-  cordic_y_in_mux_78 <= v_H5 when word(11) = '1' else v_minus_H3_H4;
-  cordic_y_in_mux_79 <= v_minus_H3 when word(11) = '1' else v_H3;
-  cordic_y_in_mux_80 <= cordic_y_in_mux_78 when word(12) = '1' else cordic_y_in_mux_79;
-  cordic_y_in_mux_81 <= v_H2 when word(11) = '1' else v_theta3;
-  cordic_y_in_mux_82 <= v_C3 when word(11) = '1' else v_C3_mag;
-  cordic_y_in_mux_83 <= cordic_y_in_mux_81 when word(12) = '1' else cordic_y_in_mux_82;
-  cordic_y_in_mux_84 <= cordic_y_in_mux_80 when word(13) = '1' else cordic_y_in_mux_83;
-  cordic_y_in_mux_85 <= v_H1 when word(11) = '1' else v_H1_xy;
-  cordic_y_in_mux_86 <= v_H1_y when word(11) = '1' else v_H4;
-  cordic_y_in_mux_87 <= cordic_y_in_mux_85 when word(12) = '1' else cordic_y_in_mux_86;
-  cordic_y_in_mux_88 <= v_theta1 when word(11) = '1' else v_shoulder_margin;
-  cordic_y_in_mux_89 <= v_theta1_reg when word(11) = '1' else v_phi1_flip;
-  cordic_y_in_mux_90 <= cordic_y_in_mux_88 when word(12) = '1' else cordic_y_in_mux_89;
-  cordic_y_in_mux_91 <= cordic_y_in_mux_87 when word(13) = '1' else cordic_y_in_mux_90;
-  cordic_y_in_mux_92 <= cordic_y_in_mux_84 when word(14) = '1' else cordic_y_in_mux_91;
-  cordic_y_in_mux_93 <= v_phi1 when word(11) = '1' else v_rho;
-  cordic_y_in_mux_94 <= v_u_shoulder when word(11) = '1' else v_pwy_s_cur1;
-  cordic_y_in_mux_95 <= cordic_y_in_mux_93 when word(12) = '1' else cordic_y_in_mux_94;
-  cordic_y_in_mux_96 <= v_l1_minus_pwz when word(11) = '1' else v_pwz;
-  cordic_y_in_mux_97 <= v_pwy when word(11) = '1' else v_pwx;
-  cordic_y_in_mux_98 <= cordic_y_in_mux_96 when word(12) = '1' else cordic_y_in_mux_97;
-  cordic_y_in_mux_99 <= cordic_y_in_mux_95 when word(13) = '1' else cordic_y_in_mux_98;
-  cordic_y_in_mux_100 <= v_may when word(11) = '1' else v_moy;
-  cordic_y_in_mux_101 <= v_mny when word(11) = '1' else v_mc_cur4;
-  cordic_y_in_mux_102 <= cordic_y_in_mux_100 when word(12) = '1' else cordic_y_in_mux_101;
-  cordic_y_in_mux_103 <= v_s_cur4 when word(11) = '1' else v_c_cur3;
-  cordic_y_in_mux_104 <= v_s_cur1 when word(11) = '1' else v_c_cur1;
-  cordic_y_in_mux_105 <= cordic_y_in_mux_103 when word(12) = '1' else cordic_y_in_mux_104;
-  cordic_y_in_mux_106 <= cordic_y_in_mux_102 when word(13) = '1' else cordic_y_in_mux_105;
-  cordic_y_in_mux_107 <= cordic_y_in_mux_99 when word(14) = '1' else cordic_y_in_mux_106;
-  cordic_y_in_mux_108 <= cordic_y_in_mux_92 when word(15) = '1' else cordic_y_in_mux_107;
-  cordic_y_in_mux_109 <= unsigned'("00000000000100") when word(11) = '1' else unsigned'("11001001000100");
-  cordic_y_in_mux_110 <= unsigned'("00000000000100") when word(12) = '1' else cordic_y_in_mux_109;
-  cordic_y_in_mux_111 <= unsigned'("1111100000000000") when word(11) = '1' else unsigned'("0000100000000000");
-  cordic_y_in_mux_112 <= unsigned'("000000000000") when word(11) = '1' else unsigned'("110011001101");
-  cordic_y_in_mux_113 <= cordic_y_in_mux_111 when word(12) = '1' else unsigned'("0001" &
-        cordic_y_in_mux_112);
-  cordic_y_in_mux_114 <= unsigned'("00" &
-        cordic_y_in_mux_110) when word(13) = '1' else cordic_y_in_mux_113;
-  cordic_y_in_mux_115 <= unsigned'("0001100001010") when word(11) = '1' else unsigned'("1110100011111");
-  cordic_y_in_mux_116 <= unsigned'("0000011100110011") when word(11) = '1' else unsigned'("1111000000000000");
-  cordic_y_in_mux_117 <= unsigned'("111" &
-        cordic_y_in_mux_115) when word(12) = '1' else cordic_y_in_mux_116;
-  cordic_y_in_mux_118 <= unsigned'("1000000000000") when word(11) = '1' else unsigned'("0000000000000");
-  cordic_y_in_mux_119 <= v_cur6 when word(11) = '1' else v_cur5;
-  cordic_y_in_mux_120 <= unsigned'("000" &
-        cordic_y_in_mux_118) when word(12) = '1' else cordic_y_in_mux_119;
-  cordic_y_in_mux_121 <= cordic_y_in_mux_117 when word(13) = '1' else cordic_y_in_mux_120;
-  cordic_y_in_mux_122 <= cordic_y_in_mux_114 when word(14) = '1' else cordic_y_in_mux_121;
-  cordic_y_in_mux_123 <= v_cur4 when word(11) = '1' else v_cur3;
-  cordic_y_in_mux_124 <= v_cur2 when word(11) = '1' else v_cur1;
-  cordic_y_in_mux_125 <= cordic_y_in_mux_123 when word(12) = '1' else cordic_y_in_mux_124;
-  cordic_y_in_mux_126 <= v_az when word(11) = '1' else v_ay;
-  cordic_y_in_mux_127 <= v_ax when word(11) = '1' else v_oz;
-  cordic_y_in_mux_128 <= cordic_y_in_mux_126 when word(12) = '1' else cordic_y_in_mux_127;
-  cordic_y_in_mux_129 <= cordic_y_in_mux_125 when word(13) = '1' else cordic_y_in_mux_128;
-  cordic_y_in_mux_130 <= v_oy when word(11) = '1' else v_ox;
-  cordic_y_in_mux_131 <= v_nz when word(11) = '1' else v_ny;
-  cordic_y_in_mux_132 <= cordic_y_in_mux_130 when word(12) = '1' else cordic_y_in_mux_131;
-  cordic_y_in_mux_133 <= v_nx when word(11) = '1' else v_pz;
-  cordic_y_in_mux_134 <= v_py when word(11) = '1' else v_px;
-  cordic_y_in_mux_135 <= cordic_y_in_mux_133 when word(12) = '1' else cordic_y_in_mux_134;
-  cordic_y_in_mux_136 <= cordic_y_in_mux_132 when word(13) = '1' else cordic_y_in_mux_135;
-  cordic_y_in_mux_137 <= cordic_y_in_mux_129 when word(14) = '1' else cordic_y_in_mux_136;
-  cordic_y_in_mux_138 <= cordic_y_in_mux_122 when word(15) = '1' else cordic_y_in_mux_137;
-  cordic_y_in_mux_139 <= cordic_y_in_mux_108 when word(16) = '1' else cordic_y_in_mux_138;
-  cordic_y_in_mux_140 <= cordic_y_in_mux_77 when word(17) = '1' else cordic_y_in_mux_139;
-  cordic_y_in <= cordic_y_in_mux_14 when word(18) = '1' else cordic_y_in_mux_140;
+  -- ==== rf16 ====
+  rf16_eq <= '1' when word(79 downto 75) = unsigned'("10000") else '0';
+  rf16_and <= t25 and rf16_eq;
 
-  -- ==== cordic z ====
-  cordic_z_in_mux <= unsigned'("0000000000000000") when word(19) = '1' else v_pose_margin;
-  cordic_z_in_mux_2 <= unsigned'("0000000000000000") when word(20) = '1' else cordic_z_in_mux;
-  cordic_z_in_mux_3 <= unsigned'("0000000000000000") when word(21) = '1' else cordic_z_in_mux_2;
-  cordic_z_in_mux_4 <= v_chk_az_margin when word(19) = '1' else v_chk_az_abs;
-  cordic_z_in_mux_5 <= v_chk_ay_fold when word(19) = '1' else v_chk_ay_margin;
-  cordic_z_in_mux_6 <= cordic_z_in_mux_4 when word(20) = '1' else cordic_z_in_mux_5;
-  cordic_z_in_mux_7 <= v_chk_ay_abs when word(19) = '1' else v_chk_ax_fold;
-  cordic_z_in_mux_8 <= v_chk_ax_margin when word(19) = '1' else v_chk_ax_abs;
-  cordic_z_in_mux_9 <= cordic_z_in_mux_7 when word(20) = '1' else cordic_z_in_mux_8;
-  cordic_z_in_mux_10 <= cordic_z_in_mux_6 when word(21) = '1' else cordic_z_in_mux_9;
-  cordic_z_in_mux_11 <= cordic_z_in_mux_3 when word(22) = '1' else cordic_z_in_mux_10;
-  cordic_z_in_mux_12 <= unsigned'("0000000000000000") when word(23) = '1' else cordic_z_in_mux_11;
-  cordic_z_in_mux_13 <= unsigned'("0000000000000000") when word(24) = '1' else cordic_z_in_mux_12;
-  cordic_z_in_mux_14 <= unsigned'("0000000000000000") when word(25) = '1' else cordic_z_in_mux_13;
-  cordic_z_in_mux_15 <= v_chk_no_fold when word(19) = '1' else v_chk_no_margin;
-  cordic_z_in_mux_16 <= v_chk_no_abs when word(19) = '1' else v_chk_oo_fold;
-  cordic_z_in_mux_17 <= cordic_z_in_mux_15 when word(20) = '1' else cordic_z_in_mux_16;
-  cordic_z_in_mux_18 <= v_chk_oo_margin when word(19) = '1' else v_chk_oo_abs;
-  cordic_z_in_mux_19 <= v_chk_nn_margin when word(19) = '1' else v_chk_nn_abs;
-  cordic_z_in_mux_20 <= cordic_z_in_mux_18 when word(20) = '1' else cordic_z_in_mux_19;
-  cordic_z_in_mux_21 <= cordic_z_in_mux_17 when word(21) = '1' else cordic_z_in_mux_20;
-  cordic_z_in_mux_22 <= v_chk_az when word(19) = '1' else v_chk_az_1;
-  cordic_z_in_mux_23 <= v_chk_ay when word(19) = '1' else v_chk_ay_1;
-  cordic_z_in_mux_24 <= cordic_z_in_mux_22 when word(20) = '1' else cordic_z_in_mux_23;
-  cordic_z_in_mux_25 <= v_chk_ax when word(19) = '1' else v_chk_ax_1;
-  cordic_z_in_mux_26 <= v_chk_no when word(19) = '1' else v_chk_no_yz;
-  cordic_z_in_mux_27 <= cordic_z_in_mux_25 when word(20) = '1' else cordic_z_in_mux_26;
-  cordic_z_in_mux_28 <= cordic_z_in_mux_24 when word(21) = '1' else cordic_z_in_mux_27;
-  cordic_z_in_mux_29 <= cordic_z_in_mux_21 when word(22) = '1' else cordic_z_in_mux_28;
-  cordic_z_in_mux_30 <= v_chk_no_z when word(19) = '1' else v_chk_oo;
-  cordic_z_in_mux_31 <= v_chk_oo_yz when word(19) = '1' else v_chk_oo_z;
-  cordic_z_in_mux_32 <= cordic_z_in_mux_30 when word(20) = '1' else cordic_z_in_mux_31;
-  cordic_z_in_mux_33 <= v_chk_nn when word(19) = '1' else v_chk_nn_yz;
-  cordic_z_in_mux_34 <= v_chk_nn_z when word(19) = '1' else v_mnz;
-  cordic_z_in_mux_35 <= cordic_z_in_mux_33 when word(20) = '1' else cordic_z_in_mux_34;
-  cordic_z_in_mux_36 <= cordic_z_in_mux_32 when word(21) = '1' else cordic_z_in_mux_35;
-  cordic_z_in_mux_37 <= v_mnx when word(19) = '1' else v_theta6;
-  cordic_z_in_mux_38 <= v_theta6_sing when word(19) = '1' else v_wrist_rest;
-  cordic_z_in_mux_39 <= cordic_z_in_mux_37 when word(20) = '1' else cordic_z_in_mux_38;
-  cordic_z_in_mux_40 <= v_wrist_sum when word(19) = '1' else v_minus_ob_x;
-  cordic_z_in_mux_41 <= v_sing_n when word(19) = '1' else v_theta4;
-  cordic_z_in_mux_42 <= cordic_z_in_mux_40 when word(20) = '1' else cordic_z_in_mux_41;
-  cordic_z_in_mux_43 <= cordic_z_in_mux_39 when word(21) = '1' else cordic_z_in_mux_42;
-  cordic_z_in_mux_44 <= cordic_z_in_mux_36 when word(22) = '1' else cordic_z_in_mux_43;
-  cordic_z_in_mux_45 <= cordic_z_in_mux_29 when word(23) = '1' else cordic_z_in_mux_44;
-  cordic_z_in_mux_46 <= v_wrist_margin when word(19) = '1' else v_theta6_vec;
-  cordic_z_in_mux_47 <= v_wrist_o when word(19) = '1' else v_minus_ob_y;
-  cordic_z_in_mux_48 <= cordic_z_in_mux_46 when word(20) = '1' else cordic_z_in_mux_47;
-  cordic_z_in_mux_49 <= v_wrist_n when word(19) = '1' else v_theta5;
-  cordic_z_in_mux_50 <= v_S5 when word(19) = '1' else v_theta4_reg;
-  cordic_z_in_mux_51 <= cordic_z_in_mux_49 when word(20) = '1' else cordic_z_in_mux_50;
-  cordic_z_in_mux_52 <= cordic_z_in_mux_48 when word(21) = '1' else cordic_z_in_mux_51;
-  cordic_z_in_mux_53 <= v_phi4_flip when word(19) = '1' else v_phi4;
-  cordic_z_in_mux_54 <= v_s5_mag when word(19) = '1' else v_minus_ab_x;
-  cordic_z_in_mux_55 <= cordic_z_in_mux_53 when word(20) = '1' else cordic_z_in_mux_54;
-  cordic_z_in_mux_56 <= v_u_wrist when word(19) = '1' else v_abx_mc_cur4;
-  cordic_z_in_mux_57 <= v_ab_y when word(19) = '1' else v_ab_x;
-  cordic_z_in_mux_58 <= cordic_z_in_mux_56 when word(20) = '1' else cordic_z_in_mux_57;
-  cordic_z_in_mux_59 <= cordic_z_in_mux_55 when word(21) = '1' else cordic_z_in_mux_58;
-  cordic_z_in_mux_60 <= cordic_z_in_mux_52 when word(22) = '1' else cordic_z_in_mux_59;
-  cordic_z_in_mux_61 <= v_ob_y when word(19) = '1' else v_ob_x;
-  cordic_z_in_mux_62 <= v_nb_y when word(19) = '1' else v_H8;
-  cordic_z_in_mux_63 <= cordic_z_in_mux_61 when word(20) = '1' else cordic_z_in_mux_62;
-  cordic_z_in_mux_64 <= v_ab_z when word(19) = '1' else v_a1x;
-  cordic_z_in_mux_65 <= v_ob_z when word(19) = '1' else v_o1x;
-  cordic_z_in_mux_66 <= cordic_z_in_mux_64 when word(20) = '1' else cordic_z_in_mux_65;
-  cordic_z_in_mux_67 <= cordic_z_in_mux_63 when word(21) = '1' else cordic_z_in_mux_66;
-  cordic_z_in_mux_68 <= v_nb_z when word(19) = '1' else v_H7;
-  cordic_z_in_mux_69 <= v_psi when word(19) = '1' else v_theta2;
-  cordic_z_in_mux_70 <= cordic_z_in_mux_68 when word(20) = '1' else cordic_z_in_mux_69;
-  cordic_z_in_mux_71 <= v_minus_H6 when word(19) = '1' else v_minus_H5;
-  cordic_z_in_mux_72 <= v_H6 when word(19) = '1' else v_H3_g;
-  cordic_z_in_mux_73 <= cordic_z_in_mux_71 when word(20) = '1' else cordic_z_in_mux_72;
-  cordic_z_in_mux_74 <= cordic_z_in_mux_70 when word(21) = '1' else cordic_z_in_mux_73;
-  cordic_z_in_mux_75 <= cordic_z_in_mux_67 when word(22) = '1' else cordic_z_in_mux_74;
-  cordic_z_in_mux_76 <= cordic_z_in_mux_60 when word(23) = '1' else cordic_z_in_mux_75;
-  cordic_z_in_mux_77 <= cordic_z_in_mux_45 when word(24) = '1' else cordic_z_in_mux_76;
-  cordic_z_in_mux_78 <= v_H5 when word(19) = '1' else v_minus_H3_H4;
-  cordic_z_in_mux_79 <= v_minus_H3 when word(19) = '1' else v_H3;
-  cordic_z_in_mux_80 <= cordic_z_in_mux_78 when word(20) = '1' else cordic_z_in_mux_79;
-  cordic_z_in_mux_81 <= v_H2 when word(19) = '1' else v_theta3;
-  cordic_z_in_mux_82 <= v_C3 when word(19) = '1' else v_C3_mag;
-  cordic_z_in_mux_83 <= cordic_z_in_mux_81 when word(20) = '1' else cordic_z_in_mux_82;
-  cordic_z_in_mux_84 <= cordic_z_in_mux_80 when word(21) = '1' else cordic_z_in_mux_83;
-  cordic_z_in_mux_85 <= v_H1 when word(19) = '1' else v_H1_xy;
-  cordic_z_in_mux_86 <= v_H1_y when word(19) = '1' else v_H4;
-  cordic_z_in_mux_87 <= cordic_z_in_mux_85 when word(20) = '1' else cordic_z_in_mux_86;
-  cordic_z_in_mux_88 <= v_theta1 when word(19) = '1' else v_shoulder_margin;
-  cordic_z_in_mux_89 <= v_theta1_reg when word(19) = '1' else v_phi1_flip;
-  cordic_z_in_mux_90 <= cordic_z_in_mux_88 when word(20) = '1' else cordic_z_in_mux_89;
-  cordic_z_in_mux_91 <= cordic_z_in_mux_87 when word(21) = '1' else cordic_z_in_mux_90;
-  cordic_z_in_mux_92 <= cordic_z_in_mux_84 when word(22) = '1' else cordic_z_in_mux_91;
-  cordic_z_in_mux_93 <= v_phi1 when word(19) = '1' else v_rho;
-  cordic_z_in_mux_94 <= v_u_shoulder when word(19) = '1' else v_pwy_s_cur1;
-  cordic_z_in_mux_95 <= cordic_z_in_mux_93 when word(20) = '1' else cordic_z_in_mux_94;
-  cordic_z_in_mux_96 <= v_l1_minus_pwz when word(19) = '1' else v_pwz;
-  cordic_z_in_mux_97 <= v_pwy when word(19) = '1' else v_pwx;
-  cordic_z_in_mux_98 <= cordic_z_in_mux_96 when word(20) = '1' else cordic_z_in_mux_97;
-  cordic_z_in_mux_99 <= cordic_z_in_mux_95 when word(21) = '1' else cordic_z_in_mux_98;
-  cordic_z_in_mux_100 <= v_may when word(19) = '1' else v_moy;
-  cordic_z_in_mux_101 <= v_mny when word(19) = '1' else v_mc_cur4;
-  cordic_z_in_mux_102 <= cordic_z_in_mux_100 when word(20) = '1' else cordic_z_in_mux_101;
-  cordic_z_in_mux_103 <= v_s_cur4 when word(19) = '1' else v_c_cur3;
-  cordic_z_in_mux_104 <= v_s_cur1 when word(19) = '1' else v_c_cur1;
-  cordic_z_in_mux_105 <= cordic_z_in_mux_103 when word(20) = '1' else cordic_z_in_mux_104;
-  cordic_z_in_mux_106 <= cordic_z_in_mux_102 when word(21) = '1' else cordic_z_in_mux_105;
-  cordic_z_in_mux_107 <= cordic_z_in_mux_99 when word(22) = '1' else cordic_z_in_mux_106;
-  cordic_z_in_mux_108 <= cordic_z_in_mux_92 when word(23) = '1' else cordic_z_in_mux_107;
-  cordic_z_in_mux_109 <= unsigned'("00000000000100") when word(19) = '1' else unsigned'("11001001000100");
-  cordic_z_in_mux_110 <= unsigned'("00000000000100") when word(20) = '1' else cordic_z_in_mux_109;
-  cordic_z_in_mux_111 <= unsigned'("1111100000000000") when word(19) = '1' else unsigned'("0000100000000000");
-  cordic_z_in_mux_112 <= unsigned'("000000000000") when word(19) = '1' else unsigned'("110011001101");
-  cordic_z_in_mux_113 <= cordic_z_in_mux_111 when word(20) = '1' else unsigned'("0001" &
-        cordic_z_in_mux_112);
-  cordic_z_in_mux_114 <= unsigned'("00" &
-        cordic_z_in_mux_110) when word(21) = '1' else cordic_z_in_mux_113;
-  cordic_z_in_mux_115 <= unsigned'("0001100001010") when word(19) = '1' else unsigned'("1110100011111");
-  cordic_z_in_mux_116 <= unsigned'("0000011100110011") when word(19) = '1' else unsigned'("1111000000000000");
-  cordic_z_in_mux_117 <= unsigned'("111" &
-        cordic_z_in_mux_115) when word(20) = '1' else cordic_z_in_mux_116;
-  cordic_z_in_mux_118 <= unsigned'("1000000000000") when word(19) = '1' else unsigned'("0000000000000");
-  cordic_z_in_mux_119 <= v_cur6 when word(19) = '1' else v_cur5;
-  cordic_z_in_mux_120 <= unsigned'("000" &
-        cordic_z_in_mux_118) when word(20) = '1' else cordic_z_in_mux_119;
-  cordic_z_in_mux_121 <= cordic_z_in_mux_117 when word(21) = '1' else cordic_z_in_mux_120;
-  cordic_z_in_mux_122 <= cordic_z_in_mux_114 when word(22) = '1' else cordic_z_in_mux_121;
-  cordic_z_in_mux_123 <= v_cur4 when word(19) = '1' else v_cur3;
-  cordic_z_in_mux_124 <= v_cur2 when word(19) = '1' else v_cur1;
-  cordic_z_in_mux_125 <= cordic_z_in_mux_123 when word(20) = '1' else cordic_z_in_mux_124;
-  cordic_z_in_mux_126 <= v_az when word(19) = '1' else v_ay;
-  cordic_z_in_mux_127 <= v_ax when word(19) = '1' else v_oz;
-  cordic_z_in_mux_128 <= cordic_z_in_mux_126 when word(20) = '1' else cordic_z_in_mux_127;
-  cordic_z_in_mux_129 <= cordic_z_in_mux_125 when word(21) = '1' else cordic_z_in_mux_128;
-  cordic_z_in_mux_130 <= v_oy when word(19) = '1' else v_ox;
-  cordic_z_in_mux_131 <= v_nz when word(19) = '1' else v_ny;
-  cordic_z_in_mux_132 <= cordic_z_in_mux_130 when word(20) = '1' else cordic_z_in_mux_131;
-  cordic_z_in_mux_133 <= v_nx when word(19) = '1' else v_pz;
-  cordic_z_in_mux_134 <= v_py when word(19) = '1' else v_px;
-  cordic_z_in_mux_135 <= cordic_z_in_mux_133 when word(20) = '1' else cordic_z_in_mux_134;
-  cordic_z_in_mux_136 <= cordic_z_in_mux_132 when word(21) = '1' else cordic_z_in_mux_135;
-  cordic_z_in_mux_137 <= cordic_z_in_mux_129 when word(22) = '1' else cordic_z_in_mux_136;
-  cordic_z_in_mux_138 <= cordic_z_in_mux_122 when word(23) = '1' else cordic_z_in_mux_137;
-  cordic_z_in_mux_139 <= cordic_z_in_mux_108 when word(24) = '1' else cordic_z_in_mux_138;
-  cordic_z_in_mux_140 <= cordic_z_in_mux_77 when word(25) = '1' else cordic_z_in_mux_139;
-  cordic_z_in <= cordic_z_in_mux_14 when word(26) = '1' else cordic_z_in_mux_140;
+  -- ==== rf17 ====
+  rf17_eq <= '1' when word(79 downto 75) = unsigned'("10001") else '0';
+  rf17_and <= t25 and rf17_eq;
+
+  -- ==== rf18 ====
+  rf18_eq <= '1' when word(79 downto 75) = unsigned'("10010") else '0';
+  rf18_and <= t25 and rf18_eq;
+
+  -- ==== rf21 ====
+  rf21_eq <= '1' when word(65 downto 61) = unsigned'("10101") else '0';
+  t23 <= cm_run and word(60);
+  rf21_and <= t23 and rf21_eq;
+
+  -- ==== rf23 ====
+  rf23_eq <= '1' when word(79 downto 75) = unsigned'("10111") else '0';
+  rf23_and <= t25 and rf23_eq;
+
+  -- ==== rf24 ====
+  rf24_eq <= '1' when word(79 downto 75) = unsigned'("11000") else '0';
+  rf24_and <= t25 and rf24_eq;
+
+  -- ==== rf25 ====
+  rf25_eq <= '1' when word(79 downto 75) = unsigned'("11001") else '0';
+  rf25_and <= t25 and rf25_eq;
+
+  -- ==== wp ====
+  wp_en <= cm_run and word(52);
 
   -- ==== arith sclr ====
   arith_sclr_not <= not cm_run;
   arith_sclr_reduce_or <= '1' when unsigned'(rst & arith_sclr_not) /= 0 else '0';
-  t13 <= word(66) and arith_err;
-  t205 <= '1' when word(56 downto 56) /= unsigned'(0 => cordic_rdy) else '0';
-  t206 <= '1' when word(66 downto 66) /= unsigned'(0 => arith_rdy) else '0';
-  t207 <= '1' when word(68 downto 67) /= unsigned'("10") else '0';
-  t14 <= t13 and t207;
-  t210 <= t205 or t206;
-  t211 <= t16 or t14;
-  arith_sclr_next <= '1' when t210 = '1' else t211;
+  t26 <= word(42) and arith_err;
+  t222 <= '1' when word(32 downto 32) /= unsigned'(0 => cordic_rdy) else '0';
+  t223 <= '1' when word(42 downto 42) /= unsigned'(0 => arith_rdy) else '0';
+  t224 <= '1' when word(44 downto 43) /= unsigned'("10") else '0';
+  t27 <= t26 and t224;
+  t227 <= t222 or t223;
+  t228 <= t29 or t27;
+  arith_sclr_next <= '1' when t227 = '1' else t228;
 
   -- ==== err ====
   err_flag_next <= '1' when unsigned'(done_flag_next & cm_run) /= 0 else '0';
-  t15 <= word(56) and cordic_err;
-  t208 <= '1' when word(58 downto 57) /= unsigned'("10") else '0';
-  t16 <= t15 and t208;
-  err_code_mux_2 <= word(65 downto 59) when t16 = '1' else word(75 downto 69);
+  t28 <= word(32) and cordic_err;
+  t225 <= '1' when word(34 downto 33) /= unsigned'("10") else '0';
+  t29 <= t28 and t225;
+  err_code_mux_2 <= word(41 downto 35) when t29 = '1' else word(51 downto 45);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
-  t396 <= word(58 downto 57) when t16 = '1' else word(68 downto 67);
-  t50 <= '1' when t396 = unsigned'("01") else '0';
-  err_code_mux_3 <= unsigned'("0000000001") when t50 = '1' else err_code_add;
-  err_code_mux <= unsigned'("0000000010") when t210 = '1' else err_code_mux_3;
+  t431 <= word(34 downto 33) when t29 = '1' else word(44 downto 43);
+  t66 <= '1' when t431 = unsigned'("01") else '0';
+  err_code_mux_3 <= unsigned'("0000000001") when t66 = '1' else err_code_add;
+  err_code_mux <= unsigned'("0000000010") when t227 = '1' else err_code_mux_3;
   err_code_pmux <= unsigned'("0000000011") when done_flag_next = '1' else
       err_code_mux when cm_run = '1' else
       unsigned'("0000000000");
@@ -4855,130 +3210,272 @@ begin
   cordic_norm_sat_not <= not cordic_mul_ori;
   cordic_norm_t1_add <= unsigned'("010001") + resize(cordic_s18_e, 6);
   cordic_norm_t1_add_2 <= unsigned'("010000") + resize(cordic_s18_e, 6);
-  t116 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t117 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t118 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t119 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t120 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t121 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t124 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t132 <= '1' when signed(t116(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t133 <= '1' when signed(t117(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t134 <= '1' when signed(t120(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t135 <= '1' when signed(t121(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t136 <= '1' when signed(t118(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t137 <= '1' when signed(t119(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t139 <= '1' when signed(t124(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t143 <= '1' when signed(t116(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_norm_opx_mux <= unsigned'("100000000000000000") when t143 = '1' else t116(21 downto 4);
-  cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t132 = '1' else cordic_norm_opx_mux;
-  cordic_norm_ovx_or <= t132 or t143;
-  t144 <= '1' when signed(t117(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_norm_opy_mux <= unsigned'("100000000000000000") when t144 = '1' else t117(21 downto 4);
-  cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t133 = '1' else cordic_norm_opy_mux;
+  t132 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  t133 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t134 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t135 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
+  t136 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t137 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t140 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t148 <= '1' when signed(t132(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t149 <= '1' when signed(t133(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t150 <= '1' when signed(t134(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t151 <= '1' when signed(t135(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t152 <= '1' when signed(t136(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t153 <= '1' when signed(t137(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t156 <= '1' when signed(t140(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t159 <= '1' when signed(t132(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_norm_opx_mux <= unsigned'("100000000000000000") when t159 = '1' else t132(21 downto 4);
+  cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t148 = '1' else cordic_norm_opx_mux;
+  cordic_norm_ovx_or <= t148 or t159;
+  t160 <= '1' when signed(t133(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_norm_opy_mux <= unsigned'("100000000000000000") when t160 = '1' else t133(21 downto 4);
+  cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t149 = '1' else cordic_norm_opy_mux;
   cordic_norm_opy_mux_3 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_2;
-  cordic_norm_ovy_or <= t133 or t144;
-  t145 <= '1' when signed(t120(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t145 = '1' else t120(20 downto 3);
-  cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t134 = '1' else cordic_norm_opx_mux_3;
-  cordic_norm_ovx_or_2 <= t134 or t145;
-  t146 <= '1' when signed(t121(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t146 = '1' else t121(20 downto 3);
-  cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t135 = '1' else cordic_norm_opy_mux_7;
-  cordic_norm_opy_mux_9 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_8;
-  cordic_norm_ovy_or_3 <= t135 or t146;
-  t147 <= '1' when signed(t118(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t147 = '1' else t118(22 downto 5);
-  cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t136 = '1' else cordic_norm_opx_mux_5;
-  cordic_norm_ovx_or_3 <= t136 or t147;
-  t148 <= '1' when signed(t119(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t148 = '1' else t119(22 downto 5);
-  cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t137 = '1' else cordic_norm_opy_mux_4;
+  cordic_norm_ovy_or <= t149 or t160;
+  t161 <= '1' when signed(t134(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t161 = '1' else t134(22 downto 5);
+  cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t150 = '1' else cordic_norm_opx_mux_3;
+  cordic_norm_ovx_or_2 <= t150 or t161;
+  t162 <= '1' when signed(t135(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t162 = '1' else t135(22 downto 5);
+  cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t151 = '1' else cordic_norm_opy_mux_4;
   cordic_norm_opy_mux_6 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_5;
-  cordic_norm_ovy_or_2 <= t137 or t148;
-  t150 <= '1' when signed(t124(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_4 <= t139 or t150;
+  cordic_norm_ovy_or_2 <= t151 or t162;
+  t163 <= '1' when signed(t136(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t163 = '1' else t136(20 downto 3);
+  cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t152 = '1' else cordic_norm_opx_mux_5;
+  cordic_norm_ovx_or_3 <= t152 or t163;
+  t164 <= '1' when signed(t137(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t164 = '1' else t137(20 downto 3);
+  cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t153 = '1' else cordic_norm_opy_mux_7;
+  cordic_norm_opy_mux_9 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_8;
+  cordic_norm_ovy_or_3 <= t153 or t164;
+  t167 <= '1' when signed(t140(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_4 <= t156 or t167;
   cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
-  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t150 = '1' else t124(20 downto 5);
-  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t139 = '1' else cordic_norm_zo_mux;
+  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t167 = '1' else t140(20 downto 5);
+  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t156 = '1' else cordic_norm_zo_mux;
   cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t156 <= not cordic_s18_ori;
-  cordic_norm_ovy_and <= cordic_norm_ovy_or and t156;
-  cordic_norm_ovy_and_2 <= cordic_norm_ovy_or_2 and t156;
-  cordic_norm_ovy_and_3 <= cordic_norm_ovy_or_3 and t156;
-  t158 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
-  t159 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else '0';
-  t22 <= '1' when unsigned'(t157 & t159) /= 0 else '0';
-  cordic_norm_opx <= cordic_norm_opx_mux_4 when t158 = '1' else
-      cordic_norm_opx_mux_6 when t22 = '1' else
+  t172 <= not cordic_s18_ori;
+  cordic_norm_ovy_and <= cordic_norm_ovy_or and t172;
+  cordic_norm_ovy_and_2 <= cordic_norm_ovy_or_2 and t172;
+  cordic_norm_ovy_and_3 <= cordic_norm_ovy_or_3 and t172;
+  t175 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
+  t176 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else '0';
+  t35 <= '1' when unsigned'(t174 & t176) /= 0 else '0';
+  cordic_norm_opx <= cordic_norm_opx_mux_6 when t175 = '1' else
+      cordic_norm_opx_mux_4 when t35 = '1' else
       cordic_norm_opx_mux_2;
-  cordic_norm_opy <= cordic_norm_opy_mux_9 when t158 = '1' else
-      cordic_norm_opy_mux_6 when t22 = '1' else
+  cordic_norm_opy <= cordic_norm_opy_mux_9 when t175 = '1' else
+      cordic_norm_opy_mux_6 when t35 = '1' else
       cordic_norm_opy_mux_3;
-  cordic_norm_ovx <= cordic_norm_ovx_or_2 when t158 = '1' else
-      cordic_norm_ovx_or_3 when t22 = '1' else
+  cordic_norm_ovx <= cordic_norm_ovx_or_3 when t175 = '1' else
+      cordic_norm_ovx_or_2 when t35 = '1' else
       cordic_norm_ovx_or;
-  cordic_norm_ovy <= cordic_norm_ovy_and_3 when t158 = '1' else
-      cordic_norm_ovy_and_2 when t22 = '1' else
+  cordic_norm_ovy <= cordic_norm_ovy_and_3 when t175 = '1' else
+      cordic_norm_ovy_and_2 when t35 = '1' else
       cordic_norm_ovy_and;
-  cordic_norm_t1 <= cordic_norm_t1_add_2 when t22 = '1' else cordic_norm_t1_add;
-  t174 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
-  t122 <= unsigned(resize(signed(t174), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t140 <= '1' when signed(t122(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t151 <= '1' when signed(t122(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  cordic_norm_sat_or <= t140 or t151;
-  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t151 = '1' else t122(16 downto 1);
-  cordic_norm_xo <= unsigned'("0111111111111111") when t140 = '1' else cordic_norm_xo_mux;
-  t175 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
-  t123 <= unsigned(resize(signed(t175), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t138 <= '1' when signed(t123(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t149 <= '1' when signed(t123(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  cordic_norm_sat_or_2 <= t138 or t149;
+  cordic_norm_t1 <= cordic_norm_t1_add_2 when t35 = '1' else cordic_norm_t1_add;
+  t190 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
+  t138 <= unsigned(resize(signed(t190), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t154 <= '1' when signed(t138(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t165 <= '1' when signed(t138(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  cordic_norm_sat_or <= t154 or t165;
+  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t165 = '1' else t138(16 downto 1);
+  cordic_norm_xo <= unsigned'("0111111111111111") when t154 = '1' else cordic_norm_xo_mux;
+  t191 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
+  t139 <= unsigned(resize(signed(t191), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t155 <= '1' when signed(t139(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t166 <= '1' when signed(t139(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  cordic_norm_sat_or_2 <= t155 or t166;
   cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
   cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
   cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
-  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t149 = '1' else t123(16 downto 1);
-  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t138 = '1' else cordic_norm_yo_mux;
+  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t166 = '1' else t139(16 downto 1);
+  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t155 = '1' else cordic_norm_yo_mux;
   cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
 
   -- ==== cordic mul ====
-  t157 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
-  t20 <= '1' when unsigned'(t157 & t158) /= 0 else '0';
+  t174 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
+  t34 <= '1' when unsigned'(t174 & t175) /= 0 else '0';
+  t173 <= unsigned'("0100011111") when t34 = '1' else unsigned'("1011101010");
+  cordic_mul_x_next <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t173)));
+  cordic_mul_y_next <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t173)));
   cordic_mul_err_or <= cordic_s18_err or cordic_norm_ovx;
   cordic_mul_err_next <= cordic_mul_err_or or cordic_norm_ovy;
-  t160 <= unsigned'("0100011111") when t20 = '1' else unsigned'("1011101010");
-  cordic_mul_x_next <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t160)));
-  cordic_mul_y_next <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t160)));
 
   -- ==== cordic err ====
   cordic_err_or <= cordic_mul_err or cordic_norm_sat;
   cordic_err_next <= cordic_mul_vld and cordic_err_or;
 
+  -- ==== cordic x ====
+  cordic_x_in_mux <= unsigned'("0000000000000") when word(2) = '1' else unsigned'("1110011001101");
+  cordic_x_in_mux_2 <= unsigned'("0001000000000000") when word(2) = '1' else arith_r_out;
+  cordic_x_in_mux_3 <= unsigned'("000" & cordic_x_in_mux) when word(3) = '1' else cordic_x_in_mux_2;
+  cordic_x_in_mux_4 <= rf10 when word(2) = '1' else rf9;
+  cordic_x_in_mux_5 <= rf8 when word(2) = '1' else rf3;
+  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
+  cordic_x_in_next <= cordic_x_in_mux_3 when word(4) = '1' else cordic_x_in_mux_6;
+
+  -- ==== cordic y ====
+  cordic_y_in_mux <= unsigned'("0000000000000000") when word(6) = '1' else unsigned'("1111000000000000");
+  cordic_y_in_mux_2 <= arith_r_out when word(6) = '1' else rf18;
+  cordic_y_in_mux_3 <= cordic_y_in_mux when word(7) = '1' else cordic_y_in_mux_2;
+  cordic_y_in_mux_4 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_y_in_mux_3;
+  cordic_y_in_mux_5 <= rf15 when word(6) = '1' else rf13;
+  cordic_y_in_mux_6 <= rf12 when word(6) = '1' else rf11;
+  cordic_y_in_mux_7 <= cordic_y_in_mux_5 when word(7) = '1' else cordic_y_in_mux_6;
+  cordic_y_in_mux_8 <= rf4 when word(6) = '1' else rf3;
+  cordic_y_in_mux_9 <= rf2 when word(6) = '1' else rf0;
+  cordic_y_in_mux_10 <= cordic_y_in_mux_8 when word(7) = '1' else cordic_y_in_mux_9;
+  cordic_y_in_mux_11 <= cordic_y_in_mux_7 when word(8) = '1' else cordic_y_in_mux_10;
+  cordic_y_in_next <= cordic_y_in_mux_4 when word(9) = '1' else cordic_y_in_mux_11;
+
+  -- ==== cordic z ====
+  cordic_z_in_mux <= unsigned'("0000000000000000") when word(10) = '1' else arith_r_out;
+  cordic_z_in_mux_2 <= unsigned'("0000000000000000") when word(11) = '1' else cordic_z_in_mux;
+  cordic_z_in_mux_3 <= rf14 when word(10) = '1' else rf7;
+  cordic_z_in_mux_4 <= rf3 when word(10) = '1' else rf2;
+  cordic_z_in_mux_5 <= cordic_z_in_mux_3 when word(11) = '1' else cordic_z_in_mux_4;
+  cordic_z_in_next <= cordic_z_in_mux_2 when word(12) = '1' else cordic_z_in_mux_5;
+
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  t394 <= '1' when cm_state = 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t394 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t394 & err_flag_next) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t23 & cycles_reduce_bool) = unsigned'("11") else '0';
+  t311 <= '1' when cm_state = 0 else '0';
+  cycles_next <= unsigned'("0000000000000001") when t311 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t311 & err_flag_next) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t41 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t29 <= '1' when unsigned'(cm_run & t211 & t210) /= unsigned'("100") else '0';
-  t24 <= '1' when unsigned'(cm_run & t394 & done_flag_next) /= 0 else '0';
-  t23 <= '1' when unsigned'(t394 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t23 & t24 & t29) = unsigned'("111") else '0';
+  t40 <= '1' when unsigned'(cm_run & t228 & t227) /= unsigned'("100") else '0';
+  t42 <= '1' when unsigned'(cm_run & t311 & done_flag_next) /= 0 else '0';
+  t41 <= '1' when unsigned'(t311 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t41 & t42 & t40) = unsigned'("111") else '0';
+
+  -- ==== trace ====
+  t1 <= trace_row + resize(word(52 downto 52), 8);
+  t2 <= t1 + resize(word(59 downto 59), 8);
+  t3 <= t2 + resize(word(66 downto 66), 8);
+  t4 <= t3 + resize(word(73 downto 73), 8);
+  t295 <= t4 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t295;
+  trace_row_next <= trace_row_mux when t311 = '1' else t295;
+
+  -- ==== rf5 ====
+  t21 <= cm_run and word(67);
+  t57 <= '1' when word(72 downto 68) = unsigned'("00101") else '0';
+  t13 <= t21 and t57;
+  t58 <= '1' when word(79 downto 75) = unsigned'("00101") else '0';
+  t14 <= t25 and t58;
+  t303 <= cordic_z_out when t13 = '1' else rf5;
+  t302 <= arith_r_out when t14 = '1' else t303;
+  rf5_mux <= h_ny when start_req = '1' else t302;
+  rf5_next <= rf5_mux when t311 = '1' else t302;
+
+  -- ==== rf19 ====
+  rf19_eq <= '1' when word(58 downto 54) = unsigned'("10011") else '0';
+  t24 <= cm_run and word(53);
+  rf19_and <= t24 and rf19_eq;
+  t65 <= '1' when word(72 downto 68) = unsigned'("10011") else '0';
+  t22 <= t21 and t65;
+  rf19_next <= cordic_z_out when t22 = '1' else cordic_x_out;
+  rf19_reduce_bool <= '1' when unsigned'(t22 & rf19_and) /= 0 else '0';
+
+  -- ==== rf20 ====
+  rf20_eq <= '1' when word(58 downto 54) = unsigned'("10100") else '0';
+  rf20_and <= t24 and rf20_eq;
+
+  -- ==== rf22 ====
+  rf22_eq <= '1' when word(58 downto 54) = unsigned'("10110") else '0';
+  rf22_and <= t24 and rf22_eq;
+
+  -- ==== rf1 ====
+  t50 <= '1' when word(58 downto 54) = unsigned'("00001") else '0';
+  t6 <= t24 and t50;
+  t51 <= '1' when word(79 downto 75) = unsigned'("00001") else '0';
+  t7 <= t25 and t51;
+  t310 <= cordic_x_out when t6 = '1' else rf1;
+  t309 <= arith_r_out when t7 = '1' else t310;
+  rf1_mux <= h_px when start_req = '1' else t309;
+  rf1_next <= rf1_mux when t311 = '1' else t309;
+
+  -- ==== rf2 ====
+  t52 <= '1' when word(79 downto 75) = unsigned'("00010") else '0';
+  t8 <= t25 and t52;
+  t308 <= arith_r_out when t8 = '1' else rf2;
+  rf2_mux <= h_cur3 when start_req = '1' else t308;
+  rf2_next <= rf2_mux when t311 = '1' else t308;
+
+  -- ==== rf3 ====
+  t53 <= '1' when word(58 downto 54) = unsigned'("00011") else '0';
+  t9 <= t24 and t53;
+  t54 <= '1' when word(79 downto 75) = unsigned'("00011") else '0';
+  t10 <= t25 and t54;
+  t307 <= cordic_x_out when t9 = '1' else rf3;
+  t306 <= arith_r_out when t10 = '1' else t307;
+  rf3_mux <= h_pz when start_req = '1' else t306;
+  rf3_next <= rf3_mux when t311 = '1' else t306;
+
+  -- ==== rf4 ====
+  t55 <= '1' when word(65 downto 61) = unsigned'("00100") else '0';
+  t11 <= t23 and t55;
+  t56 <= '1' when word(79 downto 75) = unsigned'("00100") else '0';
+  t12 <= t25 and t56;
+  t305 <= cordic_y_out when t11 = '1' else rf4;
+  t304 <= arith_r_out when t12 = '1' else t305;
+  rf4_mux <= h_ay when start_req = '1' else t304;
+  rf4_next <= rf4_mux when t311 = '1' else t304;
+
+  -- ==== rf6 ====
+  t59 <= '1' when word(65 downto 61) = unsigned'("00110") else '0';
+  t15 <= t23 and t59;
+  t60 <= '1' when word(72 downto 68) = unsigned'("00110") else '0';
+  t16 <= t21 and t60;
+  t301 <= cordic_y_out when t15 = '1' else rf6;
+  t300 <= cordic_z_out when t16 = '1' else t301;
+  rf6_mux <= h_oy when start_req = '1' else t300;
+  rf6_next <= rf6_mux when t311 = '1' else t300;
+
+  -- ==== rf8 ====
+  t61 <= '1' when word(58 downto 54) = unsigned'("01000") else '0';
+  t17 <= t24 and t61;
+  t62 <= '1' when word(65 downto 61) = unsigned'("01000") else '0';
+  t18 <= t23 and t62;
+  t299 <= cordic_x_out when t17 = '1' else rf8;
+  t298 <= cordic_y_out when t18 = '1' else t299;
+  rf8_mux <= h_ax when start_req = '1' else t298;
+  rf8_next <= rf8_mux when t311 = '1' else t298;
+
+  -- ==== rf9 ====
+  t63 <= '1' when word(58 downto 54) = unsigned'("01001") else '0';
+  t19 <= t24 and t63;
+  t64 <= '1' when word(65 downto 61) = unsigned'("01001") else '0';
+  t20 <= t23 and t64;
+  t297 <= cordic_x_out when t19 = '1' else rf9;
+  t296 <= cordic_y_out when t20 = '1' else t297;
+  rf9_mux <= h_nx when start_req = '1' else t296;
+  rf9_next <= rf9_mux when t311 = '1' else t296;
+
+  -- ==== rf0 ====
+  t221 <= '1' when word(79 downto 75) = 0 else '0';
+  t5 <= t25 and t221;
+  t312 <= arith_r_out when t5 = '1' else rf0;
+  rf0_mux <= h_py when start_req = '1' else t312;
+  rf0_next <= rf0_mux when t311 = '1' else t312;
 
   -- ==== flag ====
-  flag_shoulder_singular_next <= v_shoulder_margin(15) when done_flag_next = '1' else '0';
-  flag_wrist_singular_next <= v_wrist_margin(15) when done_flag_next = '1' else '0';
-  t25 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("10") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t210) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t211) /= unsigned'("10") else '0';
-  t26 <= '1' when unsigned'(t394 & done_flag_next) /= 0 else '0';
-  flag_unreachable_next <= t50 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t23 & t25 & t26) = unsigned'("111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(t23 & flag_unreachable_ne &
-        flag_unreachable_ne_2 & t27) = unsigned'("1111") else '0';
+  flag_shoulder_singular_next <= rf1(15) when done_flag_next = '1' else '0';
+  flag_wrist_singular_next <= rf3(15) when done_flag_next = '1' else '0';
+  t37 <= '1' when unsigned'(done_flag_next & rf0(15)) /= unsigned'("10") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t227) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t228) /= unsigned'("10") else '0';
+  t39 <= '1' when unsigned'(t311 & done_flag_next) /= 0 else '0';
+  flag_unreachable_next <= t66 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t41 & t37 & t39) = unsigned'("111") else '0';
+  flag_unreachable_reduce_and <= '1' when unsigned'(t41 & flag_unreachable_ne &
+        flag_unreachable_ne_2 & t36) = unsigned'("1111") else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -4990,383 +3487,280 @@ begin
   status <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
 
   -- ==== other logic ====
-  t28 <= '1' when unsigned'(done_flag_next & v_pose_margin(15)) /= unsigned'("11") else '0';
-  t34 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
-  t36 <= not v_pose_margin(15);
-  t32 <= '1' when unsigned'(done_flag_next & t36) = unsigned'("11") else '0';
-  t37 <= '1' when cm_step = unsigned'("01001001") else '0';
-  t1 <= cm_run and t37;
-  t38 <= '1' when cm_step = unsigned'("01001010") else '0';
-  t2 <= cm_run and t38;
-  t39 <= '1' when cm_step = unsigned'("01001000") else '0';
-  t3 <= cm_run and t39;
-  t40 <= '1' when cm_step = unsigned'("10000001") else '0';
-  t4 <= cm_run and t40;
-  t41 <= '1' when cm_step = unsigned'("10000010") else '0';
-  t5 <= cm_run and t41;
-  t42 <= '1' when cm_step = unsigned'("10000000") else '0';
-  t6 <= cm_run and t42;
-  t43 <= '1' when cm_step = unsigned'("10011111") else '0';
-  t7 <= cm_run and t43;
-  t44 <= '1' when cm_step = unsigned'("00011001") else '0';
-  t8 <= cm_run and t44;
-  t45 <= '1' when cm_step = unsigned'("00011010") else '0';
-  t9 <= cm_run and t45;
-  t46 <= '1' when cm_step = unsigned'("00101101") else '0';
-  t10 <= cm_run and t46;
-  t47 <= '1' when cm_step = unsigned'("00011011") else '0';
-  t11 <= cm_run and t47;
-  t48 <= '1' when cm_step = unsigned'("00011111") else '0';
-  t12 <= cm_run and t48;
-  t35 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
-  t30 <= '1' when unsigned'(t23 & t26 & t28) = unsigned'("111") else '0';
-  t31 <= '1' when unsigned'(t23 & t24 & t25 & t29) = unsigned'("1111") else '0';
-  t33 <= '1' when unsigned'(t394 & start_req) = unsigned'("11") else '0';
+  t38 <= '1' when unsigned'(done_flag_next & rf0(15)) /= unsigned'("11") else '0';
+  t48 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t49 <= not rf0(15);
+  t45 <= '1' when unsigned'(done_flag_next & t49) = unsigned'("11") else '0';
+  t47 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
+  t43 <= '1' when unsigned'(t41 & t42 & t37 & t40) = unsigned'("1111") else '0';
+  t44 <= '1' when unsigned'(t41 & t39 & t38) = unsigned'("111") else '0';
+  t46 <= '1' when unsigned'(t311 & start_req) = unsigned'("11") else '0';
 
   -- ==== gdb ====
-  t216 <= '1' when gab = unsigned'("110001000") else '0';
-  t217 <= '1' when gab = unsigned'("110000111") else '0';
-  t218 <= '1' when gab = unsigned'("110000110") else '0';
-  t219 <= '1' when gab = unsigned'("110000101") else '0';
-  t220 <= '1' when gab = unsigned'("110000100") else '0';
-  t221 <= '1' when gab = unsigned'("110000011") else '0';
-  t222 <= '1' when gab = unsigned'("110000010") else '0';
-  t223 <= '1' when gab = unsigned'("110000001") else '0';
-  t224 <= '1' when gab = unsigned'("110000000") else '0';
-  t225 <= '1' when gab = unsigned'("101111111") else '0';
-  t226 <= '1' when gab = unsigned'("101111110") else '0';
-  t227 <= '1' when gab = unsigned'("101111101") else '0';
-  t228 <= '1' when gab = unsigned'("101111100") else '0';
-  t229 <= '1' when gab = unsigned'("101111011") else '0';
-  t230 <= '1' when gab = unsigned'("101111010") else '0';
-  t231 <= '1' when gab = unsigned'("101111001") else '0';
-  t232 <= '1' when gab = unsigned'("101111000") else '0';
-  t233 <= '1' when gab = unsigned'("101110111") else '0';
-  t234 <= '1' when gab = unsigned'("101110110") else '0';
-  t235 <= '1' when gab = unsigned'("101110101") else '0';
-  t236 <= '1' when gab = unsigned'("101110100") else '0';
-  t237 <= '1' when gab = unsigned'("101110011") else '0';
-  t238 <= '1' when gab = unsigned'("101110010") else '0';
-  t239 <= '1' when gab = unsigned'("101110001") else '0';
-  t240 <= '1' when gab = unsigned'("101110000") else '0';
-  t241 <= '1' when gab = unsigned'("101101111") else '0';
-  t242 <= '1' when gab = unsigned'("101101110") else '0';
-  t243 <= '1' when gab = unsigned'("101101101") else '0';
-  t244 <= '1' when gab = unsigned'("101101100") else '0';
-  t245 <= '1' when gab = unsigned'("101101011") else '0';
-  t246 <= '1' when gab = unsigned'("101101010") else '0';
-  t247 <= '1' when gab = unsigned'("101101001") else '0';
-  t248 <= '1' when gab = unsigned'("101101000") else '0';
-  t249 <= '1' when gab = unsigned'("101100111") else '0';
-  t250 <= '1' when gab = unsigned'("101100110") else '0';
-  t251 <= '1' when gab = unsigned'("101100101") else '0';
-  t252 <= '1' when gab = unsigned'("101100100") else '0';
-  t253 <= '1' when gab = unsigned'("101100011") else '0';
-  t254 <= '1' when gab = unsigned'("101100010") else '0';
-  t255 <= '1' when gab = unsigned'("101100001") else '0';
-  t256 <= '1' when gab = unsigned'("101100000") else '0';
-  t257 <= '1' when gab = unsigned'("101011111") else '0';
-  t258 <= '1' when gab = unsigned'("101011110") else '0';
-  t259 <= '1' when gab = unsigned'("101011101") else '0';
-  t260 <= '1' when gab = unsigned'("101011100") else '0';
-  t261 <= '1' when gab = unsigned'("101011011") else '0';
-  t262 <= '1' when gab = unsigned'("101011010") else '0';
-  t263 <= '1' when gab = unsigned'("101011001") else '0';
-  t264 <= '1' when gab = unsigned'("101011000") else '0';
-  t265 <= '1' when gab = unsigned'("101010111") else '0';
-  t266 <= '1' when gab = unsigned'("101010110") else '0';
-  t267 <= '1' when gab = unsigned'("101010101") else '0';
-  t268 <= '1' when gab = unsigned'("101010100") else '0';
-  t269 <= '1' when gab = unsigned'("101010011") else '0';
-  t270 <= '1' when gab = unsigned'("101010010") else '0';
-  t271 <= '1' when gab = unsigned'("101010001") else '0';
-  t272 <= '1' when gab = unsigned'("101010000") else '0';
-  t273 <= '1' when gab = unsigned'("101001111") else '0';
-  t274 <= '1' when gab = unsigned'("101001110") else '0';
-  t275 <= '1' when gab = unsigned'("101001101") else '0';
-  t276 <= '1' when gab = unsigned'("101001100") else '0';
-  t277 <= '1' when gab = unsigned'("101001011") else '0';
-  t278 <= '1' when gab = unsigned'("101001010") else '0';
-  t279 <= '1' when gab = unsigned'("101001001") else '0';
-  t280 <= '1' when gab = unsigned'("101001000") else '0';
-  t281 <= '1' when gab = unsigned'("101000111") else '0';
-  t282 <= '1' when gab = unsigned'("101000110") else '0';
-  t283 <= '1' when gab = unsigned'("101000101") else '0';
-  t284 <= '1' when gab = unsigned'("101000100") else '0';
-  t285 <= '1' when gab = unsigned'("101000011") else '0';
-  t286 <= '1' when gab = unsigned'("101000010") else '0';
-  t287 <= '1' when gab = unsigned'("101000001") else '0';
-  t288 <= '1' when gab = unsigned'("101000000") else '0';
-  t289 <= '1' when gab = unsigned'("100111111") else '0';
-  t290 <= '1' when gab = unsigned'("100111110") else '0';
-  t291 <= '1' when gab = unsigned'("100111101") else '0';
-  t292 <= '1' when gab = unsigned'("100111100") else '0';
-  t293 <= '1' when gab = unsigned'("100111011") else '0';
-  t294 <= '1' when gab = unsigned'("100111010") else '0';
-  t295 <= '1' when gab = unsigned'("100111001") else '0';
-  t296 <= '1' when gab = unsigned'("100111000") else '0';
-  t297 <= '1' when gab = unsigned'("100110111") else '0';
-  t298 <= '1' when gab = unsigned'("100110110") else '0';
-  t299 <= '1' when gab = unsigned'("100110101") else '0';
-  t300 <= '1' when gab = unsigned'("100110100") else '0';
-  t301 <= '1' when gab = unsigned'("100110011") else '0';
-  t302 <= '1' when gab = unsigned'("100110010") else '0';
-  t303 <= '1' when gab = unsigned'("100110001") else '0';
-  t304 <= '1' when gab = unsigned'("100110000") else '0';
-  t305 <= '1' when gab = unsigned'("100101111") else '0';
-  t306 <= '1' when gab = unsigned'("100101110") else '0';
-  t307 <= '1' when gab = unsigned'("100101101") else '0';
-  t308 <= '1' when gab = unsigned'("100101100") else '0';
-  t309 <= '1' when gab = unsigned'("100101011") else '0';
-  t310 <= '1' when gab = unsigned'("100101010") else '0';
-  t311 <= '1' when gab = unsigned'("100101001") else '0';
-  t312 <= '1' when gab = unsigned'("100101000") else '0';
-  t313 <= '1' when gab = unsigned'("100100111") else '0';
-  t314 <= '1' when gab = unsigned'("100100110") else '0';
-  t315 <= '1' when gab = unsigned'("100100101") else '0';
-  t316 <= '1' when gab = unsigned'("100100100") else '0';
-  t317 <= '1' when gab = unsigned'("100100011") else '0';
-  t318 <= '1' when gab = unsigned'("100100010") else '0';
-  t319 <= '1' when gab = unsigned'("100100001") else '0';
-  t320 <= '1' when gab = unsigned'("100100000") else '0';
-  t321 <= '1' when gab = unsigned'("100011111") else '0';
-  t322 <= '1' when gab = unsigned'("100011110") else '0';
-  t323 <= '1' when gab = unsigned'("100011101") else '0';
-  gdb_r_reduce_or_2 <= '1' when unsigned'(t323 & t322 & t321) /= 0 else '0';
-  t324 <= '1' when gab = unsigned'("100011100") else '0';
-  t325 <= '1' when gab = unsigned'("100011011") else '0';
-  t326 <= '1' when gab = unsigned'("100011010") else '0';
-  t327 <= '1' when gab = unsigned'("100011001") else '0';
-  t328 <= '1' when gab = unsigned'("100011000") else '0';
-  t329 <= '1' when gab = unsigned'("100010111") else '0';
-  t330 <= '1' when gab = unsigned'("100010110") else '0';
-  t331 <= '1' when gab = unsigned'("100010101") else '0';
-  t332 <= '1' when gab = unsigned'("100010100") else '0';
-  t333 <= '1' when gab = unsigned'("100010011") else '0';
-  gdb_r_reduce_or <= '1' when unsigned'(t333 & t327) /= 0 else '0';
-  t334 <= '1' when gab = unsigned'("100010001") else '0';
-  t335 <= '1' when gab = unsigned'("100010000") else '0';
-  t336 <= '1' when gab = unsigned'("100001111") else '0';
-  t337 <= '1' when gab = unsigned'("100001110") else '0';
-  t338 <= '1' when gab = unsigned'("100001101") else '0';
-  t339 <= '1' when gab = unsigned'("100001100") else '0';
-  t340 <= '1' when gab = unsigned'("100001011") else '0';
-  t341 <= '1' when gab = unsigned'("100001010") else '0';
-  t342 <= '1' when gab = unsigned'("100001001") else '0';
-  t343 <= '1' when gab = unsigned'("100001000") else '0';
-  t344 <= '1' when gab = unsigned'("100000111") else '0';
-  t345 <= '1' when gab = unsigned'("100000110") else '0';
-  t346 <= '1' when gab = unsigned'("100000101") else '0';
-  t347 <= '1' when gab = unsigned'("100000100") else '0';
-  t348 <= '1' when gab = unsigned'("100000011") else '0';
-  t349 <= '1' when gab = unsigned'("100000010") else '0';
-  t350 <= '1' when gab = unsigned'("100000001") else '0';
-  t351 <= '1' when gab = unsigned'("100000000") else '0';
-  t352 <= '1' when gab = unsigned'("001001010") else '0';
-  gdb_r_reduce_or_13 <= '1' when unsigned'(t352 & t276) /= 0 else '0';
-  t353 <= '1' when gab = unsigned'("001001001") else '0';
-  gdb_r_reduce_or_12 <= '1' when unsigned'(t353 & t282) /= 0 else '0';
-  t354 <= '1' when gab = unsigned'("001001000") else '0';
-  gdb_r_reduce_or_11 <= '1' when unsigned'(t354 & t287) /= 0 else '0';
-  t355 <= '1' when gab = unsigned'("001000111") else '0';
-  gdb_r_reduce_or_10 <= '1' when unsigned'(t355 & t289) /= 0 else '0';
-  t356 <= '1' when gab = unsigned'("001000110") else '0';
-  gdb_r_reduce_or_6 <= '1' when unsigned'(t356 & t300) /= 0 else '0';
-  t357 <= '1' when gab = unsigned'("001000101") else '0';
-  gdb_r_reduce_or_9 <= '1' when unsigned'(t357 & t292) /= 0 else '0';
-  t358 <= '1' when gab = unsigned'("001000100") else '0';
-  gdb_r_reduce_or_8 <= '1' when unsigned'(t358 & t293) /= 0 else '0';
-  t359 <= '1' when gab = unsigned'("001000011") else '0';
-  gdb_r_reduce_or_7 <= '1' when unsigned'(t359 & t297) /= 0 else '0';
-  t360 <= '1' when gab = unsigned'("001000010") else '0';
-  gdb_r_reduce_or_5 <= '1' when unsigned'(t360 & t310) /= 0 else '0';
-  t361 <= '1' when gab = unsigned'("001000001") else '0';
-  gdb_r_reduce_or_4 <= '1' when unsigned'(t361 & t311) /= 0 else '0';
-  t362 <= '1' when gab = unsigned'("001000000") else '0';
-  gdb_r_reduce_or_3 <= '1' when unsigned'(t362 & t312) /= 0 else '0';
-  t363 <= '1' when gab = unsigned'("000110101") else '0';
-  t364 <= '1' when gab = unsigned'("000110100") else '0';
-  t365 <= '1' when gab = unsigned'("000110011") else '0';
-  t366 <= '1' when gab = unsigned'("000110010") else '0';
-  t367 <= '1' when gab = unsigned'("000110001") else '0';
-  t368 <= '1' when gab = unsigned'("000110000") else '0';
-  t387 <= '1' when gab = unsigned'("000000111") else '0';
-  t388 <= '1' when gab = unsigned'("000000110") else '0';
-  t389 <= '1' when gab = unsigned'("000000101") else '0';
-  t390 <= '1' when gab = unsigned'("000000011") else '0';
-  t391 <= '1' when gab = unsigned'("000000010") else '0';
-  t392 <= '1' when gab = unsigned'("000000001") else '0';
-  t393 <= '1' when gab = 0 else '0';
-  gdb_r_reg_next <= unsigned'("0001110000001101") when t393 = '1' else
-      unsigned'("0000000000000001") when t392 = '1' else
-      unsigned'("0001000000001100") when t391 = '1' else
-      unsigned'("1111001110101101") when t390 = '1' else
-      unsigned'("000" & status) when t389 = '1' else
-      err_code when t388 = '1' else
-      cycles when t387 = '1' else
-      h_px when t386 = '1' else
-      h_py when t385 = '1' else
-      h_pz when t384 = '1' else
-      h_nx when t383 = '1' else
-      h_ny when t382 = '1' else
-      h_nz when t381 = '1' else
-      h_ox when t380 = '1' else
-      h_oy when t379 = '1' else
-      h_oz when t378 = '1' else
-      h_ax when t377 = '1' else
-      h_ay when t376 = '1' else
-      h_az when t375 = '1' else
-      h_cur1 when t374 = '1' else
-      h_cur2 when t373 = '1' else
-      h_cur3 when t372 = '1' else
-      h_cur4 when t371 = '1' else
-      h_cur5 when t370 = '1' else
-      h_cur6 when t369 = '1' else
-      joint_q1 when t368 = '1' else
-      joint_q2 when t367 = '1' else
-      joint_q3 when t366 = '1' else
-      joint_q4 when t365 = '1' else
-      joint_q5 when t364 = '1' else
-      joint_q6 when t363 = '1' else
-      v_px when t351 = '1' else
-      v_py when t350 = '1' else
-      v_pz when t349 = '1' else
-      v_nx when t348 = '1' else
-      v_ny when t347 = '1' else
-      v_nz when t346 = '1' else
-      v_ox when t345 = '1' else
-      v_oy when t344 = '1' else
-      v_oz when t343 = '1' else
-      v_ax when t342 = '1' else
-      v_ay when t341 = '1' else
-      v_az when t340 = '1' else
-      v_cur1 when t339 = '1' else
-      v_cur2 when t338 = '1' else
-      v_cur3 when t337 = '1' else
-      v_cur4 when t336 = '1' else
-      v_cur5 when t335 = '1' else
-      v_cur6 when t334 = '1' else
-      unsigned'("1111000000000000") when t332 = '1' else
-      unsigned'("0000011100110011") when t331 = '1' else
-      unsigned'("1111110100011111") when t330 = '1' else
-      unsigned'("1110001100001010") when t329 = '1' else
-      unsigned'("0001110011001101") when t328 = '1' else
-      unsigned'("0001000000000000") when gdb_r_reduce_or = '1' else
-      unsigned'("0000100000000000") when t326 = '1' else
-      unsigned'("1111100000000000") when t325 = '1' else
-      unsigned'("0011001001000100") when t324 = '1' else
-      unsigned'("0000000000000100") when gdb_r_reduce_or_2 = '1' else
-      v_c_cur1 when t320 = '1' else
-      v_s_cur1 when t319 = '1' else
-      v_c_cur3 when t318 = '1' else
-      v_s_cur4 when t317 = '1' else
-      v_mc_cur4 when t316 = '1' else
-      v_mny when t315 = '1' else
-      v_moy when t314 = '1' else
-      v_may when t313 = '1' else
-      v_pwx when gdb_r_reduce_or_3 = '1' else
-      v_pwy when gdb_r_reduce_or_4 = '1' else
-      v_pwz when gdb_r_reduce_or_5 = '1' else
-      v_l1_minus_pwz when t309 = '1' else
-      v_pwy_s_cur1 when t308 = '1' else
-      v_u_shoulder when t307 = '1' else
-      v_rho when t306 = '1' else
-      v_phi1 when t305 = '1' else
-      v_phi1_flip when t304 = '1' else
-      v_theta1_reg when t303 = '1' else
-      v_shoulder_margin when t302 = '1' else
-      v_theta1 when t301 = '1' else
-      v_H4 when gdb_r_reduce_or_6 = '1' else
-      v_H1_y when t299 = '1' else
-      v_H1_xy when t298 = '1' else
-      v_H1 when gdb_r_reduce_or_7 = '1' else
-      v_C3_mag when t296 = '1' else
-      v_C3 when t295 = '1' else
-      v_theta3 when t294 = '1' else
-      v_H2 when gdb_r_reduce_or_8 = '1' else
-      v_H3 when gdb_r_reduce_or_9 = '1' else
-      v_minus_H3 when t291 = '1' else
-      v_minus_H3_H4 when t290 = '1' else
-      v_H5 when gdb_r_reduce_or_10 = '1' else
-      v_H3_g when t288 = '1' else
-      v_H6 when gdb_r_reduce_or_11 = '1' else
-      v_minus_H5 when t286 = '1' else
-      v_minus_H6 when t285 = '1' else
-      v_theta2 when t284 = '1' else
-      v_psi when t283 = '1' else
-      v_H7 when gdb_r_reduce_or_12 = '1' else
-      v_nb_z when t281 = '1' else
-      v_o1x when t280 = '1' else
-      v_ob_z when t279 = '1' else
-      v_a1x when t278 = '1' else
-      v_ab_z when t277 = '1' else
-      v_H8 when gdb_r_reduce_or_13 = '1' else
-      v_nb_y when t275 = '1' else
-      v_ob_x when t274 = '1' else
-      v_ob_y when t273 = '1' else
-      v_ab_x when t272 = '1' else
-      v_ab_y when t271 = '1' else
-      v_abx_mc_cur4 when t270 = '1' else
-      v_u_wrist when t269 = '1' else
-      v_minus_ab_x when t268 = '1' else
-      v_s5_mag when t267 = '1' else
-      v_phi4 when t266 = '1' else
-      v_phi4_flip when t265 = '1' else
-      v_theta4_reg when t264 = '1' else
-      v_S5 when t263 = '1' else
-      v_theta5 when t262 = '1' else
-      v_wrist_n when t261 = '1' else
-      v_minus_ob_y when t260 = '1' else
-      v_wrist_o when t259 = '1' else
-      v_theta6_vec when t258 = '1' else
-      v_wrist_margin when t257 = '1' else
-      v_theta4 when t256 = '1' else
-      v_sing_n when t255 = '1' else
-      v_minus_ob_x when t254 = '1' else
-      v_wrist_sum when t253 = '1' else
-      v_wrist_rest when t252 = '1' else
-      v_theta6_sing when t251 = '1' else
-      v_theta6 when t250 = '1' else
-      v_mnx when t249 = '1' else
-      v_mnz when t248 = '1' else
-      v_chk_nn_z when t247 = '1' else
-      v_chk_nn_yz when t246 = '1' else
-      v_chk_nn when t245 = '1' else
-      v_chk_oo_z when t244 = '1' else
-      v_chk_oo_yz when t243 = '1' else
-      v_chk_oo when t242 = '1' else
-      v_chk_no_z when t241 = '1' else
-      v_chk_no_yz when t240 = '1' else
-      v_chk_no when t239 = '1' else
-      v_chk_ax_1 when t238 = '1' else
-      v_chk_ax when t237 = '1' else
-      v_chk_ay_1 when t236 = '1' else
-      v_chk_ay when t235 = '1' else
-      v_chk_az_1 when t234 = '1' else
-      v_chk_az when t233 = '1' else
-      v_chk_nn_abs when t232 = '1' else
-      v_chk_nn_margin when t231 = '1' else
-      v_chk_oo_abs when t230 = '1' else
-      v_chk_oo_margin when t229 = '1' else
-      v_chk_oo_fold when t228 = '1' else
-      v_chk_no_abs when t227 = '1' else
-      v_chk_no_margin when t226 = '1' else
-      v_chk_no_fold when t225 = '1' else
-      v_chk_ax_abs when t224 = '1' else
-      v_chk_ax_margin when t223 = '1' else
-      v_chk_ax_fold when t222 = '1' else
-      v_chk_ay_abs when t221 = '1' else
-      v_chk_ay_margin when t220 = '1' else
-      v_chk_ay_fold when t219 = '1' else
-      v_chk_az_abs when t218 = '1' else
-      v_chk_az_margin when t217 = '1' else
-      v_pose_margin when t216 = '1' else
+  gdb_r_mem_v2_and <= cm_run and word(59);
+  gdb_r_mem_v2_and_2 <= cm_run and word(66);
+  gdb_r_mem_v2_and_3 <= cm_run and word(73);
+  gdb_r_or <= rp_data or trace_y_out_rdata;
+  gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
+  gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
+  gdb_r_int <= gdb_r_or_3 when gdb_from_trace = '1' else gdb_reg;
+  t30 <= bus_first and rd;
+  t233 <= '1' when gab = unsigned'("100011111") else '0';
+  t234 <= '1' when gab = unsigned'("100011110") else '0';
+  t235 <= '1' when gab = unsigned'("100011101") else '0';
+  gdb_reg_reduce_or_2 <= '1' when unsigned'(t235 & t234 & t233) /= 0 else '0';
+  t236 <= '1' when gab = unsigned'("100011100") else '0';
+  t237 <= '1' when gab = unsigned'("100011011") else '0';
+  t238 <= '1' when gab = unsigned'("100011010") else '0';
+  t239 <= '1' when gab = unsigned'("100011001") else '0';
+  t240 <= '1' when gab = unsigned'("100011000") else '0';
+  t241 <= '1' when gab = unsigned'("100010111") else '0';
+  t242 <= '1' when gab = unsigned'("100010110") else '0';
+  t243 <= '1' when gab = unsigned'("100010101") else '0';
+  t244 <= '1' when gab = unsigned'("100010100") else '0';
+  t245 <= '1' when gab = unsigned'("100010011") else '0';
+  gdb_reg_reduce_or <= '1' when unsigned'(t245 & t239) /= 0 else '0';
+  t246 <= '1' when gab = unsigned'("100010001") else '0';
+  t247 <= '1' when gab = unsigned'("100010000") else '0';
+  t248 <= '1' when gab = unsigned'("100001111") else '0';
+  t249 <= '1' when gab = unsigned'("100001110") else '0';
+  t250 <= '1' when gab = unsigned'("100001101") else '0';
+  t251 <= '1' when gab = unsigned'("100001100") else '0';
+  t252 <= '1' when gab = unsigned'("100001011") else '0';
+  t253 <= '1' when gab = unsigned'("100001010") else '0';
+  t254 <= '1' when gab = unsigned'("100001001") else '0';
+  t255 <= '1' when gab = unsigned'("100001000") else '0';
+  t256 <= '1' when gab = unsigned'("100000111") else '0';
+  t257 <= '1' when gab = unsigned'("100000110") else '0';
+  t258 <= '1' when gab = unsigned'("100000101") else '0';
+  t259 <= '1' when gab = unsigned'("100000100") else '0';
+  t260 <= '1' when gab = unsigned'("100000011") else '0';
+  t261 <= '1' when gab = unsigned'("100000010") else '0';
+  t262 <= '1' when gab = unsigned'("100000001") else '0';
+  t263 <= '1' when gab = unsigned'("100000000") else '0';
+  t264 <= '1' when gab = unsigned'("000110101") else '0';
+  t265 <= '1' when gab = unsigned'("000110100") else '0';
+  t266 <= '1' when gab = unsigned'("000110011") else '0';
+  t267 <= '1' when gab = unsigned'("000110010") else '0';
+  t268 <= '1' when gab = unsigned'("000110001") else '0';
+  t269 <= '1' when gab = unsigned'("000110000") else '0';
+  t288 <= '1' when gab = unsigned'("000000111") else '0';
+  t289 <= '1' when gab = unsigned'("000000110") else '0';
+  t290 <= '1' when gab = unsigned'("000000101") else '0';
+  t291 <= '1' when gab = unsigned'("000000011") else '0';
+  t292 <= '1' when gab = unsigned'("000000010") else '0';
+  t293 <= '1' when gab = unsigned'("000000001") else '0';
+  t294 <= '1' when gab = 0 else '0';
+  gdb_reg_next <= unsigned'("0001110000001101") when t294 = '1' else
+      unsigned'("0000000000000001") when t293 = '1' else
+      unsigned'("0001000000001100") when t292 = '1' else
+      unsigned'("1111001110101101") when t291 = '1' else
+      unsigned'("000" & status) when t290 = '1' else
+      err_code when t289 = '1' else
+      cycles when t288 = '1' else
+      h_px when t287 = '1' else
+      h_py when t286 = '1' else
+      h_pz when t285 = '1' else
+      h_nx when t284 = '1' else
+      h_ny when t283 = '1' else
+      h_nz when t282 = '1' else
+      h_ox when t281 = '1' else
+      h_oy when t280 = '1' else
+      h_oz when t279 = '1' else
+      h_ax when t278 = '1' else
+      h_ay when t277 = '1' else
+      h_az when t276 = '1' else
+      h_cur1 when t275 = '1' else
+      h_cur2 when t274 = '1' else
+      h_cur3 when t273 = '1' else
+      h_cur4 when t272 = '1' else
+      h_cur5 when t271 = '1' else
+      h_cur6 when t270 = '1' else
+      joint_q1 when t269 = '1' else
+      joint_q2 when t268 = '1' else
+      joint_q3 when t267 = '1' else
+      joint_q4 when t266 = '1' else
+      joint_q5 when t265 = '1' else
+      joint_q6 when t264 = '1' else
+      v_px when t263 = '1' else
+      v_py when t262 = '1' else
+      v_pz when t261 = '1' else
+      v_nx when t260 = '1' else
+      v_ny when t259 = '1' else
+      rf12 when t258 = '1' else
+      rf10 when t257 = '1' else
+      v_oy when t256 = '1' else
+      rf13 when t255 = '1' else
+      v_ax when t254 = '1' else
+      v_ay when t253 = '1' else
+      rf11 when t252 = '1' else
+      rf7 when t251 = '1' else
+      v_cur2 when t250 = '1' else
+      v_cur3 when t249 = '1' else
+      rf14 when t248 = '1' else
+      v_cur5 when t247 = '1' else
+      v_cur6 when t246 = '1' else
+      unsigned'("1111000000000000") when t244 = '1' else
+      unsigned'("0000011100110011") when t243 = '1' else
+      unsigned'("1111110100011111") when t242 = '1' else
+      unsigned'("1110001100001010") when t241 = '1' else
+      unsigned'("0001110011001101") when t240 = '1' else
+      unsigned'("0001000000000000") when gdb_reg_reduce_or = '1' else
+      unsigned'("0000100000000000") when t238 = '1' else
+      unsigned'("1111100000000000") when t237 = '1' else
+      unsigned'("0011001001000100") when t236 = '1' else
+      unsigned'("0000000000000100") when gdb_reg_reduce_or_2 = '1' else
       unsigned'("0000000000000000");
+  t314 <= '1' when gab = unsigned'("100100000") else '0';
+  t315 <= '1' when gab = unsigned'("100100001") else '0';
+  t316 <= '1' when gab = unsigned'("100101010") else '0';
+  t317 <= '1' when gab = unsigned'("110000100") else '0';
+  t318 <= '1' when gab = unsigned'("110000101") else '0';
+  t319 <= '1' when gab = unsigned'("110000110") else '0';
+  t320 <= '1' when gab = unsigned'("110000111") else '0';
+  t321 <= '1' when gab = unsigned'("110001000") else '0';
+  t322 <= '1' when gab = unsigned'("100101011") else '0';
+  t323 <= '1' when gab = unsigned'("100101100") else '0';
+  t324 <= '1' when gab = unsigned'("100101101") else '0';
+  t325 <= '1' when gab = unsigned'("100101110") else '0';
+  t326 <= '1' when gab = unsigned'("100101111") else '0';
+  t327 <= '1' when gab = unsigned'("100110000") else '0';
+  t328 <= '1' when gab = unsigned'("100110001") else '0';
+  t329 <= '1' when gab = unsigned'("100110010") else '0';
+  t330 <= '1' when gab = unsigned'("100110011") else '0';
+  t331 <= '1' when gab = unsigned'("100100010") else '0';
+  t332 <= '1' when gab = unsigned'("100110100") else '0';
+  t333 <= '1' when gab = unsigned'("100110101") else '0';
+  t334 <= '1' when gab = unsigned'("100110110") else '0';
+  t335 <= '1' when gab = unsigned'("100110111") else '0';
+  t336 <= '1' when gab = unsigned'("100111000") else '0';
+  t337 <= '1' when gab = unsigned'("100111001") else '0';
+  t338 <= '1' when gab = unsigned'("100111010") else '0';
+  t339 <= '1' when gab = unsigned'("100111011") else '0';
+  t340 <= '1' when gab = unsigned'("100111100") else '0';
+  t341 <= '1' when gab = unsigned'("100111101") else '0';
+  t342 <= '1' when gab = unsigned'("100100011") else '0';
+  t343 <= '1' when gab = unsigned'("100111110") else '0';
+  t344 <= '1' when gab = unsigned'("100111111") else '0';
+  t345 <= '1' when gab = unsigned'("101000000") else '0';
+  t346 <= '1' when gab = unsigned'("101000001") else '0';
+  t347 <= '1' when gab = unsigned'("101000010") else '0';
+  t348 <= '1' when gab = unsigned'("101000011") else '0';
+  t349 <= '1' when gab = unsigned'("101000100") else '0';
+  t350 <= '1' when gab = unsigned'("101000101") else '0';
+  t351 <= '1' when gab = unsigned'("101000110") else '0';
+  t352 <= '1' when gab = unsigned'("101000111") else '0';
+  t353 <= '1' when gab = unsigned'("100100100") else '0';
+  t354 <= '1' when gab = unsigned'("101001000") else '0';
+  t355 <= '1' when gab = unsigned'("101001001") else '0';
+  t356 <= '1' when gab = unsigned'("101001010") else '0';
+  t357 <= '1' when gab = unsigned'("101001011") else '0';
+  t358 <= '1' when gab = unsigned'("101001100") else '0';
+  t359 <= '1' when gab = unsigned'("101001101") else '0';
+  t360 <= '1' when gab = unsigned'("101001110") else '0';
+  t361 <= '1' when gab = unsigned'("101001111") else '0';
+  t362 <= '1' when gab = unsigned'("101010000") else '0';
+  t363 <= '1' when gab = unsigned'("101010001") else '0';
+  t364 <= '1' when gab = unsigned'("100100101") else '0';
+  t365 <= '1' when gab = unsigned'("101010010") else '0';
+  t366 <= '1' when gab = unsigned'("101010011") else '0';
+  t367 <= '1' when gab = unsigned'("101010100") else '0';
+  t368 <= '1' when gab = unsigned'("101010101") else '0';
+  t369 <= '1' when gab = unsigned'("101010110") else '0';
+  t370 <= '1' when gab = unsigned'("101010111") else '0';
+  t371 <= '1' when gab = unsigned'("101011000") else '0';
+  t372 <= '1' when gab = unsigned'("101011001") else '0';
+  t373 <= '1' when gab = unsigned'("101011010") else '0';
+  t374 <= '1' when gab = unsigned'("101011011") else '0';
+  t375 <= '1' when gab = unsigned'("100100110") else '0';
+  t376 <= '1' when gab = unsigned'("101011100") else '0';
+  t377 <= '1' when gab = unsigned'("101011101") else '0';
+  t378 <= '1' when gab = unsigned'("101011110") else '0';
+  t379 <= '1' when gab = unsigned'("101011111") else '0';
+  t380 <= '1' when gab = unsigned'("101100000") else '0';
+  t381 <= '1' when gab = unsigned'("101100001") else '0';
+  t382 <= '1' when gab = unsigned'("101100010") else '0';
+  t383 <= '1' when gab = unsigned'("101100011") else '0';
+  t384 <= '1' when gab = unsigned'("101100100") else '0';
+  t385 <= '1' when gab = unsigned'("101100101") else '0';
+  t386 <= '1' when gab = unsigned'("100100111") else '0';
+  t387 <= '1' when gab = unsigned'("101100110") else '0';
+  t388 <= '1' when gab = unsigned'("101100111") else '0';
+  t389 <= '1' when gab = unsigned'("101101000") else '0';
+  t390 <= '1' when gab = unsigned'("101101001") else '0';
+  t391 <= '1' when gab = unsigned'("101101010") else '0';
+  t392 <= '1' when gab = unsigned'("101101011") else '0';
+  t393 <= '1' when gab = unsigned'("101101100") else '0';
+  t394 <= '1' when gab = unsigned'("101101101") else '0';
+  t395 <= '1' when gab = unsigned'("101101110") else '0';
+  t396 <= '1' when gab = unsigned'("101101111") else '0';
+  t397 <= '1' when gab = unsigned'("100101000") else '0';
+  t398 <= '1' when gab = unsigned'("101110000") else '0';
+  t399 <= '1' when gab = unsigned'("101110001") else '0';
+  t400 <= '1' when gab = unsigned'("101110010") else '0';
+  t401 <= '1' when gab = unsigned'("101110011") else '0';
+  t402 <= '1' when gab = unsigned'("101110100") else '0';
+  t403 <= '1' when gab = unsigned'("101110101") else '0';
+  t404 <= '1' when gab = unsigned'("101110110") else '0';
+  t405 <= '1' when gab = unsigned'("101110111") else '0';
+  t406 <= '1' when gab = unsigned'("101111000") else '0';
+  t407 <= '1' when gab = unsigned'("101111001") else '0';
+  t408 <= '1' when gab = unsigned'("100101001") else '0';
+  t409 <= '1' when gab = unsigned'("101111010") else '0';
+  t410 <= '1' when gab = unsigned'("101111011") else '0';
+  t411 <= '1' when gab = unsigned'("101111100") else '0';
+  t412 <= '1' when gab = unsigned'("101111101") else '0';
+  t413 <= '1' when gab = unsigned'("101111110") else '0';
+  t414 <= '1' when gab = unsigned'("101111111") else '0';
+  t415 <= '1' when gab = unsigned'("110000000") else '0';
+  t416 <= '1' when gab = unsigned'("110000001") else '0';
+  t417 <= '1' when gab = unsigned'("110000010") else '0';
+  t418 <= '1' when gab = unsigned'("110000011") else '0';
+  t419 <= '1' when gab = unsigned'("001001010") else '0';
+  t420 <= '1' when gab = unsigned'("001001001") else '0';
+  t421 <= '1' when gab = unsigned'("001001000") else '0';
+  t422 <= '1' when gab = unsigned'("001000111") else '0';
+  t423 <= '1' when gab = unsigned'("001000110") else '0';
+  t424 <= '1' when gab = unsigned'("001000101") else '0';
+  t425 <= '1' when gab = unsigned'("001000100") else '0';
+  t426 <= '1' when gab = unsigned'("001000011") else '0';
+  t427 <= '1' when gab = unsigned'("001000010") else '0';
+  t428 <= '1' when gab = unsigned'("001000001") else '0';
+  t429 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t321 & t320 & t319 & t318 & t317 & t418 & t417 & t416 &
+        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t407 & t406 & t405 & t404 & t403 & t402 &
+        t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 &
+        t387 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t374 & t373 &
+        t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t363 & t362 & t361 & t360 & t359 &
+        t358 & t357 & t356 & t355 & t354 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 &
+        t344 & t343 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t330 &
+        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t316 & t408 & t397 & t386 & t375 &
+        t364 & t353 & t342 & t331 & t315 & t314 & t429 & t428 & t427 & t426 & t425 & t424 & t423 &
+        t422 & t421 & t420 & t419) /= 0 else '0';
+  gdb_reg_not <= not gdb_from_trace_next;
+  gdb_reg_reduce_and <= '1' when unsigned'(t30 & gdb_reg_not) = unsigned'("11") else '0';
+
+  -- ==== rp ====
+  rp_en <= gdb_from_trace_next when t30 = '1' else '0';
+  t430 <= gab(7 downto 0) - unsigned'("00000000");
+  rp_addr_pmux <= unsigned'("01110000") when t419 = '1' else
+      unsigned'("01100111") when t420 = '1' else
+      unsigned'("01100001") when t421 = '1' else
+      unsigned'("01100010") when t422 = '1' else
+      unsigned'("01001011") when t423 = '1' else
+      unsigned'("01011010") when t424 = '1' else
+      unsigned'("00110100") when t425 = '1' else
+      unsigned'("00101111") when t426 = '1' else
+      unsigned'("00100010") when t427 = '1' else
+      unsigned'("00100000") when t428 = '1' else
+      unsigned'("00100001") when t429 = '1' else
+      t430;
+  rp_addr <= rp_addr_pmux when t30 = '1' else t430;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t34 = '1' then
+      if t48 = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
@@ -5375,7 +3769,7 @@ begin
         arith_s0_a <= a_in;
         arith_s0_b <= arith_b_in;
         arith_s0_c <= arith_c_in;
-        arith_s0_op <= word(39 downto 36);
+        arith_s0_op <= word(22 downto 19);
       end if;
     end if;
   end process;
@@ -5383,7 +3777,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t34 = '1' then
+      if t48 = '1' then
         arith_s1_bad <= '0';
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
@@ -5400,7 +3794,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t34 = '1' then
+      if t48 = '1' then
         arith_s2_bad <= '0';
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid = '1' then
@@ -5413,7 +3807,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t34 = '1' then
+      if t48 = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid = '1' then
         arith_r_out <= arith_r_out_next;
@@ -5457,7 +3851,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t34 = '1' then
+      if t48 = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -5472,7 +3866,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t34 = '1' then
+      if t48 = '1' then
         cordic_in_mode <= '0';
         cordic_in_ori <= '0';
         cordic_in_x <= "0000000000000000";
@@ -5480,7 +3874,7 @@ begin
         cordic_in_z <= "0000000000000000";
       elsif cordic_nd = '1' then
         cordic_in_mode <= word(1);
-        cordic_in_ori <= word(10);
+        cordic_in_ori <= word(5);
         cordic_in_x <= cordic_x_in;
         cordic_in_y <= cordic_y_in;
         cordic_in_z <= cordic_z_in;
@@ -5517,6 +3911,17 @@ begin
         flag_unreachable <= '0';
       elsif flag_unreachable_reduce_and = '1' then
         flag_unreachable <= flag_unreachable_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        gdb_reg <= "0000000000000000";
+      elsif gdb_reg_reduce_and = '1' then
+        gdb_reg <= gdb_reg_next;
       end if;
     end if;
   end process;
@@ -5723,11 +4128,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_H7 <= "0000000000000000";
-        v_nb_z <= "0000000000000000";
-      elsif t1 = '1' then
-        v_H7 <= cordic_x_out;
-        v_nb_z <= cordic_y_out;
+        rf15 <= "0000000000000000";
+      elsif rf15_and = '1' then
+        rf15 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5736,11 +4139,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_C3_mag <= "0000000000000000";
-        v_chk_az <= "0000000000000000";
-      elsif t10 = '1' then
-        v_C3_mag <= cordic_x_out;
-        v_chk_az <= arith_r_out;
+        rf16 <= "0000000000000000";
+      elsif rf16_and = '1' then
+        rf16 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5749,13 +4150,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_nn_abs <= "0000000000000000";
-        v_mc_cur4 <= "0000000000000000";
-        v_s_cur4 <= "0000000000000000";
-      elsif t11 = '1' then
-        v_chk_nn_abs <= arith_r_out;
-        v_mc_cur4 <= cordic_y_out;
-        v_s_cur4 <= cordic_x_out;
+        rf17 <= "0000000000000000";
+      elsif rf17_and = '1' then
+        rf17 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5764,13 +4161,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_chk_no_abs <= "0000000000000000";
-        v_phi1 <= "0000000000000000";
-        v_rho <= "0000000000000000";
-      elsif t12 = '1' then
-        v_chk_no_abs <= arith_r_out;
-        v_phi1 <= cordic_z_out;
-        v_rho <= cordic_x_out;
+        rf18 <= "0000000000000000";
+      elsif rf18_and = '1' then
+        rf18 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5779,9 +4172,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        gdb_r_reg <= "0000000000000000";
-      elsif t17 = '1' then
-        gdb_r_reg <= gdb_r_reg_next;
+        rf19 <= "0000000000000000";
+      elsif rf19_reduce_bool = '1' then
+        rf19 <= rf19_next;
       end if;
     end if;
   end process;
@@ -5790,11 +4183,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_o1x <= "0000000000000000";
-        v_ob_z <= "0000000000000000";
-      elsif t2 = '1' then
-        v_o1x <= cordic_x_out;
-        v_ob_z <= cordic_y_out;
+        rf20 <= "0000000000000000";
+      elsif rf20_and = '1' then
+        rf20 <= cordic_x_out;
       end if;
     end if;
   end process;
@@ -5803,11 +4194,77 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        v_a1x <= "0000000000000000";
-        v_ab_z <= "0000000000000000";
-      elsif t3 = '1' then
-        v_a1x <= cordic_x_out;
-        v_ab_z <= cordic_y_out;
+        rf21 <= "0000000000000000";
+      elsif rf21_and = '1' then
+        rf21 <= cordic_y_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf22 <= "0000000000000000";
+      elsif rf22_and = '1' then
+        rf22 <= cordic_x_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf23 <= "0000000000000000";
+      elsif rf23_and = '1' then
+        rf23 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf24 <= "0000000000000000";
+      elsif rf24_and = '1' then
+        rf24 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf25 <= "0000000000000000";
+      elsif rf25_and = '1' then
+        rf25 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        gdb_from_trace <= '0';
+      elsif t30 = '1' then
+        gdb_from_trace <= gdb_from_trace_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        err_code <= "0000000000000000";
+        err_flag <= '0';
+      elsif t43 = '1' then
+        err_code <= unsigned'("000000" & err_code_pmux);
+        err_flag <= err_flag_next;
       end if;
     end if;
   end process;
@@ -5819,23 +4276,10 @@ begin
         done_flag <= '0';
         flag_shoulder_singular <= '0';
         flag_wrist_singular <= '0';
-      elsif t30 = '1' then
+      elsif t44 = '1' then
         done_flag <= done_flag_next;
         flag_shoulder_singular <= flag_shoulder_singular_next;
         flag_wrist_singular <= flag_wrist_singular_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        err_code <= "0000000000000000";
-        err_flag <= '0';
-      elsif t31 = '1' then
-        err_code <= unsigned'("000000" & err_code_pmux);
-        err_flag <= err_flag_next;
       end if;
     end if;
   end process;
@@ -5850,13 +4294,13 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t32 = '1' then
-        joint_q1 <= v_theta1;
-        joint_q2 <= v_theta2;
-        joint_q3 <= v_theta3;
-        joint_q4 <= v_theta4;
-        joint_q5 <= v_theta5;
-        joint_q6 <= v_theta6;
+      elsif t45 = '1' then
+        joint_q1 <= rf2;
+        joint_q2 <= rf5;
+        joint_q3 <= rf19;
+        joint_q4 <= rf4;
+        joint_q5 <= rf6;
+        joint_q6 <= rf15;
       end if;
     end if;
   end process;
@@ -5865,981 +4309,43 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        rf7 <= "0000000000000000";
+        rf10 <= "0000000000000000";
+        rf11 <= "0000000000000000";
+        rf12 <= "0000000000000000";
+        rf13 <= "0000000000000000";
+        rf14 <= "0000000000000000";
         v_ax <= "0000000000000000";
         v_ay <= "0000000000000000";
-        v_az <= "0000000000000000";
-        v_cur1 <= "0000000000000000";
         v_cur2 <= "0000000000000000";
         v_cur3 <= "0000000000000000";
-        v_cur4 <= "0000000000000000";
         v_cur5 <= "0000000000000000";
         v_cur6 <= "0000000000000000";
         v_nx <= "0000000000000000";
         v_ny <= "0000000000000000";
-        v_nz <= "0000000000000000";
-        v_ox <= "0000000000000000";
         v_oy <= "0000000000000000";
-        v_oz <= "0000000000000000";
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t33 = '1' then
+      elsif t46 = '1' then
+        rf7 <= h_cur1;
+        rf10 <= h_ox;
+        rf11 <= h_az;
+        rf12 <= h_nz;
+        rf13 <= h_oz;
+        rf14 <= h_cur4;
         v_ax <= h_ax;
         v_ay <= h_ay;
-        v_az <= h_az;
-        v_cur1 <= h_cur1;
         v_cur2 <= h_cur2;
         v_cur3 <= h_cur3;
-        v_cur4 <= h_cur4;
         v_cur5 <= h_cur5;
         v_cur6 <= h_cur6;
         v_nx <= h_nx;
         v_ny <= h_ny;
-        v_nz <= h_nz;
-        v_ox <= h_ox;
         v_oy <= h_oy;
-        v_oz <= h_oz;
         v_px <= h_px;
         v_py <= h_py;
         v_pz <= h_pz;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H8 <= "0000000000000000";
-        v_nb_y <= "0000000000000000";
-      elsif t4 = '1' then
-        v_H8 <= cordic_x_out;
-        v_nb_y <= cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_ob_x <= "0000000000000000";
-        v_ob_y <= "0000000000000000";
-      elsif t5 = '1' then
-        v_ob_x <= cordic_x_out;
-        v_ob_y <= cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_ab_x <= "0000000000000000";
-        v_ab_y <= "0000000000000000";
-      elsif t6 = '1' then
-        v_ab_x <= cordic_x_out;
-        v_ab_y <= cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_phi4 <= "0000000000000000";
-        v_s5_mag <= "0000000000000000";
-      elsif t7 = '1' then
-        v_phi4 <= cordic_z_out;
-        v_s5_mag <= cordic_x_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_c_cur1 <= "0000000000000000";
-        v_chk_no <= "0000000000000000";
-        v_s_cur1 <= "0000000000000000";
-      elsif t8 = '1' then
-        v_c_cur1 <= cordic_x_out;
-        v_chk_no <= arith_r_out;
-        v_s_cur1 <= cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_c_cur3 <= "0000000000000000";
-        v_chk_ax <= "0000000000000000";
-      elsif t9 = '1' then
-        v_c_cur3 <= cordic_x_out;
-        v_chk_ax <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_C3 <= "0000000000000000";
-      elsif v_C3_and = '1' then
-        v_C3 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H1 <= "0000000000000000";
-      elsif v_H1_and = '1' then
-        v_H1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H1_xy <= "0000000000000000";
-      elsif v_H1_xy_and = '1' then
-        v_H1_xy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H1_y <= "0000000000000000";
-      elsif v_H1_y_and = '1' then
-        v_H1_y <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H2 <= "0000000000000000";
-      elsif v_H2_and = '1' then
-        v_H2 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H3 <= "0000000000000000";
-      elsif v_H3_and = '1' then
-        v_H3 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H3_g <= "0000000000000000";
-      elsif v_H3_g_and = '1' then
-        v_H3_g <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H4 <= "0000000000000000";
-      elsif v_H4_and = '1' then
-        v_H4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H5 <= "0000000000000000";
-      elsif v_H5_and = '1' then
-        v_H5 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_H6 <= "0000000000000000";
-      elsif v_H6_and = '1' then
-        v_H6 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_S5 <= "0000000000000000";
-      elsif v_S5_and = '1' then
-        v_S5 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_abx_mc_cur4 <= "0000000000000000";
-      elsif v_abx_mc_cur4_and = '1' then
-        v_abx_mc_cur4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ax_1 <= "0000000000000000";
-      elsif v_chk_ax_1_and = '1' then
-        v_chk_ax_1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ax_abs <= "0000000000000000";
-      elsif v_chk_ax_abs_and = '1' then
-        v_chk_ax_abs <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ax_fold <= "0000000000000000";
-      elsif v_chk_ax_fold_and = '1' then
-        v_chk_ax_fold <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ax_margin <= "0000000000000000";
-      elsif v_chk_ax_margin_and = '1' then
-        v_chk_ax_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ay_1 <= "0000000000000000";
-      elsif v_chk_ay_1_and = '1' then
-        v_chk_ay_1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ay_abs <= "0000000000000000";
-      elsif v_chk_ay_abs_and = '1' then
-        v_chk_ay_abs <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ay <= "0000000000000000";
-      elsif v_chk_ay_and = '1' then
-        v_chk_ay <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ay_fold <= "0000000000000000";
-      elsif v_chk_ay_fold_and = '1' then
-        v_chk_ay_fold <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_ay_margin <= "0000000000000000";
-      elsif v_chk_ay_margin_and = '1' then
-        v_chk_ay_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_az_1 <= "0000000000000000";
-      elsif v_chk_az_1_and = '1' then
-        v_chk_az_1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_az_abs <= "0000000000000000";
-      elsif v_chk_az_abs_and = '1' then
-        v_chk_az_abs <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_az_margin <= "0000000000000000";
-      elsif v_chk_az_margin_and = '1' then
-        v_chk_az_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_nn <= "0000000000000000";
-      elsif v_chk_nn_and = '1' then
-        v_chk_nn <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_nn_margin <= "0000000000000000";
-      elsif v_chk_nn_margin_and = '1' then
-        v_chk_nn_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_nn_yz <= "0000000000000000";
-      elsif v_chk_nn_yz_and = '1' then
-        v_chk_nn_yz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_nn_z <= "0000000000000000";
-      elsif v_chk_nn_z_and = '1' then
-        v_chk_nn_z <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_no_fold <= "0000000000000000";
-      elsif v_chk_no_fold_and = '1' then
-        v_chk_no_fold <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_no_margin <= "0000000000000000";
-      elsif v_chk_no_margin_and = '1' then
-        v_chk_no_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_no_yz <= "0000000000000000";
-      elsif v_chk_no_yz_and = '1' then
-        v_chk_no_yz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_no_z <= "0000000000000000";
-      elsif v_chk_no_z_and = '1' then
-        v_chk_no_z <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo_abs <= "0000000000000000";
-      elsif v_chk_oo_abs_and = '1' then
-        v_chk_oo_abs <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo <= "0000000000000000";
-      elsif v_chk_oo_and = '1' then
-        v_chk_oo <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo_fold <= "0000000000000000";
-      elsif v_chk_oo_fold_and = '1' then
-        v_chk_oo_fold <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo_margin <= "0000000000000000";
-      elsif v_chk_oo_margin_and = '1' then
-        v_chk_oo_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo_yz <= "0000000000000000";
-      elsif v_chk_oo_yz_and = '1' then
-        v_chk_oo_yz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_chk_oo_z <= "0000000000000000";
-      elsif v_chk_oo_z_and = '1' then
-        v_chk_oo_z <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_l1_minus_pwz <= "0000000000000000";
-      elsif v_l1_minus_pwz_and = '1' then
-        v_l1_minus_pwz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_may <= "0000000000000000";
-      elsif v_may_and = '1' then
-        v_may <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H3_H4 <= "0000000000000000";
-      elsif v_minus_H3_H4_and = '1' then
-        v_minus_H3_H4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H3 <= "0000000000000000";
-      elsif v_minus_H3_and = '1' then
-        v_minus_H3 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H5 <= "0000000000000000";
-      elsif v_minus_H5_and = '1' then
-        v_minus_H5 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_H6 <= "0000000000000000";
-      elsif v_minus_H6_and = '1' then
-        v_minus_H6 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_ab_x <= "0000000000000000";
-      elsif v_minus_ab_x_and = '1' then
-        v_minus_ab_x <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_ob_x <= "0000000000000000";
-      elsif v_minus_ob_x_and = '1' then
-        v_minus_ob_x <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_minus_ob_y <= "0000000000000000";
-      elsif v_minus_ob_y_and = '1' then
-        v_minus_ob_y <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_mnx <= "0000000000000000";
-      elsif v_mnx_and = '1' then
-        v_mnx <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_mny <= "0000000000000000";
-      elsif v_mny_and = '1' then
-        v_mny <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_mnz <= "0000000000000000";
-      elsif v_mnz_and = '1' then
-        v_mnz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_moy <= "0000000000000000";
-      elsif v_moy_and = '1' then
-        v_moy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_phi1_flip <= "0000000000000000";
-      elsif v_phi1_flip_and = '1' then
-        v_phi1_flip <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_phi4_flip <= "0000000000000000";
-      elsif v_phi4_flip_and = '1' then
-        v_phi4_flip <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pose_margin <= "0000000000000000";
-      elsif v_pose_margin_and = '1' then
-        v_pose_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_psi <= "0000000000000000";
-      elsif v_psi_and = '1' then
-        v_psi <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwx <= "0000000000000000";
-      elsif v_pwx_and = '1' then
-        v_pwx <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwy <= "0000000000000000";
-      elsif v_pwy_and = '1' then
-        v_pwy <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwy_s_cur1 <= "0000000000000000";
-      elsif v_pwy_s_cur1_and = '1' then
-        v_pwy_s_cur1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_pwz <= "0000000000000000";
-      elsif v_pwz_and = '1' then
-        v_pwz <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_shoulder_margin <= "0000000000000000";
-      elsif v_shoulder_margin_and = '1' then
-        v_shoulder_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_sing_n <= "0000000000000000";
-      elsif v_sing_n_and = '1' then
-        v_sing_n <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta1 <= "0000000000000000";
-      elsif v_theta1_and = '1' then
-        v_theta1 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta1_reg <= "0000000000000000";
-      elsif v_theta1_reg_and = '1' then
-        v_theta1_reg <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta2 <= "0000000000000000";
-      elsif v_theta2_and = '1' then
-        v_theta2 <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta3 <= "0000000000000000";
-      elsif v_theta3_and = '1' then
-        v_theta3 <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta4 <= "0000000000000000";
-      elsif v_theta4_and = '1' then
-        v_theta4 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta4_reg <= "0000000000000000";
-      elsif v_theta4_reg_and = '1' then
-        v_theta4_reg <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta5 <= "0000000000000000";
-      elsif v_theta5_and = '1' then
-        v_theta5 <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta6 <= "0000000000000000";
-      elsif v_theta6_and = '1' then
-        v_theta6 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta6_sing <= "0000000000000000";
-      elsif v_theta6_sing_and = '1' then
-        v_theta6_sing <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_theta6_vec <= "0000000000000000";
-      elsif v_theta6_vec_and = '1' then
-        v_theta6_vec <= cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_u_shoulder <= "0000000000000000";
-      elsif v_u_shoulder_and = '1' then
-        v_u_shoulder <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_u_wrist <= "0000000000000000";
-      elsif v_u_wrist_and = '1' then
-        v_u_wrist <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_margin <= "0000000000000000";
-      elsif v_wrist_margin_and = '1' then
-        v_wrist_margin <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_n <= "0000000000000000";
-      elsif v_wrist_n_and = '1' then
-        v_wrist_n <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_o <= "0000000000000000";
-      elsif v_wrist_o_and = '1' then
-        v_wrist_o <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_rest <= "0000000000000000";
-      elsif v_wrist_rest_and = '1' then
-        v_wrist_rest <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        v_wrist_sum <= "0000000000000000";
-      elsif v_wrist_sum_and = '1' then
-        v_wrist_sum <= cordic_z_out;
       end if;
     end if;
   end process;
@@ -6859,14 +4365,46 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        a_in <= "0000000000000000";
+        arith_b_in <= "0000000000000000";
+        arith_c_in <= "0000000000000000";
         bus_acked <= '0';
         bus_err <= '0';
+        cordic_x_in <= "0000000000000000";
+        cordic_y_in <= "0000000000000000";
+        cordic_z_in <= "0000000000000000";
+        rf0 <= "0000000000000000";
+        rf1 <= "0000000000000000";
+        rf2 <= "0000000000000000";
+        rf3 <= "0000000000000000";
+        rf4 <= "0000000000000000";
+        rf5 <= "0000000000000000";
+        rf6 <= "0000000000000000";
+        rf8 <= "0000000000000000";
+        rf9 <= "0000000000000000";
         start_prev <= '0';
-        word <= "0000000000000000000000000000000000000000000000000000000000000000000000000000";
+        trace_row <= "00000000";
+        word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
+        a_in <= a_in_next;
+        arith_b_in <= arith_b_in_next;
+        arith_c_in <= arith_c_in_next;
         bus_acked <= bus_acked_next;
         bus_err <= bus_err_next;
+        cordic_x_in <= cordic_x_in_next;
+        cordic_y_in <= cordic_y_in_next;
+        cordic_z_in <= cordic_z_in_next;
+        rf0 <= rf0_next;
+        rf1 <= rf1_next;
+        rf2 <= rf2_next;
+        rf3 <= rf3_next;
+        rf4 <= rf4_next;
+        rf5 <= rf5_next;
+        rf6 <= rf6_next;
+        rf8 <= rf8_next;
+        rf9 <= rf9_next;
         start_prev <= start;
+        trace_row <= trace_row_next;
         word <= word_next;
       end if;
     end if;
@@ -6875,7 +4413,22 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t34 = '1' then
+      if t47 = '1' then
+        cordic_pre_x <= "00000000000000000000000";
+        cordic_pre_y <= "00000000000000000000000";
+        cordic_pre_z <= "00000000000000000000000";
+      else
+        cordic_pre_x <= cordic_pre_x_next;
+        cordic_pre_y <= cordic_pre_y_next;
+        cordic_pre_z <= cordic_pre_z_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t48 = '1' then
         arith_err <= '0';
         arith_rdy <= '0';
         arith_s0_valid <= '0';
@@ -7261,17 +4814,54 @@ begin
     end if;
   end process;
 
+  -- block RAM trace_r_out: one write port, one registered read port
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t35 = '1' then
-        cordic_pre_x <= "00000000000000000000000";
-        cordic_pre_y <= "00000000000000000000000";
-        cordic_pre_z <= "00000000000000000000000";
-      else
-        cordic_pre_x <= cordic_pre_x_next;
-        cordic_pre_y <= cordic_pre_y_next;
-        cordic_pre_z <= cordic_pre_z_next;
+      if gdb_r_mem_v2_and_3 = '1' then
+        trace_r_out(to_integer(t3)) <= arith_r_out;
+      end if;
+      if rp_en = '1' then
+        trace_r_out_rdata <= trace_r_out(to_integer(rp_addr));
+      end if;
+    end if;
+  end process;
+
+  -- block RAM trace_x_out: one write port, one registered read port
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if wp_en = '1' then
+        trace_x_out(to_integer(trace_row)) <= cordic_x_out;
+      end if;
+      if rp_en = '1' then
+        rp_data <= trace_x_out(to_integer(rp_addr));
+      end if;
+    end if;
+  end process;
+
+  -- block RAM trace_y_out: one write port, one registered read port
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if gdb_r_mem_v2_and = '1' then
+        trace_y_out(to_integer(t1)) <= cordic_y_out;
+      end if;
+      if rp_en = '1' then
+        trace_y_out_rdata <= trace_y_out(to_integer(rp_addr));
+      end if;
+    end if;
+  end process;
+
+  -- block RAM trace_z_out: one write port, one registered read port
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if gdb_r_mem_v2_and_2 = '1' then
+        trace_z_out(to_integer(t2)) <= cordic_z_out;
+      end if;
+      if rp_en = '1' then
+        trace_z_out_rdata <= trace_z_out(to_integer(rp_addr));
       end if;
     end if;
   end process;

@@ -1,20 +1,26 @@
 """CM (paper Fig. 8): the control module that runs the scheduled IK on the two cores.
 
-An FSM, IDLE -> RUN -> FINISH -> IDLE. Start latches the host's inputs into the register file;
-RUN steps the microcode ROM (``coproc.microcode``) one word per cycle, issuing to the cores
-and checking the results due in that cycle; FINISH decides the pose check and writes the
-joints. The first core ``err`` that a node's policy does not cover ends the computation with
+An FSM, IDLE -> RUN -> FINISH -> IDLE. Start latches the host's inputs into the register file
+(and into the input registers the host reads back as VALUE_*); RUN steps the microcode ROM
+(``coproc.microcode``) one word per cycle: it loads the operand registers for the next issue
+(a multiplexer per operand port over the registers, forwarded core outputs and constants that
+port reads), issues to the cores, checks the results due in that cycle and writes them into
+the register file where the allocation keeps them and into the trace RAM (one bank per core
+output; a value's row is its VALUE_* index, and rows a bank never writes stay 0, so the host
+reads the OR of the banks); FINISH decides the pose check and writes the joints. The first core ``err`` that a node's policy does not cover ends the computation with
 Err in that cycle and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules
 for the testbenches.
 """
 
 from __future__ import annotations
 
-from amaranth.hdl import Mux, Signal
+from amaranth.hdl import Const, Mux, Signal, signed
 
-from ikcordic.coproc.microcode import POLICY
+from ikcordic.coproc.io import mux_tree
+from ikcordic.coproc.microcode import OPERANDS, POLICY
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
+from ikcordic.ik.schedule import INPUT_LATCH
 
 __all__ = ["add_cm"]
 
@@ -27,11 +33,15 @@ def add_cm(m, top, io) -> Signal:
     step = Signal(range(T + 1), name="cm_step")     # microcode cycle
     run = Signal(name="cm_run")
     flush = Signal(name="flush")                     # the cores' sclr: drop what is in flight
-    _drive_cores(m, top, io, word, run, flush)
     outs = _core_outputs(m, top)
-    for cyc, port, idx in top.ucode.writes:          # each value: a fixed output, a fixed cycle
-        with m.If(run & (step == cyc)):
-            m.d.sync += io.file[idx].eq(outs[port])
+    _drive_cores(m, top, io, word, run, flush, outs)
+    ucode = top.ucode
+    for r, writers in enumerate(ucode.writers):     # the allocation's write ports
+        for port in writers:
+            if port != INPUT_LATCH:
+                with m.If(run & word[f"{port}_we"] & (word[f"{port}_dst"] == r)):
+                    m.d.sync += io.file[r].eq(outs[port])
+    _write_trace(m, top, io, word, run, outs)
 
     # Error checks on the results due in this cycle.
     covered = POLICY["covered"]
@@ -53,8 +63,11 @@ def add_cm(m, top, io) -> Signal:
                 m.d.sync += [io.busy.eq(1), io.done.eq(0), io.err.eq(0), io.err_code.eq(0),
                              io.cycles.eq(1), step.eq(0)]
                 m.d.sync += [f.eq(0) for f in io.flags.values()]
+                m.d.sync += io.trace_row.eq(io.trace_base)
                 for name in POSE_INPUTS + CURRENT_INPUTS:   # latch the inputs
-                    m.d.sync += io.file[regs[name]].eq(io.host[name])
+                    m.d.sync += io.inputs[name].eq(io.host[name])
+                    if name in regs:
+                        m.d.sync += io.file[regs[name]].eq(io.host[name])
                 m.next = "RUN"
         with m.State("RUN"):
             m.d.comb += [run.eq(1), rom_addr.eq(step + 1)]
@@ -105,17 +118,25 @@ def _rom(m, ucode):
     return word, addr
 
 
-def _drive_cores(m, top, io, word, run, flush) -> None:
-    """Operands from the register file, controls from the word. Every port is driven from a
-    signal named after it (cordic_x_in, arith_nd, ...), so the instances in the generated HDL
-    read as the design."""
+def _drive_cores(m, top, io, word, run, flush, outs) -> None:
+    """Controls from the word; operands from the operand registers, loaded a cycle ahead from
+    each port's multiplexer. Every port is driven from a signal named after it
+    (cordic_x_in, arith_nd, ...), so the instances in the generated HDL read as the design."""
+    w = top.cfg.width
+    operand = {}
+    for key, sources in top.ucode.sources.items():
+        inputs = [io.file[what] if kind == "reg" else outs[what] if kind == "port"
+                  else Const(top.const_codes[what], signed(w)) for kind, what in sources]
+        core, port = OPERANDS[key]
+        operand[key] = Signal(signed(w), name=f"{core}_{port}_in")
+        m.d.sync += operand[key].eq(mux_tree(inputs, word[key], w))
     drive = {
         "cordic": (top.cordic, {"sclr": flush, "nd": run & word.c_nd, "mode": word.c_mode,
-                                "ori": word.c_ori, "x_in": io.read(word.c_x),
-                                "y_in": io.read(word.c_y), "z_in": io.read(word.c_z)}),
+                                "ori": word.c_ori, "x_in": operand["c_x"],
+                                "y_in": operand["c_y"], "z_in": operand["c_z"]}),
         "arith": (top.arith, {"sclr": flush, "nd": run & word.a_nd, "op": word.a_op,
-                              "a_in": io.read(word.a_a), "b_in": io.read(word.a_b),
-                              "c_in": io.read(word.a_c)}),
+                              "a_in": operand["a_a"], "b_in": operand["a_b"],
+                              "c_in": operand["a_c"]}),
     }
     for prefix, (core, ports) in drive.items():
         m.d.comb += core.ce.eq(1)      # the CM issues every cycle; nothing stalls the cores
@@ -126,6 +147,19 @@ def _drive_cores(m, top, io, word, run, flush) -> None:
                 m.d.comb += named.eq(value)
                 value = named
             m.d.comb += sig.eq(value)
+
+
+def _write_trace(m, top, io, word, run, outs) -> None:
+    """Every result into its bank of the trace at the next rows, in the microcode's port
+    order (the rows the register map gives the VALUE_* registers)."""
+    row = io.trace_row
+    for port in top.ucode.write_ports:
+        wp = io.trace[port].write_port()
+        m.d.comb += [wp.addr.eq(row), wp.en.eq(run & word[f"{port}_tr"]),
+                     wp.data.eq(outs[port])]
+        row = row + word[f"{port}_tr"]
+    with m.If(run):
+        m.d.sync += io.trace_row.eq(row)
 
 
 def _core_outputs(m, top) -> dict:

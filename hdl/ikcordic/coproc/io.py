@@ -1,18 +1,30 @@
-"""IO (paper Fig. 8): the host-visible registers, the register file and the host bus decode.
+"""IO (paper Fig. 8): the host-visible registers, the register file, the trace RAM and the
+host bus decode.
 
 The register map (:mod:`ikcordic.coproc.regmap`) drives the decode: every register it lists
-as readable is on the read multiplexer, every "rw" one is writable, anything else sets
-BUS_ERR. Bus timing (``ikcordic.coproc.top`` has the full rules): the first cycle of an access
-raises ``hold``; a read's data and a write's effect follow on the next edge.
+as readable is on the read multiplexer or, for the values the CM produces (VALUE_* and the
+TERM_* that name them), read from the trace RAM; every "rw" one is writable, anything else
+sets BUS_ERR. Bus timing (``ikcordic.coproc.top`` has the full rules): the first cycle of an
+access raises ``hold``; a read's data and a write's effect follow on the next edge (a trace
+read is the block RAM's registered read, enabled only in that first cycle, so its data holds
+for the rest of the access).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from amaranth.hdl import Const, Mux, Signal, signed
+from amaranth.hdl import Const, Mux, Signal, signed, unsigned
+from amaranth.lib.memory import Memory
 
-from ikcordic.coproc.regmap import ID_MAGIC, ControlBit, Reg, StatusBit, version_word
+from ikcordic.coproc.regmap import (
+    ID_MAGIC,
+    VALUE_BASE,
+    ControlBit,
+    Reg,
+    StatusBit,
+    version_word,
+)
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 
 __all__ = ["IO", "add_host_bus", "mux_tree"]
@@ -26,7 +38,11 @@ class IO:
     width: int
     host: dict = field(init=False)         # pose and current joints as written by the host
     joints: list = field(init=False)       # JOINT_Qn, written at End
-    file: list = field(init=False)         # the register file: one register per graph value
+    file: list = field(init=False)         # the register file, shared by live range
+    inputs: dict = field(init=False)       # the inputs as latched at Start (VALUE_* readback)
+    trace: dict = field(init=False)        # core output -> its bank of the trace RAM
+    trace_row: Signal = field(init=False)  # the trace row the next result goes to
+    trace_base: int = 0                    # the first trace row (VALUE_* index)
     busy: Signal = field(default_factory=lambda: Signal(name="busy"))
     done: Signal = field(default_factory=lambda: Signal(name="done_flag"))
     err: Signal = field(default_factory=lambda: Signal(name="err_flag"))
@@ -43,15 +59,15 @@ class IO:
         io.host = {n: Signal(signed(w), name=f"h_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
         io.joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(6)]
         io.flags = {k: Signal(name=f"flag_{k.lower()}") for k in _FLAGS}
-        io.file = [None] * len(top.schedule.registers)
-        for name, i in top.schedule.registers.items():
-            io.file[i] = (Const(top.const_codes[name], signed(w)) if name in top.const_codes
-                          else Signal(signed(w), name=f"v_{name}"))
+        io.file = [Signal(signed(w), name=f"rf{i}") for i in range(top.schedule.file_size)]
+        io.inputs = {n: Signal(signed(w), name=f"v_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
+        rows = top.regmap.trace_rows
+        io.trace_base = min(rows.values())
+        depth = io.trace_base + len(rows)
+        io.trace_row = Signal(range(depth + 1), name="trace_row")
+        io.trace = {p: Memory(shape=unsigned(w), depth=depth, init=[])
+                    for p in top.ucode.write_ports}
         return io
-
-    def read(self, sel):
-        """The register file at index ``sel`` (a core operand)."""
-        return mux_tree(self.file, sel, self.width)
 
     def status(self):
         src = {StatusBit.BUSY: self.busy, StatusBit.DONE: self.done, StatusBit.ERR: self.err,
@@ -72,9 +88,25 @@ def _sources(top, io) -> dict:
     src.update({f"POSE_{n.upper()}": io.host[n] for n in POSE_INPUTS})
     src.update({f"CURRENT_Q{i + 1}": io.host[n] for i, n in enumerate(CURRENT_INPUTS)})
     src.update({f"JOINT_Q{i + 1}": j for i, j in enumerate(io.joints)})
-    src.update({f"TERM_{t.upper()}": io.file[regs[v]] for t, v in graph.terms.items()})
-    src.update({f"VALUE_{v.upper()}": io.file[i] for v, i in regs.items()})
+    src.update({f"VALUE_{n.upper()}": r for n, r in io.inputs.items()})
+    src.update({f"VALUE_{c.upper()}": Const(top.const_codes[c], signed(cfg.width))
+                for c in graph.consts})
+    src.update({f"TERM_{t.upper()}": src[f"VALUE_{v.upper()}"] for t, v in graph.terms.items()
+                if f"VALUE_{v.upper()}" in src})
     return src, status
+
+
+def _trace_reads(top) -> dict[int, int]:
+    """Host address -> trace row, for the registers read from the trace RAM."""
+    rows = top.regmap.trace_rows
+    reads = {}
+    for r in top.regmap.registers:
+        if r.name.startswith("VALUE_") and r.addr - VALUE_BASE in rows.values():
+            reads[r.addr] = r.addr - VALUE_BASE
+    for t, v in top.graph.terms.items():
+        if v in rows:
+            reads[top.regmap[f"TERM_{t.upper()}"].addr] = rows[v]
+    return reads
 
 
 def add_host_bus(m, top, io, start_req) -> None:
@@ -87,16 +119,43 @@ def add_host_bus(m, top, io, start_req) -> None:
     src, status = _sources(top, io)
     m.d.comb += status.eq(io.status())
     registers = top.regmap.registers
-    readable = {r.addr: src[r.name] for r in registers if r.access in ("ro", "rw")}
+    trace_reads = _trace_reads(top)
+    readable = {r.addr: src[r.name] for r in registers
+                if r.access in ("ro", "rw") and r.addr not in trace_reads}
     writable = {r.addr: src[r.name] for r in registers if r.access == "rw"}
 
+    # The trace banks, read at one row (the OR: a bank's rows of other banks stay 0).
+    bw = top.regmap.bus_width
+    gdb_reg = Signal(bw, name="gdb_reg")           # the read data of the other registers
+    from_trace = Signal(name="gdb_from_trace")     # the access being answered reads the trace
+    ram_addr = Signal(range(io.trace_base + len(top.regmap.trace_rows)), name="trace_raddr")
+    ram_en = Signal(name="trace_ren")
+    m.d.comb += ram_addr.eq(top.gab - VALUE_BASE)
+    trace_data = Const(0, bw)
+    for port, mem in io.trace.items():
+        m.submodules[f"trace_{port}"] = mem
+        rp = mem.read_port(transparent_for=())
+        m.d.comb += [rp.addr.eq(ram_addr), rp.en.eq(ram_en)]
+        trace_data = trace_data | rp.data
+    m.d.comb += top.gdb_r.eq(Mux(from_trace, trace_data, gdb_reg))
+
     with m.If(first & top.rd):
+        m.d.sync += from_trace.eq(0)
         with m.Switch(top.gab):
             for addr, v in readable.items():
                 with m.Case(addr):
-                    m.d.sync += top.gdb_r.eq(v.as_unsigned() if v.shape().signed else v)
+                    m.d.sync += gdb_reg.eq(v.as_unsigned() if v.shape().signed else v)
+            direct = [a for a, row in trace_reads.items() if a - VALUE_BASE == row]
+            with m.Case(*direct):                  # VALUE_*: the row is the address
+                m.d.comb += ram_en.eq(1)
+                m.d.sync += from_trace.eq(1)
+            for addr, row in trace_reads.items():
+                if addr not in direct:             # TERM_*: the row of the value it names
+                    with m.Case(addr):
+                        m.d.comb += [ram_en.eq(1), ram_addr.eq(row)]
+                        m.d.sync += from_trace.eq(1)
             with m.Default():
-                m.d.sync += [top.gdb_r.eq(0), io.bus_err.eq(1)]
+                m.d.sync += [gdb_reg.eq(0), io.bus_err.eq(1)]
     with m.If(first & top.wr & ~top.rd):
         with m.Switch(top.gab):
             for addr, reg in writable.items():

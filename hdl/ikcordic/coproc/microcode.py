@@ -1,11 +1,12 @@
 """CM, the control module: the microcode that steps the cores through the scheduled IK.
 
 The microcode is derived from the schedule (`ikcordic.ik.schedule`), one word per cycle of the
-RUN state. A word says what to issue to each core in that cycle (operands as register-file
-indices, mode/ori or op code) and which core result is due in that cycle, with the error
-policy and the node number for the error code. Where each result is written is not in the
-word: every value has its own register, written from a fixed core output in a fixed cycle,
-so the write enables decode the cycle counter and the data paths need no multiplexers.
+RUN state. A word says what to issue to each core in that cycle (mode/ori or op code), which
+operands to load for the next issue (each operand port has its own multiplexer over exactly
+the registers, forwarded core outputs and constants it ever reads, and the word holds its
+select), which core result is due in that cycle (with the error policy and the node number
+for the error code) and where the results go: the trace, and the register file's register
+the allocation gave the value (``ikcordic.ik.schedule``).
 """
 
 from __future__ import annotations
@@ -18,39 +19,60 @@ from amaranth.lib import data
 from ikcordic.cores.arith import Op as ArithOp
 from ikcordic.cores.cordic import Function, Mode, Ori
 from ikcordic.ik.dataflow import ON_ERR
-from ikcordic.ik.schedule import Schedule
+from ikcordic.ik.schedule import INPUT_LATCH, READ_AHEAD, WRITE_PORTS, Schedule
 
-__all__ = ["POLICY", "micro_layout", "Microcode", "microcode"]
+__all__ = ["POLICY", "OPERANDS", "micro_layout", "Microcode", "microcode"]
 
 #: Error policy codes in the microcode (see dataflow.ON_ERR).
 POLICY = {name: i for i, name in enumerate(ON_ERR)}
 
+#: The operand ports: word field -> (core, core input port of the graph's op.ports).
+OPERANDS = {"c_x": ("cordic", "x"), "c_y": ("cordic", "y"), "c_z": ("cordic", "z"),
+            "a_a": ("arith", "a"), "a_b": ("arith", "b"), "a_c": ("arith", "c")}
+_CORE_KEY = {"cordic": "c", "arith": "a"}
 
-def micro_layout(reg_bits: int, node_bits: int) -> data.StructLayout:
+
+def _bits(n: int) -> int:
+    return max(1, (n - 1).bit_length())
+
+
+def micro_layout(sel_bits: dict[str, int], reg_bits: int, node_bits: int,
+                 write_ports: list[str]) -> data.StructLayout:
+    """``sel_bits``: operand field -> width (its multiplexer's select); ``write_ports``: the
+    core outputs that write results (a trace enable each, and a register-file write enable and
+    destination where some value of that port is kept in the file)."""
     op_bits = Shape.cast(ArithOp).width     # the core's whole op port (a narrower field would
     #                                         leave a constant bit and an anonymous port)
     # mode and ori apart, and op not next to them: adjacent bits driving adjacent core ports
     # would merge into one anonymous port of the core's instance in the generated HDL
-    return data.StructLayout({
-        "c_nd": 1, "c_mode": 1, "c_x": reg_bits, "c_ori": 1,
-        "c_y": reg_bits, "c_z": reg_bits,
-        "a_nd": 1, "a_a": reg_bits, "a_op": op_bits,
-        "a_b": reg_bits, "a_c": reg_bits,
-        "c_due": 1, "c_pol": 2, "c_node": node_bits,
-        "a_due": 1, "a_pol": 2, "a_node": node_bits,
-    })
+    fields = {"c_nd": 1, "c_mode": 1, "c_x": sel_bits["c_x"], "c_ori": 1,
+              "c_y": sel_bits["c_y"], "c_z": sel_bits["c_z"],
+              "a_nd": 1, "a_a": sel_bits["a_a"], "a_op": op_bits,
+              "a_b": sel_bits["a_b"], "a_c": sel_bits["a_c"],
+              "c_due": 1, "c_pol": 2, "c_node": node_bits,
+              "a_due": 1, "a_pol": 2, "a_node": node_bits}
+    for p in write_ports:
+        fields.update({f"{p}_tr": 1, f"{p}_we": 1, f"{p}_dst": reg_bits})
+    return data.StructLayout(fields)
 
 
 @dataclass
 class Microcode:
+    """Word t (RUN cycle t) issues to the cores in cycle t, selects the operands of the issue
+    in cycle t + READ_AHEAD (loaded into the operand registers at the end of cycle t), checks
+    the results due in cycle t and says where they are written: the trace (``<port>_tr``) and
+    the register file (``<port>_we``, ``<port>_dst``)."""
     words: list[dict]
     layout: data.StructLayout
-    #: (cycle, core output port, register index) for every value: core output -> register
-    writes: list[tuple[int, str, int]]
+    #: operand field -> the multiplexer's inputs in select order: ("reg", index),
+    #: ("const", name) or ("port", core output)
+    sources: dict[str, list[tuple]]
+    #: core outputs that write results
+    write_ports: list[str]
+    #: register-file index -> the core outputs (or INPUT_LATCH) that write it
+    writers: list[list[str]]
     reg_bits: int
     node_bits: int
-    #: register-file index -> value name, node index -> node name (for :meth:`describe`)
-    reg_names: list[str] = field(default_factory=list)
     node_names: list[str] = field(default_factory=list)
 
     def __len__(self) -> int:
@@ -58,62 +80,94 @@ class Microcode:
 
     def describe(self, packed: int) -> str:
         """A word (as the ROM holds it, packed by :attr:`layout`) in words: what it issues
-        to each core and which result is due (the generated VHDL's ROM comments)."""
+        to each core, the operands it loads for the next issue, the results due and where
+        they go (the generated VHDL's ROM comments)."""
         f = {name: (packed >> fld.offset) & ((1 << fld.width) - 1) for name, fld in self.layout}
-        reg = lambda i: self.reg_names[i] if i < len(self.reg_names) else str(i)  # noqa: E731
+
+        def src(key):
+            kind, what = self.sources[key][f[key]] if f[key] < len(self.sources[key]) \
+                else ("const", "?")
+            return f"r{what}" if kind == "reg" else str(what)
         parts = []
         if f["c_nd"]:
-            fn = Function((Mode(f["c_mode"]), Ori(f["c_ori"]))).label
-            parts.append(f"cordic {fn}({reg(f['c_x'])}, {reg(f['c_y'])}, {reg(f['c_z'])})")
+            parts.append(f"cordic {Function((Mode(f['c_mode']), Ori(f['c_ori']))).label}")
         if f["a_nd"]:
-            op = ArithOp(f["a_op"]).name.lower()
-            parts.append(f"arith {op}({reg(f['a_a'])}, {reg(f['a_b'])}, {reg(f['a_c'])})")
+            parts.append(f"arith {ArithOp(f['a_op']).name.lower()}")
+        parts.append("next operands cordic (" + ", ".join(src(k) for k in ("c_x", "c_y", "c_z"))
+                     + "), arith (" + ", ".join(src(k) for k in ("a_a", "a_b", "a_c")) + ")")
         for core, key in (("cordic", "c"), ("arith", "a")):
             if f[f"{key}_due"]:
                 parts.append(f"{core} result due: {self.node_names[f[f'{key}_node']]} "
                              f"({ON_ERR[f[f'{key}_pol']]})")
-        return "; ".join(parts) or "nothing issued or due"
+        for p in self.write_ports:
+            dest = (["trace"] if f[f"{p}_tr"] else []) + \
+                ([f"r{f[f'{p}_dst']}"] if f[f"{p}_we"] else [])
+            if dest:
+                parts.append(f"{p} -> {' + '.join(dest)}")
+        return "; ".join(parts)
 
 
-def _bits(n: int) -> int:
-    return max(1, (n - 1).bit_length())
+def _operand_sources(sched: Schedule, zero: str) -> dict[str, list[tuple]]:
+    """Each operand port's multiplexer inputs: what it ever reads (unused arith ports read the
+    constant ``zero``), registers first, then core outputs, then constants."""
+    used = {key: set() for key in OPERANDS}
+    for node in sched.graph.nodes:
+        k = _CORE_KEY[node.op.core]
+        for i, p in enumerate(node.op.ports):
+            used[f"{k}_{p}"].add(sched.source(node, i))
+        if node.op.core == "arith":
+            for p in set("abc") - set(node.op.ports):
+                used[f"a_{p}"].add(("const", zero))
+    order = {"reg": 0, "port": 1, "const": 2}
+    return {key: sorted(s, key=lambda v: (order[v[0]], str(v[1]).zfill(4)))
+            for key, s in used.items()}
 
 
 def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
     """Microcode words for cycles 0 .. length-1 of the schedule."""
     graph, regs = sched.graph, sched.registers
-    reg_bits = _bits(len(regs))
+    reg_bits = _bits(max(sched.file_size, 1))
     node_bits = _bits(len(graph.nodes))
-    zero_reg = regs[zero]   # unused operand ports read the constant 0
-    empty = {k: 0 for k in micro_layout(reg_bits, node_bits).members}
-    words = [dict(empty) for _ in range(sched.length)]
-    writes = []
+    sources = _operand_sources(sched, zero)
+    producer = graph.producer()
+    ports_used = {p for v in sched.trace for p in [_port_of(producer[v], v)]}
+    write_ports = [p for ps in WRITE_PORTS.values() for p in ps if p in ports_used]
+    layout = micro_layout({k: _bits(len(s)) for k, s in sources.items()}, reg_bits, node_bits,
+                          write_ports)
+    empty = {k: 0 for k in layout.members}
+    zero_sel = {k: s.index(("const", zero)) for k, s in sources.items() if ("const", zero) in s}
+    words = [dict(empty, **zero_sel) for _ in range(sched.length)]
+    writers: list[set] = [set() for _ in range(sched.file_size)]
+    for v in graph.inputs:
+        if v in regs:
+            writers[regs[v]].add(INPUT_LATCH)
     index = {n.name: i for i, n in enumerate(graph.nodes)}
     for node in graph.nodes:
         t = sched.issue[node.name]
-        w = words[t]
+        k = _CORE_KEY[node.op.core]
+        w, sel = words[t], words[t - READ_AHEAD]
         if node.op.core == "cordic":
             mode, ori = node.op.value.value
-            w.update(c_nd=1, c_mode=mode, c_ori=ori,
-                     c_x=regs[node.args[0]], c_y=regs[node.args[1]], c_z=regs[node.args[2]])
-            d = words[sched.ready(node)]
-            d.update(c_due=1, c_pol=POLICY[node.on_err], c_node=index[node.name])
-            for port, out in zip(("x_out", "y_out", "z_out"), node.outs):
-                if out is not None:
-                    writes.append((sched.ready(node), port, regs[out]))
+            w.update(c_nd=1, c_mode=mode, c_ori=ori)
         else:
-            ports = dict.fromkeys("abc", zero_reg)
-            for p, arg in zip(node.op.ports, node.args):
-                ports[p] = regs[arg]
-            w.update(a_nd=1, a_op=node.op.value.value,
-                     a_a=ports["a"], a_b=ports["b"], a_c=ports["c"])
-            d = words[sched.ready(node)]
-            d.update(a_due=1, a_pol=POLICY[node.on_err], a_node=index[node.name])
-            writes.append((sched.ready(node), "r_out", regs[node.outs[0]]))
-    names = [""] * len(regs)
-    for name, i in regs.items():
-        names[i] = name
-    return Microcode(words=words, layout=micro_layout(reg_bits, node_bits), writes=writes,
-                     reg_bits=reg_bits, node_bits=node_bits, reg_names=names,
+            w.update(a_nd=1, a_op=node.op.value.value)
+        for i, p in enumerate(node.op.ports):
+            sel[f"{k}_{p}"] = sources[f"{k}_{p}"].index(sched.source(node, i))
+        d = words[sched.ready(node)]
+        d.update({f"{k}_due": 1, f"{k}_pol": POLICY[node.on_err], f"{k}_node": index[node.name]})
+        for port, out in zip(WRITE_PORTS[node.op.core], node.outs):
+            if out is None:
+                continue
+            d[f"{port}_tr"] = 1
+            if out in regs:
+                d.update({f"{port}_we": 1, f"{port}_dst": regs[out]})
+                writers[regs[out]].add(port)
+    order = write_ports + [INPUT_LATCH]
+    return Microcode(words=words, layout=layout, sources=sources, write_ports=write_ports,
+                     writers=[sorted(s, key=order.index) for s in writers],
+                     reg_bits=reg_bits, node_bits=node_bits,
                      node_names=[n.name for n in graph.nodes])
 
+
+def _port_of(node, value) -> str:
+    return WRITE_PORTS[node.op.core][node.outs.index(value)]

@@ -152,7 +152,17 @@ MISUSE = [
     ("read of an undefined address", "returns 0; sets BUS_ERR"),
     ("write to a read-only or undefined address", "ignored; sets BUS_ERR"),
     ("reset (rst) in mid-computation", "back to the reset state at once: STATUS 0, End and "
-     "Err low, all registers 0, no End or Err afterwards; the next Start works normally"),
+     "Err low, all registers 0 except the trace (a block RAM has no reset: VALUE_* and TERM_* "
+     "of produced values keep what was last written, up to the reset), no End or Err "
+     "afterwards; the next Start works normally"),
+    ("read of VALUE_* or TERM_* while busy",
+     "returns the trace as far as the running computation has written it: values not yet "
+     "produced read as the previous computation left them, and a read in the cycle the value "
+     "is written may return either; read them after End/Err (the access timing is that of "
+     "every register)"),
+    ("read of VALUE_* or TERM_* after Err",
+     "values produced up to the cycle the error stopped the CM are this computation's, later "
+     "ones the previous computation's"),
     ("Err in mid-computation (unreachable pose, a core error)",
      "the cores' pipelines are flushed (sclr) in the same cycle, so a Start right after Err "
      "sees no stale result"),
@@ -178,7 +188,9 @@ class Register:
 class RegisterMap:
     cfg: CoreConfig
     registers: list[Register]
-    #: value name -> register file index (the VALUE_<name> registers are VALUE_BASE + index)
+    #: value name -> VALUE index (the VALUE_<name> registers are VALUE_BASE + index): the
+    #: inputs as latched, the constants, then every value the CM produces in the order it
+    #: writes them (the trace RAM's rows)
     values: dict[str, int]
     node_names: list[str]
     addr_bits: int
@@ -192,6 +204,11 @@ class RegisterMap:
 
     def by_addr(self) -> dict[int, Register]:
         return {r.addr: r for r in self.registers}
+
+    @property
+    def trace_rows(self) -> dict[str, int]:
+        """Produced value -> its row of the trace RAM (= its VALUE index)."""
+        return {v: i for v, i in self.values.items() if i >= self._trace_base}
 
     # --- emitted documents -------------------------------------------------------------
     def to_json(self) -> str:
@@ -302,11 +319,20 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
                              f"solution joint {i + 1} (rad); updated only at End"))
     for i, (term, value) in enumerate(graph.terms.items()):
         regs.append(Register(f"TERM_{term.upper()}", TERM_BASE + i, "ro", fmt,
-                             f"{term} of the last computation (debug; = VALUE_{value.upper()})"))
-    for value, idx in sched.registers.items():
+                             f"{term} of the last computation (debug; = VALUE_{value.upper()}, "
+                             "read from the trace RAM)"))
+    values = {v: i for i, v in enumerate(list(graph.inputs) + list(graph.consts))}
+    base = len(values)
+    values.update({v: base + row for v, row in sched.trace.items()})
+    for value, idx in values.items():
+        what = ("input as latched at Start" if value in graph.inputs else
+                "constant" if value in graph.consts else
+                "data-flow value, from the trace RAM (rows in the order the CM writes them)")
         regs.append(Register(f"VALUE_{value.upper()}", VALUE_BASE + idx, "ro", fmt,
-                             "register file: data-flow value (debug)"))
+                             f"{what} (debug)"))
     top = max(r.addr for r in regs)
-    return RegisterMap(cfg=cfg, registers=regs, values=dict(sched.registers),
-                       node_names=[n.name for n in graph.nodes],
-                       addr_bits=max(9, top.bit_length()), bus_width=max(16, cfg.width))
+    rm = RegisterMap(cfg=cfg, registers=regs, values=values,
+                     node_names=[n.name for n in graph.nodes],
+                     addr_bits=max(9, top.bit_length()), bus_width=max(16, cfg.width))
+    rm._trace_base = base
+    return rm

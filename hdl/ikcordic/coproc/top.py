@@ -1,8 +1,8 @@
 """`ikcordic_top`: the co-processor of the paper's Fig. 8 (CM, IO, CORDIC core, arithmetic core).
 
 Everything specific to the IK comes from the data-flow graph through the schedule: the
-register file (one register per value), the microcode ROM, the write enables and the
-register map. Nothing about the IK is written here.
+register file (registers shared by live range), the operand multiplexers, the microcode ROM,
+the trace RAM's layout and the register map. Nothing about the IK is written here.
 
 Host bus (GAB/GDB), all signals active high and synchronous to ``clk``:
 
@@ -66,7 +66,8 @@ class IKCoprocessor(wiring.Component):
 
     @property
     def cycles(self) -> int:
-        """Clock cycles from the Start edge to ``done``: latch + microcode + finish."""
+        """Clock cycles from the Start edge to ``done``: latch + microcode (its first cycle
+        loads the first operands) + finish."""
         return 1 + len(self.ucode) + 1
 
     def elaborate(self, platform):

@@ -53,7 +53,9 @@ def is_vhdl_identifier(name: str) -> bool:
 
 
 # Yosys clean-up: one flat module of word-level cells, registers with their reset and enable as
-# cell ports (so they come out as the XST flip-flop templates), no memories, no undefined bits.
+# cell ports (so they come out as the XST flip-flop templates), memories as $mem_v2 cells
+# (written as XST's inferred block-RAM template; `opt_dff` first turns a read port's enable
+# multiplexer into a $dffe that `memory` merges into the port), no undefined bits.
 # `proc -norom` keeps Amaranth's case ROMs as logic (as the Verilog simulates them); `wreduce`
 # undoes the Verilog frontend's widening of operands to the result width, so a 16x16 product
 # stays a 16x16 multiplication (one MULT18X18) instead of 32x32.
@@ -62,7 +64,9 @@ read_verilog {design}
 hierarchy -check -top {top}
 proc -norom
 flatten -noscopeinfo
-memory
+opt_dff
+opt_clean
+memory -nomap
 opt -mux_undef
 wreduce
 opt_clean
@@ -73,6 +77,7 @@ write_json netlist.json
 """
 
 _FF_TYPES = {"$dff", "$dffe", "$sdff", "$sdffe", "$sdffce", "$adff", "$adffe"}
+_MEM = "$mem_v2"
 _SIM_ONLY = {"$print", "$check", "$assert", "$assume", "$cover", "$live", "$fair",
              "$initstate", "$anyconst", "$anyseq", "$allconst", "$allseq", "$specify2",
              "$specify3", "$specrule"}
@@ -114,7 +119,8 @@ class _Writer:
         self._reads = None     # while a statement is written: the signals it reads
         self.deps = {}         # comb signal -> the signals its statement reads
         self.ff_deps = {}      # register -> the signals its D input reads
-        self.ffs = set()       # register signal names
+        self.ffs = set()       # register signal names (and block-RAM read data)
+        self.mems = []         # (array name, type name, depth, width, init rows, process text)
         self.driver = {}       # bit id -> ("sig", name, index) | ("pvec", name, index, signed)
         self.counter = 0       #            | ("pbit", name)
         self._ports()
@@ -292,7 +298,7 @@ class _Writer:
             if ctype in _SIM_ONLY:
                 raise EmitError("vhdl", f"cell {cname} ({ctype}) is simulation-only; remove "
                                 "it from the design before emitting VHDL")
-            out = "Q" if ctype in _FF_TYPES else "Y"
+            out = "Q" if ctype in _FF_TYPES else "RD_DATA" if ctype == _MEM else "Y"
             if out not in cell["connections"]:
                 raise EmitError("vhdl", f"unsupported cell {cname} of type {ctype}")
             outputs.append((cname, cell, out))
@@ -309,6 +315,8 @@ class _Writer:
         derived = self._derived_names(outputs, by_bits, port_bits)
         for anonymous, public, cname, cell, out, bits in named:
             is_ff = cell["type"] in _FF_TYPES
+            if cell["type"] == _MEM and not public:
+                public = _param(cell, "MEMID").lstrip("\\") + "_rdata"
             ff = d_of.get(bits)
             if public:
                 sig = self._claim(public)
@@ -339,6 +347,9 @@ class _Writer:
             if cell["type"] in _FF_TYPES:
                 self.ffs.add(cell["_sig"])
                 self._ff(cname, cell)
+            elif cell["type"] == _MEM:
+                self.ffs.add(cell["_sig"])
+                self._mem(cname, cell)
             else:
                 self._reads = set()
                 expr = _simplify(self._comb_assigned(cname, cell))
@@ -558,6 +569,49 @@ class _Writer:
         self._reads = None
         self.ff_groups.setdefault(group, []).append((cell["_sig"], reset, d))
 
+    def _mem(self, cname: str, cell: dict):
+        """A memory with one write port and one synchronous read port on the same clock,
+        neither transparent: XST's (and Yosys's) inferred block-RAM template, a read before
+        the write in one process (the read returns the old word, as the Verilog does)."""
+        p = lambda n, d=None: _param(cell, n, d)  # noqa: E731
+        conn = cell["connections"]
+        what = f"memory {cname} ({p('MEMID')})"
+        if p("RD_PORTS") != 1 or p("WR_PORTS") != 1:
+            raise EmitError("vhdl", f"{what}: only one read and one write port are supported")
+        if not (p("RD_CLK_ENABLE") & 1) or p("RD_TRANSPARENCY_MASK", 0) or \
+                any(isinstance(b, int) for b in conn["RD_ARST"] + conn["RD_SRST"]) or \
+                "1" in str(p("RD_ARST", "0")) + str(p("RD_SRST", "0")):
+            raise EmitError("vhdl", f"{what}: the read port must be synchronous, without reset "
+                            "or transparency")
+        if not (p("WR_CLK_ENABLE") & 1) or conn["RD_CLK"] != conn["WR_CLK"] or \
+                p("RD_CLK_POLARITY") != p("WR_CLK_POLARITY"):
+            raise EmitError("vhdl", f"{what}: read and write port must share one clock")
+        en = conn["WR_EN"]
+        if len(set(map(str, en))) != 1:
+            raise EmitError("vhdl", f"{what}: per-bit write enables are not supported")
+        width, abits = p("WIDTH"), p("ABITS")
+        depth = 1 << abits           # every address the ports can present is in range
+        init = str(cell["parameters"].get("INIT", "0")).replace("x", "0").replace("z", "0")
+        init = init.rjust(p("SIZE") * width, "0")
+        rows = [init[len(init) - (i + 1) * width:len(init) - i * width]
+                for i in range(p("SIZE"))]
+        name = self._claim(p("MEMID").lstrip("\\"))
+        tname = self._claim(name + "_t")
+        self._reads = set()
+        edge = f"{'rising' if p('RD_CLK_POLARITY') else 'falling'}_edge"
+        clk = self.bit(conn["RD_CLK"][0])
+        text = [f"  process ({clk}) is", "  begin", f"    if {edge}({clk}) then",
+                f"      if {self.bit(en[0])} = '1' then",
+                f"        {name}(to_integer({self.vec(conn['WR_ADDR'])})) <= "
+                f"{self.vec(conn['WR_DATA'])};",
+                "      end if;",
+                f"      if {self.bit(conn['RD_EN'][0])} = '1' then",
+                f"        {cell['_sig']} <= {name}(to_integer({self.vec(conn['RD_ADDR'])}));",
+                "      end if;", "    end if;", "  end process;"]
+        self.ff_deps[cell["_sig"]] = self._reads
+        self._reads = None
+        self.mems.append((name, tname, depth, width, rows, text))
+
     # -- text ----------------------------------------------------------------------------------
     def _text(self) -> str:
         out = [f"-- {self.top}: generated by ikcordic.emit.vhdl from the Amaranth Verilog of the",
@@ -574,6 +628,12 @@ class _Writer:
         out.append(";\n".join(lines))
         out += ["  );", f"end entity {self.top};", "",
                 f"architecture rtl of {self.top} is"]
+        for name, tname, depth, width, rows, _ in self.mems:
+            out.append(f"  type {tname} is array (0 to {depth - 1}) of "
+                       f"unsigned({width - 1} downto 0);")
+            nonzero = [f'{i} => "{r}"' for i, r in enumerate(rows) if "1" in r]
+            init = ", ".join(nonzero + [f"others => (others => '0')"])
+            out.append(f"  signal {name} : {tname} := ({init});")
         for name, width, value in sorted(self.decls, key=lambda d: _natural(d[0])):
             if width == 1:
                 init = f" := '{value}'" if value is not None else ""
@@ -611,6 +671,8 @@ class _Writer:
         out += self._comb_in_order()
         for group, regs in sorted(self.ff_groups.items()):
             out += [""] + self._process(dict(group), sorted(regs, key=lambda r: _natural(r[0])))
+        for name, *_, text in self.mems:
+            out += ["", f"  -- block RAM {name}: one write port, one registered read port"] + text
         out += ["end architecture rtl;", ""]
         return "\n".join(out)
 

@@ -1,29 +1,46 @@
 """List scheduling of a data-flow graph onto the two pipelined cores, and register allocation.
 
 Timing model (what the CM hardware implements): a node issued in cycle t presents its
-operands, read from the register file, on the core's inputs with ``nd`` during cycle t; the
-core raises ``rdy`` in cycle t + L (L = the core's ``latency``) and the CM writes the result
-into the register file on that clock edge, so a dependent node can issue in cycle t + L + 1.
-At most one CORDIC issue and one arithmetic issue per cycle; since each core completes at
-most one operation per cycle, three register-file write ports (CORDIC x and y/z, arith r)
-and six read ports (three per core) are always enough, and the only constraint is the
+operands on the core's inputs with ``nd`` during cycle t, from the CM's operand registers.
+Those were loaded on the edge that ends cycle t - 1 (``READ_AHEAD``) from the register file or,
+for a result due in cycle t - 1, straight from the core output that carries it (forwarding).
+The core raises ``rdy`` in cycle t + L (L = the core's ``latency``) and the CM writes the
+result into the register file on that clock edge, so a dependent node can issue in cycle
+t + L + 1 (forwarded). Nothing issues in cycle 0: its operands would have to be loaded on the
+edge that latches the host's inputs. At most one CORDIC issue and one arithmetic issue per
+cycle; each core completes at most one operation per cycle, so the only constraint is the
 issue slot of each core.
 
-The lower bound is the graph's critical path with L + 1 cycles per node; the list scheduler
-picks, each cycle and for each core, the ready node with the longest path to the end.
+The lower bound is the graph's critical path with L + 1 cycles per node (plus the first
+cycle); the list scheduler picks, each cycle and for each core, the ready node with the
+longest path to the end.
 
-Register allocation gives every value its own register (pose, current joints, constants,
-every node output): nothing is ever overwritten during a computation, so the host can read
-back every intermediate for debug, and the scoreboards check every write.
+Register allocation: a value occupies a register of the file from the edge that writes it
+(the input latch at Start, or its result's rdy edge) until the last cycle the file is read
+for it (the read-ahead cycle of its last consumer that does not take it forwarded, or the
+FINISH cycle for joints and flags); a value nobody reads from the file needs no register.
+Registers are shared by values whose live ranges do not overlap (left-edge interval
+colouring), choosing among the free registers the one that adds the fewest new connections
+(a new core output on its write multiplexer, a new register on a reading port's operand
+multiplexer), so the file and the multiplexers are sized by the live values, not by all
+values. Every value the CM produces is also written into the trace (``trace``: its row, in
+the order the CM writes them), which is what the host reads back for debug.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ikcordic.ik.dataflow import Graph, Node
 
-__all__ = ["Schedule", "schedule", "lower_bound"]
+__all__ = ["Schedule", "schedule", "lower_bound", "READ_AHEAD", "WRITE_PORTS", "INPUT_LATCH"]
+
+#: Cycles between loading a node's operand registers and its issue.
+READ_AHEAD = 1
+#: The core outputs that write results, in the trace's order within a cycle.
+WRITE_PORTS = {"cordic": ("x_out", "y_out", "z_out"), "arith": ("r_out",)}
+#: The write source of the host's inputs (latched at Start).
+INPUT_LATCH = "latch"
 
 
 @dataclass
@@ -31,10 +48,17 @@ class Schedule:
     graph: Graph
     latency: dict[str, int]        # core -> pipeline latency
     issue: dict[str, int]          # node name -> issue cycle
-    length: int                    # cycles from the first issue to the last write, inclusive
-    registers: dict[str, int]      # value name -> register index
+    length: int                    # cycles from the first cycle to the last write, inclusive
+    #: value name -> register-file index, for the values read from the file
+    registers: dict[str, int]
     bound: int                     # critical-path lower bound in the same cycles
     critical_path: list[str]       # node names along the bound
+    #: (node name, argument position) of the operands taken forwarded from a core output
+    forwarded: set = field(default_factory=set)
+    #: value name -> (cycle of the write, last cycle the file is read for it)
+    live: dict = field(default_factory=dict)
+    #: produced value name -> trace row (0, 1, ... in the order the CM writes them)
+    trace: dict = field(default_factory=dict)
 
     def ready(self, node: Node) -> int:
         """Cycle in which the node's results are written (rdy of its core)."""
@@ -50,16 +74,99 @@ class Schedule:
     def ratio(self) -> float:
         return self.length / self.bound
 
+    @property
+    def file_size(self) -> int:
+        """Registers in the register file."""
+        return max(self.registers.values(), default=-1) + 1
+
+    def peak_live(self) -> int:
+        """Most values held in the file at once (a lower bound of :attr:`file_size`)."""
+        cycles = range(-1, self.length + 1)
+        return max(sum(1 for w, last in self.live.values() if w < c <= last) for c in cycles)
+
+    def source(self, node: Node, k: int) -> tuple[str, object]:
+        """Where argument k of the node is read from: ("port", core output),
+        ("const", name) or ("reg", register index)."""
+        arg = node.args[k]
+        if arg in self.graph.consts:
+            return ("const", arg)
+        if (node.name, k) in self.forwarded:
+            prod = self.graph.producer()[arg]
+            return ("port", WRITE_PORTS[prod.op.core][prod.outs.index(arg)])
+        return ("reg", self.registers[arg])
+
 
 def lower_bound(graph: Graph, latency: dict[str, int]) -> tuple[int, list[str]]:
     step = {core: lat + 1 for core, lat in latency.items()}
-    return graph.critical_path(step)
+    bound, path = graph.critical_path(step)
+    return READ_AHEAD + bound, path
 
 
-def _allocate(graph: Graph) -> dict[str, int]:
-    names = list(graph.inputs) + list(graph.consts)
-    names += [o for n in graph.nodes for o in n.outs if o is not None]
-    return {name: i for i, name in enumerate(names)}
+def _writes(graph: Graph, sched: Schedule):
+    """(cycle, core output, value) of every result, in trace order."""
+    out = []
+    for n in graph.nodes:
+        for port, v in zip(WRITE_PORTS[n.op.core], n.outs):
+            if v is not None:
+                out.append((sched.ready(n), port, v))
+    order = {p: i for i, p in enumerate(WRITE_PORTS["cordic"] + WRITE_PORTS["arith"])}
+    return sorted(out, key=lambda w: (w[0], order[w[1]]))
+
+
+def _live_ranges(graph: Graph, sched: Schedule) -> tuple[dict, set]:
+    """Live range of every value read from the file, and the forwarded operands."""
+    prod = graph.producer()
+    write = {v: -1 for v in graph.inputs}
+    write.update({v: c for c, _, v in _writes(graph, sched)})
+    last: dict[str, int] = {}
+    forwarded = set()
+    for n in graph.nodes:
+        read = sched.issue[n.name] - READ_AHEAD
+        for k, a in enumerate(n.args):
+            if a in graph.consts:
+                continue
+            if a in prod and sched.ready(prod[a]) == read:
+                forwarded.add((n.name, k))
+            else:
+                last[a] = max(last.get(a, -1), read)
+    for v in list(graph.results.values()) + list(graph.flags.values()):
+        last[v] = sched.length                       # read by FINISH
+    return {v: (write[v], last[v]) for v in write if v in last}, forwarded
+
+
+def _allocate(graph: Graph, sched: Schedule) -> dict[str, int]:
+    """Left-edge colouring of the live ranges, preferring the free register that needs the
+    fewest new multiplexer inputs."""
+    writer = {v: INPUT_LATCH for v in graph.inputs}
+    writer.update({v: p for _, p, v in _writes(graph, sched)})
+    readers: dict[str, set] = {}
+    for n in graph.nodes:
+        for k, (p, a) in enumerate(zip(n.op.ports, n.args)):
+            if (n.name, k) not in sched.forwarded and a not in graph.consts:
+                readers.setdefault(a, set()).add((n.op.core, p))
+    free_at: list[int] = []            # register -> cycle after which it is free
+    writers: list[set] = []
+    port_regs: dict[tuple, set] = {}
+    regs = {}
+    for v, (w, last) in sorted(sched.live.items(), key=lambda kv: (kv[1][0], kv[1][1])):
+        mine = readers.get(v, set())
+
+        def cost(r):
+            return ((writer[v] not in writers[r])
+                    + sum(r not in port_regs.get(p, ()) for p in mine), r)
+        free = [r for r in range(len(free_at)) if free_at[r] <= w]
+        if free:
+            r = min(free, key=cost)
+        else:
+            r = len(free_at)
+            free_at.append(0)
+            writers.append(set())
+        free_at[r] = last
+        writers[r].add(writer[v])
+        for p in mine:
+            port_regs.setdefault(p, set()).add(r)
+        regs[v] = r
+    return regs
 
 
 def schedule(graph: Graph, latency: dict[str, int]) -> Schedule:
@@ -75,10 +182,10 @@ def schedule(graph: Graph, latency: dict[str, int]) -> Schedule:
     for n in reversed(graph.nodes):
         tail[n.name] = step[n.op.core] + max((tail[c.name] for c in consumers[n.name]),
                                              default=0)
-    earliest = {n.name: 0 for n in graph.nodes}
+    earliest = {n.name: READ_AHEAD for n in graph.nodes}
     issue: dict[str, int] = {}
     pending = list(graph.nodes)
-    cycle = 0
+    cycle = READ_AHEAD
     while pending:
         taken = set()
         for n in sorted(pending, key=lambda n: (-tail[n.name], graph.nodes.index(n))):
@@ -94,6 +201,10 @@ def schedule(graph: Graph, latency: dict[str, int]) -> Schedule:
         pending = [n for n in pending if n.name not in issue]
         cycle += 1
     length = max(issue[n.name] + latency[n.op.core] for n in graph.nodes) + 1
-    bound, path = graph.critical_path(step)
-    return Schedule(graph=graph, latency=dict(latency), issue=issue, length=length,
-                    registers=_allocate(graph), bound=bound, critical_path=path)
+    bound, path = lower_bound(graph, latency)
+    sched = Schedule(graph=graph, latency=dict(latency), issue=issue, length=length,
+                     registers={}, bound=bound, critical_path=path)
+    sched.live, sched.forwarded = _live_ranges(graph, sched)
+    sched.registers = _allocate(graph, sched)
+    sched.trace = {v: i for i, (_, _, v) in enumerate(_writes(graph, sched))}
+    return sched
