@@ -11,7 +11,10 @@ Host bus (GAB/GDB), all signals active high and synchronous to ``clk``:
   paper's AT91M40800 ran with wait states); from the second cycle ``hold`` is low, a read's
   ``gdb_r`` is valid, and a write has taken effect (once per access, however long the host
   keeps the strobe);
-- the host must drop the strobe between accesses.
+- the host must drop the strobe between accesses;
+- a read of a VALUE_*/TERM_* register of a produced value is answered by the trace RAM: its
+  read port is enabled in the first cycle and ``gdb_r`` shows its output (through the bank OR
+  and a multiplexer) from the second cycle on, holding it like a register would.
 
 ``start`` (rising edge) or a write of CONTROL.START begins a computation; ``done`` is the
 paper's End line (``end`` is a reserved word in Verilog and VHDL), ``err`` its Err line; both
