@@ -104,6 +104,21 @@ begin
   wrapped_sub <= unsigned(resize(signed(diff), 18)) - unsigned'("000110010010001000");
   wrapped <= wrapped_sub when wrapped_gt = '1' else wrapped_mux;
 
+  -- ==== q ====
+  q_next_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
+  q_next_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
+  t7 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
+  q_next_mux <= t7 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
+  with s0_op select q_next <=
+      wrapped(16 downto 0) when "0111",
+      unsigned'(q_next_mux_2(15) & q_next_mux_2) when "0110",
+      q_next_mux when "0101",
+      unsigned'(s0_c(15) & s0_c) when "0100",
+      t7 when "0010",
+      diff when "0001",
+      q_next_add when "0000",
+      unsigned'("00000000000000000") when others;
+
   -- ==== wrap ====
   wrap_bad_gt <= '1' when signed(wrapped) > signed(unsigned'("000011001001000100")) else '0';
   wrap_bad_le <= '1' when signed(wrapped) <= signed(unsigned'("111100110110111100")) else '0';
@@ -111,7 +126,6 @@ begin
 
   -- ==== known ====
   known_eq <= '1' when s0_op = unsigned'("0011") else '0';
-  t8 <= '1' when s0_op = unsigned'("0111") else '0';
   t9 <= '1' when s0_op = unsigned'("0110") else '0';
   t10 <= '1' when s0_op = unsigned'("0101") else '0';
   t11 <= '1' when s0_op = unsigned'("0100") else '0';
@@ -120,23 +134,10 @@ begin
   t14 <= '1' when s0_op = 0 else '0';
   known_reduce_or <= '1' when unsigned'(t14 & t13 & t12 & known_eq & t11 & t10 & t9) /= 0 else '0';
   known_not <= not wrap_bad;
-  known <= '1' when known_reduce_or = '1' else
-      known_not when t8 = '1' else
-      '0';
-
-  -- ==== q ====
-  q_next_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
-  q_next_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
-  t7 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
-  q_next_mux <= t7 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
-  q_next <= wrapped(16 downto 0) when t8 = '1' else
-      unsigned'(q_next_mux_2(15) & q_next_mux_2) when t9 = '1' else
-      q_next_mux when t10 = '1' else
-      unsigned'(s0_c(15) & s0_c) when t11 = '1' else
-      t7 when t12 = '1' else
-      diff when t13 = '1' else
-      q_next_add when t14 = '1' else
-      unsigned'("00000000000000000");
+  with s0_op select known <=
+      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
+      known_not when "0111",
+      '0' when others;
 
   -- ==== s1 ====
   s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
@@ -156,6 +157,7 @@ begin
   t2 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
   t3 <= '1' when unsigned'(s1_valid & ce) = unsigned'("11") else '0';
   t4 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
+  t8 <= '1' when s0_op = unsigned'("0111") else '0';
 
   -- ==== over ====
   t5 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';

@@ -1067,6 +1067,17 @@ begin
   scl_a2 <= shift_left(scl_a, to_integer(unsigned'(msr_j & "0")));
   scl_b <= msr_y(16 downto 0) when msr_neg = '1' else msr_x(16 downto 0);
   scl_er_add <= resize(msr_j, 5) + resize(msr_kh, 5);
+  with msr_j select scl_lnj <=
+      unsigned'("11000111101000000110") when "1001",
+      unsigned'("10110001011100100001") when "1000",
+      unsigned'("10011011010000111101") when "0111",
+      unsigned'("10000101000101011001") when "0110",
+      unsigned'("01101110111001110101") when "0101",
+      unsigned'("01011000101110010001") when "0100",
+      unsigned'("01000010100010101101") when "0011",
+      unsigned'("00101100010111001000") when "0010",
+      unsigned'("00010110001011100100") when "0001",
+      unsigned'("00000000000000000000") when others;
   scl_lnj_eq <= '1' when msr_j = unsigned'("1001") else '0';
   scl_lnj_eq_2 <= '1' when msr_j = unsigned'("1000") else '0';
   scl_lnj_eq_3 <= '1' when msr_j = unsigned'("0111") else '0';
@@ -1076,16 +1087,6 @@ begin
   scl_lnj_eq_7 <= '1' when msr_j = unsigned'("0011") else '0';
   scl_lnj_eq_8 <= '1' when msr_j = unsigned'("0010") else '0';
   scl_lnj_eq_9 <= '1' when msr_j = unsigned'("0001") else '0';
-  scl_lnj <= unsigned'("11000111101000000110") when scl_lnj_eq = '1' else
-      unsigned'("10110001011100100001") when scl_lnj_eq_2 = '1' else
-      unsigned'("10011011010000111101") when scl_lnj_eq_3 = '1' else
-      unsigned'("10000101000101011001") when scl_lnj_eq_4 = '1' else
-      unsigned'("01101110111001110101") when scl_lnj_eq_5 = '1' else
-      unsigned'("01011000101110010001") when scl_lnj_eq_6 = '1' else
-      unsigned'("01000010100010101101") when scl_lnj_eq_7 = '1' else
-      unsigned'("00101100010111001000") when scl_lnj_eq_8 = '1' else
-      unsigned'("00010110001011100100") when scl_lnj_eq_9 = '1' else
-      unsigned'("00000000000000000000");
   scl_xr_add <= resize(scl_b, 18) + resize(scl_a2, 18);
   scl_yr_sub <= resize(scl_a2, 18) - resize(scl_b, 18);
   scl_yr_sub_2 <= resize(scl_b, 18) - resize(scl_a2, 18);

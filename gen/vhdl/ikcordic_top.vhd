@@ -1948,25 +1948,17 @@ begin
   cordic_scl_er <= cordic_scl_er_add when t145 = '1' else unsigned'("0" & cordic_scl_er_mux);
   cordic_scl_x_next <= cordic_scl_x_shl_2 when t145 = '1' else cordic_scl_x_mux;
   cordic_scl_y_next <= cordic_scl_y_shl_2 when t145 = '1' else cordic_scl_y_mux;
-  t178 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
-  t179 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
-  t180 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
-  t181 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
-  t182 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
-  t183 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
-  t184 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
-  t185 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
-  t186 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
-  t177 <= unsigned'("11000111101000000110") when t178 = '1' else
-      unsigned'("10110001011100100001") when t179 = '1' else
-      unsigned'("10011011010000111101") when t180 = '1' else
-      unsigned'("10000101000101011001") when t181 = '1' else
-      unsigned'("01101110111001110101") when t182 = '1' else
-      unsigned'("01011000101110010001") when t183 = '1' else
-      unsigned'("01000010100010101101") when t184 = '1' else
-      unsigned'("00101100010111001000") when t185 = '1' else
-      unsigned'("00010110001011100100") when t186 = '1' else
-      unsigned'("00000000000000000000");
+  with cordic_msr_j select t177 <=
+      unsigned'("11000111101000000110") when "1001",
+      unsigned'("10110001011100100001") when "1000",
+      unsigned'("10011011010000111101") when "0111",
+      unsigned'("10000101000101011001") when "0110",
+      unsigned'("01101110111001110101") when "0101",
+      unsigned'("01011000101110010001") when "0100",
+      unsigned'("01000010100010101101") when "0011",
+      unsigned'("00101100010111001000") when "0010",
+      unsigned'("00010110001011100100") when "0001",
+      unsigned'("00000000000000000000") when others;
   cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t177)), 23));
   cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t177)), 23));
   cordic_scl_z_mux <= cordic_scl_z_sub when cordic_msr_neg = '1' else cordic_scl_z_add;
@@ -2531,14 +2523,29 @@ begin
   -- ==== arith ====
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
   arith_wrapped <= arith_wrapped_sub when arith_wrapped_gt = '1' else arith_wrapped_mux;
+  with arith_s0_op select arith_known <=
+      '1' when "0000" | "0001" | "0010" | "0011" | "0100" | "0101" | "0110",
+      arith_known_not when "0111",
+      '0' when others;
   arith_nd <= cm_run and word(13);
   t67 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
   t68 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
   arith_over <= '1' when t67 = '1' else t68;
-  t70 <= '1' when arith_s0_op = unsigned'("0111") else '0';
-  arith_known <= '1' when arith_known_reduce_or = '1' else
-      arith_known_not when t70 = '1' else
-      '0';
+
+  -- ==== arith q ====
+  arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
+  arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
+  t69 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  arith_q_next_mux <= t69 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  with arith_s0_op select arith_q_next <=
+      arith_wrapped(16 downto 0) when "0111",
+      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when "0110",
+      arith_q_next_mux when "0101",
+      unsigned'(arith_s0_c(15) & arith_s0_c) when "0100",
+      t69 when "0010",
+      arith_diff when "0001",
+      arith_q_next_add when "0000",
+      unsigned'("00000000000000000") when others;
 
   -- ==== arith s1 ====
   arith_s1_p_next <= unsigned(signed(arith_s0_a) * signed(arith_s0_b));
@@ -2578,20 +2585,6 @@ begin
   arith_known_reduce_or <= '1' when unsigned'(t71 & t72 & t73 & arith_known_eq & t74 & t75 &
         t76) /= 0 else '0';
 
-  -- ==== arith q ====
-  arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
-  arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t69 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  arith_q_next_mux <= t69 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  arith_q_next <= arith_wrapped(16 downto 0) when t70 = '1' else
-      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t71 = '1' else
-      arith_q_next_mux when t72 = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t73 = '1' else
-      t69 when t74 = '1' else
-      arith_diff when t75 = '1' else
-      arith_q_next_add when t76 = '1' else
-      unsigned'("00000000000000000");
-
   -- ==== arith err ====
   arith_err_or <= arith_s2_bad or arith_over;
   arith_err_next <= arith_s2_valid and arith_err_or;
@@ -2610,6 +2603,38 @@ begin
   t31 <= bus_first and wr;
   t32 <= t31 and t226;
   t231 <= '1' when gab = unsigned'("100010010") else '0';
+  t236 <= '1' when gab = unsigned'("100011100") else '0';
+  t237 <= '1' when gab = unsigned'("100011011") else '0';
+  t238 <= '1' when gab = unsigned'("100011010") else '0';
+  t240 <= '1' when gab = unsigned'("100011000") else '0';
+  t241 <= '1' when gab = unsigned'("100010111") else '0';
+  t242 <= '1' when gab = unsigned'("100010110") else '0';
+  t243 <= '1' when gab = unsigned'("100010101") else '0';
+  t244 <= '1' when gab = unsigned'("100010100") else '0';
+  t246 <= '1' when gab = unsigned'("100010001") else '0';
+  t247 <= '1' when gab = unsigned'("100010000") else '0';
+  t248 <= '1' when gab = unsigned'("100001111") else '0';
+  t249 <= '1' when gab = unsigned'("100001110") else '0';
+  t250 <= '1' when gab = unsigned'("100001101") else '0';
+  t251 <= '1' when gab = unsigned'("100001100") else '0';
+  t252 <= '1' when gab = unsigned'("100001011") else '0';
+  t253 <= '1' when gab = unsigned'("100001010") else '0';
+  t254 <= '1' when gab = unsigned'("100001001") else '0';
+  t255 <= '1' when gab = unsigned'("100001000") else '0';
+  t256 <= '1' when gab = unsigned'("100000111") else '0';
+  t257 <= '1' when gab = unsigned'("100000110") else '0';
+  t258 <= '1' when gab = unsigned'("100000101") else '0';
+  t259 <= '1' when gab = unsigned'("100000100") else '0';
+  t260 <= '1' when gab = unsigned'("100000011") else '0';
+  t261 <= '1' when gab = unsigned'("100000010") else '0';
+  t262 <= '1' when gab = unsigned'("100000001") else '0';
+  t263 <= '1' when gab = unsigned'("100000000") else '0';
+  t264 <= '1' when gab = unsigned'("000110101") else '0';
+  t265 <= '1' when gab = unsigned'("000110100") else '0';
+  t266 <= '1' when gab = unsigned'("000110011") else '0';
+  t267 <= '1' when gab = unsigned'("000110010") else '0';
+  t268 <= '1' when gab = unsigned'("000110001") else '0';
+  t269 <= '1' when gab = unsigned'("000110000") else '0';
   t270 <= '1' when gab = unsigned'("000100001") else '0';
   t271 <= '1' when gab = unsigned'("000100000") else '0';
   t272 <= '1' when gab = unsigned'("000011111") else '0';
@@ -2630,7 +2655,13 @@ begin
   t287 <= '1' when gab = unsigned'("000010000") else '0';
   bus_err_reduce_or <= '1' when unsigned'(t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 &
         t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270) /= 0 else '0';
-  t313 <= '1' when gab = unsigned'("000000100") else '0';
+  t288 <= '1' when gab = unsigned'("000000111") else '0';
+  t289 <= '1' when gab = unsigned'("000000110") else '0';
+  t290 <= '1' when gab = unsigned'("000000101") else '0';
+  t291 <= '1' when gab = unsigned'("000000011") else '0';
+  t292 <= '1' when gab = unsigned'("000000010") else '0';
+  t293 <= '1' when gab = unsigned'("000000001") else '0';
+  t294 <= '1' when gab = 0 else '0';
   t33 <= '1' when unsigned'(t294 & t293 & t292 & t291 & t290 & t289 & t288 & t269 & t268 & t267 &
         t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 &
         t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t231 & t245 & t244 & t243 & t242 &
@@ -2649,9 +2680,10 @@ begin
   t230 <= bus_err when t33 = '1' else '1';
   t232 <= t230 when t30 = '1' else bus_err;
   bus_err_mux <= '0' when gdb_w(1) = '1' else t232;
-  bus_err_pmux <= t232 when bus_err_reduce_or = '1' else
-      bus_err_mux when t313 = '1' else
-      '1';
+  with gab select bus_err_pmux <=
+      t232 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000",
+      bus_err_mux when "000000100",
+      '1' when others;
   bus_err_mux_2 <= bus_err_pmux when t32 = '1' else t232;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
@@ -2677,6 +2709,7 @@ begin
   h_px_reduce_and <= '1' when unsigned'(t287 & t32) = unsigned'("11") else '0';
 
   -- ==== write ====
+  t313 <= '1' when gab = unsigned'("000000100") else '0';
   write_start_mux <= gdb_w(0) when t313 = '1' else '0';
   write_start <= write_start_mux when t32 = '1' else '0';
 
@@ -2692,9 +2725,10 @@ begin
   cm_state_mux_2 <= unsigned'("00") when t227 = '1' else cm_state_mux;
   cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t228 &
         t227) /= unsigned'("1000") else '0';
-  cm_state_next <= unsigned'("00") when done_flag_next = '1' else
-      cm_state_mux_2 when cm_run = '1' else
-      unsigned'("01");
+  with cm_state select cm_state_next <=
+      unsigned'("00") when "10",
+      cm_state_mux_2 when "01",
+      unsigned'("01") when others;
   t36 <= '1' when unsigned'(cm_run & t311) /= 0 else '0';
   cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t41 & t42) = unsigned'("111") else '0';
   cm_step_reduce_and <= '1' when unsigned'(t41 & t36) = unsigned'("11") else '0';
@@ -2899,6 +2933,230 @@ begin
   word_eq_190 <= '1' when rom_addr = unsigned'("00000010") else '0';
   word_eq_191 <= '1' when rom_addr = unsigned'("00000001") else '0';
   word_logic_not <= '1' when rom_addr = 0 else '0';
+  with rom_addr select word_next <=
+      -- word 0: next operands cordic (one, zero, r7), arith (minus_l4, r4, r0)
+      unsigned'("00000000000000000000000000000000000000000000000000000000100001001000101011010100") when "00000000",
+      -- word 1: cordic circ-rot; arith mac; next operands cordic (one, zero, r2), arith (minus_l4, r8, r1)
+      unsigned'("00000000000000000000000000000000000000000000000000010010101001001010001011010101") when "00000001",
+      -- word 2: cordic circ-rot; arith mac; next operands cordic (zero, minus_one, r14), arith (minus_l4, r11, r3)
+      unsigned'("00000000000000000000000000000000000000000000000000100100001001001010111010011101") when "00000010",
+      -- word 3: cordic circ-rot; arith mac; next operands cordic (zero, zero, zero), arith (r4, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101000001111011011011101") when "00000011",
+      -- word 4: arith neg; next operands cordic (zero, zero, zero), arith (r5, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100010011011011011100") when "00000100",
+      -- word 5: arith neg; next operands cordic (zero, zero, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      unsigned'("00000110000000000000000000000000111011000000000010111001000100111011011011011100") when "00000101",
+      -- word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000000110011000000000011011100101000010111010000010000") when "00000110",
+      -- word 7: cordic circ-vec; arith neg; next operands cordic (zero, zero, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000001000011000000000011011001000101000111011011111101") when "00000111",
+      -- word 8: arith sub; next operands cordic (zero, zero, zero), arith (r12, r12, minus_one); arith result due: may (fail); r_out -> trace + r2
+      unsigned'("00010110000000000000000000000000101001000000000011000100100010100011011011011100") when "00001000",
+      -- word 9: arith mac; next operands cordic (zero, zero, zero), arith (r13, r13, minus_one); arith result due: mny (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000000011001000000000011000101001000100111011011011100") when "00001001",
+      -- word 10: arith mac; next operands cordic (zero, zero, zero), arith (r1, r1, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000010010011000000000010010000001000000111011011011100") when "00001010",
+      -- word 11: arith mac; next operands cordic (zero, zero, zero), arith (r12, r13, zero); arith result due: moy (fail); r_out -> trace + r15
+      unsigned'("01111110000000000000000000000000100001000000000011010101001000100011011011011100") when "00001011",
+      -- word 12: arith mul; next operands cordic (zero, zero, zero), arith (r12, r6, r8); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r16
+      unsigned'("10000110000000000000000000000001001011000000000001000001100110100011011011011100") when "00001100",
+      -- word 13: arith mac; next operands cordic (zero, zero, zero), arith (r5, r5, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000000111111101000000000010010001001000010011011011011100") when "00001101",
+      -- word 14: arith mac; next operands cordic (zero, zero, zero), arith (r6, r6, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000010101000000000010010001101000010111011011011100") when "00001110",
+      -- word 15: arith mac; next operands cordic (zero, zero, zero), arith (r16, r16, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000010011011000000000010010110001000101011011011011100") when "00001111",
+      -- word 16: arith mac; next operands cordic (zero, zero, zero), arith (r5, r6, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000101101000000000010010001101000010011011011011100") when "00010000",
+      -- word 17: arith mac; next operands cordic (zero, zero, zero), arith (r12, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001001000101000000000011011100101000100011011011011100") when "00010001",
+      -- word 18: arith neg; next operands cordic (zero, zero, zero), arith (r9, r9, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000000101000000000010010011000100011011011011011100") when "00010010",
+      -- word 19: arith mac; next operands cordic (zero, zero, zero), arith (r10, r10, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000011101000000000010010011101000011111011011011100") when "00010011",
+      -- word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r18
+      unsigned'("10010110000000000000000000000010100011000000000010101010101000111011011001011000") when "00010100",
+      -- word 21: cordic hyp-vec; arith mac; next operands cordic (zero, zero, zero), arith (r9, r10, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000110101000000000010010011101000011011011011111111") when "00010101",
+      -- word 22: arith mac; next operands cordic (zero, zero, zero), arith (r3, r13, r17); arith result due: mnz (fail); r_out -> trace + r17
+      unsigned'("10001110000000000000000000000111110001000000000001100101001000001011011011011100") when "00010110",
+      -- word 23: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000001101000000000010011100101000111011011011011100") when "00010111",
+      -- word 24: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000100101000000000010011100101010111011011011011100") when "00011000",
+      -- word 25: arith cneg; next operands cordic (zero, zero, zero), arith (r9, r13, r4); arith result due: H2 (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000011000001000000000000110101001010011011011011011100") when "00011001",
+      -- word 26: arith mac; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_no (covered); x_out -> trace + r19; y_out -> trace; r_out -> trace + r0
+      unsigned'("00000110000000000000110011111000111101000000000111011001101000000011011011011100") when "00011010",
+      -- word 27: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, r0); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered); x_out -> trace + r20; r_out -> trace + r0
+      unsigned'("00000110000000000000010100111001001101000000100100001100100110000011011011011100") when "00011011",
+      -- word 28: arith cneg; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
+      unsigned'("00000010000000101011110110111001110101000001000111011001001011001111011011011100") when "00011100",
+      -- word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010000101000000000011011001000011001111011011011100") when "00011101",
+      -- word 30: arith sub; next operands cordic (zero, zero, zero), arith (r9, zero, zero); arith result due: chk_ay_1 (covered); r_out -> trace + r23
+      unsigned'("10111110000000000000000000001001010101000000000011011100100010011011011011011100") when "00011110",
+      -- word 31: arith neg; next operands cordic (zero, zero, zero), arith (r1, r19, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001010001000000000010010111000100000111011011011100") when "00011111",
+      -- word 32: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r1; z_out -> trace + r19; r_out -> trace + r24
+      unsigned'("11000111001111000000000001111010011101000110010111011010001001000011011011011100") when "00100000",
+      -- word 33: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_nn_margin (covered); r_out -> trace + r25
+      unsigned'("11001110000000000000000000001001111101000000000011011011101110000111011011011100") when "00100001",
+      -- word 34: arith sub; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_oo_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001010001101000000000010000011100010101111011011011100") when "00100010",
+      -- word 35: arith mac; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00101110000000000000000000000111101001000000000001010011101000010011011011011100") when "00100011",
+      -- word 36: arith mac; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001011001000000000010011100101000000111011011011100") when "00100100",
+      -- word 37: arith cneg; next operands cordic (zero, zero, zero), arith (r19, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001101001000000000000011001001010110011011011011100") when "00100101",
+      -- word 38: arith sel; next operands cordic (zero, zero, zero), arith (r25, r17, r17); arith result due: shoulder_margin (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001111001000000000001100110101100110111011011011100") when "00100110",
+      -- word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r24, zero); arith result due: chk_ay (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001001011101000000000011011000101101001111011011011100") when "00100111",
+      -- word 40: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: chk_az_1 (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001001100101000000000000001100100010000011011011011100") when "00101000",
+      -- word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r0); arith result due: H4 (fail); r_out -> trace + r5
+      unsigned'("00101110000000000000000000000010001001000000000000000001101010010011011011011100") when "00101001",
+      -- word 42: arith mac; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001110001000000000000010010001000111011011011011100") when "00101010",
+      -- word 43: arith sel; next operands cordic (zero, zero, zero), arith (r17, zero, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001010010101000000000001101100101100101111011011011100") when "00101011",
+      -- word 44: arith cneg; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010100101000000000010011001001010000011011011011100") when "00101100",
+      -- word 45: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010110101000000000011011001001101001111011011011100") when "00101101",
+      -- word 46: arith sub; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered); x_out -> trace; r_out -> trace + r0
+      unsigned'("00000110000000000000000000011001101101001010101101111100100010111111011011011100") when "00101110",
+      -- word 47: arith cneg; next operands cordic (r8, r2, r_out), arith (r0, zero, r0); arith result due: theta1 (fail); r_out -> trace + r2
+      unsigned'("00010110000000000000000000000010000001000000000000001100101010000011000001000100") when "00101111",
+      -- word 48: cordic circ-rot; arith cneg; next operands cordic (r9, r3, r2), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011001101000000000011011001001011001110000010001001") when "00110000",
+      -- word 49: cordic circ-rot; arith sub; next operands cordic (r10, r15, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001010101101000000000011011100100010000010000111001101") when "00110001",
+      -- word 50: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010111101000000000010011001000000000001011011011101") when "00110010",
+      -- word 51: arith sel; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r0
+      unsigned'("00000110000000000000000000000010110001000000000011011010101100111011011000010000") when "00110011",
+      -- word 52: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r0, minus_l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011100101000000000011011011000110000011011011111101") when "00110100",
+      -- word 53: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011010101000000000011010110100111001111011011011100") when "00110101",
+      -- word 54: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100010000011011011011100") when "00110110",
+      -- word 55: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ax_fold (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011000101000000000001100110100000111001011011011100") when "00110111",
+      -- word 56: arith sel; next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011001001000000000011010110001100111011011011011100") when "00111000",
+      -- word 57: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r5, zero); arith result due: minus_H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011010001000000000011010001000110111011011011011100") when "00111001",
+      -- word 58: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011101101000000000011011100100110000011011011011100") when "00111010",
+      -- word 60: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ay_fold (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011011101000000000001100110100000111001011011011100") when "00111100",
+      -- word 61: arith sel; next operands cordic (zero, zero, zero), arith (r4, r5, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011101001000000000010010001001100001111011011011100") when "00111101",
+      -- word 62: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011011001000000000010010110001000001111011011011100") when "00111110",
+      -- word 63: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101000000011011011011100") when "00111111",
+      -- word 65: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001011110101000000000011011100100000000001011011011100") when "01000001",
+      -- word 66: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011110001000000000011011100100000111001011011011100") when "01000010",
+      -- word 67: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011100001000000000011011100100100111011011011011100") when "01000011",
+      -- word 68: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100000011011011011100") when "01000100",
+      -- word 71: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100000001000000000011011100100000000001011011011100") when "01000111",
+      -- word 72: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011111001000000000011011100100000000001011001000000") when "01001000",
+      -- word 73: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
+      unsigned'("00000000000000001001100011110000000000010010100111011100100000000001011011111101") when "01001001",
+      -- word 74: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
+      unsigned'("00000000000000000000101000110000000000010001100111011100100000000001011011011100") when "01001010",
+      -- word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
+      unsigned'("00000000000000000000101001110000000000010010000111011100100000000001011011011100") when "01001011",
+      -- word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r19
+      unsigned'("00000001001111000000000000000000000000001011100111011100100000000001011011011100") when "01001101",
+      -- word 98: next operands cordic (zero, zero, zero), arith (z_out, r19, zero); cordic result due: theta2 (fail); z_out -> trace + r5
+      unsigned'("00000000010111000000000000000000000000010000100111010111000001000001011011011100") when "01100010",
+      -- word 103: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100010001000000000011011100100000000001000100000000") when "01100111",
+      -- word 104: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010101000101") when "01101000",
+      -- word 105: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010110001001") when "01101001",
+      -- word 106: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011101") when "01101010",
+      -- word 129: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
+      unsigned'("00000000000000010001100011110000000000010100000111011100100000111101011011011100") when "10000001",
+      -- word 130: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
+      unsigned'("00000000000000001101100011110000000000010011000111010111100100001011011011011100") when "10000010",
+      -- word 131: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
+      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when "10000011",
+      -- word 132: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101010001011011011011100") when "10000100",
+      -- word 133: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100011011011011011100") when "10000101",
+      -- word 134: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101011001000000000011011100100100000011010011010000") when "10000110",
+      -- word 135: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101001001000000000010011000000000001101011011111101") when "10000111",
+      -- word 136: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110111001000000000011011100101000000011011011011100") when "10001000",
+      -- word 137: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111000001000000000011011100100000000001011001000000") when "10001001",
+      -- word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110010001000000000011011100100000000001011011111101") when "10001010",
+      -- word 140: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000101010001000000000010011100100000010101011011011100") when "10001100",
+      -- word 141: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
+      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when "10001101",
+      -- word 145: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110001001000000000011011100100000000001011011011100") when "10010001",
+      -- word 146: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000110011001000000000011011100100000000001011001000000") when "10010010",
+      -- word 147: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011111101") when "10010011",
+      -- word 160: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
+      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when "10100000",
+      -- word 161: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011010001010010111011011011100") when "10100001",
+      -- word 162: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100001110001011011011011100") when "10100010",
+      -- word 163: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000001000000000000000000000000011100100111010101100011000011011011011100") when "10100011",
+      -- word 164: arith asub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101110000011011011011100") when "10100100" | "01100011",
+      -- word 165: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101111001000000000011011100100000000001011001000100") when "10100101",
+      -- word 166: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when "10100110",
+      -- word 167: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110101001000000000011011100101100000011011011011100") when "10100111",
+      -- word 168: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when "10101000",
+      -- word 169: arith cneg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101010000011011011011100") when "10101001" | "10001110",
+      -- word 171: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101110001000000000000100101100000111001011011011100") when "10101011",
+      -- word 172: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011010010111011100101100000011011011011100") when "10101100",
+      -- word 173: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when "10101101",
+      -- word 174: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101100000011011011011100") when "10101110",
+      -- word 176: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000110110001000000000011011100100000000001011011011100") when "10110000",
+      -- word 178: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
+      unsigned'("01111110000000000000000000000111100001000000000011011100100000000001011011011100") when "10110010",
+      -- word 190: next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011100") when "10111110" | "10111101" | "10111100" | "10111011" | "10111010" | "10111001" | "10111000" | "10110111" | "10110110" | "10110101" | "10110100" | "10110011" | "10110001" | "10101111" | "10101010" | "10011111" | "10011110" | "10011101" | "10011100" | "10011011" | "10011010" | "10011001" | "10011000" | "10010111" | "10010110" | "10010101" | "10010100" | "10010000" | "10001111" | "10001011" | "10000000" | "01111111" | "01111110" | "01111101" | "01111100" | "01111011" | "01111010" | "01111001" | "01111000" | "01110111" | "01110110" | "01110101" | "01110100" | "01110011" | "01110010" | "01110001" | "01110000" | "01101111" | "01101110" | "01101101" | "01101100" | "01101011" | "01100110" | "01100101" | "01100100" | "01100001" | "01100000" | "01011111" | "01011110" | "01011101" | "01011100" | "01011011" | "01011010" | "01011001" | "01011000" | "01010111" | "01010110" | "01010101" | "01010100" | "01010011" | "01010010" | "01010001" | "01010000" | "01001111" | "01001110" | "01001100" | "01000110" | "01000101" | "01000000" | "00111011",
+      -- word 191: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011000000111011100100000000001011011011100") when "10111111",
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
   word_reduce_or <= '1' when unsigned'(word_eq_93 & word_eq_28) /= 0 else '0';
   word_reduce_or_2 <= '1' when unsigned'(word_eq_50 & word_eq_23) /= 0 else '0';
   word_reduce_or_3 <= '1' when unsigned'(word_eq_133 & word_eq_128 & word_eq_123 & word_eq_122 &
@@ -2914,230 +3172,6 @@ begin
         word_eq_22 & word_eq_17 & word_eq_15 & word_eq_13 & word_eq_12 & word_eq_11 & word_eq_10 &
         word_eq_9 & word_eq_8 & word_eq_7 & word_eq_6 & word_eq_5 & word_eq_4 & word_eq_3 &
         word_eq_2) /= 0 else '0';
-  word_next <=
-      -- word: next operands cordic (one, zero, r7), arith (minus_l4, r4, r0)
-      unsigned'("00000000000000000000000000000000000000000000000000000000100001001000101011010100") when word_logic_not = '1' else
-      -- word 1: cordic circ-rot; arith mac; next operands cordic (one, zero, r2), arith (minus_l4, r8, r1)
-      unsigned'("00000000000000000000000000000000000000000000000000010010101001001010001011010101") when word_eq_191 = '1' else
-      -- word 2: cordic circ-rot; arith mac; next operands cordic (zero, minus_one, r14), arith (minus_l4, r11, r3)
-      unsigned'("00000000000000000000000000000000000000000000000000100100001001001010111010011101") when word_eq_190 = '1' else
-      -- word 3: cordic circ-rot; arith mac; next operands cordic (zero, zero, zero), arith (r4, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101000001111011011011101") when word_eq_189 = '1' else
-      -- word 4: arith neg; next operands cordic (zero, zero, zero), arith (r5, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100100010011011011011100") when word_eq_188 = '1' else
-      -- word 5: arith neg; next operands cordic (zero, zero, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000000111011000000000010111001000100111011011011011100") when word_eq_187 = '1' else
-      -- word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000000110011000000000011011100101000010111010000010000") when word_eq_186 = '1' else
-      -- word 7: cordic circ-vec; arith neg; next operands cordic (zero, zero, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000001000011000000000011011001000101000111011011111101") when word_eq_185 = '1' else
-      -- word 8: arith sub; next operands cordic (zero, zero, zero), arith (r12, r12, minus_one); arith result due: may (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000000101001000000000011000100100010100011011011011100") when word_eq_184 = '1' else
-      -- word 9: arith mac; next operands cordic (zero, zero, zero), arith (r13, r13, minus_one); arith result due: mny (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000000011001000000000011000101001000100111011011011100") when word_eq_183 = '1' else
-      -- word 10: arith mac; next operands cordic (zero, zero, zero), arith (r1, r1, r_out); arith result due: H1_y (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010010011000000000010010000001000000111011011011100") when word_eq_182 = '1' else
-      -- word 11: arith mac; next operands cordic (zero, zero, zero), arith (r12, r13, zero); arith result due: moy (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000000100001000000000011010101001000100011011011011100") when word_eq_181 = '1' else
-      -- word 12: arith mul; next operands cordic (zero, zero, zero), arith (r12, r6, r8); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r16
-      unsigned'("10000110000000000000000000000001001011000000000001000001100110100011011011011100") when word_eq_180 = '1' else
-      -- word 13: arith mac; next operands cordic (zero, zero, zero), arith (r5, r5, r_out); arith result due: chk_nn_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000000111111101000000000010010001001000010011011011011100") when word_eq_179 = '1' else
-      -- word 14: arith mac; next operands cordic (zero, zero, zero), arith (r6, r6, r_out); arith result due: chk_oo_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000010101000000000010010001101000010111011011011100") when word_eq_178 = '1' else
-      -- word 15: arith mac; next operands cordic (zero, zero, zero), arith (r16, r16, r_out); arith result due: H1_xy (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010011011000000000010010110001000101011011011011100") when word_eq_177 = '1' else
-      -- word 16: arith mac; next operands cordic (zero, zero, zero), arith (r5, r6, r_out); arith result due: chk_no_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000101101000000000010010001101000010011011011011100") when word_eq_176 = '1' else
-      -- word 17: arith mac; next operands cordic (zero, zero, zero), arith (r12, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001000101000000000011011100101000100011011011011100") when word_eq_175 = '1' else
-      -- word 18: arith neg; next operands cordic (zero, zero, zero), arith (r9, r9, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000000101000000000010010011000100011011011011011100") when word_eq_174 = '1' else
-      -- word 19: arith mac; next operands cordic (zero, zero, zero), arith (r10, r10, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000011101000000000010010011101000011111011011011100") when word_eq_173 = '1' else
-      -- word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r18
-      unsigned'("10010110000000000000000000000010100011000000000010101010101000111011011001011000") when word_eq_172 = '1' else
-      -- word 21: cordic hyp-vec; arith mac; next operands cordic (zero, zero, zero), arith (r9, r10, r_out); arith result due: chk_no_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000110101000000000010010011101000011011011011111111") when word_eq_171 = '1' else
-      -- word 22: arith mac; next operands cordic (zero, zero, zero), arith (r3, r13, r17); arith result due: mnz (fail); r_out -> trace + r17
-      unsigned'("10001110000000000000000000000111110001000000000001100101001000001011011011011100") when word_eq_170 = '1' else
-      -- word 23: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000001101000000000010011100101000111011011011011100") when word_eq_169 = '1' else
-      -- word 24: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000100101000000000010011100101010111011011011011100") when word_eq_168 = '1' else
-      -- word 25: arith cneg; next operands cordic (zero, zero, zero), arith (r9, r13, r4); arith result due: H2 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000011000001000000000000110101001010011011011011011100") when word_eq_167 = '1' else
-      -- word 26: arith mac; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_no (covered); x_out -> trace + r19; y_out -> trace; r_out -> trace + r0
-      unsigned'("00000110000000000000110011111000111101000000000111011001101000000011011011011100") when word_eq_166 = '1' else
-      -- word 27: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, r0); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered); x_out -> trace + r20; r_out -> trace + r0
-      unsigned'("00000110000000000000010100111001001101000000100100001100100110000011011011011100") when word_eq_165 = '1' else
-      -- word 28: arith cneg; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
-      unsigned'("00000010000000101011110110111001110101000001000111011001001011001111011011011100") when word_eq_164 = '1' else
-      -- word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010000101000000000011011001000011001111011011011100") when word_eq_163 = '1' else
-      -- word 30: arith sub; next operands cordic (zero, zero, zero), arith (r9, zero, zero); arith result due: chk_ay_1 (covered); r_out -> trace + r23
-      unsigned'("10111110000000000000000000001001010101000000000011011100100010011011011011011100") when word_eq_162 = '1' else
-      -- word 31: arith neg; next operands cordic (zero, zero, zero), arith (r1, r19, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001010001000000000010010111000100000111011011011100") when word_eq_161 = '1' else
-      -- word 32: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r1; z_out -> trace + r19; r_out -> trace + r24
-      unsigned'("11000111001111000000000001111010011101000110010111011010001001000011011011011100") when word_eq_160 = '1' else
-      -- word 33: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_nn_margin (covered); r_out -> trace + r25
-      unsigned'("11001110000000000000000000001001111101000000000011011011101110000111011011011100") when word_eq_159 = '1' else
-      -- word 34: arith sub; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_oo_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001010001101000000000010000011100010101111011011011100") when word_eq_158 = '1' else
-      -- word 35: arith mac; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
-      unsigned'("00101110000000000000000000000111101001000000000001010011101000010011011011011100") when word_eq_157 = '1' else
-      -- word 36: arith mac; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001011001000000000010011100101000000111011011011100") when word_eq_156 = '1' else
-      -- word 37: arith cneg; next operands cordic (zero, zero, zero), arith (r19, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001101001000000000000011001001010110011011011011100") when word_eq_155 = '1' else
-      -- word 38: arith sel; next operands cordic (zero, zero, zero), arith (r25, r17, r17); arith result due: shoulder_margin (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001111001000000000001100110101100110111011011011100") when word_eq_154 = '1' else
-      -- word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r24, zero); arith result due: chk_ay (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001011101000000000011011000101101001111011011011100") when word_eq_153 = '1' else
-      -- word 40: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: chk_az_1 (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001001100101000000000000001100100010000011011011011100") when word_eq_152 = '1' else
-      -- word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r0); arith result due: H4 (fail); r_out -> trace + r5
-      unsigned'("00101110000000000000000000000010001001000000000000000001101010010011011011011100") when word_eq_151 = '1' else
-      -- word 42: arith mac; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001110001000000000000010010001000111011011011011100") when word_eq_150 = '1' else
-      -- word 43: arith sel; next operands cordic (zero, zero, zero), arith (r17, zero, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001010010101000000000001101100101100101111011011011100") when word_eq_149 = '1' else
-      -- word 44: arith cneg; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010100101000000000010011001001010000011011011011100") when word_eq_148 = '1' else
-      -- word 45: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010110101000000000011011001001101001111011011011100") when word_eq_147 = '1' else
-      -- word 46: arith sub; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered); x_out -> trace; r_out -> trace + r0
-      unsigned'("00000110000000000000000000011001101101001010101101111100100010111111011011011100") when word_eq_146 = '1' else
-      -- word 47: arith cneg; next operands cordic (r8, r2, r_out), arith (r0, zero, r0); arith result due: theta1 (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000010000001000000000000001100101010000011000001000100") when word_eq_145 = '1' else
-      -- word 48: cordic circ-rot; arith cneg; next operands cordic (r9, r3, r2), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011001101000000000011011001001011001110000010001001") when word_eq_144 = '1' else
-      -- word 49: cordic circ-rot; arith sub; next operands cordic (r10, r15, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001010101101000000000011011100100010000010000111001101") when word_eq_143 = '1' else
-      -- word 50: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010111101000000000010011001000000000001011011011101") when word_eq_142 = '1' else
-      -- word 51: arith sel; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000010110001000000000011011010101100111011011000010000") when word_eq_141 = '1' else
-      -- word 52: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r0, minus_l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011100101000000000011011011000110000011011011111101") when word_eq_140 = '1' else
-      -- word 53: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011010101000000000011010110100111001111011011011100") when word_eq_139 = '1' else
-      -- word 54: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100010000011011011011100") when word_eq_138 = '1' else
-      -- word 55: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ax_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011000101000000000001100110100000111001011011011100") when word_eq_137 = '1' else
-      -- word 56: arith sel; next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011001001000000000011010110001100111011011011011100") when word_eq_136 = '1' else
-      -- word 57: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r5, zero); arith result due: minus_H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011010001000000000011010001000110111011011011011100") when word_eq_135 = '1' else
-      -- word 58: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011101101000000000011011100100110000011011011011100") when word_eq_134 = '1' else
-      -- word 60: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ay_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011011101000000000001100110100000111001011011011100") when word_eq_132 = '1' else
-      -- word 61: arith sel; next operands cordic (zero, zero, zero), arith (r4, r5, r_out); arith result due: H3_g (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011101001000000000010010001001100001111011011011100") when word_eq_131 = '1' else
-      -- word 62: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011011001000000000010010110001000001111011011011100") when word_eq_130 = '1' else
-      -- word 63: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101000000011011011011100") when word_eq_129 = '1' else
-      -- word 65: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001011110101000000000011011100100000000001011011011100") when word_eq_127 = '1' else
-      -- word 66: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011110001000000000011011100100000111001011011011100") when word_eq_126 = '1' else
-      -- word 67: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011100001000000000011011100100100111011011011011100") when word_eq_125 = '1' else
-      -- word 68: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100100000011011011011100") when word_eq_124 = '1' else
-      -- word 71: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100000001000000000011011100100000000001011011011100") when word_eq_121 = '1' else
-      -- word 72: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011111001000000000011011100100000000001011001000000") when word_eq_120 = '1' else
-      -- word 73: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
-      unsigned'("00000000000000001001100011110000000000010010100111011100100000000001011011111101") when word_eq_119 = '1' else
-      -- word 74: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
-      unsigned'("00000000000000000000101000110000000000010001100111011100100000000001011011011100") when word_eq_118 = '1' else
-      -- word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
-      unsigned'("00000000000000000000101001110000000000010010000111011100100000000001011011011100") when word_eq_117 = '1' else
-      -- word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r19
-      unsigned'("00000001001111000000000000000000000000001011100111011100100000000001011011011100") when word_eq_115 = '1' else
-      -- word 98: next operands cordic (zero, zero, zero), arith (z_out, r19, zero); cordic result due: theta2 (fail); z_out -> trace + r5
-      unsigned'("00000000010111000000000000000000000000010000100111010111000001000001011011011100") when word_eq_94 = '1' else
-      -- word 103: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100010001000000000011011100100000000001000100000000") when word_eq_89 = '1' else
-      -- word 104: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010101000101") when word_eq_88 = '1' else
-      -- word 105: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010110001001") when word_eq_87 = '1' else
-      -- word 106: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011101") when word_eq_86 = '1' else
-      -- word 129: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
-      unsigned'("00000000000000010001100011110000000000010100000111011100100000111101011011011100") when word_eq_63 = '1' else
-      -- word 130: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
-      unsigned'("00000000000000001101100011110000000000010011000111010111100100001011011011011100") when word_eq_62 = '1' else
-      -- word 131: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
-      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when word_eq_61 = '1' else
-      -- word 132: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101010001011011011011100") when word_eq_60 = '1' else
-      -- word 133: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100100011011011011011100") when word_eq_59 = '1' else
-      -- word 134: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101011001000000000011011100100100000011010011010000") when word_eq_58 = '1' else
-      -- word 135: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101001001000000000010011000000000001101011011111101") when word_eq_57 = '1' else
-      -- word 136: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110111001000000000011011100101000000011011011011100") when word_eq_56 = '1' else
-      -- word 137: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111000001000000000011011100100000000001011001000000") when word_eq_55 = '1' else
-      -- word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110010001000000000011011100100000000001011011111101") when word_eq_54 = '1' else
-      -- word 140: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000101010001000000000010011100100000010101011011011100") when word_eq_52 = '1' else
-      -- word 141: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
-      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when word_eq_51 = '1' else
-      -- word 145: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110001001000000000011011100100000000001011011011100") when word_eq_47 = '1' else
-      -- word 146: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000110011001000000000011011100100000000001011001000000") when word_eq_46 = '1' else
-      -- word 147: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011111101") when word_eq_45 = '1' else
-      -- word 160: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
-      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when word_eq_32 = '1' else
-      -- word 161: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011010001010010111011011011100") when word_eq_31 = '1' else
-      -- word 162: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100001110001011011011011100") when word_eq_30 = '1' else
-      -- word 163: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
-      unsigned'("00000000000001000000000000000000000000011100100111010101100011000011011011011100") when word_eq_29 = '1' else
-      -- word: arith asub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101110000011011011011100") when word_reduce_or = '1' else
-      -- word 165: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101111001000000000011011100100000000001011001000100") when word_eq_27 = '1' else
-      -- word 166: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when word_eq_26 = '1' else
-      -- word 167: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110101001000000000011011100101100000011011011011100") when word_eq_25 = '1' else
-      -- word 168: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when word_eq_24 = '1' else
-      -- word: arith cneg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101010000011011011011100") when word_reduce_or_2 = '1' else
-      -- word 171: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101110001000000000000100101100000111001011011011100") when word_eq_21 = '1' else
-      -- word 172: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011010010111011100101100000011011011011100") when word_eq_20 = '1' else
-      -- word 173: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when word_eq_19 = '1' else
-      -- word 174: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101100000011011011011100") when word_eq_18 = '1' else
-      -- word 176: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000110110001000000000011011100100000000001011011011100") when word_eq_16 = '1' else
-      -- word 178: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000111100001000000000011011100100000000001011011011100") when word_eq_14 = '1' else
-      -- word: next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011100") when word_reduce_or_3 = '1' else
-      -- word 191: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011000000111011100100000000001011011011100") when word_eq = '1' else
-      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000");
 
   -- ==== cordic ====
   cordic_nd <= cm_run and word(0);
@@ -3202,9 +3236,10 @@ begin
   t66 <= '1' when t431 = unsigned'("01") else '0';
   err_code_mux_3 <= unsigned'("0000000001") when t66 = '1' else err_code_add;
   err_code_mux <= unsigned'("0000000010") when t227 = '1' else err_code_mux_3;
-  err_code_pmux <= unsigned'("0000000011") when done_flag_next = '1' else
-      err_code_mux when cm_run = '1' else
-      unsigned'("0000000000");
+  with cm_state select err_code_pmux <=
+      unsigned'("0000000011") when "10",
+      err_code_mux when "01",
+      unsigned'("0000000000") when others;
 
   -- ==== cordic norm ====
   cordic_norm_sat_not <= not cordic_mul_ori;
@@ -3491,6 +3526,16 @@ begin
   t48 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
   t49 <= not rf0(15);
   t45 <= '1' when unsigned'(done_flag_next & t49) = unsigned'("11") else '0';
+  t70 <= '1' when arith_s0_op = unsigned'("0111") else '0';
+  t178 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
+  t179 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
+  t180 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
+  t181 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
+  t182 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
+  t183 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
+  t184 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
+  t185 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
+  t186 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
   t47 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
   t43 <= '1' when unsigned'(t41 & t42 & t37 & t40) = unsigned'("1111") else '0';
   t44 <= '1' when unsigned'(t41 & t39 & t38) = unsigned'("111") else '0';
@@ -3504,113 +3549,75 @@ begin
   gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
   gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
   gdb_r_int <= gdb_r_or_3 when gdb_from_trace = '1' else gdb_reg;
+  with gab select gdb_reg_next <=
+      unsigned'("0001110000001101") when "000000000",
+      unsigned'("0000000000000001") when "000000001",
+      unsigned'("0001000000001100") when "000000010",
+      unsigned'("1111001110101101") when "000000011",
+      unsigned'("000" & status) when "000000101",
+      err_code when "000000110",
+      cycles when "000000111",
+      h_px when "000010000",
+      h_py when "000010001",
+      h_pz when "000010010",
+      h_nx when "000010011",
+      h_ny when "000010100",
+      h_nz when "000010101",
+      h_ox when "000010110",
+      h_oy when "000010111",
+      h_oz when "000011000",
+      h_ax when "000011001",
+      h_ay when "000011010",
+      h_az when "000011011",
+      h_cur1 when "000011100",
+      h_cur2 when "000011101",
+      h_cur3 when "000011110",
+      h_cur4 when "000011111",
+      h_cur5 when "000100000",
+      h_cur6 when "000100001",
+      joint_q1 when "000110000",
+      joint_q2 when "000110001",
+      joint_q3 when "000110010",
+      joint_q4 when "000110011",
+      joint_q5 when "000110100",
+      joint_q6 when "000110101",
+      v_px when "100000000",
+      v_py when "100000001",
+      v_pz when "100000010",
+      v_nx when "100000011",
+      v_ny when "100000100",
+      rf12 when "100000101",
+      rf10 when "100000110",
+      v_oy when "100000111",
+      rf13 when "100001000",
+      v_ax when "100001001",
+      v_ay when "100001010",
+      rf11 when "100001011",
+      rf7 when "100001100",
+      v_cur2 when "100001101",
+      v_cur3 when "100001110",
+      rf14 when "100001111",
+      v_cur5 when "100010000",
+      v_cur6 when "100010001",
+      unsigned'("1111000000000000") when "100010100",
+      unsigned'("0000011100110011") when "100010101",
+      unsigned'("1111110100011111") when "100010110",
+      unsigned'("1110001100001010") when "100010111",
+      unsigned'("0001110011001101") when "100011000",
+      unsigned'("0001000000000000") when "100011001" | "100010011",
+      unsigned'("0000100000000000") when "100011010",
+      unsigned'("1111100000000000") when "100011011",
+      unsigned'("0011001001000100") when "100011100",
+      unsigned'("0000000000000100") when "100011111" | "100011110" | "100011101",
+      unsigned'("0000000000000000") when others;
   t30 <= bus_first and rd;
   t233 <= '1' when gab = unsigned'("100011111") else '0';
   t234 <= '1' when gab = unsigned'("100011110") else '0';
   t235 <= '1' when gab = unsigned'("100011101") else '0';
   gdb_reg_reduce_or_2 <= '1' when unsigned'(t235 & t234 & t233) /= 0 else '0';
-  t236 <= '1' when gab = unsigned'("100011100") else '0';
-  t237 <= '1' when gab = unsigned'("100011011") else '0';
-  t238 <= '1' when gab = unsigned'("100011010") else '0';
   t239 <= '1' when gab = unsigned'("100011001") else '0';
-  t240 <= '1' when gab = unsigned'("100011000") else '0';
-  t241 <= '1' when gab = unsigned'("100010111") else '0';
-  t242 <= '1' when gab = unsigned'("100010110") else '0';
-  t243 <= '1' when gab = unsigned'("100010101") else '0';
-  t244 <= '1' when gab = unsigned'("100010100") else '0';
   t245 <= '1' when gab = unsigned'("100010011") else '0';
   gdb_reg_reduce_or <= '1' when unsigned'(t245 & t239) /= 0 else '0';
-  t246 <= '1' when gab = unsigned'("100010001") else '0';
-  t247 <= '1' when gab = unsigned'("100010000") else '0';
-  t248 <= '1' when gab = unsigned'("100001111") else '0';
-  t249 <= '1' when gab = unsigned'("100001110") else '0';
-  t250 <= '1' when gab = unsigned'("100001101") else '0';
-  t251 <= '1' when gab = unsigned'("100001100") else '0';
-  t252 <= '1' when gab = unsigned'("100001011") else '0';
-  t253 <= '1' when gab = unsigned'("100001010") else '0';
-  t254 <= '1' when gab = unsigned'("100001001") else '0';
-  t255 <= '1' when gab = unsigned'("100001000") else '0';
-  t256 <= '1' when gab = unsigned'("100000111") else '0';
-  t257 <= '1' when gab = unsigned'("100000110") else '0';
-  t258 <= '1' when gab = unsigned'("100000101") else '0';
-  t259 <= '1' when gab = unsigned'("100000100") else '0';
-  t260 <= '1' when gab = unsigned'("100000011") else '0';
-  t261 <= '1' when gab = unsigned'("100000010") else '0';
-  t262 <= '1' when gab = unsigned'("100000001") else '0';
-  t263 <= '1' when gab = unsigned'("100000000") else '0';
-  t264 <= '1' when gab = unsigned'("000110101") else '0';
-  t265 <= '1' when gab = unsigned'("000110100") else '0';
-  t266 <= '1' when gab = unsigned'("000110011") else '0';
-  t267 <= '1' when gab = unsigned'("000110010") else '0';
-  t268 <= '1' when gab = unsigned'("000110001") else '0';
-  t269 <= '1' when gab = unsigned'("000110000") else '0';
-  t288 <= '1' when gab = unsigned'("000000111") else '0';
-  t289 <= '1' when gab = unsigned'("000000110") else '0';
-  t290 <= '1' when gab = unsigned'("000000101") else '0';
-  t291 <= '1' when gab = unsigned'("000000011") else '0';
-  t292 <= '1' when gab = unsigned'("000000010") else '0';
-  t293 <= '1' when gab = unsigned'("000000001") else '0';
-  t294 <= '1' when gab = 0 else '0';
-  gdb_reg_next <= unsigned'("0001110000001101") when t294 = '1' else
-      unsigned'("0000000000000001") when t293 = '1' else
-      unsigned'("0001000000001100") when t292 = '1' else
-      unsigned'("1111001110101101") when t291 = '1' else
-      unsigned'("000" & status) when t290 = '1' else
-      err_code when t289 = '1' else
-      cycles when t288 = '1' else
-      h_px when t287 = '1' else
-      h_py when t286 = '1' else
-      h_pz when t285 = '1' else
-      h_nx when t284 = '1' else
-      h_ny when t283 = '1' else
-      h_nz when t282 = '1' else
-      h_ox when t281 = '1' else
-      h_oy when t280 = '1' else
-      h_oz when t279 = '1' else
-      h_ax when t278 = '1' else
-      h_ay when t277 = '1' else
-      h_az when t276 = '1' else
-      h_cur1 when t275 = '1' else
-      h_cur2 when t274 = '1' else
-      h_cur3 when t273 = '1' else
-      h_cur4 when t272 = '1' else
-      h_cur5 when t271 = '1' else
-      h_cur6 when t270 = '1' else
-      joint_q1 when t269 = '1' else
-      joint_q2 when t268 = '1' else
-      joint_q3 when t267 = '1' else
-      joint_q4 when t266 = '1' else
-      joint_q5 when t265 = '1' else
-      joint_q6 when t264 = '1' else
-      v_px when t263 = '1' else
-      v_py when t262 = '1' else
-      v_pz when t261 = '1' else
-      v_nx when t260 = '1' else
-      v_ny when t259 = '1' else
-      rf12 when t258 = '1' else
-      rf10 when t257 = '1' else
-      v_oy when t256 = '1' else
-      rf13 when t255 = '1' else
-      v_ax when t254 = '1' else
-      v_ay when t253 = '1' else
-      rf11 when t252 = '1' else
-      rf7 when t251 = '1' else
-      v_cur2 when t250 = '1' else
-      v_cur3 when t249 = '1' else
-      rf14 when t248 = '1' else
-      v_cur5 when t247 = '1' else
-      v_cur6 when t246 = '1' else
-      unsigned'("1111000000000000") when t244 = '1' else
-      unsigned'("0000011100110011") when t243 = '1' else
-      unsigned'("1111110100011111") when t242 = '1' else
-      unsigned'("1110001100001010") when t241 = '1' else
-      unsigned'("0001110011001101") when t240 = '1' else
-      unsigned'("0001000000000000") when gdb_reg_reduce_or = '1' else
-      unsigned'("0000100000000000") when t238 = '1' else
-      unsigned'("1111100000000000") when t237 = '1' else
-      unsigned'("0011001001000100") when t236 = '1' else
-      unsigned'("0000000000000100") when gdb_reg_reduce_or_2 = '1' else
-      unsigned'("0000000000000000");
   t314 <= '1' when gab = unsigned'("100100000") else '0';
   t315 <= '1' when gab = unsigned'("100100001") else '0';
   t316 <= '1' when gab = unsigned'("100101010") else '0';
@@ -3743,18 +3750,19 @@ begin
   -- ==== rp ====
   rp_en <= gdb_from_trace_next when t30 = '1' else '0';
   t430 <= gab(7 downto 0) - unsigned'("00000000");
-  rp_addr_pmux <= unsigned'("01110000") when t419 = '1' else
-      unsigned'("01100111") when t420 = '1' else
-      unsigned'("01100001") when t421 = '1' else
-      unsigned'("01100010") when t422 = '1' else
-      unsigned'("01001011") when t423 = '1' else
-      unsigned'("01011010") when t424 = '1' else
-      unsigned'("00110100") when t425 = '1' else
-      unsigned'("00101111") when t426 = '1' else
-      unsigned'("00100010") when t427 = '1' else
-      unsigned'("00100000") when t428 = '1' else
-      unsigned'("00100001") when t429 = '1' else
-      t430;
+  with gab select rp_addr_pmux <=
+      unsigned'("01110000") when "001001010",
+      unsigned'("01100111") when "001001001",
+      unsigned'("01100001") when "001001000",
+      unsigned'("01100010") when "001000111",
+      unsigned'("01001011") when "001000110",
+      unsigned'("01011010") when "001000101",
+      unsigned'("00110100") when "001000100",
+      unsigned'("00101111") when "001000011",
+      unsigned'("00100010") when "001000010",
+      unsigned'("00100000") when "001000001",
+      unsigned'("00100001") when "001000000",
+      t430 when others;
   rp_addr <= rp_addr_pmux when t30 = '1' else t430;
 
   process (clk) is

@@ -321,6 +321,8 @@ def test_vhdl_has_nothing_xst_rejects(design):
 def test_vhdl_analyses_with_ghdl(design, tmp_path):
     # verilog_to_vhdl already did this; repeat it here so the proof does not rest on that code
     # (and under --std=08, which a cocotb GHDL run may use)
+    # the Switch ROM comes out as a selected assignment, so the GHDL-vs-Icarus run covers it
+    assert "with sel select r_next <=" in design["vhdl"]
     (tmp_path / "d.vhd").write_text(design["vhdl"])
     for std in ("--std=93c", "--std=08"):
         for f in tmp_path.glob("*.cf"):

@@ -14,7 +14,15 @@ from pathlib import Path
 import pytest
 
 from ikcordic.emit import EmitError
-from ikcordic.emit.equiv import DESIGNS, _Mul, ghdl_synth, main, pair_multipliers, prove
+from ikcordic.emit.equiv import (
+    DESIGNS,
+    _Mul,
+    ghdl_synth,
+    main,
+    pair_multipliers,
+    prove,
+    repair_ghdl_verilog,
+)
 
 GEN = Path(__file__).resolve().parents[2] / "gen"
 
@@ -78,3 +86,22 @@ def test_cli_reports_missing_files_without_a_traceback(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "error:" in err and "make generate" in err and "Traceback" not in err
     assert not (tmp_path / "o").exists()
+
+
+def test_ghdl_verilog_writer_bugs_are_repaired():
+    verilog = ("  assign n1_o = a + \"0101\";\n"
+               "  assign n2_o = $signed(x) >> n3_o;\n"
+               "  assign n4_o = y >> 2;\n"
+               "  always @*\n"
+               "    case (n5_o)\n"
+               "      2'b10: n6_o <= k;\n"
+               "      2'b01: n6_o <= 1'b1;\n"
+               "    endcase\n")
+    netlist = "  with n5_o select n6_o <=\n    k when \"10\",\n    '1' when \"01\",\n" \
+              "    '0' when others;\n"
+    fixed = repair_ghdl_verilog(verilog, netlist)
+    assert "a + 4'b0101;" in fixed
+    assert "$signed(x) >>> n3_o;" in fixed and "y >> 2;" in fixed      # only the signed one
+    assert "      default: n6_o <= 1'b0;\n    endcase" in fixed
+    with pytest.raises(EmitError, match="no 'when others' value for n6_o"):
+        repair_ghdl_verilog(verilog, "")

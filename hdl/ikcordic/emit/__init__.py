@@ -46,12 +46,13 @@ def find_tool(name: str) -> str:
     return path
 
 
-def run_tool(tool: str, argv: list[str], cwd: Path, what: str, *, stdout_only: bool = False) -> str:
+def run_tool(tool: str, argv: list[str], cwd: Path, what: str, *, stdout_only: bool = False,
+             timeout: float = 900) -> str:
     """Run a tool in ``cwd``; return its output (``stdout_only``: without what it wrote to
     stderr, for a tool that writes its result to stdout), or raise EmitError with the output."""
     try:
         proc = subprocess.run([find_tool(tool), *argv], cwd=cwd, capture_output=True,
-                              text=True, timeout=900)
+                              text=True, timeout=timeout)
     except subprocess.TimeoutExpired as exc:
         raise EmitError(tool, f"{what}: timed out", str(exc.stdout or "")) from None
     log = proc.stdout + proc.stderr

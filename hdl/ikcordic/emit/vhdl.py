@@ -352,8 +352,13 @@ class _Writer:
                 self._mem(cname, cell)
             else:
                 self._reads = set()
-                expr = _simplify(self._comb_assigned(cname, cell))
-                stmt = f"  {cell['_sig']} <={chr(10) + '      ' if expr.startswith('--') else ' '}{expr};"
+                selected = self._selected(cell) if cell["type"] == "$pmux" else None
+                if selected:
+                    stmt = selected
+                else:
+                    expr = _simplify(self._comb_assigned(cname, cell))
+                    stmt = (f"  {cell['_sig']} <={chr(10) + '      ' if expr.startswith('--') else ' '}"
+                            f"{expr};")
                 self.deps[cell["_sig"]] = self._reads
                 self._reads = None
                 self.comb.append((cell["_sig"], _wrap_line(stmt)))
@@ -523,6 +528,66 @@ class _Writer:
             op = {"$eq": "=", "$ne": "/=", "$lt": "<", "$le": "<=", "$gt": ">", "$ge": ">="}[t]
             return self._flag(f"{ea} {op} {eb}", yw)
         raise EmitError("vhdl", f"unsupported cell {cname} of type {t}")
+
+    def _cell_of_bit(self, bit):
+        d = self.driver.get(bit)
+        return self.cell_of.get(d[1]) if d and d[0] == "pbit" else None
+
+    def _decoded(self, bit):
+        """(subject bits, values) if ``bit`` is "subject == one of values" for constants:
+        ``$eq`` with a constant, ``$logic_not`` (== 0), or a ``$reduce_or`` of such terms on
+        one subject (a case with several choices); None otherwise."""
+        cell = self._cell_of_bit(bit)
+        if cell is None:
+            return None
+        ports, t = cell["connections"], cell["type"]
+        if t == "$logic_not":
+            return tuple(ports["A"]), [0]
+        if t == "$reduce_or":
+            terms = [self._decoded(b) for b in ports["A"]]
+            if not terms or None in terms or len({subj for subj, _ in terms}) != 1:
+                return None
+            return terms[0][0], [v for _, vs in terms for v in vs]
+        if t != "$eq" or _param(cell, "A_SIGNED", 0) or _param(cell, "B_SIGNED", 0):
+            return None
+        const = [p for p in ("A", "B") if all(isinstance(x, str) for x in ports[p])]
+        if len(const) != 1:
+            return None
+        subject, value = ports["B" if const[0] == "A" else "A"], "".join(ports[const[0]])
+        if len(value) > len(subject) or "x" in value or "z" in value:
+            return None
+        return tuple(subject), [int(value[::-1], 2)]
+
+    def _selected(self, cell: dict) -> str | None:
+        """A ``$pmux`` whose selects each compare one whole signal with constants (an address
+        decode, a case ROM) as a selected signal assignment (``with s select``): its choices
+        exclude each other, which a ``when ... else`` chain does not tell a synthesis tool
+        (XST would build a priority chain). None if the form does not apply."""
+        conn = cell["connections"]
+        decoded = [self._decoded(s) for s in conn["S"]]
+        if None in decoded or len({subj for subj, _ in decoded}) != 1:
+            return None
+        values = [v for _, vs in decoded for v in vs]
+        if len(set(values)) != len(values):
+            return None
+        subject = decoded[0][0]
+        name = self.vec(list(subject))
+        if not re.fullmatch(r"[A-Za-z]\w*", name):     # VHDL-93: a locally static subtype
+            return None
+        w, one = len(subject), len(conn["Y"]) == 1
+        rom = self.rom_of.get(tuple(conn["Y"]))
+        width = _param(cell, "WIDTH")
+        lines = [f"  with {name} select {cell['_sig']} <="]
+        for k, (_, vs) in enumerate(decoded):
+            alt = conn["B"][k * width:(k + 1) * width]
+            if rom and all(isinstance(x, str) for x in alt):     # a ROM word: say it
+                word = int("".join(reversed(alt)).replace("x", "0"), 2)
+                lines.append(f"      -- {rom} {vs[0]}: {self.annotate[rom](word)}")
+            text = self.bit(alt[0]) if one else self.vec(alt)
+            lines.append(f"      {text} when " + " | ".join(f'"{v:0{w}b}"' for v in vs) + ",")
+        other = self.bit(conn["A"][0]) if one else self.vec(conn["A"])
+        lines.append(f"      {other} when others;")
+        return "\n".join(lines)
 
     def _compared_with(self, bit) -> int | None:
         """The constant a select bit compares a signal with (the address of a ROM word)."""
