@@ -697,7 +697,7 @@ class _Writer:
             out.append(f"  type {tname} is array (0 to {depth - 1}) of "
                        f"unsigned({width - 1} downto 0);")
             nonzero = [f'{i} => "{r}"' for i, r in enumerate(rows) if "1" in r]
-            init = ", ".join(nonzero + [f"others => (others => '0')"])
+            init = ", ".join(nonzero + ["others => (others => '0')"])
             out.append(f"  signal {name} : {tname} := ({init});")
         for name, width, value in sorted(self.decls, key=lambda d: _natural(d[0])):
             if width == 1:
