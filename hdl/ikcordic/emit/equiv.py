@@ -259,7 +259,8 @@ def _side(tag: str, file: str, top: str, muls: list[tuple[str, int]],
     for k, (product, width) in enumerate(muls):
         # A shared public name for the paired products: equiv_make puts $equiv on it.
         lines += [f"add -wire ikc_mul{k} {width}", f"connect -set ikc_mul{k} {product}"]
-    lines += [f"rename {old} {new}" for old, new in renames]
+    if renames:       # rename works inside the current module only
+        lines += [f"cd {top}", *(f"rename {old} {new}" for old, new in renames), "cd .."]
     lines += ["opt_clean", f"rename {top} {tag}", f"design -stash {tag}"]
     return "\n".join(lines)
 
@@ -365,6 +366,8 @@ def main(argv: list[str] | None = None) -> int:
             with tempfile.TemporaryDirectory(prefix=f"ikcordic-equiv-{design}-") as tmp:
                 r = prove(design, v, vhd, Path(tmp))
             results.append(r)
+            print(f"{design}: {'equal' if r.ok else 'NOT proven'} ({r.proven} obligations "
+                  f"proven, {r.unproven} unproven, {r.seconds:.0f} s)", flush=True)
             args.out.mkdir(parents=True, exist_ok=True)
             (args.out / f"{design}.json").write_text(json.dumps(
                 asdict(r) | {"equal": r.ok, "tools": versions}, indent=2) + "\n")
