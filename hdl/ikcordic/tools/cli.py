@@ -28,7 +28,7 @@ from ikcordic.simulate.run import SimulationError
 from ikcordic.tools.csvio import CsvError, Table, format_number, read_table, write_table
 from ikcordic.tools.follow import follow_seeded
 
-__all__ = ["main", "MODELS"]
+__all__ = ["main", "MODELS", "ik_output"]
 
 
 class UsageError(ValueError):
@@ -121,6 +121,13 @@ def _rows_with(table: Table, header, idx, values: list[list[str]]) -> list[list[
     return out
 
 
+def ik_output(table: Table, q, status) -> tuple[list[str], list[list[str]]]:
+    """The ``ik`` command's output table: the input rows with q1..q6 and status set."""
+    header, idx = _with_columns(table, JOINT_COLUMNS + ("status",))
+    values = [[format_number(x) for x in qi] + [s] for qi, s in zip(q, status_names(status))]
+    return header, _rows_with(table, header, idx, values)
+
+
 def cmd_fk(args) -> int:
     robot = Robot.load(args.robot)
     _check_output(args.output)
@@ -149,9 +156,7 @@ def cmd_ik(args) -> int:
         current[present] = cur[present]
     q, status = solver.solve(p, R, current, args.follow)
     names = status_names(status)
-    header, idx = _with_columns(table, JOINT_COLUMNS + ("status",))
-    values = [[format_number(x) for x in qi] + [s] for qi, s in zip(q, names)]
-    write_table(args.output, header, _rows_with(table, header, idx, values))
+    write_table(args.output, *ik_output(table, q, status))
     if not args.quiet:
         counts = Counter(names)
         print(f"ikcordic ik: {n} rows: "

@@ -1,0 +1,13 @@
+/* The system's memory map, the one definition: the firmware and its linker script include
+   it, and ikcordic.simulate.system reads it to set sim/system/system_top.v's parameters and
+   to place the job. Plain "#define NAME 0xHEX" lines only. */
+#ifndef MEMMAP_H
+#define MEMMAP_H
+
+#define SYS_RAM_BASE    0x00000000  /* on-chip RAM: code, data, stack ... */
+#define SYS_RAM_BYTES   0x00040000  /* 256 KiB */
+#define SYS_JOB_BASE    0x00020000  /* ... and, from here to the end, the job (poses) */
+#define SYS_IKC_BASE    0x10000000  /* co-processor: register a at SYS_IKC_BASE + 4 a */
+#define SYS_RESULT_BASE 0x20000000  /* result port: +0 data, +4 mark, +8 exit */
+
+#endif

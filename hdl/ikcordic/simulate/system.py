@@ -1,0 +1,301 @@
+"""The system simulation: PicoRV32 running the firmware of ``firmware/`` with the co-processor
+on its bus (``sim/system/``), built with Verilator and run from Python.
+
+- :func:`build_firmware` compiles the two programs (``firmware/Makefile``, Debian's RISC-V
+  GCC and picolibc) into RAM images;
+- :func:`build_model` makes the Verilator executable of ``sim/system/system_top.v`` with the
+  committed ``gen/verilog/ikcordic_top.v`` and PicoRV32 from ``pythondata-cpu-picorv32``
+  (once per set of sources: a stamp holds their hash);
+- :func:`run` loads a program and a job (:func:`write_job`), clocks the system to the
+  firmware's exit and parses the testbench's log (``sim/system/harness.cpp``) into a
+  :class:`Run`: per pose the status, the CPU's cycle count of the IK call, the joints, and
+  the co-processor's bus accesses during the call.
+
+The memory map is ``firmware/memmap.h``'s (:func:`memory_map`), the record layout
+``firmware/system.h``'s.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib.metadata
+import os
+import re
+import shutil
+import struct
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ikcordic.simulate.run import SimulationError, build_environment, setup_verilator
+
+__all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "memory_map", "toolchain_check",
+           "build_firmware", "build_model", "write_job", "run", "PROGRAMS", "JOB_MAGIC",
+           "RESULT_MAGIC", "RECORD_WORDS"]
+
+PROGRAMS = ("ik_soft", "ik_coproc")
+CROSS_GCC = "riscv64-unknown-elf-gcc"
+PICOLIBC_SPECS = Path("/usr/lib/picolibc/riscv64-unknown-elf/picolibc.specs")
+# firmware/system.h
+JOB_MAGIC = 0x4A4B4349
+RESULT_MAGIC = 0x524B4349
+RECORD_WORDS = 15
+MARK_BEGIN, MARK_END = 1, 2
+JOB_HEADER = struct.Struct("<II4d6d")
+EXIT_CODES = {0: "ran through the job", 1: "the job is malformed or too large",
+              2: "the co-processor's ID register does not read IKC_ID_MAGIC"}
+
+
+class SystemSimError(RuntimeError):
+    """The system cannot be built or a run failed; the message says what and where."""
+
+
+def _sources(root: Path) -> dict[str, Path]:
+    files = {"top": root / "sim/system/system_top.v", "bridge": root / "sim/system/ikc_bridge.v",
+             "harness": root / "sim/system/harness.cpp",
+             "coproc": root / "gen/verilog/ikcordic_top.v",
+             "memmap": root / "firmware/memmap.h"}
+    missing = [str(p) for p in files.values() if not p.is_file()]
+    if missing:
+        raise SystemSimError(f"not found: {', '.join(missing)} (run from the repository's root, "
+                           f"or give its path)")
+    try:
+        import pythondata_cpu_picorv32 as pico
+    except ImportError:
+        raise SystemSimError("the PyPI package pythondata-cpu-picorv32 is not installed "
+                           "(make .venv/.installed installs it)") from None
+    files["cpu"] = Path(pico.data_location) / "picorv32.v"
+    return files
+
+
+def memory_map(root: Path) -> dict[str, int]:
+    """``#define SYS_NAME 0xHEX`` of firmware/memmap.h -> {"RAM_BASE": ..., ...}."""
+    text = (root / "firmware/memmap.h").read_text()
+    out = {m[1]: int(m[2], 16) for m in re.finditer(r"^#define SYS_(\w+)\s+0x([0-9A-Fa-f]+)",
+                                                    text, re.M)}
+    need = {"RAM_BASE", "RAM_BYTES", "JOB_BASE", "IKC_BASE", "RESULT_BASE"}
+    if not need <= out.keys():
+        raise SystemSimError(f"firmware/memmap.h lacks {', '.join(sorted(need - out.keys()))}")
+    return out
+
+
+def toolchain_check() -> None:
+    """Refuse, naming the Debian packages, when the RISC-V compiler or picolibc is missing."""
+    if shutil.which(CROSS_GCC) is None or not PICOLIBC_SPECS.is_file():
+        raise SystemSimError(f"{CROSS_GCC} or picolibc is missing: apt-get install "
+                           f"gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf (make system "
+                           f"installs them when run as root)")
+
+
+def _hex_words(data: bytes, word_address: int = 0) -> str:
+    """$readmemh text of little-endian 32-bit words, starting at ``word_address``."""
+    data += b"\0" * (-len(data) % 4)
+    words = struct.unpack(f"<{len(data) // 4}I", data)
+    return f"@{word_address:X}\n" + "".join(f"{w:08X}\n" for w in words)
+
+
+def build_firmware(root: Path, out: Path) -> dict[str, Path]:
+    """Both programs as $readmemh images; returns {program: hex file}."""
+    toolchain_check()
+    out.mkdir(parents=True, exist_ok=True)
+    cmd = ["make", "-s", "-C", str(root / "firmware"), f"O={out.resolve()}",
+           f"GEN={(root / 'gen').resolve()}", f"README={(root / 'README.md').resolve()}"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode:
+        raise SystemSimError(f"building the firmware failed:\n{r.stdout}{r.stderr}")
+    images = {}
+    for prog in PROGRAMS:
+        hexfile = out / f"{prog}.hex"
+        hexfile.write_text(_hex_words((out / f"{prog}.bin").read_bytes()))
+        images[prog] = hexfile
+    return images
+
+
+def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True) -> Path:
+    """The Verilator executable of the system (reused while its inputs are unchanged). With
+    ``coproc=False`` the host alone (no co-processor on the bus): for programs that never
+    touch it, cycle for cycle the same as the whole system and many times faster to
+    simulate."""
+    if not 0 <= wait_states <= 7:
+        raise SystemSimError(f"wait states {wait_states}: use 0..7 (what the co-processor is "
+                             f"tested for)")
+    files = _sources(root)
+    mm = memory_map(root)
+    setup_verilator()
+    params = {"RAM_BASE": mm["RAM_BASE"], "RAM_BYTES": mm["RAM_BYTES"],
+              "IKC_BASE": mm["IKC_BASE"], "RESULT_BASE": mm["RESULT_BASE"],
+              "WAIT_STATES": wait_states, "COPROC": int(coproc)}
+    exe = out / "obj" / "Vsystem_top"
+    if not coproc:
+        del files["coproc"]
+    digest = hashlib.sha256(b"".join(p.read_bytes() for p in files.values()) + repr(
+        (params, importlib.metadata.version("verilator"))).encode()).hexdigest()
+    stamp = out / ".build-stamp"
+    if exe.is_file() and stamp.is_file() and stamp.read_text() == digest:
+        return exe
+    out.mkdir(parents=True, exist_ok=True)
+    stamp.unlink(missing_ok=True)
+    cmd = ["verilator", "--cc", "--exe", "--build", "-O3", "--x-assign", "fast",
+           "--x-initial", "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style",
+           "--top-module", "system_top", "--Mdir", str(out / "obj"), "-o", "Vsystem_top",
+           "-j", "2"]
+    cmd += [f"-G{k}={v}" for k, v in params.items()]
+    cmd += [str(files[k]) for k in ("top", "bridge", "cpu") + ("coproc",) * coproc
+            + ("harness",)]
+    log = out / "build.log"
+    with build_environment("verilator"), open(log, "w") as fh:
+        r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT)
+    if r.returncode or not exe.is_file():
+        raise SystemSimError(f"building the system with Verilator failed (log: {log})")
+    stamp.write_text(digest)
+    return exe
+
+
+def write_job(path: Path, root: Path, links, q0, pose_vectors) -> None:
+    """The job of firmware/system.h: links l1..l4, q0 and (N, 12) pose vectors, as a $readmemh
+    image placed at SYS_JOB_BASE."""
+    mm = memory_map(root)
+    v = np.ascontiguousarray(pose_vectors, dtype="<f8").reshape(-1, 12)
+    room = (mm["RAM_BASE"] + mm["RAM_BYTES"] - mm["JOB_BASE"] - JOB_HEADER.size) // 96
+    if len(v) > room:
+        raise SystemSimError(f"{len(v)} poses do not fit the job area: at most {room} per run")
+    data = JOB_HEADER.pack(JOB_MAGIC, len(v), *map(float, links), *map(float, q0)) + v.tobytes()
+    path.write_text(_hex_words(data, (mm["JOB_BASE"] - mm["RAM_BASE"]) // 4))
+
+
+@dataclass
+class Access:
+    """One co-processor access seen from the CPU: mem_valid first seen at edge ``valid``,
+    mem_ready at edge ``ready``."""
+    valid: int
+    ready: int
+    write: bool
+    address: int
+    data: int
+    strobe_edges: int
+
+    @property
+    def cycles(self) -> int:
+        """Clocks the CPU waited for the access (mem_valid high)."""
+        return self.ready - self.valid + 1
+
+
+@dataclass
+class Pose:
+    index: int
+    status: int
+    cycles: int                 # the CPU's cycle counter around the IK call
+    q: np.ndarray               # (6,), NaN where there is no solution
+    begin: int = 0              # edges of the marks around the call
+    end: int = 0
+    accesses: list = field(default_factory=list)
+    done: list = field(default_factory=list)    # edges the done line rose, during the call
+    err: list = field(default_factory=list)
+
+
+@dataclass
+class Run:
+    program: str
+    poses: list
+    exit_code: int | None
+    edges: int                  # clock edges to the exit
+    violations: list            # (edge, text): host-bus rules broken
+    fatal: str | None           # why the run stopped early, if it did
+    seconds: float = 0.0
+
+    @property
+    def q(self) -> np.ndarray:
+        return np.array([p.q for p in self.poses]).reshape(-1, 6)
+
+    @property
+    def status(self) -> np.ndarray:
+        return np.array([p.status for p in self.poses], dtype=np.int64)
+
+    @property
+    def cycles(self) -> np.ndarray:
+        return np.array([p.cycles for p in self.poses], dtype=np.int64)
+
+
+def _parse(program: str, text: str) -> Run:
+    words, violations, fatal, exit_code, last = [], [], None, None, 0
+    marks, accesses, done, err = [], [], [], []
+    for line in text.splitlines():
+        kind, rest = line[:1], line[2:].split(" ", 1)
+        edge = int(rest[0])
+        last = max(last, edge)
+        arg = rest[1] if len(rest) > 1 else ""
+        if kind == "R":
+            words.append(int(arg, 16))
+        elif kind == "M":
+            marks.append((edge, int(arg, 16)))
+        elif kind == "X":
+            exit_code = int(arg, 16)
+        elif kind == "A":
+            ready, rw, addr, data, edges = arg.split()
+            accesses.append(Access(edge, int(ready), rw == "w", int(addr, 16), int(data, 16),
+                                   int(edges)))
+        elif kind == "D":
+            done.append(edge)
+        elif kind == "E":
+            err.append(edge)
+        elif kind == "V":
+            violations.append((edge, arg))
+        elif kind == "F":
+            fatal = arg
+    poses = []
+    if len(words) >= 2 and words[0] == RESULT_MAGIC:
+        body = words[2:]
+        for k in range(len(body) // RECORD_WORDS):
+            w = body[k * RECORD_WORDS:(k + 1) * RECORD_WORDS]
+            q = np.array(struct.unpack("<6d", struct.pack("<12I", *w[3:])))
+            poses.append(Pose(index=w[0], status=w[1], cycles=w[2], q=q))
+        # Group the bus events by the marks around each call.
+        begins = [e for e, m in marks if m == MARK_BEGIN]
+        ends = [e for e, m in marks if m == MARK_END]
+        for p, b, e in zip(poses, begins, ends):
+            p.begin, p.end = b, e
+            p.accesses = [a for a in accesses if b <= a.valid <= e]
+            p.done = [d for d in done if b <= d <= e]
+            p.err = [d for d in err if b <= d <= e]
+    return Run(program, poses, exit_code, last, violations, fatal)
+
+
+def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: str = "",
+        wait_states: int = 3, max_cycles: int = 2_000_000_000) -> Run:
+    """One program over a job of ``expect`` poses; raises SystemSimError when the run does
+    not end by the firmware's exit with code 0, breaks a bus rule or does not return one
+    record per pose."""
+    import time
+    cmd = [str(exe), f"+firmware={image}", f"+job={job}", f"+log={log}",
+           f"+max_cycles={max_cycles}", f"+wait_states={wait_states}"]
+    t = time.perf_counter()
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    seconds = time.perf_counter() - t
+    if not log.is_file():
+        raise SystemSimError(f"{program}: the simulation wrote no log (exit {r.returncode}): "
+                           f"{r.stderr.strip()}")
+    res = _parse(program or image.stem, log.read_text())
+    res.seconds = seconds
+    problems = []
+    if res.fatal:
+        problems.append(f"stopped: {res.fatal}")
+    if res.violations:
+        e, what = res.violations[0]
+        problems.append(f"{len(res.violations)} host-bus rule(s) broken, first at edge {e}: "
+                        f"{what}")
+    if res.exit_code not in (None, 0):
+        problems.append(f"the firmware exited with {res.exit_code} "
+                        f"({EXIT_CODES.get(res.exit_code, 'unknown code')})")
+    elif res.exit_code is None and not res.fatal:
+        problems.append("the simulation ended without the firmware's exit")
+    if not problems and ([p.index for p in res.poses] != list(range(expect))
+                         or any(not p.end for p in res.poses)):
+        problems.append(f"{len(res.poses)} records for {expect} poses, or marks missing")
+    if r.returncode and not problems:
+        problems.append(f"the simulator exited with {r.returncode}: {r.stderr.strip()}")
+    if problems:
+        raise SystemSimError(f"{res.program}: " + "; ".join(problems) + f" (log: {log})")
+    return res
+

@@ -1,0 +1,85 @@
+// PicoRV32 native memory interface -> the co-processor's host bus (GAB/GDB, cs/rd/wr, hold).
+//
+// One co-processor register per 32-bit word: CPU byte address base + 4 a is register a. A
+// 16-bit register behind a 32-bit bus cannot sit at a 2-byte stride here, because PicoRV32
+// puts only word addresses on its bus (mem_addr[1:0] = 0 for every load), so the halfword a
+// load wants is not visible outside the CPU. Stores must cover the low halfword
+// (wstrb[1:0] = 2'b11: sh or sw at base + 4 a); any other store is not passed on and sets
+// `misuse` (sticky), which the testbench reports.
+//
+// Timing, as the paper's AT91M40800 with programmable wait states drives the bus (and as
+// ikcordic.simulate.bus.HostBus does): the strobe is high for 1 + WAIT_STATES clock edges
+// and until `hold` is seen low at an edge, then low for at least one edge before the next
+// access; gab and gdb_w are stable while the strobe is high. The CPU sees mem_ready one
+// clock after the strobe drops, with gdb_r as it was at the strobe's last edge.
+module ikc_bridge #(
+    parameter integer WAIT_STATES = 3,
+    parameter integer ADDR_BITS = 9
+) (
+    input  wire                 clk,
+    input  wire                 rst,
+    // CPU side: `valid` is mem_valid qualified by the address decoder
+    input  wire                 valid,
+    input  wire [31:0]          addr,
+    input  wire [31:0]          wdata,
+    input  wire [3:0]           wstrb,
+    output reg                  ready,
+    output reg  [31:0]          rdata,
+    // co-processor side
+    output reg  [ADDR_BITS-1:0] gab,
+    output reg  [15:0]          gdb_w,
+    input  wire [15:0]          gdb_r,
+    output reg                  cs,
+    output reg                  rd,
+    output reg                  wr,
+    input  wire                 hold,
+    output reg                  misuse
+);
+    localparam IDLE = 2'd0, STROBE = 2'd1, ACK = 2'd2;
+    reg [1:0] state;
+    reg [7:0] edges;     // edges the strobe has been high for, less one
+
+    always @(posedge clk) begin
+        if (rst) begin
+            state <= IDLE;
+            ready <= 1'b0;
+            rdata <= 32'd0;
+            gab <= {ADDR_BITS{1'b0}};
+            gdb_w <= 16'd0;
+            {cs, rd, wr} <= 3'b000;
+            edges <= 8'd0;
+            misuse <= 1'b0;
+        end else begin
+            ready <= 1'b0;
+            case (state)
+                IDLE:
+                    if (valid) begin
+                        if (wstrb != 4'b0000 && wstrb[1:0] != 2'b11) begin
+                            misuse <= 1'b1;       // not a store of the low halfword: dropped
+                            ready <= 1'b1;
+                            state <= ACK;
+                        end else begin
+                            gab <= addr[ADDR_BITS+1:2];
+                            gdb_w <= wdata[15:0];
+                            cs <= 1'b1;
+                            rd <= wstrb == 4'b0000;
+                            wr <= wstrb != 4'b0000;
+                            edges <= 8'd0;
+                            state <= STROBE;
+                        end
+                    end
+                STROBE:
+                    if (edges >= WAIT_STATES && !hold) begin
+                        {cs, rd, wr} <= 3'b000;
+                        rdata <= {16'd0, gdb_r};
+                        ready <= 1'b1;
+                        state <= ACK;
+                    end else if (edges != 8'hFF) begin
+                        edges <= edges + 8'd1;
+                    end
+                default:           // ACK: the CPU takes mem_ready and drops mem_valid
+                    state <= IDLE;
+            endcase
+        end
+    end
+endmodule
