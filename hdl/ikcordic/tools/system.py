@@ -45,7 +45,7 @@ from ikcordic.simulate.solver import default_cache
 from ikcordic.tools.csvio import read_table, write_table
 
 __all__ = ["PAPER_SYSTEM", "FLOAT_TOL_RAD", "CROSS_CHECK_POSES", "SystemCheckError",
-           "model_dir", "breakdown", "run_experiment", "format_table", "main"]
+           "model_dir", "breakdown", "run_experiment", "run_programs", "format_table", "main"]
 
 #: The paper's figures (AT91M40800 at 48 MHz, three wait states): not measured here.
 PAPER_SYSTEM = {"clock_mhz": 48.0, "wait_states": 3, "software_ms": 17.6, "period_ms": 7.5,
@@ -78,14 +78,17 @@ def _model(root: Path, coproc: bool, wait_states: int) -> Path:
         return sysim.build_model(root, d, wait_states=wait_states, coproc=coproc)
 
 
-def breakdown(pose: sysim.Pose) -> dict:
+def breakdown(pose: sysim.Pose) -> dict | None:
     """Where one ikc_solve() call's cycles go, from its bus accesses: ``writes`` the 18 input
     writes and the Start write (CPU clocks with the access pending), ``computing`` from the
     end of the Start write to the end of the STATUS read that saw DONE or ERR (the host
     waiting, polls included), ``reads`` the joint reads, ``driver`` the rest (the C code:
-    double <-> Q3.12 conversions, loops, call)."""
+    double <-> Q3.12 conversions, loops, call). None for a pose that was not started (a
+    value did not fit the format)."""
     acc = pose.accesses
     starts = [i for i, a in enumerate(acc) if a.write and a.address == Reg.CONTROL]
+    if not starts:
+        return None
     if len(starts) != 1:
         raise SystemCheckError(f"pose {pose.index}: {len(starts)} writes of CONTROL in one call")
     s = starts[0]
@@ -97,12 +100,13 @@ def breakdown(pose: sysim.Pose) -> dict:
     writes = sum(a.cycles for a in acc[:s + 1] if a.write and a.address in WRITES | {Reg.CONTROL})
     reads = sum(a.cycles for a in acc[e + 1:] if not a.write and a.address in JOINT_READS)
     computing = acc[e].ready - acc[s].ready
+    end_edges = pose.done + pose.err
     out = {"writes": writes, "computing": computing, "reads": reads,
            "driver": pose.cycles - writes - computing - reads,
            "accesses": len(acc), "polls": sum(1 for a in acc[s + 1:e + 1]
                                               if a.address == Reg.STATUS),
            # the co-processor takes Start at the first edge of the strobe (edge valid + 1)
-           "start_to_end": (pose.done[0] - (acc[s].valid + 1)) if pose.done else None}
+           "start_to_end": (end_edges[0] - (acc[s].valid + 1)) if end_edges else None}
     if out["driver"] < 0:
         raise SystemCheckError(f"pose {pose.index}: the bus accesses take more cycles "
                                f"({pose.cycles - out['driver']}) than the call ({pose.cycles})")
@@ -128,47 +132,84 @@ def _ee_errors_mm(robot, p, q):
             "mean_mm": float(e[ok].mean()) if ok.any() else None, "solved": int(ok.sum())}
 
 
+def _float_reference(path: Path):
+    """Joints (NaN rows where empty) and status names of an ``ikcordic ik`` output CSV."""
+    ref = read_table(str(path), required=JOINT_COLUMNS + ("status",))
+    q, present = ref.numbers(JOINT_COLUMNS, allow_empty_rows=True)
+    q[~present] = np.nan
+    return q, [row[ref.column_index("status")] for row in ref.rows]
+
+
 def run_experiment(out: Path, points: int = 400, wait_states: int = 3, root: Path = Path("."),
                    progress: bool = True) -> dict:
-    """Both programs over the circle, the checks, the figures; returns the JSON document
-    (raises SystemCheckError or sysim.SystemSimError when something fails)."""
+    """Both programs over the paper's circle (``ikcordic circle --points``): see
+    :func:`run_programs`."""
+    out.mkdir(parents=True, exist_ok=True)
+    circle = out / "circle.csv"
+    _cli("circle", "--points", str(points), "-o", str(circle))
+    doc = run_programs(circle, out, wait_states, root, progress=progress)
+    doc["command"] = "make system" + ("" if points == 400 else
+                                      f" SYSTEM_ARGS='--points {points}'")
+    (out / "system.json").write_text(json.dumps(doc, indent=1) + "\n")
+    (out / "system.txt").write_text(format_table(doc) + "\n")
+    return doc
+
+
+def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = Path("."),
+                 host_alone: bool = True, progress: bool = True) -> dict:
+    """Both programs over the poses of ``poses_csv`` (as ``ikcordic ik --follow`` reads it),
+    the checks and the figures; returns the JSON document, whose ``checks`` say what failed
+    (raises sysim.SystemSimError when a run fails). With ``host_alone``, (a) runs on the host
+    without the co-processor (fast) and, for its first poses, on the whole system too."""
     tell = say if progress else (lambda msg: None)
     t_start = time.perf_counter()
     robot = Robot.load("paper")
     out.mkdir(parents=True, exist_ok=True)
-    circle, fixed_csv, float_csv = out / "circle.csv", out / "fixed.csv", out / "float.csv"
-    tell(f"the circle ({points} points) and the reference models (ikcordic ik --follow)")
-    _cli("circle", "--points", str(points), "-o", str(circle))
-    _cli("ik", "--model", "fixed", "--follow", "--quiet", str(circle), "-o", str(fixed_csv))
-    _cli("ik", "--follow", "--quiet", str(circle), "-o", str(float_csv))
-    table = read_table(str(circle), required=POSE_COLUMNS)
+    fixed_csv, float_csv = out / "fixed.csv", out / "float.csv"
+    tell("the reference models (ikcordic ik --follow, float and --model fixed)")
+    _cli("ik", "--model", "fixed", "--follow", "--quiet", str(poses_csv), "-o", str(fixed_csv))
+    _cli("ik", "--follow", "--quiet", str(poses_csv), "-o", str(float_csv))
+    table = read_table(str(poses_csv), required=POSE_COLUMNS, optional_groups=(JOINT_COLUMNS,))
     poses, _ = table.numbers(POSE_COLUMNS)
-    cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
-    q0 = cur[0] if present[0] else np.zeros(6)    # --follow starts from the first row's
+    q0 = np.zeros(6)                        # --follow starts from the first row's joints
+    if table.column_index("q1") is not None:
+        cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
+        q0 = cur[0] if present[0] else q0
+    n = len(poses)
+    links = (robot.l1, robot.l2, robot.l3, robot.l4)
     job = out / "job.hex"
-    sysim.write_job(job, root, (robot.l1, robot.l2, robot.l3, robot.l4), q0, poses)
-    k = min(CROSS_CHECK_POSES, points)
-    job_k = out / "job_first.hex"
-    sysim.write_job(job_k, root, (robot.l1, robot.l2, robot.l3, robot.l4), q0, poses[:k])
+    sysim.write_job(job, root, links, q0, poses)
 
     tell("firmware (riscv64-unknown-elf-gcc, picolibc)")
     images = sysim.build_firmware(root, out / "firmware")
-    tell("Verilator models of the system and of the host alone (cached)")
+    tell("Verilator model(s), cached")
     whole = _model(root, True, wait_states)
-    host = _model(root, False, wait_states)
-
-    tell(f"(a) software IK, {points} poses (on the host alone)")
-    soft = sysim.run(host, images["ik_soft"], job, out / "ik_soft.log", program="ik_soft",
-                     wait_states=wait_states, expect=points)
-    tell(f"(a) software IK, first {k} poses on the whole system (cross-check)")
-    soft_k = sysim.run(whole, images["ik_soft"], job_k, out / "ik_soft_whole.log",
-                       program="ik_soft", wait_states=wait_states, expect=k)
-    tell(f"(b) co-processor, {points} poses")
+    problems = []
+    if host_alone:
+        host = _model(root, False, wait_states)
+        tell(f"(a) software IK, {n} poses (on the host alone)")
+        soft = sysim.run(host, images["ik_soft"], job, out / "ik_soft.log", program="ik_soft",
+                         wait_states=wait_states, expect=n)
+        k = min(CROSS_CHECK_POSES, n)
+        job_k = out / "job_first.hex"
+        sysim.write_job(job_k, root, links, q0, poses[:k])
+        tell(f"(a) software IK, first {k} poses on the whole system (cross-check)")
+        soft_k = sysim.run(whole, images["ik_soft"], job_k, out / "ik_soft_whole.log",
+                           program="ik_soft", wait_states=wait_states, expect=k)
+        same_host = (np.array_equal(soft_k.cycles, soft.cycles[:k])
+                     and np.array_equal(soft_k.q, soft.q[:k], equal_nan=True))
+        if not same_host:
+            problems.append("(a) on the host alone differs from (a) on the whole system")
+    else:
+        tell(f"(a) software IK, {n} poses")
+        soft = sysim.run(whole, images["ik_soft"], job, out / "ik_soft.log", program="ik_soft",
+                         wait_states=wait_states, expect=n)
+        same_host = None
+    tell(f"(b) co-processor, {n} poses")
     cop = sysim.run(whole, images["ik_coproc"], job, out / "ik_coproc.log",
-                    program="ik_coproc", wait_states=wait_states, expect=points)
+                    program="ik_coproc", wait_states=wait_states, expect=n)
 
     from ikcordic.tools.cli import ik_output
-    problems = []
     # (b): the README's driver on the hardware against the bit-exact model, byte for byte.
     # ikc_solve() returns 0 for a pose it could not send: invalid, as --model fixed says.
     status_b = np.array([int(status_of_word(w)) if w else int(Status.INVALID)
@@ -183,42 +224,36 @@ def run_experiment(out: Path, points: int = 400, wait_states: int = 3, root: Pat
     if bus_err:
         problems.append(f"(b) STATUS showed BUS_ERR on {bus_err} poses")
     # (a): the golden model in C against the golden model.
-    soft_csv = out / "ik_soft.csv"
-    write_table(str(soft_csv), *ik_output(table, soft.q, soft.status))
-    ref = read_table(str(float_csv), required=JOINT_COLUMNS + ("status",))
-    qf, _ = ref.numbers(JOINT_COLUMNS, allow_empty_rows=True)
-    qf[np.array([all(not row[ref.column_index(c)] for c in JOINT_COLUMNS)
-                 for row in ref.rows])] = np.nan
-    status_f = [row[ref.column_index("status")] for row in ref.rows]
+    write_table(str(out / "ik_soft.csv"), *ik_output(table, soft.q, soft.status))
+    qf, status_f = _float_reference(float_csv)
     same_status = status_names(soft.status) == status_f
-    both = np.isfinite(qf).all(1) & np.isfinite(soft.q).all(1)
-    same_solved = np.array_equal(np.isfinite(qf).all(1), np.isfinite(soft.q).all(1))
-    dq = np.abs(np.angle(np.exp(1j * (soft.q[both] - qf[both])))) if both.any() else np.zeros(1)
+    solved_f, solved_a = np.isfinite(qf).all(1), np.isfinite(soft.q).all(1)
+    both = solved_f & solved_a
+    dq = np.abs(np.angle(np.exp(1j * (soft.q[both] - qf[both]))))
     max_dq = float(dq.max()) if dq.size else 0.0
-    if not (same_status and same_solved):
+    if not (same_status and np.array_equal(solved_f, solved_a)):
         problems.append("(a) statuses differ from the float golden model's")
     if not max_dq <= FLOAT_TOL_RAD:
         problems.append(f"(a) joints {max_dq:.3g} rad from the float golden model "
                         f"(allowed {FLOAT_TOL_RAD:g})")
-    same_host = (np.array_equal(soft_k.cycles, soft.cycles[:k])
-                 and np.array_equal(soft_k.q, soft.q[:k]))
-    if not same_host:
-        problems.append("(a) on the host alone differs from (a) on the whole system")
 
     parts = [breakdown(p) for p in cop.poses]
-    s2e = sorted({b["start_to_end"] for b in parts})
+    started = [b for b in parts if b is not None]
+    solved_b = [b for b, p in zip(parts, cop.poses) if b is not None and p.done]
+    s2e = sorted({b["start_to_end"] for b in started})
     from ikcordic.coproc.top import IKCoprocessor
-    expected_s2e = IKCoprocessor(robot).cycles
-    if s2e != [expected_s2e]:
+    coproc_cycles = IKCoprocessor(robot).cycles
+    if any(b["start_to_end"] != coproc_cycles for b in solved_b):
         problems.append(f"(b) Start -> End took {s2e} cycles, the co-processor's is "
-                        f"{expected_s2e}")
+                        f"{coproc_cycles}")
 
     mhz = PAPER_SYSTEM["clock_mhz"]
     a_cyc, b_cyc = soft.cycles.astype(float), cop.cycles.astype(float)
     p_xyz = poses[:, :3]
+    nan = float("nan")
     doc = {
-        "command": "make system",
-        "points": points, "clock_mhz": mhz, "wait_states": wait_states,
+        "command": f"python -m ikcordic.tools.system on {poses_csv.name}",
+        "points": n, "clock_mhz": mhz, "wait_states": wait_states,
         "cpu": "PicoRV32 (pythondata-cpu-picorv32 "
                + _version("pythondata-cpu-picorv32") + "): RV32IM, barrel shifter, "
                "single-cycle multiplier, 1-clock RAM", "compiler": _compiler(),
@@ -226,7 +261,7 @@ def run_experiment(out: Path, points: int = 400, wait_states: int = 3, root: Pat
         "software": {
             "program": "firmware/ik_soft.c", "cycles": _stats(a_cyc),
             "ms": _stats(a_cyc / (mhz * 1e3)),
-            "per_pose_cycles": soft.cycles.tolist(),
+            "per_pose_cycles": soft.cycles.tolist(), "per_pose_status": status_names(soft.status),
             "max_rad_from_float_model": max_dq, "statuses_equal_float_model": same_status,
             "tool_point_error": _ee_errors_mm(robot, p_xyz, soft.q),
             "host_alone_equals_whole_system": same_host,
@@ -234,12 +269,13 @@ def run_experiment(out: Path, points: int = 400, wait_states: int = 3, root: Pat
         "coproc": {
             "program": "firmware/ik_coproc.c (README.md's ikc_solve())",
             "cycles": _stats(b_cyc), "us": _stats(b_cyc / mhz),
-            "per_pose_cycles": cop.cycles.tolist(),
-            "breakdown_cycles_mean": {k: float(np.mean([b[k] for b in parts])) for k in PARTS},
-            "polls_mean": float(np.mean([b["polls"] for b in parts])),
-            "accesses_per_ik": sorted({b["accesses"] for b in parts}),
-            "start_to_end_cycles": s2e, "coproc_cycles": expected_s2e,
-            "per_pose_breakdown": {k: [b[k] for b in parts] for k in PARTS},
+            "per_pose_cycles": cop.cycles.tolist(), "per_pose_status": status_names(status_b),
+            "breakdown_cycles_mean": {k: float(np.mean([b[k] for b in started])) if started
+                                      else nan for k in PARTS},
+            "polls_mean": float(np.mean([b["polls"] for b in started])) if started else nan,
+            "accesses_per_ik": sorted({b["accesses"] for b in started}),
+            "start_to_end_cycles": s2e, "coproc_cycles": coproc_cycles,
+            "per_pose_breakdown": {k: [b[k] if b else None for b in parts] for k in PARTS},
             "csv_identical_to_fixed_model": same_bytes, "bus_err_poses": bus_err,
             "bus_rule_violations": len(cop.violations),
             "tool_point_error": _ee_errors_mm(robot, p_xyz, cop.q),
@@ -249,8 +285,6 @@ def run_experiment(out: Path, points: int = 400, wait_states: int = 3, root: Pat
         "checks": {"passed": not problems, "problems": problems},
     }
     doc["wall_seconds"] = time.perf_counter() - t_start
-    (out / "system.json").write_text(json.dumps(doc, indent=1) + "\n")
-    (out / "system.txt").write_text(format_table(doc) + "\n")
     return doc
 
 
@@ -287,9 +321,9 @@ def format_table(d: dict) -> str:
              f"{b['us']['mean']:.1f} us", f"{pap['period_ms']} ms"),
             ("speed-up (a) / (b)", f"{d['speedup']['mean']:.1f}x", f"{pap['speedup']:.1f}x")]
     total = b["cycles"]["mean"]
-    names = {"writes": "  pose + current joint writes, Start (19 accesses)",
+    names = {"writes": f"  pose + current joint writes, Start ({len(WRITES) + 1} accesses)",
              "computing": "  computing (Start write -> STATUS read with DONE, polls incl.)",
-             "reads": "  joint reads (6 accesses)",
+             "reads": f"  joint reads ({len(JOINT_READS)} accesses)",
              "driver": "  driver: C code, double <-> Q3.12 conversions"}
     for k in PARTS:
         rows.append((names[k], f"{bd[k]:,.0f} cycles ({100 * bd[k] / total:.1f} %)", ""))

@@ -1,0 +1,172 @@
+"""The system simulation (`make system`): PicoRV32 running both firmware programs against the
+co-processor, on a few poses chosen for what they exercise, and the testbench's refusals.
+
+One Verilator build of the whole system (cached, shared with `make system`); about a minute
+the first time."""
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from ikcordic.model import float_ik
+from ikcordic.model.circle import circle_poses
+from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector
+from ikcordic.robot import Robot
+from ikcordic.simulate import system as sysim
+from ikcordic.tools import system as experiment
+from ikcordic.tools.csvio import format_number, write_table
+
+REPO = Path(__file__).resolve().parents[1]
+WAIT_STATES = 3
+
+
+def _poses():
+    """(pose vectors, q0, what each should give in (a) and (b)); followed point to point."""
+    robot = Robot.load("paper")
+    p, R, q0 = circle_poses(robot, points=400)
+    v = list(pose_to_vector(p[:2], R[:2]))
+    # Far from the circle (the wrist flips), then theta5 = 0 near it: wrist singular. No two
+    # branches of these poses are equally near the current joints (where one rounding
+    # would decide, float and C could differ), but for the singular wrist's own flip.
+    for q in ([1.13, -0.61, 0.47, 0.83, 1.27, -1.91], [1.17, -0.58, 0.52, 0.79, 0.0, -1.86]):
+        v.append(pose_to_vector(*fk(robot, np.array([q])))[0])
+    unreachable = v[0].copy()
+    unreachable[0] = 3.5                    # 3.5 m out: beyond l2 + l3
+    not_rotation = v[0].copy()
+    not_rotation[3:6] *= 1.1                # |n| = 1.1
+    too_far = v[0].copy()
+    too_far[0] = 9.0                        # does not fit Q3.12: never sent to the hardware
+    v += [unreachable, not_rotation, too_far, v[1]]
+    a = ["ok", "ok", "ok", "wrist_singular", "unreachable", "invalid", "unreachable", "ok"]
+    b = ["ok", "ok", "ok", "wrist_singular", "unreachable", "invalid", "invalid", "ok"]
+    return np.array(v), q0, a, b
+
+
+@pytest.fixture(scope="module")
+def doc(tmp_path_factory):
+    try:
+        sysim.toolchain_check()
+    except sysim.SystemSimError as e:
+        pytest.fail(str(e))
+    out = tmp_path_factory.mktemp("system")
+    v, q0, _, _ = _poses()
+    rows = [[format_number(x) for x in r] + ([format_number(x) for x in q0] if i == 0
+                                             else [""] * 6) for i, r in enumerate(v)]
+    write_table(str(out / "poses.csv"), list(POSE_COLUMNS + JOINT_COLUMNS), rows)
+    return experiment.run_programs(out / "poses.csv", out, WAIT_STATES, REPO,
+                                   host_alone=False, progress=False), out
+
+
+def test_both_programs_pass_their_checks(doc):
+    d, _ = doc
+    assert d["checks"]["problems"] == []
+    assert d["coproc"]["csv_identical_to_fixed_model"]
+    assert d["software"]["max_rad_from_float_model"] <= 1e-9
+    assert d["software"]["statuses_equal_float_model"]
+
+
+def test_statuses_are_what_the_poses_are(doc):
+    d, _ = doc
+    _, _, want_a, want_b = _poses()
+    assert d["software"]["per_pose_status"] == want_a
+    assert d["coproc"]["per_pose_status"] == want_b
+
+
+def test_joints_reach_the_poses(doc):
+    """FK of both programs' joints against the commanded tool points (an independent judge
+    of the joints, beside the models they are compared with)."""
+    d, _ = doc
+    assert d["software"]["tool_point_error"]["max_mm"] < 1e-6
+    assert d["coproc"]["tool_point_error"]["max_mm"] < 1.0
+    assert d["software"]["tool_point_error"]["solved"] == 5
+    assert d["coproc"]["tool_point_error"]["solved"] == 5
+
+
+def test_bus_timing_and_breakdown(doc):
+    """Each access holds the CPU for 1 (decode) + 1 + wait states (strobe) + 1 (ready)
+    clocks; Start -> End is the co-processor's own cycle count; a pose that does not fit is
+    never started; every part of the period is positive and they add up to the call."""
+    d, _ = doc
+    c = d["coproc"]
+    per_access = WAIT_STATES + 3
+    bd = c["per_pose_breakdown"]
+    status = c["per_pose_status"]
+    for i, st in enumerate(status):
+        if i == 6:                          # not sent: no bus access started
+            assert bd["writes"][i] is None
+            continue
+        assert bd["writes"][i] == 19 * per_access
+        solved = st in ("ok", "wrist_singular")
+        assert bd["reads"][i] == (6 * per_access if solved else 0)
+        assert bd["computing"][i] >= (c["coproc_cycles"] if solved else 1)
+        assert bd["driver"][i] > 0
+        assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]
+                == c["per_pose_cycles"][i])
+    assert c["coproc_cycles"] in c["start_to_end_cycles"]
+    assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
+    # The software IK is the slower one by far on this CPU (the paper: 2.3x).
+    assert d["speedup"]["mean"] > 2
+
+
+def test_firmware_constants_are_the_golden_models():
+    src = (REPO / "firmware/ik_soft.c").read_text()
+    defs = dict(re.findall(r"^#define (\w+) (\S+)", src, re.M))
+    for name in ("ORTHO_TOL", "REACH_TOL", "WRIST_SINGULAR_TOL", "SHOULDER_SINGULAR_TOL"):
+        assert float(defs[name]) == getattr(float_ik, name), name
+    for flag in ("WRIST_SINGULAR", "SHOULDER_SINGULAR", "UNREACHABLE", "INVALID"):
+        assert int(defs[f"ST_{flag}"].rstrip("u")) == int(float_ik.Status[flag]), flag
+    assert float(defs["PI"]) == np.pi
+
+
+def test_firmware_build_refuses_a_readme_without_ikc_solve(tmp_path):
+    sysim.toolchain_check()
+    readme = tmp_path / "README.md"
+    readme.write_text("# no host example here\n")
+    import subprocess
+    r = subprocess.run(["make", "-s", "-C", str(REPO / "firmware"), f"O={tmp_path / 'fw'}",
+                        f"GEN={REPO / 'gen'}", f"README={readme}"],
+                       capture_output=True, text=True)
+    assert r.returncode != 0
+    assert "has no 'static uint16_t ikc_solve(' function" in r.stderr
+
+
+@pytest.fixture(scope="module")
+def whole_system(doc):
+    from ikcordic.simulate.run import locked
+    d = experiment.model_dir(REPO, True, WAIT_STATES)
+    with locked(d):
+        return sysim.build_model(REPO, d, WAIT_STATES)
+
+
+# Hand-assembled RV32I: what the testbench must catch and name.
+LUI_T0 = lambda upper: (upper << 12) | (5 << 7) | 0x37          # lui t0, upper
+J_SELF = 0x0000006F                                              # j .
+PROGRAMS = {
+    "unmapped": ([LUI_T0(0x30000), 0x0002A023, J_SELF], "unmapped address 0x30000000"),
+    "byte store to the co-processor": ([LUI_T0(0x10000), 0x00028023, J_SELF],
+                                       "does not cover the low halfword"),
+    "illegal instruction": ([0x00000000], "the CPU trapped"),
+    "no exit": ([J_SELF], "time-out"),
+}
+
+
+@pytest.mark.parametrize("name", PROGRAMS)
+def test_the_testbench_stops_and_says_why(whole_system, tmp_path, name):
+    words, message = PROGRAMS[name]
+    image = tmp_path / "prog.hex"
+    image.write_text("@0\n" + "".join(f"{w:08X}\n" for w in words))
+    job = tmp_path / "job.hex"
+    sysim.write_job(job, REPO, (0.45, 1.0, 0.9, 0.18), np.zeros(6), np.zeros((1, 12)))
+    with pytest.raises(sysim.SystemSimError, match=message):
+        sysim.run(whole_system, image, job, tmp_path / "log", expect=1, max_cycles=5000)
+
+
+def test_a_malformed_job_is_refused_by_the_firmware(whole_system, doc, tmp_path):
+    _, out = doc
+    job = tmp_path / "job.hex"
+    base = sysim.memory_map(REPO)["JOB_BASE"] // 4
+    job.write_text(f"@{base:X}\n00000000\n00000001\n")   # no magic
+    with pytest.raises(sysim.SystemSimError, match="exited with 1 .the job is malformed"):
+        sysim.run(whole_system, out / "firmware/ik_soft.hex", job, tmp_path / "log", expect=0)
