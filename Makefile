@@ -94,13 +94,15 @@ check-gen: generate
 	fi
 	@echo "gen/ is what make generate emits"
 
-# About 2 minutes; Icarus, Verilator and GHDL in one run (a simulator that cannot run is
-# reported as "not available"). BENCH_ARGS=--quick for tiny sizes.
-bench: $(STAMP)
+# About 4 minutes; Icarus, Verilator and GHDL in one run (a simulator that cannot run is
+# reported as "not available"), and make system's experiment (with Verilator).
+# BENCH_ARGS=--quick for tiny sizes.
+bench: $(STAMP) riscv-toolchain
 	$(BIN)/python -m ikcordic.tools.bench -o build/bench.json $(BENCH_ARGS)
 
-# About a minute; the same tools give the same bytes. REPORT_ARGS=--rtl verilator overlays the RTL.
-report: $(STAMP)
+# About 3 minutes (make system's experiment included); the same tools give the same bytes.
+# REPORT_ARGS=--rtl verilator overlays the RTL.
+report: $(STAMP) riscv-toolchain
 	$(BIN)/python -m ikcordic.tools.report -o docs/figures $(REPORT_ARGS)
 
 # Bus fuzzing on Verilator: FUZZ_N transactions (default 10000, about a minute), FUZZ_SEED

@@ -16,6 +16,10 @@ constants are the paper's published figures (``PAPER``), and they are labelled a
 - Accuracy: tool-point error on the paper's 400-point circle (FK of the result against the
   commanded point) for float, fixed and RTL; CORDIC error in LSB per mode.
 - Resources: the Spartan-3 figures of ``gen/synth/*.json`` (written by ``make generate``).
+- System (with Verilator among the simulators): ``make system``'s experiment
+  (:mod:`ikcordic.tools.system`) over the whole circle, PicoRV32 at 48 MHz: the IK in
+  software and through the co-processor incl. the driver, against the paper's 17.6 ms,
+  7.5 ms and 2.3x, and where the co-processor's period goes.
 """
 
 from __future__ import annotations
@@ -48,9 +52,11 @@ PAPER = {"period_ms": 7.5, "software_ms": 17.6, "ops": 43, "clock_mhz": 48.0,
 SIMULATORS = ("icarus", "verilator", "ghdl")
 
 FULL = dict(float_n=100_000, loop_n=2000, lm_n=200, fixed_n=10_000, circle_points=400,
-            sim_poses={"icarus": 40, "verilator": 400, "ghdl": 20}, cordic_n=20_000, repeat=3)
+            sim_poses={"icarus": 40, "verilator": 400, "ghdl": 20}, cordic_n=20_000, repeat=3,
+            system_points=400)
 QUICK = dict(float_n=10_000, loop_n=100, lm_n=10, fixed_n=500, circle_points=12,
-             sim_poses={"icarus": 2, "verilator": 4, "ghdl": 2}, cordic_n=2000, repeat=1)
+             sim_poses={"icarus": 2, "verilator": 4, "ghdl": 2}, cordic_n=2000, repeat=1,
+             system_points=2)
 
 
 def say(msg: str) -> None:
@@ -293,6 +299,19 @@ def bench_cordic(cfg: CoreConfig, n: int) -> dict:
             for m, r in measure(cfg, n=n).items()}
 
 
+def bench_system(points: int, out: Path) -> dict:
+    """``make system``'s experiment (both programs on the simulated PicoRV32) into ``out``;
+    a missing toolchain or a failed run is a result, not a crash."""
+    from ikcordic.simulate.system import SystemSimError
+    from ikcordic.tools.system import SystemCheckError, run_experiment
+    say(f"system: PicoRV32 + firmware over {points} circle points (make system)")
+    try:
+        return {"available": True, **run_experiment(out, points=points)}
+    except (SystemSimError, SystemCheckError) as e:
+        say(f"system: not available ({e})")
+        return {"available": False, "reason": str(e).splitlines()[0]}
+
+
 def resources(gen: Path) -> dict:
     out = {}
     for f in sorted((gen / "synth").glob("*.json")):
@@ -312,7 +331,7 @@ def resources(gen: Path) -> dict:
 # -- the run ----------------------------------------------------------------------------------
 
 def run(quick: bool = False, sims=SIMULATORS, circle_sim: str = "verilator",
-        gen: Path = Path("gen")) -> tuple[dict, dict]:
+        gen: Path = Path("gen"), system_out: Path = Path("build/system")) -> tuple[dict, dict]:
     """Everything; returns (the JSON document, the circle joints for the report)."""
     sz = QUICK if quick else FULL
     robot, cfg = Robot.load("paper"), CoreConfig()
@@ -341,6 +360,8 @@ def run(quick: bool = False, sims=SIMULATORS, circle_sim: str = "verilator",
     doc["rtl"] = rtl
     doc["accuracy"] = {"circle": acc, "cordic": bench_cordic(cfg, sz["cordic_n"])}
     doc["resources"] = resources(gen)
+    doc["system"] = (bench_system(sz["system_points"], system_out) if "verilator" in sims
+                     else {"available": False, "reason": "Verilator not among --sims"})
     doc["wall_seconds"] = time.perf_counter() - t0
     return doc, circle
 
@@ -402,6 +423,7 @@ def format_table(d: dict) -> str:
             rows.append((f"sim {sim} (IK/s wall)", f"{s['ik_per_s']:.2f}",
                          f"{s['poses']} poses in {s['seconds']:.1f} s, "
                          f"{'= fixed' if s['equals_fixed'] else '!= FIXED'}", ""))
+    rows += _system_rows(d.get("system") or {})
     c = acc["circle"]
     for k in ("float", "fixed", "rtl"):
         e = c[k]
@@ -436,6 +458,34 @@ def format_table(d: dict) -> str:
                  f"load {', '.join(f'{x:.2f}' for x in m['load_average_at_start'] or [])}; "
                  f"{'QUICK sizes' if d['quick'] else 'full sizes'}; {d['wall_seconds']:.0f} s")
     return "\n".join(lines)
+
+
+def _system_rows(sy: dict) -> list[tuple]:
+    """make system's figures: PicoRV32 at 48 MHz, software IK against the co-processor."""
+    if not sy.get("available"):
+        return [("system: PicoRV32 + firmware", "not run", sy.get("reason", "")[:70], "")]
+    a, b, pap = sy["software"], sy["coproc"], sy["paper"]
+    bd, n = b["breakdown_cycles_mean"], sy["points"]
+    ok = "checks passed" if sy["checks"]["passed"] else "CHECKS FAILED"
+    return [
+        (f"system (a) software IK, PicoRV32 {sy['clock_mhz']:g} MHz",
+         f"{a['cycles']['mean']:,.0f} cycles = {a['ms']['mean']:.2f} ms",
+         f"paper: {pap['software_ms']} ms (AT91M40800); {n} poses",
+         f"{a['ms']['mean'] / pap['software_ms']:.2f}"),
+        (f"system (b) co-processor period incl. driver, {sy['wait_states']} ws",
+         f"{b['cycles']['mean']:,.0f} cycles = {b['us']['mean']:.1f} us",
+         f"paper: {pap['period_ms']} ms; {n} poses", f"{b['us']['mean'] / 1e3 / pap['period_ms']:.3f}"),
+        ("system speed-up (a) / (b)", f"{sy['speedup']['mean']:.1f}x",
+         f"paper: {pap['speedup']:.1f}x", ok),
+        ("  (b): writes / computing / reads / driver",
+         " / ".join(f"{bd[k]:,.0f}" for k in ("writes", "computing", "reads", "driver"))
+         + " cycles", f"Start->End {', '.join(map(str, b['start_to_end_cycles']))}",
+         f"driver {100 * bd['driver'] / b['cycles']['mean']:.1f} %"),
+        ("  checks (a) vs float, (b) vs fixed",
+         f"{a['max_rad_from_float_model']:.1e} rad, "
+         + ("byte-identical" if b["csv_identical_to_fixed_model"] else "DIFFERENT"),
+         "ikcordic ik --follow / --model fixed --follow", ""),
+    ]
 
 
 def _jsonable(x):
@@ -479,8 +529,10 @@ def main(argv=None) -> int:
     bad = [s for s in sims if s not in SIMULATORS]
     if bad:
         ap.error(f"unknown simulator {bad[0]!r}; one of {', '.join(SIMULATORS)}")
-    doc, _ = run(a.quick, sims, a.circle_sim, Path(a.gen))
     out = Path(a.output)
+    # make system's outputs beside the JSON (build/system, as make system writes them)
+    doc, _ = run(a.quick, sims, a.circle_sim, Path(a.gen),
+                 out.parent / ("system-quick" if a.quick else "system"))
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(_jsonable(doc), indent=1) + "\n")
     print(format_table(doc))

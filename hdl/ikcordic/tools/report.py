@@ -14,7 +14,10 @@ version or timestamp, so the same tools give the same bytes):
 - ``cordic_error.png``: CORDIC error in LSB per mode against the argument;
 - ``guard_bits.png``: CORDIC accuracy against guard bits (Q3.12 and Q3.14);
 - ``schedule_gantt.png``: the CM microcode over the two cores, cycle by cycle, with the
-  critical path marked.
+  critical path marked;
+- ``system.png``: the paper's experiment on the simulated host (``make system``): time per IK
+  in software and through the co-processor incl. its driver, PicoRV32 at 48 MHz beside the
+  paper's AT91M40800, where the co-processor's period goes, and the cycles along the circle.
 """
 
 from __future__ import annotations
@@ -33,10 +36,10 @@ from ikcordic.tools.bench import PAPER, circle_errors_mm, say
 __all__ = ["FIGURES", "make_figures", "main"]
 
 FIGURES = ("fig10_joints.png", "fig11_path.png", "ee_error.png", "cordic_error.png",
-           "guard_bits.png", "schedule_gantt.png")
+           "guard_bits.png", "schedule_gantt.png", "system.png")
 
-FULL = dict(circle_points=400, cordic_n=4000, guard_n=20000)
-QUICK = dict(circle_points=16, cordic_n=300, guard_n=300)
+FULL = dict(circle_points=400, cordic_n=4000, guard_n=20000, system_points=400)
+QUICK = dict(circle_points=16, cordic_n=300, guard_n=300, system_points=2)
 
 CORE_COLOUR = {"cordic": "tab:blue", "arith": "tab:orange"}
 
@@ -250,6 +253,66 @@ def schedule_gantt(plt, robot: Robot, cfg: CoreConfig, path: Path) -> None:
     _save(plt, fig, path)
 
 
+# -- the system (make system) ----------------------------------------------------------------
+
+PART_COLOUR = {"writes": "tab:blue", "computing": "tab:green", "reads": "tab:cyan",
+               "driver": "tab:gray"}
+PART_LABEL = {"writes": "pose, current joint and Start writes", "reads": "joint reads",
+              "computing": "computing (Start -> DONE seen)",
+              "driver": "driver (C: double <-> Q3.12)"}
+
+
+def system_figure(plt, sy: dict, path: Path) -> None:
+    """(1) ms per IK, ours and the paper's, software and co-processor; (2) the co-processor's
+    period split; (3) cycles per IK along the circle."""
+    mhz, pap = sy["clock_mhz"], sy["paper"]
+    a, b = sy["software"], sy["coproc"]
+    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4.2),
+                                     gridspec_kw={"width_ratios": [1.2, 1.1, 1.3]})
+    labels = ["software IK", "co-processor\n(period incl. driver)"]
+    y = np.arange(2)
+    ours = [a["ms"]["mean"], b["us"]["mean"] / 1e3]
+    paper = [pap["software_ms"], pap["period_ms"]]
+    a1.barh(y + 0.2, paper, 0.38, color="tab:orange", label="paper: AT91M40800, 48 MHz")
+    a1.barh(y - 0.2, ours, 0.38, color="tab:purple", label=f"here: PicoRV32, {mhz:g} MHz "
+            f"(simulated)")
+    for yy, v in zip(y, paper):
+        a1.text(v * 1.1, yy + 0.2, f"{v:g} ms", va="center", fontsize=8)
+    for yy, v in zip(y, ours):
+        a1.text(v * 1.1, yy - 0.2, f"{v:.3g} ms", va="center", fontsize=8)
+    a1.set_xscale("log"), a1.set_xlim(0.05, 1000)
+    a1.set_yticks(y, labels), a1.invert_yaxis()
+    a1.set_xlabel("time per IK (ms, log)")
+    a1.set_title(f"speed-up: here {sy['speedup']['mean']:.1f}x, paper {pap['speedup']:.1f}x")
+    a1.legend(loc="center right", fontsize=7)
+    bd = b["breakdown_cycles_mean"]
+    parts = list(PART_COLOUR)
+    us = [bd[k] / mhz for k in parts]
+    a2.barh(np.arange(len(parts)), us, color=[PART_COLOUR[k] for k in parts])
+    for i, (k, v) in enumerate(zip(parts, us)):
+        a2.text(v * 1.15, i, f"{bd[k]:,.0f} cycles", va="center", fontsize=8)
+    a2.set_xscale("log"), a2.set_xlim(0.3, 1e4)
+    a2.set_yticks(np.arange(len(parts)), [PART_LABEL[k].replace(" (", "\n(") for k in parts],
+                  fontsize=8)
+    a2.invert_yaxis()
+    a2.set_xlabel("µs per IK (log)")
+    a2.set_title(f"co-processor period {b['us']['mean']:.0f} µs: "
+                 f"{100 * bd['driver'] / b['cycles']['mean']:.0f} % driver")
+    k = np.arange(sy["points"])
+    a3.semilogy(k, a["per_pose_cycles"], "-", color="tab:purple", lw=1, label="(a) software")
+    a3.semilogy(k, b["per_pose_cycles"], "-", color="tab:green", lw=1,
+                label="(b) co-processor incl. driver")
+    a3.axhline(pap["software_ms"] * mhz * 1e3, color="tab:orange", ls="--", lw=1,
+               label="paper software (cycles at 48 MHz)")
+    a3.axhline(pap["period_ms"] * mhz * 1e3, color="tab:orange", ls=":", lw=1,
+               label="paper period")
+    a3.set_xlabel("planning point"), a3.set_ylabel("CPU cycles per IK")
+    a3.set_title(f"along the circle ({sy['points']} points, followed)")
+    a3.legend(loc="center right", fontsize=7)
+    fig.tight_layout()
+    _save(plt, fig, path)
+
+
 # -- the run ----------------------------------------------------------------------------------
 
 def make_figures(out: Path, quick: bool = False, rtl: str | None = None) -> list[Path]:
@@ -272,6 +335,13 @@ def make_figures(out: Path, quick: bool = False, rtl: str | None = None) -> list
     cordic_error(plt, cfg, sz["cordic_n"], paths[3])
     guard_bits(plt, sz["guard_n"], paths[4])
     schedule_gantt(plt, robot, cfg, paths[5])
+    import tempfile
+
+    from ikcordic.tools.system import run_experiment
+    say(f"the system (make system): {sz['system_points']} circle points")
+    with tempfile.TemporaryDirectory(prefix="ikcordic-system-") as tmp:
+        sy = run_experiment(Path(tmp), points=sz["system_points"])
+    system_figure(plt, sy, paths[6])
     return paths
 
 
@@ -284,7 +354,13 @@ def main(argv=None) -> int:
                     help="also run the circle on the RTL in this simulator and overlay it")
     a = ap.parse_args(argv)
     t = time.perf_counter()
-    paths = make_figures(Path(a.output), a.quick, a.rtl)
+    from ikcordic.simulate.system import SystemSimError
+    from ikcordic.tools.system import SystemCheckError
+    try:
+        paths = make_figures(Path(a.output), a.quick, a.rtl)
+    except (SystemSimError, SystemCheckError) as e:
+        print(f"ikcordic report: error: the system experiment failed: {e}", file=sys.stderr)
+        return 1
     print("\n".join(str(p) for p in paths))
     print(f"{len(paths)} figures in {time.perf_counter() - t:.0f} s", file=sys.stderr)
     return 0
