@@ -15,8 +15,6 @@
 
 #include "ikc_solve.inc"
 
-#define EXIT_NO_COPROC 2
-
 int main(void)
 {
     double cur[6], q[6];

@@ -7,7 +7,8 @@
    Results (to the result port's data register): per pose, one record of RECORD_WORDS words,
    index, status, cycles of the IK call (CPU cycle counter), then q1..q6 as the bit patterns
    of doubles, low word first (NaN where there is no solution). A mark before and after each
-   IK call tells the testbench which bus accesses belong to it. */
+   IK call tells the testbench which bus accesses belong to it. ikcordic.simulate.system reads
+   the numbers defined here. */
 #ifndef SYSTEM_H
 #define SYSTEM_H
 
@@ -59,9 +60,10 @@ static inline uint32_t cycles(void)
     return c;
 }
 
-/* Exit codes of main() (the exit register): 0 ran through the job. */
-#define EXIT_OK 0
-#define EXIT_BAD_JOB 1
+/* Exit codes of main() (the exit register). */
+#define EXIT_OK 0             /* ran through the job */
+#define EXIT_BAD_JOB 1        /* the job is malformed or too large */
+#define EXIT_NO_COPROC 2      /* the co-processor's ID register does not read IKC_ID_MAGIC */
 
 /* The job checked, the start marker sent, cur[] = the joints before the first pose. */
 static inline int job_begin(double cur[6])

@@ -135,7 +135,7 @@ def test_firmware_build_refuses_a_readme_without_ikc_solve(tmp_path):
 @pytest.fixture(scope="module")
 def whole_system(doc):
     from ikcordic.simulate.run import locked
-    d = experiment.model_dir(REPO, True, WAIT_STATES)
+    d = experiment.model_dir(True, WAIT_STATES)
     with locked(d):
         return sysim.build_model(REPO, d, WAIT_STATES)
 
@@ -160,7 +160,8 @@ def test_the_testbench_stops_and_says_why(whole_system, tmp_path, name):
     job = tmp_path / "job.hex"
     sysim.write_job(job, REPO, (0.45, 1.0, 0.9, 0.18), np.zeros(6), np.zeros((1, 12)))
     with pytest.raises(sysim.SystemSimError, match=message):
-        sysim.run(whole_system, image, job, tmp_path / "log", expect=1, max_cycles=5000)
+        sysim.run(whole_system, image, job, tmp_path / "log", expect=1, max_cycles=5000,
+                  root=REPO)
 
 
 def test_a_malformed_job_is_refused_by_the_firmware(whole_system, doc, tmp_path):
@@ -169,4 +170,5 @@ def test_a_malformed_job_is_refused_by_the_firmware(whole_system, doc, tmp_path)
     base = sysim.memory_map(REPO)["JOB_BASE"] // 4
     job.write_text(f"@{base:X}\n00000000\n00000001\n")   # no magic
     with pytest.raises(sysim.SystemSimError, match="exited with 1 .the job is malformed"):
-        sysim.run(whole_system, out / "firmware/ik_soft.hex", job, tmp_path / "log", expect=0)
+        sysim.run(whole_system, out / "firmware/ik_soft.hex", job, tmp_path / "log", expect=0,
+                  root=REPO)

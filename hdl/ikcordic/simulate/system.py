@@ -24,6 +24,7 @@ import re
 import shutil
 import struct
 import subprocess
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -31,21 +32,14 @@ import numpy as np
 
 from ikcordic.simulate.run import SimulationError, build_environment, setup_verilator
 
-__all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "memory_map", "toolchain_check",
-           "build_firmware", "build_model", "write_job", "run", "PROGRAMS", "JOB_MAGIC",
-           "RESULT_MAGIC", "RECORD_WORDS"]
+__all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "PROGRAMS", "defines",
+           "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
 
 PROGRAMS = ("ik_soft", "ik_coproc")
 CROSS_GCC = "riscv64-unknown-elf-gcc"
 PICOLIBC_SPECS = Path("/usr/lib/picolibc/riscv64-unknown-elf/picolibc.specs")
-# firmware/system.h
-JOB_MAGIC = 0x4A4B4349
-RESULT_MAGIC = 0x524B4349
-RECORD_WORDS = 15
-MARK_BEGIN, MARK_END = 1, 2
+#: struct job of firmware/system.h up to the poses: magic, poses, links[4], q0[6]
 JOB_HEADER = struct.Struct("<II4d6d")
-EXIT_CODES = {0: "ran through the job", 1: "the job is malformed or too large",
-              2: "the co-processor's ID register does not read IKC_ID_MAGIC"}
 
 
 class SystemSimError(RuntimeError):
@@ -70,15 +64,35 @@ def _sources(root: Path) -> dict[str, Path]:
     return files
 
 
+def defines(path: Path) -> tuple[dict[str, int], dict[str, str]]:
+    """The integer ``#define NAME VALUE`` lines of a firmware header (decimal or 0x hex, with
+    an optional u) and the comment after each: ({NAME: value}, {NAME: comment})."""
+    values, notes = {}, {}
+    for m in re.finditer(r"^#define (\w+)\s+(0x[0-9A-Fa-f]+|\d+)u?\b[ \t]*(?:/\*\s*(.*?)\s*\*/)?",
+                         path.read_text(), re.M):
+        values[m[1]] = int(m[2], 0)
+        notes[m[1]] = m[3] or ""
+    return values, notes
+
+
 def memory_map(root: Path) -> dict[str, int]:
-    """``#define SYS_NAME 0xHEX`` of firmware/memmap.h -> {"RAM_BASE": ..., ...}."""
-    text = (root / "firmware/memmap.h").read_text()
-    out = {m[1]: int(m[2], 16) for m in re.finditer(r"^#define SYS_(\w+)\s+0x([0-9A-Fa-f]+)",
-                                                    text, re.M)}
+    """firmware/memmap.h's ``SYS_NAME`` values -> {"RAM_BASE": ..., ...}."""
+    out = {k[4:]: v for k, v in defines(root / "firmware/memmap.h")[0].items()
+           if k.startswith("SYS_")}
     need = {"RAM_BASE", "RAM_BYTES", "JOB_BASE", "IKC_BASE", "RESULT_BASE"}
     if not need <= out.keys():
         raise SystemSimError(f"firmware/memmap.h lacks {', '.join(sorted(need - out.keys()))}")
     return out
+
+
+def _firmware(root: Path) -> dict:
+    """firmware/system.h's numbers (magics, record size, marks) and exit codes with their
+    meanings."""
+    values, notes = defines(root / "firmware/system.h")
+    need = {"JOB_MAGIC", "RESULT_MAGIC", "RECORD_WORDS", "MARK_BEGIN", "MARK_END"}
+    if not need <= values.keys():
+        raise SystemSimError(f"firmware/system.h lacks {', '.join(sorted(need - values.keys()))}")
+    return {**values, "exit": {v: notes[k] for k, v in values.items() if k.startswith("EXIT_")}}
 
 
 def toolchain_check() -> None:
@@ -161,7 +175,8 @@ def write_job(path: Path, root: Path, links, q0, pose_vectors) -> None:
     room = (mm["RAM_BASE"] + mm["RAM_BYTES"] - mm["JOB_BASE"] - JOB_HEADER.size) // 96
     if len(v) > room:
         raise SystemSimError(f"{len(v)} poses do not fit the job area: at most {room} per run")
-    data = JOB_HEADER.pack(JOB_MAGIC, len(v), *map(float, links), *map(float, q0)) + v.tobytes()
+    magic = _firmware(root)["JOB_MAGIC"]
+    data = JOB_HEADER.pack(magic, len(v), *map(float, links), *map(float, q0)) + v.tobytes()
     path.write_text(_hex_words(data, (mm["JOB_BASE"] - mm["RAM_BASE"]) // 4))
 
 
@@ -218,7 +233,7 @@ class Run:
         return np.array([p.cycles for p in self.poses], dtype=np.int64)
 
 
-def _parse(program: str, text: str) -> Run:
+def _parse(program: str, text: str, fw: dict) -> Run:
     words, violations, fatal, exit_code, last = [], [], None, None, 0
     marks, accesses, done, err = [], [], [], []
     for line in text.splitlines():
@@ -245,15 +260,16 @@ def _parse(program: str, text: str) -> Run:
         elif kind == "F":
             fatal = arg
     poses = []
-    if len(words) >= 2 and words[0] == RESULT_MAGIC:
+    size = fw["RECORD_WORDS"]
+    if len(words) >= 2 and words[0] == fw["RESULT_MAGIC"]:
         body = words[2:]
-        for k in range(len(body) // RECORD_WORDS):
-            w = body[k * RECORD_WORDS:(k + 1) * RECORD_WORDS]
+        for k in range(len(body) // size):
+            w = body[k * size:(k + 1) * size]
             q = np.array(struct.unpack("<6d", struct.pack("<12I", *w[3:])))
             poses.append(Pose(index=w[0], status=w[1], cycles=w[2], q=q))
         # Group the bus events by the marks around each call.
-        begins = [e for e, m in marks if m == MARK_BEGIN]
-        ends = [e for e, m in marks if m == MARK_END]
+        begins = [e for e, m in marks if m == fw["MARK_BEGIN"]]
+        ends = [e for e, m in marks if m == fw["MARK_END"]]
         for p, b, e in zip(poses, begins, ends):
             p.begin, p.end = b, e
             p.accesses = [a for a in accesses if b <= a.valid <= e]
@@ -263,11 +279,14 @@ def _parse(program: str, text: str) -> Run:
 
 
 def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: str = "",
-        wait_states: int = 3, max_cycles: int = 2_000_000_000) -> Run:
+        wait_states: int = 3, max_cycles: int | None = None, root: Path = Path(".")) -> Run:
     """One program over a job of ``expect`` poses; raises SystemSimError when the run does
     not end by the firmware's exit with code 0, breaks a bus rule or does not return one
-    record per pose."""
-    import time
+    record per pose. ``max_cycles``: by default 2 million per pose (the software IK takes
+    under half a million), so that a hung program ends in minutes."""
+    fw = _firmware(root)
+    if max_cycles is None:
+        max_cycles = 1_000_000 + 2_000_000 * expect
     cmd = [str(exe), f"+firmware={image}", f"+job={job}", f"+log={log}",
            f"+max_cycles={max_cycles}", f"+wait_states={wait_states}"]
     t = time.perf_counter()
@@ -276,7 +295,7 @@ def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: s
     if not log.is_file():
         raise SystemSimError(f"{program}: the simulation wrote no log (exit {r.returncode}): "
                            f"{r.stderr.strip()}")
-    res = _parse(program or image.stem, log.read_text())
+    res = _parse(program or image.stem, log.read_text(), fw)
     res.seconds = seconds
     problems = []
     if res.fatal:
@@ -287,7 +306,7 @@ def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: s
                         f"{what}")
     if res.exit_code not in (None, 0):
         problems.append(f"the firmware exited with {res.exit_code} "
-                        f"({EXIT_CODES.get(res.exit_code, 'unknown code')})")
+                        f"({fw['exit'].get(res.exit_code) or 'unknown code'})")
     elif res.exit_code is None and not res.fatal:
         problems.append("the simulation ended without the firmware's exit")
     if not problems and ([p.index for p in res.poses] != list(range(expect))

@@ -66,14 +66,14 @@ def say(msg: str) -> None:
     print(f"ikcordic system: {msg}", file=sys.stderr, flush=True)
 
 
-def model_dir(root: Path, coproc: bool, wait_states: int) -> Path:
+def model_dir(coproc: bool, wait_states: int) -> Path:
     """Where the Verilator model is cached (shared by make system, make bench and the tests:
     ~/.cache/ikcordic/system or $IKCORDIC_CACHE/system)."""
     return default_cache().parent / "system" / (f"system-ws{wait_states}" if coproc else "host")
 
 
 def _model(root: Path, coproc: bool, wait_states: int) -> Path:
-    d = model_dir(root, coproc, wait_states)
+    d = model_dir(coproc, wait_states)
     with locked(d):
         return sysim.build_model(root, d, wait_states=wait_states, coproc=coproc)
 
@@ -189,13 +189,13 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
         host = _model(root, False, wait_states)
         tell(f"(a) software IK, {n} poses (on the host alone)")
         soft = sysim.run(host, images["ik_soft"], job, out / "ik_soft.log", program="ik_soft",
-                         wait_states=wait_states, expect=n)
+                         wait_states=wait_states, root=root, expect=n)
         k = min(CROSS_CHECK_POSES, n)
         job_k = out / "job_first.hex"
         sysim.write_job(job_k, root, links, q0, poses[:k])
         tell(f"(a) software IK, first {k} poses on the whole system (cross-check)")
         soft_k = sysim.run(whole, images["ik_soft"], job_k, out / "ik_soft_whole.log",
-                           program="ik_soft", wait_states=wait_states, expect=k)
+                           program="ik_soft", wait_states=wait_states, root=root, expect=k)
         same_host = (np.array_equal(soft_k.cycles, soft.cycles[:k])
                      and np.array_equal(soft_k.q, soft.q[:k], equal_nan=True))
         if not same_host:
@@ -203,11 +203,11 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     else:
         tell(f"(a) software IK, {n} poses")
         soft = sysim.run(whole, images["ik_soft"], job, out / "ik_soft.log", program="ik_soft",
-                         wait_states=wait_states, expect=n)
+                         wait_states=wait_states, root=root, expect=n)
         same_host = None
     tell(f"(b) co-processor, {n} poses")
     cop = sysim.run(whole, images["ik_coproc"], job, out / "ik_coproc.log",
-                    program="ik_coproc", wait_states=wait_states, expect=n)
+                    program="ik_coproc", wait_states=wait_states, root=root, expect=n)
 
     from ikcordic.tools.cli import ik_output
     # (b): the README's driver on the hardware against the bit-exact model, byte for byte.
@@ -229,7 +229,11 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
     same_status = status_names(soft.status) == status_f
     solved_f, solved_a = np.isfinite(qf).all(1), np.isfinite(soft.q).all(1)
     both = solved_f & solved_a
-    dq = np.abs(np.angle(np.exp(1j * (soft.q[both] - qf[both]))))
+    qa, qb = soft.q[both], qf[both]
+    dq = np.abs(qa - qb)
+    # The same angle either side of +-pi (one rounding apart) counts as the same, no 2 pi else.
+    at_pi = (np.abs(qa) > np.pi - FLOAT_TOL_RAD) & (np.abs(qb) > np.pi - FLOAT_TOL_RAD)
+    dq[at_pi] = np.abs(np.angle(np.exp(1j * (qa - qb))))[at_pi]
     max_dq = float(dq.max()) if dq.size else 0.0
     if not (same_status and np.array_equal(solved_f, solved_a)):
         problems.append("(a) statuses differ from the float golden model's")
