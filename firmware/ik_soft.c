@@ -72,8 +72,8 @@ static double dot(const double *u, const double *v)
 
 /* The branch nearest the current joints; returns the status flags, q[] when solved. Not
    inlined, so that the cycle count around the call is the IK's alone. */
-static __attribute__((noinline)) unsigned ik(const double links[4], const double pose[12], const double current[6],
-                   double q[6])
+static __attribute__((noinline)) unsigned ik(const double links[4], const double pose[12],
+                                              const double current[6], double q[6])
 {
     const double *P = pose, *n = pose + 3, *o = pose + 6, *a = pose + 9;
     int finite = 1;

@@ -8,8 +8,9 @@
 //   IKC_BASE + 4 a         co-processor register a (ikc_bridge)
 //   RESULT_BASE + 0/4/8    result port: data / mark / exit, write-only, no wait state; the
 //                          testbench logs each write with the clock it happened on
-// Anything else, and anything but a word store to the result port, is `fault` (the access is acknowledged so that the CPU does not hang; the
-// testbench stops with the address).
+// Anything else, and anything but a word store to the result port, is `fault` (the access
+// is acknowledged so that the CPU does not hang; the testbench stops with the address).
+// COPROC = 0 leaves the co-processor out: the host alone, for programs that never use it.
 module system_top #(
     parameter [31:0] RAM_BASE = 32'h0000_0000,
     parameter integer RAM_BYTES = 262144,

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import hashlib
 import importlib.metadata
-import os
 import re
 import shutil
 import struct
@@ -30,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ikcordic.simulate.run import SimulationError, build_environment, setup_verilator
+from ikcordic.simulate.run import build_environment, setup_verilator
 
 __all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "PROGRAMS", "defines",
            "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
@@ -54,12 +53,12 @@ def _sources(root: Path) -> dict[str, Path]:
     missing = [str(p) for p in files.values() if not p.is_file()]
     if missing:
         raise SystemSimError(f"not found: {', '.join(missing)} (run from the repository's root, "
-                           f"or give its path)")
+                             f"or give its path)")
     try:
         import pythondata_cpu_picorv32 as pico
     except ImportError:
         raise SystemSimError("the PyPI package pythondata-cpu-picorv32 is not installed "
-                           "(make .venv/.installed installs it)") from None
+                             "(make .venv/.installed installs it)") from None
     files["cpu"] = Path(pico.data_location) / "picorv32.v"
     return files
 
@@ -99,8 +98,8 @@ def toolchain_check() -> None:
     """Refuse, naming the Debian packages, when the RISC-V compiler or picolibc is missing."""
     if shutil.which(CROSS_GCC) is None or not PICOLIBC_SPECS.is_file():
         raise SystemSimError(f"{CROSS_GCC} or picolibc is missing: apt-get install "
-                           f"gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf (make system "
-                           f"installs them when run as root)")
+                             f"gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf (make system "
+                             f"installs them when run as root)")
 
 
 def _hex_words(data: bytes, word_address: int = 0) -> str:
@@ -294,7 +293,7 @@ def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: s
     seconds = time.perf_counter() - t
     if not log.is_file():
         raise SystemSimError(f"{program}: the simulation wrote no log (exit {r.returncode}): "
-                           f"{r.stderr.strip()}")
+                             f"{r.stderr.strip()}")
     res = _parse(program or image.stem, log.read_text(), fw)
     res.seconds = seconds
     problems = []
