@@ -28,10 +28,10 @@ JUDGES = ["tests/test_contract.py", "tests/ik/test_solvers.py"]
 MUTATIONS = {
     "truncate-x-out": (
         "x_out/y_out truncated instead of rounded (the audit's example)",
-        [("cores/cordic.py", "xv, fx = _hw_saturate(((r[\"mul_x\"] >> t1) + 1) >> 1, W)",
-          "xv, fx = _hw_saturate((r[\"mul_x\"] >> t1) >> 1, W)"),
-         ("cores/cordic.py", "yv, fy = _hw_saturate(((r[\"mul_y\"] >> t1) + 1) >> 1, W)",
-          "yv, fy = _hw_saturate((r[\"mul_y\"] >> t1) >> 1, W)"),
+        [("cores/cordic.py", "xv, fx = _hw_saturate((wx + 1) >> 1, W)",
+          "xv, fx = _hw_saturate(wx >> 1, W)"),
+         ("cores/cordic.py", "yv, fy = _hw_saturate((wy + 1) >> 1, W)",
+          "yv, fy = _hw_saturate(wy >> 1, W)"),
          ("cores/cordic.py", "xo, fx = saturate(_shift_by(MX, t), fmt)",
           "xo, fx = saturate(MX >> t, fmt)"),
          ("cores/cordic.py", "yo, fy = saturate(_shift_by(MY, t), fmt)",

@@ -36,141 +36,354 @@ architecture rtl of cordic is
   signal in_x : unsigned(15 downto 0) := "0000000000000000";
   signal in_y : unsigned(15 downto 0) := "0000000000000000";
   signal in_z : unsigned(15 downto 0) := "0000000000000000";
-  signal msr_a : unsigned(16 downto 0);
-  signal msr_b : unsigned(16 downto 0);
+  signal msr_cv : std_logic;
+  signal msr_cv_and : std_logic;
+  signal msr_cv_not : std_logic;
+  signal msr_d_xy : unsigned(6 downto 0);
+  signal msr_d_xy_not : unsigned(4 downto 0);
+  signal msr_d_yx : unsigned(6 downto 0);
+  signal msr_d_yx_not : unsigned(4 downto 0);
   signal msr_err : std_logic := '0';
+  signal msr_hv : std_logic;
+  signal msr_hv_and : std_logic;
   signal msr_j : unsigned(3 downto 0) := "0000";
-  signal msr_j_add : unsigned(1 downto 0);
-  signal msr_j_add_2 : unsigned(1 downto 0);
-  signal msr_j_add_3 : unsigned(2 downto 0);
-  signal msr_j_add_4 : unsigned(1 downto 0);
-  signal msr_j_add_5 : unsigned(1 downto 0);
-  signal msr_j_add_6 : unsigned(2 downto 0);
-  signal msr_j_add_7 : unsigned(3 downto 0);
-  signal msr_j_le : std_logic;
-  signal msr_j_le_2 : std_logic;
-  signal msr_j_le_3 : std_logic;
-  signal msr_j_le_4 : std_logic;
-  signal msr_j_le_5 : std_logic;
-  signal msr_j_le_6 : std_logic;
-  signal msr_j_le_7 : std_logic;
-  signal msr_j_le_8 : std_logic;
-  signal msr_j_le_9 : std_logic;
+  signal msr_j_mux : unsigned(3 downto 0);
   signal msr_j_next : unsigned(3 downto 0);
-  signal msr_kc : unsigned(3 downto 0) := "0000";
-  signal msr_kc_add : unsigned(1 downto 0);
-  signal msr_kc_add_2 : unsigned(1 downto 0);
-  signal msr_kc_add_3 : unsigned(2 downto 0);
-  signal msr_kc_add_4 : unsigned(1 downto 0);
-  signal msr_kc_add_5 : unsigned(1 downto 0);
-  signal msr_kc_add_6 : unsigned(2 downto 0);
-  signal msr_kc_add_7 : unsigned(3 downto 0);
-  signal msr_kc_add_8 : unsigned(1 downto 0);
-  signal msr_kc_add_9 : unsigned(1 downto 0);
-  signal msr_kc_add_10 : unsigned(2 downto 0);
-  signal msr_kc_add_11 : unsigned(1 downto 0);
-  signal msr_kc_add_12 : unsigned(3 downto 0);
-  signal msr_kc_lt : std_logic;
-  signal msr_kc_lt_2 : std_logic;
-  signal msr_kc_lt_3 : std_logic;
-  signal msr_kc_lt_4 : std_logic;
-  signal msr_kc_lt_5 : std_logic;
-  signal msr_kc_lt_6 : std_logic;
-  signal msr_kc_lt_7 : std_logic;
-  signal msr_kc_lt_8 : std_logic;
-  signal msr_kc_lt_9 : std_logic;
-  signal msr_kc_lt_10 : std_logic;
-  signal msr_kc_lt_11 : std_logic;
-  signal msr_kc_lt_12 : std_logic;
-  signal msr_kc_lt_13 : std_logic;
-  signal msr_kc_lt_14 : std_logic;
-  signal msr_kc_next : unsigned(3 downto 0);
-  signal msr_kh : unsigned(3 downto 0) := "0000";
-  signal msr_kh_add : unsigned(1 downto 0);
-  signal msr_kh_add_2 : unsigned(1 downto 0);
-  signal msr_kh_add_3 : unsigned(2 downto 0);
-  signal msr_kh_add_4 : unsigned(1 downto 0);
-  signal msr_kh_add_5 : unsigned(1 downto 0);
-  signal msr_kh_add_6 : unsigned(2 downto 0);
-  signal msr_kh_add_7 : unsigned(3 downto 0);
-  signal msr_kh_add_8 : unsigned(1 downto 0);
-  signal msr_kh_add_9 : unsigned(1 downto 0);
-  signal msr_kh_add_10 : unsigned(2 downto 0);
-  signal msr_kh_add_11 : unsigned(1 downto 0);
-  signal msr_kh_add_12 : unsigned(2 downto 0);
-  signal msr_kh_add_13 : unsigned(3 downto 0);
-  signal msr_kh_lt : std_logic;
-  signal msr_kh_lt_2 : std_logic;
-  signal msr_kh_lt_3 : std_logic;
-  signal msr_kh_lt_4 : std_logic;
-  signal msr_kh_lt_5 : std_logic;
-  signal msr_kh_lt_6 : std_logic;
-  signal msr_kh_lt_7 : std_logic;
-  signal msr_kh_lt_8 : std_logic;
-  signal msr_kh_lt_9 : std_logic;
-  signal msr_kh_lt_10 : std_logic;
-  signal msr_kh_lt_11 : std_logic;
-  signal msr_kh_lt_12 : std_logic;
-  signal msr_kh_lt_13 : std_logic;
-  signal msr_kh_lt_14 : std_logic;
-  signal msr_kh_lt_15 : std_logic;
-  signal msr_kh_next : unsigned(3 downto 0);
+  signal msr_j_xy : unsigned(3 downto 0);
+  signal msr_j_yx : unsigned(3 downto 0);
+  signal msr_k : unsigned(3 downto 0) := "0000";
+  signal msr_k_mux : unsigned(3 downto 0);
+  signal msr_k_next : unsigned(3 downto 0);
+  signal msr_kc : unsigned(3 downto 0);
+  signal msr_kc_eq : std_logic;
+  signal msr_kc_eq_2 : std_logic;
+  signal msr_kc_eq_3 : std_logic;
+  signal msr_kc_eq_4 : std_logic;
+  signal msr_kc_eq_5 : std_logic;
+  signal msr_kc_eq_6 : std_logic;
+  signal msr_kc_eq_7 : std_logic;
+  signal msr_kc_eq_8 : std_logic;
+  signal msr_kc_eq_9 : std_logic;
+  signal msr_kc_eq_10 : std_logic;
+  signal msr_kc_eq_11 : std_logic;
+  signal msr_kc_eq_12 : std_logic;
+  signal msr_kc_eq_13 : std_logic;
+  signal msr_kc_eq_14 : std_logic;
+  signal msr_kc_eq_15 : std_logic;
+  signal msr_kc_eq_16 : std_logic;
+  signal msr_kc_eq_17 : std_logic;
+  signal msr_kc_eq_18 : std_logic;
+  signal msr_kc_eq_19 : std_logic;
+  signal msr_kc_eq_20 : std_logic;
+  signal msr_kc_eq_21 : std_logic;
+  signal msr_kc_eq_22 : std_logic;
+  signal msr_kc_eq_23 : std_logic;
+  signal msr_kc_eq_24 : std_logic;
+  signal msr_kc_eq_25 : std_logic;
+  signal msr_kc_eq_26 : std_logic;
+  signal msr_kc_eq_27 : std_logic;
+  signal msr_kc_eq_28 : std_logic;
+  signal msr_kc_eq_29 : std_logic;
+  signal msr_kc_eq_30 : std_logic;
+  signal msr_kc_eq_31 : std_logic;
+  signal msr_kc_reduce_or : std_logic;
+  signal msr_kh_xy : unsigned(3 downto 0);
+  signal msr_kh_xy_eq : std_logic;
+  signal msr_kh_xy_eq_2 : std_logic;
+  signal msr_kh_xy_eq_3 : std_logic;
+  signal msr_kh_xy_eq_4 : std_logic;
+  signal msr_kh_xy_eq_5 : std_logic;
+  signal msr_kh_xy_eq_6 : std_logic;
+  signal msr_kh_xy_eq_7 : std_logic;
+  signal msr_kh_xy_eq_8 : std_logic;
+  signal msr_kh_xy_eq_9 : std_logic;
+  signal msr_kh_xy_eq_10 : std_logic;
+  signal msr_kh_xy_eq_11 : std_logic;
+  signal msr_kh_xy_eq_12 : std_logic;
+  signal msr_kh_xy_eq_13 : std_logic;
+  signal msr_kh_xy_eq_14 : std_logic;
+  signal msr_kh_xy_eq_15 : std_logic;
+  signal msr_kh_xy_eq_16 : std_logic;
+  signal msr_kh_xy_eq_17 : std_logic;
+  signal msr_kh_xy_eq_18 : std_logic;
+  signal msr_kh_xy_eq_19 : std_logic;
+  signal msr_kh_xy_eq_20 : std_logic;
+  signal msr_kh_xy_eq_21 : std_logic;
+  signal msr_kh_xy_eq_22 : std_logic;
+  signal msr_kh_xy_eq_23 : std_logic;
+  signal msr_kh_xy_eq_24 : std_logic;
+  signal msr_kh_xy_eq_25 : std_logic;
+  signal msr_kh_xy_eq_26 : std_logic;
+  signal msr_kh_xy_eq_27 : std_logic;
+  signal msr_kh_xy_eq_28 : std_logic;
+  signal msr_kh_xy_eq_29 : std_logic;
+  signal msr_kh_xy_eq_30 : std_logic;
+  signal msr_kh_xy_eq_31 : std_logic;
+  signal msr_kh_xy_reduce_or : std_logic;
+  signal msr_kh_yx : unsigned(3 downto 0);
+  signal msr_kh_yx_eq : std_logic;
+  signal msr_kh_yx_eq_2 : std_logic;
+  signal msr_kh_yx_eq_3 : std_logic;
+  signal msr_kh_yx_eq_4 : std_logic;
+  signal msr_kh_yx_eq_5 : std_logic;
+  signal msr_kh_yx_eq_6 : std_logic;
+  signal msr_kh_yx_eq_7 : std_logic;
+  signal msr_kh_yx_eq_8 : std_logic;
+  signal msr_kh_yx_eq_9 : std_logic;
+  signal msr_kh_yx_eq_10 : std_logic;
+  signal msr_kh_yx_eq_11 : std_logic;
+  signal msr_kh_yx_eq_12 : std_logic;
+  signal msr_kh_yx_eq_13 : std_logic;
+  signal msr_kh_yx_eq_14 : std_logic;
+  signal msr_kh_yx_eq_15 : std_logic;
+  signal msr_kh_yx_eq_16 : std_logic;
+  signal msr_kh_yx_eq_17 : std_logic;
+  signal msr_kh_yx_eq_18 : std_logic;
+  signal msr_kh_yx_eq_19 : std_logic;
+  signal msr_kh_yx_eq_20 : std_logic;
+  signal msr_kh_yx_eq_21 : std_logic;
+  signal msr_kh_yx_eq_22 : std_logic;
+  signal msr_kh_yx_eq_23 : std_logic;
+  signal msr_kh_yx_eq_24 : std_logic;
+  signal msr_kh_yx_eq_25 : std_logic;
+  signal msr_kh_yx_eq_26 : std_logic;
+  signal msr_kh_yx_eq_27 : std_logic;
+  signal msr_kh_yx_eq_28 : std_logic;
+  signal msr_kh_yx_eq_29 : std_logic;
+  signal msr_kh_yx_eq_30 : std_logic;
+  signal msr_kh_yx_eq_31 : std_logic;
+  signal msr_kh_yx_reduce_or : std_logic;
+  signal msr_m : unsigned(5 downto 0) := "000000";
+  signal msr_m1_xy : unsigned(3 downto 0);
+  signal msr_m1_xy_eq : std_logic;
+  signal msr_m1_xy_eq_2 : std_logic;
+  signal msr_m1_xy_eq_3 : std_logic;
+  signal msr_m1_xy_eq_4 : std_logic;
+  signal msr_m1_xy_eq_5 : std_logic;
+  signal msr_m1_xy_eq_6 : std_logic;
+  signal msr_m1_xy_eq_7 : std_logic;
+  signal msr_m1_xy_eq_8 : std_logic;
+  signal msr_m1_xy_eq_9 : std_logic;
+  signal msr_m1_xy_eq_10 : std_logic;
+  signal msr_m1_xy_eq_11 : std_logic;
+  signal msr_m1_xy_eq_12 : std_logic;
+  signal msr_m1_xy_eq_13 : std_logic;
+  signal msr_m1_xy_eq_14 : std_logic;
+  signal msr_m1_xy_eq_15 : std_logic;
+  signal msr_m1_xy_eq_16 : std_logic;
+  signal msr_m1_xy_eq_17 : std_logic;
+  signal msr_m1_xy_eq_18 : std_logic;
+  signal msr_m1_xy_eq_19 : std_logic;
+  signal msr_m1_xy_eq_20 : std_logic;
+  signal msr_m1_xy_eq_21 : std_logic;
+  signal msr_m1_xy_eq_22 : std_logic;
+  signal msr_m1_xy_eq_23 : std_logic;
+  signal msr_m1_xy_eq_24 : std_logic;
+  signal msr_m1_xy_eq_25 : std_logic;
+  signal msr_m1_xy_eq_26 : std_logic;
+  signal msr_m1_xy_eq_27 : std_logic;
+  signal msr_m1_xy_eq_28 : std_logic;
+  signal msr_m1_xy_eq_29 : std_logic;
+  signal msr_m1_xy_eq_30 : std_logic;
+  signal msr_m1_xy_eq_31 : std_logic;
+  signal msr_m1_xy_eq_32 : std_logic;
+  signal msr_m1_xy_eq_33 : std_logic;
+  signal msr_m1_xy_eq_34 : std_logic;
+  signal msr_m1_xy_eq_35 : std_logic;
+  signal msr_m1_xy_eq_36 : std_logic;
+  signal msr_m1_xy_eq_37 : std_logic;
+  signal msr_m1_xy_eq_38 : std_logic;
+  signal msr_m1_xy_eq_39 : std_logic;
+  signal msr_m1_xy_eq_40 : std_logic;
+  signal msr_m1_xy_eq_41 : std_logic;
+  signal msr_m1_xy_eq_42 : std_logic;
+  signal msr_m1_xy_eq_43 : std_logic;
+  signal msr_m1_xy_eq_44 : std_logic;
+  signal msr_m1_xy_eq_45 : std_logic;
+  signal msr_m1_xy_eq_46 : std_logic;
+  signal msr_m1_xy_eq_47 : std_logic;
+  signal msr_m1_xy_eq_48 : std_logic;
+  signal msr_m1_xy_eq_49 : std_logic;
+  signal msr_m1_xy_eq_50 : std_logic;
+  signal msr_m1_xy_eq_51 : std_logic;
+  signal msr_m1_xy_eq_52 : std_logic;
+  signal msr_m1_xy_eq_53 : std_logic;
+  signal msr_m1_xy_eq_54 : std_logic;
+  signal msr_m1_xy_eq_55 : std_logic;
+  signal msr_m1_xy_eq_56 : std_logic;
+  signal msr_m1_xy_eq_57 : std_logic;
+  signal msr_m1_xy_eq_58 : std_logic;
+  signal msr_m1_xy_eq_59 : std_logic;
+  signal msr_m1_xy_eq_60 : std_logic;
+  signal msr_m1_xy_eq_61 : std_logic;
+  signal msr_m1_xy_eq_62 : std_logic;
+  signal msr_m1_xy_eq_63 : std_logic;
+  signal msr_m1_xy_reduce_or : std_logic;
+  signal msr_m1_xy_reduce_or_2 : std_logic;
+  signal msr_m1_xy_reduce_or_3 : std_logic;
+  signal msr_m1_xy_reduce_or_4 : std_logic;
+  signal msr_m1_xy_reduce_or_5 : std_logic;
+  signal msr_m1_xy_reduce_or_6 : std_logic;
+  signal msr_m1_xy_reduce_or_7 : std_logic;
+  signal msr_m1_xy_reduce_or_8 : std_logic;
+  signal msr_m1_xy_reduce_or_9 : std_logic;
+  signal msr_m1_xy_reduce_or_10 : std_logic;
+  signal msr_m1_xy_reduce_or_11 : std_logic;
+  signal msr_m1_xy_reduce_or_12 : std_logic;
+  signal msr_m1_xy_reduce_or_13 : std_logic;
+  signal msr_m1_xy_reduce_or_14 : std_logic;
+  signal msr_m1_yx : unsigned(3 downto 0);
+  signal msr_m1_yx_eq : std_logic;
+  signal msr_m1_yx_eq_2 : std_logic;
+  signal msr_m1_yx_eq_3 : std_logic;
+  signal msr_m1_yx_eq_4 : std_logic;
+  signal msr_m1_yx_eq_5 : std_logic;
+  signal msr_m1_yx_eq_6 : std_logic;
+  signal msr_m1_yx_eq_7 : std_logic;
+  signal msr_m1_yx_eq_8 : std_logic;
+  signal msr_m1_yx_eq_9 : std_logic;
+  signal msr_m1_yx_eq_10 : std_logic;
+  signal msr_m1_yx_eq_11 : std_logic;
+  signal msr_m1_yx_eq_12 : std_logic;
+  signal msr_m1_yx_eq_13 : std_logic;
+  signal msr_m1_yx_eq_14 : std_logic;
+  signal msr_m1_yx_eq_15 : std_logic;
+  signal msr_m1_yx_eq_16 : std_logic;
+  signal msr_m1_yx_eq_17 : std_logic;
+  signal msr_m1_yx_eq_18 : std_logic;
+  signal msr_m1_yx_eq_19 : std_logic;
+  signal msr_m1_yx_eq_20 : std_logic;
+  signal msr_m1_yx_eq_21 : std_logic;
+  signal msr_m1_yx_eq_22 : std_logic;
+  signal msr_m1_yx_eq_23 : std_logic;
+  signal msr_m1_yx_eq_24 : std_logic;
+  signal msr_m1_yx_eq_25 : std_logic;
+  signal msr_m1_yx_eq_26 : std_logic;
+  signal msr_m1_yx_eq_27 : std_logic;
+  signal msr_m1_yx_eq_28 : std_logic;
+  signal msr_m1_yx_eq_29 : std_logic;
+  signal msr_m1_yx_eq_30 : std_logic;
+  signal msr_m1_yx_eq_31 : std_logic;
+  signal msr_m1_yx_eq_32 : std_logic;
+  signal msr_m1_yx_eq_33 : std_logic;
+  signal msr_m1_yx_eq_34 : std_logic;
+  signal msr_m1_yx_eq_35 : std_logic;
+  signal msr_m1_yx_eq_36 : std_logic;
+  signal msr_m1_yx_eq_37 : std_logic;
+  signal msr_m1_yx_eq_38 : std_logic;
+  signal msr_m1_yx_eq_39 : std_logic;
+  signal msr_m1_yx_eq_40 : std_logic;
+  signal msr_m1_yx_eq_41 : std_logic;
+  signal msr_m1_yx_eq_42 : std_logic;
+  signal msr_m1_yx_eq_43 : std_logic;
+  signal msr_m1_yx_eq_44 : std_logic;
+  signal msr_m1_yx_eq_45 : std_logic;
+  signal msr_m1_yx_eq_46 : std_logic;
+  signal msr_m1_yx_eq_47 : std_logic;
+  signal msr_m1_yx_eq_48 : std_logic;
+  signal msr_m1_yx_eq_49 : std_logic;
+  signal msr_m1_yx_eq_50 : std_logic;
+  signal msr_m1_yx_eq_51 : std_logic;
+  signal msr_m1_yx_eq_52 : std_logic;
+  signal msr_m1_yx_eq_53 : std_logic;
+  signal msr_m1_yx_eq_54 : std_logic;
+  signal msr_m1_yx_eq_55 : std_logic;
+  signal msr_m1_yx_eq_56 : std_logic;
+  signal msr_m1_yx_eq_57 : std_logic;
+  signal msr_m1_yx_eq_58 : std_logic;
+  signal msr_m1_yx_eq_59 : std_logic;
+  signal msr_m1_yx_eq_60 : std_logic;
+  signal msr_m1_yx_eq_61 : std_logic;
+  signal msr_m1_yx_eq_62 : std_logic;
+  signal msr_m1_yx_eq_63 : std_logic;
+  signal msr_m1_yx_reduce_or : std_logic;
+  signal msr_m1_yx_reduce_or_2 : std_logic;
+  signal msr_m1_yx_reduce_or_3 : std_logic;
+  signal msr_m1_yx_reduce_or_4 : std_logic;
+  signal msr_m1_yx_reduce_or_5 : std_logic;
+  signal msr_m1_yx_reduce_or_6 : std_logic;
+  signal msr_m1_yx_reduce_or_7 : std_logic;
+  signal msr_m1_yx_reduce_or_8 : std_logic;
+  signal msr_m1_yx_reduce_or_9 : std_logic;
+  signal msr_m1_yx_reduce_or_10 : std_logic;
+  signal msr_m1_yx_reduce_or_11 : std_logic;
+  signal msr_m1_yx_reduce_or_12 : std_logic;
+  signal msr_m1_yx_reduce_or_13 : std_logic;
+  signal msr_m1_yx_reduce_or_14 : std_logic;
+  signal msr_m_mux : unsigned(5 downto 0);
+  signal msr_m_next : unsigned(5 downto 0);
+  signal msr_m_xy : unsigned(5 downto 0);
+  signal msr_m_yx : unsigned(5 downto 0);
   signal msr_mag : unsigned(16 downto 0);
-  signal msr_mag_lt : std_logic;
-  signal msr_mag_lt_2 : std_logic;
   signal msr_mag_mux : unsigned(16 downto 0);
   signal msr_mag_mux_2 : unsigned(16 downto 0);
-  signal msr_mag_neg : unsigned(16 downto 0);
-  signal msr_mag_neg_2 : unsigned(16 downto 0);
+  signal msr_mag_not : unsigned(16 downto 0);
+  signal msr_mag_not_2 : unsigned(16 downto 0);
   signal msr_mode : std_logic := '0';
+  signal msr_msb_mag_any : std_logic;
+  signal msr_msb_mag_any_or : std_logic;
+  signal msr_msb_mag_any_or_2 : std_logic;
+  signal msr_msb_mag_any_or_3 : std_logic;
+  signal msr_msb_mag_any_or_4 : std_logic;
+  signal msr_msb_mag_mux : unsigned(1 downto 0);
+  signal msr_msb_mag_mux_2 : unsigned(1 downto 0);
+  signal msr_msb_mag_mux_3 : unsigned(2 downto 0);
+  signal msr_msb_mag_mux_4 : unsigned(1 downto 0);
+  signal msr_msb_mag_mux_5 : unsigned(1 downto 0);
+  signal msr_msb_mag_mux_6 : unsigned(2 downto 0);
+  signal msr_msb_mag_mux_7 : unsigned(3 downto 0);
+  signal msr_msb_mag_pos : unsigned(4 downto 0);
+  signal msr_msb_x_any : std_logic;
+  signal msr_msb_x_any_or : std_logic;
+  signal msr_msb_x_any_or_2 : std_logic;
+  signal msr_msb_x_any_or_3 : std_logic;
+  signal msr_msb_x_any_or_4 : std_logic;
+  signal msr_msb_x_mux : unsigned(1 downto 0);
+  signal msr_msb_x_mux_2 : unsigned(1 downto 0);
+  signal msr_msb_x_mux_3 : unsigned(2 downto 0);
+  signal msr_msb_x_mux_4 : unsigned(1 downto 0);
+  signal msr_msb_x_mux_5 : unsigned(1 downto 0);
+  signal msr_msb_x_mux_6 : unsigned(2 downto 0);
+  signal msr_msb_x_mux_7 : unsigned(3 downto 0);
+  signal msr_msb_x_pos : unsigned(4 downto 0);
+  signal msr_msb_y_any : std_logic;
+  signal msr_msb_y_any_or : std_logic;
+  signal msr_msb_y_any_or_2 : std_logic;
+  signal msr_msb_y_any_or_3 : std_logic;
+  signal msr_msb_y_any_or_4 : std_logic;
+  signal msr_msb_y_mux : unsigned(1 downto 0);
+  signal msr_msb_y_mux_2 : unsigned(1 downto 0);
+  signal msr_msb_y_mux_3 : unsigned(2 downto 0);
+  signal msr_msb_y_mux_4 : unsigned(1 downto 0);
+  signal msr_msb_y_mux_5 : unsigned(1 downto 0);
+  signal msr_msb_y_mux_6 : unsigned(2 downto 0);
+  signal msr_msb_y_mux_7 : unsigned(3 downto 0);
+  signal msr_msb_y_pos : unsigned(4 downto 0);
   signal msr_neg : std_logic := '0';
   signal msr_ori : std_logic := '0';
   signal msr_u_smaller : std_logic;
   signal msr_vld : std_logic := '0';
-  signal msr_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal msr_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal msr_x : unsigned(17 downto 0) := "000000000000000000";
+  signal msr_x_mux : unsigned(17 downto 0);
+  signal msr_x_next : unsigned(17 downto 0);
+  signal msr_y : unsigned(17 downto 0) := "000000000000000000";
+  signal msr_y_mux : unsigned(17 downto 0);
+  signal msr_y_next : unsigned(17 downto 0);
   signal msr_z : unsigned(22 downto 0) := "00000000000000000000000";
+  signal msr_z_next : unsigned(22 downto 0);
+  signal mul_coef : unsigned(9 downto 0);
+  signal mul_coef_eq : std_logic;
+  signal mul_coef_eq_2 : std_logic;
+  signal mul_coef_reduce_or : std_logic;
   signal mul_err : std_logic := '0';
-  signal mul_err_next : std_logic;
-  signal mul_err_or : std_logic;
+  signal mul_mode : std_logic := '0';
   signal mul_ori : std_logic := '0';
-  signal mul_t : unsigned(5 downto 0) := "000000";
   signal mul_vld : std_logic := '0';
   signal mul_x : unsigned(35 downto 0) := "000000000000000000000000000000000000";
   signal mul_x_next : unsigned(35 downto 0);
   signal mul_y : unsigned(35 downto 0) := "000000000000000000000000000000000000";
   signal mul_y_next : unsigned(35 downto 0);
   signal mul_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal norm_coef : unsigned(9 downto 0);
-  signal norm_coef_reduce_or : std_logic;
-  signal norm_opx : unsigned(17 downto 0);
-  signal norm_opx_mux : unsigned(17 downto 0);
-  signal norm_opx_mux_2 : unsigned(17 downto 0);
-  signal norm_opx_mux_3 : unsigned(17 downto 0);
-  signal norm_opx_mux_4 : unsigned(17 downto 0);
-  signal norm_opx_mux_5 : unsigned(17 downto 0);
-  signal norm_opx_mux_6 : unsigned(17 downto 0);
-  signal norm_opy : unsigned(17 downto 0);
-  signal norm_opy_mux : unsigned(17 downto 0);
-  signal norm_opy_mux_2 : unsigned(17 downto 0);
-  signal norm_opy_mux_3 : unsigned(17 downto 0);
-  signal norm_opy_mux_4 : unsigned(17 downto 0);
-  signal norm_opy_mux_5 : unsigned(17 downto 0);
-  signal norm_opy_mux_6 : unsigned(17 downto 0);
-  signal norm_opy_mux_7 : unsigned(17 downto 0);
-  signal norm_opy_mux_8 : unsigned(17 downto 0);
-  signal norm_opy_mux_9 : unsigned(17 downto 0);
-  signal norm_ovx : std_logic;
-  signal norm_ovx_or : std_logic;
-  signal norm_ovx_or_2 : std_logic;
-  signal norm_ovx_or_3 : std_logic;
-  signal norm_ovy : std_logic;
-  signal norm_ovy_and : std_logic;
-  signal norm_ovy_and_2 : std_logic;
-  signal norm_ovy_and_3 : std_logic;
-  signal norm_ovy_or : std_logic;
-  signal norm_ovy_or_2 : std_logic;
-  signal norm_ovy_or_3 : std_logic;
   signal norm_sat : std_logic;
   signal norm_sat_and : std_logic;
   signal norm_sat_and_2 : std_logic;
@@ -179,9 +392,6 @@ architecture rtl of cordic is
   signal norm_sat_or_2 : std_logic;
   signal norm_sat_or_3 : std_logic;
   signal norm_sat_or_4 : std_logic;
-  signal norm_t1 : unsigned(5 downto 0);
-  signal norm_t1_add : unsigned(5 downto 0);
-  signal norm_t1_add_2 : unsigned(5 downto 0);
   signal norm_xo : unsigned(15 downto 0);
   signal norm_xo_mux : unsigned(15 downto 0);
   signal norm_yo : unsigned(15 downto 0);
@@ -190,10 +400,47 @@ architecture rtl of cordic is
   signal norm_zo : unsigned(15 downto 0);
   signal norm_zo_mux : unsigned(15 downto 0);
   signal norm_zo_mux_2 : unsigned(15 downto 0);
+  signal op_err : std_logic := '0';
+  signal op_err_next : std_logic;
+  signal op_err_or : std_logic;
+  signal op_mode : std_logic := '0';
+  signal op_ori : std_logic := '0';
+  signal op_ovx : std_logic;
+  signal op_ovx_eq : std_logic;
+  signal op_ovx_eq_2 : std_logic;
+  signal op_ovx_gt : std_logic;
+  signal op_ovx_gt_2 : std_logic;
+  signal op_ovx_gt_3 : std_logic;
+  signal op_ovx_lt : std_logic;
+  signal op_ovx_lt_2 : std_logic;
+  signal op_ovx_lt_3 : std_logic;
+  signal op_ovx_or : std_logic;
+  signal op_ovx_or_2 : std_logic;
+  signal op_ovx_or_3 : std_logic;
+  signal op_ovx_reduce_or : std_logic;
+  signal op_ovy : std_logic;
+  signal op_ovy_or : std_logic;
+  signal op_ovy_or_2 : std_logic;
+  signal op_vld : std_logic := '0';
+  signal op_vy : unsigned(17 downto 0);
+  signal op_vy_mux : unsigned(17 downto 0);
+  signal op_vy_mux_2 : unsigned(17 downto 0);
+  signal op_vy_mux_3 : unsigned(17 downto 0);
+  signal op_vy_mux_4 : unsigned(17 downto 0);
+  signal op_x : unsigned(17 downto 0) := "000000000000000000";
+  signal op_x_add : unsigned(18 downto 0);
+  signal op_x_mux : unsigned(17 downto 0);
+  signal op_x_next : unsigned(17 downto 0);
+  signal op_x_sshr : unsigned(18 downto 0);
+  signal op_y : unsigned(17 downto 0) := "000000000000000000";
+  signal op_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal pre_abs_y : unsigned(15 downto 0);
-  signal pre_abs_y_lt : std_logic;
+  signal pre_abs_y_neg : unsigned(15 downto 0);
   signal pre_dom_err : std_logic;
   signal pre_dom_err_and : std_logic;
+  signal pre_dom_err_eq : std_logic;
+  signal pre_dom_err_eq_2 : std_logic;
+  signal pre_dom_err_eq_3 : std_logic;
   signal pre_dom_err_ge : std_logic;
   signal pre_dom_err_gt : std_logic;
   signal pre_dom_err_gt_2 : std_logic;
@@ -207,569 +454,570 @@ architecture rtl of cordic is
   signal pre_dom_err_or_3 : std_logic;
   signal pre_err : std_logic := '0';
   signal pre_mode : std_logic := '0';
+  signal pre_nx : unsigned(16 downto 0);
   signal pre_ori : std_logic := '0';
+  signal pre_qa : std_logic;
+  signal pre_qa_gt : std_logic;
+  signal pre_qa_lt : std_logic;
+  signal pre_qa_or : std_logic;
+  signal pre_qb : std_logic;
+  signal pre_qb_not : std_logic;
   signal pre_vld : std_logic := '0';
-  signal pre_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal pre_x_next : unsigned(22 downto 0);
-  signal pre_xr : unsigned(22 downto 0);
-  signal pre_xr_add : unsigned(16 downto 0);
-  signal pre_xr_mux : unsigned(22 downto 0);
-  signal pre_xr_mux_2 : unsigned(22 downto 0);
-  signal pre_xr_mux_3 : unsigned(22 downto 0);
-  signal pre_xr_mux_4 : unsigned(22 downto 0);
-  signal pre_xr_neg : unsigned(22 downto 0);
-  signal pre_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal pre_y_next : unsigned(22 downto 0);
-  signal pre_yr : unsigned(22 downto 0);
-  signal pre_yr_mux : unsigned(22 downto 0);
-  signal pre_yr_mux_2 : unsigned(22 downto 0);
-  signal pre_yr_mux_3 : unsigned(22 downto 0);
-  signal pre_yr_mux_4 : unsigned(22 downto 0);
-  signal pre_yr_neg : unsigned(22 downto 0);
-  signal pre_yr_neg_2 : unsigned(16 downto 0);
-  signal pre_yr_sub : unsigned(16 downto 0);
+  signal pre_x : unsigned(17 downto 0) := "000000000000000000";
+  signal pre_x_add : unsigned(18 downto 0);
+  signal pre_x_and : std_logic;
+  signal pre_x_mux : unsigned(16 downto 0);
+  signal pre_x_mux_2 : unsigned(15 downto 0);
+  signal pre_x_mux_3 : unsigned(1 downto 0);
+  signal pre_x_xor : unsigned(15 downto 0);
+  signal pre_y : unsigned(17 downto 0) := "000000000000000000";
+  signal pre_y_add : unsigned(18 downto 0);
+  signal pre_y_and : std_logic;
+  signal pre_y_mux : unsigned(16 downto 0);
+  signal pre_y_mux_2 : unsigned(16 downto 0);
+  signal pre_y_mux_3 : unsigned(1 downto 0);
+  signal pre_y_not : std_logic;
+  signal pre_y_xor : unsigned(15 downto 0);
   signal pre_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal pre_z_next : unsigned(22 downto 0);
+  signal pre_zc : unsigned(22 downto 0);
+  signal pre_zc_eq : std_logic;
+  signal pre_zc_eq_2 : std_logic;
+  signal pre_zc_eq_3 : std_logic;
+  signal pre_zc_eq_4 : std_logic;
+  signal pre_zc_eq_5 : std_logic;
+  signal pre_zc_eq_6 : std_logic;
+  signal pre_zc_eq_7 : std_logic;
+  signal pre_zc_reduce_or : std_logic;
   signal pre_zr : unsigned(22 downto 0);
-  signal pre_zr_mux : unsigned(22 downto 0);
-  signal pre_zr_mux_2 : unsigned(22 downto 0);
-  signal pre_zr_mux_3 : unsigned(22 downto 0);
-  signal pre_zr_mux_4 : unsigned(22 downto 0);
-  signal pre_zr_reduce_or : std_logic;
+  signal r72 : unsigned(17 downto 0) := "000000000000000000";
+  signal r73 : unsigned(17 downto 0) := "000000000000000000";
   signal rdy_reg : std_logic := '0';
+  signal s00_act : std_logic;
   signal s00_e : unsigned(4 downto 0) := "00000";
   signal s00_err : std_logic := '0';
-  signal s00_ge : std_logic;
-  signal s00_lt : std_logic;
   signal s00_mode : std_logic := '0';
+  signal s00_not : std_logic;
   signal s00_ori : std_logic := '0';
   signal s00_pos : std_logic;
   signal s00_vld : std_logic := '0';
   signal s00_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s00_x_add : unsigned(22 downto 0);
+  signal s00_x_add : unsigned(23 downto 0);
   signal s00_x_mux : unsigned(22 downto 0);
-  signal s00_x_next : unsigned(22 downto 0);
-  signal s00_x_not : std_logic;
-  signal s00_x_sub : unsigned(22 downto 0);
-  signal s00_x_xor : std_logic;
-  signal s00_xs : unsigned(22 downto 0);
-  signal s00_xs_add : unsigned(23 downto 0);
+  signal s00_x_mux_2 : unsigned(1 downto 0);
+  signal s00_x_xor : unsigned(22 downto 0);
   signal s00_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s00_y_add : unsigned(22 downto 0);
+  signal s00_y_add : unsigned(23 downto 0);
   signal s00_y_mux : unsigned(22 downto 0);
-  signal s00_y_next : unsigned(22 downto 0);
-  signal s00_y_sub : unsigned(22 downto 0);
-  signal s00_ys : unsigned(22 downto 0);
-  signal s00_ys_add : unsigned(23 downto 0);
+  signal s00_y_mux_2 : unsigned(1 downto 0);
+  signal s00_y_xor : unsigned(22 downto 0);
   signal s00_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s00_z_add : unsigned(22 downto 0);
-  signal s00_z_mux : unsigned(22 downto 0);
-  signal s00_z_next : unsigned(22 downto 0);
-  signal s00_z_sub : unsigned(22 downto 0);
+  signal s00_z_add : unsigned(23 downto 0);
+  signal s00_z_mux : unsigned(16 downto 0);
+  signal s00_z_mux_2 : unsigned(16 downto 0);
+  signal s00_z_mux_3 : unsigned(1 downto 0);
+  signal s00_z_xor : unsigned(17 downto 0);
+  signal s01_act : std_logic;
   signal s01_e : unsigned(4 downto 0) := "00000";
   signal s01_err : std_logic := '0';
-  signal s01_ge : std_logic;
-  signal s01_lt : std_logic;
   signal s01_mode : std_logic := '0';
+  signal s01_not : std_logic;
   signal s01_ori : std_logic := '0';
   signal s01_pos : std_logic;
   signal s01_vld : std_logic := '0';
   signal s01_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s01_x_add : unsigned(22 downto 0);
+  signal s01_x_add : unsigned(23 downto 0);
+  signal s01_x_and : std_logic;
   signal s01_x_mux : unsigned(22 downto 0);
-  signal s01_x_next : unsigned(22 downto 0);
-  signal s01_x_not : std_logic;
-  signal s01_x_sub : unsigned(22 downto 0);
+  signal s01_x_mux_2 : unsigned(1 downto 0);
   signal s01_x_xor : std_logic;
-  signal s01_xs : unsigned(22 downto 0);
-  signal s01_xs_add : unsigned(23 downto 0);
-  signal s01_xs_add_2 : unsigned(23 downto 0);
+  signal s01_x_xor_2 : unsigned(22 downto 0);
   signal s01_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s01_y_add : unsigned(22 downto 0);
+  signal s01_y_add : unsigned(23 downto 0);
+  signal s01_y_and : std_logic;
   signal s01_y_mux : unsigned(22 downto 0);
-  signal s01_y_next : unsigned(22 downto 0);
-  signal s01_y_sub : unsigned(22 downto 0);
-  signal s01_ys : unsigned(22 downto 0);
-  signal s01_ys_add : unsigned(23 downto 0);
-  signal s01_ys_add_2 : unsigned(23 downto 0);
+  signal s01_y_mux_2 : unsigned(1 downto 0);
+  signal s01_y_xor : std_logic;
+  signal s01_y_xor_2 : unsigned(22 downto 0);
   signal s01_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s01_z_add : unsigned(22 downto 0);
-  signal s01_z_mux : unsigned(22 downto 0);
-  signal s01_z_next : unsigned(22 downto 0);
-  signal s01_z_sub : unsigned(22 downto 0);
+  signal s01_z_add : unsigned(23 downto 0);
+  signal s01_z_mux : unsigned(15 downto 0);
+  signal s01_z_mux_2 : unsigned(15 downto 0);
+  signal s01_z_mux_3 : unsigned(1 downto 0);
+  signal s01_z_xor : unsigned(16 downto 0);
+  signal s02_act : std_logic;
   signal s02_e : unsigned(4 downto 0) := "00000";
   signal s02_err : std_logic := '0';
-  signal s02_ge : std_logic;
-  signal s02_lt : std_logic;
   signal s02_mode : std_logic := '0';
+  signal s02_not : std_logic;
   signal s02_ori : std_logic := '0';
   signal s02_pos : std_logic;
   signal s02_vld : std_logic := '0';
   signal s02_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s02_x_add : unsigned(22 downto 0);
+  signal s02_x_add : unsigned(23 downto 0);
+  signal s02_x_and : std_logic;
   signal s02_x_mux : unsigned(22 downto 0);
-  signal s02_x_next : unsigned(22 downto 0);
-  signal s02_x_not : std_logic;
-  signal s02_x_sub : unsigned(22 downto 0);
+  signal s02_x_mux_2 : unsigned(1 downto 0);
   signal s02_x_xor : std_logic;
-  signal s02_xs : unsigned(22 downto 0);
-  signal s02_xs_add : unsigned(23 downto 0);
-  signal s02_xs_add_2 : unsigned(23 downto 0);
+  signal s02_x_xor_2 : unsigned(22 downto 0);
   signal s02_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s02_y_add : unsigned(22 downto 0);
+  signal s02_y_add : unsigned(23 downto 0);
+  signal s02_y_and : std_logic;
   signal s02_y_mux : unsigned(22 downto 0);
-  signal s02_y_next : unsigned(22 downto 0);
-  signal s02_y_sub : unsigned(22 downto 0);
-  signal s02_ys : unsigned(22 downto 0);
-  signal s02_ys_add : unsigned(23 downto 0);
-  signal s02_ys_add_2 : unsigned(23 downto 0);
+  signal s02_y_mux_2 : unsigned(1 downto 0);
+  signal s02_y_xor : std_logic;
+  signal s02_y_xor_2 : unsigned(22 downto 0);
   signal s02_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s02_z_add : unsigned(22 downto 0);
-  signal s02_z_mux : unsigned(22 downto 0);
-  signal s02_z_next : unsigned(22 downto 0);
-  signal s02_z_sub : unsigned(22 downto 0);
+  signal s02_z_add : unsigned(23 downto 0);
+  signal s02_z_mux : unsigned(14 downto 0);
+  signal s02_z_mux_2 : unsigned(14 downto 0);
+  signal s02_z_mux_3 : unsigned(1 downto 0);
+  signal s02_z_xor : unsigned(15 downto 0);
+  signal s03_act : std_logic;
   signal s03_e : unsigned(4 downto 0) := "00000";
   signal s03_err : std_logic := '0';
-  signal s03_ge : std_logic;
-  signal s03_lt : std_logic;
   signal s03_mode : std_logic := '0';
+  signal s03_not : std_logic;
   signal s03_ori : std_logic := '0';
   signal s03_pos : std_logic;
   signal s03_vld : std_logic := '0';
   signal s03_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s03_x_add : unsigned(22 downto 0);
+  signal s03_x_add : unsigned(23 downto 0);
+  signal s03_x_and : std_logic;
   signal s03_x_mux : unsigned(22 downto 0);
-  signal s03_x_next : unsigned(22 downto 0);
-  signal s03_x_not : std_logic;
-  signal s03_x_sub : unsigned(22 downto 0);
+  signal s03_x_mux_2 : unsigned(1 downto 0);
   signal s03_x_xor : std_logic;
-  signal s03_xs : unsigned(22 downto 0);
-  signal s03_xs_add : unsigned(23 downto 0);
-  signal s03_xs_add_2 : unsigned(23 downto 0);
+  signal s03_x_xor_2 : unsigned(22 downto 0);
   signal s03_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s03_y_add : unsigned(22 downto 0);
+  signal s03_y_add : unsigned(23 downto 0);
+  signal s03_y_and : std_logic;
   signal s03_y_mux : unsigned(22 downto 0);
-  signal s03_y_next : unsigned(22 downto 0);
-  signal s03_y_sub : unsigned(22 downto 0);
-  signal s03_ys : unsigned(22 downto 0);
-  signal s03_ys_add : unsigned(23 downto 0);
-  signal s03_ys_add_2 : unsigned(23 downto 0);
+  signal s03_y_mux_2 : unsigned(1 downto 0);
+  signal s03_y_xor : std_logic;
+  signal s03_y_xor_2 : unsigned(22 downto 0);
   signal s03_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s03_z_add : unsigned(22 downto 0);
-  signal s03_z_mux : unsigned(22 downto 0);
-  signal s03_z_next : unsigned(22 downto 0);
-  signal s03_z_sub : unsigned(22 downto 0);
+  signal s03_z_add : unsigned(23 downto 0);
+  signal s03_z_mux : unsigned(13 downto 0);
+  signal s03_z_mux_2 : unsigned(13 downto 0);
+  signal s03_z_mux_3 : unsigned(1 downto 0);
+  signal s03_z_xor : unsigned(14 downto 0);
+  signal s04_act : std_logic;
+  signal s04_act_not : std_logic;
   signal s04_e : unsigned(4 downto 0) := "00000";
   signal s04_err : std_logic := '0';
-  signal s04_ge : std_logic;
-  signal s04_lt : std_logic;
   signal s04_mode : std_logic := '0';
+  signal s04_not : std_logic;
   signal s04_ori : std_logic := '0';
   signal s04_pos : std_logic;
   signal s04_vld : std_logic := '0';
   signal s04_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s04_x_add : unsigned(22 downto 0);
+  signal s04_x_add : unsigned(23 downto 0);
+  signal s04_x_and : std_logic;
   signal s04_x_mux : unsigned(22 downto 0);
-  signal s04_x_next : unsigned(22 downto 0);
-  signal s04_x_not : std_logic;
-  signal s04_x_sub : unsigned(22 downto 0);
+  signal s04_x_mux_2 : unsigned(1 downto 0);
   signal s04_x_xor : std_logic;
+  signal s04_x_xor_2 : unsigned(22 downto 0);
   signal s04_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s04_y_add : unsigned(22 downto 0);
+  signal s04_y_add : unsigned(23 downto 0);
+  signal s04_y_and : std_logic;
   signal s04_y_mux : unsigned(22 downto 0);
-  signal s04_y_next : unsigned(22 downto 0);
-  signal s04_y_sub : unsigned(22 downto 0);
+  signal s04_y_mux_2 : unsigned(1 downto 0);
+  signal s04_y_xor : std_logic;
+  signal s04_y_xor_2 : unsigned(22 downto 0);
   signal s04_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s04_z_add : unsigned(22 downto 0);
-  signal s04_z_mux : unsigned(22 downto 0);
-  signal s04_z_next : unsigned(22 downto 0);
-  signal s04_z_sub : unsigned(22 downto 0);
+  signal s04_z_add : unsigned(23 downto 0);
+  signal s04_z_mux : unsigned(13 downto 0);
+  signal s04_z_mux_2 : unsigned(13 downto 0);
+  signal s04_z_mux_3 : unsigned(1 downto 0);
+  signal s04_z_xor : unsigned(14 downto 0);
+  signal s05_act : std_logic;
   signal s05_e : unsigned(4 downto 0) := "00000";
   signal s05_err : std_logic := '0';
-  signal s05_ge : std_logic;
-  signal s05_lt : std_logic;
   signal s05_mode : std_logic := '0';
+  signal s05_not : std_logic;
   signal s05_ori : std_logic := '0';
   signal s05_pos : std_logic;
   signal s05_vld : std_logic := '0';
   signal s05_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s05_x_add : unsigned(22 downto 0);
+  signal s05_x_add : unsigned(23 downto 0);
+  signal s05_x_and : std_logic;
   signal s05_x_mux : unsigned(22 downto 0);
-  signal s05_x_next : unsigned(22 downto 0);
-  signal s05_x_not : std_logic;
-  signal s05_x_sub : unsigned(22 downto 0);
+  signal s05_x_mux_2 : unsigned(1 downto 0);
   signal s05_x_xor : std_logic;
+  signal s05_x_xor_2 : unsigned(22 downto 0);
   signal s05_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s05_y_add : unsigned(22 downto 0);
+  signal s05_y_add : unsigned(23 downto 0);
+  signal s05_y_and : std_logic;
   signal s05_y_mux : unsigned(22 downto 0);
-  signal s05_y_next : unsigned(22 downto 0);
-  signal s05_y_sub : unsigned(22 downto 0);
+  signal s05_y_mux_2 : unsigned(1 downto 0);
+  signal s05_y_xor : std_logic;
+  signal s05_y_xor_2 : unsigned(22 downto 0);
   signal s05_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s05_z_add : unsigned(22 downto 0);
-  signal s05_z_mux : unsigned(22 downto 0);
-  signal s05_z_next : unsigned(22 downto 0);
-  signal s05_z_sub : unsigned(22 downto 0);
+  signal s05_z_add : unsigned(23 downto 0);
+  signal s05_z_mux : unsigned(12 downto 0);
+  signal s05_z_mux_2 : unsigned(12 downto 0);
+  signal s05_z_mux_3 : unsigned(1 downto 0);
+  signal s05_z_xor : unsigned(13 downto 0);
+  signal s06_act : std_logic;
   signal s06_e : unsigned(4 downto 0) := "00000";
   signal s06_err : std_logic := '0';
-  signal s06_ge : std_logic;
-  signal s06_lt : std_logic;
   signal s06_mode : std_logic := '0';
+  signal s06_not : std_logic;
   signal s06_ori : std_logic := '0';
   signal s06_pos : std_logic;
   signal s06_vld : std_logic := '0';
   signal s06_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s06_x_add : unsigned(22 downto 0);
+  signal s06_x_add : unsigned(23 downto 0);
+  signal s06_x_and : std_logic;
   signal s06_x_mux : unsigned(22 downto 0);
-  signal s06_x_next : unsigned(22 downto 0);
-  signal s06_x_not : std_logic;
-  signal s06_x_sub : unsigned(22 downto 0);
+  signal s06_x_mux_2 : unsigned(1 downto 0);
   signal s06_x_xor : std_logic;
+  signal s06_x_xor_2 : unsigned(22 downto 0);
   signal s06_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s06_y_add : unsigned(22 downto 0);
+  signal s06_y_add : unsigned(23 downto 0);
+  signal s06_y_and : std_logic;
   signal s06_y_mux : unsigned(22 downto 0);
-  signal s06_y_next : unsigned(22 downto 0);
-  signal s06_y_sub : unsigned(22 downto 0);
+  signal s06_y_mux_2 : unsigned(1 downto 0);
+  signal s06_y_xor : std_logic;
+  signal s06_y_xor_2 : unsigned(22 downto 0);
   signal s06_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s06_z_add : unsigned(22 downto 0);
-  signal s06_z_mux : unsigned(22 downto 0);
-  signal s06_z_next : unsigned(22 downto 0);
-  signal s06_z_sub : unsigned(22 downto 0);
+  signal s06_z_add : unsigned(23 downto 0);
+  signal s06_z_mux : unsigned(11 downto 0);
+  signal s06_z_mux_2 : unsigned(1 downto 0);
+  signal s06_z_xor : unsigned(12 downto 0);
+  signal s07_act : std_logic;
   signal s07_e : unsigned(4 downto 0) := "00000";
   signal s07_err : std_logic := '0';
-  signal s07_ge : std_logic;
-  signal s07_lt : std_logic;
   signal s07_mode : std_logic := '0';
+  signal s07_not : std_logic;
   signal s07_ori : std_logic := '0';
   signal s07_pos : std_logic;
   signal s07_vld : std_logic := '0';
   signal s07_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s07_x_add : unsigned(22 downto 0);
+  signal s07_x_add : unsigned(23 downto 0);
+  signal s07_x_and : std_logic;
   signal s07_x_mux : unsigned(22 downto 0);
-  signal s07_x_next : unsigned(22 downto 0);
-  signal s07_x_not : std_logic;
-  signal s07_x_sub : unsigned(22 downto 0);
+  signal s07_x_mux_2 : unsigned(1 downto 0);
   signal s07_x_xor : std_logic;
+  signal s07_x_xor_2 : unsigned(22 downto 0);
   signal s07_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s07_y_add : unsigned(22 downto 0);
+  signal s07_y_add : unsigned(23 downto 0);
+  signal s07_y_and : std_logic;
   signal s07_y_mux : unsigned(22 downto 0);
-  signal s07_y_next : unsigned(22 downto 0);
-  signal s07_y_sub : unsigned(22 downto 0);
+  signal s07_y_mux_2 : unsigned(1 downto 0);
+  signal s07_y_xor : std_logic;
+  signal s07_y_xor_2 : unsigned(22 downto 0);
   signal s07_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s07_z_add : unsigned(22 downto 0);
-  signal s07_z_mux : unsigned(22 downto 0);
-  signal s07_z_next : unsigned(22 downto 0);
-  signal s07_z_sub : unsigned(22 downto 0);
+  signal s07_z_add : unsigned(23 downto 0);
+  signal s07_z_mux : unsigned(10 downto 0);
+  signal s07_z_mux_2 : unsigned(1 downto 0);
+  signal s07_z_xor : unsigned(11 downto 0);
+  signal s08_act : std_logic;
   signal s08_e : unsigned(4 downto 0) := "00000";
   signal s08_err : std_logic := '0';
-  signal s08_ge : std_logic;
-  signal s08_lt : std_logic;
   signal s08_mode : std_logic := '0';
+  signal s08_not : std_logic;
   signal s08_ori : std_logic := '0';
   signal s08_pos : std_logic;
   signal s08_vld : std_logic := '0';
   signal s08_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s08_x_add : unsigned(22 downto 0);
+  signal s08_x_add : unsigned(23 downto 0);
+  signal s08_x_and : std_logic;
   signal s08_x_mux : unsigned(22 downto 0);
-  signal s08_x_next : unsigned(22 downto 0);
-  signal s08_x_not : std_logic;
-  signal s08_x_sub : unsigned(22 downto 0);
+  signal s08_x_mux_2 : unsigned(1 downto 0);
   signal s08_x_xor : std_logic;
+  signal s08_x_xor_2 : unsigned(22 downto 0);
   signal s08_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s08_y_add : unsigned(22 downto 0);
+  signal s08_y_add : unsigned(23 downto 0);
+  signal s08_y_and : std_logic;
   signal s08_y_mux : unsigned(22 downto 0);
-  signal s08_y_next : unsigned(22 downto 0);
-  signal s08_y_sub : unsigned(22 downto 0);
+  signal s08_y_mux_2 : unsigned(1 downto 0);
+  signal s08_y_xor : std_logic;
+  signal s08_y_xor_2 : unsigned(22 downto 0);
   signal s08_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s08_z_add : unsigned(22 downto 0);
-  signal s08_z_mux : unsigned(22 downto 0);
-  signal s08_z_next : unsigned(22 downto 0);
-  signal s08_z_sub : unsigned(22 downto 0);
+  signal s08_z_add : unsigned(23 downto 0);
+  signal s08_z_mux : unsigned(9 downto 0);
+  signal s08_z_mux_2 : unsigned(1 downto 0);
+  signal s08_z_xor : unsigned(10 downto 0);
+  signal s09_act : std_logic;
   signal s09_e : unsigned(4 downto 0) := "00000";
   signal s09_err : std_logic := '0';
-  signal s09_ge : std_logic;
-  signal s09_lt : std_logic;
   signal s09_mode : std_logic := '0';
+  signal s09_not : std_logic;
   signal s09_ori : std_logic := '0';
   signal s09_pos : std_logic;
   signal s09_vld : std_logic := '0';
   signal s09_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s09_x_add : unsigned(22 downto 0);
+  signal s09_x_add : unsigned(23 downto 0);
+  signal s09_x_and : std_logic;
   signal s09_x_mux : unsigned(22 downto 0);
-  signal s09_x_next : unsigned(22 downto 0);
-  signal s09_x_not : std_logic;
-  signal s09_x_sub : unsigned(22 downto 0);
+  signal s09_x_mux_2 : unsigned(1 downto 0);
   signal s09_x_xor : std_logic;
+  signal s09_x_xor_2 : unsigned(22 downto 0);
   signal s09_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s09_y_add : unsigned(22 downto 0);
+  signal s09_y_add : unsigned(23 downto 0);
+  signal s09_y_and : std_logic;
   signal s09_y_mux : unsigned(22 downto 0);
-  signal s09_y_next : unsigned(22 downto 0);
-  signal s09_y_sub : unsigned(22 downto 0);
+  signal s09_y_mux_2 : unsigned(1 downto 0);
+  signal s09_y_xor : std_logic;
+  signal s09_y_xor_2 : unsigned(22 downto 0);
   signal s09_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s09_z_add : unsigned(22 downto 0);
-  signal s09_z_mux : unsigned(22 downto 0);
-  signal s09_z_next : unsigned(22 downto 0);
-  signal s09_z_sub : unsigned(22 downto 0);
+  signal s09_z_add : unsigned(23 downto 0);
+  signal s09_z_mux : unsigned(8 downto 0);
+  signal s09_z_mux_2 : unsigned(1 downto 0);
+  signal s09_z_xor : unsigned(9 downto 0);
+  signal s10_act : std_logic;
   signal s10_e : unsigned(4 downto 0) := "00000";
   signal s10_err : std_logic := '0';
-  signal s10_ge : std_logic;
-  signal s10_lt : std_logic;
   signal s10_mode : std_logic := '0';
+  signal s10_not : std_logic;
   signal s10_ori : std_logic := '0';
   signal s10_pos : std_logic;
   signal s10_vld : std_logic := '0';
   signal s10_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s10_x_add : unsigned(22 downto 0);
+  signal s10_x_add : unsigned(23 downto 0);
+  signal s10_x_and : std_logic;
   signal s10_x_mux : unsigned(22 downto 0);
-  signal s10_x_next : unsigned(22 downto 0);
-  signal s10_x_not : std_logic;
-  signal s10_x_sub : unsigned(22 downto 0);
+  signal s10_x_mux_2 : unsigned(1 downto 0);
   signal s10_x_xor : std_logic;
+  signal s10_x_xor_2 : unsigned(22 downto 0);
   signal s10_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s10_y_add : unsigned(22 downto 0);
+  signal s10_y_add : unsigned(23 downto 0);
+  signal s10_y_and : std_logic;
   signal s10_y_mux : unsigned(22 downto 0);
-  signal s10_y_next : unsigned(22 downto 0);
-  signal s10_y_sub : unsigned(22 downto 0);
+  signal s10_y_mux_2 : unsigned(1 downto 0);
+  signal s10_y_xor : std_logic;
+  signal s10_y_xor_2 : unsigned(22 downto 0);
   signal s10_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s10_z_add : unsigned(22 downto 0);
-  signal s10_z_mux : unsigned(22 downto 0);
-  signal s10_z_next : unsigned(22 downto 0);
-  signal s10_z_sub : unsigned(22 downto 0);
+  signal s10_z_add : unsigned(23 downto 0);
+  signal s10_z_mux : unsigned(7 downto 0);
+  signal s10_z_mux_2 : unsigned(1 downto 0);
+  signal s10_z_xor : unsigned(8 downto 0);
+  signal s11_act : std_logic;
   signal s11_e : unsigned(4 downto 0) := "00000";
   signal s11_err : std_logic := '0';
-  signal s11_ge : std_logic;
-  signal s11_lt : std_logic;
   signal s11_mode : std_logic := '0';
+  signal s11_not : std_logic;
   signal s11_ori : std_logic := '0';
   signal s11_pos : std_logic;
   signal s11_vld : std_logic := '0';
   signal s11_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s11_x_add : unsigned(22 downto 0);
+  signal s11_x_add : unsigned(23 downto 0);
+  signal s11_x_and : std_logic;
   signal s11_x_mux : unsigned(22 downto 0);
-  signal s11_x_next : unsigned(22 downto 0);
-  signal s11_x_not : std_logic;
-  signal s11_x_sub : unsigned(22 downto 0);
+  signal s11_x_mux_2 : unsigned(1 downto 0);
   signal s11_x_xor : std_logic;
+  signal s11_x_xor_2 : unsigned(22 downto 0);
   signal s11_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s11_y_add : unsigned(22 downto 0);
+  signal s11_y_add : unsigned(23 downto 0);
+  signal s11_y_and : std_logic;
   signal s11_y_mux : unsigned(22 downto 0);
-  signal s11_y_next : unsigned(22 downto 0);
-  signal s11_y_sub : unsigned(22 downto 0);
+  signal s11_y_mux_2 : unsigned(1 downto 0);
+  signal s11_y_xor : std_logic;
+  signal s11_y_xor_2 : unsigned(22 downto 0);
   signal s11_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s11_z_add : unsigned(22 downto 0);
-  signal s11_z_mux : unsigned(22 downto 0);
-  signal s11_z_next : unsigned(22 downto 0);
-  signal s11_z_sub : unsigned(22 downto 0);
+  signal s11_z_add : unsigned(23 downto 0);
+  signal s11_z_mux : unsigned(6 downto 0);
+  signal s11_z_mux_2 : unsigned(1 downto 0);
+  signal s11_z_xor : unsigned(7 downto 0);
+  signal s12_act : std_logic;
   signal s12_e : unsigned(4 downto 0) := "00000";
   signal s12_err : std_logic := '0';
-  signal s12_ge : std_logic;
-  signal s12_lt : std_logic;
   signal s12_mode : std_logic := '0';
+  signal s12_not : std_logic;
   signal s12_ori : std_logic := '0';
   signal s12_pos : std_logic;
   signal s12_vld : std_logic := '0';
   signal s12_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s12_x_add : unsigned(22 downto 0);
+  signal s12_x_add : unsigned(23 downto 0);
+  signal s12_x_and : std_logic;
   signal s12_x_mux : unsigned(22 downto 0);
-  signal s12_x_next : unsigned(22 downto 0);
-  signal s12_x_not : std_logic;
-  signal s12_x_sub : unsigned(22 downto 0);
+  signal s12_x_mux_2 : unsigned(1 downto 0);
   signal s12_x_xor : std_logic;
+  signal s12_x_xor_2 : unsigned(22 downto 0);
   signal s12_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s12_y_add : unsigned(22 downto 0);
+  signal s12_y_add : unsigned(23 downto 0);
+  signal s12_y_and : std_logic;
   signal s12_y_mux : unsigned(22 downto 0);
-  signal s12_y_next : unsigned(22 downto 0);
-  signal s12_y_sub : unsigned(22 downto 0);
+  signal s12_y_mux_2 : unsigned(1 downto 0);
+  signal s12_y_xor : std_logic;
+  signal s12_y_xor_2 : unsigned(22 downto 0);
   signal s12_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s12_z_add : unsigned(22 downto 0);
-  signal s12_z_mux : unsigned(22 downto 0);
-  signal s12_z_next : unsigned(22 downto 0);
-  signal s12_z_sub : unsigned(22 downto 0);
+  signal s12_z_add : unsigned(23 downto 0);
+  signal s12_z_mux : unsigned(5 downto 0);
+  signal s12_z_mux_2 : unsigned(1 downto 0);
+  signal s12_z_xor : unsigned(6 downto 0);
+  signal s13_act : std_logic;
   signal s13_e : unsigned(4 downto 0) := "00000";
   signal s13_err : std_logic := '0';
-  signal s13_ge : std_logic;
-  signal s13_lt : std_logic;
   signal s13_mode : std_logic := '0';
+  signal s13_not : std_logic;
   signal s13_ori : std_logic := '0';
   signal s13_pos : std_logic;
   signal s13_vld : std_logic := '0';
   signal s13_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s13_x_add : unsigned(22 downto 0);
+  signal s13_x_add : unsigned(23 downto 0);
+  signal s13_x_and : std_logic;
   signal s13_x_mux : unsigned(22 downto 0);
-  signal s13_x_next : unsigned(22 downto 0);
-  signal s13_x_not : std_logic;
-  signal s13_x_sub : unsigned(22 downto 0);
+  signal s13_x_mux_2 : unsigned(1 downto 0);
   signal s13_x_xor : std_logic;
+  signal s13_x_xor_2 : unsigned(22 downto 0);
   signal s13_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s13_y_add : unsigned(22 downto 0);
+  signal s13_y_add : unsigned(23 downto 0);
+  signal s13_y_and : std_logic;
   signal s13_y_mux : unsigned(22 downto 0);
-  signal s13_y_next : unsigned(22 downto 0);
-  signal s13_y_sub : unsigned(22 downto 0);
+  signal s13_y_mux_2 : unsigned(1 downto 0);
+  signal s13_y_xor : std_logic;
+  signal s13_y_xor_2 : unsigned(22 downto 0);
   signal s13_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s13_z_add : unsigned(22 downto 0);
-  signal s13_z_mux : unsigned(22 downto 0);
-  signal s13_z_next : unsigned(22 downto 0);
-  signal s13_z_sub : unsigned(22 downto 0);
+  signal s13_z_add : unsigned(23 downto 0);
+  signal s13_z_mux : unsigned(4 downto 0);
+  signal s13_z_mux_2 : unsigned(1 downto 0);
+  signal s13_z_xor : unsigned(5 downto 0);
+  signal s14_act : std_logic;
+  signal s14_act_not : std_logic;
   signal s14_e : unsigned(4 downto 0) := "00000";
   signal s14_err : std_logic := '0';
-  signal s14_ge : std_logic;
-  signal s14_lt : std_logic;
   signal s14_mode : std_logic := '0';
+  signal s14_not : std_logic;
   signal s14_ori : std_logic := '0';
   signal s14_pos : std_logic;
   signal s14_vld : std_logic := '0';
   signal s14_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s14_x_add : unsigned(22 downto 0);
+  signal s14_x_add : unsigned(23 downto 0);
+  signal s14_x_and : std_logic;
   signal s14_x_mux : unsigned(22 downto 0);
-  signal s14_x_next : unsigned(22 downto 0);
-  signal s14_x_not : std_logic;
-  signal s14_x_sub : unsigned(22 downto 0);
+  signal s14_x_mux_2 : unsigned(1 downto 0);
   signal s14_x_xor : std_logic;
-  signal s14_xs : unsigned(22 downto 0);
-  signal s14_xs_add : unsigned(23 downto 0);
-  signal s14_xs_add_2 : unsigned(23 downto 0);
+  signal s14_x_xor_2 : unsigned(22 downto 0);
   signal s14_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s14_y_add : unsigned(22 downto 0);
+  signal s14_y_add : unsigned(23 downto 0);
+  signal s14_y_and : std_logic;
   signal s14_y_mux : unsigned(22 downto 0);
-  signal s14_y_next : unsigned(22 downto 0);
-  signal s14_y_sub : unsigned(22 downto 0);
-  signal s14_ys : unsigned(22 downto 0);
-  signal s14_ys_add : unsigned(23 downto 0);
-  signal s14_ys_add_2 : unsigned(23 downto 0);
+  signal s14_y_mux_2 : unsigned(1 downto 0);
+  signal s14_y_xor : std_logic;
+  signal s14_y_xor_2 : unsigned(22 downto 0);
   signal s14_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s14_z_add : unsigned(22 downto 0);
-  signal s14_z_mux : unsigned(22 downto 0);
-  signal s14_z_next : unsigned(22 downto 0);
-  signal s14_z_sub : unsigned(22 downto 0);
+  signal s14_z_add : unsigned(23 downto 0);
+  signal s14_z_mux : unsigned(4 downto 0);
+  signal s14_z_mux_2 : unsigned(4 downto 0);
+  signal s14_z_mux_3 : unsigned(1 downto 0);
+  signal s14_z_xor : unsigned(5 downto 0);
+  signal s15_act : std_logic;
   signal s15_e : unsigned(4 downto 0) := "00000";
   signal s15_err : std_logic := '0';
-  signal s15_ge : std_logic;
-  signal s15_lt : std_logic;
   signal s15_mode : std_logic := '0';
+  signal s15_not : std_logic;
   signal s15_ori : std_logic := '0';
   signal s15_pos : std_logic;
   signal s15_vld : std_logic := '0';
   signal s15_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s15_x_add : unsigned(22 downto 0);
+  signal s15_x_add : unsigned(23 downto 0);
+  signal s15_x_and : std_logic;
   signal s15_x_mux : unsigned(22 downto 0);
-  signal s15_x_next : unsigned(22 downto 0);
-  signal s15_x_not : std_logic;
-  signal s15_x_sub : unsigned(22 downto 0);
+  signal s15_x_mux_2 : unsigned(1 downto 0);
   signal s15_x_xor : std_logic;
-  signal s15_xs : unsigned(22 downto 0);
-  signal s15_xs_add : unsigned(23 downto 0);
-  signal s15_xs_add_2 : unsigned(23 downto 0);
+  signal s15_x_xor_2 : unsigned(22 downto 0);
   signal s15_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s15_y_add : unsigned(22 downto 0);
+  signal s15_y_add : unsigned(23 downto 0);
+  signal s15_y_and : std_logic;
   signal s15_y_mux : unsigned(22 downto 0);
-  signal s15_y_next : unsigned(22 downto 0);
-  signal s15_y_sub : unsigned(22 downto 0);
-  signal s15_ys : unsigned(22 downto 0);
-  signal s15_ys_add : unsigned(23 downto 0);
-  signal s15_ys_add_2 : unsigned(23 downto 0);
+  signal s15_y_mux_2 : unsigned(1 downto 0);
+  signal s15_y_xor : std_logic;
+  signal s15_y_xor_2 : unsigned(22 downto 0);
   signal s15_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s15_z_add : unsigned(22 downto 0);
-  signal s15_z_mux : unsigned(22 downto 0);
-  signal s15_z_next : unsigned(22 downto 0);
-  signal s15_z_sub : unsigned(22 downto 0);
+  signal s15_z_add : unsigned(23 downto 0);
+  signal s15_z_mux : unsigned(3 downto 0);
+  signal s15_z_mux_2 : unsigned(1 downto 0);
+  signal s15_z_xor : unsigned(4 downto 0);
+  signal s16_act : std_logic;
   signal s16_e : unsigned(4 downto 0) := "00000";
   signal s16_err : std_logic := '0';
-  signal s16_ge : std_logic;
-  signal s16_lt : std_logic;
   signal s16_mode : std_logic := '0';
+  signal s16_not : std_logic;
   signal s16_ori : std_logic := '0';
   signal s16_pos : std_logic;
   signal s16_vld : std_logic := '0';
   signal s16_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s16_x_add : unsigned(22 downto 0);
+  signal s16_x_add : unsigned(23 downto 0);
+  signal s16_x_and : std_logic;
   signal s16_x_mux : unsigned(22 downto 0);
-  signal s16_x_next : unsigned(22 downto 0);
-  signal s16_x_not : std_logic;
-  signal s16_x_sub : unsigned(22 downto 0);
+  signal s16_x_mux_2 : unsigned(1 downto 0);
   signal s16_x_xor : std_logic;
-  signal s16_xs : unsigned(22 downto 0);
-  signal s16_xs_add : unsigned(23 downto 0);
-  signal s16_xs_add_2 : unsigned(23 downto 0);
+  signal s16_x_xor_2 : unsigned(22 downto 0);
   signal s16_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s16_y_add : unsigned(22 downto 0);
+  signal s16_y_add : unsigned(23 downto 0);
+  signal s16_y_and : std_logic;
   signal s16_y_mux : unsigned(22 downto 0);
-  signal s16_y_next : unsigned(22 downto 0);
-  signal s16_y_sub : unsigned(22 downto 0);
-  signal s16_ys : unsigned(22 downto 0);
-  signal s16_ys_add : unsigned(23 downto 0);
-  signal s16_ys_add_2 : unsigned(23 downto 0);
+  signal s16_y_mux_2 : unsigned(1 downto 0);
+  signal s16_y_xor : std_logic;
+  signal s16_y_xor_2 : unsigned(22 downto 0);
   signal s16_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s16_z_add : unsigned(22 downto 0);
-  signal s16_z_mux : unsigned(22 downto 0);
-  signal s16_z_next : unsigned(22 downto 0);
-  signal s16_z_sub : unsigned(22 downto 0);
+  signal s16_z_add : unsigned(23 downto 0);
+  signal s16_z_mux : unsigned(2 downto 0);
+  signal s16_z_mux_2 : unsigned(1 downto 0);
+  signal s16_z_xor : unsigned(3 downto 0);
+  signal s17_act : std_logic;
   signal s17_e : unsigned(4 downto 0) := "00000";
   signal s17_err : std_logic := '0';
-  signal s17_ge : std_logic;
-  signal s17_lt : std_logic;
   signal s17_mode : std_logic := '0';
+  signal s17_not : std_logic;
   signal s17_ori : std_logic := '0';
   signal s17_pos : std_logic;
   signal s17_vld : std_logic := '0';
   signal s17_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s17_x_add : unsigned(22 downto 0);
+  signal s17_x_add : unsigned(23 downto 0);
+  signal s17_x_and : std_logic;
   signal s17_x_mux : unsigned(22 downto 0);
-  signal s17_x_next : unsigned(22 downto 0);
-  signal s17_x_not : std_logic;
-  signal s17_x_sub : unsigned(22 downto 0);
+  signal s17_x_mux_2 : unsigned(1 downto 0);
   signal s17_x_xor : std_logic;
-  signal s17_xs : unsigned(22 downto 0);
-  signal s17_xs_add : unsigned(23 downto 0);
-  signal s17_xs_add_2 : unsigned(23 downto 0);
+  signal s17_x_xor_2 : unsigned(22 downto 0);
   signal s17_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s17_y_add : unsigned(22 downto 0);
+  signal s17_y_add : unsigned(23 downto 0);
+  signal s17_y_and : std_logic;
   signal s17_y_mux : unsigned(22 downto 0);
-  signal s17_y_next : unsigned(22 downto 0);
-  signal s17_y_sub : unsigned(22 downto 0);
-  signal s17_ys : unsigned(22 downto 0);
-  signal s17_ys_add : unsigned(23 downto 0);
-  signal s17_ys_add_2 : unsigned(23 downto 0);
+  signal s17_y_mux_2 : unsigned(1 downto 0);
+  signal s17_y_xor : std_logic;
+  signal s17_y_xor_2 : unsigned(22 downto 0);
   signal s17_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s17_z_add : unsigned(22 downto 0);
-  signal s17_z_mux : unsigned(22 downto 0);
-  signal s17_z_next : unsigned(22 downto 0);
-  signal s17_z_sub : unsigned(22 downto 0);
+  signal s17_z_add : unsigned(23 downto 0);
+  signal s17_z_mux : unsigned(1 downto 0);
+  signal s17_z_mux_2 : unsigned(1 downto 0);
+  signal s17_z_xor : unsigned(2 downto 0);
+  signal s18_act : std_logic;
   signal s18_e : unsigned(4 downto 0) := "00000";
   signal s18_err : std_logic := '0';
-  signal s18_ge : std_logic;
-  signal s18_lt : std_logic;
   signal s18_mode : std_logic := '0';
+  signal s18_not : std_logic;
   signal s18_ori : std_logic := '0';
   signal s18_pos : std_logic;
   signal s18_vld : std_logic := '0';
   signal s18_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s18_x_add : unsigned(22 downto 0);
+  signal s18_x_add : unsigned(23 downto 0);
+  signal s18_x_and : std_logic;
   signal s18_x_mux : unsigned(22 downto 0);
-  signal s18_x_next : unsigned(22 downto 0);
-  signal s18_x_not : std_logic;
-  signal s18_x_sub : unsigned(22 downto 0);
+  signal s18_x_mux_2 : unsigned(1 downto 0);
   signal s18_x_xor : std_logic;
-  signal s18_xs : unsigned(22 downto 0);
-  signal s18_xs_add : unsigned(23 downto 0);
+  signal s18_x_xor_2 : unsigned(22 downto 0);
   signal s18_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s18_y_add : unsigned(22 downto 0);
+  signal s18_y_add : unsigned(23 downto 0);
+  signal s18_y_and : std_logic;
   signal s18_y_mux : unsigned(22 downto 0);
-  signal s18_y_next : unsigned(22 downto 0);
-  signal s18_y_sub : unsigned(22 downto 0);
-  signal s18_ys : unsigned(22 downto 0);
-  signal s18_ys_add : unsigned(23 downto 0);
+  signal s18_y_mux_2 : unsigned(1 downto 0);
+  signal s18_y_xor : std_logic;
+  signal s18_y_xor_2 : unsigned(22 downto 0);
   signal s18_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal s18_z_add : unsigned(22 downto 0);
-  signal s18_z_mux : unsigned(22 downto 0);
-  signal s18_z_next : unsigned(22 downto 0);
-  signal s18_z_sub : unsigned(22 downto 0);
-  signal scl_a : unsigned(16 downto 0);
-  signal scl_a2 : unsigned(16 downto 0);
-  signal scl_b : unsigned(16 downto 0);
+  signal s18_z_add : unsigned(23 downto 0);
+  signal s18_z_mux : std_logic;
+  signal s18_z_mux_2 : unsigned(1 downto 0);
+  signal s18_z_xor : unsigned(1 downto 0);
   signal scl_e : unsigned(4 downto 0) := "00000";
-  signal scl_er : unsigned(4 downto 0);
-  signal scl_er_add : unsigned(4 downto 0);
-  signal scl_er_mux : unsigned(3 downto 0);
+  signal scl_e_add : unsigned(4 downto 0);
+  signal scl_e_mux : unsigned(3 downto 0);
+  signal scl_e_next : unsigned(4 downto 0);
   signal scl_err : std_logic := '0';
+  signal scl_hv : std_logic;
+  signal scl_hv_and : std_logic;
+  signal scl_hv_not : std_logic;
   signal scl_lnj : unsigned(19 downto 0);
   signal scl_lnj_eq : std_logic;
   signal scl_lnj_eq_2 : std_logic;
@@ -781,59 +1029,52 @@ architecture rtl of cordic is
   signal scl_lnj_eq_8 : std_logic;
   signal scl_lnj_eq_9 : std_logic;
   signal scl_mode : std_logic := '0';
+  signal scl_opsh : unsigned(2 downto 0);
+  signal scl_opsh_eq : std_logic;
+  signal scl_opsh_eq_2 : std_logic;
+  signal scl_opsh_eq_3 : std_logic;
+  signal scl_opsh_reduce_or : std_logic;
   signal scl_ori : std_logic := '0';
+  signal scl_p1 : unsigned(17 downto 0);
+  signal scl_p2 : unsigned(17 downto 0);
   signal scl_vld : std_logic := '0';
-  signal scl_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal scl_xr : unsigned(22 downto 0);
-  signal scl_xr_add : unsigned(17 downto 0);
-  signal scl_xr_mux : unsigned(22 downto 0);
-  signal scl_xr_shl : unsigned(22 downto 0);
-  signal scl_xr_shl_2 : unsigned(22 downto 0);
-  signal scl_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal scl_yr : unsigned(22 downto 0);
-  signal scl_yr_mux : unsigned(22 downto 0);
-  signal scl_yr_mux_2 : unsigned(17 downto 0);
-  signal scl_yr_shl : unsigned(22 downto 0);
-  signal scl_yr_shl_2 : unsigned(22 downto 0);
-  signal scl_yr_sub : unsigned(17 downto 0);
-  signal scl_yr_sub_2 : unsigned(17 downto 0);
   signal scl_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal scl_zr : unsigned(22 downto 0);
-  signal scl_zr_add : unsigned(22 downto 0);
-  signal scl_zr_mux : unsigned(22 downto 0);
-  signal scl_zr_sub : unsigned(22 downto 0);
-  signal t1 : unsigned(21 downto 0);
-  signal t2 : unsigned(4 downto 0);
-  signal t3 : unsigned(4 downto 0);
+  signal scl_z_add : unsigned(22 downto 0);
+  signal scl_z_mux : unsigned(22 downto 0);
+  signal scl_z_next : unsigned(22 downto 0);
+  signal scl_z_sub : unsigned(22 downto 0);
+  signal t1 : unsigned(18 downto 0);
+  signal t2 : unsigned(18 downto 0);
+  signal t3 : unsigned(23 downto 0);
   signal t4 : unsigned(23 downto 0);
   signal t5 : unsigned(23 downto 0);
   signal t6 : unsigned(23 downto 0);
   signal t7 : unsigned(23 downto 0);
-  signal t8 : unsigned(23 downto 0);
-  signal t9 : unsigned(23 downto 0);
+  signal t8 : unsigned(20 downto 0);
+  signal t9 : unsigned(19 downto 0);
   signal t10 : unsigned(23 downto 0);
-  signal t11 : unsigned(23 downto 0);
-  signal t12 : unsigned(23 downto 0);
-  signal t13 : unsigned(23 downto 0);
-  signal t14 : unsigned(23 downto 0);
-  signal t15 : unsigned(23 downto 0);
-  signal t16 : unsigned(23 downto 0);
-  signal t17 : unsigned(23 downto 0);
-  signal t18 : unsigned(23 downto 0);
-  signal t19 : unsigned(23 downto 0);
-  signal t20 : unsigned(23 downto 0);
-  signal t21 : unsigned(23 downto 0);
-  signal t22 : unsigned(23 downto 0);
-  signal t23 : unsigned(23 downto 0);
-  signal t24 : unsigned(23 downto 0);
-  signal t25 : unsigned(23 downto 0);
-  signal t26 : unsigned(23 downto 0);
-  signal t27 : unsigned(23 downto 0);
-  signal t28 : unsigned(23 downto 0);
-  signal t29 : unsigned(23 downto 0);
-  signal t30 : unsigned(36 downto 0);
-  signal t31 : unsigned(36 downto 0);
-  signal t32 : unsigned(23 downto 0);
+  signal t11 : std_logic;
+  signal t12 : std_logic;
+  signal t13 : std_logic;
+  signal t14 : std_logic;
+  signal t15 : std_logic;
+  signal t16 : std_logic;
+  signal t17 : std_logic;
+  signal t18 : std_logic;
+  signal t19 : std_logic;
+  signal t20 : std_logic;
+  signal t21 : std_logic;
+  signal t22 : std_logic;
+  signal t23 : std_logic;
+  signal t24 : std_logic;
+  signal t25 : std_logic;
+  signal t26 : std_logic;
+  signal t27 : std_logic;
+  signal t28 : std_logic;
+  signal t29 : std_logic;
+  signal t30 : std_logic;
+  signal t31 : std_logic;
+  signal t32 : std_logic;
   signal t33 : std_logic;
   signal t34 : std_logic;
   signal t35 : std_logic;
@@ -865,7 +1106,7 @@ architecture rtl of cordic is
   signal t61 : std_logic;
   signal t62 : std_logic;
   signal t63 : std_logic;
-  signal t64 : unsigned(16 downto 0);
+  signal t64 : std_logic;
   signal t65 : std_logic;
   signal t66 : std_logic;
   signal t67 : std_logic;
@@ -873,22 +1114,109 @@ architecture rtl of cordic is
   signal t69 : std_logic;
   signal t70 : std_logic;
   signal t71 : std_logic;
-  signal t72 : std_logic;
-  signal t73 : std_logic;
   signal t74 : std_logic;
-  signal t75 : unsigned(35 downto 0);
-  signal t76 : unsigned(35 downto 0);
-  signal t77 : unsigned(21 downto 0);
-  signal t78 : unsigned(15 downto 0);
-  signal t79 : unsigned(14 downto 0);
-  signal t80 : unsigned(13 downto 0);
-  signal t81 : unsigned(12 downto 0);
-  signal t82 : unsigned(13 downto 0);
-  signal t83 : unsigned(12 downto 0);
-  signal t84 : unsigned(4 downto 0);
-  signal t85 : unsigned(3 downto 0);
-  signal t86 : unsigned(2 downto 0);
-  signal t87 : unsigned(1 downto 0);
+  signal t75 : std_logic;
+  signal t76 : std_logic;
+  signal t77 : std_logic;
+  signal t78 : std_logic;
+  signal t79 : std_logic;
+  signal t80 : std_logic;
+  signal t81 : std_logic;
+  signal t82 : std_logic;
+  signal t83 : std_logic;
+  signal t84 : std_logic;
+  signal t85 : std_logic;
+  signal t86 : std_logic;
+  signal t87 : std_logic;
+  signal t88 : std_logic;
+  signal t89 : std_logic;
+  signal t90 : std_logic;
+  signal t91 : std_logic;
+  signal t92 : std_logic;
+  signal t93 : std_logic;
+  signal t94 : std_logic;
+  signal t95 : std_logic;
+  signal t96 : std_logic;
+  signal t97 : std_logic;
+  signal t98 : std_logic;
+  signal t99 : std_logic;
+  signal t100 : std_logic;
+  signal t101 : std_logic;
+  signal t102 : std_logic;
+  signal t103 : std_logic;
+  signal t104 : std_logic;
+  signal t105 : std_logic;
+  signal t106 : std_logic;
+  signal t107 : std_logic;
+  signal t108 : std_logic;
+  signal t109 : std_logic;
+  signal t110 : std_logic;
+  signal t111 : std_logic;
+  signal t112 : std_logic;
+  signal t113 : std_logic;
+  signal t114 : std_logic;
+  signal t115 : std_logic;
+  signal t116 : std_logic;
+  signal t117 : std_logic;
+  signal t118 : std_logic;
+  signal t119 : std_logic;
+  signal t120 : std_logic;
+  signal t121 : std_logic;
+  signal t122 : std_logic;
+  signal t123 : std_logic;
+  signal t124 : std_logic;
+  signal t125 : std_logic;
+  signal t126 : std_logic;
+  signal t127 : std_logic;
+  signal t128 : std_logic;
+  signal t129 : std_logic;
+  signal t130 : std_logic;
+  signal t131 : std_logic;
+  signal t132 : std_logic;
+  signal t133 : std_logic;
+  signal t134 : std_logic;
+  signal t135 : std_logic;
+  signal t136 : std_logic;
+  signal t137 : std_logic;
+  signal t138 : std_logic;
+  signal t139 : std_logic;
+  signal t140 : std_logic;
+  signal t141 : std_logic;
+  signal t142 : std_logic;
+  signal t143 : std_logic;
+  signal t144 : unsigned(18 downto 0);
+  signal t145 : std_logic;
+  signal t146 : std_logic;
+  signal t147 : std_logic;
+  signal t148 : std_logic;
+  signal t149 : unsigned(3 downto 0);
+  signal t150 : unsigned(17 downto 0);
+  signal t151 : unsigned(17 downto 0);
+  signal t152 : unsigned(17 downto 0);
+  signal t153 : unsigned(17 downto 0);
+  signal t154 : unsigned(1 downto 0);
+  signal t155 : std_logic;
+  signal t156 : unsigned(17 downto 0);
+  signal t157 : std_logic;
+  signal t158 : std_logic;
+  signal t159 : std_logic;
+  signal t160 : std_logic;
+  signal t161 : std_logic;
+  signal t162 : std_logic;
+  signal t163 : std_logic;
+  signal t164 : std_logic;
+  signal t165 : std_logic;
+  signal t166 : std_logic;
+  signal t167 : std_logic;
+  signal t168 : std_logic;
+  signal t169 : std_logic;
+  signal t170 : std_logic;
+  signal t171 : std_logic;
+  signal t172 : std_logic;
+  signal t173 : std_logic;
+  signal t174 : std_logic;
+  signal t175 : std_logic;
+  signal t176 : std_logic;
   signal x_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal y_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal z_out_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -901,7 +1229,13 @@ begin
 
 
   -- ==== pre ====
-  pre_abs_y_lt <= '1' when signed(in_y) < signed(unsigned'("0000000000000000")) else '0';
+  pre_abs_y_neg <= to_unsigned(0, 16) - in_y;
+  pre_abs_y <= pre_abs_y_neg when in_y(15) = '1' else unsigned'("0" & in_y(14 downto 0));
+  pre_dom_err_eq <= '1' when unsigned'(in_mode & in_ori) = unsigned'("11") else '0';
+  pre_dom_err_eq_2 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("10") else '0';
+  pre_dom_err_eq_3 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("01") else '0';
+  pre_dom_err_ge <= '1' when signed(unsigned'("0" &
+        pre_abs_y)) >= signed(unsigned(resize(signed(in_x), 17))) else '0';
   pre_dom_err_gt <= '1' when signed(in_z) > signed(unsigned'("0011001001000110")) else '0';
   pre_dom_err_gt_2 <= '1' when signed(in_z) > signed(unsigned'("0001000111100100")) else '0';
   pre_dom_err_le <= '1' when signed(in_x) <= signed(unsigned'("0000000000000000")) else '0';
@@ -912,161 +1246,629 @@ begin
   pre_dom_err_lt_2 <= '1' when signed(in_z) < signed(unsigned'("1110111000011100")) else '0';
   pre_dom_err_or <= pre_dom_err_gt or pre_dom_err_lt;
   pre_dom_err_or_2 <= pre_dom_err_gt_2 or pre_dom_err_lt_2;
-  pre_xr_add <= unsigned(resize(signed(in_x), 17)) + unsigned(resize(signed(in_y), 17));
-  pre_xr_neg <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(in_y & "00000")), 23));
-  pre_yr_neg <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(in_x & "00000")), 23));
-  pre_yr_neg_2 <= to_unsigned(0, 17) - unsigned(resize(signed(in_x), 17));
-  pre_yr_sub <= unsigned(resize(signed(in_x), 17)) - unsigned(resize(signed(in_y), 17));
-  t1 <= unsigned(resize(signed(unsigned'(in_z &
-        "00000")), 22)) + unsigned'("0000110010010000111111");
-  t42 <= '1' when signed(in_y) >= signed(unsigned'("0000000000000000")) else '0';
-  pre_yr_mux <= unsigned'(pre_yr_neg_2(16) & pre_yr_neg_2(16) & pre_yr_neg_2(16) & pre_yr_neg_2(16) &
-        pre_yr_neg_2(16) & pre_yr_neg_2(16) & pre_yr_neg_2) when t42 = '1' else unsigned'(in_x(15) &
-        in_x(15) & in_x(15) & in_x(15) & in_x(15) & in_x(15) & in_x(15) & in_x);
-  t43 <= '1' when signed(unsigned'(in_z &
-        "00000")) > signed(unsigned'("000110010010000111111")) else '0';
-  t53 <= '1' when signed(unsigned'(in_z &
-        "00000")) < signed(unsigned'("111001101101111000001")) else '0';
-  pre_xr_mux_3 <= unsigned'(in_y(15) & in_y(15) & in_y &
-        "00000") when t53 = '1' else unsigned'(in_x(15) & in_x(15) & in_x & "00000");
-  pre_xr_mux_4 <= pre_xr_neg when t43 = '1' else pre_xr_mux_3;
-  pre_yr_mux_3 <= pre_yr_neg when t53 = '1' else unsigned'(in_y(15) & in_y(15) & in_y & "00000");
-  pre_yr_mux_4 <= unsigned'(in_x(15) & in_x(15) & in_x & "00000") when t43 = '1' else pre_yr_mux_3;
-  pre_zr_mux_3 <= unsigned'(t1(21) & t1) when t53 = '1' else unsigned'(in_z(15) & in_z(15) & in_z &
-        "00000");
-  t54 <= '1' when signed(in_x) < signed(unsigned'("0000000000000000")) else '0';
-  pre_yr_mux_2 <= pre_yr_mux when t54 = '1' else unsigned'(in_y(15) & in_y(15) & in_y(15) & in_y(15) &
-        in_y(15) & in_y(15) & in_y(15) & in_y);
-  t64 <= to_unsigned(0, 17) - unsigned(resize(signed(in_y), 17));
-  pre_abs_y <= t64(15 downto 0) when pre_abs_y_lt = '1' else in_y;
-  pre_dom_err_ge <= '1' when signed(unsigned'("0" &
-        pre_abs_y)) >= signed(unsigned(resize(signed(in_x), 17))) else '0';
   pre_dom_err_or_3 <= pre_dom_err_le or pre_dom_err_ge;
-  pre_xr_mux <= unsigned'(in_y(15) & in_y(15) & in_y(15) & in_y(15) & in_y(15) & in_y(15) & in_y(15) &
-        in_y) when t42 = '1' else unsigned'(t64(16) & t64(16) & t64(16) & t64(16) & t64(16) &
-        t64(16) & t64);
-  pre_xr_mux_2 <= pre_xr_mux when t54 = '1' else unsigned'(in_x(15) & in_x(15) & in_x(15) & in_x(15) &
-        in_x(15) & in_x(15) & in_x(15) & in_x);
-  t72 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("11") else '0';
-  t73 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("10") else '0';
-  pre_zr_reduce_or <= '1' when unsigned'(t73 & t72) /= 0 else '0';
-  t74 <= '1' when unsigned'(in_mode & in_ori) = unsigned'("01") else '0';
-  pre_dom_err <= pre_dom_err_or_3 when t72 = '1' else
-      pre_dom_err_or_2 when t73 = '1' else
-      pre_dom_err_and when t74 = '1' else
+  pre_dom_err <= pre_dom_err_or_3 when pre_dom_err_eq = '1' else
+      pre_dom_err_or_2 when pre_dom_err_eq_2 = '1' else
+      pre_dom_err_and when pre_dom_err_eq_3 = '1' else
       pre_dom_err_or;
-  pre_xr <= unsigned'(pre_xr_add(16) & pre_xr_add(16) & pre_xr_add(16) & pre_xr_add(16) &
-        pre_xr_add(16) & pre_xr_add(16) & pre_xr_add) when t72 = '1' else
-      unsigned'(in_x(15) & in_x(15) & in_x & "00000") when t73 = '1' else
-      pre_xr_mux_2 when t74 = '1' else
-      pre_xr_mux_4;
-  pre_x_next <= unsigned'("00000000000000000000000") when pre_dom_err = '1' else pre_xr;
-  pre_yr <= unsigned'(pre_yr_sub(16) & pre_yr_sub(16) & pre_yr_sub(16) & pre_yr_sub(16) &
-        pre_yr_sub(16) & pre_yr_sub(16) & pre_yr_sub) when t72 = '1' else
-      unsigned'(in_y(15) & in_y(15) & in_y & "00000") when t73 = '1' else
-      pre_yr_mux_2 when t74 = '1' else
-      pre_yr_mux_4;
-  pre_y_next <= unsigned'("00000000000000000000000") when pre_dom_err = '1' else pre_yr;
-  t77 <= unsigned(resize(signed(unsigned'(in_z &
-        "00000")), 22)) - unsigned'("0000110010010000111111");
-  pre_zr_mux <= unsigned'(t1(21) & t1) when t42 = '1' else unsigned'(t77(21) & t77);
-  pre_zr_mux_2 <= pre_zr_mux when t54 = '1' else unsigned'(in_z(15) & in_z(15) & in_z & "00000");
-  pre_zr_mux_4 <= unsigned'(t77(21) & t77) when t43 = '1' else pre_zr_mux_3;
-  pre_zr <= pre_zr_mux_2 when t74 = '1' else
-      unsigned'(in_z(15) & in_z(15) & in_z & "00000") when pre_zr_reduce_or = '1' else
-      pre_zr_mux_4;
-  pre_z_next <= unsigned'("00000000000000000000000") when pre_dom_err = '1' else pre_zr;
+  pre_nx <= to_unsigned(0, 17) - unsigned(resize(signed(in_x), 17));
+  pre_qa_gt <= '1' when signed(unsigned'(in_z &
+        "00000")) > signed(unsigned'("000110010010000111111")) else '0';
+  pre_qa_lt <= '1' when signed(unsigned'(in_z &
+        "00000")) < signed(unsigned'("111001101101111000001")) else '0';
+  pre_qa_or <= pre_qa_gt or pre_qa_lt;
+  pre_qa <= in_x(15) when in_ori = '1' else pre_qa_or;
+  pre_qb_not <= not in_z(15);
+  pre_qb <= in_y(15) when in_ori = '1' else pre_qb_not;
+  pre_y_not <= not pre_qb;
+  pre_zc_eq <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("111") else '0';
+  pre_zc_eq_2 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("110") else '0';
+  pre_zc_eq_3 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("101") else '0';
+  pre_zc_eq_4 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("100") else '0';
+  pre_zc_eq_5 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("011") else '0';
+  pre_zc_eq_6 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("010") else '0';
+  pre_zc_eq_7 <= '1' when unsigned'(in_mode & pre_qa & pre_qb) = unsigned'("001") else '0';
+  pre_zc_reduce_or <= '1' when unsigned'(pre_zc_eq_4 & pre_zc_eq_3 & pre_zc_eq_2 &
+        pre_zc_eq) /= 0 else '0';
+  pre_zc <= unsigned'("11111100110110111100000") when pre_zc_eq_7 = '1' else
+      unsigned'("00001001011011001011111") when pre_zc_eq_6 = '1' else
+      unsigned'("11110110100100110100001") when pre_zc_eq_5 = '1' else
+      unsigned'("00000000000000000000000") when pre_zc_reduce_or = '1' else
+      unsigned'("00000011001001000100000");
+  pre_zr <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zc;
+  t107 <= not in_ori;
+  t71 <= in_mode and t107;
+  pre_x_mux_2 <= unsigned'("0000000000000000") when t71 = '1' else in_y;
+  t108 <= not in_mode;
+  pre_x_and <= t108 and pre_qa;
+  pre_x_mux <= pre_nx when pre_x_and = '1' else unsigned'(in_x(15) & in_x);
+  pre_y_and <= t108 and pre_y_not;
+  pre_y_mux <= pre_nx when pre_y_and = '1' else unsigned'(in_x(15) & in_x);
+  pre_y_mux_2 <= unsigned'("00000000000000000") when t71 = '1' else pre_y_mux;
+  t70 <= t108 and pre_qb;
+  pre_x_mux_3 <= unsigned'("11") when t70 = '1' else unsigned'("00");
+  pre_x_xor <= pre_x_mux_2 xor unsigned'(pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
+        pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
+        pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
+        pre_x_mux_3(1) & pre_x_mux_3);
+  pre_x_add <= unsigned(resize(signed(unsigned'(pre_x_mux &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t70)), 19));
+  t155 <= in_ori when in_mode = '1' else pre_qa;
+  pre_y_mux_3 <= unsigned'("11") when t155 = '1' else unsigned'("00");
+  pre_y_xor <= in_y xor unsigned'(pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
+        pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
+        pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
+        pre_y_mux_3);
+  pre_y_add <= unsigned(resize(signed(unsigned'(pre_y_mux_2 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t155)), 19));
 
   -- ==== msr ====
-  msr_mag_lt <= '1' when signed(pre_x) < signed(unsigned'("00000000000000000000000")) else '0';
-  msr_mag_lt_2 <= '1' when signed(pre_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  msr_mag_neg <= to_unsigned(0, 17) - pre_x(16 downto 0);
-  msr_mag_mux <= msr_mag_neg when msr_mag_lt = '1' else pre_x(16 downto 0);
-  msr_mag_neg_2 <= to_unsigned(0, 17) - pre_y(16 downto 0);
-  msr_mag_mux_2 <= msr_mag_neg_2 when msr_mag_lt_2 = '1' else pre_y(16 downto 0);
+  msr_cv_not <= not pre_mode;
+  msr_cv_and <= pre_ori and msr_cv_not;
+  msr_hv_and <= pre_ori and pre_mode;
+  msr_mag_not <= not pre_x(16 downto 0);
+  msr_mag_mux <= msr_mag_not when pre_x(17) = '1' else pre_x(16 downto 0);
+  msr_mag_not_2 <= not pre_y(16 downto 0);
+  msr_mag_mux_2 <= msr_mag_not_2 when pre_y(17) = '1' else pre_y(16 downto 0);
   msr_mag <= msr_mag_mux or msr_mag_mux_2;
-  msr_kc_lt <= '1' when msr_mag < unsigned'("00100000000000000") else '0';
-  msr_kc_lt_2 <= '1' when msr_mag < unsigned'("00010000000000000") else '0';
-  msr_kc_add <= resize(unsigned'(0 => msr_kc_lt), 2) + resize(unsigned'(0 => msr_kc_lt_2), 2);
-  msr_kc_lt_3 <= '1' when msr_mag < unsigned'("00001000000000000") else '0';
-  msr_kc_lt_4 <= '1' when msr_mag < unsigned'("00000100000000000") else '0';
-  msr_kc_add_2 <= resize(unsigned'(0 => msr_kc_lt_3), 2) + resize(unsigned'(0 => msr_kc_lt_4), 2);
-  msr_kc_add_3 <= resize(msr_kc_add, 3) + resize(msr_kc_add_2, 3);
-  msr_kc_lt_5 <= '1' when msr_mag < unsigned'("00000010000000000") else '0';
-  msr_kc_lt_6 <= '1' when msr_mag < unsigned'("00000001000000000") else '0';
-  msr_kc_add_4 <= resize(unsigned'(0 => msr_kc_lt_5), 2) + resize(unsigned'(0 => msr_kc_lt_6), 2);
-  msr_kc_lt_7 <= '1' when msr_mag < unsigned'("00000000100000000") else '0';
-  msr_kc_lt_8 <= '1' when msr_mag < unsigned'("00000000010000000") else '0';
-  msr_kc_add_5 <= resize(unsigned'(0 => msr_kc_lt_7), 2) + resize(unsigned'(0 => msr_kc_lt_8), 2);
-  msr_kc_add_6 <= resize(msr_kc_add_4, 3) + resize(msr_kc_add_5, 3);
-  msr_kc_add_7 <= resize(msr_kc_add_3, 4) + resize(msr_kc_add_6, 4);
-  msr_kc_lt_9 <= '1' when msr_mag < unsigned'("00000000001000000") else '0';
-  msr_kc_lt_10 <= '1' when msr_mag < unsigned'("00000000000100000") else '0';
-  msr_kc_add_8 <= resize(unsigned'(0 => msr_kc_lt_9), 2) + resize(unsigned'(0 => msr_kc_lt_10), 2);
-  msr_kc_lt_11 <= '1' when msr_mag < unsigned'("00000000000010000") else '0';
-  msr_kc_lt_12 <= '1' when msr_mag < unsigned'("00000000000001000") else '0';
-  msr_kc_add_9 <= resize(unsigned'(0 => msr_kc_lt_11), 2) + resize(unsigned'(0 => msr_kc_lt_12), 2);
-  msr_kc_add_10 <= resize(msr_kc_add_8, 3) + resize(msr_kc_add_9, 3);
-  msr_kc_lt_13 <= '1' when msr_mag < unsigned'("00000000000000100") else '0';
-  msr_kc_lt_14 <= '1' when msr_mag < unsigned'("00000000000000010") else '0';
-  msr_kc_add_11 <= resize(unsigned'(0 => msr_kc_lt_13), 2) + resize(unsigned'(0 => msr_kc_lt_14), 2);
-  msr_kc_add_12 <= resize(msr_kc_add_10, 4) + resize(msr_kc_add_11, 4);
-  msr_kc_next <= msr_kc_add_7 + msr_kc_add_12;
+  msr_msb_mag_any_or <= msr_mag(0) or msr_mag(1);
+  msr_msb_x_any_or <= pre_x(0) or pre_x(1);
+  msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  msr_a <= pre_x(16 downto 0) when msr_u_smaller = '1' else pre_y(16 downto 0);
-  msr_b <= pre_y(16 downto 0) when msr_u_smaller = '1' else pre_x(16 downto 0);
-  msr_j_le <= '1' when unsigned'(msr_a & "00") <= resize(msr_b, 19) else '0';
-  msr_j_le_2 <= '1' when unsigned'(msr_a & "0000") <= resize(msr_b, 21) else '0';
-  msr_j_add <= resize(unsigned'(0 => msr_j_le), 2) + resize(unsigned'(0 => msr_j_le_2), 2);
-  msr_j_le_3 <= '1' when unsigned'(msr_a & "000000") <= resize(msr_b, 23) else '0';
-  msr_j_le_4 <= '1' when unsigned'(msr_a & "00000000") <= resize(msr_b, 25) else '0';
-  msr_j_add_2 <= resize(unsigned'(0 => msr_j_le_3), 2) + resize(unsigned'(0 => msr_j_le_4), 2);
-  msr_j_add_3 <= resize(msr_j_add, 3) + resize(msr_j_add_2, 3);
-  msr_j_le_5 <= '1' when unsigned'(msr_a & "0000000000") <= resize(msr_b, 27) else '0';
-  msr_j_le_6 <= '1' when unsigned'(msr_a & "000000000000") <= resize(msr_b, 29) else '0';
-  msr_j_add_4 <= resize(unsigned'(0 => msr_j_le_5), 2) + resize(unsigned'(0 => msr_j_le_6), 2);
-  msr_j_le_7 <= '1' when unsigned'(msr_a & "00000000000000") <= resize(msr_b, 31) else '0';
-  msr_j_le_8 <= '1' when unsigned'(msr_a & "0000000000000000") <= resize(msr_b, 33) else '0';
-  msr_j_add_5 <= resize(unsigned'(0 => msr_j_le_7), 2) + resize(unsigned'(0 => msr_j_le_8), 2);
-  msr_j_add_6 <= resize(msr_j_add_4, 3) + resize(msr_j_add_5, 3);
-  msr_j_add_7 <= resize(msr_j_add_3, 4) + resize(msr_j_add_6, 4);
-  msr_j_le_9 <= '1' when unsigned'(msr_a & "000000000000000000") <= resize(msr_b, 35) else '0';
-  msr_j_next <= msr_j_add_7 + resize(unsigned'(0 => msr_j_le_9), 4);
-  msr_kh_lt <= '1' when msr_b < unsigned'("01000000000000000") else '0';
-  msr_kh_lt_2 <= '1' when msr_b < unsigned'("00100000000000000") else '0';
-  msr_kh_add <= resize(unsigned'(0 => msr_kh_lt), 2) + resize(unsigned'(0 => msr_kh_lt_2), 2);
-  msr_kh_lt_3 <= '1' when msr_b < unsigned'("00010000000000000") else '0';
-  msr_kh_lt_4 <= '1' when msr_b < unsigned'("00001000000000000") else '0';
-  msr_kh_add_2 <= resize(unsigned'(0 => msr_kh_lt_3), 2) + resize(unsigned'(0 => msr_kh_lt_4), 2);
-  msr_kh_add_3 <= resize(msr_kh_add, 3) + resize(msr_kh_add_2, 3);
-  msr_kh_lt_5 <= '1' when msr_b < unsigned'("00000100000000000") else '0';
-  msr_kh_lt_6 <= '1' when msr_b < unsigned'("00000010000000000") else '0';
-  msr_kh_add_4 <= resize(unsigned'(0 => msr_kh_lt_5), 2) + resize(unsigned'(0 => msr_kh_lt_6), 2);
-  msr_kh_lt_7 <= '1' when msr_b < unsigned'("00000001000000000") else '0';
-  msr_kh_lt_8 <= '1' when msr_b < unsigned'("00000000100000000") else '0';
-  msr_kh_add_5 <= resize(unsigned'(0 => msr_kh_lt_7), 2) + resize(unsigned'(0 => msr_kh_lt_8), 2);
-  msr_kh_add_6 <= resize(msr_kh_add_4, 3) + resize(msr_kh_add_5, 3);
-  msr_kh_add_7 <= resize(msr_kh_add_3, 4) + resize(msr_kh_add_6, 4);
-  msr_kh_lt_9 <= '1' when msr_b < unsigned'("00000000010000000") else '0';
-  msr_kh_lt_10 <= '1' when msr_b < unsigned'("00000000001000000") else '0';
-  msr_kh_add_8 <= resize(unsigned'(0 => msr_kh_lt_9), 2) + resize(unsigned'(0 => msr_kh_lt_10), 2);
-  msr_kh_lt_11 <= '1' when msr_b < unsigned'("00000000000100000") else '0';
-  msr_kh_lt_12 <= '1' when msr_b < unsigned'("00000000000010000") else '0';
-  msr_kh_add_9 <= resize(unsigned'(0 => msr_kh_lt_11), 2) + resize(unsigned'(0 => msr_kh_lt_12), 2);
-  msr_kh_add_10 <= resize(msr_kh_add_8, 3) + resize(msr_kh_add_9, 3);
-  msr_kh_lt_13 <= '1' when msr_b < unsigned'("00000000000001000") else '0';
-  msr_kh_lt_14 <= '1' when msr_b < unsigned'("00000000000000100") else '0';
-  msr_kh_add_11 <= resize(unsigned'(0 => msr_kh_lt_13), 2) + resize(unsigned'(0 => msr_kh_lt_14), 2);
-  msr_kh_lt_15 <= '1' when msr_b < unsigned'("00000000000000010") else '0';
-  msr_kh_add_12 <= resize(msr_kh_add_11, 3) + resize(unsigned'(0 => msr_kh_lt_15), 3);
-  msr_kh_add_13 <= resize(msr_kh_add_10, 4) + resize(msr_kh_add_12, 4);
-  msr_kh_next <= msr_kh_add_7 + msr_kh_add_13;
+  msr_z_next <= unsigned'("00000000000000000000000") when pre_err = '1' else pre_z;
+  t109 <= not pre_err;
+  msr_cv <= msr_cv_and and t109;
+  msr_hv <= msr_hv_and and t109;
+  t11 <= msr_hv and msr_u_smaller;
+  msr_x_mux <= pre_y when t11 = '1' else pre_x;
+  msr_x_next <= unsigned'("000000000000000000") when pre_err = '1' else msr_x_mux;
+  msr_y_mux <= pre_x when t11 = '1' else pre_y;
+  msr_y_next <= unsigned'("000000000000000000") when pre_err = '1' else msr_y_mux;
+  t111 <= pre_x(8) or pre_x(9);
+  t114 <= pre_x(12) or pre_x(13);
+  t116 <= pre_x(14) or pre_x(15);
+  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t116 = '1' else unsigned'("0" & pre_x(13));
+  t115 <= t114 or t116;
+  t117 <= pre_x(10) or pre_x(11);
+  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t117 = '1' else unsigned'("0" & pre_x(9));
+  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t115 = '1' else unsigned'("0" &
+        msr_msb_x_mux_2);
+  t112 <= t111 or t117;
+  t113 <= t112 or t115;
+  t118 <= pre_x(4) or pre_x(5);
+  t120 <= pre_x(6) or pre_x(7);
+  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t120 = '1' else unsigned'("0" & pre_x(5));
+  t119 <= t118 or t120;
+  t121 <= pre_x(2) or pre_x(3);
+  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t121;
+  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t119;
+  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t113;
+  msr_msb_x_any <= msr_msb_x_any_or_4 or pre_x(16);
+  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t121 = '1' else unsigned'("0" & pre_x(1));
+  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t119 = '1' else unsigned'("0" &
+        msr_msb_x_mux_5);
+  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t113 = '1' else unsigned'("0" &
+        msr_msb_x_mux_6);
+  msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
+  msr_d_xy_not <= not msr_msb_x_pos;
+  msr_kh_yx_eq <= '1' when unsigned'(msr_msb_x_pos & msr_msb_x_any) = unsigned'("111111") else '0';
+  msr_kh_yx_eq_2 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("111101") else '0';
+  msr_kh_yx_eq_3 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("111011") else '0';
+  msr_kh_yx_eq_4 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("111001") else '0';
+  msr_kh_yx_eq_5 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110111") else '0';
+  msr_kh_yx_eq_6 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110101") else '0';
+  msr_kh_yx_eq_7 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110011") else '0';
+  msr_kh_yx_eq_8 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("110001") else '0';
+  msr_kh_yx_eq_9 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101111") else '0';
+  msr_kh_yx_eq_10 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101101") else '0';
+  msr_kh_yx_eq_11 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101011") else '0';
+  msr_kh_yx_eq_12 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("101001") else '0';
+  msr_kh_yx_eq_13 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100111") else '0';
+  msr_kh_yx_eq_14 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100101") else '0';
+  msr_kh_yx_eq_15 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100011") else '0';
+  msr_kh_yx_eq_16 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("100001") else '0';
+  msr_kh_yx_eq_17 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011111") else '0';
+  msr_kh_yx_eq_18 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011101") else '0';
+  msr_kh_yx_eq_19 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011011") else '0';
+  msr_kh_yx_eq_20 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("011001") else '0';
+  msr_kh_yx_eq_21 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010111") else '0';
+  msr_kh_yx_eq_22 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010101") else '0';
+  msr_kh_yx_eq_23 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010011") else '0';
+  msr_kh_yx_eq_24 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("010001") else '0';
+  msr_kh_yx_eq_25 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001111") else '0';
+  msr_kh_yx_eq_26 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001101") else '0';
+  msr_kh_yx_eq_27 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001011") else '0';
+  msr_kh_yx_eq_28 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("001001") else '0';
+  msr_kh_yx_eq_29 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("000111") else '0';
+  msr_kh_yx_eq_30 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("000101") else '0';
+  msr_kh_yx_eq_31 <= '1' when unsigned'(msr_msb_x_pos &
+        msr_msb_x_any) = unsigned'("000011") else '0';
+  msr_kh_yx_reduce_or <= '1' when unsigned'(msr_kh_yx_eq_17 & msr_kh_yx_eq_16 & msr_kh_yx_eq_15 &
+        msr_kh_yx_eq_14 & msr_kh_yx_eq_13 & msr_kh_yx_eq_12 & msr_kh_yx_eq_11 & msr_kh_yx_eq_10 &
+        msr_kh_yx_eq_9 & msr_kh_yx_eq_8 & msr_kh_yx_eq_7 & msr_kh_yx_eq_6 & msr_kh_yx_eq_5 &
+        msr_kh_yx_eq_4 & msr_kh_yx_eq_3 & msr_kh_yx_eq_2 & msr_kh_yx_eq) /= 0 else '0';
+  msr_kh_yx <= unsigned'("1110") when msr_kh_yx_eq_31 = '1' else
+      unsigned'("1101") when msr_kh_yx_eq_30 = '1' else
+      unsigned'("1100") when msr_kh_yx_eq_29 = '1' else
+      unsigned'("1011") when msr_kh_yx_eq_28 = '1' else
+      unsigned'("1010") when msr_kh_yx_eq_27 = '1' else
+      unsigned'("1001") when msr_kh_yx_eq_26 = '1' else
+      unsigned'("1000") when msr_kh_yx_eq_25 = '1' else
+      unsigned'("0111") when msr_kh_yx_eq_24 = '1' else
+      unsigned'("0110") when msr_kh_yx_eq_23 = '1' else
+      unsigned'("0101") when msr_kh_yx_eq_22 = '1' else
+      unsigned'("0100") when msr_kh_yx_eq_21 = '1' else
+      unsigned'("0011") when msr_kh_yx_eq_20 = '1' else
+      unsigned'("0010") when msr_kh_yx_eq_19 = '1' else
+      unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
+      unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
+      unsigned'("1111");
+  t122 <= pre_y(8) or pre_y(9);
+  t125 <= pre_y(12) or pre_y(13);
+  t127 <= pre_y(14) or pre_y(15);
+  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t127 = '1' else unsigned'("0" & pre_y(13));
+  t126 <= t125 or t127;
+  t128 <= pre_y(10) or pre_y(11);
+  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t128 = '1' else unsigned'("0" & pre_y(9));
+  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t126 = '1' else unsigned'("0" &
+        msr_msb_y_mux_2);
+  t123 <= t122 or t128;
+  t124 <= t123 or t126;
+  t129 <= pre_y(4) or pre_y(5);
+  t131 <= pre_y(6) or pre_y(7);
+  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t131 = '1' else unsigned'("0" & pre_y(5));
+  t130 <= t129 or t131;
+  t132 <= pre_y(2) or pre_y(3);
+  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t132;
+  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t130;
+  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t124;
+  msr_msb_y_any <= msr_msb_y_any_or_4 or pre_y(16);
+  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t132 = '1' else unsigned'("0" & pre_y(1));
+  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t130 = '1' else unsigned'("0" &
+        msr_msb_y_mux_5);
+  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t124 = '1' else unsigned'("0" &
+        msr_msb_y_mux_6);
+  msr_msb_y_pos <= unsigned'("10000") when pre_y(16) = '1' else unsigned'("0" & msr_msb_y_mux_7);
+  msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
+        msr_msb_y_pos)), 7)) + unsigned(resize(signed(unsigned'("1" & msr_d_xy_not)), 7));
+  msr_d_yx_not <= not msr_msb_y_pos;
+  msr_d_yx <= unsigned(resize(signed(unsigned'("0" &
+        msr_msb_x_pos)), 7)) + unsigned(resize(signed(unsigned'("1" & msr_d_yx_not)), 7));
+  msr_j_xy <= unsigned'("0000") when msr_d_xy(6) = '1' else msr_d_xy(4 downto 1);
+  msr_j_yx <= unsigned'("0000") when msr_d_yx(6) = '1' else msr_d_yx(4 downto 1);
+  msr_j_mux <= msr_j_xy when msr_u_smaller = '1' else msr_j_yx;
+  msr_j_next <= msr_j_mux when msr_hv = '1' else unsigned'("0000");
+  msr_kh_xy_eq <= '1' when unsigned'(msr_msb_y_pos & msr_msb_y_any) = unsigned'("111111") else '0';
+  msr_kh_xy_eq_2 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("111101") else '0';
+  msr_kh_xy_eq_3 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("111011") else '0';
+  msr_kh_xy_eq_4 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("111001") else '0';
+  msr_kh_xy_eq_5 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("110111") else '0';
+  msr_kh_xy_eq_6 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("110101") else '0';
+  msr_kh_xy_eq_7 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("110011") else '0';
+  msr_kh_xy_eq_8 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("110001") else '0';
+  msr_kh_xy_eq_9 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("101111") else '0';
+  msr_kh_xy_eq_10 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("101101") else '0';
+  msr_kh_xy_eq_11 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("101011") else '0';
+  msr_kh_xy_eq_12 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("101001") else '0';
+  msr_kh_xy_eq_13 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("100111") else '0';
+  msr_kh_xy_eq_14 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("100101") else '0';
+  msr_kh_xy_eq_15 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("100011") else '0';
+  msr_kh_xy_eq_16 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("100001") else '0';
+  msr_kh_xy_eq_17 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("011111") else '0';
+  msr_kh_xy_eq_18 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("011101") else '0';
+  msr_kh_xy_eq_19 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("011011") else '0';
+  msr_kh_xy_eq_20 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("011001") else '0';
+  msr_kh_xy_eq_21 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("010111") else '0';
+  msr_kh_xy_eq_22 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("010101") else '0';
+  msr_kh_xy_eq_23 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("010011") else '0';
+  msr_kh_xy_eq_24 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("010001") else '0';
+  msr_kh_xy_eq_25 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("001111") else '0';
+  msr_kh_xy_eq_26 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("001101") else '0';
+  msr_kh_xy_eq_27 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("001011") else '0';
+  msr_kh_xy_eq_28 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("001001") else '0';
+  msr_kh_xy_eq_29 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("000111") else '0';
+  msr_kh_xy_eq_30 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("000101") else '0';
+  msr_kh_xy_eq_31 <= '1' when unsigned'(msr_msb_y_pos &
+        msr_msb_y_any) = unsigned'("000011") else '0';
+  msr_kh_xy_reduce_or <= '1' when unsigned'(msr_kh_xy_eq_17 & msr_kh_xy_eq_16 & msr_kh_xy_eq_15 &
+        msr_kh_xy_eq_14 & msr_kh_xy_eq_13 & msr_kh_xy_eq_12 & msr_kh_xy_eq_11 & msr_kh_xy_eq_10 &
+        msr_kh_xy_eq_9 & msr_kh_xy_eq_8 & msr_kh_xy_eq_7 & msr_kh_xy_eq_6 & msr_kh_xy_eq_5 &
+        msr_kh_xy_eq_4 & msr_kh_xy_eq_3 & msr_kh_xy_eq_2 & msr_kh_xy_eq) /= 0 else '0';
+  msr_kh_xy <= unsigned'("1110") when msr_kh_xy_eq_31 = '1' else
+      unsigned'("1101") when msr_kh_xy_eq_30 = '1' else
+      unsigned'("1100") when msr_kh_xy_eq_29 = '1' else
+      unsigned'("1011") when msr_kh_xy_eq_28 = '1' else
+      unsigned'("1010") when msr_kh_xy_eq_27 = '1' else
+      unsigned'("1001") when msr_kh_xy_eq_26 = '1' else
+      unsigned'("1000") when msr_kh_xy_eq_25 = '1' else
+      unsigned'("0111") when msr_kh_xy_eq_24 = '1' else
+      unsigned'("0110") when msr_kh_xy_eq_23 = '1' else
+      unsigned'("0101") when msr_kh_xy_eq_22 = '1' else
+      unsigned'("0100") when msr_kh_xy_eq_21 = '1' else
+      unsigned'("0011") when msr_kh_xy_eq_20 = '1' else
+      unsigned'("0010") when msr_kh_xy_eq_19 = '1' else
+      unsigned'("0001") when msr_kh_xy_eq_18 = '1' else
+      unsigned'("0000") when msr_kh_xy_reduce_or = '1' else
+      unsigned'("1111");
+  msr_k_mux <= msr_kh_xy when msr_u_smaller = '1' else msr_kh_yx;
+  t133 <= msr_mag(8) or msr_mag(9);
+  t136 <= msr_mag(12) or msr_mag(13);
+  t138 <= msr_mag(14) or msr_mag(15);
+  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t138 = '1' else unsigned'("0" & msr_mag(13));
+  t137 <= t136 or t138;
+  t139 <= msr_mag(10) or msr_mag(11);
+  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t139 = '1' else unsigned'("0" &
+        msr_mag(9));
+  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t137 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_2);
+  t134 <= t133 or t139;
+  t135 <= t134 or t137;
+  t140 <= msr_mag(4) or msr_mag(5);
+  t142 <= msr_mag(6) or msr_mag(7);
+  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t142 = '1' else unsigned'("0" & msr_mag(5));
+  t141 <= t140 or t142;
+  t143 <= msr_mag(2) or msr_mag(3);
+  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t143;
+  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t141;
+  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t135;
+  msr_msb_mag_any <= msr_msb_mag_any_or_4 or msr_mag(16);
+  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t143 = '1' else unsigned'("0" & msr_mag(1));
+  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t141 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_5);
+  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t135 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_6);
+  msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
+        msr_msb_mag_mux_7);
+  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("111111") else '0';
+  msr_kc_eq_2 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111101") else '0';
+  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111011") else '0';
+  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111001") else '0';
+  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110111") else '0';
+  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110101") else '0';
+  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110011") else '0';
+  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110001") else '0';
+  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101111") else '0';
+  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101101") else '0';
+  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101011") else '0';
+  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101001") else '0';
+  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100111") else '0';
+  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100101") else '0';
+  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100011") else '0';
+  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100001") else '0';
+  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011111") else '0';
+  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011101") else '0';
+  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011011") else '0';
+  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011001") else '0';
+  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010111") else '0';
+  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010101") else '0';
+  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010011") else '0';
+  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010001") else '0';
+  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001111") else '0';
+  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001101") else '0';
+  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001011") else '0';
+  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001001") else '0';
+  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000111") else '0';
+  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000101") else '0';
+  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000011") else '0';
+  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
+        msr_kc_eq_14 & msr_kc_eq_13 & msr_kc_eq_12 & msr_kc_eq_11 & msr_kc_eq_10 & msr_kc_eq_9 &
+        msr_kc_eq_8 & msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 & msr_kc_eq_3 &
+        msr_kc_eq_2 & msr_kc_eq) /= 0 else '0';
+  msr_kc <= unsigned'("1101") when msr_kc_eq_31 = '1' else
+      unsigned'("1100") when msr_kc_eq_30 = '1' else
+      unsigned'("1011") when msr_kc_eq_29 = '1' else
+      unsigned'("1010") when msr_kc_eq_28 = '1' else
+      unsigned'("1001") when msr_kc_eq_27 = '1' else
+      unsigned'("1000") when msr_kc_eq_26 = '1' else
+      unsigned'("0111") when msr_kc_eq_25 = '1' else
+      unsigned'("0110") when msr_kc_eq_24 = '1' else
+      unsigned'("0101") when msr_kc_eq_23 = '1' else
+      unsigned'("0100") when msr_kc_eq_22 = '1' else
+      unsigned'("0011") when msr_kc_eq_21 = '1' else
+      unsigned'("0010") when msr_kc_eq_20 = '1' else
+      unsigned'("0001") when msr_kc_eq_19 = '1' else
+      unsigned'("0000") when msr_kc_reduce_or = '1' else
+      unsigned'("1110");
+  t149 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t149;
+  t176 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t110 <= not t176;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000001") else '0';
+  msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
+  msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
+  msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
+  msr_m1_xy_reduce_or_4 <= '1' when unsigned'(msr_m1_xy_eq_57 & msr_m1_xy_eq_56) /= 0 else '0';
+  msr_m1_xy_reduce_or_5 <= '1' when unsigned'(msr_m1_xy_eq_55 & msr_m1_xy_eq_54) /= 0 else '0';
+  msr_m1_xy_reduce_or_6 <= '1' when unsigned'(msr_m1_xy_eq_53 & msr_m1_xy_eq_52) /= 0 else '0';
+  msr_m1_xy_reduce_or_7 <= '1' when unsigned'(msr_m1_xy_eq_51 & msr_m1_xy_eq_50) /= 0 else '0';
+  msr_m1_xy_reduce_or_8 <= '1' when unsigned'(msr_m1_xy_eq_49 & msr_m1_xy_eq_48) /= 0 else '0';
+  msr_m1_xy_reduce_or_9 <= '1' when unsigned'(msr_m1_xy_eq_47 & msr_m1_xy_eq_46) /= 0 else '0';
+  msr_m1_xy_reduce_or_10 <= '1' when unsigned'(msr_m1_xy_eq_45 & msr_m1_xy_eq_44) /= 0 else '0';
+  msr_m1_xy_reduce_or_11 <= '1' when unsigned'(msr_m1_xy_eq_43 & msr_m1_xy_eq_42) /= 0 else '0';
+  msr_m1_xy_reduce_or_12 <= '1' when unsigned'(msr_m1_xy_eq_41 & msr_m1_xy_eq_40) /= 0 else '0';
+  msr_m1_xy_reduce_or_13 <= '1' when unsigned'(msr_m1_xy_eq_39 & msr_m1_xy_eq_38) /= 0 else '0';
+  msr_m1_xy_reduce_or_14 <= '1' when unsigned'(msr_m1_xy_eq_37 & msr_m1_xy_eq_36 & msr_m1_xy_eq_35 &
+        msr_m1_xy_eq_34 & msr_m1_xy_eq_33 & msr_m1_xy_eq_32 & msr_m1_xy_eq_31 & msr_m1_xy_eq_30 &
+        msr_m1_xy_eq_29 & msr_m1_xy_eq_28 & msr_m1_xy_eq_27 & msr_m1_xy_eq_26 & msr_m1_xy_eq_25 &
+        msr_m1_xy_eq_24 & msr_m1_xy_eq_23 & msr_m1_xy_eq_22 & msr_m1_xy_eq_21 & msr_m1_xy_eq_20 &
+        msr_m1_xy_eq_19 & msr_m1_xy_eq_18 & msr_m1_xy_eq_17 & msr_m1_xy_eq_16 & msr_m1_xy_eq_15 &
+        msr_m1_xy_eq_14 & msr_m1_xy_eq_13 & msr_m1_xy_eq_12 & msr_m1_xy_eq_11 & msr_m1_xy_eq_10 &
+        msr_m1_xy_eq_9 & msr_m1_xy_eq_8 & msr_m1_xy_eq_7 & msr_m1_xy_eq_6 & msr_m1_xy_eq_5 &
+        msr_m1_xy_eq_4 & msr_m1_xy_eq_3 & msr_m1_xy_eq_2 & msr_m1_xy_eq) /= 0 else '0';
+  msr_m1_xy <= unsigned'("1101") when msr_m1_xy_reduce_or = '1' else
+      unsigned'("1100") when msr_m1_xy_reduce_or_2 = '1' else
+      unsigned'("1011") when msr_m1_xy_reduce_or_3 = '1' else
+      unsigned'("1010") when msr_m1_xy_reduce_or_4 = '1' else
+      unsigned'("1001") when msr_m1_xy_reduce_or_5 = '1' else
+      unsigned'("1000") when msr_m1_xy_reduce_or_6 = '1' else
+      unsigned'("0111") when msr_m1_xy_reduce_or_7 = '1' else
+      unsigned'("0110") when msr_m1_xy_reduce_or_8 = '1' else
+      unsigned'("0101") when msr_m1_xy_reduce_or_9 = '1' else
+      unsigned'("0100") when msr_m1_xy_reduce_or_10 = '1' else
+      unsigned'("0011") when msr_m1_xy_reduce_or_11 = '1' else
+      unsigned'("0010") when msr_m1_xy_reduce_or_12 = '1' else
+      unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
+      unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
+      unsigned'("1110");
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000001") else '0';
+  msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
+  msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
+  msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
+  msr_m1_yx_reduce_or_4 <= '1' when unsigned'(msr_m1_yx_eq_57 & msr_m1_yx_eq_56) /= 0 else '0';
+  msr_m1_yx_reduce_or_5 <= '1' when unsigned'(msr_m1_yx_eq_55 & msr_m1_yx_eq_54) /= 0 else '0';
+  msr_m1_yx_reduce_or_6 <= '1' when unsigned'(msr_m1_yx_eq_53 & msr_m1_yx_eq_52) /= 0 else '0';
+  msr_m1_yx_reduce_or_7 <= '1' when unsigned'(msr_m1_yx_eq_51 & msr_m1_yx_eq_50) /= 0 else '0';
+  msr_m1_yx_reduce_or_8 <= '1' when unsigned'(msr_m1_yx_eq_49 & msr_m1_yx_eq_48) /= 0 else '0';
+  msr_m1_yx_reduce_or_9 <= '1' when unsigned'(msr_m1_yx_eq_47 & msr_m1_yx_eq_46) /= 0 else '0';
+  msr_m1_yx_reduce_or_10 <= '1' when unsigned'(msr_m1_yx_eq_45 & msr_m1_yx_eq_44) /= 0 else '0';
+  msr_m1_yx_reduce_or_11 <= '1' when unsigned'(msr_m1_yx_eq_43 & msr_m1_yx_eq_42) /= 0 else '0';
+  msr_m1_yx_reduce_or_12 <= '1' when unsigned'(msr_m1_yx_eq_41 & msr_m1_yx_eq_40) /= 0 else '0';
+  msr_m1_yx_reduce_or_13 <= '1' when unsigned'(msr_m1_yx_eq_39 & msr_m1_yx_eq_38) /= 0 else '0';
+  msr_m1_yx_reduce_or_14 <= '1' when unsigned'(msr_m1_yx_eq_37 & msr_m1_yx_eq_36 & msr_m1_yx_eq_35 &
+        msr_m1_yx_eq_34 & msr_m1_yx_eq_33 & msr_m1_yx_eq_32 & msr_m1_yx_eq_31 & msr_m1_yx_eq_30 &
+        msr_m1_yx_eq_29 & msr_m1_yx_eq_28 & msr_m1_yx_eq_27 & msr_m1_yx_eq_26 & msr_m1_yx_eq_25 &
+        msr_m1_yx_eq_24 & msr_m1_yx_eq_23 & msr_m1_yx_eq_22 & msr_m1_yx_eq_21 & msr_m1_yx_eq_20 &
+        msr_m1_yx_eq_19 & msr_m1_yx_eq_18 & msr_m1_yx_eq_17 & msr_m1_yx_eq_16 & msr_m1_yx_eq_15 &
+        msr_m1_yx_eq_14 & msr_m1_yx_eq_13 & msr_m1_yx_eq_12 & msr_m1_yx_eq_11 & msr_m1_yx_eq_10 &
+        msr_m1_yx_eq_9 & msr_m1_yx_eq_8 & msr_m1_yx_eq_7 & msr_m1_yx_eq_6 & msr_m1_yx_eq_5 &
+        msr_m1_yx_eq_4 & msr_m1_yx_eq_3 & msr_m1_yx_eq_2 & msr_m1_yx_eq) /= 0 else '0';
+  msr_m1_yx <= unsigned'("1101") when msr_m1_yx_reduce_or = '1' else
+      unsigned'("1100") when msr_m1_yx_reduce_or_2 = '1' else
+      unsigned'("1011") when msr_m1_yx_reduce_or_3 = '1' else
+      unsigned'("1010") when msr_m1_yx_reduce_or_4 = '1' else
+      unsigned'("1001") when msr_m1_yx_reduce_or_5 = '1' else
+      unsigned'("1000") when msr_m1_yx_reduce_or_6 = '1' else
+      unsigned'("0111") when msr_m1_yx_reduce_or_7 = '1' else
+      unsigned'("0110") when msr_m1_yx_reduce_or_8 = '1' else
+      unsigned'("0101") when msr_m1_yx_reduce_or_9 = '1' else
+      unsigned'("0100") when msr_m1_yx_reduce_or_10 = '1' else
+      unsigned'("0011") when msr_m1_yx_reduce_or_11 = '1' else
+      unsigned'("0010") when msr_m1_yx_reduce_or_12 = '1' else
+      unsigned'("0001") when msr_m1_yx_reduce_or_13 = '1' else
+      unsigned'("0000") when msr_m1_yx_reduce_or_14 = '1' else
+      unsigned'("1110");
+  msr_m_xy <= unsigned'("00" & msr_kh_xy) when msr_d_xy(6) = '1' else unsigned'("00" & msr_m1_xy);
+  msr_m_yx <= unsigned'("00" & msr_kh_yx) when msr_d_yx(6) = '1' else unsigned'("00" & msr_m1_yx);
+  msr_m_mux <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
+  msr_m_next <= msr_m_mux when msr_hv = '1' else unsigned'("00" & t149);
 
   -- ==== scl ====
-  scl_a <= msr_x(16 downto 0) when msr_neg = '1' else msr_y(16 downto 0);
-  scl_a2 <= shift_left(scl_a, to_integer(unsigned'(msr_j & "0")));
-  scl_b <= msr_y(16 downto 0) when msr_neg = '1' else msr_x(16 downto 0);
-  scl_er_add <= resize(msr_j, 5) + resize(msr_kh, 5);
+  scl_hv_and <= msr_ori and msr_mode;
+  scl_hv_not <= not msr_err;
+  scl_hv <= scl_hv_and and scl_hv_not;
+  scl_e_mux <= msr_j when scl_hv = '1' else unsigned'("0000");
   scl_lnj_eq <= '1' when msr_j = unsigned'("1001") else '0';
   scl_lnj_eq_2 <= '1' when msr_j = unsigned'("1000") else '0';
   scl_lnj_eq_3 <= '1' when msr_j = unsigned'("0111") else '0';
@@ -1086,651 +1888,878 @@ begin
       unsigned'("00101100010111001000") when scl_lnj_eq_8 = '1' else
       unsigned'("00010110001011100100") when scl_lnj_eq_9 = '1' else
       unsigned'("00000000000000000000");
-  scl_xr_add <= resize(scl_b, 18) + resize(scl_a2, 18);
-  scl_yr_sub <= resize(scl_a2, 18) - resize(scl_b, 18);
-  scl_yr_sub_2 <= resize(scl_b, 18) - resize(scl_a2, 18);
-  scl_yr_mux_2 <= scl_yr_sub when msr_neg = '1' else scl_yr_sub_2;
-  scl_zr_add <= msr_z + unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
-  scl_zr_sub <= msr_z - unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
-  scl_zr_mux <= scl_zr_sub when msr_neg = '1' else scl_zr_add;
-  t2 <= resize(msr_kc, 5) + unsigned'("00101");
-  scl_xr_shl <= shift_left(msr_x, to_integer(t2));
-  scl_yr_shl <= shift_left(msr_y, to_integer(t2));
-  t3 <= resize(msr_kh, 5) + unsigned'("00101");
-  scl_xr_shl_2 <= shift_left(resize(scl_xr_add, 23), to_integer(t3));
-  scl_yr_shl_2 <= shift_left(unsigned(resize(signed(scl_yr_mux_2), 23)), to_integer(t3));
-  t36 <= msr_ori and msr_mode;
-  t66 <= not msr_mode;
-  t34 <= msr_ori and t66;
-  t67 <= not msr_err;
-  t35 <= t34 and t67;
-  scl_er_mux <= msr_kc when t35 = '1' else unsigned'("0000");
-  scl_xr_mux <= scl_xr_shl when t35 = '1' else msr_x;
-  scl_yr_mux <= scl_yr_shl when t35 = '1' else msr_y;
-  t37 <= t36 and t67;
-  scl_er <= scl_er_add when t37 = '1' else unsigned'("0" & scl_er_mux);
-  scl_xr <= scl_xr_shl_2 when t37 = '1' else scl_xr_mux;
-  scl_yr <= scl_yr_shl_2 when t37 = '1' else scl_yr_mux;
-  scl_zr <= scl_zr_mux when t37 = '1' else msr_z;
+  scl_opsh_eq <= '1' when unsigned'(msr_mode & msr_ori) = unsigned'("11") else '0';
+  scl_opsh_eq_2 <= '1' when unsigned'(msr_mode & msr_ori) = unsigned'("10") else '0';
+  scl_opsh_eq_3 <= '1' when unsigned'(msr_mode & msr_ori) = unsigned'("01") else '0';
+  scl_opsh_reduce_or <= '1' when unsigned'(scl_opsh_eq_3 & scl_opsh_eq) /= 0 else '0';
+  scl_opsh <= unsigned'("011") when scl_opsh_eq_2 = '1' else
+      unsigned'("101") when scl_opsh_reduce_or = '1' else
+      unsigned'("100");
+  scl_e_add <= resize(scl_opsh, 5) + resize(msr_k, 5);
+  scl_e_next <= scl_e_add + resize(scl_e_mux, 5);
+  scl_p1 <= shift_left(msr_x, to_integer(msr_k));
+  scl_p2 <= shift_left(msr_y, to_integer(msr_m));
+  scl_z_add <= msr_z + unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
+  scl_z_sub <= msr_z - unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
+  scl_z_mux <= scl_z_sub when msr_neg = '1' else scl_z_add;
+  scl_z_next <= scl_z_mux when scl_hv = '1' else msr_z;
+
+  -- ==== r73 ====
+  t12 <= scl_hv and msr_neg;
+  t151 <= scl_p2 when msr_neg = '1' else scl_p1;
+  t152 <= t151 when scl_hv = '1' else unsigned'("000000000000000000");
+  t153 <= scl_p1 when t12 = '1' else scl_p2;
+  t154 <= unsigned'("11") when scl_hv = '1' else unsigned'("00");
+  t156 <= t153 xor unsigned'(t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) &
+        t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) &
+        t154);
+  t2 <= unsigned'(t152 & "1") + unsigned'(t156 & scl_hv);
+
+  -- ==== r72 ====
+  t150 <= scl_p2 when scl_hv = '1' else unsigned'("000000000000000000");
+  t1 <= unsigned'(scl_p1 & "1") + unsigned'(t150 & "0");
 
   -- ==== s00 ====
-  s00_ge <= '1' when signed(scl_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s00_lt <= '1' when signed(scl_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s00_pos <= s00_lt when scl_ori = '1' else s00_ge;
-  s00_x_not <= not scl_mode;
-  s00_x_xor <= s00_pos xor s00_x_not;
-  s00_xs_add <= unsigned(resize(signed(scl_y), 24)) + unsigned'("000000000000000000000001");
-  s00_xs <= s00_xs_add(23 downto 1) when scl_mode = '1' else scl_y;
-  s00_x_add <= scl_x + s00_xs;
-  s00_x_sub <= scl_x - s00_xs;
-  s00_x_mux <= s00_x_add when s00_x_xor = '1' else s00_x_sub;
-  s00_x_next <= scl_x when scl_err = '1' else s00_x_mux;
-  s00_ys_add <= unsigned(resize(signed(scl_x), 24)) + unsigned'("000000000000000000000001");
-  s00_ys <= s00_ys_add(23 downto 1) when scl_mode = '1' else scl_x;
-  s00_y_add <= scl_y + s00_ys;
-  s00_y_sub <= scl_y - s00_ys;
-  s00_y_mux <= s00_y_add when s00_pos = '1' else s00_y_sub;
-  s00_y_next <= scl_y when scl_err = '1' else s00_y_mux;
-  t78 <= unsigned'("0001100100111111") when scl_mode = '1' else unsigned'("1001001000100000");
-  s00_z_add <= scl_z + unsigned(resize(signed(unsigned'("01" & t78)), 23));
-  s00_z_sub <= scl_z - unsigned(resize(signed(unsigned'("01" & t78)), 23));
-  s00_z_mux <= s00_z_sub when s00_pos = '1' else s00_z_add;
-  s00_z_next <= scl_z when scl_err = '1' else s00_z_mux;
+  s00_act <= not scl_err;
+  s00_not <= not scl_z(22);
+  s00_pos <= r73(17) when scl_ori = '1' else s00_not;
+  s00_x_mux <= unsigned'("00000000000000000000000") when scl_err = '1' else unsigned'(r73(17) & r73 &
+        "0000");
+  s00_y_mux <= unsigned'("00000000000000000000000") when scl_err = '1' else unsigned'(r72(17) & r72 &
+        "0000");
+  s00_z_mux <= unsigned'("10001100100111111") when scl_mode = '1' else unsigned'("01110110101100011");
+  s00_z_mux_2 <= unsigned'("00000000000000000") when scl_err = '1' else s00_z_mux;
+  t15 <= s00_pos and s00_act;
+  s00_z_mux_3 <= unsigned'("11") when t15 = '1' else unsigned'("00");
+  s00_z_xor <= resize(s00_z_mux_2, 18) xor unsigned'(s00_z_mux_3(1) & s00_z_mux_3(1) &
+        s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
+        s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
+        s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
+  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t15)), 24));
+  t88 <= not s00_pos;
+  t14 <= t88 and s00_act;
+  s00_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
+  s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
+        s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
+        s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
+        s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
+        s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
+  s00_y_add <= unsigned'(r73 & "000001") + unsigned'(s00_y_xor & t14);
+  t157 <= s00_pos xor scl_mode;
+  t13 <= t157 and s00_act;
+  s00_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
+  s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
+        s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
+        s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
+        s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
+        s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2);
+  s00_x_add <= unsigned'(r72 & "000001") + unsigned'(s00_x_xor & t13);
 
   -- ==== s01 ====
-  s01_ge <= '1' when signed(s00_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s01_lt <= '1' when signed(s00_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s01_pos <= s01_lt when s00_ori = '1' else s01_ge;
-  s01_x_not <= not s00_mode;
-  s01_x_xor <= s01_pos xor s01_x_not;
-  s01_xs_add <= unsigned(resize(signed(s00_y), 24)) + unsigned'("000000000000000000000010");
-  s01_xs_add_2 <= unsigned(resize(signed(s00_y), 24)) + unsigned'("000000000000000000000001");
-  s01_xs <= unsigned'(s01_xs_add(23) &
-        s01_xs_add(23 downto 2)) when s00_mode = '1' else s01_xs_add_2(23 downto 1);
-  s01_x_add <= s00_x + s01_xs;
-  s01_x_sub <= s00_x - s01_xs;
-  s01_x_mux <= s01_x_add when s01_x_xor = '1' else s01_x_sub;
-  s01_x_next <= s00_x when s00_err = '1' else s01_x_mux;
-  s01_ys_add <= unsigned(resize(signed(s00_x), 24)) + unsigned'("000000000000000000000010");
-  s01_ys_add_2 <= unsigned(resize(signed(s00_x), 24)) + unsigned'("000000000000000000000001");
-  s01_ys <= unsigned'(s01_ys_add(23) &
-        s01_ys_add(23 downto 2)) when s00_mode = '1' else s01_ys_add_2(23 downto 1);
-  s01_y_add <= s00_y + s01_ys;
-  s01_y_sub <= s00_y - s01_ys;
-  s01_y_mux <= s01_y_add when s01_pos = '1' else s01_y_sub;
-  s01_y_next <= s00_y when s00_err = '1' else s01_y_mux;
-  t79 <= unsigned'("000001011000101") when s00_mode = '1' else unsigned'("110110101100011");
-  s01_z_add <= s00_z + unsigned(resize(signed(unsigned'("01" & t79)), 23));
-  s01_z_sub <= s00_z - unsigned(resize(signed(unsigned'("01" & t79)), 23));
-  s01_z_mux <= s01_z_sub when s01_pos = '1' else s01_z_add;
-  s01_z_next <= s00_z when s00_err = '1' else s01_z_mux;
+  s01_act <= not s00_err;
+  s01_not <= not s00_z(22);
+  s01_pos <= s00_y(22) when s00_ori = '1' else s01_not;
+  s01_x_and <= s00_y(1) and s01_act;
+  s01_x_mux <= unsigned'("00000000000000000000000") when s00_err = '1' else unsigned'(s00_y(22) &
+        s00_y(22) & s00_y(22 downto 2));
+  s01_y_and <= s00_x(1) and s01_act;
+  s01_y_mux <= unsigned'("00000000000000000000000") when s00_err = '1' else unsigned'(s00_x(22) &
+        s00_x(22) & s00_x(22 downto 2));
+  s01_z_mux <= unsigned'("1000001011000101") when s00_mode = '1' else unsigned'("0111110101101110");
+  s01_z_mux_2 <= unsigned'("0000000000000000") when s00_err = '1' else s01_z_mux;
+  t18 <= s01_pos and s01_act;
+  s01_z_mux_3 <= unsigned'("11") when t18 = '1' else unsigned'("00");
+  s01_z_xor <= resize(s01_z_mux_2, 17) xor unsigned'(s01_z_mux_3(1) & s01_z_mux_3(1) &
+        s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
+        s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
+        s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
+  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t18)), 24));
+  t89 <= not s01_pos;
+  t17 <= t89 and s01_act;
+  s01_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
+  s01_y_xor <= s01_y_and xor t17;
+  s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
+        s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
+        s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
+        s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
+        s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
+  s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
+  t158 <= s01_pos xor s00_mode;
+  t16 <= t158 and s01_act;
+  s01_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
+  s01_x_xor <= s01_x_and xor t16;
+  s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
+        s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
+        s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
+        s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
+        s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2);
+  s01_x_add <= unsigned'(s00_x & "1") + unsigned'(s01_x_xor_2 & s01_x_xor);
 
   -- ==== s02 ====
-  s02_ge <= '1' when signed(s01_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s02_lt <= '1' when signed(s01_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s02_pos <= s02_lt when s01_ori = '1' else s02_ge;
-  s02_x_not <= not s01_mode;
-  s02_x_xor <= s02_pos xor s02_x_not;
-  s02_xs_add <= unsigned(resize(signed(s01_y), 24)) + unsigned'("000000000000000000000100");
-  s02_xs_add_2 <= unsigned(resize(signed(s01_y), 24)) + unsigned'("000000000000000000000010");
-  s02_xs <= unsigned'(s02_xs_add(23) & s02_xs_add(23) &
-        s02_xs_add(23 downto 3)) when s01_mode = '1' else unsigned'(s02_xs_add_2(23) &
-        s02_xs_add_2(23 downto 2));
-  s02_x_add <= s01_x + s02_xs;
-  s02_x_sub <= s01_x - s02_xs;
-  s02_x_mux <= s02_x_add when s02_x_xor = '1' else s02_x_sub;
-  s02_x_next <= s01_x when s01_err = '1' else s02_x_mux;
-  s02_ys_add <= unsigned(resize(signed(s01_x), 24)) + unsigned'("000000000000000000000100");
-  s02_ys_add_2 <= unsigned(resize(signed(s01_x), 24)) + unsigned'("000000000000000000000010");
-  s02_ys <= unsigned'(s02_ys_add(23) & s02_ys_add(23) &
-        s02_ys_add(23 downto 3)) when s01_mode = '1' else unsigned'(s02_ys_add_2(23) &
-        s02_ys_add_2(23 downto 2));
-  s02_y_add <= s01_y + s02_ys;
-  s02_y_sub <= s01_y - s02_ys;
-  s02_y_mux <= s02_y_add when s02_pos = '1' else s02_y_sub;
-  s02_y_next <= s01_y when s01_err = '1' else s02_y_mux;
-  t80 <= unsigned'("00000001010110") when s01_mode = '1' else unsigned'("11110101101110");
-  s02_z_add <= s01_z + unsigned(resize(signed(unsigned'("01" & t80)), 23));
-  s02_z_sub <= s01_z - unsigned(resize(signed(unsigned'("01" & t80)), 23));
-  s02_z_mux <= s02_z_sub when s02_pos = '1' else s02_z_add;
-  s02_z_next <= s01_z when s01_err = '1' else s02_z_mux;
+  s02_act <= not s01_err;
+  s02_not <= not s01_z(22);
+  s02_pos <= s01_y(22) when s01_ori = '1' else s02_not;
+  s02_x_and <= s01_y(2) and s02_act;
+  s02_x_mux <= unsigned'("00000000000000000000000") when s01_err = '1' else unsigned'(s01_y(22) &
+        s01_y(22) & s01_y(22) & s01_y(22 downto 3));
+  s02_y_and <= s01_x(2) and s02_act;
+  s02_y_mux <= unsigned'("00000000000000000000000") when s01_err = '1' else unsigned'(s01_x(22) &
+        s01_x(22) & s01_x(22) & s01_x(22 downto 3));
+  s02_z_mux <= unsigned'("100000001010110") when s01_mode = '1' else unsigned'("011111110101011");
+  s02_z_mux_2 <= unsigned'("000000000000000") when s01_err = '1' else s02_z_mux;
+  t21 <= s02_pos and s02_act;
+  s02_z_mux_3 <= unsigned'("11") when t21 = '1' else unsigned'("00");
+  s02_z_xor <= resize(s02_z_mux_2, 16) xor unsigned'(s02_z_mux_3(1) & s02_z_mux_3(1) &
+        s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
+        s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
+        s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
+  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t21)), 24));
+  t90 <= not s02_pos;
+  t20 <= t90 and s02_act;
+  s02_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
+  s02_y_xor <= s02_y_and xor t20;
+  s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
+        s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
+        s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
+        s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
+        s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
+  s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
+  t159 <= s02_pos xor s01_mode;
+  t19 <= t159 and s02_act;
+  s02_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
+  s02_x_xor <= s02_x_and xor t19;
+  s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
+        s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
+        s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
+        s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
+        s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2);
+  s02_x_add <= unsigned'(s01_x & "1") + unsigned'(s02_x_xor_2 & s02_x_xor);
 
   -- ==== s03 ====
-  s03_ge <= '1' when signed(s02_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s03_lt <= '1' when signed(s02_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s03_pos <= s03_lt when s02_ori = '1' else s03_ge;
-  s03_x_not <= not s02_mode;
-  s03_x_xor <= s03_pos xor s03_x_not;
-  s03_xs_add <= unsigned(resize(signed(s02_y), 24)) + unsigned'("000000000000000000001000");
-  s03_xs_add_2 <= unsigned(resize(signed(s02_y), 24)) + unsigned'("000000000000000000000100");
-  s03_xs <= unsigned'(s03_xs_add(23) & s03_xs_add(23) & s03_xs_add(23) &
-        s03_xs_add(23 downto 4)) when s02_mode = '1' else unsigned'(s03_xs_add_2(23) &
-        s03_xs_add_2(23) & s03_xs_add_2(23 downto 3));
-  s03_x_add <= s02_x + s03_xs;
-  s03_x_sub <= s02_x - s03_xs;
-  s03_x_mux <= s03_x_add when s03_x_xor = '1' else s03_x_sub;
-  s03_x_next <= s02_x when s02_err = '1' else s03_x_mux;
-  s03_ys_add <= unsigned(resize(signed(s02_x), 24)) + unsigned'("000000000000000000001000");
-  s03_ys_add_2 <= unsigned(resize(signed(s02_x), 24)) + unsigned'("000000000000000000000100");
-  s03_ys <= unsigned'(s03_ys_add(23) & s03_ys_add(23) & s03_ys_add(23) &
-        s03_ys_add(23 downto 4)) when s02_mode = '1' else unsigned'(s03_ys_add_2(23) &
-        s03_ys_add_2(23) & s03_ys_add_2(23 downto 3));
-  s03_y_add <= s02_y + s03_ys;
-  s03_y_sub <= s02_y - s03_ys;
-  s03_y_mux <= s03_y_add when s03_pos = '1' else s03_y_sub;
-  s03_y_next <= s02_y when s02_err = '1' else s03_y_mux;
-  t81 <= unsigned'("0000000001011") when s02_mode = '1' else unsigned'("1111110101011");
-  s03_z_add <= s02_z + unsigned(resize(signed(unsigned'("01" & t81)), 23));
-  s03_z_sub <= s02_z - unsigned(resize(signed(unsigned'("01" & t81)), 23));
-  s03_z_mux <= s03_z_sub when s03_pos = '1' else s03_z_add;
-  s03_z_next <= s02_z when s02_err = '1' else s03_z_mux;
+  s03_act <= not s02_err;
+  s03_not <= not s02_z(22);
+  s03_pos <= s02_y(22) when s02_ori = '1' else s03_not;
+  s03_x_and <= s02_y(3) and s03_act;
+  s03_x_mux <= unsigned'("00000000000000000000000") when s02_err = '1' else unsigned'(s02_y(22) &
+        s02_y(22) & s02_y(22) & s02_y(22) & s02_y(22 downto 4));
+  s03_y_and <= s02_x(3) and s03_act;
+  s03_y_mux <= unsigned'("00000000000000000000000") when s02_err = '1' else unsigned'(s02_x(22) &
+        s02_x(22) & s02_x(22) & s02_x(22) & s02_x(22 downto 4));
+  s03_z_mux <= unsigned'("10000000001011") when s02_mode = '1' else unsigned'("01111111110101");
+  s03_z_mux_2 <= unsigned'("00000000000000") when s02_err = '1' else s03_z_mux;
+  t24 <= s03_pos and s03_act;
+  s03_z_mux_3 <= unsigned'("11") when t24 = '1' else unsigned'("00");
+  s03_z_xor <= resize(s03_z_mux_2, 15) xor unsigned'(s03_z_mux_3(1) & s03_z_mux_3(1) &
+        s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
+        s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
+        s03_z_mux_3(1) & s03_z_mux_3);
+  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t24)), 24));
+  t91 <= not s03_pos;
+  t23 <= t91 and s03_act;
+  s03_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
+  s03_y_xor <= s03_y_and xor t23;
+  s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
+        s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
+        s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
+        s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
+        s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
+  s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
+  t160 <= s03_pos xor s02_mode;
+  t22 <= t160 and s03_act;
+  s03_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
+  s03_x_xor <= s03_x_and xor t22;
+  s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
+        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
+        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
+        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
+        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2);
+  s03_x_add <= unsigned'(s02_x & "1") + unsigned'(s03_x_xor_2 & s03_x_xor);
 
   -- ==== s04 ====
-  s04_ge <= '1' when signed(s03_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s04_lt <= '1' when signed(s03_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s04_pos <= s04_lt when s03_ori = '1' else s04_ge;
-  s04_x_not <= not s03_mode;
-  s04_x_xor <= s04_pos xor s04_x_not;
-  t4 <= unsigned(resize(signed(s03_y), 24)) + unsigned'("000000000000000000001000");
-  s04_x_add <= s03_x + unsigned(resize(signed(t4(23 downto 4)), 23));
-  s04_x_sub <= s03_x - unsigned(resize(signed(t4(23 downto 4)), 23));
-  s04_x_mux <= s04_x_add when s04_x_xor = '1' else s04_x_sub;
-  s04_x_next <= s03_x when s03_err = '1' else s04_x_mux;
-  t5 <= unsigned(resize(signed(s03_x), 24)) + unsigned'("000000000000000000001000");
-  s04_y_add <= s03_y + unsigned(resize(signed(t5(23 downto 4)), 23));
-  s04_y_sub <= s03_y - unsigned(resize(signed(t5(23 downto 4)), 23));
-  s04_y_mux <= s04_y_add when s04_pos = '1' else s04_y_sub;
-  s04_y_next <= s03_y when s03_err = '1' else s04_y_mux;
-  t82 <= unsigned'("10000000001011") when s03_mode = '1' else unsigned'("01111111110101");
-  s04_z_add <= s03_z + unsigned(resize(signed(unsigned'("0" & t82)), 23));
-  s04_z_sub <= s03_z - unsigned(resize(signed(unsigned'("0" & t82)), 23));
-  s04_z_mux <= s04_z_sub when s04_pos = '1' else s04_z_add;
-  s04_z_next <= s03_z when s03_err = '1' else s04_z_mux;
+  s04_act_not <= not s03_err;
+  s04_act <= s03_mode and s04_act_not;
+  s04_not <= not s03_z(22);
+  s04_pos <= s03_y(22) when s03_ori = '1' else s04_not;
+  s04_x_and <= s03_y(3) and s04_act;
+  s04_x_mux <= unsigned'(s03_y(22) & s03_y(22) & s03_y(22) & s03_y(22) &
+        s03_y(22 downto 4)) when s04_act = '1' else unsigned'("00000000000000000000000");
+  s04_y_and <= s03_x(3) and s04_act;
+  s04_y_mux <= unsigned'(s03_x(22) & s03_x(22) & s03_x(22) & s03_x(22) &
+        s03_x(22 downto 4)) when s04_act = '1' else unsigned'("00000000000000000000000");
+  s04_z_mux <= unsigned'("10000000001011") when s03_mode = '1' else unsigned'("00000000000000");
+  s04_z_mux_2 <= s04_z_mux when s04_act = '1' else unsigned'("00000000000000");
+  t27 <= s04_pos and s04_act;
+  s04_z_mux_3 <= unsigned'("11") when t27 = '1' else unsigned'("00");
+  s04_z_xor <= resize(s04_z_mux_2, 15) xor unsigned'(s04_z_mux_3(1) & s04_z_mux_3(1) &
+        s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
+        s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
+        s04_z_mux_3(1) & s04_z_mux_3);
+  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t27)), 24));
+  t92 <= not s04_pos;
+  t26 <= t92 and s04_act;
+  s04_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
+  s04_y_xor <= s04_y_and xor t26;
+  s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
+        s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
+        s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
+        s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
+        s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
+  s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
+  t161 <= s04_pos xor s03_mode;
+  t25 <= t161 and s04_act;
+  s04_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
+  s04_x_xor <= s04_x_and xor t25;
+  s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
+        s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
+        s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
+        s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
+        s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2);
+  s04_x_add <= unsigned'(s03_x & "1") + unsigned'(s04_x_xor_2 & s04_x_xor);
 
   -- ==== s05 ====
-  s05_ge <= '1' when signed(s04_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s05_lt <= '1' when signed(s04_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s05_pos <= s05_lt when s04_ori = '1' else s05_ge;
-  s05_x_not <= not s04_mode;
-  s05_x_xor <= s05_pos xor s05_x_not;
-  t6 <= unsigned(resize(signed(s04_y), 24)) + unsigned'("000000000000000000010000");
-  s05_x_add <= s04_x + unsigned(resize(signed(t6(23 downto 5)), 23));
-  s05_x_sub <= s04_x - unsigned(resize(signed(t6(23 downto 5)), 23));
-  s05_x_mux <= s05_x_add when s05_x_xor = '1' else s05_x_sub;
-  s05_x_next <= s04_x when s04_err = '1' else s05_x_mux;
-  t7 <= unsigned(resize(signed(s04_x), 24)) + unsigned'("000000000000000000010000");
-  s05_y_add <= s04_y + unsigned(resize(signed(t7(23 downto 5)), 23));
-  s05_y_sub <= s04_y - unsigned(resize(signed(t7(23 downto 5)), 23));
-  s05_y_mux <= s05_y_add when s05_pos = '1' else s05_y_sub;
-  s05_y_next <= s04_y when s04_err = '1' else s05_y_mux;
-  t83 <= unsigned'("1000000000001") when s04_mode = '1' else unsigned'("0111111111111");
-  s05_z_add <= s04_z + unsigned(resize(signed(unsigned'("0" & t83)), 23));
-  s05_z_sub <= s04_z - unsigned(resize(signed(unsigned'("0" & t83)), 23));
-  s05_z_mux <= s05_z_sub when s05_pos = '1' else s05_z_add;
-  s05_z_next <= s04_z when s04_err = '1' else s05_z_mux;
+  s05_act <= not s04_err;
+  s05_not <= not s04_z(22);
+  s05_pos <= s04_y(22) when s04_ori = '1' else s05_not;
+  s05_x_and <= s04_y(4) and s05_act;
+  s05_x_mux <= unsigned'("00000000000000000000000") when s04_err = '1' else unsigned'(s04_y(22) &
+        s04_y(22) & s04_y(22) & s04_y(22) & s04_y(22) & s04_y(22 downto 5));
+  s05_y_and <= s04_x(4) and s05_act;
+  s05_y_mux <= unsigned'("00000000000000000000000") when s04_err = '1' else unsigned'(s04_x(22) &
+        s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22 downto 5));
+  s05_z_mux <= unsigned'("1000000000001") when s04_mode = '1' else unsigned'("0111111111111");
+  s05_z_mux_2 <= unsigned'("0000000000000") when s04_err = '1' else s05_z_mux;
+  t30 <= s05_pos and s05_act;
+  s05_z_mux_3 <= unsigned'("11") when t30 = '1' else unsigned'("00");
+  s05_z_xor <= resize(s05_z_mux_2, 14) xor unsigned'(s05_z_mux_3(1) & s05_z_mux_3(1) &
+        s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
+        s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
+        s05_z_mux_3);
+  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t30)), 24));
+  t93 <= not s05_pos;
+  t29 <= t93 and s05_act;
+  s05_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
+  s05_y_xor <= s05_y_and xor t29;
+  s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
+        s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
+        s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
+        s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
+        s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
+  s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
+  t162 <= s05_pos xor s04_mode;
+  t28 <= t162 and s05_act;
+  s05_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
+  s05_x_xor <= s05_x_and xor t28;
+  s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
+        s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
+        s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
+        s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
+        s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2);
+  s05_x_add <= unsigned'(s04_x & "1") + unsigned'(s05_x_xor_2 & s05_x_xor);
 
   -- ==== s06 ====
-  s06_ge <= '1' when signed(s05_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s06_lt <= '1' when signed(s05_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s06_pos <= s06_lt when s05_ori = '1' else s06_ge;
-  s06_x_not <= not s05_mode;
-  s06_x_xor <= s06_pos xor s06_x_not;
-  s06_z_add <= s05_z + unsigned'("00000000000100000000000");
-  s06_z_sub <= s05_z - unsigned'("00000000000100000000000");
-  s06_z_mux <= s06_z_sub when s06_pos = '1' else s06_z_add;
-  s06_z_next <= s05_z when s05_err = '1' else s06_z_mux;
-  t8 <= unsigned(resize(signed(s05_y), 24)) + unsigned'("000000000000000000100000");
-  s06_x_add <= s05_x + unsigned(resize(signed(t8(23 downto 6)), 23));
-  s06_x_sub <= s05_x - unsigned(resize(signed(t8(23 downto 6)), 23));
-  s06_x_mux <= s06_x_add when s06_x_xor = '1' else s06_x_sub;
-  s06_x_next <= s05_x when s05_err = '1' else s06_x_mux;
-  t9 <= unsigned(resize(signed(s05_x), 24)) + unsigned'("000000000000000000100000");
-  s06_y_add <= s05_y + unsigned(resize(signed(t9(23 downto 6)), 23));
-  s06_y_sub <= s05_y - unsigned(resize(signed(t9(23 downto 6)), 23));
-  s06_y_mux <= s06_y_add when s06_pos = '1' else s06_y_sub;
-  s06_y_next <= s05_y when s05_err = '1' else s06_y_mux;
+  s06_act <= not s05_err;
+  s06_not <= not s05_z(22);
+  s06_pos <= s05_y(22) when s05_ori = '1' else s06_not;
+  s06_x_and <= s05_y(5) and s06_act;
+  s06_x_mux <= unsigned'("00000000000000000000000") when s05_err = '1' else unsigned'(s05_y(22) &
+        s05_y(22) & s05_y(22) & s05_y(22) & s05_y(22) & s05_y(22) & s05_y(22 downto 6));
+  s06_y_and <= s05_x(5) and s06_act;
+  s06_y_mux <= unsigned'("00000000000000000000000") when s05_err = '1' else unsigned'(s05_x(22) &
+        s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22 downto 6));
+  s06_z_mux <= unsigned'("000000000000") when s05_err = '1' else unsigned'("100000000000");
+  t33 <= s06_pos and s06_act;
+  s06_z_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
+  s06_z_xor <= resize(s06_z_mux, 13) xor unsigned'(s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
+        s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
+        s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
+  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t33)), 24));
+  t94 <= not s06_pos;
+  t32 <= t94 and s06_act;
+  s06_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
+  s06_y_xor <= s06_y_and xor t32;
+  s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
+        s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
+        s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
+        s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
+        s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
+  s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
+  t163 <= s06_pos xor s05_mode;
+  t31 <= t163 and s06_act;
+  s06_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
+  s06_x_xor <= s06_x_and xor t31;
+  s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
+        s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
+        s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
+        s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
+        s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2);
+  s06_x_add <= unsigned'(s05_x & "1") + unsigned'(s06_x_xor_2 & s06_x_xor);
 
   -- ==== s07 ====
-  s07_ge <= '1' when signed(s06_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s07_lt <= '1' when signed(s06_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s07_pos <= s07_lt when s06_ori = '1' else s07_ge;
-  s07_x_not <= not s06_mode;
-  s07_x_xor <= s07_pos xor s07_x_not;
-  s07_z_add <= s06_z + unsigned'("00000000000010000000000");
-  s07_z_sub <= s06_z - unsigned'("00000000000010000000000");
-  s07_z_mux <= s07_z_sub when s07_pos = '1' else s07_z_add;
-  s07_z_next <= s06_z when s06_err = '1' else s07_z_mux;
-  t10 <= unsigned(resize(signed(s06_y), 24)) + unsigned'("000000000000000001000000");
-  s07_x_add <= s06_x + unsigned(resize(signed(t10(23 downto 7)), 23));
-  s07_x_sub <= s06_x - unsigned(resize(signed(t10(23 downto 7)), 23));
-  s07_x_mux <= s07_x_add when s07_x_xor = '1' else s07_x_sub;
-  s07_x_next <= s06_x when s06_err = '1' else s07_x_mux;
-  t11 <= unsigned(resize(signed(s06_x), 24)) + unsigned'("000000000000000001000000");
-  s07_y_add <= s06_y + unsigned(resize(signed(t11(23 downto 7)), 23));
-  s07_y_sub <= s06_y - unsigned(resize(signed(t11(23 downto 7)), 23));
-  s07_y_mux <= s07_y_add when s07_pos = '1' else s07_y_sub;
-  s07_y_next <= s06_y when s06_err = '1' else s07_y_mux;
+  s07_act <= not s06_err;
+  s07_not <= not s06_z(22);
+  s07_pos <= s06_y(22) when s06_ori = '1' else s07_not;
+  s07_x_and <= s06_y(6) and s07_act;
+  s07_x_mux <= unsigned'("00000000000000000000000") when s06_err = '1' else unsigned'(s06_y(22) &
+        s06_y(22) & s06_y(22) & s06_y(22) & s06_y(22) & s06_y(22) & s06_y(22) & s06_y(22 downto 7));
+  s07_y_and <= s06_x(6) and s07_act;
+  s07_y_mux <= unsigned'("00000000000000000000000") when s06_err = '1' else unsigned'(s06_x(22) &
+        s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22 downto 7));
+  s07_z_mux <= unsigned'("00000000000") when s06_err = '1' else unsigned'("10000000000");
+  t36 <= s07_pos and s07_act;
+  s07_z_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
+  s07_z_xor <= resize(s07_z_mux, 12) xor unsigned'(s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
+        s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
+        s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
+  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t36)), 24));
+  t95 <= not s07_pos;
+  t35 <= t95 and s07_act;
+  s07_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
+  s07_y_xor <= s07_y_and xor t35;
+  s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
+        s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
+        s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
+        s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
+        s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
+  s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
+  t164 <= s07_pos xor s06_mode;
+  t34 <= t164 and s07_act;
+  s07_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
+  s07_x_xor <= s07_x_and xor t34;
+  s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
+        s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
+        s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
+        s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
+        s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2);
+  s07_x_add <= unsigned'(s06_x & "1") + unsigned'(s07_x_xor_2 & s07_x_xor);
 
   -- ==== s08 ====
-  s08_ge <= '1' when signed(s07_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s08_lt <= '1' when signed(s07_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s08_pos <= s08_lt when s07_ori = '1' else s08_ge;
-  s08_x_not <= not s07_mode;
-  s08_x_xor <= s08_pos xor s08_x_not;
-  s08_z_add <= s07_z + unsigned'("00000000000001000000000");
-  s08_z_sub <= s07_z - unsigned'("00000000000001000000000");
-  s08_z_mux <= s08_z_sub when s08_pos = '1' else s08_z_add;
-  s08_z_next <= s07_z when s07_err = '1' else s08_z_mux;
-  t12 <= unsigned(resize(signed(s07_y), 24)) + unsigned'("000000000000000010000000");
-  s08_x_add <= s07_x + unsigned(resize(signed(t12(23 downto 8)), 23));
-  s08_x_sub <= s07_x - unsigned(resize(signed(t12(23 downto 8)), 23));
-  s08_x_mux <= s08_x_add when s08_x_xor = '1' else s08_x_sub;
-  s08_x_next <= s07_x when s07_err = '1' else s08_x_mux;
-  t13 <= unsigned(resize(signed(s07_x), 24)) + unsigned'("000000000000000010000000");
-  s08_y_add <= s07_y + unsigned(resize(signed(t13(23 downto 8)), 23));
-  s08_y_sub <= s07_y - unsigned(resize(signed(t13(23 downto 8)), 23));
-  s08_y_mux <= s08_y_add when s08_pos = '1' else s08_y_sub;
-  s08_y_next <= s07_y when s07_err = '1' else s08_y_mux;
+  s08_act <= not s07_err;
+  s08_not <= not s07_z(22);
+  s08_pos <= s07_y(22) when s07_ori = '1' else s08_not;
+  s08_x_and <= s07_y(7) and s08_act;
+  s08_x_mux <= unsigned'("00000000000000000000000") when s07_err = '1' else unsigned'(s07_y(22) &
+        s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) &
+        s07_y(22 downto 8));
+  s08_y_and <= s07_x(7) and s08_act;
+  s08_y_mux <= unsigned'("00000000000000000000000") when s07_err = '1' else unsigned'(s07_x(22) &
+        s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) &
+        s07_x(22 downto 8));
+  s08_z_mux <= unsigned'("0000000000") when s07_err = '1' else unsigned'("1000000000");
+  t39 <= s08_pos and s08_act;
+  s08_z_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  s08_z_xor <= resize(s08_z_mux, 11) xor unsigned'(s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
+        s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
+        s08_z_mux_2(1) & s08_z_mux_2);
+  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t39)), 24));
+  t96 <= not s08_pos;
+  t38 <= t96 and s08_act;
+  s08_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
+  s08_y_xor <= s08_y_and xor t38;
+  s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
+  s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
+  t165 <= s08_pos xor s07_mode;
+  t37 <= t165 and s08_act;
+  s08_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
+  s08_x_xor <= s08_x_and xor t37;
+  s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
+        s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
+        s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
+        s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
+        s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2);
+  s08_x_add <= unsigned'(s07_x & "1") + unsigned'(s08_x_xor_2 & s08_x_xor);
 
   -- ==== s09 ====
-  s09_ge <= '1' when signed(s08_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s09_lt <= '1' when signed(s08_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s09_pos <= s09_lt when s08_ori = '1' else s09_ge;
-  s09_x_not <= not s08_mode;
-  s09_x_xor <= s09_pos xor s09_x_not;
-  s09_z_add <= s08_z + unsigned'("00000000000000100000000");
-  s09_z_sub <= s08_z - unsigned'("00000000000000100000000");
-  s09_z_mux <= s09_z_sub when s09_pos = '1' else s09_z_add;
-  s09_z_next <= s08_z when s08_err = '1' else s09_z_mux;
-  t14 <= unsigned(resize(signed(s08_y), 24)) + unsigned'("000000000000000100000000");
-  s09_x_add <= s08_x + unsigned(resize(signed(t14(23 downto 9)), 23));
-  s09_x_sub <= s08_x - unsigned(resize(signed(t14(23 downto 9)), 23));
-  s09_x_mux <= s09_x_add when s09_x_xor = '1' else s09_x_sub;
-  s09_x_next <= s08_x when s08_err = '1' else s09_x_mux;
-  t15 <= unsigned(resize(signed(s08_x), 24)) + unsigned'("000000000000000100000000");
-  s09_y_add <= s08_y + unsigned(resize(signed(t15(23 downto 9)), 23));
-  s09_y_sub <= s08_y - unsigned(resize(signed(t15(23 downto 9)), 23));
-  s09_y_mux <= s09_y_add when s09_pos = '1' else s09_y_sub;
-  s09_y_next <= s08_y when s08_err = '1' else s09_y_mux;
+  s09_act <= not s08_err;
+  s09_not <= not s08_z(22);
+  s09_pos <= s08_y(22) when s08_ori = '1' else s09_not;
+  s09_x_and <= s08_y(8) and s09_act;
+  s09_x_mux <= unsigned'("00000000000000000000000") when s08_err = '1' else unsigned'(s08_y(22) &
+        s08_y(22) & s08_y(22) & s08_y(22) & s08_y(22) & s08_y(22) & s08_y(22) & s08_y(22) &
+        s08_y(22) & s08_y(22 downto 9));
+  s09_y_and <= s08_x(8) and s09_act;
+  s09_y_mux <= unsigned'("00000000000000000000000") when s08_err = '1' else unsigned'(s08_x(22) &
+        s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) &
+        s08_x(22) & s08_x(22 downto 9));
+  s09_z_mux <= unsigned'("000000000") when s08_err = '1' else unsigned'("100000000");
+  t42 <= s09_pos and s09_act;
+  s09_z_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
+  s09_z_xor <= resize(s09_z_mux, 10) xor unsigned'(s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
+        s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
+        s09_z_mux_2);
+  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t42)), 24));
+  t97 <= not s09_pos;
+  t41 <= t97 and s09_act;
+  s09_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  s09_y_xor <= s09_y_and xor t41;
+  s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
+        s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
+        s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
+        s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
+        s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
+  s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
+  t166 <= s09_pos xor s08_mode;
+  t40 <= t166 and s09_act;
+  s09_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
+  s09_x_xor <= s09_x_and xor t40;
+  s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
+        s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
+        s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
+        s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
+        s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2);
+  s09_x_add <= unsigned'(s08_x & "1") + unsigned'(s09_x_xor_2 & s09_x_xor);
 
   -- ==== s10 ====
-  s10_ge <= '1' when signed(s09_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s10_lt <= '1' when signed(s09_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s10_pos <= s10_lt when s09_ori = '1' else s10_ge;
-  s10_x_not <= not s09_mode;
-  s10_x_xor <= s10_pos xor s10_x_not;
-  s10_z_add <= s09_z + unsigned'("00000000000000010000000");
-  s10_z_sub <= s09_z - unsigned'("00000000000000010000000");
-  s10_z_mux <= s10_z_sub when s10_pos = '1' else s10_z_add;
-  s10_z_next <= s09_z when s09_err = '1' else s10_z_mux;
-  t16 <= unsigned(resize(signed(s09_y), 24)) + unsigned'("000000000000001000000000");
-  s10_x_add <= s09_x + unsigned(resize(signed(t16(23 downto 10)), 23));
-  s10_x_sub <= s09_x - unsigned(resize(signed(t16(23 downto 10)), 23));
-  s10_x_mux <= s10_x_add when s10_x_xor = '1' else s10_x_sub;
-  s10_x_next <= s09_x when s09_err = '1' else s10_x_mux;
-  t17 <= unsigned(resize(signed(s09_x), 24)) + unsigned'("000000000000001000000000");
-  s10_y_add <= s09_y + unsigned(resize(signed(t17(23 downto 10)), 23));
-  s10_y_sub <= s09_y - unsigned(resize(signed(t17(23 downto 10)), 23));
-  s10_y_mux <= s10_y_add when s10_pos = '1' else s10_y_sub;
-  s10_y_next <= s09_y when s09_err = '1' else s10_y_mux;
+  s10_act <= not s09_err;
+  s10_not <= not s09_z(22);
+  s10_pos <= s09_y(22) when s09_ori = '1' else s10_not;
+  s10_x_and <= s09_y(9) and s10_act;
+  s10_x_mux <= unsigned'("00000000000000000000000") when s09_err = '1' else unsigned'(s09_y(22) &
+        s09_y(22) & s09_y(22) & s09_y(22) & s09_y(22) & s09_y(22) & s09_y(22) & s09_y(22) &
+        s09_y(22) & s09_y(22) & s09_y(22 downto 10));
+  s10_y_and <= s09_x(9) and s10_act;
+  s10_y_mux <= unsigned'("00000000000000000000000") when s09_err = '1' else unsigned'(s09_x(22) &
+        s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) &
+        s09_x(22) & s09_x(22) & s09_x(22 downto 10));
+  s10_z_mux <= unsigned'("00000000") when s09_err = '1' else unsigned'("10000000");
+  t45 <= s10_pos and s10_act;
+  s10_z_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
+  s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
+        s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
+  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t45)), 24));
+  t98 <= not s10_pos;
+  t44 <= t98 and s10_act;
+  s10_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  s10_y_xor <= s10_y_and xor t44;
+  s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
+        s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
+        s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
+        s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
+        s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
+  s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
+  t167 <= s10_pos xor s09_mode;
+  t43 <= t167 and s10_act;
+  s10_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
+  s10_x_xor <= s10_x_and xor t43;
+  s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
+        s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
+        s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
+        s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
+        s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2);
+  s10_x_add <= unsigned'(s09_x & "1") + unsigned'(s10_x_xor_2 & s10_x_xor);
 
   -- ==== s11 ====
-  s11_ge <= '1' when signed(s10_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s11_lt <= '1' when signed(s10_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s11_pos <= s11_lt when s10_ori = '1' else s11_ge;
-  s11_x_not <= not s10_mode;
-  s11_x_xor <= s11_pos xor s11_x_not;
-  s11_z_add <= s10_z + unsigned'("00000000000000001000000");
-  s11_z_sub <= s10_z - unsigned'("00000000000000001000000");
-  s11_z_mux <= s11_z_sub when s11_pos = '1' else s11_z_add;
-  s11_z_next <= s10_z when s10_err = '1' else s11_z_mux;
-  t18 <= unsigned(resize(signed(s10_y), 24)) + unsigned'("000000000000010000000000");
-  s11_x_add <= s10_x + unsigned(resize(signed(t18(23 downto 11)), 23));
-  s11_x_sub <= s10_x - unsigned(resize(signed(t18(23 downto 11)), 23));
-  s11_x_mux <= s11_x_add when s11_x_xor = '1' else s11_x_sub;
-  s11_x_next <= s10_x when s10_err = '1' else s11_x_mux;
-  t19 <= unsigned(resize(signed(s10_x), 24)) + unsigned'("000000000000010000000000");
-  s11_y_add <= s10_y + unsigned(resize(signed(t19(23 downto 11)), 23));
-  s11_y_sub <= s10_y - unsigned(resize(signed(t19(23 downto 11)), 23));
-  s11_y_mux <= s11_y_add when s11_pos = '1' else s11_y_sub;
-  s11_y_next <= s10_y when s10_err = '1' else s11_y_mux;
+  s11_act <= not s10_err;
+  s11_not <= not s10_z(22);
+  s11_pos <= s10_y(22) when s10_ori = '1' else s11_not;
+  s11_x_and <= s10_y(10) and s11_act;
+  s11_x_mux <= unsigned'("00000000000000000000000") when s10_err = '1' else unsigned'(s10_y(22) &
+        s10_y(22) & s10_y(22) & s10_y(22) & s10_y(22) & s10_y(22) & s10_y(22) & s10_y(22) &
+        s10_y(22) & s10_y(22) & s10_y(22) & s10_y(22 downto 11));
+  s11_y_and <= s10_x(10) and s11_act;
+  s11_y_mux <= unsigned'("00000000000000000000000") when s10_err = '1' else unsigned'(s10_x(22) &
+        s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) &
+        s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22 downto 11));
+  s11_z_mux <= unsigned'("0000000") when s10_err = '1' else unsigned'("1000000");
+  t48 <= s11_pos and s11_act;
+  s11_z_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
+  s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
+        s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
+  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t48)), 24));
+  t99 <= not s11_pos;
+  t47 <= t99 and s11_act;
+  s11_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
+  s11_y_xor <= s11_y_and xor t47;
+  s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
+        s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
+        s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
+        s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
+        s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
+  s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
+  t168 <= s11_pos xor s10_mode;
+  t46 <= t168 and s11_act;
+  s11_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
+  s11_x_xor <= s11_x_and xor t46;
+  s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
+        s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
+        s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
+        s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
+        s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2);
+  s11_x_add <= unsigned'(s10_x & "1") + unsigned'(s11_x_xor_2 & s11_x_xor);
 
   -- ==== s12 ====
-  s12_ge <= '1' when signed(s11_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s12_lt <= '1' when signed(s11_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s12_pos <= s12_lt when s11_ori = '1' else s12_ge;
-  s12_x_not <= not s11_mode;
-  s12_x_xor <= s12_pos xor s12_x_not;
-  s12_z_add <= s11_z + unsigned'("00000000000000000100000");
-  s12_z_sub <= s11_z - unsigned'("00000000000000000100000");
-  s12_z_mux <= s12_z_sub when s12_pos = '1' else s12_z_add;
-  s12_z_next <= s11_z when s11_err = '1' else s12_z_mux;
-  t20 <= unsigned(resize(signed(s11_y), 24)) + unsigned'("000000000000100000000000");
-  s12_x_add <= s11_x + unsigned(resize(signed(t20(23 downto 12)), 23));
-  s12_x_sub <= s11_x - unsigned(resize(signed(t20(23 downto 12)), 23));
-  s12_x_mux <= s12_x_add when s12_x_xor = '1' else s12_x_sub;
-  s12_x_next <= s11_x when s11_err = '1' else s12_x_mux;
-  t21 <= unsigned(resize(signed(s11_x), 24)) + unsigned'("000000000000100000000000");
-  s12_y_add <= s11_y + unsigned(resize(signed(t21(23 downto 12)), 23));
-  s12_y_sub <= s11_y - unsigned(resize(signed(t21(23 downto 12)), 23));
-  s12_y_mux <= s12_y_add when s12_pos = '1' else s12_y_sub;
-  s12_y_next <= s11_y when s11_err = '1' else s12_y_mux;
+  s12_act <= not s11_err;
+  s12_not <= not s11_z(22);
+  s12_pos <= s11_y(22) when s11_ori = '1' else s12_not;
+  s12_x_and <= s11_y(11) and s12_act;
+  s12_x_mux <= unsigned'("00000000000000000000000") when s11_err = '1' else unsigned'(s11_y(22) &
+        s11_y(22) & s11_y(22) & s11_y(22) & s11_y(22) & s11_y(22) & s11_y(22) & s11_y(22) &
+        s11_y(22) & s11_y(22) & s11_y(22) & s11_y(22) & s11_y(22 downto 12));
+  s12_y_and <= s11_x(11) and s12_act;
+  s12_y_mux <= unsigned'("00000000000000000000000") when s11_err = '1' else unsigned'(s11_x(22) &
+        s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) &
+        s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22 downto 12));
+  s12_z_mux <= unsigned'("000000") when s11_err = '1' else unsigned'("100000");
+  t51 <= s12_pos and s12_act;
+  s12_z_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
+  s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
+        s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
+  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t51)), 24));
+  t100 <= not s12_pos;
+  t50 <= t100 and s12_act;
+  s12_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
+  s12_y_xor <= s12_y_and xor t50;
+  s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
+        s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
+        s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
+        s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
+        s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
+  s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
+  t169 <= s12_pos xor s11_mode;
+  t49 <= t169 and s12_act;
+  s12_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
+  s12_x_xor <= s12_x_and xor t49;
+  s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
+        s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
+        s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
+        s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
+        s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2);
+  s12_x_add <= unsigned'(s11_x & "1") + unsigned'(s12_x_xor_2 & s12_x_xor);
 
   -- ==== s13 ====
-  s13_ge <= '1' when signed(s12_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s13_lt <= '1' when signed(s12_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s13_pos <= s13_lt when s12_ori = '1' else s13_ge;
-  s13_x_not <= not s12_mode;
-  s13_x_xor <= s13_pos xor s13_x_not;
-  s13_z_add <= s12_z + unsigned'("00000000000000000010000");
-  s13_z_sub <= s12_z - unsigned'("00000000000000000010000");
-  s13_z_mux <= s13_z_sub when s13_pos = '1' else s13_z_add;
-  s13_z_next <= s12_z when s12_err = '1' else s13_z_mux;
-  t22 <= unsigned(resize(signed(s12_y), 24)) + unsigned'("000000000001000000000000");
-  s13_x_add <= s12_x + unsigned(resize(signed(t22(23 downto 13)), 23));
-  s13_x_sub <= s12_x - unsigned(resize(signed(t22(23 downto 13)), 23));
-  s13_x_mux <= s13_x_add when s13_x_xor = '1' else s13_x_sub;
-  s13_x_next <= s12_x when s12_err = '1' else s13_x_mux;
-  t23 <= unsigned(resize(signed(s12_x), 24)) + unsigned'("000000000001000000000000");
-  s13_y_add <= s12_y + unsigned(resize(signed(t23(23 downto 13)), 23));
-  s13_y_sub <= s12_y - unsigned(resize(signed(t23(23 downto 13)), 23));
-  s13_y_mux <= s13_y_add when s13_pos = '1' else s13_y_sub;
-  s13_y_next <= s12_y when s12_err = '1' else s13_y_mux;
+  s13_act <= not s12_err;
+  s13_not <= not s12_z(22);
+  s13_pos <= s12_y(22) when s12_ori = '1' else s13_not;
+  s13_x_and <= s12_y(12) and s13_act;
+  s13_x_mux <= unsigned'("00000000000000000000000") when s12_err = '1' else unsigned'(s12_y(22) &
+        s12_y(22) & s12_y(22) & s12_y(22) & s12_y(22) & s12_y(22) & s12_y(22) & s12_y(22) &
+        s12_y(22) & s12_y(22) & s12_y(22) & s12_y(22) & s12_y(22) & s12_y(22 downto 13));
+  s13_y_and <= s12_x(12) and s13_act;
+  s13_y_mux <= unsigned'("00000000000000000000000") when s12_err = '1' else unsigned'(s12_x(22) &
+        s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) &
+        s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22 downto 13));
+  s13_z_mux <= unsigned'("00000") when s12_err = '1' else unsigned'("10000");
+  t54 <= s13_pos and s13_act;
+  s13_z_mux_2 <= unsigned'("11") when t54 = '1' else unsigned'("00");
+  s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
+        s13_z_mux_2(1) & s13_z_mux_2);
+  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t54)), 24));
+  t101 <= not s13_pos;
+  t53 <= t101 and s13_act;
+  s13_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
+  s13_y_xor <= s13_y_and xor t53;
+  s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
+        s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
+        s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
+        s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
+        s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
+  s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
+  t170 <= s13_pos xor s12_mode;
+  t52 <= t170 and s13_act;
+  s13_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
+  s13_x_xor <= s13_x_and xor t52;
+  s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
+        s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
+        s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
+        s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
+        s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2);
+  s13_x_add <= unsigned'(s12_x & "1") + unsigned'(s13_x_xor_2 & s13_x_xor);
 
   -- ==== s14 ====
-  s14_ge <= '1' when signed(s13_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s14_lt <= '1' when signed(s13_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s14_pos <= s14_lt when s13_ori = '1' else s14_ge;
-  s14_x_not <= not s13_mode;
-  s14_x_xor <= s14_pos xor s14_x_not;
-  s14_xs_add <= unsigned(resize(signed(s13_y), 24)) + unsigned'("000000000001000000000000");
-  s14_xs_add_2 <= unsigned(resize(signed(s13_y), 24)) + unsigned'("000000000010000000000000");
-  s14_xs <= unsigned'(s14_xs_add(23) & s14_xs_add(23) & s14_xs_add(23) & s14_xs_add(23) &
-        s14_xs_add(23) & s14_xs_add(23) & s14_xs_add(23) & s14_xs_add(23) & s14_xs_add(23) &
-        s14_xs_add(23) & s14_xs_add(23) & s14_xs_add(23) &
-        s14_xs_add(23 downto 13)) when s13_mode = '1' else unsigned'(s14_xs_add_2(23) &
-        s14_xs_add_2(23) & s14_xs_add_2(23) & s14_xs_add_2(23) & s14_xs_add_2(23) & s14_xs_add_2(23) &
-        s14_xs_add_2(23) & s14_xs_add_2(23) & s14_xs_add_2(23) & s14_xs_add_2(23) & s14_xs_add_2(23) &
-        s14_xs_add_2(23) & s14_xs_add_2(23) & s14_xs_add_2(23 downto 14));
-  s14_x_add <= s13_x + s14_xs;
-  s14_x_sub <= s13_x - s14_xs;
-  s14_x_mux <= s14_x_add when s14_x_xor = '1' else s14_x_sub;
-  s14_x_next <= s13_x when s13_err = '1' else s14_x_mux;
-  s14_ys_add <= unsigned(resize(signed(s13_x), 24)) + unsigned'("000000000001000000000000");
-  s14_ys_add_2 <= unsigned(resize(signed(s13_x), 24)) + unsigned'("000000000010000000000000");
-  s14_ys <= unsigned'(s14_ys_add(23) & s14_ys_add(23) & s14_ys_add(23) & s14_ys_add(23) &
-        s14_ys_add(23) & s14_ys_add(23) & s14_ys_add(23) & s14_ys_add(23) & s14_ys_add(23) &
-        s14_ys_add(23) & s14_ys_add(23) & s14_ys_add(23) &
-        s14_ys_add(23 downto 13)) when s13_mode = '1' else unsigned'(s14_ys_add_2(23) &
-        s14_ys_add_2(23) & s14_ys_add_2(23) & s14_ys_add_2(23) & s14_ys_add_2(23) & s14_ys_add_2(23) &
-        s14_ys_add_2(23) & s14_ys_add_2(23) & s14_ys_add_2(23) & s14_ys_add_2(23) & s14_ys_add_2(23) &
-        s14_ys_add_2(23) & s14_ys_add_2(23) & s14_ys_add_2(23 downto 14));
-  s14_y_add <= s13_y + s14_ys;
-  s14_y_sub <= s13_y - s14_ys;
-  s14_y_mux <= s14_y_add when s14_pos = '1' else s14_y_sub;
-  s14_y_next <= s13_y when s13_err = '1' else s14_y_mux;
-  t84 <= unsigned'("10000") when s13_mode = '1' else unsigned'("01000");
-  s14_z_add <= s13_z + unsigned(resize(signed(unsigned'("0" & t84)), 23));
-  s14_z_sub <= s13_z - unsigned(resize(signed(unsigned'("0" & t84)), 23));
-  s14_z_mux <= s14_z_sub when s14_pos = '1' else s14_z_add;
-  s14_z_next <= s13_z when s13_err = '1' else s14_z_mux;
+  s14_act_not <= not s13_err;
+  s14_act <= s13_mode and s14_act_not;
+  s14_not <= not s13_z(22);
+  s14_pos <= s13_y(22) when s13_ori = '1' else s14_not;
+  s14_x_and <= s13_y(12) and s14_act;
+  s14_x_mux <= unsigned'(s13_y(22) & s13_y(22) & s13_y(22) & s13_y(22) & s13_y(22) & s13_y(22) &
+        s13_y(22) & s13_y(22) & s13_y(22) & s13_y(22) & s13_y(22) & s13_y(22) & s13_y(22) &
+        s13_y(22 downto 13)) when s14_act = '1' else unsigned'("00000000000000000000000");
+  s14_y_and <= s13_x(12) and s14_act;
+  s14_y_mux <= unsigned'(s13_x(22) & s13_x(22) & s13_x(22) & s13_x(22) & s13_x(22) & s13_x(22) &
+        s13_x(22) & s13_x(22) & s13_x(22) & s13_x(22) & s13_x(22) & s13_x(22) & s13_x(22) &
+        s13_x(22 downto 13)) when s14_act = '1' else unsigned'("00000000000000000000000");
+  s14_z_mux <= unsigned'("10000") when s13_mode = '1' else unsigned'("00000");
+  s14_z_mux_2 <= s14_z_mux when s14_act = '1' else unsigned'("00000");
+  t57 <= s14_pos and s14_act;
+  s14_z_mux_3 <= unsigned'("11") when t57 = '1' else unsigned'("00");
+  s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
+        s14_z_mux_3(1) & s14_z_mux_3);
+  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t57)), 24));
+  t102 <= not s14_pos;
+  t56 <= t102 and s14_act;
+  s14_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
+  s14_y_xor <= s14_y_and xor t56;
+  s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
+        s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
+        s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
+        s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
+        s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
+  s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
+  t171 <= s14_pos xor s13_mode;
+  t55 <= t171 and s14_act;
+  s14_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
+  s14_x_xor <= s14_x_and xor t55;
+  s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
+        s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
+        s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
+        s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
+        s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2);
+  s14_x_add <= unsigned'(s13_x & "1") + unsigned'(s14_x_xor_2 & s14_x_xor);
 
   -- ==== s15 ====
-  s15_ge <= '1' when signed(s14_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s15_lt <= '1' when signed(s14_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s15_pos <= s15_lt when s14_ori = '1' else s15_ge;
-  s15_x_not <= not s14_mode;
-  s15_x_xor <= s15_pos xor s15_x_not;
-  s15_xs_add <= unsigned(resize(signed(s14_y), 24)) + unsigned'("000000000010000000000000");
-  s15_xs_add_2 <= unsigned(resize(signed(s14_y), 24)) + unsigned'("000000000100000000000000");
-  s15_xs <= unsigned'(s15_xs_add(23) & s15_xs_add(23) & s15_xs_add(23) & s15_xs_add(23) &
-        s15_xs_add(23) & s15_xs_add(23) & s15_xs_add(23) & s15_xs_add(23) & s15_xs_add(23) &
-        s15_xs_add(23) & s15_xs_add(23) & s15_xs_add(23) & s15_xs_add(23) &
-        s15_xs_add(23 downto 14)) when s14_mode = '1' else unsigned'(s15_xs_add_2(23) &
-        s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23) &
-        s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23) &
-        s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23) & s15_xs_add_2(23 downto 15));
-  s15_x_add <= s14_x + s15_xs;
-  s15_x_sub <= s14_x - s15_xs;
-  s15_x_mux <= s15_x_add when s15_x_xor = '1' else s15_x_sub;
-  s15_x_next <= s14_x when s14_err = '1' else s15_x_mux;
-  s15_ys_add <= unsigned(resize(signed(s14_x), 24)) + unsigned'("000000000010000000000000");
-  s15_ys_add_2 <= unsigned(resize(signed(s14_x), 24)) + unsigned'("000000000100000000000000");
-  s15_ys <= unsigned'(s15_ys_add(23) & s15_ys_add(23) & s15_ys_add(23) & s15_ys_add(23) &
-        s15_ys_add(23) & s15_ys_add(23) & s15_ys_add(23) & s15_ys_add(23) & s15_ys_add(23) &
-        s15_ys_add(23) & s15_ys_add(23) & s15_ys_add(23) & s15_ys_add(23) &
-        s15_ys_add(23 downto 14)) when s14_mode = '1' else unsigned'(s15_ys_add_2(23) &
-        s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23) &
-        s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23) &
-        s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23) & s15_ys_add_2(23 downto 15));
-  s15_y_add <= s14_y + s15_ys;
-  s15_y_sub <= s14_y - s15_ys;
-  s15_y_mux <= s15_y_add when s15_pos = '1' else s15_y_sub;
-  s15_y_next <= s14_y when s14_err = '1' else s15_y_mux;
-  t85 <= unsigned'("1000") when s14_mode = '1' else unsigned'("0100");
-  s15_z_add <= s14_z + unsigned(resize(signed(unsigned'("0" & t85)), 23));
-  s15_z_sub <= s14_z - unsigned(resize(signed(unsigned'("0" & t85)), 23));
-  s15_z_mux <= s15_z_sub when s15_pos = '1' else s15_z_add;
-  s15_z_next <= s14_z when s14_err = '1' else s15_z_mux;
+  s15_act <= not s14_err;
+  s15_not <= not s14_z(22);
+  s15_pos <= s14_y(22) when s14_ori = '1' else s15_not;
+  s15_x_and <= s14_y(13) and s15_act;
+  s15_x_mux <= unsigned'("00000000000000000000000") when s14_err = '1' else unsigned'(s14_y(22) &
+        s14_y(22) & s14_y(22) & s14_y(22) & s14_y(22) & s14_y(22) & s14_y(22) & s14_y(22) &
+        s14_y(22) & s14_y(22) & s14_y(22) & s14_y(22) & s14_y(22) & s14_y(22) &
+        s14_y(22 downto 14));
+  s15_y_and <= s14_x(13) and s15_act;
+  s15_y_mux <= unsigned'("00000000000000000000000") when s14_err = '1' else unsigned'(s14_x(22) &
+        s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) &
+        s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) &
+        s14_x(22 downto 14));
+  s15_z_mux <= unsigned'("0000") when s14_err = '1' else unsigned'("1000");
+  t60 <= s15_pos and s15_act;
+  s15_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
+  s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
+        s15_z_mux_2);
+  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t60)), 24));
+  t103 <= not s15_pos;
+  t59 <= t103 and s15_act;
+  s15_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
+  s15_y_xor <= s15_y_and xor t59;
+  s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
+        s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
+        s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
+        s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
+        s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
+  s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
+  t172 <= s15_pos xor s14_mode;
+  t58 <= t172 and s15_act;
+  s15_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
+  s15_x_xor <= s15_x_and xor t58;
+  s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
+        s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
+        s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
+        s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
+        s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2);
+  s15_x_add <= unsigned'(s14_x & "1") + unsigned'(s15_x_xor_2 & s15_x_xor);
 
   -- ==== s16 ====
-  s16_ge <= '1' when signed(s15_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s16_lt <= '1' when signed(s15_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s16_pos <= s16_lt when s15_ori = '1' else s16_ge;
-  s16_x_not <= not s15_mode;
-  s16_x_xor <= s16_pos xor s16_x_not;
-  s16_xs_add <= unsigned(resize(signed(s15_y), 24)) + unsigned'("000000000100000000000000");
-  s16_xs_add_2 <= unsigned(resize(signed(s15_y), 24)) + unsigned'("000000001000000000000000");
-  s16_xs <= unsigned'(s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) &
-        s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) &
-        s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) & s16_xs_add(23) &
-        s16_xs_add(23 downto 15)) when s15_mode = '1' else unsigned'(s16_xs_add_2(23) &
-        s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) &
-        s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) &
-        s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) & s16_xs_add_2(23) &
-        s16_xs_add_2(23 downto 16));
-  s16_x_add <= s15_x + s16_xs;
-  s16_x_sub <= s15_x - s16_xs;
-  s16_x_mux <= s16_x_add when s16_x_xor = '1' else s16_x_sub;
-  s16_x_next <= s15_x when s15_err = '1' else s16_x_mux;
-  s16_ys_add <= unsigned(resize(signed(s15_x), 24)) + unsigned'("000000000100000000000000");
-  s16_ys_add_2 <= unsigned(resize(signed(s15_x), 24)) + unsigned'("000000001000000000000000");
-  s16_ys <= unsigned'(s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) &
-        s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) &
-        s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) & s16_ys_add(23) &
-        s16_ys_add(23 downto 15)) when s15_mode = '1' else unsigned'(s16_ys_add_2(23) &
-        s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) &
-        s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) &
-        s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) & s16_ys_add_2(23) &
-        s16_ys_add_2(23 downto 16));
-  s16_y_add <= s15_y + s16_ys;
-  s16_y_sub <= s15_y - s16_ys;
-  s16_y_mux <= s16_y_add when s16_pos = '1' else s16_y_sub;
-  s16_y_next <= s15_y when s15_err = '1' else s16_y_mux;
-  t86 <= unsigned'("100") when s15_mode = '1' else unsigned'("010");
-  s16_z_add <= s15_z + unsigned(resize(signed(unsigned'("0" & t86)), 23));
-  s16_z_sub <= s15_z - unsigned(resize(signed(unsigned'("0" & t86)), 23));
-  s16_z_mux <= s16_z_sub when s16_pos = '1' else s16_z_add;
-  s16_z_next <= s15_z when s15_err = '1' else s16_z_mux;
+  s16_act <= not s15_err;
+  s16_not <= not s15_z(22);
+  s16_pos <= s15_y(22) when s15_ori = '1' else s16_not;
+  s16_x_and <= s15_y(14) and s16_act;
+  s16_x_mux <= unsigned'("00000000000000000000000") when s15_err = '1' else unsigned'(s15_y(22) &
+        s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) &
+        s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) & s15_y(22) &
+        s15_y(22 downto 15));
+  s16_y_and <= s15_x(14) and s16_act;
+  s16_y_mux <= unsigned'("00000000000000000000000") when s15_err = '1' else unsigned'(s15_x(22) &
+        s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) &
+        s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) &
+        s15_x(22 downto 15));
+  s16_z_mux <= unsigned'("000") when s15_err = '1' else unsigned'("100");
+  t63 <= s16_pos and s16_act;
+  s16_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
+  s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
+  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t63)), 24));
+  t104 <= not s16_pos;
+  t62 <= t104 and s16_act;
+  s16_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
+  s16_y_xor <= s16_y_and xor t62;
+  s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
+        s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
+        s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
+        s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
+        s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
+  s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
+  t173 <= s16_pos xor s15_mode;
+  t61 <= t173 and s16_act;
+  s16_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
+  s16_x_xor <= s16_x_and xor t61;
+  s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
+        s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
+        s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
+        s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
+        s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2);
+  s16_x_add <= unsigned'(s15_x & "1") + unsigned'(s16_x_xor_2 & s16_x_xor);
 
   -- ==== s17 ====
-  s17_ge <= '1' when signed(s16_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s17_lt <= '1' when signed(s16_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s17_pos <= s17_lt when s16_ori = '1' else s17_ge;
-  s17_x_not <= not s16_mode;
-  s17_x_xor <= s17_pos xor s17_x_not;
-  s17_xs_add <= unsigned(resize(signed(s16_y), 24)) + unsigned'("000000001000000000000000");
-  s17_xs_add_2 <= unsigned(resize(signed(s16_y), 24)) + unsigned'("000000010000000000000000");
-  s17_xs <= unsigned'(s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) &
-        s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) &
-        s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) & s17_xs_add(23) &
-        s17_xs_add(23) &
-        s17_xs_add(23 downto 16)) when s16_mode = '1' else unsigned'(s17_xs_add_2(23) &
-        s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) &
-        s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) &
-        s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) & s17_xs_add_2(23) &
-        s17_xs_add_2(23 downto 17));
-  s17_x_add <= s16_x + s17_xs;
-  s17_x_sub <= s16_x - s17_xs;
-  s17_x_mux <= s17_x_add when s17_x_xor = '1' else s17_x_sub;
-  s17_x_next <= s16_x when s16_err = '1' else s17_x_mux;
-  s17_ys_add <= unsigned(resize(signed(s16_x), 24)) + unsigned'("000000001000000000000000");
-  s17_ys_add_2 <= unsigned(resize(signed(s16_x), 24)) + unsigned'("000000010000000000000000");
-  s17_ys <= unsigned'(s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) &
-        s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) &
-        s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) & s17_ys_add(23) &
-        s17_ys_add(23) &
-        s17_ys_add(23 downto 16)) when s16_mode = '1' else unsigned'(s17_ys_add_2(23) &
-        s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) &
-        s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) &
-        s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) & s17_ys_add_2(23) &
-        s17_ys_add_2(23 downto 17));
-  s17_y_add <= s16_y + s17_ys;
-  s17_y_sub <= s16_y - s17_ys;
-  s17_y_mux <= s17_y_add when s17_pos = '1' else s17_y_sub;
-  s17_y_next <= s16_y when s16_err = '1' else s17_y_mux;
-  t87 <= unsigned'("10") when s16_mode = '1' else unsigned'("01");
-  s17_z_add <= s16_z + unsigned(resize(signed(unsigned'("0" & t87)), 23));
-  s17_z_sub <= s16_z - unsigned(resize(signed(unsigned'("0" & t87)), 23));
-  s17_z_mux <= s17_z_sub when s17_pos = '1' else s17_z_add;
-  s17_z_next <= s16_z when s16_err = '1' else s17_z_mux;
+  s17_act <= not s16_err;
+  s17_not <= not s16_z(22);
+  s17_pos <= s16_y(22) when s16_ori = '1' else s17_not;
+  s17_x_and <= s16_y(15) and s17_act;
+  s17_x_mux <= unsigned'("00000000000000000000000") when s16_err = '1' else unsigned'(s16_y(22) &
+        s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) &
+        s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) & s16_y(22) &
+        s16_y(22) & s16_y(22 downto 16));
+  s17_y_and <= s16_x(15) and s17_act;
+  s17_y_mux <= unsigned'("00000000000000000000000") when s16_err = '1' else unsigned'(s16_x(22) &
+        s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) &
+        s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) &
+        s16_x(22) & s16_x(22 downto 16));
+  s17_z_mux <= unsigned'("00") when s16_err = '1' else unsigned'("10");
+  t66 <= s17_pos and s17_act;
+  s17_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
+  s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
+  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t66)), 24));
+  t105 <= not s17_pos;
+  t65 <= t105 and s17_act;
+  s17_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
+  s17_y_xor <= s17_y_and xor t65;
+  s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
+        s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
+        s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
+        s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
+        s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
+  s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
+  t174 <= s17_pos xor s16_mode;
+  t64 <= t174 and s17_act;
+  s17_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
+  s17_x_xor <= s17_x_and xor t64;
+  s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
+        s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
+        s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
+        s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
+        s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2);
+  s17_x_add <= unsigned'(s16_x & "1") + unsigned'(s17_x_xor_2 & s17_x_xor);
 
   -- ==== s18 ====
-  s18_ge <= '1' when signed(s17_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  s18_lt <= '1' when signed(s17_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  s18_pos <= s18_lt when s17_ori = '1' else s18_ge;
-  s18_x_not <= not s17_mode;
-  s18_x_xor <= s18_pos xor s18_x_not;
-  s18_xs_add <= unsigned(resize(signed(s17_y), 24)) + unsigned'("000000010000000000000000");
-  s18_xs <= unsigned'(s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) &
-        s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) &
-        s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) & s18_xs_add(23) &
-        s18_xs_add(23) & s18_xs_add(23) &
-        s18_xs_add(23 downto 17)) when s17_mode = '1' else unsigned'("00000000000000000000000");
-  s18_x_add <= s17_x + s18_xs;
-  s18_x_sub <= s17_x - s18_xs;
-  s18_x_mux <= s18_x_add when s18_x_xor = '1' else s18_x_sub;
-  s18_ys_add <= unsigned(resize(signed(s17_x), 24)) + unsigned'("000000010000000000000000");
-  s18_ys <= unsigned'(s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) &
-        s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) &
-        s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) & s18_ys_add(23) &
-        s18_ys_add(23) & s18_ys_add(23) &
-        s18_ys_add(23 downto 17)) when s17_mode = '1' else unsigned'("00000000000000000000000");
-  s18_y_add <= s17_y + s18_ys;
-  s18_y_sub <= s17_y - s18_ys;
-  s18_y_mux <= s18_y_add when s18_pos = '1' else s18_y_sub;
-  s18_z_add <= s17_z + unsigned(resize(signed(unsigned'("0" & s17_mode)), 23));
-  s18_z_sub <= s17_z - unsigned(resize(signed(unsigned'("0" & s17_mode)), 23));
-  s18_z_mux <= s18_z_sub when s18_pos = '1' else s18_z_add;
-  t65 <= not s17_err;
-  t33 <= s17_mode and t65;
-  s18_x_next <= s18_x_mux when t33 = '1' else s17_x;
-  s18_y_next <= s18_y_mux when t33 = '1' else s17_y;
-  s18_z_next <= s18_z_mux when t33 = '1' else s17_z;
+  s18_act <= not s17_err;
+  s18_not <= not s17_z(22);
+  s18_pos <= s17_y(22) when s17_ori = '1' else s18_not;
+  s18_x_and <= s17_y(16) and s18_act;
+  s18_x_mux <= unsigned'("00000000000000000000000") when s17_err = '1' else unsigned'(s17_y(22) &
+        s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) &
+        s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) & s17_y(22) &
+        s17_y(22) & s17_y(22) & s17_y(22 downto 17));
+  s18_y_and <= s17_x(16) and s18_act;
+  s18_y_mux <= unsigned'("00000000000000000000000") when s17_err = '1' else unsigned'(s17_x(22) &
+        s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) &
+        s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) &
+        s17_x(22) & s17_x(22) & s17_x(22 downto 17));
+  s18_z_mux <= '0' when s17_err = '1' else '1';
+  t69 <= s18_pos and s18_act;
+  s18_z_mux_2 <= unsigned'("11") when t69 = '1' else unsigned'("00");
+  s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
+  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t69)), 24));
+  t106 <= not s18_pos;
+  t68 <= t106 and s18_act;
+  s18_y_mux_2 <= unsigned'("11") when t68 = '1' else unsigned'("00");
+  s18_y_xor <= s18_y_and xor t68;
+  s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
+        s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
+        s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
+        s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
+        s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
+  s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
+  t175 <= s18_pos xor s17_mode;
+  t67 <= t175 and s18_act;
+  s18_x_mux_2 <= unsigned'("11") when t67 = '1' else unsigned'("00");
+  s18_x_xor <= s18_x_and xor t67;
+  s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
+        s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
+        s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
+        s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
+        s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2);
+  s18_x_add <= unsigned'(s17_x & "1") + unsigned'(s18_x_xor_2 & s18_x_xor);
+
+  -- ==== op ====
+  op_ovx_eq <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("11") else '0';
+  op_ovx_eq_2 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("01") else '0';
+  op_ovx_reduce_or <= '1' when unsigned'(op_ovx_eq_2 & op_ovx_eq) /= 0 else '0';
+  op_x_mux <= unsigned'("100000000000000000") when s18_x(22) = '1' else unsigned'("011111111111111111");
+  op_x_sshr <= resize(unsigned(shift_right(signed(unsigned'(s18_x & "0")), to_integer(s18_e))), 19);
+  op_x_add <= op_x_sshr + unsigned'("0000000000000000001");
+  t3 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000001000");
+  op_ovx_gt <= '1' when signed(t3(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  op_ovx_lt <= '1' when signed(t3(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  op_ovx_or <= op_ovx_gt or op_ovx_lt;
+  t4 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000001000");
+  t5 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000000100");
+  op_ovx_gt_2 <= '1' when signed(t5(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  op_ovx_lt_2 <= '1' when signed(t5(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  op_ovx_or_2 <= op_ovx_gt_2 or op_ovx_lt_2;
+  t6 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000000100");
+  t7 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000010000");
+  op_ovx_gt_3 <= '1' when signed(t7(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  op_ovx_lt_3 <= '1' when signed(t7(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  op_ovx_or_3 <= op_ovx_gt_3 or op_ovx_lt_3;
+  t78 <= '1' when signed(t4(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t79 <= '1' when signed(t6(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t83 <= '1' when signed(t4(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  op_ovy_or <= t78 or t83;
+  op_vy_mux <= unsigned'("100000000000000000") when t83 = '1' else t4(21 downto 4);
+  op_vy_mux_2 <= unsigned'("011111111111111111") when t78 = '1' else op_vy_mux;
+  t84 <= '1' when signed(t6(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  op_ovy_or_2 <= t79 or t84;
+  op_vy_mux_3 <= unsigned'("100000000000000000") when t84 = '1' else t6(20 downto 3);
+  op_vy_mux_4 <= unsigned'("011111111111111111") when t79 = '1' else op_vy_mux_3;
+  t147 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
+  op_ovx <= op_ovx_or_2 when t147 = '1' else
+      op_ovx_or_3 when op_ovx_reduce_or = '1' else
+      op_ovx_or;
+  op_err_or <= s18_err or op_ovx;
+  op_x_next <= op_x_mux when op_ovx = '1' else op_x_add(18 downto 1);
+  t148 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
+  op_ovy <= op_ovy_or_2 when t147 = '1' else
+      op_ovy_or when t148 = '1' else
+      '0';
+  op_err_next <= op_err_or or op_ovy;
+  op_vy <= op_vy_mux_4 when t147 = '1' else
+      op_vy_mux_2 when t148 = '1' else
+      unsigned'("000000000000000000");
+
+  -- ==== mul ====
+  mul_coef_eq <= '1' when unsigned'(op_mode & op_ori) = unsigned'("11") else '0';
+  mul_coef_eq_2 <= '1' when unsigned'(op_mode & op_ori) = unsigned'("10") else '0';
+  mul_coef_reduce_or <= '1' when unsigned'(mul_coef_eq_2 & mul_coef_eq) /= 0 else '0';
+  mul_coef <= unsigned'("0100011111") when mul_coef_reduce_or = '1' else unsigned'("1011101010");
+  mul_x_next <= unsigned(signed(op_x) * signed(unsigned'("01001101" & mul_coef)));
+  mul_y_next <= unsigned(signed(op_y) * signed(unsigned'("01001101" & mul_coef)));
 
   -- ==== norm ====
   norm_sat_not <= not mul_ori;
-  norm_t1_add <= unsigned'("010001") + resize(s18_e, 6);
-  norm_t1_add_2 <= unsigned'("010000") + resize(s18_e, 6);
-  t24 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000001000");
-  t25 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000001000");
-  t26 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000000100");
-  t27 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000000100");
-  t28 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000010000");
-  t29 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000010000");
-  t32 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
-  t44 <= '1' when signed(t24(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t45 <= '1' when signed(t25(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t46 <= '1' when signed(t26(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t47 <= '1' when signed(t27(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t48 <= '1' when signed(t28(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t49 <= '1' when signed(t29(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t52 <= '1' when signed(t32(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t55 <= '1' when signed(t24(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  norm_opx_mux <= unsigned'("100000000000000000") when t55 = '1' else t24(21 downto 4);
-  norm_opx_mux_2 <= unsigned'("011111111111111111") when t44 = '1' else norm_opx_mux;
-  norm_ovx_or <= t44 or t55;
-  t56 <= '1' when signed(t25(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  norm_opy_mux <= unsigned'("100000000000000000") when t56 = '1' else t25(21 downto 4);
-  norm_opy_mux_2 <= unsigned'("011111111111111111") when t45 = '1' else norm_opy_mux;
-  norm_opy_mux_3 <= unsigned'("000000000000000000") when s18_ori = '1' else norm_opy_mux_2;
-  norm_ovy_or <= t45 or t56;
-  t57 <= '1' when signed(t26(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  norm_opx_mux_3 <= unsigned'("100000000000000000") when t57 = '1' else t26(20 downto 3);
-  norm_opx_mux_4 <= unsigned'("011111111111111111") when t46 = '1' else norm_opx_mux_3;
-  norm_ovx_or_2 <= t46 or t57;
-  t58 <= '1' when signed(t27(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  norm_opy_mux_4 <= unsigned'("100000000000000000") when t58 = '1' else t27(20 downto 3);
-  norm_opy_mux_5 <= unsigned'("011111111111111111") when t47 = '1' else norm_opy_mux_4;
-  norm_opy_mux_6 <= unsigned'("000000000000000000") when s18_ori = '1' else norm_opy_mux_5;
-  norm_ovy_or_2 <= t47 or t58;
-  t59 <= '1' when signed(t28(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  norm_opx_mux_5 <= unsigned'("100000000000000000") when t59 = '1' else t28(22 downto 5);
-  norm_opx_mux_6 <= unsigned'("011111111111111111") when t48 = '1' else norm_opx_mux_5;
-  norm_ovx_or_3 <= t48 or t59;
-  t60 <= '1' when signed(t29(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  norm_opy_mux_7 <= unsigned'("100000000000000000") when t60 = '1' else t29(22 downto 5);
-  norm_opy_mux_8 <= unsigned'("011111111111111111") when t49 = '1' else norm_opy_mux_7;
-  norm_opy_mux_9 <= unsigned'("000000000000000000") when s18_ori = '1' else norm_opy_mux_8;
-  norm_ovy_or_3 <= t49 or t60;
-  t63 <= '1' when signed(t32(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_4 <= t52 or t63;
-  norm_sat_and_2 <= norm_sat_or_4 and mul_ori;
-  norm_zo_mux <= unsigned'("1000000000000000") when t63 = '1' else t32(20 downto 5);
-  norm_zo_mux_2 <= unsigned'("0111111111111111") when t52 = '1' else norm_zo_mux;
-  norm_zo <= norm_zo_mux_2 when mul_ori = '1' else unsigned'("0000000000000000");
-  t68 <= not s18_ori;
-  norm_ovy_and <= norm_ovy_or and t68;
-  norm_ovy_and_2 <= norm_ovy_or_2 and t68;
-  norm_ovy_and_3 <= norm_ovy_or_3 and t68;
-  t69 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("11") else '0';
-  t70 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
-  norm_coef_reduce_or <= '1' when unsigned'(t70 & t69) /= 0 else '0';
-  norm_coef <= unsigned'("0100011111") when norm_coef_reduce_or = '1' else unsigned'("1011101010");
-  t71 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("01") else '0';
-  t38 <= '1' when unsigned'(t71 & t69) /= 0 else '0';
-  norm_opx <= norm_opx_mux_4 when t70 = '1' else
-      norm_opx_mux_6 when t38 = '1' else
-      norm_opx_mux_2;
-  norm_opy <= norm_opy_mux_6 when t70 = '1' else
-      norm_opy_mux_9 when t38 = '1' else
-      norm_opy_mux_3;
-  norm_ovx <= norm_ovx_or_2 when t70 = '1' else
-      norm_ovx_or_3 when t38 = '1' else
-      norm_ovx_or;
-  norm_ovy <= norm_ovy_and_2 when t70 = '1' else
-      norm_ovy_and_3 when t38 = '1' else
-      norm_ovy_and;
-  norm_t1 <= norm_t1_add_2 when t38 = '1' else norm_t1_add;
-  t75 <= unsigned(shift_right(signed(mul_x), to_integer(mul_t)));
-  t30 <= unsigned(resize(signed(t75), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t50 <= '1' when signed(t30(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t61 <= '1' when signed(t30(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  norm_sat_or <= t50 or t61;
-  norm_xo_mux <= unsigned'("1000000000000000") when t61 = '1' else t30(16 downto 1);
-  norm_xo <= unsigned'("0111111111111111") when t50 = '1' else norm_xo_mux;
-  t76 <= unsigned(shift_right(signed(mul_y), to_integer(mul_t)));
-  t31 <= unsigned(resize(signed(t76), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t51 <= '1' when signed(t31(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t62 <= '1' when signed(t31(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  norm_sat_or_2 <= t51 or t62;
+  t9 <= unsigned(resize(signed(mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t10 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
+  t81 <= '1' when signed(t9(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t82 <= '1' when signed(t10(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t86 <= '1' when signed(t9(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_2 <= t81 or t86;
   norm_sat_and <= norm_sat_or_2 and norm_sat_not;
+  norm_yo_mux <= unsigned'("1000000000000000") when t86 = '1' else t9(16 downto 1);
+  norm_yo_mux_2 <= unsigned'("0111111111111111") when t81 = '1' else norm_yo_mux;
+  norm_yo <= unsigned'("0000000000000000") when mul_ori = '1' else norm_yo_mux_2;
+  t87 <= '1' when signed(t10(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_4 <= t82 or t87;
+  norm_sat_and_2 <= norm_sat_or_4 and mul_ori;
+  norm_zo_mux <= unsigned'("1000000000000000") when t87 = '1' else t10(20 downto 5);
+  norm_zo_mux_2 <= unsigned'("0111111111111111") when t82 = '1' else norm_zo_mux;
+  norm_zo <= norm_zo_mux_2 when mul_ori = '1' else unsigned'("0000000000000000");
+  t145 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
+  t146 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
+  t74 <= '1' when unsigned'(t146 & t145) /= 0 else '0';
+  t144 <= mul_x(34 downto 16) when t74 = '1' else mul_x(35 downto 17);
+  t8 <= unsigned(resize(signed(unsigned'(mul_x(35) &
+        t144)), 21)) + unsigned'("000000000000000000001");
+  t80 <= '1' when signed(t8(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t85 <= '1' when signed(t8(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  norm_sat_or <= t80 or t85;
   norm_sat_or_3 <= norm_sat_or or norm_sat_and;
   norm_sat <= norm_sat_or_3 or norm_sat_and_2;
-  norm_yo_mux <= unsigned'("1000000000000000") when t62 = '1' else t31(16 downto 1);
-  norm_yo_mux_2 <= unsigned'("0111111111111111") when t51 = '1' else norm_yo_mux;
-  norm_yo <= unsigned'("0000000000000000") when mul_ori = '1' else norm_yo_mux_2;
-
-  -- ==== mul ====
-  mul_x_next <= unsigned(signed(norm_opx) * signed(unsigned'("01001101" & norm_coef)));
-  mul_y_next <= unsigned(signed(norm_opy) * signed(unsigned'("01001101" & norm_coef)));
-  mul_err_or <= s18_err or norm_ovx;
-  mul_err_next <= mul_err_or or norm_ovy;
+  norm_xo_mux <= unsigned'("1000000000000000") when t85 = '1' else t8(16 downto 1);
+  norm_xo <= unsigned'("0111111111111111") when t80 = '1' else norm_xo_mux;
 
   -- ==== other logic ====
-  t39 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
-  t40 <= '1' when unsigned'(mul_vld & ce) = unsigned'("11") else '0';
-  t41 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
+  t75 <= '1' when unsigned'(mul_vld & ce) = unsigned'("11") else '0';
+  t76 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
+  t77 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
 
   -- ==== err ====
   err_or <= mul_err or norm_sat;
@@ -1739,34 +2768,43 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t41 = '1' then
+      if t77 = '1' then
         err_reg <= '0';
         in_vld <= '0';
         msr_err <= '0';
         msr_j <= "0000";
-        msr_kc <= "0000";
-        msr_kh <= "0000";
+        msr_k <= "0000";
+        msr_m <= "000000";
         msr_mode <= '0';
         msr_neg <= '0';
         msr_ori <= '0';
         msr_vld <= '0';
-        msr_x <= "00000000000000000000000";
-        msr_y <= "00000000000000000000000";
+        msr_x <= "000000000000000000";
+        msr_y <= "000000000000000000";
         msr_z <= "00000000000000000000000";
         mul_err <= '0';
+        mul_mode <= '0';
         mul_ori <= '0';
-        mul_t <= "000000";
         mul_vld <= '0';
         mul_x <= "000000000000000000000000000000000000";
         mul_y <= "000000000000000000000000000000000000";
         mul_z <= "00000000000000000000000";
+        op_err <= '0';
+        op_mode <= '0';
+        op_ori <= '0';
+        op_vld <= '0';
+        op_x <= "000000000000000000";
+        op_y <= "000000000000000000";
+        op_z <= "00000000000000000000000";
         pre_err <= '0';
         pre_mode <= '0';
         pre_ori <= '0';
         pre_vld <= '0';
-        pre_x <= "00000000000000000000000";
-        pre_y <= "00000000000000000000000";
+        pre_x <= "000000000000000000";
+        pre_y <= "000000000000000000";
         pre_z <= "00000000000000000000000";
+        r72 <= "000000000000000000";
+        r73 <= "000000000000000000";
         rdy_reg <= '0';
         s00_e <= "00000";
         s00_err <= '0';
@@ -1925,198 +2963,203 @@ begin
         scl_mode <= '0';
         scl_ori <= '0';
         scl_vld <= '0';
-        scl_x <= "00000000000000000000000";
-        scl_y <= "00000000000000000000000";
         scl_z <= "00000000000000000000000";
       elsif ce = '1' then
         err_reg <= err_and;
         in_vld <= nd;
         msr_err <= pre_err;
         msr_j <= msr_j_next;
-        msr_kc <= msr_kc_next;
-        msr_kh <= msr_kh_next;
+        msr_k <= msr_k_next;
+        msr_m <= msr_m_next;
         msr_mode <= pre_mode;
         msr_neg <= msr_u_smaller;
         msr_ori <= pre_ori;
         msr_vld <= pre_vld;
-        msr_x <= pre_x;
-        msr_y <= pre_y;
-        msr_z <= pre_z;
-        mul_err <= mul_err_next;
-        mul_ori <= s18_ori;
-        mul_t <= norm_t1;
-        mul_vld <= s18_vld;
+        msr_x <= msr_x_next;
+        msr_y <= msr_y_next;
+        msr_z <= msr_z_next;
+        mul_err <= op_err;
+        mul_mode <= op_mode;
+        mul_ori <= op_ori;
+        mul_vld <= op_vld;
         mul_x <= mul_x_next;
         mul_y <= mul_y_next;
-        mul_z <= s18_z;
+        mul_z <= op_z;
+        op_err <= op_err_next;
+        op_mode <= s18_mode;
+        op_ori <= s18_ori;
+        op_vld <= s18_vld;
+        op_x <= op_x_next;
+        op_y <= op_vy;
+        op_z <= s18_z;
         pre_err <= pre_dom_err;
         pre_mode <= in_mode;
         pre_ori <= in_ori;
         pre_vld <= in_vld;
-        pre_x <= pre_x_next;
-        pre_y <= pre_y_next;
-        pre_z <= pre_z_next;
+        pre_x <= pre_x_add(18 downto 1);
+        pre_y <= pre_y_add(18 downto 1);
+        pre_z <= pre_zr;
+        r72 <= t1(18 downto 1);
+        r73 <= t2(18 downto 1);
         rdy_reg <= mul_vld;
         s00_e <= scl_e;
         s00_err <= scl_err;
         s00_mode <= scl_mode;
         s00_ori <= scl_ori;
         s00_vld <= scl_vld;
-        s00_x <= s00_x_next;
-        s00_y <= s00_y_next;
-        s00_z <= s00_z_next;
+        s00_x <= s00_x_add(23 downto 1);
+        s00_y <= s00_y_add(23 downto 1);
+        s00_z <= s00_z_add(23 downto 1);
         s01_e <= s00_e;
         s01_err <= s00_err;
         s01_mode <= s00_mode;
         s01_ori <= s00_ori;
         s01_vld <= s00_vld;
-        s01_x <= s01_x_next;
-        s01_y <= s01_y_next;
-        s01_z <= s01_z_next;
+        s01_x <= s01_x_add(23 downto 1);
+        s01_y <= s01_y_add(23 downto 1);
+        s01_z <= s01_z_add(23 downto 1);
         s02_e <= s01_e;
         s02_err <= s01_err;
         s02_mode <= s01_mode;
         s02_ori <= s01_ori;
         s02_vld <= s01_vld;
-        s02_x <= s02_x_next;
-        s02_y <= s02_y_next;
-        s02_z <= s02_z_next;
+        s02_x <= s02_x_add(23 downto 1);
+        s02_y <= s02_y_add(23 downto 1);
+        s02_z <= s02_z_add(23 downto 1);
         s03_e <= s02_e;
         s03_err <= s02_err;
         s03_mode <= s02_mode;
         s03_ori <= s02_ori;
         s03_vld <= s02_vld;
-        s03_x <= s03_x_next;
-        s03_y <= s03_y_next;
-        s03_z <= s03_z_next;
+        s03_x <= s03_x_add(23 downto 1);
+        s03_y <= s03_y_add(23 downto 1);
+        s03_z <= s03_z_add(23 downto 1);
         s04_e <= s03_e;
         s04_err <= s03_err;
         s04_mode <= s03_mode;
         s04_ori <= s03_ori;
         s04_vld <= s03_vld;
-        s04_x <= s04_x_next;
-        s04_y <= s04_y_next;
-        s04_z <= s04_z_next;
+        s04_x <= s04_x_add(23 downto 1);
+        s04_y <= s04_y_add(23 downto 1);
+        s04_z <= s04_z_add(23 downto 1);
         s05_e <= s04_e;
         s05_err <= s04_err;
         s05_mode <= s04_mode;
         s05_ori <= s04_ori;
         s05_vld <= s04_vld;
-        s05_x <= s05_x_next;
-        s05_y <= s05_y_next;
-        s05_z <= s05_z_next;
+        s05_x <= s05_x_add(23 downto 1);
+        s05_y <= s05_y_add(23 downto 1);
+        s05_z <= s05_z_add(23 downto 1);
         s06_e <= s05_e;
         s06_err <= s05_err;
         s06_mode <= s05_mode;
         s06_ori <= s05_ori;
         s06_vld <= s05_vld;
-        s06_x <= s06_x_next;
-        s06_y <= s06_y_next;
-        s06_z <= s06_z_next;
+        s06_x <= s06_x_add(23 downto 1);
+        s06_y <= s06_y_add(23 downto 1);
+        s06_z <= s06_z_add(23 downto 1);
         s07_e <= s06_e;
         s07_err <= s06_err;
         s07_mode <= s06_mode;
         s07_ori <= s06_ori;
         s07_vld <= s06_vld;
-        s07_x <= s07_x_next;
-        s07_y <= s07_y_next;
-        s07_z <= s07_z_next;
+        s07_x <= s07_x_add(23 downto 1);
+        s07_y <= s07_y_add(23 downto 1);
+        s07_z <= s07_z_add(23 downto 1);
         s08_e <= s07_e;
         s08_err <= s07_err;
         s08_mode <= s07_mode;
         s08_ori <= s07_ori;
         s08_vld <= s07_vld;
-        s08_x <= s08_x_next;
-        s08_y <= s08_y_next;
-        s08_z <= s08_z_next;
+        s08_x <= s08_x_add(23 downto 1);
+        s08_y <= s08_y_add(23 downto 1);
+        s08_z <= s08_z_add(23 downto 1);
         s09_e <= s08_e;
         s09_err <= s08_err;
         s09_mode <= s08_mode;
         s09_ori <= s08_ori;
         s09_vld <= s08_vld;
-        s09_x <= s09_x_next;
-        s09_y <= s09_y_next;
-        s09_z <= s09_z_next;
+        s09_x <= s09_x_add(23 downto 1);
+        s09_y <= s09_y_add(23 downto 1);
+        s09_z <= s09_z_add(23 downto 1);
         s10_e <= s09_e;
         s10_err <= s09_err;
         s10_mode <= s09_mode;
         s10_ori <= s09_ori;
         s10_vld <= s09_vld;
-        s10_x <= s10_x_next;
-        s10_y <= s10_y_next;
-        s10_z <= s10_z_next;
+        s10_x <= s10_x_add(23 downto 1);
+        s10_y <= s10_y_add(23 downto 1);
+        s10_z <= s10_z_add(23 downto 1);
         s11_e <= s10_e;
         s11_err <= s10_err;
         s11_mode <= s10_mode;
         s11_ori <= s10_ori;
         s11_vld <= s10_vld;
-        s11_x <= s11_x_next;
-        s11_y <= s11_y_next;
-        s11_z <= s11_z_next;
+        s11_x <= s11_x_add(23 downto 1);
+        s11_y <= s11_y_add(23 downto 1);
+        s11_z <= s11_z_add(23 downto 1);
         s12_e <= s11_e;
         s12_err <= s11_err;
         s12_mode <= s11_mode;
         s12_ori <= s11_ori;
         s12_vld <= s11_vld;
-        s12_x <= s12_x_next;
-        s12_y <= s12_y_next;
-        s12_z <= s12_z_next;
+        s12_x <= s12_x_add(23 downto 1);
+        s12_y <= s12_y_add(23 downto 1);
+        s12_z <= s12_z_add(23 downto 1);
         s13_e <= s12_e;
         s13_err <= s12_err;
         s13_mode <= s12_mode;
         s13_ori <= s12_ori;
         s13_vld <= s12_vld;
-        s13_x <= s13_x_next;
-        s13_y <= s13_y_next;
-        s13_z <= s13_z_next;
+        s13_x <= s13_x_add(23 downto 1);
+        s13_y <= s13_y_add(23 downto 1);
+        s13_z <= s13_z_add(23 downto 1);
         s14_e <= s13_e;
         s14_err <= s13_err;
         s14_mode <= s13_mode;
         s14_ori <= s13_ori;
         s14_vld <= s13_vld;
-        s14_x <= s14_x_next;
-        s14_y <= s14_y_next;
-        s14_z <= s14_z_next;
+        s14_x <= s14_x_add(23 downto 1);
+        s14_y <= s14_y_add(23 downto 1);
+        s14_z <= s14_z_add(23 downto 1);
         s15_e <= s14_e;
         s15_err <= s14_err;
         s15_mode <= s14_mode;
         s15_ori <= s14_ori;
         s15_vld <= s14_vld;
-        s15_x <= s15_x_next;
-        s15_y <= s15_y_next;
-        s15_z <= s15_z_next;
+        s15_x <= s15_x_add(23 downto 1);
+        s15_y <= s15_y_add(23 downto 1);
+        s15_z <= s15_z_add(23 downto 1);
         s16_e <= s15_e;
         s16_err <= s15_err;
         s16_mode <= s15_mode;
         s16_ori <= s15_ori;
         s16_vld <= s15_vld;
-        s16_x <= s16_x_next;
-        s16_y <= s16_y_next;
-        s16_z <= s16_z_next;
+        s16_x <= s16_x_add(23 downto 1);
+        s16_y <= s16_y_add(23 downto 1);
+        s16_z <= s16_z_add(23 downto 1);
         s17_e <= s16_e;
         s17_err <= s16_err;
         s17_mode <= s16_mode;
         s17_ori <= s16_ori;
         s17_vld <= s16_vld;
-        s17_x <= s17_x_next;
-        s17_y <= s17_y_next;
-        s17_z <= s17_z_next;
+        s17_x <= s17_x_add(23 downto 1);
+        s17_y <= s17_y_add(23 downto 1);
+        s17_z <= s17_z_add(23 downto 1);
         s18_e <= s17_e;
         s18_err <= s17_err;
         s18_mode <= s17_mode;
         s18_ori <= s17_ori;
         s18_vld <= s17_vld;
-        s18_x <= s18_x_next;
-        s18_y <= s18_y_next;
-        s18_z <= s18_z_next;
-        scl_e <= scl_er;
+        s18_x <= s18_x_add(23 downto 1);
+        s18_y <= s18_y_add(23 downto 1);
+        s18_z <= s18_z_add(23 downto 1);
+        scl_e <= scl_e_next;
         scl_err <= msr_err;
         scl_mode <= msr_mode;
         scl_ori <= msr_ori;
         scl_vld <= msr_vld;
-        scl_x <= scl_xr;
-        scl_y <= scl_yr;
-        scl_z <= scl_zr;
+        scl_z <= scl_z_next;
       end if;
     end if;
   end process;
@@ -2124,33 +3167,33 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t41 = '1' then
+      if t77 = '1' then
+        x_out_reg <= "0000000000000000";
+        y_out_reg <= "0000000000000000";
+        z_out_reg <= "0000000000000000";
+      elsif t75 = '1' then
+        x_out_reg <= norm_xo;
+        y_out_reg <= norm_yo;
+        z_out_reg <= norm_zo;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t77 = '1' then
         in_mode <= '0';
         in_ori <= '0';
         in_x <= "0000000000000000";
         in_y <= "0000000000000000";
         in_z <= "0000000000000000";
-      elsif t39 = '1' then
+      elsif t76 = '1' then
         in_mode <= mode;
         in_ori <= ori;
         in_x <= unsigned(x_in);
         in_y <= unsigned(y_in);
         in_z <= unsigned(z_in);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t41 = '1' then
-        x_out_reg <= "0000000000000000";
-        y_out_reg <= "0000000000000000";
-        z_out_reg <= "0000000000000000";
-      elsif t40 = '1' then
-        x_out_reg <= norm_xo;
-        y_out_reg <= norm_yo;
-        z_out_reg <= norm_zo;
       end if;
     end if;
   end process;

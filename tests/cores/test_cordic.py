@@ -161,7 +161,7 @@ def test_latency_formula():
     for cfg in (DEFAULT, WIDE, SMALL):
         c = Cordic(cfg)
         n_hyp = (cfg.iterations - 1) + sum(1 for k in (4, 13, 40) if k <= cfg.iterations - 1)
-        assert c.latency == 6 + max(cfg.iterations, n_hyp)   # in, pre, msr, scl, mul, out
+        assert c.latency == 7 + n_hyp   # in, pre, msr, scl, op, mul, out
         assert len(c.stage_registers()) == c.latency
         assert c.stage_registers()[-1] == ["x_out", "y_out", "z_out", "rdy", "err"]
 

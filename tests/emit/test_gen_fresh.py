@@ -105,7 +105,10 @@ def test_synth_figures_match_the_manifest(fresh):
     tail = new["vhdl/cordic.vhd"].split(" ", 2)[2]       # config, robot, generator versions
     synth = sorted(rel for rel in old if rel.startswith("synth/"))
     assert {f"synth/{c}.{ext}" for c in gen.CORES for ext in ("json", "txt")} \
-        | {"synth/summary.txt"} == set(synth), f"{STALE} (synth/ files: {synth})"
+        | {"synth/summary.txt"} \
+        | {f"synth/{c}_breakdown.txt" for c in gen.CORES
+           if gen.breakdown_ranks(c, default_config())} \
+        == set(synth), f"{STALE} (synth/ files: {synth})"
     for rel in synth:
         digest = hashlib.sha256((GEN / rel).read_bytes()).hexdigest()
         assert old[rel] == f"{rel} sha256={digest} {tail}", f"{STALE} (MANIFEST line of {rel})"

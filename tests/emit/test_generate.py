@@ -38,6 +38,7 @@ FAST_FILES = ["MANIFEST", "ikcordic.core", "ikcordic.ucf", "ikcordic_regs.h", "r
               "regmap.md", "verilog/arith.v", "verilog/cordic.v", "verilog/ikcordic_top.v",
               "vhdl/arith.vhd", "vhdl/cordic.vhd", "vhdl/ikcordic_top.vhd"]
 SYNTH_FILES = ["synth/arith.json", "synth/arith.txt", "synth/cordic.json", "synth/cordic.txt",
+               "synth/cordic_breakdown.txt",
                "synth/ikcordic_top.json", "synth/ikcordic_top.txt", "synth/summary.txt"]
 
 
@@ -242,3 +243,35 @@ def test_committed_gen_is_what_its_manifest_says():
     listed = [line.split()[0] for line in (GEN / "MANIFEST").read_text().splitlines()]
     assert sorted(listed) == sorted(f for f in FAST_FILES + SYNTH_FILES if f != "MANIFEST")
     _check_manifest(GEN, 16, 12, "paper")
+
+
+def test_breakdown_accounts_for_every_cell_by_rank():
+    """The LUT breakdown by register rank, on the small core: every LUT4 counted once (ranks
+    plus cells that feed several ranks = the report's total), every flip-flop at its own
+    rank, the multiplier where its product register is, and the text table's total row."""
+    from ikcordic.cores.arith import Arith
+    from ikcordic.emit.synth import format_breakdown, rank_label
+    cfg = CoreConfig()
+    core = Arith(cfg)
+    report = emit.spartan3_report(gen.verilog_text("arith", cfg), "arith", core.stage_registers())
+    b = report["breakdown"]
+    labels = [rank_label(n, d, d == core.latency - 1)
+              for d, n in enumerate(core.stage_registers())]
+    assert [r["rank"] for r in b["ranks"]] == labels == ["s0", "s1", "s2", "out"]
+    res = report["resources"]
+    assert sum(r["lut4"] for r in b["ranks"]) + sum(a["lut4"] for a in b["across_ranks"]) \
+        == res["lut4"]["count"]
+    # every FF is counted once: at its rank, or apart if it is no stage register
+    assert sum(r["ff"] for r in b["ranks"]) + sum(a["ff"] for a in b["across_ranks"]) \
+        == res["ff"]["count"]
+    # s0 registers op (4 bits) and a, b, c (16 each) at most; the product is in s1
+    assert 0 < b["ranks"][0]["ff"] <= 4 + 3 * 16 + 2
+    assert [r["mult18x18"] for r in b["ranks"]] == [0, 1, 0, 0]
+    for r in b["ranks"]:
+        assert sum(r["by_register"].values()) + r["shared_lut4"] == r["lut4"]
+        assert set(r["by_register"]) <= set(core.stage_registers()[labels.index(r["rank"])])
+    text = format_breakdown(report, {"s1": "multiply"})
+    assert re.search(rf"^total\s+{res['lut4']['count']}\s+100\.0$", text, re.M)
+    assert "multiply" in text and "LUT4 by block" in text
+    assert gen.breakdown_ranks("arith", cfg) is None            # only cores naming blocks
+    assert gen.breakdown_ranks("cordic", cfg) == gen.build_core("cordic", cfg).stage_registers()

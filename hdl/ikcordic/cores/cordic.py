@@ -16,13 +16,17 @@ latency), and :class:`Cordic` derives both the RTL and :meth:`Cordic.model` from
 Pipeline (one depth = one register rank, all ranks advance together while ``ce`` is high)::
 
     in     Pipe-Control: sample x_in/y_in/z_in/mode/ori on nd & ce
-    pre    Pipe-Control: domain check, quadrant pre-rotation, scaling to the internal format
-    msr    Pipe-Control: measures for the argument scaling (shift counts, smaller of u, v)
-    scl    Pipe-Control: argument scaling of the vectoring modes (hyperbolic range extension)
-    sNN    CORDIC-Pipe: one micro-rotation per rank, angles from the ArcTan/ArcTanh tables
+    pre    Pipe-Control: domain check; quadrant turn and circular iteration 0 in one adder
+           per output (hyperbolic vectoring: u = x + y, v = x - y)
+    msr    Pipe-Control: shift counts of the argument scaling from bit lengths
+    scl    Pipe-Control: argument scaling (vectoring modes), guard bits for all
+    sNN    CORDIC-Pipe: one micro-rotation per rank, the same shift for both modes (circular
+           and hyperbolic iteration i share a rank), one adder each for x, y, z
+    op     Post-Normalize: multiplier operands, x_n rounded by its whole shift e
     mul    Post-Normalize: multiply by 1/gain, width + 2 bits (one MULT18X18 per output up
            to 16 bits)
-    out    Post-Normalize: rounding, saturation, err; the output ports are this rank
+    out    Post-Normalize: rounding by the class's fixed shift, saturation, err; the output
+           ports are this rank
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from amaranth.hdl import Cat, Module, Mux, Signal, signed, unsigned
+from amaranth.hdl import C, Cat, Module, Mux, Signal, Value, signed, unsigned
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
@@ -150,9 +154,12 @@ def ln2_table(cfg: CoreConfig) -> list[int]:
 
 @dataclass(frozen=True)
 class Stage:
-    """One CORDIC-Pipe rank: its circular and hyperbolic index (None: pass-through)."""
-    circ: int | None
-    hyp: int | None
+    """One CORDIC-Pipe rank: its shift (the same for both modes, so no rank selects between
+    two shifted operands), whether the circular and the hyperbolic iteration run there
+    (otherwise that mode passes through), and its table angles."""
+    shift: int
+    circ: bool
+    hyp: bool
     atan: int          # ArcTan-Table entry (0 if unused)
     atanh: int         # ArcTanh-Table entry (0 if unused)
 
@@ -167,13 +174,15 @@ class CordicPlan:
         FS = self.fmt.max_code + 1                      # full scale, in codes
         hyp = hyperbolic_indices(cfg)
         atan, atanh = arctan_table(cfg), arctanh_table(cfg)
-        n = max(cfg.iterations, len(hyp))
+        # Circular iteration 0 (shift 0) is done in the "pre" rank together with the
+        # quadrant turn; iterations 1 .. n-1 share a rank with the hyperbolic iteration of
+        # the same index, and the hyperbolic repeats (4, 13, 40) have a rank of their own.
+        self.atan0 = atan[0]
         self.stages = [
-            Stage(circ=k if k < cfg.iterations else None,
-                  hyp=hyp[k] if k < len(hyp) else None,
-                  atan=atan[k] if k < cfg.iterations else 0,
-                  atanh=atanh[k] if k < len(hyp) else 0)
-            for k in range(n)]
+            Stage(shift=i, circ=i < cfg.iterations and i not in hyp[:k], hyp=True,
+                  atan=atan[i] if i < cfg.iterations and i not in hyp[:k] else 0,
+                  atanh=atanh[k])
+            for k, i in enumerate(hyp)]
         self.ln2 = ln2_table(cfg)
         self.j_max = len(self.ln2) - 1
 
@@ -204,7 +213,6 @@ class CordicPlan:
         # Normalisation exponent: circular vectoring shifts by up to W-2, hyperbolic
         # vectoring by j (<= j_max) for the ratio plus up to W-1 for the size.
         self.e_max = self.j_max + W - 1
-        self.e_width = self.e_max.bit_length()
 
         # Domain limits (input codes).
         self.pi_code = int(self.fmt.to_code(math.pi))
@@ -214,6 +222,10 @@ class CordicPlan:
         self.rot_zmax = self.pi_code + ROT_Z_SLACK
         self.hyp_rot_zmax = int(math.floor(self.theta_hyp * (1 << F)))
         self.half_pi = _angle_code(math.pi / 2, self.z_frac)
+        # The "pre" rank's z offset by (hyp, qa, qb): circular iteration 0 (-+atan 1) and the
+        # quadrant turn (-+pi/2) of the sign patterns A (qa, qb) .. D (qa, ~qb); 0 hyperbolic.
+        a0, hp = self.atan0, self.half_pi
+        self.pre_z_const = [a0, -a0, hp + a0, -hp - a0, 0, 0, 0, 0]
 
         # Post-Normalize: op = sat18(round_shift(x_n, op_shift)), then
         # out = round_shift(op * const, out_shift + e). op_shift is the smallest shift whose
@@ -242,6 +254,8 @@ class CordicPlan:
             self.const.append(code)
             self.out_shift.append(q + G - s)
             assert self.out_shift[-1] > 0
+        # The "e" registers carry the operand's whole shift: op_shift_c + the exponent.
+        self.e_width = (self.e_max + max(self.op_shift)).bit_length()
 
     # Register layout: [(name, width, signed)] per depth. The RTL creates exactly these
     # registers and the model fills exactly these names.
@@ -253,32 +267,34 @@ class CordicPlan:
             bits = [(f"{p}_vld", 1, False)] + ([(f"{p}_mode", 1, False)] if mode else [])
             return bits + [(f"{p}_ori", 1, False)] + ([(f"{p}_err", 1, False)] if err else [])
 
-        def data(p, e=True):
-            regs = [(f"{p}_x", self.xy_width, True), (f"{p}_y", self.xy_width, True),
-                    (f"{p}_z", self.z_width, True)]
+        def data(p, e=True, xy=self.xy_width):
+            regs = [(f"{p}_x", xy, True), (f"{p}_y", xy, True), (f"{p}_z", self.z_width, True)]
             return regs + ([(f"{p}_e", self.e_width, False)] if e else [])
 
         depths = [[("in_x", W, True), ("in_y", W, True), ("in_z", W, True)] + ctl("in", False)]
-        depths.append(data("pre", e=False) + ctl("pre"))
-        depths.append(data("msr", e=False) + self._measures + ctl("msr"))
+        # before the scaling x, y are codes of x +- y (|.| <= 2 FS): width + 2 bits
+        depths.append(data("pre", e=False, xy=W + 2) + ctl("pre"))
+        depths.append(data("msr", e=False, xy=W + 2) + self._shifts + ctl("msr"))
         depths.append(data("scl") + ctl("scl"))
         for k in range(len(self.stages)):
             depths.append(data(self.stage_prefix(k)) + ctl(self.stage_prefix(k)))
-        depths.append([("mul_x", 2 * self.mult_width, True), ("mul_y", 2 * self.mult_width, True),
-                       ("mul_z", self.z_width, True),
-                       ("mul_t", (max(self.out_shift) + self.e_max).bit_length(), False)]
-                      + ctl("mul", mode=False))    # the output rank needs no mode
+        MW = self.mult_width
+        depths.append([("op_x", MW, True), ("op_y", MW, True), ("op_z", self.z_width, True)]
+                      + ctl("op"))
+        depths.append([("mul_x", 2 * MW, True), ("mul_y", 2 * MW, True),
+                       ("mul_z", self.z_width, True)] + ctl("mul"))
         depths.append([("x_out", W, True), ("y_out", W, True), ("z_out", W, True),
                        ("rdy", 1, False), ("err", 1, False)])
         return depths
 
     @property
-    def _measures(self) -> list[tuple[str, int, bool]]:
-        """The "msr" rank's measurements for the "scl" rank (see Cordic.elaborate)."""
+    def _shifts(self) -> list[tuple[str, int, bool]]:
+        """The "msr" rank's shift counts for the "scl" rank: k for x (and the other modes'
+        y), m for y (2j + k in hyperbolic vectoring), j, and which of u, v is smaller."""
         W = self.cfg.width
         bits = lambda n: max(1, (n - 1).bit_length())      # as Signal(range(n))
-        return [("msr_kc", bits(W), False), ("msr_neg", 1, False),
-                ("msr_j", bits(self.j_max + 1), False), ("msr_kh", bits(W), False)]
+        return [("msr_k", bits(W), False), ("msr_m", bits(2 * self.j_max + W), False),
+                ("msr_j", bits(self.j_max + 1), False), ("msr_neg", 1, False)]
 
     @staticmethod
     def stage_prefix(k: int) -> str:
@@ -341,6 +357,27 @@ def _hw_round_shift(v, n: int):
     return v if n <= 0 else (v + (1 << (n - 1))) >> n
 
 
+def _neg(v):
+    """``v < 0`` as the sign bit (Yosys maps a compare with 0 to a carry chain)."""
+    return v[-1]
+
+
+def _signed(v):
+    """``v`` as a signed value of the same numeric value (one more bit if it was unsigned)."""
+    v = Value.cast(v)
+    return v if v.shape().signed else Cat(v, C(0, 1)).as_signed()
+
+
+def _add_sub(a, b, sub, rnd=0):
+    """a + (b + rnd), or a - (b + rnd) if ``sub``, as one adder: b inverted by ``sub`` and
+    ``rnd ^ sub`` as the carry in (the extra low bit 1 + cin carries it). ``rnd`` is the
+    rounding bit of a shifted b, so x +- round_shift(y, s) costs one carry chain, not three."""
+    a, b = _signed(a), _signed(b)
+    ext_a = Cat(C(1, 1), a).as_signed()
+    ext_b = Cat(Value.cast(rnd) ^ sub, b ^ Mux(sub, -1, 0)).as_signed()
+    return (ext_a + ext_b) >> 1
+
+
 def _hw_saturate(v, width: int):
     """Hardware form of :func:`ikcordic.cores.fixed.saturate`: (clamped value, overflow bit)."""
     lo, hi = -(1 << (width - 1)), (1 << (width - 1)) - 1
@@ -399,6 +436,19 @@ class Cordic(wiring.Component):
         """``name -> (width, signed)`` for every register of :meth:`stage_registers`."""
         return {name: (w, s) for depth in self.plan.layout for name, w, s in depth}
 
+    def rank_blocks(self) -> dict[str, str]:
+        """The block (docs/cordic.md) of each rank, by the rank's register prefix (for the
+        LUT breakdown in gen/synth/cordic_breakdown.txt)."""
+        pipe = "CORDIC-Pipe: micro-rotations (x, y, z add/sub, ArcTan/ArcTanh)"
+        return {"in": "Pipe-Control: input register",
+                "pre": "Pipe-Control: domain check, quadrant turn + iteration 0",
+                "msr": "range extension: measures (bit lengths)",
+                "scl": "range extension: argument-scaling shifters",
+                **{self.plan.stage_prefix(k): pipe for k in range(len(self.plan.stages))},
+                "op": "Post-Normalize: operand shift, round, saturate",
+                "mul": "Post-Normalize: multiply by 1/gain (MULT18X18)",
+                "out": "Post-Normalize: round, saturate, err"}
+
     # ---- RTL ------------------------------------------------------------------------
 
     def elaborate(self, platform):
@@ -414,7 +464,8 @@ class Cordic(wiring.Component):
         self._rank_pre(m, r)
         self._ranks_scaling(m, r)
         last = self._cordic_pipe(m, r)
-        self._rank_mul(m, r, last)
+        self._rank_op(m, r, last)
+        self._rank_mul(m, r)
         self._rank_out(m, r)
         # sclr: synchronous clear of every register, regardless of ce
         with m.If(self.sclr):
@@ -437,13 +488,12 @@ class Cordic(wiring.Component):
                              r["in_ori"].eq(self.ori)]
 
     def _rank_pre(self, m, r):
-        """Pipe-Control, rank "pre": domain check and quadrant pre-rotation."""
-        p, cfg = self.plan, self.cfg
-        W, G = cfg.width, cfg.guard_bits
+        """Pipe-Control, rank "pre": domain check, quadrant turn and circular iteration 0."""
+        p, W = self.plan, self.cfg.width
         x, y, z = r["in_x"], r["in_y"], r["in_z"]
         hyp, vec = r["in_mode"], r["in_ori"]
         ay = Signal(unsigned(W), name="pre_abs_y")
-        m.d.comb += ay.eq(Mux(y < 0, -y, y))
+        m.d.comb += ay.eq(Mux(_neg(y), -y, y))
         dom_err = Signal(name="pre_dom_err")
         with m.Switch(Cat(vec, hyp)):
             with m.Case(0b00):   # circular rotation: |z| <= pi (+ 2 LSB)
@@ -454,96 +504,129 @@ class Cordic(wiring.Component):
                 m.d.comb += dom_err.eq((z > p.hyp_rot_zmax) | (z < -p.hyp_rot_zmax))
             with m.Case(0b11):   # hyperbolic vectoring: |y| < x
                 m.d.comb += dom_err.eq((x <= 0) | (ay >= x))
-        px = Signal(signed(p.xy_width + 1), name="pre_xr")
-        py = Signal(signed(p.xy_width + 1), name="pre_yr")
-        pz = Signal(signed(p.z_width + 1), name="pre_zr")
-        hp = p.half_pi
+        # Circular modes: the quadrant turn by -+pi/2 and circular iteration 0 (a turn by
+        # -+pi/4 with gain sqrt 2) in one: the result is one of four sign patterns of x +- y
+        # (see the model's rank_pre), chosen by (qa, qb): the sign of x and y in vectoring,
+        # the region of z in rotation. Hyperbolic vectoring: u = x + y, v = x - y;
+        # hyperbolic rotation: x, y. One adder per output, each operand +-x / +-y / 0.
         zi = z << p.z_shift
-        with m.Switch(Cat(vec, hyp)):
-            with m.Case(0b00):
-                # rotation: turn by -+pi/2 first so the CORDIC angle is within +-pi/2
-                m.d.comb += [px.eq(x << G), py.eq(y << G), pz.eq(zi)]
-                with m.If(zi > hp):
-                    m.d.comb += [px.eq(-(y << G)), py.eq(x << G), pz.eq(zi - hp)]
-                with m.Elif(zi < -hp):
-                    m.d.comb += [px.eq(y << G), py.eq(-(x << G)), pz.eq(zi + hp)]
-            with m.Case(0b01):
-                # vectoring, left half-plane: turn by -+pi/2 into the right one (in codes;
-                # the "scl" rank normalises)
-                m.d.comb += [px.eq(x), py.eq(y), pz.eq(zi)]
-                with m.If(x < 0):
-                    with m.If(y >= 0):
-                        m.d.comb += [px.eq(y), py.eq(-x), pz.eq(zi + hp)]
-                    with m.Else():
-                        m.d.comb += [px.eq(-y), py.eq(x), pz.eq(zi - hp)]
-            with m.Case(0b10):
-                m.d.comb += [px.eq(x << G), py.eq(y << G), pz.eq(zi)]
-            with m.Case(0b11):
-                # hyperbolic vectoring works on u = x + y, v = x - y (0 < u, v < 2 FS)
-                m.d.comb += [px.eq(x + y), py.eq(x - y), pz.eq(zi)]
+        hp = p.half_pi
+        circ = ~hyp
+        qa, qb = Signal(name="pre_qa"), Signal(name="pre_qb")
+        m.d.comb += [qa.eq(Mux(vec, _neg(x), (zi > hp) | (zi < -hp))),
+                     qb.eq(Mux(vec, _neg(y), ~_neg(z)))]
+        nx = Signal(signed(W + 1), name="pre_nx")
+        m.d.comb += nx.eq(-x)
+        px, py, pz = (Signal(signed(W + 2), name="pre_xr"), Signal(signed(W + 2), name="pre_yr"),
+                      Signal(signed(p.z_width + 1), name="pre_zr"))
+        m.d.comb += [
+            px.eq(_add_sub(Mux(circ & qa, nx, x), Mux(hyp & ~vec, 0, y), circ & qb)),
+            py.eq(_add_sub(Mux(hyp & ~vec, 0, Mux(circ & ~qb, nx, x)), y,
+                           Mux(circ, qa, vec))),
+        ]
+        zc = Signal(signed(p.z_width), name="pre_zc")
+        with m.Switch(Cat(qb, qa, hyp)):
+            for code, const in enumerate(p.pre_z_const):
+                with m.Case(code):
+                    m.d.comb += zc.eq(const)
+        m.d.comb += pz.eq(zi + zc)
         with m.If(self.ce):
-            m.d.sync += [r["pre_x"].eq(Mux(dom_err, 0, px)), r["pre_y"].eq(Mux(dom_err, 0, py)),
-                         r["pre_z"].eq(Mux(dom_err, 0, pz)), r["pre_err"].eq(dom_err)]
+            # (a sample with a domain error is zeroed in "msr": the check is not on this
+            # rank's data path)
+            m.d.sync += [r["pre_x"].eq(px), r["pre_y"].eq(py), r["pre_z"].eq(pz),
+                         r["pre_err"].eq(dom_err)]
             self._advance(m, r, "in", "pre")
 
     def _ranks_scaling(self, m, r):
         """Pipe-Control, ranks "msr" and "scl": argument scaling of the vectoring modes."""
         p, cfg = self.plan, self.cfg
         W, G = cfg.width, cfg.guard_bits
-        # Circular vectoring: shift (x, y) up by e so max(|x|, |y|) reaches FS/2..FS; atan2
-        # is unchanged and the magnitude is shifted back by e in Post-Normalize, so tiny
+        # Circular vectoring: shift (x, y) up by k so max(|x|, |y|) reaches FS/2..FS; atan2
+        # is unchanged and the magnitude is shifted back by k in Post-Normalize, so tiny
         # vectors get full angle precision. Hyperbolic vectoring: with a = min(u, v),
         # b = max(u, v), atanh(y/x) = 1/2 ln(u/v) and sqrt(x^2 - y^2) = sqrt(ab), so
-        # scaling a by 4^j (a' in (b/4, b]) adds j ln2 to z and 2^j to the root; the CORDIC
-        # then sees |y'/x'| = (b - a')/(b + a') < 0.6, well inside its 0.807 range, for any
+        # scaling a by 4^j (a' in (b/8, b]) adds j ln2 to z and 2^j to the root; the CORDIC
+        # then sees |y'/x'| = (b - a')/(b + a') < 7/9, inside its 0.807 range, for any
         # |y| < x. A further common shift by k brings b near 2 FS.
-        # "msr" measures (the shift counts, which of u, v is smaller), "scl" shifts: in one
-        # rank the compares, counts, two variable shifts and an add were the core's deepest
-        # logic (27 LUT/MUXF levels, now two ranks of about half that).
+        # "msr" measures bit lengths (priority encoders, no comparator per count) and turns
+        # them into shift counts, "scl" shifts b by k and a by m = 2j + k at once and adds
+        # (one rank for all of it was 27 LUT/MUXF levels).
         x, y, z = r["pre_x"], r["pre_y"], r["pre_z"]
+        hyp, vec, err = r["pre_mode"], r["pre_ori"], r["pre_err"]
+        mask = lambda v: v[:W + 1]                          # noqa: E731  unsigned(W + 1)
+        # the measure of circular vectoring: |x| | |y| in ones' complement (~v for v < 0)
         mag = Signal(unsigned(W + 1), name="msr_mag")
-        m.d.comb += mag.eq(Mux(x < 0, -x, x) | Mux(y < 0, -y, y))
+        m.d.comb += mag.eq(mask(Mux(_neg(x), ~x, x) | Mux(_neg(y), ~y, y)))
+        (ax, px), (ay, py), (am, pm) = (_msb(m, mask(v), f"msr_msb_{n}") for v, n in
+                                        ((x, "x"), (y, "y"), (mag, "mag")))
         neg = Signal(name="msr_u_smaller")   # u < v: a = u, b = v
-        a = Signal(unsigned(W + 1), name="msr_a")
-        b = Signal(unsigned(W + 1), name="msr_b")
-        m.d.comb += [neg.eq(y > x), a.eq(Mux(neg, x, y)), b.eq(Mux(neg, y, x))]
+        m.d.comb += neg.eq(y > x)
+        cv, hv = Signal(name="msr_cv"), Signal(name="msr_hv")
+        m.d.comb += [cv.eq(vec & ~hyp & ~err), hv.eq(vec & hyp & ~err)]
+        # Counts of a bit length len = msb + 1 (0 for 0) are tables of (any, msb), not
+        # arithmetic. j, k and m for both orders of (a, b) at once: the compare that picks one
+        # is the longest carry chain here and selects only the last mux. In hyperbolic
+        # vectoring (the only user of j and m) a, b > 0, so d = len b - len a - 1 =
+        # msb b + ~msb a, one adder; m = 2j + k_h without j: 2j = d - (d & 1), so
+        # m = width - 1 - len a - (d & 1), and m = k_h if d < 0 (j = 0). j needs no upper
+        # clamp: d <= width, so j <= width / 2 < j_max.
+        blen = lambda v: (v >> 1) + 1 if v & 1 else 0     # noqa: E731  Cat(any, msb) -> len
+        def counts(pa, aa, pb, ab, tag):
+            d = Signal(signed(len(pa) + 2), name=f"msr_d_{tag}")
+            j = Signal(range(p.j_max + 1), name=f"msr_j_{tag}")
+            kh = _table(m, Cat(ab, pb), lambda v: min(max(W - blen(v), 0), W - 1), range(W),
+                        f"msr_kh_{tag}")
+            m1 = _table(m, Cat(~(pa[0] ^ pb[0]), pa),
+                        lambda v: max(W - 2 - (v >> 1) - (v & 1), 0),
+                        range(2 * p.j_max + W), f"msr_m1_{tag}")
+            mh = Signal(range(2 * p.j_max + W), name=f"msr_m_{tag}")
+            m.d.comb += [d.eq(pb + Cat(~pa, C(1, 1)).as_signed()),
+                         j.eq(Mux(_neg(d), 0, d >> 1)), mh.eq(Mux(_neg(d), kh, m1))]
+            return j, kh, mh
+        j_xy, kh_xy, m_xy = counts(px, ax, py, ay, "xy")       # a = x, b = y
+        j_yx, kh_yx, m_yx = counts(py, ay, px, ax, "yx")
+        kc = _table(m, Cat(am, pm), lambda v: min(max(W - 1 - blen(v), 0), W - 2), range(W),
+                    "msr_kc")
+        k = Mux(hv, Mux(neg, kh_xy, kh_yx), Mux(cv, kc, 0))     # 0 in rotation and on err
         with m.If(self.ce):
             m.d.sync += [
-                r["msr_x"].eq(x), r["msr_y"].eq(y), r["msr_z"].eq(z), r["msr_err"].eq(r["pre_err"]),
-                r["msr_kc"].eq(_tree_sum(mag < (1 << (W - 1 - kk)) for kk in range(1, W - 1))),
-                r["msr_neg"].eq(neg),
-                r["msr_j"].eq(_tree_sum((a << (2 * jj)) <= b for jj in range(1, p.j_max + 1))),
-                r["msr_kh"].eq(_tree_sum(b < (1 << (W - kk)) for kk in range(1, W)))]
+                # a sample with a domain error is zeroed here; hyperbolic vectoring goes on
+                # with (b, a), the others with (x, y)
+                r["msr_x"].eq(Mux(err, 0, Mux(hv & neg, y, x))),
+                r["msr_y"].eq(Mux(err, 0, Mux(hv & neg, x, y))),
+                r["msr_z"].eq(Mux(err, 0, z)), r["msr_err"].eq(err),
+                r["msr_k"].eq(k), r["msr_m"].eq(Mux(hv, Mux(neg, m_xy, m_yx), k)),
+                r["msr_j"].eq(Mux(hv, Mux(neg, j_xy, j_yx), 0)), r["msr_neg"].eq(neg)]
             self._advance(m, r, "pre", "msr")
 
         x, y, z = r["msr_x"], r["msr_y"], r["msr_z"]
-        hyp, vec = r["msr_mode"], r["msr_ori"]
-        kc, neg, j, kh = r["msr_kc"], r["msr_neg"], r["msr_j"], r["msr_kh"]
-        sx = Signal(signed(p.xy_width + 1), name="scl_xr")
-        sy = Signal(signed(p.xy_width + 1), name="scl_yr")
-        sz = Signal(signed(p.z_width + 1), name="scl_zr")
-        se = Signal(unsigned(p.e_width), name="scl_er")
-        m.d.comb += [sx.eq(x), sy.eq(y), sz.eq(z), se.eq(0)]
-        a = Signal(unsigned(W + 1), name="scl_a")
-        b = Signal(unsigned(W + 1), name="scl_b")
-        m.d.comb += [a.eq(Mux(neg, x, y)), b.eq(Mux(neg, y, x))]
-        a2 = Signal(unsigned(W + 1), name="scl_a2")
-        m.d.comb += a2.eq(a << (2 * j))
+        hyp, vec, neg = r["msr_mode"], r["msr_ori"], r["msr_neg"]
+        hv = Signal(name="scl_hv")
+        m.d.comb += hv.eq(vec & hyp & ~r["msr_err"])
+        j = r["msr_j"]
         lnj = Signal(signed(p.z_width), name="scl_lnj")
         with m.Switch(j):
             for jj, code in enumerate(p.ln2):
                 with m.Case(jj):
                     m.d.comb += lnj.eq(code)
-        ok = ~r["msr_err"]
-        with m.If(vec & ~hyp & ok):
-            m.d.comb += [sx.eq(x << (kc + G)), sy.eq(y << (kc + G)), se.eq(kc)]
-        with m.If(vec & hyp & ok):
-            m.d.comb += [sx.eq((b + a2) << (kh + G)),
-                         sy.eq(Mux(neg, a2 - b, b - a2) << (kh + G)),
-                         sz.eq(Mux(neg, z - lnj, z + lnj)), se.eq(j + kh)]
+        opsh = Signal(range(max(p.op_shift) + 1), name="scl_opsh")   # Post-Normalize's shift
+        with m.Switch(Cat(vec, hyp)):
+            for cls, sh in enumerate(p.op_shift):
+                with m.Case(cls):
+                    m.d.comb += opsh.eq(sh)
+        # b << k and a << (2j + k) in parallel, then one adder per axis: x = b' + a',
+        # y = +-(b' - a') (hyperbolic vectoring); x << k, y << k otherwise
+        sw = p.xy_width - G + 1
+        p1, p2 = Signal(signed(sw), name="scl_p1"), Signal(signed(sw), name="scl_p2")
+        m.d.comb += [p1.eq(x << r["msr_k"]), p2.eq(y << r["msr_m"])]
+        sx = _add_sub(p1, Mux(hv, p2, 0), 0)
+        sy = _add_sub(Mux(hv, Mux(neg, p2, p1), 0), Mux(hv & neg, p1, p2), hv)
         with m.If(self.ce):
-            m.d.sync += [r["scl_x"].eq(sx), r["scl_y"].eq(sy), r["scl_z"].eq(sz),
-                         r["scl_e"].eq(se), r["scl_err"].eq(r["msr_err"])]
+            m.d.sync += [r["scl_x"].eq(sx << G), r["scl_y"].eq(sy << G),
+                         r["scl_z"].eq(Mux(hv, Mux(neg, z - lnj, z + lnj), z)),
+                         # the operand shift of Post-Normalize: op_shift_c + the exponent
+                         r["scl_e"].eq(opsh + r["msr_k"] + Mux(hv, j, 0)),
+                         r["scl_err"].eq(r["msr_err"])]
             self._advance(m, r, "msr", "scl")
 
     def _cordic_pipe(self, m, r):
@@ -555,76 +638,89 @@ class Cordic(wiring.Component):
             cur = p.stage_prefix(k)
             x, y, z = r[f"{prev}_x"], r[f"{prev}_y"], r[f"{prev}_z"]
             hyp, vec = r[f"{prev}_mode"], r[f"{prev}_ori"]
-            # a sample with a domain error is frozen at 0: its outputs are all 0
-            active = Mux(hyp, st.hyp is not None, st.circ is not None) & ~r[f"{prev}_err"]
-
-            def shifted(v, st=st):
-                c = _hw_round_shift(v, st.circ) if st.circ is not None else 0
-                h = _hw_round_shift(v, st.hyp) if st.hyp is not None else 0
-                return Mux(hyp, h, c)
-            xs = Signal(signed(p.xy_width + 1), name=f"{cur}_xs")
-            ys = Signal(signed(p.xy_width + 1), name=f"{cur}_ys")
-            m.d.comb += [xs.eq(shifted(y)), ys.eq(shifted(x))]
-            # delta = +1 (pos) or -1: rotation follows sign(z), vectoring -sign(y)
-            pos = Signal(name=f"{cur}_pos")
-            m.d.comb += pos.eq(Mux(vec, y < 0, z >= 0))
-            theta = Mux(hyp, st.atanh, st.atan)
+            # A rank without an iteration for the sample's mode passes it through, and a
+            # sample with a domain error is frozen at 0 (its outputs are all 0): both as an
+            # operand of 0, so the pass-through is inside the adder's LUTs, not a mux after it.
+            act = Signal(name=f"{cur}_act")
+            m.d.comb += act.eq(Mux(hyp, st.hyp, st.circ) & ~r[f"{prev}_err"])
+            # delta = +1 (pos) or -1: rotation follows sign(z), vectoring -sign(y);
             # x' = x - m * delta * 2^-i y: subtract for circular, add for hyperbolic
-            x_add = pos ^ ~hyp
+            pos = Signal(name=f"{cur}_pos")
+            m.d.comb += pos.eq(Mux(vec, _neg(y), ~_neg(z)))
+            sh = st.shift
+            # round_shift(v, sh) = (v >> sh) + (the bit below): that bit is the carry in
+            rx, ry = (y[sh - 1] & act, x[sh - 1] & act) if sh > 0 else (0, 0)
+            theta = Mux(hyp, st.atanh, st.atan)
             with m.If(self.ce):
-                with m.If(active):
-                    m.d.sync += [
-                        r[f"{cur}_x"].eq(Mux(x_add, x + xs, x - xs)),
-                        r[f"{cur}_y"].eq(Mux(pos, y + ys, y - ys)),
-                        r[f"{cur}_z"].eq(Mux(pos, z - theta, z + theta))]
-                with m.Else():
-                    m.d.sync += [r[f"{cur}_x"].eq(x), r[f"{cur}_y"].eq(y),
-                                 r[f"{cur}_z"].eq(z)]
+                m.d.sync += [
+                    r[f"{cur}_x"].eq(_add_sub(x, Mux(act, y >> sh, 0), (pos ^ hyp) & act, rx)),
+                    r[f"{cur}_y"].eq(_add_sub(y, Mux(act, x >> sh, 0), ~pos & act, ry)),
+                    r[f"{cur}_z"].eq(_add_sub(z, Mux(act, theta, 0), pos & act))]
                 m.d.sync += [r[f"{cur}_e"].eq(r[f"{prev}_e"]),
                              r[f"{cur}_err"].eq(r[f"{prev}_err"])]
                 self._advance(m, r, prev, cur)
             prev = cur
         return prev
 
-    def _rank_mul(self, m, r, prev):
-        """Post-Normalize, rank "mul": multiply by 1/gain."""
+    def _rank_op(self, m, r, prev):
+        """Post-Normalize, rank "op": the multiplier operands, x_n rounded by its whole shift
+        e (op_shift_c plus the scaling exponent, so the product needs only the class's
+        fixed shift), y_n by op_shift_c; saturated if x_n exceeds the class's window at
+        op_shift_c (then the result is out of range: err)."""
         p = self.plan
         x, y, z = r[f"{prev}_x"], r[f"{prev}_y"], r[f"{prev}_z"]
         vec = r[f"{prev}_ori"]
-        cls = Cat(vec, r[f"{prev}_mode"])
         MW = p.mult_width
-        opx = Signal(signed(MW), name="norm_opx")
-        opy = Signal(signed(MW), name="norm_opy")
-        coef = Signal(signed(MW), name="norm_coef")
-        ovx, ovy = Signal(name="norm_ovx"), Signal(name="norm_ovy")
-        with m.Switch(cls):
+        lo, hi = -(1 << (MW - 1)), (1 << (MW - 1)) - 1
+        ovx, ovy = Signal(name="op_ovx"), Signal(name="op_ovy")
+        vy = Signal(signed(MW), name="op_vy")
+        with m.Switch(Cat(vec, r[f"{prev}_mode"])):
             for k in range(4):
                 with m.Case(k):
-                    vx, fx = _hw_saturate(_hw_round_shift(x, p.op_shift[k]), MW)
-                    vy, fy = _hw_saturate(_hw_round_shift(y, p.op_shift[k]), MW)
-                    m.d.comb += [opx.eq(vx), ovx.eq(fx), opy.eq(Mux(vec, 0, vy)),
-                                 ovy.eq(fy & ~vec), coef.eq(p.const[k])]
-        # The output rank's shift, less one, computed here beside the multiplier (in the
-        # output rank it lengthened the deepest path there).
-        t1 = Signal(range(max(p.out_shift) + p.e_max + 1), name="norm_t1")
-        with m.Switch(cls):
-            for k in range(4):
-                with m.Case(k):
-                    m.d.comb += t1.eq(p.out_shift[k] - 1 + r[f"{prev}_e"])
+                    m.d.comb += ovx.eq(_hw_saturate(_hw_round_shift(x, p.op_shift[k]), MW)[1])
+                    if k & 1 == 0:       # rotation; vectoring's y is 0
+                        v, f = _hw_saturate(_hw_round_shift(y, p.op_shift[k]), MW)
+                        m.d.comb += [vy.eq(v), ovy.eq(f)]
+        # round_shift(x, e) = ((2x >> e) + 1) >> 1, for e = 0 too
+        vx = Signal(signed(p.xy_width + 1), name="op_vx")
+        m.d.comb += vx.eq((((x << 1) >> r[f"{prev}_e"]) + 1) >> 1)
         with m.If(self.ce):
-            m.d.sync += [r["mul_x"].eq(opx * coef), r["mul_y"].eq(opy * coef),
-                         r["mul_z"].eq(z), r["mul_t"].eq(t1),
-                         r["mul_err"].eq(r[f"{prev}_err"] | ovx | ovy)]
-            self._advance(m, r, prev, "mul")
+            m.d.sync += [r["op_x"].eq(Mux(ovx, Mux(_neg(x), lo, hi), vx)), r["op_y"].eq(vy),
+                         r["op_z"].eq(z), r["op_err"].eq(r[f"{prev}_err"] | ovx | ovy)]
+            self._advance(m, r, prev, "op")
+
+    def _rank_mul(self, m, r):
+        """Post-Normalize, rank "mul": multiply by 1/gain (the class's M-bit constant)."""
+        p = self.plan
+        coef = Signal(signed(p.mult_width), name="mul_coef")
+        with m.Switch(Cat(r["op_ori"], r["op_mode"])):
+            for k in range(4):
+                with m.Case(k):
+                    m.d.comb += coef.eq(p.const[k])
+        with m.If(self.ce):
+            m.d.sync += [r["mul_x"].eq(r["op_x"] * coef), r["mul_y"].eq(r["op_y"] * coef),
+                         r["mul_z"].eq(r["op_z"]), r["mul_err"].eq(r["op_err"])]
+            self._advance(m, r, "op", "mul")
 
     def _rank_out(self, m, r):
-        """Post-Normalize, output rank: round, undo the scaling, saturate, err."""
+        """Post-Normalize, output rank: round by the class's fixed shift, saturate, err."""
         p, W = self.plan, self.cfg.width
         vec = r["mul_ori"]
-        t1 = r["mul_t"]
-        # round_shift(v, t) = ((v >> (t - 1)) + 1) >> 1 for t >= 1: one rounding only
-        xv, fx = _hw_saturate(((r["mul_x"] >> t1) + 1) >> 1, W)
-        yv, fy = _hw_saturate(((r["mul_y"] >> t1) + 1) >> 1, W)
+        cls = Cat(vec, r["mul_mode"])
+        # round_shift(v, t) = ((v >> (t - 1)) + 1) >> 1: the class's shift selected first,
+        # so there is one rounding adder per output
+        t_min = min(p.out_shift)
+        wx = Signal(signed(2 * p.mult_width - t_min + 2), name="out_wx")
+        wy = Signal(signed(2 * p.mult_width - t_min + 2), name="out_wy")
+        with m.Switch(cls):
+            for k in range(4):
+                with m.Case(k):
+                    m.d.comb += wx.eq(r["mul_x"] >> (p.out_shift[k] - 1))
+        # y is 0 in vectoring: only the rotation classes' shifts
+        m.d.comb += wy.eq(Mux(r["mul_mode"], r["mul_y"] >> (p.out_shift[2] - 1),
+                              r["mul_y"] >> (p.out_shift[0] - 1)))
+        xv, fx = _hw_saturate((wx + 1) >> 1, W)
+        yv, fy = _hw_saturate((wy + 1) >> 1, W)
         zv, fz = _hw_saturate(_hw_round_shift(r["mul_z"], p.z_shift), W)
         xo, yo, zo = (Signal(signed(W), name=f"norm_{c}o") for c in "xyz")
         sat = Signal(name="norm_sat")
@@ -690,60 +786,64 @@ class _ModelRun:
         return [st[f"{prefix}_{key}"] for key in vals]
 
     def rank_pre(self):
-        """Pipe-Control "pre": domain check and quadrant pre-rotation."""
-        p, G = self.p, self.cfg.guard_bits
+        """Pipe-Control "pre": domain check, quadrant turn and circular iteration 0."""
+        p = self.p
         x, y, z, hyp, vec = self.x, self.y, self.z, self.hyp, self.vec
         cr, cv, hr, hv = ~hyp & ~vec, ~hyp & vec, hyp & ~vec, hyp & vec
         err = np.select([cr, cv, hr, hv],
                         [np.abs(z) > p.rot_zmax, (x == 0) & (y == 0),
                          np.abs(z) > p.hyp_rot_zmax, (x <= 0) | (np.abs(y) >= x)],
                         False).astype(bool)
-        hp, zi = p.half_pi, z << p.z_shift
-        up, dn = cr & (zi > hp), cr & (zi < -hp)
-        lu, ld = cv & (x < 0) & (y >= 0), cv & (x < 0) & (y < 0)
-        px = np.select([up, dn, cr | hr, lu, ld, hv], [-(y << G), y << G, x << G, y, -y, x + y], x)
-        py = np.select([up, dn, cr | hr, lu, ld, hv], [x << G, -(x << G), y << G, -x, x, x - y], y)
-        pz = np.select([up, dn, lu, ld], [zi - hp, zi + hp, zi + hp, zi - hp], zi)
-        X, Y, Z = self.put("pre", err, x=np.where(err, 0, px), y=np.where(err, 0, py),
-                           z=np.where(err, 0, pz))
+        zi = z << p.z_shift
+        circ = ~hyp
+        # the four sign patterns A (qa, qb), B (~qa, qb), C (~qa, ~qb), D (qa, ~qb) of
+        # (quadrant turn, iteration 0): vectoring by the signs of x and y, rotation by z
+        qa = np.where(vec, x < 0, (zi > p.half_pi) | (zi < -p.half_pi))
+        qb = np.where(vec, y < 0, zi >= 0)
+        px = np.where(circ & qa, -x, x) + np.where(hr, 0, np.where(circ & qb, -y, y))
+        py = np.where(hr, 0, np.where(circ & ~qb, -x, x)) + \
+            np.where(np.where(circ, qa, vec), -y, y)
+        code = qb.astype(np.int64) + 2 * qa.astype(np.int64) + 4 * hyp.astype(np.int64)
+        pz = zi + np.asarray(p.pre_z_const, dtype=np.int64)[code]
+        X, Y, Z = self.put("pre", err, x=px, y=py, z=pz)
         return err, X, Y, Z
 
     def ranks_scaling(self, err, X, Y, Z):
-        """Pipe-Control "msr" (measure) and "scl" (shift): argument scaling of the vectoring
-        modes."""
+        """Pipe-Control "msr" (shift counts from bit lengths) and "scl" (shift): argument
+        scaling of the vectoring modes."""
         p, W, G = self.p, self.cfg.width, self.cfg.guard_bits
         cv, hv = ~self.hyp & self.vec, self.hyp & self.vec
         mask = (1 << (W + 1)) - 1                                   # unsigned(W+1) as in RTL
-        mag = (np.abs(X) | np.abs(Y)) & mask
-        kc = sum((mag < (1 << (W - 1 - kk))).astype(np.int64) for kk in range(1, W - 1))
+        mag = (np.where(X < 0, ~X, X) | np.where(Y < 0, ~Y, Y)) & mask
+        lx, ly, lm = (_np_bit_length(v & mask) for v in (X, Y, mag))
         neg = Y > X
-        a, b = np.where(neg, X, Y) & mask, np.where(neg, Y, X) & mask
-        j = sum(((a << (2 * jj)) <= b).astype(np.int64) for jj in range(1, p.j_max + 1))
-        kh = sum((b < (1 << (W - kk))).astype(np.int64) for kk in range(1, W))
-        X, Y, Z, kc, neg, j, kh = self.put("msr", err, x=X, y=Y, z=Z, kc=kc,
-                                           neg=neg.astype(np.int64), j=j, kh=kh)
-        neg = neg.astype(bool)
-        a, b = np.where(neg, X, Y) & mask, np.where(neg, Y, X) & mask
-        a2 = (a << (2 * j)) & mask
-        lnj = np.asarray(p.ln2, dtype=np.int64)[j]
+        la, lb = np.where(neg, lx, ly), np.where(neg, ly, lx)
+        j = np.clip((lb - la - 1) >> 1, 0, p.j_max)
+        kh = np.clip(W - lb, 0, W - 1)
+        kc = np.clip(W - 1 - lm, 0, W - 2)
         cvs, hvs = cv & ~err, hv & ~err
-        sx = np.select([cvs, hvs], [X << (kc + G), (b + a2) << (kh + G)], X)
-        sy = np.select([cvs, hvs], [Y << (kc + G), np.where(neg, a2 - b, b - a2) << (kh + G)], Y)
+        k = np.select([hvs, cvs], [kh, kc], 0)
+        a, b = np.where(neg, X, Y), np.where(neg, Y, X)            # (b, a) in hyp. vectoring
+        X, Y, Z, k, m_, j, neg = self.put(
+            "msr", err, x=np.where(err, 0, np.where(hvs, b, X)),
+            y=np.where(err, 0, np.where(hvs, a, Y)), z=np.where(err, 0, Z), k=k,
+            m=np.where(hvs, 2 * j + kh, k), j=np.where(hvs, j, 0), neg=neg.astype(np.int64))
+        neg = neg.astype(bool)
+        lnj = np.asarray(p.ln2, dtype=np.int64)[j]
+        cls = self.vec.astype(np.int64) + 2 * self.hyp.astype(np.int64)
+        se = np.asarray(p.op_shift)[cls] + k + np.where(hvs, j, 0)
+        p1, p2 = X << k, Y << m_
+        sx = np.where(hvs, p1 + p2, p1) << G
+        sy = np.where(hvs, np.where(neg, p2 - p1, p1 - p2), p2) << G
         sz = np.where(hvs, np.where(neg, Z - lnj, Z + lnj), Z)
-        se = np.select([cvs, hvs], [kc, j + kh], 0)
         return self.put("scl", err, x=sx, y=sy, z=sz, e=se)
 
     def cordic_pipe(self, err, X, Y, Z, E):
         """CORDIC-Pipe: one micro-rotation per rank."""
         hyp, vec = self.hyp, self.vec
         for k, s in enumerate(self.p.stages):
-            active = np.where(hyp, s.hyp is not None, s.circ is not None) & ~err
-
-            def shifted(v, s=s):
-                c = round_shift(v, s.circ) if s.circ is not None else np.zeros_like(v)
-                h = round_shift(v, s.hyp) if s.hyp is not None else np.zeros_like(v)
-                return np.where(hyp, h, c)
-            xs, ys = shifted(Y), shifted(X)
+            active = np.where(hyp, s.hyp, s.circ) & ~err
+            xs, ys = round_shift(Y, s.shift), round_shift(X, s.shift)
             pos = np.where(vec, Y < 0, Z >= 0)
             theta = np.where(hyp, s.atanh, s.atan)
             x_add = pos ^ ~hyp
@@ -755,19 +855,21 @@ class _ModelRun:
         return X, Y, Z, E
 
     def post_normalize(self, err, X, Y, Z, E) -> CordicResult:
-        """Post-Normalize: rank "mul" (multiply by 1/gain) and the output rank."""
+        """Post-Normalize: ranks "op" (operands), "mul" (multiply by 1/gain) and the output
+        rank."""
         p, fmt, hyp, vec = self.p, self.cfg.fmt, self.hyp, self.vec
         cls = vec.astype(np.int64) + 2 * hyp.astype(np.int64)
         op_fmt = Fixed(p.mult_width, 0)
         sh = np.asarray(p.op_shift)[cls]
-        coef = np.asarray(p.const, dtype=np.int64)[cls]
-        opx, ovx = saturate(_shift_by(X, sh), op_fmt)
+        satx, ovx = saturate(_shift_by(X, sh), op_fmt)
+        opx = np.where(ovx, satx, _shift_by(X, E))
         opy, ovy = saturate(_shift_by(Y, sh), op_fmt)
-        opy = np.where(vec, 0, opy)
-        err = err | ovx | (ovy & ~vec)
-        MX, MY, MZ, MT = self.put("mul", err, x=opx * coef, y=opy * coef, z=Z,
-                                  t=np.asarray(p.out_shift)[cls] - 1 + E)
-        t = MT + 1
+        opy, ovy = np.where(vec, 0, opy), ovy & ~vec
+        err = err | ovx | ovy
+        OX, OY, OZ = self.put("op", err, x=opx, y=opy, z=Z)
+        coef = np.asarray(p.const, dtype=np.int64)[cls]
+        MX, MY, MZ = self.put("mul", err, x=OX * coef, y=OY * coef, z=OZ)
+        t = np.asarray(p.out_shift)[cls]
         xo, fx = saturate(_shift_by(MX, t), fmt)
         yo, fy = saturate(_shift_by(MY, t), fmt)
         zo, fz = saturate(round_shift(MZ, p.z_shift), fmt)
@@ -777,14 +879,45 @@ class _ModelRun:
         return CordicResult(x=xo, y=yo, z=zo, err=err, stages=self.st, overflow=self.ovf)
 
 
-def _tree_sum(terms):
-    """Sum as a balanced tree of adders: log2(n) adder levels instead of a chain of n - 1
-    (the thermometer counts of the "scl" rank were its deepest logic)."""
-    terms = list(terms)
-    while len(terms) > 1:
-        terms = [terms[i] + terms[i + 1] if i + 1 < len(terms) else terms[i]
-                 for i in range(0, len(terms), 2)]
-    return terms[0]
+def _msb(m, v, name: str):
+    """(any bit set, msb position) of the unsigned ``v``: a priority encoder as a balanced
+    tree (log2 levels of 2:1 muxes, no adder): the msb position of the upper half if it has a
+    one (with that half's weight as one more bit), else of the lower half. The bit length is
+    position + 1 if any bit is set, else 0."""
+    def tree(bits):                 # -> (any bit set, msb position) of bits[0 .. n-1]
+        if len(bits) == 1:
+            return bits[0], C(0, 1)
+        half = 1 << ((len(bits) - 1).bit_length() - 1)
+        lo_any, lo_pos = tree(bits[:half])
+        hi_any, hi_pos = tree(bits[half:])
+        width = half.bit_length()
+        return lo_any | hi_any, Mux(hi_any, hi_pos | half, lo_pos)[:width]
+    v = Value.cast(v)
+    any_, pos = tree([v[i] for i in range(len(v))])
+    a, p = Signal(name=f"{name}_any"), Signal(range(len(v)), name=f"{name}_pos")
+    m.d.comb += [a.eq(any_), p.eq(pos)]
+    return a, p
+
+
+def _table(m, index, f, shape, name: str):
+    """A Signal of ``shape`` that is ``f(index)`` for every value of the unsigned ``index``
+    (a LUT function of its bits, not arithmetic on them)."""
+    out = Signal(shape, name=name)
+    with m.Switch(index):
+        for v in range(1 << len(index)):
+            with m.Case(v):
+                m.d.comb += out.eq(f(v))
+    return out
+
+
+def _np_bit_length(v: np.ndarray) -> np.ndarray:
+    """``int.bit_length`` of non-negative int64s, vectorised (the RTL: :func:`_msb`)."""
+    out = np.zeros(v.shape, dtype=np.int64)
+    v = v.copy()
+    while np.any(v > 0):
+        out += v > 0
+        v >>= 1
+    return out
 
 
 def _shift_by(v: np.ndarray, shifts: np.ndarray) -> np.ndarray:

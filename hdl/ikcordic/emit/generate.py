@@ -8,6 +8,7 @@ Output (relative to ``out_dir``)::
     vhdl/<design>.vhd       the same three designs as VHDL-93 (ikcordic.emit.verilog_to_vhdl)
     synth/<design>.json     Spartan-3 figures from Yosys (ikcordic.emit.spartan3_report) ...
     synth/<design>.txt      ... and as a short table; synth/summary.txt: all three in one table
+    synth/cordic_breakdown.txt  where the CORDIC's LUT4 go, by register rank and block
     ikcordic.core           FuseSoC CAPI2 core of the top, ISE targets for xc3s2000-4fg676
     ikcordic.ucf            UCF template naming every port of ``ikcordic_top``
     regmap.md, regmap.json, ikcordic_regs.h   the register map for the host
@@ -131,11 +132,26 @@ def rom_annotations(top) -> dict:
     return {"word": top.ucode.describe}
 
 
-def synth_texts(core: str, report: dict) -> dict[str, str]:
-    """``synth/<core>.json`` and ``synth/<core>.txt`` of a :func:`spartan3_report` result."""
+# Cores whose Spartan-3 figures are also broken down by register rank (synth/<core>_breakdown.txt):
+# those that name their blocks per rank (``rank_blocks()``).
+def breakdown_ranks(core: str, cfg: CoreConfig) -> list[list[str]] | None:
+    """The register ranks to break ``core``'s figures down by, or None."""
+    if core in ROBOT_CORES or not hasattr(core_class(core), "rank_blocks"):
+        return None
+    return build_core(core, cfg).stage_registers()
+
+
+def synth_texts(core: str, report: dict, cfg: CoreConfig = CoreConfig()) -> dict[str, str]:
+    """``synth/<core>.json`` and ``synth/<core>.txt`` of a :func:`spartan3_report` result, and
+    ``synth/<core>_breakdown.txt`` if the report has a breakdown."""
     from ikcordic.emit import format_report
-    return {f"synth/{core}.json": json.dumps(report, indent=2) + "\n",
-            f"synth/{core}.txt": format_report(report)}
+    from ikcordic.emit.synth import format_breakdown
+    texts = {f"synth/{core}.json": json.dumps(report, indent=2) + "\n",
+             f"synth/{core}.txt": format_report(report)}
+    if "breakdown" in report:
+        texts[f"synth/{core}_breakdown.txt"] = format_breakdown(
+            report, build_core(core, cfg).rank_blocks())
+    return texts
 
 
 def summary_text(reports: dict[str, dict], cfg: CoreConfig) -> str:
@@ -198,8 +214,8 @@ def _backend(verilog: dict[str, str], cfg: CoreConfig, robot: Robot, synth: bool
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
         futures = {
             (kind, core): pool.submit(
-                spartan3_report if kind == "synth" else
-                (lambda v, c: vhdl_text(c, v, cfg, note(c), (annotate or {}).get(c))),
+                (lambda v, c: spartan3_report(v, c, breakdown_ranks(c, cfg))) if kind == "synth"
+                else (lambda v, c: vhdl_text(c, v, cfg, note(c), (annotate or {}).get(c))),
                 verilog[core], core)
             for kind, core in work}
         try:
@@ -231,7 +247,7 @@ def generate(out_dir, cfg: CoreConfig = CoreConfig(), robot: Robot | None = None
     vhdl, reports = _backend(verilog, cfg, robot, synth, jobs, {TOP: rom_annotations(top)})
     texts.update(vhdl)
     for core, report in reports.items():
-        texts.update(synth_texts(core, report))
+        texts.update(synth_texts(core, report, cfg))
     if reports:
         texts["synth/summary.txt"] = summary_text(reports, cfg)
     texts.update(handoff_texts(verilog[TOP]))
