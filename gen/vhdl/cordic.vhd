@@ -489,8 +489,6 @@ architecture rtl of cordic is
   signal pre_zc_eq_7 : std_logic;
   signal pre_zc_reduce_or : std_logic;
   signal pre_zr : unsigned(22 downto 0);
-  signal r72 : unsigned(17 downto 0) := "000000000000000000";
-  signal r73 : unsigned(17 downto 0) := "000000000000000000";
   signal rdy_reg : std_logic := '0';
   signal s00_act : std_logic;
   signal s00_e : unsigned(4 downto 0) := "00000";
@@ -1038,21 +1036,32 @@ architecture rtl of cordic is
   signal scl_p1 : unsigned(17 downto 0);
   signal scl_p2 : unsigned(17 downto 0);
   signal scl_vld : std_logic := '0';
+  signal scl_x : unsigned(17 downto 0) := "000000000000000000";
+  signal scl_x_add : unsigned(18 downto 0);
+  signal scl_x_mux : unsigned(17 downto 0);
+  signal scl_y : unsigned(17 downto 0) := "000000000000000000";
+  signal scl_y_add : unsigned(18 downto 0);
+  signal scl_y_and : std_logic;
+  signal scl_y_mux : unsigned(17 downto 0);
+  signal scl_y_mux_2 : unsigned(17 downto 0);
+  signal scl_y_mux_3 : unsigned(17 downto 0);
+  signal scl_y_mux_4 : unsigned(1 downto 0);
+  signal scl_y_xor : unsigned(17 downto 0);
   signal scl_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal scl_z_add : unsigned(22 downto 0);
   signal scl_z_mux : unsigned(22 downto 0);
   signal scl_z_next : unsigned(22 downto 0);
   signal scl_z_sub : unsigned(22 downto 0);
-  signal t1 : unsigned(18 downto 0);
-  signal t2 : unsigned(18 downto 0);
+  signal t1 : unsigned(23 downto 0);
+  signal t2 : unsigned(23 downto 0);
   signal t3 : unsigned(23 downto 0);
   signal t4 : unsigned(23 downto 0);
   signal t5 : unsigned(23 downto 0);
-  signal t6 : unsigned(23 downto 0);
-  signal t7 : unsigned(23 downto 0);
-  signal t8 : unsigned(20 downto 0);
-  signal t9 : unsigned(19 downto 0);
-  signal t10 : unsigned(23 downto 0);
+  signal t6 : unsigned(20 downto 0);
+  signal t7 : unsigned(19 downto 0);
+  signal t8 : unsigned(23 downto 0);
+  signal t9 : std_logic;
+  signal t10 : std_logic;
   signal t11 : std_logic;
   signal t12 : std_logic;
   signal t13 : std_logic;
@@ -1114,6 +1123,8 @@ architecture rtl of cordic is
   signal t69 : std_logic;
   signal t70 : std_logic;
   signal t71 : std_logic;
+  signal t72 : std_logic;
+  signal t73 : std_logic;
   signal t74 : std_logic;
   signal t75 : std_logic;
   signal t76 : std_logic;
@@ -1179,24 +1190,24 @@ architecture rtl of cordic is
   signal t136 : std_logic;
   signal t137 : std_logic;
   signal t138 : std_logic;
-  signal t139 : std_logic;
+  signal t139 : unsigned(18 downto 0);
   signal t140 : std_logic;
   signal t141 : std_logic;
   signal t142 : std_logic;
   signal t143 : std_logic;
-  signal t144 : unsigned(18 downto 0);
+  signal t144 : unsigned(3 downto 0);
   signal t145 : std_logic;
   signal t146 : std_logic;
   signal t147 : std_logic;
   signal t148 : std_logic;
-  signal t149 : unsigned(3 downto 0);
-  signal t150 : unsigned(17 downto 0);
-  signal t151 : unsigned(17 downto 0);
-  signal t152 : unsigned(17 downto 0);
-  signal t153 : unsigned(17 downto 0);
-  signal t154 : unsigned(1 downto 0);
+  signal t149 : std_logic;
+  signal t150 : std_logic;
+  signal t151 : std_logic;
+  signal t152 : std_logic;
+  signal t153 : std_logic;
+  signal t154 : std_logic;
   signal t155 : std_logic;
-  signal t156 : unsigned(17 downto 0);
+  signal t156 : std_logic;
   signal t157 : std_logic;
   signal t158 : std_logic;
   signal t159 : std_logic;
@@ -1206,17 +1217,6 @@ architecture rtl of cordic is
   signal t163 : std_logic;
   signal t164 : std_logic;
   signal t165 : std_logic;
-  signal t166 : std_logic;
-  signal t167 : std_logic;
-  signal t168 : std_logic;
-  signal t169 : std_logic;
-  signal t170 : std_logic;
-  signal t171 : std_logic;
-  signal t172 : std_logic;
-  signal t173 : std_logic;
-  signal t174 : std_logic;
-  signal t175 : std_logic;
-  signal t176 : std_logic;
   signal x_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal y_out_reg : unsigned(15 downto 0) := "0000000000000000";
   signal z_out_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -1276,31 +1276,31 @@ begin
       unsigned'("00000000000000000000000") when pre_zc_reduce_or = '1' else
       unsigned'("00000011001001000100000");
   pre_zr <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zc;
-  t107 <= not in_ori;
-  t71 <= in_mode and t107;
-  pre_x_mux_2 <= unsigned'("0000000000000000") when t71 = '1' else in_y;
-  t108 <= not in_mode;
-  pre_x_and <= t108 and pre_qa;
+  t102 <= not in_ori;
+  t68 <= in_mode and t102;
+  pre_x_mux_2 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
+  t103 <= not in_mode;
+  pre_x_and <= t103 and pre_qa;
   pre_x_mux <= pre_nx when pre_x_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_and <= t108 and pre_y_not;
+  pre_y_and <= t103 and pre_y_not;
   pre_y_mux <= pre_nx when pre_y_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_mux_2 <= unsigned'("00000000000000000") when t71 = '1' else pre_y_mux;
-  t70 <= t108 and pre_qb;
-  pre_x_mux_3 <= unsigned'("11") when t70 = '1' else unsigned'("00");
+  pre_y_mux_2 <= unsigned'("00000000000000000") when t68 = '1' else pre_y_mux;
+  t67 <= t103 and pre_qb;
+  pre_x_mux_3 <= unsigned'("11") when t67 = '1' else unsigned'("00");
   pre_x_xor <= pre_x_mux_2 xor unsigned'(pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3);
   pre_x_add <= unsigned(resize(signed(unsigned'(pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t70)), 19));
-  t155 <= in_ori when in_mode = '1' else pre_qa;
-  pre_y_mux_3 <= unsigned'("11") when t155 = '1' else unsigned'("00");
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t67)), 19));
+  t145 <= in_ori when in_mode = '1' else pre_qa;
+  pre_y_mux_3 <= unsigned'("11") when t145 = '1' else unsigned'("00");
   pre_y_xor <= in_y xor unsigned'(pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3);
   pre_y_add <= unsigned(resize(signed(unsigned'(pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t155)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t145)), 19));
 
   -- ==== msr ====
   msr_cv_not <= not pre_mode;
@@ -1316,38 +1316,38 @@ begin
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
   msr_z_next <= unsigned'("00000000000000000000000") when pre_err = '1' else pre_z;
-  t109 <= not pre_err;
-  msr_cv <= msr_cv_and and t109;
-  msr_hv <= msr_hv_and and t109;
-  t11 <= msr_hv and msr_u_smaller;
-  msr_x_mux <= pre_y when t11 = '1' else pre_x;
+  t104 <= not pre_err;
+  msr_cv <= msr_cv_and and t104;
+  msr_hv <= msr_hv_and and t104;
+  t9 <= msr_hv and msr_u_smaller;
+  msr_x_mux <= pre_y when t9 = '1' else pre_x;
   msr_x_next <= unsigned'("000000000000000000") when pre_err = '1' else msr_x_mux;
-  msr_y_mux <= pre_x when t11 = '1' else pre_y;
+  msr_y_mux <= pre_x when t9 = '1' else pre_y;
   msr_y_next <= unsigned'("000000000000000000") when pre_err = '1' else msr_y_mux;
-  t111 <= pre_x(8) or pre_x(9);
-  t114 <= pre_x(12) or pre_x(13);
-  t116 <= pre_x(14) or pre_x(15);
-  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t116 = '1' else unsigned'("0" & pre_x(13));
-  t115 <= t114 or t116;
-  t117 <= pre_x(10) or pre_x(11);
-  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t117 = '1' else unsigned'("0" & pre_x(9));
-  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t115 = '1' else unsigned'("0" &
+  t106 <= pre_x(8) or pre_x(9);
+  t109 <= pre_x(12) or pre_x(13);
+  t111 <= pre_x(14) or pre_x(15);
+  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t111 = '1' else unsigned'("0" & pre_x(13));
+  t110 <= t109 or t111;
+  t112 <= pre_x(10) or pre_x(11);
+  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t112 = '1' else unsigned'("0" & pre_x(9));
+  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t110 = '1' else unsigned'("0" &
         msr_msb_x_mux_2);
-  t112 <= t111 or t117;
-  t113 <= t112 or t115;
-  t118 <= pre_x(4) or pre_x(5);
-  t120 <= pre_x(6) or pre_x(7);
-  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t120 = '1' else unsigned'("0" & pre_x(5));
-  t119 <= t118 or t120;
-  t121 <= pre_x(2) or pre_x(3);
-  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t121;
-  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t119;
-  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t113;
+  t107 <= t106 or t112;
+  t108 <= t107 or t110;
+  t113 <= pre_x(4) or pre_x(5);
+  t115 <= pre_x(6) or pre_x(7);
+  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t115 = '1' else unsigned'("0" & pre_x(5));
+  t114 <= t113 or t115;
+  t116 <= pre_x(2) or pre_x(3);
+  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t116;
+  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t114;
+  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t108;
   msr_msb_x_any <= msr_msb_x_any_or_4 or pre_x(16);
-  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t121 = '1' else unsigned'("0" & pre_x(1));
-  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t119 = '1' else unsigned'("0" &
+  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t116 = '1' else unsigned'("0" & pre_x(1));
+  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t114 = '1' else unsigned'("0" &
         msr_msb_x_mux_5);
-  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t113 = '1' else unsigned'("0" &
+  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t108 = '1' else unsigned'("0" &
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
@@ -1432,30 +1432,30 @@ begin
       unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t122 <= pre_y(8) or pre_y(9);
-  t125 <= pre_y(12) or pre_y(13);
-  t127 <= pre_y(14) or pre_y(15);
-  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t127 = '1' else unsigned'("0" & pre_y(13));
-  t126 <= t125 or t127;
-  t128 <= pre_y(10) or pre_y(11);
-  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t128 = '1' else unsigned'("0" & pre_y(9));
-  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t126 = '1' else unsigned'("0" &
+  t117 <= pre_y(8) or pre_y(9);
+  t120 <= pre_y(12) or pre_y(13);
+  t122 <= pre_y(14) or pre_y(15);
+  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t122 = '1' else unsigned'("0" & pre_y(13));
+  t121 <= t120 or t122;
+  t123 <= pre_y(10) or pre_y(11);
+  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t123 = '1' else unsigned'("0" & pre_y(9));
+  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t121 = '1' else unsigned'("0" &
         msr_msb_y_mux_2);
-  t123 <= t122 or t128;
-  t124 <= t123 or t126;
-  t129 <= pre_y(4) or pre_y(5);
-  t131 <= pre_y(6) or pre_y(7);
-  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t131 = '1' else unsigned'("0" & pre_y(5));
-  t130 <= t129 or t131;
-  t132 <= pre_y(2) or pre_y(3);
-  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t132;
-  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t130;
-  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t124;
+  t118 <= t117 or t123;
+  t119 <= t118 or t121;
+  t124 <= pre_y(4) or pre_y(5);
+  t126 <= pre_y(6) or pre_y(7);
+  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t126 = '1' else unsigned'("0" & pre_y(5));
+  t125 <= t124 or t126;
+  t127 <= pre_y(2) or pre_y(3);
+  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t127;
+  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t125;
+  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t119;
   msr_msb_y_any <= msr_msb_y_any_or_4 or pre_y(16);
-  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t132 = '1' else unsigned'("0" & pre_y(1));
-  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t130 = '1' else unsigned'("0" &
+  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t127 = '1' else unsigned'("0" & pre_y(1));
+  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t125 = '1' else unsigned'("0" &
         msr_msb_y_mux_5);
-  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t124 = '1' else unsigned'("0" &
+  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t119 = '1' else unsigned'("0" &
         msr_msb_y_mux_6);
   msr_msb_y_pos <= unsigned'("10000") when pre_y(16) = '1' else unsigned'("0" & msr_msb_y_mux_7);
   msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -1549,31 +1549,31 @@ begin
       unsigned'("0000") when msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   msr_k_mux <= msr_kh_xy when msr_u_smaller = '1' else msr_kh_yx;
-  t133 <= msr_mag(8) or msr_mag(9);
-  t136 <= msr_mag(12) or msr_mag(13);
-  t138 <= msr_mag(14) or msr_mag(15);
-  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t138 = '1' else unsigned'("0" & msr_mag(13));
-  t137 <= t136 or t138;
-  t139 <= msr_mag(10) or msr_mag(11);
-  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t139 = '1' else unsigned'("0" &
+  t128 <= msr_mag(8) or msr_mag(9);
+  t131 <= msr_mag(12) or msr_mag(13);
+  t133 <= msr_mag(14) or msr_mag(15);
+  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t133 = '1' else unsigned'("0" & msr_mag(13));
+  t132 <= t131 or t133;
+  t134 <= msr_mag(10) or msr_mag(11);
+  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t134 = '1' else unsigned'("0" &
         msr_mag(9));
-  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t137 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t132 = '1' else unsigned'("0" &
         msr_msb_mag_mux_2);
-  t134 <= t133 or t139;
-  t135 <= t134 or t137;
-  t140 <= msr_mag(4) or msr_mag(5);
-  t142 <= msr_mag(6) or msr_mag(7);
-  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t142 = '1' else unsigned'("0" & msr_mag(5));
-  t141 <= t140 or t142;
-  t143 <= msr_mag(2) or msr_mag(3);
-  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t143;
-  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t141;
-  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t135;
+  t129 <= t128 or t134;
+  t130 <= t129 or t132;
+  t135 <= msr_mag(4) or msr_mag(5);
+  t137 <= msr_mag(6) or msr_mag(7);
+  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t137 = '1' else unsigned'("0" & msr_mag(5));
+  t136 <= t135 or t137;
+  t138 <= msr_mag(2) or msr_mag(3);
+  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t138;
+  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t136;
+  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t130;
   msr_msb_mag_any <= msr_msb_mag_any_or_4 or msr_mag(16);
-  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t143 = '1' else unsigned'("0" & msr_mag(1));
-  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t141 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t138 = '1' else unsigned'("0" & msr_mag(1));
+  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t136 = '1' else unsigned'("0" &
         msr_msb_mag_mux_5);
-  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t135 = '1' else unsigned'("0" &
+  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t130 = '1' else unsigned'("0" &
         msr_msb_mag_mux_6);
   msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
         msr_msb_mag_mux_7);
@@ -1657,73 +1657,73 @@ begin
       unsigned'("0001") when msr_kc_eq_19 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t149 <= msr_kc when msr_cv = '1' else unsigned'("0000");
-  msr_k_next <= msr_k_mux when msr_hv = '1' else t149;
-  t176 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t110 <= not t176;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t110) = unsigned'("000001") else '0';
+  t144 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t144;
+  t165 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t105 <= not t165;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -1760,69 +1760,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t110) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -1862,7 +1862,7 @@ begin
   msr_m_xy <= unsigned'("00" & msr_kh_xy) when msr_d_xy(6) = '1' else unsigned'("00" & msr_m1_xy);
   msr_m_yx <= unsigned'("00" & msr_kh_yx) when msr_d_yx(6) = '1' else unsigned'("00" & msr_m1_yx);
   msr_m_mux <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
-  msr_m_next <= msr_m_mux when msr_hv = '1' else unsigned'("00" & t149);
+  msr_m_next <= msr_m_mux when msr_hv = '1' else unsigned'("00" & t144);
 
   -- ==== scl ====
   scl_hv_and <= msr_ori and msr_mode;
@@ -1899,61 +1899,58 @@ begin
   scl_e_next <= scl_e_add + resize(scl_e_mux, 5);
   scl_p1 <= shift_left(msr_x, to_integer(msr_k));
   scl_p2 <= shift_left(msr_y, to_integer(msr_m));
+  scl_x_mux <= scl_p2 when scl_hv = '1' else unsigned'("000000000000000000");
+  scl_x_add <= unsigned'(scl_p1 & "1") + unsigned'(scl_x_mux & "0");
+  scl_y_and <= scl_hv and msr_neg;
+  scl_y_mux <= scl_p2 when msr_neg = '1' else scl_p1;
+  scl_y_mux_2 <= scl_y_mux when scl_hv = '1' else unsigned'("000000000000000000");
+  scl_y_mux_3 <= scl_p1 when scl_y_and = '1' else scl_p2;
+  scl_y_mux_4 <= unsigned'("11") when scl_hv = '1' else unsigned'("00");
+  scl_y_xor <= scl_y_mux_3 xor unsigned'(scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) &
+        scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) &
+        scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) &
+        scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4(1) & scl_y_mux_4);
+  scl_y_add <= unsigned'(scl_y_mux_2 & "1") + unsigned'(scl_y_xor & scl_hv);
   scl_z_add <= msr_z + unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
   scl_z_sub <= msr_z - unsigned(resize(signed(unsigned'("0" & scl_lnj)), 23));
   scl_z_mux <= scl_z_sub when msr_neg = '1' else scl_z_add;
   scl_z_next <= scl_z_mux when scl_hv = '1' else msr_z;
 
-  -- ==== r73 ====
-  t12 <= scl_hv and msr_neg;
-  t151 <= scl_p2 when msr_neg = '1' else scl_p1;
-  t152 <= t151 when scl_hv = '1' else unsigned'("000000000000000000");
-  t153 <= scl_p1 when t12 = '1' else scl_p2;
-  t154 <= unsigned'("11") when scl_hv = '1' else unsigned'("00");
-  t156 <= t153 xor unsigned'(t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) &
-        t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) & t154(1) &
-        t154);
-  t2 <= unsigned'(t152 & "1") + unsigned'(t156 & scl_hv);
-
-  -- ==== r72 ====
-  t150 <= scl_p2 when scl_hv = '1' else unsigned'("000000000000000000");
-  t1 <= unsigned'(scl_p1 & "1") + unsigned'(t150 & "0");
-
   -- ==== s00 ====
   s00_act <= not scl_err;
   s00_not <= not scl_z(22);
-  s00_pos <= r73(17) when scl_ori = '1' else s00_not;
-  s00_x_mux <= unsigned'("00000000000000000000000") when scl_err = '1' else unsigned'(r73(17) & r73 &
-        "0000");
-  s00_y_mux <= unsigned'("00000000000000000000000") when scl_err = '1' else unsigned'(r72(17) & r72 &
-        "0000");
+  s00_pos <= scl_y(17) when scl_ori = '1' else s00_not;
+  s00_x_mux <= unsigned'("00000000000000000000000") when scl_err = '1' else unsigned'(scl_y(17) &
+        scl_y & "0000");
+  s00_y_mux <= unsigned'("00000000000000000000000") when scl_err = '1' else unsigned'(scl_x(17) &
+        scl_x & "0000");
   s00_z_mux <= unsigned'("10001100100111111") when scl_mode = '1' else unsigned'("01110110101100011");
   s00_z_mux_2 <= unsigned'("00000000000000000") when scl_err = '1' else s00_z_mux;
-  t15 <= s00_pos and s00_act;
-  s00_z_mux_3 <= unsigned'("11") when t15 = '1' else unsigned'("00");
+  t12 <= s00_pos and s00_act;
+  s00_z_mux_3 <= unsigned'("11") when t12 = '1' else unsigned'("00");
   s00_z_xor <= resize(s00_z_mux_2, 18) xor unsigned'(s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
-  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t15)), 24));
-  t88 <= not s00_pos;
-  t14 <= t88 and s00_act;
-  s00_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
+  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t12)), 24));
+  t83 <= not s00_pos;
+  t11 <= t83 and s00_act;
+  s00_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
-  s00_y_add <= unsigned'(r73 & "000001") + unsigned'(s00_y_xor & t14);
-  t157 <= s00_pos xor scl_mode;
-  t13 <= t157 and s00_act;
-  s00_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
+  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t11);
+  t146 <= s00_pos xor scl_mode;
+  t10 <= t146 and s00_act;
+  s00_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2);
-  s00_x_add <= unsigned'(r72 & "000001") + unsigned'(s00_x_xor & t13);
+  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t10);
 
   -- ==== s01 ====
   s01_act <= not s00_err;
@@ -1967,27 +1964,27 @@ begin
         s00_x(22) & s00_x(22 downto 2));
   s01_z_mux <= unsigned'("1000001011000101") when s00_mode = '1' else unsigned'("0111110101101110");
   s01_z_mux_2 <= unsigned'("0000000000000000") when s00_err = '1' else s01_z_mux;
-  t18 <= s01_pos and s01_act;
-  s01_z_mux_3 <= unsigned'("11") when t18 = '1' else unsigned'("00");
+  t15 <= s01_pos and s01_act;
+  s01_z_mux_3 <= unsigned'("11") when t15 = '1' else unsigned'("00");
   s01_z_xor <= resize(s01_z_mux_2, 17) xor unsigned'(s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
-  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t18)), 24));
-  t89 <= not s01_pos;
-  t17 <= t89 and s01_act;
-  s01_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
-  s01_y_xor <= s01_y_and xor t17;
+  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t15)), 24));
+  t84 <= not s01_pos;
+  t14 <= t84 and s01_act;
+  s01_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
+  s01_y_xor <= s01_y_and xor t14;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t158 <= s01_pos xor s00_mode;
-  t16 <= t158 and s01_act;
-  s01_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
-  s01_x_xor <= s01_x_and xor t16;
+  t147 <= s01_pos xor s00_mode;
+  t13 <= t147 and s01_act;
+  s01_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
+  s01_x_xor <= s01_x_and xor t13;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2007,27 +2004,27 @@ begin
         s01_x(22) & s01_x(22) & s01_x(22 downto 3));
   s02_z_mux <= unsigned'("100000001010110") when s01_mode = '1' else unsigned'("011111110101011");
   s02_z_mux_2 <= unsigned'("000000000000000") when s01_err = '1' else s02_z_mux;
-  t21 <= s02_pos and s02_act;
-  s02_z_mux_3 <= unsigned'("11") when t21 = '1' else unsigned'("00");
+  t18 <= s02_pos and s02_act;
+  s02_z_mux_3 <= unsigned'("11") when t18 = '1' else unsigned'("00");
   s02_z_xor <= resize(s02_z_mux_2, 16) xor unsigned'(s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
-  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t21)), 24));
-  t90 <= not s02_pos;
-  t20 <= t90 and s02_act;
-  s02_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
-  s02_y_xor <= s02_y_and xor t20;
+  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t18)), 24));
+  t85 <= not s02_pos;
+  t17 <= t85 and s02_act;
+  s02_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
+  s02_y_xor <= s02_y_and xor t17;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t159 <= s02_pos xor s01_mode;
-  t19 <= t159 and s02_act;
-  s02_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
-  s02_x_xor <= s02_x_and xor t19;
+  t148 <= s02_pos xor s01_mode;
+  t16 <= t148 and s02_act;
+  s02_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
+  s02_x_xor <= s02_x_and xor t16;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2047,27 +2044,27 @@ begin
         s02_x(22) & s02_x(22) & s02_x(22) & s02_x(22 downto 4));
   s03_z_mux <= unsigned'("10000000001011") when s02_mode = '1' else unsigned'("01111111110101");
   s03_z_mux_2 <= unsigned'("00000000000000") when s02_err = '1' else s03_z_mux;
-  t24 <= s03_pos and s03_act;
-  s03_z_mux_3 <= unsigned'("11") when t24 = '1' else unsigned'("00");
+  t21 <= s03_pos and s03_act;
+  s03_z_mux_3 <= unsigned'("11") when t21 = '1' else unsigned'("00");
   s03_z_xor <= resize(s03_z_mux_2, 15) xor unsigned'(s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
-  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t24)), 24));
-  t91 <= not s03_pos;
-  t23 <= t91 and s03_act;
-  s03_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
-  s03_y_xor <= s03_y_and xor t23;
+  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t21)), 24));
+  t86 <= not s03_pos;
+  t20 <= t86 and s03_act;
+  s03_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
+  s03_y_xor <= s03_y_and xor t20;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t160 <= s03_pos xor s02_mode;
-  t22 <= t160 and s03_act;
-  s03_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
-  s03_x_xor <= s03_x_and xor t22;
+  t149 <= s03_pos xor s02_mode;
+  t19 <= t149 and s03_act;
+  s03_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
+  s03_x_xor <= s03_x_and xor t19;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2088,27 +2085,27 @@ begin
         s03_x(22 downto 4)) when s04_act = '1' else unsigned'("00000000000000000000000");
   s04_z_mux <= unsigned'("10000000001011") when s03_mode = '1' else unsigned'("00000000000000");
   s04_z_mux_2 <= s04_z_mux when s04_act = '1' else unsigned'("00000000000000");
-  t27 <= s04_pos and s04_act;
-  s04_z_mux_3 <= unsigned'("11") when t27 = '1' else unsigned'("00");
+  t24 <= s04_pos and s04_act;
+  s04_z_mux_3 <= unsigned'("11") when t24 = '1' else unsigned'("00");
   s04_z_xor <= resize(s04_z_mux_2, 15) xor unsigned'(s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
-  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t27)), 24));
-  t92 <= not s04_pos;
-  t26 <= t92 and s04_act;
-  s04_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
-  s04_y_xor <= s04_y_and xor t26;
+  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t24)), 24));
+  t87 <= not s04_pos;
+  t23 <= t87 and s04_act;
+  s04_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
+  s04_y_xor <= s04_y_and xor t23;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t161 <= s04_pos xor s03_mode;
-  t25 <= t161 and s04_act;
-  s04_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
-  s04_x_xor <= s04_x_and xor t25;
+  t150 <= s04_pos xor s03_mode;
+  t22 <= t150 and s04_act;
+  s04_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
+  s04_x_xor <= s04_x_and xor t22;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2128,27 +2125,27 @@ begin
         s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22 downto 5));
   s05_z_mux <= unsigned'("1000000000001") when s04_mode = '1' else unsigned'("0111111111111");
   s05_z_mux_2 <= unsigned'("0000000000000") when s04_err = '1' else s05_z_mux;
-  t30 <= s05_pos and s05_act;
-  s05_z_mux_3 <= unsigned'("11") when t30 = '1' else unsigned'("00");
+  t27 <= s05_pos and s05_act;
+  s05_z_mux_3 <= unsigned'("11") when t27 = '1' else unsigned'("00");
   s05_z_xor <= resize(s05_z_mux_2, 14) xor unsigned'(s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
-  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t30)), 24));
-  t93 <= not s05_pos;
-  t29 <= t93 and s05_act;
-  s05_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
-  s05_y_xor <= s05_y_and xor t29;
+  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t27)), 24));
+  t88 <= not s05_pos;
+  t26 <= t88 and s05_act;
+  s05_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
+  s05_y_xor <= s05_y_and xor t26;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t162 <= s05_pos xor s04_mode;
-  t28 <= t162 and s05_act;
-  s05_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
-  s05_x_xor <= s05_x_and xor t28;
+  t151 <= s05_pos xor s04_mode;
+  t25 <= t151 and s05_act;
+  s05_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
+  s05_x_xor <= s05_x_and xor t25;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2167,26 +2164,26 @@ begin
   s06_y_mux <= unsigned'("00000000000000000000000") when s05_err = '1' else unsigned'(s05_x(22) &
         s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22 downto 6));
   s06_z_mux <= unsigned'("000000000000") when s05_err = '1' else unsigned'("100000000000");
-  t33 <= s06_pos and s06_act;
-  s06_z_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
+  t30 <= s06_pos and s06_act;
+  s06_z_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
   s06_z_xor <= resize(s06_z_mux, 13) xor unsigned'(s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
-  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t33)), 24));
-  t94 <= not s06_pos;
-  t32 <= t94 and s06_act;
-  s06_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
-  s06_y_xor <= s06_y_and xor t32;
+  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t30)), 24));
+  t89 <= not s06_pos;
+  t29 <= t89 and s06_act;
+  s06_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
+  s06_y_xor <= s06_y_and xor t29;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t163 <= s06_pos xor s05_mode;
-  t31 <= t163 and s06_act;
-  s06_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
-  s06_x_xor <= s06_x_and xor t31;
+  t152 <= s06_pos xor s05_mode;
+  t28 <= t152 and s06_act;
+  s06_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
+  s06_x_xor <= s06_x_and xor t28;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2205,26 +2202,26 @@ begin
   s07_y_mux <= unsigned'("00000000000000000000000") when s06_err = '1' else unsigned'(s06_x(22) &
         s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22 downto 7));
   s07_z_mux <= unsigned'("00000000000") when s06_err = '1' else unsigned'("10000000000");
-  t36 <= s07_pos and s07_act;
-  s07_z_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
+  t33 <= s07_pos and s07_act;
+  s07_z_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
   s07_z_xor <= resize(s07_z_mux, 12) xor unsigned'(s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
-  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t36)), 24));
-  t95 <= not s07_pos;
-  t35 <= t95 and s07_act;
-  s07_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
-  s07_y_xor <= s07_y_and xor t35;
+  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t33)), 24));
+  t90 <= not s07_pos;
+  t32 <= t90 and s07_act;
+  s07_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
+  s07_y_xor <= s07_y_and xor t32;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t164 <= s07_pos xor s06_mode;
-  t34 <= t164 and s07_act;
-  s07_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
-  s07_x_xor <= s07_x_and xor t34;
+  t153 <= s07_pos xor s06_mode;
+  t31 <= t153 and s07_act;
+  s07_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
+  s07_x_xor <= s07_x_and xor t31;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2245,26 +2242,26 @@ begin
         s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) &
         s07_x(22 downto 8));
   s08_z_mux <= unsigned'("0000000000") when s07_err = '1' else unsigned'("1000000000");
-  t39 <= s08_pos and s08_act;
-  s08_z_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  t36 <= s08_pos and s08_act;
+  s08_z_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
   s08_z_xor <= resize(s08_z_mux, 11) xor unsigned'(s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
-  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t39)), 24));
-  t96 <= not s08_pos;
-  t38 <= t96 and s08_act;
-  s08_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
-  s08_y_xor <= s08_y_and xor t38;
+  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t36)), 24));
+  t91 <= not s08_pos;
+  t35 <= t91 and s08_act;
+  s08_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
+  s08_y_xor <= s08_y_and xor t35;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t165 <= s08_pos xor s07_mode;
-  t37 <= t165 and s08_act;
-  s08_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
-  s08_x_xor <= s08_x_and xor t37;
+  t154 <= s08_pos xor s07_mode;
+  t34 <= t154 and s08_act;
+  s08_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
+  s08_x_xor <= s08_x_and xor t34;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2285,26 +2282,26 @@ begin
         s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) &
         s08_x(22) & s08_x(22 downto 9));
   s09_z_mux <= unsigned'("000000000") when s08_err = '1' else unsigned'("100000000");
-  t42 <= s09_pos and s09_act;
-  s09_z_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
+  t39 <= s09_pos and s09_act;
+  s09_z_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
   s09_z_xor <= resize(s09_z_mux, 10) xor unsigned'(s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
-  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t42)), 24));
-  t97 <= not s09_pos;
-  t41 <= t97 and s09_act;
-  s09_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
-  s09_y_xor <= s09_y_and xor t41;
+  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t39)), 24));
+  t92 <= not s09_pos;
+  t38 <= t92 and s09_act;
+  s09_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
+  s09_y_xor <= s09_y_and xor t38;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t166 <= s09_pos xor s08_mode;
-  t40 <= t166 and s09_act;
-  s09_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
-  s09_x_xor <= s09_x_and xor t40;
+  t155 <= s09_pos xor s08_mode;
+  t37 <= t155 and s09_act;
+  s09_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
+  s09_x_xor <= s09_x_and xor t37;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2325,25 +2322,25 @@ begin
         s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) &
         s09_x(22) & s09_x(22) & s09_x(22 downto 10));
   s10_z_mux <= unsigned'("00000000") when s09_err = '1' else unsigned'("10000000");
-  t45 <= s10_pos and s10_act;
-  s10_z_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
+  t42 <= s10_pos and s10_act;
+  s10_z_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
-  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t45)), 24));
-  t98 <= not s10_pos;
-  t44 <= t98 and s10_act;
-  s10_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
-  s10_y_xor <= s10_y_and xor t44;
+  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t42)), 24));
+  t93 <= not s10_pos;
+  t41 <= t93 and s10_act;
+  s10_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  s10_y_xor <= s10_y_and xor t41;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t167 <= s10_pos xor s09_mode;
-  t43 <= t167 and s10_act;
-  s10_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
-  s10_x_xor <= s10_x_and xor t43;
+  t156 <= s10_pos xor s09_mode;
+  t40 <= t156 and s10_act;
+  s10_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
+  s10_x_xor <= s10_x_and xor t40;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2364,25 +2361,25 @@ begin
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) &
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22 downto 11));
   s11_z_mux <= unsigned'("0000000") when s10_err = '1' else unsigned'("1000000");
-  t48 <= s11_pos and s11_act;
-  s11_z_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
+  t45 <= s11_pos and s11_act;
+  s11_z_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
-  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t48)), 24));
-  t99 <= not s11_pos;
-  t47 <= t99 and s11_act;
-  s11_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
-  s11_y_xor <= s11_y_and xor t47;
+  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t45)), 24));
+  t94 <= not s11_pos;
+  t44 <= t94 and s11_act;
+  s11_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  s11_y_xor <= s11_y_and xor t44;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t168 <= s11_pos xor s10_mode;
-  t46 <= t168 and s11_act;
-  s11_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
-  s11_x_xor <= s11_x_and xor t46;
+  t157 <= s11_pos xor s10_mode;
+  t43 <= t157 and s11_act;
+  s11_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
+  s11_x_xor <= s11_x_and xor t43;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2403,25 +2400,25 @@ begin
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) &
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22 downto 12));
   s12_z_mux <= unsigned'("000000") when s11_err = '1' else unsigned'("100000");
-  t51 <= s12_pos and s12_act;
-  s12_z_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
+  t48 <= s12_pos and s12_act;
+  s12_z_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
-  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t51)), 24));
-  t100 <= not s12_pos;
-  t50 <= t100 and s12_act;
-  s12_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
-  s12_y_xor <= s12_y_and xor t50;
+  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t48)), 24));
+  t95 <= not s12_pos;
+  t47 <= t95 and s12_act;
+  s12_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
+  s12_y_xor <= s12_y_and xor t47;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t169 <= s12_pos xor s11_mode;
-  t49 <= t169 and s12_act;
-  s12_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
-  s12_x_xor <= s12_x_and xor t49;
+  t158 <= s12_pos xor s11_mode;
+  t46 <= t158 and s12_act;
+  s12_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
+  s12_x_xor <= s12_x_and xor t46;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2442,25 +2439,25 @@ begin
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) &
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22 downto 13));
   s13_z_mux <= unsigned'("00000") when s12_err = '1' else unsigned'("10000");
-  t54 <= s13_pos and s13_act;
-  s13_z_mux_2 <= unsigned'("11") when t54 = '1' else unsigned'("00");
+  t51 <= s13_pos and s13_act;
+  s13_z_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
-  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t54)), 24));
-  t101 <= not s13_pos;
-  t53 <= t101 and s13_act;
-  s13_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
-  s13_y_xor <= s13_y_and xor t53;
+  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t51)), 24));
+  t96 <= not s13_pos;
+  t50 <= t96 and s13_act;
+  s13_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
+  s13_y_xor <= s13_y_and xor t50;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t170 <= s13_pos xor s12_mode;
-  t52 <= t170 and s13_act;
-  s13_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
-  s13_x_xor <= s13_x_and xor t52;
+  t159 <= s13_pos xor s12_mode;
+  t49 <= t159 and s13_act;
+  s13_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
+  s13_x_xor <= s13_x_and xor t49;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2483,25 +2480,25 @@ begin
         s13_x(22 downto 13)) when s14_act = '1' else unsigned'("00000000000000000000000");
   s14_z_mux <= unsigned'("10000") when s13_mode = '1' else unsigned'("00000");
   s14_z_mux_2 <= s14_z_mux when s14_act = '1' else unsigned'("00000");
-  t57 <= s14_pos and s14_act;
-  s14_z_mux_3 <= unsigned'("11") when t57 = '1' else unsigned'("00");
+  t54 <= s14_pos and s14_act;
+  s14_z_mux_3 <= unsigned'("11") when t54 = '1' else unsigned'("00");
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
-  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t57)), 24));
-  t102 <= not s14_pos;
-  t56 <= t102 and s14_act;
-  s14_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
-  s14_y_xor <= s14_y_and xor t56;
+  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t54)), 24));
+  t97 <= not s14_pos;
+  t53 <= t97 and s14_act;
+  s14_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
+  s14_y_xor <= s14_y_and xor t53;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t171 <= s14_pos xor s13_mode;
-  t55 <= t171 and s14_act;
-  s14_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
-  s14_x_xor <= s14_x_and xor t55;
+  t160 <= s14_pos xor s13_mode;
+  t52 <= t160 and s14_act;
+  s14_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
+  s14_x_xor <= s14_x_and xor t52;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2524,25 +2521,25 @@ begin
         s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) &
         s14_x(22 downto 14));
   s15_z_mux <= unsigned'("0000") when s14_err = '1' else unsigned'("1000");
-  t60 <= s15_pos and s15_act;
-  s15_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
+  t57 <= s15_pos and s15_act;
+  s15_z_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
-  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t60)), 24));
-  t103 <= not s15_pos;
-  t59 <= t103 and s15_act;
-  s15_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
-  s15_y_xor <= s15_y_and xor t59;
+  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t57)), 24));
+  t98 <= not s15_pos;
+  t56 <= t98 and s15_act;
+  s15_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
+  s15_y_xor <= s15_y_and xor t56;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t172 <= s15_pos xor s14_mode;
-  t58 <= t172 and s15_act;
-  s15_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
-  s15_x_xor <= s15_x_and xor t58;
+  t161 <= s15_pos xor s14_mode;
+  t55 <= t161 and s15_act;
+  s15_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
+  s15_x_xor <= s15_x_and xor t55;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2565,24 +2562,24 @@ begin
         s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) &
         s15_x(22 downto 15));
   s16_z_mux <= unsigned'("000") when s15_err = '1' else unsigned'("100");
-  t63 <= s16_pos and s16_act;
-  s16_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
+  t60 <= s16_pos and s16_act;
+  s16_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
-  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t63)), 24));
-  t104 <= not s16_pos;
-  t62 <= t104 and s16_act;
-  s16_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
-  s16_y_xor <= s16_y_and xor t62;
+  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t60)), 24));
+  t99 <= not s16_pos;
+  t59 <= t99 and s16_act;
+  s16_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
+  s16_y_xor <= s16_y_and xor t59;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t173 <= s16_pos xor s15_mode;
-  t61 <= t173 and s16_act;
-  s16_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
-  s16_x_xor <= s16_x_and xor t61;
+  t162 <= s16_pos xor s15_mode;
+  t58 <= t162 and s16_act;
+  s16_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
+  s16_x_xor <= s16_x_and xor t58;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2605,24 +2602,24 @@ begin
         s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) &
         s16_x(22) & s16_x(22 downto 16));
   s17_z_mux <= unsigned'("00") when s16_err = '1' else unsigned'("10");
-  t66 <= s17_pos and s17_act;
-  s17_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
+  t63 <= s17_pos and s17_act;
+  s17_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
-  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t66)), 24));
-  t105 <= not s17_pos;
-  t65 <= t105 and s17_act;
-  s17_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
-  s17_y_xor <= s17_y_and xor t65;
+  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t63)), 24));
+  t100 <= not s17_pos;
+  t62 <= t100 and s17_act;
+  s17_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
+  s17_y_xor <= s17_y_and xor t62;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t174 <= s17_pos xor s16_mode;
-  t64 <= t174 and s17_act;
-  s17_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
-  s17_x_xor <= s17_x_and xor t64;
+  t163 <= s17_pos xor s16_mode;
+  t61 <= t163 and s17_act;
+  s17_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
+  s17_x_xor <= s17_x_and xor t61;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2645,24 +2642,24 @@ begin
         s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) &
         s17_x(22) & s17_x(22) & s17_x(22 downto 17));
   s18_z_mux <= '0' when s17_err = '1' else '1';
-  t69 <= s18_pos and s18_act;
-  s18_z_mux_2 <= unsigned'("11") when t69 = '1' else unsigned'("00");
+  t66 <= s18_pos and s18_act;
+  s18_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
-  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t69)), 24));
-  t106 <= not s18_pos;
-  t68 <= t106 and s18_act;
-  s18_y_mux_2 <= unsigned'("11") when t68 = '1' else unsigned'("00");
-  s18_y_xor <= s18_y_and xor t68;
+  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t66)), 24));
+  t101 <= not s18_pos;
+  t65 <= t101 and s18_act;
+  s18_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
+  s18_y_xor <= s18_y_and xor t65;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t175 <= s18_pos xor s17_mode;
-  t67 <= t175 and s18_act;
-  s18_x_mux_2 <= unsigned'("11") when t67 = '1' else unsigned'("00");
-  s18_x_xor <= s18_x_and xor t67;
+  t164 <= s18_pos xor s17_mode;
+  t64 <= t164 and s18_act;
+  s18_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
+  s18_x_xor <= s18_x_and xor t64;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -2677,43 +2674,43 @@ begin
   op_x_mux <= unsigned'("100000000000000000") when s18_x(22) = '1' else unsigned'("011111111111111111");
   op_x_sshr <= resize(unsigned(shift_right(signed(unsigned'(s18_x & "0")), to_integer(s18_e))), 19);
   op_x_add <= op_x_sshr + unsigned'("0000000000000000001");
-  t3 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000001000");
-  op_ovx_gt <= '1' when signed(t3(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  op_ovx_lt <= '1' when signed(t3(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  t1 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000001000");
+  op_ovx_gt <= '1' when signed(t1(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  op_ovx_lt <= '1' when signed(t1(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
   op_ovx_or <= op_ovx_gt or op_ovx_lt;
-  t4 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000001000");
-  t5 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000000100");
-  op_ovx_gt_2 <= '1' when signed(t5(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  op_ovx_lt_2 <= '1' when signed(t5(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  t2 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000001000");
+  t3 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000000100");
+  op_ovx_gt_2 <= '1' when signed(t3(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  op_ovx_lt_2 <= '1' when signed(t3(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
   op_ovx_or_2 <= op_ovx_gt_2 or op_ovx_lt_2;
-  t6 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000000100");
-  t7 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000010000");
-  op_ovx_gt_3 <= '1' when signed(t7(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  op_ovx_lt_3 <= '1' when signed(t7(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  t4 <= unsigned(resize(signed(s18_y), 24)) + unsigned'("000000000000000000000100");
+  t5 <= unsigned(resize(signed(s18_x), 24)) + unsigned'("000000000000000000010000");
+  op_ovx_gt_3 <= '1' when signed(t5(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  op_ovx_lt_3 <= '1' when signed(t5(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
   op_ovx_or_3 <= op_ovx_gt_3 or op_ovx_lt_3;
-  t78 <= '1' when signed(t4(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t79 <= '1' when signed(t6(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t83 <= '1' when signed(t4(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  op_ovy_or <= t78 or t83;
-  op_vy_mux <= unsigned'("100000000000000000") when t83 = '1' else t4(21 downto 4);
-  op_vy_mux_2 <= unsigned'("011111111111111111") when t78 = '1' else op_vy_mux;
-  t84 <= '1' when signed(t6(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  op_ovy_or_2 <= t79 or t84;
-  op_vy_mux_3 <= unsigned'("100000000000000000") when t84 = '1' else t6(20 downto 3);
-  op_vy_mux_4 <= unsigned'("011111111111111111") when t79 = '1' else op_vy_mux_3;
-  t147 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
-  op_ovx <= op_ovx_or_2 when t147 = '1' else
+  t73 <= '1' when signed(t2(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t74 <= '1' when signed(t4(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t78 <= '1' when signed(t2(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  op_ovy_or <= t73 or t78;
+  op_vy_mux <= unsigned'("100000000000000000") when t78 = '1' else t2(21 downto 4);
+  op_vy_mux_2 <= unsigned'("011111111111111111") when t73 = '1' else op_vy_mux;
+  t79 <= '1' when signed(t4(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  op_ovy_or_2 <= t74 or t79;
+  op_vy_mux_3 <= unsigned'("100000000000000000") when t79 = '1' else t4(20 downto 3);
+  op_vy_mux_4 <= unsigned'("011111111111111111") when t74 = '1' else op_vy_mux_3;
+  t142 <= '1' when unsigned'(s18_mode & s18_ori) = unsigned'("10") else '0';
+  op_ovx <= op_ovx_or_2 when t142 = '1' else
       op_ovx_or_3 when op_ovx_reduce_or = '1' else
       op_ovx_or;
   op_err_or <= s18_err or op_ovx;
   op_x_next <= op_x_mux when op_ovx = '1' else op_x_add(18 downto 1);
-  t148 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
-  op_ovy <= op_ovy_or_2 when t147 = '1' else
-      op_ovy_or when t148 = '1' else
+  t143 <= '1' when unsigned'(s18_mode & s18_ori) = 0 else '0';
+  op_ovy <= op_ovy_or_2 when t142 = '1' else
+      op_ovy_or when t143 = '1' else
       '0';
   op_err_next <= op_err_or or op_ovy;
-  op_vy <= op_vy_mux_4 when t147 = '1' else
-      op_vy_mux_2 when t148 = '1' else
+  op_vy <= op_vy_mux_4 when t142 = '1' else
+      op_vy_mux_2 when t143 = '1' else
       unsigned'("000000000000000000");
 
   -- ==== mul ====
@@ -2726,40 +2723,40 @@ begin
 
   -- ==== norm ====
   norm_sat_not <= not mul_ori;
-  t9 <= unsigned(resize(signed(mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
-  t10 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
-  t81 <= '1' when signed(t9(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t82 <= '1' when signed(t10(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t86 <= '1' when signed(t9(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_2 <= t81 or t86;
+  t7 <= unsigned(resize(signed(mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t8 <= unsigned(resize(signed(mul_z), 24)) + unsigned'("000000000000000000010000");
+  t76 <= '1' when signed(t7(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t77 <= '1' when signed(t8(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t81 <= '1' when signed(t7(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_2 <= t76 or t81;
   norm_sat_and <= norm_sat_or_2 and norm_sat_not;
-  norm_yo_mux <= unsigned'("1000000000000000") when t86 = '1' else t9(16 downto 1);
-  norm_yo_mux_2 <= unsigned'("0111111111111111") when t81 = '1' else norm_yo_mux;
+  norm_yo_mux <= unsigned'("1000000000000000") when t81 = '1' else t7(16 downto 1);
+  norm_yo_mux_2 <= unsigned'("0111111111111111") when t76 = '1' else norm_yo_mux;
   norm_yo <= unsigned'("0000000000000000") when mul_ori = '1' else norm_yo_mux_2;
-  t87 <= '1' when signed(t10(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  norm_sat_or_4 <= t82 or t87;
+  t82 <= '1' when signed(t8(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  norm_sat_or_4 <= t77 or t82;
   norm_sat_and_2 <= norm_sat_or_4 and mul_ori;
-  norm_zo_mux <= unsigned'("1000000000000000") when t87 = '1' else t10(20 downto 5);
-  norm_zo_mux_2 <= unsigned'("0111111111111111") when t82 = '1' else norm_zo_mux;
+  norm_zo_mux <= unsigned'("1000000000000000") when t82 = '1' else t8(20 downto 5);
+  norm_zo_mux_2 <= unsigned'("0111111111111111") when t77 = '1' else norm_zo_mux;
   norm_zo <= norm_zo_mux_2 when mul_ori = '1' else unsigned'("0000000000000000");
-  t145 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
-  t146 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
-  t74 <= '1' when unsigned'(t146 & t145) /= 0 else '0';
-  t144 <= mul_x(34 downto 16) when t74 = '1' else mul_x(35 downto 17);
-  t8 <= unsigned(resize(signed(unsigned'(mul_x(35) &
-        t144)), 21)) + unsigned'("000000000000000000001");
-  t80 <= '1' when signed(t8(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t85 <= '1' when signed(t8(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  norm_sat_or <= t80 or t85;
+  t140 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("11") else '0';
+  t141 <= '1' when unsigned'(mul_mode & mul_ori) = unsigned'("01") else '0';
+  t69 <= '1' when unsigned'(t141 & t140) /= 0 else '0';
+  t139 <= mul_x(34 downto 16) when t69 = '1' else mul_x(35 downto 17);
+  t6 <= unsigned(resize(signed(unsigned'(mul_x(35) &
+        t139)), 21)) + unsigned'("000000000000000000001");
+  t75 <= '1' when signed(t6(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t80 <= '1' when signed(t6(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  norm_sat_or <= t75 or t80;
   norm_sat_or_3 <= norm_sat_or or norm_sat_and;
   norm_sat <= norm_sat_or_3 or norm_sat_and_2;
-  norm_xo_mux <= unsigned'("1000000000000000") when t85 = '1' else t8(16 downto 1);
-  norm_xo <= unsigned'("0111111111111111") when t80 = '1' else norm_xo_mux;
+  norm_xo_mux <= unsigned'("1000000000000000") when t80 = '1' else t6(16 downto 1);
+  norm_xo <= unsigned'("0111111111111111") when t75 = '1' else norm_xo_mux;
 
   -- ==== other logic ====
-  t75 <= '1' when unsigned'(mul_vld & ce) = unsigned'("11") else '0';
-  t76 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
-  t77 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
+  t70 <= '1' when unsigned'(mul_vld & ce) = unsigned'("11") else '0';
+  t71 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
+  t72 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
 
   -- ==== err ====
   err_or <= mul_err or norm_sat;
@@ -2768,7 +2765,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t77 = '1' then
+      if t72 = '1' then
         err_reg <= '0';
         in_vld <= '0';
         msr_err <= '0';
@@ -2803,8 +2800,6 @@ begin
         pre_x <= "000000000000000000";
         pre_y <= "000000000000000000";
         pre_z <= "00000000000000000000000";
-        r72 <= "000000000000000000";
-        r73 <= "000000000000000000";
         rdy_reg <= '0';
         s00_e <= "00000";
         s00_err <= '0';
@@ -2963,6 +2958,8 @@ begin
         scl_mode <= '0';
         scl_ori <= '0';
         scl_vld <= '0';
+        scl_x <= "000000000000000000";
+        scl_y <= "000000000000000000";
         scl_z <= "00000000000000000000000";
       elsif ce = '1' then
         err_reg <= err_and;
@@ -2999,8 +2996,6 @@ begin
         pre_x <= pre_x_add(18 downto 1);
         pre_y <= pre_y_add(18 downto 1);
         pre_z <= pre_zr;
-        r72 <= t1(18 downto 1);
-        r73 <= t2(18 downto 1);
         rdy_reg <= mul_vld;
         s00_e <= scl_e;
         s00_err <= scl_err;
@@ -3159,6 +3154,8 @@ begin
         scl_mode <= msr_mode;
         scl_ori <= msr_ori;
         scl_vld <= msr_vld;
+        scl_x <= scl_x_add(18 downto 1);
+        scl_y <= scl_y_add(18 downto 1);
         scl_z <= scl_z_next;
       end if;
     end if;
@@ -3167,11 +3164,11 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t77 = '1' then
+      if t72 = '1' then
         x_out_reg <= "0000000000000000";
         y_out_reg <= "0000000000000000";
         z_out_reg <= "0000000000000000";
-      elsif t75 = '1' then
+      elsif t70 = '1' then
         x_out_reg <= norm_xo;
         y_out_reg <= norm_yo;
         z_out_reg <= norm_zo;
@@ -3182,13 +3179,13 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t77 = '1' then
+      if t72 = '1' then
         in_mode <= '0';
         in_ori <= '0';
         in_x <= "0000000000000000";
         in_y <= "0000000000000000";
         in_z <= "0000000000000000";
-      elsif t76 = '1' then
+      elsif t71 = '1' then
         in_mode <= mode;
         in_ori <= ori;
         in_x <= unsigned(x_in);

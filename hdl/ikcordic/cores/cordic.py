@@ -275,7 +275,9 @@ class CordicPlan:
         # before the scaling x, y are codes of x +- y (|.| <= 2 FS): width + 2 bits
         depths.append(data("pre", e=False, xy=W + 2) + ctl("pre"))
         depths.append(data("msr", e=False, xy=W + 2) + self._shifts + ctl("msr"))
-        depths.append(data("scl") + ctl("scl"))
+        # scl_x, scl_y without the guard bits' zeros (a register of constant bits is left
+        # out of the synthesised netlist, and so of the VHDL): the first rotation adds them
+        depths.append(data("scl", xy=self.xy_width - self.cfg.guard_bits) + ctl("scl"))
         for k in range(len(self.stages)):
             depths.append(data(self.stage_prefix(k)) + ctl(self.stage_prefix(k)))
         MW = self.mult_width
@@ -622,7 +624,7 @@ class Cordic(wiring.Component):
         sx = _add_sub(p1, Mux(hv, p2, 0), 0)
         sy = _add_sub(Mux(hv, Mux(neg, p2, p1), 0), Mux(hv & neg, p1, p2), hv)
         with m.If(self.ce):
-            m.d.sync += [r["scl_x"].eq(sx << G), r["scl_y"].eq(sy << G),
+            m.d.sync += [r["scl_x"].eq(sx), r["scl_y"].eq(sy),
                          r["scl_z"].eq(Mux(hv, Mux(neg, z - lnj, z + lnj), z)),
                          # the operand shift of Post-Normalize: op_shift_c + the exponent
                          r["scl_e"].eq(opsh + r["msr_k"] + Mux(hv, j, 0)),
@@ -637,6 +639,8 @@ class Cordic(wiring.Component):
         for k, st in enumerate(p.stages):
             cur = p.stage_prefix(k)
             x, y, z = r[f"{prev}_x"], r[f"{prev}_y"], r[f"{prev}_z"]
+            if prev == "scl":       # the guard bits
+                x, y = x << self.cfg.guard_bits, y << self.cfg.guard_bits
             hyp, vec = r[f"{prev}_mode"], r[f"{prev}_ori"]
             # A rank without an iteration for the sample's mode passes it through, and a
             # sample with a domain error is frozen at 0 (its outputs are all 0): both as an
@@ -833,10 +837,11 @@ class _ModelRun:
         cls = self.vec.astype(np.int64) + 2 * self.hyp.astype(np.int64)
         se = np.asarray(p.op_shift)[cls] + k + np.where(hvs, j, 0)
         p1, p2 = X << k, Y << m_
-        sx = np.where(hvs, p1 + p2, p1) << G
-        sy = np.where(hvs, np.where(neg, p2 - p1, p1 - p2), p2) << G
+        sx = np.where(hvs, p1 + p2, p1)
+        sy = np.where(hvs, np.where(neg, p2 - p1, p1 - p2), p2)
         sz = np.where(hvs, np.where(neg, Z - lnj, Z + lnj), Z)
-        return self.put("scl", err, x=sx, y=sy, z=sz, e=se)
+        X, Y, Z, E = self.put("scl", err, x=sx, y=sy, z=sz, e=se)
+        return X << G, Y << G, Z, E                     # the guard bits
 
     def cordic_pipe(self, err, X, Y, Z, E):
         """CORDIC-Pipe: one micro-rotation per rank."""
