@@ -96,6 +96,7 @@ architecture rtl of ikcordic_top is
   signal arith_c_in_mux_11 : unsigned(15 downto 0);
   signal arith_c_in_mux_12 : unsigned(15 downto 0);
   signal arith_c_in_mux_13 : unsigned(15 downto 0);
+  signal arith_c_in_mux_14 : unsigned(15 downto 0);
   signal arith_c_in_next : unsigned(15 downto 0);
   signal arith_diff : unsigned(16 downto 0);
   signal arith_err : std_logic := '0';
@@ -183,105 +184,179 @@ architecture rtl of ikcordic_top is
   signal cordic_in_x : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_in_y : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_in_z : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_msr_a : unsigned(16 downto 0);
-  signal cordic_msr_b : unsigned(16 downto 0);
+  signal cordic_msr_cv : std_logic;
+  signal cordic_msr_cv_and : std_logic;
+  signal cordic_msr_cv_not : std_logic;
+  signal cordic_msr_d_xy : unsigned(6 downto 0);
+  signal cordic_msr_d_xy_not : unsigned(4 downto 0);
+  signal cordic_msr_d_yx : unsigned(6 downto 0);
+  signal cordic_msr_d_yx_not : unsigned(4 downto 0);
   signal cordic_msr_err : std_logic := '0';
+  signal cordic_msr_hv : std_logic;
+  signal cordic_msr_hv_and : std_logic;
   signal cordic_msr_j : unsigned(3 downto 0) := "0000";
-  signal cordic_msr_j_add : unsigned(1 downto 0);
-  signal cordic_msr_j_add_2 : unsigned(1 downto 0);
-  signal cordic_msr_j_add_3 : unsigned(2 downto 0);
-  signal cordic_msr_j_add_4 : unsigned(1 downto 0);
-  signal cordic_msr_j_add_5 : unsigned(1 downto 0);
-  signal cordic_msr_j_add_6 : unsigned(2 downto 0);
-  signal cordic_msr_j_add_7 : unsigned(3 downto 0);
-  signal cordic_msr_j_le : std_logic;
-  signal cordic_msr_j_le_2 : std_logic;
-  signal cordic_msr_j_le_3 : std_logic;
-  signal cordic_msr_j_le_4 : std_logic;
-  signal cordic_msr_j_le_5 : std_logic;
-  signal cordic_msr_j_le_6 : std_logic;
-  signal cordic_msr_j_le_7 : std_logic;
-  signal cordic_msr_j_le_8 : std_logic;
-  signal cordic_msr_j_le_9 : std_logic;
   signal cordic_msr_j_next : unsigned(3 downto 0);
-  signal cordic_msr_kc : unsigned(3 downto 0) := "0000";
-  signal cordic_msr_kc_add : unsigned(1 downto 0);
-  signal cordic_msr_kc_add_2 : unsigned(1 downto 0);
-  signal cordic_msr_kc_add_3 : unsigned(2 downto 0);
-  signal cordic_msr_kc_add_4 : unsigned(1 downto 0);
-  signal cordic_msr_kc_add_5 : unsigned(1 downto 0);
-  signal cordic_msr_kc_add_6 : unsigned(2 downto 0);
-  signal cordic_msr_kc_add_7 : unsigned(3 downto 0);
-  signal cordic_msr_kc_add_8 : unsigned(1 downto 0);
-  signal cordic_msr_kc_add_9 : unsigned(1 downto 0);
-  signal cordic_msr_kc_add_10 : unsigned(2 downto 0);
-  signal cordic_msr_kc_add_11 : unsigned(1 downto 0);
-  signal cordic_msr_kc_add_12 : unsigned(3 downto 0);
-  signal cordic_msr_kc_lt : std_logic;
-  signal cordic_msr_kc_lt_2 : std_logic;
-  signal cordic_msr_kc_lt_3 : std_logic;
-  signal cordic_msr_kc_lt_4 : std_logic;
-  signal cordic_msr_kc_lt_5 : std_logic;
-  signal cordic_msr_kc_lt_6 : std_logic;
-  signal cordic_msr_kc_lt_7 : std_logic;
-  signal cordic_msr_kc_lt_8 : std_logic;
-  signal cordic_msr_kc_lt_9 : std_logic;
-  signal cordic_msr_kc_lt_10 : std_logic;
-  signal cordic_msr_kc_lt_11 : std_logic;
-  signal cordic_msr_kc_lt_12 : std_logic;
-  signal cordic_msr_kc_lt_13 : std_logic;
-  signal cordic_msr_kc_lt_14 : std_logic;
-  signal cordic_msr_kc_next : unsigned(3 downto 0);
-  signal cordic_msr_kh : unsigned(3 downto 0) := "0000";
-  signal cordic_msr_kh_add : unsigned(1 downto 0);
-  signal cordic_msr_kh_add_2 : unsigned(1 downto 0);
-  signal cordic_msr_kh_add_3 : unsigned(2 downto 0);
-  signal cordic_msr_kh_add_4 : unsigned(1 downto 0);
-  signal cordic_msr_kh_add_5 : unsigned(1 downto 0);
-  signal cordic_msr_kh_add_6 : unsigned(2 downto 0);
-  signal cordic_msr_kh_add_7 : unsigned(3 downto 0);
-  signal cordic_msr_kh_add_8 : unsigned(1 downto 0);
-  signal cordic_msr_kh_add_9 : unsigned(1 downto 0);
-  signal cordic_msr_kh_add_10 : unsigned(2 downto 0);
-  signal cordic_msr_kh_add_11 : unsigned(1 downto 0);
-  signal cordic_msr_kh_add_12 : unsigned(2 downto 0);
-  signal cordic_msr_kh_add_13 : unsigned(3 downto 0);
-  signal cordic_msr_kh_lt : std_logic;
-  signal cordic_msr_kh_lt_2 : std_logic;
-  signal cordic_msr_kh_lt_3 : std_logic;
-  signal cordic_msr_kh_lt_4 : std_logic;
-  signal cordic_msr_kh_lt_5 : std_logic;
-  signal cordic_msr_kh_lt_6 : std_logic;
-  signal cordic_msr_kh_lt_7 : std_logic;
-  signal cordic_msr_kh_lt_8 : std_logic;
-  signal cordic_msr_kh_lt_9 : std_logic;
-  signal cordic_msr_kh_lt_10 : std_logic;
-  signal cordic_msr_kh_lt_11 : std_logic;
-  signal cordic_msr_kh_lt_12 : std_logic;
-  signal cordic_msr_kh_lt_13 : std_logic;
-  signal cordic_msr_kh_lt_14 : std_logic;
-  signal cordic_msr_kh_lt_15 : std_logic;
-  signal cordic_msr_kh_next : unsigned(3 downto 0);
+  signal cordic_msr_j_xy : unsigned(3 downto 0);
+  signal cordic_msr_j_yx : unsigned(3 downto 0);
+  signal cordic_msr_k : unsigned(3 downto 0) := "0000";
+  signal cordic_msr_k_mux : unsigned(3 downto 0);
+  signal cordic_msr_k_next : unsigned(3 downto 0);
+  signal cordic_msr_kc : unsigned(3 downto 0);
+  signal cordic_msr_kc_eq : std_logic;
+  signal cordic_msr_kc_eq_2 : std_logic;
+  signal cordic_msr_kc_eq_3 : std_logic;
+  signal cordic_msr_kc_eq_4 : std_logic;
+  signal cordic_msr_kc_eq_5 : std_logic;
+  signal cordic_msr_kc_eq_6 : std_logic;
+  signal cordic_msr_kc_eq_7 : std_logic;
+  signal cordic_msr_kc_eq_8 : std_logic;
+  signal cordic_msr_kc_eq_9 : std_logic;
+  signal cordic_msr_kc_eq_10 : std_logic;
+  signal cordic_msr_kc_eq_11 : std_logic;
+  signal cordic_msr_kc_eq_12 : std_logic;
+  signal cordic_msr_kc_eq_13 : std_logic;
+  signal cordic_msr_kc_eq_14 : std_logic;
+  signal cordic_msr_kc_eq_15 : std_logic;
+  signal cordic_msr_kc_eq_16 : std_logic;
+  signal cordic_msr_kc_eq_17 : std_logic;
+  signal cordic_msr_kc_eq_18 : std_logic;
+  signal cordic_msr_kc_eq_19 : std_logic;
+  signal cordic_msr_kc_eq_20 : std_logic;
+  signal cordic_msr_kc_eq_21 : std_logic;
+  signal cordic_msr_kc_eq_22 : std_logic;
+  signal cordic_msr_kc_eq_23 : std_logic;
+  signal cordic_msr_kc_eq_24 : std_logic;
+  signal cordic_msr_kc_eq_25 : std_logic;
+  signal cordic_msr_kc_eq_26 : std_logic;
+  signal cordic_msr_kc_eq_27 : std_logic;
+  signal cordic_msr_kc_eq_28 : std_logic;
+  signal cordic_msr_kc_eq_29 : std_logic;
+  signal cordic_msr_kc_eq_30 : std_logic;
+  signal cordic_msr_kc_eq_31 : std_logic;
+  signal cordic_msr_kc_reduce_or : std_logic;
+  signal cordic_msr_kh_xy : unsigned(3 downto 0);
+  signal cordic_msr_kh_xy_eq : std_logic;
+  signal cordic_msr_kh_xy_eq_2 : std_logic;
+  signal cordic_msr_kh_xy_eq_3 : std_logic;
+  signal cordic_msr_kh_xy_eq_4 : std_logic;
+  signal cordic_msr_kh_xy_eq_5 : std_logic;
+  signal cordic_msr_kh_xy_eq_6 : std_logic;
+  signal cordic_msr_kh_xy_eq_7 : std_logic;
+  signal cordic_msr_kh_xy_eq_8 : std_logic;
+  signal cordic_msr_kh_xy_eq_9 : std_logic;
+  signal cordic_msr_kh_xy_eq_10 : std_logic;
+  signal cordic_msr_kh_xy_eq_11 : std_logic;
+  signal cordic_msr_kh_xy_eq_12 : std_logic;
+  signal cordic_msr_kh_xy_eq_13 : std_logic;
+  signal cordic_msr_kh_xy_eq_14 : std_logic;
+  signal cordic_msr_kh_xy_eq_15 : std_logic;
+  signal cordic_msr_kh_xy_eq_16 : std_logic;
+  signal cordic_msr_kh_xy_eq_17 : std_logic;
+  signal cordic_msr_kh_xy_eq_18 : std_logic;
+  signal cordic_msr_kh_xy_eq_19 : std_logic;
+  signal cordic_msr_kh_xy_eq_20 : std_logic;
+  signal cordic_msr_kh_xy_eq_21 : std_logic;
+  signal cordic_msr_kh_xy_eq_22 : std_logic;
+  signal cordic_msr_kh_xy_eq_23 : std_logic;
+  signal cordic_msr_kh_xy_eq_24 : std_logic;
+  signal cordic_msr_kh_xy_eq_25 : std_logic;
+  signal cordic_msr_kh_xy_eq_26 : std_logic;
+  signal cordic_msr_kh_xy_eq_27 : std_logic;
+  signal cordic_msr_kh_xy_eq_28 : std_logic;
+  signal cordic_msr_kh_xy_eq_29 : std_logic;
+  signal cordic_msr_kh_xy_eq_30 : std_logic;
+  signal cordic_msr_kh_xy_eq_31 : std_logic;
+  signal cordic_msr_kh_xy_reduce_or : std_logic;
+  signal cordic_msr_kh_yx : unsigned(3 downto 0);
+  signal cordic_msr_kh_yx_eq : std_logic;
+  signal cordic_msr_kh_yx_eq_2 : std_logic;
+  signal cordic_msr_kh_yx_eq_3 : std_logic;
+  signal cordic_msr_kh_yx_eq_4 : std_logic;
+  signal cordic_msr_kh_yx_eq_5 : std_logic;
+  signal cordic_msr_kh_yx_eq_6 : std_logic;
+  signal cordic_msr_kh_yx_eq_7 : std_logic;
+  signal cordic_msr_kh_yx_eq_8 : std_logic;
+  signal cordic_msr_kh_yx_eq_9 : std_logic;
+  signal cordic_msr_kh_yx_eq_10 : std_logic;
+  signal cordic_msr_kh_yx_eq_11 : std_logic;
+  signal cordic_msr_kh_yx_eq_12 : std_logic;
+  signal cordic_msr_kh_yx_eq_13 : std_logic;
+  signal cordic_msr_kh_yx_eq_14 : std_logic;
+  signal cordic_msr_kh_yx_eq_15 : std_logic;
+  signal cordic_msr_kh_yx_eq_16 : std_logic;
+  signal cordic_msr_kh_yx_eq_17 : std_logic;
+  signal cordic_msr_kh_yx_eq_18 : std_logic;
+  signal cordic_msr_kh_yx_eq_19 : std_logic;
+  signal cordic_msr_kh_yx_eq_20 : std_logic;
+  signal cordic_msr_kh_yx_eq_21 : std_logic;
+  signal cordic_msr_kh_yx_eq_22 : std_logic;
+  signal cordic_msr_kh_yx_eq_23 : std_logic;
+  signal cordic_msr_kh_yx_eq_24 : std_logic;
+  signal cordic_msr_kh_yx_eq_25 : std_logic;
+  signal cordic_msr_kh_yx_eq_26 : std_logic;
+  signal cordic_msr_kh_yx_eq_27 : std_logic;
+  signal cordic_msr_kh_yx_eq_28 : std_logic;
+  signal cordic_msr_kh_yx_eq_29 : std_logic;
+  signal cordic_msr_kh_yx_eq_30 : std_logic;
+  signal cordic_msr_kh_yx_eq_31 : std_logic;
+  signal cordic_msr_kh_yx_reduce_or : std_logic;
   signal cordic_msr_mag : unsigned(16 downto 0);
-  signal cordic_msr_mag_lt : std_logic;
-  signal cordic_msr_mag_lt_2 : std_logic;
   signal cordic_msr_mag_mux : unsigned(16 downto 0);
   signal cordic_msr_mag_mux_2 : unsigned(16 downto 0);
-  signal cordic_msr_mag_neg : unsigned(16 downto 0);
-  signal cordic_msr_mag_neg_2 : unsigned(16 downto 0);
+  signal cordic_msr_mag_not : unsigned(16 downto 0);
+  signal cordic_msr_mag_not_2 : unsigned(16 downto 0);
   signal cordic_msr_mode : std_logic := '0';
+  signal cordic_msr_msb_mag_any : std_logic;
+  signal cordic_msr_msb_mag_any_or : std_logic;
+  signal cordic_msr_msb_mag_any_or_2 : std_logic;
+  signal cordic_msr_msb_mag_any_or_3 : std_logic;
+  signal cordic_msr_msb_mag_any_or_4 : std_logic;
+  signal cordic_msr_msb_mag_mux : unsigned(1 downto 0);
+  signal cordic_msr_msb_mag_mux_2 : unsigned(1 downto 0);
+  signal cordic_msr_msb_mag_mux_3 : unsigned(2 downto 0);
+  signal cordic_msr_msb_mag_mux_4 : unsigned(1 downto 0);
+  signal cordic_msr_msb_mag_mux_5 : unsigned(1 downto 0);
+  signal cordic_msr_msb_mag_mux_6 : unsigned(2 downto 0);
+  signal cordic_msr_msb_mag_mux_7 : unsigned(3 downto 0);
+  signal cordic_msr_msb_mag_pos : unsigned(4 downto 0);
+  signal cordic_msr_msb_x_any : std_logic;
+  signal cordic_msr_msb_x_any_or : std_logic;
+  signal cordic_msr_msb_x_any_or_2 : std_logic;
+  signal cordic_msr_msb_x_any_or_3 : std_logic;
+  signal cordic_msr_msb_x_any_or_4 : std_logic;
+  signal cordic_msr_msb_x_mux : unsigned(1 downto 0);
+  signal cordic_msr_msb_x_mux_2 : unsigned(1 downto 0);
+  signal cordic_msr_msb_x_mux_3 : unsigned(2 downto 0);
+  signal cordic_msr_msb_x_mux_4 : unsigned(1 downto 0);
+  signal cordic_msr_msb_x_mux_5 : unsigned(1 downto 0);
+  signal cordic_msr_msb_x_mux_6 : unsigned(2 downto 0);
+  signal cordic_msr_msb_x_mux_7 : unsigned(3 downto 0);
+  signal cordic_msr_msb_x_pos : unsigned(4 downto 0);
+  signal cordic_msr_msb_y_any : std_logic;
+  signal cordic_msr_msb_y_any_or : std_logic;
+  signal cordic_msr_msb_y_any_or_2 : std_logic;
+  signal cordic_msr_msb_y_any_or_3 : std_logic;
+  signal cordic_msr_msb_y_any_or_4 : std_logic;
+  signal cordic_msr_msb_y_mux : unsigned(1 downto 0);
+  signal cordic_msr_msb_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_msr_msb_y_mux_3 : unsigned(2 downto 0);
+  signal cordic_msr_msb_y_mux_4 : unsigned(1 downto 0);
+  signal cordic_msr_msb_y_mux_5 : unsigned(1 downto 0);
+  signal cordic_msr_msb_y_mux_6 : unsigned(2 downto 0);
+  signal cordic_msr_msb_y_mux_7 : unsigned(3 downto 0);
+  signal cordic_msr_msb_y_pos : unsigned(4 downto 0);
   signal cordic_msr_neg : std_logic := '0';
   signal cordic_msr_ori : std_logic := '0';
   signal cordic_msr_u_smaller : std_logic;
   signal cordic_msr_vld : std_logic := '0';
-  signal cordic_msr_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_msr_y : unsigned(22 downto 0) := "00000000000000000000000";
+  signal cordic_msr_x : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_msr_x_next : unsigned(17 downto 0);
+  signal cordic_msr_y : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_msr_y_next : unsigned(17 downto 0);
   signal cordic_msr_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_mul_err : std_logic := '0';
-  signal cordic_mul_err_next : std_logic;
-  signal cordic_mul_err_or : std_logic;
+  signal cordic_mul_mode : std_logic := '0';
   signal cordic_mul_ori : std_logic := '0';
-  signal cordic_mul_t : unsigned(5 downto 0) := "000000";
   signal cordic_mul_vld : std_logic := '0';
   signal cordic_mul_x : unsigned(35 downto 0) := "000000000000000000000000000000000000";
   signal cordic_mul_x_next : unsigned(35 downto 0);
@@ -289,34 +364,6 @@ architecture rtl of ikcordic_top is
   signal cordic_mul_y_next : unsigned(35 downto 0);
   signal cordic_mul_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_nd : std_logic;
-  signal cordic_norm_opx : unsigned(17 downto 0);
-  signal cordic_norm_opx_mux : unsigned(17 downto 0);
-  signal cordic_norm_opx_mux_2 : unsigned(17 downto 0);
-  signal cordic_norm_opx_mux_3 : unsigned(17 downto 0);
-  signal cordic_norm_opx_mux_4 : unsigned(17 downto 0);
-  signal cordic_norm_opx_mux_5 : unsigned(17 downto 0);
-  signal cordic_norm_opx_mux_6 : unsigned(17 downto 0);
-  signal cordic_norm_opy : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_2 : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_3 : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_4 : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_5 : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_6 : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_7 : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_8 : unsigned(17 downto 0);
-  signal cordic_norm_opy_mux_9 : unsigned(17 downto 0);
-  signal cordic_norm_ovx : std_logic;
-  signal cordic_norm_ovx_or : std_logic;
-  signal cordic_norm_ovx_or_2 : std_logic;
-  signal cordic_norm_ovx_or_3 : std_logic;
-  signal cordic_norm_ovy : std_logic;
-  signal cordic_norm_ovy_and : std_logic;
-  signal cordic_norm_ovy_and_2 : std_logic;
-  signal cordic_norm_ovy_and_3 : std_logic;
-  signal cordic_norm_ovy_or : std_logic;
-  signal cordic_norm_ovy_or_2 : std_logic;
-  signal cordic_norm_ovy_or_3 : std_logic;
   signal cordic_norm_sat : std_logic;
   signal cordic_norm_sat_and : std_logic;
   signal cordic_norm_sat_and_2 : std_logic;
@@ -325,9 +372,6 @@ architecture rtl of ikcordic_top is
   signal cordic_norm_sat_or_2 : std_logic;
   signal cordic_norm_sat_or_3 : std_logic;
   signal cordic_norm_sat_or_4 : std_logic;
-  signal cordic_norm_t1 : unsigned(5 downto 0);
-  signal cordic_norm_t1_add : unsigned(5 downto 0);
-  signal cordic_norm_t1_add_2 : unsigned(5 downto 0);
   signal cordic_norm_xo : unsigned(15 downto 0);
   signal cordic_norm_xo_mux : unsigned(15 downto 0);
   signal cordic_norm_yo : unsigned(15 downto 0);
@@ -336,10 +380,47 @@ architecture rtl of ikcordic_top is
   signal cordic_norm_zo : unsigned(15 downto 0);
   signal cordic_norm_zo_mux : unsigned(15 downto 0);
   signal cordic_norm_zo_mux_2 : unsigned(15 downto 0);
+  signal cordic_op_err : std_logic := '0';
+  signal cordic_op_err_next : std_logic;
+  signal cordic_op_err_or : std_logic;
+  signal cordic_op_mode : std_logic := '0';
+  signal cordic_op_ori : std_logic := '0';
+  signal cordic_op_ovx : std_logic;
+  signal cordic_op_ovx_eq : std_logic;
+  signal cordic_op_ovx_eq_2 : std_logic;
+  signal cordic_op_ovx_gt : std_logic;
+  signal cordic_op_ovx_gt_2 : std_logic;
+  signal cordic_op_ovx_gt_3 : std_logic;
+  signal cordic_op_ovx_lt : std_logic;
+  signal cordic_op_ovx_lt_2 : std_logic;
+  signal cordic_op_ovx_lt_3 : std_logic;
+  signal cordic_op_ovx_or : std_logic;
+  signal cordic_op_ovx_or_2 : std_logic;
+  signal cordic_op_ovx_or_3 : std_logic;
+  signal cordic_op_ovx_reduce_or : std_logic;
+  signal cordic_op_ovy : std_logic;
+  signal cordic_op_ovy_or : std_logic;
+  signal cordic_op_ovy_or_2 : std_logic;
+  signal cordic_op_vld : std_logic := '0';
+  signal cordic_op_vy : unsigned(17 downto 0);
+  signal cordic_op_vy_mux : unsigned(17 downto 0);
+  signal cordic_op_vy_mux_2 : unsigned(17 downto 0);
+  signal cordic_op_vy_mux_3 : unsigned(17 downto 0);
+  signal cordic_op_vy_mux_4 : unsigned(17 downto 0);
+  signal cordic_op_x : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_op_x_add : unsigned(18 downto 0);
+  signal cordic_op_x_mux : unsigned(17 downto 0);
+  signal cordic_op_x_next : unsigned(17 downto 0);
+  signal cordic_op_x_sshr : unsigned(18 downto 0);
+  signal cordic_op_y : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_op_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_pre_abs_y : unsigned(15 downto 0);
-  signal cordic_pre_abs_y_lt : std_logic;
+  signal cordic_pre_abs_y_neg : unsigned(15 downto 0);
   signal cordic_pre_dom_err : std_logic;
   signal cordic_pre_dom_err_and : std_logic;
+  signal cordic_pre_dom_err_eq : std_logic;
+  signal cordic_pre_dom_err_eq_2 : std_logic;
+  signal cordic_pre_dom_err_eq_3 : std_logic;
   signal cordic_pre_dom_err_ge : std_logic;
   signal cordic_pre_dom_err_gt : std_logic;
   signal cordic_pre_dom_err_gt_2 : std_logic;
@@ -353,533 +434,587 @@ architecture rtl of ikcordic_top is
   signal cordic_pre_dom_err_or_3 : std_logic;
   signal cordic_pre_err : std_logic := '0';
   signal cordic_pre_mode : std_logic := '0';
+  signal cordic_pre_nx : unsigned(16 downto 0);
   signal cordic_pre_ori : std_logic := '0';
+  signal cordic_pre_qa : std_logic;
+  signal cordic_pre_qa_gt : std_logic;
+  signal cordic_pre_qa_lt : std_logic;
+  signal cordic_pre_qa_or : std_logic;
+  signal cordic_pre_qb : std_logic;
+  signal cordic_pre_qb_not : std_logic;
   signal cordic_pre_vld : std_logic := '0';
-  signal cordic_pre_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_pre_x_add : unsigned(16 downto 0);
-  signal cordic_pre_x_mux : unsigned(22 downto 0);
-  signal cordic_pre_x_mux_2 : unsigned(22 downto 0);
-  signal cordic_pre_x_mux_3 : unsigned(22 downto 0);
-  signal cordic_pre_x_mux_4 : unsigned(22 downto 0);
-  signal cordic_pre_x_neg : unsigned(22 downto 0);
-  signal cordic_pre_x_next : unsigned(22 downto 0);
-  signal cordic_pre_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_pre_y_mux : unsigned(22 downto 0);
-  signal cordic_pre_y_mux_2 : unsigned(22 downto 0);
-  signal cordic_pre_y_mux_3 : unsigned(22 downto 0);
-  signal cordic_pre_y_mux_4 : unsigned(22 downto 0);
-  signal cordic_pre_y_neg : unsigned(22 downto 0);
-  signal cordic_pre_y_neg_2 : unsigned(16 downto 0);
-  signal cordic_pre_y_next : unsigned(22 downto 0);
-  signal cordic_pre_y_sub : unsigned(16 downto 0);
+  signal cordic_pre_x : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_pre_x_add : unsigned(18 downto 0);
+  signal cordic_pre_x_and : std_logic;
+  signal cordic_pre_x_mux : unsigned(16 downto 0);
+  signal cordic_pre_x_mux_2 : unsigned(15 downto 0);
+  signal cordic_pre_x_mux_3 : unsigned(1 downto 0);
+  signal cordic_pre_x_xor : unsigned(15 downto 0);
+  signal cordic_pre_y : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_pre_y_add : unsigned(18 downto 0);
+  signal cordic_pre_y_and : std_logic;
+  signal cordic_pre_y_mux : unsigned(16 downto 0);
+  signal cordic_pre_y_mux_2 : unsigned(16 downto 0);
+  signal cordic_pre_y_mux_3 : unsigned(1 downto 0);
+  signal cordic_pre_y_not : std_logic;
+  signal cordic_pre_y_xor : unsigned(15 downto 0);
   signal cordic_pre_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_pre_z_mux : unsigned(22 downto 0);
-  signal cordic_pre_z_mux_2 : unsigned(22 downto 0);
-  signal cordic_pre_z_mux_3 : unsigned(22 downto 0);
-  signal cordic_pre_z_mux_4 : unsigned(22 downto 0);
   signal cordic_pre_z_next : unsigned(22 downto 0);
-  signal cordic_pre_z_reduce_or : std_logic;
+  signal cordic_pre_zc : unsigned(22 downto 0);
+  signal cordic_pre_zc_eq : std_logic;
+  signal cordic_pre_zc_eq_2 : std_logic;
+  signal cordic_pre_zc_eq_3 : std_logic;
+  signal cordic_pre_zc_eq_4 : std_logic;
+  signal cordic_pre_zc_eq_5 : std_logic;
+  signal cordic_pre_zc_eq_6 : std_logic;
+  signal cordic_pre_zc_eq_7 : std_logic;
+  signal cordic_pre_zc_reduce_or : std_logic;
   signal cordic_rdy : std_logic := '0';
+  signal cordic_s00_act : std_logic;
   signal cordic_s00_e : unsigned(4 downto 0) := "00000";
   signal cordic_s00_err : std_logic := '0';
-  signal cordic_s00_ge : std_logic;
-  signal cordic_s00_lt : std_logic;
   signal cordic_s00_mode : std_logic := '0';
+  signal cordic_s00_not : std_logic;
   signal cordic_s00_ori : std_logic := '0';
   signal cordic_s00_pos : std_logic;
   signal cordic_s00_vld : std_logic := '0';
   signal cordic_s00_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s00_x_add : unsigned(22 downto 0);
+  signal cordic_s00_x_add : unsigned(23 downto 0);
   signal cordic_s00_x_mux : unsigned(22 downto 0);
-  signal cordic_s00_x_next : unsigned(22 downto 0);
-  signal cordic_s00_x_not : std_logic;
-  signal cordic_s00_x_sub : unsigned(22 downto 0);
-  signal cordic_s00_x_xor : std_logic;
+  signal cordic_s00_x_mux_2 : unsigned(1 downto 0);
+  signal cordic_s00_x_xor : unsigned(22 downto 0);
   signal cordic_s00_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s00_y_add : unsigned(22 downto 0);
+  signal cordic_s00_y_add : unsigned(23 downto 0);
   signal cordic_s00_y_mux : unsigned(22 downto 0);
-  signal cordic_s00_y_next : unsigned(22 downto 0);
-  signal cordic_s00_y_sub : unsigned(22 downto 0);
+  signal cordic_s00_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s00_y_xor : unsigned(22 downto 0);
   signal cordic_s00_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s00_z_add : unsigned(22 downto 0);
-  signal cordic_s00_z_mux : unsigned(22 downto 0);
-  signal cordic_s00_z_next : unsigned(22 downto 0);
-  signal cordic_s00_z_sub : unsigned(22 downto 0);
+  signal cordic_s00_z_add : unsigned(23 downto 0);
+  signal cordic_s00_z_mux : unsigned(16 downto 0);
+  signal cordic_s00_z_mux_2 : unsigned(16 downto 0);
+  signal cordic_s00_z_mux_3 : unsigned(1 downto 0);
+  signal cordic_s00_z_xor : unsigned(17 downto 0);
+  signal cordic_s01_act : std_logic;
   signal cordic_s01_e : unsigned(4 downto 0) := "00000";
   signal cordic_s01_err : std_logic := '0';
-  signal cordic_s01_ge : std_logic;
-  signal cordic_s01_lt : std_logic;
   signal cordic_s01_mode : std_logic := '0';
+  signal cordic_s01_not : std_logic;
   signal cordic_s01_ori : std_logic := '0';
   signal cordic_s01_pos : std_logic;
   signal cordic_s01_vld : std_logic := '0';
   signal cordic_s01_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s01_x_add : unsigned(22 downto 0);
+  signal cordic_s01_x_add : unsigned(23 downto 0);
+  signal cordic_s01_x_and : std_logic;
   signal cordic_s01_x_mux : unsigned(22 downto 0);
-  signal cordic_s01_x_next : unsigned(22 downto 0);
-  signal cordic_s01_x_not : std_logic;
-  signal cordic_s01_x_sub : unsigned(22 downto 0);
+  signal cordic_s01_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s01_x_xor : std_logic;
+  signal cordic_s01_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s01_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s01_y_add : unsigned(22 downto 0);
+  signal cordic_s01_y_add : unsigned(23 downto 0);
+  signal cordic_s01_y_and : std_logic;
   signal cordic_s01_y_mux : unsigned(22 downto 0);
-  signal cordic_s01_y_next : unsigned(22 downto 0);
-  signal cordic_s01_y_sub : unsigned(22 downto 0);
+  signal cordic_s01_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s01_y_xor : std_logic;
+  signal cordic_s01_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s01_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s01_z_add : unsigned(22 downto 0);
-  signal cordic_s01_z_mux : unsigned(22 downto 0);
-  signal cordic_s01_z_next : unsigned(22 downto 0);
-  signal cordic_s01_z_sub : unsigned(22 downto 0);
+  signal cordic_s01_z_add : unsigned(23 downto 0);
+  signal cordic_s01_z_mux : unsigned(15 downto 0);
+  signal cordic_s01_z_mux_2 : unsigned(15 downto 0);
+  signal cordic_s01_z_mux_3 : unsigned(1 downto 0);
+  signal cordic_s01_z_xor : unsigned(16 downto 0);
+  signal cordic_s02_act : std_logic;
   signal cordic_s02_e : unsigned(4 downto 0) := "00000";
   signal cordic_s02_err : std_logic := '0';
-  signal cordic_s02_ge : std_logic;
-  signal cordic_s02_lt : std_logic;
   signal cordic_s02_mode : std_logic := '0';
+  signal cordic_s02_not : std_logic;
   signal cordic_s02_ori : std_logic := '0';
   signal cordic_s02_pos : std_logic;
   signal cordic_s02_vld : std_logic := '0';
   signal cordic_s02_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s02_x_add : unsigned(22 downto 0);
+  signal cordic_s02_x_add : unsigned(23 downto 0);
+  signal cordic_s02_x_and : std_logic;
   signal cordic_s02_x_mux : unsigned(22 downto 0);
-  signal cordic_s02_x_next : unsigned(22 downto 0);
-  signal cordic_s02_x_not : std_logic;
-  signal cordic_s02_x_sub : unsigned(22 downto 0);
+  signal cordic_s02_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s02_x_xor : std_logic;
+  signal cordic_s02_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s02_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s02_y_add : unsigned(22 downto 0);
+  signal cordic_s02_y_add : unsigned(23 downto 0);
+  signal cordic_s02_y_and : std_logic;
   signal cordic_s02_y_mux : unsigned(22 downto 0);
-  signal cordic_s02_y_next : unsigned(22 downto 0);
-  signal cordic_s02_y_sub : unsigned(22 downto 0);
+  signal cordic_s02_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s02_y_xor : std_logic;
+  signal cordic_s02_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s02_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s02_z_add : unsigned(22 downto 0);
-  signal cordic_s02_z_mux : unsigned(22 downto 0);
-  signal cordic_s02_z_next : unsigned(22 downto 0);
-  signal cordic_s02_z_sub : unsigned(22 downto 0);
+  signal cordic_s02_z_add : unsigned(23 downto 0);
+  signal cordic_s02_z_mux : unsigned(14 downto 0);
+  signal cordic_s02_z_mux_2 : unsigned(14 downto 0);
+  signal cordic_s02_z_mux_3 : unsigned(1 downto 0);
+  signal cordic_s02_z_xor : unsigned(15 downto 0);
+  signal cordic_s03_act : std_logic;
   signal cordic_s03_e : unsigned(4 downto 0) := "00000";
   signal cordic_s03_err : std_logic := '0';
-  signal cordic_s03_ge : std_logic;
-  signal cordic_s03_lt : std_logic;
   signal cordic_s03_mode : std_logic := '0';
+  signal cordic_s03_not : std_logic;
   signal cordic_s03_ori : std_logic := '0';
   signal cordic_s03_pos : std_logic;
   signal cordic_s03_vld : std_logic := '0';
   signal cordic_s03_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s03_x_add : unsigned(22 downto 0);
+  signal cordic_s03_x_add : unsigned(23 downto 0);
+  signal cordic_s03_x_and : std_logic;
   signal cordic_s03_x_mux : unsigned(22 downto 0);
-  signal cordic_s03_x_next : unsigned(22 downto 0);
-  signal cordic_s03_x_not : std_logic;
-  signal cordic_s03_x_sub : unsigned(22 downto 0);
+  signal cordic_s03_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s03_x_xor : std_logic;
+  signal cordic_s03_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s03_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s03_y_add : unsigned(22 downto 0);
+  signal cordic_s03_y_add : unsigned(23 downto 0);
+  signal cordic_s03_y_and : std_logic;
   signal cordic_s03_y_mux : unsigned(22 downto 0);
-  signal cordic_s03_y_next : unsigned(22 downto 0);
-  signal cordic_s03_y_sub : unsigned(22 downto 0);
+  signal cordic_s03_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s03_y_xor : std_logic;
+  signal cordic_s03_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s03_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s03_z_add : unsigned(22 downto 0);
-  signal cordic_s03_z_mux : unsigned(22 downto 0);
-  signal cordic_s03_z_next : unsigned(22 downto 0);
-  signal cordic_s03_z_sub : unsigned(22 downto 0);
+  signal cordic_s03_z_add : unsigned(23 downto 0);
+  signal cordic_s03_z_mux : unsigned(13 downto 0);
+  signal cordic_s03_z_mux_2 : unsigned(13 downto 0);
+  signal cordic_s03_z_mux_3 : unsigned(1 downto 0);
+  signal cordic_s03_z_xor : unsigned(14 downto 0);
+  signal cordic_s04_act : std_logic;
+  signal cordic_s04_act_not : std_logic;
   signal cordic_s04_e : unsigned(4 downto 0) := "00000";
   signal cordic_s04_err : std_logic := '0';
-  signal cordic_s04_ge : std_logic;
-  signal cordic_s04_lt : std_logic;
   signal cordic_s04_mode : std_logic := '0';
+  signal cordic_s04_not : std_logic;
   signal cordic_s04_ori : std_logic := '0';
   signal cordic_s04_pos : std_logic;
   signal cordic_s04_vld : std_logic := '0';
   signal cordic_s04_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s04_x_add : unsigned(22 downto 0);
+  signal cordic_s04_x_add : unsigned(23 downto 0);
+  signal cordic_s04_x_and : std_logic;
   signal cordic_s04_x_mux : unsigned(22 downto 0);
-  signal cordic_s04_x_next : unsigned(22 downto 0);
-  signal cordic_s04_x_not : std_logic;
-  signal cordic_s04_x_sub : unsigned(22 downto 0);
+  signal cordic_s04_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s04_x_xor : std_logic;
+  signal cordic_s04_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s04_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s04_y_add : unsigned(22 downto 0);
+  signal cordic_s04_y_add : unsigned(23 downto 0);
+  signal cordic_s04_y_and : std_logic;
   signal cordic_s04_y_mux : unsigned(22 downto 0);
-  signal cordic_s04_y_next : unsigned(22 downto 0);
-  signal cordic_s04_y_sub : unsigned(22 downto 0);
+  signal cordic_s04_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s04_y_xor : std_logic;
+  signal cordic_s04_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s04_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s04_z_add : unsigned(22 downto 0);
-  signal cordic_s04_z_mux : unsigned(22 downto 0);
-  signal cordic_s04_z_next : unsigned(22 downto 0);
-  signal cordic_s04_z_sub : unsigned(22 downto 0);
+  signal cordic_s04_z_add : unsigned(23 downto 0);
+  signal cordic_s04_z_mux : unsigned(13 downto 0);
+  signal cordic_s04_z_mux_2 : unsigned(13 downto 0);
+  signal cordic_s04_z_mux_3 : unsigned(1 downto 0);
+  signal cordic_s04_z_xor : unsigned(14 downto 0);
+  signal cordic_s05_act : std_logic;
   signal cordic_s05_e : unsigned(4 downto 0) := "00000";
   signal cordic_s05_err : std_logic := '0';
-  signal cordic_s05_ge : std_logic;
-  signal cordic_s05_lt : std_logic;
   signal cordic_s05_mode : std_logic := '0';
+  signal cordic_s05_not : std_logic;
   signal cordic_s05_ori : std_logic := '0';
   signal cordic_s05_pos : std_logic;
   signal cordic_s05_vld : std_logic := '0';
   signal cordic_s05_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s05_x_add : unsigned(22 downto 0);
+  signal cordic_s05_x_add : unsigned(23 downto 0);
+  signal cordic_s05_x_and : std_logic;
   signal cordic_s05_x_mux : unsigned(22 downto 0);
-  signal cordic_s05_x_next : unsigned(22 downto 0);
-  signal cordic_s05_x_not : std_logic;
-  signal cordic_s05_x_sub : unsigned(22 downto 0);
+  signal cordic_s05_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s05_x_xor : std_logic;
+  signal cordic_s05_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s05_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s05_y_add : unsigned(22 downto 0);
+  signal cordic_s05_y_add : unsigned(23 downto 0);
+  signal cordic_s05_y_and : std_logic;
   signal cordic_s05_y_mux : unsigned(22 downto 0);
-  signal cordic_s05_y_next : unsigned(22 downto 0);
-  signal cordic_s05_y_sub : unsigned(22 downto 0);
+  signal cordic_s05_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s05_y_xor : std_logic;
+  signal cordic_s05_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s05_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s05_z_add : unsigned(22 downto 0);
-  signal cordic_s05_z_mux : unsigned(22 downto 0);
-  signal cordic_s05_z_next : unsigned(22 downto 0);
-  signal cordic_s05_z_sub : unsigned(22 downto 0);
+  signal cordic_s05_z_add : unsigned(23 downto 0);
+  signal cordic_s05_z_mux : unsigned(12 downto 0);
+  signal cordic_s05_z_mux_2 : unsigned(12 downto 0);
+  signal cordic_s05_z_mux_3 : unsigned(1 downto 0);
+  signal cordic_s05_z_xor : unsigned(13 downto 0);
+  signal cordic_s06_act : std_logic;
   signal cordic_s06_e : unsigned(4 downto 0) := "00000";
   signal cordic_s06_err : std_logic := '0';
-  signal cordic_s06_ge : std_logic;
-  signal cordic_s06_lt : std_logic;
   signal cordic_s06_mode : std_logic := '0';
+  signal cordic_s06_not : std_logic;
   signal cordic_s06_ori : std_logic := '0';
   signal cordic_s06_pos : std_logic;
   signal cordic_s06_vld : std_logic := '0';
   signal cordic_s06_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s06_x_add : unsigned(22 downto 0);
+  signal cordic_s06_x_add : unsigned(23 downto 0);
+  signal cordic_s06_x_and : std_logic;
   signal cordic_s06_x_mux : unsigned(22 downto 0);
-  signal cordic_s06_x_next : unsigned(22 downto 0);
-  signal cordic_s06_x_not : std_logic;
-  signal cordic_s06_x_sub : unsigned(22 downto 0);
+  signal cordic_s06_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s06_x_xor : std_logic;
+  signal cordic_s06_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s06_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s06_y_add : unsigned(22 downto 0);
+  signal cordic_s06_y_add : unsigned(23 downto 0);
+  signal cordic_s06_y_and : std_logic;
   signal cordic_s06_y_mux : unsigned(22 downto 0);
-  signal cordic_s06_y_next : unsigned(22 downto 0);
-  signal cordic_s06_y_sub : unsigned(22 downto 0);
+  signal cordic_s06_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s06_y_xor : std_logic;
+  signal cordic_s06_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s06_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s06_z_add : unsigned(22 downto 0);
-  signal cordic_s06_z_mux : unsigned(22 downto 0);
-  signal cordic_s06_z_next : unsigned(22 downto 0);
-  signal cordic_s06_z_sub : unsigned(22 downto 0);
+  signal cordic_s06_z_add : unsigned(23 downto 0);
+  signal cordic_s06_z_mux : unsigned(11 downto 0);
+  signal cordic_s06_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s06_z_xor : unsigned(12 downto 0);
+  signal cordic_s07_act : std_logic;
   signal cordic_s07_e : unsigned(4 downto 0) := "00000";
   signal cordic_s07_err : std_logic := '0';
-  signal cordic_s07_ge : std_logic;
-  signal cordic_s07_lt : std_logic;
   signal cordic_s07_mode : std_logic := '0';
+  signal cordic_s07_not : std_logic;
   signal cordic_s07_ori : std_logic := '0';
   signal cordic_s07_pos : std_logic;
   signal cordic_s07_vld : std_logic := '0';
   signal cordic_s07_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s07_x_add : unsigned(22 downto 0);
+  signal cordic_s07_x_add : unsigned(23 downto 0);
+  signal cordic_s07_x_and : std_logic;
   signal cordic_s07_x_mux : unsigned(22 downto 0);
-  signal cordic_s07_x_next : unsigned(22 downto 0);
-  signal cordic_s07_x_not : std_logic;
-  signal cordic_s07_x_sub : unsigned(22 downto 0);
+  signal cordic_s07_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s07_x_xor : std_logic;
+  signal cordic_s07_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s07_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s07_y_add : unsigned(22 downto 0);
+  signal cordic_s07_y_add : unsigned(23 downto 0);
+  signal cordic_s07_y_and : std_logic;
   signal cordic_s07_y_mux : unsigned(22 downto 0);
-  signal cordic_s07_y_next : unsigned(22 downto 0);
-  signal cordic_s07_y_sub : unsigned(22 downto 0);
+  signal cordic_s07_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s07_y_xor : std_logic;
+  signal cordic_s07_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s07_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s07_z_add : unsigned(22 downto 0);
-  signal cordic_s07_z_mux : unsigned(22 downto 0);
-  signal cordic_s07_z_next : unsigned(22 downto 0);
-  signal cordic_s07_z_sub : unsigned(22 downto 0);
+  signal cordic_s07_z_add : unsigned(23 downto 0);
+  signal cordic_s07_z_mux : unsigned(10 downto 0);
+  signal cordic_s07_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s07_z_xor : unsigned(11 downto 0);
+  signal cordic_s08_act : std_logic;
   signal cordic_s08_e : unsigned(4 downto 0) := "00000";
   signal cordic_s08_err : std_logic := '0';
-  signal cordic_s08_ge : std_logic;
-  signal cordic_s08_lt : std_logic;
   signal cordic_s08_mode : std_logic := '0';
+  signal cordic_s08_not : std_logic;
   signal cordic_s08_ori : std_logic := '0';
   signal cordic_s08_pos : std_logic;
   signal cordic_s08_vld : std_logic := '0';
   signal cordic_s08_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s08_x_add : unsigned(22 downto 0);
+  signal cordic_s08_x_add : unsigned(23 downto 0);
+  signal cordic_s08_x_and : std_logic;
   signal cordic_s08_x_mux : unsigned(22 downto 0);
-  signal cordic_s08_x_next : unsigned(22 downto 0);
-  signal cordic_s08_x_not : std_logic;
-  signal cordic_s08_x_sub : unsigned(22 downto 0);
+  signal cordic_s08_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s08_x_xor : std_logic;
+  signal cordic_s08_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s08_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s08_y_add : unsigned(22 downto 0);
+  signal cordic_s08_y_add : unsigned(23 downto 0);
+  signal cordic_s08_y_and : std_logic;
   signal cordic_s08_y_mux : unsigned(22 downto 0);
-  signal cordic_s08_y_next : unsigned(22 downto 0);
-  signal cordic_s08_y_sub : unsigned(22 downto 0);
+  signal cordic_s08_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s08_y_xor : std_logic;
+  signal cordic_s08_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s08_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s08_z_add : unsigned(22 downto 0);
-  signal cordic_s08_z_mux : unsigned(22 downto 0);
-  signal cordic_s08_z_next : unsigned(22 downto 0);
-  signal cordic_s08_z_sub : unsigned(22 downto 0);
+  signal cordic_s08_z_add : unsigned(23 downto 0);
+  signal cordic_s08_z_mux : unsigned(9 downto 0);
+  signal cordic_s08_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s08_z_xor : unsigned(10 downto 0);
+  signal cordic_s09_act : std_logic;
   signal cordic_s09_e : unsigned(4 downto 0) := "00000";
   signal cordic_s09_err : std_logic := '0';
-  signal cordic_s09_ge : std_logic;
-  signal cordic_s09_lt : std_logic;
   signal cordic_s09_mode : std_logic := '0';
+  signal cordic_s09_not : std_logic;
   signal cordic_s09_ori : std_logic := '0';
   signal cordic_s09_pos : std_logic;
   signal cordic_s09_vld : std_logic := '0';
   signal cordic_s09_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s09_x_add : unsigned(22 downto 0);
+  signal cordic_s09_x_add : unsigned(23 downto 0);
+  signal cordic_s09_x_and : std_logic;
   signal cordic_s09_x_mux : unsigned(22 downto 0);
-  signal cordic_s09_x_next : unsigned(22 downto 0);
-  signal cordic_s09_x_not : std_logic;
-  signal cordic_s09_x_sub : unsigned(22 downto 0);
+  signal cordic_s09_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s09_x_xor : std_logic;
+  signal cordic_s09_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s09_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s09_y_add : unsigned(22 downto 0);
+  signal cordic_s09_y_add : unsigned(23 downto 0);
+  signal cordic_s09_y_and : std_logic;
   signal cordic_s09_y_mux : unsigned(22 downto 0);
-  signal cordic_s09_y_next : unsigned(22 downto 0);
-  signal cordic_s09_y_sub : unsigned(22 downto 0);
+  signal cordic_s09_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s09_y_xor : std_logic;
+  signal cordic_s09_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s09_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s09_z_add : unsigned(22 downto 0);
-  signal cordic_s09_z_mux : unsigned(22 downto 0);
-  signal cordic_s09_z_next : unsigned(22 downto 0);
-  signal cordic_s09_z_sub : unsigned(22 downto 0);
+  signal cordic_s09_z_add : unsigned(23 downto 0);
+  signal cordic_s09_z_mux : unsigned(8 downto 0);
+  signal cordic_s09_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s09_z_xor : unsigned(9 downto 0);
+  signal cordic_s10_act : std_logic;
   signal cordic_s10_e : unsigned(4 downto 0) := "00000";
   signal cordic_s10_err : std_logic := '0';
-  signal cordic_s10_ge : std_logic;
-  signal cordic_s10_lt : std_logic;
   signal cordic_s10_mode : std_logic := '0';
+  signal cordic_s10_not : std_logic;
   signal cordic_s10_ori : std_logic := '0';
   signal cordic_s10_pos : std_logic;
   signal cordic_s10_vld : std_logic := '0';
   signal cordic_s10_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s10_x_add : unsigned(22 downto 0);
+  signal cordic_s10_x_add : unsigned(23 downto 0);
+  signal cordic_s10_x_and : std_logic;
   signal cordic_s10_x_mux : unsigned(22 downto 0);
-  signal cordic_s10_x_next : unsigned(22 downto 0);
-  signal cordic_s10_x_not : std_logic;
-  signal cordic_s10_x_sub : unsigned(22 downto 0);
+  signal cordic_s10_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s10_x_xor : std_logic;
+  signal cordic_s10_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s10_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s10_y_add : unsigned(22 downto 0);
+  signal cordic_s10_y_add : unsigned(23 downto 0);
+  signal cordic_s10_y_and : std_logic;
   signal cordic_s10_y_mux : unsigned(22 downto 0);
-  signal cordic_s10_y_next : unsigned(22 downto 0);
-  signal cordic_s10_y_sub : unsigned(22 downto 0);
+  signal cordic_s10_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s10_y_xor : std_logic;
+  signal cordic_s10_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s10_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s10_z_add : unsigned(22 downto 0);
-  signal cordic_s10_z_mux : unsigned(22 downto 0);
-  signal cordic_s10_z_next : unsigned(22 downto 0);
-  signal cordic_s10_z_sub : unsigned(22 downto 0);
+  signal cordic_s10_z_add : unsigned(23 downto 0);
+  signal cordic_s10_z_mux : unsigned(7 downto 0);
+  signal cordic_s10_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s10_z_xor : unsigned(8 downto 0);
+  signal cordic_s11_act : std_logic;
   signal cordic_s11_e : unsigned(4 downto 0) := "00000";
   signal cordic_s11_err : std_logic := '0';
-  signal cordic_s11_ge : std_logic;
-  signal cordic_s11_lt : std_logic;
   signal cordic_s11_mode : std_logic := '0';
+  signal cordic_s11_not : std_logic;
   signal cordic_s11_ori : std_logic := '0';
   signal cordic_s11_pos : std_logic;
   signal cordic_s11_vld : std_logic := '0';
   signal cordic_s11_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s11_x_add : unsigned(22 downto 0);
+  signal cordic_s11_x_add : unsigned(23 downto 0);
+  signal cordic_s11_x_and : std_logic;
   signal cordic_s11_x_mux : unsigned(22 downto 0);
-  signal cordic_s11_x_next : unsigned(22 downto 0);
-  signal cordic_s11_x_not : std_logic;
-  signal cordic_s11_x_sub : unsigned(22 downto 0);
+  signal cordic_s11_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s11_x_xor : std_logic;
+  signal cordic_s11_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s11_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s11_y_add : unsigned(22 downto 0);
+  signal cordic_s11_y_add : unsigned(23 downto 0);
+  signal cordic_s11_y_and : std_logic;
   signal cordic_s11_y_mux : unsigned(22 downto 0);
-  signal cordic_s11_y_next : unsigned(22 downto 0);
-  signal cordic_s11_y_sub : unsigned(22 downto 0);
+  signal cordic_s11_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s11_y_xor : std_logic;
+  signal cordic_s11_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s11_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s11_z_add : unsigned(22 downto 0);
-  signal cordic_s11_z_mux : unsigned(22 downto 0);
-  signal cordic_s11_z_next : unsigned(22 downto 0);
-  signal cordic_s11_z_sub : unsigned(22 downto 0);
+  signal cordic_s11_z_add : unsigned(23 downto 0);
+  signal cordic_s11_z_mux : unsigned(6 downto 0);
+  signal cordic_s11_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s11_z_xor : unsigned(7 downto 0);
+  signal cordic_s12_act : std_logic;
   signal cordic_s12_e : unsigned(4 downto 0) := "00000";
   signal cordic_s12_err : std_logic := '0';
-  signal cordic_s12_ge : std_logic;
-  signal cordic_s12_lt : std_logic;
   signal cordic_s12_mode : std_logic := '0';
+  signal cordic_s12_not : std_logic;
   signal cordic_s12_ori : std_logic := '0';
   signal cordic_s12_pos : std_logic;
   signal cordic_s12_vld : std_logic := '0';
   signal cordic_s12_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s12_x_add : unsigned(22 downto 0);
+  signal cordic_s12_x_add : unsigned(23 downto 0);
+  signal cordic_s12_x_and : std_logic;
   signal cordic_s12_x_mux : unsigned(22 downto 0);
-  signal cordic_s12_x_next : unsigned(22 downto 0);
-  signal cordic_s12_x_not : std_logic;
-  signal cordic_s12_x_sub : unsigned(22 downto 0);
+  signal cordic_s12_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s12_x_xor : std_logic;
+  signal cordic_s12_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s12_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s12_y_add : unsigned(22 downto 0);
+  signal cordic_s12_y_add : unsigned(23 downto 0);
+  signal cordic_s12_y_and : std_logic;
   signal cordic_s12_y_mux : unsigned(22 downto 0);
-  signal cordic_s12_y_next : unsigned(22 downto 0);
-  signal cordic_s12_y_sub : unsigned(22 downto 0);
+  signal cordic_s12_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s12_y_xor : std_logic;
+  signal cordic_s12_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s12_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s12_z_add : unsigned(22 downto 0);
-  signal cordic_s12_z_mux : unsigned(22 downto 0);
-  signal cordic_s12_z_next : unsigned(22 downto 0);
-  signal cordic_s12_z_sub : unsigned(22 downto 0);
+  signal cordic_s12_z_add : unsigned(23 downto 0);
+  signal cordic_s12_z_mux : unsigned(5 downto 0);
+  signal cordic_s12_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s12_z_xor : unsigned(6 downto 0);
+  signal cordic_s13_act : std_logic;
   signal cordic_s13_e : unsigned(4 downto 0) := "00000";
   signal cordic_s13_err : std_logic := '0';
-  signal cordic_s13_ge : std_logic;
-  signal cordic_s13_lt : std_logic;
   signal cordic_s13_mode : std_logic := '0';
+  signal cordic_s13_not : std_logic;
   signal cordic_s13_ori : std_logic := '0';
   signal cordic_s13_pos : std_logic;
   signal cordic_s13_vld : std_logic := '0';
   signal cordic_s13_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s13_x_add : unsigned(22 downto 0);
+  signal cordic_s13_x_add : unsigned(23 downto 0);
+  signal cordic_s13_x_and : std_logic;
   signal cordic_s13_x_mux : unsigned(22 downto 0);
-  signal cordic_s13_x_next : unsigned(22 downto 0);
-  signal cordic_s13_x_not : std_logic;
-  signal cordic_s13_x_sub : unsigned(22 downto 0);
+  signal cordic_s13_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s13_x_xor : std_logic;
+  signal cordic_s13_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s13_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s13_y_add : unsigned(22 downto 0);
+  signal cordic_s13_y_add : unsigned(23 downto 0);
+  signal cordic_s13_y_and : std_logic;
   signal cordic_s13_y_mux : unsigned(22 downto 0);
-  signal cordic_s13_y_next : unsigned(22 downto 0);
-  signal cordic_s13_y_sub : unsigned(22 downto 0);
+  signal cordic_s13_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s13_y_xor : std_logic;
+  signal cordic_s13_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s13_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s13_z_add : unsigned(22 downto 0);
-  signal cordic_s13_z_mux : unsigned(22 downto 0);
-  signal cordic_s13_z_next : unsigned(22 downto 0);
-  signal cordic_s13_z_sub : unsigned(22 downto 0);
+  signal cordic_s13_z_add : unsigned(23 downto 0);
+  signal cordic_s13_z_mux : unsigned(4 downto 0);
+  signal cordic_s13_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s13_z_xor : unsigned(5 downto 0);
+  signal cordic_s14_act : std_logic;
+  signal cordic_s14_act_not : std_logic;
   signal cordic_s14_e : unsigned(4 downto 0) := "00000";
   signal cordic_s14_err : std_logic := '0';
-  signal cordic_s14_ge : std_logic;
-  signal cordic_s14_lt : std_logic;
   signal cordic_s14_mode : std_logic := '0';
+  signal cordic_s14_not : std_logic;
   signal cordic_s14_ori : std_logic := '0';
   signal cordic_s14_pos : std_logic;
   signal cordic_s14_vld : std_logic := '0';
   signal cordic_s14_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s14_x_add : unsigned(22 downto 0);
+  signal cordic_s14_x_add : unsigned(23 downto 0);
+  signal cordic_s14_x_and : std_logic;
   signal cordic_s14_x_mux : unsigned(22 downto 0);
-  signal cordic_s14_x_next : unsigned(22 downto 0);
-  signal cordic_s14_x_not : std_logic;
-  signal cordic_s14_x_sub : unsigned(22 downto 0);
+  signal cordic_s14_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s14_x_xor : std_logic;
+  signal cordic_s14_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s14_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s14_y_add : unsigned(22 downto 0);
+  signal cordic_s14_y_add : unsigned(23 downto 0);
+  signal cordic_s14_y_and : std_logic;
   signal cordic_s14_y_mux : unsigned(22 downto 0);
-  signal cordic_s14_y_next : unsigned(22 downto 0);
-  signal cordic_s14_y_sub : unsigned(22 downto 0);
+  signal cordic_s14_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s14_y_xor : std_logic;
+  signal cordic_s14_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s14_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s14_z_add : unsigned(22 downto 0);
-  signal cordic_s14_z_mux : unsigned(22 downto 0);
-  signal cordic_s14_z_next : unsigned(22 downto 0);
-  signal cordic_s14_z_sub : unsigned(22 downto 0);
+  signal cordic_s14_z_add : unsigned(23 downto 0);
+  signal cordic_s14_z_mux : unsigned(4 downto 0);
+  signal cordic_s14_z_mux_2 : unsigned(4 downto 0);
+  signal cordic_s14_z_mux_3 : unsigned(1 downto 0);
+  signal cordic_s14_z_xor : unsigned(5 downto 0);
+  signal cordic_s15_act : std_logic;
   signal cordic_s15_e : unsigned(4 downto 0) := "00000";
   signal cordic_s15_err : std_logic := '0';
-  signal cordic_s15_ge : std_logic;
-  signal cordic_s15_lt : std_logic;
   signal cordic_s15_mode : std_logic := '0';
+  signal cordic_s15_not : std_logic;
   signal cordic_s15_ori : std_logic := '0';
   signal cordic_s15_pos : std_logic;
   signal cordic_s15_vld : std_logic := '0';
   signal cordic_s15_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s15_x_add : unsigned(22 downto 0);
+  signal cordic_s15_x_add : unsigned(23 downto 0);
+  signal cordic_s15_x_and : std_logic;
   signal cordic_s15_x_mux : unsigned(22 downto 0);
-  signal cordic_s15_x_next : unsigned(22 downto 0);
-  signal cordic_s15_x_not : std_logic;
-  signal cordic_s15_x_sub : unsigned(22 downto 0);
+  signal cordic_s15_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s15_x_xor : std_logic;
+  signal cordic_s15_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s15_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s15_y_add : unsigned(22 downto 0);
+  signal cordic_s15_y_add : unsigned(23 downto 0);
+  signal cordic_s15_y_and : std_logic;
   signal cordic_s15_y_mux : unsigned(22 downto 0);
-  signal cordic_s15_y_next : unsigned(22 downto 0);
-  signal cordic_s15_y_sub : unsigned(22 downto 0);
+  signal cordic_s15_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s15_y_xor : std_logic;
+  signal cordic_s15_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s15_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s15_z_add : unsigned(22 downto 0);
-  signal cordic_s15_z_mux : unsigned(22 downto 0);
-  signal cordic_s15_z_next : unsigned(22 downto 0);
-  signal cordic_s15_z_sub : unsigned(22 downto 0);
+  signal cordic_s15_z_add : unsigned(23 downto 0);
+  signal cordic_s15_z_mux : unsigned(3 downto 0);
+  signal cordic_s15_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s15_z_xor : unsigned(4 downto 0);
+  signal cordic_s16_act : std_logic;
   signal cordic_s16_e : unsigned(4 downto 0) := "00000";
   signal cordic_s16_err : std_logic := '0';
-  signal cordic_s16_ge : std_logic;
-  signal cordic_s16_lt : std_logic;
   signal cordic_s16_mode : std_logic := '0';
+  signal cordic_s16_not : std_logic;
   signal cordic_s16_ori : std_logic := '0';
   signal cordic_s16_pos : std_logic;
   signal cordic_s16_vld : std_logic := '0';
   signal cordic_s16_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s16_x_add : unsigned(22 downto 0);
+  signal cordic_s16_x_add : unsigned(23 downto 0);
+  signal cordic_s16_x_and : std_logic;
   signal cordic_s16_x_mux : unsigned(22 downto 0);
-  signal cordic_s16_x_next : unsigned(22 downto 0);
-  signal cordic_s16_x_not : std_logic;
-  signal cordic_s16_x_sub : unsigned(22 downto 0);
+  signal cordic_s16_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s16_x_xor : std_logic;
+  signal cordic_s16_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s16_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s16_y_add : unsigned(22 downto 0);
+  signal cordic_s16_y_add : unsigned(23 downto 0);
+  signal cordic_s16_y_and : std_logic;
   signal cordic_s16_y_mux : unsigned(22 downto 0);
-  signal cordic_s16_y_next : unsigned(22 downto 0);
-  signal cordic_s16_y_sub : unsigned(22 downto 0);
+  signal cordic_s16_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s16_y_xor : std_logic;
+  signal cordic_s16_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s16_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s16_z_add : unsigned(22 downto 0);
-  signal cordic_s16_z_mux : unsigned(22 downto 0);
-  signal cordic_s16_z_next : unsigned(22 downto 0);
-  signal cordic_s16_z_sub : unsigned(22 downto 0);
+  signal cordic_s16_z_add : unsigned(23 downto 0);
+  signal cordic_s16_z_mux : unsigned(2 downto 0);
+  signal cordic_s16_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s16_z_xor : unsigned(3 downto 0);
+  signal cordic_s17_act : std_logic;
   signal cordic_s17_e : unsigned(4 downto 0) := "00000";
   signal cordic_s17_err : std_logic := '0';
-  signal cordic_s17_ge : std_logic;
-  signal cordic_s17_lt : std_logic;
   signal cordic_s17_mode : std_logic := '0';
+  signal cordic_s17_not : std_logic;
   signal cordic_s17_ori : std_logic := '0';
   signal cordic_s17_pos : std_logic;
   signal cordic_s17_vld : std_logic := '0';
   signal cordic_s17_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s17_x_add : unsigned(22 downto 0);
+  signal cordic_s17_x_add : unsigned(23 downto 0);
+  signal cordic_s17_x_and : std_logic;
   signal cordic_s17_x_mux : unsigned(22 downto 0);
-  signal cordic_s17_x_next : unsigned(22 downto 0);
-  signal cordic_s17_x_not : std_logic;
-  signal cordic_s17_x_sub : unsigned(22 downto 0);
+  signal cordic_s17_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s17_x_xor : std_logic;
+  signal cordic_s17_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s17_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s17_y_add : unsigned(22 downto 0);
+  signal cordic_s17_y_add : unsigned(23 downto 0);
+  signal cordic_s17_y_and : std_logic;
   signal cordic_s17_y_mux : unsigned(22 downto 0);
-  signal cordic_s17_y_next : unsigned(22 downto 0);
-  signal cordic_s17_y_sub : unsigned(22 downto 0);
+  signal cordic_s17_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s17_y_xor : std_logic;
+  signal cordic_s17_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s17_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s17_z_add : unsigned(22 downto 0);
-  signal cordic_s17_z_mux : unsigned(22 downto 0);
-  signal cordic_s17_z_next : unsigned(22 downto 0);
-  signal cordic_s17_z_sub : unsigned(22 downto 0);
+  signal cordic_s17_z_add : unsigned(23 downto 0);
+  signal cordic_s17_z_mux : unsigned(1 downto 0);
+  signal cordic_s17_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s17_z_xor : unsigned(2 downto 0);
+  signal cordic_s18_act : std_logic;
   signal cordic_s18_e : unsigned(4 downto 0) := "00000";
   signal cordic_s18_err : std_logic := '0';
-  signal cordic_s18_ge : std_logic;
-  signal cordic_s18_lt : std_logic;
   signal cordic_s18_mode : std_logic := '0';
+  signal cordic_s18_not : std_logic;
   signal cordic_s18_ori : std_logic := '0';
   signal cordic_s18_pos : std_logic;
   signal cordic_s18_vld : std_logic := '0';
   signal cordic_s18_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s18_x_add : unsigned(22 downto 0);
+  signal cordic_s18_x_add : unsigned(23 downto 0);
+  signal cordic_s18_x_and : std_logic;
   signal cordic_s18_x_mux : unsigned(22 downto 0);
-  signal cordic_s18_x_next : unsigned(22 downto 0);
-  signal cordic_s18_x_not : std_logic;
-  signal cordic_s18_x_sub : unsigned(22 downto 0);
+  signal cordic_s18_x_mux_2 : unsigned(1 downto 0);
   signal cordic_s18_x_xor : std_logic;
+  signal cordic_s18_x_xor_2 : unsigned(22 downto 0);
   signal cordic_s18_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s18_y_add : unsigned(22 downto 0);
+  signal cordic_s18_y_add : unsigned(23 downto 0);
+  signal cordic_s18_y_and : std_logic;
   signal cordic_s18_y_mux : unsigned(22 downto 0);
-  signal cordic_s18_y_next : unsigned(22 downto 0);
-  signal cordic_s18_y_sub : unsigned(22 downto 0);
+  signal cordic_s18_y_mux_2 : unsigned(1 downto 0);
+  signal cordic_s18_y_xor : std_logic;
+  signal cordic_s18_y_xor_2 : unsigned(22 downto 0);
   signal cordic_s18_z : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_s18_z_add : unsigned(22 downto 0);
-  signal cordic_s18_z_mux : unsigned(22 downto 0);
-  signal cordic_s18_z_next : unsigned(22 downto 0);
-  signal cordic_s18_z_sub : unsigned(22 downto 0);
-  signal cordic_scl_a : unsigned(16 downto 0);
-  signal cordic_scl_a2 : unsigned(16 downto 0);
-  signal cordic_scl_b : unsigned(16 downto 0);
+  signal cordic_s18_z_add : unsigned(23 downto 0);
+  signal cordic_s18_z_mux : std_logic;
+  signal cordic_s18_z_mux_2 : unsigned(1 downto 0);
+  signal cordic_s18_z_xor : unsigned(1 downto 0);
   signal cordic_scl_e : unsigned(4 downto 0) := "00000";
-  signal cordic_scl_er : unsigned(4 downto 0);
-  signal cordic_scl_er_add : unsigned(4 downto 0);
-  signal cordic_scl_er_mux : unsigned(3 downto 0);
+  signal cordic_scl_e_add : unsigned(4 downto 0);
+  signal cordic_scl_e_mux : unsigned(3 downto 0);
+  signal cordic_scl_e_next : unsigned(4 downto 0);
   signal cordic_scl_err : std_logic := '0';
+  signal cordic_scl_hv : std_logic;
+  signal cordic_scl_hv_and : std_logic;
+  signal cordic_scl_hv_not : std_logic;
   signal cordic_scl_mode : std_logic := '0';
+  signal cordic_scl_opsh : unsigned(2 downto 0);
+  signal cordic_scl_opsh_eq : std_logic;
+  signal cordic_scl_opsh_eq_2 : std_logic;
+  signal cordic_scl_opsh_eq_3 : std_logic;
+  signal cordic_scl_opsh_reduce_or : std_logic;
   signal cordic_scl_ori : std_logic := '0';
   signal cordic_scl_vld : std_logic := '0';
-  signal cordic_scl_x : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_scl_x_add : unsigned(17 downto 0);
-  signal cordic_scl_x_mux : unsigned(22 downto 0);
-  signal cordic_scl_x_next : unsigned(22 downto 0);
-  signal cordic_scl_x_shl : unsigned(22 downto 0);
-  signal cordic_scl_x_shl_2 : unsigned(22 downto 0);
-  signal cordic_scl_y : unsigned(22 downto 0) := "00000000000000000000000";
-  signal cordic_scl_y_mux : unsigned(22 downto 0);
+  signal cordic_scl_x : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_scl_x_add : unsigned(18 downto 0);
+  signal cordic_scl_x_mux : unsigned(17 downto 0);
+  signal cordic_scl_y : unsigned(17 downto 0) := "000000000000000000";
+  signal cordic_scl_y_add : unsigned(18 downto 0);
+  signal cordic_scl_y_and : std_logic;
+  signal cordic_scl_y_mux : unsigned(17 downto 0);
   signal cordic_scl_y_mux_2 : unsigned(17 downto 0);
-  signal cordic_scl_y_next : unsigned(22 downto 0);
-  signal cordic_scl_y_shl : unsigned(22 downto 0);
-  signal cordic_scl_y_shl_2 : unsigned(22 downto 0);
-  signal cordic_scl_y_sub : unsigned(17 downto 0);
-  signal cordic_scl_y_sub_2 : unsigned(17 downto 0);
+  signal cordic_scl_y_mux_3 : unsigned(17 downto 0);
+  signal cordic_scl_y_mux_4 : unsigned(1 downto 0);
+  signal cordic_scl_y_xor : unsigned(17 downto 0);
   signal cordic_scl_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal cordic_scl_z_add : unsigned(22 downto 0);
   signal cordic_scl_z_mux : unsigned(22 downto 0);
@@ -922,7 +1057,6 @@ architecture rtl of ikcordic_top is
   signal cycles_reduce_and : std_logic;
   signal cycles_reduce_bool : std_logic;
   signal done_flag : std_logic := '0';
-  signal done_flag_next : std_logic;
   signal err_code : unsigned(15 downto 0) := "0000000000000000";
   signal err_code_add : unsigned(9 downto 0);
   signal err_code_mux : unsigned(9 downto 0);
@@ -932,6 +1066,7 @@ architecture rtl of ikcordic_top is
   signal err_flag : std_logic := '0';
   signal err_flag_next : std_logic;
   signal flag_invalid : std_logic := '0';
+  signal flag_invalid_next : std_logic;
   signal flag_invalid_reduce_and : std_logic;
   signal flag_shoulder_singular : std_logic := '0';
   signal flag_shoulder_singular_next : std_logic;
@@ -999,6 +1134,8 @@ architecture rtl of ikcordic_top is
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
+  signal r34 : unsigned(3 downto 0) := "0000";
+  signal r35 : unsigned(1 downto 0) := "00";
   signal rf0 : unsigned(15 downto 0) := "0000000000000000";
   signal rf0_mux : unsigned(15 downto 0);
   signal rf0_next : unsigned(15 downto 0);
@@ -1047,8 +1184,6 @@ architecture rtl of ikcordic_top is
   signal rf19 : unsigned(15 downto 0) := "0000000000000000";
   signal rf19_and : std_logic;
   signal rf19_eq : std_logic;
-  signal rf19_next : unsigned(15 downto 0);
-  signal rf19_reduce_bool : std_logic;
   signal rf20 : unsigned(15 downto 0) := "0000000000000000";
   signal rf20_and : std_logic;
   signal rf20_eq : std_logic;
@@ -1061,12 +1196,11 @@ architecture rtl of ikcordic_top is
   signal rf23 : unsigned(15 downto 0) := "0000000000000000";
   signal rf23_and : std_logic;
   signal rf23_eq : std_logic;
+  signal rf23_next : unsigned(15 downto 0);
+  signal rf23_reduce_bool : std_logic;
   signal rf24 : unsigned(15 downto 0) := "0000000000000000";
   signal rf24_and : std_logic;
   signal rf24_eq : std_logic;
-  signal rf25 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf25_and : std_logic;
-  signal rf25_eq : std_logic;
   signal rom_addr : unsigned(7 downto 0);
   signal rom_addr_add : unsigned(7 downto 0);
   signal rp_addr : unsigned(7 downto 0);
@@ -1117,8 +1251,6 @@ architecture rtl of ikcordic_top is
   signal t31 : std_logic;
   signal t32 : std_logic;
   signal t33 : std_logic;
-  signal t34 : std_logic;
-  signal t35 : std_logic;
   signal t36 : std_logic;
   signal t37 : std_logic;
   signal t38 : std_logic;
@@ -1152,7 +1284,7 @@ architecture rtl of ikcordic_top is
   signal t66 : std_logic;
   signal t67 : std_logic;
   signal t68 : std_logic;
-  signal t69 : unsigned(16 downto 0);
+  signal t69 : std_logic;
   signal t70 : std_logic;
   signal t71 : std_logic;
   signal t72 : std_logic;
@@ -1160,70 +1292,70 @@ architecture rtl of ikcordic_top is
   signal t74 : std_logic;
   signal t75 : std_logic;
   signal t76 : std_logic;
-  signal t77 : unsigned(21 downto 0);
-  signal t78 : unsigned(4 downto 0);
-  signal t79 : unsigned(4 downto 0);
-  signal t80 : unsigned(23 downto 0);
-  signal t81 : unsigned(23 downto 0);
-  signal t82 : unsigned(23 downto 0);
-  signal t83 : unsigned(23 downto 0);
-  signal t84 : unsigned(23 downto 0);
-  signal t85 : unsigned(23 downto 0);
-  signal t86 : unsigned(23 downto 0);
-  signal t87 : unsigned(23 downto 0);
-  signal t88 : unsigned(23 downto 0);
-  signal t89 : unsigned(23 downto 0);
-  signal t90 : unsigned(23 downto 0);
-  signal t91 : unsigned(23 downto 0);
-  signal t92 : unsigned(23 downto 0);
-  signal t93 : unsigned(23 downto 0);
-  signal t94 : unsigned(23 downto 0);
-  signal t95 : unsigned(23 downto 0);
-  signal t96 : unsigned(23 downto 0);
-  signal t97 : unsigned(23 downto 0);
-  signal t98 : unsigned(23 downto 0);
-  signal t99 : unsigned(23 downto 0);
-  signal t100 : unsigned(23 downto 0);
-  signal t101 : unsigned(23 downto 0);
-  signal t102 : unsigned(23 downto 0);
-  signal t103 : unsigned(23 downto 0);
-  signal t104 : unsigned(23 downto 0);
-  signal t105 : unsigned(23 downto 0);
-  signal t106 : unsigned(23 downto 0);
-  signal t107 : unsigned(23 downto 0);
-  signal t108 : unsigned(23 downto 0);
-  signal t109 : unsigned(23 downto 0);
+  signal t77 : std_logic;
+  signal t78 : std_logic;
+  signal t79 : std_logic;
+  signal t80 : std_logic;
+  signal t81 : std_logic;
+  signal t82 : std_logic;
+  signal t83 : std_logic;
+  signal t84 : std_logic;
+  signal t85 : std_logic;
+  signal t86 : std_logic;
+  signal t87 : std_logic;
+  signal t88 : std_logic;
+  signal t89 : std_logic;
+  signal t90 : std_logic;
+  signal t91 : std_logic;
+  signal t92 : std_logic;
+  signal t93 : std_logic;
+  signal t94 : std_logic;
+  signal t95 : std_logic;
+  signal t96 : std_logic;
+  signal t97 : std_logic;
+  signal t98 : std_logic;
+  signal t99 : std_logic;
+  signal t100 : std_logic;
+  signal t101 : std_logic;
+  signal t102 : unsigned(16 downto 0);
+  signal t103 : std_logic;
+  signal t104 : std_logic;
+  signal t105 : std_logic;
+  signal t106 : std_logic;
+  signal t107 : std_logic;
+  signal t108 : std_logic;
+  signal t109 : std_logic;
   signal t110 : unsigned(23 downto 0);
   signal t111 : unsigned(23 downto 0);
   signal t112 : unsigned(23 downto 0);
   signal t113 : unsigned(23 downto 0);
   signal t114 : unsigned(23 downto 0);
   signal t115 : unsigned(23 downto 0);
-  signal t116 : unsigned(23 downto 0);
-  signal t117 : unsigned(23 downto 0);
-  signal t118 : unsigned(23 downto 0);
-  signal t119 : unsigned(23 downto 0);
-  signal t120 : unsigned(23 downto 0);
-  signal t121 : unsigned(23 downto 0);
-  signal t122 : unsigned(23 downto 0);
-  signal t123 : unsigned(23 downto 0);
-  signal t124 : unsigned(23 downto 0);
-  signal t125 : unsigned(23 downto 0);
-  signal t126 : unsigned(23 downto 0);
-  signal t127 : unsigned(23 downto 0);
-  signal t128 : unsigned(23 downto 0);
-  signal t129 : unsigned(23 downto 0);
-  signal t130 : unsigned(23 downto 0);
-  signal t131 : unsigned(23 downto 0);
-  signal t132 : unsigned(23 downto 0);
-  signal t133 : unsigned(23 downto 0);
-  signal t134 : unsigned(23 downto 0);
-  signal t135 : unsigned(23 downto 0);
-  signal t136 : unsigned(23 downto 0);
-  signal t137 : unsigned(23 downto 0);
-  signal t138 : unsigned(36 downto 0);
-  signal t139 : unsigned(36 downto 0);
-  signal t140 : unsigned(23 downto 0);
+  signal t116 : unsigned(20 downto 0);
+  signal t117 : unsigned(19 downto 0);
+  signal t118 : std_logic;
+  signal t119 : std_logic;
+  signal t120 : std_logic;
+  signal t121 : std_logic;
+  signal t122 : std_logic;
+  signal t123 : std_logic;
+  signal t124 : std_logic;
+  signal t125 : std_logic;
+  signal t126 : std_logic;
+  signal t127 : std_logic;
+  signal t128 : std_logic;
+  signal t129 : std_logic;
+  signal t130 : std_logic;
+  signal t131 : std_logic;
+  signal t132 : std_logic;
+  signal t133 : std_logic;
+  signal t134 : std_logic;
+  signal t135 : std_logic;
+  signal t136 : std_logic;
+  signal t137 : std_logic;
+  signal t138 : std_logic;
+  signal t139 : std_logic;
+  signal t140 : std_logic;
   signal t141 : std_logic;
   signal t142 : std_logic;
   signal t143 : std_logic;
@@ -1251,16 +1383,16 @@ architecture rtl of ikcordic_top is
   signal t165 : std_logic;
   signal t166 : std_logic;
   signal t167 : std_logic;
-  signal t168 : unsigned(16 downto 0);
+  signal t168 : std_logic;
   signal t169 : std_logic;
   signal t170 : std_logic;
   signal t171 : std_logic;
   signal t172 : std_logic;
-  signal t173 : unsigned(9 downto 0);
+  signal t173 : std_logic;
   signal t174 : std_logic;
   signal t175 : std_logic;
   signal t176 : std_logic;
-  signal t177 : unsigned(19 downto 0);
+  signal t177 : std_logic;
   signal t178 : std_logic;
   signal t179 : std_logic;
   signal t180 : std_logic;
@@ -1273,37 +1405,37 @@ architecture rtl of ikcordic_top is
   signal t187 : std_logic;
   signal t188 : std_logic;
   signal t189 : std_logic;
-  signal t190 : unsigned(35 downto 0);
-  signal t191 : unsigned(35 downto 0);
-  signal t192 : unsigned(21 downto 0);
-  signal t193 : unsigned(15 downto 0);
-  signal t194 : unsigned(14 downto 0);
-  signal t195 : unsigned(13 downto 0);
-  signal t196 : unsigned(12 downto 0);
-  signal t197 : unsigned(13 downto 0);
-  signal t198 : unsigned(12 downto 0);
-  signal t199 : unsigned(4 downto 0);
-  signal t200 : unsigned(3 downto 0);
-  signal t201 : unsigned(2 downto 0);
-  signal t202 : unsigned(1 downto 0);
-  signal t203 : unsigned(22 downto 0);
-  signal t204 : unsigned(22 downto 0);
-  signal t205 : unsigned(22 downto 0);
-  signal t206 : unsigned(22 downto 0);
-  signal t207 : unsigned(22 downto 0);
-  signal t208 : unsigned(22 downto 0);
-  signal t209 : unsigned(22 downto 0);
-  signal t210 : unsigned(22 downto 0);
-  signal t211 : unsigned(22 downto 0);
-  signal t212 : unsigned(22 downto 0);
-  signal t213 : unsigned(22 downto 0);
-  signal t214 : unsigned(22 downto 0);
-  signal t215 : unsigned(22 downto 0);
-  signal t216 : unsigned(22 downto 0);
-  signal t217 : unsigned(22 downto 0);
-  signal t218 : unsigned(22 downto 0);
-  signal t219 : unsigned(22 downto 0);
-  signal t220 : unsigned(22 downto 0);
+  signal t190 : std_logic;
+  signal t191 : std_logic;
+  signal t192 : std_logic;
+  signal t193 : std_logic;
+  signal t194 : std_logic;
+  signal t195 : std_logic;
+  signal t196 : std_logic;
+  signal t197 : std_logic;
+  signal t198 : std_logic;
+  signal t199 : std_logic;
+  signal t200 : std_logic;
+  signal t201 : std_logic;
+  signal t202 : std_logic;
+  signal t203 : std_logic;
+  signal t204 : std_logic;
+  signal t205 : std_logic;
+  signal t206 : std_logic;
+  signal t207 : std_logic;
+  signal t208 : std_logic;
+  signal t209 : std_logic;
+  signal t210 : std_logic;
+  signal t211 : std_logic;
+  signal t212 : std_logic;
+  signal t213 : std_logic;
+  signal t214 : std_logic;
+  signal t215 : std_logic;
+  signal t216 : std_logic;
+  signal t217 : std_logic;
+  signal t218 : std_logic;
+  signal t219 : std_logic;
+  signal t220 : std_logic;
   signal t221 : std_logic;
   signal t222 : std_logic;
   signal t223 : std_logic;
@@ -1327,15 +1459,15 @@ architecture rtl of ikcordic_top is
   signal t241 : std_logic;
   signal t242 : std_logic;
   signal t243 : std_logic;
-  signal t244 : std_logic;
+  signal t244 : unsigned(18 downto 0);
   signal t245 : std_logic;
   signal t246 : std_logic;
-  signal t247 : std_logic;
+  signal t247 : unsigned(9 downto 0);
   signal t248 : std_logic;
   signal t249 : std_logic;
   signal t250 : std_logic;
   signal t251 : std_logic;
-  signal t252 : std_logic;
+  signal t252 : unsigned(19 downto 0);
   signal t253 : std_logic;
   signal t254 : std_logic;
   signal t255 : std_logic;
@@ -1345,7 +1477,7 @@ architecture rtl of ikcordic_top is
   signal t259 : std_logic;
   signal t260 : std_logic;
   signal t261 : std_logic;
-  signal t262 : std_logic;
+  signal t262 : unsigned(3 downto 0);
   signal t263 : std_logic;
   signal t264 : std_logic;
   signal t265 : std_logic;
@@ -1378,24 +1510,24 @@ architecture rtl of ikcordic_top is
   signal t292 : std_logic;
   signal t293 : std_logic;
   signal t294 : std_logic;
-  signal t295 : unsigned(7 downto 0);
-  signal t296 : unsigned(15 downto 0);
-  signal t297 : unsigned(15 downto 0);
-  signal t298 : unsigned(15 downto 0);
-  signal t299 : unsigned(15 downto 0);
-  signal t300 : unsigned(15 downto 0);
-  signal t301 : unsigned(15 downto 0);
-  signal t302 : unsigned(15 downto 0);
-  signal t303 : unsigned(15 downto 0);
-  signal t304 : unsigned(15 downto 0);
-  signal t305 : unsigned(15 downto 0);
-  signal t306 : unsigned(15 downto 0);
-  signal t307 : unsigned(15 downto 0);
-  signal t308 : unsigned(15 downto 0);
-  signal t309 : unsigned(15 downto 0);
-  signal t310 : unsigned(15 downto 0);
+  signal t295 : std_logic;
+  signal t296 : std_logic;
+  signal t297 : std_logic;
+  signal t298 : std_logic;
+  signal t299 : std_logic;
+  signal t300 : std_logic;
+  signal t301 : std_logic;
+  signal t302 : std_logic;
+  signal t303 : std_logic;
+  signal t304 : std_logic;
+  signal t305 : std_logic;
+  signal t306 : std_logic;
+  signal t307 : std_logic;
+  signal t308 : std_logic;
+  signal t309 : std_logic;
+  signal t310 : std_logic;
   signal t311 : std_logic;
-  signal t312 : unsigned(15 downto 0);
+  signal t312 : std_logic;
   signal t313 : std_logic;
   signal t314 : std_logic;
   signal t315 : std_logic;
@@ -1409,7 +1541,7 @@ architecture rtl of ikcordic_top is
   signal t323 : std_logic;
   signal t324 : std_logic;
   signal t325 : std_logic;
-  signal t326 : std_logic;
+  signal t326 : unsigned(3 downto 0);
   signal t327 : std_logic;
   signal t328 : std_logic;
   signal t329 : std_logic;
@@ -1473,14 +1605,14 @@ architecture rtl of ikcordic_top is
   signal t387 : std_logic;
   signal t388 : std_logic;
   signal t389 : std_logic;
-  signal t390 : std_logic;
-  signal t391 : std_logic;
-  signal t392 : std_logic;
-  signal t393 : std_logic;
-  signal t394 : std_logic;
+  signal t390 : unsigned(17 downto 0);
+  signal t391 : unsigned(17 downto 0);
+  signal t392 : unsigned(3 downto 0);
+  signal t393 : unsigned(3 downto 0);
+  signal t394 : unsigned(3 downto 0);
   signal t395 : std_logic;
-  signal t396 : std_logic;
-  signal t397 : std_logic;
+  signal t396 : unsigned(3 downto 0);
+  signal t397 : unsigned(3 downto 0);
   signal t398 : std_logic;
   signal t399 : std_logic;
   signal t400 : std_logic;
@@ -1513,8 +1645,207 @@ architecture rtl of ikcordic_top is
   signal t427 : std_logic;
   signal t428 : std_logic;
   signal t429 : std_logic;
-  signal t430 : unsigned(7 downto 0);
-  signal t431 : unsigned(1 downto 0);
+  signal t430 : std_logic;
+  signal t431 : std_logic;
+  signal t432 : std_logic;
+  signal t433 : std_logic;
+  signal t434 : std_logic;
+  signal t435 : std_logic;
+  signal t436 : std_logic;
+  signal t437 : std_logic;
+  signal t438 : std_logic;
+  signal t439 : std_logic;
+  signal t440 : std_logic;
+  signal t441 : std_logic;
+  signal t442 : std_logic;
+  signal t443 : std_logic;
+  signal t444 : std_logic;
+  signal t445 : std_logic;
+  signal t446 : std_logic;
+  signal t447 : std_logic;
+  signal t448 : std_logic;
+  signal t449 : std_logic;
+  signal t450 : std_logic;
+  signal t451 : std_logic;
+  signal t452 : std_logic;
+  signal t453 : std_logic;
+  signal t454 : std_logic;
+  signal t455 : std_logic;
+  signal t456 : std_logic;
+  signal t457 : std_logic;
+  signal t458 : std_logic;
+  signal t459 : std_logic;
+  signal t460 : std_logic;
+  signal t461 : std_logic;
+  signal t462 : std_logic;
+  signal t463 : std_logic;
+  signal t464 : std_logic;
+  signal t465 : std_logic;
+  signal t466 : std_logic;
+  signal t467 : std_logic;
+  signal t468 : std_logic;
+  signal t469 : std_logic;
+  signal t470 : std_logic;
+  signal t471 : std_logic;
+  signal t472 : std_logic;
+  signal t473 : std_logic;
+  signal t474 : std_logic;
+  signal t475 : std_logic;
+  signal t476 : std_logic;
+  signal t477 : std_logic;
+  signal t478 : std_logic;
+  signal t479 : std_logic;
+  signal t480 : std_logic;
+  signal t481 : std_logic;
+  signal t482 : std_logic;
+  signal t483 : std_logic;
+  signal t484 : std_logic;
+  signal t485 : std_logic;
+  signal t486 : std_logic;
+  signal t487 : std_logic;
+  signal t488 : std_logic;
+  signal t489 : std_logic;
+  signal t490 : std_logic;
+  signal t491 : std_logic;
+  signal t492 : std_logic;
+  signal t493 : unsigned(7 downto 0);
+  signal t494 : unsigned(15 downto 0);
+  signal t495 : unsigned(15 downto 0);
+  signal t496 : unsigned(15 downto 0);
+  signal t497 : unsigned(15 downto 0);
+  signal t498 : unsigned(15 downto 0);
+  signal t499 : unsigned(15 downto 0);
+  signal t500 : unsigned(15 downto 0);
+  signal t501 : unsigned(15 downto 0);
+  signal t502 : unsigned(15 downto 0);
+  signal t503 : unsigned(15 downto 0);
+  signal t504 : unsigned(15 downto 0);
+  signal t505 : unsigned(15 downto 0);
+  signal t506 : unsigned(15 downto 0);
+  signal t507 : unsigned(15 downto 0);
+  signal t508 : unsigned(15 downto 0);
+  signal t509 : std_logic;
+  signal t510 : unsigned(15 downto 0);
+  signal t511 : unsigned(15 downto 0);
+  signal t512 : std_logic;
+  signal t513 : std_logic;
+  signal t514 : std_logic;
+  signal t515 : std_logic;
+  signal t516 : std_logic;
+  signal t517 : std_logic;
+  signal t518 : std_logic;
+  signal t519 : std_logic;
+  signal t520 : std_logic;
+  signal t521 : std_logic;
+  signal t522 : std_logic;
+  signal t523 : std_logic;
+  signal t524 : std_logic;
+  signal t525 : std_logic;
+  signal t526 : std_logic;
+  signal t527 : std_logic;
+  signal t528 : std_logic;
+  signal t529 : std_logic;
+  signal t530 : std_logic;
+  signal t531 : std_logic;
+  signal t532 : std_logic;
+  signal t533 : std_logic;
+  signal t534 : std_logic;
+  signal t535 : std_logic;
+  signal t536 : std_logic;
+  signal t537 : std_logic;
+  signal t538 : std_logic;
+  signal t539 : std_logic;
+  signal t540 : std_logic;
+  signal t541 : std_logic;
+  signal t542 : std_logic;
+  signal t543 : std_logic;
+  signal t544 : std_logic;
+  signal t545 : std_logic;
+  signal t546 : std_logic;
+  signal t547 : std_logic;
+  signal t548 : std_logic;
+  signal t549 : std_logic;
+  signal t550 : std_logic;
+  signal t551 : std_logic;
+  signal t552 : std_logic;
+  signal t553 : std_logic;
+  signal t554 : std_logic;
+  signal t555 : std_logic;
+  signal t556 : std_logic;
+  signal t557 : std_logic;
+  signal t558 : std_logic;
+  signal t559 : std_logic;
+  signal t560 : std_logic;
+  signal t561 : std_logic;
+  signal t562 : std_logic;
+  signal t563 : std_logic;
+  signal t564 : std_logic;
+  signal t565 : std_logic;
+  signal t566 : std_logic;
+  signal t567 : std_logic;
+  signal t568 : std_logic;
+  signal t569 : std_logic;
+  signal t570 : std_logic;
+  signal t571 : std_logic;
+  signal t572 : std_logic;
+  signal t573 : std_logic;
+  signal t574 : std_logic;
+  signal t575 : std_logic;
+  signal t576 : std_logic;
+  signal t577 : std_logic;
+  signal t578 : std_logic;
+  signal t579 : std_logic;
+  signal t580 : std_logic;
+  signal t581 : std_logic;
+  signal t582 : std_logic;
+  signal t583 : std_logic;
+  signal t584 : std_logic;
+  signal t585 : std_logic;
+  signal t586 : std_logic;
+  signal t587 : std_logic;
+  signal t588 : std_logic;
+  signal t589 : std_logic;
+  signal t590 : std_logic;
+  signal t591 : std_logic;
+  signal t592 : std_logic;
+  signal t593 : std_logic;
+  signal t594 : std_logic;
+  signal t595 : std_logic;
+  signal t596 : std_logic;
+  signal t597 : std_logic;
+  signal t598 : std_logic;
+  signal t599 : std_logic;
+  signal t600 : std_logic;
+  signal t601 : std_logic;
+  signal t602 : std_logic;
+  signal t603 : std_logic;
+  signal t604 : std_logic;
+  signal t605 : std_logic;
+  signal t606 : std_logic;
+  signal t607 : std_logic;
+  signal t608 : std_logic;
+  signal t609 : std_logic;
+  signal t610 : std_logic;
+  signal t611 : std_logic;
+  signal t612 : std_logic;
+  signal t613 : std_logic;
+  signal t614 : std_logic;
+  signal t615 : std_logic;
+  signal t616 : std_logic;
+  signal t617 : std_logic;
+  signal t618 : std_logic;
+  signal t619 : std_logic;
+  signal t620 : std_logic;
+  signal t621 : std_logic;
+  signal t622 : std_logic;
+  signal t623 : std_logic;
+  signal t624 : std_logic;
+  signal t625 : std_logic;
+  signal t626 : std_logic;
+  signal t627 : std_logic;
+  signal t628 : std_logic;
+  signal t629 : unsigned(7 downto 0);
+  signal t630 : unsigned(1 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
   signal trace_row : unsigned(7 downto 0) := "00000000";
   signal trace_row_mux : unsigned(7 downto 0);
@@ -1725,11 +2056,19 @@ architecture rtl of ikcordic_top is
   signal word_eq_189 : std_logic;
   signal word_eq_190 : std_logic;
   signal word_eq_191 : std_logic;
+  signal word_eq_192 : std_logic;
+  signal word_eq_193 : std_logic;
+  signal word_eq_194 : std_logic;
+  signal word_eq_195 : std_logic;
+  signal word_eq_196 : std_logic;
   signal word_logic_not : std_logic;
   signal word_next : unsigned(79 downto 0);
   signal word_reduce_or : std_logic;
   signal word_reduce_or_2 : std_logic;
   signal word_reduce_or_3 : std_logic;
+  signal word_reduce_or_4 : std_logic;
+  signal word_reduce_or_5 : std_logic;
+  signal word_reduce_or_6 : std_logic;
   signal wp_en : std_logic;
   signal write_start : std_logic;
   signal write_start_mux : std_logic;
@@ -1741,7 +2080,17 @@ begin
 
 
   -- ==== cordic pre ====
-  cordic_pre_abs_y_lt <= '1' when signed(cordic_in_y) < signed(unsigned'("0000000000000000")) else '0';
+  cordic_pre_abs_y_neg <= to_unsigned(0, 16) - cordic_in_y;
+  cordic_pre_abs_y <= cordic_pre_abs_y_neg when cordic_in_y(15) = '1' else unsigned'("0" &
+        cordic_in_y(14 downto 0));
+  cordic_pre_dom_err_eq <= '1' when unsigned'(cordic_in_mode &
+        cordic_in_ori) = unsigned'("11") else '0';
+  cordic_pre_dom_err_eq_2 <= '1' when unsigned'(cordic_in_mode &
+        cordic_in_ori) = unsigned'("10") else '0';
+  cordic_pre_dom_err_eq_3 <= '1' when unsigned'(cordic_in_mode &
+        cordic_in_ori) = unsigned'("01") else '0';
+  cordic_pre_dom_err_ge <= '1' when signed(unsigned'("0" &
+        cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else '0';
   cordic_pre_dom_err_gt <= '1' when signed(cordic_in_z) > signed(unsigned'("0011001001000110")) else '0';
   cordic_pre_dom_err_gt_2 <= '1' when signed(cordic_in_z) > signed(unsigned'("0001000111100100")) else '0';
   cordic_pre_dom_err_le <= '1' when signed(cordic_in_x) <= signed(unsigned'("0000000000000000")) else '0';
@@ -1752,712 +2101,1765 @@ begin
   cordic_pre_dom_err_lt_2 <= '1' when signed(cordic_in_z) < signed(unsigned'("1110111000011100")) else '0';
   cordic_pre_dom_err_or <= cordic_pre_dom_err_gt or cordic_pre_dom_err_lt;
   cordic_pre_dom_err_or_2 <= cordic_pre_dom_err_gt_2 or cordic_pre_dom_err_lt_2;
-  cordic_pre_x_add <= unsigned(resize(signed(cordic_in_x), 17)) + unsigned(resize(signed(cordic_in_y), 17));
-  cordic_pre_x_neg <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_y &
-        "00000")), 23));
-  cordic_pre_y_neg <= to_unsigned(0, 23) - unsigned(resize(signed(unsigned'(cordic_in_x &
-        "00000")), 23));
-  cordic_pre_y_neg_2 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
-  cordic_pre_y_sub <= unsigned(resize(signed(cordic_in_x), 17)) - unsigned(resize(signed(cordic_in_y), 17));
-  t77 <= unsigned(resize(signed(unsigned'(cordic_in_z &
-        "00000")), 22)) + unsigned'("0000110010010000111111");
-  t146 <= '1' when signed(cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
-  cordic_pre_y_mux <= unsigned'(cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
-        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2(16) &
-        cordic_pre_y_neg_2(16) & cordic_pre_y_neg_2) when t146 = '1' else unsigned'(cordic_in_x(15) &
-        cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
-        cordic_in_x(15) & cordic_in_x);
-  t147 <= '1' when signed(unsigned'(cordic_in_z &
-        "00000")) > signed(unsigned'("000110010010000111111")) else '0';
-  t157 <= '1' when signed(unsigned'(cordic_in_z &
-        "00000")) < signed(unsigned'("111001101101111000001")) else '0';
-  cordic_pre_x_mux_3 <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y &
-        "00000") when t157 = '1' else unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000");
-  cordic_pre_x_mux_4 <= cordic_pre_x_neg when t147 = '1' else cordic_pre_x_mux_3;
-  cordic_pre_y_mux_3 <= cordic_pre_y_neg when t157 = '1' else unsigned'(cordic_in_y(15) &
-        cordic_in_y(15) & cordic_in_y & "00000");
-  cordic_pre_y_mux_4 <= unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x &
-        "00000") when t147 = '1' else cordic_pre_y_mux_3;
-  cordic_pre_z_mux_3 <= unsigned'(t77(21) & t77) when t157 = '1' else unsigned'(cordic_in_z(15) &
-        cordic_in_z(15) & cordic_in_z & "00000");
-  t158 <= '1' when signed(cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
-  cordic_pre_y_mux_2 <= cordic_pre_y_mux when t158 = '1' else unsigned'(cordic_in_y(15) &
-        cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y(15) & cordic_in_y);
-  t168 <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_y), 17));
-  cordic_pre_abs_y <= t168(15 downto 0) when cordic_pre_abs_y_lt = '1' else cordic_in_y;
-  cordic_pre_dom_err_ge <= '1' when signed(unsigned'("0" &
-        cordic_pre_abs_y)) >= signed(unsigned(resize(signed(cordic_in_x), 17))) else '0';
   cordic_pre_dom_err_or_3 <= cordic_pre_dom_err_le or cordic_pre_dom_err_ge;
-  cordic_pre_x_mux <= unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) & cordic_in_y(15) &
-        cordic_in_y) when t146 = '1' else unsigned'(t168(16) & t168(16) & t168(16) & t168(16) &
-        t168(16) & t168(16) & t168);
-  cordic_pre_x_mux_2 <= cordic_pre_x_mux when t158 = '1' else unsigned'(cordic_in_x(15) &
-        cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) & cordic_in_x(15) &
-        cordic_in_x(15) & cordic_in_x);
-  t187 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("11") else '0';
-  t188 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("10") else '0';
-  cordic_pre_z_reduce_or <= '1' when unsigned'(t187 & t188) /= 0 else '0';
-  t189 <= '1' when unsigned'(cordic_in_mode & cordic_in_ori) = unsigned'("01") else '0';
-  cordic_pre_dom_err <= cordic_pre_dom_err_or_3 when t187 = '1' else
-      cordic_pre_dom_err_or_2 when t188 = '1' else
-      cordic_pre_dom_err_and when t189 = '1' else
+  cordic_pre_dom_err <= cordic_pre_dom_err_or_3 when cordic_pre_dom_err_eq = '1' else
+      cordic_pre_dom_err_or_2 when cordic_pre_dom_err_eq_2 = '1' else
+      cordic_pre_dom_err_and when cordic_pre_dom_err_eq_3 = '1' else
       cordic_pre_dom_err_or;
-  cordic_pre_x_next <= unsigned'(cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
-        cordic_pre_x_add(16) & cordic_pre_x_add(16) & cordic_pre_x_add(16) &
-        cordic_pre_x_add) when t187 = '1' else
-      unsigned'(cordic_in_x(15) & cordic_in_x(15) & cordic_in_x & "00000") when t188 = '1' else
-      cordic_pre_x_mux_2 when t189 = '1' else
-      cordic_pre_x_mux_4;
-  cordic_pre_y_next <= unsigned'(cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
-        cordic_pre_y_sub(16) & cordic_pre_y_sub(16) & cordic_pre_y_sub(16) &
-        cordic_pre_y_sub) when t187 = '1' else
-      unsigned'(cordic_in_y(15) & cordic_in_y(15) & cordic_in_y & "00000") when t188 = '1' else
-      cordic_pre_y_mux_2 when t189 = '1' else
-      cordic_pre_y_mux_4;
-  t192 <= unsigned(resize(signed(unsigned'(cordic_in_z &
-        "00000")), 22)) - unsigned'("0000110010010000111111");
-  cordic_pre_z_mux <= unsigned'(t77(21) & t77) when t146 = '1' else unsigned'(t192(21) & t192);
-  cordic_pre_z_mux_2 <= cordic_pre_z_mux when t158 = '1' else unsigned'(cordic_in_z(15) &
-        cordic_in_z(15) & cordic_in_z & "00000");
-  cordic_pre_z_mux_4 <= unsigned'(t192(21) & t192) when t147 = '1' else cordic_pre_z_mux_3;
-  cordic_pre_z_next <= cordic_pre_z_mux_2 when t189 = '1' else
-      unsigned'(cordic_in_z(15) & cordic_in_z(15) & cordic_in_z &
-        "00000") when cordic_pre_z_reduce_or = '1' else
-      cordic_pre_z_mux_4;
+  cordic_pre_nx <= to_unsigned(0, 17) - unsigned(resize(signed(cordic_in_x), 17));
+  cordic_pre_qa_gt <= '1' when signed(unsigned'(cordic_in_z &
+        "00000")) > signed(unsigned'("000110010010000111111")) else '0';
+  cordic_pre_qa_lt <= '1' when signed(unsigned'(cordic_in_z &
+        "00000")) < signed(unsigned'("111001101101111000001")) else '0';
+  cordic_pre_qa_or <= cordic_pre_qa_gt or cordic_pre_qa_lt;
+  cordic_pre_qa <= cordic_in_x(15) when cordic_in_ori = '1' else cordic_pre_qa_or;
+  cordic_pre_qb_not <= not cordic_in_z(15);
+  cordic_pre_qb <= cordic_in_y(15) when cordic_in_ori = '1' else cordic_pre_qb_not;
+  cordic_pre_y_not <= not cordic_pre_qb;
+  cordic_pre_zc_eq <= '1' when unsigned'(cordic_in_mode & cordic_pre_qa &
+        cordic_pre_qb) = unsigned'("111") else '0';
+  cordic_pre_zc_eq_2 <= '1' when unsigned'(cordic_in_mode & cordic_pre_qa &
+        cordic_pre_qb) = unsigned'("110") else '0';
+  cordic_pre_zc_eq_3 <= '1' when unsigned'(cordic_in_mode & cordic_pre_qa &
+        cordic_pre_qb) = unsigned'("101") else '0';
+  cordic_pre_zc_eq_4 <= '1' when unsigned'(cordic_in_mode & cordic_pre_qa &
+        cordic_pre_qb) = unsigned'("100") else '0';
+  cordic_pre_zc_eq_5 <= '1' when unsigned'(cordic_in_mode & cordic_pre_qa &
+        cordic_pre_qb) = unsigned'("011") else '0';
+  cordic_pre_zc_eq_6 <= '1' when unsigned'(cordic_in_mode & cordic_pre_qa &
+        cordic_pre_qb) = unsigned'("010") else '0';
+  cordic_pre_zc_eq_7 <= '1' when unsigned'(cordic_in_mode & cordic_pre_qa &
+        cordic_pre_qb) = unsigned'("001") else '0';
+  cordic_pre_zc_reduce_or <= '1' when unsigned'(cordic_pre_zc_eq & cordic_pre_zc_eq_2 &
+        cordic_pre_zc_eq_3 & cordic_pre_zc_eq_4) /= 0 else '0';
+  cordic_pre_zc <= unsigned'("11111100110110111100000") when cordic_pre_zc_eq_7 = '1' else
+      unsigned'("00001001011011001011111") when cordic_pre_zc_eq_6 = '1' else
+      unsigned'("11110110100100110100001") when cordic_pre_zc_eq_5 = '1' else
+      unsigned'("00000000000000000000000") when cordic_pre_zc_reduce_or = '1' else
+      unsigned'("00000011001001000100000");
+  cordic_pre_z_next <= unsigned(resize(signed(unsigned'(cordic_in_z &
+        "00000")), 23)) + cordic_pre_zc;
+  t207 <= not cordic_in_ori;
+  t177 <= cordic_in_mode and t207;
+  cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t177 = '1' else cordic_in_y;
+  t208 <= not cordic_in_mode;
+  cordic_pre_x_and <= t208 and cordic_pre_qa;
+  cordic_pre_x_mux <= cordic_pre_nx when cordic_pre_x_and = '1' else unsigned'(cordic_in_x(15) &
+        cordic_in_x);
+  cordic_pre_y_and <= t208 and cordic_pre_y_not;
+  cordic_pre_y_mux <= cordic_pre_nx when cordic_pre_y_and = '1' else unsigned'(cordic_in_x(15) &
+        cordic_in_x);
+  cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t177 = '1' else cordic_pre_y_mux;
+  t176 <= t208 and cordic_pre_qb;
+  cordic_pre_x_mux_3 <= unsigned'("11") when t176 = '1' else unsigned'("00");
+  cordic_pre_x_xor <= cordic_pre_x_mux_2 xor unsigned'(cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
+        cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
+        cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
+        cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
+        cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3);
+  cordic_pre_x_add <= unsigned(resize(signed(unsigned'(cordic_pre_x_mux &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_x_xor & t176)), 19));
+  t395 <= cordic_in_ori when cordic_in_mode = '1' else cordic_pre_qa;
+  cordic_pre_y_mux_3 <= unsigned'("11") when t395 = '1' else unsigned'("00");
+  cordic_pre_y_xor <= cordic_in_y xor unsigned'(cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
+        cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
+        cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
+        cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
+        cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3);
+  cordic_pre_y_add <= unsigned(resize(signed(unsigned'(cordic_pre_y_mux_2 &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_y_xor & t395)), 19));
 
   -- ==== cordic msr ====
-  cordic_msr_mag_lt <= '1' when signed(cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_msr_mag_lt_2 <= '1' when signed(cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_msr_mag_neg <= to_unsigned(0, 17) - cordic_pre_x(16 downto 0);
-  cordic_msr_mag_mux <= cordic_msr_mag_neg when cordic_msr_mag_lt = '1' else cordic_pre_x(16 downto 0);
-  cordic_msr_mag_neg_2 <= to_unsigned(0, 17) - cordic_pre_y(16 downto 0);
-  cordic_msr_mag_mux_2 <= cordic_msr_mag_neg_2 when cordic_msr_mag_lt_2 = '1' else cordic_pre_y(16 downto 0);
+  cordic_msr_cv_not <= not cordic_pre_mode;
+  cordic_msr_cv_and <= cordic_pre_ori and cordic_msr_cv_not;
+  cordic_msr_hv_and <= cordic_pre_ori and cordic_pre_mode;
+  cordic_msr_mag_not <= not cordic_pre_x(16 downto 0);
+  cordic_msr_mag_mux <= cordic_msr_mag_not when cordic_pre_x(17) = '1' else cordic_pre_x(16 downto 0);
+  cordic_msr_mag_not_2 <= not cordic_pre_y(16 downto 0);
+  cordic_msr_mag_mux_2 <= cordic_msr_mag_not_2 when cordic_pre_y(17) = '1' else cordic_pre_y(16 downto 0);
   cordic_msr_mag <= cordic_msr_mag_mux or cordic_msr_mag_mux_2;
-  cordic_msr_kc_lt <= '1' when cordic_msr_mag < unsigned'("00100000000000000") else '0';
-  cordic_msr_kc_lt_2 <= '1' when cordic_msr_mag < unsigned'("00010000000000000") else '0';
-  cordic_msr_kc_add <= resize(unsigned'(0 => cordic_msr_kc_lt), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_2), 2);
-  cordic_msr_kc_lt_3 <= '1' when cordic_msr_mag < unsigned'("00001000000000000") else '0';
-  cordic_msr_kc_lt_4 <= '1' when cordic_msr_mag < unsigned'("00000100000000000") else '0';
-  cordic_msr_kc_add_2 <= resize(unsigned'(0 => cordic_msr_kc_lt_3), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_4), 2);
-  cordic_msr_kc_add_3 <= resize(cordic_msr_kc_add, 3) + resize(cordic_msr_kc_add_2, 3);
-  cordic_msr_kc_lt_5 <= '1' when cordic_msr_mag < unsigned'("00000010000000000") else '0';
-  cordic_msr_kc_lt_6 <= '1' when cordic_msr_mag < unsigned'("00000001000000000") else '0';
-  cordic_msr_kc_add_4 <= resize(unsigned'(0 => cordic_msr_kc_lt_5), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_6), 2);
-  cordic_msr_kc_lt_7 <= '1' when cordic_msr_mag < unsigned'("00000000100000000") else '0';
-  cordic_msr_kc_lt_8 <= '1' when cordic_msr_mag < unsigned'("00000000010000000") else '0';
-  cordic_msr_kc_add_5 <= resize(unsigned'(0 => cordic_msr_kc_lt_7), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_8), 2);
-  cordic_msr_kc_add_6 <= resize(cordic_msr_kc_add_4, 3) + resize(cordic_msr_kc_add_5, 3);
-  cordic_msr_kc_add_7 <= resize(cordic_msr_kc_add_3, 4) + resize(cordic_msr_kc_add_6, 4);
-  cordic_msr_kc_lt_9 <= '1' when cordic_msr_mag < unsigned'("00000000001000000") else '0';
-  cordic_msr_kc_lt_10 <= '1' when cordic_msr_mag < unsigned'("00000000000100000") else '0';
-  cordic_msr_kc_add_8 <= resize(unsigned'(0 => cordic_msr_kc_lt_9), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_10), 2);
-  cordic_msr_kc_lt_11 <= '1' when cordic_msr_mag < unsigned'("00000000000010000") else '0';
-  cordic_msr_kc_lt_12 <= '1' when cordic_msr_mag < unsigned'("00000000000001000") else '0';
-  cordic_msr_kc_add_9 <= resize(unsigned'(0 => cordic_msr_kc_lt_11), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_12), 2);
-  cordic_msr_kc_add_10 <= resize(cordic_msr_kc_add_8, 3) + resize(cordic_msr_kc_add_9, 3);
-  cordic_msr_kc_lt_13 <= '1' when cordic_msr_mag < unsigned'("00000000000000100") else '0';
-  cordic_msr_kc_lt_14 <= '1' when cordic_msr_mag < unsigned'("00000000000000010") else '0';
-  cordic_msr_kc_add_11 <= resize(unsigned'(0 => cordic_msr_kc_lt_13), 2) + resize(unsigned'(0 => cordic_msr_kc_lt_14), 2);
-  cordic_msr_kc_add_12 <= resize(cordic_msr_kc_add_10, 4) + resize(cordic_msr_kc_add_11, 4);
-  cordic_msr_kc_next <= cordic_msr_kc_add_7 + cordic_msr_kc_add_12;
+  cordic_msr_msb_mag_any_or <= cordic_msr_mag(0) or cordic_msr_mag(1);
+  cordic_msr_msb_x_any_or <= cordic_pre_x(0) or cordic_pre_x(1);
+  cordic_msr_msb_y_any_or <= cordic_pre_y(0) or cordic_pre_y(1);
   cordic_msr_u_smaller <= '1' when signed(cordic_pre_y) > signed(cordic_pre_x) else '0';
-  cordic_msr_a <= cordic_pre_x(16 downto 0) when cordic_msr_u_smaller = '1' else cordic_pre_y(16 downto 0);
-  cordic_msr_b <= cordic_pre_y(16 downto 0) when cordic_msr_u_smaller = '1' else cordic_pre_x(16 downto 0);
-  cordic_msr_j_le <= '1' when unsigned'(cordic_msr_a & "00") <= resize(cordic_msr_b, 19) else '0';
-  cordic_msr_j_le_2 <= '1' when unsigned'(cordic_msr_a &
-        "0000") <= resize(cordic_msr_b, 21) else '0';
-  cordic_msr_j_add <= resize(unsigned'(0 => cordic_msr_j_le), 2) + resize(unsigned'(0 => cordic_msr_j_le_2), 2);
-  cordic_msr_j_le_3 <= '1' when unsigned'(cordic_msr_a &
-        "000000") <= resize(cordic_msr_b, 23) else '0';
-  cordic_msr_j_le_4 <= '1' when unsigned'(cordic_msr_a &
-        "00000000") <= resize(cordic_msr_b, 25) else '0';
-  cordic_msr_j_add_2 <= resize(unsigned'(0 => cordic_msr_j_le_3), 2) + resize(unsigned'(0 => cordic_msr_j_le_4), 2);
-  cordic_msr_j_add_3 <= resize(cordic_msr_j_add, 3) + resize(cordic_msr_j_add_2, 3);
-  cordic_msr_j_le_5 <= '1' when unsigned'(cordic_msr_a &
-        "0000000000") <= resize(cordic_msr_b, 27) else '0';
-  cordic_msr_j_le_6 <= '1' when unsigned'(cordic_msr_a &
-        "000000000000") <= resize(cordic_msr_b, 29) else '0';
-  cordic_msr_j_add_4 <= resize(unsigned'(0 => cordic_msr_j_le_5), 2) + resize(unsigned'(0 => cordic_msr_j_le_6), 2);
-  cordic_msr_j_le_7 <= '1' when unsigned'(cordic_msr_a &
-        "00000000000000") <= resize(cordic_msr_b, 31) else '0';
-  cordic_msr_j_le_8 <= '1' when unsigned'(cordic_msr_a &
-        "0000000000000000") <= resize(cordic_msr_b, 33) else '0';
-  cordic_msr_j_add_5 <= resize(unsigned'(0 => cordic_msr_j_le_7), 2) + resize(unsigned'(0 => cordic_msr_j_le_8), 2);
-  cordic_msr_j_add_6 <= resize(cordic_msr_j_add_4, 3) + resize(cordic_msr_j_add_5, 3);
-  cordic_msr_j_add_7 <= resize(cordic_msr_j_add_3, 4) + resize(cordic_msr_j_add_6, 4);
-  cordic_msr_j_le_9 <= '1' when unsigned'(cordic_msr_a &
-        "000000000000000000") <= resize(cordic_msr_b, 35) else '0';
-  cordic_msr_j_next <= cordic_msr_j_add_7 + resize(unsigned'(0 => cordic_msr_j_le_9), 4);
-  cordic_msr_kh_lt <= '1' when cordic_msr_b < unsigned'("01000000000000000") else '0';
-  cordic_msr_kh_lt_2 <= '1' when cordic_msr_b < unsigned'("00100000000000000") else '0';
-  cordic_msr_kh_add <= resize(unsigned'(0 => cordic_msr_kh_lt), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_2), 2);
-  cordic_msr_kh_lt_3 <= '1' when cordic_msr_b < unsigned'("00010000000000000") else '0';
-  cordic_msr_kh_lt_4 <= '1' when cordic_msr_b < unsigned'("00001000000000000") else '0';
-  cordic_msr_kh_add_2 <= resize(unsigned'(0 => cordic_msr_kh_lt_3), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_4), 2);
-  cordic_msr_kh_add_3 <= resize(cordic_msr_kh_add, 3) + resize(cordic_msr_kh_add_2, 3);
-  cordic_msr_kh_lt_5 <= '1' when cordic_msr_b < unsigned'("00000100000000000") else '0';
-  cordic_msr_kh_lt_6 <= '1' when cordic_msr_b < unsigned'("00000010000000000") else '0';
-  cordic_msr_kh_add_4 <= resize(unsigned'(0 => cordic_msr_kh_lt_5), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_6), 2);
-  cordic_msr_kh_lt_7 <= '1' when cordic_msr_b < unsigned'("00000001000000000") else '0';
-  cordic_msr_kh_lt_8 <= '1' when cordic_msr_b < unsigned'("00000000100000000") else '0';
-  cordic_msr_kh_add_5 <= resize(unsigned'(0 => cordic_msr_kh_lt_7), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_8), 2);
-  cordic_msr_kh_add_6 <= resize(cordic_msr_kh_add_4, 3) + resize(cordic_msr_kh_add_5, 3);
-  cordic_msr_kh_add_7 <= resize(cordic_msr_kh_add_3, 4) + resize(cordic_msr_kh_add_6, 4);
-  cordic_msr_kh_lt_9 <= '1' when cordic_msr_b < unsigned'("00000000010000000") else '0';
-  cordic_msr_kh_lt_10 <= '1' when cordic_msr_b < unsigned'("00000000001000000") else '0';
-  cordic_msr_kh_add_8 <= resize(unsigned'(0 => cordic_msr_kh_lt_9), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_10), 2);
-  cordic_msr_kh_lt_11 <= '1' when cordic_msr_b < unsigned'("00000000000100000") else '0';
-  cordic_msr_kh_lt_12 <= '1' when cordic_msr_b < unsigned'("00000000000010000") else '0';
-  cordic_msr_kh_add_9 <= resize(unsigned'(0 => cordic_msr_kh_lt_11), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_12), 2);
-  cordic_msr_kh_add_10 <= resize(cordic_msr_kh_add_8, 3) + resize(cordic_msr_kh_add_9, 3);
-  cordic_msr_kh_lt_13 <= '1' when cordic_msr_b < unsigned'("00000000000001000") else '0';
-  cordic_msr_kh_lt_14 <= '1' when cordic_msr_b < unsigned'("00000000000000100") else '0';
-  cordic_msr_kh_add_11 <= resize(unsigned'(0 => cordic_msr_kh_lt_13), 2) + resize(unsigned'(0 => cordic_msr_kh_lt_14), 2);
-  cordic_msr_kh_lt_15 <= '1' when cordic_msr_b < unsigned'("00000000000000010") else '0';
-  cordic_msr_kh_add_12 <= resize(cordic_msr_kh_add_11, 3) + resize(unsigned'(0 => cordic_msr_kh_lt_15), 3);
-  cordic_msr_kh_add_13 <= resize(cordic_msr_kh_add_10, 4) + resize(cordic_msr_kh_add_12, 4);
-  cordic_msr_kh_next <= cordic_msr_kh_add_7 + cordic_msr_kh_add_13;
+  t209 <= not cordic_pre_err;
+  cordic_msr_cv <= cordic_msr_cv_and and t209;
+  cordic_msr_hv <= cordic_msr_hv_and and t209;
+  t118 <= cordic_msr_hv and cordic_msr_u_smaller;
+  cordic_msr_x_next <= cordic_pre_y when t118 = '1' else cordic_pre_x;
+  cordic_msr_y_next <= cordic_pre_x when t118 = '1' else cordic_pre_y;
+  t211 <= cordic_pre_x(2) or cordic_pre_x(3);
+  cordic_msr_msb_x_any_or_2 <= cordic_msr_msb_x_any_or or t211;
+  cordic_msr_msb_x_mux_5 <= unsigned'("1" & cordic_pre_x(3)) when t211 = '1' else unsigned'("0" &
+        cordic_pre_x(1));
+  t212 <= cordic_pre_x(4) or cordic_pre_x(5);
+  t213 <= cordic_pre_x(6) or cordic_pre_x(7);
+  cordic_msr_msb_x_mux_4 <= unsigned'("1" & cordic_pre_x(7)) when t213 = '1' else unsigned'("0" &
+        cordic_pre_x(5));
+  t214 <= t212 or t213;
+  cordic_msr_msb_x_any_or_3 <= cordic_msr_msb_x_any_or_2 or t214;
+  cordic_msr_msb_x_mux_6 <= unsigned'("1" &
+        cordic_msr_msb_x_mux_4) when t214 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_5);
+  t216 <= cordic_pre_x(8) or cordic_pre_x(9);
+  t217 <= cordic_pre_x(10) or cordic_pre_x(11);
+  cordic_msr_msb_x_mux_2 <= unsigned'("1" & cordic_pre_x(11)) when t217 = '1' else unsigned'("0" &
+        cordic_pre_x(9));
+  t218 <= t216 or t217;
+  t219 <= cordic_pre_x(12) or cordic_pre_x(13);
+  t220 <= cordic_pre_x(14) or cordic_pre_x(15);
+  cordic_msr_msb_x_mux <= unsigned'("1" & cordic_pre_x(15)) when t220 = '1' else unsigned'("0" &
+        cordic_pre_x(13));
+  t221 <= t219 or t220;
+  cordic_msr_msb_x_mux_3 <= unsigned'("1" & cordic_msr_msb_x_mux) when t221 = '1' else unsigned'("0" &
+        cordic_msr_msb_x_mux_2);
+  t215 <= t218 or t221;
+  cordic_msr_msb_x_any_or_4 <= cordic_msr_msb_x_any_or_3 or t215;
+  cordic_msr_msb_x_any <= cordic_msr_msb_x_any_or_4 or cordic_pre_x(16);
+  cordic_msr_msb_x_mux_7 <= unsigned'("1" &
+        cordic_msr_msb_x_mux_3) when t215 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_6);
+  cordic_msr_msb_x_pos <= unsigned'("10000") when cordic_pre_x(16) = '1' else unsigned'("0" &
+        cordic_msr_msb_x_mux_7);
+  cordic_msr_d_xy_not <= not cordic_msr_msb_x_pos;
+  cordic_msr_kh_yx_eq <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("111111") else '0';
+  cordic_msr_kh_yx_eq_2 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("111101") else '0';
+  cordic_msr_kh_yx_eq_3 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("111011") else '0';
+  cordic_msr_kh_yx_eq_4 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("111001") else '0';
+  cordic_msr_kh_yx_eq_5 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("110111") else '0';
+  cordic_msr_kh_yx_eq_6 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("110101") else '0';
+  cordic_msr_kh_yx_eq_7 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("110011") else '0';
+  cordic_msr_kh_yx_eq_8 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("110001") else '0';
+  cordic_msr_kh_yx_eq_9 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("101111") else '0';
+  cordic_msr_kh_yx_eq_10 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("101101") else '0';
+  cordic_msr_kh_yx_eq_11 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("101011") else '0';
+  cordic_msr_kh_yx_eq_12 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("101001") else '0';
+  cordic_msr_kh_yx_eq_13 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("100111") else '0';
+  cordic_msr_kh_yx_eq_14 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("100101") else '0';
+  cordic_msr_kh_yx_eq_15 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("100011") else '0';
+  cordic_msr_kh_yx_eq_16 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("100001") else '0';
+  cordic_msr_kh_yx_eq_17 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("011111") else '0';
+  cordic_msr_kh_yx_eq_18 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("011101") else '0';
+  cordic_msr_kh_yx_eq_19 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("011011") else '0';
+  cordic_msr_kh_yx_eq_20 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("011001") else '0';
+  cordic_msr_kh_yx_eq_21 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("010111") else '0';
+  cordic_msr_kh_yx_eq_22 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("010101") else '0';
+  cordic_msr_kh_yx_eq_23 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("010011") else '0';
+  cordic_msr_kh_yx_eq_24 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("010001") else '0';
+  cordic_msr_kh_yx_eq_25 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("001111") else '0';
+  cordic_msr_kh_yx_eq_26 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("001101") else '0';
+  cordic_msr_kh_yx_eq_27 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("001011") else '0';
+  cordic_msr_kh_yx_eq_28 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("001001") else '0';
+  cordic_msr_kh_yx_eq_29 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("000111") else '0';
+  cordic_msr_kh_yx_eq_30 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("000101") else '0';
+  cordic_msr_kh_yx_eq_31 <= '1' when unsigned'(cordic_msr_msb_x_pos &
+        cordic_msr_msb_x_any) = unsigned'("000011") else '0';
+  cordic_msr_kh_yx_reduce_or <= '1' when unsigned'(cordic_msr_kh_yx_eq & cordic_msr_kh_yx_eq_2 &
+        cordic_msr_kh_yx_eq_3 & cordic_msr_kh_yx_eq_4 & cordic_msr_kh_yx_eq_5 &
+        cordic_msr_kh_yx_eq_6 & cordic_msr_kh_yx_eq_7 & cordic_msr_kh_yx_eq_8 &
+        cordic_msr_kh_yx_eq_9 & cordic_msr_kh_yx_eq_10 & cordic_msr_kh_yx_eq_11 &
+        cordic_msr_kh_yx_eq_12 & cordic_msr_kh_yx_eq_13 & cordic_msr_kh_yx_eq_14 &
+        cordic_msr_kh_yx_eq_15 & cordic_msr_kh_yx_eq_16 & cordic_msr_kh_yx_eq_17) /= 0 else '0';
+  cordic_msr_kh_yx <= unsigned'("1110") when cordic_msr_kh_yx_eq_31 = '1' else
+      unsigned'("1101") when cordic_msr_kh_yx_eq_30 = '1' else
+      unsigned'("1100") when cordic_msr_kh_yx_eq_29 = '1' else
+      unsigned'("1011") when cordic_msr_kh_yx_eq_28 = '1' else
+      unsigned'("1010") when cordic_msr_kh_yx_eq_27 = '1' else
+      unsigned'("1001") when cordic_msr_kh_yx_eq_26 = '1' else
+      unsigned'("1000") when cordic_msr_kh_yx_eq_25 = '1' else
+      unsigned'("0111") when cordic_msr_kh_yx_eq_24 = '1' else
+      unsigned'("0110") when cordic_msr_kh_yx_eq_23 = '1' else
+      unsigned'("0101") when cordic_msr_kh_yx_eq_22 = '1' else
+      unsigned'("0100") when cordic_msr_kh_yx_eq_21 = '1' else
+      unsigned'("0011") when cordic_msr_kh_yx_eq_20 = '1' else
+      unsigned'("0010") when cordic_msr_kh_yx_eq_19 = '1' else
+      unsigned'("0001") when cordic_msr_kh_yx_eq_18 = '1' else
+      unsigned'("0000") when cordic_msr_kh_yx_reduce_or = '1' else
+      unsigned'("1111");
+  t222 <= cordic_pre_y(8) or cordic_pre_y(9);
+  t225 <= cordic_pre_y(12) or cordic_pre_y(13);
+  t227 <= cordic_pre_y(14) or cordic_pre_y(15);
+  cordic_msr_msb_y_mux <= unsigned'("1" & cordic_pre_y(15)) when t227 = '1' else unsigned'("0" &
+        cordic_pre_y(13));
+  t226 <= t225 or t227;
+  t228 <= cordic_pre_y(10) or cordic_pre_y(11);
+  cordic_msr_msb_y_mux_2 <= unsigned'("1" & cordic_pre_y(11)) when t228 = '1' else unsigned'("0" &
+        cordic_pre_y(9));
+  cordic_msr_msb_y_mux_3 <= unsigned'("1" & cordic_msr_msb_y_mux) when t226 = '1' else unsigned'("0" &
+        cordic_msr_msb_y_mux_2);
+  t223 <= t222 or t228;
+  t224 <= t223 or t226;
+  t229 <= cordic_pre_y(4) or cordic_pre_y(5);
+  t231 <= cordic_pre_y(6) or cordic_pre_y(7);
+  cordic_msr_msb_y_mux_4 <= unsigned'("1" & cordic_pre_y(7)) when t231 = '1' else unsigned'("0" &
+        cordic_pre_y(5));
+  t230 <= t229 or t231;
+  t232 <= cordic_pre_y(2) or cordic_pre_y(3);
+  cordic_msr_msb_y_any_or_2 <= cordic_msr_msb_y_any_or or t232;
+  cordic_msr_msb_y_any_or_3 <= cordic_msr_msb_y_any_or_2 or t230;
+  cordic_msr_msb_y_any_or_4 <= cordic_msr_msb_y_any_or_3 or t224;
+  cordic_msr_msb_y_any <= cordic_msr_msb_y_any_or_4 or cordic_pre_y(16);
+  cordic_msr_msb_y_mux_5 <= unsigned'("1" & cordic_pre_y(3)) when t232 = '1' else unsigned'("0" &
+        cordic_pre_y(1));
+  cordic_msr_msb_y_mux_6 <= unsigned'("1" &
+        cordic_msr_msb_y_mux_4) when t230 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_5);
+  cordic_msr_msb_y_mux_7 <= unsigned'("1" &
+        cordic_msr_msb_y_mux_3) when t224 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_6);
+  cordic_msr_msb_y_pos <= unsigned'("10000") when cordic_pre_y(16) = '1' else unsigned'("0" &
+        cordic_msr_msb_y_mux_7);
+  cordic_msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
+        cordic_msr_msb_y_pos)), 7)) + unsigned(resize(signed(unsigned'("1" &
+        cordic_msr_d_xy_not)), 7));
+  cordic_msr_d_yx_not <= not cordic_msr_msb_y_pos;
+  cordic_msr_d_yx <= unsigned(resize(signed(unsigned'("0" &
+        cordic_msr_msb_x_pos)), 7)) + unsigned(resize(signed(unsigned'("1" &
+        cordic_msr_d_yx_not)), 7));
+  cordic_msr_j_xy <= unsigned'("0000") when cordic_msr_d_xy(6) = '1' else cordic_msr_d_xy(4 downto 1);
+  cordic_msr_j_yx <= unsigned'("0000") when cordic_msr_d_yx(6) = '1' else cordic_msr_d_yx(4 downto 1);
+  cordic_msr_j_next <= cordic_msr_j_xy when cordic_msr_u_smaller = '1' else cordic_msr_j_yx;
+  cordic_msr_kh_xy_eq <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("111111") else '0';
+  cordic_msr_kh_xy_eq_2 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("111101") else '0';
+  cordic_msr_kh_xy_eq_3 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("111011") else '0';
+  cordic_msr_kh_xy_eq_4 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("111001") else '0';
+  cordic_msr_kh_xy_eq_5 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("110111") else '0';
+  cordic_msr_kh_xy_eq_6 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("110101") else '0';
+  cordic_msr_kh_xy_eq_7 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("110011") else '0';
+  cordic_msr_kh_xy_eq_8 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("110001") else '0';
+  cordic_msr_kh_xy_eq_9 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("101111") else '0';
+  cordic_msr_kh_xy_eq_10 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("101101") else '0';
+  cordic_msr_kh_xy_eq_11 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("101011") else '0';
+  cordic_msr_kh_xy_eq_12 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("101001") else '0';
+  cordic_msr_kh_xy_eq_13 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("100111") else '0';
+  cordic_msr_kh_xy_eq_14 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("100101") else '0';
+  cordic_msr_kh_xy_eq_15 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("100011") else '0';
+  cordic_msr_kh_xy_eq_16 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("100001") else '0';
+  cordic_msr_kh_xy_eq_17 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("011111") else '0';
+  cordic_msr_kh_xy_eq_18 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("011101") else '0';
+  cordic_msr_kh_xy_eq_19 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("011011") else '0';
+  cordic_msr_kh_xy_eq_20 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("011001") else '0';
+  cordic_msr_kh_xy_eq_21 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("010111") else '0';
+  cordic_msr_kh_xy_eq_22 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("010101") else '0';
+  cordic_msr_kh_xy_eq_23 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("010011") else '0';
+  cordic_msr_kh_xy_eq_24 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("010001") else '0';
+  cordic_msr_kh_xy_eq_25 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("001111") else '0';
+  cordic_msr_kh_xy_eq_26 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("001101") else '0';
+  cordic_msr_kh_xy_eq_27 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("001011") else '0';
+  cordic_msr_kh_xy_eq_28 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("001001") else '0';
+  cordic_msr_kh_xy_eq_29 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("000111") else '0';
+  cordic_msr_kh_xy_eq_30 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("000101") else '0';
+  cordic_msr_kh_xy_eq_31 <= '1' when unsigned'(cordic_msr_msb_y_pos &
+        cordic_msr_msb_y_any) = unsigned'("000011") else '0';
+  cordic_msr_kh_xy_reduce_or <= '1' when unsigned'(cordic_msr_kh_xy_eq & cordic_msr_kh_xy_eq_2 &
+        cordic_msr_kh_xy_eq_3 & cordic_msr_kh_xy_eq_4 & cordic_msr_kh_xy_eq_5 &
+        cordic_msr_kh_xy_eq_6 & cordic_msr_kh_xy_eq_7 & cordic_msr_kh_xy_eq_8 &
+        cordic_msr_kh_xy_eq_9 & cordic_msr_kh_xy_eq_10 & cordic_msr_kh_xy_eq_11 &
+        cordic_msr_kh_xy_eq_12 & cordic_msr_kh_xy_eq_13 & cordic_msr_kh_xy_eq_14 &
+        cordic_msr_kh_xy_eq_15 & cordic_msr_kh_xy_eq_16 & cordic_msr_kh_xy_eq_17) /= 0 else '0';
+  cordic_msr_kh_xy <= unsigned'("1110") when cordic_msr_kh_xy_eq_31 = '1' else
+      unsigned'("1101") when cordic_msr_kh_xy_eq_30 = '1' else
+      unsigned'("1100") when cordic_msr_kh_xy_eq_29 = '1' else
+      unsigned'("1011") when cordic_msr_kh_xy_eq_28 = '1' else
+      unsigned'("1010") when cordic_msr_kh_xy_eq_27 = '1' else
+      unsigned'("1001") when cordic_msr_kh_xy_eq_26 = '1' else
+      unsigned'("1000") when cordic_msr_kh_xy_eq_25 = '1' else
+      unsigned'("0111") when cordic_msr_kh_xy_eq_24 = '1' else
+      unsigned'("0110") when cordic_msr_kh_xy_eq_23 = '1' else
+      unsigned'("0101") when cordic_msr_kh_xy_eq_22 = '1' else
+      unsigned'("0100") when cordic_msr_kh_xy_eq_21 = '1' else
+      unsigned'("0011") when cordic_msr_kh_xy_eq_20 = '1' else
+      unsigned'("0010") when cordic_msr_kh_xy_eq_19 = '1' else
+      unsigned'("0001") when cordic_msr_kh_xy_eq_18 = '1' else
+      unsigned'("0000") when cordic_msr_kh_xy_reduce_or = '1' else
+      unsigned'("1111");
+  cordic_msr_k_mux <= cordic_msr_kh_xy when cordic_msr_u_smaller = '1' else cordic_msr_kh_yx;
+  t233 <= cordic_msr_mag(8) or cordic_msr_mag(9);
+  t236 <= cordic_msr_mag(12) or cordic_msr_mag(13);
+  t238 <= cordic_msr_mag(14) or cordic_msr_mag(15);
+  cordic_msr_msb_mag_mux <= unsigned'("1" & cordic_msr_mag(15)) when t238 = '1' else unsigned'("0" &
+        cordic_msr_mag(13));
+  t237 <= t236 or t238;
+  t239 <= cordic_msr_mag(10) or cordic_msr_mag(11);
+  cordic_msr_msb_mag_mux_2 <= unsigned'("1" & cordic_msr_mag(11)) when t239 = '1' else unsigned'("0" &
+        cordic_msr_mag(9));
+  cordic_msr_msb_mag_mux_3 <= unsigned'("1" &
+        cordic_msr_msb_mag_mux) when t237 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_2);
+  t234 <= t233 or t239;
+  t235 <= t234 or t237;
+  t240 <= cordic_msr_mag(4) or cordic_msr_mag(5);
+  t242 <= cordic_msr_mag(6) or cordic_msr_mag(7);
+  cordic_msr_msb_mag_mux_4 <= unsigned'("1" & cordic_msr_mag(7)) when t242 = '1' else unsigned'("0" &
+        cordic_msr_mag(5));
+  t241 <= t240 or t242;
+  t243 <= cordic_msr_mag(2) or cordic_msr_mag(3);
+  cordic_msr_msb_mag_any_or_2 <= cordic_msr_msb_mag_any_or or t243;
+  cordic_msr_msb_mag_any_or_3 <= cordic_msr_msb_mag_any_or_2 or t241;
+  cordic_msr_msb_mag_any_or_4 <= cordic_msr_msb_mag_any_or_3 or t235;
+  cordic_msr_msb_mag_any <= cordic_msr_msb_mag_any_or_4 or cordic_msr_mag(16);
+  cordic_msr_msb_mag_mux_5 <= unsigned'("1" & cordic_msr_mag(3)) when t243 = '1' else unsigned'("0" &
+        cordic_msr_mag(1));
+  cordic_msr_msb_mag_mux_6 <= unsigned'("1" &
+        cordic_msr_msb_mag_mux_4) when t241 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_5);
+  cordic_msr_msb_mag_mux_7 <= unsigned'("1" &
+        cordic_msr_msb_mag_mux_3) when t235 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_6);
+  cordic_msr_msb_mag_pos <= unsigned'("10000") when cordic_msr_mag(16) = '1' else unsigned'("0" &
+        cordic_msr_msb_mag_mux_7);
+  cordic_msr_kc_eq <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("111111") else '0';
+  cordic_msr_kc_eq_2 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("111101") else '0';
+  cordic_msr_kc_eq_3 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("111011") else '0';
+  cordic_msr_kc_eq_4 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("111001") else '0';
+  cordic_msr_kc_eq_5 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("110111") else '0';
+  cordic_msr_kc_eq_6 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("110101") else '0';
+  cordic_msr_kc_eq_7 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("110011") else '0';
+  cordic_msr_kc_eq_8 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("110001") else '0';
+  cordic_msr_kc_eq_9 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("101111") else '0';
+  cordic_msr_kc_eq_10 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("101101") else '0';
+  cordic_msr_kc_eq_11 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("101011") else '0';
+  cordic_msr_kc_eq_12 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("101001") else '0';
+  cordic_msr_kc_eq_13 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("100111") else '0';
+  cordic_msr_kc_eq_14 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("100101") else '0';
+  cordic_msr_kc_eq_15 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("100011") else '0';
+  cordic_msr_kc_eq_16 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("100001") else '0';
+  cordic_msr_kc_eq_17 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("011111") else '0';
+  cordic_msr_kc_eq_18 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("011101") else '0';
+  cordic_msr_kc_eq_19 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("011011") else '0';
+  cordic_msr_kc_eq_20 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("011001") else '0';
+  cordic_msr_kc_eq_21 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("010111") else '0';
+  cordic_msr_kc_eq_22 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("010101") else '0';
+  cordic_msr_kc_eq_23 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("010011") else '0';
+  cordic_msr_kc_eq_24 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("010001") else '0';
+  cordic_msr_kc_eq_25 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("001111") else '0';
+  cordic_msr_kc_eq_26 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("001101") else '0';
+  cordic_msr_kc_eq_27 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("001011") else '0';
+  cordic_msr_kc_eq_28 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("001001") else '0';
+  cordic_msr_kc_eq_29 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("000111") else '0';
+  cordic_msr_kc_eq_30 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("000101") else '0';
+  cordic_msr_kc_eq_31 <= '1' when unsigned'(cordic_msr_msb_mag_pos &
+        cordic_msr_msb_mag_any) = unsigned'("000011") else '0';
+  cordic_msr_kc_reduce_or <= '1' when unsigned'(cordic_msr_kc_eq & cordic_msr_kc_eq_2 &
+        cordic_msr_kc_eq_3 & cordic_msr_kc_eq_4 & cordic_msr_kc_eq_5 & cordic_msr_kc_eq_6 &
+        cordic_msr_kc_eq_7 & cordic_msr_kc_eq_8 & cordic_msr_kc_eq_9 & cordic_msr_kc_eq_10 &
+        cordic_msr_kc_eq_11 & cordic_msr_kc_eq_12 & cordic_msr_kc_eq_13 & cordic_msr_kc_eq_14 &
+        cordic_msr_kc_eq_15 & cordic_msr_kc_eq_16 & cordic_msr_kc_eq_17 &
+        cordic_msr_kc_eq_18) /= 0 else '0';
+  cordic_msr_kc <= unsigned'("1101") when cordic_msr_kc_eq_31 = '1' else
+      unsigned'("1100") when cordic_msr_kc_eq_30 = '1' else
+      unsigned'("1011") when cordic_msr_kc_eq_29 = '1' else
+      unsigned'("1010") when cordic_msr_kc_eq_28 = '1' else
+      unsigned'("1001") when cordic_msr_kc_eq_27 = '1' else
+      unsigned'("1000") when cordic_msr_kc_eq_26 = '1' else
+      unsigned'("0111") when cordic_msr_kc_eq_25 = '1' else
+      unsigned'("0110") when cordic_msr_kc_eq_24 = '1' else
+      unsigned'("0101") when cordic_msr_kc_eq_23 = '1' else
+      unsigned'("0100") when cordic_msr_kc_eq_22 = '1' else
+      unsigned'("0011") when cordic_msr_kc_eq_21 = '1' else
+      unsigned'("0010") when cordic_msr_kc_eq_20 = '1' else
+      unsigned'("0001") when cordic_msr_kc_eq_19 = '1' else
+      unsigned'("0000") when cordic_msr_kc_reduce_or = '1' else
+      unsigned'("1110");
+  t393 <= cordic_msr_kc when cordic_msr_cv = '1' else unsigned'("0000");
+  cordic_msr_k_next <= cordic_msr_k_mux when cordic_msr_hv = '1' else t393;
+
+  -- ==== r34 ====
+  t417 <= cordic_msr_msb_x_pos(0) xor cordic_msr_msb_y_pos(0);
+  t210 <= not t417;
+  t263 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111111") else '0';
+  t264 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111110") else '0';
+  t265 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111101") else '0';
+  t266 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111100") else '0';
+  t267 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111011") else '0';
+  t268 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111010") else '0';
+  t269 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111001") else '0';
+  t270 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111000") else '0';
+  t271 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110111") else '0';
+  t272 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110110") else '0';
+  t273 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110101") else '0';
+  t274 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110100") else '0';
+  t275 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110011") else '0';
+  t276 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110010") else '0';
+  t277 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110001") else '0';
+  t278 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110000") else '0';
+  t279 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101111") else '0';
+  t280 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101110") else '0';
+  t281 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101101") else '0';
+  t282 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101100") else '0';
+  t283 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101011") else '0';
+  t284 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101010") else '0';
+  t285 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101001") else '0';
+  t286 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101000") else '0';
+  t287 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100111") else '0';
+  t288 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100110") else '0';
+  t289 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100101") else '0';
+  t290 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100100") else '0';
+  t291 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100011") else '0';
+  t292 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100010") else '0';
+  t293 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100001") else '0';
+  t294 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100000") else '0';
+  t295 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011111") else '0';
+  t296 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011110") else '0';
+  t297 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011101") else '0';
+  t298 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011100") else '0';
+  t299 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011011") else '0';
+  t49 <= '1' when unsigned'(t263 & t264 & t265 & t266 & t267 & t268 & t269 & t270 & t271 & t272 &
+        t273 & t274 & t275 & t276 & t277 & t278 & t279 & t280 & t281 & t282 & t283 & t284 & t285 &
+        t286 & t287 & t288 & t289 & t290 & t291 & t292 & t293 & t294 & t295 & t296 & t297 & t298 &
+        t299) /= 0 else '0';
+  t300 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011010") else '0';
+  t301 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011001") else '0';
+  t48 <= '1' when unsigned'(t300 & t301) /= 0 else '0';
+  t302 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011000") else '0';
+  t303 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010111") else '0';
+  t47 <= '1' when unsigned'(t302 & t303) /= 0 else '0';
+  t304 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010110") else '0';
+  t305 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010101") else '0';
+  t46 <= '1' when unsigned'(t304 & t305) /= 0 else '0';
+  t306 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010100") else '0';
+  t307 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010011") else '0';
+  t45 <= '1' when unsigned'(t306 & t307) /= 0 else '0';
+  t308 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010010") else '0';
+  t309 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010001") else '0';
+  t44 <= '1' when unsigned'(t308 & t309) /= 0 else '0';
+  t310 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010000") else '0';
+  t311 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001111") else '0';
+  t43 <= '1' when unsigned'(t310 & t311) /= 0 else '0';
+  t312 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001110") else '0';
+  t313 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001101") else '0';
+  t42 <= '1' when unsigned'(t312 & t313) /= 0 else '0';
+  t314 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001100") else '0';
+  t315 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001011") else '0';
+  t41 <= '1' when unsigned'(t314 & t315) /= 0 else '0';
+  t316 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001010") else '0';
+  t317 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001001") else '0';
+  t40 <= '1' when unsigned'(t316 & t317) /= 0 else '0';
+  t318 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001000") else '0';
+  t319 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000111") else '0';
+  t39 <= '1' when unsigned'(t318 & t319) /= 0 else '0';
+  t320 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000110") else '0';
+  t321 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000101") else '0';
+  t38 <= '1' when unsigned'(t320 & t321) /= 0 else '0';
+  t322 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000100") else '0';
+  t323 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000011") else '0';
+  t37 <= '1' when unsigned'(t322 & t323) /= 0 else '0';
+  t324 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000010") else '0';
+  t325 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000001") else '0';
+  t36 <= '1' when unsigned'(t324 & t325) /= 0 else '0';
+  t262 <= unsigned'("1101") when t36 = '1' else
+      unsigned'("1100") when t37 = '1' else
+      unsigned'("1011") when t38 = '1' else
+      unsigned'("1010") when t39 = '1' else
+      unsigned'("1001") when t40 = '1' else
+      unsigned'("1000") when t41 = '1' else
+      unsigned'("0111") when t42 = '1' else
+      unsigned'("0110") when t43 = '1' else
+      unsigned'("0101") when t44 = '1' else
+      unsigned'("0100") when t45 = '1' else
+      unsigned'("0011") when t46 = '1' else
+      unsigned'("0010") when t47 = '1' else
+      unsigned'("0001") when t48 = '1' else
+      unsigned'("0000") when t49 = '1' else
+      unsigned'("1110");
+  t327 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111111") else '0';
+  t328 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111110") else '0';
+  t329 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111101") else '0';
+  t330 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111100") else '0';
+  t331 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111011") else '0';
+  t332 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111010") else '0';
+  t333 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111001") else '0';
+  t334 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111000") else '0';
+  t335 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110111") else '0';
+  t336 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110110") else '0';
+  t337 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110101") else '0';
+  t338 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110100") else '0';
+  t339 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110011") else '0';
+  t340 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110010") else '0';
+  t341 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110001") else '0';
+  t342 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110000") else '0';
+  t343 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101111") else '0';
+  t344 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101110") else '0';
+  t345 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101101") else '0';
+  t346 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101100") else '0';
+  t347 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101011") else '0';
+  t348 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101010") else '0';
+  t349 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101001") else '0';
+  t350 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101000") else '0';
+  t351 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100111") else '0';
+  t352 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100110") else '0';
+  t353 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100101") else '0';
+  t354 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100100") else '0';
+  t355 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100011") else '0';
+  t356 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100010") else '0';
+  t357 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100001") else '0';
+  t358 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100000") else '0';
+  t359 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011111") else '0';
+  t360 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011110") else '0';
+  t361 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011101") else '0';
+  t362 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011100") else '0';
+  t363 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011011") else '0';
+  t63 <= '1' when unsigned'(t327 & t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 &
+        t337 & t338 & t339 & t340 & t341 & t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 &
+        t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 &
+        t363) /= 0 else '0';
+  t364 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011010") else '0';
+  t365 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011001") else '0';
+  t62 <= '1' when unsigned'(t364 & t365) /= 0 else '0';
+  t366 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011000") else '0';
+  t367 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010111") else '0';
+  t61 <= '1' when unsigned'(t366 & t367) /= 0 else '0';
+  t368 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010110") else '0';
+  t369 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010101") else '0';
+  t60 <= '1' when unsigned'(t368 & t369) /= 0 else '0';
+  t370 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010100") else '0';
+  t371 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010011") else '0';
+  t59 <= '1' when unsigned'(t370 & t371) /= 0 else '0';
+  t372 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010010") else '0';
+  t373 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010001") else '0';
+  t58 <= '1' when unsigned'(t372 & t373) /= 0 else '0';
+  t374 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010000") else '0';
+  t375 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001111") else '0';
+  t57 <= '1' when unsigned'(t374 & t375) /= 0 else '0';
+  t376 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001110") else '0';
+  t377 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001101") else '0';
+  t56 <= '1' when unsigned'(t376 & t377) /= 0 else '0';
+  t378 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001100") else '0';
+  t379 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001011") else '0';
+  t55 <= '1' when unsigned'(t378 & t379) /= 0 else '0';
+  t380 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001010") else '0';
+  t381 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001001") else '0';
+  t54 <= '1' when unsigned'(t380 & t381) /= 0 else '0';
+  t382 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001000") else '0';
+  t383 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000111") else '0';
+  t53 <= '1' when unsigned'(t382 & t383) /= 0 else '0';
+  t384 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000110") else '0';
+  t385 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000101") else '0';
+  t52 <= '1' when unsigned'(t384 & t385) /= 0 else '0';
+  t386 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000100") else '0';
+  t387 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000011") else '0';
+  t51 <= '1' when unsigned'(t386 & t387) /= 0 else '0';
+  t388 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000010") else '0';
+  t389 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000001") else '0';
+  t50 <= '1' when unsigned'(t388 & t389) /= 0 else '0';
+  t326 <= unsigned'("1101") when t50 = '1' else
+      unsigned'("1100") when t51 = '1' else
+      unsigned'("1011") when t52 = '1' else
+      unsigned'("1010") when t53 = '1' else
+      unsigned'("1001") when t54 = '1' else
+      unsigned'("1000") when t55 = '1' else
+      unsigned'("0111") when t56 = '1' else
+      unsigned'("0110") when t57 = '1' else
+      unsigned'("0101") when t58 = '1' else
+      unsigned'("0100") when t59 = '1' else
+      unsigned'("0011") when t60 = '1' else
+      unsigned'("0010") when t61 = '1' else
+      unsigned'("0001") when t62 = '1' else
+      unsigned'("0000") when t63 = '1' else
+      unsigned'("1110");
+  t396 <= cordic_msr_kh_xy when cordic_msr_d_xy(6) = '1' else t326;
+  t397 <= cordic_msr_kh_yx when cordic_msr_d_yx(6) = '1' else t262;
+  t392 <= t396 when cordic_msr_u_smaller = '1' else t397;
+  t394 <= t392 when cordic_msr_hv = '1' else t393;
 
   -- ==== cordic scl ====
-  cordic_scl_a <= cordic_msr_x(16 downto 0) when cordic_msr_neg = '1' else cordic_msr_y(16 downto 0);
-  cordic_scl_a2 <= shift_left(cordic_scl_a, to_integer(unsigned'(cordic_msr_j & "0")));
-  cordic_scl_b <= cordic_msr_y(16 downto 0) when cordic_msr_neg = '1' else cordic_msr_x(16 downto 0);
-  cordic_scl_er_add <= resize(cordic_msr_j, 5) + resize(cordic_msr_kh, 5);
-  cordic_scl_x_add <= resize(cordic_scl_b, 18) + resize(cordic_scl_a2, 18);
-  cordic_scl_y_sub <= resize(cordic_scl_a2, 18) - resize(cordic_scl_b, 18);
-  cordic_scl_y_sub_2 <= resize(cordic_scl_b, 18) - resize(cordic_scl_a2, 18);
-  cordic_scl_y_mux_2 <= cordic_scl_y_sub when cordic_msr_neg = '1' else cordic_scl_y_sub_2;
-  t78 <= resize(cordic_msr_kc, 5) + unsigned'("00101");
-  cordic_scl_x_shl <= shift_left(cordic_msr_x, to_integer(t78));
-  cordic_scl_y_shl <= shift_left(cordic_msr_y, to_integer(t78));
-  t79 <= resize(cordic_msr_kh, 5) + unsigned'("00101");
-  cordic_scl_x_shl_2 <= shift_left(resize(cordic_scl_x_add, 23), to_integer(t79));
-  cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(cordic_scl_y_mux_2), 23)), to_integer(t79));
-  t144 <= cordic_msr_ori and cordic_msr_mode;
-  t170 <= not cordic_msr_mode;
-  t142 <= cordic_msr_ori and t170;
-  t171 <= not cordic_msr_err;
-  t143 <= t142 and t171;
-  cordic_scl_er_mux <= cordic_msr_kc when t143 = '1' else unsigned'("0000");
-  cordic_scl_x_mux <= cordic_scl_x_shl when t143 = '1' else cordic_msr_x;
-  cordic_scl_y_mux <= cordic_scl_y_shl when t143 = '1' else cordic_msr_y;
-  t145 <= t144 and t171;
-  cordic_scl_er <= cordic_scl_er_add when t145 = '1' else unsigned'("0" & cordic_scl_er_mux);
-  cordic_scl_x_next <= cordic_scl_x_shl_2 when t145 = '1' else cordic_scl_x_mux;
-  cordic_scl_y_next <= cordic_scl_y_shl_2 when t145 = '1' else cordic_scl_y_mux;
-  t178 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
-  t179 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
-  t180 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
-  t181 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
-  t182 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
-  t183 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
-  t184 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
-  t185 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
-  t186 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
-  t177 <= unsigned'("11000111101000000110") when t178 = '1' else
-      unsigned'("10110001011100100001") when t179 = '1' else
-      unsigned'("10011011010000111101") when t180 = '1' else
-      unsigned'("10000101000101011001") when t181 = '1' else
-      unsigned'("01101110111001110101") when t182 = '1' else
-      unsigned'("01011000101110010001") when t183 = '1' else
-      unsigned'("01000010100010101101") when t184 = '1' else
-      unsigned'("00101100010111001000") when t185 = '1' else
-      unsigned'("00010110001011100100") when t186 = '1' else
+  cordic_scl_hv_and <= cordic_msr_ori and cordic_msr_mode;
+  cordic_scl_hv_not <= not cordic_msr_err;
+  cordic_scl_hv <= cordic_scl_hv_and and cordic_scl_hv_not;
+  cordic_scl_e_mux <= cordic_msr_j when cordic_scl_hv = '1' else unsigned'("0000");
+  cordic_scl_opsh_eq <= '1' when unsigned'(cordic_msr_mode &
+        cordic_msr_ori) = unsigned'("11") else '0';
+  cordic_scl_opsh_eq_2 <= '1' when unsigned'(cordic_msr_mode &
+        cordic_msr_ori) = unsigned'("10") else '0';
+  cordic_scl_opsh_eq_3 <= '1' when unsigned'(cordic_msr_mode &
+        cordic_msr_ori) = unsigned'("01") else '0';
+  cordic_scl_opsh_reduce_or <= '1' when unsigned'(cordic_scl_opsh_eq &
+        cordic_scl_opsh_eq_3) /= 0 else '0';
+  cordic_scl_opsh <= unsigned'("011") when cordic_scl_opsh_eq_2 = '1' else
+      unsigned'("101") when cordic_scl_opsh_reduce_or = '1' else
+      unsigned'("100");
+  cordic_scl_e_add <= resize(cordic_scl_opsh, 5) + resize(cordic_msr_k, 5);
+  cordic_scl_e_next <= cordic_scl_e_add + resize(cordic_scl_e_mux, 5);
+  cordic_scl_y_and <= cordic_scl_hv and cordic_msr_neg;
+  cordic_scl_y_mux_4 <= unsigned'("11") when cordic_scl_hv = '1' else unsigned'("00");
+  t253 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
+  t254 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
+  t255 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
+  t256 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
+  t257 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
+  t258 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
+  t259 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
+  t260 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
+  t261 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
+  t252 <= unsigned'("11000111101000000110") when t253 = '1' else
+      unsigned'("10110001011100100001") when t254 = '1' else
+      unsigned'("10011011010000111101") when t255 = '1' else
+      unsigned'("10000101000101011001") when t256 = '1' else
+      unsigned'("01101110111001110101") when t257 = '1' else
+      unsigned'("01011000101110010001") when t258 = '1' else
+      unsigned'("01000010100010101101") when t259 = '1' else
+      unsigned'("00101100010111001000") when t260 = '1' else
+      unsigned'("00010110001011100100") when t261 = '1' else
       unsigned'("00000000000000000000");
-  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t177)), 23));
-  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t177)), 23));
+  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t252)), 23));
+  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t252)), 23));
   cordic_scl_z_mux <= cordic_scl_z_sub when cordic_msr_neg = '1' else cordic_scl_z_add;
-  cordic_scl_z_next <= cordic_scl_z_mux when t145 = '1' else cordic_msr_z;
+  cordic_scl_z_next <= cordic_scl_z_mux when cordic_scl_hv = '1' else cordic_msr_z;
+  t390 <= shift_left(cordic_msr_x, to_integer(cordic_msr_k));
+  t391 <= shift_left(cordic_msr_y, to_integer(unsigned'(r35 & r34)));
+  cordic_scl_x_mux <= t391 when cordic_scl_hv = '1' else unsigned'("000000000000000000");
+  cordic_scl_x_add <= unsigned'(t390 & "1") + unsigned'(cordic_scl_x_mux & "0");
+  cordic_scl_y_mux <= t391 when cordic_msr_neg = '1' else t390;
+  cordic_scl_y_mux_2 <= cordic_scl_y_mux when cordic_scl_hv = '1' else unsigned'("000000000000000000");
+  cordic_scl_y_mux_3 <= t390 when cordic_scl_y_and = '1' else t391;
+  cordic_scl_y_xor <= cordic_scl_y_mux_3 xor unsigned'(cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
+        cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
+        cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
+        cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
+        cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
+        cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4);
+  cordic_scl_y_add <= unsigned'(cordic_scl_y_mux_2 & "1") + unsigned'(cordic_scl_y_xor &
+        cordic_scl_hv);
 
   -- ==== cordic s00 ====
-  cordic_s00_ge <= '1' when signed(cordic_scl_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s00_lt <= '1' when signed(cordic_scl_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s00_pos <= cordic_s00_lt when cordic_scl_ori = '1' else cordic_s00_ge;
-  cordic_s00_x_not <= not cordic_scl_mode;
-  cordic_s00_x_xor <= cordic_s00_pos xor cordic_s00_x_not;
-  t80 <= unsigned(resize(signed(cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t81 <= unsigned(resize(signed(cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t193 <= unsigned'("0001100100111111") when cordic_scl_mode = '1' else unsigned'("1001001000100000");
-  cordic_s00_z_add <= cordic_scl_z + unsigned(resize(signed(unsigned'("01" & t193)), 23));
-  cordic_s00_z_sub <= cordic_scl_z - unsigned(resize(signed(unsigned'("01" & t193)), 23));
-  cordic_s00_z_mux <= cordic_s00_z_sub when cordic_s00_pos = '1' else cordic_s00_z_add;
-  cordic_s00_z_next <= cordic_scl_z when cordic_scl_err = '1' else cordic_s00_z_mux;
-  t203 <= t80(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_y;
-  cordic_s00_x_add <= cordic_scl_x + t203;
-  cordic_s00_x_sub <= cordic_scl_x - t203;
-  cordic_s00_x_mux <= cordic_s00_x_add when cordic_s00_x_xor = '1' else cordic_s00_x_sub;
-  cordic_s00_x_next <= cordic_scl_x when cordic_scl_err = '1' else cordic_s00_x_mux;
-  t204 <= t81(23 downto 1) when cordic_scl_mode = '1' else cordic_scl_x;
-  cordic_s00_y_add <= cordic_scl_y + t204;
-  cordic_s00_y_sub <= cordic_scl_y - t204;
-  cordic_s00_y_mux <= cordic_s00_y_add when cordic_s00_pos = '1' else cordic_s00_y_sub;
-  cordic_s00_y_next <= cordic_scl_y when cordic_scl_err = '1' else cordic_s00_y_mux;
+  cordic_s00_act <= not cordic_scl_err;
+  cordic_s00_not <= not cordic_scl_z(22);
+  cordic_s00_pos <= cordic_scl_y(17) when cordic_scl_ori = '1' else cordic_s00_not;
+  cordic_s00_x_mux <= unsigned'("00000000000000000000000") when cordic_scl_err = '1' else unsigned'(cordic_scl_y(17) &
+        cordic_scl_y & "0000");
+  cordic_s00_y_mux <= unsigned'("00000000000000000000000") when cordic_scl_err = '1' else unsigned'(cordic_scl_x(17) &
+        cordic_scl_x & "0000");
+  cordic_s00_z_mux <= unsigned'("10001100100111111") when cordic_scl_mode = '1' else unsigned'("01110110101100011");
+  cordic_s00_z_mux_2 <= unsigned'("00000000000000000") when cordic_scl_err = '1' else cordic_s00_z_mux;
+  t121 <= cordic_s00_pos and cordic_s00_act;
+  cordic_s00_z_mux_3 <= unsigned'("11") when t121 = '1' else unsigned'("00");
+  cordic_s00_z_xor <= resize(cordic_s00_z_mux_2, 18) xor unsigned'(cordic_s00_z_mux_3(1) &
+        cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
+        cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
+        cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
+        cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
+        cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3);
+  cordic_s00_z_add <= unsigned'(cordic_scl_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s00_z_xor & t121)), 24));
+  t188 <= not cordic_s00_pos;
+  t120 <= t188 and cordic_s00_act;
+  cordic_s00_y_mux_2 <= unsigned'("11") when t120 = '1' else unsigned'("00");
+  cordic_s00_y_xor <= cordic_s00_y_mux xor unsigned'(cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
+        cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
+        cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
+        cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
+        cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
+        cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
+        cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
+        cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2);
+  cordic_s00_y_add <= unsigned'(cordic_scl_y & "000001") + unsigned'(cordic_s00_y_xor & t120);
+  t398 <= cordic_s00_pos xor cordic_scl_mode;
+  t119 <= t398 and cordic_s00_act;
+  cordic_s00_x_mux_2 <= unsigned'("11") when t119 = '1' else unsigned'("00");
+  cordic_s00_x_xor <= cordic_s00_x_mux xor unsigned'(cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
+        cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
+        cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
+        cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
+        cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
+        cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
+        cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
+        cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2);
+  cordic_s00_x_add <= unsigned'(cordic_scl_x & "000001") + unsigned'(cordic_s00_x_xor & t119);
 
   -- ==== cordic s01 ====
-  cordic_s01_ge <= '1' when signed(cordic_s00_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s01_lt <= '1' when signed(cordic_s00_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s01_pos <= cordic_s01_lt when cordic_s00_ori = '1' else cordic_s01_ge;
-  cordic_s01_x_not <= not cordic_s00_mode;
-  cordic_s01_x_xor <= cordic_s01_pos xor cordic_s01_x_not;
-  t82 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t83 <= unsigned(resize(signed(cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t84 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t85 <= unsigned(resize(signed(cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t194 <= unsigned'("000001011000101") when cordic_s00_mode = '1' else unsigned'("110110101100011");
-  cordic_s01_z_add <= cordic_s00_z + unsigned(resize(signed(unsigned'("01" & t194)), 23));
-  cordic_s01_z_sub <= cordic_s00_z - unsigned(resize(signed(unsigned'("01" & t194)), 23));
-  cordic_s01_z_mux <= cordic_s01_z_sub when cordic_s01_pos = '1' else cordic_s01_z_add;
-  cordic_s01_z_next <= cordic_s00_z when cordic_s00_err = '1' else cordic_s01_z_mux;
-  t205 <= unsigned'(t82(23) & t82(23 downto 2)) when cordic_s00_mode = '1' else t83(23 downto 1);
-  cordic_s01_x_add <= cordic_s00_x + t205;
-  cordic_s01_x_sub <= cordic_s00_x - t205;
-  cordic_s01_x_mux <= cordic_s01_x_add when cordic_s01_x_xor = '1' else cordic_s01_x_sub;
-  cordic_s01_x_next <= cordic_s00_x when cordic_s00_err = '1' else cordic_s01_x_mux;
-  t206 <= unsigned'(t84(23) & t84(23 downto 2)) when cordic_s00_mode = '1' else t85(23 downto 1);
-  cordic_s01_y_add <= cordic_s00_y + t206;
-  cordic_s01_y_sub <= cordic_s00_y - t206;
-  cordic_s01_y_mux <= cordic_s01_y_add when cordic_s01_pos = '1' else cordic_s01_y_sub;
-  cordic_s01_y_next <= cordic_s00_y when cordic_s00_err = '1' else cordic_s01_y_mux;
+  cordic_s01_act <= not cordic_s00_err;
+  cordic_s01_not <= not cordic_s00_z(22);
+  cordic_s01_pos <= cordic_s00_y(22) when cordic_s00_ori = '1' else cordic_s01_not;
+  cordic_s01_x_and <= cordic_s00_y(1) and cordic_s01_act;
+  cordic_s01_x_mux <= unsigned'("00000000000000000000000") when cordic_s00_err = '1' else unsigned'(cordic_s00_y(22) &
+        cordic_s00_y(22) & cordic_s00_y(22 downto 2));
+  cordic_s01_y_and <= cordic_s00_x(1) and cordic_s01_act;
+  cordic_s01_y_mux <= unsigned'("00000000000000000000000") when cordic_s00_err = '1' else unsigned'(cordic_s00_x(22) &
+        cordic_s00_x(22) & cordic_s00_x(22 downto 2));
+  cordic_s01_z_mux <= unsigned'("1000001011000101") when cordic_s00_mode = '1' else unsigned'("0111110101101110");
+  cordic_s01_z_mux_2 <= unsigned'("0000000000000000") when cordic_s00_err = '1' else cordic_s01_z_mux;
+  t124 <= cordic_s01_pos and cordic_s01_act;
+  cordic_s01_z_mux_3 <= unsigned'("11") when t124 = '1' else unsigned'("00");
+  cordic_s01_z_xor <= resize(cordic_s01_z_mux_2, 17) xor unsigned'(cordic_s01_z_mux_3(1) &
+        cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
+        cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
+        cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
+        cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
+        cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3);
+  cordic_s01_z_add <= unsigned'(cordic_s00_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s01_z_xor & t124)), 24));
+  t189 <= not cordic_s01_pos;
+  t123 <= t189 and cordic_s01_act;
+  cordic_s01_y_mux_2 <= unsigned'("11") when t123 = '1' else unsigned'("00");
+  cordic_s01_y_xor <= cordic_s01_y_and xor t123;
+  cordic_s01_y_xor_2 <= cordic_s01_y_mux xor unsigned'(cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
+        cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
+        cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
+        cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
+        cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
+        cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
+        cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
+        cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2);
+  cordic_s01_y_add <= unsigned'(cordic_s00_y & "1") + unsigned'(cordic_s01_y_xor_2 &
+        cordic_s01_y_xor);
+  t399 <= cordic_s01_pos xor cordic_s00_mode;
+  t122 <= t399 and cordic_s01_act;
+  cordic_s01_x_mux_2 <= unsigned'("11") when t122 = '1' else unsigned'("00");
+  cordic_s01_x_xor <= cordic_s01_x_and xor t122;
+  cordic_s01_x_xor_2 <= cordic_s01_x_mux xor unsigned'(cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
+        cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
+        cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
+        cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
+        cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
+        cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
+        cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
+        cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2);
+  cordic_s01_x_add <= unsigned'(cordic_s00_x & "1") + unsigned'(cordic_s01_x_xor_2 &
+        cordic_s01_x_xor);
 
   -- ==== cordic s02 ====
-  cordic_s02_ge <= '1' when signed(cordic_s01_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s02_lt <= '1' when signed(cordic_s01_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s02_pos <= cordic_s02_lt when cordic_s01_ori = '1' else cordic_s02_ge;
-  cordic_s02_x_not <= not cordic_s01_mode;
-  cordic_s02_x_xor <= cordic_s02_pos xor cordic_s02_x_not;
-  t86 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t87 <= unsigned(resize(signed(cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t88 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t89 <= unsigned(resize(signed(cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t195 <= unsigned'("00000001010110") when cordic_s01_mode = '1' else unsigned'("11110101101110");
-  cordic_s02_z_add <= cordic_s01_z + unsigned(resize(signed(unsigned'("01" & t195)), 23));
-  cordic_s02_z_sub <= cordic_s01_z - unsigned(resize(signed(unsigned'("01" & t195)), 23));
-  cordic_s02_z_mux <= cordic_s02_z_sub when cordic_s02_pos = '1' else cordic_s02_z_add;
-  cordic_s02_z_next <= cordic_s01_z when cordic_s01_err = '1' else cordic_s02_z_mux;
-  t207 <= unsigned'(t86(23) & t86(23) &
-        t86(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t87(23) & t87(23 downto 2));
-  cordic_s02_x_add <= cordic_s01_x + t207;
-  cordic_s02_x_sub <= cordic_s01_x - t207;
-  cordic_s02_x_mux <= cordic_s02_x_add when cordic_s02_x_xor = '1' else cordic_s02_x_sub;
-  cordic_s02_x_next <= cordic_s01_x when cordic_s01_err = '1' else cordic_s02_x_mux;
-  t208 <= unsigned'(t88(23) & t88(23) &
-        t88(23 downto 3)) when cordic_s01_mode = '1' else unsigned'(t89(23) & t89(23 downto 2));
-  cordic_s02_y_add <= cordic_s01_y + t208;
-  cordic_s02_y_sub <= cordic_s01_y - t208;
-  cordic_s02_y_mux <= cordic_s02_y_add when cordic_s02_pos = '1' else cordic_s02_y_sub;
-  cordic_s02_y_next <= cordic_s01_y when cordic_s01_err = '1' else cordic_s02_y_mux;
+  cordic_s02_act <= not cordic_s01_err;
+  cordic_s02_not <= not cordic_s01_z(22);
+  cordic_s02_pos <= cordic_s01_y(22) when cordic_s01_ori = '1' else cordic_s02_not;
+  cordic_s02_x_and <= cordic_s01_y(2) and cordic_s02_act;
+  cordic_s02_x_mux <= unsigned'("00000000000000000000000") when cordic_s01_err = '1' else unsigned'(cordic_s01_y(22) &
+        cordic_s01_y(22) & cordic_s01_y(22) & cordic_s01_y(22 downto 3));
+  cordic_s02_y_and <= cordic_s01_x(2) and cordic_s02_act;
+  cordic_s02_y_mux <= unsigned'("00000000000000000000000") when cordic_s01_err = '1' else unsigned'(cordic_s01_x(22) &
+        cordic_s01_x(22) & cordic_s01_x(22) & cordic_s01_x(22 downto 3));
+  cordic_s02_z_mux <= unsigned'("100000001010110") when cordic_s01_mode = '1' else unsigned'("011111110101011");
+  cordic_s02_z_mux_2 <= unsigned'("000000000000000") when cordic_s01_err = '1' else cordic_s02_z_mux;
+  t127 <= cordic_s02_pos and cordic_s02_act;
+  cordic_s02_z_mux_3 <= unsigned'("11") when t127 = '1' else unsigned'("00");
+  cordic_s02_z_xor <= resize(cordic_s02_z_mux_2, 16) xor unsigned'(cordic_s02_z_mux_3(1) &
+        cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
+        cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
+        cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
+        cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
+        cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3);
+  cordic_s02_z_add <= unsigned'(cordic_s01_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s02_z_xor & t127)), 24));
+  t190 <= not cordic_s02_pos;
+  t126 <= t190 and cordic_s02_act;
+  cordic_s02_y_mux_2 <= unsigned'("11") when t126 = '1' else unsigned'("00");
+  cordic_s02_y_xor <= cordic_s02_y_and xor t126;
+  cordic_s02_y_xor_2 <= cordic_s02_y_mux xor unsigned'(cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
+        cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
+        cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
+        cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
+        cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
+        cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
+        cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
+        cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2);
+  cordic_s02_y_add <= unsigned'(cordic_s01_y & "1") + unsigned'(cordic_s02_y_xor_2 &
+        cordic_s02_y_xor);
+  t400 <= cordic_s02_pos xor cordic_s01_mode;
+  t125 <= t400 and cordic_s02_act;
+  cordic_s02_x_mux_2 <= unsigned'("11") when t125 = '1' else unsigned'("00");
+  cordic_s02_x_xor <= cordic_s02_x_and xor t125;
+  cordic_s02_x_xor_2 <= cordic_s02_x_mux xor unsigned'(cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
+        cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
+        cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
+        cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
+        cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
+        cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
+        cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
+        cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2);
+  cordic_s02_x_add <= unsigned'(cordic_s01_x & "1") + unsigned'(cordic_s02_x_xor_2 &
+        cordic_s02_x_xor);
 
   -- ==== cordic s03 ====
-  cordic_s03_ge <= '1' when signed(cordic_s02_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s03_lt <= '1' when signed(cordic_s02_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s03_pos <= cordic_s03_lt when cordic_s02_ori = '1' else cordic_s03_ge;
-  cordic_s03_x_not <= not cordic_s02_mode;
-  cordic_s03_x_xor <= cordic_s03_pos xor cordic_s03_x_not;
-  t90 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t91 <= unsigned(resize(signed(cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t92 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t93 <= unsigned(resize(signed(cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t196 <= unsigned'("0000000001011") when cordic_s02_mode = '1' else unsigned'("1111110101011");
-  cordic_s03_z_add <= cordic_s02_z + unsigned(resize(signed(unsigned'("01" & t196)), 23));
-  cordic_s03_z_sub <= cordic_s02_z - unsigned(resize(signed(unsigned'("01" & t196)), 23));
-  cordic_s03_z_mux <= cordic_s03_z_sub when cordic_s03_pos = '1' else cordic_s03_z_add;
-  cordic_s03_z_next <= cordic_s02_z when cordic_s02_err = '1' else cordic_s03_z_mux;
-  t209 <= unsigned'(t90(23) & t90(23) & t90(23) &
-        t90(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t91(23) & t91(23) &
-        t91(23 downto 3));
-  cordic_s03_x_add <= cordic_s02_x + t209;
-  cordic_s03_x_sub <= cordic_s02_x - t209;
-  cordic_s03_x_mux <= cordic_s03_x_add when cordic_s03_x_xor = '1' else cordic_s03_x_sub;
-  cordic_s03_x_next <= cordic_s02_x when cordic_s02_err = '1' else cordic_s03_x_mux;
-  t210 <= unsigned'(t92(23) & t92(23) & t92(23) &
-        t92(23 downto 4)) when cordic_s02_mode = '1' else unsigned'(t93(23) & t93(23) &
-        t93(23 downto 3));
-  cordic_s03_y_add <= cordic_s02_y + t210;
-  cordic_s03_y_sub <= cordic_s02_y - t210;
-  cordic_s03_y_mux <= cordic_s03_y_add when cordic_s03_pos = '1' else cordic_s03_y_sub;
-  cordic_s03_y_next <= cordic_s02_y when cordic_s02_err = '1' else cordic_s03_y_mux;
+  cordic_s03_act <= not cordic_s02_err;
+  cordic_s03_not <= not cordic_s02_z(22);
+  cordic_s03_pos <= cordic_s02_y(22) when cordic_s02_ori = '1' else cordic_s03_not;
+  cordic_s03_x_and <= cordic_s02_y(3) and cordic_s03_act;
+  cordic_s03_x_mux <= unsigned'("00000000000000000000000") when cordic_s02_err = '1' else unsigned'(cordic_s02_y(22) &
+        cordic_s02_y(22) & cordic_s02_y(22) & cordic_s02_y(22) & cordic_s02_y(22 downto 4));
+  cordic_s03_y_and <= cordic_s02_x(3) and cordic_s03_act;
+  cordic_s03_y_mux <= unsigned'("00000000000000000000000") when cordic_s02_err = '1' else unsigned'(cordic_s02_x(22) &
+        cordic_s02_x(22) & cordic_s02_x(22) & cordic_s02_x(22) & cordic_s02_x(22 downto 4));
+  cordic_s03_z_mux <= unsigned'("10000000001011") when cordic_s02_mode = '1' else unsigned'("01111111110101");
+  cordic_s03_z_mux_2 <= unsigned'("00000000000000") when cordic_s02_err = '1' else cordic_s03_z_mux;
+  t130 <= cordic_s03_pos and cordic_s03_act;
+  cordic_s03_z_mux_3 <= unsigned'("11") when t130 = '1' else unsigned'("00");
+  cordic_s03_z_xor <= resize(cordic_s03_z_mux_2, 15) xor unsigned'(cordic_s03_z_mux_3(1) &
+        cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
+        cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
+        cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
+        cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3);
+  cordic_s03_z_add <= unsigned'(cordic_s02_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s03_z_xor & t130)), 24));
+  t191 <= not cordic_s03_pos;
+  t129 <= t191 and cordic_s03_act;
+  cordic_s03_y_mux_2 <= unsigned'("11") when t129 = '1' else unsigned'("00");
+  cordic_s03_y_xor <= cordic_s03_y_and xor t129;
+  cordic_s03_y_xor_2 <= cordic_s03_y_mux xor unsigned'(cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
+        cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
+        cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
+        cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
+        cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
+        cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
+        cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
+        cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2);
+  cordic_s03_y_add <= unsigned'(cordic_s02_y & "1") + unsigned'(cordic_s03_y_xor_2 &
+        cordic_s03_y_xor);
+  t401 <= cordic_s03_pos xor cordic_s02_mode;
+  t128 <= t401 and cordic_s03_act;
+  cordic_s03_x_mux_2 <= unsigned'("11") when t128 = '1' else unsigned'("00");
+  cordic_s03_x_xor <= cordic_s03_x_and xor t128;
+  cordic_s03_x_xor_2 <= cordic_s03_x_mux xor unsigned'(cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
+        cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
+        cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
+        cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
+        cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
+        cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
+        cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
+        cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2);
+  cordic_s03_x_add <= unsigned'(cordic_s02_x & "1") + unsigned'(cordic_s03_x_xor_2 &
+        cordic_s03_x_xor);
 
   -- ==== cordic s04 ====
-  cordic_s04_ge <= '1' when signed(cordic_s03_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s04_lt <= '1' when signed(cordic_s03_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s04_pos <= cordic_s04_lt when cordic_s03_ori = '1' else cordic_s04_ge;
-  cordic_s04_x_not <= not cordic_s03_mode;
-  cordic_s04_x_xor <= cordic_s04_pos xor cordic_s04_x_not;
-  t94 <= unsigned(resize(signed(cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  cordic_s04_x_add <= cordic_s03_x + unsigned(resize(signed(t94(23 downto 4)), 23));
-  cordic_s04_x_sub <= cordic_s03_x - unsigned(resize(signed(t94(23 downto 4)), 23));
-  cordic_s04_x_mux <= cordic_s04_x_add when cordic_s04_x_xor = '1' else cordic_s04_x_sub;
-  cordic_s04_x_next <= cordic_s03_x when cordic_s03_err = '1' else cordic_s04_x_mux;
-  t95 <= unsigned(resize(signed(cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  cordic_s04_y_add <= cordic_s03_y + unsigned(resize(signed(t95(23 downto 4)), 23));
-  cordic_s04_y_sub <= cordic_s03_y - unsigned(resize(signed(t95(23 downto 4)), 23));
-  cordic_s04_y_mux <= cordic_s04_y_add when cordic_s04_pos = '1' else cordic_s04_y_sub;
-  cordic_s04_y_next <= cordic_s03_y when cordic_s03_err = '1' else cordic_s04_y_mux;
-  t197 <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("01111111110101");
-  cordic_s04_z_add <= cordic_s03_z + unsigned(resize(signed(unsigned'("0" & t197)), 23));
-  cordic_s04_z_sub <= cordic_s03_z - unsigned(resize(signed(unsigned'("0" & t197)), 23));
-  cordic_s04_z_mux <= cordic_s04_z_sub when cordic_s04_pos = '1' else cordic_s04_z_add;
-  cordic_s04_z_next <= cordic_s03_z when cordic_s03_err = '1' else cordic_s04_z_mux;
+  cordic_s04_act_not <= not cordic_s03_err;
+  cordic_s04_act <= cordic_s03_mode and cordic_s04_act_not;
+  cordic_s04_not <= not cordic_s03_z(22);
+  cordic_s04_pos <= cordic_s03_y(22) when cordic_s03_ori = '1' else cordic_s04_not;
+  cordic_s04_x_and <= cordic_s03_y(3) and cordic_s04_act;
+  cordic_s04_x_mux <= unsigned'(cordic_s03_y(22) & cordic_s03_y(22) & cordic_s03_y(22) &
+        cordic_s03_y(22) &
+        cordic_s03_y(22 downto 4)) when cordic_s04_act = '1' else unsigned'("00000000000000000000000");
+  cordic_s04_y_and <= cordic_s03_x(3) and cordic_s04_act;
+  cordic_s04_y_mux <= unsigned'(cordic_s03_x(22) & cordic_s03_x(22) & cordic_s03_x(22) &
+        cordic_s03_x(22) &
+        cordic_s03_x(22 downto 4)) when cordic_s04_act = '1' else unsigned'("00000000000000000000000");
+  cordic_s04_z_mux <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("00000000000000");
+  cordic_s04_z_mux_2 <= cordic_s04_z_mux when cordic_s04_act = '1' else unsigned'("00000000000000");
+  t133 <= cordic_s04_pos and cordic_s04_act;
+  cordic_s04_z_mux_3 <= unsigned'("11") when t133 = '1' else unsigned'("00");
+  cordic_s04_z_xor <= resize(cordic_s04_z_mux_2, 15) xor unsigned'(cordic_s04_z_mux_3(1) &
+        cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
+        cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
+        cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
+        cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3);
+  cordic_s04_z_add <= unsigned'(cordic_s03_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s04_z_xor & t133)), 24));
+  t192 <= not cordic_s04_pos;
+  t132 <= t192 and cordic_s04_act;
+  cordic_s04_y_mux_2 <= unsigned'("11") when t132 = '1' else unsigned'("00");
+  cordic_s04_y_xor <= cordic_s04_y_and xor t132;
+  cordic_s04_y_xor_2 <= cordic_s04_y_mux xor unsigned'(cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
+        cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
+        cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
+        cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
+        cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
+        cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
+        cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
+        cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2);
+  cordic_s04_y_add <= unsigned'(cordic_s03_y & "1") + unsigned'(cordic_s04_y_xor_2 &
+        cordic_s04_y_xor);
+  t402 <= cordic_s04_pos xor cordic_s03_mode;
+  t131 <= t402 and cordic_s04_act;
+  cordic_s04_x_mux_2 <= unsigned'("11") when t131 = '1' else unsigned'("00");
+  cordic_s04_x_xor <= cordic_s04_x_and xor t131;
+  cordic_s04_x_xor_2 <= cordic_s04_x_mux xor unsigned'(cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
+        cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
+        cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
+        cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
+        cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
+        cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
+        cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
+        cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2);
+  cordic_s04_x_add <= unsigned'(cordic_s03_x & "1") + unsigned'(cordic_s04_x_xor_2 &
+        cordic_s04_x_xor);
 
   -- ==== cordic s05 ====
-  cordic_s05_ge <= '1' when signed(cordic_s04_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s05_lt <= '1' when signed(cordic_s04_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s05_pos <= cordic_s05_lt when cordic_s04_ori = '1' else cordic_s05_ge;
-  cordic_s05_x_not <= not cordic_s04_mode;
-  cordic_s05_x_xor <= cordic_s05_pos xor cordic_s05_x_not;
-  t96 <= unsigned(resize(signed(cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  cordic_s05_x_add <= cordic_s04_x + unsigned(resize(signed(t96(23 downto 5)), 23));
-  cordic_s05_x_sub <= cordic_s04_x - unsigned(resize(signed(t96(23 downto 5)), 23));
-  cordic_s05_x_mux <= cordic_s05_x_add when cordic_s05_x_xor = '1' else cordic_s05_x_sub;
-  cordic_s05_x_next <= cordic_s04_x when cordic_s04_err = '1' else cordic_s05_x_mux;
-  t97 <= unsigned(resize(signed(cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  cordic_s05_y_add <= cordic_s04_y + unsigned(resize(signed(t97(23 downto 5)), 23));
-  cordic_s05_y_sub <= cordic_s04_y - unsigned(resize(signed(t97(23 downto 5)), 23));
-  cordic_s05_y_mux <= cordic_s05_y_add when cordic_s05_pos = '1' else cordic_s05_y_sub;
-  cordic_s05_y_next <= cordic_s04_y when cordic_s04_err = '1' else cordic_s05_y_mux;
-  t198 <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
-  cordic_s05_z_add <= cordic_s04_z + unsigned(resize(signed(unsigned'("0" & t198)), 23));
-  cordic_s05_z_sub <= cordic_s04_z - unsigned(resize(signed(unsigned'("0" & t198)), 23));
-  cordic_s05_z_mux <= cordic_s05_z_sub when cordic_s05_pos = '1' else cordic_s05_z_add;
-  cordic_s05_z_next <= cordic_s04_z when cordic_s04_err = '1' else cordic_s05_z_mux;
+  cordic_s05_act <= not cordic_s04_err;
+  cordic_s05_not <= not cordic_s04_z(22);
+  cordic_s05_pos <= cordic_s04_y(22) when cordic_s04_ori = '1' else cordic_s05_not;
+  cordic_s05_x_and <= cordic_s04_y(4) and cordic_s05_act;
+  cordic_s05_x_mux <= unsigned'("00000000000000000000000") when cordic_s04_err = '1' else unsigned'(cordic_s04_y(22) &
+        cordic_s04_y(22) & cordic_s04_y(22) & cordic_s04_y(22) & cordic_s04_y(22) &
+        cordic_s04_y(22 downto 5));
+  cordic_s05_y_and <= cordic_s04_x(4) and cordic_s05_act;
+  cordic_s05_y_mux <= unsigned'("00000000000000000000000") when cordic_s04_err = '1' else unsigned'(cordic_s04_x(22) &
+        cordic_s04_x(22) & cordic_s04_x(22) & cordic_s04_x(22) & cordic_s04_x(22) &
+        cordic_s04_x(22 downto 5));
+  cordic_s05_z_mux <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
+  cordic_s05_z_mux_2 <= unsigned'("0000000000000") when cordic_s04_err = '1' else cordic_s05_z_mux;
+  t136 <= cordic_s05_pos and cordic_s05_act;
+  cordic_s05_z_mux_3 <= unsigned'("11") when t136 = '1' else unsigned'("00");
+  cordic_s05_z_xor <= resize(cordic_s05_z_mux_2, 14) xor unsigned'(cordic_s05_z_mux_3(1) &
+        cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
+        cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
+        cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
+        cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3);
+  cordic_s05_z_add <= unsigned'(cordic_s04_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s05_z_xor & t136)), 24));
+  t193 <= not cordic_s05_pos;
+  t135 <= t193 and cordic_s05_act;
+  cordic_s05_y_mux_2 <= unsigned'("11") when t135 = '1' else unsigned'("00");
+  cordic_s05_y_xor <= cordic_s05_y_and xor t135;
+  cordic_s05_y_xor_2 <= cordic_s05_y_mux xor unsigned'(cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
+        cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
+        cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
+        cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
+        cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
+        cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
+        cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
+        cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2);
+  cordic_s05_y_add <= unsigned'(cordic_s04_y & "1") + unsigned'(cordic_s05_y_xor_2 &
+        cordic_s05_y_xor);
+  t403 <= cordic_s05_pos xor cordic_s04_mode;
+  t134 <= t403 and cordic_s05_act;
+  cordic_s05_x_mux_2 <= unsigned'("11") when t134 = '1' else unsigned'("00");
+  cordic_s05_x_xor <= cordic_s05_x_and xor t134;
+  cordic_s05_x_xor_2 <= cordic_s05_x_mux xor unsigned'(cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
+        cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
+        cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
+        cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
+        cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
+        cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
+        cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
+        cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2);
+  cordic_s05_x_add <= unsigned'(cordic_s04_x & "1") + unsigned'(cordic_s05_x_xor_2 &
+        cordic_s05_x_xor);
 
   -- ==== cordic s06 ====
-  cordic_s06_ge <= '1' when signed(cordic_s05_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s06_lt <= '1' when signed(cordic_s05_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s06_pos <= cordic_s06_lt when cordic_s05_ori = '1' else cordic_s06_ge;
-  cordic_s06_x_not <= not cordic_s05_mode;
-  cordic_s06_x_xor <= cordic_s06_pos xor cordic_s06_x_not;
-  cordic_s06_z_add <= cordic_s05_z + unsigned'("00000000000100000000000");
-  cordic_s06_z_sub <= cordic_s05_z - unsigned'("00000000000100000000000");
-  cordic_s06_z_mux <= cordic_s06_z_sub when cordic_s06_pos = '1' else cordic_s06_z_add;
-  cordic_s06_z_next <= cordic_s05_z when cordic_s05_err = '1' else cordic_s06_z_mux;
-  t98 <= unsigned(resize(signed(cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  cordic_s06_x_add <= cordic_s05_x + unsigned(resize(signed(t98(23 downto 6)), 23));
-  cordic_s06_x_sub <= cordic_s05_x - unsigned(resize(signed(t98(23 downto 6)), 23));
-  cordic_s06_x_mux <= cordic_s06_x_add when cordic_s06_x_xor = '1' else cordic_s06_x_sub;
-  cordic_s06_x_next <= cordic_s05_x when cordic_s05_err = '1' else cordic_s06_x_mux;
-  t99 <= unsigned(resize(signed(cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  cordic_s06_y_add <= cordic_s05_y + unsigned(resize(signed(t99(23 downto 6)), 23));
-  cordic_s06_y_sub <= cordic_s05_y - unsigned(resize(signed(t99(23 downto 6)), 23));
-  cordic_s06_y_mux <= cordic_s06_y_add when cordic_s06_pos = '1' else cordic_s06_y_sub;
-  cordic_s06_y_next <= cordic_s05_y when cordic_s05_err = '1' else cordic_s06_y_mux;
+  cordic_s06_act <= not cordic_s05_err;
+  cordic_s06_not <= not cordic_s05_z(22);
+  cordic_s06_pos <= cordic_s05_y(22) when cordic_s05_ori = '1' else cordic_s06_not;
+  cordic_s06_x_and <= cordic_s05_y(5) and cordic_s06_act;
+  cordic_s06_x_mux <= unsigned'("00000000000000000000000") when cordic_s05_err = '1' else unsigned'(cordic_s05_y(22) &
+        cordic_s05_y(22) & cordic_s05_y(22) & cordic_s05_y(22) & cordic_s05_y(22) & cordic_s05_y(22) &
+        cordic_s05_y(22 downto 6));
+  cordic_s06_y_and <= cordic_s05_x(5) and cordic_s06_act;
+  cordic_s06_y_mux <= unsigned'("00000000000000000000000") when cordic_s05_err = '1' else unsigned'(cordic_s05_x(22) &
+        cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) &
+        cordic_s05_x(22 downto 6));
+  cordic_s06_z_mux <= unsigned'("000000000000") when cordic_s05_err = '1' else unsigned'("100000000000");
+  t139 <= cordic_s06_pos and cordic_s06_act;
+  cordic_s06_z_mux_2 <= unsigned'("11") when t139 = '1' else unsigned'("00");
+  cordic_s06_z_xor <= resize(cordic_s06_z_mux, 13) xor unsigned'(cordic_s06_z_mux_2(1) &
+        cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
+        cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
+        cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
+        cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2);
+  cordic_s06_z_add <= unsigned'(cordic_s05_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s06_z_xor & t139)), 24));
+  t194 <= not cordic_s06_pos;
+  t138 <= t194 and cordic_s06_act;
+  cordic_s06_y_mux_2 <= unsigned'("11") when t138 = '1' else unsigned'("00");
+  cordic_s06_y_xor <= cordic_s06_y_and xor t138;
+  cordic_s06_y_xor_2 <= cordic_s06_y_mux xor unsigned'(cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
+        cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
+        cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
+        cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
+        cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
+        cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
+        cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
+        cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2);
+  cordic_s06_y_add <= unsigned'(cordic_s05_y & "1") + unsigned'(cordic_s06_y_xor_2 &
+        cordic_s06_y_xor);
+  t404 <= cordic_s06_pos xor cordic_s05_mode;
+  t137 <= t404 and cordic_s06_act;
+  cordic_s06_x_mux_2 <= unsigned'("11") when t137 = '1' else unsigned'("00");
+  cordic_s06_x_xor <= cordic_s06_x_and xor t137;
+  cordic_s06_x_xor_2 <= cordic_s06_x_mux xor unsigned'(cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
+        cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
+        cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
+        cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
+        cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
+        cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
+        cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
+        cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2);
+  cordic_s06_x_add <= unsigned'(cordic_s05_x & "1") + unsigned'(cordic_s06_x_xor_2 &
+        cordic_s06_x_xor);
 
   -- ==== cordic s07 ====
-  cordic_s07_ge <= '1' when signed(cordic_s06_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s07_lt <= '1' when signed(cordic_s06_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s07_pos <= cordic_s07_lt when cordic_s06_ori = '1' else cordic_s07_ge;
-  cordic_s07_x_not <= not cordic_s06_mode;
-  cordic_s07_x_xor <= cordic_s07_pos xor cordic_s07_x_not;
-  cordic_s07_z_add <= cordic_s06_z + unsigned'("00000000000010000000000");
-  cordic_s07_z_sub <= cordic_s06_z - unsigned'("00000000000010000000000");
-  cordic_s07_z_mux <= cordic_s07_z_sub when cordic_s07_pos = '1' else cordic_s07_z_add;
-  cordic_s07_z_next <= cordic_s06_z when cordic_s06_err = '1' else cordic_s07_z_mux;
-  t100 <= unsigned(resize(signed(cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  cordic_s07_x_add <= cordic_s06_x + unsigned(resize(signed(t100(23 downto 7)), 23));
-  cordic_s07_x_sub <= cordic_s06_x - unsigned(resize(signed(t100(23 downto 7)), 23));
-  cordic_s07_x_mux <= cordic_s07_x_add when cordic_s07_x_xor = '1' else cordic_s07_x_sub;
-  cordic_s07_x_next <= cordic_s06_x when cordic_s06_err = '1' else cordic_s07_x_mux;
-  t101 <= unsigned(resize(signed(cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  cordic_s07_y_add <= cordic_s06_y + unsigned(resize(signed(t101(23 downto 7)), 23));
-  cordic_s07_y_sub <= cordic_s06_y - unsigned(resize(signed(t101(23 downto 7)), 23));
-  cordic_s07_y_mux <= cordic_s07_y_add when cordic_s07_pos = '1' else cordic_s07_y_sub;
-  cordic_s07_y_next <= cordic_s06_y when cordic_s06_err = '1' else cordic_s07_y_mux;
+  cordic_s07_act <= not cordic_s06_err;
+  cordic_s07_not <= not cordic_s06_z(22);
+  cordic_s07_pos <= cordic_s06_y(22) when cordic_s06_ori = '1' else cordic_s07_not;
+  cordic_s07_x_and <= cordic_s06_y(6) and cordic_s07_act;
+  cordic_s07_x_mux <= unsigned'("00000000000000000000000") when cordic_s06_err = '1' else unsigned'(cordic_s06_y(22) &
+        cordic_s06_y(22) & cordic_s06_y(22) & cordic_s06_y(22) & cordic_s06_y(22) & cordic_s06_y(22) &
+        cordic_s06_y(22) & cordic_s06_y(22 downto 7));
+  cordic_s07_y_and <= cordic_s06_x(6) and cordic_s07_act;
+  cordic_s07_y_mux <= unsigned'("00000000000000000000000") when cordic_s06_err = '1' else unsigned'(cordic_s06_x(22) &
+        cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) &
+        cordic_s06_x(22) & cordic_s06_x(22 downto 7));
+  cordic_s07_z_mux <= unsigned'("00000000000") when cordic_s06_err = '1' else unsigned'("10000000000");
+  t142 <= cordic_s07_pos and cordic_s07_act;
+  cordic_s07_z_mux_2 <= unsigned'("11") when t142 = '1' else unsigned'("00");
+  cordic_s07_z_xor <= resize(cordic_s07_z_mux, 12) xor unsigned'(cordic_s07_z_mux_2(1) &
+        cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) &
+        cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) &
+        cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2);
+  cordic_s07_z_add <= unsigned'(cordic_s06_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s07_z_xor & t142)), 24));
+  t195 <= not cordic_s07_pos;
+  t141 <= t195 and cordic_s07_act;
+  cordic_s07_y_mux_2 <= unsigned'("11") when t141 = '1' else unsigned'("00");
+  cordic_s07_y_xor <= cordic_s07_y_and xor t141;
+  cordic_s07_y_xor_2 <= cordic_s07_y_mux xor unsigned'(cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
+        cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
+        cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
+        cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
+        cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
+        cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
+        cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
+        cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2);
+  cordic_s07_y_add <= unsigned'(cordic_s06_y & "1") + unsigned'(cordic_s07_y_xor_2 &
+        cordic_s07_y_xor);
+  t405 <= cordic_s07_pos xor cordic_s06_mode;
+  t140 <= t405 and cordic_s07_act;
+  cordic_s07_x_mux_2 <= unsigned'("11") when t140 = '1' else unsigned'("00");
+  cordic_s07_x_xor <= cordic_s07_x_and xor t140;
+  cordic_s07_x_xor_2 <= cordic_s07_x_mux xor unsigned'(cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
+        cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
+        cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
+        cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
+        cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
+        cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
+        cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
+        cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2);
+  cordic_s07_x_add <= unsigned'(cordic_s06_x & "1") + unsigned'(cordic_s07_x_xor_2 &
+        cordic_s07_x_xor);
 
   -- ==== cordic s08 ====
-  cordic_s08_ge <= '1' when signed(cordic_s07_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s08_lt <= '1' when signed(cordic_s07_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s08_pos <= cordic_s08_lt when cordic_s07_ori = '1' else cordic_s08_ge;
-  cordic_s08_x_not <= not cordic_s07_mode;
-  cordic_s08_x_xor <= cordic_s08_pos xor cordic_s08_x_not;
-  cordic_s08_z_add <= cordic_s07_z + unsigned'("00000000000001000000000");
-  cordic_s08_z_sub <= cordic_s07_z - unsigned'("00000000000001000000000");
-  cordic_s08_z_mux <= cordic_s08_z_sub when cordic_s08_pos = '1' else cordic_s08_z_add;
-  cordic_s08_z_next <= cordic_s07_z when cordic_s07_err = '1' else cordic_s08_z_mux;
-  t102 <= unsigned(resize(signed(cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  cordic_s08_x_add <= cordic_s07_x + unsigned(resize(signed(t102(23 downto 8)), 23));
-  cordic_s08_x_sub <= cordic_s07_x - unsigned(resize(signed(t102(23 downto 8)), 23));
-  cordic_s08_x_mux <= cordic_s08_x_add when cordic_s08_x_xor = '1' else cordic_s08_x_sub;
-  cordic_s08_x_next <= cordic_s07_x when cordic_s07_err = '1' else cordic_s08_x_mux;
-  t103 <= unsigned(resize(signed(cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  cordic_s08_y_add <= cordic_s07_y + unsigned(resize(signed(t103(23 downto 8)), 23));
-  cordic_s08_y_sub <= cordic_s07_y - unsigned(resize(signed(t103(23 downto 8)), 23));
-  cordic_s08_y_mux <= cordic_s08_y_add when cordic_s08_pos = '1' else cordic_s08_y_sub;
-  cordic_s08_y_next <= cordic_s07_y when cordic_s07_err = '1' else cordic_s08_y_mux;
+  cordic_s08_act <= not cordic_s07_err;
+  cordic_s08_not <= not cordic_s07_z(22);
+  cordic_s08_pos <= cordic_s07_y(22) when cordic_s07_ori = '1' else cordic_s08_not;
+  cordic_s08_x_and <= cordic_s07_y(7) and cordic_s08_act;
+  cordic_s08_x_mux <= unsigned'("00000000000000000000000") when cordic_s07_err = '1' else unsigned'(cordic_s07_y(22) &
+        cordic_s07_y(22) & cordic_s07_y(22) & cordic_s07_y(22) & cordic_s07_y(22) & cordic_s07_y(22) &
+        cordic_s07_y(22) & cordic_s07_y(22) & cordic_s07_y(22 downto 8));
+  cordic_s08_y_and <= cordic_s07_x(7) and cordic_s08_act;
+  cordic_s08_y_mux <= unsigned'("00000000000000000000000") when cordic_s07_err = '1' else unsigned'(cordic_s07_x(22) &
+        cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) &
+        cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22 downto 8));
+  cordic_s08_z_mux <= unsigned'("0000000000") when cordic_s07_err = '1' else unsigned'("1000000000");
+  t145 <= cordic_s08_pos and cordic_s08_act;
+  cordic_s08_z_mux_2 <= unsigned'("11") when t145 = '1' else unsigned'("00");
+  cordic_s08_z_xor <= resize(cordic_s08_z_mux, 11) xor unsigned'(cordic_s08_z_mux_2(1) &
+        cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) &
+        cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) &
+        cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2);
+  cordic_s08_z_add <= unsigned'(cordic_s07_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s08_z_xor & t145)), 24));
+  t196 <= not cordic_s08_pos;
+  t144 <= t196 and cordic_s08_act;
+  cordic_s08_y_mux_2 <= unsigned'("11") when t144 = '1' else unsigned'("00");
+  cordic_s08_y_xor <= cordic_s08_y_and xor t144;
+  cordic_s08_y_xor_2 <= cordic_s08_y_mux xor unsigned'(cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
+        cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
+        cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
+        cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
+        cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
+        cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
+        cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
+        cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2);
+  cordic_s08_y_add <= unsigned'(cordic_s07_y & "1") + unsigned'(cordic_s08_y_xor_2 &
+        cordic_s08_y_xor);
+  t406 <= cordic_s08_pos xor cordic_s07_mode;
+  t143 <= t406 and cordic_s08_act;
+  cordic_s08_x_mux_2 <= unsigned'("11") when t143 = '1' else unsigned'("00");
+  cordic_s08_x_xor <= cordic_s08_x_and xor t143;
+  cordic_s08_x_xor_2 <= cordic_s08_x_mux xor unsigned'(cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
+        cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
+        cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
+        cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
+        cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
+        cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
+        cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
+        cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2);
+  cordic_s08_x_add <= unsigned'(cordic_s07_x & "1") + unsigned'(cordic_s08_x_xor_2 &
+        cordic_s08_x_xor);
 
   -- ==== cordic s09 ====
-  cordic_s09_ge <= '1' when signed(cordic_s08_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s09_lt <= '1' when signed(cordic_s08_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s09_pos <= cordic_s09_lt when cordic_s08_ori = '1' else cordic_s09_ge;
-  cordic_s09_x_not <= not cordic_s08_mode;
-  cordic_s09_x_xor <= cordic_s09_pos xor cordic_s09_x_not;
-  cordic_s09_z_add <= cordic_s08_z + unsigned'("00000000000000100000000");
-  cordic_s09_z_sub <= cordic_s08_z - unsigned'("00000000000000100000000");
-  cordic_s09_z_mux <= cordic_s09_z_sub when cordic_s09_pos = '1' else cordic_s09_z_add;
-  cordic_s09_z_next <= cordic_s08_z when cordic_s08_err = '1' else cordic_s09_z_mux;
-  t104 <= unsigned(resize(signed(cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  cordic_s09_x_add <= cordic_s08_x + unsigned(resize(signed(t104(23 downto 9)), 23));
-  cordic_s09_x_sub <= cordic_s08_x - unsigned(resize(signed(t104(23 downto 9)), 23));
-  cordic_s09_x_mux <= cordic_s09_x_add when cordic_s09_x_xor = '1' else cordic_s09_x_sub;
-  cordic_s09_x_next <= cordic_s08_x when cordic_s08_err = '1' else cordic_s09_x_mux;
-  t105 <= unsigned(resize(signed(cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  cordic_s09_y_add <= cordic_s08_y + unsigned(resize(signed(t105(23 downto 9)), 23));
-  cordic_s09_y_sub <= cordic_s08_y - unsigned(resize(signed(t105(23 downto 9)), 23));
-  cordic_s09_y_mux <= cordic_s09_y_add when cordic_s09_pos = '1' else cordic_s09_y_sub;
-  cordic_s09_y_next <= cordic_s08_y when cordic_s08_err = '1' else cordic_s09_y_mux;
+  cordic_s09_act <= not cordic_s08_err;
+  cordic_s09_not <= not cordic_s08_z(22);
+  cordic_s09_pos <= cordic_s08_y(22) when cordic_s08_ori = '1' else cordic_s09_not;
+  cordic_s09_x_and <= cordic_s08_y(8) and cordic_s09_act;
+  cordic_s09_x_mux <= unsigned'("00000000000000000000000") when cordic_s08_err = '1' else unsigned'(cordic_s08_y(22) &
+        cordic_s08_y(22) & cordic_s08_y(22) & cordic_s08_y(22) & cordic_s08_y(22) & cordic_s08_y(22) &
+        cordic_s08_y(22) & cordic_s08_y(22) & cordic_s08_y(22) & cordic_s08_y(22 downto 9));
+  cordic_s09_y_and <= cordic_s08_x(8) and cordic_s09_act;
+  cordic_s09_y_mux <= unsigned'("00000000000000000000000") when cordic_s08_err = '1' else unsigned'(cordic_s08_x(22) &
+        cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) &
+        cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22 downto 9));
+  cordic_s09_z_mux <= unsigned'("000000000") when cordic_s08_err = '1' else unsigned'("100000000");
+  t148 <= cordic_s09_pos and cordic_s09_act;
+  cordic_s09_z_mux_2 <= unsigned'("11") when t148 = '1' else unsigned'("00");
+  cordic_s09_z_xor <= resize(cordic_s09_z_mux, 10) xor unsigned'(cordic_s09_z_mux_2(1) &
+        cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) &
+        cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) &
+        cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2);
+  cordic_s09_z_add <= unsigned'(cordic_s08_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s09_z_xor & t148)), 24));
+  t197 <= not cordic_s09_pos;
+  t147 <= t197 and cordic_s09_act;
+  cordic_s09_y_mux_2 <= unsigned'("11") when t147 = '1' else unsigned'("00");
+  cordic_s09_y_xor <= cordic_s09_y_and xor t147;
+  cordic_s09_y_xor_2 <= cordic_s09_y_mux xor unsigned'(cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
+        cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
+        cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
+        cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
+        cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
+        cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
+        cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
+        cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2);
+  cordic_s09_y_add <= unsigned'(cordic_s08_y & "1") + unsigned'(cordic_s09_y_xor_2 &
+        cordic_s09_y_xor);
+  t407 <= cordic_s09_pos xor cordic_s08_mode;
+  t146 <= t407 and cordic_s09_act;
+  cordic_s09_x_mux_2 <= unsigned'("11") when t146 = '1' else unsigned'("00");
+  cordic_s09_x_xor <= cordic_s09_x_and xor t146;
+  cordic_s09_x_xor_2 <= cordic_s09_x_mux xor unsigned'(cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
+        cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
+        cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
+        cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
+        cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
+        cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
+        cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
+        cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2);
+  cordic_s09_x_add <= unsigned'(cordic_s08_x & "1") + unsigned'(cordic_s09_x_xor_2 &
+        cordic_s09_x_xor);
 
   -- ==== cordic s10 ====
-  cordic_s10_ge <= '1' when signed(cordic_s09_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s10_lt <= '1' when signed(cordic_s09_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s10_pos <= cordic_s10_lt when cordic_s09_ori = '1' else cordic_s10_ge;
-  cordic_s10_x_not <= not cordic_s09_mode;
-  cordic_s10_x_xor <= cordic_s10_pos xor cordic_s10_x_not;
-  cordic_s10_z_add <= cordic_s09_z + unsigned'("00000000000000010000000");
-  cordic_s10_z_sub <= cordic_s09_z - unsigned'("00000000000000010000000");
-  cordic_s10_z_mux <= cordic_s10_z_sub when cordic_s10_pos = '1' else cordic_s10_z_add;
-  cordic_s10_z_next <= cordic_s09_z when cordic_s09_err = '1' else cordic_s10_z_mux;
-  t106 <= unsigned(resize(signed(cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  cordic_s10_x_add <= cordic_s09_x + unsigned(resize(signed(t106(23 downto 10)), 23));
-  cordic_s10_x_sub <= cordic_s09_x - unsigned(resize(signed(t106(23 downto 10)), 23));
-  cordic_s10_x_mux <= cordic_s10_x_add when cordic_s10_x_xor = '1' else cordic_s10_x_sub;
-  cordic_s10_x_next <= cordic_s09_x when cordic_s09_err = '1' else cordic_s10_x_mux;
-  t107 <= unsigned(resize(signed(cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  cordic_s10_y_add <= cordic_s09_y + unsigned(resize(signed(t107(23 downto 10)), 23));
-  cordic_s10_y_sub <= cordic_s09_y - unsigned(resize(signed(t107(23 downto 10)), 23));
-  cordic_s10_y_mux <= cordic_s10_y_add when cordic_s10_pos = '1' else cordic_s10_y_sub;
-  cordic_s10_y_next <= cordic_s09_y when cordic_s09_err = '1' else cordic_s10_y_mux;
+  cordic_s10_act <= not cordic_s09_err;
+  cordic_s10_not <= not cordic_s09_z(22);
+  cordic_s10_pos <= cordic_s09_y(22) when cordic_s09_ori = '1' else cordic_s10_not;
+  cordic_s10_x_and <= cordic_s09_y(9) and cordic_s10_act;
+  cordic_s10_x_mux <= unsigned'("00000000000000000000000") when cordic_s09_err = '1' else unsigned'(cordic_s09_y(22) &
+        cordic_s09_y(22) & cordic_s09_y(22) & cordic_s09_y(22) & cordic_s09_y(22) & cordic_s09_y(22) &
+        cordic_s09_y(22) & cordic_s09_y(22) & cordic_s09_y(22) & cordic_s09_y(22) &
+        cordic_s09_y(22 downto 10));
+  cordic_s10_y_and <= cordic_s09_x(9) and cordic_s10_act;
+  cordic_s10_y_mux <= unsigned'("00000000000000000000000") when cordic_s09_err = '1' else unsigned'(cordic_s09_x(22) &
+        cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) &
+        cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) &
+        cordic_s09_x(22 downto 10));
+  cordic_s10_z_mux <= unsigned'("00000000") when cordic_s09_err = '1' else unsigned'("10000000");
+  t151 <= cordic_s10_pos and cordic_s10_act;
+  cordic_s10_z_mux_2 <= unsigned'("11") when t151 = '1' else unsigned'("00");
+  cordic_s10_z_xor <= resize(cordic_s10_z_mux, 9) xor unsigned'(cordic_s10_z_mux_2(1) &
+        cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) &
+        cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2);
+  cordic_s10_z_add <= unsigned'(cordic_s09_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s10_z_xor & t151)), 24));
+  t198 <= not cordic_s10_pos;
+  t150 <= t198 and cordic_s10_act;
+  cordic_s10_y_mux_2 <= unsigned'("11") when t150 = '1' else unsigned'("00");
+  cordic_s10_y_xor <= cordic_s10_y_and xor t150;
+  cordic_s10_y_xor_2 <= cordic_s10_y_mux xor unsigned'(cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
+        cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
+        cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
+        cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
+        cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
+        cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
+        cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
+        cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2);
+  cordic_s10_y_add <= unsigned'(cordic_s09_y & "1") + unsigned'(cordic_s10_y_xor_2 &
+        cordic_s10_y_xor);
+  t408 <= cordic_s10_pos xor cordic_s09_mode;
+  t149 <= t408 and cordic_s10_act;
+  cordic_s10_x_mux_2 <= unsigned'("11") when t149 = '1' else unsigned'("00");
+  cordic_s10_x_xor <= cordic_s10_x_and xor t149;
+  cordic_s10_x_xor_2 <= cordic_s10_x_mux xor unsigned'(cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
+        cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
+        cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
+        cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
+        cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
+        cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
+        cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
+        cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2);
+  cordic_s10_x_add <= unsigned'(cordic_s09_x & "1") + unsigned'(cordic_s10_x_xor_2 &
+        cordic_s10_x_xor);
 
   -- ==== cordic s11 ====
-  cordic_s11_ge <= '1' when signed(cordic_s10_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s11_lt <= '1' when signed(cordic_s10_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s11_pos <= cordic_s11_lt when cordic_s10_ori = '1' else cordic_s11_ge;
-  cordic_s11_x_not <= not cordic_s10_mode;
-  cordic_s11_x_xor <= cordic_s11_pos xor cordic_s11_x_not;
-  cordic_s11_z_add <= cordic_s10_z + unsigned'("00000000000000001000000");
-  cordic_s11_z_sub <= cordic_s10_z - unsigned'("00000000000000001000000");
-  cordic_s11_z_mux <= cordic_s11_z_sub when cordic_s11_pos = '1' else cordic_s11_z_add;
-  cordic_s11_z_next <= cordic_s10_z when cordic_s10_err = '1' else cordic_s11_z_mux;
-  t108 <= unsigned(resize(signed(cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  cordic_s11_x_add <= cordic_s10_x + unsigned(resize(signed(t108(23 downto 11)), 23));
-  cordic_s11_x_sub <= cordic_s10_x - unsigned(resize(signed(t108(23 downto 11)), 23));
-  cordic_s11_x_mux <= cordic_s11_x_add when cordic_s11_x_xor = '1' else cordic_s11_x_sub;
-  cordic_s11_x_next <= cordic_s10_x when cordic_s10_err = '1' else cordic_s11_x_mux;
-  t109 <= unsigned(resize(signed(cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  cordic_s11_y_add <= cordic_s10_y + unsigned(resize(signed(t109(23 downto 11)), 23));
-  cordic_s11_y_sub <= cordic_s10_y - unsigned(resize(signed(t109(23 downto 11)), 23));
-  cordic_s11_y_mux <= cordic_s11_y_add when cordic_s11_pos = '1' else cordic_s11_y_sub;
-  cordic_s11_y_next <= cordic_s10_y when cordic_s10_err = '1' else cordic_s11_y_mux;
+  cordic_s11_act <= not cordic_s10_err;
+  cordic_s11_not <= not cordic_s10_z(22);
+  cordic_s11_pos <= cordic_s10_y(22) when cordic_s10_ori = '1' else cordic_s11_not;
+  cordic_s11_x_and <= cordic_s10_y(10) and cordic_s11_act;
+  cordic_s11_x_mux <= unsigned'("00000000000000000000000") when cordic_s10_err = '1' else unsigned'(cordic_s10_y(22) &
+        cordic_s10_y(22) & cordic_s10_y(22) & cordic_s10_y(22) & cordic_s10_y(22) & cordic_s10_y(22) &
+        cordic_s10_y(22) & cordic_s10_y(22) & cordic_s10_y(22) & cordic_s10_y(22) & cordic_s10_y(22) &
+        cordic_s10_y(22 downto 11));
+  cordic_s11_y_and <= cordic_s10_x(10) and cordic_s11_act;
+  cordic_s11_y_mux <= unsigned'("00000000000000000000000") when cordic_s10_err = '1' else unsigned'(cordic_s10_x(22) &
+        cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) &
+        cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) &
+        cordic_s10_x(22 downto 11));
+  cordic_s11_z_mux <= unsigned'("0000000") when cordic_s10_err = '1' else unsigned'("1000000");
+  t154 <= cordic_s11_pos and cordic_s11_act;
+  cordic_s11_z_mux_2 <= unsigned'("11") when t154 = '1' else unsigned'("00");
+  cordic_s11_z_xor <= resize(cordic_s11_z_mux, 8) xor unsigned'(cordic_s11_z_mux_2(1) &
+        cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) &
+        cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2);
+  cordic_s11_z_add <= unsigned'(cordic_s10_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s11_z_xor & t154)), 24));
+  t199 <= not cordic_s11_pos;
+  t153 <= t199 and cordic_s11_act;
+  cordic_s11_y_mux_2 <= unsigned'("11") when t153 = '1' else unsigned'("00");
+  cordic_s11_y_xor <= cordic_s11_y_and xor t153;
+  cordic_s11_y_xor_2 <= cordic_s11_y_mux xor unsigned'(cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
+        cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
+        cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
+        cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
+        cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
+        cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
+        cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
+        cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2);
+  cordic_s11_y_add <= unsigned'(cordic_s10_y & "1") + unsigned'(cordic_s11_y_xor_2 &
+        cordic_s11_y_xor);
+  t409 <= cordic_s11_pos xor cordic_s10_mode;
+  t152 <= t409 and cordic_s11_act;
+  cordic_s11_x_mux_2 <= unsigned'("11") when t152 = '1' else unsigned'("00");
+  cordic_s11_x_xor <= cordic_s11_x_and xor t152;
+  cordic_s11_x_xor_2 <= cordic_s11_x_mux xor unsigned'(cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
+        cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
+        cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
+        cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
+        cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
+        cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
+        cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
+        cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2);
+  cordic_s11_x_add <= unsigned'(cordic_s10_x & "1") + unsigned'(cordic_s11_x_xor_2 &
+        cordic_s11_x_xor);
 
   -- ==== cordic s12 ====
-  cordic_s12_ge <= '1' when signed(cordic_s11_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s12_lt <= '1' when signed(cordic_s11_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s12_pos <= cordic_s12_lt when cordic_s11_ori = '1' else cordic_s12_ge;
-  cordic_s12_x_not <= not cordic_s11_mode;
-  cordic_s12_x_xor <= cordic_s12_pos xor cordic_s12_x_not;
-  cordic_s12_z_add <= cordic_s11_z + unsigned'("00000000000000000100000");
-  cordic_s12_z_sub <= cordic_s11_z - unsigned'("00000000000000000100000");
-  cordic_s12_z_mux <= cordic_s12_z_sub when cordic_s12_pos = '1' else cordic_s12_z_add;
-  cordic_s12_z_next <= cordic_s11_z when cordic_s11_err = '1' else cordic_s12_z_mux;
-  t110 <= unsigned(resize(signed(cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  cordic_s12_x_add <= cordic_s11_x + unsigned(resize(signed(t110(23 downto 12)), 23));
-  cordic_s12_x_sub <= cordic_s11_x - unsigned(resize(signed(t110(23 downto 12)), 23));
-  cordic_s12_x_mux <= cordic_s12_x_add when cordic_s12_x_xor = '1' else cordic_s12_x_sub;
-  cordic_s12_x_next <= cordic_s11_x when cordic_s11_err = '1' else cordic_s12_x_mux;
-  t111 <= unsigned(resize(signed(cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  cordic_s12_y_add <= cordic_s11_y + unsigned(resize(signed(t111(23 downto 12)), 23));
-  cordic_s12_y_sub <= cordic_s11_y - unsigned(resize(signed(t111(23 downto 12)), 23));
-  cordic_s12_y_mux <= cordic_s12_y_add when cordic_s12_pos = '1' else cordic_s12_y_sub;
-  cordic_s12_y_next <= cordic_s11_y when cordic_s11_err = '1' else cordic_s12_y_mux;
+  cordic_s12_act <= not cordic_s11_err;
+  cordic_s12_not <= not cordic_s11_z(22);
+  cordic_s12_pos <= cordic_s11_y(22) when cordic_s11_ori = '1' else cordic_s12_not;
+  cordic_s12_x_and <= cordic_s11_y(11) and cordic_s12_act;
+  cordic_s12_x_mux <= unsigned'("00000000000000000000000") when cordic_s11_err = '1' else unsigned'(cordic_s11_y(22) &
+        cordic_s11_y(22) & cordic_s11_y(22) & cordic_s11_y(22) & cordic_s11_y(22) & cordic_s11_y(22) &
+        cordic_s11_y(22) & cordic_s11_y(22) & cordic_s11_y(22) & cordic_s11_y(22) & cordic_s11_y(22) &
+        cordic_s11_y(22) & cordic_s11_y(22 downto 12));
+  cordic_s12_y_and <= cordic_s11_x(11) and cordic_s12_act;
+  cordic_s12_y_mux <= unsigned'("00000000000000000000000") when cordic_s11_err = '1' else unsigned'(cordic_s11_x(22) &
+        cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) &
+        cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) &
+        cordic_s11_x(22) & cordic_s11_x(22 downto 12));
+  cordic_s12_z_mux <= unsigned'("000000") when cordic_s11_err = '1' else unsigned'("100000");
+  t157 <= cordic_s12_pos and cordic_s12_act;
+  cordic_s12_z_mux_2 <= unsigned'("11") when t157 = '1' else unsigned'("00");
+  cordic_s12_z_xor <= resize(cordic_s12_z_mux, 7) xor unsigned'(cordic_s12_z_mux_2(1) &
+        cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2(1) &
+        cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2);
+  cordic_s12_z_add <= unsigned'(cordic_s11_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s12_z_xor & t157)), 24));
+  t200 <= not cordic_s12_pos;
+  t156 <= t200 and cordic_s12_act;
+  cordic_s12_y_mux_2 <= unsigned'("11") when t156 = '1' else unsigned'("00");
+  cordic_s12_y_xor <= cordic_s12_y_and xor t156;
+  cordic_s12_y_xor_2 <= cordic_s12_y_mux xor unsigned'(cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
+        cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
+        cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
+        cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
+        cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
+        cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
+        cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
+        cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2);
+  cordic_s12_y_add <= unsigned'(cordic_s11_y & "1") + unsigned'(cordic_s12_y_xor_2 &
+        cordic_s12_y_xor);
+  t410 <= cordic_s12_pos xor cordic_s11_mode;
+  t155 <= t410 and cordic_s12_act;
+  cordic_s12_x_mux_2 <= unsigned'("11") when t155 = '1' else unsigned'("00");
+  cordic_s12_x_xor <= cordic_s12_x_and xor t155;
+  cordic_s12_x_xor_2 <= cordic_s12_x_mux xor unsigned'(cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
+        cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
+        cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
+        cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
+        cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
+        cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
+        cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
+        cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2);
+  cordic_s12_x_add <= unsigned'(cordic_s11_x & "1") + unsigned'(cordic_s12_x_xor_2 &
+        cordic_s12_x_xor);
 
   -- ==== cordic s13 ====
-  cordic_s13_ge <= '1' when signed(cordic_s12_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s13_lt <= '1' when signed(cordic_s12_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s13_pos <= cordic_s13_lt when cordic_s12_ori = '1' else cordic_s13_ge;
-  cordic_s13_x_not <= not cordic_s12_mode;
-  cordic_s13_x_xor <= cordic_s13_pos xor cordic_s13_x_not;
-  cordic_s13_z_add <= cordic_s12_z + unsigned'("00000000000000000010000");
-  cordic_s13_z_sub <= cordic_s12_z - unsigned'("00000000000000000010000");
-  cordic_s13_z_mux <= cordic_s13_z_sub when cordic_s13_pos = '1' else cordic_s13_z_add;
-  cordic_s13_z_next <= cordic_s12_z when cordic_s12_err = '1' else cordic_s13_z_mux;
-  t112 <= unsigned(resize(signed(cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  cordic_s13_x_add <= cordic_s12_x + unsigned(resize(signed(t112(23 downto 13)), 23));
-  cordic_s13_x_sub <= cordic_s12_x - unsigned(resize(signed(t112(23 downto 13)), 23));
-  cordic_s13_x_mux <= cordic_s13_x_add when cordic_s13_x_xor = '1' else cordic_s13_x_sub;
-  cordic_s13_x_next <= cordic_s12_x when cordic_s12_err = '1' else cordic_s13_x_mux;
-  t113 <= unsigned(resize(signed(cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  cordic_s13_y_add <= cordic_s12_y + unsigned(resize(signed(t113(23 downto 13)), 23));
-  cordic_s13_y_sub <= cordic_s12_y - unsigned(resize(signed(t113(23 downto 13)), 23));
-  cordic_s13_y_mux <= cordic_s13_y_add when cordic_s13_pos = '1' else cordic_s13_y_sub;
-  cordic_s13_y_next <= cordic_s12_y when cordic_s12_err = '1' else cordic_s13_y_mux;
+  cordic_s13_act <= not cordic_s12_err;
+  cordic_s13_not <= not cordic_s12_z(22);
+  cordic_s13_pos <= cordic_s12_y(22) when cordic_s12_ori = '1' else cordic_s13_not;
+  cordic_s13_x_and <= cordic_s12_y(12) and cordic_s13_act;
+  cordic_s13_x_mux <= unsigned'("00000000000000000000000") when cordic_s12_err = '1' else unsigned'(cordic_s12_y(22) &
+        cordic_s12_y(22) & cordic_s12_y(22) & cordic_s12_y(22) & cordic_s12_y(22) & cordic_s12_y(22) &
+        cordic_s12_y(22) & cordic_s12_y(22) & cordic_s12_y(22) & cordic_s12_y(22) & cordic_s12_y(22) &
+        cordic_s12_y(22) & cordic_s12_y(22) & cordic_s12_y(22 downto 13));
+  cordic_s13_y_and <= cordic_s12_x(12) and cordic_s13_act;
+  cordic_s13_y_mux <= unsigned'("00000000000000000000000") when cordic_s12_err = '1' else unsigned'(cordic_s12_x(22) &
+        cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) &
+        cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) &
+        cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22 downto 13));
+  cordic_s13_z_mux <= unsigned'("00000") when cordic_s12_err = '1' else unsigned'("10000");
+  t160 <= cordic_s13_pos and cordic_s13_act;
+  cordic_s13_z_mux_2 <= unsigned'("11") when t160 = '1' else unsigned'("00");
+  cordic_s13_z_xor <= resize(cordic_s13_z_mux, 6) xor unsigned'(cordic_s13_z_mux_2(1) &
+        cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2);
+  cordic_s13_z_add <= unsigned'(cordic_s12_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s13_z_xor & t160)), 24));
+  t201 <= not cordic_s13_pos;
+  t159 <= t201 and cordic_s13_act;
+  cordic_s13_y_mux_2 <= unsigned'("11") when t159 = '1' else unsigned'("00");
+  cordic_s13_y_xor <= cordic_s13_y_and xor t159;
+  cordic_s13_y_xor_2 <= cordic_s13_y_mux xor unsigned'(cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
+        cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
+        cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
+        cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
+        cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
+        cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
+        cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
+        cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2);
+  cordic_s13_y_add <= unsigned'(cordic_s12_y & "1") + unsigned'(cordic_s13_y_xor_2 &
+        cordic_s13_y_xor);
+  t411 <= cordic_s13_pos xor cordic_s12_mode;
+  t158 <= t411 and cordic_s13_act;
+  cordic_s13_x_mux_2 <= unsigned'("11") when t158 = '1' else unsigned'("00");
+  cordic_s13_x_xor <= cordic_s13_x_and xor t158;
+  cordic_s13_x_xor_2 <= cordic_s13_x_mux xor unsigned'(cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
+        cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
+        cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
+        cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
+        cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
+        cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
+        cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
+        cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2);
+  cordic_s13_x_add <= unsigned'(cordic_s12_x & "1") + unsigned'(cordic_s13_x_xor_2 &
+        cordic_s13_x_xor);
 
   -- ==== cordic s14 ====
-  cordic_s14_ge <= '1' when signed(cordic_s13_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s14_lt <= '1' when signed(cordic_s13_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s14_pos <= cordic_s14_lt when cordic_s13_ori = '1' else cordic_s14_ge;
-  cordic_s14_x_not <= not cordic_s13_mode;
-  cordic_s14_x_xor <= cordic_s14_pos xor cordic_s14_x_not;
-  t114 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t115 <= unsigned(resize(signed(cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t116 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t117 <= unsigned(resize(signed(cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t199 <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("01000");
-  cordic_s14_z_add <= cordic_s13_z + unsigned(resize(signed(unsigned'("0" & t199)), 23));
-  cordic_s14_z_sub <= cordic_s13_z - unsigned(resize(signed(unsigned'("0" & t199)), 23));
-  cordic_s14_z_mux <= cordic_s14_z_sub when cordic_s14_pos = '1' else cordic_s14_z_add;
-  cordic_s14_z_next <= cordic_s13_z when cordic_s13_err = '1' else cordic_s14_z_mux;
-  t211 <= unsigned'(t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
-        t114(23) & t114(23) & t114(23) & t114(23) & t114(23) &
-        t114(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t115(23) & t115(23) & t115(23) &
-        t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) & t115(23) &
-        t115(23) & t115(23) & t115(23 downto 14));
-  cordic_s14_x_add <= cordic_s13_x + t211;
-  cordic_s14_x_sub <= cordic_s13_x - t211;
-  cordic_s14_x_mux <= cordic_s14_x_add when cordic_s14_x_xor = '1' else cordic_s14_x_sub;
-  cordic_s14_x_next <= cordic_s13_x when cordic_s13_err = '1' else cordic_s14_x_mux;
-  t212 <= unsigned'(t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
-        t116(23) & t116(23) & t116(23) & t116(23) & t116(23) &
-        t116(23 downto 13)) when cordic_s13_mode = '1' else unsigned'(t117(23) & t117(23) & t117(23) &
-        t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) & t117(23) &
-        t117(23) & t117(23) & t117(23 downto 14));
-  cordic_s14_y_add <= cordic_s13_y + t212;
-  cordic_s14_y_sub <= cordic_s13_y - t212;
-  cordic_s14_y_mux <= cordic_s14_y_add when cordic_s14_pos = '1' else cordic_s14_y_sub;
-  cordic_s14_y_next <= cordic_s13_y when cordic_s13_err = '1' else cordic_s14_y_mux;
+  cordic_s14_act_not <= not cordic_s13_err;
+  cordic_s14_act <= cordic_s13_mode and cordic_s14_act_not;
+  cordic_s14_not <= not cordic_s13_z(22);
+  cordic_s14_pos <= cordic_s13_y(22) when cordic_s13_ori = '1' else cordic_s14_not;
+  cordic_s14_x_and <= cordic_s13_y(12) and cordic_s14_act;
+  cordic_s14_x_mux <= unsigned'(cordic_s13_y(22) & cordic_s13_y(22) & cordic_s13_y(22) &
+        cordic_s13_y(22) & cordic_s13_y(22) & cordic_s13_y(22) & cordic_s13_y(22) & cordic_s13_y(22) &
+        cordic_s13_y(22) & cordic_s13_y(22) & cordic_s13_y(22) & cordic_s13_y(22) & cordic_s13_y(22) &
+        cordic_s13_y(22 downto 13)) when cordic_s14_act = '1' else unsigned'("00000000000000000000000");
+  cordic_s14_y_and <= cordic_s13_x(12) and cordic_s14_act;
+  cordic_s14_y_mux <= unsigned'(cordic_s13_x(22) & cordic_s13_x(22) & cordic_s13_x(22) &
+        cordic_s13_x(22) & cordic_s13_x(22) & cordic_s13_x(22) & cordic_s13_x(22) & cordic_s13_x(22) &
+        cordic_s13_x(22) & cordic_s13_x(22) & cordic_s13_x(22) & cordic_s13_x(22) & cordic_s13_x(22) &
+        cordic_s13_x(22 downto 13)) when cordic_s14_act = '1' else unsigned'("00000000000000000000000");
+  cordic_s14_z_mux <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("00000");
+  cordic_s14_z_mux_2 <= cordic_s14_z_mux when cordic_s14_act = '1' else unsigned'("00000");
+  t163 <= cordic_s14_pos and cordic_s14_act;
+  cordic_s14_z_mux_3 <= unsigned'("11") when t163 = '1' else unsigned'("00");
+  cordic_s14_z_xor <= resize(cordic_s14_z_mux_2, 6) xor unsigned'(cordic_s14_z_mux_3(1) &
+        cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3);
+  cordic_s14_z_add <= unsigned'(cordic_s13_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s14_z_xor & t163)), 24));
+  t202 <= not cordic_s14_pos;
+  t162 <= t202 and cordic_s14_act;
+  cordic_s14_y_mux_2 <= unsigned'("11") when t162 = '1' else unsigned'("00");
+  cordic_s14_y_xor <= cordic_s14_y_and xor t162;
+  cordic_s14_y_xor_2 <= cordic_s14_y_mux xor unsigned'(cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
+        cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
+        cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
+        cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
+        cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
+        cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
+        cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
+        cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2);
+  cordic_s14_y_add <= unsigned'(cordic_s13_y & "1") + unsigned'(cordic_s14_y_xor_2 &
+        cordic_s14_y_xor);
+  t412 <= cordic_s14_pos xor cordic_s13_mode;
+  t161 <= t412 and cordic_s14_act;
+  cordic_s14_x_mux_2 <= unsigned'("11") when t161 = '1' else unsigned'("00");
+  cordic_s14_x_xor <= cordic_s14_x_and xor t161;
+  cordic_s14_x_xor_2 <= cordic_s14_x_mux xor unsigned'(cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
+        cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
+        cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
+        cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
+        cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
+        cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
+        cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
+        cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2);
+  cordic_s14_x_add <= unsigned'(cordic_s13_x & "1") + unsigned'(cordic_s14_x_xor_2 &
+        cordic_s14_x_xor);
 
   -- ==== cordic s15 ====
-  cordic_s15_ge <= '1' when signed(cordic_s14_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s15_lt <= '1' when signed(cordic_s14_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s15_pos <= cordic_s15_lt when cordic_s14_ori = '1' else cordic_s15_ge;
-  cordic_s15_x_not <= not cordic_s14_mode;
-  cordic_s15_x_xor <= cordic_s15_pos xor cordic_s15_x_not;
-  t118 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t119 <= unsigned(resize(signed(cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t120 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t121 <= unsigned(resize(signed(cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t200 <= unsigned'("1000") when cordic_s14_mode = '1' else unsigned'("0100");
-  cordic_s15_z_add <= cordic_s14_z + unsigned(resize(signed(unsigned'("0" & t200)), 23));
-  cordic_s15_z_sub <= cordic_s14_z - unsigned(resize(signed(unsigned'("0" & t200)), 23));
-  cordic_s15_z_mux <= cordic_s15_z_sub when cordic_s15_pos = '1' else cordic_s15_z_add;
-  cordic_s15_z_next <= cordic_s14_z when cordic_s14_err = '1' else cordic_s15_z_mux;
-  t213 <= unsigned'(t118(23) & t118(23) & t118(23) & t118(23) & t118(23) & t118(23) & t118(23) &
-        t118(23) & t118(23) & t118(23) & t118(23) & t118(23) & t118(23) &
-        t118(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t119(23) & t119(23) & t119(23) &
-        t119(23) & t119(23) & t119(23) & t119(23) & t119(23) & t119(23) & t119(23) & t119(23) &
-        t119(23) & t119(23) & t119(23) & t119(23 downto 15));
-  cordic_s15_x_add <= cordic_s14_x + t213;
-  cordic_s15_x_sub <= cordic_s14_x - t213;
-  cordic_s15_x_mux <= cordic_s15_x_add when cordic_s15_x_xor = '1' else cordic_s15_x_sub;
-  cordic_s15_x_next <= cordic_s14_x when cordic_s14_err = '1' else cordic_s15_x_mux;
-  t214 <= unsigned'(t120(23) & t120(23) & t120(23) & t120(23) & t120(23) & t120(23) & t120(23) &
-        t120(23) & t120(23) & t120(23) & t120(23) & t120(23) & t120(23) &
-        t120(23 downto 14)) when cordic_s14_mode = '1' else unsigned'(t121(23) & t121(23) & t121(23) &
-        t121(23) & t121(23) & t121(23) & t121(23) & t121(23) & t121(23) & t121(23) & t121(23) &
-        t121(23) & t121(23) & t121(23) & t121(23 downto 15));
-  cordic_s15_y_add <= cordic_s14_y + t214;
-  cordic_s15_y_sub <= cordic_s14_y - t214;
-  cordic_s15_y_mux <= cordic_s15_y_add when cordic_s15_pos = '1' else cordic_s15_y_sub;
-  cordic_s15_y_next <= cordic_s14_y when cordic_s14_err = '1' else cordic_s15_y_mux;
+  cordic_s15_act <= not cordic_s14_err;
+  cordic_s15_not <= not cordic_s14_z(22);
+  cordic_s15_pos <= cordic_s14_y(22) when cordic_s14_ori = '1' else cordic_s15_not;
+  cordic_s15_x_and <= cordic_s14_y(13) and cordic_s15_act;
+  cordic_s15_x_mux <= unsigned'("00000000000000000000000") when cordic_s14_err = '1' else unsigned'(cordic_s14_y(22) &
+        cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22) &
+        cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22) &
+        cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22) & cordic_s14_y(22 downto 14));
+  cordic_s15_y_and <= cordic_s14_x(13) and cordic_s15_act;
+  cordic_s15_y_mux <= unsigned'("00000000000000000000000") when cordic_s14_err = '1' else unsigned'(cordic_s14_x(22) &
+        cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) &
+        cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) &
+        cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22 downto 14));
+  cordic_s15_z_mux <= unsigned'("0000") when cordic_s14_err = '1' else unsigned'("1000");
+  t166 <= cordic_s15_pos and cordic_s15_act;
+  cordic_s15_z_mux_2 <= unsigned'("11") when t166 = '1' else unsigned'("00");
+  cordic_s15_z_xor <= resize(cordic_s15_z_mux, 5) xor unsigned'(cordic_s15_z_mux_2(1) &
+        cordic_s15_z_mux_2(1) & cordic_s15_z_mux_2(1) & cordic_s15_z_mux_2);
+  cordic_s15_z_add <= unsigned'(cordic_s14_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s15_z_xor & t166)), 24));
+  t203 <= not cordic_s15_pos;
+  t165 <= t203 and cordic_s15_act;
+  cordic_s15_y_mux_2 <= unsigned'("11") when t165 = '1' else unsigned'("00");
+  cordic_s15_y_xor <= cordic_s15_y_and xor t165;
+  cordic_s15_y_xor_2 <= cordic_s15_y_mux xor unsigned'(cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
+        cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
+        cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
+        cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
+        cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
+        cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
+        cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
+        cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2);
+  cordic_s15_y_add <= unsigned'(cordic_s14_y & "1") + unsigned'(cordic_s15_y_xor_2 &
+        cordic_s15_y_xor);
+  t413 <= cordic_s15_pos xor cordic_s14_mode;
+  t164 <= t413 and cordic_s15_act;
+  cordic_s15_x_mux_2 <= unsigned'("11") when t164 = '1' else unsigned'("00");
+  cordic_s15_x_xor <= cordic_s15_x_and xor t164;
+  cordic_s15_x_xor_2 <= cordic_s15_x_mux xor unsigned'(cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
+        cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
+        cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
+        cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
+        cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
+        cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
+        cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
+        cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2);
+  cordic_s15_x_add <= unsigned'(cordic_s14_x & "1") + unsigned'(cordic_s15_x_xor_2 &
+        cordic_s15_x_xor);
 
   -- ==== cordic s16 ====
-  cordic_s16_ge <= '1' when signed(cordic_s15_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s16_lt <= '1' when signed(cordic_s15_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s16_pos <= cordic_s16_lt when cordic_s15_ori = '1' else cordic_s16_ge;
-  cordic_s16_x_not <= not cordic_s15_mode;
-  cordic_s16_x_xor <= cordic_s16_pos xor cordic_s16_x_not;
-  t122 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t123 <= unsigned(resize(signed(cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t124 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t125 <= unsigned(resize(signed(cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t201 <= unsigned'("100") when cordic_s15_mode = '1' else unsigned'("010");
-  cordic_s16_z_add <= cordic_s15_z + unsigned(resize(signed(unsigned'("0" & t201)), 23));
-  cordic_s16_z_sub <= cordic_s15_z - unsigned(resize(signed(unsigned'("0" & t201)), 23));
-  cordic_s16_z_mux <= cordic_s16_z_sub when cordic_s16_pos = '1' else cordic_s16_z_add;
-  cordic_s16_z_next <= cordic_s15_z when cordic_s15_err = '1' else cordic_s16_z_mux;
-  t215 <= unsigned'(t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) &
-        t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) & t122(23) &
-        t122(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t123(23) & t123(23) & t123(23) &
-        t123(23) & t123(23) & t123(23) & t123(23) & t123(23) & t123(23) & t123(23) & t123(23) &
-        t123(23) & t123(23) & t123(23) & t123(23) & t123(23 downto 16));
-  cordic_s16_x_add <= cordic_s15_x + t215;
-  cordic_s16_x_sub <= cordic_s15_x - t215;
-  cordic_s16_x_mux <= cordic_s16_x_add when cordic_s16_x_xor = '1' else cordic_s16_x_sub;
-  cordic_s16_x_next <= cordic_s15_x when cordic_s15_err = '1' else cordic_s16_x_mux;
-  t216 <= unsigned'(t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) &
-        t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) & t124(23) &
-        t124(23 downto 15)) when cordic_s15_mode = '1' else unsigned'(t125(23) & t125(23) & t125(23) &
-        t125(23) & t125(23) & t125(23) & t125(23) & t125(23) & t125(23) & t125(23) & t125(23) &
-        t125(23) & t125(23) & t125(23) & t125(23) & t125(23 downto 16));
-  cordic_s16_y_add <= cordic_s15_y + t216;
-  cordic_s16_y_sub <= cordic_s15_y - t216;
-  cordic_s16_y_mux <= cordic_s16_y_add when cordic_s16_pos = '1' else cordic_s16_y_sub;
-  cordic_s16_y_next <= cordic_s15_y when cordic_s15_err = '1' else cordic_s16_y_mux;
+  cordic_s16_act <= not cordic_s15_err;
+  cordic_s16_not <= not cordic_s15_z(22);
+  cordic_s16_pos <= cordic_s15_y(22) when cordic_s15_ori = '1' else cordic_s16_not;
+  cordic_s16_x_and <= cordic_s15_y(14) and cordic_s16_act;
+  cordic_s16_x_mux <= unsigned'("00000000000000000000000") when cordic_s15_err = '1' else unsigned'(cordic_s15_y(22) &
+        cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) &
+        cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) &
+        cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) & cordic_s15_y(22) &
+        cordic_s15_y(22 downto 15));
+  cordic_s16_y_and <= cordic_s15_x(14) and cordic_s16_act;
+  cordic_s16_y_mux <= unsigned'("00000000000000000000000") when cordic_s15_err = '1' else unsigned'(cordic_s15_x(22) &
+        cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) &
+        cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) &
+        cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) &
+        cordic_s15_x(22 downto 15));
+  cordic_s16_z_mux <= unsigned'("000") when cordic_s15_err = '1' else unsigned'("100");
+  t169 <= cordic_s16_pos and cordic_s16_act;
+  cordic_s16_z_mux_2 <= unsigned'("11") when t169 = '1' else unsigned'("00");
+  cordic_s16_z_xor <= resize(cordic_s16_z_mux, 4) xor unsigned'(cordic_s16_z_mux_2(1) &
+        cordic_s16_z_mux_2(1) & cordic_s16_z_mux_2);
+  cordic_s16_z_add <= unsigned'(cordic_s15_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s16_z_xor & t169)), 24));
+  t204 <= not cordic_s16_pos;
+  t168 <= t204 and cordic_s16_act;
+  cordic_s16_y_mux_2 <= unsigned'("11") when t168 = '1' else unsigned'("00");
+  cordic_s16_y_xor <= cordic_s16_y_and xor t168;
+  cordic_s16_y_xor_2 <= cordic_s16_y_mux xor unsigned'(cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
+        cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
+        cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
+        cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
+        cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
+        cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
+        cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
+        cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2);
+  cordic_s16_y_add <= unsigned'(cordic_s15_y & "1") + unsigned'(cordic_s16_y_xor_2 &
+        cordic_s16_y_xor);
+  t414 <= cordic_s16_pos xor cordic_s15_mode;
+  t167 <= t414 and cordic_s16_act;
+  cordic_s16_x_mux_2 <= unsigned'("11") when t167 = '1' else unsigned'("00");
+  cordic_s16_x_xor <= cordic_s16_x_and xor t167;
+  cordic_s16_x_xor_2 <= cordic_s16_x_mux xor unsigned'(cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
+        cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
+        cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
+        cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
+        cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
+        cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
+        cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
+        cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2);
+  cordic_s16_x_add <= unsigned'(cordic_s15_x & "1") + unsigned'(cordic_s16_x_xor_2 &
+        cordic_s16_x_xor);
 
   -- ==== cordic s17 ====
-  cordic_s17_ge <= '1' when signed(cordic_s16_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s17_lt <= '1' when signed(cordic_s16_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s17_pos <= cordic_s17_lt when cordic_s16_ori = '1' else cordic_s17_ge;
-  cordic_s17_x_not <= not cordic_s16_mode;
-  cordic_s17_x_xor <= cordic_s17_pos xor cordic_s17_x_not;
-  t126 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t127 <= unsigned(resize(signed(cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t128 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t129 <= unsigned(resize(signed(cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t202 <= unsigned'("10") when cordic_s16_mode = '1' else unsigned'("01");
-  cordic_s17_z_add <= cordic_s16_z + unsigned(resize(signed(unsigned'("0" & t202)), 23));
-  cordic_s17_z_sub <= cordic_s16_z - unsigned(resize(signed(unsigned'("0" & t202)), 23));
-  cordic_s17_z_mux <= cordic_s17_z_sub when cordic_s17_pos = '1' else cordic_s17_z_add;
-  cordic_s17_z_next <= cordic_s16_z when cordic_s16_err = '1' else cordic_s17_z_mux;
-  t217 <= unsigned'(t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) &
-        t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) & t126(23) &
-        t126(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t127(23) & t127(23) & t127(23) &
-        t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23) &
-        t127(23) & t127(23) & t127(23) & t127(23) & t127(23) & t127(23 downto 17));
-  cordic_s17_x_add <= cordic_s16_x + t217;
-  cordic_s17_x_sub <= cordic_s16_x - t217;
-  cordic_s17_x_mux <= cordic_s17_x_add when cordic_s17_x_xor = '1' else cordic_s17_x_sub;
-  cordic_s17_x_next <= cordic_s16_x when cordic_s16_err = '1' else cordic_s17_x_mux;
-  t218 <= unsigned'(t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) &
-        t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) & t128(23) &
-        t128(23 downto 16)) when cordic_s16_mode = '1' else unsigned'(t129(23) & t129(23) & t129(23) &
-        t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23) &
-        t129(23) & t129(23) & t129(23) & t129(23) & t129(23) & t129(23 downto 17));
-  cordic_s17_y_add <= cordic_s16_y + t218;
-  cordic_s17_y_sub <= cordic_s16_y - t218;
-  cordic_s17_y_mux <= cordic_s17_y_add when cordic_s17_pos = '1' else cordic_s17_y_sub;
-  cordic_s17_y_next <= cordic_s16_y when cordic_s16_err = '1' else cordic_s17_y_mux;
+  cordic_s17_act <= not cordic_s16_err;
+  cordic_s17_not <= not cordic_s16_z(22);
+  cordic_s17_pos <= cordic_s16_y(22) when cordic_s16_ori = '1' else cordic_s17_not;
+  cordic_s17_x_and <= cordic_s16_y(15) and cordic_s17_act;
+  cordic_s17_x_mux <= unsigned'("00000000000000000000000") when cordic_s16_err = '1' else unsigned'(cordic_s16_y(22) &
+        cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) &
+        cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) &
+        cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) & cordic_s16_y(22) &
+        cordic_s16_y(22 downto 16));
+  cordic_s17_y_and <= cordic_s16_x(15) and cordic_s17_act;
+  cordic_s17_y_mux <= unsigned'("00000000000000000000000") when cordic_s16_err = '1' else unsigned'(cordic_s16_x(22) &
+        cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) &
+        cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) &
+        cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) &
+        cordic_s16_x(22 downto 16));
+  cordic_s17_z_mux <= unsigned'("00") when cordic_s16_err = '1' else unsigned'("10");
+  t172 <= cordic_s17_pos and cordic_s17_act;
+  cordic_s17_z_mux_2 <= unsigned'("11") when t172 = '1' else unsigned'("00");
+  cordic_s17_z_xor <= resize(cordic_s17_z_mux, 3) xor unsigned'(cordic_s17_z_mux_2(1) &
+        cordic_s17_z_mux_2);
+  cordic_s17_z_add <= unsigned'(cordic_s16_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s17_z_xor & t172)), 24));
+  t205 <= not cordic_s17_pos;
+  t171 <= t205 and cordic_s17_act;
+  cordic_s17_y_mux_2 <= unsigned'("11") when t171 = '1' else unsigned'("00");
+  cordic_s17_y_xor <= cordic_s17_y_and xor t171;
+  cordic_s17_y_xor_2 <= cordic_s17_y_mux xor unsigned'(cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
+        cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
+        cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
+        cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
+        cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
+        cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
+        cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
+        cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2);
+  cordic_s17_y_add <= unsigned'(cordic_s16_y & "1") + unsigned'(cordic_s17_y_xor_2 &
+        cordic_s17_y_xor);
+  t415 <= cordic_s17_pos xor cordic_s16_mode;
+  t170 <= t415 and cordic_s17_act;
+  cordic_s17_x_mux_2 <= unsigned'("11") when t170 = '1' else unsigned'("00");
+  cordic_s17_x_xor <= cordic_s17_x_and xor t170;
+  cordic_s17_x_xor_2 <= cordic_s17_x_mux xor unsigned'(cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
+        cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
+        cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
+        cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
+        cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
+        cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
+        cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
+        cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2);
+  cordic_s17_x_add <= unsigned'(cordic_s16_x & "1") + unsigned'(cordic_s17_x_xor_2 &
+        cordic_s17_x_xor);
 
   -- ==== cordic s18 ====
-  cordic_s18_ge <= '1' when signed(cordic_s17_z) >= signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s18_lt <= '1' when signed(cordic_s17_y) < signed(unsigned'("00000000000000000000000")) else '0';
-  cordic_s18_pos <= cordic_s18_lt when cordic_s17_ori = '1' else cordic_s18_ge;
-  cordic_s18_x_not <= not cordic_s17_mode;
-  cordic_s18_x_xor <= cordic_s18_pos xor cordic_s18_x_not;
-  cordic_s18_z_add <= cordic_s17_z + unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  cordic_s18_z_sub <= cordic_s17_z - unsigned(resize(signed(unsigned'("0" & cordic_s17_mode)), 23));
-  cordic_s18_z_mux <= cordic_s18_z_sub when cordic_s18_pos = '1' else cordic_s18_z_add;
-  t130 <= unsigned(resize(signed(cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t131 <= unsigned(resize(signed(cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t169 <= not cordic_s17_err;
-  t141 <= cordic_s17_mode and t169;
-  cordic_s18_z_next <= cordic_s18_z_mux when t141 = '1' else cordic_s17_z;
-  t219 <= unsigned'(t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) &
-        t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) & t130(23) &
-        t130(23) &
-        t130(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  cordic_s18_x_add <= cordic_s17_x + t219;
-  cordic_s18_x_sub <= cordic_s17_x - t219;
-  cordic_s18_x_mux <= cordic_s18_x_add when cordic_s18_x_xor = '1' else cordic_s18_x_sub;
-  cordic_s18_x_next <= cordic_s18_x_mux when t141 = '1' else cordic_s17_x;
-  t220 <= unsigned'(t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) &
-        t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) & t131(23) &
-        t131(23) &
-        t131(23 downto 17)) when cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  cordic_s18_y_add <= cordic_s17_y + t220;
-  cordic_s18_y_sub <= cordic_s17_y - t220;
-  cordic_s18_y_mux <= cordic_s18_y_add when cordic_s18_pos = '1' else cordic_s18_y_sub;
-  cordic_s18_y_next <= cordic_s18_y_mux when t141 = '1' else cordic_s17_y;
+  cordic_s18_act <= not cordic_s17_err;
+  cordic_s18_not <= not cordic_s17_z(22);
+  cordic_s18_pos <= cordic_s17_y(22) when cordic_s17_ori = '1' else cordic_s18_not;
+  cordic_s18_x_and <= cordic_s17_y(16) and cordic_s18_act;
+  cordic_s18_x_mux <= unsigned'("00000000000000000000000") when cordic_s17_err = '1' else unsigned'(cordic_s17_y(22) &
+        cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) &
+        cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) &
+        cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) & cordic_s17_y(22) &
+        cordic_s17_y(22) & cordic_s17_y(22 downto 17));
+  cordic_s18_y_and <= cordic_s17_x(16) and cordic_s18_act;
+  cordic_s18_y_mux <= unsigned'("00000000000000000000000") when cordic_s17_err = '1' else unsigned'(cordic_s17_x(22) &
+        cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) &
+        cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) &
+        cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) &
+        cordic_s17_x(22) & cordic_s17_x(22 downto 17));
+  cordic_s18_z_mux <= '0' when cordic_s17_err = '1' else '1';
+  t175 <= cordic_s18_pos and cordic_s18_act;
+  cordic_s18_z_mux_2 <= unsigned'("11") when t175 = '1' else unsigned'("00");
+  cordic_s18_z_xor <= resize(unsigned'(0 => cordic_s18_z_mux), 2) xor cordic_s18_z_mux_2;
+  cordic_s18_z_add <= unsigned'(cordic_s17_z &
+        "1") + unsigned(resize(signed(unsigned'(cordic_s18_z_xor & t175)), 24));
+  t206 <= not cordic_s18_pos;
+  t174 <= t206 and cordic_s18_act;
+  cordic_s18_y_mux_2 <= unsigned'("11") when t174 = '1' else unsigned'("00");
+  cordic_s18_y_xor <= cordic_s18_y_and xor t174;
+  cordic_s18_y_xor_2 <= cordic_s18_y_mux xor unsigned'(cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
+        cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
+        cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
+        cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
+        cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
+        cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
+        cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
+        cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2);
+  cordic_s18_y_add <= unsigned'(cordic_s17_y & "1") + unsigned'(cordic_s18_y_xor_2 &
+        cordic_s18_y_xor);
+  t416 <= cordic_s18_pos xor cordic_s17_mode;
+  t173 <= t416 and cordic_s18_act;
+  cordic_s18_x_mux_2 <= unsigned'("11") when t173 = '1' else unsigned'("00");
+  cordic_s18_x_xor <= cordic_s18_x_and xor t173;
+  cordic_s18_x_xor_2 <= cordic_s18_x_mux xor unsigned'(cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
+        cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
+        cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
+        cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
+        cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
+        cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
+        cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
+        cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2);
+  cordic_s18_x_add <= unsigned'(cordic_s17_x & "1") + unsigned'(cordic_s18_x_xor_2 &
+        cordic_s18_x_xor);
+
+  -- ==== cordic op ====
+  cordic_op_ovx_eq <= '1' when unsigned'(cordic_s18_mode &
+        cordic_s18_ori) = unsigned'("11") else '0';
+  cordic_op_ovx_eq_2 <= '1' when unsigned'(cordic_s18_mode &
+        cordic_s18_ori) = unsigned'("01") else '0';
+  cordic_op_ovx_reduce_or <= '1' when unsigned'(cordic_op_ovx_eq &
+        cordic_op_ovx_eq_2) /= 0 else '0';
+  cordic_op_x_mux <= unsigned'("100000000000000000") when cordic_s18_x(22) = '1' else unsigned'("011111111111111111");
+  cordic_op_x_sshr <= resize(unsigned(shift_right(signed(unsigned'(cordic_s18_x &
+        "0")), to_integer(cordic_s18_e))), 19);
+  cordic_op_x_add <= cordic_op_x_sshr + unsigned'("0000000000000000001");
+  t110 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  cordic_op_ovx_gt <= '1' when signed(t110(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  cordic_op_ovx_lt <= '1' when signed(t110(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_op_ovx_or <= cordic_op_ovx_gt or cordic_op_ovx_lt;
+  t111 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t112 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  cordic_op_ovx_gt_2 <= '1' when signed(t112(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  cordic_op_ovx_lt_2 <= '1' when signed(t112(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_op_ovx_or_2 <= cordic_op_ovx_gt_2 or cordic_op_ovx_lt_2;
+  t113 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t114 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  cordic_op_ovx_gt_3 <= '1' when signed(t114(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  cordic_op_ovx_lt_3 <= '1' when signed(t114(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_op_ovx_or_3 <= cordic_op_ovx_gt_3 or cordic_op_ovx_lt_3;
+  t178 <= '1' when signed(t111(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t179 <= '1' when signed(t113(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t183 <= '1' when signed(t111(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_op_ovy_or <= t178 or t183;
+  cordic_op_vy_mux <= unsigned'("100000000000000000") when t183 = '1' else t111(21 downto 4);
+  cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t178 = '1' else cordic_op_vy_mux;
+  t184 <= '1' when signed(t113(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_op_ovy_or_2 <= t179 or t184;
+  cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t184 = '1' else t113(20 downto 3);
+  cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t179 = '1' else cordic_op_vy_mux_3;
+  t250 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
+  cordic_op_ovx <= cordic_op_ovx_or_2 when t250 = '1' else
+      cordic_op_ovx_or_3 when cordic_op_ovx_reduce_or = '1' else
+      cordic_op_ovx_or;
+  cordic_op_err_or <= cordic_s18_err or cordic_op_ovx;
+  cordic_op_x_next <= cordic_op_x_mux when cordic_op_ovx = '1' else cordic_op_x_add(18 downto 1);
+  t251 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = 0 else '0';
+  cordic_op_ovy <= cordic_op_ovy_or_2 when t250 = '1' else
+      cordic_op_ovy_or when t251 = '1' else
+      '0';
+  cordic_op_err_next <= cordic_op_err_or or cordic_op_ovy;
+  cordic_op_vy <= cordic_op_vy_mux_4 when t250 = '1' else
+      cordic_op_vy_mux_2 when t251 = '1' else
+      unsigned'("000000000000000000");
+
+  -- ==== cordic mul ====
+  t248 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("11") else '0';
+  t249 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("10") else '0';
+  t64 <= '1' when unsigned'(t248 & t249) /= 0 else '0';
+  t247 <= unsigned'("0100011111") when t64 = '1' else unsigned'("1011101010");
+  cordic_mul_x_next <= unsigned(signed(cordic_op_x) * signed(unsigned'("01001101" & t247)));
+  cordic_mul_y_next <= unsigned(signed(cordic_op_y) * signed(unsigned'("01001101" & t247)));
+
+  -- ==== cordic norm ====
+  cordic_norm_sat_not <= not cordic_mul_ori;
+  t115 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t117 <= unsigned(resize(signed(cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t181 <= '1' when signed(t117(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t182 <= '1' when signed(t115(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t185 <= '1' when signed(t115(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_4 <= t182 or t185;
+  cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
+  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t185 = '1' else t115(20 downto 5);
+  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t182 = '1' else cordic_norm_zo_mux;
+  cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
+  t187 <= '1' when signed(t117(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_2 <= t181 or t187;
+  cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
+  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t187 = '1' else t117(16 downto 1);
+  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t181 = '1' else cordic_norm_yo_mux;
+  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
+  t245 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else '0';
+  t246 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else '0';
+  t65 <= '1' when unsigned'(t245 & t246) /= 0 else '0';
+  t244 <= cordic_mul_x(34 downto 16) when t65 = '1' else cordic_mul_x(35 downto 17);
+  t116 <= unsigned(resize(signed(unsigned'(cordic_mul_x(35) &
+        t244)), 21)) + unsigned'("000000000000000000001");
+  t180 <= '1' when signed(t116(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t186 <= '1' when signed(t116(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  cordic_norm_sat_or <= t180 or t186;
+  cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
+  cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
+  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t186 = '1' else t116(16 downto 1);
+  cordic_norm_xo <= unsigned'("0111111111111111") when t180 = '1' else cordic_norm_xo_mux;
+
+  -- ==== cordic err ====
+  cordic_err_or <= cordic_mul_err or cordic_norm_sat;
+  cordic_err_next <= cordic_mul_vld and cordic_err_or;
 
   -- ==== a ====
   a_in_mux <= unsigned'("0000000000000100") when word(14) = '1' else unsigned'("1111110100011111");
@@ -2466,7 +3868,7 @@ begin
   a_in_mux_4 <= unsigned'("0000000000000000") when word(16) = '1' else a_in_mux_3;
   a_in_mux_5 <= unsigned'("0000000000000000") when word(17) = '1' else a_in_mux_4;
   a_in_mux_6 <= cordic_x_out when word(14) = '1' else arith_r_out;
-  a_in_mux_7 <= rf25 when word(14) = '1' else rf19;
+  a_in_mux_7 <= rf23 when word(14) = '1' else rf19;
   a_in_mux_8 <= a_in_mux_6 when word(15) = '1' else a_in_mux_7;
   a_in_mux_9 <= rf17 when word(14) = '1' else rf16;
   a_in_mux_10 <= rf13 when word(14) = '1' else rf12;
@@ -2495,18 +3897,18 @@ begin
   arith_b_in_mux_10 <= arith_b_in_mux_6 when word(25) = '1' else arith_b_in_mux_9;
   arith_b_in_mux_11 <= unsigned'("0000000000000" &
         arith_b_in_mux_3) when word(26) = '1' else arith_b_in_mux_10;
-  arith_b_in_mux_12 <= rf21 when word(23) = '1' else rf19;
-  arith_b_in_mux_13 <= rf17 when word(23) = '1' else rf16;
+  arith_b_in_mux_12 <= rf21 when word(23) = '1' else rf17;
+  arith_b_in_mux_13 <= rf16 when word(23) = '1' else rf14;
   arith_b_in_mux_14 <= arith_b_in_mux_12 when word(24) = '1' else arith_b_in_mux_13;
-  arith_b_in_mux_15 <= rf14 when word(23) = '1' else rf13;
-  arith_b_in_mux_16 <= rf12 when word(23) = '1' else rf11;
+  arith_b_in_mux_15 <= rf13 when word(23) = '1' else rf12;
+  arith_b_in_mux_16 <= rf11 when word(23) = '1' else rf10;
   arith_b_in_mux_17 <= arith_b_in_mux_15 when word(24) = '1' else arith_b_in_mux_16;
   arith_b_in_mux_18 <= arith_b_in_mux_14 when word(25) = '1' else arith_b_in_mux_17;
-  arith_b_in_mux_19 <= rf10 when word(23) = '1' else rf9;
-  arith_b_in_mux_20 <= rf8 when word(23) = '1' else rf7;
+  arith_b_in_mux_19 <= rf9 when word(23) = '1' else rf8;
+  arith_b_in_mux_20 <= rf7 when word(23) = '1' else rf6;
   arith_b_in_mux_21 <= arith_b_in_mux_19 when word(24) = '1' else arith_b_in_mux_20;
-  arith_b_in_mux_22 <= rf6 when word(23) = '1' else rf5;
-  arith_b_in_mux_23 <= rf4 when word(23) = '1' else rf1;
+  arith_b_in_mux_22 <= rf5 when word(23) = '1' else rf4;
+  arith_b_in_mux_23 <= rf1 when word(23) = '1' else rf0;
   arith_b_in_mux_24 <= arith_b_in_mux_22 when word(24) = '1' else arith_b_in_mux_23;
   arith_b_in_mux_25 <= arith_b_in_mux_21 when word(25) = '1' else arith_b_in_mux_24;
   arith_b_in_mux_26 <= arith_b_in_mux_18 when word(26) = '1' else arith_b_in_mux_25;
@@ -2514,30 +3916,31 @@ begin
 
   -- ==== arith c ====
   arith_c_in_mux <= unsigned'("0000000000000000") when word(28) = '1' else unsigned'("1111000000000000");
-  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(29) = '1' else arith_c_in_mux;
-  arith_c_in_mux_3 <= unsigned'("1110001100001010") when word(28) = '1' else unsigned'("0001000000000000");
-  arith_c_in_mux_4 <= arith_r_out when word(28) = '1' else rf23;
-  arith_c_in_mux_5 <= arith_c_in_mux_3 when word(29) = '1' else arith_c_in_mux_4;
-  arith_c_in_mux_6 <= arith_c_in_mux_2 when word(30) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= rf20 when word(28) = '1' else rf17;
-  arith_c_in_mux_8 <= rf11 when word(28) = '1' else rf8;
-  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(29) = '1' else arith_c_in_mux_8;
-  arith_c_in_mux_10 <= rf4 when word(28) = '1' else rf3;
-  arith_c_in_mux_11 <= rf1 when word(28) = '1' else rf0;
-  arith_c_in_mux_12 <= arith_c_in_mux_10 when word(29) = '1' else arith_c_in_mux_11;
-  arith_c_in_mux_13 <= arith_c_in_mux_9 when word(30) = '1' else arith_c_in_mux_12;
-  arith_c_in_next <= arith_c_in_mux_6 when word(31) = '1' else arith_c_in_mux_13;
+  arith_c_in_mux_2 <= unsigned'("1110001100001010") when word(28) = '1' else unsigned'("0001000000000000");
+  arith_c_in_mux_3 <= arith_c_in_mux when word(29) = '1' else arith_c_in_mux_2;
+  arith_c_in_mux_4 <= arith_r_out when word(28) = '1' else rf24;
+  arith_c_in_mux_5 <= rf23 when word(28) = '1' else rf20;
+  arith_c_in_mux_6 <= arith_c_in_mux_4 when word(29) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= arith_c_in_mux_3 when word(30) = '1' else arith_c_in_mux_6;
+  arith_c_in_mux_8 <= rf19 when word(28) = '1' else rf17;
+  arith_c_in_mux_9 <= rf11 when word(28) = '1' else rf8;
+  arith_c_in_mux_10 <= arith_c_in_mux_8 when word(29) = '1' else arith_c_in_mux_9;
+  arith_c_in_mux_11 <= rf4 when word(28) = '1' else rf3;
+  arith_c_in_mux_12 <= rf1 when word(28) = '1' else rf0;
+  arith_c_in_mux_13 <= arith_c_in_mux_11 when word(29) = '1' else arith_c_in_mux_12;
+  arith_c_in_mux_14 <= arith_c_in_mux_10 when word(30) = '1' else arith_c_in_mux_13;
+  arith_c_in_next <= arith_c_in_mux_7 when word(31) = '1' else arith_c_in_mux_14;
 
   -- ==== arith ====
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
   arith_wrapped <= arith_wrapped_sub when arith_wrapped_gt = '1' else arith_wrapped_mux;
   arith_nd <= cm_run and word(13);
-  t67 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t68 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  arith_over <= '1' when t67 = '1' else t68;
-  t70 <= '1' when arith_s0_op = unsigned'("0111") else '0';
+  t100 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t101 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  arith_over <= '1' when t100 = '1' else t101;
+  t103 <= '1' when arith_s0_op = unsigned'("0111") else '0';
   arith_known <= '1' when arith_known_reduce_or = '1' else
-      arith_known_not when t70 = '1' else
+      arith_known_not when t103 = '1' else
       '0';
 
   -- ==== arith s1 ====
@@ -2569,27 +3972,27 @@ begin
   -- ==== arith known ====
   arith_known_eq <= '1' when arith_s0_op = unsigned'("0011") else '0';
   arith_known_not <= not arith_wrap_bad;
-  t71 <= '1' when arith_s0_op = unsigned'("0110") else '0';
-  t72 <= '1' when arith_s0_op = unsigned'("0101") else '0';
-  t73 <= '1' when arith_s0_op = unsigned'("0100") else '0';
-  t74 <= '1' when arith_s0_op = unsigned'("0010") else '0';
-  t75 <= '1' when arith_s0_op = unsigned'("0001") else '0';
-  t76 <= '1' when arith_s0_op = 0 else '0';
-  arith_known_reduce_or <= '1' when unsigned'(t71 & t72 & t73 & arith_known_eq & t74 & t75 &
-        t76) /= 0 else '0';
+  t104 <= '1' when arith_s0_op = unsigned'("0110") else '0';
+  t105 <= '1' when arith_s0_op = unsigned'("0101") else '0';
+  t106 <= '1' when arith_s0_op = unsigned'("0100") else '0';
+  t107 <= '1' when arith_s0_op = unsigned'("0010") else '0';
+  t108 <= '1' when arith_s0_op = unsigned'("0001") else '0';
+  t109 <= '1' when arith_s0_op = 0 else '0';
+  arith_known_reduce_or <= '1' when unsigned'(t104 & t105 & t106 & arith_known_eq & t107 & t108 &
+        t109) /= 0 else '0';
 
   -- ==== arith q ====
   arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
   arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t69 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  arith_q_next_mux <= t69 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
-  arith_q_next <= arith_wrapped(16 downto 0) when t70 = '1' else
-      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t71 = '1' else
-      arith_q_next_mux when t72 = '1' else
-      unsigned'(arith_s0_c(15) & arith_s0_c) when t73 = '1' else
-      t69 when t74 = '1' else
-      arith_diff when t75 = '1' else
-      arith_q_next_add when t76 = '1' else
+  t102 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  arith_q_next_mux <= t102 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  arith_q_next <= arith_wrapped(16 downto 0) when t103 = '1' else
+      unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when t104 = '1' else
+      arith_q_next_mux when t105 = '1' else
+      unsigned'(arith_s0_c(15) & arith_s0_c) when t106 = '1' else
+      t102 when t107 = '1' else
+      arith_diff when t108 = '1' else
+      arith_q_next_add when t109 = '1' else
       unsigned'("00000000000000000");
 
   -- ==== arith err ====
@@ -2597,88 +4000,88 @@ begin
   arith_err_next <= arith_s2_valid and arith_err_or;
 
   -- ==== arith r ====
-  arith_r_next_mux <= unsigned'("1000000000000000") when t68 = '1' else arith_s2_sum(27 downto 12);
-  arith_r_next <= unsigned'("0111111111111111") when t67 = '1' else arith_r_next_mux;
+  arith_r_next_mux <= unsigned'("1000000000000000") when t101 = '1' else arith_s2_sum(27 downto 12);
+  arith_r_next <= unsigned'("0111111111111111") when t100 = '1' else arith_r_next_mux;
   arith_r_out_next <= unsigned'("0000000000000000") when arith_s2_bad = '1' else arith_r_next;
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t226 <= not rd;
-  t229 <= rd or wr;
-  bus_acked_next <= cs and t229;
+  t424 <= not rd;
+  t427 <= rd or wr;
+  bus_acked_next <= cs and t427;
   bus_first <= bus_acked_next and bus_first_not;
-  t31 <= bus_first and wr;
-  t32 <= t31 and t226;
-  t231 <= '1' when gab = unsigned'("100010010") else '0';
-  t270 <= '1' when gab = unsigned'("000100001") else '0';
-  t271 <= '1' when gab = unsigned'("000100000") else '0';
-  t272 <= '1' when gab = unsigned'("000011111") else '0';
-  t273 <= '1' when gab = unsigned'("000011110") else '0';
-  t274 <= '1' when gab = unsigned'("000011101") else '0';
-  t275 <= '1' when gab = unsigned'("000011100") else '0';
-  t276 <= '1' when gab = unsigned'("000011011") else '0';
-  t277 <= '1' when gab = unsigned'("000011010") else '0';
-  t278 <= '1' when gab = unsigned'("000011001") else '0';
-  t279 <= '1' when gab = unsigned'("000011000") else '0';
-  t280 <= '1' when gab = unsigned'("000010111") else '0';
-  t281 <= '1' when gab = unsigned'("000010110") else '0';
-  t282 <= '1' when gab = unsigned'("000010101") else '0';
-  t283 <= '1' when gab = unsigned'("000010100") else '0';
-  t284 <= '1' when gab = unsigned'("000010011") else '0';
-  t285 <= '1' when gab = unsigned'("000010010") else '0';
-  t286 <= '1' when gab = unsigned'("000010001") else '0';
-  t287 <= '1' when gab = unsigned'("000010000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 &
-        t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270) /= 0 else '0';
-  t313 <= '1' when gab = unsigned'("000000100") else '0';
-  t33 <= '1' when unsigned'(t294 & t293 & t292 & t291 & t290 & t289 & t288 & t269 & t268 & t267 &
-        t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 &
-        t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t231 & t245 & t244 & t243 & t242 &
-        t241 & t240 & t239 & t238 & t237 & t236 & t235 & t234 & t233 & t321 & t320 & t319 & t318 &
-        t317 & t418 & t417 & t416 & t415 & t414 & t413 & t412 & t411 & t410 & t409 & t407 & t406 &
-        t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 &
-        t391 & t390 & t389 & t388 & t387 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 &
-        t377 & t376 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t363 &
-        t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t352 & t351 & t350 & t349 &
-        t348 & t347 & t346 & t345 & t344 & t343 & t341 & t340 & t339 & t338 & t337 & t336 & t335 &
-        t334 & t333 & t332 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t316 &
-        t408 & t397 & t386 & t375 & t364 & t353 & t342 & t331 & t315 & t314 & t429 & t428 & t427 &
-        t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t287 & t286 & t285 & t284 & t283 &
-        t282 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 &
-        t270) /= 0 else '0';
-  t230 <= bus_err when t33 = '1' else '1';
-  t232 <= t230 when t30 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t232;
-  bus_err_pmux <= t232 when bus_err_reduce_or = '1' else
-      bus_err_mux when t313 = '1' else
+  t32 <= bus_first and wr;
+  t33 <= t32 and t424;
+  t429 <= '1' when gab = unsigned'("100010010") else '0';
+  t468 <= '1' when gab = unsigned'("000100001") else '0';
+  t469 <= '1' when gab = unsigned'("000100000") else '0';
+  t470 <= '1' when gab = unsigned'("000011111") else '0';
+  t471 <= '1' when gab = unsigned'("000011110") else '0';
+  t472 <= '1' when gab = unsigned'("000011101") else '0';
+  t473 <= '1' when gab = unsigned'("000011100") else '0';
+  t474 <= '1' when gab = unsigned'("000011011") else '0';
+  t475 <= '1' when gab = unsigned'("000011010") else '0';
+  t476 <= '1' when gab = unsigned'("000011001") else '0';
+  t477 <= '1' when gab = unsigned'("000011000") else '0';
+  t478 <= '1' when gab = unsigned'("000010111") else '0';
+  t479 <= '1' when gab = unsigned'("000010110") else '0';
+  t480 <= '1' when gab = unsigned'("000010101") else '0';
+  t481 <= '1' when gab = unsigned'("000010100") else '0';
+  t482 <= '1' when gab = unsigned'("000010011") else '0';
+  t483 <= '1' when gab = unsigned'("000010010") else '0';
+  t484 <= '1' when gab = unsigned'("000010001") else '0';
+  t485 <= '1' when gab = unsigned'("000010000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t485 & t484 & t483 & t482 & t481 & t480 & t479 & t478 &
+        t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 & t468) /= 0 else '0';
+  t512 <= '1' when gab = unsigned'("000000100") else '0';
+  t66 <= '1' when unsigned'(t492 & t491 & t490 & t489 & t488 & t487 & t486 & t467 & t466 & t465 &
+        t464 & t463 & t462 & t461 & t460 & t459 & t458 & t457 & t456 & t455 & t454 & t453 & t452 &
+        t451 & t450 & t449 & t448 & t447 & t446 & t445 & t444 & t429 & t443 & t442 & t441 & t440 &
+        t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t520 & t519 & t518 & t517 &
+        t516 & t617 & t616 & t615 & t614 & t613 & t612 & t611 & t610 & t609 & t608 & t606 & t605 &
+        t604 & t603 & t602 & t601 & t600 & t599 & t598 & t597 & t595 & t594 & t593 & t592 & t591 &
+        t590 & t589 & t588 & t587 & t586 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 &
+        t576 & t575 & t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t565 & t564 & t562 &
+        t561 & t560 & t559 & t558 & t557 & t556 & t555 & t554 & t553 & t551 & t550 & t549 & t548 &
+        t547 & t546 & t545 & t544 & t543 & t542 & t540 & t539 & t538 & t537 & t536 & t535 & t534 &
+        t533 & t532 & t531 & t529 & t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t515 &
+        t607 & t596 & t585 & t574 & t563 & t552 & t541 & t530 & t514 & t513 & t628 & t627 & t626 &
+        t625 & t624 & t623 & t622 & t621 & t620 & t619 & t618 & t485 & t484 & t483 & t482 & t481 &
+        t480 & t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 &
+        t468) /= 0 else '0';
+  t428 <= bus_err when t66 = '1' else '1';
+  t430 <= t428 when t31 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t430;
+  bus_err_pmux <= t430 when bus_err_reduce_or = '1' else
+      bus_err_mux when t512 = '1' else
       '1';
-  bus_err_mux_2 <= bus_err_pmux when t32 = '1' else t232;
+  bus_err_mux_2 <= bus_err_pmux when t33 = '1' else t430;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
   -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t270 & t32) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t271 & t32) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t272 & t32) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t273 & t32) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t274 & t32) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t275 & t32) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t276 & t32) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t277 & t32) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t278 & t32) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t279 & t32) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t280 & t32) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t281 & t32) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t282 & t32) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t283 & t32) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t284 & t32) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t285 & t32) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t286 & t32) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t287 & t32) = unsigned'("11") else '0';
+  h_cur6_reduce_and <= '1' when unsigned'(t468 & t33) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t469 & t33) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t470 & t33) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t471 & t33) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t472 & t33) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t473 & t33) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t474 & t33) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t475 & t33) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t476 & t33) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t477 & t33) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t478 & t33) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t479 & t33) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t480 & t33) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t481 & t33) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t482 & t33) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t483 & t33) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t484 & t33) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t485 & t33) = unsigned'("11") else '0';
 
   -- ==== write ====
-  write_start_mux <= gdb_w(0) when t313 = '1' else '0';
-  write_start <= write_start_mux when t32 = '1' else '0';
+  write_start_mux <= gdb_w(0) when t512 = '1' else '0';
+  write_start <= write_start_mux when t33 = '1' else '0';
 
   -- ==== start ====
   start_req_not <= not start_prev;
@@ -2687,456 +4090,461 @@ begin
 
   -- ==== cm ====
   cm_run <= '1' when cm_state = unsigned'("01") else '0';
-  cm_state_eq <= '1' when cm_step = unsigned'("10111111") else '0';
-  cm_state_mux <= unsigned'("00") when t228 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t227 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t228 &
-        t227) /= unsigned'("1000") else '0';
-  cm_state_next <= unsigned'("00") when done_flag_next = '1' else
+  cm_state_eq <= '1' when cm_step = unsigned'("11000100") else '0';
+  cm_state_mux <= unsigned'("00") when t426 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t425 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t426 &
+        t425) /= unsigned'("1000") else '0';
+  cm_state_next <= unsigned'("00") when flag_invalid_next = '1' else
       cm_state_mux_2 when cm_run = '1' else
       unsigned'("01");
-  t36 <= '1' when unsigned'(cm_run & t311) /= 0 else '0';
-  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t41 & t42) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t41 & t36) = unsigned'("11") else '0';
-
-  -- ==== done ====
-  done_flag_next <= '1' when cm_state = unsigned'("10") else '0';
+  t72 <= '1' when unsigned'(cm_run & t509) /= 0 else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t70 & t68) = unsigned'("111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t70 & t72) = unsigned'("11") else '0';
 
   -- ==== rom ====
   rom_addr_add <= cm_step + unsigned'("00000001");
   rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000000");
 
   -- ==== word ====
-  word_eq <= '1' when rom_addr = unsigned'("10111111") else '0';
-  word_eq_2 <= '1' when rom_addr = unsigned'("10111110") else '0';
-  word_eq_3 <= '1' when rom_addr = unsigned'("10111101") else '0';
-  word_eq_4 <= '1' when rom_addr = unsigned'("10111100") else '0';
-  word_eq_5 <= '1' when rom_addr = unsigned'("10111011") else '0';
-  word_eq_6 <= '1' when rom_addr = unsigned'("10111010") else '0';
-  word_eq_7 <= '1' when rom_addr = unsigned'("10111001") else '0';
-  word_eq_8 <= '1' when rom_addr = unsigned'("10111000") else '0';
-  word_eq_9 <= '1' when rom_addr = unsigned'("10110111") else '0';
-  word_eq_10 <= '1' when rom_addr = unsigned'("10110110") else '0';
-  word_eq_11 <= '1' when rom_addr = unsigned'("10110101") else '0';
-  word_eq_12 <= '1' when rom_addr = unsigned'("10110100") else '0';
-  word_eq_13 <= '1' when rom_addr = unsigned'("10110011") else '0';
-  word_eq_14 <= '1' when rom_addr = unsigned'("10110010") else '0';
-  word_eq_15 <= '1' when rom_addr = unsigned'("10110001") else '0';
-  word_eq_16 <= '1' when rom_addr = unsigned'("10110000") else '0';
-  word_eq_17 <= '1' when rom_addr = unsigned'("10101111") else '0';
-  word_eq_18 <= '1' when rom_addr = unsigned'("10101110") else '0';
-  word_eq_19 <= '1' when rom_addr = unsigned'("10101101") else '0';
-  word_eq_20 <= '1' when rom_addr = unsigned'("10101100") else '0';
-  word_eq_21 <= '1' when rom_addr = unsigned'("10101011") else '0';
-  word_eq_22 <= '1' when rom_addr = unsigned'("10101010") else '0';
-  word_eq_23 <= '1' when rom_addr = unsigned'("10101001") else '0';
-  word_eq_24 <= '1' when rom_addr = unsigned'("10101000") else '0';
-  word_eq_25 <= '1' when rom_addr = unsigned'("10100111") else '0';
-  word_eq_26 <= '1' when rom_addr = unsigned'("10100110") else '0';
-  word_eq_27 <= '1' when rom_addr = unsigned'("10100101") else '0';
-  word_eq_28 <= '1' when rom_addr = unsigned'("10100100") else '0';
-  word_eq_29 <= '1' when rom_addr = unsigned'("10100011") else '0';
-  word_eq_30 <= '1' when rom_addr = unsigned'("10100010") else '0';
-  word_eq_31 <= '1' when rom_addr = unsigned'("10100001") else '0';
-  word_eq_32 <= '1' when rom_addr = unsigned'("10100000") else '0';
-  word_eq_33 <= '1' when rom_addr = unsigned'("10011111") else '0';
-  word_eq_34 <= '1' when rom_addr = unsigned'("10011110") else '0';
-  word_eq_35 <= '1' when rom_addr = unsigned'("10011101") else '0';
-  word_eq_36 <= '1' when rom_addr = unsigned'("10011100") else '0';
-  word_eq_37 <= '1' when rom_addr = unsigned'("10011011") else '0';
-  word_eq_38 <= '1' when rom_addr = unsigned'("10011010") else '0';
-  word_eq_39 <= '1' when rom_addr = unsigned'("10011001") else '0';
-  word_eq_40 <= '1' when rom_addr = unsigned'("10011000") else '0';
-  word_eq_41 <= '1' when rom_addr = unsigned'("10010111") else '0';
-  word_eq_42 <= '1' when rom_addr = unsigned'("10010110") else '0';
-  word_eq_43 <= '1' when rom_addr = unsigned'("10010101") else '0';
-  word_eq_44 <= '1' when rom_addr = unsigned'("10010100") else '0';
-  word_eq_45 <= '1' when rom_addr = unsigned'("10010011") else '0';
-  word_eq_46 <= '1' when rom_addr = unsigned'("10010010") else '0';
-  word_eq_47 <= '1' when rom_addr = unsigned'("10010001") else '0';
-  word_eq_48 <= '1' when rom_addr = unsigned'("10010000") else '0';
-  word_eq_49 <= '1' when rom_addr = unsigned'("10001111") else '0';
-  word_eq_50 <= '1' when rom_addr = unsigned'("10001110") else '0';
-  word_eq_51 <= '1' when rom_addr = unsigned'("10001101") else '0';
-  word_eq_52 <= '1' when rom_addr = unsigned'("10001100") else '0';
-  word_eq_53 <= '1' when rom_addr = unsigned'("10001011") else '0';
-  word_eq_54 <= '1' when rom_addr = unsigned'("10001010") else '0';
-  word_eq_55 <= '1' when rom_addr = unsigned'("10001001") else '0';
-  word_eq_56 <= '1' when rom_addr = unsigned'("10001000") else '0';
-  word_eq_57 <= '1' when rom_addr = unsigned'("10000111") else '0';
-  word_eq_58 <= '1' when rom_addr = unsigned'("10000110") else '0';
-  word_eq_59 <= '1' when rom_addr = unsigned'("10000101") else '0';
-  word_eq_60 <= '1' when rom_addr = unsigned'("10000100") else '0';
-  word_eq_61 <= '1' when rom_addr = unsigned'("10000011") else '0';
-  word_eq_62 <= '1' when rom_addr = unsigned'("10000010") else '0';
-  word_eq_63 <= '1' when rom_addr = unsigned'("10000001") else '0';
-  word_eq_64 <= '1' when rom_addr = unsigned'("10000000") else '0';
-  word_eq_65 <= '1' when rom_addr = unsigned'("01111111") else '0';
-  word_eq_66 <= '1' when rom_addr = unsigned'("01111110") else '0';
-  word_eq_67 <= '1' when rom_addr = unsigned'("01111101") else '0';
-  word_eq_68 <= '1' when rom_addr = unsigned'("01111100") else '0';
-  word_eq_69 <= '1' when rom_addr = unsigned'("01111011") else '0';
-  word_eq_70 <= '1' when rom_addr = unsigned'("01111010") else '0';
-  word_eq_71 <= '1' when rom_addr = unsigned'("01111001") else '0';
-  word_eq_72 <= '1' when rom_addr = unsigned'("01111000") else '0';
-  word_eq_73 <= '1' when rom_addr = unsigned'("01110111") else '0';
-  word_eq_74 <= '1' when rom_addr = unsigned'("01110110") else '0';
-  word_eq_75 <= '1' when rom_addr = unsigned'("01110101") else '0';
-  word_eq_76 <= '1' when rom_addr = unsigned'("01110100") else '0';
-  word_eq_77 <= '1' when rom_addr = unsigned'("01110011") else '0';
-  word_eq_78 <= '1' when rom_addr = unsigned'("01110010") else '0';
-  word_eq_79 <= '1' when rom_addr = unsigned'("01110001") else '0';
-  word_eq_80 <= '1' when rom_addr = unsigned'("01110000") else '0';
-  word_eq_81 <= '1' when rom_addr = unsigned'("01101111") else '0';
-  word_eq_82 <= '1' when rom_addr = unsigned'("01101110") else '0';
-  word_eq_83 <= '1' when rom_addr = unsigned'("01101101") else '0';
-  word_eq_84 <= '1' when rom_addr = unsigned'("01101100") else '0';
-  word_eq_85 <= '1' when rom_addr = unsigned'("01101011") else '0';
-  word_eq_86 <= '1' when rom_addr = unsigned'("01101010") else '0';
-  word_eq_87 <= '1' when rom_addr = unsigned'("01101001") else '0';
-  word_eq_88 <= '1' when rom_addr = unsigned'("01101000") else '0';
-  word_eq_89 <= '1' when rom_addr = unsigned'("01100111") else '0';
-  word_eq_90 <= '1' when rom_addr = unsigned'("01100110") else '0';
-  word_eq_91 <= '1' when rom_addr = unsigned'("01100101") else '0';
-  word_eq_92 <= '1' when rom_addr = unsigned'("01100100") else '0';
-  word_eq_93 <= '1' when rom_addr = unsigned'("01100011") else '0';
-  word_eq_94 <= '1' when rom_addr = unsigned'("01100010") else '0';
-  word_eq_95 <= '1' when rom_addr = unsigned'("01100001") else '0';
-  word_eq_96 <= '1' when rom_addr = unsigned'("01100000") else '0';
-  word_eq_97 <= '1' when rom_addr = unsigned'("01011111") else '0';
-  word_eq_98 <= '1' when rom_addr = unsigned'("01011110") else '0';
-  word_eq_99 <= '1' when rom_addr = unsigned'("01011101") else '0';
-  word_eq_100 <= '1' when rom_addr = unsigned'("01011100") else '0';
-  word_eq_101 <= '1' when rom_addr = unsigned'("01011011") else '0';
-  word_eq_102 <= '1' when rom_addr = unsigned'("01011010") else '0';
-  word_eq_103 <= '1' when rom_addr = unsigned'("01011001") else '0';
-  word_eq_104 <= '1' when rom_addr = unsigned'("01011000") else '0';
-  word_eq_105 <= '1' when rom_addr = unsigned'("01010111") else '0';
-  word_eq_106 <= '1' when rom_addr = unsigned'("01010110") else '0';
-  word_eq_107 <= '1' when rom_addr = unsigned'("01010101") else '0';
-  word_eq_108 <= '1' when rom_addr = unsigned'("01010100") else '0';
-  word_eq_109 <= '1' when rom_addr = unsigned'("01010011") else '0';
-  word_eq_110 <= '1' when rom_addr = unsigned'("01010010") else '0';
-  word_eq_111 <= '1' when rom_addr = unsigned'("01010001") else '0';
-  word_eq_112 <= '1' when rom_addr = unsigned'("01010000") else '0';
-  word_eq_113 <= '1' when rom_addr = unsigned'("01001111") else '0';
-  word_eq_114 <= '1' when rom_addr = unsigned'("01001110") else '0';
-  word_eq_115 <= '1' when rom_addr = unsigned'("01001101") else '0';
-  word_eq_116 <= '1' when rom_addr = unsigned'("01001100") else '0';
-  word_eq_117 <= '1' when rom_addr = unsigned'("01001011") else '0';
-  word_eq_118 <= '1' when rom_addr = unsigned'("01001010") else '0';
-  word_eq_119 <= '1' when rom_addr = unsigned'("01001001") else '0';
-  word_eq_120 <= '1' when rom_addr = unsigned'("01001000") else '0';
-  word_eq_121 <= '1' when rom_addr = unsigned'("01000111") else '0';
-  word_eq_122 <= '1' when rom_addr = unsigned'("01000110") else '0';
-  word_eq_123 <= '1' when rom_addr = unsigned'("01000101") else '0';
-  word_eq_124 <= '1' when rom_addr = unsigned'("01000100") else '0';
-  word_eq_125 <= '1' when rom_addr = unsigned'("01000011") else '0';
-  word_eq_126 <= '1' when rom_addr = unsigned'("01000010") else '0';
-  word_eq_127 <= '1' when rom_addr = unsigned'("01000001") else '0';
-  word_eq_128 <= '1' when rom_addr = unsigned'("01000000") else '0';
-  word_eq_129 <= '1' when rom_addr = unsigned'("00111111") else '0';
-  word_eq_130 <= '1' when rom_addr = unsigned'("00111110") else '0';
-  word_eq_131 <= '1' when rom_addr = unsigned'("00111101") else '0';
-  word_eq_132 <= '1' when rom_addr = unsigned'("00111100") else '0';
-  word_eq_133 <= '1' when rom_addr = unsigned'("00111011") else '0';
-  word_eq_134 <= '1' when rom_addr = unsigned'("00111010") else '0';
-  word_eq_135 <= '1' when rom_addr = unsigned'("00111001") else '0';
-  word_eq_136 <= '1' when rom_addr = unsigned'("00111000") else '0';
-  word_eq_137 <= '1' when rom_addr = unsigned'("00110111") else '0';
-  word_eq_138 <= '1' when rom_addr = unsigned'("00110110") else '0';
-  word_eq_139 <= '1' when rom_addr = unsigned'("00110101") else '0';
-  word_eq_140 <= '1' when rom_addr = unsigned'("00110100") else '0';
-  word_eq_141 <= '1' when rom_addr = unsigned'("00110011") else '0';
-  word_eq_142 <= '1' when rom_addr = unsigned'("00110010") else '0';
-  word_eq_143 <= '1' when rom_addr = unsigned'("00110001") else '0';
-  word_eq_144 <= '1' when rom_addr = unsigned'("00110000") else '0';
-  word_eq_145 <= '1' when rom_addr = unsigned'("00101111") else '0';
-  word_eq_146 <= '1' when rom_addr = unsigned'("00101110") else '0';
-  word_eq_147 <= '1' when rom_addr = unsigned'("00101101") else '0';
-  word_eq_148 <= '1' when rom_addr = unsigned'("00101100") else '0';
-  word_eq_149 <= '1' when rom_addr = unsigned'("00101011") else '0';
-  word_eq_150 <= '1' when rom_addr = unsigned'("00101010") else '0';
-  word_eq_151 <= '1' when rom_addr = unsigned'("00101001") else '0';
-  word_eq_152 <= '1' when rom_addr = unsigned'("00101000") else '0';
-  word_eq_153 <= '1' when rom_addr = unsigned'("00100111") else '0';
-  word_eq_154 <= '1' when rom_addr = unsigned'("00100110") else '0';
-  word_eq_155 <= '1' when rom_addr = unsigned'("00100101") else '0';
-  word_eq_156 <= '1' when rom_addr = unsigned'("00100100") else '0';
-  word_eq_157 <= '1' when rom_addr = unsigned'("00100011") else '0';
-  word_eq_158 <= '1' when rom_addr = unsigned'("00100010") else '0';
-  word_eq_159 <= '1' when rom_addr = unsigned'("00100001") else '0';
-  word_eq_160 <= '1' when rom_addr = unsigned'("00100000") else '0';
-  word_eq_161 <= '1' when rom_addr = unsigned'("00011111") else '0';
-  word_eq_162 <= '1' when rom_addr = unsigned'("00011110") else '0';
-  word_eq_163 <= '1' when rom_addr = unsigned'("00011101") else '0';
-  word_eq_164 <= '1' when rom_addr = unsigned'("00011100") else '0';
-  word_eq_165 <= '1' when rom_addr = unsigned'("00011011") else '0';
-  word_eq_166 <= '1' when rom_addr = unsigned'("00011010") else '0';
-  word_eq_167 <= '1' when rom_addr = unsigned'("00011001") else '0';
-  word_eq_168 <= '1' when rom_addr = unsigned'("00011000") else '0';
-  word_eq_169 <= '1' when rom_addr = unsigned'("00010111") else '0';
-  word_eq_170 <= '1' when rom_addr = unsigned'("00010110") else '0';
-  word_eq_171 <= '1' when rom_addr = unsigned'("00010101") else '0';
-  word_eq_172 <= '1' when rom_addr = unsigned'("00010100") else '0';
-  word_eq_173 <= '1' when rom_addr = unsigned'("00010011") else '0';
-  word_eq_174 <= '1' when rom_addr = unsigned'("00010010") else '0';
-  word_eq_175 <= '1' when rom_addr = unsigned'("00010001") else '0';
-  word_eq_176 <= '1' when rom_addr = unsigned'("00010000") else '0';
-  word_eq_177 <= '1' when rom_addr = unsigned'("00001111") else '0';
-  word_eq_178 <= '1' when rom_addr = unsigned'("00001110") else '0';
-  word_eq_179 <= '1' when rom_addr = unsigned'("00001101") else '0';
-  word_eq_180 <= '1' when rom_addr = unsigned'("00001100") else '0';
-  word_eq_181 <= '1' when rom_addr = unsigned'("00001011") else '0';
-  word_eq_182 <= '1' when rom_addr = unsigned'("00001010") else '0';
-  word_eq_183 <= '1' when rom_addr = unsigned'("00001001") else '0';
-  word_eq_184 <= '1' when rom_addr = unsigned'("00001000") else '0';
-  word_eq_185 <= '1' when rom_addr = unsigned'("00000111") else '0';
-  word_eq_186 <= '1' when rom_addr = unsigned'("00000110") else '0';
-  word_eq_187 <= '1' when rom_addr = unsigned'("00000101") else '0';
-  word_eq_188 <= '1' when rom_addr = unsigned'("00000100") else '0';
-  word_eq_189 <= '1' when rom_addr = unsigned'("00000011") else '0';
-  word_eq_190 <= '1' when rom_addr = unsigned'("00000010") else '0';
-  word_eq_191 <= '1' when rom_addr = unsigned'("00000001") else '0';
+  word_eq <= '1' when rom_addr = unsigned'("11000100") else '0';
+  word_eq_2 <= '1' when rom_addr = unsigned'("11000011") else '0';
+  word_eq_3 <= '1' when rom_addr = unsigned'("11000010") else '0';
+  word_eq_4 <= '1' when rom_addr = unsigned'("11000001") else '0';
+  word_eq_5 <= '1' when rom_addr = unsigned'("11000000") else '0';
+  word_eq_6 <= '1' when rom_addr = unsigned'("10111111") else '0';
+  word_eq_7 <= '1' when rom_addr = unsigned'("10111110") else '0';
+  word_eq_8 <= '1' when rom_addr = unsigned'("10111101") else '0';
+  word_eq_9 <= '1' when rom_addr = unsigned'("10111100") else '0';
+  word_eq_10 <= '1' when rom_addr = unsigned'("10111011") else '0';
+  word_eq_11 <= '1' when rom_addr = unsigned'("10111010") else '0';
+  word_eq_12 <= '1' when rom_addr = unsigned'("10111001") else '0';
+  word_eq_13 <= '1' when rom_addr = unsigned'("10111000") else '0';
+  word_eq_14 <= '1' when rom_addr = unsigned'("10110111") else '0';
+  word_eq_15 <= '1' when rom_addr = unsigned'("10110110") else '0';
+  word_eq_16 <= '1' when rom_addr = unsigned'("10110101") else '0';
+  word_eq_17 <= '1' when rom_addr = unsigned'("10110100") else '0';
+  word_eq_18 <= '1' when rom_addr = unsigned'("10110011") else '0';
+  word_eq_19 <= '1' when rom_addr = unsigned'("10110010") else '0';
+  word_eq_20 <= '1' when rom_addr = unsigned'("10110001") else '0';
+  word_eq_21 <= '1' when rom_addr = unsigned'("10110000") else '0';
+  word_eq_22 <= '1' when rom_addr = unsigned'("10101111") else '0';
+  word_eq_23 <= '1' when rom_addr = unsigned'("10101110") else '0';
+  word_eq_24 <= '1' when rom_addr = unsigned'("10101101") else '0';
+  word_eq_25 <= '1' when rom_addr = unsigned'("10101100") else '0';
+  word_eq_26 <= '1' when rom_addr = unsigned'("10101011") else '0';
+  word_eq_27 <= '1' when rom_addr = unsigned'("10101010") else '0';
+  word_eq_28 <= '1' when rom_addr = unsigned'("10101001") else '0';
+  word_eq_29 <= '1' when rom_addr = unsigned'("10101000") else '0';
+  word_eq_30 <= '1' when rom_addr = unsigned'("10100111") else '0';
+  word_eq_31 <= '1' when rom_addr = unsigned'("10100110") else '0';
+  word_eq_32 <= '1' when rom_addr = unsigned'("10100101") else '0';
+  word_eq_33 <= '1' when rom_addr = unsigned'("10100100") else '0';
+  word_eq_34 <= '1' when rom_addr = unsigned'("10100011") else '0';
+  word_eq_35 <= '1' when rom_addr = unsigned'("10100010") else '0';
+  word_eq_36 <= '1' when rom_addr = unsigned'("10100001") else '0';
+  word_eq_37 <= '1' when rom_addr = unsigned'("10100000") else '0';
+  word_eq_38 <= '1' when rom_addr = unsigned'("10011111") else '0';
+  word_eq_39 <= '1' when rom_addr = unsigned'("10011110") else '0';
+  word_eq_40 <= '1' when rom_addr = unsigned'("10011101") else '0';
+  word_eq_41 <= '1' when rom_addr = unsigned'("10011100") else '0';
+  word_eq_42 <= '1' when rom_addr = unsigned'("10011011") else '0';
+  word_eq_43 <= '1' when rom_addr = unsigned'("10011010") else '0';
+  word_eq_44 <= '1' when rom_addr = unsigned'("10011001") else '0';
+  word_eq_45 <= '1' when rom_addr = unsigned'("10011000") else '0';
+  word_eq_46 <= '1' when rom_addr = unsigned'("10010111") else '0';
+  word_eq_47 <= '1' when rom_addr = unsigned'("10010110") else '0';
+  word_eq_48 <= '1' when rom_addr = unsigned'("10010101") else '0';
+  word_eq_49 <= '1' when rom_addr = unsigned'("10010100") else '0';
+  word_eq_50 <= '1' when rom_addr = unsigned'("10010011") else '0';
+  word_eq_51 <= '1' when rom_addr = unsigned'("10010010") else '0';
+  word_eq_52 <= '1' when rom_addr = unsigned'("10010001") else '0';
+  word_eq_53 <= '1' when rom_addr = unsigned'("10010000") else '0';
+  word_eq_54 <= '1' when rom_addr = unsigned'("10001111") else '0';
+  word_eq_55 <= '1' when rom_addr = unsigned'("10001110") else '0';
+  word_eq_56 <= '1' when rom_addr = unsigned'("10001101") else '0';
+  word_eq_57 <= '1' when rom_addr = unsigned'("10001100") else '0';
+  word_eq_58 <= '1' when rom_addr = unsigned'("10001011") else '0';
+  word_eq_59 <= '1' when rom_addr = unsigned'("10001010") else '0';
+  word_eq_60 <= '1' when rom_addr = unsigned'("10001001") else '0';
+  word_eq_61 <= '1' when rom_addr = unsigned'("10001000") else '0';
+  word_eq_62 <= '1' when rom_addr = unsigned'("10000111") else '0';
+  word_eq_63 <= '1' when rom_addr = unsigned'("10000110") else '0';
+  word_eq_64 <= '1' when rom_addr = unsigned'("10000101") else '0';
+  word_eq_65 <= '1' when rom_addr = unsigned'("10000100") else '0';
+  word_eq_66 <= '1' when rom_addr = unsigned'("10000011") else '0';
+  word_eq_67 <= '1' when rom_addr = unsigned'("10000010") else '0';
+  word_eq_68 <= '1' when rom_addr = unsigned'("10000001") else '0';
+  word_eq_69 <= '1' when rom_addr = unsigned'("10000000") else '0';
+  word_eq_70 <= '1' when rom_addr = unsigned'("01111111") else '0';
+  word_eq_71 <= '1' when rom_addr = unsigned'("01111110") else '0';
+  word_eq_72 <= '1' when rom_addr = unsigned'("01111101") else '0';
+  word_eq_73 <= '1' when rom_addr = unsigned'("01111100") else '0';
+  word_eq_74 <= '1' when rom_addr = unsigned'("01111011") else '0';
+  word_eq_75 <= '1' when rom_addr = unsigned'("01111010") else '0';
+  word_eq_76 <= '1' when rom_addr = unsigned'("01111001") else '0';
+  word_eq_77 <= '1' when rom_addr = unsigned'("01111000") else '0';
+  word_eq_78 <= '1' when rom_addr = unsigned'("01110111") else '0';
+  word_eq_79 <= '1' when rom_addr = unsigned'("01110110") else '0';
+  word_eq_80 <= '1' when rom_addr = unsigned'("01110101") else '0';
+  word_eq_81 <= '1' when rom_addr = unsigned'("01110100") else '0';
+  word_eq_82 <= '1' when rom_addr = unsigned'("01110011") else '0';
+  word_eq_83 <= '1' when rom_addr = unsigned'("01110010") else '0';
+  word_eq_84 <= '1' when rom_addr = unsigned'("01110001") else '0';
+  word_eq_85 <= '1' when rom_addr = unsigned'("01110000") else '0';
+  word_eq_86 <= '1' when rom_addr = unsigned'("01101111") else '0';
+  word_eq_87 <= '1' when rom_addr = unsigned'("01101110") else '0';
+  word_eq_88 <= '1' when rom_addr = unsigned'("01101101") else '0';
+  word_eq_89 <= '1' when rom_addr = unsigned'("01101100") else '0';
+  word_eq_90 <= '1' when rom_addr = unsigned'("01101011") else '0';
+  word_eq_91 <= '1' when rom_addr = unsigned'("01101010") else '0';
+  word_eq_92 <= '1' when rom_addr = unsigned'("01101001") else '0';
+  word_eq_93 <= '1' when rom_addr = unsigned'("01101000") else '0';
+  word_eq_94 <= '1' when rom_addr = unsigned'("01100111") else '0';
+  word_eq_95 <= '1' when rom_addr = unsigned'("01100110") else '0';
+  word_eq_96 <= '1' when rom_addr = unsigned'("01100101") else '0';
+  word_eq_97 <= '1' when rom_addr = unsigned'("01100100") else '0';
+  word_eq_98 <= '1' when rom_addr = unsigned'("01100011") else '0';
+  word_eq_99 <= '1' when rom_addr = unsigned'("01100010") else '0';
+  word_eq_100 <= '1' when rom_addr = unsigned'("01100001") else '0';
+  word_eq_101 <= '1' when rom_addr = unsigned'("01100000") else '0';
+  word_eq_102 <= '1' when rom_addr = unsigned'("01011111") else '0';
+  word_eq_103 <= '1' when rom_addr = unsigned'("01011110") else '0';
+  word_eq_104 <= '1' when rom_addr = unsigned'("01011101") else '0';
+  word_eq_105 <= '1' when rom_addr = unsigned'("01011100") else '0';
+  word_eq_106 <= '1' when rom_addr = unsigned'("01011011") else '0';
+  word_eq_107 <= '1' when rom_addr = unsigned'("01011010") else '0';
+  word_eq_108 <= '1' when rom_addr = unsigned'("01011001") else '0';
+  word_eq_109 <= '1' when rom_addr = unsigned'("01011000") else '0';
+  word_eq_110 <= '1' when rom_addr = unsigned'("01010111") else '0';
+  word_eq_111 <= '1' when rom_addr = unsigned'("01010110") else '0';
+  word_eq_112 <= '1' when rom_addr = unsigned'("01010101") else '0';
+  word_eq_113 <= '1' when rom_addr = unsigned'("01010100") else '0';
+  word_eq_114 <= '1' when rom_addr = unsigned'("01010011") else '0';
+  word_eq_115 <= '1' when rom_addr = unsigned'("01010010") else '0';
+  word_eq_116 <= '1' when rom_addr = unsigned'("01010001") else '0';
+  word_eq_117 <= '1' when rom_addr = unsigned'("01010000") else '0';
+  word_eq_118 <= '1' when rom_addr = unsigned'("01001111") else '0';
+  word_eq_119 <= '1' when rom_addr = unsigned'("01001110") else '0';
+  word_eq_120 <= '1' when rom_addr = unsigned'("01001101") else '0';
+  word_eq_121 <= '1' when rom_addr = unsigned'("01001100") else '0';
+  word_eq_122 <= '1' when rom_addr = unsigned'("01001011") else '0';
+  word_eq_123 <= '1' when rom_addr = unsigned'("01001010") else '0';
+  word_eq_124 <= '1' when rom_addr = unsigned'("01001001") else '0';
+  word_eq_125 <= '1' when rom_addr = unsigned'("01001000") else '0';
+  word_eq_126 <= '1' when rom_addr = unsigned'("01000111") else '0';
+  word_eq_127 <= '1' when rom_addr = unsigned'("01000110") else '0';
+  word_eq_128 <= '1' when rom_addr = unsigned'("01000101") else '0';
+  word_eq_129 <= '1' when rom_addr = unsigned'("01000100") else '0';
+  word_eq_130 <= '1' when rom_addr = unsigned'("01000011") else '0';
+  word_eq_131 <= '1' when rom_addr = unsigned'("01000010") else '0';
+  word_eq_132 <= '1' when rom_addr = unsigned'("01000001") else '0';
+  word_eq_133 <= '1' when rom_addr = unsigned'("01000000") else '0';
+  word_eq_134 <= '1' when rom_addr = unsigned'("00111111") else '0';
+  word_eq_135 <= '1' when rom_addr = unsigned'("00111110") else '0';
+  word_eq_136 <= '1' when rom_addr = unsigned'("00111101") else '0';
+  word_eq_137 <= '1' when rom_addr = unsigned'("00111100") else '0';
+  word_eq_138 <= '1' when rom_addr = unsigned'("00111011") else '0';
+  word_eq_139 <= '1' when rom_addr = unsigned'("00111010") else '0';
+  word_eq_140 <= '1' when rom_addr = unsigned'("00111001") else '0';
+  word_eq_141 <= '1' when rom_addr = unsigned'("00111000") else '0';
+  word_eq_142 <= '1' when rom_addr = unsigned'("00110111") else '0';
+  word_eq_143 <= '1' when rom_addr = unsigned'("00110110") else '0';
+  word_eq_144 <= '1' when rom_addr = unsigned'("00110101") else '0';
+  word_eq_145 <= '1' when rom_addr = unsigned'("00110100") else '0';
+  word_eq_146 <= '1' when rom_addr = unsigned'("00110011") else '0';
+  word_eq_147 <= '1' when rom_addr = unsigned'("00110010") else '0';
+  word_eq_148 <= '1' when rom_addr = unsigned'("00110001") else '0';
+  word_eq_149 <= '1' when rom_addr = unsigned'("00110000") else '0';
+  word_eq_150 <= '1' when rom_addr = unsigned'("00101111") else '0';
+  word_eq_151 <= '1' when rom_addr = unsigned'("00101110") else '0';
+  word_eq_152 <= '1' when rom_addr = unsigned'("00101101") else '0';
+  word_eq_153 <= '1' when rom_addr = unsigned'("00101100") else '0';
+  word_eq_154 <= '1' when rom_addr = unsigned'("00101011") else '0';
+  word_eq_155 <= '1' when rom_addr = unsigned'("00101010") else '0';
+  word_eq_156 <= '1' when rom_addr = unsigned'("00101001") else '0';
+  word_eq_157 <= '1' when rom_addr = unsigned'("00101000") else '0';
+  word_eq_158 <= '1' when rom_addr = unsigned'("00100111") else '0';
+  word_eq_159 <= '1' when rom_addr = unsigned'("00100110") else '0';
+  word_eq_160 <= '1' when rom_addr = unsigned'("00100101") else '0';
+  word_eq_161 <= '1' when rom_addr = unsigned'("00100100") else '0';
+  word_eq_162 <= '1' when rom_addr = unsigned'("00100011") else '0';
+  word_eq_163 <= '1' when rom_addr = unsigned'("00100010") else '0';
+  word_eq_164 <= '1' when rom_addr = unsigned'("00100001") else '0';
+  word_eq_165 <= '1' when rom_addr = unsigned'("00100000") else '0';
+  word_eq_166 <= '1' when rom_addr = unsigned'("00011111") else '0';
+  word_eq_167 <= '1' when rom_addr = unsigned'("00011110") else '0';
+  word_eq_168 <= '1' when rom_addr = unsigned'("00011101") else '0';
+  word_eq_169 <= '1' when rom_addr = unsigned'("00011100") else '0';
+  word_eq_170 <= '1' when rom_addr = unsigned'("00011011") else '0';
+  word_eq_171 <= '1' when rom_addr = unsigned'("00011010") else '0';
+  word_eq_172 <= '1' when rom_addr = unsigned'("00011001") else '0';
+  word_eq_173 <= '1' when rom_addr = unsigned'("00011000") else '0';
+  word_eq_174 <= '1' when rom_addr = unsigned'("00010111") else '0';
+  word_eq_175 <= '1' when rom_addr = unsigned'("00010110") else '0';
+  word_eq_176 <= '1' when rom_addr = unsigned'("00010101") else '0';
+  word_eq_177 <= '1' when rom_addr = unsigned'("00010100") else '0';
+  word_eq_178 <= '1' when rom_addr = unsigned'("00010011") else '0';
+  word_eq_179 <= '1' when rom_addr = unsigned'("00010010") else '0';
+  word_eq_180 <= '1' when rom_addr = unsigned'("00010001") else '0';
+  word_eq_181 <= '1' when rom_addr = unsigned'("00010000") else '0';
+  word_eq_182 <= '1' when rom_addr = unsigned'("00001111") else '0';
+  word_eq_183 <= '1' when rom_addr = unsigned'("00001110") else '0';
+  word_eq_184 <= '1' when rom_addr = unsigned'("00001101") else '0';
+  word_eq_185 <= '1' when rom_addr = unsigned'("00001100") else '0';
+  word_eq_186 <= '1' when rom_addr = unsigned'("00001011") else '0';
+  word_eq_187 <= '1' when rom_addr = unsigned'("00001010") else '0';
+  word_eq_188 <= '1' when rom_addr = unsigned'("00001001") else '0';
+  word_eq_189 <= '1' when rom_addr = unsigned'("00001000") else '0';
+  word_eq_190 <= '1' when rom_addr = unsigned'("00000111") else '0';
+  word_eq_191 <= '1' when rom_addr = unsigned'("00000110") else '0';
+  word_eq_192 <= '1' when rom_addr = unsigned'("00000101") else '0';
+  word_eq_193 <= '1' when rom_addr = unsigned'("00000100") else '0';
+  word_eq_194 <= '1' when rom_addr = unsigned'("00000011") else '0';
+  word_eq_195 <= '1' when rom_addr = unsigned'("00000010") else '0';
+  word_eq_196 <= '1' when rom_addr = unsigned'("00000001") else '0';
   word_logic_not <= '1' when rom_addr = 0 else '0';
-  word_reduce_or <= '1' when unsigned'(word_eq_93 & word_eq_28) /= 0 else '0';
-  word_reduce_or_2 <= '1' when unsigned'(word_eq_50 & word_eq_23) /= 0 else '0';
-  word_reduce_or_3 <= '1' when unsigned'(word_eq_133 & word_eq_128 & word_eq_123 & word_eq_122 &
-        word_eq_116 & word_eq_114 & word_eq_113 & word_eq_112 & word_eq_111 & word_eq_110 &
-        word_eq_109 & word_eq_108 & word_eq_107 & word_eq_106 & word_eq_105 & word_eq_104 &
-        word_eq_103 & word_eq_102 & word_eq_101 & word_eq_100 & word_eq_99 & word_eq_98 & word_eq_97 &
-        word_eq_96 & word_eq_95 & word_eq_92 & word_eq_91 & word_eq_90 & word_eq_85 & word_eq_84 &
-        word_eq_83 & word_eq_82 & word_eq_81 & word_eq_80 & word_eq_79 & word_eq_78 & word_eq_77 &
-        word_eq_76 & word_eq_75 & word_eq_74 & word_eq_73 & word_eq_72 & word_eq_71 & word_eq_70 &
-        word_eq_69 & word_eq_68 & word_eq_67 & word_eq_66 & word_eq_65 & word_eq_64 & word_eq_53 &
-        word_eq_49 & word_eq_48 & word_eq_44 & word_eq_43 & word_eq_42 & word_eq_41 & word_eq_40 &
-        word_eq_39 & word_eq_38 & word_eq_37 & word_eq_36 & word_eq_35 & word_eq_34 & word_eq_33 &
-        word_eq_22 & word_eq_17 & word_eq_15 & word_eq_13 & word_eq_12 & word_eq_11 & word_eq_10 &
-        word_eq_9 & word_eq_8 & word_eq_7 & word_eq_6 & word_eq_5 & word_eq_4 & word_eq_3 &
-        word_eq_2) /= 0 else '0';
+  word_reduce_or <= '1' when unsigned'(word_eq_143 & word_eq_138) /= 0 else '0';
+  word_reduce_or_2 <= '1' when unsigned'(word_eq_123 & word_eq_47) /= 0 else '0';
+  word_reduce_or_3 <= '1' when unsigned'(word_eq_96 & word_eq_29) /= 0 else '0';
+  word_reduce_or_4 <= '1' when unsigned'(word_eq_52 & word_eq_24) /= 0 else '0';
+  word_reduce_or_5 <= '1' when unsigned'(word_eq_136 & word_eq_19) /= 0 else '0';
+  word_reduce_or_6 <= '1' when unsigned'(word_eq_131 & word_eq_127 & word_eq_126 & word_eq_119 &
+        word_eq_117 & word_eq_116 & word_eq_115 & word_eq_114 & word_eq_113 & word_eq_112 &
+        word_eq_111 & word_eq_110 & word_eq_109 & word_eq_108 & word_eq_107 & word_eq_106 &
+        word_eq_105 & word_eq_104 & word_eq_103 & word_eq_102 & word_eq_101 & word_eq_100 &
+        word_eq_99 & word_eq_98 & word_eq_95 & word_eq_94 & word_eq_93 & word_eq_88 & word_eq_87 &
+        word_eq_86 & word_eq_85 & word_eq_84 & word_eq_83 & word_eq_82 & word_eq_81 & word_eq_80 &
+        word_eq_79 & word_eq_78 & word_eq_77 & word_eq_76 & word_eq_75 & word_eq_74 & word_eq_73 &
+        word_eq_72 & word_eq_71 & word_eq_70 & word_eq_69 & word_eq_68 & word_eq_67 & word_eq_66 &
+        word_eq_55 & word_eq_51 & word_eq_50 & word_eq_46 & word_eq_45 & word_eq_44 & word_eq_43 &
+        word_eq_42 & word_eq_41 & word_eq_40 & word_eq_39 & word_eq_38 & word_eq_37 & word_eq_36 &
+        word_eq_35 & word_eq_34 & word_eq_23 & word_eq_18 & word_eq_16 & word_eq_14 & word_eq_13 &
+        word_eq_12 & word_eq_11 & word_eq_10 & word_eq_9 & word_eq_8 & word_eq_7 & word_eq_6 &
+        word_eq_5 & word_eq_4 & word_eq_3 & word_eq_2) /= 0 else '0';
   word_next <=
       -- word: next operands cordic (one, zero, r7), arith (minus_l4, r4, r0)
-      unsigned'("00000000000000000000000000000000000000000000000000000000100001001000101011010100") when word_logic_not = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000000000001000001001000101011010100") when word_logic_not = '1' else
       -- word 1: cordic circ-rot; arith mac; next operands cordic (one, zero, r2), arith (minus_l4, r8, r1)
-      unsigned'("00000000000000000000000000000000000000000000000000010010101001001010001011010101") when word_eq_191 = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000000010011001001001010001011010101") when word_eq_196 = '1' else
       -- word 2: cordic circ-rot; arith mac; next operands cordic (zero, minus_one, r14), arith (minus_l4, r11, r3)
-      unsigned'("00000000000000000000000000000000000000000000000000100100001001001010111010011101") when word_eq_190 = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000000100100101001001010111010011101") when word_eq_195 = '1' else
       -- word 3: cordic circ-rot; arith mac; next operands cordic (zero, zero, zero), arith (r4, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101000001111011011011101") when word_eq_189 = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000011111100101000001111011011011101") when word_eq_194 = '1' else
       -- word 4: arith neg; next operands cordic (zero, zero, zero), arith (r5, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100100010011011011011100") when word_eq_188 = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000011111100100100010011011011011100") when word_eq_193 = '1' else
       -- word 5: arith neg; next operands cordic (zero, zero, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000000111011000000000010111001000100111011011011011100") when word_eq_187 = '1' else
+      unsigned'("00000110000000000000000000000000111011000000000011011001000100111011011011011100") when word_eq_192 = '1' else
       -- word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000000110011000000000011011100101000010111010000010000") when word_eq_186 = '1' else
+      unsigned'("00001110000000000000000000000000110011000000000011111100101000010111010000010000") when word_eq_191 = '1' else
       -- word 7: cordic circ-vec; arith neg; next operands cordic (zero, zero, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000001000011000000000011011001000101000111011011111101") when word_eq_185 = '1' else
+      unsigned'("00000010000000000000000000000001000011000000000011111001000101000111011011111101") when word_eq_190 = '1' else
       -- word 8: arith sub; next operands cordic (zero, zero, zero), arith (r12, r12, minus_one); arith result due: may (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000000101001000000000011000100100010100011011011011100") when word_eq_184 = '1' else
+      unsigned'("00010110000000000000000000000000101001000000000011100101000010100011011011011100") when word_eq_189 = '1' else
       -- word 9: arith mac; next operands cordic (zero, zero, zero), arith (r13, r13, minus_one); arith result due: mny (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000000011001000000000011000101001000100111011011011100") when word_eq_183 = '1' else
+      unsigned'("00011110000000000000000000000000011001000000000011100101101000100111011011011100") when word_eq_188 = '1' else
       -- word 10: arith mac; next operands cordic (zero, zero, zero), arith (r1, r1, r_out); arith result due: H1_y (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010010011000000000010010000001000000111011011011100") when word_eq_182 = '1' else
+      unsigned'("00000010000000000000000000000010010011000000000010110000101000000111011011011100") when word_eq_187 = '1' else
       -- word 11: arith mac; next operands cordic (zero, zero, zero), arith (r12, r13, zero); arith result due: moy (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000000100001000000000011010101001000100011011011011100") when word_eq_181 = '1' else
+      unsigned'("01111110000000000000000000000000100001000000000011110101101000100011011011011100") when word_eq_186 = '1' else
       -- word 12: arith mul; next operands cordic (zero, zero, zero), arith (r12, r6, r8); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r16
-      unsigned'("10000110000000000000000000000001001011000000000001000001100110100011011011011100") when word_eq_180 = '1' else
+      unsigned'("10000110000000000000000000000001001011000000000001000010000110100011011011011100") when word_eq_185 = '1' else
       -- word 13: arith mac; next operands cordic (zero, zero, zero), arith (r5, r5, r_out); arith result due: chk_nn_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000000111111101000000000010010001001000010011011011011100") when word_eq_179 = '1' else
+      unsigned'("00000010000000000000000000000111111101000000000010110001101000010011011011011100") when word_eq_184 = '1' else
       -- word 14: arith mac; next operands cordic (zero, zero, zero), arith (r6, r6, r_out); arith result due: chk_oo_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000010101000000000010010001101000010111011011011100") when word_eq_178 = '1' else
+      unsigned'("00000010000000000000000000001000010101000000000010110010001000010111011011011100") when word_eq_183 = '1' else
       -- word 15: arith mac; next operands cordic (zero, zero, zero), arith (r16, r16, r_out); arith result due: H1_xy (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010011011000000000010010110001000101011011011011100") when word_eq_177 = '1' else
+      unsigned'("00000010000000000000000000000010011011000000000010110110101000101011011011011100") when word_eq_182 = '1' else
       -- word 16: arith mac; next operands cordic (zero, zero, zero), arith (r5, r6, r_out); arith result due: chk_no_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000101101000000000010010001101000010011011011011100") when word_eq_176 = '1' else
+      unsigned'("00000010000000000000000000001000101101000000000010110010001000010011011011011100") when word_eq_181 = '1' else
       -- word 17: arith mac; next operands cordic (zero, zero, zero), arith (r12, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001000101000000000011011100101000100011011011011100") when word_eq_175 = '1' else
+      unsigned'("10001110000000000000000000001001000101000000000011111100101000100011011011011100") when word_eq_180 = '1' else
       -- word 18: arith neg; next operands cordic (zero, zero, zero), arith (r9, r9, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000000101000000000010010011000100011011011011011100") when word_eq_174 = '1' else
+      unsigned'("00000010000000000000000000001000000101000000000010110011100100011011011011011100") when word_eq_179 = '1' else
       -- word 19: arith mac; next operands cordic (zero, zero, zero), arith (r10, r10, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000011101000000000010010011101000011111011011011100") when word_eq_173 = '1' else
+      unsigned'("00000010000000000000000000001000011101000000000010110100001000011111011011011100") when word_eq_178 = '1' else
       -- word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r18
-      unsigned'("10010110000000000000000000000010100011000000000010101010101000111011011001011000") when word_eq_172 = '1' else
+      unsigned'("10010110000000000000000000000010100011000000000011001010101000111011011001011000") when word_eq_177 = '1' else
       -- word 21: cordic hyp-vec; arith mac; next operands cordic (zero, zero, zero), arith (r9, r10, r_out); arith result due: chk_no_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000110101000000000010010011101000011011011011111111") when word_eq_171 = '1' else
+      unsigned'("00000010000000000000000000001000110101000000000010110100001000011011011011111111") when word_eq_176 = '1' else
       -- word 22: arith mac; next operands cordic (zero, zero, zero), arith (r3, r13, r17); arith result due: mnz (fail); r_out -> trace + r17
-      unsigned'("10001110000000000000000000000111110001000000000001100101001000001011011011011100") when word_eq_170 = '1' else
+      unsigned'("10001110000000000000000000000111110001000000000001100101101000001011011011011100") when word_eq_175 = '1' else
       -- word 23: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000001101000000000010011100101000111011011011011100") when word_eq_169 = '1' else
+      unsigned'("00000010000000000000000000001000001101000000000010111100101000111011011011011100") when word_eq_174 = '1' else
       -- word 24: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000100101000000000010011100101010111011011011011100") when word_eq_168 = '1' else
+      unsigned'("00000010000000000000000000001000100101000000000010111100101010111011011011011100") when word_eq_173 = '1' else
       -- word 25: arith cneg; next operands cordic (zero, zero, zero), arith (r9, r13, r4); arith result due: H2 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000011000001000000000000110101001010011011011011011100") when word_eq_167 = '1' else
-      -- word 26: arith mac; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_no (covered); x_out -> trace + r19; y_out -> trace; r_out -> trace + r0
-      unsigned'("00000110000000000000110011111000111101000000000111011001101000000011011011011100") when word_eq_166 = '1' else
-      -- word 27: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, r0); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered); x_out -> trace + r20; r_out -> trace + r0
-      unsigned'("00000110000000000000010100111001001101000000100100001100100110000011011011011100") when word_eq_165 = '1' else
-      -- word 28: arith cneg; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
-      unsigned'("00000010000000101011110110111001110101000001000111011001001011001111011011011100") when word_eq_164 = '1' else
-      -- word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010000101000000000011011001000011001111011011011100") when word_eq_163 = '1' else
+      unsigned'("00100110000000000000000000000011000001000000000000110101101010011011011011011100") when word_eq_172 = '1' else
+      -- word 26: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_no (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000111101000000000010111100101000111011011011011100") when word_eq_171 = '1' else
+      -- word 27: arith cneg; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_ax (covered); x_out -> trace + r0; y_out -> trace; r_out -> trace + r19
+      unsigned'("10011110000000000000100000111001001101000000000111111001101010000011011011011100") when word_eq_170 = '1' else
+      -- word 28: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: c_cur3 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r20; r_out -> trace
+      unsigned'("00000010000000000000010100111001110101000000100111111001000111001111011011011100") when word_eq_169 = '1' else
+      -- word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_oo_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
+      unsigned'("00000010000000101011110110111010000101000001000111111001000011001111011011011100") when word_eq_168 = '1' else
       -- word 30: arith sub; next operands cordic (zero, zero, zero), arith (r9, zero, zero); arith result due: chk_ay_1 (covered); r_out -> trace + r23
-      unsigned'("10111110000000000000000000001001010101000000000011011100100010011011011011011100") when word_eq_162 = '1' else
-      -- word 31: arith neg; next operands cordic (zero, zero, zero), arith (r1, r19, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001010001000000000010010111000100000111011011011100") when word_eq_161 = '1' else
-      -- word 32: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r1; z_out -> trace + r19; r_out -> trace + r24
-      unsigned'("11000111001111000000000001111010011101000110010111011010001001000011011011011100") when word_eq_160 = '1' else
-      -- word 33: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_nn_margin (covered); r_out -> trace + r25
-      unsigned'("11001110000000000000000000001001111101000000000011011011101110000111011011011100") when word_eq_159 = '1' else
-      -- word 34: arith sub; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_oo_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001010001101000000000010000011100010101111011011011100") when word_eq_158 = '1' else
-      -- word 35: arith mac; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
-      unsigned'("00101110000000000000000000000111101001000000000001010011101000010011011011011100") when word_eq_157 = '1' else
-      -- word 36: arith mac; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001011001000000000010011100101000000111011011011100") when word_eq_156 = '1' else
-      -- word 37: arith cneg; next operands cordic (zero, zero, zero), arith (r19, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001101001000000000000011001001010110011011011011100") when word_eq_155 = '1' else
-      -- word 38: arith sel; next operands cordic (zero, zero, zero), arith (r25, r17, r17); arith result due: shoulder_margin (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001111001000000000001100110101100110111011011011100") when word_eq_154 = '1' else
-      -- word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r24, zero); arith result due: chk_ay (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001011101000000000011011000101101001111011011011100") when word_eq_153 = '1' else
-      -- word 40: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: chk_az_1 (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001001100101000000000000001100100010000011011011011100") when word_eq_152 = '1' else
-      -- word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r0); arith result due: H4 (fail); r_out -> trace + r5
-      unsigned'("00101110000000000000000000000010001001000000000000000001101010010011011011011100") when word_eq_151 = '1' else
-      -- word 42: arith mac; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001110001000000000000010010001000111011011011011100") when word_eq_150 = '1' else
-      -- word 43: arith sel; next operands cordic (zero, zero, zero), arith (r17, zero, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001010010101000000000001101100101100101111011011011100") when word_eq_149 = '1' else
-      -- word 44: arith cneg; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010100101000000000010011001001010000011011011011100") when word_eq_148 = '1' else
+      unsigned'("10111110000000000000000000001001010101000000000011111100100010011011011011011100") when word_eq_167 = '1' else
+      -- word 31: arith neg; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_no_abs (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001010011101000000000010010100000100101111011011011100") when word_eq_166 = '1' else
+      -- word 32: arith mac; next operands cordic (zero, zero, zero), arith (r1, r0, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001010001000000000010110000001000000111011011011100") when word_eq_165 = '1' else
+      -- word 33: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_nn_margin (covered); x_out -> trace + r1; z_out -> trace + r23; r_out -> trace + r0
+      unsigned'("00000111011111000000000001111001111101000110010111111010001001000011011011011100") when word_eq_164 = '1' else
+      -- word 34: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_oo_margin (covered); r_out -> trace + r24
+      unsigned'("11000110000000000000000000001010001101000000000011111011101110000111011011011100") when word_eq_163 = '1' else
+      -- word 35: arith sub; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00101110000000000000000000000111101001000000000001010100000010010011011011011100") when word_eq_162 = '1' else
+      -- word 36: arith mac; next operands cordic (zero, zero, zero), arith (r0, r24, r24); arith result due: chk_ay (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001001011101000000000010101000101000000011011011011100") when word_eq_161 = '1' else
+      -- word 37: arith sel; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001011001000000000010111100101100000111011011011100") when word_eq_160 = '1' else
+      -- word 38: arith cneg; next operands cordic (zero, zero, zero), arith (r23, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001101001000000000000011001001010110111011011011100") when word_eq_159 = '1' else
+      -- word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: shoulder_margin (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001111001000000000011110111001101001111011011011100") when word_eq_158 = '1' else
+      -- word 40: arith sub; next operands cordic (zero, zero, zero), arith (r19, zero, r19); arith result due: chk_az_1 (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001001100101000000000001111100100010110011011011011100") when word_eq_157 = '1' else
+      -- word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r5
+      unsigned'("00101110000000000000000000001010010101000000000001100010001010010011011011011100") when word_eq_156 = '1' else
+      -- word 42: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: H4 (fail); r_out -> trace + r0
+      unsigned'("00000110000000000000000000000010001001000000000000001100101000000011011011011100") when word_eq_155 = '1' else
+      -- word 43: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001110001000000000000010010101010111011011011011100") when word_eq_154 = '1' else
+      -- word 44: arith sel; next operands cordic (zero, zero, zero), arith (r5, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010100101000000000010111001001100010011011011011100") when word_eq_153 = '1' else
       -- word 45: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010110101000000000011011001001101001111011011011100") when word_eq_147 = '1' else
-      -- word 46: arith sub; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered); x_out -> trace; r_out -> trace + r0
-      unsigned'("00000110000000000000000000011001101101001010101101111100100010111111011011011100") when word_eq_146 = '1' else
-      -- word 47: arith cneg; next operands cordic (r8, r2, r_out), arith (r0, zero, r0); arith result due: theta1 (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000010000001000000000000001100101010000011000001000100") when word_eq_145 = '1' else
-      -- word 48: cordic circ-rot; arith cneg; next operands cordic (r9, r3, r2), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011001101000000000011011001001011001110000010001001") when word_eq_144 = '1' else
-      -- word 49: cordic circ-rot; arith sub; next operands cordic (r10, r15, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001010101101000000000011011100100010000010000111001101") when word_eq_143 = '1' else
-      -- word 50: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010111101000000000010011001000000000001011011011101") when word_eq_142 = '1' else
-      -- word 51: arith sel; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000010110001000000000011011010101100111011011000010000") when word_eq_141 = '1' else
-      -- word 52: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r0, minus_l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011100101000000000011011011000110000011011011111101") when word_eq_140 = '1' else
-      -- word 53: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011010101000000000011010110100111001111011011011100") when word_eq_139 = '1' else
-      -- word 54: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100010000011011011011100") when word_eq_138 = '1' else
+      unsigned'("00000010000000000000000000001010110101000000000011111001001101001111011011011100") when word_eq_152 = '1' else
+      -- word 46: arith sub; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001001101101000000000010111100100010111011011011011100") when word_eq_151 = '1' else
+      -- word 47: arith cneg; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_ay_abs (covered); x_out -> trace; r_out -> trace + r5
+      unsigned'("00101110000000000000000000011011001101001010101110001100101010111111011011011100") when word_eq_150 = '1' else
+      -- word 48: arith cneg; next operands cordic (r8, r2, r_out), arith (ortho_tol, r5, zero); arith result due: theta1 (fail); r_out -> trace + r2
+      unsigned'("00010110000000000000000000000010000001000000000011110001101011001111000001000100") when word_eq_149 = '1' else
+      -- word 49: cordic circ-rot; arith sub; next operands cordic (r9, r3, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r3
+      unsigned'("00011110000000000000000000001010101101000000000011111100100010000010000010001001") when word_eq_148 = '1' else
+      -- word 50: cordic circ-rot; next operands cordic (r10, r15, r2), arith (r3, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010111101000000000010111001000000001000000111001101") when word_eq_147 = '1' else
+      -- word 51: cordic circ-rot; arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_az_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011100101000000000011111001001101001111011011011101") when word_eq_146 = '1' else
+      -- word 52: arith sub; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000010110001000000000011111010100010111011011000010000") when word_eq_145 = '1' else
+      -- word 53: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r3, minus_l3_over_two_l2l3, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011010101000000000011111011000110001011011011111101") when word_eq_144 = '1' else
       -- word 55: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ax_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011000101000000000001100110100000111001011011011100") when word_eq_137 = '1' else
-      -- word 56: arith sel; next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011001001000000000011010110001100111011011011011100") when word_eq_136 = '1' else
-      -- word 57: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r5, zero); arith result due: minus_H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011010001000000000011010001000110111011011011011100") when word_eq_135 = '1' else
-      -- word 58: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011101101000000000011011100100110000011011011011100") when word_eq_134 = '1' else
+      unsigned'("00000010000000000000000000001011000101000000000001100111000000111001011011011100") when word_eq_142 = '1' else
+      -- word 56: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011101101000000000011111100101100000011011011011100") when word_eq_141 = '1' else
+      -- word 57: next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011001001000000000011110110100000111001011011011100") when word_eq_140 = '1' else
+      -- word 58: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r0, zero); arith result due: minus_H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011010001000000000011110000000110111011011011011100") when word_eq_139 = '1' else
+      -- word: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100100110000011011011011100") when word_reduce_or = '1' else
       -- word 60: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ay_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011011101000000000001100110100000111001011011011100") when word_eq_132 = '1' else
-      -- word 61: arith sel; next operands cordic (zero, zero, zero), arith (r4, r5, r_out); arith result due: H3_g (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011101001000000000010010001001100001111011011011100") when word_eq_131 = '1' else
-      -- word 62: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011011001000000000010010110001000001111011011011100") when word_eq_130 = '1' else
-      -- word 63: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101000000011011011011100") when word_eq_129 = '1' else
+      unsigned'("00000010000000000000000000001011011101000000000001100111000000111001011011011100") when word_eq_137 = '1' else
+      -- word 62: next operands cordic (zero, zero, zero), arith (r4, r0, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011101001000000000010110000000000001101011011011100") when word_eq_135 = '1' else
+      -- word 63: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011011001000000000010110110101000001111011011011100") when word_eq_134 = '1' else
+      -- word 64: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100101000000011011011011100") when word_eq_133 = '1' else
       -- word 65: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001011110101000000000011011100100000000001011011011100") when word_eq_127 = '1' else
-      -- word 66: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011110001000000000011011100100000111001011011011100") when word_eq_126 = '1' else
-      -- word 67: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011100001000000000011011100100100111011011011011100") when word_eq_125 = '1' else
-      -- word 68: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100100000011011011011100") when word_eq_124 = '1' else
-      -- word 71: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100000001000000000011011100100000000001011011011100") when word_eq_121 = '1' else
-      -- word 72: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011111001000000000011011100100000000001011001000000") when word_eq_120 = '1' else
-      -- word 73: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
-      unsigned'("00000000000000001001100011110000000000010010100111011100100000000001011011111101") when word_eq_119 = '1' else
-      -- word 74: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
-      unsigned'("00000000000000000000101000110000000000010001100111011100100000000001011011011100") when word_eq_118 = '1' else
-      -- word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
-      unsigned'("00000000000000000000101001110000000000010010000111011100100000000001011011011100") when word_eq_117 = '1' else
-      -- word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r19
-      unsigned'("00000001001111000000000000000000000000001011100111011100100000000001011011011100") when word_eq_115 = '1' else
-      -- word 98: next operands cordic (zero, zero, zero), arith (z_out, r19, zero); cordic result due: theta2 (fail); z_out -> trace + r5
-      unsigned'("00000000010111000000000000000000000000010000100111010111000001000001011011011100") when word_eq_94 = '1' else
-      -- word 103: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100010001000000000011011100100000000001000100000000") when word_eq_89 = '1' else
-      -- word 104: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010101000101") when word_eq_88 = '1' else
-      -- word 105: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010110001001") when word_eq_87 = '1' else
-      -- word 106: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011101") when word_eq_86 = '1' else
-      -- word 129: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
-      unsigned'("00000000000000010001100011110000000000010100000111011100100000111101011011011100") when word_eq_63 = '1' else
-      -- word 130: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
-      unsigned'("00000000000000001101100011110000000000010011000111010111100100001011011011011100") when word_eq_62 = '1' else
-      -- word 131: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
-      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when word_eq_61 = '1' else
-      -- word 132: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101010001011011011011100") when word_eq_60 = '1' else
-      -- word 133: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100100011011011011011100") when word_eq_59 = '1' else
-      -- word 134: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101011001000000000011011100100100000011010011010000") when word_eq_58 = '1' else
-      -- word 135: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101001001000000000010011000000000001101011011111101") when word_eq_57 = '1' else
-      -- word 136: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110111001000000000011011100101000000011011011011100") when word_eq_56 = '1' else
-      -- word 137: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111000001000000000011011100100000000001011001000000") when word_eq_55 = '1' else
-      -- word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110010001000000000011011100100000000001011011111101") when word_eq_54 = '1' else
-      -- word 140: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000101010001000000000010011100100000010101011011011100") when word_eq_52 = '1' else
-      -- word 141: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
-      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when word_eq_51 = '1' else
-      -- word 145: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110001001000000000011011100100000000001011011011100") when word_eq_47 = '1' else
-      -- word 146: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000110011001000000000011011100100000000001011001000000") when word_eq_46 = '1' else
-      -- word 147: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011111101") when word_eq_45 = '1' else
-      -- word 160: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
-      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when word_eq_32 = '1' else
-      -- word 161: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011010001010010111011011011100") when word_eq_31 = '1' else
-      -- word 162: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100001110001011011011011100") when word_eq_30 = '1' else
-      -- word 163: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
-      unsigned'("00000000000001000000000000000000000000011100100111010101100011000011011011011100") when word_eq_29 = '1' else
+      unsigned'("00000110000000000000000000001011110101000000000011111100100000000001011011011100") when word_eq_132 = '1' else
+      -- word 67: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011110001000000000011111100100000111001011011011100") when word_eq_130 = '1' else
+      -- word 68: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011100001000000000011111100100100111011011011011100") when word_eq_129 = '1' else
+      -- word 69: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100100100000011011011011100") when word_eq_128 = '1' else
+      -- word 72: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100000001000000000011111100100000000001011011011100") when word_eq_125 = '1' else
+      -- word 73: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011111001000000000011111100100000000001011001000000") when word_eq_124 = '1' else
+      -- word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
+      unsigned'("00000000000000001001100011110000000000010010100111111100100000000001011011011100") when word_eq_122 = '1' else
+      -- word 76: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
+      unsigned'("00000000000000000000101000110000000000010001100111111100100000000001011011011100") when word_eq_121 = '1' else
+      -- word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
+      unsigned'("00000000000000000000101001110000000000010010000111111100100000000001011011011100") when word_eq_120 = '1' else
+      -- word 79: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r5
+      unsigned'("00000000010111000000000000000000000000001011100111111100100000000001011011011100") when word_eq_118 = '1' else
+      -- word 100: next operands cordic (zero, zero, zero), arith (z_out, r5, zero); cordic result due: theta2 (fail); z_out -> trace + r23
+      unsigned'("00000001011111000000000000000000000000010000100111110001100001000001011011011100") when word_eq_97 = '1' else
+      -- word 105: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100010001000000000011111100100000000001000100000000") when word_eq_92 = '1' else
+      -- word 106: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100100000000000010101000101") when word_eq_91 = '1' else
+      -- word 107: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100100000000000010110001001") when word_eq_90 = '1' else
+      -- word 108: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011011101") when word_eq_89 = '1' else
+      -- word 132: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
+      unsigned'("00000000000000010001100011110000000000010100000111111100100000111101011011011100") when word_eq_65 = '1' else
+      -- word 133: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
+      unsigned'("00000000000000001101100011110000000000010011000111110111100100001011011011011100") when word_eq_64 = '1' else
+      -- word 134: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
+      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when word_eq_63 = '1' else
+      -- word 135: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100101010001011011011011100") when word_eq_62 = '1' else
+      -- word 136: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100100100011011011011011100") when word_eq_61 = '1' else
+      -- word 137: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101011001000000000011111100100100000011010011010000") when word_eq_60 = '1' else
+      -- word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101001001000000000010111000000000001101011011111101") when word_eq_59 = '1' else
+      -- word 139: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110111001000000000011111100101000000011011011011100") when word_eq_58 = '1' else
+      -- word 140: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111000001000000000011111100100000000001011001000000") when word_eq_57 = '1' else
+      -- word 141: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110010001000000000011111100100000000001011011111101") when word_eq_56 = '1' else
+      -- word 143: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000101010001000000000010111100100000010101011011011100") when word_eq_54 = '1' else
+      -- word 144: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
+      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when word_eq_53 = '1' else
+      -- word 148: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110001001000000000011111100100000000001011011011100") when word_eq_49 = '1' else
+      -- word 149: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000110011001000000000011111100100000000001011001000000") when word_eq_48 = '1' else
+      -- word: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011111101") when word_reduce_or_2 = '1' else
+      -- word 164: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
+      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when word_eq_33 = '1' else
+      -- word 165: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111010001010010111011011011100") when word_eq_32 = '1' else
+      -- word 166: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100001110001011011011011100") when word_eq_31 = '1' else
+      -- word 167: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000001000000000000000000000000011100100111110110000011000011011011011100") when word_eq_30 = '1' else
       -- word: arith asub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101110000011011011011100") when word_reduce_or = '1' else
-      -- word 165: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101111001000000000011011100100000000001011001000100") when word_eq_27 = '1' else
-      -- word 166: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when word_eq_26 = '1' else
-      -- word 167: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110101001000000000011011100101100000011011011011100") when word_eq_25 = '1' else
-      -- word 168: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when word_eq_24 = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000011111100101110000011011011011100") when word_reduce_or_3 = '1' else
+      -- word 169: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101111001000000000011111100100000000001011001000100") when word_eq_28 = '1' else
+      -- word 170: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when word_eq_27 = '1' else
+      -- word 171: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110101001000000000011111100101100000011011011011100") when word_eq_26 = '1' else
+      -- word 172: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when word_eq_25 = '1' else
       -- word: arith cneg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101010000011011011011100") when word_reduce_or_2 = '1' else
-      -- word 171: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101110001000000000000100101100000111001011011011100") when word_eq_21 = '1' else
-      -- word 172: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011010010111011100101100000011011011011100") when word_eq_20 = '1' else
-      -- word 173: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when word_eq_19 = '1' else
-      -- word 174: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100101100000011011011011100") when word_eq_18 = '1' else
-      -- word 176: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000110110001000000000011011100100000000001011011011100") when word_eq_16 = '1' else
-      -- word 178: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000111100001000000000011011100100000000001011011011100") when word_eq_14 = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000011111100101010000011011011011100") when word_reduce_or_4 = '1' else
+      -- word 175: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101110001000000000000100110000000111001011011011100") when word_eq_22 = '1' else
+      -- word 176: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011010010111111100101100000011011011011100") when word_eq_21 = '1' else
+      -- word 177: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when word_eq_20 = '1' else
+      -- word: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011111100101100000011011011011100") when word_reduce_or_5 = '1' else
+      -- word 180: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000110110001000000000011111100100000000001011011011100") when word_eq_17 = '1' else
+      -- word 182: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
+      unsigned'("01111110000000000000000000000111100001000000000011111100100000000001011011011100") when word_eq_15 = '1' else
       -- word: next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011100") when word_reduce_or_3 = '1' else
-      -- word 191: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011000000111011100100000000001011011011100") when word_eq = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011011100") when word_reduce_or_6 = '1' else
+      -- word 196: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011000000111111100100000000001011011011100") when word_eq = '1' else
       unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000");
 
   -- ==== cordic ====
@@ -3144,37 +4552,42 @@ begin
 
   -- ==== rf15 ====
   rf15_eq <= '1' when word(79 downto 75) = unsigned'("01111") else '0';
-  t25 <= cm_run and word(74);
-  rf15_and <= t25 and rf15_eq;
+  t26 <= cm_run and word(74);
+  rf15_and <= t26 and rf15_eq;
 
   -- ==== rf16 ====
   rf16_eq <= '1' when word(79 downto 75) = unsigned'("10000") else '0';
-  rf16_and <= t25 and rf16_eq;
+  rf16_and <= t26 and rf16_eq;
 
   -- ==== rf17 ====
   rf17_eq <= '1' when word(79 downto 75) = unsigned'("10001") else '0';
-  rf17_and <= t25 and rf17_eq;
+  rf17_and <= t26 and rf17_eq;
 
   -- ==== rf18 ====
   rf18_eq <= '1' when word(79 downto 75) = unsigned'("10010") else '0';
-  rf18_and <= t25 and rf18_eq;
+  rf18_and <= t26 and rf18_eq;
+
+  -- ==== rf19 ====
+  rf19_eq <= '1' when word(79 downto 75) = unsigned'("10011") else '0';
+  rf19_and <= t26 and rf19_eq;
+
+  -- ==== rf20 ====
+  rf20_eq <= '1' when word(58 downto 54) = unsigned'("10100") else '0';
+  t23 <= cm_run and word(53);
+  rf20_and <= t23 and rf20_eq;
 
   -- ==== rf21 ====
   rf21_eq <= '1' when word(65 downto 61) = unsigned'("10101") else '0';
-  t23 <= cm_run and word(60);
-  rf21_and <= t23 and rf21_eq;
+  t22 <= cm_run and word(60);
+  rf21_and <= t22 and rf21_eq;
 
-  -- ==== rf23 ====
-  rf23_eq <= '1' when word(79 downto 75) = unsigned'("10111") else '0';
-  rf23_and <= t25 and rf23_eq;
+  -- ==== rf22 ====
+  rf22_eq <= '1' when word(58 downto 54) = unsigned'("10110") else '0';
+  rf22_and <= t23 and rf22_eq;
 
   -- ==== rf24 ====
   rf24_eq <= '1' when word(79 downto 75) = unsigned'("11000") else '0';
-  rf24_and <= t25 and rf24_eq;
-
-  -- ==== rf25 ====
-  rf25_eq <= '1' when word(79 downto 75) = unsigned'("11001") else '0';
-  rf25_and <= t25 and rf25_eq;
+  rf24_and <= t26 and rf24_eq;
 
   -- ==== wp ====
   wp_en <= cm_run and word(52);
@@ -3182,132 +4595,14 @@ begin
   -- ==== arith sclr ====
   arith_sclr_not <= not cm_run;
   arith_sclr_reduce_or <= '1' when unsigned'(rst & arith_sclr_not) /= 0 else '0';
-  t26 <= word(42) and arith_err;
-  t222 <= '1' when word(32 downto 32) /= unsigned'(0 => cordic_rdy) else '0';
-  t223 <= '1' when word(42 downto 42) /= unsigned'(0 => arith_rdy) else '0';
-  t224 <= '1' when word(44 downto 43) /= unsigned'("10") else '0';
-  t27 <= t26 and t224;
-  t227 <= t222 or t223;
-  t228 <= t29 or t27;
-  arith_sclr_next <= '1' when t227 = '1' else t228;
-
-  -- ==== err ====
-  err_flag_next <= '1' when unsigned'(done_flag_next & cm_run) /= 0 else '0';
-  t28 <= word(32) and cordic_err;
-  t225 <= '1' when word(34 downto 33) /= unsigned'("10") else '0';
-  t29 <= t28 and t225;
-  err_code_mux_2 <= word(41 downto 35) when t29 = '1' else word(51 downto 45);
-  err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
-  t431 <= word(34 downto 33) when t29 = '1' else word(44 downto 43);
-  t66 <= '1' when t431 = unsigned'("01") else '0';
-  err_code_mux_3 <= unsigned'("0000000001") when t66 = '1' else err_code_add;
-  err_code_mux <= unsigned'("0000000010") when t227 = '1' else err_code_mux_3;
-  err_code_pmux <= unsigned'("0000000011") when done_flag_next = '1' else
-      err_code_mux when cm_run = '1' else
-      unsigned'("0000000000");
-
-  -- ==== cordic norm ====
-  cordic_norm_sat_not <= not cordic_mul_ori;
-  cordic_norm_t1_add <= unsigned'("010001") + resize(cordic_s18_e, 6);
-  cordic_norm_t1_add_2 <= unsigned'("010000") + resize(cordic_s18_e, 6);
-  t132 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t133 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t134 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t135 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t136 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t137 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t140 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t148 <= '1' when signed(t132(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t149 <= '1' when signed(t133(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t150 <= '1' when signed(t134(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t151 <= '1' when signed(t135(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t152 <= '1' when signed(t136(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t153 <= '1' when signed(t137(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t156 <= '1' when signed(t140(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t159 <= '1' when signed(t132(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_norm_opx_mux <= unsigned'("100000000000000000") when t159 = '1' else t132(21 downto 4);
-  cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t148 = '1' else cordic_norm_opx_mux;
-  cordic_norm_ovx_or <= t148 or t159;
-  t160 <= '1' when signed(t133(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_norm_opy_mux <= unsigned'("100000000000000000") when t160 = '1' else t133(21 downto 4);
-  cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t149 = '1' else cordic_norm_opy_mux;
-  cordic_norm_opy_mux_3 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_2;
-  cordic_norm_ovy_or <= t149 or t160;
-  t161 <= '1' when signed(t134(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t161 = '1' else t134(22 downto 5);
-  cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t150 = '1' else cordic_norm_opx_mux_3;
-  cordic_norm_ovx_or_2 <= t150 or t161;
-  t162 <= '1' when signed(t135(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t162 = '1' else t135(22 downto 5);
-  cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t151 = '1' else cordic_norm_opy_mux_4;
-  cordic_norm_opy_mux_6 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_5;
-  cordic_norm_ovy_or_2 <= t151 or t162;
-  t163 <= '1' when signed(t136(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t163 = '1' else t136(20 downto 3);
-  cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t152 = '1' else cordic_norm_opx_mux_5;
-  cordic_norm_ovx_or_3 <= t152 or t163;
-  t164 <= '1' when signed(t137(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t164 = '1' else t137(20 downto 3);
-  cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t153 = '1' else cordic_norm_opy_mux_7;
-  cordic_norm_opy_mux_9 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_8;
-  cordic_norm_ovy_or_3 <= t153 or t164;
-  t167 <= '1' when signed(t140(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_4 <= t156 or t167;
-  cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
-  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t167 = '1' else t140(20 downto 5);
-  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t156 = '1' else cordic_norm_zo_mux;
-  cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t172 <= not cordic_s18_ori;
-  cordic_norm_ovy_and <= cordic_norm_ovy_or and t172;
-  cordic_norm_ovy_and_2 <= cordic_norm_ovy_or_2 and t172;
-  cordic_norm_ovy_and_3 <= cordic_norm_ovy_or_3 and t172;
-  t175 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
-  t176 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else '0';
-  t35 <= '1' when unsigned'(t174 & t176) /= 0 else '0';
-  cordic_norm_opx <= cordic_norm_opx_mux_6 when t175 = '1' else
-      cordic_norm_opx_mux_4 when t35 = '1' else
-      cordic_norm_opx_mux_2;
-  cordic_norm_opy <= cordic_norm_opy_mux_9 when t175 = '1' else
-      cordic_norm_opy_mux_6 when t35 = '1' else
-      cordic_norm_opy_mux_3;
-  cordic_norm_ovx <= cordic_norm_ovx_or_3 when t175 = '1' else
-      cordic_norm_ovx_or_2 when t35 = '1' else
-      cordic_norm_ovx_or;
-  cordic_norm_ovy <= cordic_norm_ovy_and_3 when t175 = '1' else
-      cordic_norm_ovy_and_2 when t35 = '1' else
-      cordic_norm_ovy_and;
-  cordic_norm_t1 <= cordic_norm_t1_add_2 when t35 = '1' else cordic_norm_t1_add;
-  t190 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
-  t138 <= unsigned(resize(signed(t190), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t154 <= '1' when signed(t138(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t165 <= '1' when signed(t138(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  cordic_norm_sat_or <= t154 or t165;
-  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t165 = '1' else t138(16 downto 1);
-  cordic_norm_xo <= unsigned'("0111111111111111") when t154 = '1' else cordic_norm_xo_mux;
-  t191 <= unsigned(shift_right(signed(cordic_mul_y), to_integer(cordic_mul_t)));
-  t139 <= unsigned(resize(signed(t191), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t155 <= '1' when signed(t139(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t166 <= '1' when signed(t139(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  cordic_norm_sat_or_2 <= t155 or t166;
-  cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
-  cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
-  cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
-  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t166 = '1' else t139(16 downto 1);
-  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t155 = '1' else cordic_norm_yo_mux;
-  cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
-
-  -- ==== cordic mul ====
-  t174 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
-  t34 <= '1' when unsigned'(t174 & t175) /= 0 else '0';
-  t173 <= unsigned'("0100011111") when t34 = '1' else unsigned'("1011101010");
-  cordic_mul_x_next <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t173)));
-  cordic_mul_y_next <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t173)));
-  cordic_mul_err_or <= cordic_s18_err or cordic_norm_ovx;
-  cordic_mul_err_next <= cordic_mul_err_or or cordic_norm_ovy;
-
-  -- ==== cordic err ====
-  cordic_err_or <= cordic_mul_err or cordic_norm_sat;
-  cordic_err_next <= cordic_mul_vld and cordic_err_or;
+  t27 <= word(42) and arith_err;
+  t420 <= '1' when word(32 downto 32) /= unsigned'(0 => cordic_rdy) else '0';
+  t421 <= '1' when word(42 downto 42) /= unsigned'(0 => arith_rdy) else '0';
+  t422 <= '1' when word(44 downto 43) /= unsigned'("10") else '0';
+  t28 <= t27 and t422;
+  t425 <= t420 or t421;
+  t426 <= t30 or t28;
+  arith_sclr_next <= '1' when t425 = '1' else t426;
 
   -- ==== cordic x ====
   cordic_x_in_mux <= unsigned'("0000000000000") when word(2) = '1' else unsigned'("1110011001101");
@@ -3340,142 +4635,152 @@ begin
   cordic_z_in_mux_5 <= cordic_z_in_mux_3 when word(11) = '1' else cordic_z_in_mux_4;
   cordic_z_in_next <= cordic_z_in_mux_2 when word(12) = '1' else cordic_z_in_mux_5;
 
+  -- ==== rf23 ====
+  rf23_eq <= '1' when word(72 downto 68) = unsigned'("10111") else '0';
+  t24 <= cm_run and word(67);
+  rf23_and <= t24 and rf23_eq;
+  t98 <= '1' when word(79 downto 75) = unsigned'("10111") else '0';
+  t25 <= t26 and t98;
+  rf23_next <= arith_r_out when t25 = '1' else cordic_z_out;
+  rf23_reduce_bool <= '1' when unsigned'(t25 & rf23_and) /= 0 else '0';
+
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  t311 <= '1' when cm_state = 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t311 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t311 & err_flag_next) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t41 & cycles_reduce_bool) = unsigned'("11") else '0';
-
-  -- ==== busy ====
-  busy_next <= '0' when err_flag_next = '1' else '1';
-  t40 <= '1' when unsigned'(cm_run & t228 & t227) /= unsigned'("100") else '0';
-  t42 <= '1' when unsigned'(cm_run & t311 & done_flag_next) /= 0 else '0';
-  t41 <= '1' when unsigned'(t311 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t41 & t42 & t40) = unsigned'("111") else '0';
+  t509 <= '1' when cm_state = 0 else '0';
+  cycles_next <= unsigned'("0000000000000001") when t509 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t509 & err_flag_next) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t70 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== trace ====
   t1 <= trace_row + resize(word(52 downto 52), 8);
   t2 <= t1 + resize(word(59 downto 59), 8);
   t3 <= t2 + resize(word(66 downto 66), 8);
   t4 <= t3 + resize(word(73 downto 73), 8);
-  t295 <= t4 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t295;
-  trace_row_next <= trace_row_mux when t311 = '1' else t295;
-
-  -- ==== rf5 ====
-  t21 <= cm_run and word(67);
-  t57 <= '1' when word(72 downto 68) = unsigned'("00101") else '0';
-  t13 <= t21 and t57;
-  t58 <= '1' when word(79 downto 75) = unsigned'("00101") else '0';
-  t14 <= t25 and t58;
-  t303 <= cordic_z_out when t13 = '1' else rf5;
-  t302 <= arith_r_out when t14 = '1' else t303;
-  rf5_mux <= h_ny when start_req = '1' else t302;
-  rf5_next <= rf5_mux when t311 = '1' else t302;
-
-  -- ==== rf19 ====
-  rf19_eq <= '1' when word(58 downto 54) = unsigned'("10011") else '0';
-  t24 <= cm_run and word(53);
-  rf19_and <= t24 and rf19_eq;
-  t65 <= '1' when word(72 downto 68) = unsigned'("10011") else '0';
-  t22 <= t21 and t65;
-  rf19_next <= cordic_z_out when t22 = '1' else cordic_x_out;
-  rf19_reduce_bool <= '1' when unsigned'(t22 & rf19_and) /= 0 else '0';
-
-  -- ==== rf20 ====
-  rf20_eq <= '1' when word(58 downto 54) = unsigned'("10100") else '0';
-  rf20_and <= t24 and rf20_eq;
-
-  -- ==== rf22 ====
-  rf22_eq <= '1' when word(58 downto 54) = unsigned'("10110") else '0';
-  rf22_and <= t24 and rf22_eq;
+  t493 <= t4 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t493;
+  trace_row_next <= trace_row_mux when t509 = '1' else t493;
 
   -- ==== rf1 ====
-  t50 <= '1' when word(58 downto 54) = unsigned'("00001") else '0';
-  t6 <= t24 and t50;
-  t51 <= '1' when word(79 downto 75) = unsigned'("00001") else '0';
-  t7 <= t25 and t51;
-  t310 <= cordic_x_out when t6 = '1' else rf1;
-  t309 <= arith_r_out when t7 = '1' else t310;
-  rf1_mux <= h_px when start_req = '1' else t309;
-  rf1_next <= rf1_mux when t311 = '1' else t309;
+  t83 <= '1' when word(58 downto 54) = unsigned'("00001") else '0';
+  t7 <= t23 and t83;
+  t84 <= '1' when word(79 downto 75) = unsigned'("00001") else '0';
+  t8 <= t26 and t84;
+  t508 <= cordic_x_out when t7 = '1' else rf1;
+  t507 <= arith_r_out when t8 = '1' else t508;
+  rf1_mux <= h_px when start_req = '1' else t507;
+  rf1_next <= rf1_mux when t509 = '1' else t507;
 
   -- ==== rf2 ====
-  t52 <= '1' when word(79 downto 75) = unsigned'("00010") else '0';
-  t8 <= t25 and t52;
-  t308 <= arith_r_out when t8 = '1' else rf2;
-  rf2_mux <= h_cur3 when start_req = '1' else t308;
-  rf2_next <= rf2_mux when t311 = '1' else t308;
+  t85 <= '1' when word(79 downto 75) = unsigned'("00010") else '0';
+  t9 <= t26 and t85;
+  t506 <= arith_r_out when t9 = '1' else rf2;
+  rf2_mux <= h_cur3 when start_req = '1' else t506;
+  rf2_next <= rf2_mux when t509 = '1' else t506;
 
   -- ==== rf3 ====
-  t53 <= '1' when word(58 downto 54) = unsigned'("00011") else '0';
-  t9 <= t24 and t53;
-  t54 <= '1' when word(79 downto 75) = unsigned'("00011") else '0';
-  t10 <= t25 and t54;
-  t307 <= cordic_x_out when t9 = '1' else rf3;
-  t306 <= arith_r_out when t10 = '1' else t307;
-  rf3_mux <= h_pz when start_req = '1' else t306;
-  rf3_next <= rf3_mux when t311 = '1' else t306;
+  t86 <= '1' when word(58 downto 54) = unsigned'("00011") else '0';
+  t10 <= t23 and t86;
+  t87 <= '1' when word(79 downto 75) = unsigned'("00011") else '0';
+  t11 <= t26 and t87;
+  t505 <= cordic_x_out when t10 = '1' else rf3;
+  t504 <= arith_r_out when t11 = '1' else t505;
+  rf3_mux <= h_pz when start_req = '1' else t504;
+  rf3_next <= rf3_mux when t509 = '1' else t504;
 
   -- ==== rf4 ====
-  t55 <= '1' when word(65 downto 61) = unsigned'("00100") else '0';
-  t11 <= t23 and t55;
-  t56 <= '1' when word(79 downto 75) = unsigned'("00100") else '0';
-  t12 <= t25 and t56;
-  t305 <= cordic_y_out when t11 = '1' else rf4;
-  t304 <= arith_r_out when t12 = '1' else t305;
-  rf4_mux <= h_ay when start_req = '1' else t304;
-  rf4_next <= rf4_mux when t311 = '1' else t304;
+  t88 <= '1' when word(65 downto 61) = unsigned'("00100") else '0';
+  t12 <= t22 and t88;
+  t89 <= '1' when word(79 downto 75) = unsigned'("00100") else '0';
+  t13 <= t26 and t89;
+  t503 <= cordic_y_out when t12 = '1' else rf4;
+  t502 <= arith_r_out when t13 = '1' else t503;
+  rf4_mux <= h_ay when start_req = '1' else t502;
+  rf4_next <= rf4_mux when t509 = '1' else t502;
+
+  -- ==== rf5 ====
+  t90 <= '1' when word(72 downto 68) = unsigned'("00101") else '0';
+  t14 <= t24 and t90;
+  t91 <= '1' when word(79 downto 75) = unsigned'("00101") else '0';
+  t15 <= t26 and t91;
+  t501 <= cordic_z_out when t14 = '1' else rf5;
+  t500 <= arith_r_out when t15 = '1' else t501;
+  rf5_mux <= h_ny when start_req = '1' else t500;
+  rf5_next <= rf5_mux when t509 = '1' else t500;
 
   -- ==== rf6 ====
-  t59 <= '1' when word(65 downto 61) = unsigned'("00110") else '0';
-  t15 <= t23 and t59;
-  t60 <= '1' when word(72 downto 68) = unsigned'("00110") else '0';
-  t16 <= t21 and t60;
-  t301 <= cordic_y_out when t15 = '1' else rf6;
-  t300 <= cordic_z_out when t16 = '1' else t301;
-  rf6_mux <= h_oy when start_req = '1' else t300;
-  rf6_next <= rf6_mux when t311 = '1' else t300;
+  t92 <= '1' when word(65 downto 61) = unsigned'("00110") else '0';
+  t16 <= t22 and t92;
+  t93 <= '1' when word(72 downto 68) = unsigned'("00110") else '0';
+  t17 <= t24 and t93;
+  t499 <= cordic_y_out when t16 = '1' else rf6;
+  t498 <= cordic_z_out when t17 = '1' else t499;
+  rf6_mux <= h_oy when start_req = '1' else t498;
+  rf6_next <= rf6_mux when t509 = '1' else t498;
 
   -- ==== rf8 ====
-  t61 <= '1' when word(58 downto 54) = unsigned'("01000") else '0';
-  t17 <= t24 and t61;
-  t62 <= '1' when word(65 downto 61) = unsigned'("01000") else '0';
-  t18 <= t23 and t62;
-  t299 <= cordic_x_out when t17 = '1' else rf8;
-  t298 <= cordic_y_out when t18 = '1' else t299;
-  rf8_mux <= h_ax when start_req = '1' else t298;
-  rf8_next <= rf8_mux when t311 = '1' else t298;
+  t94 <= '1' when word(58 downto 54) = unsigned'("01000") else '0';
+  t18 <= t23 and t94;
+  t95 <= '1' when word(65 downto 61) = unsigned'("01000") else '0';
+  t19 <= t22 and t95;
+  t497 <= cordic_x_out when t18 = '1' else rf8;
+  t496 <= cordic_y_out when t19 = '1' else t497;
+  rf8_mux <= h_ax when start_req = '1' else t496;
+  rf8_next <= rf8_mux when t509 = '1' else t496;
 
   -- ==== rf9 ====
-  t63 <= '1' when word(58 downto 54) = unsigned'("01001") else '0';
-  t19 <= t24 and t63;
-  t64 <= '1' when word(65 downto 61) = unsigned'("01001") else '0';
-  t20 <= t23 and t64;
-  t297 <= cordic_x_out when t19 = '1' else rf9;
-  t296 <= cordic_y_out when t20 = '1' else t297;
-  rf9_mux <= h_nx when start_req = '1' else t296;
-  rf9_next <= rf9_mux when t311 = '1' else t296;
+  t96 <= '1' when word(58 downto 54) = unsigned'("01001") else '0';
+  t20 <= t23 and t96;
+  t97 <= '1' when word(65 downto 61) = unsigned'("01001") else '0';
+  t21 <= t22 and t97;
+  t495 <= cordic_x_out when t20 = '1' else rf9;
+  t494 <= cordic_y_out when t21 = '1' else t495;
+  rf9_mux <= h_nx when start_req = '1' else t494;
+  rf9_next <= rf9_mux when t509 = '1' else t494;
 
   -- ==== rf0 ====
-  t221 <= '1' when word(79 downto 75) = 0 else '0';
-  t5 <= t25 and t221;
-  t312 <= arith_r_out when t5 = '1' else rf0;
-  rf0_mux <= h_py when start_req = '1' else t312;
-  rf0_next <= rf0_mux when t311 = '1' else t312;
+  t418 <= '1' when word(58 downto 54) = 0 else '0';
+  t5 <= t23 and t418;
+  t419 <= '1' when word(79 downto 75) = 0 else '0';
+  t6 <= t26 and t419;
+  t511 <= cordic_x_out when t5 = '1' else rf0;
+  t510 <= arith_r_out when t6 = '1' else t511;
+  rf0_mux <= h_py when start_req = '1' else t510;
+  rf0_next <= rf0_mux when t509 = '1' else t510;
 
   -- ==== flag ====
-  flag_shoulder_singular_next <= rf1(15) when done_flag_next = '1' else '0';
-  flag_wrist_singular_next <= rf3(15) when done_flag_next = '1' else '0';
-  t37 <= '1' when unsigned'(done_flag_next & rf0(15)) /= unsigned'("10") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t227) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t228) /= unsigned'("10") else '0';
-  t39 <= '1' when unsigned'(t311 & done_flag_next) /= 0 else '0';
-  flag_unreachable_next <= t66 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t41 & t37 & t39) = unsigned'("111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(t41 & flag_unreachable_ne &
-        flag_unreachable_ne_2 & t36) = unsigned'("1111") else '0';
+  flag_invalid_next <= '1' when cm_state = unsigned'("10") else '0';
+  flag_shoulder_singular_next <= rf1(15) when flag_invalid_next = '1' else '0';
+  flag_wrist_singular_next <= rf3(15) when flag_invalid_next = '1' else '0';
+  t69 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("10") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t425) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t426) /= unsigned'("10") else '0';
+  t71 <= '1' when unsigned'(t509 & flag_invalid_next) /= 0 else '0';
+  flag_unreachable_next <= t99 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t70 & t71 & t69) = unsigned'("111") else '0';
+  flag_unreachable_reduce_and <= '1' when unsigned'(flag_unreachable_ne & flag_unreachable_ne_2 &
+        t70 & t72) = unsigned'("1111") else '0';
+
+  -- ==== err ====
+  err_flag_next <= '1' when unsigned'(flag_invalid_next & cm_run) /= 0 else '0';
+  t29 <= word(32) and cordic_err;
+  t423 <= '1' when word(34 downto 33) /= unsigned'("10") else '0';
+  t30 <= t29 and t423;
+  err_code_mux_2 <= word(41 downto 35) when t30 = '1' else word(51 downto 45);
+  err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
+  t630 <= word(34 downto 33) when t30 = '1' else word(44 downto 43);
+  t99 <= '1' when t630 = unsigned'("01") else '0';
+  err_code_mux_3 <= unsigned'("0000000001") when t99 = '1' else err_code_add;
+  err_code_mux <= unsigned'("0000000010") when t425 = '1' else err_code_mux_3;
+  err_code_pmux <= unsigned'("0000000011") when flag_invalid_next = '1' else
+      err_code_mux when cm_run = '1' else
+      unsigned'("0000000000");
+
+  -- ==== busy ====
+  busy_next <= '0' when err_flag_next = '1' else '1';
+  t67 <= '1' when unsigned'(cm_run & t426 & t425) /= unsigned'("100") else '0';
+  t68 <= '1' when unsigned'(cm_run & t509 & flag_invalid_next) /= 0 else '0';
+  t70 <= '1' when unsigned'(t509 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t70 & t67 & t68) = unsigned'("111") else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -3487,14 +4792,16 @@ begin
   status <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
 
   -- ==== other logic ====
-  t38 <= '1' when unsigned'(done_flag_next & rf0(15)) /= unsigned'("11") else '0';
-  t48 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
-  t49 <= not rf0(15);
-  t45 <= '1' when unsigned'(done_flag_next & t49) = unsigned'("11") else '0';
-  t47 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
-  t43 <= '1' when unsigned'(t41 & t42 & t37 & t40) = unsigned'("1111") else '0';
-  t44 <= '1' when unsigned'(t41 & t39 & t38) = unsigned'("111") else '0';
-  t46 <= '1' when unsigned'(t311 & start_req) = unsigned'("11") else '0';
+  t73 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("11") else '0';
+  t78 <= '1' when unsigned'(cordic_pre_err & arith_sclr & rst) /= 0 else '0';
+  t80 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t81 <= not rf0(15);
+  t75 <= '1' when unsigned'(flag_invalid_next & t81) = unsigned'("11") else '0';
+  t82 <= not cordic_msr_hv;
+  t79 <= '1' when unsigned'(arith_sclr & rst & t82) /= 0 else '0';
+  t74 <= '1' when unsigned'(t70 & t67 & t69 & t68) = unsigned'("1111") else '0';
+  t76 <= '1' when unsigned'(t509 & start_req) = unsigned'("11") else '0';
+  t77 <= '1' when unsigned'(t73 & t70 & t71) = unsigned'("111") else '0';
 
   -- ==== gdb ====
   gdb_r_mem_v2_and <= cm_run and word(59);
@@ -3504,263 +4811,263 @@ begin
   gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
   gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
   gdb_r_int <= gdb_r_or_3 when gdb_from_trace = '1' else gdb_reg;
-  t30 <= bus_first and rd;
-  t233 <= '1' when gab = unsigned'("100011111") else '0';
-  t234 <= '1' when gab = unsigned'("100011110") else '0';
-  t235 <= '1' when gab = unsigned'("100011101") else '0';
-  gdb_reg_reduce_or_2 <= '1' when unsigned'(t235 & t234 & t233) /= 0 else '0';
-  t236 <= '1' when gab = unsigned'("100011100") else '0';
-  t237 <= '1' when gab = unsigned'("100011011") else '0';
-  t238 <= '1' when gab = unsigned'("100011010") else '0';
-  t239 <= '1' when gab = unsigned'("100011001") else '0';
-  t240 <= '1' when gab = unsigned'("100011000") else '0';
-  t241 <= '1' when gab = unsigned'("100010111") else '0';
-  t242 <= '1' when gab = unsigned'("100010110") else '0';
-  t243 <= '1' when gab = unsigned'("100010101") else '0';
-  t244 <= '1' when gab = unsigned'("100010100") else '0';
-  t245 <= '1' when gab = unsigned'("100010011") else '0';
-  gdb_reg_reduce_or <= '1' when unsigned'(t245 & t239) /= 0 else '0';
-  t246 <= '1' when gab = unsigned'("100010001") else '0';
-  t247 <= '1' when gab = unsigned'("100010000") else '0';
-  t248 <= '1' when gab = unsigned'("100001111") else '0';
-  t249 <= '1' when gab = unsigned'("100001110") else '0';
-  t250 <= '1' when gab = unsigned'("100001101") else '0';
-  t251 <= '1' when gab = unsigned'("100001100") else '0';
-  t252 <= '1' when gab = unsigned'("100001011") else '0';
-  t253 <= '1' when gab = unsigned'("100001010") else '0';
-  t254 <= '1' when gab = unsigned'("100001001") else '0';
-  t255 <= '1' when gab = unsigned'("100001000") else '0';
-  t256 <= '1' when gab = unsigned'("100000111") else '0';
-  t257 <= '1' when gab = unsigned'("100000110") else '0';
-  t258 <= '1' when gab = unsigned'("100000101") else '0';
-  t259 <= '1' when gab = unsigned'("100000100") else '0';
-  t260 <= '1' when gab = unsigned'("100000011") else '0';
-  t261 <= '1' when gab = unsigned'("100000010") else '0';
-  t262 <= '1' when gab = unsigned'("100000001") else '0';
-  t263 <= '1' when gab = unsigned'("100000000") else '0';
-  t264 <= '1' when gab = unsigned'("000110101") else '0';
-  t265 <= '1' when gab = unsigned'("000110100") else '0';
-  t266 <= '1' when gab = unsigned'("000110011") else '0';
-  t267 <= '1' when gab = unsigned'("000110010") else '0';
-  t268 <= '1' when gab = unsigned'("000110001") else '0';
-  t269 <= '1' when gab = unsigned'("000110000") else '0';
-  t288 <= '1' when gab = unsigned'("000000111") else '0';
-  t289 <= '1' when gab = unsigned'("000000110") else '0';
-  t290 <= '1' when gab = unsigned'("000000101") else '0';
-  t291 <= '1' when gab = unsigned'("000000011") else '0';
-  t292 <= '1' when gab = unsigned'("000000010") else '0';
-  t293 <= '1' when gab = unsigned'("000000001") else '0';
-  t294 <= '1' when gab = 0 else '0';
-  gdb_reg_next <= unsigned'("0001110000001101") when t294 = '1' else
-      unsigned'("0000000000000001") when t293 = '1' else
-      unsigned'("0001000000001100") when t292 = '1' else
-      unsigned'("1111001110101101") when t291 = '1' else
-      unsigned'("000" & status) when t290 = '1' else
-      err_code when t289 = '1' else
-      cycles when t288 = '1' else
-      h_px when t287 = '1' else
-      h_py when t286 = '1' else
-      h_pz when t285 = '1' else
-      h_nx when t284 = '1' else
-      h_ny when t283 = '1' else
-      h_nz when t282 = '1' else
-      h_ox when t281 = '1' else
-      h_oy when t280 = '1' else
-      h_oz when t279 = '1' else
-      h_ax when t278 = '1' else
-      h_ay when t277 = '1' else
-      h_az when t276 = '1' else
-      h_cur1 when t275 = '1' else
-      h_cur2 when t274 = '1' else
-      h_cur3 when t273 = '1' else
-      h_cur4 when t272 = '1' else
-      h_cur5 when t271 = '1' else
-      h_cur6 when t270 = '1' else
-      joint_q1 when t269 = '1' else
-      joint_q2 when t268 = '1' else
-      joint_q3 when t267 = '1' else
-      joint_q4 when t266 = '1' else
-      joint_q5 when t265 = '1' else
-      joint_q6 when t264 = '1' else
-      v_px when t263 = '1' else
-      v_py when t262 = '1' else
-      v_pz when t261 = '1' else
-      v_nx when t260 = '1' else
-      v_ny when t259 = '1' else
-      rf12 when t258 = '1' else
-      rf10 when t257 = '1' else
-      v_oy when t256 = '1' else
-      rf13 when t255 = '1' else
-      v_ax when t254 = '1' else
-      v_ay when t253 = '1' else
-      rf11 when t252 = '1' else
-      rf7 when t251 = '1' else
-      v_cur2 when t250 = '1' else
-      v_cur3 when t249 = '1' else
-      rf14 when t248 = '1' else
-      v_cur5 when t247 = '1' else
-      v_cur6 when t246 = '1' else
-      unsigned'("1111000000000000") when t244 = '1' else
-      unsigned'("0000011100110011") when t243 = '1' else
-      unsigned'("1111110100011111") when t242 = '1' else
-      unsigned'("1110001100001010") when t241 = '1' else
-      unsigned'("0001110011001101") when t240 = '1' else
+  t31 <= bus_first and rd;
+  t431 <= '1' when gab = unsigned'("100011111") else '0';
+  t432 <= '1' when gab = unsigned'("100011110") else '0';
+  t433 <= '1' when gab = unsigned'("100011101") else '0';
+  gdb_reg_reduce_or_2 <= '1' when unsigned'(t433 & t432 & t431) /= 0 else '0';
+  t434 <= '1' when gab = unsigned'("100011100") else '0';
+  t435 <= '1' when gab = unsigned'("100011011") else '0';
+  t436 <= '1' when gab = unsigned'("100011010") else '0';
+  t437 <= '1' when gab = unsigned'("100011001") else '0';
+  t438 <= '1' when gab = unsigned'("100011000") else '0';
+  t439 <= '1' when gab = unsigned'("100010111") else '0';
+  t440 <= '1' when gab = unsigned'("100010110") else '0';
+  t441 <= '1' when gab = unsigned'("100010101") else '0';
+  t442 <= '1' when gab = unsigned'("100010100") else '0';
+  t443 <= '1' when gab = unsigned'("100010011") else '0';
+  gdb_reg_reduce_or <= '1' when unsigned'(t443 & t437) /= 0 else '0';
+  t444 <= '1' when gab = unsigned'("100010001") else '0';
+  t445 <= '1' when gab = unsigned'("100010000") else '0';
+  t446 <= '1' when gab = unsigned'("100001111") else '0';
+  t447 <= '1' when gab = unsigned'("100001110") else '0';
+  t448 <= '1' when gab = unsigned'("100001101") else '0';
+  t449 <= '1' when gab = unsigned'("100001100") else '0';
+  t450 <= '1' when gab = unsigned'("100001011") else '0';
+  t451 <= '1' when gab = unsigned'("100001010") else '0';
+  t452 <= '1' when gab = unsigned'("100001001") else '0';
+  t453 <= '1' when gab = unsigned'("100001000") else '0';
+  t454 <= '1' when gab = unsigned'("100000111") else '0';
+  t455 <= '1' when gab = unsigned'("100000110") else '0';
+  t456 <= '1' when gab = unsigned'("100000101") else '0';
+  t457 <= '1' when gab = unsigned'("100000100") else '0';
+  t458 <= '1' when gab = unsigned'("100000011") else '0';
+  t459 <= '1' when gab = unsigned'("100000010") else '0';
+  t460 <= '1' when gab = unsigned'("100000001") else '0';
+  t461 <= '1' when gab = unsigned'("100000000") else '0';
+  t462 <= '1' when gab = unsigned'("000110101") else '0';
+  t463 <= '1' when gab = unsigned'("000110100") else '0';
+  t464 <= '1' when gab = unsigned'("000110011") else '0';
+  t465 <= '1' when gab = unsigned'("000110010") else '0';
+  t466 <= '1' when gab = unsigned'("000110001") else '0';
+  t467 <= '1' when gab = unsigned'("000110000") else '0';
+  t486 <= '1' when gab = unsigned'("000000111") else '0';
+  t487 <= '1' when gab = unsigned'("000000110") else '0';
+  t488 <= '1' when gab = unsigned'("000000101") else '0';
+  t489 <= '1' when gab = unsigned'("000000011") else '0';
+  t490 <= '1' when gab = unsigned'("000000010") else '0';
+  t491 <= '1' when gab = unsigned'("000000001") else '0';
+  t492 <= '1' when gab = 0 else '0';
+  gdb_reg_next <= unsigned'("0001110000001101") when t492 = '1' else
+      unsigned'("0000000000000001") when t491 = '1' else
+      unsigned'("0001000000001100") when t490 = '1' else
+      unsigned'("1111001110101101") when t489 = '1' else
+      unsigned'("000" & status) when t488 = '1' else
+      err_code when t487 = '1' else
+      cycles when t486 = '1' else
+      h_px when t485 = '1' else
+      h_py when t484 = '1' else
+      h_pz when t483 = '1' else
+      h_nx when t482 = '1' else
+      h_ny when t481 = '1' else
+      h_nz when t480 = '1' else
+      h_ox when t479 = '1' else
+      h_oy when t478 = '1' else
+      h_oz when t477 = '1' else
+      h_ax when t476 = '1' else
+      h_ay when t475 = '1' else
+      h_az when t474 = '1' else
+      h_cur1 when t473 = '1' else
+      h_cur2 when t472 = '1' else
+      h_cur3 when t471 = '1' else
+      h_cur4 when t470 = '1' else
+      h_cur5 when t469 = '1' else
+      h_cur6 when t468 = '1' else
+      joint_q1 when t467 = '1' else
+      joint_q2 when t466 = '1' else
+      joint_q3 when t465 = '1' else
+      joint_q4 when t464 = '1' else
+      joint_q5 when t463 = '1' else
+      joint_q6 when t462 = '1' else
+      v_px when t461 = '1' else
+      v_py when t460 = '1' else
+      v_pz when t459 = '1' else
+      v_nx when t458 = '1' else
+      v_ny when t457 = '1' else
+      rf12 when t456 = '1' else
+      rf10 when t455 = '1' else
+      v_oy when t454 = '1' else
+      rf13 when t453 = '1' else
+      v_ax when t452 = '1' else
+      v_ay when t451 = '1' else
+      rf11 when t450 = '1' else
+      rf7 when t449 = '1' else
+      v_cur2 when t448 = '1' else
+      v_cur3 when t447 = '1' else
+      rf14 when t446 = '1' else
+      v_cur5 when t445 = '1' else
+      v_cur6 when t444 = '1' else
+      unsigned'("1111000000000000") when t442 = '1' else
+      unsigned'("0000011100110011") when t441 = '1' else
+      unsigned'("1111110100011111") when t440 = '1' else
+      unsigned'("1110001100001010") when t439 = '1' else
+      unsigned'("0001110011001101") when t438 = '1' else
       unsigned'("0001000000000000") when gdb_reg_reduce_or = '1' else
-      unsigned'("0000100000000000") when t238 = '1' else
-      unsigned'("1111100000000000") when t237 = '1' else
-      unsigned'("0011001001000100") when t236 = '1' else
+      unsigned'("0000100000000000") when t436 = '1' else
+      unsigned'("1111100000000000") when t435 = '1' else
+      unsigned'("0011001001000100") when t434 = '1' else
       unsigned'("0000000000000100") when gdb_reg_reduce_or_2 = '1' else
       unsigned'("0000000000000000");
-  t314 <= '1' when gab = unsigned'("100100000") else '0';
-  t315 <= '1' when gab = unsigned'("100100001") else '0';
-  t316 <= '1' when gab = unsigned'("100101010") else '0';
-  t317 <= '1' when gab = unsigned'("110000100") else '0';
-  t318 <= '1' when gab = unsigned'("110000101") else '0';
-  t319 <= '1' when gab = unsigned'("110000110") else '0';
-  t320 <= '1' when gab = unsigned'("110000111") else '0';
-  t321 <= '1' when gab = unsigned'("110001000") else '0';
-  t322 <= '1' when gab = unsigned'("100101011") else '0';
-  t323 <= '1' when gab = unsigned'("100101100") else '0';
-  t324 <= '1' when gab = unsigned'("100101101") else '0';
-  t325 <= '1' when gab = unsigned'("100101110") else '0';
-  t326 <= '1' when gab = unsigned'("100101111") else '0';
-  t327 <= '1' when gab = unsigned'("100110000") else '0';
-  t328 <= '1' when gab = unsigned'("100110001") else '0';
-  t329 <= '1' when gab = unsigned'("100110010") else '0';
-  t330 <= '1' when gab = unsigned'("100110011") else '0';
-  t331 <= '1' when gab = unsigned'("100100010") else '0';
-  t332 <= '1' when gab = unsigned'("100110100") else '0';
-  t333 <= '1' when gab = unsigned'("100110101") else '0';
-  t334 <= '1' when gab = unsigned'("100110110") else '0';
-  t335 <= '1' when gab = unsigned'("100110111") else '0';
-  t336 <= '1' when gab = unsigned'("100111000") else '0';
-  t337 <= '1' when gab = unsigned'("100111001") else '0';
-  t338 <= '1' when gab = unsigned'("100111010") else '0';
-  t339 <= '1' when gab = unsigned'("100111011") else '0';
-  t340 <= '1' when gab = unsigned'("100111100") else '0';
-  t341 <= '1' when gab = unsigned'("100111101") else '0';
-  t342 <= '1' when gab = unsigned'("100100011") else '0';
-  t343 <= '1' when gab = unsigned'("100111110") else '0';
-  t344 <= '1' when gab = unsigned'("100111111") else '0';
-  t345 <= '1' when gab = unsigned'("101000000") else '0';
-  t346 <= '1' when gab = unsigned'("101000001") else '0';
-  t347 <= '1' when gab = unsigned'("101000010") else '0';
-  t348 <= '1' when gab = unsigned'("101000011") else '0';
-  t349 <= '1' when gab = unsigned'("101000100") else '0';
-  t350 <= '1' when gab = unsigned'("101000101") else '0';
-  t351 <= '1' when gab = unsigned'("101000110") else '0';
-  t352 <= '1' when gab = unsigned'("101000111") else '0';
-  t353 <= '1' when gab = unsigned'("100100100") else '0';
-  t354 <= '1' when gab = unsigned'("101001000") else '0';
-  t355 <= '1' when gab = unsigned'("101001001") else '0';
-  t356 <= '1' when gab = unsigned'("101001010") else '0';
-  t357 <= '1' when gab = unsigned'("101001011") else '0';
-  t358 <= '1' when gab = unsigned'("101001100") else '0';
-  t359 <= '1' when gab = unsigned'("101001101") else '0';
-  t360 <= '1' when gab = unsigned'("101001110") else '0';
-  t361 <= '1' when gab = unsigned'("101001111") else '0';
-  t362 <= '1' when gab = unsigned'("101010000") else '0';
-  t363 <= '1' when gab = unsigned'("101010001") else '0';
-  t364 <= '1' when gab = unsigned'("100100101") else '0';
-  t365 <= '1' when gab = unsigned'("101010010") else '0';
-  t366 <= '1' when gab = unsigned'("101010011") else '0';
-  t367 <= '1' when gab = unsigned'("101010100") else '0';
-  t368 <= '1' when gab = unsigned'("101010101") else '0';
-  t369 <= '1' when gab = unsigned'("101010110") else '0';
-  t370 <= '1' when gab = unsigned'("101010111") else '0';
-  t371 <= '1' when gab = unsigned'("101011000") else '0';
-  t372 <= '1' when gab = unsigned'("101011001") else '0';
-  t373 <= '1' when gab = unsigned'("101011010") else '0';
-  t374 <= '1' when gab = unsigned'("101011011") else '0';
-  t375 <= '1' when gab = unsigned'("100100110") else '0';
-  t376 <= '1' when gab = unsigned'("101011100") else '0';
-  t377 <= '1' when gab = unsigned'("101011101") else '0';
-  t378 <= '1' when gab = unsigned'("101011110") else '0';
-  t379 <= '1' when gab = unsigned'("101011111") else '0';
-  t380 <= '1' when gab = unsigned'("101100000") else '0';
-  t381 <= '1' when gab = unsigned'("101100001") else '0';
-  t382 <= '1' when gab = unsigned'("101100010") else '0';
-  t383 <= '1' when gab = unsigned'("101100011") else '0';
-  t384 <= '1' when gab = unsigned'("101100100") else '0';
-  t385 <= '1' when gab = unsigned'("101100101") else '0';
-  t386 <= '1' when gab = unsigned'("100100111") else '0';
-  t387 <= '1' when gab = unsigned'("101100110") else '0';
-  t388 <= '1' when gab = unsigned'("101100111") else '0';
-  t389 <= '1' when gab = unsigned'("101101000") else '0';
-  t390 <= '1' when gab = unsigned'("101101001") else '0';
-  t391 <= '1' when gab = unsigned'("101101010") else '0';
-  t392 <= '1' when gab = unsigned'("101101011") else '0';
-  t393 <= '1' when gab = unsigned'("101101100") else '0';
-  t394 <= '1' when gab = unsigned'("101101101") else '0';
-  t395 <= '1' when gab = unsigned'("101101110") else '0';
-  t396 <= '1' when gab = unsigned'("101101111") else '0';
-  t397 <= '1' when gab = unsigned'("100101000") else '0';
-  t398 <= '1' when gab = unsigned'("101110000") else '0';
-  t399 <= '1' when gab = unsigned'("101110001") else '0';
-  t400 <= '1' when gab = unsigned'("101110010") else '0';
-  t401 <= '1' when gab = unsigned'("101110011") else '0';
-  t402 <= '1' when gab = unsigned'("101110100") else '0';
-  t403 <= '1' when gab = unsigned'("101110101") else '0';
-  t404 <= '1' when gab = unsigned'("101110110") else '0';
-  t405 <= '1' when gab = unsigned'("101110111") else '0';
-  t406 <= '1' when gab = unsigned'("101111000") else '0';
-  t407 <= '1' when gab = unsigned'("101111001") else '0';
-  t408 <= '1' when gab = unsigned'("100101001") else '0';
-  t409 <= '1' when gab = unsigned'("101111010") else '0';
-  t410 <= '1' when gab = unsigned'("101111011") else '0';
-  t411 <= '1' when gab = unsigned'("101111100") else '0';
-  t412 <= '1' when gab = unsigned'("101111101") else '0';
-  t413 <= '1' when gab = unsigned'("101111110") else '0';
-  t414 <= '1' when gab = unsigned'("101111111") else '0';
-  t415 <= '1' when gab = unsigned'("110000000") else '0';
-  t416 <= '1' when gab = unsigned'("110000001") else '0';
-  t417 <= '1' when gab = unsigned'("110000010") else '0';
-  t418 <= '1' when gab = unsigned'("110000011") else '0';
-  t419 <= '1' when gab = unsigned'("001001010") else '0';
-  t420 <= '1' when gab = unsigned'("001001001") else '0';
-  t421 <= '1' when gab = unsigned'("001001000") else '0';
-  t422 <= '1' when gab = unsigned'("001000111") else '0';
-  t423 <= '1' when gab = unsigned'("001000110") else '0';
-  t424 <= '1' when gab = unsigned'("001000101") else '0';
-  t425 <= '1' when gab = unsigned'("001000100") else '0';
-  t426 <= '1' when gab = unsigned'("001000011") else '0';
-  t427 <= '1' when gab = unsigned'("001000010") else '0';
-  t428 <= '1' when gab = unsigned'("001000001") else '0';
-  t429 <= '1' when gab = unsigned'("001000000") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t321 & t320 & t319 & t318 & t317 & t418 & t417 & t416 &
-        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t407 & t406 & t405 & t404 & t403 & t402 &
-        t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 &
-        t387 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t374 & t373 &
-        t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t363 & t362 & t361 & t360 & t359 &
-        t358 & t357 & t356 & t355 & t354 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 &
-        t344 & t343 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t330 &
-        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t316 & t408 & t397 & t386 & t375 &
-        t364 & t353 & t342 & t331 & t315 & t314 & t429 & t428 & t427 & t426 & t425 & t424 & t423 &
-        t422 & t421 & t420 & t419) /= 0 else '0';
+  t513 <= '1' when gab = unsigned'("100100000") else '0';
+  t514 <= '1' when gab = unsigned'("100100001") else '0';
+  t515 <= '1' when gab = unsigned'("100101010") else '0';
+  t516 <= '1' when gab = unsigned'("110000100") else '0';
+  t517 <= '1' when gab = unsigned'("110000101") else '0';
+  t518 <= '1' when gab = unsigned'("110000110") else '0';
+  t519 <= '1' when gab = unsigned'("110000111") else '0';
+  t520 <= '1' when gab = unsigned'("110001000") else '0';
+  t521 <= '1' when gab = unsigned'("100101011") else '0';
+  t522 <= '1' when gab = unsigned'("100101100") else '0';
+  t523 <= '1' when gab = unsigned'("100101101") else '0';
+  t524 <= '1' when gab = unsigned'("100101110") else '0';
+  t525 <= '1' when gab = unsigned'("100101111") else '0';
+  t526 <= '1' when gab = unsigned'("100110000") else '0';
+  t527 <= '1' when gab = unsigned'("100110001") else '0';
+  t528 <= '1' when gab = unsigned'("100110010") else '0';
+  t529 <= '1' when gab = unsigned'("100110011") else '0';
+  t530 <= '1' when gab = unsigned'("100100010") else '0';
+  t531 <= '1' when gab = unsigned'("100110100") else '0';
+  t532 <= '1' when gab = unsigned'("100110101") else '0';
+  t533 <= '1' when gab = unsigned'("100110110") else '0';
+  t534 <= '1' when gab = unsigned'("100110111") else '0';
+  t535 <= '1' when gab = unsigned'("100111000") else '0';
+  t536 <= '1' when gab = unsigned'("100111001") else '0';
+  t537 <= '1' when gab = unsigned'("100111010") else '0';
+  t538 <= '1' when gab = unsigned'("100111011") else '0';
+  t539 <= '1' when gab = unsigned'("100111100") else '0';
+  t540 <= '1' when gab = unsigned'("100111101") else '0';
+  t541 <= '1' when gab = unsigned'("100100011") else '0';
+  t542 <= '1' when gab = unsigned'("100111110") else '0';
+  t543 <= '1' when gab = unsigned'("100111111") else '0';
+  t544 <= '1' when gab = unsigned'("101000000") else '0';
+  t545 <= '1' when gab = unsigned'("101000001") else '0';
+  t546 <= '1' when gab = unsigned'("101000010") else '0';
+  t547 <= '1' when gab = unsigned'("101000011") else '0';
+  t548 <= '1' when gab = unsigned'("101000100") else '0';
+  t549 <= '1' when gab = unsigned'("101000101") else '0';
+  t550 <= '1' when gab = unsigned'("101000110") else '0';
+  t551 <= '1' when gab = unsigned'("101000111") else '0';
+  t552 <= '1' when gab = unsigned'("100100100") else '0';
+  t553 <= '1' when gab = unsigned'("101001000") else '0';
+  t554 <= '1' when gab = unsigned'("101001001") else '0';
+  t555 <= '1' when gab = unsigned'("101001010") else '0';
+  t556 <= '1' when gab = unsigned'("101001011") else '0';
+  t557 <= '1' when gab = unsigned'("101001100") else '0';
+  t558 <= '1' when gab = unsigned'("101001101") else '0';
+  t559 <= '1' when gab = unsigned'("101001110") else '0';
+  t560 <= '1' when gab = unsigned'("101001111") else '0';
+  t561 <= '1' when gab = unsigned'("101010000") else '0';
+  t562 <= '1' when gab = unsigned'("101010001") else '0';
+  t563 <= '1' when gab = unsigned'("100100101") else '0';
+  t564 <= '1' when gab = unsigned'("101010010") else '0';
+  t565 <= '1' when gab = unsigned'("101010011") else '0';
+  t566 <= '1' when gab = unsigned'("101010100") else '0';
+  t567 <= '1' when gab = unsigned'("101010101") else '0';
+  t568 <= '1' when gab = unsigned'("101010110") else '0';
+  t569 <= '1' when gab = unsigned'("101010111") else '0';
+  t570 <= '1' when gab = unsigned'("101011000") else '0';
+  t571 <= '1' when gab = unsigned'("101011001") else '0';
+  t572 <= '1' when gab = unsigned'("101011010") else '0';
+  t573 <= '1' when gab = unsigned'("101011011") else '0';
+  t574 <= '1' when gab = unsigned'("100100110") else '0';
+  t575 <= '1' when gab = unsigned'("101011100") else '0';
+  t576 <= '1' when gab = unsigned'("101011101") else '0';
+  t577 <= '1' when gab = unsigned'("101011110") else '0';
+  t578 <= '1' when gab = unsigned'("101011111") else '0';
+  t579 <= '1' when gab = unsigned'("101100000") else '0';
+  t580 <= '1' when gab = unsigned'("101100001") else '0';
+  t581 <= '1' when gab = unsigned'("101100010") else '0';
+  t582 <= '1' when gab = unsigned'("101100011") else '0';
+  t583 <= '1' when gab = unsigned'("101100100") else '0';
+  t584 <= '1' when gab = unsigned'("101100101") else '0';
+  t585 <= '1' when gab = unsigned'("100100111") else '0';
+  t586 <= '1' when gab = unsigned'("101100110") else '0';
+  t587 <= '1' when gab = unsigned'("101100111") else '0';
+  t588 <= '1' when gab = unsigned'("101101000") else '0';
+  t589 <= '1' when gab = unsigned'("101101001") else '0';
+  t590 <= '1' when gab = unsigned'("101101010") else '0';
+  t591 <= '1' when gab = unsigned'("101101011") else '0';
+  t592 <= '1' when gab = unsigned'("101101100") else '0';
+  t593 <= '1' when gab = unsigned'("101101101") else '0';
+  t594 <= '1' when gab = unsigned'("101101110") else '0';
+  t595 <= '1' when gab = unsigned'("101101111") else '0';
+  t596 <= '1' when gab = unsigned'("100101000") else '0';
+  t597 <= '1' when gab = unsigned'("101110000") else '0';
+  t598 <= '1' when gab = unsigned'("101110001") else '0';
+  t599 <= '1' when gab = unsigned'("101110010") else '0';
+  t600 <= '1' when gab = unsigned'("101110011") else '0';
+  t601 <= '1' when gab = unsigned'("101110100") else '0';
+  t602 <= '1' when gab = unsigned'("101110101") else '0';
+  t603 <= '1' when gab = unsigned'("101110110") else '0';
+  t604 <= '1' when gab = unsigned'("101110111") else '0';
+  t605 <= '1' when gab = unsigned'("101111000") else '0';
+  t606 <= '1' when gab = unsigned'("101111001") else '0';
+  t607 <= '1' when gab = unsigned'("100101001") else '0';
+  t608 <= '1' when gab = unsigned'("101111010") else '0';
+  t609 <= '1' when gab = unsigned'("101111011") else '0';
+  t610 <= '1' when gab = unsigned'("101111100") else '0';
+  t611 <= '1' when gab = unsigned'("101111101") else '0';
+  t612 <= '1' when gab = unsigned'("101111110") else '0';
+  t613 <= '1' when gab = unsigned'("101111111") else '0';
+  t614 <= '1' when gab = unsigned'("110000000") else '0';
+  t615 <= '1' when gab = unsigned'("110000001") else '0';
+  t616 <= '1' when gab = unsigned'("110000010") else '0';
+  t617 <= '1' when gab = unsigned'("110000011") else '0';
+  t618 <= '1' when gab = unsigned'("001001010") else '0';
+  t619 <= '1' when gab = unsigned'("001001001") else '0';
+  t620 <= '1' when gab = unsigned'("001001000") else '0';
+  t621 <= '1' when gab = unsigned'("001000111") else '0';
+  t622 <= '1' when gab = unsigned'("001000110") else '0';
+  t623 <= '1' when gab = unsigned'("001000101") else '0';
+  t624 <= '1' when gab = unsigned'("001000100") else '0';
+  t625 <= '1' when gab = unsigned'("001000011") else '0';
+  t626 <= '1' when gab = unsigned'("001000010") else '0';
+  t627 <= '1' when gab = unsigned'("001000001") else '0';
+  t628 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t520 & t519 & t518 & t517 & t516 & t617 & t616 & t615 &
+        t614 & t613 & t612 & t611 & t610 & t609 & t608 & t606 & t605 & t604 & t603 & t602 & t601 &
+        t600 & t599 & t598 & t597 & t595 & t594 & t593 & t592 & t591 & t590 & t589 & t588 & t587 &
+        t586 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 & t576 & t575 & t573 & t572 &
+        t571 & t570 & t569 & t568 & t567 & t566 & t565 & t564 & t562 & t561 & t560 & t559 & t558 &
+        t557 & t556 & t555 & t554 & t553 & t551 & t550 & t549 & t548 & t547 & t546 & t545 & t544 &
+        t543 & t542 & t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t532 & t531 & t529 &
+        t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t515 & t607 & t596 & t585 & t574 &
+        t563 & t552 & t541 & t530 & t514 & t513 & t628 & t627 & t626 & t625 & t624 & t623 & t622 &
+        t621 & t620 & t619 & t618) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
-  gdb_reg_reduce_and <= '1' when unsigned'(t30 & gdb_reg_not) = unsigned'("11") else '0';
+  gdb_reg_reduce_and <= '1' when unsigned'(t31 & gdb_reg_not) = unsigned'("11") else '0';
 
   -- ==== rp ====
-  rp_en <= gdb_from_trace_next when t30 = '1' else '0';
-  t430 <= gab(7 downto 0) - unsigned'("00000000");
-  rp_addr_pmux <= unsigned'("01110000") when t419 = '1' else
-      unsigned'("01100111") when t420 = '1' else
-      unsigned'("01100001") when t421 = '1' else
-      unsigned'("01100010") when t422 = '1' else
-      unsigned'("01001011") when t423 = '1' else
-      unsigned'("01011010") when t424 = '1' else
-      unsigned'("00110100") when t425 = '1' else
-      unsigned'("00101111") when t426 = '1' else
-      unsigned'("00100010") when t427 = '1' else
-      unsigned'("00100000") when t428 = '1' else
-      unsigned'("00100001") when t429 = '1' else
-      t430;
-  rp_addr <= rp_addr_pmux when t30 = '1' else t430;
+  rp_en <= gdb_from_trace_next when t31 = '1' else '0';
+  t629 <= gab(7 downto 0) - unsigned'("00000000");
+  rp_addr_pmux <= unsigned'("01110000") when t618 = '1' else
+      unsigned'("01100111") when t619 = '1' else
+      unsigned'("01100001") when t620 = '1' else
+      unsigned'("01100010") when t621 = '1' else
+      unsigned'("01001100") when t622 = '1' else
+      unsigned'("01011011") when t623 = '1' else
+      unsigned'("00110100") when t624 = '1' else
+      unsigned'("00101111") when t625 = '1' else
+      unsigned'("00100010") when t626 = '1' else
+      unsigned'("00100000") when t627 = '1' else
+      unsigned'("00100001") when t628 = '1' else
+      t629;
+  rp_addr <= rp_addr_pmux when t31 = '1' else t629;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t48 = '1' then
+      if t80 = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
@@ -3777,7 +5084,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t48 = '1' then
+      if t80 = '1' then
         arith_s1_bad <= '0';
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
@@ -3794,7 +5101,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t48 = '1' then
+      if t80 = '1' then
         arith_s2_bad <= '0';
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid = '1' then
@@ -3807,7 +5114,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t48 = '1' then
+      if t80 = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid = '1' then
         arith_r_out <= arith_r_out_next;
@@ -3851,7 +5158,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t48 = '1' then
+      if t80 = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -3866,7 +5173,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t48 = '1' then
+      if t80 = '1' then
         cordic_in_mode <= '0';
         cordic_in_ori <= '0';
         cordic_in_x <= "0000000000000000";
@@ -3899,7 +5206,7 @@ begin
       if rst = '1' then
         flag_invalid <= '0';
       elsif flag_invalid_reduce_and = '1' then
-        flag_invalid <= done_flag_next;
+        flag_invalid <= flag_invalid_next;
       end if;
     end if;
   end process;
@@ -4173,8 +5480,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         rf19 <= "0000000000000000";
-      elsif rf19_reduce_bool = '1' then
-        rf19 <= rf19_next;
+      elsif rf19_and = '1' then
+        rf19 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -4217,8 +5524,8 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         rf23 <= "0000000000000000";
-      elsif rf23_and = '1' then
-        rf23 <= arith_r_out;
+      elsif rf23_reduce_bool = '1' then
+        rf23 <= rf23_next;
       end if;
     end if;
   end process;
@@ -4238,19 +5545,8 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        rf25 <= "0000000000000000";
-      elsif rf25_and = '1' then
-        rf25 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         gdb_from_trace <= '0';
-      elsif t30 = '1' then
+      elsif t31 = '1' then
         gdb_from_trace <= gdb_from_trace_next;
       end if;
     end if;
@@ -4262,24 +5558,9 @@ begin
       if rst = '1' then
         err_code <= "0000000000000000";
         err_flag <= '0';
-      elsif t43 = '1' then
+      elsif t74 = '1' then
         err_code <= unsigned'("000000" & err_code_pmux);
         err_flag <= err_flag_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        done_flag <= '0';
-        flag_shoulder_singular <= '0';
-        flag_wrist_singular <= '0';
-      elsif t44 = '1' then
-        done_flag <= done_flag_next;
-        flag_shoulder_singular <= flag_shoulder_singular_next;
-        flag_wrist_singular <= flag_wrist_singular_next;
       end if;
     end if;
   end process;
@@ -4294,10 +5575,10 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t45 = '1' then
+      elsif t75 = '1' then
         joint_q1 <= rf2;
-        joint_q2 <= rf5;
-        joint_q3 <= rf19;
+        joint_q2 <= rf23;
+        joint_q3 <= rf5;
         joint_q4 <= rf4;
         joint_q5 <= rf6;
         joint_q6 <= rf15;
@@ -4327,7 +5608,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t46 = '1' then
+      elsif t76 = '1' then
         rf7 <= h_cur1;
         rf10 <= h_ox;
         rf11 <= h_az;
@@ -4346,6 +5627,21 @@ begin
         v_px <= h_px;
         v_py <= h_py;
         v_pz <= h_pz;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        done_flag <= '0';
+        flag_shoulder_singular <= '0';
+        flag_wrist_singular <= '0';
+      elsif t77 = '1' then
+        done_flag <= flag_invalid_next;
+        flag_shoulder_singular <= flag_shoulder_singular_next;
+        flag_wrist_singular <= flag_wrist_singular_next;
       end if;
     end if;
   end process;
@@ -4413,14 +5709,14 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t47 = '1' then
-        cordic_pre_x <= "00000000000000000000000";
-        cordic_pre_y <= "00000000000000000000000";
-        cordic_pre_z <= "00000000000000000000000";
+      if t78 = '1' then
+        cordic_msr_x <= "000000000000000000";
+        cordic_msr_y <= "000000000000000000";
+        cordic_msr_z <= "00000000000000000000000";
       else
-        cordic_pre_x <= cordic_pre_x_next;
-        cordic_pre_y <= cordic_pre_y_next;
-        cordic_pre_z <= cordic_pre_z_next;
+        cordic_msr_x <= cordic_msr_x_next;
+        cordic_msr_y <= cordic_msr_y_next;
+        cordic_msr_z <= cordic_pre_z;
       end if;
     end if;
   end process;
@@ -4428,7 +5724,20 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t48 = '1' then
+      if t79 = '1' then
+        cordic_msr_j <= "0000";
+        r35 <= "00";
+      else
+        cordic_msr_j <= cordic_msr_j_next;
+        r35 <= unsigned'("00");
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t80 = '1' then
         arith_err <= '0';
         arith_rdy <= '0';
         arith_s0_valid <= '0';
@@ -4437,27 +5746,32 @@ begin
         cordic_err <= '0';
         cordic_in_vld <= '0';
         cordic_msr_err <= '0';
-        cordic_msr_j <= "0000";
-        cordic_msr_kc <= "0000";
-        cordic_msr_kh <= "0000";
+        cordic_msr_k <= "0000";
         cordic_msr_mode <= '0';
         cordic_msr_neg <= '0';
         cordic_msr_ori <= '0';
         cordic_msr_vld <= '0';
-        cordic_msr_x <= "00000000000000000000000";
-        cordic_msr_y <= "00000000000000000000000";
-        cordic_msr_z <= "00000000000000000000000";
         cordic_mul_err <= '0';
+        cordic_mul_mode <= '0';
         cordic_mul_ori <= '0';
-        cordic_mul_t <= "000000";
         cordic_mul_vld <= '0';
         cordic_mul_x <= "000000000000000000000000000000000000";
         cordic_mul_y <= "000000000000000000000000000000000000";
         cordic_mul_z <= "00000000000000000000000";
+        cordic_op_err <= '0';
+        cordic_op_mode <= '0';
+        cordic_op_ori <= '0';
+        cordic_op_vld <= '0';
+        cordic_op_x <= "000000000000000000";
+        cordic_op_y <= "000000000000000000";
+        cordic_op_z <= "00000000000000000000000";
         cordic_pre_err <= '0';
         cordic_pre_mode <= '0';
         cordic_pre_ori <= '0';
         cordic_pre_vld <= '0';
+        cordic_pre_x <= "000000000000000000";
+        cordic_pre_y <= "000000000000000000";
+        cordic_pre_z <= "00000000000000000000000";
         cordic_rdy <= '0';
         cordic_s00_e <= "00000";
         cordic_s00_err <= '0';
@@ -4616,9 +5930,10 @@ begin
         cordic_scl_mode <= '0';
         cordic_scl_ori <= '0';
         cordic_scl_vld <= '0';
-        cordic_scl_x <= "00000000000000000000000";
-        cordic_scl_y <= "00000000000000000000000";
+        cordic_scl_x <= "000000000000000000";
+        cordic_scl_y <= "000000000000000000";
         cordic_scl_z <= "00000000000000000000000";
+        r34 <= "0000";
       else
         arith_err <= arith_err_next;
         arith_rdy <= arith_s2_valid;
@@ -4628,188 +5943,194 @@ begin
         cordic_err <= cordic_err_next;
         cordic_in_vld <= cordic_nd;
         cordic_msr_err <= cordic_pre_err;
-        cordic_msr_j <= cordic_msr_j_next;
-        cordic_msr_kc <= cordic_msr_kc_next;
-        cordic_msr_kh <= cordic_msr_kh_next;
+        cordic_msr_k <= cordic_msr_k_next;
         cordic_msr_mode <= cordic_pre_mode;
         cordic_msr_neg <= cordic_msr_u_smaller;
         cordic_msr_ori <= cordic_pre_ori;
         cordic_msr_vld <= cordic_pre_vld;
-        cordic_msr_x <= cordic_pre_x;
-        cordic_msr_y <= cordic_pre_y;
-        cordic_msr_z <= cordic_pre_z;
-        cordic_mul_err <= cordic_mul_err_next;
-        cordic_mul_ori <= cordic_s18_ori;
-        cordic_mul_t <= cordic_norm_t1;
-        cordic_mul_vld <= cordic_s18_vld;
+        cordic_mul_err <= cordic_op_err;
+        cordic_mul_mode <= cordic_op_mode;
+        cordic_mul_ori <= cordic_op_ori;
+        cordic_mul_vld <= cordic_op_vld;
         cordic_mul_x <= cordic_mul_x_next;
         cordic_mul_y <= cordic_mul_y_next;
-        cordic_mul_z <= cordic_s18_z;
+        cordic_mul_z <= cordic_op_z;
+        cordic_op_err <= cordic_op_err_next;
+        cordic_op_mode <= cordic_s18_mode;
+        cordic_op_ori <= cordic_s18_ori;
+        cordic_op_vld <= cordic_s18_vld;
+        cordic_op_x <= cordic_op_x_next;
+        cordic_op_y <= cordic_op_vy;
+        cordic_op_z <= cordic_s18_z;
         cordic_pre_err <= cordic_pre_dom_err;
         cordic_pre_mode <= cordic_in_mode;
         cordic_pre_ori <= cordic_in_ori;
         cordic_pre_vld <= cordic_in_vld;
+        cordic_pre_x <= cordic_pre_x_add(18 downto 1);
+        cordic_pre_y <= cordic_pre_y_add(18 downto 1);
+        cordic_pre_z <= cordic_pre_z_next;
         cordic_rdy <= cordic_mul_vld;
         cordic_s00_e <= cordic_scl_e;
         cordic_s00_err <= cordic_scl_err;
         cordic_s00_mode <= cordic_scl_mode;
         cordic_s00_ori <= cordic_scl_ori;
         cordic_s00_vld <= cordic_scl_vld;
-        cordic_s00_x <= cordic_s00_x_next;
-        cordic_s00_y <= cordic_s00_y_next;
-        cordic_s00_z <= cordic_s00_z_next;
+        cordic_s00_x <= cordic_s00_x_add(23 downto 1);
+        cordic_s00_y <= cordic_s00_y_add(23 downto 1);
+        cordic_s00_z <= cordic_s00_z_add(23 downto 1);
         cordic_s01_e <= cordic_s00_e;
         cordic_s01_err <= cordic_s00_err;
         cordic_s01_mode <= cordic_s00_mode;
         cordic_s01_ori <= cordic_s00_ori;
         cordic_s01_vld <= cordic_s00_vld;
-        cordic_s01_x <= cordic_s01_x_next;
-        cordic_s01_y <= cordic_s01_y_next;
-        cordic_s01_z <= cordic_s01_z_next;
+        cordic_s01_x <= cordic_s01_x_add(23 downto 1);
+        cordic_s01_y <= cordic_s01_y_add(23 downto 1);
+        cordic_s01_z <= cordic_s01_z_add(23 downto 1);
         cordic_s02_e <= cordic_s01_e;
         cordic_s02_err <= cordic_s01_err;
         cordic_s02_mode <= cordic_s01_mode;
         cordic_s02_ori <= cordic_s01_ori;
         cordic_s02_vld <= cordic_s01_vld;
-        cordic_s02_x <= cordic_s02_x_next;
-        cordic_s02_y <= cordic_s02_y_next;
-        cordic_s02_z <= cordic_s02_z_next;
+        cordic_s02_x <= cordic_s02_x_add(23 downto 1);
+        cordic_s02_y <= cordic_s02_y_add(23 downto 1);
+        cordic_s02_z <= cordic_s02_z_add(23 downto 1);
         cordic_s03_e <= cordic_s02_e;
         cordic_s03_err <= cordic_s02_err;
         cordic_s03_mode <= cordic_s02_mode;
         cordic_s03_ori <= cordic_s02_ori;
         cordic_s03_vld <= cordic_s02_vld;
-        cordic_s03_x <= cordic_s03_x_next;
-        cordic_s03_y <= cordic_s03_y_next;
-        cordic_s03_z <= cordic_s03_z_next;
+        cordic_s03_x <= cordic_s03_x_add(23 downto 1);
+        cordic_s03_y <= cordic_s03_y_add(23 downto 1);
+        cordic_s03_z <= cordic_s03_z_add(23 downto 1);
         cordic_s04_e <= cordic_s03_e;
         cordic_s04_err <= cordic_s03_err;
         cordic_s04_mode <= cordic_s03_mode;
         cordic_s04_ori <= cordic_s03_ori;
         cordic_s04_vld <= cordic_s03_vld;
-        cordic_s04_x <= cordic_s04_x_next;
-        cordic_s04_y <= cordic_s04_y_next;
-        cordic_s04_z <= cordic_s04_z_next;
+        cordic_s04_x <= cordic_s04_x_add(23 downto 1);
+        cordic_s04_y <= cordic_s04_y_add(23 downto 1);
+        cordic_s04_z <= cordic_s04_z_add(23 downto 1);
         cordic_s05_e <= cordic_s04_e;
         cordic_s05_err <= cordic_s04_err;
         cordic_s05_mode <= cordic_s04_mode;
         cordic_s05_ori <= cordic_s04_ori;
         cordic_s05_vld <= cordic_s04_vld;
-        cordic_s05_x <= cordic_s05_x_next;
-        cordic_s05_y <= cordic_s05_y_next;
-        cordic_s05_z <= cordic_s05_z_next;
+        cordic_s05_x <= cordic_s05_x_add(23 downto 1);
+        cordic_s05_y <= cordic_s05_y_add(23 downto 1);
+        cordic_s05_z <= cordic_s05_z_add(23 downto 1);
         cordic_s06_e <= cordic_s05_e;
         cordic_s06_err <= cordic_s05_err;
         cordic_s06_mode <= cordic_s05_mode;
         cordic_s06_ori <= cordic_s05_ori;
         cordic_s06_vld <= cordic_s05_vld;
-        cordic_s06_x <= cordic_s06_x_next;
-        cordic_s06_y <= cordic_s06_y_next;
-        cordic_s06_z <= cordic_s06_z_next;
+        cordic_s06_x <= cordic_s06_x_add(23 downto 1);
+        cordic_s06_y <= cordic_s06_y_add(23 downto 1);
+        cordic_s06_z <= cordic_s06_z_add(23 downto 1);
         cordic_s07_e <= cordic_s06_e;
         cordic_s07_err <= cordic_s06_err;
         cordic_s07_mode <= cordic_s06_mode;
         cordic_s07_ori <= cordic_s06_ori;
         cordic_s07_vld <= cordic_s06_vld;
-        cordic_s07_x <= cordic_s07_x_next;
-        cordic_s07_y <= cordic_s07_y_next;
-        cordic_s07_z <= cordic_s07_z_next;
+        cordic_s07_x <= cordic_s07_x_add(23 downto 1);
+        cordic_s07_y <= cordic_s07_y_add(23 downto 1);
+        cordic_s07_z <= cordic_s07_z_add(23 downto 1);
         cordic_s08_e <= cordic_s07_e;
         cordic_s08_err <= cordic_s07_err;
         cordic_s08_mode <= cordic_s07_mode;
         cordic_s08_ori <= cordic_s07_ori;
         cordic_s08_vld <= cordic_s07_vld;
-        cordic_s08_x <= cordic_s08_x_next;
-        cordic_s08_y <= cordic_s08_y_next;
-        cordic_s08_z <= cordic_s08_z_next;
+        cordic_s08_x <= cordic_s08_x_add(23 downto 1);
+        cordic_s08_y <= cordic_s08_y_add(23 downto 1);
+        cordic_s08_z <= cordic_s08_z_add(23 downto 1);
         cordic_s09_e <= cordic_s08_e;
         cordic_s09_err <= cordic_s08_err;
         cordic_s09_mode <= cordic_s08_mode;
         cordic_s09_ori <= cordic_s08_ori;
         cordic_s09_vld <= cordic_s08_vld;
-        cordic_s09_x <= cordic_s09_x_next;
-        cordic_s09_y <= cordic_s09_y_next;
-        cordic_s09_z <= cordic_s09_z_next;
+        cordic_s09_x <= cordic_s09_x_add(23 downto 1);
+        cordic_s09_y <= cordic_s09_y_add(23 downto 1);
+        cordic_s09_z <= cordic_s09_z_add(23 downto 1);
         cordic_s10_e <= cordic_s09_e;
         cordic_s10_err <= cordic_s09_err;
         cordic_s10_mode <= cordic_s09_mode;
         cordic_s10_ori <= cordic_s09_ori;
         cordic_s10_vld <= cordic_s09_vld;
-        cordic_s10_x <= cordic_s10_x_next;
-        cordic_s10_y <= cordic_s10_y_next;
-        cordic_s10_z <= cordic_s10_z_next;
+        cordic_s10_x <= cordic_s10_x_add(23 downto 1);
+        cordic_s10_y <= cordic_s10_y_add(23 downto 1);
+        cordic_s10_z <= cordic_s10_z_add(23 downto 1);
         cordic_s11_e <= cordic_s10_e;
         cordic_s11_err <= cordic_s10_err;
         cordic_s11_mode <= cordic_s10_mode;
         cordic_s11_ori <= cordic_s10_ori;
         cordic_s11_vld <= cordic_s10_vld;
-        cordic_s11_x <= cordic_s11_x_next;
-        cordic_s11_y <= cordic_s11_y_next;
-        cordic_s11_z <= cordic_s11_z_next;
+        cordic_s11_x <= cordic_s11_x_add(23 downto 1);
+        cordic_s11_y <= cordic_s11_y_add(23 downto 1);
+        cordic_s11_z <= cordic_s11_z_add(23 downto 1);
         cordic_s12_e <= cordic_s11_e;
         cordic_s12_err <= cordic_s11_err;
         cordic_s12_mode <= cordic_s11_mode;
         cordic_s12_ori <= cordic_s11_ori;
         cordic_s12_vld <= cordic_s11_vld;
-        cordic_s12_x <= cordic_s12_x_next;
-        cordic_s12_y <= cordic_s12_y_next;
-        cordic_s12_z <= cordic_s12_z_next;
+        cordic_s12_x <= cordic_s12_x_add(23 downto 1);
+        cordic_s12_y <= cordic_s12_y_add(23 downto 1);
+        cordic_s12_z <= cordic_s12_z_add(23 downto 1);
         cordic_s13_e <= cordic_s12_e;
         cordic_s13_err <= cordic_s12_err;
         cordic_s13_mode <= cordic_s12_mode;
         cordic_s13_ori <= cordic_s12_ori;
         cordic_s13_vld <= cordic_s12_vld;
-        cordic_s13_x <= cordic_s13_x_next;
-        cordic_s13_y <= cordic_s13_y_next;
-        cordic_s13_z <= cordic_s13_z_next;
+        cordic_s13_x <= cordic_s13_x_add(23 downto 1);
+        cordic_s13_y <= cordic_s13_y_add(23 downto 1);
+        cordic_s13_z <= cordic_s13_z_add(23 downto 1);
         cordic_s14_e <= cordic_s13_e;
         cordic_s14_err <= cordic_s13_err;
         cordic_s14_mode <= cordic_s13_mode;
         cordic_s14_ori <= cordic_s13_ori;
         cordic_s14_vld <= cordic_s13_vld;
-        cordic_s14_x <= cordic_s14_x_next;
-        cordic_s14_y <= cordic_s14_y_next;
-        cordic_s14_z <= cordic_s14_z_next;
+        cordic_s14_x <= cordic_s14_x_add(23 downto 1);
+        cordic_s14_y <= cordic_s14_y_add(23 downto 1);
+        cordic_s14_z <= cordic_s14_z_add(23 downto 1);
         cordic_s15_e <= cordic_s14_e;
         cordic_s15_err <= cordic_s14_err;
         cordic_s15_mode <= cordic_s14_mode;
         cordic_s15_ori <= cordic_s14_ori;
         cordic_s15_vld <= cordic_s14_vld;
-        cordic_s15_x <= cordic_s15_x_next;
-        cordic_s15_y <= cordic_s15_y_next;
-        cordic_s15_z <= cordic_s15_z_next;
+        cordic_s15_x <= cordic_s15_x_add(23 downto 1);
+        cordic_s15_y <= cordic_s15_y_add(23 downto 1);
+        cordic_s15_z <= cordic_s15_z_add(23 downto 1);
         cordic_s16_e <= cordic_s15_e;
         cordic_s16_err <= cordic_s15_err;
         cordic_s16_mode <= cordic_s15_mode;
         cordic_s16_ori <= cordic_s15_ori;
         cordic_s16_vld <= cordic_s15_vld;
-        cordic_s16_x <= cordic_s16_x_next;
-        cordic_s16_y <= cordic_s16_y_next;
-        cordic_s16_z <= cordic_s16_z_next;
+        cordic_s16_x <= cordic_s16_x_add(23 downto 1);
+        cordic_s16_y <= cordic_s16_y_add(23 downto 1);
+        cordic_s16_z <= cordic_s16_z_add(23 downto 1);
         cordic_s17_e <= cordic_s16_e;
         cordic_s17_err <= cordic_s16_err;
         cordic_s17_mode <= cordic_s16_mode;
         cordic_s17_ori <= cordic_s16_ori;
         cordic_s17_vld <= cordic_s16_vld;
-        cordic_s17_x <= cordic_s17_x_next;
-        cordic_s17_y <= cordic_s17_y_next;
-        cordic_s17_z <= cordic_s17_z_next;
+        cordic_s17_x <= cordic_s17_x_add(23 downto 1);
+        cordic_s17_y <= cordic_s17_y_add(23 downto 1);
+        cordic_s17_z <= cordic_s17_z_add(23 downto 1);
         cordic_s18_e <= cordic_s17_e;
         cordic_s18_err <= cordic_s17_err;
         cordic_s18_mode <= cordic_s17_mode;
         cordic_s18_ori <= cordic_s17_ori;
         cordic_s18_vld <= cordic_s17_vld;
-        cordic_s18_x <= cordic_s18_x_next;
-        cordic_s18_y <= cordic_s18_y_next;
-        cordic_s18_z <= cordic_s18_z_next;
-        cordic_scl_e <= cordic_scl_er;
+        cordic_s18_x <= cordic_s18_x_add(23 downto 1);
+        cordic_s18_y <= cordic_s18_y_add(23 downto 1);
+        cordic_s18_z <= cordic_s18_z_add(23 downto 1);
+        cordic_scl_e <= cordic_scl_e_next;
         cordic_scl_err <= cordic_msr_err;
         cordic_scl_mode <= cordic_msr_mode;
         cordic_scl_ori <= cordic_msr_ori;
         cordic_scl_vld <= cordic_msr_vld;
-        cordic_scl_x <= cordic_scl_x_next;
-        cordic_scl_y <= cordic_scl_y_next;
+        cordic_scl_x <= cordic_scl_x_add(18 downto 1);
+        cordic_scl_y <= cordic_scl_y_add(18 downto 1);
         cordic_scl_z <= cordic_scl_z_next;
+        r34 <= t394;
       end if;
     end if;
   end process;
