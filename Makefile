@@ -94,11 +94,12 @@ bench: $(STAMP)
 report: $(STAMP)
 	$(BIN)/python -m ikcordic.tools.report -o docs/figures $(REPORT_ARGS)
 
-# Bus fuzzing on Verilator: FUZZ_N transactions (default 10000, about a minute), FUZZ_SEED
+# Bus fuzzing on Verilator: FUZZ_N transactions (default 10000, about a minute) on the native
+# bus and on each wrapper (AXI4-Lite, Wishbone; FUZZ_STD_N overrides theirs), FUZZ_SEED
 # (default 1) reproduces a run; a failure prints both. FUZZ_SIM=icarus|ghdl for another simulator.
 fuzz: $(STAMP) simulators
 	FUZZ_LONG=1 FUZZ_N=$${FUZZ_N:-10000} FUZZ_SEED=$${FUZZ_SEED:-1} \
-	  $(BIN)/python -m pytest -q sim/test_fuzz.py -k test_fuzz_long -rA
+	  $(BIN)/python -m pytest -q -n $(JOBS) sim/test_fuzz.py -k "test_fuzz_long or test_fuzz_std_long" -rA
 
 # The accuracy contract (hdl/ikcordic/contract.py): its tables in docs/cordic.md and README.md
 # are the regression reference of tests/test_contract.py (a few seconds).

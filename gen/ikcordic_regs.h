@@ -35,6 +35,8 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_STATUS 0x005u  /* ro bits */
 #define IKC_ERR_CODE 0x006u  /* ro uint16 */
 #define IKC_CYCLES 0x007u  /* ro uint16 */
+#define IKC_IRQ_ENABLE 0x008u  /* rw bits */
+#define IKC_IRQ_PENDING 0x009u  /* rw1c bits */
 #define IKC_POSE_PX 0x010u  /* rw Q3.12 */
 #define IKC_POSE_PY 0x011u  /* rw Q3.12 */
 #define IKC_POSE_PZ 0x012u  /* rw Q3.12 */
@@ -218,6 +220,8 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_STATUS_BUS_ERR (1u << 7)
 #define IKC_CONTROL_START (1u << 0)
 #define IKC_CONTROL_CLEAR (1u << 1)
+#define IKC_IRQ_DONE (1u << 0)
+#define IKC_IRQ_ERR (1u << 1)
 #define IKC_ERRCODE_NONE 0u
 #define IKC_ERRCODE_UNREACHABLE_POSE 1u
 #define IKC_ERRCODE_INTERNAL 2u

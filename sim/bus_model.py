@@ -10,6 +10,10 @@ Time is counted in rising clock edges. ``at(r)`` gives the state a bus read samp
 edge on which an err stops the CM), with CYCLES counting ``r - k`` meanwhile; what it ends
 with comes from the bit-exact model (:class:`ikcordic.ik.solvers.FixedSolver` through
 the data-flow graph) and the CM's rules (:func:`ikcordic.coproc.outcome.outcome`).
+The interrupt: the End or Err of a computation that ends at edge ``end`` sets its IRQ_PENDING
+bit at edge ``end + 1``; a write of 1 at edge ``e`` clears what was set before ``e``; ``irq``
+is the OR of the enabled pending bits. ``refused`` tells whether the last access set BUS_ERR
+(what the AXI4-Lite and Wishbone wrappers answer with an error response).
 
 Also here: :class:`OutputWatch`, the every-cycle X/U monitor of the output ports.
 """
@@ -29,6 +33,7 @@ from ikcordic.coproc.regmap import (
     TERM_BASE,
     VALUE_BASE,
     ControlBit,
+    IrqBit,
     Reg,
     StatusBit,
     version_word,
@@ -69,6 +74,9 @@ class BusModel:
     latched_before: dict = field(default_factory=dict)
     latch_edge: int = -1
     trace: dict = field(default_factory=dict)
+    irq_enable: int = 0
+    pending: dict = field(default_factory=dict)   # IrqBit -> edges it was set at, not cleared
+    refused: bool = False                         # the last access set BUS_ERR
 
     def __post_init__(self):
         self.width = self.top.cfg.width
@@ -76,8 +84,8 @@ class BusModel:
         self.bus_mask = (1 << self.top.regmap.bus_width) - 1
         self.reset()
         rm = self.top.regmap
-        self.readable = {r.addr for r in rm.registers if r.access != "wo"}
-        self.writable = {r.addr for r in rm.registers if r.access == "rw"}
+        self.readable = {r.addr for r in rm.registers if r.readable}
+        self.inputs = {r.addr for r in rm.registers if r.access == "rw"} - {Reg.IRQ_ENABLE}
         # debug registers: address -> the value it reads
         self.debug = {r.addr: r.name[len("VALUE_"):].lower() for r in rm.registers
                       if r.name.startswith("VALUE_")}
@@ -103,6 +111,8 @@ class BusModel:
         self.latched = dict(self.host)
         self.latched_before = dict(self.host)
         self.latch_edge = -1
+        self.irq_enable = 0
+        self.pending = {b: [] for b in IrqBit}
 
     def _settle(self, r: int):
         """Apply a computation that has ended before the state edge ``r`` reads."""
@@ -114,7 +124,18 @@ class BusModel:
             for v, code in self.run.values.items():
                 if stop is None or self.write_cycle[v] <= stop:
                     self.trace[v] = code
+            event = IrqBit.DONE if self.last.status & bit("DONE") else IrqBit.ERR
+            self.pending[event].append(self.run.end + 1)
             self.run = None
+
+    def irq_pending(self, r: int) -> int:
+        """IRQ_PENDING as a read at edge r sees it."""
+        self._settle(r)
+        return sum(b.mask for b, edges in self.pending.items() if any(e < r for e in edges))
+
+    def irq(self, r: int) -> int:
+        """The irq line after edge r - 1."""
+        return int(bool(self.irq_pending(r) & self.irq_enable))
 
     def busy(self, r: int) -> bool:
         self._settle(r)
@@ -133,11 +154,11 @@ class BusModel:
         return s | (self.last.status if self.last else 0)
 
     # --- events at an edge ------------------------------------------------------------------
-    def start(self, k: int):
-        """A Start request (pin edge or CONTROL.START) at edge k."""
+    def start(self, k: int) -> bool:
+        """A Start request (pin edge or CONTROL.START) at edge k; False: refused (busy)."""
         if self.busy(k) or (self.run is not None and self.run.start == k):
             self.bus_err = 1
-            return
+            return False
         codes = {n: self.host[n] for n in INPUTS}
         key = tuple(codes.values())
         if key not in self.computations:
@@ -148,11 +169,14 @@ class BusModel:
         out, values = self.computations[key]
         self.run = _Run(k, k + out.cycles - 1, out, values)
         self.latched_before, self.latched, self.latch_edge = self.latched, codes, k
+        return True
 
-    def read(self, r: int, addr: int) -> int | None:
-        """Expected read data at edge r (None: not predicted, a debug register)."""
+    def read(self, r: int, addr: int, refuse: bool = False) -> int | None:
+        """Expected read data at edge r (None: not predicted, a debug register). ``refuse``:
+        a bus adapter refused the access."""
         self._settle(r)
-        if addr not in self.readable:
+        self.refused = refuse or addr not in self.readable
+        if self.refused:
             self.bus_err = 1
             return 0
         if addr in self.consts:
@@ -161,6 +185,10 @@ class BusModel:
             return self.status(r)
         if addr == Reg.ERR_CODE:
             return 0 if self.busy(r) or self.last is None else self.last.err_code
+        if addr == Reg.IRQ_ENABLE:
+            return self.irq_enable
+        if addr == Reg.IRQ_PENDING:
+            return self.irq_pending(r)
         if addr == Reg.CYCLES:
             if self.busy(r):
                 return r - self.run.start
@@ -186,10 +214,21 @@ class BusModel:
         code = self.trace[value]
         return None if code is None else code & self.mask
 
-    def write(self, e: int, addr: int, data: int):
-        """A write access at edge e (after a Start at the same edge, which it cannot affect)."""
+    def write(self, e: int, addr: int, data: int, refuse: bool = False):
+        """A write access at edge e (after a Start at the same edge, which it cannot affect).
+        ``refuse``: a bus adapter refused it (missing byte lanes)."""
         data &= self.bus_mask
-        if addr in self.writable:
+        self._settle(e)
+        self.refused = False
+        if refuse:
+            self.refused, self.bus_err = True, 1
+        elif addr == Reg.IRQ_ENABLE:
+            self.irq_enable = data & ((1 << len(IrqBit)) - 1)
+        elif addr == Reg.IRQ_PENDING:
+            for b in IrqBit:
+                if data & b.mask:
+                    self.pending[b] = [s for s in self.pending[b] if s >= e]
+        elif addr in self.inputs:
             v = data & self.mask
             v -= (1 << self.width) if v >> (self.width - 1) else 0
             names = POSE_INPUTS if addr < CURRENT_BASE else CURRENT_INPUTS
@@ -199,21 +238,23 @@ class BusModel:
             if data & ControlBit.CLEAR.mask:
                 self.bus_err = 0
             if data & ControlBit.START.mask:
-                self.start(e)        # Start while busy sets BUS_ERR after CLEAR: it wins
+                # Start while busy sets BUS_ERR after CLEAR: it wins
+                self.refused = not self.start(e)
         else:
-            self.bus_err = 1
+            self.refused, self.bus_err = True, 1
 
 
 class OutputWatch:
     """Every output port, every cycle: only 0 and 1 (no X/Z from Icarus or Verilator, no
     U/X/Z from GHDL). Started after the first reset release."""
 
-    PORTS = ("gdb_r", "hold", "done", "err")
+    PORTS = ("gdb_r", "hold", "done", "err", "irq")
 
-    def __init__(self, dut):
+    def __init__(self, dut, ports=None):
         import cocotb
 
         self.dut, self.bad, self.cycles = dut, [], 0
+        self.ports = ports or self.PORTS
         cocotb.start_soon(self._run())
 
     async def _run(self):
@@ -223,7 +264,7 @@ class OutputWatch:
             await RisingEdge(self.dut.clk)
             await ReadOnly()
             self.cycles += 1
-            for name in self.PORTS:
+            for name in self.ports:
                 v = raw_bits(getattr(self.dut, name))
                 if set(v) - {"0", "1"} and len(self.bad) < 5:
                     self.bad.append(f"cycle {self.cycles}: {name} = {v}")

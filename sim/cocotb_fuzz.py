@@ -7,7 +7,9 @@ busy), waits for End/Err, idle stretches, resets at random moments (also mid-com
 and whole valid poses now and then so that computations also succeed. Every read, the End
 and Err lines after every transaction and the edge on which a computation ends are checked
 against `bus_model.BusModel` (STATUS/ERR_CODE/CYCLES, joints, the VALUE_*/TERM_* debug
-registers when idle, the CM's state machine, results from the bit-exact model); `hold` is checked on every access and every output port on
+registers when idle, the CM's state machine, results from the bit-exact model,
+IRQ_ENABLE/IRQ_PENDING and the irq line); `hold` is checked on every access and every output
+port on
 every cycle for X/U.
 
 ``FUZZ_SEED`` and ``FUZZ_N`` (transactions) reproduce a run; the seed is in the failure message.
@@ -38,11 +40,9 @@ ROBOT = Robot.load("paper")
 PERIOD_NS = 10
 
 
-class BusFuzz:
-    """Random transactions against the RTL, each checked against :class:`BusModel`."""
-
-    KINDS = ("read", "write", "control", "pin", "wait", "idle", "pose", "reset")
-    WEIGHTS = (0.38, 0.23, 0.1, 0.06, 0.1, 0.07, 0.03, 0.03)
+class RandomTraffic:
+    """What the bus fuzzers share: the model, random addresses and data, a few valid poses,
+    the error list. ``drv`` (set by a subclass) has ``edge`` and ``tick``."""
 
     def __init__(self, dut, cfg, rng, sabotage=False, trace=False):
         self.dut, self.rng, self.sabotage, self.trace = dut, rng, sabotage, trace
@@ -54,8 +54,6 @@ class BusFuzz:
         self.bw = regmap.bus_width
         self.errors, self.counts, self.t = [], {}, 0
         self.debug_checked = 0      # VALUE_*/TERM_* reads the model predicted
-        self.drv = HostBus(dut, cfg.width, period_ns=PERIOD_NS)
-        dut.rst.value = 0
         # A few valid poses (codes), written whole now and then so that computations succeed.
         q = rng.uniform(-np.pi, np.pi, (32, 6))
         p, R = fk(ROBOT, q)
@@ -70,6 +68,12 @@ class BusFuzz:
         if self.trace:
             self.dut._log.info(fmt, *args)
 
+    def sabotage_start(self, addr, data):
+        """With ``sabotage``: a wrong expectation for a computation just started."""
+        if (self.sabotage and addr == Reg.CONTROL and data & ControlBit.START.mask
+                and self.model.run is not None):
+            self.model.run.out.status ^= StatusBit.DONE.mask
+
     async def reset(self, cycles):
         await FallingEdge(self.dut.clk)
         self.dut.rst.value = 1
@@ -78,6 +82,24 @@ class BusFuzz:
         await FallingEdge(self.dut.clk)
         self.dut.rst.value = 0
         self.model.reset()
+
+    def pose_writes(self):
+        """(address, code) of a whole valid pose and current joints."""
+        row = self.good[int(self.rng.integers(0, len(self.good)))]
+        return [((POSE_BASE + i) if i < 12 else (CURRENT_BASE + i - 12), c & ((1 << self.bw) - 1))
+                for i, c in enumerate(row)]
+
+    def finish(self, what, seed, n, watch):
+        """Log the run and fail with the seed on any error."""
+        ends = {}
+        for out, _ in self.model.computations.values():
+            k = "done" if out.joints is not None else f"err {out.err_code:#x}"
+            ends[k] = ends.get(k, 0) + 1
+        self.dut._log.info("fuzz %s seed %d: %d transactions, %d edges, %s; distinct "
+                           "computations: %s; %d VALUE_*/TERM_* reads checked", what, seed,
+                           self.t, self.drv.edge, self.counts, ends, self.debug_checked)
+        errors = self.errors + watch.bad
+        assert not errors, f"FUZZ_SEED={seed} FUZZ_N={n}:\n" + "\n".join(errors)
 
     def rand_addr(self):
         r = self.rng.random()
@@ -95,6 +117,18 @@ class BusFuzz:
             return int(self.rng.choice([0, 1, 2, 3, 0x8000, 0x7FFF, 0xFFFF]))
         return int(self.rng.integers(0, 1 << bw))
 
+
+class BusFuzz(RandomTraffic):
+    """Random transactions against the RTL, each checked against :class:`BusModel`."""
+
+    KINDS = ("read", "write", "control", "pin", "wait", "idle", "pose", "reset")
+    WEIGHTS = (0.38, 0.23, 0.1, 0.06, 0.1, 0.07, 0.03, 0.03)
+
+    def __init__(self, dut, cfg, rng, sabotage=False, trace=False):
+        super().__init__(dut, cfg, rng, sabotage, trace)
+        self.drv = HostBus(dut, cfg.width, period_ns=PERIOD_NS)
+        dut.rst.value = 0
+
     async def read(self, addr, ws):
         e, v = await self.drv.access(addr, False, 0, wait_states=ws, idle=False,
                                      check=self.check)
@@ -111,9 +145,7 @@ class BusFuzz:
         model = self.model
         model.write(e, addr, data)
         self.log("edge %d: write 0x%03X <- 0x%X (run %s)", e, addr, data, model.run)
-        if (self.sabotage and addr == Reg.CONTROL and data & ControlBit.START.mask
-                and model.run is not None):
-            model.run.out.status ^= StatusBit.DONE.mask      # a wrong expectation
+        self.sabotage_start(addr, data)
 
     async def pin(self):
         """A Start on the pin, held high for a few cycles: one Start only."""
@@ -146,12 +178,11 @@ class BusFuzz:
 
     async def pose(self):
         """A whole valid pose and current joints (the computation after it succeeds)."""
-        row = self.good[int(self.rng.integers(0, len(self.good)))]
-        for i, c in enumerate(row):
+        writes = self.pose_writes()
+        for addr, c in writes:
             await FallingEdge(self.dut.clk)
-            addr = (POSE_BASE + i) if i < 12 else (CURRENT_BASE + i - 12)
-            await self.write(addr, c & ((1 << self.bw) - 1), int(self.rng.integers(0, 3)))
-        self.t += len(row) - 1
+            await self.write(addr, c, int(self.rng.integers(0, 3)))
+        self.t += len(writes) - 1
 
     async def step(self):
         """One random transaction, then End/Err checked against the model."""
@@ -180,9 +211,10 @@ class BusFuzz:
             await self.reset(int(rng.integers(1, 4)))
         await ReadOnly()
         done, err = self.model.lines(self.drv.edge + 1)
-        self.check((raw_bits(dut.done), raw_bits(dut.err)) == (str(done), str(err)),
-                   f"after {kind}: End/Err = {raw_bits(dut.done)}/{raw_bits(dut.err)}, "
-                   f"model {done}/{err}")
+        irq = self.model.irq(self.drv.edge + 1)
+        got = (raw_bits(dut.done), raw_bits(dut.err), raw_bits(dut.irq))
+        self.check(got == (str(done), str(err), str(irq)),
+                   f"after {kind}: End/Err/irq = {'/'.join(got)}, model {done}/{err}/{irq}")
         self.t += 1
 
 
@@ -199,12 +231,4 @@ async def fuzz_bus(dut):
     watch = OutputWatch(dut)
     while fz.t < n and not fz.errors:
         await fz.step()
-    errors = fz.errors + watch.bad
-    ends = {}
-    for out, _ in fz.model.computations.values():
-        k = "done" if out.joints is not None else f"err {out.err_code:#x}"
-        ends[k] = ends.get(k, 0) + 1
-    dut._log.info("fuzz seed %d: %d transactions, %d edges, %s; distinct computations: %s; "
-                  "%d VALUE_*/TERM_* reads checked", seed, fz.t, fz.drv.edge, fz.counts, ends,
-                  fz.debug_checked)
-    assert not errors, f"FUZZ_SEED={seed} FUZZ_N={n}:\n" + "\n".join(errors)
+    fz.finish("native", seed, n, watch)

@@ -53,6 +53,20 @@ def test_rtl_output_is_byte_identical_to_fixed(tmp_path, sim, follow, monkeypatc
     assert text.count("\n") == n + 1
 
 
+@pytest.mark.parametrize("sim", harness.SIMULATORS)
+@pytest.mark.parametrize("bus", ["axil", "wb"])
+def test_rtl_over_a_wrapper_is_byte_identical_to_fixed(tmp_path, bus, sim, monkeypatch):
+    """--bus axil / wb: the same poses through the AXI4-Lite or Wishbone wrapper, driven by
+    cocotbext-axi / cocotbext-wishbone, give the same bytes as the bit-exact model."""
+    monkeypatch.setenv("IKCORDIC_CACHE", str(harness.BUILD_ROOT / "cli-cache"))
+    mixed_poses(tmp_path / "in.csv", np.random.default_rng(5))
+    assert main(["ik", "--model", "fixed", "-q", "-o", str(tmp_path / "fixed.csv"),
+                 str(tmp_path / "in.csv")]) == 0
+    assert main(["ik", "--model", "rtl", "--sim", sim, "--bus", bus, "-q",
+                 "-o", str(tmp_path / "rtl.csv"), str(tmp_path / "in.csv")]) == 0
+    assert (tmp_path / "rtl.csv").read_bytes() == (tmp_path / "fixed.csv").read_bytes()
+
+
 def test_missing_simulator_is_a_clear_error(tmp_path, monkeypatch, capsys):
     mixed_poses(tmp_path / "in.csv", np.random.default_rng(1))
     monkeypatch.setenv("PATH", str(tmp_path))     # no iverilog on PATH

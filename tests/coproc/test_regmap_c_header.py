@@ -37,6 +37,27 @@ def test_readme_example_compiles_against_the_generated_header(tmp_path):
     assert subprocess.run([str(exe)]).returncode == 0
 
 
+def test_readme_interrupt_example_compiles_and_acknowledges(tmp_path):
+    """The interrupt-driven variant: the handler clears what is pending (write 1), the
+    finish step reads the joints after DONE and the error code after ERR."""
+    blocks = re.findall(r"```c\n(.*?)```", (REPO / "README.md").read_text(), re.S)
+    assert len(blocks) >= 2, "README has no interrupt-driven C example"
+    static_regs = "static uint16_t regs[512];\n#define IKC_BASE regs\n"
+    body = blocks[0].replace('#include "ikcordic_regs.h"',
+                             '#include "ikcordic_regs.h"\n' + static_regs, 1) + blocks[1]
+    body += ("\nint main(void) { double j[6]; (void)ikc_solve;\n"
+             "  ikc_start();\n"
+             "  if (regs[IKC_CONTROL] != IKC_CONTROL_START || regs[IKC_IRQ_ENABLE] != 3) return 1;\n"
+             "  regs[IKC_IRQ_PENDING] = IKC_IRQ_DONE; regs[IKC_JOINT_Q1] = 4096;\n"
+             "  ikc_irq_handler();\n"
+             "  if (ikc_finish(j) != 0 || j[0] != 1.0) return 2;\n"
+             "  ikc_start(); regs[IKC_IRQ_PENDING] = IKC_IRQ_ERR; regs[IKC_ERR_CODE] = 3;\n"
+             "  ikc_irq_handler();\n"
+             "  return ikc_finish(j) == -3 ? 0 : 3; }\n")
+    exe = _compile(tmp_path, body)
+    assert subprocess.run([str(exe)]).returncode == 0
+
+
 def test_header_conversion_matches_the_python_rounding(tmp_path):
     import numpy as np
 

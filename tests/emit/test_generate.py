@@ -33,12 +33,12 @@ def ghdl():
     _require_ghdl()
 
 
-FAST_FILES = ["MANIFEST", "ikcordic.core", "ikcordic.ucf", "ikcordic_regs.h", "ranges.json",
-              "regmap.json",
-              "regmap.md", "verilog/arith.v", "verilog/cordic.v", "verilog/ikcordic_top.v",
-              "vhdl/arith.vhd", "vhdl/cordic.vhd", "vhdl/ikcordic_top.vhd"]
-SYNTH_FILES = ["synth/arith.json", "synth/arith.txt", "synth/cordic.json", "synth/cordic.txt",
-               "synth/ikcordic_top.json", "synth/ikcordic_top.txt", "synth/summary.txt"]
+FAST_FILES = sorted(["MANIFEST", "ikcordic.core", "ikcordic.ucf", "ikcordic_axil.ucf",
+                     "ikcordic_wb.ucf", "ikcordic_regs.h", "ranges.json", "regmap.json",
+                     "regmap.md", *(f"verilog/{c}.v" for c in gen.CORES),
+                     *(f"vhdl/{c}.vhd" for c in gen.CORES)])
+SYNTH_FILES = sorted([*(f"synth/{c}.{ext}" for c in gen.CORES for ext in ("json", "txt")),
+                      "synth/summary.txt"])
 
 
 def _parse(*argv):

@@ -21,6 +21,7 @@ from ikcordic.coproc.regmap import (
     ID_MAGIC,
     VALUE_BASE,
     ControlBit,
+    IrqBit,
     Reg,
     StatusBit,
     version_word,
@@ -50,6 +51,11 @@ class IO:
     err_code: Signal = field(default_factory=lambda: Signal(16, name="err_code"))
     cycles: Signal = field(default_factory=lambda: Signal(16, name="cycles"))
     write_start: Signal = field(default_factory=lambda: Signal(name="write_start"))
+    # the last access was refused (it set BUS_ERR): a bus adapter's error response
+    fault: Signal = field(default_factory=lambda: Signal(name="bus_fault"))
+    irq_enable: Signal = field(default_factory=lambda: Signal(len(IrqBit), name="irq_enable"))
+    irq_pending: Signal = field(default_factory=lambda: Signal(len(IrqBit), name="irq_pending"))
+    irq_clear: Signal = field(default_factory=lambda: Signal(len(IrqBit), name="irq_clear"))
     flags: dict = field(init=False)
 
     @classmethod
@@ -84,7 +90,8 @@ def _sources(top, io) -> dict:
            Reg.CONFIG.name: Const((cfg.width << 8) | cfg.frac, 16),
            Reg.ROBOT_CRC.name: Const(top.robot.constants_checksum(), 16),
            Reg.STATUS.name: status, Reg.ERR_CODE.name: io.err_code,
-           Reg.CYCLES.name: io.cycles}
+           Reg.CYCLES.name: io.cycles, Reg.IRQ_ENABLE.name: io.irq_enable,
+           Reg.IRQ_PENDING.name: io.irq_pending}
     src.update({f"POSE_{n.upper()}": io.host[n] for n in POSE_INPUTS})
     src.update({f"CURRENT_Q{i + 1}": io.host[n] for i, n in enumerate(CURRENT_INPUTS)})
     src.update({f"JOINT_Q{i + 1}": j for i, j in enumerate(io.joints)})
@@ -109,8 +116,12 @@ def _trace_reads(top) -> dict[int, int]:
     return reads
 
 
-def add_host_bus(m, top, io, start_req) -> None:
-    """The host bus (GAB/GDB, cs/rd/wr, hold) decoding the register map."""
+def add_host_bus(m, top, io, start_req, refuse=None) -> None:
+    """The host bus (GAB/GDB, cs/rd/wr, hold) decoding the register map. ``refuse`` (a bus
+    adapter's input, sampled with the access): refuse this access as the map refuses misuse
+    (no effect, a read returns 0, BUS_ERR). ``io.fault`` tells, once ``hold`` is low, whether
+    the access was refused."""
+    refuse = Const(0) if refuse is None else refuse
     strobe = top.cs & (top.rd | top.wr)
     acked, first = Signal(name="bus_acked"), Signal(name="bus_first")
     m.d.sync += acked.eq(strobe)
@@ -121,8 +132,10 @@ def add_host_bus(m, top, io, start_req) -> None:
     registers = top.regmap.registers
     trace_reads = _trace_reads(top)
     readable = {r.addr: src[r.name] for r in registers
-                if r.access in ("ro", "rw") and r.addr not in trace_reads}
+                if r.readable and r.addr not in trace_reads}
     writable = {r.addr: src[r.name] for r in registers if r.access == "rw"}
+    clears = {r.addr: {Reg.IRQ_PENDING.name: io.irq_clear}[r.name]
+              for r in registers if r.access == "rw1c"}
 
     # The trace banks, read at one row (the OR: a bank's rows of other banks stay 0).
     bw = top.regmap.bus_width
@@ -139,7 +152,11 @@ def add_host_bus(m, top, io, start_req) -> None:
         trace_data = trace_data | rp.data
     m.d.comb += top.gdb_r.eq(Mux(from_trace, trace_data, gdb_reg))
 
-    with m.If(first & top.rd):
+    with m.If(first):
+        m.d.sync += io.fault.eq(0)
+    with m.If(first & refuse):
+        m.d.sync += [gdb_reg.eq(0), from_trace.eq(0), io.bus_err.eq(1), io.fault.eq(1)]
+    with m.If(first & top.rd & ~refuse):
         m.d.sync += from_trace.eq(0)
         with m.Switch(top.gab):
             for addr, v in readable.items():
@@ -155,21 +172,26 @@ def add_host_bus(m, top, io, start_req) -> None:
                         m.d.comb += [ram_en.eq(1), ram_addr.eq(row)]
                         m.d.sync += from_trace.eq(1)
             with m.Default():
-                m.d.sync += [gdb_reg.eq(0), io.bus_err.eq(1)]
-    with m.If(first & top.wr & ~top.rd):
+                m.d.sync += [gdb_reg.eq(0), io.bus_err.eq(1), io.fault.eq(1)]
+    with m.If(first & top.wr & ~top.rd & ~refuse):
         with m.Switch(top.gab):
             for addr, reg in writable.items():
                 with m.Case(addr):
                     m.d.sync += reg.eq(top.gdb_w[:io.width])
+            for addr, clear in clears.items():
+                with m.Case(addr):
+                    m.d.comb += clear.eq(top.gdb_w[:len(clear)])
             with m.Case(Reg.CONTROL):
                 m.d.comb += io.write_start.eq(top.gdb_w[ControlBit.START])
                 with m.If(top.gdb_w[ControlBit.CLEAR]):
                     m.d.sync += io.bus_err.eq(0)
             with m.Default():
-                m.d.sync += io.bus_err.eq(1)
+                m.d.sync += [io.bus_err.eq(1), io.fault.eq(1)]
     # Start while busy is ignored and flagged (after the bus writes, so it wins).
     with m.If(start_req & io.busy):
         m.d.sync += io.bus_err.eq(1)
+    with m.If(io.write_start & io.busy):
+        m.d.sync += io.fault.eq(1)
 
 
 def mux_tree(values, sel, width):

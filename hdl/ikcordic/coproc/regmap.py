@@ -4,6 +4,8 @@ testbench, the docs (`gen/regmap.md`), `gen/regmap.json` and the C header all co
 Word addresses on the host bus (GAB); data (GDB) is ``bus_width`` = max(16, width) bits.
 Fixed-point registers hold two's complement codes in the configuration's format (Q3.12 by
 default: metres for positions, radians for angles, plain numbers for rotation entries).
+On the AXI4-Lite and Wishbone wrappers (``coproc.bridge``) a register is one 32-bit word:
+its bits in the low bits, fixed-point registers sign-extended (:attr:`Register.signed`).
 """
 
 from __future__ import annotations
@@ -18,8 +20,8 @@ from ikcordic.ik.schedule import Schedule
 from ikcordic.ik.solvers import ORTHO_TOL_LSB
 from ikcordic.model.float_ik import Status
 
-__all__ = ["Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "ErrCode", "STATUS_BITS",
-           "CONTROL_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
+__all__ = ["Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
+           "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
            "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
            "build_register_map"]
 
@@ -42,6 +44,8 @@ class Reg(enum.IntEnum):
     STATUS = 0x05
     ERR_CODE = 0x06
     CYCLES = 0x07
+    IRQ_ENABLE = 0x08
+    IRQ_PENDING = 0x09
 
 
 POSE_BASE, CURRENT_BASE, RESULT_BASE, TERM_BASE, VALUE_BASE = 0x10, 0x1C, 0x30, 0x40, 0x100
@@ -73,6 +77,12 @@ class ControlBit(_Bit):
     CLEAR = 1
 
 
+class IrqBit(_Bit):
+    """IRQ_ENABLE and IRQ_PENDING bits: the events that can raise ``irq``."""
+    DONE = 0
+    ERR = 1
+
+
 class ErrCode(enum.IntEnum):
     """ERR_CODE values; NODE_ERR_BASE + k is "node k of the IK data flow raised err"."""
     NONE = 0
@@ -93,7 +103,9 @@ _STATUS_DOCS = {
     StatusBit.INVALID: ("the rotation part is not a rotation (|n.n-1|, |o.o-1|, |n.o| or a "
                         "component of |a - n x o| above the pose-check tolerance, "
                         f"{ORTHO_TOL_LSB} LSB): Err, no joints written"),
-    StatusBit.BUS_ERR: ("sticky: a write to a read-only/undefined address, or Start while busy; "
+    StatusBit.BUS_ERR: ("sticky: a bus access the map refuses (read of an undefined or "
+                        "write-only address, write to a read-only or undefined one, a write "
+                        "with missing byte lanes on AXI4-Lite/Wishbone) or Start while busy; "
                         "cleared by CONTROL.CLEAR"),
 }
 #: STATUS bits for the documents: name -> (bit, meaning).
@@ -103,6 +115,11 @@ CONTROL_BITS = {
     "START": (ControlBit.START.value, "start a computation on the pose and current joints "
                                       "written so far"),
     "CLEAR": (ControlBit.CLEAR.value, "clear STATUS.BUS_ERR"),
+}
+#: IRQ bits for the documents.
+IRQ_BITS = {
+    "DONE": (IrqBit.DONE.value, "a computation ended normally (End rose)"),
+    "ERR": (IrqBit.ERR.value, "a computation ended with an error (Err rose)"),
 }
 _ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
              ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose"}
@@ -170,6 +187,10 @@ MISUSE = [
      f"{ORTHO_TOL_LSB} LSB per residual, decided at the end of the computation; a pose that "
      "makes a core raise err first ends with that error instead), no joints written"),
     ("current joint beyond pi (+ 2 LSB) in magnitude", "Err with the code of the CORDIC node that saw it"),
+    ("AXI4-Lite or Wishbone: an access that sets BUS_ERR (any row above that does)",
+     "the same, answered with SLVERR (AXI) or ERR (Wishbone) instead of OKAY / ACK"),
+    ("AXI4-Lite or Wishbone: a write without every byte lane of the register's bits strobed "
+     "(lanes 0 and 1 for 16-bit data)", "ignored; sets BUS_ERR; SLVERR / ERR"),
     ("host wait states, strobe held longer than needed",
      "any number works; a write takes effect once per access"),
 ]
@@ -179,9 +200,18 @@ MISUSE = [
 class Register:
     name: str
     addr: int
-    access: str       # "ro", "rw", "wo"
+    access: str       # "ro", "rw", "wo"; "rw1c": read, and a 1 written clears that bit
     format: str       # "Q3.12" (fixed point), "uint16", "bits"
     doc: str
+
+    @property
+    def signed(self) -> bool:
+        """A two's complement fixed-point code (sign-extended on a 32-bit bus)."""
+        return self.format.startswith("Q")
+
+    @property
+    def readable(self) -> bool:
+        return self.access != "wo"
 
 
 @dataclass
@@ -218,6 +248,7 @@ class RegisterMap:
             "bus_width": self.bus_width, "addr_bits": self.addr_bits,
             "status_bits": {k: v[0] for k, v in STATUS_BITS.items()},
             "control_bits": {k: v[0] for k, v in CONTROL_BITS.items()},
+            "irq_bits": {k: v[0] for k, v in IRQ_BITS.items()},
             "err_codes": {**{str(k): v for k, v in ERR_CODES.items()},
                           **{str(NODE_ERR_BASE + i): f"err at node {n}"
                              for i, n in enumerate(self.node_names)}},
@@ -240,6 +271,13 @@ class RegisterMap:
         lines += [f"| {b} | {k} | {cell(d)} |" for k, (b, d) in STATUS_BITS.items()]
         lines += ["", "## CONTROL bits", "", "| bit | name | meaning |", "|---|---|---|"]
         lines += [f"| {b} | {k} | {d} |" for k, (b, d) in CONTROL_BITS.items()]
+        lines += ["", "## IRQ_ENABLE and IRQ_PENDING bits", "",
+                  "`irq` is high while `IRQ_PENDING & IRQ_ENABLE` is not 0. A pending bit is set "
+                  "one cycle after its line (End, Err) rises, whether enabled or not, and stays "
+                  "set until the host writes 1 to it (or reset); a new event in the same cycle "
+                  "wins over the clear.", "",
+                  "| bit | name | event |", "|---|---|---|"]
+        lines += [f"| {b} | {k} | {d} |" for k, (b, d) in IRQ_BITS.items()]
         lines += ["", "## ERR_CODE", "", "| code | meaning |", "|---|---|"]
         lines += [f"| 0x{k:03X} | {v} |" for k, v in ERR_CODES.items()]
         lines += [f"| 0x{NODE_ERR_BASE + i:03X} | err at data-flow node `{n}` |"
@@ -282,6 +320,8 @@ class RegisterMap:
             out.append(f"#define IKC_STATUS_{k} (1u << {b})")
         for k, (b, _) in CONTROL_BITS.items():
             out.append(f"#define IKC_CONTROL_{k} (1u << {b})")
+        for k, (b, _) in IRQ_BITS.items():
+            out.append(f"#define IKC_IRQ_{k} (1u << {b})")
         for k, v in ERR_CODES.items():
             out.append(f"#define IKC_ERRCODE_{v.split(':')[0].upper().replace(' ', '_')} {k}u")
         out.append(f"#define IKC_ERRCODE_NODE_BASE 0x{NODE_ERR_BASE:03X}u  "
@@ -304,6 +344,9 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
         Reg.STATUS: ("ro", "bits", "BUSY, DONE, ERR, flags (see below)"),
         Reg.ERR_CODE: ("ro", "uint16", "why ERR was set (see below)"),
         Reg.CYCLES: ("ro", "uint16", "clock cycles from Start to End/Err"),
+        Reg.IRQ_ENABLE: ("rw", "bits", "DONE, ERR: which pending events raise irq"),
+        Reg.IRQ_PENDING: ("rw1c", "bits", "DONE, ERR events since last cleared; write 1 to "
+                                          "clear (see below)"),
     }
     regs = [Register(r.name, int(r), *fixed_docs[r]) for r in Reg]
     units = {"p": "metres", "n": "unit vector n", "o": "unit vector o", "a": "unit vector a"}

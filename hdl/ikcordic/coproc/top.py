@@ -19,7 +19,13 @@ Host bus (GAB/GDB), all signals active high and synchronous to ``clk``:
 ``start`` (rising edge) or a write of CONTROL.START begins a computation; ``done`` is the
 paper's End line (``end`` is a reserved word in Verilog and VHDL), ``err`` its Err line; both
 are levels, cleared by the next Start. ``hold`` stands for the paper's wait signal
-(``wait`` is reserved too).
+(``wait`` is reserved too). ``irq``: high while an enabled event is pending (IRQ_ENABLE,
+IRQ_PENDING; ``coproc.irq``).
+
+``adapter_ports=True`` adds what a bus adapter (``coproc.bridge``: the AXI4-Lite and Wishbone
+wrappers) needs beyond the paper's bus: ``refuse`` (in, sampled with an access: refuse it as
+misuse, e.g. missing byte lanes) and ``fault`` (out, valid once ``hold`` is low: the access
+was refused and set BUS_ERR, to answer with a bus error).
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ from amaranth.lib.wiring import In, Out
 
 from ikcordic.coproc.cm import add_cm
 from ikcordic.coproc.io import IO, add_host_bus
+from ikcordic.coproc.irq import add_irq
 from ikcordic.coproc.microcode import microcode
 from ikcordic.coproc.regmap import build_register_map
 from ikcordic.cores.arith import Arith
@@ -47,7 +54,8 @@ __all__ = ["IKCoprocessor"]
 class IKCoprocessor(wiring.Component):
     """The IK co-processor for one robot and one core configuration."""
 
-    def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig()):
+    def __init__(self, robot: Robot, cfg: CoreConfig = CoreConfig(), *,
+                 adapter_ports: bool = False):
         self.robot, self.cfg = robot, cfg
         # Also used as a descriptor (schedule, register map) without being elaborated.
         self._MustUse__silence = True
@@ -61,10 +69,12 @@ class IKCoprocessor(wiring.Component):
         self.ucode = microcode(self.schedule)
         self.const_codes = const_codes(self.graph, cfg.fmt)
         bw, ab = self.regmap.bus_width, self.regmap.addr_bits
+        self.adapter_ports = adapter_ports
         super().__init__({
             "gab": In(ab), "gdb_w": In(bw), "gdb_r": Out(bw),
             "cs": In(1), "rd": In(1), "wr": In(1), "hold": Out(1),
-            "start": In(1), "done": Out(1), "err": Out(1),
+            "start": In(1), "done": Out(1), "err": Out(1), "irq": Out(1),
+            **({"refuse": In(1), "fault": Out(1)} if adapter_ports else {}),
         })
 
     @property
@@ -80,5 +90,8 @@ class IKCoprocessor(wiring.Component):
         io = IO.for_top(self)
         m.d.comb += [self.done.eq(io.done), self.err.eq(io.err)]
         start_req = add_cm(m, self, io)
-        add_host_bus(m, self, io, start_req)
+        add_host_bus(m, self, io, start_req, self.refuse if self.adapter_ports else None)
+        m.d.comb += self.irq.eq(add_irq(m, io))
+        if self.adapter_ports:
+            m.d.comb += self.fault.eq(io.fault)
         return m

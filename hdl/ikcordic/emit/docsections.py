@@ -86,7 +86,8 @@ def spartan3_markdown(gen: Path) -> str:
     """The Spartan-3 table from ``gen/synth/<design>.json`` (Yosys's figures)."""
     lines = ["| design | LUT4 | FF | MULT18X18 | RAMB16 | levels (LUT + MUXF) | carry on path "
              "| fits XC3S2000 |", "|---|---|---|---|---|---|---|---|"]
-    for design in ("cordic", "arith", "ikcordic_top"):
+    from ikcordic.emit.generate import CORES
+    for design in CORES:
         r = json.loads((gen / "synth" / f"{design}.json").read_text(encoding="utf-8"))
         res = r["resources"]
         lines.append(

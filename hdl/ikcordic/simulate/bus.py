@@ -35,7 +35,38 @@ def _bits(handle) -> int:
     return int(raw_bits(handle), 2)
 
 
-class HostBus:
+class RegisterHost:
+    """What a host does with the co-processor's registers, whatever the bus: solve a pose.
+    A bus supplies ``write``, ``read``, ``start`` and ``wait_end``."""
+
+    width: int
+
+    async def read_signed(self, addr: int) -> int:
+        v = await self.read(addr) & ((1 << self.width) - 1)
+        return v - (1 << self.width) if v >> (self.width - 1) else v
+
+    async def solve(self, pose_codes, current_codes, use_pin: bool = False,
+                    timeout: int = 100_000) -> dict:
+        """Write pose and current joints, Start, wait for End or Err, read status and joints."""
+        for i, c in enumerate(pose_codes):
+            await self.write(POSE_BASE + i, int(c))
+        for i, c in enumerate(current_codes):
+            await self.write(CURRENT_BASE + i, int(c))
+        await self.start(use_pin)
+        await self.wait_end(timeout)
+        return await self.results()
+
+    async def results(self) -> dict:
+        """STATUS, ERR_CODE, CYCLES and (after End) the joints."""
+        status = await self.read(Reg.STATUS)
+        out = {"status": status, "err_code": await self.read(Reg.ERR_CODE),
+               "cycles": await self.read(Reg.CYCLES), "joints": None}
+        if status & StatusBit.DONE.mask:
+            out["joints"] = [await self.read_signed(RESULT_BASE + i) for i in range(6)]
+        return out
+
+
+class HostBus(RegisterHost):
     def __init__(self, dut, width: int, wait_states: int = 0, period_ns: int | None = None):
         self.dut, self.width, self.wait_states = dut, width, wait_states
         self.period_ns = period_ns
@@ -112,17 +143,8 @@ class HostBus:
     async def read(self, addr: int) -> int:
         return await self._access(addr, False)
 
-    async def read_signed(self, addr: int) -> int:
-        v = await self.read(addr) & ((1 << self.width) - 1)
-        return v - (1 << self.width) if v >> (self.width - 1) else v
-
-    async def solve(self, pose_codes, current_codes, use_pin: bool = False,
-                    timeout: int = 100_000) -> dict:
-        """Write pose and current joints, Start, wait for End or Err, read status and joints."""
-        for i, c in enumerate(pose_codes):
-            await self.write(POSE_BASE + i, int(c))
-        for i, c in enumerate(current_codes):
-            await self.write(CURRENT_BASE + i, int(c))
+    async def start(self, use_pin: bool = False) -> None:
+        """Start by the pin (one cycle) or by CONTROL.START."""
         if use_pin:
             self.dut.start.value = 1
             await self.tick()
@@ -130,6 +152,9 @@ class HostBus:
             self.dut.start.value = 0
         else:
             await self.write(Reg.CONTROL, ControlBit.START.mask)
+
+    async def wait_end(self, timeout: int = 100_000) -> None:
+        """Until the End or Err line is high (then at a falling edge)."""
         waited = 0
         while True:
             await ReadOnly()
@@ -141,9 +166,3 @@ class HostBus:
             if waited > timeout:
                 raise TimeoutError("neither End nor Err after Start")
         await FallingEdge(self.clk)
-        status = await self.read(Reg.STATUS)
-        out = {"status": status, "err_code": await self.read(Reg.ERR_CODE),
-               "cycles": await self.read(Reg.CYCLES), "joints": None}
-        if status & StatusBit.DONE.mask:
-            out["joints"] = [await self.read_signed(RESULT_BASE + i) for i in range(6)]
-        return out

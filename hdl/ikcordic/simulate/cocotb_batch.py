@@ -2,7 +2,8 @@
 simulated co-processor over its bus, as the paper's AT91 did, and records what it reads back.
 
 The job (JSON, path in $IKCORDIC_RTL_JOB) holds the pose and current-joint codes, which rows
-to send, ``follow`` and the bus wait states; one JSON line per row is appended to the
+to send, ``follow``, the bus (``native`` with its wait states, or a wrapper's: ``axil``,
+``wb``, with the register map's signed addresses and data width); one JSON line per row is appended to the
 job's ``out`` file as soon as the row is done (the caller shows progress from it).
 """
 
@@ -14,15 +15,24 @@ from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge
 
 from ikcordic.simulate.bus import HostBus
+from ikcordic.simulate.std_bus import HOSTS
+
+PERIOD_NS = 10
 
 
 @cocotb.test()
 async def rtl_batch(dut):
     job = json.loads(open(os.environ["IKCORDIC_RTL_JOB"]).read())
-    cocotb.start_soon(Clock(dut.clk, 10, unit="ns").start())
+    cocotb.start_soon(Clock(dut.clk, PERIOD_NS, unit="ns").start())
     dut.rst.value = 1
-    bus = HostBus(dut, job["width"], job["wait_states"])
-    await ClockCycles(dut.clk, 3)
+    if job["bus"] == "native":
+        bus = HostBus(dut, job["width"], job["wait_states"], period_ns=PERIOD_NS)
+        await ClockCycles(dut.clk, 3)
+    else:                  # not at time 0 (std_bus.host_for)
+        await ClockCycles(dut.clk, 1)
+        bus = HOSTS[job["bus"]](dut, job["width"], job["bus_width"], job["signed"],
+                                period_ns=PERIOD_NS)
+        await ClockCycles(dut.clk, 2)
     await FallingEdge(dut.clk)
     dut.rst.value = 0
     followed = job["current"][0] if job["current"] else None   # --follow starts from row 1's
@@ -30,9 +40,9 @@ async def rtl_batch(dut):
         for pose, current, send in zip(job["poses"], job["current"], job["send"]):
             row = {"sent": bool(send)}
             if send:
-                start = bus.cycles
+                start = bus.edge
                 got = await bus.solve(pose, followed if job["follow"] else current)
-                row.update(got, bus_cycles=bus.cycles - start)
+                row.update(got, bus_cycles=bus.edge - start)
                 if got["joints"] is not None:
                     followed = got["joints"]
             out.write(json.dumps(row) + "\n")

@@ -1,6 +1,9 @@
 """`ikcordic ik --model rtl`: the generated co-processor in an HDL simulator, driven over its
 host bus by a cocotb host, one pose after the other.
 
+``bus``: ``native`` (the top, ``ikcordic.simulate.bus.HostBus`` with wait states) or a
+wrapper, ``axil`` / ``wb`` (``ikcordic.simulate.std_bus``: third-party bus models).
+
 The host side does what a real host does before writing a pose: it refuses poses that are
 not finite or do not fit the register format (status ``invalid``, never sent); everything
 else, a rotation that is not a rotation included (STATUS.INVALID), is decided by the
@@ -22,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from ikcordic.coproc.regmap import status_of_word
+from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import fixed_inputs
@@ -29,7 +33,10 @@ from ikcordic.model.float_ik import Status
 from ikcordic.robot import Robot
 from ikcordic.simulate.run import SimulationError, run_module
 
-__all__ = ["RtlSolver", "SimulationError", "default_cache"]
+__all__ = ["RtlSolver", "SimulationError", "default_cache", "DESIGNS"]
+
+#: --bus -> the generated design it simulates
+DESIGNS = {"native": "ikcordic_top", "axil": "ikcordic_axil", "wb": "ikcordic_wb"}
 
 
 def default_cache() -> Path:
@@ -44,24 +51,28 @@ def _status_of(row: dict) -> int:
 
 class RtlSolver:
     def __init__(self, robot: Robot, cfg: CoreConfig | None = None, sim: str = "icarus",
-                 cache: Path | None = None, wait_states: int = 3, progress: bool = True):
-        self.robot, self.cfg, self.sim = robot, cfg or CoreConfig(), sim
+                 cache: Path | None = None, wait_states: int = 3, progress: bool = True,
+                 bus: str = "native"):
+        if bus not in DESIGNS:
+            raise ValueError(f"unknown bus {bus!r}; known: {', '.join(DESIGNS)}")
+        self.robot, self.cfg, self.sim, self.bus = robot, cfg or CoreConfig(), sim, bus
+        self.design = DESIGNS[bus]
         self.cache = Path(cache) if cache else default_cache()
         self.wait_states, self.progress = wait_states, progress
         self.last_rows: list[dict] = []
 
     def _source(self) -> tuple[Path, Path]:
-        """The top's HDL for this robot and configuration (Verilog; VHDL for GHDL), in a
+        """The design's HDL for this robot and configuration (Verilog; VHDL for GHDL), in a
         cache directory named by its hash, so that each design is built once."""
         from ikcordic.emit.generate import verilog_text, vhdl_text
-        text = verilog_text("ikcordic_top", self.cfg, self.robot)
+        text = verilog_text(self.design, self.cfg, self.robot)
         digest = hashlib.sha256(text.encode()).hexdigest()[:16]
         build_dir = self.cache / self.sim / digest
-        src = build_dir / ("ikcordic_top.vhd" if self.sim == "ghdl" else "ikcordic_top.v")
+        src = build_dir / (f"{self.design}.vhd" if self.sim == "ghdl" else f"{self.design}.v")
         if not src.is_file():
             build_dir.mkdir(parents=True, exist_ok=True)
             if self.sim == "ghdl":
-                text = vhdl_text("ikcordic_top", text, self.cfg)
+                text = vhdl_text(self.design, text, self.cfg)
             tmp = src.with_suffix(".tmp")
             tmp.write_text(text)
             tmp.replace(src)
@@ -75,7 +86,10 @@ class RtlSolver:
         with tempfile.TemporaryDirectory(prefix="ikcordic-rtl-") as tmp:
             out = Path(tmp) / "rows.jsonl"
             job = Path(tmp) / "job.json"
+            regmap = IKCoprocessor(self.robot, self.cfg).regmap
             job.write_text(json.dumps({
+                "bus": self.bus, "bus_width": regmap.bus_width,
+                "signed": sorted(r.addr for r in regmap.registers if r.signed),
                 "width": self.cfg.width, "wait_states": self.wait_states, "follow": follow,
                 "poses": np.stack([codes[k] for k in POSE_INPUTS], 1).tolist(),
                 "current": np.stack([codes[k] for k in CURRENT_INPUTS], 1).tolist(),
@@ -84,7 +98,7 @@ class RtlSolver:
 
             def work():
                 try:
-                    result["r"] = run_module(self.sim, src, "ikcordic_top",
+                    result["r"] = run_module(self.sim, src, self.design,
                                              "ikcordic.simulate.cocotb_batch", build_dir,
                                              env={"IKCORDIC_RTL_JOB": str(job)},
                                              log_name="rtl_batch")

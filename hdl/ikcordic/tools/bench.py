@@ -283,7 +283,27 @@ def bench_rtl(robot: Robot, cfg: CoreConfig, circle: dict, sims, sz: dict,
                 "paper_period_ms": PAPER["period_ms"], "paper_software_ms": PAPER["software_ms"],
                 "speedup_vs_paper": PAPER["period_ms"] * 1e3 / float(us.max()),
                 "speedup_vs_paper_software": PAPER["software_ms"] * 1e3 / float(us.max())}
+    out["period_by_bus"] = {"native": out["period"] and {
+        k: out["period"][k] for k in ("simulator", "poses", "bus_cycles_mean", "bus_cycles_max")}}
+    for bus in ("axil", "wb"):
+        out["period_by_bus"][bus] = bus_period(robot, cfg, p, R, q0, circle_sim, bus,
+                                               min(sz["sim_poses"].get(circle_sim, 40), len(p)))
     return out
+
+
+def bus_period(robot, cfg, p, R, q0, sim, bus, n) -> dict | None:
+    """Cycles from a pose's first register write to its last joint read over a wrapper
+    (cocotbext-axi / cocotbext-wishbone hosts, polling STATUS), along the circle."""
+    from ikcordic.simulate.solver import RtlSolver
+    try:
+        solver = RtlSolver(robot, cfg, sim=sim, bus=bus, progress=False)
+        solver.solve(p[:n], R[:n], q0, follow=True)
+    except Exception as e:   # a missing simulator is a result, not a crash
+        say(f"RTL over {bus} on {sim}: not available ({e})".splitlines()[0])
+        return None
+    cycles = np.array([r["bus_cycles"] for r in solver.last_rows if r.get("sent")], float)
+    return {"simulator": sim, "poses": int(len(cycles)), "bus_cycles_mean": float(cycles.mean()),
+            "bus_cycles_max": float(cycles.max())}
 
 
 def bench_cordic(cfg: CoreConfig, n: int) -> dict:
@@ -392,6 +412,12 @@ def format_table(d: dict) -> str:
     else:
         rows.append(("period incl. bus", "n/a (no simulator ran)",
                      f"paper: {PAPER['period_ms']} ms", ""))
+    for bus, per in (rtl.get("period_by_bus") or {}).items():
+        if per:
+            rows.append((f"period over {bus}, cycles", f"{per['bus_cycles_max']:.0f} "
+                         f"(mean {per['bus_cycles_mean']:.1f})",
+                         f"first pose write to last joint read, {per['poses']} poses, "
+                         f"{per['simulator']}", ""))
     for sim in SIMULATORS:
         s = rtl["sims"].get(sim)
         if s is None:

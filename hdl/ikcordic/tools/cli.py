@@ -98,7 +98,7 @@ def _rtl_solver(robot, args):
     fixed_graph(robot, cfg)
     rtl_run.check_simulator(args.sim)
     return RtlSolver(robot, cfg, sim=args.sim, wait_states=args.wait_states,
-                     progress=not args.quiet)
+                     progress=not args.quiet, bus=args.bus)
 
 
 #: --model name -> factory(robot, args) of an object with solve(p, R, current, follow)
@@ -229,6 +229,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="simulator for --model rtl (default: icarus; ghdl runs the VHDL)")
     sp.add_argument("--wait-states", type=int, default=3, choices=range(8), metavar="0..7",
                     help="host-bus wait states for --model rtl (default: 3, as the paper)")
+    sp.add_argument("--bus", choices=("native", "axil", "wb"), default="native",
+                    help="for --model rtl: the co-processor's own host bus (default), or "
+                         "its AXI4-Lite or Wishbone wrapper driven by cocotbext-axi / "
+                         "cocotbext-wishbone"),
     sp.add_argument("-q", "--quiet", action="store_true", help="no progress or summary")
     add_config_arguments(sp, "for --model fixed/rtl")
     sp.add_argument("input", metavar="POSES.csv",

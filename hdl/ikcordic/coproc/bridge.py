@@ -1,0 +1,150 @@
+"""What the AXI4-Lite and Wishbone wrappers share: one 32-bit register access at a time,
+turned into an access of the co-processor's native bus (``coproc.top``), and its response.
+
+- **Address**: a register's word address (the wrappers take it from their bus).
+- **Packing**: a register's bits in the low bits of the 32-bit word; reads of fixed-point
+  registers are sign-extended from the format's width, every other read is zero-extended
+  (:attr:`ikcordic.coproc.regmap.Register.signed`); a write takes the low bits.
+- **Error**: the response carries ``error`` when the native decode refused the access, i.e.
+  exactly when it set BUS_ERR (its ``fault`` output: undefined address, read of a write-only
+  or write to a read-only register, Start while busy), and for a write without every byte
+  lane that holds the register's bits (lanes 0 and 1 for 16-bit data), which the bridge
+  hands to the native decode as ``refuse`` so that BUS_ERR is set for it too.
+
+Timing: a request is taken in one cycle; the native access raises cs with rd/wr until
+``hold`` is low (two cycles); the response is valid from the next cycle until it is taken,
+and the next request can be taken in that cycle (the native bus needs the strobe low for a
+cycle between accesses, which this gives). So an access takes three cycles at full rate.
+"""
+
+from __future__ import annotations
+
+from amaranth.hdl import Module, Mux, Signal
+from amaranth.lib import data, stream, wiring
+from amaranth.lib.wiring import In, Out
+
+from ikcordic.coproc.regmap import RegisterMap
+
+__all__ = ["DATA_WIDTH", "LANES", "NativeBridge", "BridgedCoprocessor", "add_bridged_coprocessor",
+           "signed_ranges", "needed_lanes"]
+
+DATA_WIDTH = 32           # the wrappers' data bus
+LANES = DATA_WIDTH // 8   # byte lanes (strobes, selects)
+
+
+def signed_ranges(regmap: RegisterMap) -> list[tuple[int, int]]:
+    """Runs ``(first, last)`` of consecutive addresses whose registers are signed."""
+    runs: list[list[int]] = []
+    for addr in sorted(a for a, r in regmap.by_addr().items() if r.signed):
+        if runs and runs[-1][1] == addr - 1:
+            runs[-1][1] = addr
+        else:
+            runs.append([addr, addr])
+    return [tuple(r) for r in runs]
+
+
+def needed_lanes(regmap: RegisterMap) -> int:
+    """Byte lanes a write must strobe: those holding the native data bus's bits."""
+    return -(-regmap.bus_width // 8)
+
+
+class NativeBridge(wiring.Component):
+    """``req`` (address, write, data, byte lanes) in, ``resp`` (data, error, write) out; the
+    other ports go to an ``IKCoprocessor(..., adapter_ports=True)`` of the same names."""
+
+    def __init__(self, regmap: RegisterMap, width: int):
+        self.regmap, self.width = regmap, width
+        ab, bw = regmap.addr_bits, regmap.bus_width
+        if bw > DATA_WIDTH:
+            raise ValueError(f"{bw}-bit registers do not fit a {DATA_WIDTH}-bit bus")
+        req = data.StructLayout({"addr": ab, "write": 1, "data": DATA_WIDTH, "sel": LANES})
+        resp = data.StructLayout({"data": DATA_WIDTH, "error": 1, "write": 1})
+        super().__init__({
+            "req": In(stream.Signature(req)), "resp": Out(stream.Signature(resp)),
+            "gab": Out(ab), "gdb_w": Out(bw), "gdb_r": In(bw), "cs": Out(1), "rd": Out(1),
+            "wr": Out(1), "hold": In(1), "refuse": Out(1), "fault": In(1),
+        })
+
+    def elaborate(self, platform):
+        m = Module()
+        busy = Signal(name="access")          # the native access is under way
+        addr = Signal.like(self.gab, name="access_addr")
+        write = Signal(name="access_write")
+        wdata = Signal.like(self.gdb_w, name="access_data")
+        lanes_ok = Signal(name="access_lanes_ok")
+        req, resp = self.req, self.resp
+
+        m.d.comb += req.ready.eq(~busy & (~resp.valid | resp.ready))
+        with m.If(resp.valid & resp.ready):
+            m.d.sync += resp.valid.eq(0)
+        with m.If(req.valid & req.ready):
+            p = req.payload
+            m.d.sync += [busy.eq(1), addr.eq(p.addr), write.eq(p.write),
+                         wdata.eq(p.data[:len(wdata)]),
+                         lanes_ok.eq(p.sel[:needed_lanes(self.regmap)].all())]
+
+        m.d.comb += [self.gab.eq(addr), self.gdb_w.eq(wdata), self.cs.eq(busy),
+                     self.rd.eq(busy & ~write), self.wr.eq(busy & write),
+                     self.refuse.eq(write & ~lanes_ok)]
+
+        signed = Signal(name="access_signed")
+        m.d.comb += signed.eq(0)
+        for lo, hi in signed_ranges(self.regmap):
+            with m.If((addr >= lo) & (addr <= hi)):
+                m.d.comb += signed.eq(1)
+        code = self.gdb_r[:self.width]
+        packed = Mux(signed, code.as_signed(), self.gdb_r)    # extended to 32 bits
+        with m.If(busy & ~self.hold):
+            m.d.sync += [busy.eq(0), resp.valid.eq(1), resp.payload.write.eq(write),
+                         resp.payload.error.eq(self.fault),
+                         resp.payload.data.eq(Mux(write, 0, packed))]
+        return m
+
+
+class BridgedCoprocessor(wiring.Component):
+    """A wrapper: the co-processor (``self.coproc``, with adapter ports) behind a bridge,
+    and ``irq``; a subclass declares its bus ports (``bus_ports(regmap)``) and wires them to
+    the bridge in ``connect(m, bridge)``."""
+
+    def __init__(self, robot, cfg):
+        from ikcordic.coproc.top import IKCoprocessor
+        self.coproc = IKCoprocessor(robot, cfg, adapter_ports=True)
+        self.robot, self.cfg, self.regmap = robot, cfg, self.coproc.regmap
+        super().__init__({**self.bus_ports(self.regmap), "irq": Out(1)})
+
+    def bus_ports(self, regmap: RegisterMap) -> dict:
+        raise NotImplementedError
+
+    @property
+    def cycles(self) -> int:
+        """Clock cycles from Start to End (the co-processor's)."""
+        return self.coproc.cycles
+
+    def elaborate(self, platform):
+        m = Module()
+        bridge = add_bridged_coprocessor(m, self.coproc)
+        m.d.comb += self.irq.eq(self.coproc.irq)
+        self.connect(m, bridge)
+        return m
+
+    def connect(self, m, bridge) -> None:
+        raise NotImplementedError
+
+
+NATIVE_PORTS = ("gab", "gdb_w", "gdb_r", "cs", "rd", "wr", "hold", "refuse", "fault")
+
+
+def add_bridged_coprocessor(m, coproc) -> NativeBridge:
+    """``coproc`` (an ``IKCoprocessor(..., adapter_ports=True)``) and a bridge to it as
+    submodules of ``m``; its start pin tied low (a wrapper starts through CONTROL.START).
+    Returns the bridge."""
+    if not coproc.adapter_ports:
+        raise ValueError("the bridge needs IKCoprocessor(..., adapter_ports=True)")
+    bridge = NativeBridge(coproc.regmap, coproc.cfg.width)
+    m.submodules.coproc = coproc
+    m.submodules.bridge = bridge
+    for name in NATIVE_PORTS:
+        a, b = getattr(bridge, name), getattr(coproc, name)
+        m.d.comb += b.eq(a) if bridge.signature.members[name].flow == Out else a.eq(b)
+    m.d.comb += coproc.start.eq(0)
+    return bridge
