@@ -19,7 +19,7 @@ its log (kept in ``<out>/<design>.failed/``). Exit status 1: the run completed b
 constraint was not met (the report says so).
 
 Pins (:func:`pin_plan`). ``ikcordic_top``: the host bus (``gab``, ``gdb_w``, ``gdb_r``, ``cs``,
-``rd``, ``wr``, ``hold``, ``start``, ``done``, ``err`` = 48 bits) goes on the ULX3S GPIO header
+``rd``, ``wr``, ``hold``, ``start``, ``done``, ``err``, ``irq`` = 49 bits) goes on the ULX3S GPIO header
 in port order over ``gp[0], gn[0], gp[1], gn[1], ...`` (56 header pins: it fits), ``clk`` on the
 25 MHz oscillator (``clk_25mhz``, G2) and ``rst`` on button ``btn[1]`` (FIRE1, R1, active high,
 pulled down). The ``FREQUENCY`` constraint is the ``--freq`` target, not the oscillator's 25 MHz:
@@ -97,7 +97,7 @@ ULX3S_SITES = {
     **ULX3S_GPIO,
 }
 
-HOST_BUS = ("gab", "gdb_w", "gdb_r", "cs", "rd", "wr", "hold", "start", "done", "err")
+HOST_BUS = ("gab", "gdb_w", "gdb_r", "cs", "rd", "wr", "hold", "start", "done", "err", "irq")
 DESIGNS = ("ikcordic_top", "cordic", "arith")
 CLOCK_PORT, RESET_PORT = "clk", "rst"
 RESET_BUTTON = "btn[1]"
