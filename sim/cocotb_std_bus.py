@@ -4,9 +4,9 @@ through sim/test_std_bus.py), driven by third-party bus models (cocotbext-axi's
 AxiLiteMaster, cocotbext-wishbone's WishboneMaster; `ikcordic.simulate.std_bus`).
 
 The same end-to-end checks as the native bus (sim/cocotb_top.py's scoreboard: status, error
-code, cycles, joints, H1..H8 and every register of the register file bit for bit against the
-fixed model) with random back-pressure on every channel, polling and interrupt-driven hosts;
-reads and writes issued concurrently during a computation; every misuse the register map
+code, cycles, joints, H1..H8 and every VALUE_* register, read over the wrapper, bit for bit
+against the fixed model) with random back-pressure on every channel, polling and
+interrupt-driven hosts; reads and writes issued concurrently during a computation; every misuse the register map
 defines answered with SLVERR / ERR and BUS_ERR, every legal access with OKAY / ACK; the
 interrupt's enable, pending and clear rules. The toplevel's name picks the bus.
 """

@@ -3,8 +3,10 @@ simulated co-processor over its bus, as the paper's AT91 did, and records what i
 
 The job (JSON, path in $IKCORDIC_RTL_JOB) holds the pose and current-joint codes, which rows
 to send, ``follow``, the bus (``native`` with its wait states, or a wrapper's: ``axil``,
-``wb``, with the register map's signed addresses and data width); one JSON line per row is appended to the
-job's ``out`` file as soon as the row is done (the caller shows progress from it).
+``wb``, with the register map's signed addresses and data width); one JSON line per row is
+appended to the job's ``out`` file as soon as the row is done (the caller shows progress
+from it). ``bus_cycles``: edges from before the first input write to after the last joint
+read.
 """
 
 import json
