@@ -2,7 +2,7 @@
 
 (* top = 1 *)
 (* generator = "Amaranth" *)
-module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, gab);
+module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, irq, gab);
   reg \$auto$verilog_backend.cc:2542:dump_module$1  = 0;
   input [15:0] gdb_w;
   wire [15:0] gdb_w;
@@ -26,6 +26,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg done = 1'h0;
   output err;
   reg err = 1'h0;
+  output irq;
+  wire irq;
   input [8:0] gab;
   wire [8:0] gab;
   wire [8:0] \$1 ;
@@ -59,12 +61,12 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire [15:0] \$124 ;
   wire [15:0] \$125 ;
   wire [15:0] \$126 ;
-  wire \$127 ;
-  wire \$128 ;
-  wire \$129 ;
+  wire [15:0] \$127 ;
+  wire [15:0] \$128 ;
+  wire [15:0] \$129 ;
   wire [7:0] \$13 ;
-  wire \$130 ;
-  wire \$131 ;
+  wire [15:0] \$130 ;
+  wire [15:0] \$131 ;
   wire \$132 ;
   wire \$133 ;
   wire \$134 ;
@@ -153,18 +155,18 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$209 ;
   wire [7:0] \$21 ;
   wire \$210 ;
-  wire [8:0] \$211 ;
-  wire [9:0] \$212 ;
-  wire [10:0] \$213 ;
-  wire [11:0] \$214 ;
-  wire [8:0] \$215 ;
-  wire [16:0] \$216 ;
-  wire \$217 ;
-  wire \$218 ;
-  wire \$219 ;
+  wire \$211 ;
+  wire \$212 ;
+  wire \$213 ;
+  wire \$214 ;
+  wire \$215 ;
+  wire [8:0] \$216 ;
+  wire [9:0] \$217 ;
+  wire [10:0] \$218 ;
+  wire [11:0] \$219 ;
   wire [12:0] \$22 ;
-  wire \$220 ;
-  wire \$221 ;
+  wire [8:0] \$220 ;
+  wire [16:0] \$221 ;
   wire \$222 ;
   wire \$223 ;
   wire \$224 ;
@@ -175,7 +177,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$229 ;
   wire [7:0] \$23 ;
   wire \$230 ;
-  wire [1:0] \$231 ;
+  wire \$231 ;
   wire \$232 ;
   wire \$233 ;
   wire \$234 ;
@@ -186,36 +188,36 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$239 ;
   wire [13:0] \$24 ;
   wire \$240 ;
-  wire [6:0] \$241 ;
-  wire [9:0] \$242 ;
-  wire [9:0] \$243 ;
-  wire [16:0] \$244 ;
+  wire [1:0] \$241 ;
+  wire \$242 ;
+  wire \$243 ;
+  wire \$244 ;
   wire \$245 ;
-  wire \$246 ;
-  wire \$247 ;
-  wire \$248 ;
-  wire \$249 ;
+  wire [6:0] \$246 ;
+  wire [9:0] \$247 ;
+  wire [9:0] \$248 ;
+  wire [16:0] \$249 ;
   wire [7:0] \$25 ;
   wire \$250 ;
   wire \$251 ;
-  reg [79:0] \$252 ;
-  reg [15:0] \$253 ;
-  reg [15:0] \$254 ;
-  reg [15:0] \$255 ;
-  reg [15:0] \$256 ;
-  reg [15:0] \$257 ;
-  reg [15:0] \$258 ;
-  reg [15:0] \$259 ;
+  wire \$252 ;
+  wire \$253 ;
+  wire \$254 ;
+  wire \$255 ;
+  wire \$256 ;
+  wire \$257 ;
+  wire \$258 ;
+  wire \$259 ;
   wire [14:0] \$26 ;
-  reg [15:0] \$260 ;
-  reg [15:0] \$261 ;
-  reg [15:0] \$262 ;
-  reg [15:0] \$263 ;
-  reg [15:0] \$264 ;
-  reg [15:0] \$265 ;
-  reg [15:0] \$266 ;
-  reg [15:0] \$267 ;
-  reg [15:0] \$268 ;
+  wire \$260 ;
+  wire \$261 ;
+  wire \$262 ;
+  wire [1:0] \$263 ;
+  wire [1:0] \$264 ;
+  wire [1:0] \$265 ;
+  wire [1:0] \$266 ;
+  wire [1:0] \$267 ;
+  reg [79:0] \$268 ;
   reg [15:0] \$269 ;
   wire [7:0] \$27 ;
   reg [15:0] \$270 ;
@@ -227,39 +229,39 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$276 ;
   reg [15:0] \$277 ;
   reg [15:0] \$278 ;
-  reg [7:0] \$279 ;
+  reg [15:0] \$279 ;
   wire [9:0] \$28 ;
-  reg \$280 ;
-  reg \$281 ;
-  reg \$282 ;
-  reg \$283 ;
-  reg \$284 ;
+  reg [15:0] \$280 ;
+  reg [15:0] \$281 ;
+  reg [15:0] \$282 ;
+  reg [15:0] \$283 ;
+  reg [15:0] \$284 ;
   reg [15:0] \$285 ;
   reg [15:0] \$286 ;
-  reg [7:0] \$287 ;
-  reg \$288 ;
-  reg \$289 ;
+  reg [15:0] \$287 ;
+  reg [15:0] \$288 ;
+  reg [15:0] \$289 ;
   wire [15:0] \$29 ;
-  reg \$290 ;
-  reg \$291 ;
+  reg [15:0] \$290 ;
+  reg [15:0] \$291 ;
   reg [15:0] \$292 ;
   reg [15:0] \$293 ;
   reg [15:0] \$294 ;
-  reg [15:0] \$295 ;
-  reg [15:0] \$296 ;
-  reg [15:0] \$297 ;
-  reg [15:0] \$298 ;
-  reg [15:0] \$299 ;
+  reg [7:0] \$295 ;
+  reg \$296 ;
+  reg \$297 ;
+  reg \$298 ;
+  reg \$299 ;
   wire [9:0] \$3 ;
   wire [15:0] \$30 ;
-  reg [15:0] \$300 ;
+  reg \$300 ;
   reg [15:0] \$301 ;
   reg [15:0] \$302 ;
-  reg [15:0] \$303 ;
-  reg [15:0] \$304 ;
-  reg [15:0] \$305 ;
-  reg [15:0] \$306 ;
-  reg [15:0] \$307 ;
+  reg [7:0] \$303 ;
+  reg \$304 ;
+  reg \$305 ;
+  reg \$306 ;
+  reg \$307 ;
   reg [15:0] \$308 ;
   reg [15:0] \$309 ;
   wire [15:0] \$31 ;
@@ -269,7 +271,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$313 ;
   reg [15:0] \$314 ;
   reg [15:0] \$315 ;
-  reg [1:0] \$316 ;
+  reg [15:0] \$316 ;
   reg [15:0] \$317 ;
   reg [15:0] \$318 ;
   reg [15:0] \$319 ;
@@ -277,41 +279,61 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$320 ;
   reg [15:0] \$321 ;
   reg [15:0] \$322 ;
-  reg \$323 ;
-  reg \$324 ;
+  reg [15:0] \$323 ;
+  reg [15:0] \$324 ;
   reg [15:0] \$325 ;
-  reg \$326 ;
+  reg [15:0] \$326 ;
   reg [15:0] \$327 ;
   reg [15:0] \$328 ;
   reg [15:0] \$329 ;
   wire \$33 ;
   reg [15:0] \$330 ;
   reg [15:0] \$331 ;
-  reg [15:0] \$332 ;
+  reg [1:0] \$332 ;
   reg [15:0] \$333 ;
   reg [15:0] \$334 ;
   reg [15:0] \$335 ;
   reg [15:0] \$336 ;
   reg [15:0] \$337 ;
   reg [15:0] \$338 ;
-  reg [15:0] \$339 ;
+  reg \$339 ;
   wire \$34 ;
-  reg [15:0] \$340 ;
+  reg \$340 ;
   reg [15:0] \$341 ;
-  reg [15:0] \$342 ;
-  reg [15:0] \$343 ;
-  reg [15:0] \$344 ;
+  reg \$342 ;
+  reg \$343 ;
+  reg [1:0] \$344 ;
+  reg [15:0] \$345 ;
+  reg [15:0] \$346 ;
+  reg [15:0] \$347 ;
+  reg [15:0] \$348 ;
+  reg [15:0] \$349 ;
   wire \$35 ;
+  reg [15:0] \$350 ;
+  reg [15:0] \$351 ;
+  reg [15:0] \$352 ;
+  reg [15:0] \$353 ;
+  reg [15:0] \$354 ;
+  reg [15:0] \$355 ;
+  reg [15:0] \$356 ;
+  reg [15:0] \$357 ;
+  reg [15:0] \$358 ;
+  reg [15:0] \$359 ;
   wire \$36 ;
+  reg [15:0] \$360 ;
+  reg [15:0] \$361 ;
+  reg [15:0] \$362 ;
+  reg [1:0] \$363 ;
+  reg [1:0] \$364 ;
   wire \$37 ;
   wire \$38 ;
   wire \$39 ;
   wire [8:0] \$4 ;
-  wire [15:0] \$40 ;
-  wire [15:0] \$41 ;
-  wire [15:0] \$42 ;
-  wire [15:0] \$43 ;
-  wire [15:0] \$44 ;
+  wire \$40 ;
+  wire [1:0] \$41 ;
+  wire \$42 ;
+  wire \$43 ;
+  wire \$44 ;
   wire [15:0] \$45 ;
   wire [15:0] \$46 ;
   wire [15:0] \$47 ;
@@ -396,11 +418,12 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] b_in = 16'h0000;
   reg bus_acked = 1'h0;
   reg bus_err = 1'h0;
+  reg bus_fault = 1'h0;
   wire bus_first;
   reg busy = 1'h0;
   reg signed [15:0] c_in = 16'h0000;
   wire ce;
-  wire \ce$47 ;
+  wire \ce$48 ;
   reg cm_run;
   reg [1:0] cm_state = 2'h0;
   reg [7:0] cm_step = 8'h00;
@@ -421,8 +444,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] cycles = 16'h0000;
   (* init = 1'h0 *)
   wire done_flag;
-  wire \err$23 ;
-  wire \err$29 ;
+  wire \err$24 ;
+  wire \err$30 ;
   reg [15:0] err_code = 16'h0000;
   (* init = 1'h0 *)
   wire err_flag;
@@ -452,6 +475,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] h_px = 16'h0000;
   reg signed [15:0] h_py = 16'h0000;
   reg signed [15:0] h_pz = 16'h0000;
+  reg [1:0] irq_clear;
+  reg [1:0] irq_enable = 2'h0;
+  reg [1:0] irq_lines_before = 2'h0;
+  reg [1:0] irq_pending = 2'h0;
   reg signed [15:0] joint_q1 = 16'h0000;
   reg signed [15:0] joint_q2 = 16'h0000;
   reg signed [15:0] joint_q3 = 16'h0000;
@@ -460,7 +487,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] joint_q6 = 16'h0000;
   wire mode;
   wire nd;
-  wire \nd$50 ;
+  wire \nd$51 ;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -474,7 +501,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire ori;
   wire signed [15:0] r_out;
   wire rdy;
-  wire \rdy$27 ;
+  wire \rdy$28 ;
   reg signed [15:0] rf0 = 16'h0000;
   reg signed [15:0] rf1 = 16'h0000;
   reg signed [15:0] rf10 = 16'h0000;
@@ -503,20 +530,20 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg signed [15:0] rf9 = 16'h0000;
   reg [7:0] rom_addr;
   wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$91 ;
-  wire [7:0] \rp__addr$93 ;
-  wire [7:0] \rp__addr$95 ;
+  wire [7:0] \rp__addr$92 ;
+  wire [7:0] \rp__addr$94 ;
+  wire [7:0] \rp__addr$96 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$100 ;
   wire [15:0] \rp__data$101 ;
   wire [15:0] \rp__data$102 ;
+  wire [15:0] \rp__data$103 ;
   reg rp__en;
-  wire \rp__en$92 ;
-  wire \rp__en$94 ;
-  wire \rp__en$96 ;
+  wire \rp__en$93 ;
+  wire \rp__en$95 ;
+  wire \rp__en$97 ;
   reg sclr = 1'h0;
   (* init = 1'h0 *)
-  wire \sclr$48 ;
+  wire \sclr$49 ;
   reg start_prev = 1'h0;
   wire start_req;
   wire [15:0] status;
@@ -573,17 +600,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \word.z_out_tr ;
   wire \word.z_out_we ;
   reg [7:0] wp__addr = 8'h00;
-  wire [7:0] \wp__addr$63 ;
-  wire [7:0] \wp__addr$66 ;
-  wire [7:0] \wp__addr$69 ;
+  wire [7:0] \wp__addr$64 ;
+  wire [7:0] \wp__addr$67 ;
+  wire [7:0] \wp__addr$70 ;
   wire [15:0] wp__data;
-  wire [15:0] \wp__data$65 ;
-  wire [15:0] \wp__data$68 ;
-  wire [15:0] \wp__data$71 ;
+  wire [15:0] \wp__data$66 ;
+  wire [15:0] \wp__data$69 ;
+  wire [15:0] \wp__data$72 ;
   wire wp__en;
-  wire \wp__en$64 ;
-  wire \wp__en$67 ;
-  wire \wp__en$70 ;
+  wire \wp__en$65 ;
+  wire \wp__en$68 ;
+  wire \wp__en$71 ;
   reg write_start;
   reg signed [15:0] x_in = 16'h0000;
   wire signed [15:0] x_out;
@@ -732,7 +759,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     trace_r_out[136] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$70 )
+    if (\wp__en$71 )
       trace_r_out[\$6 [7:0]] <= arith_r_out;
   end
   reg [15:0] _0_;
@@ -741,7 +768,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
       _0_ <= trace_r_out[trace_raddr];
     end
   end
-  assign \rp__data$102  = _0_;
+  assign \rp__data$103  = _0_;
   reg [15:0] trace_x_out [136:0];
   initial begin
     trace_x_out[0] = 16'h0000;
@@ -1034,7 +1061,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     trace_y_out[136] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$64 )
+    if (\wp__en$65 )
       trace_y_out[\$1 [7:0]] <= cordic_y_out;
   end
   reg [15:0] _2_;
@@ -1043,7 +1070,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
       _2_ <= trace_y_out[trace_raddr];
     end
   end
-  assign \rp__data$100  = _2_;
+  assign \rp__data$101  = _2_;
   reg [15:0] trace_z_out [136:0];
   initial begin
     trace_z_out[0] = 16'h0000;
@@ -1185,7 +1212,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     trace_z_out[136] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$67 )
+    if (\wp__en$68 )
       trace_z_out[\$3 [7:0]] <= cordic_z_out;
   end
   reg [15:0] _3_;
@@ -1194,19 +1221,19 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
       _3_ <= trace_z_out[trace_raddr];
     end
   end
-  assign \rp__data$101  = _3_;
+  assign \rp__data$102  = _3_;
   assign cordic_nd = cm_run & word[0];
   assign arith_nd = cm_run & word[13];
   assign wp__en = cm_run & word[52];
   assign \$1  = wp__addr + word[52];
-  assign \wp__en$64  = cm_run & word[59];
+  assign \wp__en$65  = cm_run & word[59];
   assign \$2  = wp__addr + word[52];
   assign \$3  = \$2  + word[59];
-  assign \wp__en$67  = cm_run & word[66];
+  assign \wp__en$68  = cm_run & word[66];
   assign \$4  = wp__addr + word[52];
   assign \$5  = \$4  + word[59];
   assign \$6  = \$5  + word[66];
-  assign \wp__en$70  = cm_run & word[73];
+  assign \wp__en$71  = cm_run & word[73];
   assign \$7  = ~ start_prev;
   assign \$8  = start & \$7 ;
   assign start_req = \$8  | write_start;
@@ -1224,210 +1251,207 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$26  = \$24  + \$25 ;
   assign status = \$26  + \$27 ;
   assign \$28  = gab - 9'h100;
-  assign \$30  = \$29  | \rp__data$100 ;
-  assign \$31  = \$30  | \rp__data$101 ;
-  assign \$32  = \$31  | \rp__data$102 ;
+  assign \$30  = \$29  | \rp__data$101 ;
+  assign \$31  = \$30  | \rp__data$102 ;
+  assign \$32  = \$31  | \rp__data$103 ;
   assign gdb_r = gdb_from_trace ? \$32  : gdb_reg;
   assign \$33  = hold & rd;
-  assign \$34  = hold & wr;
-  assign \$35  = ~ rd;
-  assign \$36  = \$34  & \$35 ;
-  assign \$37  = ! cm_state;
-  assign \$38  = cm_state == 1'h1;
-  assign \$39  = cm_state == 2'h2;
-  assign \$40  = word[2] ? 16'h0000 : 16'h1ccd;
-  assign \$41  = word[2] ? 16'h1000 : arith_r_out;
-  assign \$42  = word[3] ? \$40  : \$41 ;
-  assign \$43  = word[2] ? rf10 : rf9;
-  assign \$44  = word[2] ? rf8 : rf3;
-  assign \$45  = word[3] ? \$43  : \$44 ;
-  assign \$46  = word[4] ? \$42  : \$45 ;
-  assign \$47  = word[6] ? 16'h0000 : 16'hf000;
-  assign \$48  = word[6] ? arith_r_out : rf18;
-  assign \$49  = word[7] ? \$47  : \$48 ;
-  assign \$50  = word[8] ? 16'h0000 : \$49 ;
-  assign \$51  = word[6] ? rf15 : rf13;
-  assign \$52  = word[6] ? rf12 : rf11;
-  assign \$53  = word[7] ? \$51  : \$52 ;
-  assign \$54  = word[6] ? rf4 : rf3;
-  assign \$55  = word[6] ? rf2 : rf0;
-  assign \$56  = word[7] ? \$54  : \$55 ;
-  assign \$57  = word[8] ? \$53  : \$56 ;
-  assign \$58  = word[9] ? \$50  : \$57 ;
-  assign \$59  = word[10] ? 16'h0000 : arith_r_out;
-  assign \$60  = word[11] ? 16'h0000 : \$59 ;
-  assign \$61  = word[10] ? rf14 : rf7;
-  assign \$62  = word[10] ? rf3 : rf2;
-  assign \$63  = word[11] ? \$61  : \$62 ;
-  assign \$64  = word[12] ? \$60  : \$63 ;
-  assign \$65  = word[14] ? 16'h0004 : 16'hfd1f;
-  assign \$66  = word[14] ? 16'h0733 : cordic_z_out;
-  assign \$67  = word[15] ? \$65  : \$66 ;
-  assign \$68  = word[16] ? 16'h0000 : \$67 ;
-  assign \$69  = word[17] ? 16'h0000 : \$68 ;
-  assign \$70  = word[14] ? cordic_x_out : arith_r_out;
-  assign \$71  = word[14] ? rf25 : rf19;
+  assign \$36  = hold & wr;
+  assign \$37  = ~ rd;
+  assign \$38  = \$36  & \$37 ;
+  assign \$41  = irq_pending & irq_enable;
+  assign irq = | \$41 ;
+  assign \$42  = ! cm_state;
+  assign \$43  = cm_state == 1'h1;
+  assign \$44  = cm_state == 2'h2;
+  assign \$45  = word[2] ? 16'h0000 : 16'h1ccd;
+  assign \$46  = word[2] ? 16'h1000 : arith_r_out;
+  assign \$47  = word[3] ? \$45  : \$46 ;
+  assign \$48  = word[2] ? rf10 : rf9;
+  assign \$49  = word[2] ? rf8 : rf3;
+  assign \$50  = word[3] ? \$48  : \$49 ;
+  assign \$51  = word[4] ? \$47  : \$50 ;
+  assign \$52  = word[6] ? 16'h0000 : 16'hf000;
+  assign \$53  = word[6] ? arith_r_out : rf18;
+  assign \$54  = word[7] ? \$52  : \$53 ;
+  assign \$55  = word[8] ? 16'h0000 : \$54 ;
+  assign \$56  = word[6] ? rf15 : rf13;
+  assign \$57  = word[6] ? rf12 : rf11;
+  assign \$58  = word[7] ? \$56  : \$57 ;
+  assign \$59  = word[6] ? rf4 : rf3;
+  assign \$60  = word[6] ? rf2 : rf0;
+  assign \$61  = word[7] ? \$59  : \$60 ;
+  assign \$62  = word[8] ? \$58  : \$61 ;
+  assign \$63  = word[9] ? \$55  : \$62 ;
+  assign \$64  = word[10] ? 16'h0000 : arith_r_out;
+  assign \$65  = word[11] ? 16'h0000 : \$64 ;
+  assign \$66  = word[10] ? rf14 : rf7;
+  assign \$67  = word[10] ? rf3 : rf2;
+  assign \$68  = word[11] ? \$66  : \$67 ;
+  assign \$69  = word[12] ? \$65  : \$68 ;
+  assign \$70  = word[14] ? 16'h0004 : 16'hfd1f;
+  assign \$71  = word[14] ? 16'h0733 : cordic_z_out;
   assign \$72  = word[15] ? \$70  : \$71 ;
-  assign \$73  = word[14] ? rf17 : rf16;
-  assign \$74  = word[14] ? rf13 : rf12;
-  assign \$75  = word[15] ? \$73  : \$74 ;
-  assign \$76  = word[16] ? \$72  : \$75 ;
-  assign \$77  = word[14] ? rf10 : rf9;
-  assign \$78  = word[14] ? rf6 : rf5;
-  assign \$79  = word[15] ? \$77  : \$78 ;
-  assign \$80  = word[14] ? rf4 : rf3;
-  assign \$81  = word[14] ? rf1 : rf0;
-  assign \$82  = word[15] ? \$80  : \$81 ;
-  assign \$83  = word[16] ? \$79  : \$82 ;
-  assign \$84  = word[17] ? \$76  : \$83 ;
-  assign \$85  = word[18] ? \$69  : \$84 ;
-  assign \$86  = word[23] ? 16'h0000 : 16'h0004;
-  assign \$87  = word[24] ? 16'h0000 : \$86 ;
-  assign \$88  = word[25] ? 16'h0000 : \$87 ;
-  assign \$89  = word[23] ? 16'h0004 : 16'hf800;
-  assign \$90  = word[23] ? 16'h0800 : 16'h3244;
-  assign \$91  = word[24] ? \$89  : \$90 ;
-  assign \$92  = word[23] ? cordic_y_out : arith_r_out;
-  assign \$93  = word[23] ? rf24 : rf22;
-  assign \$94  = word[24] ? \$92  : \$93 ;
-  assign \$95  = word[25] ? \$91  : \$94 ;
-  assign \$96  = word[26] ? \$88  : \$95 ;
-  assign \$97  = word[23] ? rf21 : rf19;
-  assign \$98  = word[23] ? rf17 : rf16;
+  assign \$73  = word[16] ? 16'h0000 : \$72 ;
+  assign \$74  = word[17] ? 16'h0000 : \$73 ;
+  assign \$75  = word[14] ? cordic_x_out : arith_r_out;
+  assign \$76  = word[14] ? rf25 : rf19;
+  assign \$77  = word[15] ? \$75  : \$76 ;
+  assign \$78  = word[14] ? rf17 : rf16;
+  assign \$79  = word[14] ? rf13 : rf12;
+  assign \$80  = word[15] ? \$78  : \$79 ;
+  assign \$81  = word[16] ? \$77  : \$80 ;
+  assign \$82  = word[14] ? rf10 : rf9;
+  assign \$83  = word[14] ? rf6 : rf5;
+  assign \$84  = word[15] ? \$82  : \$83 ;
+  assign \$85  = word[14] ? rf4 : rf3;
+  assign \$86  = word[14] ? rf1 : rf0;
+  assign \$87  = word[15] ? \$85  : \$86 ;
+  assign \$88  = word[16] ? \$84  : \$87 ;
+  assign \$89  = word[17] ? \$81  : \$88 ;
+  assign \$90  = word[18] ? \$74  : \$89 ;
+  assign \$91  = word[23] ? 16'h0000 : 16'h0004;
+  assign \$92  = word[24] ? 16'h0000 : \$91 ;
+  assign \$93  = word[25] ? 16'h0000 : \$92 ;
+  assign \$94  = word[23] ? 16'h0004 : 16'hf800;
+  assign \$95  = word[23] ? 16'h0800 : 16'h3244;
+  assign \$96  = word[24] ? \$94  : \$95 ;
+  assign \$97  = word[23] ? cordic_y_out : arith_r_out;
+  assign \$98  = word[23] ? rf24 : rf22;
   assign \$99  = word[24] ? \$97  : \$98 ;
-  assign \$100  = word[23] ? rf14 : rf13;
-  assign \$101  = word[23] ? rf12 : rf11;
-  assign \$102  = word[24] ? \$100  : \$101 ;
-  assign \$103  = word[25] ? \$99  : \$102 ;
-  assign \$104  = word[23] ? rf10 : rf9;
-  assign \$105  = word[23] ? rf8 : rf7;
-  assign \$106  = word[24] ? \$104  : \$105 ;
-  assign \$107  = word[23] ? rf6 : rf5;
-  assign \$108  = word[23] ? rf4 : rf1;
-  assign \$109  = word[24] ? \$107  : \$108 ;
-  assign \$110  = word[25] ? \$106  : \$109 ;
-  assign \$111  = word[26] ? \$103  : \$110 ;
-  assign \$112  = word[27] ? \$96  : \$111 ;
-  assign \$113  = word[28] ? 16'h0000 : 16'hf000;
-  assign \$114  = word[29] ? 16'h0000 : \$113 ;
-  assign \$115  = word[28] ? 16'he30a : 16'h1000;
-  assign \$116  = word[28] ? arith_r_out : rf23;
-  assign \$117  = word[29] ? \$115  : \$116 ;
-  assign \$118  = word[30] ? \$114  : \$117 ;
-  assign \$119  = word[28] ? rf20 : rf17;
-  assign \$120  = word[28] ? rf11 : rf8;
-  assign \$121  = word[29] ? \$119  : \$120 ;
-  assign \$122  = word[28] ? rf4 : rf3;
-  assign \$123  = word[28] ? rf1 : rf0;
-  assign \$124  = word[29] ? \$122  : \$123 ;
-  assign \$125  = word[30] ? \$121  : \$124 ;
-  assign \$126  = word[31] ? \$118  : \$125 ;
-  assign \$127  = cm_run & word[74];
-  assign \$128  = ! word[79:75];
-  assign \$129  = \$127  & \$128 ;
-  assign \$130  = cm_run & word[53];
-  assign \$131  = word[58:54] == 1'h1;
-  assign \$132  = \$130  & \$131 ;
-  assign \$133  = cm_run & word[74];
-  assign \$134  = word[79:75] == 1'h1;
-  assign \$135  = \$133  & \$134 ;
-  assign \$136  = cm_run & word[74];
-  assign \$137  = word[79:75] == 2'h2;
-  assign \$138  = \$136  & \$137 ;
-  assign \$139  = cm_run & word[53];
-  assign \$140  = word[58:54] == 2'h3;
-  assign \$141  = \$139  & \$140 ;
-  assign \$142  = cm_run & word[74];
-  assign \$143  = word[79:75] == 2'h3;
-  assign \$144  = \$142  & \$143 ;
-  assign \$145  = cm_run & word[60];
-  assign \$146  = word[65:61] == 3'h4;
-  assign \$147  = \$145  & \$146 ;
-  assign \$148  = cm_run & word[74];
-  assign \$149  = word[79:75] == 3'h4;
-  assign \$150  = \$148  & \$149 ;
-  assign \$151  = cm_run & word[67];
-  assign \$152  = word[72:68] == 3'h5;
-  assign \$153  = \$151  & \$152 ;
-  assign \$154  = cm_run & word[74];
-  assign \$155  = word[79:75] == 3'h5;
-  assign \$156  = \$154  & \$155 ;
-  assign \$157  = cm_run & word[60];
-  assign \$158  = word[65:61] == 3'h6;
-  assign \$159  = \$157  & \$158 ;
-  assign \$160  = cm_run & word[67];
-  assign \$161  = word[72:68] == 3'h6;
-  assign \$162  = \$160  & \$161 ;
-  assign \$163  = cm_run & word[53];
-  assign \$164  = word[58:54] == 4'h8;
-  assign \$165  = \$163  & \$164 ;
-  assign \$166  = cm_run & word[60];
-  assign \$167  = word[65:61] == 4'h8;
-  assign \$168  = \$166  & \$167 ;
-  assign \$169  = cm_run & word[53];
-  assign \$170  = word[58:54] == 4'h9;
-  assign \$171  = \$169  & \$170 ;
-  assign \$172  = cm_run & word[60];
-  assign \$173  = word[65:61] == 4'h9;
-  assign \$174  = \$172  & \$173 ;
-  assign \$175  = cm_run & word[74];
-  assign \$176  = word[79:75] == 4'hf;
-  assign \$177  = \$175  & \$176 ;
-  assign \$178  = cm_run & word[74];
-  assign \$179  = word[79:75] == 5'h10;
-  assign \$180  = \$178  & \$179 ;
-  assign \$181  = cm_run & word[74];
-  assign \$182  = word[79:75] == 5'h11;
-  assign \$183  = \$181  & \$182 ;
-  assign \$184  = cm_run & word[74];
-  assign \$185  = word[79:75] == 5'h12;
-  assign \$186  = \$184  & \$185 ;
-  assign \$187  = cm_run & word[53];
-  assign \$188  = word[58:54] == 5'h13;
-  assign \$189  = \$187  & \$188 ;
-  assign \$190  = cm_run & word[67];
-  assign \$191  = word[72:68] == 5'h13;
-  assign \$192  = \$190  & \$191 ;
-  assign \$193  = cm_run & word[53];
-  assign \$194  = word[58:54] == 5'h14;
-  assign \$195  = \$193  & \$194 ;
-  assign \$196  = cm_run & word[60];
-  assign \$197  = word[65:61] == 5'h15;
-  assign \$198  = \$196  & \$197 ;
-  assign \$199  = cm_run & word[53];
-  assign \$200  = word[58:54] == 5'h16;
-  assign \$201  = \$199  & \$200 ;
-  assign \$202  = cm_run & word[74];
-  assign \$203  = word[79:75] == 5'h17;
-  assign \$204  = \$202  & \$203 ;
-  assign \$205  = cm_run & word[74];
-  assign \$206  = word[79:75] == 5'h18;
-  assign \$207  = \$205  & \$206 ;
-  assign \$208  = cm_run & word[74];
-  assign \$209  = word[79:75] == 5'h19;
-  assign \$210  = \$208  & \$209 ;
-  assign \$211  = wp__addr + word[52];
-  assign \$212  = \$211  + word[59];
-  assign \$213  = \$212  + word[66];
-  assign \$214  = \$213  + word[73];
-  assign \$215  = cm_step + 1'h1;
-  assign \$216  = cycles + 1'h1;
-  assign \$217  = word[32] != cordic_rdy;
-  assign \$218  = word[42] != arith_rdy;
-  assign \$219  = \$217  | \$218 ;
-  assign \$220  = word[32] & cordic_err;
-  assign \$221  = word[34:33] != 2'h2;
-  assign \$222  = \$220  & \$221 ;
-  assign \$223  = word[42] & arith_err;
-  assign \$224  = word[44:43] != 2'h2;
-  assign \$225  = \$223  & \$224 ;
-  assign \$226  = \$222  | \$225 ;
-  assign \$227  = cm_step == 8'hbf;
-  assign \$228  = word[32] & cordic_err;
-  assign \$229  = word[34:33] != 2'h2;
+  assign \$100  = word[25] ? \$96  : \$99 ;
+  assign \$101  = word[26] ? \$93  : \$100 ;
+  assign \$102  = word[23] ? rf21 : rf19;
+  assign \$103  = word[23] ? rf17 : rf16;
+  assign \$104  = word[24] ? \$102  : \$103 ;
+  assign \$105  = word[23] ? rf14 : rf13;
+  assign \$106  = word[23] ? rf12 : rf11;
+  assign \$107  = word[24] ? \$105  : \$106 ;
+  assign \$108  = word[25] ? \$104  : \$107 ;
+  assign \$109  = word[23] ? rf10 : rf9;
+  assign \$110  = word[23] ? rf8 : rf7;
+  assign \$111  = word[24] ? \$109  : \$110 ;
+  assign \$112  = word[23] ? rf6 : rf5;
+  assign \$113  = word[23] ? rf4 : rf1;
+  assign \$114  = word[24] ? \$112  : \$113 ;
+  assign \$115  = word[25] ? \$111  : \$114 ;
+  assign \$116  = word[26] ? \$108  : \$115 ;
+  assign \$117  = word[27] ? \$101  : \$116 ;
+  assign \$118  = word[28] ? 16'h0000 : 16'hf000;
+  assign \$119  = word[29] ? 16'h0000 : \$118 ;
+  assign \$120  = word[28] ? 16'he30a : 16'h1000;
+  assign \$121  = word[28] ? arith_r_out : rf23;
+  assign \$122  = word[29] ? \$120  : \$121 ;
+  assign \$123  = word[30] ? \$119  : \$122 ;
+  assign \$124  = word[28] ? rf20 : rf17;
+  assign \$125  = word[28] ? rf11 : rf8;
+  assign \$126  = word[29] ? \$124  : \$125 ;
+  assign \$127  = word[28] ? rf4 : rf3;
+  assign \$128  = word[28] ? rf1 : rf0;
+  assign \$129  = word[29] ? \$127  : \$128 ;
+  assign \$130  = word[30] ? \$126  : \$129 ;
+  assign \$131  = word[31] ? \$123  : \$130 ;
+  assign \$132  = cm_run & word[74];
+  assign \$133  = ! word[79:75];
+  assign \$134  = \$132  & \$133 ;
+  assign \$135  = cm_run & word[53];
+  assign \$136  = word[58:54] == 1'h1;
+  assign \$137  = \$135  & \$136 ;
+  assign \$138  = cm_run & word[74];
+  assign \$139  = word[79:75] == 1'h1;
+  assign \$140  = \$138  & \$139 ;
+  assign \$141  = cm_run & word[74];
+  assign \$142  = word[79:75] == 2'h2;
+  assign \$143  = \$141  & \$142 ;
+  assign \$144  = cm_run & word[53];
+  assign \$145  = word[58:54] == 2'h3;
+  assign \$146  = \$144  & \$145 ;
+  assign \$147  = cm_run & word[74];
+  assign \$148  = word[79:75] == 2'h3;
+  assign \$149  = \$147  & \$148 ;
+  assign \$150  = cm_run & word[60];
+  assign \$151  = word[65:61] == 3'h4;
+  assign \$152  = \$150  & \$151 ;
+  assign \$153  = cm_run & word[74];
+  assign \$154  = word[79:75] == 3'h4;
+  assign \$155  = \$153  & \$154 ;
+  assign \$156  = cm_run & word[67];
+  assign \$157  = word[72:68] == 3'h5;
+  assign \$158  = \$156  & \$157 ;
+  assign \$159  = cm_run & word[74];
+  assign \$160  = word[79:75] == 3'h5;
+  assign \$161  = \$159  & \$160 ;
+  assign \$162  = cm_run & word[60];
+  assign \$163  = word[65:61] == 3'h6;
+  assign \$164  = \$162  & \$163 ;
+  assign \$165  = cm_run & word[67];
+  assign \$166  = word[72:68] == 3'h6;
+  assign \$167  = \$165  & \$166 ;
+  assign \$168  = cm_run & word[53];
+  assign \$169  = word[58:54] == 4'h8;
+  assign \$170  = \$168  & \$169 ;
+  assign \$171  = cm_run & word[60];
+  assign \$172  = word[65:61] == 4'h8;
+  assign \$173  = \$171  & \$172 ;
+  assign \$174  = cm_run & word[53];
+  assign \$175  = word[58:54] == 4'h9;
+  assign \$176  = \$174  & \$175 ;
+  assign \$177  = cm_run & word[60];
+  assign \$178  = word[65:61] == 4'h9;
+  assign \$179  = \$177  & \$178 ;
+  assign \$180  = cm_run & word[74];
+  assign \$181  = word[79:75] == 4'hf;
+  assign \$182  = \$180  & \$181 ;
+  assign \$183  = cm_run & word[74];
+  assign \$184  = word[79:75] == 5'h10;
+  assign \$185  = \$183  & \$184 ;
+  assign \$186  = cm_run & word[74];
+  assign \$187  = word[79:75] == 5'h11;
+  assign \$188  = \$186  & \$187 ;
+  assign \$189  = cm_run & word[74];
+  assign \$190  = word[79:75] == 5'h12;
+  assign \$191  = \$189  & \$190 ;
+  assign \$192  = cm_run & word[53];
+  assign \$193  = word[58:54] == 5'h13;
+  assign \$194  = \$192  & \$193 ;
+  assign \$195  = cm_run & word[67];
+  assign \$196  = word[72:68] == 5'h13;
+  assign \$197  = \$195  & \$196 ;
+  assign \$198  = cm_run & word[53];
+  assign \$199  = word[58:54] == 5'h14;
+  assign \$200  = \$198  & \$199 ;
+  assign \$201  = cm_run & word[60];
+  assign \$202  = word[65:61] == 5'h15;
+  assign \$203  = \$201  & \$202 ;
+  assign \$204  = cm_run & word[53];
+  assign \$205  = word[58:54] == 5'h16;
+  assign \$206  = \$204  & \$205 ;
+  assign \$207  = cm_run & word[74];
+  assign \$208  = word[79:75] == 5'h17;
+  assign \$209  = \$207  & \$208 ;
+  assign \$210  = cm_run & word[74];
+  assign \$211  = word[79:75] == 5'h18;
+  assign \$212  = \$210  & \$211 ;
+  assign \$213  = cm_run & word[74];
+  assign \$214  = word[79:75] == 5'h19;
+  assign \$215  = \$213  & \$214 ;
+  assign \$216  = wp__addr + word[52];
+  assign \$217  = \$216  + word[59];
+  assign \$218  = \$217  + word[66];
+  assign \$219  = \$218  + word[73];
+  assign \$220  = cm_step + 1'h1;
+  assign \$221  = cycles + 1'h1;
+  assign \$222  = word[32] != cordic_rdy;
+  assign \$223  = word[42] != arith_rdy;
+  assign \$224  = \$222  | \$223 ;
+  assign \$225  = word[32] & cordic_err;
+  assign \$226  = word[34:33] != 2'h2;
+  assign \$227  = \$225  & \$226 ;
+  assign \$228  = word[42] & arith_err;
+  assign \$229  = word[44:43] != 2'h2;
   assign \$230  = \$228  & \$229 ;
-  assign \$231  = \$230  ? word[34:33] : word[44:43];
-  assign \$232  = \$231  == 1'h1;
+  assign \$231  = \$227  | \$230 ;
+  assign \$232  = cm_step == 8'hbf;
   assign \$233  = word[32] & cordic_err;
   assign \$234  = word[34:33] != 2'h2;
   assign \$235  = \$233  & \$234 ;
@@ -1436,203 +1460,222 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$238  = word[32] & cordic_err;
   assign \$239  = word[34:33] != 2'h2;
   assign \$240  = \$238  & \$239 ;
-  assign \$241  = \$240  ? word[41:35] : word[51:45];
-  assign \$242  = 9'h100 + \$241 ;
-  assign \$243  = \$237  ? 10'h001 : \$242 ;
-  assign \$244  = cycles + 1'h1;
-  assign \$245  = rd | wr;
-  assign \$246  = cs & \$245 ;
-  assign \$247  = hold & rd;
-  assign \$248  = hold & wr;
-  assign \$249  = ~ rd;
-  assign \$250  = \$248  & \$249 ;
-  assign \$251  = start_req & busy;
+  assign \$241  = \$240  ? word[34:33] : word[44:43];
+  assign \$242  = \$241  == 1'h1;
+  assign \$243  = word[32] & cordic_err;
+  assign \$244  = word[34:33] != 2'h2;
+  assign \$245  = \$243  & \$244 ;
+  assign \$246  = \$245  ? word[41:35] : word[51:45];
+  assign \$247  = 9'h100 + \$246 ;
+  assign \$248  = \$242  ? 10'h001 : \$247 ;
+  assign \$249  = cycles + 1'h1;
+  assign \$250  = rd | wr;
+  assign \$251  = cs & \$250 ;
+  assign \$253  = hold & rd;
+  assign \$256  = hold & wr;
+  assign \$257  = ~ rd;
+  assign \$258  = \$256  & \$257 ;
+  assign \$261  = start_req & busy;
+  assign \$262  = write_start & busy;
+  assign \$263  = ~ irq_clear;
+  assign \$264  = irq_pending & \$263 ;
+  assign \$265  = ~ irq_lines_before;
+  assign \$266  = { err, done } & \$265 ;
+  assign \$267  = \$264  | \$266 ;
   always @(posedge clk)
-    word <= \$252 ;
+    word <= \$268 ;
   always @(posedge clk)
-    x_in <= \$253 ;
+    x_in <= \$269 ;
   always @(posedge clk)
-    y_in <= \$254 ;
+    y_in <= \$270 ;
   always @(posedge clk)
-    z_in <= \$255 ;
+    z_in <= \$271 ;
   always @(posedge clk)
-    a_in <= \$256 ;
+    a_in <= \$272 ;
   always @(posedge clk)
-    b_in <= \$257 ;
+    b_in <= \$273 ;
   always @(posedge clk)
-    c_in <= \$258 ;
+    c_in <= \$274 ;
   always @(posedge clk)
-    rf0 <= \$259 ;
+    rf0 <= \$275 ;
   always @(posedge clk)
-    rf1 <= \$260 ;
+    rf1 <= \$276 ;
   always @(posedge clk)
-    rf2 <= \$261 ;
+    rf2 <= \$277 ;
   always @(posedge clk)
-    rf3 <= \$262 ;
+    rf3 <= \$278 ;
   always @(posedge clk)
-    rf4 <= \$263 ;
+    rf4 <= \$279 ;
   always @(posedge clk)
-    rf5 <= \$264 ;
+    rf5 <= \$280 ;
   always @(posedge clk)
-    rf6 <= \$265 ;
+    rf6 <= \$281 ;
   always @(posedge clk)
-    rf8 <= \$266 ;
+    rf8 <= \$282 ;
   always @(posedge clk)
-    rf9 <= \$267 ;
+    rf9 <= \$283 ;
   always @(posedge clk)
-    rf15 <= \$268 ;
+    rf15 <= \$284 ;
   always @(posedge clk)
-    rf16 <= \$269 ;
+    rf16 <= \$285 ;
   always @(posedge clk)
-    rf17 <= \$270 ;
+    rf17 <= \$286 ;
   always @(posedge clk)
-    rf18 <= \$271 ;
+    rf18 <= \$287 ;
   always @(posedge clk)
-    rf19 <= \$272 ;
+    rf19 <= \$288 ;
   always @(posedge clk)
-    rf20 <= \$273 ;
+    rf20 <= \$289 ;
   always @(posedge clk)
-    rf21 <= \$274 ;
+    rf21 <= \$290 ;
   always @(posedge clk)
-    rf22 <= \$275 ;
+    rf22 <= \$291 ;
   always @(posedge clk)
-    rf23 <= \$276 ;
+    rf23 <= \$292 ;
   always @(posedge clk)
-    rf24 <= \$277 ;
+    rf24 <= \$293 ;
   always @(posedge clk)
-    rf25 <= \$278 ;
+    rf25 <= \$294 ;
   always @(posedge clk)
-    wp__addr <= \$279 ;
+    wp__addr <= \$295 ;
   always @(posedge clk)
-    start_prev <= \$280 ;
+    start_prev <= \$296 ;
   always @(posedge clk)
-    sclr <= \$281 ;
+    sclr <= \$297 ;
   always @(posedge clk)
-    busy <= \$282 ;
+    busy <= \$298 ;
   always @(posedge clk)
-    done <= \$283 ;
+    done <= \$299 ;
   always @(posedge clk)
-    err <= \$284 ;
+    err <= \$300 ;
   always @(posedge clk)
-    err_code <= \$285 ;
+    err_code <= \$301 ;
   always @(posedge clk)
-    cycles <= \$286 ;
+    cycles <= \$302 ;
   always @(posedge clk)
-    cm_step <= \$287 ;
+    cm_step <= \$303 ;
   always @(posedge clk)
-    flag_shoulder_singular <= \$288 ;
+    flag_shoulder_singular <= \$304 ;
   always @(posedge clk)
-    flag_wrist_singular <= \$289 ;
+    flag_wrist_singular <= \$305 ;
   always @(posedge clk)
-    flag_unreachable <= \$290 ;
+    flag_unreachable <= \$306 ;
   always @(posedge clk)
-    flag_invalid <= \$291 ;
+    flag_invalid <= \$307 ;
   always @(posedge clk)
-    v_px <= \$292 ;
+    v_px <= \$308 ;
   always @(posedge clk)
-    v_py <= \$293 ;
+    v_py <= \$309 ;
   always @(posedge clk)
-    v_pz <= \$294 ;
+    v_pz <= \$310 ;
   always @(posedge clk)
-    v_nx <= \$295 ;
+    v_nx <= \$311 ;
   always @(posedge clk)
-    v_ny <= \$296 ;
+    v_ny <= \$312 ;
   always @(posedge clk)
-    v_nz <= \$297 ;
+    v_nz <= \$313 ;
   always @(posedge clk)
-    rf12 <= \$298 ;
+    rf12 <= \$314 ;
   always @(posedge clk)
-    v_ox <= \$299 ;
+    v_ox <= \$315 ;
   always @(posedge clk)
-    rf10 <= \$300 ;
+    rf10 <= \$316 ;
   always @(posedge clk)
-    v_oy <= \$301 ;
+    v_oy <= \$317 ;
   always @(posedge clk)
-    v_oz <= \$302 ;
+    v_oz <= \$318 ;
   always @(posedge clk)
-    rf13 <= \$303 ;
+    rf13 <= \$319 ;
   always @(posedge clk)
-    v_ax <= \$304 ;
+    v_ax <= \$320 ;
   always @(posedge clk)
-    v_ay <= \$305 ;
+    v_ay <= \$321 ;
   always @(posedge clk)
-    v_az <= \$306 ;
+    v_az <= \$322 ;
   always @(posedge clk)
-    rf11 <= \$307 ;
+    rf11 <= \$323 ;
   always @(posedge clk)
-    v_cur1 <= \$308 ;
+    v_cur1 <= \$324 ;
   always @(posedge clk)
-    rf7 <= \$309 ;
+    rf7 <= \$325 ;
   always @(posedge clk)
-    v_cur2 <= \$310 ;
+    v_cur2 <= \$326 ;
   always @(posedge clk)
-    v_cur3 <= \$311 ;
+    v_cur3 <= \$327 ;
   always @(posedge clk)
-    v_cur4 <= \$312 ;
+    v_cur4 <= \$328 ;
   always @(posedge clk)
-    rf14 <= \$313 ;
+    rf14 <= \$329 ;
   always @(posedge clk)
-    v_cur5 <= \$314 ;
+    v_cur5 <= \$330 ;
   always @(posedge clk)
-    v_cur6 <= \$315 ;
+    v_cur6 <= \$331 ;
   always @(posedge clk)
-    cm_state <= \$316 ;
+    cm_state <= \$332 ;
   always @(posedge clk)
-    joint_q1 <= \$317 ;
+    joint_q1 <= \$333 ;
   always @(posedge clk)
-    joint_q2 <= \$318 ;
+    joint_q2 <= \$334 ;
   always @(posedge clk)
-    joint_q3 <= \$319 ;
+    joint_q3 <= \$335 ;
   always @(posedge clk)
-    joint_q4 <= \$320 ;
+    joint_q4 <= \$336 ;
   always @(posedge clk)
-    joint_q5 <= \$321 ;
+    joint_q5 <= \$337 ;
   always @(posedge clk)
-    joint_q6 <= \$322 ;
+    joint_q6 <= \$338 ;
   always @(posedge clk)
-    bus_acked <= \$323 ;
+    bus_acked <= \$339 ;
   always @(posedge clk)
-    gdb_from_trace <= \$324 ;
+    bus_fault <= \$340 ;
   always @(posedge clk)
-    gdb_reg <= \$325 ;
+    gdb_reg <= \$341 ;
   always @(posedge clk)
-    bus_err <= \$326 ;
+    gdb_from_trace <= \$342 ;
   always @(posedge clk)
-    h_px <= \$327 ;
+    bus_err <= \$343 ;
   always @(posedge clk)
-    h_py <= \$328 ;
+    irq_enable <= \$344 ;
   always @(posedge clk)
-    h_pz <= \$329 ;
+    h_px <= \$345 ;
   always @(posedge clk)
-    h_nx <= \$330 ;
+    h_py <= \$346 ;
   always @(posedge clk)
-    h_ny <= \$331 ;
+    h_pz <= \$347 ;
   always @(posedge clk)
-    h_nz <= \$332 ;
+    h_nx <= \$348 ;
   always @(posedge clk)
-    h_ox <= \$333 ;
+    h_ny <= \$349 ;
   always @(posedge clk)
-    h_oy <= \$334 ;
+    h_nz <= \$350 ;
   always @(posedge clk)
-    h_oz <= \$335 ;
+    h_ox <= \$351 ;
   always @(posedge clk)
-    h_ax <= \$336 ;
+    h_oy <= \$352 ;
   always @(posedge clk)
-    h_ay <= \$337 ;
+    h_oz <= \$353 ;
   always @(posedge clk)
-    h_az <= \$338 ;
+    h_ax <= \$354 ;
   always @(posedge clk)
-    h_cur1 <= \$339 ;
+    h_ay <= \$355 ;
   always @(posedge clk)
-    h_cur2 <= \$340 ;
+    h_az <= \$356 ;
   always @(posedge clk)
-    h_cur3 <= \$341 ;
+    h_cur1 <= \$357 ;
   always @(posedge clk)
-    h_cur4 <= \$342 ;
+    h_cur2 <= \$358 ;
   always @(posedge clk)
-    h_cur5 <= \$343 ;
+    h_cur3 <= \$359 ;
   always @(posedge clk)
-    h_cur6 <= \$344 ;
+    h_cur4 <= \$360 ;
+  always @(posedge clk)
+    h_cur5 <= \$361 ;
+  always @(posedge clk)
+    h_cur6 <= \$362 ;
+  always @(posedge clk)
+    irq_lines_before <= \$363 ;
+  always @(posedge clk)
+    irq_pending <= \$364 ;
   \ikcordic_top.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
@@ -1685,7 +1728,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     trace_raddr = \$28 [7:0];
-    if (\$33 ) begin
+    if (\$35 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -1700,6 +1743,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h006:
             /* empty */;
         9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
             /* empty */;
         9'h010:
             /* empty */;
@@ -1843,7 +1890,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     rp__en = 1'h0;
-    if (\$33 ) begin
+    if (\$35 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -1858,6 +1905,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h006:
             /* empty */;
         9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
             /* empty */;
         9'h010:
             /* empty */;
@@ -2000,9 +2051,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    write_start = 1'h0;
-    if (\$36 ) begin
+    irq_clear = 2'h0;
+    if (\$40 ) begin
       casez (gab)
+        9'h008:
+            /* empty */;
         9'h010:
             /* empty */;
         9'h011:
@@ -2038,6 +2091,56 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h020:
             /* empty */;
         9'h021:
+            /* empty */;
+        9'h009:
+            irq_clear = gdb_w[1:0];
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    write_start = 1'h0;
+    if (\$40 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h009:
             /* empty */;
         9'h004:
             write_start = gdb_w[0];
@@ -2049,1079 +2152,838 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$252  = 80'h00000000000000848ad4;
+          \$268  = 80'h00000000000000848ad4;
       8'h01:
-          \$252  = 80'h00000000000012a4a2d5;
+          \$268  = 80'h00000000000012a4a2d5;
       8'h02:
-          \$252  = 80'h0000000000002424ae9d;
+          \$268  = 80'h0000000000002424ae9d;
       8'h03:
-          \$252  = 80'h000000000000dca0f6dd;
+          \$268  = 80'h000000000000dca0f6dd;
       8'h04:
-          \$252  = 80'h000000000000dc9136dc;
+          \$268  = 80'h000000000000dc9136dc;
       8'h05:
-          \$252  = 80'h06000000ec00b913b6dc;
+          \$268  = 80'h06000000ec00b913b6dc;
       8'h06:
-          \$252  = 80'h0e000000cc00dca17410;
+          \$268  = 80'h0e000000cc00dca17410;
       8'h07:
-          \$252  = 80'h020000010c00d91476fd;
+          \$268  = 80'h020000010c00d91476fd;
       8'h08:
-          \$252  = 80'h16000000a400c48a36dc;
+          \$268  = 80'h16000000a400c48a36dc;
       8'h09:
-          \$252  = 80'h1e0000006400c52276dc;
+          \$268  = 80'h1e0000006400c52276dc;
       8'h0a:
-          \$252  = 80'h020000024c00902076dc;
+          \$268  = 80'h020000024c00902076dc;
       8'h0b:
-          \$252  = 80'h7e0000008400d52236dc;
+          \$268  = 80'h7e0000008400d52236dc;
       8'h0c:
-          \$252  = 80'h860000012c00419a36dc;
+          \$268  = 80'h860000012c00419a36dc;
       8'h0d:
-          \$252  = 80'h02000007f400912136dc;
+          \$268  = 80'h02000007f400912136dc;
       8'h0e:
-          \$252  = 80'h02000008540091a176dc;
+          \$268  = 80'h02000008540091a176dc;
       8'h0f:
-          \$252  = 80'h020000026c009622b6dc;
+          \$268  = 80'h020000026c009622b6dc;
       8'h10:
-          \$252  = 80'h02000008b40091a136dc;
+          \$268  = 80'h02000008b40091a136dc;
       8'h11:
-          \$252  = 80'h8e0000091400dca236dc;
+          \$268  = 80'h8e0000091400dca236dc;
       8'h12:
-          \$252  = 80'h0200000814009311b6dc;
+          \$268  = 80'h0200000814009311b6dc;
       8'h13:
-          \$252  = 80'h02000008740093a1f6dc;
+          \$268  = 80'h02000008740093a1f6dc;
       8'h14:
-          \$252  = 80'h960000028c00aaa3b658;
+          \$268  = 80'h960000028c00aaa3b658;
       8'h15:
-          \$252  = 80'h02000008d40093a1b6ff;
+          \$268  = 80'h02000008d40093a1b6ff;
       8'h16:
-          \$252  = 80'h8e000007c4006520b6dc;
+          \$268  = 80'h8e000007c4006520b6dc;
       8'h17:
-          \$252  = 80'h0200000834009ca3b6dc;
+          \$268  = 80'h0200000834009ca3b6dc;
       8'h18:
-          \$252  = 80'h0200000894009cabb6dc;
+          \$268  = 80'h0200000894009cabb6dc;
       8'h19:
-          \$252  = 80'h2600000304003529b6dc;
+          \$268  = 80'h2600000304003529b6dc;
       8'h1a:
-          \$252  = 80'h06000cf8f401d9a036dc;
+          \$268  = 80'h06000cf8f401d9a036dc;
       8'h1b:
-          \$252  = 80'h0600053934090c9836dc;
+          \$268  = 80'h0600053934090c9836dc;
       8'h1c:
-          \$252  = 80'h0202bdb9d411d92cf6dc;
+          \$268  = 80'h0202bdb9d411d92cf6dc;
       8'h1d:
-          \$252  = 80'h0200000a1400d90cf6dc;
+          \$268  = 80'h0200000a1400d90cf6dc;
       8'h1e:
-          \$252  = 80'hbe0000095400dc89b6dc;
+          \$268  = 80'hbe0000095400dc89b6dc;
       8'h1f:
-          \$252  = 80'h020000014400971076dc;
+          \$268  = 80'h020000014400971076dc;
       8'h20:
-          \$252  = 80'hc73c007a7465da2436dc;
+          \$268  = 80'hc73c007a7465da2436dc;
       8'h21:
-          \$252  = 80'hce000009f400dbb876dc;
+          \$268  = 80'hce000009f400dbb876dc;
       8'h22:
-          \$252  = 80'h8e00000a3400838af6dc;
+          \$268  = 80'h8e00000a3400838af6dc;
       8'h23:
-          \$252  = 80'h2e000007a40053a136dc;
+          \$268  = 80'h2e000007a40053a136dc;
       8'h24:
-          \$252  = 80'h0e00000164009ca076dc;
+          \$268  = 80'h0e00000164009ca076dc;
       8'h25:
-          \$252  = 80'h02000001a400192b36dc;
+          \$268  = 80'h02000001a400192b36dc;
       8'h26:
-          \$252  = 80'h0e000001e40066b376dc;
+          \$268  = 80'h0e000001e40066b376dc;
       8'h27:
-          \$252  = 80'h8e0000097400d8b4f6dc;
+          \$268  = 80'h8e0000097400d8b4f6dc;
       8'h28:
-          \$252  = 80'h0600000994000c8836dc;
+          \$268  = 80'h0600000994000c8836dc;
       8'h29:
-          \$252  = 80'h2e000002240001a936dc;
+          \$268  = 80'h2e000002240001a936dc;
       8'h2a:
-          \$252  = 80'h02000001c4001223b6dc;
+          \$268  = 80'h02000001c4001223b6dc;
       8'h2b:
-          \$252  = 80'h0600000a54006cb2f6dc;
+          \$268  = 80'h0600000a54006cb2f6dc;
       8'h2c:
-          \$252  = 80'h0200000a9400992836dc;
+          \$268  = 80'h0200000a9400992836dc;
       8'h2d:
-          \$252  = 80'h0200000ad400d934f6dc;
+          \$268  = 80'h0200000ad400d934f6dc;
       8'h2e:
-          \$252  = 80'h06000019b4ab7c8bf6dc;
+          \$268  = 80'h06000019b4ab7c8bf6dc;
       8'h2f:
-          \$252  = 80'h1600000204000ca83044;
+          \$268  = 80'h1600000204000ca83044;
       8'h30:
-          \$252  = 80'h0200000b3400d92ce089;
+          \$268  = 80'h0200000b3400d92ce089;
       8'h31:
-          \$252  = 80'h0600000ab400dc8821cd;
+          \$268  = 80'h0600000ab400dc8821cd;
       8'h32:
-          \$252  = 80'h0200000af400990016dd;
+          \$268  = 80'h0200000af400990016dd;
       8'h33:
-          \$252  = 80'h06000002c400dab3b610;
+          \$268  = 80'h06000002c400dab3b610;
       8'h34:
-          \$252  = 80'h8e00000b9400db1836fd;
+          \$268  = 80'h8e00000b9400db1836fd;
       8'h35:
-          \$252  = 80'h8e00000b5400d69cf6dc;
+          \$268  = 80'h8e00000b5400d69cf6dc;
       8'h36:
-          \$252  = 80'h000000000000dc8836dc;
+          \$268  = 80'h000000000000dc8836dc;
       8'h37:
-          \$252  = 80'h0200000b1400668396dc;
+          \$268  = 80'h0200000b1400668396dc;
       8'h38:
-          \$252  = 80'h020000032400d633b6dc;
+          \$268  = 80'h020000032400d633b6dc;
       8'h39:
-          \$252  = 80'h020000034400d11bb6dc;
+          \$268  = 80'h020000034400d11bb6dc;
       8'h3a:
-          \$252  = 80'h8e00000bb400dc9836dc;
+          \$268  = 80'h8e00000bb400dc9836dc;
       8'h3b:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h3c:
-          \$252  = 80'h0200000b7400668396dc;
+          \$268  = 80'h0200000b7400668396dc;
       8'h3d:
-          \$252  = 80'h02000003a4009130f6dc;
+          \$268  = 80'h02000003a4009130f6dc;
       8'h3e:
-          \$252  = 80'h0200000364009620f6dc;
+          \$268  = 80'h0200000364009620f6dc;
       8'h3f:
-          \$252  = 80'h000000000000dca036dc;
+          \$268  = 80'h000000000000dca036dc;
       8'h40:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h41:
-          \$252  = 80'h0600000bd400dc8016dc;
+          \$268  = 80'h0600000bd400dc8016dc;
       8'h42:
-          \$252  = 80'h02000003c400dc8396dc;
+          \$268  = 80'h02000003c400dc8396dc;
       8'h43:
-          \$252  = 80'h020000038400dc93b6dc;
+          \$268  = 80'h020000038400dc93b6dc;
       8'h44:
-          \$252  = 80'h000000000000dc9036dc;
+          \$268  = 80'h000000000000dc9036dc;
       8'h45:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h46:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h47:
-          \$252  = 80'h1e0000040400dc8016dc;
+          \$268  = 80'h1e0000040400dc8016dc;
       8'h48:
-          \$252  = 80'h02000003e400dc801640;
+          \$268  = 80'h02000003e400dc801640;
       8'h49:
-          \$252  = 80'h000098f00129dc8016fd;
+          \$268  = 80'h000098f00129dc8016fd;
       8'h4a:
-          \$252  = 80'h00000a300119dc8016dc;
+          \$268  = 80'h00000a300119dc8016dc;
       8'h4b:
-          \$252  = 80'h00000a700121dc8016dc;
+          \$268  = 80'h00000a700121dc8016dc;
       8'h4c:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h4d:
-          \$252  = 80'h013c000000b9dc8016dc;
+          \$268  = 80'h013c000000b9dc8016dc;
       8'h4e:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h4f:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h50:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h51:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h52:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h53:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h54:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h55:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h56:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h57:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h58:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h59:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5a:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5b:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5c:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5d:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5e:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5f:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h60:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h61:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h62:
-          \$252  = 80'h005c00000109d70416dc;
+          \$268  = 80'h005c00000109d70416dc;
       8'h63:
-          \$252  = 80'h000000000000dcb836dc;
+          \$268  = 80'h000000000000dcb836dc;
       8'h64:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h65:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h66:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h67:
-          \$252  = 80'h1e0000044400dc801100;
+          \$268  = 80'h1e0000044400dc801100;
       8'h68:
-          \$252  = 80'h000000000000dc800545;
+          \$268  = 80'h000000000000dc800545;
       8'h69:
-          \$252  = 80'h000000000000dc800589;
+          \$268  = 80'h000000000000dc800589;
       8'h6a:
-          \$252  = 80'h000000000000dc8016dd;
+          \$268  = 80'h000000000000dc8016dd;
       8'h6b:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6c:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6d:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6e:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6f:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h70:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h71:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h72:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h73:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h74:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h75:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h76:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h77:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h78:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h79:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7a:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7b:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7c:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7d:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7e:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7f:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h80:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h81:
-          \$252  = 80'h000118f00141dc83d6dc;
+          \$268  = 80'h000118f00141dc83d6dc;
       8'h82:
-          \$252  = 80'h0000d8f00131d790b6dc;
+          \$268  = 80'h0000d8f00131d790b6dc;
       8'h83:
-          \$252  = 80'h000138f001394c98b6dc;
+          \$268  = 80'h000138f001394c98b6dc;
       8'h84:
-          \$252  = 80'h000000000000dca8b6dc;
+          \$268  = 80'h000000000000dca8b6dc;
       8'h85:
-          \$252  = 80'h000000000000dc91b6dc;
+          \$268  = 80'h000000000000dc91b6dc;
       8'h86:
-          \$252  = 80'h020000056400dc9034d0;
+          \$268  = 80'h020000056400dc9034d0;
       8'h87:
-          \$252  = 80'h0200000524009800d6fd;
+          \$268  = 80'h0200000524009800d6fd;
       8'h88:
-          \$252  = 80'h1e000006e400dca036dc;
+          \$268  = 80'h1e000006e400dca036dc;
       8'h89:
-          \$252  = 80'h020000070400dc801640;
+          \$268  = 80'h020000070400dc801640;
       8'h8a:
-          \$252  = 80'h1e0000064400dc8016fd;
+          \$268  = 80'h1e0000064400dc8016fd;
       8'h8b:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h8c:
-          \$252  = 80'h2600000544009c8156dc;
+          \$268  = 80'h2600000544009c8156dc;
       8'h8d:
-          \$252  = 80'h0000000000003ca8b6dc;
+          \$268  = 80'h0000000000003ca8b6dc;
       8'h8e:
-          \$252  = 80'h000000000000dca836dc;
+          \$268  = 80'h000000000000dca836dc;
       8'h8f:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h90:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h91:
-          \$252  = 80'h1e0000062400dc8016dc;
+          \$268  = 80'h1e0000062400dc8016dc;
       8'h92:
-          \$252  = 80'h020000066400dc801640;
+          \$268  = 80'h020000066400dc801640;
       8'h93:
-          \$252  = 80'h000000000000dc8016fd;
+          \$268  = 80'h000000000000dc8016fd;
       8'h94:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h95:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h96:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h97:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h98:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h99:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9a:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9b:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9c:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9d:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9e:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9f:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'ha0:
-          \$252  = 80'h006c00f001653c83d6dc;
+          \$268  = 80'h006c00f001653c83d6dc;
       8'ha1:
-          \$252  = 80'h000000000000da2976dc;
+          \$268  = 80'h000000000000da2976dc;
       8'ha2:
-          \$252  = 80'h000000000000dc38b6dc;
+          \$268  = 80'h000000000000dc38b6dc;
       8'ha3:
-          \$252  = 80'h0004000001c9d58c36dc;
+          \$268  = 80'h0004000001c9d58c36dc;
       8'ha4:
-          \$252  = 80'h000000000000dcb836dc;
+          \$268  = 80'h000000000000dcb836dc;
       8'ha5:
-          \$252  = 80'h02000005e400dc801644;
+          \$268  = 80'h02000005e400dc801644;
       8'ha6:
-          \$252  = 80'h02000005a400390156fd;
+          \$268  = 80'h02000005a400390156fd;
       8'ha7:
-          \$252  = 80'h1e000006a400dcb036dc;
+          \$268  = 80'h1e000006a400dcb036dc;
       8'ha8:
-          \$252  = 80'h0200000744004c8396dc;
+          \$268  = 80'h0200000744004c8396dc;
       8'ha9:
-          \$252  = 80'h000000000000dca836dc;
+          \$268  = 80'h000000000000dca836dc;
       8'haa:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hab:
-          \$252  = 80'h02000005c400258396dc;
+          \$268  = 80'h02000005c400258396dc;
       8'hac:
-          \$252  = 80'h006c000001a5dcb036dc;
+          \$268  = 80'h006c000001a5dcb036dc;
       8'had:
-          \$252  = 80'h020000076400290156dc;
+          \$268  = 80'h020000076400290156dc;
       8'hae:
-          \$252  = 80'h000000000000dcb036dc;
+          \$268  = 80'h000000000000dcb036dc;
       8'haf:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb0:
-          \$252  = 80'h26000006c400dc8016dc;
+          \$268  = 80'h26000006c400dc8016dc;
       8'hb1:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb2:
-          \$252  = 80'h7e0000078400dc8016dc;
+          \$268  = 80'h7e0000078400dc8016dc;
       8'hb3:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb4:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb5:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb6:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb7:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb8:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb9:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hba:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbb:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbc:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbd:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbe:
-          \$252  = 80'h000000000000dc8016dc;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbf:
-          \$252  = 80'h006c00000181dc8016dc;
+          \$268  = 80'h006c00000181dc8016dc;
       default:
-          \$252  = 80'h00000000000000000000;
+          \$268  = 80'h00000000000000000000;
     endcase
     if (rst) begin
-      \$252  = 80'h00000000000000000000;
+      \$268  = 80'h00000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$253  = \$46 ;
-    if (rst) begin
-      \$253  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$254  = \$58 ;
-    if (rst) begin
-      \$254  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$255  = \$64 ;
-    if (rst) begin
-      \$255  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$256  = \$85 ;
-    if (rst) begin
-      \$256  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$257  = \$112 ;
-    if (rst) begin
-      \$257  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$258  = \$126 ;
-    if (rst) begin
-      \$258  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$259  = rf0;
-    if (\$129 ) begin
-      \$259  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$259  = h_py;
-          end
-    endcase
-    if (rst) begin
-      \$259  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$260  = rf1;
-    if (\$132 ) begin
-      \$260  = cordic_x_out;
-    end
-    if (\$135 ) begin
-      \$260  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$260  = h_px;
-          end
-    endcase
-    if (rst) begin
-      \$260  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$261  = rf2;
-    if (\$138 ) begin
-      \$261  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$261  = h_cur3;
-          end
-    endcase
-    if (rst) begin
-      \$261  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$262  = rf3;
-    if (\$141 ) begin
-      \$262  = cordic_x_out;
-    end
-    if (\$144 ) begin
-      \$262  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$262  = h_pz;
-          end
-    endcase
-    if (rst) begin
-      \$262  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$263  = rf4;
-    if (\$147 ) begin
-      \$263  = cordic_y_out;
-    end
-    if (\$150 ) begin
-      \$263  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$263  = h_ay;
-          end
-    endcase
-    if (rst) begin
-      \$263  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$264  = rf5;
-    if (\$153 ) begin
-      \$264  = cordic_z_out;
-    end
-    if (\$156 ) begin
-      \$264  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$264  = h_ny;
-          end
-    endcase
-    if (rst) begin
-      \$264  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$265  = rf6;
-    if (\$159 ) begin
-      \$265  = cordic_y_out;
-    end
-    if (\$162 ) begin
-      \$265  = cordic_z_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$265  = h_oy;
-          end
-    endcase
-    if (rst) begin
-      \$265  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$266  = rf8;
-    if (\$165 ) begin
-      \$266  = cordic_x_out;
-    end
-    if (\$168 ) begin
-      \$266  = cordic_y_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$266  = h_ax;
-          end
-    endcase
-    if (rst) begin
-      \$266  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$267  = rf9;
-    if (\$171 ) begin
-      \$267  = cordic_x_out;
-    end
-    if (\$174 ) begin
-      \$267  = cordic_y_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$267  = h_nx;
-          end
-    endcase
-    if (rst) begin
-      \$267  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$268  = rf15;
-    if (\$177 ) begin
-      \$268  = arith_r_out;
-    end
-    if (rst) begin
-      \$268  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$269  = rf16;
-    if (\$180 ) begin
-      \$269  = arith_r_out;
-    end
+    \$269  = \$51 ;
     if (rst) begin
       \$269  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$270  = rf17;
-    if (\$183 ) begin
-      \$270  = arith_r_out;
-    end
+    \$270  = \$63 ;
     if (rst) begin
       \$270  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$271  = rf18;
-    if (\$186 ) begin
-      \$271  = arith_r_out;
-    end
+    \$271  = \$69 ;
     if (rst) begin
       \$271  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$272  = rf19;
-    if (\$189 ) begin
-      \$272  = cordic_x_out;
-    end
-    if (\$192 ) begin
-      \$272  = cordic_z_out;
-    end
+    \$272  = \$90 ;
     if (rst) begin
       \$272  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$273  = rf20;
-    if (\$195 ) begin
-      \$273  = cordic_x_out;
-    end
+    \$273  = \$117 ;
     if (rst) begin
       \$273  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$274  = rf21;
-    if (\$198 ) begin
-      \$274  = cordic_y_out;
-    end
+    \$274  = \$131 ;
     if (rst) begin
       \$274  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$275  = rf22;
-    if (\$201 ) begin
-      \$275  = cordic_x_out;
+    \$275  = rf0;
+    if (\$134 ) begin
+      \$275  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$275  = h_py;
+          end
+    endcase
     if (rst) begin
       \$275  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$276  = rf23;
-    if (\$204 ) begin
+    \$276  = rf1;
+    if (\$137 ) begin
+      \$276  = cordic_x_out;
+    end
+    if (\$140 ) begin
       \$276  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$276  = h_px;
+          end
+    endcase
     if (rst) begin
       \$276  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$277  = rf24;
-    if (\$207 ) begin
+    \$277  = rf2;
+    if (\$143 ) begin
       \$277  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$277  = h_cur3;
+          end
+    endcase
     if (rst) begin
       \$277  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$278  = rf25;
-    if (\$210 ) begin
+    \$278  = rf3;
+    if (\$146 ) begin
+      \$278  = cordic_x_out;
+    end
+    if (\$149 ) begin
       \$278  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$278  = h_pz;
+          end
+    endcase
     if (rst) begin
       \$278  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$279  = wp__addr;
-    if (cm_run) begin
-      \$279  = \$214 [7:0];
+    \$279  = rf4;
+    if (\$152 ) begin
+      \$279  = cordic_y_out;
+    end
+    if (\$155 ) begin
+      \$279  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$279  = 8'h20;
+            \$279  = h_ay;
           end
     endcase
     if (rst) begin
-      \$279  = 8'h00;
+      \$279  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$280  = start;
-    if (rst) begin
-      \$280  = 1'h0;
+    \$280  = rf5;
+    if (\$158 ) begin
+      \$280  = cordic_z_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$281  = 1'h0;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          if (\$219 ) begin
-            \$281  = 1'h1;
-          end else if (\$226 ) begin
-            \$281  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$281  = 1'h0;
+    if (\$161 ) begin
+      \$280  = arith_r_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$282  = busy;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$282  = 1'h1;
+            \$280  = h_ny;
           end
-      2'h1:
-          if (\$219 ) begin
-            \$282  = 1'h0;
-          end else if (\$226 ) begin
-            \$282  = 1'h0;
-          end
-      2'h2:
-          \$282  = 1'h0;
     endcase
     if (rst) begin
-      \$282  = 1'h0;
+      \$280  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$283  = done;
+    \$281  = rf6;
+    if (\$164 ) begin
+      \$281  = cordic_y_out;
+    end
+    if (\$167 ) begin
+      \$281  = cordic_z_out;
+    end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$283  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$283  = 1'h1;
+            \$281  = h_oy;
           end
     endcase
     if (rst) begin
-      \$283  = 1'h0;
+      \$281  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$284  = err;
+    \$282  = rf8;
+    if (\$170 ) begin
+      \$282  = cordic_x_out;
+    end
+    if (\$173 ) begin
+      \$282  = cordic_y_out;
+    end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$284  = 1'h0;
-          end
-      2'h1:
-          if (\$219 ) begin
-            \$284  = 1'h1;
-          end else if (\$226 ) begin
-            \$284  = 1'h1;
-          end
-      2'h2:
-          if (rf0[15]) begin
-            \$284  = 1'h1;
+            \$282  = h_ax;
           end
     endcase
     if (rst) begin
-      \$284  = 1'h0;
+      \$282  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$285  = err_code;
+    \$283  = rf9;
+    if (\$176 ) begin
+      \$283  = cordic_x_out;
+    end
+    if (\$179 ) begin
+      \$283  = cordic_y_out;
+    end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$285  = 16'h0000;
-          end
-      2'h1:
-          if (\$219 ) begin
-            \$285  = 16'h0002;
-          end else if (\$226 ) begin
-            \$285  = { 6'h00, \$243  };
-          end
-      2'h2:
-          if (rf0[15]) begin
-            \$285  = 16'h0003;
+            \$283  = h_nx;
           end
     endcase
+    if (rst) begin
+      \$283  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$284  = rf15;
+    if (\$182 ) begin
+      \$284  = arith_r_out;
+    end
+    if (rst) begin
+      \$284  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$285  = rf16;
+    if (\$185 ) begin
+      \$285  = arith_r_out;
+    end
     if (rst) begin
       \$285  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$286  = cycles;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$286  = 16'h0001;
-          end
-      2'h1:
-          \$286  = \$216 [15:0];
-      2'h2:
-          \$286  = \$244 [15:0];
-    endcase
+    \$286  = rf17;
+    if (\$188 ) begin
+      \$286  = arith_r_out;
+    end
     if (rst) begin
       \$286  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$287  = cm_step;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$287  = 8'h00;
-          end
-      2'h1:
-          \$287  = \$215 [7:0];
-    endcase
+    \$287  = rf18;
+    if (\$191 ) begin
+      \$287  = arith_r_out;
+    end
     if (rst) begin
-      \$287  = 8'h00;
+      \$287  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$288  = flag_shoulder_singular;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$288  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$288  = rf1[15];
-          end
-    endcase
+    \$288  = rf19;
+    if (\$194 ) begin
+      \$288  = cordic_x_out;
+    end
+    if (\$197 ) begin
+      \$288  = cordic_z_out;
+    end
     if (rst) begin
-      \$288  = 1'h0;
+      \$288  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$289  = flag_wrist_singular;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$289  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$289  = rf3[15];
-          end
-    endcase
+    \$289  = rf20;
+    if (\$200 ) begin
+      \$289  = cordic_x_out;
+    end
     if (rst) begin
-      \$289  = 1'h0;
+      \$289  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$290  = flag_unreachable;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$290  = 1'h0;
-          end
-      2'h1:
-          if (\$219 ) begin
-          end else if (\$226 ) begin
-            \$290  = \$232 ;
-          end
-    endcase
+    \$290  = rf21;
+    if (\$203 ) begin
+      \$290  = cordic_y_out;
+    end
     if (rst) begin
-      \$290  = 1'h0;
+      \$290  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$291  = flag_invalid;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$291  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          if (rf0[15]) begin
-            \$291  = 1'h1;
-          end
-    endcase
+    \$291  = rf22;
+    if (\$206 ) begin
+      \$291  = cordic_x_out;
+    end
     if (rst) begin
-      \$291  = 1'h0;
+      \$291  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$292  = v_px;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$292  = h_px;
-          end
-    endcase
+    \$292  = rf23;
+    if (\$209 ) begin
+      \$292  = arith_r_out;
+    end
     if (rst) begin
       \$292  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$293  = v_py;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$293  = h_py;
-          end
-    endcase
+    \$293  = rf24;
+    if (\$212 ) begin
+      \$293  = arith_r_out;
+    end
     if (rst) begin
       \$293  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$294  = v_pz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$294  = h_pz;
-          end
-    endcase
+    \$294  = rf25;
+    if (\$215 ) begin
+      \$294  = arith_r_out;
+    end
     if (rst) begin
       \$294  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$295  = v_nx;
+    \$295  = wp__addr;
+    if (cm_run) begin
+      \$295  = \$219 [7:0];
+    end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$295  = h_nx;
+            \$295  = 8'h20;
           end
     endcase
     if (rst) begin
-      \$295  = 16'h0000;
+      \$295  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$296  = v_ny;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$296  = h_ny;
-          end
-    endcase
+    \$296  = start;
     if (rst) begin
-      \$296  = 16'h0000;
+      \$296  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$297  = v_nz;
+    \$297  = 1'h0;
     casez (cm_state)
       2'h0:
-          if (start_req) begin
-            \$297  = h_nz;
+          /* empty */;
+      2'h1:
+          if (\$224 ) begin
+            \$297  = 1'h1;
+          end else if (\$231 ) begin
+            \$297  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$297  = 16'h0000;
+      \$297  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$298  = rf12;
+    \$298  = busy;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$298  = h_nz;
+            \$298  = 1'h1;
           end
+      2'h1:
+          if (\$224 ) begin
+            \$298  = 1'h0;
+          end else if (\$231 ) begin
+            \$298  = 1'h0;
+          end
+      2'h2:
+          \$298  = 1'h0;
     endcase
     if (rst) begin
-      \$298  = 16'h0000;
+      \$298  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$299  = v_ox;
+    \$299  = done;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$299  = h_ox;
+            \$299  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$299  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$299  = 16'h0000;
+      \$299  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$300  = rf10;
+    \$300  = err;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$300  = h_ox;
+            \$300  = 1'h0;
+          end
+      2'h1:
+          if (\$224 ) begin
+            \$300  = 1'h1;
+          end else if (\$231 ) begin
+            \$300  = 1'h1;
+          end
+      2'h2:
+          if (rf0[15]) begin
+            \$300  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$300  = 16'h0000;
+      \$300  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$301  = v_oy;
+    \$301  = err_code;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$301  = h_oy;
+            \$301  = 16'h0000;
+          end
+      2'h1:
+          if (\$224 ) begin
+            \$301  = 16'h0002;
+          end else if (\$231 ) begin
+            \$301  = { 6'h00, \$248  };
+          end
+      2'h2:
+          if (rf0[15]) begin
+            \$301  = 16'h0003;
           end
     endcase
     if (rst) begin
@@ -3130,12 +2992,16 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$302  = v_oz;
+    \$302  = cycles;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$302  = h_oz;
+            \$302  = 16'h0001;
           end
+      2'h1:
+          \$302  = \$221 [15:0];
+      2'h2:
+          \$302  = \$249 [15:0];
     endcase
     if (rst) begin
       \$302  = 16'h0000;
@@ -3143,76 +3009,105 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$303  = rf13;
+    \$303  = cm_step;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$303  = h_oz;
+            \$303  = 8'h00;
           end
+      2'h1:
+          \$303  = \$220 [7:0];
     endcase
     if (rst) begin
-      \$303  = 16'h0000;
+      \$303  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$304  = v_ax;
+    \$304  = flag_shoulder_singular;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$304  = h_ax;
+            \$304  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$304  = rf1[15];
           end
     endcase
     if (rst) begin
-      \$304  = 16'h0000;
+      \$304  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$305  = v_ay;
+    \$305  = flag_wrist_singular;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$305  = h_ay;
+            \$305  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$305  = rf3[15];
           end
     endcase
     if (rst) begin
-      \$305  = 16'h0000;
+      \$305  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$306  = v_az;
+    \$306  = flag_unreachable;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$306  = h_az;
+            \$306  = 1'h0;
+          end
+      2'h1:
+          if (\$224 ) begin
+          end else if (\$231 ) begin
+            \$306  = \$237 ;
           end
     endcase
     if (rst) begin
-      \$306  = 16'h0000;
+      \$306  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$307  = rf11;
+    \$307  = flag_invalid;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$307  = h_az;
+            \$307  = 1'h0;
+          end
+      2'h1:
+          /* empty */;
+      2'h2:
+          if (rf0[15]) begin
+            \$307  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$307  = 16'h0000;
+      \$307  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$308  = v_cur1;
+    \$308  = v_px;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$308  = h_cur1;
+            \$308  = h_px;
           end
     endcase
     if (rst) begin
@@ -3221,11 +3116,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$309  = rf7;
+    \$309  = v_py;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$309  = h_cur1;
+            \$309  = h_py;
           end
     endcase
     if (rst) begin
@@ -3234,11 +3129,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$310  = v_cur2;
+    \$310  = v_pz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$310  = h_cur2;
+            \$310  = h_pz;
           end
     endcase
     if (rst) begin
@@ -3247,11 +3142,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$311  = v_cur3;
+    \$311  = v_nx;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$311  = h_cur3;
+            \$311  = h_nx;
           end
     endcase
     if (rst) begin
@@ -3260,11 +3155,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$312  = v_cur4;
+    \$312  = v_ny;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$312  = h_cur4;
+            \$312  = h_ny;
           end
     endcase
     if (rst) begin
@@ -3273,11 +3168,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$313  = rf14;
+    \$313  = v_nz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$313  = h_cur4;
+            \$313  = h_nz;
           end
     endcase
     if (rst) begin
@@ -3286,11 +3181,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$314  = v_cur5;
+    \$314  = rf12;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$314  = h_cur5;
+            \$314  = h_nz;
           end
     endcase
     if (rst) begin
@@ -3299,11 +3194,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$315  = v_cur6;
+    \$315  = v_ox;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$315  = h_cur6;
+            \$315  = h_ox;
           end
     endcase
     if (rst) begin
@@ -3312,40 +3207,24 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$316  = cm_state;
+    \$316  = rf10;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$316  = 2'h1;
+            \$316  = h_ox;
           end
-      2'h1:
-          if (\$219 ) begin
-            \$316  = 2'h0;
-          end else if (\$226 ) begin
-            \$316  = 2'h0;
-          end else if (\$227 ) begin
-            \$316  = 2'h2;
-          end
-      2'h2:
-          \$316  = 2'h0;
     endcase
     if (rst) begin
-      \$316  = 2'h0;
+      \$316  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$317  = joint_q1;
+    \$317  = v_oy;
     casez (cm_state)
       2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$317  = rf2;
+          if (start_req) begin
+            \$317  = h_oy;
           end
     endcase
     if (rst) begin
@@ -3354,17 +3233,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$318  = joint_q2;
+    \$318  = v_oz;
     casez (cm_state)
       2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$318  = rf5;
+          if (start_req) begin
+            \$318  = h_oz;
           end
     endcase
     if (rst) begin
@@ -3373,17 +3246,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$319  = joint_q3;
+    \$319  = rf13;
     casez (cm_state)
       2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$319  = rf19;
+          if (start_req) begin
+            \$319  = h_oz;
           end
     endcase
     if (rst) begin
@@ -3392,17 +3259,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$320  = joint_q4;
+    \$320  = v_ax;
     casez (cm_state)
       2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$320  = rf4;
+          if (start_req) begin
+            \$320  = h_ax;
           end
     endcase
     if (rst) begin
@@ -3411,17 +3272,11 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$321  = joint_q5;
+    \$321  = v_ay;
     casez (cm_state)
       2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          (* full_case = 1 *)
-          if (rf0[15]) begin
-          end else begin
-            \$321  = rf6;
+          if (start_req) begin
+            \$321  = h_ay;
           end
     endcase
     if (rst) begin
@@ -3430,7 +3285,160 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$322  = joint_q6;
+    \$322  = v_az;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$322  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$322  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$323  = rf11;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$323  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$323  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$324  = v_cur1;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$324  = h_cur1;
+          end
+    endcase
+    if (rst) begin
+      \$324  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$325  = rf7;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$325  = h_cur1;
+          end
+    endcase
+    if (rst) begin
+      \$325  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$326  = v_cur2;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$326  = h_cur2;
+          end
+    endcase
+    if (rst) begin
+      \$326  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$327  = v_cur3;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$327  = h_cur3;
+          end
+    endcase
+    if (rst) begin
+      \$327  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$328  = v_cur4;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$328  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$328  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$329  = rf14;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$329  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$329  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$330  = v_cur5;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$330  = h_cur5;
+          end
+    endcase
+    if (rst) begin
+      \$330  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$331  = v_cur6;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$331  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$331  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$332  = cm_state;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$332  = 2'h1;
+          end
+      2'h1:
+          if (\$224 ) begin
+            \$332  = 2'h0;
+          end else if (\$231 ) begin
+            \$332  = 2'h0;
+          end else if (\$232 ) begin
+            \$332  = 2'h2;
+          end
+      2'h2:
+          \$332  = 2'h0;
+    endcase
+    if (rst) begin
+      \$332  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$333  = joint_q1;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -3440,929 +3448,145 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
           (* full_case = 1 *)
           if (rf0[15]) begin
           end else begin
-            \$322  = rf15;
+            \$333  = rf2;
           end
     endcase
-    if (rst) begin
-      \$322  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$323  = \$246 ;
-    if (rst) begin
-      \$323  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$324  = gdb_from_trace;
-    if (\$247 ) begin
-      \$324  = 1'h0;
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
-            \$324  = 1'h1;
-        9'h040:
-            \$324  = 1'h1;
-        9'h041:
-            \$324  = 1'h1;
-        9'h042:
-            \$324  = 1'h1;
-        9'h043:
-            \$324  = 1'h1;
-        9'h044:
-            \$324  = 1'h1;
-        9'h045:
-            \$324  = 1'h1;
-        9'h046:
-            \$324  = 1'h1;
-        9'h047:
-            \$324  = 1'h1;
-        9'h048:
-            \$324  = 1'h1;
-        9'h049:
-            \$324  = 1'h1;
-        9'h04a:
-            \$324  = 1'h1;
-      endcase
-    end
-    if (rst) begin
-      \$324  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$325  = gdb_reg;
-    if (\$247 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h000:
-            \$325  = 16'h1c0d;
-        9'h001:
-            \$325  = 16'h0001;
-        9'h002:
-            \$325  = 16'h100c;
-        9'h003:
-            \$325  = 16'hf3ad;
-        9'h005:
-            \$325  = status;
-        9'h006:
-            \$325  = err_code;
-        9'h007:
-            \$325  = cycles;
-        9'h010:
-            \$325  = h_px;
-        9'h011:
-            \$325  = h_py;
-        9'h012:
-            \$325  = h_pz;
-        9'h013:
-            \$325  = h_nx;
-        9'h014:
-            \$325  = h_ny;
-        9'h015:
-            \$325  = h_nz;
-        9'h016:
-            \$325  = h_ox;
-        9'h017:
-            \$325  = h_oy;
-        9'h018:
-            \$325  = h_oz;
-        9'h019:
-            \$325  = h_ax;
-        9'h01a:
-            \$325  = h_ay;
-        9'h01b:
-            \$325  = h_az;
-        9'h01c:
-            \$325  = h_cur1;
-        9'h01d:
-            \$325  = h_cur2;
-        9'h01e:
-            \$325  = h_cur3;
-        9'h01f:
-            \$325  = h_cur4;
-        9'h020:
-            \$325  = h_cur5;
-        9'h021:
-            \$325  = h_cur6;
-        9'h030:
-            \$325  = joint_q1;
-        9'h031:
-            \$325  = joint_q2;
-        9'h032:
-            \$325  = joint_q3;
-        9'h033:
-            \$325  = joint_q4;
-        9'h034:
-            \$325  = joint_q5;
-        9'h035:
-            \$325  = joint_q6;
-        9'h100:
-            \$325  = v_px;
-        9'h101:
-            \$325  = v_py;
-        9'h102:
-            \$325  = v_pz;
-        9'h103:
-            \$325  = v_nx;
-        9'h104:
-            \$325  = v_ny;
-        9'h105:
-            \$325  = v_nz;
-        9'h106:
-            \$325  = v_ox;
-        9'h107:
-            \$325  = v_oy;
-        9'h108:
-            \$325  = v_oz;
-        9'h109:
-            \$325  = v_ax;
-        9'h10a:
-            \$325  = v_ay;
-        9'h10b:
-            \$325  = v_az;
-        9'h10c:
-            \$325  = v_cur1;
-        9'h10d:
-            \$325  = v_cur2;
-        9'h10e:
-            \$325  = v_cur3;
-        9'h10f:
-            \$325  = v_cur4;
-        9'h110:
-            \$325  = v_cur5;
-        9'h111:
-            \$325  = v_cur6;
-        9'h112:
-            \$325  = 16'h0000;
-        9'h113:
-            \$325  = 16'h1000;
-        9'h114:
-            \$325  = 16'hf000;
-        9'h115:
-            \$325  = 16'h0733;
-        9'h116:
-            \$325  = 16'hfd1f;
-        9'h117:
-            \$325  = 16'he30a;
-        9'h118:
-            \$325  = 16'h1ccd;
-        9'h119:
-            \$325  = 16'h1000;
-        9'h11a:
-            \$325  = 16'h0800;
-        9'h11b:
-            \$325  = 16'hf800;
-        9'h11c:
-            \$325  = 16'h3244;
-        9'h11d:
-            \$325  = 16'h0004;
-        9'h11e:
-            \$325  = 16'h0004;
-        9'h11f:
-            \$325  = 16'h0004;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
-            /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
-        default:
-            \$325  = 16'h0000;
-      endcase
-    end
-    if (rst) begin
-      \$325  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$326  = bus_err;
-    if (\$247 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h000:
-            /* empty */;
-        9'h001:
-            /* empty */;
-        9'h002:
-            /* empty */;
-        9'h003:
-            /* empty */;
-        9'h005:
-            /* empty */;
-        9'h006:
-            /* empty */;
-        9'h007:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h030:
-            /* empty */;
-        9'h031:
-            /* empty */;
-        9'h032:
-            /* empty */;
-        9'h033:
-            /* empty */;
-        9'h034:
-            /* empty */;
-        9'h035:
-            /* empty */;
-        9'h100:
-            /* empty */;
-        9'h101:
-            /* empty */;
-        9'h102:
-            /* empty */;
-        9'h103:
-            /* empty */;
-        9'h104:
-            /* empty */;
-        9'h105:
-            /* empty */;
-        9'h106:
-            /* empty */;
-        9'h107:
-            /* empty */;
-        9'h108:
-            /* empty */;
-        9'h109:
-            /* empty */;
-        9'h10a:
-            /* empty */;
-        9'h10b:
-            /* empty */;
-        9'h10c:
-            /* empty */;
-        9'h10d:
-            /* empty */;
-        9'h10e:
-            /* empty */;
-        9'h10f:
-            /* empty */;
-        9'h110:
-            /* empty */;
-        9'h111:
-            /* empty */;
-        9'h112:
-            /* empty */;
-        9'h113:
-            /* empty */;
-        9'h114:
-            /* empty */;
-        9'h115:
-            /* empty */;
-        9'h116:
-            /* empty */;
-        9'h117:
-            /* empty */;
-        9'h118:
-            /* empty */;
-        9'h119:
-            /* empty */;
-        9'h11a:
-            /* empty */;
-        9'h11b:
-            /* empty */;
-        9'h11c:
-            /* empty */;
-        9'h11d:
-            /* empty */;
-        9'h11e:
-            /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
-            /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
-        default:
-            \$326  = 1'h1;
-      endcase
-    end
-    if (\$250 ) begin
-      (* full_case = 1 *)
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            /* empty */;
-        9'h021:
-            /* empty */;
-        9'h004:
-            if (gdb_w[1]) begin
-              \$326  = 1'h0;
-            end
-        default:
-            \$326  = 1'h1;
-      endcase
-    end
-    if (\$251 ) begin
-      \$326  = 1'h1;
-    end
-    if (rst) begin
-      \$326  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$327  = h_px;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            \$327  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$327  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$328  = h_py;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            \$328  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$328  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$329  = h_pz;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            \$329  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$329  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$330  = h_nx;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            \$330  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$330  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$331  = h_ny;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            \$331  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$331  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$332  = h_nz;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            \$332  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$332  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$333  = h_ox;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            \$333  = gdb_w;
-      endcase
-    end
     if (rst) begin
       \$333  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$334  = h_oy;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            \$334  = gdb_w;
-      endcase
-    end
+    \$334  = joint_q2;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$334  = rf5;
+          end
+    endcase
     if (rst) begin
       \$334  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$335  = h_oz;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            \$335  = gdb_w;
-      endcase
-    end
+    \$335  = joint_q3;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$335  = rf19;
+          end
+    endcase
     if (rst) begin
       \$335  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$336  = h_ax;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            \$336  = gdb_w;
-      endcase
-    end
+    \$336  = joint_q4;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$336  = rf4;
+          end
+    endcase
     if (rst) begin
       \$336  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$337  = h_ay;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            \$337  = gdb_w;
-      endcase
-    end
+    \$337  = joint_q5;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$337  = rf6;
+          end
+    endcase
     if (rst) begin
       \$337  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$338  = h_az;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            \$338  = gdb_w;
-      endcase
-    end
+    \$338  = joint_q6;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          (* full_case = 1 *)
+          if (rf0[15]) begin
+          end else begin
+            \$338  = rf15;
+          end
+    endcase
     if (rst) begin
       \$338  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$339  = h_cur1;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            \$339  = gdb_w;
-      endcase
-    end
+    \$339  = \$251 ;
     if (rst) begin
-      \$339  = 16'h0000;
+      \$339  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$340  = h_cur2;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            \$340  = gdb_w;
-      endcase
+    \$340  = bus_fault;
+    if (hold) begin
+      \$340  = 1'h0;
     end
-    if (rst) begin
-      \$340  = 16'h0000;
+    if (\$252 ) begin
+      \$340  = 1'h1;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$341  = h_cur3;
-    if (\$250 ) begin
+    if (\$255 ) begin
+      (* full_case = 1 *)
       casez (gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
         9'h010:
             /* empty */;
         9'h011:
@@ -4392,7 +3616,338 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01d:
             /* empty */;
         9'h01e:
-            \$341  = gdb_w;
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f:
+            /* empty */;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
+        default:
+            \$340  = 1'h1;
+      endcase
+    end
+    if (\$260 ) begin
+      (* full_case = 1 *)
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h004:
+            /* empty */;
+        default:
+            \$340  = 1'h1;
+      endcase
+    end
+    if (\$262 ) begin
+      \$340  = 1'h1;
+    end
+    if (rst) begin
+      \$340  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$341  = gdb_reg;
+    if (\$252 ) begin
+      \$341  = 16'h0000;
+    end
+    if (\$255 ) begin
+      (* full_case = 1 *)
+      casez (gab)
+        9'h000:
+            \$341  = 16'h1c0d;
+        9'h001:
+            \$341  = 16'h0001;
+        9'h002:
+            \$341  = 16'h100c;
+        9'h003:
+            \$341  = 16'hf3ad;
+        9'h005:
+            \$341  = status;
+        9'h006:
+            \$341  = err_code;
+        9'h007:
+            \$341  = cycles;
+        9'h008:
+            \$341  = { 14'h0000, irq_enable };
+        9'h009:
+            \$341  = { 14'h0000, irq_pending };
+        9'h010:
+            \$341  = h_px;
+        9'h011:
+            \$341  = h_py;
+        9'h012:
+            \$341  = h_pz;
+        9'h013:
+            \$341  = h_nx;
+        9'h014:
+            \$341  = h_ny;
+        9'h015:
+            \$341  = h_nz;
+        9'h016:
+            \$341  = h_ox;
+        9'h017:
+            \$341  = h_oy;
+        9'h018:
+            \$341  = h_oz;
+        9'h019:
+            \$341  = h_ax;
+        9'h01a:
+            \$341  = h_ay;
+        9'h01b:
+            \$341  = h_az;
+        9'h01c:
+            \$341  = h_cur1;
+        9'h01d:
+            \$341  = h_cur2;
+        9'h01e:
+            \$341  = h_cur3;
+        9'h01f:
+            \$341  = h_cur4;
+        9'h020:
+            \$341  = h_cur5;
+        9'h021:
+            \$341  = h_cur6;
+        9'h030:
+            \$341  = joint_q1;
+        9'h031:
+            \$341  = joint_q2;
+        9'h032:
+            \$341  = joint_q3;
+        9'h033:
+            \$341  = joint_q4;
+        9'h034:
+            \$341  = joint_q5;
+        9'h035:
+            \$341  = joint_q6;
+        9'h100:
+            \$341  = v_px;
+        9'h101:
+            \$341  = v_py;
+        9'h102:
+            \$341  = v_pz;
+        9'h103:
+            \$341  = v_nx;
+        9'h104:
+            \$341  = v_ny;
+        9'h105:
+            \$341  = v_nz;
+        9'h106:
+            \$341  = v_ox;
+        9'h107:
+            \$341  = v_oy;
+        9'h108:
+            \$341  = v_oz;
+        9'h109:
+            \$341  = v_ax;
+        9'h10a:
+            \$341  = v_ay;
+        9'h10b:
+            \$341  = v_az;
+        9'h10c:
+            \$341  = v_cur1;
+        9'h10d:
+            \$341  = v_cur2;
+        9'h10e:
+            \$341  = v_cur3;
+        9'h10f:
+            \$341  = v_cur4;
+        9'h110:
+            \$341  = v_cur5;
+        9'h111:
+            \$341  = v_cur6;
+        9'h112:
+            \$341  = 16'h0000;
+        9'h113:
+            \$341  = 16'h1000;
+        9'h114:
+            \$341  = 16'hf000;
+        9'h115:
+            \$341  = 16'h0733;
+        9'h116:
+            \$341  = 16'hfd1f;
+        9'h117:
+            \$341  = 16'he30a;
+        9'h118:
+            \$341  = 16'h1ccd;
+        9'h119:
+            \$341  = 16'h1000;
+        9'h11a:
+            \$341  = 16'h0800;
+        9'h11b:
+            \$341  = 16'hf800;
+        9'h11c:
+            \$341  = 16'h3244;
+        9'h11d:
+            \$341  = 16'h0004;
+        9'h11e:
+            \$341  = 16'h0004;
+        9'h11f:
+            \$341  = 16'h0004;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
+        default:
+            \$341  = 16'h0000;
       endcase
     end
     if (rst) begin
@@ -4401,97 +3956,31 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$342  = h_cur4;
-    if (\$250 ) begin
+    \$342  = gdb_from_trace;
+    if (\$252 ) begin
+      \$342  = 1'h0;
+    end
+    if (\$255 ) begin
+      \$342  = 1'h0;
       casez (gab)
-        9'h010:
+        9'h000:
             /* empty */;
-        9'h011:
+        9'h001:
             /* empty */;
-        9'h012:
+        9'h002:
             /* empty */;
-        9'h013:
+        9'h003:
             /* empty */;
-        9'h014:
+        9'h005:
             /* empty */;
-        9'h015:
+        9'h006:
             /* empty */;
-        9'h016:
+        9'h007:
             /* empty */;
-        9'h017:
+        9'h008:
             /* empty */;
-        9'h018:
+        9'h009:
             /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            \$342  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$342  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$343  = h_cur5;
-    if (\$250 ) begin
-      casez (gab)
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
-            /* empty */;
-        9'h013:
-            /* empty */;
-        9'h014:
-            /* empty */;
-        9'h015:
-            /* empty */;
-        9'h016:
-            /* empty */;
-        9'h017:
-            /* empty */;
-        9'h018:
-            /* empty */;
-        9'h019:
-            /* empty */;
-        9'h01a:
-            /* empty */;
-        9'h01b:
-            /* empty */;
-        9'h01c:
-            /* empty */;
-        9'h01d:
-            /* empty */;
-        9'h01e:
-            /* empty */;
-        9'h01f:
-            /* empty */;
-        9'h020:
-            \$343  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$343  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$344  = h_cur6;
-    if (\$250 ) begin
-      casez (gab)
         9'h010:
             /* empty */;
         9'h011:
@@ -4527,11 +4016,939 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h020:
             /* empty */;
         9'h021:
-            \$344  = gdb_w;
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f:
+            /* empty */;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            \$342  = 1'h1;
+        9'h040:
+            \$342  = 1'h1;
+        9'h041:
+            \$342  = 1'h1;
+        9'h042:
+            \$342  = 1'h1;
+        9'h043:
+            \$342  = 1'h1;
+        9'h044:
+            \$342  = 1'h1;
+        9'h045:
+            \$342  = 1'h1;
+        9'h046:
+            \$342  = 1'h1;
+        9'h047:
+            \$342  = 1'h1;
+        9'h048:
+            \$342  = 1'h1;
+        9'h049:
+            \$342  = 1'h1;
+        9'h04a:
+            \$342  = 1'h1;
       endcase
     end
     if (rst) begin
-      \$344  = 16'h0000;
+      \$342  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$343  = bus_err;
+    if (\$252 ) begin
+      \$343  = 1'h1;
+    end
+    if (\$255 ) begin
+      (* full_case = 1 *)
+      casez (gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f:
+            /* empty */;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
+        default:
+            \$343  = 1'h1;
+      endcase
+    end
+    if (\$260 ) begin
+      (* full_case = 1 *)
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h004:
+            if (gdb_w[1]) begin
+              \$343  = 1'h0;
+            end
+        default:
+            \$343  = 1'h1;
+      endcase
+    end
+    if (\$261 ) begin
+      \$343  = 1'h1;
+    end
+    if (rst) begin
+      \$343  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$344  = irq_enable;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            \$344  = gdb_w[1:0];
+      endcase
+    end
+    if (rst) begin
+      \$344  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$345  = h_px;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            \$345  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$345  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$346  = h_py;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            \$346  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$346  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$347  = h_pz;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            \$347  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$347  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$348  = h_nx;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            \$348  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$348  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$349  = h_ny;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            \$349  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$349  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$350  = h_nz;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            \$350  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$350  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$351  = h_ox;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            \$351  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$351  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$352  = h_oy;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            \$352  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$352  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$353  = h_oz;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            \$353  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$353  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$354  = h_ax;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            \$354  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$354  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$355  = h_ay;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            \$355  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$355  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$356  = h_az;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            \$356  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$356  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$357  = h_cur1;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            \$357  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$357  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$358  = h_cur2;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            \$358  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$358  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$359  = h_cur3;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            \$359  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$359  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$360  = h_cur4;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            \$360  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$360  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$361  = h_cur5;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            \$361  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$361  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$362  = h_cur6;
+    if (\$260 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            \$362  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$362  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$363  = { err, done };
+    if (rst) begin
+      \$363  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$364  = \$267 ;
+    if (rst) begin
+      \$364  = 2'h0;
     end
   end
   assign done_flag = done;
@@ -4540,10 +4957,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign y_out = cordic_y_out;
   assign z_out = cordic_z_out;
   assign rdy = cordic_rdy;
-  assign \err$23  = cordic_err;
+  assign \err$24  = cordic_err;
   assign r_out = arith_r_out;
-  assign \rdy$27  = arith_rdy;
-  assign \err$29  = arith_err;
+  assign \rdy$28  = arith_rdy;
+  assign \err$30  = arith_err;
   assign ce = 1'h1;
   assign flush = sclr;
   assign nd = cordic_nd;
@@ -4554,9 +4971,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign cordic_x_in = x_in;
   assign cordic_y_in = y_in;
   assign cordic_z_in = z_in;
-  assign \ce$47  = 1'h1;
-  assign \sclr$48  = sclr;
-  assign \nd$50  = arith_nd;
+  assign \ce$48  = 1'h1;
+  assign \sclr$49  = sclr;
+  assign \nd$51  = arith_nd;
   assign arith_op = word[22:19];
   assign op = word[22:19];
   assign arith_a_in = a_in;
@@ -4564,21 +4981,21 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign arith_c_in = c_in;
   assign trace_row = wp__addr;
   assign wp__data = cordic_x_out;
-  assign \wp__addr$63  = \$1 [7:0];
-  assign \wp__data$65  = cordic_y_out;
-  assign \wp__addr$66  = \$3 [7:0];
-  assign \wp__data$68  = cordic_z_out;
-  assign \wp__addr$69  = \$6 [7:0];
-  assign \wp__data$71  = arith_r_out;
+  assign \wp__addr$64  = \$1 [7:0];
+  assign \wp__data$66  = cordic_y_out;
+  assign \wp__addr$67  = \$3 [7:0];
+  assign \wp__data$69  = cordic_z_out;
+  assign \wp__addr$70  = \$6 [7:0];
+  assign \wp__data$72  = arith_r_out;
   assign bus_first = hold;
   assign rp__addr = trace_raddr;
   assign trace_ren = rp__en;
-  assign \rp__addr$91  = trace_raddr;
-  assign \rp__en$92  = rp__en;
-  assign \rp__addr$93  = trace_raddr;
-  assign \rp__en$94  = rp__en;
-  assign \rp__addr$95  = trace_raddr;
-  assign \rp__en$96  = rp__en;
+  assign \rp__addr$92  = trace_raddr;
+  assign \rp__en$93  = rp__en;
+  assign \rp__addr$94  = trace_raddr;
+  assign \rp__en$95  = rp__en;
+  assign \rp__addr$96  = trace_raddr;
+  assign \rp__en$97  = rp__en;
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
   assign \word.c_x  = word[4:2];
@@ -4617,6 +5034,15 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \$25  = { 2'h0, flag_unreachable, 5'h00 };
   assign \$27  = { 1'h0, flag_invalid, 6'h00 };
   assign \$29  = rp__data;
+  assign \$34  = 1'h1;
+  assign \$35  = \$33 ;
+  assign \$39  = 1'h1;
+  assign \$40  = \$38 ;
+  assign \$252  = 1'h0;
+  assign \$254  = 1'h1;
+  assign \$255  = \$253 ;
+  assign \$259  = 1'h1;
+  assign \$260  = \$258 ;
 endmodule
 
 (* generator = "Amaranth" *)

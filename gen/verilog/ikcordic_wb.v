@@ -131,7 +131,7 @@ module ikcordic_wb(wb_dat_i, wb_sel_i, wb_we_i, wb_stb_i, wb_cyc_i, clk, rst, wb
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.bridge (rst, req__valid, hold, req__ready, rd, wr, refuse, req__payload, fault, gdb_r, resp__valid, access, gab, gdb_w, resp__payload, clk);
+module \ikcordic_wb.bridge (rst, req__valid, hold, gdb_r, req__ready, rd, wr, refuse, req__payload, fault, resp__valid, access, gab, gdb_w, resp__payload, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$1  = 0;
   input rst;
   wire rst;
@@ -139,6 +139,8 @@ module \ikcordic_wb.bridge (rst, req__valid, hold, req__ready, rd, wr, refuse, r
   wire req__valid;
   input hold;
   wire hold;
+  input [15:0] gdb_r;
+  wire [15:0] gdb_r;
   output req__ready;
   wire req__ready;
   output rd;
@@ -151,8 +153,6 @@ module \ikcordic_wb.bridge (rst, req__valid, hold, req__ready, rd, wr, refuse, r
   wire [45:0] req__payload;
   input fault;
   wire fault;
-  input [15:0] gdb_r;
-  wire [15:0] gdb_r;
   output resp__valid;
   reg resp__valid = 1'h0;
   output access;
@@ -363,12 +363,14 @@ module \ikcordic_wb.bridge (rst, req__valid, hold, req__ready, rd, wr, refuse, r
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, cs, gab, gdb_w, clk);
+module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, cs, gab, gdb_w, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$2  = 0;
   input rst;
   wire rst;
   output bus_first;
   wire bus_first;
+  output [15:0] gdb_r;
+  wire [15:0] gdb_r;
   output irq;
   wire irq;
   input rd;
@@ -379,8 +381,6 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   wire refuse;
   output fault;
   reg fault = 1'h0;
-  output [15:0] gdb_r;
-  reg [15:0] gdb_r = 16'h0000;
   input cs;
   wire cs;
   input [8:0] gab;
@@ -389,1311 +389,376 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   wire [15:0] gdb_w;
   input clk;
   wire clk;
-  wire [15:0] \$1 ;
-  wire [15:0] \$10 ;
+  wire [8:0] \$1 ;
+  wire \$10 ;
   wire [15:0] \$100 ;
-  wire \$1000 ;
-  wire \$1001 ;
-  wire \$1002 ;
-  wire \$1003 ;
-  wire \$1004 ;
-  wire \$1005 ;
-  wire \$1006 ;
-  wire \$1007 ;
-  wire \$1008 ;
-  wire \$1009 ;
   wire [15:0] \$101 ;
-  wire \$1010 ;
-  wire \$1011 ;
-  wire \$1012 ;
-  wire \$1013 ;
-  wire \$1014 ;
-  wire \$1015 ;
-  wire \$1016 ;
-  wire \$1017 ;
-  wire \$1018 ;
-  wire \$1019 ;
   wire [15:0] \$102 ;
-  wire \$1020 ;
-  wire \$1021 ;
-  wire \$1022 ;
-  wire \$1023 ;
-  wire \$1024 ;
-  wire \$1025 ;
-  wire \$1026 ;
-  wire \$1027 ;
-  wire \$1028 ;
-  wire \$1029 ;
   wire [15:0] \$103 ;
-  wire \$1030 ;
-  wire \$1031 ;
-  wire \$1032 ;
-  wire \$1033 ;
-  wire \$1034 ;
-  wire \$1035 ;
-  wire \$1036 ;
-  wire \$1037 ;
-  wire \$1038 ;
-  wire \$1039 ;
   wire [15:0] \$104 ;
-  wire \$1040 ;
-  wire \$1041 ;
-  wire \$1042 ;
-  wire \$1043 ;
-  wire \$1044 ;
-  wire \$1045 ;
-  wire \$1046 ;
-  wire \$1047 ;
-  wire \$1048 ;
-  wire \$1049 ;
   wire [15:0] \$105 ;
-  wire \$1050 ;
-  wire \$1051 ;
-  wire \$1052 ;
-  wire \$1053 ;
-  wire \$1054 ;
-  wire \$1055 ;
-  wire \$1056 ;
-  wire \$1057 ;
-  wire \$1058 ;
-  wire \$1059 ;
   wire [15:0] \$106 ;
-  wire \$1060 ;
-  wire \$1061 ;
-  wire \$1062 ;
-  wire \$1063 ;
-  wire \$1064 ;
-  wire \$1065 ;
-  wire \$1066 ;
-  wire \$1067 ;
-  wire \$1068 ;
-  wire \$1069 ;
   wire [15:0] \$107 ;
-  wire \$1070 ;
-  wire \$1071 ;
-  wire \$1072 ;
-  wire \$1073 ;
-  wire \$1074 ;
-  wire \$1075 ;
-  wire \$1076 ;
-  wire \$1077 ;
-  wire \$1078 ;
-  wire \$1079 ;
   wire [15:0] \$108 ;
-  wire \$1080 ;
-  wire \$1081 ;
-  wire \$1082 ;
-  wire \$1083 ;
-  wire \$1084 ;
-  wire \$1085 ;
-  wire \$1086 ;
-  wire [8:0] \$1087 ;
-  wire [16:0] \$1088 ;
-  wire \$1089 ;
   wire [15:0] \$109 ;
-  wire \$1090 ;
-  wire \$1091 ;
-  wire \$1092 ;
-  wire \$1093 ;
-  wire \$1094 ;
-  wire \$1095 ;
-  wire \$1096 ;
-  wire \$1097 ;
-  wire \$1098 ;
-  wire \$1099 ;
-  wire [15:0] \$11 ;
+  wire \$11 ;
   wire [15:0] \$110 ;
-  wire \$1100 ;
-  wire \$1101 ;
-  wire \$1102 ;
-  wire [1:0] \$1103 ;
-  wire \$1104 ;
-  wire \$1105 ;
-  wire \$1106 ;
-  wire \$1107 ;
-  wire [1:0] \$1108 ;
-  wire \$1109 ;
   wire [15:0] \$111 ;
-  wire \$1110 ;
-  wire \$1111 ;
-  wire \$1112 ;
-  wire [6:0] \$1113 ;
-  wire [9:0] \$1114 ;
-  wire [9:0] \$1115 ;
-  wire [16:0] \$1116 ;
-  wire \$1117 ;
-  wire \$1118 ;
-  wire \$1119 ;
   wire [15:0] \$112 ;
-  wire \$1120 ;
-  wire \$1121 ;
-  wire \$1122 ;
-  wire \$1123 ;
-  wire \$1124 ;
-  wire \$1125 ;
-  wire \$1126 ;
-  wire \$1127 ;
-  wire \$1128 ;
-  wire \$1129 ;
   wire [15:0] \$113 ;
-  wire [1:0] \$1130 ;
-  wire [1:0] \$1131 ;
-  wire [1:0] \$1132 ;
-  wire [1:0] \$1133 ;
-  wire [1:0] \$1134 ;
-  reg [75:0] \$1135 ;
-  reg [15:0] \$1136 ;
-  reg [15:0] \$1137 ;
-  reg [15:0] \$1138 ;
-  reg [15:0] \$1139 ;
   wire [15:0] \$114 ;
-  reg [15:0] \$1140 ;
-  reg [15:0] \$1141 ;
-  reg [15:0] \$1142 ;
-  reg [15:0] \$1143 ;
-  reg [15:0] \$1144 ;
-  reg [15:0] \$1145 ;
-  reg [15:0] \$1146 ;
-  reg [15:0] \$1147 ;
-  reg [15:0] \$1148 ;
-  reg [15:0] \$1149 ;
   wire [15:0] \$115 ;
-  reg [15:0] \$1150 ;
-  reg [15:0] \$1151 ;
-  reg [15:0] \$1152 ;
-  reg [15:0] \$1153 ;
-  reg [15:0] \$1154 ;
-  reg [15:0] \$1155 ;
-  reg [15:0] \$1156 ;
-  reg [15:0] \$1157 ;
-  reg [15:0] \$1158 ;
-  reg [15:0] \$1159 ;
   wire [15:0] \$116 ;
-  reg [15:0] \$1160 ;
-  reg [15:0] \$1161 ;
-  reg [15:0] \$1162 ;
-  reg [15:0] \$1163 ;
-  reg [15:0] \$1164 ;
-  reg [15:0] \$1165 ;
-  reg [15:0] \$1166 ;
-  reg [15:0] \$1167 ;
-  reg [15:0] \$1168 ;
-  reg [15:0] \$1169 ;
   wire [15:0] \$117 ;
-  reg [15:0] \$1170 ;
-  reg [15:0] \$1171 ;
-  reg [15:0] \$1172 ;
-  reg [15:0] \$1173 ;
-  reg [15:0] \$1174 ;
-  reg [15:0] \$1175 ;
-  reg [15:0] \$1176 ;
-  reg [15:0] \$1177 ;
-  reg [15:0] \$1178 ;
-  reg [15:0] \$1179 ;
   wire [15:0] \$118 ;
-  reg [15:0] \$1180 ;
-  reg [15:0] \$1181 ;
-  reg [15:0] \$1182 ;
-  reg [15:0] \$1183 ;
-  reg [15:0] \$1184 ;
-  reg [15:0] \$1185 ;
-  reg [15:0] \$1186 ;
-  reg [15:0] \$1187 ;
-  reg [15:0] \$1188 ;
-  reg [15:0] \$1189 ;
   wire [15:0] \$119 ;
-  reg [15:0] \$1190 ;
-  reg [15:0] \$1191 ;
-  reg [15:0] \$1192 ;
-  reg [15:0] \$1193 ;
-  reg [15:0] \$1194 ;
-  reg [15:0] \$1195 ;
-  reg [15:0] \$1196 ;
-  reg [15:0] \$1197 ;
-  reg [15:0] \$1198 ;
-  reg [15:0] \$1199 ;
-  wire [15:0] \$12 ;
+  wire \$12 ;
   wire [15:0] \$120 ;
-  reg [15:0] \$1200 ;
-  reg [15:0] \$1201 ;
-  reg [15:0] \$1202 ;
-  reg [15:0] \$1203 ;
-  reg [15:0] \$1204 ;
-  reg [15:0] \$1205 ;
-  reg [15:0] \$1206 ;
-  reg [15:0] \$1207 ;
-  reg [15:0] \$1208 ;
-  reg [15:0] \$1209 ;
   wire [15:0] \$121 ;
-  reg [15:0] \$1210 ;
-  reg [15:0] \$1211 ;
-  reg [15:0] \$1212 ;
-  reg [15:0] \$1213 ;
-  reg [15:0] \$1214 ;
-  reg [15:0] \$1215 ;
-  reg [15:0] \$1216 ;
-  reg [15:0] \$1217 ;
-  reg [15:0] \$1218 ;
-  reg [15:0] \$1219 ;
   wire [15:0] \$122 ;
-  reg [15:0] \$1220 ;
-  reg [15:0] \$1221 ;
-  reg [15:0] \$1222 ;
-  reg [15:0] \$1223 ;
-  reg [15:0] \$1224 ;
-  reg [15:0] \$1225 ;
-  reg [15:0] \$1226 ;
-  reg [15:0] \$1227 ;
-  reg [15:0] \$1228 ;
-  reg [15:0] \$1229 ;
   wire [15:0] \$123 ;
-  reg [15:0] \$1230 ;
-  reg [15:0] \$1231 ;
-  reg [15:0] \$1232 ;
-  reg [15:0] \$1233 ;
-  reg [15:0] \$1234 ;
-  reg [15:0] \$1235 ;
-  reg [15:0] \$1236 ;
-  reg [15:0] \$1237 ;
-  reg [15:0] \$1238 ;
-  reg [15:0] \$1239 ;
   wire [15:0] \$124 ;
-  reg [15:0] \$1240 ;
-  reg \$1241 ;
-  reg \$1242 ;
-  reg \$1243 ;
-  reg \$1244 ;
-  reg \$1245 ;
-  reg [15:0] \$1246 ;
-  reg [15:0] \$1247 ;
-  reg [7:0] \$1248 ;
-  reg \$1249 ;
   wire [15:0] \$125 ;
-  reg \$1250 ;
-  reg \$1251 ;
-  reg \$1252 ;
-  reg [15:0] \$1253 ;
-  reg [15:0] \$1254 ;
-  reg [15:0] \$1255 ;
-  reg [15:0] \$1256 ;
-  reg [15:0] \$1257 ;
-  reg [15:0] \$1258 ;
-  reg [15:0] \$1259 ;
   wire [15:0] \$126 ;
-  reg [15:0] \$1260 ;
-  reg [15:0] \$1261 ;
-  reg [15:0] \$1262 ;
-  reg [15:0] \$1263 ;
-  reg [15:0] \$1264 ;
-  reg [15:0] \$1265 ;
-  reg [15:0] \$1266 ;
-  reg [15:0] \$1267 ;
-  reg [15:0] \$1268 ;
-  reg [15:0] \$1269 ;
   wire [15:0] \$127 ;
-  reg [15:0] \$1270 ;
-  reg [1:0] \$1271 ;
-  reg [15:0] \$1272 ;
-  reg [15:0] \$1273 ;
-  reg [15:0] \$1274 ;
-  reg [15:0] \$1275 ;
-  reg [15:0] \$1276 ;
-  reg [15:0] \$1277 ;
-  reg \$1278 ;
-  reg \$1279 ;
   wire [15:0] \$128 ;
-  reg [15:0] \$1280 ;
-  reg \$1281 ;
-  reg [1:0] \$1282 ;
-  reg [15:0] \$1283 ;
-  reg [15:0] \$1284 ;
-  reg [15:0] \$1285 ;
-  reg [15:0] \$1286 ;
-  reg [15:0] \$1287 ;
-  reg [15:0] \$1288 ;
-  reg [15:0] \$1289 ;
   wire [15:0] \$129 ;
-  reg [15:0] \$1290 ;
-  reg [15:0] \$1291 ;
-  reg [15:0] \$1292 ;
-  reg [15:0] \$1293 ;
-  reg [15:0] \$1294 ;
-  reg [15:0] \$1295 ;
-  reg [15:0] \$1296 ;
-  reg [15:0] \$1297 ;
-  reg [15:0] \$1298 ;
-  reg [15:0] \$1299 ;
-  wire [15:0] \$13 ;
+  wire [7:0] \$13 ;
   wire [15:0] \$130 ;
-  reg [15:0] \$1300 ;
-  reg [1:0] \$1301 ;
-  reg [1:0] \$1302 ;
   wire [15:0] \$131 ;
-  wire [15:0] \$132 ;
-  wire [15:0] \$133 ;
-  wire [15:0] \$134 ;
-  wire [15:0] \$135 ;
-  wire [15:0] \$136 ;
-  wire [15:0] \$137 ;
-  wire [15:0] \$138 ;
-  wire [15:0] \$139 ;
-  wire [15:0] \$14 ;
-  wire [15:0] \$140 ;
-  wire [15:0] \$141 ;
-  wire [15:0] \$142 ;
-  wire [15:0] \$143 ;
-  wire [15:0] \$144 ;
-  wire [15:0] \$145 ;
-  wire [15:0] \$146 ;
-  wire [15:0] \$147 ;
-  wire [15:0] \$148 ;
-  wire [15:0] \$149 ;
-  wire [15:0] \$15 ;
-  wire [15:0] \$150 ;
-  wire [15:0] \$151 ;
-  wire [15:0] \$152 ;
-  wire [15:0] \$153 ;
-  wire [15:0] \$154 ;
-  wire [15:0] \$155 ;
-  wire [15:0] \$156 ;
-  wire [15:0] \$157 ;
-  wire [15:0] \$158 ;
-  wire [15:0] \$159 ;
-  wire [15:0] \$16 ;
-  wire [15:0] \$160 ;
-  wire [15:0] \$161 ;
-  wire [15:0] \$162 ;
-  wire [15:0] \$163 ;
-  wire [15:0] \$164 ;
-  wire [15:0] \$165 ;
-  wire [15:0] \$166 ;
-  wire [15:0] \$167 ;
-  wire [15:0] \$168 ;
-  wire [15:0] \$169 ;
-  wire [15:0] \$17 ;
-  wire [15:0] \$170 ;
-  wire [15:0] \$171 ;
-  wire [15:0] \$172 ;
-  wire [15:0] \$173 ;
-  wire [15:0] \$174 ;
-  wire [15:0] \$175 ;
-  wire [15:0] \$176 ;
-  wire [15:0] \$177 ;
-  wire [15:0] \$178 ;
-  wire [15:0] \$179 ;
-  wire [15:0] \$18 ;
-  wire [15:0] \$180 ;
-  wire [15:0] \$181 ;
-  wire [15:0] \$182 ;
-  wire [15:0] \$183 ;
-  wire [15:0] \$184 ;
-  wire [15:0] \$185 ;
-  wire [15:0] \$186 ;
-  wire [15:0] \$187 ;
-  wire [15:0] \$188 ;
-  wire [15:0] \$189 ;
-  wire [15:0] \$19 ;
-  wire [15:0] \$190 ;
-  wire [15:0] \$191 ;
-  wire [15:0] \$192 ;
-  wire [15:0] \$193 ;
-  wire [15:0] \$194 ;
-  wire [15:0] \$195 ;
-  wire [15:0] \$196 ;
-  wire [15:0] \$197 ;
-  wire [15:0] \$198 ;
-  wire [15:0] \$199 ;
-  wire [15:0] \$2 ;
-  wire [15:0] \$20 ;
-  wire [15:0] \$200 ;
-  wire [15:0] \$201 ;
-  wire [15:0] \$202 ;
-  wire [15:0] \$203 ;
-  wire [15:0] \$204 ;
-  wire [15:0] \$205 ;
-  wire [15:0] \$206 ;
-  wire [15:0] \$207 ;
-  wire [15:0] \$208 ;
-  wire [15:0] \$209 ;
-  wire [15:0] \$21 ;
-  wire [15:0] \$210 ;
-  wire [15:0] \$211 ;
-  wire [15:0] \$212 ;
-  wire [15:0] \$213 ;
-  wire [15:0] \$214 ;
-  wire [15:0] \$215 ;
-  wire [15:0] \$216 ;
-  wire [15:0] \$217 ;
-  wire [15:0] \$218 ;
-  wire [15:0] \$219 ;
-  wire [15:0] \$22 ;
-  wire [15:0] \$220 ;
-  wire [15:0] \$221 ;
-  wire [15:0] \$222 ;
-  wire [15:0] \$223 ;
-  wire [15:0] \$224 ;
-  wire [15:0] \$225 ;
-  wire [15:0] \$226 ;
-  wire [15:0] \$227 ;
-  wire [15:0] \$228 ;
-  wire [15:0] \$229 ;
-  wire [15:0] \$23 ;
-  wire [15:0] \$230 ;
-  wire [15:0] \$231 ;
-  wire [15:0] \$232 ;
-  wire [15:0] \$233 ;
-  wire [15:0] \$234 ;
-  wire [15:0] \$235 ;
-  wire [15:0] \$236 ;
-  wire [15:0] \$237 ;
-  wire [15:0] \$238 ;
-  wire [15:0] \$239 ;
-  wire [15:0] \$24 ;
-  wire [15:0] \$240 ;
-  wire [15:0] \$241 ;
-  wire [15:0] \$242 ;
-  wire [15:0] \$243 ;
-  wire [15:0] \$244 ;
-  wire [15:0] \$245 ;
-  wire [15:0] \$246 ;
-  wire [15:0] \$247 ;
-  wire [15:0] \$248 ;
-  wire [15:0] \$249 ;
-  wire [15:0] \$25 ;
-  wire [15:0] \$250 ;
-  wire [15:0] \$251 ;
-  wire [15:0] \$252 ;
-  wire [15:0] \$253 ;
-  wire [15:0] \$254 ;
-  wire [15:0] \$255 ;
-  wire [15:0] \$256 ;
-  wire [15:0] \$257 ;
-  wire [15:0] \$258 ;
-  wire [15:0] \$259 ;
-  wire [15:0] \$26 ;
-  wire [15:0] \$260 ;
-  wire [15:0] \$261 ;
-  wire [15:0] \$262 ;
-  wire [15:0] \$263 ;
-  wire [15:0] \$264 ;
-  wire [15:0] \$265 ;
-  wire [15:0] \$266 ;
-  wire [15:0] \$267 ;
-  wire [15:0] \$268 ;
-  wire [15:0] \$269 ;
-  wire [15:0] \$27 ;
-  wire [15:0] \$270 ;
-  wire [15:0] \$271 ;
-  wire [15:0] \$272 ;
-  wire [15:0] \$273 ;
-  wire [15:0] \$274 ;
-  wire [15:0] \$275 ;
-  wire [15:0] \$276 ;
-  wire [15:0] \$277 ;
-  wire [15:0] \$278 ;
-  wire [15:0] \$279 ;
-  wire [15:0] \$28 ;
-  wire [15:0] \$280 ;
-  wire [15:0] \$281 ;
-  wire [15:0] \$282 ;
-  wire [15:0] \$283 ;
-  wire [15:0] \$284 ;
-  wire [15:0] \$285 ;
-  wire [15:0] \$286 ;
-  wire [15:0] \$287 ;
-  wire [15:0] \$288 ;
-  wire [15:0] \$289 ;
+  wire \$132 ;
+  wire \$133 ;
+  wire \$134 ;
+  wire \$135 ;
+  wire \$136 ;
+  wire \$137 ;
+  wire \$138 ;
+  wire \$139 ;
+  wire [8:0] \$14 ;
+  wire \$140 ;
+  wire \$141 ;
+  wire \$142 ;
+  wire \$143 ;
+  wire \$144 ;
+  wire \$145 ;
+  wire \$146 ;
+  wire \$147 ;
+  wire \$148 ;
+  wire \$149 ;
+  wire [7:0] \$15 ;
+  wire \$150 ;
+  wire \$151 ;
+  wire \$152 ;
+  wire \$153 ;
+  wire \$154 ;
+  wire \$155 ;
+  wire \$156 ;
+  wire \$157 ;
+  wire \$158 ;
+  wire \$159 ;
+  wire [9:0] \$16 ;
+  wire \$160 ;
+  wire \$161 ;
+  wire \$162 ;
+  wire \$163 ;
+  wire \$164 ;
+  wire \$165 ;
+  wire \$166 ;
+  wire \$167 ;
+  wire \$168 ;
+  wire \$169 ;
+  wire [7:0] \$17 ;
+  wire \$170 ;
+  wire \$171 ;
+  wire \$172 ;
+  wire \$173 ;
+  wire \$174 ;
+  wire \$175 ;
+  wire \$176 ;
+  wire \$177 ;
+  wire \$178 ;
+  wire \$179 ;
+  wire [10:0] \$18 ;
+  wire \$180 ;
+  wire \$181 ;
+  wire \$182 ;
+  wire \$183 ;
+  wire \$184 ;
+  wire \$185 ;
+  wire \$186 ;
+  wire \$187 ;
+  wire \$188 ;
+  wire \$189 ;
+  wire [7:0] \$19 ;
+  wire \$190 ;
+  wire \$191 ;
+  wire \$192 ;
+  wire \$193 ;
+  wire \$194 ;
+  wire \$195 ;
+  wire \$196 ;
+  wire \$197 ;
+  wire \$198 ;
+  wire \$199 ;
+  wire [8:0] \$2 ;
+  wire [11:0] \$20 ;
+  wire \$200 ;
+  wire \$201 ;
+  wire \$202 ;
+  wire \$203 ;
+  wire \$204 ;
+  wire \$205 ;
+  wire \$206 ;
+  wire \$207 ;
+  wire \$208 ;
+  wire \$209 ;
+  wire [7:0] \$21 ;
+  wire \$210 ;
+  wire \$211 ;
+  wire \$212 ;
+  wire \$213 ;
+  wire \$214 ;
+  wire \$215 ;
+  wire [8:0] \$216 ;
+  wire [9:0] \$217 ;
+  wire [10:0] \$218 ;
+  wire [11:0] \$219 ;
+  wire [12:0] \$22 ;
+  wire [8:0] \$220 ;
+  wire [16:0] \$221 ;
+  wire \$222 ;
+  wire \$223 ;
+  wire \$224 ;
+  wire \$225 ;
+  wire \$226 ;
+  wire \$227 ;
+  wire \$228 ;
+  wire \$229 ;
+  wire [7:0] \$23 ;
+  wire \$230 ;
+  wire \$231 ;
+  wire \$232 ;
+  wire \$233 ;
+  wire \$234 ;
+  wire \$235 ;
+  wire [1:0] \$236 ;
+  wire \$237 ;
+  wire \$238 ;
+  wire \$239 ;
+  wire [13:0] \$24 ;
+  wire \$240 ;
+  wire [1:0] \$241 ;
+  wire \$242 ;
+  wire \$243 ;
+  wire \$244 ;
+  wire \$245 ;
+  wire [6:0] \$246 ;
+  wire [9:0] \$247 ;
+  wire [9:0] \$248 ;
+  wire [16:0] \$249 ;
+  wire [7:0] \$25 ;
+  wire \$250 ;
+  wire \$251 ;
+  wire \$252 ;
+  wire \$253 ;
+  wire \$254 ;
+  wire \$255 ;
+  wire \$256 ;
+  wire \$257 ;
+  wire \$258 ;
+  wire \$259 ;
+  wire [14:0] \$26 ;
+  wire \$260 ;
+  wire \$261 ;
+  wire \$262 ;
+  wire [1:0] \$263 ;
+  wire [1:0] \$264 ;
+  wire [1:0] \$265 ;
+  wire [1:0] \$266 ;
+  wire [1:0] \$267 ;
+  reg [79:0] \$268 ;
+  reg [15:0] \$269 ;
+  wire [7:0] \$27 ;
+  reg [15:0] \$270 ;
+  reg [15:0] \$271 ;
+  reg [15:0] \$272 ;
+  reg [15:0] \$273 ;
+  reg [15:0] \$274 ;
+  reg [15:0] \$275 ;
+  reg [15:0] \$276 ;
+  reg [15:0] \$277 ;
+  reg [15:0] \$278 ;
+  reg [15:0] \$279 ;
+  wire [9:0] \$28 ;
+  reg [15:0] \$280 ;
+  reg [15:0] \$281 ;
+  reg [15:0] \$282 ;
+  reg [15:0] \$283 ;
+  reg [15:0] \$284 ;
+  reg [15:0] \$285 ;
+  reg [15:0] \$286 ;
+  reg [15:0] \$287 ;
+  reg [15:0] \$288 ;
+  reg [15:0] \$289 ;
   wire [15:0] \$29 ;
-  wire [15:0] \$290 ;
-  wire [15:0] \$291 ;
-  wire [15:0] \$292 ;
-  wire [15:0] \$293 ;
-  wire [15:0] \$294 ;
-  wire [15:0] \$295 ;
-  wire [15:0] \$296 ;
-  wire [15:0] \$297 ;
-  wire [15:0] \$298 ;
-  wire [15:0] \$299 ;
-  wire [15:0] \$3 ;
+  reg [15:0] \$290 ;
+  reg [15:0] \$291 ;
+  reg [15:0] \$292 ;
+  reg [15:0] \$293 ;
+  reg [15:0] \$294 ;
+  reg [7:0] \$295 ;
+  reg \$296 ;
+  reg \$297 ;
+  reg \$298 ;
+  reg \$299 ;
+  wire [9:0] \$3 ;
   wire [15:0] \$30 ;
-  wire [15:0] \$300 ;
-  wire [15:0] \$301 ;
-  wire [15:0] \$302 ;
-  wire [15:0] \$303 ;
-  wire [15:0] \$304 ;
-  wire [15:0] \$305 ;
-  wire [15:0] \$306 ;
-  wire [15:0] \$307 ;
-  wire [15:0] \$308 ;
-  wire [15:0] \$309 ;
+  reg \$300 ;
+  reg [15:0] \$301 ;
+  reg [15:0] \$302 ;
+  reg [7:0] \$303 ;
+  reg \$304 ;
+  reg \$305 ;
+  reg \$306 ;
+  reg \$307 ;
+  reg [15:0] \$308 ;
+  reg [15:0] \$309 ;
   wire [15:0] \$31 ;
-  wire [15:0] \$310 ;
-  wire [15:0] \$311 ;
-  wire [15:0] \$312 ;
-  wire [15:0] \$313 ;
-  wire [15:0] \$314 ;
-  wire [15:0] \$315 ;
-  wire [15:0] \$316 ;
-  wire [15:0] \$317 ;
-  wire [15:0] \$318 ;
-  wire [15:0] \$319 ;
+  reg [15:0] \$310 ;
+  reg [15:0] \$311 ;
+  reg [15:0] \$312 ;
+  reg [15:0] \$313 ;
+  reg [15:0] \$314 ;
+  reg [15:0] \$315 ;
+  reg [15:0] \$316 ;
+  reg [15:0] \$317 ;
+  reg [15:0] \$318 ;
+  reg [15:0] \$319 ;
   wire [15:0] \$32 ;
-  wire [15:0] \$320 ;
-  wire [15:0] \$321 ;
-  wire [15:0] \$322 ;
-  wire [15:0] \$323 ;
-  wire [15:0] \$324 ;
-  wire [15:0] \$325 ;
-  wire [15:0] \$326 ;
-  wire [15:0] \$327 ;
-  wire [15:0] \$328 ;
-  wire [15:0] \$329 ;
-  wire [15:0] \$33 ;
-  wire [15:0] \$330 ;
-  wire [15:0] \$331 ;
-  wire [15:0] \$332 ;
-  wire [15:0] \$333 ;
-  wire [15:0] \$334 ;
-  wire [15:0] \$335 ;
-  wire [15:0] \$336 ;
-  wire [15:0] \$337 ;
-  wire [15:0] \$338 ;
-  wire [15:0] \$339 ;
-  wire [15:0] \$34 ;
-  wire [15:0] \$340 ;
-  wire [15:0] \$341 ;
-  wire [15:0] \$342 ;
-  wire [15:0] \$343 ;
-  wire [15:0] \$344 ;
-  wire [15:0] \$345 ;
-  wire [15:0] \$346 ;
-  wire [15:0] \$347 ;
-  wire [15:0] \$348 ;
-  wire [15:0] \$349 ;
-  wire [15:0] \$35 ;
-  wire [15:0] \$350 ;
-  wire [15:0] \$351 ;
-  wire [15:0] \$352 ;
-  wire [15:0] \$353 ;
-  wire [15:0] \$354 ;
-  wire [15:0] \$355 ;
-  wire [15:0] \$356 ;
-  wire [15:0] \$357 ;
-  wire [15:0] \$358 ;
-  wire [15:0] \$359 ;
-  wire [15:0] \$36 ;
-  wire [15:0] \$360 ;
-  wire [15:0] \$361 ;
-  wire [15:0] \$362 ;
-  wire [15:0] \$363 ;
-  wire [15:0] \$364 ;
-  wire [15:0] \$365 ;
-  wire [15:0] \$366 ;
-  wire [15:0] \$367 ;
-  wire [15:0] \$368 ;
-  wire [15:0] \$369 ;
-  wire [15:0] \$37 ;
-  wire [15:0] \$370 ;
-  wire [15:0] \$371 ;
-  wire [15:0] \$372 ;
-  wire [15:0] \$373 ;
-  wire [15:0] \$374 ;
-  wire [15:0] \$375 ;
-  wire [15:0] \$376 ;
-  wire [15:0] \$377 ;
-  wire [15:0] \$378 ;
-  wire [15:0] \$379 ;
-  wire [15:0] \$38 ;
-  wire [15:0] \$380 ;
-  wire [15:0] \$381 ;
-  wire [15:0] \$382 ;
-  wire [15:0] \$383 ;
-  wire [15:0] \$384 ;
-  wire [15:0] \$385 ;
-  wire [15:0] \$386 ;
-  wire [15:0] \$387 ;
-  wire [15:0] \$388 ;
-  wire [15:0] \$389 ;
-  wire [15:0] \$39 ;
-  wire [15:0] \$390 ;
-  wire [15:0] \$391 ;
-  wire [15:0] \$392 ;
-  wire [15:0] \$393 ;
-  wire [15:0] \$394 ;
-  wire [15:0] \$395 ;
-  wire [15:0] \$396 ;
-  wire [15:0] \$397 ;
-  wire [15:0] \$398 ;
-  wire [15:0] \$399 ;
-  wire [15:0] \$4 ;
-  wire [15:0] \$40 ;
-  wire [15:0] \$400 ;
-  wire [15:0] \$401 ;
-  wire [15:0] \$402 ;
-  wire [15:0] \$403 ;
-  wire [15:0] \$404 ;
-  wire [15:0] \$405 ;
-  wire [15:0] \$406 ;
-  wire [15:0] \$407 ;
-  wire [15:0] \$408 ;
-  wire [15:0] \$409 ;
-  wire [15:0] \$41 ;
-  wire [15:0] \$410 ;
-  wire [15:0] \$411 ;
-  wire [15:0] \$412 ;
-  wire [15:0] \$413 ;
-  wire [15:0] \$414 ;
-  wire [15:0] \$415 ;
-  wire [15:0] \$416 ;
-  wire [15:0] \$417 ;
-  wire [15:0] \$418 ;
-  wire [15:0] \$419 ;
-  wire [15:0] \$42 ;
-  wire [15:0] \$420 ;
-  wire [15:0] \$421 ;
-  wire [15:0] \$422 ;
-  wire [15:0] \$423 ;
-  wire [15:0] \$424 ;
-  wire [15:0] \$425 ;
-  wire [15:0] \$426 ;
-  wire [15:0] \$427 ;
-  wire [15:0] \$428 ;
-  wire [15:0] \$429 ;
-  wire [15:0] \$43 ;
-  wire [15:0] \$430 ;
-  wire [15:0] \$431 ;
-  wire [15:0] \$432 ;
-  wire [15:0] \$433 ;
-  wire [15:0] \$434 ;
-  wire [15:0] \$435 ;
-  wire [15:0] \$436 ;
-  wire [15:0] \$437 ;
-  wire [15:0] \$438 ;
-  wire [15:0] \$439 ;
-  wire [15:0] \$44 ;
-  wire [15:0] \$440 ;
-  wire [15:0] \$441 ;
-  wire [15:0] \$442 ;
-  wire [15:0] \$443 ;
-  wire [15:0] \$444 ;
-  wire [15:0] \$445 ;
-  wire [15:0] \$446 ;
-  wire [15:0] \$447 ;
-  wire [15:0] \$448 ;
-  wire [15:0] \$449 ;
+  reg [15:0] \$320 ;
+  reg [15:0] \$321 ;
+  reg [15:0] \$322 ;
+  reg [15:0] \$323 ;
+  reg [15:0] \$324 ;
+  reg [15:0] \$325 ;
+  reg [15:0] \$326 ;
+  reg [15:0] \$327 ;
+  reg [15:0] \$328 ;
+  reg [15:0] \$329 ;
+  wire \$33 ;
+  reg [15:0] \$330 ;
+  reg [15:0] \$331 ;
+  reg [1:0] \$332 ;
+  reg [15:0] \$333 ;
+  reg [15:0] \$334 ;
+  reg [15:0] \$335 ;
+  reg [15:0] \$336 ;
+  reg [15:0] \$337 ;
+  reg [15:0] \$338 ;
+  reg \$339 ;
+  wire \$34 ;
+  reg \$340 ;
+  reg [15:0] \$341 ;
+  reg \$342 ;
+  reg \$343 ;
+  reg [1:0] \$344 ;
+  reg [15:0] \$345 ;
+  reg [15:0] \$346 ;
+  reg [15:0] \$347 ;
+  reg [15:0] \$348 ;
+  reg [15:0] \$349 ;
+  wire \$35 ;
+  reg [15:0] \$350 ;
+  reg [15:0] \$351 ;
+  reg [15:0] \$352 ;
+  reg [15:0] \$353 ;
+  reg [15:0] \$354 ;
+  reg [15:0] \$355 ;
+  reg [15:0] \$356 ;
+  reg [15:0] \$357 ;
+  reg [15:0] \$358 ;
+  reg [15:0] \$359 ;
+  wire \$36 ;
+  reg [15:0] \$360 ;
+  reg [15:0] \$361 ;
+  reg [15:0] \$362 ;
+  reg [1:0] \$363 ;
+  reg [1:0] \$364 ;
+  wire \$37 ;
+  wire \$38 ;
+  wire \$39 ;
+  wire [8:0] \$4 ;
+  wire \$40 ;
+  wire [1:0] \$41 ;
+  wire \$42 ;
+  wire \$43 ;
+  wire \$44 ;
   wire [15:0] \$45 ;
-  wire [15:0] \$450 ;
-  wire [15:0] \$451 ;
-  wire [15:0] \$452 ;
-  wire [15:0] \$453 ;
-  wire [15:0] \$454 ;
-  wire [15:0] \$455 ;
-  wire [15:0] \$456 ;
-  wire [15:0] \$457 ;
-  wire [15:0] \$458 ;
-  wire [15:0] \$459 ;
   wire [15:0] \$46 ;
-  wire [15:0] \$460 ;
-  wire [15:0] \$461 ;
-  wire [15:0] \$462 ;
-  wire [15:0] \$463 ;
-  wire [15:0] \$464 ;
-  wire [15:0] \$465 ;
-  wire [15:0] \$466 ;
-  wire [15:0] \$467 ;
-  wire [15:0] \$468 ;
-  wire [15:0] \$469 ;
   wire [15:0] \$47 ;
-  wire [15:0] \$470 ;
-  wire [15:0] \$471 ;
-  wire [15:0] \$472 ;
-  wire [15:0] \$473 ;
-  wire [15:0] \$474 ;
-  wire [15:0] \$475 ;
-  wire [15:0] \$476 ;
-  wire [15:0] \$477 ;
-  wire [15:0] \$478 ;
-  wire [15:0] \$479 ;
   wire [15:0] \$48 ;
-  wire [15:0] \$480 ;
-  wire [15:0] \$481 ;
-  wire [15:0] \$482 ;
-  wire [15:0] \$483 ;
-  wire [15:0] \$484 ;
-  wire [15:0] \$485 ;
-  wire [15:0] \$486 ;
-  wire [15:0] \$487 ;
-  wire [15:0] \$488 ;
-  wire [15:0] \$489 ;
   wire [15:0] \$49 ;
-  wire [15:0] \$490 ;
-  wire [15:0] \$491 ;
-  wire [15:0] \$492 ;
-  wire [15:0] \$493 ;
-  wire [15:0] \$494 ;
-  wire [15:0] \$495 ;
-  wire [15:0] \$496 ;
-  wire [15:0] \$497 ;
-  wire [15:0] \$498 ;
-  wire [15:0] \$499 ;
-  wire [15:0] \$5 ;
+  wire [9:0] \$5 ;
   wire [15:0] \$50 ;
-  wire [15:0] \$500 ;
-  wire [15:0] \$501 ;
-  wire [15:0] \$502 ;
-  wire [15:0] \$503 ;
-  wire [15:0] \$504 ;
-  wire [15:0] \$505 ;
-  wire [15:0] \$506 ;
-  wire [15:0] \$507 ;
-  wire [15:0] \$508 ;
-  wire [15:0] \$509 ;
   wire [15:0] \$51 ;
-  wire [15:0] \$510 ;
-  wire [15:0] \$511 ;
-  wire [15:0] \$512 ;
-  wire [15:0] \$513 ;
-  wire [15:0] \$514 ;
-  wire [15:0] \$515 ;
-  wire [15:0] \$516 ;
-  wire [15:0] \$517 ;
-  wire [15:0] \$518 ;
-  wire [15:0] \$519 ;
   wire [15:0] \$52 ;
-  wire [15:0] \$520 ;
-  wire [15:0] \$521 ;
-  wire [15:0] \$522 ;
-  wire [15:0] \$523 ;
-  wire [15:0] \$524 ;
-  wire [15:0] \$525 ;
-  wire [15:0] \$526 ;
-  wire [15:0] \$527 ;
-  wire [15:0] \$528 ;
-  wire [15:0] \$529 ;
   wire [15:0] \$53 ;
-  wire [15:0] \$530 ;
-  wire [15:0] \$531 ;
-  wire [15:0] \$532 ;
-  wire [15:0] \$533 ;
-  wire [15:0] \$534 ;
-  wire [15:0] \$535 ;
-  wire [15:0] \$536 ;
-  wire [15:0] \$537 ;
-  wire [15:0] \$538 ;
-  wire [15:0] \$539 ;
   wire [15:0] \$54 ;
-  wire [15:0] \$540 ;
-  wire [15:0] \$541 ;
-  wire [15:0] \$542 ;
-  wire [15:0] \$543 ;
-  wire [15:0] \$544 ;
-  wire [15:0] \$545 ;
-  wire [15:0] \$546 ;
-  wire [15:0] \$547 ;
-  wire [15:0] \$548 ;
-  wire [15:0] \$549 ;
   wire [15:0] \$55 ;
-  wire [15:0] \$550 ;
-  wire [15:0] \$551 ;
-  wire [15:0] \$552 ;
-  wire [15:0] \$553 ;
-  wire [15:0] \$554 ;
-  wire [15:0] \$555 ;
-  wire [15:0] \$556 ;
-  wire [15:0] \$557 ;
-  wire [15:0] \$558 ;
-  wire [15:0] \$559 ;
   wire [15:0] \$56 ;
-  wire [15:0] \$560 ;
-  wire [15:0] \$561 ;
-  wire [15:0] \$562 ;
-  wire [15:0] \$563 ;
-  wire [15:0] \$564 ;
-  wire [15:0] \$565 ;
-  wire [15:0] \$566 ;
-  wire [15:0] \$567 ;
-  wire [15:0] \$568 ;
-  wire [15:0] \$569 ;
   wire [15:0] \$57 ;
-  wire [15:0] \$570 ;
-  wire [15:0] \$571 ;
-  wire [15:0] \$572 ;
-  wire [15:0] \$573 ;
-  wire [15:0] \$574 ;
-  wire [15:0] \$575 ;
-  wire [15:0] \$576 ;
-  wire [15:0] \$577 ;
-  wire [15:0] \$578 ;
-  wire [15:0] \$579 ;
   wire [15:0] \$58 ;
-  wire [15:0] \$580 ;
-  wire [15:0] \$581 ;
-  wire [15:0] \$582 ;
-  wire [15:0] \$583 ;
-  wire [15:0] \$584 ;
-  wire [15:0] \$585 ;
-  wire [15:0] \$586 ;
-  wire [15:0] \$587 ;
-  wire [15:0] \$588 ;
-  wire [15:0] \$589 ;
   wire [15:0] \$59 ;
-  wire [15:0] \$590 ;
-  wire [15:0] \$591 ;
-  wire [15:0] \$592 ;
-  wire [15:0] \$593 ;
-  wire [15:0] \$594 ;
-  wire [15:0] \$595 ;
-  wire [15:0] \$596 ;
-  wire [15:0] \$597 ;
-  wire [15:0] \$598 ;
-  wire [15:0] \$599 ;
-  wire [15:0] \$6 ;
+  wire [10:0] \$6 ;
   wire [15:0] \$60 ;
-  wire [15:0] \$600 ;
-  wire [15:0] \$601 ;
-  wire [15:0] \$602 ;
-  wire [15:0] \$603 ;
-  wire [15:0] \$604 ;
-  wire [15:0] \$605 ;
-  wire [15:0] \$606 ;
-  wire [15:0] \$607 ;
-  wire [15:0] \$608 ;
-  wire [15:0] \$609 ;
   wire [15:0] \$61 ;
-  wire [15:0] \$610 ;
-  wire [15:0] \$611 ;
-  wire [15:0] \$612 ;
-  wire [15:0] \$613 ;
-  wire [15:0] \$614 ;
-  wire [15:0] \$615 ;
-  wire [15:0] \$616 ;
-  wire [15:0] \$617 ;
-  wire [15:0] \$618 ;
-  wire [15:0] \$619 ;
   wire [15:0] \$62 ;
-  wire [15:0] \$620 ;
-  wire [15:0] \$621 ;
-  wire [15:0] \$622 ;
-  wire [15:0] \$623 ;
-  wire [15:0] \$624 ;
-  wire [15:0] \$625 ;
-  wire [15:0] \$626 ;
-  wire [15:0] \$627 ;
-  wire [15:0] \$628 ;
-  wire [15:0] \$629 ;
   wire [15:0] \$63 ;
-  wire [15:0] \$630 ;
-  wire [15:0] \$631 ;
-  wire [15:0] \$632 ;
-  wire [15:0] \$633 ;
-  wire [15:0] \$634 ;
-  wire [15:0] \$635 ;
-  wire [15:0] \$636 ;
-  wire [15:0] \$637 ;
-  wire [15:0] \$638 ;
-  wire [15:0] \$639 ;
   wire [15:0] \$64 ;
-  wire [15:0] \$640 ;
-  wire [15:0] \$641 ;
-  wire [15:0] \$642 ;
-  wire [15:0] \$643 ;
-  wire [15:0] \$644 ;
-  wire [15:0] \$645 ;
-  wire [15:0] \$646 ;
-  wire [15:0] \$647 ;
-  wire [15:0] \$648 ;
-  wire [15:0] \$649 ;
   wire [15:0] \$65 ;
-  wire [15:0] \$650 ;
-  wire [15:0] \$651 ;
-  wire [15:0] \$652 ;
-  wire [15:0] \$653 ;
-  wire [15:0] \$654 ;
-  wire [15:0] \$655 ;
-  wire [15:0] \$656 ;
-  wire [15:0] \$657 ;
-  wire [15:0] \$658 ;
-  wire [15:0] \$659 ;
   wire [15:0] \$66 ;
-  wire [15:0] \$660 ;
-  wire [15:0] \$661 ;
-  wire [15:0] \$662 ;
-  wire [15:0] \$663 ;
-  wire [15:0] \$664 ;
-  wire [15:0] \$665 ;
-  wire [15:0] \$666 ;
-  wire [15:0] \$667 ;
-  wire [15:0] \$668 ;
-  wire [15:0] \$669 ;
   wire [15:0] \$67 ;
-  wire [15:0] \$670 ;
-  wire [15:0] \$671 ;
-  wire [15:0] \$672 ;
-  wire [15:0] \$673 ;
-  wire [15:0] \$674 ;
-  wire [15:0] \$675 ;
-  wire [15:0] \$676 ;
-  wire [15:0] \$677 ;
-  wire [15:0] \$678 ;
-  wire [15:0] \$679 ;
   wire [15:0] \$68 ;
-  wire [15:0] \$680 ;
-  wire [15:0] \$681 ;
-  wire [15:0] \$682 ;
-  wire [15:0] \$683 ;
-  wire [15:0] \$684 ;
-  wire [15:0] \$685 ;
-  wire [15:0] \$686 ;
-  wire [15:0] \$687 ;
-  wire [15:0] \$688 ;
-  wire [15:0] \$689 ;
   wire [15:0] \$69 ;
-  wire [15:0] \$690 ;
-  wire [15:0] \$691 ;
-  wire [15:0] \$692 ;
-  wire [15:0] \$693 ;
-  wire [15:0] \$694 ;
-  wire [15:0] \$695 ;
-  wire [15:0] \$696 ;
-  wire [15:0] \$697 ;
-  wire [15:0] \$698 ;
-  wire [15:0] \$699 ;
-  wire [15:0] \$7 ;
+  wire \$7 ;
   wire [15:0] \$70 ;
-  wire [15:0] \$700 ;
-  wire [15:0] \$701 ;
-  wire [15:0] \$702 ;
-  wire [15:0] \$703 ;
-  wire [15:0] \$704 ;
-  wire [15:0] \$705 ;
-  wire [15:0] \$706 ;
-  wire [15:0] \$707 ;
-  wire [15:0] \$708 ;
-  wire [15:0] \$709 ;
   wire [15:0] \$71 ;
-  wire [15:0] \$710 ;
-  wire [15:0] \$711 ;
-  wire [15:0] \$712 ;
-  wire [15:0] \$713 ;
-  wire [15:0] \$714 ;
-  wire [15:0] \$715 ;
-  wire [15:0] \$716 ;
-  wire [15:0] \$717 ;
-  wire [15:0] \$718 ;
-  wire [15:0] \$719 ;
   wire [15:0] \$72 ;
-  wire [15:0] \$720 ;
-  wire [15:0] \$721 ;
-  wire [15:0] \$722 ;
-  wire [15:0] \$723 ;
-  wire [15:0] \$724 ;
-  wire [15:0] \$725 ;
-  wire [15:0] \$726 ;
-  wire [15:0] \$727 ;
-  wire [15:0] \$728 ;
-  wire [15:0] \$729 ;
   wire [15:0] \$73 ;
-  wire [15:0] \$730 ;
-  wire [15:0] \$731 ;
-  wire [15:0] \$732 ;
-  wire [15:0] \$733 ;
-  wire [15:0] \$734 ;
-  wire [15:0] \$735 ;
-  wire [15:0] \$736 ;
-  wire [15:0] \$737 ;
-  wire [15:0] \$738 ;
-  wire [15:0] \$739 ;
   wire [15:0] \$74 ;
-  wire [15:0] \$740 ;
-  wire [15:0] \$741 ;
-  wire [15:0] \$742 ;
-  wire [15:0] \$743 ;
-  wire [15:0] \$744 ;
-  wire [15:0] \$745 ;
-  wire [15:0] \$746 ;
-  wire [15:0] \$747 ;
-  wire [15:0] \$748 ;
-  wire [15:0] \$749 ;
   wire [15:0] \$75 ;
-  wire [15:0] \$750 ;
-  wire [15:0] \$751 ;
-  wire [15:0] \$752 ;
-  wire [15:0] \$753 ;
-  wire [15:0] \$754 ;
-  wire [15:0] \$755 ;
-  wire [15:0] \$756 ;
-  wire [15:0] \$757 ;
-  wire [15:0] \$758 ;
-  wire [15:0] \$759 ;
   wire [15:0] \$76 ;
-  wire [15:0] \$760 ;
-  wire [15:0] \$761 ;
-  wire [15:0] \$762 ;
-  wire [15:0] \$763 ;
-  wire [15:0] \$764 ;
-  wire [15:0] \$765 ;
-  wire [15:0] \$766 ;
-  wire [15:0] \$767 ;
-  wire [15:0] \$768 ;
-  wire [15:0] \$769 ;
   wire [15:0] \$77 ;
-  wire [15:0] \$770 ;
-  wire [15:0] \$771 ;
-  wire [15:0] \$772 ;
-  wire [15:0] \$773 ;
-  wire [15:0] \$774 ;
-  wire [15:0] \$775 ;
-  wire [15:0] \$776 ;
-  wire [15:0] \$777 ;
-  wire [15:0] \$778 ;
-  wire [15:0] \$779 ;
   wire [15:0] \$78 ;
-  wire [15:0] \$780 ;
-  wire [15:0] \$781 ;
-  wire [15:0] \$782 ;
-  wire [15:0] \$783 ;
-  wire [15:0] \$784 ;
-  wire [15:0] \$785 ;
-  wire [15:0] \$786 ;
-  wire [15:0] \$787 ;
-  wire [15:0] \$788 ;
-  wire [15:0] \$789 ;
   wire [15:0] \$79 ;
-  wire [15:0] \$790 ;
-  wire [15:0] \$791 ;
-  wire [15:0] \$792 ;
-  wire [15:0] \$793 ;
-  wire [15:0] \$794 ;
-  wire [15:0] \$795 ;
-  wire [15:0] \$796 ;
-  wire [15:0] \$797 ;
-  wire [15:0] \$798 ;
-  wire [15:0] \$799 ;
-  wire [15:0] \$8 ;
+  wire \$8 ;
   wire [15:0] \$80 ;
-  wire [15:0] \$800 ;
-  wire [15:0] \$801 ;
-  wire [15:0] \$802 ;
-  wire [15:0] \$803 ;
-  wire [15:0] \$804 ;
-  wire [15:0] \$805 ;
-  wire [15:0] \$806 ;
-  wire [15:0] \$807 ;
-  wire [15:0] \$808 ;
-  wire [15:0] \$809 ;
   wire [15:0] \$81 ;
-  wire [15:0] \$810 ;
-  wire [15:0] \$811 ;
-  wire [15:0] \$812 ;
-  wire [15:0] \$813 ;
-  wire [15:0] \$814 ;
-  wire [15:0] \$815 ;
-  wire [15:0] \$816 ;
-  wire [15:0] \$817 ;
-  wire [15:0] \$818 ;
-  wire [15:0] \$819 ;
   wire [15:0] \$82 ;
-  wire [15:0] \$820 ;
-  wire [15:0] \$821 ;
-  wire [15:0] \$822 ;
-  wire [15:0] \$823 ;
-  wire [15:0] \$824 ;
-  wire [15:0] \$825 ;
-  wire [15:0] \$826 ;
-  wire [15:0] \$827 ;
-  wire [15:0] \$828 ;
-  wire [15:0] \$829 ;
   wire [15:0] \$83 ;
-  wire [15:0] \$830 ;
-  wire [15:0] \$831 ;
-  wire [15:0] \$832 ;
-  wire [15:0] \$833 ;
-  wire [15:0] \$834 ;
-  wire [15:0] \$835 ;
-  wire [15:0] \$836 ;
-  wire [15:0] \$837 ;
-  wire [15:0] \$838 ;
-  wire [15:0] \$839 ;
   wire [15:0] \$84 ;
-  wire [15:0] \$840 ;
-  wire [15:0] \$841 ;
-  wire [15:0] \$842 ;
-  wire [15:0] \$843 ;
-  wire [15:0] \$844 ;
-  wire [15:0] \$845 ;
-  wire [15:0] \$846 ;
-  wire \$847 ;
-  wire \$848 ;
-  wire [8:0] \$849 ;
   wire [15:0] \$85 ;
-  wire \$850 ;
-  wire \$851 ;
-  wire \$852 ;
-  wire [7:0] \$853 ;
-  wire [8:0] \$854 ;
-  wire [7:0] \$855 ;
-  wire [9:0] \$856 ;
-  wire [7:0] \$857 ;
-  wire [10:0] \$858 ;
-  wire [7:0] \$859 ;
   wire [15:0] \$86 ;
-  wire [11:0] \$860 ;
-  wire [7:0] \$861 ;
-  wire [12:0] \$862 ;
-  wire [7:0] \$863 ;
-  wire [13:0] \$864 ;
-  wire [7:0] \$865 ;
-  wire [14:0] \$866 ;
-  wire [7:0] \$867 ;
-  wire \$868 ;
-  wire \$869 ;
   wire [15:0] \$87 ;
-  wire \$870 ;
-  wire \$871 ;
-  wire \$872 ;
-  wire [1:0] \$873 ;
-  wire \$874 ;
-  wire \$875 ;
-  wire \$876 ;
-  wire \$877 ;
-  wire \$878 ;
-  wire \$879 ;
   wire [15:0] \$88 ;
-  wire \$880 ;
-  wire \$881 ;
-  wire \$882 ;
-  wire \$883 ;
-  wire \$884 ;
-  wire \$885 ;
-  wire \$886 ;
-  wire \$887 ;
-  wire \$888 ;
-  wire \$889 ;
   wire [15:0] \$89 ;
-  wire \$890 ;
-  wire \$891 ;
-  wire \$892 ;
-  wire \$893 ;
-  wire \$894 ;
-  wire \$895 ;
-  wire \$896 ;
-  wire \$897 ;
-  wire \$898 ;
-  wire \$899 ;
-  wire [15:0] \$9 ;
+  wire [8:0] \$9 ;
   wire [15:0] \$90 ;
-  wire \$900 ;
-  wire \$901 ;
-  wire \$902 ;
-  wire \$903 ;
-  wire \$904 ;
-  wire \$905 ;
-  wire \$906 ;
-  wire \$907 ;
-  wire \$908 ;
-  wire \$909 ;
   wire [15:0] \$91 ;
-  wire \$910 ;
-  wire \$911 ;
-  wire \$912 ;
-  wire \$913 ;
-  wire \$914 ;
-  wire \$915 ;
-  wire \$916 ;
-  wire \$917 ;
-  wire \$918 ;
-  wire \$919 ;
   wire [15:0] \$92 ;
-  wire \$920 ;
-  wire \$921 ;
-  wire \$922 ;
-  wire \$923 ;
-  wire \$924 ;
-  wire \$925 ;
-  wire \$926 ;
-  wire \$927 ;
-  wire \$928 ;
-  wire \$929 ;
   wire [15:0] \$93 ;
-  wire \$930 ;
-  wire \$931 ;
-  wire \$932 ;
-  wire \$933 ;
-  wire \$934 ;
-  wire \$935 ;
-  wire \$936 ;
-  wire \$937 ;
-  wire \$938 ;
-  wire \$939 ;
   wire [15:0] \$94 ;
-  wire \$940 ;
-  wire \$941 ;
-  wire \$942 ;
-  wire \$943 ;
-  wire \$944 ;
-  wire \$945 ;
-  wire \$946 ;
-  wire \$947 ;
-  wire \$948 ;
-  wire \$949 ;
   wire [15:0] \$95 ;
-  wire \$950 ;
-  wire \$951 ;
-  wire \$952 ;
-  wire \$953 ;
-  wire \$954 ;
-  wire \$955 ;
-  wire \$956 ;
-  wire \$957 ;
-  wire \$958 ;
-  wire \$959 ;
   wire [15:0] \$96 ;
-  wire \$960 ;
-  wire \$961 ;
-  wire \$962 ;
-  wire \$963 ;
-  wire \$964 ;
-  wire \$965 ;
-  wire \$966 ;
-  wire \$967 ;
-  wire \$968 ;
-  wire \$969 ;
   wire [15:0] \$97 ;
-  wire \$970 ;
-  wire \$971 ;
-  wire \$972 ;
-  wire \$973 ;
-  wire \$974 ;
-  wire \$975 ;
-  wire \$976 ;
-  wire \$977 ;
-  wire \$978 ;
-  wire \$979 ;
   wire [15:0] \$98 ;
-  wire \$980 ;
-  wire \$981 ;
-  wire \$982 ;
-  wire \$983 ;
-  wire \$984 ;
-  wire \$985 ;
-  wire \$986 ;
-  wire \$987 ;
-  wire \$988 ;
-  wire \$989 ;
   wire [15:0] \$99 ;
-  wire \$990 ;
-  wire \$991 ;
-  wire \$992 ;
-  wire \$993 ;
-  wire \$994 ;
-  wire \$995 ;
-  wire \$996 ;
-  wire \$997 ;
-  wire \$998 ;
-  wire \$999 ;
-  wire signed [15:0] a_in;
+  reg signed [15:0] a_in = 16'h0000;
+  (* init = 16'h0000 *)
   wire signed [15:0] arith_a_in;
+  (* init = 16'h0000 *)
   wire signed [15:0] arith_b_in;
+  (* init = 16'h0000 *)
   wire signed [15:0] arith_c_in;
   wire arith_err;
   wire arith_nd;
@@ -1709,15 +774,15 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   wire [3:0] arith_op;
   wire signed [15:0] arith_r_out;
   wire arith_rdy;
-  wire signed [15:0] b_in;
+  reg signed [15:0] b_in = 16'h0000;
   reg bus_acked = 1'h0;
   reg bus_err = 1'h0;
   (* init = 1'h0 *)
   wire bus_fault;
   reg busy = 1'h0;
-  wire signed [15:0] c_in;
+  reg signed [15:0] c_in = 16'h0000;
   wire ce;
-  wire \ce$144 ;
+  wire \ce$37 ;
   reg cm_run;
   reg [1:0] cm_state = 2'h0;
   reg [7:0] cm_step = 8'h00;
@@ -1726,10 +791,13 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   wire cordic_nd;
   wire cordic_ori;
   wire cordic_rdy;
+  (* init = 16'h0000 *)
   wire signed [15:0] cordic_x_in;
   wire signed [15:0] cordic_x_out;
+  (* init = 16'h0000 *)
   wire signed [15:0] cordic_y_in;
   wire signed [15:0] cordic_y_out;
+  (* init = 16'h0000 *)
   wire signed [15:0] cordic_z_in;
   wire signed [15:0] cordic_z_out;
   reg [15:0] cycles = 16'h0000;
@@ -1737,8 +805,8 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   (* init = 1'h0 *)
   wire done_flag;
   reg err = 1'h0;
-  wire \err$165 ;
-  wire \err$171 ;
+  wire \err$13 ;
+  wire \err$19 ;
   reg [15:0] err_code = 16'h0000;
   (* init = 1'h0 *)
   wire err_flag;
@@ -1748,6 +816,8 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   reg flag_wrist_singular = 1'h0;
   (* init = 1'h0 *)
   wire flush;
+  reg gdb_from_trace = 1'h0;
+  reg [15:0] gdb_reg = 16'h0000;
   reg signed [15:0] h_ax = 16'h0000;
   reg signed [15:0] h_ay = 16'h0000;
   reg signed [15:0] h_az = 16'h0000;
@@ -1779,7 +849,7 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   reg signed [15:0] joint_q6 = 16'h0000;
   wire mode;
   wire nd;
-  wire \nd$147 ;
+  wire \nd$40 ;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -1793,142 +863,79 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   wire ori;
   wire signed [15:0] r_out;
   wire rdy;
-  wire \rdy$169 ;
+  wire \rdy$17 ;
+  reg signed [15:0] rf0 = 16'h0000;
+  reg signed [15:0] rf1 = 16'h0000;
+  reg signed [15:0] rf10 = 16'h0000;
+  reg signed [15:0] rf11 = 16'h0000;
+  reg signed [15:0] rf12 = 16'h0000;
+  reg signed [15:0] rf13 = 16'h0000;
+  reg signed [15:0] rf14 = 16'h0000;
+  reg signed [15:0] rf15 = 16'h0000;
+  reg signed [15:0] rf16 = 16'h0000;
+  reg signed [15:0] rf17 = 16'h0000;
+  reg signed [15:0] rf18 = 16'h0000;
+  reg signed [15:0] rf19 = 16'h0000;
+  reg signed [15:0] rf2 = 16'h0000;
+  reg signed [15:0] rf20 = 16'h0000;
+  reg signed [15:0] rf21 = 16'h0000;
+  reg signed [15:0] rf22 = 16'h0000;
+  reg signed [15:0] rf23 = 16'h0000;
+  reg signed [15:0] rf24 = 16'h0000;
+  reg signed [15:0] rf25 = 16'h0000;
+  reg signed [15:0] rf3 = 16'h0000;
+  reg signed [15:0] rf4 = 16'h0000;
+  reg signed [15:0] rf5 = 16'h0000;
+  reg signed [15:0] rf6 = 16'h0000;
+  reg signed [15:0] rf7 = 16'h0000;
+  reg signed [15:0] rf8 = 16'h0000;
+  reg signed [15:0] rf9 = 16'h0000;
   reg [7:0] rom_addr;
+  wire [7:0] rp__addr;
+  wire [7:0] \rp__addr$87 ;
+  wire [7:0] \rp__addr$89 ;
+  wire [7:0] \rp__addr$91 ;
+  wire [15:0] rp__data;
+  wire [15:0] \rp__data$97 ;
+  wire [15:0] \rp__data$98 ;
+  wire [15:0] \rp__data$99 ;
+  reg rp__en;
+  wire \rp__en$88 ;
+  wire \rp__en$90 ;
+  wire \rp__en$92 ;
   reg sclr = 1'h0;
   (* init = 1'h0 *)
-  wire \sclr$145 ;
+  wire \sclr$38 ;
   wire start;
   reg start_prev = 1'h0;
   wire start_req;
   wire [15:0] status;
-  reg signed [15:0] v_C3 = 16'h0000;
-  reg signed [15:0] v_C3_mag = 16'h0000;
-  reg signed [15:0] v_H1 = 16'h0000;
-  reg signed [15:0] v_H1_xy = 16'h0000;
-  reg signed [15:0] v_H1_y = 16'h0000;
-  reg signed [15:0] v_H2 = 16'h0000;
-  reg signed [15:0] v_H3 = 16'h0000;
-  reg signed [15:0] v_H3_g = 16'h0000;
-  reg signed [15:0] v_H4 = 16'h0000;
-  reg signed [15:0] v_H5 = 16'h0000;
-  reg signed [15:0] v_H6 = 16'h0000;
-  reg signed [15:0] v_H7 = 16'h0000;
-  reg signed [15:0] v_H8 = 16'h0000;
-  reg signed [15:0] v_S5 = 16'h0000;
-  reg signed [15:0] v_a1x = 16'h0000;
-  reg signed [15:0] v_ab_x = 16'h0000;
-  reg signed [15:0] v_ab_y = 16'h0000;
-  reg signed [15:0] v_ab_z = 16'h0000;
-  reg signed [15:0] v_abx_mc_cur4 = 16'h0000;
+  reg [7:0] trace_raddr;
+  wire trace_ren;
+  (* init = 8'h00 *)
+  wire [7:0] trace_row;
   reg signed [15:0] v_ax = 16'h0000;
   reg signed [15:0] v_ay = 16'h0000;
   reg signed [15:0] v_az = 16'h0000;
-  reg signed [15:0] v_c_cur1 = 16'h0000;
-  reg signed [15:0] v_c_cur3 = 16'h0000;
-  reg signed [15:0] v_chk_ax = 16'h0000;
-  reg signed [15:0] v_chk_ax_1 = 16'h0000;
-  reg signed [15:0] v_chk_ax_abs = 16'h0000;
-  reg signed [15:0] v_chk_ax_fold = 16'h0000;
-  reg signed [15:0] v_chk_ax_margin = 16'h0000;
-  reg signed [15:0] v_chk_ay = 16'h0000;
-  reg signed [15:0] v_chk_ay_1 = 16'h0000;
-  reg signed [15:0] v_chk_ay_abs = 16'h0000;
-  reg signed [15:0] v_chk_ay_fold = 16'h0000;
-  reg signed [15:0] v_chk_ay_margin = 16'h0000;
-  reg signed [15:0] v_chk_az = 16'h0000;
-  reg signed [15:0] v_chk_az_1 = 16'h0000;
-  reg signed [15:0] v_chk_az_abs = 16'h0000;
-  reg signed [15:0] v_chk_az_margin = 16'h0000;
-  reg signed [15:0] v_chk_nn = 16'h0000;
-  reg signed [15:0] v_chk_nn_abs = 16'h0000;
-  reg signed [15:0] v_chk_nn_margin = 16'h0000;
-  reg signed [15:0] v_chk_nn_yz = 16'h0000;
-  reg signed [15:0] v_chk_nn_z = 16'h0000;
-  reg signed [15:0] v_chk_no = 16'h0000;
-  reg signed [15:0] v_chk_no_abs = 16'h0000;
-  reg signed [15:0] v_chk_no_fold = 16'h0000;
-  reg signed [15:0] v_chk_no_margin = 16'h0000;
-  reg signed [15:0] v_chk_no_yz = 16'h0000;
-  reg signed [15:0] v_chk_no_z = 16'h0000;
-  reg signed [15:0] v_chk_oo = 16'h0000;
-  reg signed [15:0] v_chk_oo_abs = 16'h0000;
-  reg signed [15:0] v_chk_oo_fold = 16'h0000;
-  reg signed [15:0] v_chk_oo_margin = 16'h0000;
-  reg signed [15:0] v_chk_oo_yz = 16'h0000;
-  reg signed [15:0] v_chk_oo_z = 16'h0000;
   reg signed [15:0] v_cur1 = 16'h0000;
   reg signed [15:0] v_cur2 = 16'h0000;
   reg signed [15:0] v_cur3 = 16'h0000;
   reg signed [15:0] v_cur4 = 16'h0000;
   reg signed [15:0] v_cur5 = 16'h0000;
   reg signed [15:0] v_cur6 = 16'h0000;
-  reg signed [15:0] v_l1_minus_pwz = 16'h0000;
-  reg signed [15:0] v_may = 16'h0000;
-  reg signed [15:0] v_mc_cur4 = 16'h0000;
-  reg signed [15:0] v_minus_H3 = 16'h0000;
-  reg signed [15:0] v_minus_H3_H4 = 16'h0000;
-  reg signed [15:0] v_minus_H5 = 16'h0000;
-  reg signed [15:0] v_minus_H6 = 16'h0000;
-  reg signed [15:0] v_minus_ab_x = 16'h0000;
-  reg signed [15:0] v_minus_ob_x = 16'h0000;
-  reg signed [15:0] v_minus_ob_y = 16'h0000;
-  reg signed [15:0] v_mnx = 16'h0000;
-  reg signed [15:0] v_mny = 16'h0000;
-  reg signed [15:0] v_mnz = 16'h0000;
-  reg signed [15:0] v_moy = 16'h0000;
-  reg signed [15:0] v_nb_y = 16'h0000;
-  reg signed [15:0] v_nb_z = 16'h0000;
   reg signed [15:0] v_nx = 16'h0000;
   reg signed [15:0] v_ny = 16'h0000;
   reg signed [15:0] v_nz = 16'h0000;
-  reg signed [15:0] v_o1x = 16'h0000;
-  reg signed [15:0] v_ob_x = 16'h0000;
-  reg signed [15:0] v_ob_y = 16'h0000;
-  reg signed [15:0] v_ob_z = 16'h0000;
   reg signed [15:0] v_ox = 16'h0000;
   reg signed [15:0] v_oy = 16'h0000;
   reg signed [15:0] v_oz = 16'h0000;
-  reg signed [15:0] v_phi1 = 16'h0000;
-  reg signed [15:0] v_phi1_flip = 16'h0000;
-  reg signed [15:0] v_phi4 = 16'h0000;
-  reg signed [15:0] v_phi4_flip = 16'h0000;
-  reg signed [15:0] v_pose_margin = 16'h0000;
-  reg signed [15:0] v_psi = 16'h0000;
-  reg signed [15:0] v_pwx = 16'h0000;
-  reg signed [15:0] v_pwy = 16'h0000;
-  reg signed [15:0] v_pwy_s_cur1 = 16'h0000;
-  reg signed [15:0] v_pwz = 16'h0000;
   reg signed [15:0] v_px = 16'h0000;
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
-  reg signed [15:0] v_rho = 16'h0000;
-  reg signed [15:0] v_s5_mag = 16'h0000;
-  reg signed [15:0] v_s_cur1 = 16'h0000;
-  reg signed [15:0] v_s_cur4 = 16'h0000;
-  reg signed [15:0] v_shoulder_margin = 16'h0000;
-  reg signed [15:0] v_sing_n = 16'h0000;
-  reg signed [15:0] v_theta1 = 16'h0000;
-  reg signed [15:0] v_theta1_reg = 16'h0000;
-  reg signed [15:0] v_theta2 = 16'h0000;
-  reg signed [15:0] v_theta3 = 16'h0000;
-  reg signed [15:0] v_theta4 = 16'h0000;
-  reg signed [15:0] v_theta4_reg = 16'h0000;
-  reg signed [15:0] v_theta5 = 16'h0000;
-  reg signed [15:0] v_theta6 = 16'h0000;
-  reg signed [15:0] v_theta6_sing = 16'h0000;
-  reg signed [15:0] v_theta6_vec = 16'h0000;
-  reg signed [15:0] v_u_shoulder = 16'h0000;
-  reg signed [15:0] v_u_wrist = 16'h0000;
-  reg signed [15:0] v_wrist_margin = 16'h0000;
-  reg signed [15:0] v_wrist_n = 16'h0000;
-  reg signed [15:0] v_wrist_o = 16'h0000;
-  reg signed [15:0] v_wrist_rest = 16'h0000;
-  reg signed [15:0] v_wrist_sum = 16'h0000;
-  reg [75:0] word = 76'h0000000000000000000;
-  wire [7:0] \word.a_a ;
-  wire [7:0] \word.a_b ;
-  wire [7:0] \word.a_c ;
+  reg [79:0] word = 80'h00000000000000000000;
+  wire [4:0] \word.a_a ;
+  wire [4:0] \word.a_b ;
+  wire [3:0] \word.a_c ;
   wire \word.a_due ;
   wire \word.a_nd ;
   wire [6:0] \word.a_node ;
@@ -1940,1490 +947,1113 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   wire [6:0] \word.c_node ;
   wire \word.c_ori ;
   wire [1:0] \word.c_pol ;
-  wire [7:0] \word.c_x ;
-  wire [7:0] \word.c_y ;
-  wire [7:0] \word.c_z ;
+  wire [2:0] \word.c_x ;
+  wire [3:0] \word.c_y ;
+  wire [2:0] \word.c_z ;
+  wire [4:0] \word.r_out_dst ;
+  wire \word.r_out_tr ;
+  wire \word.r_out_we ;
+  wire [4:0] \word.x_out_dst ;
+  wire \word.x_out_tr ;
+  wire \word.x_out_we ;
+  wire [4:0] \word.y_out_dst ;
+  wire \word.y_out_tr ;
+  wire \word.y_out_we ;
+  wire [4:0] \word.z_out_dst ;
+  wire \word.z_out_tr ;
+  wire \word.z_out_we ;
+  reg [7:0] wp__addr = 8'h00;
+  wire [7:0] \wp__addr$53 ;
+  wire [7:0] \wp__addr$56 ;
+  wire [7:0] \wp__addr$59 ;
+  wire [15:0] wp__data;
+  wire [15:0] \wp__data$55 ;
+  wire [15:0] \wp__data$58 ;
+  wire [15:0] \wp__data$61 ;
+  wire wp__en;
+  wire \wp__en$54 ;
+  wire \wp__en$57 ;
+  wire \wp__en$60 ;
   reg write_start;
-  wire signed [15:0] x_in;
+  reg signed [15:0] x_in = 16'h0000;
   wire signed [15:0] x_out;
-  wire signed [15:0] y_in;
+  reg signed [15:0] y_in = 16'h0000;
   wire signed [15:0] y_out;
-  wire signed [15:0] z_in;
+  reg signed [15:0] z_in = 16'h0000;
   wire signed [15:0] z_out;
+  reg [15:0] trace_r_out [136:0];
+  initial begin
+    trace_r_out[0] = 16'h0000;
+    trace_r_out[1] = 16'h0000;
+    trace_r_out[2] = 16'h0000;
+    trace_r_out[3] = 16'h0000;
+    trace_r_out[4] = 16'h0000;
+    trace_r_out[5] = 16'h0000;
+    trace_r_out[6] = 16'h0000;
+    trace_r_out[7] = 16'h0000;
+    trace_r_out[8] = 16'h0000;
+    trace_r_out[9] = 16'h0000;
+    trace_r_out[10] = 16'h0000;
+    trace_r_out[11] = 16'h0000;
+    trace_r_out[12] = 16'h0000;
+    trace_r_out[13] = 16'h0000;
+    trace_r_out[14] = 16'h0000;
+    trace_r_out[15] = 16'h0000;
+    trace_r_out[16] = 16'h0000;
+    trace_r_out[17] = 16'h0000;
+    trace_r_out[18] = 16'h0000;
+    trace_r_out[19] = 16'h0000;
+    trace_r_out[20] = 16'h0000;
+    trace_r_out[21] = 16'h0000;
+    trace_r_out[22] = 16'h0000;
+    trace_r_out[23] = 16'h0000;
+    trace_r_out[24] = 16'h0000;
+    trace_r_out[25] = 16'h0000;
+    trace_r_out[26] = 16'h0000;
+    trace_r_out[27] = 16'h0000;
+    trace_r_out[28] = 16'h0000;
+    trace_r_out[29] = 16'h0000;
+    trace_r_out[30] = 16'h0000;
+    trace_r_out[31] = 16'h0000;
+    trace_r_out[32] = 16'h0000;
+    trace_r_out[33] = 16'h0000;
+    trace_r_out[34] = 16'h0000;
+    trace_r_out[35] = 16'h0000;
+    trace_r_out[36] = 16'h0000;
+    trace_r_out[37] = 16'h0000;
+    trace_r_out[38] = 16'h0000;
+    trace_r_out[39] = 16'h0000;
+    trace_r_out[40] = 16'h0000;
+    trace_r_out[41] = 16'h0000;
+    trace_r_out[42] = 16'h0000;
+    trace_r_out[43] = 16'h0000;
+    trace_r_out[44] = 16'h0000;
+    trace_r_out[45] = 16'h0000;
+    trace_r_out[46] = 16'h0000;
+    trace_r_out[47] = 16'h0000;
+    trace_r_out[48] = 16'h0000;
+    trace_r_out[49] = 16'h0000;
+    trace_r_out[50] = 16'h0000;
+    trace_r_out[51] = 16'h0000;
+    trace_r_out[52] = 16'h0000;
+    trace_r_out[53] = 16'h0000;
+    trace_r_out[54] = 16'h0000;
+    trace_r_out[55] = 16'h0000;
+    trace_r_out[56] = 16'h0000;
+    trace_r_out[57] = 16'h0000;
+    trace_r_out[58] = 16'h0000;
+    trace_r_out[59] = 16'h0000;
+    trace_r_out[60] = 16'h0000;
+    trace_r_out[61] = 16'h0000;
+    trace_r_out[62] = 16'h0000;
+    trace_r_out[63] = 16'h0000;
+    trace_r_out[64] = 16'h0000;
+    trace_r_out[65] = 16'h0000;
+    trace_r_out[66] = 16'h0000;
+    trace_r_out[67] = 16'h0000;
+    trace_r_out[68] = 16'h0000;
+    trace_r_out[69] = 16'h0000;
+    trace_r_out[70] = 16'h0000;
+    trace_r_out[71] = 16'h0000;
+    trace_r_out[72] = 16'h0000;
+    trace_r_out[73] = 16'h0000;
+    trace_r_out[74] = 16'h0000;
+    trace_r_out[75] = 16'h0000;
+    trace_r_out[76] = 16'h0000;
+    trace_r_out[77] = 16'h0000;
+    trace_r_out[78] = 16'h0000;
+    trace_r_out[79] = 16'h0000;
+    trace_r_out[80] = 16'h0000;
+    trace_r_out[81] = 16'h0000;
+    trace_r_out[82] = 16'h0000;
+    trace_r_out[83] = 16'h0000;
+    trace_r_out[84] = 16'h0000;
+    trace_r_out[85] = 16'h0000;
+    trace_r_out[86] = 16'h0000;
+    trace_r_out[87] = 16'h0000;
+    trace_r_out[88] = 16'h0000;
+    trace_r_out[89] = 16'h0000;
+    trace_r_out[90] = 16'h0000;
+    trace_r_out[91] = 16'h0000;
+    trace_r_out[92] = 16'h0000;
+    trace_r_out[93] = 16'h0000;
+    trace_r_out[94] = 16'h0000;
+    trace_r_out[95] = 16'h0000;
+    trace_r_out[96] = 16'h0000;
+    trace_r_out[97] = 16'h0000;
+    trace_r_out[98] = 16'h0000;
+    trace_r_out[99] = 16'h0000;
+    trace_r_out[100] = 16'h0000;
+    trace_r_out[101] = 16'h0000;
+    trace_r_out[102] = 16'h0000;
+    trace_r_out[103] = 16'h0000;
+    trace_r_out[104] = 16'h0000;
+    trace_r_out[105] = 16'h0000;
+    trace_r_out[106] = 16'h0000;
+    trace_r_out[107] = 16'h0000;
+    trace_r_out[108] = 16'h0000;
+    trace_r_out[109] = 16'h0000;
+    trace_r_out[110] = 16'h0000;
+    trace_r_out[111] = 16'h0000;
+    trace_r_out[112] = 16'h0000;
+    trace_r_out[113] = 16'h0000;
+    trace_r_out[114] = 16'h0000;
+    trace_r_out[115] = 16'h0000;
+    trace_r_out[116] = 16'h0000;
+    trace_r_out[117] = 16'h0000;
+    trace_r_out[118] = 16'h0000;
+    trace_r_out[119] = 16'h0000;
+    trace_r_out[120] = 16'h0000;
+    trace_r_out[121] = 16'h0000;
+    trace_r_out[122] = 16'h0000;
+    trace_r_out[123] = 16'h0000;
+    trace_r_out[124] = 16'h0000;
+    trace_r_out[125] = 16'h0000;
+    trace_r_out[126] = 16'h0000;
+    trace_r_out[127] = 16'h0000;
+    trace_r_out[128] = 16'h0000;
+    trace_r_out[129] = 16'h0000;
+    trace_r_out[130] = 16'h0000;
+    trace_r_out[131] = 16'h0000;
+    trace_r_out[132] = 16'h0000;
+    trace_r_out[133] = 16'h0000;
+    trace_r_out[134] = 16'h0000;
+    trace_r_out[135] = 16'h0000;
+    trace_r_out[136] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (\wp__en$60 )
+      trace_r_out[\$6 [7:0]] <= arith_r_out;
+  end
+  reg [15:0] _0_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _0_ <= trace_r_out[trace_raddr];
+    end
+  end
+  assign \rp__data$99  = _0_;
+  reg [15:0] trace_x_out [136:0];
+  initial begin
+    trace_x_out[0] = 16'h0000;
+    trace_x_out[1] = 16'h0000;
+    trace_x_out[2] = 16'h0000;
+    trace_x_out[3] = 16'h0000;
+    trace_x_out[4] = 16'h0000;
+    trace_x_out[5] = 16'h0000;
+    trace_x_out[6] = 16'h0000;
+    trace_x_out[7] = 16'h0000;
+    trace_x_out[8] = 16'h0000;
+    trace_x_out[9] = 16'h0000;
+    trace_x_out[10] = 16'h0000;
+    trace_x_out[11] = 16'h0000;
+    trace_x_out[12] = 16'h0000;
+    trace_x_out[13] = 16'h0000;
+    trace_x_out[14] = 16'h0000;
+    trace_x_out[15] = 16'h0000;
+    trace_x_out[16] = 16'h0000;
+    trace_x_out[17] = 16'h0000;
+    trace_x_out[18] = 16'h0000;
+    trace_x_out[19] = 16'h0000;
+    trace_x_out[20] = 16'h0000;
+    trace_x_out[21] = 16'h0000;
+    trace_x_out[22] = 16'h0000;
+    trace_x_out[23] = 16'h0000;
+    trace_x_out[24] = 16'h0000;
+    trace_x_out[25] = 16'h0000;
+    trace_x_out[26] = 16'h0000;
+    trace_x_out[27] = 16'h0000;
+    trace_x_out[28] = 16'h0000;
+    trace_x_out[29] = 16'h0000;
+    trace_x_out[30] = 16'h0000;
+    trace_x_out[31] = 16'h0000;
+    trace_x_out[32] = 16'h0000;
+    trace_x_out[33] = 16'h0000;
+    trace_x_out[34] = 16'h0000;
+    trace_x_out[35] = 16'h0000;
+    trace_x_out[36] = 16'h0000;
+    trace_x_out[37] = 16'h0000;
+    trace_x_out[38] = 16'h0000;
+    trace_x_out[39] = 16'h0000;
+    trace_x_out[40] = 16'h0000;
+    trace_x_out[41] = 16'h0000;
+    trace_x_out[42] = 16'h0000;
+    trace_x_out[43] = 16'h0000;
+    trace_x_out[44] = 16'h0000;
+    trace_x_out[45] = 16'h0000;
+    trace_x_out[46] = 16'h0000;
+    trace_x_out[47] = 16'h0000;
+    trace_x_out[48] = 16'h0000;
+    trace_x_out[49] = 16'h0000;
+    trace_x_out[50] = 16'h0000;
+    trace_x_out[51] = 16'h0000;
+    trace_x_out[52] = 16'h0000;
+    trace_x_out[53] = 16'h0000;
+    trace_x_out[54] = 16'h0000;
+    trace_x_out[55] = 16'h0000;
+    trace_x_out[56] = 16'h0000;
+    trace_x_out[57] = 16'h0000;
+    trace_x_out[58] = 16'h0000;
+    trace_x_out[59] = 16'h0000;
+    trace_x_out[60] = 16'h0000;
+    trace_x_out[61] = 16'h0000;
+    trace_x_out[62] = 16'h0000;
+    trace_x_out[63] = 16'h0000;
+    trace_x_out[64] = 16'h0000;
+    trace_x_out[65] = 16'h0000;
+    trace_x_out[66] = 16'h0000;
+    trace_x_out[67] = 16'h0000;
+    trace_x_out[68] = 16'h0000;
+    trace_x_out[69] = 16'h0000;
+    trace_x_out[70] = 16'h0000;
+    trace_x_out[71] = 16'h0000;
+    trace_x_out[72] = 16'h0000;
+    trace_x_out[73] = 16'h0000;
+    trace_x_out[74] = 16'h0000;
+    trace_x_out[75] = 16'h0000;
+    trace_x_out[76] = 16'h0000;
+    trace_x_out[77] = 16'h0000;
+    trace_x_out[78] = 16'h0000;
+    trace_x_out[79] = 16'h0000;
+    trace_x_out[80] = 16'h0000;
+    trace_x_out[81] = 16'h0000;
+    trace_x_out[82] = 16'h0000;
+    trace_x_out[83] = 16'h0000;
+    trace_x_out[84] = 16'h0000;
+    trace_x_out[85] = 16'h0000;
+    trace_x_out[86] = 16'h0000;
+    trace_x_out[87] = 16'h0000;
+    trace_x_out[88] = 16'h0000;
+    trace_x_out[89] = 16'h0000;
+    trace_x_out[90] = 16'h0000;
+    trace_x_out[91] = 16'h0000;
+    trace_x_out[92] = 16'h0000;
+    trace_x_out[93] = 16'h0000;
+    trace_x_out[94] = 16'h0000;
+    trace_x_out[95] = 16'h0000;
+    trace_x_out[96] = 16'h0000;
+    trace_x_out[97] = 16'h0000;
+    trace_x_out[98] = 16'h0000;
+    trace_x_out[99] = 16'h0000;
+    trace_x_out[100] = 16'h0000;
+    trace_x_out[101] = 16'h0000;
+    trace_x_out[102] = 16'h0000;
+    trace_x_out[103] = 16'h0000;
+    trace_x_out[104] = 16'h0000;
+    trace_x_out[105] = 16'h0000;
+    trace_x_out[106] = 16'h0000;
+    trace_x_out[107] = 16'h0000;
+    trace_x_out[108] = 16'h0000;
+    trace_x_out[109] = 16'h0000;
+    trace_x_out[110] = 16'h0000;
+    trace_x_out[111] = 16'h0000;
+    trace_x_out[112] = 16'h0000;
+    trace_x_out[113] = 16'h0000;
+    trace_x_out[114] = 16'h0000;
+    trace_x_out[115] = 16'h0000;
+    trace_x_out[116] = 16'h0000;
+    trace_x_out[117] = 16'h0000;
+    trace_x_out[118] = 16'h0000;
+    trace_x_out[119] = 16'h0000;
+    trace_x_out[120] = 16'h0000;
+    trace_x_out[121] = 16'h0000;
+    trace_x_out[122] = 16'h0000;
+    trace_x_out[123] = 16'h0000;
+    trace_x_out[124] = 16'h0000;
+    trace_x_out[125] = 16'h0000;
+    trace_x_out[126] = 16'h0000;
+    trace_x_out[127] = 16'h0000;
+    trace_x_out[128] = 16'h0000;
+    trace_x_out[129] = 16'h0000;
+    trace_x_out[130] = 16'h0000;
+    trace_x_out[131] = 16'h0000;
+    trace_x_out[132] = 16'h0000;
+    trace_x_out[133] = 16'h0000;
+    trace_x_out[134] = 16'h0000;
+    trace_x_out[135] = 16'h0000;
+    trace_x_out[136] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (wp__en)
+      trace_x_out[wp__addr] <= cordic_x_out;
+  end
+  reg [15:0] _1_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _1_ <= trace_x_out[trace_raddr];
+    end
+  end
+  assign rp__data = _1_;
+  reg [15:0] trace_y_out [136:0];
+  initial begin
+    trace_y_out[0] = 16'h0000;
+    trace_y_out[1] = 16'h0000;
+    trace_y_out[2] = 16'h0000;
+    trace_y_out[3] = 16'h0000;
+    trace_y_out[4] = 16'h0000;
+    trace_y_out[5] = 16'h0000;
+    trace_y_out[6] = 16'h0000;
+    trace_y_out[7] = 16'h0000;
+    trace_y_out[8] = 16'h0000;
+    trace_y_out[9] = 16'h0000;
+    trace_y_out[10] = 16'h0000;
+    trace_y_out[11] = 16'h0000;
+    trace_y_out[12] = 16'h0000;
+    trace_y_out[13] = 16'h0000;
+    trace_y_out[14] = 16'h0000;
+    trace_y_out[15] = 16'h0000;
+    trace_y_out[16] = 16'h0000;
+    trace_y_out[17] = 16'h0000;
+    trace_y_out[18] = 16'h0000;
+    trace_y_out[19] = 16'h0000;
+    trace_y_out[20] = 16'h0000;
+    trace_y_out[21] = 16'h0000;
+    trace_y_out[22] = 16'h0000;
+    trace_y_out[23] = 16'h0000;
+    trace_y_out[24] = 16'h0000;
+    trace_y_out[25] = 16'h0000;
+    trace_y_out[26] = 16'h0000;
+    trace_y_out[27] = 16'h0000;
+    trace_y_out[28] = 16'h0000;
+    trace_y_out[29] = 16'h0000;
+    trace_y_out[30] = 16'h0000;
+    trace_y_out[31] = 16'h0000;
+    trace_y_out[32] = 16'h0000;
+    trace_y_out[33] = 16'h0000;
+    trace_y_out[34] = 16'h0000;
+    trace_y_out[35] = 16'h0000;
+    trace_y_out[36] = 16'h0000;
+    trace_y_out[37] = 16'h0000;
+    trace_y_out[38] = 16'h0000;
+    trace_y_out[39] = 16'h0000;
+    trace_y_out[40] = 16'h0000;
+    trace_y_out[41] = 16'h0000;
+    trace_y_out[42] = 16'h0000;
+    trace_y_out[43] = 16'h0000;
+    trace_y_out[44] = 16'h0000;
+    trace_y_out[45] = 16'h0000;
+    trace_y_out[46] = 16'h0000;
+    trace_y_out[47] = 16'h0000;
+    trace_y_out[48] = 16'h0000;
+    trace_y_out[49] = 16'h0000;
+    trace_y_out[50] = 16'h0000;
+    trace_y_out[51] = 16'h0000;
+    trace_y_out[52] = 16'h0000;
+    trace_y_out[53] = 16'h0000;
+    trace_y_out[54] = 16'h0000;
+    trace_y_out[55] = 16'h0000;
+    trace_y_out[56] = 16'h0000;
+    trace_y_out[57] = 16'h0000;
+    trace_y_out[58] = 16'h0000;
+    trace_y_out[59] = 16'h0000;
+    trace_y_out[60] = 16'h0000;
+    trace_y_out[61] = 16'h0000;
+    trace_y_out[62] = 16'h0000;
+    trace_y_out[63] = 16'h0000;
+    trace_y_out[64] = 16'h0000;
+    trace_y_out[65] = 16'h0000;
+    trace_y_out[66] = 16'h0000;
+    trace_y_out[67] = 16'h0000;
+    trace_y_out[68] = 16'h0000;
+    trace_y_out[69] = 16'h0000;
+    trace_y_out[70] = 16'h0000;
+    trace_y_out[71] = 16'h0000;
+    trace_y_out[72] = 16'h0000;
+    trace_y_out[73] = 16'h0000;
+    trace_y_out[74] = 16'h0000;
+    trace_y_out[75] = 16'h0000;
+    trace_y_out[76] = 16'h0000;
+    trace_y_out[77] = 16'h0000;
+    trace_y_out[78] = 16'h0000;
+    trace_y_out[79] = 16'h0000;
+    trace_y_out[80] = 16'h0000;
+    trace_y_out[81] = 16'h0000;
+    trace_y_out[82] = 16'h0000;
+    trace_y_out[83] = 16'h0000;
+    trace_y_out[84] = 16'h0000;
+    trace_y_out[85] = 16'h0000;
+    trace_y_out[86] = 16'h0000;
+    trace_y_out[87] = 16'h0000;
+    trace_y_out[88] = 16'h0000;
+    trace_y_out[89] = 16'h0000;
+    trace_y_out[90] = 16'h0000;
+    trace_y_out[91] = 16'h0000;
+    trace_y_out[92] = 16'h0000;
+    trace_y_out[93] = 16'h0000;
+    trace_y_out[94] = 16'h0000;
+    trace_y_out[95] = 16'h0000;
+    trace_y_out[96] = 16'h0000;
+    trace_y_out[97] = 16'h0000;
+    trace_y_out[98] = 16'h0000;
+    trace_y_out[99] = 16'h0000;
+    trace_y_out[100] = 16'h0000;
+    trace_y_out[101] = 16'h0000;
+    trace_y_out[102] = 16'h0000;
+    trace_y_out[103] = 16'h0000;
+    trace_y_out[104] = 16'h0000;
+    trace_y_out[105] = 16'h0000;
+    trace_y_out[106] = 16'h0000;
+    trace_y_out[107] = 16'h0000;
+    trace_y_out[108] = 16'h0000;
+    trace_y_out[109] = 16'h0000;
+    trace_y_out[110] = 16'h0000;
+    trace_y_out[111] = 16'h0000;
+    trace_y_out[112] = 16'h0000;
+    trace_y_out[113] = 16'h0000;
+    trace_y_out[114] = 16'h0000;
+    trace_y_out[115] = 16'h0000;
+    trace_y_out[116] = 16'h0000;
+    trace_y_out[117] = 16'h0000;
+    trace_y_out[118] = 16'h0000;
+    trace_y_out[119] = 16'h0000;
+    trace_y_out[120] = 16'h0000;
+    trace_y_out[121] = 16'h0000;
+    trace_y_out[122] = 16'h0000;
+    trace_y_out[123] = 16'h0000;
+    trace_y_out[124] = 16'h0000;
+    trace_y_out[125] = 16'h0000;
+    trace_y_out[126] = 16'h0000;
+    trace_y_out[127] = 16'h0000;
+    trace_y_out[128] = 16'h0000;
+    trace_y_out[129] = 16'h0000;
+    trace_y_out[130] = 16'h0000;
+    trace_y_out[131] = 16'h0000;
+    trace_y_out[132] = 16'h0000;
+    trace_y_out[133] = 16'h0000;
+    trace_y_out[134] = 16'h0000;
+    trace_y_out[135] = 16'h0000;
+    trace_y_out[136] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (\wp__en$54 )
+      trace_y_out[\$1 [7:0]] <= cordic_y_out;
+  end
+  reg [15:0] _2_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _2_ <= trace_y_out[trace_raddr];
+    end
+  end
+  assign \rp__data$97  = _2_;
+  reg [15:0] trace_z_out [136:0];
+  initial begin
+    trace_z_out[0] = 16'h0000;
+    trace_z_out[1] = 16'h0000;
+    trace_z_out[2] = 16'h0000;
+    trace_z_out[3] = 16'h0000;
+    trace_z_out[4] = 16'h0000;
+    trace_z_out[5] = 16'h0000;
+    trace_z_out[6] = 16'h0000;
+    trace_z_out[7] = 16'h0000;
+    trace_z_out[8] = 16'h0000;
+    trace_z_out[9] = 16'h0000;
+    trace_z_out[10] = 16'h0000;
+    trace_z_out[11] = 16'h0000;
+    trace_z_out[12] = 16'h0000;
+    trace_z_out[13] = 16'h0000;
+    trace_z_out[14] = 16'h0000;
+    trace_z_out[15] = 16'h0000;
+    trace_z_out[16] = 16'h0000;
+    trace_z_out[17] = 16'h0000;
+    trace_z_out[18] = 16'h0000;
+    trace_z_out[19] = 16'h0000;
+    trace_z_out[20] = 16'h0000;
+    trace_z_out[21] = 16'h0000;
+    trace_z_out[22] = 16'h0000;
+    trace_z_out[23] = 16'h0000;
+    trace_z_out[24] = 16'h0000;
+    trace_z_out[25] = 16'h0000;
+    trace_z_out[26] = 16'h0000;
+    trace_z_out[27] = 16'h0000;
+    trace_z_out[28] = 16'h0000;
+    trace_z_out[29] = 16'h0000;
+    trace_z_out[30] = 16'h0000;
+    trace_z_out[31] = 16'h0000;
+    trace_z_out[32] = 16'h0000;
+    trace_z_out[33] = 16'h0000;
+    trace_z_out[34] = 16'h0000;
+    trace_z_out[35] = 16'h0000;
+    trace_z_out[36] = 16'h0000;
+    trace_z_out[37] = 16'h0000;
+    trace_z_out[38] = 16'h0000;
+    trace_z_out[39] = 16'h0000;
+    trace_z_out[40] = 16'h0000;
+    trace_z_out[41] = 16'h0000;
+    trace_z_out[42] = 16'h0000;
+    trace_z_out[43] = 16'h0000;
+    trace_z_out[44] = 16'h0000;
+    trace_z_out[45] = 16'h0000;
+    trace_z_out[46] = 16'h0000;
+    trace_z_out[47] = 16'h0000;
+    trace_z_out[48] = 16'h0000;
+    trace_z_out[49] = 16'h0000;
+    trace_z_out[50] = 16'h0000;
+    trace_z_out[51] = 16'h0000;
+    trace_z_out[52] = 16'h0000;
+    trace_z_out[53] = 16'h0000;
+    trace_z_out[54] = 16'h0000;
+    trace_z_out[55] = 16'h0000;
+    trace_z_out[56] = 16'h0000;
+    trace_z_out[57] = 16'h0000;
+    trace_z_out[58] = 16'h0000;
+    trace_z_out[59] = 16'h0000;
+    trace_z_out[60] = 16'h0000;
+    trace_z_out[61] = 16'h0000;
+    trace_z_out[62] = 16'h0000;
+    trace_z_out[63] = 16'h0000;
+    trace_z_out[64] = 16'h0000;
+    trace_z_out[65] = 16'h0000;
+    trace_z_out[66] = 16'h0000;
+    trace_z_out[67] = 16'h0000;
+    trace_z_out[68] = 16'h0000;
+    trace_z_out[69] = 16'h0000;
+    trace_z_out[70] = 16'h0000;
+    trace_z_out[71] = 16'h0000;
+    trace_z_out[72] = 16'h0000;
+    trace_z_out[73] = 16'h0000;
+    trace_z_out[74] = 16'h0000;
+    trace_z_out[75] = 16'h0000;
+    trace_z_out[76] = 16'h0000;
+    trace_z_out[77] = 16'h0000;
+    trace_z_out[78] = 16'h0000;
+    trace_z_out[79] = 16'h0000;
+    trace_z_out[80] = 16'h0000;
+    trace_z_out[81] = 16'h0000;
+    trace_z_out[82] = 16'h0000;
+    trace_z_out[83] = 16'h0000;
+    trace_z_out[84] = 16'h0000;
+    trace_z_out[85] = 16'h0000;
+    trace_z_out[86] = 16'h0000;
+    trace_z_out[87] = 16'h0000;
+    trace_z_out[88] = 16'h0000;
+    trace_z_out[89] = 16'h0000;
+    trace_z_out[90] = 16'h0000;
+    trace_z_out[91] = 16'h0000;
+    trace_z_out[92] = 16'h0000;
+    trace_z_out[93] = 16'h0000;
+    trace_z_out[94] = 16'h0000;
+    trace_z_out[95] = 16'h0000;
+    trace_z_out[96] = 16'h0000;
+    trace_z_out[97] = 16'h0000;
+    trace_z_out[98] = 16'h0000;
+    trace_z_out[99] = 16'h0000;
+    trace_z_out[100] = 16'h0000;
+    trace_z_out[101] = 16'h0000;
+    trace_z_out[102] = 16'h0000;
+    trace_z_out[103] = 16'h0000;
+    trace_z_out[104] = 16'h0000;
+    trace_z_out[105] = 16'h0000;
+    trace_z_out[106] = 16'h0000;
+    trace_z_out[107] = 16'h0000;
+    trace_z_out[108] = 16'h0000;
+    trace_z_out[109] = 16'h0000;
+    trace_z_out[110] = 16'h0000;
+    trace_z_out[111] = 16'h0000;
+    trace_z_out[112] = 16'h0000;
+    trace_z_out[113] = 16'h0000;
+    trace_z_out[114] = 16'h0000;
+    trace_z_out[115] = 16'h0000;
+    trace_z_out[116] = 16'h0000;
+    trace_z_out[117] = 16'h0000;
+    trace_z_out[118] = 16'h0000;
+    trace_z_out[119] = 16'h0000;
+    trace_z_out[120] = 16'h0000;
+    trace_z_out[121] = 16'h0000;
+    trace_z_out[122] = 16'h0000;
+    trace_z_out[123] = 16'h0000;
+    trace_z_out[124] = 16'h0000;
+    trace_z_out[125] = 16'h0000;
+    trace_z_out[126] = 16'h0000;
+    trace_z_out[127] = 16'h0000;
+    trace_z_out[128] = 16'h0000;
+    trace_z_out[129] = 16'h0000;
+    trace_z_out[130] = 16'h0000;
+    trace_z_out[131] = 16'h0000;
+    trace_z_out[132] = 16'h0000;
+    trace_z_out[133] = 16'h0000;
+    trace_z_out[134] = 16'h0000;
+    trace_z_out[135] = 16'h0000;
+    trace_z_out[136] = 16'h0000;
+  end
+  always @(posedge clk) begin
+    if (\wp__en$57 )
+      trace_z_out[\$3 [7:0]] <= cordic_z_out;
+  end
+  reg [15:0] _3_;
+  always @(posedge clk) begin
+    if (rp__en) begin
+      _3_ <= trace_z_out[trace_raddr];
+    end
+  end
+  assign \rp__data$98  = _3_;
   assign cordic_nd = cm_run & word[0];
-  assign \$1  = word[2] ? 16'h0000 : v_pose_margin;
-  assign \$2  = word[3] ? 16'h0000 : \$1 ;
-  assign \$3  = word[4] ? 16'h0000 : \$2 ;
-  assign \$4  = word[2] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$5  = word[2] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$6  = word[3] ? \$4  : \$5 ;
-  assign \$7  = word[2] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$8  = word[2] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$9  = word[3] ? \$7  : \$8 ;
-  assign \$10  = word[4] ? \$6  : \$9 ;
-  assign \$11  = word[5] ? \$3  : \$10 ;
-  assign \$12  = word[6] ? 16'h0000 : \$11 ;
-  assign \$13  = word[7] ? 16'h0000 : \$12 ;
-  assign \$14  = word[8] ? 16'h0000 : \$13 ;
-  assign \$15  = word[2] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$16  = word[2] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$17  = word[3] ? \$15  : \$16 ;
-  assign \$18  = word[2] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$19  = word[2] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$20  = word[3] ? \$18  : \$19 ;
-  assign \$21  = word[4] ? \$17  : \$20 ;
-  assign \$22  = word[2] ? v_chk_az : v_chk_az_1;
-  assign \$23  = word[2] ? v_chk_ay : v_chk_ay_1;
-  assign \$24  = word[3] ? \$22  : \$23 ;
-  assign \$25  = word[2] ? v_chk_ax : v_chk_ax_1;
-  assign \$26  = word[2] ? v_chk_no : v_chk_no_yz;
-  assign \$27  = word[3] ? \$25  : \$26 ;
-  assign \$28  = word[4] ? \$24  : \$27 ;
-  assign \$29  = word[5] ? \$21  : \$28 ;
-  assign \$30  = word[2] ? v_chk_no_z : v_chk_oo;
-  assign \$31  = word[2] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$32  = word[3] ? \$30  : \$31 ;
-  assign \$33  = word[2] ? v_chk_nn : v_chk_nn_yz;
-  assign \$34  = word[2] ? v_chk_nn_z : v_mnz;
-  assign \$35  = word[3] ? \$33  : \$34 ;
-  assign \$36  = word[4] ? \$32  : \$35 ;
-  assign \$37  = word[2] ? v_mnx : v_theta6;
-  assign \$38  = word[2] ? v_theta6_sing : v_wrist_rest;
-  assign \$39  = word[3] ? \$37  : \$38 ;
-  assign \$40  = word[2] ? v_wrist_sum : v_minus_ob_x;
-  assign \$41  = word[2] ? v_sing_n : v_theta4;
-  assign \$42  = word[3] ? \$40  : \$41 ;
-  assign \$43  = word[4] ? \$39  : \$42 ;
-  assign \$44  = word[5] ? \$36  : \$43 ;
-  assign \$45  = word[6] ? \$29  : \$44 ;
-  assign \$46  = word[2] ? v_wrist_margin : v_theta6_vec;
-  assign \$47  = word[2] ? v_wrist_o : v_minus_ob_y;
-  assign \$48  = word[3] ? \$46  : \$47 ;
-  assign \$49  = word[2] ? v_wrist_n : v_theta5;
-  assign \$50  = word[2] ? v_S5 : v_theta4_reg;
-  assign \$51  = word[3] ? \$49  : \$50 ;
-  assign \$52  = word[4] ? \$48  : \$51 ;
-  assign \$53  = word[2] ? v_phi4_flip : v_phi4;
-  assign \$54  = word[2] ? v_s5_mag : v_minus_ab_x;
-  assign \$55  = word[3] ? \$53  : \$54 ;
-  assign \$56  = word[2] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$57  = word[2] ? v_ab_y : v_ab_x;
-  assign \$58  = word[3] ? \$56  : \$57 ;
-  assign \$59  = word[4] ? \$55  : \$58 ;
-  assign \$60  = word[5] ? \$52  : \$59 ;
-  assign \$61  = word[2] ? v_ob_y : v_ob_x;
-  assign \$62  = word[2] ? v_nb_y : v_H8;
-  assign \$63  = word[3] ? \$61  : \$62 ;
-  assign \$64  = word[2] ? v_ab_z : v_a1x;
-  assign \$65  = word[2] ? v_ob_z : v_o1x;
-  assign \$66  = word[3] ? \$64  : \$65 ;
-  assign \$67  = word[4] ? \$63  : \$66 ;
-  assign \$68  = word[2] ? v_nb_z : v_H7;
-  assign \$69  = word[2] ? v_psi : v_theta2;
-  assign \$70  = word[3] ? \$68  : \$69 ;
-  assign \$71  = word[2] ? v_minus_H6 : v_minus_H5;
-  assign \$72  = word[2] ? v_H6 : v_H3_g;
-  assign \$73  = word[3] ? \$71  : \$72 ;
-  assign \$74  = word[4] ? \$70  : \$73 ;
-  assign \$75  = word[5] ? \$67  : \$74 ;
-  assign \$76  = word[6] ? \$60  : \$75 ;
-  assign \$77  = word[7] ? \$45  : \$76 ;
-  assign \$78  = word[2] ? v_H5 : v_minus_H3_H4;
-  assign \$79  = word[2] ? v_minus_H3 : v_H3;
-  assign \$80  = word[3] ? \$78  : \$79 ;
-  assign \$81  = word[2] ? v_H2 : v_theta3;
-  assign \$82  = word[2] ? v_C3 : v_C3_mag;
-  assign \$83  = word[3] ? \$81  : \$82 ;
-  assign \$84  = word[4] ? \$80  : \$83 ;
-  assign \$85  = word[2] ? v_H1 : v_H1_xy;
-  assign \$86  = word[2] ? v_H1_y : v_H4;
-  assign \$87  = word[3] ? \$85  : \$86 ;
-  assign \$88  = word[2] ? v_theta1 : v_shoulder_margin;
-  assign \$89  = word[2] ? v_theta1_reg : v_phi1_flip;
-  assign \$90  = word[3] ? \$88  : \$89 ;
-  assign \$91  = word[4] ? \$87  : \$90 ;
-  assign \$92  = word[5] ? \$84  : \$91 ;
-  assign \$93  = word[2] ? v_phi1 : v_rho;
-  assign \$94  = word[2] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$95  = word[3] ? \$93  : \$94 ;
-  assign \$96  = word[2] ? v_l1_minus_pwz : v_pwz;
-  assign \$97  = word[2] ? v_pwy : v_pwx;
-  assign \$98  = word[3] ? \$96  : \$97 ;
-  assign \$99  = word[4] ? \$95  : \$98 ;
-  assign \$100  = word[2] ? v_may : v_moy;
-  assign \$101  = word[2] ? v_mny : v_mc_cur4;
-  assign \$102  = word[3] ? \$100  : \$101 ;
-  assign \$103  = word[2] ? v_s_cur4 : v_c_cur3;
-  assign \$104  = word[2] ? v_s_cur1 : v_c_cur1;
-  assign \$105  = word[3] ? \$103  : \$104 ;
-  assign \$106  = word[4] ? \$102  : \$105 ;
-  assign \$107  = word[5] ? \$99  : \$106 ;
-  assign \$108  = word[6] ? \$92  : \$107 ;
-  assign \$110  = word[2] ? 16'h0004 : 16'h3244;
-  assign \$111  = word[3] ? 16'h0004 : \$110 ;
-  assign \$112  = word[2] ? 16'hf800 : 16'h0800;
-  assign \$113  = word[2] ? 16'h1000 : 16'h1ccd;
-  assign \$114  = word[3] ? \$112  : \$113 ;
-  assign \$115  = word[4] ? \$111  : \$114 ;
-  assign \$116  = word[2] ? 16'he30a : 16'hfd1f;
-  assign \$117  = word[2] ? 16'h0733 : 16'hf000;
-  assign \$118  = word[3] ? \$116  : \$117 ;
-  assign \$119  = word[2] ? 16'h1000 : 16'h0000;
-  assign \$120  = word[2] ? v_cur6 : v_cur5;
-  assign \$121  = word[3] ? \$119  : \$120 ;
-  assign \$122  = word[4] ? \$118  : \$121 ;
-  assign \$123  = word[5] ? \$115  : \$122 ;
-  assign \$124  = word[2] ? v_cur4 : v_cur3;
-  assign \$125  = word[2] ? v_cur2 : v_cur1;
-  assign \$126  = word[3] ? \$124  : \$125 ;
-  assign \$127  = word[2] ? v_az : v_ay;
-  assign \$128  = word[2] ? v_ax : v_oz;
-  assign \$129  = word[3] ? \$127  : \$128 ;
-  assign \$130  = word[4] ? \$126  : \$129 ;
-  assign \$131  = word[2] ? v_oy : v_ox;
-  assign \$132  = word[2] ? v_nz : v_ny;
-  assign \$133  = word[3] ? \$131  : \$132 ;
-  assign \$134  = word[2] ? v_nx : v_pz;
-  assign \$135  = word[2] ? v_py : v_px;
-  assign \$136  = word[3] ? \$134  : \$135 ;
-  assign \$137  = word[4] ? \$133  : \$136 ;
-  assign \$138  = word[5] ? \$130  : \$137 ;
-  assign \$139  = word[6] ? \$123  : \$138 ;
-  assign \$140  = word[7] ? \$108  : \$139 ;
-  assign \$141  = word[8] ? \$77  : \$140 ;
-  assign cordic_x_in = word[9] ? \$14  : \$141 ;
-  assign \$142  = word[11] ? 16'h0000 : v_pose_margin;
-  assign \$143  = word[12] ? 16'h0000 : \$142 ;
-  assign \$144  = word[13] ? 16'h0000 : \$143 ;
-  assign \$145  = word[11] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$146  = word[11] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$147  = word[12] ? \$145  : \$146 ;
-  assign \$148  = word[11] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$149  = word[11] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$150  = word[12] ? \$148  : \$149 ;
-  assign \$151  = word[13] ? \$147  : \$150 ;
-  assign \$152  = word[14] ? \$144  : \$151 ;
-  assign \$153  = word[15] ? 16'h0000 : \$152 ;
-  assign \$154  = word[16] ? 16'h0000 : \$153 ;
-  assign \$155  = word[17] ? 16'h0000 : \$154 ;
-  assign \$156  = word[11] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$157  = word[11] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$158  = word[12] ? \$156  : \$157 ;
-  assign \$159  = word[11] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$160  = word[11] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$161  = word[12] ? \$159  : \$160 ;
-  assign \$162  = word[13] ? \$158  : \$161 ;
-  assign \$163  = word[11] ? v_chk_az : v_chk_az_1;
-  assign \$164  = word[11] ? v_chk_ay : v_chk_ay_1;
-  assign \$165  = word[12] ? \$163  : \$164 ;
-  assign \$166  = word[11] ? v_chk_ax : v_chk_ax_1;
-  assign \$167  = word[11] ? v_chk_no : v_chk_no_yz;
-  assign \$168  = word[12] ? \$166  : \$167 ;
-  assign \$169  = word[13] ? \$165  : \$168 ;
-  assign \$170  = word[14] ? \$162  : \$169 ;
-  assign \$171  = word[11] ? v_chk_no_z : v_chk_oo;
-  assign \$172  = word[11] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$173  = word[12] ? \$171  : \$172 ;
-  assign \$174  = word[11] ? v_chk_nn : v_chk_nn_yz;
-  assign \$175  = word[11] ? v_chk_nn_z : v_mnz;
-  assign \$176  = word[12] ? \$174  : \$175 ;
-  assign \$177  = word[13] ? \$173  : \$176 ;
-  assign \$178  = word[11] ? v_mnx : v_theta6;
-  assign \$179  = word[11] ? v_theta6_sing : v_wrist_rest;
-  assign \$180  = word[12] ? \$178  : \$179 ;
-  assign \$181  = word[11] ? v_wrist_sum : v_minus_ob_x;
-  assign \$182  = word[11] ? v_sing_n : v_theta4;
-  assign \$183  = word[12] ? \$181  : \$182 ;
-  assign \$184  = word[13] ? \$180  : \$183 ;
-  assign \$185  = word[14] ? \$177  : \$184 ;
-  assign \$186  = word[15] ? \$170  : \$185 ;
-  assign \$187  = word[11] ? v_wrist_margin : v_theta6_vec;
-  assign \$188  = word[11] ? v_wrist_o : v_minus_ob_y;
-  assign \$189  = word[12] ? \$187  : \$188 ;
-  assign \$190  = word[11] ? v_wrist_n : v_theta5;
-  assign \$191  = word[11] ? v_S5 : v_theta4_reg;
-  assign \$192  = word[12] ? \$190  : \$191 ;
-  assign \$193  = word[13] ? \$189  : \$192 ;
-  assign \$194  = word[11] ? v_phi4_flip : v_phi4;
-  assign \$195  = word[11] ? v_s5_mag : v_minus_ab_x;
-  assign \$196  = word[12] ? \$194  : \$195 ;
-  assign \$197  = word[11] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$198  = word[11] ? v_ab_y : v_ab_x;
-  assign \$199  = word[12] ? \$197  : \$198 ;
-  assign \$200  = word[13] ? \$196  : \$199 ;
-  assign \$201  = word[14] ? \$193  : \$200 ;
-  assign \$202  = word[11] ? v_ob_y : v_ob_x;
-  assign \$203  = word[11] ? v_nb_y : v_H8;
-  assign \$204  = word[12] ? \$202  : \$203 ;
-  assign \$205  = word[11] ? v_ab_z : v_a1x;
-  assign \$206  = word[11] ? v_ob_z : v_o1x;
-  assign \$207  = word[12] ? \$205  : \$206 ;
-  assign \$208  = word[13] ? \$204  : \$207 ;
-  assign \$209  = word[11] ? v_nb_z : v_H7;
-  assign \$210  = word[11] ? v_psi : v_theta2;
-  assign \$211  = word[12] ? \$209  : \$210 ;
-  assign \$212  = word[11] ? v_minus_H6 : v_minus_H5;
-  assign \$213  = word[11] ? v_H6 : v_H3_g;
-  assign \$214  = word[12] ? \$212  : \$213 ;
-  assign \$215  = word[13] ? \$211  : \$214 ;
-  assign \$216  = word[14] ? \$208  : \$215 ;
-  assign \$217  = word[15] ? \$201  : \$216 ;
-  assign \$218  = word[16] ? \$186  : \$217 ;
-  assign \$219  = word[11] ? v_H5 : v_minus_H3_H4;
-  assign \$220  = word[11] ? v_minus_H3 : v_H3;
-  assign \$221  = word[12] ? \$219  : \$220 ;
-  assign \$222  = word[11] ? v_H2 : v_theta3;
-  assign \$223  = word[11] ? v_C3 : v_C3_mag;
-  assign \$224  = word[12] ? \$222  : \$223 ;
-  assign \$225  = word[13] ? \$221  : \$224 ;
-  assign \$226  = word[11] ? v_H1 : v_H1_xy;
-  assign \$227  = word[11] ? v_H1_y : v_H4;
-  assign \$228  = word[12] ? \$226  : \$227 ;
-  assign \$229  = word[11] ? v_theta1 : v_shoulder_margin;
-  assign \$230  = word[11] ? v_theta1_reg : v_phi1_flip;
-  assign \$231  = word[12] ? \$229  : \$230 ;
-  assign \$232  = word[13] ? \$228  : \$231 ;
-  assign \$233  = word[14] ? \$225  : \$232 ;
-  assign \$234  = word[11] ? v_phi1 : v_rho;
-  assign \$235  = word[11] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$236  = word[12] ? \$234  : \$235 ;
-  assign \$237  = word[11] ? v_l1_minus_pwz : v_pwz;
-  assign \$238  = word[11] ? v_pwy : v_pwx;
-  assign \$239  = word[12] ? \$237  : \$238 ;
-  assign \$240  = word[13] ? \$236  : \$239 ;
-  assign \$241  = word[11] ? v_may : v_moy;
-  assign \$242  = word[11] ? v_mny : v_mc_cur4;
-  assign \$243  = word[12] ? \$241  : \$242 ;
-  assign \$244  = word[11] ? v_s_cur4 : v_c_cur3;
-  assign \$245  = word[11] ? v_s_cur1 : v_c_cur1;
-  assign \$246  = word[12] ? \$244  : \$245 ;
-  assign \$247  = word[13] ? \$243  : \$246 ;
-  assign \$248  = word[14] ? \$240  : \$247 ;
-  assign \$249  = word[15] ? \$233  : \$248 ;
-  assign \$251  = word[11] ? 16'h0004 : 16'h3244;
-  assign \$252  = word[12] ? 16'h0004 : \$251 ;
-  assign \$253  = word[11] ? 16'hf800 : 16'h0800;
-  assign \$254  = word[11] ? 16'h1000 : 16'h1ccd;
-  assign \$255  = word[12] ? \$253  : \$254 ;
-  assign \$256  = word[13] ? \$252  : \$255 ;
-  assign \$257  = word[11] ? 16'he30a : 16'hfd1f;
-  assign \$258  = word[11] ? 16'h0733 : 16'hf000;
-  assign \$259  = word[12] ? \$257  : \$258 ;
-  assign \$260  = word[11] ? 16'h1000 : 16'h0000;
-  assign \$261  = word[11] ? v_cur6 : v_cur5;
-  assign \$262  = word[12] ? \$260  : \$261 ;
-  assign \$263  = word[13] ? \$259  : \$262 ;
-  assign \$264  = word[14] ? \$256  : \$263 ;
-  assign \$265  = word[11] ? v_cur4 : v_cur3;
-  assign \$266  = word[11] ? v_cur2 : v_cur1;
-  assign \$267  = word[12] ? \$265  : \$266 ;
-  assign \$268  = word[11] ? v_az : v_ay;
-  assign \$269  = word[11] ? v_ax : v_oz;
-  assign \$270  = word[12] ? \$268  : \$269 ;
-  assign \$271  = word[13] ? \$267  : \$270 ;
-  assign \$272  = word[11] ? v_oy : v_ox;
-  assign \$273  = word[11] ? v_nz : v_ny;
-  assign \$274  = word[12] ? \$272  : \$273 ;
-  assign \$275  = word[11] ? v_nx : v_pz;
-  assign \$276  = word[11] ? v_py : v_px;
-  assign \$277  = word[12] ? \$275  : \$276 ;
-  assign \$278  = word[13] ? \$274  : \$277 ;
-  assign \$279  = word[14] ? \$271  : \$278 ;
-  assign \$280  = word[15] ? \$264  : \$279 ;
-  assign \$281  = word[16] ? \$249  : \$280 ;
-  assign \$282  = word[17] ? \$218  : \$281 ;
-  assign cordic_y_in = word[18] ? \$155  : \$282 ;
-  assign \$283  = word[19] ? 16'h0000 : v_pose_margin;
-  assign \$284  = word[20] ? 16'h0000 : \$283 ;
-  assign \$285  = word[21] ? 16'h0000 : \$284 ;
-  assign \$286  = word[19] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$287  = word[19] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$288  = word[20] ? \$286  : \$287 ;
-  assign \$289  = word[19] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$290  = word[19] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$291  = word[20] ? \$289  : \$290 ;
-  assign \$292  = word[21] ? \$288  : \$291 ;
-  assign \$293  = word[22] ? \$285  : \$292 ;
-  assign \$294  = word[23] ? 16'h0000 : \$293 ;
-  assign \$295  = word[24] ? 16'h0000 : \$294 ;
-  assign \$296  = word[25] ? 16'h0000 : \$295 ;
-  assign \$297  = word[19] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$298  = word[19] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$299  = word[20] ? \$297  : \$298 ;
-  assign \$300  = word[19] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$301  = word[19] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$302  = word[20] ? \$300  : \$301 ;
-  assign \$303  = word[21] ? \$299  : \$302 ;
-  assign \$304  = word[19] ? v_chk_az : v_chk_az_1;
-  assign \$305  = word[19] ? v_chk_ay : v_chk_ay_1;
-  assign \$306  = word[20] ? \$304  : \$305 ;
-  assign \$307  = word[19] ? v_chk_ax : v_chk_ax_1;
-  assign \$308  = word[19] ? v_chk_no : v_chk_no_yz;
-  assign \$309  = word[20] ? \$307  : \$308 ;
-  assign \$310  = word[21] ? \$306  : \$309 ;
-  assign \$311  = word[22] ? \$303  : \$310 ;
-  assign \$312  = word[19] ? v_chk_no_z : v_chk_oo;
-  assign \$313  = word[19] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$314  = word[20] ? \$312  : \$313 ;
-  assign \$315  = word[19] ? v_chk_nn : v_chk_nn_yz;
-  assign \$316  = word[19] ? v_chk_nn_z : v_mnz;
-  assign \$317  = word[20] ? \$315  : \$316 ;
-  assign \$318  = word[21] ? \$314  : \$317 ;
-  assign \$319  = word[19] ? v_mnx : v_theta6;
-  assign \$320  = word[19] ? v_theta6_sing : v_wrist_rest;
-  assign \$321  = word[20] ? \$319  : \$320 ;
-  assign \$322  = word[19] ? v_wrist_sum : v_minus_ob_x;
-  assign \$323  = word[19] ? v_sing_n : v_theta4;
-  assign \$324  = word[20] ? \$322  : \$323 ;
-  assign \$325  = word[21] ? \$321  : \$324 ;
-  assign \$326  = word[22] ? \$318  : \$325 ;
-  assign \$327  = word[23] ? \$311  : \$326 ;
-  assign \$328  = word[19] ? v_wrist_margin : v_theta6_vec;
-  assign \$329  = word[19] ? v_wrist_o : v_minus_ob_y;
-  assign \$330  = word[20] ? \$328  : \$329 ;
-  assign \$331  = word[19] ? v_wrist_n : v_theta5;
-  assign \$332  = word[19] ? v_S5 : v_theta4_reg;
-  assign \$333  = word[20] ? \$331  : \$332 ;
-  assign \$334  = word[21] ? \$330  : \$333 ;
-  assign \$335  = word[19] ? v_phi4_flip : v_phi4;
-  assign \$336  = word[19] ? v_s5_mag : v_minus_ab_x;
-  assign \$337  = word[20] ? \$335  : \$336 ;
-  assign \$338  = word[19] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$339  = word[19] ? v_ab_y : v_ab_x;
-  assign \$340  = word[20] ? \$338  : \$339 ;
-  assign \$341  = word[21] ? \$337  : \$340 ;
-  assign \$342  = word[22] ? \$334  : \$341 ;
-  assign \$343  = word[19] ? v_ob_y : v_ob_x;
-  assign \$344  = word[19] ? v_nb_y : v_H8;
-  assign \$345  = word[20] ? \$343  : \$344 ;
-  assign \$346  = word[19] ? v_ab_z : v_a1x;
-  assign \$347  = word[19] ? v_ob_z : v_o1x;
-  assign \$348  = word[20] ? \$346  : \$347 ;
-  assign \$349  = word[21] ? \$345  : \$348 ;
-  assign \$350  = word[19] ? v_nb_z : v_H7;
-  assign \$351  = word[19] ? v_psi : v_theta2;
-  assign \$352  = word[20] ? \$350  : \$351 ;
-  assign \$353  = word[19] ? v_minus_H6 : v_minus_H5;
-  assign \$354  = word[19] ? v_H6 : v_H3_g;
-  assign \$355  = word[20] ? \$353  : \$354 ;
-  assign \$356  = word[21] ? \$352  : \$355 ;
-  assign \$357  = word[22] ? \$349  : \$356 ;
-  assign \$358  = word[23] ? \$342  : \$357 ;
-  assign \$359  = word[24] ? \$327  : \$358 ;
-  assign \$360  = word[19] ? v_H5 : v_minus_H3_H4;
-  assign \$361  = word[19] ? v_minus_H3 : v_H3;
-  assign \$362  = word[20] ? \$360  : \$361 ;
-  assign \$363  = word[19] ? v_H2 : v_theta3;
-  assign \$364  = word[19] ? v_C3 : v_C3_mag;
-  assign \$365  = word[20] ? \$363  : \$364 ;
-  assign \$366  = word[21] ? \$362  : \$365 ;
-  assign \$367  = word[19] ? v_H1 : v_H1_xy;
-  assign \$368  = word[19] ? v_H1_y : v_H4;
-  assign \$369  = word[20] ? \$367  : \$368 ;
-  assign \$370  = word[19] ? v_theta1 : v_shoulder_margin;
-  assign \$371  = word[19] ? v_theta1_reg : v_phi1_flip;
-  assign \$372  = word[20] ? \$370  : \$371 ;
-  assign \$373  = word[21] ? \$369  : \$372 ;
-  assign \$374  = word[22] ? \$366  : \$373 ;
-  assign \$375  = word[19] ? v_phi1 : v_rho;
-  assign \$376  = word[19] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$377  = word[20] ? \$375  : \$376 ;
-  assign \$378  = word[19] ? v_l1_minus_pwz : v_pwz;
-  assign \$379  = word[19] ? v_pwy : v_pwx;
-  assign \$380  = word[20] ? \$378  : \$379 ;
-  assign \$381  = word[21] ? \$377  : \$380 ;
-  assign \$382  = word[19] ? v_may : v_moy;
-  assign \$383  = word[19] ? v_mny : v_mc_cur4;
-  assign \$384  = word[20] ? \$382  : \$383 ;
-  assign \$385  = word[19] ? v_s_cur4 : v_c_cur3;
-  assign \$386  = word[19] ? v_s_cur1 : v_c_cur1;
-  assign \$387  = word[20] ? \$385  : \$386 ;
-  assign \$388  = word[21] ? \$384  : \$387 ;
-  assign \$389  = word[22] ? \$381  : \$388 ;
-  assign \$390  = word[23] ? \$374  : \$389 ;
-  assign \$392  = word[19] ? 16'h0004 : 16'h3244;
-  assign \$393  = word[20] ? 16'h0004 : \$392 ;
-  assign \$394  = word[19] ? 16'hf800 : 16'h0800;
-  assign \$395  = word[19] ? 16'h1000 : 16'h1ccd;
-  assign \$396  = word[20] ? \$394  : \$395 ;
-  assign \$397  = word[21] ? \$393  : \$396 ;
-  assign \$398  = word[19] ? 16'he30a : 16'hfd1f;
-  assign \$399  = word[19] ? 16'h0733 : 16'hf000;
-  assign \$400  = word[20] ? \$398  : \$399 ;
-  assign \$401  = word[19] ? 16'h1000 : 16'h0000;
-  assign \$402  = word[19] ? v_cur6 : v_cur5;
-  assign \$403  = word[20] ? \$401  : \$402 ;
-  assign \$404  = word[21] ? \$400  : \$403 ;
-  assign \$405  = word[22] ? \$397  : \$404 ;
-  assign \$406  = word[19] ? v_cur4 : v_cur3;
-  assign \$407  = word[19] ? v_cur2 : v_cur1;
-  assign \$408  = word[20] ? \$406  : \$407 ;
-  assign \$409  = word[19] ? v_az : v_ay;
-  assign \$410  = word[19] ? v_ax : v_oz;
-  assign \$411  = word[20] ? \$409  : \$410 ;
-  assign \$412  = word[21] ? \$408  : \$411 ;
-  assign \$413  = word[19] ? v_oy : v_ox;
-  assign \$414  = word[19] ? v_nz : v_ny;
-  assign \$415  = word[20] ? \$413  : \$414 ;
-  assign \$416  = word[19] ? v_nx : v_pz;
-  assign \$417  = word[19] ? v_py : v_px;
-  assign \$418  = word[20] ? \$416  : \$417 ;
-  assign \$419  = word[21] ? \$415  : \$418 ;
-  assign \$420  = word[22] ? \$412  : \$419 ;
-  assign \$421  = word[23] ? \$405  : \$420 ;
-  assign \$422  = word[24] ? \$390  : \$421 ;
-  assign \$423  = word[25] ? \$359  : \$422 ;
-  assign cordic_z_in = word[26] ? \$296  : \$423 ;
-  assign arith_nd = cm_run & word[27];
-  assign \$424  = word[28] ? 16'h0000 : v_pose_margin;
-  assign \$425  = word[29] ? 16'h0000 : \$424 ;
-  assign \$426  = word[30] ? 16'h0000 : \$425 ;
-  assign \$427  = word[28] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$428  = word[28] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$429  = word[29] ? \$427  : \$428 ;
-  assign \$430  = word[28] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$431  = word[28] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$432  = word[29] ? \$430  : \$431 ;
-  assign \$433  = word[30] ? \$429  : \$432 ;
-  assign \$434  = word[31] ? \$426  : \$433 ;
-  assign \$435  = word[32] ? 16'h0000 : \$434 ;
-  assign \$436  = word[33] ? 16'h0000 : \$435 ;
-  assign \$437  = word[34] ? 16'h0000 : \$436 ;
-  assign \$438  = word[28] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$439  = word[28] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$440  = word[29] ? \$438  : \$439 ;
-  assign \$441  = word[28] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$442  = word[28] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$443  = word[29] ? \$441  : \$442 ;
-  assign \$444  = word[30] ? \$440  : \$443 ;
-  assign \$445  = word[28] ? v_chk_az : v_chk_az_1;
-  assign \$446  = word[28] ? v_chk_ay : v_chk_ay_1;
-  assign \$447  = word[29] ? \$445  : \$446 ;
-  assign \$448  = word[28] ? v_chk_ax : v_chk_ax_1;
-  assign \$449  = word[28] ? v_chk_no : v_chk_no_yz;
-  assign \$450  = word[29] ? \$448  : \$449 ;
-  assign \$451  = word[30] ? \$447  : \$450 ;
-  assign \$452  = word[31] ? \$444  : \$451 ;
-  assign \$453  = word[28] ? v_chk_no_z : v_chk_oo;
-  assign \$454  = word[28] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$455  = word[29] ? \$453  : \$454 ;
-  assign \$456  = word[28] ? v_chk_nn : v_chk_nn_yz;
-  assign \$457  = word[28] ? v_chk_nn_z : v_mnz;
-  assign \$458  = word[29] ? \$456  : \$457 ;
-  assign \$459  = word[30] ? \$455  : \$458 ;
-  assign \$460  = word[28] ? v_mnx : v_theta6;
-  assign \$461  = word[28] ? v_theta6_sing : v_wrist_rest;
-  assign \$462  = word[29] ? \$460  : \$461 ;
-  assign \$463  = word[28] ? v_wrist_sum : v_minus_ob_x;
-  assign \$464  = word[28] ? v_sing_n : v_theta4;
-  assign \$465  = word[29] ? \$463  : \$464 ;
-  assign \$466  = word[30] ? \$462  : \$465 ;
-  assign \$467  = word[31] ? \$459  : \$466 ;
-  assign \$468  = word[32] ? \$452  : \$467 ;
-  assign \$469  = word[28] ? v_wrist_margin : v_theta6_vec;
-  assign \$470  = word[28] ? v_wrist_o : v_minus_ob_y;
-  assign \$471  = word[29] ? \$469  : \$470 ;
-  assign \$472  = word[28] ? v_wrist_n : v_theta5;
-  assign \$473  = word[28] ? v_S5 : v_theta4_reg;
-  assign \$474  = word[29] ? \$472  : \$473 ;
-  assign \$475  = word[30] ? \$471  : \$474 ;
-  assign \$476  = word[28] ? v_phi4_flip : v_phi4;
-  assign \$477  = word[28] ? v_s5_mag : v_minus_ab_x;
-  assign \$478  = word[29] ? \$476  : \$477 ;
-  assign \$479  = word[28] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$480  = word[28] ? v_ab_y : v_ab_x;
-  assign \$481  = word[29] ? \$479  : \$480 ;
-  assign \$482  = word[30] ? \$478  : \$481 ;
-  assign \$483  = word[31] ? \$475  : \$482 ;
-  assign \$484  = word[28] ? v_ob_y : v_ob_x;
-  assign \$485  = word[28] ? v_nb_y : v_H8;
-  assign \$486  = word[29] ? \$484  : \$485 ;
-  assign \$487  = word[28] ? v_ab_z : v_a1x;
-  assign \$488  = word[28] ? v_ob_z : v_o1x;
-  assign \$489  = word[29] ? \$487  : \$488 ;
-  assign \$490  = word[30] ? \$486  : \$489 ;
-  assign \$491  = word[28] ? v_nb_z : v_H7;
-  assign \$492  = word[28] ? v_psi : v_theta2;
-  assign \$493  = word[29] ? \$491  : \$492 ;
-  assign \$494  = word[28] ? v_minus_H6 : v_minus_H5;
-  assign \$495  = word[28] ? v_H6 : v_H3_g;
-  assign \$496  = word[29] ? \$494  : \$495 ;
-  assign \$497  = word[30] ? \$493  : \$496 ;
-  assign \$498  = word[31] ? \$490  : \$497 ;
-  assign \$499  = word[32] ? \$483  : \$498 ;
-  assign \$500  = word[33] ? \$468  : \$499 ;
-  assign \$501  = word[28] ? v_H5 : v_minus_H3_H4;
-  assign \$502  = word[28] ? v_minus_H3 : v_H3;
-  assign \$503  = word[29] ? \$501  : \$502 ;
-  assign \$504  = word[28] ? v_H2 : v_theta3;
-  assign \$505  = word[28] ? v_C3 : v_C3_mag;
-  assign \$506  = word[29] ? \$504  : \$505 ;
-  assign \$507  = word[30] ? \$503  : \$506 ;
-  assign \$508  = word[28] ? v_H1 : v_H1_xy;
-  assign \$509  = word[28] ? v_H1_y : v_H4;
-  assign \$510  = word[29] ? \$508  : \$509 ;
-  assign \$511  = word[28] ? v_theta1 : v_shoulder_margin;
-  assign \$512  = word[28] ? v_theta1_reg : v_phi1_flip;
-  assign \$513  = word[29] ? \$511  : \$512 ;
-  assign \$514  = word[30] ? \$510  : \$513 ;
-  assign \$515  = word[31] ? \$507  : \$514 ;
-  assign \$516  = word[28] ? v_phi1 : v_rho;
-  assign \$517  = word[28] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$518  = word[29] ? \$516  : \$517 ;
-  assign \$519  = word[28] ? v_l1_minus_pwz : v_pwz;
-  assign \$520  = word[28] ? v_pwy : v_pwx;
-  assign \$521  = word[29] ? \$519  : \$520 ;
-  assign \$522  = word[30] ? \$518  : \$521 ;
-  assign \$523  = word[28] ? v_may : v_moy;
-  assign \$524  = word[28] ? v_mny : v_mc_cur4;
-  assign \$525  = word[29] ? \$523  : \$524 ;
-  assign \$526  = word[28] ? v_s_cur4 : v_c_cur3;
-  assign \$527  = word[28] ? v_s_cur1 : v_c_cur1;
-  assign \$528  = word[29] ? \$526  : \$527 ;
-  assign \$529  = word[30] ? \$525  : \$528 ;
-  assign \$530  = word[31] ? \$522  : \$529 ;
-  assign \$531  = word[32] ? \$515  : \$530 ;
-  assign \$533  = word[28] ? 16'h0004 : 16'h3244;
-  assign \$534  = word[29] ? 16'h0004 : \$533 ;
-  assign \$535  = word[28] ? 16'hf800 : 16'h0800;
-  assign \$536  = word[28] ? 16'h1000 : 16'h1ccd;
-  assign \$537  = word[29] ? \$535  : \$536 ;
-  assign \$538  = word[30] ? \$534  : \$537 ;
-  assign \$539  = word[28] ? 16'he30a : 16'hfd1f;
-  assign \$540  = word[28] ? 16'h0733 : 16'hf000;
-  assign \$541  = word[29] ? \$539  : \$540 ;
-  assign \$542  = word[28] ? 16'h1000 : 16'h0000;
-  assign \$543  = word[28] ? v_cur6 : v_cur5;
-  assign \$544  = word[29] ? \$542  : \$543 ;
-  assign \$545  = word[30] ? \$541  : \$544 ;
-  assign \$546  = word[31] ? \$538  : \$545 ;
-  assign \$547  = word[28] ? v_cur4 : v_cur3;
-  assign \$548  = word[28] ? v_cur2 : v_cur1;
-  assign \$549  = word[29] ? \$547  : \$548 ;
-  assign \$550  = word[28] ? v_az : v_ay;
-  assign \$551  = word[28] ? v_ax : v_oz;
-  assign \$552  = word[29] ? \$550  : \$551 ;
-  assign \$553  = word[30] ? \$549  : \$552 ;
-  assign \$554  = word[28] ? v_oy : v_ox;
-  assign \$555  = word[28] ? v_nz : v_ny;
-  assign \$556  = word[29] ? \$554  : \$555 ;
-  assign \$557  = word[28] ? v_nx : v_pz;
-  assign \$558  = word[28] ? v_py : v_px;
-  assign \$559  = word[29] ? \$557  : \$558 ;
-  assign \$560  = word[30] ? \$556  : \$559 ;
-  assign \$561  = word[31] ? \$553  : \$560 ;
-  assign \$562  = word[32] ? \$546  : \$561 ;
-  assign \$563  = word[33] ? \$531  : \$562 ;
-  assign \$564  = word[34] ? \$500  : \$563 ;
-  assign arith_a_in = word[35] ? \$437  : \$564 ;
-  assign \$565  = word[40] ? 16'h0000 : v_pose_margin;
-  assign \$566  = word[41] ? 16'h0000 : \$565 ;
-  assign \$567  = word[42] ? 16'h0000 : \$566 ;
-  assign \$568  = word[40] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$569  = word[40] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$570  = word[41] ? \$568  : \$569 ;
-  assign \$571  = word[40] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$572  = word[40] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$573  = word[41] ? \$571  : \$572 ;
-  assign \$574  = word[42] ? \$570  : \$573 ;
-  assign \$575  = word[43] ? \$567  : \$574 ;
-  assign \$576  = word[44] ? 16'h0000 : \$575 ;
-  assign \$577  = word[45] ? 16'h0000 : \$576 ;
-  assign \$578  = word[46] ? 16'h0000 : \$577 ;
-  assign \$579  = word[40] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$580  = word[40] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$581  = word[41] ? \$579  : \$580 ;
-  assign \$582  = word[40] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$583  = word[40] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$584  = word[41] ? \$582  : \$583 ;
-  assign \$585  = word[42] ? \$581  : \$584 ;
-  assign \$586  = word[40] ? v_chk_az : v_chk_az_1;
-  assign \$587  = word[40] ? v_chk_ay : v_chk_ay_1;
-  assign \$588  = word[41] ? \$586  : \$587 ;
-  assign \$589  = word[40] ? v_chk_ax : v_chk_ax_1;
-  assign \$590  = word[40] ? v_chk_no : v_chk_no_yz;
-  assign \$591  = word[41] ? \$589  : \$590 ;
-  assign \$592  = word[42] ? \$588  : \$591 ;
-  assign \$593  = word[43] ? \$585  : \$592 ;
-  assign \$594  = word[40] ? v_chk_no_z : v_chk_oo;
-  assign \$595  = word[40] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$596  = word[41] ? \$594  : \$595 ;
-  assign \$597  = word[40] ? v_chk_nn : v_chk_nn_yz;
-  assign \$598  = word[40] ? v_chk_nn_z : v_mnz;
-  assign \$599  = word[41] ? \$597  : \$598 ;
-  assign \$600  = word[42] ? \$596  : \$599 ;
-  assign \$601  = word[40] ? v_mnx : v_theta6;
-  assign \$602  = word[40] ? v_theta6_sing : v_wrist_rest;
-  assign \$603  = word[41] ? \$601  : \$602 ;
-  assign \$604  = word[40] ? v_wrist_sum : v_minus_ob_x;
-  assign \$605  = word[40] ? v_sing_n : v_theta4;
-  assign \$606  = word[41] ? \$604  : \$605 ;
-  assign \$607  = word[42] ? \$603  : \$606 ;
-  assign \$608  = word[43] ? \$600  : \$607 ;
-  assign \$609  = word[44] ? \$593  : \$608 ;
-  assign \$610  = word[40] ? v_wrist_margin : v_theta6_vec;
-  assign \$611  = word[40] ? v_wrist_o : v_minus_ob_y;
-  assign \$612  = word[41] ? \$610  : \$611 ;
-  assign \$613  = word[40] ? v_wrist_n : v_theta5;
-  assign \$614  = word[40] ? v_S5 : v_theta4_reg;
-  assign \$615  = word[41] ? \$613  : \$614 ;
-  assign \$616  = word[42] ? \$612  : \$615 ;
-  assign \$617  = word[40] ? v_phi4_flip : v_phi4;
-  assign \$618  = word[40] ? v_s5_mag : v_minus_ab_x;
-  assign \$619  = word[41] ? \$617  : \$618 ;
-  assign \$620  = word[40] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$621  = word[40] ? v_ab_y : v_ab_x;
-  assign \$622  = word[41] ? \$620  : \$621 ;
-  assign \$623  = word[42] ? \$619  : \$622 ;
-  assign \$624  = word[43] ? \$616  : \$623 ;
-  assign \$625  = word[40] ? v_ob_y : v_ob_x;
-  assign \$626  = word[40] ? v_nb_y : v_H8;
-  assign \$627  = word[41] ? \$625  : \$626 ;
-  assign \$628  = word[40] ? v_ab_z : v_a1x;
-  assign \$629  = word[40] ? v_ob_z : v_o1x;
-  assign \$630  = word[41] ? \$628  : \$629 ;
-  assign \$631  = word[42] ? \$627  : \$630 ;
-  assign \$632  = word[40] ? v_nb_z : v_H7;
-  assign \$633  = word[40] ? v_psi : v_theta2;
-  assign \$634  = word[41] ? \$632  : \$633 ;
-  assign \$635  = word[40] ? v_minus_H6 : v_minus_H5;
-  assign \$636  = word[40] ? v_H6 : v_H3_g;
-  assign \$637  = word[41] ? \$635  : \$636 ;
-  assign \$638  = word[42] ? \$634  : \$637 ;
-  assign \$639  = word[43] ? \$631  : \$638 ;
-  assign \$640  = word[44] ? \$624  : \$639 ;
-  assign \$641  = word[45] ? \$609  : \$640 ;
-  assign \$642  = word[40] ? v_H5 : v_minus_H3_H4;
-  assign \$643  = word[40] ? v_minus_H3 : v_H3;
-  assign \$644  = word[41] ? \$642  : \$643 ;
-  assign \$645  = word[40] ? v_H2 : v_theta3;
-  assign \$646  = word[40] ? v_C3 : v_C3_mag;
-  assign \$647  = word[41] ? \$645  : \$646 ;
-  assign \$648  = word[42] ? \$644  : \$647 ;
-  assign \$649  = word[40] ? v_H1 : v_H1_xy;
-  assign \$650  = word[40] ? v_H1_y : v_H4;
-  assign \$651  = word[41] ? \$649  : \$650 ;
-  assign \$652  = word[40] ? v_theta1 : v_shoulder_margin;
-  assign \$653  = word[40] ? v_theta1_reg : v_phi1_flip;
-  assign \$654  = word[41] ? \$652  : \$653 ;
-  assign \$655  = word[42] ? \$651  : \$654 ;
-  assign \$656  = word[43] ? \$648  : \$655 ;
-  assign \$657  = word[40] ? v_phi1 : v_rho;
-  assign \$658  = word[40] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$659  = word[41] ? \$657  : \$658 ;
-  assign \$660  = word[40] ? v_l1_minus_pwz : v_pwz;
-  assign \$661  = word[40] ? v_pwy : v_pwx;
-  assign \$662  = word[41] ? \$660  : \$661 ;
-  assign \$663  = word[42] ? \$659  : \$662 ;
-  assign \$664  = word[40] ? v_may : v_moy;
-  assign \$665  = word[40] ? v_mny : v_mc_cur4;
-  assign \$666  = word[41] ? \$664  : \$665 ;
-  assign \$667  = word[40] ? v_s_cur4 : v_c_cur3;
-  assign \$668  = word[40] ? v_s_cur1 : v_c_cur1;
-  assign \$669  = word[41] ? \$667  : \$668 ;
-  assign \$670  = word[42] ? \$666  : \$669 ;
-  assign \$671  = word[43] ? \$663  : \$670 ;
-  assign \$672  = word[44] ? \$656  : \$671 ;
-  assign \$674  = word[40] ? 16'h0004 : 16'h3244;
-  assign \$675  = word[41] ? 16'h0004 : \$674 ;
-  assign \$676  = word[40] ? 16'hf800 : 16'h0800;
-  assign \$677  = word[40] ? 16'h1000 : 16'h1ccd;
-  assign \$678  = word[41] ? \$676  : \$677 ;
-  assign \$679  = word[42] ? \$675  : \$678 ;
-  assign \$680  = word[40] ? 16'he30a : 16'hfd1f;
-  assign \$681  = word[40] ? 16'h0733 : 16'hf000;
-  assign \$682  = word[41] ? \$680  : \$681 ;
-  assign \$683  = word[40] ? 16'h1000 : 16'h0000;
-  assign \$684  = word[40] ? v_cur6 : v_cur5;
-  assign \$685  = word[41] ? \$683  : \$684 ;
-  assign \$686  = word[42] ? \$682  : \$685 ;
-  assign \$687  = word[43] ? \$679  : \$686 ;
-  assign \$688  = word[40] ? v_cur4 : v_cur3;
-  assign \$689  = word[40] ? v_cur2 : v_cur1;
-  assign \$690  = word[41] ? \$688  : \$689 ;
-  assign \$691  = word[40] ? v_az : v_ay;
-  assign \$692  = word[40] ? v_ax : v_oz;
-  assign \$693  = word[41] ? \$691  : \$692 ;
-  assign \$694  = word[42] ? \$690  : \$693 ;
-  assign \$695  = word[40] ? v_oy : v_ox;
-  assign \$696  = word[40] ? v_nz : v_ny;
-  assign \$697  = word[41] ? \$695  : \$696 ;
-  assign \$698  = word[40] ? v_nx : v_pz;
-  assign \$699  = word[40] ? v_py : v_px;
-  assign \$700  = word[41] ? \$698  : \$699 ;
-  assign \$701  = word[42] ? \$697  : \$700 ;
-  assign \$702  = word[43] ? \$694  : \$701 ;
-  assign \$703  = word[44] ? \$687  : \$702 ;
-  assign \$704  = word[45] ? \$672  : \$703 ;
-  assign \$705  = word[46] ? \$641  : \$704 ;
-  assign arith_b_in = word[47] ? \$578  : \$705 ;
-  assign \$706  = word[48] ? 16'h0000 : v_pose_margin;
-  assign \$707  = word[49] ? 16'h0000 : \$706 ;
-  assign \$708  = word[50] ? 16'h0000 : \$707 ;
-  assign \$709  = word[48] ? v_chk_az_margin : v_chk_az_abs;
-  assign \$710  = word[48] ? v_chk_ay_fold : v_chk_ay_margin;
-  assign \$711  = word[49] ? \$709  : \$710 ;
-  assign \$712  = word[48] ? v_chk_ay_abs : v_chk_ax_fold;
-  assign \$713  = word[48] ? v_chk_ax_margin : v_chk_ax_abs;
-  assign \$714  = word[49] ? \$712  : \$713 ;
-  assign \$715  = word[50] ? \$711  : \$714 ;
-  assign \$716  = word[51] ? \$708  : \$715 ;
-  assign \$717  = word[52] ? 16'h0000 : \$716 ;
-  assign \$718  = word[53] ? 16'h0000 : \$717 ;
-  assign \$719  = word[54] ? 16'h0000 : \$718 ;
-  assign \$720  = word[48] ? v_chk_no_fold : v_chk_no_margin;
-  assign \$721  = word[48] ? v_chk_no_abs : v_chk_oo_fold;
-  assign \$722  = word[49] ? \$720  : \$721 ;
-  assign \$723  = word[48] ? v_chk_oo_margin : v_chk_oo_abs;
-  assign \$724  = word[48] ? v_chk_nn_margin : v_chk_nn_abs;
-  assign \$725  = word[49] ? \$723  : \$724 ;
-  assign \$726  = word[50] ? \$722  : \$725 ;
-  assign \$727  = word[48] ? v_chk_az : v_chk_az_1;
-  assign \$728  = word[48] ? v_chk_ay : v_chk_ay_1;
-  assign \$729  = word[49] ? \$727  : \$728 ;
-  assign \$730  = word[48] ? v_chk_ax : v_chk_ax_1;
-  assign \$731  = word[48] ? v_chk_no : v_chk_no_yz;
-  assign \$732  = word[49] ? \$730  : \$731 ;
-  assign \$733  = word[50] ? \$729  : \$732 ;
-  assign \$734  = word[51] ? \$726  : \$733 ;
-  assign \$735  = word[48] ? v_chk_no_z : v_chk_oo;
-  assign \$736  = word[48] ? v_chk_oo_yz : v_chk_oo_z;
-  assign \$737  = word[49] ? \$735  : \$736 ;
-  assign \$738  = word[48] ? v_chk_nn : v_chk_nn_yz;
-  assign \$739  = word[48] ? v_chk_nn_z : v_mnz;
-  assign \$740  = word[49] ? \$738  : \$739 ;
-  assign \$741  = word[50] ? \$737  : \$740 ;
-  assign \$742  = word[48] ? v_mnx : v_theta6;
-  assign \$743  = word[48] ? v_theta6_sing : v_wrist_rest;
-  assign \$744  = word[49] ? \$742  : \$743 ;
-  assign \$745  = word[48] ? v_wrist_sum : v_minus_ob_x;
-  assign \$746  = word[48] ? v_sing_n : v_theta4;
-  assign \$747  = word[49] ? \$745  : \$746 ;
-  assign \$748  = word[50] ? \$744  : \$747 ;
-  assign \$749  = word[51] ? \$741  : \$748 ;
-  assign \$750  = word[52] ? \$734  : \$749 ;
-  assign \$751  = word[48] ? v_wrist_margin : v_theta6_vec;
-  assign \$752  = word[48] ? v_wrist_o : v_minus_ob_y;
-  assign \$753  = word[49] ? \$751  : \$752 ;
-  assign \$754  = word[48] ? v_wrist_n : v_theta5;
-  assign \$755  = word[48] ? v_S5 : v_theta4_reg;
-  assign \$756  = word[49] ? \$754  : \$755 ;
-  assign \$757  = word[50] ? \$753  : \$756 ;
-  assign \$758  = word[48] ? v_phi4_flip : v_phi4;
-  assign \$759  = word[48] ? v_s5_mag : v_minus_ab_x;
-  assign \$760  = word[49] ? \$758  : \$759 ;
-  assign \$761  = word[48] ? v_u_wrist : v_abx_mc_cur4;
-  assign \$762  = word[48] ? v_ab_y : v_ab_x;
-  assign \$763  = word[49] ? \$761  : \$762 ;
-  assign \$764  = word[50] ? \$760  : \$763 ;
-  assign \$765  = word[51] ? \$757  : \$764 ;
-  assign \$766  = word[48] ? v_ob_y : v_ob_x;
-  assign \$767  = word[48] ? v_nb_y : v_H8;
-  assign \$768  = word[49] ? \$766  : \$767 ;
-  assign \$769  = word[48] ? v_ab_z : v_a1x;
-  assign \$770  = word[48] ? v_ob_z : v_o1x;
-  assign \$771  = word[49] ? \$769  : \$770 ;
-  assign \$772  = word[50] ? \$768  : \$771 ;
-  assign \$773  = word[48] ? v_nb_z : v_H7;
-  assign \$774  = word[48] ? v_psi : v_theta2;
-  assign \$775  = word[49] ? \$773  : \$774 ;
-  assign \$776  = word[48] ? v_minus_H6 : v_minus_H5;
-  assign \$777  = word[48] ? v_H6 : v_H3_g;
-  assign \$778  = word[49] ? \$776  : \$777 ;
-  assign \$779  = word[50] ? \$775  : \$778 ;
-  assign \$780  = word[51] ? \$772  : \$779 ;
-  assign \$781  = word[52] ? \$765  : \$780 ;
-  assign \$782  = word[53] ? \$750  : \$781 ;
-  assign \$783  = word[48] ? v_H5 : v_minus_H3_H4;
-  assign \$784  = word[48] ? v_minus_H3 : v_H3;
-  assign \$785  = word[49] ? \$783  : \$784 ;
-  assign \$786  = word[48] ? v_H2 : v_theta3;
-  assign \$787  = word[48] ? v_C3 : v_C3_mag;
-  assign \$788  = word[49] ? \$786  : \$787 ;
-  assign \$789  = word[50] ? \$785  : \$788 ;
-  assign \$790  = word[48] ? v_H1 : v_H1_xy;
-  assign \$791  = word[48] ? v_H1_y : v_H4;
-  assign \$792  = word[49] ? \$790  : \$791 ;
-  assign \$793  = word[48] ? v_theta1 : v_shoulder_margin;
-  assign \$794  = word[48] ? v_theta1_reg : v_phi1_flip;
-  assign \$795  = word[49] ? \$793  : \$794 ;
-  assign \$796  = word[50] ? \$792  : \$795 ;
-  assign \$797  = word[51] ? \$789  : \$796 ;
-  assign \$798  = word[48] ? v_phi1 : v_rho;
-  assign \$799  = word[48] ? v_u_shoulder : v_pwy_s_cur1;
-  assign \$800  = word[49] ? \$798  : \$799 ;
-  assign \$801  = word[48] ? v_l1_minus_pwz : v_pwz;
-  assign \$802  = word[48] ? v_pwy : v_pwx;
-  assign \$803  = word[49] ? \$801  : \$802 ;
-  assign \$804  = word[50] ? \$800  : \$803 ;
-  assign \$805  = word[48] ? v_may : v_moy;
-  assign \$806  = word[48] ? v_mny : v_mc_cur4;
-  assign \$807  = word[49] ? \$805  : \$806 ;
-  assign \$808  = word[48] ? v_s_cur4 : v_c_cur3;
-  assign \$809  = word[48] ? v_s_cur1 : v_c_cur1;
-  assign \$810  = word[49] ? \$808  : \$809 ;
-  assign \$811  = word[50] ? \$807  : \$810 ;
-  assign \$812  = word[51] ? \$804  : \$811 ;
-  assign \$813  = word[52] ? \$797  : \$812 ;
-  assign \$815  = word[48] ? 16'h0004 : 16'h3244;
-  assign \$816  = word[49] ? 16'h0004 : \$815 ;
-  assign \$817  = word[48] ? 16'hf800 : 16'h0800;
-  assign \$818  = word[48] ? 16'h1000 : 16'h1ccd;
-  assign \$819  = word[49] ? \$817  : \$818 ;
-  assign \$820  = word[50] ? \$816  : \$819 ;
-  assign \$821  = word[48] ? 16'he30a : 16'hfd1f;
-  assign \$822  = word[48] ? 16'h0733 : 16'hf000;
-  assign \$823  = word[49] ? \$821  : \$822 ;
-  assign \$824  = word[48] ? 16'h1000 : 16'h0000;
-  assign \$825  = word[48] ? v_cur6 : v_cur5;
-  assign \$826  = word[49] ? \$824  : \$825 ;
-  assign \$827  = word[50] ? \$823  : \$826 ;
-  assign \$828  = word[51] ? \$820  : \$827 ;
-  assign \$829  = word[48] ? v_cur4 : v_cur3;
-  assign \$830  = word[48] ? v_cur2 : v_cur1;
-  assign \$831  = word[49] ? \$829  : \$830 ;
-  assign \$832  = word[48] ? v_az : v_ay;
-  assign \$833  = word[48] ? v_ax : v_oz;
-  assign \$834  = word[49] ? \$832  : \$833 ;
-  assign \$835  = word[50] ? \$831  : \$834 ;
-  assign \$836  = word[48] ? v_oy : v_ox;
-  assign \$837  = word[48] ? v_nz : v_ny;
-  assign \$838  = word[49] ? \$836  : \$837 ;
-  assign \$839  = word[48] ? v_nx : v_pz;
-  assign \$840  = word[48] ? v_py : v_px;
-  assign \$841  = word[49] ? \$839  : \$840 ;
-  assign \$842  = word[50] ? \$838  : \$841 ;
-  assign \$843  = word[51] ? \$835  : \$842 ;
-  assign \$844  = word[52] ? \$828  : \$843 ;
-  assign \$845  = word[53] ? \$813  : \$844 ;
-  assign \$846  = word[54] ? \$782  : \$845 ;
-  assign arith_c_in = word[55] ? \$719  : \$846 ;
-  assign \$847  = ~ start_prev;
-  assign \$849  = cm_step + 1'h1;
-  assign \$850  = rd | wr;
-  assign \$851  = cs & \$850 ;
-  assign \$852  = ~ bus_acked;
-  assign bus_first = \$851  & \$852 ;
-  assign \$854  = 1'h0 + \$853 ;
-  assign \$856  = \$854  + \$855 ;
-  assign \$858  = \$856  + \$857 ;
-  assign \$860  = \$858  + \$859 ;
-  assign \$862  = \$860  + \$861 ;
-  assign \$864  = \$862  + \$863 ;
-  assign \$866  = \$864  + \$865 ;
-  assign status = \$866  + \$867 ;
-  assign \$868  = bus_first & wr;
-  assign \$869  = ~ rd;
-  assign \$870  = \$868  & \$869 ;
-  assign \$871  = ~ refuse;
-  assign \$872  = \$870  & \$871 ;
-  assign \$873  = irq_pending & irq_enable;
-  assign irq = | \$873 ;
-  assign \$874  = ! cm_state;
-  assign \$875  = cm_state == 1'h1;
-  assign \$876  = cm_state == 2'h2;
-  assign \$877  = cm_step == 5'h19;
-  assign \$878  = cm_run & \$877 ;
-  assign \$879  = cm_step == 5'h19;
-  assign \$880  = cm_run & \$879 ;
-  assign \$881  = cm_step == 5'h1a;
-  assign \$882  = cm_run & \$881 ;
-  assign \$883  = cm_step == 5'h1b;
-  assign \$884  = cm_run & \$883 ;
-  assign \$885  = cm_step == 5'h1b;
-  assign \$886  = cm_run & \$885 ;
-  assign \$887  = cm_step == 4'h8;
-  assign \$888  = cm_run & \$887 ;
-  assign \$889  = cm_step == 4'ha;
-  assign \$890  = cm_run & \$889 ;
-  assign \$891  = cm_step == 3'h7;
-  assign \$892  = cm_run & \$891 ;
-  assign \$893  = cm_step == 3'h5;
-  assign \$894  = cm_run & \$893 ;
-  assign \$895  = cm_step == 3'h4;
-  assign \$896  = cm_run & \$895 ;
-  assign \$897  = cm_step == 3'h6;
-  assign \$898  = cm_run & \$897 ;
-  assign \$899  = cm_step == 4'hb;
-  assign \$900  = cm_run & \$899 ;
-  assign \$901  = cm_step == 5'h1e;
-  assign \$902  = cm_run & \$901 ;
-  assign \$903  = cm_step == 6'h23;
-  assign \$904  = cm_run & \$903 ;
-  assign \$905  = cm_step == 5'h1f;
-  assign \$906  = cm_run & \$905 ;
-  assign \$907  = cm_step == 5'h1f;
-  assign \$908  = cm_run & \$907 ;
-  assign \$909  = cm_step == 6'h24;
-  assign \$910  = cm_run & \$909 ;
-  assign \$911  = cm_step == 6'h29;
-  assign \$912  = cm_run & \$911 ;
-  assign \$913  = cm_step == 6'h25;
-  assign \$914  = cm_run & \$913 ;
-  assign \$915  = cm_step == 6'h2e;
-  assign \$916  = cm_run & \$915 ;
-  assign \$917  = cm_step == 6'h28;
-  assign \$918  = cm_run & \$917 ;
-  assign \$919  = cm_step == 4'h9;
-  assign \$920  = cm_run & \$919 ;
-  assign \$921  = cm_step == 4'he;
-  assign \$922  = cm_run & \$921 ;
-  assign \$923  = cm_step == 5'h13;
-  assign \$924  = cm_run & \$923 ;
-  assign \$925  = cm_step == 6'h2d;
-  assign \$926  = cm_run & \$925 ;
-  assign \$927  = cm_step == 6'h32;
-  assign \$928  = cm_run & \$927 ;
-  assign \$929  = cm_step == 7'h4c;
-  assign \$930  = cm_run & \$929 ;
-  assign \$931  = cm_step == 5'h18;
-  assign \$932  = cm_run & \$931 ;
-  assign \$933  = cm_step == 6'h37;
-  assign \$934  = cm_run & \$933 ;
-  assign \$935  = cm_step == 6'h38;
-  assign \$936  = cm_run & \$935 ;
-  assign \$937  = cm_step == 6'h3d;
-  assign \$938  = cm_run & \$937 ;
-  assign \$939  = cm_step == 7'h42;
-  assign \$940  = cm_run & \$939 ;
-  assign \$941  = cm_step == 6'h3c;
-  assign \$942  = cm_run & \$941 ;
-  assign \$943  = cm_step == 7'h41;
-  assign \$944  = cm_run & \$943 ;
-  assign \$945  = cm_step == 7'h47;
-  assign \$946  = cm_run & \$945 ;
-  assign \$947  = cm_step == 7'h46;
-  assign \$948  = cm_run & \$947 ;
-  assign \$949  = cm_step == 7'h61;
-  assign \$950  = cm_run & \$949 ;
-  assign \$951  = cm_step == 7'h66;
-  assign \$952  = cm_run & \$951 ;
-  assign \$953  = cm_step == 7'h49;
-  assign \$954  = cm_run & \$953 ;
-  assign \$955  = cm_step == 7'h49;
-  assign \$956  = cm_run & \$955 ;
-  assign \$957  = cm_step == 7'h4a;
-  assign \$958  = cm_run & \$957 ;
-  assign \$959  = cm_step == 7'h4a;
-  assign \$960  = cm_run & \$959 ;
-  assign \$961  = cm_step == 7'h48;
-  assign \$962  = cm_run & \$961 ;
-  assign \$963  = cm_step == 7'h48;
-  assign \$964  = cm_run & \$963 ;
-  assign \$965  = cm_step == 8'h81;
-  assign \$966  = cm_run & \$965 ;
-  assign \$967  = cm_step == 8'h81;
-  assign \$968  = cm_run & \$967 ;
-  assign \$969  = cm_step == 8'h82;
-  assign \$970  = cm_run & \$969 ;
-  assign \$971  = cm_step == 8'h82;
-  assign \$972  = cm_run & \$971 ;
-  assign \$973  = cm_step == 8'h80;
-  assign \$974  = cm_run & \$973 ;
-  assign \$975  = cm_step == 8'h80;
-  assign \$976  = cm_run & \$975 ;
-  assign \$977  = cm_step == 8'h86;
-  assign \$978  = cm_run & \$977 ;
-  assign \$979  = cm_step == 8'h8b;
-  assign \$980  = cm_run & \$979 ;
-  assign \$981  = cm_step == 8'h85;
-  assign \$982  = cm_run & \$981 ;
-  assign \$983  = cm_step == 8'h9f;
-  assign \$984  = cm_run & \$983 ;
-  assign \$985  = cm_step == 8'h9f;
-  assign \$986  = cm_run & \$985 ;
-  assign \$987  = cm_step == 8'ha5;
-  assign \$988  = cm_run & \$987 ;
-  assign \$989  = cm_step == 8'haa;
-  assign \$990  = cm_run & \$989 ;
-  assign \$991  = cm_step == 8'ha4;
-  assign \$992  = cm_run & \$991 ;
-  assign \$993  = cm_step == 8'hbe;
-  assign \$994  = cm_run & \$993 ;
-  assign \$995  = cm_step == 8'h90;
-  assign \$996  = cm_run & \$995 ;
-  assign \$997  = cm_step == 8'h89;
-  assign \$998  = cm_run & \$997 ;
-  assign \$999  = cm_step == 8'h91;
-  assign \$1000  = cm_run & \$999 ;
-  assign \$1001  = cm_step == 8'hab;
-  assign \$1002  = cm_run & \$1001 ;
-  assign \$1003  = cm_step == 8'ha6;
-  assign \$1004  = cm_run & \$1003 ;
-  assign \$1005  = cm_step == 8'haf;
-  assign \$1006  = cm_run & \$1005 ;
-  assign \$1007  = cm_step == 8'h87;
-  assign \$1008  = cm_run & \$1007 ;
-  assign \$1009  = cm_step == 8'h88;
-  assign \$1010  = cm_run & \$1009 ;
-  assign \$1011  = cm_step == 8'ha2;
-  assign \$1012  = cm_run & \$1011 ;
-  assign \$1013  = cm_step == 8'ha7;
-  assign \$1014  = cm_run & \$1013 ;
-  assign \$1015  = cm_step == 8'hac;
-  assign \$1016  = cm_run & \$1015 ;
-  assign \$1017  = cm_step == 8'hb1;
-  assign \$1018  = cm_run & \$1017 ;
-  assign \$1019  = cm_step == 6'h22;
-  assign \$1020  = cm_run & \$1019 ;
-  assign \$1021  = cm_step == 5'h15;
-  assign \$1022  = cm_run & \$1021 ;
-  assign \$1023  = cm_step == 4'hc;
-  assign \$1024  = cm_run & \$1023 ;
-  assign \$1025  = cm_step == 5'h11;
-  assign \$1026  = cm_run & \$1025 ;
-  assign \$1027  = cm_step == 5'h16;
-  assign \$1028  = cm_run & \$1027 ;
-  assign \$1029  = cm_step == 4'hd;
-  assign \$1030  = cm_run & \$1029 ;
-  assign \$1031  = cm_step == 5'h12;
-  assign \$1032  = cm_run & \$1031 ;
-  assign \$1033  = cm_step == 5'h17;
-  assign \$1034  = cm_run & \$1033 ;
-  assign \$1035  = cm_step == 4'hf;
-  assign \$1036  = cm_run & \$1035 ;
-  assign \$1037  = cm_step == 5'h14;
-  assign \$1038  = cm_run & \$1037 ;
-  assign \$1039  = cm_step == 5'h19;
-  assign \$1040  = cm_run & \$1039 ;
-  assign \$1041  = cm_step == 5'h10;
-  assign \$1042  = cm_run & \$1041 ;
-  assign \$1043  = cm_step == 5'h1a;
-  assign \$1044  = cm_run & \$1043 ;
-  assign \$1045  = cm_step == 5'h1d;
-  assign \$1046  = cm_run & \$1045 ;
-  assign \$1047  = cm_step == 6'h26;
-  assign \$1048  = cm_run & \$1047 ;
-  assign \$1049  = cm_step == 6'h27;
-  assign \$1050  = cm_run & \$1049 ;
-  assign \$1051  = cm_step == 6'h2d;
-  assign \$1052  = cm_run & \$1051 ;
-  assign \$1053  = cm_step == 5'h1b;
-  assign \$1054  = cm_run & \$1053 ;
-  assign \$1055  = cm_step == 6'h20;
-  assign \$1056  = cm_run & \$1055 ;
-  assign \$1057  = cm_step == 5'h1c;
-  assign \$1058  = cm_run & \$1057 ;
-  assign \$1059  = cm_step == 6'h21;
-  assign \$1060  = cm_run & \$1059 ;
-  assign \$1061  = cm_step == 6'h2a;
-  assign \$1062  = cm_run & \$1061 ;
-  assign \$1063  = cm_step == 5'h1f;
-  assign \$1064  = cm_run & \$1063 ;
-  assign \$1065  = cm_step == 6'h2b;
-  assign \$1066  = cm_run & \$1065 ;
-  assign \$1067  = cm_step == 6'h30;
-  assign \$1068  = cm_run & \$1067 ;
-  assign \$1069  = cm_step == 6'h2c;
-  assign \$1070  = cm_run & \$1069 ;
-  assign \$1071  = cm_step == 6'h31;
-  assign \$1072  = cm_run & \$1071 ;
-  assign \$1073  = cm_step == 6'h36;
-  assign \$1074  = cm_run & \$1073 ;
-  assign \$1075  = cm_step == 6'h2f;
-  assign \$1076  = cm_run & \$1075 ;
-  assign \$1077  = cm_step == 6'h34;
-  assign \$1078  = cm_run & \$1077 ;
-  assign \$1079  = cm_step == 6'h3b;
-  assign \$1080  = cm_run & \$1079 ;
-  assign \$1081  = cm_step == 6'h33;
-  assign \$1082  = cm_run & \$1081 ;
-  assign \$1083  = cm_step == 6'h39;
-  assign \$1084  = cm_run & \$1083 ;
-  assign \$1085  = cm_step == 7'h40;
-  assign \$1086  = cm_run & \$1085 ;
-  assign \$1087  = cm_step + 1'h1;
-  assign \$1088  = cycles + 1'h1;
-  assign \$1089  = word[56] != cordic_rdy;
-  assign \$1090  = word[66] != arith_rdy;
-  assign \$1091  = \$1089  | \$1090 ;
-  assign \$1092  = word[56] & cordic_err;
-  assign \$1093  = word[58:57] != 2'h2;
-  assign \$1094  = \$1092  & \$1093 ;
-  assign \$1095  = word[66] & arith_err;
-  assign \$1096  = word[68:67] != 2'h2;
-  assign \$1097  = \$1095  & \$1096 ;
-  assign \$1098  = \$1094  | \$1097 ;
-  assign \$1099  = cm_step == 8'hbe;
-  assign \$1100  = word[56] & cordic_err;
-  assign \$1101  = word[58:57] != 2'h2;
-  assign \$1102  = \$1100  & \$1101 ;
-  assign \$1103  = \$1102  ? word[58:57] : word[68:67];
-  assign \$1104  = \$1103  == 1'h1;
-  assign \$1105  = word[56] & cordic_err;
-  assign \$1106  = word[58:57] != 2'h2;
-  assign \$1107  = \$1105  & \$1106 ;
-  assign \$1108  = \$1107  ? word[58:57] : word[68:67];
-  assign \$1109  = \$1108  == 1'h1;
-  assign \$1110  = word[56] & cordic_err;
-  assign \$1111  = word[58:57] != 2'h2;
-  assign \$1112  = \$1110  & \$1111 ;
-  assign \$1113  = \$1112  ? word[65:59] : word[75:69];
-  assign \$1114  = 9'h100 + \$1113 ;
-  assign \$1115  = \$1109  ? 10'h001 : \$1114 ;
-  assign \$1116  = cycles + 1'h1;
-  assign \$1117  = rd | wr;
-  assign \$1118  = cs & \$1117 ;
-  assign \$1119  = bus_first & refuse;
-  assign \$1120  = bus_first & rd;
-  assign \$1121  = ~ refuse;
-  assign \$1122  = \$1120  & \$1121 ;
-  assign \$1123  = bus_first & wr;
-  assign \$1124  = ~ rd;
-  assign \$1125  = \$1123  & \$1124 ;
-  assign \$1126  = ~ refuse;
-  assign \$1127  = \$1125  & \$1126 ;
-  assign \$1128  = start_req & busy;
-  assign \$1129  = write_start & busy;
-  assign \$1130  = ~ irq_clear;
-  assign \$1131  = irq_pending & \$1130 ;
-  assign \$1132  = ~ irq_lines_before;
-  assign \$1133  = { err, done } & \$1132 ;
-  assign \$1134  = \$1131  | \$1133 ;
-  always @(posedge clk)
-    word <= \$1135 ;
-  always @(posedge clk)
-    v_c_cur1 <= \$1136 ;
-  always @(posedge clk)
-    v_s_cur1 <= \$1137 ;
-  always @(posedge clk)
-    v_c_cur3 <= \$1138 ;
-  always @(posedge clk)
-    v_s_cur4 <= \$1139 ;
-  always @(posedge clk)
-    v_mc_cur4 <= \$1140 ;
-  always @(posedge clk)
-    v_mny <= \$1141 ;
-  always @(posedge clk)
-    v_moy <= \$1142 ;
-  always @(posedge clk)
-    v_may <= \$1143 ;
-  always @(posedge clk)
-    v_pwx <= \$1144 ;
-  always @(posedge clk)
-    v_pwy <= \$1145 ;
-  always @(posedge clk)
-    v_pwz <= \$1146 ;
-  always @(posedge clk)
-    v_l1_minus_pwz <= \$1147 ;
-  always @(posedge clk)
-    v_pwy_s_cur1 <= \$1148 ;
-  always @(posedge clk)
-    v_u_shoulder <= \$1149 ;
-  always @(posedge clk)
-    v_rho <= \$1150 ;
-  always @(posedge clk)
-    v_phi1 <= \$1151 ;
-  always @(posedge clk)
-    v_phi1_flip <= \$1152 ;
-  always @(posedge clk)
-    v_theta1_reg <= \$1153 ;
-  always @(posedge clk)
-    v_shoulder_margin <= \$1154 ;
-  always @(posedge clk)
-    v_theta1 <= \$1155 ;
-  always @(posedge clk)
-    v_H4 <= \$1156 ;
-  always @(posedge clk)
-    v_H1_y <= \$1157 ;
-  always @(posedge clk)
-    v_H1_xy <= \$1158 ;
-  always @(posedge clk)
-    v_H1 <= \$1159 ;
-  always @(posedge clk)
-    v_C3_mag <= \$1160 ;
-  always @(posedge clk)
-    v_C3 <= \$1161 ;
-  always @(posedge clk)
-    v_theta3 <= \$1162 ;
-  always @(posedge clk)
-    v_H2 <= \$1163 ;
-  always @(posedge clk)
-    v_H3 <= \$1164 ;
-  always @(posedge clk)
-    v_minus_H3 <= \$1165 ;
-  always @(posedge clk)
-    v_minus_H3_H4 <= \$1166 ;
-  always @(posedge clk)
-    v_H5 <= \$1167 ;
-  always @(posedge clk)
-    v_H3_g <= \$1168 ;
-  always @(posedge clk)
-    v_H6 <= \$1169 ;
-  always @(posedge clk)
-    v_minus_H5 <= \$1170 ;
-  always @(posedge clk)
-    v_minus_H6 <= \$1171 ;
-  always @(posedge clk)
-    v_theta2 <= \$1172 ;
-  always @(posedge clk)
-    v_psi <= \$1173 ;
-  always @(posedge clk)
-    v_H7 <= \$1174 ;
-  always @(posedge clk)
-    v_nb_z <= \$1175 ;
-  always @(posedge clk)
-    v_o1x <= \$1176 ;
-  always @(posedge clk)
-    v_ob_z <= \$1177 ;
-  always @(posedge clk)
-    v_a1x <= \$1178 ;
-  always @(posedge clk)
-    v_ab_z <= \$1179 ;
-  always @(posedge clk)
-    v_H8 <= \$1180 ;
-  always @(posedge clk)
-    v_nb_y <= \$1181 ;
-  always @(posedge clk)
-    v_ob_x <= \$1182 ;
-  always @(posedge clk)
-    v_ob_y <= \$1183 ;
-  always @(posedge clk)
-    v_ab_x <= \$1184 ;
-  always @(posedge clk)
-    v_ab_y <= \$1185 ;
-  always @(posedge clk)
-    v_abx_mc_cur4 <= \$1186 ;
-  always @(posedge clk)
-    v_u_wrist <= \$1187 ;
-  always @(posedge clk)
-    v_minus_ab_x <= \$1188 ;
-  always @(posedge clk)
-    v_s5_mag <= \$1189 ;
-  always @(posedge clk)
-    v_phi4 <= \$1190 ;
-  always @(posedge clk)
-    v_phi4_flip <= \$1191 ;
-  always @(posedge clk)
-    v_theta4_reg <= \$1192 ;
-  always @(posedge clk)
-    v_S5 <= \$1193 ;
-  always @(posedge clk)
-    v_theta5 <= \$1194 ;
-  always @(posedge clk)
-    v_wrist_n <= \$1195 ;
-  always @(posedge clk)
-    v_minus_ob_y <= \$1196 ;
-  always @(posedge clk)
-    v_wrist_o <= \$1197 ;
-  always @(posedge clk)
-    v_theta6_vec <= \$1198 ;
-  always @(posedge clk)
-    v_wrist_margin <= \$1199 ;
-  always @(posedge clk)
-    v_theta4 <= \$1200 ;
-  always @(posedge clk)
-    v_sing_n <= \$1201 ;
-  always @(posedge clk)
-    v_minus_ob_x <= \$1202 ;
-  always @(posedge clk)
-    v_wrist_sum <= \$1203 ;
-  always @(posedge clk)
-    v_wrist_rest <= \$1204 ;
-  always @(posedge clk)
-    v_theta6_sing <= \$1205 ;
-  always @(posedge clk)
-    v_theta6 <= \$1206 ;
-  always @(posedge clk)
-    v_mnx <= \$1207 ;
-  always @(posedge clk)
-    v_mnz <= \$1208 ;
-  always @(posedge clk)
-    v_chk_nn_z <= \$1209 ;
-  always @(posedge clk)
-    v_chk_nn_yz <= \$1210 ;
-  always @(posedge clk)
-    v_chk_nn <= \$1211 ;
-  always @(posedge clk)
-    v_chk_oo_z <= \$1212 ;
-  always @(posedge clk)
-    v_chk_oo_yz <= \$1213 ;
-  always @(posedge clk)
-    v_chk_oo <= \$1214 ;
-  always @(posedge clk)
-    v_chk_no_z <= \$1215 ;
-  always @(posedge clk)
-    v_chk_no_yz <= \$1216 ;
-  always @(posedge clk)
-    v_chk_no <= \$1217 ;
-  always @(posedge clk)
-    v_chk_ax_1 <= \$1218 ;
-  always @(posedge clk)
-    v_chk_ax <= \$1219 ;
-  always @(posedge clk)
-    v_chk_ay_1 <= \$1220 ;
-  always @(posedge clk)
-    v_chk_ay <= \$1221 ;
-  always @(posedge clk)
-    v_chk_az_1 <= \$1222 ;
-  always @(posedge clk)
-    v_chk_az <= \$1223 ;
-  always @(posedge clk)
-    v_chk_nn_abs <= \$1224 ;
-  always @(posedge clk)
-    v_chk_nn_margin <= \$1225 ;
-  always @(posedge clk)
-    v_chk_oo_abs <= \$1226 ;
-  always @(posedge clk)
-    v_chk_oo_margin <= \$1227 ;
-  always @(posedge clk)
-    v_chk_oo_fold <= \$1228 ;
-  always @(posedge clk)
-    v_chk_no_abs <= \$1229 ;
-  always @(posedge clk)
-    v_chk_no_margin <= \$1230 ;
-  always @(posedge clk)
-    v_chk_no_fold <= \$1231 ;
-  always @(posedge clk)
-    v_chk_ax_abs <= \$1232 ;
-  always @(posedge clk)
-    v_chk_ax_margin <= \$1233 ;
-  always @(posedge clk)
-    v_chk_ax_fold <= \$1234 ;
-  always @(posedge clk)
-    v_chk_ay_abs <= \$1235 ;
-  always @(posedge clk)
-    v_chk_ay_margin <= \$1236 ;
-  always @(posedge clk)
-    v_chk_ay_fold <= \$1237 ;
-  always @(posedge clk)
-    v_chk_az_abs <= \$1238 ;
-  always @(posedge clk)
-    v_chk_az_margin <= \$1239 ;
-  always @(posedge clk)
-    v_pose_margin <= \$1240 ;
-  always @(posedge clk)
-    start_prev <= \$1241 ;
-  always @(posedge clk)
-    sclr <= \$1242 ;
-  always @(posedge clk)
-    busy <= \$1243 ;
-  always @(posedge clk)
-    done <= \$1244 ;
-  always @(posedge clk)
-    err <= \$1245 ;
-  always @(posedge clk)
-    err_code <= \$1246 ;
-  always @(posedge clk)
-    cycles <= \$1247 ;
-  always @(posedge clk)
-    cm_step <= \$1248 ;
-  always @(posedge clk)
-    flag_shoulder_singular <= \$1249 ;
-  always @(posedge clk)
-    flag_wrist_singular <= \$1250 ;
-  always @(posedge clk)
-    flag_unreachable <= \$1251 ;
-  always @(posedge clk)
-    flag_invalid <= \$1252 ;
-  always @(posedge clk)
-    v_px <= \$1253 ;
-  always @(posedge clk)
-    v_py <= \$1254 ;
-  always @(posedge clk)
-    v_pz <= \$1255 ;
-  always @(posedge clk)
-    v_nx <= \$1256 ;
-  always @(posedge clk)
-    v_ny <= \$1257 ;
-  always @(posedge clk)
-    v_nz <= \$1258 ;
-  always @(posedge clk)
-    v_ox <= \$1259 ;
-  always @(posedge clk)
-    v_oy <= \$1260 ;
-  always @(posedge clk)
-    v_oz <= \$1261 ;
-  always @(posedge clk)
-    v_ax <= \$1262 ;
-  always @(posedge clk)
-    v_ay <= \$1263 ;
-  always @(posedge clk)
-    v_az <= \$1264 ;
-  always @(posedge clk)
-    v_cur1 <= \$1265 ;
-  always @(posedge clk)
-    v_cur2 <= \$1266 ;
-  always @(posedge clk)
-    v_cur3 <= \$1267 ;
-  always @(posedge clk)
-    v_cur4 <= \$1268 ;
-  always @(posedge clk)
-    v_cur5 <= \$1269 ;
-  always @(posedge clk)
-    v_cur6 <= \$1270 ;
-  always @(posedge clk)
-    cm_state <= \$1271 ;
-  always @(posedge clk)
-    joint_q1 <= \$1272 ;
-  always @(posedge clk)
-    joint_q2 <= \$1273 ;
-  always @(posedge clk)
-    joint_q3 <= \$1274 ;
-  always @(posedge clk)
-    joint_q4 <= \$1275 ;
-  always @(posedge clk)
-    joint_q5 <= \$1276 ;
-  always @(posedge clk)
-    joint_q6 <= \$1277 ;
-  always @(posedge clk)
-    bus_acked <= \$1278 ;
-  always @(posedge clk)
-    fault <= \$1279 ;
-  always @(posedge clk)
-    gdb_r <= \$1280 ;
-  always @(posedge clk)
-    bus_err <= \$1281 ;
-  always @(posedge clk)
-    irq_enable <= \$1282 ;
-  always @(posedge clk)
-    h_px <= \$1283 ;
-  always @(posedge clk)
-    h_py <= \$1284 ;
-  always @(posedge clk)
-    h_pz <= \$1285 ;
-  always @(posedge clk)
-    h_nx <= \$1286 ;
-  always @(posedge clk)
-    h_ny <= \$1287 ;
-  always @(posedge clk)
-    h_nz <= \$1288 ;
-  always @(posedge clk)
-    h_ox <= \$1289 ;
-  always @(posedge clk)
-    h_oy <= \$1290 ;
-  always @(posedge clk)
-    h_oz <= \$1291 ;
-  always @(posedge clk)
-    h_ax <= \$1292 ;
-  always @(posedge clk)
-    h_ay <= \$1293 ;
-  always @(posedge clk)
-    h_az <= \$1294 ;
-  always @(posedge clk)
-    h_cur1 <= \$1295 ;
-  always @(posedge clk)
-    h_cur2 <= \$1296 ;
-  always @(posedge clk)
-    h_cur3 <= \$1297 ;
-  always @(posedge clk)
-    h_cur4 <= \$1298 ;
-  always @(posedge clk)
-    h_cur5 <= \$1299 ;
-  always @(posedge clk)
-    h_cur6 <= \$1300 ;
-  always @(posedge clk)
-    irq_lines_before <= \$1301 ;
-  always @(posedge clk)
-    irq_pending <= \$1302 ;
+  assign arith_nd = cm_run & word[13];
+  assign wp__en = cm_run & word[52];
+  assign \$1  = wp__addr + word[52];
+  assign \wp__en$54  = cm_run & word[59];
+  assign \$2  = wp__addr + word[52];
+  assign \$3  = \$2  + word[59];
+  assign \wp__en$57  = cm_run & word[66];
+  assign \$4  = wp__addr + word[52];
+  assign \$5  = \$4  + word[59];
+  assign \$6  = \$5  + word[66];
+  assign \wp__en$60  = cm_run & word[73];
+  assign \$7  = ~ start_prev;
+  assign \$9  = cm_step + 1'h1;
+  assign \$10  = rd | wr;
+  assign \$11  = cs & \$10 ;
+  assign \$12  = ~ bus_acked;
+  assign bus_first = \$11  & \$12 ;
+  assign \$14  = 1'h0 + \$13 ;
+  assign \$16  = \$14  + \$15 ;
+  assign \$18  = \$16  + \$17 ;
+  assign \$20  = \$18  + \$19 ;
+  assign \$22  = \$20  + \$21 ;
+  assign \$24  = \$22  + \$23 ;
+  assign \$26  = \$24  + \$25 ;
+  assign status = \$26  + \$27 ;
+  assign \$28  = gab - 9'h100;
+  assign \$30  = \$29  | \rp__data$97 ;
+  assign \$31  = \$30  | \rp__data$98 ;
+  assign \$32  = \$31  | \rp__data$99 ;
+  assign gdb_r = gdb_from_trace ? \$32  : gdb_reg;
+  assign \$33  = bus_first & rd;
+  assign \$34  = ~ refuse;
+  assign \$35  = \$33  & \$34 ;
+  assign \$36  = bus_first & wr;
+  assign \$37  = ~ rd;
+  assign \$38  = \$36  & \$37 ;
+  assign \$39  = ~ refuse;
+  assign \$40  = \$38  & \$39 ;
+  assign \$41  = irq_pending & irq_enable;
+  assign irq = | \$41 ;
+  assign \$42  = ! cm_state;
+  assign \$43  = cm_state == 1'h1;
+  assign \$44  = cm_state == 2'h2;
+  assign \$45  = word[2] ? 16'h0000 : 16'h1ccd;
+  assign \$46  = word[2] ? 16'h1000 : arith_r_out;
+  assign \$47  = word[3] ? \$45  : \$46 ;
+  assign \$48  = word[2] ? rf10 : rf9;
+  assign \$49  = word[2] ? rf8 : rf3;
+  assign \$50  = word[3] ? \$48  : \$49 ;
+  assign \$51  = word[4] ? \$47  : \$50 ;
+  assign \$52  = word[6] ? 16'h0000 : 16'hf000;
+  assign \$53  = word[6] ? arith_r_out : rf18;
+  assign \$54  = word[7] ? \$52  : \$53 ;
+  assign \$55  = word[8] ? 16'h0000 : \$54 ;
+  assign \$56  = word[6] ? rf15 : rf13;
+  assign \$57  = word[6] ? rf12 : rf11;
+  assign \$58  = word[7] ? \$56  : \$57 ;
+  assign \$59  = word[6] ? rf4 : rf3;
+  assign \$60  = word[6] ? rf2 : rf0;
+  assign \$61  = word[7] ? \$59  : \$60 ;
+  assign \$62  = word[8] ? \$58  : \$61 ;
+  assign \$63  = word[9] ? \$55  : \$62 ;
+  assign \$64  = word[10] ? 16'h0000 : arith_r_out;
+  assign \$65  = word[11] ? 16'h0000 : \$64 ;
+  assign \$66  = word[10] ? rf14 : rf7;
+  assign \$67  = word[10] ? rf3 : rf2;
+  assign \$68  = word[11] ? \$66  : \$67 ;
+  assign \$69  = word[12] ? \$65  : \$68 ;
+  assign \$70  = word[14] ? 16'h0004 : 16'hfd1f;
+  assign \$71  = word[14] ? 16'h0733 : cordic_z_out;
+  assign \$72  = word[15] ? \$70  : \$71 ;
+  assign \$73  = word[16] ? 16'h0000 : \$72 ;
+  assign \$74  = word[17] ? 16'h0000 : \$73 ;
+  assign \$75  = word[14] ? cordic_x_out : arith_r_out;
+  assign \$76  = word[14] ? rf25 : rf19;
+  assign \$77  = word[15] ? \$75  : \$76 ;
+  assign \$78  = word[14] ? rf17 : rf16;
+  assign \$79  = word[14] ? rf13 : rf12;
+  assign \$80  = word[15] ? \$78  : \$79 ;
+  assign \$81  = word[16] ? \$77  : \$80 ;
+  assign \$82  = word[14] ? rf10 : rf9;
+  assign \$83  = word[14] ? rf6 : rf5;
+  assign \$84  = word[15] ? \$82  : \$83 ;
+  assign \$85  = word[14] ? rf4 : rf3;
+  assign \$86  = word[14] ? rf1 : rf0;
+  assign \$87  = word[15] ? \$85  : \$86 ;
+  assign \$88  = word[16] ? \$84  : \$87 ;
+  assign \$89  = word[17] ? \$81  : \$88 ;
+  assign \$90  = word[18] ? \$74  : \$89 ;
+  assign \$91  = word[23] ? 16'h0000 : 16'h0004;
+  assign \$92  = word[24] ? 16'h0000 : \$91 ;
+  assign \$93  = word[25] ? 16'h0000 : \$92 ;
+  assign \$94  = word[23] ? 16'h0004 : 16'hf800;
+  assign \$95  = word[23] ? 16'h0800 : 16'h3244;
+  assign \$96  = word[24] ? \$94  : \$95 ;
+  assign \$97  = word[23] ? cordic_y_out : arith_r_out;
+  assign \$98  = word[23] ? rf24 : rf22;
+  assign \$99  = word[24] ? \$97  : \$98 ;
+  assign \$100  = word[25] ? \$96  : \$99 ;
+  assign \$101  = word[26] ? \$93  : \$100 ;
+  assign \$102  = word[23] ? rf21 : rf19;
+  assign \$103  = word[23] ? rf17 : rf16;
+  assign \$104  = word[24] ? \$102  : \$103 ;
+  assign \$105  = word[23] ? rf14 : rf13;
+  assign \$106  = word[23] ? rf12 : rf11;
+  assign \$107  = word[24] ? \$105  : \$106 ;
+  assign \$108  = word[25] ? \$104  : \$107 ;
+  assign \$109  = word[23] ? rf10 : rf9;
+  assign \$110  = word[23] ? rf8 : rf7;
+  assign \$111  = word[24] ? \$109  : \$110 ;
+  assign \$112  = word[23] ? rf6 : rf5;
+  assign \$113  = word[23] ? rf4 : rf1;
+  assign \$114  = word[24] ? \$112  : \$113 ;
+  assign \$115  = word[25] ? \$111  : \$114 ;
+  assign \$116  = word[26] ? \$108  : \$115 ;
+  assign \$117  = word[27] ? \$101  : \$116 ;
+  assign \$118  = word[28] ? 16'h0000 : 16'hf000;
+  assign \$119  = word[29] ? 16'h0000 : \$118 ;
+  assign \$120  = word[28] ? 16'he30a : 16'h1000;
+  assign \$121  = word[28] ? arith_r_out : rf23;
+  assign \$122  = word[29] ? \$120  : \$121 ;
+  assign \$123  = word[30] ? \$119  : \$122 ;
+  assign \$124  = word[28] ? rf20 : rf17;
+  assign \$125  = word[28] ? rf11 : rf8;
+  assign \$126  = word[29] ? \$124  : \$125 ;
+  assign \$127  = word[28] ? rf4 : rf3;
+  assign \$128  = word[28] ? rf1 : rf0;
+  assign \$129  = word[29] ? \$127  : \$128 ;
+  assign \$130  = word[30] ? \$126  : \$129 ;
+  assign \$131  = word[31] ? \$123  : \$130 ;
+  assign \$132  = cm_run & word[74];
+  assign \$133  = ! word[79:75];
+  assign \$134  = \$132  & \$133 ;
+  assign \$135  = cm_run & word[53];
+  assign \$136  = word[58:54] == 1'h1;
+  assign \$137  = \$135  & \$136 ;
+  assign \$138  = cm_run & word[74];
+  assign \$139  = word[79:75] == 1'h1;
+  assign \$140  = \$138  & \$139 ;
+  assign \$141  = cm_run & word[74];
+  assign \$142  = word[79:75] == 2'h2;
+  assign \$143  = \$141  & \$142 ;
+  assign \$144  = cm_run & word[53];
+  assign \$145  = word[58:54] == 2'h3;
+  assign \$146  = \$144  & \$145 ;
+  assign \$147  = cm_run & word[74];
+  assign \$148  = word[79:75] == 2'h3;
+  assign \$149  = \$147  & \$148 ;
+  assign \$150  = cm_run & word[60];
+  assign \$151  = word[65:61] == 3'h4;
+  assign \$152  = \$150  & \$151 ;
+  assign \$153  = cm_run & word[74];
+  assign \$154  = word[79:75] == 3'h4;
+  assign \$155  = \$153  & \$154 ;
+  assign \$156  = cm_run & word[67];
+  assign \$157  = word[72:68] == 3'h5;
+  assign \$158  = \$156  & \$157 ;
+  assign \$159  = cm_run & word[74];
+  assign \$160  = word[79:75] == 3'h5;
+  assign \$161  = \$159  & \$160 ;
+  assign \$162  = cm_run & word[60];
+  assign \$163  = word[65:61] == 3'h6;
+  assign \$164  = \$162  & \$163 ;
+  assign \$165  = cm_run & word[67];
+  assign \$166  = word[72:68] == 3'h6;
+  assign \$167  = \$165  & \$166 ;
+  assign \$168  = cm_run & word[53];
+  assign \$169  = word[58:54] == 4'h8;
+  assign \$170  = \$168  & \$169 ;
+  assign \$171  = cm_run & word[60];
+  assign \$172  = word[65:61] == 4'h8;
+  assign \$173  = \$171  & \$172 ;
+  assign \$174  = cm_run & word[53];
+  assign \$175  = word[58:54] == 4'h9;
+  assign \$176  = \$174  & \$175 ;
+  assign \$177  = cm_run & word[60];
+  assign \$178  = word[65:61] == 4'h9;
+  assign \$179  = \$177  & \$178 ;
+  assign \$180  = cm_run & word[74];
+  assign \$181  = word[79:75] == 4'hf;
+  assign \$182  = \$180  & \$181 ;
+  assign \$183  = cm_run & word[74];
+  assign \$184  = word[79:75] == 5'h10;
+  assign \$185  = \$183  & \$184 ;
+  assign \$186  = cm_run & word[74];
+  assign \$187  = word[79:75] == 5'h11;
+  assign \$188  = \$186  & \$187 ;
+  assign \$189  = cm_run & word[74];
+  assign \$190  = word[79:75] == 5'h12;
+  assign \$191  = \$189  & \$190 ;
+  assign \$192  = cm_run & word[53];
+  assign \$193  = word[58:54] == 5'h13;
+  assign \$194  = \$192  & \$193 ;
+  assign \$195  = cm_run & word[67];
+  assign \$196  = word[72:68] == 5'h13;
+  assign \$197  = \$195  & \$196 ;
+  assign \$198  = cm_run & word[53];
+  assign \$199  = word[58:54] == 5'h14;
+  assign \$200  = \$198  & \$199 ;
+  assign \$201  = cm_run & word[60];
+  assign \$202  = word[65:61] == 5'h15;
+  assign \$203  = \$201  & \$202 ;
+  assign \$204  = cm_run & word[53];
+  assign \$205  = word[58:54] == 5'h16;
+  assign \$206  = \$204  & \$205 ;
+  assign \$207  = cm_run & word[74];
+  assign \$208  = word[79:75] == 5'h17;
+  assign \$209  = \$207  & \$208 ;
+  assign \$210  = cm_run & word[74];
+  assign \$211  = word[79:75] == 5'h18;
+  assign \$212  = \$210  & \$211 ;
+  assign \$213  = cm_run & word[74];
+  assign \$214  = word[79:75] == 5'h19;
+  assign \$215  = \$213  & \$214 ;
+  assign \$216  = wp__addr + word[52];
+  assign \$217  = \$216  + word[59];
+  assign \$218  = \$217  + word[66];
+  assign \$219  = \$218  + word[73];
+  assign \$220  = cm_step + 1'h1;
+  assign \$221  = cycles + 1'h1;
+  assign \$222  = word[32] != cordic_rdy;
+  assign \$223  = word[42] != arith_rdy;
+  assign \$224  = \$222  | \$223 ;
+  assign \$225  = word[32] & cordic_err;
+  assign \$226  = word[34:33] != 2'h2;
+  assign \$227  = \$225  & \$226 ;
+  assign \$228  = word[42] & arith_err;
+  assign \$229  = word[44:43] != 2'h2;
+  assign \$230  = \$228  & \$229 ;
+  assign \$231  = \$227  | \$230 ;
+  assign \$232  = cm_step == 8'hbf;
+  assign \$233  = word[32] & cordic_err;
+  assign \$234  = word[34:33] != 2'h2;
+  assign \$235  = \$233  & \$234 ;
+  assign \$236  = \$235  ? word[34:33] : word[44:43];
+  assign \$237  = \$236  == 1'h1;
+  assign \$238  = word[32] & cordic_err;
+  assign \$239  = word[34:33] != 2'h2;
+  assign \$240  = \$238  & \$239 ;
+  assign \$241  = \$240  ? word[34:33] : word[44:43];
+  assign \$242  = \$241  == 1'h1;
+  assign \$243  = word[32] & cordic_err;
+  assign \$244  = word[34:33] != 2'h2;
+  assign \$245  = \$243  & \$244 ;
+  assign \$246  = \$245  ? word[41:35] : word[51:45];
+  assign \$247  = 9'h100 + \$246 ;
+  assign \$248  = \$242  ? 10'h001 : \$247 ;
+  assign \$249  = cycles + 1'h1;
+  assign \$250  = rd | wr;
+  assign \$251  = cs & \$250 ;
+  assign \$252  = bus_first & refuse;
+  assign \$253  = bus_first & rd;
+  assign \$254  = ~ refuse;
+  assign \$255  = \$253  & \$254 ;
+  assign \$256  = bus_first & wr;
+  assign \$257  = ~ rd;
+  assign \$258  = \$256  & \$257 ;
+  assign \$259  = ~ refuse;
+  assign \$260  = \$258  & \$259 ;
+  assign \$261  = start_req & busy;
+  assign \$262  = write_start & busy;
+  assign \$263  = ~ irq_clear;
+  assign \$264  = irq_pending & \$263 ;
+  assign \$265  = ~ irq_lines_before;
+  assign \$266  = { err, done } & \$265 ;
+  assign \$267  = \$264  | \$266 ;
+  always @(posedge clk)
+    word <= \$268 ;
+  always @(posedge clk)
+    x_in <= \$269 ;
+  always @(posedge clk)
+    y_in <= \$270 ;
+  always @(posedge clk)
+    z_in <= \$271 ;
+  always @(posedge clk)
+    a_in <= \$272 ;
+  always @(posedge clk)
+    b_in <= \$273 ;
+  always @(posedge clk)
+    c_in <= \$274 ;
+  always @(posedge clk)
+    rf0 <= \$275 ;
+  always @(posedge clk)
+    rf1 <= \$276 ;
+  always @(posedge clk)
+    rf2 <= \$277 ;
+  always @(posedge clk)
+    rf3 <= \$278 ;
+  always @(posedge clk)
+    rf4 <= \$279 ;
+  always @(posedge clk)
+    rf5 <= \$280 ;
+  always @(posedge clk)
+    rf6 <= \$281 ;
+  always @(posedge clk)
+    rf8 <= \$282 ;
+  always @(posedge clk)
+    rf9 <= \$283 ;
+  always @(posedge clk)
+    rf15 <= \$284 ;
+  always @(posedge clk)
+    rf16 <= \$285 ;
+  always @(posedge clk)
+    rf17 <= \$286 ;
+  always @(posedge clk)
+    rf18 <= \$287 ;
+  always @(posedge clk)
+    rf19 <= \$288 ;
+  always @(posedge clk)
+    rf20 <= \$289 ;
+  always @(posedge clk)
+    rf21 <= \$290 ;
+  always @(posedge clk)
+    rf22 <= \$291 ;
+  always @(posedge clk)
+    rf23 <= \$292 ;
+  always @(posedge clk)
+    rf24 <= \$293 ;
+  always @(posedge clk)
+    rf25 <= \$294 ;
+  always @(posedge clk)
+    wp__addr <= \$295 ;
+  always @(posedge clk)
+    start_prev <= \$296 ;
+  always @(posedge clk)
+    sclr <= \$297 ;
+  always @(posedge clk)
+    busy <= \$298 ;
+  always @(posedge clk)
+    done <= \$299 ;
+  always @(posedge clk)
+    err <= \$300 ;
+  always @(posedge clk)
+    err_code <= \$301 ;
+  always @(posedge clk)
+    cycles <= \$302 ;
+  always @(posedge clk)
+    cm_step <= \$303 ;
+  always @(posedge clk)
+    flag_shoulder_singular <= \$304 ;
+  always @(posedge clk)
+    flag_wrist_singular <= \$305 ;
+  always @(posedge clk)
+    flag_unreachable <= \$306 ;
+  always @(posedge clk)
+    flag_invalid <= \$307 ;
+  always @(posedge clk)
+    v_px <= \$308 ;
+  always @(posedge clk)
+    v_py <= \$309 ;
+  always @(posedge clk)
+    v_pz <= \$310 ;
+  always @(posedge clk)
+    v_nx <= \$311 ;
+  always @(posedge clk)
+    v_ny <= \$312 ;
+  always @(posedge clk)
+    v_nz <= \$313 ;
+  always @(posedge clk)
+    rf12 <= \$314 ;
+  always @(posedge clk)
+    v_ox <= \$315 ;
+  always @(posedge clk)
+    rf10 <= \$316 ;
+  always @(posedge clk)
+    v_oy <= \$317 ;
+  always @(posedge clk)
+    v_oz <= \$318 ;
+  always @(posedge clk)
+    rf13 <= \$319 ;
+  always @(posedge clk)
+    v_ax <= \$320 ;
+  always @(posedge clk)
+    v_ay <= \$321 ;
+  always @(posedge clk)
+    v_az <= \$322 ;
+  always @(posedge clk)
+    rf11 <= \$323 ;
+  always @(posedge clk)
+    v_cur1 <= \$324 ;
+  always @(posedge clk)
+    rf7 <= \$325 ;
+  always @(posedge clk)
+    v_cur2 <= \$326 ;
+  always @(posedge clk)
+    v_cur3 <= \$327 ;
+  always @(posedge clk)
+    v_cur4 <= \$328 ;
+  always @(posedge clk)
+    rf14 <= \$329 ;
+  always @(posedge clk)
+    v_cur5 <= \$330 ;
+  always @(posedge clk)
+    v_cur6 <= \$331 ;
+  always @(posedge clk)
+    cm_state <= \$332 ;
+  always @(posedge clk)
+    joint_q1 <= \$333 ;
+  always @(posedge clk)
+    joint_q2 <= \$334 ;
+  always @(posedge clk)
+    joint_q3 <= \$335 ;
+  always @(posedge clk)
+    joint_q4 <= \$336 ;
+  always @(posedge clk)
+    joint_q5 <= \$337 ;
+  always @(posedge clk)
+    joint_q6 <= \$338 ;
+  always @(posedge clk)
+    bus_acked <= \$339 ;
+  always @(posedge clk)
+    fault <= \$340 ;
+  always @(posedge clk)
+    gdb_reg <= \$341 ;
+  always @(posedge clk)
+    gdb_from_trace <= \$342 ;
+  always @(posedge clk)
+    bus_err <= \$343 ;
+  always @(posedge clk)
+    irq_enable <= \$344 ;
+  always @(posedge clk)
+    h_px <= \$345 ;
+  always @(posedge clk)
+    h_py <= \$346 ;
+  always @(posedge clk)
+    h_pz <= \$347 ;
+  always @(posedge clk)
+    h_nx <= \$348 ;
+  always @(posedge clk)
+    h_ny <= \$349 ;
+  always @(posedge clk)
+    h_nz <= \$350 ;
+  always @(posedge clk)
+    h_ox <= \$351 ;
+  always @(posedge clk)
+    h_oy <= \$352 ;
+  always @(posedge clk)
+    h_oz <= \$353 ;
+  always @(posedge clk)
+    h_ax <= \$354 ;
+  always @(posedge clk)
+    h_ay <= \$355 ;
+  always @(posedge clk)
+    h_az <= \$356 ;
+  always @(posedge clk)
+    h_cur1 <= \$357 ;
+  always @(posedge clk)
+    h_cur2 <= \$358 ;
+  always @(posedge clk)
+    h_cur3 <= \$359 ;
+  always @(posedge clk)
+    h_cur4 <= \$360 ;
+  always @(posedge clk)
+    h_cur5 <= \$361 ;
+  always @(posedge clk)
+    h_cur6 <= \$362 ;
+  always @(posedge clk)
+    irq_lines_before <= \$363 ;
+  always @(posedge clk)
+    irq_pending <= \$364 ;
   \ikcordic_wb.coproc.arith  arith (
-    .a_in(arith_a_in),
-    .b_in(arith_b_in),
-    .c_in(arith_c_in),
+    .a_in(a_in),
+    .b_in(b_in),
+    .c_in(c_in),
     .clk(clk),
     .err(arith_err),
     .nd(arith_nd),
-    .op(word[39:36]),
+    .op(word[22:19]),
     .r_out(arith_r_out),
     .rdy(arith_rdy),
     .rst(rst),
@@ -3434,15 +2064,15 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
     .err(cordic_err),
     .mode(word[1]),
     .nd(cordic_nd),
-    .ori(word[10]),
+    .ori(word[5]),
     .rdy(cordic_rdy),
     .rst(rst),
     .sclr(sclr),
-    .x_in(cordic_x_in),
+    .x_in(x_in),
     .x_out(cordic_x_out),
-    .y_in(cordic_y_in),
+    .y_in(y_in),
     .y_out(cordic_y_out),
-    .z_in(cordic_z_in),
+    .z_in(z_in),
     .z_out(cordic_z_out)
   );
   always @* begin
@@ -3452,7 +2082,7 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
       2'h0:
           rom_addr = 8'h00;
       2'h1:
-          rom_addr = \$849 [7:0];
+          rom_addr = \$9 [7:0];
     endcase
   end
   always @* begin
@@ -3467,8 +2097,332 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    trace_raddr = \$28 [7:0];
+    if (\$35 ) begin
+      casez (gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f:
+            /* empty */;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            /* empty */;
+        9'h040:
+            trace_raddr = 8'h21;
+        9'h041:
+            trace_raddr = 8'h20;
+        9'h042:
+            trace_raddr = 8'h22;
+        9'h043:
+            trace_raddr = 8'h2f;
+        9'h044:
+            trace_raddr = 8'h34;
+        9'h045:
+            trace_raddr = 8'h5a;
+        9'h046:
+            trace_raddr = 8'h4b;
+        9'h047:
+            trace_raddr = 8'h62;
+        9'h048:
+            trace_raddr = 8'h61;
+        9'h049:
+            trace_raddr = 8'h67;
+        9'h04a:
+            trace_raddr = 8'h70;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    rp__en = 1'h0;
+    if (\$35 ) begin
+      casez (gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f:
+            /* empty */;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            rp__en = 1'h1;
+        9'h040:
+            rp__en = 1'h1;
+        9'h041:
+            rp__en = 1'h1;
+        9'h042:
+            rp__en = 1'h1;
+        9'h043:
+            rp__en = 1'h1;
+        9'h044:
+            rp__en = 1'h1;
+        9'h045:
+            rp__en = 1'h1;
+        9'h046:
+            rp__en = 1'h1;
+        9'h047:
+            rp__en = 1'h1;
+        9'h048:
+            rp__en = 1'h1;
+        9'h049:
+            rp__en = 1'h1;
+        9'h04a:
+            rp__en = 1'h1;
+      endcase
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     irq_clear = 2'h0;
-    if (\$872 ) begin
+    if (\$40 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3516,7 +2470,7 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     write_start = 1'h0;
-    if (\$872 ) begin
+    if (\$40 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3568,1927 +2522,1293 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$1135  = 76'h00000010a416860904d;
+          \$268  = 80'h00000000000000848ad4;
       8'h01:
-          \$1135  = 76'h000000009416870904d;
+          \$268  = 80'h00000000000012a4a2d5;
       8'h02:
-          \$1135  = 76'h00000020b416878a049;
+          \$268  = 80'h0000000000002424ae9d;
       8'h03:
-          \$1135  = 76'h00000121220a8000000;
+          \$268  = 80'h000000000000dca0f6dd;
       8'h04:
-          \$1135  = 76'h0ec0012122048000000;
+          \$268  = 80'h000000000000dc9136dc;
       8'h05:
-          \$1135  = 76'h0cc0017294298000000;
+          \$268  = 80'h06000000ec00b913b6dc;
       8'h06:
-          \$1135  = 76'h10c0012122078914ca1;
+          \$268  = 80'h0e000000cc00dca17410;
       8'h07:
-          \$1135  = 76'h0a400122a1158000000;
+          \$268  = 80'h020000010c00d91476fd;
       8'h08:
-          \$1135  = 76'h0640014054058000000;
+          \$268  = 80'h16000000a400c48a36dc;
       8'h09:
-          \$1135  = 76'h24c0014084088000000;
+          \$268  = 80'h1e0000006400c52276dc;
       8'h0a:
-          \$1135  = 76'h0840035284288000000;
+          \$268  = 80'h020000024c00902076dc;
       8'h0b:
-          \$1135  = 76'h12c0012083058000000;
+          \$268  = 80'h7e0000008400d52236dc;
       8'h0c:
-          \$1135  = 76'h7f40009074058000000;
+          \$268  = 80'h860000012c00419a36dc;
       8'h0d:
-          \$1135  = 76'h8540069044048000000;
+          \$268  = 80'h02000007f400912136dc;
       8'h0e:
-          \$1135  = 76'h26c006c074078000000;
+          \$268  = 80'h02000008540091a176dc;
       8'h0f:
-          \$1135  = 76'h8b400362b42b8000000;
+          \$268  = 80'h020000026c009622b6dc;
       8'h10:
-          \$1135  = 76'h914006f074048000000;
+          \$268  = 80'h02000008b40091a136dc;
       8'h11:
-          \$1135  = 76'h8140012122058000000;
+          \$268  = 80'h8e0000091400dca236dc;
       8'h12:
-          \$1135  = 76'h874006a034038000000;
+          \$268  = 80'h0200000814009311b6dc;
       8'h13:
-          \$1135  = 76'h28c006d064068000000;
+          \$268  = 80'h02000008740093a1f6dc;
       8'h14:
-          \$1135  = 76'h8d400191a437891bc63;
+          \$268  = 80'h960000028c00aaa3b658;
       8'h15:
-          \$1135  = 76'h7c40070064038000000;
+          \$268  = 80'h02000008d40093a1b6ff;
       8'h16:
-          \$1135  = 76'h8340072084258000000;
+          \$268  = 80'h8e000007c4006520b6dc;
       8'h17:
-          \$1135  = 76'h894006b1256b8000000;
+          \$268  = 80'h0200000834009ca3b6dc;
       8'h18:
-          \$1135  = 76'h304006e1256e8000000;
+          \$268  = 80'h0200000894009cabb6dc;
       8'h19:
-          \$1135  = 76'h8f4010a084038000000;
+          \$268  = 80'h2600000304003529b6dc;
       8'h1a:
-          \$1135  = 76'h9340912213298000000;
+          \$268  = 80'h06000cf8f401d9a036dc;
       8'h1b:
-          \$1135  = 76'h9d41171125718000000;
+          \$268  = 80'h0600053934090c9836dc;
       8'h1c:
-          \$1135  = 76'ha1400127811f8000000;
+          \$268  = 80'h0202bdb9d411d92cf6dc;
       8'h1d:
-          \$1135  = 76'h95400127a11f8000000;
+          \$268  = 80'h0200000a1400d90cf6dc;
       8'h1e:
-          \$1135  = 76'h1440012122038000000;
+          \$268  = 80'hbe0000095400dc89b6dc;
       8'h1f:
-          \$1135  = 76'ha74652c204288000000;
+          \$268  = 80'h020000014400971076dc;
       8'h20:
-          \$1135  = 76'h9f400121c72f8000000;
+          \$268  = 80'hc73c007a7465da2436dc;
       8'h21:
-          \$1135  = 76'ha3400121d12e8000000;
+          \$268  = 80'hce000009f400dbb876dc;
       8'h22:
-          \$1135  = 76'h7a40074064688000000;
+          \$268  = 80'h8e00000a3400838af6dc;
       8'h23:
-          \$1135  = 76'h164000b064048000000;
+          \$268  = 80'h2e000007a40053a136dc;
       8'h24:
-          \$1135  = 76'h1a4002d1252e8000000;
+          \$268  = 80'h0e00000164009ca076dc;
       8'h25:
-          \$1135  = 76'h1e4002d3062f8000000;
+          \$268  = 80'h02000001a400192b36dc;
       8'h26:
-          \$1135  = 76'h974007b7b6798000000;
+          \$268  = 80'h0e000001e40066b376dc;
       8'h27:
-          \$1135  = 76'h99400127d11f8000000;
+          \$268  = 80'h8e0000097400d8b4f6dc;
       8'h28:
-          \$1135  = 76'h2240073125738000000;
+          \$268  = 80'h0600000994000c8836dc;
       8'h29:
-          \$1135  = 76'h1c40076074678000000;
+          \$268  = 80'h2e000002240001a936dc;
       8'h2a:
-          \$1135  = 76'ha5400320c6318000000;
+          \$268  = 80'h02000001c4001223b6dc;
       8'h2b:
-          \$1135  = 76'ha940075125758000000;
+          \$268  = 80'h0600000a54006cb2f6dc;
       8'h2c:
-          \$1135  = 76'had4007e7e67c8000000;
+          \$268  = 80'h0200000a9400992836dc;
       8'h2d:
-          \$1135  = 76'h9b4ab128011f8000000;
+          \$268  = 80'h0200000ad400d934f6dc;
       8'h2e:
-          \$1135  = 76'h2040022125388000000;
+          \$268  = 80'h06000019b4ab7c8bf6dc;
       8'h2f:
-          \$1135  = 76'hb340077125779993825;
+          \$268  = 80'h1600000204000ca83044;
       8'h30:
-          \$1135  = 76'hab400128311f999280d;
+          \$268  = 80'h0200000b3400d92ce089;
       8'h31:
-          \$1135  = 76'haf40000000001993019;
+          \$268  = 80'h0600000ab400dc8821cd;
       8'h32:
-          \$1135  = 76'h2c400818167f8000000;
+          \$268  = 80'h0200000af400990016dd;
       8'h33:
-          \$1135  = 76'hb9400121a339891bce5;
+          \$268  = 80'h06000002c400dab3b610;
       8'h34:
-          \$1135  = 76'hb5400121b3398000000;
+          \$268  = 80'h8e00000b9400db1836fd;
       8'h35:
-          \$1135  = 76'h00000128611f8000000;
+          \$268  = 80'h8e00000b5400d69cf6dc;
       8'h36:
-          \$1135  = 76'hb140000000000000000;
+          \$268  = 80'h000000000000dc8836dc;
       8'h37:
-          \$1135  = 76'h3240084846828000000;
+          \$268  = 80'h0200000b1400668396dc;
       8'h38:
-          \$1135  = 76'h34400122b33c8000000;
+          \$268  = 80'h020000032400d633b6dc;
       8'h39:
-          \$1135  = 76'hbb400123433d8000000;
+          \$268  = 80'h020000034400d11bb6dc;
       8'h3a:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h8e00000bb400dc9836dc;
       8'h3b:
-          \$1135  = 76'hb740000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h3c:
-          \$1135  = 76'h3a40087876858000000;
+          \$268  = 80'h0200000b7400668396dc;
       8'h3d:
-          \$1135  = 76'h36400403443b8000000;
+          \$268  = 80'h02000003a4009130f6dc;
       8'h3e:
-          \$1135  = 76'h000003e2b43b8000000;
+          \$268  = 80'h0200000364009620f6dc;
       8'h3f:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dca036dc;
       8'h40:
-          \$1135  = 76'hbd40000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h41:
-          \$1135  = 76'h3c40000000000000000;
+          \$268  = 80'h0600000bd400dc8016dc;
       8'h42:
-          \$1135  = 76'h3840012122418000000;
+          \$268  = 80'h02000003c400dc8396dc;
       8'h43:
-          \$1135  = 76'h00000121223f8000000;
+          \$268  = 80'h020000038400dc93b6dc;
       8'h44:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc9036dc;
       8'h45:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h46:
-          \$1135  = 76'h4040000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h47:
-          \$1135  = 76'h3e40000000000000000;
+          \$268  = 80'h1e0000040400dc8016dc;
       8'h48:
-          \$1135  = 76'h001290000000092150d;
+          \$268  = 80'h02000003e400dc801640;
       8'h49:
-          \$1135  = 76'h0011900000000000000;
+          \$268  = 80'h000098f00129dc8016fd;
       8'h4a:
-          \$1135  = 76'h0012100000000000000;
+          \$268  = 80'h00000a300119dc8016dc;
       8'h4b:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h00000a700121dc8016dc;
       8'h4c:
-          \$1135  = 76'h000b900000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h4d:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h013c000000b9dc8016dc;
       8'h4e:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h4f:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h50:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h51:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h52:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h53:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h54:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h55:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h56:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h57:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h58:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h59:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5a:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5b:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5c:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5d:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5e:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h5f:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h60:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h61:
-          \$1135  = 76'h0010900000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h62:
-          \$1135  = 76'h00000123a7448000000;
+          \$268  = 80'h005c00000109d70416dc;
       8'h63:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dcb836dc;
       8'h64:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h65:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h66:
-          \$1135  = 76'h4440000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h67:
-          \$1135  = 76'h0000000000002285929;
+          \$268  = 80'h1e0000044400dc801100;
       8'h68:
-          \$1135  = 76'h0000000000002282919;
+          \$268  = 80'h000000000000dc800545;
       8'h69:
-          \$1135  = 76'h0000000000002284121;
+          \$268  = 80'h000000000000dc800589;
       8'h6a:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dd;
       8'h6b:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6c:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6d:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6e:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h6f:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h70:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h71:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h72:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h73:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h74:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h75:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h76:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h77:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h78:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h79:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7a:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7b:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7c:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7d:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7e:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h7f:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h80:
-          \$1135  = 76'h0014100000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h81:
-          \$1135  = 76'h0013112122508000000;
+          \$268  = 80'h000118f00141dc83d6dc;
       8'h82:
-          \$1135  = 76'h0013912243508000000;
+          \$268  = 80'h0000d8f00131d790b6dc;
       8'h83:
-          \$1135  = 76'h00000511254c8000000;
+          \$268  = 80'h000138f001394c98b6dc;
       8'h84:
-          \$1135  = 76'h00000121224e8000000;
+          \$268  = 80'h000000000000dca8b6dc;
       8'h85:
-          \$1135  = 76'h56400121224f8000000;
+          \$268  = 80'h000000000000dc91b6dc;
       8'h86:
-          \$1135  = 76'h5240000000000925d51;
+          \$268  = 80'h020000056400dc9034d0;
       8'h87:
-          \$1135  = 76'h6e400522344b8000000;
+          \$268  = 80'h0200000524009800d6fd;
       8'h88:
-          \$1135  = 76'h7040000000000000000;
+          \$268  = 80'h1e000006e400dca036dc;
       8'h89:
-          \$1135  = 76'h6440000000000931585;
+          \$268  = 80'h020000070400dc801640;
       8'h8a:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h1e0000064400dc8016fd;
       8'h8b:
-          \$1135  = 76'h5440000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h8c:
-          \$1135  = 76'h00000531254d8000000;
+          \$268  = 80'h2600000544009c8156dc;
       8'h8d:
-          \$1135  = 76'h00000531255c8000000;
+          \$268  = 80'h0000000000003ca8b6dc;
       8'h8e:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dca836dc;
       8'h8f:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h90:
-          \$1135  = 76'h6240000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h91:
-          \$1135  = 76'h6640000000000000000;
+          \$268  = 80'h1e0000062400dc8016dc;
       8'h92:
-          \$1135  = 76'h000000000000092ed6d;
+          \$268  = 80'h020000066400dc801640;
       8'h93:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016fd;
       8'h94:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h95:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h96:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h97:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h98:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h99:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9a:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9b:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9c:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9d:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9e:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'h9f:
-          \$1135  = 76'h0016500000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'ha0:
-          \$1135  = 76'h0000053125558000000;
+          \$268  = 80'h006c00f001653c83d6dc;
       8'ha1:
-          \$1135  = 76'h00000121c7568000000;
+          \$268  = 80'h000000000000da2976dc;
       8'ha2:
-          \$1135  = 76'h001c9121e1558000000;
+          \$268  = 80'h000000000000dc38b6dc;
       8'ha3:
-          \$1135  = 76'h00000120f7638000000;
+          \$268  = 80'h0004000001c9d58c36dc;
       8'ha4:
-          \$1135  = 76'h5e40000000000000000;
+          \$268  = 80'h000000000000dcb836dc;
       8'ha5:
-          \$1135  = 76'h5a4000000000092cd45;
+          \$268  = 80'h02000005e400dc801644;
       8'ha6:
-          \$1135  = 76'h6a40053576568000000;
+          \$268  = 80'h02000005a400390156fd;
       8'ha7:
-          \$1135  = 76'h7440000000000000000;
+          \$268  = 80'h1e000006a400dcb036dc;
       8'ha8:
-          \$1135  = 76'h0000051125648000000;
+          \$268  = 80'h0200000744004c8396dc;
       8'ha9:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dca836dc;
       8'haa:
-          \$1135  = 76'h5c40000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hab:
-          \$1135  = 76'h001a55f0f6588000000;
+          \$268  = 80'h02000005c400258396dc;
       8'hac:
-          \$1135  = 76'h7640000000000000000;
+          \$268  = 80'h006c000001a5dcb036dc;
       8'had:
-          \$1135  = 76'h000005f6565e8000000;
+          \$268  = 80'h020000076400290156dc;
       8'hae:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dcb036dc;
       8'haf:
-          \$1135  = 76'h6c40000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb0:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h26000006c400dc8016dc;
       8'hb1:
-          \$1135  = 76'h7840000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb2:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h7e0000078400dc8016dc;
       8'hb3:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb4:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb5:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb6:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb7:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb8:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hb9:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hba:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbb:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbc:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbd:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h000000000000dc8016dc;
       8'hbe:
-          \$1135  = 76'h0018100000000000000;
+          \$268  = 80'h000000000000dc8016dc;
+      8'hbf:
+          \$268  = 80'h006c00000181dc8016dc;
       default:
-          \$1135  = 76'h0000000000000000000;
+          \$268  = 80'h00000000000000000000;
     endcase
     if (rst) begin
-      \$1135  = 76'h0000000000000000000;
+      \$268  = 80'h00000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1136  = v_c_cur1;
-    if (\$878 ) begin
-      \$1136  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1136  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1137  = v_s_cur1;
-    if (\$880 ) begin
-      \$1137  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1137  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1138  = v_c_cur3;
-    if (\$882 ) begin
-      \$1138  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1138  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1139  = v_s_cur4;
-    if (\$884 ) begin
-      \$1139  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1139  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1140  = v_mc_cur4;
-    if (\$886 ) begin
-      \$1140  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1140  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1141  = v_mny;
-    if (\$888 ) begin
-      \$1141  = arith_r_out;
-    end
-    if (rst) begin
-      \$1141  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1142  = v_moy;
-    if (\$890 ) begin
-      \$1142  = arith_r_out;
-    end
-    if (rst) begin
-      \$1142  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1143  = v_may;
-    if (\$892 ) begin
-      \$1143  = arith_r_out;
-    end
-    if (rst) begin
-      \$1143  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1144  = v_pwx;
-    if (\$894 ) begin
-      \$1144  = arith_r_out;
-    end
-    if (rst) begin
-      \$1144  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1145  = v_pwy;
-    if (\$896 ) begin
-      \$1145  = arith_r_out;
-    end
-    if (rst) begin
-      \$1145  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1146  = v_pwz;
-    if (\$898 ) begin
-      \$1146  = arith_r_out;
-    end
-    if (rst) begin
-      \$1146  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1147  = v_l1_minus_pwz;
-    if (\$900 ) begin
-      \$1147  = arith_r_out;
-    end
-    if (rst) begin
-      \$1147  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1148  = v_pwy_s_cur1;
-    if (\$902 ) begin
-      \$1148  = arith_r_out;
-    end
-    if (rst) begin
-      \$1148  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1149  = v_u_shoulder;
-    if (\$904 ) begin
-      \$1149  = arith_r_out;
-    end
-    if (rst) begin
-      \$1149  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1150  = v_rho;
-    if (\$906 ) begin
-      \$1150  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1150  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1151  = v_phi1;
-    if (\$908 ) begin
-      \$1151  = cordic_z_out;
-    end
-    if (rst) begin
-      \$1151  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1152  = v_phi1_flip;
-    if (\$910 ) begin
-      \$1152  = arith_r_out;
-    end
-    if (rst) begin
-      \$1152  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1153  = v_theta1_reg;
-    if (\$912 ) begin
-      \$1153  = arith_r_out;
-    end
-    if (rst) begin
-      \$1153  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1154  = v_shoulder_margin;
-    if (\$914 ) begin
-      \$1154  = arith_r_out;
-    end
-    if (rst) begin
-      \$1154  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1155  = v_theta1;
-    if (\$916 ) begin
-      \$1155  = arith_r_out;
-    end
-    if (rst) begin
-      \$1155  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1156  = v_H4;
-    if (\$918 ) begin
-      \$1156  = arith_r_out;
-    end
-    if (rst) begin
-      \$1156  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1157  = v_H1_y;
-    if (\$920 ) begin
-      \$1157  = arith_r_out;
-    end
-    if (rst) begin
-      \$1157  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1158  = v_H1_xy;
-    if (\$922 ) begin
-      \$1158  = arith_r_out;
-    end
-    if (rst) begin
-      \$1158  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1159  = v_H1;
-    if (\$924 ) begin
-      \$1159  = arith_r_out;
-    end
-    if (rst) begin
-      \$1159  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1160  = v_C3_mag;
-    if (\$926 ) begin
-      \$1160  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1160  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1161  = v_C3;
-    if (\$928 ) begin
-      \$1161  = arith_r_out;
-    end
-    if (rst) begin
-      \$1161  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1162  = v_theta3;
-    if (\$930 ) begin
-      \$1162  = cordic_z_out;
-    end
-    if (rst) begin
-      \$1162  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1163  = v_H2;
-    if (\$932 ) begin
-      \$1163  = arith_r_out;
-    end
-    if (rst) begin
-      \$1163  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1164  = v_H3;
-    if (\$934 ) begin
-      \$1164  = arith_r_out;
-    end
-    if (rst) begin
-      \$1164  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1165  = v_minus_H3;
-    if (\$936 ) begin
-      \$1165  = arith_r_out;
-    end
-    if (rst) begin
-      \$1165  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1166  = v_minus_H3_H4;
-    if (\$938 ) begin
-      \$1166  = arith_r_out;
-    end
-    if (rst) begin
-      \$1166  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1167  = v_H5;
-    if (\$940 ) begin
-      \$1167  = arith_r_out;
-    end
-    if (rst) begin
-      \$1167  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1168  = v_H3_g;
-    if (\$942 ) begin
-      \$1168  = arith_r_out;
-    end
-    if (rst) begin
-      \$1168  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1169  = v_H6;
-    if (\$944 ) begin
-      \$1169  = arith_r_out;
-    end
-    if (rst) begin
-      \$1169  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1170  = v_minus_H5;
-    if (\$946 ) begin
-      \$1170  = arith_r_out;
-    end
-    if (rst) begin
-      \$1170  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1171  = v_minus_H6;
-    if (\$948 ) begin
-      \$1171  = arith_r_out;
-    end
-    if (rst) begin
-      \$1171  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1172  = v_theta2;
-    if (\$950 ) begin
-      \$1172  = cordic_z_out;
-    end
-    if (rst) begin
-      \$1172  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1173  = v_psi;
-    if (\$952 ) begin
-      \$1173  = arith_r_out;
-    end
-    if (rst) begin
-      \$1173  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1174  = v_H7;
-    if (\$954 ) begin
-      \$1174  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1174  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1175  = v_nb_z;
-    if (\$956 ) begin
-      \$1175  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1175  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1176  = v_o1x;
-    if (\$958 ) begin
-      \$1176  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1176  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1177  = v_ob_z;
-    if (\$960 ) begin
-      \$1177  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1177  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1178  = v_a1x;
-    if (\$962 ) begin
-      \$1178  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1178  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1179  = v_ab_z;
-    if (\$964 ) begin
-      \$1179  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1179  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1180  = v_H8;
-    if (\$966 ) begin
-      \$1180  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1180  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1181  = v_nb_y;
-    if (\$968 ) begin
-      \$1181  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1181  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1182  = v_ob_x;
-    if (\$970 ) begin
-      \$1182  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1182  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1183  = v_ob_y;
-    if (\$972 ) begin
-      \$1183  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1183  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1184  = v_ab_x;
-    if (\$974 ) begin
-      \$1184  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1184  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1185  = v_ab_y;
-    if (\$976 ) begin
-      \$1185  = cordic_y_out;
-    end
-    if (rst) begin
-      \$1185  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1186  = v_abx_mc_cur4;
-    if (\$978 ) begin
-      \$1186  = arith_r_out;
-    end
-    if (rst) begin
-      \$1186  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1187  = v_u_wrist;
-    if (\$980 ) begin
-      \$1187  = arith_r_out;
-    end
-    if (rst) begin
-      \$1187  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1188  = v_minus_ab_x;
-    if (\$982 ) begin
-      \$1188  = arith_r_out;
-    end
-    if (rst) begin
-      \$1188  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1189  = v_s5_mag;
-    if (\$984 ) begin
-      \$1189  = cordic_x_out;
-    end
-    if (rst) begin
-      \$1189  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1190  = v_phi4;
-    if (\$986 ) begin
-      \$1190  = cordic_z_out;
-    end
-    if (rst) begin
-      \$1190  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1191  = v_phi4_flip;
-    if (\$988 ) begin
-      \$1191  = arith_r_out;
-    end
-    if (rst) begin
-      \$1191  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1192  = v_theta4_reg;
-    if (\$990 ) begin
-      \$1192  = arith_r_out;
-    end
-    if (rst) begin
-      \$1192  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1193  = v_S5;
-    if (\$992 ) begin
-      \$1193  = arith_r_out;
-    end
-    if (rst) begin
-      \$1193  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1194  = v_theta5;
-    if (\$994 ) begin
-      \$1194  = cordic_z_out;
-    end
+    \$269  = \$51 ;
     if (rst) begin
-      \$1194  = 16'h0000;
+      \$269  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1195  = v_wrist_n;
-    if (\$996 ) begin
-      \$1195  = arith_r_out;
-    end
-    if (rst) begin
-      \$1195  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1196  = v_minus_ob_y;
-    if (\$998 ) begin
-      \$1196  = arith_r_out;
-    end
-    if (rst) begin
-      \$1196  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1197  = v_wrist_o;
-    if (\$1000 ) begin
-      \$1197  = arith_r_out;
-    end
-    if (rst) begin
-      \$1197  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1198  = v_theta6_vec;
-    if (\$1002 ) begin
-      \$1198  = cordic_z_out;
-    end
-    if (rst) begin
-      \$1198  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1199  = v_wrist_margin;
-    if (\$1004 ) begin
-      \$1199  = arith_r_out;
-    end
-    if (rst) begin
-      \$1199  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1200  = v_theta4;
-    if (\$1006 ) begin
-      \$1200  = arith_r_out;
-    end
-    if (rst) begin
-      \$1200  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1201  = v_sing_n;
-    if (\$1008 ) begin
-      \$1201  = arith_r_out;
-    end
-    if (rst) begin
-      \$1201  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1202  = v_minus_ob_x;
-    if (\$1010 ) begin
-      \$1202  = arith_r_out;
-    end
-    if (rst) begin
-      \$1202  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1203  = v_wrist_sum;
-    if (\$1012 ) begin
-      \$1203  = cordic_z_out;
-    end
-    if (rst) begin
-      \$1203  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1204  = v_wrist_rest;
-    if (\$1014 ) begin
-      \$1204  = arith_r_out;
-    end
-    if (rst) begin
-      \$1204  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1205  = v_theta6_sing;
-    if (\$1016 ) begin
-      \$1205  = arith_r_out;
-    end
-    if (rst) begin
-      \$1205  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1206  = v_theta6;
-    if (\$1018 ) begin
-      \$1206  = arith_r_out;
-    end
-    if (rst) begin
-      \$1206  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1207  = v_mnx;
-    if (\$1020 ) begin
-      \$1207  = arith_r_out;
-    end
+    \$270  = \$63 ;
     if (rst) begin
-      \$1207  = 16'h0000;
+      \$270  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1208  = v_mnz;
-    if (\$1022 ) begin
-      \$1208  = arith_r_out;
-    end
+    \$271  = \$69 ;
     if (rst) begin
-      \$1208  = 16'h0000;
+      \$271  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1209  = v_chk_nn_z;
-    if (\$1024 ) begin
-      \$1209  = arith_r_out;
-    end
+    \$272  = \$90 ;
     if (rst) begin
-      \$1209  = 16'h0000;
+      \$272  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1210  = v_chk_nn_yz;
-    if (\$1026 ) begin
-      \$1210  = arith_r_out;
-    end
+    \$273  = \$117 ;
     if (rst) begin
-      \$1210  = 16'h0000;
+      \$273  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1211  = v_chk_nn;
-    if (\$1028 ) begin
-      \$1211  = arith_r_out;
-    end
+    \$274  = \$131 ;
     if (rst) begin
-      \$1211  = 16'h0000;
+      \$274  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1212  = v_chk_oo_z;
-    if (\$1030 ) begin
-      \$1212  = arith_r_out;
+    \$275  = rf0;
+    if (\$134 ) begin
+      \$275  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$275  = h_py;
+          end
+    endcase
     if (rst) begin
-      \$1212  = 16'h0000;
+      \$275  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1213  = v_chk_oo_yz;
-    if (\$1032 ) begin
-      \$1213  = arith_r_out;
-    end
-    if (rst) begin
-      \$1213  = 16'h0000;
+    \$276  = rf1;
+    if (\$137 ) begin
+      \$276  = cordic_x_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1214  = v_chk_oo;
-    if (\$1034 ) begin
-      \$1214  = arith_r_out;
+    if (\$140 ) begin
+      \$276  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$276  = h_px;
+          end
+    endcase
     if (rst) begin
-      \$1214  = 16'h0000;
+      \$276  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1215  = v_chk_no_z;
-    if (\$1036 ) begin
-      \$1215  = arith_r_out;
+    \$277  = rf2;
+    if (\$143 ) begin
+      \$277  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$277  = h_cur3;
+          end
+    endcase
     if (rst) begin
-      \$1215  = 16'h0000;
+      \$277  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1216  = v_chk_no_yz;
-    if (\$1038 ) begin
-      \$1216  = arith_r_out;
-    end
-    if (rst) begin
-      \$1216  = 16'h0000;
+    \$278  = rf3;
+    if (\$146 ) begin
+      \$278  = cordic_x_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1217  = v_chk_no;
-    if (\$1040 ) begin
-      \$1217  = arith_r_out;
+    if (\$149 ) begin
+      \$278  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$278  = h_pz;
+          end
+    endcase
     if (rst) begin
-      \$1217  = 16'h0000;
+      \$278  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1218  = v_chk_ax_1;
-    if (\$1042 ) begin
-      \$1218  = arith_r_out;
+    \$279  = rf4;
+    if (\$152 ) begin
+      \$279  = cordic_y_out;
     end
-    if (rst) begin
-      \$1218  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1219  = v_chk_ax;
-    if (\$1044 ) begin
-      \$1219  = arith_r_out;
+    if (\$155 ) begin
+      \$279  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$279  = h_ay;
+          end
+    endcase
     if (rst) begin
-      \$1219  = 16'h0000;
+      \$279  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1220  = v_chk_ay_1;
-    if (\$1046 ) begin
-      \$1220  = arith_r_out;
-    end
-    if (rst) begin
-      \$1220  = 16'h0000;
+    \$280  = rf5;
+    if (\$158 ) begin
+      \$280  = cordic_z_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1221  = v_chk_ay;
-    if (\$1048 ) begin
-      \$1221  = arith_r_out;
+    if (\$161 ) begin
+      \$280  = arith_r_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$280  = h_ny;
+          end
+    endcase
     if (rst) begin
-      \$1221  = 16'h0000;
+      \$280  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1222  = v_chk_az_1;
-    if (\$1050 ) begin
-      \$1222  = arith_r_out;
-    end
-    if (rst) begin
-      \$1222  = 16'h0000;
+    \$281  = rf6;
+    if (\$164 ) begin
+      \$281  = cordic_y_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1223  = v_chk_az;
-    if (\$1052 ) begin
-      \$1223  = arith_r_out;
+    if (\$167 ) begin
+      \$281  = cordic_z_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$281  = h_oy;
+          end
+    endcase
     if (rst) begin
-      \$1223  = 16'h0000;
+      \$281  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1224  = v_chk_nn_abs;
-    if (\$1054 ) begin
-      \$1224  = arith_r_out;
+    \$282  = rf8;
+    if (\$170 ) begin
+      \$282  = cordic_x_out;
     end
-    if (rst) begin
-      \$1224  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1225  = v_chk_nn_margin;
-    if (\$1056 ) begin
-      \$1225  = arith_r_out;
+    if (\$173 ) begin
+      \$282  = cordic_y_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$282  = h_ax;
+          end
+    endcase
     if (rst) begin
-      \$1225  = 16'h0000;
+      \$282  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1226  = v_chk_oo_abs;
-    if (\$1058 ) begin
-      \$1226  = arith_r_out;
-    end
-    if (rst) begin
-      \$1226  = 16'h0000;
+    \$283  = rf9;
+    if (\$176 ) begin
+      \$283  = cordic_x_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1227  = v_chk_oo_margin;
-    if (\$1060 ) begin
-      \$1227  = arith_r_out;
+    if (\$179 ) begin
+      \$283  = cordic_y_out;
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$283  = h_nx;
+          end
+    endcase
     if (rst) begin
-      \$1227  = 16'h0000;
+      \$283  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1228  = v_chk_oo_fold;
-    if (\$1062 ) begin
-      \$1228  = arith_r_out;
+    \$284  = rf15;
+    if (\$182 ) begin
+      \$284  = arith_r_out;
     end
     if (rst) begin
-      \$1228  = 16'h0000;
+      \$284  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1229  = v_chk_no_abs;
-    if (\$1064 ) begin
-      \$1229  = arith_r_out;
+    \$285  = rf16;
+    if (\$185 ) begin
+      \$285  = arith_r_out;
     end
     if (rst) begin
-      \$1229  = 16'h0000;
+      \$285  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1230  = v_chk_no_margin;
-    if (\$1066 ) begin
-      \$1230  = arith_r_out;
+    \$286  = rf17;
+    if (\$188 ) begin
+      \$286  = arith_r_out;
     end
     if (rst) begin
-      \$1230  = 16'h0000;
+      \$286  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1231  = v_chk_no_fold;
-    if (\$1068 ) begin
-      \$1231  = arith_r_out;
+    \$287  = rf18;
+    if (\$191 ) begin
+      \$287  = arith_r_out;
     end
     if (rst) begin
-      \$1231  = 16'h0000;
+      \$287  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1232  = v_chk_ax_abs;
-    if (\$1070 ) begin
-      \$1232  = arith_r_out;
-    end
-    if (rst) begin
-      \$1232  = 16'h0000;
+    \$288  = rf19;
+    if (\$194 ) begin
+      \$288  = cordic_x_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1233  = v_chk_ax_margin;
-    if (\$1072 ) begin
-      \$1233  = arith_r_out;
+    if (\$197 ) begin
+      \$288  = cordic_z_out;
     end
     if (rst) begin
-      \$1233  = 16'h0000;
+      \$288  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1234  = v_chk_ax_fold;
-    if (\$1074 ) begin
-      \$1234  = arith_r_out;
+    \$289  = rf20;
+    if (\$200 ) begin
+      \$289  = cordic_x_out;
     end
     if (rst) begin
-      \$1234  = 16'h0000;
+      \$289  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1235  = v_chk_ay_abs;
-    if (\$1076 ) begin
-      \$1235  = arith_r_out;
+    \$290  = rf21;
+    if (\$203 ) begin
+      \$290  = cordic_y_out;
     end
     if (rst) begin
-      \$1235  = 16'h0000;
+      \$290  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1236  = v_chk_ay_margin;
-    if (\$1078 ) begin
-      \$1236  = arith_r_out;
+    \$291  = rf22;
+    if (\$206 ) begin
+      \$291  = cordic_x_out;
     end
     if (rst) begin
-      \$1236  = 16'h0000;
+      \$291  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1237  = v_chk_ay_fold;
-    if (\$1080 ) begin
-      \$1237  = arith_r_out;
+    \$292  = rf23;
+    if (\$209 ) begin
+      \$292  = arith_r_out;
     end
     if (rst) begin
-      \$1237  = 16'h0000;
+      \$292  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1238  = v_chk_az_abs;
-    if (\$1082 ) begin
-      \$1238  = arith_r_out;
+    \$293  = rf24;
+    if (\$212 ) begin
+      \$293  = arith_r_out;
     end
     if (rst) begin
-      \$1238  = 16'h0000;
+      \$293  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1239  = v_chk_az_margin;
-    if (\$1084 ) begin
-      \$1239  = arith_r_out;
+    \$294  = rf25;
+    if (\$215 ) begin
+      \$294  = arith_r_out;
     end
     if (rst) begin
-      \$1239  = 16'h0000;
+      \$294  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1240  = v_pose_margin;
-    if (\$1086 ) begin
-      \$1240  = arith_r_out;
+    \$295  = wp__addr;
+    if (cm_run) begin
+      \$295  = \$219 [7:0];
     end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$295  = 8'h20;
+          end
+    endcase
     if (rst) begin
-      \$1240  = 16'h0000;
+      \$295  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1241  = 1'h0;
+    \$296  = 1'h0;
     if (rst) begin
-      \$1241  = 1'h0;
+      \$296  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1242  = 1'h0;
+    \$297  = 1'h0;
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
-          if (\$1091 ) begin
-            \$1242  = 1'h1;
-          end else if (\$1098 ) begin
-            \$1242  = 1'h1;
+          if (\$224 ) begin
+            \$297  = 1'h1;
+          end else if (\$231 ) begin
+            \$297  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$1242  = 1'h0;
+      \$297  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1243  = busy;
+    \$298  = busy;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1243  = 1'h1;
+            \$298  = 1'h1;
           end
       2'h1:
-          if (\$1091 ) begin
-            \$1243  = 1'h0;
-          end else if (\$1098 ) begin
-            \$1243  = 1'h0;
+          if (\$224 ) begin
+            \$298  = 1'h0;
+          end else if (\$231 ) begin
+            \$298  = 1'h0;
           end
       2'h2:
-          \$1243  = 1'h0;
+          \$298  = 1'h0;
     endcase
     if (rst) begin
-      \$1243  = 1'h0;
+      \$298  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1244  = done;
+    \$299  = done;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1244  = 1'h0;
+            \$299  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1244  = 1'h1;
+            \$299  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$1244  = 1'h0;
+      \$299  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1245  = err;
+    \$300  = err;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1245  = 1'h0;
+            \$300  = 1'h0;
           end
       2'h1:
-          if (\$1091 ) begin
-            \$1245  = 1'h1;
-          end else if (\$1098 ) begin
-            \$1245  = 1'h1;
+          if (\$224 ) begin
+            \$300  = 1'h1;
+          end else if (\$231 ) begin
+            \$300  = 1'h1;
           end
       2'h2:
-          if (v_pose_margin[15]) begin
-            \$1245  = 1'h1;
+          if (rf0[15]) begin
+            \$300  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$1245  = 1'h0;
+      \$300  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1246  = err_code;
+    \$301  = err_code;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1246  = 16'h0000;
+            \$301  = 16'h0000;
           end
       2'h1:
-          if (\$1091 ) begin
-            \$1246  = 16'h0002;
-          end else if (\$1098 ) begin
-            \$1246  = { 6'h00, \$1115  };
+          if (\$224 ) begin
+            \$301  = 16'h0002;
+          end else if (\$231 ) begin
+            \$301  = { 6'h00, \$248  };
           end
       2'h2:
-          if (v_pose_margin[15]) begin
-            \$1246  = 16'h0003;
+          if (rf0[15]) begin
+            \$301  = 16'h0003;
           end
     endcase
     if (rst) begin
-      \$1246  = 16'h0000;
+      \$301  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1247  = cycles;
+    \$302  = cycles;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1247  = 16'h0001;
+            \$302  = 16'h0001;
           end
       2'h1:
-          \$1247  = \$1088 [15:0];
+          \$302  = \$221 [15:0];
       2'h2:
-          \$1247  = \$1116 [15:0];
+          \$302  = \$249 [15:0];
     endcase
     if (rst) begin
-      \$1247  = 16'h0000;
+      \$302  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1248  = cm_step;
+    \$303  = cm_step;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1248  = 8'h00;
+            \$303  = 8'h00;
           end
       2'h1:
-          \$1248  = \$1087 [7:0];
+          \$303  = \$220 [7:0];
     endcase
     if (rst) begin
-      \$1248  = 8'h00;
+      \$303  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1249  = flag_shoulder_singular;
+    \$304  = flag_shoulder_singular;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1249  = 1'h0;
+            \$304  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1249  = v_shoulder_margin[15];
+            \$304  = rf1[15];
           end
     endcase
     if (rst) begin
-      \$1249  = 1'h0;
+      \$304  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1250  = flag_wrist_singular;
+    \$305  = flag_wrist_singular;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1250  = 1'h0;
+            \$305  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1250  = v_wrist_margin[15];
+            \$305  = rf3[15];
           end
     endcase
     if (rst) begin
-      \$1250  = 1'h0;
+      \$305  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1251  = flag_unreachable;
+    \$306  = flag_unreachable;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1251  = 1'h0;
+            \$306  = 1'h0;
           end
       2'h1:
-          if (\$1091 ) begin
-          end else if (\$1098 ) begin
-            \$1251  = \$1104 ;
+          if (\$224 ) begin
+          end else if (\$231 ) begin
+            \$306  = \$237 ;
           end
     endcase
     if (rst) begin
-      \$1251  = 1'h0;
+      \$306  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1252  = flag_invalid;
+    \$307  = flag_invalid;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1252  = 1'h0;
+            \$307  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
-          if (v_pose_margin[15]) begin
-            \$1252  = 1'h1;
+          if (rf0[15]) begin
+            \$307  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$1252  = 1'h0;
+      \$307  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1253  = v_px;
+    \$308  = v_px;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1253  = h_px;
+            \$308  = h_px;
           end
     endcase
     if (rst) begin
-      \$1253  = 16'h0000;
+      \$308  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1254  = v_py;
+    \$309  = v_py;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1254  = h_py;
+            \$309  = h_py;
           end
     endcase
     if (rst) begin
-      \$1254  = 16'h0000;
+      \$309  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1255  = v_pz;
+    \$310  = v_pz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1255  = h_pz;
+            \$310  = h_pz;
           end
     endcase
     if (rst) begin
-      \$1255  = 16'h0000;
+      \$310  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1256  = v_nx;
+    \$311  = v_nx;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1256  = h_nx;
+            \$311  = h_nx;
           end
     endcase
     if (rst) begin
-      \$1256  = 16'h0000;
+      \$311  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1257  = v_ny;
+    \$312  = v_ny;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1257  = h_ny;
+            \$312  = h_ny;
           end
     endcase
     if (rst) begin
-      \$1257  = 16'h0000;
+      \$312  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1258  = v_nz;
+    \$313  = v_nz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1258  = h_nz;
+            \$313  = h_nz;
           end
     endcase
     if (rst) begin
-      \$1258  = 16'h0000;
+      \$313  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1259  = v_ox;
+    \$314  = rf12;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1259  = h_ox;
+            \$314  = h_nz;
           end
     endcase
     if (rst) begin
-      \$1259  = 16'h0000;
+      \$314  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1260  = v_oy;
+    \$315  = v_ox;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1260  = h_oy;
+            \$315  = h_ox;
           end
     endcase
     if (rst) begin
-      \$1260  = 16'h0000;
+      \$315  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1261  = v_oz;
+    \$316  = rf10;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1261  = h_oz;
+            \$316  = h_ox;
           end
     endcase
     if (rst) begin
-      \$1261  = 16'h0000;
+      \$316  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1262  = v_ax;
+    \$317  = v_oy;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1262  = h_ax;
+            \$317  = h_oy;
           end
     endcase
     if (rst) begin
-      \$1262  = 16'h0000;
+      \$317  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1263  = v_ay;
+    \$318  = v_oz;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1263  = h_ay;
+            \$318  = h_oz;
           end
     endcase
     if (rst) begin
-      \$1263  = 16'h0000;
+      \$318  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1264  = v_az;
+    \$319  = rf13;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1264  = h_az;
+            \$319  = h_oz;
           end
     endcase
     if (rst) begin
-      \$1264  = 16'h0000;
+      \$319  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1265  = v_cur1;
+    \$320  = v_ax;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1265  = h_cur1;
+            \$320  = h_ax;
           end
     endcase
     if (rst) begin
-      \$1265  = 16'h0000;
+      \$320  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1266  = v_cur2;
+    \$321  = v_ay;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1266  = h_cur2;
+            \$321  = h_ay;
           end
     endcase
     if (rst) begin
-      \$1266  = 16'h0000;
+      \$321  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1267  = v_cur3;
+    \$322  = v_az;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1267  = h_cur3;
+            \$322  = h_az;
           end
     endcase
     if (rst) begin
-      \$1267  = 16'h0000;
+      \$322  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1268  = v_cur4;
+    \$323  = rf11;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1268  = h_cur4;
+            \$323  = h_az;
           end
     endcase
     if (rst) begin
-      \$1268  = 16'h0000;
+      \$323  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1269  = v_cur5;
+    \$324  = v_cur1;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1269  = h_cur5;
+            \$324  = h_cur1;
           end
     endcase
     if (rst) begin
-      \$1269  = 16'h0000;
+      \$324  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1270  = v_cur6;
+    \$325  = rf7;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1270  = h_cur6;
+            \$325  = h_cur1;
           end
     endcase
     if (rst) begin
-      \$1270  = 16'h0000;
+      \$325  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1271  = cm_state;
+    \$326  = v_cur2;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$1271  = 2'h1;
+            \$326  = h_cur2;
+          end
+    endcase
+    if (rst) begin
+      \$326  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$327  = v_cur3;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$327  = h_cur3;
+          end
+    endcase
+    if (rst) begin
+      \$327  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$328  = v_cur4;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$328  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$328  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$329  = rf14;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$329  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$329  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$330  = v_cur5;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$330  = h_cur5;
+          end
+    endcase
+    if (rst) begin
+      \$330  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$331  = v_cur6;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$331  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$331  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$332  = cm_state;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$332  = 2'h1;
           end
       2'h1:
-          if (\$1091 ) begin
-            \$1271  = 2'h0;
-          end else if (\$1098 ) begin
-            \$1271  = 2'h0;
-          end else if (\$1099 ) begin
-            \$1271  = 2'h2;
+          if (\$224 ) begin
+            \$332  = 2'h0;
+          end else if (\$231 ) begin
+            \$332  = 2'h0;
+          end else if (\$232 ) begin
+            \$332  = 2'h2;
           end
       2'h2:
-          \$1271  = 2'h0;
+          \$332  = 2'h0;
     endcase
     if (rst) begin
-      \$1271  = 2'h0;
+      \$332  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1272  = joint_q1;
+    \$333  = joint_q1;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5496,18 +3816,18 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1272  = v_theta1;
+            \$333  = rf2;
           end
     endcase
     if (rst) begin
-      \$1272  = 16'h0000;
+      \$333  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1273  = joint_q2;
+    \$334  = joint_q2;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5515,18 +3835,18 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1273  = v_theta2;
+            \$334  = rf5;
           end
     endcase
     if (rst) begin
-      \$1273  = 16'h0000;
+      \$334  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1274  = joint_q3;
+    \$335  = joint_q3;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5534,18 +3854,18 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1274  = v_theta3;
+            \$335  = rf19;
           end
     endcase
     if (rst) begin
-      \$1274  = 16'h0000;
+      \$335  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1275  = joint_q4;
+    \$336  = joint_q4;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5553,18 +3873,18 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1275  = v_theta4;
+            \$336  = rf4;
           end
     endcase
     if (rst) begin
-      \$1275  = 16'h0000;
+      \$336  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1276  = joint_q5;
+    \$337  = joint_q5;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5572,18 +3892,18 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1276  = v_theta5;
+            \$337  = rf6;
           end
     endcase
     if (rst) begin
-      \$1276  = 16'h0000;
+      \$337  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1277  = joint_q6;
+    \$338  = joint_q6;
     casez (cm_state)
       2'h0:
           /* empty */;
@@ -5591,32 +3911,32 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
           /* empty */;
       2'h2:
           (* full_case = 1 *)
-          if (v_pose_margin[15]) begin
+          if (rf0[15]) begin
           end else begin
-            \$1277  = v_theta6;
+            \$338  = rf15;
           end
     endcase
     if (rst) begin
-      \$1277  = 16'h0000;
+      \$338  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1278  = \$1118 ;
+    \$339  = \$251 ;
     if (rst) begin
-      \$1278  = 1'h0;
+      \$339  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1279  = fault;
+    \$340  = fault;
     if (bus_first) begin
-      \$1279  = 1'h0;
+      \$340  = 1'h0;
     end
-    if (\$1119 ) begin
-      \$1279  = 1'h1;
+    if (\$252 ) begin
+      \$340  = 1'h1;
     end
-    if (\$1122 ) begin
+    if (\$255 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -5685,28 +4005,6 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
             /* empty */;
         9'h035:
             /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
         9'h100:
             /* empty */;
         9'h101:
@@ -5771,221 +4069,35 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
             /* empty */;
         9'h11f:
             /* empty */;
-        9'h120:
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
             /* empty */;
-        9'h121:
+        9'h040:
             /* empty */;
-        9'h122:
+        9'h041:
             /* empty */;
-        9'h123:
+        9'h042:
             /* empty */;
-        9'h124:
+        9'h043:
             /* empty */;
-        9'h125:
+        9'h044:
             /* empty */;
-        9'h126:
+        9'h045:
             /* empty */;
-        9'h127:
+        9'h046:
             /* empty */;
-        9'h128:
+        9'h047:
             /* empty */;
-        9'h129:
+        9'h048:
             /* empty */;
-        9'h12a:
+        9'h049:
             /* empty */;
-        9'h12b:
-            /* empty */;
-        9'h12c:
-            /* empty */;
-        9'h12d:
-            /* empty */;
-        9'h12e:
-            /* empty */;
-        9'h12f:
-            /* empty */;
-        9'h130:
-            /* empty */;
-        9'h131:
-            /* empty */;
-        9'h132:
-            /* empty */;
-        9'h133:
-            /* empty */;
-        9'h134:
-            /* empty */;
-        9'h135:
-            /* empty */;
-        9'h136:
-            /* empty */;
-        9'h137:
-            /* empty */;
-        9'h138:
-            /* empty */;
-        9'h139:
-            /* empty */;
-        9'h13a:
-            /* empty */;
-        9'h13b:
-            /* empty */;
-        9'h13c:
-            /* empty */;
-        9'h13d:
-            /* empty */;
-        9'h13e:
-            /* empty */;
-        9'h13f:
-            /* empty */;
-        9'h140:
-            /* empty */;
-        9'h141:
-            /* empty */;
-        9'h142:
-            /* empty */;
-        9'h143:
-            /* empty */;
-        9'h144:
-            /* empty */;
-        9'h145:
-            /* empty */;
-        9'h146:
-            /* empty */;
-        9'h147:
-            /* empty */;
-        9'h148:
-            /* empty */;
-        9'h149:
-            /* empty */;
-        9'h14a:
-            /* empty */;
-        9'h14b:
-            /* empty */;
-        9'h14c:
-            /* empty */;
-        9'h14d:
-            /* empty */;
-        9'h14e:
-            /* empty */;
-        9'h14f:
-            /* empty */;
-        9'h150:
-            /* empty */;
-        9'h151:
-            /* empty */;
-        9'h152:
-            /* empty */;
-        9'h153:
-            /* empty */;
-        9'h154:
-            /* empty */;
-        9'h155:
-            /* empty */;
-        9'h156:
-            /* empty */;
-        9'h157:
-            /* empty */;
-        9'h158:
-            /* empty */;
-        9'h159:
-            /* empty */;
-        9'h15a:
-            /* empty */;
-        9'h15b:
-            /* empty */;
-        9'h15c:
-            /* empty */;
-        9'h15d:
-            /* empty */;
-        9'h15e:
-            /* empty */;
-        9'h15f:
-            /* empty */;
-        9'h160:
-            /* empty */;
-        9'h161:
-            /* empty */;
-        9'h162:
-            /* empty */;
-        9'h163:
-            /* empty */;
-        9'h164:
-            /* empty */;
-        9'h165:
-            /* empty */;
-        9'h166:
-            /* empty */;
-        9'h167:
-            /* empty */;
-        9'h168:
-            /* empty */;
-        9'h169:
-            /* empty */;
-        9'h16a:
-            /* empty */;
-        9'h16b:
-            /* empty */;
-        9'h16c:
-            /* empty */;
-        9'h16d:
-            /* empty */;
-        9'h16e:
-            /* empty */;
-        9'h16f:
-            /* empty */;
-        9'h170:
-            /* empty */;
-        9'h171:
-            /* empty */;
-        9'h172:
-            /* empty */;
-        9'h173:
-            /* empty */;
-        9'h174:
-            /* empty */;
-        9'h175:
-            /* empty */;
-        9'h176:
-            /* empty */;
-        9'h177:
-            /* empty */;
-        9'h178:
-            /* empty */;
-        9'h179:
-            /* empty */;
-        9'h17a:
-            /* empty */;
-        9'h17b:
-            /* empty */;
-        9'h17c:
-            /* empty */;
-        9'h17d:
-            /* empty */;
-        9'h17e:
-            /* empty */;
-        9'h17f:
-            /* empty */;
-        9'h180:
-            /* empty */;
-        9'h181:
-            /* empty */;
-        9'h182:
-            /* empty */;
-        9'h183:
-            /* empty */;
-        9'h184:
-            /* empty */;
-        9'h185:
-            /* empty */;
-        9'h186:
-            /* empty */;
-        9'h187:
-            /* empty */;
-        9'h188:
+        9'h04a:
             /* empty */;
         default:
-            \$1279  = 1'h1;
+            \$340  = 1'h1;
       endcase
     end
-    if (\$1127 ) begin
+    if (\$260 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -6031,402 +4143,363 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h004:
             /* empty */;
         default:
-            \$1279  = 1'h1;
+            \$340  = 1'h1;
       endcase
     end
-    if (\$1129 ) begin
-      \$1279  = 1'h1;
+    if (\$262 ) begin
+      \$340  = 1'h1;
     end
     if (rst) begin
-      \$1279  = 1'h0;
+      \$340  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1280  = gdb_r;
-    if (\$1119 ) begin
-      \$1280  = 16'h0000;
+    \$341  = gdb_reg;
+    if (\$252 ) begin
+      \$341  = 16'h0000;
     end
-    if (\$1122 ) begin
+    if (\$255 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
-            \$1280  = 16'h1c0d;
+            \$341  = 16'h1c0d;
         9'h001:
-            \$1280  = 16'h0001;
+            \$341  = 16'h0001;
         9'h002:
-            \$1280  = 16'h100c;
+            \$341  = 16'h100c;
         9'h003:
-            \$1280  = 16'hf3ad;
+            \$341  = 16'hf3ad;
         9'h005:
-            \$1280  = status;
+            \$341  = status;
         9'h006:
-            \$1280  = err_code;
+            \$341  = err_code;
         9'h007:
-            \$1280  = cycles;
+            \$341  = cycles;
         9'h008:
-            \$1280  = { 14'h0000, irq_enable };
+            \$341  = { 14'h0000, irq_enable };
         9'h009:
-            \$1280  = { 14'h0000, irq_pending };
+            \$341  = { 14'h0000, irq_pending };
         9'h010:
-            \$1280  = h_px;
+            \$341  = h_px;
         9'h011:
-            \$1280  = h_py;
+            \$341  = h_py;
         9'h012:
-            \$1280  = h_pz;
+            \$341  = h_pz;
         9'h013:
-            \$1280  = h_nx;
+            \$341  = h_nx;
         9'h014:
-            \$1280  = h_ny;
+            \$341  = h_ny;
         9'h015:
-            \$1280  = h_nz;
+            \$341  = h_nz;
         9'h016:
-            \$1280  = h_ox;
+            \$341  = h_ox;
         9'h017:
-            \$1280  = h_oy;
+            \$341  = h_oy;
         9'h018:
-            \$1280  = h_oz;
+            \$341  = h_oz;
         9'h019:
-            \$1280  = h_ax;
+            \$341  = h_ax;
         9'h01a:
-            \$1280  = h_ay;
+            \$341  = h_ay;
         9'h01b:
-            \$1280  = h_az;
+            \$341  = h_az;
         9'h01c:
-            \$1280  = h_cur1;
+            \$341  = h_cur1;
         9'h01d:
-            \$1280  = h_cur2;
+            \$341  = h_cur2;
         9'h01e:
-            \$1280  = h_cur3;
+            \$341  = h_cur3;
         9'h01f:
-            \$1280  = h_cur4;
+            \$341  = h_cur4;
         9'h020:
-            \$1280  = h_cur5;
+            \$341  = h_cur5;
         9'h021:
-            \$1280  = h_cur6;
+            \$341  = h_cur6;
         9'h030:
-            \$1280  = joint_q1;
+            \$341  = joint_q1;
         9'h031:
-            \$1280  = joint_q2;
+            \$341  = joint_q2;
         9'h032:
-            \$1280  = joint_q3;
+            \$341  = joint_q3;
         9'h033:
-            \$1280  = joint_q4;
+            \$341  = joint_q4;
         9'h034:
-            \$1280  = joint_q5;
+            \$341  = joint_q5;
         9'h035:
-            \$1280  = joint_q6;
-        9'h040:
-            \$1280  = v_pwx;
-        9'h041:
-            \$1280  = v_pwy;
-        9'h042:
-            \$1280  = v_pwz;
-        9'h043:
-            \$1280  = v_H1;
-        9'h044:
-            \$1280  = v_H2;
-        9'h045:
-            \$1280  = v_H3;
-        9'h046:
-            \$1280  = v_H4;
-        9'h047:
-            \$1280  = v_H5;
-        9'h048:
-            \$1280  = v_H6;
-        9'h049:
-            \$1280  = v_H7;
-        9'h04a:
-            \$1280  = v_H8;
+            \$341  = joint_q6;
         9'h100:
-            \$1280  = v_px;
+            \$341  = v_px;
         9'h101:
-            \$1280  = v_py;
+            \$341  = v_py;
         9'h102:
-            \$1280  = v_pz;
+            \$341  = v_pz;
         9'h103:
-            \$1280  = v_nx;
+            \$341  = v_nx;
         9'h104:
-            \$1280  = v_ny;
+            \$341  = v_ny;
         9'h105:
-            \$1280  = v_nz;
+            \$341  = v_nz;
         9'h106:
-            \$1280  = v_ox;
+            \$341  = v_ox;
         9'h107:
-            \$1280  = v_oy;
+            \$341  = v_oy;
         9'h108:
-            \$1280  = v_oz;
+            \$341  = v_oz;
         9'h109:
-            \$1280  = v_ax;
+            \$341  = v_ax;
         9'h10a:
-            \$1280  = v_ay;
+            \$341  = v_ay;
         9'h10b:
-            \$1280  = v_az;
+            \$341  = v_az;
         9'h10c:
-            \$1280  = v_cur1;
+            \$341  = v_cur1;
         9'h10d:
-            \$1280  = v_cur2;
+            \$341  = v_cur2;
         9'h10e:
-            \$1280  = v_cur3;
+            \$341  = v_cur3;
         9'h10f:
-            \$1280  = v_cur4;
+            \$341  = v_cur4;
         9'h110:
-            \$1280  = v_cur5;
+            \$341  = v_cur5;
         9'h111:
-            \$1280  = v_cur6;
+            \$341  = v_cur6;
         9'h112:
-            \$1280  = 16'h0000;
+            \$341  = 16'h0000;
         9'h113:
-            \$1280  = 16'h1000;
+            \$341  = 16'h1000;
         9'h114:
-            \$1280  = 16'hf000;
+            \$341  = 16'hf000;
         9'h115:
-            \$1280  = 16'h0733;
+            \$341  = 16'h0733;
         9'h116:
-            \$1280  = 16'hfd1f;
+            \$341  = 16'hfd1f;
         9'h117:
-            \$1280  = 16'he30a;
+            \$341  = 16'he30a;
         9'h118:
-            \$1280  = 16'h1ccd;
+            \$341  = 16'h1ccd;
         9'h119:
-            \$1280  = 16'h1000;
+            \$341  = 16'h1000;
         9'h11a:
-            \$1280  = 16'h0800;
+            \$341  = 16'h0800;
         9'h11b:
-            \$1280  = 16'hf800;
+            \$341  = 16'hf800;
         9'h11c:
-            \$1280  = 16'h3244;
+            \$341  = 16'h3244;
         9'h11d:
-            \$1280  = 16'h0004;
+            \$341  = 16'h0004;
         9'h11e:
-            \$1280  = 16'h0004;
+            \$341  = 16'h0004;
         9'h11f:
-            \$1280  = 16'h0004;
-        9'h120:
-            \$1280  = v_c_cur1;
-        9'h121:
-            \$1280  = v_s_cur1;
-        9'h122:
-            \$1280  = v_c_cur3;
-        9'h123:
-            \$1280  = v_s_cur4;
-        9'h124:
-            \$1280  = v_mc_cur4;
-        9'h125:
-            \$1280  = v_mny;
-        9'h126:
-            \$1280  = v_moy;
-        9'h127:
-            \$1280  = v_may;
-        9'h128:
-            \$1280  = v_pwx;
-        9'h129:
-            \$1280  = v_pwy;
-        9'h12a:
-            \$1280  = v_pwz;
-        9'h12b:
-            \$1280  = v_l1_minus_pwz;
-        9'h12c:
-            \$1280  = v_pwy_s_cur1;
-        9'h12d:
-            \$1280  = v_u_shoulder;
-        9'h12e:
-            \$1280  = v_rho;
-        9'h12f:
-            \$1280  = v_phi1;
-        9'h130:
-            \$1280  = v_phi1_flip;
-        9'h131:
-            \$1280  = v_theta1_reg;
-        9'h132:
-            \$1280  = v_shoulder_margin;
-        9'h133:
-            \$1280  = v_theta1;
-        9'h134:
-            \$1280  = v_H4;
-        9'h135:
-            \$1280  = v_H1_y;
-        9'h136:
-            \$1280  = v_H1_xy;
-        9'h137:
-            \$1280  = v_H1;
-        9'h138:
-            \$1280  = v_C3_mag;
-        9'h139:
-            \$1280  = v_C3;
-        9'h13a:
-            \$1280  = v_theta3;
-        9'h13b:
-            \$1280  = v_H2;
-        9'h13c:
-            \$1280  = v_H3;
-        9'h13d:
-            \$1280  = v_minus_H3;
-        9'h13e:
-            \$1280  = v_minus_H3_H4;
-        9'h13f:
-            \$1280  = v_H5;
-        9'h140:
-            \$1280  = v_H3_g;
-        9'h141:
-            \$1280  = v_H6;
-        9'h142:
-            \$1280  = v_minus_H5;
-        9'h143:
-            \$1280  = v_minus_H6;
-        9'h144:
-            \$1280  = v_theta2;
-        9'h145:
-            \$1280  = v_psi;
-        9'h146:
-            \$1280  = v_H7;
-        9'h147:
-            \$1280  = v_nb_z;
-        9'h148:
-            \$1280  = v_o1x;
-        9'h149:
-            \$1280  = v_ob_z;
-        9'h14a:
-            \$1280  = v_a1x;
-        9'h14b:
-            \$1280  = v_ab_z;
-        9'h14c:
-            \$1280  = v_H8;
-        9'h14d:
-            \$1280  = v_nb_y;
-        9'h14e:
-            \$1280  = v_ob_x;
-        9'h14f:
-            \$1280  = v_ob_y;
-        9'h150:
-            \$1280  = v_ab_x;
-        9'h151:
-            \$1280  = v_ab_y;
-        9'h152:
-            \$1280  = v_abx_mc_cur4;
-        9'h153:
-            \$1280  = v_u_wrist;
-        9'h154:
-            \$1280  = v_minus_ab_x;
-        9'h155:
-            \$1280  = v_s5_mag;
-        9'h156:
-            \$1280  = v_phi4;
-        9'h157:
-            \$1280  = v_phi4_flip;
-        9'h158:
-            \$1280  = v_theta4_reg;
-        9'h159:
-            \$1280  = v_S5;
-        9'h15a:
-            \$1280  = v_theta5;
-        9'h15b:
-            \$1280  = v_wrist_n;
-        9'h15c:
-            \$1280  = v_minus_ob_y;
-        9'h15d:
-            \$1280  = v_wrist_o;
-        9'h15e:
-            \$1280  = v_theta6_vec;
-        9'h15f:
-            \$1280  = v_wrist_margin;
-        9'h160:
-            \$1280  = v_theta4;
-        9'h161:
-            \$1280  = v_sing_n;
-        9'h162:
-            \$1280  = v_minus_ob_x;
-        9'h163:
-            \$1280  = v_wrist_sum;
-        9'h164:
-            \$1280  = v_wrist_rest;
-        9'h165:
-            \$1280  = v_theta6_sing;
-        9'h166:
-            \$1280  = v_theta6;
-        9'h167:
-            \$1280  = v_mnx;
-        9'h168:
-            \$1280  = v_mnz;
-        9'h169:
-            \$1280  = v_chk_nn_z;
-        9'h16a:
-            \$1280  = v_chk_nn_yz;
-        9'h16b:
-            \$1280  = v_chk_nn;
-        9'h16c:
-            \$1280  = v_chk_oo_z;
-        9'h16d:
-            \$1280  = v_chk_oo_yz;
-        9'h16e:
-            \$1280  = v_chk_oo;
-        9'h16f:
-            \$1280  = v_chk_no_z;
-        9'h170:
-            \$1280  = v_chk_no_yz;
-        9'h171:
-            \$1280  = v_chk_no;
-        9'h172:
-            \$1280  = v_chk_ax_1;
-        9'h173:
-            \$1280  = v_chk_ax;
-        9'h174:
-            \$1280  = v_chk_ay_1;
-        9'h175:
-            \$1280  = v_chk_ay;
-        9'h176:
-            \$1280  = v_chk_az_1;
-        9'h177:
-            \$1280  = v_chk_az;
-        9'h178:
-            \$1280  = v_chk_nn_abs;
-        9'h179:
-            \$1280  = v_chk_nn_margin;
-        9'h17a:
-            \$1280  = v_chk_oo_abs;
-        9'h17b:
-            \$1280  = v_chk_oo_margin;
-        9'h17c:
-            \$1280  = v_chk_oo_fold;
-        9'h17d:
-            \$1280  = v_chk_no_abs;
-        9'h17e:
-            \$1280  = v_chk_no_margin;
-        9'h17f:
-            \$1280  = v_chk_no_fold;
-        9'h180:
-            \$1280  = v_chk_ax_abs;
-        9'h181:
-            \$1280  = v_chk_ax_margin;
-        9'h182:
-            \$1280  = v_chk_ax_fold;
-        9'h183:
-            \$1280  = v_chk_ay_abs;
-        9'h184:
-            \$1280  = v_chk_ay_margin;
-        9'h185:
-            \$1280  = v_chk_ay_fold;
-        9'h186:
-            \$1280  = v_chk_az_abs;
-        9'h187:
-            \$1280  = v_chk_az_margin;
-        9'h188:
-            \$1280  = v_pose_margin;
+            \$341  = 16'h0004;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            /* empty */;
+        9'h040:
+            /* empty */;
+        9'h041:
+            /* empty */;
+        9'h042:
+            /* empty */;
+        9'h043:
+            /* empty */;
+        9'h044:
+            /* empty */;
+        9'h045:
+            /* empty */;
+        9'h046:
+            /* empty */;
+        9'h047:
+            /* empty */;
+        9'h048:
+            /* empty */;
+        9'h049:
+            /* empty */;
+        9'h04a:
+            /* empty */;
         default:
-            \$1280  = 16'h0000;
+            \$341  = 16'h0000;
       endcase
     end
     if (rst) begin
-      \$1280  = 16'h0000;
+      \$341  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1281  = bus_err;
-    if (\$1119 ) begin
-      \$1281  = 1'h1;
+    \$342  = gdb_from_trace;
+    if (\$252 ) begin
+      \$342  = 1'h0;
     end
-    if (\$1122 ) begin
+    if (\$255 ) begin
+      \$342  = 1'h0;
+      casez (gab)
+        9'h000:
+            /* empty */;
+        9'h001:
+            /* empty */;
+        9'h002:
+            /* empty */;
+        9'h003:
+            /* empty */;
+        9'h005:
+            /* empty */;
+        9'h006:
+            /* empty */;
+        9'h007:
+            /* empty */;
+        9'h008:
+            /* empty */;
+        9'h009:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            /* empty */;
+        9'h013:
+            /* empty */;
+        9'h014:
+            /* empty */;
+        9'h015:
+            /* empty */;
+        9'h016:
+            /* empty */;
+        9'h017:
+            /* empty */;
+        9'h018:
+            /* empty */;
+        9'h019:
+            /* empty */;
+        9'h01a:
+            /* empty */;
+        9'h01b:
+            /* empty */;
+        9'h01c:
+            /* empty */;
+        9'h01d:
+            /* empty */;
+        9'h01e:
+            /* empty */;
+        9'h01f:
+            /* empty */;
+        9'h020:
+            /* empty */;
+        9'h021:
+            /* empty */;
+        9'h030:
+            /* empty */;
+        9'h031:
+            /* empty */;
+        9'h032:
+            /* empty */;
+        9'h033:
+            /* empty */;
+        9'h034:
+            /* empty */;
+        9'h035:
+            /* empty */;
+        9'h100:
+            /* empty */;
+        9'h101:
+            /* empty */;
+        9'h102:
+            /* empty */;
+        9'h103:
+            /* empty */;
+        9'h104:
+            /* empty */;
+        9'h105:
+            /* empty */;
+        9'h106:
+            /* empty */;
+        9'h107:
+            /* empty */;
+        9'h108:
+            /* empty */;
+        9'h109:
+            /* empty */;
+        9'h10a:
+            /* empty */;
+        9'h10b:
+            /* empty */;
+        9'h10c:
+            /* empty */;
+        9'h10d:
+            /* empty */;
+        9'h10e:
+            /* empty */;
+        9'h10f:
+            /* empty */;
+        9'h110:
+            /* empty */;
+        9'h111:
+            /* empty */;
+        9'h112:
+            /* empty */;
+        9'h113:
+            /* empty */;
+        9'h114:
+            /* empty */;
+        9'h115:
+            /* empty */;
+        9'h116:
+            /* empty */;
+        9'h117:
+            /* empty */;
+        9'h118:
+            /* empty */;
+        9'h119:
+            /* empty */;
+        9'h11a:
+            /* empty */;
+        9'h11b:
+            /* empty */;
+        9'h11c:
+            /* empty */;
+        9'h11d:
+            /* empty */;
+        9'h11e:
+            /* empty */;
+        9'h11f:
+            /* empty */;
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            \$342  = 1'h1;
+        9'h040:
+            \$342  = 1'h1;
+        9'h041:
+            \$342  = 1'h1;
+        9'h042:
+            \$342  = 1'h1;
+        9'h043:
+            \$342  = 1'h1;
+        9'h044:
+            \$342  = 1'h1;
+        9'h045:
+            \$342  = 1'h1;
+        9'h046:
+            \$342  = 1'h1;
+        9'h047:
+            \$342  = 1'h1;
+        9'h048:
+            \$342  = 1'h1;
+        9'h049:
+            \$342  = 1'h1;
+        9'h04a:
+            \$342  = 1'h1;
+      endcase
+    end
+    if (rst) begin
+      \$342  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$343  = bus_err;
+    if (\$252 ) begin
+      \$343  = 1'h1;
+    end
+    if (\$255 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -6495,28 +4568,6 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
             /* empty */;
         9'h035:
             /* empty */;
-        9'h040:
-            /* empty */;
-        9'h041:
-            /* empty */;
-        9'h042:
-            /* empty */;
-        9'h043:
-            /* empty */;
-        9'h044:
-            /* empty */;
-        9'h045:
-            /* empty */;
-        9'h046:
-            /* empty */;
-        9'h047:
-            /* empty */;
-        9'h048:
-            /* empty */;
-        9'h049:
-            /* empty */;
-        9'h04a:
-            /* empty */;
         9'h100:
             /* empty */;
         9'h101:
@@ -6581,221 +4632,35 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
             /* empty */;
         9'h11f:
             /* empty */;
-        9'h120:
+        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
             /* empty */;
-        9'h121:
+        9'h040:
             /* empty */;
-        9'h122:
+        9'h041:
             /* empty */;
-        9'h123:
+        9'h042:
             /* empty */;
-        9'h124:
+        9'h043:
             /* empty */;
-        9'h125:
+        9'h044:
             /* empty */;
-        9'h126:
+        9'h045:
             /* empty */;
-        9'h127:
+        9'h046:
             /* empty */;
-        9'h128:
+        9'h047:
             /* empty */;
-        9'h129:
+        9'h048:
             /* empty */;
-        9'h12a:
+        9'h049:
             /* empty */;
-        9'h12b:
-            /* empty */;
-        9'h12c:
-            /* empty */;
-        9'h12d:
-            /* empty */;
-        9'h12e:
-            /* empty */;
-        9'h12f:
-            /* empty */;
-        9'h130:
-            /* empty */;
-        9'h131:
-            /* empty */;
-        9'h132:
-            /* empty */;
-        9'h133:
-            /* empty */;
-        9'h134:
-            /* empty */;
-        9'h135:
-            /* empty */;
-        9'h136:
-            /* empty */;
-        9'h137:
-            /* empty */;
-        9'h138:
-            /* empty */;
-        9'h139:
-            /* empty */;
-        9'h13a:
-            /* empty */;
-        9'h13b:
-            /* empty */;
-        9'h13c:
-            /* empty */;
-        9'h13d:
-            /* empty */;
-        9'h13e:
-            /* empty */;
-        9'h13f:
-            /* empty */;
-        9'h140:
-            /* empty */;
-        9'h141:
-            /* empty */;
-        9'h142:
-            /* empty */;
-        9'h143:
-            /* empty */;
-        9'h144:
-            /* empty */;
-        9'h145:
-            /* empty */;
-        9'h146:
-            /* empty */;
-        9'h147:
-            /* empty */;
-        9'h148:
-            /* empty */;
-        9'h149:
-            /* empty */;
-        9'h14a:
-            /* empty */;
-        9'h14b:
-            /* empty */;
-        9'h14c:
-            /* empty */;
-        9'h14d:
-            /* empty */;
-        9'h14e:
-            /* empty */;
-        9'h14f:
-            /* empty */;
-        9'h150:
-            /* empty */;
-        9'h151:
-            /* empty */;
-        9'h152:
-            /* empty */;
-        9'h153:
-            /* empty */;
-        9'h154:
-            /* empty */;
-        9'h155:
-            /* empty */;
-        9'h156:
-            /* empty */;
-        9'h157:
-            /* empty */;
-        9'h158:
-            /* empty */;
-        9'h159:
-            /* empty */;
-        9'h15a:
-            /* empty */;
-        9'h15b:
-            /* empty */;
-        9'h15c:
-            /* empty */;
-        9'h15d:
-            /* empty */;
-        9'h15e:
-            /* empty */;
-        9'h15f:
-            /* empty */;
-        9'h160:
-            /* empty */;
-        9'h161:
-            /* empty */;
-        9'h162:
-            /* empty */;
-        9'h163:
-            /* empty */;
-        9'h164:
-            /* empty */;
-        9'h165:
-            /* empty */;
-        9'h166:
-            /* empty */;
-        9'h167:
-            /* empty */;
-        9'h168:
-            /* empty */;
-        9'h169:
-            /* empty */;
-        9'h16a:
-            /* empty */;
-        9'h16b:
-            /* empty */;
-        9'h16c:
-            /* empty */;
-        9'h16d:
-            /* empty */;
-        9'h16e:
-            /* empty */;
-        9'h16f:
-            /* empty */;
-        9'h170:
-            /* empty */;
-        9'h171:
-            /* empty */;
-        9'h172:
-            /* empty */;
-        9'h173:
-            /* empty */;
-        9'h174:
-            /* empty */;
-        9'h175:
-            /* empty */;
-        9'h176:
-            /* empty */;
-        9'h177:
-            /* empty */;
-        9'h178:
-            /* empty */;
-        9'h179:
-            /* empty */;
-        9'h17a:
-            /* empty */;
-        9'h17b:
-            /* empty */;
-        9'h17c:
-            /* empty */;
-        9'h17d:
-            /* empty */;
-        9'h17e:
-            /* empty */;
-        9'h17f:
-            /* empty */;
-        9'h180:
-            /* empty */;
-        9'h181:
-            /* empty */;
-        9'h182:
-            /* empty */;
-        9'h183:
-            /* empty */;
-        9'h184:
-            /* empty */;
-        9'h185:
-            /* empty */;
-        9'h186:
-            /* empty */;
-        9'h187:
-            /* empty */;
-        9'h188:
+        9'h04a:
             /* empty */;
         default:
-            \$1281  = 1'h1;
+            \$343  = 1'h1;
       endcase
     end
-    if (\$1127 ) begin
+    if (\$260 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -6840,68 +4705,68 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
             /* empty */;
         9'h004:
             if (gdb_w[1]) begin
-              \$1281  = 1'h0;
+              \$343  = 1'h0;
             end
         default:
-            \$1281  = 1'h1;
+            \$343  = 1'h1;
       endcase
     end
-    if (\$1128 ) begin
-      \$1281  = 1'h1;
+    if (\$261 ) begin
+      \$343  = 1'h1;
     end
     if (rst) begin
-      \$1281  = 1'h0;
+      \$343  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1282  = irq_enable;
-    if (\$1127 ) begin
+    \$344  = irq_enable;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
-            \$1282  = gdb_w[1:0];
+            \$344  = gdb_w[1:0];
       endcase
     end
     if (rst) begin
-      \$1282  = 2'h0;
+      \$344  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1283  = h_px;
-    if (\$1127 ) begin
+    \$345  = h_px;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
-            \$1283  = gdb_w;
+            \$345  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1283  = 16'h0000;
+      \$345  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1284  = h_py;
-    if (\$1127 ) begin
+    \$346  = h_py;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
             /* empty */;
         9'h011:
-            \$1284  = gdb_w;
+            \$346  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1284  = 16'h0000;
+      \$346  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1285  = h_pz;
-    if (\$1127 ) begin
+    \$347  = h_pz;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6910,17 +4775,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h011:
             /* empty */;
         9'h012:
-            \$1285  = gdb_w;
+            \$347  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1285  = 16'h0000;
+      \$347  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1286  = h_nx;
-    if (\$1127 ) begin
+    \$348  = h_nx;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6931,17 +4796,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h012:
             /* empty */;
         9'h013:
-            \$1286  = gdb_w;
+            \$348  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1286  = 16'h0000;
+      \$348  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1287  = h_ny;
-    if (\$1127 ) begin
+    \$349  = h_ny;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6954,17 +4819,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h013:
             /* empty */;
         9'h014:
-            \$1287  = gdb_w;
+            \$349  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1287  = 16'h0000;
+      \$349  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1288  = h_nz;
-    if (\$1127 ) begin
+    \$350  = h_nz;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6979,17 +4844,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h014:
             /* empty */;
         9'h015:
-            \$1288  = gdb_w;
+            \$350  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1288  = 16'h0000;
+      \$350  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1289  = h_ox;
-    if (\$1127 ) begin
+    \$351  = h_ox;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7006,17 +4871,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h015:
             /* empty */;
         9'h016:
-            \$1289  = gdb_w;
+            \$351  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1289  = 16'h0000;
+      \$351  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1290  = h_oy;
-    if (\$1127 ) begin
+    \$352  = h_oy;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7035,17 +4900,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h016:
             /* empty */;
         9'h017:
-            \$1290  = gdb_w;
+            \$352  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1290  = 16'h0000;
+      \$352  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1291  = h_oz;
-    if (\$1127 ) begin
+    \$353  = h_oz;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7066,17 +4931,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h017:
             /* empty */;
         9'h018:
-            \$1291  = gdb_w;
+            \$353  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1291  = 16'h0000;
+      \$353  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1292  = h_ax;
-    if (\$1127 ) begin
+    \$354  = h_ax;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7099,17 +4964,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h018:
             /* empty */;
         9'h019:
-            \$1292  = gdb_w;
+            \$354  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1292  = 16'h0000;
+      \$354  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1293  = h_ay;
-    if (\$1127 ) begin
+    \$355  = h_ay;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7134,17 +4999,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h019:
             /* empty */;
         9'h01a:
-            \$1293  = gdb_w;
+            \$355  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1293  = 16'h0000;
+      \$355  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1294  = h_az;
-    if (\$1127 ) begin
+    \$356  = h_az;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7171,17 +5036,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h01a:
             /* empty */;
         9'h01b:
-            \$1294  = gdb_w;
+            \$356  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1294  = 16'h0000;
+      \$356  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1295  = h_cur1;
-    if (\$1127 ) begin
+    \$357  = h_cur1;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7210,17 +5075,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h01b:
             /* empty */;
         9'h01c:
-            \$1295  = gdb_w;
+            \$357  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1295  = 16'h0000;
+      \$357  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1296  = h_cur2;
-    if (\$1127 ) begin
+    \$358  = h_cur2;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7251,17 +5116,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h01c:
             /* empty */;
         9'h01d:
-            \$1296  = gdb_w;
+            \$358  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1296  = 16'h0000;
+      \$358  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1297  = h_cur3;
-    if (\$1127 ) begin
+    \$359  = h_cur3;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7294,17 +5159,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h01d:
             /* empty */;
         9'h01e:
-            \$1297  = gdb_w;
+            \$359  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1297  = 16'h0000;
+      \$359  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1298  = h_cur4;
-    if (\$1127 ) begin
+    \$360  = h_cur4;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7339,17 +5204,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h01e:
             /* empty */;
         9'h01f:
-            \$1298  = gdb_w;
+            \$360  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1298  = 16'h0000;
+      \$360  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1299  = h_cur5;
-    if (\$1127 ) begin
+    \$361  = h_cur5;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7386,17 +5251,17 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h01f:
             /* empty */;
         9'h020:
-            \$1299  = gdb_w;
+            \$361  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1299  = 16'h0000;
+      \$361  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1300  = h_cur6;
-    if (\$1127 ) begin
+    \$362  = h_cur6;
+    if (\$260 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7435,106 +5300,123 @@ module \ikcordic_wb.coproc (rst, bus_first, irq, rd, wr, refuse, fault, gdb_r, c
         9'h020:
             /* empty */;
         9'h021:
-            \$1300  = gdb_w;
+            \$362  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$1300  = 16'h0000;
+      \$362  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1301  = { err, done };
+    \$363  = { err, done };
     if (rst) begin
-      \$1301  = 2'h0;
+      \$363  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$1302  = \$1134 ;
+    \$364  = \$267 ;
     if (rst) begin
-      \$1302  = 2'h0;
+      \$364  = 2'h0;
     end
   end
   assign done_flag = done;
   assign err_flag = err;
+  assign x_out = cordic_x_out;
+  assign y_out = cordic_y_out;
+  assign z_out = cordic_z_out;
+  assign rdy = cordic_rdy;
+  assign \err$13  = cordic_err;
+  assign r_out = arith_r_out;
+  assign \rdy$17  = arith_rdy;
+  assign \err$19  = arith_err;
   assign ce = 1'h1;
   assign flush = sclr;
   assign nd = cordic_nd;
   assign cordic_mode = word[1];
   assign mode = word[1];
-  assign cordic_ori = word[10];
-  assign ori = word[10];
-  assign x_in = cordic_x_in;
-  assign y_in = cordic_y_in;
-  assign z_in = cordic_z_in;
-  assign \ce$144  = 1'h1;
-  assign \sclr$145  = sclr;
-  assign \nd$147  = arith_nd;
-  assign arith_op = word[39:36];
-  assign op = word[39:36];
-  assign a_in = arith_a_in;
-  assign b_in = arith_b_in;
-  assign c_in = arith_c_in;
-  assign x_out = cordic_x_out;
-  assign y_out = cordic_y_out;
-  assign z_out = cordic_z_out;
-  assign rdy = cordic_rdy;
-  assign \err$165  = cordic_err;
-  assign r_out = arith_r_out;
-  assign \rdy$169  = arith_rdy;
-  assign \err$171  = arith_err;
+  assign cordic_ori = word[5];
+  assign ori = word[5];
+  assign cordic_x_in = x_in;
+  assign cordic_y_in = y_in;
+  assign cordic_z_in = z_in;
+  assign \ce$37  = 1'h1;
+  assign \sclr$38  = sclr;
+  assign \nd$40  = arith_nd;
+  assign arith_op = word[22:19];
+  assign op = word[22:19];
+  assign arith_a_in = a_in;
+  assign arith_b_in = b_in;
+  assign arith_c_in = c_in;
+  assign trace_row = wp__addr;
+  assign wp__data = cordic_x_out;
+  assign \wp__addr$53  = \$1 [7:0];
+  assign \wp__data$55  = cordic_y_out;
+  assign \wp__addr$56  = \$3 [7:0];
+  assign \wp__data$58  = cordic_z_out;
+  assign \wp__addr$59  = \$6 [7:0];
+  assign \wp__data$61  = arith_r_out;
   assign start = 1'h0;
   assign hold = bus_first;
+  assign rp__addr = trace_raddr;
+  assign trace_ren = rp__en;
+  assign \rp__addr$87  = trace_raddr;
+  assign \rp__en$88  = rp__en;
+  assign \rp__addr$89  = trace_raddr;
+  assign \rp__en$90  = rp__en;
+  assign \rp__addr$91  = trace_raddr;
+  assign \rp__en$92  = rp__en;
   assign bus_fault = fault;
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
-  assign \word.c_x  = word[9:2];
-  assign \word.c_ori  = word[10];
-  assign \word.c_y  = word[18:11];
-  assign \word.c_z  = word[26:19];
-  assign \word.a_nd  = word[27];
-  assign \word.a_a  = word[35:28];
-  assign \word.a_op  = word[39:36];
-  assign \word.a_b  = word[47:40];
-  assign \word.a_c  = word[55:48];
-  assign \word.c_due  = word[56];
-  assign \word.c_pol  = word[58:57];
-  assign \word.c_node  = word[65:59];
-  assign \word.a_due  = word[66];
-  assign \word.a_pol  = word[68:67];
-  assign \word.a_node  = word[75:69];
-  assign \$109  = 16'h0004;
-  assign \$250  = 16'h0004;
-  assign \$391  = 16'h0004;
-  assign \$532  = 16'h0004;
-  assign \$673  = 16'h0004;
-  assign \$814  = 16'h0004;
-  assign \$848  = 1'h0;
+  assign \word.c_x  = word[4:2];
+  assign \word.c_ori  = word[5];
+  assign \word.c_y  = word[9:6];
+  assign \word.c_z  = word[12:10];
+  assign \word.a_nd  = word[13];
+  assign \word.a_a  = word[18:14];
+  assign \word.a_op  = word[22:19];
+  assign \word.a_b  = word[27:23];
+  assign \word.a_c  = word[31:28];
+  assign \word.c_due  = word[32];
+  assign \word.c_pol  = word[34:33];
+  assign \word.c_node  = word[41:35];
+  assign \word.a_due  = word[42];
+  assign \word.a_pol  = word[44:43];
+  assign \word.a_node  = word[51:45];
+  assign \word.x_out_tr  = word[52];
+  assign \word.x_out_we  = word[53];
+  assign \word.x_out_dst  = word[58:54];
+  assign \word.y_out_tr  = word[59];
+  assign \word.y_out_we  = word[60];
+  assign \word.y_out_dst  = word[65:61];
+  assign \word.z_out_tr  = word[66];
+  assign \word.z_out_we  = word[67];
+  assign \word.z_out_dst  = word[72:68];
+  assign \word.r_out_tr  = word[73];
+  assign \word.r_out_we  = word[74];
+  assign \word.r_out_dst  = word[79:75];
+  assign \$8  = 1'h0;
   assign start_req = write_start;
-  assign \$853  = { 7'h00, busy };
-  assign \$855  = { 6'h00, done, 1'h0 };
-  assign \$857  = { 5'h00, err, 2'h0 };
-  assign \$859  = { bus_err, 7'h00 };
-  assign \$861  = { 4'h0, flag_shoulder_singular, 3'h0 };
-  assign \$863  = { 3'h0, flag_wrist_singular, 4'h0 };
-  assign \$865  = { 2'h0, flag_unreachable, 5'h00 };
-  assign \$867  = { 1'h0, flag_invalid, 6'h00 };
+  assign \$13  = { 7'h00, busy };
+  assign \$15  = { 6'h00, done, 1'h0 };
+  assign \$17  = { 5'h00, err, 2'h0 };
+  assign \$19  = { bus_err, 7'h00 };
+  assign \$21  = { 4'h0, flag_shoulder_singular, 3'h0 };
+  assign \$23  = { 3'h0, flag_wrist_singular, 4'h0 };
+  assign \$25  = { 2'h0, flag_unreachable, 5'h00 };
+  assign \$27  = { 1'h0, flag_invalid, 6'h00 };
+  assign \$29  = rp__data;
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc.arith (rst, nd, a_in, b_in, c_in, op, sclr, r_out, err, rdy, clk);
+module \ikcordic_wb.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$3  = 0;
   input rst;
   wire rst;
   input nd;
   wire nd;
-  input signed [15:0] a_in;
-  wire signed [15:0] a_in;
-  input signed [15:0] b_in;
-  wire signed [15:0] b_in;
-  input signed [15:0] c_in;
-  wire signed [15:0] c_in;
   (* enum_base_type = "Op" *)
   (* enum_value_0000 = "ADD" *)
   (* enum_value_0001 = "SUB" *)
@@ -7546,6 +5428,12 @@ module \ikcordic_wb.coproc.arith (rst, nd, a_in, b_in, c_in, op, sclr, r_out, er
   (* enum_value_0111 = "ASUB" *)
   input [3:0] op;
   wire [3:0] op;
+  input signed [15:0] a_in;
+  wire signed [15:0] a_in;
+  input signed [15:0] b_in;
+  wire signed [15:0] b_in;
+  input signed [15:0] c_in;
+  wire signed [15:0] c_in;
   input sclr;
   wire sclr;
   output signed [15:0] r_out;
@@ -7983,22 +5871,22 @@ module \ikcordic_wb.coproc.arith (rst, nd, a_in, b_in, c_in, op, sclr, r_out, er
 endmodule
 
 (* generator = "Amaranth" *)
-module \ikcordic_wb.coproc.cordic (rst, nd, x_in, y_in, z_in, mode, ori, sclr, rdy, err, x_out, y_out, z_out, clk);
+module \ikcordic_wb.coproc.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, err, x_out, y_out, z_out, clk);
   reg \$auto$verilog_backend.cc:2542:dump_module$4  = 0;
   input rst;
   wire rst;
   input nd;
   wire nd;
+  input mode;
+  wire mode;
+  input ori;
+  wire ori;
   input signed [15:0] x_in;
   wire signed [15:0] x_in;
   input signed [15:0] y_in;
   wire signed [15:0] y_in;
   input signed [15:0] z_in;
   wire signed [15:0] z_in;
-  input mode;
-  wire mode;
-  input ori;
-  wire ori;
   input sclr;
   wire sclr;
   output rdy;

@@ -19,6 +19,7 @@ entity ikcordic_top is
     hold : out std_logic;
     done : out std_logic;
     err : out std_logic;
+    irq : out std_logic;
     gab : in unsigned(8 downto 0)
   );
 end entity ikcordic_top;
@@ -993,6 +994,19 @@ architecture rtl of ikcordic_top is
   signal h_py_reduce_and : std_logic;
   signal h_pz : unsigned(15 downto 0) := "0000000000000000";
   signal h_pz_reduce_and : std_logic;
+  signal irq_and : unsigned(1 downto 0);
+  signal irq_clear : unsigned(1 downto 0);
+  signal irq_clear_mux : unsigned(1 downto 0);
+  signal irq_enable : unsigned(1 downto 0) := "00";
+  signal irq_enable_reduce_and : std_logic;
+  signal irq_int : std_logic;
+  signal irq_lines_before : unsigned(1 downto 0) := "00";
+  signal irq_pending : unsigned(1 downto 0) := "00";
+  signal irq_pending_and : unsigned(1 downto 0);
+  signal irq_pending_and_2 : unsigned(1 downto 0);
+  signal irq_pending_next : unsigned(1 downto 0);
+  signal irq_pending_not : unsigned(1 downto 0);
+  signal irq_pending_not_2 : unsigned(1 downto 0);
   signal joint_q1 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q2 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q3 : unsigned(15 downto 0) := "0000000000000000";
@@ -1378,8 +1392,8 @@ architecture rtl of ikcordic_top is
   signal t292 : std_logic;
   signal t293 : std_logic;
   signal t294 : std_logic;
-  signal t295 : unsigned(7 downto 0);
-  signal t296 : unsigned(15 downto 0);
+  signal t295 : std_logic;
+  signal t296 : unsigned(7 downto 0);
   signal t297 : unsigned(15 downto 0);
   signal t298 : unsigned(15 downto 0);
   signal t299 : unsigned(15 downto 0);
@@ -1394,9 +1408,9 @@ architecture rtl of ikcordic_top is
   signal t308 : unsigned(15 downto 0);
   signal t309 : unsigned(15 downto 0);
   signal t310 : unsigned(15 downto 0);
-  signal t311 : std_logic;
-  signal t312 : unsigned(15 downto 0);
-  signal t313 : std_logic;
+  signal t311 : unsigned(15 downto 0);
+  signal t312 : std_logic;
+  signal t313 : unsigned(15 downto 0);
   signal t314 : std_logic;
   signal t315 : std_logic;
   signal t316 : std_logic;
@@ -1513,8 +1527,10 @@ architecture rtl of ikcordic_top is
   signal t427 : std_logic;
   signal t428 : std_logic;
   signal t429 : std_logic;
-  signal t430 : unsigned(7 downto 0);
-  signal t431 : unsigned(1 downto 0);
+  signal t430 : std_logic;
+  signal t431 : std_logic;
+  signal t432 : unsigned(7 downto 0);
+  signal t433 : unsigned(1 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
   signal trace_row : unsigned(7 downto 0) := "00000000";
   signal trace_row_mux : unsigned(7 downto 0);
@@ -1738,6 +1754,7 @@ begin
   hold <= bus_first;
   done <= done_flag;
   err <= err_flag;
+  irq <= irq_int;
 
 
   -- ==== cordic pre ====
@@ -2628,29 +2645,32 @@ begin
   t285 <= '1' when gab = unsigned'("000010010") else '0';
   t286 <= '1' when gab = unsigned'("000010001") else '0';
   t287 <= '1' when gab = unsigned'("000010000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 &
-        t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 & t270) /= 0 else '0';
-  t313 <= '1' when gab = unsigned'("000000100") else '0';
-  t33 <= '1' when unsigned'(t294 & t293 & t292 & t291 & t290 & t289 & t288 & t269 & t268 & t267 &
+  t288 <= '1' when gab = unsigned'("000001000") else '0';
+  t314 <= '1' when gab = unsigned'("000000100") else '0';
+  t315 <= '1' when gab = unsigned'("000001001") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t315 & t288 & t287 & t286 & t285 & t284 & t283 & t282 &
+        t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 &
+        t270) /= 0 else '0';
+  t34 <= '1' when unsigned'(t295 & t294 & t293 & t292 & t291 & t290 & t289 & t269 & t268 & t267 &
         t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 &
         t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t231 & t245 & t244 & t243 & t242 &
-        t241 & t240 & t239 & t238 & t237 & t236 & t235 & t234 & t233 & t321 & t320 & t319 & t318 &
-        t317 & t418 & t417 & t416 & t415 & t414 & t413 & t412 & t411 & t410 & t409 & t407 & t406 &
-        t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 &
-        t391 & t390 & t389 & t388 & t387 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 &
-        t377 & t376 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t363 &
-        t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t352 & t351 & t350 & t349 &
-        t348 & t347 & t346 & t345 & t344 & t343 & t341 & t340 & t339 & t338 & t337 & t336 & t335 &
-        t334 & t333 & t332 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t316 &
-        t408 & t397 & t386 & t375 & t364 & t353 & t342 & t331 & t315 & t314 & t429 & t428 & t427 &
-        t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t287 & t286 & t285 & t284 & t283 &
-        t282 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 & t271 &
-        t270) /= 0 else '0';
-  t230 <= bus_err when t33 = '1' else '1';
+        t241 & t240 & t239 & t238 & t237 & t236 & t235 & t234 & t233 & t323 & t322 & t321 & t320 &
+        t319 & t420 & t419 & t418 & t417 & t416 & t415 & t414 & t413 & t412 & t411 & t409 & t408 &
+        t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t398 & t397 & t396 & t395 & t394 &
+        t393 & t392 & t391 & t390 & t389 & t387 & t386 & t385 & t384 & t383 & t382 & t381 & t380 &
+        t379 & t378 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t365 &
+        t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t354 & t353 & t352 & t351 &
+        t350 & t349 & t348 & t347 & t346 & t345 & t343 & t342 & t341 & t340 & t339 & t338 & t337 &
+        t336 & t335 & t334 & t332 & t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t318 &
+        t410 & t399 & t388 & t377 & t366 & t355 & t344 & t333 & t317 & t316 & t431 & t430 & t429 &
+        t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 & t315 & t288 & t287 & t286 & t285 &
+        t284 & t283 & t282 & t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t272 &
+        t271 & t270) /= 0 else '0';
+  t230 <= bus_err when t34 = '1' else '1';
   t232 <= t230 when t30 = '1' else bus_err;
   bus_err_mux <= '0' when gdb_w(1) = '1' else t232;
   bus_err_pmux <= t232 when bus_err_reduce_or = '1' else
-      bus_err_mux when t313 = '1' else
+      bus_err_mux when t314 = '1' else
       '1';
   bus_err_mux_2 <= bus_err_pmux when t32 = '1' else t232;
   bus_err_and <= start_req and busy;
@@ -2677,7 +2697,7 @@ begin
   h_px_reduce_and <= '1' when unsigned'(t287 & t32) = unsigned'("11") else '0';
 
   -- ==== write ====
-  write_start_mux <= gdb_w(0) when t313 = '1' else '0';
+  write_start_mux <= gdb_w(0) when t314 = '1' else '0';
   write_start <= write_start_mux when t32 = '1' else '0';
 
   -- ==== start ====
@@ -2695,9 +2715,9 @@ begin
   cm_state_next <= unsigned'("00") when done_flag_next = '1' else
       cm_state_mux_2 when cm_run = '1' else
       unsigned'("01");
-  t36 <= '1' when unsigned'(cm_run & t311) /= 0 else '0';
-  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t41 & t42) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t41 & t36) = unsigned'("11") else '0';
+  t40 <= '1' when unsigned'(cm_run & t312) /= 0 else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t41 & t36) = unsigned'("111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t41 & t40) = unsigned'("11") else '0';
 
   -- ==== done ====
   done_flag_next <= '1' when cm_state = unsigned'("10") else '0';
@@ -3198,13 +3218,25 @@ begin
   t29 <= t28 and t225;
   err_code_mux_2 <= word(41 downto 35) when t29 = '1' else word(51 downto 45);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
-  t431 <= word(34 downto 33) when t29 = '1' else word(44 downto 43);
-  t66 <= '1' when t431 = unsigned'("01") else '0';
+  t433 <= word(34 downto 33) when t29 = '1' else word(44 downto 43);
+  t66 <= '1' when t433 = unsigned'("01") else '0';
   err_code_mux_3 <= unsigned'("0000000001") when t66 = '1' else err_code_add;
   err_code_mux <= unsigned'("0000000010") when t227 = '1' else err_code_mux_3;
   err_code_pmux <= unsigned'("0000000011") when done_flag_next = '1' else
       err_code_mux when cm_run = '1' else
       unsigned'("0000000000");
+
+  -- ==== irq ====
+  irq_and <= irq_pending and irq_enable;
+  irq_int <= '1' when irq_and /= 0 else '0';
+  irq_pending_not_2 <= not irq_lines_before;
+  irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
+  irq_enable_reduce_and <= '1' when unsigned'(t288 & t32) = unsigned'("11") else '0';
+  irq_clear_mux <= gdb_w(1 downto 0) when t315 = '1' else unsigned'("00");
+  irq_clear <= irq_clear_mux when t32 = '1' else unsigned'("00");
+  irq_pending_not <= not irq_clear;
+  irq_pending_and <= irq_pending and irq_pending_not;
+  irq_pending_next <= irq_pending_and or irq_pending_and_2;
 
   -- ==== cordic norm ====
   cordic_norm_sat_not <= not cordic_mul_ori;
@@ -3212,17 +3244,17 @@ begin
   cordic_norm_t1_add_2 <= unsigned'("010000") + resize(cordic_s18_e, 6);
   t132 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
   t133 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t134 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t135 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t136 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t137 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t134 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t135 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t136 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t137 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
   t140 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
   t148 <= '1' when signed(t132(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
   t149 <= '1' when signed(t133(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t150 <= '1' when signed(t134(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t151 <= '1' when signed(t135(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t152 <= '1' when signed(t136(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t153 <= '1' when signed(t137(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t150 <= '1' when signed(t134(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t151 <= '1' when signed(t135(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t152 <= '1' when signed(t136(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t153 <= '1' when signed(t137(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
   t156 <= '1' when signed(t140(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
   t159 <= '1' when signed(t132(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
   cordic_norm_opx_mux <= unsigned'("100000000000000000") when t159 = '1' else t132(21 downto 4);
@@ -3233,21 +3265,21 @@ begin
   cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t149 = '1' else cordic_norm_opy_mux;
   cordic_norm_opy_mux_3 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_2;
   cordic_norm_ovy_or <= t149 or t160;
-  t161 <= '1' when signed(t134(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t161 = '1' else t134(22 downto 5);
+  t161 <= '1' when signed(t134(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t161 = '1' else t134(20 downto 3);
   cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t150 = '1' else cordic_norm_opx_mux_3;
   cordic_norm_ovx_or_2 <= t150 or t161;
-  t162 <= '1' when signed(t135(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t162 = '1' else t135(22 downto 5);
+  t162 <= '1' when signed(t135(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t162 = '1' else t135(20 downto 3);
   cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t151 = '1' else cordic_norm_opy_mux_4;
   cordic_norm_opy_mux_6 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_5;
   cordic_norm_ovy_or_2 <= t151 or t162;
-  t163 <= '1' when signed(t136(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t163 = '1' else t136(20 downto 3);
+  t163 <= '1' when signed(t136(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t163 = '1' else t136(22 downto 5);
   cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t152 = '1' else cordic_norm_opx_mux_5;
   cordic_norm_ovx_or_3 <= t152 or t163;
-  t164 <= '1' when signed(t137(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t164 = '1' else t137(20 downto 3);
+  t164 <= '1' when signed(t137(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t164 = '1' else t137(22 downto 5);
   cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t153 = '1' else cordic_norm_opy_mux_7;
   cordic_norm_opy_mux_9 <= unsigned'("000000000000000000") when cordic_s18_ori = '1' else cordic_norm_opy_mux_8;
   cordic_norm_ovy_or_3 <= t153 or t164;
@@ -3261,22 +3293,23 @@ begin
   cordic_norm_ovy_and <= cordic_norm_ovy_or and t172;
   cordic_norm_ovy_and_2 <= cordic_norm_ovy_or_2 and t172;
   cordic_norm_ovy_and_3 <= cordic_norm_ovy_or_3 and t172;
+  t174 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
   t175 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
   t176 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("01") else '0';
-  t35 <= '1' when unsigned'(t174 & t176) /= 0 else '0';
-  cordic_norm_opx <= cordic_norm_opx_mux_6 when t175 = '1' else
-      cordic_norm_opx_mux_4 when t35 = '1' else
+  t33 <= '1' when unsigned'(t174 & t176) /= 0 else '0';
+  cordic_norm_opx <= cordic_norm_opx_mux_4 when t175 = '1' else
+      cordic_norm_opx_mux_6 when t33 = '1' else
       cordic_norm_opx_mux_2;
-  cordic_norm_opy <= cordic_norm_opy_mux_9 when t175 = '1' else
-      cordic_norm_opy_mux_6 when t35 = '1' else
+  cordic_norm_opy <= cordic_norm_opy_mux_6 when t175 = '1' else
+      cordic_norm_opy_mux_9 when t33 = '1' else
       cordic_norm_opy_mux_3;
-  cordic_norm_ovx <= cordic_norm_ovx_or_3 when t175 = '1' else
-      cordic_norm_ovx_or_2 when t35 = '1' else
+  cordic_norm_ovx <= cordic_norm_ovx_or_2 when t175 = '1' else
+      cordic_norm_ovx_or_3 when t33 = '1' else
       cordic_norm_ovx_or;
-  cordic_norm_ovy <= cordic_norm_ovy_and_3 when t175 = '1' else
-      cordic_norm_ovy_and_2 when t35 = '1' else
+  cordic_norm_ovy <= cordic_norm_ovy_and_2 when t175 = '1' else
+      cordic_norm_ovy_and_3 when t33 = '1' else
       cordic_norm_ovy_and;
-  cordic_norm_t1 <= cordic_norm_t1_add_2 when t35 = '1' else cordic_norm_t1_add;
+  cordic_norm_t1 <= cordic_norm_t1_add_2 when t33 = '1' else cordic_norm_t1_add;
   t190 <= unsigned(shift_right(signed(cordic_mul_x), to_integer(cordic_mul_t)));
   t138 <= unsigned(resize(signed(t190), 37)) + unsigned'("0000000000000000000000000000000000001");
   t154 <= '1' when signed(t138(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
@@ -3297,9 +3330,8 @@ begin
   cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
 
   -- ==== cordic mul ====
-  t174 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("11") else '0';
-  t34 <= '1' when unsigned'(t174 & t175) /= 0 else '0';
-  t173 <= unsigned'("0100011111") when t34 = '1' else unsigned'("1011101010");
+  t35 <= '1' when unsigned'(t174 & t175) /= 0 else '0';
+  t173 <= unsigned'("0100011111") when t35 = '1' else unsigned'("1011101010");
   cordic_mul_x_next <= unsigned(signed(cordic_norm_opx) * signed(unsigned'("01001101" & t173)));
   cordic_mul_y_next <= unsigned(signed(cordic_norm_opy) * signed(unsigned'("01001101" & t173)));
   cordic_mul_err_or <= cordic_s18_err or cordic_norm_ovx;
@@ -3342,26 +3374,26 @@ begin
 
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  t311 <= '1' when cm_state = 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t311 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t311 & err_flag_next) /= 0 else '0';
+  t312 <= '1' when cm_state = 0 else '0';
+  cycles_next <= unsigned'("0000000000000001") when t312 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t312 & err_flag_next) /= 0 else '0';
   cycles_reduce_and <= '1' when unsigned'(t41 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t40 <= '1' when unsigned'(cm_run & t228 & t227) /= unsigned'("100") else '0';
-  t42 <= '1' when unsigned'(cm_run & t311 & done_flag_next) /= 0 else '0';
-  t41 <= '1' when unsigned'(t311 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t41 & t42 & t40) = unsigned'("111") else '0';
+  t42 <= '1' when unsigned'(cm_run & t228 & t227) /= unsigned'("100") else '0';
+  t36 <= '1' when unsigned'(cm_run & t312 & done_flag_next) /= 0 else '0';
+  t41 <= '1' when unsigned'(t312 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t41 & t36 & t42) = unsigned'("111") else '0';
 
   -- ==== trace ====
   t1 <= trace_row + resize(word(52 downto 52), 8);
   t2 <= t1 + resize(word(59 downto 59), 8);
   t3 <= t2 + resize(word(66 downto 66), 8);
   t4 <= t3 + resize(word(73 downto 73), 8);
-  t295 <= t4 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t295;
-  trace_row_next <= trace_row_mux when t311 = '1' else t295;
+  t296 <= t4 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t296;
+  trace_row_next <= trace_row_mux when t312 = '1' else t296;
 
   -- ==== rf5 ====
   t21 <= cm_run and word(67);
@@ -3369,10 +3401,10 @@ begin
   t13 <= t21 and t57;
   t58 <= '1' when word(79 downto 75) = unsigned'("00101") else '0';
   t14 <= t25 and t58;
-  t303 <= cordic_z_out when t13 = '1' else rf5;
-  t302 <= arith_r_out when t14 = '1' else t303;
-  rf5_mux <= h_ny when start_req = '1' else t302;
-  rf5_next <= rf5_mux when t311 = '1' else t302;
+  t304 <= cordic_z_out when t13 = '1' else rf5;
+  t303 <= arith_r_out when t14 = '1' else t304;
+  rf5_mux <= h_ny when start_req = '1' else t303;
+  rf5_next <= rf5_mux when t312 = '1' else t303;
 
   -- ==== rf19 ====
   rf19_eq <= '1' when word(58 downto 54) = unsigned'("10011") else '0';
@@ -3396,74 +3428,74 @@ begin
   t6 <= t24 and t50;
   t51 <= '1' when word(79 downto 75) = unsigned'("00001") else '0';
   t7 <= t25 and t51;
-  t310 <= cordic_x_out when t6 = '1' else rf1;
-  t309 <= arith_r_out when t7 = '1' else t310;
-  rf1_mux <= h_px when start_req = '1' else t309;
-  rf1_next <= rf1_mux when t311 = '1' else t309;
+  t311 <= cordic_x_out when t6 = '1' else rf1;
+  t310 <= arith_r_out when t7 = '1' else t311;
+  rf1_mux <= h_px when start_req = '1' else t310;
+  rf1_next <= rf1_mux when t312 = '1' else t310;
 
   -- ==== rf2 ====
   t52 <= '1' when word(79 downto 75) = unsigned'("00010") else '0';
   t8 <= t25 and t52;
-  t308 <= arith_r_out when t8 = '1' else rf2;
-  rf2_mux <= h_cur3 when start_req = '1' else t308;
-  rf2_next <= rf2_mux when t311 = '1' else t308;
+  t309 <= arith_r_out when t8 = '1' else rf2;
+  rf2_mux <= h_cur3 when start_req = '1' else t309;
+  rf2_next <= rf2_mux when t312 = '1' else t309;
 
   -- ==== rf3 ====
   t53 <= '1' when word(58 downto 54) = unsigned'("00011") else '0';
   t9 <= t24 and t53;
   t54 <= '1' when word(79 downto 75) = unsigned'("00011") else '0';
   t10 <= t25 and t54;
-  t307 <= cordic_x_out when t9 = '1' else rf3;
-  t306 <= arith_r_out when t10 = '1' else t307;
-  rf3_mux <= h_pz when start_req = '1' else t306;
-  rf3_next <= rf3_mux when t311 = '1' else t306;
+  t308 <= cordic_x_out when t9 = '1' else rf3;
+  t307 <= arith_r_out when t10 = '1' else t308;
+  rf3_mux <= h_pz when start_req = '1' else t307;
+  rf3_next <= rf3_mux when t312 = '1' else t307;
 
   -- ==== rf4 ====
   t55 <= '1' when word(65 downto 61) = unsigned'("00100") else '0';
   t11 <= t23 and t55;
   t56 <= '1' when word(79 downto 75) = unsigned'("00100") else '0';
   t12 <= t25 and t56;
-  t305 <= cordic_y_out when t11 = '1' else rf4;
-  t304 <= arith_r_out when t12 = '1' else t305;
-  rf4_mux <= h_ay when start_req = '1' else t304;
-  rf4_next <= rf4_mux when t311 = '1' else t304;
+  t306 <= cordic_y_out when t11 = '1' else rf4;
+  t305 <= arith_r_out when t12 = '1' else t306;
+  rf4_mux <= h_ay when start_req = '1' else t305;
+  rf4_next <= rf4_mux when t312 = '1' else t305;
 
   -- ==== rf6 ====
   t59 <= '1' when word(65 downto 61) = unsigned'("00110") else '0';
   t15 <= t23 and t59;
   t60 <= '1' when word(72 downto 68) = unsigned'("00110") else '0';
   t16 <= t21 and t60;
-  t301 <= cordic_y_out when t15 = '1' else rf6;
-  t300 <= cordic_z_out when t16 = '1' else t301;
-  rf6_mux <= h_oy when start_req = '1' else t300;
-  rf6_next <= rf6_mux when t311 = '1' else t300;
+  t302 <= cordic_y_out when t15 = '1' else rf6;
+  t301 <= cordic_z_out when t16 = '1' else t302;
+  rf6_mux <= h_oy when start_req = '1' else t301;
+  rf6_next <= rf6_mux when t312 = '1' else t301;
 
   -- ==== rf8 ====
   t61 <= '1' when word(58 downto 54) = unsigned'("01000") else '0';
   t17 <= t24 and t61;
   t62 <= '1' when word(65 downto 61) = unsigned'("01000") else '0';
   t18 <= t23 and t62;
-  t299 <= cordic_x_out when t17 = '1' else rf8;
-  t298 <= cordic_y_out when t18 = '1' else t299;
-  rf8_mux <= h_ax when start_req = '1' else t298;
-  rf8_next <= rf8_mux when t311 = '1' else t298;
+  t300 <= cordic_x_out when t17 = '1' else rf8;
+  t299 <= cordic_y_out when t18 = '1' else t300;
+  rf8_mux <= h_ax when start_req = '1' else t299;
+  rf8_next <= rf8_mux when t312 = '1' else t299;
 
   -- ==== rf9 ====
   t63 <= '1' when word(58 downto 54) = unsigned'("01001") else '0';
   t19 <= t24 and t63;
   t64 <= '1' when word(65 downto 61) = unsigned'("01001") else '0';
   t20 <= t23 and t64;
-  t297 <= cordic_x_out when t19 = '1' else rf9;
-  t296 <= cordic_y_out when t20 = '1' else t297;
-  rf9_mux <= h_nx when start_req = '1' else t296;
-  rf9_next <= rf9_mux when t311 = '1' else t296;
+  t298 <= cordic_x_out when t19 = '1' else rf9;
+  t297 <= cordic_y_out when t20 = '1' else t298;
+  rf9_mux <= h_nx when start_req = '1' else t297;
+  rf9_next <= rf9_mux when t312 = '1' else t297;
 
   -- ==== rf0 ====
   t221 <= '1' when word(79 downto 75) = 0 else '0';
   t5 <= t25 and t221;
-  t312 <= arith_r_out when t5 = '1' else rf0;
-  rf0_mux <= h_py when start_req = '1' else t312;
-  rf0_next <= rf0_mux when t311 = '1' else t312;
+  t313 <= arith_r_out when t5 = '1' else rf0;
+  rf0_mux <= h_py when start_req = '1' else t313;
+  rf0_next <= rf0_mux when t312 = '1' else t313;
 
   -- ==== flag ====
   flag_shoulder_singular_next <= rf1(15) when done_flag_next = '1' else '0';
@@ -3471,11 +3503,11 @@ begin
   t37 <= '1' when unsigned'(done_flag_next & rf0(15)) /= unsigned'("10") else '0';
   flag_unreachable_ne <= '1' when unsigned'(cm_run & t227) /= unsigned'("11") else '0';
   flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t228) /= unsigned'("10") else '0';
-  t39 <= '1' when unsigned'(t311 & done_flag_next) /= 0 else '0';
+  t39 <= '1' when unsigned'(t312 & done_flag_next) /= 0 else '0';
   flag_unreachable_next <= t66 when cm_run = '1' else '0';
   flag_invalid_reduce_and <= '1' when unsigned'(t41 & t37 & t39) = unsigned'("111") else '0';
   flag_unreachable_reduce_and <= '1' when unsigned'(t41 & flag_unreachable_ne &
-        flag_unreachable_ne_2 & t36) = unsigned'("1111") else '0';
+        flag_unreachable_ne_2 & t40) = unsigned'("1111") else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -3490,11 +3522,11 @@ begin
   t38 <= '1' when unsigned'(done_flag_next & rf0(15)) /= unsigned'("11") else '0';
   t48 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
   t49 <= not rf0(15);
-  t45 <= '1' when unsigned'(done_flag_next & t49) = unsigned'("11") else '0';
+  t43 <= '1' when unsigned'(done_flag_next & t49) = unsigned'("11") else '0';
   t47 <= '1' when unsigned'(cordic_pre_dom_err & arith_sclr & rst) /= 0 else '0';
-  t43 <= '1' when unsigned'(t41 & t42 & t37 & t40) = unsigned'("1111") else '0';
-  t44 <= '1' when unsigned'(t41 & t39 & t38) = unsigned'("111") else '0';
-  t46 <= '1' when unsigned'(t311 & start_req) = unsigned'("11") else '0';
+  t44 <= '1' when unsigned'(t312 & start_req) = unsigned'("11") else '0';
+  t45 <= '1' when unsigned'(t41 & t39 & t38) = unsigned'("111") else '0';
+  t46 <= '1' when unsigned'(t41 & t36 & t37 & t42) = unsigned'("1111") else '0';
 
   -- ==== gdb ====
   gdb_r_mem_v2_and <= cm_run and word(59);
@@ -3544,20 +3576,22 @@ begin
   t267 <= '1' when gab = unsigned'("000110010") else '0';
   t268 <= '1' when gab = unsigned'("000110001") else '0';
   t269 <= '1' when gab = unsigned'("000110000") else '0';
-  t288 <= '1' when gab = unsigned'("000000111") else '0';
-  t289 <= '1' when gab = unsigned'("000000110") else '0';
-  t290 <= '1' when gab = unsigned'("000000101") else '0';
-  t291 <= '1' when gab = unsigned'("000000011") else '0';
-  t292 <= '1' when gab = unsigned'("000000010") else '0';
-  t293 <= '1' when gab = unsigned'("000000001") else '0';
-  t294 <= '1' when gab = 0 else '0';
-  gdb_reg_next <= unsigned'("0001110000001101") when t294 = '1' else
-      unsigned'("0000000000000001") when t293 = '1' else
-      unsigned'("0001000000001100") when t292 = '1' else
-      unsigned'("1111001110101101") when t291 = '1' else
-      unsigned'("000" & status) when t290 = '1' else
-      err_code when t289 = '1' else
-      cycles when t288 = '1' else
+  t289 <= '1' when gab = unsigned'("000000111") else '0';
+  t290 <= '1' when gab = unsigned'("000000110") else '0';
+  t291 <= '1' when gab = unsigned'("000000101") else '0';
+  t292 <= '1' when gab = unsigned'("000000011") else '0';
+  t293 <= '1' when gab = unsigned'("000000010") else '0';
+  t294 <= '1' when gab = unsigned'("000000001") else '0';
+  t295 <= '1' when gab = 0 else '0';
+  gdb_reg_next <= unsigned'("0001110000001101") when t295 = '1' else
+      unsigned'("0000000000000001") when t294 = '1' else
+      unsigned'("0001000000001100") when t293 = '1' else
+      unsigned'("1111001110101101") when t292 = '1' else
+      unsigned'("000" & status) when t291 = '1' else
+      err_code when t290 = '1' else
+      cycles when t289 = '1' else
+      unsigned'("00000000000000" & irq_enable) when t288 = '1' else
+      unsigned'("00000000000000" & irq_pending) when t315 = '1' else
       h_px when t287 = '1' else
       h_py when t286 = '1' else
       h_pz when t285 = '1' else
@@ -3611,151 +3645,151 @@ begin
       unsigned'("0011001001000100") when t236 = '1' else
       unsigned'("0000000000000100") when gdb_reg_reduce_or_2 = '1' else
       unsigned'("0000000000000000");
-  t314 <= '1' when gab = unsigned'("100100000") else '0';
-  t315 <= '1' when gab = unsigned'("100100001") else '0';
-  t316 <= '1' when gab = unsigned'("100101010") else '0';
-  t317 <= '1' when gab = unsigned'("110000100") else '0';
-  t318 <= '1' when gab = unsigned'("110000101") else '0';
-  t319 <= '1' when gab = unsigned'("110000110") else '0';
-  t320 <= '1' when gab = unsigned'("110000111") else '0';
-  t321 <= '1' when gab = unsigned'("110001000") else '0';
-  t322 <= '1' when gab = unsigned'("100101011") else '0';
-  t323 <= '1' when gab = unsigned'("100101100") else '0';
-  t324 <= '1' when gab = unsigned'("100101101") else '0';
-  t325 <= '1' when gab = unsigned'("100101110") else '0';
-  t326 <= '1' when gab = unsigned'("100101111") else '0';
-  t327 <= '1' when gab = unsigned'("100110000") else '0';
-  t328 <= '1' when gab = unsigned'("100110001") else '0';
-  t329 <= '1' when gab = unsigned'("100110010") else '0';
-  t330 <= '1' when gab = unsigned'("100110011") else '0';
-  t331 <= '1' when gab = unsigned'("100100010") else '0';
-  t332 <= '1' when gab = unsigned'("100110100") else '0';
-  t333 <= '1' when gab = unsigned'("100110101") else '0';
-  t334 <= '1' when gab = unsigned'("100110110") else '0';
-  t335 <= '1' when gab = unsigned'("100110111") else '0';
-  t336 <= '1' when gab = unsigned'("100111000") else '0';
-  t337 <= '1' when gab = unsigned'("100111001") else '0';
-  t338 <= '1' when gab = unsigned'("100111010") else '0';
-  t339 <= '1' when gab = unsigned'("100111011") else '0';
-  t340 <= '1' when gab = unsigned'("100111100") else '0';
-  t341 <= '1' when gab = unsigned'("100111101") else '0';
-  t342 <= '1' when gab = unsigned'("100100011") else '0';
-  t343 <= '1' when gab = unsigned'("100111110") else '0';
-  t344 <= '1' when gab = unsigned'("100111111") else '0';
-  t345 <= '1' when gab = unsigned'("101000000") else '0';
-  t346 <= '1' when gab = unsigned'("101000001") else '0';
-  t347 <= '1' when gab = unsigned'("101000010") else '0';
-  t348 <= '1' when gab = unsigned'("101000011") else '0';
-  t349 <= '1' when gab = unsigned'("101000100") else '0';
-  t350 <= '1' when gab = unsigned'("101000101") else '0';
-  t351 <= '1' when gab = unsigned'("101000110") else '0';
-  t352 <= '1' when gab = unsigned'("101000111") else '0';
-  t353 <= '1' when gab = unsigned'("100100100") else '0';
-  t354 <= '1' when gab = unsigned'("101001000") else '0';
-  t355 <= '1' when gab = unsigned'("101001001") else '0';
-  t356 <= '1' when gab = unsigned'("101001010") else '0';
-  t357 <= '1' when gab = unsigned'("101001011") else '0';
-  t358 <= '1' when gab = unsigned'("101001100") else '0';
-  t359 <= '1' when gab = unsigned'("101001101") else '0';
-  t360 <= '1' when gab = unsigned'("101001110") else '0';
-  t361 <= '1' when gab = unsigned'("101001111") else '0';
-  t362 <= '1' when gab = unsigned'("101010000") else '0';
-  t363 <= '1' when gab = unsigned'("101010001") else '0';
-  t364 <= '1' when gab = unsigned'("100100101") else '0';
-  t365 <= '1' when gab = unsigned'("101010010") else '0';
-  t366 <= '1' when gab = unsigned'("101010011") else '0';
-  t367 <= '1' when gab = unsigned'("101010100") else '0';
-  t368 <= '1' when gab = unsigned'("101010101") else '0';
-  t369 <= '1' when gab = unsigned'("101010110") else '0';
-  t370 <= '1' when gab = unsigned'("101010111") else '0';
-  t371 <= '1' when gab = unsigned'("101011000") else '0';
-  t372 <= '1' when gab = unsigned'("101011001") else '0';
-  t373 <= '1' when gab = unsigned'("101011010") else '0';
-  t374 <= '1' when gab = unsigned'("101011011") else '0';
-  t375 <= '1' when gab = unsigned'("100100110") else '0';
-  t376 <= '1' when gab = unsigned'("101011100") else '0';
-  t377 <= '1' when gab = unsigned'("101011101") else '0';
-  t378 <= '1' when gab = unsigned'("101011110") else '0';
-  t379 <= '1' when gab = unsigned'("101011111") else '0';
-  t380 <= '1' when gab = unsigned'("101100000") else '0';
-  t381 <= '1' when gab = unsigned'("101100001") else '0';
-  t382 <= '1' when gab = unsigned'("101100010") else '0';
-  t383 <= '1' when gab = unsigned'("101100011") else '0';
-  t384 <= '1' when gab = unsigned'("101100100") else '0';
-  t385 <= '1' when gab = unsigned'("101100101") else '0';
-  t386 <= '1' when gab = unsigned'("100100111") else '0';
-  t387 <= '1' when gab = unsigned'("101100110") else '0';
-  t388 <= '1' when gab = unsigned'("101100111") else '0';
-  t389 <= '1' when gab = unsigned'("101101000") else '0';
-  t390 <= '1' when gab = unsigned'("101101001") else '0';
-  t391 <= '1' when gab = unsigned'("101101010") else '0';
-  t392 <= '1' when gab = unsigned'("101101011") else '0';
-  t393 <= '1' when gab = unsigned'("101101100") else '0';
-  t394 <= '1' when gab = unsigned'("101101101") else '0';
-  t395 <= '1' when gab = unsigned'("101101110") else '0';
-  t396 <= '1' when gab = unsigned'("101101111") else '0';
-  t397 <= '1' when gab = unsigned'("100101000") else '0';
-  t398 <= '1' when gab = unsigned'("101110000") else '0';
-  t399 <= '1' when gab = unsigned'("101110001") else '0';
-  t400 <= '1' when gab = unsigned'("101110010") else '0';
-  t401 <= '1' when gab = unsigned'("101110011") else '0';
-  t402 <= '1' when gab = unsigned'("101110100") else '0';
-  t403 <= '1' when gab = unsigned'("101110101") else '0';
-  t404 <= '1' when gab = unsigned'("101110110") else '0';
-  t405 <= '1' when gab = unsigned'("101110111") else '0';
-  t406 <= '1' when gab = unsigned'("101111000") else '0';
-  t407 <= '1' when gab = unsigned'("101111001") else '0';
-  t408 <= '1' when gab = unsigned'("100101001") else '0';
-  t409 <= '1' when gab = unsigned'("101111010") else '0';
-  t410 <= '1' when gab = unsigned'("101111011") else '0';
-  t411 <= '1' when gab = unsigned'("101111100") else '0';
-  t412 <= '1' when gab = unsigned'("101111101") else '0';
-  t413 <= '1' when gab = unsigned'("101111110") else '0';
-  t414 <= '1' when gab = unsigned'("101111111") else '0';
-  t415 <= '1' when gab = unsigned'("110000000") else '0';
-  t416 <= '1' when gab = unsigned'("110000001") else '0';
-  t417 <= '1' when gab = unsigned'("110000010") else '0';
-  t418 <= '1' when gab = unsigned'("110000011") else '0';
-  t419 <= '1' when gab = unsigned'("001001010") else '0';
-  t420 <= '1' when gab = unsigned'("001001001") else '0';
-  t421 <= '1' when gab = unsigned'("001001000") else '0';
-  t422 <= '1' when gab = unsigned'("001000111") else '0';
-  t423 <= '1' when gab = unsigned'("001000110") else '0';
-  t424 <= '1' when gab = unsigned'("001000101") else '0';
-  t425 <= '1' when gab = unsigned'("001000100") else '0';
-  t426 <= '1' when gab = unsigned'("001000011") else '0';
-  t427 <= '1' when gab = unsigned'("001000010") else '0';
-  t428 <= '1' when gab = unsigned'("001000001") else '0';
-  t429 <= '1' when gab = unsigned'("001000000") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t321 & t320 & t319 & t318 & t317 & t418 & t417 & t416 &
-        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t407 & t406 & t405 & t404 & t403 & t402 &
-        t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 &
-        t387 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t374 & t373 &
-        t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t363 & t362 & t361 & t360 & t359 &
-        t358 & t357 & t356 & t355 & t354 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t345 &
-        t344 & t343 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t330 &
-        t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t316 & t408 & t397 & t386 & t375 &
-        t364 & t353 & t342 & t331 & t315 & t314 & t429 & t428 & t427 & t426 & t425 & t424 & t423 &
-        t422 & t421 & t420 & t419) /= 0 else '0';
+  t316 <= '1' when gab = unsigned'("100100000") else '0';
+  t317 <= '1' when gab = unsigned'("100100001") else '0';
+  t318 <= '1' when gab = unsigned'("100101010") else '0';
+  t319 <= '1' when gab = unsigned'("110000100") else '0';
+  t320 <= '1' when gab = unsigned'("110000101") else '0';
+  t321 <= '1' when gab = unsigned'("110000110") else '0';
+  t322 <= '1' when gab = unsigned'("110000111") else '0';
+  t323 <= '1' when gab = unsigned'("110001000") else '0';
+  t324 <= '1' when gab = unsigned'("100101011") else '0';
+  t325 <= '1' when gab = unsigned'("100101100") else '0';
+  t326 <= '1' when gab = unsigned'("100101101") else '0';
+  t327 <= '1' when gab = unsigned'("100101110") else '0';
+  t328 <= '1' when gab = unsigned'("100101111") else '0';
+  t329 <= '1' when gab = unsigned'("100110000") else '0';
+  t330 <= '1' when gab = unsigned'("100110001") else '0';
+  t331 <= '1' when gab = unsigned'("100110010") else '0';
+  t332 <= '1' when gab = unsigned'("100110011") else '0';
+  t333 <= '1' when gab = unsigned'("100100010") else '0';
+  t334 <= '1' when gab = unsigned'("100110100") else '0';
+  t335 <= '1' when gab = unsigned'("100110101") else '0';
+  t336 <= '1' when gab = unsigned'("100110110") else '0';
+  t337 <= '1' when gab = unsigned'("100110111") else '0';
+  t338 <= '1' when gab = unsigned'("100111000") else '0';
+  t339 <= '1' when gab = unsigned'("100111001") else '0';
+  t340 <= '1' when gab = unsigned'("100111010") else '0';
+  t341 <= '1' when gab = unsigned'("100111011") else '0';
+  t342 <= '1' when gab = unsigned'("100111100") else '0';
+  t343 <= '1' when gab = unsigned'("100111101") else '0';
+  t344 <= '1' when gab = unsigned'("100100011") else '0';
+  t345 <= '1' when gab = unsigned'("100111110") else '0';
+  t346 <= '1' when gab = unsigned'("100111111") else '0';
+  t347 <= '1' when gab = unsigned'("101000000") else '0';
+  t348 <= '1' when gab = unsigned'("101000001") else '0';
+  t349 <= '1' when gab = unsigned'("101000010") else '0';
+  t350 <= '1' when gab = unsigned'("101000011") else '0';
+  t351 <= '1' when gab = unsigned'("101000100") else '0';
+  t352 <= '1' when gab = unsigned'("101000101") else '0';
+  t353 <= '1' when gab = unsigned'("101000110") else '0';
+  t354 <= '1' when gab = unsigned'("101000111") else '0';
+  t355 <= '1' when gab = unsigned'("100100100") else '0';
+  t356 <= '1' when gab = unsigned'("101001000") else '0';
+  t357 <= '1' when gab = unsigned'("101001001") else '0';
+  t358 <= '1' when gab = unsigned'("101001010") else '0';
+  t359 <= '1' when gab = unsigned'("101001011") else '0';
+  t360 <= '1' when gab = unsigned'("101001100") else '0';
+  t361 <= '1' when gab = unsigned'("101001101") else '0';
+  t362 <= '1' when gab = unsigned'("101001110") else '0';
+  t363 <= '1' when gab = unsigned'("101001111") else '0';
+  t364 <= '1' when gab = unsigned'("101010000") else '0';
+  t365 <= '1' when gab = unsigned'("101010001") else '0';
+  t366 <= '1' when gab = unsigned'("100100101") else '0';
+  t367 <= '1' when gab = unsigned'("101010010") else '0';
+  t368 <= '1' when gab = unsigned'("101010011") else '0';
+  t369 <= '1' when gab = unsigned'("101010100") else '0';
+  t370 <= '1' when gab = unsigned'("101010101") else '0';
+  t371 <= '1' when gab = unsigned'("101010110") else '0';
+  t372 <= '1' when gab = unsigned'("101010111") else '0';
+  t373 <= '1' when gab = unsigned'("101011000") else '0';
+  t374 <= '1' when gab = unsigned'("101011001") else '0';
+  t375 <= '1' when gab = unsigned'("101011010") else '0';
+  t376 <= '1' when gab = unsigned'("101011011") else '0';
+  t377 <= '1' when gab = unsigned'("100100110") else '0';
+  t378 <= '1' when gab = unsigned'("101011100") else '0';
+  t379 <= '1' when gab = unsigned'("101011101") else '0';
+  t380 <= '1' when gab = unsigned'("101011110") else '0';
+  t381 <= '1' when gab = unsigned'("101011111") else '0';
+  t382 <= '1' when gab = unsigned'("101100000") else '0';
+  t383 <= '1' when gab = unsigned'("101100001") else '0';
+  t384 <= '1' when gab = unsigned'("101100010") else '0';
+  t385 <= '1' when gab = unsigned'("101100011") else '0';
+  t386 <= '1' when gab = unsigned'("101100100") else '0';
+  t387 <= '1' when gab = unsigned'("101100101") else '0';
+  t388 <= '1' when gab = unsigned'("100100111") else '0';
+  t389 <= '1' when gab = unsigned'("101100110") else '0';
+  t390 <= '1' when gab = unsigned'("101100111") else '0';
+  t391 <= '1' when gab = unsigned'("101101000") else '0';
+  t392 <= '1' when gab = unsigned'("101101001") else '0';
+  t393 <= '1' when gab = unsigned'("101101010") else '0';
+  t394 <= '1' when gab = unsigned'("101101011") else '0';
+  t395 <= '1' when gab = unsigned'("101101100") else '0';
+  t396 <= '1' when gab = unsigned'("101101101") else '0';
+  t397 <= '1' when gab = unsigned'("101101110") else '0';
+  t398 <= '1' when gab = unsigned'("101101111") else '0';
+  t399 <= '1' when gab = unsigned'("100101000") else '0';
+  t400 <= '1' when gab = unsigned'("101110000") else '0';
+  t401 <= '1' when gab = unsigned'("101110001") else '0';
+  t402 <= '1' when gab = unsigned'("101110010") else '0';
+  t403 <= '1' when gab = unsigned'("101110011") else '0';
+  t404 <= '1' when gab = unsigned'("101110100") else '0';
+  t405 <= '1' when gab = unsigned'("101110101") else '0';
+  t406 <= '1' when gab = unsigned'("101110110") else '0';
+  t407 <= '1' when gab = unsigned'("101110111") else '0';
+  t408 <= '1' when gab = unsigned'("101111000") else '0';
+  t409 <= '1' when gab = unsigned'("101111001") else '0';
+  t410 <= '1' when gab = unsigned'("100101001") else '0';
+  t411 <= '1' when gab = unsigned'("101111010") else '0';
+  t412 <= '1' when gab = unsigned'("101111011") else '0';
+  t413 <= '1' when gab = unsigned'("101111100") else '0';
+  t414 <= '1' when gab = unsigned'("101111101") else '0';
+  t415 <= '1' when gab = unsigned'("101111110") else '0';
+  t416 <= '1' when gab = unsigned'("101111111") else '0';
+  t417 <= '1' when gab = unsigned'("110000000") else '0';
+  t418 <= '1' when gab = unsigned'("110000001") else '0';
+  t419 <= '1' when gab = unsigned'("110000010") else '0';
+  t420 <= '1' when gab = unsigned'("110000011") else '0';
+  t421 <= '1' when gab = unsigned'("001001010") else '0';
+  t422 <= '1' when gab = unsigned'("001001001") else '0';
+  t423 <= '1' when gab = unsigned'("001001000") else '0';
+  t424 <= '1' when gab = unsigned'("001000111") else '0';
+  t425 <= '1' when gab = unsigned'("001000110") else '0';
+  t426 <= '1' when gab = unsigned'("001000101") else '0';
+  t427 <= '1' when gab = unsigned'("001000100") else '0';
+  t428 <= '1' when gab = unsigned'("001000011") else '0';
+  t429 <= '1' when gab = unsigned'("001000010") else '0';
+  t430 <= '1' when gab = unsigned'("001000001") else '0';
+  t431 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t323 & t322 & t321 & t320 & t319 & t420 & t419 & t418 &
+        t417 & t416 & t415 & t414 & t413 & t412 & t411 & t409 & t408 & t407 & t406 & t405 & t404 &
+        t403 & t402 & t401 & t400 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 & t390 &
+        t389 & t387 & t386 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 & t376 & t375 &
+        t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t365 & t364 & t363 & t362 & t361 &
+        t360 & t359 & t358 & t357 & t356 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 &
+        t346 & t345 & t343 & t342 & t341 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t332 &
+        t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t318 & t410 & t399 & t388 & t377 &
+        t366 & t355 & t344 & t333 & t317 & t316 & t431 & t430 & t429 & t428 & t427 & t426 & t425 &
+        t424 & t423 & t422 & t421) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
   gdb_reg_reduce_and <= '1' when unsigned'(t30 & gdb_reg_not) = unsigned'("11") else '0';
 
   -- ==== rp ====
   rp_en <= gdb_from_trace_next when t30 = '1' else '0';
-  t430 <= gab(7 downto 0) - unsigned'("00000000");
-  rp_addr_pmux <= unsigned'("01110000") when t419 = '1' else
-      unsigned'("01100111") when t420 = '1' else
-      unsigned'("01100001") when t421 = '1' else
-      unsigned'("01100010") when t422 = '1' else
-      unsigned'("01001011") when t423 = '1' else
-      unsigned'("01011010") when t424 = '1' else
-      unsigned'("00110100") when t425 = '1' else
-      unsigned'("00101111") when t426 = '1' else
-      unsigned'("00100010") when t427 = '1' else
-      unsigned'("00100000") when t428 = '1' else
-      unsigned'("00100001") when t429 = '1' else
-      t430;
-  rp_addr <= rp_addr_pmux when t30 = '1' else t430;
+  t432 <= gab(7 downto 0) - unsigned'("00000000");
+  rp_addr_pmux <= unsigned'("01110000") when t421 = '1' else
+      unsigned'("01100111") when t422 = '1' else
+      unsigned'("01100001") when t423 = '1' else
+      unsigned'("01100010") when t424 = '1' else
+      unsigned'("01001011") when t425 = '1' else
+      unsigned'("01011010") when t426 = '1' else
+      unsigned'("00110100") when t427 = '1' else
+      unsigned'("00101111") when t428 = '1' else
+      unsigned'("00100010") when t429 = '1' else
+      unsigned'("00100000") when t430 = '1' else
+      unsigned'("00100001") when t431 = '1' else
+      t432;
+  rp_addr <= rp_addr_pmux when t30 = '1' else t432;
 
   process (clk) is
   begin
@@ -4128,6 +4162,17 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        irq_enable <= "00";
+      elsif irq_enable_reduce_and = '1' then
+        irq_enable <= gdb_w(1 downto 0);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         rf15 <= "0000000000000000";
       elsif rf15_and = '1' then
         rf15 <= arith_r_out;
@@ -4260,41 +4305,13 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        err_code <= "0000000000000000";
-        err_flag <= '0';
-      elsif t43 = '1' then
-        err_code <= unsigned'("000000" & err_code_pmux);
-        err_flag <= err_flag_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        done_flag <= '0';
-        flag_shoulder_singular <= '0';
-        flag_wrist_singular <= '0';
-      elsif t44 = '1' then
-        done_flag <= done_flag_next;
-        flag_shoulder_singular <= flag_shoulder_singular_next;
-        flag_wrist_singular <= flag_wrist_singular_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         joint_q1 <= "0000000000000000";
         joint_q2 <= "0000000000000000";
         joint_q3 <= "0000000000000000";
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t45 = '1' then
+      elsif t43 = '1' then
         joint_q1 <= rf2;
         joint_q2 <= rf5;
         joint_q3 <= rf19;
@@ -4327,7 +4344,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t46 = '1' then
+      elsif t44 = '1' then
         rf7 <= h_cur1;
         rf10 <= h_ox;
         rf11 <= h_az;
@@ -4346,6 +4363,34 @@ begin
         v_px <= h_px;
         v_py <= h_py;
         v_pz <= h_pz;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        done_flag <= '0';
+        flag_shoulder_singular <= '0';
+        flag_wrist_singular <= '0';
+      elsif t45 = '1' then
+        done_flag <= done_flag_next;
+        flag_shoulder_singular <= flag_shoulder_singular_next;
+        flag_wrist_singular <= flag_wrist_singular_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        err_code <= "0000000000000000";
+        err_flag <= '0';
+      elsif t46 = '1' then
+        err_code <= unsigned'("000000" & err_code_pmux);
+        err_flag <= err_flag_next;
       end if;
     end if;
   end process;
@@ -4373,6 +4418,8 @@ begin
         cordic_x_in <= "0000000000000000";
         cordic_y_in <= "0000000000000000";
         cordic_z_in <= "0000000000000000";
+        irq_lines_before <= "00";
+        irq_pending <= "00";
         rf0 <= "0000000000000000";
         rf1 <= "0000000000000000";
         rf2 <= "0000000000000000";
@@ -4394,6 +4441,8 @@ begin
         cordic_x_in <= cordic_x_in_next;
         cordic_y_in <= cordic_y_in_next;
         cordic_z_in <= cordic_z_in_next;
+        irq_lines_before <= unsigned'(err_flag & done_flag);
+        irq_pending <= irq_pending_next;
         rf0 <= rf0_next;
         rf1 <= rf1_next;
         rf2 <= rf2_next;

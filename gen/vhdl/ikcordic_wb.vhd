@@ -25,6 +25,14 @@ entity ikcordic_wb is
 end entity ikcordic_wb;
 
 architecture rtl of ikcordic_wb is
+  type coproc_trace_r_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_trace_r_out : coproc_trace_r_out_t := (others => (others => '0'));
+  type coproc_trace_x_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_trace_x_out : coproc_trace_x_out_t := (others => (others => '0'));
+  type coproc_trace_y_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_trace_y_out : coproc_trace_y_out_t := (others => (others => '0'));
+  type coproc_trace_z_out_t is array (0 to 255) of unsigned(15 downto 0);
+  signal coproc_trace_z_out : coproc_trace_z_out_t := (others => (others => '0'));
   signal bridge_access : std_logic := '0';
   signal bridge_access_addr : unsigned(8 downto 0) := "000000000";
   signal bridge_access_data : unsigned(15 downto 0) := "0000000000000000";
@@ -52,23 +60,10 @@ architecture rtl of ikcordic_wb is
   signal bridge_fault_mux_2 : std_logic;
   signal bridge_fault_next : std_logic;
   signal bridge_fault_reduce_or : std_logic;
-  signal bridge_gdb_r : unsigned(15 downto 0) := "0000000000000000";
-  signal bridge_gdb_r_next : unsigned(15 downto 0);
-  signal bridge_gdb_r_pmux : unsigned(15 downto 0);
-  signal bridge_gdb_r_reduce_bool : std_logic;
-  signal bridge_gdb_r_reduce_or : std_logic;
-  signal bridge_gdb_r_reduce_or_2 : std_logic;
-  signal bridge_gdb_r_reduce_or_3 : std_logic;
-  signal bridge_gdb_r_reduce_or_4 : std_logic;
-  signal bridge_gdb_r_reduce_or_5 : std_logic;
-  signal bridge_gdb_r_reduce_or_6 : std_logic;
-  signal bridge_gdb_r_reduce_or_7 : std_logic;
-  signal bridge_gdb_r_reduce_or_8 : std_logic;
-  signal bridge_gdb_r_reduce_or_9 : std_logic;
-  signal bridge_gdb_r_reduce_or_10 : std_logic;
-  signal bridge_gdb_r_reduce_or_11 : std_logic;
-  signal bridge_gdb_r_reduce_or_12 : std_logic;
-  signal bridge_gdb_r_reduce_or_13 : std_logic;
+  signal bridge_gdb_r : unsigned(15 downto 0);
+  signal bridge_gdb_r_or : unsigned(15 downto 0);
+  signal bridge_gdb_r_or_2 : unsigned(15 downto 0);
+  signal bridge_gdb_r_or_3 : unsigned(15 downto 0);
   signal bridge_hold : std_logic;
   signal bridge_hold_not : std_logic;
   signal bridge_rd : std_logic;
@@ -80,7 +75,14 @@ architecture rtl of ikcordic_wb is
   signal bridge_resp_valid : std_logic := '0';
   signal bridge_resp_valid_next : std_logic;
   signal bridge_wr : std_logic;
-  signal coproc_a_in : unsigned(15 downto 0);
+  signal coproc_0 : unsigned(15 downto 0);
+  signal coproc_0_and : std_logic;
+  signal coproc_1 : unsigned(15 downto 0);
+  signal coproc_2 : unsigned(15 downto 0);
+  signal coproc_2_and : std_logic;
+  signal coproc_3 : unsigned(15 downto 0);
+  signal coproc_3_and : std_logic;
+  signal coproc_a_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_a_in_mux : unsigned(15 downto 0);
   signal coproc_a_in_mux_2 : unsigned(15 downto 0);
   signal coproc_a_in_mux_3 : unsigned(15 downto 0);
@@ -101,132 +103,13 @@ architecture rtl of ikcordic_wb is
   signal coproc_a_in_mux_18 : unsigned(15 downto 0);
   signal coproc_a_in_mux_19 : unsigned(15 downto 0);
   signal coproc_a_in_mux_20 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_21 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_22 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_23 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_24 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_25 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_26 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_27 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_28 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_29 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_30 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_31 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_32 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_33 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_34 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_35 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_36 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_37 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_38 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_39 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_40 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_41 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_42 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_43 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_44 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_45 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_46 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_47 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_48 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_49 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_50 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_51 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_52 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_53 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_54 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_55 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_56 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_57 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_58 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_59 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_60 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_61 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_62 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_63 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_64 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_65 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_66 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_67 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_68 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_69 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_70 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_71 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_72 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_73 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_74 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_75 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_76 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_77 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_78 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_79 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_80 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_81 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_82 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_83 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_84 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_85 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_86 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_87 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_88 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_89 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_90 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_91 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_92 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_93 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_94 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_95 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_96 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_97 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_98 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_99 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_100 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_101 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_102 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_103 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_104 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_105 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_106 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_107 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_108 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_109 : unsigned(13 downto 0);
-  signal coproc_a_in_mux_110 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_111 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_112 : unsigned(11 downto 0);
-  signal coproc_a_in_mux_113 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_114 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_115 : unsigned(12 downto 0);
-  signal coproc_a_in_mux_116 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_117 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_118 : unsigned(12 downto 0);
-  signal coproc_a_in_mux_119 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_120 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_121 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_122 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_123 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_124 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_125 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_126 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_127 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_128 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_129 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_130 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_131 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_132 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_133 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_134 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_135 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_136 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_137 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_138 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_139 : unsigned(15 downto 0);
-  signal coproc_a_in_mux_140 : unsigned(15 downto 0);
-  signal coproc_arith_b_in : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux : unsigned(15 downto 0);
+  signal coproc_a_in_next : unsigned(15 downto 0);
+  signal coproc_arith_b_in : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_arith_b_in_mux : unsigned(2 downto 0);
   signal coproc_arith_b_in_mux_2 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_3 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_4 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_5 : unsigned(15 downto 0);
+  signal coproc_arith_b_in_mux_5 : unsigned(13 downto 0);
   signal coproc_arith_b_in_mux_6 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_7 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_8 : unsigned(15 downto 0);
@@ -248,121 +131,8 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_b_in_mux_24 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_25 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_26 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_27 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_28 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_29 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_30 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_31 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_32 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_33 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_34 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_35 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_36 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_37 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_38 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_39 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_40 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_41 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_42 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_43 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_44 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_45 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_46 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_47 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_48 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_49 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_50 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_51 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_52 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_53 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_54 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_55 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_56 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_57 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_58 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_59 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_60 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_61 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_62 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_63 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_64 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_65 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_66 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_67 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_68 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_69 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_70 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_71 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_72 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_73 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_74 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_75 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_76 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_77 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_78 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_79 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_80 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_81 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_82 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_83 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_84 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_85 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_86 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_87 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_88 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_89 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_90 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_91 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_92 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_93 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_94 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_95 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_96 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_97 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_98 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_99 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_100 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_101 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_102 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_103 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_104 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_105 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_106 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_107 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_108 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_109 : unsigned(13 downto 0);
-  signal coproc_arith_b_in_mux_110 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_111 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_112 : unsigned(11 downto 0);
-  signal coproc_arith_b_in_mux_113 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_114 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_115 : unsigned(12 downto 0);
-  signal coproc_arith_b_in_mux_116 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_117 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_118 : unsigned(12 downto 0);
-  signal coproc_arith_b_in_mux_119 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_120 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_121 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_122 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_123 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_124 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_125 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_126 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_127 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_128 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_129 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_130 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_131 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_132 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_133 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_134 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_135 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_136 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_137 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_138 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_139 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_140 : unsigned(15 downto 0);
-  signal coproc_arith_c_in : unsigned(15 downto 0);
+  signal coproc_arith_b_in_next : unsigned(15 downto 0);
+  signal coproc_arith_c_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_arith_c_in_mux : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_2 : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_3 : unsigned(15 downto 0);
@@ -376,133 +146,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_c_in_mux_11 : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_12 : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_13 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_14 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_15 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_16 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_17 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_18 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_19 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_20 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_21 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_22 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_23 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_24 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_25 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_26 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_27 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_28 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_29 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_30 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_31 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_32 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_33 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_34 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_35 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_36 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_37 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_38 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_39 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_40 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_41 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_42 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_43 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_44 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_45 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_46 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_47 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_48 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_49 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_50 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_51 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_52 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_53 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_54 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_55 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_56 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_57 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_58 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_59 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_60 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_61 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_62 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_63 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_64 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_65 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_66 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_67 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_68 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_69 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_70 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_71 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_72 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_73 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_74 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_75 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_76 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_77 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_78 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_79 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_80 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_81 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_82 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_83 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_84 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_85 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_86 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_87 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_88 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_89 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_90 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_91 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_92 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_93 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_94 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_95 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_96 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_97 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_98 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_99 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_100 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_101 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_102 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_103 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_104 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_105 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_106 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_107 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_108 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_109 : unsigned(13 downto 0);
-  signal coproc_arith_c_in_mux_110 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_111 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_112 : unsigned(11 downto 0);
-  signal coproc_arith_c_in_mux_113 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_114 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_115 : unsigned(12 downto 0);
-  signal coproc_arith_c_in_mux_116 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_117 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_118 : unsigned(12 downto 0);
-  signal coproc_arith_c_in_mux_119 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_120 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_121 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_122 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_123 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_124 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_125 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_126 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_127 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_128 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_129 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_130 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_131 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_132 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_133 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_134 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_135 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_136 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_137 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_138 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_139 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_140 : unsigned(15 downto 0);
+  signal coproc_arith_c_in_next : unsigned(15 downto 0);
   signal coproc_arith_diff : unsigned(16 downto 0);
   signal coproc_arith_err : std_logic := '0';
   signal coproc_arith_err_next : std_logic;
@@ -569,6 +213,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_busy_reduce_and : std_logic;
   signal coproc_cm_run : std_logic;
   signal coproc_cm_state : unsigned(1 downto 0) := "00";
+  signal coproc_cm_state_eq : std_logic;
   signal coproc_cm_state_mux : unsigned(1 downto 0);
   signal coproc_cm_state_mux_2 : unsigned(1 downto 0);
   signal coproc_cm_state_ne : std_logic;
@@ -1287,149 +932,16 @@ architecture rtl of ikcordic_wb is
   signal coproc_cordic_scl_z_mux : unsigned(22 downto 0);
   signal coproc_cordic_scl_z_next : unsigned(22 downto 0);
   signal coproc_cordic_scl_z_sub : unsigned(22 downto 0);
-  signal coproc_cordic_x_in : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux : unsigned(15 downto 0);
+  signal coproc_cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_cordic_x_in_mux : unsigned(12 downto 0);
   signal coproc_cordic_x_in_mux_2 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_3 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_4 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_5 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_6 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_7 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_8 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_9 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_10 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_11 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_12 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_13 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_14 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_15 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_16 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_17 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_18 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_19 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_20 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_21 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_22 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_23 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_24 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_25 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_26 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_27 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_28 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_29 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_30 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_31 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_32 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_33 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_34 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_35 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_36 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_37 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_38 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_39 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_40 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_41 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_42 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_43 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_44 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_45 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_46 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_47 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_48 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_49 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_50 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_51 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_52 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_53 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_54 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_55 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_56 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_57 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_58 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_59 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_60 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_61 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_62 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_63 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_64 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_65 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_66 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_67 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_68 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_69 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_70 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_71 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_72 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_73 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_74 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_75 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_76 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_77 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_78 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_79 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_80 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_81 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_82 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_83 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_84 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_85 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_86 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_87 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_88 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_89 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_90 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_91 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_92 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_93 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_94 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_95 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_96 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_97 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_98 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_99 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_100 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_101 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_102 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_103 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_104 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_105 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_106 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_107 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_108 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_109 : unsigned(13 downto 0);
-  signal coproc_cordic_x_in_mux_110 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_111 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_112 : unsigned(11 downto 0);
-  signal coproc_cordic_x_in_mux_113 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_114 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_115 : unsigned(12 downto 0);
-  signal coproc_cordic_x_in_mux_116 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_117 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_118 : unsigned(12 downto 0);
-  signal coproc_cordic_x_in_mux_119 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_120 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_121 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_122 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_123 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_124 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_125 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_126 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_127 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_128 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_129 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_130 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_131 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_132 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_133 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_134 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_135 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_136 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_137 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_138 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_139 : unsigned(15 downto 0);
-  signal coproc_cordic_x_in_mux_140 : unsigned(15 downto 0);
+  signal coproc_cordic_x_in_next : unsigned(15 downto 0);
   signal coproc_cordic_x_out : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cordic_y_in : unsigned(15 downto 0);
+  signal coproc_cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cordic_y_in_mux : unsigned(15 downto 0);
   signal coproc_cordic_y_in_mux_2 : unsigned(15 downto 0);
   signal coproc_cordic_y_in_mux_3 : unsigned(15 downto 0);
@@ -1441,277 +953,15 @@ architecture rtl of ikcordic_wb is
   signal coproc_cordic_y_in_mux_9 : unsigned(15 downto 0);
   signal coproc_cordic_y_in_mux_10 : unsigned(15 downto 0);
   signal coproc_cordic_y_in_mux_11 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_12 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_13 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_14 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_15 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_16 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_17 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_18 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_19 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_20 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_21 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_22 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_23 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_24 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_25 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_26 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_27 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_28 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_29 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_30 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_31 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_32 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_33 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_34 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_35 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_36 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_37 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_38 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_39 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_40 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_41 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_42 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_43 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_44 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_45 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_46 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_47 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_48 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_49 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_50 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_51 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_52 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_53 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_54 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_55 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_56 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_57 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_58 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_59 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_60 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_61 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_62 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_63 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_64 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_65 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_66 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_67 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_68 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_69 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_70 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_71 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_72 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_73 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_74 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_75 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_76 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_77 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_78 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_79 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_80 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_81 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_82 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_83 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_84 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_85 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_86 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_87 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_88 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_89 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_90 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_91 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_92 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_93 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_94 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_95 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_96 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_97 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_98 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_99 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_100 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_101 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_102 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_103 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_104 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_105 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_106 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_107 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_108 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_109 : unsigned(13 downto 0);
-  signal coproc_cordic_y_in_mux_110 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_111 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_112 : unsigned(11 downto 0);
-  signal coproc_cordic_y_in_mux_113 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_114 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_115 : unsigned(12 downto 0);
-  signal coproc_cordic_y_in_mux_116 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_117 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_118 : unsigned(12 downto 0);
-  signal coproc_cordic_y_in_mux_119 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_120 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_121 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_122 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_123 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_124 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_125 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_126 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_127 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_128 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_129 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_130 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_131 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_132 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_133 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_134 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_135 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_136 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_137 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_138 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_139 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_140 : unsigned(15 downto 0);
+  signal coproc_cordic_y_in_next : unsigned(15 downto 0);
   signal coproc_cordic_y_out : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cordic_z_in : unsigned(15 downto 0);
+  signal coproc_cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cordic_z_in_mux : unsigned(15 downto 0);
   signal coproc_cordic_z_in_mux_2 : unsigned(15 downto 0);
   signal coproc_cordic_z_in_mux_3 : unsigned(15 downto 0);
   signal coproc_cordic_z_in_mux_4 : unsigned(15 downto 0);
   signal coproc_cordic_z_in_mux_5 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_6 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_7 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_8 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_9 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_10 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_11 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_12 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_13 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_14 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_15 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_16 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_17 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_18 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_19 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_20 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_21 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_22 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_23 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_24 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_25 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_26 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_27 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_28 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_29 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_30 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_31 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_32 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_33 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_34 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_35 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_36 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_37 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_38 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_39 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_40 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_41 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_42 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_43 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_44 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_45 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_46 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_47 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_48 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_49 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_50 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_51 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_52 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_53 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_54 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_55 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_56 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_57 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_58 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_59 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_60 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_61 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_62 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_63 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_64 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_65 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_66 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_67 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_68 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_69 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_70 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_71 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_72 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_73 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_74 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_75 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_76 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_77 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_78 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_79 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_80 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_81 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_82 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_83 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_84 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_85 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_86 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_87 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_88 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_89 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_90 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_91 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_92 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_93 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_94 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_95 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_96 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_97 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_98 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_99 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_100 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_101 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_102 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_103 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_104 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_105 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_106 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_107 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_108 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_109 : unsigned(13 downto 0);
-  signal coproc_cordic_z_in_mux_110 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_111 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_112 : unsigned(11 downto 0);
-  signal coproc_cordic_z_in_mux_113 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_114 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_115 : unsigned(12 downto 0);
-  signal coproc_cordic_z_in_mux_116 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_117 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_118 : unsigned(12 downto 0);
-  signal coproc_cordic_z_in_mux_119 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_120 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_121 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_122 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_123 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_124 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_125 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_126 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_127 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_128 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_129 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_130 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_131 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_132 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_133 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_134 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_135 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_136 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_137 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_138 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_139 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_140 : unsigned(15 downto 0);
+  signal coproc_cordic_z_in_next : unsigned(15 downto 0);
   signal coproc_cordic_z_out : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cycles : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cycles_add : unsigned(15 downto 0);
@@ -1719,7 +969,6 @@ architecture rtl of ikcordic_wb is
   signal coproc_cycles_reduce_and : std_logic;
   signal coproc_cycles_reduce_bool : std_logic;
   signal coproc_done : std_logic := '0';
-  signal coproc_done_next : std_logic;
   signal coproc_err : std_logic := '0';
   signal coproc_err_code : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_err_code_add : unsigned(9 downto 0);
@@ -1729,6 +978,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_err_code_next : unsigned(15 downto 0);
   signal coproc_err_next : std_logic;
   signal coproc_flag_invalid : std_logic := '0';
+  signal coproc_flag_invalid_next : std_logic;
   signal coproc_flag_invalid_reduce_and : std_logic;
   signal coproc_flag_shoulder_singular : std_logic := '0';
   signal coproc_flag_shoulder_singular_next : std_logic;
@@ -1739,6 +989,13 @@ architecture rtl of ikcordic_wb is
   signal coproc_flag_unreachable_reduce_and : std_logic;
   signal coproc_flag_wrist_singular : std_logic := '0';
   signal coproc_flag_wrist_singular_next : std_logic;
+  signal coproc_gdb_from_trace : std_logic := '0';
+  signal coproc_gdb_from_trace_reduce_bool : std_logic;
+  signal coproc_gdb_reg : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_gdb_reg_next : unsigned(15 downto 0);
+  signal coproc_gdb_reg_pmux : unsigned(15 downto 0);
+  signal coproc_gdb_reg_reduce_or : std_logic;
+  signal coproc_gdb_reg_reduce_or_2 : std_logic;
   signal coproc_h_ax : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_h_ax_reduce_and : std_logic;
   signal coproc_h_ay : unsigned(15 downto 0) := "0000000000000000";
@@ -1794,8 +1051,79 @@ architecture rtl of ikcordic_wb is
   signal coproc_joint_q4 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_joint_q5 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_joint_q6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf0_mux : unsigned(15 downto 0);
+  signal coproc_rf0_next : unsigned(15 downto 0);
+  signal coproc_rf1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf1_mux : unsigned(15 downto 0);
+  signal coproc_rf1_next : unsigned(15 downto 0);
+  signal coproc_rf2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf2_mux : unsigned(15 downto 0);
+  signal coproc_rf2_next : unsigned(15 downto 0);
+  signal coproc_rf3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf3_mux : unsigned(15 downto 0);
+  signal coproc_rf3_next : unsigned(15 downto 0);
+  signal coproc_rf4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf4_mux : unsigned(15 downto 0);
+  signal coproc_rf4_next : unsigned(15 downto 0);
+  signal coproc_rf5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf5_mux : unsigned(15 downto 0);
+  signal coproc_rf5_next : unsigned(15 downto 0);
+  signal coproc_rf6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf6_mux : unsigned(15 downto 0);
+  signal coproc_rf6_next : unsigned(15 downto 0);
+  signal coproc_rf7 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf8 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf8_mux : unsigned(15 downto 0);
+  signal coproc_rf8_next : unsigned(15 downto 0);
+  signal coproc_rf9 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf9_mux : unsigned(15 downto 0);
+  signal coproc_rf9_next : unsigned(15 downto 0);
+  signal coproc_rf10 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf11 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf12 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf13 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf14 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf15 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf15_and : std_logic;
+  signal coproc_rf15_eq : std_logic;
+  signal coproc_rf16 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf16_and : std_logic;
+  signal coproc_rf16_eq : std_logic;
+  signal coproc_rf17 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf17_and : std_logic;
+  signal coproc_rf17_eq : std_logic;
+  signal coproc_rf18 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf18_and : std_logic;
+  signal coproc_rf18_eq : std_logic;
+  signal coproc_rf19 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf19_and : std_logic;
+  signal coproc_rf19_eq : std_logic;
+  signal coproc_rf19_next : unsigned(15 downto 0);
+  signal coproc_rf19_reduce_bool : std_logic;
+  signal coproc_rf20 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf20_and : std_logic;
+  signal coproc_rf20_eq : std_logic;
+  signal coproc_rf21 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf21_and : std_logic;
+  signal coproc_rf21_eq : std_logic;
+  signal coproc_rf22 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf22_and : std_logic;
+  signal coproc_rf22_eq : std_logic;
+  signal coproc_rf23 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf23_and : std_logic;
+  signal coproc_rf23_eq : std_logic;
+  signal coproc_rf24 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf24_and : std_logic;
+  signal coproc_rf24_eq : std_logic;
+  signal coproc_rf25 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf25_and : std_logic;
+  signal coproc_rf25_eq : std_logic;
   signal coproc_rom_addr : unsigned(7 downto 0);
   signal coproc_rom_addr_add : unsigned(7 downto 0);
+  signal coproc_rp_addr : unsigned(7 downto 0);
+  signal coproc_rp_addr_pmux : unsigned(7 downto 0);
+  signal coproc_rp_en : std_logic;
   signal coproc_start_req : std_logic;
   signal coproc_start_req_mux : std_logic;
   signal coproc_status : unsigned(15 downto 0);
@@ -1805,285 +1133,22 @@ architecture rtl of ikcordic_wb is
   signal coproc_status_add_4 : unsigned(12 downto 0);
   signal coproc_status_add_5 : unsigned(13 downto 0);
   signal coproc_status_add_6 : unsigned(14 downto 0);
-  signal coproc_v_a1x : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ab_x : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ab_y : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ab_z : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_abx_mc_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_abx_mc_cur4_and : std_logic;
-  signal coproc_v_abx_mc_cur4_eq : std_logic;
+  signal coproc_trace_row : unsigned(7 downto 0) := "00000000";
+  signal coproc_trace_row_mux : unsigned(7 downto 0);
+  signal coproc_trace_row_next : unsigned(7 downto 0);
   signal coproc_v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_az : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_C3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_C3_and : std_logic;
-  signal coproc_v_C3_eq : std_logic;
-  signal coproc_v_C3_mag : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_c_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_c_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ax : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ax_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ax_1_and : std_logic;
-  signal coproc_v_chk_ax_1_eq : std_logic;
-  signal coproc_v_chk_ax_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ax_abs_and : std_logic;
-  signal coproc_v_chk_ax_abs_eq : std_logic;
-  signal coproc_v_chk_ax_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ax_fold_and : std_logic;
-  signal coproc_v_chk_ax_fold_eq : std_logic;
-  signal coproc_v_chk_ax_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ax_margin_and : std_logic;
-  signal coproc_v_chk_ax_margin_eq : std_logic;
-  signal coproc_v_chk_ay : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ay_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ay_1_and : std_logic;
-  signal coproc_v_chk_ay_1_eq : std_logic;
-  signal coproc_v_chk_ay_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ay_abs_and : std_logic;
-  signal coproc_v_chk_ay_abs_eq : std_logic;
-  signal coproc_v_chk_ay_and : std_logic;
-  signal coproc_v_chk_ay_eq : std_logic;
-  signal coproc_v_chk_ay_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ay_fold_and : std_logic;
-  signal coproc_v_chk_ay_fold_eq : std_logic;
-  signal coproc_v_chk_ay_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_ay_margin_and : std_logic;
-  signal coproc_v_chk_ay_margin_eq : std_logic;
-  signal coproc_v_chk_az : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_az_1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_az_1_and : std_logic;
-  signal coproc_v_chk_az_1_eq : std_logic;
-  signal coproc_v_chk_az_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_az_abs_and : std_logic;
-  signal coproc_v_chk_az_abs_eq : std_logic;
-  signal coproc_v_chk_az_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_az_margin_and : std_logic;
-  signal coproc_v_chk_az_margin_eq : std_logic;
-  signal coproc_v_chk_nn : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_nn_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_nn_and : std_logic;
-  signal coproc_v_chk_nn_eq : std_logic;
-  signal coproc_v_chk_nn_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_nn_margin_and : std_logic;
-  signal coproc_v_chk_nn_margin_eq : std_logic;
-  signal coproc_v_chk_nn_yz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_nn_yz_and : std_logic;
-  signal coproc_v_chk_nn_yz_eq : std_logic;
-  signal coproc_v_chk_nn_z : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_nn_z_and : std_logic;
-  signal coproc_v_chk_nn_z_eq : std_logic;
-  signal coproc_v_chk_no : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_no_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_no_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_no_fold_and : std_logic;
-  signal coproc_v_chk_no_fold_eq : std_logic;
-  signal coproc_v_chk_no_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_no_margin_and : std_logic;
-  signal coproc_v_chk_no_margin_eq : std_logic;
-  signal coproc_v_chk_no_yz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_no_yz_and : std_logic;
-  signal coproc_v_chk_no_yz_eq : std_logic;
-  signal coproc_v_chk_no_z : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_no_z_and : std_logic;
-  signal coproc_v_chk_no_z_eq : std_logic;
-  signal coproc_v_chk_oo : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_oo_abs : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_oo_abs_and : std_logic;
-  signal coproc_v_chk_oo_abs_eq : std_logic;
-  signal coproc_v_chk_oo_and : std_logic;
-  signal coproc_v_chk_oo_eq : std_logic;
-  signal coproc_v_chk_oo_fold : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_oo_fold_and : std_logic;
-  signal coproc_v_chk_oo_fold_eq : std_logic;
-  signal coproc_v_chk_oo_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_oo_margin_and : std_logic;
-  signal coproc_v_chk_oo_margin_eq : std_logic;
-  signal coproc_v_chk_oo_yz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_oo_yz_and : std_logic;
-  signal coproc_v_chk_oo_yz_eq : std_logic;
-  signal coproc_v_chk_oo_z : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_chk_oo_z_and : std_logic;
-  signal coproc_v_chk_oo_z_eq : std_logic;
-  signal coproc_v_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur2 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_cur4 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H1_and : std_logic;
-  signal coproc_v_H1_eq : std_logic;
-  signal coproc_v_H1_xy : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H1_xy_and : std_logic;
-  signal coproc_v_H1_xy_eq : std_logic;
-  signal coproc_v_H1_y : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H1_y_and : std_logic;
-  signal coproc_v_H1_y_eq : std_logic;
-  signal coproc_v_H2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H2_and : std_logic;
-  signal coproc_v_H2_eq : std_logic;
-  signal coproc_v_H3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H3_and : std_logic;
-  signal coproc_v_H3_eq : std_logic;
-  signal coproc_v_H3_g : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H3_g_and : std_logic;
-  signal coproc_v_H3_g_eq : std_logic;
-  signal coproc_v_H4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H4_and : std_logic;
-  signal coproc_v_H4_eq : std_logic;
-  signal coproc_v_H5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H5_and : std_logic;
-  signal coproc_v_H5_eq : std_logic;
-  signal coproc_v_H6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H6_and : std_logic;
-  signal coproc_v_H6_eq : std_logic;
-  signal coproc_v_H7 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_H8 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_l1_minus_pwz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_l1_minus_pwz_and : std_logic;
-  signal coproc_v_l1_minus_pwz_eq : std_logic;
-  signal coproc_v_may : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_may_and : std_logic;
-  signal coproc_v_may_eq : std_logic;
-  signal coproc_v_mc_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_ab_x : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_ab_x_and : std_logic;
-  signal coproc_v_minus_ab_x_eq : std_logic;
-  signal coproc_v_minus_H3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_H3_and : std_logic;
-  signal coproc_v_minus_H3_eq : std_logic;
-  signal coproc_v_minus_H3_H4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_H3_H4_and : std_logic;
-  signal coproc_v_minus_H3_H4_eq : std_logic;
-  signal coproc_v_minus_H5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_H5_and : std_logic;
-  signal coproc_v_minus_H5_eq : std_logic;
-  signal coproc_v_minus_H6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_H6_and : std_logic;
-  signal coproc_v_minus_H6_eq : std_logic;
-  signal coproc_v_minus_ob_x : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_ob_x_and : std_logic;
-  signal coproc_v_minus_ob_x_eq : std_logic;
-  signal coproc_v_minus_ob_y : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_minus_ob_y_and : std_logic;
-  signal coproc_v_minus_ob_y_eq : std_logic;
-  signal coproc_v_mnx : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_mnx_and : std_logic;
-  signal coproc_v_mnx_eq : std_logic;
-  signal coproc_v_mny : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_mny_and : std_logic;
-  signal coproc_v_mny_eq : std_logic;
-  signal coproc_v_mnz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_mnz_and : std_logic;
-  signal coproc_v_mnz_eq : std_logic;
-  signal coproc_v_moy : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_moy_and : std_logic;
-  signal coproc_v_moy_eq : std_logic;
-  signal coproc_v_nb_y : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_nb_z : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_nx : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_ny : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_nz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_o1x : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ob_x : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ob_y : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ob_z : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_ox : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_oy : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_oz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_phi1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_phi1_flip : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_phi1_flip_and : std_logic;
-  signal coproc_v_phi1_flip_eq : std_logic;
-  signal coproc_v_phi4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_phi4_flip : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_phi4_flip_and : std_logic;
-  signal coproc_v_phi4_flip_eq : std_logic;
-  signal coproc_v_pose_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_pose_margin_and : std_logic;
-  signal coproc_v_pose_margin_eq : std_logic;
-  signal coproc_v_psi : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_psi_and : std_logic;
-  signal coproc_v_psi_eq : std_logic;
-  signal coproc_v_pwx : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_pwx_and : std_logic;
-  signal coproc_v_pwx_eq : std_logic;
-  signal coproc_v_pwy : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_pwy_and : std_logic;
-  signal coproc_v_pwy_eq : std_logic;
-  signal coproc_v_pwy_s_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_pwy_s_cur1_and : std_logic;
-  signal coproc_v_pwy_s_cur1_eq : std_logic;
-  signal coproc_v_pwz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_pwz_and : std_logic;
-  signal coproc_v_pwz_eq : std_logic;
   signal coproc_v_px : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_py : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_rho : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_S5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_S5_and : std_logic;
-  signal coproc_v_S5_eq : std_logic;
-  signal coproc_v_s5_mag : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_s_cur1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_s_cur4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_shoulder_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_shoulder_margin_and : std_logic;
-  signal coproc_v_shoulder_margin_eq : std_logic;
-  signal coproc_v_sing_n : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_sing_n_and : std_logic;
-  signal coproc_v_sing_n_eq : std_logic;
-  signal coproc_v_theta1 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta1_and : std_logic;
-  signal coproc_v_theta1_eq : std_logic;
-  signal coproc_v_theta1_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta1_reg_and : std_logic;
-  signal coproc_v_theta1_reg_eq : std_logic;
-  signal coproc_v_theta2 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta2_and : std_logic;
-  signal coproc_v_theta2_eq : std_logic;
-  signal coproc_v_theta3 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta3_and : std_logic;
-  signal coproc_v_theta3_eq : std_logic;
-  signal coproc_v_theta4 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta4_and : std_logic;
-  signal coproc_v_theta4_eq : std_logic;
-  signal coproc_v_theta4_reg : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta4_reg_and : std_logic;
-  signal coproc_v_theta4_reg_eq : std_logic;
-  signal coproc_v_theta5 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta5_and : std_logic;
-  signal coproc_v_theta6 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta6_and : std_logic;
-  signal coproc_v_theta6_eq : std_logic;
-  signal coproc_v_theta6_sing : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta6_sing_and : std_logic;
-  signal coproc_v_theta6_sing_eq : std_logic;
-  signal coproc_v_theta6_vec : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_theta6_vec_and : std_logic;
-  signal coproc_v_theta6_vec_eq : std_logic;
-  signal coproc_v_u_shoulder : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_u_shoulder_and : std_logic;
-  signal coproc_v_u_shoulder_eq : std_logic;
-  signal coproc_v_u_wrist : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_u_wrist_and : std_logic;
-  signal coproc_v_u_wrist_eq : std_logic;
-  signal coproc_v_wrist_margin : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_wrist_margin_and : std_logic;
-  signal coproc_v_wrist_margin_eq : std_logic;
-  signal coproc_v_wrist_n : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_wrist_n_and : std_logic;
-  signal coproc_v_wrist_n_eq : std_logic;
-  signal coproc_v_wrist_o : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_wrist_o_and : std_logic;
-  signal coproc_v_wrist_o_eq : std_logic;
-  signal coproc_v_wrist_rest : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_wrist_rest_and : std_logic;
-  signal coproc_v_wrist_rest_eq : std_logic;
-  signal coproc_v_wrist_sum : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_v_wrist_sum_and : std_logic;
-  signal coproc_v_wrist_sum_eq : std_logic;
-  signal coproc_word : unsigned(75 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal coproc_word : unsigned(79 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal coproc_word_eq : std_logic;
   signal coproc_word_eq_2 : std_logic;
   signal coproc_word_eq_3 : std_logic;
@@ -2194,8 +1259,93 @@ architecture rtl of ikcordic_wb is
   signal coproc_word_eq_108 : std_logic;
   signal coproc_word_eq_109 : std_logic;
   signal coproc_word_eq_110 : std_logic;
+  signal coproc_word_eq_111 : std_logic;
+  signal coproc_word_eq_112 : std_logic;
+  signal coproc_word_eq_113 : std_logic;
+  signal coproc_word_eq_114 : std_logic;
+  signal coproc_word_eq_115 : std_logic;
+  signal coproc_word_eq_116 : std_logic;
+  signal coproc_word_eq_117 : std_logic;
+  signal coproc_word_eq_118 : std_logic;
+  signal coproc_word_eq_119 : std_logic;
+  signal coproc_word_eq_120 : std_logic;
+  signal coproc_word_eq_121 : std_logic;
+  signal coproc_word_eq_122 : std_logic;
+  signal coproc_word_eq_123 : std_logic;
+  signal coproc_word_eq_124 : std_logic;
+  signal coproc_word_eq_125 : std_logic;
+  signal coproc_word_eq_126 : std_logic;
+  signal coproc_word_eq_127 : std_logic;
+  signal coproc_word_eq_128 : std_logic;
+  signal coproc_word_eq_129 : std_logic;
+  signal coproc_word_eq_130 : std_logic;
+  signal coproc_word_eq_131 : std_logic;
+  signal coproc_word_eq_132 : std_logic;
+  signal coproc_word_eq_133 : std_logic;
+  signal coproc_word_eq_134 : std_logic;
+  signal coproc_word_eq_135 : std_logic;
+  signal coproc_word_eq_136 : std_logic;
+  signal coproc_word_eq_137 : std_logic;
+  signal coproc_word_eq_138 : std_logic;
+  signal coproc_word_eq_139 : std_logic;
+  signal coproc_word_eq_140 : std_logic;
+  signal coproc_word_eq_141 : std_logic;
+  signal coproc_word_eq_142 : std_logic;
+  signal coproc_word_eq_143 : std_logic;
+  signal coproc_word_eq_144 : std_logic;
+  signal coproc_word_eq_145 : std_logic;
+  signal coproc_word_eq_146 : std_logic;
+  signal coproc_word_eq_147 : std_logic;
+  signal coproc_word_eq_148 : std_logic;
+  signal coproc_word_eq_149 : std_logic;
+  signal coproc_word_eq_150 : std_logic;
+  signal coproc_word_eq_151 : std_logic;
+  signal coproc_word_eq_152 : std_logic;
+  signal coproc_word_eq_153 : std_logic;
+  signal coproc_word_eq_154 : std_logic;
+  signal coproc_word_eq_155 : std_logic;
+  signal coproc_word_eq_156 : std_logic;
+  signal coproc_word_eq_157 : std_logic;
+  signal coproc_word_eq_158 : std_logic;
+  signal coproc_word_eq_159 : std_logic;
+  signal coproc_word_eq_160 : std_logic;
+  signal coproc_word_eq_161 : std_logic;
+  signal coproc_word_eq_162 : std_logic;
+  signal coproc_word_eq_163 : std_logic;
+  signal coproc_word_eq_164 : std_logic;
+  signal coproc_word_eq_165 : std_logic;
+  signal coproc_word_eq_166 : std_logic;
+  signal coproc_word_eq_167 : std_logic;
+  signal coproc_word_eq_168 : std_logic;
+  signal coproc_word_eq_169 : std_logic;
+  signal coproc_word_eq_170 : std_logic;
+  signal coproc_word_eq_171 : std_logic;
+  signal coproc_word_eq_172 : std_logic;
+  signal coproc_word_eq_173 : std_logic;
+  signal coproc_word_eq_174 : std_logic;
+  signal coproc_word_eq_175 : std_logic;
+  signal coproc_word_eq_176 : std_logic;
+  signal coproc_word_eq_177 : std_logic;
+  signal coproc_word_eq_178 : std_logic;
+  signal coproc_word_eq_179 : std_logic;
+  signal coproc_word_eq_180 : std_logic;
+  signal coproc_word_eq_181 : std_logic;
+  signal coproc_word_eq_182 : std_logic;
+  signal coproc_word_eq_183 : std_logic;
+  signal coproc_word_eq_184 : std_logic;
+  signal coproc_word_eq_185 : std_logic;
+  signal coproc_word_eq_186 : std_logic;
+  signal coproc_word_eq_187 : std_logic;
+  signal coproc_word_eq_188 : std_logic;
+  signal coproc_word_eq_189 : std_logic;
+  signal coproc_word_eq_190 : std_logic;
+  signal coproc_word_eq_191 : std_logic;
   signal coproc_word_logic_not : std_logic;
-  signal coproc_word_next : unsigned(75 downto 0);
+  signal coproc_word_next : unsigned(79 downto 0);
+  signal coproc_word_reduce_or : std_logic;
+  signal coproc_word_reduce_or_2 : std_logic;
+  signal coproc_word_reduce_or_3 : std_logic;
+  signal coproc_wp_en : std_logic;
   signal resp_payload : unsigned(32 downto 0) := "000000000000000000000000000000000";
   signal resp_payload_mux : unsigned(16 downto 0);
   signal resp_payload_mux_2 : unsigned(16 downto 0);
@@ -2219,10 +1369,10 @@ architecture rtl of ikcordic_wb is
   signal t18 : std_logic;
   signal t19 : std_logic;
   signal t20 : std_logic;
-  signal t21 : std_logic;
-  signal t22 : std_logic;
-  signal t23 : std_logic;
-  signal t24 : std_logic;
+  signal t21 : unsigned(7 downto 0);
+  signal t22 : unsigned(7 downto 0);
+  signal t23 : unsigned(7 downto 0);
+  signal t24 : unsigned(7 downto 0);
   signal t25 : std_logic;
   signal t26 : std_logic;
   signal t27 : std_logic;
@@ -2454,10 +1604,10 @@ architecture rtl of ikcordic_wb is
   signal t253 : std_logic;
   signal t254 : std_logic;
   signal t255 : std_logic;
-  signal t256 : unsigned(1 downto 0);
+  signal t256 : std_logic;
   signal t257 : std_logic;
   signal t258 : std_logic;
-  signal t259 : unsigned(16 downto 0);
+  signal t259 : std_logic;
   signal t260 : std_logic;
   signal t261 : std_logic;
   signal t262 : std_logic;
@@ -2465,46 +1615,46 @@ architecture rtl of ikcordic_wb is
   signal t264 : std_logic;
   signal t265 : std_logic;
   signal t266 : std_logic;
-  signal t267 : unsigned(23 downto 0);
-  signal t268 : unsigned(23 downto 0);
-  signal t269 : unsigned(23 downto 0);
-  signal t270 : unsigned(36 downto 0);
-  signal t271 : unsigned(36 downto 0);
-  signal t272 : unsigned(23 downto 0);
-  signal t273 : unsigned(21 downto 0);
-  signal t274 : unsigned(4 downto 0);
-  signal t275 : unsigned(4 downto 0);
-  signal t276 : unsigned(23 downto 0);
-  signal t277 : unsigned(23 downto 0);
-  signal t278 : unsigned(23 downto 0);
-  signal t279 : unsigned(23 downto 0);
-  signal t280 : unsigned(23 downto 0);
-  signal t281 : unsigned(23 downto 0);
-  signal t282 : unsigned(23 downto 0);
-  signal t283 : unsigned(23 downto 0);
-  signal t284 : unsigned(23 downto 0);
-  signal t285 : unsigned(23 downto 0);
-  signal t286 : unsigned(23 downto 0);
-  signal t287 : unsigned(23 downto 0);
-  signal t288 : unsigned(23 downto 0);
-  signal t289 : unsigned(23 downto 0);
-  signal t290 : unsigned(23 downto 0);
-  signal t291 : unsigned(23 downto 0);
-  signal t292 : unsigned(23 downto 0);
-  signal t293 : unsigned(23 downto 0);
-  signal t294 : unsigned(23 downto 0);
-  signal t295 : unsigned(23 downto 0);
-  signal t296 : unsigned(23 downto 0);
-  signal t297 : unsigned(23 downto 0);
-  signal t298 : unsigned(23 downto 0);
-  signal t299 : unsigned(23 downto 0);
-  signal t300 : unsigned(23 downto 0);
-  signal t301 : unsigned(23 downto 0);
-  signal t302 : unsigned(23 downto 0);
-  signal t303 : unsigned(23 downto 0);
-  signal t304 : unsigned(23 downto 0);
-  signal t305 : unsigned(23 downto 0);
-  signal t306 : unsigned(23 downto 0);
+  signal t267 : unsigned(15 downto 0);
+  signal t268 : std_logic;
+  signal t269 : std_logic;
+  signal t270 : std_logic;
+  signal t271 : std_logic;
+  signal t272 : std_logic;
+  signal t273 : std_logic;
+  signal t274 : std_logic;
+  signal t275 : unsigned(7 downto 0);
+  signal t276 : unsigned(15 downto 0);
+  signal t277 : unsigned(15 downto 0);
+  signal t278 : unsigned(15 downto 0);
+  signal t279 : unsigned(15 downto 0);
+  signal t280 : unsigned(15 downto 0);
+  signal t281 : unsigned(15 downto 0);
+  signal t282 : unsigned(15 downto 0);
+  signal t283 : unsigned(15 downto 0);
+  signal t284 : unsigned(15 downto 0);
+  signal t285 : unsigned(15 downto 0);
+  signal t286 : unsigned(15 downto 0);
+  signal t287 : unsigned(15 downto 0);
+  signal t288 : unsigned(15 downto 0);
+  signal t289 : unsigned(15 downto 0);
+  signal t290 : unsigned(15 downto 0);
+  signal t291 : unsigned(15 downto 0);
+  signal t292 : unsigned(7 downto 0);
+  signal t293 : unsigned(1 downto 0);
+  signal t294 : std_logic;
+  signal t295 : std_logic;
+  signal t296 : unsigned(16 downto 0);
+  signal t297 : std_logic;
+  signal t298 : std_logic;
+  signal t299 : std_logic;
+  signal t300 : std_logic;
+  signal t301 : std_logic;
+  signal t302 : std_logic;
+  signal t303 : std_logic;
+  signal t304 : unsigned(21 downto 0);
+  signal t305 : unsigned(4 downto 0);
+  signal t306 : unsigned(4 downto 0);
   signal t307 : unsigned(23 downto 0);
   signal t308 : unsigned(23 downto 0);
   signal t309 : unsigned(23 downto 0);
@@ -2529,43 +1679,43 @@ architecture rtl of ikcordic_wb is
   signal t328 : unsigned(23 downto 0);
   signal t329 : unsigned(23 downto 0);
   signal t330 : unsigned(23 downto 0);
-  signal t331 : std_logic;
-  signal t332 : std_logic;
-  signal t333 : std_logic;
-  signal t334 : std_logic;
-  signal t335 : std_logic;
-  signal t336 : std_logic;
-  signal t337 : std_logic;
-  signal t338 : std_logic;
-  signal t339 : std_logic;
-  signal t340 : std_logic;
-  signal t341 : std_logic;
-  signal t342 : std_logic;
-  signal t343 : std_logic;
-  signal t344 : std_logic;
-  signal t345 : std_logic;
-  signal t346 : std_logic;
-  signal t347 : std_logic;
-  signal t348 : std_logic;
-  signal t349 : std_logic;
-  signal t350 : std_logic;
-  signal t351 : std_logic;
-  signal t352 : std_logic;
-  signal t353 : std_logic;
-  signal t354 : std_logic;
-  signal t355 : std_logic;
-  signal t356 : std_logic;
-  signal t357 : std_logic;
-  signal t358 : unsigned(16 downto 0);
-  signal t359 : std_logic;
-  signal t360 : std_logic;
-  signal t361 : std_logic;
-  signal t362 : std_logic;
-  signal t363 : unsigned(9 downto 0);
-  signal t364 : std_logic;
-  signal t365 : std_logic;
-  signal t366 : std_logic;
-  signal t367 : unsigned(19 downto 0);
+  signal t331 : unsigned(23 downto 0);
+  signal t332 : unsigned(23 downto 0);
+  signal t333 : unsigned(23 downto 0);
+  signal t334 : unsigned(23 downto 0);
+  signal t335 : unsigned(23 downto 0);
+  signal t336 : unsigned(23 downto 0);
+  signal t337 : unsigned(23 downto 0);
+  signal t338 : unsigned(23 downto 0);
+  signal t339 : unsigned(23 downto 0);
+  signal t340 : unsigned(23 downto 0);
+  signal t341 : unsigned(23 downto 0);
+  signal t342 : unsigned(23 downto 0);
+  signal t343 : unsigned(23 downto 0);
+  signal t344 : unsigned(23 downto 0);
+  signal t345 : unsigned(23 downto 0);
+  signal t346 : unsigned(23 downto 0);
+  signal t347 : unsigned(23 downto 0);
+  signal t348 : unsigned(23 downto 0);
+  signal t349 : unsigned(23 downto 0);
+  signal t350 : unsigned(23 downto 0);
+  signal t351 : unsigned(23 downto 0);
+  signal t352 : unsigned(23 downto 0);
+  signal t353 : unsigned(23 downto 0);
+  signal t354 : unsigned(23 downto 0);
+  signal t355 : unsigned(23 downto 0);
+  signal t356 : unsigned(23 downto 0);
+  signal t357 : unsigned(23 downto 0);
+  signal t358 : unsigned(23 downto 0);
+  signal t359 : unsigned(23 downto 0);
+  signal t360 : unsigned(23 downto 0);
+  signal t361 : unsigned(23 downto 0);
+  signal t362 : unsigned(23 downto 0);
+  signal t363 : unsigned(23 downto 0);
+  signal t364 : unsigned(23 downto 0);
+  signal t365 : unsigned(36 downto 0);
+  signal t366 : unsigned(36 downto 0);
+  signal t367 : unsigned(23 downto 0);
   signal t368 : std_logic;
   signal t369 : std_logic;
   signal t370 : std_logic;
@@ -2578,37 +1728,74 @@ architecture rtl of ikcordic_wb is
   signal t377 : std_logic;
   signal t378 : std_logic;
   signal t379 : std_logic;
-  signal t380 : unsigned(35 downto 0);
-  signal t381 : unsigned(35 downto 0);
-  signal t382 : unsigned(21 downto 0);
-  signal t383 : unsigned(15 downto 0);
-  signal t384 : unsigned(14 downto 0);
-  signal t385 : unsigned(13 downto 0);
-  signal t386 : unsigned(12 downto 0);
-  signal t387 : unsigned(13 downto 0);
-  signal t388 : unsigned(12 downto 0);
-  signal t389 : unsigned(4 downto 0);
-  signal t390 : unsigned(3 downto 0);
-  signal t391 : unsigned(2 downto 0);
-  signal t392 : unsigned(1 downto 0);
-  signal t393 : unsigned(22 downto 0);
-  signal t394 : unsigned(22 downto 0);
-  signal t395 : unsigned(22 downto 0);
-  signal t396 : unsigned(22 downto 0);
-  signal t397 : unsigned(22 downto 0);
-  signal t398 : unsigned(22 downto 0);
-  signal t399 : unsigned(22 downto 0);
-  signal t400 : unsigned(22 downto 0);
-  signal t401 : unsigned(22 downto 0);
-  signal t402 : unsigned(22 downto 0);
-  signal t403 : unsigned(22 downto 0);
-  signal t404 : unsigned(22 downto 0);
-  signal t405 : unsigned(22 downto 0);
-  signal t406 : unsigned(22 downto 0);
-  signal t407 : unsigned(22 downto 0);
-  signal t408 : unsigned(22 downto 0);
-  signal t409 : unsigned(22 downto 0);
-  signal t410 : unsigned(22 downto 0);
+  signal t380 : std_logic;
+  signal t381 : std_logic;
+  signal t382 : std_logic;
+  signal t383 : std_logic;
+  signal t384 : std_logic;
+  signal t385 : std_logic;
+  signal t386 : std_logic;
+  signal t387 : std_logic;
+  signal t388 : std_logic;
+  signal t389 : std_logic;
+  signal t390 : std_logic;
+  signal t391 : std_logic;
+  signal t392 : std_logic;
+  signal t393 : std_logic;
+  signal t394 : std_logic;
+  signal t395 : unsigned(16 downto 0);
+  signal t396 : std_logic;
+  signal t397 : std_logic;
+  signal t398 : std_logic;
+  signal t399 : std_logic;
+  signal t400 : unsigned(9 downto 0);
+  signal t401 : std_logic;
+  signal t402 : std_logic;
+  signal t403 : std_logic;
+  signal t404 : unsigned(19 downto 0);
+  signal t405 : std_logic;
+  signal t406 : std_logic;
+  signal t407 : std_logic;
+  signal t408 : std_logic;
+  signal t409 : std_logic;
+  signal t410 : std_logic;
+  signal t411 : std_logic;
+  signal t412 : std_logic;
+  signal t413 : std_logic;
+  signal t414 : std_logic;
+  signal t415 : std_logic;
+  signal t416 : std_logic;
+  signal t417 : unsigned(35 downto 0);
+  signal t418 : unsigned(35 downto 0);
+  signal t419 : unsigned(21 downto 0);
+  signal t420 : unsigned(15 downto 0);
+  signal t421 : unsigned(14 downto 0);
+  signal t422 : unsigned(13 downto 0);
+  signal t423 : unsigned(12 downto 0);
+  signal t424 : unsigned(13 downto 0);
+  signal t425 : unsigned(12 downto 0);
+  signal t426 : unsigned(4 downto 0);
+  signal t427 : unsigned(3 downto 0);
+  signal t428 : unsigned(2 downto 0);
+  signal t429 : unsigned(1 downto 0);
+  signal t430 : unsigned(22 downto 0);
+  signal t431 : unsigned(22 downto 0);
+  signal t432 : unsigned(22 downto 0);
+  signal t433 : unsigned(22 downto 0);
+  signal t434 : unsigned(22 downto 0);
+  signal t435 : unsigned(22 downto 0);
+  signal t436 : unsigned(22 downto 0);
+  signal t437 : unsigned(22 downto 0);
+  signal t438 : unsigned(22 downto 0);
+  signal t439 : unsigned(22 downto 0);
+  signal t440 : unsigned(22 downto 0);
+  signal t441 : unsigned(22 downto 0);
+  signal t442 : unsigned(22 downto 0);
+  signal t443 : unsigned(22 downto 0);
+  signal t444 : unsigned(22 downto 0);
+  signal t445 : unsigned(22 downto 0);
+  signal t446 : unsigned(22 downto 0);
+  signal t447 : unsigned(22 downto 0);
   signal wb_ack_o_and : std_logic;
   signal wb_ack_o_int : std_logic;
   signal wb_ack_o_not : std_logic;
@@ -2639,6 +1826,10 @@ begin
   bridge_access_signed_mux_2 <= '1' when bridge_access_signed_and_2 = '1' else bridge_access_signed_and;
   bridge_access_signed_mux <= '1' when bridge_access_signed_and_3 = '1' else bridge_access_signed_mux_2;
   bridge_access_signed <= '1' when bridge_access_signed_and_4 = '1' else bridge_access_signed_mux;
+  bridge_gdb_r_or <= coproc_1 or coproc_2;
+  bridge_gdb_r_or_2 <= bridge_gdb_r_or or coproc_3;
+  bridge_gdb_r_or_3 <= bridge_gdb_r_or_2 or coproc_0;
+  bridge_gdb_r <= bridge_gdb_r_or_3 when coproc_gdb_from_trace = '1' else coproc_gdb_reg;
   bridge_hold_not <= not coproc_bus_acked;
   bridge_rd_not <= not bridge_access_write;
   bridge_rd <= bridge_access and bridge_rd_not;
@@ -2647,828 +1838,113 @@ begin
   bridge_req_ready <= not bridge_access;
   bridge_req_valid <= wb_cyc_i and wb_stb_i;
   bridge_wr <= bridge_access and bridge_access_write;
-  t61 <= not bridge_rd;
-  t62 <= not bridge_refuse;
+  t79 <= not bridge_rd;
+  t80 <= not bridge_refuse;
   bridge_hold <= coproc_bus_acked_next and bridge_hold_not;
-  t19 <= not bridge_hold;
-  bridge_resp_valid_next <= bridge_access and t19;
+  t20 <= not bridge_hold;
+  bridge_resp_valid_next <= bridge_access and t20;
   bridge_access_reduce_or <= '1' when unsigned'(bridge_resp_valid_next & rst) /= 0 else '0';
-  t20 <= bridge_hold and bridge_wr;
-  t21 <= t20 and t61;
-  t22 <= t21 and t62;
-  t39 <= bridge_hold and bridge_refuse;
-  t40 <= bridge_hold and bridge_rd;
-  t41 <= t40 and t62;
-  bridge_gdb_r_reduce_bool <= '1' when unsigned'(t39 & t41) /= 0 else '0';
-  t66 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
-  t67 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
-  t68 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
-  t69 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
-  t70 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
-  t71 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
-  t72 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
-  t73 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
-  t74 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
-  t75 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
-  t76 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
-  t77 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
-  t78 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
-  t79 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
-  t80 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
-  t81 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
-  t82 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
-  t83 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
-  t84 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
-  t85 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
-  t42 <= coproc_start_req and coproc_busy;
-  t86 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
-  bridge_fault_reduce_or <= '1' when unsigned'(t66 & t67 & t68 & t69 & t70 & t71 & t72 & t73 & t74 &
-        t75 & t76 & t77 & t78 & t79 & t80 & t81 & t82 & t83 & t84 & t85 & t86) /= 0 else '0';
-  t88 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
-  t89 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
-  t90 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
-  t91 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
-  t92 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
-  t93 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
-  t94 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
-  t95 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
-  t96 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
-  t97 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
-  t98 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
-  t99 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
-  t100 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
-  t101 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
-  t102 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
-  t103 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
-  t104 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
-  t105 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
-  t106 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
-  t107 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
-  t108 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
-  t109 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
-  t110 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
-  t111 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
-  t112 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
-  t113 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
-  t114 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
-  t115 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
-  t116 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
-  t117 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
-  t118 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
-  t119 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
-  t120 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
-  t121 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
-  t122 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
-  t123 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
-  t124 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
-  t125 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
-  t126 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
-  t127 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
-  t128 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
-  t129 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
-  t130 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
-  t131 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
-  t132 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
-  t133 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
-  t134 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
-  t135 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
-  t136 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
-  t137 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
-  t138 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
-  t139 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
-  t140 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
-  t141 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
-  t142 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
-  t143 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
-  t144 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
-  t145 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
-  t146 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
-  t147 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
-  t148 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
-  t149 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
-  t150 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
-  t151 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
-  t152 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
-  t153 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
-  t154 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
-  t155 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
-  t156 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
-  t157 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
-  t158 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
-  t159 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
-  t160 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
-  t161 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
-  t162 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
-  t163 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
-  t164 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
-  t165 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
-  t166 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
-  t167 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
-  t168 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
-  t169 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
-  t170 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
-  t171 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
-  t172 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
-  t173 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
-  t174 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
-  t175 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
-  t176 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
-  t177 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
-  t178 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
-  t179 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
-  t180 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
-  t181 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
-  t182 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
-  t183 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
-  t184 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
-  t185 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
-  t186 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
-  t187 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
-  t188 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
-  t189 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
-  t190 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
-  t191 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
-  t192 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
-  t193 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
-  t194 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
-  t195 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
-  bridge_gdb_r_reduce_or_2 <= '1' when unsigned'(t193 & t194 & t195) /= 0 else '0';
-  t196 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
-  t197 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
-  t198 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
-  t199 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
-  t200 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
-  t201 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
-  t202 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
-  t203 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
-  t204 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
-  t205 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
-  bridge_gdb_r_reduce_or <= '1' when unsigned'(t199 & t205) /= 0 else '0';
-  t207 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
-  t208 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
-  t209 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
-  t210 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
-  t211 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
-  t212 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
-  t213 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
-  t214 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
-  t215 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
-  t216 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
-  t217 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
-  t218 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
-  t219 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
-  t220 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
-  t221 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
-  t222 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
-  t223 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
-  t224 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
-  t225 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
-  bridge_gdb_r_reduce_or_13 <= '1' when unsigned'(t148 & t225) /= 0 else '0';
-  t226 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
-  bridge_gdb_r_reduce_or_12 <= '1' when unsigned'(t154 & t226) /= 0 else '0';
-  t227 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
-  bridge_gdb_r_reduce_or_11 <= '1' when unsigned'(t159 & t227) /= 0 else '0';
-  t228 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
-  bridge_gdb_r_reduce_or_10 <= '1' when unsigned'(t161 & t228) /= 0 else '0';
-  t229 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
-  bridge_gdb_r_reduce_or_6 <= '1' when unsigned'(t172 & t229) /= 0 else '0';
-  t230 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
-  bridge_gdb_r_reduce_or_9 <= '1' when unsigned'(t164 & t230) /= 0 else '0';
-  t231 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
-  bridge_gdb_r_reduce_or_8 <= '1' when unsigned'(t165 & t231) /= 0 else '0';
-  t232 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
-  bridge_gdb_r_reduce_or_7 <= '1' when unsigned'(t169 & t232) /= 0 else '0';
-  t233 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
-  bridge_gdb_r_reduce_or_5 <= '1' when unsigned'(t182 & t233) /= 0 else '0';
-  t234 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
-  bridge_gdb_r_reduce_or_4 <= '1' when unsigned'(t183 & t234) /= 0 else '0';
-  t235 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
-  bridge_gdb_r_reduce_or_3 <= '1' when unsigned'(t184 & t235) /= 0 else '0';
-  t236 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
-  t237 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
-  t238 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
-  t239 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
-  t240 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
-  t241 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
-  t242 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
-  t243 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
-  t244 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
-  t245 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
-  t246 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
-  t247 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
-  t248 <= '1' when bridge_access_addr = 0 else '0';
-  bridge_gdb_r_pmux <= unsigned'("0001110000001101") when t248 = '1' else
-      unsigned'("0000000000000001") when t247 = '1' else
-      unsigned'("0001000000001100") when t246 = '1' else
-      unsigned'("1111001110101101") when t245 = '1' else
-      coproc_status when t244 = '1' else
-      coproc_err_code when t243 = '1' else
-      coproc_cycles when t242 = '1' else
-      unsigned'("00000000000000" & coproc_irq_enable) when t84 = '1' else
-      unsigned'("00000000000000" & coproc_irq_pending) when t86 = '1' else
-      coproc_h_px when t83 = '1' else
-      coproc_h_py when t82 = '1' else
-      coproc_h_pz when t81 = '1' else
-      coproc_h_nx when t80 = '1' else
-      coproc_h_ny when t79 = '1' else
-      coproc_h_nz when t78 = '1' else
-      coproc_h_ox when t77 = '1' else
-      coproc_h_oy when t76 = '1' else
-      coproc_h_oz when t75 = '1' else
-      coproc_h_ax when t74 = '1' else
-      coproc_h_ay when t73 = '1' else
-      coproc_h_az when t72 = '1' else
-      coproc_h_cur1 when t71 = '1' else
-      coproc_h_cur2 when t70 = '1' else
-      coproc_h_cur3 when t69 = '1' else
-      coproc_h_cur4 when t68 = '1' else
-      coproc_h_cur5 when t67 = '1' else
-      coproc_h_cur6 when t66 = '1' else
-      coproc_joint_q1 when t241 = '1' else
-      coproc_joint_q2 when t240 = '1' else
-      coproc_joint_q3 when t239 = '1' else
-      coproc_joint_q4 when t238 = '1' else
-      coproc_joint_q5 when t237 = '1' else
-      coproc_joint_q6 when t236 = '1' else
-      coproc_v_px when t224 = '1' else
-      coproc_v_py when t223 = '1' else
-      coproc_v_pz when t222 = '1' else
-      coproc_v_nx when t221 = '1' else
-      coproc_v_ny when t220 = '1' else
-      coproc_v_nz when t219 = '1' else
-      coproc_v_ox when t218 = '1' else
-      coproc_v_oy when t217 = '1' else
-      coproc_v_oz when t216 = '1' else
-      coproc_v_ax when t215 = '1' else
-      coproc_v_ay when t214 = '1' else
-      coproc_v_az when t213 = '1' else
-      coproc_v_cur1 when t212 = '1' else
-      coproc_v_cur2 when t211 = '1' else
-      coproc_v_cur3 when t210 = '1' else
-      coproc_v_cur4 when t209 = '1' else
-      coproc_v_cur5 when t208 = '1' else
-      coproc_v_cur6 when t207 = '1' else
-      unsigned'("1111000000000000") when t204 = '1' else
-      unsigned'("0000011100110011") when t203 = '1' else
-      unsigned'("1111110100011111") when t202 = '1' else
-      unsigned'("1110001100001010") when t201 = '1' else
-      unsigned'("0001110011001101") when t200 = '1' else
-      unsigned'("0001000000000000") when bridge_gdb_r_reduce_or = '1' else
-      unsigned'("0000100000000000") when t198 = '1' else
-      unsigned'("1111100000000000") when t197 = '1' else
-      unsigned'("0011001001000100") when t196 = '1' else
-      unsigned'("0000000000000100") when bridge_gdb_r_reduce_or_2 = '1' else
-      coproc_v_c_cur1 when t192 = '1' else
-      coproc_v_s_cur1 when t191 = '1' else
-      coproc_v_c_cur3 when t190 = '1' else
-      coproc_v_s_cur4 when t189 = '1' else
-      coproc_v_mc_cur4 when t188 = '1' else
-      coproc_v_mny when t187 = '1' else
-      coproc_v_moy when t186 = '1' else
-      coproc_v_may when t185 = '1' else
-      coproc_v_pwx when bridge_gdb_r_reduce_or_3 = '1' else
-      coproc_v_pwy when bridge_gdb_r_reduce_or_4 = '1' else
-      coproc_v_pwz when bridge_gdb_r_reduce_or_5 = '1' else
-      coproc_v_l1_minus_pwz when t181 = '1' else
-      coproc_v_pwy_s_cur1 when t180 = '1' else
-      coproc_v_u_shoulder when t179 = '1' else
-      coproc_v_rho when t178 = '1' else
-      coproc_v_phi1 when t177 = '1' else
-      coproc_v_phi1_flip when t176 = '1' else
-      coproc_v_theta1_reg when t175 = '1' else
-      coproc_v_shoulder_margin when t174 = '1' else
-      coproc_v_theta1 when t173 = '1' else
-      coproc_v_H4 when bridge_gdb_r_reduce_or_6 = '1' else
-      coproc_v_H1_y when t171 = '1' else
-      coproc_v_H1_xy when t170 = '1' else
-      coproc_v_H1 when bridge_gdb_r_reduce_or_7 = '1' else
-      coproc_v_C3_mag when t168 = '1' else
-      coproc_v_C3 when t167 = '1' else
-      coproc_v_theta3 when t166 = '1' else
-      coproc_v_H2 when bridge_gdb_r_reduce_or_8 = '1' else
-      coproc_v_H3 when bridge_gdb_r_reduce_or_9 = '1' else
-      coproc_v_minus_H3 when t163 = '1' else
-      coproc_v_minus_H3_H4 when t162 = '1' else
-      coproc_v_H5 when bridge_gdb_r_reduce_or_10 = '1' else
-      coproc_v_H3_g when t160 = '1' else
-      coproc_v_H6 when bridge_gdb_r_reduce_or_11 = '1' else
-      coproc_v_minus_H5 when t158 = '1' else
-      coproc_v_minus_H6 when t157 = '1' else
-      coproc_v_theta2 when t156 = '1' else
-      coproc_v_psi when t155 = '1' else
-      coproc_v_H7 when bridge_gdb_r_reduce_or_12 = '1' else
-      coproc_v_nb_z when t153 = '1' else
-      coproc_v_o1x when t152 = '1' else
-      coproc_v_ob_z when t151 = '1' else
-      coproc_v_a1x when t150 = '1' else
-      coproc_v_ab_z when t149 = '1' else
-      coproc_v_H8 when bridge_gdb_r_reduce_or_13 = '1' else
-      coproc_v_nb_y when t147 = '1' else
-      coproc_v_ob_x when t146 = '1' else
-      coproc_v_ob_y when t145 = '1' else
-      coproc_v_ab_x when t144 = '1' else
-      coproc_v_ab_y when t143 = '1' else
-      coproc_v_abx_mc_cur4 when t142 = '1' else
-      coproc_v_u_wrist when t141 = '1' else
-      coproc_v_minus_ab_x when t140 = '1' else
-      coproc_v_s5_mag when t139 = '1' else
-      coproc_v_phi4 when t138 = '1' else
-      coproc_v_phi4_flip when t137 = '1' else
-      coproc_v_theta4_reg when t136 = '1' else
-      coproc_v_S5 when t135 = '1' else
-      coproc_v_theta5 when t134 = '1' else
-      coproc_v_wrist_n when t133 = '1' else
-      coproc_v_minus_ob_y when t132 = '1' else
-      coproc_v_wrist_o when t131 = '1' else
-      coproc_v_theta6_vec when t130 = '1' else
-      coproc_v_wrist_margin when t129 = '1' else
-      coproc_v_theta4 when t128 = '1' else
-      coproc_v_sing_n when t127 = '1' else
-      coproc_v_minus_ob_x when t126 = '1' else
-      coproc_v_wrist_sum when t125 = '1' else
-      coproc_v_wrist_rest when t124 = '1' else
-      coproc_v_theta6_sing when t123 = '1' else
-      coproc_v_theta6 when t122 = '1' else
-      coproc_v_mnx when t121 = '1' else
-      coproc_v_mnz when t120 = '1' else
-      coproc_v_chk_nn_z when t119 = '1' else
-      coproc_v_chk_nn_yz when t118 = '1' else
-      coproc_v_chk_nn when t117 = '1' else
-      coproc_v_chk_oo_z when t116 = '1' else
-      coproc_v_chk_oo_yz when t115 = '1' else
-      coproc_v_chk_oo when t114 = '1' else
-      coproc_v_chk_no_z when t113 = '1' else
-      coproc_v_chk_no_yz when t112 = '1' else
-      coproc_v_chk_no when t111 = '1' else
-      coproc_v_chk_ax_1 when t110 = '1' else
-      coproc_v_chk_ax when t109 = '1' else
-      coproc_v_chk_ay_1 when t108 = '1' else
-      coproc_v_chk_ay when t107 = '1' else
-      coproc_v_chk_az_1 when t106 = '1' else
-      coproc_v_chk_az when t105 = '1' else
-      coproc_v_chk_nn_abs when t104 = '1' else
-      coproc_v_chk_nn_margin when t103 = '1' else
-      coproc_v_chk_oo_abs when t102 = '1' else
-      coproc_v_chk_oo_margin when t101 = '1' else
-      coproc_v_chk_oo_fold when t100 = '1' else
-      coproc_v_chk_no_abs when t99 = '1' else
-      coproc_v_chk_no_margin when t98 = '1' else
-      coproc_v_chk_no_fold when t97 = '1' else
-      coproc_v_chk_ax_abs when t96 = '1' else
-      coproc_v_chk_ax_margin when t95 = '1' else
-      coproc_v_chk_ax_fold when t94 = '1' else
-      coproc_v_chk_ay_abs when t93 = '1' else
-      coproc_v_chk_ay_margin when t92 = '1' else
-      coproc_v_chk_ay_fold when t91 = '1' else
-      coproc_v_chk_az_abs when t90 = '1' else
-      coproc_v_chk_az_margin when t89 = '1' else
-      coproc_v_pose_margin when t88 = '1' else
-      unsigned'("0000000000000000");
-  bridge_gdb_r_next <= bridge_gdb_r_pmux when t41 = '1' else unsigned'("0000000000000000");
-  t254 <= '0' when bridge_hold = '1' else bridge_fault;
-  t253 <= '1' when t39 = '1' else t254;
-  t251 <= t253 when t2 = '1' else '1';
-  t252 <= t251 when t41 = '1' else t253;
-  bridge_fault_mux <= t252 when bridge_fault_reduce_or = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t22 = '1' else t252;
-  bridge_fault_next <= '1' when t42 = '1' else bridge_fault_mux_2;
+  t54 <= bridge_hold and bridge_wr;
+  t55 <= t54 and t79;
+  t25 <= t55 and t80;
+  t106 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
+  t107 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
+  t108 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
+  t109 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
+  t110 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
+  t111 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
+  t112 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
+  t113 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
+  t114 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
+  t115 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
+  t116 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
+  t117 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
+  t118 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
+  t119 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
+  t120 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
+  t121 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
+  t122 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
+  t123 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
+  t124 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
+  t125 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
+  t268 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
+  bridge_fault_reduce_or <= '1' when unsigned'(t106 & t107 & t108 & t109 & t110 & t111 & t112 & t113 &
+        t114 & t115 & t116 & t117 & t118 & t119 & t120 & t121 & t122 & t123 & t125 & t268 &
+        t124) /= 0 else '0';
+  t56 <= coproc_start_req and coproc_busy;
+  t273 <= '0' when bridge_hold = '1' else bridge_fault;
+  t272 <= '1' when t51 = '1' else t273;
+  t269 <= t272 when t2 = '1' else '1';
+  t271 <= t269 when t53 = '1' else t272;
+  bridge_fault_mux <= t271 when bridge_fault_reduce_or = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t25 = '1' else t271;
+  bridge_fault_next <= '1' when t56 = '1' else bridge_fault_mux_2;
 
   -- ==== coproc ====
-  coproc_a_in_mux <= unsigned'("0000000000000000") when coproc_word(28) = '1' else coproc_v_pose_margin;
-  coproc_a_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(29) = '1' else coproc_a_in_mux;
-  coproc_a_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(30) = '1' else coproc_a_in_mux_2;
-  coproc_a_in_mux_4 <= coproc_v_chk_az_margin when coproc_word(28) = '1' else coproc_v_chk_az_abs;
-  coproc_a_in_mux_5 <= coproc_v_chk_ay_fold when coproc_word(28) = '1' else coproc_v_chk_ay_margin;
-  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when coproc_word(29) = '1' else coproc_a_in_mux_5;
-  coproc_a_in_mux_7 <= coproc_v_chk_ay_abs when coproc_word(28) = '1' else coproc_v_chk_ax_fold;
-  coproc_a_in_mux_8 <= coproc_v_chk_ax_margin when coproc_word(28) = '1' else coproc_v_chk_ax_abs;
-  coproc_a_in_mux_9 <= coproc_a_in_mux_7 when coproc_word(29) = '1' else coproc_a_in_mux_8;
-  coproc_a_in_mux_10 <= coproc_a_in_mux_6 when coproc_word(30) = '1' else coproc_a_in_mux_9;
-  coproc_a_in_mux_11 <= coproc_a_in_mux_3 when coproc_word(31) = '1' else coproc_a_in_mux_10;
-  coproc_a_in_mux_12 <= unsigned'("0000000000000000") when coproc_word(32) = '1' else coproc_a_in_mux_11;
-  coproc_a_in_mux_13 <= unsigned'("0000000000000000") when coproc_word(33) = '1' else coproc_a_in_mux_12;
-  coproc_a_in_mux_14 <= unsigned'("0000000000000000") when coproc_word(34) = '1' else coproc_a_in_mux_13;
-  coproc_a_in_mux_15 <= coproc_v_chk_no_fold when coproc_word(28) = '1' else coproc_v_chk_no_margin;
-  coproc_a_in_mux_16 <= coproc_v_chk_no_abs when coproc_word(28) = '1' else coproc_v_chk_oo_fold;
-  coproc_a_in_mux_17 <= coproc_a_in_mux_15 when coproc_word(29) = '1' else coproc_a_in_mux_16;
-  coproc_a_in_mux_18 <= coproc_v_chk_oo_margin when coproc_word(28) = '1' else coproc_v_chk_oo_abs;
-  coproc_a_in_mux_19 <= coproc_v_chk_nn_margin when coproc_word(28) = '1' else coproc_v_chk_nn_abs;
-  coproc_a_in_mux_20 <= coproc_a_in_mux_18 when coproc_word(29) = '1' else coproc_a_in_mux_19;
-  coproc_a_in_mux_21 <= coproc_a_in_mux_17 when coproc_word(30) = '1' else coproc_a_in_mux_20;
-  coproc_a_in_mux_22 <= coproc_v_chk_az when coproc_word(28) = '1' else coproc_v_chk_az_1;
-  coproc_a_in_mux_23 <= coproc_v_chk_ay when coproc_word(28) = '1' else coproc_v_chk_ay_1;
-  coproc_a_in_mux_24 <= coproc_a_in_mux_22 when coproc_word(29) = '1' else coproc_a_in_mux_23;
-  coproc_a_in_mux_25 <= coproc_v_chk_ax when coproc_word(28) = '1' else coproc_v_chk_ax_1;
-  coproc_a_in_mux_26 <= coproc_v_chk_no when coproc_word(28) = '1' else coproc_v_chk_no_yz;
-  coproc_a_in_mux_27 <= coproc_a_in_mux_25 when coproc_word(29) = '1' else coproc_a_in_mux_26;
-  coproc_a_in_mux_28 <= coproc_a_in_mux_24 when coproc_word(30) = '1' else coproc_a_in_mux_27;
-  coproc_a_in_mux_29 <= coproc_a_in_mux_21 when coproc_word(31) = '1' else coproc_a_in_mux_28;
-  coproc_a_in_mux_30 <= coproc_v_chk_no_z when coproc_word(28) = '1' else coproc_v_chk_oo;
-  coproc_a_in_mux_31 <= coproc_v_chk_oo_yz when coproc_word(28) = '1' else coproc_v_chk_oo_z;
-  coproc_a_in_mux_32 <= coproc_a_in_mux_30 when coproc_word(29) = '1' else coproc_a_in_mux_31;
-  coproc_a_in_mux_33 <= coproc_v_chk_nn when coproc_word(28) = '1' else coproc_v_chk_nn_yz;
-  coproc_a_in_mux_34 <= coproc_v_chk_nn_z when coproc_word(28) = '1' else coproc_v_mnz;
-  coproc_a_in_mux_35 <= coproc_a_in_mux_33 when coproc_word(29) = '1' else coproc_a_in_mux_34;
-  coproc_a_in_mux_36 <= coproc_a_in_mux_32 when coproc_word(30) = '1' else coproc_a_in_mux_35;
-  coproc_a_in_mux_37 <= coproc_v_mnx when coproc_word(28) = '1' else coproc_v_theta6;
-  coproc_a_in_mux_38 <= coproc_v_theta6_sing when coproc_word(28) = '1' else coproc_v_wrist_rest;
-  coproc_a_in_mux_39 <= coproc_a_in_mux_37 when coproc_word(29) = '1' else coproc_a_in_mux_38;
-  coproc_a_in_mux_40 <= coproc_v_wrist_sum when coproc_word(28) = '1' else coproc_v_minus_ob_x;
-  coproc_a_in_mux_41 <= coproc_v_sing_n when coproc_word(28) = '1' else coproc_v_theta4;
-  coproc_a_in_mux_42 <= coproc_a_in_mux_40 when coproc_word(29) = '1' else coproc_a_in_mux_41;
-  coproc_a_in_mux_43 <= coproc_a_in_mux_39 when coproc_word(30) = '1' else coproc_a_in_mux_42;
-  coproc_a_in_mux_44 <= coproc_a_in_mux_36 when coproc_word(31) = '1' else coproc_a_in_mux_43;
-  coproc_a_in_mux_45 <= coproc_a_in_mux_29 when coproc_word(32) = '1' else coproc_a_in_mux_44;
-  coproc_a_in_mux_46 <= coproc_v_wrist_margin when coproc_word(28) = '1' else coproc_v_theta6_vec;
-  coproc_a_in_mux_47 <= coproc_v_wrist_o when coproc_word(28) = '1' else coproc_v_minus_ob_y;
-  coproc_a_in_mux_48 <= coproc_a_in_mux_46 when coproc_word(29) = '1' else coproc_a_in_mux_47;
-  coproc_a_in_mux_49 <= coproc_v_wrist_n when coproc_word(28) = '1' else coproc_v_theta5;
-  coproc_a_in_mux_50 <= coproc_v_S5 when coproc_word(28) = '1' else coproc_v_theta4_reg;
-  coproc_a_in_mux_51 <= coproc_a_in_mux_49 when coproc_word(29) = '1' else coproc_a_in_mux_50;
-  coproc_a_in_mux_52 <= coproc_a_in_mux_48 when coproc_word(30) = '1' else coproc_a_in_mux_51;
-  coproc_a_in_mux_53 <= coproc_v_phi4_flip when coproc_word(28) = '1' else coproc_v_phi4;
-  coproc_a_in_mux_54 <= coproc_v_s5_mag when coproc_word(28) = '1' else coproc_v_minus_ab_x;
-  coproc_a_in_mux_55 <= coproc_a_in_mux_53 when coproc_word(29) = '1' else coproc_a_in_mux_54;
-  coproc_a_in_mux_56 <= coproc_v_u_wrist when coproc_word(28) = '1' else coproc_v_abx_mc_cur4;
-  coproc_a_in_mux_57 <= coproc_v_ab_y when coproc_word(28) = '1' else coproc_v_ab_x;
-  coproc_a_in_mux_58 <= coproc_a_in_mux_56 when coproc_word(29) = '1' else coproc_a_in_mux_57;
-  coproc_a_in_mux_59 <= coproc_a_in_mux_55 when coproc_word(30) = '1' else coproc_a_in_mux_58;
-  coproc_a_in_mux_60 <= coproc_a_in_mux_52 when coproc_word(31) = '1' else coproc_a_in_mux_59;
-  coproc_a_in_mux_61 <= coproc_v_ob_y when coproc_word(28) = '1' else coproc_v_ob_x;
-  coproc_a_in_mux_62 <= coproc_v_nb_y when coproc_word(28) = '1' else coproc_v_H8;
-  coproc_a_in_mux_63 <= coproc_a_in_mux_61 when coproc_word(29) = '1' else coproc_a_in_mux_62;
-  coproc_a_in_mux_64 <= coproc_v_ab_z when coproc_word(28) = '1' else coproc_v_a1x;
-  coproc_a_in_mux_65 <= coproc_v_ob_z when coproc_word(28) = '1' else coproc_v_o1x;
-  coproc_a_in_mux_66 <= coproc_a_in_mux_64 when coproc_word(29) = '1' else coproc_a_in_mux_65;
-  coproc_a_in_mux_67 <= coproc_a_in_mux_63 when coproc_word(30) = '1' else coproc_a_in_mux_66;
-  coproc_a_in_mux_68 <= coproc_v_nb_z when coproc_word(28) = '1' else coproc_v_H7;
-  coproc_a_in_mux_69 <= coproc_v_psi when coproc_word(28) = '1' else coproc_v_theta2;
-  coproc_a_in_mux_70 <= coproc_a_in_mux_68 when coproc_word(29) = '1' else coproc_a_in_mux_69;
-  coproc_a_in_mux_71 <= coproc_v_minus_H6 when coproc_word(28) = '1' else coproc_v_minus_H5;
-  coproc_a_in_mux_72 <= coproc_v_H6 when coproc_word(28) = '1' else coproc_v_H3_g;
-  coproc_a_in_mux_73 <= coproc_a_in_mux_71 when coproc_word(29) = '1' else coproc_a_in_mux_72;
-  coproc_a_in_mux_74 <= coproc_a_in_mux_70 when coproc_word(30) = '1' else coproc_a_in_mux_73;
-  coproc_a_in_mux_75 <= coproc_a_in_mux_67 when coproc_word(31) = '1' else coproc_a_in_mux_74;
-  coproc_a_in_mux_76 <= coproc_a_in_mux_60 when coproc_word(32) = '1' else coproc_a_in_mux_75;
-  coproc_a_in_mux_77 <= coproc_a_in_mux_45 when coproc_word(33) = '1' else coproc_a_in_mux_76;
-  coproc_a_in_mux_78 <= coproc_v_H5 when coproc_word(28) = '1' else coproc_v_minus_H3_H4;
-  coproc_a_in_mux_79 <= coproc_v_minus_H3 when coproc_word(28) = '1' else coproc_v_H3;
-  coproc_a_in_mux_80 <= coproc_a_in_mux_78 when coproc_word(29) = '1' else coproc_a_in_mux_79;
-  coproc_a_in_mux_81 <= coproc_v_H2 when coproc_word(28) = '1' else coproc_v_theta3;
-  coproc_a_in_mux_82 <= coproc_v_C3 when coproc_word(28) = '1' else coproc_v_C3_mag;
-  coproc_a_in_mux_83 <= coproc_a_in_mux_81 when coproc_word(29) = '1' else coproc_a_in_mux_82;
-  coproc_a_in_mux_84 <= coproc_a_in_mux_80 when coproc_word(30) = '1' else coproc_a_in_mux_83;
-  coproc_a_in_mux_85 <= coproc_v_H1 when coproc_word(28) = '1' else coproc_v_H1_xy;
-  coproc_a_in_mux_86 <= coproc_v_H1_y when coproc_word(28) = '1' else coproc_v_H4;
-  coproc_a_in_mux_87 <= coproc_a_in_mux_85 when coproc_word(29) = '1' else coproc_a_in_mux_86;
-  coproc_a_in_mux_88 <= coproc_v_theta1 when coproc_word(28) = '1' else coproc_v_shoulder_margin;
-  coproc_a_in_mux_89 <= coproc_v_theta1_reg when coproc_word(28) = '1' else coproc_v_phi1_flip;
-  coproc_a_in_mux_90 <= coproc_a_in_mux_88 when coproc_word(29) = '1' else coproc_a_in_mux_89;
-  coproc_a_in_mux_91 <= coproc_a_in_mux_87 when coproc_word(30) = '1' else coproc_a_in_mux_90;
-  coproc_a_in_mux_92 <= coproc_a_in_mux_84 when coproc_word(31) = '1' else coproc_a_in_mux_91;
-  coproc_a_in_mux_93 <= coproc_v_phi1 when coproc_word(28) = '1' else coproc_v_rho;
-  coproc_a_in_mux_94 <= coproc_v_u_shoulder when coproc_word(28) = '1' else coproc_v_pwy_s_cur1;
-  coproc_a_in_mux_95 <= coproc_a_in_mux_93 when coproc_word(29) = '1' else coproc_a_in_mux_94;
-  coproc_a_in_mux_96 <= coproc_v_l1_minus_pwz when coproc_word(28) = '1' else coproc_v_pwz;
-  coproc_a_in_mux_97 <= coproc_v_pwy when coproc_word(28) = '1' else coproc_v_pwx;
-  coproc_a_in_mux_98 <= coproc_a_in_mux_96 when coproc_word(29) = '1' else coproc_a_in_mux_97;
-  coproc_a_in_mux_99 <= coproc_a_in_mux_95 when coproc_word(30) = '1' else coproc_a_in_mux_98;
-  coproc_a_in_mux_100 <= coproc_v_may when coproc_word(28) = '1' else coproc_v_moy;
-  coproc_a_in_mux_101 <= coproc_v_mny when coproc_word(28) = '1' else coproc_v_mc_cur4;
-  coproc_a_in_mux_102 <= coproc_a_in_mux_100 when coproc_word(29) = '1' else coproc_a_in_mux_101;
-  coproc_a_in_mux_103 <= coproc_v_s_cur4 when coproc_word(28) = '1' else coproc_v_c_cur3;
-  coproc_a_in_mux_104 <= coproc_v_s_cur1 when coproc_word(28) = '1' else coproc_v_c_cur1;
-  coproc_a_in_mux_105 <= coproc_a_in_mux_103 when coproc_word(29) = '1' else coproc_a_in_mux_104;
-  coproc_a_in_mux_106 <= coproc_a_in_mux_102 when coproc_word(30) = '1' else coproc_a_in_mux_105;
-  coproc_a_in_mux_107 <= coproc_a_in_mux_99 when coproc_word(31) = '1' else coproc_a_in_mux_106;
-  coproc_a_in_mux_108 <= coproc_a_in_mux_92 when coproc_word(32) = '1' else coproc_a_in_mux_107;
-  coproc_a_in_mux_109 <= unsigned'("00000000000100") when coproc_word(28) = '1' else unsigned'("11001001000100");
-  coproc_a_in_mux_110 <= unsigned'("0000000000000100") when coproc_word(29) = '1' else unsigned'("00" &
-        coproc_a_in_mux_109);
-  coproc_a_in_mux_111 <= unsigned'("1111100000000000") when coproc_word(28) = '1' else unsigned'("0000100000000000");
-  coproc_a_in_mux_112 <= unsigned'("000000000000") when coproc_word(28) = '1' else unsigned'("110011001101");
-  coproc_a_in_mux_113 <= coproc_a_in_mux_111 when coproc_word(29) = '1' else unsigned'("0001" &
-        coproc_a_in_mux_112);
-  coproc_a_in_mux_114 <= coproc_a_in_mux_110 when coproc_word(30) = '1' else coproc_a_in_mux_113;
-  coproc_a_in_mux_115 <= unsigned'("0001100001010") when coproc_word(28) = '1' else unsigned'("1110100011111");
-  coproc_a_in_mux_116 <= unsigned'("0000011100110011") when coproc_word(28) = '1' else unsigned'("1111000000000000");
-  coproc_a_in_mux_117 <= unsigned'("111" &
-        coproc_a_in_mux_115) when coproc_word(29) = '1' else coproc_a_in_mux_116;
-  coproc_a_in_mux_118 <= unsigned'("1000000000000") when coproc_word(28) = '1' else unsigned'("0000000000000");
-  coproc_a_in_mux_119 <= coproc_v_cur6 when coproc_word(28) = '1' else coproc_v_cur5;
-  coproc_a_in_mux_120 <= unsigned'("000" &
-        coproc_a_in_mux_118) when coproc_word(29) = '1' else coproc_a_in_mux_119;
-  coproc_a_in_mux_121 <= coproc_a_in_mux_117 when coproc_word(30) = '1' else coproc_a_in_mux_120;
-  coproc_a_in_mux_122 <= coproc_a_in_mux_114 when coproc_word(31) = '1' else coproc_a_in_mux_121;
-  coproc_a_in_mux_123 <= coproc_v_cur4 when coproc_word(28) = '1' else coproc_v_cur3;
-  coproc_a_in_mux_124 <= coproc_v_cur2 when coproc_word(28) = '1' else coproc_v_cur1;
-  coproc_a_in_mux_125 <= coproc_a_in_mux_123 when coproc_word(29) = '1' else coproc_a_in_mux_124;
-  coproc_a_in_mux_126 <= coproc_v_az when coproc_word(28) = '1' else coproc_v_ay;
-  coproc_a_in_mux_127 <= coproc_v_ax when coproc_word(28) = '1' else coproc_v_oz;
-  coproc_a_in_mux_128 <= coproc_a_in_mux_126 when coproc_word(29) = '1' else coproc_a_in_mux_127;
-  coproc_a_in_mux_129 <= coproc_a_in_mux_125 when coproc_word(30) = '1' else coproc_a_in_mux_128;
-  coproc_a_in_mux_130 <= coproc_v_oy when coproc_word(28) = '1' else coproc_v_ox;
-  coproc_a_in_mux_131 <= coproc_v_nz when coproc_word(28) = '1' else coproc_v_ny;
-  coproc_a_in_mux_132 <= coproc_a_in_mux_130 when coproc_word(29) = '1' else coproc_a_in_mux_131;
-  coproc_a_in_mux_133 <= coproc_v_nx when coproc_word(28) = '1' else coproc_v_pz;
-  coproc_a_in_mux_134 <= coproc_v_py when coproc_word(28) = '1' else coproc_v_px;
-  coproc_a_in_mux_135 <= coproc_a_in_mux_133 when coproc_word(29) = '1' else coproc_a_in_mux_134;
-  coproc_a_in_mux_136 <= coproc_a_in_mux_132 when coproc_word(30) = '1' else coproc_a_in_mux_135;
-  coproc_a_in_mux_137 <= coproc_a_in_mux_129 when coproc_word(31) = '1' else coproc_a_in_mux_136;
-  coproc_a_in_mux_138 <= coproc_a_in_mux_122 when coproc_word(32) = '1' else coproc_a_in_mux_137;
-  coproc_a_in_mux_139 <= coproc_a_in_mux_108 when coproc_word(33) = '1' else coproc_a_in_mux_138;
-  coproc_a_in_mux_140 <= coproc_a_in_mux_77 when coproc_word(34) = '1' else coproc_a_in_mux_139;
-  coproc_a_in <= coproc_a_in_mux_14 when coproc_word(35) = '1' else coproc_a_in_mux_140;
-  coproc_arith_b_in_mux <= unsigned'("0000000000000000") when coproc_word(40) = '1' else coproc_v_pose_margin;
-  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(41) = '1' else coproc_arith_b_in_mux;
-  coproc_arith_b_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(42) = '1' else coproc_arith_b_in_mux_2;
-  coproc_arith_b_in_mux_4 <= coproc_v_chk_az_margin when coproc_word(40) = '1' else coproc_v_chk_az_abs;
-  coproc_arith_b_in_mux_5 <= coproc_v_chk_ay_fold when coproc_word(40) = '1' else coproc_v_chk_ay_margin;
-  coproc_arith_b_in_mux_6 <= coproc_arith_b_in_mux_4 when coproc_word(41) = '1' else coproc_arith_b_in_mux_5;
-  coproc_arith_b_in_mux_7 <= coproc_v_chk_ay_abs when coproc_word(40) = '1' else coproc_v_chk_ax_fold;
-  coproc_arith_b_in_mux_8 <= coproc_v_chk_ax_margin when coproc_word(40) = '1' else coproc_v_chk_ax_abs;
-  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_7 when coproc_word(41) = '1' else coproc_arith_b_in_mux_8;
-  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_6 when coproc_word(42) = '1' else coproc_arith_b_in_mux_9;
-  coproc_arith_b_in_mux_11 <= coproc_arith_b_in_mux_3 when coproc_word(43) = '1' else coproc_arith_b_in_mux_10;
-  coproc_arith_b_in_mux_12 <= unsigned'("0000000000000000") when coproc_word(44) = '1' else coproc_arith_b_in_mux_11;
-  coproc_arith_b_in_mux_13 <= unsigned'("0000000000000000") when coproc_word(45) = '1' else coproc_arith_b_in_mux_12;
-  coproc_arith_b_in_mux_14 <= unsigned'("0000000000000000") when coproc_word(46) = '1' else coproc_arith_b_in_mux_13;
-  coproc_arith_b_in_mux_15 <= coproc_v_chk_no_fold when coproc_word(40) = '1' else coproc_v_chk_no_margin;
-  coproc_arith_b_in_mux_16 <= coproc_v_chk_no_abs when coproc_word(40) = '1' else coproc_v_chk_oo_fold;
-  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_15 when coproc_word(41) = '1' else coproc_arith_b_in_mux_16;
-  coproc_arith_b_in_mux_18 <= coproc_v_chk_oo_margin when coproc_word(40) = '1' else coproc_v_chk_oo_abs;
-  coproc_arith_b_in_mux_19 <= coproc_v_chk_nn_margin when coproc_word(40) = '1' else coproc_v_chk_nn_abs;
-  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when coproc_word(41) = '1' else coproc_arith_b_in_mux_19;
-  coproc_arith_b_in_mux_21 <= coproc_arith_b_in_mux_17 when coproc_word(42) = '1' else coproc_arith_b_in_mux_20;
-  coproc_arith_b_in_mux_22 <= coproc_v_chk_az when coproc_word(40) = '1' else coproc_v_chk_az_1;
-  coproc_arith_b_in_mux_23 <= coproc_v_chk_ay when coproc_word(40) = '1' else coproc_v_chk_ay_1;
-  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_22 when coproc_word(41) = '1' else coproc_arith_b_in_mux_23;
-  coproc_arith_b_in_mux_25 <= coproc_v_chk_ax when coproc_word(40) = '1' else coproc_v_chk_ax_1;
-  coproc_arith_b_in_mux_26 <= coproc_v_chk_no when coproc_word(40) = '1' else coproc_v_chk_no_yz;
-  coproc_arith_b_in_mux_27 <= coproc_arith_b_in_mux_25 when coproc_word(41) = '1' else coproc_arith_b_in_mux_26;
-  coproc_arith_b_in_mux_28 <= coproc_arith_b_in_mux_24 when coproc_word(42) = '1' else coproc_arith_b_in_mux_27;
-  coproc_arith_b_in_mux_29 <= coproc_arith_b_in_mux_21 when coproc_word(43) = '1' else coproc_arith_b_in_mux_28;
-  coproc_arith_b_in_mux_30 <= coproc_v_chk_no_z when coproc_word(40) = '1' else coproc_v_chk_oo;
-  coproc_arith_b_in_mux_31 <= coproc_v_chk_oo_yz when coproc_word(40) = '1' else coproc_v_chk_oo_z;
-  coproc_arith_b_in_mux_32 <= coproc_arith_b_in_mux_30 when coproc_word(41) = '1' else coproc_arith_b_in_mux_31;
-  coproc_arith_b_in_mux_33 <= coproc_v_chk_nn when coproc_word(40) = '1' else coproc_v_chk_nn_yz;
-  coproc_arith_b_in_mux_34 <= coproc_v_chk_nn_z when coproc_word(40) = '1' else coproc_v_mnz;
-  coproc_arith_b_in_mux_35 <= coproc_arith_b_in_mux_33 when coproc_word(41) = '1' else coproc_arith_b_in_mux_34;
-  coproc_arith_b_in_mux_36 <= coproc_arith_b_in_mux_32 when coproc_word(42) = '1' else coproc_arith_b_in_mux_35;
-  coproc_arith_b_in_mux_37 <= coproc_v_mnx when coproc_word(40) = '1' else coproc_v_theta6;
-  coproc_arith_b_in_mux_38 <= coproc_v_theta6_sing when coproc_word(40) = '1' else coproc_v_wrist_rest;
-  coproc_arith_b_in_mux_39 <= coproc_arith_b_in_mux_37 when coproc_word(41) = '1' else coproc_arith_b_in_mux_38;
-  coproc_arith_b_in_mux_40 <= coproc_v_wrist_sum when coproc_word(40) = '1' else coproc_v_minus_ob_x;
-  coproc_arith_b_in_mux_41 <= coproc_v_sing_n when coproc_word(40) = '1' else coproc_v_theta4;
-  coproc_arith_b_in_mux_42 <= coproc_arith_b_in_mux_40 when coproc_word(41) = '1' else coproc_arith_b_in_mux_41;
-  coproc_arith_b_in_mux_43 <= coproc_arith_b_in_mux_39 when coproc_word(42) = '1' else coproc_arith_b_in_mux_42;
-  coproc_arith_b_in_mux_44 <= coproc_arith_b_in_mux_36 when coproc_word(43) = '1' else coproc_arith_b_in_mux_43;
-  coproc_arith_b_in_mux_45 <= coproc_arith_b_in_mux_29 when coproc_word(44) = '1' else coproc_arith_b_in_mux_44;
-  coproc_arith_b_in_mux_46 <= coproc_v_wrist_margin when coproc_word(40) = '1' else coproc_v_theta6_vec;
-  coproc_arith_b_in_mux_47 <= coproc_v_wrist_o when coproc_word(40) = '1' else coproc_v_minus_ob_y;
-  coproc_arith_b_in_mux_48 <= coproc_arith_b_in_mux_46 when coproc_word(41) = '1' else coproc_arith_b_in_mux_47;
-  coproc_arith_b_in_mux_49 <= coproc_v_wrist_n when coproc_word(40) = '1' else coproc_v_theta5;
-  coproc_arith_b_in_mux_50 <= coproc_v_S5 when coproc_word(40) = '1' else coproc_v_theta4_reg;
-  coproc_arith_b_in_mux_51 <= coproc_arith_b_in_mux_49 when coproc_word(41) = '1' else coproc_arith_b_in_mux_50;
-  coproc_arith_b_in_mux_52 <= coproc_arith_b_in_mux_48 when coproc_word(42) = '1' else coproc_arith_b_in_mux_51;
-  coproc_arith_b_in_mux_53 <= coproc_v_phi4_flip when coproc_word(40) = '1' else coproc_v_phi4;
-  coproc_arith_b_in_mux_54 <= coproc_v_s5_mag when coproc_word(40) = '1' else coproc_v_minus_ab_x;
-  coproc_arith_b_in_mux_55 <= coproc_arith_b_in_mux_53 when coproc_word(41) = '1' else coproc_arith_b_in_mux_54;
-  coproc_arith_b_in_mux_56 <= coproc_v_u_wrist when coproc_word(40) = '1' else coproc_v_abx_mc_cur4;
-  coproc_arith_b_in_mux_57 <= coproc_v_ab_y when coproc_word(40) = '1' else coproc_v_ab_x;
-  coproc_arith_b_in_mux_58 <= coproc_arith_b_in_mux_56 when coproc_word(41) = '1' else coproc_arith_b_in_mux_57;
-  coproc_arith_b_in_mux_59 <= coproc_arith_b_in_mux_55 when coproc_word(42) = '1' else coproc_arith_b_in_mux_58;
-  coproc_arith_b_in_mux_60 <= coproc_arith_b_in_mux_52 when coproc_word(43) = '1' else coproc_arith_b_in_mux_59;
-  coproc_arith_b_in_mux_61 <= coproc_v_ob_y when coproc_word(40) = '1' else coproc_v_ob_x;
-  coproc_arith_b_in_mux_62 <= coproc_v_nb_y when coproc_word(40) = '1' else coproc_v_H8;
-  coproc_arith_b_in_mux_63 <= coproc_arith_b_in_mux_61 when coproc_word(41) = '1' else coproc_arith_b_in_mux_62;
-  coproc_arith_b_in_mux_64 <= coproc_v_ab_z when coproc_word(40) = '1' else coproc_v_a1x;
-  coproc_arith_b_in_mux_65 <= coproc_v_ob_z when coproc_word(40) = '1' else coproc_v_o1x;
-  coproc_arith_b_in_mux_66 <= coproc_arith_b_in_mux_64 when coproc_word(41) = '1' else coproc_arith_b_in_mux_65;
-  coproc_arith_b_in_mux_67 <= coproc_arith_b_in_mux_63 when coproc_word(42) = '1' else coproc_arith_b_in_mux_66;
-  coproc_arith_b_in_mux_68 <= coproc_v_nb_z when coproc_word(40) = '1' else coproc_v_H7;
-  coproc_arith_b_in_mux_69 <= coproc_v_psi when coproc_word(40) = '1' else coproc_v_theta2;
-  coproc_arith_b_in_mux_70 <= coproc_arith_b_in_mux_68 when coproc_word(41) = '1' else coproc_arith_b_in_mux_69;
-  coproc_arith_b_in_mux_71 <= coproc_v_minus_H6 when coproc_word(40) = '1' else coproc_v_minus_H5;
-  coproc_arith_b_in_mux_72 <= coproc_v_H6 when coproc_word(40) = '1' else coproc_v_H3_g;
-  coproc_arith_b_in_mux_73 <= coproc_arith_b_in_mux_71 when coproc_word(41) = '1' else coproc_arith_b_in_mux_72;
-  coproc_arith_b_in_mux_74 <= coproc_arith_b_in_mux_70 when coproc_word(42) = '1' else coproc_arith_b_in_mux_73;
-  coproc_arith_b_in_mux_75 <= coproc_arith_b_in_mux_67 when coproc_word(43) = '1' else coproc_arith_b_in_mux_74;
-  coproc_arith_b_in_mux_76 <= coproc_arith_b_in_mux_60 when coproc_word(44) = '1' else coproc_arith_b_in_mux_75;
-  coproc_arith_b_in_mux_77 <= coproc_arith_b_in_mux_45 when coproc_word(45) = '1' else coproc_arith_b_in_mux_76;
-  coproc_arith_b_in_mux_78 <= coproc_v_H5 when coproc_word(40) = '1' else coproc_v_minus_H3_H4;
-  coproc_arith_b_in_mux_79 <= coproc_v_minus_H3 when coproc_word(40) = '1' else coproc_v_H3;
-  coproc_arith_b_in_mux_80 <= coproc_arith_b_in_mux_78 when coproc_word(41) = '1' else coproc_arith_b_in_mux_79;
-  coproc_arith_b_in_mux_81 <= coproc_v_H2 when coproc_word(40) = '1' else coproc_v_theta3;
-  coproc_arith_b_in_mux_82 <= coproc_v_C3 when coproc_word(40) = '1' else coproc_v_C3_mag;
-  coproc_arith_b_in_mux_83 <= coproc_arith_b_in_mux_81 when coproc_word(41) = '1' else coproc_arith_b_in_mux_82;
-  coproc_arith_b_in_mux_84 <= coproc_arith_b_in_mux_80 when coproc_word(42) = '1' else coproc_arith_b_in_mux_83;
-  coproc_arith_b_in_mux_85 <= coproc_v_H1 when coproc_word(40) = '1' else coproc_v_H1_xy;
-  coproc_arith_b_in_mux_86 <= coproc_v_H1_y when coproc_word(40) = '1' else coproc_v_H4;
-  coproc_arith_b_in_mux_87 <= coproc_arith_b_in_mux_85 when coproc_word(41) = '1' else coproc_arith_b_in_mux_86;
-  coproc_arith_b_in_mux_88 <= coproc_v_theta1 when coproc_word(40) = '1' else coproc_v_shoulder_margin;
-  coproc_arith_b_in_mux_89 <= coproc_v_theta1_reg when coproc_word(40) = '1' else coproc_v_phi1_flip;
-  coproc_arith_b_in_mux_90 <= coproc_arith_b_in_mux_88 when coproc_word(41) = '1' else coproc_arith_b_in_mux_89;
-  coproc_arith_b_in_mux_91 <= coproc_arith_b_in_mux_87 when coproc_word(42) = '1' else coproc_arith_b_in_mux_90;
-  coproc_arith_b_in_mux_92 <= coproc_arith_b_in_mux_84 when coproc_word(43) = '1' else coproc_arith_b_in_mux_91;
-  coproc_arith_b_in_mux_93 <= coproc_v_phi1 when coproc_word(40) = '1' else coproc_v_rho;
-  coproc_arith_b_in_mux_94 <= coproc_v_u_shoulder when coproc_word(40) = '1' else coproc_v_pwy_s_cur1;
-  coproc_arith_b_in_mux_95 <= coproc_arith_b_in_mux_93 when coproc_word(41) = '1' else coproc_arith_b_in_mux_94;
-  coproc_arith_b_in_mux_96 <= coproc_v_l1_minus_pwz when coproc_word(40) = '1' else coproc_v_pwz;
-  coproc_arith_b_in_mux_97 <= coproc_v_pwy when coproc_word(40) = '1' else coproc_v_pwx;
-  coproc_arith_b_in_mux_98 <= coproc_arith_b_in_mux_96 when coproc_word(41) = '1' else coproc_arith_b_in_mux_97;
-  coproc_arith_b_in_mux_99 <= coproc_arith_b_in_mux_95 when coproc_word(42) = '1' else coproc_arith_b_in_mux_98;
-  coproc_arith_b_in_mux_100 <= coproc_v_may when coproc_word(40) = '1' else coproc_v_moy;
-  coproc_arith_b_in_mux_101 <= coproc_v_mny when coproc_word(40) = '1' else coproc_v_mc_cur4;
-  coproc_arith_b_in_mux_102 <= coproc_arith_b_in_mux_100 when coproc_word(41) = '1' else coproc_arith_b_in_mux_101;
-  coproc_arith_b_in_mux_103 <= coproc_v_s_cur4 when coproc_word(40) = '1' else coproc_v_c_cur3;
-  coproc_arith_b_in_mux_104 <= coproc_v_s_cur1 when coproc_word(40) = '1' else coproc_v_c_cur1;
-  coproc_arith_b_in_mux_105 <= coproc_arith_b_in_mux_103 when coproc_word(41) = '1' else coproc_arith_b_in_mux_104;
-  coproc_arith_b_in_mux_106 <= coproc_arith_b_in_mux_102 when coproc_word(42) = '1' else coproc_arith_b_in_mux_105;
-  coproc_arith_b_in_mux_107 <= coproc_arith_b_in_mux_99 when coproc_word(43) = '1' else coproc_arith_b_in_mux_106;
-  coproc_arith_b_in_mux_108 <= coproc_arith_b_in_mux_92 when coproc_word(44) = '1' else coproc_arith_b_in_mux_107;
-  coproc_arith_b_in_mux_109 <= unsigned'("00000000000100") when coproc_word(40) = '1' else unsigned'("11001001000100");
-  coproc_arith_b_in_mux_110 <= unsigned'("0000000000000100") when coproc_word(41) = '1' else unsigned'("00" &
-        coproc_arith_b_in_mux_109);
-  coproc_arith_b_in_mux_111 <= unsigned'("1111100000000000") when coproc_word(40) = '1' else unsigned'("0000100000000000");
-  coproc_arith_b_in_mux_112 <= unsigned'("000000000000") when coproc_word(40) = '1' else unsigned'("110011001101");
-  coproc_arith_b_in_mux_113 <= coproc_arith_b_in_mux_111 when coproc_word(41) = '1' else unsigned'("0001" &
-        coproc_arith_b_in_mux_112);
-  coproc_arith_b_in_mux_114 <= coproc_arith_b_in_mux_110 when coproc_word(42) = '1' else coproc_arith_b_in_mux_113;
-  coproc_arith_b_in_mux_115 <= unsigned'("0001100001010") when coproc_word(40) = '1' else unsigned'("1110100011111");
-  coproc_arith_b_in_mux_116 <= unsigned'("0000011100110011") when coproc_word(40) = '1' else unsigned'("1111000000000000");
-  coproc_arith_b_in_mux_117 <= unsigned'("111" &
-        coproc_arith_b_in_mux_115) when coproc_word(41) = '1' else coproc_arith_b_in_mux_116;
-  coproc_arith_b_in_mux_118 <= unsigned'("1000000000000") when coproc_word(40) = '1' else unsigned'("0000000000000");
-  coproc_arith_b_in_mux_119 <= coproc_v_cur6 when coproc_word(40) = '1' else coproc_v_cur5;
-  coproc_arith_b_in_mux_120 <= unsigned'("000" &
-        coproc_arith_b_in_mux_118) when coproc_word(41) = '1' else coproc_arith_b_in_mux_119;
-  coproc_arith_b_in_mux_121 <= coproc_arith_b_in_mux_117 when coproc_word(42) = '1' else coproc_arith_b_in_mux_120;
-  coproc_arith_b_in_mux_122 <= coproc_arith_b_in_mux_114 when coproc_word(43) = '1' else coproc_arith_b_in_mux_121;
-  coproc_arith_b_in_mux_123 <= coproc_v_cur4 when coproc_word(40) = '1' else coproc_v_cur3;
-  coproc_arith_b_in_mux_124 <= coproc_v_cur2 when coproc_word(40) = '1' else coproc_v_cur1;
-  coproc_arith_b_in_mux_125 <= coproc_arith_b_in_mux_123 when coproc_word(41) = '1' else coproc_arith_b_in_mux_124;
-  coproc_arith_b_in_mux_126 <= coproc_v_az when coproc_word(40) = '1' else coproc_v_ay;
-  coproc_arith_b_in_mux_127 <= coproc_v_ax when coproc_word(40) = '1' else coproc_v_oz;
-  coproc_arith_b_in_mux_128 <= coproc_arith_b_in_mux_126 when coproc_word(41) = '1' else coproc_arith_b_in_mux_127;
-  coproc_arith_b_in_mux_129 <= coproc_arith_b_in_mux_125 when coproc_word(42) = '1' else coproc_arith_b_in_mux_128;
-  coproc_arith_b_in_mux_130 <= coproc_v_oy when coproc_word(40) = '1' else coproc_v_ox;
-  coproc_arith_b_in_mux_131 <= coproc_v_nz when coproc_word(40) = '1' else coproc_v_ny;
-  coproc_arith_b_in_mux_132 <= coproc_arith_b_in_mux_130 when coproc_word(41) = '1' else coproc_arith_b_in_mux_131;
-  coproc_arith_b_in_mux_133 <= coproc_v_nx when coproc_word(40) = '1' else coproc_v_pz;
-  coproc_arith_b_in_mux_134 <= coproc_v_py when coproc_word(40) = '1' else coproc_v_px;
-  coproc_arith_b_in_mux_135 <= coproc_arith_b_in_mux_133 when coproc_word(41) = '1' else coproc_arith_b_in_mux_134;
-  coproc_arith_b_in_mux_136 <= coproc_arith_b_in_mux_132 when coproc_word(42) = '1' else coproc_arith_b_in_mux_135;
-  coproc_arith_b_in_mux_137 <= coproc_arith_b_in_mux_129 when coproc_word(43) = '1' else coproc_arith_b_in_mux_136;
-  coproc_arith_b_in_mux_138 <= coproc_arith_b_in_mux_122 when coproc_word(44) = '1' else coproc_arith_b_in_mux_137;
-  coproc_arith_b_in_mux_139 <= coproc_arith_b_in_mux_108 when coproc_word(45) = '1' else coproc_arith_b_in_mux_138;
-  coproc_arith_b_in_mux_140 <= coproc_arith_b_in_mux_77 when coproc_word(46) = '1' else coproc_arith_b_in_mux_139;
-  coproc_arith_b_in <= coproc_arith_b_in_mux_14 when coproc_word(47) = '1' else coproc_arith_b_in_mux_140;
-  coproc_arith_c_in_mux <= unsigned'("0000000000000000") when coproc_word(48) = '1' else coproc_v_pose_margin;
-  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(49) = '1' else coproc_arith_c_in_mux;
-  coproc_arith_c_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(50) = '1' else coproc_arith_c_in_mux_2;
-  coproc_arith_c_in_mux_4 <= coproc_v_chk_az_margin when coproc_word(48) = '1' else coproc_v_chk_az_abs;
-  coproc_arith_c_in_mux_5 <= coproc_v_chk_ay_fold when coproc_word(48) = '1' else coproc_v_chk_ay_margin;
-  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_4 when coproc_word(49) = '1' else coproc_arith_c_in_mux_5;
-  coproc_arith_c_in_mux_7 <= coproc_v_chk_ay_abs when coproc_word(48) = '1' else coproc_v_chk_ax_fold;
-  coproc_arith_c_in_mux_8 <= coproc_v_chk_ax_margin when coproc_word(48) = '1' else coproc_v_chk_ax_abs;
-  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when coproc_word(49) = '1' else coproc_arith_c_in_mux_8;
-  coproc_arith_c_in_mux_10 <= coproc_arith_c_in_mux_6 when coproc_word(50) = '1' else coproc_arith_c_in_mux_9;
-  coproc_arith_c_in_mux_11 <= coproc_arith_c_in_mux_3 when coproc_word(51) = '1' else coproc_arith_c_in_mux_10;
-  coproc_arith_c_in_mux_12 <= unsigned'("0000000000000000") when coproc_word(52) = '1' else coproc_arith_c_in_mux_11;
-  coproc_arith_c_in_mux_13 <= unsigned'("0000000000000000") when coproc_word(53) = '1' else coproc_arith_c_in_mux_12;
-  coproc_arith_c_in_mux_14 <= unsigned'("0000000000000000") when coproc_word(54) = '1' else coproc_arith_c_in_mux_13;
-  coproc_arith_c_in_mux_15 <= coproc_v_chk_no_fold when coproc_word(48) = '1' else coproc_v_chk_no_margin;
-  coproc_arith_c_in_mux_16 <= coproc_v_chk_no_abs when coproc_word(48) = '1' else coproc_v_chk_oo_fold;
-  coproc_arith_c_in_mux_17 <= coproc_arith_c_in_mux_15 when coproc_word(49) = '1' else coproc_arith_c_in_mux_16;
-  coproc_arith_c_in_mux_18 <= coproc_v_chk_oo_margin when coproc_word(48) = '1' else coproc_v_chk_oo_abs;
-  coproc_arith_c_in_mux_19 <= coproc_v_chk_nn_margin when coproc_word(48) = '1' else coproc_v_chk_nn_abs;
-  coproc_arith_c_in_mux_20 <= coproc_arith_c_in_mux_18 when coproc_word(49) = '1' else coproc_arith_c_in_mux_19;
-  coproc_arith_c_in_mux_21 <= coproc_arith_c_in_mux_17 when coproc_word(50) = '1' else coproc_arith_c_in_mux_20;
-  coproc_arith_c_in_mux_22 <= coproc_v_chk_az when coproc_word(48) = '1' else coproc_v_chk_az_1;
-  coproc_arith_c_in_mux_23 <= coproc_v_chk_ay when coproc_word(48) = '1' else coproc_v_chk_ay_1;
-  coproc_arith_c_in_mux_24 <= coproc_arith_c_in_mux_22 when coproc_word(49) = '1' else coproc_arith_c_in_mux_23;
-  coproc_arith_c_in_mux_25 <= coproc_v_chk_ax when coproc_word(48) = '1' else coproc_v_chk_ax_1;
-  coproc_arith_c_in_mux_26 <= coproc_v_chk_no when coproc_word(48) = '1' else coproc_v_chk_no_yz;
-  coproc_arith_c_in_mux_27 <= coproc_arith_c_in_mux_25 when coproc_word(49) = '1' else coproc_arith_c_in_mux_26;
-  coproc_arith_c_in_mux_28 <= coproc_arith_c_in_mux_24 when coproc_word(50) = '1' else coproc_arith_c_in_mux_27;
-  coproc_arith_c_in_mux_29 <= coproc_arith_c_in_mux_21 when coproc_word(51) = '1' else coproc_arith_c_in_mux_28;
-  coproc_arith_c_in_mux_30 <= coproc_v_chk_no_z when coproc_word(48) = '1' else coproc_v_chk_oo;
-  coproc_arith_c_in_mux_31 <= coproc_v_chk_oo_yz when coproc_word(48) = '1' else coproc_v_chk_oo_z;
-  coproc_arith_c_in_mux_32 <= coproc_arith_c_in_mux_30 when coproc_word(49) = '1' else coproc_arith_c_in_mux_31;
-  coproc_arith_c_in_mux_33 <= coproc_v_chk_nn when coproc_word(48) = '1' else coproc_v_chk_nn_yz;
-  coproc_arith_c_in_mux_34 <= coproc_v_chk_nn_z when coproc_word(48) = '1' else coproc_v_mnz;
-  coproc_arith_c_in_mux_35 <= coproc_arith_c_in_mux_33 when coproc_word(49) = '1' else coproc_arith_c_in_mux_34;
-  coproc_arith_c_in_mux_36 <= coproc_arith_c_in_mux_32 when coproc_word(50) = '1' else coproc_arith_c_in_mux_35;
-  coproc_arith_c_in_mux_37 <= coproc_v_mnx when coproc_word(48) = '1' else coproc_v_theta6;
-  coproc_arith_c_in_mux_38 <= coproc_v_theta6_sing when coproc_word(48) = '1' else coproc_v_wrist_rest;
-  coproc_arith_c_in_mux_39 <= coproc_arith_c_in_mux_37 when coproc_word(49) = '1' else coproc_arith_c_in_mux_38;
-  coproc_arith_c_in_mux_40 <= coproc_v_wrist_sum when coproc_word(48) = '1' else coproc_v_minus_ob_x;
-  coproc_arith_c_in_mux_41 <= coproc_v_sing_n when coproc_word(48) = '1' else coproc_v_theta4;
-  coproc_arith_c_in_mux_42 <= coproc_arith_c_in_mux_40 when coproc_word(49) = '1' else coproc_arith_c_in_mux_41;
-  coproc_arith_c_in_mux_43 <= coproc_arith_c_in_mux_39 when coproc_word(50) = '1' else coproc_arith_c_in_mux_42;
-  coproc_arith_c_in_mux_44 <= coproc_arith_c_in_mux_36 when coproc_word(51) = '1' else coproc_arith_c_in_mux_43;
-  coproc_arith_c_in_mux_45 <= coproc_arith_c_in_mux_29 when coproc_word(52) = '1' else coproc_arith_c_in_mux_44;
-  coproc_arith_c_in_mux_46 <= coproc_v_wrist_margin when coproc_word(48) = '1' else coproc_v_theta6_vec;
-  coproc_arith_c_in_mux_47 <= coproc_v_wrist_o when coproc_word(48) = '1' else coproc_v_minus_ob_y;
-  coproc_arith_c_in_mux_48 <= coproc_arith_c_in_mux_46 when coproc_word(49) = '1' else coproc_arith_c_in_mux_47;
-  coproc_arith_c_in_mux_49 <= coproc_v_wrist_n when coproc_word(48) = '1' else coproc_v_theta5;
-  coproc_arith_c_in_mux_50 <= coproc_v_S5 when coproc_word(48) = '1' else coproc_v_theta4_reg;
-  coproc_arith_c_in_mux_51 <= coproc_arith_c_in_mux_49 when coproc_word(49) = '1' else coproc_arith_c_in_mux_50;
-  coproc_arith_c_in_mux_52 <= coproc_arith_c_in_mux_48 when coproc_word(50) = '1' else coproc_arith_c_in_mux_51;
-  coproc_arith_c_in_mux_53 <= coproc_v_phi4_flip when coproc_word(48) = '1' else coproc_v_phi4;
-  coproc_arith_c_in_mux_54 <= coproc_v_s5_mag when coproc_word(48) = '1' else coproc_v_minus_ab_x;
-  coproc_arith_c_in_mux_55 <= coproc_arith_c_in_mux_53 when coproc_word(49) = '1' else coproc_arith_c_in_mux_54;
-  coproc_arith_c_in_mux_56 <= coproc_v_u_wrist when coproc_word(48) = '1' else coproc_v_abx_mc_cur4;
-  coproc_arith_c_in_mux_57 <= coproc_v_ab_y when coproc_word(48) = '1' else coproc_v_ab_x;
-  coproc_arith_c_in_mux_58 <= coproc_arith_c_in_mux_56 when coproc_word(49) = '1' else coproc_arith_c_in_mux_57;
-  coproc_arith_c_in_mux_59 <= coproc_arith_c_in_mux_55 when coproc_word(50) = '1' else coproc_arith_c_in_mux_58;
-  coproc_arith_c_in_mux_60 <= coproc_arith_c_in_mux_52 when coproc_word(51) = '1' else coproc_arith_c_in_mux_59;
-  coproc_arith_c_in_mux_61 <= coproc_v_ob_y when coproc_word(48) = '1' else coproc_v_ob_x;
-  coproc_arith_c_in_mux_62 <= coproc_v_nb_y when coproc_word(48) = '1' else coproc_v_H8;
-  coproc_arith_c_in_mux_63 <= coproc_arith_c_in_mux_61 when coproc_word(49) = '1' else coproc_arith_c_in_mux_62;
-  coproc_arith_c_in_mux_64 <= coproc_v_ab_z when coproc_word(48) = '1' else coproc_v_a1x;
-  coproc_arith_c_in_mux_65 <= coproc_v_ob_z when coproc_word(48) = '1' else coproc_v_o1x;
-  coproc_arith_c_in_mux_66 <= coproc_arith_c_in_mux_64 when coproc_word(49) = '1' else coproc_arith_c_in_mux_65;
-  coproc_arith_c_in_mux_67 <= coproc_arith_c_in_mux_63 when coproc_word(50) = '1' else coproc_arith_c_in_mux_66;
-  coproc_arith_c_in_mux_68 <= coproc_v_nb_z when coproc_word(48) = '1' else coproc_v_H7;
-  coproc_arith_c_in_mux_69 <= coproc_v_psi when coproc_word(48) = '1' else coproc_v_theta2;
-  coproc_arith_c_in_mux_70 <= coproc_arith_c_in_mux_68 when coproc_word(49) = '1' else coproc_arith_c_in_mux_69;
-  coproc_arith_c_in_mux_71 <= coproc_v_minus_H6 when coproc_word(48) = '1' else coproc_v_minus_H5;
-  coproc_arith_c_in_mux_72 <= coproc_v_H6 when coproc_word(48) = '1' else coproc_v_H3_g;
-  coproc_arith_c_in_mux_73 <= coproc_arith_c_in_mux_71 when coproc_word(49) = '1' else coproc_arith_c_in_mux_72;
-  coproc_arith_c_in_mux_74 <= coproc_arith_c_in_mux_70 when coproc_word(50) = '1' else coproc_arith_c_in_mux_73;
-  coproc_arith_c_in_mux_75 <= coproc_arith_c_in_mux_67 when coproc_word(51) = '1' else coproc_arith_c_in_mux_74;
-  coproc_arith_c_in_mux_76 <= coproc_arith_c_in_mux_60 when coproc_word(52) = '1' else coproc_arith_c_in_mux_75;
-  coproc_arith_c_in_mux_77 <= coproc_arith_c_in_mux_45 when coproc_word(53) = '1' else coproc_arith_c_in_mux_76;
-  coproc_arith_c_in_mux_78 <= coproc_v_H5 when coproc_word(48) = '1' else coproc_v_minus_H3_H4;
-  coproc_arith_c_in_mux_79 <= coproc_v_minus_H3 when coproc_word(48) = '1' else coproc_v_H3;
-  coproc_arith_c_in_mux_80 <= coproc_arith_c_in_mux_78 when coproc_word(49) = '1' else coproc_arith_c_in_mux_79;
-  coproc_arith_c_in_mux_81 <= coproc_v_H2 when coproc_word(48) = '1' else coproc_v_theta3;
-  coproc_arith_c_in_mux_82 <= coproc_v_C3 when coproc_word(48) = '1' else coproc_v_C3_mag;
-  coproc_arith_c_in_mux_83 <= coproc_arith_c_in_mux_81 when coproc_word(49) = '1' else coproc_arith_c_in_mux_82;
-  coproc_arith_c_in_mux_84 <= coproc_arith_c_in_mux_80 when coproc_word(50) = '1' else coproc_arith_c_in_mux_83;
-  coproc_arith_c_in_mux_85 <= coproc_v_H1 when coproc_word(48) = '1' else coproc_v_H1_xy;
-  coproc_arith_c_in_mux_86 <= coproc_v_H1_y when coproc_word(48) = '1' else coproc_v_H4;
-  coproc_arith_c_in_mux_87 <= coproc_arith_c_in_mux_85 when coproc_word(49) = '1' else coproc_arith_c_in_mux_86;
-  coproc_arith_c_in_mux_88 <= coproc_v_theta1 when coproc_word(48) = '1' else coproc_v_shoulder_margin;
-  coproc_arith_c_in_mux_89 <= coproc_v_theta1_reg when coproc_word(48) = '1' else coproc_v_phi1_flip;
-  coproc_arith_c_in_mux_90 <= coproc_arith_c_in_mux_88 when coproc_word(49) = '1' else coproc_arith_c_in_mux_89;
-  coproc_arith_c_in_mux_91 <= coproc_arith_c_in_mux_87 when coproc_word(50) = '1' else coproc_arith_c_in_mux_90;
-  coproc_arith_c_in_mux_92 <= coproc_arith_c_in_mux_84 when coproc_word(51) = '1' else coproc_arith_c_in_mux_91;
-  coproc_arith_c_in_mux_93 <= coproc_v_phi1 when coproc_word(48) = '1' else coproc_v_rho;
-  coproc_arith_c_in_mux_94 <= coproc_v_u_shoulder when coproc_word(48) = '1' else coproc_v_pwy_s_cur1;
-  coproc_arith_c_in_mux_95 <= coproc_arith_c_in_mux_93 when coproc_word(49) = '1' else coproc_arith_c_in_mux_94;
-  coproc_arith_c_in_mux_96 <= coproc_v_l1_minus_pwz when coproc_word(48) = '1' else coproc_v_pwz;
-  coproc_arith_c_in_mux_97 <= coproc_v_pwy when coproc_word(48) = '1' else coproc_v_pwx;
-  coproc_arith_c_in_mux_98 <= coproc_arith_c_in_mux_96 when coproc_word(49) = '1' else coproc_arith_c_in_mux_97;
-  coproc_arith_c_in_mux_99 <= coproc_arith_c_in_mux_95 when coproc_word(50) = '1' else coproc_arith_c_in_mux_98;
-  coproc_arith_c_in_mux_100 <= coproc_v_may when coproc_word(48) = '1' else coproc_v_moy;
-  coproc_arith_c_in_mux_101 <= coproc_v_mny when coproc_word(48) = '1' else coproc_v_mc_cur4;
-  coproc_arith_c_in_mux_102 <= coproc_arith_c_in_mux_100 when coproc_word(49) = '1' else coproc_arith_c_in_mux_101;
-  coproc_arith_c_in_mux_103 <= coproc_v_s_cur4 when coproc_word(48) = '1' else coproc_v_c_cur3;
-  coproc_arith_c_in_mux_104 <= coproc_v_s_cur1 when coproc_word(48) = '1' else coproc_v_c_cur1;
-  coproc_arith_c_in_mux_105 <= coproc_arith_c_in_mux_103 when coproc_word(49) = '1' else coproc_arith_c_in_mux_104;
-  coproc_arith_c_in_mux_106 <= coproc_arith_c_in_mux_102 when coproc_word(50) = '1' else coproc_arith_c_in_mux_105;
-  coproc_arith_c_in_mux_107 <= coproc_arith_c_in_mux_99 when coproc_word(51) = '1' else coproc_arith_c_in_mux_106;
-  coproc_arith_c_in_mux_108 <= coproc_arith_c_in_mux_92 when coproc_word(52) = '1' else coproc_arith_c_in_mux_107;
-  coproc_arith_c_in_mux_109 <= unsigned'("00000000000100") when coproc_word(48) = '1' else unsigned'("11001001000100");
-  coproc_arith_c_in_mux_110 <= unsigned'("0000000000000100") when coproc_word(49) = '1' else unsigned'("00" &
-        coproc_arith_c_in_mux_109);
-  coproc_arith_c_in_mux_111 <= unsigned'("1111100000000000") when coproc_word(48) = '1' else unsigned'("0000100000000000");
-  coproc_arith_c_in_mux_112 <= unsigned'("000000000000") when coproc_word(48) = '1' else unsigned'("110011001101");
-  coproc_arith_c_in_mux_113 <= coproc_arith_c_in_mux_111 when coproc_word(49) = '1' else unsigned'("0001" &
-        coproc_arith_c_in_mux_112);
-  coproc_arith_c_in_mux_114 <= coproc_arith_c_in_mux_110 when coproc_word(50) = '1' else coproc_arith_c_in_mux_113;
-  coproc_arith_c_in_mux_115 <= unsigned'("0001100001010") when coproc_word(48) = '1' else unsigned'("1110100011111");
-  coproc_arith_c_in_mux_116 <= unsigned'("0000011100110011") when coproc_word(48) = '1' else unsigned'("1111000000000000");
-  coproc_arith_c_in_mux_117 <= unsigned'("111" &
-        coproc_arith_c_in_mux_115) when coproc_word(49) = '1' else coproc_arith_c_in_mux_116;
-  coproc_arith_c_in_mux_118 <= unsigned'("1000000000000") when coproc_word(48) = '1' else unsigned'("0000000000000");
-  coproc_arith_c_in_mux_119 <= coproc_v_cur6 when coproc_word(48) = '1' else coproc_v_cur5;
-  coproc_arith_c_in_mux_120 <= unsigned'("000" &
-        coproc_arith_c_in_mux_118) when coproc_word(49) = '1' else coproc_arith_c_in_mux_119;
-  coproc_arith_c_in_mux_121 <= coproc_arith_c_in_mux_117 when coproc_word(50) = '1' else coproc_arith_c_in_mux_120;
-  coproc_arith_c_in_mux_122 <= coproc_arith_c_in_mux_114 when coproc_word(51) = '1' else coproc_arith_c_in_mux_121;
-  coproc_arith_c_in_mux_123 <= coproc_v_cur4 when coproc_word(48) = '1' else coproc_v_cur3;
-  coproc_arith_c_in_mux_124 <= coproc_v_cur2 when coproc_word(48) = '1' else coproc_v_cur1;
-  coproc_arith_c_in_mux_125 <= coproc_arith_c_in_mux_123 when coproc_word(49) = '1' else coproc_arith_c_in_mux_124;
-  coproc_arith_c_in_mux_126 <= coproc_v_az when coproc_word(48) = '1' else coproc_v_ay;
-  coproc_arith_c_in_mux_127 <= coproc_v_ax when coproc_word(48) = '1' else coproc_v_oz;
-  coproc_arith_c_in_mux_128 <= coproc_arith_c_in_mux_126 when coproc_word(49) = '1' else coproc_arith_c_in_mux_127;
-  coproc_arith_c_in_mux_129 <= coproc_arith_c_in_mux_125 when coproc_word(50) = '1' else coproc_arith_c_in_mux_128;
-  coproc_arith_c_in_mux_130 <= coproc_v_oy when coproc_word(48) = '1' else coproc_v_ox;
-  coproc_arith_c_in_mux_131 <= coproc_v_nz when coproc_word(48) = '1' else coproc_v_ny;
-  coproc_arith_c_in_mux_132 <= coproc_arith_c_in_mux_130 when coproc_word(49) = '1' else coproc_arith_c_in_mux_131;
-  coproc_arith_c_in_mux_133 <= coproc_v_nx when coproc_word(48) = '1' else coproc_v_pz;
-  coproc_arith_c_in_mux_134 <= coproc_v_py when coproc_word(48) = '1' else coproc_v_px;
-  coproc_arith_c_in_mux_135 <= coproc_arith_c_in_mux_133 when coproc_word(49) = '1' else coproc_arith_c_in_mux_134;
-  coproc_arith_c_in_mux_136 <= coproc_arith_c_in_mux_132 when coproc_word(50) = '1' else coproc_arith_c_in_mux_135;
-  coproc_arith_c_in_mux_137 <= coproc_arith_c_in_mux_129 when coproc_word(51) = '1' else coproc_arith_c_in_mux_136;
-  coproc_arith_c_in_mux_138 <= coproc_arith_c_in_mux_122 when coproc_word(52) = '1' else coproc_arith_c_in_mux_137;
-  coproc_arith_c_in_mux_139 <= coproc_arith_c_in_mux_108 when coproc_word(53) = '1' else coproc_arith_c_in_mux_138;
-  coproc_arith_c_in_mux_140 <= coproc_arith_c_in_mux_77 when coproc_word(54) = '1' else coproc_arith_c_in_mux_139;
-  coproc_arith_c_in <= coproc_arith_c_in_mux_14 when coproc_word(55) = '1' else coproc_arith_c_in_mux_140;
+  coproc_a_in_mux <= unsigned'("0000000000000100") when coproc_word(14) = '1' else unsigned'("1111110100011111");
+  coproc_a_in_mux_2 <= unsigned'("0000011100110011") when coproc_word(14) = '1' else coproc_cordic_z_out;
+  coproc_a_in_mux_3 <= coproc_a_in_mux when coproc_word(15) = '1' else coproc_a_in_mux_2;
+  coproc_a_in_mux_4 <= unsigned'("0000000000000000") when coproc_word(16) = '1' else coproc_a_in_mux_3;
+  coproc_a_in_mux_5 <= unsigned'("0000000000000000") when coproc_word(17) = '1' else coproc_a_in_mux_4;
+  coproc_a_in_mux_6 <= coproc_cordic_x_out when coproc_word(14) = '1' else coproc_arith_r_out;
+  coproc_a_in_mux_7 <= coproc_rf25 when coproc_word(14) = '1' else coproc_rf19;
+  coproc_a_in_mux_8 <= coproc_a_in_mux_6 when coproc_word(15) = '1' else coproc_a_in_mux_7;
+  coproc_a_in_mux_9 <= coproc_rf17 when coproc_word(14) = '1' else coproc_rf16;
+  coproc_a_in_mux_10 <= coproc_rf13 when coproc_word(14) = '1' else coproc_rf12;
+  coproc_a_in_mux_11 <= coproc_a_in_mux_9 when coproc_word(15) = '1' else coproc_a_in_mux_10;
+  coproc_a_in_mux_12 <= coproc_a_in_mux_8 when coproc_word(16) = '1' else coproc_a_in_mux_11;
+  coproc_a_in_mux_13 <= coproc_rf10 when coproc_word(14) = '1' else coproc_rf9;
+  coproc_a_in_mux_14 <= coproc_rf6 when coproc_word(14) = '1' else coproc_rf5;
+  coproc_a_in_mux_15 <= coproc_a_in_mux_13 when coproc_word(15) = '1' else coproc_a_in_mux_14;
+  coproc_a_in_mux_16 <= coproc_rf4 when coproc_word(14) = '1' else coproc_rf3;
+  coproc_a_in_mux_17 <= coproc_rf1 when coproc_word(14) = '1' else coproc_rf0;
+  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when coproc_word(15) = '1' else coproc_a_in_mux_17;
+  coproc_a_in_mux_19 <= coproc_a_in_mux_15 when coproc_word(16) = '1' else coproc_a_in_mux_18;
+  coproc_a_in_mux_20 <= coproc_a_in_mux_12 when coproc_word(17) = '1' else coproc_a_in_mux_19;
+  coproc_a_in_next <= coproc_a_in_mux_5 when coproc_word(18) = '1' else coproc_a_in_mux_20;
+  coproc_arith_b_in_mux <= unsigned'("000") when coproc_word(23) = '1' else unsigned'("100");
+  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(24) = '1' else unsigned'("0000000000000" &
+        coproc_arith_b_in_mux);
+  coproc_arith_b_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(25) = '1' else coproc_arith_b_in_mux_2;
+  coproc_arith_b_in_mux_4 <= unsigned'("0000000000000100") when coproc_word(23) = '1' else unsigned'("1111100000000000");
+  coproc_arith_b_in_mux_5 <= unsigned'("00100000000000") when coproc_word(23) = '1' else unsigned'("11001001000100");
+  coproc_arith_b_in_mux_6 <= coproc_arith_b_in_mux_4 when coproc_word(24) = '1' else unsigned'("00" &
+        coproc_arith_b_in_mux_5);
+  coproc_arith_b_in_mux_7 <= coproc_cordic_y_out when coproc_word(23) = '1' else coproc_arith_r_out;
+  coproc_arith_b_in_mux_8 <= coproc_rf24 when coproc_word(23) = '1' else coproc_rf22;
+  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_7 when coproc_word(24) = '1' else coproc_arith_b_in_mux_8;
+  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_6 when coproc_word(25) = '1' else coproc_arith_b_in_mux_9;
+  coproc_arith_b_in_mux_11 <= coproc_arith_b_in_mux_3 when coproc_word(26) = '1' else coproc_arith_b_in_mux_10;
+  coproc_arith_b_in_mux_12 <= coproc_rf21 when coproc_word(23) = '1' else coproc_rf19;
+  coproc_arith_b_in_mux_13 <= coproc_rf17 when coproc_word(23) = '1' else coproc_rf16;
+  coproc_arith_b_in_mux_14 <= coproc_arith_b_in_mux_12 when coproc_word(24) = '1' else coproc_arith_b_in_mux_13;
+  coproc_arith_b_in_mux_15 <= coproc_rf14 when coproc_word(23) = '1' else coproc_rf13;
+  coproc_arith_b_in_mux_16 <= coproc_rf12 when coproc_word(23) = '1' else coproc_rf11;
+  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_15 when coproc_word(24) = '1' else coproc_arith_b_in_mux_16;
+  coproc_arith_b_in_mux_18 <= coproc_arith_b_in_mux_14 when coproc_word(25) = '1' else coproc_arith_b_in_mux_17;
+  coproc_arith_b_in_mux_19 <= coproc_rf10 when coproc_word(23) = '1' else coproc_rf9;
+  coproc_arith_b_in_mux_20 <= coproc_rf8 when coproc_word(23) = '1' else coproc_rf7;
+  coproc_arith_b_in_mux_21 <= coproc_arith_b_in_mux_19 when coproc_word(24) = '1' else coproc_arith_b_in_mux_20;
+  coproc_arith_b_in_mux_22 <= coproc_rf6 when coproc_word(23) = '1' else coproc_rf5;
+  coproc_arith_b_in_mux_23 <= coproc_rf4 when coproc_word(23) = '1' else coproc_rf1;
+  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_22 when coproc_word(24) = '1' else coproc_arith_b_in_mux_23;
+  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_21 when coproc_word(25) = '1' else coproc_arith_b_in_mux_24;
+  coproc_arith_b_in_mux_26 <= coproc_arith_b_in_mux_18 when coproc_word(26) = '1' else coproc_arith_b_in_mux_25;
+  coproc_arith_b_in_next <= coproc_arith_b_in_mux_11 when coproc_word(27) = '1' else coproc_arith_b_in_mux_26;
+  coproc_arith_c_in_mux <= unsigned'("0000000000000000") when coproc_word(28) = '1' else unsigned'("1111000000000000");
+  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(29) = '1' else coproc_arith_c_in_mux;
+  coproc_arith_c_in_mux_3 <= unsigned'("1110001100001010") when coproc_word(28) = '1' else unsigned'("0001000000000000");
+  coproc_arith_c_in_mux_4 <= coproc_arith_r_out when coproc_word(28) = '1' else coproc_rf23;
+  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when coproc_word(29) = '1' else coproc_arith_c_in_mux_4;
+  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when coproc_word(30) = '1' else coproc_arith_c_in_mux_5;
+  coproc_arith_c_in_mux_7 <= coproc_rf20 when coproc_word(28) = '1' else coproc_rf17;
+  coproc_arith_c_in_mux_8 <= coproc_rf11 when coproc_word(28) = '1' else coproc_rf8;
+  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when coproc_word(29) = '1' else coproc_arith_c_in_mux_8;
+  coproc_arith_c_in_mux_10 <= coproc_rf4 when coproc_word(28) = '1' else coproc_rf3;
+  coproc_arith_c_in_mux_11 <= coproc_rf1 when coproc_word(28) = '1' else coproc_rf0;
+  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when coproc_word(29) = '1' else coproc_arith_c_in_mux_11;
+  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_word(30) = '1' else coproc_arith_c_in_mux_12;
+  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_word(31) = '1' else coproc_arith_c_in_mux_13;
   coproc_arith_diff <= unsigned(resize(signed(coproc_arith_s0_a), 17)) - unsigned(resize(signed(coproc_arith_s0_b), 17));
   coproc_arith_known_eq <= '1' when coproc_arith_s0_op = unsigned'("0011") else '0';
   coproc_arith_q_next_add <= unsigned(resize(signed(coproc_arith_s0_a), 17)) + unsigned(resize(signed(coproc_arith_s0_b), 17));
@@ -3493,9 +1969,13 @@ begin
   coproc_arith_wrap_bad <= coproc_arith_wrap_bad_gt or coproc_arith_wrap_bad_le;
   coproc_arith_known_not <= not coproc_arith_wrap_bad;
   coproc_cm_run <= '1' when coproc_cm_state = unsigned'("01") else '0';
-  coproc_arith_nd <= coproc_cm_run and coproc_word(27);
+  coproc_0_and <= coproc_cm_run and coproc_word(73);
+  coproc_2_and <= coproc_cm_run and coproc_word(59);
+  coproc_3_and <= coproc_cm_run and coproc_word(66);
+  coproc_arith_nd <= coproc_cm_run and coproc_word(13);
   coproc_arith_sclr_not <= not coproc_cm_run;
   coproc_arith_sclr_reduce_or <= '1' when unsigned'(rst & coproc_arith_sclr_not) /= 0 else '0';
+  coproc_cm_state_eq <= '1' when coproc_cm_step = unsigned'("10111111") else '0';
   coproc_cordic_msr_mag_lt <= '1' when signed(coproc_cordic_pre_x) < signed(unsigned'("00000000000000000000000")) else '0';
   coproc_cordic_msr_mag_lt_2 <= '1' when signed(coproc_cordic_pre_y) < signed(unsigned'("00000000000000000000000")) else '0';
   coproc_cordic_msr_mag_neg <= to_unsigned(0, 17) - coproc_cordic_pre_x(16 downto 0);
@@ -3751,451 +2231,53 @@ begin
   coproc_cordic_scl_y_sub <= resize(coproc_cordic_scl_a2, 18) - resize(coproc_cordic_scl_b, 18);
   coproc_cordic_scl_y_sub_2 <= resize(coproc_cordic_scl_b, 18) - resize(coproc_cordic_scl_a2, 18);
   coproc_cordic_scl_y_mux_2 <= coproc_cordic_scl_y_sub when coproc_cordic_msr_neg = '1' else coproc_cordic_scl_y_sub_2;
-  coproc_cordic_x_in_mux <= unsigned'("0000000000000000") when coproc_word(2) = '1' else coproc_v_pose_margin;
-  coproc_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(3) = '1' else coproc_cordic_x_in_mux;
-  coproc_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(4) = '1' else coproc_cordic_x_in_mux_2;
-  coproc_cordic_x_in_mux_4 <= coproc_v_chk_az_margin when coproc_word(2) = '1' else coproc_v_chk_az_abs;
-  coproc_cordic_x_in_mux_5 <= coproc_v_chk_ay_fold when coproc_word(2) = '1' else coproc_v_chk_ay_margin;
+  coproc_cordic_x_in_mux <= unsigned'("0000000000000") when coproc_word(2) = '1' else unsigned'("1110011001101");
+  coproc_cordic_x_in_mux_2 <= unsigned'("0001000000000000") when coproc_word(2) = '1' else coproc_arith_r_out;
+  coproc_cordic_x_in_mux_3 <= unsigned'("000" &
+        coproc_cordic_x_in_mux) when coproc_word(3) = '1' else coproc_cordic_x_in_mux_2;
+  coproc_cordic_x_in_mux_4 <= coproc_rf10 when coproc_word(2) = '1' else coproc_rf9;
+  coproc_cordic_x_in_mux_5 <= coproc_rf8 when coproc_word(2) = '1' else coproc_rf3;
   coproc_cordic_x_in_mux_6 <= coproc_cordic_x_in_mux_4 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_5;
-  coproc_cordic_x_in_mux_7 <= coproc_v_chk_ay_abs when coproc_word(2) = '1' else coproc_v_chk_ax_fold;
-  coproc_cordic_x_in_mux_8 <= coproc_v_chk_ax_margin when coproc_word(2) = '1' else coproc_v_chk_ax_abs;
-  coproc_cordic_x_in_mux_9 <= coproc_cordic_x_in_mux_7 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_8;
-  coproc_cordic_x_in_mux_10 <= coproc_cordic_x_in_mux_6 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_9;
-  coproc_cordic_x_in_mux_11 <= coproc_cordic_x_in_mux_3 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_10;
-  coproc_cordic_x_in_mux_12 <= unsigned'("0000000000000000") when coproc_word(6) = '1' else coproc_cordic_x_in_mux_11;
-  coproc_cordic_x_in_mux_13 <= unsigned'("0000000000000000") when coproc_word(7) = '1' else coproc_cordic_x_in_mux_12;
-  coproc_cordic_x_in_mux_14 <= unsigned'("0000000000000000") when coproc_word(8) = '1' else coproc_cordic_x_in_mux_13;
-  coproc_cordic_x_in_mux_15 <= coproc_v_chk_no_fold when coproc_word(2) = '1' else coproc_v_chk_no_margin;
-  coproc_cordic_x_in_mux_16 <= coproc_v_chk_no_abs when coproc_word(2) = '1' else coproc_v_chk_oo_fold;
-  coproc_cordic_x_in_mux_17 <= coproc_cordic_x_in_mux_15 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_16;
-  coproc_cordic_x_in_mux_18 <= coproc_v_chk_oo_margin when coproc_word(2) = '1' else coproc_v_chk_oo_abs;
-  coproc_cordic_x_in_mux_19 <= coproc_v_chk_nn_margin when coproc_word(2) = '1' else coproc_v_chk_nn_abs;
-  coproc_cordic_x_in_mux_20 <= coproc_cordic_x_in_mux_18 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_19;
-  coproc_cordic_x_in_mux_21 <= coproc_cordic_x_in_mux_17 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_20;
-  coproc_cordic_x_in_mux_22 <= coproc_v_chk_az when coproc_word(2) = '1' else coproc_v_chk_az_1;
-  coproc_cordic_x_in_mux_23 <= coproc_v_chk_ay when coproc_word(2) = '1' else coproc_v_chk_ay_1;
-  coproc_cordic_x_in_mux_24 <= coproc_cordic_x_in_mux_22 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_23;
-  coproc_cordic_x_in_mux_25 <= coproc_v_chk_ax when coproc_word(2) = '1' else coproc_v_chk_ax_1;
-  coproc_cordic_x_in_mux_26 <= coproc_v_chk_no when coproc_word(2) = '1' else coproc_v_chk_no_yz;
-  coproc_cordic_x_in_mux_27 <= coproc_cordic_x_in_mux_25 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_26;
-  coproc_cordic_x_in_mux_28 <= coproc_cordic_x_in_mux_24 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_27;
-  coproc_cordic_x_in_mux_29 <= coproc_cordic_x_in_mux_21 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_28;
-  coproc_cordic_x_in_mux_30 <= coproc_v_chk_no_z when coproc_word(2) = '1' else coproc_v_chk_oo;
-  coproc_cordic_x_in_mux_31 <= coproc_v_chk_oo_yz when coproc_word(2) = '1' else coproc_v_chk_oo_z;
-  coproc_cordic_x_in_mux_32 <= coproc_cordic_x_in_mux_30 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_31;
-  coproc_cordic_x_in_mux_33 <= coproc_v_chk_nn when coproc_word(2) = '1' else coproc_v_chk_nn_yz;
-  coproc_cordic_x_in_mux_34 <= coproc_v_chk_nn_z when coproc_word(2) = '1' else coproc_v_mnz;
-  coproc_cordic_x_in_mux_35 <= coproc_cordic_x_in_mux_33 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_34;
-  coproc_cordic_x_in_mux_36 <= coproc_cordic_x_in_mux_32 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_35;
-  coproc_cordic_x_in_mux_37 <= coproc_v_mnx when coproc_word(2) = '1' else coproc_v_theta6;
-  coproc_cordic_x_in_mux_38 <= coproc_v_theta6_sing when coproc_word(2) = '1' else coproc_v_wrist_rest;
-  coproc_cordic_x_in_mux_39 <= coproc_cordic_x_in_mux_37 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_38;
-  coproc_cordic_x_in_mux_40 <= coproc_v_wrist_sum when coproc_word(2) = '1' else coproc_v_minus_ob_x;
-  coproc_cordic_x_in_mux_41 <= coproc_v_sing_n when coproc_word(2) = '1' else coproc_v_theta4;
-  coproc_cordic_x_in_mux_42 <= coproc_cordic_x_in_mux_40 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_41;
-  coproc_cordic_x_in_mux_43 <= coproc_cordic_x_in_mux_39 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_42;
-  coproc_cordic_x_in_mux_44 <= coproc_cordic_x_in_mux_36 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_43;
-  coproc_cordic_x_in_mux_45 <= coproc_cordic_x_in_mux_29 when coproc_word(6) = '1' else coproc_cordic_x_in_mux_44;
-  coproc_cordic_x_in_mux_46 <= coproc_v_wrist_margin when coproc_word(2) = '1' else coproc_v_theta6_vec;
-  coproc_cordic_x_in_mux_47 <= coproc_v_wrist_o when coproc_word(2) = '1' else coproc_v_minus_ob_y;
-  coproc_cordic_x_in_mux_48 <= coproc_cordic_x_in_mux_46 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_47;
-  coproc_cordic_x_in_mux_49 <= coproc_v_wrist_n when coproc_word(2) = '1' else coproc_v_theta5;
-  coproc_cordic_x_in_mux_50 <= coproc_v_S5 when coproc_word(2) = '1' else coproc_v_theta4_reg;
-  coproc_cordic_x_in_mux_51 <= coproc_cordic_x_in_mux_49 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_50;
-  coproc_cordic_x_in_mux_52 <= coproc_cordic_x_in_mux_48 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_51;
-  coproc_cordic_x_in_mux_53 <= coproc_v_phi4_flip when coproc_word(2) = '1' else coproc_v_phi4;
-  coproc_cordic_x_in_mux_54 <= coproc_v_s5_mag when coproc_word(2) = '1' else coproc_v_minus_ab_x;
-  coproc_cordic_x_in_mux_55 <= coproc_cordic_x_in_mux_53 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_54;
-  coproc_cordic_x_in_mux_56 <= coproc_v_u_wrist when coproc_word(2) = '1' else coproc_v_abx_mc_cur4;
-  coproc_cordic_x_in_mux_57 <= coproc_v_ab_y when coproc_word(2) = '1' else coproc_v_ab_x;
-  coproc_cordic_x_in_mux_58 <= coproc_cordic_x_in_mux_56 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_57;
-  coproc_cordic_x_in_mux_59 <= coproc_cordic_x_in_mux_55 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_58;
-  coproc_cordic_x_in_mux_60 <= coproc_cordic_x_in_mux_52 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_59;
-  coproc_cordic_x_in_mux_61 <= coproc_v_ob_y when coproc_word(2) = '1' else coproc_v_ob_x;
-  coproc_cordic_x_in_mux_62 <= coproc_v_nb_y when coproc_word(2) = '1' else coproc_v_H8;
-  coproc_cordic_x_in_mux_63 <= coproc_cordic_x_in_mux_61 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_62;
-  coproc_cordic_x_in_mux_64 <= coproc_v_ab_z when coproc_word(2) = '1' else coproc_v_a1x;
-  coproc_cordic_x_in_mux_65 <= coproc_v_ob_z when coproc_word(2) = '1' else coproc_v_o1x;
-  coproc_cordic_x_in_mux_66 <= coproc_cordic_x_in_mux_64 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_65;
-  coproc_cordic_x_in_mux_67 <= coproc_cordic_x_in_mux_63 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_66;
-  coproc_cordic_x_in_mux_68 <= coproc_v_nb_z when coproc_word(2) = '1' else coproc_v_H7;
-  coproc_cordic_x_in_mux_69 <= coproc_v_psi when coproc_word(2) = '1' else coproc_v_theta2;
-  coproc_cordic_x_in_mux_70 <= coproc_cordic_x_in_mux_68 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_69;
-  coproc_cordic_x_in_mux_71 <= coproc_v_minus_H6 when coproc_word(2) = '1' else coproc_v_minus_H5;
-  coproc_cordic_x_in_mux_72 <= coproc_v_H6 when coproc_word(2) = '1' else coproc_v_H3_g;
-  coproc_cordic_x_in_mux_73 <= coproc_cordic_x_in_mux_71 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_72;
-  coproc_cordic_x_in_mux_74 <= coproc_cordic_x_in_mux_70 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_73;
-  coproc_cordic_x_in_mux_75 <= coproc_cordic_x_in_mux_67 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_74;
-  coproc_cordic_x_in_mux_76 <= coproc_cordic_x_in_mux_60 when coproc_word(6) = '1' else coproc_cordic_x_in_mux_75;
-  coproc_cordic_x_in_mux_77 <= coproc_cordic_x_in_mux_45 when coproc_word(7) = '1' else coproc_cordic_x_in_mux_76;
-  coproc_cordic_x_in_mux_78 <= coproc_v_H5 when coproc_word(2) = '1' else coproc_v_minus_H3_H4;
-  coproc_cordic_x_in_mux_79 <= coproc_v_minus_H3 when coproc_word(2) = '1' else coproc_v_H3;
-  coproc_cordic_x_in_mux_80 <= coproc_cordic_x_in_mux_78 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_79;
-  coproc_cordic_x_in_mux_81 <= coproc_v_H2 when coproc_word(2) = '1' else coproc_v_theta3;
-  coproc_cordic_x_in_mux_82 <= coproc_v_C3 when coproc_word(2) = '1' else coproc_v_C3_mag;
-  coproc_cordic_x_in_mux_83 <= coproc_cordic_x_in_mux_81 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_82;
-  coproc_cordic_x_in_mux_84 <= coproc_cordic_x_in_mux_80 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_83;
-  coproc_cordic_x_in_mux_85 <= coproc_v_H1 when coproc_word(2) = '1' else coproc_v_H1_xy;
-  coproc_cordic_x_in_mux_86 <= coproc_v_H1_y when coproc_word(2) = '1' else coproc_v_H4;
-  coproc_cordic_x_in_mux_87 <= coproc_cordic_x_in_mux_85 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_86;
-  coproc_cordic_x_in_mux_88 <= coproc_v_theta1 when coproc_word(2) = '1' else coproc_v_shoulder_margin;
-  coproc_cordic_x_in_mux_89 <= coproc_v_theta1_reg when coproc_word(2) = '1' else coproc_v_phi1_flip;
-  coproc_cordic_x_in_mux_90 <= coproc_cordic_x_in_mux_88 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_89;
-  coproc_cordic_x_in_mux_91 <= coproc_cordic_x_in_mux_87 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_90;
-  coproc_cordic_x_in_mux_92 <= coproc_cordic_x_in_mux_84 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_91;
-  coproc_cordic_x_in_mux_93 <= coproc_v_phi1 when coproc_word(2) = '1' else coproc_v_rho;
-  coproc_cordic_x_in_mux_94 <= coproc_v_u_shoulder when coproc_word(2) = '1' else coproc_v_pwy_s_cur1;
-  coproc_cordic_x_in_mux_95 <= coproc_cordic_x_in_mux_93 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_94;
-  coproc_cordic_x_in_mux_96 <= coproc_v_l1_minus_pwz when coproc_word(2) = '1' else coproc_v_pwz;
-  coproc_cordic_x_in_mux_97 <= coproc_v_pwy when coproc_word(2) = '1' else coproc_v_pwx;
-  coproc_cordic_x_in_mux_98 <= coproc_cordic_x_in_mux_96 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_97;
-  coproc_cordic_x_in_mux_99 <= coproc_cordic_x_in_mux_95 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_98;
-  coproc_cordic_x_in_mux_100 <= coproc_v_may when coproc_word(2) = '1' else coproc_v_moy;
-  coproc_cordic_x_in_mux_101 <= coproc_v_mny when coproc_word(2) = '1' else coproc_v_mc_cur4;
-  coproc_cordic_x_in_mux_102 <= coproc_cordic_x_in_mux_100 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_101;
-  coproc_cordic_x_in_mux_103 <= coproc_v_s_cur4 when coproc_word(2) = '1' else coproc_v_c_cur3;
-  coproc_cordic_x_in_mux_104 <= coproc_v_s_cur1 when coproc_word(2) = '1' else coproc_v_c_cur1;
-  coproc_cordic_x_in_mux_105 <= coproc_cordic_x_in_mux_103 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_104;
-  coproc_cordic_x_in_mux_106 <= coproc_cordic_x_in_mux_102 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_105;
-  coproc_cordic_x_in_mux_107 <= coproc_cordic_x_in_mux_99 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_106;
-  coproc_cordic_x_in_mux_108 <= coproc_cordic_x_in_mux_92 when coproc_word(6) = '1' else coproc_cordic_x_in_mux_107;
-  coproc_cordic_x_in_mux_109 <= unsigned'("00000000000100") when coproc_word(2) = '1' else unsigned'("11001001000100");
-  coproc_cordic_x_in_mux_110 <= unsigned'("0000000000000100") when coproc_word(3) = '1' else unsigned'("00" &
-        coproc_cordic_x_in_mux_109);
-  coproc_cordic_x_in_mux_111 <= unsigned'("1111100000000000") when coproc_word(2) = '1' else unsigned'("0000100000000000");
-  coproc_cordic_x_in_mux_112 <= unsigned'("000000000000") when coproc_word(2) = '1' else unsigned'("110011001101");
-  coproc_cordic_x_in_mux_113 <= coproc_cordic_x_in_mux_111 when coproc_word(3) = '1' else unsigned'("0001" &
-        coproc_cordic_x_in_mux_112);
-  coproc_cordic_x_in_mux_114 <= coproc_cordic_x_in_mux_110 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_113;
-  coproc_cordic_x_in_mux_115 <= unsigned'("0001100001010") when coproc_word(2) = '1' else unsigned'("1110100011111");
-  coproc_cordic_x_in_mux_116 <= unsigned'("0000011100110011") when coproc_word(2) = '1' else unsigned'("1111000000000000");
-  coproc_cordic_x_in_mux_117 <= unsigned'("111" &
-        coproc_cordic_x_in_mux_115) when coproc_word(3) = '1' else coproc_cordic_x_in_mux_116;
-  coproc_cordic_x_in_mux_118 <= unsigned'("1000000000000") when coproc_word(2) = '1' else unsigned'("0000000000000");
-  coproc_cordic_x_in_mux_119 <= coproc_v_cur6 when coproc_word(2) = '1' else coproc_v_cur5;
-  coproc_cordic_x_in_mux_120 <= unsigned'("000" &
-        coproc_cordic_x_in_mux_118) when coproc_word(3) = '1' else coproc_cordic_x_in_mux_119;
-  coproc_cordic_x_in_mux_121 <= coproc_cordic_x_in_mux_117 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_120;
-  coproc_cordic_x_in_mux_122 <= coproc_cordic_x_in_mux_114 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_121;
-  coproc_cordic_x_in_mux_123 <= coproc_v_cur4 when coproc_word(2) = '1' else coproc_v_cur3;
-  coproc_cordic_x_in_mux_124 <= coproc_v_cur2 when coproc_word(2) = '1' else coproc_v_cur1;
-  coproc_cordic_x_in_mux_125 <= coproc_cordic_x_in_mux_123 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_124;
-  coproc_cordic_x_in_mux_126 <= coproc_v_az when coproc_word(2) = '1' else coproc_v_ay;
-  coproc_cordic_x_in_mux_127 <= coproc_v_ax when coproc_word(2) = '1' else coproc_v_oz;
-  coproc_cordic_x_in_mux_128 <= coproc_cordic_x_in_mux_126 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_127;
-  coproc_cordic_x_in_mux_129 <= coproc_cordic_x_in_mux_125 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_128;
-  coproc_cordic_x_in_mux_130 <= coproc_v_oy when coproc_word(2) = '1' else coproc_v_ox;
-  coproc_cordic_x_in_mux_131 <= coproc_v_nz when coproc_word(2) = '1' else coproc_v_ny;
-  coproc_cordic_x_in_mux_132 <= coproc_cordic_x_in_mux_130 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_131;
-  coproc_cordic_x_in_mux_133 <= coproc_v_nx when coproc_word(2) = '1' else coproc_v_pz;
-  coproc_cordic_x_in_mux_134 <= coproc_v_py when coproc_word(2) = '1' else coproc_v_px;
-  coproc_cordic_x_in_mux_135 <= coproc_cordic_x_in_mux_133 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_134;
-  coproc_cordic_x_in_mux_136 <= coproc_cordic_x_in_mux_132 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_135;
-  coproc_cordic_x_in_mux_137 <= coproc_cordic_x_in_mux_129 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_136;
-  coproc_cordic_x_in_mux_138 <= coproc_cordic_x_in_mux_122 when coproc_word(6) = '1' else coproc_cordic_x_in_mux_137;
-  coproc_cordic_x_in_mux_139 <= coproc_cordic_x_in_mux_108 when coproc_word(7) = '1' else coproc_cordic_x_in_mux_138;
-  coproc_cordic_x_in_mux_140 <= coproc_cordic_x_in_mux_77 when coproc_word(8) = '1' else coproc_cordic_x_in_mux_139;
-  coproc_cordic_x_in <= coproc_cordic_x_in_mux_14 when coproc_word(9) = '1' else coproc_cordic_x_in_mux_140;
-  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_word(11) = '1' else coproc_v_pose_margin;
-  coproc_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(12) = '1' else coproc_cordic_y_in_mux;
-  coproc_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(13) = '1' else coproc_cordic_y_in_mux_2;
-  coproc_cordic_y_in_mux_4 <= coproc_v_chk_az_margin when coproc_word(11) = '1' else coproc_v_chk_az_abs;
-  coproc_cordic_y_in_mux_5 <= coproc_v_chk_ay_fold when coproc_word(11) = '1' else coproc_v_chk_ay_margin;
-  coproc_cordic_y_in_mux_6 <= coproc_cordic_y_in_mux_4 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_5;
-  coproc_cordic_y_in_mux_7 <= coproc_v_chk_ay_abs when coproc_word(11) = '1' else coproc_v_chk_ax_fold;
-  coproc_cordic_y_in_mux_8 <= coproc_v_chk_ax_margin when coproc_word(11) = '1' else coproc_v_chk_ax_abs;
-  coproc_cordic_y_in_mux_9 <= coproc_cordic_y_in_mux_7 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_8;
-  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_6 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_9;
-  coproc_cordic_y_in_mux_11 <= coproc_cordic_y_in_mux_3 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_10;
-  coproc_cordic_y_in_mux_12 <= unsigned'("0000000000000000") when coproc_word(15) = '1' else coproc_cordic_y_in_mux_11;
-  coproc_cordic_y_in_mux_13 <= unsigned'("0000000000000000") when coproc_word(16) = '1' else coproc_cordic_y_in_mux_12;
-  coproc_cordic_y_in_mux_14 <= unsigned'("0000000000000000") when coproc_word(17) = '1' else coproc_cordic_y_in_mux_13;
-  coproc_cordic_y_in_mux_15 <= coproc_v_chk_no_fold when coproc_word(11) = '1' else coproc_v_chk_no_margin;
-  coproc_cordic_y_in_mux_16 <= coproc_v_chk_no_abs when coproc_word(11) = '1' else coproc_v_chk_oo_fold;
-  coproc_cordic_y_in_mux_17 <= coproc_cordic_y_in_mux_15 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_16;
-  coproc_cordic_y_in_mux_18 <= coproc_v_chk_oo_margin when coproc_word(11) = '1' else coproc_v_chk_oo_abs;
-  coproc_cordic_y_in_mux_19 <= coproc_v_chk_nn_margin when coproc_word(11) = '1' else coproc_v_chk_nn_abs;
-  coproc_cordic_y_in_mux_20 <= coproc_cordic_y_in_mux_18 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_19;
-  coproc_cordic_y_in_mux_21 <= coproc_cordic_y_in_mux_17 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_20;
-  coproc_cordic_y_in_mux_22 <= coproc_v_chk_az when coproc_word(11) = '1' else coproc_v_chk_az_1;
-  coproc_cordic_y_in_mux_23 <= coproc_v_chk_ay when coproc_word(11) = '1' else coproc_v_chk_ay_1;
-  coproc_cordic_y_in_mux_24 <= coproc_cordic_y_in_mux_22 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_23;
-  coproc_cordic_y_in_mux_25 <= coproc_v_chk_ax when coproc_word(11) = '1' else coproc_v_chk_ax_1;
-  coproc_cordic_y_in_mux_26 <= coproc_v_chk_no when coproc_word(11) = '1' else coproc_v_chk_no_yz;
-  coproc_cordic_y_in_mux_27 <= coproc_cordic_y_in_mux_25 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_26;
-  coproc_cordic_y_in_mux_28 <= coproc_cordic_y_in_mux_24 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_27;
-  coproc_cordic_y_in_mux_29 <= coproc_cordic_y_in_mux_21 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_28;
-  coproc_cordic_y_in_mux_30 <= coproc_v_chk_no_z when coproc_word(11) = '1' else coproc_v_chk_oo;
-  coproc_cordic_y_in_mux_31 <= coproc_v_chk_oo_yz when coproc_word(11) = '1' else coproc_v_chk_oo_z;
-  coproc_cordic_y_in_mux_32 <= coproc_cordic_y_in_mux_30 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_31;
-  coproc_cordic_y_in_mux_33 <= coproc_v_chk_nn when coproc_word(11) = '1' else coproc_v_chk_nn_yz;
-  coproc_cordic_y_in_mux_34 <= coproc_v_chk_nn_z when coproc_word(11) = '1' else coproc_v_mnz;
-  coproc_cordic_y_in_mux_35 <= coproc_cordic_y_in_mux_33 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_34;
-  coproc_cordic_y_in_mux_36 <= coproc_cordic_y_in_mux_32 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_35;
-  coproc_cordic_y_in_mux_37 <= coproc_v_mnx when coproc_word(11) = '1' else coproc_v_theta6;
-  coproc_cordic_y_in_mux_38 <= coproc_v_theta6_sing when coproc_word(11) = '1' else coproc_v_wrist_rest;
-  coproc_cordic_y_in_mux_39 <= coproc_cordic_y_in_mux_37 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_38;
-  coproc_cordic_y_in_mux_40 <= coproc_v_wrist_sum when coproc_word(11) = '1' else coproc_v_minus_ob_x;
-  coproc_cordic_y_in_mux_41 <= coproc_v_sing_n when coproc_word(11) = '1' else coproc_v_theta4;
-  coproc_cordic_y_in_mux_42 <= coproc_cordic_y_in_mux_40 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_41;
-  coproc_cordic_y_in_mux_43 <= coproc_cordic_y_in_mux_39 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_42;
-  coproc_cordic_y_in_mux_44 <= coproc_cordic_y_in_mux_36 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_43;
-  coproc_cordic_y_in_mux_45 <= coproc_cordic_y_in_mux_29 when coproc_word(15) = '1' else coproc_cordic_y_in_mux_44;
-  coproc_cordic_y_in_mux_46 <= coproc_v_wrist_margin when coproc_word(11) = '1' else coproc_v_theta6_vec;
-  coproc_cordic_y_in_mux_47 <= coproc_v_wrist_o when coproc_word(11) = '1' else coproc_v_minus_ob_y;
-  coproc_cordic_y_in_mux_48 <= coproc_cordic_y_in_mux_46 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_47;
-  coproc_cordic_y_in_mux_49 <= coproc_v_wrist_n when coproc_word(11) = '1' else coproc_v_theta5;
-  coproc_cordic_y_in_mux_50 <= coproc_v_S5 when coproc_word(11) = '1' else coproc_v_theta4_reg;
-  coproc_cordic_y_in_mux_51 <= coproc_cordic_y_in_mux_49 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_50;
-  coproc_cordic_y_in_mux_52 <= coproc_cordic_y_in_mux_48 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_51;
-  coproc_cordic_y_in_mux_53 <= coproc_v_phi4_flip when coproc_word(11) = '1' else coproc_v_phi4;
-  coproc_cordic_y_in_mux_54 <= coproc_v_s5_mag when coproc_word(11) = '1' else coproc_v_minus_ab_x;
-  coproc_cordic_y_in_mux_55 <= coproc_cordic_y_in_mux_53 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_54;
-  coproc_cordic_y_in_mux_56 <= coproc_v_u_wrist when coproc_word(11) = '1' else coproc_v_abx_mc_cur4;
-  coproc_cordic_y_in_mux_57 <= coproc_v_ab_y when coproc_word(11) = '1' else coproc_v_ab_x;
-  coproc_cordic_y_in_mux_58 <= coproc_cordic_y_in_mux_56 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_57;
-  coproc_cordic_y_in_mux_59 <= coproc_cordic_y_in_mux_55 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_58;
-  coproc_cordic_y_in_mux_60 <= coproc_cordic_y_in_mux_52 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_59;
-  coproc_cordic_y_in_mux_61 <= coproc_v_ob_y when coproc_word(11) = '1' else coproc_v_ob_x;
-  coproc_cordic_y_in_mux_62 <= coproc_v_nb_y when coproc_word(11) = '1' else coproc_v_H8;
-  coproc_cordic_y_in_mux_63 <= coproc_cordic_y_in_mux_61 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_62;
-  coproc_cordic_y_in_mux_64 <= coproc_v_ab_z when coproc_word(11) = '1' else coproc_v_a1x;
-  coproc_cordic_y_in_mux_65 <= coproc_v_ob_z when coproc_word(11) = '1' else coproc_v_o1x;
-  coproc_cordic_y_in_mux_66 <= coproc_cordic_y_in_mux_64 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_65;
-  coproc_cordic_y_in_mux_67 <= coproc_cordic_y_in_mux_63 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_66;
-  coproc_cordic_y_in_mux_68 <= coproc_v_nb_z when coproc_word(11) = '1' else coproc_v_H7;
-  coproc_cordic_y_in_mux_69 <= coproc_v_psi when coproc_word(11) = '1' else coproc_v_theta2;
-  coproc_cordic_y_in_mux_70 <= coproc_cordic_y_in_mux_68 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_69;
-  coproc_cordic_y_in_mux_71 <= coproc_v_minus_H6 when coproc_word(11) = '1' else coproc_v_minus_H5;
-  coproc_cordic_y_in_mux_72 <= coproc_v_H6 when coproc_word(11) = '1' else coproc_v_H3_g;
-  coproc_cordic_y_in_mux_73 <= coproc_cordic_y_in_mux_71 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_72;
-  coproc_cordic_y_in_mux_74 <= coproc_cordic_y_in_mux_70 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_73;
-  coproc_cordic_y_in_mux_75 <= coproc_cordic_y_in_mux_67 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_74;
-  coproc_cordic_y_in_mux_76 <= coproc_cordic_y_in_mux_60 when coproc_word(15) = '1' else coproc_cordic_y_in_mux_75;
-  coproc_cordic_y_in_mux_77 <= coproc_cordic_y_in_mux_45 when coproc_word(16) = '1' else coproc_cordic_y_in_mux_76;
-  coproc_cordic_y_in_mux_78 <= coproc_v_H5 when coproc_word(11) = '1' else coproc_v_minus_H3_H4;
-  coproc_cordic_y_in_mux_79 <= coproc_v_minus_H3 when coproc_word(11) = '1' else coproc_v_H3;
-  coproc_cordic_y_in_mux_80 <= coproc_cordic_y_in_mux_78 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_79;
-  coproc_cordic_y_in_mux_81 <= coproc_v_H2 when coproc_word(11) = '1' else coproc_v_theta3;
-  coproc_cordic_y_in_mux_82 <= coproc_v_C3 when coproc_word(11) = '1' else coproc_v_C3_mag;
-  coproc_cordic_y_in_mux_83 <= coproc_cordic_y_in_mux_81 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_82;
-  coproc_cordic_y_in_mux_84 <= coproc_cordic_y_in_mux_80 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_83;
-  coproc_cordic_y_in_mux_85 <= coproc_v_H1 when coproc_word(11) = '1' else coproc_v_H1_xy;
-  coproc_cordic_y_in_mux_86 <= coproc_v_H1_y when coproc_word(11) = '1' else coproc_v_H4;
-  coproc_cordic_y_in_mux_87 <= coproc_cordic_y_in_mux_85 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_86;
-  coproc_cordic_y_in_mux_88 <= coproc_v_theta1 when coproc_word(11) = '1' else coproc_v_shoulder_margin;
-  coproc_cordic_y_in_mux_89 <= coproc_v_theta1_reg when coproc_word(11) = '1' else coproc_v_phi1_flip;
-  coproc_cordic_y_in_mux_90 <= coproc_cordic_y_in_mux_88 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_89;
-  coproc_cordic_y_in_mux_91 <= coproc_cordic_y_in_mux_87 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_90;
-  coproc_cordic_y_in_mux_92 <= coproc_cordic_y_in_mux_84 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_91;
-  coproc_cordic_y_in_mux_93 <= coproc_v_phi1 when coproc_word(11) = '1' else coproc_v_rho;
-  coproc_cordic_y_in_mux_94 <= coproc_v_u_shoulder when coproc_word(11) = '1' else coproc_v_pwy_s_cur1;
-  coproc_cordic_y_in_mux_95 <= coproc_cordic_y_in_mux_93 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_94;
-  coproc_cordic_y_in_mux_96 <= coproc_v_l1_minus_pwz when coproc_word(11) = '1' else coproc_v_pwz;
-  coproc_cordic_y_in_mux_97 <= coproc_v_pwy when coproc_word(11) = '1' else coproc_v_pwx;
-  coproc_cordic_y_in_mux_98 <= coproc_cordic_y_in_mux_96 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_97;
-  coproc_cordic_y_in_mux_99 <= coproc_cordic_y_in_mux_95 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_98;
-  coproc_cordic_y_in_mux_100 <= coproc_v_may when coproc_word(11) = '1' else coproc_v_moy;
-  coproc_cordic_y_in_mux_101 <= coproc_v_mny when coproc_word(11) = '1' else coproc_v_mc_cur4;
-  coproc_cordic_y_in_mux_102 <= coproc_cordic_y_in_mux_100 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_101;
-  coproc_cordic_y_in_mux_103 <= coproc_v_s_cur4 when coproc_word(11) = '1' else coproc_v_c_cur3;
-  coproc_cordic_y_in_mux_104 <= coproc_v_s_cur1 when coproc_word(11) = '1' else coproc_v_c_cur1;
-  coproc_cordic_y_in_mux_105 <= coproc_cordic_y_in_mux_103 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_104;
-  coproc_cordic_y_in_mux_106 <= coproc_cordic_y_in_mux_102 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_105;
-  coproc_cordic_y_in_mux_107 <= coproc_cordic_y_in_mux_99 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_106;
-  coproc_cordic_y_in_mux_108 <= coproc_cordic_y_in_mux_92 when coproc_word(15) = '1' else coproc_cordic_y_in_mux_107;
-  coproc_cordic_y_in_mux_109 <= unsigned'("00000000000100") when coproc_word(11) = '1' else unsigned'("11001001000100");
-  coproc_cordic_y_in_mux_110 <= unsigned'("0000000000000100") when coproc_word(12) = '1' else unsigned'("00" &
-        coproc_cordic_y_in_mux_109);
-  coproc_cordic_y_in_mux_111 <= unsigned'("1111100000000000") when coproc_word(11) = '1' else unsigned'("0000100000000000");
-  coproc_cordic_y_in_mux_112 <= unsigned'("000000000000") when coproc_word(11) = '1' else unsigned'("110011001101");
-  coproc_cordic_y_in_mux_113 <= coproc_cordic_y_in_mux_111 when coproc_word(12) = '1' else unsigned'("0001" &
-        coproc_cordic_y_in_mux_112);
-  coproc_cordic_y_in_mux_114 <= coproc_cordic_y_in_mux_110 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_113;
-  coproc_cordic_y_in_mux_115 <= unsigned'("0001100001010") when coproc_word(11) = '1' else unsigned'("1110100011111");
-  coproc_cordic_y_in_mux_116 <= unsigned'("0000011100110011") when coproc_word(11) = '1' else unsigned'("1111000000000000");
-  coproc_cordic_y_in_mux_117 <= unsigned'("111" &
-        coproc_cordic_y_in_mux_115) when coproc_word(12) = '1' else coproc_cordic_y_in_mux_116;
-  coproc_cordic_y_in_mux_118 <= unsigned'("1000000000000") when coproc_word(11) = '1' else unsigned'("0000000000000");
-  coproc_cordic_y_in_mux_119 <= coproc_v_cur6 when coproc_word(11) = '1' else coproc_v_cur5;
-  coproc_cordic_y_in_mux_120 <= unsigned'("000" &
-        coproc_cordic_y_in_mux_118) when coproc_word(12) = '1' else coproc_cordic_y_in_mux_119;
-  coproc_cordic_y_in_mux_121 <= coproc_cordic_y_in_mux_117 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_120;
-  coproc_cordic_y_in_mux_122 <= coproc_cordic_y_in_mux_114 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_121;
-  coproc_cordic_y_in_mux_123 <= coproc_v_cur4 when coproc_word(11) = '1' else coproc_v_cur3;
-  coproc_cordic_y_in_mux_124 <= coproc_v_cur2 when coproc_word(11) = '1' else coproc_v_cur1;
-  coproc_cordic_y_in_mux_125 <= coproc_cordic_y_in_mux_123 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_124;
-  coproc_cordic_y_in_mux_126 <= coproc_v_az when coproc_word(11) = '1' else coproc_v_ay;
-  coproc_cordic_y_in_mux_127 <= coproc_v_ax when coproc_word(11) = '1' else coproc_v_oz;
-  coproc_cordic_y_in_mux_128 <= coproc_cordic_y_in_mux_126 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_127;
-  coproc_cordic_y_in_mux_129 <= coproc_cordic_y_in_mux_125 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_128;
-  coproc_cordic_y_in_mux_130 <= coproc_v_oy when coproc_word(11) = '1' else coproc_v_ox;
-  coproc_cordic_y_in_mux_131 <= coproc_v_nz when coproc_word(11) = '1' else coproc_v_ny;
-  coproc_cordic_y_in_mux_132 <= coproc_cordic_y_in_mux_130 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_131;
-  coproc_cordic_y_in_mux_133 <= coproc_v_nx when coproc_word(11) = '1' else coproc_v_pz;
-  coproc_cordic_y_in_mux_134 <= coproc_v_py when coproc_word(11) = '1' else coproc_v_px;
-  coproc_cordic_y_in_mux_135 <= coproc_cordic_y_in_mux_133 when coproc_word(12) = '1' else coproc_cordic_y_in_mux_134;
-  coproc_cordic_y_in_mux_136 <= coproc_cordic_y_in_mux_132 when coproc_word(13) = '1' else coproc_cordic_y_in_mux_135;
-  coproc_cordic_y_in_mux_137 <= coproc_cordic_y_in_mux_129 when coproc_word(14) = '1' else coproc_cordic_y_in_mux_136;
-  coproc_cordic_y_in_mux_138 <= coproc_cordic_y_in_mux_122 when coproc_word(15) = '1' else coproc_cordic_y_in_mux_137;
-  coproc_cordic_y_in_mux_139 <= coproc_cordic_y_in_mux_108 when coproc_word(16) = '1' else coproc_cordic_y_in_mux_138;
-  coproc_cordic_y_in_mux_140 <= coproc_cordic_y_in_mux_77 when coproc_word(17) = '1' else coproc_cordic_y_in_mux_139;
-  coproc_cordic_y_in <= coproc_cordic_y_in_mux_14 when coproc_word(18) = '1' else coproc_cordic_y_in_mux_140;
-  coproc_cordic_z_in_mux <= unsigned'("0000000000000000") when coproc_word(19) = '1' else coproc_v_pose_margin;
-  coproc_cordic_z_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(20) = '1' else coproc_cordic_z_in_mux;
-  coproc_cordic_z_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(21) = '1' else coproc_cordic_z_in_mux_2;
-  coproc_cordic_z_in_mux_4 <= coproc_v_chk_az_margin when coproc_word(19) = '1' else coproc_v_chk_az_abs;
-  coproc_cordic_z_in_mux_5 <= coproc_v_chk_ay_fold when coproc_word(19) = '1' else coproc_v_chk_ay_margin;
-  coproc_cordic_z_in_mux_6 <= coproc_cordic_z_in_mux_4 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_5;
-  coproc_cordic_z_in_mux_7 <= coproc_v_chk_ay_abs when coproc_word(19) = '1' else coproc_v_chk_ax_fold;
-  coproc_cordic_z_in_mux_8 <= coproc_v_chk_ax_margin when coproc_word(19) = '1' else coproc_v_chk_ax_abs;
-  coproc_cordic_z_in_mux_9 <= coproc_cordic_z_in_mux_7 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_8;
-  coproc_cordic_z_in_mux_10 <= coproc_cordic_z_in_mux_6 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_9;
-  coproc_cordic_z_in_mux_11 <= coproc_cordic_z_in_mux_3 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_10;
-  coproc_cordic_z_in_mux_12 <= unsigned'("0000000000000000") when coproc_word(23) = '1' else coproc_cordic_z_in_mux_11;
-  coproc_cordic_z_in_mux_13 <= unsigned'("0000000000000000") when coproc_word(24) = '1' else coproc_cordic_z_in_mux_12;
-  coproc_cordic_z_in_mux_14 <= unsigned'("0000000000000000") when coproc_word(25) = '1' else coproc_cordic_z_in_mux_13;
-  coproc_cordic_z_in_mux_15 <= coproc_v_chk_no_fold when coproc_word(19) = '1' else coproc_v_chk_no_margin;
-  coproc_cordic_z_in_mux_16 <= coproc_v_chk_no_abs when coproc_word(19) = '1' else coproc_v_chk_oo_fold;
-  coproc_cordic_z_in_mux_17 <= coproc_cordic_z_in_mux_15 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_16;
-  coproc_cordic_z_in_mux_18 <= coproc_v_chk_oo_margin when coproc_word(19) = '1' else coproc_v_chk_oo_abs;
-  coproc_cordic_z_in_mux_19 <= coproc_v_chk_nn_margin when coproc_word(19) = '1' else coproc_v_chk_nn_abs;
-  coproc_cordic_z_in_mux_20 <= coproc_cordic_z_in_mux_18 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_19;
-  coproc_cordic_z_in_mux_21 <= coproc_cordic_z_in_mux_17 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_20;
-  coproc_cordic_z_in_mux_22 <= coproc_v_chk_az when coproc_word(19) = '1' else coproc_v_chk_az_1;
-  coproc_cordic_z_in_mux_23 <= coproc_v_chk_ay when coproc_word(19) = '1' else coproc_v_chk_ay_1;
-  coproc_cordic_z_in_mux_24 <= coproc_cordic_z_in_mux_22 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_23;
-  coproc_cordic_z_in_mux_25 <= coproc_v_chk_ax when coproc_word(19) = '1' else coproc_v_chk_ax_1;
-  coproc_cordic_z_in_mux_26 <= coproc_v_chk_no when coproc_word(19) = '1' else coproc_v_chk_no_yz;
-  coproc_cordic_z_in_mux_27 <= coproc_cordic_z_in_mux_25 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_26;
-  coproc_cordic_z_in_mux_28 <= coproc_cordic_z_in_mux_24 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_27;
-  coproc_cordic_z_in_mux_29 <= coproc_cordic_z_in_mux_21 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_28;
-  coproc_cordic_z_in_mux_30 <= coproc_v_chk_no_z when coproc_word(19) = '1' else coproc_v_chk_oo;
-  coproc_cordic_z_in_mux_31 <= coproc_v_chk_oo_yz when coproc_word(19) = '1' else coproc_v_chk_oo_z;
-  coproc_cordic_z_in_mux_32 <= coproc_cordic_z_in_mux_30 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_31;
-  coproc_cordic_z_in_mux_33 <= coproc_v_chk_nn when coproc_word(19) = '1' else coproc_v_chk_nn_yz;
-  coproc_cordic_z_in_mux_34 <= coproc_v_chk_nn_z when coproc_word(19) = '1' else coproc_v_mnz;
-  coproc_cordic_z_in_mux_35 <= coproc_cordic_z_in_mux_33 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_34;
-  coproc_cordic_z_in_mux_36 <= coproc_cordic_z_in_mux_32 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_35;
-  coproc_cordic_z_in_mux_37 <= coproc_v_mnx when coproc_word(19) = '1' else coproc_v_theta6;
-  coproc_cordic_z_in_mux_38 <= coproc_v_theta6_sing when coproc_word(19) = '1' else coproc_v_wrist_rest;
-  coproc_cordic_z_in_mux_39 <= coproc_cordic_z_in_mux_37 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_38;
-  coproc_cordic_z_in_mux_40 <= coproc_v_wrist_sum when coproc_word(19) = '1' else coproc_v_minus_ob_x;
-  coproc_cordic_z_in_mux_41 <= coproc_v_sing_n when coproc_word(19) = '1' else coproc_v_theta4;
-  coproc_cordic_z_in_mux_42 <= coproc_cordic_z_in_mux_40 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_41;
-  coproc_cordic_z_in_mux_43 <= coproc_cordic_z_in_mux_39 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_42;
-  coproc_cordic_z_in_mux_44 <= coproc_cordic_z_in_mux_36 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_43;
-  coproc_cordic_z_in_mux_45 <= coproc_cordic_z_in_mux_29 when coproc_word(23) = '1' else coproc_cordic_z_in_mux_44;
-  coproc_cordic_z_in_mux_46 <= coproc_v_wrist_margin when coproc_word(19) = '1' else coproc_v_theta6_vec;
-  coproc_cordic_z_in_mux_47 <= coproc_v_wrist_o when coproc_word(19) = '1' else coproc_v_minus_ob_y;
-  coproc_cordic_z_in_mux_48 <= coproc_cordic_z_in_mux_46 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_47;
-  coproc_cordic_z_in_mux_49 <= coproc_v_wrist_n when coproc_word(19) = '1' else coproc_v_theta5;
-  coproc_cordic_z_in_mux_50 <= coproc_v_S5 when coproc_word(19) = '1' else coproc_v_theta4_reg;
-  coproc_cordic_z_in_mux_51 <= coproc_cordic_z_in_mux_49 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_50;
-  coproc_cordic_z_in_mux_52 <= coproc_cordic_z_in_mux_48 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_51;
-  coproc_cordic_z_in_mux_53 <= coproc_v_phi4_flip when coproc_word(19) = '1' else coproc_v_phi4;
-  coproc_cordic_z_in_mux_54 <= coproc_v_s5_mag when coproc_word(19) = '1' else coproc_v_minus_ab_x;
-  coproc_cordic_z_in_mux_55 <= coproc_cordic_z_in_mux_53 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_54;
-  coproc_cordic_z_in_mux_56 <= coproc_v_u_wrist when coproc_word(19) = '1' else coproc_v_abx_mc_cur4;
-  coproc_cordic_z_in_mux_57 <= coproc_v_ab_y when coproc_word(19) = '1' else coproc_v_ab_x;
-  coproc_cordic_z_in_mux_58 <= coproc_cordic_z_in_mux_56 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_57;
-  coproc_cordic_z_in_mux_59 <= coproc_cordic_z_in_mux_55 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_58;
-  coproc_cordic_z_in_mux_60 <= coproc_cordic_z_in_mux_52 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_59;
-  coproc_cordic_z_in_mux_61 <= coproc_v_ob_y when coproc_word(19) = '1' else coproc_v_ob_x;
-  coproc_cordic_z_in_mux_62 <= coproc_v_nb_y when coproc_word(19) = '1' else coproc_v_H8;
-  coproc_cordic_z_in_mux_63 <= coproc_cordic_z_in_mux_61 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_62;
-  coproc_cordic_z_in_mux_64 <= coproc_v_ab_z when coproc_word(19) = '1' else coproc_v_a1x;
-  coproc_cordic_z_in_mux_65 <= coproc_v_ob_z when coproc_word(19) = '1' else coproc_v_o1x;
-  coproc_cordic_z_in_mux_66 <= coproc_cordic_z_in_mux_64 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_65;
-  coproc_cordic_z_in_mux_67 <= coproc_cordic_z_in_mux_63 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_66;
-  coproc_cordic_z_in_mux_68 <= coproc_v_nb_z when coproc_word(19) = '1' else coproc_v_H7;
-  coproc_cordic_z_in_mux_69 <= coproc_v_psi when coproc_word(19) = '1' else coproc_v_theta2;
-  coproc_cordic_z_in_mux_70 <= coproc_cordic_z_in_mux_68 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_69;
-  coproc_cordic_z_in_mux_71 <= coproc_v_minus_H6 when coproc_word(19) = '1' else coproc_v_minus_H5;
-  coproc_cordic_z_in_mux_72 <= coproc_v_H6 when coproc_word(19) = '1' else coproc_v_H3_g;
-  coproc_cordic_z_in_mux_73 <= coproc_cordic_z_in_mux_71 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_72;
-  coproc_cordic_z_in_mux_74 <= coproc_cordic_z_in_mux_70 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_73;
-  coproc_cordic_z_in_mux_75 <= coproc_cordic_z_in_mux_67 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_74;
-  coproc_cordic_z_in_mux_76 <= coproc_cordic_z_in_mux_60 when coproc_word(23) = '1' else coproc_cordic_z_in_mux_75;
-  coproc_cordic_z_in_mux_77 <= coproc_cordic_z_in_mux_45 when coproc_word(24) = '1' else coproc_cordic_z_in_mux_76;
-  coproc_cordic_z_in_mux_78 <= coproc_v_H5 when coproc_word(19) = '1' else coproc_v_minus_H3_H4;
-  coproc_cordic_z_in_mux_79 <= coproc_v_minus_H3 when coproc_word(19) = '1' else coproc_v_H3;
-  coproc_cordic_z_in_mux_80 <= coproc_cordic_z_in_mux_78 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_79;
-  coproc_cordic_z_in_mux_81 <= coproc_v_H2 when coproc_word(19) = '1' else coproc_v_theta3;
-  coproc_cordic_z_in_mux_82 <= coproc_v_C3 when coproc_word(19) = '1' else coproc_v_C3_mag;
-  coproc_cordic_z_in_mux_83 <= coproc_cordic_z_in_mux_81 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_82;
-  coproc_cordic_z_in_mux_84 <= coproc_cordic_z_in_mux_80 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_83;
-  coproc_cordic_z_in_mux_85 <= coproc_v_H1 when coproc_word(19) = '1' else coproc_v_H1_xy;
-  coproc_cordic_z_in_mux_86 <= coproc_v_H1_y when coproc_word(19) = '1' else coproc_v_H4;
-  coproc_cordic_z_in_mux_87 <= coproc_cordic_z_in_mux_85 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_86;
-  coproc_cordic_z_in_mux_88 <= coproc_v_theta1 when coproc_word(19) = '1' else coproc_v_shoulder_margin;
-  coproc_cordic_z_in_mux_89 <= coproc_v_theta1_reg when coproc_word(19) = '1' else coproc_v_phi1_flip;
-  coproc_cordic_z_in_mux_90 <= coproc_cordic_z_in_mux_88 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_89;
-  coproc_cordic_z_in_mux_91 <= coproc_cordic_z_in_mux_87 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_90;
-  coproc_cordic_z_in_mux_92 <= coproc_cordic_z_in_mux_84 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_91;
-  coproc_cordic_z_in_mux_93 <= coproc_v_phi1 when coproc_word(19) = '1' else coproc_v_rho;
-  coproc_cordic_z_in_mux_94 <= coproc_v_u_shoulder when coproc_word(19) = '1' else coproc_v_pwy_s_cur1;
-  coproc_cordic_z_in_mux_95 <= coproc_cordic_z_in_mux_93 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_94;
-  coproc_cordic_z_in_mux_96 <= coproc_v_l1_minus_pwz when coproc_word(19) = '1' else coproc_v_pwz;
-  coproc_cordic_z_in_mux_97 <= coproc_v_pwy when coproc_word(19) = '1' else coproc_v_pwx;
-  coproc_cordic_z_in_mux_98 <= coproc_cordic_z_in_mux_96 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_97;
-  coproc_cordic_z_in_mux_99 <= coproc_cordic_z_in_mux_95 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_98;
-  coproc_cordic_z_in_mux_100 <= coproc_v_may when coproc_word(19) = '1' else coproc_v_moy;
-  coproc_cordic_z_in_mux_101 <= coproc_v_mny when coproc_word(19) = '1' else coproc_v_mc_cur4;
-  coproc_cordic_z_in_mux_102 <= coproc_cordic_z_in_mux_100 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_101;
-  coproc_cordic_z_in_mux_103 <= coproc_v_s_cur4 when coproc_word(19) = '1' else coproc_v_c_cur3;
-  coproc_cordic_z_in_mux_104 <= coproc_v_s_cur1 when coproc_word(19) = '1' else coproc_v_c_cur1;
-  coproc_cordic_z_in_mux_105 <= coproc_cordic_z_in_mux_103 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_104;
-  coproc_cordic_z_in_mux_106 <= coproc_cordic_z_in_mux_102 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_105;
-  coproc_cordic_z_in_mux_107 <= coproc_cordic_z_in_mux_99 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_106;
-  coproc_cordic_z_in_mux_108 <= coproc_cordic_z_in_mux_92 when coproc_word(23) = '1' else coproc_cordic_z_in_mux_107;
-  coproc_cordic_z_in_mux_109 <= unsigned'("00000000000100") when coproc_word(19) = '1' else unsigned'("11001001000100");
-  coproc_cordic_z_in_mux_110 <= unsigned'("0000000000000100") when coproc_word(20) = '1' else unsigned'("00" &
-        coproc_cordic_z_in_mux_109);
-  coproc_cordic_z_in_mux_111 <= unsigned'("1111100000000000") when coproc_word(19) = '1' else unsigned'("0000100000000000");
-  coproc_cordic_z_in_mux_112 <= unsigned'("000000000000") when coproc_word(19) = '1' else unsigned'("110011001101");
-  coproc_cordic_z_in_mux_113 <= coproc_cordic_z_in_mux_111 when coproc_word(20) = '1' else unsigned'("0001" &
-        coproc_cordic_z_in_mux_112);
-  coproc_cordic_z_in_mux_114 <= coproc_cordic_z_in_mux_110 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_113;
-  coproc_cordic_z_in_mux_115 <= unsigned'("0001100001010") when coproc_word(19) = '1' else unsigned'("1110100011111");
-  coproc_cordic_z_in_mux_116 <= unsigned'("0000011100110011") when coproc_word(19) = '1' else unsigned'("1111000000000000");
-  coproc_cordic_z_in_mux_117 <= unsigned'("111" &
-        coproc_cordic_z_in_mux_115) when coproc_word(20) = '1' else coproc_cordic_z_in_mux_116;
-  coproc_cordic_z_in_mux_118 <= unsigned'("1000000000000") when coproc_word(19) = '1' else unsigned'("0000000000000");
-  coproc_cordic_z_in_mux_119 <= coproc_v_cur6 when coproc_word(19) = '1' else coproc_v_cur5;
-  coproc_cordic_z_in_mux_120 <= unsigned'("000" &
-        coproc_cordic_z_in_mux_118) when coproc_word(20) = '1' else coproc_cordic_z_in_mux_119;
-  coproc_cordic_z_in_mux_121 <= coproc_cordic_z_in_mux_117 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_120;
-  coproc_cordic_z_in_mux_122 <= coproc_cordic_z_in_mux_114 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_121;
-  coproc_cordic_z_in_mux_123 <= coproc_v_cur4 when coproc_word(19) = '1' else coproc_v_cur3;
-  coproc_cordic_z_in_mux_124 <= coproc_v_cur2 when coproc_word(19) = '1' else coproc_v_cur1;
-  coproc_cordic_z_in_mux_125 <= coproc_cordic_z_in_mux_123 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_124;
-  coproc_cordic_z_in_mux_126 <= coproc_v_az when coproc_word(19) = '1' else coproc_v_ay;
-  coproc_cordic_z_in_mux_127 <= coproc_v_ax when coproc_word(19) = '1' else coproc_v_oz;
-  coproc_cordic_z_in_mux_128 <= coproc_cordic_z_in_mux_126 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_127;
-  coproc_cordic_z_in_mux_129 <= coproc_cordic_z_in_mux_125 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_128;
-  coproc_cordic_z_in_mux_130 <= coproc_v_oy when coproc_word(19) = '1' else coproc_v_ox;
-  coproc_cordic_z_in_mux_131 <= coproc_v_nz when coproc_word(19) = '1' else coproc_v_ny;
-  coproc_cordic_z_in_mux_132 <= coproc_cordic_z_in_mux_130 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_131;
-  coproc_cordic_z_in_mux_133 <= coproc_v_nx when coproc_word(19) = '1' else coproc_v_pz;
-  coproc_cordic_z_in_mux_134 <= coproc_v_py when coproc_word(19) = '1' else coproc_v_px;
-  coproc_cordic_z_in_mux_135 <= coproc_cordic_z_in_mux_133 when coproc_word(20) = '1' else coproc_cordic_z_in_mux_134;
-  coproc_cordic_z_in_mux_136 <= coproc_cordic_z_in_mux_132 when coproc_word(21) = '1' else coproc_cordic_z_in_mux_135;
-  coproc_cordic_z_in_mux_137 <= coproc_cordic_z_in_mux_129 when coproc_word(22) = '1' else coproc_cordic_z_in_mux_136;
-  coproc_cordic_z_in_mux_138 <= coproc_cordic_z_in_mux_122 when coproc_word(23) = '1' else coproc_cordic_z_in_mux_137;
-  coproc_cordic_z_in_mux_139 <= coproc_cordic_z_in_mux_108 when coproc_word(24) = '1' else coproc_cordic_z_in_mux_138;
-  coproc_cordic_z_in_mux_140 <= coproc_cordic_z_in_mux_77 when coproc_word(25) = '1' else coproc_cordic_z_in_mux_139;
-  coproc_cordic_z_in <= coproc_cordic_z_in_mux_14 when coproc_word(26) = '1' else coproc_cordic_z_in_mux_140;
+  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_6;
+  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_word(6) = '1' else unsigned'("1111000000000000");
+  coproc_cordic_y_in_mux_2 <= coproc_arith_r_out when coproc_word(6) = '1' else coproc_rf18;
+  coproc_cordic_y_in_mux_3 <= coproc_cordic_y_in_mux when coproc_word(7) = '1' else coproc_cordic_y_in_mux_2;
+  coproc_cordic_y_in_mux_4 <= unsigned'("0000000000000000") when coproc_word(8) = '1' else coproc_cordic_y_in_mux_3;
+  coproc_cordic_y_in_mux_5 <= coproc_rf15 when coproc_word(6) = '1' else coproc_rf13;
+  coproc_cordic_y_in_mux_6 <= coproc_rf12 when coproc_word(6) = '1' else coproc_rf11;
+  coproc_cordic_y_in_mux_7 <= coproc_cordic_y_in_mux_5 when coproc_word(7) = '1' else coproc_cordic_y_in_mux_6;
+  coproc_cordic_y_in_mux_8 <= coproc_rf4 when coproc_word(6) = '1' else coproc_rf3;
+  coproc_cordic_y_in_mux_9 <= coproc_rf2 when coproc_word(6) = '1' else coproc_rf0;
+  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_8 when coproc_word(7) = '1' else coproc_cordic_y_in_mux_9;
+  coproc_cordic_y_in_mux_11 <= coproc_cordic_y_in_mux_7 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_10;
+  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_4 when coproc_word(9) = '1' else coproc_cordic_y_in_mux_11;
+  coproc_cordic_z_in_mux <= unsigned'("0000000000000000") when coproc_word(10) = '1' else coproc_arith_r_out;
+  coproc_cordic_z_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(11) = '1' else coproc_cordic_z_in_mux;
+  coproc_cordic_z_in_mux_3 <= coproc_rf14 when coproc_word(10) = '1' else coproc_rf7;
+  coproc_cordic_z_in_mux_4 <= coproc_rf3 when coproc_word(10) = '1' else coproc_rf2;
+  coproc_cordic_z_in_mux_5 <= coproc_cordic_z_in_mux_3 when coproc_word(11) = '1' else coproc_cordic_z_in_mux_4;
+  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux_2 when coproc_word(12) = '1' else coproc_cordic_z_in_mux_5;
   coproc_cycles_add <= coproc_cycles + unsigned'("0000000000000001");
-  coproc_done_next <= '1' when coproc_cm_state = unsigned'("10") else '0';
-  coproc_err_next <= '1' when unsigned'(coproc_cm_run & coproc_done_next) /= 0 else '0';
+  coproc_flag_invalid_next <= '1' when coproc_cm_state = unsigned'("10") else '0';
+  coproc_err_next <= '1' when unsigned'(coproc_cm_run & coproc_flag_invalid_next) /= 0 else '0';
   coproc_busy_next <= '0' when coproc_err_next = '1' else '1';
-  coproc_flag_shoulder_singular_next <= coproc_v_shoulder_margin(15) when coproc_done_next = '1' else '0';
-  coproc_flag_wrist_singular_next <= coproc_v_wrist_margin(15) when coproc_done_next = '1' else '0';
+  coproc_flag_shoulder_singular_next <= coproc_rf1(15) when coproc_flag_invalid_next = '1' else '0';
+  coproc_flag_wrist_singular_next <= coproc_rf3(15) when coproc_flag_invalid_next = '1' else '0';
   coproc_irq_and <= coproc_irq_pending and coproc_irq_enable;
   coproc_irq <= '1' when coproc_irq_and /= 0 else '0';
   coproc_irq_pending_not_2 <= not coproc_irq_lines_before;
   coproc_irq_pending_and_2 <= unsigned'(coproc_err & coproc_done) and coproc_irq_pending_not_2;
+  coproc_rf15_eq <= '1' when coproc_word(79 downto 75) = unsigned'("01111") else '0';
+  coproc_rf16_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10000") else '0';
+  coproc_rf17_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10001") else '0';
+  coproc_rf18_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10010") else '0';
+  coproc_rf19_eq <= '1' when coproc_word(58 downto 54) = unsigned'("10011") else '0';
+  coproc_rf20_eq <= '1' when coproc_word(58 downto 54) = unsigned'("10100") else '0';
+  coproc_rf21_eq <= '1' when coproc_word(65 downto 61) = unsigned'("10101") else '0';
+  coproc_rf22_eq <= '1' when coproc_word(58 downto 54) = unsigned'("10110") else '0';
+  coproc_rf23_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10111") else '0';
+  coproc_rf24_eq <= '1' when coproc_word(79 downto 75) = unsigned'("11000") else '0';
+  coproc_rf25_eq <= '1' when coproc_word(79 downto 75) = unsigned'("11001") else '0';
   coproc_rom_addr_add <= coproc_cm_step + unsigned'("00000001");
   coproc_rom_addr <= coproc_rom_addr_add when coproc_cm_run = '1' else unsigned'("00000000");
   coproc_status_add <= resize(unsigned'(0 => coproc_busy), 3) + resize(unsigned'(coproc_done &
@@ -4212,1199 +2294,1499 @@ begin
         "00000"), 15);
   coproc_status <= resize(coproc_status_add_6, 16) + resize(unsigned'(coproc_flag_invalid &
         "000000"), 16);
-  coproc_v_abx_mc_cur4_eq <= '1' when coproc_cm_step = unsigned'("10000110") else '0';
-  coproc_v_abx_mc_cur4_and <= coproc_cm_run and coproc_v_abx_mc_cur4_eq;
-  coproc_v_C3_eq <= '1' when coproc_cm_step = unsigned'("00110010") else '0';
-  coproc_v_C3_and <= coproc_cm_run and coproc_v_C3_eq;
-  coproc_v_chk_ax_1_eq <= '1' when coproc_cm_step = unsigned'("00010000") else '0';
-  coproc_v_chk_ax_1_and <= coproc_cm_run and coproc_v_chk_ax_1_eq;
-  coproc_v_chk_ax_abs_eq <= '1' when coproc_cm_step = unsigned'("00101100") else '0';
-  coproc_v_chk_ax_abs_and <= coproc_cm_run and coproc_v_chk_ax_abs_eq;
-  coproc_v_chk_ax_fold_eq <= '1' when coproc_cm_step = unsigned'("00110110") else '0';
-  coproc_v_chk_ax_fold_and <= coproc_cm_run and coproc_v_chk_ax_fold_eq;
-  coproc_v_chk_ax_margin_eq <= '1' when coproc_cm_step = unsigned'("00110001") else '0';
-  coproc_v_chk_ax_margin_and <= coproc_cm_run and coproc_v_chk_ax_margin_eq;
-  coproc_v_chk_ay_1_eq <= '1' when coproc_cm_step = unsigned'("00011101") else '0';
-  coproc_v_chk_ay_1_and <= coproc_cm_run and coproc_v_chk_ay_1_eq;
-  coproc_v_chk_ay_abs_eq <= '1' when coproc_cm_step = unsigned'("00101111") else '0';
-  coproc_v_chk_ay_abs_and <= coproc_cm_run and coproc_v_chk_ay_abs_eq;
-  coproc_v_chk_ay_eq <= '1' when coproc_cm_step = unsigned'("00100110") else '0';
-  coproc_v_chk_ay_and <= coproc_cm_run and coproc_v_chk_ay_eq;
-  coproc_v_chk_ay_fold_eq <= '1' when coproc_cm_step = unsigned'("00111011") else '0';
-  coproc_v_chk_ay_fold_and <= coproc_cm_run and coproc_v_chk_ay_fold_eq;
-  coproc_v_chk_ay_margin_eq <= '1' when coproc_cm_step = unsigned'("00110100") else '0';
-  coproc_v_chk_ay_margin_and <= coproc_cm_run and coproc_v_chk_ay_margin_eq;
-  coproc_v_chk_az_1_eq <= '1' when coproc_cm_step = unsigned'("00100111") else '0';
-  coproc_v_chk_az_1_and <= coproc_cm_run and coproc_v_chk_az_1_eq;
-  coproc_v_chk_az_abs_eq <= '1' when coproc_cm_step = unsigned'("00110011") else '0';
-  coproc_v_chk_az_abs_and <= coproc_cm_run and coproc_v_chk_az_abs_eq;
-  coproc_v_chk_az_margin_eq <= '1' when coproc_cm_step = unsigned'("00111001") else '0';
-  coproc_v_chk_az_margin_and <= coproc_cm_run and coproc_v_chk_az_margin_eq;
-  coproc_v_chk_nn_eq <= '1' when coproc_cm_step = unsigned'("00010110") else '0';
-  coproc_v_chk_nn_and <= coproc_cm_run and coproc_v_chk_nn_eq;
-  coproc_v_chk_nn_margin_eq <= '1' when coproc_cm_step = unsigned'("00100000") else '0';
-  coproc_v_chk_nn_margin_and <= coproc_cm_run and coproc_v_chk_nn_margin_eq;
-  coproc_v_chk_nn_yz_eq <= '1' when coproc_cm_step = unsigned'("00010001") else '0';
-  coproc_v_chk_nn_yz_and <= coproc_cm_run and coproc_v_chk_nn_yz_eq;
-  coproc_v_chk_nn_z_eq <= '1' when coproc_cm_step = unsigned'("00001100") else '0';
-  coproc_v_chk_nn_z_and <= coproc_cm_run and coproc_v_chk_nn_z_eq;
-  coproc_v_chk_no_fold_eq <= '1' when coproc_cm_step = unsigned'("00110000") else '0';
-  coproc_v_chk_no_fold_and <= coproc_cm_run and coproc_v_chk_no_fold_eq;
-  coproc_v_chk_no_margin_eq <= '1' when coproc_cm_step = unsigned'("00101011") else '0';
-  coproc_v_chk_no_margin_and <= coproc_cm_run and coproc_v_chk_no_margin_eq;
-  coproc_v_chk_no_yz_eq <= '1' when coproc_cm_step = unsigned'("00010100") else '0';
-  coproc_v_chk_no_yz_and <= coproc_cm_run and coproc_v_chk_no_yz_eq;
-  coproc_v_chk_no_z_eq <= '1' when coproc_cm_step = unsigned'("00001111") else '0';
-  coproc_v_chk_no_z_and <= coproc_cm_run and coproc_v_chk_no_z_eq;
-  coproc_v_chk_oo_abs_eq <= '1' when coproc_cm_step = unsigned'("00011100") else '0';
-  coproc_v_chk_oo_abs_and <= coproc_cm_run and coproc_v_chk_oo_abs_eq;
-  coproc_v_chk_oo_eq <= '1' when coproc_cm_step = unsigned'("00010111") else '0';
-  coproc_v_chk_oo_and <= coproc_cm_run and coproc_v_chk_oo_eq;
-  coproc_v_chk_oo_fold_eq <= '1' when coproc_cm_step = unsigned'("00101010") else '0';
-  coproc_v_chk_oo_fold_and <= coproc_cm_run and coproc_v_chk_oo_fold_eq;
-  coproc_v_chk_oo_margin_eq <= '1' when coproc_cm_step = unsigned'("00100001") else '0';
-  coproc_v_chk_oo_margin_and <= coproc_cm_run and coproc_v_chk_oo_margin_eq;
-  coproc_v_chk_oo_yz_eq <= '1' when coproc_cm_step = unsigned'("00010010") else '0';
-  coproc_v_chk_oo_yz_and <= coproc_cm_run and coproc_v_chk_oo_yz_eq;
-  coproc_v_chk_oo_z_eq <= '1' when coproc_cm_step = unsigned'("00001101") else '0';
-  coproc_v_chk_oo_z_and <= coproc_cm_run and coproc_v_chk_oo_z_eq;
-  coproc_v_H1_eq <= '1' when coproc_cm_step = unsigned'("00010011") else '0';
-  coproc_v_H1_and <= coproc_cm_run and coproc_v_H1_eq;
-  coproc_v_H1_xy_eq <= '1' when coproc_cm_step = unsigned'("00001110") else '0';
-  coproc_v_H1_xy_and <= coproc_cm_run and coproc_v_H1_xy_eq;
-  coproc_v_H1_y_eq <= '1' when coproc_cm_step = unsigned'("00001001") else '0';
-  coproc_v_H1_y_and <= coproc_cm_run and coproc_v_H1_y_eq;
-  coproc_v_H2_eq <= '1' when coproc_cm_step = unsigned'("00011000") else '0';
-  coproc_v_H2_and <= coproc_cm_run and coproc_v_H2_eq;
-  coproc_v_H3_eq <= '1' when coproc_cm_step = unsigned'("00110111") else '0';
-  coproc_v_H3_and <= coproc_cm_run and coproc_v_H3_eq;
-  coproc_v_H3_g_eq <= '1' when coproc_cm_step = unsigned'("00111100") else '0';
-  coproc_v_H3_g_and <= coproc_cm_run and coproc_v_H3_g_eq;
-  coproc_v_H4_eq <= '1' when coproc_cm_step = unsigned'("00101000") else '0';
-  coproc_v_H4_and <= coproc_cm_run and coproc_v_H4_eq;
-  coproc_v_H5_eq <= '1' when coproc_cm_step = unsigned'("01000010") else '0';
-  coproc_v_H5_and <= coproc_cm_run and coproc_v_H5_eq;
-  coproc_v_H6_eq <= '1' when coproc_cm_step = unsigned'("01000001") else '0';
-  coproc_v_H6_and <= coproc_cm_run and coproc_v_H6_eq;
-  coproc_v_l1_minus_pwz_eq <= '1' when coproc_cm_step = unsigned'("00001011") else '0';
-  coproc_v_l1_minus_pwz_and <= coproc_cm_run and coproc_v_l1_minus_pwz_eq;
-  coproc_v_may_eq <= '1' when coproc_cm_step = unsigned'("00000111") else '0';
-  coproc_v_may_and <= coproc_cm_run and coproc_v_may_eq;
-  coproc_v_minus_ab_x_eq <= '1' when coproc_cm_step = unsigned'("10000101") else '0';
-  coproc_v_minus_ab_x_and <= coproc_cm_run and coproc_v_minus_ab_x_eq;
-  coproc_v_minus_H3_eq <= '1' when coproc_cm_step = unsigned'("00111000") else '0';
-  coproc_v_minus_H3_and <= coproc_cm_run and coproc_v_minus_H3_eq;
-  coproc_v_minus_H3_H4_eq <= '1' when coproc_cm_step = unsigned'("00111101") else '0';
-  coproc_v_minus_H3_H4_and <= coproc_cm_run and coproc_v_minus_H3_H4_eq;
-  coproc_v_minus_H5_eq <= '1' when coproc_cm_step = unsigned'("01000111") else '0';
-  coproc_v_minus_H5_and <= coproc_cm_run and coproc_v_minus_H5_eq;
-  coproc_v_minus_H6_eq <= '1' when coproc_cm_step = unsigned'("01000110") else '0';
-  coproc_v_minus_H6_and <= coproc_cm_run and coproc_v_minus_H6_eq;
-  coproc_v_minus_ob_x_eq <= '1' when coproc_cm_step = unsigned'("10001000") else '0';
-  coproc_v_minus_ob_x_and <= coproc_cm_run and coproc_v_minus_ob_x_eq;
-  coproc_v_minus_ob_y_eq <= '1' when coproc_cm_step = unsigned'("10001001") else '0';
-  coproc_v_minus_ob_y_and <= coproc_cm_run and coproc_v_minus_ob_y_eq;
-  coproc_v_mnx_eq <= '1' when coproc_cm_step = unsigned'("00100010") else '0';
-  coproc_v_mnx_and <= coproc_cm_run and coproc_v_mnx_eq;
-  coproc_v_mny_eq <= '1' when coproc_cm_step = unsigned'("00001000") else '0';
-  coproc_v_mny_and <= coproc_cm_run and coproc_v_mny_eq;
-  coproc_v_mnz_eq <= '1' when coproc_cm_step = unsigned'("00010101") else '0';
-  coproc_v_mnz_and <= coproc_cm_run and coproc_v_mnz_eq;
-  coproc_v_moy_eq <= '1' when coproc_cm_step = unsigned'("00001010") else '0';
-  coproc_v_moy_and <= coproc_cm_run and coproc_v_moy_eq;
-  coproc_v_phi1_flip_eq <= '1' when coproc_cm_step = unsigned'("00100100") else '0';
-  coproc_v_phi1_flip_and <= coproc_cm_run and coproc_v_phi1_flip_eq;
-  coproc_v_phi4_flip_eq <= '1' when coproc_cm_step = unsigned'("10100101") else '0';
-  coproc_v_phi4_flip_and <= coproc_cm_run and coproc_v_phi4_flip_eq;
-  coproc_v_pose_margin_eq <= '1' when coproc_cm_step = unsigned'("01000000") else '0';
-  coproc_v_pose_margin_and <= coproc_cm_run and coproc_v_pose_margin_eq;
-  coproc_v_psi_eq <= '1' when coproc_cm_step = unsigned'("01100110") else '0';
-  coproc_v_psi_and <= coproc_cm_run and coproc_v_psi_eq;
-  coproc_v_pwx_eq <= '1' when coproc_cm_step = unsigned'("00000101") else '0';
-  coproc_v_pwx_and <= coproc_cm_run and coproc_v_pwx_eq;
-  coproc_v_pwy_eq <= '1' when coproc_cm_step = unsigned'("00000100") else '0';
-  coproc_v_pwy_and <= coproc_cm_run and coproc_v_pwy_eq;
-  coproc_v_pwy_s_cur1_eq <= '1' when coproc_cm_step = unsigned'("00011110") else '0';
-  coproc_v_pwy_s_cur1_and <= coproc_cm_run and coproc_v_pwy_s_cur1_eq;
-  coproc_v_pwz_eq <= '1' when coproc_cm_step = unsigned'("00000110") else '0';
-  coproc_v_pwz_and <= coproc_cm_run and coproc_v_pwz_eq;
-  coproc_v_S5_eq <= '1' when coproc_cm_step = unsigned'("10100100") else '0';
-  coproc_v_S5_and <= coproc_cm_run and coproc_v_S5_eq;
-  coproc_v_shoulder_margin_eq <= '1' when coproc_cm_step = unsigned'("00100101") else '0';
-  coproc_v_shoulder_margin_and <= coproc_cm_run and coproc_v_shoulder_margin_eq;
-  coproc_v_sing_n_eq <= '1' when coproc_cm_step = unsigned'("10000111") else '0';
-  coproc_v_sing_n_and <= coproc_cm_run and coproc_v_sing_n_eq;
-  coproc_v_theta1_eq <= '1' when coproc_cm_step = unsigned'("00101110") else '0';
-  coproc_v_theta1_and <= coproc_cm_run and coproc_v_theta1_eq;
-  coproc_v_theta1_reg_eq <= '1' when coproc_cm_step = unsigned'("00101001") else '0';
-  coproc_v_theta1_reg_and <= coproc_cm_run and coproc_v_theta1_reg_eq;
-  coproc_v_theta2_eq <= '1' when coproc_cm_step = unsigned'("01100001") else '0';
-  coproc_v_theta2_and <= coproc_cm_run and coproc_v_theta2_eq;
-  coproc_v_theta3_eq <= '1' when coproc_cm_step = unsigned'("01001100") else '0';
-  coproc_v_theta3_and <= coproc_cm_run and coproc_v_theta3_eq;
-  coproc_v_theta4_eq <= '1' when coproc_cm_step = unsigned'("10101111") else '0';
-  coproc_v_theta4_and <= coproc_cm_run and coproc_v_theta4_eq;
-  coproc_v_theta4_reg_eq <= '1' when coproc_cm_step = unsigned'("10101010") else '0';
-  coproc_v_theta4_reg_and <= coproc_cm_run and coproc_v_theta4_reg_eq;
-  coproc_v_theta6_eq <= '1' when coproc_cm_step = unsigned'("10110001") else '0';
-  coproc_v_theta6_and <= coproc_cm_run and coproc_v_theta6_eq;
-  coproc_v_theta6_sing_eq <= '1' when coproc_cm_step = unsigned'("10101100") else '0';
-  coproc_v_theta6_sing_and <= coproc_cm_run and coproc_v_theta6_sing_eq;
-  coproc_v_theta6_vec_eq <= '1' when coproc_cm_step = unsigned'("10101011") else '0';
-  coproc_v_theta6_vec_and <= coproc_cm_run and coproc_v_theta6_vec_eq;
-  coproc_v_u_shoulder_eq <= '1' when coproc_cm_step = unsigned'("00100011") else '0';
-  coproc_v_u_shoulder_and <= coproc_cm_run and coproc_v_u_shoulder_eq;
-  coproc_v_u_wrist_eq <= '1' when coproc_cm_step = unsigned'("10001011") else '0';
-  coproc_v_u_wrist_and <= coproc_cm_run and coproc_v_u_wrist_eq;
-  coproc_v_wrist_margin_eq <= '1' when coproc_cm_step = unsigned'("10100110") else '0';
-  coproc_v_wrist_margin_and <= coproc_cm_run and coproc_v_wrist_margin_eq;
-  coproc_v_wrist_n_eq <= '1' when coproc_cm_step = unsigned'("10010000") else '0';
-  coproc_v_wrist_n_and <= coproc_cm_run and coproc_v_wrist_n_eq;
-  coproc_v_wrist_o_eq <= '1' when coproc_cm_step = unsigned'("10010001") else '0';
-  coproc_v_wrist_o_and <= coproc_cm_run and coproc_v_wrist_o_eq;
-  coproc_v_wrist_rest_eq <= '1' when coproc_cm_step = unsigned'("10100111") else '0';
-  coproc_v_wrist_rest_and <= coproc_cm_run and coproc_v_wrist_rest_eq;
-  coproc_v_wrist_sum_eq <= '1' when coproc_cm_step = unsigned'("10100010") else '0';
-  coproc_v_wrist_sum_and <= coproc_cm_run and coproc_v_wrist_sum_eq;
-  coproc_word_eq <= '1' when coproc_rom_addr = unsigned'("10111110") else '0';
-  coproc_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("10110001") else '0';
-  coproc_word_eq_3 <= '1' when coproc_rom_addr = unsigned'("10101111") else '0';
-  coproc_word_eq_4 <= '1' when coproc_rom_addr = unsigned'("10101101") else '0';
-  coproc_word_eq_5 <= '1' when coproc_rom_addr = unsigned'("10101100") else '0';
-  coproc_word_eq_6 <= '1' when coproc_rom_addr = unsigned'("10101011") else '0';
-  coproc_word_eq_7 <= '1' when coproc_rom_addr = unsigned'("10101010") else '0';
-  coproc_word_eq_8 <= '1' when coproc_rom_addr = unsigned'("10101000") else '0';
-  coproc_word_eq_9 <= '1' when coproc_rom_addr = unsigned'("10100111") else '0';
-  coproc_word_eq_10 <= '1' when coproc_rom_addr = unsigned'("10100110") else '0';
-  coproc_word_eq_11 <= '1' when coproc_rom_addr = unsigned'("10100101") else '0';
-  coproc_word_eq_12 <= '1' when coproc_rom_addr = unsigned'("10100100") else '0';
-  coproc_word_eq_13 <= '1' when coproc_rom_addr = unsigned'("10100011") else '0';
-  coproc_word_eq_14 <= '1' when coproc_rom_addr = unsigned'("10100010") else '0';
-  coproc_word_eq_15 <= '1' when coproc_rom_addr = unsigned'("10100001") else '0';
-  coproc_word_eq_16 <= '1' when coproc_rom_addr = unsigned'("10100000") else '0';
-  coproc_word_eq_17 <= '1' when coproc_rom_addr = unsigned'("10011111") else '0';
-  coproc_word_eq_18 <= '1' when coproc_rom_addr = unsigned'("10010010") else '0';
-  coproc_word_eq_19 <= '1' when coproc_rom_addr = unsigned'("10010001") else '0';
-  coproc_word_eq_20 <= '1' when coproc_rom_addr = unsigned'("10010000") else '0';
-  coproc_word_eq_21 <= '1' when coproc_rom_addr = unsigned'("10001101") else '0';
-  coproc_word_eq_22 <= '1' when coproc_rom_addr = unsigned'("10001100") else '0';
-  coproc_word_eq_23 <= '1' when coproc_rom_addr = unsigned'("10001011") else '0';
-  coproc_word_eq_24 <= '1' when coproc_rom_addr = unsigned'("10001001") else '0';
-  coproc_word_eq_25 <= '1' when coproc_rom_addr = unsigned'("10001000") else '0';
-  coproc_word_eq_26 <= '1' when coproc_rom_addr = unsigned'("10000111") else '0';
-  coproc_word_eq_27 <= '1' when coproc_rom_addr = unsigned'("10000110") else '0';
-  coproc_word_eq_28 <= '1' when coproc_rom_addr = unsigned'("10000101") else '0';
-  coproc_word_eq_29 <= '1' when coproc_rom_addr = unsigned'("10000100") else '0';
-  coproc_word_eq_30 <= '1' when coproc_rom_addr = unsigned'("10000011") else '0';
-  coproc_word_eq_31 <= '1' when coproc_rom_addr = unsigned'("10000010") else '0';
-  coproc_word_eq_32 <= '1' when coproc_rom_addr = unsigned'("10000001") else '0';
-  coproc_word_eq_33 <= '1' when coproc_rom_addr = unsigned'("10000000") else '0';
-  coproc_word_eq_34 <= '1' when coproc_rom_addr = unsigned'("01101001") else '0';
-  coproc_word_eq_35 <= '1' when coproc_rom_addr = unsigned'("01101000") else '0';
-  coproc_word_eq_36 <= '1' when coproc_rom_addr = unsigned'("01100111") else '0';
-  coproc_word_eq_37 <= '1' when coproc_rom_addr = unsigned'("01100110") else '0';
-  coproc_word_eq_38 <= '1' when coproc_rom_addr = unsigned'("01100010") else '0';
-  coproc_word_eq_39 <= '1' when coproc_rom_addr = unsigned'("01100001") else '0';
-  coproc_word_eq_40 <= '1' when coproc_rom_addr = unsigned'("01001100") else '0';
-  coproc_word_eq_41 <= '1' when coproc_rom_addr = unsigned'("01001010") else '0';
-  coproc_word_eq_42 <= '1' when coproc_rom_addr = unsigned'("01001001") else '0';
-  coproc_word_eq_43 <= '1' when coproc_rom_addr = unsigned'("01001000") else '0';
-  coproc_word_eq_44 <= '1' when coproc_rom_addr = unsigned'("01000111") else '0';
-  coproc_word_eq_45 <= '1' when coproc_rom_addr = unsigned'("01000110") else '0';
-  coproc_word_eq_46 <= '1' when coproc_rom_addr = unsigned'("01000011") else '0';
-  coproc_word_eq_47 <= '1' when coproc_rom_addr = unsigned'("01000010") else '0';
-  coproc_word_eq_48 <= '1' when coproc_rom_addr = unsigned'("01000001") else '0';
-  coproc_word_eq_49 <= '1' when coproc_rom_addr = unsigned'("01000000") else '0';
-  coproc_word_eq_50 <= '1' when coproc_rom_addr = unsigned'("00111110") else '0';
-  coproc_word_eq_51 <= '1' when coproc_rom_addr = unsigned'("00111101") else '0';
-  coproc_word_eq_52 <= '1' when coproc_rom_addr = unsigned'("00111100") else '0';
-  coproc_word_eq_53 <= '1' when coproc_rom_addr = unsigned'("00111011") else '0';
-  coproc_word_eq_54 <= '1' when coproc_rom_addr = unsigned'("00111001") else '0';
-  coproc_word_eq_55 <= '1' when coproc_rom_addr = unsigned'("00111000") else '0';
-  coproc_word_eq_56 <= '1' when coproc_rom_addr = unsigned'("00110111") else '0';
-  coproc_word_eq_57 <= '1' when coproc_rom_addr = unsigned'("00110110") else '0';
-  coproc_word_eq_58 <= '1' when coproc_rom_addr = unsigned'("00110101") else '0';
-  coproc_word_eq_59 <= '1' when coproc_rom_addr = unsigned'("00110100") else '0';
-  coproc_word_eq_60 <= '1' when coproc_rom_addr = unsigned'("00110011") else '0';
-  coproc_word_eq_61 <= '1' when coproc_rom_addr = unsigned'("00110010") else '0';
-  coproc_word_eq_62 <= '1' when coproc_rom_addr = unsigned'("00110001") else '0';
-  coproc_word_eq_63 <= '1' when coproc_rom_addr = unsigned'("00110000") else '0';
-  coproc_word_eq_64 <= '1' when coproc_rom_addr = unsigned'("00101111") else '0';
-  coproc_word_eq_65 <= '1' when coproc_rom_addr = unsigned'("00101110") else '0';
-  coproc_word_eq_66 <= '1' when coproc_rom_addr = unsigned'("00101101") else '0';
-  coproc_word_eq_67 <= '1' when coproc_rom_addr = unsigned'("00101100") else '0';
-  coproc_word_eq_68 <= '1' when coproc_rom_addr = unsigned'("00101011") else '0';
-  coproc_word_eq_69 <= '1' when coproc_rom_addr = unsigned'("00101010") else '0';
-  coproc_word_eq_70 <= '1' when coproc_rom_addr = unsigned'("00101001") else '0';
-  coproc_word_eq_71 <= '1' when coproc_rom_addr = unsigned'("00101000") else '0';
-  coproc_word_eq_72 <= '1' when coproc_rom_addr = unsigned'("00100111") else '0';
-  coproc_word_eq_73 <= '1' when coproc_rom_addr = unsigned'("00100110") else '0';
-  coproc_word_eq_74 <= '1' when coproc_rom_addr = unsigned'("00100101") else '0';
-  coproc_word_eq_75 <= '1' when coproc_rom_addr = unsigned'("00100100") else '0';
-  coproc_word_eq_76 <= '1' when coproc_rom_addr = unsigned'("00100011") else '0';
-  coproc_word_eq_77 <= '1' when coproc_rom_addr = unsigned'("00100010") else '0';
-  coproc_word_eq_78 <= '1' when coproc_rom_addr = unsigned'("00100001") else '0';
-  coproc_word_eq_79 <= '1' when coproc_rom_addr = unsigned'("00100000") else '0';
-  coproc_word_eq_80 <= '1' when coproc_rom_addr = unsigned'("00011111") else '0';
-  coproc_word_eq_81 <= '1' when coproc_rom_addr = unsigned'("00011110") else '0';
-  coproc_word_eq_82 <= '1' when coproc_rom_addr = unsigned'("00011101") else '0';
-  coproc_word_eq_83 <= '1' when coproc_rom_addr = unsigned'("00011100") else '0';
-  coproc_word_eq_84 <= '1' when coproc_rom_addr = unsigned'("00011011") else '0';
-  coproc_word_eq_85 <= '1' when coproc_rom_addr = unsigned'("00011010") else '0';
-  coproc_word_eq_86 <= '1' when coproc_rom_addr = unsigned'("00011001") else '0';
-  coproc_word_eq_87 <= '1' when coproc_rom_addr = unsigned'("00011000") else '0';
-  coproc_word_eq_88 <= '1' when coproc_rom_addr = unsigned'("00010111") else '0';
-  coproc_word_eq_89 <= '1' when coproc_rom_addr = unsigned'("00010110") else '0';
-  coproc_word_eq_90 <= '1' when coproc_rom_addr = unsigned'("00010101") else '0';
-  coproc_word_eq_91 <= '1' when coproc_rom_addr = unsigned'("00010100") else '0';
-  coproc_word_eq_92 <= '1' when coproc_rom_addr = unsigned'("00010011") else '0';
-  coproc_word_eq_93 <= '1' when coproc_rom_addr = unsigned'("00010010") else '0';
-  coproc_word_eq_94 <= '1' when coproc_rom_addr = unsigned'("00010001") else '0';
-  coproc_word_eq_95 <= '1' when coproc_rom_addr = unsigned'("00010000") else '0';
-  coproc_word_eq_96 <= '1' when coproc_rom_addr = unsigned'("00001111") else '0';
-  coproc_word_eq_97 <= '1' when coproc_rom_addr = unsigned'("00001110") else '0';
-  coproc_word_eq_98 <= '1' when coproc_rom_addr = unsigned'("00001101") else '0';
-  coproc_word_eq_99 <= '1' when coproc_rom_addr = unsigned'("00001100") else '0';
-  coproc_word_eq_100 <= '1' when coproc_rom_addr = unsigned'("00001011") else '0';
-  coproc_word_eq_101 <= '1' when coproc_rom_addr = unsigned'("00001010") else '0';
-  coproc_word_eq_102 <= '1' when coproc_rom_addr = unsigned'("00001001") else '0';
-  coproc_word_eq_103 <= '1' when coproc_rom_addr = unsigned'("00001000") else '0';
-  coproc_word_eq_104 <= '1' when coproc_rom_addr = unsigned'("00000111") else '0';
-  coproc_word_eq_105 <= '1' when coproc_rom_addr = unsigned'("00000110") else '0';
-  coproc_word_eq_106 <= '1' when coproc_rom_addr = unsigned'("00000101") else '0';
-  coproc_word_eq_107 <= '1' when coproc_rom_addr = unsigned'("00000100") else '0';
-  coproc_word_eq_108 <= '1' when coproc_rom_addr = unsigned'("00000011") else '0';
-  coproc_word_eq_109 <= '1' when coproc_rom_addr = unsigned'("00000010") else '0';
-  coproc_word_eq_110 <= '1' when coproc_rom_addr = unsigned'("00000001") else '0';
+  coproc_word_eq <= '1' when coproc_rom_addr = unsigned'("10111111") else '0';
+  coproc_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("10111110") else '0';
+  coproc_word_eq_3 <= '1' when coproc_rom_addr = unsigned'("10111101") else '0';
+  coproc_word_eq_4 <= '1' when coproc_rom_addr = unsigned'("10111100") else '0';
+  coproc_word_eq_5 <= '1' when coproc_rom_addr = unsigned'("10111011") else '0';
+  coproc_word_eq_6 <= '1' when coproc_rom_addr = unsigned'("10111010") else '0';
+  coproc_word_eq_7 <= '1' when coproc_rom_addr = unsigned'("10111001") else '0';
+  coproc_word_eq_8 <= '1' when coproc_rom_addr = unsigned'("10111000") else '0';
+  coproc_word_eq_9 <= '1' when coproc_rom_addr = unsigned'("10110111") else '0';
+  coproc_word_eq_10 <= '1' when coproc_rom_addr = unsigned'("10110110") else '0';
+  coproc_word_eq_11 <= '1' when coproc_rom_addr = unsigned'("10110101") else '0';
+  coproc_word_eq_12 <= '1' when coproc_rom_addr = unsigned'("10110100") else '0';
+  coproc_word_eq_13 <= '1' when coproc_rom_addr = unsigned'("10110011") else '0';
+  coproc_word_eq_14 <= '1' when coproc_rom_addr = unsigned'("10110010") else '0';
+  coproc_word_eq_15 <= '1' when coproc_rom_addr = unsigned'("10110001") else '0';
+  coproc_word_eq_16 <= '1' when coproc_rom_addr = unsigned'("10110000") else '0';
+  coproc_word_eq_17 <= '1' when coproc_rom_addr = unsigned'("10101111") else '0';
+  coproc_word_eq_18 <= '1' when coproc_rom_addr = unsigned'("10101110") else '0';
+  coproc_word_eq_19 <= '1' when coproc_rom_addr = unsigned'("10101101") else '0';
+  coproc_word_eq_20 <= '1' when coproc_rom_addr = unsigned'("10101100") else '0';
+  coproc_word_eq_21 <= '1' when coproc_rom_addr = unsigned'("10101011") else '0';
+  coproc_word_eq_22 <= '1' when coproc_rom_addr = unsigned'("10101010") else '0';
+  coproc_word_eq_23 <= '1' when coproc_rom_addr = unsigned'("10101001") else '0';
+  coproc_word_eq_24 <= '1' when coproc_rom_addr = unsigned'("10101000") else '0';
+  coproc_word_eq_25 <= '1' when coproc_rom_addr = unsigned'("10100111") else '0';
+  coproc_word_eq_26 <= '1' when coproc_rom_addr = unsigned'("10100110") else '0';
+  coproc_word_eq_27 <= '1' when coproc_rom_addr = unsigned'("10100101") else '0';
+  coproc_word_eq_28 <= '1' when coproc_rom_addr = unsigned'("10100100") else '0';
+  coproc_word_eq_29 <= '1' when coproc_rom_addr = unsigned'("10100011") else '0';
+  coproc_word_eq_30 <= '1' when coproc_rom_addr = unsigned'("10100010") else '0';
+  coproc_word_eq_31 <= '1' when coproc_rom_addr = unsigned'("10100001") else '0';
+  coproc_word_eq_32 <= '1' when coproc_rom_addr = unsigned'("10100000") else '0';
+  coproc_word_eq_33 <= '1' when coproc_rom_addr = unsigned'("10011111") else '0';
+  coproc_word_eq_34 <= '1' when coproc_rom_addr = unsigned'("10011110") else '0';
+  coproc_word_eq_35 <= '1' when coproc_rom_addr = unsigned'("10011101") else '0';
+  coproc_word_eq_36 <= '1' when coproc_rom_addr = unsigned'("10011100") else '0';
+  coproc_word_eq_37 <= '1' when coproc_rom_addr = unsigned'("10011011") else '0';
+  coproc_word_eq_38 <= '1' when coproc_rom_addr = unsigned'("10011010") else '0';
+  coproc_word_eq_39 <= '1' when coproc_rom_addr = unsigned'("10011001") else '0';
+  coproc_word_eq_40 <= '1' when coproc_rom_addr = unsigned'("10011000") else '0';
+  coproc_word_eq_41 <= '1' when coproc_rom_addr = unsigned'("10010111") else '0';
+  coproc_word_eq_42 <= '1' when coproc_rom_addr = unsigned'("10010110") else '0';
+  coproc_word_eq_43 <= '1' when coproc_rom_addr = unsigned'("10010101") else '0';
+  coproc_word_eq_44 <= '1' when coproc_rom_addr = unsigned'("10010100") else '0';
+  coproc_word_eq_45 <= '1' when coproc_rom_addr = unsigned'("10010011") else '0';
+  coproc_word_eq_46 <= '1' when coproc_rom_addr = unsigned'("10010010") else '0';
+  coproc_word_eq_47 <= '1' when coproc_rom_addr = unsigned'("10010001") else '0';
+  coproc_word_eq_48 <= '1' when coproc_rom_addr = unsigned'("10010000") else '0';
+  coproc_word_eq_49 <= '1' when coproc_rom_addr = unsigned'("10001111") else '0';
+  coproc_word_eq_50 <= '1' when coproc_rom_addr = unsigned'("10001110") else '0';
+  coproc_word_eq_51 <= '1' when coproc_rom_addr = unsigned'("10001101") else '0';
+  coproc_word_eq_52 <= '1' when coproc_rom_addr = unsigned'("10001100") else '0';
+  coproc_word_eq_53 <= '1' when coproc_rom_addr = unsigned'("10001011") else '0';
+  coproc_word_eq_54 <= '1' when coproc_rom_addr = unsigned'("10001010") else '0';
+  coproc_word_eq_55 <= '1' when coproc_rom_addr = unsigned'("10001001") else '0';
+  coproc_word_eq_56 <= '1' when coproc_rom_addr = unsigned'("10001000") else '0';
+  coproc_word_eq_57 <= '1' when coproc_rom_addr = unsigned'("10000111") else '0';
+  coproc_word_eq_58 <= '1' when coproc_rom_addr = unsigned'("10000110") else '0';
+  coproc_word_eq_59 <= '1' when coproc_rom_addr = unsigned'("10000101") else '0';
+  coproc_word_eq_60 <= '1' when coproc_rom_addr = unsigned'("10000100") else '0';
+  coproc_word_eq_61 <= '1' when coproc_rom_addr = unsigned'("10000011") else '0';
+  coproc_word_eq_62 <= '1' when coproc_rom_addr = unsigned'("10000010") else '0';
+  coproc_word_eq_63 <= '1' when coproc_rom_addr = unsigned'("10000001") else '0';
+  coproc_word_eq_64 <= '1' when coproc_rom_addr = unsigned'("10000000") else '0';
+  coproc_word_eq_65 <= '1' when coproc_rom_addr = unsigned'("01111111") else '0';
+  coproc_word_eq_66 <= '1' when coproc_rom_addr = unsigned'("01111110") else '0';
+  coproc_word_eq_67 <= '1' when coproc_rom_addr = unsigned'("01111101") else '0';
+  coproc_word_eq_68 <= '1' when coproc_rom_addr = unsigned'("01111100") else '0';
+  coproc_word_eq_69 <= '1' when coproc_rom_addr = unsigned'("01111011") else '0';
+  coproc_word_eq_70 <= '1' when coproc_rom_addr = unsigned'("01111010") else '0';
+  coproc_word_eq_71 <= '1' when coproc_rom_addr = unsigned'("01111001") else '0';
+  coproc_word_eq_72 <= '1' when coproc_rom_addr = unsigned'("01111000") else '0';
+  coproc_word_eq_73 <= '1' when coproc_rom_addr = unsigned'("01110111") else '0';
+  coproc_word_eq_74 <= '1' when coproc_rom_addr = unsigned'("01110110") else '0';
+  coproc_word_eq_75 <= '1' when coproc_rom_addr = unsigned'("01110101") else '0';
+  coproc_word_eq_76 <= '1' when coproc_rom_addr = unsigned'("01110100") else '0';
+  coproc_word_eq_77 <= '1' when coproc_rom_addr = unsigned'("01110011") else '0';
+  coproc_word_eq_78 <= '1' when coproc_rom_addr = unsigned'("01110010") else '0';
+  coproc_word_eq_79 <= '1' when coproc_rom_addr = unsigned'("01110001") else '0';
+  coproc_word_eq_80 <= '1' when coproc_rom_addr = unsigned'("01110000") else '0';
+  coproc_word_eq_81 <= '1' when coproc_rom_addr = unsigned'("01101111") else '0';
+  coproc_word_eq_82 <= '1' when coproc_rom_addr = unsigned'("01101110") else '0';
+  coproc_word_eq_83 <= '1' when coproc_rom_addr = unsigned'("01101101") else '0';
+  coproc_word_eq_84 <= '1' when coproc_rom_addr = unsigned'("01101100") else '0';
+  coproc_word_eq_85 <= '1' when coproc_rom_addr = unsigned'("01101011") else '0';
+  coproc_word_eq_86 <= '1' when coproc_rom_addr = unsigned'("01101010") else '0';
+  coproc_word_eq_87 <= '1' when coproc_rom_addr = unsigned'("01101001") else '0';
+  coproc_word_eq_88 <= '1' when coproc_rom_addr = unsigned'("01101000") else '0';
+  coproc_word_eq_89 <= '1' when coproc_rom_addr = unsigned'("01100111") else '0';
+  coproc_word_eq_90 <= '1' when coproc_rom_addr = unsigned'("01100110") else '0';
+  coproc_word_eq_91 <= '1' when coproc_rom_addr = unsigned'("01100101") else '0';
+  coproc_word_eq_92 <= '1' when coproc_rom_addr = unsigned'("01100100") else '0';
+  coproc_word_eq_93 <= '1' when coproc_rom_addr = unsigned'("01100011") else '0';
+  coproc_word_eq_94 <= '1' when coproc_rom_addr = unsigned'("01100010") else '0';
+  coproc_word_eq_95 <= '1' when coproc_rom_addr = unsigned'("01100001") else '0';
+  coproc_word_eq_96 <= '1' when coproc_rom_addr = unsigned'("01100000") else '0';
+  coproc_word_eq_97 <= '1' when coproc_rom_addr = unsigned'("01011111") else '0';
+  coproc_word_eq_98 <= '1' when coproc_rom_addr = unsigned'("01011110") else '0';
+  coproc_word_eq_99 <= '1' when coproc_rom_addr = unsigned'("01011101") else '0';
+  coproc_word_eq_100 <= '1' when coproc_rom_addr = unsigned'("01011100") else '0';
+  coproc_word_eq_101 <= '1' when coproc_rom_addr = unsigned'("01011011") else '0';
+  coproc_word_eq_102 <= '1' when coproc_rom_addr = unsigned'("01011010") else '0';
+  coproc_word_eq_103 <= '1' when coproc_rom_addr = unsigned'("01011001") else '0';
+  coproc_word_eq_104 <= '1' when coproc_rom_addr = unsigned'("01011000") else '0';
+  coproc_word_eq_105 <= '1' when coproc_rom_addr = unsigned'("01010111") else '0';
+  coproc_word_eq_106 <= '1' when coproc_rom_addr = unsigned'("01010110") else '0';
+  coproc_word_eq_107 <= '1' when coproc_rom_addr = unsigned'("01010101") else '0';
+  coproc_word_eq_108 <= '1' when coproc_rom_addr = unsigned'("01010100") else '0';
+  coproc_word_eq_109 <= '1' when coproc_rom_addr = unsigned'("01010011") else '0';
+  coproc_word_eq_110 <= '1' when coproc_rom_addr = unsigned'("01010010") else '0';
+  coproc_word_eq_111 <= '1' when coproc_rom_addr = unsigned'("01010001") else '0';
+  coproc_word_eq_112 <= '1' when coproc_rom_addr = unsigned'("01010000") else '0';
+  coproc_word_eq_113 <= '1' when coproc_rom_addr = unsigned'("01001111") else '0';
+  coproc_word_eq_114 <= '1' when coproc_rom_addr = unsigned'("01001110") else '0';
+  coproc_word_eq_115 <= '1' when coproc_rom_addr = unsigned'("01001101") else '0';
+  coproc_word_eq_116 <= '1' when coproc_rom_addr = unsigned'("01001100") else '0';
+  coproc_word_eq_117 <= '1' when coproc_rom_addr = unsigned'("01001011") else '0';
+  coproc_word_eq_118 <= '1' when coproc_rom_addr = unsigned'("01001010") else '0';
+  coproc_word_eq_119 <= '1' when coproc_rom_addr = unsigned'("01001001") else '0';
+  coproc_word_eq_120 <= '1' when coproc_rom_addr = unsigned'("01001000") else '0';
+  coproc_word_eq_121 <= '1' when coproc_rom_addr = unsigned'("01000111") else '0';
+  coproc_word_eq_122 <= '1' when coproc_rom_addr = unsigned'("01000110") else '0';
+  coproc_word_eq_123 <= '1' when coproc_rom_addr = unsigned'("01000101") else '0';
+  coproc_word_eq_124 <= '1' when coproc_rom_addr = unsigned'("01000100") else '0';
+  coproc_word_eq_125 <= '1' when coproc_rom_addr = unsigned'("01000011") else '0';
+  coproc_word_eq_126 <= '1' when coproc_rom_addr = unsigned'("01000010") else '0';
+  coproc_word_eq_127 <= '1' when coproc_rom_addr = unsigned'("01000001") else '0';
+  coproc_word_eq_128 <= '1' when coproc_rom_addr = unsigned'("01000000") else '0';
+  coproc_word_eq_129 <= '1' when coproc_rom_addr = unsigned'("00111111") else '0';
+  coproc_word_eq_130 <= '1' when coproc_rom_addr = unsigned'("00111110") else '0';
+  coproc_word_eq_131 <= '1' when coproc_rom_addr = unsigned'("00111101") else '0';
+  coproc_word_eq_132 <= '1' when coproc_rom_addr = unsigned'("00111100") else '0';
+  coproc_word_eq_133 <= '1' when coproc_rom_addr = unsigned'("00111011") else '0';
+  coproc_word_eq_134 <= '1' when coproc_rom_addr = unsigned'("00111010") else '0';
+  coproc_word_eq_135 <= '1' when coproc_rom_addr = unsigned'("00111001") else '0';
+  coproc_word_eq_136 <= '1' when coproc_rom_addr = unsigned'("00111000") else '0';
+  coproc_word_eq_137 <= '1' when coproc_rom_addr = unsigned'("00110111") else '0';
+  coproc_word_eq_138 <= '1' when coproc_rom_addr = unsigned'("00110110") else '0';
+  coproc_word_eq_139 <= '1' when coproc_rom_addr = unsigned'("00110101") else '0';
+  coproc_word_eq_140 <= '1' when coproc_rom_addr = unsigned'("00110100") else '0';
+  coproc_word_eq_141 <= '1' when coproc_rom_addr = unsigned'("00110011") else '0';
+  coproc_word_eq_142 <= '1' when coproc_rom_addr = unsigned'("00110010") else '0';
+  coproc_word_eq_143 <= '1' when coproc_rom_addr = unsigned'("00110001") else '0';
+  coproc_word_eq_144 <= '1' when coproc_rom_addr = unsigned'("00110000") else '0';
+  coproc_word_eq_145 <= '1' when coproc_rom_addr = unsigned'("00101111") else '0';
+  coproc_word_eq_146 <= '1' when coproc_rom_addr = unsigned'("00101110") else '0';
+  coproc_word_eq_147 <= '1' when coproc_rom_addr = unsigned'("00101101") else '0';
+  coproc_word_eq_148 <= '1' when coproc_rom_addr = unsigned'("00101100") else '0';
+  coproc_word_eq_149 <= '1' when coproc_rom_addr = unsigned'("00101011") else '0';
+  coproc_word_eq_150 <= '1' when coproc_rom_addr = unsigned'("00101010") else '0';
+  coproc_word_eq_151 <= '1' when coproc_rom_addr = unsigned'("00101001") else '0';
+  coproc_word_eq_152 <= '1' when coproc_rom_addr = unsigned'("00101000") else '0';
+  coproc_word_eq_153 <= '1' when coproc_rom_addr = unsigned'("00100111") else '0';
+  coproc_word_eq_154 <= '1' when coproc_rom_addr = unsigned'("00100110") else '0';
+  coproc_word_eq_155 <= '1' when coproc_rom_addr = unsigned'("00100101") else '0';
+  coproc_word_eq_156 <= '1' when coproc_rom_addr = unsigned'("00100100") else '0';
+  coproc_word_eq_157 <= '1' when coproc_rom_addr = unsigned'("00100011") else '0';
+  coproc_word_eq_158 <= '1' when coproc_rom_addr = unsigned'("00100010") else '0';
+  coproc_word_eq_159 <= '1' when coproc_rom_addr = unsigned'("00100001") else '0';
+  coproc_word_eq_160 <= '1' when coproc_rom_addr = unsigned'("00100000") else '0';
+  coproc_word_eq_161 <= '1' when coproc_rom_addr = unsigned'("00011111") else '0';
+  coproc_word_eq_162 <= '1' when coproc_rom_addr = unsigned'("00011110") else '0';
+  coproc_word_eq_163 <= '1' when coproc_rom_addr = unsigned'("00011101") else '0';
+  coproc_word_eq_164 <= '1' when coproc_rom_addr = unsigned'("00011100") else '0';
+  coproc_word_eq_165 <= '1' when coproc_rom_addr = unsigned'("00011011") else '0';
+  coproc_word_eq_166 <= '1' when coproc_rom_addr = unsigned'("00011010") else '0';
+  coproc_word_eq_167 <= '1' when coproc_rom_addr = unsigned'("00011001") else '0';
+  coproc_word_eq_168 <= '1' when coproc_rom_addr = unsigned'("00011000") else '0';
+  coproc_word_eq_169 <= '1' when coproc_rom_addr = unsigned'("00010111") else '0';
+  coproc_word_eq_170 <= '1' when coproc_rom_addr = unsigned'("00010110") else '0';
+  coproc_word_eq_171 <= '1' when coproc_rom_addr = unsigned'("00010101") else '0';
+  coproc_word_eq_172 <= '1' when coproc_rom_addr = unsigned'("00010100") else '0';
+  coproc_word_eq_173 <= '1' when coproc_rom_addr = unsigned'("00010011") else '0';
+  coproc_word_eq_174 <= '1' when coproc_rom_addr = unsigned'("00010010") else '0';
+  coproc_word_eq_175 <= '1' when coproc_rom_addr = unsigned'("00010001") else '0';
+  coproc_word_eq_176 <= '1' when coproc_rom_addr = unsigned'("00010000") else '0';
+  coproc_word_eq_177 <= '1' when coproc_rom_addr = unsigned'("00001111") else '0';
+  coproc_word_eq_178 <= '1' when coproc_rom_addr = unsigned'("00001110") else '0';
+  coproc_word_eq_179 <= '1' when coproc_rom_addr = unsigned'("00001101") else '0';
+  coproc_word_eq_180 <= '1' when coproc_rom_addr = unsigned'("00001100") else '0';
+  coproc_word_eq_181 <= '1' when coproc_rom_addr = unsigned'("00001011") else '0';
+  coproc_word_eq_182 <= '1' when coproc_rom_addr = unsigned'("00001010") else '0';
+  coproc_word_eq_183 <= '1' when coproc_rom_addr = unsigned'("00001001") else '0';
+  coproc_word_eq_184 <= '1' when coproc_rom_addr = unsigned'("00001000") else '0';
+  coproc_word_eq_185 <= '1' when coproc_rom_addr = unsigned'("00000111") else '0';
+  coproc_word_eq_186 <= '1' when coproc_rom_addr = unsigned'("00000110") else '0';
+  coproc_word_eq_187 <= '1' when coproc_rom_addr = unsigned'("00000101") else '0';
+  coproc_word_eq_188 <= '1' when coproc_rom_addr = unsigned'("00000100") else '0';
+  coproc_word_eq_189 <= '1' when coproc_rom_addr = unsigned'("00000011") else '0';
+  coproc_word_eq_190 <= '1' when coproc_rom_addr = unsigned'("00000010") else '0';
+  coproc_word_eq_191 <= '1' when coproc_rom_addr = unsigned'("00000001") else '0';
   coproc_word_logic_not <= '1' when coproc_rom_addr = 0 else '0';
+  coproc_word_reduce_or <= '1' when unsigned'(coproc_word_eq_28 & coproc_word_eq_93) /= 0 else '0';
+  coproc_word_reduce_or_2 <= '1' when unsigned'(coproc_word_eq_23 &
+        coproc_word_eq_50) /= 0 else '0';
+  coproc_word_reduce_or_3 <= '1' when unsigned'(coproc_word_eq_2 & coproc_word_eq_3 &
+        coproc_word_eq_4 & coproc_word_eq_5 & coproc_word_eq_6 & coproc_word_eq_7 & coproc_word_eq_8 &
+        coproc_word_eq_9 & coproc_word_eq_10 & coproc_word_eq_11 & coproc_word_eq_12 &
+        coproc_word_eq_13 & coproc_word_eq_15 & coproc_word_eq_17 & coproc_word_eq_22 &
+        coproc_word_eq_33 & coproc_word_eq_34 & coproc_word_eq_35 & coproc_word_eq_36 &
+        coproc_word_eq_37 & coproc_word_eq_38 & coproc_word_eq_39 & coproc_word_eq_40 &
+        coproc_word_eq_41 & coproc_word_eq_42 & coproc_word_eq_43 & coproc_word_eq_44 &
+        coproc_word_eq_48 & coproc_word_eq_49 & coproc_word_eq_53 & coproc_word_eq_64 &
+        coproc_word_eq_65 & coproc_word_eq_66 & coproc_word_eq_67 & coproc_word_eq_68 &
+        coproc_word_eq_69 & coproc_word_eq_70 & coproc_word_eq_71 & coproc_word_eq_72 &
+        coproc_word_eq_73 & coproc_word_eq_74 & coproc_word_eq_75 & coproc_word_eq_76 &
+        coproc_word_eq_77 & coproc_word_eq_78 & coproc_word_eq_79 & coproc_word_eq_80 &
+        coproc_word_eq_81 & coproc_word_eq_82 & coproc_word_eq_83 & coproc_word_eq_84 &
+        coproc_word_eq_85 & coproc_word_eq_90 & coproc_word_eq_91 & coproc_word_eq_92 &
+        coproc_word_eq_95 & coproc_word_eq_96 & coproc_word_eq_97 & coproc_word_eq_98 &
+        coproc_word_eq_99 & coproc_word_eq_100 & coproc_word_eq_101 & coproc_word_eq_102 &
+        coproc_word_eq_103 & coproc_word_eq_104 & coproc_word_eq_105 & coproc_word_eq_106 &
+        coproc_word_eq_107 & coproc_word_eq_108 & coproc_word_eq_109 & coproc_word_eq_110 &
+        coproc_word_eq_111 & coproc_word_eq_112 & coproc_word_eq_113 & coproc_word_eq_114 &
+        coproc_word_eq_116 & coproc_word_eq_122 & coproc_word_eq_123 & coproc_word_eq_128 &
+        coproc_word_eq_133) /= 0 else '0';
   coproc_word_next <=
-      -- coproc_word 190: cordic result due: theta5 (fail)
-      unsigned'("0000000000011000000100000000000000000000000000000000000000000000000000000000") when coproc_word_eq = '1' else
-      -- coproc_word 177: arith result due: theta6 (fail)
-      unsigned'("0111100001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_2 = '1' else
-      -- coproc_word 175: arith result due: theta4 (fail)
-      unsigned'("0110110001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_3 = '1' else
-      -- coproc_word 173: arith sel(theta6_vec, theta6_sing, wrist_margin)
-      unsigned'("0000000000000000000001011111011001010110010111101000000000000000000000000000") when coproc_word_eq_4 = '1' else
-      -- coproc_word 172: arith result due: theta6_sing (fail)
-      unsigned'("0111011001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_5 = '1' else
-      -- coproc_word 171: arith sel(theta4_reg, cur4, wrist_margin); cordic result due: theta6_vec (covered)
-      unsigned'("0000000000011010010101011111000011110110010110001000000000000000000000000000") when coproc_word_eq_6 = '1' else
-      -- coproc_word 170: arith result due: theta4_reg (fail)
-      unsigned'("0101110001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_7 = '1' else
-      -- coproc_word 168: arith cneg(wrist_rest, zero, ab_y)
-      unsigned'("0000000000000000000001010001000100100101011001001000000000000000000000000000") when coproc_word_eq_8 = '1' else
-      -- coproc_word 167: arith result due: wrist_rest (fail)
-      unsigned'("0111010001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_9 = '1' else
-      -- coproc_word 166: arith sel(phi4, phi4_flip, u_wrist); arith result due: wrist_margin (fail)
-      unsigned'("0110101001000000000001010011010101110110010101101000000000000000000000000000") when coproc_word_eq_10 = '1' else
-      -- coproc_word 165: cordic circ-vec(ab_y, S5, zero); arith result due: phi4_flip (fail)
-      unsigned'("0101101001000000000000000000000000000000000000000000100100101100110101000101") when coproc_word_eq_11 = '1' else
-      -- coproc_word 164: arith result due: S5 (fail)
-      unsigned'("0101111001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_12 = '1' else
-      -- coproc_word 163: arith asub(wrist_sum, cur4, zero)
-      unsigned'("0000000000000000000000010010000011110111011000111000000000000000000000000000") when coproc_word_eq_13 = '1' else
-      -- coproc_word 162: arith sub(s5_mag, wrist_tol, zero); cordic result due: wrist_sum (fail)
-      unsigned'("0000000000011100100100010010000111100001010101011000000000000000000000000000") when coproc_word_eq_14 = '1' else
-      -- coproc_word 161: arith asub(phi4, pi, zero)
-      unsigned'("0000000000000000000000010010000111000111010101101000000000000000000000000000") when coproc_word_eq_15 = '1' else
-      -- coproc_word 160: arith cneg(s5_mag, zero, u_wrist)
-      unsigned'("0000000000000000000001010011000100100101010101011000000000000000000000000000") when coproc_word_eq_16 = '1' else
-      -- coproc_word 159: cordic result due: phi4 (covered)
-      unsigned'("0000000000010110010100000000000000000000000000000000000000000000000000000000") when coproc_word_eq_17 = '1' else
-      -- coproc_word 146: cordic circ-vec(wrist_n, wrist_o, zero)
-      unsigned'("0000000000000000000000000000000000000000000000000000100100101110110101101101") when coproc_word_eq_18 = '1' else
-      -- coproc_word 145: arith result due: wrist_o (fail)
-      unsigned'("0110011001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_19 = '1' else
-      -- coproc_word 144: arith result due: wrist_n (fail)
-      unsigned'("0110001001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_20 = '1' else
-      -- coproc_word 141: arith cneg(minus_ob_y, zero, u_wrist)
-      unsigned'("0000000000000000000001010011000100100101010111001000000000000000000000000000") when coproc_word_eq_21 = '1' else
-      -- coproc_word 140: arith cneg(nb_y, zero, u_wrist)
-      unsigned'("0000000000000000000001010011000100100101010011011000000000000000000000000000") when coproc_word_eq_22 = '1' else
-      -- coproc_word 139: arith result due: u_wrist (fail)
-      unsigned'("0101010001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_23 = '1' else
-      -- coproc_word 137: cordic circ-vec(sing_n, minus_ob_x, zero); arith result due: minus_ob_y (fail)
-      unsigned'("0110010001000000000000000000000000000000000000000000100100110001010110000101") when coproc_word_eq_24 = '1' else
-      -- coproc_word 136: arith result due: minus_ob_x (fail)
-      unsigned'("0111000001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_25 = '1' else
-      -- coproc_word 135: arith mac(ab_z, s_cur4, abx_mc_cur4); arith result due: sing_n (fail)
-      unsigned'("0110111001000000000001010010001000110100010010111000000000000000000000000000") when coproc_word_eq_26 = '1' else
-      -- coproc_word 134: cordic circ-vec(minus_ab_x, ab_z, zero); arith result due: abx_mc_cur4 (fail)
-      unsigned'("0101001001000000000000000000000000000000000000000000100100100101110101010001") when coproc_word_eq_27 = '1' else
-      -- coproc_word 133: arith neg(ob_y, zero, zero); arith result due: minus_ab_x (fail)
-      unsigned'("0101011001000000000000010010000100100010010011111000000000000000000000000000") when coproc_word_eq_28 = '1' else
-      -- coproc_word 132: arith neg(ob_x, zero, zero)
-      unsigned'("0000000000000000000000010010000100100010010011101000000000000000000000000000") when coproc_word_eq_29 = '1' else
-      -- coproc_word 131: arith cneg(H8, zero, ab_y)
-      unsigned'("0000000000000000000001010001000100100101010011001000000000000000000000000000") when coproc_word_eq_30 = '1' else
-      -- coproc_word 130: arith mul(ab_x, mc_cur4, zero); cordic result due: ob_x (fail)
-      unsigned'("0000000000010011100100010010001001000011010100001000000000000000000000000000") when coproc_word_eq_31 = '1' else
-      -- coproc_word 129: arith neg(ab_x, zero, zero); cordic result due: H8 (fail)
-      unsigned'("0000000000010011000100010010000100100010010100001000000000000000000000000000") when coproc_word_eq_32 = '1' else
-      -- coproc_word 128: cordic result due: ab_x (fail)
-      unsigned'("0000000000010100000100000000000000000000000000000000000000000000000000000000") when coproc_word_eq_33 = '1' else
-      -- coproc_word 105: cordic circ-rot(o1x, oz, psi)
-      unsigned'("0000000000000000000000000000000000000000000000000010001010000100000100100001") when coproc_word_eq_34 = '1' else
-      -- coproc_word 104: cordic circ-rot(H7, nz, psi)
-      unsigned'("0000000000000000000000000000000000000000000000000010001010000010100100011001") when coproc_word_eq_35 = '1' else
-      -- coproc_word 103: cordic circ-rot(a1x, az, psi)
-      unsigned'("0000000000000000000000000000000000000000000000000010001010000101100100101001") when coproc_word_eq_36 = '1' else
-      -- coproc_word 102: arith result due: psi (fail)
-      unsigned'("0100010001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_37 = '1' else
-      -- coproc_word 98: arith asub(theta2, theta3, zero)
-      unsigned'("0000000000000000000000010010001110100111010001001000000000000000000000000000") when coproc_word_eq_38 = '1' else
-      -- coproc_word 97: cordic result due: theta2 (fail)
-      unsigned'("0000000000010000100100000000000000000000000000000000000000000000000000000000") when coproc_word_eq_39 = '1' else
-      -- coproc_word 76: cordic result due: theta3 (fail)
-      unsigned'("0000000000001011100100000000000000000000000000000000000000000000000000000000") when coproc_word_eq_40 = '1' else
-      -- coproc_word 74: cordic result due: o1x (fail)
-      unsigned'("0000000000010010000100000000000000000000000000000000000000000000000000000000") when coproc_word_eq_41 = '1' else
-      -- coproc_word 73: cordic result due: H7 (fail)
-      unsigned'("0000000000010001100100000000000000000000000000000000000000000000000000000000") when coproc_word_eq_42 = '1' else
-      -- coproc_word 72: cordic circ-vec(minus_H6, minus_H5, zero); cordic result due: a1x (fail)
-      unsigned'("0000000000010010100100000000000000000000000000000000100100100001010100001101") when coproc_word_eq_43 = '1' else
-      -- coproc_word 71: arith result due: minus_H5 (fail)
-      unsigned'("0011111001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_44 = '1' else
-      -- coproc_word 70: arith result due: minus_H6 (fail)
-      unsigned'("0100000001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_45 = '1' else
-      -- coproc_word 67: arith neg(H5, zero, zero)
-      unsigned'("0000000000000000000000010010000100100010001111111000000000000000000000000000") when coproc_word_eq_46 = '1' else
-      -- coproc_word 66: arith neg(H6, zero, zero); arith result due: H5 (fail)
-      unsigned'("0011100001000000000000010010000100100010010000011000000000000000000000000000") when coproc_word_eq_47 = '1' else
-      -- coproc_word 65: arith result due: H6 (fail)
-      unsigned'("0011110001000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_48 = '1' else
-      -- coproc_word 64: arith result due: pose_margin (covered)
-      unsigned'("1011110101000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_49 = '1' else
-      -- coproc_word 62: arith mac(H2, l1_minus_pwz, minus_H3_H4)
-      unsigned'("0000000000000000000000111110001010110100001110111000000000000000000000000000") when coproc_word_eq_50 = '1' else
-      -- coproc_word 61: arith mac(H2, H4, H3_g); arith result due: minus_H3_H4 (fail)
-      unsigned'("0011011001000000000001000000001101000100001110111000000000000000000000000000") when coproc_word_eq_51 = '1' else
-      -- coproc_word 60: arith sel(chk_ay_fold, chk_az_margin, chk_az_margin); arith result due: H3_g (fail)
-      unsigned'("0011101001000000000010000111100001110110100001011000000000000000000000000000") when coproc_word_eq_52 = '1' else
-      -- coproc_word 59: arith result due: chk_ay_fold (covered)
-      unsigned'("1011011101000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_53 = '1' else
-      -- coproc_word 57: arith mul(minus_H3, H4, zero); arith result due: chk_az_margin (covered)
-      unsigned'("1011101101000000000000010010001101000011001111011000000000000000000000000000") when coproc_word_eq_54 = '1' else
-      -- coproc_word 56: arith mul(H3, l1_minus_pwz, zero); arith result due: minus_H3 (fail)
-      unsigned'("0011010001000000000000010010001010110011001111001000000000000000000000000000") when coproc_word_eq_55 = '1' else
-      -- coproc_word 55: arith sel(chk_ax_fold, chk_ay_margin, chk_ay_margin); arith result due: H3 (fail)
-      unsigned'("0011001001000000000010000100100001000110100000101000000000000000000000000000") when coproc_word_eq_56 = '1' else
-      -- coproc_word 54: arith result due: chk_ax_fold (covered)
-      unsigned'("1011000101000000000000000000000000000000000000000000000000000000000000000000") when coproc_word_eq_57 = '1' else
-      -- coproc_word 53: arith sub(ortho_tol, chk_az_abs, zero)
-      unsigned'("0000000000000000000000010010100001100001000111111000000000000000000000000000") when coproc_word_eq_58 = '1' else
-      -- coproc_word 52: arith mul(C3, minus_l3_over_two_l2l3, zero); arith result due: chk_ay_margin (covered)
-      unsigned'("1011010101000000000000010010000110110011001110011000000000000000000000000000") when coproc_word_eq_59 = '1' else
-      -- coproc_word 51: cordic circ-vec(C3, H1, zero); arith mul(C3, l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered)
-      unsigned'("1011100101000000000000010010000110100011001110011000100100011011110011100101") when coproc_word_eq_60 = '1' else
-      -- coproc_word 50: arith sel(chk_no_fold, chk_ax_margin, chk_ax_margin); arith result due: C3 (fail)
-      unsigned'("0010110001000000000010000001100000010110011111111000000000000000000000000000") when coproc_word_eq_61 = '1' else
-      -- coproc_word 49: cordic circ-rot(ox, moy, theta1); arith result due: chk_ax_margin (covered)
-      unsigned'("1010111101000000000000000000000000000000000000000001100110010011000000011001") when coproc_word_eq_62 = '1' else
-      -- coproc_word 48: cordic circ-rot(nx, mny, theta1); arith sub(ortho_tol, chk_ay_abs, zero); arith result due: chk_no_fold (covered)
-      unsigned'("1010101101000000000000010010100000110001000111111001100110010010100000001101") when coproc_word_eq_63 = '1' else
-      -- coproc_word 47: cordic circ-rot(ax, may, theta1); arith cneg(chk_az, zero, chk_az); arith result due: chk_ay_abs (covered)
-      unsigned'("1011001101000000000001110111000100100101011101111001100110010011100000100101") when coproc_word_eq_64 = '1' else
-      -- coproc_word 46: arith cneg(C3_mag, zero, c_cur3); arith result due: theta1 (fail)
-      unsigned'("0010000001000000000000100010000100100101001110001000000000000000000000000000") when coproc_word_eq_65 = '1' else
-      -- coproc_word 45: arith sub(ortho_tol, chk_ax_abs, zero); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered)
-      unsigned'("1001101101001010101100010010100000000001000111111000000000000000000000000000") when coproc_word_eq_66 = '1' else
-      -- coproc_word 44: arith sel(chk_oo_fold, chk_no_margin, chk_no_margin); arith result due: chk_ax_abs (covered)
-      unsigned'("1010110101000000000001111110011111100110011111001000000000000000000000000000") when coproc_word_eq_67 = '1' else
-      -- coproc_word 43: arith cneg(chk_ay, zero, chk_ay); arith result due: chk_no_margin (covered)
-      unsigned'("1010100101000000000001110101000100100101011101011000000000000000000000000000") when coproc_word_eq_68 = '1' else
-      -- coproc_word 42: arith sel(theta1_reg, cur1, shoulder_margin); arith result due: chk_oo_fold (covered)
-      unsigned'("1010010101000000000000110010000011000110001100011000000000000000000000000000") when coproc_word_eq_69 = '1' else
-      -- coproc_word 41: arith mac(mnx, oy, chk_az_1); arith result due: theta1_reg (fail)
-      unsigned'("0001110001000000000001110110000001110100011001111000000000000000000000000000") when coproc_word_eq_70 = '1' else
-      -- coproc_word 40: arith cneg(chk_ax, zero, chk_ax); arith result due: H4 (fail)
-      unsigned'("0010001001000000000001110011000100100101011100111000000000000000000000000000") when coproc_word_eq_71 = '1' else
-      -- coproc_word 39: arith sub(ortho_tol, chk_no_abs, zero); arith result due: chk_az_1 (covered)
-      unsigned'("1001100101000000000000010010011111010001000111111000000000000000000000000000") when coproc_word_eq_72 = '1' else
-      -- coproc_word 38: arith sel(chk_nn_margin, chk_oo_margin, chk_oo_margin); arith result due: chk_ay (covered)
-      unsigned'("1001011101000000000001111011011110110110011110011000000000000000000000000000") when coproc_word_eq_73 = '1' else
-      -- coproc_word 37: arith sel(phi1, phi1_flip, u_shoulder); arith result due: shoulder_margin (fail)
-      unsigned'("0001111001000000000000101101001100000110001011111000000000000000000000000000") when coproc_word_eq_74 = '1' else
-      -- coproc_word 36: arith cneg(rho, zero, u_shoulder); arith result due: phi1_flip (fail)
-      unsigned'("0001101001000000000000101101000100100101001011101000000000000000000000000000") when coproc_word_eq_75 = '1' else
-      -- coproc_word 35: arith mac(ny, ox, az); arith result due: u_shoulder (fail)
-      unsigned'("0001011001000000000000001011000001100100000001001000000000000000000000000000") when coproc_word_eq_76 = '1' else
-      -- coproc_word 34: arith mac(mnz, ox, chk_ay_1); arith result due: mnx (fail)
-      unsigned'("0111101001000000000001110100000001100100011010001000000000000000000000000000") when coproc_word_eq_77 = '1' else
-      -- coproc_word 33: arith sub(rho, shoulder_tol, zero); arith result due: chk_oo_margin (covered)
-      unsigned'("1010001101000000000000010010000111010001001011101000000000000000000000000000") when coproc_word_eq_78 = '1' else
-      -- coproc_word 32: arith asub(phi1, pi, zero); arith result due: chk_nn_margin (covered)
-      unsigned'("1001111101000000000000010010000111000111001011111000000000000000000000000000") when coproc_word_eq_79 = '1' else
-      -- coproc_word 31: arith mac(pwx, c_cur1, pwy_s_cur1); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered)
-      unsigned'("1010011101000110010100101100001000000100001010001000000000000000000000000000") when coproc_word_eq_80 = '1' else
-      -- coproc_word 30: arith neg(nx, zero, zero); arith result due: pwy_s_cur1 (fail)
-      unsigned'("0001010001000000000000010010000100100010000000111000000000000000000000000000") when coproc_word_eq_81 = '1' else
-      -- coproc_word 29: arith sub(ortho_tol, chk_oo_abs, zero); arith result due: chk_ay_1 (covered)
-      unsigned'("1001010101000000000000010010011110100001000111111000000000000000000000000000") when coproc_word_eq_82 = '1' else
-      -- coproc_word 28: arith sub(ortho_tol, chk_nn_abs, zero); arith result due: chk_oo_abs (covered)
-      unsigned'("1010000101000000000000010010011110000001000111111000000000000000000000000000") when coproc_word_eq_83 = '1' else
-      -- coproc_word 27: arith cneg(chk_no, zero, chk_no); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered)
-      unsigned'("1001110101000001000101110001000100100101011100011000000000000000000000000000") when coproc_word_eq_84 = '1' else
-      -- coproc_word 26: arith mul(pwy, s_cur1, zero); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered)
-      unsigned'("1001001101000000100100010010001000010011001010011000000000000000000000000000") when coproc_word_eq_85 = '1' else
-      -- coproc_word 25: arith mac(nx, oz, ay); cordic result due: c_cur1 (fail); arith result due: chk_no (covered)
-      unsigned'("1000111101000000000100001010000010000100000000111000000000000000000000000000") when coproc_word_eq_86 = '1' else
-      -- coproc_word 24: arith cneg(chk_oo, zero, chk_oo); arith result due: H2 (fail)
-      unsigned'("0011000001000000000001101110000100100101011011101000000000000000000000000000") when coproc_word_eq_87 = '1' else
-      -- coproc_word 23: arith cneg(chk_nn, zero, chk_nn); arith result due: chk_oo (covered)
-      unsigned'("1000100101000000000001101011000100100101011010111000000000000000000000000000") when coproc_word_eq_88 = '1' else
-      -- coproc_word 22: arith mac(mny, oz, chk_ax_1); arith result due: chk_nn (covered)
-      unsigned'("1000001101000000000001110010000010000100001001011000000000000000000000000000") when coproc_word_eq_89 = '1' else
-      -- coproc_word 21: arith mac(nx, ox, chk_no_yz); arith result due: mnz (fail)
-      unsigned'("0111110001000000000001110000000001100100000000111000000000000000000000000000") when coproc_word_eq_90 = '1' else
-      -- coproc_word 20: cordic hyp-vec(two_l2_l3, H1, zero); arith mac(H1, l3_over_two_l2l3, l2); arith result due: chk_no_yz (covered)
-      unsigned'("1000110101000000000000011001000110100100001101111000100100011011110001100011") when coproc_word_eq_91 = '1' else
-      -- coproc_word 19: arith mac(ox, ox, chk_oo_yz); arith result due: H1 (unreachable)
-      unsigned'("0010100011000000000001101101000001100100000001101000000000000000000000000000") when coproc_word_eq_92 = '1' else
-      -- coproc_word 18: arith mac(nx, nx, chk_nn_yz); arith result due: chk_oo_yz (covered)
-      unsigned'("1000011101000000000001101010000000110100000000111000000000000000000000000000") when coproc_word_eq_93 = '1' else
-      -- coproc_word 17: arith neg(nz, zero, zero); arith result due: chk_nn_yz (covered)
-      unsigned'("1000000101000000000000010010000100100010000001011000000000000000000000000000") when coproc_word_eq_94 = '1' else
-      -- coproc_word 16: arith mac(ny, oy, chk_no_z); arith result due: chk_ax_1 (covered)
-      unsigned'("1001000101000000000001101111000001110100000001001000000000000000000000000000") when coproc_word_eq_95 = '1' else
-      -- coproc_word 15: arith mac(l1_minus_pwz, l1_minus_pwz, H1_xy); arith result due: chk_no_z (covered)
-      unsigned'("1000101101000000000000110110001010110100001010111000000000000000000000000000") when coproc_word_eq_96 = '1' else
-      -- coproc_word 14: arith mac(oy, oy, chk_oo_z); arith result due: H1_xy (unreachable)
-      unsigned'("0010011011000000000001101100000001110100000001111000000000000000000000000000") when coproc_word_eq_97 = '1' else
-      -- coproc_word 13: arith mac(ny, ny, chk_nn_z); arith result due: chk_oo_z (covered)
-      unsigned'("1000010101000000000001101001000001000100000001001000000000000000000000000000") when coproc_word_eq_98 = '1' else
-      -- coproc_word 12: arith mac(nz, oy, ax); arith result due: chk_nn_z (covered)
-      unsigned'("0111111101000000000000001001000001110100000001011000000000000000000000000000") when coproc_word_eq_99 = '1' else
-      -- coproc_word 11: arith mul(nz, oz, zero); arith result due: l1_minus_pwz (unreachable)
-      unsigned'("0001001011000000000000010010000010000011000001011000000000000000000000000000") when coproc_word_eq_100 = '1' else
-      -- coproc_word 10: arith mac(pwx, pwx, H1_y); arith result due: moy (fail)
-      unsigned'("0000100001000000000000110101001010000100001010001000000000000000000000000000") when coproc_word_eq_101 = '1' else
-      -- coproc_word 9: arith mac(oz, oz, minus_one); arith result due: H1_y (unreachable)
-      unsigned'("0010010011000000000000010100000010000100000010001000000000000000000000000000") when coproc_word_eq_102 = '1' else
-      -- coproc_word 8: arith mac(nz, nz, minus_one); arith result due: mny (fail)
-      unsigned'("0000011001000000000000010100000001010100000001011000000000000000000000000000") when coproc_word_eq_103 = '1' else
-      -- coproc_word 7: arith sub(l1, pwz, zero); arith result due: may (fail)
-      unsigned'("0000101001000000000000010010001010100001000101011000000000000000000000000000") when coproc_word_eq_104 = '1' else
-      -- coproc_word 6: cordic circ-vec(pwx, pwy, zero); arith neg(oy, zero, zero); arith result due: pwz (unreachable)
-      unsigned'("0001000011000000000000010010000100100010000001111000100100010100110010100001") when coproc_word_eq_105 = '1' else
-      -- coproc_word 5: arith mac(pwy, pwy, minus_l2sq_plus_l3sq); arith result due: pwx (unreachable)
-      unsigned'("0000110011000000000000010111001010010100001010011000000000000000000000000000") when coproc_word_eq_106 = '1' else
-      -- coproc_word 4: arith neg(ny, zero, zero); arith result due: pwy (unreachable)
-      unsigned'("0000111011000000000000010010000100100010000001001000000000000000000000000000") when coproc_word_eq_107 = '1' else
-      -- coproc_word 3: arith neg(ay, zero, zero)
-      unsigned'("0000000000000000000000010010000100100010000010101000000000000000000000000000") when coproc_word_eq_108 = '1' else
-      -- coproc_word 2: cordic circ-rot(zero, minus_one, cur4); arith mac(minus_l4, az, pz)
-      unsigned'("0000000000000000000000000010000010110100000101101000011110001010000001001001") when coproc_word_eq_109 = '1' else
-      -- coproc_word 1: cordic circ-rot(one, zero, cur3); arith mac(minus_l4, ax, px)
-      unsigned'("0000000000000000000000000000000010010100000101101000011100001001000001001101") when coproc_word_eq_110 = '1' else
-      -- coproc_word: cordic circ-rot(one, zero, cur1); arith mac(minus_l4, ay, py)
-      unsigned'("0000000000000000000000000001000010100100000101101000011000001001000001001101") when coproc_word_logic_not = '1' else
-      unsigned'("0000000000000000000000000000000000000000000000000000000000000000000000000000");
-  t9 <= '1' when unsigned'(coproc_v_pose_margin(15) & coproc_done_next) /= unsigned'("01") else '0';
-  t35 <= coproc_word(56) and coproc_cordic_err;
-  t37 <= coproc_word(66) and coproc_arith_err;
-  t55 <= '1' when coproc_cm_step = unsigned'("10111110") else '0';
-  coproc_v_theta5_and <= coproc_cm_run and t55;
-  t57 <= '1' when coproc_word(56 downto 56) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t58 <= '1' when coproc_word(66 downto 66) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t59 <= '1' when coproc_word(58 downto 57) /= unsigned'("10") else '0';
-  t36 <= t35 and t59;
-  coproc_err_code_mux_2 <= coproc_word(65 downto 59) when t36 = '1' else coproc_word(75 downto 69);
+      -- coproc_word: next operands cordic (one, zero, r7), arith (minus_l4, r4, r0)
+      unsigned'("00000000000000000000000000000000000000000000000000000000100001001000101011010100") when coproc_word_logic_not = '1' else
+      -- coproc_word 1: cordic circ-rot; arith mac; next operands cordic (one, zero, r2), arith (minus_l4, r8, r1)
+      unsigned'("00000000000000000000000000000000000000000000000000010010101001001010001011010101") when coproc_word_eq_191 = '1' else
+      -- coproc_word 2: cordic circ-rot; arith mac; next operands cordic (zero, minus_one, r14), arith (minus_l4, r11, r3)
+      unsigned'("00000000000000000000000000000000000000000000000000100100001001001010111010011101") when coproc_word_eq_190 = '1' else
+      -- coproc_word 3: cordic circ-rot; arith mac; next operands cordic (zero, zero, zero), arith (r4, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101000001111011011011101") when coproc_word_eq_189 = '1' else
+      -- coproc_word 4: arith neg; next operands cordic (zero, zero, zero), arith (r5, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100010011011011011100") when coproc_word_eq_188 = '1' else
+      -- coproc_word 5: arith neg; next operands cordic (zero, zero, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      unsigned'("00000110000000000000000000000000111011000000000010111001000100111011011011011100") when coproc_word_eq_187 = '1' else
+      -- coproc_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000000110011000000000011011100101000010111010000010000") when coproc_word_eq_186 = '1' else
+      -- coproc_word 7: cordic circ-vec; arith neg; next operands cordic (zero, zero, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000001000011000000000011011001000101000111011011111101") when coproc_word_eq_185 = '1' else
+      -- coproc_word 8: arith sub; next operands cordic (zero, zero, zero), arith (r12, r12, minus_one); arith result due: may (fail); r_out -> trace + r2
+      unsigned'("00010110000000000000000000000000101001000000000011000100100010100011011011011100") when coproc_word_eq_184 = '1' else
+      -- coproc_word 9: arith mac; next operands cordic (zero, zero, zero), arith (r13, r13, minus_one); arith result due: mny (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000000011001000000000011000101001000100111011011011100") when coproc_word_eq_183 = '1' else
+      -- coproc_word 10: arith mac; next operands cordic (zero, zero, zero), arith (r1, r1, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000010010011000000000010010000001000000111011011011100") when coproc_word_eq_182 = '1' else
+      -- coproc_word 11: arith mac; next operands cordic (zero, zero, zero), arith (r12, r13, zero); arith result due: moy (fail); r_out -> trace + r15
+      unsigned'("01111110000000000000000000000000100001000000000011010101001000100011011011011100") when coproc_word_eq_181 = '1' else
+      -- coproc_word 12: arith mul; next operands cordic (zero, zero, zero), arith (r12, r6, r8); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r16
+      unsigned'("10000110000000000000000000000001001011000000000001000001100110100011011011011100") when coproc_word_eq_180 = '1' else
+      -- coproc_word 13: arith mac; next operands cordic (zero, zero, zero), arith (r5, r5, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000000111111101000000000010010001001000010011011011011100") when coproc_word_eq_179 = '1' else
+      -- coproc_word 14: arith mac; next operands cordic (zero, zero, zero), arith (r6, r6, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000010101000000000010010001101000010111011011011100") when coproc_word_eq_178 = '1' else
+      -- coproc_word 15: arith mac; next operands cordic (zero, zero, zero), arith (r16, r16, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      unsigned'("00000010000000000000000000000010011011000000000010010110001000101011011011011100") when coproc_word_eq_177 = '1' else
+      -- coproc_word 16: arith mac; next operands cordic (zero, zero, zero), arith (r5, r6, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000101101000000000010010001101000010011011011011100") when coproc_word_eq_176 = '1' else
+      -- coproc_word 17: arith mac; next operands cordic (zero, zero, zero), arith (r12, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001001000101000000000011011100101000100011011011011100") when coproc_word_eq_175 = '1' else
+      -- coproc_word 18: arith neg; next operands cordic (zero, zero, zero), arith (r9, r9, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000000101000000000010010011000100011011011011011100") when coproc_word_eq_174 = '1' else
+      -- coproc_word 19: arith mac; next operands cordic (zero, zero, zero), arith (r10, r10, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000011101000000000010010011101000011111011011011100") when coproc_word_eq_173 = '1' else
+      -- coproc_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r18
+      unsigned'("10010110000000000000000000000010100011000000000010101010101000111011011001011000") when coproc_word_eq_172 = '1' else
+      -- coproc_word 21: cordic hyp-vec; arith mac; next operands cordic (zero, zero, zero), arith (r9, r10, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000110101000000000010010011101000011011011011111111") when coproc_word_eq_171 = '1' else
+      -- coproc_word 22: arith mac; next operands cordic (zero, zero, zero), arith (r3, r13, r17); arith result due: mnz (fail); r_out -> trace + r17
+      unsigned'("10001110000000000000000000000111110001000000000001100101001000001011011011011100") when coproc_word_eq_170 = '1' else
+      -- coproc_word 23: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000001101000000000010011100101000111011011011011100") when coproc_word_eq_169 = '1' else
+      -- coproc_word 24: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001000100101000000000010011100101010111011011011011100") when coproc_word_eq_168 = '1' else
+      -- coproc_word 25: arith cneg; next operands cordic (zero, zero, zero), arith (r9, r13, r4); arith result due: H2 (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000011000001000000000000110101001010011011011011011100") when coproc_word_eq_167 = '1' else
+      -- coproc_word 26: arith mac; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_no (covered); x_out -> trace + r19; y_out -> trace; r_out -> trace + r0
+      unsigned'("00000110000000000000110011111000111101000000000111011001101000000011011011011100") when coproc_word_eq_166 = '1' else
+      -- coproc_word 27: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, r0); cordic result due: c_cur3 (fail); arith result due: chk_ax (covered); x_out -> trace + r20; r_out -> trace + r0
+      unsigned'("00000110000000000000010100111001001101000000100100001100100110000011011011011100") when coproc_word_eq_165 = '1' else
+      -- coproc_word 28: arith cneg; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
+      unsigned'("00000010000000101011110110111001110101000001000111011001001011001111011011011100") when coproc_word_eq_164 = '1' else
+      -- coproc_word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010000101000000000011011001000011001111011011011100") when coproc_word_eq_163 = '1' else
+      -- coproc_word 30: arith sub; next operands cordic (zero, zero, zero), arith (r9, zero, zero); arith result due: chk_ay_1 (covered); r_out -> trace + r23
+      unsigned'("10111110000000000000000000001001010101000000000011011100100010011011011011011100") when coproc_word_eq_162 = '1' else
+      -- coproc_word 31: arith neg; next operands cordic (zero, zero, zero), arith (r1, r19, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001010001000000000010010111000100000111011011011100") when coproc_word_eq_161 = '1' else
+      -- coproc_word 32: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r1; z_out -> trace + r19; r_out -> trace + r24
+      unsigned'("11000111001111000000000001111010011101000110010111011010001001000011011011011100") when coproc_word_eq_160 = '1' else
+      -- coproc_word 33: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_nn_margin (covered); r_out -> trace + r25
+      unsigned'("11001110000000000000000000001001111101000000000011011011101110000111011011011100") when coproc_word_eq_159 = '1' else
+      -- coproc_word 34: arith sub; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_oo_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001010001101000000000010000011100010101111011011011100") when coproc_word_eq_158 = '1' else
+      -- coproc_word 35: arith mac; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00101110000000000000000000000111101001000000000001010011101000010011011011011100") when coproc_word_eq_157 = '1' else
+      -- coproc_word 36: arith mac; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001011001000000000010011100101000000111011011011100") when coproc_word_eq_156 = '1' else
+      -- coproc_word 37: arith cneg; next operands cordic (zero, zero, zero), arith (r19, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001101001000000000000011001001010110011011011011100") when coproc_word_eq_155 = '1' else
+      -- coproc_word 38: arith sel; next operands cordic (zero, zero, zero), arith (r25, r17, r17); arith result due: shoulder_margin (fail); r_out -> trace + r1
+      unsigned'("00001110000000000000000000000001111001000000000001100110101100110111011011011100") when coproc_word_eq_154 = '1' else
+      -- coproc_word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r24, zero); arith result due: chk_ay (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001001011101000000000011011000101101001111011011011100") when coproc_word_eq_153 = '1' else
+      -- coproc_word 40: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: chk_az_1 (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001001100101000000000000001100100010000011011011011100") when coproc_word_eq_152 = '1' else
+      -- coproc_word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r0); arith result due: H4 (fail); r_out -> trace + r5
+      unsigned'("00101110000000000000000000000010001001000000000000000001101010010011011011011100") when coproc_word_eq_151 = '1' else
+      -- coproc_word 42: arith mac; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000001110001000000000000010010001000111011011011011100") when coproc_word_eq_150 = '1' else
+      -- coproc_word 43: arith sel; next operands cordic (zero, zero, zero), arith (r17, zero, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001010010101000000000001101100101100101111011011011100") when coproc_word_eq_149 = '1' else
+      -- coproc_word 44: arith cneg; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010100101000000000010011001001010000011011011011100") when coproc_word_eq_148 = '1' else
+      -- coproc_word 45: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010110101000000000011011001001101001111011011011100") when coproc_word_eq_147 = '1' else
+      -- coproc_word 46: arith sub; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_az (covered); x_out -> trace; r_out -> trace + r0
+      unsigned'("00000110000000000000000000011001101101001010101101111100100010111111011011011100") when coproc_word_eq_146 = '1' else
+      -- coproc_word 47: arith cneg; next operands cordic (r8, r2, r_out), arith (r0, zero, r0); arith result due: theta1 (fail); r_out -> trace + r2
+      unsigned'("00010110000000000000000000000010000001000000000000001100101010000011000001000100") when coproc_word_eq_145 = '1' else
+      -- coproc_word 48: cordic circ-rot; arith cneg; next operands cordic (r9, r3, r2), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011001101000000000011011001001011001110000010001001") when coproc_word_eq_144 = '1' else
+      -- coproc_word 49: cordic circ-rot; arith sub; next operands cordic (r10, r15, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001010101101000000000011011100100010000010000111001101") when coproc_word_eq_143 = '1' else
+      -- coproc_word 50: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001010111101000000000010011001000000000001011011011101") when coproc_word_eq_142 = '1' else
+      -- coproc_word 51: arith sel; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r0
+      unsigned'("00000110000000000000000000000010110001000000000011011010101100111011011000010000") when coproc_word_eq_141 = '1' else
+      -- coproc_word 52: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r0, minus_l3_over_two_l2l3, zero); arith result due: chk_az_abs (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011100101000000000011011011000110000011011011111101") when coproc_word_eq_140 = '1' else
+      -- coproc_word 53: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011010101000000000011010110100111001111011011011100") when coproc_word_eq_139 = '1' else
+      -- coproc_word 54: arith sub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100010000011011011011100") when coproc_word_eq_138 = '1' else
+      -- coproc_word 55: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ax_fold (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011000101000000000001100110100000111001011011011100") when coproc_word_eq_137 = '1' else
+      -- coproc_word 56: arith sel; next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011001001000000000011010110001100111011011011011100") when coproc_word_eq_136 = '1' else
+      -- coproc_word 57: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r5, zero); arith result due: minus_H3 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011010001000000000011010001000110111011011011011100") when coproc_word_eq_135 = '1' else
+      -- coproc_word 58: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
+      unsigned'("10001110000000000000000000001011101101000000000011011100100110000011011011011100") when coproc_word_eq_134 = '1' else
+      -- coproc_word 60: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ay_fold (covered); r_out -> trace
+      unsigned'("00000010000000000000000000001011011101000000000001100110100000111001011011011100") when coproc_word_eq_132 = '1' else
+      -- coproc_word 61: arith sel; next operands cordic (zero, zero, zero), arith (r4, r5, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011101001000000000010010001001100001111011011011100") when coproc_word_eq_131 = '1' else
+      -- coproc_word 62: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011011001000000000010010110001000001111011011011100") when coproc_word_eq_130 = '1' else
+      -- coproc_word 63: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101000000011011011011100") when coproc_word_eq_129 = '1' else
+      -- coproc_word 65: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r0
+      unsigned'("00000110000000000000000000001011110101000000000011011100100000000001011011011100") when coproc_word_eq_127 = '1' else
+      -- coproc_word 66: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011110001000000000011011100100000111001011011011100") when coproc_word_eq_126 = '1' else
+      -- coproc_word 67: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011100001000000000011011100100100111011011011011100") when coproc_word_eq_125 = '1' else
+      -- coproc_word 68: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100000011011011011100") when coproc_word_eq_124 = '1' else
+      -- coproc_word 71: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100000001000000000011011100100000000001011011011100") when coproc_word_eq_121 = '1' else
+      -- coproc_word 72: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000011111001000000000011011100100000000001011001000000") when coproc_word_eq_120 = '1' else
+      -- coproc_word 73: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
+      unsigned'("00000000000000001001100011110000000000010010100111011100100000000001011011111101") when coproc_word_eq_119 = '1' else
+      -- coproc_word 74: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
+      unsigned'("00000000000000000000101000110000000000010001100111011100100000000001011011011100") when coproc_word_eq_118 = '1' else
+      -- coproc_word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
+      unsigned'("00000000000000000000101001110000000000010010000111011100100000000001011011011100") when coproc_word_eq_117 = '1' else
+      -- coproc_word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r19
+      unsigned'("00000001001111000000000000000000000000001011100111011100100000000001011011011100") when coproc_word_eq_115 = '1' else
+      -- coproc_word 98: next operands cordic (zero, zero, zero), arith (z_out, r19, zero); cordic result due: theta2 (fail); z_out -> trace + r5
+      unsigned'("00000000010111000000000000000000000000010000100111010111000001000001011011011100") when coproc_word_eq_94 = '1' else
+      -- coproc_word 103: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000100010001000000000011011100100000000001000100000000") when coproc_word_eq_89 = '1' else
+      -- coproc_word 104: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010101000101") when coproc_word_eq_88 = '1' else
+      -- coproc_word 105: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000000010110001001") when coproc_word_eq_87 = '1' else
+      -- coproc_word 106: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011101") when coproc_word_eq_86 = '1' else
+      -- coproc_word 129: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
+      unsigned'("00000000000000010001100011110000000000010100000111011100100000111101011011011100") when coproc_word_eq_63 = '1' else
+      -- coproc_word 130: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
+      unsigned'("00000000000000001101100011110000000000010011000111010111100100001011011011011100") when coproc_word_eq_62 = '1' else
+      -- coproc_word 131: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
+      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when coproc_word_eq_61 = '1' else
+      -- coproc_word 132: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101010001011011011011100") when coproc_word_eq_60 = '1' else
+      -- coproc_word 133: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100100011011011011011100") when coproc_word_eq_59 = '1' else
+      -- coproc_word 134: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101011001000000000011011100100100000011010011010000") when coproc_word_eq_58 = '1' else
+      -- coproc_word 135: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101001001000000000010011000000000001101011011111101") when coproc_word_eq_57 = '1' else
+      -- coproc_word 136: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110111001000000000011011100101000000011011011011100") when coproc_word_eq_56 = '1' else
+      -- coproc_word 137: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111000001000000000011011100100000000001011001000000") when coproc_word_eq_55 = '1' else
+      -- coproc_word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110010001000000000011011100100000000001011011111101") when coproc_word_eq_54 = '1' else
+      -- coproc_word 140: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000101010001000000000010011100100000010101011011011100") when coproc_word_eq_52 = '1' else
+      -- coproc_word 141: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
+      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when coproc_word_eq_51 = '1' else
+      -- coproc_word 145: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110001001000000000011011100100000000001011011011100") when coproc_word_eq_47 = '1' else
+      -- coproc_word 146: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000110011001000000000011011100100000000001011001000000") when coproc_word_eq_46 = '1' else
+      -- coproc_word 147: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011111101") when coproc_word_eq_45 = '1' else
+      -- coproc_word 160: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
+      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when coproc_word_eq_32 = '1' else
+      -- coproc_word 161: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011010001010010111011011011100") when coproc_word_eq_31 = '1' else
+      -- coproc_word 162: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100001110001011011011011100") when coproc_word_eq_30 = '1' else
+      -- coproc_word 163: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000001000000000000000000000000011100100111010101100011000011011011011100") when coproc_word_eq_29 = '1' else
+      -- coproc_word: arith asub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101110000011011011011100") when coproc_word_reduce_or = '1' else
+      -- coproc_word 165: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101111001000000000011011100100000000001011001000100") when coproc_word_eq_27 = '1' else
+      -- coproc_word 166: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when coproc_word_eq_26 = '1' else
+      -- coproc_word 167: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
+      unsigned'("00011110000000000000000000000110101001000000000011011100101100000011011011011100") when coproc_word_eq_25 = '1' else
+      -- coproc_word 168: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when coproc_word_eq_24 = '1' else
+      -- coproc_word: arith cneg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101010000011011011011100") when coproc_word_reduce_or_2 = '1' else
+      -- coproc_word 171: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000101110001000000000000100101100000111001011011011100") when coproc_word_eq_21 = '1' else
+      -- coproc_word 172: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011010010111011100101100000011011011011100") when coproc_word_eq_20 = '1' else
+      -- coproc_word 173: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
+      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when coproc_word_eq_19 = '1' else
+      -- coproc_word 174: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100101100000011011011011100") when coproc_word_eq_18 = '1' else
+      -- coproc_word 176: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
+      unsigned'("00100110000000000000000000000110110001000000000011011100100000000001011011011100") when coproc_word_eq_16 = '1' else
+      -- coproc_word 178: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
+      unsigned'("01111110000000000000000000000111100001000000000011011100100000000001011011011100") when coproc_word_eq_14 = '1' else
+      -- coproc_word: next operands cordic (zero, zero, zero), arith (r0, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000011011100100000000001011011011100") when coproc_word_reduce_or_3 = '1' else
+      -- coproc_word 191: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
+      unsigned'("00000000011011000000000000000000000000011000000111011100100000000001011011011100") when coproc_word_eq = '1' else
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000");
+  coproc_wp_en <= coproc_cm_run and coproc_word(52);
+  t10 <= '1' when unsigned'(coproc_rf0(15) & coproc_flag_invalid_next) /= unsigned'("01") else '0';
+  t21 <= coproc_trace_row + resize(coproc_word(52 downto 52), 8);
+  t22 <= t21 + resize(coproc_word(59 downto 59), 8);
+  t23 <= t22 + resize(coproc_word(66 downto 66), 8);
+  t24 <= t23 + resize(coproc_word(73 downto 73), 8);
+  t42 <= coproc_cm_run and coproc_word(67);
+  t44 <= coproc_cm_run and coproc_word(60);
+  coproc_rf21_and <= t44 and coproc_rf21_eq;
+  t45 <= coproc_cm_run and coproc_word(53);
+  coproc_rf19_and <= t45 and coproc_rf19_eq;
+  coproc_rf20_and <= t45 and coproc_rf20_eq;
+  coproc_rf22_and <= t45 and coproc_rf22_eq;
+  t46 <= coproc_cm_run and coproc_word(74);
+  coproc_rf15_and <= t46 and coproc_rf15_eq;
+  coproc_rf16_and <= t46 and coproc_rf16_eq;
+  coproc_rf17_and <= t46 and coproc_rf17_eq;
+  coproc_rf18_and <= t46 and coproc_rf18_eq;
+  coproc_rf23_and <= t46 and coproc_rf23_eq;
+  coproc_rf24_and <= t46 and coproc_rf24_eq;
+  coproc_rf25_and <= t46 and coproc_rf25_eq;
+  t47 <= coproc_word(42) and coproc_arith_err;
+  t49 <= coproc_word(32) and coproc_cordic_err;
+  t57 <= '1' when coproc_word(58 downto 54) = unsigned'("00001") else '0';
+  t27 <= t45 and t57;
+  t58 <= '1' when coproc_word(79 downto 75) = unsigned'("00001") else '0';
+  t28 <= t46 and t58;
+  t59 <= '1' when coproc_word(79 downto 75) = unsigned'("00010") else '0';
+  t29 <= t46 and t59;
+  t60 <= '1' when coproc_word(58 downto 54) = unsigned'("00011") else '0';
+  t30 <= t45 and t60;
+  t61 <= '1' when coproc_word(79 downto 75) = unsigned'("00011") else '0';
+  t31 <= t46 and t61;
+  t62 <= '1' when coproc_word(65 downto 61) = unsigned'("00100") else '0';
+  t32 <= t44 and t62;
+  t63 <= '1' when coproc_word(79 downto 75) = unsigned'("00100") else '0';
+  t33 <= t46 and t63;
+  t64 <= '1' when coproc_word(72 downto 68) = unsigned'("00101") else '0';
+  t34 <= t42 and t64;
+  t65 <= '1' when coproc_word(79 downto 75) = unsigned'("00101") else '0';
+  t35 <= t46 and t65;
+  t66 <= '1' when coproc_word(65 downto 61) = unsigned'("00110") else '0';
+  t36 <= t44 and t66;
+  t67 <= '1' when coproc_word(72 downto 68) = unsigned'("00110") else '0';
+  t37 <= t42 and t67;
+  t68 <= '1' when coproc_word(58 downto 54) = unsigned'("01000") else '0';
+  t38 <= t45 and t68;
+  t69 <= '1' when coproc_word(65 downto 61) = unsigned'("01000") else '0';
+  t39 <= t44 and t69;
+  t70 <= '1' when coproc_word(58 downto 54) = unsigned'("01001") else '0';
+  t40 <= t45 and t70;
+  t71 <= '1' when coproc_word(65 downto 61) = unsigned'("01001") else '0';
+  t41 <= t44 and t71;
+  t72 <= '1' when coproc_word(72 downto 68) = unsigned'("10011") else '0';
+  t43 <= t42 and t72;
+  coproc_rf19_next <= coproc_cordic_z_out when t43 = '1' else coproc_cordic_x_out;
+  coproc_rf19_reduce_bool <= '1' when unsigned'(coproc_rf19_and & t43) /= 0 else '0';
+  t74 <= '1' when coproc_word(79 downto 75) = 0 else '0';
+  t26 <= t46 and t74;
+  t75 <= '1' when coproc_word(32 downto 32) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t76 <= '1' when coproc_word(42 downto 42) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t77 <= '1' when coproc_word(44 downto 43) /= unsigned'("10") else '0';
+  t48 <= t47 and t77;
+  t78 <= '1' when coproc_word(34 downto 33) /= unsigned'("10") else '0';
+  t50 <= t49 and t78;
+  coproc_err_code_mux_2 <= coproc_word(41 downto 35) when t50 = '1' else coproc_word(51 downto 45);
   coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_2, 10);
-  t60 <= '1' when coproc_word(68 downto 67) /= unsigned'("10") else '0';
-  t38 <= t37 and t60;
-  t63 <= bridge_rd or bridge_wr;
-  coproc_bus_acked_next <= bridge_access and t63;
-  t64 <= t57 or t58;
-  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t64 &
+  t81 <= t75 or t76;
+  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t81 &
         coproc_cm_run) /= unsigned'("11") else '0';
-  t65 <= t36 or t38;
-  coproc_arith_sclr_next <= '1' when t64 = '1' else t65;
-  coproc_cm_state_mux <= unsigned'("00") when t65 = '1' else unsigned'("10");
-  coproc_cm_state_mux_2 <= unsigned'("00") when t64 = '1' else coproc_cm_state_mux;
-  coproc_cm_state_ne <= '1' when unsigned'(t64 & t65 & t55 &
+  t82 <= t50 or t48;
+  coproc_arith_sclr_next <= '1' when t81 = '1' else t82;
+  coproc_cm_state_mux <= unsigned'("00") when t82 = '1' else unsigned'("10");
+  coproc_cm_state_mux_2 <= unsigned'("00") when t81 = '1' else coproc_cm_state_mux;
+  coproc_cm_state_ne <= '1' when unsigned'(t81 & t82 & coproc_cm_state_eq &
         coproc_cm_run) /= unsigned'("0001") else '0';
-  coproc_cm_state_next <= unsigned'("00") when coproc_done_next = '1' else
+  coproc_cm_state_next <= unsigned'("00") when coproc_flag_invalid_next = '1' else
       coproc_cm_state_mux_2 when coproc_cm_run = '1' else
       unsigned'("01");
-  coproc_flag_unreachable_ne <= '1' when unsigned'(t65 & coproc_cm_run) /= unsigned'("01") else '0';
-  t6 <= '1' when unsigned'(t64 & t65 & coproc_cm_run) /= unsigned'("001") else '0';
-  coproc_h_cur6_reduce_and <= '1' when unsigned'(t22 & t66) = unsigned'("11") else '0';
-  coproc_h_cur5_reduce_and <= '1' when unsigned'(t22 & t67) = unsigned'("11") else '0';
-  coproc_h_cur4_reduce_and <= '1' when unsigned'(t22 & t68) = unsigned'("11") else '0';
-  coproc_h_cur3_reduce_and <= '1' when unsigned'(t22 & t69) = unsigned'("11") else '0';
-  coproc_h_cur2_reduce_and <= '1' when unsigned'(t22 & t70) = unsigned'("11") else '0';
-  coproc_h_cur1_reduce_and <= '1' when unsigned'(t22 & t71) = unsigned'("11") else '0';
-  coproc_h_az_reduce_and <= '1' when unsigned'(t22 & t72) = unsigned'("11") else '0';
-  coproc_h_ay_reduce_and <= '1' when unsigned'(t22 & t73) = unsigned'("11") else '0';
-  coproc_h_ax_reduce_and <= '1' when unsigned'(t22 & t74) = unsigned'("11") else '0';
-  coproc_h_oz_reduce_and <= '1' when unsigned'(t22 & t75) = unsigned'("11") else '0';
-  coproc_h_oy_reduce_and <= '1' when unsigned'(t22 & t76) = unsigned'("11") else '0';
-  coproc_h_ox_reduce_and <= '1' when unsigned'(t22 & t77) = unsigned'("11") else '0';
-  coproc_h_nz_reduce_and <= '1' when unsigned'(t22 & t78) = unsigned'("11") else '0';
-  coproc_h_ny_reduce_and <= '1' when unsigned'(t22 & t79) = unsigned'("11") else '0';
-  coproc_h_nx_reduce_and <= '1' when unsigned'(t22 & t80) = unsigned'("11") else '0';
-  coproc_h_pz_reduce_and <= '1' when unsigned'(t22 & t81) = unsigned'("11") else '0';
-  coproc_h_py_reduce_and <= '1' when unsigned'(t22 & t82) = unsigned'("11") else '0';
-  coproc_h_px_reduce_and <= '1' when unsigned'(t22 & t83) = unsigned'("11") else '0';
-  coproc_irq_enable_reduce_and <= '1' when unsigned'(t22 & t84) = unsigned'("11") else '0';
-  coproc_start_req_mux <= bridge_access_data(0) when t85 = '1' else '0';
-  coproc_start_req <= coproc_start_req_mux when t22 = '1' else '0';
-  coproc_bus_err_reduce_or <= '1' when unsigned'(t66 & t67 & t68 & t69 & t70 & t71 & t72 & t73 & t74 &
-        t75 & t76 & t77 & t78 & t79 & t80 & t81 & t82 & t83 & t84 & t86) /= 0 else '0';
-  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t86 = '1' else unsigned'("00");
-  coproc_irq_clear <= coproc_irq_clear_mux when t22 = '1' else unsigned'("00");
+  coproc_flag_unreachable_ne <= '1' when unsigned'(t82 & coproc_cm_run) /= unsigned'("01") else '0';
+  t7 <= '1' when unsigned'(t81 & t82 & coproc_cm_run) /= unsigned'("001") else '0';
+  t83 <= bridge_rd or bridge_wr;
+  coproc_bus_acked_next <= bridge_access and t83;
+  t51 <= bridge_hold and bridge_refuse;
+  t52 <= bridge_hold and bridge_rd;
+  t53 <= t52 and t80;
+  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t51 & t53) /= 0 else '0';
+  t85 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
+  t86 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
+  t87 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
+  t88 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
+  t89 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
+  t90 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
+  t91 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
+  t92 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
+  t93 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
+  t94 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
+  t95 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
+  t96 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
+  t97 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
+  t98 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
+  t99 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
+  t100 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
+  t101 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
+  t102 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
+  t103 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
+  t104 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
+  t105 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
+  coproc_h_cur6_reduce_and <= '1' when unsigned'(t25 & t106) = unsigned'("11") else '0';
+  coproc_h_cur5_reduce_and <= '1' when unsigned'(t25 & t107) = unsigned'("11") else '0';
+  coproc_h_cur4_reduce_and <= '1' when unsigned'(t25 & t108) = unsigned'("11") else '0';
+  coproc_h_cur3_reduce_and <= '1' when unsigned'(t25 & t109) = unsigned'("11") else '0';
+  coproc_h_cur2_reduce_and <= '1' when unsigned'(t25 & t110) = unsigned'("11") else '0';
+  coproc_h_cur1_reduce_and <= '1' when unsigned'(t25 & t111) = unsigned'("11") else '0';
+  coproc_h_az_reduce_and <= '1' when unsigned'(t25 & t112) = unsigned'("11") else '0';
+  coproc_h_ay_reduce_and <= '1' when unsigned'(t25 & t113) = unsigned'("11") else '0';
+  coproc_h_ax_reduce_and <= '1' when unsigned'(t25 & t114) = unsigned'("11") else '0';
+  coproc_h_oz_reduce_and <= '1' when unsigned'(t25 & t115) = unsigned'("11") else '0';
+  coproc_h_oy_reduce_and <= '1' when unsigned'(t25 & t116) = unsigned'("11") else '0';
+  coproc_h_ox_reduce_and <= '1' when unsigned'(t25 & t117) = unsigned'("11") else '0';
+  coproc_h_nz_reduce_and <= '1' when unsigned'(t25 & t118) = unsigned'("11") else '0';
+  coproc_h_ny_reduce_and <= '1' when unsigned'(t25 & t119) = unsigned'("11") else '0';
+  coproc_h_nx_reduce_and <= '1' when unsigned'(t25 & t120) = unsigned'("11") else '0';
+  coproc_h_pz_reduce_and <= '1' when unsigned'(t25 & t121) = unsigned'("11") else '0';
+  coproc_h_py_reduce_and <= '1' when unsigned'(t25 & t122) = unsigned'("11") else '0';
+  coproc_h_px_reduce_and <= '1' when unsigned'(t25 & t123) = unsigned'("11") else '0';
+  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t124 = '1' else unsigned'("00");
+  coproc_irq_clear <= coproc_irq_clear_mux when t25 = '1' else unsigned'("00");
   coproc_irq_pending_not <= not coproc_irq_clear;
   coproc_irq_pending_and <= coproc_irq_pending and coproc_irq_pending_not;
   coproc_irq_pending_next <= coproc_irq_pending_and or coproc_irq_pending_and_2;
-  t206 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
-  t2 <= '1' when unsigned'(t66 & t67 & t68 & t69 & t70 & t71 & t72 & t73 & t74 & t75 & t76 & t77 &
-        t78 & t79 & t80 & t81 & t82 & t83 & t84 & t86 & t88 & t89 & t90 & t91 & t92 & t93 & t94 &
-        t95 & t96 & t97 & t98 & t99 & t100 & t101 & t102 & t103 & t104 & t105 & t106 & t107 & t108 &
-        t109 & t110 & t111 & t112 & t113 & t114 & t115 & t116 & t117 & t118 & t119 & t120 & t121 &
-        t122 & t123 & t124 & t125 & t126 & t127 & t128 & t129 & t130 & t131 & t132 & t133 & t134 &
-        t135 & t136 & t137 & t138 & t139 & t140 & t141 & t142 & t143 & t144 & t145 & t146 & t147 &
-        t148 & t149 & t150 & t151 & t152 & t153 & t154 & t155 & t156 & t157 & t158 & t159 & t160 &
-        t161 & t162 & t163 & t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 &
-        t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 & t185 & t186 &
-        t187 & t188 & t189 & t190 & t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 &
-        t200 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 &
-        t213 & t214 & t215 & t216 & t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 & t225 &
-        t226 & t227 & t228 & t229 & t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 & t238 &
-        t239 & t240 & t241 & t242 & t243 & t244 & t245 & t246 & t247 & t248) /= 0 else '0';
-  t250 <= '1' when t39 = '1' else coproc_bus_err;
-  t87 <= t250 when t2 = '1' else '1';
-  t249 <= t87 when t41 = '1' else t250;
-  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t249;
-  coproc_bus_err_pmux <= t249 when coproc_bus_err_reduce_or = '1' else
-      coproc_bus_err_mux when t85 = '1' else
+  coproc_bus_err_reduce_or <= '1' when unsigned'(t106 & t107 & t108 & t109 & t110 & t111 & t112 &
+        t113 & t114 & t115 & t116 & t117 & t118 & t119 & t120 & t121 & t122 & t123 & t125 &
+        t124) /= 0 else '0';
+  coproc_irq_enable_reduce_and <= '1' when unsigned'(t25 & t125) = unsigned'("11") else '0';
+  t126 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
+  t127 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
+  t128 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
+  t129 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
+  t130 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
+  t131 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
+  t132 <= '1' when bridge_access_addr = 0 else '0';
+  t134 <= '1' when t51 = '1' else coproc_bus_err;
+  t135 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
+  t136 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
+  t137 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
+  t138 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
+  t139 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
+  t140 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
+  t141 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
+  t142 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
+  t143 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
+  t144 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
+  t145 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
+  t146 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
+  t147 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
+  t148 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
+  t149 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
+  t150 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
+  t151 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
+  t152 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
+  t153 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
+  t154 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
+  t155 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
+  t156 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
+  t157 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
+  t158 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
+  t159 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
+  t160 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
+  t161 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
+  t162 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
+  t163 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
+  t164 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
+  t165 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
+  t166 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
+  t167 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
+  t168 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
+  t169 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
+  t170 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
+  t171 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
+  t172 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
+  t173 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
+  t174 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
+  t175 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
+  t176 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
+  t177 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
+  t178 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
+  t179 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
+  t180 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
+  t181 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
+  t182 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
+  t183 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
+  t184 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
+  t185 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
+  t186 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
+  t187 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
+  t188 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
+  t189 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
+  t190 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
+  t191 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
+  t192 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
+  t193 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
+  t194 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
+  t195 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
+  t196 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
+  t197 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
+  t198 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
+  t199 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
+  t200 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
+  t201 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
+  t202 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
+  t203 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
+  t204 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
+  t205 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
+  t206 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
+  t207 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
+  t208 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
+  t209 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
+  t210 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
+  t211 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
+  t212 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
+  t213 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
+  t214 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
+  t215 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
+  t216 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
+  t217 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
+  t218 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
+  t219 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
+  t220 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
+  t221 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
+  t222 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
+  t223 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
+  t224 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
+  t225 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
+  t226 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
+  t227 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
+  t228 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
+  t229 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
+  t230 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
+  t231 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
+  t232 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
+  t233 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
+  t234 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
+  t235 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
+  t236 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
+  t237 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
+  t238 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
+  t239 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
+  t240 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
+  t241 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
+  t242 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
+  t243 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
+  t244 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
+  t245 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
+  t246 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
+  t247 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
+  t248 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
+  t249 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
+  t4 <= '1' when unsigned'(t135 & t136 & t137 & t138 & t139 & t140 & t141 & t142 & t143 & t144 &
+        t145 & t152 & t151 & t150 & t85 & t149 & t249 & t248 & t247 & t246 & t245 & t244 & t243 &
+        t242 & t241 & t240 & t238 & t237 & t236 & t235 & t234 & t233 & t232 & t231 & t230 & t229 &
+        t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t216 & t215 & t214 &
+        t213 & t212 & t211 & t210 & t209 & t208 & t207 & t205 & t204 & t203 & t202 & t201 & t200 &
+        t199 & t198 & t197 & t196 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 &
+        t185 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t172 & t171 &
+        t170 & t169 & t168 & t167 & t166 & t165 & t164 & t163 & t161 & t160 & t159 & t158 & t157 &
+        t156 & t155 & t154 & t153 & t148 & t239 & t228 & t217 & t206 & t195 & t184 & t173 & t162 &
+        t147 & t146) /= 0 else '0';
+  coproc_rp_en <= t4 when t53 = '1' else '0';
+  t250 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
+  t251 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
+  t252 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
+  coproc_gdb_reg_reduce_or_2 <= '1' when unsigned'(t250 & t251 & t252) /= 0 else '0';
+  t253 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
+  t254 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
+  t255 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
+  t256 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
+  t257 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
+  t258 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
+  t259 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
+  t260 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
+  t261 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
+  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t256 & t261) /= 0 else '0';
+  t262 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
+  t263 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
+  t264 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
+  t265 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
+  t266 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
+  t267 <= unsigned'("0000000000000000") when t51 = '1' else coproc_gdb_reg;
+  coproc_gdb_reg_pmux <= unsigned'("0001110000001101") when t132 = '1' else
+      unsigned'("0000000000000001") when t131 = '1' else
+      unsigned'("0001000000001100") when t130 = '1' else
+      unsigned'("1111001110101101") when t129 = '1' else
+      coproc_status when t128 = '1' else
+      coproc_err_code when t127 = '1' else
+      coproc_cycles when t126 = '1' else
+      unsigned'("00000000000000" & coproc_irq_enable) when t125 = '1' else
+      unsigned'("00000000000000" & coproc_irq_pending) when t124 = '1' else
+      coproc_h_px when t123 = '1' else
+      coproc_h_py when t122 = '1' else
+      coproc_h_pz when t121 = '1' else
+      coproc_h_nx when t120 = '1' else
+      coproc_h_ny when t119 = '1' else
+      coproc_h_nz when t118 = '1' else
+      coproc_h_ox when t117 = '1' else
+      coproc_h_oy when t116 = '1' else
+      coproc_h_oz when t115 = '1' else
+      coproc_h_ax when t114 = '1' else
+      coproc_h_ay when t113 = '1' else
+      coproc_h_az when t112 = '1' else
+      coproc_h_cur1 when t111 = '1' else
+      coproc_h_cur2 when t110 = '1' else
+      coproc_h_cur3 when t109 = '1' else
+      coproc_h_cur4 when t108 = '1' else
+      coproc_h_cur5 when t107 = '1' else
+      coproc_h_cur6 when t106 = '1' else
+      coproc_joint_q1 when t105 = '1' else
+      coproc_joint_q2 when t104 = '1' else
+      coproc_joint_q3 when t103 = '1' else
+      coproc_joint_q4 when t102 = '1' else
+      coproc_joint_q5 when t101 = '1' else
+      coproc_joint_q6 when t100 = '1' else
+      coproc_v_px when t99 = '1' else
+      coproc_v_py when t98 = '1' else
+      coproc_v_pz when t97 = '1' else
+      coproc_v_nx when t96 = '1' else
+      coproc_v_ny when t95 = '1' else
+      coproc_rf12 when t94 = '1' else
+      coproc_rf10 when t93 = '1' else
+      coproc_v_oy when t92 = '1' else
+      coproc_rf13 when t91 = '1' else
+      coproc_v_ax when t90 = '1' else
+      coproc_v_ay when t89 = '1' else
+      coproc_rf11 when t88 = '1' else
+      coproc_rf7 when t87 = '1' else
+      coproc_v_cur2 when t266 = '1' else
+      coproc_v_cur3 when t265 = '1' else
+      coproc_rf14 when t264 = '1' else
+      coproc_v_cur5 when t263 = '1' else
+      coproc_v_cur6 when t262 = '1' else
+      unsigned'("1111000000000000") when t260 = '1' else
+      unsigned'("0000011100110011") when t259 = '1' else
+      unsigned'("1111110100011111") when t86 = '1' else
+      unsigned'("1110001100001010") when t258 = '1' else
+      unsigned'("0001110011001101") when t257 = '1' else
+      unsigned'("0001000000000000") when coproc_gdb_reg_reduce_or = '1' else
+      unsigned'("0000100000000000") when t255 = '1' else
+      unsigned'("1111100000000000") when t254 = '1' else
+      unsigned'("0011001001000100") when t253 = '1' else
+      unsigned'("0000000000000100") when coproc_gdb_reg_reduce_or_2 = '1' else
+      t267 when t4 = '1' else
+      unsigned'("0000000000000000");
+  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t53 = '1' else t267;
+  coproc_start_req_mux <= bridge_access_data(0) when t268 = '1' else '0';
+  coproc_start_req <= coproc_start_req_mux when t25 = '1' else '0';
+  t270 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
+  t2 <= '1' when unsigned'(t106 & t107 & t108 & t109 & t110 & t111 & t112 & t113 & t114 & t115 &
+        t116 & t117 & t118 & t119 & t120 & t121 & t122 & t123 & t125 & t124 & t135 & t136 & t137 &
+        t138 & t139 & t140 & t141 & t142 & t143 & t144 & t145 & t152 & t151 & t150 & t85 & t149 &
+        t249 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 & t238 & t237 & t236 &
+        t235 & t234 & t233 & t232 & t231 & t230 & t229 & t227 & t226 & t225 & t224 & t223 & t222 &
+        t221 & t220 & t219 & t218 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 &
+        t207 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t194 & t193 &
+        t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t183 & t182 & t181 & t180 & t179 &
+        t178 & t177 & t176 & t175 & t174 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 &
+        t164 & t163 & t161 & t160 & t159 & t158 & t157 & t156 & t155 & t154 & t153 & t148 & t239 &
+        t228 & t217 & t206 & t195 & t184 & t173 & t162 & t147 & t146 & t250 & t251 & t252 & t253 &
+        t254 & t255 & t256 & t257 & t258 & t86 & t259 & t260 & t261 & t270 & t262 & t263 & t264 &
+        t265 & t266 & t87 & t88 & t89 & t90 & t91 & t92 & t93 & t94 & t95 & t96 & t97 & t98 & t99 &
+        t100 & t101 & t102 & t103 & t104 & t105 & t126 & t127 & t128 & t129 & t130 & t131 &
+        t132) /= 0 else '0';
+  t84 <= t134 when t2 = '1' else '1';
+  t133 <= t84 when t53 = '1' else t134;
+  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t133;
+  coproc_bus_err_pmux <= t133 when coproc_bus_err_reduce_or = '1' else
+      coproc_bus_err_mux when t268 = '1' else
       '1';
-  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t22 = '1' else t249;
-  coproc_bus_err_next <= '1' when t42 = '1' else coproc_bus_err_mux_2;
-  t255 <= '1' when coproc_cm_state = 0 else '0';
-  coproc_cycles_next <= unsigned'("0000000000000001") when t255 = '1' else coproc_cycles_add;
-  coproc_cycles_reduce_bool <= '1' when unsigned'(t255 & coproc_err_next) /= 0 else '0';
-  t4 <= '1' when unsigned'(coproc_done_next & coproc_cm_run & t255) /= 0 else '0';
-  t5 <= '1' when unsigned'(coproc_start_req & t255) /= unsigned'("01") else '0';
-  coproc_busy_reduce_and <= '1' when unsigned'(t6 & t5 & t4) = unsigned'("111") else '0';
-  coproc_cm_state_reduce_and <= '1' when unsigned'(t5 & t4 &
+  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t25 = '1' else t133;
+  coproc_bus_err_next <= '1' when t56 = '1' else coproc_bus_err_mux_2;
+  t274 <= '1' when coproc_cm_state = 0 else '0';
+  coproc_cycles_next <= unsigned'("0000000000000001") when t274 = '1' else coproc_cycles_add;
+  coproc_cycles_reduce_bool <= '1' when unsigned'(t274 & coproc_err_next) /= 0 else '0';
+  t5 <= '1' when unsigned'(coproc_flag_invalid_next & coproc_cm_run & t274) /= 0 else '0';
+  t6 <= '1' when unsigned'(coproc_start_req & t274) /= unsigned'("01") else '0';
+  coproc_busy_reduce_and <= '1' when unsigned'(t5 & t6 & t7) = unsigned'("111") else '0';
+  coproc_cm_state_reduce_and <= '1' when unsigned'(t5 & t6 &
         coproc_cm_state_ne) = unsigned'("111") else '0';
-  coproc_cycles_reduce_and <= '1' when unsigned'(coproc_cycles_reduce_bool &
-        t5) = unsigned'("11") else '0';
-  t7 <= '1' when unsigned'(coproc_done_next & t255) /= 0 else '0';
-  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t5 & t7 & t9) = unsigned'("111") else '0';
-  t10 <= '1' when unsigned'(coproc_cm_run & t255) /= 0 else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t10 & t5) = unsigned'("11") else '0';
-  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t10 & t5 & coproc_flag_unreachable_ne &
+  coproc_cycles_reduce_and <= '1' when unsigned'(t6 &
+        coproc_cycles_reduce_bool) = unsigned'("11") else '0';
+  t8 <= '1' when unsigned'(coproc_flag_invalid_next & t274) /= 0 else '0';
+  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t6 & t8 & t10) = unsigned'("111") else '0';
+  t11 <= '1' when unsigned'(coproc_cm_run & t274) /= 0 else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t6 & t11) = unsigned'("11") else '0';
+  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t6 & t11 & coproc_flag_unreachable_ne &
         coproc_flag_unreachable_ne_2) = unsigned'("1111") else '0';
-  t256 <= coproc_word(58 downto 57) when t36 = '1' else coproc_word(68 downto 67);
-  t56 <= '1' when t256 = unsigned'("01") else '0';
-  coproc_err_code_mux_3 <= unsigned'("0000000001") when t56 = '1' else coproc_err_code_add;
-  coproc_err_code_mux <= unsigned'("0000000010") when t64 = '1' else coproc_err_code_mux_3;
-  coproc_err_code_next <= unsigned'("0000000000000011") when coproc_done_next = '1' else
+  t275 <= t24 when coproc_cm_run = '1' else coproc_trace_row;
+  coproc_trace_row_mux <= unsigned'("00100000") when coproc_start_req = '1' else t275;
+  coproc_trace_row_next <= coproc_trace_row_mux when t274 = '1' else t275;
+  t277 <= coproc_cordic_x_out when t40 = '1' else coproc_rf9;
+  t276 <= coproc_cordic_y_out when t41 = '1' else t277;
+  coproc_rf9_mux <= coproc_h_nx when coproc_start_req = '1' else t276;
+  coproc_rf9_next <= coproc_rf9_mux when t274 = '1' else t276;
+  t279 <= coproc_cordic_x_out when t38 = '1' else coproc_rf8;
+  t278 <= coproc_cordic_y_out when t39 = '1' else t279;
+  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t278;
+  coproc_rf8_next <= coproc_rf8_mux when t274 = '1' else t278;
+  t281 <= coproc_cordic_y_out when t36 = '1' else coproc_rf6;
+  t280 <= coproc_cordic_z_out when t37 = '1' else t281;
+  coproc_rf6_mux <= coproc_h_oy when coproc_start_req = '1' else t280;
+  coproc_rf6_next <= coproc_rf6_mux when t274 = '1' else t280;
+  t283 <= coproc_cordic_z_out when t34 = '1' else coproc_rf5;
+  t282 <= coproc_arith_r_out when t35 = '1' else t283;
+  coproc_rf5_mux <= coproc_h_ny when coproc_start_req = '1' else t282;
+  coproc_rf5_next <= coproc_rf5_mux when t274 = '1' else t282;
+  t285 <= coproc_cordic_y_out when t32 = '1' else coproc_rf4;
+  t284 <= coproc_arith_r_out when t33 = '1' else t285;
+  coproc_rf4_mux <= coproc_h_ay when coproc_start_req = '1' else t284;
+  coproc_rf4_next <= coproc_rf4_mux when t274 = '1' else t284;
+  t287 <= coproc_cordic_x_out when t30 = '1' else coproc_rf3;
+  t286 <= coproc_arith_r_out when t31 = '1' else t287;
+  coproc_rf3_mux <= coproc_h_pz when coproc_start_req = '1' else t286;
+  coproc_rf3_next <= coproc_rf3_mux when t274 = '1' else t286;
+  t288 <= coproc_arith_r_out when t29 = '1' else coproc_rf2;
+  coproc_rf2_mux <= coproc_h_cur3 when coproc_start_req = '1' else t288;
+  coproc_rf2_next <= coproc_rf2_mux when t274 = '1' else t288;
+  t290 <= coproc_cordic_x_out when t27 = '1' else coproc_rf1;
+  t289 <= coproc_arith_r_out when t28 = '1' else t290;
+  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t289;
+  coproc_rf1_next <= coproc_rf1_mux when t274 = '1' else t289;
+  t291 <= coproc_arith_r_out when t26 = '1' else coproc_rf0;
+  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t291;
+  coproc_rf0_next <= coproc_rf0_mux when t274 = '1' else t291;
+  t292 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
+  coproc_rp_addr_pmux <= unsigned'("01110000") when t135 = '1' else
+      unsigned'("01100111") when t136 = '1' else
+      unsigned'("01100001") when t137 = '1' else
+      unsigned'("01100010") when t138 = '1' else
+      unsigned'("01001011") when t139 = '1' else
+      unsigned'("01011010") when t140 = '1' else
+      unsigned'("00110100") when t141 = '1' else
+      unsigned'("00101111") when t142 = '1' else
+      unsigned'("00100010") when t143 = '1' else
+      unsigned'("00100000") when t144 = '1' else
+      unsigned'("00100001") when t145 = '1' else
+      t292;
+  coproc_rp_addr <= coproc_rp_addr_pmux when t53 = '1' else t292;
+  t293 <= coproc_word(34 downto 33) when t50 = '1' else coproc_word(44 downto 43);
+  t73 <= '1' when t293 = unsigned'("01") else '0';
+  coproc_err_code_mux_3 <= unsigned'("0000000001") when t73 = '1' else coproc_err_code_add;
+  coproc_err_code_mux <= unsigned'("0000000010") when t81 = '1' else coproc_err_code_mux_3;
+  coproc_err_code_next <= unsigned'("0000000000000011") when coproc_flag_invalid_next = '1' else
       unsigned'("000000" & coproc_err_code_mux) when coproc_cm_run = '1' else
       unsigned'("0000000000000000");
-  coproc_flag_unreachable_next <= t56 when coproc_cm_run = '1' else '0';
-  t257 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t258 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  coproc_arith_over <= '1' when t257 = '1' else t258;
+  coproc_flag_unreachable_next <= t73 when coproc_cm_run = '1' else '0';
+  t294 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t295 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  coproc_arith_over <= '1' when t294 = '1' else t295;
   coproc_arith_err_or <= coproc_arith_s2_bad or coproc_arith_over;
   coproc_arith_err_next <= coproc_arith_s2_valid and coproc_arith_err_or;
-  coproc_arith_r_next_mux <= unsigned'("1000000000000000") when t258 = '1' else coproc_arith_s2_sum(27 downto 12);
-  coproc_arith_r_next <= unsigned'("0111111111111111") when t257 = '1' else coproc_arith_r_next_mux;
+  coproc_arith_r_next_mux <= unsigned'("1000000000000000") when t295 = '1' else coproc_arith_s2_sum(27 downto 12);
+  coproc_arith_r_next <= unsigned'("0111111111111111") when t294 = '1' else coproc_arith_r_next_mux;
   coproc_arith_r_out_next <= unsigned'("0000000000000000") when coproc_arith_s2_bad = '1' else coproc_arith_r_next;
-  t259 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_arith_s0_a), 17));
-  coproc_arith_q_next_mux <= t259 when coproc_arith_s0_c(15) = '1' else unsigned'(coproc_arith_s0_a(15) &
+  t296 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_arith_s0_a), 17));
+  coproc_arith_q_next_mux <= t296 when coproc_arith_s0_c(15) = '1' else unsigned'(coproc_arith_s0_a(15) &
         coproc_arith_s0_a);
-  t260 <= '1' when coproc_arith_s0_op = unsigned'("0111") else '0';
-  t261 <= '1' when coproc_arith_s0_op = unsigned'("0110") else '0';
-  t262 <= '1' when coproc_arith_s0_op = unsigned'("0101") else '0';
-  t263 <= '1' when coproc_arith_s0_op = unsigned'("0100") else '0';
-  t264 <= '1' when coproc_arith_s0_op = unsigned'("0010") else '0';
-  t265 <= '1' when coproc_arith_s0_op = unsigned'("0001") else '0';
-  t266 <= '1' when coproc_arith_s0_op = 0 else '0';
-  coproc_arith_known_reduce_or <= '1' when unsigned'(t266 & t265 & t264 & coproc_arith_known_eq &
-        t263 & t262 & t261) /= 0 else '0';
+  t297 <= '1' when coproc_arith_s0_op = unsigned'("0111") else '0';
+  t298 <= '1' when coproc_arith_s0_op = unsigned'("0110") else '0';
+  t299 <= '1' when coproc_arith_s0_op = unsigned'("0101") else '0';
+  t300 <= '1' when coproc_arith_s0_op = unsigned'("0100") else '0';
+  t301 <= '1' when coproc_arith_s0_op = unsigned'("0010") else '0';
+  t302 <= '1' when coproc_arith_s0_op = unsigned'("0001") else '0';
+  t303 <= '1' when coproc_arith_s0_op = 0 else '0';
+  coproc_arith_known_reduce_or <= '1' when unsigned'(t303 & t302 & t301 & coproc_arith_known_eq &
+        t300 & t299 & t298) /= 0 else '0';
   coproc_arith_known <= '1' when coproc_arith_known_reduce_or = '1' else
-      coproc_arith_known_not when t260 = '1' else
+      coproc_arith_known_not when t297 = '1' else
       '0';
-  coproc_arith_q_next <= coproc_arith_wrapped(16 downto 0) when t260 = '1' else
-      unsigned'(coproc_arith_q_next_mux_2(15) & coproc_arith_q_next_mux_2) when t261 = '1' else
-      coproc_arith_q_next_mux when t262 = '1' else
-      unsigned'(coproc_arith_s0_c(15) & coproc_arith_s0_c) when t263 = '1' else
-      t259 when t264 = '1' else
-      coproc_arith_diff when t265 = '1' else
-      coproc_arith_q_next_add when t266 = '1' else
+  coproc_arith_q_next <= coproc_arith_wrapped(16 downto 0) when t297 = '1' else
+      unsigned'(coproc_arith_q_next_mux_2(15) & coproc_arith_q_next_mux_2) when t298 = '1' else
+      coproc_arith_q_next_mux when t299 = '1' else
+      unsigned'(coproc_arith_s0_c(15) & coproc_arith_s0_c) when t300 = '1' else
+      t296 when t301 = '1' else
+      coproc_arith_diff when t302 = '1' else
+      coproc_arith_q_next_add when t303 = '1' else
       unsigned'("00000000000000000");
   coproc_arith_s1_bad_next <= not coproc_arith_known;
-  t267 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t268 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  t269 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
-  t272 <= unsigned(resize(signed(coproc_cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t273 <= unsigned(resize(signed(unsigned'(coproc_cordic_in_z &
+  t304 <= unsigned(resize(signed(unsigned'(coproc_cordic_in_z &
         "00000")), 22)) + unsigned'("0000110010010000111111");
-  t274 <= resize(coproc_cordic_msr_kc, 5) + unsigned'("00101");
-  coproc_cordic_scl_x_shl <= shift_left(coproc_cordic_msr_x, to_integer(t274));
-  coproc_cordic_scl_y_shl <= shift_left(coproc_cordic_msr_y, to_integer(t274));
-  t275 <= resize(coproc_cordic_msr_kh, 5) + unsigned'("00101");
-  coproc_cordic_scl_x_shl_2 <= shift_left(resize(coproc_cordic_scl_x_add, 23), to_integer(t275));
-  coproc_cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(coproc_cordic_scl_y_mux_2), 23)), to_integer(t275));
-  t276 <= unsigned(resize(signed(coproc_cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
-  t277 <= unsigned(resize(signed(coproc_cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
-  t278 <= unsigned(resize(signed(coproc_cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
-  t279 <= unsigned(resize(signed(coproc_cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
-  t280 <= unsigned(resize(signed(coproc_cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
-  t281 <= unsigned(resize(signed(coproc_cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
-  t282 <= unsigned(resize(signed(coproc_cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
-  t283 <= unsigned(resize(signed(coproc_cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
-  t284 <= unsigned(resize(signed(coproc_cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
-  t285 <= unsigned(resize(signed(coproc_cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
-  t286 <= unsigned(resize(signed(coproc_cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
-  t287 <= unsigned(resize(signed(coproc_cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
-  t288 <= unsigned(resize(signed(coproc_cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
-  t289 <= unsigned(resize(signed(coproc_cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
-  t290 <= unsigned(resize(signed(coproc_cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
-  coproc_cordic_s04_x_add <= coproc_cordic_s03_x + unsigned(resize(signed(t290(23 downto 4)), 23));
-  coproc_cordic_s04_x_sub <= coproc_cordic_s03_x - unsigned(resize(signed(t290(23 downto 4)), 23));
+  t305 <= resize(coproc_cordic_msr_kc, 5) + unsigned'("00101");
+  coproc_cordic_scl_x_shl <= shift_left(coproc_cordic_msr_x, to_integer(t305));
+  coproc_cordic_scl_y_shl <= shift_left(coproc_cordic_msr_y, to_integer(t305));
+  t306 <= resize(coproc_cordic_msr_kh, 5) + unsigned'("00101");
+  coproc_cordic_scl_x_shl_2 <= shift_left(resize(coproc_cordic_scl_x_add, 23), to_integer(t306));
+  coproc_cordic_scl_y_shl_2 <= shift_left(unsigned(resize(signed(coproc_cordic_scl_y_mux_2), 23)), to_integer(t306));
+  t307 <= unsigned(resize(signed(coproc_cordic_scl_y), 24)) + unsigned'("000000000000000000000001");
+  t308 <= unsigned(resize(signed(coproc_cordic_scl_x), 24)) + unsigned'("000000000000000000000001");
+  t309 <= unsigned(resize(signed(coproc_cordic_s00_y), 24)) + unsigned'("000000000000000000000010");
+  t310 <= unsigned(resize(signed(coproc_cordic_s00_y), 24)) + unsigned'("000000000000000000000001");
+  t311 <= unsigned(resize(signed(coproc_cordic_s00_x), 24)) + unsigned'("000000000000000000000010");
+  t312 <= unsigned(resize(signed(coproc_cordic_s00_x), 24)) + unsigned'("000000000000000000000001");
+  t313 <= unsigned(resize(signed(coproc_cordic_s01_y), 24)) + unsigned'("000000000000000000000100");
+  t314 <= unsigned(resize(signed(coproc_cordic_s01_y), 24)) + unsigned'("000000000000000000000010");
+  t315 <= unsigned(resize(signed(coproc_cordic_s01_x), 24)) + unsigned'("000000000000000000000100");
+  t316 <= unsigned(resize(signed(coproc_cordic_s01_x), 24)) + unsigned'("000000000000000000000010");
+  t317 <= unsigned(resize(signed(coproc_cordic_s02_y), 24)) + unsigned'("000000000000000000001000");
+  t318 <= unsigned(resize(signed(coproc_cordic_s02_y), 24)) + unsigned'("000000000000000000000100");
+  t319 <= unsigned(resize(signed(coproc_cordic_s02_x), 24)) + unsigned'("000000000000000000001000");
+  t320 <= unsigned(resize(signed(coproc_cordic_s02_x), 24)) + unsigned'("000000000000000000000100");
+  t321 <= unsigned(resize(signed(coproc_cordic_s03_y), 24)) + unsigned'("000000000000000000001000");
+  coproc_cordic_s04_x_add <= coproc_cordic_s03_x + unsigned(resize(signed(t321(23 downto 4)), 23));
+  coproc_cordic_s04_x_sub <= coproc_cordic_s03_x - unsigned(resize(signed(t321(23 downto 4)), 23));
   coproc_cordic_s04_x_mux <= coproc_cordic_s04_x_add when coproc_cordic_s04_x_xor = '1' else coproc_cordic_s04_x_sub;
   coproc_cordic_s04_x_next <= coproc_cordic_s03_x when coproc_cordic_s03_err = '1' else coproc_cordic_s04_x_mux;
-  t291 <= unsigned(resize(signed(coproc_cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
-  coproc_cordic_s04_y_add <= coproc_cordic_s03_y + unsigned(resize(signed(t291(23 downto 4)), 23));
-  coproc_cordic_s04_y_sub <= coproc_cordic_s03_y - unsigned(resize(signed(t291(23 downto 4)), 23));
+  t322 <= unsigned(resize(signed(coproc_cordic_s03_x), 24)) + unsigned'("000000000000000000001000");
+  coproc_cordic_s04_y_add <= coproc_cordic_s03_y + unsigned(resize(signed(t322(23 downto 4)), 23));
+  coproc_cordic_s04_y_sub <= coproc_cordic_s03_y - unsigned(resize(signed(t322(23 downto 4)), 23));
   coproc_cordic_s04_y_mux <= coproc_cordic_s04_y_add when coproc_cordic_s04_pos = '1' else coproc_cordic_s04_y_sub;
   coproc_cordic_s04_y_next <= coproc_cordic_s03_y when coproc_cordic_s03_err = '1' else coproc_cordic_s04_y_mux;
-  t292 <= unsigned(resize(signed(coproc_cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
-  coproc_cordic_s05_x_add <= coproc_cordic_s04_x + unsigned(resize(signed(t292(23 downto 5)), 23));
-  coproc_cordic_s05_x_sub <= coproc_cordic_s04_x - unsigned(resize(signed(t292(23 downto 5)), 23));
+  t323 <= unsigned(resize(signed(coproc_cordic_s04_y), 24)) + unsigned'("000000000000000000010000");
+  coproc_cordic_s05_x_add <= coproc_cordic_s04_x + unsigned(resize(signed(t323(23 downto 5)), 23));
+  coproc_cordic_s05_x_sub <= coproc_cordic_s04_x - unsigned(resize(signed(t323(23 downto 5)), 23));
   coproc_cordic_s05_x_mux <= coproc_cordic_s05_x_add when coproc_cordic_s05_x_xor = '1' else coproc_cordic_s05_x_sub;
   coproc_cordic_s05_x_next <= coproc_cordic_s04_x when coproc_cordic_s04_err = '1' else coproc_cordic_s05_x_mux;
-  t293 <= unsigned(resize(signed(coproc_cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
-  coproc_cordic_s05_y_add <= coproc_cordic_s04_y + unsigned(resize(signed(t293(23 downto 5)), 23));
-  coproc_cordic_s05_y_sub <= coproc_cordic_s04_y - unsigned(resize(signed(t293(23 downto 5)), 23));
+  t324 <= unsigned(resize(signed(coproc_cordic_s04_x), 24)) + unsigned'("000000000000000000010000");
+  coproc_cordic_s05_y_add <= coproc_cordic_s04_y + unsigned(resize(signed(t324(23 downto 5)), 23));
+  coproc_cordic_s05_y_sub <= coproc_cordic_s04_y - unsigned(resize(signed(t324(23 downto 5)), 23));
   coproc_cordic_s05_y_mux <= coproc_cordic_s05_y_add when coproc_cordic_s05_pos = '1' else coproc_cordic_s05_y_sub;
   coproc_cordic_s05_y_next <= coproc_cordic_s04_y when coproc_cordic_s04_err = '1' else coproc_cordic_s05_y_mux;
-  t294 <= unsigned(resize(signed(coproc_cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
-  coproc_cordic_s06_x_add <= coproc_cordic_s05_x + unsigned(resize(signed(t294(23 downto 6)), 23));
-  coproc_cordic_s06_x_sub <= coproc_cordic_s05_x - unsigned(resize(signed(t294(23 downto 6)), 23));
+  t325 <= unsigned(resize(signed(coproc_cordic_s05_y), 24)) + unsigned'("000000000000000000100000");
+  coproc_cordic_s06_x_add <= coproc_cordic_s05_x + unsigned(resize(signed(t325(23 downto 6)), 23));
+  coproc_cordic_s06_x_sub <= coproc_cordic_s05_x - unsigned(resize(signed(t325(23 downto 6)), 23));
   coproc_cordic_s06_x_mux <= coproc_cordic_s06_x_add when coproc_cordic_s06_x_xor = '1' else coproc_cordic_s06_x_sub;
   coproc_cordic_s06_x_next <= coproc_cordic_s05_x when coproc_cordic_s05_err = '1' else coproc_cordic_s06_x_mux;
-  t295 <= unsigned(resize(signed(coproc_cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
-  coproc_cordic_s06_y_add <= coproc_cordic_s05_y + unsigned(resize(signed(t295(23 downto 6)), 23));
-  coproc_cordic_s06_y_sub <= coproc_cordic_s05_y - unsigned(resize(signed(t295(23 downto 6)), 23));
+  t326 <= unsigned(resize(signed(coproc_cordic_s05_x), 24)) + unsigned'("000000000000000000100000");
+  coproc_cordic_s06_y_add <= coproc_cordic_s05_y + unsigned(resize(signed(t326(23 downto 6)), 23));
+  coproc_cordic_s06_y_sub <= coproc_cordic_s05_y - unsigned(resize(signed(t326(23 downto 6)), 23));
   coproc_cordic_s06_y_mux <= coproc_cordic_s06_y_add when coproc_cordic_s06_pos = '1' else coproc_cordic_s06_y_sub;
   coproc_cordic_s06_y_next <= coproc_cordic_s05_y when coproc_cordic_s05_err = '1' else coproc_cordic_s06_y_mux;
-  t296 <= unsigned(resize(signed(coproc_cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
-  coproc_cordic_s07_x_add <= coproc_cordic_s06_x + unsigned(resize(signed(t296(23 downto 7)), 23));
-  coproc_cordic_s07_x_sub <= coproc_cordic_s06_x - unsigned(resize(signed(t296(23 downto 7)), 23));
+  t327 <= unsigned(resize(signed(coproc_cordic_s06_y), 24)) + unsigned'("000000000000000001000000");
+  coproc_cordic_s07_x_add <= coproc_cordic_s06_x + unsigned(resize(signed(t327(23 downto 7)), 23));
+  coproc_cordic_s07_x_sub <= coproc_cordic_s06_x - unsigned(resize(signed(t327(23 downto 7)), 23));
   coproc_cordic_s07_x_mux <= coproc_cordic_s07_x_add when coproc_cordic_s07_x_xor = '1' else coproc_cordic_s07_x_sub;
   coproc_cordic_s07_x_next <= coproc_cordic_s06_x when coproc_cordic_s06_err = '1' else coproc_cordic_s07_x_mux;
-  t297 <= unsigned(resize(signed(coproc_cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
-  coproc_cordic_s07_y_add <= coproc_cordic_s06_y + unsigned(resize(signed(t297(23 downto 7)), 23));
-  coproc_cordic_s07_y_sub <= coproc_cordic_s06_y - unsigned(resize(signed(t297(23 downto 7)), 23));
+  t328 <= unsigned(resize(signed(coproc_cordic_s06_x), 24)) + unsigned'("000000000000000001000000");
+  coproc_cordic_s07_y_add <= coproc_cordic_s06_y + unsigned(resize(signed(t328(23 downto 7)), 23));
+  coproc_cordic_s07_y_sub <= coproc_cordic_s06_y - unsigned(resize(signed(t328(23 downto 7)), 23));
   coproc_cordic_s07_y_mux <= coproc_cordic_s07_y_add when coproc_cordic_s07_pos = '1' else coproc_cordic_s07_y_sub;
   coproc_cordic_s07_y_next <= coproc_cordic_s06_y when coproc_cordic_s06_err = '1' else coproc_cordic_s07_y_mux;
-  t298 <= unsigned(resize(signed(coproc_cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
-  coproc_cordic_s08_x_add <= coproc_cordic_s07_x + unsigned(resize(signed(t298(23 downto 8)), 23));
-  coproc_cordic_s08_x_sub <= coproc_cordic_s07_x - unsigned(resize(signed(t298(23 downto 8)), 23));
+  t329 <= unsigned(resize(signed(coproc_cordic_s07_y), 24)) + unsigned'("000000000000000010000000");
+  coproc_cordic_s08_x_add <= coproc_cordic_s07_x + unsigned(resize(signed(t329(23 downto 8)), 23));
+  coproc_cordic_s08_x_sub <= coproc_cordic_s07_x - unsigned(resize(signed(t329(23 downto 8)), 23));
   coproc_cordic_s08_x_mux <= coproc_cordic_s08_x_add when coproc_cordic_s08_x_xor = '1' else coproc_cordic_s08_x_sub;
   coproc_cordic_s08_x_next <= coproc_cordic_s07_x when coproc_cordic_s07_err = '1' else coproc_cordic_s08_x_mux;
-  t299 <= unsigned(resize(signed(coproc_cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
-  coproc_cordic_s08_y_add <= coproc_cordic_s07_y + unsigned(resize(signed(t299(23 downto 8)), 23));
-  coproc_cordic_s08_y_sub <= coproc_cordic_s07_y - unsigned(resize(signed(t299(23 downto 8)), 23));
+  t330 <= unsigned(resize(signed(coproc_cordic_s07_x), 24)) + unsigned'("000000000000000010000000");
+  coproc_cordic_s08_y_add <= coproc_cordic_s07_y + unsigned(resize(signed(t330(23 downto 8)), 23));
+  coproc_cordic_s08_y_sub <= coproc_cordic_s07_y - unsigned(resize(signed(t330(23 downto 8)), 23));
   coproc_cordic_s08_y_mux <= coproc_cordic_s08_y_add when coproc_cordic_s08_pos = '1' else coproc_cordic_s08_y_sub;
   coproc_cordic_s08_y_next <= coproc_cordic_s07_y when coproc_cordic_s07_err = '1' else coproc_cordic_s08_y_mux;
-  t300 <= unsigned(resize(signed(coproc_cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
-  coproc_cordic_s09_x_add <= coproc_cordic_s08_x + unsigned(resize(signed(t300(23 downto 9)), 23));
-  coproc_cordic_s09_x_sub <= coproc_cordic_s08_x - unsigned(resize(signed(t300(23 downto 9)), 23));
+  t331 <= unsigned(resize(signed(coproc_cordic_s08_y), 24)) + unsigned'("000000000000000100000000");
+  coproc_cordic_s09_x_add <= coproc_cordic_s08_x + unsigned(resize(signed(t331(23 downto 9)), 23));
+  coproc_cordic_s09_x_sub <= coproc_cordic_s08_x - unsigned(resize(signed(t331(23 downto 9)), 23));
   coproc_cordic_s09_x_mux <= coproc_cordic_s09_x_add when coproc_cordic_s09_x_xor = '1' else coproc_cordic_s09_x_sub;
   coproc_cordic_s09_x_next <= coproc_cordic_s08_x when coproc_cordic_s08_err = '1' else coproc_cordic_s09_x_mux;
-  t301 <= unsigned(resize(signed(coproc_cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
-  coproc_cordic_s09_y_add <= coproc_cordic_s08_y + unsigned(resize(signed(t301(23 downto 9)), 23));
-  coproc_cordic_s09_y_sub <= coproc_cordic_s08_y - unsigned(resize(signed(t301(23 downto 9)), 23));
+  t332 <= unsigned(resize(signed(coproc_cordic_s08_x), 24)) + unsigned'("000000000000000100000000");
+  coproc_cordic_s09_y_add <= coproc_cordic_s08_y + unsigned(resize(signed(t332(23 downto 9)), 23));
+  coproc_cordic_s09_y_sub <= coproc_cordic_s08_y - unsigned(resize(signed(t332(23 downto 9)), 23));
   coproc_cordic_s09_y_mux <= coproc_cordic_s09_y_add when coproc_cordic_s09_pos = '1' else coproc_cordic_s09_y_sub;
   coproc_cordic_s09_y_next <= coproc_cordic_s08_y when coproc_cordic_s08_err = '1' else coproc_cordic_s09_y_mux;
-  t302 <= unsigned(resize(signed(coproc_cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
-  coproc_cordic_s10_x_add <= coproc_cordic_s09_x + unsigned(resize(signed(t302(23 downto 10)), 23));
-  coproc_cordic_s10_x_sub <= coproc_cordic_s09_x - unsigned(resize(signed(t302(23 downto 10)), 23));
+  t333 <= unsigned(resize(signed(coproc_cordic_s09_y), 24)) + unsigned'("000000000000001000000000");
+  coproc_cordic_s10_x_add <= coproc_cordic_s09_x + unsigned(resize(signed(t333(23 downto 10)), 23));
+  coproc_cordic_s10_x_sub <= coproc_cordic_s09_x - unsigned(resize(signed(t333(23 downto 10)), 23));
   coproc_cordic_s10_x_mux <= coproc_cordic_s10_x_add when coproc_cordic_s10_x_xor = '1' else coproc_cordic_s10_x_sub;
   coproc_cordic_s10_x_next <= coproc_cordic_s09_x when coproc_cordic_s09_err = '1' else coproc_cordic_s10_x_mux;
-  t303 <= unsigned(resize(signed(coproc_cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
-  coproc_cordic_s10_y_add <= coproc_cordic_s09_y + unsigned(resize(signed(t303(23 downto 10)), 23));
-  coproc_cordic_s10_y_sub <= coproc_cordic_s09_y - unsigned(resize(signed(t303(23 downto 10)), 23));
+  t334 <= unsigned(resize(signed(coproc_cordic_s09_x), 24)) + unsigned'("000000000000001000000000");
+  coproc_cordic_s10_y_add <= coproc_cordic_s09_y + unsigned(resize(signed(t334(23 downto 10)), 23));
+  coproc_cordic_s10_y_sub <= coproc_cordic_s09_y - unsigned(resize(signed(t334(23 downto 10)), 23));
   coproc_cordic_s10_y_mux <= coproc_cordic_s10_y_add when coproc_cordic_s10_pos = '1' else coproc_cordic_s10_y_sub;
   coproc_cordic_s10_y_next <= coproc_cordic_s09_y when coproc_cordic_s09_err = '1' else coproc_cordic_s10_y_mux;
-  t304 <= unsigned(resize(signed(coproc_cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
-  coproc_cordic_s11_x_add <= coproc_cordic_s10_x + unsigned(resize(signed(t304(23 downto 11)), 23));
-  coproc_cordic_s11_x_sub <= coproc_cordic_s10_x - unsigned(resize(signed(t304(23 downto 11)), 23));
+  t335 <= unsigned(resize(signed(coproc_cordic_s10_y), 24)) + unsigned'("000000000000010000000000");
+  coproc_cordic_s11_x_add <= coproc_cordic_s10_x + unsigned(resize(signed(t335(23 downto 11)), 23));
+  coproc_cordic_s11_x_sub <= coproc_cordic_s10_x - unsigned(resize(signed(t335(23 downto 11)), 23));
   coproc_cordic_s11_x_mux <= coproc_cordic_s11_x_add when coproc_cordic_s11_x_xor = '1' else coproc_cordic_s11_x_sub;
   coproc_cordic_s11_x_next <= coproc_cordic_s10_x when coproc_cordic_s10_err = '1' else coproc_cordic_s11_x_mux;
-  t305 <= unsigned(resize(signed(coproc_cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
-  coproc_cordic_s11_y_add <= coproc_cordic_s10_y + unsigned(resize(signed(t305(23 downto 11)), 23));
-  coproc_cordic_s11_y_sub <= coproc_cordic_s10_y - unsigned(resize(signed(t305(23 downto 11)), 23));
+  t336 <= unsigned(resize(signed(coproc_cordic_s10_x), 24)) + unsigned'("000000000000010000000000");
+  coproc_cordic_s11_y_add <= coproc_cordic_s10_y + unsigned(resize(signed(t336(23 downto 11)), 23));
+  coproc_cordic_s11_y_sub <= coproc_cordic_s10_y - unsigned(resize(signed(t336(23 downto 11)), 23));
   coproc_cordic_s11_y_mux <= coproc_cordic_s11_y_add when coproc_cordic_s11_pos = '1' else coproc_cordic_s11_y_sub;
   coproc_cordic_s11_y_next <= coproc_cordic_s10_y when coproc_cordic_s10_err = '1' else coproc_cordic_s11_y_mux;
-  t306 <= unsigned(resize(signed(coproc_cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
-  coproc_cordic_s12_x_add <= coproc_cordic_s11_x + unsigned(resize(signed(t306(23 downto 12)), 23));
-  coproc_cordic_s12_x_sub <= coproc_cordic_s11_x - unsigned(resize(signed(t306(23 downto 12)), 23));
+  t337 <= unsigned(resize(signed(coproc_cordic_s11_y), 24)) + unsigned'("000000000000100000000000");
+  coproc_cordic_s12_x_add <= coproc_cordic_s11_x + unsigned(resize(signed(t337(23 downto 12)), 23));
+  coproc_cordic_s12_x_sub <= coproc_cordic_s11_x - unsigned(resize(signed(t337(23 downto 12)), 23));
   coproc_cordic_s12_x_mux <= coproc_cordic_s12_x_add when coproc_cordic_s12_x_xor = '1' else coproc_cordic_s12_x_sub;
   coproc_cordic_s12_x_next <= coproc_cordic_s11_x when coproc_cordic_s11_err = '1' else coproc_cordic_s12_x_mux;
-  t307 <= unsigned(resize(signed(coproc_cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
-  coproc_cordic_s12_y_add <= coproc_cordic_s11_y + unsigned(resize(signed(t307(23 downto 12)), 23));
-  coproc_cordic_s12_y_sub <= coproc_cordic_s11_y - unsigned(resize(signed(t307(23 downto 12)), 23));
+  t338 <= unsigned(resize(signed(coproc_cordic_s11_x), 24)) + unsigned'("000000000000100000000000");
+  coproc_cordic_s12_y_add <= coproc_cordic_s11_y + unsigned(resize(signed(t338(23 downto 12)), 23));
+  coproc_cordic_s12_y_sub <= coproc_cordic_s11_y - unsigned(resize(signed(t338(23 downto 12)), 23));
   coproc_cordic_s12_y_mux <= coproc_cordic_s12_y_add when coproc_cordic_s12_pos = '1' else coproc_cordic_s12_y_sub;
   coproc_cordic_s12_y_next <= coproc_cordic_s11_y when coproc_cordic_s11_err = '1' else coproc_cordic_s12_y_mux;
-  t308 <= unsigned(resize(signed(coproc_cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
-  coproc_cordic_s13_x_add <= coproc_cordic_s12_x + unsigned(resize(signed(t308(23 downto 13)), 23));
-  coproc_cordic_s13_x_sub <= coproc_cordic_s12_x - unsigned(resize(signed(t308(23 downto 13)), 23));
+  t339 <= unsigned(resize(signed(coproc_cordic_s12_y), 24)) + unsigned'("000000000001000000000000");
+  coproc_cordic_s13_x_add <= coproc_cordic_s12_x + unsigned(resize(signed(t339(23 downto 13)), 23));
+  coproc_cordic_s13_x_sub <= coproc_cordic_s12_x - unsigned(resize(signed(t339(23 downto 13)), 23));
   coproc_cordic_s13_x_mux <= coproc_cordic_s13_x_add when coproc_cordic_s13_x_xor = '1' else coproc_cordic_s13_x_sub;
   coproc_cordic_s13_x_next <= coproc_cordic_s12_x when coproc_cordic_s12_err = '1' else coproc_cordic_s13_x_mux;
-  t309 <= unsigned(resize(signed(coproc_cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
-  coproc_cordic_s13_y_add <= coproc_cordic_s12_y + unsigned(resize(signed(t309(23 downto 13)), 23));
-  coproc_cordic_s13_y_sub <= coproc_cordic_s12_y - unsigned(resize(signed(t309(23 downto 13)), 23));
+  t340 <= unsigned(resize(signed(coproc_cordic_s12_x), 24)) + unsigned'("000000000001000000000000");
+  coproc_cordic_s13_y_add <= coproc_cordic_s12_y + unsigned(resize(signed(t340(23 downto 13)), 23));
+  coproc_cordic_s13_y_sub <= coproc_cordic_s12_y - unsigned(resize(signed(t340(23 downto 13)), 23));
   coproc_cordic_s13_y_mux <= coproc_cordic_s13_y_add when coproc_cordic_s13_pos = '1' else coproc_cordic_s13_y_sub;
   coproc_cordic_s13_y_next <= coproc_cordic_s12_y when coproc_cordic_s12_err = '1' else coproc_cordic_s13_y_mux;
-  t310 <= unsigned(resize(signed(coproc_cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
-  t311 <= unsigned(resize(signed(coproc_cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
-  t312 <= unsigned(resize(signed(coproc_cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
-  t313 <= unsigned(resize(signed(coproc_cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
-  t314 <= unsigned(resize(signed(coproc_cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
-  t315 <= unsigned(resize(signed(coproc_cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
-  t316 <= unsigned(resize(signed(coproc_cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
-  t317 <= unsigned(resize(signed(coproc_cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
-  t318 <= unsigned(resize(signed(coproc_cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
-  t319 <= unsigned(resize(signed(coproc_cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
-  t320 <= unsigned(resize(signed(coproc_cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
-  t321 <= unsigned(resize(signed(coproc_cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
-  t322 <= unsigned(resize(signed(coproc_cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
-  t323 <= unsigned(resize(signed(coproc_cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
-  t324 <= unsigned(resize(signed(coproc_cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
-  t325 <= unsigned(resize(signed(coproc_cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
-  t326 <= unsigned(resize(signed(coproc_cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
-  t327 <= unsigned(resize(signed(coproc_cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
-  t328 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  t329 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t330 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  t334 <= coproc_cordic_msr_ori and coproc_cordic_msr_mode;
-  t336 <= '1' when signed(coproc_cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
+  t341 <= unsigned(resize(signed(coproc_cordic_s13_y), 24)) + unsigned'("000000000001000000000000");
+  t342 <= unsigned(resize(signed(coproc_cordic_s13_y), 24)) + unsigned'("000000000010000000000000");
+  t343 <= unsigned(resize(signed(coproc_cordic_s13_x), 24)) + unsigned'("000000000001000000000000");
+  t344 <= unsigned(resize(signed(coproc_cordic_s13_x), 24)) + unsigned'("000000000010000000000000");
+  t345 <= unsigned(resize(signed(coproc_cordic_s14_y), 24)) + unsigned'("000000000010000000000000");
+  t346 <= unsigned(resize(signed(coproc_cordic_s14_y), 24)) + unsigned'("000000000100000000000000");
+  t347 <= unsigned(resize(signed(coproc_cordic_s14_x), 24)) + unsigned'("000000000010000000000000");
+  t348 <= unsigned(resize(signed(coproc_cordic_s14_x), 24)) + unsigned'("000000000100000000000000");
+  t349 <= unsigned(resize(signed(coproc_cordic_s15_y), 24)) + unsigned'("000000000100000000000000");
+  t350 <= unsigned(resize(signed(coproc_cordic_s15_y), 24)) + unsigned'("000000001000000000000000");
+  t351 <= unsigned(resize(signed(coproc_cordic_s15_x), 24)) + unsigned'("000000000100000000000000");
+  t352 <= unsigned(resize(signed(coproc_cordic_s15_x), 24)) + unsigned'("000000001000000000000000");
+  t353 <= unsigned(resize(signed(coproc_cordic_s16_y), 24)) + unsigned'("000000001000000000000000");
+  t354 <= unsigned(resize(signed(coproc_cordic_s16_y), 24)) + unsigned'("000000010000000000000000");
+  t355 <= unsigned(resize(signed(coproc_cordic_s16_x), 24)) + unsigned'("000000001000000000000000");
+  t356 <= unsigned(resize(signed(coproc_cordic_s16_x), 24)) + unsigned'("000000010000000000000000");
+  t357 <= unsigned(resize(signed(coproc_cordic_s17_y), 24)) + unsigned'("000000010000000000000000");
+  t358 <= unsigned(resize(signed(coproc_cordic_s17_x), 24)) + unsigned'("000000010000000000000000");
+  t359 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  t360 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t361 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  t362 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t363 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  t364 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000010000");
+  t367 <= unsigned(resize(signed(coproc_cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t371 <= coproc_cordic_msr_ori and coproc_cordic_msr_mode;
+  t373 <= '1' when signed(coproc_cordic_in_y) >= signed(unsigned'("0000000000000000")) else '0';
   coproc_cordic_pre_y_mux <= unsigned'(coproc_cordic_pre_y_neg_2(16) & coproc_cordic_pre_y_neg_2(16) &
         coproc_cordic_pre_y_neg_2(16) & coproc_cordic_pre_y_neg_2(16) &
         coproc_cordic_pre_y_neg_2(16) & coproc_cordic_pre_y_neg_2(16) &
-        coproc_cordic_pre_y_neg_2) when t336 = '1' else unsigned'(coproc_cordic_in_x(15) &
+        coproc_cordic_pre_y_neg_2) when t373 = '1' else unsigned'(coproc_cordic_in_x(15) &
         coproc_cordic_in_x(15) & coproc_cordic_in_x(15) & coproc_cordic_in_x(15) &
         coproc_cordic_in_x(15) & coproc_cordic_in_x(15) & coproc_cordic_in_x(15) &
         coproc_cordic_in_x);
-  t337 <= '1' when signed(t267(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t338 <= '1' when signed(t268(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t339 <= '1' when signed(t269(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  t342 <= '1' when signed(t272(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t343 <= '1' when signed(unsigned'(coproc_cordic_in_z &
+  t374 <= '1' when signed(unsigned'(coproc_cordic_in_z &
         "00000")) > signed(unsigned'("000110010010000111111")) else '0';
-  t344 <= '1' when signed(t328(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t345 <= '1' when signed(t329(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t346 <= '1' when signed(t330(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t347 <= '1' when signed(t267(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  coproc_cordic_norm_opy_mux <= unsigned'("100000000000000000") when t347 = '1' else t267(20 downto 3);
-  coproc_cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t337 = '1' else coproc_cordic_norm_opy_mux;
-  coproc_cordic_norm_opy_mux_3 <= unsigned'("000000000000000000") when coproc_cordic_s18_ori = '1' else coproc_cordic_norm_opy_mux_2;
-  coproc_cordic_norm_ovy_or <= t337 or t347;
-  t348 <= '1' when signed(t268(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  coproc_cordic_norm_opx_mux <= unsigned'("100000000000000000") when t348 = '1' else t268(22 downto 5);
-  coproc_cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t338 = '1' else coproc_cordic_norm_opx_mux;
-  coproc_cordic_norm_ovx_or <= t338 or t348;
-  t349 <= '1' when signed(t269(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  coproc_cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t349 = '1' else t269(22 downto 5);
-  coproc_cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t339 = '1' else coproc_cordic_norm_opy_mux_4;
-  coproc_cordic_norm_opy_mux_6 <= unsigned'("000000000000000000") when coproc_cordic_s18_ori = '1' else coproc_cordic_norm_opy_mux_5;
-  coproc_cordic_norm_ovy_or_2 <= t339 or t349;
-  t352 <= '1' when signed(t272(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or_4 <= t342 or t352;
-  coproc_cordic_norm_sat_and_2 <= coproc_cordic_norm_sat_or_4 and coproc_cordic_mul_ori;
-  coproc_cordic_norm_zo_mux <= unsigned'("1000000000000000") when t352 = '1' else t272(20 downto 5);
-  coproc_cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t342 = '1' else coproc_cordic_norm_zo_mux;
-  coproc_cordic_norm_zo <= coproc_cordic_norm_zo_mux_2 when coproc_cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t353 <= '1' when signed(unsigned'(coproc_cordic_in_z &
+  t375 <= '1' when signed(t359(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t376 <= '1' when signed(t360(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t377 <= '1' when signed(t361(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t378 <= '1' when signed(t362(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t379 <= '1' when signed(t363(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t380 <= '1' when signed(t364(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  t383 <= '1' when signed(t367(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t384 <= '1' when signed(unsigned'(coproc_cordic_in_z &
         "00000")) < signed(unsigned'("111001101101111000001")) else '0';
   coproc_cordic_pre_x_mux_3 <= unsigned'(coproc_cordic_in_y(15) & coproc_cordic_in_y(15) &
-        coproc_cordic_in_y & "00000") when t353 = '1' else unsigned'(coproc_cordic_in_x(15) &
+        coproc_cordic_in_y & "00000") when t384 = '1' else unsigned'(coproc_cordic_in_x(15) &
         coproc_cordic_in_x(15) & coproc_cordic_in_x & "00000");
-  coproc_cordic_pre_x_mux_4 <= coproc_cordic_pre_x_neg when t343 = '1' else coproc_cordic_pre_x_mux_3;
-  coproc_cordic_pre_y_mux_3 <= coproc_cordic_pre_y_neg when t353 = '1' else unsigned'(coproc_cordic_in_y(15) &
+  coproc_cordic_pre_x_mux_4 <= coproc_cordic_pre_x_neg when t374 = '1' else coproc_cordic_pre_x_mux_3;
+  coproc_cordic_pre_y_mux_3 <= coproc_cordic_pre_y_neg when t384 = '1' else unsigned'(coproc_cordic_in_y(15) &
         coproc_cordic_in_y(15) & coproc_cordic_in_y & "00000");
   coproc_cordic_pre_y_mux_4 <= unsigned'(coproc_cordic_in_x(15) & coproc_cordic_in_x(15) &
-        coproc_cordic_in_x & "00000") when t343 = '1' else coproc_cordic_pre_y_mux_3;
-  coproc_cordic_pre_z_mux_3 <= unsigned'(t273(21) &
-        t273) when t353 = '1' else unsigned'(coproc_cordic_in_z(15) & coproc_cordic_in_z(15) &
+        coproc_cordic_in_x & "00000") when t374 = '1' else coproc_cordic_pre_y_mux_3;
+  coproc_cordic_pre_z_mux_3 <= unsigned'(t304(21) &
+        t304) when t384 = '1' else unsigned'(coproc_cordic_in_z(15) & coproc_cordic_in_z(15) &
         coproc_cordic_in_z & "00000");
-  t354 <= '1' when signed(coproc_cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
-  coproc_cordic_pre_y_mux_2 <= coproc_cordic_pre_y_mux when t354 = '1' else unsigned'(coproc_cordic_in_y(15) &
+  t385 <= '1' when signed(coproc_cordic_in_x) < signed(unsigned'("0000000000000000")) else '0';
+  coproc_cordic_pre_y_mux_2 <= coproc_cordic_pre_y_mux when t385 = '1' else unsigned'(coproc_cordic_in_y(15) &
         coproc_cordic_in_y(15) & coproc_cordic_in_y(15) & coproc_cordic_in_y(15) &
         coproc_cordic_in_y(15) & coproc_cordic_in_y(15) & coproc_cordic_in_y(15) &
         coproc_cordic_in_y);
-  t355 <= '1' when signed(t328(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  coproc_cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t355 = '1' else t328(21 downto 4);
-  coproc_cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t344 = '1' else coproc_cordic_norm_opx_mux_3;
-  coproc_cordic_norm_ovx_or_2 <= t344 or t355;
-  t356 <= '1' when signed(t329(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  coproc_cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t356 = '1' else t329(21 downto 4);
-  coproc_cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t345 = '1' else coproc_cordic_norm_opy_mux_7;
+  t386 <= '1' when signed(t359(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  coproc_cordic_norm_opx_mux <= unsigned'("100000000000000000") when t386 = '1' else t359(21 downto 4);
+  coproc_cordic_norm_opx_mux_2 <= unsigned'("011111111111111111") when t375 = '1' else coproc_cordic_norm_opx_mux;
+  coproc_cordic_norm_ovx_or <= t375 or t386;
+  t387 <= '1' when signed(t360(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  coproc_cordic_norm_opy_mux <= unsigned'("100000000000000000") when t387 = '1' else t360(21 downto 4);
+  coproc_cordic_norm_opy_mux_2 <= unsigned'("011111111111111111") when t376 = '1' else coproc_cordic_norm_opy_mux;
+  coproc_cordic_norm_opy_mux_3 <= unsigned'("000000000000000000") when coproc_cordic_s18_ori = '1' else coproc_cordic_norm_opy_mux_2;
+  coproc_cordic_norm_ovy_or <= t376 or t387;
+  t388 <= '1' when signed(t361(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  coproc_cordic_norm_opx_mux_3 <= unsigned'("100000000000000000") when t388 = '1' else t361(20 downto 3);
+  coproc_cordic_norm_opx_mux_4 <= unsigned'("011111111111111111") when t377 = '1' else coproc_cordic_norm_opx_mux_3;
+  coproc_cordic_norm_ovx_or_2 <= t377 or t388;
+  t389 <= '1' when signed(t362(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  coproc_cordic_norm_opy_mux_4 <= unsigned'("100000000000000000") when t389 = '1' else t362(20 downto 3);
+  coproc_cordic_norm_opy_mux_5 <= unsigned'("011111111111111111") when t378 = '1' else coproc_cordic_norm_opy_mux_4;
+  coproc_cordic_norm_opy_mux_6 <= unsigned'("000000000000000000") when coproc_cordic_s18_ori = '1' else coproc_cordic_norm_opy_mux_5;
+  coproc_cordic_norm_ovy_or_2 <= t378 or t389;
+  t390 <= '1' when signed(t363(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  coproc_cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t390 = '1' else t363(22 downto 5);
+  coproc_cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t379 = '1' else coproc_cordic_norm_opx_mux_5;
+  coproc_cordic_norm_ovx_or_3 <= t379 or t390;
+  t391 <= '1' when signed(t364(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  coproc_cordic_norm_opy_mux_7 <= unsigned'("100000000000000000") when t391 = '1' else t364(22 downto 5);
+  coproc_cordic_norm_opy_mux_8 <= unsigned'("011111111111111111") when t380 = '1' else coproc_cordic_norm_opy_mux_7;
   coproc_cordic_norm_opy_mux_9 <= unsigned'("000000000000000000") when coproc_cordic_s18_ori = '1' else coproc_cordic_norm_opy_mux_8;
-  coproc_cordic_norm_ovy_or_3 <= t345 or t356;
-  t357 <= '1' when signed(t330(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  coproc_cordic_norm_opx_mux_5 <= unsigned'("100000000000000000") when t357 = '1' else t330(20 downto 3);
-  coproc_cordic_norm_opx_mux_6 <= unsigned'("011111111111111111") when t346 = '1' else coproc_cordic_norm_opx_mux_5;
-  coproc_cordic_norm_ovx_or_3 <= t346 or t357;
-  t358 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_cordic_in_y), 17));
-  coproc_cordic_pre_abs_y <= t358(15 downto 0) when coproc_cordic_pre_abs_y_lt = '1' else coproc_cordic_in_y;
+  coproc_cordic_norm_ovy_or_3 <= t380 or t391;
+  t394 <= '1' when signed(t367(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or_4 <= t383 or t394;
+  coproc_cordic_norm_sat_and_2 <= coproc_cordic_norm_sat_or_4 and coproc_cordic_mul_ori;
+  coproc_cordic_norm_zo_mux <= unsigned'("1000000000000000") when t394 = '1' else t367(20 downto 5);
+  coproc_cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t383 = '1' else coproc_cordic_norm_zo_mux;
+  coproc_cordic_norm_zo <= coproc_cordic_norm_zo_mux_2 when coproc_cordic_mul_ori = '1' else unsigned'("0000000000000000");
+  t395 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_cordic_in_y), 17));
+  coproc_cordic_pre_abs_y <= t395(15 downto 0) when coproc_cordic_pre_abs_y_lt = '1' else coproc_cordic_in_y;
   coproc_cordic_pre_dom_err_ge <= '1' when signed(unsigned'("0" &
         coproc_cordic_pre_abs_y)) >= signed(unsigned(resize(signed(coproc_cordic_in_x), 17))) else '0';
   coproc_cordic_pre_dom_err_or_3 <= coproc_cordic_pre_dom_err_le or coproc_cordic_pre_dom_err_ge;
   coproc_cordic_pre_x_mux <= unsigned'(coproc_cordic_in_y(15) & coproc_cordic_in_y(15) &
         coproc_cordic_in_y(15) & coproc_cordic_in_y(15) & coproc_cordic_in_y(15) &
         coproc_cordic_in_y(15) & coproc_cordic_in_y(15) &
-        coproc_cordic_in_y) when t336 = '1' else unsigned'(t358(16) & t358(16) & t358(16) & t358(16) &
-        t358(16) & t358(16) & t358);
-  coproc_cordic_pre_x_mux_2 <= coproc_cordic_pre_x_mux when t354 = '1' else unsigned'(coproc_cordic_in_x(15) &
+        coproc_cordic_in_y) when t373 = '1' else unsigned'(t395(16) & t395(16) & t395(16) & t395(16) &
+        t395(16) & t395(16) & t395);
+  coproc_cordic_pre_x_mux_2 <= coproc_cordic_pre_x_mux when t385 = '1' else unsigned'(coproc_cordic_in_x(15) &
         coproc_cordic_in_x(15) & coproc_cordic_in_x(15) & coproc_cordic_in_x(15) &
         coproc_cordic_in_x(15) & coproc_cordic_in_x(15) & coproc_cordic_in_x(15) &
         coproc_cordic_in_x);
-  t359 <= not coproc_cordic_s18_ori;
-  coproc_cordic_norm_ovy_and <= coproc_cordic_norm_ovy_or and t359;
-  coproc_cordic_norm_ovy_and_2 <= coproc_cordic_norm_ovy_or_2 and t359;
-  coproc_cordic_norm_ovy_and_3 <= coproc_cordic_norm_ovy_or_3 and t359;
-  t360 <= not coproc_cordic_s17_err;
-  t331 <= coproc_cordic_s17_mode and t360;
-  coproc_cordic_s18_z_next <= coproc_cordic_s18_z_mux when t331 = '1' else coproc_cordic_s17_z;
-  t361 <= not coproc_cordic_msr_mode;
-  t332 <= coproc_cordic_msr_ori and t361;
-  t362 <= not coproc_cordic_msr_err;
-  t333 <= t332 and t362;
-  coproc_cordic_scl_er_mux <= coproc_cordic_msr_kc when t333 = '1' else unsigned'("0000");
-  coproc_cordic_scl_x_mux <= coproc_cordic_scl_x_shl when t333 = '1' else coproc_cordic_msr_x;
-  coproc_cordic_scl_y_mux <= coproc_cordic_scl_y_shl when t333 = '1' else coproc_cordic_msr_y;
-  t335 <= t334 and t362;
-  coproc_cordic_scl_er <= coproc_cordic_scl_er_add when t335 = '1' else unsigned'("0" &
+  t396 <= not coproc_cordic_s17_err;
+  t368 <= coproc_cordic_s17_mode and t396;
+  coproc_cordic_s18_z_next <= coproc_cordic_s18_z_mux when t368 = '1' else coproc_cordic_s17_z;
+  t397 <= not coproc_cordic_msr_mode;
+  t369 <= coproc_cordic_msr_ori and t397;
+  t398 <= not coproc_cordic_msr_err;
+  t370 <= t369 and t398;
+  coproc_cordic_scl_er_mux <= coproc_cordic_msr_kc when t370 = '1' else unsigned'("0000");
+  coproc_cordic_scl_x_mux <= coproc_cordic_scl_x_shl when t370 = '1' else coproc_cordic_msr_x;
+  coproc_cordic_scl_y_mux <= coproc_cordic_scl_y_shl when t370 = '1' else coproc_cordic_msr_y;
+  t372 <= t371 and t398;
+  coproc_cordic_scl_er <= coproc_cordic_scl_er_add when t372 = '1' else unsigned'("0" &
         coproc_cordic_scl_er_mux);
-  coproc_cordic_scl_x_next <= coproc_cordic_scl_x_shl_2 when t335 = '1' else coproc_cordic_scl_x_mux;
-  coproc_cordic_scl_y_next <= coproc_cordic_scl_y_shl_2 when t335 = '1' else coproc_cordic_scl_y_mux;
-  t364 <= '1' when unsigned'(coproc_cordic_s18_mode &
+  coproc_cordic_scl_x_next <= coproc_cordic_scl_x_shl_2 when t372 = '1' else coproc_cordic_scl_x_mux;
+  coproc_cordic_scl_y_next <= coproc_cordic_scl_y_shl_2 when t372 = '1' else coproc_cordic_scl_y_mux;
+  t399 <= not coproc_cordic_s18_ori;
+  coproc_cordic_norm_ovy_and <= coproc_cordic_norm_ovy_or and t399;
+  coproc_cordic_norm_ovy_and_2 <= coproc_cordic_norm_ovy_or_2 and t399;
+  coproc_cordic_norm_ovy_and_3 <= coproc_cordic_norm_ovy_or_3 and t399;
+  t401 <= '1' when unsigned'(coproc_cordic_s18_mode &
         coproc_cordic_s18_ori) = unsigned'("11") else '0';
-  t365 <= '1' when unsigned'(coproc_cordic_s18_mode &
+  t402 <= '1' when unsigned'(coproc_cordic_s18_mode &
         coproc_cordic_s18_ori) = unsigned'("10") else '0';
-  t3 <= '1' when unsigned'(t365 & t364) /= 0 else '0';
-  t363 <= unsigned'("0100011111") when t3 = '1' else unsigned'("1011101010");
-  t366 <= '1' when unsigned'(coproc_cordic_s18_mode &
+  t3 <= '1' when unsigned'(t402 & t401) /= 0 else '0';
+  t400 <= unsigned'("0100011111") when t3 = '1' else unsigned'("1011101010");
+  t403 <= '1' when unsigned'(coproc_cordic_s18_mode &
         coproc_cordic_s18_ori) = unsigned'("01") else '0';
-  t1 <= '1' when unsigned'(t366 & t364) /= 0 else '0';
-  coproc_cordic_norm_opx <= coproc_cordic_norm_opx_mux_6 when t365 = '1' else
-      coproc_cordic_norm_opx_mux_2 when t1 = '1' else
-      coproc_cordic_norm_opx_mux_4;
+  t1 <= '1' when unsigned'(t403 & t401) /= 0 else '0';
+  coproc_cordic_norm_opx <= coproc_cordic_norm_opx_mux_4 when t402 = '1' else
+      coproc_cordic_norm_opx_mux_6 when t1 = '1' else
+      coproc_cordic_norm_opx_mux_2;
   coproc_cordic_mul_x_next <= unsigned(signed(coproc_cordic_norm_opx) * signed(unsigned'("01001101" &
-        t363)));
-  coproc_cordic_norm_opy <= coproc_cordic_norm_opy_mux_3 when t365 = '1' else
-      coproc_cordic_norm_opy_mux_6 when t1 = '1' else
-      coproc_cordic_norm_opy_mux_9;
+        t400)));
+  coproc_cordic_norm_opy <= coproc_cordic_norm_opy_mux_6 when t402 = '1' else
+      coproc_cordic_norm_opy_mux_9 when t1 = '1' else
+      coproc_cordic_norm_opy_mux_3;
   coproc_cordic_mul_y_next <= unsigned(signed(coproc_cordic_norm_opy) * signed(unsigned'("01001101" &
-        t363)));
-  coproc_cordic_norm_ovx <= coproc_cordic_norm_ovx_or_3 when t365 = '1' else
-      coproc_cordic_norm_ovx_or when t1 = '1' else
-      coproc_cordic_norm_ovx_or_2;
+        t400)));
+  coproc_cordic_norm_ovx <= coproc_cordic_norm_ovx_or_2 when t402 = '1' else
+      coproc_cordic_norm_ovx_or_3 when t1 = '1' else
+      coproc_cordic_norm_ovx_or;
   coproc_cordic_mul_err_or <= coproc_cordic_s18_err or coproc_cordic_norm_ovx;
-  coproc_cordic_norm_ovy <= coproc_cordic_norm_ovy_and when t365 = '1' else
-      coproc_cordic_norm_ovy_and_2 when t1 = '1' else
-      coproc_cordic_norm_ovy_and_3;
+  coproc_cordic_norm_ovy <= coproc_cordic_norm_ovy_and_2 when t402 = '1' else
+      coproc_cordic_norm_ovy_and_3 when t1 = '1' else
+      coproc_cordic_norm_ovy_and;
   coproc_cordic_mul_err_next <= coproc_cordic_mul_err_or or coproc_cordic_norm_ovy;
   coproc_cordic_norm_t1 <= coproc_cordic_norm_t1_add_2 when t1 = '1' else coproc_cordic_norm_t1_add;
-  t368 <= '1' when coproc_cordic_msr_j = unsigned'("1001") else '0';
-  t369 <= '1' when coproc_cordic_msr_j = unsigned'("1000") else '0';
-  t370 <= '1' when coproc_cordic_msr_j = unsigned'("0111") else '0';
-  t371 <= '1' when coproc_cordic_msr_j = unsigned'("0110") else '0';
-  t372 <= '1' when coproc_cordic_msr_j = unsigned'("0101") else '0';
-  t373 <= '1' when coproc_cordic_msr_j = unsigned'("0100") else '0';
-  t374 <= '1' when coproc_cordic_msr_j = unsigned'("0011") else '0';
-  t375 <= '1' when coproc_cordic_msr_j = unsigned'("0010") else '0';
-  t376 <= '1' when coproc_cordic_msr_j = unsigned'("0001") else '0';
-  t367 <= unsigned'("11000111101000000110") when t368 = '1' else
-      unsigned'("10110001011100100001") when t369 = '1' else
-      unsigned'("10011011010000111101") when t370 = '1' else
-      unsigned'("10000101000101011001") when t371 = '1' else
-      unsigned'("01101110111001110101") when t372 = '1' else
-      unsigned'("01011000101110010001") when t373 = '1' else
-      unsigned'("01000010100010101101") when t374 = '1' else
-      unsigned'("00101100010111001000") when t375 = '1' else
-      unsigned'("00010110001011100100") when t376 = '1' else
+  t405 <= '1' when coproc_cordic_msr_j = unsigned'("1001") else '0';
+  t406 <= '1' when coproc_cordic_msr_j = unsigned'("1000") else '0';
+  t407 <= '1' when coproc_cordic_msr_j = unsigned'("0111") else '0';
+  t408 <= '1' when coproc_cordic_msr_j = unsigned'("0110") else '0';
+  t409 <= '1' when coproc_cordic_msr_j = unsigned'("0101") else '0';
+  t410 <= '1' when coproc_cordic_msr_j = unsigned'("0100") else '0';
+  t411 <= '1' when coproc_cordic_msr_j = unsigned'("0011") else '0';
+  t412 <= '1' when coproc_cordic_msr_j = unsigned'("0010") else '0';
+  t413 <= '1' when coproc_cordic_msr_j = unsigned'("0001") else '0';
+  t404 <= unsigned'("11000111101000000110") when t405 = '1' else
+      unsigned'("10110001011100100001") when t406 = '1' else
+      unsigned'("10011011010000111101") when t407 = '1' else
+      unsigned'("10000101000101011001") when t408 = '1' else
+      unsigned'("01101110111001110101") when t409 = '1' else
+      unsigned'("01011000101110010001") when t410 = '1' else
+      unsigned'("01000010100010101101") when t411 = '1' else
+      unsigned'("00101100010111001000") when t412 = '1' else
+      unsigned'("00010110001011100100") when t413 = '1' else
       unsigned'("00000000000000000000");
   coproc_cordic_scl_z_add <= coproc_cordic_msr_z + unsigned(resize(signed(unsigned'("0" &
-        t367)), 23));
+        t404)), 23));
   coproc_cordic_scl_z_sub <= coproc_cordic_msr_z - unsigned(resize(signed(unsigned'("0" &
-        t367)), 23));
+        t404)), 23));
   coproc_cordic_scl_z_mux <= coproc_cordic_scl_z_sub when coproc_cordic_msr_neg = '1' else coproc_cordic_scl_z_add;
-  coproc_cordic_scl_z_next <= coproc_cordic_scl_z_mux when t335 = '1' else coproc_cordic_msr_z;
-  t377 <= '1' when unsigned'(coproc_cordic_in_mode &
+  coproc_cordic_scl_z_next <= coproc_cordic_scl_z_mux when t372 = '1' else coproc_cordic_msr_z;
+  t414 <= '1' when unsigned'(coproc_cordic_in_mode &
         coproc_cordic_in_ori) = unsigned'("11") else '0';
-  t378 <= '1' when unsigned'(coproc_cordic_in_mode &
+  t415 <= '1' when unsigned'(coproc_cordic_in_mode &
         coproc_cordic_in_ori) = unsigned'("10") else '0';
-  coproc_cordic_pre_z_reduce_or <= '1' when unsigned'(t378 & t377) /= 0 else '0';
-  t379 <= '1' when unsigned'(coproc_cordic_in_mode &
+  coproc_cordic_pre_z_reduce_or <= '1' when unsigned'(t415 & t414) /= 0 else '0';
+  t416 <= '1' when unsigned'(coproc_cordic_in_mode &
         coproc_cordic_in_ori) = unsigned'("01") else '0';
-  coproc_cordic_pre_dom_err <= coproc_cordic_pre_dom_err_or_3 when t377 = '1' else
-      coproc_cordic_pre_dom_err_or_2 when t378 = '1' else
-      coproc_cordic_pre_dom_err_and when t379 = '1' else
+  coproc_cordic_pre_dom_err <= coproc_cordic_pre_dom_err_or_3 when t414 = '1' else
+      coproc_cordic_pre_dom_err_or_2 when t415 = '1' else
+      coproc_cordic_pre_dom_err_and when t416 = '1' else
       coproc_cordic_pre_dom_err_or;
   coproc_cordic_pre_x_next <= unsigned'(coproc_cordic_pre_x_add(16) & coproc_cordic_pre_x_add(16) &
         coproc_cordic_pre_x_add(16) & coproc_cordic_pre_x_add(16) & coproc_cordic_pre_x_add(16) &
-        coproc_cordic_pre_x_add(16) & coproc_cordic_pre_x_add) when t377 = '1' else
+        coproc_cordic_pre_x_add(16) & coproc_cordic_pre_x_add) when t414 = '1' else
       unsigned'(coproc_cordic_in_x(15) & coproc_cordic_in_x(15) & coproc_cordic_in_x &
-        "00000") when t378 = '1' else
-      coproc_cordic_pre_x_mux_2 when t379 = '1' else
+        "00000") when t415 = '1' else
+      coproc_cordic_pre_x_mux_2 when t416 = '1' else
       coproc_cordic_pre_x_mux_4;
   coproc_cordic_pre_y_next <= unsigned'(coproc_cordic_pre_y_sub(16) & coproc_cordic_pre_y_sub(16) &
         coproc_cordic_pre_y_sub(16) & coproc_cordic_pre_y_sub(16) & coproc_cordic_pre_y_sub(16) &
-        coproc_cordic_pre_y_sub(16) & coproc_cordic_pre_y_sub) when t377 = '1' else
+        coproc_cordic_pre_y_sub(16) & coproc_cordic_pre_y_sub) when t414 = '1' else
       unsigned'(coproc_cordic_in_y(15) & coproc_cordic_in_y(15) & coproc_cordic_in_y &
-        "00000") when t378 = '1' else
-      coproc_cordic_pre_y_mux_2 when t379 = '1' else
+        "00000") when t415 = '1' else
+      coproc_cordic_pre_y_mux_2 when t416 = '1' else
       coproc_cordic_pre_y_mux_4;
-  t380 <= unsigned(shift_right(signed(coproc_cordic_mul_x), to_integer(coproc_cordic_mul_t)));
-  t270 <= unsigned(resize(signed(t380), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t340 <= '1' when signed(t270(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t350 <= '1' when signed(t270(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or <= t340 or t350;
-  coproc_cordic_norm_xo_mux <= unsigned'("1000000000000000") when t350 = '1' else t270(16 downto 1);
-  coproc_cordic_norm_xo <= unsigned'("0111111111111111") when t340 = '1' else coproc_cordic_norm_xo_mux;
-  t381 <= unsigned(shift_right(signed(coproc_cordic_mul_y), to_integer(coproc_cordic_mul_t)));
-  t271 <= unsigned(resize(signed(t381), 37)) + unsigned'("0000000000000000000000000000000000001");
-  t341 <= '1' when signed(t271(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
-  t351 <= '1' when signed(t271(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or_2 <= t341 or t351;
+  t417 <= unsigned(shift_right(signed(coproc_cordic_mul_x), to_integer(coproc_cordic_mul_t)));
+  t365 <= unsigned(resize(signed(t417), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t381 <= '1' when signed(t365(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t392 <= '1' when signed(t365(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or <= t381 or t392;
+  coproc_cordic_norm_xo_mux <= unsigned'("1000000000000000") when t392 = '1' else t365(16 downto 1);
+  coproc_cordic_norm_xo <= unsigned'("0111111111111111") when t381 = '1' else coproc_cordic_norm_xo_mux;
+  t418 <= unsigned(shift_right(signed(coproc_cordic_mul_y), to_integer(coproc_cordic_mul_t)));
+  t366 <= unsigned(resize(signed(t418), 37)) + unsigned'("0000000000000000000000000000000000001");
+  t382 <= '1' when signed(t366(36 downto 1)) > signed(unsigned'("000000000000000000000111111111111111")) else '0';
+  t393 <= '1' when signed(t366(36 downto 1)) < signed(unsigned'("111111111111111111111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or_2 <= t382 or t393;
   coproc_cordic_norm_sat_and <= coproc_cordic_norm_sat_or_2 and coproc_cordic_norm_sat_not;
   coproc_cordic_norm_sat_or_3 <= coproc_cordic_norm_sat_or or coproc_cordic_norm_sat_and;
   coproc_cordic_norm_sat <= coproc_cordic_norm_sat_or_3 or coproc_cordic_norm_sat_and_2;
   coproc_cordic_err_or <= coproc_cordic_mul_err or coproc_cordic_norm_sat;
   coproc_cordic_err_next <= coproc_cordic_mul_vld and coproc_cordic_err_or;
-  coproc_cordic_norm_yo_mux <= unsigned'("1000000000000000") when t351 = '1' else t271(16 downto 1);
-  coproc_cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t341 = '1' else coproc_cordic_norm_yo_mux;
+  coproc_cordic_norm_yo_mux <= unsigned'("1000000000000000") when t393 = '1' else t366(16 downto 1);
+  coproc_cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t382 = '1' else coproc_cordic_norm_yo_mux;
   coproc_cordic_norm_yo <= unsigned'("0000000000000000") when coproc_cordic_mul_ori = '1' else coproc_cordic_norm_yo_mux_2;
-  t382 <= unsigned(resize(signed(unsigned'(coproc_cordic_in_z &
+  t419 <= unsigned(resize(signed(unsigned'(coproc_cordic_in_z &
         "00000")), 22)) - unsigned'("0000110010010000111111");
-  coproc_cordic_pre_z_mux <= unsigned'(t273(21) & t273) when t336 = '1' else unsigned'(t382(21) &
-        t382);
-  coproc_cordic_pre_z_mux_2 <= coproc_cordic_pre_z_mux when t354 = '1' else unsigned'(coproc_cordic_in_z(15) &
+  coproc_cordic_pre_z_mux <= unsigned'(t304(21) & t304) when t373 = '1' else unsigned'(t419(21) &
+        t419);
+  coproc_cordic_pre_z_mux_2 <= coproc_cordic_pre_z_mux when t385 = '1' else unsigned'(coproc_cordic_in_z(15) &
         coproc_cordic_in_z(15) & coproc_cordic_in_z & "00000");
-  coproc_cordic_pre_z_mux_4 <= unsigned'(t382(21) &
-        t382) when t343 = '1' else coproc_cordic_pre_z_mux_3;
-  coproc_cordic_pre_z_next <= coproc_cordic_pre_z_mux_2 when t379 = '1' else
+  coproc_cordic_pre_z_mux_4 <= unsigned'(t419(21) &
+        t419) when t374 = '1' else coproc_cordic_pre_z_mux_3;
+  coproc_cordic_pre_z_next <= coproc_cordic_pre_z_mux_2 when t416 = '1' else
       unsigned'(coproc_cordic_in_z(15) & coproc_cordic_in_z(15) & coproc_cordic_in_z &
         "00000") when coproc_cordic_pre_z_reduce_or = '1' else
       coproc_cordic_pre_z_mux_4;
-  t383 <= unsigned'("0001100100111111") when coproc_cordic_scl_mode = '1' else unsigned'("1001001000100000");
+  t420 <= unsigned'("0001100100111111") when coproc_cordic_scl_mode = '1' else unsigned'("1001001000100000");
   coproc_cordic_s00_z_add <= coproc_cordic_scl_z + unsigned(resize(signed(unsigned'("01" &
-        t383)), 23));
+        t420)), 23));
   coproc_cordic_s00_z_sub <= coproc_cordic_scl_z - unsigned(resize(signed(unsigned'("01" &
-        t383)), 23));
+        t420)), 23));
   coproc_cordic_s00_z_mux <= coproc_cordic_s00_z_sub when coproc_cordic_s00_pos = '1' else coproc_cordic_s00_z_add;
   coproc_cordic_s00_z_next <= coproc_cordic_scl_z when coproc_cordic_scl_err = '1' else coproc_cordic_s00_z_mux;
-  t384 <= unsigned'("000001011000101") when coproc_cordic_s00_mode = '1' else unsigned'("110110101100011");
+  t421 <= unsigned'("000001011000101") when coproc_cordic_s00_mode = '1' else unsigned'("110110101100011");
   coproc_cordic_s01_z_add <= coproc_cordic_s00_z + unsigned(resize(signed(unsigned'("01" &
-        t384)), 23));
+        t421)), 23));
   coproc_cordic_s01_z_sub <= coproc_cordic_s00_z - unsigned(resize(signed(unsigned'("01" &
-        t384)), 23));
+        t421)), 23));
   coproc_cordic_s01_z_mux <= coproc_cordic_s01_z_sub when coproc_cordic_s01_pos = '1' else coproc_cordic_s01_z_add;
   coproc_cordic_s01_z_next <= coproc_cordic_s00_z when coproc_cordic_s00_err = '1' else coproc_cordic_s01_z_mux;
-  t385 <= unsigned'("00000001010110") when coproc_cordic_s01_mode = '1' else unsigned'("11110101101110");
+  t422 <= unsigned'("00000001010110") when coproc_cordic_s01_mode = '1' else unsigned'("11110101101110");
   coproc_cordic_s02_z_add <= coproc_cordic_s01_z + unsigned(resize(signed(unsigned'("01" &
-        t385)), 23));
+        t422)), 23));
   coproc_cordic_s02_z_sub <= coproc_cordic_s01_z - unsigned(resize(signed(unsigned'("01" &
-        t385)), 23));
+        t422)), 23));
   coproc_cordic_s02_z_mux <= coproc_cordic_s02_z_sub when coproc_cordic_s02_pos = '1' else coproc_cordic_s02_z_add;
   coproc_cordic_s02_z_next <= coproc_cordic_s01_z when coproc_cordic_s01_err = '1' else coproc_cordic_s02_z_mux;
-  t386 <= unsigned'("0000000001011") when coproc_cordic_s02_mode = '1' else unsigned'("1111110101011");
+  t423 <= unsigned'("0000000001011") when coproc_cordic_s02_mode = '1' else unsigned'("1111110101011");
   coproc_cordic_s03_z_add <= coproc_cordic_s02_z + unsigned(resize(signed(unsigned'("01" &
-        t386)), 23));
+        t423)), 23));
   coproc_cordic_s03_z_sub <= coproc_cordic_s02_z - unsigned(resize(signed(unsigned'("01" &
-        t386)), 23));
+        t423)), 23));
   coproc_cordic_s03_z_mux <= coproc_cordic_s03_z_sub when coproc_cordic_s03_pos = '1' else coproc_cordic_s03_z_add;
   coproc_cordic_s03_z_next <= coproc_cordic_s02_z when coproc_cordic_s02_err = '1' else coproc_cordic_s03_z_mux;
-  t387 <= unsigned'("10000000001011") when coproc_cordic_s03_mode = '1' else unsigned'("01111111110101");
+  t424 <= unsigned'("10000000001011") when coproc_cordic_s03_mode = '1' else unsigned'("01111111110101");
   coproc_cordic_s04_z_add <= coproc_cordic_s03_z + unsigned(resize(signed(unsigned'("0" &
-        t387)), 23));
+        t424)), 23));
   coproc_cordic_s04_z_sub <= coproc_cordic_s03_z - unsigned(resize(signed(unsigned'("0" &
-        t387)), 23));
+        t424)), 23));
   coproc_cordic_s04_z_mux <= coproc_cordic_s04_z_sub when coproc_cordic_s04_pos = '1' else coproc_cordic_s04_z_add;
   coproc_cordic_s04_z_next <= coproc_cordic_s03_z when coproc_cordic_s03_err = '1' else coproc_cordic_s04_z_mux;
-  t388 <= unsigned'("1000000000001") when coproc_cordic_s04_mode = '1' else unsigned'("0111111111111");
+  t425 <= unsigned'("1000000000001") when coproc_cordic_s04_mode = '1' else unsigned'("0111111111111");
   coproc_cordic_s05_z_add <= coproc_cordic_s04_z + unsigned(resize(signed(unsigned'("0" &
-        t388)), 23));
+        t425)), 23));
   coproc_cordic_s05_z_sub <= coproc_cordic_s04_z - unsigned(resize(signed(unsigned'("0" &
-        t388)), 23));
+        t425)), 23));
   coproc_cordic_s05_z_mux <= coproc_cordic_s05_z_sub when coproc_cordic_s05_pos = '1' else coproc_cordic_s05_z_add;
   coproc_cordic_s05_z_next <= coproc_cordic_s04_z when coproc_cordic_s04_err = '1' else coproc_cordic_s05_z_mux;
-  t389 <= unsigned'("10000") when coproc_cordic_s13_mode = '1' else unsigned'("01000");
+  t426 <= unsigned'("10000") when coproc_cordic_s13_mode = '1' else unsigned'("01000");
   coproc_cordic_s14_z_add <= coproc_cordic_s13_z + unsigned(resize(signed(unsigned'("0" &
-        t389)), 23));
+        t426)), 23));
   coproc_cordic_s14_z_sub <= coproc_cordic_s13_z - unsigned(resize(signed(unsigned'("0" &
-        t389)), 23));
+        t426)), 23));
   coproc_cordic_s14_z_mux <= coproc_cordic_s14_z_sub when coproc_cordic_s14_pos = '1' else coproc_cordic_s14_z_add;
   coproc_cordic_s14_z_next <= coproc_cordic_s13_z when coproc_cordic_s13_err = '1' else coproc_cordic_s14_z_mux;
-  t390 <= unsigned'("1000") when coproc_cordic_s14_mode = '1' else unsigned'("0100");
+  t427 <= unsigned'("1000") when coproc_cordic_s14_mode = '1' else unsigned'("0100");
   coproc_cordic_s15_z_add <= coproc_cordic_s14_z + unsigned(resize(signed(unsigned'("0" &
-        t390)), 23));
+        t427)), 23));
   coproc_cordic_s15_z_sub <= coproc_cordic_s14_z - unsigned(resize(signed(unsigned'("0" &
-        t390)), 23));
+        t427)), 23));
   coproc_cordic_s15_z_mux <= coproc_cordic_s15_z_sub when coproc_cordic_s15_pos = '1' else coproc_cordic_s15_z_add;
   coproc_cordic_s15_z_next <= coproc_cordic_s14_z when coproc_cordic_s14_err = '1' else coproc_cordic_s15_z_mux;
-  t391 <= unsigned'("100") when coproc_cordic_s15_mode = '1' else unsigned'("010");
+  t428 <= unsigned'("100") when coproc_cordic_s15_mode = '1' else unsigned'("010");
   coproc_cordic_s16_z_add <= coproc_cordic_s15_z + unsigned(resize(signed(unsigned'("0" &
-        t391)), 23));
+        t428)), 23));
   coproc_cordic_s16_z_sub <= coproc_cordic_s15_z - unsigned(resize(signed(unsigned'("0" &
-        t391)), 23));
+        t428)), 23));
   coproc_cordic_s16_z_mux <= coproc_cordic_s16_z_sub when coproc_cordic_s16_pos = '1' else coproc_cordic_s16_z_add;
   coproc_cordic_s16_z_next <= coproc_cordic_s15_z when coproc_cordic_s15_err = '1' else coproc_cordic_s16_z_mux;
-  t392 <= unsigned'("10") when coproc_cordic_s16_mode = '1' else unsigned'("01");
+  t429 <= unsigned'("10") when coproc_cordic_s16_mode = '1' else unsigned'("01");
   coproc_cordic_s17_z_add <= coproc_cordic_s16_z + unsigned(resize(signed(unsigned'("0" &
-        t392)), 23));
+        t429)), 23));
   coproc_cordic_s17_z_sub <= coproc_cordic_s16_z - unsigned(resize(signed(unsigned'("0" &
-        t392)), 23));
+        t429)), 23));
   coproc_cordic_s17_z_mux <= coproc_cordic_s17_z_sub when coproc_cordic_s17_pos = '1' else coproc_cordic_s17_z_add;
   coproc_cordic_s17_z_next <= coproc_cordic_s16_z when coproc_cordic_s16_err = '1' else coproc_cordic_s17_z_mux;
-  t393 <= t276(23 downto 1) when coproc_cordic_scl_mode = '1' else coproc_cordic_scl_y;
-  coproc_cordic_s00_x_add <= coproc_cordic_scl_x + t393;
-  coproc_cordic_s00_x_sub <= coproc_cordic_scl_x - t393;
+  t430 <= t307(23 downto 1) when coproc_cordic_scl_mode = '1' else coproc_cordic_scl_y;
+  coproc_cordic_s00_x_add <= coproc_cordic_scl_x + t430;
+  coproc_cordic_s00_x_sub <= coproc_cordic_scl_x - t430;
   coproc_cordic_s00_x_mux <= coproc_cordic_s00_x_add when coproc_cordic_s00_x_xor = '1' else coproc_cordic_s00_x_sub;
   coproc_cordic_s00_x_next <= coproc_cordic_scl_x when coproc_cordic_scl_err = '1' else coproc_cordic_s00_x_mux;
-  t394 <= t277(23 downto 1) when coproc_cordic_scl_mode = '1' else coproc_cordic_scl_x;
-  coproc_cordic_s00_y_add <= coproc_cordic_scl_y + t394;
-  coproc_cordic_s00_y_sub <= coproc_cordic_scl_y - t394;
+  t431 <= t308(23 downto 1) when coproc_cordic_scl_mode = '1' else coproc_cordic_scl_x;
+  coproc_cordic_s00_y_add <= coproc_cordic_scl_y + t431;
+  coproc_cordic_s00_y_sub <= coproc_cordic_scl_y - t431;
   coproc_cordic_s00_y_mux <= coproc_cordic_s00_y_add when coproc_cordic_s00_pos = '1' else coproc_cordic_s00_y_sub;
   coproc_cordic_s00_y_next <= coproc_cordic_scl_y when coproc_cordic_scl_err = '1' else coproc_cordic_s00_y_mux;
-  t395 <= unsigned'(t278(23) &
-        t278(23 downto 2)) when coproc_cordic_s00_mode = '1' else t279(23 downto 1);
-  coproc_cordic_s01_x_add <= coproc_cordic_s00_x + t395;
-  coproc_cordic_s01_x_sub <= coproc_cordic_s00_x - t395;
+  t432 <= unsigned'(t309(23) &
+        t309(23 downto 2)) when coproc_cordic_s00_mode = '1' else t310(23 downto 1);
+  coproc_cordic_s01_x_add <= coproc_cordic_s00_x + t432;
+  coproc_cordic_s01_x_sub <= coproc_cordic_s00_x - t432;
   coproc_cordic_s01_x_mux <= coproc_cordic_s01_x_add when coproc_cordic_s01_x_xor = '1' else coproc_cordic_s01_x_sub;
   coproc_cordic_s01_x_next <= coproc_cordic_s00_x when coproc_cordic_s00_err = '1' else coproc_cordic_s01_x_mux;
-  t396 <= unsigned'(t280(23) &
-        t280(23 downto 2)) when coproc_cordic_s00_mode = '1' else t281(23 downto 1);
-  coproc_cordic_s01_y_add <= coproc_cordic_s00_y + t396;
-  coproc_cordic_s01_y_sub <= coproc_cordic_s00_y - t396;
+  t433 <= unsigned'(t311(23) &
+        t311(23 downto 2)) when coproc_cordic_s00_mode = '1' else t312(23 downto 1);
+  coproc_cordic_s01_y_add <= coproc_cordic_s00_y + t433;
+  coproc_cordic_s01_y_sub <= coproc_cordic_s00_y - t433;
   coproc_cordic_s01_y_mux <= coproc_cordic_s01_y_add when coproc_cordic_s01_pos = '1' else coproc_cordic_s01_y_sub;
   coproc_cordic_s01_y_next <= coproc_cordic_s00_y when coproc_cordic_s00_err = '1' else coproc_cordic_s01_y_mux;
-  t397 <= unsigned'(t282(23) & t282(23) &
-        t282(23 downto 3)) when coproc_cordic_s01_mode = '1' else unsigned'(t283(23) &
-        t283(23 downto 2));
-  coproc_cordic_s02_x_add <= coproc_cordic_s01_x + t397;
-  coproc_cordic_s02_x_sub <= coproc_cordic_s01_x - t397;
+  t434 <= unsigned'(t313(23) & t313(23) &
+        t313(23 downto 3)) when coproc_cordic_s01_mode = '1' else unsigned'(t314(23) &
+        t314(23 downto 2));
+  coproc_cordic_s02_x_add <= coproc_cordic_s01_x + t434;
+  coproc_cordic_s02_x_sub <= coproc_cordic_s01_x - t434;
   coproc_cordic_s02_x_mux <= coproc_cordic_s02_x_add when coproc_cordic_s02_x_xor = '1' else coproc_cordic_s02_x_sub;
   coproc_cordic_s02_x_next <= coproc_cordic_s01_x when coproc_cordic_s01_err = '1' else coproc_cordic_s02_x_mux;
-  t398 <= unsigned'(t284(23) & t284(23) &
-        t284(23 downto 3)) when coproc_cordic_s01_mode = '1' else unsigned'(t285(23) &
-        t285(23 downto 2));
-  coproc_cordic_s02_y_add <= coproc_cordic_s01_y + t398;
-  coproc_cordic_s02_y_sub <= coproc_cordic_s01_y - t398;
+  t435 <= unsigned'(t315(23) & t315(23) &
+        t315(23 downto 3)) when coproc_cordic_s01_mode = '1' else unsigned'(t316(23) &
+        t316(23 downto 2));
+  coproc_cordic_s02_y_add <= coproc_cordic_s01_y + t435;
+  coproc_cordic_s02_y_sub <= coproc_cordic_s01_y - t435;
   coproc_cordic_s02_y_mux <= coproc_cordic_s02_y_add when coproc_cordic_s02_pos = '1' else coproc_cordic_s02_y_sub;
   coproc_cordic_s02_y_next <= coproc_cordic_s01_y when coproc_cordic_s01_err = '1' else coproc_cordic_s02_y_mux;
-  t399 <= unsigned'(t286(23) & t286(23) & t286(23) &
-        t286(23 downto 4)) when coproc_cordic_s02_mode = '1' else unsigned'(t287(23) & t287(23) &
-        t287(23 downto 3));
-  coproc_cordic_s03_x_add <= coproc_cordic_s02_x + t399;
-  coproc_cordic_s03_x_sub <= coproc_cordic_s02_x - t399;
+  t436 <= unsigned'(t317(23) & t317(23) & t317(23) &
+        t317(23 downto 4)) when coproc_cordic_s02_mode = '1' else unsigned'(t318(23) & t318(23) &
+        t318(23 downto 3));
+  coproc_cordic_s03_x_add <= coproc_cordic_s02_x + t436;
+  coproc_cordic_s03_x_sub <= coproc_cordic_s02_x - t436;
   coproc_cordic_s03_x_mux <= coproc_cordic_s03_x_add when coproc_cordic_s03_x_xor = '1' else coproc_cordic_s03_x_sub;
   coproc_cordic_s03_x_next <= coproc_cordic_s02_x when coproc_cordic_s02_err = '1' else coproc_cordic_s03_x_mux;
-  t400 <= unsigned'(t288(23) & t288(23) & t288(23) &
-        t288(23 downto 4)) when coproc_cordic_s02_mode = '1' else unsigned'(t289(23) & t289(23) &
-        t289(23 downto 3));
-  coproc_cordic_s03_y_add <= coproc_cordic_s02_y + t400;
-  coproc_cordic_s03_y_sub <= coproc_cordic_s02_y - t400;
+  t437 <= unsigned'(t319(23) & t319(23) & t319(23) &
+        t319(23 downto 4)) when coproc_cordic_s02_mode = '1' else unsigned'(t320(23) & t320(23) &
+        t320(23 downto 3));
+  coproc_cordic_s03_y_add <= coproc_cordic_s02_y + t437;
+  coproc_cordic_s03_y_sub <= coproc_cordic_s02_y - t437;
   coproc_cordic_s03_y_mux <= coproc_cordic_s03_y_add when coproc_cordic_s03_pos = '1' else coproc_cordic_s03_y_sub;
   coproc_cordic_s03_y_next <= coproc_cordic_s02_y when coproc_cordic_s02_err = '1' else coproc_cordic_s03_y_mux;
-  t401 <= unsigned'(t310(23) & t310(23) & t310(23) & t310(23) & t310(23) & t310(23) & t310(23) &
-        t310(23) & t310(23) & t310(23) & t310(23) & t310(23) &
-        t310(23 downto 13)) when coproc_cordic_s13_mode = '1' else unsigned'(t311(23) & t311(23) &
-        t311(23) & t311(23) & t311(23) & t311(23) & t311(23) & t311(23) & t311(23) & t311(23) &
-        t311(23) & t311(23) & t311(23) & t311(23 downto 14));
-  coproc_cordic_s14_x_add <= coproc_cordic_s13_x + t401;
-  coproc_cordic_s14_x_sub <= coproc_cordic_s13_x - t401;
+  t438 <= unsigned'(t341(23) & t341(23) & t341(23) & t341(23) & t341(23) & t341(23) & t341(23) &
+        t341(23) & t341(23) & t341(23) & t341(23) & t341(23) &
+        t341(23 downto 13)) when coproc_cordic_s13_mode = '1' else unsigned'(t342(23) & t342(23) &
+        t342(23) & t342(23) & t342(23) & t342(23) & t342(23) & t342(23) & t342(23) & t342(23) &
+        t342(23) & t342(23) & t342(23) & t342(23 downto 14));
+  coproc_cordic_s14_x_add <= coproc_cordic_s13_x + t438;
+  coproc_cordic_s14_x_sub <= coproc_cordic_s13_x - t438;
   coproc_cordic_s14_x_mux <= coproc_cordic_s14_x_add when coproc_cordic_s14_x_xor = '1' else coproc_cordic_s14_x_sub;
   coproc_cordic_s14_x_next <= coproc_cordic_s13_x when coproc_cordic_s13_err = '1' else coproc_cordic_s14_x_mux;
-  t402 <= unsigned'(t312(23) & t312(23) & t312(23) & t312(23) & t312(23) & t312(23) & t312(23) &
-        t312(23) & t312(23) & t312(23) & t312(23) & t312(23) &
-        t312(23 downto 13)) when coproc_cordic_s13_mode = '1' else unsigned'(t313(23) & t313(23) &
-        t313(23) & t313(23) & t313(23) & t313(23) & t313(23) & t313(23) & t313(23) & t313(23) &
-        t313(23) & t313(23) & t313(23) & t313(23 downto 14));
-  coproc_cordic_s14_y_add <= coproc_cordic_s13_y + t402;
-  coproc_cordic_s14_y_sub <= coproc_cordic_s13_y - t402;
+  t439 <= unsigned'(t343(23) & t343(23) & t343(23) & t343(23) & t343(23) & t343(23) & t343(23) &
+        t343(23) & t343(23) & t343(23) & t343(23) & t343(23) &
+        t343(23 downto 13)) when coproc_cordic_s13_mode = '1' else unsigned'(t344(23) & t344(23) &
+        t344(23) & t344(23) & t344(23) & t344(23) & t344(23) & t344(23) & t344(23) & t344(23) &
+        t344(23) & t344(23) & t344(23) & t344(23 downto 14));
+  coproc_cordic_s14_y_add <= coproc_cordic_s13_y + t439;
+  coproc_cordic_s14_y_sub <= coproc_cordic_s13_y - t439;
   coproc_cordic_s14_y_mux <= coproc_cordic_s14_y_add when coproc_cordic_s14_pos = '1' else coproc_cordic_s14_y_sub;
   coproc_cordic_s14_y_next <= coproc_cordic_s13_y when coproc_cordic_s13_err = '1' else coproc_cordic_s14_y_mux;
-  t403 <= unsigned'(t314(23) & t314(23) & t314(23) & t314(23) & t314(23) & t314(23) & t314(23) &
-        t314(23) & t314(23) & t314(23) & t314(23) & t314(23) & t314(23) &
-        t314(23 downto 14)) when coproc_cordic_s14_mode = '1' else unsigned'(t315(23) & t315(23) &
-        t315(23) & t315(23) & t315(23) & t315(23) & t315(23) & t315(23) & t315(23) & t315(23) &
-        t315(23) & t315(23) & t315(23) & t315(23) & t315(23 downto 15));
-  coproc_cordic_s15_x_add <= coproc_cordic_s14_x + t403;
-  coproc_cordic_s15_x_sub <= coproc_cordic_s14_x - t403;
+  t440 <= unsigned'(t345(23) & t345(23) & t345(23) & t345(23) & t345(23) & t345(23) & t345(23) &
+        t345(23) & t345(23) & t345(23) & t345(23) & t345(23) & t345(23) &
+        t345(23 downto 14)) when coproc_cordic_s14_mode = '1' else unsigned'(t346(23) & t346(23) &
+        t346(23) & t346(23) & t346(23) & t346(23) & t346(23) & t346(23) & t346(23) & t346(23) &
+        t346(23) & t346(23) & t346(23) & t346(23) & t346(23 downto 15));
+  coproc_cordic_s15_x_add <= coproc_cordic_s14_x + t440;
+  coproc_cordic_s15_x_sub <= coproc_cordic_s14_x - t440;
   coproc_cordic_s15_x_mux <= coproc_cordic_s15_x_add when coproc_cordic_s15_x_xor = '1' else coproc_cordic_s15_x_sub;
   coproc_cordic_s15_x_next <= coproc_cordic_s14_x when coproc_cordic_s14_err = '1' else coproc_cordic_s15_x_mux;
-  t404 <= unsigned'(t316(23) & t316(23) & t316(23) & t316(23) & t316(23) & t316(23) & t316(23) &
-        t316(23) & t316(23) & t316(23) & t316(23) & t316(23) & t316(23) &
-        t316(23 downto 14)) when coproc_cordic_s14_mode = '1' else unsigned'(t317(23) & t317(23) &
-        t317(23) & t317(23) & t317(23) & t317(23) & t317(23) & t317(23) & t317(23) & t317(23) &
-        t317(23) & t317(23) & t317(23) & t317(23) & t317(23 downto 15));
-  coproc_cordic_s15_y_add <= coproc_cordic_s14_y + t404;
-  coproc_cordic_s15_y_sub <= coproc_cordic_s14_y - t404;
+  t441 <= unsigned'(t347(23) & t347(23) & t347(23) & t347(23) & t347(23) & t347(23) & t347(23) &
+        t347(23) & t347(23) & t347(23) & t347(23) & t347(23) & t347(23) &
+        t347(23 downto 14)) when coproc_cordic_s14_mode = '1' else unsigned'(t348(23) & t348(23) &
+        t348(23) & t348(23) & t348(23) & t348(23) & t348(23) & t348(23) & t348(23) & t348(23) &
+        t348(23) & t348(23) & t348(23) & t348(23) & t348(23 downto 15));
+  coproc_cordic_s15_y_add <= coproc_cordic_s14_y + t441;
+  coproc_cordic_s15_y_sub <= coproc_cordic_s14_y - t441;
   coproc_cordic_s15_y_mux <= coproc_cordic_s15_y_add when coproc_cordic_s15_pos = '1' else coproc_cordic_s15_y_sub;
   coproc_cordic_s15_y_next <= coproc_cordic_s14_y when coproc_cordic_s14_err = '1' else coproc_cordic_s15_y_mux;
-  t405 <= unsigned'(t318(23) & t318(23) & t318(23) & t318(23) & t318(23) & t318(23) & t318(23) &
-        t318(23) & t318(23) & t318(23) & t318(23) & t318(23) & t318(23) & t318(23) &
-        t318(23 downto 15)) when coproc_cordic_s15_mode = '1' else unsigned'(t319(23) & t319(23) &
-        t319(23) & t319(23) & t319(23) & t319(23) & t319(23) & t319(23) & t319(23) & t319(23) &
-        t319(23) & t319(23) & t319(23) & t319(23) & t319(23) & t319(23 downto 16));
-  coproc_cordic_s16_x_add <= coproc_cordic_s15_x + t405;
-  coproc_cordic_s16_x_sub <= coproc_cordic_s15_x - t405;
+  t442 <= unsigned'(t349(23) & t349(23) & t349(23) & t349(23) & t349(23) & t349(23) & t349(23) &
+        t349(23) & t349(23) & t349(23) & t349(23) & t349(23) & t349(23) & t349(23) &
+        t349(23 downto 15)) when coproc_cordic_s15_mode = '1' else unsigned'(t350(23) & t350(23) &
+        t350(23) & t350(23) & t350(23) & t350(23) & t350(23) & t350(23) & t350(23) & t350(23) &
+        t350(23) & t350(23) & t350(23) & t350(23) & t350(23) & t350(23 downto 16));
+  coproc_cordic_s16_x_add <= coproc_cordic_s15_x + t442;
+  coproc_cordic_s16_x_sub <= coproc_cordic_s15_x - t442;
   coproc_cordic_s16_x_mux <= coproc_cordic_s16_x_add when coproc_cordic_s16_x_xor = '1' else coproc_cordic_s16_x_sub;
   coproc_cordic_s16_x_next <= coproc_cordic_s15_x when coproc_cordic_s15_err = '1' else coproc_cordic_s16_x_mux;
-  t406 <= unsigned'(t320(23) & t320(23) & t320(23) & t320(23) & t320(23) & t320(23) & t320(23) &
-        t320(23) & t320(23) & t320(23) & t320(23) & t320(23) & t320(23) & t320(23) &
-        t320(23 downto 15)) when coproc_cordic_s15_mode = '1' else unsigned'(t321(23) & t321(23) &
-        t321(23) & t321(23) & t321(23) & t321(23) & t321(23) & t321(23) & t321(23) & t321(23) &
-        t321(23) & t321(23) & t321(23) & t321(23) & t321(23) & t321(23 downto 16));
-  coproc_cordic_s16_y_add <= coproc_cordic_s15_y + t406;
-  coproc_cordic_s16_y_sub <= coproc_cordic_s15_y - t406;
+  t443 <= unsigned'(t351(23) & t351(23) & t351(23) & t351(23) & t351(23) & t351(23) & t351(23) &
+        t351(23) & t351(23) & t351(23) & t351(23) & t351(23) & t351(23) & t351(23) &
+        t351(23 downto 15)) when coproc_cordic_s15_mode = '1' else unsigned'(t352(23) & t352(23) &
+        t352(23) & t352(23) & t352(23) & t352(23) & t352(23) & t352(23) & t352(23) & t352(23) &
+        t352(23) & t352(23) & t352(23) & t352(23) & t352(23) & t352(23 downto 16));
+  coproc_cordic_s16_y_add <= coproc_cordic_s15_y + t443;
+  coproc_cordic_s16_y_sub <= coproc_cordic_s15_y - t443;
   coproc_cordic_s16_y_mux <= coproc_cordic_s16_y_add when coproc_cordic_s16_pos = '1' else coproc_cordic_s16_y_sub;
   coproc_cordic_s16_y_next <= coproc_cordic_s15_y when coproc_cordic_s15_err = '1' else coproc_cordic_s16_y_mux;
-  t407 <= unsigned'(t322(23) & t322(23) & t322(23) & t322(23) & t322(23) & t322(23) & t322(23) &
-        t322(23) & t322(23) & t322(23) & t322(23) & t322(23) & t322(23) & t322(23) & t322(23) &
-        t322(23 downto 16)) when coproc_cordic_s16_mode = '1' else unsigned'(t323(23) & t323(23) &
-        t323(23) & t323(23) & t323(23) & t323(23) & t323(23) & t323(23) & t323(23) & t323(23) &
-        t323(23) & t323(23) & t323(23) & t323(23) & t323(23) & t323(23) & t323(23 downto 17));
-  coproc_cordic_s17_x_add <= coproc_cordic_s16_x + t407;
-  coproc_cordic_s17_x_sub <= coproc_cordic_s16_x - t407;
+  t444 <= unsigned'(t353(23) & t353(23) & t353(23) & t353(23) & t353(23) & t353(23) & t353(23) &
+        t353(23) & t353(23) & t353(23) & t353(23) & t353(23) & t353(23) & t353(23) & t353(23) &
+        t353(23 downto 16)) when coproc_cordic_s16_mode = '1' else unsigned'(t354(23) & t354(23) &
+        t354(23) & t354(23) & t354(23) & t354(23) & t354(23) & t354(23) & t354(23) & t354(23) &
+        t354(23) & t354(23) & t354(23) & t354(23) & t354(23) & t354(23) & t354(23 downto 17));
+  coproc_cordic_s17_x_add <= coproc_cordic_s16_x + t444;
+  coproc_cordic_s17_x_sub <= coproc_cordic_s16_x - t444;
   coproc_cordic_s17_x_mux <= coproc_cordic_s17_x_add when coproc_cordic_s17_x_xor = '1' else coproc_cordic_s17_x_sub;
   coproc_cordic_s17_x_next <= coproc_cordic_s16_x when coproc_cordic_s16_err = '1' else coproc_cordic_s17_x_mux;
-  t408 <= unsigned'(t324(23) & t324(23) & t324(23) & t324(23) & t324(23) & t324(23) & t324(23) &
-        t324(23) & t324(23) & t324(23) & t324(23) & t324(23) & t324(23) & t324(23) & t324(23) &
-        t324(23 downto 16)) when coproc_cordic_s16_mode = '1' else unsigned'(t325(23) & t325(23) &
-        t325(23) & t325(23) & t325(23) & t325(23) & t325(23) & t325(23) & t325(23) & t325(23) &
-        t325(23) & t325(23) & t325(23) & t325(23) & t325(23) & t325(23) & t325(23 downto 17));
-  coproc_cordic_s17_y_add <= coproc_cordic_s16_y + t408;
-  coproc_cordic_s17_y_sub <= coproc_cordic_s16_y - t408;
+  t445 <= unsigned'(t355(23) & t355(23) & t355(23) & t355(23) & t355(23) & t355(23) & t355(23) &
+        t355(23) & t355(23) & t355(23) & t355(23) & t355(23) & t355(23) & t355(23) & t355(23) &
+        t355(23 downto 16)) when coproc_cordic_s16_mode = '1' else unsigned'(t356(23) & t356(23) &
+        t356(23) & t356(23) & t356(23) & t356(23) & t356(23) & t356(23) & t356(23) & t356(23) &
+        t356(23) & t356(23) & t356(23) & t356(23) & t356(23) & t356(23) & t356(23 downto 17));
+  coproc_cordic_s17_y_add <= coproc_cordic_s16_y + t445;
+  coproc_cordic_s17_y_sub <= coproc_cordic_s16_y - t445;
   coproc_cordic_s17_y_mux <= coproc_cordic_s17_y_add when coproc_cordic_s17_pos = '1' else coproc_cordic_s17_y_sub;
   coproc_cordic_s17_y_next <= coproc_cordic_s16_y when coproc_cordic_s16_err = '1' else coproc_cordic_s17_y_mux;
-  t409 <= unsigned'(t326(23) & t326(23) & t326(23) & t326(23) & t326(23) & t326(23) & t326(23) &
-        t326(23) & t326(23) & t326(23) & t326(23) & t326(23) & t326(23) & t326(23) & t326(23) &
-        t326(23) &
-        t326(23 downto 17)) when coproc_cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  coproc_cordic_s18_x_add <= coproc_cordic_s17_x + t409;
-  coproc_cordic_s18_x_sub <= coproc_cordic_s17_x - t409;
+  t446 <= unsigned'(t357(23) & t357(23) & t357(23) & t357(23) & t357(23) & t357(23) & t357(23) &
+        t357(23) & t357(23) & t357(23) & t357(23) & t357(23) & t357(23) & t357(23) & t357(23) &
+        t357(23) &
+        t357(23 downto 17)) when coproc_cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  coproc_cordic_s18_x_add <= coproc_cordic_s17_x + t446;
+  coproc_cordic_s18_x_sub <= coproc_cordic_s17_x - t446;
   coproc_cordic_s18_x_mux <= coproc_cordic_s18_x_add when coproc_cordic_s18_x_xor = '1' else coproc_cordic_s18_x_sub;
-  coproc_cordic_s18_x_next <= coproc_cordic_s18_x_mux when t331 = '1' else coproc_cordic_s17_x;
-  t410 <= unsigned'(t327(23) & t327(23) & t327(23) & t327(23) & t327(23) & t327(23) & t327(23) &
-        t327(23) & t327(23) & t327(23) & t327(23) & t327(23) & t327(23) & t327(23) & t327(23) &
-        t327(23) &
-        t327(23 downto 17)) when coproc_cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
-  coproc_cordic_s18_y_add <= coproc_cordic_s17_y + t410;
-  coproc_cordic_s18_y_sub <= coproc_cordic_s17_y - t410;
+  coproc_cordic_s18_x_next <= coproc_cordic_s18_x_mux when t368 = '1' else coproc_cordic_s17_x;
+  t447 <= unsigned'(t358(23) & t358(23) & t358(23) & t358(23) & t358(23) & t358(23) & t358(23) &
+        t358(23) & t358(23) & t358(23) & t358(23) & t358(23) & t358(23) & t358(23) & t358(23) &
+        t358(23) &
+        t358(23 downto 17)) when coproc_cordic_s17_mode = '1' else unsigned'("00000000000000000000000");
+  coproc_cordic_s18_y_add <= coproc_cordic_s17_y + t447;
+  coproc_cordic_s18_y_sub <= coproc_cordic_s17_y - t447;
   coproc_cordic_s18_y_mux <= coproc_cordic_s18_y_add when coproc_cordic_s18_pos = '1' else coproc_cordic_s18_y_sub;
-  coproc_cordic_s18_y_next <= coproc_cordic_s18_y_mux when t331 = '1' else coproc_cordic_s17_y;
+  coproc_cordic_s18_y_next <= coproc_cordic_s18_y_mux when t368 = '1' else coproc_cordic_s17_y;
 
   -- ==== resp ====
   resp_payload_mux <= unsigned'(bridge_gdb_r(15) &
@@ -5412,39 +3794,15 @@ begin
   resp_payload_mux_2 <= unsigned'("00000000000000000") when bridge_access_write = '1' else resp_payload_mux;
 
   -- ==== other logic ====
-  t8 <= '1' when unsigned'(coproc_v_pose_margin(15) & coproc_done_next) /= unsigned'("11") else '0';
-  t15 <= '1' when unsigned'(coproc_arith_sclr & rst) /= 0 else '0';
-  t17 <= not coproc_v_pose_margin(15);
-  t12 <= '1' when unsigned'(coproc_done_next & t17) = unsigned'("11") else '0';
-  t18 <= bridge_req_valid and bridge_req_ready;
-  t43 <= '1' when coproc_cm_step = unsigned'("00011001") else '0';
-  t23 <= coproc_cm_run and t43;
-  t44 <= '1' when coproc_cm_step = unsigned'("00011010") else '0';
-  t24 <= coproc_cm_run and t44;
-  t45 <= '1' when coproc_cm_step = unsigned'("00011011") else '0';
-  t25 <= coproc_cm_run and t45;
-  t46 <= '1' when coproc_cm_step = unsigned'("00011111") else '0';
-  t26 <= coproc_cm_run and t46;
-  t47 <= '1' when coproc_cm_step = unsigned'("00101101") else '0';
-  t27 <= coproc_cm_run and t47;
-  t48 <= '1' when coproc_cm_step = unsigned'("01001001") else '0';
-  t28 <= coproc_cm_run and t48;
-  t49 <= '1' when coproc_cm_step = unsigned'("01001010") else '0';
-  t29 <= coproc_cm_run and t49;
-  t50 <= '1' when coproc_cm_step = unsigned'("01001000") else '0';
-  t30 <= coproc_cm_run and t50;
-  t51 <= '1' when coproc_cm_step = unsigned'("10000001") else '0';
-  t31 <= coproc_cm_run and t51;
-  t52 <= '1' when coproc_cm_step = unsigned'("10000010") else '0';
-  t32 <= coproc_cm_run and t52;
-  t53 <= '1' when coproc_cm_step = unsigned'("10000000") else '0';
-  t33 <= coproc_cm_run and t53;
-  t54 <= '1' when coproc_cm_step = unsigned'("10011111") else '0';
-  t34 <= coproc_cm_run and t54;
-  t11 <= '1' when unsigned'(coproc_start_req & t255) = unsigned'("11") else '0';
-  t13 <= '1' when unsigned'(t8 & t5 & t7) = unsigned'("111") else '0';
-  t14 <= '1' when unsigned'(t6 & t5 & t9 & t4) = unsigned'("1111") else '0';
-  t16 <= '1' when unsigned'(coproc_arith_sclr & coproc_cordic_pre_dom_err & rst) /= 0 else '0';
+  t9 <= '1' when unsigned'(coproc_rf0(15) & coproc_flag_invalid_next) /= unsigned'("11") else '0';
+  t16 <= '1' when unsigned'(coproc_arith_sclr & rst) /= 0 else '0';
+  t18 <= not coproc_rf0(15);
+  t15 <= '1' when unsigned'(coproc_flag_invalid_next & t18) = unsigned'("11") else '0';
+  t19 <= bridge_req_valid and bridge_req_ready;
+  t12 <= '1' when unsigned'(t6 & t8 & t9) = unsigned'("111") else '0';
+  t13 <= '1' when unsigned'(t5 & t6 & t7 & t10) = unsigned'("1111") else '0';
+  t14 <= '1' when unsigned'(coproc_start_req & t274) = unsigned'("11") else '0';
+  t17 <= '1' when unsigned'(coproc_arith_sclr & coproc_cordic_pre_dom_err & rst) /= 0 else '0';
 
   -- ==== wb ====
   wb_ack_o_not <= not resp_payload(32);
@@ -5452,17 +3810,6 @@ begin
   wb_ack_o_int <= wb_ack_o_and and wb_cyc_i;
   wb_err_o_and <= bridge_resp_valid and resp_payload(32);
   wb_err_o_int <= wb_err_o_and and wb_cyc_i;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        bridge_gdb_r <= "0000000000000000";
-      elsif bridge_gdb_r_reduce_bool = '1' then
-        bridge_gdb_r <= bridge_gdb_r_next;
-      end if;
-    end if;
-  end process;
 
   process (clk) is
   begin
@@ -5478,7 +3825,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         coproc_arith_s0_a <= "0000000000000000";
         coproc_arith_s0_b <= "0000000000000000";
         coproc_arith_s0_c <= "0000000000000000";
@@ -5487,7 +3834,7 @@ begin
         coproc_arith_s0_a <= coproc_a_in;
         coproc_arith_s0_b <= coproc_arith_b_in;
         coproc_arith_s0_c <= coproc_arith_c_in;
-        coproc_arith_s0_op <= coproc_word(39 downto 36);
+        coproc_arith_s0_op <= coproc_word(22 downto 19);
       end if;
     end if;
   end process;
@@ -5495,7 +3842,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         coproc_arith_s1_bad <= '0';
         coproc_arith_s1_p <= "00000000000000000000000000000000";
         coproc_arith_s1_q <= "00000000000000000";
@@ -5512,7 +3859,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         coproc_arith_s2_bad <= '0';
         coproc_arith_s2_sum <= "000000000000000000000000000000000";
       elsif coproc_arith_s1_valid = '1' then
@@ -5525,7 +3872,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         coproc_arith_r_out <= "0000000000000000";
       elsif coproc_arith_s2_valid = '1' then
         coproc_arith_r_out <= coproc_arith_r_out_next;
@@ -5569,7 +3916,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         coproc_cordic_x_out <= "0000000000000000";
         coproc_cordic_y_out <= "0000000000000000";
         coproc_cordic_z_out <= "0000000000000000";
@@ -5584,7 +3931,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         coproc_cordic_in_mode <= '0';
         coproc_cordic_in_ori <= '0';
         coproc_cordic_in_x <= "0000000000000000";
@@ -5592,7 +3939,7 @@ begin
         coproc_cordic_in_z <= "0000000000000000";
       elsif coproc_cordic_nd = '1' then
         coproc_cordic_in_mode <= coproc_word(1);
-        coproc_cordic_in_ori <= coproc_word(10);
+        coproc_cordic_in_ori <= coproc_word(5);
         coproc_cordic_in_x <= coproc_cordic_x_in;
         coproc_cordic_in_y <= coproc_cordic_y_in;
         coproc_cordic_in_z <= coproc_cordic_z_in;
@@ -5617,7 +3964,7 @@ begin
       if rst = '1' then
         coproc_flag_invalid <= '0';
       elsif coproc_flag_invalid_reduce_and = '1' then
-        coproc_flag_invalid <= coproc_done_next;
+        coproc_flag_invalid <= coproc_flag_invalid_next;
       end if;
     end if;
   end process;
@@ -5629,6 +3976,17 @@ begin
         coproc_flag_unreachable <= '0';
       elsif coproc_flag_unreachable_reduce_and = '1' then
         coproc_flag_unreachable <= coproc_flag_unreachable_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_gdb_from_trace <= '0';
+      elsif coproc_gdb_from_trace_reduce_bool = '1' then
+        coproc_gdb_from_trace <= coproc_rp_en;
       end if;
     end if;
   end process;
@@ -5846,9 +4204,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_C3 <= "0000000000000000";
-      elsif coproc_v_C3_and = '1' then
-        coproc_v_C3 <= coproc_arith_r_out;
+        coproc_rf15 <= "0000000000000000";
+      elsif coproc_rf15_and = '1' then
+        coproc_rf15 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5857,9 +4215,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H1 <= "0000000000000000";
-      elsif coproc_v_H1_and = '1' then
-        coproc_v_H1 <= coproc_arith_r_out;
+        coproc_rf16 <= "0000000000000000";
+      elsif coproc_rf16_and = '1' then
+        coproc_rf16 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5868,9 +4226,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H1_xy <= "0000000000000000";
-      elsif coproc_v_H1_xy_and = '1' then
-        coproc_v_H1_xy <= coproc_arith_r_out;
+        coproc_rf17 <= "0000000000000000";
+      elsif coproc_rf17_and = '1' then
+        coproc_rf17 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5879,9 +4237,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H1_y <= "0000000000000000";
-      elsif coproc_v_H1_y_and = '1' then
-        coproc_v_H1_y <= coproc_arith_r_out;
+        coproc_rf18 <= "0000000000000000";
+      elsif coproc_rf18_and = '1' then
+        coproc_rf18 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5890,9 +4248,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H2 <= "0000000000000000";
-      elsif coproc_v_H2_and = '1' then
-        coproc_v_H2 <= coproc_arith_r_out;
+        coproc_rf19 <= "0000000000000000";
+      elsif coproc_rf19_reduce_bool = '1' then
+        coproc_rf19 <= coproc_rf19_next;
       end if;
     end if;
   end process;
@@ -5901,9 +4259,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H3 <= "0000000000000000";
-      elsif coproc_v_H3_and = '1' then
-        coproc_v_H3 <= coproc_arith_r_out;
+        coproc_rf20 <= "0000000000000000";
+      elsif coproc_rf20_and = '1' then
+        coproc_rf20 <= coproc_cordic_x_out;
       end if;
     end if;
   end process;
@@ -5912,9 +4270,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H3_g <= "0000000000000000";
-      elsif coproc_v_H3_g_and = '1' then
-        coproc_v_H3_g <= coproc_arith_r_out;
+        coproc_rf21 <= "0000000000000000";
+      elsif coproc_rf21_and = '1' then
+        coproc_rf21 <= coproc_cordic_y_out;
       end if;
     end if;
   end process;
@@ -5923,9 +4281,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H4 <= "0000000000000000";
-      elsif coproc_v_H4_and = '1' then
-        coproc_v_H4 <= coproc_arith_r_out;
+        coproc_rf22 <= "0000000000000000";
+      elsif coproc_rf22_and = '1' then
+        coproc_rf22 <= coproc_cordic_x_out;
       end if;
     end if;
   end process;
@@ -5934,9 +4292,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H5 <= "0000000000000000";
-      elsif coproc_v_H5_and = '1' then
-        coproc_v_H5 <= coproc_arith_r_out;
+        coproc_rf23 <= "0000000000000000";
+      elsif coproc_rf23_and = '1' then
+        coproc_rf23 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5945,9 +4303,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_H6 <= "0000000000000000";
-      elsif coproc_v_H6_and = '1' then
-        coproc_v_H6 <= coproc_arith_r_out;
+        coproc_rf24 <= "0000000000000000";
+      elsif coproc_rf24_and = '1' then
+        coproc_rf24 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5956,9 +4314,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_S5 <= "0000000000000000";
-      elsif coproc_v_S5_and = '1' then
-        coproc_v_S5 <= coproc_arith_r_out;
+        coproc_rf25 <= "0000000000000000";
+      elsif coproc_rf25_and = '1' then
+        coproc_rf25 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5967,9 +4325,13 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_abx_mc_cur4 <= "0000000000000000";
-      elsif coproc_v_abx_mc_cur4_and = '1' then
-        coproc_v_abx_mc_cur4 <= coproc_arith_r_out;
+        coproc_done <= '0';
+        coproc_flag_shoulder_singular <= '0';
+        coproc_flag_wrist_singular <= '0';
+      elsif t12 = '1' then
+        coproc_done <= coproc_flag_invalid_next;
+        coproc_flag_shoulder_singular <= coproc_flag_shoulder_singular_next;
+        coproc_flag_wrist_singular <= coproc_flag_wrist_singular_next;
       end if;
     end if;
   end process;
@@ -5978,9 +4340,11 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_chk_ax_1 <= "0000000000000000";
-      elsif coproc_v_chk_ax_1_and = '1' then
-        coproc_v_chk_ax_1 <= coproc_arith_r_out;
+        coproc_err <= '0';
+        coproc_err_code <= "0000000000000000";
+      elsif t13 = '1' then
+        coproc_err <= coproc_err_next;
+        coproc_err_code <= coproc_err_code_next;
       end if;
     end if;
   end process;
@@ -5989,755 +4353,40 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_v_chk_ax_abs <= "0000000000000000";
-      elsif coproc_v_chk_ax_abs_and = '1' then
-        coproc_v_chk_ax_abs <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_ax_fold <= "0000000000000000";
-      elsif coproc_v_chk_ax_fold_and = '1' then
-        coproc_v_chk_ax_fold <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_ax_margin <= "0000000000000000";
-      elsif coproc_v_chk_ax_margin_and = '1' then
-        coproc_v_chk_ax_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_ay_1 <= "0000000000000000";
-      elsif coproc_v_chk_ay_1_and = '1' then
-        coproc_v_chk_ay_1 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_ay_abs <= "0000000000000000";
-      elsif coproc_v_chk_ay_abs_and = '1' then
-        coproc_v_chk_ay_abs <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_ay <= "0000000000000000";
-      elsif coproc_v_chk_ay_and = '1' then
-        coproc_v_chk_ay <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_ay_fold <= "0000000000000000";
-      elsif coproc_v_chk_ay_fold_and = '1' then
-        coproc_v_chk_ay_fold <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_ay_margin <= "0000000000000000";
-      elsif coproc_v_chk_ay_margin_and = '1' then
-        coproc_v_chk_ay_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_az_1 <= "0000000000000000";
-      elsif coproc_v_chk_az_1_and = '1' then
-        coproc_v_chk_az_1 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_az_abs <= "0000000000000000";
-      elsif coproc_v_chk_az_abs_and = '1' then
-        coproc_v_chk_az_abs <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_az_margin <= "0000000000000000";
-      elsif coproc_v_chk_az_margin_and = '1' then
-        coproc_v_chk_az_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_nn <= "0000000000000000";
-      elsif coproc_v_chk_nn_and = '1' then
-        coproc_v_chk_nn <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_nn_margin <= "0000000000000000";
-      elsif coproc_v_chk_nn_margin_and = '1' then
-        coproc_v_chk_nn_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_nn_yz <= "0000000000000000";
-      elsif coproc_v_chk_nn_yz_and = '1' then
-        coproc_v_chk_nn_yz <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_nn_z <= "0000000000000000";
-      elsif coproc_v_chk_nn_z_and = '1' then
-        coproc_v_chk_nn_z <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_no_fold <= "0000000000000000";
-      elsif coproc_v_chk_no_fold_and = '1' then
-        coproc_v_chk_no_fold <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_no_margin <= "0000000000000000";
-      elsif coproc_v_chk_no_margin_and = '1' then
-        coproc_v_chk_no_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_no_yz <= "0000000000000000";
-      elsif coproc_v_chk_no_yz_and = '1' then
-        coproc_v_chk_no_yz <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_no_z <= "0000000000000000";
-      elsif coproc_v_chk_no_z_and = '1' then
-        coproc_v_chk_no_z <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_oo_abs <= "0000000000000000";
-      elsif coproc_v_chk_oo_abs_and = '1' then
-        coproc_v_chk_oo_abs <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_oo <= "0000000000000000";
-      elsif coproc_v_chk_oo_and = '1' then
-        coproc_v_chk_oo <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_oo_fold <= "0000000000000000";
-      elsif coproc_v_chk_oo_fold_and = '1' then
-        coproc_v_chk_oo_fold <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_oo_margin <= "0000000000000000";
-      elsif coproc_v_chk_oo_margin_and = '1' then
-        coproc_v_chk_oo_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_oo_yz <= "0000000000000000";
-      elsif coproc_v_chk_oo_yz_and = '1' then
-        coproc_v_chk_oo_yz <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_oo_z <= "0000000000000000";
-      elsif coproc_v_chk_oo_z_and = '1' then
-        coproc_v_chk_oo_z <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_l1_minus_pwz <= "0000000000000000";
-      elsif coproc_v_l1_minus_pwz_and = '1' then
-        coproc_v_l1_minus_pwz <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_may <= "0000000000000000";
-      elsif coproc_v_may_and = '1' then
-        coproc_v_may <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_minus_H3_H4 <= "0000000000000000";
-      elsif coproc_v_minus_H3_H4_and = '1' then
-        coproc_v_minus_H3_H4 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_minus_H3 <= "0000000000000000";
-      elsif coproc_v_minus_H3_and = '1' then
-        coproc_v_minus_H3 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_minus_H5 <= "0000000000000000";
-      elsif coproc_v_minus_H5_and = '1' then
-        coproc_v_minus_H5 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_minus_H6 <= "0000000000000000";
-      elsif coproc_v_minus_H6_and = '1' then
-        coproc_v_minus_H6 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_minus_ab_x <= "0000000000000000";
-      elsif coproc_v_minus_ab_x_and = '1' then
-        coproc_v_minus_ab_x <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_minus_ob_x <= "0000000000000000";
-      elsif coproc_v_minus_ob_x_and = '1' then
-        coproc_v_minus_ob_x <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_minus_ob_y <= "0000000000000000";
-      elsif coproc_v_minus_ob_y_and = '1' then
-        coproc_v_minus_ob_y <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_mnx <= "0000000000000000";
-      elsif coproc_v_mnx_and = '1' then
-        coproc_v_mnx <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_mny <= "0000000000000000";
-      elsif coproc_v_mny_and = '1' then
-        coproc_v_mny <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_mnz <= "0000000000000000";
-      elsif coproc_v_mnz_and = '1' then
-        coproc_v_mnz <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_moy <= "0000000000000000";
-      elsif coproc_v_moy_and = '1' then
-        coproc_v_moy <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_phi1_flip <= "0000000000000000";
-      elsif coproc_v_phi1_flip_and = '1' then
-        coproc_v_phi1_flip <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_phi4_flip <= "0000000000000000";
-      elsif coproc_v_phi4_flip_and = '1' then
-        coproc_v_phi4_flip <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_pose_margin <= "0000000000000000";
-      elsif coproc_v_pose_margin_and = '1' then
-        coproc_v_pose_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_psi <= "0000000000000000";
-      elsif coproc_v_psi_and = '1' then
-        coproc_v_psi <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_pwx <= "0000000000000000";
-      elsif coproc_v_pwx_and = '1' then
-        coproc_v_pwx <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_pwy <= "0000000000000000";
-      elsif coproc_v_pwy_and = '1' then
-        coproc_v_pwy <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_pwy_s_cur1 <= "0000000000000000";
-      elsif coproc_v_pwy_s_cur1_and = '1' then
-        coproc_v_pwy_s_cur1 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_pwz <= "0000000000000000";
-      elsif coproc_v_pwz_and = '1' then
-        coproc_v_pwz <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_shoulder_margin <= "0000000000000000";
-      elsif coproc_v_shoulder_margin_and = '1' then
-        coproc_v_shoulder_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_sing_n <= "0000000000000000";
-      elsif coproc_v_sing_n_and = '1' then
-        coproc_v_sing_n <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta1 <= "0000000000000000";
-      elsif coproc_v_theta1_and = '1' then
-        coproc_v_theta1 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta1_reg <= "0000000000000000";
-      elsif coproc_v_theta1_reg_and = '1' then
-        coproc_v_theta1_reg <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta2 <= "0000000000000000";
-      elsif coproc_v_theta2_and = '1' then
-        coproc_v_theta2 <= coproc_cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta3 <= "0000000000000000";
-      elsif coproc_v_theta3_and = '1' then
-        coproc_v_theta3 <= coproc_cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta4 <= "0000000000000000";
-      elsif coproc_v_theta4_and = '1' then
-        coproc_v_theta4 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta4_reg <= "0000000000000000";
-      elsif coproc_v_theta4_reg_and = '1' then
-        coproc_v_theta4_reg <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta5 <= "0000000000000000";
-      elsif coproc_v_theta5_and = '1' then
-        coproc_v_theta5 <= coproc_cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta6 <= "0000000000000000";
-      elsif coproc_v_theta6_and = '1' then
-        coproc_v_theta6 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta6_sing <= "0000000000000000";
-      elsif coproc_v_theta6_sing_and = '1' then
-        coproc_v_theta6_sing <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_theta6_vec <= "0000000000000000";
-      elsif coproc_v_theta6_vec_and = '1' then
-        coproc_v_theta6_vec <= coproc_cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_u_shoulder <= "0000000000000000";
-      elsif coproc_v_u_shoulder_and = '1' then
-        coproc_v_u_shoulder <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_u_wrist <= "0000000000000000";
-      elsif coproc_v_u_wrist_and = '1' then
-        coproc_v_u_wrist <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_wrist_margin <= "0000000000000000";
-      elsif coproc_v_wrist_margin_and = '1' then
-        coproc_v_wrist_margin <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_wrist_n <= "0000000000000000";
-      elsif coproc_v_wrist_n_and = '1' then
-        coproc_v_wrist_n <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_wrist_o <= "0000000000000000";
-      elsif coproc_v_wrist_o_and = '1' then
-        coproc_v_wrist_o <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_wrist_rest <= "0000000000000000";
-      elsif coproc_v_wrist_rest_and = '1' then
-        coproc_v_wrist_rest <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_wrist_sum <= "0000000000000000";
-      elsif coproc_v_wrist_sum_and = '1' then
-        coproc_v_wrist_sum <= coproc_cordic_z_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
+        coproc_rf7 <= "0000000000000000";
+        coproc_rf10 <= "0000000000000000";
+        coproc_rf11 <= "0000000000000000";
+        coproc_rf12 <= "0000000000000000";
+        coproc_rf13 <= "0000000000000000";
+        coproc_rf14 <= "0000000000000000";
         coproc_v_ax <= "0000000000000000";
         coproc_v_ay <= "0000000000000000";
-        coproc_v_az <= "0000000000000000";
-        coproc_v_cur1 <= "0000000000000000";
         coproc_v_cur2 <= "0000000000000000";
         coproc_v_cur3 <= "0000000000000000";
-        coproc_v_cur4 <= "0000000000000000";
         coproc_v_cur5 <= "0000000000000000";
         coproc_v_cur6 <= "0000000000000000";
         coproc_v_nx <= "0000000000000000";
         coproc_v_ny <= "0000000000000000";
-        coproc_v_nz <= "0000000000000000";
-        coproc_v_ox <= "0000000000000000";
         coproc_v_oy <= "0000000000000000";
-        coproc_v_oz <= "0000000000000000";
         coproc_v_px <= "0000000000000000";
         coproc_v_py <= "0000000000000000";
         coproc_v_pz <= "0000000000000000";
-      elsif t11 = '1' then
+      elsif t14 = '1' then
+        coproc_rf7 <= coproc_h_cur1;
+        coproc_rf10 <= coproc_h_ox;
+        coproc_rf11 <= coproc_h_az;
+        coproc_rf12 <= coproc_h_nz;
+        coproc_rf13 <= coproc_h_oz;
+        coproc_rf14 <= coproc_h_cur4;
         coproc_v_ax <= coproc_h_ax;
         coproc_v_ay <= coproc_h_ay;
-        coproc_v_az <= coproc_h_az;
-        coproc_v_cur1 <= coproc_h_cur1;
         coproc_v_cur2 <= coproc_h_cur2;
         coproc_v_cur3 <= coproc_h_cur3;
-        coproc_v_cur4 <= coproc_h_cur4;
         coproc_v_cur5 <= coproc_h_cur5;
         coproc_v_cur6 <= coproc_h_cur6;
         coproc_v_nx <= coproc_h_nx;
         coproc_v_ny <= coproc_h_ny;
-        coproc_v_nz <= coproc_h_nz;
-        coproc_v_ox <= coproc_h_ox;
         coproc_v_oy <= coproc_h_oy;
-        coproc_v_oz <= coproc_h_oz;
         coproc_v_px <= coproc_h_px;
         coproc_v_py <= coproc_h_py;
         coproc_v_pz <= coproc_h_pz;
@@ -6755,41 +4404,13 @@ begin
         coproc_joint_q4 <= "0000000000000000";
         coproc_joint_q5 <= "0000000000000000";
         coproc_joint_q6 <= "0000000000000000";
-      elsif t12 = '1' then
-        coproc_joint_q1 <= coproc_v_theta1;
-        coproc_joint_q2 <= coproc_v_theta2;
-        coproc_joint_q3 <= coproc_v_theta3;
-        coproc_joint_q4 <= coproc_v_theta4;
-        coproc_joint_q5 <= coproc_v_theta5;
-        coproc_joint_q6 <= coproc_v_theta6;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_done <= '0';
-        coproc_flag_shoulder_singular <= '0';
-        coproc_flag_wrist_singular <= '0';
-      elsif t13 = '1' then
-        coproc_done <= coproc_done_next;
-        coproc_flag_shoulder_singular <= coproc_flag_shoulder_singular_next;
-        coproc_flag_wrist_singular <= coproc_flag_wrist_singular_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_err <= '0';
-        coproc_err_code <= "0000000000000000";
-      elsif t14 = '1' then
-        coproc_err <= coproc_err_next;
-        coproc_err_code <= coproc_err_code_next;
+      elsif t15 = '1' then
+        coproc_joint_q1 <= coproc_rf2;
+        coproc_joint_q2 <= coproc_rf5;
+        coproc_joint_q3 <= coproc_rf19;
+        coproc_joint_q4 <= coproc_rf4;
+        coproc_joint_q5 <= coproc_rf6;
+        coproc_joint_q6 <= coproc_rf15;
       end if;
     end if;
   end process;
@@ -6799,7 +4420,7 @@ begin
     if rising_edge(clk) then
       if bridge_access_reduce_or = '1' then
         bridge_access <= '0';
-      elsif t18 = '1' then
+      elsif t19 = '1' then
         bridge_access <= '1';
       end if;
     end if;
@@ -6813,173 +4434,11 @@ begin
         bridge_access_data <= "0000000000000000";
         bridge_access_lanes_ok <= '0';
         bridge_access_write <= '0';
-      elsif t18 = '1' then
+      elsif t19 = '1' then
         bridge_access_addr <= wb_adr_i;
         bridge_access_data <= wb_dat_i(15 downto 0);
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
         bridge_access_write <= wb_we_i;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_c_cur1 <= "0000000000000000";
-        coproc_v_chk_no <= "0000000000000000";
-        coproc_v_s_cur1 <= "0000000000000000";
-      elsif t23 = '1' then
-        coproc_v_c_cur1 <= coproc_cordic_x_out;
-        coproc_v_chk_no <= coproc_arith_r_out;
-        coproc_v_s_cur1 <= coproc_cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_c_cur3 <= "0000000000000000";
-        coproc_v_chk_ax <= "0000000000000000";
-      elsif t24 = '1' then
-        coproc_v_c_cur3 <= coproc_cordic_x_out;
-        coproc_v_chk_ax <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_nn_abs <= "0000000000000000";
-        coproc_v_mc_cur4 <= "0000000000000000";
-        coproc_v_s_cur4 <= "0000000000000000";
-      elsif t25 = '1' then
-        coproc_v_chk_nn_abs <= coproc_arith_r_out;
-        coproc_v_mc_cur4 <= coproc_cordic_y_out;
-        coproc_v_s_cur4 <= coproc_cordic_x_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_chk_no_abs <= "0000000000000000";
-        coproc_v_phi1 <= "0000000000000000";
-        coproc_v_rho <= "0000000000000000";
-      elsif t26 = '1' then
-        coproc_v_chk_no_abs <= coproc_arith_r_out;
-        coproc_v_phi1 <= coproc_cordic_z_out;
-        coproc_v_rho <= coproc_cordic_x_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_C3_mag <= "0000000000000000";
-        coproc_v_chk_az <= "0000000000000000";
-      elsif t27 = '1' then
-        coproc_v_C3_mag <= coproc_cordic_x_out;
-        coproc_v_chk_az <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_H7 <= "0000000000000000";
-        coproc_v_nb_z <= "0000000000000000";
-      elsif t28 = '1' then
-        coproc_v_H7 <= coproc_cordic_x_out;
-        coproc_v_nb_z <= coproc_cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_o1x <= "0000000000000000";
-        coproc_v_ob_z <= "0000000000000000";
-      elsif t29 = '1' then
-        coproc_v_o1x <= coproc_cordic_x_out;
-        coproc_v_ob_z <= coproc_cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_a1x <= "0000000000000000";
-        coproc_v_ab_z <= "0000000000000000";
-      elsif t30 = '1' then
-        coproc_v_a1x <= coproc_cordic_x_out;
-        coproc_v_ab_z <= coproc_cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_H8 <= "0000000000000000";
-        coproc_v_nb_y <= "0000000000000000";
-      elsif t31 = '1' then
-        coproc_v_H8 <= coproc_cordic_x_out;
-        coproc_v_nb_y <= coproc_cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_ob_x <= "0000000000000000";
-        coproc_v_ob_y <= "0000000000000000";
-      elsif t32 = '1' then
-        coproc_v_ob_x <= coproc_cordic_x_out;
-        coproc_v_ob_y <= coproc_cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_ab_x <= "0000000000000000";
-        coproc_v_ab_y <= "0000000000000000";
-      elsif t33 = '1' then
-        coproc_v_ab_x <= coproc_cordic_x_out;
-        coproc_v_ab_y <= coproc_cordic_y_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_v_phi4 <= "0000000000000000";
-        coproc_v_s5_mag <= "0000000000000000";
-      elsif t34 = '1' then
-        coproc_v_phi4 <= coproc_cordic_z_out;
-        coproc_v_s5_mag <= coproc_cordic_x_out;
       end if;
     end if;
   end process;
@@ -7001,18 +4460,52 @@ begin
       if rst = '1' then
         bridge_fault <= '0';
         bridge_resp_valid <= '0';
+        coproc_a_in <= "0000000000000000";
+        coproc_arith_b_in <= "0000000000000000";
+        coproc_arith_c_in <= "0000000000000000";
         coproc_bus_acked <= '0';
         coproc_bus_err <= '0';
+        coproc_cordic_x_in <= "0000000000000000";
+        coproc_cordic_y_in <= "0000000000000000";
+        coproc_cordic_z_in <= "0000000000000000";
+        coproc_gdb_reg <= "0000000000000000";
         coproc_irq_lines_before <= "00";
         coproc_irq_pending <= "00";
-        coproc_word <= "0000000000000000000000000000000000000000000000000000000000000000000000000000";
+        coproc_rf0 <= "0000000000000000";
+        coproc_rf1 <= "0000000000000000";
+        coproc_rf2 <= "0000000000000000";
+        coproc_rf3 <= "0000000000000000";
+        coproc_rf4 <= "0000000000000000";
+        coproc_rf5 <= "0000000000000000";
+        coproc_rf6 <= "0000000000000000";
+        coproc_rf8 <= "0000000000000000";
+        coproc_rf9 <= "0000000000000000";
+        coproc_trace_row <= "00000000";
+        coproc_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
         bridge_fault <= bridge_fault_next;
         bridge_resp_valid <= bridge_resp_valid_next;
+        coproc_a_in <= coproc_a_in_next;
+        coproc_arith_b_in <= coproc_arith_b_in_next;
+        coproc_arith_c_in <= coproc_arith_c_in_next;
         coproc_bus_acked <= coproc_bus_acked_next;
         coproc_bus_err <= coproc_bus_err_next;
+        coproc_cordic_x_in <= coproc_cordic_x_in_next;
+        coproc_cordic_y_in <= coproc_cordic_y_in_next;
+        coproc_cordic_z_in <= coproc_cordic_z_in_next;
+        coproc_gdb_reg <= coproc_gdb_reg_next;
         coproc_irq_lines_before <= unsigned'(coproc_err & coproc_done);
         coproc_irq_pending <= coproc_irq_pending_next;
+        coproc_rf0 <= coproc_rf0_next;
+        coproc_rf1 <= coproc_rf1_next;
+        coproc_rf2 <= coproc_rf2_next;
+        coproc_rf3 <= coproc_rf3_next;
+        coproc_rf4 <= coproc_rf4_next;
+        coproc_rf5 <= coproc_rf5_next;
+        coproc_rf6 <= coproc_rf6_next;
+        coproc_rf8 <= coproc_rf8_next;
+        coproc_rf9 <= coproc_rf9_next;
+        coproc_trace_row <= coproc_trace_row_next;
         coproc_word <= coproc_word_next;
       end if;
     end if;
@@ -7021,7 +4514,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t15 = '1' then
+      if t16 = '1' then
         coproc_arith_err <= '0';
         coproc_arith_rdy <= '0';
         coproc_arith_s0_valid <= '0';
@@ -7410,7 +4903,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t16 = '1' then
+      if t17 = '1' then
         coproc_cordic_pre_x <= "00000000000000000000000";
         coproc_cordic_pre_y <= "00000000000000000000000";
         coproc_cordic_pre_z <= "00000000000000000000000";
@@ -7418,6 +4911,58 @@ begin
         coproc_cordic_pre_x <= coproc_cordic_pre_x_next;
         coproc_cordic_pre_y <= coproc_cordic_pre_y_next;
         coproc_cordic_pre_z <= coproc_cordic_pre_z_next;
+      end if;
+    end if;
+  end process;
+
+  -- block RAM coproc_trace_r_out: one write port, one registered read port
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_0_and = '1' then
+        coproc_trace_r_out(to_integer(t23)) <= coproc_arith_r_out;
+      end if;
+      if coproc_rp_en = '1' then
+        coproc_0 <= coproc_trace_r_out(to_integer(coproc_rp_addr));
+      end if;
+    end if;
+  end process;
+
+  -- block RAM coproc_trace_x_out: one write port, one registered read port
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_wp_en = '1' then
+        coproc_trace_x_out(to_integer(coproc_trace_row)) <= coproc_cordic_x_out;
+      end if;
+      if coproc_rp_en = '1' then
+        coproc_1 <= coproc_trace_x_out(to_integer(coproc_rp_addr));
+      end if;
+    end if;
+  end process;
+
+  -- block RAM coproc_trace_y_out: one write port, one registered read port
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_2_and = '1' then
+        coproc_trace_y_out(to_integer(t21)) <= coproc_cordic_y_out;
+      end if;
+      if coproc_rp_en = '1' then
+        coproc_2 <= coproc_trace_y_out(to_integer(coproc_rp_addr));
+      end if;
+    end if;
+  end process;
+
+  -- block RAM coproc_trace_z_out: one write port, one registered read port
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_3_and = '1' then
+        coproc_trace_z_out(to_integer(t22)) <= coproc_cordic_z_out;
+      end if;
+      if coproc_rp_en = '1' then
+        coproc_3 <= coproc_trace_z_out(to_integer(coproc_rp_addr));
       end if;
     end if;
   end process;
