@@ -144,6 +144,7 @@ class StdFuzz(RandomTraffic):
             else:
                 seen, want, refused = queue.popleft()
                 if want is not None and seen == addr:
+                    self.debug_checked += addr in self.model.debug
                     expect = self.drv.expected_word(addr, want)
                     self.check(word == expect, f"read 0x{addr:03X} = 0x{word:08X}, model "
                                                f"0x{expect:08X}")

@@ -149,7 +149,6 @@ class AxiLiteHost(StdBusHost):
     def __init__(self, dut, *args, **kw):
         from cocotbext.axi import AxiLiteBus, AxiLiteMaster
         super().__init__(dut, *args, **kw)
-        _quiet("cocotb.ikcordic_axil", f"cocotb.{dut._name}.s_axil", f"cocotb.{dut._name}")
         self.master = AxiLiteMaster(AxiLiteBus.from_prefix(dut, "s_axil"), dut.clk, dut.rst)
         _quiet(self.master.write_if.log.name, self.master.read_if.log.name)
 
