@@ -19,6 +19,7 @@ entity ikcordic_top is
     hold : out std_logic;
     done : out std_logic;
     err : out std_logic;
+    irq : out std_logic;
     gab : in unsigned(8 downto 0)
   );
 end entity ikcordic_top;
@@ -1128,6 +1129,19 @@ architecture rtl of ikcordic_top is
   signal h_py_reduce_and : std_logic;
   signal h_pz : unsigned(15 downto 0) := "0000000000000000";
   signal h_pz_reduce_and : std_logic;
+  signal irq_and : unsigned(1 downto 0);
+  signal irq_clear : unsigned(1 downto 0);
+  signal irq_clear_mux : unsigned(1 downto 0);
+  signal irq_enable : unsigned(1 downto 0) := "00";
+  signal irq_enable_reduce_and : std_logic;
+  signal irq_int : std_logic;
+  signal irq_lines_before : unsigned(1 downto 0) := "00";
+  signal irq_pending : unsigned(1 downto 0) := "00";
+  signal irq_pending_and : unsigned(1 downto 0);
+  signal irq_pending_and_2 : unsigned(1 downto 0);
+  signal irq_pending_next : unsigned(1 downto 0);
+  signal irq_pending_not : unsigned(1 downto 0);
+  signal irq_pending_not_2 : unsigned(1 downto 0);
   signal joint_q1 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q2 : unsigned(15 downto 0) := "0000000000000000";
   signal joint_q3 : unsigned(15 downto 0) := "0000000000000000";
@@ -1330,9 +1344,9 @@ architecture rtl of ikcordic_top is
   signal t112 : unsigned(23 downto 0);
   signal t113 : unsigned(23 downto 0);
   signal t114 : unsigned(23 downto 0);
-  signal t115 : unsigned(23 downto 0);
-  signal t116 : unsigned(20 downto 0);
-  signal t117 : unsigned(19 downto 0);
+  signal t115 : unsigned(20 downto 0);
+  signal t116 : unsigned(19 downto 0);
+  signal t117 : unsigned(23 downto 0);
   signal t118 : std_logic;
   signal t119 : std_logic;
   signal t120 : std_logic;
@@ -1708,8 +1722,8 @@ architecture rtl of ikcordic_top is
   signal t490 : std_logic;
   signal t491 : std_logic;
   signal t492 : std_logic;
-  signal t493 : unsigned(7 downto 0);
-  signal t494 : unsigned(15 downto 0);
+  signal t493 : std_logic;
+  signal t494 : unsigned(7 downto 0);
   signal t495 : unsigned(15 downto 0);
   signal t496 : unsigned(15 downto 0);
   signal t497 : unsigned(15 downto 0);
@@ -1724,10 +1738,10 @@ architecture rtl of ikcordic_top is
   signal t506 : unsigned(15 downto 0);
   signal t507 : unsigned(15 downto 0);
   signal t508 : unsigned(15 downto 0);
-  signal t509 : std_logic;
-  signal t510 : unsigned(15 downto 0);
+  signal t509 : unsigned(15 downto 0);
+  signal t510 : std_logic;
   signal t511 : unsigned(15 downto 0);
-  signal t512 : std_logic;
+  signal t512 : unsigned(15 downto 0);
   signal t513 : std_logic;
   signal t514 : std_logic;
   signal t515 : std_logic;
@@ -1844,8 +1858,10 @@ architecture rtl of ikcordic_top is
   signal t626 : std_logic;
   signal t627 : std_logic;
   signal t628 : std_logic;
-  signal t629 : unsigned(7 downto 0);
-  signal t630 : unsigned(1 downto 0);
+  signal t629 : std_logic;
+  signal t630 : std_logic;
+  signal t631 : unsigned(7 downto 0);
+  signal t632 : unsigned(1 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
   signal trace_row : unsigned(7 downto 0) := "00000000";
   signal trace_row_mux : unsigned(7 downto 0);
@@ -2077,6 +2093,7 @@ begin
   hold <= bus_first;
   done <= done_flag;
   err <= err_flag;
+  irq <= irq_int;
 
 
   -- ==== cordic pre ====
@@ -2188,35 +2205,35 @@ begin
   t118 <= cordic_msr_hv and cordic_msr_u_smaller;
   cordic_msr_x_next <= cordic_pre_y when t118 = '1' else cordic_pre_x;
   cordic_msr_y_next <= cordic_pre_x when t118 = '1' else cordic_pre_y;
-  t211 <= cordic_pre_x(2) or cordic_pre_x(3);
-  cordic_msr_msb_x_any_or_2 <= cordic_msr_msb_x_any_or or t211;
-  cordic_msr_msb_x_mux_5 <= unsigned'("1" & cordic_pre_x(3)) when t211 = '1' else unsigned'("0" &
-        cordic_pre_x(1));
-  t212 <= cordic_pre_x(4) or cordic_pre_x(5);
-  t213 <= cordic_pre_x(6) or cordic_pre_x(7);
-  cordic_msr_msb_x_mux_4 <= unsigned'("1" & cordic_pre_x(7)) when t213 = '1' else unsigned'("0" &
-        cordic_pre_x(5));
-  t214 <= t212 or t213;
-  cordic_msr_msb_x_any_or_3 <= cordic_msr_msb_x_any_or_2 or t214;
-  cordic_msr_msb_x_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_x_mux_4) when t214 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_5);
-  t216 <= cordic_pre_x(8) or cordic_pre_x(9);
+  t211 <= cordic_pre_x(8) or cordic_pre_x(9);
+  t214 <= cordic_pre_x(12) or cordic_pre_x(13);
+  t216 <= cordic_pre_x(14) or cordic_pre_x(15);
+  cordic_msr_msb_x_mux <= unsigned'("1" & cordic_pre_x(15)) when t216 = '1' else unsigned'("0" &
+        cordic_pre_x(13));
+  t215 <= t214 or t216;
   t217 <= cordic_pre_x(10) or cordic_pre_x(11);
   cordic_msr_msb_x_mux_2 <= unsigned'("1" & cordic_pre_x(11)) when t217 = '1' else unsigned'("0" &
         cordic_pre_x(9));
-  t218 <= t216 or t217;
-  t219 <= cordic_pre_x(12) or cordic_pre_x(13);
-  t220 <= cordic_pre_x(14) or cordic_pre_x(15);
-  cordic_msr_msb_x_mux <= unsigned'("1" & cordic_pre_x(15)) when t220 = '1' else unsigned'("0" &
-        cordic_pre_x(13));
-  t221 <= t219 or t220;
-  cordic_msr_msb_x_mux_3 <= unsigned'("1" & cordic_msr_msb_x_mux) when t221 = '1' else unsigned'("0" &
+  cordic_msr_msb_x_mux_3 <= unsigned'("1" & cordic_msr_msb_x_mux) when t215 = '1' else unsigned'("0" &
         cordic_msr_msb_x_mux_2);
-  t215 <= t218 or t221;
-  cordic_msr_msb_x_any_or_4 <= cordic_msr_msb_x_any_or_3 or t215;
+  t212 <= t211 or t217;
+  t213 <= t212 or t215;
+  t218 <= cordic_pre_x(4) or cordic_pre_x(5);
+  t220 <= cordic_pre_x(6) or cordic_pre_x(7);
+  cordic_msr_msb_x_mux_4 <= unsigned'("1" & cordic_pre_x(7)) when t220 = '1' else unsigned'("0" &
+        cordic_pre_x(5));
+  t219 <= t218 or t220;
+  t221 <= cordic_pre_x(2) or cordic_pre_x(3);
+  cordic_msr_msb_x_any_or_2 <= cordic_msr_msb_x_any_or or t221;
+  cordic_msr_msb_x_any_or_3 <= cordic_msr_msb_x_any_or_2 or t219;
+  cordic_msr_msb_x_any_or_4 <= cordic_msr_msb_x_any_or_3 or t213;
   cordic_msr_msb_x_any <= cordic_msr_msb_x_any_or_4 or cordic_pre_x(16);
+  cordic_msr_msb_x_mux_5 <= unsigned'("1" & cordic_pre_x(3)) when t221 = '1' else unsigned'("0" &
+        cordic_pre_x(1));
+  cordic_msr_msb_x_mux_6 <= unsigned'("1" &
+        cordic_msr_msb_x_mux_4) when t219 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_5);
   cordic_msr_msb_x_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_x_mux_3) when t215 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_6);
+        cordic_msr_msb_x_mux_3) when t213 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_6);
   cordic_msr_msb_x_pos <= unsigned'("10000") when cordic_pre_x(16) = '1' else unsigned'("0" &
         cordic_msr_msb_x_mux_7);
   cordic_msr_d_xy_not <= not cordic_msr_msb_x_pos;
@@ -2430,35 +2447,35 @@ begin
       unsigned'("0000") when cordic_msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   cordic_msr_k_mux <= cordic_msr_kh_xy when cordic_msr_u_smaller = '1' else cordic_msr_kh_yx;
-  t233 <= cordic_msr_mag(8) or cordic_msr_mag(9);
-  t236 <= cordic_msr_mag(12) or cordic_msr_mag(13);
-  t238 <= cordic_msr_mag(14) or cordic_msr_mag(15);
-  cordic_msr_msb_mag_mux <= unsigned'("1" & cordic_msr_mag(15)) when t238 = '1' else unsigned'("0" &
+  t233 <= cordic_msr_mag(2) or cordic_msr_mag(3);
+  cordic_msr_msb_mag_any_or_2 <= cordic_msr_msb_mag_any_or or t233;
+  cordic_msr_msb_mag_mux_5 <= unsigned'("1" & cordic_msr_mag(3)) when t233 = '1' else unsigned'("0" &
+        cordic_msr_mag(1));
+  t234 <= cordic_msr_mag(8) or cordic_msr_mag(9);
+  t237 <= cordic_msr_mag(12) or cordic_msr_mag(13);
+  t239 <= cordic_msr_mag(14) or cordic_msr_mag(15);
+  cordic_msr_msb_mag_mux <= unsigned'("1" & cordic_msr_mag(15)) when t239 = '1' else unsigned'("0" &
         cordic_msr_mag(13));
-  t237 <= t236 or t238;
-  t239 <= cordic_msr_mag(10) or cordic_msr_mag(11);
-  cordic_msr_msb_mag_mux_2 <= unsigned'("1" & cordic_msr_mag(11)) when t239 = '1' else unsigned'("0" &
+  t238 <= t237 or t239;
+  t240 <= cordic_msr_mag(10) or cordic_msr_mag(11);
+  cordic_msr_msb_mag_mux_2 <= unsigned'("1" & cordic_msr_mag(11)) when t240 = '1' else unsigned'("0" &
         cordic_msr_mag(9));
   cordic_msr_msb_mag_mux_3 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux) when t237 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_2);
-  t234 <= t233 or t239;
-  t235 <= t234 or t237;
-  t240 <= cordic_msr_mag(4) or cordic_msr_mag(5);
-  t242 <= cordic_msr_mag(6) or cordic_msr_mag(7);
-  cordic_msr_msb_mag_mux_4 <= unsigned'("1" & cordic_msr_mag(7)) when t242 = '1' else unsigned'("0" &
+        cordic_msr_msb_mag_mux) when t238 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_2);
+  t235 <= t234 or t240;
+  t236 <= t235 or t238;
+  t241 <= cordic_msr_mag(4) or cordic_msr_mag(5);
+  t243 <= cordic_msr_mag(6) or cordic_msr_mag(7);
+  cordic_msr_msb_mag_mux_4 <= unsigned'("1" & cordic_msr_mag(7)) when t243 = '1' else unsigned'("0" &
         cordic_msr_mag(5));
-  t241 <= t240 or t242;
-  t243 <= cordic_msr_mag(2) or cordic_msr_mag(3);
-  cordic_msr_msb_mag_any_or_2 <= cordic_msr_msb_mag_any_or or t243;
-  cordic_msr_msb_mag_any_or_3 <= cordic_msr_msb_mag_any_or_2 or t241;
-  cordic_msr_msb_mag_any_or_4 <= cordic_msr_msb_mag_any_or_3 or t235;
+  t242 <= t241 or t243;
+  cordic_msr_msb_mag_any_or_3 <= cordic_msr_msb_mag_any_or_2 or t242;
+  cordic_msr_msb_mag_any_or_4 <= cordic_msr_msb_mag_any_or_3 or t236;
   cordic_msr_msb_mag_any <= cordic_msr_msb_mag_any_or_4 or cordic_msr_mag(16);
-  cordic_msr_msb_mag_mux_5 <= unsigned'("1" & cordic_msr_mag(3)) when t243 = '1' else unsigned'("0" &
-        cordic_msr_mag(1));
   cordic_msr_msb_mag_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux_4) when t241 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_5);
+        cordic_msr_msb_mag_mux_4) when t242 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_5);
   cordic_msr_msb_mag_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux_3) when t235 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_6);
+        cordic_msr_msb_mag_mux_3) when t236 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_6);
   cordic_msr_msb_mag_pos <= unsigned'("10000") when cordic_msr_mag(16) = '1' else unsigned'("0" &
         cordic_msr_msb_mag_mux_7);
   cordic_msr_kc_eq <= '1' when unsigned'(cordic_msr_msb_mag_pos &
@@ -2548,7 +2565,7 @@ begin
   cordic_msr_k_next <= cordic_msr_k_mux when cordic_msr_hv = '1' else t393;
 
   -- ==== r34 ====
-  t417 <= cordic_msr_msb_x_pos(0) xor cordic_msr_msb_y_pos(0);
+  t417 <= cordic_msr_msb_y_pos(0) xor cordic_msr_msb_x_pos(0);
   t210 <= not t417;
   t263 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111111") else '0';
   t264 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111110") else '0';
@@ -2587,63 +2604,63 @@ begin
   t297 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011101") else '0';
   t298 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011100") else '0';
   t299 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011011") else '0';
-  t49 <= '1' when unsigned'(t263 & t264 & t265 & t266 & t267 & t268 & t269 & t270 & t271 & t272 &
+  t66 <= '1' when unsigned'(t263 & t264 & t265 & t266 & t267 & t268 & t269 & t270 & t271 & t272 &
         t273 & t274 & t275 & t276 & t277 & t278 & t279 & t280 & t281 & t282 & t283 & t284 & t285 &
         t286 & t287 & t288 & t289 & t290 & t291 & t292 & t293 & t294 & t295 & t296 & t297 & t298 &
         t299) /= 0 else '0';
   t300 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011010") else '0';
   t301 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011001") else '0';
-  t48 <= '1' when unsigned'(t300 & t301) /= 0 else '0';
+  t65 <= '1' when unsigned'(t300 & t301) /= 0 else '0';
   t302 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011000") else '0';
   t303 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010111") else '0';
-  t47 <= '1' when unsigned'(t302 & t303) /= 0 else '0';
+  t64 <= '1' when unsigned'(t302 & t303) /= 0 else '0';
   t304 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010110") else '0';
   t305 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010101") else '0';
-  t46 <= '1' when unsigned'(t304 & t305) /= 0 else '0';
+  t63 <= '1' when unsigned'(t304 & t305) /= 0 else '0';
   t306 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010100") else '0';
   t307 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010011") else '0';
-  t45 <= '1' when unsigned'(t306 & t307) /= 0 else '0';
+  t62 <= '1' when unsigned'(t306 & t307) /= 0 else '0';
   t308 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010010") else '0';
   t309 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010001") else '0';
-  t44 <= '1' when unsigned'(t308 & t309) /= 0 else '0';
+  t61 <= '1' when unsigned'(t308 & t309) /= 0 else '0';
   t310 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010000") else '0';
   t311 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001111") else '0';
-  t43 <= '1' when unsigned'(t310 & t311) /= 0 else '0';
+  t60 <= '1' when unsigned'(t310 & t311) /= 0 else '0';
   t312 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001110") else '0';
   t313 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001101") else '0';
-  t42 <= '1' when unsigned'(t312 & t313) /= 0 else '0';
+  t59 <= '1' when unsigned'(t312 & t313) /= 0 else '0';
   t314 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001100") else '0';
   t315 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001011") else '0';
-  t41 <= '1' when unsigned'(t314 & t315) /= 0 else '0';
+  t58 <= '1' when unsigned'(t314 & t315) /= 0 else '0';
   t316 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001010") else '0';
   t317 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001001") else '0';
-  t40 <= '1' when unsigned'(t316 & t317) /= 0 else '0';
+  t57 <= '1' when unsigned'(t316 & t317) /= 0 else '0';
   t318 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001000") else '0';
   t319 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000111") else '0';
-  t39 <= '1' when unsigned'(t318 & t319) /= 0 else '0';
+  t56 <= '1' when unsigned'(t318 & t319) /= 0 else '0';
   t320 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000110") else '0';
   t321 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000101") else '0';
-  t38 <= '1' when unsigned'(t320 & t321) /= 0 else '0';
+  t55 <= '1' when unsigned'(t320 & t321) /= 0 else '0';
   t322 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000100") else '0';
   t323 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000011") else '0';
-  t37 <= '1' when unsigned'(t322 & t323) /= 0 else '0';
+  t54 <= '1' when unsigned'(t322 & t323) /= 0 else '0';
   t324 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000010") else '0';
   t325 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000001") else '0';
-  t36 <= '1' when unsigned'(t324 & t325) /= 0 else '0';
-  t262 <= unsigned'("1101") when t36 = '1' else
-      unsigned'("1100") when t37 = '1' else
-      unsigned'("1011") when t38 = '1' else
-      unsigned'("1010") when t39 = '1' else
-      unsigned'("1001") when t40 = '1' else
-      unsigned'("1000") when t41 = '1' else
-      unsigned'("0111") when t42 = '1' else
-      unsigned'("0110") when t43 = '1' else
-      unsigned'("0101") when t44 = '1' else
-      unsigned'("0100") when t45 = '1' else
-      unsigned'("0011") when t46 = '1' else
-      unsigned'("0010") when t47 = '1' else
-      unsigned'("0001") when t48 = '1' else
-      unsigned'("0000") when t49 = '1' else
+  t53 <= '1' when unsigned'(t324 & t325) /= 0 else '0';
+  t262 <= unsigned'("1101") when t53 = '1' else
+      unsigned'("1100") when t54 = '1' else
+      unsigned'("1011") when t55 = '1' else
+      unsigned'("1010") when t56 = '1' else
+      unsigned'("1001") when t57 = '1' else
+      unsigned'("1000") when t58 = '1' else
+      unsigned'("0111") when t59 = '1' else
+      unsigned'("0110") when t60 = '1' else
+      unsigned'("0101") when t61 = '1' else
+      unsigned'("0100") when t62 = '1' else
+      unsigned'("0011") when t63 = '1' else
+      unsigned'("0010") when t64 = '1' else
+      unsigned'("0001") when t65 = '1' else
+      unsigned'("0000") when t66 = '1' else
       unsigned'("1110");
   t327 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111111") else '0';
   t328 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111110") else '0';
@@ -2682,63 +2699,63 @@ begin
   t361 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011101") else '0';
   t362 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011100") else '0';
   t363 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011011") else '0';
-  t63 <= '1' when unsigned'(t327 & t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 &
+  t49 <= '1' when unsigned'(t327 & t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 &
         t337 & t338 & t339 & t340 & t341 & t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 &
         t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 &
         t363) /= 0 else '0';
   t364 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011010") else '0';
   t365 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011001") else '0';
-  t62 <= '1' when unsigned'(t364 & t365) /= 0 else '0';
+  t48 <= '1' when unsigned'(t364 & t365) /= 0 else '0';
   t366 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011000") else '0';
   t367 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010111") else '0';
-  t61 <= '1' when unsigned'(t366 & t367) /= 0 else '0';
+  t47 <= '1' when unsigned'(t366 & t367) /= 0 else '0';
   t368 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010110") else '0';
   t369 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010101") else '0';
-  t60 <= '1' when unsigned'(t368 & t369) /= 0 else '0';
+  t46 <= '1' when unsigned'(t368 & t369) /= 0 else '0';
   t370 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010100") else '0';
   t371 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010011") else '0';
-  t59 <= '1' when unsigned'(t370 & t371) /= 0 else '0';
+  t45 <= '1' when unsigned'(t370 & t371) /= 0 else '0';
   t372 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010010") else '0';
   t373 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010001") else '0';
-  t58 <= '1' when unsigned'(t372 & t373) /= 0 else '0';
+  t44 <= '1' when unsigned'(t372 & t373) /= 0 else '0';
   t374 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010000") else '0';
   t375 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001111") else '0';
-  t57 <= '1' when unsigned'(t374 & t375) /= 0 else '0';
+  t43 <= '1' when unsigned'(t374 & t375) /= 0 else '0';
   t376 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001110") else '0';
   t377 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001101") else '0';
-  t56 <= '1' when unsigned'(t376 & t377) /= 0 else '0';
+  t42 <= '1' when unsigned'(t376 & t377) /= 0 else '0';
   t378 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001100") else '0';
   t379 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001011") else '0';
-  t55 <= '1' when unsigned'(t378 & t379) /= 0 else '0';
+  t41 <= '1' when unsigned'(t378 & t379) /= 0 else '0';
   t380 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001010") else '0';
   t381 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001001") else '0';
-  t54 <= '1' when unsigned'(t380 & t381) /= 0 else '0';
+  t40 <= '1' when unsigned'(t380 & t381) /= 0 else '0';
   t382 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001000") else '0';
   t383 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000111") else '0';
-  t53 <= '1' when unsigned'(t382 & t383) /= 0 else '0';
+  t39 <= '1' when unsigned'(t382 & t383) /= 0 else '0';
   t384 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000110") else '0';
   t385 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000101") else '0';
-  t52 <= '1' when unsigned'(t384 & t385) /= 0 else '0';
+  t38 <= '1' when unsigned'(t384 & t385) /= 0 else '0';
   t386 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000100") else '0';
   t387 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000011") else '0';
-  t51 <= '1' when unsigned'(t386 & t387) /= 0 else '0';
+  t37 <= '1' when unsigned'(t386 & t387) /= 0 else '0';
   t388 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000010") else '0';
   t389 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000001") else '0';
-  t50 <= '1' when unsigned'(t388 & t389) /= 0 else '0';
-  t326 <= unsigned'("1101") when t50 = '1' else
-      unsigned'("1100") when t51 = '1' else
-      unsigned'("1011") when t52 = '1' else
-      unsigned'("1010") when t53 = '1' else
-      unsigned'("1001") when t54 = '1' else
-      unsigned'("1000") when t55 = '1' else
-      unsigned'("0111") when t56 = '1' else
-      unsigned'("0110") when t57 = '1' else
-      unsigned'("0101") when t58 = '1' else
-      unsigned'("0100") when t59 = '1' else
-      unsigned'("0011") when t60 = '1' else
-      unsigned'("0010") when t61 = '1' else
-      unsigned'("0001") when t62 = '1' else
-      unsigned'("0000") when t63 = '1' else
+  t36 <= '1' when unsigned'(t388 & t389) /= 0 else '0';
+  t326 <= unsigned'("1101") when t36 = '1' else
+      unsigned'("1100") when t37 = '1' else
+      unsigned'("1011") when t38 = '1' else
+      unsigned'("1010") when t39 = '1' else
+      unsigned'("1001") when t40 = '1' else
+      unsigned'("1000") when t41 = '1' else
+      unsigned'("0111") when t42 = '1' else
+      unsigned'("0110") when t43 = '1' else
+      unsigned'("0101") when t44 = '1' else
+      unsigned'("0100") when t45 = '1' else
+      unsigned'("0011") when t46 = '1' else
+      unsigned'("0010") when t47 = '1' else
+      unsigned'("0001") when t48 = '1' else
+      unsigned'("0000") when t49 = '1' else
       unsigned'("1110");
   t396 <= cordic_msr_kh_xy when cordic_msr_d_xy(6) = '1' else t326;
   t397 <= cordic_msr_kh_yx when cordic_msr_d_yx(6) = '1' else t262;
@@ -3812,41 +3829,41 @@ begin
   -- ==== cordic mul ====
   t248 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("11") else '0';
   t249 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("10") else '0';
-  t64 <= '1' when unsigned'(t248 & t249) /= 0 else '0';
-  t247 <= unsigned'("0100011111") when t64 = '1' else unsigned'("1011101010");
+  t51 <= '1' when unsigned'(t248 & t249) /= 0 else '0';
+  t247 <= unsigned'("0100011111") when t51 = '1' else unsigned'("1011101010");
   cordic_mul_x_next <= unsigned(signed(cordic_op_x) * signed(unsigned'("01001101" & t247)));
   cordic_mul_y_next <= unsigned(signed(cordic_op_y) * signed(unsigned'("01001101" & t247)));
 
   -- ==== cordic norm ====
   cordic_norm_sat_not <= not cordic_mul_ori;
-  t115 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t117 <= unsigned(resize(signed(cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
-  t181 <= '1' when signed(t117(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t182 <= '1' when signed(t115(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t185 <= '1' when signed(t115(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_4 <= t182 or t185;
-  cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
-  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t185 = '1' else t115(20 downto 5);
-  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t182 = '1' else cordic_norm_zo_mux;
-  cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t187 <= '1' when signed(t117(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_2 <= t181 or t187;
+  t116 <= unsigned(resize(signed(cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t117 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t181 <= '1' when signed(t116(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t182 <= '1' when signed(t117(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t186 <= '1' when signed(t116(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_2 <= t181 or t186;
   cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
-  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t187 = '1' else t117(16 downto 1);
+  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t186 = '1' else t116(16 downto 1);
   cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t181 = '1' else cordic_norm_yo_mux;
   cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
+  t187 <= '1' when signed(t117(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_4 <= t182 or t187;
+  cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
+  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t187 = '1' else t117(20 downto 5);
+  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t182 = '1' else cordic_norm_zo_mux;
+  cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
   t245 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else '0';
   t246 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else '0';
-  t65 <= '1' when unsigned'(t245 & t246) /= 0 else '0';
-  t244 <= cordic_mul_x(34 downto 16) when t65 = '1' else cordic_mul_x(35 downto 17);
-  t116 <= unsigned(resize(signed(unsigned'(cordic_mul_x(35) &
+  t52 <= '1' when unsigned'(t245 & t246) /= 0 else '0';
+  t244 <= cordic_mul_x(34 downto 16) when t52 = '1' else cordic_mul_x(35 downto 17);
+  t115 <= unsigned(resize(signed(unsigned'(cordic_mul_x(35) &
         t244)), 21)) + unsigned'("000000000000000000001");
-  t180 <= '1' when signed(t116(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t186 <= '1' when signed(t116(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  cordic_norm_sat_or <= t180 or t186;
+  t180 <= '1' when signed(t115(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t185 <= '1' when signed(t115(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  cordic_norm_sat_or <= t180 or t185;
   cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
   cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
-  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t186 = '1' else t116(16 downto 1);
+  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t185 = '1' else t115(16 downto 1);
   cordic_norm_xo <= unsigned'("0111111111111111") when t180 = '1' else cordic_norm_xo_mux;
 
   -- ==== cordic err ====
@@ -4056,35 +4073,38 @@ begin
   t483 <= '1' when gab = unsigned'("000010010") else '0';
   t484 <= '1' when gab = unsigned'("000010001") else '0';
   t485 <= '1' when gab = unsigned'("000010000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t485 & t484 & t483 & t482 & t481 & t480 & t479 & t478 &
-        t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 & t468) /= 0 else '0';
-  t486 <= '1' when gab = unsigned'("000000111") else '0';
-  t487 <= '1' when gab = unsigned'("000000110") else '0';
-  t488 <= '1' when gab = unsigned'("000000101") else '0';
-  t489 <= '1' when gab = unsigned'("000000011") else '0';
-  t490 <= '1' when gab = unsigned'("000000010") else '0';
-  t491 <= '1' when gab = unsigned'("000000001") else '0';
-  t492 <= '1' when gab = 0 else '0';
-  t66 <= '1' when unsigned'(t492 & t491 & t490 & t489 & t488 & t487 & t486 & t467 & t466 & t465 &
+  t486 <= '1' when gab = unsigned'("000001000") else '0';
+  t487 <= '1' when gab = unsigned'("000000111") else '0';
+  t488 <= '1' when gab = unsigned'("000000110") else '0';
+  t489 <= '1' when gab = unsigned'("000000101") else '0';
+  t490 <= '1' when gab = unsigned'("000000011") else '0';
+  t491 <= '1' when gab = unsigned'("000000010") else '0';
+  t492 <= '1' when gab = unsigned'("000000001") else '0';
+  t493 <= '1' when gab = 0 else '0';
+  t514 <= '1' when gab = unsigned'("000001001") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t514 & t486 & t485 & t484 & t483 & t482 & t481 & t480 &
+        t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 &
+        t468) /= 0 else '0';
+  t50 <= '1' when unsigned'(t493 & t492 & t491 & t490 & t489 & t488 & t487 & t467 & t466 & t465 &
         t464 & t463 & t462 & t461 & t460 & t459 & t458 & t457 & t456 & t455 & t454 & t453 & t452 &
         t451 & t450 & t449 & t448 & t447 & t446 & t445 & t444 & t429 & t443 & t442 & t441 & t440 &
-        t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t520 & t519 & t518 & t517 &
-        t516 & t617 & t616 & t615 & t614 & t613 & t612 & t611 & t610 & t609 & t608 & t606 & t605 &
-        t604 & t603 & t602 & t601 & t600 & t599 & t598 & t597 & t595 & t594 & t593 & t592 & t591 &
-        t590 & t589 & t588 & t587 & t586 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 &
-        t576 & t575 & t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t565 & t564 & t562 &
-        t561 & t560 & t559 & t558 & t557 & t556 & t555 & t554 & t553 & t551 & t550 & t549 & t548 &
-        t547 & t546 & t545 & t544 & t543 & t542 & t540 & t539 & t538 & t537 & t536 & t535 & t534 &
-        t533 & t532 & t531 & t529 & t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t515 &
-        t607 & t596 & t585 & t574 & t563 & t552 & t541 & t530 & t514 & t513 & t628 & t627 & t626 &
-        t625 & t624 & t623 & t622 & t621 & t620 & t619 & t618 & t485 & t484 & t483 & t482 & t481 &
-        t480 & t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 &
-        t468) /= 0 else '0';
-  t428 <= bus_err when t66 = '1' else '1';
+        t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t522 & t521 & t520 & t519 &
+        t518 & t619 & t618 & t617 & t616 & t615 & t614 & t613 & t612 & t611 & t610 & t608 & t607 &
+        t606 & t605 & t604 & t603 & t602 & t601 & t600 & t599 & t597 & t596 & t595 & t594 & t593 &
+        t592 & t591 & t590 & t589 & t588 & t586 & t585 & t584 & t583 & t582 & t581 & t580 & t579 &
+        t578 & t577 & t575 & t574 & t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t564 &
+        t563 & t562 & t561 & t560 & t559 & t558 & t557 & t556 & t555 & t553 & t552 & t551 & t550 &
+        t549 & t548 & t547 & t546 & t545 & t544 & t542 & t541 & t540 & t539 & t538 & t537 & t536 &
+        t535 & t534 & t533 & t531 & t530 & t529 & t528 & t527 & t526 & t525 & t524 & t523 & t517 &
+        t609 & t598 & t587 & t576 & t565 & t554 & t543 & t532 & t516 & t515 & t630 & t629 & t628 &
+        t627 & t626 & t625 & t624 & t623 & t622 & t621 & t620 & t514 & t486 & t485 & t484 & t483 &
+        t482 & t481 & t480 & t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 &
+        t469 & t468) /= 0 else '0';
+  t428 <= bus_err when t50 = '1' else '1';
   t430 <= t428 when t31 = '1' else bus_err;
   bus_err_mux <= '0' when gdb_w(1) = '1' else t430;
   with gab select bus_err_pmux <=
-      t430 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000",
+      t430 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
       bus_err_mux when "000000100",
       '1' when others;
   bus_err_mux_2 <= bus_err_pmux when t33 = '1' else t430;
@@ -4112,8 +4132,8 @@ begin
   h_px_reduce_and <= '1' when unsigned'(t485 & t33) = unsigned'("11") else '0';
 
   -- ==== write ====
-  t512 <= '1' when gab = unsigned'("000000100") else '0';
-  write_start_mux <= gdb_w(0) when t512 = '1' else '0';
+  t513 <= '1' when gab = unsigned'("000000100") else '0';
+  write_start_mux <= gdb_w(0) when t513 = '1' else '0';
   write_start <= write_start_mux when t33 = '1' else '0';
 
   -- ==== start ====
@@ -4132,9 +4152,9 @@ begin
       unsigned'("00") when "10",
       cm_state_mux_2 when "01",
       unsigned'("01") when others;
-  t72 <= '1' when unsigned'(cm_run & t509) /= 0 else '0';
-  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t70 & t68) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t70 & t72) = unsigned'("11") else '0';
+  t73 <= '1' when unsigned'(cm_run & t510) /= 0 else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t69 & t70) = unsigned'("111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t69 & t73) = unsigned'("11") else '0';
 
   -- ==== rom ====
   rom_addr_add <= cm_step + unsigned'("00000001");
@@ -4680,119 +4700,119 @@ begin
 
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  t509 <= '1' when cm_state = 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t509 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t509 & err_flag_next) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t70 & cycles_reduce_bool) = unsigned'("11") else '0';
+  t510 <= '1' when cm_state = 0 else '0';
+  cycles_next <= unsigned'("0000000000000001") when t510 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t510 & err_flag_next) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t69 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== trace ====
   t1 <= trace_row + resize(word(52 downto 52), 8);
   t2 <= t1 + resize(word(59 downto 59), 8);
   t3 <= t2 + resize(word(66 downto 66), 8);
   t4 <= t3 + resize(word(73 downto 73), 8);
-  t493 <= t4 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t493;
-  trace_row_next <= trace_row_mux when t509 = '1' else t493;
+  t494 <= t4 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t494;
+  trace_row_next <= trace_row_mux when t510 = '1' else t494;
 
   -- ==== rf1 ====
   t83 <= '1' when word(58 downto 54) = unsigned'("00001") else '0';
   t7 <= t23 and t83;
   t84 <= '1' when word(79 downto 75) = unsigned'("00001") else '0';
   t8 <= t26 and t84;
-  t508 <= cordic_x_out when t7 = '1' else rf1;
-  t507 <= arith_r_out when t8 = '1' else t508;
-  rf1_mux <= h_px when start_req = '1' else t507;
-  rf1_next <= rf1_mux when t509 = '1' else t507;
+  t509 <= cordic_x_out when t7 = '1' else rf1;
+  t508 <= arith_r_out when t8 = '1' else t509;
+  rf1_mux <= h_px when start_req = '1' else t508;
+  rf1_next <= rf1_mux when t510 = '1' else t508;
 
   -- ==== rf2 ====
   t85 <= '1' when word(79 downto 75) = unsigned'("00010") else '0';
   t9 <= t26 and t85;
-  t506 <= arith_r_out when t9 = '1' else rf2;
-  rf2_mux <= h_cur3 when start_req = '1' else t506;
-  rf2_next <= rf2_mux when t509 = '1' else t506;
+  t507 <= arith_r_out when t9 = '1' else rf2;
+  rf2_mux <= h_cur3 when start_req = '1' else t507;
+  rf2_next <= rf2_mux when t510 = '1' else t507;
 
   -- ==== rf3 ====
   t86 <= '1' when word(58 downto 54) = unsigned'("00011") else '0';
   t10 <= t23 and t86;
   t87 <= '1' when word(79 downto 75) = unsigned'("00011") else '0';
   t11 <= t26 and t87;
-  t505 <= cordic_x_out when t10 = '1' else rf3;
-  t504 <= arith_r_out when t11 = '1' else t505;
-  rf3_mux <= h_pz when start_req = '1' else t504;
-  rf3_next <= rf3_mux when t509 = '1' else t504;
+  t506 <= cordic_x_out when t10 = '1' else rf3;
+  t505 <= arith_r_out when t11 = '1' else t506;
+  rf3_mux <= h_pz when start_req = '1' else t505;
+  rf3_next <= rf3_mux when t510 = '1' else t505;
 
   -- ==== rf4 ====
   t88 <= '1' when word(65 downto 61) = unsigned'("00100") else '0';
   t12 <= t22 and t88;
   t89 <= '1' when word(79 downto 75) = unsigned'("00100") else '0';
   t13 <= t26 and t89;
-  t503 <= cordic_y_out when t12 = '1' else rf4;
-  t502 <= arith_r_out when t13 = '1' else t503;
-  rf4_mux <= h_ay when start_req = '1' else t502;
-  rf4_next <= rf4_mux when t509 = '1' else t502;
+  t504 <= cordic_y_out when t12 = '1' else rf4;
+  t503 <= arith_r_out when t13 = '1' else t504;
+  rf4_mux <= h_ay when start_req = '1' else t503;
+  rf4_next <= rf4_mux when t510 = '1' else t503;
 
   -- ==== rf5 ====
   t90 <= '1' when word(72 downto 68) = unsigned'("00101") else '0';
   t14 <= t24 and t90;
   t91 <= '1' when word(79 downto 75) = unsigned'("00101") else '0';
   t15 <= t26 and t91;
-  t501 <= cordic_z_out when t14 = '1' else rf5;
-  t500 <= arith_r_out when t15 = '1' else t501;
-  rf5_mux <= h_ny when start_req = '1' else t500;
-  rf5_next <= rf5_mux when t509 = '1' else t500;
+  t502 <= cordic_z_out when t14 = '1' else rf5;
+  t501 <= arith_r_out when t15 = '1' else t502;
+  rf5_mux <= h_ny when start_req = '1' else t501;
+  rf5_next <= rf5_mux when t510 = '1' else t501;
 
   -- ==== rf6 ====
   t92 <= '1' when word(65 downto 61) = unsigned'("00110") else '0';
   t16 <= t22 and t92;
   t93 <= '1' when word(72 downto 68) = unsigned'("00110") else '0';
   t17 <= t24 and t93;
-  t499 <= cordic_y_out when t16 = '1' else rf6;
-  t498 <= cordic_z_out when t17 = '1' else t499;
-  rf6_mux <= h_oy when start_req = '1' else t498;
-  rf6_next <= rf6_mux when t509 = '1' else t498;
+  t500 <= cordic_y_out when t16 = '1' else rf6;
+  t499 <= cordic_z_out when t17 = '1' else t500;
+  rf6_mux <= h_oy when start_req = '1' else t499;
+  rf6_next <= rf6_mux when t510 = '1' else t499;
 
   -- ==== rf8 ====
   t94 <= '1' when word(58 downto 54) = unsigned'("01000") else '0';
   t18 <= t23 and t94;
   t95 <= '1' when word(65 downto 61) = unsigned'("01000") else '0';
   t19 <= t22 and t95;
-  t497 <= cordic_x_out when t18 = '1' else rf8;
-  t496 <= cordic_y_out when t19 = '1' else t497;
-  rf8_mux <= h_ax when start_req = '1' else t496;
-  rf8_next <= rf8_mux when t509 = '1' else t496;
+  t498 <= cordic_x_out when t18 = '1' else rf8;
+  t497 <= cordic_y_out when t19 = '1' else t498;
+  rf8_mux <= h_ax when start_req = '1' else t497;
+  rf8_next <= rf8_mux when t510 = '1' else t497;
 
   -- ==== rf9 ====
   t96 <= '1' when word(58 downto 54) = unsigned'("01001") else '0';
   t20 <= t23 and t96;
   t97 <= '1' when word(65 downto 61) = unsigned'("01001") else '0';
   t21 <= t22 and t97;
-  t495 <= cordic_x_out when t20 = '1' else rf9;
-  t494 <= cordic_y_out when t21 = '1' else t495;
-  rf9_mux <= h_nx when start_req = '1' else t494;
-  rf9_next <= rf9_mux when t509 = '1' else t494;
+  t496 <= cordic_x_out when t20 = '1' else rf9;
+  t495 <= cordic_y_out when t21 = '1' else t496;
+  rf9_mux <= h_nx when start_req = '1' else t495;
+  rf9_next <= rf9_mux when t510 = '1' else t495;
 
   -- ==== rf0 ====
   t418 <= '1' when word(58 downto 54) = 0 else '0';
   t5 <= t23 and t418;
   t419 <= '1' when word(79 downto 75) = 0 else '0';
   t6 <= t26 and t419;
-  t511 <= cordic_x_out when t5 = '1' else rf0;
-  t510 <= arith_r_out when t6 = '1' else t511;
-  rf0_mux <= h_py when start_req = '1' else t510;
-  rf0_next <= rf0_mux when t509 = '1' else t510;
+  t512 <= cordic_x_out when t5 = '1' else rf0;
+  t511 <= arith_r_out when t6 = '1' else t512;
+  rf0_mux <= h_py when start_req = '1' else t511;
+  rf0_next <= rf0_mux when t510 = '1' else t511;
 
   -- ==== flag ====
   flag_invalid_next <= '1' when cm_state = unsigned'("10") else '0';
   flag_shoulder_singular_next <= rf1(15) when flag_invalid_next = '1' else '0';
   flag_wrist_singular_next <= rf3(15) when flag_invalid_next = '1' else '0';
-  t69 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("10") else '0';
+  t71 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("10") else '0';
   flag_unreachable_ne <= '1' when unsigned'(cm_run & t425) /= unsigned'("11") else '0';
   flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t426) /= unsigned'("10") else '0';
-  t71 <= '1' when unsigned'(t509 & flag_invalid_next) /= 0 else '0';
+  t72 <= '1' when unsigned'(t510 & flag_invalid_next) /= 0 else '0';
   flag_unreachable_next <= t99 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t70 & t71 & t69) = unsigned'("111") else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t69 & t72 & t71) = unsigned'("111") else '0';
   flag_unreachable_reduce_and <= '1' when unsigned'(flag_unreachable_ne & flag_unreachable_ne_2 &
-        t70 & t72) = unsigned'("1111") else '0';
+        t69 & t73) = unsigned'("1111") else '0';
 
   -- ==== err ====
   err_flag_next <= '1' when unsigned'(flag_invalid_next & cm_run) /= 0 else '0';
@@ -4801,8 +4821,8 @@ begin
   t30 <= t29 and t423;
   err_code_mux_2 <= word(41 downto 35) when t30 = '1' else word(51 downto 45);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
-  t630 <= word(34 downto 33) when t30 = '1' else word(44 downto 43);
-  t99 <= '1' when t630 = unsigned'("01") else '0';
+  t632 <= word(34 downto 33) when t30 = '1' else word(44 downto 43);
+  t99 <= '1' when t632 = unsigned'("01") else '0';
   err_code_mux_3 <= unsigned'("0000000001") when t99 = '1' else err_code_add;
   err_code_mux <= unsigned'("0000000010") when t425 = '1' else err_code_mux_3;
   with cm_state select err_code_pmux <=
@@ -4812,10 +4832,22 @@ begin
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t67 <= '1' when unsigned'(cm_run & t426 & t425) /= unsigned'("100") else '0';
-  t68 <= '1' when unsigned'(cm_run & t509 & flag_invalid_next) /= 0 else '0';
-  t70 <= '1' when unsigned'(t509 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t70 & t67 & t68) = unsigned'("111") else '0';
+  t68 <= '1' when unsigned'(cm_run & t426 & t425) /= unsigned'("100") else '0';
+  t70 <= '1' when unsigned'(cm_run & t510 & flag_invalid_next) /= 0 else '0';
+  t69 <= '1' when unsigned'(t510 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t69 & t68 & t70) = unsigned'("111") else '0';
+
+  -- ==== irq ====
+  irq_and <= irq_pending and irq_enable;
+  irq_int <= '1' when irq_and /= 0 else '0';
+  irq_pending_not_2 <= not irq_lines_before;
+  irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
+  irq_enable_reduce_and <= '1' when unsigned'(t486 & t33) = unsigned'("11") else '0';
+  irq_clear_mux <= gdb_w(1 downto 0) when t514 = '1' else unsigned'("00");
+  irq_clear <= irq_clear_mux when t33 = '1' else unsigned'("00");
+  irq_pending_not <= not irq_clear;
+  irq_pending_and <= irq_pending and irq_pending_not;
+  irq_pending_next <= irq_pending_and or irq_pending_and_2;
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -4827,14 +4859,14 @@ begin
   status <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
 
   -- ==== other logic ====
-  t73 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("11") else '0';
-  t78 <= '1' when unsigned'(cordic_pre_err & arith_sclr & rst) /= 0 else '0';
-  t80 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t67 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("11") else '0';
+  t78 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t79 <= '1' when unsigned'(cordic_pre_err & arith_sclr & rst) /= 0 else '0';
   t81 <= not rf0(15);
-  t75 <= '1' when unsigned'(flag_invalid_next & t81) = unsigned'("11") else '0';
+  t76 <= '1' when unsigned'(flag_invalid_next & t81) = unsigned'("11") else '0';
   t103 <= '1' when arith_s0_op = unsigned'("0111") else '0';
   t82 <= not cordic_msr_hv;
-  t79 <= '1' when unsigned'(arith_sclr & rst & t82) /= 0 else '0';
+  t80 <= '1' when unsigned'(arith_sclr & rst & t82) /= 0 else '0';
   t253 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
   t254 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
   t255 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
@@ -4844,9 +4876,9 @@ begin
   t259 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
   t260 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
   t261 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
-  t74 <= '1' when unsigned'(t70 & t67 & t69 & t68) = unsigned'("1111") else '0';
-  t76 <= '1' when unsigned'(t509 & start_req) = unsigned'("11") else '0';
-  t77 <= '1' when unsigned'(t73 & t70 & t71) = unsigned'("111") else '0';
+  t74 <= '1' when unsigned'(t67 & t69 & t72) = unsigned'("111") else '0';
+  t75 <= '1' when unsigned'(t69 & t68 & t71 & t70) = unsigned'("1111") else '0';
+  t77 <= '1' when unsigned'(t510 & start_req) = unsigned'("11") else '0';
 
   -- ==== gdb ====
   gdb_r_mem_v2_and <= cm_run and word(59);
@@ -4864,6 +4896,8 @@ begin
       unsigned'("000" & status) when "000000101",
       err_code when "000000110",
       cycles when "000000111",
+      unsigned'("00000000000000" & irq_enable) when "000001000",
+      unsigned'("00000000000000" & irq_pending) when "000001001",
       h_px when "000010000",
       h_py when "000010001",
       h_pz when "000010010",
@@ -4925,138 +4959,138 @@ begin
   t437 <= '1' when gab = unsigned'("100011001") else '0';
   t443 <= '1' when gab = unsigned'("100010011") else '0';
   gdb_reg_reduce_or <= '1' when unsigned'(t443 & t437) /= 0 else '0';
-  t513 <= '1' when gab = unsigned'("100100000") else '0';
-  t514 <= '1' when gab = unsigned'("100100001") else '0';
-  t515 <= '1' when gab = unsigned'("100101010") else '0';
-  t516 <= '1' when gab = unsigned'("110000100") else '0';
-  t517 <= '1' when gab = unsigned'("110000101") else '0';
-  t518 <= '1' when gab = unsigned'("110000110") else '0';
-  t519 <= '1' when gab = unsigned'("110000111") else '0';
-  t520 <= '1' when gab = unsigned'("110001000") else '0';
-  t521 <= '1' when gab = unsigned'("100101011") else '0';
-  t522 <= '1' when gab = unsigned'("100101100") else '0';
-  t523 <= '1' when gab = unsigned'("100101101") else '0';
-  t524 <= '1' when gab = unsigned'("100101110") else '0';
-  t525 <= '1' when gab = unsigned'("100101111") else '0';
-  t526 <= '1' when gab = unsigned'("100110000") else '0';
-  t527 <= '1' when gab = unsigned'("100110001") else '0';
-  t528 <= '1' when gab = unsigned'("100110010") else '0';
-  t529 <= '1' when gab = unsigned'("100110011") else '0';
-  t530 <= '1' when gab = unsigned'("100100010") else '0';
-  t531 <= '1' when gab = unsigned'("100110100") else '0';
-  t532 <= '1' when gab = unsigned'("100110101") else '0';
-  t533 <= '1' when gab = unsigned'("100110110") else '0';
-  t534 <= '1' when gab = unsigned'("100110111") else '0';
-  t535 <= '1' when gab = unsigned'("100111000") else '0';
-  t536 <= '1' when gab = unsigned'("100111001") else '0';
-  t537 <= '1' when gab = unsigned'("100111010") else '0';
-  t538 <= '1' when gab = unsigned'("100111011") else '0';
-  t539 <= '1' when gab = unsigned'("100111100") else '0';
-  t540 <= '1' when gab = unsigned'("100111101") else '0';
-  t541 <= '1' when gab = unsigned'("100100011") else '0';
-  t542 <= '1' when gab = unsigned'("100111110") else '0';
-  t543 <= '1' when gab = unsigned'("100111111") else '0';
-  t544 <= '1' when gab = unsigned'("101000000") else '0';
-  t545 <= '1' when gab = unsigned'("101000001") else '0';
-  t546 <= '1' when gab = unsigned'("101000010") else '0';
-  t547 <= '1' when gab = unsigned'("101000011") else '0';
-  t548 <= '1' when gab = unsigned'("101000100") else '0';
-  t549 <= '1' when gab = unsigned'("101000101") else '0';
-  t550 <= '1' when gab = unsigned'("101000110") else '0';
-  t551 <= '1' when gab = unsigned'("101000111") else '0';
-  t552 <= '1' when gab = unsigned'("100100100") else '0';
-  t553 <= '1' when gab = unsigned'("101001000") else '0';
-  t554 <= '1' when gab = unsigned'("101001001") else '0';
-  t555 <= '1' when gab = unsigned'("101001010") else '0';
-  t556 <= '1' when gab = unsigned'("101001011") else '0';
-  t557 <= '1' when gab = unsigned'("101001100") else '0';
-  t558 <= '1' when gab = unsigned'("101001101") else '0';
-  t559 <= '1' when gab = unsigned'("101001110") else '0';
-  t560 <= '1' when gab = unsigned'("101001111") else '0';
-  t561 <= '1' when gab = unsigned'("101010000") else '0';
-  t562 <= '1' when gab = unsigned'("101010001") else '0';
-  t563 <= '1' when gab = unsigned'("100100101") else '0';
-  t564 <= '1' when gab = unsigned'("101010010") else '0';
-  t565 <= '1' when gab = unsigned'("101010011") else '0';
-  t566 <= '1' when gab = unsigned'("101010100") else '0';
-  t567 <= '1' when gab = unsigned'("101010101") else '0';
-  t568 <= '1' when gab = unsigned'("101010110") else '0';
-  t569 <= '1' when gab = unsigned'("101010111") else '0';
-  t570 <= '1' when gab = unsigned'("101011000") else '0';
-  t571 <= '1' when gab = unsigned'("101011001") else '0';
-  t572 <= '1' when gab = unsigned'("101011010") else '0';
-  t573 <= '1' when gab = unsigned'("101011011") else '0';
-  t574 <= '1' when gab = unsigned'("100100110") else '0';
-  t575 <= '1' when gab = unsigned'("101011100") else '0';
-  t576 <= '1' when gab = unsigned'("101011101") else '0';
-  t577 <= '1' when gab = unsigned'("101011110") else '0';
-  t578 <= '1' when gab = unsigned'("101011111") else '0';
-  t579 <= '1' when gab = unsigned'("101100000") else '0';
-  t580 <= '1' when gab = unsigned'("101100001") else '0';
-  t581 <= '1' when gab = unsigned'("101100010") else '0';
-  t582 <= '1' when gab = unsigned'("101100011") else '0';
-  t583 <= '1' when gab = unsigned'("101100100") else '0';
-  t584 <= '1' when gab = unsigned'("101100101") else '0';
-  t585 <= '1' when gab = unsigned'("100100111") else '0';
-  t586 <= '1' when gab = unsigned'("101100110") else '0';
-  t587 <= '1' when gab = unsigned'("101100111") else '0';
-  t588 <= '1' when gab = unsigned'("101101000") else '0';
-  t589 <= '1' when gab = unsigned'("101101001") else '0';
-  t590 <= '1' when gab = unsigned'("101101010") else '0';
-  t591 <= '1' when gab = unsigned'("101101011") else '0';
-  t592 <= '1' when gab = unsigned'("101101100") else '0';
-  t593 <= '1' when gab = unsigned'("101101101") else '0';
-  t594 <= '1' when gab = unsigned'("101101110") else '0';
-  t595 <= '1' when gab = unsigned'("101101111") else '0';
-  t596 <= '1' when gab = unsigned'("100101000") else '0';
-  t597 <= '1' when gab = unsigned'("101110000") else '0';
-  t598 <= '1' when gab = unsigned'("101110001") else '0';
-  t599 <= '1' when gab = unsigned'("101110010") else '0';
-  t600 <= '1' when gab = unsigned'("101110011") else '0';
-  t601 <= '1' when gab = unsigned'("101110100") else '0';
-  t602 <= '1' when gab = unsigned'("101110101") else '0';
-  t603 <= '1' when gab = unsigned'("101110110") else '0';
-  t604 <= '1' when gab = unsigned'("101110111") else '0';
-  t605 <= '1' when gab = unsigned'("101111000") else '0';
-  t606 <= '1' when gab = unsigned'("101111001") else '0';
-  t607 <= '1' when gab = unsigned'("100101001") else '0';
-  t608 <= '1' when gab = unsigned'("101111010") else '0';
-  t609 <= '1' when gab = unsigned'("101111011") else '0';
-  t610 <= '1' when gab = unsigned'("101111100") else '0';
-  t611 <= '1' when gab = unsigned'("101111101") else '0';
-  t612 <= '1' when gab = unsigned'("101111110") else '0';
-  t613 <= '1' when gab = unsigned'("101111111") else '0';
-  t614 <= '1' when gab = unsigned'("110000000") else '0';
-  t615 <= '1' when gab = unsigned'("110000001") else '0';
-  t616 <= '1' when gab = unsigned'("110000010") else '0';
-  t617 <= '1' when gab = unsigned'("110000011") else '0';
-  t618 <= '1' when gab = unsigned'("001001010") else '0';
-  t619 <= '1' when gab = unsigned'("001001001") else '0';
-  t620 <= '1' when gab = unsigned'("001001000") else '0';
-  t621 <= '1' when gab = unsigned'("001000111") else '0';
-  t622 <= '1' when gab = unsigned'("001000110") else '0';
-  t623 <= '1' when gab = unsigned'("001000101") else '0';
-  t624 <= '1' when gab = unsigned'("001000100") else '0';
-  t625 <= '1' when gab = unsigned'("001000011") else '0';
-  t626 <= '1' when gab = unsigned'("001000010") else '0';
-  t627 <= '1' when gab = unsigned'("001000001") else '0';
-  t628 <= '1' when gab = unsigned'("001000000") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t520 & t519 & t518 & t517 & t516 & t617 & t616 & t615 &
-        t614 & t613 & t612 & t611 & t610 & t609 & t608 & t606 & t605 & t604 & t603 & t602 & t601 &
-        t600 & t599 & t598 & t597 & t595 & t594 & t593 & t592 & t591 & t590 & t589 & t588 & t587 &
-        t586 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 & t576 & t575 & t573 & t572 &
-        t571 & t570 & t569 & t568 & t567 & t566 & t565 & t564 & t562 & t561 & t560 & t559 & t558 &
-        t557 & t556 & t555 & t554 & t553 & t551 & t550 & t549 & t548 & t547 & t546 & t545 & t544 &
-        t543 & t542 & t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t532 & t531 & t529 &
-        t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t515 & t607 & t596 & t585 & t574 &
-        t563 & t552 & t541 & t530 & t514 & t513 & t628 & t627 & t626 & t625 & t624 & t623 & t622 &
-        t621 & t620 & t619 & t618) /= 0 else '0';
+  t515 <= '1' when gab = unsigned'("100100000") else '0';
+  t516 <= '1' when gab = unsigned'("100100001") else '0';
+  t517 <= '1' when gab = unsigned'("100101010") else '0';
+  t518 <= '1' when gab = unsigned'("110000100") else '0';
+  t519 <= '1' when gab = unsigned'("110000101") else '0';
+  t520 <= '1' when gab = unsigned'("110000110") else '0';
+  t521 <= '1' when gab = unsigned'("110000111") else '0';
+  t522 <= '1' when gab = unsigned'("110001000") else '0';
+  t523 <= '1' when gab = unsigned'("100101011") else '0';
+  t524 <= '1' when gab = unsigned'("100101100") else '0';
+  t525 <= '1' when gab = unsigned'("100101101") else '0';
+  t526 <= '1' when gab = unsigned'("100101110") else '0';
+  t527 <= '1' when gab = unsigned'("100101111") else '0';
+  t528 <= '1' when gab = unsigned'("100110000") else '0';
+  t529 <= '1' when gab = unsigned'("100110001") else '0';
+  t530 <= '1' when gab = unsigned'("100110010") else '0';
+  t531 <= '1' when gab = unsigned'("100110011") else '0';
+  t532 <= '1' when gab = unsigned'("100100010") else '0';
+  t533 <= '1' when gab = unsigned'("100110100") else '0';
+  t534 <= '1' when gab = unsigned'("100110101") else '0';
+  t535 <= '1' when gab = unsigned'("100110110") else '0';
+  t536 <= '1' when gab = unsigned'("100110111") else '0';
+  t537 <= '1' when gab = unsigned'("100111000") else '0';
+  t538 <= '1' when gab = unsigned'("100111001") else '0';
+  t539 <= '1' when gab = unsigned'("100111010") else '0';
+  t540 <= '1' when gab = unsigned'("100111011") else '0';
+  t541 <= '1' when gab = unsigned'("100111100") else '0';
+  t542 <= '1' when gab = unsigned'("100111101") else '0';
+  t543 <= '1' when gab = unsigned'("100100011") else '0';
+  t544 <= '1' when gab = unsigned'("100111110") else '0';
+  t545 <= '1' when gab = unsigned'("100111111") else '0';
+  t546 <= '1' when gab = unsigned'("101000000") else '0';
+  t547 <= '1' when gab = unsigned'("101000001") else '0';
+  t548 <= '1' when gab = unsigned'("101000010") else '0';
+  t549 <= '1' when gab = unsigned'("101000011") else '0';
+  t550 <= '1' when gab = unsigned'("101000100") else '0';
+  t551 <= '1' when gab = unsigned'("101000101") else '0';
+  t552 <= '1' when gab = unsigned'("101000110") else '0';
+  t553 <= '1' when gab = unsigned'("101000111") else '0';
+  t554 <= '1' when gab = unsigned'("100100100") else '0';
+  t555 <= '1' when gab = unsigned'("101001000") else '0';
+  t556 <= '1' when gab = unsigned'("101001001") else '0';
+  t557 <= '1' when gab = unsigned'("101001010") else '0';
+  t558 <= '1' when gab = unsigned'("101001011") else '0';
+  t559 <= '1' when gab = unsigned'("101001100") else '0';
+  t560 <= '1' when gab = unsigned'("101001101") else '0';
+  t561 <= '1' when gab = unsigned'("101001110") else '0';
+  t562 <= '1' when gab = unsigned'("101001111") else '0';
+  t563 <= '1' when gab = unsigned'("101010000") else '0';
+  t564 <= '1' when gab = unsigned'("101010001") else '0';
+  t565 <= '1' when gab = unsigned'("100100101") else '0';
+  t566 <= '1' when gab = unsigned'("101010010") else '0';
+  t567 <= '1' when gab = unsigned'("101010011") else '0';
+  t568 <= '1' when gab = unsigned'("101010100") else '0';
+  t569 <= '1' when gab = unsigned'("101010101") else '0';
+  t570 <= '1' when gab = unsigned'("101010110") else '0';
+  t571 <= '1' when gab = unsigned'("101010111") else '0';
+  t572 <= '1' when gab = unsigned'("101011000") else '0';
+  t573 <= '1' when gab = unsigned'("101011001") else '0';
+  t574 <= '1' when gab = unsigned'("101011010") else '0';
+  t575 <= '1' when gab = unsigned'("101011011") else '0';
+  t576 <= '1' when gab = unsigned'("100100110") else '0';
+  t577 <= '1' when gab = unsigned'("101011100") else '0';
+  t578 <= '1' when gab = unsigned'("101011101") else '0';
+  t579 <= '1' when gab = unsigned'("101011110") else '0';
+  t580 <= '1' when gab = unsigned'("101011111") else '0';
+  t581 <= '1' when gab = unsigned'("101100000") else '0';
+  t582 <= '1' when gab = unsigned'("101100001") else '0';
+  t583 <= '1' when gab = unsigned'("101100010") else '0';
+  t584 <= '1' when gab = unsigned'("101100011") else '0';
+  t585 <= '1' when gab = unsigned'("101100100") else '0';
+  t586 <= '1' when gab = unsigned'("101100101") else '0';
+  t587 <= '1' when gab = unsigned'("100100111") else '0';
+  t588 <= '1' when gab = unsigned'("101100110") else '0';
+  t589 <= '1' when gab = unsigned'("101100111") else '0';
+  t590 <= '1' when gab = unsigned'("101101000") else '0';
+  t591 <= '1' when gab = unsigned'("101101001") else '0';
+  t592 <= '1' when gab = unsigned'("101101010") else '0';
+  t593 <= '1' when gab = unsigned'("101101011") else '0';
+  t594 <= '1' when gab = unsigned'("101101100") else '0';
+  t595 <= '1' when gab = unsigned'("101101101") else '0';
+  t596 <= '1' when gab = unsigned'("101101110") else '0';
+  t597 <= '1' when gab = unsigned'("101101111") else '0';
+  t598 <= '1' when gab = unsigned'("100101000") else '0';
+  t599 <= '1' when gab = unsigned'("101110000") else '0';
+  t600 <= '1' when gab = unsigned'("101110001") else '0';
+  t601 <= '1' when gab = unsigned'("101110010") else '0';
+  t602 <= '1' when gab = unsigned'("101110011") else '0';
+  t603 <= '1' when gab = unsigned'("101110100") else '0';
+  t604 <= '1' when gab = unsigned'("101110101") else '0';
+  t605 <= '1' when gab = unsigned'("101110110") else '0';
+  t606 <= '1' when gab = unsigned'("101110111") else '0';
+  t607 <= '1' when gab = unsigned'("101111000") else '0';
+  t608 <= '1' when gab = unsigned'("101111001") else '0';
+  t609 <= '1' when gab = unsigned'("100101001") else '0';
+  t610 <= '1' when gab = unsigned'("101111010") else '0';
+  t611 <= '1' when gab = unsigned'("101111011") else '0';
+  t612 <= '1' when gab = unsigned'("101111100") else '0';
+  t613 <= '1' when gab = unsigned'("101111101") else '0';
+  t614 <= '1' when gab = unsigned'("101111110") else '0';
+  t615 <= '1' when gab = unsigned'("101111111") else '0';
+  t616 <= '1' when gab = unsigned'("110000000") else '0';
+  t617 <= '1' when gab = unsigned'("110000001") else '0';
+  t618 <= '1' when gab = unsigned'("110000010") else '0';
+  t619 <= '1' when gab = unsigned'("110000011") else '0';
+  t620 <= '1' when gab = unsigned'("001001010") else '0';
+  t621 <= '1' when gab = unsigned'("001001001") else '0';
+  t622 <= '1' when gab = unsigned'("001001000") else '0';
+  t623 <= '1' when gab = unsigned'("001000111") else '0';
+  t624 <= '1' when gab = unsigned'("001000110") else '0';
+  t625 <= '1' when gab = unsigned'("001000101") else '0';
+  t626 <= '1' when gab = unsigned'("001000100") else '0';
+  t627 <= '1' when gab = unsigned'("001000011") else '0';
+  t628 <= '1' when gab = unsigned'("001000010") else '0';
+  t629 <= '1' when gab = unsigned'("001000001") else '0';
+  t630 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t522 & t521 & t520 & t519 & t518 & t619 & t618 & t617 &
+        t616 & t615 & t614 & t613 & t612 & t611 & t610 & t608 & t607 & t606 & t605 & t604 & t603 &
+        t602 & t601 & t600 & t599 & t597 & t596 & t595 & t594 & t593 & t592 & t591 & t590 & t589 &
+        t588 & t586 & t585 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 & t575 & t574 &
+        t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t564 & t563 & t562 & t561 & t560 &
+        t559 & t558 & t557 & t556 & t555 & t553 & t552 & t551 & t550 & t549 & t548 & t547 & t546 &
+        t545 & t544 & t542 & t541 & t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t531 &
+        t530 & t529 & t528 & t527 & t526 & t525 & t524 & t523 & t517 & t609 & t598 & t587 & t576 &
+        t565 & t554 & t543 & t532 & t516 & t515 & t630 & t629 & t628 & t627 & t626 & t625 & t624 &
+        t623 & t622 & t621 & t620) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
   gdb_reg_reduce_and <= '1' when unsigned'(t31 & gdb_reg_not) = unsigned'("11") else '0';
 
   -- ==== rp ====
   rp_en <= gdb_from_trace_next when t31 = '1' else '0';
-  t629 <= gab(7 downto 0) - unsigned'("00000000");
+  t631 <= gab(7 downto 0) - unsigned'("00000000");
   with gab select rp_addr_pmux <=
       unsigned'("01110000") when "001001010",
       unsigned'("01100111") when "001001001",
@@ -5069,13 +5103,13 @@ begin
       unsigned'("00100010") when "001000010",
       unsigned'("00100000") when "001000001",
       unsigned'("00100001") when "001000000",
-      t629 when others;
-  rp_addr <= rp_addr_pmux when t31 = '1' else t629;
+      t631 when others;
+  rp_addr <= rp_addr_pmux when t31 = '1' else t631;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t80 = '1' then
+      if t78 = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
@@ -5092,7 +5126,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t80 = '1' then
+      if t78 = '1' then
         arith_s1_bad <= '0';
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
@@ -5109,7 +5143,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t80 = '1' then
+      if t78 = '1' then
         arith_s2_bad <= '0';
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid = '1' then
@@ -5122,7 +5156,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t80 = '1' then
+      if t78 = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid = '1' then
         arith_r_out <= arith_r_out_next;
@@ -5166,7 +5200,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t80 = '1' then
+      if t78 = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -5181,7 +5215,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t80 = '1' then
+      if t78 = '1' then
         cordic_in_mode <= '0';
         cordic_in_ori <= '0';
         cordic_in_x <= "0000000000000000";
@@ -5443,6 +5477,17 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        irq_enable <= "00";
+      elsif irq_enable_reduce_and = '1' then
+        irq_enable <= gdb_w(1 downto 0);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         rf15 <= "0000000000000000";
       elsif rf15_and = '1' then
         rf15 <= arith_r_out;
@@ -5564,9 +5609,24 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        done_flag <= '0';
+        flag_shoulder_singular <= '0';
+        flag_wrist_singular <= '0';
+      elsif t74 = '1' then
+        done_flag <= flag_invalid_next;
+        flag_shoulder_singular <= flag_shoulder_singular_next;
+        flag_wrist_singular <= flag_wrist_singular_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         err_code <= "0000000000000000";
         err_flag <= '0';
-      elsif t74 = '1' then
+      elsif t75 = '1' then
         err_code <= unsigned'("000000" & err_code_pmux);
         err_flag <= err_flag_next;
       end if;
@@ -5583,7 +5643,7 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t75 = '1' then
+      elsif t76 = '1' then
         joint_q1 <= rf2;
         joint_q2 <= rf23;
         joint_q3 <= rf5;
@@ -5616,7 +5676,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t76 = '1' then
+      elsif t77 = '1' then
         rf7 <= h_cur1;
         rf10 <= h_ox;
         rf11 <= h_az;
@@ -5635,21 +5695,6 @@ begin
         v_px <= h_px;
         v_py <= h_py;
         v_pz <= h_pz;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        done_flag <= '0';
-        flag_shoulder_singular <= '0';
-        flag_wrist_singular <= '0';
-      elsif t77 = '1' then
-        done_flag <= flag_invalid_next;
-        flag_shoulder_singular <= flag_shoulder_singular_next;
-        flag_wrist_singular <= flag_wrist_singular_next;
       end if;
     end if;
   end process;
@@ -5677,6 +5722,8 @@ begin
         cordic_x_in <= "0000000000000000";
         cordic_y_in <= "0000000000000000";
         cordic_z_in <= "0000000000000000";
+        irq_lines_before <= "00";
+        irq_pending <= "00";
         rf0 <= "0000000000000000";
         rf1 <= "0000000000000000";
         rf2 <= "0000000000000000";
@@ -5698,6 +5745,8 @@ begin
         cordic_x_in <= cordic_x_in_next;
         cordic_y_in <= cordic_y_in_next;
         cordic_z_in <= cordic_z_in_next;
+        irq_lines_before <= unsigned'(err_flag & done_flag);
+        irq_pending <= irq_pending_next;
         rf0 <= rf0_next;
         rf1 <= rf1_next;
         rf2 <= rf2_next;
@@ -5718,34 +5767,6 @@ begin
   begin
     if rising_edge(clk) then
       if t78 = '1' then
-        cordic_msr_x <= "000000000000000000";
-        cordic_msr_y <= "000000000000000000";
-        cordic_msr_z <= "00000000000000000000000";
-      else
-        cordic_msr_x <= cordic_msr_x_next;
-        cordic_msr_y <= cordic_msr_y_next;
-        cordic_msr_z <= cordic_pre_z;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t79 = '1' then
-        cordic_msr_j <= "0000";
-        r35 <= "00";
-      else
-        cordic_msr_j <= cordic_msr_j_next;
-        r35 <= unsigned'("00");
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t80 = '1' then
         arith_err <= '0';
         arith_rdy <= '0';
         arith_s0_valid <= '0';
@@ -6139,6 +6160,34 @@ begin
         cordic_scl_y <= cordic_scl_y_add(18 downto 1);
         cordic_scl_z <= cordic_scl_z_next;
         r34 <= t394;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t79 = '1' then
+        cordic_msr_x <= "000000000000000000";
+        cordic_msr_y <= "000000000000000000";
+        cordic_msr_z <= "00000000000000000000000";
+      else
+        cordic_msr_x <= cordic_msr_x_next;
+        cordic_msr_y <= cordic_msr_y_next;
+        cordic_msr_z <= cordic_pre_z;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t80 = '1' then
+        cordic_msr_j <= "0000";
+        r35 <= "00";
+      else
+        cordic_msr_j <= cordic_msr_j_next;
+        r35 <= unsigned'("00");
       end if;
     end if;
   end process;
