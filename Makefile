@@ -20,7 +20,7 @@ help:
 	@echo "make accuracy   measure the accuracy contract, rewrite its tables in docs/cordic.md and README.md"
 	@echo "make sweep      the accuracy contract on configurations drawn across the accepted space"
 	@echo "make mutate     deliberate consistent RTL+model mistakes; each must be caught by a test"
-	@echo "make fpga       ECP5 place and route for the ULX3S (LFE5U-85F-6) -> build/fpga/ (top: ~15 min)"
+	@echo "make fpga       ECP5 place and route for the ULX3S (LFE5U-85F-6) -> build/fpga/ (top: ~7 min)"
 	@echo "make equiv      prove each design's VHDL (through ghdl --synth) equal to its Verilog -> build/equiv/"
 	@echo "make system     PicoRV32 + firmware: software IK vs the co-processor over the circle -> build/system/"
 	@echo "make clean      remove build outputs (keeps .venv); make distclean also removes .venv"
@@ -129,7 +129,7 @@ mutate: $(STAMP)
 
 # ECP5 place and route (hdl/ikcordic/emit/ecp5.py, docs/fpga_ecp5.md) of the committed
 # gen/verilog/$(FPGA_DESIGN).v for the ULX3S's LFE5U-85F-6 CABGA381: bitstream, report.json and
-# report.txt in build/fpga/$(FPGA_DESIGN)/. About 15 minutes for the top (FPGA_DESIGN=cordic:
+# report.txt in build/fpga/$(FPGA_DESIGN)/. About 7 minutes for the top (FPGA_DESIGN=cordic:
 # ~95 s, arith: ~15 s). FPGA_FREQ is the clock constraint in MHz, FPGA_SEED nextpnr's seed.
 # Exit 2: a tool failed (its log is named); exit 1: the constraint was not met.
 FPGA_DESIGN  ?= ikcordic_top

@@ -567,7 +567,7 @@ def main(argv: list[str] | None = None) -> int:
     command = (f"python -m ikcordic.emit.ecp5 --design {args.design} --freq {args.freq:g} "
                f"--seed {args.seed} -o {args.out}")
     print(f"ecp5: {args.design} -> {args.out / args.design} (yosys, nextpnr, ecppack; the "
-          f"top takes about 15 minutes)", flush=True)
+          f"top takes about 7 minutes)", flush=True)
     try:
         report = run(args.design, args.verilog_dir or _repo_gen(), args.out, args.freq,
                      args.seed, command)
