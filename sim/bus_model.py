@@ -30,6 +30,8 @@ from ikcordic.coproc.regmap import (
     ID_MAGIC,
     POSE_BASE,
     RESULT_BASE,
+    SOL_BASE,
+    SOL_STRIDE,
     TERM_BASE,
     VALUE_BASE,
     ControlBit,
@@ -42,6 +44,9 @@ from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import FixedSolver
 from ikcordic.simulate.bus import raw_bits
+
+#: The per-branch registers written at End (with the joints).
+SOL_REGS = (Reg.SOL_CHOSEN, Reg.SOL_VALID, Reg.SOL_SINGULAR, Reg.SOL_LIMITS)
 
 INPUTS = POSE_INPUTS + CURRENT_INPUTS
 
@@ -92,6 +97,8 @@ class BusModel:
         names = {n.upper(): n for n in rm.values}
         self.debug = {a: names[v.upper()] for a, v in self.debug.items()}
         self.debug.update({TERM_BASE + i: v for i, v in enumerate(self.top.graph.terms.values())})
+        self.debug.update({SOL_BASE + SOL_STRIDE * b + i: v
+                           for b, q in enumerate(self.top.graph.solutions) for i, v in enumerate(q)})
         self.trace = {v: 0 for v in rm.trace_rows}          # block RAM: 0 at power-up
         self.write_cycle = {o: self.top.schedule.ready(n) for n in self.top.graph.nodes
                             for o in n.outs if o is not None}
@@ -103,6 +110,7 @@ class BusModel:
     def reset(self):
         self.host = {k: 0 for k in INPUTS}
         self.joints = [0] * 6
+        self.sol = {r: 0 for r in SOL_REGS}
         self.bus_err = 0
         if self.run is not None:        # cut short (or ended unseen): rows not predicted
             self.trace = dict.fromkeys(self.trace)
@@ -120,6 +128,7 @@ class BusModel:
             self.last = self.run.out
             if self.last.joints is not None:
                 self.joints = list(self.last.joints)
+                self.sol = {Reg[k]: v for k, v in self.last.sol.items()}
             stop = self.last.stop_cycle
             for v, code in self.run.values.items():
                 if stop is None or self.write_cycle[v] <= stop:
@@ -199,6 +208,8 @@ class BusModel:
             return self.host[CURRENT_INPUTS[addr - CURRENT_BASE]] & self.mask
         if RESULT_BASE <= addr < RESULT_BASE + 6:
             return self.joints[addr - RESULT_BASE] & self.mask
+        if addr in self.sol:
+            return self.sol[addr]
         return self._debug(r, self.debug[addr])
 
     def _debug(self, r: int, value: str) -> int | None:

@@ -13,12 +13,15 @@ import numpy as np
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
 
+from ikcordic.branches import N_BRANCHES
 from ikcordic.coproc.outcome import outcome
 from ikcordic.coproc.regmap import (
     CURRENT_BASE,
     NODE_ERR_BASE,
     POSE_BASE,
     RESULT_BASE,
+    SOL_BASE,
+    SOL_STRIDE,
     TERM_BASE,
     VALUE_BASE,
     ControlBit,
@@ -38,6 +41,7 @@ import harness
 from bus_model import OutputWatch
 
 ROBOT = Robot.load("paper")
+SOL_NAMES = ("SOL_CHOSEN", "SOL_VALID", "SOL_SINGULAR", "SOL_LIMITS")
 
 
 def bit(name):
@@ -97,6 +101,7 @@ class TopScoreboard:
         # input register after reset
         self.mirror = {name: top.const_codes.get(name, 0) for name in self.values}
         self.joints = [0] * 6
+        self.sol = {name: 0 for name in SOL_NAMES}    # SOL_CHOSEN and the masks
         self.errors = []
         self.checked_values = 0
         self.counts = {}
@@ -123,8 +128,17 @@ class TopScoreboard:
                 self.mirror[name] = int(res.values[name][0])
         if want.joints is not None:
             self.joints = want.joints
+            self.sol = dict(want.sol)
             if got["joints"] != [j & self.mask for j in self.joints]:
                 err.append(f"joints {got['joints']} != model {self.joints}")
+        for name, v in got["sol"].items():
+            if v != self.sol[name]:
+                err.append(f"{name} = 0x{v:02X} != model 0x{self.sol[name]:02X}")
+        b = got["sol_branch"]
+        for i, v in enumerate(got["sol_joints"]):
+            want_v = self.mirror[self.graph.solutions[b][i]] & self.mask
+            if v != want_v:
+                err.append(f"SOL_B{b}_Q{i + 1} = {v} != model {want_v}")
         kind = ("invalid" if want.err_code == ErrCode.INVALID
                 else "unreachable" if want.err_code == ErrCode.UNREACHABLE
                 else "error" if want.err_code else "ok" if want.status == bit("DONE")
@@ -160,17 +174,22 @@ async def setup(dut, wait_states=0):
     return bus
 
 
-async def read_debug(bus, top):
-    """TERM_* and every VALUE_* (in VALUE index order) as the host reads them."""
+async def read_debug(bus, top, rng=None):
+    """TERM_*, every VALUE_* (in VALUE index order), SOL_CHOSEN and the SOL_* masks, and one
+    random branch's SOL_B<b>_Q<n> as the host reads them."""
+    b = int((rng or np.random.default_rng(0)).integers(0, N_BRANCHES))
     return {"terms": [await bus.read(TERM_BASE + i) for i in range(len(top.graph.terms))],
-            "values": [await bus.read(VALUE_BASE + i) for i in range(len(top.regmap.values))]}
+            "values": [await bus.read(VALUE_BASE + i) for i in range(len(top.regmap.values))],
+            "sol": {name: await bus.read(Reg[name]) for name in SOL_NAMES},
+            "sol_branch": b,
+            "sol_joints": [await bus.read(SOL_BASE + SOL_STRIDE * b + i) for i in range(6)]}
 
 
-async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False):
+async def run_pose(bus, top, sb, p, R, cur, label, use_pin=False, rng=None):
     codes, _ = fixed_inputs(p[None], R[None], cur[None], top.cfg.fmt)
     got = await bus.solve([int(codes[k][0]) for k in POSE_INPUTS],
                           [int(codes[k][0]) for k in CURRENT_INPUTS], use_pin=use_pin)
-    got.update(await read_debug(bus, top))
+    got.update(await read_debug(bus, top, rng))
     if got["joints"] is not None:
         got["joints"] = [j & ((1 << top.cfg.width) - 1) for j in got["joints"]]
     sb.check(label, p, R, cur, got)
@@ -188,7 +207,8 @@ async def top_random_poses(dut):
     sb = TopScoreboard(dut, top)
     for i in range(len(p)):
         bus.wait_states = int(rng.integers(0, 8))
-        await run_pose(bus, top, sb, p[i], R[i], cur[i], f"pose {i}", use_pin=bool(i % 2))
+        await run_pose(bus, top, sb, p[i], R[i], cur[i], f"pose {i}", use_pin=bool(i % 2),
+                       rng=rng)
         assert len(sb.errors) < 5, "\n".join(sb.errors)
     dut._log.info("poses: %s, %d register checks, %d bus accesses",
                   sb.counts, sb.checked_values, bus.accesses)
@@ -233,18 +253,18 @@ async def top_start_while_busy_and_back_to_back(dut):
     await bus.write(POSE_BASE - 1, 1)           # undefined
     assert (await bus.read(Reg.STATUS)) & bit("BUS_ERR")
     assert (await bus.read(RESULT_BASE)) == first[0] & ((1 << cfg.width) - 1)
-    # A current joint outside (-pi, pi] (a host bug): the CORDIC's domain check stops the
-    # computation with the error code of the node that saw it; no joint register changes.
+    # A current joint outside (-pi, pi] (a host that does not wrap): taken modulo 2 pi, so
+    # the same computation as with the wrapped code (every register, End, no error).
     fmt = cfg.fmt
     codes, _ = fixed_inputs(p[1][None], R[1][None], q0[None], fmt)
     pose = [int(codes[k][0]) for k in POSE_INPUTS]
     current = [int(codes[k][0]) for k in CURRENT_INPUTS]
-    current[0] = int(fmt.to_code(3.5))
-    got = await bus.solve(pose, current)
-    node = [n.name for n in top.graph.nodes].index("c_cur1")
-    assert got["status"] & bit("ERR") and not got["status"] & bit("DONE"), hex(got["status"])
-    assert got["err_code"] == NODE_ERR_BASE + node, hex(got["err_code"])
-    assert [await bus.read(RESULT_BASE + i) for i in range(6)] == joints
+    P = int(fmt.to_code(np.pi))
+    wrapped = await bus.solve(pose, current)
+    current[0] += 2 * P if current[0] <= 0 else -2 * P
+    assert abs(fmt.to_float(current[0])) > np.pi
+    unwrapped = await bus.solve(pose, current)
+    assert unwrapped == wrapped and wrapped["status"] & bit("DONE"), (unwrapped, wrapped)
     assert not sb.errors, "\n".join(sb.errors)
 
 
@@ -334,13 +354,12 @@ class _Misuse:
         # 3. An error in mid-computation flushes the cores (sclr); a Start right at Err must see
         #    no stale result (the CM would stop with ERR_CODE internal). The good inputs (only the
         #    registers that differ from the bad ones: the circle keeps its orientation) are
-        #    written while busy, before the Err, with no wait states. A current joint outside
-        #    (-pi, pi] stops at c_cur1 (microcode cycle 25 at Q3.12) with CORDIC operations in flight
-        #    (without the flush this case fails: checked); an unreachable pose stops at C3_mag
-        #    (cycle 45 at Q3.12, earlier in narrower formats: fewer CORDIC iterations).
+        #    written while busy, before the Err, with no wait states. An unreachable pose stops
+        #    at C3 (cycle 45 at Q3.12, earlier in narrower formats: fewer CORDIC iterations)
+        #    with CORDIC operations in flight (without the flush this case fails: checked).
         bus.wait_states = 0
-        cases = (("current joint out of range", p[5], p[5], 3.5),
-                 ("unreachable", p[5] * 2.0, p[6], None))
+        cases = (("unreachable", p[5] * 2.0, p[6], None),
+                 ("unreachable, other pose", p[6] * 1.8, p[5], None))
         for label, bad_p, good_p, bad_q1 in cases:
             good_R = R[5] if bad_q1 is not None else R[6]
             pose, current = pose_codes(top, bad_p, R[5], q0)

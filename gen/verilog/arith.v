@@ -17,6 +17,9 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   (* enum_value_0101 = "CNEG" *)
   (* enum_value_0110 = "SEL" *)
   (* enum_value_0111 = "ASUB" *)
+  (* enum_value_1000 = "ADIST" *)
+  (* enum_value_1001 = "MAX" *)
+  (* enum_value_1010 = "MIN" *)
   input [3:0] op;
   wire [3:0] op;
   input signed [15:0] a_in;
@@ -43,43 +46,54 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   wire [16:0] \$12 ;
   wire [15:0] \$13 ;
   wire \$14 ;
-  wire [32:0] \$15 ;
+  wire [15:0] \$15 ;
   wire \$16 ;
-  wire [32:0] \$17 ;
-  wire \$18 ;
+  wire \$17 ;
+  wire [15:0] \$18 ;
   wire [32:0] \$19 ;
   wire [17:0] \$2 ;
   wire \$20 ;
-  wire \$21 ;
-  wire [31:0] \$22 ;
-  wire \$23 ;
+  wire [32:0] \$21 ;
+  wire \$22 ;
+  wire [32:0] \$23 ;
   wire \$24 ;
   wire \$25 ;
-  wire \$26 ;
-  wire [31:0] \$27 ;
-  wire [31:0] \$28 ;
-  wire [32:0] \$29 ;
+  wire [31:0] \$26 ;
+  wire \$27 ;
+  wire \$28 ;
+  wire \$29 ;
   wire \$3 ;
-  wire [33:0] \$30 ;
-  wire [15:0] \$31 ;
-  reg [3:0] \$32 ;
-  reg [15:0] \$33 ;
-  reg [15:0] \$34 ;
-  reg [15:0] \$35 ;
-  reg [31:0] \$36 ;
-  reg [16:0] \$37 ;
-  reg \$38 ;
-  reg \$39 ;
+  wire \$30 ;
+  wire \$31 ;
+  wire \$32 ;
+  wire [31:0] \$33 ;
+  wire [16:0] \$34 ;
+  wire [16:0] \$35 ;
+  wire [31:0] \$36 ;
+  wire [32:0] \$37 ;
+  wire [33:0] \$38 ;
+  wire [15:0] \$39 ;
   wire [17:0] \$4 ;
-  reg [32:0] \$40 ;
-  reg \$41 ;
-  reg \$42 ;
-  reg \$43 ;
-  reg \$44 ;
+  wire [34:0] \$40 ;
+  wire [15:0] \$41 ;
+  reg [3:0] \$42 ;
+  reg [15:0] \$43 ;
+  reg [15:0] \$44 ;
   reg [15:0] \$45 ;
-  reg \$46 ;
-  reg \$47 ;
+  reg [31:0] \$46 ;
+  reg [16:0] \$47 ;
+  reg \$48 ;
+  reg \$49 ;
   wire [17:0] \$5 ;
+  reg \$50 ;
+  reg [32:0] \$51 ;
+  reg \$52 ;
+  reg \$53 ;
+  reg \$54 ;
+  reg \$55 ;
+  reg [15:0] \$56 ;
+  reg \$57 ;
+  reg \$58 ;
   wire \$6 ;
   wire \$7 ;
   wire [16:0] \$8 ;
@@ -95,6 +109,7 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg [3:0] s0_op = 4'h0;
   reg s0_valid = 1'h0;
   reg s1_bad = 1'h0;
+  reg s1_neg = 1'h0;
   reg signed [31:0] s1_p = 32'd0;
   reg signed [16:0] s1_q = 17'h00000;
   reg s1_use_p = 1'h0;
@@ -104,24 +119,42 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg s2_valid = 1'h0;
   wire wrap_bad;
   wire signed [17:0] wrapped;
+  assign \$40  = $signed(\$38 ) + $signed({ 1'h0, \$39  });
+  assign \$41  = s2_bad ? 16'h0000 : r_next;
   always @(posedge clk)
-    s1_bad <= \$39 ;
+    s0_op <= \$42 ;
   always @(posedge clk)
-    s2_sum <= \$40 ;
+    s0_a <= \$43 ;
   always @(posedge clk)
-    s2_bad <= \$41 ;
+    s0_b <= \$44 ;
   always @(posedge clk)
-    s0_valid <= \$42 ;
+    s0_c <= \$45 ;
   always @(posedge clk)
-    s1_valid <= \$43 ;
+    s1_p <= \$46 ;
   always @(posedge clk)
-    s2_valid <= \$44 ;
+    s1_q <= \$47 ;
   always @(posedge clk)
-    r_out <= \$45 ;
+    s1_use_p <= \$48 ;
   always @(posedge clk)
-    err <= \$46 ;
+    s1_neg <= \$49 ;
   always @(posedge clk)
-    rdy <= \$47 ;
+    s1_bad <= \$50 ;
+  always @(posedge clk)
+    s2_sum <= \$51 ;
+  always @(posedge clk)
+    s2_bad <= \$52 ;
+  always @(posedge clk)
+    s0_valid <= \$53 ;
+  always @(posedge clk)
+    s1_valid <= \$54 ;
+  always @(posedge clk)
+    s2_valid <= \$55 ;
+  always @(posedge clk)
+    r_out <= \$56 ;
+  always @(posedge clk)
+    err <= \$57 ;
+  always @(posedge clk)
+    rdy <= \$58 ;
   assign diff = $signed(s0_a) - $signed(s0_b);
   assign \$1  = $signed(diff) > $signed(15'h3244);
   assign \$2  = $signed(diff) - $signed(16'h6488);
@@ -139,149 +172,26 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   assign \$12  = s0_c[15] ? \$11  : { s0_a[15], s0_a };
   assign \$13  = s0_c[15] ? s0_b : s0_a;
   assign \$14  = ~ wrap_bad;
-  assign \$16  = $signed(\$15 ) > $signed(16'h7fff);
-  assign \$18  = $signed(\$17 ) < $signed(16'h8000);
-  assign \$20  = s2_bad | over;
-  assign \$21  = s2_valid & \$20 ;
-  assign \$22  = $signed(s0_a) * $signed(s0_b);
-  assign \$23  = s0_op == 2'h3;
-  assign \$24  = s0_op == 3'h4;
-  assign \$25  = \$23  | \$24 ;
-  assign \$26  = ~ known;
-  assign \$27  = s1_use_p ? s1_p : 32'd0;
-  assign \$29  = $signed(\$27 ) + $signed(\$28 );
-  assign \$30  = $signed(\$29 ) + $signed(13'h0800);
-  assign \$31  = s2_bad ? 16'h0000 : r_next;
-  always @(posedge clk)
-    s0_op <= \$32 ;
-  always @(posedge clk)
-    s0_a <= \$33 ;
-  always @(posedge clk)
-    s0_b <= \$34 ;
-  always @(posedge clk)
-    s0_c <= \$35 ;
-  always @(posedge clk)
-    s1_p <= \$36 ;
-  always @(posedge clk)
-    s1_q <= \$37 ;
-  always @(posedge clk)
-    s1_use_p <= \$38 ;
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$39  = s1_bad;
-    if (sclr) begin
-      \$39  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$39  = \$26 ;
-      end
-    end
-    if (rst) begin
-      \$39  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$40  = s2_sum;
-    if (sclr) begin
-      \$40  = 33'h000000000;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$40  = \$30 [32:0];
-      end
-    end
-    if (rst) begin
-      \$40  = 33'h000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$41  = s2_bad;
-    if (sclr) begin
-      \$41  = 1'h0;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$41  = s1_bad;
-      end
-    end
-    if (rst) begin
-      \$41  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$42  = s0_valid;
-    if (sclr) begin
-      \$42  = 1'h0;
-    end else if (ce) begin
-      \$42  = nd;
-    end
-    if (rst) begin
-      \$42  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$43  = s1_valid;
-    if (sclr) begin
-      \$43  = 1'h0;
-    end else if (ce) begin
-      \$43  = s0_valid;
-    end
-    if (rst) begin
-      \$43  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$44  = s2_valid;
-    if (sclr) begin
-      \$44  = 1'h0;
-    end else if (ce) begin
-      \$44  = s1_valid;
-    end
-    if (rst) begin
-      \$44  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$45  = r_out;
-    if (sclr) begin
-      \$45  = 16'h0000;
-    end else if (ce) begin
-      if (s2_valid) begin
-        \$45  = \$31 ;
-      end
-    end
-    if (rst) begin
-      \$45  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$46  = err;
-    if (sclr) begin
-      \$46  = 1'h0;
-    end else if (ce) begin
-      \$46  = \$21 ;
-    end
-    if (rst) begin
-      \$46  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$47  = rdy;
-    if (sclr) begin
-      \$47  = 1'h0;
-    end else if (ce) begin
-      \$47  = s2_valid;
-    end
-    if (rst) begin
-      \$47  = 1'h0;
-    end
-  end
+  assign \$15  = diff[16] ? s0_b : s0_a;
+  assign \$16  = ! diff;
+  assign \$17  = diff[16] | \$16 ;
+  assign \$18  = \$17  ? s0_a : s0_b;
+  assign \$20  = $signed(\$19 ) > $signed(16'h7fff);
+  assign \$22  = $signed(\$21 ) < $signed(16'h8000);
+  assign \$24  = s2_bad | over;
+  assign \$25  = s2_valid & \$24 ;
+  assign \$26  = $signed(s0_a) * $signed(s0_b);
+  assign \$27  = s0_op == 2'h3;
+  assign \$28  = s0_op == 3'h4;
+  assign \$29  = \$27  | \$28 ;
+  assign \$30  = s0_op == 4'h8;
+  assign \$31  = \$30  & wrapped[17];
+  assign \$32  = ~ known;
+  assign \$33  = s1_use_p ? s1_p : 32'd0;
+  assign \$34  = ~ s1_q;
+  assign \$35  = s1_neg ? \$34  : s1_q;
+  assign \$37  = $signed(\$33 ) + $signed(\$36 );
+  assign \$38  = $signed(\$37 ) + $signed(13'h0800);
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     q_next = 17'h00000;
@@ -300,8 +210,12 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
           q_next = \$12 ;
       4'h6:
           q_next = { \$13 [15], \$13  };
-      4'h7:
+      4'h7, 4'h8:
           q_next = wrapped[16:0];
+      4'h9:
+          q_next = { \$15 [15], \$15  };
+      4'ha:
+          q_next = { \$18 [15], \$18  };
     endcase
   end
   always @* begin
@@ -322,130 +236,265 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
           known = 1'h1;
       4'h6:
           known = 1'h1;
-      4'h7:
+      4'h7, 4'h8:
           known = \$14 ;
+      4'h9:
+          known = 1'h1;
+      4'ha:
+          known = 1'h1;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     (* full_case = 1 *)
-    if (\$16 ) begin
+    if (\$20 ) begin
       r_next = 16'h7fff;
-    end else if (\$18 ) begin
+    end else if (\$22 ) begin
       r_next = 16'h8000;
     end else begin
-      r_next = \$19 [15:0];
+      r_next = \$23 [15:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     over = 1'h0;
-    if (\$16 ) begin
+    if (\$20 ) begin
       over = 1'h1;
-    end else if (\$18 ) begin
+    end else if (\$22 ) begin
       over = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$32  = s0_op;
+    \$42  = s0_op;
     if (sclr) begin
-      \$32  = 4'h0;
+      \$42  = 4'h0;
     end else if (ce) begin
       if (nd) begin
-        \$32  = op;
+        \$42  = op;
       end
     end
     if (rst) begin
-      \$32  = 4'h0;
+      \$42  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$33  = s0_a;
+    \$43  = s0_a;
     if (sclr) begin
-      \$33  = 16'h0000;
+      \$43  = 16'h0000;
     end else if (ce) begin
       if (nd) begin
-        \$33  = a_in;
+        \$43  = a_in;
       end
     end
     if (rst) begin
-      \$33  = 16'h0000;
+      \$43  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$34  = s0_b;
+    \$44  = s0_b;
     if (sclr) begin
-      \$34  = 16'h0000;
+      \$44  = 16'h0000;
     end else if (ce) begin
       if (nd) begin
-        \$34  = b_in;
+        \$44  = b_in;
       end
     end
     if (rst) begin
-      \$34  = 16'h0000;
+      \$44  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$35  = s0_c;
+    \$45  = s0_c;
     if (sclr) begin
-      \$35  = 16'h0000;
+      \$45  = 16'h0000;
     end else if (ce) begin
       if (nd) begin
-        \$35  = c_in;
+        \$45  = c_in;
       end
     end
     if (rst) begin
-      \$35  = 16'h0000;
+      \$45  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$36  = s1_p;
+    \$46  = s1_p;
     if (sclr) begin
-      \$36  = 32'd0;
+      \$46  = 32'd0;
     end else if (ce) begin
       if (s0_valid) begin
-        \$36  = \$22 ;
+        \$46  = \$26 ;
       end
     end
     if (rst) begin
-      \$36  = 32'd0;
+      \$46  = 32'd0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$37  = s1_q;
+    \$47  = s1_q;
     if (sclr) begin
-      \$37  = 17'h00000;
+      \$47  = 17'h00000;
     end else if (ce) begin
       if (s0_valid) begin
-        \$37  = q_next;
+        \$47  = q_next;
       end
     end
     if (rst) begin
-      \$37  = 17'h00000;
+      \$47  = 17'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$38  = s1_use_p;
+    \$48  = s1_use_p;
     if (sclr) begin
-      \$38  = 1'h0;
+      \$48  = 1'h0;
     end else if (ce) begin
       if (s0_valid) begin
-        \$38  = \$25 ;
+        \$48  = \$29 ;
       end
     end
     if (rst) begin
-      \$38  = 1'h0;
+      \$48  = 1'h0;
     end
   end
-  assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$49  = s1_neg;
+    if (sclr) begin
+      \$49  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$49  = \$31 ;
+      end
+    end
+    if (rst) begin
+      \$49  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$50  = s1_bad;
+    if (sclr) begin
+      \$50  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$50  = \$32 ;
+      end
+    end
+    if (rst) begin
+      \$50  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$51  = s2_sum;
+    if (sclr) begin
+      \$51  = 33'h000000000;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$51  = \$40 [32:0];
+      end
+    end
+    if (rst) begin
+      \$51  = 33'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$52  = s2_bad;
+    if (sclr) begin
+      \$52  = 1'h0;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$52  = s1_bad;
+      end
+    end
+    if (rst) begin
+      \$52  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$53  = s0_valid;
+    if (sclr) begin
+      \$53  = 1'h0;
+    end else if (ce) begin
+      \$53  = nd;
+    end
+    if (rst) begin
+      \$53  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$54  = s1_valid;
+    if (sclr) begin
+      \$54  = 1'h0;
+    end else if (ce) begin
+      \$54  = s0_valid;
+    end
+    if (rst) begin
+      \$54  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$55  = s2_valid;
+    if (sclr) begin
+      \$55  = 1'h0;
+    end else if (ce) begin
+      \$55  = s1_valid;
+    end
+    if (rst) begin
+      \$55  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$56  = r_out;
+    if (sclr) begin
+      \$56  = 16'h0000;
+    end else if (ce) begin
+      if (s2_valid) begin
+        \$56  = \$41 ;
+      end
+    end
+    if (rst) begin
+      \$56  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$57  = err;
+    if (sclr) begin
+      \$57  = 1'h0;
+    end else if (ce) begin
+      \$57  = \$25 ;
+    end
+    if (rst) begin
+      \$57  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$58  = rdy;
+    if (sclr) begin
+      \$58  = 1'h0;
+    end else if (ce) begin
+      \$58  = s2_valid;
+    end
+    if (rst) begin
+      \$58  = 1'h0;
+    end
+  end
   assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$28  = { s1_q[16], s1_q[16], s1_q[16], s1_q, 12'h000 };
+  assign \$21  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$23  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$36  = { \$35 [16], \$35 [16], \$35 [16], \$35 , 12'h000 };
+  assign \$39  = { 3'h0, s1_neg, 12'h000 };
 endmodule

@@ -325,18 +325,42 @@ module \ikcordic_axil.bridge (rst, req__valid, resp__ready, hold, gdb_r, req__re
   wire \$20 ;
   wire \$21 ;
   wire \$22 ;
-  wire [16:0] \$23 ;
-  wire [16:0] \$24 ;
-  reg \$25 ;
-  reg \$26 ;
-  reg [8:0] \$27 ;
-  reg \$28 ;
-  reg [15:0] \$29 ;
+  wire \$23 ;
+  wire \$24 ;
+  wire \$25 ;
+  wire \$26 ;
+  wire \$27 ;
+  wire \$28 ;
+  wire \$29 ;
   wire \$3 ;
-  reg \$30 ;
-  reg [33:0] \$31 ;
+  wire \$30 ;
+  wire \$31 ;
+  wire \$32 ;
+  wire \$33 ;
+  wire \$34 ;
+  wire \$35 ;
+  wire \$36 ;
+  wire \$37 ;
+  wire \$38 ;
+  wire \$39 ;
   wire \$4 ;
+  wire \$40 ;
+  wire \$41 ;
+  wire \$42 ;
+  wire \$43 ;
+  wire \$44 ;
+  wire \$45 ;
+  wire \$46 ;
+  wire [16:0] \$47 ;
+  wire [16:0] \$48 ;
+  reg \$49 ;
   wire \$5 ;
+  reg \$50 ;
+  reg [8:0] \$51 ;
+  reg \$52 ;
+  reg [15:0] \$53 ;
+  reg \$54 ;
+  reg [33:0] \$55 ;
   wire \$6 ;
   wire \$7 ;
   wire \$8 ;
@@ -357,6 +381,28 @@ module \ikcordic_axil.bridge (rst, req__valid, resp__ready, hold, gdb_r, req__re
   wire [31:0] \resp__payload.data ;
   wire \resp__payload.error ;
   wire \resp__payload.write ;
+  assign \$41  = \$39  & \$40 ;
+  assign \$42  = resp__valid & resp__ready;
+  assign \$43  = req__valid & req__ready;
+  assign \$44  = & req__payload[43:42];
+  assign \$45  = ~ hold;
+  assign \$46  = access & \$45 ;
+  assign \$47  = access_signed ? { gdb_r[15], gdb_r } : { 1'h0, gdb_r };
+  assign \$48  = access_write ? 17'h00000 : \$47 ;
+  always @(posedge clk)
+    resp__valid <= \$49 ;
+  always @(posedge clk)
+    access <= \$50 ;
+  always @(posedge clk)
+    gab <= \$51 ;
+  always @(posedge clk)
+    access_write <= \$52 ;
+  always @(posedge clk)
+    gdb_w <= \$53 ;
+  always @(posedge clk)
+    access_lanes_ok <= \$54 ;
+  always @(posedge clk)
+    resp__payload <= \$55 ;
   assign \$1  = ~ access;
   assign \$2  = ~ resp__valid;
   assign \$3  = \$2  | resp__ready;
@@ -375,30 +421,32 @@ module \ikcordic_axil.bridge (rst, req__valid, resp__ready, hold, gdb_r, req__re
   assign \$12  = gab >= 7'h40;
   assign \$13  = gab <= 7'h4a;
   assign \$14  = \$12  & \$13 ;
-  assign \$15  = gab >= 9'h100;
-  assign \$16  = gab <= 9'h188;
+  assign \$15  = gab >= 7'h50;
+  assign \$16  = gab <= 7'h55;
   assign \$17  = \$15  & \$16 ;
-  assign \$18  = resp__valid & resp__ready;
-  assign \$19  = req__valid & req__ready;
-  assign \$20  = & req__payload[43:42];
-  assign \$21  = ~ hold;
-  assign \$22  = access & \$21 ;
-  assign \$23  = access_signed ? { gdb_r[15], gdb_r } : { 1'h0, gdb_r };
-  assign \$24  = access_write ? 17'h00000 : \$23 ;
-  always @(posedge clk)
-    resp__valid <= \$25 ;
-  always @(posedge clk)
-    access <= \$26 ;
-  always @(posedge clk)
-    gab <= \$27 ;
-  always @(posedge clk)
-    access_write <= \$28 ;
-  always @(posedge clk)
-    gdb_w <= \$29 ;
-  always @(posedge clk)
-    access_lanes_ok <= \$30 ;
-  always @(posedge clk)
-    resp__payload <= \$31 ;
+  assign \$18  = gab >= 7'h58;
+  assign \$19  = gab <= 7'h5d;
+  assign \$20  = \$18  & \$19 ;
+  assign \$21  = gab >= 7'h60;
+  assign \$22  = gab <= 7'h65;
+  assign \$23  = \$21  & \$22 ;
+  assign \$24  = gab >= 7'h68;
+  assign \$25  = gab <= 7'h6d;
+  assign \$26  = \$24  & \$25 ;
+  assign \$27  = gab >= 7'h70;
+  assign \$28  = gab <= 7'h75;
+  assign \$29  = \$27  & \$28 ;
+  assign \$30  = gab >= 7'h78;
+  assign \$31  = gab <= 7'h7d;
+  assign \$32  = \$30  & \$31 ;
+  assign \$33  = gab >= 8'h80;
+  assign \$34  = gab <= 8'h85;
+  assign \$35  = \$33  & \$34 ;
+  assign \$36  = gab >= 8'h88;
+  assign \$37  = gab <= 8'h8d;
+  assign \$38  = \$36  & \$37 ;
+  assign \$39  = gab >= 9'h100;
+  assign \$40  = gab <= 9'h1c4;
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     access_signed = 1'h0;
@@ -414,83 +462,107 @@ module \ikcordic_axil.bridge (rst, req__valid, resp__ready, hold, gdb_r, req__re
     if (\$17 ) begin
       access_signed = 1'h1;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$25  = resp__valid;
-    if (\$18 ) begin
-      \$25  = 1'h0;
+    if (\$20 ) begin
+      access_signed = 1'h1;
     end
-    if (\$22 ) begin
-      \$25  = 1'h1;
+    if (\$23 ) begin
+      access_signed = 1'h1;
     end
-    if (rst) begin
-      \$25  = 1'h0;
+    if (\$26 ) begin
+      access_signed = 1'h1;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$26  = access;
-    if (\$19 ) begin
-      \$26  = 1'h1;
+    if (\$29 ) begin
+      access_signed = 1'h1;
     end
-    if (\$22 ) begin
-      \$26  = 1'h0;
+    if (\$32 ) begin
+      access_signed = 1'h1;
     end
-    if (rst) begin
-      \$26  = 1'h0;
+    if (\$35 ) begin
+      access_signed = 1'h1;
+    end
+    if (\$38 ) begin
+      access_signed = 1'h1;
+    end
+    if (\$41 ) begin
+      access_signed = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$27  = gab;
-    if (\$19 ) begin
-      \$27  = req__payload[8:0];
+    \$49  = resp__valid;
+    if (\$42 ) begin
+      \$49  = 1'h0;
+    end
+    if (\$46 ) begin
+      \$49  = 1'h1;
     end
     if (rst) begin
-      \$27  = 9'h000;
+      \$49  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$28  = access_write;
-    if (\$19 ) begin
-      \$28  = req__payload[9];
+    \$50  = access;
+    if (\$43 ) begin
+      \$50  = 1'h1;
+    end
+    if (\$46 ) begin
+      \$50  = 1'h0;
     end
     if (rst) begin
-      \$28  = 1'h0;
+      \$50  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$29  = gdb_w;
-    if (\$19 ) begin
-      \$29  = req__payload[25:10];
+    \$51  = gab;
+    if (\$43 ) begin
+      \$51  = req__payload[8:0];
     end
     if (rst) begin
-      \$29  = 16'h0000;
+      \$51  = 9'h000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$30  = access_lanes_ok;
-    if (\$19 ) begin
-      \$30  = \$20 ;
+    \$52  = access_write;
+    if (\$43 ) begin
+      \$52  = req__payload[9];
     end
     if (rst) begin
-      \$30  = 1'h0;
+      \$52  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$31  = resp__payload;
-    if (\$22 ) begin
-      \$31 [33] = access_write;
-      \$31 [32] = fault;
-      \$31 [31:0] = { \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24 [16], \$24  };
+    \$53  = gdb_w;
+    if (\$43 ) begin
+      \$53  = req__payload[25:10];
     end
     if (rst) begin
-      \$31  = 34'h000000000;
+      \$53  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$54  = access_lanes_ok;
+    if (\$43 ) begin
+      \$54  = \$44 ;
+    end
+    if (rst) begin
+      \$54  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$55  = resp__payload;
+    if (\$46 ) begin
+      \$55 [33] = access_write;
+      \$55 [32] = fault;
+      \$55 [31:0] = { \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48 [16], \$48  };
+    end
+    if (rst) begin
+      \$55  = 34'h000000000;
     end
   end
   assign access_addr = gab;
@@ -534,72 +606,72 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   wire clk;
   wire [8:0] \$1 ;
   wire \$10 ;
-  wire [15:0] \$100 ;
-  wire [15:0] \$101 ;
-  wire [15:0] \$102 ;
-  wire [15:0] \$103 ;
-  wire [15:0] \$104 ;
+  wire \$100 ;
+  wire \$101 ;
+  wire \$102 ;
+  wire \$103 ;
+  wire \$104 ;
   wire [15:0] \$105 ;
-  wire [15:0] \$106 ;
-  wire [15:0] \$107 ;
-  wire [15:0] \$108 ;
-  wire [15:0] \$109 ;
+  wire \$106 ;
+  wire \$107 ;
+  wire \$108 ;
+  wire \$109 ;
   wire \$11 ;
   wire [15:0] \$110 ;
-  wire [15:0] \$111 ;
-  wire [15:0] \$112 ;
-  wire [15:0] \$113 ;
-  wire [15:0] \$114 ;
-  wire [15:0] \$115 ;
-  wire [15:0] \$116 ;
-  wire [15:0] \$117 ;
-  wire [15:0] \$118 ;
-  wire [15:0] \$119 ;
+  wire \$111 ;
+  wire \$112 ;
+  wire \$113 ;
+  wire \$114 ;
+  wire \$115 ;
+  wire \$116 ;
+  wire \$117 ;
+  wire [2:0] \$118 ;
+  wire \$119 ;
   wire \$12 ;
-  wire [15:0] \$120 ;
-  wire [15:0] \$121 ;
-  wire [15:0] \$122 ;
-  wire [15:0] \$123 ;
-  wire [15:0] \$124 ;
-  wire [15:0] \$125 ;
-  wire [15:0] \$126 ;
-  wire [15:0] \$127 ;
-  wire [15:0] \$128 ;
-  wire [15:0] \$129 ;
-  wire [7:0] \$13 ;
-  wire [15:0] \$130 ;
-  wire [15:0] \$131 ;
-  wire [15:0] \$132 ;
-  wire \$133 ;
+  wire \$120 ;
+  wire \$121 ;
+  wire \$122 ;
+  wire [2:0] \$123 ;
+  wire [2:0] \$124 ;
+  wire \$125 ;
+  wire \$126 ;
+  wire \$127 ;
+  wire \$128 ;
+  wire \$129 ;
+  wire \$13 ;
+  wire \$130 ;
+  wire \$131 ;
+  wire \$132 ;
+  wire [8:0] \$133 ;
   wire \$134 ;
   wire \$135 ;
   wire \$136 ;
-  wire \$137 ;
-  wire \$138 ;
-  wire \$139 ;
-  wire [8:0] \$14 ;
-  wire \$140 ;
-  wire \$141 ;
-  wire \$142 ;
-  wire \$143 ;
-  wire \$144 ;
-  wire \$145 ;
-  wire \$146 ;
-  wire \$147 ;
-  wire \$148 ;
-  wire \$149 ;
-  wire [7:0] \$15 ;
-  wire \$150 ;
-  wire \$151 ;
-  wire \$152 ;
-  wire \$153 ;
-  wire \$154 ;
-  wire \$155 ;
-  wire \$156 ;
-  wire \$157 ;
-  wire \$158 ;
-  wire \$159 ;
-  wire [9:0] \$16 ;
+  wire [15:0] \$137 ;
+  wire [16:0] \$138 ;
+  wire [15:0] \$139 ;
+  wire \$14 ;
+  wire [17:0] \$140 ;
+  wire [15:0] \$141 ;
+  wire [18:0] \$142 ;
+  wire [15:0] \$143 ;
+  wire [19:0] \$144 ;
+  wire [15:0] \$145 ;
+  wire [20:0] \$146 ;
+  wire [15:0] \$147 ;
+  wire [21:0] \$148 ;
+  wire [15:0] \$149 ;
+  wire \$15 ;
+  wire [22:0] \$150 ;
+  wire [15:0] \$151 ;
+  wire [23:0] \$152 ;
+  wire [15:0] \$153 ;
+  wire [24:0] \$154 ;
+  wire [9:0] \$155 ;
+  wire [15:0] \$156 ;
+  wire [15:0] \$157 ;
+  wire [15:0] \$158 ;
+  wire [15:0] \$159 ;
+  wire \$16 ;
   wire \$160 ;
   wire \$161 ;
   wire \$162 ;
@@ -608,294 +680,591 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   wire \$165 ;
   wire \$166 ;
   wire \$167 ;
-  wire \$168 ;
+  wire [1:0] \$168 ;
   wire \$169 ;
-  wire [7:0] \$17 ;
+  wire \$17 ;
   wire \$170 ;
   wire \$171 ;
   wire \$172 ;
-  wire \$173 ;
-  wire \$174 ;
-  wire \$175 ;
-  wire \$176 ;
-  wire \$177 ;
-  wire \$178 ;
-  wire \$179 ;
-  wire [10:0] \$18 ;
-  wire \$180 ;
-  wire \$181 ;
-  wire \$182 ;
-  wire \$183 ;
-  wire \$184 ;
-  wire \$185 ;
-  wire \$186 ;
-  wire \$187 ;
-  wire \$188 ;
-  wire \$189 ;
-  wire [7:0] \$19 ;
-  wire \$190 ;
-  wire \$191 ;
-  wire \$192 ;
-  wire \$193 ;
-  wire \$194 ;
-  wire \$195 ;
-  wire \$196 ;
-  wire \$197 ;
-  wire \$198 ;
-  wire \$199 ;
+  wire [15:0] \$173 ;
+  wire [15:0] \$174 ;
+  wire [15:0] \$175 ;
+  wire [15:0] \$176 ;
+  wire [15:0] \$177 ;
+  wire [15:0] \$178 ;
+  wire [15:0] \$179 ;
+  wire \$18 ;
+  wire [15:0] \$180 ;
+  wire [15:0] \$181 ;
+  wire [15:0] \$182 ;
+  wire [15:0] \$183 ;
+  wire [15:0] \$184 ;
+  wire [15:0] \$185 ;
+  wire [15:0] \$186 ;
+  wire [15:0] \$187 ;
+  wire [15:0] \$188 ;
+  wire [15:0] \$189 ;
+  wire \$19 ;
+  wire [15:0] \$190 ;
+  wire [15:0] \$191 ;
+  wire [15:0] \$192 ;
+  wire [15:0] \$193 ;
+  wire [15:0] \$194 ;
+  wire [15:0] \$195 ;
+  wire [15:0] \$196 ;
+  wire [15:0] \$197 ;
+  wire [15:0] \$198 ;
+  wire [15:0] \$199 ;
   wire [8:0] \$2 ;
-  wire [11:0] \$20 ;
-  wire \$200 ;
-  wire \$201 ;
-  wire \$202 ;
-  wire \$203 ;
-  wire \$204 ;
-  wire \$205 ;
-  wire \$206 ;
-  wire \$207 ;
-  wire \$208 ;
-  wire \$209 ;
-  wire [7:0] \$21 ;
-  wire \$210 ;
-  wire \$211 ;
-  wire \$212 ;
-  wire \$213 ;
-  wire \$214 ;
-  wire \$215 ;
-  wire \$216 ;
-  wire [8:0] \$217 ;
-  wire [9:0] \$218 ;
-  wire [10:0] \$219 ;
-  wire [12:0] \$22 ;
-  wire [11:0] \$220 ;
-  wire [8:0] \$221 ;
-  wire [16:0] \$222 ;
-  wire \$223 ;
-  wire \$224 ;
-  wire \$225 ;
-  wire \$226 ;
-  wire \$227 ;
-  wire \$228 ;
-  wire \$229 ;
-  wire [7:0] \$23 ;
-  wire \$230 ;
-  wire \$231 ;
-  wire \$232 ;
-  wire \$233 ;
-  wire \$234 ;
-  wire \$235 ;
-  wire \$236 ;
-  wire [1:0] \$237 ;
-  wire \$238 ;
-  wire \$239 ;
-  wire [13:0] \$24 ;
-  wire \$240 ;
-  wire \$241 ;
-  wire [1:0] \$242 ;
-  wire \$243 ;
-  wire \$244 ;
-  wire \$245 ;
-  wire \$246 ;
-  wire [6:0] \$247 ;
-  wire [9:0] \$248 ;
-  wire [9:0] \$249 ;
-  wire [7:0] \$25 ;
-  wire [16:0] \$250 ;
-  wire \$251 ;
-  wire \$252 ;
-  wire \$253 ;
-  wire \$254 ;
-  wire \$255 ;
-  wire \$256 ;
-  wire \$257 ;
-  wire \$258 ;
-  wire \$259 ;
-  wire [14:0] \$26 ;
-  wire \$260 ;
-  wire \$261 ;
-  wire \$262 ;
-  wire \$263 ;
-  wire [1:0] \$264 ;
-  wire [1:0] \$265 ;
-  wire [1:0] \$266 ;
-  wire [1:0] \$267 ;
-  wire [1:0] \$268 ;
-  reg [79:0] \$269 ;
-  wire [7:0] \$27 ;
-  reg [15:0] \$270 ;
-  reg [15:0] \$271 ;
-  reg [15:0] \$272 ;
-  reg [15:0] \$273 ;
-  reg [15:0] \$274 ;
-  reg [15:0] \$275 ;
-  reg [15:0] \$276 ;
-  reg [15:0] \$277 ;
-  reg [15:0] \$278 ;
-  reg [15:0] \$279 ;
-  wire [9:0] \$28 ;
-  reg [15:0] \$280 ;
-  reg [15:0] \$281 ;
-  reg [15:0] \$282 ;
-  reg [15:0] \$283 ;
-  reg [15:0] \$284 ;
-  reg [15:0] \$285 ;
-  reg [15:0] \$286 ;
-  reg [15:0] \$287 ;
-  reg [15:0] \$288 ;
-  reg [15:0] \$289 ;
-  wire [15:0] \$29 ;
-  reg [15:0] \$290 ;
-  reg [15:0] \$291 ;
-  reg [15:0] \$292 ;
-  reg [15:0] \$293 ;
-  reg [15:0] \$294 ;
-  reg [7:0] \$295 ;
-  reg \$296 ;
-  reg \$297 ;
-  reg \$298 ;
-  reg \$299 ;
+  wire \$20 ;
+  wire [15:0] \$200 ;
+  wire [15:0] \$201 ;
+  wire [15:0] \$202 ;
+  wire [15:0] \$203 ;
+  wire [15:0] \$204 ;
+  wire [15:0] \$205 ;
+  wire [15:0] \$206 ;
+  wire [15:0] \$207 ;
+  wire [15:0] \$208 ;
+  wire [15:0] \$209 ;
+  wire [15:0] \$21 ;
+  wire [15:0] \$210 ;
+  wire [15:0] \$211 ;
+  wire [15:0] \$212 ;
+  wire [15:0] \$213 ;
+  wire [15:0] \$214 ;
+  wire [15:0] \$215 ;
+  wire [15:0] \$216 ;
+  wire [15:0] \$217 ;
+  wire [15:0] \$218 ;
+  wire [15:0] \$219 ;
+  wire \$22 ;
+  wire [15:0] \$220 ;
+  wire [15:0] \$221 ;
+  wire [15:0] \$222 ;
+  wire [15:0] \$223 ;
+  wire [15:0] \$224 ;
+  wire [15:0] \$225 ;
+  wire [15:0] \$226 ;
+  wire [15:0] \$227 ;
+  wire [15:0] \$228 ;
+  wire [15:0] \$229 ;
+  wire \$23 ;
+  wire [15:0] \$230 ;
+  wire [15:0] \$231 ;
+  wire [15:0] \$232 ;
+  wire [15:0] \$233 ;
+  wire [15:0] \$234 ;
+  wire [15:0] \$235 ;
+  wire [15:0] \$236 ;
+  wire [15:0] \$237 ;
+  wire [15:0] \$238 ;
+  wire [15:0] \$239 ;
+  wire \$24 ;
+  wire [15:0] \$240 ;
+  wire [15:0] \$241 ;
+  wire [15:0] \$242 ;
+  wire [15:0] \$243 ;
+  wire [15:0] \$244 ;
+  wire [15:0] \$245 ;
+  wire [15:0] \$246 ;
+  wire [15:0] \$247 ;
+  wire [15:0] \$248 ;
+  wire [15:0] \$249 ;
+  wire \$25 ;
+  wire [15:0] \$250 ;
+  wire [15:0] \$251 ;
+  wire [15:0] \$252 ;
+  wire [15:0] \$253 ;
+  wire [15:0] \$254 ;
+  wire [15:0] \$255 ;
+  wire [15:0] \$256 ;
+  wire [15:0] \$257 ;
+  wire [15:0] \$258 ;
+  wire [15:0] \$259 ;
+  wire [15:0] \$26 ;
+  wire [15:0] \$260 ;
+  wire [15:0] \$261 ;
+  wire [15:0] \$262 ;
+  wire [15:0] \$263 ;
+  wire [15:0] \$264 ;
+  wire [15:0] \$265 ;
+  wire [15:0] \$266 ;
+  wire [15:0] \$267 ;
+  wire [15:0] \$268 ;
+  wire [15:0] \$269 ;
+  wire \$27 ;
+  wire [15:0] \$270 ;
+  wire [15:0] \$271 ;
+  wire [15:0] \$272 ;
+  wire [15:0] \$273 ;
+  wire [15:0] \$274 ;
+  wire [15:0] \$275 ;
+  wire [15:0] \$276 ;
+  wire [15:0] \$277 ;
+  wire [15:0] \$278 ;
+  wire [15:0] \$279 ;
+  wire \$28 ;
+  wire [15:0] \$280 ;
+  wire \$281 ;
+  wire \$282 ;
+  wire \$283 ;
+  wire \$284 ;
+  wire \$285 ;
+  wire \$286 ;
+  wire \$287 ;
+  wire \$288 ;
+  wire \$289 ;
+  wire \$29 ;
+  wire \$290 ;
+  wire \$291 ;
+  wire \$292 ;
+  wire \$293 ;
+  wire \$294 ;
+  wire \$295 ;
+  wire \$296 ;
+  wire \$297 ;
+  wire \$298 ;
+  wire \$299 ;
   wire [9:0] \$3 ;
-  wire [15:0] \$30 ;
-  reg \$300 ;
-  reg [15:0] \$301 ;
-  reg [15:0] \$302 ;
-  reg [7:0] \$303 ;
-  reg \$304 ;
-  reg \$305 ;
-  reg \$306 ;
-  reg \$307 ;
-  reg [15:0] \$308 ;
-  reg [15:0] \$309 ;
-  wire [15:0] \$31 ;
-  reg [15:0] \$310 ;
-  reg [15:0] \$311 ;
-  reg [15:0] \$312 ;
-  reg [15:0] \$313 ;
-  reg [15:0] \$314 ;
-  reg [15:0] \$315 ;
-  reg [15:0] \$316 ;
-  reg [15:0] \$317 ;
-  reg [15:0] \$318 ;
-  reg [15:0] \$319 ;
-  wire [15:0] \$32 ;
-  reg [15:0] \$320 ;
-  reg [15:0] \$321 ;
-  reg [15:0] \$322 ;
-  reg [15:0] \$323 ;
-  reg [15:0] \$324 ;
-  reg [15:0] \$325 ;
-  reg [15:0] \$326 ;
-  reg [15:0] \$327 ;
-  reg [15:0] \$328 ;
-  reg [15:0] \$329 ;
+  wire \$30 ;
+  wire \$300 ;
+  wire \$301 ;
+  wire \$302 ;
+  wire \$303 ;
+  wire \$304 ;
+  wire \$305 ;
+  wire \$306 ;
+  wire \$307 ;
+  wire \$308 ;
+  wire \$309 ;
+  wire \$31 ;
+  wire \$310 ;
+  wire \$311 ;
+  wire \$312 ;
+  wire \$313 ;
+  wire \$314 ;
+  wire \$315 ;
+  wire \$316 ;
+  wire \$317 ;
+  wire \$318 ;
+  wire \$319 ;
+  wire \$32 ;
+  wire \$320 ;
+  wire \$321 ;
+  wire \$322 ;
+  wire \$323 ;
+  wire \$324 ;
+  wire \$325 ;
+  wire \$326 ;
+  wire \$327 ;
+  wire \$328 ;
+  wire \$329 ;
   wire \$33 ;
-  reg [15:0] \$330 ;
-  reg [15:0] \$331 ;
-  reg [1:0] \$332 ;
-  reg [15:0] \$333 ;
-  reg [15:0] \$334 ;
-  reg [15:0] \$335 ;
-  reg [15:0] \$336 ;
-  reg [15:0] \$337 ;
-  reg [15:0] \$338 ;
-  reg \$339 ;
-  wire \$34 ;
-  reg \$340 ;
-  reg [15:0] \$341 ;
-  reg \$342 ;
-  reg \$343 ;
-  reg [1:0] \$344 ;
-  reg [15:0] \$345 ;
-  reg [15:0] \$346 ;
-  reg [15:0] \$347 ;
-  reg [15:0] \$348 ;
-  reg [15:0] \$349 ;
+  wire \$330 ;
+  wire \$331 ;
+  wire \$332 ;
+  wire \$333 ;
+  wire \$334 ;
+  wire \$335 ;
+  wire \$336 ;
+  wire \$337 ;
+  wire \$338 ;
+  wire \$339 ;
+  wire [15:0] \$34 ;
+  wire \$340 ;
+  wire \$341 ;
+  wire \$342 ;
+  wire \$343 ;
+  wire \$344 ;
+  wire \$345 ;
+  wire \$346 ;
+  wire \$347 ;
+  wire \$348 ;
+  wire \$349 ;
   wire \$35 ;
-  reg [15:0] \$350 ;
-  reg [15:0] \$351 ;
-  reg [15:0] \$352 ;
-  reg [15:0] \$353 ;
-  reg [15:0] \$354 ;
-  reg [15:0] \$355 ;
-  reg [15:0] \$356 ;
-  reg [15:0] \$357 ;
-  reg [15:0] \$358 ;
-  reg [15:0] \$359 ;
+  wire \$350 ;
+  wire \$351 ;
+  wire \$352 ;
+  wire \$353 ;
+  wire \$354 ;
+  wire \$355 ;
+  wire \$356 ;
+  wire \$357 ;
+  wire \$358 ;
+  wire \$359 ;
   wire \$36 ;
-  reg [15:0] \$360 ;
-  reg [15:0] \$361 ;
-  reg [15:0] \$362 ;
-  reg [1:0] \$363 ;
-  reg [1:0] \$364 ;
+  wire \$360 ;
+  wire \$361 ;
+  wire \$362 ;
+  wire \$363 ;
+  wire \$364 ;
+  wire \$365 ;
+  wire \$366 ;
+  wire \$367 ;
+  wire \$368 ;
+  wire \$369 ;
   wire \$37 ;
+  wire \$370 ;
+  wire \$371 ;
+  wire \$372 ;
+  wire \$373 ;
+  wire \$374 ;
+  wire \$375 ;
+  wire \$376 ;
+  wire \$377 ;
+  wire \$378 ;
+  wire \$379 ;
   wire \$38 ;
-  wire \$39 ;
+  wire \$380 ;
+  wire \$381 ;
+  wire \$382 ;
+  wire \$383 ;
+  wire \$384 ;
+  wire \$385 ;
+  wire \$386 ;
+  wire \$387 ;
+  wire \$388 ;
+  wire \$389 ;
+  wire [15:0] \$39 ;
+  wire \$390 ;
+  wire \$391 ;
+  wire \$392 ;
+  wire \$393 ;
+  wire \$394 ;
+  wire \$395 ;
+  wire \$396 ;
+  wire \$397 ;
+  wire \$398 ;
+  wire \$399 ;
   wire [8:0] \$4 ;
-  wire \$40 ;
-  wire [1:0] \$41 ;
+  wire [15:0] \$40 ;
+  wire \$400 ;
+  wire \$401 ;
+  wire \$402 ;
+  wire \$403 ;
+  wire \$404 ;
+  wire \$405 ;
+  wire \$406 ;
+  wire \$407 ;
+  wire \$408 ;
+  wire \$409 ;
+  wire \$41 ;
+  wire \$410 ;
+  wire \$411 ;
+  wire \$412 ;
+  wire \$413 ;
+  wire \$414 ;
+  wire \$415 ;
+  wire \$416 ;
+  wire \$417 ;
+  wire \$418 ;
+  wire \$419 ;
   wire \$42 ;
+  wire \$420 ;
+  wire \$421 ;
+  wire [8:0] \$422 ;
+  wire [9:0] \$423 ;
+  wire [10:0] \$424 ;
+  wire [11:0] \$425 ;
+  wire \$426 ;
+  wire \$427 ;
+  wire \$428 ;
+  wire \$429 ;
   wire \$43 ;
+  wire \$430 ;
+  wire \$431 ;
+  wire \$432 ;
+  wire \$433 ;
+  wire \$434 ;
+  wire \$435 ;
+  wire \$436 ;
+  wire \$437 ;
+  wire \$438 ;
+  wire \$439 ;
   wire \$44 ;
-  wire [15:0] \$45 ;
-  wire [15:0] \$46 ;
-  wire [15:0] \$47 ;
+  wire \$440 ;
+  wire \$441 ;
+  wire \$442 ;
+  wire \$443 ;
+  wire \$444 ;
+  wire \$445 ;
+  wire \$446 ;
+  wire \$447 ;
+  wire \$448 ;
+  wire \$449 ;
+  wire \$45 ;
+  wire [8:0] \$450 ;
+  wire [16:0] \$451 ;
+  wire \$452 ;
+  wire \$453 ;
+  wire \$454 ;
+  wire \$455 ;
+  wire \$456 ;
+  wire \$457 ;
+  wire \$458 ;
+  wire \$459 ;
+  wire \$46 ;
+  wire \$460 ;
+  wire \$461 ;
+  wire \$462 ;
+  wire \$463 ;
+  wire \$464 ;
+  wire \$465 ;
+  wire [1:0] \$466 ;
+  wire \$467 ;
+  wire \$468 ;
+  wire \$469 ;
+  wire \$47 ;
+  wire \$470 ;
+  wire [1:0] \$471 ;
+  wire \$472 ;
+  wire \$473 ;
+  wire \$474 ;
+  wire \$475 ;
+  wire [7:0] \$476 ;
+  wire [9:0] \$477 ;
+  wire [9:0] \$478 ;
+  wire [16:0] \$479 ;
   wire [15:0] \$48 ;
-  wire [15:0] \$49 ;
+  wire [16:0] \$480 ;
+  wire \$481 ;
+  wire [15:0] \$482 ;
+  wire [15:0] \$483 ;
+  wire [15:0] \$484 ;
+  wire [15:0] \$485 ;
+  wire [15:0] \$486 ;
+  wire [15:0] \$487 ;
+  wire [15:0] \$488 ;
+  wire [15:0] \$489 ;
+  wire \$49 ;
+  wire [15:0] \$490 ;
+  wire [15:0] \$491 ;
+  wire [15:0] \$492 ;
+  wire [15:0] \$493 ;
+  wire [15:0] \$494 ;
+  wire [15:0] \$495 ;
+  wire [15:0] \$496 ;
+  wire [15:0] \$497 ;
+  wire [15:0] \$498 ;
+  wire [15:0] \$499 ;
   wire [9:0] \$5 ;
-  wire [15:0] \$50 ;
-  wire [15:0] \$51 ;
-  wire [15:0] \$52 ;
+  wire \$50 ;
+  wire [15:0] \$500 ;
+  wire [15:0] \$501 ;
+  wire [15:0] \$502 ;
+  wire [15:0] \$503 ;
+  wire [15:0] \$504 ;
+  wire [15:0] \$505 ;
+  wire [15:0] \$506 ;
+  wire [15:0] \$507 ;
+  wire [15:0] \$508 ;
+  wire [15:0] \$509 ;
+  wire \$51 ;
+  wire [15:0] \$510 ;
+  wire [15:0] \$511 ;
+  wire [15:0] \$512 ;
+  wire [15:0] \$513 ;
+  wire [15:0] \$514 ;
+  wire [15:0] \$515 ;
+  wire [15:0] \$516 ;
+  wire [15:0] \$517 ;
+  wire [15:0] \$518 ;
+  wire [15:0] \$519 ;
+  wire \$52 ;
+  wire [15:0] \$520 ;
+  wire [15:0] \$521 ;
+  wire [15:0] \$522 ;
+  wire [15:0] \$523 ;
+  wire \$524 ;
+  wire [7:0] \$525 ;
+  wire [7:0] \$526 ;
+  wire \$527 ;
+  wire \$528 ;
+  wire \$529 ;
   wire [15:0] \$53 ;
-  wire [15:0] \$54 ;
-  wire [15:0] \$55 ;
-  wire [15:0] \$56 ;
-  wire [15:0] \$57 ;
-  wire [15:0] \$58 ;
-  wire [15:0] \$59 ;
+  wire \$530 ;
+  wire \$531 ;
+  wire \$532 ;
+  wire \$533 ;
+  wire \$534 ;
+  wire \$535 ;
+  wire \$536 ;
+  wire \$537 ;
+  wire \$538 ;
+  wire \$539 ;
+  wire \$54 ;
+  wire [1:0] \$540 ;
+  wire [1:0] \$541 ;
+  wire [1:0] \$542 ;
+  wire [1:0] \$543 ;
+  wire [1:0] \$544 ;
+  reg [91:0] \$545 ;
+  reg [15:0] \$546 ;
+  reg [15:0] \$547 ;
+  reg [15:0] \$548 ;
+  reg [15:0] \$549 ;
+  wire \$55 ;
+  reg [15:0] \$550 ;
+  reg [15:0] \$551 ;
+  reg [15:0] \$552 ;
+  reg [15:0] \$553 ;
+  reg [15:0] \$554 ;
+  reg [15:0] \$555 ;
+  reg [15:0] \$556 ;
+  reg [15:0] \$557 ;
+  reg [15:0] \$558 ;
+  reg [15:0] \$559 ;
+  wire \$56 ;
+  reg [15:0] \$560 ;
+  reg [15:0] \$561 ;
+  reg [15:0] \$562 ;
+  reg [15:0] \$563 ;
+  reg [15:0] \$564 ;
+  reg [15:0] \$565 ;
+  reg [15:0] \$566 ;
+  reg [15:0] \$567 ;
+  reg [15:0] \$568 ;
+  reg [15:0] \$569 ;
+  wire \$57 ;
+  reg [15:0] \$570 ;
+  reg [15:0] \$571 ;
+  reg [15:0] \$572 ;
+  reg [15:0] \$573 ;
+  reg [15:0] \$574 ;
+  reg [15:0] \$575 ;
+  reg [15:0] \$576 ;
+  reg [15:0] \$577 ;
+  reg [15:0] \$578 ;
+  reg [15:0] \$579 ;
+  wire \$58 ;
+  reg [15:0] \$580 ;
+  reg [15:0] \$581 ;
+  reg [15:0] \$582 ;
+  reg [7:0] \$583 ;
+  reg [15:0] \$584 ;
+  reg [15:0] \$585 ;
+  reg [15:0] \$586 ;
+  reg [15:0] \$587 ;
+  reg [15:0] \$588 ;
+  reg [15:0] \$589 ;
+  wire \$59 ;
+  reg [15:0] \$590 ;
+  reg [15:0] \$591 ;
+  reg \$592 ;
+  reg \$593 ;
+  reg \$594 ;
+  reg \$595 ;
+  reg \$596 ;
+  reg [15:0] \$597 ;
+  reg [15:0] \$598 ;
+  reg [7:0] \$599 ;
   wire [10:0] \$6 ;
-  wire [15:0] \$60 ;
+  wire \$60 ;
+  reg \$600 ;
+  reg \$601 ;
+  reg \$602 ;
+  reg \$603 ;
+  reg \$604 ;
+  reg [15:0] \$605 ;
+  reg [15:0] \$606 ;
+  reg [15:0] \$607 ;
+  reg [15:0] \$608 ;
+  reg [15:0] \$609 ;
   wire [15:0] \$61 ;
-  wire [15:0] \$62 ;
-  wire [15:0] \$63 ;
-  wire [15:0] \$64 ;
-  wire [15:0] \$65 ;
+  reg [15:0] \$610 ;
+  reg [15:0] \$611 ;
+  reg [15:0] \$612 ;
+  reg [15:0] \$613 ;
+  reg [15:0] \$614 ;
+  reg [15:0] \$615 ;
+  reg [15:0] \$616 ;
+  reg [15:0] \$617 ;
+  reg [15:0] \$618 ;
+  reg [15:0] \$619 ;
+  wire \$62 ;
+  reg [15:0] \$620 ;
+  reg [15:0] \$621 ;
+  reg [15:0] \$622 ;
+  reg [1:0] \$623 ;
+  reg [2:0] \$624 ;
+  reg \$625 ;
+  reg [15:0] \$626 ;
+  reg [15:0] \$627 ;
+  reg [15:0] \$628 ;
+  reg [15:0] \$629 ;
+  wire \$63 ;
+  reg [15:0] \$630 ;
+  reg [15:0] \$631 ;
+  reg [2:0] \$632 ;
+  reg [7:0] \$633 ;
+  reg [7:0] \$634 ;
+  reg [7:0] \$635 ;
+  reg \$636 ;
+  reg \$637 ;
+  reg [15:0] \$638 ;
+  reg \$639 ;
+  wire \$64 ;
+  reg \$640 ;
+  reg [1:0] \$641 ;
+  reg [15:0] \$642 ;
+  reg [15:0] \$643 ;
+  reg [15:0] \$644 ;
+  reg [15:0] \$645 ;
+  reg [15:0] \$646 ;
+  reg [15:0] \$647 ;
+  reg [15:0] \$648 ;
+  reg [15:0] \$649 ;
+  wire \$65 ;
+  reg [15:0] \$650 ;
+  reg [15:0] \$651 ;
+  reg [15:0] \$652 ;
+  reg [15:0] \$653 ;
+  reg [15:0] \$654 ;
+  reg [15:0] \$655 ;
+  reg [15:0] \$656 ;
+  reg [15:0] \$657 ;
+  reg [15:0] \$658 ;
+  reg [15:0] \$659 ;
   wire [15:0] \$66 ;
+  reg [1:0] \$660 ;
+  reg [1:0] \$661 ;
   wire [15:0] \$67 ;
-  wire [15:0] \$68 ;
-  wire [15:0] \$69 ;
+  wire \$68 ;
+  wire \$69 ;
   wire \$7 ;
-  wire [15:0] \$70 ;
-  wire [15:0] \$71 ;
-  wire [15:0] \$72 ;
-  wire [15:0] \$73 ;
-  wire [15:0] \$74 ;
-  wire [15:0] \$75 ;
-  wire [15:0] \$76 ;
-  wire [15:0] \$77 ;
+  wire \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire \$73 ;
+  wire \$74 ;
+  wire \$75 ;
+  wire \$76 ;
+  wire \$77 ;
   wire [15:0] \$78 ;
-  wire [15:0] \$79 ;
+  wire \$79 ;
   wire \$8 ;
-  wire [15:0] \$80 ;
-  wire [15:0] \$81 ;
-  wire [15:0] \$82 ;
+  wire \$80 ;
+  wire \$81 ;
+  wire \$82 ;
   wire [15:0] \$83 ;
-  wire [15:0] \$84 ;
-  wire [15:0] \$85 ;
-  wire [15:0] \$86 ;
-  wire [15:0] \$87 ;
-  wire [15:0] \$88 ;
-  wire [15:0] \$89 ;
-  wire [8:0] \$9 ;
-  wire [15:0] \$90 ;
-  wire [15:0] \$91 ;
-  wire [15:0] \$92 ;
-  wire [15:0] \$93 ;
-  wire [15:0] \$94 ;
-  wire [15:0] \$95 ;
-  wire [15:0] \$96 ;
-  wire [15:0] \$97 ;
-  wire [15:0] \$98 ;
-  wire [15:0] \$99 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire \$89 ;
+  wire \$9 ;
+  wire \$90 ;
+  wire [2:0] \$91 ;
+  wire \$92 ;
+  wire \$93 ;
+  wire \$94 ;
+  wire \$95 ;
+  wire [2:0] \$96 ;
+  wire [2:0] \$97 ;
+  wire \$98 ;
+  wire \$99 ;
   reg signed [15:0] a_in = 16'h0000;
   (* init = 16'h0000 *)
   wire signed [15:0] arith_a_in;
@@ -914,10 +1283,21 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   (* enum_value_0101 = "CNEG" *)
   (* enum_value_0110 = "SEL" *)
   (* enum_value_0111 = "ASUB" *)
+  (* enum_value_1000 = "ADIST" *)
+  (* enum_value_1001 = "MAX" *)
+  (* enum_value_1010 = "MIN" *)
   wire [3:0] arith_op;
   wire signed [15:0] arith_r_out;
   wire arith_rdy;
   reg signed [15:0] b_in = 16'h0000;
+  reg signed [15:0] bmax0 = 16'h0000;
+  reg signed [15:0] bmax1 = 16'h0000;
+  reg signed [15:0] bmax2 = 16'h0000;
+  reg signed [15:0] bmax3 = 16'h0000;
+  reg signed [15:0] bmax4 = 16'h0000;
+  reg signed [15:0] bmax5 = 16'h0000;
+  reg signed [15:0] bmax6 = 16'h0000;
+  reg signed [15:0] bmax7 = 16'h0000;
   reg bus_acked = 1'h0;
   reg bus_err = 1'h0;
   (* init = 1'h0 *)
@@ -926,7 +1306,11 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   reg signed [15:0] c_in = 16'h0000;
   wire ce;
   wire \ce$37 ;
+  wire choose_any;
+  wire [2:0] choose_index;
+  reg [2:0] chosen = 3'h0;
   reg cm_run;
+  reg cm_starting;
   reg [1:0] cm_state = 2'h0;
   reg [7:0] cm_step = 8'h00;
   wire cordic_err;
@@ -953,7 +1337,10 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   reg [15:0] err_code = 16'h0000;
   (* init = 1'h0 *)
   wire err_flag;
+  wire [7:0] feasible;
+  reg feasible_any = 1'h0;
   reg flag_invalid = 1'h0;
+  reg flag_out_of_limits = 1'h0;
   reg flag_shoulder_singular = 1'h0;
   reg flag_unreachable = 1'h0;
   reg flag_wrist_singular = 1'h0;
@@ -1002,6 +1389,9 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   (* enum_value_0101 = "CNEG" *)
   (* enum_value_0110 = "SEL" *)
   (* enum_value_0111 = "ASUB" *)
+  (* enum_value_1000 = "ADIST" *)
+  (* enum_value_1001 = "MAX" *)
+  (* enum_value_1010 = "MIN" *)
   wire [3:0] op;
   wire ori;
   wire signed [15:0] r_out;
@@ -1025,7 +1415,13 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   reg signed [15:0] rf22 = 16'h0000;
   reg signed [15:0] rf23 = 16'h0000;
   reg signed [15:0] rf24 = 16'h0000;
+  reg signed [15:0] rf25 = 16'h0000;
+  reg signed [15:0] rf26 = 16'h0000;
+  reg signed [15:0] rf27 = 16'h0000;
+  reg signed [15:0] rf28 = 16'h0000;
+  reg signed [15:0] rf29 = 16'h0000;
   reg signed [15:0] rf3 = 16'h0000;
+  reg signed [15:0] rf30 = 16'h0000;
   reg signed [15:0] rf4 = 16'h0000;
   reg signed [15:0] rf5 = 16'h0000;
   reg signed [15:0] rf6 = 16'h0000;
@@ -1034,20 +1430,24 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   reg signed [15:0] rf9 = 16'h0000;
   reg [7:0] rom_addr;
   wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$87 ;
-  wire [7:0] \rp__addr$89 ;
-  wire [7:0] \rp__addr$91 ;
+  wire [7:0] \rp__addr$100 ;
+  wire [7:0] \rp__addr$102 ;
+  wire [7:0] \rp__addr$104 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$97 ;
-  wire [15:0] \rp__data$98 ;
-  wire [15:0] \rp__data$99 ;
+  wire [15:0] \rp__data$110 ;
+  wire [15:0] \rp__data$111 ;
+  wire [15:0] \rp__data$112 ;
   reg rp__en;
-  wire \rp__en$88 ;
-  wire \rp__en$90 ;
-  wire \rp__en$92 ;
+  wire \rp__en$101 ;
+  wire \rp__en$103 ;
+  wire \rp__en$105 ;
   reg sclr = 1'h0;
   (* init = 1'h0 *)
   wire \sclr$38 ;
+  reg [2:0] sol_chosen = 3'h0;
+  reg [7:0] sol_limits = 8'h00;
+  reg [7:0] sol_singular = 8'h00;
+  reg [7:0] sol_valid = 8'h00;
   wire start;
   reg start_prev = 1'h0;
   wire start_req;
@@ -1074,24 +1474,25 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   reg signed [15:0] v_px = 16'h0000;
   reg signed [15:0] v_py = 16'h0000;
   reg signed [15:0] v_pz = 16'h0000;
-  reg [79:0] word = 80'h00000000000000000000;
-  wire [4:0] \word.a_a ;
+  reg [91:0] word = 92'h00000000000000000000000;
+  wire [5:0] \word.a_a ;
   wire [4:0] \word.a_b ;
   wire [3:0] \word.a_c ;
   wire \word.a_due ;
   wire \word.a_nd ;
-  wire [6:0] \word.a_node ;
+  wire [7:0] \word.a_node ;
   wire [3:0] \word.a_op ;
   wire [1:0] \word.a_pol ;
   wire \word.c_due ;
   wire \word.c_mode ;
   wire \word.c_nd ;
-  wire [6:0] \word.c_node ;
+  wire [7:0] \word.c_node ;
   wire \word.c_ori ;
   wire [1:0] \word.c_pol ;
-  wire [2:0] \word.c_x ;
+  wire [3:0] \word.c_x ;
   wire [3:0] \word.c_y ;
   wire [2:0] \word.c_z ;
+  wire [7:0] \word.dist_bm ;
   wire [4:0] \word.r_out_dst ;
   wire \word.r_out_tr ;
   wire \word.r_out_we ;
@@ -1123,7 +1524,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   wire signed [15:0] y_out;
   reg signed [15:0] z_in = 16'h0000;
   wire signed [15:0] z_out;
-  reg [15:0] trace_r_out [136:0];
+  reg [15:0] trace_r_out [196:0];
   initial begin
     trace_r_out[0] = 16'h0000;
     trace_r_out[1] = 16'h0000;
@@ -1262,6 +1663,66 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     trace_r_out[134] = 16'h0000;
     trace_r_out[135] = 16'h0000;
     trace_r_out[136] = 16'h0000;
+    trace_r_out[137] = 16'h0000;
+    trace_r_out[138] = 16'h0000;
+    trace_r_out[139] = 16'h0000;
+    trace_r_out[140] = 16'h0000;
+    trace_r_out[141] = 16'h0000;
+    trace_r_out[142] = 16'h0000;
+    trace_r_out[143] = 16'h0000;
+    trace_r_out[144] = 16'h0000;
+    trace_r_out[145] = 16'h0000;
+    trace_r_out[146] = 16'h0000;
+    trace_r_out[147] = 16'h0000;
+    trace_r_out[148] = 16'h0000;
+    trace_r_out[149] = 16'h0000;
+    trace_r_out[150] = 16'h0000;
+    trace_r_out[151] = 16'h0000;
+    trace_r_out[152] = 16'h0000;
+    trace_r_out[153] = 16'h0000;
+    trace_r_out[154] = 16'h0000;
+    trace_r_out[155] = 16'h0000;
+    trace_r_out[156] = 16'h0000;
+    trace_r_out[157] = 16'h0000;
+    trace_r_out[158] = 16'h0000;
+    trace_r_out[159] = 16'h0000;
+    trace_r_out[160] = 16'h0000;
+    trace_r_out[161] = 16'h0000;
+    trace_r_out[162] = 16'h0000;
+    trace_r_out[163] = 16'h0000;
+    trace_r_out[164] = 16'h0000;
+    trace_r_out[165] = 16'h0000;
+    trace_r_out[166] = 16'h0000;
+    trace_r_out[167] = 16'h0000;
+    trace_r_out[168] = 16'h0000;
+    trace_r_out[169] = 16'h0000;
+    trace_r_out[170] = 16'h0000;
+    trace_r_out[171] = 16'h0000;
+    trace_r_out[172] = 16'h0000;
+    trace_r_out[173] = 16'h0000;
+    trace_r_out[174] = 16'h0000;
+    trace_r_out[175] = 16'h0000;
+    trace_r_out[176] = 16'h0000;
+    trace_r_out[177] = 16'h0000;
+    trace_r_out[178] = 16'h0000;
+    trace_r_out[179] = 16'h0000;
+    trace_r_out[180] = 16'h0000;
+    trace_r_out[181] = 16'h0000;
+    trace_r_out[182] = 16'h0000;
+    trace_r_out[183] = 16'h0000;
+    trace_r_out[184] = 16'h0000;
+    trace_r_out[185] = 16'h0000;
+    trace_r_out[186] = 16'h0000;
+    trace_r_out[187] = 16'h0000;
+    trace_r_out[188] = 16'h0000;
+    trace_r_out[189] = 16'h0000;
+    trace_r_out[190] = 16'h0000;
+    trace_r_out[191] = 16'h0000;
+    trace_r_out[192] = 16'h0000;
+    trace_r_out[193] = 16'h0000;
+    trace_r_out[194] = 16'h0000;
+    trace_r_out[195] = 16'h0000;
+    trace_r_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
     if (\wp__en$60 )
@@ -1273,8 +1734,8 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
       _0_ <= trace_r_out[trace_raddr];
     end
   end
-  assign \rp__data$99  = _0_;
-  reg [15:0] trace_x_out [136:0];
+  assign \rp__data$112  = _0_;
+  reg [15:0] trace_x_out [196:0];
   initial begin
     trace_x_out[0] = 16'h0000;
     trace_x_out[1] = 16'h0000;
@@ -1413,6 +1874,66 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     trace_x_out[134] = 16'h0000;
     trace_x_out[135] = 16'h0000;
     trace_x_out[136] = 16'h0000;
+    trace_x_out[137] = 16'h0000;
+    trace_x_out[138] = 16'h0000;
+    trace_x_out[139] = 16'h0000;
+    trace_x_out[140] = 16'h0000;
+    trace_x_out[141] = 16'h0000;
+    trace_x_out[142] = 16'h0000;
+    trace_x_out[143] = 16'h0000;
+    trace_x_out[144] = 16'h0000;
+    trace_x_out[145] = 16'h0000;
+    trace_x_out[146] = 16'h0000;
+    trace_x_out[147] = 16'h0000;
+    trace_x_out[148] = 16'h0000;
+    trace_x_out[149] = 16'h0000;
+    trace_x_out[150] = 16'h0000;
+    trace_x_out[151] = 16'h0000;
+    trace_x_out[152] = 16'h0000;
+    trace_x_out[153] = 16'h0000;
+    trace_x_out[154] = 16'h0000;
+    trace_x_out[155] = 16'h0000;
+    trace_x_out[156] = 16'h0000;
+    trace_x_out[157] = 16'h0000;
+    trace_x_out[158] = 16'h0000;
+    trace_x_out[159] = 16'h0000;
+    trace_x_out[160] = 16'h0000;
+    trace_x_out[161] = 16'h0000;
+    trace_x_out[162] = 16'h0000;
+    trace_x_out[163] = 16'h0000;
+    trace_x_out[164] = 16'h0000;
+    trace_x_out[165] = 16'h0000;
+    trace_x_out[166] = 16'h0000;
+    trace_x_out[167] = 16'h0000;
+    trace_x_out[168] = 16'h0000;
+    trace_x_out[169] = 16'h0000;
+    trace_x_out[170] = 16'h0000;
+    trace_x_out[171] = 16'h0000;
+    trace_x_out[172] = 16'h0000;
+    trace_x_out[173] = 16'h0000;
+    trace_x_out[174] = 16'h0000;
+    trace_x_out[175] = 16'h0000;
+    trace_x_out[176] = 16'h0000;
+    trace_x_out[177] = 16'h0000;
+    trace_x_out[178] = 16'h0000;
+    trace_x_out[179] = 16'h0000;
+    trace_x_out[180] = 16'h0000;
+    trace_x_out[181] = 16'h0000;
+    trace_x_out[182] = 16'h0000;
+    trace_x_out[183] = 16'h0000;
+    trace_x_out[184] = 16'h0000;
+    trace_x_out[185] = 16'h0000;
+    trace_x_out[186] = 16'h0000;
+    trace_x_out[187] = 16'h0000;
+    trace_x_out[188] = 16'h0000;
+    trace_x_out[189] = 16'h0000;
+    trace_x_out[190] = 16'h0000;
+    trace_x_out[191] = 16'h0000;
+    trace_x_out[192] = 16'h0000;
+    trace_x_out[193] = 16'h0000;
+    trace_x_out[194] = 16'h0000;
+    trace_x_out[195] = 16'h0000;
+    trace_x_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
     if (wp__en)
@@ -1425,7 +1946,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     end
   end
   assign rp__data = _1_;
-  reg [15:0] trace_y_out [136:0];
+  reg [15:0] trace_y_out [196:0];
   initial begin
     trace_y_out[0] = 16'h0000;
     trace_y_out[1] = 16'h0000;
@@ -1564,6 +2085,66 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     trace_y_out[134] = 16'h0000;
     trace_y_out[135] = 16'h0000;
     trace_y_out[136] = 16'h0000;
+    trace_y_out[137] = 16'h0000;
+    trace_y_out[138] = 16'h0000;
+    trace_y_out[139] = 16'h0000;
+    trace_y_out[140] = 16'h0000;
+    trace_y_out[141] = 16'h0000;
+    trace_y_out[142] = 16'h0000;
+    trace_y_out[143] = 16'h0000;
+    trace_y_out[144] = 16'h0000;
+    trace_y_out[145] = 16'h0000;
+    trace_y_out[146] = 16'h0000;
+    trace_y_out[147] = 16'h0000;
+    trace_y_out[148] = 16'h0000;
+    trace_y_out[149] = 16'h0000;
+    trace_y_out[150] = 16'h0000;
+    trace_y_out[151] = 16'h0000;
+    trace_y_out[152] = 16'h0000;
+    trace_y_out[153] = 16'h0000;
+    trace_y_out[154] = 16'h0000;
+    trace_y_out[155] = 16'h0000;
+    trace_y_out[156] = 16'h0000;
+    trace_y_out[157] = 16'h0000;
+    trace_y_out[158] = 16'h0000;
+    trace_y_out[159] = 16'h0000;
+    trace_y_out[160] = 16'h0000;
+    trace_y_out[161] = 16'h0000;
+    trace_y_out[162] = 16'h0000;
+    trace_y_out[163] = 16'h0000;
+    trace_y_out[164] = 16'h0000;
+    trace_y_out[165] = 16'h0000;
+    trace_y_out[166] = 16'h0000;
+    trace_y_out[167] = 16'h0000;
+    trace_y_out[168] = 16'h0000;
+    trace_y_out[169] = 16'h0000;
+    trace_y_out[170] = 16'h0000;
+    trace_y_out[171] = 16'h0000;
+    trace_y_out[172] = 16'h0000;
+    trace_y_out[173] = 16'h0000;
+    trace_y_out[174] = 16'h0000;
+    trace_y_out[175] = 16'h0000;
+    trace_y_out[176] = 16'h0000;
+    trace_y_out[177] = 16'h0000;
+    trace_y_out[178] = 16'h0000;
+    trace_y_out[179] = 16'h0000;
+    trace_y_out[180] = 16'h0000;
+    trace_y_out[181] = 16'h0000;
+    trace_y_out[182] = 16'h0000;
+    trace_y_out[183] = 16'h0000;
+    trace_y_out[184] = 16'h0000;
+    trace_y_out[185] = 16'h0000;
+    trace_y_out[186] = 16'h0000;
+    trace_y_out[187] = 16'h0000;
+    trace_y_out[188] = 16'h0000;
+    trace_y_out[189] = 16'h0000;
+    trace_y_out[190] = 16'h0000;
+    trace_y_out[191] = 16'h0000;
+    trace_y_out[192] = 16'h0000;
+    trace_y_out[193] = 16'h0000;
+    trace_y_out[194] = 16'h0000;
+    trace_y_out[195] = 16'h0000;
+    trace_y_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
     if (\wp__en$54 )
@@ -1575,8 +2156,8 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
       _2_ <= trace_y_out[trace_raddr];
     end
   end
-  assign \rp__data$97  = _2_;
-  reg [15:0] trace_z_out [136:0];
+  assign \rp__data$110  = _2_;
+  reg [15:0] trace_z_out [196:0];
   initial begin
     trace_z_out[0] = 16'h0000;
     trace_z_out[1] = 16'h0000;
@@ -1715,6 +2296,66 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     trace_z_out[134] = 16'h0000;
     trace_z_out[135] = 16'h0000;
     trace_z_out[136] = 16'h0000;
+    trace_z_out[137] = 16'h0000;
+    trace_z_out[138] = 16'h0000;
+    trace_z_out[139] = 16'h0000;
+    trace_z_out[140] = 16'h0000;
+    trace_z_out[141] = 16'h0000;
+    trace_z_out[142] = 16'h0000;
+    trace_z_out[143] = 16'h0000;
+    trace_z_out[144] = 16'h0000;
+    trace_z_out[145] = 16'h0000;
+    trace_z_out[146] = 16'h0000;
+    trace_z_out[147] = 16'h0000;
+    trace_z_out[148] = 16'h0000;
+    trace_z_out[149] = 16'h0000;
+    trace_z_out[150] = 16'h0000;
+    trace_z_out[151] = 16'h0000;
+    trace_z_out[152] = 16'h0000;
+    trace_z_out[153] = 16'h0000;
+    trace_z_out[154] = 16'h0000;
+    trace_z_out[155] = 16'h0000;
+    trace_z_out[156] = 16'h0000;
+    trace_z_out[157] = 16'h0000;
+    trace_z_out[158] = 16'h0000;
+    trace_z_out[159] = 16'h0000;
+    trace_z_out[160] = 16'h0000;
+    trace_z_out[161] = 16'h0000;
+    trace_z_out[162] = 16'h0000;
+    trace_z_out[163] = 16'h0000;
+    trace_z_out[164] = 16'h0000;
+    trace_z_out[165] = 16'h0000;
+    trace_z_out[166] = 16'h0000;
+    trace_z_out[167] = 16'h0000;
+    trace_z_out[168] = 16'h0000;
+    trace_z_out[169] = 16'h0000;
+    trace_z_out[170] = 16'h0000;
+    trace_z_out[171] = 16'h0000;
+    trace_z_out[172] = 16'h0000;
+    trace_z_out[173] = 16'h0000;
+    trace_z_out[174] = 16'h0000;
+    trace_z_out[175] = 16'h0000;
+    trace_z_out[176] = 16'h0000;
+    trace_z_out[177] = 16'h0000;
+    trace_z_out[178] = 16'h0000;
+    trace_z_out[179] = 16'h0000;
+    trace_z_out[180] = 16'h0000;
+    trace_z_out[181] = 16'h0000;
+    trace_z_out[182] = 16'h0000;
+    trace_z_out[183] = 16'h0000;
+    trace_z_out[184] = 16'h0000;
+    trace_z_out[185] = 16'h0000;
+    trace_z_out[186] = 16'h0000;
+    trace_z_out[187] = 16'h0000;
+    trace_z_out[188] = 16'h0000;
+    trace_z_out[189] = 16'h0000;
+    trace_z_out[190] = 16'h0000;
+    trace_z_out[191] = 16'h0000;
+    trace_z_out[192] = 16'h0000;
+    trace_z_out[193] = 16'h0000;
+    trace_z_out[194] = 16'h0000;
+    trace_z_out[195] = 16'h0000;
+    trace_z_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
     if (\wp__en$57 )
@@ -1726,467 +2367,676 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
       _3_ <= trace_z_out[trace_raddr];
     end
   end
-  assign \rp__data$98  = _3_;
+  assign \rp__data$111  = _3_;
+  assign \$327  = word[62:58] == 4'hb;
+  assign \$328  = \$326  & \$327 ;
+  assign \$329  = cm_run & word[64];
+  assign \$330  = word[69:65] == 4'hb;
+  assign \$331  = \$329  & \$330 ;
+  assign \$332  = cm_run & word[71];
+  assign \$333  = word[76:72] == 4'hb;
+  assign \$334  = \$332  & \$333 ;
+  assign \$335  = cm_run & word[78];
+  assign \$336  = word[83:79] == 4'hb;
+  assign \$337  = \$335  & \$336 ;
+  assign \$338  = cm_run & word[71];
+  assign \$339  = word[76:72] == 4'hc;
+  assign \$340  = \$338  & \$339 ;
+  assign \$341  = cm_run & word[64];
+  assign \$342  = word[69:65] == 4'hd;
+  assign \$343  = \$341  & \$342 ;
+  assign \$344  = cm_run & word[71];
+  assign \$345  = word[76:72] == 4'hd;
+  assign \$346  = \$344  & \$345 ;
+  assign \$347  = cm_run & word[78];
+  assign \$348  = word[83:79] == 4'hd;
+  assign \$349  = \$347  & \$348 ;
+  assign \$350  = cm_run & word[64];
+  assign \$351  = word[69:65] == 4'he;
+  assign \$352  = \$350  & \$351 ;
+  assign \$353  = cm_run & word[78];
+  assign \$354  = word[83:79] == 4'he;
+  assign \$355  = \$353  & \$354 ;
+  assign \$356  = cm_run & word[64];
+  assign \$357  = word[69:65] == 4'hf;
+  assign \$358  = \$356  & \$357 ;
+  assign \$359  = cm_run & word[78];
+  assign \$360  = word[83:79] == 4'hf;
+  assign \$361  = \$359  & \$360 ;
+  assign \$362  = cm_run & word[71];
+  assign \$363  = word[76:72] == 5'h10;
+  assign \$364  = \$362  & \$363 ;
+  assign \$365  = cm_run & word[78];
+  assign \$366  = word[83:79] == 5'h10;
+  assign \$367  = \$365  & \$366 ;
+  assign \$368  = cm_run & word[71];
+  assign \$369  = word[76:72] == 5'h11;
+  assign \$370  = \$368  & \$369 ;
+  assign \$371  = cm_run & word[78];
+  assign \$372  = word[83:79] == 5'h11;
+  assign \$373  = \$371  & \$372 ;
+  assign \$374  = cm_run & word[64];
+  assign \$375  = word[69:65] == 5'h12;
+  assign \$376  = \$374  & \$375 ;
+  assign \$377  = cm_run & word[78];
+  assign \$378  = word[83:79] == 5'h12;
+  assign \$379  = \$377  & \$378 ;
+  assign \$380  = cm_run & word[78];
+  assign \$381  = word[83:79] == 5'h13;
+  assign \$382  = \$380  & \$381 ;
+  assign \$383  = cm_run & word[78];
+  assign \$384  = word[83:79] == 5'h14;
+  assign \$385  = \$383  & \$384 ;
+  assign \$386  = cm_run & word[78];
+  assign \$387  = word[83:79] == 5'h15;
+  assign \$388  = \$386  & \$387 ;
+  assign \$389  = cm_run & word[71];
+  assign \$390  = word[76:72] == 5'h16;
+  assign \$391  = \$389  & \$390 ;
+  assign \$392  = cm_run & word[57];
+  assign \$393  = word[62:58] == 5'h17;
+  assign \$394  = \$392  & \$393 ;
+  assign \$395  = cm_run & word[64];
+  assign \$396  = word[69:65] == 5'h17;
+  assign \$397  = \$395  & \$396 ;
+  assign \$398  = cm_run & word[78];
+  assign \$399  = word[83:79] == 5'h17;
+  assign \$400  = \$398  & \$399 ;
+  assign \$401  = cm_run & word[78];
+  assign \$402  = word[83:79] == 5'h18;
+  assign \$403  = \$401  & \$402 ;
+  assign \$404  = cm_run & word[78];
+  assign \$405  = word[83:79] == 5'h19;
+  assign \$406  = \$404  & \$405 ;
+  assign \$407  = cm_run & word[71];
+  assign \$408  = word[76:72] == 5'h1a;
+  assign \$409  = \$407  & \$408 ;
+  assign \$410  = cm_run & word[78];
+  assign \$411  = word[83:79] == 5'h1b;
+  assign \$412  = \$410  & \$411 ;
+  assign \$413  = cm_run & word[78];
+  assign \$414  = word[83:79] == 5'h1c;
+  assign \$415  = \$413  & \$414 ;
+  assign \$416  = cm_run & word[71];
+  assign \$417  = word[76:72] == 5'h1d;
+  assign \$418  = \$416  & \$417 ;
+  assign \$419  = cm_run & word[78];
+  assign \$420  = word[83:79] == 5'h1e;
+  assign \$421  = \$419  & \$420 ;
+  assign \$422  = wp__addr + word[56];
+  assign \$423  = \$422  + word[63];
+  assign \$424  = \$423  + word[70];
+  assign \$425  = \$424  + word[77];
+  assign \$426  = cm_run & word[84];
+  assign \$427  = $signed(arith_r_out) > $signed(bmax0);
+  assign \$428  = \$426  & \$427 ;
+  assign \$429  = cm_run & word[85];
+  assign \$430  = $signed(arith_r_out) > $signed(bmax1);
+  assign \$431  = \$429  & \$430 ;
+  assign \$432  = cm_run & word[86];
+  assign \$433  = $signed(arith_r_out) > $signed(bmax2);
+  assign \$434  = \$432  & \$433 ;
+  assign \$435  = cm_run & word[87];
+  assign \$436  = $signed(arith_r_out) > $signed(bmax3);
+  assign \$437  = \$435  & \$436 ;
+  assign \$438  = cm_run & word[88];
+  assign \$439  = $signed(arith_r_out) > $signed(bmax4);
+  assign \$440  = \$438  & \$439 ;
+  assign \$441  = cm_run & word[89];
+  assign \$442  = $signed(arith_r_out) > $signed(bmax5);
+  assign \$443  = \$441  & \$442 ;
+  assign \$444  = cm_run & word[90];
+  assign \$445  = $signed(arith_r_out) > $signed(bmax6);
+  assign \$446  = \$444  & \$445 ;
+  assign \$447  = cm_run & word[91];
+  assign \$448  = $signed(arith_r_out) > $signed(bmax7);
+  assign \$449  = \$447  & \$448 ;
+  assign \$450  = cm_step + 1'h1;
+  assign \$451  = cycles + 1'h1;
+  assign \$452  = word[34] != cordic_rdy;
+  assign \$453  = word[45] != arith_rdy;
+  assign \$454  = \$452  | \$453 ;
+  assign \$455  = word[34] & cordic_err;
+  assign \$456  = word[36:35] != 2'h2;
+  assign \$457  = \$455  & \$456 ;
+  assign \$458  = word[45] & arith_err;
+  assign \$459  = word[47:46] != 2'h2;
+  assign \$460  = \$458  & \$459 ;
+  assign \$461  = \$457  | \$460 ;
+  assign \$462  = cm_step == 8'hcd;
+  assign \$463  = word[34] & cordic_err;
+  assign \$464  = word[36:35] != 2'h2;
+  assign \$465  = \$463  & \$464 ;
+  assign \$466  = \$465  ? word[36:35] : word[47:46];
+  assign \$467  = \$466  == 1'h1;
+  assign \$468  = word[34] & cordic_err;
+  assign \$469  = word[36:35] != 2'h2;
+  assign \$470  = \$468  & \$469 ;
+  assign \$471  = \$470  ? word[36:35] : word[47:46];
+  assign \$472  = \$471  == 1'h1;
+  assign \$473  = word[34] & cordic_err;
+  assign \$474  = word[36:35] != 2'h2;
+  assign \$475  = \$473  & \$474 ;
+  assign \$476  = \$475  ? word[44:37] : word[55:48];
+  assign \$477  = 9'h100 + \$476 ;
+  assign \$478  = \$472  ? 10'h001 : \$477 ;
+  assign \$479  = cycles + 1'h1;
+  assign \$480  = cycles + 1'h1;
+  assign \$481  = ~ feasible_any;
+  assign \$488  = chosen[2] ? \$484  : \$487 ;
+  assign \$491  = chosen[1] ? \$489  : \$490 ;
+  assign \$494  = chosen[1] ? \$492  : \$493 ;
+  assign \$495  = chosen[2] ? \$491  : \$494 ;
+  assign \$498  = chosen[1] ? \$496  : \$497 ;
+  assign \$501  = chosen[1] ? \$499  : \$500 ;
+  assign \$502  = chosen[2] ? \$498  : \$501 ;
+  assign \$503  = chosen[0] ? rf13 : rf15;
+  assign \$504  = chosen[0] ? rf2 : rf17;
+  assign \$505  = chosen[1] ? \$503  : \$504 ;
+  assign \$506  = chosen[0] ? rf17 : rf2;
+  assign \$507  = chosen[0] ? rf15 : rf13;
+  assign \$508  = chosen[1] ? \$506  : \$507 ;
+  assign \$509  = chosen[2] ? \$505  : \$508 ;
+  assign \$510  = chosen[0] ? rf30 : rf26;
+  assign \$511  = chosen[0] ? rf7 : rf29;
+  assign \$512  = chosen[1] ? \$510  : \$511 ;
+  assign \$513  = chosen[0] ? rf7 : rf29;
+  assign \$514  = chosen[0] ? rf30 : rf26;
+  assign \$515  = chosen[1] ? \$513  : \$514 ;
+  assign \$516  = chosen[2] ? \$512  : \$515 ;
+  assign \$517  = chosen[0] ? rf16 : rf11;
+  assign \$518  = chosen[0] ? rf28 : rf27;
+  assign \$519  = chosen[1] ? \$517  : \$518 ;
+  assign \$520  = chosen[0] ? rf25 : rf24;
+  assign \$521  = chosen[0] ? rf23 : rf14;
+  assign \$522  = chosen[1] ? \$520  : \$521 ;
+  assign \$523  = chosen[2] ? \$519  : \$522 ;
+  assign \$524  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
+  assign \$525  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } | { rf6[15], rf6[15], rf6[15], rf6[15], rf6[15], rf6[15], rf6[15], rf6[15] };
+  assign \$527  = rd | wr;
+  assign \$528  = cs & \$527 ;
+  assign \$529  = bus_first & refuse;
+  assign \$530  = bus_first & rd;
+  assign \$531  = ~ refuse;
+  assign \$532  = \$530  & \$531 ;
+  assign \$533  = bus_first & wr;
+  assign \$534  = ~ rd;
+  assign \$535  = \$533  & \$534 ;
+  assign \$536  = ~ refuse;
+  assign \$537  = \$535  & \$536 ;
+  assign \$538  = start_req & busy;
+  assign \$539  = write_start & busy;
+  assign \$540  = ~ irq_clear;
+  assign \$541  = irq_pending & \$540 ;
+  assign \$542  = ~ irq_lines_before;
+  assign \$543  = { err, done } & \$542 ;
+  assign \$544  = \$541  | \$543 ;
+  always @(posedge clk)
+    word <= \$545 ;
+  always @(posedge clk)
+    x_in <= \$546 ;
+  always @(posedge clk)
+    y_in <= \$547 ;
+  always @(posedge clk)
+    z_in <= \$548 ;
+  always @(posedge clk)
+    a_in <= \$549 ;
+  always @(posedge clk)
+    b_in <= \$550 ;
+  always @(posedge clk)
+    c_in <= \$551 ;
+  always @(posedge clk)
+    rf0 <= \$552 ;
+  always @(posedge clk)
+    rf1 <= \$553 ;
+  always @(posedge clk)
+    rf2 <= \$554 ;
+  always @(posedge clk)
+    rf3 <= \$555 ;
+  always @(posedge clk)
+    rf4 <= \$556 ;
+  always @(posedge clk)
+    rf5 <= \$557 ;
+  always @(posedge clk)
+    rf6 <= \$558 ;
+  always @(posedge clk)
+    rf7 <= \$559 ;
+  always @(posedge clk)
+    rf8 <= \$560 ;
+  always @(posedge clk)
+    rf9 <= \$561 ;
+  always @(posedge clk)
+    rf10 <= \$562 ;
+  always @(posedge clk)
+    rf11 <= \$563 ;
+  always @(posedge clk)
+    rf12 <= \$564 ;
+  always @(posedge clk)
+    rf13 <= \$565 ;
+  always @(posedge clk)
+    rf14 <= \$566 ;
+  always @(posedge clk)
+    rf15 <= \$567 ;
+  always @(posedge clk)
+    rf16 <= \$568 ;
+  always @(posedge clk)
+    rf17 <= \$569 ;
+  always @(posedge clk)
+    rf18 <= \$570 ;
+  always @(posedge clk)
+    rf19 <= \$571 ;
+  always @(posedge clk)
+    rf20 <= \$572 ;
+  always @(posedge clk)
+    rf21 <= \$573 ;
+  always @(posedge clk)
+    rf22 <= \$574 ;
+  always @(posedge clk)
+    rf23 <= \$575 ;
+  always @(posedge clk)
+    rf24 <= \$576 ;
+  always @(posedge clk)
+    rf25 <= \$577 ;
+  always @(posedge clk)
+    rf26 <= \$578 ;
+  always @(posedge clk)
+    rf27 <= \$579 ;
+  always @(posedge clk)
+    rf28 <= \$580 ;
+  always @(posedge clk)
+    rf29 <= \$581 ;
+  always @(posedge clk)
+    rf30 <= \$582 ;
+  always @(posedge clk)
+    wp__addr <= \$583 ;
+  always @(posedge clk)
+    bmax0 <= \$584 ;
+  always @(posedge clk)
+    bmax1 <= \$585 ;
+  always @(posedge clk)
+    bmax2 <= \$586 ;
+  always @(posedge clk)
+    bmax3 <= \$587 ;
+  always @(posedge clk)
+    bmax4 <= \$588 ;
+  always @(posedge clk)
+    bmax5 <= \$589 ;
+  always @(posedge clk)
+    bmax6 <= \$590 ;
+  always @(posedge clk)
+    bmax7 <= \$591 ;
+  always @(posedge clk)
+    start_prev <= \$592 ;
+  always @(posedge clk)
+    sclr <= \$593 ;
+  always @(posedge clk)
+    busy <= \$594 ;
+  always @(posedge clk)
+    done <= \$595 ;
+  always @(posedge clk)
+    err <= \$596 ;
+  always @(posedge clk)
+    err_code <= \$597 ;
+  always @(posedge clk)
+    cycles <= \$598 ;
+  always @(posedge clk)
+    cm_step <= \$599 ;
+  always @(posedge clk)
+    flag_shoulder_singular <= \$600 ;
+  always @(posedge clk)
+    flag_wrist_singular <= \$601 ;
+  always @(posedge clk)
+    flag_unreachable <= \$602 ;
+  always @(posedge clk)
+    flag_invalid <= \$603 ;
+  always @(posedge clk)
+    flag_out_of_limits <= \$604 ;
+  always @(posedge clk)
+    v_px <= \$605 ;
+  always @(posedge clk)
+    v_py <= \$606 ;
+  always @(posedge clk)
+    v_pz <= \$607 ;
+  always @(posedge clk)
+    v_nx <= \$608 ;
+  always @(posedge clk)
+    v_ny <= \$609 ;
+  always @(posedge clk)
+    v_nz <= \$610 ;
+  always @(posedge clk)
+    v_ox <= \$611 ;
+  always @(posedge clk)
+    v_oy <= \$612 ;
+  always @(posedge clk)
+    v_oz <= \$613 ;
+  always @(posedge clk)
+    v_ax <= \$614 ;
+  always @(posedge clk)
+    v_ay <= \$615 ;
+  always @(posedge clk)
+    v_az <= \$616 ;
+  always @(posedge clk)
+    v_cur1 <= \$617 ;
+  always @(posedge clk)
+    v_cur2 <= \$618 ;
+  always @(posedge clk)
+    v_cur3 <= \$619 ;
+  always @(posedge clk)
+    v_cur4 <= \$620 ;
+  always @(posedge clk)
+    v_cur5 <= \$621 ;
+  always @(posedge clk)
+    v_cur6 <= \$622 ;
+  always @(posedge clk)
+    cm_state <= \$623 ;
+  always @(posedge clk)
+    chosen <= \$624 ;
+  always @(posedge clk)
+    feasible_any <= \$625 ;
+  always @(posedge clk)
+    joint_q1 <= \$626 ;
+  always @(posedge clk)
+    joint_q2 <= \$627 ;
+  always @(posedge clk)
+    joint_q3 <= \$628 ;
+  always @(posedge clk)
+    joint_q4 <= \$629 ;
+  always @(posedge clk)
+    joint_q5 <= \$630 ;
+  always @(posedge clk)
+    joint_q6 <= \$631 ;
+  always @(posedge clk)
+    sol_chosen <= \$632 ;
+  always @(posedge clk)
+    sol_valid <= \$633 ;
+  always @(posedge clk)
+    sol_singular <= \$634 ;
+  always @(posedge clk)
+    sol_limits <= \$635 ;
+  always @(posedge clk)
+    bus_acked <= \$636 ;
+  always @(posedge clk)
+    fault <= \$637 ;
+  always @(posedge clk)
+    gdb_reg <= \$638 ;
+  always @(posedge clk)
+    gdb_from_trace <= \$639 ;
+  always @(posedge clk)
+    bus_err <= \$640 ;
+  always @(posedge clk)
+    irq_enable <= \$641 ;
+  always @(posedge clk)
+    h_px <= \$642 ;
+  always @(posedge clk)
+    h_py <= \$643 ;
+  always @(posedge clk)
+    h_pz <= \$644 ;
+  always @(posedge clk)
+    h_nx <= \$645 ;
+  always @(posedge clk)
+    h_ny <= \$646 ;
+  always @(posedge clk)
+    h_nz <= \$647 ;
+  always @(posedge clk)
+    h_ox <= \$648 ;
+  always @(posedge clk)
+    h_oy <= \$649 ;
+  always @(posedge clk)
+    h_oz <= \$650 ;
+  always @(posedge clk)
+    h_ax <= \$651 ;
+  always @(posedge clk)
+    h_ay <= \$652 ;
+  always @(posedge clk)
+    h_az <= \$653 ;
+  always @(posedge clk)
+    h_cur1 <= \$654 ;
+  always @(posedge clk)
+    h_cur2 <= \$655 ;
+  always @(posedge clk)
+    h_cur3 <= \$656 ;
+  always @(posedge clk)
+    h_cur4 <= \$657 ;
+  always @(posedge clk)
+    h_cur5 <= \$658 ;
+  always @(posedge clk)
+    h_cur6 <= \$659 ;
+  always @(posedge clk)
+    irq_lines_before <= \$660 ;
+  always @(posedge clk)
+    irq_pending <= \$661 ;
   assign cordic_nd = cm_run & word[0];
-  assign arith_nd = cm_run & word[13];
-  assign wp__en = cm_run & word[52];
-  assign \$1  = wp__addr + word[52];
-  assign \wp__en$54  = cm_run & word[59];
-  assign \$2  = wp__addr + word[52];
-  assign \$3  = \$2  + word[59];
-  assign \wp__en$57  = cm_run & word[66];
-  assign \$4  = wp__addr + word[52];
-  assign \$5  = \$4  + word[59];
-  assign \$6  = \$5  + word[66];
-  assign \wp__en$60  = cm_run & word[73];
-  assign \$7  = ~ start_prev;
-  assign \$9  = cm_step + 1'h1;
-  assign \$10  = rd | wr;
-  assign \$11  = cs & \$10 ;
-  assign \$12  = ~ bus_acked;
-  assign bus_first = \$11  & \$12 ;
-  assign \$14  = 1'h0 + \$13 ;
-  assign \$16  = \$14  + \$15 ;
-  assign \$18  = \$16  + \$17 ;
-  assign \$20  = \$18  + \$19 ;
-  assign \$22  = \$20  + \$21 ;
-  assign \$24  = \$22  + \$23 ;
-  assign \$26  = \$24  + \$25 ;
-  assign status = \$26  + \$27 ;
-  assign \$28  = gab - 9'h100;
-  assign \$30  = \$29  | \rp__data$97 ;
-  assign \$31  = \$30  | \rp__data$98 ;
-  assign \$32  = \$31  | \rp__data$99 ;
-  assign gdb_r = gdb_from_trace ? \$32  : gdb_reg;
-  assign \$33  = bus_first & rd;
-  assign \$34  = ~ refuse;
-  assign \$35  = \$33  & \$34 ;
-  assign \$36  = bus_first & wr;
-  assign \$37  = ~ rd;
-  assign \$38  = \$36  & \$37 ;
-  assign \$39  = ~ refuse;
-  assign \$40  = \$38  & \$39 ;
-  assign \$41  = irq_pending & irq_enable;
-  assign irq = | \$41 ;
-  assign \$42  = ! cm_state;
-  assign \$43  = cm_state == 1'h1;
-  assign \$44  = cm_state == 2'h2;
-  assign \$45  = word[2] ? 16'h0000 : 16'h1ccd;
-  assign \$46  = word[2] ? 16'h1000 : arith_r_out;
-  assign \$47  = word[3] ? \$45  : \$46 ;
-  assign \$48  = word[2] ? rf10 : rf9;
-  assign \$49  = word[2] ? rf8 : rf3;
-  assign \$50  = word[3] ? \$48  : \$49 ;
-  assign \$51  = word[4] ? \$47  : \$50 ;
-  assign \$52  = word[6] ? 16'h0000 : 16'hf000;
-  assign \$53  = word[6] ? arith_r_out : rf18;
-  assign \$54  = word[7] ? \$52  : \$53 ;
-  assign \$55  = word[8] ? 16'h0000 : \$54 ;
-  assign \$56  = word[6] ? rf15 : rf13;
-  assign \$57  = word[6] ? rf12 : rf11;
-  assign \$58  = word[7] ? \$56  : \$57 ;
-  assign \$59  = word[6] ? rf4 : rf3;
-  assign \$60  = word[6] ? rf2 : rf0;
-  assign \$61  = word[7] ? \$59  : \$60 ;
-  assign \$62  = word[8] ? \$58  : \$61 ;
-  assign \$63  = word[9] ? \$55  : \$62 ;
-  assign \$64  = word[10] ? 16'h0000 : arith_r_out;
-  assign \$65  = word[11] ? 16'h0000 : \$64 ;
-  assign \$66  = word[10] ? rf14 : rf7;
-  assign \$67  = word[10] ? rf3 : rf2;
-  assign \$68  = word[11] ? \$66  : \$67 ;
-  assign \$69  = word[12] ? \$65  : \$68 ;
-  assign \$70  = word[14] ? 16'h0004 : 16'hfd1f;
-  assign \$71  = word[14] ? 16'h0733 : cordic_z_out;
-  assign \$72  = word[15] ? \$70  : \$71 ;
-  assign \$73  = word[16] ? 16'h0000 : \$72 ;
-  assign \$74  = word[17] ? 16'h0000 : \$73 ;
-  assign \$75  = word[14] ? cordic_x_out : arith_r_out;
-  assign \$76  = word[14] ? rf23 : rf19;
-  assign \$77  = word[15] ? \$75  : \$76 ;
-  assign \$78  = word[14] ? rf17 : rf16;
-  assign \$79  = word[14] ? rf13 : rf12;
-  assign \$80  = word[15] ? \$78  : \$79 ;
-  assign \$81  = word[16] ? \$77  : \$80 ;
-  assign \$82  = word[14] ? rf10 : rf9;
-  assign \$83  = word[14] ? rf6 : rf5;
-  assign \$84  = word[15] ? \$82  : \$83 ;
-  assign \$85  = word[14] ? rf4 : rf3;
-  assign \$86  = word[14] ? rf1 : rf0;
-  assign \$87  = word[15] ? \$85  : \$86 ;
-  assign \$88  = word[16] ? \$84  : \$87 ;
-  assign \$89  = word[17] ? \$81  : \$88 ;
-  assign \$90  = word[18] ? \$74  : \$89 ;
-  assign \$91  = word[23] ? 16'h0000 : 16'h0004;
-  assign \$92  = word[24] ? 16'h0000 : \$91 ;
-  assign \$93  = word[25] ? 16'h0000 : \$92 ;
-  assign \$94  = word[23] ? 16'h0004 : 16'hf800;
-  assign \$95  = word[23] ? 16'h0800 : 16'h3244;
-  assign \$96  = word[24] ? \$94  : \$95 ;
-  assign \$97  = word[23] ? cordic_y_out : arith_r_out;
-  assign \$98  = word[23] ? rf24 : rf22;
-  assign \$99  = word[24] ? \$97  : \$98 ;
-  assign \$100  = word[25] ? \$96  : \$99 ;
-  assign \$101  = word[26] ? \$93  : \$100 ;
-  assign \$102  = word[23] ? rf21 : rf17;
-  assign \$103  = word[23] ? rf16 : rf14;
-  assign \$104  = word[24] ? \$102  : \$103 ;
-  assign \$105  = word[23] ? rf13 : rf12;
-  assign \$106  = word[23] ? rf11 : rf10;
-  assign \$107  = word[24] ? \$105  : \$106 ;
-  assign \$108  = word[25] ? \$104  : \$107 ;
-  assign \$109  = word[23] ? rf9 : rf8;
-  assign \$110  = word[23] ? rf7 : rf6;
-  assign \$111  = word[24] ? \$109  : \$110 ;
-  assign \$112  = word[23] ? rf5 : rf4;
-  assign \$113  = word[23] ? rf1 : rf0;
-  assign \$114  = word[24] ? \$112  : \$113 ;
-  assign \$115  = word[25] ? \$111  : \$114 ;
-  assign \$116  = word[26] ? \$108  : \$115 ;
-  assign \$117  = word[27] ? \$101  : \$116 ;
-  assign \$118  = word[28] ? 16'h0000 : 16'hf000;
-  assign \$119  = word[28] ? 16'he30a : 16'h1000;
-  assign \$120  = word[29] ? \$118  : \$119 ;
-  assign \$121  = word[28] ? arith_r_out : rf24;
-  assign \$122  = word[28] ? rf23 : rf20;
-  assign \$123  = word[29] ? \$121  : \$122 ;
-  assign \$124  = word[30] ? \$120  : \$123 ;
-  assign \$125  = word[28] ? rf19 : rf17;
-  assign \$126  = word[28] ? rf11 : rf8;
-  assign \$127  = word[29] ? \$125  : \$126 ;
-  assign \$128  = word[28] ? rf4 : rf3;
-  assign \$129  = word[28] ? rf1 : rf0;
-  assign \$130  = word[29] ? \$128  : \$129 ;
-  assign \$131  = word[30] ? \$127  : \$130 ;
-  assign \$132  = word[31] ? \$124  : \$131 ;
-  assign \$133  = cm_run & word[53];
-  assign \$134  = ! word[58:54];
-  assign \$135  = \$133  & \$134 ;
-  assign \$136  = cm_run & word[74];
-  assign \$137  = ! word[79:75];
-  assign \$138  = \$136  & \$137 ;
-  assign \$139  = cm_run & word[53];
-  assign \$140  = word[58:54] == 1'h1;
-  assign \$141  = \$139  & \$140 ;
-  assign \$142  = cm_run & word[74];
-  assign \$143  = word[79:75] == 1'h1;
-  assign \$144  = \$142  & \$143 ;
-  assign \$145  = cm_run & word[74];
-  assign \$146  = word[79:75] == 2'h2;
-  assign \$147  = \$145  & \$146 ;
-  assign \$148  = cm_run & word[53];
-  assign \$149  = word[58:54] == 2'h3;
-  assign \$150  = \$148  & \$149 ;
-  assign \$151  = cm_run & word[74];
-  assign \$152  = word[79:75] == 2'h3;
-  assign \$153  = \$151  & \$152 ;
-  assign \$154  = cm_run & word[60];
-  assign \$155  = word[65:61] == 3'h4;
-  assign \$156  = \$154  & \$155 ;
-  assign \$157  = cm_run & word[74];
-  assign \$158  = word[79:75] == 3'h4;
-  assign \$159  = \$157  & \$158 ;
-  assign \$160  = cm_run & word[67];
-  assign \$161  = word[72:68] == 3'h5;
+  assign arith_nd = cm_run & word[14];
+  assign wp__en = cm_run & word[56];
+  assign \$1  = wp__addr + word[56];
+  assign \wp__en$54  = cm_run & word[63];
+  assign \$2  = wp__addr + word[56];
+  assign \$3  = \$2  + word[63];
+  assign \wp__en$57  = cm_run & word[70];
+  assign \$4  = wp__addr + word[56];
+  assign \$5  = \$4  + word[63];
+  assign \$6  = \$5  + word[70];
+  assign \wp__en$60  = cm_run & word[77];
+  assign \$18  = $signed(bmax7) < $signed(bmax6);
+  assign \$21  = \$20  ? bmax7 : bmax6;
+  assign \$23  = $signed(bmax5) < $signed(bmax4);
+  assign \$26  = \$25  ? bmax5 : bmax4;
+  assign \$27  = $signed(\$21 ) < $signed(\$26 );
+  assign \$31  = $signed(bmax7) < $signed(bmax6);
+  assign \$34  = \$33  ? bmax7 : bmax6;
+  assign \$36  = $signed(bmax5) < $signed(bmax4);
+  assign \$39  = \$38  ? bmax5 : bmax4;
+  assign \$40  = \$29  ? \$34  : \$39 ;
+  assign \$45  = $signed(bmax3) < $signed(bmax2);
+  assign \$48  = \$47  ? bmax3 : bmax2;
+  assign \$50  = $signed(bmax1) < $signed(bmax0);
+  assign \$53  = \$52  ? bmax1 : bmax0;
+  assign \$54  = $signed(\$48 ) < $signed(\$53 );
+  assign \$58  = $signed(bmax3) < $signed(bmax2);
+  assign \$61  = \$60  ? bmax3 : bmax2;
+  assign \$63  = $signed(bmax1) < $signed(bmax0);
+  assign \$66  = \$65  ? bmax1 : bmax0;
+  assign \$67  = \$56  ? \$61  : \$66 ;
+  assign \$68  = $signed(\$40 ) < $signed(\$67 );
+  assign \$75  = $signed(bmax7) < $signed(bmax6);
+  assign \$78  = \$77  ? bmax7 : bmax6;
+  assign \$80  = $signed(bmax5) < $signed(bmax4);
+  assign \$83  = \$82  ? bmax5 : bmax4;
+  assign \$84  = $signed(\$78 ) < $signed(\$83 );
+  assign \$88  = $signed(bmax7) < $signed(bmax6);
+  assign \$91  = \$90  ? 3'h7 : 3'h6;
+  assign \$93  = $signed(bmax5) < $signed(bmax4);
+  assign \$96  = \$95  ? 3'h5 : 3'h4;
+  assign \$97  = \$86  ? \$91  : \$96 ;
+  assign \$102  = $signed(bmax3) < $signed(bmax2);
+  assign \$105  = \$104  ? bmax3 : bmax2;
+  assign \$107  = $signed(bmax1) < $signed(bmax0);
+  assign \$110  = \$109  ? bmax1 : bmax0;
+  assign \$111  = $signed(\$105 ) < $signed(\$110 );
+  assign \$115  = $signed(bmax3) < $signed(bmax2);
+  assign \$118  = \$117  ? 3'h3 : 3'h2;
+  assign \$120  = $signed(bmax1) < $signed(bmax0);
+  assign \$123  = \$122  ? 3'h1 : 3'h0;
+  assign \$124  = \$113  ? \$118  : \$123 ;
+  assign choose_index = \$70  ? \$97  : \$124 ;
+  assign \$131  = ~ start_prev;
+  assign \$133  = cm_step + 1'h1;
+  assign \$134  = rd | wr;
+  assign \$135  = cs & \$134 ;
+  assign \$136  = ~ bus_acked;
+  assign bus_first = \$135  & \$136 ;
+  assign \$138  = 1'h0 + \$137 ;
+  assign \$140  = \$138  + \$139 ;
+  assign \$142  = \$140  + \$141 ;
+  assign \$144  = \$142  + \$143 ;
+  assign \$146  = \$144  + \$145 ;
+  assign \$148  = \$146  + \$147 ;
+  assign \$150  = \$148  + \$149 ;
+  assign \$152  = \$150  + \$151 ;
+  assign \$154  = \$152  + \$153 ;
+  assign \$155  = gab - 9'h100;
+  assign \$157  = \$156  | \rp__data$110 ;
+  assign \$158  = \$157  | \rp__data$111 ;
+  assign \$159  = \$158  | \rp__data$112 ;
+  assign gdb_r = gdb_from_trace ? \$159  : gdb_reg;
+  assign \$160  = bus_first & rd;
+  assign \$161  = ~ refuse;
   assign \$162  = \$160  & \$161 ;
-  assign \$163  = cm_run & word[74];
-  assign \$164  = word[79:75] == 3'h5;
+  assign \$163  = bus_first & wr;
+  assign \$164  = ~ rd;
   assign \$165  = \$163  & \$164 ;
-  assign \$166  = cm_run & word[60];
-  assign \$167  = word[65:61] == 3'h6;
-  assign \$168  = \$166  & \$167 ;
-  assign \$169  = cm_run & word[67];
-  assign \$170  = word[72:68] == 3'h6;
-  assign \$171  = \$169  & \$170 ;
-  assign \$172  = cm_run & word[53];
-  assign \$173  = word[58:54] == 4'h8;
-  assign \$174  = \$172  & \$173 ;
-  assign \$175  = cm_run & word[60];
-  assign \$176  = word[65:61] == 4'h8;
-  assign \$177  = \$175  & \$176 ;
-  assign \$178  = cm_run & word[53];
-  assign \$179  = word[58:54] == 4'h9;
-  assign \$180  = \$178  & \$179 ;
-  assign \$181  = cm_run & word[60];
-  assign \$182  = word[65:61] == 4'h9;
-  assign \$183  = \$181  & \$182 ;
-  assign \$184  = cm_run & word[74];
-  assign \$185  = word[79:75] == 4'hf;
-  assign \$186  = \$184  & \$185 ;
-  assign \$187  = cm_run & word[74];
-  assign \$188  = word[79:75] == 5'h10;
-  assign \$189  = \$187  & \$188 ;
-  assign \$190  = cm_run & word[74];
-  assign \$191  = word[79:75] == 5'h11;
-  assign \$192  = \$190  & \$191 ;
-  assign \$193  = cm_run & word[74];
-  assign \$194  = word[79:75] == 5'h12;
-  assign \$195  = \$193  & \$194 ;
-  assign \$196  = cm_run & word[74];
-  assign \$197  = word[79:75] == 5'h13;
-  assign \$198  = \$196  & \$197 ;
-  assign \$199  = cm_run & word[53];
-  assign \$200  = word[58:54] == 5'h14;
-  assign \$201  = \$199  & \$200 ;
-  assign \$202  = cm_run & word[60];
-  assign \$203  = word[65:61] == 5'h15;
-  assign \$204  = \$202  & \$203 ;
-  assign \$205  = cm_run & word[53];
-  assign \$206  = word[58:54] == 5'h16;
-  assign \$207  = \$205  & \$206 ;
-  assign \$208  = cm_run & word[67];
-  assign \$209  = word[72:68] == 5'h17;
-  assign \$210  = \$208  & \$209 ;
-  assign \$211  = cm_run & word[74];
-  assign \$212  = word[79:75] == 5'h17;
-  assign \$213  = \$211  & \$212 ;
-  assign \$214  = cm_run & word[74];
-  assign \$215  = word[79:75] == 5'h18;
-  assign \$216  = \$214  & \$215 ;
-  assign \$217  = wp__addr + word[52];
-  assign \$218  = \$217  + word[59];
-  assign \$219  = \$218  + word[66];
-  assign \$220  = \$219  + word[73];
-  assign \$221  = cm_step + 1'h1;
-  assign \$222  = cycles + 1'h1;
-  assign \$223  = word[32] != cordic_rdy;
-  assign \$224  = word[42] != arith_rdy;
-  assign \$225  = \$223  | \$224 ;
-  assign \$226  = word[32] & cordic_err;
-  assign \$227  = word[34:33] != 2'h2;
-  assign \$228  = \$226  & \$227 ;
-  assign \$229  = word[42] & arith_err;
-  assign \$230  = word[44:43] != 2'h2;
-  assign \$231  = \$229  & \$230 ;
-  assign \$232  = \$228  | \$231 ;
-  assign \$233  = cm_step == 8'hc4;
-  assign \$234  = word[32] & cordic_err;
-  assign \$235  = word[34:33] != 2'h2;
-  assign \$236  = \$234  & \$235 ;
-  assign \$237  = \$236  ? word[34:33] : word[44:43];
-  assign \$238  = \$237  == 1'h1;
-  assign \$239  = word[32] & cordic_err;
-  assign \$240  = word[34:33] != 2'h2;
-  assign \$241  = \$239  & \$240 ;
-  assign \$242  = \$241  ? word[34:33] : word[44:43];
-  assign \$243  = \$242  == 1'h1;
-  assign \$244  = word[32] & cordic_err;
-  assign \$245  = word[34:33] != 2'h2;
-  assign \$246  = \$244  & \$245 ;
-  assign \$247  = \$246  ? word[41:35] : word[51:45];
-  assign \$248  = 9'h100 + \$247 ;
-  assign \$249  = \$243  ? 10'h001 : \$248 ;
-  assign \$250  = cycles + 1'h1;
-  assign \$251  = rd | wr;
-  assign \$252  = cs & \$251 ;
-  assign \$253  = bus_first & refuse;
-  assign \$254  = bus_first & rd;
-  assign \$255  = ~ refuse;
-  assign \$256  = \$254  & \$255 ;
-  assign \$257  = bus_first & wr;
-  assign \$258  = ~ rd;
-  assign \$259  = \$257  & \$258 ;
-  assign \$260  = ~ refuse;
-  assign \$261  = \$259  & \$260 ;
-  assign \$262  = start_req & busy;
-  assign \$263  = write_start & busy;
-  assign \$264  = ~ irq_clear;
-  assign \$265  = irq_pending & \$264 ;
-  assign \$266  = ~ irq_lines_before;
-  assign \$267  = { err, done } & \$266 ;
-  assign \$268  = \$265  | \$267 ;
-  always @(posedge clk)
-    word <= \$269 ;
-  always @(posedge clk)
-    x_in <= \$270 ;
-  always @(posedge clk)
-    y_in <= \$271 ;
-  always @(posedge clk)
-    z_in <= \$272 ;
-  always @(posedge clk)
-    a_in <= \$273 ;
-  always @(posedge clk)
-    b_in <= \$274 ;
-  always @(posedge clk)
-    c_in <= \$275 ;
-  always @(posedge clk)
-    rf0 <= \$276 ;
-  always @(posedge clk)
-    rf1 <= \$277 ;
-  always @(posedge clk)
-    rf2 <= \$278 ;
-  always @(posedge clk)
-    rf3 <= \$279 ;
-  always @(posedge clk)
-    rf4 <= \$280 ;
-  always @(posedge clk)
-    rf5 <= \$281 ;
-  always @(posedge clk)
-    rf6 <= \$282 ;
-  always @(posedge clk)
-    rf8 <= \$283 ;
-  always @(posedge clk)
-    rf9 <= \$284 ;
-  always @(posedge clk)
-    rf15 <= \$285 ;
-  always @(posedge clk)
-    rf16 <= \$286 ;
-  always @(posedge clk)
-    rf17 <= \$287 ;
-  always @(posedge clk)
-    rf18 <= \$288 ;
-  always @(posedge clk)
-    rf19 <= \$289 ;
-  always @(posedge clk)
-    rf20 <= \$290 ;
-  always @(posedge clk)
-    rf21 <= \$291 ;
-  always @(posedge clk)
-    rf22 <= \$292 ;
-  always @(posedge clk)
-    rf23 <= \$293 ;
-  always @(posedge clk)
-    rf24 <= \$294 ;
-  always @(posedge clk)
-    wp__addr <= \$295 ;
-  always @(posedge clk)
-    start_prev <= \$296 ;
-  always @(posedge clk)
-    sclr <= \$297 ;
-  always @(posedge clk)
-    busy <= \$298 ;
-  always @(posedge clk)
-    done <= \$299 ;
-  always @(posedge clk)
-    err <= \$300 ;
-  always @(posedge clk)
-    err_code <= \$301 ;
-  always @(posedge clk)
-    cycles <= \$302 ;
-  always @(posedge clk)
-    cm_step <= \$303 ;
-  always @(posedge clk)
-    flag_shoulder_singular <= \$304 ;
-  always @(posedge clk)
-    flag_wrist_singular <= \$305 ;
-  always @(posedge clk)
-    flag_unreachable <= \$306 ;
-  always @(posedge clk)
-    flag_invalid <= \$307 ;
-  always @(posedge clk)
-    v_px <= \$308 ;
-  always @(posedge clk)
-    v_py <= \$309 ;
-  always @(posedge clk)
-    v_pz <= \$310 ;
-  always @(posedge clk)
-    v_nx <= \$311 ;
-  always @(posedge clk)
-    v_ny <= \$312 ;
-  always @(posedge clk)
-    v_nz <= \$313 ;
-  always @(posedge clk)
-    rf12 <= \$314 ;
-  always @(posedge clk)
-    v_ox <= \$315 ;
-  always @(posedge clk)
-    rf10 <= \$316 ;
-  always @(posedge clk)
-    v_oy <= \$317 ;
-  always @(posedge clk)
-    v_oz <= \$318 ;
-  always @(posedge clk)
-    rf13 <= \$319 ;
-  always @(posedge clk)
-    v_ax <= \$320 ;
-  always @(posedge clk)
-    v_ay <= \$321 ;
-  always @(posedge clk)
-    v_az <= \$322 ;
-  always @(posedge clk)
-    rf11 <= \$323 ;
-  always @(posedge clk)
-    v_cur1 <= \$324 ;
-  always @(posedge clk)
-    rf7 <= \$325 ;
-  always @(posedge clk)
-    v_cur2 <= \$326 ;
-  always @(posedge clk)
-    v_cur3 <= \$327 ;
-  always @(posedge clk)
-    v_cur4 <= \$328 ;
-  always @(posedge clk)
-    rf14 <= \$329 ;
-  always @(posedge clk)
-    v_cur5 <= \$330 ;
-  always @(posedge clk)
-    v_cur6 <= \$331 ;
-  always @(posedge clk)
-    cm_state <= \$332 ;
-  always @(posedge clk)
-    joint_q1 <= \$333 ;
-  always @(posedge clk)
-    joint_q2 <= \$334 ;
-  always @(posedge clk)
-    joint_q3 <= \$335 ;
-  always @(posedge clk)
-    joint_q4 <= \$336 ;
-  always @(posedge clk)
-    joint_q5 <= \$337 ;
-  always @(posedge clk)
-    joint_q6 <= \$338 ;
-  always @(posedge clk)
-    bus_acked <= \$339 ;
-  always @(posedge clk)
-    fault <= \$340 ;
-  always @(posedge clk)
-    gdb_reg <= \$341 ;
-  always @(posedge clk)
-    gdb_from_trace <= \$342 ;
-  always @(posedge clk)
-    bus_err <= \$343 ;
-  always @(posedge clk)
-    irq_enable <= \$344 ;
-  always @(posedge clk)
-    h_px <= \$345 ;
-  always @(posedge clk)
-    h_py <= \$346 ;
-  always @(posedge clk)
-    h_pz <= \$347 ;
-  always @(posedge clk)
-    h_nx <= \$348 ;
-  always @(posedge clk)
-    h_ny <= \$349 ;
-  always @(posedge clk)
-    h_nz <= \$350 ;
-  always @(posedge clk)
-    h_ox <= \$351 ;
-  always @(posedge clk)
-    h_oy <= \$352 ;
-  always @(posedge clk)
-    h_oz <= \$353 ;
-  always @(posedge clk)
-    h_ax <= \$354 ;
-  always @(posedge clk)
-    h_ay <= \$355 ;
-  always @(posedge clk)
-    h_az <= \$356 ;
-  always @(posedge clk)
-    h_cur1 <= \$357 ;
-  always @(posedge clk)
-    h_cur2 <= \$358 ;
-  always @(posedge clk)
-    h_cur3 <= \$359 ;
-  always @(posedge clk)
-    h_cur4 <= \$360 ;
-  always @(posedge clk)
-    h_cur5 <= \$361 ;
-  always @(posedge clk)
-    h_cur6 <= \$362 ;
-  always @(posedge clk)
-    irq_lines_before <= \$363 ;
-  always @(posedge clk)
-    irq_pending <= \$364 ;
+  assign \$166  = ~ refuse;
+  assign \$167  = \$165  & \$166 ;
+  assign \$168  = irq_pending & irq_enable;
+  assign irq = | \$168 ;
+  assign \$169  = ! cm_state;
+  assign \$170  = cm_state == 1'h1;
+  assign \$171  = cm_state == 2'h2;
+  assign \$172  = cm_state == 2'h3;
+  assign \$173  = word[2] ? 16'h1ccd : cordic_x_out;
+  assign \$174  = word[3] ? 16'h0000 : \$173 ;
+  assign \$175  = word[4] ? 16'h0000 : \$174 ;
+  assign \$176  = word[2] ? arith_r_out : rf23;
+  assign \$177  = word[2] ? rf19 : rf15;
+  assign \$178  = word[3] ? \$176  : \$177 ;
+  assign \$179  = word[2] ? rf11 : rf10;
+  assign \$180  = word[2] ? rf8 : rf2;
+  assign \$181  = word[3] ? \$179  : \$180 ;
+  assign \$182  = word[4] ? \$178  : \$181 ;
+  assign \$183  = word[5] ? \$175  : \$182 ;
+  assign \$184  = word[7] ? 16'h0000 : cordic_x_out;
+  assign \$185  = word[8] ? 16'h0000 : \$184 ;
+  assign \$186  = word[9] ? 16'h0000 : \$185 ;
+  assign \$187  = word[7] ? arith_r_out : rf19;
+  assign \$188  = word[7] ? rf18 : rf17;
+  assign \$189  = word[8] ? \$187  : \$188 ;
+  assign \$190  = word[7] ? rf16 : rf15;
+  assign \$191  = word[7] ? rf2 : rf0;
+  assign \$192  = word[8] ? \$190  : \$191 ;
+  assign \$193  = word[9] ? \$189  : \$192 ;
+  assign \$194  = word[10] ? \$186  : \$193 ;
+  assign \$197  = word[11] ? arith_r_out : rf19;
+  assign \$198  = word[11] ? rf5 : rf2;
+  assign \$199  = word[12] ? \$197  : \$198 ;
+  assign \$200  = word[13] ? 16'h0000 : \$199 ;
+  assign \$206  = word[15] ? 16'h0004 : 16'hfd1f;
+  assign \$207  = word[15] ? 16'h3244 : 16'h0733;
+  assign \$208  = word[16] ? \$206  : \$207 ;
+  assign \$209  = word[15] ? cordic_z_out : cordic_x_out;
+  assign \$210  = word[15] ? arith_r_out : rf29;
+  assign \$211  = word[16] ? \$209  : \$210 ;
+  assign \$212  = word[17] ? \$208  : \$211 ;
+  assign \$213  = word[15] ? rf28 : rf27;
+  assign \$214  = word[15] ? rf26 : rf25;
+  assign \$215  = word[16] ? \$213  : \$214 ;
+  assign \$216  = word[15] ? rf24 : rf23;
+  assign \$217  = word[15] ? rf22 : rf21;
+  assign \$218  = word[16] ? \$216  : \$217 ;
+  assign \$219  = word[17] ? \$215  : \$218 ;
+  assign \$220  = word[18] ? \$212  : \$219 ;
+  assign \$221  = word[15] ? rf17 : rf16;
+  assign \$222  = word[15] ? rf15 : rf14;
+  assign \$223  = word[16] ? \$221  : \$222 ;
+  assign \$224  = word[15] ? rf13 : rf12;
+  assign \$225  = word[15] ? rf11 : rf10;
+  assign \$226  = word[16] ? \$224  : \$225 ;
+  assign \$227  = word[17] ? \$223  : \$226 ;
+  assign \$228  = word[15] ? rf9 : rf7;
+  assign \$229  = word[15] ? rf6 : rf5;
+  assign \$230  = word[16] ? \$228  : \$229 ;
+  assign \$231  = word[15] ? rf4 : rf3;
+  assign \$232  = word[15] ? rf2 : rf0;
+  assign \$233  = word[16] ? \$231  : \$232 ;
+  assign \$234  = word[17] ? \$230  : \$233 ;
+  assign \$235  = word[18] ? \$227  : \$234 ;
+  assign \$236  = word[19] ? \$220  : \$235 ;
+  assign \$237  = word[20] ? 16'h0000 : \$236 ;
+  assign \$240  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$241  = word[27] ? 16'h0000 : \$240 ;
+  assign \$242  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$243  = word[25] ? 16'h3244 : cordic_z_out;
+  assign \$244  = word[26] ? \$242  : \$243 ;
+  assign \$245  = word[25] ? arith_r_out : rf23;
+  assign \$246  = word[25] ? rf22 : rf20;
+  assign \$247  = word[26] ? \$245  : \$246 ;
+  assign \$248  = word[27] ? \$244  : \$247 ;
+  assign \$249  = word[28] ? \$241  : \$248 ;
+  assign \$250  = word[25] ? rf17 : rf16;
+  assign \$251  = word[25] ? rf15 : rf12;
+  assign \$252  = word[26] ? \$250  : \$251 ;
+  assign \$253  = word[25] ? rf11 : rf10;
+  assign \$254  = word[25] ? rf9 : rf8;
+  assign \$255  = word[26] ? \$253  : \$254 ;
+  assign \$256  = word[27] ? \$252  : \$255 ;
+  assign \$257  = word[25] ? rf7 : rf6;
+  assign \$258  = word[25] ? rf5 : rf4;
+  assign \$259  = word[26] ? \$257  : \$258 ;
+  assign \$260  = word[25] ? rf3 : rf2;
+  assign \$261  = word[25] ? rf1 : rf0;
+  assign \$262  = word[26] ? \$260  : \$261 ;
+  assign \$263  = word[27] ? \$259  : \$262 ;
+  assign \$264  = word[28] ? \$256  : \$263 ;
+  assign \$265  = word[29] ? \$249  : \$264 ;
+  assign \$267  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$268  = word[31] ? 16'h0000 : \$267 ;
+  assign \$269  = word[30] ? 16'h1000 : arith_r_out;
+  assign \$270  = word[30] ? rf21 : rf19;
+  assign \$271  = word[31] ? \$269  : \$270 ;
+  assign \$272  = word[32] ? \$268  : \$271 ;
+  assign \$273  = word[30] ? rf18 : rf15;
+  assign \$274  = word[30] ? rf8 : rf5;
+  assign \$275  = word[31] ? \$273  : \$274 ;
+  assign \$276  = word[30] ? rf4 : rf2;
+  assign \$277  = word[30] ? rf1 : rf0;
+  assign \$278  = word[31] ? \$276  : \$277 ;
+  assign \$279  = word[32] ? \$275  : \$278 ;
+  assign \$280  = word[33] ? \$272  : \$279 ;
+  assign \$281  = cm_run & word[78];
+  assign \$282  = ! word[83:79];
+  assign \$283  = \$281  & \$282 ;
+  assign \$284  = cm_run & word[78];
+  assign \$285  = word[83:79] == 1'h1;
+  assign \$286  = \$284  & \$285 ;
+  assign \$287  = cm_run & word[57];
+  assign \$288  = word[62:58] == 2'h2;
+  assign \$289  = \$287  & \$288 ;
+  assign \$290  = cm_run & word[64];
+  assign \$291  = word[69:65] == 2'h2;
+  assign \$292  = \$290  & \$291 ;
+  assign \$293  = cm_run & word[78];
+  assign \$294  = word[83:79] == 2'h2;
+  assign \$295  = \$293  & \$294 ;
+  assign \$296  = cm_run & word[78];
+  assign \$297  = word[83:79] == 2'h3;
+  assign \$298  = \$296  & \$297 ;
+  assign \$299  = cm_run & word[71];
+  assign \$300  = word[76:72] == 3'h4;
+  assign \$301  = \$299  & \$300 ;
+  assign \$302  = cm_run & word[78];
+  assign \$303  = word[83:79] == 3'h4;
+  assign \$304  = \$302  & \$303 ;
+  assign \$305  = cm_run & word[78];
+  assign \$306  = word[83:79] == 3'h5;
+  assign \$307  = \$305  & \$306 ;
+  assign \$308  = cm_run & word[78];
+  assign \$309  = word[83:79] == 3'h6;
+  assign \$310  = \$308  & \$309 ;
+  assign \$311  = cm_run & word[57];
+  assign \$312  = word[62:58] == 3'h7;
+  assign \$313  = \$311  & \$312 ;
+  assign \$314  = cm_run & word[78];
+  assign \$315  = word[83:79] == 3'h7;
+  assign \$316  = \$314  & \$315 ;
+  assign \$317  = cm_run & word[78];
+  assign \$318  = word[83:79] == 4'h8;
+  assign \$319  = \$317  & \$318 ;
+  assign \$320  = cm_run & word[78];
+  assign \$321  = word[83:79] == 4'h9;
+  assign \$322  = \$320  & \$321 ;
+  assign \$323  = cm_run & word[78];
+  assign \$324  = word[83:79] == 4'ha;
+  assign \$325  = \$323  & \$324 ;
+  assign \$326  = cm_run & word[57];
   \ikcordic_axil.coproc.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
@@ -2194,7 +3044,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     .clk(clk),
     .err(arith_err),
     .nd(arith_nd),
-    .op(word[22:19]),
+    .op(word[24:21]),
     .r_out(arith_r_out),
     .rdy(arith_rdy),
     .rst(rst),
@@ -2205,7 +3055,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     .err(cordic_err),
     .mode(word[1]),
     .nd(cordic_nd),
-    .ori(word[5]),
+    .ori(word[6]),
     .rdy(cordic_rdy),
     .rst(rst),
     .sclr(sclr),
@@ -2223,7 +3073,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
       2'h0:
           rom_addr = 8'h00;
       2'h1:
-          rom_addr = \$9 [7:0];
+          rom_addr = \$133 [7:0];
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    cm_starting = 1'h0;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            cm_starting = 1'h1;
+          end
     endcase
   end
   always @* begin
@@ -2238,8 +3098,8 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    trace_raddr = \$28 [7:0];
-    if (\$35 ) begin
+    trace_raddr = \$155 [7:0];
+    if (\$162 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -2258,6 +3118,14 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h008:
             /* empty */;
         9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
             /* empty */;
         9'h010:
             /* empty */;
@@ -2369,39 +3237,133 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h11e:
             /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             /* empty */;
         9'h040:
-            trace_raddr = 8'h21;
-        9'h041:
             trace_raddr = 8'h20;
+        9'h041:
+            trace_raddr = 8'h1f;
         9'h042:
-            trace_raddr = 8'h22;
+            trace_raddr = 8'h21;
         9'h043:
-            trace_raddr = 8'h2f;
+            trace_raddr = 8'h2e;
         9'h044:
-            trace_raddr = 8'h34;
+            trace_raddr = 8'h33;
         9'h045:
-            trace_raddr = 8'h5b;
+            trace_raddr = 8'h51;
         9'h046:
-            trace_raddr = 8'h4c;
+            trace_raddr = 8'h3b;
         9'h047:
-            trace_raddr = 8'h62;
+            trace_raddr = 8'h5c;
         9'h048:
-            trace_raddr = 8'h61;
+            trace_raddr = 8'h5b;
         9'h049:
-            trace_raddr = 8'h67;
+            trace_raddr = 8'h66;
         9'h04a:
+            trace_raddr = 8'h7f;
+        9'h050:
+            trace_raddr = 8'h47;
+        9'h051:
+            trace_raddr = 8'h73;
+        9'h052:
+            trace_raddr = 8'h6d;
+        9'h053:
+            trace_raddr = 8'ha2;
+        9'h054:
+            trace_raddr = 8'haf;
+        9'h055:
+            trace_raddr = 8'ha7;
+        9'h058:
+            trace_raddr = 8'h47;
+        9'h059:
+            trace_raddr = 8'h73;
+        9'h05a:
+            trace_raddr = 8'h6d;
+        9'h05b:
+            trace_raddr = 8'ha4;
+        9'h05c:
+            trace_raddr = 8'hb6;
+        9'h05d:
+            trace_raddr = 8'ha9;
+        9'h060:
+            trace_raddr = 8'h47;
+        9'h061:
+            trace_raddr = 8'h74;
+        9'h062:
             trace_raddr = 8'h70;
+        9'h063:
+            trace_raddr = 8'ha5;
+        9'h064:
+            trace_raddr = 8'hb2;
+        9'h065:
+            trace_raddr = 8'had;
+        9'h068:
+            trace_raddr = 8'h47;
+        9'h069:
+            trace_raddr = 8'h74;
+        9'h06a:
+            trace_raddr = 8'h70;
+        9'h06b:
+            trace_raddr = 8'haa;
+        9'h06c:
+            trace_raddr = 8'hb8;
+        9'h06d:
+            trace_raddr = 8'hae;
+        9'h070:
+            trace_raddr = 8'h5a;
+        9'h071:
+            trace_raddr = 8'h78;
+        9'h072:
+            trace_raddr = 8'h6d;
+        9'h073:
+            trace_raddr = 8'haa;
+        9'h074:
+            trace_raddr = 8'hb2;
+        9'h075:
+            trace_raddr = 8'hb0;
+        9'h078:
+            trace_raddr = 8'h5a;
+        9'h079:
+            trace_raddr = 8'h78;
+        9'h07a:
+            trace_raddr = 8'h6d;
+        9'h07b:
+            trace_raddr = 8'ha5;
+        9'h07c:
+            trace_raddr = 8'hb8;
+        9'h07d:
+            trace_raddr = 8'hb1;
+        9'h080:
+            trace_raddr = 8'h5a;
+        9'h081:
+            trace_raddr = 8'h76;
+        9'h082:
+            trace_raddr = 8'h70;
+        9'h083:
+            trace_raddr = 8'ha4;
+        9'h084:
+            trace_raddr = 8'haf;
+        9'h085:
+            trace_raddr = 8'hab;
+        9'h088:
+            trace_raddr = 8'h5a;
+        9'h089:
+            trace_raddr = 8'h76;
+        9'h08a:
+            trace_raddr = 8'h70;
+        9'h08b:
+            trace_raddr = 8'ha2;
+        9'h08c:
+            trace_raddr = 8'hb6;
+        9'h08d:
+            trace_raddr = 8'hac;
       endcase
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
     rp__en = 1'h0;
-    if (\$35 ) begin
+    if (\$162 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -2420,6 +3382,14 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h008:
             /* empty */;
         9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
             /* empty */;
         9'h010:
             /* empty */;
@@ -2531,9 +3501,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h11e:
             /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             rp__en = 1'h1;
         9'h040:
             rp__en = 1'h1;
@@ -2556,6 +3524,102 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h049:
             rp__en = 1'h1;
         9'h04a:
+            rp__en = 1'h1;
+        9'h050:
+            rp__en = 1'h1;
+        9'h051:
+            rp__en = 1'h1;
+        9'h052:
+            rp__en = 1'h1;
+        9'h053:
+            rp__en = 1'h1;
+        9'h054:
+            rp__en = 1'h1;
+        9'h055:
+            rp__en = 1'h1;
+        9'h058:
+            rp__en = 1'h1;
+        9'h059:
+            rp__en = 1'h1;
+        9'h05a:
+            rp__en = 1'h1;
+        9'h05b:
+            rp__en = 1'h1;
+        9'h05c:
+            rp__en = 1'h1;
+        9'h05d:
+            rp__en = 1'h1;
+        9'h060:
+            rp__en = 1'h1;
+        9'h061:
+            rp__en = 1'h1;
+        9'h062:
+            rp__en = 1'h1;
+        9'h063:
+            rp__en = 1'h1;
+        9'h064:
+            rp__en = 1'h1;
+        9'h065:
+            rp__en = 1'h1;
+        9'h068:
+            rp__en = 1'h1;
+        9'h069:
+            rp__en = 1'h1;
+        9'h06a:
+            rp__en = 1'h1;
+        9'h06b:
+            rp__en = 1'h1;
+        9'h06c:
+            rp__en = 1'h1;
+        9'h06d:
+            rp__en = 1'h1;
+        9'h070:
+            rp__en = 1'h1;
+        9'h071:
+            rp__en = 1'h1;
+        9'h072:
+            rp__en = 1'h1;
+        9'h073:
+            rp__en = 1'h1;
+        9'h074:
+            rp__en = 1'h1;
+        9'h075:
+            rp__en = 1'h1;
+        9'h078:
+            rp__en = 1'h1;
+        9'h079:
+            rp__en = 1'h1;
+        9'h07a:
+            rp__en = 1'h1;
+        9'h07b:
+            rp__en = 1'h1;
+        9'h07c:
+            rp__en = 1'h1;
+        9'h07d:
+            rp__en = 1'h1;
+        9'h080:
+            rp__en = 1'h1;
+        9'h081:
+            rp__en = 1'h1;
+        9'h082:
+            rp__en = 1'h1;
+        9'h083:
+            rp__en = 1'h1;
+        9'h084:
+            rp__en = 1'h1;
+        9'h085:
+            rp__en = 1'h1;
+        9'h088:
+            rp__en = 1'h1;
+        9'h089:
+            rp__en = 1'h1;
+        9'h08a:
+            rp__en = 1'h1;
+        9'h08b:
+            rp__en = 1'h1;
+        9'h08c:
+            rp__en = 1'h1;
+        9'h08d:
             rp__en = 1'h1;
       endcase
     end
@@ -2563,7 +3627,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
     irq_clear = 2'h0;
-    if (\$40 ) begin
+    if (\$167 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -2611,7 +3675,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
     write_start = 1'h0;
-    if (\$40 ) begin
+    if (\$167 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -2663,1424 +3727,1858 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$269  = 80'h00000000000001048ad4;
+          \$545  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$269  = 80'h0000000000001324a2d5;
+          \$545  = 92'h000000000000000508f6000;
       8'h02:
-          \$269  = 80'h00000000000024a4ae9d;
+          \$545  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$269  = 80'h000000000000fca0f6dd;
+          \$545  = 92'h000000000000003b4816000;
       8'h04:
-          \$269  = 80'h000000000000fc9136dc;
+          \$545  = 92'h000000000000003b4e26000;
       8'h05:
-          \$269  = 80'h06000000ec00d913b6dc;
+          \$545  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$269  = 80'h0e000000cc00fca17410;
+          \$545  = 92'h000600000096003b482e01c;
       8'h07:
-          \$269  = 80'h020000010c00f91476fd;
+          \$545  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$269  = 80'h16000000a400e50a36dc;
+          \$545  = 92'h000e00000002003b4236000;
       8'h09:
-          \$269  = 80'h1e0000006400e5a276dc;
+          \$545  = 92'h0016000000820035c476000;
       8'h0a:
-          \$269  = 80'h020000024c00b0a076dc;
+          \$545  = 92'h00020000010600280806000;
       8'h0b:
-          \$269  = 80'h7e0000008400f5a236dc;
+          \$545  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$269  = 80'h860000012c00421a36dc;
+          \$545  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$269  = 80'h02000007f400b1a136dc;
+          \$545  = 92'h0096000000720014e676000;
       8'h0e:
-          \$269  = 80'h020000085400b22176dc;
+          \$545  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$269  = 80'h020000026c00b6a2b6dc;
+          \$545  = 92'h00020000011600286816000;
       8'h10:
-          \$269  = 80'h02000008b400b22136dc;
+          \$545  = 92'h00020000064a0028e836000;
       8'h11:
-          \$269  = 80'h8e0000091400fca236dc;
+          \$545  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$269  = 80'h020000081400b391b6dc;
+          \$545  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$269  = 80'h020000087400b421f6dc;
+          \$545  = 92'h00020000062a00294e46000;
       8'h14:
-          \$269  = 80'h960000028c00caa3b658;
+          \$545  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$269  = 80'h02000008d400b421b6ff;
+          \$545  = 92'h00020000065a0029684e043;
       8'h16:
-          \$269  = 80'h8e000007c40065a0b6dc;
+          \$545  = 92'h00020000068a00296846000;
       8'h17:
-          \$269  = 80'h020000083400bca3b6dc;
+          \$545  = 92'h00a600000032003b4876000;
       8'h18:
-          \$269  = 80'h020000089400bcabb6dc;
+          \$545  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$269  = 80'h26000003040035a9b6dc;
+          \$545  = 92'h002600000162000dea06000;
       8'h1a:
-          \$269  = 80'h02000008f400bca3b6dc;
+          \$545  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$269  = 80'h9e0008393401f9a836dc;
+          \$545  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$269  = 80'h02000539d409f91cf6dc;
+          \$545  = 92'h002e0000060200134826000;
       8'h1d:
-          \$269  = 80'h0202bdba1411f90cf6dc;
+          \$545  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$269  = 80'hbe0000095400fc89b6dc;
+          \$545  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$269  = 80'h8e00000a74009412f6dc;
+          \$545  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$269  = 80'h020000014400b02076dc;
+          \$545  = 92'h0002000006ca00296226000;
       8'h21:
-          \$269  = 80'h077c0079f465fa2436dc;
+          \$545  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$269  = 80'hc600000a3400fbb876dc;
+          \$545  = 92'h00360000071a0019622e000;
       8'h23:
-          \$269  = 80'h2e000007a400540936dc;
+          \$545  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$269  = 80'h060000097400a8a036dc;
+          \$545  = 92'h00020000073a002a622e000;
       8'h25:
-          \$269  = 80'h0e0000016400bcb076dc;
+          \$545  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$269  = 80'h02000001a400192b76dc;
+          \$545  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$269  = 80'h0e000001e400f734f6dc;
+          \$545  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$269  = 80'h8e00000994007c8b36dc;
+          \$545  = 92'h002e0000076a00274886000;
       8'h29:
-          \$269  = 80'h2e00000a5400622936dc;
+          \$545  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$269  = 80'h0600000224000ca036dc;
+          \$545  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$269  = 80'h02000001c40012abb6dc;
+          \$545  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$269  = 80'h0200000a9400b93136dc;
+          \$545  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$269  = 80'h0200000ad400f934f6dc;
+          \$545  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$269  = 80'h02000009b400bc8bb6dc;
+          \$545  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$269  = 80'h2e00001b34ab8cabf6dc;
+          \$545  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$269  = 80'h160000020400f1acf044;
+          \$545  = 92'h003e00000042003ae636041;
       8'h31:
-          \$269  = 80'h1e00000ab400fc882089;
+          \$545  = 92'h0006000007ea00084606000;
       8'h32:
-          \$269  = 80'h0200000af400b90081cd;
+          \$545  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$269  = 80'h0200000b9400f934f6dd;
+          \$545  = 92'h004600000012003b4e66000;
       8'h34:
-          \$269  = 80'h1e000002c400fa8bb610;
+          \$545  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$269  = 80'h8e00000b5400fb18b6fd;
+          \$545  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$269  = 80'h000000000000fc9836dc;
+          \$545  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$269  = 80'h0200000b1400670396dc;
+          \$545  = 92'h004e000000220038663e000;
       8'h38:
-          \$269  = 80'h8e00000bb400fcb036dc;
+          \$545  = 92'h005600000052003aa626000;
       8'h39:
-          \$269  = 80'h020000032400f68396dc;
+          \$545  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$269  = 80'h020000034400f01bb6dc;
+          \$545  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$269  = 80'h000000000000fc9836dc;
+          \$545  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$269  = 80'h0200000b7400670396dc;
+          \$545  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$269  = 80'h000000000000fcb036dc;
+          \$545  = 92'h001e000005c200084886000;
       8'h3e:
-          \$269  = 80'h02000003a400b000d6dc;
+          \$545  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$269  = 80'h020000036400b6a0f6dc;
+          \$545  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$269  = 80'h000000000000fca036dc;
+          \$545  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$269  = 80'h0600000bd400fc8016dc;
+          \$545  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0006000007da003804fe000;
       8'h43:
-          \$269  = 80'h02000003c400fc8396dc;
+          \$545  = 92'h001600000202003b4236000;
       8'h44:
-          \$269  = 80'h020000038400fc93b6dc;
+          \$545  = 92'h00020000021200382426380;
       8'h45:
-          \$269  = 80'h000000000000fc9036dc;
+          \$545  = 92'h00160000041200383016041;
       8'h46:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00020258b402367b510609c;
       8'h47:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$269  = 80'h1e0000040400fc8016dc;
+          \$545  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$269  = 80'h02000003e400fc801640;
+          \$545  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$269  = 80'h000000000000fc8016fd;
+          \$545  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$269  = 80'h000098f00129fc8016dc;
+          \$545  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$269  = 80'h00000a300119fc8016dc;
+          \$545  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$269  = 80'h00000a700121fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h4e:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h4f:
-          \$269  = 80'h005c000000b9fc8016dc;
+          \$545  = 92'h004e00000152003920ca000;
       8'h50:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h330200000832003b5106000;
       8'h51:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h52:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h53:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h54:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h56:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h57:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h58:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h59:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h5a:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h5b:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h5c:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h5d:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h5e:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h5f:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00004c000000447a20da000;
       8'h60:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00000000000000388eee000;
       8'h61:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00000000000000398eee000;
       8'h63:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00000000000000390e1e000;
       8'h64:
-          \$269  = 80'h017c00000109f18416dc;
+          \$545  = 92'h009e0000023200391055900;
       8'h65:
-          \$269  = 80'h000000000000fcb836dc;
+          \$545  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h001600000432003b5105901;
       8'h67:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h030200000822003b510418d;
       8'h69:
-          \$269  = 80'h1e0000044400fc801100;
+          \$545  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$269  = 80'h000000000000fc800545;
+          \$545  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$269  = 80'h000000000000fc800589;
+          \$545  = 92'h000000000000003b4102000;
       8'h6c:
-          \$269  = 80'h000000000000fc8016dd;
+          \$545  = 92'h300200000942003b4102000;
       8'h6d:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h6e:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h6f:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h70:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h71:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h72:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h73:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h74:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h75:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h76:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h77:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h78:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h79:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h7a:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h7b:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h7c:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h7d:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h7e:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h7f:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000001781000484b44d6000;
       8'h81:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$269  = 80'h000118f00141fc83d6dc;
+          \$545  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$269  = 80'h0000d8f00131f790b6dc;
+          \$545  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$269  = 80'h000138f001394c98b6dc;
+          \$545  = 92'h000200000472003b446629c;
       8'h87:
-          \$269  = 80'h000000000000fca8b6dc;
+          \$545  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$269  = 80'h000000000000fc91b6dc;
+          \$545  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$269  = 80'h020000056400fc9034d0;
+          \$545  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$269  = 80'h020000052400b800d6fd;
+          \$545  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$269  = 80'h1e000006e400fca036dc;
+          \$545  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$269  = 80'h020000070400fc801640;
+          \$545  = 92'h000000000000003b4102041;
       8'h8d:
-          \$269  = 80'h1e0000064400fc8016fd;
+          \$545  = 92'h000000000000003b4102000;
       8'h8e:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h8f:
-          \$269  = 80'h260000054400bc8156dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h90:
-          \$269  = 80'h0000000000003ca8b6dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h91:
-          \$269  = 80'h000000000000fca836dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h92:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h93:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h94:
-          \$269  = 80'h1e0000062400fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h95:
-          \$269  = 80'h020000066400fc801640;
+          \$545  = 92'h000000000000003b4102000;
       8'h96:
-          \$269  = 80'h000000000000fc8016fd;
+          \$545  = 92'h000000000000003b4102000;
       8'h97:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h98:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h99:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h9a:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h9b:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h9c:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h9d:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h9e:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003b4102000;
       8'h9f:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$269  = 80'h006c00f001653c83d6dc;
+          \$545  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$269  = 80'h000000000000fa2976dc;
+          \$545  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$269  = 80'h000000000000fc38b6dc;
+          \$545  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$269  = 80'h0004000001c9f60c36dc;
+          \$545  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$269  = 80'h000000000000fcb836dc;
+          \$545  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$269  = 80'h02000005e400fc801644;
+          \$545  = 92'h000200000502001b4cce000;
       8'haa:
-          \$269  = 80'h02000005a400390156fd;
+          \$545  = 92'h007600000332001e0a66000;
       8'hab:
-          \$269  = 80'h1e000006a400fcb036dc;
+          \$545  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$269  = 80'h0200000744004c8396dc;
+          \$545  = 92'h007e00000312003aacce000;
       8'had:
-          \$269  = 80'h000000000000fca836dc;
+          \$545  = 92'h006e00000352001dae76000;
       8'hae:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00be00000512003aacce000;
       8'haf:
-          \$269  = 80'h02000005c400260396dc;
+          \$545  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$269  = 80'h006c000001a5fcb036dc;
+          \$545  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$269  = 80'h020000076400290156dc;
+          \$545  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$269  = 80'h000000000000fcb036dc;
+          \$545  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$269  = 80'h26000006c400fc8016dc;
+          \$545  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$269  = 80'h7e0000078400fc8016dc;
+          \$545  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00c60000058200395066000;
       8'hb9:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h01020000086200380eae000;
       8'hbe:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h42020000087200395096000;
       8'hbf:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h003e000005720039509e000;
       8'hc2:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h820200000892003a107e000;
       8'hc3:
-          \$269  = 80'h000000000000fc8016dc;
+          \$545  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$269  = 80'h006c00000181fc8016dc;
+          \$545  = 92'h2402000008d2003950a6000;
+      8'hc5:
+          \$545  = 92'h1402000008e2003950b6000;
+      8'hc6:
+          \$545  = 92'h0402000008f2003950be000;
+      8'hc7:
+          \$545  = 92'h1802000009020039504e000;
+      8'hc8:
+          \$545  = 92'h28020000091200395076000;
+      8'hc9:
+          \$545  = 92'h080200000922003b5106000;
+      8'hca:
+          \$545  = 92'h100200000952003b4102000;
+      8'hcb:
+          \$545  = 92'h200200000962003b4102000;
+      8'hcc:
+          \$545  = 92'h400200000982003b4102000;
+      8'hcd:
+          \$545  = 92'h800200000992003b4102000;
       default:
-          \$269  = 80'h00000000000000000000;
+          \$545  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$269  = 80'h00000000000000000000;
+      \$545  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$270  = \$51 ;
+    \$546  = \$183 ;
     if (rst) begin
-      \$270  = 16'h0000;
+      \$546  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$271  = \$63 ;
+    \$547  = \$194 ;
     if (rst) begin
-      \$271  = 16'h0000;
+      \$547  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$272  = \$69 ;
+    \$548  = \$200 ;
     if (rst) begin
-      \$272  = 16'h0000;
+      \$548  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$273  = \$90 ;
+    \$549  = \$237 ;
     if (rst) begin
-      \$273  = 16'h0000;
+      \$549  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$274  = \$117 ;
+    \$550  = \$265 ;
     if (rst) begin
-      \$274  = 16'h0000;
+      \$550  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$275  = \$132 ;
+    \$551  = \$280 ;
     if (rst) begin
-      \$275  = 16'h0000;
+      \$551  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$276  = rf0;
-    if (\$135 ) begin
-      \$276  = cordic_x_out;
-    end
-    if (\$138 ) begin
-      \$276  = arith_r_out;
+    \$552  = rf0;
+    if (\$283 ) begin
+      \$552  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$276  = h_py;
+            \$552  = h_py;
           end
     endcase
     if (rst) begin
-      \$276  = 16'h0000;
+      \$552  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$277  = rf1;
-    if (\$141 ) begin
-      \$277  = cordic_x_out;
-    end
-    if (\$144 ) begin
-      \$277  = arith_r_out;
+    \$553  = rf1;
+    if (\$286 ) begin
+      \$553  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$277  = h_px;
+            \$553  = h_px;
           end
     endcase
     if (rst) begin
-      \$277  = 16'h0000;
+      \$553  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$278  = rf2;
-    if (\$147 ) begin
-      \$278  = arith_r_out;
+    \$554  = rf2;
+    if (\$289 ) begin
+      \$554  = cordic_x_out;
+    end
+    if (\$292 ) begin
+      \$554  = cordic_y_out;
+    end
+    if (\$295 ) begin
+      \$554  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$278  = h_cur3;
+            \$554  = h_pz;
           end
     endcase
     if (rst) begin
-      \$278  = 16'h0000;
+      \$554  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$279  = rf3;
-    if (\$150 ) begin
-      \$279  = cordic_x_out;
-    end
-    if (\$153 ) begin
-      \$279  = arith_r_out;
+    \$555  = rf3;
+    if (\$298 ) begin
+      \$555  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$279  = h_pz;
+            \$555  = h_cur1;
           end
     endcase
     if (rst) begin
-      \$279  = 16'h0000;
+      \$555  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$280  = rf4;
-    if (\$156 ) begin
-      \$280  = cordic_y_out;
+    \$556  = rf4;
+    if (\$301 ) begin
+      \$556  = cordic_z_out;
     end
-    if (\$159 ) begin
-      \$280  = arith_r_out;
+    if (\$304 ) begin
+      \$556  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$280  = h_ay;
+            \$556  = h_cur4;
           end
     endcase
     if (rst) begin
-      \$280  = 16'h0000;
+      \$556  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$281  = rf5;
-    if (\$162 ) begin
-      \$281  = cordic_z_out;
-    end
-    if (\$165 ) begin
-      \$281  = arith_r_out;
+    \$557  = rf5;
+    if (\$307 ) begin
+      \$557  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$281  = h_ny;
+            \$557  = h_ay;
           end
     endcase
     if (rst) begin
-      \$281  = 16'h0000;
+      \$557  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$282  = rf6;
-    if (\$168 ) begin
-      \$282  = cordic_y_out;
-    end
-    if (\$171 ) begin
-      \$282  = cordic_z_out;
+    \$558  = rf6;
+    if (\$310 ) begin
+      \$558  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$282  = h_oy;
+            \$558  = h_ny;
           end
     endcase
     if (rst) begin
-      \$282  = 16'h0000;
+      \$558  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$283  = rf8;
-    if (\$174 ) begin
-      \$283  = cordic_x_out;
+    \$559  = rf7;
+    if (\$313 ) begin
+      \$559  = cordic_x_out;
     end
-    if (\$177 ) begin
-      \$283  = cordic_y_out;
+    if (\$316 ) begin
+      \$559  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$283  = h_ax;
+            \$559  = h_oy;
           end
     endcase
     if (rst) begin
-      \$283  = 16'h0000;
+      \$559  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$284  = rf9;
-    if (\$180 ) begin
-      \$284  = cordic_x_out;
-    end
-    if (\$183 ) begin
-      \$284  = cordic_y_out;
+    \$560  = rf8;
+    if (\$319 ) begin
+      \$560  = arith_r_out;
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$284  = h_nx;
+            \$560  = h_ax;
           end
     endcase
     if (rst) begin
-      \$284  = 16'h0000;
+      \$560  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$285  = rf15;
-    if (\$186 ) begin
-      \$285  = arith_r_out;
+    \$561  = rf9;
+    if (\$322 ) begin
+      \$561  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$561  = h_cur5;
+          end
+    endcase
+    if (rst) begin
+      \$561  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$562  = rf10;
+    if (\$325 ) begin
+      \$562  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$562  = h_nx;
+          end
+    endcase
+    if (rst) begin
+      \$562  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$563  = rf11;
+    if (\$328 ) begin
+      \$563  = cordic_x_out;
+    end
+    if (\$331 ) begin
+      \$563  = cordic_y_out;
+    end
+    if (\$334 ) begin
+      \$563  = cordic_z_out;
+    end
+    if (\$337 ) begin
+      \$563  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$563  = h_ox;
+          end
+    endcase
+    if (rst) begin
+      \$563  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$564  = rf12;
+    if (\$340 ) begin
+      \$564  = cordic_z_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$564  = h_cur2;
+          end
+    endcase
+    if (rst) begin
+      \$564  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$565  = rf13;
+    if (\$343 ) begin
+      \$565  = cordic_y_out;
+    end
+    if (\$346 ) begin
+      \$565  = cordic_z_out;
+    end
+    if (\$349 ) begin
+      \$565  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$565  = h_cur3;
+          end
+    endcase
+    if (rst) begin
+      \$565  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$566  = rf14;
+    if (\$352 ) begin
+      \$566  = cordic_y_out;
+    end
+    if (\$355 ) begin
+      \$566  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$566  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$566  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$567  = rf15;
+    if (\$358 ) begin
+      \$567  = cordic_y_out;
+    end
+    if (\$361 ) begin
+      \$567  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$567  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$567  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$568  = rf16;
+    if (\$364 ) begin
+      \$568  = cordic_z_out;
+    end
+    if (\$367 ) begin
+      \$568  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$568  = h_nz;
+          end
+    endcase
+    if (rst) begin
+      \$568  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$569  = rf17;
+    if (\$370 ) begin
+      \$569  = cordic_z_out;
+    end
+    if (\$373 ) begin
+      \$569  = arith_r_out;
+    end
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$569  = h_oz;
+          end
+    endcase
+    if (rst) begin
+      \$569  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$570  = rf18;
+    if (\$376 ) begin
+      \$570  = cordic_y_out;
+    end
+    if (\$379 ) begin
+      \$570  = arith_r_out;
     end
     if (rst) begin
-      \$285  = 16'h0000;
+      \$570  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$286  = rf16;
-    if (\$189 ) begin
-      \$286  = arith_r_out;
+    \$571  = rf19;
+    if (\$382 ) begin
+      \$571  = arith_r_out;
     end
     if (rst) begin
-      \$286  = 16'h0000;
+      \$571  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$287  = rf17;
-    if (\$192 ) begin
-      \$287  = arith_r_out;
+    \$572  = rf20;
+    if (\$385 ) begin
+      \$572  = arith_r_out;
     end
     if (rst) begin
-      \$287  = 16'h0000;
+      \$572  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$288  = rf18;
-    if (\$195 ) begin
-      \$288  = arith_r_out;
+    \$573  = rf21;
+    if (\$388 ) begin
+      \$573  = arith_r_out;
     end
     if (rst) begin
-      \$288  = 16'h0000;
+      \$573  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$289  = rf19;
-    if (\$198 ) begin
-      \$289  = arith_r_out;
+    \$574  = rf22;
+    if (\$391 ) begin
+      \$574  = cordic_z_out;
     end
     if (rst) begin
-      \$289  = 16'h0000;
+      \$574  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$290  = rf20;
-    if (\$201 ) begin
-      \$290  = cordic_x_out;
+    \$575  = rf23;
+    if (\$394 ) begin
+      \$575  = cordic_x_out;
+    end
+    if (\$397 ) begin
+      \$575  = cordic_y_out;
+    end
+    if (\$400 ) begin
+      \$575  = arith_r_out;
     end
     if (rst) begin
-      \$290  = 16'h0000;
+      \$575  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$291  = rf21;
-    if (\$204 ) begin
-      \$291  = cordic_y_out;
+    \$576  = rf24;
+    if (\$403 ) begin
+      \$576  = arith_r_out;
     end
     if (rst) begin
-      \$291  = 16'h0000;
+      \$576  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$292  = rf22;
-    if (\$207 ) begin
-      \$292  = cordic_x_out;
+    \$577  = rf25;
+    if (\$406 ) begin
+      \$577  = arith_r_out;
     end
     if (rst) begin
-      \$292  = 16'h0000;
+      \$577  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$293  = rf23;
-    if (\$210 ) begin
-      \$293  = cordic_z_out;
-    end
-    if (\$213 ) begin
-      \$293  = arith_r_out;
+    \$578  = rf26;
+    if (\$409 ) begin
+      \$578  = cordic_z_out;
     end
     if (rst) begin
-      \$293  = 16'h0000;
+      \$578  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$294  = rf24;
-    if (\$216 ) begin
-      \$294  = arith_r_out;
+    \$579  = rf27;
+    if (\$412 ) begin
+      \$579  = arith_r_out;
     end
     if (rst) begin
-      \$294  = 16'h0000;
+      \$579  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$295  = wp__addr;
+    \$580  = rf28;
+    if (\$415 ) begin
+      \$580  = arith_r_out;
+    end
+    if (rst) begin
+      \$580  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$581  = rf29;
+    if (\$418 ) begin
+      \$581  = cordic_z_out;
+    end
+    if (rst) begin
+      \$581  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$582  = rf30;
+    if (\$421 ) begin
+      \$582  = arith_r_out;
+    end
+    if (rst) begin
+      \$582  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$583  = wp__addr;
     if (cm_run) begin
-      \$295  = \$220 [7:0];
+      \$583  = \$425 [7:0];
     end
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$295  = 8'h20;
+            \$583  = 8'h1f;
           end
     endcase
     if (rst) begin
-      \$295  = 8'h00;
+      \$583  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$296  = 1'h0;
+    \$584  = bmax0;
+    if (cm_starting) begin
+      \$584  = 16'h0000;
+    end else if (\$428 ) begin
+      \$584  = arith_r_out;
+    end
     if (rst) begin
-      \$296  = 1'h0;
+      \$584  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$297  = 1'h0;
+    \$585  = bmax1;
+    if (cm_starting) begin
+      \$585  = 16'h0000;
+    end else if (\$431 ) begin
+      \$585  = arith_r_out;
+    end
+    if (rst) begin
+      \$585  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$586  = bmax2;
+    if (cm_starting) begin
+      \$586  = 16'h0000;
+    end else if (\$434 ) begin
+      \$586  = arith_r_out;
+    end
+    if (rst) begin
+      \$586  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$587  = bmax3;
+    if (cm_starting) begin
+      \$587  = 16'h0000;
+    end else if (\$437 ) begin
+      \$587  = arith_r_out;
+    end
+    if (rst) begin
+      \$587  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$588  = bmax4;
+    if (cm_starting) begin
+      \$588  = 16'h0000;
+    end else if (\$440 ) begin
+      \$588  = arith_r_out;
+    end
+    if (rst) begin
+      \$588  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$589  = bmax5;
+    if (cm_starting) begin
+      \$589  = 16'h0000;
+    end else if (\$443 ) begin
+      \$589  = arith_r_out;
+    end
+    if (rst) begin
+      \$589  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$590  = bmax6;
+    if (cm_starting) begin
+      \$590  = 16'h0000;
+    end else if (\$446 ) begin
+      \$590  = arith_r_out;
+    end
+    if (rst) begin
+      \$590  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$591  = bmax7;
+    if (cm_starting) begin
+      \$591  = 16'h0000;
+    end else if (\$449 ) begin
+      \$591  = arith_r_out;
+    end
+    if (rst) begin
+      \$591  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$592  = 1'h0;
+    if (rst) begin
+      \$592  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$593  = 1'h0;
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
-          if (\$225 ) begin
-            \$297  = 1'h1;
-          end else if (\$232 ) begin
-            \$297  = 1'h1;
+          if (\$454 ) begin
+            \$593  = 1'h1;
+          end else if (\$461 ) begin
+            \$593  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$297  = 1'h0;
+      \$593  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$298  = busy;
+    \$594  = busy;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$298  = 1'h1;
+            \$594  = 1'h1;
           end
       2'h1:
-          if (\$225 ) begin
-            \$298  = 1'h0;
-          end else if (\$232 ) begin
-            \$298  = 1'h0;
+          if (\$454 ) begin
+            \$594  = 1'h0;
+          end else if (\$461 ) begin
+            \$594  = 1'h0;
           end
       2'h2:
-          \$298  = 1'h0;
+          /* empty */;
+      2'h3:
+          \$594  = 1'h0;
     endcase
     if (rst) begin
-      \$298  = 1'h0;
+      \$594  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$299  = done;
+    \$595  = done;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$299  = 1'h0;
+            \$595  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$299  = 1'h1;
+            \$595  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$299  = 1'h0;
+      \$595  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$300  = err;
+    \$596  = err;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$300  = 1'h0;
+            \$596  = 1'h0;
           end
       2'h1:
-          if (\$225 ) begin
-            \$300  = 1'h1;
-          end else if (\$232 ) begin
-            \$300  = 1'h1;
+          if (\$454 ) begin
+            \$596  = 1'h1;
+          end else if (\$461 ) begin
+            \$596  = 1'h1;
           end
       2'h2:
-          if (rf0[15]) begin
-            \$300  = 1'h1;
+          /* empty */;
+      2'h3:
+          if (rf1[15]) begin
+            \$596  = 1'h1;
+          end else if (\$481 ) begin
+            \$596  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$300  = 1'h0;
+      \$596  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$301  = err_code;
+    \$597  = err_code;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$301  = 16'h0000;
+            \$597  = 16'h0000;
           end
       2'h1:
-          if (\$225 ) begin
-            \$301  = 16'h0002;
-          end else if (\$232 ) begin
-            \$301  = { 6'h00, \$249  };
+          if (\$454 ) begin
+            \$597  = 16'h0002;
+          end else if (\$461 ) begin
+            \$597  = { 6'h00, \$478  };
           end
       2'h2:
-          if (rf0[15]) begin
-            \$301  = 16'h0003;
+          /* empty */;
+      2'h3:
+          if (rf1[15]) begin
+            \$597  = 16'h0003;
+          end else if (\$481 ) begin
+            \$597  = 16'h0004;
           end
     endcase
     if (rst) begin
-      \$301  = 16'h0000;
+      \$597  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$302  = cycles;
+    \$598  = cycles;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$302  = 16'h0001;
+            \$598  = 16'h0001;
           end
       2'h1:
-          \$302  = \$222 [15:0];
+          \$598  = \$451 [15:0];
       2'h2:
-          \$302  = \$250 [15:0];
+          \$598  = \$479 [15:0];
+      2'h3:
+          \$598  = \$480 [15:0];
     endcase
     if (rst) begin
-      \$302  = 16'h0000;
+      \$598  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$303  = cm_step;
+    \$599  = cm_step;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$303  = 8'h00;
+            \$599  = 8'h00;
           end
       2'h1:
-          \$303  = \$221 [7:0];
+          \$599  = \$450 [7:0];
     endcase
     if (rst) begin
-      \$303  = 8'h00;
+      \$599  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$304  = flag_shoulder_singular;
+    \$600  = flag_shoulder_singular;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$304  = 1'h0;
+            \$600  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$304  = rf1[15];
+            \$600  = rf6[15];
           end
     endcase
     if (rst) begin
-      \$304  = 1'h0;
+      \$600  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$305  = flag_wrist_singular;
+    \$601  = flag_wrist_singular;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$305  = 1'h0;
+            \$601  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$305  = rf3[15];
+            \$601  = \$524 ;
           end
     endcase
     if (rst) begin
-      \$305  = 1'h0;
+      \$601  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$306  = flag_unreachable;
+    \$602  = flag_unreachable;
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$306  = 1'h0;
+            \$602  = 1'h0;
           end
       2'h1:
-          if (\$225 ) begin
-          end else if (\$232 ) begin
-            \$306  = \$238 ;
+          if (\$454 ) begin
+          end else if (\$461 ) begin
+            \$602  = \$467 ;
           end
     endcase
     if (rst) begin
-      \$306  = 1'h0;
+      \$602  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$307  = flag_invalid;
+    \$603  = flag_invalid;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$307  = 1'h0;
+            \$603  = 1'h0;
           end
       2'h1:
           /* empty */;
       2'h2:
-          if (rf0[15]) begin
-            \$307  = 1'h1;
+          /* empty */;
+      2'h3:
+          if (rf1[15]) begin
+            \$603  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$307  = 1'h0;
+      \$603  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$308  = v_px;
+    \$604  = flag_out_of_limits;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           if (start_req) begin
-            \$308  = h_px;
-          end
-    endcase
-    if (rst) begin
-      \$308  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$309  = v_py;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$309  = h_py;
-          end
-    endcase
-    if (rst) begin
-      \$309  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$310  = v_pz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$310  = h_pz;
-          end
-    endcase
-    if (rst) begin
-      \$310  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$311  = v_nx;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$311  = h_nx;
-          end
-    endcase
-    if (rst) begin
-      \$311  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$312  = v_ny;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$312  = h_ny;
-          end
-    endcase
-    if (rst) begin
-      \$312  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$313  = v_nz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$313  = h_nz;
-          end
-    endcase
-    if (rst) begin
-      \$313  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$314  = rf12;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$314  = h_nz;
-          end
-    endcase
-    if (rst) begin
-      \$314  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$315  = v_ox;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$315  = h_ox;
-          end
-    endcase
-    if (rst) begin
-      \$315  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$316  = rf10;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$316  = h_ox;
-          end
-    endcase
-    if (rst) begin
-      \$316  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$317  = v_oy;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$317  = h_oy;
-          end
-    endcase
-    if (rst) begin
-      \$317  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$318  = v_oz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$318  = h_oz;
-          end
-    endcase
-    if (rst) begin
-      \$318  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$319  = rf13;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$319  = h_oz;
-          end
-    endcase
-    if (rst) begin
-      \$319  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$320  = v_ax;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$320  = h_ax;
-          end
-    endcase
-    if (rst) begin
-      \$320  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$321  = v_ay;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$321  = h_ay;
-          end
-    endcase
-    if (rst) begin
-      \$321  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$322  = v_az;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$322  = h_az;
-          end
-    endcase
-    if (rst) begin
-      \$322  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$323  = rf11;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$323  = h_az;
-          end
-    endcase
-    if (rst) begin
-      \$323  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$324  = v_cur1;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$324  = h_cur1;
-          end
-    endcase
-    if (rst) begin
-      \$324  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$325  = rf7;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$325  = h_cur1;
-          end
-    endcase
-    if (rst) begin
-      \$325  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$326  = v_cur2;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$326  = h_cur2;
-          end
-    endcase
-    if (rst) begin
-      \$326  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$327  = v_cur3;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$327  = h_cur3;
-          end
-    endcase
-    if (rst) begin
-      \$327  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$328  = v_cur4;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$328  = h_cur4;
-          end
-    endcase
-    if (rst) begin
-      \$328  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$329  = rf14;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$329  = h_cur4;
-          end
-    endcase
-    if (rst) begin
-      \$329  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$330  = v_cur5;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$330  = h_cur5;
-          end
-    endcase
-    if (rst) begin
-      \$330  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$331  = v_cur6;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$331  = h_cur6;
-          end
-    endcase
-    if (rst) begin
-      \$331  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$332  = cm_state;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$332  = 2'h1;
+            \$604  = 1'h0;
           end
       2'h1:
-          if (\$225 ) begin
-            \$332  = 2'h0;
-          end else if (\$232 ) begin
-            \$332  = 2'h0;
-          end else if (\$233 ) begin
-            \$332  = 2'h2;
-          end
+          /* empty */;
       2'h2:
-          \$332  = 2'h0;
+          /* empty */;
+      2'h3:
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
+            \$604  = 1'h1;
+          end
     endcase
     if (rst) begin
-      \$332  = 2'h0;
+      \$604  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$333  = joint_q1;
+    \$605  = v_px;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$605  = h_px;
+          end
+    endcase
+    if (rst) begin
+      \$605  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$606  = v_py;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$606  = h_py;
+          end
+    endcase
+    if (rst) begin
+      \$606  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$607  = v_pz;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$607  = h_pz;
+          end
+    endcase
+    if (rst) begin
+      \$607  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$608  = v_nx;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$608  = h_nx;
+          end
+    endcase
+    if (rst) begin
+      \$608  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$609  = v_ny;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$609  = h_ny;
+          end
+    endcase
+    if (rst) begin
+      \$609  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$610  = v_nz;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$610  = h_nz;
+          end
+    endcase
+    if (rst) begin
+      \$610  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$611  = v_ox;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$611  = h_ox;
+          end
+    endcase
+    if (rst) begin
+      \$611  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$612  = v_oy;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$612  = h_oy;
+          end
+    endcase
+    if (rst) begin
+      \$612  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$613  = v_oz;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$613  = h_oz;
+          end
+    endcase
+    if (rst) begin
+      \$613  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$614  = v_ax;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$614  = h_ax;
+          end
+    endcase
+    if (rst) begin
+      \$614  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$615  = v_ay;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$615  = h_ay;
+          end
+    endcase
+    if (rst) begin
+      \$615  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$616  = v_az;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$616  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$616  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$617  = v_cur1;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$617  = h_cur1;
+          end
+    endcase
+    if (rst) begin
+      \$617  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$618  = v_cur2;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$618  = h_cur2;
+          end
+    endcase
+    if (rst) begin
+      \$618  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$619  = v_cur3;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$619  = h_cur3;
+          end
+    endcase
+    if (rst) begin
+      \$619  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$620  = v_cur4;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$620  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$620  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$621  = v_cur5;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$621  = h_cur5;
+          end
+    endcase
+    if (rst) begin
+      \$621  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$622  = v_cur6;
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$622  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$622  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$623  = cm_state;
+    (* full_case = 1 *)
+    casez (cm_state)
+      2'h0:
+          if (start_req) begin
+            \$623  = 2'h1;
+          end
+      2'h1:
+          if (\$454 ) begin
+            \$623  = 2'h0;
+          end else if (\$461 ) begin
+            \$623  = 2'h0;
+          end else if (\$462 ) begin
+            \$623  = 2'h2;
+          end
+      2'h2:
+          \$623  = 2'h3;
+      2'h3:
+          \$623  = 2'h0;
+    endcase
+    if (rst) begin
+      \$623  = 2'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$624  = chosen;
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
           /* empty */;
       2'h2:
+          \$624  = choose_index;
+    endcase
+    if (rst) begin
+      \$624  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$625  = feasible_any;
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          \$625  = choose_any;
+    endcase
+    if (rst) begin
+      \$625  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$626  = joint_q1;
+    (* full_case = 1 *)
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$333  = rf2;
+            \$626  = \$488 ;
           end
     endcase
     if (rst) begin
-      \$333  = 16'h0000;
+      \$626  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$334  = joint_q2;
+    \$627  = joint_q2;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$334  = rf23;
+            \$627  = \$495 ;
           end
     endcase
     if (rst) begin
-      \$334  = 16'h0000;
+      \$627  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$335  = joint_q3;
+    \$628  = joint_q3;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$335  = rf5;
+            \$628  = \$502 ;
           end
     endcase
     if (rst) begin
-      \$335  = 16'h0000;
+      \$628  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$336  = joint_q4;
+    \$629  = joint_q4;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$336  = rf4;
+            \$629  = \$509 ;
           end
     endcase
     if (rst) begin
-      \$336  = 16'h0000;
+      \$629  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$337  = joint_q5;
+    \$630  = joint_q5;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$337  = rf6;
+            \$630  = \$516 ;
           end
     endcase
     if (rst) begin
-      \$337  = 16'h0000;
+      \$630  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$338  = joint_q6;
+    \$631  = joint_q6;
+    (* full_case = 1 *)
     casez (cm_state)
       2'h0:
           /* empty */;
       2'h1:
           /* empty */;
       2'h2:
+          /* empty */;
+      2'h3:
           (* full_case = 1 *)
-          if (rf0[15]) begin
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
           end else begin
-            \$338  = rf15;
+            \$631  = \$523 ;
           end
     endcase
     if (rst) begin
-      \$338  = 16'h0000;
+      \$631  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$339  = \$252 ;
+    \$632  = sol_chosen;
+    (* full_case = 1 *)
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          /* empty */;
+      2'h3:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
+          end else begin
+            \$632  = chosen;
+          end
+    endcase
     if (rst) begin
-      \$339  = 1'h0;
+      \$632  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$340  = fault;
+    \$633  = sol_valid;
+    (* full_case = 1 *)
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          /* empty */;
+      2'h3:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
+          end else begin
+            \$633  = 8'hff;
+          end
+    endcase
+    if (rst) begin
+      \$633  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$634  = sol_singular;
+    (* full_case = 1 *)
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          /* empty */;
+      2'h3:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
+          end else begin
+            \$634  = \$525 ;
+          end
+    endcase
+    if (rst) begin
+      \$634  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$635  = sol_limits;
+    (* full_case = 1 *)
+    casez (cm_state)
+      2'h0:
+          /* empty */;
+      2'h1:
+          /* empty */;
+      2'h2:
+          /* empty */;
+      2'h3:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$481 ) begin
+          end else begin
+            \$635  = \$526 ;
+          end
+    endcase
+    if (rst) begin
+      \$635  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$636  = \$528 ;
+    if (rst) begin
+      \$636  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    \$637  = fault;
     if (bus_first) begin
-      \$340  = 1'h0;
+      \$637  = 1'h0;
     end
-    if (\$253 ) begin
-      \$340  = 1'h1;
+    if (\$529 ) begin
+      \$637  = 1'h1;
     end
-    if (\$256 ) begin
+    if (\$532 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -4100,6 +5598,14 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h008:
             /* empty */;
         9'h009:
+            /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
             /* empty */;
         9'h010:
             /* empty */;
@@ -4211,9 +5717,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h11e:
             /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             /* empty */;
         9'h040:
             /* empty */;
@@ -4237,11 +5741,107 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h04a:
             /* empty */;
+        9'h050:
+            /* empty */;
+        9'h051:
+            /* empty */;
+        9'h052:
+            /* empty */;
+        9'h053:
+            /* empty */;
+        9'h054:
+            /* empty */;
+        9'h055:
+            /* empty */;
+        9'h058:
+            /* empty */;
+        9'h059:
+            /* empty */;
+        9'h05a:
+            /* empty */;
+        9'h05b:
+            /* empty */;
+        9'h05c:
+            /* empty */;
+        9'h05d:
+            /* empty */;
+        9'h060:
+            /* empty */;
+        9'h061:
+            /* empty */;
+        9'h062:
+            /* empty */;
+        9'h063:
+            /* empty */;
+        9'h064:
+            /* empty */;
+        9'h065:
+            /* empty */;
+        9'h068:
+            /* empty */;
+        9'h069:
+            /* empty */;
+        9'h06a:
+            /* empty */;
+        9'h06b:
+            /* empty */;
+        9'h06c:
+            /* empty */;
+        9'h06d:
+            /* empty */;
+        9'h070:
+            /* empty */;
+        9'h071:
+            /* empty */;
+        9'h072:
+            /* empty */;
+        9'h073:
+            /* empty */;
+        9'h074:
+            /* empty */;
+        9'h075:
+            /* empty */;
+        9'h078:
+            /* empty */;
+        9'h079:
+            /* empty */;
+        9'h07a:
+            /* empty */;
+        9'h07b:
+            /* empty */;
+        9'h07c:
+            /* empty */;
+        9'h07d:
+            /* empty */;
+        9'h080:
+            /* empty */;
+        9'h081:
+            /* empty */;
+        9'h082:
+            /* empty */;
+        9'h083:
+            /* empty */;
+        9'h084:
+            /* empty */;
+        9'h085:
+            /* empty */;
+        9'h088:
+            /* empty */;
+        9'h089:
+            /* empty */;
+        9'h08a:
+            /* empty */;
+        9'h08b:
+            /* empty */;
+        9'h08c:
+            /* empty */;
+        9'h08d:
+            /* empty */;
         default:
-            \$340  = 1'h1;
+            \$637  = 1'h1;
       endcase
     end
-    if (\$261 ) begin
+    if (\$537 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -4287,156 +5887,162 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h004:
             /* empty */;
         default:
-            \$340  = 1'h1;
+            \$637  = 1'h1;
       endcase
     end
-    if (\$263 ) begin
-      \$340  = 1'h1;
+    if (\$539 ) begin
+      \$637  = 1'h1;
     end
     if (rst) begin
-      \$340  = 1'h0;
+      \$637  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$341  = gdb_reg;
-    if (\$253 ) begin
-      \$341  = 16'h0000;
+    \$638  = gdb_reg;
+    if (\$529 ) begin
+      \$638  = 16'h0000;
     end
-    if (\$256 ) begin
+    if (\$532 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
-            \$341  = 16'h1c0d;
+            \$638  = 16'h1c0d;
         9'h001:
-            \$341  = 16'h0001;
+            \$638  = 16'h0001;
         9'h002:
-            \$341  = 16'h100c;
+            \$638  = 16'h100c;
         9'h003:
-            \$341  = 16'hf3ad;
+            \$638  = 16'hf3ad;
         9'h005:
-            \$341  = status;
+            \$638  = \$154 [15:0];
         9'h006:
-            \$341  = err_code;
+            \$638  = err_code;
         9'h007:
-            \$341  = cycles;
+            \$638  = cycles;
         9'h008:
-            \$341  = { 14'h0000, irq_enable };
+            \$638  = { 14'h0000, irq_enable };
         9'h009:
-            \$341  = { 14'h0000, irq_pending };
+            \$638  = { 14'h0000, irq_pending };
+        9'h036:
+            \$638  = { 13'h0000, sol_chosen };
+        9'h037:
+            \$638  = { 8'h00, sol_valid };
+        9'h038:
+            \$638  = { 8'h00, sol_singular };
+        9'h039:
+            \$638  = { 8'h00, sol_limits };
         9'h010:
-            \$341  = h_px;
+            \$638  = h_px;
         9'h011:
-            \$341  = h_py;
+            \$638  = h_py;
         9'h012:
-            \$341  = h_pz;
+            \$638  = h_pz;
         9'h013:
-            \$341  = h_nx;
+            \$638  = h_nx;
         9'h014:
-            \$341  = h_ny;
+            \$638  = h_ny;
         9'h015:
-            \$341  = h_nz;
+            \$638  = h_nz;
         9'h016:
-            \$341  = h_ox;
+            \$638  = h_ox;
         9'h017:
-            \$341  = h_oy;
+            \$638  = h_oy;
         9'h018:
-            \$341  = h_oz;
+            \$638  = h_oz;
         9'h019:
-            \$341  = h_ax;
+            \$638  = h_ax;
         9'h01a:
-            \$341  = h_ay;
+            \$638  = h_ay;
         9'h01b:
-            \$341  = h_az;
+            \$638  = h_az;
         9'h01c:
-            \$341  = h_cur1;
+            \$638  = h_cur1;
         9'h01d:
-            \$341  = h_cur2;
+            \$638  = h_cur2;
         9'h01e:
-            \$341  = h_cur3;
+            \$638  = h_cur3;
         9'h01f:
-            \$341  = h_cur4;
+            \$638  = h_cur4;
         9'h020:
-            \$341  = h_cur5;
+            \$638  = h_cur5;
         9'h021:
-            \$341  = h_cur6;
+            \$638  = h_cur6;
         9'h030:
-            \$341  = joint_q1;
+            \$638  = joint_q1;
         9'h031:
-            \$341  = joint_q2;
+            \$638  = joint_q2;
         9'h032:
-            \$341  = joint_q3;
+            \$638  = joint_q3;
         9'h033:
-            \$341  = joint_q4;
+            \$638  = joint_q4;
         9'h034:
-            \$341  = joint_q5;
+            \$638  = joint_q5;
         9'h035:
-            \$341  = joint_q6;
+            \$638  = joint_q6;
         9'h100:
-            \$341  = v_px;
+            \$638  = v_px;
         9'h101:
-            \$341  = v_py;
+            \$638  = v_py;
         9'h102:
-            \$341  = v_pz;
+            \$638  = v_pz;
         9'h103:
-            \$341  = v_nx;
+            \$638  = v_nx;
         9'h104:
-            \$341  = v_ny;
+            \$638  = v_ny;
         9'h105:
-            \$341  = v_nz;
+            \$638  = v_nz;
         9'h106:
-            \$341  = v_ox;
+            \$638  = v_ox;
         9'h107:
-            \$341  = v_oy;
+            \$638  = v_oy;
         9'h108:
-            \$341  = v_oz;
+            \$638  = v_oz;
         9'h109:
-            \$341  = v_ax;
+            \$638  = v_ax;
         9'h10a:
-            \$341  = v_ay;
+            \$638  = v_ay;
         9'h10b:
-            \$341  = v_az;
+            \$638  = v_az;
         9'h10c:
-            \$341  = v_cur1;
+            \$638  = v_cur1;
         9'h10d:
-            \$341  = v_cur2;
+            \$638  = v_cur2;
         9'h10e:
-            \$341  = v_cur3;
+            \$638  = v_cur3;
         9'h10f:
-            \$341  = v_cur4;
+            \$638  = v_cur4;
         9'h110:
-            \$341  = v_cur5;
+            \$638  = v_cur5;
         9'h111:
-            \$341  = v_cur6;
+            \$638  = v_cur6;
         9'h112:
-            \$341  = 16'h0000;
+            \$638  = 16'h0000;
         9'h113:
-            \$341  = 16'h1000;
+            \$638  = 16'hf000;
         9'h114:
-            \$341  = 16'hf000;
+            \$638  = 16'h0733;
         9'h115:
-            \$341  = 16'h0733;
+            \$638  = 16'hfd1f;
         9'h116:
-            \$341  = 16'hfd1f;
+            \$638  = 16'he30a;
         9'h117:
-            \$341  = 16'he30a;
+            \$638  = 16'h1ccd;
         9'h118:
-            \$341  = 16'h1ccd;
+            \$638  = 16'h1000;
         9'h119:
-            \$341  = 16'h1000;
+            \$638  = 16'h0800;
         9'h11a:
-            \$341  = 16'h0800;
+            \$638  = 16'hf800;
         9'h11b:
-            \$341  = 16'hf800;
+            \$638  = 16'h3244;
         9'h11c:
-            \$341  = 16'h3244;
+            \$638  = 16'h0004;
         9'h11d:
-            \$341  = 16'h0004;
+            \$638  = 16'h0004;
         9'h11e:
-            \$341  = 16'h0004;
-        9'h11f:
-            \$341  = 16'h0004;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+            \$638  = 16'h0004;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             /* empty */;
         9'h040:
             /* empty */;
@@ -4460,22 +6066,118 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h04a:
             /* empty */;
+        9'h050:
+            /* empty */;
+        9'h051:
+            /* empty */;
+        9'h052:
+            /* empty */;
+        9'h053:
+            /* empty */;
+        9'h054:
+            /* empty */;
+        9'h055:
+            /* empty */;
+        9'h058:
+            /* empty */;
+        9'h059:
+            /* empty */;
+        9'h05a:
+            /* empty */;
+        9'h05b:
+            /* empty */;
+        9'h05c:
+            /* empty */;
+        9'h05d:
+            /* empty */;
+        9'h060:
+            /* empty */;
+        9'h061:
+            /* empty */;
+        9'h062:
+            /* empty */;
+        9'h063:
+            /* empty */;
+        9'h064:
+            /* empty */;
+        9'h065:
+            /* empty */;
+        9'h068:
+            /* empty */;
+        9'h069:
+            /* empty */;
+        9'h06a:
+            /* empty */;
+        9'h06b:
+            /* empty */;
+        9'h06c:
+            /* empty */;
+        9'h06d:
+            /* empty */;
+        9'h070:
+            /* empty */;
+        9'h071:
+            /* empty */;
+        9'h072:
+            /* empty */;
+        9'h073:
+            /* empty */;
+        9'h074:
+            /* empty */;
+        9'h075:
+            /* empty */;
+        9'h078:
+            /* empty */;
+        9'h079:
+            /* empty */;
+        9'h07a:
+            /* empty */;
+        9'h07b:
+            /* empty */;
+        9'h07c:
+            /* empty */;
+        9'h07d:
+            /* empty */;
+        9'h080:
+            /* empty */;
+        9'h081:
+            /* empty */;
+        9'h082:
+            /* empty */;
+        9'h083:
+            /* empty */;
+        9'h084:
+            /* empty */;
+        9'h085:
+            /* empty */;
+        9'h088:
+            /* empty */;
+        9'h089:
+            /* empty */;
+        9'h08a:
+            /* empty */;
+        9'h08b:
+            /* empty */;
+        9'h08c:
+            /* empty */;
+        9'h08d:
+            /* empty */;
         default:
-            \$341  = 16'h0000;
+            \$638  = 16'h0000;
       endcase
     end
     if (rst) begin
-      \$341  = 16'h0000;
+      \$638  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$342  = gdb_from_trace;
-    if (\$253 ) begin
-      \$342  = 1'h0;
+    \$639  = gdb_from_trace;
+    if (\$529 ) begin
+      \$639  = 1'h0;
     end
-    if (\$256 ) begin
-      \$342  = 1'h0;
+    if (\$532 ) begin
+      \$639  = 1'h0;
       casez (gab)
         9'h000:
             /* empty */;
@@ -4495,6 +6197,14 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h009:
             /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
+            /* empty */;
         9'h010:
             /* empty */;
         9'h011:
@@ -4605,45 +6315,139 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h11e:
             /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
-            \$342  = 1'h1;
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
+            \$639  = 1'h1;
         9'h040:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h041:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h042:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h043:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h044:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h045:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h046:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h047:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h048:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h049:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
         9'h04a:
-            \$342  = 1'h1;
+            \$639  = 1'h1;
+        9'h050:
+            \$639  = 1'h1;
+        9'h051:
+            \$639  = 1'h1;
+        9'h052:
+            \$639  = 1'h1;
+        9'h053:
+            \$639  = 1'h1;
+        9'h054:
+            \$639  = 1'h1;
+        9'h055:
+            \$639  = 1'h1;
+        9'h058:
+            \$639  = 1'h1;
+        9'h059:
+            \$639  = 1'h1;
+        9'h05a:
+            \$639  = 1'h1;
+        9'h05b:
+            \$639  = 1'h1;
+        9'h05c:
+            \$639  = 1'h1;
+        9'h05d:
+            \$639  = 1'h1;
+        9'h060:
+            \$639  = 1'h1;
+        9'h061:
+            \$639  = 1'h1;
+        9'h062:
+            \$639  = 1'h1;
+        9'h063:
+            \$639  = 1'h1;
+        9'h064:
+            \$639  = 1'h1;
+        9'h065:
+            \$639  = 1'h1;
+        9'h068:
+            \$639  = 1'h1;
+        9'h069:
+            \$639  = 1'h1;
+        9'h06a:
+            \$639  = 1'h1;
+        9'h06b:
+            \$639  = 1'h1;
+        9'h06c:
+            \$639  = 1'h1;
+        9'h06d:
+            \$639  = 1'h1;
+        9'h070:
+            \$639  = 1'h1;
+        9'h071:
+            \$639  = 1'h1;
+        9'h072:
+            \$639  = 1'h1;
+        9'h073:
+            \$639  = 1'h1;
+        9'h074:
+            \$639  = 1'h1;
+        9'h075:
+            \$639  = 1'h1;
+        9'h078:
+            \$639  = 1'h1;
+        9'h079:
+            \$639  = 1'h1;
+        9'h07a:
+            \$639  = 1'h1;
+        9'h07b:
+            \$639  = 1'h1;
+        9'h07c:
+            \$639  = 1'h1;
+        9'h07d:
+            \$639  = 1'h1;
+        9'h080:
+            \$639  = 1'h1;
+        9'h081:
+            \$639  = 1'h1;
+        9'h082:
+            \$639  = 1'h1;
+        9'h083:
+            \$639  = 1'h1;
+        9'h084:
+            \$639  = 1'h1;
+        9'h085:
+            \$639  = 1'h1;
+        9'h088:
+            \$639  = 1'h1;
+        9'h089:
+            \$639  = 1'h1;
+        9'h08a:
+            \$639  = 1'h1;
+        9'h08b:
+            \$639  = 1'h1;
+        9'h08c:
+            \$639  = 1'h1;
+        9'h08d:
+            \$639  = 1'h1;
       endcase
     end
     if (rst) begin
-      \$342  = 1'h0;
+      \$639  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$343  = bus_err;
-    if (\$253 ) begin
-      \$343  = 1'h1;
+    \$640  = bus_err;
+    if (\$529 ) begin
+      \$640  = 1'h1;
     end
-    if (\$256 ) begin
+    if (\$532 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -4664,6 +6468,14 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h009:
             /* empty */;
+        9'h036:
+            /* empty */;
+        9'h037:
+            /* empty */;
+        9'h038:
+            /* empty */;
+        9'h039:
+            /* empty */;
         9'h010:
             /* empty */;
         9'h011:
@@ -4774,9 +6586,7 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h11e:
             /* empty */;
-        9'h11f:
-            /* empty */;
-        9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188:
+        9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             /* empty */;
         9'h040:
             /* empty */;
@@ -4800,11 +6610,107 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h04a:
             /* empty */;
+        9'h050:
+            /* empty */;
+        9'h051:
+            /* empty */;
+        9'h052:
+            /* empty */;
+        9'h053:
+            /* empty */;
+        9'h054:
+            /* empty */;
+        9'h055:
+            /* empty */;
+        9'h058:
+            /* empty */;
+        9'h059:
+            /* empty */;
+        9'h05a:
+            /* empty */;
+        9'h05b:
+            /* empty */;
+        9'h05c:
+            /* empty */;
+        9'h05d:
+            /* empty */;
+        9'h060:
+            /* empty */;
+        9'h061:
+            /* empty */;
+        9'h062:
+            /* empty */;
+        9'h063:
+            /* empty */;
+        9'h064:
+            /* empty */;
+        9'h065:
+            /* empty */;
+        9'h068:
+            /* empty */;
+        9'h069:
+            /* empty */;
+        9'h06a:
+            /* empty */;
+        9'h06b:
+            /* empty */;
+        9'h06c:
+            /* empty */;
+        9'h06d:
+            /* empty */;
+        9'h070:
+            /* empty */;
+        9'h071:
+            /* empty */;
+        9'h072:
+            /* empty */;
+        9'h073:
+            /* empty */;
+        9'h074:
+            /* empty */;
+        9'h075:
+            /* empty */;
+        9'h078:
+            /* empty */;
+        9'h079:
+            /* empty */;
+        9'h07a:
+            /* empty */;
+        9'h07b:
+            /* empty */;
+        9'h07c:
+            /* empty */;
+        9'h07d:
+            /* empty */;
+        9'h080:
+            /* empty */;
+        9'h081:
+            /* empty */;
+        9'h082:
+            /* empty */;
+        9'h083:
+            /* empty */;
+        9'h084:
+            /* empty */;
+        9'h085:
+            /* empty */;
+        9'h088:
+            /* empty */;
+        9'h089:
+            /* empty */;
+        9'h08a:
+            /* empty */;
+        9'h08b:
+            /* empty */;
+        9'h08c:
+            /* empty */;
+        9'h08d:
+            /* empty */;
         default:
-            \$343  = 1'h1;
+            \$640  = 1'h1;
       endcase
     end
-    if (\$261 ) begin
+    if (\$537 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -4849,68 +6755,68 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
             /* empty */;
         9'h004:
             if (gdb_w[1]) begin
-              \$343  = 1'h0;
+              \$640  = 1'h0;
             end
         default:
-            \$343  = 1'h1;
+            \$640  = 1'h1;
       endcase
     end
-    if (\$262 ) begin
-      \$343  = 1'h1;
+    if (\$538 ) begin
+      \$640  = 1'h1;
     end
     if (rst) begin
-      \$343  = 1'h0;
+      \$640  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$344  = irq_enable;
-    if (\$261 ) begin
+    \$641  = irq_enable;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
-            \$344  = gdb_w[1:0];
+            \$641  = gdb_w[1:0];
       endcase
     end
     if (rst) begin
-      \$344  = 2'h0;
+      \$641  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$345  = h_px;
-    if (\$261 ) begin
+    \$642  = h_px;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
-            \$345  = gdb_w;
+            \$642  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$345  = 16'h0000;
+      \$642  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$346  = h_py;
-    if (\$261 ) begin
+    \$643  = h_py;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
             /* empty */;
         9'h011:
-            \$346  = gdb_w;
+            \$643  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$346  = 16'h0000;
+      \$643  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$347  = h_pz;
-    if (\$261 ) begin
+    \$644  = h_pz;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -4919,17 +6825,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h011:
             /* empty */;
         9'h012:
-            \$347  = gdb_w;
+            \$644  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$347  = 16'h0000;
+      \$644  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$348  = h_nx;
-    if (\$261 ) begin
+    \$645  = h_nx;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -4940,17 +6846,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h012:
             /* empty */;
         9'h013:
-            \$348  = gdb_w;
+            \$645  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$348  = 16'h0000;
+      \$645  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$349  = h_ny;
-    if (\$261 ) begin
+    \$646  = h_ny;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -4963,17 +6869,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h013:
             /* empty */;
         9'h014:
-            \$349  = gdb_w;
+            \$646  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$349  = 16'h0000;
+      \$646  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$350  = h_nz;
-    if (\$261 ) begin
+    \$647  = h_nz;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -4988,17 +6894,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h014:
             /* empty */;
         9'h015:
-            \$350  = gdb_w;
+            \$647  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$350  = 16'h0000;
+      \$647  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$351  = h_ox;
-    if (\$261 ) begin
+    \$648  = h_ox;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5015,17 +6921,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h015:
             /* empty */;
         9'h016:
-            \$351  = gdb_w;
+            \$648  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$351  = 16'h0000;
+      \$648  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$352  = h_oy;
-    if (\$261 ) begin
+    \$649  = h_oy;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5044,17 +6950,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h016:
             /* empty */;
         9'h017:
-            \$352  = gdb_w;
+            \$649  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$352  = 16'h0000;
+      \$649  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$353  = h_oz;
-    if (\$261 ) begin
+    \$650  = h_oz;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5075,17 +6981,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h017:
             /* empty */;
         9'h018:
-            \$353  = gdb_w;
+            \$650  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$353  = 16'h0000;
+      \$650  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$354  = h_ax;
-    if (\$261 ) begin
+    \$651  = h_ax;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5108,17 +7014,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h018:
             /* empty */;
         9'h019:
-            \$354  = gdb_w;
+            \$651  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$354  = 16'h0000;
+      \$651  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$355  = h_ay;
-    if (\$261 ) begin
+    \$652  = h_ay;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5143,17 +7049,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h019:
             /* empty */;
         9'h01a:
-            \$355  = gdb_w;
+            \$652  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$355  = 16'h0000;
+      \$652  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$356  = h_az;
-    if (\$261 ) begin
+    \$653  = h_az;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5180,17 +7086,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h01a:
             /* empty */;
         9'h01b:
-            \$356  = gdb_w;
+            \$653  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$356  = 16'h0000;
+      \$653  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$357  = h_cur1;
-    if (\$261 ) begin
+    \$654  = h_cur1;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5219,17 +7125,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h01b:
             /* empty */;
         9'h01c:
-            \$357  = gdb_w;
+            \$654  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$357  = 16'h0000;
+      \$654  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$358  = h_cur2;
-    if (\$261 ) begin
+    \$655  = h_cur2;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5260,17 +7166,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h01c:
             /* empty */;
         9'h01d:
-            \$358  = gdb_w;
+            \$655  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$358  = 16'h0000;
+      \$655  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$359  = h_cur3;
-    if (\$261 ) begin
+    \$656  = h_cur3;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5303,17 +7209,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h01d:
             /* empty */;
         9'h01e:
-            \$359  = gdb_w;
+            \$656  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$359  = 16'h0000;
+      \$656  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$360  = h_cur4;
-    if (\$261 ) begin
+    \$657  = h_cur4;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5348,17 +7254,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h01e:
             /* empty */;
         9'h01f:
-            \$360  = gdb_w;
+            \$657  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$360  = 16'h0000;
+      \$657  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$361  = h_cur5;
-    if (\$261 ) begin
+    \$658  = h_cur5;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5395,17 +7301,17 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h01f:
             /* empty */;
         9'h020:
-            \$361  = gdb_w;
+            \$658  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$361  = 16'h0000;
+      \$658  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$362  = h_cur6;
-    if (\$261 ) begin
+    \$659  = h_cur6;
+    if (\$537 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -5444,25 +7350,25 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
         9'h020:
             /* empty */;
         9'h021:
-            \$362  = gdb_w;
+            \$659  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$362  = 16'h0000;
+      \$659  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$363  = { err, done };
+    \$660  = { err, done };
     if (rst) begin
-      \$363  = 2'h0;
+      \$660  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
-    \$364  = \$268 ;
+    \$661  = \$544 ;
     if (rst) begin
-      \$364  = 2'h0;
+      \$661  = 2'h0;
     end
   end
   assign done_flag = done;
@@ -5480,16 +7386,16 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   assign nd = cordic_nd;
   assign cordic_mode = word[1];
   assign mode = word[1];
-  assign cordic_ori = word[5];
-  assign ori = word[5];
+  assign cordic_ori = word[6];
+  assign ori = word[6];
   assign cordic_x_in = x_in;
   assign cordic_y_in = y_in;
   assign cordic_z_in = z_in;
   assign \ce$37  = 1'h1;
   assign \sclr$38  = sclr;
   assign \nd$40  = arith_nd;
-  assign arith_op = word[22:19];
-  assign op = word[22:19];
+  assign arith_op = word[24:21];
+  assign op = word[24:21];
   assign arith_a_in = a_in;
   assign arith_b_in = b_in;
   assign arith_c_in = c_in;
@@ -5501,57 +7407,170 @@ module \ikcordic_axil.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault,
   assign \wp__data$58  = cordic_z_out;
   assign \wp__addr$59  = \$6 [7:0];
   assign \wp__data$61  = arith_r_out;
+  assign feasible = 8'hff;
   assign start = 1'h0;
   assign hold = bus_first;
+  assign status = \$154 [15:0];
   assign rp__addr = trace_raddr;
   assign trace_ren = rp__en;
-  assign \rp__addr$87  = trace_raddr;
-  assign \rp__en$88  = rp__en;
-  assign \rp__addr$89  = trace_raddr;
-  assign \rp__en$90  = rp__en;
-  assign \rp__addr$91  = trace_raddr;
-  assign \rp__en$92  = rp__en;
+  assign \rp__addr$100  = trace_raddr;
+  assign \rp__en$101  = rp__en;
+  assign \rp__addr$102  = trace_raddr;
+  assign \rp__en$103  = rp__en;
+  assign \rp__addr$104  = trace_raddr;
+  assign \rp__en$105  = rp__en;
   assign bus_fault = fault;
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
-  assign \word.c_x  = word[4:2];
-  assign \word.c_ori  = word[5];
-  assign \word.c_y  = word[9:6];
-  assign \word.c_z  = word[12:10];
-  assign \word.a_nd  = word[13];
-  assign \word.a_a  = word[18:14];
-  assign \word.a_op  = word[22:19];
-  assign \word.a_b  = word[27:23];
-  assign \word.a_c  = word[31:28];
-  assign \word.c_due  = word[32];
-  assign \word.c_pol  = word[34:33];
-  assign \word.c_node  = word[41:35];
-  assign \word.a_due  = word[42];
-  assign \word.a_pol  = word[44:43];
-  assign \word.a_node  = word[51:45];
-  assign \word.x_out_tr  = word[52];
-  assign \word.x_out_we  = word[53];
-  assign \word.x_out_dst  = word[58:54];
-  assign \word.y_out_tr  = word[59];
-  assign \word.y_out_we  = word[60];
-  assign \word.y_out_dst  = word[65:61];
-  assign \word.z_out_tr  = word[66];
-  assign \word.z_out_we  = word[67];
-  assign \word.z_out_dst  = word[72:68];
-  assign \word.r_out_tr  = word[73];
-  assign \word.r_out_we  = word[74];
-  assign \word.r_out_dst  = word[79:75];
-  assign \$8  = 1'h0;
+  assign \word.c_x  = word[5:2];
+  assign \word.c_ori  = word[6];
+  assign \word.c_y  = word[10:7];
+  assign \word.c_z  = word[13:11];
+  assign \word.a_nd  = word[14];
+  assign \word.a_a  = word[20:15];
+  assign \word.a_op  = word[24:21];
+  assign \word.a_b  = word[29:25];
+  assign \word.a_c  = word[33:30];
+  assign \word.c_due  = word[34];
+  assign \word.c_pol  = word[36:35];
+  assign \word.c_node  = word[44:37];
+  assign \word.a_due  = word[45];
+  assign \word.a_pol  = word[47:46];
+  assign \word.a_node  = word[55:48];
+  assign \word.x_out_tr  = word[56];
+  assign \word.x_out_we  = word[57];
+  assign \word.x_out_dst  = word[62:58];
+  assign \word.y_out_tr  = word[63];
+  assign \word.y_out_we  = word[64];
+  assign \word.y_out_dst  = word[69:65];
+  assign \word.z_out_tr  = word[70];
+  assign \word.z_out_we  = word[71];
+  assign \word.z_out_dst  = word[76:72];
+  assign \word.r_out_tr  = word[77];
+  assign \word.r_out_we  = word[78];
+  assign \word.r_out_dst  = word[83:79];
+  assign \word.dist_bm  = word[91:84];
+  assign \$7  = 1'h1;
+  assign \$8  = 1'h1;
+  assign \$9  = 1'h1;
+  assign \$10  = 1'h1;
+  assign \$11  = 1'h1;
+  assign \$12  = 1'h1;
+  assign \$13  = 1'h0;
+  assign \$14  = 1'h1;
+  assign \$15  = 1'h1;
+  assign \$16  = 1'h0;
+  assign \$17  = 1'h0;
+  assign \$19  = \$18 ;
+  assign \$20  = \$18 ;
+  assign \$22  = 1'h0;
+  assign \$24  = \$23 ;
+  assign \$25  = \$23 ;
+  assign \$28  = \$27 ;
+  assign \$29  = \$27 ;
+  assign \$30  = 1'h0;
+  assign \$32  = \$31 ;
+  assign \$33  = \$31 ;
+  assign \$35  = 1'h0;
+  assign \$37  = \$36 ;
+  assign \$38  = \$36 ;
+  assign \$41  = 1'h1;
+  assign \$42  = 1'h1;
+  assign \$43  = 1'h0;
+  assign \$44  = 1'h0;
+  assign \$46  = \$45 ;
+  assign \$47  = \$45 ;
+  assign \$49  = 1'h0;
+  assign \$51  = \$50 ;
+  assign \$52  = \$50 ;
+  assign \$55  = \$54 ;
+  assign \$56  = \$54 ;
+  assign \$57  = 1'h0;
+  assign \$59  = \$58 ;
+  assign \$60  = \$58 ;
+  assign \$62  = 1'h0;
+  assign \$64  = \$63 ;
+  assign \$65  = \$63 ;
+  assign \$69  = \$68 ;
+  assign \$70  = \$68 ;
+  assign \$71  = 1'h1;
+  assign \$72  = 1'h1;
+  assign \$73  = 1'h0;
+  assign \$74  = 1'h0;
+  assign \$76  = \$75 ;
+  assign \$77  = \$75 ;
+  assign \$79  = 1'h0;
+  assign \$81  = \$80 ;
+  assign \$82  = \$80 ;
+  assign \$85  = \$84 ;
+  assign \$86  = \$84 ;
+  assign \$87  = 1'h0;
+  assign \$89  = \$88 ;
+  assign \$90  = \$88 ;
+  assign \$92  = 1'h0;
+  assign \$94  = \$93 ;
+  assign \$95  = \$93 ;
+  assign \$98  = 1'h1;
+  assign \$99  = 1'h1;
+  assign \$100  = 1'h0;
+  assign \$101  = 1'h0;
+  assign \$103  = \$102 ;
+  assign \$104  = \$102 ;
+  assign \$106  = 1'h0;
+  assign \$108  = \$107 ;
+  assign \$109  = \$107 ;
+  assign \$112  = \$111 ;
+  assign \$113  = \$111 ;
+  assign \$114  = 1'h0;
+  assign \$116  = \$115 ;
+  assign \$117  = \$115 ;
+  assign \$119  = 1'h0;
+  assign \$121  = \$120 ;
+  assign \$122  = \$120 ;
+  assign \$125  = 1'h1;
+  assign \$126  = 1'h1;
+  assign \$127  = 1'h1;
+  assign \$128  = 1'h1;
+  assign \$129  = 1'h1;
+  assign \$130  = 1'h1;
+  assign choose_any = 1'h1;
+  assign \$132  = 1'h0;
   assign start_req = write_start;
-  assign \$13  = { 7'h00, busy };
-  assign \$15  = { 6'h00, done, 1'h0 };
-  assign \$17  = { 5'h00, err, 2'h0 };
-  assign \$19  = { bus_err, 7'h00 };
-  assign \$21  = { 4'h0, flag_shoulder_singular, 3'h0 };
-  assign \$23  = { 3'h0, flag_wrist_singular, 4'h0 };
-  assign \$25  = { 2'h0, flag_unreachable, 5'h00 };
-  assign \$27  = { 1'h0, flag_invalid, 6'h00 };
-  assign \$29  = rp__data;
+  assign \$137  = { 15'h0000, busy };
+  assign \$139  = { 14'h0000, done, 1'h0 };
+  assign \$141  = { 13'h0000, err, 2'h0 };
+  assign \$143  = { 8'h00, bus_err, 7'h00 };
+  assign \$145  = { 12'h000, flag_shoulder_singular, 3'h0 };
+  assign \$147  = { 11'h000, flag_wrist_singular, 4'h0 };
+  assign \$149  = { 10'h000, flag_unreachable, 5'h00 };
+  assign \$151  = { 9'h000, flag_invalid, 6'h00 };
+  assign \$153  = { 7'h00, flag_out_of_limits, 8'h00 };
+  assign \$156  = rp__data;
+  assign \$195  = 16'h0000;
+  assign \$196  = \$195 ;
+  assign \$201  = 16'h0000;
+  assign \$202  = \$201 ;
+  assign \$203  = \$202 ;
+  assign \$204  = \$203 ;
+  assign \$205  = \$204 ;
+  assign \$238  = 16'h0000;
+  assign \$239  = 16'h0004;
+  assign \$266  = 16'h0000;
+  assign \$482  = rf3;
+  assign \$483  = rf3;
+  assign \$484  = \$483 ;
+  assign \$485  = rf5;
+  assign \$486  = rf5;
+  assign \$487  = \$486 ;
+  assign \$489  = rf21;
+  assign \$490  = rf8;
+  assign \$492  = rf12;
+  assign \$493  = rf4;
+  assign \$496  = rf9;
+  assign \$497  = rf22;
+  assign \$499  = rf9;
+  assign \$500  = rf22;
+  assign \$526  = 8'h00;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -5570,6 +7589,9 @@ module \ikcordic_axil.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, 
   (* enum_value_0101 = "CNEG" *)
   (* enum_value_0110 = "SEL" *)
   (* enum_value_0111 = "ASUB" *)
+  (* enum_value_1000 = "ADIST" *)
+  (* enum_value_1001 = "MAX" *)
+  (* enum_value_1010 = "MIN" *)
   input [3:0] op;
   wire [3:0] op;
   input signed [15:0] a_in;
@@ -5594,43 +7616,54 @@ module \ikcordic_axil.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, 
   wire [16:0] \$12 ;
   wire [15:0] \$13 ;
   wire \$14 ;
-  wire [32:0] \$15 ;
+  wire [15:0] \$15 ;
   wire \$16 ;
-  wire [32:0] \$17 ;
-  wire \$18 ;
+  wire \$17 ;
+  wire [15:0] \$18 ;
   wire [32:0] \$19 ;
   wire [17:0] \$2 ;
   wire \$20 ;
-  wire \$21 ;
-  wire [31:0] \$22 ;
-  wire \$23 ;
+  wire [32:0] \$21 ;
+  wire \$22 ;
+  wire [32:0] \$23 ;
   wire \$24 ;
   wire \$25 ;
-  wire \$26 ;
-  wire [31:0] \$27 ;
-  wire [31:0] \$28 ;
-  wire [32:0] \$29 ;
+  wire [31:0] \$26 ;
+  wire \$27 ;
+  wire \$28 ;
+  wire \$29 ;
   wire \$3 ;
-  wire [33:0] \$30 ;
-  wire [15:0] \$31 ;
-  reg [3:0] \$32 ;
-  reg [15:0] \$33 ;
-  reg [15:0] \$34 ;
-  reg [15:0] \$35 ;
-  reg [31:0] \$36 ;
-  reg [16:0] \$37 ;
-  reg \$38 ;
-  reg \$39 ;
+  wire \$30 ;
+  wire \$31 ;
+  wire \$32 ;
+  wire [31:0] \$33 ;
+  wire [16:0] \$34 ;
+  wire [16:0] \$35 ;
+  wire [31:0] \$36 ;
+  wire [32:0] \$37 ;
+  wire [33:0] \$38 ;
+  wire [15:0] \$39 ;
   wire [17:0] \$4 ;
-  reg [32:0] \$40 ;
-  reg \$41 ;
-  reg \$42 ;
-  reg \$43 ;
-  reg \$44 ;
+  wire [34:0] \$40 ;
+  wire [15:0] \$41 ;
+  reg [3:0] \$42 ;
+  reg [15:0] \$43 ;
+  reg [15:0] \$44 ;
   reg [15:0] \$45 ;
-  reg \$46 ;
-  reg \$47 ;
+  reg [31:0] \$46 ;
+  reg [16:0] \$47 ;
+  reg \$48 ;
+  reg \$49 ;
   wire [17:0] \$5 ;
+  reg \$50 ;
+  reg [32:0] \$51 ;
+  reg \$52 ;
+  reg \$53 ;
+  reg \$54 ;
+  reg \$55 ;
+  reg [15:0] \$56 ;
+  reg \$57 ;
+  reg \$58 ;
   wire \$6 ;
   wire \$7 ;
   wire [16:0] \$8 ;
@@ -5647,6 +7680,7 @@ module \ikcordic_axil.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, 
   reg [3:0] s0_op = 4'h0;
   reg s0_valid = 1'h0;
   reg s1_bad = 1'h0;
+  reg s1_neg = 1'h0;
   reg signed [31:0] s1_p = 32'd0;
   reg signed [16:0] s1_q = 17'h00000;
   reg s1_use_p = 1'h0;
@@ -5656,24 +7690,42 @@ module \ikcordic_axil.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, 
   reg s2_valid = 1'h0;
   wire wrap_bad;
   wire signed [17:0] wrapped;
+  assign \$40  = $signed(\$38 ) + $signed({ 1'h0, \$39  });
+  assign \$41  = s2_bad ? 16'h0000 : r_next;
   always @(posedge clk)
-    s1_bad <= \$39 ;
+    s0_op <= \$42 ;
   always @(posedge clk)
-    s2_sum <= \$40 ;
+    s0_a <= \$43 ;
   always @(posedge clk)
-    s2_bad <= \$41 ;
+    s0_b <= \$44 ;
   always @(posedge clk)
-    s0_valid <= \$42 ;
+    s0_c <= \$45 ;
   always @(posedge clk)
-    s1_valid <= \$43 ;
+    s1_p <= \$46 ;
   always @(posedge clk)
-    s2_valid <= \$44 ;
+    s1_q <= \$47 ;
   always @(posedge clk)
-    r_out <= \$45 ;
+    s1_use_p <= \$48 ;
   always @(posedge clk)
-    err <= \$46 ;
+    s1_neg <= \$49 ;
   always @(posedge clk)
-    rdy <= \$47 ;
+    s1_bad <= \$50 ;
+  always @(posedge clk)
+    s2_sum <= \$51 ;
+  always @(posedge clk)
+    s2_bad <= \$52 ;
+  always @(posedge clk)
+    s0_valid <= \$53 ;
+  always @(posedge clk)
+    s1_valid <= \$54 ;
+  always @(posedge clk)
+    s2_valid <= \$55 ;
+  always @(posedge clk)
+    r_out <= \$56 ;
+  always @(posedge clk)
+    err <= \$57 ;
+  always @(posedge clk)
+    rdy <= \$58 ;
   assign diff = $signed(s0_a) - $signed(s0_b);
   assign \$1  = $signed(diff) > $signed(15'h3244);
   assign \$2  = $signed(diff) - $signed(16'h6488);
@@ -5691,153 +7743,26 @@ module \ikcordic_axil.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, 
   assign \$12  = s0_c[15] ? \$11  : { s0_a[15], s0_a };
   assign \$13  = s0_c[15] ? s0_b : s0_a;
   assign \$14  = ~ wrap_bad;
-  assign \$16  = $signed(\$15 ) > $signed(16'h7fff);
-  assign \$18  = $signed(\$17 ) < $signed(16'h8000);
-  assign \$20  = s2_bad | over;
-  assign \$21  = s2_valid & \$20 ;
-  assign \$22  = $signed(s0_a) * $signed(s0_b);
-  assign \$23  = s0_op == 2'h3;
-  assign \$24  = s0_op == 3'h4;
-  assign \$25  = \$23  | \$24 ;
-  assign \$26  = ~ known;
-  assign \$27  = s1_use_p ? s1_p : 32'd0;
-  assign \$29  = $signed(\$27 ) + $signed(\$28 );
-  assign \$30  = $signed(\$29 ) + $signed(13'h0800);
-  assign \$31  = s2_bad ? 16'h0000 : r_next;
-  always @(posedge clk)
-    s0_op <= \$32 ;
-  always @(posedge clk)
-    s0_a <= \$33 ;
-  always @(posedge clk)
-    s0_b <= \$34 ;
-  always @(posedge clk)
-    s0_c <= \$35 ;
-  always @(posedge clk)
-    s1_p <= \$36 ;
-  always @(posedge clk)
-    s1_q <= \$37 ;
-  always @(posedge clk)
-    s1_use_p <= \$38 ;
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$39  = s1_bad;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$39  = 1'h0;
-    end else if (1'h1) begin
-      if (s0_valid) begin
-        \$39  = \$26 ;
-      end
-    end
-    if (rst) begin
-      \$39  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$40  = s2_sum;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$40  = 33'h000000000;
-    end else if (1'h1) begin
-      if (s1_valid) begin
-        \$40  = \$30 [32:0];
-      end
-    end
-    if (rst) begin
-      \$40  = 33'h000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$41  = s2_bad;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$41  = 1'h0;
-    end else if (1'h1) begin
-      if (s1_valid) begin
-        \$41  = s1_bad;
-      end
-    end
-    if (rst) begin
-      \$41  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$42  = 1'h0;
-    end else if (1'h1) begin
-      \$42  = nd;
-    end
-    if (rst) begin
-      \$42  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$43  = 1'h0;
-    end else if (1'h1) begin
-      \$43  = s0_valid;
-    end
-    if (rst) begin
-      \$43  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$44  = 1'h0;
-    end else if (1'h1) begin
-      \$44  = s1_valid;
-    end
-    if (rst) begin
-      \$44  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$45  = r_out;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$45  = 16'h0000;
-    end else if (1'h1) begin
-      if (s2_valid) begin
-        \$45  = \$31 ;
-      end
-    end
-    if (rst) begin
-      \$45  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$46  = 1'h0;
-    end else if (1'h1) begin
-      \$46  = \$21 ;
-    end
-    if (rst) begin
-      \$46  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$47  = 1'h0;
-    end else if (1'h1) begin
-      \$47  = s2_valid;
-    end
-    if (rst) begin
-      \$47  = 1'h0;
-    end
-  end
+  assign \$15  = diff[16] ? s0_b : s0_a;
+  assign \$16  = ! diff;
+  assign \$17  = diff[16] | \$16 ;
+  assign \$18  = \$17  ? s0_a : s0_b;
+  assign \$20  = $signed(\$19 ) > $signed(16'h7fff);
+  assign \$22  = $signed(\$21 ) < $signed(16'h8000);
+  assign \$24  = s2_bad | over;
+  assign \$25  = s2_valid & \$24 ;
+  assign \$26  = $signed(s0_a) * $signed(s0_b);
+  assign \$27  = s0_op == 2'h3;
+  assign \$28  = s0_op == 3'h4;
+  assign \$29  = \$27  | \$28 ;
+  assign \$30  = s0_op == 4'h8;
+  assign \$31  = \$30  & wrapped[17];
+  assign \$32  = ~ known;
+  assign \$33  = s1_use_p ? s1_p : 32'd0;
+  assign \$34  = ~ s1_q;
+  assign \$35  = s1_neg ? \$34  : s1_q;
+  assign \$37  = $signed(\$33 ) + $signed(\$36 );
+  assign \$38  = $signed(\$37 ) + $signed(13'h0800);
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
     q_next = 17'h00000;
@@ -5856,8 +7781,12 @@ module \ikcordic_axil.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, 
           q_next = \$12 ;
       4'h6:
           q_next = { \$13 [15], \$13  };
-      4'h7:
+      4'h7, 4'h8:
           q_next = wrapped[16:0];
+      4'h9:
+          q_next = { \$15 [15], \$15  };
+      4'ha:
+          q_next = { \$18 [15], \$18  };
     endcase
   end
   always @* begin
@@ -5878,140 +7807,280 @@ module \ikcordic_axil.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, 
           known = 1'h1;
       4'h6:
           known = 1'h1;
-      4'h7:
+      4'h7, 4'h8:
           known = \$14 ;
+      4'h9:
+          known = 1'h1;
+      4'ha:
+          known = 1'h1;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
     (* full_case = 1 *)
-    if (\$16 ) begin
+    if (\$20 ) begin
       r_next = 16'h7fff;
-    end else if (\$18 ) begin
+    end else if (\$22 ) begin
       r_next = 16'h8000;
     end else begin
-      r_next = \$19 [15:0];
+      r_next = \$23 [15:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
     over = 1'h0;
-    if (\$16 ) begin
+    if (\$20 ) begin
       over = 1'h1;
-    end else if (\$18 ) begin
+    end else if (\$22 ) begin
       over = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$32  = s0_op;
+    \$42  = s0_op;
     (* full_case = 1 *)
     if (sclr) begin
-      \$32  = 4'h0;
+      \$42  = 4'h0;
     end else if (1'h1) begin
       if (nd) begin
-        \$32  = op;
+        \$42  = op;
       end
     end
     if (rst) begin
-      \$32  = 4'h0;
+      \$42  = 4'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$33  = s0_a;
+    \$43  = s0_a;
     (* full_case = 1 *)
     if (sclr) begin
-      \$33  = 16'h0000;
+      \$43  = 16'h0000;
     end else if (1'h1) begin
       if (nd) begin
-        \$33  = a_in;
+        \$43  = a_in;
       end
     end
     if (rst) begin
-      \$33  = 16'h0000;
+      \$43  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$34  = s0_b;
+    \$44  = s0_b;
     (* full_case = 1 *)
     if (sclr) begin
-      \$34  = 16'h0000;
+      \$44  = 16'h0000;
     end else if (1'h1) begin
       if (nd) begin
-        \$34  = b_in;
+        \$44  = b_in;
       end
     end
     if (rst) begin
-      \$34  = 16'h0000;
+      \$44  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$35  = s0_c;
+    \$45  = s0_c;
     (* full_case = 1 *)
     if (sclr) begin
-      \$35  = 16'h0000;
+      \$45  = 16'h0000;
     end else if (1'h1) begin
       if (nd) begin
-        \$35  = c_in;
+        \$45  = c_in;
       end
     end
     if (rst) begin
-      \$35  = 16'h0000;
+      \$45  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$36  = s1_p;
+    \$46  = s1_p;
     (* full_case = 1 *)
     if (sclr) begin
-      \$36  = 32'd0;
+      \$46  = 32'd0;
     end else if (1'h1) begin
       if (s0_valid) begin
-        \$36  = \$22 ;
+        \$46  = \$26 ;
       end
     end
     if (rst) begin
-      \$36  = 32'd0;
+      \$46  = 32'd0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$37  = s1_q;
+    \$47  = s1_q;
     (* full_case = 1 *)
     if (sclr) begin
-      \$37  = 17'h00000;
+      \$47  = 17'h00000;
     end else if (1'h1) begin
       if (s0_valid) begin
-        \$37  = q_next;
+        \$47  = q_next;
       end
     end
     if (rst) begin
-      \$37  = 17'h00000;
+      \$47  = 17'h00000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
-    \$38  = s1_use_p;
+    \$48  = s1_use_p;
     (* full_case = 1 *)
     if (sclr) begin
-      \$38  = 1'h0;
+      \$48  = 1'h0;
     end else if (1'h1) begin
       if (s0_valid) begin
-        \$38  = \$25 ;
+        \$48  = \$29 ;
       end
     end
     if (rst) begin
-      \$38  = 1'h0;
+      \$48  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    \$49  = s1_neg;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$49  = 1'h0;
+    end else if (1'h1) begin
+      if (s0_valid) begin
+        \$49  = \$31 ;
+      end
+    end
+    if (rst) begin
+      \$49  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    \$50  = s1_bad;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$50  = 1'h0;
+    end else if (1'h1) begin
+      if (s0_valid) begin
+        \$50  = \$32 ;
+      end
+    end
+    if (rst) begin
+      \$50  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    \$51  = s2_sum;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$51  = 33'h000000000;
+    end else if (1'h1) begin
+      if (s1_valid) begin
+        \$51  = \$40 [32:0];
+      end
+    end
+    if (rst) begin
+      \$51  = 33'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    \$52  = s2_bad;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$52  = 1'h0;
+    end else if (1'h1) begin
+      if (s1_valid) begin
+        \$52  = s1_bad;
+      end
+    end
+    if (rst) begin
+      \$52  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$53  = 1'h0;
+    end else if (1'h1) begin
+      \$53  = nd;
+    end
+    if (rst) begin
+      \$53  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$54  = 1'h0;
+    end else if (1'h1) begin
+      \$54  = s0_valid;
+    end
+    if (rst) begin
+      \$54  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$55  = 1'h0;
+    end else if (1'h1) begin
+      \$55  = s1_valid;
+    end
+    if (rst) begin
+      \$55  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    \$56  = r_out;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$56  = 16'h0000;
+    end else if (1'h1) begin
+      if (s2_valid) begin
+        \$56  = \$41 ;
+      end
+    end
+    if (rst) begin
+      \$56  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$57  = 1'h0;
+    end else if (1'h1) begin
+      \$57  = \$25 ;
+    end
+    if (rst) begin
+      \$57  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$4 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$58  = 1'h0;
+    end else if (1'h1) begin
+      \$58  = s2_valid;
+    end
+    if (rst) begin
+      \$58  = 1'h0;
     end
   end
   assign ce = 1'h1;
-  assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
   assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$28  = { s1_q[16], s1_q[16], s1_q[16], s1_q, 12'h000 };
+  assign \$21  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$23  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$36  = { \$35 [16], \$35 [16], \$35 [16], \$35 , 12'h000 };
+  assign \$39  = { 3'h0, s1_neg, 12'h000 };
 endmodule
 
 (* generator = "Amaranth" *)

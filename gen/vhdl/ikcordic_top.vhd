@@ -35,7 +35,7 @@ architecture rtl of ikcordic_top is
   signal trace_z_out : trace_z_out_t := (others => (others => '0'));
   signal a_in : unsigned(15 downto 0) := "0000000000000000";
   signal a_in_mux : unsigned(15 downto 0);
-  signal a_in_mux_2 : unsigned(15 downto 0);
+  signal a_in_mux_2 : unsigned(13 downto 0);
   signal a_in_mux_3 : unsigned(15 downto 0);
   signal a_in_mux_4 : unsigned(15 downto 0);
   signal a_in_mux_5 : unsigned(15 downto 0);
@@ -54,13 +54,24 @@ architecture rtl of ikcordic_top is
   signal a_in_mux_18 : unsigned(15 downto 0);
   signal a_in_mux_19 : unsigned(15 downto 0);
   signal a_in_mux_20 : unsigned(15 downto 0);
+  signal a_in_mux_21 : unsigned(15 downto 0);
+  signal a_in_mux_22 : unsigned(15 downto 0);
+  signal a_in_mux_23 : unsigned(15 downto 0);
+  signal a_in_mux_24 : unsigned(15 downto 0);
+  signal a_in_mux_25 : unsigned(15 downto 0);
+  signal a_in_mux_26 : unsigned(15 downto 0);
+  signal a_in_mux_27 : unsigned(15 downto 0);
+  signal a_in_mux_28 : unsigned(15 downto 0);
+  signal a_in_mux_29 : unsigned(15 downto 0);
+  signal a_in_mux_30 : unsigned(15 downto 0);
   signal a_in_next : unsigned(15 downto 0);
+  signal a_in_reduce_or : std_logic;
   signal arith_b_in : unsigned(15 downto 0) := "0000000000000000";
   signal arith_b_in_mux : unsigned(2 downto 0);
   signal arith_b_in_mux_2 : unsigned(2 downto 0);
-  signal arith_b_in_mux_3 : unsigned(2 downto 0);
+  signal arith_b_in_mux_3 : unsigned(15 downto 0);
   signal arith_b_in_mux_4 : unsigned(15 downto 0);
-  signal arith_b_in_mux_5 : unsigned(13 downto 0);
+  signal arith_b_in_mux_5 : unsigned(15 downto 0);
   signal arith_b_in_mux_6 : unsigned(15 downto 0);
   signal arith_b_in_mux_7 : unsigned(15 downto 0);
   signal arith_b_in_mux_8 : unsigned(15 downto 0);
@@ -81,10 +92,9 @@ architecture rtl of ikcordic_top is
   signal arith_b_in_mux_23 : unsigned(15 downto 0);
   signal arith_b_in_mux_24 : unsigned(15 downto 0);
   signal arith_b_in_mux_25 : unsigned(15 downto 0);
-  signal arith_b_in_mux_26 : unsigned(15 downto 0);
   signal arith_b_in_next : unsigned(15 downto 0);
   signal arith_c_in : unsigned(15 downto 0) := "0000000000000000";
-  signal arith_c_in_mux : unsigned(15 downto 0);
+  signal arith_c_in_mux : unsigned(12 downto 0);
   signal arith_c_in_mux_2 : unsigned(15 downto 0);
   signal arith_c_in_mux_3 : unsigned(15 downto 0);
   signal arith_c_in_mux_4 : unsigned(15 downto 0);
@@ -97,7 +107,6 @@ architecture rtl of ikcordic_top is
   signal arith_c_in_mux_11 : unsigned(15 downto 0);
   signal arith_c_in_mux_12 : unsigned(15 downto 0);
   signal arith_c_in_mux_13 : unsigned(15 downto 0);
-  signal arith_c_in_mux_14 : unsigned(15 downto 0);
   signal arith_c_in_next : unsigned(15 downto 0);
   signal arith_diff : unsigned(16 downto 0);
   signal arith_err : std_logic := '0';
@@ -111,8 +120,12 @@ architecture rtl of ikcordic_top is
   signal arith_over : std_logic;
   signal arith_q_next : unsigned(16 downto 0);
   signal arith_q_next_add : unsigned(16 downto 0);
+  signal arith_q_next_logic_not : std_logic;
   signal arith_q_next_mux : unsigned(16 downto 0);
   signal arith_q_next_mux_2 : unsigned(15 downto 0);
+  signal arith_q_next_mux_3 : unsigned(15 downto 0);
+  signal arith_q_next_mux_4 : unsigned(15 downto 0);
+  signal arith_q_next_or : std_logic;
   signal arith_r_next : unsigned(15 downto 0);
   signal arith_r_next_mux : unsigned(15 downto 0);
   signal arith_r_out : unsigned(15 downto 0) := "0000000000000000";
@@ -125,6 +138,8 @@ architecture rtl of ikcordic_top is
   signal arith_s0_valid : std_logic := '0';
   signal arith_s1_bad : std_logic := '0';
   signal arith_s1_bad_next : std_logic;
+  signal arith_s1_neg : std_logic := '0';
+  signal arith_s1_neg_next : std_logic;
   signal arith_s1_p : unsigned(31 downto 0) := "00000000000000000000000000000000";
   signal arith_s1_p_next : unsigned(31 downto 0);
   signal arith_s1_q : unsigned(16 downto 0) := "00000000000000000";
@@ -136,8 +151,11 @@ architecture rtl of ikcordic_top is
   signal arith_s2_bad : std_logic := '0';
   signal arith_s2_sum : unsigned(32 downto 0) := "000000000000000000000000000000000";
   signal arith_s2_sum_add : unsigned(32 downto 0);
+  signal arith_s2_sum_add_2 : unsigned(32 downto 0);
   signal arith_s2_sum_mux : unsigned(31 downto 0);
+  signal arith_s2_sum_mux_2 : unsigned(16 downto 0);
   signal arith_s2_sum_next : unsigned(32 downto 0);
+  signal arith_s2_sum_not : unsigned(16 downto 0);
   signal arith_s2_valid : std_logic := '0';
   signal arith_sclr : std_logic := '0';
   signal arith_sclr_next : std_logic;
@@ -152,6 +170,38 @@ architecture rtl of ikcordic_top is
   signal arith_wrapped_le : std_logic;
   signal arith_wrapped_mux : unsigned(17 downto 0);
   signal arith_wrapped_sub : unsigned(17 downto 0);
+  signal bmax0 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax0_and : std_logic;
+  signal bmax0_and_2 : std_logic;
+  signal bmax0_gt : std_logic;
+  signal bmax1 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax1_and : std_logic;
+  signal bmax1_and_2 : std_logic;
+  signal bmax1_gt : std_logic;
+  signal bmax2 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax2_and : std_logic;
+  signal bmax2_and_2 : std_logic;
+  signal bmax2_gt : std_logic;
+  signal bmax3 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax3_and : std_logic;
+  signal bmax3_and_2 : std_logic;
+  signal bmax3_gt : std_logic;
+  signal bmax4 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax4_and : std_logic;
+  signal bmax4_and_2 : std_logic;
+  signal bmax4_gt : std_logic;
+  signal bmax5 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax5_and : std_logic;
+  signal bmax5_and_2 : std_logic;
+  signal bmax5_gt : std_logic;
+  signal bmax6 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax6_and : std_logic;
+  signal bmax6_and_2 : std_logic;
+  signal bmax6_gt : std_logic;
+  signal bmax7 : unsigned(15 downto 0) := "0000000000000000";
+  signal bmax7_and : std_logic;
+  signal bmax7_and_2 : std_logic;
+  signal bmax7_gt : std_logic;
   signal bus_acked : std_logic := '0';
   signal bus_acked_next : std_logic;
   signal bus_err : std_logic := '0';
@@ -166,7 +216,19 @@ architecture rtl of ikcordic_top is
   signal busy : std_logic := '0';
   signal busy_next : std_logic;
   signal busy_reduce_and : std_logic;
+  signal choose_index : unsigned(2 downto 0);
+  signal choose_index_lt : std_logic;
+  signal choose_index_mux : unsigned(15 downto 0);
+  signal choose_index_mux_2 : unsigned(15 downto 0);
+  signal choose_index_mux_3 : std_logic;
+  signal choose_index_mux_4 : std_logic;
+  signal choose_index_mux_5 : unsigned(1 downto 0);
+  signal choose_index_mux_6 : std_logic;
+  signal choose_index_mux_7 : std_logic;
+  signal choose_index_mux_8 : unsigned(1 downto 0);
+  signal chosen : unsigned(2 downto 0) := "000";
   signal cm_run : std_logic;
+  signal cm_starting : std_logic;
   signal cm_state : unsigned(1 downto 0) := "00";
   signal cm_state_eq : std_logic;
   signal cm_state_mux : unsigned(1 downto 0);
@@ -174,6 +236,7 @@ architecture rtl of ikcordic_top is
   signal cm_state_ne : std_logic;
   signal cm_state_next : unsigned(1 downto 0);
   signal cm_state_reduce_and : std_logic;
+  signal cm_state_reduce_bool : std_logic;
   signal cm_step : unsigned(7 downto 0) := "00000000";
   signal cm_step_reduce_and : std_logic;
   signal cordic_err : std_logic := '0';
@@ -1022,12 +1085,16 @@ architecture rtl of ikcordic_top is
   signal cordic_scl_z_next : unsigned(22 downto 0);
   signal cordic_scl_z_sub : unsigned(22 downto 0);
   signal cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
-  signal cordic_x_in_mux : unsigned(12 downto 0);
+  signal cordic_x_in_mux : unsigned(15 downto 0);
   signal cordic_x_in_mux_2 : unsigned(15 downto 0);
   signal cordic_x_in_mux_3 : unsigned(15 downto 0);
   signal cordic_x_in_mux_4 : unsigned(15 downto 0);
   signal cordic_x_in_mux_5 : unsigned(15 downto 0);
   signal cordic_x_in_mux_6 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_7 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_8 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_9 : unsigned(15 downto 0);
+  signal cordic_x_in_mux_10 : unsigned(15 downto 0);
   signal cordic_x_in_next : unsigned(15 downto 0);
   signal cordic_x_out : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
@@ -1041,34 +1108,36 @@ architecture rtl of ikcordic_top is
   signal cordic_y_in_mux_8 : unsigned(15 downto 0);
   signal cordic_y_in_mux_9 : unsigned(15 downto 0);
   signal cordic_y_in_mux_10 : unsigned(15 downto 0);
-  signal cordic_y_in_mux_11 : unsigned(15 downto 0);
   signal cordic_y_in_next : unsigned(15 downto 0);
   signal cordic_y_out : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
   signal cordic_z_in_mux : unsigned(15 downto 0);
   signal cordic_z_in_mux_2 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_3 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_4 : unsigned(15 downto 0);
-  signal cordic_z_in_mux_5 : unsigned(15 downto 0);
   signal cordic_z_in_next : unsigned(15 downto 0);
+  signal cordic_z_in_reduce_or : std_logic;
   signal cordic_z_out : unsigned(15 downto 0) := "0000000000000000";
   signal cycles : unsigned(15 downto 0) := "0000000000000000";
   signal cycles_add : unsigned(15 downto 0);
   signal cycles_next : unsigned(15 downto 0);
-  signal cycles_reduce_and : std_logic;
   signal cycles_reduce_bool : std_logic;
   signal done_flag : std_logic := '0';
+  signal done_flag_next : std_logic;
   signal err_code : unsigned(15 downto 0) := "0000000000000000";
   signal err_code_add : unsigned(9 downto 0);
-  signal err_code_mux : unsigned(9 downto 0);
-  signal err_code_mux_2 : unsigned(6 downto 0);
-  signal err_code_mux_3 : unsigned(9 downto 0);
+  signal err_code_mux : unsigned(2 downto 0);
+  signal err_code_mux_2 : unsigned(9 downto 0);
+  signal err_code_mux_3 : unsigned(7 downto 0);
+  signal err_code_mux_4 : unsigned(9 downto 0);
   signal err_code_pmux : unsigned(9 downto 0);
   signal err_flag : std_logic := '0';
   signal err_flag_next : std_logic;
+  signal feasible_any : std_logic := '0';
   signal flag_invalid : std_logic := '0';
-  signal flag_invalid_next : std_logic;
+  signal flag_invalid_ne : std_logic;
   signal flag_invalid_reduce_and : std_logic;
+  signal flag_out_of_limits : std_logic := '0';
+  signal flag_out_of_limits_ne : std_logic;
+  signal flag_out_of_limits_reduce_and : std_logic;
   signal flag_shoulder_singular : std_logic := '0';
   signal flag_shoulder_singular_next : std_logic;
   signal flag_unreachable : std_logic := '0';
@@ -1078,6 +1147,7 @@ architecture rtl of ikcordic_top is
   signal flag_unreachable_reduce_and : std_logic;
   signal flag_wrist_singular : std_logic := '0';
   signal flag_wrist_singular_next : std_logic;
+  signal flag_wrist_singular_shr : std_logic;
   signal gdb_from_trace : std_logic := '0';
   signal gdb_from_trace_next : std_logic;
   signal gdb_r_int : unsigned(15 downto 0);
@@ -1092,7 +1162,6 @@ architecture rtl of ikcordic_top is
   signal gdb_reg_not : std_logic;
   signal gdb_reg_reduce_and : std_logic;
   signal gdb_reg_reduce_or : std_logic;
-  signal gdb_reg_reduce_or_2 : std_logic;
   signal h_ax : unsigned(15 downto 0) := "0000000000000000";
   signal h_ax_reduce_and : std_logic;
   signal h_ay : unsigned(15 downto 0) := "0000000000000000";
@@ -1143,13 +1212,36 @@ architecture rtl of ikcordic_top is
   signal irq_pending_not : unsigned(1 downto 0);
   signal irq_pending_not_2 : unsigned(1 downto 0);
   signal joint_q1 : unsigned(15 downto 0) := "0000000000000000";
+  signal joint_q1_next : unsigned(15 downto 0);
   signal joint_q2 : unsigned(15 downto 0) := "0000000000000000";
+  signal joint_q2_mux : unsigned(15 downto 0);
+  signal joint_q2_mux_2 : unsigned(15 downto 0);
+  signal joint_q2_next : unsigned(15 downto 0);
   signal joint_q3 : unsigned(15 downto 0) := "0000000000000000";
+  signal joint_q3_next : unsigned(15 downto 0);
   signal joint_q4 : unsigned(15 downto 0) := "0000000000000000";
+  signal joint_q4_mux : unsigned(15 downto 0);
+  signal joint_q4_mux_2 : unsigned(15 downto 0);
+  signal joint_q4_mux_3 : unsigned(15 downto 0);
+  signal joint_q4_mux_4 : unsigned(15 downto 0);
+  signal joint_q4_mux_5 : unsigned(15 downto 0);
+  signal joint_q4_mux_6 : unsigned(15 downto 0);
+  signal joint_q4_next : unsigned(15 downto 0);
   signal joint_q5 : unsigned(15 downto 0) := "0000000000000000";
+  signal joint_q5_mux : unsigned(15 downto 0);
+  signal joint_q5_mux_2 : unsigned(15 downto 0);
+  signal joint_q5_next : unsigned(15 downto 0);
   signal joint_q6 : unsigned(15 downto 0) := "0000000000000000";
-  signal r34 : unsigned(3 downto 0) := "0000";
-  signal r35 : unsigned(1 downto 0) := "00";
+  signal joint_q6_mux : unsigned(15 downto 0);
+  signal joint_q6_mux_2 : unsigned(15 downto 0);
+  signal joint_q6_mux_3 : unsigned(15 downto 0);
+  signal joint_q6_mux_4 : unsigned(15 downto 0);
+  signal joint_q6_mux_5 : unsigned(15 downto 0);
+  signal joint_q6_mux_6 : unsigned(15 downto 0);
+  signal joint_q6_next : unsigned(15 downto 0);
+  signal r50 : unsigned(3 downto 0) := "0000";
+  signal r51 : unsigned(1 downto 0) := "00";
+  signal r52 : std_logic := '0';
   signal rf0 : unsigned(15 downto 0) := "0000000000000000";
   signal rf0_mux : unsigned(15 downto 0);
   signal rf0_next : unsigned(15 downto 0);
@@ -1172,6 +1264,8 @@ architecture rtl of ikcordic_top is
   signal rf6_mux : unsigned(15 downto 0);
   signal rf6_next : unsigned(15 downto 0);
   signal rf7 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf7_mux : unsigned(15 downto 0);
+  signal rf7_next : unsigned(15 downto 0);
   signal rf8 : unsigned(15 downto 0) := "0000000000000000";
   signal rf8_mux : unsigned(15 downto 0);
   signal rf8_next : unsigned(15 downto 0);
@@ -1179,22 +1273,34 @@ architecture rtl of ikcordic_top is
   signal rf9_mux : unsigned(15 downto 0);
   signal rf9_next : unsigned(15 downto 0);
   signal rf10 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf10_mux : unsigned(15 downto 0);
+  signal rf10_next : unsigned(15 downto 0);
   signal rf11 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf11_mux : unsigned(15 downto 0);
+  signal rf11_next : unsigned(15 downto 0);
   signal rf12 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf12_mux : unsigned(15 downto 0);
+  signal rf12_next : unsigned(15 downto 0);
   signal rf13 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf13_mux : unsigned(15 downto 0);
+  signal rf13_next : unsigned(15 downto 0);
   signal rf14 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf14_mux : unsigned(15 downto 0);
+  signal rf14_next : unsigned(15 downto 0);
   signal rf15 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf15_and : std_logic;
-  signal rf15_eq : std_logic;
+  signal rf15_mux : unsigned(15 downto 0);
+  signal rf15_next : unsigned(15 downto 0);
   signal rf16 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf16_and : std_logic;
-  signal rf16_eq : std_logic;
+  signal rf16_mux : unsigned(15 downto 0);
+  signal rf16_next : unsigned(15 downto 0);
   signal rf17 : unsigned(15 downto 0) := "0000000000000000";
-  signal rf17_and : std_logic;
-  signal rf17_eq : std_logic;
+  signal rf17_mux : unsigned(15 downto 0);
+  signal rf17_next : unsigned(15 downto 0);
   signal rf18 : unsigned(15 downto 0) := "0000000000000000";
   signal rf18_and : std_logic;
   signal rf18_eq : std_logic;
+  signal rf18_next : unsigned(15 downto 0);
+  signal rf18_reduce_bool : std_logic;
   signal rf19 : unsigned(15 downto 0) := "0000000000000000";
   signal rf19_and : std_logic;
   signal rf19_eq : std_logic;
@@ -1210,28 +1316,67 @@ architecture rtl of ikcordic_top is
   signal rf23 : unsigned(15 downto 0) := "0000000000000000";
   signal rf23_and : std_logic;
   signal rf23_eq : std_logic;
+  signal rf23_mux : unsigned(15 downto 0);
   signal rf23_next : unsigned(15 downto 0);
   signal rf23_reduce_bool : std_logic;
   signal rf24 : unsigned(15 downto 0) := "0000000000000000";
   signal rf24_and : std_logic;
   signal rf24_eq : std_logic;
+  signal rf25 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf25_and : std_logic;
+  signal rf25_eq : std_logic;
+  signal rf26 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf26_and : std_logic;
+  signal rf26_eq : std_logic;
+  signal rf27 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf27_and : std_logic;
+  signal rf27_eq : std_logic;
+  signal rf28 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf28_and : std_logic;
+  signal rf28_eq : std_logic;
+  signal rf29 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf29_and : std_logic;
+  signal rf29_eq : std_logic;
+  signal rf30 : unsigned(15 downto 0) := "0000000000000000";
+  signal rf30_and : std_logic;
+  signal rf30_eq : std_logic;
   signal rom_addr : unsigned(7 downto 0);
   signal rom_addr_add : unsigned(7 downto 0);
   signal rp_addr : unsigned(7 downto 0);
   signal rp_addr_pmux : unsigned(7 downto 0);
+  signal rp_addr_reduce_or : std_logic;
+  signal rp_addr_reduce_or_2 : std_logic;
+  signal rp_addr_reduce_or_3 : std_logic;
+  signal rp_addr_reduce_or_4 : std_logic;
+  signal rp_addr_reduce_or_5 : std_logic;
+  signal rp_addr_reduce_or_6 : std_logic;
+  signal rp_addr_reduce_or_7 : std_logic;
+  signal rp_addr_reduce_or_8 : std_logic;
+  signal rp_addr_reduce_or_9 : std_logic;
+  signal rp_addr_reduce_or_10 : std_logic;
+  signal rp_addr_reduce_or_11 : std_logic;
+  signal rp_addr_reduce_or_12 : std_logic;
+  signal rp_addr_reduce_or_13 : std_logic;
+  signal rp_addr_reduce_or_14 : std_logic;
+  signal rp_addr_reduce_or_15 : std_logic;
+  signal rp_addr_reduce_or_16 : std_logic;
   signal rp_data : unsigned(15 downto 0);
   signal rp_en : std_logic;
+  signal sol_chosen : unsigned(2 downto 0) := "000";
+  signal sol_singular : unsigned(7 downto 0) := "00000000";
+  signal sol_singular_next : unsigned(7 downto 0);
   signal start_prev : std_logic := '0';
   signal start_req : std_logic;
   signal start_req_and : std_logic;
   signal start_req_not : std_logic;
-  signal status : unsigned(12 downto 0);
+  signal status : unsigned(13 downto 0);
   signal status_add : unsigned(2 downto 0);
   signal status_add_2 : unsigned(3 downto 0);
   signal status_add_3 : unsigned(8 downto 0);
   signal status_add_4 : unsigned(9 downto 0);
   signal status_add_5 : unsigned(10 downto 0);
   signal status_add_6 : unsigned(11 downto 0);
+  signal status_add_7 : unsigned(12 downto 0);
   signal t1 : unsigned(7 downto 0);
   signal t2 : unsigned(7 downto 0);
   signal t3 : unsigned(7 downto 0);
@@ -1265,6 +1410,8 @@ architecture rtl of ikcordic_top is
   signal t31 : std_logic;
   signal t32 : std_logic;
   signal t33 : std_logic;
+  signal t34 : std_logic;
+  signal t35 : std_logic;
   signal t36 : std_logic;
   signal t37 : std_logic;
   signal t38 : std_logic;
@@ -1279,9 +1426,6 @@ architecture rtl of ikcordic_top is
   signal t47 : std_logic;
   signal t48 : std_logic;
   signal t49 : std_logic;
-  signal t50 : std_logic;
-  signal t51 : std_logic;
-  signal t52 : std_logic;
   signal t53 : std_logic;
   signal t54 : std_logic;
   signal t55 : std_logic;
@@ -1331,7 +1475,7 @@ architecture rtl of ikcordic_top is
   signal t99 : std_logic;
   signal t100 : std_logic;
   signal t101 : std_logic;
-  signal t102 : unsigned(16 downto 0);
+  signal t102 : std_logic;
   signal t103 : std_logic;
   signal t104 : std_logic;
   signal t105 : std_logic;
@@ -1339,14 +1483,14 @@ architecture rtl of ikcordic_top is
   signal t107 : std_logic;
   signal t108 : std_logic;
   signal t109 : std_logic;
-  signal t110 : unsigned(23 downto 0);
-  signal t111 : unsigned(23 downto 0);
-  signal t112 : unsigned(23 downto 0);
-  signal t113 : unsigned(23 downto 0);
-  signal t114 : unsigned(23 downto 0);
-  signal t115 : unsigned(20 downto 0);
-  signal t116 : unsigned(19 downto 0);
-  signal t117 : unsigned(23 downto 0);
+  signal t110 : std_logic;
+  signal t111 : std_logic;
+  signal t112 : std_logic;
+  signal t113 : std_logic;
+  signal t114 : std_logic;
+  signal t115 : std_logic;
+  signal t116 : std_logic;
+  signal t117 : std_logic;
   signal t118 : std_logic;
   signal t119 : std_logic;
   signal t120 : std_logic;
@@ -1372,7 +1516,7 @@ architecture rtl of ikcordic_top is
   signal t140 : std_logic;
   signal t141 : std_logic;
   signal t142 : std_logic;
-  signal t143 : std_logic;
+  signal t143 : unsigned(16 downto 0);
   signal t144 : std_logic;
   signal t145 : std_logic;
   signal t146 : std_logic;
@@ -1383,14 +1527,14 @@ architecture rtl of ikcordic_top is
   signal t151 : std_logic;
   signal t152 : std_logic;
   signal t153 : std_logic;
-  signal t154 : std_logic;
-  signal t155 : std_logic;
-  signal t156 : std_logic;
-  signal t157 : std_logic;
-  signal t158 : std_logic;
-  signal t159 : std_logic;
-  signal t160 : std_logic;
-  signal t161 : std_logic;
+  signal t154 : unsigned(23 downto 0);
+  signal t155 : unsigned(23 downto 0);
+  signal t156 : unsigned(23 downto 0);
+  signal t157 : unsigned(20 downto 0);
+  signal t158 : unsigned(19 downto 0);
+  signal t159 : unsigned(23 downto 0);
+  signal t160 : unsigned(23 downto 0);
+  signal t161 : unsigned(23 downto 0);
   signal t162 : std_logic;
   signal t163 : std_logic;
   signal t164 : std_logic;
@@ -1473,15 +1617,15 @@ architecture rtl of ikcordic_top is
   signal t241 : std_logic;
   signal t242 : std_logic;
   signal t243 : std_logic;
-  signal t244 : unsigned(18 downto 0);
+  signal t244 : std_logic;
   signal t245 : std_logic;
   signal t246 : std_logic;
-  signal t247 : unsigned(9 downto 0);
+  signal t247 : std_logic;
   signal t248 : std_logic;
   signal t249 : std_logic;
   signal t250 : std_logic;
   signal t251 : std_logic;
-  signal t252 : unsigned(19 downto 0);
+  signal t252 : std_logic;
   signal t253 : std_logic;
   signal t254 : std_logic;
   signal t255 : std_logic;
@@ -1491,7 +1635,7 @@ architecture rtl of ikcordic_top is
   signal t259 : std_logic;
   signal t260 : std_logic;
   signal t261 : std_logic;
-  signal t262 : unsigned(3 downto 0);
+  signal t262 : std_logic;
   signal t263 : std_logic;
   signal t264 : std_logic;
   signal t265 : std_logic;
@@ -1517,15 +1661,15 @@ architecture rtl of ikcordic_top is
   signal t285 : std_logic;
   signal t286 : std_logic;
   signal t287 : std_logic;
-  signal t288 : std_logic;
+  signal t288 : unsigned(18 downto 0);
   signal t289 : std_logic;
   signal t290 : std_logic;
-  signal t291 : std_logic;
+  signal t291 : unsigned(9 downto 0);
   signal t292 : std_logic;
   signal t293 : std_logic;
   signal t294 : std_logic;
   signal t295 : std_logic;
-  signal t296 : std_logic;
+  signal t296 : unsigned(19 downto 0);
   signal t297 : std_logic;
   signal t298 : std_logic;
   signal t299 : std_logic;
@@ -1535,7 +1679,7 @@ architecture rtl of ikcordic_top is
   signal t303 : std_logic;
   signal t304 : std_logic;
   signal t305 : std_logic;
-  signal t306 : std_logic;
+  signal t306 : unsigned(3 downto 0);
   signal t307 : std_logic;
   signal t308 : std_logic;
   signal t309 : std_logic;
@@ -1555,7 +1699,7 @@ architecture rtl of ikcordic_top is
   signal t323 : std_logic;
   signal t324 : std_logic;
   signal t325 : std_logic;
-  signal t326 : unsigned(3 downto 0);
+  signal t326 : std_logic;
   signal t327 : std_logic;
   signal t328 : std_logic;
   signal t329 : std_logic;
@@ -1599,7 +1743,7 @@ architecture rtl of ikcordic_top is
   signal t367 : std_logic;
   signal t368 : std_logic;
   signal t369 : std_logic;
-  signal t370 : std_logic;
+  signal t370 : unsigned(3 downto 0);
   signal t371 : std_logic;
   signal t372 : std_logic;
   signal t373 : std_logic;
@@ -1619,14 +1763,14 @@ architecture rtl of ikcordic_top is
   signal t387 : std_logic;
   signal t388 : std_logic;
   signal t389 : std_logic;
-  signal t390 : unsigned(17 downto 0);
-  signal t391 : unsigned(17 downto 0);
-  signal t392 : unsigned(3 downto 0);
-  signal t393 : unsigned(3 downto 0);
-  signal t394 : unsigned(3 downto 0);
+  signal t390 : std_logic;
+  signal t391 : std_logic;
+  signal t392 : std_logic;
+  signal t393 : std_logic;
+  signal t394 : std_logic;
   signal t395 : std_logic;
-  signal t396 : unsigned(3 downto 0);
-  signal t397 : unsigned(3 downto 0);
+  signal t396 : std_logic;
+  signal t397 : std_logic;
   signal t398 : std_logic;
   signal t399 : std_logic;
   signal t400 : std_logic;
@@ -1663,14 +1807,14 @@ architecture rtl of ikcordic_top is
   signal t431 : std_logic;
   signal t432 : std_logic;
   signal t433 : std_logic;
-  signal t434 : std_logic;
-  signal t435 : std_logic;
-  signal t436 : std_logic;
-  signal t437 : std_logic;
-  signal t438 : std_logic;
+  signal t434 : unsigned(17 downto 0);
+  signal t435 : unsigned(17 downto 0);
+  signal t436 : unsigned(3 downto 0);
+  signal t437 : unsigned(3 downto 0);
+  signal t438 : unsigned(3 downto 0);
   signal t439 : std_logic;
-  signal t440 : std_logic;
-  signal t441 : std_logic;
+  signal t440 : unsigned(3 downto 0);
+  signal t441 : unsigned(3 downto 0);
   signal t442 : std_logic;
   signal t443 : std_logic;
   signal t444 : std_logic;
@@ -1706,14 +1850,14 @@ architecture rtl of ikcordic_top is
   signal t474 : std_logic;
   signal t475 : std_logic;
   signal t476 : std_logic;
-  signal t477 : std_logic;
-  signal t478 : std_logic;
-  signal t479 : std_logic;
-  signal t480 : std_logic;
-  signal t481 : std_logic;
-  signal t482 : std_logic;
-  signal t483 : std_logic;
-  signal t484 : std_logic;
+  signal t477 : unsigned(15 downto 0);
+  signal t478 : unsigned(15 downto 0);
+  signal t479 : unsigned(15 downto 0);
+  signal t480 : unsigned(15 downto 0);
+  signal t481 : unsigned(15 downto 0);
+  signal t482 : unsigned(15 downto 0);
+  signal t483 : unsigned(15 downto 0);
+  signal t484 : unsigned(15 downto 0);
   signal t485 : std_logic;
   signal t486 : std_logic;
   signal t487 : std_logic;
@@ -1723,25 +1867,25 @@ architecture rtl of ikcordic_top is
   signal t491 : std_logic;
   signal t492 : std_logic;
   signal t493 : std_logic;
-  signal t494 : unsigned(7 downto 0);
-  signal t495 : unsigned(15 downto 0);
-  signal t496 : unsigned(15 downto 0);
-  signal t497 : unsigned(15 downto 0);
-  signal t498 : unsigned(15 downto 0);
-  signal t499 : unsigned(15 downto 0);
-  signal t500 : unsigned(15 downto 0);
-  signal t501 : unsigned(15 downto 0);
-  signal t502 : unsigned(15 downto 0);
-  signal t503 : unsigned(15 downto 0);
-  signal t504 : unsigned(15 downto 0);
-  signal t505 : unsigned(15 downto 0);
-  signal t506 : unsigned(15 downto 0);
-  signal t507 : unsigned(15 downto 0);
-  signal t508 : unsigned(15 downto 0);
-  signal t509 : unsigned(15 downto 0);
+  signal t494 : std_logic;
+  signal t495 : std_logic;
+  signal t496 : std_logic;
+  signal t497 : std_logic;
+  signal t498 : std_logic;
+  signal t499 : std_logic;
+  signal t500 : std_logic;
+  signal t501 : std_logic;
+  signal t502 : std_logic;
+  signal t503 : std_logic;
+  signal t504 : std_logic;
+  signal t505 : std_logic;
+  signal t506 : std_logic;
+  signal t507 : std_logic;
+  signal t508 : std_logic;
+  signal t509 : std_logic;
   signal t510 : std_logic;
-  signal t511 : unsigned(15 downto 0);
-  signal t512 : unsigned(15 downto 0);
+  signal t511 : std_logic;
+  signal t512 : std_logic;
   signal t513 : std_logic;
   signal t514 : std_logic;
   signal t515 : std_logic;
@@ -1860,8 +2004,190 @@ architecture rtl of ikcordic_top is
   signal t628 : std_logic;
   signal t629 : std_logic;
   signal t630 : std_logic;
-  signal t631 : unsigned(7 downto 0);
-  signal t632 : unsigned(1 downto 0);
+  signal t631 : std_logic;
+  signal t632 : std_logic;
+  signal t633 : std_logic;
+  signal t634 : std_logic;
+  signal t635 : std_logic;
+  signal t636 : std_logic;
+  signal t637 : std_logic;
+  signal t638 : std_logic;
+  signal t639 : std_logic;
+  signal t640 : std_logic;
+  signal t641 : std_logic;
+  signal t642 : std_logic;
+  signal t643 : std_logic;
+  signal t644 : std_logic;
+  signal t645 : std_logic;
+  signal t646 : std_logic;
+  signal t647 : std_logic;
+  signal t648 : std_logic;
+  signal t649 : std_logic;
+  signal t650 : std_logic;
+  signal t651 : std_logic;
+  signal t652 : std_logic;
+  signal t653 : std_logic;
+  signal t654 : std_logic;
+  signal t655 : std_logic;
+  signal t656 : std_logic;
+  signal t657 : std_logic;
+  signal t658 : std_logic;
+  signal t659 : std_logic;
+  signal t660 : std_logic;
+  signal t661 : std_logic;
+  signal t662 : std_logic;
+  signal t663 : std_logic;
+  signal t664 : std_logic;
+  signal t665 : std_logic;
+  signal t666 : std_logic;
+  signal t667 : std_logic;
+  signal t668 : std_logic;
+  signal t669 : std_logic;
+  signal t670 : std_logic;
+  signal t671 : std_logic;
+  signal t672 : std_logic;
+  signal t673 : std_logic;
+  signal t674 : std_logic;
+  signal t675 : std_logic;
+  signal t676 : std_logic;
+  signal t677 : std_logic;
+  signal t678 : std_logic;
+  signal t679 : std_logic;
+  signal t680 : std_logic;
+  signal t681 : std_logic;
+  signal t682 : std_logic;
+  signal t683 : std_logic;
+  signal t684 : std_logic;
+  signal t685 : std_logic;
+  signal t686 : std_logic;
+  signal t687 : std_logic;
+  signal t688 : std_logic;
+  signal t689 : std_logic;
+  signal t690 : std_logic;
+  signal t691 : std_logic;
+  signal t692 : std_logic;
+  signal t693 : std_logic;
+  signal t694 : std_logic;
+  signal t695 : std_logic;
+  signal t696 : std_logic;
+  signal t697 : std_logic;
+  signal t698 : std_logic;
+  signal t699 : std_logic;
+  signal t700 : std_logic;
+  signal t701 : std_logic;
+  signal t702 : std_logic;
+  signal t703 : std_logic;
+  signal t704 : std_logic;
+  signal t705 : std_logic;
+  signal t706 : std_logic;
+  signal t707 : std_logic;
+  signal t708 : std_logic;
+  signal t709 : std_logic;
+  signal t710 : std_logic;
+  signal t711 : std_logic;
+  signal t712 : std_logic;
+  signal t713 : std_logic;
+  signal t714 : std_logic;
+  signal t715 : std_logic;
+  signal t716 : std_logic;
+  signal t717 : std_logic;
+  signal t718 : std_logic;
+  signal t719 : std_logic;
+  signal t720 : std_logic;
+  signal t721 : std_logic;
+  signal t722 : std_logic;
+  signal t723 : std_logic;
+  signal t724 : std_logic;
+  signal t725 : std_logic;
+  signal t726 : std_logic;
+  signal t727 : std_logic;
+  signal t728 : std_logic;
+  signal t729 : std_logic;
+  signal t730 : std_logic;
+  signal t731 : std_logic;
+  signal t732 : std_logic;
+  signal t733 : std_logic;
+  signal t734 : std_logic;
+  signal t735 : std_logic;
+  signal t736 : std_logic;
+  signal t737 : std_logic;
+  signal t738 : std_logic;
+  signal t739 : std_logic;
+  signal t740 : std_logic;
+  signal t741 : std_logic;
+  signal t742 : std_logic;
+  signal t743 : std_logic;
+  signal t744 : std_logic;
+  signal t745 : std_logic;
+  signal t746 : std_logic;
+  signal t747 : std_logic;
+  signal t748 : std_logic;
+  signal t749 : std_logic;
+  signal t750 : std_logic;
+  signal t751 : std_logic;
+  signal t752 : std_logic;
+  signal t753 : std_logic;
+  signal t754 : std_logic;
+  signal t755 : std_logic;
+  signal t756 : std_logic;
+  signal t757 : std_logic;
+  signal t758 : std_logic;
+  signal t759 : std_logic;
+  signal t760 : std_logic;
+  signal t761 : std_logic;
+  signal t762 : std_logic;
+  signal t763 : std_logic;
+  signal t764 : std_logic;
+  signal t765 : std_logic;
+  signal t766 : std_logic;
+  signal t767 : std_logic;
+  signal t768 : std_logic;
+  signal t769 : std_logic;
+  signal t770 : std_logic;
+  signal t771 : std_logic;
+  signal t772 : std_logic;
+  signal t773 : std_logic;
+  signal t774 : std_logic;
+  signal t775 : std_logic;
+  signal t776 : std_logic;
+  signal t777 : std_logic;
+  signal t778 : std_logic;
+  signal t779 : std_logic;
+  signal t780 : std_logic;
+  signal t781 : std_logic;
+  signal t782 : std_logic;
+  signal t783 : unsigned(7 downto 0);
+  signal t784 : unsigned(15 downto 0);
+  signal t785 : unsigned(15 downto 0);
+  signal t786 : unsigned(15 downto 0);
+  signal t787 : unsigned(15 downto 0);
+  signal t788 : unsigned(15 downto 0);
+  signal t789 : unsigned(15 downto 0);
+  signal t790 : unsigned(15 downto 0);
+  signal t791 : unsigned(15 downto 0);
+  signal t792 : unsigned(15 downto 0);
+  signal t793 : unsigned(15 downto 0);
+  signal t794 : unsigned(15 downto 0);
+  signal t795 : unsigned(15 downto 0);
+  signal t796 : unsigned(15 downto 0);
+  signal t797 : unsigned(15 downto 0);
+  signal t798 : unsigned(15 downto 0);
+  signal t799 : unsigned(15 downto 0);
+  signal t800 : unsigned(15 downto 0);
+  signal t801 : unsigned(15 downto 0);
+  signal t802 : unsigned(15 downto 0);
+  signal t803 : unsigned(15 downto 0);
+  signal t804 : unsigned(15 downto 0);
+  signal t805 : unsigned(15 downto 0);
+  signal t806 : unsigned(15 downto 0);
+  signal t807 : unsigned(7 downto 0);
+  signal t808 : unsigned(1 downto 0);
+  signal t809 : unsigned(15 downto 0);
+  signal t810 : unsigned(15 downto 0);
+  signal t811 : unsigned(15 downto 0);
+  signal t812 : unsigned(15 downto 0);
+  signal t813 : unsigned(15 downto 0);
+  signal t814 : unsigned(15 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
   signal trace_row : unsigned(7 downto 0) := "00000000";
   signal trace_row_mux : unsigned(7 downto 0);
@@ -1870,17 +2196,23 @@ architecture rtl of ikcordic_top is
   signal trace_z_out_rdata : unsigned(15 downto 0);
   signal v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal v_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal v_az : unsigned(15 downto 0) := "0000000000000000";
+  signal v_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur2 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal v_cur4 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal v_cur6 : unsigned(15 downto 0) := "0000000000000000";
   signal v_nx : unsigned(15 downto 0) := "0000000000000000";
   signal v_ny : unsigned(15 downto 0) := "0000000000000000";
+  signal v_nz : unsigned(15 downto 0) := "0000000000000000";
+  signal v_ox : unsigned(15 downto 0) := "0000000000000000";
   signal v_oy : unsigned(15 downto 0) := "0000000000000000";
+  signal v_oz : unsigned(15 downto 0) := "0000000000000000";
   signal v_px : unsigned(15 downto 0) := "0000000000000000";
   signal v_py : unsigned(15 downto 0) := "0000000000000000";
   signal v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal word : unsigned(79 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal word_eq : std_logic;
   signal word_eq_2 : std_logic;
   signal word_eq_3 : std_logic;
@@ -2077,17 +2409,27 @@ architecture rtl of ikcordic_top is
   signal word_eq_194 : std_logic;
   signal word_eq_195 : std_logic;
   signal word_eq_196 : std_logic;
+  signal word_eq_197 : std_logic;
+  signal word_eq_198 : std_logic;
+  signal word_eq_199 : std_logic;
+  signal word_eq_200 : std_logic;
+  signal word_eq_201 : std_logic;
+  signal word_eq_202 : std_logic;
+  signal word_eq_203 : std_logic;
+  signal word_eq_204 : std_logic;
+  signal word_eq_205 : std_logic;
   signal word_logic_not : std_logic;
-  signal word_next : unsigned(79 downto 0);
+  signal word_next : unsigned(91 downto 0);
   signal word_reduce_or : std_logic;
-  signal word_reduce_or_2 : std_logic;
-  signal word_reduce_or_3 : std_logic;
-  signal word_reduce_or_4 : std_logic;
-  signal word_reduce_or_5 : std_logic;
-  signal word_reduce_or_6 : std_logic;
   signal wp_en : std_logic;
   signal write_start : std_logic;
   signal write_start_mux : std_logic;
+
+  -- the one bit of a 1-bit unsigned expression (for std_logic targets)
+  function ikc_bit(v : unsigned) return std_logic is
+  begin
+    return v(v'low);
+  end function;
 begin
   gdb_r <= gdb_r_int;
   hold <= bus_first;
@@ -2156,35 +2498,35 @@ begin
       unsigned'("00000011001001000100000");
   cordic_pre_z_next <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 23)) + cordic_pre_zc;
-  t207 <= not cordic_in_ori;
-  t177 <= cordic_in_mode and t207;
-  cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t177 = '1' else cordic_in_y;
-  t208 <= not cordic_in_mode;
-  cordic_pre_x_and <= t208 and cordic_pre_qa;
+  t251 <= not cordic_in_mode;
+  cordic_pre_x_and <= t251 and cordic_pre_qa;
   cordic_pre_x_mux <= cordic_pre_nx when cordic_pre_x_and = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x);
-  cordic_pre_y_and <= t208 and cordic_pre_y_not;
+  cordic_pre_y_and <= t251 and cordic_pre_y_not;
   cordic_pre_y_mux <= cordic_pre_nx when cordic_pre_y_and = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x);
-  cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t177 = '1' else cordic_pre_y_mux;
-  t176 <= t208 and cordic_pre_qb;
-  cordic_pre_x_mux_3 <= unsigned'("11") when t176 = '1' else unsigned'("00");
+  t220 <= t251 and cordic_pre_qb;
+  cordic_pre_x_mux_3 <= unsigned'("11") when t220 = '1' else unsigned'("00");
+  t252 <= not cordic_in_ori;
+  t221 <= cordic_in_mode and t252;
+  cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t221 = '1' else cordic_in_y;
   cordic_pre_x_xor <= cordic_pre_x_mux_2 xor unsigned'(cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3);
   cordic_pre_x_add <= unsigned(resize(signed(unsigned'(cordic_pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_x_xor & t176)), 19));
-  t395 <= cordic_in_ori when cordic_in_mode = '1' else cordic_pre_qa;
-  cordic_pre_y_mux_3 <= unsigned'("11") when t395 = '1' else unsigned'("00");
+        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_x_xor & t220)), 19));
+  cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t221 = '1' else cordic_pre_y_mux;
+  t439 <= cordic_in_ori when cordic_in_mode = '1' else cordic_pre_qa;
+  cordic_pre_y_mux_3 <= unsigned'("11") when t439 = '1' else unsigned'("00");
   cordic_pre_y_xor <= cordic_in_y xor unsigned'(cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3);
   cordic_pre_y_add <= unsigned(resize(signed(unsigned'(cordic_pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_y_xor & t395)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_y_xor & t439)), 19));
 
   -- ==== cordic msr ====
   cordic_msr_cv_not <= not cordic_pre_mode;
@@ -2199,41 +2541,41 @@ begin
   cordic_msr_msb_x_any_or <= cordic_pre_x(0) or cordic_pre_x(1);
   cordic_msr_msb_y_any_or <= cordic_pre_y(0) or cordic_pre_y(1);
   cordic_msr_u_smaller <= '1' when signed(cordic_pre_y) > signed(cordic_pre_x) else '0';
-  t209 <= not cordic_pre_err;
-  cordic_msr_cv <= cordic_msr_cv_and and t209;
-  cordic_msr_hv <= cordic_msr_hv_and and t209;
-  t118 <= cordic_msr_hv and cordic_msr_u_smaller;
-  cordic_msr_x_next <= cordic_pre_y when t118 = '1' else cordic_pre_x;
-  cordic_msr_y_next <= cordic_pre_x when t118 = '1' else cordic_pre_y;
-  t211 <= cordic_pre_x(8) or cordic_pre_x(9);
-  t214 <= cordic_pre_x(12) or cordic_pre_x(13);
-  t216 <= cordic_pre_x(14) or cordic_pre_x(15);
-  cordic_msr_msb_x_mux <= unsigned'("1" & cordic_pre_x(15)) when t216 = '1' else unsigned'("0" &
-        cordic_pre_x(13));
-  t215 <= t214 or t216;
-  t217 <= cordic_pre_x(10) or cordic_pre_x(11);
-  cordic_msr_msb_x_mux_2 <= unsigned'("1" & cordic_pre_x(11)) when t217 = '1' else unsigned'("0" &
-        cordic_pre_x(9));
-  cordic_msr_msb_x_mux_3 <= unsigned'("1" & cordic_msr_msb_x_mux) when t215 = '1' else unsigned'("0" &
-        cordic_msr_msb_x_mux_2);
-  t212 <= t211 or t217;
-  t213 <= t212 or t215;
-  t218 <= cordic_pre_x(4) or cordic_pre_x(5);
-  t220 <= cordic_pre_x(6) or cordic_pre_x(7);
-  cordic_msr_msb_x_mux_4 <= unsigned'("1" & cordic_pre_x(7)) when t220 = '1' else unsigned'("0" &
-        cordic_pre_x(5));
-  t219 <= t218 or t220;
-  t221 <= cordic_pre_x(2) or cordic_pre_x(3);
-  cordic_msr_msb_x_any_or_2 <= cordic_msr_msb_x_any_or or t221;
-  cordic_msr_msb_x_any_or_3 <= cordic_msr_msb_x_any_or_2 or t219;
-  cordic_msr_msb_x_any_or_4 <= cordic_msr_msb_x_any_or_3 or t213;
-  cordic_msr_msb_x_any <= cordic_msr_msb_x_any_or_4 or cordic_pre_x(16);
-  cordic_msr_msb_x_mux_5 <= unsigned'("1" & cordic_pre_x(3)) when t221 = '1' else unsigned'("0" &
+  t253 <= not cordic_pre_err;
+  cordic_msr_cv <= cordic_msr_cv_and and t253;
+  cordic_msr_hv <= cordic_msr_hv_and and t253;
+  t162 <= cordic_msr_hv and cordic_msr_u_smaller;
+  cordic_msr_x_next <= cordic_pre_y when t162 = '1' else cordic_pre_x;
+  cordic_msr_y_next <= cordic_pre_x when t162 = '1' else cordic_pre_y;
+  t255 <= cordic_pre_x(2) or cordic_pre_x(3);
+  cordic_msr_msb_x_any_or_2 <= cordic_msr_msb_x_any_or or t255;
+  cordic_msr_msb_x_mux_5 <= unsigned'("1" & cordic_pre_x(3)) when t255 = '1' else unsigned'("0" &
         cordic_pre_x(1));
+  t256 <= cordic_pre_x(4) or cordic_pre_x(5);
+  t257 <= cordic_pre_x(6) or cordic_pre_x(7);
+  cordic_msr_msb_x_mux_4 <= unsigned'("1" & cordic_pre_x(7)) when t257 = '1' else unsigned'("0" &
+        cordic_pre_x(5));
+  t258 <= t256 or t257;
+  cordic_msr_msb_x_any_or_3 <= cordic_msr_msb_x_any_or_2 or t258;
   cordic_msr_msb_x_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_x_mux_4) when t219 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_5);
+        cordic_msr_msb_x_mux_4) when t258 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_5);
+  t259 <= cordic_pre_x(8) or cordic_pre_x(9);
+  t260 <= cordic_pre_x(10) or cordic_pre_x(11);
+  cordic_msr_msb_x_mux_2 <= unsigned'("1" & cordic_pre_x(11)) when t260 = '1' else unsigned'("0" &
+        cordic_pre_x(9));
+  t261 <= t259 or t260;
+  t262 <= cordic_pre_x(12) or cordic_pre_x(13);
+  t263 <= cordic_pre_x(14) or cordic_pre_x(15);
+  cordic_msr_msb_x_mux <= unsigned'("1" & cordic_pre_x(15)) when t263 = '1' else unsigned'("0" &
+        cordic_pre_x(13));
+  t264 <= t262 or t263;
+  cordic_msr_msb_x_mux_3 <= unsigned'("1" & cordic_msr_msb_x_mux) when t264 = '1' else unsigned'("0" &
+        cordic_msr_msb_x_mux_2);
+  t265 <= t261 or t264;
+  cordic_msr_msb_x_any_or_4 <= cordic_msr_msb_x_any_or_3 or t265;
+  cordic_msr_msb_x_any <= cordic_msr_msb_x_any_or_4 or cordic_pre_x(16);
   cordic_msr_msb_x_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_x_mux_3) when t213 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_6);
+        cordic_msr_msb_x_mux_3) when t265 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_6);
   cordic_msr_msb_x_pos <= unsigned'("10000") when cordic_pre_x(16) = '1' else unsigned'("0" &
         cordic_msr_msb_x_mux_7);
   cordic_msr_d_xy_not <= not cordic_msr_msb_x_pos;
@@ -2321,35 +2663,35 @@ begin
       unsigned'("0001") when cordic_msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when cordic_msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t222 <= cordic_pre_y(8) or cordic_pre_y(9);
-  t225 <= cordic_pre_y(12) or cordic_pre_y(13);
-  t227 <= cordic_pre_y(14) or cordic_pre_y(15);
-  cordic_msr_msb_y_mux <= unsigned'("1" & cordic_pre_y(15)) when t227 = '1' else unsigned'("0" &
-        cordic_pre_y(13));
-  t226 <= t225 or t227;
-  t228 <= cordic_pre_y(10) or cordic_pre_y(11);
-  cordic_msr_msb_y_mux_2 <= unsigned'("1" & cordic_pre_y(11)) when t228 = '1' else unsigned'("0" &
-        cordic_pre_y(9));
-  cordic_msr_msb_y_mux_3 <= unsigned'("1" & cordic_msr_msb_y_mux) when t226 = '1' else unsigned'("0" &
-        cordic_msr_msb_y_mux_2);
-  t223 <= t222 or t228;
-  t224 <= t223 or t226;
-  t229 <= cordic_pre_y(4) or cordic_pre_y(5);
-  t231 <= cordic_pre_y(6) or cordic_pre_y(7);
-  cordic_msr_msb_y_mux_4 <= unsigned'("1" & cordic_pre_y(7)) when t231 = '1' else unsigned'("0" &
-        cordic_pre_y(5));
-  t230 <= t229 or t231;
-  t232 <= cordic_pre_y(2) or cordic_pre_y(3);
-  cordic_msr_msb_y_any_or_2 <= cordic_msr_msb_y_any_or or t232;
-  cordic_msr_msb_y_any_or_3 <= cordic_msr_msb_y_any_or_2 or t230;
-  cordic_msr_msb_y_any_or_4 <= cordic_msr_msb_y_any_or_3 or t224;
-  cordic_msr_msb_y_any <= cordic_msr_msb_y_any_or_4 or cordic_pre_y(16);
-  cordic_msr_msb_y_mux_5 <= unsigned'("1" & cordic_pre_y(3)) when t232 = '1' else unsigned'("0" &
+  t266 <= cordic_pre_y(2) or cordic_pre_y(3);
+  cordic_msr_msb_y_any_or_2 <= cordic_msr_msb_y_any_or or t266;
+  cordic_msr_msb_y_mux_5 <= unsigned'("1" & cordic_pre_y(3)) when t266 = '1' else unsigned'("0" &
         cordic_pre_y(1));
+  t267 <= cordic_pre_y(4) or cordic_pre_y(5);
+  t268 <= cordic_pre_y(6) or cordic_pre_y(7);
+  cordic_msr_msb_y_mux_4 <= unsigned'("1" & cordic_pre_y(7)) when t268 = '1' else unsigned'("0" &
+        cordic_pre_y(5));
+  t269 <= t267 or t268;
+  cordic_msr_msb_y_any_or_3 <= cordic_msr_msb_y_any_or_2 or t269;
   cordic_msr_msb_y_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_y_mux_4) when t230 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_5);
+        cordic_msr_msb_y_mux_4) when t269 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_5);
+  t270 <= cordic_pre_y(8) or cordic_pre_y(9);
+  t271 <= cordic_pre_y(10) or cordic_pre_y(11);
+  cordic_msr_msb_y_mux_2 <= unsigned'("1" & cordic_pre_y(11)) when t271 = '1' else unsigned'("0" &
+        cordic_pre_y(9));
+  t272 <= t270 or t271;
+  t273 <= cordic_pre_y(12) or cordic_pre_y(13);
+  t274 <= cordic_pre_y(14) or cordic_pre_y(15);
+  cordic_msr_msb_y_mux <= unsigned'("1" & cordic_pre_y(15)) when t274 = '1' else unsigned'("0" &
+        cordic_pre_y(13));
+  t275 <= t273 or t274;
+  cordic_msr_msb_y_mux_3 <= unsigned'("1" & cordic_msr_msb_y_mux) when t275 = '1' else unsigned'("0" &
+        cordic_msr_msb_y_mux_2);
+  t276 <= t272 or t275;
+  cordic_msr_msb_y_any_or_4 <= cordic_msr_msb_y_any_or_3 or t276;
+  cordic_msr_msb_y_any <= cordic_msr_msb_y_any_or_4 or cordic_pre_y(16);
   cordic_msr_msb_y_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_y_mux_3) when t224 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_6);
+        cordic_msr_msb_y_mux_3) when t276 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_6);
   cordic_msr_msb_y_pos <= unsigned'("10000") when cordic_pre_y(16) = '1' else unsigned'("0" &
         cordic_msr_msb_y_mux_7);
   cordic_msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -2447,35 +2789,35 @@ begin
       unsigned'("0000") when cordic_msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   cordic_msr_k_mux <= cordic_msr_kh_xy when cordic_msr_u_smaller = '1' else cordic_msr_kh_yx;
-  t233 <= cordic_msr_mag(2) or cordic_msr_mag(3);
-  cordic_msr_msb_mag_any_or_2 <= cordic_msr_msb_mag_any_or or t233;
-  cordic_msr_msb_mag_mux_5 <= unsigned'("1" & cordic_msr_mag(3)) when t233 = '1' else unsigned'("0" &
-        cordic_msr_mag(1));
-  t234 <= cordic_msr_mag(8) or cordic_msr_mag(9);
-  t237 <= cordic_msr_mag(12) or cordic_msr_mag(13);
-  t239 <= cordic_msr_mag(14) or cordic_msr_mag(15);
-  cordic_msr_msb_mag_mux <= unsigned'("1" & cordic_msr_mag(15)) when t239 = '1' else unsigned'("0" &
+  t277 <= cordic_msr_mag(8) or cordic_msr_mag(9);
+  t280 <= cordic_msr_mag(12) or cordic_msr_mag(13);
+  t282 <= cordic_msr_mag(14) or cordic_msr_mag(15);
+  cordic_msr_msb_mag_mux <= unsigned'("1" & cordic_msr_mag(15)) when t282 = '1' else unsigned'("0" &
         cordic_msr_mag(13));
-  t238 <= t237 or t239;
-  t240 <= cordic_msr_mag(10) or cordic_msr_mag(11);
-  cordic_msr_msb_mag_mux_2 <= unsigned'("1" & cordic_msr_mag(11)) when t240 = '1' else unsigned'("0" &
+  t281 <= t280 or t282;
+  t283 <= cordic_msr_mag(10) or cordic_msr_mag(11);
+  cordic_msr_msb_mag_mux_2 <= unsigned'("1" & cordic_msr_mag(11)) when t283 = '1' else unsigned'("0" &
         cordic_msr_mag(9));
   cordic_msr_msb_mag_mux_3 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux) when t238 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_2);
-  t235 <= t234 or t240;
-  t236 <= t235 or t238;
-  t241 <= cordic_msr_mag(4) or cordic_msr_mag(5);
-  t243 <= cordic_msr_mag(6) or cordic_msr_mag(7);
-  cordic_msr_msb_mag_mux_4 <= unsigned'("1" & cordic_msr_mag(7)) when t243 = '1' else unsigned'("0" &
+        cordic_msr_msb_mag_mux) when t281 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_2);
+  t278 <= t277 or t283;
+  t279 <= t278 or t281;
+  t284 <= cordic_msr_mag(4) or cordic_msr_mag(5);
+  t286 <= cordic_msr_mag(6) or cordic_msr_mag(7);
+  cordic_msr_msb_mag_mux_4 <= unsigned'("1" & cordic_msr_mag(7)) when t286 = '1' else unsigned'("0" &
         cordic_msr_mag(5));
-  t242 <= t241 or t243;
-  cordic_msr_msb_mag_any_or_3 <= cordic_msr_msb_mag_any_or_2 or t242;
-  cordic_msr_msb_mag_any_or_4 <= cordic_msr_msb_mag_any_or_3 or t236;
+  t285 <= t284 or t286;
+  t287 <= cordic_msr_mag(2) or cordic_msr_mag(3);
+  cordic_msr_msb_mag_any_or_2 <= cordic_msr_msb_mag_any_or or t287;
+  cordic_msr_msb_mag_any_or_3 <= cordic_msr_msb_mag_any_or_2 or t285;
+  cordic_msr_msb_mag_any_or_4 <= cordic_msr_msb_mag_any_or_3 or t279;
   cordic_msr_msb_mag_any <= cordic_msr_msb_mag_any_or_4 or cordic_msr_mag(16);
+  cordic_msr_msb_mag_mux_5 <= unsigned'("1" & cordic_msr_mag(3)) when t287 = '1' else unsigned'("0" &
+        cordic_msr_mag(1));
   cordic_msr_msb_mag_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux_4) when t242 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_5);
+        cordic_msr_msb_mag_mux_4) when t285 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_5);
   cordic_msr_msb_mag_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux_3) when t236 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_6);
+        cordic_msr_msb_mag_mux_3) when t279 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_6);
   cordic_msr_msb_mag_pos <= unsigned'("10000") when cordic_msr_mag(16) = '1' else unsigned'("0" &
         cordic_msr_msb_mag_mux_7);
   cordic_msr_kc_eq <= '1' when unsigned'(cordic_msr_msb_mag_pos &
@@ -2561,206 +2903,206 @@ begin
       unsigned'("0001") when cordic_msr_kc_eq_19 = '1' else
       unsigned'("0000") when cordic_msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t393 <= cordic_msr_kc when cordic_msr_cv = '1' else unsigned'("0000");
-  cordic_msr_k_next <= cordic_msr_k_mux when cordic_msr_hv = '1' else t393;
+  t437 <= cordic_msr_kc when cordic_msr_cv = '1' else unsigned'("0000");
+  cordic_msr_k_next <= cordic_msr_k_mux when cordic_msr_hv = '1' else t437;
 
-  -- ==== r34 ====
-  t417 <= cordic_msr_msb_y_pos(0) xor cordic_msr_msb_x_pos(0);
-  t210 <= not t417;
-  t263 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111111") else '0';
-  t264 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111110") else '0';
-  t265 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111101") else '0';
-  t266 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111100") else '0';
-  t267 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111011") else '0';
-  t268 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111010") else '0';
-  t269 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111001") else '0';
-  t270 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("111000") else '0';
-  t271 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110111") else '0';
-  t272 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110110") else '0';
-  t273 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110101") else '0';
-  t274 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110100") else '0';
-  t275 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110011") else '0';
-  t276 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110010") else '0';
-  t277 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110001") else '0';
-  t278 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("110000") else '0';
-  t279 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101111") else '0';
-  t280 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101110") else '0';
-  t281 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101101") else '0';
-  t282 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101100") else '0';
-  t283 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101011") else '0';
-  t284 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101010") else '0';
-  t285 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101001") else '0';
-  t286 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("101000") else '0';
-  t287 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100111") else '0';
-  t288 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100110") else '0';
-  t289 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100101") else '0';
-  t290 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100100") else '0';
-  t291 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100011") else '0';
-  t292 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100010") else '0';
-  t293 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100001") else '0';
-  t294 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("100000") else '0';
-  t295 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011111") else '0';
-  t296 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011110") else '0';
-  t297 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011101") else '0';
-  t298 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011100") else '0';
-  t299 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011011") else '0';
-  t66 <= '1' when unsigned'(t263 & t264 & t265 & t266 & t267 & t268 & t269 & t270 & t271 & t272 &
-        t273 & t274 & t275 & t276 & t277 & t278 & t279 & t280 & t281 & t282 & t283 & t284 & t285 &
-        t286 & t287 & t288 & t289 & t290 & t291 & t292 & t293 & t294 & t295 & t296 & t297 & t298 &
-        t299) /= 0 else '0';
-  t300 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011010") else '0';
-  t301 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011001") else '0';
-  t65 <= '1' when unsigned'(t300 & t301) /= 0 else '0';
-  t302 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("011000") else '0';
-  t303 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010111") else '0';
-  t64 <= '1' when unsigned'(t302 & t303) /= 0 else '0';
-  t304 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010110") else '0';
-  t305 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010101") else '0';
-  t63 <= '1' when unsigned'(t304 & t305) /= 0 else '0';
-  t306 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010100") else '0';
-  t307 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010011") else '0';
-  t62 <= '1' when unsigned'(t306 & t307) /= 0 else '0';
-  t308 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010010") else '0';
-  t309 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010001") else '0';
-  t61 <= '1' when unsigned'(t308 & t309) /= 0 else '0';
-  t310 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("010000") else '0';
-  t311 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001111") else '0';
-  t60 <= '1' when unsigned'(t310 & t311) /= 0 else '0';
-  t312 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001110") else '0';
-  t313 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001101") else '0';
-  t59 <= '1' when unsigned'(t312 & t313) /= 0 else '0';
-  t314 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001100") else '0';
-  t315 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001011") else '0';
-  t58 <= '1' when unsigned'(t314 & t315) /= 0 else '0';
-  t316 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001010") else '0';
-  t317 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001001") else '0';
-  t57 <= '1' when unsigned'(t316 & t317) /= 0 else '0';
-  t318 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("001000") else '0';
-  t319 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000111") else '0';
-  t56 <= '1' when unsigned'(t318 & t319) /= 0 else '0';
-  t320 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000110") else '0';
-  t321 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000101") else '0';
-  t55 <= '1' when unsigned'(t320 & t321) /= 0 else '0';
-  t322 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000100") else '0';
-  t323 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000011") else '0';
-  t54 <= '1' when unsigned'(t322 & t323) /= 0 else '0';
-  t324 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000010") else '0';
-  t325 <= '1' when unsigned'(cordic_msr_msb_y_pos & t210) = unsigned'("000001") else '0';
-  t53 <= '1' when unsigned'(t324 & t325) /= 0 else '0';
-  t262 <= unsigned'("1101") when t53 = '1' else
-      unsigned'("1100") when t54 = '1' else
-      unsigned'("1011") when t55 = '1' else
-      unsigned'("1010") when t56 = '1' else
-      unsigned'("1001") when t57 = '1' else
-      unsigned'("1000") when t58 = '1' else
-      unsigned'("0111") when t59 = '1' else
-      unsigned'("0110") when t60 = '1' else
-      unsigned'("0101") when t61 = '1' else
-      unsigned'("0100") when t62 = '1' else
-      unsigned'("0011") when t63 = '1' else
-      unsigned'("0010") when t64 = '1' else
-      unsigned'("0001") when t65 = '1' else
-      unsigned'("0000") when t66 = '1' else
+  -- ==== r50 ====
+  t461 <= cordic_msr_msb_y_pos(0) xor cordic_msr_msb_x_pos(0);
+  t254 <= not t461;
+  t307 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111111") else '0';
+  t308 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111110") else '0';
+  t309 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111101") else '0';
+  t310 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111100") else '0';
+  t311 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111011") else '0';
+  t312 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111010") else '0';
+  t313 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111001") else '0';
+  t314 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("111000") else '0';
+  t315 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110111") else '0';
+  t316 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110110") else '0';
+  t317 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110101") else '0';
+  t318 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110100") else '0';
+  t319 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110011") else '0';
+  t320 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110010") else '0';
+  t321 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110001") else '0';
+  t322 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("110000") else '0';
+  t323 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101111") else '0';
+  t324 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101110") else '0';
+  t325 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101101") else '0';
+  t326 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101100") else '0';
+  t327 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101011") else '0';
+  t328 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101010") else '0';
+  t329 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101001") else '0';
+  t330 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("101000") else '0';
+  t331 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100111") else '0';
+  t332 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100110") else '0';
+  t333 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100101") else '0';
+  t334 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100100") else '0';
+  t335 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100011") else '0';
+  t336 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100010") else '0';
+  t337 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100001") else '0';
+  t338 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("100000") else '0';
+  t339 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011111") else '0';
+  t340 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011110") else '0';
+  t341 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011101") else '0';
+  t342 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011100") else '0';
+  t343 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011011") else '0';
+  t67 <= '1' when unsigned'(t307 & t308 & t309 & t310 & t311 & t312 & t313 & t314 & t315 & t316 &
+        t317 & t318 & t319 & t320 & t321 & t322 & t323 & t324 & t325 & t326 & t327 & t328 & t329 &
+        t330 & t331 & t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 & t340 & t341 & t342 &
+        t343) /= 0 else '0';
+  t344 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011010") else '0';
+  t345 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011001") else '0';
+  t66 <= '1' when unsigned'(t344 & t345) /= 0 else '0';
+  t346 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("011000") else '0';
+  t347 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010111") else '0';
+  t65 <= '1' when unsigned'(t346 & t347) /= 0 else '0';
+  t348 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010110") else '0';
+  t349 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010101") else '0';
+  t64 <= '1' when unsigned'(t348 & t349) /= 0 else '0';
+  t350 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010100") else '0';
+  t351 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010011") else '0';
+  t63 <= '1' when unsigned'(t350 & t351) /= 0 else '0';
+  t352 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010010") else '0';
+  t353 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010001") else '0';
+  t62 <= '1' when unsigned'(t352 & t353) /= 0 else '0';
+  t354 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("010000") else '0';
+  t355 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001111") else '0';
+  t61 <= '1' when unsigned'(t354 & t355) /= 0 else '0';
+  t356 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001110") else '0';
+  t357 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001101") else '0';
+  t60 <= '1' when unsigned'(t356 & t357) /= 0 else '0';
+  t358 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001100") else '0';
+  t359 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001011") else '0';
+  t59 <= '1' when unsigned'(t358 & t359) /= 0 else '0';
+  t360 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001010") else '0';
+  t361 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001001") else '0';
+  t58 <= '1' when unsigned'(t360 & t361) /= 0 else '0';
+  t362 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("001000") else '0';
+  t363 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("000111") else '0';
+  t57 <= '1' when unsigned'(t362 & t363) /= 0 else '0';
+  t364 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("000110") else '0';
+  t365 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("000101") else '0';
+  t56 <= '1' when unsigned'(t364 & t365) /= 0 else '0';
+  t366 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("000100") else '0';
+  t367 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("000011") else '0';
+  t55 <= '1' when unsigned'(t366 & t367) /= 0 else '0';
+  t368 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("000010") else '0';
+  t369 <= '1' when unsigned'(cordic_msr_msb_y_pos & t254) = unsigned'("000001") else '0';
+  t54 <= '1' when unsigned'(t368 & t369) /= 0 else '0';
+  t306 <= unsigned'("1101") when t54 = '1' else
+      unsigned'("1100") when t55 = '1' else
+      unsigned'("1011") when t56 = '1' else
+      unsigned'("1010") when t57 = '1' else
+      unsigned'("1001") when t58 = '1' else
+      unsigned'("1000") when t59 = '1' else
+      unsigned'("0111") when t60 = '1' else
+      unsigned'("0110") when t61 = '1' else
+      unsigned'("0101") when t62 = '1' else
+      unsigned'("0100") when t63 = '1' else
+      unsigned'("0011") when t64 = '1' else
+      unsigned'("0010") when t65 = '1' else
+      unsigned'("0001") when t66 = '1' else
+      unsigned'("0000") when t67 = '1' else
       unsigned'("1110");
-  t327 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111111") else '0';
-  t328 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111110") else '0';
-  t329 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111101") else '0';
-  t330 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111100") else '0';
-  t331 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111011") else '0';
-  t332 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111010") else '0';
-  t333 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111001") else '0';
-  t334 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("111000") else '0';
-  t335 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110111") else '0';
-  t336 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110110") else '0';
-  t337 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110101") else '0';
-  t338 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110100") else '0';
-  t339 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110011") else '0';
-  t340 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110010") else '0';
-  t341 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110001") else '0';
-  t342 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("110000") else '0';
-  t343 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101111") else '0';
-  t344 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101110") else '0';
-  t345 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101101") else '0';
-  t346 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101100") else '0';
-  t347 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101011") else '0';
-  t348 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101010") else '0';
-  t349 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101001") else '0';
-  t350 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("101000") else '0';
-  t351 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100111") else '0';
-  t352 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100110") else '0';
-  t353 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100101") else '0';
-  t354 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100100") else '0';
-  t355 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100011") else '0';
-  t356 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100010") else '0';
-  t357 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100001") else '0';
-  t358 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("100000") else '0';
-  t359 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011111") else '0';
-  t360 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011110") else '0';
-  t361 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011101") else '0';
-  t362 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011100") else '0';
-  t363 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011011") else '0';
-  t49 <= '1' when unsigned'(t327 & t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 &
-        t337 & t338 & t339 & t340 & t341 & t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 &
-        t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 &
-        t363) /= 0 else '0';
-  t364 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011010") else '0';
-  t365 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011001") else '0';
-  t48 <= '1' when unsigned'(t364 & t365) /= 0 else '0';
-  t366 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("011000") else '0';
-  t367 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010111") else '0';
-  t47 <= '1' when unsigned'(t366 & t367) /= 0 else '0';
-  t368 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010110") else '0';
-  t369 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010101") else '0';
-  t46 <= '1' when unsigned'(t368 & t369) /= 0 else '0';
-  t370 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010100") else '0';
-  t371 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010011") else '0';
-  t45 <= '1' when unsigned'(t370 & t371) /= 0 else '0';
-  t372 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010010") else '0';
-  t373 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010001") else '0';
-  t44 <= '1' when unsigned'(t372 & t373) /= 0 else '0';
-  t374 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("010000") else '0';
-  t375 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001111") else '0';
-  t43 <= '1' when unsigned'(t374 & t375) /= 0 else '0';
-  t376 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001110") else '0';
-  t377 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001101") else '0';
-  t42 <= '1' when unsigned'(t376 & t377) /= 0 else '0';
-  t378 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001100") else '0';
-  t379 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001011") else '0';
-  t41 <= '1' when unsigned'(t378 & t379) /= 0 else '0';
-  t380 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001010") else '0';
-  t381 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001001") else '0';
-  t40 <= '1' when unsigned'(t380 & t381) /= 0 else '0';
-  t382 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("001000") else '0';
-  t383 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000111") else '0';
-  t39 <= '1' when unsigned'(t382 & t383) /= 0 else '0';
-  t384 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000110") else '0';
-  t385 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000101") else '0';
-  t38 <= '1' when unsigned'(t384 & t385) /= 0 else '0';
-  t386 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000100") else '0';
-  t387 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000011") else '0';
-  t37 <= '1' when unsigned'(t386 & t387) /= 0 else '0';
-  t388 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000010") else '0';
-  t389 <= '1' when unsigned'(cordic_msr_msb_x_pos & t210) = unsigned'("000001") else '0';
-  t36 <= '1' when unsigned'(t388 & t389) /= 0 else '0';
-  t326 <= unsigned'("1101") when t36 = '1' else
-      unsigned'("1100") when t37 = '1' else
-      unsigned'("1011") when t38 = '1' else
-      unsigned'("1010") when t39 = '1' else
-      unsigned'("1001") when t40 = '1' else
-      unsigned'("1000") when t41 = '1' else
-      unsigned'("0111") when t42 = '1' else
-      unsigned'("0110") when t43 = '1' else
-      unsigned'("0101") when t44 = '1' else
-      unsigned'("0100") when t45 = '1' else
-      unsigned'("0011") when t46 = '1' else
-      unsigned'("0010") when t47 = '1' else
-      unsigned'("0001") when t48 = '1' else
-      unsigned'("0000") when t49 = '1' else
+  t371 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111111") else '0';
+  t372 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111110") else '0';
+  t373 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111101") else '0';
+  t374 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111100") else '0';
+  t375 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111011") else '0';
+  t376 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111010") else '0';
+  t377 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111001") else '0';
+  t378 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("111000") else '0';
+  t379 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110111") else '0';
+  t380 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110110") else '0';
+  t381 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110101") else '0';
+  t382 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110100") else '0';
+  t383 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110011") else '0';
+  t384 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110010") else '0';
+  t385 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110001") else '0';
+  t386 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("110000") else '0';
+  t387 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101111") else '0';
+  t388 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101110") else '0';
+  t389 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101101") else '0';
+  t390 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101100") else '0';
+  t391 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101011") else '0';
+  t392 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101010") else '0';
+  t393 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101001") else '0';
+  t394 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("101000") else '0';
+  t395 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100111") else '0';
+  t396 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100110") else '0';
+  t397 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100101") else '0';
+  t398 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100100") else '0';
+  t399 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100011") else '0';
+  t400 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100010") else '0';
+  t401 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100001") else '0';
+  t402 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("100000") else '0';
+  t403 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011111") else '0';
+  t404 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011110") else '0';
+  t405 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011101") else '0';
+  t406 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011100") else '0';
+  t407 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011011") else '0';
+  t84 <= '1' when unsigned'(t371 & t372 & t373 & t374 & t375 & t376 & t377 & t378 & t379 & t380 &
+        t381 & t382 & t383 & t384 & t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t393 &
+        t394 & t395 & t396 & t397 & t398 & t399 & t400 & t401 & t402 & t403 & t404 & t405 & t406 &
+        t407) /= 0 else '0';
+  t408 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011010") else '0';
+  t409 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011001") else '0';
+  t83 <= '1' when unsigned'(t408 & t409) /= 0 else '0';
+  t410 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("011000") else '0';
+  t411 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010111") else '0';
+  t82 <= '1' when unsigned'(t410 & t411) /= 0 else '0';
+  t412 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010110") else '0';
+  t413 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010101") else '0';
+  t81 <= '1' when unsigned'(t412 & t413) /= 0 else '0';
+  t414 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010100") else '0';
+  t415 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010011") else '0';
+  t80 <= '1' when unsigned'(t414 & t415) /= 0 else '0';
+  t416 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010010") else '0';
+  t417 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010001") else '0';
+  t79 <= '1' when unsigned'(t416 & t417) /= 0 else '0';
+  t418 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("010000") else '0';
+  t419 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001111") else '0';
+  t78 <= '1' when unsigned'(t418 & t419) /= 0 else '0';
+  t420 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001110") else '0';
+  t421 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001101") else '0';
+  t77 <= '1' when unsigned'(t420 & t421) /= 0 else '0';
+  t422 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001100") else '0';
+  t423 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001011") else '0';
+  t76 <= '1' when unsigned'(t422 & t423) /= 0 else '0';
+  t424 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001010") else '0';
+  t425 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001001") else '0';
+  t75 <= '1' when unsigned'(t424 & t425) /= 0 else '0';
+  t426 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("001000") else '0';
+  t427 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("000111") else '0';
+  t74 <= '1' when unsigned'(t426 & t427) /= 0 else '0';
+  t428 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("000110") else '0';
+  t429 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("000101") else '0';
+  t73 <= '1' when unsigned'(t428 & t429) /= 0 else '0';
+  t430 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("000100") else '0';
+  t431 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("000011") else '0';
+  t72 <= '1' when unsigned'(t430 & t431) /= 0 else '0';
+  t432 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("000010") else '0';
+  t433 <= '1' when unsigned'(cordic_msr_msb_x_pos & t254) = unsigned'("000001") else '0';
+  t71 <= '1' when unsigned'(t432 & t433) /= 0 else '0';
+  t370 <= unsigned'("1101") when t71 = '1' else
+      unsigned'("1100") when t72 = '1' else
+      unsigned'("1011") when t73 = '1' else
+      unsigned'("1010") when t74 = '1' else
+      unsigned'("1001") when t75 = '1' else
+      unsigned'("1000") when t76 = '1' else
+      unsigned'("0111") when t77 = '1' else
+      unsigned'("0110") when t78 = '1' else
+      unsigned'("0101") when t79 = '1' else
+      unsigned'("0100") when t80 = '1' else
+      unsigned'("0011") when t81 = '1' else
+      unsigned'("0010") when t82 = '1' else
+      unsigned'("0001") when t83 = '1' else
+      unsigned'("0000") when t84 = '1' else
       unsigned'("1110");
-  t396 <= cordic_msr_kh_xy when cordic_msr_d_xy(6) = '1' else t326;
-  t397 <= cordic_msr_kh_yx when cordic_msr_d_yx(6) = '1' else t262;
-  t392 <= t396 when cordic_msr_u_smaller = '1' else t397;
-  t394 <= t392 when cordic_msr_hv = '1' else t393;
+  t440 <= cordic_msr_kh_xy when cordic_msr_d_xy(6) = '1' else t370;
+  t441 <= cordic_msr_kh_yx when cordic_msr_d_yx(6) = '1' else t306;
+  t436 <= t440 when cordic_msr_u_smaller = '1' else t441;
+  t438 <= t436 when cordic_msr_hv = '1' else t437;
 
   -- ==== cordic scl ====
   cordic_scl_hv_and <= cordic_msr_ori and cordic_msr_mode;
@@ -2782,7 +3124,7 @@ begin
   cordic_scl_e_next <= cordic_scl_e_add + resize(cordic_scl_e_mux, 5);
   cordic_scl_y_and <= cordic_scl_hv and cordic_msr_neg;
   cordic_scl_y_mux_4 <= unsigned'("11") when cordic_scl_hv = '1' else unsigned'("00");
-  with cordic_msr_j select t252 <=
+  with cordic_msr_j select t296 <=
       unsigned'("11000111101000000110") when "1001",
       unsigned'("10110001011100100001") when "1000",
       unsigned'("10011011010000111101") when "0111",
@@ -2793,17 +3135,17 @@ begin
       unsigned'("00101100010111001000") when "0010",
       unsigned'("00010110001011100100") when "0001",
       unsigned'("00000000000000000000") when others;
-  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t252)), 23));
-  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t252)), 23));
+  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t296)), 23));
+  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t296)), 23));
   cordic_scl_z_mux <= cordic_scl_z_sub when cordic_msr_neg = '1' else cordic_scl_z_add;
   cordic_scl_z_next <= cordic_scl_z_mux when cordic_scl_hv = '1' else cordic_msr_z;
-  t390 <= shift_left(cordic_msr_x, to_integer(cordic_msr_k));
-  t391 <= shift_left(cordic_msr_y, to_integer(unsigned'(r35 & r34)));
-  cordic_scl_x_mux <= t391 when cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  cordic_scl_x_add <= unsigned'(t390 & "1") + unsigned'(cordic_scl_x_mux & "0");
-  cordic_scl_y_mux <= t391 when cordic_msr_neg = '1' else t390;
+  t434 <= shift_left(cordic_msr_x, to_integer(cordic_msr_k));
+  t435 <= shift_left(cordic_msr_y, to_integer(unsigned'(r51 & r50)));
+  cordic_scl_x_mux <= t435 when cordic_scl_hv = '1' else unsigned'("000000000000000000");
+  cordic_scl_x_add <= unsigned'(t434 & "1") + unsigned'(cordic_scl_x_mux & "0");
+  cordic_scl_y_mux <= t435 when cordic_msr_neg = '1' else t434;
   cordic_scl_y_mux_2 <= cordic_scl_y_mux when cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  cordic_scl_y_mux_3 <= t390 when cordic_scl_y_and = '1' else t391;
+  cordic_scl_y_mux_3 <= t434 when cordic_scl_y_and = '1' else t435;
   cordic_scl_y_xor <= cordic_scl_y_mux_3 xor unsigned'(cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
         cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
         cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
@@ -2823,8 +3165,8 @@ begin
         cordic_scl_x & "0000");
   cordic_s00_z_mux <= unsigned'("10001100100111111") when cordic_scl_mode = '1' else unsigned'("01110110101100011");
   cordic_s00_z_mux_2 <= unsigned'("00000000000000000") when cordic_scl_err = '1' else cordic_s00_z_mux;
-  t121 <= cordic_s00_pos and cordic_s00_act;
-  cordic_s00_z_mux_3 <= unsigned'("11") when t121 = '1' else unsigned'("00");
+  t165 <= cordic_s00_pos and cordic_s00_act;
+  cordic_s00_z_mux_3 <= unsigned'("11") when t165 = '1' else unsigned'("00");
   cordic_s00_z_xor <= resize(cordic_s00_z_mux_2, 18) xor unsigned'(cordic_s00_z_mux_3(1) &
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
@@ -2832,10 +3174,10 @@ begin
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3);
   cordic_s00_z_add <= unsigned'(cordic_scl_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s00_z_xor & t121)), 24));
-  t188 <= not cordic_s00_pos;
-  t120 <= t188 and cordic_s00_act;
-  cordic_s00_y_mux_2 <= unsigned'("11") when t120 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(cordic_s00_z_xor & t165)), 24));
+  t232 <= not cordic_s00_pos;
+  t164 <= t232 and cordic_s00_act;
+  cordic_s00_y_mux_2 <= unsigned'("11") when t164 = '1' else unsigned'("00");
   cordic_s00_y_xor <= cordic_s00_y_mux xor unsigned'(cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
@@ -2844,10 +3186,10 @@ begin
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2);
-  cordic_s00_y_add <= unsigned'(cordic_scl_y & "000001") + unsigned'(cordic_s00_y_xor & t120);
-  t398 <= cordic_s00_pos xor cordic_scl_mode;
-  t119 <= t398 and cordic_s00_act;
-  cordic_s00_x_mux_2 <= unsigned'("11") when t119 = '1' else unsigned'("00");
+  cordic_s00_y_add <= unsigned'(cordic_scl_y & "000001") + unsigned'(cordic_s00_y_xor & t164);
+  t442 <= cordic_s00_pos xor cordic_scl_mode;
+  t163 <= t442 and cordic_s00_act;
+  cordic_s00_x_mux_2 <= unsigned'("11") when t163 = '1' else unsigned'("00");
   cordic_s00_x_xor <= cordic_s00_x_mux xor unsigned'(cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
@@ -2856,7 +3198,7 @@ begin
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2);
-  cordic_s00_x_add <= unsigned'(cordic_scl_x & "000001") + unsigned'(cordic_s00_x_xor & t119);
+  cordic_s00_x_add <= unsigned'(cordic_scl_x & "000001") + unsigned'(cordic_s00_x_xor & t163);
 
   -- ==== cordic s01 ====
   cordic_s01_act <= not cordic_s00_err;
@@ -2870,8 +3212,8 @@ begin
         cordic_s00_x(22) & cordic_s00_x(22 downto 2));
   cordic_s01_z_mux <= unsigned'("1000001011000101") when cordic_s00_mode = '1' else unsigned'("0111110101101110");
   cordic_s01_z_mux_2 <= unsigned'("0000000000000000") when cordic_s00_err = '1' else cordic_s01_z_mux;
-  t124 <= cordic_s01_pos and cordic_s01_act;
-  cordic_s01_z_mux_3 <= unsigned'("11") when t124 = '1' else unsigned'("00");
+  t168 <= cordic_s01_pos and cordic_s01_act;
+  cordic_s01_z_mux_3 <= unsigned'("11") when t168 = '1' else unsigned'("00");
   cordic_s01_z_xor <= resize(cordic_s01_z_mux_2, 17) xor unsigned'(cordic_s01_z_mux_3(1) &
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
@@ -2879,11 +3221,11 @@ begin
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3);
   cordic_s01_z_add <= unsigned'(cordic_s00_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s01_z_xor & t124)), 24));
-  t189 <= not cordic_s01_pos;
-  t123 <= t189 and cordic_s01_act;
-  cordic_s01_y_mux_2 <= unsigned'("11") when t123 = '1' else unsigned'("00");
-  cordic_s01_y_xor <= cordic_s01_y_and xor t123;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s01_z_xor & t168)), 24));
+  t233 <= not cordic_s01_pos;
+  t167 <= t233 and cordic_s01_act;
+  cordic_s01_y_mux_2 <= unsigned'("11") when t167 = '1' else unsigned'("00");
+  cordic_s01_y_xor <= cordic_s01_y_and xor t167;
   cordic_s01_y_xor_2 <= cordic_s01_y_mux xor unsigned'(cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
         cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
         cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
@@ -2894,10 +3236,10 @@ begin
         cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2);
   cordic_s01_y_add <= unsigned'(cordic_s00_y & "1") + unsigned'(cordic_s01_y_xor_2 &
         cordic_s01_y_xor);
-  t399 <= cordic_s01_pos xor cordic_s00_mode;
-  t122 <= t399 and cordic_s01_act;
-  cordic_s01_x_mux_2 <= unsigned'("11") when t122 = '1' else unsigned'("00");
-  cordic_s01_x_xor <= cordic_s01_x_and xor t122;
+  t443 <= cordic_s01_pos xor cordic_s00_mode;
+  t166 <= t443 and cordic_s01_act;
+  cordic_s01_x_mux_2 <= unsigned'("11") when t166 = '1' else unsigned'("00");
+  cordic_s01_x_xor <= cordic_s01_x_and xor t166;
   cordic_s01_x_xor_2 <= cordic_s01_x_mux xor unsigned'(cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
         cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
         cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
@@ -2921,8 +3263,8 @@ begin
         cordic_s01_x(22) & cordic_s01_x(22) & cordic_s01_x(22 downto 3));
   cordic_s02_z_mux <= unsigned'("100000001010110") when cordic_s01_mode = '1' else unsigned'("011111110101011");
   cordic_s02_z_mux_2 <= unsigned'("000000000000000") when cordic_s01_err = '1' else cordic_s02_z_mux;
-  t127 <= cordic_s02_pos and cordic_s02_act;
-  cordic_s02_z_mux_3 <= unsigned'("11") when t127 = '1' else unsigned'("00");
+  t171 <= cordic_s02_pos and cordic_s02_act;
+  cordic_s02_z_mux_3 <= unsigned'("11") when t171 = '1' else unsigned'("00");
   cordic_s02_z_xor <= resize(cordic_s02_z_mux_2, 16) xor unsigned'(cordic_s02_z_mux_3(1) &
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
@@ -2930,11 +3272,11 @@ begin
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3);
   cordic_s02_z_add <= unsigned'(cordic_s01_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s02_z_xor & t127)), 24));
-  t190 <= not cordic_s02_pos;
-  t126 <= t190 and cordic_s02_act;
-  cordic_s02_y_mux_2 <= unsigned'("11") when t126 = '1' else unsigned'("00");
-  cordic_s02_y_xor <= cordic_s02_y_and xor t126;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s02_z_xor & t171)), 24));
+  t234 <= not cordic_s02_pos;
+  t170 <= t234 and cordic_s02_act;
+  cordic_s02_y_mux_2 <= unsigned'("11") when t170 = '1' else unsigned'("00");
+  cordic_s02_y_xor <= cordic_s02_y_and xor t170;
   cordic_s02_y_xor_2 <= cordic_s02_y_mux xor unsigned'(cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
         cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
         cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
@@ -2945,10 +3287,10 @@ begin
         cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2);
   cordic_s02_y_add <= unsigned'(cordic_s01_y & "1") + unsigned'(cordic_s02_y_xor_2 &
         cordic_s02_y_xor);
-  t400 <= cordic_s02_pos xor cordic_s01_mode;
-  t125 <= t400 and cordic_s02_act;
-  cordic_s02_x_mux_2 <= unsigned'("11") when t125 = '1' else unsigned'("00");
-  cordic_s02_x_xor <= cordic_s02_x_and xor t125;
+  t444 <= cordic_s02_pos xor cordic_s01_mode;
+  t169 <= t444 and cordic_s02_act;
+  cordic_s02_x_mux_2 <= unsigned'("11") when t169 = '1' else unsigned'("00");
+  cordic_s02_x_xor <= cordic_s02_x_and xor t169;
   cordic_s02_x_xor_2 <= cordic_s02_x_mux xor unsigned'(cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
         cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
         cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
@@ -2972,19 +3314,19 @@ begin
         cordic_s02_x(22) & cordic_s02_x(22) & cordic_s02_x(22) & cordic_s02_x(22 downto 4));
   cordic_s03_z_mux <= unsigned'("10000000001011") when cordic_s02_mode = '1' else unsigned'("01111111110101");
   cordic_s03_z_mux_2 <= unsigned'("00000000000000") when cordic_s02_err = '1' else cordic_s03_z_mux;
-  t130 <= cordic_s03_pos and cordic_s03_act;
-  cordic_s03_z_mux_3 <= unsigned'("11") when t130 = '1' else unsigned'("00");
+  t174 <= cordic_s03_pos and cordic_s03_act;
+  cordic_s03_z_mux_3 <= unsigned'("11") when t174 = '1' else unsigned'("00");
   cordic_s03_z_xor <= resize(cordic_s03_z_mux_2, 15) xor unsigned'(cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3);
   cordic_s03_z_add <= unsigned'(cordic_s02_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s03_z_xor & t130)), 24));
-  t191 <= not cordic_s03_pos;
-  t129 <= t191 and cordic_s03_act;
-  cordic_s03_y_mux_2 <= unsigned'("11") when t129 = '1' else unsigned'("00");
-  cordic_s03_y_xor <= cordic_s03_y_and xor t129;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s03_z_xor & t174)), 24));
+  t235 <= not cordic_s03_pos;
+  t173 <= t235 and cordic_s03_act;
+  cordic_s03_y_mux_2 <= unsigned'("11") when t173 = '1' else unsigned'("00");
+  cordic_s03_y_xor <= cordic_s03_y_and xor t173;
   cordic_s03_y_xor_2 <= cordic_s03_y_mux xor unsigned'(cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
         cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
         cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
@@ -2995,10 +3337,10 @@ begin
         cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2);
   cordic_s03_y_add <= unsigned'(cordic_s02_y & "1") + unsigned'(cordic_s03_y_xor_2 &
         cordic_s03_y_xor);
-  t401 <= cordic_s03_pos xor cordic_s02_mode;
-  t128 <= t401 and cordic_s03_act;
-  cordic_s03_x_mux_2 <= unsigned'("11") when t128 = '1' else unsigned'("00");
-  cordic_s03_x_xor <= cordic_s03_x_and xor t128;
+  t445 <= cordic_s03_pos xor cordic_s02_mode;
+  t172 <= t445 and cordic_s03_act;
+  cordic_s03_x_mux_2 <= unsigned'("11") when t172 = '1' else unsigned'("00");
+  cordic_s03_x_xor <= cordic_s03_x_and xor t172;
   cordic_s03_x_xor_2 <= cordic_s03_x_mux xor unsigned'(cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
         cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
         cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
@@ -3025,19 +3367,19 @@ begin
         cordic_s03_x(22 downto 4)) when cordic_s04_act = '1' else unsigned'("00000000000000000000000");
   cordic_s04_z_mux <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("00000000000000");
   cordic_s04_z_mux_2 <= cordic_s04_z_mux when cordic_s04_act = '1' else unsigned'("00000000000000");
-  t133 <= cordic_s04_pos and cordic_s04_act;
-  cordic_s04_z_mux_3 <= unsigned'("11") when t133 = '1' else unsigned'("00");
+  t177 <= cordic_s04_pos and cordic_s04_act;
+  cordic_s04_z_mux_3 <= unsigned'("11") when t177 = '1' else unsigned'("00");
   cordic_s04_z_xor <= resize(cordic_s04_z_mux_2, 15) xor unsigned'(cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3);
   cordic_s04_z_add <= unsigned'(cordic_s03_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s04_z_xor & t133)), 24));
-  t192 <= not cordic_s04_pos;
-  t132 <= t192 and cordic_s04_act;
-  cordic_s04_y_mux_2 <= unsigned'("11") when t132 = '1' else unsigned'("00");
-  cordic_s04_y_xor <= cordic_s04_y_and xor t132;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s04_z_xor & t177)), 24));
+  t236 <= not cordic_s04_pos;
+  t176 <= t236 and cordic_s04_act;
+  cordic_s04_y_mux_2 <= unsigned'("11") when t176 = '1' else unsigned'("00");
+  cordic_s04_y_xor <= cordic_s04_y_and xor t176;
   cordic_s04_y_xor_2 <= cordic_s04_y_mux xor unsigned'(cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
         cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
         cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
@@ -3048,10 +3390,10 @@ begin
         cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2);
   cordic_s04_y_add <= unsigned'(cordic_s03_y & "1") + unsigned'(cordic_s04_y_xor_2 &
         cordic_s04_y_xor);
-  t402 <= cordic_s04_pos xor cordic_s03_mode;
-  t131 <= t402 and cordic_s04_act;
-  cordic_s04_x_mux_2 <= unsigned'("11") when t131 = '1' else unsigned'("00");
-  cordic_s04_x_xor <= cordic_s04_x_and xor t131;
+  t446 <= cordic_s04_pos xor cordic_s03_mode;
+  t175 <= t446 and cordic_s04_act;
+  cordic_s04_x_mux_2 <= unsigned'("11") when t175 = '1' else unsigned'("00");
+  cordic_s04_x_xor <= cordic_s04_x_and xor t175;
   cordic_s04_x_xor_2 <= cordic_s04_x_mux xor unsigned'(cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
         cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
         cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
@@ -3077,19 +3419,19 @@ begin
         cordic_s04_x(22 downto 5));
   cordic_s05_z_mux <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
   cordic_s05_z_mux_2 <= unsigned'("0000000000000") when cordic_s04_err = '1' else cordic_s05_z_mux;
-  t136 <= cordic_s05_pos and cordic_s05_act;
-  cordic_s05_z_mux_3 <= unsigned'("11") when t136 = '1' else unsigned'("00");
+  t180 <= cordic_s05_pos and cordic_s05_act;
+  cordic_s05_z_mux_3 <= unsigned'("11") when t180 = '1' else unsigned'("00");
   cordic_s05_z_xor <= resize(cordic_s05_z_mux_2, 14) xor unsigned'(cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3);
   cordic_s05_z_add <= unsigned'(cordic_s04_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s05_z_xor & t136)), 24));
-  t193 <= not cordic_s05_pos;
-  t135 <= t193 and cordic_s05_act;
-  cordic_s05_y_mux_2 <= unsigned'("11") when t135 = '1' else unsigned'("00");
-  cordic_s05_y_xor <= cordic_s05_y_and xor t135;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s05_z_xor & t180)), 24));
+  t237 <= not cordic_s05_pos;
+  t179 <= t237 and cordic_s05_act;
+  cordic_s05_y_mux_2 <= unsigned'("11") when t179 = '1' else unsigned'("00");
+  cordic_s05_y_xor <= cordic_s05_y_and xor t179;
   cordic_s05_y_xor_2 <= cordic_s05_y_mux xor unsigned'(cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
         cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
         cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
@@ -3100,10 +3442,10 @@ begin
         cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2);
   cordic_s05_y_add <= unsigned'(cordic_s04_y & "1") + unsigned'(cordic_s05_y_xor_2 &
         cordic_s05_y_xor);
-  t403 <= cordic_s05_pos xor cordic_s04_mode;
-  t134 <= t403 and cordic_s05_act;
-  cordic_s05_x_mux_2 <= unsigned'("11") when t134 = '1' else unsigned'("00");
-  cordic_s05_x_xor <= cordic_s05_x_and xor t134;
+  t447 <= cordic_s05_pos xor cordic_s04_mode;
+  t178 <= t447 and cordic_s05_act;
+  cordic_s05_x_mux_2 <= unsigned'("11") when t178 = '1' else unsigned'("00");
+  cordic_s05_x_xor <= cordic_s05_x_and xor t178;
   cordic_s05_x_xor_2 <= cordic_s05_x_mux xor unsigned'(cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
         cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
         cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
@@ -3128,19 +3470,19 @@ begin
         cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) &
         cordic_s05_x(22 downto 6));
   cordic_s06_z_mux <= unsigned'("000000000000") when cordic_s05_err = '1' else unsigned'("100000000000");
-  t139 <= cordic_s06_pos and cordic_s06_act;
-  cordic_s06_z_mux_2 <= unsigned'("11") when t139 = '1' else unsigned'("00");
+  t183 <= cordic_s06_pos and cordic_s06_act;
+  cordic_s06_z_mux_2 <= unsigned'("11") when t183 = '1' else unsigned'("00");
   cordic_s06_z_xor <= resize(cordic_s06_z_mux, 13) xor unsigned'(cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2);
   cordic_s06_z_add <= unsigned'(cordic_s05_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s06_z_xor & t139)), 24));
-  t194 <= not cordic_s06_pos;
-  t138 <= t194 and cordic_s06_act;
-  cordic_s06_y_mux_2 <= unsigned'("11") when t138 = '1' else unsigned'("00");
-  cordic_s06_y_xor <= cordic_s06_y_and xor t138;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s06_z_xor & t183)), 24));
+  t238 <= not cordic_s06_pos;
+  t182 <= t238 and cordic_s06_act;
+  cordic_s06_y_mux_2 <= unsigned'("11") when t182 = '1' else unsigned'("00");
+  cordic_s06_y_xor <= cordic_s06_y_and xor t182;
   cordic_s06_y_xor_2 <= cordic_s06_y_mux xor unsigned'(cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
         cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
         cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
@@ -3151,10 +3493,10 @@ begin
         cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2);
   cordic_s06_y_add <= unsigned'(cordic_s05_y & "1") + unsigned'(cordic_s06_y_xor_2 &
         cordic_s06_y_xor);
-  t404 <= cordic_s06_pos xor cordic_s05_mode;
-  t137 <= t404 and cordic_s06_act;
-  cordic_s06_x_mux_2 <= unsigned'("11") when t137 = '1' else unsigned'("00");
-  cordic_s06_x_xor <= cordic_s06_x_and xor t137;
+  t448 <= cordic_s06_pos xor cordic_s05_mode;
+  t181 <= t448 and cordic_s06_act;
+  cordic_s06_x_mux_2 <= unsigned'("11") when t181 = '1' else unsigned'("00");
+  cordic_s06_x_xor <= cordic_s06_x_and xor t181;
   cordic_s06_x_xor_2 <= cordic_s06_x_mux xor unsigned'(cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
         cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
         cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
@@ -3179,18 +3521,18 @@ begin
         cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) &
         cordic_s06_x(22) & cordic_s06_x(22 downto 7));
   cordic_s07_z_mux <= unsigned'("00000000000") when cordic_s06_err = '1' else unsigned'("10000000000");
-  t142 <= cordic_s07_pos and cordic_s07_act;
-  cordic_s07_z_mux_2 <= unsigned'("11") when t142 = '1' else unsigned'("00");
+  t186 <= cordic_s07_pos and cordic_s07_act;
+  cordic_s07_z_mux_2 <= unsigned'("11") when t186 = '1' else unsigned'("00");
   cordic_s07_z_xor <= resize(cordic_s07_z_mux, 12) xor unsigned'(cordic_s07_z_mux_2(1) &
         cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) &
         cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) &
         cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2);
   cordic_s07_z_add <= unsigned'(cordic_s06_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s07_z_xor & t142)), 24));
-  t195 <= not cordic_s07_pos;
-  t141 <= t195 and cordic_s07_act;
-  cordic_s07_y_mux_2 <= unsigned'("11") when t141 = '1' else unsigned'("00");
-  cordic_s07_y_xor <= cordic_s07_y_and xor t141;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s07_z_xor & t186)), 24));
+  t239 <= not cordic_s07_pos;
+  t185 <= t239 and cordic_s07_act;
+  cordic_s07_y_mux_2 <= unsigned'("11") when t185 = '1' else unsigned'("00");
+  cordic_s07_y_xor <= cordic_s07_y_and xor t185;
   cordic_s07_y_xor_2 <= cordic_s07_y_mux xor unsigned'(cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
         cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
         cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
@@ -3201,10 +3543,10 @@ begin
         cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2);
   cordic_s07_y_add <= unsigned'(cordic_s06_y & "1") + unsigned'(cordic_s07_y_xor_2 &
         cordic_s07_y_xor);
-  t405 <= cordic_s07_pos xor cordic_s06_mode;
-  t140 <= t405 and cordic_s07_act;
-  cordic_s07_x_mux_2 <= unsigned'("11") when t140 = '1' else unsigned'("00");
-  cordic_s07_x_xor <= cordic_s07_x_and xor t140;
+  t449 <= cordic_s07_pos xor cordic_s06_mode;
+  t184 <= t449 and cordic_s07_act;
+  cordic_s07_x_mux_2 <= unsigned'("11") when t184 = '1' else unsigned'("00");
+  cordic_s07_x_xor <= cordic_s07_x_and xor t184;
   cordic_s07_x_xor_2 <= cordic_s07_x_mux xor unsigned'(cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
         cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
         cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
@@ -3229,18 +3571,18 @@ begin
         cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) &
         cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22 downto 8));
   cordic_s08_z_mux <= unsigned'("0000000000") when cordic_s07_err = '1' else unsigned'("1000000000");
-  t145 <= cordic_s08_pos and cordic_s08_act;
-  cordic_s08_z_mux_2 <= unsigned'("11") when t145 = '1' else unsigned'("00");
+  t189 <= cordic_s08_pos and cordic_s08_act;
+  cordic_s08_z_mux_2 <= unsigned'("11") when t189 = '1' else unsigned'("00");
   cordic_s08_z_xor <= resize(cordic_s08_z_mux, 11) xor unsigned'(cordic_s08_z_mux_2(1) &
         cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) &
         cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) &
         cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2);
   cordic_s08_z_add <= unsigned'(cordic_s07_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s08_z_xor & t145)), 24));
-  t196 <= not cordic_s08_pos;
-  t144 <= t196 and cordic_s08_act;
-  cordic_s08_y_mux_2 <= unsigned'("11") when t144 = '1' else unsigned'("00");
-  cordic_s08_y_xor <= cordic_s08_y_and xor t144;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s08_z_xor & t189)), 24));
+  t240 <= not cordic_s08_pos;
+  t188 <= t240 and cordic_s08_act;
+  cordic_s08_y_mux_2 <= unsigned'("11") when t188 = '1' else unsigned'("00");
+  cordic_s08_y_xor <= cordic_s08_y_and xor t188;
   cordic_s08_y_xor_2 <= cordic_s08_y_mux xor unsigned'(cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
         cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
         cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
@@ -3251,10 +3593,10 @@ begin
         cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2);
   cordic_s08_y_add <= unsigned'(cordic_s07_y & "1") + unsigned'(cordic_s08_y_xor_2 &
         cordic_s08_y_xor);
-  t406 <= cordic_s08_pos xor cordic_s07_mode;
-  t143 <= t406 and cordic_s08_act;
-  cordic_s08_x_mux_2 <= unsigned'("11") when t143 = '1' else unsigned'("00");
-  cordic_s08_x_xor <= cordic_s08_x_and xor t143;
+  t450 <= cordic_s08_pos xor cordic_s07_mode;
+  t187 <= t450 and cordic_s08_act;
+  cordic_s08_x_mux_2 <= unsigned'("11") when t187 = '1' else unsigned'("00");
+  cordic_s08_x_xor <= cordic_s08_x_and xor t187;
   cordic_s08_x_xor_2 <= cordic_s08_x_mux xor unsigned'(cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
         cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
         cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
@@ -3279,18 +3621,18 @@ begin
         cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) &
         cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22 downto 9));
   cordic_s09_z_mux <= unsigned'("000000000") when cordic_s08_err = '1' else unsigned'("100000000");
-  t148 <= cordic_s09_pos and cordic_s09_act;
-  cordic_s09_z_mux_2 <= unsigned'("11") when t148 = '1' else unsigned'("00");
+  t192 <= cordic_s09_pos and cordic_s09_act;
+  cordic_s09_z_mux_2 <= unsigned'("11") when t192 = '1' else unsigned'("00");
   cordic_s09_z_xor <= resize(cordic_s09_z_mux, 10) xor unsigned'(cordic_s09_z_mux_2(1) &
         cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) &
         cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) &
         cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2);
   cordic_s09_z_add <= unsigned'(cordic_s08_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s09_z_xor & t148)), 24));
-  t197 <= not cordic_s09_pos;
-  t147 <= t197 and cordic_s09_act;
-  cordic_s09_y_mux_2 <= unsigned'("11") when t147 = '1' else unsigned'("00");
-  cordic_s09_y_xor <= cordic_s09_y_and xor t147;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s09_z_xor & t192)), 24));
+  t241 <= not cordic_s09_pos;
+  t191 <= t241 and cordic_s09_act;
+  cordic_s09_y_mux_2 <= unsigned'("11") when t191 = '1' else unsigned'("00");
+  cordic_s09_y_xor <= cordic_s09_y_and xor t191;
   cordic_s09_y_xor_2 <= cordic_s09_y_mux xor unsigned'(cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
         cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
         cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
@@ -3301,10 +3643,10 @@ begin
         cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2);
   cordic_s09_y_add <= unsigned'(cordic_s08_y & "1") + unsigned'(cordic_s09_y_xor_2 &
         cordic_s09_y_xor);
-  t407 <= cordic_s09_pos xor cordic_s08_mode;
-  t146 <= t407 and cordic_s09_act;
-  cordic_s09_x_mux_2 <= unsigned'("11") when t146 = '1' else unsigned'("00");
-  cordic_s09_x_xor <= cordic_s09_x_and xor t146;
+  t451 <= cordic_s09_pos xor cordic_s08_mode;
+  t190 <= t451 and cordic_s09_act;
+  cordic_s09_x_mux_2 <= unsigned'("11") when t190 = '1' else unsigned'("00");
+  cordic_s09_x_xor <= cordic_s09_x_and xor t190;
   cordic_s09_x_xor_2 <= cordic_s09_x_mux xor unsigned'(cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
         cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
         cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
@@ -3331,17 +3673,17 @@ begin
         cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) &
         cordic_s09_x(22 downto 10));
   cordic_s10_z_mux <= unsigned'("00000000") when cordic_s09_err = '1' else unsigned'("10000000");
-  t151 <= cordic_s10_pos and cordic_s10_act;
-  cordic_s10_z_mux_2 <= unsigned'("11") when t151 = '1' else unsigned'("00");
+  t195 <= cordic_s10_pos and cordic_s10_act;
+  cordic_s10_z_mux_2 <= unsigned'("11") when t195 = '1' else unsigned'("00");
   cordic_s10_z_xor <= resize(cordic_s10_z_mux, 9) xor unsigned'(cordic_s10_z_mux_2(1) &
         cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) &
         cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2);
   cordic_s10_z_add <= unsigned'(cordic_s09_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s10_z_xor & t151)), 24));
-  t198 <= not cordic_s10_pos;
-  t150 <= t198 and cordic_s10_act;
-  cordic_s10_y_mux_2 <= unsigned'("11") when t150 = '1' else unsigned'("00");
-  cordic_s10_y_xor <= cordic_s10_y_and xor t150;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s10_z_xor & t195)), 24));
+  t242 <= not cordic_s10_pos;
+  t194 <= t242 and cordic_s10_act;
+  cordic_s10_y_mux_2 <= unsigned'("11") when t194 = '1' else unsigned'("00");
+  cordic_s10_y_xor <= cordic_s10_y_and xor t194;
   cordic_s10_y_xor_2 <= cordic_s10_y_mux xor unsigned'(cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
         cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
         cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
@@ -3352,10 +3694,10 @@ begin
         cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2);
   cordic_s10_y_add <= unsigned'(cordic_s09_y & "1") + unsigned'(cordic_s10_y_xor_2 &
         cordic_s10_y_xor);
-  t408 <= cordic_s10_pos xor cordic_s09_mode;
-  t149 <= t408 and cordic_s10_act;
-  cordic_s10_x_mux_2 <= unsigned'("11") when t149 = '1' else unsigned'("00");
-  cordic_s10_x_xor <= cordic_s10_x_and xor t149;
+  t452 <= cordic_s10_pos xor cordic_s09_mode;
+  t193 <= t452 and cordic_s10_act;
+  cordic_s10_x_mux_2 <= unsigned'("11") when t193 = '1' else unsigned'("00");
+  cordic_s10_x_xor <= cordic_s10_x_and xor t193;
   cordic_s10_x_xor_2 <= cordic_s10_x_mux xor unsigned'(cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
         cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
         cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
@@ -3382,17 +3724,17 @@ begin
         cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) &
         cordic_s10_x(22 downto 11));
   cordic_s11_z_mux <= unsigned'("0000000") when cordic_s10_err = '1' else unsigned'("1000000");
-  t154 <= cordic_s11_pos and cordic_s11_act;
-  cordic_s11_z_mux_2 <= unsigned'("11") when t154 = '1' else unsigned'("00");
+  t198 <= cordic_s11_pos and cordic_s11_act;
+  cordic_s11_z_mux_2 <= unsigned'("11") when t198 = '1' else unsigned'("00");
   cordic_s11_z_xor <= resize(cordic_s11_z_mux, 8) xor unsigned'(cordic_s11_z_mux_2(1) &
         cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) &
         cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2);
   cordic_s11_z_add <= unsigned'(cordic_s10_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s11_z_xor & t154)), 24));
-  t199 <= not cordic_s11_pos;
-  t153 <= t199 and cordic_s11_act;
-  cordic_s11_y_mux_2 <= unsigned'("11") when t153 = '1' else unsigned'("00");
-  cordic_s11_y_xor <= cordic_s11_y_and xor t153;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s11_z_xor & t198)), 24));
+  t243 <= not cordic_s11_pos;
+  t197 <= t243 and cordic_s11_act;
+  cordic_s11_y_mux_2 <= unsigned'("11") when t197 = '1' else unsigned'("00");
+  cordic_s11_y_xor <= cordic_s11_y_and xor t197;
   cordic_s11_y_xor_2 <= cordic_s11_y_mux xor unsigned'(cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
         cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
         cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
@@ -3403,10 +3745,10 @@ begin
         cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2);
   cordic_s11_y_add <= unsigned'(cordic_s10_y & "1") + unsigned'(cordic_s11_y_xor_2 &
         cordic_s11_y_xor);
-  t409 <= cordic_s11_pos xor cordic_s10_mode;
-  t152 <= t409 and cordic_s11_act;
-  cordic_s11_x_mux_2 <= unsigned'("11") when t152 = '1' else unsigned'("00");
-  cordic_s11_x_xor <= cordic_s11_x_and xor t152;
+  t453 <= cordic_s11_pos xor cordic_s10_mode;
+  t196 <= t453 and cordic_s11_act;
+  cordic_s11_x_mux_2 <= unsigned'("11") when t196 = '1' else unsigned'("00");
+  cordic_s11_x_xor <= cordic_s11_x_and xor t196;
   cordic_s11_x_xor_2 <= cordic_s11_x_mux xor unsigned'(cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
         cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
         cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
@@ -3433,17 +3775,17 @@ begin
         cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) &
         cordic_s11_x(22) & cordic_s11_x(22 downto 12));
   cordic_s12_z_mux <= unsigned'("000000") when cordic_s11_err = '1' else unsigned'("100000");
-  t157 <= cordic_s12_pos and cordic_s12_act;
-  cordic_s12_z_mux_2 <= unsigned'("11") when t157 = '1' else unsigned'("00");
+  t201 <= cordic_s12_pos and cordic_s12_act;
+  cordic_s12_z_mux_2 <= unsigned'("11") when t201 = '1' else unsigned'("00");
   cordic_s12_z_xor <= resize(cordic_s12_z_mux, 7) xor unsigned'(cordic_s12_z_mux_2(1) &
         cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2(1) &
         cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2);
   cordic_s12_z_add <= unsigned'(cordic_s11_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s12_z_xor & t157)), 24));
-  t200 <= not cordic_s12_pos;
-  t156 <= t200 and cordic_s12_act;
-  cordic_s12_y_mux_2 <= unsigned'("11") when t156 = '1' else unsigned'("00");
-  cordic_s12_y_xor <= cordic_s12_y_and xor t156;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s12_z_xor & t201)), 24));
+  t244 <= not cordic_s12_pos;
+  t200 <= t244 and cordic_s12_act;
+  cordic_s12_y_mux_2 <= unsigned'("11") when t200 = '1' else unsigned'("00");
+  cordic_s12_y_xor <= cordic_s12_y_and xor t200;
   cordic_s12_y_xor_2 <= cordic_s12_y_mux xor unsigned'(cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
         cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
         cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
@@ -3454,10 +3796,10 @@ begin
         cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2);
   cordic_s12_y_add <= unsigned'(cordic_s11_y & "1") + unsigned'(cordic_s12_y_xor_2 &
         cordic_s12_y_xor);
-  t410 <= cordic_s12_pos xor cordic_s11_mode;
-  t155 <= t410 and cordic_s12_act;
-  cordic_s12_x_mux_2 <= unsigned'("11") when t155 = '1' else unsigned'("00");
-  cordic_s12_x_xor <= cordic_s12_x_and xor t155;
+  t454 <= cordic_s12_pos xor cordic_s11_mode;
+  t199 <= t454 and cordic_s12_act;
+  cordic_s12_x_mux_2 <= unsigned'("11") when t199 = '1' else unsigned'("00");
+  cordic_s12_x_xor <= cordic_s12_x_and xor t199;
   cordic_s12_x_xor_2 <= cordic_s12_x_mux xor unsigned'(cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
         cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
         cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
@@ -3484,16 +3826,16 @@ begin
         cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) &
         cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22 downto 13));
   cordic_s13_z_mux <= unsigned'("00000") when cordic_s12_err = '1' else unsigned'("10000");
-  t160 <= cordic_s13_pos and cordic_s13_act;
-  cordic_s13_z_mux_2 <= unsigned'("11") when t160 = '1' else unsigned'("00");
+  t204 <= cordic_s13_pos and cordic_s13_act;
+  cordic_s13_z_mux_2 <= unsigned'("11") when t204 = '1' else unsigned'("00");
   cordic_s13_z_xor <= resize(cordic_s13_z_mux, 6) xor unsigned'(cordic_s13_z_mux_2(1) &
         cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2);
   cordic_s13_z_add <= unsigned'(cordic_s12_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s13_z_xor & t160)), 24));
-  t201 <= not cordic_s13_pos;
-  t159 <= t201 and cordic_s13_act;
-  cordic_s13_y_mux_2 <= unsigned'("11") when t159 = '1' else unsigned'("00");
-  cordic_s13_y_xor <= cordic_s13_y_and xor t159;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s13_z_xor & t204)), 24));
+  t245 <= not cordic_s13_pos;
+  t203 <= t245 and cordic_s13_act;
+  cordic_s13_y_mux_2 <= unsigned'("11") when t203 = '1' else unsigned'("00");
+  cordic_s13_y_xor <= cordic_s13_y_and xor t203;
   cordic_s13_y_xor_2 <= cordic_s13_y_mux xor unsigned'(cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
         cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
         cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
@@ -3504,10 +3846,10 @@ begin
         cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2);
   cordic_s13_y_add <= unsigned'(cordic_s12_y & "1") + unsigned'(cordic_s13_y_xor_2 &
         cordic_s13_y_xor);
-  t411 <= cordic_s13_pos xor cordic_s12_mode;
-  t158 <= t411 and cordic_s13_act;
-  cordic_s13_x_mux_2 <= unsigned'("11") when t158 = '1' else unsigned'("00");
-  cordic_s13_x_xor <= cordic_s13_x_and xor t158;
+  t455 <= cordic_s13_pos xor cordic_s12_mode;
+  t202 <= t455 and cordic_s13_act;
+  cordic_s13_x_mux_2 <= unsigned'("11") when t202 = '1' else unsigned'("00");
+  cordic_s13_x_xor <= cordic_s13_x_and xor t202;
   cordic_s13_x_xor_2 <= cordic_s13_x_mux xor unsigned'(cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
         cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
         cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
@@ -3536,16 +3878,16 @@ begin
         cordic_s13_x(22 downto 13)) when cordic_s14_act = '1' else unsigned'("00000000000000000000000");
   cordic_s14_z_mux <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("00000");
   cordic_s14_z_mux_2 <= cordic_s14_z_mux when cordic_s14_act = '1' else unsigned'("00000");
-  t163 <= cordic_s14_pos and cordic_s14_act;
-  cordic_s14_z_mux_3 <= unsigned'("11") when t163 = '1' else unsigned'("00");
+  t207 <= cordic_s14_pos and cordic_s14_act;
+  cordic_s14_z_mux_3 <= unsigned'("11") when t207 = '1' else unsigned'("00");
   cordic_s14_z_xor <= resize(cordic_s14_z_mux_2, 6) xor unsigned'(cordic_s14_z_mux_3(1) &
         cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3);
   cordic_s14_z_add <= unsigned'(cordic_s13_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s14_z_xor & t163)), 24));
-  t202 <= not cordic_s14_pos;
-  t162 <= t202 and cordic_s14_act;
-  cordic_s14_y_mux_2 <= unsigned'("11") when t162 = '1' else unsigned'("00");
-  cordic_s14_y_xor <= cordic_s14_y_and xor t162;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s14_z_xor & t207)), 24));
+  t246 <= not cordic_s14_pos;
+  t206 <= t246 and cordic_s14_act;
+  cordic_s14_y_mux_2 <= unsigned'("11") when t206 = '1' else unsigned'("00");
+  cordic_s14_y_xor <= cordic_s14_y_and xor t206;
   cordic_s14_y_xor_2 <= cordic_s14_y_mux xor unsigned'(cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
         cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
         cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
@@ -3556,10 +3898,10 @@ begin
         cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2);
   cordic_s14_y_add <= unsigned'(cordic_s13_y & "1") + unsigned'(cordic_s14_y_xor_2 &
         cordic_s14_y_xor);
-  t412 <= cordic_s14_pos xor cordic_s13_mode;
-  t161 <= t412 and cordic_s14_act;
-  cordic_s14_x_mux_2 <= unsigned'("11") when t161 = '1' else unsigned'("00");
-  cordic_s14_x_xor <= cordic_s14_x_and xor t161;
+  t456 <= cordic_s14_pos xor cordic_s13_mode;
+  t205 <= t456 and cordic_s14_act;
+  cordic_s14_x_mux_2 <= unsigned'("11") when t205 = '1' else unsigned'("00");
+  cordic_s14_x_xor <= cordic_s14_x_and xor t205;
   cordic_s14_x_xor_2 <= cordic_s14_x_mux xor unsigned'(cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
         cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
         cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
@@ -3586,16 +3928,16 @@ begin
         cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) &
         cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22 downto 14));
   cordic_s15_z_mux <= unsigned'("0000") when cordic_s14_err = '1' else unsigned'("1000");
-  t166 <= cordic_s15_pos and cordic_s15_act;
-  cordic_s15_z_mux_2 <= unsigned'("11") when t166 = '1' else unsigned'("00");
+  t210 <= cordic_s15_pos and cordic_s15_act;
+  cordic_s15_z_mux_2 <= unsigned'("11") when t210 = '1' else unsigned'("00");
   cordic_s15_z_xor <= resize(cordic_s15_z_mux, 5) xor unsigned'(cordic_s15_z_mux_2(1) &
         cordic_s15_z_mux_2(1) & cordic_s15_z_mux_2(1) & cordic_s15_z_mux_2);
   cordic_s15_z_add <= unsigned'(cordic_s14_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s15_z_xor & t166)), 24));
-  t203 <= not cordic_s15_pos;
-  t165 <= t203 and cordic_s15_act;
-  cordic_s15_y_mux_2 <= unsigned'("11") when t165 = '1' else unsigned'("00");
-  cordic_s15_y_xor <= cordic_s15_y_and xor t165;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s15_z_xor & t210)), 24));
+  t247 <= not cordic_s15_pos;
+  t209 <= t247 and cordic_s15_act;
+  cordic_s15_y_mux_2 <= unsigned'("11") when t209 = '1' else unsigned'("00");
+  cordic_s15_y_xor <= cordic_s15_y_and xor t209;
   cordic_s15_y_xor_2 <= cordic_s15_y_mux xor unsigned'(cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
         cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
         cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
@@ -3606,10 +3948,10 @@ begin
         cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2);
   cordic_s15_y_add <= unsigned'(cordic_s14_y & "1") + unsigned'(cordic_s15_y_xor_2 &
         cordic_s15_y_xor);
-  t413 <= cordic_s15_pos xor cordic_s14_mode;
-  t164 <= t413 and cordic_s15_act;
-  cordic_s15_x_mux_2 <= unsigned'("11") when t164 = '1' else unsigned'("00");
-  cordic_s15_x_xor <= cordic_s15_x_and xor t164;
+  t457 <= cordic_s15_pos xor cordic_s14_mode;
+  t208 <= t457 and cordic_s15_act;
+  cordic_s15_x_mux_2 <= unsigned'("11") when t208 = '1' else unsigned'("00");
+  cordic_s15_x_xor <= cordic_s15_x_and xor t208;
   cordic_s15_x_xor_2 <= cordic_s15_x_mux xor unsigned'(cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
         cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
         cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
@@ -3638,16 +3980,16 @@ begin
         cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) &
         cordic_s15_x(22 downto 15));
   cordic_s16_z_mux <= unsigned'("000") when cordic_s15_err = '1' else unsigned'("100");
-  t169 <= cordic_s16_pos and cordic_s16_act;
-  cordic_s16_z_mux_2 <= unsigned'("11") when t169 = '1' else unsigned'("00");
+  t213 <= cordic_s16_pos and cordic_s16_act;
+  cordic_s16_z_mux_2 <= unsigned'("11") when t213 = '1' else unsigned'("00");
   cordic_s16_z_xor <= resize(cordic_s16_z_mux, 4) xor unsigned'(cordic_s16_z_mux_2(1) &
         cordic_s16_z_mux_2(1) & cordic_s16_z_mux_2);
   cordic_s16_z_add <= unsigned'(cordic_s15_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s16_z_xor & t169)), 24));
-  t204 <= not cordic_s16_pos;
-  t168 <= t204 and cordic_s16_act;
-  cordic_s16_y_mux_2 <= unsigned'("11") when t168 = '1' else unsigned'("00");
-  cordic_s16_y_xor <= cordic_s16_y_and xor t168;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s16_z_xor & t213)), 24));
+  t248 <= not cordic_s16_pos;
+  t212 <= t248 and cordic_s16_act;
+  cordic_s16_y_mux_2 <= unsigned'("11") when t212 = '1' else unsigned'("00");
+  cordic_s16_y_xor <= cordic_s16_y_and xor t212;
   cordic_s16_y_xor_2 <= cordic_s16_y_mux xor unsigned'(cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
         cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
         cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
@@ -3658,10 +4000,10 @@ begin
         cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2);
   cordic_s16_y_add <= unsigned'(cordic_s15_y & "1") + unsigned'(cordic_s16_y_xor_2 &
         cordic_s16_y_xor);
-  t414 <= cordic_s16_pos xor cordic_s15_mode;
-  t167 <= t414 and cordic_s16_act;
-  cordic_s16_x_mux_2 <= unsigned'("11") when t167 = '1' else unsigned'("00");
-  cordic_s16_x_xor <= cordic_s16_x_and xor t167;
+  t458 <= cordic_s16_pos xor cordic_s15_mode;
+  t211 <= t458 and cordic_s16_act;
+  cordic_s16_x_mux_2 <= unsigned'("11") when t211 = '1' else unsigned'("00");
+  cordic_s16_x_xor <= cordic_s16_x_and xor t211;
   cordic_s16_x_xor_2 <= cordic_s16_x_mux xor unsigned'(cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
         cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
         cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
@@ -3690,16 +4032,16 @@ begin
         cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) &
         cordic_s16_x(22 downto 16));
   cordic_s17_z_mux <= unsigned'("00") when cordic_s16_err = '1' else unsigned'("10");
-  t172 <= cordic_s17_pos and cordic_s17_act;
-  cordic_s17_z_mux_2 <= unsigned'("11") when t172 = '1' else unsigned'("00");
+  t216 <= cordic_s17_pos and cordic_s17_act;
+  cordic_s17_z_mux_2 <= unsigned'("11") when t216 = '1' else unsigned'("00");
   cordic_s17_z_xor <= resize(cordic_s17_z_mux, 3) xor unsigned'(cordic_s17_z_mux_2(1) &
         cordic_s17_z_mux_2);
   cordic_s17_z_add <= unsigned'(cordic_s16_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s17_z_xor & t172)), 24));
-  t205 <= not cordic_s17_pos;
-  t171 <= t205 and cordic_s17_act;
-  cordic_s17_y_mux_2 <= unsigned'("11") when t171 = '1' else unsigned'("00");
-  cordic_s17_y_xor <= cordic_s17_y_and xor t171;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s17_z_xor & t216)), 24));
+  t249 <= not cordic_s17_pos;
+  t215 <= t249 and cordic_s17_act;
+  cordic_s17_y_mux_2 <= unsigned'("11") when t215 = '1' else unsigned'("00");
+  cordic_s17_y_xor <= cordic_s17_y_and xor t215;
   cordic_s17_y_xor_2 <= cordic_s17_y_mux xor unsigned'(cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
         cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
         cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
@@ -3710,10 +4052,10 @@ begin
         cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2);
   cordic_s17_y_add <= unsigned'(cordic_s16_y & "1") + unsigned'(cordic_s17_y_xor_2 &
         cordic_s17_y_xor);
-  t415 <= cordic_s17_pos xor cordic_s16_mode;
-  t170 <= t415 and cordic_s17_act;
-  cordic_s17_x_mux_2 <= unsigned'("11") when t170 = '1' else unsigned'("00");
-  cordic_s17_x_xor <= cordic_s17_x_and xor t170;
+  t459 <= cordic_s17_pos xor cordic_s16_mode;
+  t214 <= t459 and cordic_s17_act;
+  cordic_s17_x_mux_2 <= unsigned'("11") when t214 = '1' else unsigned'("00");
+  cordic_s17_x_xor <= cordic_s17_x_and xor t214;
   cordic_s17_x_xor_2 <= cordic_s17_x_mux xor unsigned'(cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
         cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
         cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
@@ -3742,15 +4084,15 @@ begin
         cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) &
         cordic_s17_x(22) & cordic_s17_x(22 downto 17));
   cordic_s18_z_mux <= '0' when cordic_s17_err = '1' else '1';
-  t175 <= cordic_s18_pos and cordic_s18_act;
-  cordic_s18_z_mux_2 <= unsigned'("11") when t175 = '1' else unsigned'("00");
+  t219 <= cordic_s18_pos and cordic_s18_act;
+  cordic_s18_z_mux_2 <= unsigned'("11") when t219 = '1' else unsigned'("00");
   cordic_s18_z_xor <= resize(unsigned'(0 => cordic_s18_z_mux), 2) xor cordic_s18_z_mux_2;
   cordic_s18_z_add <= unsigned'(cordic_s17_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s18_z_xor & t175)), 24));
-  t206 <= not cordic_s18_pos;
-  t174 <= t206 and cordic_s18_act;
-  cordic_s18_y_mux_2 <= unsigned'("11") when t174 = '1' else unsigned'("00");
-  cordic_s18_y_xor <= cordic_s18_y_and xor t174;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s18_z_xor & t219)), 24));
+  t250 <= not cordic_s18_pos;
+  t218 <= t250 and cordic_s18_act;
+  cordic_s18_y_mux_2 <= unsigned'("11") when t218 = '1' else unsigned'("00");
+  cordic_s18_y_xor <= cordic_s18_y_and xor t218;
   cordic_s18_y_xor_2 <= cordic_s18_y_mux xor unsigned'(cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
         cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
         cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
@@ -3761,10 +4103,10 @@ begin
         cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2);
   cordic_s18_y_add <= unsigned'(cordic_s17_y & "1") + unsigned'(cordic_s18_y_xor_2 &
         cordic_s18_y_xor);
-  t416 <= cordic_s18_pos xor cordic_s17_mode;
-  t173 <= t416 and cordic_s18_act;
-  cordic_s18_x_mux_2 <= unsigned'("11") when t173 = '1' else unsigned'("00");
-  cordic_s18_x_xor <= cordic_s18_x_and xor t173;
+  t460 <= cordic_s18_pos xor cordic_s17_mode;
+  t217 <= t460 and cordic_s18_act;
+  cordic_s18_x_mux_2 <= unsigned'("11") when t217 = '1' else unsigned'("00");
+  cordic_s18_x_xor <= cordic_s18_x_and xor t217;
   cordic_s18_x_xor_2 <= cordic_s18_x_mux xor unsigned'(cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
         cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
         cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
@@ -3787,182 +4129,198 @@ begin
   cordic_op_x_sshr <= resize(unsigned(shift_right(signed(unsigned'(cordic_s18_x &
         "0")), to_integer(cordic_s18_e))), 19);
   cordic_op_x_add <= cordic_op_x_sshr + unsigned'("0000000000000000001");
-  t110 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  cordic_op_ovx_gt <= '1' when signed(t110(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  cordic_op_ovx_lt <= '1' when signed(t110(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  t154 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  cordic_op_ovx_gt <= '1' when signed(t154(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  cordic_op_ovx_lt <= '1' when signed(t154(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
   cordic_op_ovx_or <= cordic_op_ovx_gt or cordic_op_ovx_lt;
-  t111 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t112 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  cordic_op_ovx_gt_2 <= '1' when signed(t112(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  cordic_op_ovx_lt_2 <= '1' when signed(t112(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  t155 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t156 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  cordic_op_ovx_gt_2 <= '1' when signed(t156(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  cordic_op_ovx_lt_2 <= '1' when signed(t156(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
   cordic_op_ovx_or_2 <= cordic_op_ovx_gt_2 or cordic_op_ovx_lt_2;
-  t113 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t114 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  cordic_op_ovx_gt_3 <= '1' when signed(t114(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  cordic_op_ovx_lt_3 <= '1' when signed(t114(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  t160 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  cordic_op_ovx_gt_3 <= '1' when signed(t160(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  cordic_op_ovx_lt_3 <= '1' when signed(t160(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
   cordic_op_ovx_or_3 <= cordic_op_ovx_gt_3 or cordic_op_ovx_lt_3;
-  t178 <= '1' when signed(t111(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t179 <= '1' when signed(t113(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t183 <= '1' when signed(t111(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_op_ovy_or <= t178 or t183;
-  cordic_op_vy_mux <= unsigned'("100000000000000000") when t183 = '1' else t111(21 downto 4);
-  cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t178 = '1' else cordic_op_vy_mux;
-  t184 <= '1' when signed(t113(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_op_ovy_or_2 <= t179 or t184;
-  cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t184 = '1' else t113(20 downto 3);
-  cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t179 = '1' else cordic_op_vy_mux_3;
-  t250 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
-  cordic_op_ovx <= cordic_op_ovx_or_2 when t250 = '1' else
-      cordic_op_ovx_or_3 when cordic_op_ovx_reduce_or = '1' else
-      cordic_op_ovx_or;
+  t161 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t222 <= '1' when signed(t155(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t226 <= '1' when signed(t161(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t227 <= '1' when signed(t155(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_op_ovy_or <= t222 or t227;
+  cordic_op_vy_mux <= unsigned'("100000000000000000") when t227 = '1' else t155(20 downto 3);
+  cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t222 = '1' else cordic_op_vy_mux;
+  t231 <= '1' when signed(t161(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_op_ovy_or_2 <= t226 or t231;
+  cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t231 = '1' else t161(21 downto 4);
+  cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t226 = '1' else cordic_op_vy_mux_3;
+  t294 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
+  cordic_op_ovx <= cordic_op_ovx_or when t294 = '1' else
+      cordic_op_ovx_or_2 when cordic_op_ovx_reduce_or = '1' else
+      cordic_op_ovx_or_3;
   cordic_op_err_or <= cordic_s18_err or cordic_op_ovx;
   cordic_op_x_next <= cordic_op_x_mux when cordic_op_ovx = '1' else cordic_op_x_add(18 downto 1);
-  t251 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = 0 else '0';
-  cordic_op_ovy <= cordic_op_ovy_or_2 when t250 = '1' else
-      cordic_op_ovy_or when t251 = '1' else
+  t295 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = 0 else '0';
+  cordic_op_ovy <= cordic_op_ovy_or when t294 = '1' else
+      cordic_op_ovy_or_2 when t295 = '1' else
       '0';
   cordic_op_err_next <= cordic_op_err_or or cordic_op_ovy;
-  cordic_op_vy <= cordic_op_vy_mux_4 when t250 = '1' else
-      cordic_op_vy_mux_2 when t251 = '1' else
+  cordic_op_vy <= cordic_op_vy_mux_2 when t294 = '1' else
+      cordic_op_vy_mux_4 when t295 = '1' else
       unsigned'("000000000000000000");
 
   -- ==== cordic mul ====
-  t248 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("11") else '0';
-  t249 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("10") else '0';
-  t51 <= '1' when unsigned'(t248 & t249) /= 0 else '0';
-  t247 <= unsigned'("0100011111") when t51 = '1' else unsigned'("1011101010");
-  cordic_mul_x_next <= unsigned(signed(cordic_op_x) * signed(unsigned'("01001101" & t247)));
-  cordic_mul_y_next <= unsigned(signed(cordic_op_y) * signed(unsigned'("01001101" & t247)));
+  t292 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("11") else '0';
+  t293 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("10") else '0';
+  t68 <= '1' when unsigned'(t292 & t293) /= 0 else '0';
+  t291 <= unsigned'("0100011111") when t68 = '1' else unsigned'("1011101010");
+  cordic_mul_x_next <= unsigned(signed(cordic_op_x) * signed(unsigned'("01001101" & t291)));
+  cordic_mul_y_next <= unsigned(signed(cordic_op_y) * signed(unsigned'("01001101" & t291)));
 
   -- ==== cordic norm ====
   cordic_norm_sat_not <= not cordic_mul_ori;
-  t116 <= unsigned(resize(signed(cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
-  t117 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t181 <= '1' when signed(t116(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t182 <= '1' when signed(t117(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t186 <= '1' when signed(t116(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_2 <= t181 or t186;
+  t158 <= unsigned(resize(signed(cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t159 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t224 <= '1' when signed(t158(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t225 <= '1' when signed(t159(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t229 <= '1' when signed(t158(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_2 <= t224 or t229;
   cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
-  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t186 = '1' else t116(16 downto 1);
-  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t181 = '1' else cordic_norm_yo_mux;
+  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t229 = '1' else t158(16 downto 1);
+  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t224 = '1' else cordic_norm_yo_mux;
   cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
-  t187 <= '1' when signed(t117(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_4 <= t182 or t187;
+  t230 <= '1' when signed(t159(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_4 <= t225 or t230;
   cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
-  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t187 = '1' else t117(20 downto 5);
-  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t182 = '1' else cordic_norm_zo_mux;
+  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t230 = '1' else t159(20 downto 5);
+  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t225 = '1' else cordic_norm_zo_mux;
   cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t245 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else '0';
-  t246 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else '0';
-  t52 <= '1' when unsigned'(t245 & t246) /= 0 else '0';
-  t244 <= cordic_mul_x(34 downto 16) when t52 = '1' else cordic_mul_x(35 downto 17);
-  t115 <= unsigned(resize(signed(unsigned'(cordic_mul_x(35) &
-        t244)), 21)) + unsigned'("000000000000000000001");
-  t180 <= '1' when signed(t115(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t185 <= '1' when signed(t115(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  cordic_norm_sat_or <= t180 or t185;
+  t289 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else '0';
+  t290 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else '0';
+  t69 <= '1' when unsigned'(t289 & t290) /= 0 else '0';
+  t288 <= cordic_mul_x(34 downto 16) when t69 = '1' else cordic_mul_x(35 downto 17);
+  t157 <= unsigned(resize(signed(unsigned'(cordic_mul_x(35) &
+        t288)), 21)) + unsigned'("000000000000000000001");
+  t223 <= '1' when signed(t157(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t228 <= '1' when signed(t157(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  cordic_norm_sat_or <= t223 or t228;
   cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
   cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
-  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t185 = '1' else t115(16 downto 1);
-  cordic_norm_xo <= unsigned'("0111111111111111") when t180 = '1' else cordic_norm_xo_mux;
+  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t228 = '1' else t157(16 downto 1);
+  cordic_norm_xo <= unsigned'("0111111111111111") when t223 = '1' else cordic_norm_xo_mux;
 
   -- ==== cordic err ====
   cordic_err_or <= cordic_mul_err or cordic_norm_sat;
   cordic_err_next <= cordic_mul_vld and cordic_err_or;
 
   -- ==== a ====
-  a_in_mux <= unsigned'("0000000000000100") when word(14) = '1' else unsigned'("1111110100011111");
-  a_in_mux_2 <= unsigned'("0000011100110011") when word(14) = '1' else cordic_z_out;
-  a_in_mux_3 <= a_in_mux when word(15) = '1' else a_in_mux_2;
-  a_in_mux_4 <= unsigned'("0000000000000000") when word(16) = '1' else a_in_mux_3;
-  a_in_mux_5 <= unsigned'("0000000000000000") when word(17) = '1' else a_in_mux_4;
-  a_in_mux_6 <= cordic_x_out when word(14) = '1' else arith_r_out;
-  a_in_mux_7 <= rf23 when word(14) = '1' else rf19;
-  a_in_mux_8 <= a_in_mux_6 when word(15) = '1' else a_in_mux_7;
-  a_in_mux_9 <= rf17 when word(14) = '1' else rf16;
-  a_in_mux_10 <= rf13 when word(14) = '1' else rf12;
-  a_in_mux_11 <= a_in_mux_9 when word(15) = '1' else a_in_mux_10;
-  a_in_mux_12 <= a_in_mux_8 when word(16) = '1' else a_in_mux_11;
-  a_in_mux_13 <= rf10 when word(14) = '1' else rf9;
-  a_in_mux_14 <= rf6 when word(14) = '1' else rf5;
-  a_in_mux_15 <= a_in_mux_13 when word(15) = '1' else a_in_mux_14;
-  a_in_mux_16 <= rf4 when word(14) = '1' else rf3;
-  a_in_mux_17 <= rf1 when word(14) = '1' else rf0;
-  a_in_mux_18 <= a_in_mux_16 when word(15) = '1' else a_in_mux_17;
-  a_in_mux_19 <= a_in_mux_15 when word(16) = '1' else a_in_mux_18;
-  a_in_mux_20 <= a_in_mux_12 when word(17) = '1' else a_in_mux_19;
-  a_in_next <= a_in_mux_5 when word(18) = '1' else a_in_mux_20;
+  a_in_mux <= unsigned'("0000000000000100") when word(15) = '1' else unsigned'("1111110100011111");
+  a_in_mux_2 <= unsigned'("11001001000100") when word(15) = '1' else unsigned'("00011100110011");
+  a_in_mux_3 <= a_in_mux when word(16) = '1' else unsigned'("00" & a_in_mux_2);
+  a_in_mux_4 <= cordic_z_out when word(15) = '1' else cordic_x_out;
+  a_in_mux_5 <= arith_r_out when word(15) = '1' else rf29;
+  a_in_mux_6 <= a_in_mux_4 when word(16) = '1' else a_in_mux_5;
+  a_in_mux_7 <= a_in_mux_3 when word(17) = '1' else a_in_mux_6;
+  a_in_mux_8 <= rf28 when word(15) = '1' else rf27;
+  a_in_mux_9 <= rf26 when word(15) = '1' else rf25;
+  a_in_mux_10 <= a_in_mux_8 when word(16) = '1' else a_in_mux_9;
+  a_in_mux_11 <= rf24 when word(15) = '1' else rf23;
+  a_in_mux_12 <= rf22 when word(15) = '1' else rf21;
+  a_in_mux_13 <= a_in_mux_11 when word(16) = '1' else a_in_mux_12;
+  a_in_mux_14 <= a_in_mux_10 when word(17) = '1' else a_in_mux_13;
+  a_in_mux_15 <= a_in_mux_7 when word(18) = '1' else a_in_mux_14;
+  a_in_mux_16 <= rf17 when word(15) = '1' else rf16;
+  a_in_mux_17 <= rf15 when word(15) = '1' else rf14;
+  a_in_mux_18 <= a_in_mux_16 when word(16) = '1' else a_in_mux_17;
+  a_in_mux_19 <= rf13 when word(15) = '1' else rf12;
+  a_in_mux_20 <= rf11 when word(15) = '1' else rf10;
+  a_in_mux_21 <= a_in_mux_19 when word(16) = '1' else a_in_mux_20;
+  a_in_mux_22 <= a_in_mux_18 when word(17) = '1' else a_in_mux_21;
+  a_in_mux_23 <= rf9 when word(15) = '1' else rf7;
+  a_in_mux_24 <= rf6 when word(15) = '1' else rf5;
+  a_in_mux_25 <= a_in_mux_23 when word(16) = '1' else a_in_mux_24;
+  a_in_mux_26 <= rf4 when word(15) = '1' else rf3;
+  a_in_mux_27 <= rf2 when word(15) = '1' else rf0;
+  a_in_mux_28 <= a_in_mux_26 when word(16) = '1' else a_in_mux_27;
+  a_in_mux_29 <= a_in_mux_25 when word(17) = '1' else a_in_mux_28;
+  a_in_mux_30 <= a_in_mux_22 when word(18) = '1' else a_in_mux_29;
+  a_in_next <= a_in_mux_15 when word(19) = '1' else a_in_mux_30;
+  a_in_reduce_or <= '1' when unsigned'(word(20) & rst) /= 0 else '0';
 
   -- ==== arith b ====
-  arith_b_in_mux <= unsigned'("000") when word(23) = '1' else unsigned'("100");
-  arith_b_in_mux_2 <= unsigned'("000") when word(24) = '1' else arith_b_in_mux;
-  arith_b_in_mux_3 <= unsigned'("000") when word(25) = '1' else arith_b_in_mux_2;
-  arith_b_in_mux_4 <= unsigned'("0000000000000100") when word(23) = '1' else unsigned'("1111100000000000");
-  arith_b_in_mux_5 <= unsigned'("00100000000000") when word(23) = '1' else unsigned'("11001001000100");
-  arith_b_in_mux_6 <= arith_b_in_mux_4 when word(24) = '1' else unsigned'("00" & arith_b_in_mux_5);
-  arith_b_in_mux_7 <= cordic_y_out when word(23) = '1' else arith_r_out;
-  arith_b_in_mux_8 <= rf24 when word(23) = '1' else rf22;
-  arith_b_in_mux_9 <= arith_b_in_mux_7 when word(24) = '1' else arith_b_in_mux_8;
-  arith_b_in_mux_10 <= arith_b_in_mux_6 when word(25) = '1' else arith_b_in_mux_9;
-  arith_b_in_mux_11 <= unsigned'("0000000000000" &
-        arith_b_in_mux_3) when word(26) = '1' else arith_b_in_mux_10;
-  arith_b_in_mux_12 <= rf21 when word(23) = '1' else rf17;
-  arith_b_in_mux_13 <= rf16 when word(23) = '1' else rf14;
-  arith_b_in_mux_14 <= arith_b_in_mux_12 when word(24) = '1' else arith_b_in_mux_13;
-  arith_b_in_mux_15 <= rf13 when word(23) = '1' else rf12;
-  arith_b_in_mux_16 <= rf11 when word(23) = '1' else rf10;
-  arith_b_in_mux_17 <= arith_b_in_mux_15 when word(24) = '1' else arith_b_in_mux_16;
-  arith_b_in_mux_18 <= arith_b_in_mux_14 when word(25) = '1' else arith_b_in_mux_17;
-  arith_b_in_mux_19 <= rf9 when word(23) = '1' else rf8;
-  arith_b_in_mux_20 <= rf7 when word(23) = '1' else rf6;
-  arith_b_in_mux_21 <= arith_b_in_mux_19 when word(24) = '1' else arith_b_in_mux_20;
-  arith_b_in_mux_22 <= rf5 when word(23) = '1' else rf4;
-  arith_b_in_mux_23 <= rf1 when word(23) = '1' else rf0;
-  arith_b_in_mux_24 <= arith_b_in_mux_22 when word(24) = '1' else arith_b_in_mux_23;
-  arith_b_in_mux_25 <= arith_b_in_mux_21 when word(25) = '1' else arith_b_in_mux_24;
-  arith_b_in_mux_26 <= arith_b_in_mux_18 when word(26) = '1' else arith_b_in_mux_25;
-  arith_b_in_next <= arith_b_in_mux_11 when word(27) = '1' else arith_b_in_mux_26;
+  arith_b_in_mux <= unsigned'("000") when word(26) = '1' else unsigned'("100");
+  arith_b_in_mux_2 <= unsigned'("000") when word(27) = '1' else arith_b_in_mux;
+  arith_b_in_mux_3 <= unsigned'("1111100000000000") when word(25) = '1' else unsigned'("0000100000000000");
+  arith_b_in_mux_4 <= unsigned'("0011001001000100") when word(25) = '1' else cordic_z_out;
+  arith_b_in_mux_5 <= arith_b_in_mux_3 when word(26) = '1' else arith_b_in_mux_4;
+  arith_b_in_mux_6 <= arith_r_out when word(25) = '1' else rf23;
+  arith_b_in_mux_7 <= rf22 when word(25) = '1' else rf20;
+  arith_b_in_mux_8 <= arith_b_in_mux_6 when word(26) = '1' else arith_b_in_mux_7;
+  arith_b_in_mux_9 <= arith_b_in_mux_5 when word(27) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux_10 <= unsigned'("0000000000000" &
+        arith_b_in_mux_2) when word(28) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= rf17 when word(25) = '1' else rf16;
+  arith_b_in_mux_12 <= rf15 when word(25) = '1' else rf12;
+  arith_b_in_mux_13 <= arith_b_in_mux_11 when word(26) = '1' else arith_b_in_mux_12;
+  arith_b_in_mux_14 <= rf11 when word(25) = '1' else rf10;
+  arith_b_in_mux_15 <= rf9 when word(25) = '1' else rf8;
+  arith_b_in_mux_16 <= arith_b_in_mux_14 when word(26) = '1' else arith_b_in_mux_15;
+  arith_b_in_mux_17 <= arith_b_in_mux_13 when word(27) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= rf7 when word(25) = '1' else rf6;
+  arith_b_in_mux_19 <= rf5 when word(25) = '1' else rf4;
+  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(26) = '1' else arith_b_in_mux_19;
+  arith_b_in_mux_21 <= rf3 when word(25) = '1' else rf2;
+  arith_b_in_mux_22 <= rf1 when word(25) = '1' else rf0;
+  arith_b_in_mux_23 <= arith_b_in_mux_21 when word(26) = '1' else arith_b_in_mux_22;
+  arith_b_in_mux_24 <= arith_b_in_mux_20 when word(27) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= arith_b_in_mux_17 when word(28) = '1' else arith_b_in_mux_24;
+  arith_b_in_next <= arith_b_in_mux_10 when word(29) = '1' else arith_b_in_mux_25;
 
   -- ==== arith c ====
-  arith_c_in_mux <= unsigned'("0000000000000000") when word(28) = '1' else unsigned'("1111000000000000");
-  arith_c_in_mux_2 <= unsigned'("1110001100001010") when word(28) = '1' else unsigned'("0001000000000000");
-  arith_c_in_mux_3 <= arith_c_in_mux when word(29) = '1' else arith_c_in_mux_2;
-  arith_c_in_mux_4 <= arith_r_out when word(28) = '1' else rf24;
-  arith_c_in_mux_5 <= rf23 when word(28) = '1' else rf20;
-  arith_c_in_mux_6 <= arith_c_in_mux_4 when word(29) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= arith_c_in_mux_3 when word(30) = '1' else arith_c_in_mux_6;
-  arith_c_in_mux_8 <= rf19 when word(28) = '1' else rf17;
-  arith_c_in_mux_9 <= rf11 when word(28) = '1' else rf8;
-  arith_c_in_mux_10 <= arith_c_in_mux_8 when word(29) = '1' else arith_c_in_mux_9;
-  arith_c_in_mux_11 <= rf4 when word(28) = '1' else rf3;
-  arith_c_in_mux_12 <= rf1 when word(28) = '1' else rf0;
-  arith_c_in_mux_13 <= arith_c_in_mux_11 when word(29) = '1' else arith_c_in_mux_12;
-  arith_c_in_mux_14 <= arith_c_in_mux_10 when word(30) = '1' else arith_c_in_mux_13;
-  arith_c_in_next <= arith_c_in_mux_7 when word(31) = '1' else arith_c_in_mux_14;
+  arith_c_in_mux <= unsigned'("1000000000000") when word(30) = '1' else unsigned'("0001100001010");
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(31) = '1' else unsigned'("111" &
+        arith_c_in_mux);
+  arith_c_in_mux_3 <= unsigned'("0001000000000000") when word(30) = '1' else arith_r_out;
+  arith_c_in_mux_4 <= rf21 when word(30) = '1' else rf19;
+  arith_c_in_mux_5 <= arith_c_in_mux_3 when word(31) = '1' else arith_c_in_mux_4;
+  arith_c_in_mux_6 <= arith_c_in_mux_2 when word(32) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= rf18 when word(30) = '1' else rf15;
+  arith_c_in_mux_8 <= rf8 when word(30) = '1' else rf5;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(31) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= rf4 when word(30) = '1' else rf2;
+  arith_c_in_mux_11 <= rf1 when word(30) = '1' else rf0;
+  arith_c_in_mux_12 <= arith_c_in_mux_10 when word(31) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= arith_c_in_mux_9 when word(32) = '1' else arith_c_in_mux_12;
+  arith_c_in_next <= arith_c_in_mux_6 when word(33) = '1' else arith_c_in_mux_13;
 
   -- ==== arith ====
   arith_diff <= unsigned(resize(signed(arith_s0_a), 17)) - unsigned(resize(signed(arith_s0_b), 17));
   arith_wrapped <= arith_wrapped_sub when arith_wrapped_gt = '1' else arith_wrapped_mux;
   with arith_s0_op select arith_known <=
-      '1' when "0000" | "0001" | "0010" | "0011" | "0100" | "0101" | "0110",
-      arith_known_not when "0111",
+      arith_known_not when "0111" | "1000",
+      '1' when "0000" | "0001" | "0010" | "0011" | "0100" | "0101" | "0110" | "1001" | "1010",
       '0' when others;
-  arith_nd <= cm_run and word(13);
-  t100 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t101 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  arith_over <= '1' when t100 = '1' else t101;
+  arith_nd <= cm_run and word(14);
+  t141 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t142 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  arith_over <= '1' when t141 = '1' else t142;
 
   -- ==== arith q ====
   arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
+  arith_q_next_logic_not <= '1' when arith_diff = 0 else '0';
   arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t102 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  arith_q_next_mux <= t102 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  arith_q_next_mux_3 <= arith_s0_b when arith_diff(16) = '1' else arith_s0_a;
+  arith_q_next_or <= arith_diff(16) or arith_q_next_logic_not;
+  arith_q_next_mux_4 <= arith_s0_a when arith_q_next_or = '1' else arith_s0_b;
+  t143 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  arith_q_next_mux <= t143 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
   with arith_s0_op select arith_q_next <=
-      arith_wrapped(16 downto 0) when "0111",
+      unsigned'(arith_q_next_mux_4(15) & arith_q_next_mux_4) when "1010",
+      unsigned'(arith_q_next_mux_3(15) & arith_q_next_mux_3) when "1001",
+      arith_wrapped(16 downto 0) when "0111" | "1000",
       unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when "0110",
       arith_q_next_mux when "0101",
       unsigned'(arith_s0_c(15) & arith_s0_c) when "0100",
-      t102 when "0010",
+      t143 when "0010",
       arith_diff when "0001",
       arith_q_next_add when "0000",
       unsigned'("00000000000000000") when others;
@@ -3973,12 +4331,18 @@ begin
   arith_s1_use_p_eq_2 <= '1' when arith_s0_op = unsigned'("0100") else '0';
   arith_s1_use_p_next <= arith_s1_use_p_eq or arith_s1_use_p_eq_2;
   arith_s1_bad_next <= not arith_known;
+  t140 <= '1' when arith_s0_op = unsigned'("1000") else '0';
+  arith_s1_neg_next <= t140 and arith_wrapped(17);
 
   -- ==== arith s2 ====
   arith_s2_sum_mux <= arith_s1_p when arith_s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
-  arith_s2_sum_add <= unsigned(resize(signed(arith_s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(arith_s1_q &
+  arith_s2_sum_not <= not arith_s1_q;
+  arith_s2_sum_mux_2 <= arith_s2_sum_not when arith_s1_neg = '1' else arith_s1_q;
+  arith_s2_sum_add <= unsigned(resize(signed(arith_s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(arith_s2_sum_mux_2 &
         "000000000000")), 33));
-  arith_s2_sum_next <= arith_s2_sum_add + unsigned'("000000000000000000000100000000000");
+  arith_s2_sum_add_2 <= arith_s2_sum_add + unsigned'("000000000000000000000100000000000");
+  arith_s2_sum_next <= arith_s2_sum_add_2 + unsigned(resize(signed(unsigned'("0" & arith_s1_neg &
+        "000000000000")), 33));
 
   -- ==== arith wrapped ====
   arith_wrapped_add <= unsigned(resize(signed(arith_diff), 18)) + unsigned'("000110010010001000");
@@ -3996,858 +4360,1034 @@ begin
   -- ==== arith known ====
   arith_known_eq <= '1' when arith_s0_op = unsigned'("0011") else '0';
   arith_known_not <= not arith_wrap_bad;
-  t104 <= '1' when arith_s0_op = unsigned'("0110") else '0';
-  t105 <= '1' when arith_s0_op = unsigned'("0101") else '0';
-  t106 <= '1' when arith_s0_op = unsigned'("0100") else '0';
-  t107 <= '1' when arith_s0_op = unsigned'("0010") else '0';
-  t108 <= '1' when arith_s0_op = unsigned'("0001") else '0';
-  t109 <= '1' when arith_s0_op = 0 else '0';
-  arith_known_reduce_or <= '1' when unsigned'(t104 & t105 & t106 & arith_known_eq & t107 & t108 &
-        t109) /= 0 else '0';
+  t144 <= '1' when arith_s0_op = unsigned'("1010") else '0';
+  t145 <= '1' when arith_s0_op = unsigned'("1001") else '0';
+  t148 <= '1' when arith_s0_op = unsigned'("0110") else '0';
+  t149 <= '1' when arith_s0_op = unsigned'("0101") else '0';
+  t150 <= '1' when arith_s0_op = unsigned'("0100") else '0';
+  t151 <= '1' when arith_s0_op = unsigned'("0010") else '0';
+  t152 <= '1' when arith_s0_op = unsigned'("0001") else '0';
+  t153 <= '1' when arith_s0_op = 0 else '0';
+  arith_known_reduce_or <= '1' when unsigned'(t144 & t145 & t148 & t149 & t150 & arith_known_eq &
+        t151 & t152 & t153) /= 0 else '0';
 
   -- ==== arith err ====
   arith_err_or <= arith_s2_bad or arith_over;
   arith_err_next <= arith_s2_valid and arith_err_or;
 
   -- ==== arith r ====
-  arith_r_next_mux <= unsigned'("1000000000000000") when t101 = '1' else arith_s2_sum(27 downto 12);
-  arith_r_next <= unsigned'("0111111111111111") when t100 = '1' else arith_r_next_mux;
+  arith_r_next_mux <= unsigned'("1000000000000000") when t142 = '1' else arith_s2_sum(27 downto 12);
+  arith_r_next <= unsigned'("0111111111111111") when t141 = '1' else arith_r_next_mux;
   arith_r_out_next <= unsigned'("0000000000000000") when arith_s2_bad = '1' else arith_r_next;
+
+  -- ==== bmax0 ====
+  bmax0_gt <= '1' when signed(arith_r_out) > signed(bmax0) else '0';
+  bmax0_and <= cm_run and word(84);
+  bmax0_and_2 <= bmax0_and and bmax0_gt;
+
+  -- ==== bmax1 ====
+  bmax1_gt <= '1' when signed(arith_r_out) > signed(bmax1) else '0';
+  bmax1_and <= cm_run and word(85);
+  bmax1_and_2 <= bmax1_and and bmax1_gt;
+
+  -- ==== bmax2 ====
+  bmax2_gt <= '1' when signed(arith_r_out) > signed(bmax2) else '0';
+  bmax2_and <= cm_run and word(86);
+  bmax2_and_2 <= bmax2_and and bmax2_gt;
+
+  -- ==== bmax3 ====
+  bmax3_gt <= '1' when signed(arith_r_out) > signed(bmax3) else '0';
+  bmax3_and <= cm_run and word(87);
+  bmax3_and_2 <= bmax3_and and bmax3_gt;
+
+  -- ==== bmax4 ====
+  bmax4_gt <= '1' when signed(arith_r_out) > signed(bmax4) else '0';
+  bmax4_and <= cm_run and word(88);
+  bmax4_and_2 <= bmax4_and and bmax4_gt;
+
+  -- ==== bmax5 ====
+  bmax5_gt <= '1' when signed(arith_r_out) > signed(bmax5) else '0';
+  bmax5_and <= cm_run and word(89);
+  bmax5_and_2 <= bmax5_and and bmax5_gt;
+
+  -- ==== bmax6 ====
+  bmax6_gt <= '1' when signed(arith_r_out) > signed(bmax6) else '0';
+  bmax6_and <= cm_run and word(90);
+  bmax6_and_2 <= bmax6_and and bmax6_gt;
+
+  -- ==== bmax7 ====
+  bmax7_gt <= '1' when signed(arith_r_out) > signed(bmax7) else '0';
+  bmax7_and <= cm_run and word(91);
+  bmax7_and_2 <= bmax7_and and bmax7_gt;
+
+  -- ==== choose ====
+  t464 <= '1' when signed(bmax7) < signed(bmax6) else '0';
+  choose_index_mux_3 <= '1' when t464 = '1' else '0';
+  t465 <= '1' when signed(bmax5) < signed(bmax4) else '0';
+  choose_index_mux_4 <= '1' when t465 = '1' else '0';
+  t467 <= '1' when signed(bmax3) < signed(bmax2) else '0';
+  choose_index_mux_6 <= '1' when t467 = '1' else '0';
+  t468 <= '1' when signed(bmax1) < signed(bmax0) else '0';
+  choose_index_mux_7 <= '1' when t468 = '1' else '0';
+  t811 <= bmax7 when t464 = '1' else bmax6;
+  t812 <= bmax5 when t465 = '1' else bmax4;
+  t463 <= '1' when signed(t811) < signed(t812) else '0';
+  choose_index_mux <= t811 when t463 = '1' else t812;
+  choose_index_mux_5 <= unsigned'("1" & choose_index_mux_3) when t463 = '1' else unsigned'("0" &
+        choose_index_mux_4);
+  t813 <= bmax3 when t467 = '1' else bmax2;
+  t814 <= bmax1 when t468 = '1' else bmax0;
+  t466 <= '1' when signed(t813) < signed(t814) else '0';
+  choose_index_mux_2 <= t813 when t466 = '1' else t814;
+  choose_index_lt <= '1' when signed(choose_index_mux) < signed(choose_index_mux_2) else '0';
+  choose_index_mux_8 <= unsigned'("1" & choose_index_mux_6) when t466 = '1' else unsigned'("0" &
+        choose_index_mux_7);
+  choose_index <= unsigned'("1" & choose_index_mux_5) when choose_index_lt = '1' else unsigned'("0" &
+        choose_index_mux_8);
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t424 <= not rd;
-  t427 <= rd or wr;
-  bus_acked_next <= cs and t427;
+  t473 <= not rd;
+  t476 <= rd or wr;
+  bus_acked_next <= cs and t476;
   bus_first <= bus_acked_next and bus_first_not;
-  t32 <= bus_first and wr;
-  t33 <= t32 and t424;
-  t429 <= '1' when gab = unsigned'("100010010") else '0';
-  t434 <= '1' when gab = unsigned'("100011100") else '0';
-  t435 <= '1' when gab = unsigned'("100011011") else '0';
-  t436 <= '1' when gab = unsigned'("100011010") else '0';
-  t438 <= '1' when gab = unsigned'("100011000") else '0';
-  t439 <= '1' when gab = unsigned'("100010111") else '0';
-  t440 <= '1' when gab = unsigned'("100010110") else '0';
-  t441 <= '1' when gab = unsigned'("100010101") else '0';
-  t442 <= '1' when gab = unsigned'("100010100") else '0';
-  t444 <= '1' when gab = unsigned'("100010001") else '0';
-  t445 <= '1' when gab = unsigned'("100010000") else '0';
-  t446 <= '1' when gab = unsigned'("100001111") else '0';
-  t447 <= '1' when gab = unsigned'("100001110") else '0';
-  t448 <= '1' when gab = unsigned'("100001101") else '0';
-  t449 <= '1' when gab = unsigned'("100001100") else '0';
-  t450 <= '1' when gab = unsigned'("100001011") else '0';
-  t451 <= '1' when gab = unsigned'("100001010") else '0';
-  t452 <= '1' when gab = unsigned'("100001001") else '0';
-  t453 <= '1' when gab = unsigned'("100001000") else '0';
-  t454 <= '1' when gab = unsigned'("100000111") else '0';
-  t455 <= '1' when gab = unsigned'("100000110") else '0';
-  t456 <= '1' when gab = unsigned'("100000101") else '0';
-  t457 <= '1' when gab = unsigned'("100000100") else '0';
-  t458 <= '1' when gab = unsigned'("100000011") else '0';
-  t459 <= '1' when gab = unsigned'("100000010") else '0';
-  t460 <= '1' when gab = unsigned'("100000001") else '0';
-  t461 <= '1' when gab = unsigned'("100000000") else '0';
-  t462 <= '1' when gab = unsigned'("000110101") else '0';
-  t463 <= '1' when gab = unsigned'("000110100") else '0';
-  t464 <= '1' when gab = unsigned'("000110011") else '0';
-  t465 <= '1' when gab = unsigned'("000110010") else '0';
-  t466 <= '1' when gab = unsigned'("000110001") else '0';
-  t467 <= '1' when gab = unsigned'("000110000") else '0';
-  t468 <= '1' when gab = unsigned'("000100001") else '0';
-  t469 <= '1' when gab = unsigned'("000100000") else '0';
-  t470 <= '1' when gab = unsigned'("000011111") else '0';
-  t471 <= '1' when gab = unsigned'("000011110") else '0';
-  t472 <= '1' when gab = unsigned'("000011101") else '0';
-  t473 <= '1' when gab = unsigned'("000011100") else '0';
-  t474 <= '1' when gab = unsigned'("000011011") else '0';
-  t475 <= '1' when gab = unsigned'("000011010") else '0';
-  t476 <= '1' when gab = unsigned'("000011001") else '0';
-  t477 <= '1' when gab = unsigned'("000011000") else '0';
-  t478 <= '1' when gab = unsigned'("000010111") else '0';
-  t479 <= '1' when gab = unsigned'("000010110") else '0';
-  t480 <= '1' when gab = unsigned'("000010101") else '0';
-  t481 <= '1' when gab = unsigned'("000010100") else '0';
-  t482 <= '1' when gab = unsigned'("000010011") else '0';
-  t483 <= '1' when gab = unsigned'("000010010") else '0';
-  t484 <= '1' when gab = unsigned'("000010001") else '0';
-  t485 <= '1' when gab = unsigned'("000010000") else '0';
-  t486 <= '1' when gab = unsigned'("000001000") else '0';
-  t487 <= '1' when gab = unsigned'("000000111") else '0';
-  t488 <= '1' when gab = unsigned'("000000110") else '0';
-  t489 <= '1' when gab = unsigned'("000000101") else '0';
-  t490 <= '1' when gab = unsigned'("000000011") else '0';
-  t491 <= '1' when gab = unsigned'("000000010") else '0';
-  t492 <= '1' when gab = unsigned'("000000001") else '0';
-  t493 <= '1' when gab = 0 else '0';
-  t514 <= '1' when gab = unsigned'("000001001") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t514 & t486 & t485 & t484 & t483 & t482 & t481 & t480 &
-        t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 & t469 &
-        t468) /= 0 else '0';
-  t50 <= '1' when unsigned'(t493 & t492 & t491 & t490 & t489 & t488 & t487 & t467 & t466 & t465 &
-        t464 & t463 & t462 & t461 & t460 & t459 & t458 & t457 & t456 & t455 & t454 & t453 & t452 &
-        t451 & t450 & t449 & t448 & t447 & t446 & t445 & t444 & t429 & t443 & t442 & t441 & t440 &
-        t439 & t438 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t522 & t521 & t520 & t519 &
-        t518 & t619 & t618 & t617 & t616 & t615 & t614 & t613 & t612 & t611 & t610 & t608 & t607 &
-        t606 & t605 & t604 & t603 & t602 & t601 & t600 & t599 & t597 & t596 & t595 & t594 & t593 &
-        t592 & t591 & t590 & t589 & t588 & t586 & t585 & t584 & t583 & t582 & t581 & t580 & t579 &
-        t578 & t577 & t575 & t574 & t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t564 &
-        t563 & t562 & t561 & t560 & t559 & t558 & t557 & t556 & t555 & t553 & t552 & t551 & t550 &
-        t549 & t548 & t547 & t546 & t545 & t544 & t542 & t541 & t540 & t539 & t538 & t537 & t536 &
-        t535 & t534 & t533 & t531 & t530 & t529 & t528 & t527 & t526 & t525 & t524 & t523 & t517 &
-        t609 & t598 & t587 & t576 & t565 & t554 & t543 & t532 & t516 & t515 & t630 & t629 & t628 &
-        t627 & t626 & t625 & t624 & t623 & t622 & t621 & t620 & t514 & t486 & t485 & t484 & t483 &
-        t482 & t481 & t480 & t479 & t478 & t477 & t476 & t475 & t474 & t473 & t472 & t471 & t470 &
-        t469 & t468) /= 0 else '0';
-  t428 <= bus_err when t50 = '1' else '1';
-  t430 <= t428 when t31 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t430;
+  t29 <= bus_first and wr;
+  t30 <= t29 and t473;
+  t486 <= '1' when gab = unsigned'("000001001") else '0';
+  t714 <= '1' when gab = unsigned'("100010010") else '0';
+  t719 <= '1' when gab = unsigned'("100011011") else '0';
+  t720 <= '1' when gab = unsigned'("100011010") else '0';
+  t721 <= '1' when gab = unsigned'("100011001") else '0';
+  t722 <= '1' when gab = unsigned'("100011000") else '0';
+  t723 <= '1' when gab = unsigned'("100010111") else '0';
+  t724 <= '1' when gab = unsigned'("100010110") else '0';
+  t725 <= '1' when gab = unsigned'("100010101") else '0';
+  t726 <= '1' when gab = unsigned'("100010100") else '0';
+  t727 <= '1' when gab = unsigned'("100010011") else '0';
+  t728 <= '1' when gab = unsigned'("100010001") else '0';
+  t729 <= '1' when gab = unsigned'("100010000") else '0';
+  t730 <= '1' when gab = unsigned'("100001111") else '0';
+  t731 <= '1' when gab = unsigned'("100001110") else '0';
+  t732 <= '1' when gab = unsigned'("100001101") else '0';
+  t733 <= '1' when gab = unsigned'("100001100") else '0';
+  t734 <= '1' when gab = unsigned'("100001011") else '0';
+  t735 <= '1' when gab = unsigned'("100001010") else '0';
+  t736 <= '1' when gab = unsigned'("100001001") else '0';
+  t737 <= '1' when gab = unsigned'("100001000") else '0';
+  t738 <= '1' when gab = unsigned'("100000111") else '0';
+  t739 <= '1' when gab = unsigned'("100000110") else '0';
+  t740 <= '1' when gab = unsigned'("100000101") else '0';
+  t741 <= '1' when gab = unsigned'("100000100") else '0';
+  t742 <= '1' when gab = unsigned'("100000011") else '0';
+  t743 <= '1' when gab = unsigned'("100000010") else '0';
+  t744 <= '1' when gab = unsigned'("100000001") else '0';
+  t745 <= '1' when gab = unsigned'("100000000") else '0';
+  t746 <= '1' when gab = unsigned'("000110101") else '0';
+  t747 <= '1' when gab = unsigned'("000110100") else '0';
+  t748 <= '1' when gab = unsigned'("000110011") else '0';
+  t749 <= '1' when gab = unsigned'("000110010") else '0';
+  t750 <= '1' when gab = unsigned'("000110001") else '0';
+  t751 <= '1' when gab = unsigned'("000110000") else '0';
+  t752 <= '1' when gab = unsigned'("000100001") else '0';
+  t753 <= '1' when gab = unsigned'("000100000") else '0';
+  t754 <= '1' when gab = unsigned'("000011111") else '0';
+  t755 <= '1' when gab = unsigned'("000011110") else '0';
+  t756 <= '1' when gab = unsigned'("000011101") else '0';
+  t757 <= '1' when gab = unsigned'("000011100") else '0';
+  t758 <= '1' when gab = unsigned'("000011011") else '0';
+  t759 <= '1' when gab = unsigned'("000011010") else '0';
+  t760 <= '1' when gab = unsigned'("000011001") else '0';
+  t761 <= '1' when gab = unsigned'("000011000") else '0';
+  t762 <= '1' when gab = unsigned'("000010111") else '0';
+  t763 <= '1' when gab = unsigned'("000010110") else '0';
+  t764 <= '1' when gab = unsigned'("000010101") else '0';
+  t765 <= '1' when gab = unsigned'("000010100") else '0';
+  t766 <= '1' when gab = unsigned'("000010011") else '0';
+  t767 <= '1' when gab = unsigned'("000010010") else '0';
+  t768 <= '1' when gab = unsigned'("000010001") else '0';
+  t769 <= '1' when gab = unsigned'("000010000") else '0';
+  t770 <= '1' when gab = unsigned'("000111001") else '0';
+  t771 <= '1' when gab = unsigned'("000111000") else '0';
+  t772 <= '1' when gab = unsigned'("000110111") else '0';
+  t773 <= '1' when gab = unsigned'("000110110") else '0';
+  t774 <= '1' when gab = unsigned'("000001000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t486 & t774 & t769 & t768 & t767 & t766 & t765 & t764 &
+        t763 & t762 & t761 & t760 & t759 & t758 & t757 & t756 & t755 & t754 & t753 &
+        t752) /= 0 else '0';
+  t775 <= '1' when gab = unsigned'("000000111") else '0';
+  t776 <= '1' when gab = unsigned'("000000110") else '0';
+  t777 <= '1' when gab = unsigned'("000000101") else '0';
+  t778 <= '1' when gab = unsigned'("000000011") else '0';
+  t779 <= '1' when gab = unsigned'("000000010") else '0';
+  t780 <= '1' when gab = unsigned'("000000001") else '0';
+  t781 <= '1' when gab = 0 else '0';
+  t53 <= '1' when unsigned'(t561 & t560 & t559 & t558 & t557 & t556 & t554 & t553 & t552 & t551 &
+        t550 & t549 & t548 & t547 & t546 & t545 & t543 & t542 & t541 & t540 & t539 & t538 & t537 &
+        t536 & t535 & t534 & t532 & t531 & t530 & t529 & t528 & t527 & t526 & t525 & t524 & t523 &
+        t521 & t520 & t519 & t518 & t517 & t516 & t515 & t514 & t513 & t512 & t510 & t509 & t508 &
+        t507 & t506 & t505 & t504 & t503 & t502 & t501 & t499 & t498 & t497 & t496 & t495 & t494 &
+        t493 & t492 & t491 & t490 & t652 & t651 & t650 & t649 & t648 & t647 & t646 & t645 & t644 &
+        t643 & t641 & t640 & t639 & t638 & t637 & t636 & t635 & t634 & t633 & t632 & t630 & t629 &
+        t628 & t627 & t626 & t625 & t624 & t623 & t622 & t621 & t619 & t618 & t617 & t616 & t615 &
+        t614 & t613 & t612 & t611 & t610 & t608 & t607 & t606 & t605 & t604 & t603 & t602 & t601 &
+        t600 & t599 & t597 & t596 & t595 & t594 & t593 & t592 & t591 & t590 & t589 & t588 & t586 &
+        t585 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 & t575 & t574 & t573 & t572 &
+        t571 & t570 & t569 & t568 & t567 & t566 & t564 & t563 & t562 & t555 & t544 & t533 & t522 &
+        t511 & t500 & t489 & t642 & t631 & t620 & t609 & t598 & t587 & t576 & t565 & t488 & t487 &
+        t711 & t710 & t709 & t708 & t707 & t706 & t705 & t704 & t703 & t702 & t701 & t700 & t699 &
+        t698 & t697 & t696 & t695 & t694 & t693 & t692 & t691 & t690 & t689 & t688 & t687 & t686 &
+        t685 & t684 & t683 & t682 & t681 & t680 & t679 & t678 & t677 & t676 & t675 & t674 & t673 &
+        t672 & t671 & t670 & t669 & t668 & t667 & t666 & t665 & t664 & t663 & t662 & t661 & t660 &
+        t659 & t658 & t657 & t656 & t655 & t654 & t653 & t486 & t781 & t780 & t779 & t778 & t777 &
+        t776 & t775 & t773 & t772 & t771 & t770 & t751 & t750 & t749 & t748 & t747 & t746 & t745 &
+        t744 & t743 & t742 & t741 & t740 & t739 & t738 & t737 & t736 & t735 & t734 & t733 & t732 &
+        t731 & t730 & t729 & t728 & t714 & t727 & t726 & t725 & t724 & t723 & t722 & t721 & t720 &
+        t719 & t718 & t717 & t716 & t774 & t769 & t768 & t767 & t766 & t765 & t764 & t763 & t762 &
+        t761 & t760 & t759 & t758 & t757 & t756 & t755 & t754 & t753 & t752) /= 0 else '0';
+  t713 <= bus_err when t53 = '1' else '1';
+  t715 <= t713 when t28 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t715;
   with gab select bus_err_pmux <=
-      t430 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
+      t715 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
       bus_err_mux when "000000100",
       '1' when others;
-  bus_err_mux_2 <= bus_err_pmux when t33 = '1' else t430;
+  bus_err_mux_2 <= bus_err_pmux when t30 = '1' else t715;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
-  -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t468 & t33) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t469 & t33) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t470 & t33) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t471 & t33) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t472 & t33) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t473 & t33) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t474 & t33) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t475 & t33) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t476 & t33) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t477 & t33) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t478 & t33) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t479 & t33) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t480 & t33) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t481 & t33) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t482 & t33) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t483 & t33) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t484 & t33) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t485 & t33) = unsigned'("11") else '0';
-
   -- ==== write ====
-  t513 <= '1' when gab = unsigned'("000000100") else '0';
-  write_start_mux <= gdb_w(0) when t513 = '1' else '0';
-  write_start <= write_start_mux when t33 = '1' else '0';
+  t485 <= '1' when gab = unsigned'("000000100") else '0';
+  write_start_mux <= gdb_w(0) when t485 = '1' else '0';
+  write_start <= write_start_mux when t30 = '1' else '0';
 
   -- ==== start ====
   start_req_not <= not start_prev;
   start_req_and <= start and start_req_not;
   start_req <= start_req_and or write_start;
 
+  -- ==== h ====
+  h_cur6_reduce_and <= '1' when unsigned'(t752 & t30) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t753 & t30) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t754 & t30) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t755 & t30) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t756 & t30) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t757 & t30) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t758 & t30) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t759 & t30) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t760 & t30) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t761 & t30) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t762 & t30) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t763 & t30) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t764 & t30) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t765 & t30) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t766 & t30) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t767 & t30) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t768 & t30) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t769 & t30) = unsigned'("11") else '0';
+
   -- ==== cm ====
   cm_run <= '1' when cm_state = unsigned'("01") else '0';
-  cm_state_eq <= '1' when cm_step = unsigned'("11000100") else '0';
-  cm_state_mux <= unsigned'("00") when t426 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t425 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t426 &
-        t425) /= unsigned'("1000") else '0';
+  cm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
+  cm_state_mux <= unsigned'("00") when t475 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t474 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t475 &
+        t474) /= unsigned'("1000") else '0';
   with cm_state select cm_state_next <=
-      unsigned'("00") when "10",
+      unsigned'("00") when "11",
+      unsigned'("11") when "10",
       cm_state_mux_2 when "01",
       unsigned'("01") when others;
-  t73 <= '1' when unsigned'(cm_run & t510) /= 0 else '0';
-  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t69 & t70) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t69 & t73) = unsigned'("11") else '0';
+  t712 <= '1' when cm_state = 0 else '0';
+  t87 <= '1' when unsigned'(cm_run & t712) /= 0 else '0';
+  t782 <= '1' when cm_state = unsigned'("10") else '0';
+  cm_starting <= start_req when t712 = '1' else '0';
+  cm_state_reduce_bool <= '1' when unsigned'(cm_run & t782 & done_flag_next &
+        start_req) /= 0 else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne &
+        cm_state_reduce_bool) = unsigned'("11") else '0';
+  t86 <= '1' when unsigned'(t712 & start_req) /= unsigned'("10") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t86 & t87) = unsigned'("11") else '0';
+
+  -- ==== done ====
+  done_flag_next <= '1' when cm_state = unsigned'("11") else '0';
+
+  -- ==== cycles ====
+  cycles_add <= cycles + unsigned'("0000000000000001");
+  t70 <= '1' when unsigned'(t782 & done_flag_next & cm_run) /= 0 else '0';
+  cycles_next <= cycles_add when t70 = '1' else unsigned'("0000000000000001");
+  cycles_reduce_bool <= '1' when unsigned'(start_req & t70) /= 0 else '0';
 
   -- ==== rom ====
   rom_addr_add <= cm_step + unsigned'("00000001");
   rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000000");
 
   -- ==== word ====
-  word_eq <= '1' when rom_addr = unsigned'("11000100") else '0';
-  word_eq_2 <= '1' when rom_addr = unsigned'("11000011") else '0';
-  word_eq_3 <= '1' when rom_addr = unsigned'("11000010") else '0';
-  word_eq_4 <= '1' when rom_addr = unsigned'("11000001") else '0';
-  word_eq_5 <= '1' when rom_addr = unsigned'("11000000") else '0';
-  word_eq_6 <= '1' when rom_addr = unsigned'("10111111") else '0';
-  word_eq_7 <= '1' when rom_addr = unsigned'("10111110") else '0';
-  word_eq_8 <= '1' when rom_addr = unsigned'("10111101") else '0';
-  word_eq_9 <= '1' when rom_addr = unsigned'("10111100") else '0';
-  word_eq_10 <= '1' when rom_addr = unsigned'("10111011") else '0';
-  word_eq_11 <= '1' when rom_addr = unsigned'("10111010") else '0';
-  word_eq_12 <= '1' when rom_addr = unsigned'("10111001") else '0';
-  word_eq_13 <= '1' when rom_addr = unsigned'("10111000") else '0';
-  word_eq_14 <= '1' when rom_addr = unsigned'("10110111") else '0';
-  word_eq_15 <= '1' when rom_addr = unsigned'("10110110") else '0';
-  word_eq_16 <= '1' when rom_addr = unsigned'("10110101") else '0';
-  word_eq_17 <= '1' when rom_addr = unsigned'("10110100") else '0';
-  word_eq_18 <= '1' when rom_addr = unsigned'("10110011") else '0';
-  word_eq_19 <= '1' when rom_addr = unsigned'("10110010") else '0';
-  word_eq_20 <= '1' when rom_addr = unsigned'("10110001") else '0';
-  word_eq_21 <= '1' when rom_addr = unsigned'("10110000") else '0';
-  word_eq_22 <= '1' when rom_addr = unsigned'("10101111") else '0';
-  word_eq_23 <= '1' when rom_addr = unsigned'("10101110") else '0';
-  word_eq_24 <= '1' when rom_addr = unsigned'("10101101") else '0';
-  word_eq_25 <= '1' when rom_addr = unsigned'("10101100") else '0';
-  word_eq_26 <= '1' when rom_addr = unsigned'("10101011") else '0';
-  word_eq_27 <= '1' when rom_addr = unsigned'("10101010") else '0';
-  word_eq_28 <= '1' when rom_addr = unsigned'("10101001") else '0';
-  word_eq_29 <= '1' when rom_addr = unsigned'("10101000") else '0';
-  word_eq_30 <= '1' when rom_addr = unsigned'("10100111") else '0';
-  word_eq_31 <= '1' when rom_addr = unsigned'("10100110") else '0';
-  word_eq_32 <= '1' when rom_addr = unsigned'("10100101") else '0';
-  word_eq_33 <= '1' when rom_addr = unsigned'("10100100") else '0';
-  word_eq_34 <= '1' when rom_addr = unsigned'("10100011") else '0';
-  word_eq_35 <= '1' when rom_addr = unsigned'("10100010") else '0';
-  word_eq_36 <= '1' when rom_addr = unsigned'("10100001") else '0';
-  word_eq_37 <= '1' when rom_addr = unsigned'("10100000") else '0';
-  word_eq_38 <= '1' when rom_addr = unsigned'("10011111") else '0';
-  word_eq_39 <= '1' when rom_addr = unsigned'("10011110") else '0';
-  word_eq_40 <= '1' when rom_addr = unsigned'("10011101") else '0';
-  word_eq_41 <= '1' when rom_addr = unsigned'("10011100") else '0';
-  word_eq_42 <= '1' when rom_addr = unsigned'("10011011") else '0';
-  word_eq_43 <= '1' when rom_addr = unsigned'("10011010") else '0';
-  word_eq_44 <= '1' when rom_addr = unsigned'("10011001") else '0';
-  word_eq_45 <= '1' when rom_addr = unsigned'("10011000") else '0';
-  word_eq_46 <= '1' when rom_addr = unsigned'("10010111") else '0';
-  word_eq_47 <= '1' when rom_addr = unsigned'("10010110") else '0';
-  word_eq_48 <= '1' when rom_addr = unsigned'("10010101") else '0';
-  word_eq_49 <= '1' when rom_addr = unsigned'("10010100") else '0';
-  word_eq_50 <= '1' when rom_addr = unsigned'("10010011") else '0';
-  word_eq_51 <= '1' when rom_addr = unsigned'("10010010") else '0';
-  word_eq_52 <= '1' when rom_addr = unsigned'("10010001") else '0';
-  word_eq_53 <= '1' when rom_addr = unsigned'("10010000") else '0';
-  word_eq_54 <= '1' when rom_addr = unsigned'("10001111") else '0';
-  word_eq_55 <= '1' when rom_addr = unsigned'("10001110") else '0';
-  word_eq_56 <= '1' when rom_addr = unsigned'("10001101") else '0';
-  word_eq_57 <= '1' when rom_addr = unsigned'("10001100") else '0';
-  word_eq_58 <= '1' when rom_addr = unsigned'("10001011") else '0';
-  word_eq_59 <= '1' when rom_addr = unsigned'("10001010") else '0';
-  word_eq_60 <= '1' when rom_addr = unsigned'("10001001") else '0';
-  word_eq_61 <= '1' when rom_addr = unsigned'("10001000") else '0';
-  word_eq_62 <= '1' when rom_addr = unsigned'("10000111") else '0';
-  word_eq_63 <= '1' when rom_addr = unsigned'("10000110") else '0';
-  word_eq_64 <= '1' when rom_addr = unsigned'("10000101") else '0';
-  word_eq_65 <= '1' when rom_addr = unsigned'("10000100") else '0';
-  word_eq_66 <= '1' when rom_addr = unsigned'("10000011") else '0';
-  word_eq_67 <= '1' when rom_addr = unsigned'("10000010") else '0';
-  word_eq_68 <= '1' when rom_addr = unsigned'("10000001") else '0';
-  word_eq_69 <= '1' when rom_addr = unsigned'("10000000") else '0';
-  word_eq_70 <= '1' when rom_addr = unsigned'("01111111") else '0';
-  word_eq_71 <= '1' when rom_addr = unsigned'("01111110") else '0';
-  word_eq_72 <= '1' when rom_addr = unsigned'("01111101") else '0';
-  word_eq_73 <= '1' when rom_addr = unsigned'("01111100") else '0';
-  word_eq_74 <= '1' when rom_addr = unsigned'("01111011") else '0';
-  word_eq_75 <= '1' when rom_addr = unsigned'("01111010") else '0';
-  word_eq_76 <= '1' when rom_addr = unsigned'("01111001") else '0';
-  word_eq_77 <= '1' when rom_addr = unsigned'("01111000") else '0';
-  word_eq_78 <= '1' when rom_addr = unsigned'("01110111") else '0';
-  word_eq_79 <= '1' when rom_addr = unsigned'("01110110") else '0';
-  word_eq_80 <= '1' when rom_addr = unsigned'("01110101") else '0';
-  word_eq_81 <= '1' when rom_addr = unsigned'("01110100") else '0';
-  word_eq_82 <= '1' when rom_addr = unsigned'("01110011") else '0';
-  word_eq_83 <= '1' when rom_addr = unsigned'("01110010") else '0';
-  word_eq_84 <= '1' when rom_addr = unsigned'("01110001") else '0';
-  word_eq_85 <= '1' when rom_addr = unsigned'("01110000") else '0';
-  word_eq_86 <= '1' when rom_addr = unsigned'("01101111") else '0';
-  word_eq_87 <= '1' when rom_addr = unsigned'("01101110") else '0';
-  word_eq_88 <= '1' when rom_addr = unsigned'("01101101") else '0';
-  word_eq_89 <= '1' when rom_addr = unsigned'("01101100") else '0';
-  word_eq_90 <= '1' when rom_addr = unsigned'("01101011") else '0';
-  word_eq_91 <= '1' when rom_addr = unsigned'("01101010") else '0';
-  word_eq_92 <= '1' when rom_addr = unsigned'("01101001") else '0';
-  word_eq_93 <= '1' when rom_addr = unsigned'("01101000") else '0';
-  word_eq_94 <= '1' when rom_addr = unsigned'("01100111") else '0';
-  word_eq_95 <= '1' when rom_addr = unsigned'("01100110") else '0';
-  word_eq_96 <= '1' when rom_addr = unsigned'("01100101") else '0';
-  word_eq_97 <= '1' when rom_addr = unsigned'("01100100") else '0';
-  word_eq_98 <= '1' when rom_addr = unsigned'("01100011") else '0';
-  word_eq_99 <= '1' when rom_addr = unsigned'("01100010") else '0';
-  word_eq_100 <= '1' when rom_addr = unsigned'("01100001") else '0';
-  word_eq_101 <= '1' when rom_addr = unsigned'("01100000") else '0';
-  word_eq_102 <= '1' when rom_addr = unsigned'("01011111") else '0';
-  word_eq_103 <= '1' when rom_addr = unsigned'("01011110") else '0';
-  word_eq_104 <= '1' when rom_addr = unsigned'("01011101") else '0';
-  word_eq_105 <= '1' when rom_addr = unsigned'("01011100") else '0';
-  word_eq_106 <= '1' when rom_addr = unsigned'("01011011") else '0';
-  word_eq_107 <= '1' when rom_addr = unsigned'("01011010") else '0';
-  word_eq_108 <= '1' when rom_addr = unsigned'("01011001") else '0';
-  word_eq_109 <= '1' when rom_addr = unsigned'("01011000") else '0';
-  word_eq_110 <= '1' when rom_addr = unsigned'("01010111") else '0';
-  word_eq_111 <= '1' when rom_addr = unsigned'("01010110") else '0';
-  word_eq_112 <= '1' when rom_addr = unsigned'("01010101") else '0';
-  word_eq_113 <= '1' when rom_addr = unsigned'("01010100") else '0';
-  word_eq_114 <= '1' when rom_addr = unsigned'("01010011") else '0';
-  word_eq_115 <= '1' when rom_addr = unsigned'("01010010") else '0';
-  word_eq_116 <= '1' when rom_addr = unsigned'("01010001") else '0';
-  word_eq_117 <= '1' when rom_addr = unsigned'("01010000") else '0';
-  word_eq_118 <= '1' when rom_addr = unsigned'("01001111") else '0';
-  word_eq_119 <= '1' when rom_addr = unsigned'("01001110") else '0';
-  word_eq_120 <= '1' when rom_addr = unsigned'("01001101") else '0';
-  word_eq_121 <= '1' when rom_addr = unsigned'("01001100") else '0';
-  word_eq_122 <= '1' when rom_addr = unsigned'("01001011") else '0';
-  word_eq_123 <= '1' when rom_addr = unsigned'("01001010") else '0';
-  word_eq_124 <= '1' when rom_addr = unsigned'("01001001") else '0';
-  word_eq_125 <= '1' when rom_addr = unsigned'("01001000") else '0';
-  word_eq_126 <= '1' when rom_addr = unsigned'("01000111") else '0';
-  word_eq_127 <= '1' when rom_addr = unsigned'("01000110") else '0';
-  word_eq_128 <= '1' when rom_addr = unsigned'("01000101") else '0';
-  word_eq_129 <= '1' when rom_addr = unsigned'("01000100") else '0';
-  word_eq_130 <= '1' when rom_addr = unsigned'("01000011") else '0';
-  word_eq_131 <= '1' when rom_addr = unsigned'("01000010") else '0';
-  word_eq_132 <= '1' when rom_addr = unsigned'("01000001") else '0';
-  word_eq_133 <= '1' when rom_addr = unsigned'("01000000") else '0';
-  word_eq_134 <= '1' when rom_addr = unsigned'("00111111") else '0';
-  word_eq_135 <= '1' when rom_addr = unsigned'("00111110") else '0';
-  word_eq_136 <= '1' when rom_addr = unsigned'("00111101") else '0';
-  word_eq_137 <= '1' when rom_addr = unsigned'("00111100") else '0';
-  word_eq_138 <= '1' when rom_addr = unsigned'("00111011") else '0';
-  word_eq_139 <= '1' when rom_addr = unsigned'("00111010") else '0';
-  word_eq_140 <= '1' when rom_addr = unsigned'("00111001") else '0';
-  word_eq_141 <= '1' when rom_addr = unsigned'("00111000") else '0';
-  word_eq_142 <= '1' when rom_addr = unsigned'("00110111") else '0';
-  word_eq_143 <= '1' when rom_addr = unsigned'("00110110") else '0';
-  word_eq_144 <= '1' when rom_addr = unsigned'("00110101") else '0';
-  word_eq_145 <= '1' when rom_addr = unsigned'("00110100") else '0';
-  word_eq_146 <= '1' when rom_addr = unsigned'("00110011") else '0';
-  word_eq_147 <= '1' when rom_addr = unsigned'("00110010") else '0';
-  word_eq_148 <= '1' when rom_addr = unsigned'("00110001") else '0';
-  word_eq_149 <= '1' when rom_addr = unsigned'("00110000") else '0';
-  word_eq_150 <= '1' when rom_addr = unsigned'("00101111") else '0';
-  word_eq_151 <= '1' when rom_addr = unsigned'("00101110") else '0';
-  word_eq_152 <= '1' when rom_addr = unsigned'("00101101") else '0';
-  word_eq_153 <= '1' when rom_addr = unsigned'("00101100") else '0';
-  word_eq_154 <= '1' when rom_addr = unsigned'("00101011") else '0';
-  word_eq_155 <= '1' when rom_addr = unsigned'("00101010") else '0';
-  word_eq_156 <= '1' when rom_addr = unsigned'("00101001") else '0';
-  word_eq_157 <= '1' when rom_addr = unsigned'("00101000") else '0';
-  word_eq_158 <= '1' when rom_addr = unsigned'("00100111") else '0';
-  word_eq_159 <= '1' when rom_addr = unsigned'("00100110") else '0';
-  word_eq_160 <= '1' when rom_addr = unsigned'("00100101") else '0';
-  word_eq_161 <= '1' when rom_addr = unsigned'("00100100") else '0';
-  word_eq_162 <= '1' when rom_addr = unsigned'("00100011") else '0';
-  word_eq_163 <= '1' when rom_addr = unsigned'("00100010") else '0';
-  word_eq_164 <= '1' when rom_addr = unsigned'("00100001") else '0';
-  word_eq_165 <= '1' when rom_addr = unsigned'("00100000") else '0';
-  word_eq_166 <= '1' when rom_addr = unsigned'("00011111") else '0';
-  word_eq_167 <= '1' when rom_addr = unsigned'("00011110") else '0';
-  word_eq_168 <= '1' when rom_addr = unsigned'("00011101") else '0';
-  word_eq_169 <= '1' when rom_addr = unsigned'("00011100") else '0';
-  word_eq_170 <= '1' when rom_addr = unsigned'("00011011") else '0';
-  word_eq_171 <= '1' when rom_addr = unsigned'("00011010") else '0';
-  word_eq_172 <= '1' when rom_addr = unsigned'("00011001") else '0';
-  word_eq_173 <= '1' when rom_addr = unsigned'("00011000") else '0';
-  word_eq_174 <= '1' when rom_addr = unsigned'("00010111") else '0';
-  word_eq_175 <= '1' when rom_addr = unsigned'("00010110") else '0';
-  word_eq_176 <= '1' when rom_addr = unsigned'("00010101") else '0';
-  word_eq_177 <= '1' when rom_addr = unsigned'("00010100") else '0';
-  word_eq_178 <= '1' when rom_addr = unsigned'("00010011") else '0';
-  word_eq_179 <= '1' when rom_addr = unsigned'("00010010") else '0';
-  word_eq_180 <= '1' when rom_addr = unsigned'("00010001") else '0';
-  word_eq_181 <= '1' when rom_addr = unsigned'("00010000") else '0';
-  word_eq_182 <= '1' when rom_addr = unsigned'("00001111") else '0';
-  word_eq_183 <= '1' when rom_addr = unsigned'("00001110") else '0';
-  word_eq_184 <= '1' when rom_addr = unsigned'("00001101") else '0';
-  word_eq_185 <= '1' when rom_addr = unsigned'("00001100") else '0';
-  word_eq_186 <= '1' when rom_addr = unsigned'("00001011") else '0';
-  word_eq_187 <= '1' when rom_addr = unsigned'("00001010") else '0';
-  word_eq_188 <= '1' when rom_addr = unsigned'("00001001") else '0';
-  word_eq_189 <= '1' when rom_addr = unsigned'("00001000") else '0';
-  word_eq_190 <= '1' when rom_addr = unsigned'("00000111") else '0';
-  word_eq_191 <= '1' when rom_addr = unsigned'("00000110") else '0';
-  word_eq_192 <= '1' when rom_addr = unsigned'("00000101") else '0';
-  word_eq_193 <= '1' when rom_addr = unsigned'("00000100") else '0';
-  word_eq_194 <= '1' when rom_addr = unsigned'("00000011") else '0';
-  word_eq_195 <= '1' when rom_addr = unsigned'("00000010") else '0';
-  word_eq_196 <= '1' when rom_addr = unsigned'("00000001") else '0';
+  word_eq <= '1' when rom_addr = unsigned'("11001101") else '0';
+  word_eq_2 <= '1' when rom_addr = unsigned'("11001100") else '0';
+  word_eq_3 <= '1' when rom_addr = unsigned'("11001011") else '0';
+  word_eq_4 <= '1' when rom_addr = unsigned'("11001010") else '0';
+  word_eq_5 <= '1' when rom_addr = unsigned'("11001001") else '0';
+  word_eq_6 <= '1' when rom_addr = unsigned'("11001000") else '0';
+  word_eq_7 <= '1' when rom_addr = unsigned'("11000111") else '0';
+  word_eq_8 <= '1' when rom_addr = unsigned'("11000110") else '0';
+  word_eq_9 <= '1' when rom_addr = unsigned'("11000101") else '0';
+  word_eq_10 <= '1' when rom_addr = unsigned'("11000100") else '0';
+  word_eq_11 <= '1' when rom_addr = unsigned'("11000011") else '0';
+  word_eq_12 <= '1' when rom_addr = unsigned'("11000010") else '0';
+  word_eq_13 <= '1' when rom_addr = unsigned'("11000001") else '0';
+  word_eq_14 <= '1' when rom_addr = unsigned'("11000000") else '0';
+  word_eq_15 <= '1' when rom_addr = unsigned'("10111111") else '0';
+  word_eq_16 <= '1' when rom_addr = unsigned'("10111110") else '0';
+  word_eq_17 <= '1' when rom_addr = unsigned'("10111101") else '0';
+  word_eq_18 <= '1' when rom_addr = unsigned'("10111100") else '0';
+  word_eq_19 <= '1' when rom_addr = unsigned'("10111011") else '0';
+  word_eq_20 <= '1' when rom_addr = unsigned'("10111010") else '0';
+  word_eq_21 <= '1' when rom_addr = unsigned'("10111001") else '0';
+  word_eq_22 <= '1' when rom_addr = unsigned'("10111000") else '0';
+  word_eq_23 <= '1' when rom_addr = unsigned'("10110111") else '0';
+  word_eq_24 <= '1' when rom_addr = unsigned'("10110110") else '0';
+  word_eq_25 <= '1' when rom_addr = unsigned'("10110101") else '0';
+  word_eq_26 <= '1' when rom_addr = unsigned'("10110100") else '0';
+  word_eq_27 <= '1' when rom_addr = unsigned'("10110011") else '0';
+  word_eq_28 <= '1' when rom_addr = unsigned'("10110010") else '0';
+  word_eq_29 <= '1' when rom_addr = unsigned'("10110001") else '0';
+  word_eq_30 <= '1' when rom_addr = unsigned'("10110000") else '0';
+  word_eq_31 <= '1' when rom_addr = unsigned'("10101111") else '0';
+  word_eq_32 <= '1' when rom_addr = unsigned'("10101110") else '0';
+  word_eq_33 <= '1' when rom_addr = unsigned'("10101101") else '0';
+  word_eq_34 <= '1' when rom_addr = unsigned'("10101100") else '0';
+  word_eq_35 <= '1' when rom_addr = unsigned'("10101011") else '0';
+  word_eq_36 <= '1' when rom_addr = unsigned'("10101010") else '0';
+  word_eq_37 <= '1' when rom_addr = unsigned'("10101001") else '0';
+  word_eq_38 <= '1' when rom_addr = unsigned'("10101000") else '0';
+  word_eq_39 <= '1' when rom_addr = unsigned'("10100111") else '0';
+  word_eq_40 <= '1' when rom_addr = unsigned'("10100110") else '0';
+  word_eq_41 <= '1' when rom_addr = unsigned'("10100101") else '0';
+  word_eq_42 <= '1' when rom_addr = unsigned'("10100100") else '0';
+  word_eq_43 <= '1' when rom_addr = unsigned'("10100011") else '0';
+  word_eq_44 <= '1' when rom_addr = unsigned'("10100010") else '0';
+  word_eq_45 <= '1' when rom_addr = unsigned'("10100001") else '0';
+  word_eq_46 <= '1' when rom_addr = unsigned'("10100000") else '0';
+  word_eq_47 <= '1' when rom_addr = unsigned'("10011111") else '0';
+  word_eq_48 <= '1' when rom_addr = unsigned'("10011110") else '0';
+  word_eq_49 <= '1' when rom_addr = unsigned'("10011101") else '0';
+  word_eq_50 <= '1' when rom_addr = unsigned'("10011100") else '0';
+  word_eq_51 <= '1' when rom_addr = unsigned'("10011011") else '0';
+  word_eq_52 <= '1' when rom_addr = unsigned'("10011010") else '0';
+  word_eq_53 <= '1' when rom_addr = unsigned'("10011001") else '0';
+  word_eq_54 <= '1' when rom_addr = unsigned'("10011000") else '0';
+  word_eq_55 <= '1' when rom_addr = unsigned'("10010111") else '0';
+  word_eq_56 <= '1' when rom_addr = unsigned'("10010110") else '0';
+  word_eq_57 <= '1' when rom_addr = unsigned'("10010101") else '0';
+  word_eq_58 <= '1' when rom_addr = unsigned'("10010100") else '0';
+  word_eq_59 <= '1' when rom_addr = unsigned'("10010011") else '0';
+  word_eq_60 <= '1' when rom_addr = unsigned'("10010010") else '0';
+  word_eq_61 <= '1' when rom_addr = unsigned'("10010001") else '0';
+  word_eq_62 <= '1' when rom_addr = unsigned'("10010000") else '0';
+  word_eq_63 <= '1' when rom_addr = unsigned'("10001111") else '0';
+  word_eq_64 <= '1' when rom_addr = unsigned'("10001110") else '0';
+  word_eq_65 <= '1' when rom_addr = unsigned'("10001101") else '0';
+  word_eq_66 <= '1' when rom_addr = unsigned'("10001100") else '0';
+  word_eq_67 <= '1' when rom_addr = unsigned'("10001011") else '0';
+  word_eq_68 <= '1' when rom_addr = unsigned'("10001010") else '0';
+  word_eq_69 <= '1' when rom_addr = unsigned'("10001001") else '0';
+  word_eq_70 <= '1' when rom_addr = unsigned'("10001000") else '0';
+  word_eq_71 <= '1' when rom_addr = unsigned'("10000111") else '0';
+  word_eq_72 <= '1' when rom_addr = unsigned'("10000110") else '0';
+  word_eq_73 <= '1' when rom_addr = unsigned'("10000101") else '0';
+  word_eq_74 <= '1' when rom_addr = unsigned'("10000100") else '0';
+  word_eq_75 <= '1' when rom_addr = unsigned'("10000011") else '0';
+  word_eq_76 <= '1' when rom_addr = unsigned'("10000010") else '0';
+  word_eq_77 <= '1' when rom_addr = unsigned'("10000001") else '0';
+  word_eq_78 <= '1' when rom_addr = unsigned'("10000000") else '0';
+  word_eq_79 <= '1' when rom_addr = unsigned'("01111111") else '0';
+  word_eq_80 <= '1' when rom_addr = unsigned'("01111110") else '0';
+  word_eq_81 <= '1' when rom_addr = unsigned'("01111101") else '0';
+  word_eq_82 <= '1' when rom_addr = unsigned'("01111100") else '0';
+  word_eq_83 <= '1' when rom_addr = unsigned'("01111011") else '0';
+  word_eq_84 <= '1' when rom_addr = unsigned'("01111010") else '0';
+  word_eq_85 <= '1' when rom_addr = unsigned'("01111001") else '0';
+  word_eq_86 <= '1' when rom_addr = unsigned'("01111000") else '0';
+  word_eq_87 <= '1' when rom_addr = unsigned'("01110111") else '0';
+  word_eq_88 <= '1' when rom_addr = unsigned'("01110110") else '0';
+  word_eq_89 <= '1' when rom_addr = unsigned'("01110101") else '0';
+  word_eq_90 <= '1' when rom_addr = unsigned'("01110100") else '0';
+  word_eq_91 <= '1' when rom_addr = unsigned'("01110011") else '0';
+  word_eq_92 <= '1' when rom_addr = unsigned'("01110010") else '0';
+  word_eq_93 <= '1' when rom_addr = unsigned'("01110001") else '0';
+  word_eq_94 <= '1' when rom_addr = unsigned'("01110000") else '0';
+  word_eq_95 <= '1' when rom_addr = unsigned'("01101111") else '0';
+  word_eq_96 <= '1' when rom_addr = unsigned'("01101110") else '0';
+  word_eq_97 <= '1' when rom_addr = unsigned'("01101101") else '0';
+  word_eq_98 <= '1' when rom_addr = unsigned'("01101100") else '0';
+  word_eq_99 <= '1' when rom_addr = unsigned'("01101011") else '0';
+  word_eq_100 <= '1' when rom_addr = unsigned'("01101010") else '0';
+  word_eq_101 <= '1' when rom_addr = unsigned'("01101001") else '0';
+  word_eq_102 <= '1' when rom_addr = unsigned'("01101000") else '0';
+  word_eq_103 <= '1' when rom_addr = unsigned'("01100111") else '0';
+  word_eq_104 <= '1' when rom_addr = unsigned'("01100110") else '0';
+  word_eq_105 <= '1' when rom_addr = unsigned'("01100101") else '0';
+  word_eq_106 <= '1' when rom_addr = unsigned'("01100100") else '0';
+  word_eq_107 <= '1' when rom_addr = unsigned'("01100011") else '0';
+  word_eq_108 <= '1' when rom_addr = unsigned'("01100010") else '0';
+  word_eq_109 <= '1' when rom_addr = unsigned'("01100001") else '0';
+  word_eq_110 <= '1' when rom_addr = unsigned'("01100000") else '0';
+  word_eq_111 <= '1' when rom_addr = unsigned'("01011111") else '0';
+  word_eq_112 <= '1' when rom_addr = unsigned'("01011110") else '0';
+  word_eq_113 <= '1' when rom_addr = unsigned'("01011101") else '0';
+  word_eq_114 <= '1' when rom_addr = unsigned'("01011100") else '0';
+  word_eq_115 <= '1' when rom_addr = unsigned'("01011011") else '0';
+  word_eq_116 <= '1' when rom_addr = unsigned'("01011010") else '0';
+  word_eq_117 <= '1' when rom_addr = unsigned'("01011001") else '0';
+  word_eq_118 <= '1' when rom_addr = unsigned'("01011000") else '0';
+  word_eq_119 <= '1' when rom_addr = unsigned'("01010111") else '0';
+  word_eq_120 <= '1' when rom_addr = unsigned'("01010110") else '0';
+  word_eq_121 <= '1' when rom_addr = unsigned'("01010101") else '0';
+  word_eq_122 <= '1' when rom_addr = unsigned'("01010100") else '0';
+  word_eq_123 <= '1' when rom_addr = unsigned'("01010011") else '0';
+  word_eq_124 <= '1' when rom_addr = unsigned'("01010010") else '0';
+  word_eq_125 <= '1' when rom_addr = unsigned'("01010001") else '0';
+  word_eq_126 <= '1' when rom_addr = unsigned'("01010000") else '0';
+  word_eq_127 <= '1' when rom_addr = unsigned'("01001111") else '0';
+  word_eq_128 <= '1' when rom_addr = unsigned'("01001110") else '0';
+  word_eq_129 <= '1' when rom_addr = unsigned'("01001101") else '0';
+  word_eq_130 <= '1' when rom_addr = unsigned'("01001100") else '0';
+  word_eq_131 <= '1' when rom_addr = unsigned'("01001011") else '0';
+  word_eq_132 <= '1' when rom_addr = unsigned'("01001010") else '0';
+  word_eq_133 <= '1' when rom_addr = unsigned'("01001001") else '0';
+  word_eq_134 <= '1' when rom_addr = unsigned'("01001000") else '0';
+  word_eq_135 <= '1' when rom_addr = unsigned'("01000111") else '0';
+  word_eq_136 <= '1' when rom_addr = unsigned'("01000110") else '0';
+  word_eq_137 <= '1' when rom_addr = unsigned'("01000101") else '0';
+  word_eq_138 <= '1' when rom_addr = unsigned'("01000100") else '0';
+  word_eq_139 <= '1' when rom_addr = unsigned'("01000011") else '0';
+  word_eq_140 <= '1' when rom_addr = unsigned'("01000010") else '0';
+  word_eq_141 <= '1' when rom_addr = unsigned'("01000001") else '0';
+  word_eq_142 <= '1' when rom_addr = unsigned'("01000000") else '0';
+  word_eq_143 <= '1' when rom_addr = unsigned'("00111111") else '0';
+  word_eq_144 <= '1' when rom_addr = unsigned'("00111110") else '0';
+  word_eq_145 <= '1' when rom_addr = unsigned'("00111101") else '0';
+  word_eq_146 <= '1' when rom_addr = unsigned'("00111100") else '0';
+  word_eq_147 <= '1' when rom_addr = unsigned'("00111011") else '0';
+  word_eq_148 <= '1' when rom_addr = unsigned'("00111010") else '0';
+  word_eq_149 <= '1' when rom_addr = unsigned'("00111001") else '0';
+  word_eq_150 <= '1' when rom_addr = unsigned'("00111000") else '0';
+  word_eq_151 <= '1' when rom_addr = unsigned'("00110111") else '0';
+  word_eq_152 <= '1' when rom_addr = unsigned'("00110110") else '0';
+  word_eq_153 <= '1' when rom_addr = unsigned'("00110101") else '0';
+  word_eq_154 <= '1' when rom_addr = unsigned'("00110100") else '0';
+  word_eq_155 <= '1' when rom_addr = unsigned'("00110011") else '0';
+  word_eq_156 <= '1' when rom_addr = unsigned'("00110010") else '0';
+  word_eq_157 <= '1' when rom_addr = unsigned'("00110001") else '0';
+  word_eq_158 <= '1' when rom_addr = unsigned'("00110000") else '0';
+  word_eq_159 <= '1' when rom_addr = unsigned'("00101111") else '0';
+  word_eq_160 <= '1' when rom_addr = unsigned'("00101110") else '0';
+  word_eq_161 <= '1' when rom_addr = unsigned'("00101101") else '0';
+  word_eq_162 <= '1' when rom_addr = unsigned'("00101100") else '0';
+  word_eq_163 <= '1' when rom_addr = unsigned'("00101011") else '0';
+  word_eq_164 <= '1' when rom_addr = unsigned'("00101010") else '0';
+  word_eq_165 <= '1' when rom_addr = unsigned'("00101001") else '0';
+  word_eq_166 <= '1' when rom_addr = unsigned'("00101000") else '0';
+  word_eq_167 <= '1' when rom_addr = unsigned'("00100111") else '0';
+  word_eq_168 <= '1' when rom_addr = unsigned'("00100110") else '0';
+  word_eq_169 <= '1' when rom_addr = unsigned'("00100101") else '0';
+  word_eq_170 <= '1' when rom_addr = unsigned'("00100100") else '0';
+  word_eq_171 <= '1' when rom_addr = unsigned'("00100011") else '0';
+  word_eq_172 <= '1' when rom_addr = unsigned'("00100010") else '0';
+  word_eq_173 <= '1' when rom_addr = unsigned'("00100001") else '0';
+  word_eq_174 <= '1' when rom_addr = unsigned'("00100000") else '0';
+  word_eq_175 <= '1' when rom_addr = unsigned'("00011111") else '0';
+  word_eq_176 <= '1' when rom_addr = unsigned'("00011110") else '0';
+  word_eq_177 <= '1' when rom_addr = unsigned'("00011101") else '0';
+  word_eq_178 <= '1' when rom_addr = unsigned'("00011100") else '0';
+  word_eq_179 <= '1' when rom_addr = unsigned'("00011011") else '0';
+  word_eq_180 <= '1' when rom_addr = unsigned'("00011010") else '0';
+  word_eq_181 <= '1' when rom_addr = unsigned'("00011001") else '0';
+  word_eq_182 <= '1' when rom_addr = unsigned'("00011000") else '0';
+  word_eq_183 <= '1' when rom_addr = unsigned'("00010111") else '0';
+  word_eq_184 <= '1' when rom_addr = unsigned'("00010110") else '0';
+  word_eq_185 <= '1' when rom_addr = unsigned'("00010101") else '0';
+  word_eq_186 <= '1' when rom_addr = unsigned'("00010100") else '0';
+  word_eq_187 <= '1' when rom_addr = unsigned'("00010011") else '0';
+  word_eq_188 <= '1' when rom_addr = unsigned'("00010010") else '0';
+  word_eq_189 <= '1' when rom_addr = unsigned'("00010001") else '0';
+  word_eq_190 <= '1' when rom_addr = unsigned'("00010000") else '0';
+  word_eq_191 <= '1' when rom_addr = unsigned'("00001111") else '0';
+  word_eq_192 <= '1' when rom_addr = unsigned'("00001110") else '0';
+  word_eq_193 <= '1' when rom_addr = unsigned'("00001101") else '0';
+  word_eq_194 <= '1' when rom_addr = unsigned'("00001100") else '0';
+  word_eq_195 <= '1' when rom_addr = unsigned'("00001011") else '0';
+  word_eq_196 <= '1' when rom_addr = unsigned'("00001010") else '0';
+  word_eq_197 <= '1' when rom_addr = unsigned'("00001001") else '0';
+  word_eq_198 <= '1' when rom_addr = unsigned'("00001000") else '0';
+  word_eq_199 <= '1' when rom_addr = unsigned'("00000111") else '0';
+  word_eq_200 <= '1' when rom_addr = unsigned'("00000110") else '0';
+  word_eq_201 <= '1' when rom_addr = unsigned'("00000101") else '0';
+  word_eq_202 <= '1' when rom_addr = unsigned'("00000100") else '0';
+  word_eq_203 <= '1' when rom_addr = unsigned'("00000011") else '0';
+  word_eq_204 <= '1' when rom_addr = unsigned'("00000010") else '0';
+  word_eq_205 <= '1' when rom_addr = unsigned'("00000001") else '0';
   word_logic_not <= '1' when rom_addr = 0 else '0';
   with rom_addr select word_next <=
-      -- word 0: next operands cordic (one, zero, r7), arith (minus_l4, r4, r0)
-      unsigned'("00000000000000000000000000000000000000000000000000000001000001001000101011010100") when "00000000",
-      -- word 1: cordic circ-rot; arith mac; next operands cordic (one, zero, r2), arith (minus_l4, r8, r1)
-      unsigned'("00000000000000000000000000000000000000000000000000010011001001001010001011010101") when "00000001",
-      -- word 2: cordic circ-rot; arith mac; next operands cordic (zero, minus_one, r14), arith (minus_l4, r11, r3)
-      unsigned'("00000000000000000000000000000000000000000000000000100100101001001010111010011101") when "00000010",
-      -- word 3: cordic circ-rot; arith mac; next operands cordic (zero, zero, zero), arith (r4, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101000001111011011011101") when "00000011",
-      -- word 4: arith neg; next operands cordic (zero, zero, zero), arith (r5, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100100010011011011011100") when "00000100",
-      -- word 5: arith neg; next operands cordic (zero, zero, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000000111011000000000011011001000100111011011011011100") when "00000101",
-      -- word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000000110011000000000011111100101000010111010000010000") when "00000110",
-      -- word 7: cordic circ-vec; arith neg; next operands cordic (zero, zero, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000001000011000000000011111001000101000111011011111101") when "00000111",
-      -- word 8: arith sub; next operands cordic (zero, zero, zero), arith (r12, r12, minus_one); arith result due: may (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000000101001000000000011100101000010100011011011011100") when "00001000",
-      -- word 9: arith mac; next operands cordic (zero, zero, zero), arith (r13, r13, minus_one); arith result due: mny (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000000011001000000000011100101101000100111011011011100") when "00001001",
-      -- word 10: arith mac; next operands cordic (zero, zero, zero), arith (r1, r1, r_out); arith result due: H1_y (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010010011000000000010110000101000000111011011011100") when "00001010",
-      -- word 11: arith mac; next operands cordic (zero, zero, zero), arith (r12, r13, zero); arith result due: moy (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000000100001000000000011110101101000100011011011011100") when "00001011",
-      -- word 12: arith mul; next operands cordic (zero, zero, zero), arith (r12, r6, r8); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r16
-      unsigned'("10000110000000000000000000000001001011000000000001000010000110100011011011011100") when "00001100",
-      -- word 13: arith mac; next operands cordic (zero, zero, zero), arith (r5, r5, r_out); arith result due: chk_nn_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000000111111101000000000010110001101000010011011011011100") when "00001101",
-      -- word 14: arith mac; next operands cordic (zero, zero, zero), arith (r6, r6, r_out); arith result due: chk_oo_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000010101000000000010110010001000010111011011011100") when "00001110",
-      -- word 15: arith mac; next operands cordic (zero, zero, zero), arith (r16, r16, r_out); arith result due: H1_xy (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010011011000000000010110110101000101011011011011100") when "00001111",
-      -- word 16: arith mac; next operands cordic (zero, zero, zero), arith (r5, r6, r_out); arith result due: chk_no_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000101101000000000010110010001000010011011011011100") when "00010000",
-      -- word 17: arith mac; next operands cordic (zero, zero, zero), arith (r12, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001000101000000000011111100101000100011011011011100") when "00010001",
-      -- word 18: arith neg; next operands cordic (zero, zero, zero), arith (r9, r9, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000000101000000000010110011100100011011011011011100") when "00010010",
-      -- word 19: arith mac; next operands cordic (zero, zero, zero), arith (r10, r10, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000011101000000000010110100001000011111011011011100") when "00010011",
-      -- word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r18
-      unsigned'("10010110000000000000000000000010100011000000000011001010101000111011011001011000") when "00010100",
-      -- word 21: cordic hyp-vec; arith mac; next operands cordic (zero, zero, zero), arith (r9, r10, r_out); arith result due: chk_no_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000110101000000000010110100001000011011011011111111") when "00010101",
-      -- word 22: arith mac; next operands cordic (zero, zero, zero), arith (r3, r13, r17); arith result due: mnz (fail); r_out -> trace + r17
-      unsigned'("10001110000000000000000000000111110001000000000001100101101000001011011011011100") when "00010110",
-      -- word 23: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000001101000000000010111100101000111011011011011100") when "00010111",
-      -- word 24: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000100101000000000010111100101010111011011011011100") when "00011000",
-      -- word 25: arith cneg; next operands cordic (zero, zero, zero), arith (r9, r13, r4); arith result due: H2 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000011000001000000000000110101101010011011011011011100") when "00011001",
-      -- word 26: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_no (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000111101000000000010111100101000111011011011011100") when "00011010",
-      -- word 27: arith cneg; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_ax (covered); x_out -> trace + r0; y_out -> trace; r_out -> trace + r19
-      unsigned'("10011110000000000000100000111001001101000000000111111001101010000011011011011100") when "00011011",
-      -- word 28: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: c_cur3 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r20; r_out -> trace
-      unsigned'("00000010000000000000010100111001110101000000100111111001000111001111011011011100") when "00011100",
-      -- word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_oo_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
-      unsigned'("00000010000000101011110110111010000101000001000111111001000011001111011011011100") when "00011101",
-      -- word 30: arith sub; next operands cordic (zero, zero, zero), arith (r9, zero, zero); arith result due: chk_ay_1 (covered); r_out -> trace + r23
-      unsigned'("10111110000000000000000000001001010101000000000011111100100010011011011011011100") when "00011110",
-      -- word 31: arith neg; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_no_abs (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001010011101000000000010010100000100101111011011011100") when "00011111",
-      -- word 32: arith mac; next operands cordic (zero, zero, zero), arith (r1, r0, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001010001000000000010110000001000000111011011011100") when "00100000",
-      -- word 33: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_nn_margin (covered); x_out -> trace + r1; z_out -> trace + r23; r_out -> trace + r0
-      unsigned'("00000111011111000000000001111001111101000110010111111010001001000011011011011100") when "00100001",
-      -- word 34: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_oo_margin (covered); r_out -> trace + r24
-      unsigned'("11000110000000000000000000001010001101000000000011111011101110000111011011011100") when "00100010",
-      -- word 35: arith sub; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
-      unsigned'("00101110000000000000000000000111101001000000000001010100000010010011011011011100") when "00100011",
-      -- word 36: arith mac; next operands cordic (zero, zero, zero), arith (r0, r24, r24); arith result due: chk_ay (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001001011101000000000010101000101000000011011011011100") when "00100100",
-      -- word 37: arith sel; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001011001000000000010111100101100000111011011011100") when "00100101",
-      -- word 38: arith cneg; next operands cordic (zero, zero, zero), arith (r23, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001101001000000000000011001001010110111011011011100") when "00100110",
-      -- word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: shoulder_margin (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001111001000000000011110111001101001111011011011100") when "00100111",
-      -- word 40: arith sub; next operands cordic (zero, zero, zero), arith (r19, zero, r19); arith result due: chk_az_1 (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001100101000000000001111100100010110011011011011100") when "00101000",
-      -- word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r5
-      unsigned'("00101110000000000000000000001010010101000000000001100010001010010011011011011100") when "00101001",
-      -- word 42: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: H4 (fail); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000010001001000000000000001100101000000011011011011100") when "00101010",
-      -- word 43: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001110001000000000000010010101010111011011011011100") when "00101011",
-      -- word 44: arith sel; next operands cordic (zero, zero, zero), arith (r5, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010100101000000000010111001001100010011011011011100") when "00101100",
-      -- word 45: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010110101000000000011111001001101001111011011011100") when "00101101",
-      -- word 46: arith sub; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001001101101000000000010111100100010111011011011011100") when "00101110",
-      -- word 47: arith cneg; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_ay_abs (covered); x_out -> trace; r_out -> trace + r5
-      unsigned'("00101110000000000000000000011011001101001010101110001100101010111111011011011100") when "00101111",
-      -- word 48: arith cneg; next operands cordic (r8, r2, r_out), arith (ortho_tol, r5, zero); arith result due: theta1 (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000010000001000000000011110001101011001111000001000100") when "00110000",
-      -- word 49: cordic circ-rot; arith sub; next operands cordic (r9, r3, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r3
-      unsigned'("00011110000000000000000000001010101101000000000011111100100010000010000010001001") when "00110001",
-      -- word 50: cordic circ-rot; next operands cordic (r10, r15, r2), arith (r3, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010111101000000000010111001000000001000000111001101") when "00110010",
-      -- word 51: cordic circ-rot; arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_az_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011100101000000000011111001001101001111011011011101") when "00110011",
-      -- word 52: arith sub; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000010110001000000000011111010100010111011011000010000") when "00110100",
-      -- word 53: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r3, minus_l3_over_two_l2l3, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011010101000000000011111011000110001011011011111101") when "00110101",
-      -- word 55: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ax_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011000101000000000001100111000000111001011011011100") when "00110111",
-      -- word 56: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011101101000000000011111100101100000011011011011100") when "00111000",
-      -- word 57: next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011001001000000000011110110100000111001011011011100") when "00111001",
-      -- word 58: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r0, zero); arith result due: minus_H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011010001000000000011110000000110111011011011011100") when "00111010",
-      -- word 59: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100110000011011011011100") when "00111011" | "00110110",
-      -- word 60: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ay_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011011101000000000001100111000000111001011011011100") when "00111100",
-      -- word 62: next operands cordic (zero, zero, zero), arith (r4, r0, r_out); arith result due: H3_g (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011101001000000000010110000000000001101011011011100") when "00111110",
-      -- word 63: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011011001000000000010110110101000001111011011011100") when "00111111",
-      -- word 64: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101000000011011011011100") when "01000000",
-      -- word 65: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001011110101000000000011111100100000000001011011011100") when "01000001",
-      -- word 67: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011110001000000000011111100100000111001011011011100") when "01000011",
-      -- word 68: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011100001000000000011111100100100111011011011011100") when "01000100",
-      -- word 69: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100100000011011011011100") when "01000101",
-      -- word 72: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100000001000000000011111100100000000001011011011100") when "01001000",
-      -- word 73: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011111001000000000011111100100000000001011001000000") when "01001001",
-      -- word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
-      unsigned'("00000000000000001001100011110000000000010010100111111100100000000001011011011100") when "01001011",
-      -- word 76: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
-      unsigned'("00000000000000000000101000110000000000010001100111111100100000000001011011011100") when "01001100",
-      -- word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
-      unsigned'("00000000000000000000101001110000000000010010000111111100100000000001011011011100") when "01001101",
-      -- word 79: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r5
-      unsigned'("00000000010111000000000000000000000000001011100111111100100000000001011011011100") when "01001111",
-      -- word 100: next operands cordic (zero, zero, zero), arith (z_out, r5, zero); cordic result due: theta2 (fail); z_out -> trace + r23
-      unsigned'("00000001011111000000000000000000000000010000100111110001100001000001011011011100") when "01100100",
-      -- word 105: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100010001000000000011111100100000000001000100000000") when "01101001",
-      -- word 106: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000000010101000101") when "01101010",
-      -- word 107: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000000010110001001") when "01101011",
-      -- word 108: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011011101") when "01101100",
-      -- word 132: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
-      unsigned'("00000000000000010001100011110000000000010100000111111100100000111101011011011100") when "10000100",
-      -- word 133: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
-      unsigned'("00000000000000001101100011110000000000010011000111110111100100001011011011011100") when "10000101",
-      -- word 134: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
-      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when "10000110",
-      -- word 135: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101010001011011011011100") when "10000111",
-      -- word 136: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100100011011011011011100") when "10001000",
-      -- word 137: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101011001000000000011111100100100000011010011010000") when "10001001",
-      -- word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101001001000000000010111000000000001101011011111101") when "10001010",
-      -- word 139: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110111001000000000011111100101000000011011011011100") when "10001011",
-      -- word 140: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111000001000000000011111100100000000001011001000000") when "10001100",
-      -- word 141: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110010001000000000011111100100000000001011011111101") when "10001101",
-      -- word 143: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000101010001000000000010111100100000010101011011011100") when "10001111",
-      -- word 144: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
-      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when "10010000",
-      -- word 148: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110001001000000000011111100100000000001011011011100") when "10010100",
-      -- word 149: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000110011001000000000011111100100000000001011001000000") when "10010101",
-      -- word 150: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011111101") when "10010110" | "01001010",
-      -- word 164: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
-      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when "10100100",
-      -- word 165: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111010001010010111011011011100") when "10100101",
-      -- word 166: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100001110001011011011011100") when "10100110",
-      -- word 167: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
-      unsigned'("00000000000001000000000000000000000000011100100111110110000011000011011011011100") when "10100111",
-      -- word 168: arith asub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101110000011011011011100") when "10101000" | "01100101",
-      -- word 169: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101111001000000000011111100100000000001011001000100") when "10101001",
-      -- word 170: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when "10101010",
-      -- word 171: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110101001000000000011111100101100000011011011011100") when "10101011",
-      -- word 172: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when "10101100",
-      -- word 173: arith cneg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101010000011011011011100") when "10101101" | "10010001",
-      -- word 175: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101110001000000000000100110000000111001011011011100") when "10101111",
-      -- word 176: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011010010111111100101100000011011011011100") when "10110000",
-      -- word 177: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when "10110001",
-      -- word 178: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101100000011011011011100") when "10110010" | "00111101",
-      -- word 180: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000110110001000000000011111100100000000001011011011100") when "10110100",
-      -- word 182: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000111100001000000000011111100100000000001011011011100") when "10110110",
-      -- word 195: next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011011100") when "11000011" | "11000010" | "11000001" | "11000000" | "10111111" | "10111110" | "10111101" | "10111100" | "10111011" | "10111010" | "10111001" | "10111000" | "10110111" | "10110101" | "10110011" | "10101110" | "10100011" | "10100010" | "10100001" | "10100000" | "10011111" | "10011110" | "10011101" | "10011100" | "10011011" | "10011010" | "10011001" | "10011000" | "10010111" | "10010011" | "10010010" | "10001110" | "10000011" | "10000010" | "10000001" | "10000000" | "01111111" | "01111110" | "01111101" | "01111100" | "01111011" | "01111010" | "01111001" | "01111000" | "01110111" | "01110110" | "01110101" | "01110100" | "01110011" | "01110010" | "01110001" | "01110000" | "01101111" | "01101110" | "01101101" | "01101000" | "01100111" | "01100110" | "01100011" | "01100010" | "01100001" | "01100000" | "01011111" | "01011110" | "01011101" | "01011100" | "01011011" | "01011010" | "01011001" | "01011000" | "01010111" | "01010110" | "01010101" | "01010100" | "01010011" | "01010010" | "01010001" | "01010000" | "01001110" | "01000111" | "01000110" | "01000010",
-      -- word 196: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011000000111111100100000000001011011011100") when "11000100",
-      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  word_reduce_or <= '1' when unsigned'(word_eq_143 & word_eq_138) /= 0 else '0';
-  word_reduce_or_2 <= '1' when unsigned'(word_eq_123 & word_eq_47) /= 0 else '0';
-  word_reduce_or_3 <= '1' when unsigned'(word_eq_96 & word_eq_29) /= 0 else '0';
-  word_reduce_or_4 <= '1' when unsigned'(word_eq_52 & word_eq_24) /= 0 else '0';
-  word_reduce_or_5 <= '1' when unsigned'(word_eq_136 & word_eq_19) /= 0 else '0';
-  word_reduce_or_6 <= '1' when unsigned'(word_eq_131 & word_eq_127 & word_eq_126 & word_eq_119 &
-        word_eq_117 & word_eq_116 & word_eq_115 & word_eq_114 & word_eq_113 & word_eq_112 &
-        word_eq_111 & word_eq_110 & word_eq_109 & word_eq_108 & word_eq_107 & word_eq_106 &
-        word_eq_105 & word_eq_104 & word_eq_103 & word_eq_102 & word_eq_101 & word_eq_100 &
-        word_eq_99 & word_eq_98 & word_eq_95 & word_eq_94 & word_eq_93 & word_eq_88 & word_eq_87 &
-        word_eq_86 & word_eq_85 & word_eq_84 & word_eq_83 & word_eq_82 & word_eq_81 & word_eq_80 &
-        word_eq_79 & word_eq_78 & word_eq_77 & word_eq_76 & word_eq_75 & word_eq_74 & word_eq_73 &
-        word_eq_72 & word_eq_71 & word_eq_70 & word_eq_69 & word_eq_68 & word_eq_67 & word_eq_66 &
-        word_eq_55 & word_eq_51 & word_eq_50 & word_eq_46 & word_eq_45 & word_eq_44 & word_eq_43 &
-        word_eq_42 & word_eq_41 & word_eq_40 & word_eq_39 & word_eq_38 & word_eq_37 & word_eq_36 &
-        word_eq_35 & word_eq_34 & word_eq_23 & word_eq_18 & word_eq_16 & word_eq_14 & word_eq_13 &
-        word_eq_12 & word_eq_11 & word_eq_10 & word_eq_9 & word_eq_8 & word_eq_7 & word_eq_6 &
-        word_eq_5 & word_eq_4 & word_eq_3 & word_eq_2) /= 0 else '0';
+      -- word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
+      -- word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
+      -- word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
+      -- word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
+      -- word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
+      -- word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
+      -- word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
+      -- word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
+      -- word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
+      -- word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
+      -- word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
+      -- word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
+      -- word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
+      -- word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
+      unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
+      -- word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
+      -- word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
+      -- word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
+      -- word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
+      -- word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
+      -- word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
+      -- word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
+      -- word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
+      -- word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
+      -- word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
+      unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
+      -- word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
+      -- word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
+      -- word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
+      -- word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
+      -- word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
+      -- word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
+      -- word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
+      -- word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
+      -- word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
+      -- word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
+      unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
+      -- word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
+      -- word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
+      -- word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
+      -- word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
+      -- word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
+      -- word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
+      -- word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
+      -- word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
+      -- word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
+      -- word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
+      -- word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
+      -- word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
+      -- word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
+      -- word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
+      unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
+      -- word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
+      -- word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
+      -- word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
+      -- word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
+      -- word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
+      -- word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
+      -- word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
+      -- word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
+      -- word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
+      unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
+      -- word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
+      -- word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
+      -- word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
+      -- word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
+      -- word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
+      -- word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
+      -- word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
+      -- word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
+      -- word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
+      -- word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
+      -- word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
+      -- word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
+      -- word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
+      -- word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
+      unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
+      -- word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
+      unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
+      -- word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
+      unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
+      -- word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
+      unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
+      -- word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
+      unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
+      -- word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
+      -- word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
+      -- word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
+      -- word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
+      unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
+      -- word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
+      unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
+      -- word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
+      unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
+      -- word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
+      -- word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
+      unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
+      -- word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
+      -- word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
+      -- word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
+      -- word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
+      -- word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
+      -- word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
+      -- word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
+      unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
+      -- word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
+      unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
+      -- word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
+      unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
+      -- word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
+      unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
+      -- word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
+      unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
+      -- word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
+      unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
+      -- word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
+      unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
+      -- word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
+      unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
+      -- word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
+      unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
+      -- word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
+      unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
+      -- word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
+      -- word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
+      -- word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
+      -- word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
+      -- word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
+      -- word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
+      -- word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
+      -- word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
+      -- word 158: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "10011110" | "10011101" | "10011100" | "10011011" | "10011010" | "10011001" | "10011000" | "10010111" | "10010110" | "10010101" | "10010100" | "10010011" | "10010010" | "10010001" | "10010000" | "10001111" | "10001110" | "10001101" | "01111110" | "01111101" | "01111100" | "01111011" | "01111010" | "01111001" | "01111000" | "01110111" | "01110110" | "01110101" | "01110100" | "01110011" | "01110010" | "01110001" | "01110000" | "01101111" | "01101110" | "01101101" | "01101011" | "01011110" | "01011101" | "01011100" | "01011011" | "01011010" | "01011001" | "01011000" | "01010111" | "01010110" | "01010101" | "01010011" | "01010010" | "01010001" | "01001110" | "01001101",
+      -- word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
+      unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
+      -- word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
+      -- word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
+      unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
+      -- word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
+      -- word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
+      -- word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
+      unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
+      -- word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
+      unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
+      -- word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
+      unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
+      -- word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
+      -- word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
+      -- word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
+      -- word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
+      -- word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
+      -- word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
+      -- word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
+      unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
+      -- word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
+      -- word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
+      -- word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
+      -- word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
+      -- word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
+      -- word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
+      -- word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
+      -- word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
+      unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
+      -- word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
+      -- word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
+      -- word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
+      unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
+      -- word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
+      unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
+      -- word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
+      unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
+      -- word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
+      unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
+      -- word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
+      unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
+      -- word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
+      unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
+      -- word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
+      unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
+      -- word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
+      unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
+      -- word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
+      unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
+      -- word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
+      -- word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
+      unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
+      -- word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
+      unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
+      -- word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
+      unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
+      -- word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
+      unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
+      -- word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
+      unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
+      -- word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
+      unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
+      -- word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
+      unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
+      -- word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
+      unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
+      -- word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
+      unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
+      -- word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
+      unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
+      -- word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
+      unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
+      -- word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
+      unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
+  word_reduce_or <= '1' when unsigned'(word_eq_129 & word_eq_128 & word_eq_125 & word_eq_124 &
+        word_eq_123 & word_eq_121 & word_eq_120 & word_eq_119 & word_eq_118 & word_eq_117 &
+        word_eq_116 & word_eq_115 & word_eq_114 & word_eq_113 & word_eq_112 & word_eq_99 &
+        word_eq_97 & word_eq_96 & word_eq_95 & word_eq_94 & word_eq_93 & word_eq_92 & word_eq_91 &
+        word_eq_90 & word_eq_89 & word_eq_88 & word_eq_87 & word_eq_86 & word_eq_85 & word_eq_84 &
+        word_eq_83 & word_eq_82 & word_eq_81 & word_eq_80 & word_eq_65 & word_eq_64 & word_eq_63 &
+        word_eq_62 & word_eq_61 & word_eq_60 & word_eq_59 & word_eq_58 & word_eq_57 & word_eq_56 &
+        word_eq_55 & word_eq_54 & word_eq_53 & word_eq_52 & word_eq_51 & word_eq_50 & word_eq_49 &
+        word_eq_48) /= 0 else '0';
 
   -- ==== cordic ====
   cordic_nd <= cm_run and word(0);
 
-  -- ==== rf15 ====
-  rf15_eq <= '1' when word(79 downto 75) = unsigned'("01111") else '0';
-  t26 <= cm_run and word(74);
-  rf15_and <= t26 and rf15_eq;
-
-  -- ==== rf16 ====
-  rf16_eq <= '1' when word(79 downto 75) = unsigned'("10000") else '0';
-  rf16_and <= t26 and rf16_eq;
-
-  -- ==== rf17 ====
-  rf17_eq <= '1' when word(79 downto 75) = unsigned'("10001") else '0';
-  rf17_and <= t26 and rf17_eq;
-
-  -- ==== rf18 ====
-  rf18_eq <= '1' when word(79 downto 75) = unsigned'("10010") else '0';
-  rf18_and <= t26 and rf18_eq;
-
   -- ==== rf19 ====
-  rf19_eq <= '1' when word(79 downto 75) = unsigned'("10011") else '0';
-  rf19_and <= t26 and rf19_eq;
+  rf19_eq <= '1' when word(83 downto 79) = unsigned'("10011") else '0';
+  t47 <= cm_run and word(78);
+  rf19_and <= t47 and rf19_eq;
 
   -- ==== rf20 ====
-  rf20_eq <= '1' when word(58 downto 54) = unsigned'("10100") else '0';
-  t23 <= cm_run and word(53);
-  rf20_and <= t23 and rf20_eq;
+  rf20_eq <= '1' when word(83 downto 79) = unsigned'("10100") else '0';
+  rf20_and <= t47 and rf20_eq;
 
   -- ==== rf21 ====
-  rf21_eq <= '1' when word(65 downto 61) = unsigned'("10101") else '0';
-  t22 <= cm_run and word(60);
-  rf21_and <= t22 and rf21_eq;
+  rf21_eq <= '1' when word(83 downto 79) = unsigned'("10101") else '0';
+  rf21_and <= t47 and rf21_eq;
 
   -- ==== rf22 ====
-  rf22_eq <= '1' when word(58 downto 54) = unsigned'("10110") else '0';
-  rf22_and <= t23 and rf22_eq;
+  rf22_eq <= '1' when word(76 downto 72) = unsigned'("10110") else '0';
+  t38 <= cm_run and word(71);
+  rf22_and <= t38 and rf22_eq;
 
   -- ==== rf24 ====
-  rf24_eq <= '1' when word(79 downto 75) = unsigned'("11000") else '0';
-  rf24_and <= t26 and rf24_eq;
+  rf24_eq <= '1' when word(83 downto 79) = unsigned'("11000") else '0';
+  rf24_and <= t47 and rf24_eq;
+
+  -- ==== rf25 ====
+  rf25_eq <= '1' when word(83 downto 79) = unsigned'("11001") else '0';
+  rf25_and <= t47 and rf25_eq;
+
+  -- ==== rf26 ====
+  rf26_eq <= '1' when word(76 downto 72) = unsigned'("11010") else '0';
+  rf26_and <= t38 and rf26_eq;
+
+  -- ==== rf27 ====
+  rf27_eq <= '1' when word(83 downto 79) = unsigned'("11011") else '0';
+  rf27_and <= t47 and rf27_eq;
+
+  -- ==== rf28 ====
+  rf28_eq <= '1' when word(83 downto 79) = unsigned'("11100") else '0';
+  rf28_and <= t47 and rf28_eq;
+
+  -- ==== rf29 ====
+  rf29_eq <= '1' when word(76 downto 72) = unsigned'("11101") else '0';
+  rf29_and <= t38 and rf29_eq;
+
+  -- ==== rf30 ====
+  rf30_eq <= '1' when word(83 downto 79) = unsigned'("11110") else '0';
+  rf30_and <= t47 and rf30_eq;
+
+  -- ==== trace ====
+  t2 <= trace_row + resize(word(56 downto 56), 8);
+  t3 <= t2 + resize(word(63 downto 63), 8);
+  t4 <= t3 + resize(word(70 downto 70), 8);
+  t1 <= t4 + resize(word(77 downto 77), 8);
+  t783 <= t1 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t783;
+  trace_row_next <= trace_row_mux when t712 = '1' else t783;
+
+  -- ==== rf1 ====
+  t126 <= '1' when word(83 downto 79) = unsigned'("00001") else '0';
+  t32 <= t47 and t126;
+  t483 <= arith_r_out when t32 = '1' else rf1;
+  rf1_mux <= h_px when start_req = '1' else t483;
+  rf1_next <= rf1_mux when t712 = '1' else t483;
+
+  -- ==== rf3 ====
+  t130 <= '1' when word(83 downto 79) = unsigned'("00011") else '0';
+  t37 <= t47 and t130;
+  t479 <= arith_r_out when t37 = '1' else rf3;
+  rf3_mux <= h_cur1 when start_req = '1' else t479;
+  rf3_next <= rf3_mux when t712 = '1' else t479;
+
+  -- ==== rf5 ====
+  t133 <= '1' when word(83 downto 79) = unsigned'("00101") else '0';
+  t41 <= t47 and t133;
+  t806 <= arith_r_out when t41 = '1' else rf5;
+  rf5_mux <= h_ay when start_req = '1' else t806;
+  rf5_next <= rf5_mux when t712 = '1' else t806;
+
+  -- ==== rf6 ====
+  t134 <= '1' when word(83 downto 79) = unsigned'("00110") else '0';
+  t42 <= t47 and t134;
+  t805 <= arith_r_out when t42 = '1' else rf6;
+  rf6_mux <= h_ny when start_req = '1' else t805;
+  rf6_next <= rf6_mux when t712 = '1' else t805;
+
+  -- ==== rf8 ====
+  t137 <= '1' when word(83 downto 79) = unsigned'("01000") else '0';
+  t45 <= t47 and t137;
+  t802 <= arith_r_out when t45 = '1' else rf8;
+  rf8_mux <= h_ax when start_req = '1' else t802;
+  rf8_next <= rf8_mux when t712 = '1' else t802;
+
+  -- ==== rf9 ====
+  t138 <= '1' when word(83 downto 79) = unsigned'("01001") else '0';
+  t46 <= t47 and t138;
+  t801 <= arith_r_out when t46 = '1' else rf9;
+  rf9_mux <= h_cur5 when start_req = '1' else t801;
+  rf9_next <= rf9_mux when t712 = '1' else t801;
+
+  -- ==== rf10 ====
+  t139 <= '1' when word(83 downto 79) = unsigned'("01010") else '0';
+  t48 <= t47 and t139;
+  t800 <= arith_r_out when t48 = '1' else rf10;
+  rf10_mux <= h_nx when start_req = '1' else t800;
+  rf10_next <= rf10_mux when t712 = '1' else t800;
+
+  -- ==== rf0 ====
+  t462 <= '1' when word(83 downto 79) = 0 else '0';
+  t31 <= t47 and t462;
+  t484 <= arith_r_out when t31 = '1' else rf0;
+  rf0_mux <= h_py when start_req = '1' else t484;
+  rf0_next <= rf0_mux when t712 = '1' else t484;
 
   -- ==== wp ====
-  wp_en <= cm_run and word(52);
+  wp_en <= cm_run and word(56);
 
   -- ==== arith sclr ====
   arith_sclr_not <= not cm_run;
   arith_sclr_reduce_or <= '1' when unsigned'(rst & arith_sclr_not) /= 0 else '0';
-  t27 <= word(42) and arith_err;
-  t420 <= '1' when word(32 downto 32) /= unsigned'(0 => cordic_rdy) else '0';
-  t421 <= '1' when word(42 downto 42) /= unsigned'(0 => arith_rdy) else '0';
-  t422 <= '1' when word(44 downto 43) /= unsigned'("10") else '0';
-  t28 <= t27 and t422;
-  t425 <= t420 or t421;
-  t426 <= t30 or t28;
-  arith_sclr_next <= '1' when t425 = '1' else t426;
-
-  -- ==== cordic x ====
-  cordic_x_in_mux <= unsigned'("0000000000000") when word(2) = '1' else unsigned'("1110011001101");
-  cordic_x_in_mux_2 <= unsigned'("0001000000000000") when word(2) = '1' else arith_r_out;
-  cordic_x_in_mux_3 <= unsigned'("000" & cordic_x_in_mux) when word(3) = '1' else cordic_x_in_mux_2;
-  cordic_x_in_mux_4 <= rf10 when word(2) = '1' else rf9;
-  cordic_x_in_mux_5 <= rf8 when word(2) = '1' else rf3;
-  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
-  cordic_x_in_next <= cordic_x_in_mux_3 when word(4) = '1' else cordic_x_in_mux_6;
-
-  -- ==== cordic y ====
-  cordic_y_in_mux <= unsigned'("0000000000000000") when word(6) = '1' else unsigned'("1111000000000000");
-  cordic_y_in_mux_2 <= arith_r_out when word(6) = '1' else rf18;
-  cordic_y_in_mux_3 <= cordic_y_in_mux when word(7) = '1' else cordic_y_in_mux_2;
-  cordic_y_in_mux_4 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_y_in_mux_3;
-  cordic_y_in_mux_5 <= rf15 when word(6) = '1' else rf13;
-  cordic_y_in_mux_6 <= rf12 when word(6) = '1' else rf11;
-  cordic_y_in_mux_7 <= cordic_y_in_mux_5 when word(7) = '1' else cordic_y_in_mux_6;
-  cordic_y_in_mux_8 <= rf4 when word(6) = '1' else rf3;
-  cordic_y_in_mux_9 <= rf2 when word(6) = '1' else rf0;
-  cordic_y_in_mux_10 <= cordic_y_in_mux_8 when word(7) = '1' else cordic_y_in_mux_9;
-  cordic_y_in_mux_11 <= cordic_y_in_mux_7 when word(8) = '1' else cordic_y_in_mux_10;
-  cordic_y_in_next <= cordic_y_in_mux_4 when word(9) = '1' else cordic_y_in_mux_11;
-
-  -- ==== cordic z ====
-  cordic_z_in_mux <= unsigned'("0000000000000000") when word(10) = '1' else arith_r_out;
-  cordic_z_in_mux_2 <= unsigned'("0000000000000000") when word(11) = '1' else cordic_z_in_mux;
-  cordic_z_in_mux_3 <= rf14 when word(10) = '1' else rf7;
-  cordic_z_in_mux_4 <= rf3 when word(10) = '1' else rf2;
-  cordic_z_in_mux_5 <= cordic_z_in_mux_3 when word(11) = '1' else cordic_z_in_mux_4;
-  cordic_z_in_next <= cordic_z_in_mux_2 when word(12) = '1' else cordic_z_in_mux_5;
-
-  -- ==== rf23 ====
-  rf23_eq <= '1' when word(72 downto 68) = unsigned'("10111") else '0';
-  t24 <= cm_run and word(67);
-  rf23_and <= t24 and rf23_eq;
-  t98 <= '1' when word(79 downto 75) = unsigned'("10111") else '0';
-  t25 <= t26 and t98;
-  rf23_next <= arith_r_out when t25 = '1' else cordic_z_out;
-  rf23_reduce_bool <= '1' when unsigned'(t25 & rf23_and) /= 0 else '0';
-
-  -- ==== cycles ====
-  cycles_add <= cycles + unsigned'("0000000000000001");
-  t510 <= '1' when cm_state = 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t510 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t510 & err_flag_next) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t69 & cycles_reduce_bool) = unsigned'("11") else '0';
-
-  -- ==== trace ====
-  t1 <= trace_row + resize(word(52 downto 52), 8);
-  t2 <= t1 + resize(word(59 downto 59), 8);
-  t3 <= t2 + resize(word(66 downto 66), 8);
-  t4 <= t3 + resize(word(73 downto 73), 8);
-  t494 <= t4 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00100000") when start_req = '1' else t494;
-  trace_row_next <= trace_row_mux when t510 = '1' else t494;
-
-  -- ==== rf1 ====
-  t83 <= '1' when word(58 downto 54) = unsigned'("00001") else '0';
-  t7 <= t23 and t83;
-  t84 <= '1' when word(79 downto 75) = unsigned'("00001") else '0';
-  t8 <= t26 and t84;
-  t509 <= cordic_x_out when t7 = '1' else rf1;
-  t508 <= arith_r_out when t8 = '1' else t509;
-  rf1_mux <= h_px when start_req = '1' else t508;
-  rf1_next <= rf1_mux when t510 = '1' else t508;
-
-  -- ==== rf2 ====
-  t85 <= '1' when word(79 downto 75) = unsigned'("00010") else '0';
-  t9 <= t26 and t85;
-  t507 <= arith_r_out when t9 = '1' else rf2;
-  rf2_mux <= h_cur3 when start_req = '1' else t507;
-  rf2_next <= rf2_mux when t510 = '1' else t507;
-
-  -- ==== rf3 ====
-  t86 <= '1' when word(58 downto 54) = unsigned'("00011") else '0';
-  t10 <= t23 and t86;
-  t87 <= '1' when word(79 downto 75) = unsigned'("00011") else '0';
-  t11 <= t26 and t87;
-  t506 <= cordic_x_out when t10 = '1' else rf3;
-  t505 <= arith_r_out when t11 = '1' else t506;
-  rf3_mux <= h_pz when start_req = '1' else t505;
-  rf3_next <= rf3_mux when t510 = '1' else t505;
-
-  -- ==== rf4 ====
-  t88 <= '1' when word(65 downto 61) = unsigned'("00100") else '0';
-  t12 <= t22 and t88;
-  t89 <= '1' when word(79 downto 75) = unsigned'("00100") else '0';
-  t13 <= t26 and t89;
-  t504 <= cordic_y_out when t12 = '1' else rf4;
-  t503 <= arith_r_out when t13 = '1' else t504;
-  rf4_mux <= h_ay when start_req = '1' else t503;
-  rf4_next <= rf4_mux when t510 = '1' else t503;
-
-  -- ==== rf5 ====
-  t90 <= '1' when word(72 downto 68) = unsigned'("00101") else '0';
-  t14 <= t24 and t90;
-  t91 <= '1' when word(79 downto 75) = unsigned'("00101") else '0';
-  t15 <= t26 and t91;
-  t502 <= cordic_z_out when t14 = '1' else rf5;
-  t501 <= arith_r_out when t15 = '1' else t502;
-  rf5_mux <= h_ny when start_req = '1' else t501;
-  rf5_next <= rf5_mux when t510 = '1' else t501;
-
-  -- ==== rf6 ====
-  t92 <= '1' when word(65 downto 61) = unsigned'("00110") else '0';
-  t16 <= t22 and t92;
-  t93 <= '1' when word(72 downto 68) = unsigned'("00110") else '0';
-  t17 <= t24 and t93;
-  t500 <= cordic_y_out when t16 = '1' else rf6;
-  t499 <= cordic_z_out when t17 = '1' else t500;
-  rf6_mux <= h_oy when start_req = '1' else t499;
-  rf6_next <= rf6_mux when t510 = '1' else t499;
-
-  -- ==== rf8 ====
-  t94 <= '1' when word(58 downto 54) = unsigned'("01000") else '0';
-  t18 <= t23 and t94;
-  t95 <= '1' when word(65 downto 61) = unsigned'("01000") else '0';
-  t19 <= t22 and t95;
-  t498 <= cordic_x_out when t18 = '1' else rf8;
-  t497 <= cordic_y_out when t19 = '1' else t498;
-  rf8_mux <= h_ax when start_req = '1' else t497;
-  rf8_next <= rf8_mux when t510 = '1' else t497;
-
-  -- ==== rf9 ====
-  t96 <= '1' when word(58 downto 54) = unsigned'("01001") else '0';
-  t20 <= t23 and t96;
-  t97 <= '1' when word(65 downto 61) = unsigned'("01001") else '0';
-  t21 <= t22 and t97;
-  t496 <= cordic_x_out when t20 = '1' else rf9;
-  t495 <= cordic_y_out when t21 = '1' else t496;
-  rf9_mux <= h_nx when start_req = '1' else t495;
-  rf9_next <= rf9_mux when t510 = '1' else t495;
-
-  -- ==== rf0 ====
-  t418 <= '1' when word(58 downto 54) = 0 else '0';
-  t5 <= t23 and t418;
-  t419 <= '1' when word(79 downto 75) = 0 else '0';
-  t6 <= t26 and t419;
-  t512 <= cordic_x_out when t5 = '1' else rf0;
-  t511 <= arith_r_out when t6 = '1' else t512;
-  rf0_mux <= h_py when start_req = '1' else t511;
-  rf0_next <= rf0_mux when t510 = '1' else t511;
-
-  -- ==== flag ====
-  flag_invalid_next <= '1' when cm_state = unsigned'("10") else '0';
-  flag_shoulder_singular_next <= rf1(15) when flag_invalid_next = '1' else '0';
-  flag_wrist_singular_next <= rf3(15) when flag_invalid_next = '1' else '0';
-  t71 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("10") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t425) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t426) /= unsigned'("10") else '0';
-  t72 <= '1' when unsigned'(t510 & flag_invalid_next) /= 0 else '0';
-  flag_unreachable_next <= t99 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t69 & t72 & t71) = unsigned'("111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(flag_unreachable_ne & flag_unreachable_ne_2 &
-        t69 & t73) = unsigned'("1111") else '0';
+  t24 <= word(45) and arith_err;
+  t469 <= '1' when word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t470 <= '1' when word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t471 <= '1' when word(47 downto 46) /= unsigned'("10") else '0';
+  t25 <= t24 and t471;
+  t474 <= t469 or t470;
+  t475 <= t27 or t25;
+  arith_sclr_next <= '1' when t474 = '1' else t475;
 
   -- ==== err ====
-  err_flag_next <= '1' when unsigned'(flag_invalid_next & cm_run) /= 0 else '0';
-  t29 <= word(32) and cordic_err;
-  t423 <= '1' when word(34 downto 33) /= unsigned'("10") else '0';
-  t30 <= t29 and t423;
-  err_code_mux_2 <= word(41 downto 35) when t30 = '1' else word(51 downto 45);
-  err_code_add <= unsigned'("0100000000") + resize(err_code_mux_2, 10);
-  t632 <= word(34 downto 33) when t30 = '1' else word(44 downto 43);
-  t99 <= '1' when t632 = unsigned'("01") else '0';
-  err_code_mux_3 <= unsigned'("0000000001") when t99 = '1' else err_code_add;
-  err_code_mux <= unsigned'("0000000010") when t425 = '1' else err_code_mux_3;
+  err_code_mux <= unsigned'("011") when rf1(15) = '1' else unsigned'("100");
+  err_flag_next <= '1' when unsigned'(done_flag_next & cm_run) /= 0 else '0';
+  t26 <= word(34) and cordic_err;
+  t472 <= '1' when word(36 downto 35) /= unsigned'("10") else '0';
+  t27 <= t26 and t472;
+  err_code_mux_3 <= word(44 downto 37) when t27 = '1' else word(55 downto 48);
+  err_code_add <= unsigned'("0100000000") + resize(err_code_mux_3, 10);
+  t808 <= word(36 downto 35) when t27 = '1' else word(47 downto 46);
+  t125 <= '1' when t808 = unsigned'("01") else '0';
+  err_code_mux_4 <= unsigned'("0000000001") when t125 = '1' else err_code_add;
+  err_code_mux_2 <= unsigned'("0000000010") when t474 = '1' else err_code_mux_4;
   with cm_state select err_code_pmux <=
-      unsigned'("0000000011") when "10",
-      err_code_mux when "01",
+      unsigned'("0000000" & err_code_mux) when "11",
+      err_code_mux_2 when "01",
       unsigned'("0000000000") when others;
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t68 <= '1' when unsigned'(cm_run & t426 & t425) /= unsigned'("100") else '0';
-  t70 <= '1' when unsigned'(cm_run & t510 & flag_invalid_next) /= 0 else '0';
-  t69 <= '1' when unsigned'(t510 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t69 & t68 & t70) = unsigned'("111") else '0';
+  t95 <= '1' when unsigned'(cm_run & t475 & t474) /= unsigned'("100") else '0';
+  t94 <= not t782;
+  t93 <= '1' when unsigned'(cm_run & done_flag_next & start_req) /= 0 else '0';
+  busy_reduce_and <= '1' when unsigned'(t95 & t93 & t94) = unsigned'("111") else '0';
 
   -- ==== irq ====
   irq_and <= irq_pending and irq_enable;
   irq_int <= '1' when irq_and /= 0 else '0';
   irq_pending_not_2 <= not irq_lines_before;
   irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
-  irq_enable_reduce_and <= '1' when unsigned'(t486 & t33) = unsigned'("11") else '0';
-  irq_clear_mux <= gdb_w(1 downto 0) when t514 = '1' else unsigned'("00");
-  irq_clear <= irq_clear_mux when t33 = '1' else unsigned'("00");
+  irq_clear_mux <= gdb_w(1 downto 0) when t486 = '1' else unsigned'("00");
+  irq_clear <= irq_clear_mux when t30 = '1' else unsigned'("00");
   irq_pending_not <= not irq_clear;
   irq_pending_and <= irq_pending and irq_pending_not;
   irq_pending_next <= irq_pending_and or irq_pending_and_2;
+  irq_enable_reduce_and <= '1' when unsigned'(t774 & t30) = unsigned'("11") else '0';
+
+  -- ==== cordic x ====
+  cordic_x_in_mux <= unsigned'("0001110011001101") when word(2) = '1' else cordic_x_out;
+  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(3) = '1' else cordic_x_in_mux;
+  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux_2;
+  cordic_x_in_mux_4 <= arith_r_out when word(2) = '1' else rf23;
+  cordic_x_in_mux_5 <= rf19 when word(2) = '1' else rf15;
+  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
+  cordic_x_in_mux_7 <= rf11 when word(2) = '1' else rf10;
+  cordic_x_in_mux_8 <= rf8 when word(2) = '1' else rf2;
+  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(3) = '1' else cordic_x_in_mux_8;
+  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(4) = '1' else cordic_x_in_mux_9;
+  cordic_x_in_next <= cordic_x_in_mux_3 when word(5) = '1' else cordic_x_in_mux_10;
+
+  -- ==== cordic y ====
+  cordic_y_in_mux <= unsigned'("0000000000000000") when word(7) = '1' else cordic_x_out;
+  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_y_in_mux;
+  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when word(9) = '1' else cordic_y_in_mux_2;
+  cordic_y_in_mux_4 <= arith_r_out when word(7) = '1' else rf19;
+  cordic_y_in_mux_5 <= rf18 when word(7) = '1' else rf17;
+  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when word(8) = '1' else cordic_y_in_mux_5;
+  cordic_y_in_mux_7 <= rf16 when word(7) = '1' else rf15;
+  cordic_y_in_mux_8 <= rf2 when word(7) = '1' else rf0;
+  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when word(8) = '1' else cordic_y_in_mux_8;
+  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when word(9) = '1' else cordic_y_in_mux_9;
+  cordic_y_in_next <= cordic_y_in_mux_3 when word(10) = '1' else cordic_y_in_mux_10;
+
+  -- ==== rf18 ====
+  rf18_eq <= '1' when word(69 downto 65) = unsigned'("10010") else '0';
+  t34 <= cm_run and word(64);
+  rf18_and <= t34 and rf18_eq;
+  t122 <= '1' when word(83 downto 79) = unsigned'("10010") else '0';
+  t21 <= t47 and t122;
+  rf18_next <= arith_r_out when t21 = '1' else cordic_y_out;
+  rf18_reduce_bool <= '1' when unsigned'(t21 & rf18_and) /= 0 else '0';
+
+  -- ==== flag ====
+  flag_invalid_ne <= '1' when unsigned'(done_flag_next & rf1(15)) /= unsigned'("10") else '0';
+  flag_out_of_limits_ne <= '1' when unsigned'(done_flag_next &
+        feasible_any) /= unsigned'("11") else '0';
+  flag_shoulder_singular_next <= rf6(15) when done_flag_next = '1' else '0';
+  flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(rf18(15) & rf18(15) & rf19(15) &
+        rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15)), to_integer(chosen)), 1));
+  flag_wrist_singular_next <= flag_wrist_singular_shr when done_flag_next = '1' else '0';
+  t91 <= '1' when unsigned'(done_flag_next & rf1(15)) /= unsigned'("11") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t474) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t475) /= unsigned'("10") else '0';
+  t85 <= '1' when unsigned'(t782 & cm_run) /= 0 else '0';
+  t89 <= not t85;
+  flag_unreachable_next <= t125 when cm_run = '1' else '0';
+  flag_unreachable_reduce_and <= '1' when unsigned'(flag_unreachable_ne & flag_unreachable_ne_2 &
+        t86 & t87) = unsigned'("1111") else '0';
+  t88 <= '1' when unsigned'(done_flag_next & start_req) /= 0 else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t89 & t88 &
+        flag_invalid_ne) = unsigned'("111") else '0';
+  flag_out_of_limits_reduce_and <= '1' when unsigned'(t89 & flag_out_of_limits_ne & t91 &
+        t88) = unsigned'("1111") else '0';
+
+  -- ==== rf23 ====
+  rf23_eq <= '1' when word(62 downto 58) = unsigned'("10111") else '0';
+  t49 <= cm_run and word(57);
+  rf23_and <= t49 and rf23_eq;
+  t123 <= '1' when word(69 downto 65) = unsigned'("10111") else '0';
+  t22 <= t34 and t123;
+  rf23_mux <= cordic_y_out when t22 = '1' else cordic_x_out;
+  t124 <= '1' when word(83 downto 79) = unsigned'("10111") else '0';
+  t23 <= t47 and t124;
+  rf23_next <= arith_r_out when t23 = '1' else rf23_mux;
+  rf23_reduce_bool <= '1' when unsigned'(t23 & t22 & rf23_and) /= 0 else '0';
+
+  -- ==== sol ====
+  sol_singular_next <= unsigned'(rf18(15) & rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) &
+        rf18(15) & rf18(15)) or unsigned'(rf6(15) & rf6(15) & rf6(15) & rf6(15) & rf6(15) & rf6(15) &
+        rf6(15) & rf6(15));
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -4856,260 +5396,562 @@ begin
   status_add_4 <= resize(status_add_3, 10) + resize(unsigned'(flag_shoulder_singular & "000"), 10);
   status_add_5 <= resize(status_add_4, 11) + resize(unsigned'(flag_wrist_singular & "0000"), 11);
   status_add_6 <= resize(status_add_5, 12) + resize(unsigned'(flag_unreachable & "00000"), 12);
-  status <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
+  status_add_7 <= resize(status_add_6, 13) + resize(unsigned'(flag_invalid & "000000"), 13);
+  status <= resize(status_add_7, 14) + resize(unsigned'(flag_out_of_limits & "00000000"), 14);
 
   -- ==== other logic ====
-  t67 <= '1' when unsigned'(flag_invalid_next & rf0(15)) /= unsigned'("11") else '0';
-  t78 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
-  t79 <= '1' when unsigned'(cordic_pre_err & arith_sclr & rst) /= 0 else '0';
-  t81 <= not rf0(15);
-  t76 <= '1' when unsigned'(flag_invalid_next & t81) = unsigned'("11") else '0';
-  t103 <= '1' when arith_s0_op = unsigned'("0111") else '0';
-  t82 <= not cordic_msr_hv;
-  t80 <= '1' when unsigned'(arith_sclr & rst & t82) /= 0 else '0';
-  t253 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
-  t254 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
-  t255 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
-  t256 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
-  t257 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
-  t258 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
-  t259 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
-  t260 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
-  t261 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
-  t74 <= '1' when unsigned'(t67 & t69 & t72) = unsigned'("111") else '0';
-  t75 <= '1' when unsigned'(t69 & t68 & t71 & t70) = unsigned'("1111") else '0';
-  t77 <= '1' when unsigned'(t510 & start_req) = unsigned'("11") else '0';
+  t90 <= '1' when unsigned'(done_flag_next & feasible_any) /= unsigned'("10") else '0';
+  t92 <= '1' when unsigned'(done_flag_next & rf1(15) & feasible_any) /= unsigned'("101") else '0';
+  t101 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t102 <= '1' when unsigned'(cordic_pre_err & arith_sclr & rst) /= 0 else '0';
+  t104 <= not rf1(15);
+  t98 <= '1' when unsigned'(done_flag_next & feasible_any & t104) = unsigned'("111") else '0';
+  t147 <= '1' when arith_s0_op = unsigned'("0111") else '0';
+  t146 <= '1' when unsigned'(t140 & t147) /= 0 else '0';
+  t105 <= not cordic_msr_hv;
+  t103 <= '1' when unsigned'(arith_sclr & rst & t105) /= 0 else '0';
+  t297 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
+  t298 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
+  t299 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
+  t300 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
+  t301 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
+  t302 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
+  t303 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
+  t304 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
+  t305 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
+  t96 <= '1' when unsigned'(t89 & t91 & t88 & t90) = unsigned'("1111") else '0';
+  t97 <= '1' when unsigned'(t95 & t92 & t93 & t94) = unsigned'("1111") else '0';
+  t99 <= '1' when unsigned'(t712 & start_req) = unsigned'("11") else '0';
+  t100 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
+
+  -- ==== rf14 ====
+  t114 <= '1' when word(69 downto 65) = unsigned'("01110") else '0';
+  t13 <= t34 and t114;
+  t115 <= '1' when word(83 downto 79) = unsigned'("01110") else '0';
+  t14 <= t47 and t115;
+  t791 <= cordic_y_out when t13 = '1' else rf14;
+  t790 <= arith_r_out when t14 = '1' else t791;
+  rf14_mux <= h_cur6 when start_req = '1' else t790;
+  rf14_next <= rf14_mux when t712 = '1' else t790;
+
+  -- ==== rf15 ====
+  t116 <= '1' when word(69 downto 65) = unsigned'("01111") else '0';
+  t15 <= t34 and t116;
+  t117 <= '1' when word(83 downto 79) = unsigned'("01111") else '0';
+  t16 <= t47 and t117;
+  t789 <= cordic_y_out when t15 = '1' else rf15;
+  t788 <= arith_r_out when t16 = '1' else t789;
+  rf15_mux <= h_az when start_req = '1' else t788;
+  rf15_next <= rf15_mux when t712 = '1' else t788;
+
+  -- ==== rf2 ====
+  t127 <= '1' when word(62 downto 58) = unsigned'("00010") else '0';
+  t33 <= t49 and t127;
+  t128 <= '1' when word(69 downto 65) = unsigned'("00010") else '0';
+  t35 <= t34 and t128;
+  t129 <= '1' when word(83 downto 79) = unsigned'("00010") else '0';
+  t36 <= t47 and t129;
+  t482 <= cordic_x_out when t33 = '1' else rf2;
+  t481 <= cordic_y_out when t35 = '1' else t482;
+  t480 <= arith_r_out when t36 = '1' else t481;
+  rf2_mux <= h_pz when start_req = '1' else t480;
+  rf2_next <= rf2_mux when t712 = '1' else t480;
+
+  -- ==== cordic z ====
+  cordic_z_in_mux <= arith_r_out when word(11) = '1' else rf19;
+  cordic_z_in_mux_2 <= rf5 when word(11) = '1' else rf2;
+  cordic_z_in_next <= cordic_z_in_mux when word(12) = '1' else cordic_z_in_mux_2;
+  cordic_z_in_reduce_or <= '1' when unsigned'(word(13) & rst) /= 0 else '0';
+
+  -- ==== rf11 ====
+  t106 <= '1' when word(62 downto 58) = unsigned'("01011") else '0';
+  t5 <= t49 and t106;
+  t107 <= '1' when word(69 downto 65) = unsigned'("01011") else '0';
+  t6 <= t34 and t107;
+  t108 <= '1' when word(76 downto 72) = unsigned'("01011") else '0';
+  t7 <= t38 and t108;
+  t109 <= '1' when word(83 downto 79) = unsigned'("01011") else '0';
+  t8 <= t47 and t109;
+  t799 <= cordic_x_out when t5 = '1' else rf11;
+  t798 <= cordic_y_out when t6 = '1' else t799;
+  t797 <= cordic_z_out when t7 = '1' else t798;
+  t796 <= arith_r_out when t8 = '1' else t797;
+  rf11_mux <= h_ox when start_req = '1' else t796;
+  rf11_next <= rf11_mux when t712 = '1' else t796;
+
+  -- ==== rf12 ====
+  t110 <= '1' when word(76 downto 72) = unsigned'("01100") else '0';
+  t9 <= t38 and t110;
+  t795 <= cordic_z_out when t9 = '1' else rf12;
+  rf12_mux <= h_cur2 when start_req = '1' else t795;
+  rf12_next <= rf12_mux when t712 = '1' else t795;
+
+  -- ==== rf13 ====
+  t111 <= '1' when word(69 downto 65) = unsigned'("01101") else '0';
+  t10 <= t34 and t111;
+  t112 <= '1' when word(76 downto 72) = unsigned'("01101") else '0';
+  t11 <= t38 and t112;
+  t113 <= '1' when word(83 downto 79) = unsigned'("01101") else '0';
+  t12 <= t47 and t113;
+  t794 <= cordic_y_out when t10 = '1' else rf13;
+  t793 <= cordic_z_out when t11 = '1' else t794;
+  t792 <= arith_r_out when t12 = '1' else t793;
+  rf13_mux <= h_cur3 when start_req = '1' else t792;
+  rf13_next <= rf13_mux when t712 = '1' else t792;
+
+  -- ==== rf16 ====
+  t118 <= '1' when word(76 downto 72) = unsigned'("10000") else '0';
+  t17 <= t38 and t118;
+  t119 <= '1' when word(83 downto 79) = unsigned'("10000") else '0';
+  t18 <= t47 and t119;
+  t787 <= cordic_z_out when t17 = '1' else rf16;
+  t786 <= arith_r_out when t18 = '1' else t787;
+  rf16_mux <= h_nz when start_req = '1' else t786;
+  rf16_next <= rf16_mux when t712 = '1' else t786;
+
+  -- ==== rf17 ====
+  t120 <= '1' when word(76 downto 72) = unsigned'("10001") else '0';
+  t19 <= t38 and t120;
+  t121 <= '1' when word(83 downto 79) = unsigned'("10001") else '0';
+  t20 <= t47 and t121;
+  t785 <= cordic_z_out when t19 = '1' else rf17;
+  t784 <= arith_r_out when t20 = '1' else t785;
+  rf17_mux <= h_oz when start_req = '1' else t784;
+  rf17_next <= rf17_mux when t712 = '1' else t784;
+
+  -- ==== rf4 ====
+  t131 <= '1' when word(76 downto 72) = unsigned'("00100") else '0';
+  t39 <= t38 and t131;
+  t132 <= '1' when word(83 downto 79) = unsigned'("00100") else '0';
+  t40 <= t47 and t132;
+  t478 <= cordic_z_out when t39 = '1' else rf4;
+  t477 <= arith_r_out when t40 = '1' else t478;
+  rf4_mux <= h_cur4 when start_req = '1' else t477;
+  rf4_next <= rf4_mux when t712 = '1' else t477;
+
+  -- ==== rf7 ====
+  t135 <= '1' when word(62 downto 58) = unsigned'("00111") else '0';
+  t43 <= t49 and t135;
+  t136 <= '1' when word(83 downto 79) = unsigned'("00111") else '0';
+  t44 <= t47 and t136;
+  t804 <= cordic_x_out when t43 = '1' else rf7;
+  t803 <= arith_r_out when t44 = '1' else t804;
+  rf7_mux <= h_oy when start_req = '1' else t803;
+  rf7_next <= rf7_mux when t712 = '1' else t803;
+
+  -- ==== joint ====
+  joint_q1_next <= rf3 when chosen(2) = '1' else rf5;
+  joint_q2_mux <= rf21 when chosen(1) = '1' else rf8;
+  joint_q2_mux_2 <= rf12 when chosen(1) = '1' else rf4;
+  joint_q2_next <= joint_q2_mux when chosen(2) = '1' else joint_q2_mux_2;
+  joint_q3_next <= rf9 when chosen(1) = '1' else rf22;
+  joint_q4_mux <= rf13 when chosen(0) = '1' else rf15;
+  joint_q4_mux_2 <= rf2 when chosen(0) = '1' else rf17;
+  joint_q4_mux_3 <= joint_q4_mux when chosen(1) = '1' else joint_q4_mux_2;
+  joint_q4_mux_4 <= rf17 when chosen(0) = '1' else rf2;
+  joint_q4_mux_5 <= rf15 when chosen(0) = '1' else rf13;
+  joint_q4_mux_6 <= joint_q4_mux_4 when chosen(1) = '1' else joint_q4_mux_5;
+  joint_q4_next <= joint_q4_mux_3 when chosen(2) = '1' else joint_q4_mux_6;
+  joint_q6_mux <= rf16 when chosen(0) = '1' else rf11;
+  joint_q6_mux_2 <= rf28 when chosen(0) = '1' else rf27;
+  joint_q6_mux_3 <= joint_q6_mux when chosen(1) = '1' else joint_q6_mux_2;
+  joint_q6_mux_4 <= rf25 when chosen(0) = '1' else rf24;
+  joint_q6_mux_5 <= rf23 when chosen(0) = '1' else rf14;
+  joint_q6_mux_6 <= joint_q6_mux_4 when chosen(1) = '1' else joint_q6_mux_5;
+  joint_q6_next <= joint_q6_mux_3 when chosen(2) = '1' else joint_q6_mux_6;
+  t809 <= rf7 when chosen(0) = '1' else rf29;
+  t810 <= rf30 when chosen(0) = '1' else rf26;
+  joint_q5_mux <= t810 when chosen(1) = '1' else t809;
+  joint_q5_mux_2 <= t809 when chosen(1) = '1' else t810;
+  joint_q5_next <= joint_q5_mux when chosen(2) = '1' else joint_q5_mux_2;
 
   -- ==== gdb ====
-  gdb_r_mem_v2_and <= cm_run and word(59);
-  gdb_r_mem_v2_and_2 <= cm_run and word(66);
-  gdb_r_mem_v2_and_3 <= cm_run and word(73);
+  gdb_r_mem_v2_and <= cm_run and word(63);
+  gdb_r_mem_v2_and_2 <= cm_run and word(70);
+  gdb_r_mem_v2_and_3 <= cm_run and word(77);
   gdb_r_or <= rp_data or trace_y_out_rdata;
   gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
   gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
   gdb_r_int <= gdb_r_or_3 when gdb_from_trace = '1' else gdb_reg;
   with gab select gdb_reg_next <=
-      unsigned'("0001110000001101") when "000000000",
-      unsigned'("0000000000000001") when "000000001",
-      unsigned'("0001000000001100") when "000000010",
-      unsigned'("1111001110101101") when "000000011",
-      unsigned'("000" & status) when "000000101",
-      err_code when "000000110",
-      cycles when "000000111",
-      unsigned'("00000000000000" & irq_enable) when "000001000",
-      unsigned'("00000000000000" & irq_pending) when "000001001",
-      h_px when "000010000",
-      h_py when "000010001",
-      h_pz when "000010010",
-      h_nx when "000010011",
-      h_ny when "000010100",
-      h_nz when "000010101",
-      h_ox when "000010110",
-      h_oy when "000010111",
-      h_oz when "000011000",
-      h_ax when "000011001",
-      h_ay when "000011010",
-      h_az when "000011011",
-      h_cur1 when "000011100",
-      h_cur2 when "000011101",
-      h_cur3 when "000011110",
-      h_cur4 when "000011111",
-      h_cur5 when "000100000",
-      h_cur6 when "000100001",
-      joint_q1 when "000110000",
-      joint_q2 when "000110001",
-      joint_q3 when "000110010",
-      joint_q4 when "000110011",
-      joint_q5 when "000110100",
-      joint_q6 when "000110101",
-      v_px when "100000000",
-      v_py when "100000001",
-      v_pz when "100000010",
-      v_nx when "100000011",
-      v_ny when "100000100",
-      rf12 when "100000101",
-      rf10 when "100000110",
-      v_oy when "100000111",
-      rf13 when "100001000",
-      v_ax when "100001001",
-      v_ay when "100001010",
-      rf11 when "100001011",
-      rf7 when "100001100",
-      v_cur2 when "100001101",
-      v_cur3 when "100001110",
-      rf14 when "100001111",
-      v_cur5 when "100010000",
+      unsigned'("0000000000000100") when "100011110" | "100011101" | "100011100",
+      unsigned'("0011001001000100") when "100011011",
+      unsigned'("1111100000000000") when "100011010",
+      unsigned'("0000100000000000") when "100011001",
+      unsigned'("0001000000000000") when "100011000",
+      unsigned'("0001110011001101") when "100010111",
+      unsigned'("1110001100001010") when "100010110",
+      unsigned'("1111110100011111") when "100010101",
+      unsigned'("0000011100110011") when "100010100",
+      unsigned'("1111000000000000") when "100010011",
       v_cur6 when "100010001",
-      unsigned'("1111000000000000") when "100010100",
-      unsigned'("0000011100110011") when "100010101",
-      unsigned'("1111110100011111") when "100010110",
-      unsigned'("1110001100001010") when "100010111",
-      unsigned'("0001110011001101") when "100011000",
-      unsigned'("0001000000000000") when "100011001" | "100010011",
-      unsigned'("0000100000000000") when "100011010",
-      unsigned'("1111100000000000") when "100011011",
-      unsigned'("0011001001000100") when "100011100",
-      unsigned'("0000000000000100") when "100011111" | "100011110" | "100011101",
+      v_cur5 when "100010000",
+      v_cur4 when "100001111",
+      v_cur3 when "100001110",
+      v_cur2 when "100001101",
+      v_cur1 when "100001100",
+      v_az when "100001011",
+      v_ay when "100001010",
+      v_ax when "100001001",
+      v_oz when "100001000",
+      v_oy when "100000111",
+      v_ox when "100000110",
+      v_nz when "100000101",
+      v_ny when "100000100",
+      v_nx when "100000011",
+      v_pz when "100000010",
+      v_py when "100000001",
+      v_px when "100000000",
+      joint_q6 when "000110101",
+      joint_q5 when "000110100",
+      joint_q4 when "000110011",
+      joint_q3 when "000110010",
+      joint_q2 when "000110001",
+      joint_q1 when "000110000",
+      h_cur6 when "000100001",
+      h_cur5 when "000100000",
+      h_cur4 when "000011111",
+      h_cur3 when "000011110",
+      h_cur2 when "000011101",
+      h_cur1 when "000011100",
+      h_az when "000011011",
+      h_ay when "000011010",
+      h_ax when "000011001",
+      h_oz when "000011000",
+      h_oy when "000010111",
+      h_ox when "000010110",
+      h_nz when "000010101",
+      h_ny when "000010100",
+      h_nx when "000010011",
+      h_pz when "000010010",
+      h_py when "000010001",
+      h_px when "000010000",
+      unsigned'("00000000" & sol_singular) when "000111000",
+      unsigned'("00000000" & r52 & r52 & r52 & r52 & r52 & r52 & r52 & r52) when "000110111",
+      unsigned'("0000000000000" & sol_chosen) when "000110110",
+      unsigned'("00000000000000" & irq_pending) when "000001001",
+      unsigned'("00000000000000" & irq_enable) when "000001000",
+      cycles when "000000111",
+      err_code when "000000110",
+      unsigned'("00" & status) when "000000101",
+      unsigned'("1111001110101101") when "000000011",
+      unsigned'("0001000000001100") when "000000010",
+      unsigned'("0000000000000001") when "000000001",
+      unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  t31 <= bus_first and rd;
-  t431 <= '1' when gab = unsigned'("100011111") else '0';
-  t432 <= '1' when gab = unsigned'("100011110") else '0';
-  t433 <= '1' when gab = unsigned'("100011101") else '0';
-  gdb_reg_reduce_or_2 <= '1' when unsigned'(t433 & t432 & t431) /= 0 else '0';
-  t437 <= '1' when gab = unsigned'("100011001") else '0';
-  t443 <= '1' when gab = unsigned'("100010011") else '0';
-  gdb_reg_reduce_or <= '1' when unsigned'(t443 & t437) /= 0 else '0';
-  t515 <= '1' when gab = unsigned'("100100000") else '0';
-  t516 <= '1' when gab = unsigned'("100100001") else '0';
-  t517 <= '1' when gab = unsigned'("100101010") else '0';
-  t518 <= '1' when gab = unsigned'("110000100") else '0';
-  t519 <= '1' when gab = unsigned'("110000101") else '0';
-  t520 <= '1' when gab = unsigned'("110000110") else '0';
-  t521 <= '1' when gab = unsigned'("110000111") else '0';
-  t522 <= '1' when gab = unsigned'("110001000") else '0';
-  t523 <= '1' when gab = unsigned'("100101011") else '0';
-  t524 <= '1' when gab = unsigned'("100101100") else '0';
-  t525 <= '1' when gab = unsigned'("100101101") else '0';
-  t526 <= '1' when gab = unsigned'("100101110") else '0';
-  t527 <= '1' when gab = unsigned'("100101111") else '0';
-  t528 <= '1' when gab = unsigned'("100110000") else '0';
-  t529 <= '1' when gab = unsigned'("100110001") else '0';
-  t530 <= '1' when gab = unsigned'("100110010") else '0';
-  t531 <= '1' when gab = unsigned'("100110011") else '0';
-  t532 <= '1' when gab = unsigned'("100100010") else '0';
-  t533 <= '1' when gab = unsigned'("100110100") else '0';
-  t534 <= '1' when gab = unsigned'("100110101") else '0';
-  t535 <= '1' when gab = unsigned'("100110110") else '0';
-  t536 <= '1' when gab = unsigned'("100110111") else '0';
-  t537 <= '1' when gab = unsigned'("100111000") else '0';
-  t538 <= '1' when gab = unsigned'("100111001") else '0';
-  t539 <= '1' when gab = unsigned'("100111010") else '0';
-  t540 <= '1' when gab = unsigned'("100111011") else '0';
-  t541 <= '1' when gab = unsigned'("100111100") else '0';
-  t542 <= '1' when gab = unsigned'("100111101") else '0';
-  t543 <= '1' when gab = unsigned'("100100011") else '0';
-  t544 <= '1' when gab = unsigned'("100111110") else '0';
-  t545 <= '1' when gab = unsigned'("100111111") else '0';
-  t546 <= '1' when gab = unsigned'("101000000") else '0';
-  t547 <= '1' when gab = unsigned'("101000001") else '0';
-  t548 <= '1' when gab = unsigned'("101000010") else '0';
-  t549 <= '1' when gab = unsigned'("101000011") else '0';
-  t550 <= '1' when gab = unsigned'("101000100") else '0';
-  t551 <= '1' when gab = unsigned'("101000101") else '0';
-  t552 <= '1' when gab = unsigned'("101000110") else '0';
-  t553 <= '1' when gab = unsigned'("101000111") else '0';
-  t554 <= '1' when gab = unsigned'("100100100") else '0';
-  t555 <= '1' when gab = unsigned'("101001000") else '0';
-  t556 <= '1' when gab = unsigned'("101001001") else '0';
-  t557 <= '1' when gab = unsigned'("101001010") else '0';
-  t558 <= '1' when gab = unsigned'("101001011") else '0';
-  t559 <= '1' when gab = unsigned'("101001100") else '0';
-  t560 <= '1' when gab = unsigned'("101001101") else '0';
-  t561 <= '1' when gab = unsigned'("101001110") else '0';
-  t562 <= '1' when gab = unsigned'("101001111") else '0';
-  t563 <= '1' when gab = unsigned'("101010000") else '0';
-  t564 <= '1' when gab = unsigned'("101010001") else '0';
-  t565 <= '1' when gab = unsigned'("100100101") else '0';
-  t566 <= '1' when gab = unsigned'("101010010") else '0';
-  t567 <= '1' when gab = unsigned'("101010011") else '0';
-  t568 <= '1' when gab = unsigned'("101010100") else '0';
-  t569 <= '1' when gab = unsigned'("101010101") else '0';
-  t570 <= '1' when gab = unsigned'("101010110") else '0';
-  t571 <= '1' when gab = unsigned'("101010111") else '0';
-  t572 <= '1' when gab = unsigned'("101011000") else '0';
-  t573 <= '1' when gab = unsigned'("101011001") else '0';
-  t574 <= '1' when gab = unsigned'("101011010") else '0';
-  t575 <= '1' when gab = unsigned'("101011011") else '0';
-  t576 <= '1' when gab = unsigned'("100100110") else '0';
-  t577 <= '1' when gab = unsigned'("101011100") else '0';
-  t578 <= '1' when gab = unsigned'("101011101") else '0';
-  t579 <= '1' when gab = unsigned'("101011110") else '0';
-  t580 <= '1' when gab = unsigned'("101011111") else '0';
-  t581 <= '1' when gab = unsigned'("101100000") else '0';
-  t582 <= '1' when gab = unsigned'("101100001") else '0';
-  t583 <= '1' when gab = unsigned'("101100010") else '0';
-  t584 <= '1' when gab = unsigned'("101100011") else '0';
-  t585 <= '1' when gab = unsigned'("101100100") else '0';
-  t586 <= '1' when gab = unsigned'("101100101") else '0';
-  t587 <= '1' when gab = unsigned'("100100111") else '0';
-  t588 <= '1' when gab = unsigned'("101100110") else '0';
-  t589 <= '1' when gab = unsigned'("101100111") else '0';
-  t590 <= '1' when gab = unsigned'("101101000") else '0';
-  t591 <= '1' when gab = unsigned'("101101001") else '0';
-  t592 <= '1' when gab = unsigned'("101101010") else '0';
-  t593 <= '1' when gab = unsigned'("101101011") else '0';
-  t594 <= '1' when gab = unsigned'("101101100") else '0';
-  t595 <= '1' when gab = unsigned'("101101101") else '0';
-  t596 <= '1' when gab = unsigned'("101101110") else '0';
-  t597 <= '1' when gab = unsigned'("101101111") else '0';
-  t598 <= '1' when gab = unsigned'("100101000") else '0';
-  t599 <= '1' when gab = unsigned'("101110000") else '0';
-  t600 <= '1' when gab = unsigned'("101110001") else '0';
-  t601 <= '1' when gab = unsigned'("101110010") else '0';
-  t602 <= '1' when gab = unsigned'("101110011") else '0';
-  t603 <= '1' when gab = unsigned'("101110100") else '0';
-  t604 <= '1' when gab = unsigned'("101110101") else '0';
-  t605 <= '1' when gab = unsigned'("101110110") else '0';
-  t606 <= '1' when gab = unsigned'("101110111") else '0';
-  t607 <= '1' when gab = unsigned'("101111000") else '0';
-  t608 <= '1' when gab = unsigned'("101111001") else '0';
-  t609 <= '1' when gab = unsigned'("100101001") else '0';
-  t610 <= '1' when gab = unsigned'("101111010") else '0';
-  t611 <= '1' when gab = unsigned'("101111011") else '0';
-  t612 <= '1' when gab = unsigned'("101111100") else '0';
-  t613 <= '1' when gab = unsigned'("101111101") else '0';
-  t614 <= '1' when gab = unsigned'("101111110") else '0';
-  t615 <= '1' when gab = unsigned'("101111111") else '0';
-  t616 <= '1' when gab = unsigned'("110000000") else '0';
-  t617 <= '1' when gab = unsigned'("110000001") else '0';
-  t618 <= '1' when gab = unsigned'("110000010") else '0';
-  t619 <= '1' when gab = unsigned'("110000011") else '0';
-  t620 <= '1' when gab = unsigned'("001001010") else '0';
-  t621 <= '1' when gab = unsigned'("001001001") else '0';
-  t622 <= '1' when gab = unsigned'("001001000") else '0';
-  t623 <= '1' when gab = unsigned'("001000111") else '0';
-  t624 <= '1' when gab = unsigned'("001000110") else '0';
-  t625 <= '1' when gab = unsigned'("001000101") else '0';
-  t626 <= '1' when gab = unsigned'("001000100") else '0';
-  t627 <= '1' when gab = unsigned'("001000011") else '0';
-  t628 <= '1' when gab = unsigned'("001000010") else '0';
-  t629 <= '1' when gab = unsigned'("001000001") else '0';
-  t630 <= '1' when gab = unsigned'("001000000") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t522 & t521 & t520 & t519 & t518 & t619 & t618 & t617 &
+  t28 <= bus_first and rd;
+  t487 <= '1' when gab = unsigned'("100011111") else '0';
+  t488 <= '1' when gab = unsigned'("100100000") else '0';
+  t489 <= '1' when gab = unsigned'("100101001") else '0';
+  t490 <= '1' when gab = unsigned'("110000011") else '0';
+  t491 <= '1' when gab = unsigned'("110000100") else '0';
+  t492 <= '1' when gab = unsigned'("110000101") else '0';
+  t493 <= '1' when gab = unsigned'("110000110") else '0';
+  t494 <= '1' when gab = unsigned'("110000111") else '0';
+  t495 <= '1' when gab = unsigned'("110001000") else '0';
+  t496 <= '1' when gab = unsigned'("110001001") else '0';
+  t497 <= '1' when gab = unsigned'("110001010") else '0';
+  t498 <= '1' when gab = unsigned'("110001011") else '0';
+  t499 <= '1' when gab = unsigned'("110001100") else '0';
+  t500 <= '1' when gab = unsigned'("100101010") else '0';
+  t501 <= '1' when gab = unsigned'("110001101") else '0';
+  t502 <= '1' when gab = unsigned'("110001110") else '0';
+  t503 <= '1' when gab = unsigned'("110001111") else '0';
+  t504 <= '1' when gab = unsigned'("110010000") else '0';
+  t505 <= '1' when gab = unsigned'("110010001") else '0';
+  t506 <= '1' when gab = unsigned'("110010010") else '0';
+  t507 <= '1' when gab = unsigned'("110010011") else '0';
+  t508 <= '1' when gab = unsigned'("110010100") else '0';
+  t509 <= '1' when gab = unsigned'("110010101") else '0';
+  t510 <= '1' when gab = unsigned'("110010110") else '0';
+  t511 <= '1' when gab = unsigned'("100101011") else '0';
+  t512 <= '1' when gab = unsigned'("110010111") else '0';
+  t513 <= '1' when gab = unsigned'("110011000") else '0';
+  t514 <= '1' when gab = unsigned'("110011001") else '0';
+  t515 <= '1' when gab = unsigned'("110011010") else '0';
+  t516 <= '1' when gab = unsigned'("110011011") else '0';
+  t517 <= '1' when gab = unsigned'("110011100") else '0';
+  t518 <= '1' when gab = unsigned'("110011101") else '0';
+  t519 <= '1' when gab = unsigned'("110011110") else '0';
+  t520 <= '1' when gab = unsigned'("110011111") else '0';
+  t521 <= '1' when gab = unsigned'("110100000") else '0';
+  t522 <= '1' when gab = unsigned'("100101100") else '0';
+  t523 <= '1' when gab = unsigned'("110100001") else '0';
+  t524 <= '1' when gab = unsigned'("110100010") else '0';
+  t525 <= '1' when gab = unsigned'("110100011") else '0';
+  t526 <= '1' when gab = unsigned'("110100100") else '0';
+  t527 <= '1' when gab = unsigned'("110100101") else '0';
+  t528 <= '1' when gab = unsigned'("110100110") else '0';
+  t529 <= '1' when gab = unsigned'("110100111") else '0';
+  t530 <= '1' when gab = unsigned'("110101000") else '0';
+  t531 <= '1' when gab = unsigned'("110101001") else '0';
+  t532 <= '1' when gab = unsigned'("110101010") else '0';
+  t533 <= '1' when gab = unsigned'("100101101") else '0';
+  t534 <= '1' when gab = unsigned'("110101011") else '0';
+  t535 <= '1' when gab = unsigned'("110101100") else '0';
+  t536 <= '1' when gab = unsigned'("110101101") else '0';
+  t537 <= '1' when gab = unsigned'("110101110") else '0';
+  t538 <= '1' when gab = unsigned'("110101111") else '0';
+  t539 <= '1' when gab = unsigned'("110110000") else '0';
+  t540 <= '1' when gab = unsigned'("110110001") else '0';
+  t541 <= '1' when gab = unsigned'("110110010") else '0';
+  t542 <= '1' when gab = unsigned'("110110011") else '0';
+  t543 <= '1' when gab = unsigned'("110110100") else '0';
+  t544 <= '1' when gab = unsigned'("100101110") else '0';
+  t545 <= '1' when gab = unsigned'("110110101") else '0';
+  t546 <= '1' when gab = unsigned'("110110110") else '0';
+  t547 <= '1' when gab = unsigned'("110110111") else '0';
+  t548 <= '1' when gab = unsigned'("110111000") else '0';
+  t549 <= '1' when gab = unsigned'("110111001") else '0';
+  t550 <= '1' when gab = unsigned'("110111010") else '0';
+  t551 <= '1' when gab = unsigned'("110111011") else '0';
+  t552 <= '1' when gab = unsigned'("110111100") else '0';
+  t553 <= '1' when gab = unsigned'("110111101") else '0';
+  t554 <= '1' when gab = unsigned'("110111110") else '0';
+  t555 <= '1' when gab = unsigned'("100101111") else '0';
+  t556 <= '1' when gab = unsigned'("110111111") else '0';
+  t557 <= '1' when gab = unsigned'("111000000") else '0';
+  t558 <= '1' when gab = unsigned'("111000001") else '0';
+  t559 <= '1' when gab = unsigned'("111000010") else '0';
+  t560 <= '1' when gab = unsigned'("111000011") else '0';
+  t561 <= '1' when gab = unsigned'("111000100") else '0';
+  t562 <= '1' when gab = unsigned'("100110000") else '0';
+  t563 <= '1' when gab = unsigned'("100110001") else '0';
+  t564 <= '1' when gab = unsigned'("100110010") else '0';
+  t565 <= '1' when gab = unsigned'("100100001") else '0';
+  t566 <= '1' when gab = unsigned'("100110011") else '0';
+  t567 <= '1' when gab = unsigned'("100110100") else '0';
+  t568 <= '1' when gab = unsigned'("100110101") else '0';
+  t569 <= '1' when gab = unsigned'("100110110") else '0';
+  t570 <= '1' when gab = unsigned'("100110111") else '0';
+  t571 <= '1' when gab = unsigned'("100111000") else '0';
+  t572 <= '1' when gab = unsigned'("100111001") else '0';
+  t573 <= '1' when gab = unsigned'("100111010") else '0';
+  t574 <= '1' when gab = unsigned'("100111011") else '0';
+  t575 <= '1' when gab = unsigned'("100111100") else '0';
+  t576 <= '1' when gab = unsigned'("100100010") else '0';
+  t577 <= '1' when gab = unsigned'("100111101") else '0';
+  t578 <= '1' when gab = unsigned'("100111110") else '0';
+  t579 <= '1' when gab = unsigned'("100111111") else '0';
+  t580 <= '1' when gab = unsigned'("101000000") else '0';
+  t581 <= '1' when gab = unsigned'("101000001") else '0';
+  t582 <= '1' when gab = unsigned'("101000010") else '0';
+  t583 <= '1' when gab = unsigned'("101000011") else '0';
+  t584 <= '1' when gab = unsigned'("101000100") else '0';
+  t585 <= '1' when gab = unsigned'("101000101") else '0';
+  t586 <= '1' when gab = unsigned'("101000110") else '0';
+  t587 <= '1' when gab = unsigned'("100100011") else '0';
+  t588 <= '1' when gab = unsigned'("101000111") else '0';
+  t589 <= '1' when gab = unsigned'("101001000") else '0';
+  t590 <= '1' when gab = unsigned'("101001001") else '0';
+  t591 <= '1' when gab = unsigned'("101001010") else '0';
+  t592 <= '1' when gab = unsigned'("101001011") else '0';
+  t593 <= '1' when gab = unsigned'("101001100") else '0';
+  t594 <= '1' when gab = unsigned'("101001101") else '0';
+  t595 <= '1' when gab = unsigned'("101001110") else '0';
+  t596 <= '1' when gab = unsigned'("101001111") else '0';
+  t597 <= '1' when gab = unsigned'("101010000") else '0';
+  t598 <= '1' when gab = unsigned'("100100100") else '0';
+  t599 <= '1' when gab = unsigned'("101010001") else '0';
+  t600 <= '1' when gab = unsigned'("101010010") else '0';
+  t601 <= '1' when gab = unsigned'("101010011") else '0';
+  t602 <= '1' when gab = unsigned'("101010100") else '0';
+  t603 <= '1' when gab = unsigned'("101010101") else '0';
+  t604 <= '1' when gab = unsigned'("101010110") else '0';
+  t605 <= '1' when gab = unsigned'("101010111") else '0';
+  t606 <= '1' when gab = unsigned'("101011000") else '0';
+  t607 <= '1' when gab = unsigned'("101011001") else '0';
+  t608 <= '1' when gab = unsigned'("101011010") else '0';
+  t609 <= '1' when gab = unsigned'("100100101") else '0';
+  t610 <= '1' when gab = unsigned'("101011011") else '0';
+  t611 <= '1' when gab = unsigned'("101011100") else '0';
+  t612 <= '1' when gab = unsigned'("101011101") else '0';
+  t613 <= '1' when gab = unsigned'("101011110") else '0';
+  t614 <= '1' when gab = unsigned'("101011111") else '0';
+  t615 <= '1' when gab = unsigned'("101100000") else '0';
+  t616 <= '1' when gab = unsigned'("101100001") else '0';
+  t617 <= '1' when gab = unsigned'("101100010") else '0';
+  t618 <= '1' when gab = unsigned'("101100011") else '0';
+  t619 <= '1' when gab = unsigned'("101100100") else '0';
+  t620 <= '1' when gab = unsigned'("100100110") else '0';
+  t621 <= '1' when gab = unsigned'("101100101") else '0';
+  t622 <= '1' when gab = unsigned'("101100110") else '0';
+  t623 <= '1' when gab = unsigned'("101100111") else '0';
+  t624 <= '1' when gab = unsigned'("101101000") else '0';
+  t625 <= '1' when gab = unsigned'("101101001") else '0';
+  t626 <= '1' when gab = unsigned'("101101010") else '0';
+  t627 <= '1' when gab = unsigned'("101101011") else '0';
+  t628 <= '1' when gab = unsigned'("101101100") else '0';
+  t629 <= '1' when gab = unsigned'("101101101") else '0';
+  t630 <= '1' when gab = unsigned'("101101110") else '0';
+  t631 <= '1' when gab = unsigned'("100100111") else '0';
+  t632 <= '1' when gab = unsigned'("101101111") else '0';
+  t633 <= '1' when gab = unsigned'("101110000") else '0';
+  t634 <= '1' when gab = unsigned'("101110001") else '0';
+  t635 <= '1' when gab = unsigned'("101110010") else '0';
+  t636 <= '1' when gab = unsigned'("101110011") else '0';
+  t637 <= '1' when gab = unsigned'("101110100") else '0';
+  t638 <= '1' when gab = unsigned'("101110101") else '0';
+  t639 <= '1' when gab = unsigned'("101110110") else '0';
+  t640 <= '1' when gab = unsigned'("101110111") else '0';
+  t641 <= '1' when gab = unsigned'("101111000") else '0';
+  t642 <= '1' when gab = unsigned'("100101000") else '0';
+  t643 <= '1' when gab = unsigned'("101111001") else '0';
+  t644 <= '1' when gab = unsigned'("101111010") else '0';
+  t645 <= '1' when gab = unsigned'("101111011") else '0';
+  t646 <= '1' when gab = unsigned'("101111100") else '0';
+  t647 <= '1' when gab = unsigned'("101111101") else '0';
+  t648 <= '1' when gab = unsigned'("101111110") else '0';
+  t649 <= '1' when gab = unsigned'("101111111") else '0';
+  t650 <= '1' when gab = unsigned'("110000000") else '0';
+  t651 <= '1' when gab = unsigned'("110000001") else '0';
+  t652 <= '1' when gab = unsigned'("110000010") else '0';
+  t653 <= '1' when gab = unsigned'("010001101") else '0';
+  t654 <= '1' when gab = unsigned'("010001100") else '0';
+  t655 <= '1' when gab = unsigned'("010001011") else '0';
+  t656 <= '1' when gab = unsigned'("010001010") else '0';
+  t657 <= '1' when gab = unsigned'("010001001") else '0';
+  t658 <= '1' when gab = unsigned'("010001000") else '0';
+  t659 <= '1' when gab = unsigned'("010000101") else '0';
+  t660 <= '1' when gab = unsigned'("010000100") else '0';
+  t661 <= '1' when gab = unsigned'("010000011") else '0';
+  t662 <= '1' when gab = unsigned'("010000010") else '0';
+  t663 <= '1' when gab = unsigned'("010000001") else '0';
+  t664 <= '1' when gab = unsigned'("010000000") else '0';
+  t665 <= '1' when gab = unsigned'("001111101") else '0';
+  t666 <= '1' when gab = unsigned'("001111100") else '0';
+  t667 <= '1' when gab = unsigned'("001111011") else '0';
+  t668 <= '1' when gab = unsigned'("001111010") else '0';
+  t669 <= '1' when gab = unsigned'("001111001") else '0';
+  t670 <= '1' when gab = unsigned'("001111000") else '0';
+  t671 <= '1' when gab = unsigned'("001110101") else '0';
+  t672 <= '1' when gab = unsigned'("001110100") else '0';
+  t673 <= '1' when gab = unsigned'("001110011") else '0';
+  t674 <= '1' when gab = unsigned'("001110010") else '0';
+  t675 <= '1' when gab = unsigned'("001110001") else '0';
+  t676 <= '1' when gab = unsigned'("001110000") else '0';
+  t677 <= '1' when gab = unsigned'("001101101") else '0';
+  t678 <= '1' when gab = unsigned'("001101100") else '0';
+  t679 <= '1' when gab = unsigned'("001101011") else '0';
+  t680 <= '1' when gab = unsigned'("001101010") else '0';
+  t681 <= '1' when gab = unsigned'("001101001") else '0';
+  t682 <= '1' when gab = unsigned'("001101000") else '0';
+  t683 <= '1' when gab = unsigned'("001100101") else '0';
+  t684 <= '1' when gab = unsigned'("001100100") else '0';
+  t685 <= '1' when gab = unsigned'("001100011") else '0';
+  t686 <= '1' when gab = unsigned'("001100010") else '0';
+  t687 <= '1' when gab = unsigned'("001100001") else '0';
+  t688 <= '1' when gab = unsigned'("001100000") else '0';
+  t689 <= '1' when gab = unsigned'("001011101") else '0';
+  t690 <= '1' when gab = unsigned'("001011100") else '0';
+  t691 <= '1' when gab = unsigned'("001011011") else '0';
+  t692 <= '1' when gab = unsigned'("001011010") else '0';
+  t693 <= '1' when gab = unsigned'("001011001") else '0';
+  t694 <= '1' when gab = unsigned'("001011000") else '0';
+  t695 <= '1' when gab = unsigned'("001010101") else '0';
+  t696 <= '1' when gab = unsigned'("001010100") else '0';
+  t697 <= '1' when gab = unsigned'("001010011") else '0';
+  t698 <= '1' when gab = unsigned'("001010010") else '0';
+  t699 <= '1' when gab = unsigned'("001010001") else '0';
+  t700 <= '1' when gab = unsigned'("001010000") else '0';
+  t701 <= '1' when gab = unsigned'("001001010") else '0';
+  t702 <= '1' when gab = unsigned'("001001001") else '0';
+  t703 <= '1' when gab = unsigned'("001001000") else '0';
+  t704 <= '1' when gab = unsigned'("001000111") else '0';
+  t705 <= '1' when gab = unsigned'("001000110") else '0';
+  t706 <= '1' when gab = unsigned'("001000101") else '0';
+  t707 <= '1' when gab = unsigned'("001000100") else '0';
+  t708 <= '1' when gab = unsigned'("001000011") else '0';
+  t709 <= '1' when gab = unsigned'("001000010") else '0';
+  t710 <= '1' when gab = unsigned'("001000001") else '0';
+  t711 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t561 & t560 & t559 & t558 & t557 & t556 & t554 & t553 &
+        t552 & t551 & t550 & t549 & t548 & t547 & t546 & t545 & t543 & t542 & t541 & t540 & t539 &
+        t538 & t537 & t536 & t535 & t534 & t532 & t531 & t530 & t529 & t528 & t527 & t526 & t525 &
+        t524 & t523 & t521 & t520 & t519 & t518 & t517 & t516 & t515 & t514 & t513 & t512 & t510 &
+        t509 & t508 & t507 & t506 & t505 & t504 & t503 & t502 & t501 & t499 & t498 & t497 & t496 &
+        t495 & t494 & t493 & t492 & t491 & t490 & t652 & t651 & t650 & t649 & t648 & t647 & t646 &
+        t645 & t644 & t643 & t641 & t640 & t639 & t638 & t637 & t636 & t635 & t634 & t633 & t632 &
+        t630 & t629 & t628 & t627 & t626 & t625 & t624 & t623 & t622 & t621 & t619 & t618 & t617 &
         t616 & t615 & t614 & t613 & t612 & t611 & t610 & t608 & t607 & t606 & t605 & t604 & t603 &
         t602 & t601 & t600 & t599 & t597 & t596 & t595 & t594 & t593 & t592 & t591 & t590 & t589 &
         t588 & t586 & t585 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 & t575 & t574 &
-        t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t564 & t563 & t562 & t561 & t560 &
-        t559 & t558 & t557 & t556 & t555 & t553 & t552 & t551 & t550 & t549 & t548 & t547 & t546 &
-        t545 & t544 & t542 & t541 & t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t531 &
-        t530 & t529 & t528 & t527 & t526 & t525 & t524 & t523 & t517 & t609 & t598 & t587 & t576 &
-        t565 & t554 & t543 & t532 & t516 & t515 & t630 & t629 & t628 & t627 & t626 & t625 & t624 &
-        t623 & t622 & t621 & t620) /= 0 else '0';
+        t573 & t572 & t571 & t570 & t569 & t568 & t567 & t566 & t564 & t563 & t562 & t555 & t544 &
+        t533 & t522 & t511 & t500 & t489 & t642 & t631 & t620 & t609 & t598 & t587 & t576 & t565 &
+        t488 & t487 & t711 & t710 & t709 & t708 & t707 & t706 & t705 & t704 & t703 & t702 & t701 &
+        t700 & t699 & t698 & t697 & t696 & t695 & t694 & t693 & t692 & t691 & t690 & t689 & t688 &
+        t687 & t686 & t685 & t684 & t683 & t682 & t681 & t680 & t679 & t678 & t677 & t676 & t675 &
+        t674 & t673 & t672 & t671 & t670 & t669 & t668 & t667 & t666 & t665 & t664 & t663 & t662 &
+        t661 & t660 & t659 & t658 & t657 & t656 & t655 & t654 & t653) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
-  gdb_reg_reduce_and <= '1' when unsigned'(t31 & gdb_reg_not) = unsigned'("11") else '0';
+  gdb_reg_reduce_and <= '1' when unsigned'(t28 & gdb_reg_not) = unsigned'("11") else '0';
+  t716 <= '1' when gab = unsigned'("100011110") else '0';
+  t717 <= '1' when gab = unsigned'("100011101") else '0';
+  t718 <= '1' when gab = unsigned'("100011100") else '0';
+  gdb_reg_reduce_or <= '1' when unsigned'(t718 & t717 & t716) /= 0 else '0';
 
   -- ==== rp ====
-  rp_en <= gdb_from_trace_next when t31 = '1' else '0';
-  t631 <= gab(7 downto 0) - unsigned'("00000000");
+  rp_addr_reduce_or_13 <= '1' when unsigned'(t663 & t657) /= 0 else '0';
+  rp_addr_reduce_or_6 <= '1' when unsigned'(t675 & t669) /= 0 else '0';
+  rp_addr_reduce_or_12 <= '1' when unsigned'(t676 & t670 & t664 & t658) /= 0 else '0';
+  rp_addr_reduce_or_9 <= '1' when unsigned'(t678 & t666) /= 0 else '0';
+  rp_addr_reduce_or_4 <= '1' when unsigned'(t679 & t673) /= 0 else '0';
+  rp_addr_reduce_or_5 <= '1' when unsigned'(t684 & t672) /= 0 else '0';
+  rp_addr_reduce_or_8 <= '1' when unsigned'(t685 & t667) /= 0 else '0';
+  rp_addr_reduce_or_14 <= '1' when unsigned'(t686 & t680 & t662 & t656) /= 0 else '0';
+  rp_addr_reduce_or_3 <= '1' when unsigned'(t687 & t681) /= 0 else '0';
+  rp_addr_reduce_or_16 <= '1' when unsigned'(t690 & t654) /= 0 else '0';
+  rp_addr_reduce_or_10 <= '1' when unsigned'(t691 & t661) /= 0 else '0';
+  rp_addr_reduce_or_11 <= '1' when unsigned'(t696 & t660) /= 0 else '0';
+  rp_addr_reduce_or_15 <= '1' when unsigned'(t697 & t655) /= 0 else '0';
+  rp_addr_reduce_or_7 <= '1' when unsigned'(t698 & t692 & t674 & t668) /= 0 else '0';
+  rp_addr_reduce_or <= '1' when unsigned'(t699 & t693) /= 0 else '0';
+  rp_addr_reduce_or_2 <= '1' when unsigned'(t700 & t694 & t688 & t682) /= 0 else '0';
+  rp_en <= gdb_from_trace_next when t28 = '1' else '0';
+  t807 <= gab(7 downto 0) - unsigned'("00000000");
   with gab select rp_addr_pmux <=
-      unsigned'("01110000") when "001001010",
-      unsigned'("01100111") when "001001001",
-      unsigned'("01100001") when "001001000",
-      unsigned'("01100010") when "001000111",
-      unsigned'("01001100") when "001000110",
-      unsigned'("01011011") when "001000101",
-      unsigned'("00110100") when "001000100",
-      unsigned'("00101111") when "001000011",
-      unsigned'("00100010") when "001000010",
-      unsigned'("00100000") when "001000001",
-      unsigned'("00100001") when "001000000",
-      t631 when others;
-  rp_addr <= rp_addr_pmux when t31 = '1' else t631;
+      unsigned'("00100000") when "001000000",
+      unsigned'("00011111") when "001000001",
+      unsigned'("00100001") when "001000010",
+      unsigned'("00101110") when "001000011",
+      unsigned'("00110011") when "001000100",
+      unsigned'("01010001") when "001000101",
+      unsigned'("00111011") when "001000110",
+      unsigned'("01011100") when "001000111",
+      unsigned'("01011011") when "001001000",
+      unsigned'("01100110") when "001001001",
+      unsigned'("01111111") when "001001010",
+      unsigned'("10100111") when "001010101",
+      unsigned'("01110011") when "001011001" | "001010001",
+      unsigned'("10101001") when "001011101",
+      unsigned'("10101101") when "001100101",
+      unsigned'("01000111") when "001101000" | "001100000" | "001011000" | "001010000",
+      unsigned'("01110100") when "001101001" | "001100001",
+      unsigned'("10101110") when "001101101",
+      unsigned'("10101010") when "001110011" | "001101011",
+      unsigned'("10110010") when "001110100" | "001100100",
+      unsigned'("10110000") when "001110101",
+      unsigned'("01111000") when "001111001" | "001110001",
+      unsigned'("01101101") when "001111010" | "001110010" | "001011010" | "001010010",
+      unsigned'("10100101") when "001111011" | "001100011",
+      unsigned'("10111000") when "001111100" | "001101100",
+      unsigned'("10110001") when "001111101",
+      unsigned'("10100100") when "010000011" | "001011011",
+      unsigned'("10101111") when "010000100" | "001010100",
+      unsigned'("10101011") when "010000101",
+      unsigned'("01011010") when "010001000" | "010000000" | "001111000" | "001110000",
+      unsigned'("01110110") when "010001001" | "010000001",
+      unsigned'("01110000") when "010001010" | "010000010" | "001101010" | "001100010",
+      unsigned'("10100010") when "010001011" | "001010011",
+      unsigned'("10110110") when "010001100" | "001011100",
+      unsigned'("10101100") when "010001101",
+      t807 when others;
+  rp_addr <= rp_addr_pmux when t28 = '1' else t807;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t78 = '1' then
+      if t101 = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
@@ -5118,7 +5960,7 @@ begin
         arith_s0_a <= a_in;
         arith_s0_b <= arith_b_in;
         arith_s0_c <= arith_c_in;
-        arith_s0_op <= word(22 downto 19);
+        arith_s0_op <= word(24 downto 21);
       end if;
     end if;
   end process;
@@ -5126,13 +5968,15 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t78 = '1' then
+      if t101 = '1' then
         arith_s1_bad <= '0';
+        arith_s1_neg <= '0';
         arith_s1_p <= "00000000000000000000000000000000";
         arith_s1_q <= "00000000000000000";
         arith_s1_use_p <= '0';
       elsif arith_s0_valid = '1' then
         arith_s1_bad <= arith_s1_bad_next;
+        arith_s1_neg <= arith_s1_neg_next;
         arith_s1_p <= arith_s1_p_next;
         arith_s1_q <= arith_q_next;
         arith_s1_use_p <= arith_s1_use_p_next;
@@ -5143,7 +5987,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t78 = '1' then
+      if t101 = '1' then
         arith_s2_bad <= '0';
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid = '1' then
@@ -5156,10 +6000,98 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t78 = '1' then
+      if t101 = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid = '1' then
         arith_r_out <= arith_r_out_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax0 <= "0000000000000000";
+      elsif bmax0_and_2 = '1' then
+        bmax0 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax1 <= "0000000000000000";
+      elsif bmax1_and_2 = '1' then
+        bmax1 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax2 <= "0000000000000000";
+      elsif bmax2_and_2 = '1' then
+        bmax2 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax3 <= "0000000000000000";
+      elsif bmax3_and_2 = '1' then
+        bmax3 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax4 <= "0000000000000000";
+      elsif bmax4_and_2 = '1' then
+        bmax4 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax5 <= "0000000000000000";
+      elsif bmax5_and_2 = '1' then
+        bmax5 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax6 <= "0000000000000000";
+      elsif bmax6_and_2 = '1' then
+        bmax6 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t100 = '1' then
+        bmax7 <= "0000000000000000";
+      elsif bmax7_and_2 = '1' then
+        bmax7 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5200,7 +6132,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t78 = '1' then
+      if t101 = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -5215,7 +6147,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t78 = '1' then
+      if t101 = '1' then
         cordic_in_mode <= '0';
         cordic_in_ori <= '0';
         cordic_in_x <= "0000000000000000";
@@ -5223,7 +6155,7 @@ begin
         cordic_in_z <= "0000000000000000";
       elsif cordic_nd = '1' then
         cordic_in_mode <= word(1);
-        cordic_in_ori <= word(5);
+        cordic_in_ori <= word(6);
         cordic_in_x <= cordic_x_in;
         cordic_in_y <= cordic_y_in;
         cordic_in_z <= cordic_z_in;
@@ -5236,7 +6168,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         cycles <= "0000000000000000";
-      elsif cycles_reduce_and = '1' then
+      elsif cycles_reduce_bool = '1' then
         cycles <= cycles_next;
       end if;
     end if;
@@ -5248,7 +6180,18 @@ begin
       if rst = '1' then
         flag_invalid <= '0';
       elsif flag_invalid_reduce_and = '1' then
-        flag_invalid <= flag_invalid_next;
+        flag_invalid <= done_flag_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        flag_out_of_limits <= '0';
+      elsif flag_out_of_limits_reduce_and = '1' then
+        flag_out_of_limits <= done_flag_next;
       end if;
     end if;
   end process;
@@ -5488,42 +6431,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        rf15 <= "0000000000000000";
-      elsif rf15_and = '1' then
-        rf15 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf16 <= "0000000000000000";
-      elsif rf16_and = '1' then
-        rf16 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        rf17 <= "0000000000000000";
-      elsif rf17_and = '1' then
-        rf17 <= arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         rf18 <= "0000000000000000";
-      elsif rf18_and = '1' then
-        rf18 <= arith_r_out;
+      elsif rf18_reduce_bool = '1' then
+        rf18 <= rf18_next;
       end if;
     end if;
   end process;
@@ -5545,7 +6455,7 @@ begin
       if rst = '1' then
         rf20 <= "0000000000000000";
       elsif rf20_and = '1' then
-        rf20 <= cordic_x_out;
+        rf20 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5556,7 +6466,7 @@ begin
       if rst = '1' then
         rf21 <= "0000000000000000";
       elsif rf21_and = '1' then
-        rf21 <= cordic_y_out;
+        rf21 <= arith_r_out;
       end if;
     end if;
   end process;
@@ -5567,7 +6477,7 @@ begin
       if rst = '1' then
         rf22 <= "0000000000000000";
       elsif rf22_and = '1' then
-        rf22 <= cordic_x_out;
+        rf22 <= cordic_z_out;
       end if;
     end if;
   end process;
@@ -5598,9 +6508,88 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        rf25 <= "0000000000000000";
+      elsif rf25_and = '1' then
+        rf25 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf26 <= "0000000000000000";
+      elsif rf26_and = '1' then
+        rf26 <= cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf27 <= "0000000000000000";
+      elsif rf27_and = '1' then
+        rf27 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf28 <= "0000000000000000";
+      elsif rf28_and = '1' then
+        rf28 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf29 <= "0000000000000000";
+      elsif rf29_and = '1' then
+        rf29 <= cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        rf30 <= "0000000000000000";
+      elsif rf30_and = '1' then
+        rf30 <= arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         gdb_from_trace <= '0';
-      elsif t31 = '1' then
+      elsif t28 = '1' then
         gdb_from_trace <= gdb_from_trace_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        chosen <= "000";
+        feasible_any <= '0';
+      elsif t782 = '1' then
+        chosen <= choose_index;
+        feasible_any <= '1';
       end if;
     end if;
   end process;
@@ -5612,8 +6601,8 @@ begin
         done_flag <= '0';
         flag_shoulder_singular <= '0';
         flag_wrist_singular <= '0';
-      elsif t74 = '1' then
-        done_flag <= flag_invalid_next;
+      elsif t96 = '1' then
+        done_flag <= done_flag_next;
         flag_shoulder_singular <= flag_shoulder_singular_next;
         flag_wrist_singular <= flag_wrist_singular_next;
       end if;
@@ -5626,7 +6615,7 @@ begin
       if rst = '1' then
         err_code <= "0000000000000000";
         err_flag <= '0';
-      elsif t75 = '1' then
+      elsif t97 = '1' then
         err_code <= unsigned'("000000" & err_code_pmux);
         err_flag <= err_flag_next;
       end if;
@@ -5643,13 +6632,19 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-      elsif t76 = '1' then
-        joint_q1 <= rf2;
-        joint_q2 <= rf23;
-        joint_q3 <= rf5;
-        joint_q4 <= rf4;
-        joint_q5 <= rf6;
-        joint_q6 <= rf15;
+        r52 <= '0';
+        sol_chosen <= "000";
+        sol_singular <= "00000000";
+      elsif t98 = '1' then
+        joint_q1 <= joint_q1_next;
+        joint_q2 <= joint_q2_next;
+        joint_q3 <= joint_q3_next;
+        joint_q4 <= joint_q4_next;
+        joint_q5 <= joint_q5_next;
+        joint_q6 <= joint_q6_next;
+        r52 <= '1';
+        sol_chosen <= chosen;
+        sol_singular <= sol_singular_next;
       end if;
     end if;
   end process;
@@ -5658,43 +6653,54 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        rf7 <= "0000000000000000";
-        rf10 <= "0000000000000000";
-        rf11 <= "0000000000000000";
-        rf12 <= "0000000000000000";
-        rf13 <= "0000000000000000";
-        rf14 <= "0000000000000000";
         v_ax <= "0000000000000000";
         v_ay <= "0000000000000000";
+        v_az <= "0000000000000000";
+        v_cur1 <= "0000000000000000";
         v_cur2 <= "0000000000000000";
         v_cur3 <= "0000000000000000";
+        v_cur4 <= "0000000000000000";
         v_cur5 <= "0000000000000000";
         v_cur6 <= "0000000000000000";
         v_nx <= "0000000000000000";
         v_ny <= "0000000000000000";
+        v_nz <= "0000000000000000";
+        v_ox <= "0000000000000000";
         v_oy <= "0000000000000000";
+        v_oz <= "0000000000000000";
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t77 = '1' then
-        rf7 <= h_cur1;
-        rf10 <= h_ox;
-        rf11 <= h_az;
-        rf12 <= h_nz;
-        rf13 <= h_oz;
-        rf14 <= h_cur4;
+      elsif t99 = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
+        v_az <= h_az;
+        v_cur1 <= h_cur1;
         v_cur2 <= h_cur2;
         v_cur3 <= h_cur3;
+        v_cur4 <= h_cur4;
         v_cur5 <= h_cur5;
         v_cur6 <= h_cur6;
         v_nx <= h_nx;
         v_ny <= h_ny;
+        v_nz <= h_nz;
+        v_ox <= h_ox;
         v_oy <= h_oy;
+        v_oz <= h_oz;
         v_px <= h_px;
         v_py <= h_py;
         v_pz <= h_pz;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if a_in_reduce_or = '1' then
+        a_in <= "0000000000000000";
+      else
+        a_in <= a_in_next;
       end if;
     end if;
   end process;
@@ -5713,15 +6719,24 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
+      if cordic_z_in_reduce_or = '1' then
+        cordic_z_in <= "0000000000000000";
+      else
+        cordic_z_in <= cordic_z_in_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
       if rst = '1' then
-        a_in <= "0000000000000000";
         arith_b_in <= "0000000000000000";
         arith_c_in <= "0000000000000000";
         bus_acked <= '0';
         bus_err <= '0';
         cordic_x_in <= "0000000000000000";
         cordic_y_in <= "0000000000000000";
-        cordic_z_in <= "0000000000000000";
         irq_lines_before <= "00";
         irq_pending <= "00";
         rf0 <= "0000000000000000";
@@ -5731,20 +6746,27 @@ begin
         rf4 <= "0000000000000000";
         rf5 <= "0000000000000000";
         rf6 <= "0000000000000000";
+        rf7 <= "0000000000000000";
         rf8 <= "0000000000000000";
         rf9 <= "0000000000000000";
+        rf10 <= "0000000000000000";
+        rf11 <= "0000000000000000";
+        rf12 <= "0000000000000000";
+        rf13 <= "0000000000000000";
+        rf14 <= "0000000000000000";
+        rf15 <= "0000000000000000";
+        rf16 <= "0000000000000000";
+        rf17 <= "0000000000000000";
         start_prev <= '0';
         trace_row <= "00000000";
-        word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
-        a_in <= a_in_next;
         arith_b_in <= arith_b_in_next;
         arith_c_in <= arith_c_in_next;
         bus_acked <= bus_acked_next;
         bus_err <= bus_err_next;
         cordic_x_in <= cordic_x_in_next;
         cordic_y_in <= cordic_y_in_next;
-        cordic_z_in <= cordic_z_in_next;
         irq_lines_before <= unsigned'(err_flag & done_flag);
         irq_pending <= irq_pending_next;
         rf0 <= rf0_next;
@@ -5754,8 +6776,17 @@ begin
         rf4 <= rf4_next;
         rf5 <= rf5_next;
         rf6 <= rf6_next;
+        rf7 <= rf7_next;
         rf8 <= rf8_next;
         rf9 <= rf9_next;
+        rf10 <= rf10_next;
+        rf11 <= rf11_next;
+        rf12 <= rf12_next;
+        rf13 <= rf13_next;
+        rf14 <= rf14_next;
+        rf15 <= rf15_next;
+        rf16 <= rf16_next;
+        rf17 <= rf17_next;
         start_prev <= start;
         trace_row <= trace_row_next;
         word <= word_next;
@@ -5766,7 +6797,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t78 = '1' then
+      if t101 = '1' then
         arith_err <= '0';
         arith_rdy <= '0';
         arith_s0_valid <= '0';
@@ -5962,7 +6993,7 @@ begin
         cordic_scl_x <= "000000000000000000";
         cordic_scl_y <= "000000000000000000";
         cordic_scl_z <= "00000000000000000000000";
-        r34 <= "0000";
+        r50 <= "0000";
       else
         arith_err <= arith_err_next;
         arith_rdy <= arith_s2_valid;
@@ -6159,7 +7190,7 @@ begin
         cordic_scl_x <= cordic_scl_x_add(18 downto 1);
         cordic_scl_y <= cordic_scl_y_add(18 downto 1);
         cordic_scl_z <= cordic_scl_z_next;
-        r34 <= t394;
+        r50 <= t438;
       end if;
     end if;
   end process;
@@ -6167,7 +7198,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t79 = '1' then
+      if t102 = '1' then
         cordic_msr_x <= "000000000000000000";
         cordic_msr_y <= "000000000000000000";
         cordic_msr_z <= "00000000000000000000000";
@@ -6182,12 +7213,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t80 = '1' then
+      if t103 = '1' then
         cordic_msr_j <= "0000";
-        r35 <= "00";
+        r51 <= "00";
       else
         cordic_msr_j <= cordic_msr_j_next;
-        r35 <= unsigned'("00");
+        r51 <= unsigned'("00");
       end if;
     end if;
   end process;
@@ -6197,7 +7228,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_3 = '1' then
-        trace_r_out(to_integer(t3)) <= arith_r_out;
+        trace_r_out(to_integer(t4)) <= arith_r_out;
       end if;
       if rp_en = '1' then
         trace_r_out_rdata <= trace_r_out(to_integer(rp_addr));
@@ -6223,7 +7254,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and = '1' then
-        trace_y_out(to_integer(t1)) <= cordic_y_out;
+        trace_y_out(to_integer(t2)) <= cordic_y_out;
       end if;
       if rp_en = '1' then
         trace_y_out_rdata <= trace_y_out(to_integer(rp_addr));
@@ -6236,7 +7267,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_2 = '1' then
-        trace_z_out(to_integer(t2)) <= cordic_z_out;
+        trace_z_out(to_integer(t3)) <= cordic_z_out;
       end if;
       if rp_en = '1' then
         trace_z_out_rdata <= trace_z_out(to_integer(rp_addr));

@@ -44,16 +44,48 @@ architecture rtl of ikcordic_wb is
   signal bridge_access_signed_and_2 : std_logic;
   signal bridge_access_signed_and_3 : std_logic;
   signal bridge_access_signed_and_4 : std_logic;
+  signal bridge_access_signed_and_5 : std_logic;
+  signal bridge_access_signed_and_6 : std_logic;
+  signal bridge_access_signed_and_7 : std_logic;
+  signal bridge_access_signed_and_8 : std_logic;
+  signal bridge_access_signed_and_9 : std_logic;
+  signal bridge_access_signed_and_10 : std_logic;
+  signal bridge_access_signed_and_11 : std_logic;
+  signal bridge_access_signed_and_12 : std_logic;
   signal bridge_access_signed_ge : std_logic;
   signal bridge_access_signed_ge_2 : std_logic;
   signal bridge_access_signed_ge_3 : std_logic;
   signal bridge_access_signed_ge_4 : std_logic;
+  signal bridge_access_signed_ge_5 : std_logic;
+  signal bridge_access_signed_ge_6 : std_logic;
+  signal bridge_access_signed_ge_7 : std_logic;
+  signal bridge_access_signed_ge_8 : std_logic;
+  signal bridge_access_signed_ge_9 : std_logic;
+  signal bridge_access_signed_ge_10 : std_logic;
+  signal bridge_access_signed_ge_11 : std_logic;
+  signal bridge_access_signed_ge_12 : std_logic;
   signal bridge_access_signed_le : std_logic;
   signal bridge_access_signed_le_2 : std_logic;
   signal bridge_access_signed_le_3 : std_logic;
   signal bridge_access_signed_le_4 : std_logic;
+  signal bridge_access_signed_le_5 : std_logic;
+  signal bridge_access_signed_le_6 : std_logic;
+  signal bridge_access_signed_le_7 : std_logic;
+  signal bridge_access_signed_le_8 : std_logic;
+  signal bridge_access_signed_le_9 : std_logic;
+  signal bridge_access_signed_le_10 : std_logic;
+  signal bridge_access_signed_le_11 : std_logic;
+  signal bridge_access_signed_le_12 : std_logic;
   signal bridge_access_signed_mux : std_logic;
   signal bridge_access_signed_mux_2 : std_logic;
+  signal bridge_access_signed_mux_3 : std_logic;
+  signal bridge_access_signed_mux_4 : std_logic;
+  signal bridge_access_signed_mux_5 : std_logic;
+  signal bridge_access_signed_mux_6 : std_logic;
+  signal bridge_access_signed_mux_7 : std_logic;
+  signal bridge_access_signed_mux_8 : std_logic;
+  signal bridge_access_signed_mux_9 : std_logic;
+  signal bridge_access_signed_mux_10 : std_logic;
   signal bridge_access_write : std_logic := '0';
   signal bridge_fault : std_logic := '0';
   signal bridge_fault_mux : std_logic;
@@ -84,7 +116,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_3_and : std_logic;
   signal coproc_a_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_a_in_mux : unsigned(15 downto 0);
-  signal coproc_a_in_mux_2 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_2 : unsigned(13 downto 0);
   signal coproc_a_in_mux_3 : unsigned(15 downto 0);
   signal coproc_a_in_mux_4 : unsigned(15 downto 0);
   signal coproc_a_in_mux_5 : unsigned(15 downto 0);
@@ -103,13 +135,24 @@ architecture rtl of ikcordic_wb is
   signal coproc_a_in_mux_18 : unsigned(15 downto 0);
   signal coproc_a_in_mux_19 : unsigned(15 downto 0);
   signal coproc_a_in_mux_20 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_21 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_22 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_23 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_24 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_25 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_26 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_27 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_28 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_29 : unsigned(15 downto 0);
+  signal coproc_a_in_mux_30 : unsigned(15 downto 0);
   signal coproc_a_in_next : unsigned(15 downto 0);
+  signal coproc_a_in_reduce_or : std_logic;
   signal coproc_arith_b_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_arith_b_in_mux : unsigned(2 downto 0);
   signal coproc_arith_b_in_mux_2 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_3 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_4 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_5 : unsigned(13 downto 0);
+  signal coproc_arith_b_in_mux_5 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_6 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_7 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_8 : unsigned(15 downto 0);
@@ -130,10 +173,9 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_b_in_mux_23 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_24 : unsigned(15 downto 0);
   signal coproc_arith_b_in_mux_25 : unsigned(15 downto 0);
-  signal coproc_arith_b_in_mux_26 : unsigned(15 downto 0);
   signal coproc_arith_b_in_next : unsigned(15 downto 0);
   signal coproc_arith_c_in : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_arith_c_in_mux : unsigned(15 downto 0);
+  signal coproc_arith_c_in_mux : unsigned(12 downto 0);
   signal coproc_arith_c_in_mux_2 : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_3 : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_4 : unsigned(15 downto 0);
@@ -146,7 +188,6 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_c_in_mux_11 : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_12 : unsigned(15 downto 0);
   signal coproc_arith_c_in_mux_13 : unsigned(15 downto 0);
-  signal coproc_arith_c_in_mux_14 : unsigned(15 downto 0);
   signal coproc_arith_c_in_next : unsigned(15 downto 0);
   signal coproc_arith_diff : unsigned(16 downto 0);
   signal coproc_arith_err : std_logic := '0';
@@ -160,8 +201,12 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_over : std_logic;
   signal coproc_arith_q_next : unsigned(16 downto 0);
   signal coproc_arith_q_next_add : unsigned(16 downto 0);
+  signal coproc_arith_q_next_logic_not : std_logic;
   signal coproc_arith_q_next_mux : unsigned(16 downto 0);
   signal coproc_arith_q_next_mux_2 : unsigned(15 downto 0);
+  signal coproc_arith_q_next_mux_3 : unsigned(15 downto 0);
+  signal coproc_arith_q_next_mux_4 : unsigned(15 downto 0);
+  signal coproc_arith_q_next_or : std_logic;
   signal coproc_arith_r_next : unsigned(15 downto 0);
   signal coproc_arith_r_next_mux : unsigned(15 downto 0);
   signal coproc_arith_r_out : unsigned(15 downto 0) := "0000000000000000";
@@ -174,6 +219,8 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_s0_valid : std_logic := '0';
   signal coproc_arith_s1_bad : std_logic := '0';
   signal coproc_arith_s1_bad_next : std_logic;
+  signal coproc_arith_s1_neg : std_logic := '0';
+  signal coproc_arith_s1_neg_next : std_logic;
   signal coproc_arith_s1_p : unsigned(31 downto 0) := "00000000000000000000000000000000";
   signal coproc_arith_s1_p_next : unsigned(31 downto 0);
   signal coproc_arith_s1_q : unsigned(16 downto 0) := "00000000000000000";
@@ -185,8 +232,11 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_s2_bad : std_logic := '0';
   signal coproc_arith_s2_sum : unsigned(32 downto 0) := "000000000000000000000000000000000";
   signal coproc_arith_s2_sum_add : unsigned(32 downto 0);
+  signal coproc_arith_s2_sum_add_2 : unsigned(32 downto 0);
   signal coproc_arith_s2_sum_mux : unsigned(31 downto 0);
+  signal coproc_arith_s2_sum_mux_2 : unsigned(16 downto 0);
   signal coproc_arith_s2_sum_next : unsigned(32 downto 0);
+  signal coproc_arith_s2_sum_not : unsigned(16 downto 0);
   signal coproc_arith_s2_valid : std_logic := '0';
   signal coproc_arith_sclr : std_logic := '0';
   signal coproc_arith_sclr_next : std_logic;
@@ -201,6 +251,38 @@ architecture rtl of ikcordic_wb is
   signal coproc_arith_wrapped_le : std_logic;
   signal coproc_arith_wrapped_mux : unsigned(17 downto 0);
   signal coproc_arith_wrapped_sub : unsigned(17 downto 0);
+  signal coproc_bmax0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax0_and : std_logic;
+  signal coproc_bmax0_and_2 : std_logic;
+  signal coproc_bmax0_gt : std_logic;
+  signal coproc_bmax1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax1_and : std_logic;
+  signal coproc_bmax1_and_2 : std_logic;
+  signal coproc_bmax1_gt : std_logic;
+  signal coproc_bmax2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax2_and : std_logic;
+  signal coproc_bmax2_and_2 : std_logic;
+  signal coproc_bmax2_gt : std_logic;
+  signal coproc_bmax3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax3_and : std_logic;
+  signal coproc_bmax3_and_2 : std_logic;
+  signal coproc_bmax3_gt : std_logic;
+  signal coproc_bmax4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax4_and : std_logic;
+  signal coproc_bmax4_and_2 : std_logic;
+  signal coproc_bmax4_gt : std_logic;
+  signal coproc_bmax5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax5_and : std_logic;
+  signal coproc_bmax5_and_2 : std_logic;
+  signal coproc_bmax5_gt : std_logic;
+  signal coproc_bmax6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax6_and : std_logic;
+  signal coproc_bmax6_and_2 : std_logic;
+  signal coproc_bmax6_gt : std_logic;
+  signal coproc_bmax7 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_bmax7_and : std_logic;
+  signal coproc_bmax7_and_2 : std_logic;
+  signal coproc_bmax7_gt : std_logic;
   signal coproc_bus_acked : std_logic := '0';
   signal coproc_bus_acked_next : std_logic;
   signal coproc_bus_err : std_logic := '0';
@@ -212,7 +294,19 @@ architecture rtl of ikcordic_wb is
   signal coproc_busy : std_logic := '0';
   signal coproc_busy_next : std_logic;
   signal coproc_busy_reduce_and : std_logic;
+  signal coproc_choose_index : unsigned(2 downto 0);
+  signal coproc_choose_index_lt : std_logic;
+  signal coproc_choose_index_mux : unsigned(15 downto 0);
+  signal coproc_choose_index_mux_2 : unsigned(15 downto 0);
+  signal coproc_choose_index_mux_3 : std_logic;
+  signal coproc_choose_index_mux_4 : std_logic;
+  signal coproc_choose_index_mux_5 : unsigned(2 downto 0);
+  signal coproc_choose_index_mux_6 : std_logic;
+  signal coproc_choose_index_mux_7 : std_logic;
+  signal coproc_choose_index_mux_8 : unsigned(2 downto 0);
+  signal coproc_chosen : unsigned(2 downto 0) := "000";
   signal coproc_cm_run : std_logic;
+  signal coproc_cm_starting : std_logic;
   signal coproc_cm_state : unsigned(1 downto 0) := "00";
   signal coproc_cm_state_eq : std_logic;
   signal coproc_cm_state_mux : unsigned(1 downto 0);
@@ -220,6 +314,7 @@ architecture rtl of ikcordic_wb is
   signal coproc_cm_state_ne : std_logic;
   signal coproc_cm_state_next : unsigned(1 downto 0);
   signal coproc_cm_state_reduce_and : std_logic;
+  signal coproc_cm_state_reduce_bool : std_logic;
   signal coproc_cm_step : unsigned(7 downto 0) := "00000000";
   signal coproc_cm_step_reduce_and : std_logic;
   signal coproc_cordic_err : std_logic := '0';
@@ -1070,8 +1165,8 @@ architecture rtl of ikcordic_wb is
   signal coproc_cordic_s14_x_and : std_logic;
   signal coproc_cordic_s14_x_mux : unsigned(22 downto 0);
   signal coproc_cordic_s14_x_mux_2 : unsigned(1 downto 0);
-  signal coproc_cordic_s14_x_xor : std_logic;
-  signal coproc_cordic_s14_x_xor_2 : unsigned(22 downto 0);
+  signal coproc_cordic_s14_x_xor : unsigned(22 downto 0);
+  signal coproc_cordic_s14_x_xor_2 : std_logic;
   signal coproc_cordic_s14_y : unsigned(22 downto 0) := "00000000000000000000000";
   signal coproc_cordic_s14_y_add : unsigned(23 downto 0);
   signal coproc_cordic_s14_y_and : std_logic;
@@ -1226,12 +1321,16 @@ architecture rtl of ikcordic_wb is
   signal coproc_cordic_scl_z_next : unsigned(22 downto 0);
   signal coproc_cordic_scl_z_sub : unsigned(22 downto 0);
   signal coproc_cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_cordic_x_in_mux : unsigned(12 downto 0);
+  signal coproc_cordic_x_in_mux : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_2 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_3 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_4 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_5 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_mux_6 : unsigned(15 downto 0);
+  signal coproc_cordic_x_in_mux_7 : unsigned(15 downto 0);
+  signal coproc_cordic_x_in_mux_8 : unsigned(15 downto 0);
+  signal coproc_cordic_x_in_mux_9 : unsigned(15 downto 0);
+  signal coproc_cordic_x_in_mux_10 : unsigned(15 downto 0);
   signal coproc_cordic_x_in_next : unsigned(15 downto 0);
   signal coproc_cordic_x_out : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cordic_y_in : unsigned(15 downto 0) := "0000000000000000";
@@ -1245,34 +1344,36 @@ architecture rtl of ikcordic_wb is
   signal coproc_cordic_y_in_mux_8 : unsigned(15 downto 0);
   signal coproc_cordic_y_in_mux_9 : unsigned(15 downto 0);
   signal coproc_cordic_y_in_mux_10 : unsigned(15 downto 0);
-  signal coproc_cordic_y_in_mux_11 : unsigned(15 downto 0);
   signal coproc_cordic_y_in_next : unsigned(15 downto 0);
   signal coproc_cordic_y_out : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cordic_z_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cordic_z_in_mux : unsigned(15 downto 0);
   signal coproc_cordic_z_in_mux_2 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_3 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_4 : unsigned(15 downto 0);
-  signal coproc_cordic_z_in_mux_5 : unsigned(15 downto 0);
   signal coproc_cordic_z_in_next : unsigned(15 downto 0);
+  signal coproc_cordic_z_in_reduce_or : std_logic;
   signal coproc_cordic_z_out : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cycles : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cycles_add : unsigned(15 downto 0);
   signal coproc_cycles_next : unsigned(15 downto 0);
-  signal coproc_cycles_reduce_and : std_logic;
   signal coproc_cycles_reduce_bool : std_logic;
   signal coproc_done : std_logic := '0';
   signal coproc_err : std_logic := '0';
   signal coproc_err_code : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_err_code_add : unsigned(9 downto 0);
-  signal coproc_err_code_mux : unsigned(9 downto 0);
-  signal coproc_err_code_mux_2 : unsigned(6 downto 0);
-  signal coproc_err_code_mux_3 : unsigned(9 downto 0);
+  signal coproc_err_code_mux : unsigned(2 downto 0);
+  signal coproc_err_code_mux_2 : unsigned(9 downto 0);
+  signal coproc_err_code_mux_3 : unsigned(7 downto 0);
+  signal coproc_err_code_mux_4 : unsigned(9 downto 0);
   signal coproc_err_code_next : unsigned(15 downto 0);
   signal coproc_err_next : std_logic;
+  signal coproc_feasible_any : std_logic := '0';
   signal coproc_flag_invalid : std_logic := '0';
-  signal coproc_flag_invalid_next : std_logic;
+  signal coproc_flag_invalid_ne : std_logic;
   signal coproc_flag_invalid_reduce_and : std_logic;
+  signal coproc_flag_out_of_limits : std_logic := '0';
+  signal coproc_flag_out_of_limits_ne : std_logic;
+  signal coproc_flag_out_of_limits_next : std_logic;
+  signal coproc_flag_out_of_limits_reduce_and : std_logic;
   signal coproc_flag_shoulder_singular : std_logic := '0';
   signal coproc_flag_shoulder_singular_next : std_logic;
   signal coproc_flag_unreachable : std_logic := '0';
@@ -1282,13 +1383,13 @@ architecture rtl of ikcordic_wb is
   signal coproc_flag_unreachable_reduce_and : std_logic;
   signal coproc_flag_wrist_singular : std_logic := '0';
   signal coproc_flag_wrist_singular_next : std_logic;
+  signal coproc_flag_wrist_singular_shr : std_logic;
   signal coproc_gdb_from_trace : std_logic := '0';
   signal coproc_gdb_from_trace_reduce_bool : std_logic;
   signal coproc_gdb_reg : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_gdb_reg_next : unsigned(15 downto 0);
   signal coproc_gdb_reg_pmux : unsigned(15 downto 0);
   signal coproc_gdb_reg_reduce_or : std_logic;
-  signal coproc_gdb_reg_reduce_or_2 : std_logic;
   signal coproc_h_ax : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_h_ax_reduce_and : std_logic;
   signal coproc_h_ay : unsigned(15 downto 0) := "0000000000000000";
@@ -1339,11 +1440,33 @@ architecture rtl of ikcordic_wb is
   signal coproc_irq_pending_not : unsigned(1 downto 0);
   signal coproc_irq_pending_not_2 : unsigned(1 downto 0);
   signal coproc_joint_q1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_joint_q1_next : unsigned(15 downto 0);
   signal coproc_joint_q2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_joint_q2_mux : unsigned(15 downto 0);
+  signal coproc_joint_q2_mux_2 : unsigned(15 downto 0);
+  signal coproc_joint_q2_next : unsigned(15 downto 0);
   signal coproc_joint_q3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_joint_q3_next : unsigned(15 downto 0);
   signal coproc_joint_q4 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_joint_q4_mux : unsigned(15 downto 0);
+  signal coproc_joint_q4_mux_2 : unsigned(15 downto 0);
+  signal coproc_joint_q4_mux_3 : unsigned(15 downto 0);
+  signal coproc_joint_q4_mux_4 : unsigned(15 downto 0);
+  signal coproc_joint_q4_mux_5 : unsigned(15 downto 0);
+  signal coproc_joint_q4_mux_6 : unsigned(15 downto 0);
+  signal coproc_joint_q4_next : unsigned(15 downto 0);
   signal coproc_joint_q5 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_joint_q5_mux : unsigned(15 downto 0);
+  signal coproc_joint_q5_mux_2 : unsigned(15 downto 0);
+  signal coproc_joint_q5_next : unsigned(15 downto 0);
   signal coproc_joint_q6 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_joint_q6_mux : unsigned(15 downto 0);
+  signal coproc_joint_q6_mux_2 : unsigned(15 downto 0);
+  signal coproc_joint_q6_mux_3 : unsigned(15 downto 0);
+  signal coproc_joint_q6_mux_4 : unsigned(15 downto 0);
+  signal coproc_joint_q6_mux_5 : unsigned(15 downto 0);
+  signal coproc_joint_q6_mux_6 : unsigned(15 downto 0);
+  signal coproc_joint_q6_next : unsigned(15 downto 0);
   signal coproc_rf0 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_rf0_mux : unsigned(15 downto 0);
   signal coproc_rf0_next : unsigned(15 downto 0);
@@ -1366,6 +1489,8 @@ architecture rtl of ikcordic_wb is
   signal coproc_rf6_mux : unsigned(15 downto 0);
   signal coproc_rf6_next : unsigned(15 downto 0);
   signal coproc_rf7 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf7_mux : unsigned(15 downto 0);
+  signal coproc_rf7_next : unsigned(15 downto 0);
   signal coproc_rf8 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_rf8_mux : unsigned(15 downto 0);
   signal coproc_rf8_next : unsigned(15 downto 0);
@@ -1373,22 +1498,34 @@ architecture rtl of ikcordic_wb is
   signal coproc_rf9_mux : unsigned(15 downto 0);
   signal coproc_rf9_next : unsigned(15 downto 0);
   signal coproc_rf10 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf10_mux : unsigned(15 downto 0);
+  signal coproc_rf10_next : unsigned(15 downto 0);
   signal coproc_rf11 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf11_mux : unsigned(15 downto 0);
+  signal coproc_rf11_next : unsigned(15 downto 0);
   signal coproc_rf12 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf12_mux : unsigned(15 downto 0);
+  signal coproc_rf12_next : unsigned(15 downto 0);
   signal coproc_rf13 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf13_mux : unsigned(15 downto 0);
+  signal coproc_rf13_next : unsigned(15 downto 0);
   signal coproc_rf14 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf14_mux : unsigned(15 downto 0);
+  signal coproc_rf14_next : unsigned(15 downto 0);
   signal coproc_rf15 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf15_and : std_logic;
-  signal coproc_rf15_eq : std_logic;
+  signal coproc_rf15_mux : unsigned(15 downto 0);
+  signal coproc_rf15_next : unsigned(15 downto 0);
   signal coproc_rf16 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf16_and : std_logic;
-  signal coproc_rf16_eq : std_logic;
+  signal coproc_rf16_mux : unsigned(15 downto 0);
+  signal coproc_rf16_next : unsigned(15 downto 0);
   signal coproc_rf17 : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_rf17_and : std_logic;
-  signal coproc_rf17_eq : std_logic;
+  signal coproc_rf17_mux : unsigned(15 downto 0);
+  signal coproc_rf17_next : unsigned(15 downto 0);
   signal coproc_rf18 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_rf18_and : std_logic;
   signal coproc_rf18_eq : std_logic;
+  signal coproc_rf18_next : unsigned(15 downto 0);
+  signal coproc_rf18_reduce_bool : std_logic;
   signal coproc_rf19 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_rf19_and : std_logic;
   signal coproc_rf19_eq : std_logic;
@@ -1404,41 +1541,86 @@ architecture rtl of ikcordic_wb is
   signal coproc_rf23 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_rf23_and : std_logic;
   signal coproc_rf23_eq : std_logic;
+  signal coproc_rf23_mux : unsigned(15 downto 0);
   signal coproc_rf23_next : unsigned(15 downto 0);
   signal coproc_rf23_reduce_bool : std_logic;
   signal coproc_rf24 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_rf24_and : std_logic;
   signal coproc_rf24_eq : std_logic;
+  signal coproc_rf25 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf25_and : std_logic;
+  signal coproc_rf25_eq : std_logic;
+  signal coproc_rf26 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf26_and : std_logic;
+  signal coproc_rf26_eq : std_logic;
+  signal coproc_rf27 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf27_and : std_logic;
+  signal coproc_rf27_eq : std_logic;
+  signal coproc_rf28 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf28_and : std_logic;
+  signal coproc_rf28_eq : std_logic;
+  signal coproc_rf29 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf29_and : std_logic;
+  signal coproc_rf29_eq : std_logic;
+  signal coproc_rf30 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_rf30_and : std_logic;
+  signal coproc_rf30_eq : std_logic;
   signal coproc_rom_addr : unsigned(7 downto 0);
   signal coproc_rom_addr_add : unsigned(7 downto 0);
   signal coproc_rp_addr : unsigned(7 downto 0);
   signal coproc_rp_addr_pmux : unsigned(7 downto 0);
+  signal coproc_rp_addr_reduce_or : std_logic;
+  signal coproc_rp_addr_reduce_or_2 : std_logic;
+  signal coproc_rp_addr_reduce_or_3 : std_logic;
+  signal coproc_rp_addr_reduce_or_4 : std_logic;
+  signal coproc_rp_addr_reduce_or_5 : std_logic;
+  signal coproc_rp_addr_reduce_or_6 : std_logic;
+  signal coproc_rp_addr_reduce_or_7 : std_logic;
+  signal coproc_rp_addr_reduce_or_8 : std_logic;
+  signal coproc_rp_addr_reduce_or_9 : std_logic;
+  signal coproc_rp_addr_reduce_or_10 : std_logic;
+  signal coproc_rp_addr_reduce_or_11 : std_logic;
+  signal coproc_rp_addr_reduce_or_12 : std_logic;
+  signal coproc_rp_addr_reduce_or_13 : std_logic;
+  signal coproc_rp_addr_reduce_or_14 : std_logic;
+  signal coproc_rp_addr_reduce_or_15 : std_logic;
+  signal coproc_rp_addr_reduce_or_16 : std_logic;
   signal coproc_rp_en : std_logic;
+  signal coproc_sol_chosen : unsigned(2 downto 0) := "000";
+  signal coproc_sol_singular : unsigned(7 downto 0) := "00000000";
+  signal coproc_sol_singular_next : unsigned(7 downto 0);
   signal coproc_start_req : std_logic;
   signal coproc_start_req_mux : std_logic;
   signal coproc_status : unsigned(15 downto 0);
   signal coproc_status_add : unsigned(2 downto 0);
-  signal coproc_status_add_2 : unsigned(10 downto 0);
-  signal coproc_status_add_3 : unsigned(11 downto 0);
-  signal coproc_status_add_4 : unsigned(12 downto 0);
-  signal coproc_status_add_5 : unsigned(13 downto 0);
-  signal coproc_status_add_6 : unsigned(14 downto 0);
+  signal coproc_status_add_2 : unsigned(15 downto 0);
+  signal coproc_status_add_3 : unsigned(15 downto 0);
+  signal coproc_status_add_4 : unsigned(15 downto 0);
+  signal coproc_status_add_5 : unsigned(15 downto 0);
+  signal coproc_status_add_6 : unsigned(15 downto 0);
+  signal coproc_status_add_7 : unsigned(15 downto 0);
   signal coproc_trace_row : unsigned(7 downto 0) := "00000000";
   signal coproc_trace_row_mux : unsigned(7 downto 0);
   signal coproc_trace_row_next : unsigned(7 downto 0);
   signal coproc_v_ax : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_ay : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_v_az : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_v_cur1 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur2 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_v_cur4 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur5 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_cur6 : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_nx : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_ny : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_v_nz : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_v_ox : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_oy : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_v_oz : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_px : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_py : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_word : unsigned(79 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal coproc_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal coproc_word_eq : std_logic;
   signal coproc_word_eq_2 : std_logic;
   signal coproc_word_eq_3 : std_logic;
@@ -1635,21 +1817,25 @@ architecture rtl of ikcordic_wb is
   signal coproc_word_eq_194 : std_logic;
   signal coproc_word_eq_195 : std_logic;
   signal coproc_word_eq_196 : std_logic;
+  signal coproc_word_eq_197 : std_logic;
+  signal coproc_word_eq_198 : std_logic;
+  signal coproc_word_eq_199 : std_logic;
+  signal coproc_word_eq_200 : std_logic;
+  signal coproc_word_eq_201 : std_logic;
+  signal coproc_word_eq_202 : std_logic;
+  signal coproc_word_eq_203 : std_logic;
+  signal coproc_word_eq_204 : std_logic;
+  signal coproc_word_eq_205 : std_logic;
   signal coproc_word_logic_not : std_logic;
-  signal coproc_word_next : unsigned(79 downto 0);
+  signal coproc_word_next : unsigned(91 downto 0);
   signal coproc_word_reduce_or : std_logic;
-  signal coproc_word_reduce_or_2 : std_logic;
-  signal coproc_word_reduce_or_3 : std_logic;
-  signal coproc_word_reduce_or_4 : std_logic;
-  signal coproc_word_reduce_or_5 : std_logic;
-  signal coproc_word_reduce_or_6 : std_logic;
   signal coproc_wp_en : std_logic;
   signal r1 : unsigned(1 downto 0) := "00";
   signal r2 : unsigned(3 downto 0) := "0000";
+  signal r3 : std_logic := '0';
   signal resp_payload : unsigned(32 downto 0) := "000000000000000000000000000000000";
   signal resp_payload_mux : unsigned(16 downto 0);
   signal resp_payload_mux_2 : unsigned(16 downto 0);
-  signal t3 : std_logic;
   signal t4 : std_logic;
   signal t5 : std_logic;
   signal t6 : std_logic;
@@ -1671,17 +1857,17 @@ architecture rtl of ikcordic_wb is
   signal t22 : std_logic;
   signal t23 : std_logic;
   signal t24 : std_logic;
-  signal t25 : unsigned(7 downto 0);
-  signal t26 : unsigned(7 downto 0);
-  signal t27 : unsigned(7 downto 0);
-  signal t28 : unsigned(7 downto 0);
+  signal t25 : std_logic;
+  signal t26 : std_logic;
+  signal t27 : std_logic;
+  signal t28 : std_logic;
   signal t29 : std_logic;
   signal t30 : std_logic;
   signal t31 : std_logic;
-  signal t32 : std_logic;
-  signal t33 : std_logic;
-  signal t34 : std_logic;
-  signal t35 : std_logic;
+  signal t32 : unsigned(7 downto 0);
+  signal t33 : unsigned(7 downto 0);
+  signal t34 : unsigned(7 downto 0);
+  signal t35 : unsigned(7 downto 0);
   signal t36 : std_logic;
   signal t37 : std_logic;
   signal t38 : std_logic;
@@ -1781,24 +1967,24 @@ architecture rtl of ikcordic_wb is
   signal t132 : std_logic;
   signal t133 : std_logic;
   signal t134 : std_logic;
-  signal t135 : std_logic;
-  signal t136 : std_logic;
-  signal t137 : std_logic;
-  signal t138 : std_logic;
-  signal t139 : std_logic;
-  signal t140 : std_logic;
-  signal t141 : std_logic;
-  signal t142 : std_logic;
-  signal t143 : std_logic;
-  signal t144 : std_logic;
-  signal t145 : std_logic;
-  signal t146 : std_logic;
-  signal t147 : std_logic;
-  signal t148 : std_logic;
-  signal t149 : std_logic;
-  signal t150 : std_logic;
-  signal t151 : std_logic;
-  signal t152 : std_logic;
+  signal t135 : unsigned(15 downto 0);
+  signal t136 : unsigned(15 downto 0);
+  signal t137 : unsigned(15 downto 0);
+  signal t138 : unsigned(15 downto 0);
+  signal t139 : unsigned(15 downto 0);
+  signal t140 : unsigned(15 downto 0);
+  signal t141 : unsigned(15 downto 0);
+  signal t142 : unsigned(15 downto 0);
+  signal t143 : unsigned(15 downto 0);
+  signal t144 : unsigned(15 downto 0);
+  signal t145 : unsigned(15 downto 0);
+  signal t146 : unsigned(15 downto 0);
+  signal t147 : unsigned(15 downto 0);
+  signal t148 : unsigned(15 downto 0);
+  signal t149 : unsigned(15 downto 0);
+  signal t150 : unsigned(15 downto 0);
+  signal t151 : unsigned(15 downto 0);
+  signal t152 : unsigned(15 downto 0);
   signal t153 : std_logic;
   signal t154 : std_logic;
   signal t155 : std_logic;
@@ -1920,36 +2106,36 @@ architecture rtl of ikcordic_wb is
   signal t271 : std_logic;
   signal t272 : std_logic;
   signal t273 : std_logic;
-  signal t274 : unsigned(15 downto 0);
+  signal t274 : std_logic;
   signal t275 : std_logic;
   signal t276 : std_logic;
   signal t277 : std_logic;
   signal t278 : std_logic;
   signal t279 : std_logic;
   signal t280 : std_logic;
-  signal t281 : unsigned(7 downto 0);
-  signal t282 : unsigned(15 downto 0);
-  signal t283 : unsigned(15 downto 0);
-  signal t284 : unsigned(15 downto 0);
-  signal t285 : unsigned(15 downto 0);
-  signal t286 : unsigned(15 downto 0);
-  signal t287 : unsigned(15 downto 0);
-  signal t288 : unsigned(15 downto 0);
-  signal t289 : unsigned(15 downto 0);
-  signal t290 : unsigned(15 downto 0);
-  signal t291 : unsigned(15 downto 0);
-  signal t292 : unsigned(15 downto 0);
-  signal t293 : unsigned(15 downto 0);
-  signal t294 : unsigned(15 downto 0);
-  signal t295 : unsigned(15 downto 0);
-  signal t296 : unsigned(15 downto 0);
-  signal t297 : unsigned(15 downto 0);
-  signal t298 : unsigned(15 downto 0);
-  signal t299 : unsigned(7 downto 0);
-  signal t300 : unsigned(1 downto 0);
+  signal t281 : std_logic;
+  signal t282 : std_logic;
+  signal t283 : std_logic;
+  signal t284 : std_logic;
+  signal t285 : std_logic;
+  signal t286 : std_logic;
+  signal t287 : std_logic;
+  signal t288 : std_logic;
+  signal t289 : std_logic;
+  signal t290 : std_logic;
+  signal t291 : std_logic;
+  signal t292 : std_logic;
+  signal t293 : std_logic;
+  signal t294 : std_logic;
+  signal t295 : std_logic;
+  signal t296 : std_logic;
+  signal t297 : std_logic;
+  signal t298 : std_logic;
+  signal t299 : std_logic;
+  signal t300 : std_logic;
   signal t301 : std_logic;
   signal t302 : std_logic;
-  signal t303 : unsigned(16 downto 0);
+  signal t303 : std_logic;
   signal t304 : std_logic;
   signal t305 : std_logic;
   signal t306 : std_logic;
@@ -1957,14 +2143,14 @@ architecture rtl of ikcordic_wb is
   signal t308 : std_logic;
   signal t309 : std_logic;
   signal t310 : std_logic;
-  signal t311 : unsigned(23 downto 0);
-  signal t312 : unsigned(23 downto 0);
-  signal t313 : unsigned(23 downto 0);
-  signal t314 : unsigned(23 downto 0);
-  signal t315 : unsigned(23 downto 0);
-  signal t316 : unsigned(20 downto 0);
-  signal t317 : unsigned(19 downto 0);
-  signal t318 : unsigned(23 downto 0);
+  signal t311 : std_logic;
+  signal t312 : std_logic;
+  signal t313 : std_logic;
+  signal t314 : std_logic;
+  signal t315 : std_logic;
+  signal t316 : std_logic;
+  signal t317 : std_logic;
+  signal t318 : std_logic;
   signal t319 : std_logic;
   signal t320 : std_logic;
   signal t321 : std_logic;
@@ -2091,43 +2277,43 @@ architecture rtl of ikcordic_wb is
   signal t442 : std_logic;
   signal t443 : std_logic;
   signal t444 : std_logic;
-  signal t445 : unsigned(18 downto 0);
+  signal t445 : std_logic;
   signal t446 : std_logic;
   signal t447 : std_logic;
-  signal t448 : unsigned(9 downto 0);
-  signal t449 : std_logic;
+  signal t448 : std_logic;
+  signal t449 : unsigned(15 downto 0);
   signal t450 : std_logic;
   signal t451 : std_logic;
   signal t452 : std_logic;
-  signal t453 : unsigned(19 downto 0);
+  signal t453 : std_logic;
   signal t454 : std_logic;
   signal t455 : std_logic;
   signal t456 : std_logic;
-  signal t457 : std_logic;
-  signal t458 : std_logic;
-  signal t459 : std_logic;
-  signal t460 : std_logic;
-  signal t461 : std_logic;
-  signal t462 : std_logic;
-  signal t463 : unsigned(17 downto 0);
-  signal t464 : unsigned(17 downto 0);
-  signal t465 : unsigned(5 downto 0);
-  signal t466 : unsigned(3 downto 0);
-  signal t467 : unsigned(3 downto 0);
-  signal t468 : std_logic;
-  signal t469 : std_logic;
-  signal t470 : std_logic;
-  signal t471 : std_logic;
-  signal t472 : std_logic;
-  signal t473 : std_logic;
-  signal t474 : std_logic;
-  signal t475 : std_logic;
-  signal t476 : std_logic;
-  signal t477 : std_logic;
-  signal t478 : std_logic;
+  signal t457 : unsigned(7 downto 0);
+  signal t458 : unsigned(15 downto 0);
+  signal t459 : unsigned(15 downto 0);
+  signal t460 : unsigned(15 downto 0);
+  signal t461 : unsigned(15 downto 0);
+  signal t462 : unsigned(15 downto 0);
+  signal t463 : unsigned(15 downto 0);
+  signal t464 : unsigned(15 downto 0);
+  signal t465 : unsigned(15 downto 0);
+  signal t466 : unsigned(15 downto 0);
+  signal t467 : unsigned(15 downto 0);
+  signal t468 : unsigned(15 downto 0);
+  signal t469 : unsigned(15 downto 0);
+  signal t470 : unsigned(15 downto 0);
+  signal t471 : unsigned(7 downto 0);
+  signal t472 : unsigned(1 downto 0);
+  signal t473 : unsigned(15 downto 0);
+  signal t474 : unsigned(15 downto 0);
+  signal t475 : unsigned(15 downto 0);
+  signal t476 : unsigned(15 downto 0);
+  signal t477 : unsigned(15 downto 0);
+  signal t478 : unsigned(15 downto 0);
   signal t479 : std_logic;
   signal t480 : std_logic;
-  signal t481 : std_logic;
+  signal t481 : unsigned(16 downto 0);
   signal t482 : std_logic;
   signal t483 : std_logic;
   signal t484 : std_logic;
@@ -2135,11 +2321,199 @@ architecture rtl of ikcordic_wb is
   signal t486 : std_logic;
   signal t487 : std_logic;
   signal t488 : std_logic;
+  signal t489 : std_logic;
+  signal t490 : std_logic;
+  signal t491 : std_logic;
+  signal t492 : std_logic;
+  signal t493 : unsigned(23 downto 0);
+  signal t494 : unsigned(23 downto 0);
+  signal t495 : unsigned(23 downto 0);
+  signal t496 : unsigned(23 downto 0);
+  signal t497 : unsigned(23 downto 0);
+  signal t498 : unsigned(20 downto 0);
+  signal t499 : unsigned(19 downto 0);
+  signal t500 : unsigned(23 downto 0);
+  signal t501 : std_logic;
+  signal t502 : std_logic;
+  signal t503 : std_logic;
+  signal t504 : std_logic;
+  signal t505 : std_logic;
+  signal t506 : std_logic;
+  signal t507 : std_logic;
+  signal t508 : std_logic;
+  signal t509 : std_logic;
+  signal t510 : std_logic;
+  signal t511 : std_logic;
+  signal t512 : std_logic;
+  signal t513 : std_logic;
+  signal t514 : std_logic;
+  signal t515 : std_logic;
+  signal t516 : std_logic;
+  signal t517 : std_logic;
+  signal t518 : std_logic;
+  signal t519 : std_logic;
+  signal t520 : std_logic;
+  signal t521 : std_logic;
+  signal t522 : std_logic;
+  signal t523 : std_logic;
+  signal t524 : std_logic;
+  signal t525 : std_logic;
+  signal t526 : std_logic;
+  signal t527 : std_logic;
+  signal t528 : std_logic;
+  signal t529 : std_logic;
+  signal t530 : std_logic;
+  signal t531 : std_logic;
+  signal t532 : std_logic;
+  signal t533 : std_logic;
+  signal t534 : std_logic;
+  signal t535 : std_logic;
+  signal t536 : std_logic;
+  signal t537 : std_logic;
+  signal t538 : std_logic;
+  signal t539 : std_logic;
+  signal t540 : std_logic;
+  signal t541 : std_logic;
+  signal t542 : std_logic;
+  signal t543 : std_logic;
+  signal t544 : std_logic;
+  signal t545 : std_logic;
+  signal t546 : std_logic;
+  signal t547 : std_logic;
+  signal t548 : std_logic;
+  signal t549 : std_logic;
+  signal t550 : std_logic;
+  signal t551 : std_logic;
+  signal t552 : std_logic;
+  signal t553 : std_logic;
+  signal t554 : std_logic;
+  signal t555 : std_logic;
+  signal t556 : std_logic;
+  signal t557 : std_logic;
+  signal t558 : std_logic;
+  signal t559 : std_logic;
+  signal t560 : std_logic;
+  signal t561 : std_logic;
+  signal t562 : std_logic;
+  signal t563 : std_logic;
+  signal t564 : std_logic;
+  signal t565 : std_logic;
+  signal t566 : std_logic;
+  signal t567 : std_logic;
+  signal t568 : std_logic;
+  signal t569 : std_logic;
+  signal t570 : std_logic;
+  signal t571 : std_logic;
+  signal t572 : std_logic;
+  signal t573 : std_logic;
+  signal t574 : std_logic;
+  signal t575 : std_logic;
+  signal t576 : std_logic;
+  signal t577 : std_logic;
+  signal t578 : std_logic;
+  signal t579 : std_logic;
+  signal t580 : std_logic;
+  signal t581 : std_logic;
+  signal t582 : std_logic;
+  signal t583 : std_logic;
+  signal t584 : std_logic;
+  signal t585 : std_logic;
+  signal t586 : std_logic;
+  signal t587 : std_logic;
+  signal t588 : std_logic;
+  signal t589 : std_logic;
+  signal t590 : std_logic;
+  signal t591 : std_logic;
+  signal t592 : std_logic;
+  signal t593 : std_logic;
+  signal t594 : std_logic;
+  signal t595 : std_logic;
+  signal t596 : std_logic;
+  signal t597 : std_logic;
+  signal t598 : std_logic;
+  signal t599 : std_logic;
+  signal t600 : std_logic;
+  signal t601 : std_logic;
+  signal t602 : std_logic;
+  signal t603 : std_logic;
+  signal t604 : std_logic;
+  signal t605 : std_logic;
+  signal t606 : std_logic;
+  signal t607 : std_logic;
+  signal t608 : std_logic;
+  signal t609 : std_logic;
+  signal t610 : std_logic;
+  signal t611 : std_logic;
+  signal t612 : std_logic;
+  signal t613 : std_logic;
+  signal t614 : std_logic;
+  signal t615 : std_logic;
+  signal t616 : std_logic;
+  signal t617 : std_logic;
+  signal t618 : std_logic;
+  signal t619 : std_logic;
+  signal t620 : std_logic;
+  signal t621 : std_logic;
+  signal t622 : std_logic;
+  signal t623 : std_logic;
+  signal t624 : std_logic;
+  signal t625 : std_logic;
+  signal t626 : std_logic;
+  signal t627 : unsigned(18 downto 0);
+  signal t628 : std_logic;
+  signal t629 : std_logic;
+  signal t630 : unsigned(9 downto 0);
+  signal t631 : std_logic;
+  signal t632 : std_logic;
+  signal t633 : std_logic;
+  signal t634 : std_logic;
+  signal t635 : unsigned(19 downto 0);
+  signal t636 : std_logic;
+  signal t637 : std_logic;
+  signal t638 : std_logic;
+  signal t639 : std_logic;
+  signal t640 : std_logic;
+  signal t641 : std_logic;
+  signal t642 : std_logic;
+  signal t643 : std_logic;
+  signal t644 : std_logic;
+  signal t645 : unsigned(17 downto 0);
+  signal t646 : unsigned(17 downto 0);
+  signal t647 : std_logic;
+  signal t648 : unsigned(5 downto 0);
+  signal t649 : unsigned(3 downto 0);
+  signal t650 : unsigned(3 downto 0);
+  signal t651 : std_logic;
+  signal t652 : std_logic;
+  signal t653 : std_logic;
+  signal t654 : std_logic;
+  signal t655 : std_logic;
+  signal t656 : std_logic;
+  signal t657 : std_logic;
+  signal t658 : std_logic;
+  signal t659 : std_logic;
+  signal t660 : std_logic;
+  signal t661 : std_logic;
+  signal t662 : std_logic;
+  signal t663 : std_logic;
+  signal t664 : std_logic;
+  signal t665 : std_logic;
+  signal t666 : std_logic;
+  signal t667 : std_logic;
+  signal t668 : std_logic;
+  signal t669 : std_logic;
+  signal t670 : std_logic;
   signal wb_ack_o_and : std_logic;
   signal wb_ack_o_int : std_logic;
   signal wb_ack_o_not : std_logic;
   signal wb_err_o_and : std_logic;
   signal wb_err_o_int : std_logic;
+
+  -- the one bit of a 1-bit unsigned expression (for std_logic targets)
+  function ikc_bit(v : unsigned) return std_logic is
+  begin
+    return v(v'low);
+  end function;
 begin
   wb_dat_o <= resp_payload(31 downto 0);
   wb_ack_o <= wb_ack_o_int;
@@ -2153,18 +2527,50 @@ begin
   bridge_access_signed_ge <= '1' when bridge_access_addr >= unsigned'("000010000") else '0';
   bridge_access_signed_ge_2 <= '1' when bridge_access_addr >= unsigned'("000110000") else '0';
   bridge_access_signed_ge_3 <= '1' when bridge_access_addr >= unsigned'("001000000") else '0';
-  bridge_access_signed_ge_4 <= '1' when bridge_access_addr >= unsigned'("100000000") else '0';
+  bridge_access_signed_ge_4 <= '1' when bridge_access_addr >= unsigned'("001010000") else '0';
+  bridge_access_signed_ge_5 <= '1' when bridge_access_addr >= unsigned'("001011000") else '0';
+  bridge_access_signed_ge_6 <= '1' when bridge_access_addr >= unsigned'("001100000") else '0';
+  bridge_access_signed_ge_7 <= '1' when bridge_access_addr >= unsigned'("001101000") else '0';
+  bridge_access_signed_ge_8 <= '1' when bridge_access_addr >= unsigned'("001110000") else '0';
+  bridge_access_signed_ge_9 <= '1' when bridge_access_addr >= unsigned'("001111000") else '0';
+  bridge_access_signed_ge_10 <= '1' when bridge_access_addr >= unsigned'("010000000") else '0';
+  bridge_access_signed_ge_11 <= '1' when bridge_access_addr >= unsigned'("010001000") else '0';
+  bridge_access_signed_ge_12 <= '1' when bridge_access_addr >= unsigned'("100000000") else '0';
   bridge_access_signed_le <= '1' when bridge_access_addr <= unsigned'("000100001") else '0';
-  bridge_access_signed_and <= bridge_access_signed_ge and bridge_access_signed_le;
+  bridge_access_signed_and_2 <= bridge_access_signed_ge and bridge_access_signed_le;
   bridge_access_signed_le_2 <= '1' when bridge_access_addr <= unsigned'("000110101") else '0';
-  bridge_access_signed_and_2 <= bridge_access_signed_ge_2 and bridge_access_signed_le_2;
+  bridge_access_signed_and_3 <= bridge_access_signed_ge_2 and bridge_access_signed_le_2;
   bridge_access_signed_le_3 <= '1' when bridge_access_addr <= unsigned'("001001010") else '0';
-  bridge_access_signed_and_3 <= bridge_access_signed_ge_3 and bridge_access_signed_le_3;
-  bridge_access_signed_le_4 <= '1' when bridge_access_addr <= unsigned'("110001000") else '0';
-  bridge_access_signed_and_4 <= bridge_access_signed_ge_4 and bridge_access_signed_le_4;
-  bridge_access_signed_mux_2 <= '1' when bridge_access_signed_and_2 = '1' else bridge_access_signed_and;
-  bridge_access_signed_mux <= '1' when bridge_access_signed_and_3 = '1' else bridge_access_signed_mux_2;
-  bridge_access_signed <= '1' when bridge_access_signed_and_4 = '1' else bridge_access_signed_mux;
+  bridge_access_signed_and_4 <= bridge_access_signed_ge_3 and bridge_access_signed_le_3;
+  bridge_access_signed_le_4 <= '1' when bridge_access_addr <= unsigned'("001010101") else '0';
+  bridge_access_signed_and_5 <= bridge_access_signed_ge_4 and bridge_access_signed_le_4;
+  bridge_access_signed_le_5 <= '1' when bridge_access_addr <= unsigned'("001011101") else '0';
+  bridge_access_signed_and_6 <= bridge_access_signed_ge_5 and bridge_access_signed_le_5;
+  bridge_access_signed_le_6 <= '1' when bridge_access_addr <= unsigned'("001100101") else '0';
+  bridge_access_signed_and_7 <= bridge_access_signed_ge_6 and bridge_access_signed_le_6;
+  bridge_access_signed_le_7 <= '1' when bridge_access_addr <= unsigned'("001101101") else '0';
+  bridge_access_signed_and_8 <= bridge_access_signed_ge_7 and bridge_access_signed_le_7;
+  bridge_access_signed_le_8 <= '1' when bridge_access_addr <= unsigned'("001110101") else '0';
+  bridge_access_signed_and_9 <= bridge_access_signed_ge_8 and bridge_access_signed_le_8;
+  bridge_access_signed_le_9 <= '1' when bridge_access_addr <= unsigned'("001111101") else '0';
+  bridge_access_signed_and_10 <= bridge_access_signed_ge_9 and bridge_access_signed_le_9;
+  bridge_access_signed_le_10 <= '1' when bridge_access_addr <= unsigned'("010000101") else '0';
+  bridge_access_signed_and_11 <= bridge_access_signed_ge_10 and bridge_access_signed_le_10;
+  bridge_access_signed_le_11 <= '1' when bridge_access_addr <= unsigned'("010001101") else '0';
+  bridge_access_signed_and_12 <= bridge_access_signed_ge_11 and bridge_access_signed_le_11;
+  bridge_access_signed_le_12 <= '1' when bridge_access_addr <= unsigned'("111000100") else '0';
+  bridge_access_signed_and <= bridge_access_signed_ge_12 and bridge_access_signed_le_12;
+  bridge_access_signed_mux_10 <= '1' when bridge_access_signed_and_3 = '1' else bridge_access_signed_and_2;
+  bridge_access_signed_mux_9 <= '1' when bridge_access_signed_and_4 = '1' else bridge_access_signed_mux_10;
+  bridge_access_signed_mux_8 <= '1' when bridge_access_signed_and_5 = '1' else bridge_access_signed_mux_9;
+  bridge_access_signed_mux_7 <= '1' when bridge_access_signed_and_6 = '1' else bridge_access_signed_mux_8;
+  bridge_access_signed_mux_6 <= '1' when bridge_access_signed_and_7 = '1' else bridge_access_signed_mux_7;
+  bridge_access_signed_mux_5 <= '1' when bridge_access_signed_and_8 = '1' else bridge_access_signed_mux_6;
+  bridge_access_signed_mux_4 <= '1' when bridge_access_signed_and_9 = '1' else bridge_access_signed_mux_5;
+  bridge_access_signed_mux_3 <= '1' when bridge_access_signed_and_10 = '1' else bridge_access_signed_mux_4;
+  bridge_access_signed_mux_2 <= '1' when bridge_access_signed_and_11 = '1' else bridge_access_signed_mux_3;
+  bridge_access_signed_mux <= '1' when bridge_access_signed_and_12 = '1' else bridge_access_signed_mux_2;
+  bridge_access_signed <= '1' when bridge_access_signed_and = '1' else bridge_access_signed_mux;
   bridge_gdb_r_or <= coproc_1 or coproc_2;
   bridge_gdb_r_or_2 <= bridge_gdb_r_or or coproc_3;
   bridge_gdb_r_or_3 <= bridge_gdb_r_or_2 or coproc_0;
@@ -2177,46 +2583,47 @@ begin
   bridge_req_ready <= not bridge_access;
   bridge_req_valid <= wb_cyc_i and wb_stb_i;
   bridge_wr <= bridge_access and bridge_access_write;
-  t85 <= not bridge_rd;
+  t130 <= not bridge_rd;
+  t131 <= not bridge_refuse;
   bridge_hold <= coproc_bus_acked_next and bridge_hold_not;
-  t24 <= not bridge_hold;
-  bridge_resp_valid_next <= bridge_access and t24;
+  t31 <= not bridge_hold;
+  bridge_resp_valid_next <= bridge_access and t31;
   bridge_access_reduce_or <= '1' when unsigned'(bridge_resp_valid_next & rst) /= 0 else '0';
-  t60 <= bridge_hold and bridge_wr;
-  t30 <= t60 and t85;
-  t31 <= t30 and t86;
-  t118 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
-  t119 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
-  t120 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
-  t121 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
-  t122 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
-  t123 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
-  t124 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
-  t125 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
-  t126 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
-  t127 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
-  t128 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
-  t129 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
-  t130 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
-  t131 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
-  t132 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
-  t133 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
-  t134 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
-  t135 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
-  t136 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
-  t137 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
-  t275 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
-  bridge_fault_reduce_or <= '1' when unsigned'(t118 & t119 & t120 & t121 & t122 & t123 & t124 & t125 &
-        t126 & t127 & t128 & t129 & t130 & t131 & t132 & t133 & t134 & t135 & t137 & t275 &
-        t136) /= 0 else '0';
-  t61 <= coproc_start_req and coproc_busy;
-  t279 <= '0' when bridge_hold = '1' else bridge_fault;
-  t278 <= '1' when t58 = '1' else t279;
-  t276 <= t278 when t5 = '1' else '1';
-  t277 <= t276 when t29 = '1' else t278;
-  bridge_fault_mux <= t277 when bridge_fault_reduce_or = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t31 = '1' else t277;
-  bridge_fault_next <= '1' when t61 = '1' else bridge_fault_mux_2;
+  t67 <= bridge_hold and bridge_wr;
+  t62 <= t67 and t130;
+  t63 <= t62 and t131;
+  t378 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
+  t379 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
+  t380 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
+  t381 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
+  t382 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
+  t383 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
+  t384 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
+  t385 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
+  t386 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
+  t387 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
+  t388 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
+  t389 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
+  t390 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
+  t391 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
+  t392 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
+  t393 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
+  t394 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
+  t395 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
+  t400 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
+  t401 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
+  t450 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
+  bridge_fault_reduce_or <= '1' when unsigned'(t378 & t379 & t380 & t381 & t382 & t383 & t384 & t385 &
+        t386 & t387 & t388 & t389 & t390 & t391 & t392 & t393 & t394 & t395 & t401 & t450 &
+        t400) /= 0 else '0';
+  t64 <= coproc_start_req and coproc_busy;
+  t454 <= '0' when bridge_hold = '1' else bridge_fault;
+  t453 <= '1' when t61 = '1' else t454;
+  t451 <= t453 when t4 = '1' else '1';
+  t452 <= t451 when t66 = '1' else t453;
+  bridge_fault_mux <= t452 when bridge_fault_reduce_or = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t63 = '1' else t452;
+  bridge_fault_next <= '1' when t64 = '1' else bridge_fault_mux_2;
 
   -- ==== resp ====
   resp_payload_mux <= unsigned'(bridge_gdb_r(15) &
@@ -2231,83 +2638,101 @@ begin
   wb_err_o_int <= wb_err_o_and and wb_cyc_i;
 
   -- ==== coproc ====
-  coproc_a_in_mux <= unsigned'("0000000000000100") when coproc_word(14) = '1' else unsigned'("1111110100011111");
-  coproc_a_in_mux_2 <= unsigned'("0000011100110011") when coproc_word(14) = '1' else coproc_cordic_z_out;
-  coproc_a_in_mux_3 <= coproc_a_in_mux when coproc_word(15) = '1' else coproc_a_in_mux_2;
-  coproc_a_in_mux_4 <= unsigned'("0000000000000000") when coproc_word(16) = '1' else coproc_a_in_mux_3;
-  coproc_a_in_mux_5 <= unsigned'("0000000000000000") when coproc_word(17) = '1' else coproc_a_in_mux_4;
-  coproc_a_in_mux_6 <= coproc_cordic_x_out when coproc_word(14) = '1' else coproc_arith_r_out;
-  coproc_a_in_mux_7 <= coproc_rf23 when coproc_word(14) = '1' else coproc_rf19;
-  coproc_a_in_mux_8 <= coproc_a_in_mux_6 when coproc_word(15) = '1' else coproc_a_in_mux_7;
-  coproc_a_in_mux_9 <= coproc_rf17 when coproc_word(14) = '1' else coproc_rf16;
-  coproc_a_in_mux_10 <= coproc_rf13 when coproc_word(14) = '1' else coproc_rf12;
-  coproc_a_in_mux_11 <= coproc_a_in_mux_9 when coproc_word(15) = '1' else coproc_a_in_mux_10;
-  coproc_a_in_mux_12 <= coproc_a_in_mux_8 when coproc_word(16) = '1' else coproc_a_in_mux_11;
-  coproc_a_in_mux_13 <= coproc_rf10 when coproc_word(14) = '1' else coproc_rf9;
-  coproc_a_in_mux_14 <= coproc_rf6 when coproc_word(14) = '1' else coproc_rf5;
-  coproc_a_in_mux_15 <= coproc_a_in_mux_13 when coproc_word(15) = '1' else coproc_a_in_mux_14;
-  coproc_a_in_mux_16 <= coproc_rf4 when coproc_word(14) = '1' else coproc_rf3;
-  coproc_a_in_mux_17 <= coproc_rf1 when coproc_word(14) = '1' else coproc_rf0;
-  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when coproc_word(15) = '1' else coproc_a_in_mux_17;
-  coproc_a_in_mux_19 <= coproc_a_in_mux_15 when coproc_word(16) = '1' else coproc_a_in_mux_18;
-  coproc_a_in_mux_20 <= coproc_a_in_mux_12 when coproc_word(17) = '1' else coproc_a_in_mux_19;
-  coproc_a_in_next <= coproc_a_in_mux_5 when coproc_word(18) = '1' else coproc_a_in_mux_20;
-  coproc_arith_b_in_mux <= unsigned'("000") when coproc_word(23) = '1' else unsigned'("100");
-  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(24) = '1' else unsigned'("0000000000000" &
+  coproc_a_in_mux <= unsigned'("0000000000000100") when coproc_word(15) = '1' else unsigned'("1111110100011111");
+  coproc_a_in_mux_2 <= unsigned'("11001001000100") when coproc_word(15) = '1' else unsigned'("00011100110011");
+  coproc_a_in_mux_3 <= coproc_a_in_mux when coproc_word(16) = '1' else unsigned'("00" &
+        coproc_a_in_mux_2);
+  coproc_a_in_mux_4 <= coproc_cordic_z_out when coproc_word(15) = '1' else coproc_cordic_x_out;
+  coproc_a_in_mux_5 <= coproc_arith_r_out when coproc_word(15) = '1' else coproc_rf29;
+  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when coproc_word(16) = '1' else coproc_a_in_mux_5;
+  coproc_a_in_mux_7 <= coproc_a_in_mux_3 when coproc_word(17) = '1' else coproc_a_in_mux_6;
+  coproc_a_in_mux_8 <= coproc_rf28 when coproc_word(15) = '1' else coproc_rf27;
+  coproc_a_in_mux_9 <= coproc_rf26 when coproc_word(15) = '1' else coproc_rf25;
+  coproc_a_in_mux_10 <= coproc_a_in_mux_8 when coproc_word(16) = '1' else coproc_a_in_mux_9;
+  coproc_a_in_mux_11 <= coproc_rf24 when coproc_word(15) = '1' else coproc_rf23;
+  coproc_a_in_mux_12 <= coproc_rf22 when coproc_word(15) = '1' else coproc_rf21;
+  coproc_a_in_mux_13 <= coproc_a_in_mux_11 when coproc_word(16) = '1' else coproc_a_in_mux_12;
+  coproc_a_in_mux_14 <= coproc_a_in_mux_10 when coproc_word(17) = '1' else coproc_a_in_mux_13;
+  coproc_a_in_mux_15 <= coproc_a_in_mux_7 when coproc_word(18) = '1' else coproc_a_in_mux_14;
+  coproc_a_in_mux_16 <= coproc_rf17 when coproc_word(15) = '1' else coproc_rf16;
+  coproc_a_in_mux_17 <= coproc_rf15 when coproc_word(15) = '1' else coproc_rf14;
+  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when coproc_word(16) = '1' else coproc_a_in_mux_17;
+  coproc_a_in_mux_19 <= coproc_rf13 when coproc_word(15) = '1' else coproc_rf12;
+  coproc_a_in_mux_20 <= coproc_rf11 when coproc_word(15) = '1' else coproc_rf10;
+  coproc_a_in_mux_21 <= coproc_a_in_mux_19 when coproc_word(16) = '1' else coproc_a_in_mux_20;
+  coproc_a_in_mux_22 <= coproc_a_in_mux_18 when coproc_word(17) = '1' else coproc_a_in_mux_21;
+  coproc_a_in_mux_23 <= coproc_rf9 when coproc_word(15) = '1' else coproc_rf7;
+  coproc_a_in_mux_24 <= coproc_rf6 when coproc_word(15) = '1' else coproc_rf5;
+  coproc_a_in_mux_25 <= coproc_a_in_mux_23 when coproc_word(16) = '1' else coproc_a_in_mux_24;
+  coproc_a_in_mux_26 <= coproc_rf4 when coproc_word(15) = '1' else coproc_rf3;
+  coproc_a_in_mux_27 <= coproc_rf2 when coproc_word(15) = '1' else coproc_rf0;
+  coproc_a_in_mux_28 <= coproc_a_in_mux_26 when coproc_word(16) = '1' else coproc_a_in_mux_27;
+  coproc_a_in_mux_29 <= coproc_a_in_mux_25 when coproc_word(17) = '1' else coproc_a_in_mux_28;
+  coproc_a_in_mux_30 <= coproc_a_in_mux_22 when coproc_word(18) = '1' else coproc_a_in_mux_29;
+  coproc_a_in_next <= coproc_a_in_mux_15 when coproc_word(19) = '1' else coproc_a_in_mux_30;
+  coproc_a_in_reduce_or <= '1' when unsigned'(coproc_word(20) & rst) /= 0 else '0';
+  coproc_arith_b_in_mux <= unsigned'("000") when coproc_word(26) = '1' else unsigned'("100");
+  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(27) = '1' else unsigned'("0000000000000" &
         coproc_arith_b_in_mux);
-  coproc_arith_b_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(25) = '1' else coproc_arith_b_in_mux_2;
-  coproc_arith_b_in_mux_4 <= unsigned'("0000000000000100") when coproc_word(23) = '1' else unsigned'("1111100000000000");
-  coproc_arith_b_in_mux_5 <= unsigned'("00100000000000") when coproc_word(23) = '1' else unsigned'("11001001000100");
-  coproc_arith_b_in_mux_6 <= coproc_arith_b_in_mux_4 when coproc_word(24) = '1' else unsigned'("00" &
-        coproc_arith_b_in_mux_5);
-  coproc_arith_b_in_mux_7 <= coproc_cordic_y_out when coproc_word(23) = '1' else coproc_arith_r_out;
-  coproc_arith_b_in_mux_8 <= coproc_rf24 when coproc_word(23) = '1' else coproc_rf22;
-  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_7 when coproc_word(24) = '1' else coproc_arith_b_in_mux_8;
-  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_6 when coproc_word(25) = '1' else coproc_arith_b_in_mux_9;
-  coproc_arith_b_in_mux_11 <= coproc_arith_b_in_mux_3 when coproc_word(26) = '1' else coproc_arith_b_in_mux_10;
-  coproc_arith_b_in_mux_12 <= coproc_rf21 when coproc_word(23) = '1' else coproc_rf17;
-  coproc_arith_b_in_mux_13 <= coproc_rf16 when coproc_word(23) = '1' else coproc_rf14;
-  coproc_arith_b_in_mux_14 <= coproc_arith_b_in_mux_12 when coproc_word(24) = '1' else coproc_arith_b_in_mux_13;
-  coproc_arith_b_in_mux_15 <= coproc_rf13 when coproc_word(23) = '1' else coproc_rf12;
-  coproc_arith_b_in_mux_16 <= coproc_rf11 when coproc_word(23) = '1' else coproc_rf10;
-  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_15 when coproc_word(24) = '1' else coproc_arith_b_in_mux_16;
-  coproc_arith_b_in_mux_18 <= coproc_arith_b_in_mux_14 when coproc_word(25) = '1' else coproc_arith_b_in_mux_17;
-  coproc_arith_b_in_mux_19 <= coproc_rf9 when coproc_word(23) = '1' else coproc_rf8;
-  coproc_arith_b_in_mux_20 <= coproc_rf7 when coproc_word(23) = '1' else coproc_rf6;
-  coproc_arith_b_in_mux_21 <= coproc_arith_b_in_mux_19 when coproc_word(24) = '1' else coproc_arith_b_in_mux_20;
-  coproc_arith_b_in_mux_22 <= coproc_rf5 when coproc_word(23) = '1' else coproc_rf4;
-  coproc_arith_b_in_mux_23 <= coproc_rf1 when coproc_word(23) = '1' else coproc_rf0;
-  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_22 when coproc_word(24) = '1' else coproc_arith_b_in_mux_23;
-  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_21 when coproc_word(25) = '1' else coproc_arith_b_in_mux_24;
-  coproc_arith_b_in_mux_26 <= coproc_arith_b_in_mux_18 when coproc_word(26) = '1' else coproc_arith_b_in_mux_25;
-  coproc_arith_b_in_next <= coproc_arith_b_in_mux_11 when coproc_word(27) = '1' else coproc_arith_b_in_mux_26;
-  coproc_arith_c_in_mux <= unsigned'("0000000000000000") when coproc_word(28) = '1' else unsigned'("1111000000000000");
-  coproc_arith_c_in_mux_2 <= unsigned'("1110001100001010") when coproc_word(28) = '1' else unsigned'("0001000000000000");
-  coproc_arith_c_in_mux_3 <= coproc_arith_c_in_mux when coproc_word(29) = '1' else coproc_arith_c_in_mux_2;
-  coproc_arith_c_in_mux_4 <= coproc_arith_r_out when coproc_word(28) = '1' else coproc_rf24;
-  coproc_arith_c_in_mux_5 <= coproc_rf23 when coproc_word(28) = '1' else coproc_rf20;
-  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_4 when coproc_word(29) = '1' else coproc_arith_c_in_mux_5;
-  coproc_arith_c_in_mux_7 <= coproc_arith_c_in_mux_3 when coproc_word(30) = '1' else coproc_arith_c_in_mux_6;
-  coproc_arith_c_in_mux_8 <= coproc_rf19 when coproc_word(28) = '1' else coproc_rf17;
-  coproc_arith_c_in_mux_9 <= coproc_rf11 when coproc_word(28) = '1' else coproc_rf8;
-  coproc_arith_c_in_mux_10 <= coproc_arith_c_in_mux_8 when coproc_word(29) = '1' else coproc_arith_c_in_mux_9;
-  coproc_arith_c_in_mux_11 <= coproc_rf4 when coproc_word(28) = '1' else coproc_rf3;
-  coproc_arith_c_in_mux_12 <= coproc_rf1 when coproc_word(28) = '1' else coproc_rf0;
-  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_11 when coproc_word(29) = '1' else coproc_arith_c_in_mux_12;
-  coproc_arith_c_in_mux_14 <= coproc_arith_c_in_mux_10 when coproc_word(30) = '1' else coproc_arith_c_in_mux_13;
-  coproc_arith_c_in_next <= coproc_arith_c_in_mux_7 when coproc_word(31) = '1' else coproc_arith_c_in_mux_14;
+  coproc_arith_b_in_mux_3 <= unsigned'("1111100000000000") when coproc_word(25) = '1' else unsigned'("0000100000000000");
+  coproc_arith_b_in_mux_4 <= unsigned'("0011001001000100") when coproc_word(25) = '1' else coproc_cordic_z_out;
+  coproc_arith_b_in_mux_5 <= coproc_arith_b_in_mux_3 when coproc_word(26) = '1' else coproc_arith_b_in_mux_4;
+  coproc_arith_b_in_mux_6 <= coproc_arith_r_out when coproc_word(25) = '1' else coproc_rf23;
+  coproc_arith_b_in_mux_7 <= coproc_rf22 when coproc_word(25) = '1' else coproc_rf20;
+  coproc_arith_b_in_mux_8 <= coproc_arith_b_in_mux_6 when coproc_word(26) = '1' else coproc_arith_b_in_mux_7;
+  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_5 when coproc_word(27) = '1' else coproc_arith_b_in_mux_8;
+  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_2 when coproc_word(28) = '1' else coproc_arith_b_in_mux_9;
+  coproc_arith_b_in_mux_11 <= coproc_rf17 when coproc_word(25) = '1' else coproc_rf16;
+  coproc_arith_b_in_mux_12 <= coproc_rf15 when coproc_word(25) = '1' else coproc_rf12;
+  coproc_arith_b_in_mux_13 <= coproc_arith_b_in_mux_11 when coproc_word(26) = '1' else coproc_arith_b_in_mux_12;
+  coproc_arith_b_in_mux_14 <= coproc_rf11 when coproc_word(25) = '1' else coproc_rf10;
+  coproc_arith_b_in_mux_15 <= coproc_rf9 when coproc_word(25) = '1' else coproc_rf8;
+  coproc_arith_b_in_mux_16 <= coproc_arith_b_in_mux_14 when coproc_word(26) = '1' else coproc_arith_b_in_mux_15;
+  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_13 when coproc_word(27) = '1' else coproc_arith_b_in_mux_16;
+  coproc_arith_b_in_mux_18 <= coproc_rf7 when coproc_word(25) = '1' else coproc_rf6;
+  coproc_arith_b_in_mux_19 <= coproc_rf5 when coproc_word(25) = '1' else coproc_rf4;
+  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when coproc_word(26) = '1' else coproc_arith_b_in_mux_19;
+  coproc_arith_b_in_mux_21 <= coproc_rf3 when coproc_word(25) = '1' else coproc_rf2;
+  coproc_arith_b_in_mux_22 <= coproc_rf1 when coproc_word(25) = '1' else coproc_rf0;
+  coproc_arith_b_in_mux_23 <= coproc_arith_b_in_mux_21 when coproc_word(26) = '1' else coproc_arith_b_in_mux_22;
+  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_20 when coproc_word(27) = '1' else coproc_arith_b_in_mux_23;
+  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_17 when coproc_word(28) = '1' else coproc_arith_b_in_mux_24;
+  coproc_arith_b_in_next <= coproc_arith_b_in_mux_10 when coproc_word(29) = '1' else coproc_arith_b_in_mux_25;
+  coproc_arith_c_in_mux <= unsigned'("1000000000000") when coproc_word(30) = '1' else unsigned'("0001100001010");
+  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(31) = '1' else unsigned'("111" &
+        coproc_arith_c_in_mux);
+  coproc_arith_c_in_mux_3 <= unsigned'("0001000000000000") when coproc_word(30) = '1' else coproc_arith_r_out;
+  coproc_arith_c_in_mux_4 <= coproc_rf21 when coproc_word(30) = '1' else coproc_rf19;
+  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when coproc_word(31) = '1' else coproc_arith_c_in_mux_4;
+  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when coproc_word(32) = '1' else coproc_arith_c_in_mux_5;
+  coproc_arith_c_in_mux_7 <= coproc_rf18 when coproc_word(30) = '1' else coproc_rf15;
+  coproc_arith_c_in_mux_8 <= coproc_rf8 when coproc_word(30) = '1' else coproc_rf5;
+  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when coproc_word(31) = '1' else coproc_arith_c_in_mux_8;
+  coproc_arith_c_in_mux_10 <= coproc_rf4 when coproc_word(30) = '1' else coproc_rf2;
+  coproc_arith_c_in_mux_11 <= coproc_rf1 when coproc_word(30) = '1' else coproc_rf0;
+  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when coproc_word(31) = '1' else coproc_arith_c_in_mux_11;
+  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_word(32) = '1' else coproc_arith_c_in_mux_12;
+  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_word(33) = '1' else coproc_arith_c_in_mux_13;
   coproc_arith_diff <= unsigned(resize(signed(coproc_arith_s0_a), 17)) - unsigned(resize(signed(coproc_arith_s0_b), 17));
   coproc_arith_known_eq <= '1' when coproc_arith_s0_op = unsigned'("0011") else '0';
   coproc_arith_q_next_add <= unsigned(resize(signed(coproc_arith_s0_a), 17)) + unsigned(resize(signed(coproc_arith_s0_b), 17));
+  coproc_arith_q_next_logic_not <= '1' when coproc_arith_diff = 0 else '0';
   coproc_arith_q_next_mux_2 <= coproc_arith_s0_b when coproc_arith_s0_c(15) = '1' else coproc_arith_s0_a;
+  coproc_arith_q_next_mux_3 <= coproc_arith_s0_b when coproc_arith_diff(16) = '1' else coproc_arith_s0_a;
+  coproc_arith_q_next_or <= coproc_arith_diff(16) or coproc_arith_q_next_logic_not;
+  coproc_arith_q_next_mux_4 <= coproc_arith_s0_a when coproc_arith_q_next_or = '1' else coproc_arith_s0_b;
   coproc_arith_s1_p_next <= unsigned(signed(coproc_arith_s0_a) * signed(coproc_arith_s0_b));
   coproc_arith_s1_use_p_eq <= '1' when coproc_arith_s0_op = unsigned'("0011") else '0';
   coproc_arith_s1_use_p_eq_2 <= '1' when coproc_arith_s0_op = unsigned'("0100") else '0';
   coproc_arith_s1_use_p_next <= coproc_arith_s1_use_p_eq or coproc_arith_s1_use_p_eq_2;
   coproc_arith_s2_sum_mux <= coproc_arith_s1_p when coproc_arith_s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
-  coproc_arith_s2_sum_add <= unsigned(resize(signed(coproc_arith_s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(coproc_arith_s1_q &
+  coproc_arith_s2_sum_not <= not coproc_arith_s1_q;
+  coproc_arith_s2_sum_mux_2 <= coproc_arith_s2_sum_not when coproc_arith_s1_neg = '1' else coproc_arith_s1_q;
+  coproc_arith_s2_sum_add <= unsigned(resize(signed(coproc_arith_s2_sum_mux), 33)) + unsigned(resize(signed(unsigned'(coproc_arith_s2_sum_mux_2 &
         "000000000000")), 33));
-  coproc_arith_s2_sum_next <= coproc_arith_s2_sum_add + unsigned'("000000000000000000000100000000000");
+  coproc_arith_s2_sum_add_2 <= coproc_arith_s2_sum_add + unsigned'("000000000000000000000100000000000");
+  coproc_arith_s2_sum_next <= coproc_arith_s2_sum_add_2 + unsigned(resize(signed(unsigned'("0" &
+        coproc_arith_s1_neg & "000000000000")), 33));
   coproc_arith_wrapped_add <= unsigned(resize(signed(coproc_arith_diff), 18)) + unsigned'("000110010010001000");
   coproc_arith_wrapped_gt <= '1' when signed(coproc_arith_diff) > signed(unsigned'("00011001001000100")) else '0';
   coproc_arith_wrapped_le <= '1' when signed(coproc_arith_diff) <= signed(unsigned'("11100110110111100")) else '0';
@@ -2320,18 +2745,42 @@ begin
   coproc_arith_wrap_bad <= coproc_arith_wrap_bad_gt or coproc_arith_wrap_bad_le;
   coproc_arith_known_not <= not coproc_arith_wrap_bad;
   with coproc_arith_s0_op select coproc_arith_known <=
-      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
-      coproc_arith_known_not when "0111",
+      coproc_arith_known_not when "1000" | "0111",
+      '1' when "1010" | "1001" | "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
       '0' when others;
   coproc_arith_s1_bad_next <= not coproc_arith_known;
+  coproc_bmax0_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax0) else '0';
+  coproc_bmax1_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax1) else '0';
+  coproc_bmax2_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax2) else '0';
+  coproc_bmax3_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax3) else '0';
+  coproc_bmax4_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax4) else '0';
+  coproc_bmax5_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax5) else '0';
+  coproc_bmax6_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax6) else '0';
+  coproc_bmax7_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax7) else '0';
   coproc_cm_run <= '1' when coproc_cm_state = unsigned'("01") else '0';
-  coproc_0_and <= coproc_cm_run and coproc_word(73);
-  coproc_2_and <= coproc_cm_run and coproc_word(59);
-  coproc_3_and <= coproc_cm_run and coproc_word(66);
-  coproc_arith_nd <= coproc_cm_run and coproc_word(13);
+  coproc_0_and <= coproc_cm_run and coproc_word(77);
+  coproc_2_and <= coproc_cm_run and coproc_word(63);
+  coproc_3_and <= coproc_cm_run and coproc_word(70);
+  coproc_arith_nd <= coproc_cm_run and coproc_word(14);
   coproc_arith_sclr_not <= not coproc_cm_run;
   coproc_arith_sclr_reduce_or <= '1' when unsigned'(rst & coproc_arith_sclr_not) /= 0 else '0';
-  coproc_cm_state_eq <= '1' when coproc_cm_step = unsigned'("11000100") else '0';
+  coproc_bmax0_and <= coproc_cm_run and coproc_word(84);
+  coproc_bmax0_and_2 <= coproc_bmax0_and and coproc_bmax0_gt;
+  coproc_bmax1_and <= coproc_cm_run and coproc_word(85);
+  coproc_bmax1_and_2 <= coproc_bmax1_and and coproc_bmax1_gt;
+  coproc_bmax2_and <= coproc_cm_run and coproc_word(86);
+  coproc_bmax2_and_2 <= coproc_bmax2_and and coproc_bmax2_gt;
+  coproc_bmax3_and <= coproc_cm_run and coproc_word(87);
+  coproc_bmax3_and_2 <= coproc_bmax3_and and coproc_bmax3_gt;
+  coproc_bmax4_and <= coproc_cm_run and coproc_word(88);
+  coproc_bmax4_and_2 <= coproc_bmax4_and and coproc_bmax4_gt;
+  coproc_bmax5_and <= coproc_cm_run and coproc_word(89);
+  coproc_bmax5_and_2 <= coproc_bmax5_and and coproc_bmax5_gt;
+  coproc_bmax6_and <= coproc_cm_run and coproc_word(90);
+  coproc_bmax6_and_2 <= coproc_bmax6_and and coproc_bmax6_gt;
+  coproc_bmax7_and <= coproc_cm_run and coproc_word(91);
+  coproc_bmax7_and_2 <= coproc_bmax7_and and coproc_bmax7_gt;
+  coproc_cm_state_eq <= '1' when coproc_cm_step = unsigned'("11001101") else '0';
   coproc_cordic_msr_cv_not <= not coproc_cordic_pre_mode;
   coproc_cordic_msr_cv_and <= coproc_cordic_pre_ori and coproc_cordic_msr_cv_not;
   coproc_cordic_msr_hv_and <= coproc_cordic_pre_ori and coproc_cordic_pre_mode;
@@ -2722,1028 +3171,1459 @@ begin
   coproc_cordic_scl_e_next <= coproc_cordic_scl_e_add + resize(coproc_cordic_scl_e_mux, 5);
   coproc_cordic_scl_y_and <= coproc_cordic_scl_hv and coproc_cordic_msr_neg;
   coproc_cordic_scl_y_mux_4 <= unsigned'("11") when coproc_cordic_scl_hv = '1' else unsigned'("00");
-  coproc_cordic_x_in_mux <= unsigned'("0000000000000") when coproc_word(2) = '1' else unsigned'("1110011001101");
-  coproc_cordic_x_in_mux_2 <= unsigned'("0001000000000000") when coproc_word(2) = '1' else coproc_arith_r_out;
-  coproc_cordic_x_in_mux_3 <= unsigned'("000" &
-        coproc_cordic_x_in_mux) when coproc_word(3) = '1' else coproc_cordic_x_in_mux_2;
-  coproc_cordic_x_in_mux_4 <= coproc_rf10 when coproc_word(2) = '1' else coproc_rf9;
-  coproc_cordic_x_in_mux_5 <= coproc_rf8 when coproc_word(2) = '1' else coproc_rf3;
+  coproc_cordic_x_in_mux <= unsigned'("0001110011001101") when coproc_word(2) = '1' else coproc_cordic_x_out;
+  coproc_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(3) = '1' else coproc_cordic_x_in_mux;
+  coproc_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(4) = '1' else coproc_cordic_x_in_mux_2;
+  coproc_cordic_x_in_mux_4 <= coproc_arith_r_out when coproc_word(2) = '1' else coproc_rf23;
+  coproc_cordic_x_in_mux_5 <= coproc_rf19 when coproc_word(2) = '1' else coproc_rf15;
   coproc_cordic_x_in_mux_6 <= coproc_cordic_x_in_mux_4 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_5;
-  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_6;
-  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_word(6) = '1' else unsigned'("1111000000000000");
-  coproc_cordic_y_in_mux_2 <= coproc_arith_r_out when coproc_word(6) = '1' else coproc_rf18;
-  coproc_cordic_y_in_mux_3 <= coproc_cordic_y_in_mux when coproc_word(7) = '1' else coproc_cordic_y_in_mux_2;
-  coproc_cordic_y_in_mux_4 <= unsigned'("0000000000000000") when coproc_word(8) = '1' else coproc_cordic_y_in_mux_3;
-  coproc_cordic_y_in_mux_5 <= coproc_rf15 when coproc_word(6) = '1' else coproc_rf13;
-  coproc_cordic_y_in_mux_6 <= coproc_rf12 when coproc_word(6) = '1' else coproc_rf11;
-  coproc_cordic_y_in_mux_7 <= coproc_cordic_y_in_mux_5 when coproc_word(7) = '1' else coproc_cordic_y_in_mux_6;
-  coproc_cordic_y_in_mux_8 <= coproc_rf4 when coproc_word(6) = '1' else coproc_rf3;
-  coproc_cordic_y_in_mux_9 <= coproc_rf2 when coproc_word(6) = '1' else coproc_rf0;
-  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_8 when coproc_word(7) = '1' else coproc_cordic_y_in_mux_9;
-  coproc_cordic_y_in_mux_11 <= coproc_cordic_y_in_mux_7 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_10;
-  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_4 when coproc_word(9) = '1' else coproc_cordic_y_in_mux_11;
-  coproc_cordic_z_in_mux <= unsigned'("0000000000000000") when coproc_word(10) = '1' else coproc_arith_r_out;
-  coproc_cordic_z_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(11) = '1' else coproc_cordic_z_in_mux;
-  coproc_cordic_z_in_mux_3 <= coproc_rf14 when coproc_word(10) = '1' else coproc_rf7;
-  coproc_cordic_z_in_mux_4 <= coproc_rf3 when coproc_word(10) = '1' else coproc_rf2;
-  coproc_cordic_z_in_mux_5 <= coproc_cordic_z_in_mux_3 when coproc_word(11) = '1' else coproc_cordic_z_in_mux_4;
-  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux_2 when coproc_word(12) = '1' else coproc_cordic_z_in_mux_5;
+  coproc_cordic_x_in_mux_7 <= coproc_rf11 when coproc_word(2) = '1' else coproc_rf10;
+  coproc_cordic_x_in_mux_8 <= coproc_rf8 when coproc_word(2) = '1' else coproc_rf2;
+  coproc_cordic_x_in_mux_9 <= coproc_cordic_x_in_mux_7 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_8;
+  coproc_cordic_x_in_mux_10 <= coproc_cordic_x_in_mux_6 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_9;
+  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_10;
+  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_word(7) = '1' else coproc_cordic_x_out;
+  coproc_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(8) = '1' else coproc_cordic_y_in_mux;
+  coproc_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(9) = '1' else coproc_cordic_y_in_mux_2;
+  coproc_cordic_y_in_mux_4 <= coproc_arith_r_out when coproc_word(7) = '1' else coproc_rf19;
+  coproc_cordic_y_in_mux_5 <= coproc_rf18 when coproc_word(7) = '1' else coproc_rf17;
+  coproc_cordic_y_in_mux_6 <= coproc_cordic_y_in_mux_4 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_5;
+  coproc_cordic_y_in_mux_7 <= coproc_rf16 when coproc_word(7) = '1' else coproc_rf15;
+  coproc_cordic_y_in_mux_8 <= coproc_rf2 when coproc_word(7) = '1' else coproc_rf0;
+  coproc_cordic_y_in_mux_9 <= coproc_cordic_y_in_mux_7 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_8;
+  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_6 when coproc_word(9) = '1' else coproc_cordic_y_in_mux_9;
+  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_3 when coproc_word(10) = '1' else coproc_cordic_y_in_mux_10;
+  coproc_cordic_z_in_mux <= coproc_arith_r_out when coproc_word(11) = '1' else coproc_rf19;
+  coproc_cordic_z_in_mux_2 <= coproc_rf5 when coproc_word(11) = '1' else coproc_rf2;
+  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux when coproc_word(12) = '1' else coproc_cordic_z_in_mux_2;
+  coproc_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_word(13) & rst) /= 0 else '0';
   coproc_cycles_add <= coproc_cycles + unsigned'("0000000000000001");
-  coproc_flag_invalid_next <= '1' when coproc_cm_state = unsigned'("10") else '0';
-  coproc_err_next <= '1' when unsigned'(coproc_cm_run & coproc_flag_invalid_next) /= 0 else '0';
+  coproc_err_code_mux <= unsigned'("011") when coproc_rf1(15) = '1' else unsigned'("100");
+  coproc_flag_out_of_limits_next <= '1' when coproc_cm_state = unsigned'("11") else '0';
+  coproc_err_next <= '1' when unsigned'(coproc_cm_run &
+        coproc_flag_out_of_limits_next) /= 0 else '0';
   coproc_busy_next <= '0' when coproc_err_next = '1' else '1';
-  coproc_flag_shoulder_singular_next <= coproc_rf1(15) when coproc_flag_invalid_next = '1' else '0';
-  coproc_flag_wrist_singular_next <= coproc_rf3(15) when coproc_flag_invalid_next = '1' else '0';
+  coproc_flag_invalid_ne <= '1' when unsigned'(coproc_rf1(15) &
+        coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
+  coproc_flag_out_of_limits_ne <= '1' when unsigned'(coproc_feasible_any &
+        coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
+  coproc_flag_shoulder_singular_next <= coproc_rf6(15) when coproc_flag_out_of_limits_next = '1' else '0';
+  coproc_flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(coproc_rf18(15) &
+        coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) &
+        coproc_rf18(15) & coproc_rf18(15)), to_integer(coproc_chosen)), 1));
+  coproc_flag_wrist_singular_next <= coproc_flag_wrist_singular_shr when coproc_flag_out_of_limits_next = '1' else '0';
   coproc_irq_and <= coproc_irq_pending and coproc_irq_enable;
   coproc_irq <= '1' when coproc_irq_and /= 0 else '0';
   coproc_irq_pending_not_2 <= not coproc_irq_lines_before;
   coproc_irq_pending_and_2 <= unsigned'(coproc_err & coproc_done) and coproc_irq_pending_not_2;
-  coproc_rf15_eq <= '1' when coproc_word(79 downto 75) = unsigned'("01111") else '0';
-  coproc_rf16_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10000") else '0';
-  coproc_rf17_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10001") else '0';
-  coproc_rf18_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10010") else '0';
-  coproc_rf19_eq <= '1' when coproc_word(79 downto 75) = unsigned'("10011") else '0';
-  coproc_rf20_eq <= '1' when coproc_word(58 downto 54) = unsigned'("10100") else '0';
-  coproc_rf21_eq <= '1' when coproc_word(65 downto 61) = unsigned'("10101") else '0';
-  coproc_rf22_eq <= '1' when coproc_word(58 downto 54) = unsigned'("10110") else '0';
-  coproc_rf23_eq <= '1' when coproc_word(72 downto 68) = unsigned'("10111") else '0';
-  coproc_rf24_eq <= '1' when coproc_word(79 downto 75) = unsigned'("11000") else '0';
+  coproc_joint_q1_next <= coproc_rf3 when coproc_chosen(2) = '1' else coproc_rf5;
+  coproc_joint_q2_mux <= coproc_rf21 when coproc_chosen(1) = '1' else coproc_rf8;
+  coproc_joint_q2_mux_2 <= coproc_rf12 when coproc_chosen(1) = '1' else coproc_rf4;
+  coproc_joint_q2_next <= coproc_joint_q2_mux when coproc_chosen(2) = '1' else coproc_joint_q2_mux_2;
+  coproc_joint_q3_next <= coproc_rf9 when coproc_chosen(1) = '1' else coproc_rf22;
+  coproc_joint_q4_mux <= coproc_rf13 when coproc_chosen(0) = '1' else coproc_rf15;
+  coproc_joint_q4_mux_2 <= coproc_rf2 when coproc_chosen(0) = '1' else coproc_rf17;
+  coproc_joint_q4_mux_3 <= coproc_joint_q4_mux when coproc_chosen(1) = '1' else coproc_joint_q4_mux_2;
+  coproc_joint_q4_mux_4 <= coproc_rf17 when coproc_chosen(0) = '1' else coproc_rf2;
+  coproc_joint_q4_mux_5 <= coproc_rf15 when coproc_chosen(0) = '1' else coproc_rf13;
+  coproc_joint_q4_mux_6 <= coproc_joint_q4_mux_4 when coproc_chosen(1) = '1' else coproc_joint_q4_mux_5;
+  coproc_joint_q4_next <= coproc_joint_q4_mux_3 when coproc_chosen(2) = '1' else coproc_joint_q4_mux_6;
+  coproc_joint_q6_mux <= coproc_rf16 when coproc_chosen(0) = '1' else coproc_rf11;
+  coproc_joint_q6_mux_2 <= coproc_rf28 when coproc_chosen(0) = '1' else coproc_rf27;
+  coproc_joint_q6_mux_3 <= coproc_joint_q6_mux when coproc_chosen(1) = '1' else coproc_joint_q6_mux_2;
+  coproc_joint_q6_mux_4 <= coproc_rf25 when coproc_chosen(0) = '1' else coproc_rf24;
+  coproc_joint_q6_mux_5 <= coproc_rf23 when coproc_chosen(0) = '1' else coproc_rf14;
+  coproc_joint_q6_mux_6 <= coproc_joint_q6_mux_4 when coproc_chosen(1) = '1' else coproc_joint_q6_mux_5;
+  coproc_joint_q6_next <= coproc_joint_q6_mux_3 when coproc_chosen(2) = '1' else coproc_joint_q6_mux_6;
+  coproc_rf18_eq <= '1' when coproc_word(69 downto 65) = unsigned'("10010") else '0';
+  coproc_rf19_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10011") else '0';
+  coproc_rf20_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10100") else '0';
+  coproc_rf21_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10101") else '0';
+  coproc_rf22_eq <= '1' when coproc_word(76 downto 72) = unsigned'("10110") else '0';
+  coproc_rf23_eq <= '1' when coproc_word(62 downto 58) = unsigned'("10111") else '0';
+  coproc_rf24_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11000") else '0';
+  coproc_rf25_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11001") else '0';
+  coproc_rf26_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11010") else '0';
+  coproc_rf27_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11011") else '0';
+  coproc_rf28_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11100") else '0';
+  coproc_rf29_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11101") else '0';
+  coproc_rf30_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11110") else '0';
   coproc_rom_addr_add <= coproc_cm_step + unsigned'("00000001");
   coproc_rom_addr <= coproc_rom_addr_add when coproc_cm_run = '1' else unsigned'("00000000");
+  coproc_sol_singular_next <= unsigned'(coproc_rf18(15) & coproc_rf18(15) & coproc_rf19(15) &
+        coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf18(15) &
+        coproc_rf18(15)) or unsigned'(coproc_rf6(15) & coproc_rf6(15) & coproc_rf6(15) &
+        coproc_rf6(15) & coproc_rf6(15) & coproc_rf6(15) & coproc_rf6(15) & coproc_rf6(15));
   coproc_status_add <= resize(unsigned'(0 => coproc_busy), 3) + resize(unsigned'(coproc_done &
         "0"), 3);
-  coproc_status_add_2 <= resize(unsigned'("0000000" &
-        coproc_status_add), 11) + resize(unsigned'(coproc_err & "00"), 11);
-  coproc_status_add_3 <= resize(coproc_status_add_2, 12) + resize(unsigned'(coproc_bus_err &
-        "0000000"), 12);
-  coproc_status_add_4 <= resize(coproc_status_add_3, 13) + resize(unsigned'(coproc_flag_shoulder_singular &
-        "000"), 13);
-  coproc_status_add_5 <= resize(coproc_status_add_4, 14) + resize(unsigned'(coproc_flag_wrist_singular &
-        "0000"), 14);
-  coproc_status_add_6 <= resize(coproc_status_add_5, 15) + resize(unsigned'(coproc_flag_unreachable &
-        "00000"), 15);
-  coproc_status <= resize(coproc_status_add_6, 16) + resize(unsigned'(coproc_flag_invalid &
+  coproc_status_add_2 <= unsigned'("0000000000000" &
+        coproc_status_add) + resize(unsigned'(coproc_err & "00"), 16);
+  coproc_status_add_3 <= coproc_status_add_2 + resize(unsigned'(coproc_bus_err & "0000000"), 16);
+  coproc_status_add_4 <= coproc_status_add_3 + resize(unsigned'(coproc_flag_shoulder_singular &
+        "000"), 16);
+  coproc_status_add_5 <= coproc_status_add_4 + resize(unsigned'(coproc_flag_wrist_singular &
+        "0000"), 16);
+  coproc_status_add_6 <= coproc_status_add_5 + resize(unsigned'(coproc_flag_unreachable &
+        "00000"), 16);
+  coproc_status_add_7 <= coproc_status_add_6 + resize(unsigned'(coproc_flag_invalid &
         "000000"), 16);
-  coproc_word_eq <= '1' when coproc_rom_addr = unsigned'("11000100") else '0';
-  coproc_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("11000011") else '0';
-  coproc_word_eq_3 <= '1' when coproc_rom_addr = unsigned'("11000010") else '0';
-  coproc_word_eq_4 <= '1' when coproc_rom_addr = unsigned'("11000001") else '0';
-  coproc_word_eq_5 <= '1' when coproc_rom_addr = unsigned'("11000000") else '0';
-  coproc_word_eq_6 <= '1' when coproc_rom_addr = unsigned'("10111111") else '0';
-  coproc_word_eq_7 <= '1' when coproc_rom_addr = unsigned'("10111110") else '0';
-  coproc_word_eq_8 <= '1' when coproc_rom_addr = unsigned'("10111101") else '0';
-  coproc_word_eq_9 <= '1' when coproc_rom_addr = unsigned'("10111100") else '0';
-  coproc_word_eq_10 <= '1' when coproc_rom_addr = unsigned'("10111011") else '0';
-  coproc_word_eq_11 <= '1' when coproc_rom_addr = unsigned'("10111010") else '0';
-  coproc_word_eq_12 <= '1' when coproc_rom_addr = unsigned'("10111001") else '0';
-  coproc_word_eq_13 <= '1' when coproc_rom_addr = unsigned'("10111000") else '0';
-  coproc_word_eq_14 <= '1' when coproc_rom_addr = unsigned'("10110111") else '0';
-  coproc_word_eq_15 <= '1' when coproc_rom_addr = unsigned'("10110110") else '0';
-  coproc_word_eq_16 <= '1' when coproc_rom_addr = unsigned'("10110101") else '0';
-  coproc_word_eq_17 <= '1' when coproc_rom_addr = unsigned'("10110100") else '0';
-  coproc_word_eq_18 <= '1' when coproc_rom_addr = unsigned'("10110011") else '0';
-  coproc_word_eq_19 <= '1' when coproc_rom_addr = unsigned'("10110010") else '0';
-  coproc_word_eq_20 <= '1' when coproc_rom_addr = unsigned'("10110001") else '0';
-  coproc_word_eq_21 <= '1' when coproc_rom_addr = unsigned'("10110000") else '0';
-  coproc_word_eq_22 <= '1' when coproc_rom_addr = unsigned'("10101111") else '0';
-  coproc_word_eq_23 <= '1' when coproc_rom_addr = unsigned'("10101110") else '0';
-  coproc_word_eq_24 <= '1' when coproc_rom_addr = unsigned'("10101101") else '0';
-  coproc_word_eq_25 <= '1' when coproc_rom_addr = unsigned'("10101100") else '0';
-  coproc_word_eq_26 <= '1' when coproc_rom_addr = unsigned'("10101011") else '0';
-  coproc_word_eq_27 <= '1' when coproc_rom_addr = unsigned'("10101010") else '0';
-  coproc_word_eq_28 <= '1' when coproc_rom_addr = unsigned'("10101001") else '0';
-  coproc_word_eq_29 <= '1' when coproc_rom_addr = unsigned'("10101000") else '0';
-  coproc_word_eq_30 <= '1' when coproc_rom_addr = unsigned'("10100111") else '0';
-  coproc_word_eq_31 <= '1' when coproc_rom_addr = unsigned'("10100110") else '0';
-  coproc_word_eq_32 <= '1' when coproc_rom_addr = unsigned'("10100101") else '0';
-  coproc_word_eq_33 <= '1' when coproc_rom_addr = unsigned'("10100100") else '0';
-  coproc_word_eq_34 <= '1' when coproc_rom_addr = unsigned'("10100011") else '0';
-  coproc_word_eq_35 <= '1' when coproc_rom_addr = unsigned'("10100010") else '0';
-  coproc_word_eq_36 <= '1' when coproc_rom_addr = unsigned'("10100001") else '0';
-  coproc_word_eq_37 <= '1' when coproc_rom_addr = unsigned'("10100000") else '0';
-  coproc_word_eq_38 <= '1' when coproc_rom_addr = unsigned'("10011111") else '0';
-  coproc_word_eq_39 <= '1' when coproc_rom_addr = unsigned'("10011110") else '0';
-  coproc_word_eq_40 <= '1' when coproc_rom_addr = unsigned'("10011101") else '0';
-  coproc_word_eq_41 <= '1' when coproc_rom_addr = unsigned'("10011100") else '0';
-  coproc_word_eq_42 <= '1' when coproc_rom_addr = unsigned'("10011011") else '0';
-  coproc_word_eq_43 <= '1' when coproc_rom_addr = unsigned'("10011010") else '0';
-  coproc_word_eq_44 <= '1' when coproc_rom_addr = unsigned'("10011001") else '0';
-  coproc_word_eq_45 <= '1' when coproc_rom_addr = unsigned'("10011000") else '0';
-  coproc_word_eq_46 <= '1' when coproc_rom_addr = unsigned'("10010111") else '0';
-  coproc_word_eq_47 <= '1' when coproc_rom_addr = unsigned'("10010110") else '0';
-  coproc_word_eq_48 <= '1' when coproc_rom_addr = unsigned'("10010101") else '0';
-  coproc_word_eq_49 <= '1' when coproc_rom_addr = unsigned'("10010100") else '0';
-  coproc_word_eq_50 <= '1' when coproc_rom_addr = unsigned'("10010011") else '0';
-  coproc_word_eq_51 <= '1' when coproc_rom_addr = unsigned'("10010010") else '0';
-  coproc_word_eq_52 <= '1' when coproc_rom_addr = unsigned'("10010001") else '0';
-  coproc_word_eq_53 <= '1' when coproc_rom_addr = unsigned'("10010000") else '0';
-  coproc_word_eq_54 <= '1' when coproc_rom_addr = unsigned'("10001111") else '0';
-  coproc_word_eq_55 <= '1' when coproc_rom_addr = unsigned'("10001110") else '0';
-  coproc_word_eq_56 <= '1' when coproc_rom_addr = unsigned'("10001101") else '0';
-  coproc_word_eq_57 <= '1' when coproc_rom_addr = unsigned'("10001100") else '0';
-  coproc_word_eq_58 <= '1' when coproc_rom_addr = unsigned'("10001011") else '0';
-  coproc_word_eq_59 <= '1' when coproc_rom_addr = unsigned'("10001010") else '0';
-  coproc_word_eq_60 <= '1' when coproc_rom_addr = unsigned'("10001001") else '0';
-  coproc_word_eq_61 <= '1' when coproc_rom_addr = unsigned'("10001000") else '0';
-  coproc_word_eq_62 <= '1' when coproc_rom_addr = unsigned'("10000111") else '0';
-  coproc_word_eq_63 <= '1' when coproc_rom_addr = unsigned'("10000110") else '0';
-  coproc_word_eq_64 <= '1' when coproc_rom_addr = unsigned'("10000101") else '0';
-  coproc_word_eq_65 <= '1' when coproc_rom_addr = unsigned'("10000100") else '0';
-  coproc_word_eq_66 <= '1' when coproc_rom_addr = unsigned'("10000011") else '0';
-  coproc_word_eq_67 <= '1' when coproc_rom_addr = unsigned'("10000010") else '0';
-  coproc_word_eq_68 <= '1' when coproc_rom_addr = unsigned'("10000001") else '0';
-  coproc_word_eq_69 <= '1' when coproc_rom_addr = unsigned'("10000000") else '0';
-  coproc_word_eq_70 <= '1' when coproc_rom_addr = unsigned'("01111111") else '0';
-  coproc_word_eq_71 <= '1' when coproc_rom_addr = unsigned'("01111110") else '0';
-  coproc_word_eq_72 <= '1' when coproc_rom_addr = unsigned'("01111101") else '0';
-  coproc_word_eq_73 <= '1' when coproc_rom_addr = unsigned'("01111100") else '0';
-  coproc_word_eq_74 <= '1' when coproc_rom_addr = unsigned'("01111011") else '0';
-  coproc_word_eq_75 <= '1' when coproc_rom_addr = unsigned'("01111010") else '0';
-  coproc_word_eq_76 <= '1' when coproc_rom_addr = unsigned'("01111001") else '0';
-  coproc_word_eq_77 <= '1' when coproc_rom_addr = unsigned'("01111000") else '0';
-  coproc_word_eq_78 <= '1' when coproc_rom_addr = unsigned'("01110111") else '0';
-  coproc_word_eq_79 <= '1' when coproc_rom_addr = unsigned'("01110110") else '0';
-  coproc_word_eq_80 <= '1' when coproc_rom_addr = unsigned'("01110101") else '0';
-  coproc_word_eq_81 <= '1' when coproc_rom_addr = unsigned'("01110100") else '0';
-  coproc_word_eq_82 <= '1' when coproc_rom_addr = unsigned'("01110011") else '0';
-  coproc_word_eq_83 <= '1' when coproc_rom_addr = unsigned'("01110010") else '0';
-  coproc_word_eq_84 <= '1' when coproc_rom_addr = unsigned'("01110001") else '0';
-  coproc_word_eq_85 <= '1' when coproc_rom_addr = unsigned'("01110000") else '0';
-  coproc_word_eq_86 <= '1' when coproc_rom_addr = unsigned'("01101111") else '0';
-  coproc_word_eq_87 <= '1' when coproc_rom_addr = unsigned'("01101110") else '0';
-  coproc_word_eq_88 <= '1' when coproc_rom_addr = unsigned'("01101101") else '0';
-  coproc_word_eq_89 <= '1' when coproc_rom_addr = unsigned'("01101100") else '0';
-  coproc_word_eq_90 <= '1' when coproc_rom_addr = unsigned'("01101011") else '0';
-  coproc_word_eq_91 <= '1' when coproc_rom_addr = unsigned'("01101010") else '0';
-  coproc_word_eq_92 <= '1' when coproc_rom_addr = unsigned'("01101001") else '0';
-  coproc_word_eq_93 <= '1' when coproc_rom_addr = unsigned'("01101000") else '0';
-  coproc_word_eq_94 <= '1' when coproc_rom_addr = unsigned'("01100111") else '0';
-  coproc_word_eq_95 <= '1' when coproc_rom_addr = unsigned'("01100110") else '0';
-  coproc_word_eq_96 <= '1' when coproc_rom_addr = unsigned'("01100101") else '0';
-  coproc_word_eq_97 <= '1' when coproc_rom_addr = unsigned'("01100100") else '0';
-  coproc_word_eq_98 <= '1' when coproc_rom_addr = unsigned'("01100011") else '0';
-  coproc_word_eq_99 <= '1' when coproc_rom_addr = unsigned'("01100010") else '0';
-  coproc_word_eq_100 <= '1' when coproc_rom_addr = unsigned'("01100001") else '0';
-  coproc_word_eq_101 <= '1' when coproc_rom_addr = unsigned'("01100000") else '0';
-  coproc_word_eq_102 <= '1' when coproc_rom_addr = unsigned'("01011111") else '0';
-  coproc_word_eq_103 <= '1' when coproc_rom_addr = unsigned'("01011110") else '0';
-  coproc_word_eq_104 <= '1' when coproc_rom_addr = unsigned'("01011101") else '0';
-  coproc_word_eq_105 <= '1' when coproc_rom_addr = unsigned'("01011100") else '0';
-  coproc_word_eq_106 <= '1' when coproc_rom_addr = unsigned'("01011011") else '0';
-  coproc_word_eq_107 <= '1' when coproc_rom_addr = unsigned'("01011010") else '0';
-  coproc_word_eq_108 <= '1' when coproc_rom_addr = unsigned'("01011001") else '0';
-  coproc_word_eq_109 <= '1' when coproc_rom_addr = unsigned'("01011000") else '0';
-  coproc_word_eq_110 <= '1' when coproc_rom_addr = unsigned'("01010111") else '0';
-  coproc_word_eq_111 <= '1' when coproc_rom_addr = unsigned'("01010110") else '0';
-  coproc_word_eq_112 <= '1' when coproc_rom_addr = unsigned'("01010101") else '0';
-  coproc_word_eq_113 <= '1' when coproc_rom_addr = unsigned'("01010100") else '0';
-  coproc_word_eq_114 <= '1' when coproc_rom_addr = unsigned'("01010011") else '0';
-  coproc_word_eq_115 <= '1' when coproc_rom_addr = unsigned'("01010010") else '0';
-  coproc_word_eq_116 <= '1' when coproc_rom_addr = unsigned'("01010001") else '0';
-  coproc_word_eq_117 <= '1' when coproc_rom_addr = unsigned'("01010000") else '0';
-  coproc_word_eq_118 <= '1' when coproc_rom_addr = unsigned'("01001111") else '0';
-  coproc_word_eq_119 <= '1' when coproc_rom_addr = unsigned'("01001110") else '0';
-  coproc_word_eq_120 <= '1' when coproc_rom_addr = unsigned'("01001101") else '0';
-  coproc_word_eq_121 <= '1' when coproc_rom_addr = unsigned'("01001100") else '0';
-  coproc_word_eq_122 <= '1' when coproc_rom_addr = unsigned'("01001011") else '0';
-  coproc_word_eq_123 <= '1' when coproc_rom_addr = unsigned'("01001010") else '0';
-  coproc_word_eq_124 <= '1' when coproc_rom_addr = unsigned'("01001001") else '0';
-  coproc_word_eq_125 <= '1' when coproc_rom_addr = unsigned'("01001000") else '0';
-  coproc_word_eq_126 <= '1' when coproc_rom_addr = unsigned'("01000111") else '0';
-  coproc_word_eq_127 <= '1' when coproc_rom_addr = unsigned'("01000110") else '0';
-  coproc_word_eq_128 <= '1' when coproc_rom_addr = unsigned'("01000101") else '0';
-  coproc_word_eq_129 <= '1' when coproc_rom_addr = unsigned'("01000100") else '0';
-  coproc_word_eq_130 <= '1' when coproc_rom_addr = unsigned'("01000011") else '0';
-  coproc_word_eq_131 <= '1' when coproc_rom_addr = unsigned'("01000010") else '0';
-  coproc_word_eq_132 <= '1' when coproc_rom_addr = unsigned'("01000001") else '0';
-  coproc_word_eq_133 <= '1' when coproc_rom_addr = unsigned'("01000000") else '0';
-  coproc_word_eq_134 <= '1' when coproc_rom_addr = unsigned'("00111111") else '0';
-  coproc_word_eq_135 <= '1' when coproc_rom_addr = unsigned'("00111110") else '0';
-  coproc_word_eq_136 <= '1' when coproc_rom_addr = unsigned'("00111101") else '0';
-  coproc_word_eq_137 <= '1' when coproc_rom_addr = unsigned'("00111100") else '0';
-  coproc_word_eq_138 <= '1' when coproc_rom_addr = unsigned'("00111011") else '0';
-  coproc_word_eq_139 <= '1' when coproc_rom_addr = unsigned'("00111010") else '0';
-  coproc_word_eq_140 <= '1' when coproc_rom_addr = unsigned'("00111001") else '0';
-  coproc_word_eq_141 <= '1' when coproc_rom_addr = unsigned'("00111000") else '0';
-  coproc_word_eq_142 <= '1' when coproc_rom_addr = unsigned'("00110111") else '0';
-  coproc_word_eq_143 <= '1' when coproc_rom_addr = unsigned'("00110110") else '0';
-  coproc_word_eq_144 <= '1' when coproc_rom_addr = unsigned'("00110101") else '0';
-  coproc_word_eq_145 <= '1' when coproc_rom_addr = unsigned'("00110100") else '0';
-  coproc_word_eq_146 <= '1' when coproc_rom_addr = unsigned'("00110011") else '0';
-  coproc_word_eq_147 <= '1' when coproc_rom_addr = unsigned'("00110010") else '0';
-  coproc_word_eq_148 <= '1' when coproc_rom_addr = unsigned'("00110001") else '0';
-  coproc_word_eq_149 <= '1' when coproc_rom_addr = unsigned'("00110000") else '0';
-  coproc_word_eq_150 <= '1' when coproc_rom_addr = unsigned'("00101111") else '0';
-  coproc_word_eq_151 <= '1' when coproc_rom_addr = unsigned'("00101110") else '0';
-  coproc_word_eq_152 <= '1' when coproc_rom_addr = unsigned'("00101101") else '0';
-  coproc_word_eq_153 <= '1' when coproc_rom_addr = unsigned'("00101100") else '0';
-  coproc_word_eq_154 <= '1' when coproc_rom_addr = unsigned'("00101011") else '0';
-  coproc_word_eq_155 <= '1' when coproc_rom_addr = unsigned'("00101010") else '0';
-  coproc_word_eq_156 <= '1' when coproc_rom_addr = unsigned'("00101001") else '0';
-  coproc_word_eq_157 <= '1' when coproc_rom_addr = unsigned'("00101000") else '0';
-  coproc_word_eq_158 <= '1' when coproc_rom_addr = unsigned'("00100111") else '0';
-  coproc_word_eq_159 <= '1' when coproc_rom_addr = unsigned'("00100110") else '0';
-  coproc_word_eq_160 <= '1' when coproc_rom_addr = unsigned'("00100101") else '0';
-  coproc_word_eq_161 <= '1' when coproc_rom_addr = unsigned'("00100100") else '0';
-  coproc_word_eq_162 <= '1' when coproc_rom_addr = unsigned'("00100011") else '0';
-  coproc_word_eq_163 <= '1' when coproc_rom_addr = unsigned'("00100010") else '0';
-  coproc_word_eq_164 <= '1' when coproc_rom_addr = unsigned'("00100001") else '0';
-  coproc_word_eq_165 <= '1' when coproc_rom_addr = unsigned'("00100000") else '0';
-  coproc_word_eq_166 <= '1' when coproc_rom_addr = unsigned'("00011111") else '0';
-  coproc_word_eq_167 <= '1' when coproc_rom_addr = unsigned'("00011110") else '0';
-  coproc_word_eq_168 <= '1' when coproc_rom_addr = unsigned'("00011101") else '0';
-  coproc_word_eq_169 <= '1' when coproc_rom_addr = unsigned'("00011100") else '0';
-  coproc_word_eq_170 <= '1' when coproc_rom_addr = unsigned'("00011011") else '0';
-  coproc_word_eq_171 <= '1' when coproc_rom_addr = unsigned'("00011010") else '0';
-  coproc_word_eq_172 <= '1' when coproc_rom_addr = unsigned'("00011001") else '0';
-  coproc_word_eq_173 <= '1' when coproc_rom_addr = unsigned'("00011000") else '0';
-  coproc_word_eq_174 <= '1' when coproc_rom_addr = unsigned'("00010111") else '0';
-  coproc_word_eq_175 <= '1' when coproc_rom_addr = unsigned'("00010110") else '0';
-  coproc_word_eq_176 <= '1' when coproc_rom_addr = unsigned'("00010101") else '0';
-  coproc_word_eq_177 <= '1' when coproc_rom_addr = unsigned'("00010100") else '0';
-  coproc_word_eq_178 <= '1' when coproc_rom_addr = unsigned'("00010011") else '0';
-  coproc_word_eq_179 <= '1' when coproc_rom_addr = unsigned'("00010010") else '0';
-  coproc_word_eq_180 <= '1' when coproc_rom_addr = unsigned'("00010001") else '0';
-  coproc_word_eq_181 <= '1' when coproc_rom_addr = unsigned'("00010000") else '0';
-  coproc_word_eq_182 <= '1' when coproc_rom_addr = unsigned'("00001111") else '0';
-  coproc_word_eq_183 <= '1' when coproc_rom_addr = unsigned'("00001110") else '0';
-  coproc_word_eq_184 <= '1' when coproc_rom_addr = unsigned'("00001101") else '0';
-  coproc_word_eq_185 <= '1' when coproc_rom_addr = unsigned'("00001100") else '0';
-  coproc_word_eq_186 <= '1' when coproc_rom_addr = unsigned'("00001011") else '0';
-  coproc_word_eq_187 <= '1' when coproc_rom_addr = unsigned'("00001010") else '0';
-  coproc_word_eq_188 <= '1' when coproc_rom_addr = unsigned'("00001001") else '0';
-  coproc_word_eq_189 <= '1' when coproc_rom_addr = unsigned'("00001000") else '0';
-  coproc_word_eq_190 <= '1' when coproc_rom_addr = unsigned'("00000111") else '0';
-  coproc_word_eq_191 <= '1' when coproc_rom_addr = unsigned'("00000110") else '0';
-  coproc_word_eq_192 <= '1' when coproc_rom_addr = unsigned'("00000101") else '0';
-  coproc_word_eq_193 <= '1' when coproc_rom_addr = unsigned'("00000100") else '0';
-  coproc_word_eq_194 <= '1' when coproc_rom_addr = unsigned'("00000011") else '0';
-  coproc_word_eq_195 <= '1' when coproc_rom_addr = unsigned'("00000010") else '0';
-  coproc_word_eq_196 <= '1' when coproc_rom_addr = unsigned'("00000001") else '0';
+  coproc_status <= coproc_status_add_7 + resize(unsigned'(coproc_flag_out_of_limits &
+        "00000000"), 16);
+  coproc_word_eq <= '1' when coproc_rom_addr = unsigned'("11001101") else '0';
+  coproc_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("11001100") else '0';
+  coproc_word_eq_3 <= '1' when coproc_rom_addr = unsigned'("11001011") else '0';
+  coproc_word_eq_4 <= '1' when coproc_rom_addr = unsigned'("11001010") else '0';
+  coproc_word_eq_5 <= '1' when coproc_rom_addr = unsigned'("11001001") else '0';
+  coproc_word_eq_6 <= '1' when coproc_rom_addr = unsigned'("11001000") else '0';
+  coproc_word_eq_7 <= '1' when coproc_rom_addr = unsigned'("11000111") else '0';
+  coproc_word_eq_8 <= '1' when coproc_rom_addr = unsigned'("11000110") else '0';
+  coproc_word_eq_9 <= '1' when coproc_rom_addr = unsigned'("11000101") else '0';
+  coproc_word_eq_10 <= '1' when coproc_rom_addr = unsigned'("11000100") else '0';
+  coproc_word_eq_11 <= '1' when coproc_rom_addr = unsigned'("11000011") else '0';
+  coproc_word_eq_12 <= '1' when coproc_rom_addr = unsigned'("11000010") else '0';
+  coproc_word_eq_13 <= '1' when coproc_rom_addr = unsigned'("11000001") else '0';
+  coproc_word_eq_14 <= '1' when coproc_rom_addr = unsigned'("11000000") else '0';
+  coproc_word_eq_15 <= '1' when coproc_rom_addr = unsigned'("10111111") else '0';
+  coproc_word_eq_16 <= '1' when coproc_rom_addr = unsigned'("10111110") else '0';
+  coproc_word_eq_17 <= '1' when coproc_rom_addr = unsigned'("10111101") else '0';
+  coproc_word_eq_18 <= '1' when coproc_rom_addr = unsigned'("10111100") else '0';
+  coproc_word_eq_19 <= '1' when coproc_rom_addr = unsigned'("10111011") else '0';
+  coproc_word_eq_20 <= '1' when coproc_rom_addr = unsigned'("10111010") else '0';
+  coproc_word_eq_21 <= '1' when coproc_rom_addr = unsigned'("10111001") else '0';
+  coproc_word_eq_22 <= '1' when coproc_rom_addr = unsigned'("10111000") else '0';
+  coproc_word_eq_23 <= '1' when coproc_rom_addr = unsigned'("10110111") else '0';
+  coproc_word_eq_24 <= '1' when coproc_rom_addr = unsigned'("10110110") else '0';
+  coproc_word_eq_25 <= '1' when coproc_rom_addr = unsigned'("10110101") else '0';
+  coproc_word_eq_26 <= '1' when coproc_rom_addr = unsigned'("10110100") else '0';
+  coproc_word_eq_27 <= '1' when coproc_rom_addr = unsigned'("10110011") else '0';
+  coproc_word_eq_28 <= '1' when coproc_rom_addr = unsigned'("10110010") else '0';
+  coproc_word_eq_29 <= '1' when coproc_rom_addr = unsigned'("10110001") else '0';
+  coproc_word_eq_30 <= '1' when coproc_rom_addr = unsigned'("10110000") else '0';
+  coproc_word_eq_31 <= '1' when coproc_rom_addr = unsigned'("10101111") else '0';
+  coproc_word_eq_32 <= '1' when coproc_rom_addr = unsigned'("10101110") else '0';
+  coproc_word_eq_33 <= '1' when coproc_rom_addr = unsigned'("10101101") else '0';
+  coproc_word_eq_34 <= '1' when coproc_rom_addr = unsigned'("10101100") else '0';
+  coproc_word_eq_35 <= '1' when coproc_rom_addr = unsigned'("10101011") else '0';
+  coproc_word_eq_36 <= '1' when coproc_rom_addr = unsigned'("10101010") else '0';
+  coproc_word_eq_37 <= '1' when coproc_rom_addr = unsigned'("10101001") else '0';
+  coproc_word_eq_38 <= '1' when coproc_rom_addr = unsigned'("10101000") else '0';
+  coproc_word_eq_39 <= '1' when coproc_rom_addr = unsigned'("10100111") else '0';
+  coproc_word_eq_40 <= '1' when coproc_rom_addr = unsigned'("10100110") else '0';
+  coproc_word_eq_41 <= '1' when coproc_rom_addr = unsigned'("10100101") else '0';
+  coproc_word_eq_42 <= '1' when coproc_rom_addr = unsigned'("10100100") else '0';
+  coproc_word_eq_43 <= '1' when coproc_rom_addr = unsigned'("10100011") else '0';
+  coproc_word_eq_44 <= '1' when coproc_rom_addr = unsigned'("10100010") else '0';
+  coproc_word_eq_45 <= '1' when coproc_rom_addr = unsigned'("10100001") else '0';
+  coproc_word_eq_46 <= '1' when coproc_rom_addr = unsigned'("10100000") else '0';
+  coproc_word_eq_47 <= '1' when coproc_rom_addr = unsigned'("10011111") else '0';
+  coproc_word_eq_48 <= '1' when coproc_rom_addr = unsigned'("10011110") else '0';
+  coproc_word_eq_49 <= '1' when coproc_rom_addr = unsigned'("10011101") else '0';
+  coproc_word_eq_50 <= '1' when coproc_rom_addr = unsigned'("10011100") else '0';
+  coproc_word_eq_51 <= '1' when coproc_rom_addr = unsigned'("10011011") else '0';
+  coproc_word_eq_52 <= '1' when coproc_rom_addr = unsigned'("10011010") else '0';
+  coproc_word_eq_53 <= '1' when coproc_rom_addr = unsigned'("10011001") else '0';
+  coproc_word_eq_54 <= '1' when coproc_rom_addr = unsigned'("10011000") else '0';
+  coproc_word_eq_55 <= '1' when coproc_rom_addr = unsigned'("10010111") else '0';
+  coproc_word_eq_56 <= '1' when coproc_rom_addr = unsigned'("10010110") else '0';
+  coproc_word_eq_57 <= '1' when coproc_rom_addr = unsigned'("10010101") else '0';
+  coproc_word_eq_58 <= '1' when coproc_rom_addr = unsigned'("10010100") else '0';
+  coproc_word_eq_59 <= '1' when coproc_rom_addr = unsigned'("10010011") else '0';
+  coproc_word_eq_60 <= '1' when coproc_rom_addr = unsigned'("10010010") else '0';
+  coproc_word_eq_61 <= '1' when coproc_rom_addr = unsigned'("10010001") else '0';
+  coproc_word_eq_62 <= '1' when coproc_rom_addr = unsigned'("10010000") else '0';
+  coproc_word_eq_63 <= '1' when coproc_rom_addr = unsigned'("10001111") else '0';
+  coproc_word_eq_64 <= '1' when coproc_rom_addr = unsigned'("10001110") else '0';
+  coproc_word_eq_65 <= '1' when coproc_rom_addr = unsigned'("10001101") else '0';
+  coproc_word_eq_66 <= '1' when coproc_rom_addr = unsigned'("10001100") else '0';
+  coproc_word_eq_67 <= '1' when coproc_rom_addr = unsigned'("10001011") else '0';
+  coproc_word_eq_68 <= '1' when coproc_rom_addr = unsigned'("10001010") else '0';
+  coproc_word_eq_69 <= '1' when coproc_rom_addr = unsigned'("10001001") else '0';
+  coproc_word_eq_70 <= '1' when coproc_rom_addr = unsigned'("10001000") else '0';
+  coproc_word_eq_71 <= '1' when coproc_rom_addr = unsigned'("10000111") else '0';
+  coproc_word_eq_72 <= '1' when coproc_rom_addr = unsigned'("10000110") else '0';
+  coproc_word_eq_73 <= '1' when coproc_rom_addr = unsigned'("10000101") else '0';
+  coproc_word_eq_74 <= '1' when coproc_rom_addr = unsigned'("10000100") else '0';
+  coproc_word_eq_75 <= '1' when coproc_rom_addr = unsigned'("10000011") else '0';
+  coproc_word_eq_76 <= '1' when coproc_rom_addr = unsigned'("10000010") else '0';
+  coproc_word_eq_77 <= '1' when coproc_rom_addr = unsigned'("10000001") else '0';
+  coproc_word_eq_78 <= '1' when coproc_rom_addr = unsigned'("10000000") else '0';
+  coproc_word_eq_79 <= '1' when coproc_rom_addr = unsigned'("01111111") else '0';
+  coproc_word_eq_80 <= '1' when coproc_rom_addr = unsigned'("01111110") else '0';
+  coproc_word_eq_81 <= '1' when coproc_rom_addr = unsigned'("01111101") else '0';
+  coproc_word_eq_82 <= '1' when coproc_rom_addr = unsigned'("01111100") else '0';
+  coproc_word_eq_83 <= '1' when coproc_rom_addr = unsigned'("01111011") else '0';
+  coproc_word_eq_84 <= '1' when coproc_rom_addr = unsigned'("01111010") else '0';
+  coproc_word_eq_85 <= '1' when coproc_rom_addr = unsigned'("01111001") else '0';
+  coproc_word_eq_86 <= '1' when coproc_rom_addr = unsigned'("01111000") else '0';
+  coproc_word_eq_87 <= '1' when coproc_rom_addr = unsigned'("01110111") else '0';
+  coproc_word_eq_88 <= '1' when coproc_rom_addr = unsigned'("01110110") else '0';
+  coproc_word_eq_89 <= '1' when coproc_rom_addr = unsigned'("01110101") else '0';
+  coproc_word_eq_90 <= '1' when coproc_rom_addr = unsigned'("01110100") else '0';
+  coproc_word_eq_91 <= '1' when coproc_rom_addr = unsigned'("01110011") else '0';
+  coproc_word_eq_92 <= '1' when coproc_rom_addr = unsigned'("01110010") else '0';
+  coproc_word_eq_93 <= '1' when coproc_rom_addr = unsigned'("01110001") else '0';
+  coproc_word_eq_94 <= '1' when coproc_rom_addr = unsigned'("01110000") else '0';
+  coproc_word_eq_95 <= '1' when coproc_rom_addr = unsigned'("01101111") else '0';
+  coproc_word_eq_96 <= '1' when coproc_rom_addr = unsigned'("01101110") else '0';
+  coproc_word_eq_97 <= '1' when coproc_rom_addr = unsigned'("01101101") else '0';
+  coproc_word_eq_98 <= '1' when coproc_rom_addr = unsigned'("01101100") else '0';
+  coproc_word_eq_99 <= '1' when coproc_rom_addr = unsigned'("01101011") else '0';
+  coproc_word_eq_100 <= '1' when coproc_rom_addr = unsigned'("01101010") else '0';
+  coproc_word_eq_101 <= '1' when coproc_rom_addr = unsigned'("01101001") else '0';
+  coproc_word_eq_102 <= '1' when coproc_rom_addr = unsigned'("01101000") else '0';
+  coproc_word_eq_103 <= '1' when coproc_rom_addr = unsigned'("01100111") else '0';
+  coproc_word_eq_104 <= '1' when coproc_rom_addr = unsigned'("01100110") else '0';
+  coproc_word_eq_105 <= '1' when coproc_rom_addr = unsigned'("01100101") else '0';
+  coproc_word_eq_106 <= '1' when coproc_rom_addr = unsigned'("01100100") else '0';
+  coproc_word_eq_107 <= '1' when coproc_rom_addr = unsigned'("01100011") else '0';
+  coproc_word_eq_108 <= '1' when coproc_rom_addr = unsigned'("01100010") else '0';
+  coproc_word_eq_109 <= '1' when coproc_rom_addr = unsigned'("01100001") else '0';
+  coproc_word_eq_110 <= '1' when coproc_rom_addr = unsigned'("01100000") else '0';
+  coproc_word_eq_111 <= '1' when coproc_rom_addr = unsigned'("01011111") else '0';
+  coproc_word_eq_112 <= '1' when coproc_rom_addr = unsigned'("01011110") else '0';
+  coproc_word_eq_113 <= '1' when coproc_rom_addr = unsigned'("01011101") else '0';
+  coproc_word_eq_114 <= '1' when coproc_rom_addr = unsigned'("01011100") else '0';
+  coproc_word_eq_115 <= '1' when coproc_rom_addr = unsigned'("01011011") else '0';
+  coproc_word_eq_116 <= '1' when coproc_rom_addr = unsigned'("01011010") else '0';
+  coproc_word_eq_117 <= '1' when coproc_rom_addr = unsigned'("01011001") else '0';
+  coproc_word_eq_118 <= '1' when coproc_rom_addr = unsigned'("01011000") else '0';
+  coproc_word_eq_119 <= '1' when coproc_rom_addr = unsigned'("01010111") else '0';
+  coproc_word_eq_120 <= '1' when coproc_rom_addr = unsigned'("01010110") else '0';
+  coproc_word_eq_121 <= '1' when coproc_rom_addr = unsigned'("01010101") else '0';
+  coproc_word_eq_122 <= '1' when coproc_rom_addr = unsigned'("01010100") else '0';
+  coproc_word_eq_123 <= '1' when coproc_rom_addr = unsigned'("01010011") else '0';
+  coproc_word_eq_124 <= '1' when coproc_rom_addr = unsigned'("01010010") else '0';
+  coproc_word_eq_125 <= '1' when coproc_rom_addr = unsigned'("01010001") else '0';
+  coproc_word_eq_126 <= '1' when coproc_rom_addr = unsigned'("01010000") else '0';
+  coproc_word_eq_127 <= '1' when coproc_rom_addr = unsigned'("01001111") else '0';
+  coproc_word_eq_128 <= '1' when coproc_rom_addr = unsigned'("01001110") else '0';
+  coproc_word_eq_129 <= '1' when coproc_rom_addr = unsigned'("01001101") else '0';
+  coproc_word_eq_130 <= '1' when coproc_rom_addr = unsigned'("01001100") else '0';
+  coproc_word_eq_131 <= '1' when coproc_rom_addr = unsigned'("01001011") else '0';
+  coproc_word_eq_132 <= '1' when coproc_rom_addr = unsigned'("01001010") else '0';
+  coproc_word_eq_133 <= '1' when coproc_rom_addr = unsigned'("01001001") else '0';
+  coproc_word_eq_134 <= '1' when coproc_rom_addr = unsigned'("01001000") else '0';
+  coproc_word_eq_135 <= '1' when coproc_rom_addr = unsigned'("01000111") else '0';
+  coproc_word_eq_136 <= '1' when coproc_rom_addr = unsigned'("01000110") else '0';
+  coproc_word_eq_137 <= '1' when coproc_rom_addr = unsigned'("01000101") else '0';
+  coproc_word_eq_138 <= '1' when coproc_rom_addr = unsigned'("01000100") else '0';
+  coproc_word_eq_139 <= '1' when coproc_rom_addr = unsigned'("01000011") else '0';
+  coproc_word_eq_140 <= '1' when coproc_rom_addr = unsigned'("01000010") else '0';
+  coproc_word_eq_141 <= '1' when coproc_rom_addr = unsigned'("01000001") else '0';
+  coproc_word_eq_142 <= '1' when coproc_rom_addr = unsigned'("01000000") else '0';
+  coproc_word_eq_143 <= '1' when coproc_rom_addr = unsigned'("00111111") else '0';
+  coproc_word_eq_144 <= '1' when coproc_rom_addr = unsigned'("00111110") else '0';
+  coproc_word_eq_145 <= '1' when coproc_rom_addr = unsigned'("00111101") else '0';
+  coproc_word_eq_146 <= '1' when coproc_rom_addr = unsigned'("00111100") else '0';
+  coproc_word_eq_147 <= '1' when coproc_rom_addr = unsigned'("00111011") else '0';
+  coproc_word_eq_148 <= '1' when coproc_rom_addr = unsigned'("00111010") else '0';
+  coproc_word_eq_149 <= '1' when coproc_rom_addr = unsigned'("00111001") else '0';
+  coproc_word_eq_150 <= '1' when coproc_rom_addr = unsigned'("00111000") else '0';
+  coproc_word_eq_151 <= '1' when coproc_rom_addr = unsigned'("00110111") else '0';
+  coproc_word_eq_152 <= '1' when coproc_rom_addr = unsigned'("00110110") else '0';
+  coproc_word_eq_153 <= '1' when coproc_rom_addr = unsigned'("00110101") else '0';
+  coproc_word_eq_154 <= '1' when coproc_rom_addr = unsigned'("00110100") else '0';
+  coproc_word_eq_155 <= '1' when coproc_rom_addr = unsigned'("00110011") else '0';
+  coproc_word_eq_156 <= '1' when coproc_rom_addr = unsigned'("00110010") else '0';
+  coproc_word_eq_157 <= '1' when coproc_rom_addr = unsigned'("00110001") else '0';
+  coproc_word_eq_158 <= '1' when coproc_rom_addr = unsigned'("00110000") else '0';
+  coproc_word_eq_159 <= '1' when coproc_rom_addr = unsigned'("00101111") else '0';
+  coproc_word_eq_160 <= '1' when coproc_rom_addr = unsigned'("00101110") else '0';
+  coproc_word_eq_161 <= '1' when coproc_rom_addr = unsigned'("00101101") else '0';
+  coproc_word_eq_162 <= '1' when coproc_rom_addr = unsigned'("00101100") else '0';
+  coproc_word_eq_163 <= '1' when coproc_rom_addr = unsigned'("00101011") else '0';
+  coproc_word_eq_164 <= '1' when coproc_rom_addr = unsigned'("00101010") else '0';
+  coproc_word_eq_165 <= '1' when coproc_rom_addr = unsigned'("00101001") else '0';
+  coproc_word_eq_166 <= '1' when coproc_rom_addr = unsigned'("00101000") else '0';
+  coproc_word_eq_167 <= '1' when coproc_rom_addr = unsigned'("00100111") else '0';
+  coproc_word_eq_168 <= '1' when coproc_rom_addr = unsigned'("00100110") else '0';
+  coproc_word_eq_169 <= '1' when coproc_rom_addr = unsigned'("00100101") else '0';
+  coproc_word_eq_170 <= '1' when coproc_rom_addr = unsigned'("00100100") else '0';
+  coproc_word_eq_171 <= '1' when coproc_rom_addr = unsigned'("00100011") else '0';
+  coproc_word_eq_172 <= '1' when coproc_rom_addr = unsigned'("00100010") else '0';
+  coproc_word_eq_173 <= '1' when coproc_rom_addr = unsigned'("00100001") else '0';
+  coproc_word_eq_174 <= '1' when coproc_rom_addr = unsigned'("00100000") else '0';
+  coproc_word_eq_175 <= '1' when coproc_rom_addr = unsigned'("00011111") else '0';
+  coproc_word_eq_176 <= '1' when coproc_rom_addr = unsigned'("00011110") else '0';
+  coproc_word_eq_177 <= '1' when coproc_rom_addr = unsigned'("00011101") else '0';
+  coproc_word_eq_178 <= '1' when coproc_rom_addr = unsigned'("00011100") else '0';
+  coproc_word_eq_179 <= '1' when coproc_rom_addr = unsigned'("00011011") else '0';
+  coproc_word_eq_180 <= '1' when coproc_rom_addr = unsigned'("00011010") else '0';
+  coproc_word_eq_181 <= '1' when coproc_rom_addr = unsigned'("00011001") else '0';
+  coproc_word_eq_182 <= '1' when coproc_rom_addr = unsigned'("00011000") else '0';
+  coproc_word_eq_183 <= '1' when coproc_rom_addr = unsigned'("00010111") else '0';
+  coproc_word_eq_184 <= '1' when coproc_rom_addr = unsigned'("00010110") else '0';
+  coproc_word_eq_185 <= '1' when coproc_rom_addr = unsigned'("00010101") else '0';
+  coproc_word_eq_186 <= '1' when coproc_rom_addr = unsigned'("00010100") else '0';
+  coproc_word_eq_187 <= '1' when coproc_rom_addr = unsigned'("00010011") else '0';
+  coproc_word_eq_188 <= '1' when coproc_rom_addr = unsigned'("00010010") else '0';
+  coproc_word_eq_189 <= '1' when coproc_rom_addr = unsigned'("00010001") else '0';
+  coproc_word_eq_190 <= '1' when coproc_rom_addr = unsigned'("00010000") else '0';
+  coproc_word_eq_191 <= '1' when coproc_rom_addr = unsigned'("00001111") else '0';
+  coproc_word_eq_192 <= '1' when coproc_rom_addr = unsigned'("00001110") else '0';
+  coproc_word_eq_193 <= '1' when coproc_rom_addr = unsigned'("00001101") else '0';
+  coproc_word_eq_194 <= '1' when coproc_rom_addr = unsigned'("00001100") else '0';
+  coproc_word_eq_195 <= '1' when coproc_rom_addr = unsigned'("00001011") else '0';
+  coproc_word_eq_196 <= '1' when coproc_rom_addr = unsigned'("00001010") else '0';
+  coproc_word_eq_197 <= '1' when coproc_rom_addr = unsigned'("00001001") else '0';
+  coproc_word_eq_198 <= '1' when coproc_rom_addr = unsigned'("00001000") else '0';
+  coproc_word_eq_199 <= '1' when coproc_rom_addr = unsigned'("00000111") else '0';
+  coproc_word_eq_200 <= '1' when coproc_rom_addr = unsigned'("00000110") else '0';
+  coproc_word_eq_201 <= '1' when coproc_rom_addr = unsigned'("00000101") else '0';
+  coproc_word_eq_202 <= '1' when coproc_rom_addr = unsigned'("00000100") else '0';
+  coproc_word_eq_203 <= '1' when coproc_rom_addr = unsigned'("00000011") else '0';
+  coproc_word_eq_204 <= '1' when coproc_rom_addr = unsigned'("00000010") else '0';
+  coproc_word_eq_205 <= '1' when coproc_rom_addr = unsigned'("00000001") else '0';
   coproc_word_logic_not <= '1' when coproc_rom_addr = 0 else '0';
   with coproc_rom_addr select coproc_word_next <=
-      -- coproc_word 0: next operands cordic (one, zero, r7), arith (minus_l4, r4, r0)
-      unsigned'("00000000000000000000000000000000000000000000000000000001000001001000101011010100") when "00000000",
-      -- coproc_word 1: cordic circ-rot; arith mac; next operands cordic (one, zero, r2), arith (minus_l4, r8, r1)
-      unsigned'("00000000000000000000000000000000000000000000000000010011001001001010001011010101") when "00000001",
-      -- coproc_word 2: cordic circ-rot; arith mac; next operands cordic (zero, minus_one, r14), arith (minus_l4, r11, r3)
-      unsigned'("00000000000000000000000000000000000000000000000000100100101001001010111010011101") when "00000010",
-      -- coproc_word 3: cordic circ-rot; arith mac; next operands cordic (zero, zero, zero), arith (r4, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101000001111011011011101") when "00000011",
-      -- coproc_word 4: arith neg; next operands cordic (zero, zero, zero), arith (r5, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100100010011011011011100") when "00000100",
-      -- coproc_word 5: arith neg; next operands cordic (zero, zero, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000000111011000000000011011001000100111011011011011100") when "00000101",
-      -- coproc_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000000110011000000000011111100101000010111010000010000") when "00000110",
-      -- coproc_word 7: cordic circ-vec; arith neg; next operands cordic (zero, zero, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000001000011000000000011111001000101000111011011111101") when "00000111",
-      -- coproc_word 8: arith sub; next operands cordic (zero, zero, zero), arith (r12, r12, minus_one); arith result due: may (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000000101001000000000011100101000010100011011011011100") when "00001000",
-      -- coproc_word 9: arith mac; next operands cordic (zero, zero, zero), arith (r13, r13, minus_one); arith result due: mny (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000000011001000000000011100101101000100111011011011100") when "00001001",
-      -- coproc_word 10: arith mac; next operands cordic (zero, zero, zero), arith (r1, r1, r_out); arith result due: H1_y (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010010011000000000010110000101000000111011011011100") when "00001010",
-      -- coproc_word 11: arith mac; next operands cordic (zero, zero, zero), arith (r12, r13, zero); arith result due: moy (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000000100001000000000011110101101000100011011011011100") when "00001011",
-      -- coproc_word 12: arith mul; next operands cordic (zero, zero, zero), arith (r12, r6, r8); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r16
-      unsigned'("10000110000000000000000000000001001011000000000001000010000110100011011011011100") when "00001100",
-      -- coproc_word 13: arith mac; next operands cordic (zero, zero, zero), arith (r5, r5, r_out); arith result due: chk_nn_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000000111111101000000000010110001101000010011011011011100") when "00001101",
-      -- coproc_word 14: arith mac; next operands cordic (zero, zero, zero), arith (r6, r6, r_out); arith result due: chk_oo_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000010101000000000010110010001000010111011011011100") when "00001110",
-      -- coproc_word 15: arith mac; next operands cordic (zero, zero, zero), arith (r16, r16, r_out); arith result due: H1_xy (unreachable); r_out -> trace
-      unsigned'("00000010000000000000000000000010011011000000000010110110101000101011011011011100") when "00001111",
-      -- coproc_word 16: arith mac; next operands cordic (zero, zero, zero), arith (r5, r6, r_out); arith result due: chk_no_z (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000101101000000000010110010001000010011011011011100") when "00010000",
-      -- coproc_word 17: arith mac; next operands cordic (zero, zero, zero), arith (r12, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001000101000000000011111100101000100011011011011100") when "00010001",
-      -- coproc_word 18: arith neg; next operands cordic (zero, zero, zero), arith (r9, r9, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000000101000000000010110011100100011011011011011100") when "00010010",
-      -- coproc_word 19: arith mac; next operands cordic (zero, zero, zero), arith (r10, r10, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000011101000000000010110100001000011111011011011100") when "00010011",
-      -- coproc_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r18
-      unsigned'("10010110000000000000000000000010100011000000000011001010101000111011011001011000") when "00010100",
-      -- coproc_word 21: cordic hyp-vec; arith mac; next operands cordic (zero, zero, zero), arith (r9, r10, r_out); arith result due: chk_no_yz (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000110101000000000010110100001000011011011011111111") when "00010101",
-      -- coproc_word 22: arith mac; next operands cordic (zero, zero, zero), arith (r3, r13, r17); arith result due: mnz (fail); r_out -> trace + r17
-      unsigned'("10001110000000000000000000000111110001000000000001100101101000001011011011011100") when "00010110",
-      -- coproc_word 23: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000001101000000000010111100101000111011011011011100") when "00010111",
-      -- coproc_word 24: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000100101000000000010111100101010111011011011011100") when "00011000",
-      -- coproc_word 25: arith cneg; next operands cordic (zero, zero, zero), arith (r9, r13, r4); arith result due: H2 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000011000001000000000000110101101010011011011011011100") when "00011001",
-      -- coproc_word 26: arith mac; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_no (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001000111101000000000010111100101000111011011011011100") when "00011010",
-      -- coproc_word 27: arith cneg; next operands cordic (zero, zero, zero), arith (r0, y_out, zero); cordic result due: c_cur1 (fail); arith result due: chk_ax (covered); x_out -> trace + r0; y_out -> trace; r_out -> trace + r19
-      unsigned'("10011110000000000000100000111001001101000000000111111001101010000011011011011100") when "00011011",
-      -- coproc_word 28: arith mul; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: c_cur3 (fail); arith result due: chk_nn_abs (covered); x_out -> trace + r20; r_out -> trace
-      unsigned'("00000010000000000000010100111001110101000000100111111001000111001111011011011100") when "00011100",
-      -- coproc_word 29: arith sub; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); cordic result due: s_cur4 (fail); arith result due: chk_oo_abs (covered); x_out -> trace + r22; y_out -> trace + r21; r_out -> trace
-      unsigned'("00000010000000101011110110111010000101000001000111111001000011001111011011011100") when "00011101",
-      -- coproc_word 30: arith sub; next operands cordic (zero, zero, zero), arith (r9, zero, zero); arith result due: chk_ay_1 (covered); r_out -> trace + r23
-      unsigned'("10111110000000000000000000001001010101000000000011111100100010011011011011011100") when "00011110",
-      -- coproc_word 31: arith neg; next operands cordic (zero, zero, zero), arith (r17, r10, r23); arith result due: chk_no_abs (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001010011101000000000010010100000100101111011011011100") when "00011111",
-      -- coproc_word 32: arith mac; next operands cordic (zero, zero, zero), arith (r1, r0, r_out); arith result due: pwy_s_cur1 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001010001000000000010110000001000000111011011011100") when "00100000",
-      -- coproc_word 33: arith mac; next operands cordic (zero, zero, zero), arith (z_out, pi, zero); cordic result due: phi1 (covered); arith result due: chk_nn_margin (covered); x_out -> trace + r1; z_out -> trace + r23; r_out -> trace + r0
-      unsigned'("00000111011111000000000001111001111101000110010111111010001001000011011011011100") when "00100001",
-      -- coproc_word 34: arith asub; next operands cordic (zero, zero, zero), arith (r1, shoulder_tol, zero); arith result due: chk_oo_margin (covered); r_out -> trace + r24
-      unsigned'("11000110000000000000000000001010001101000000000011111011101110000111011011011100") when "00100010",
-      -- coproc_word 35: arith sub; next operands cordic (zero, zero, zero), arith (r5, r10, r11); arith result due: mnx (fail); r_out -> trace + r5
-      unsigned'("00101110000000000000000000000111101001000000000001010100000010010011011011011100") when "00100011",
-      -- coproc_word 36: arith mac; next operands cordic (zero, zero, zero), arith (r0, r24, r24); arith result due: chk_ay (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001001011101000000000010101000101000000011011011011100") when "00100100",
-      -- coproc_word 37: arith sel; next operands cordic (zero, zero, zero), arith (r1, zero, r_out); arith result due: u_shoulder (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001011001000000000010111100101100000111011011011100") when "00100101",
-      -- coproc_word 38: arith cneg; next operands cordic (zero, zero, zero), arith (r23, r_out, r1); arith result due: phi1_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001101001000000000000011001001010110111011011011100") when "00100110",
-      -- coproc_word 39: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r17, zero); arith result due: shoulder_margin (fail); r_out -> trace + r1
-      unsigned'("00001110000000000000000000000001111001000000000011110111001101001111011011011100") when "00100111",
-      -- coproc_word 40: arith sub; next operands cordic (zero, zero, zero), arith (r19, zero, r19); arith result due: chk_az_1 (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001001100101000000000001111100100010110011011011011100") when "00101000",
-      -- coproc_word 41: arith cneg; next operands cordic (zero, zero, zero), arith (r5, r6, r17); arith result due: chk_oo_fold (covered); r_out -> trace + r5
-      unsigned'("00101110000000000000000000001010010101000000000001100010001010010011011011011100") when "00101001",
-      -- coproc_word 42: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, r0); arith result due: H4 (fail); r_out -> trace + r0
-      unsigned'("00000110000000000000000000000010001001000000000000001100101000000011011011011100") when "00101010",
-      -- coproc_word 43: arith cneg; next operands cordic (zero, zero, zero), arith (r_out, r7, r1); arith result due: theta1_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000001110001000000000000010010101010111011011011011100") when "00101011",
-      -- coproc_word 44: arith sel; next operands cordic (zero, zero, zero), arith (r5, r_out, r_out); arith result due: chk_no_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010100101000000000010111001001100010011011011011100") when "00101100",
-      -- coproc_word 45: arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010110101000000000011111001001101001111011011011100") when "00101101",
-      -- coproc_word 46: arith sub; next operands cordic (zero, zero, zero), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001001101101000000000010111100100010111011011011011100") when "00101110",
-      -- coproc_word 47: arith cneg; next operands cordic (zero, zero, zero), arith (x_out, zero, r20); cordic result due: C3_mag (unreachable); arith result due: chk_ay_abs (covered); x_out -> trace; r_out -> trace + r5
-      unsigned'("00101110000000000000000000011011001101001010101110001100101010111111011011011100") when "00101111",
-      -- coproc_word 48: arith cneg; next operands cordic (r8, r2, r_out), arith (ortho_tol, r5, zero); arith result due: theta1 (fail); r_out -> trace + r2
-      unsigned'("00010110000000000000000000000010000001000000000011110001101011001111000001000100") when "00110000",
-      -- coproc_word 49: cordic circ-rot; arith sub; next operands cordic (r9, r3, r2), arith (r0, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r3
-      unsigned'("00011110000000000000000000001010101101000000000011111100100010000010000010001001") when "00110001",
-      -- coproc_word 50: cordic circ-rot; next operands cordic (r10, r15, r2), arith (r3, r_out, r_out); arith result due: chk_ax_margin (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001010111101000000000010111001000000001000000111001101") when "00110010",
-      -- coproc_word 51: cordic circ-rot; arith sel; next operands cordic (zero, zero, zero), arith (ortho_tol, r_out, zero); arith result due: chk_az_abs (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011100101000000000011111001001101001111011011011101") when "00110011",
-      -- coproc_word 52: arith sub; next operands cordic (r_out, r18, zero), arith (r_out, l3_over_two_l2l3, zero); arith result due: C3 (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000010110001000000000011111010100010111011011000010000") when "00110100",
-      -- coproc_word 53: cordic circ-vec; arith mul; next operands cordic (zero, zero, zero), arith (r3, minus_l3_over_two_l2l3, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011010101000000000011111011000110001011011011111101") when "00110101",
-      -- coproc_word 55: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ax_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011000101000000000001100111000000111001011011011100") when "00110111",
-      -- coproc_word 56: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: chk_az_margin (covered); r_out -> trace + r17
-      unsigned'("10001110000000000000000000001011101101000000000011111100101100000011011011011100") when "00111000",
-      -- coproc_word 57: next operands cordic (zero, zero, zero), arith (r_out, r16, zero); arith result due: H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011001001000000000011110110100000111001011011011100") when "00111001",
-      -- coproc_word 58: arith mul; next operands cordic (zero, zero, zero), arith (r_out, r0, zero); arith result due: minus_H3 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011010001000000000011110000000110111011011011011100") when "00111010",
-      -- coproc_word 54: arith mul; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100110000011011011011100") when "00110110" | "00111011",
-      -- coproc_word 60: next operands cordic (zero, zero, zero), arith (r_out, r17, r17); arith result due: chk_ay_fold (covered); r_out -> trace
-      unsigned'("00000010000000000000000000001011011101000000000001100111000000111001011011011100") when "00111100",
-      -- coproc_word 62: next operands cordic (zero, zero, zero), arith (r4, r0, r_out); arith result due: H3_g (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011101001000000000010110000000000001101011011011100") when "00111110",
-      -- coproc_word 63: arith mac; next operands cordic (zero, zero, zero), arith (r4, r16, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011011001000000000010110110101000001111011011011100") when "00111111",
-      -- coproc_word 64: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101000000011011011011100") when "01000000",
-      -- coproc_word 65: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r0
-      unsigned'("00000110000000000000000000001011110101000000000011111100100000000001011011011100") when "01000001",
-      -- coproc_word 67: next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011110001000000000011111100100000111001011011011100") when "01000011",
-      -- coproc_word 68: arith neg; next operands cordic (zero, zero, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011100001000000000011111100100100111011011011011100") when "01000100",
-      -- coproc_word 69: arith neg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100100000011011011011100") when "01000101",
-      -- coproc_word 72: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100000001000000000011111100100000000001011011011100") when "01001000",
-      -- coproc_word 73: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_H5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000011111001000000000011111100100000000001011001000000") when "01001001",
-      -- coproc_word 75: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: a1x (fail); x_out -> trace + r3; y_out -> trace + r4
-      unsigned'("00000000000000001001100011110000000000010010100111111100100000000001011011011100") when "01001011",
-      -- coproc_word 76: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: H7 (fail); x_out -> trace + r8; y_out -> trace
-      unsigned'("00000000000000000000101000110000000000010001100111111100100000000001011011011100") when "01001100",
-      -- coproc_word 77: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: o1x (fail); x_out -> trace + r9; y_out -> trace
-      unsigned'("00000000000000000000101001110000000000010010000111111100100000000001011011011100") when "01001101",
-      -- coproc_word 79: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta3 (fail); z_out -> trace + r5
-      unsigned'("00000000010111000000000000000000000000001011100111111100100000000001011011011100") when "01001111",
-      -- coproc_word 100: next operands cordic (zero, zero, zero), arith (z_out, r5, zero); cordic result due: theta2 (fail); z_out -> trace + r23
-      unsigned'("00000001011111000000000000000000000000010000100111110001100001000001011011011100") when "01100100",
-      -- coproc_word 105: next operands cordic (r3, r11, r_out), arith (r0, zero, zero); arith result due: psi (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000100010001000000000011111100100000000001000100000000") when "01101001",
-      -- coproc_word 106: cordic circ-rot; next operands cordic (r8, r12, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000000010101000101") when "01101010",
-      -- coproc_word 107: cordic circ-rot; next operands cordic (r9, r13, r3), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000000010110001001") when "01101011",
-      -- coproc_word 108: cordic circ-rot; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011011101") when "01101100",
-      -- coproc_word 132: next operands cordic (zero, zero, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace + r3; y_out -> trace + r8
-      unsigned'("00000000000000010001100011110000000000010100000111111100100000111101011011011100") when "10000100",
-      -- coproc_word 133: arith neg; next operands cordic (zero, zero, zero), arith (r3, r21, zero); cordic result due: H8 (fail); x_out -> trace + r3; y_out -> trace + r6
-      unsigned'("00000000000000001101100011110000000000010011000111110111100100001011011011011100") when "10000101",
-      -- coproc_word 134: arith mul; next operands cordic (zero, zero, zero), arith (r3, zero, r8); cordic result due: ob_x (fail); x_out -> trace + r3; y_out -> trace + r9
-      unsigned'("00000000000000010011100011110000000000010011100101001100100110001011011011011100") when "10000110",
-      -- coproc_word 135: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101010001011011011011100") when "10000111",
-      -- coproc_word 136: arith neg; next operands cordic (zero, zero, zero), arith (r9, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100100011011011011011100") when "10001000",
-      -- coproc_word 137: arith neg; next operands cordic (r_out, r4, zero), arith (r0, zero, zero); arith result due: minus_ab_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101011001000000000011111100100100000011010011010000") when "10001001",
-      -- coproc_word 138: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r4, r22, r_out); arith result due: abx_mc_cur4 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101001001000000000010111000000000001101011011111101") when "10001010",
-      -- coproc_word 139: arith mac; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: sing_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110111001000000000011111100101000000011011011011100") when "10001011",
-      -- coproc_word 140: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111000001000000000011111100100000000001011001000000") when "10001100",
-      -- coproc_word 141: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110010001000000000011111100100000000001011011111101") when "10001101",
-      -- coproc_word 143: next operands cordic (zero, zero, zero), arith (r6, zero, r_out); arith result due: u_wrist (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000101010001000000000010111100100000010101011011011100") when "10001111",
-      -- coproc_word 144: arith cneg; next operands cordic (zero, zero, zero), arith (r3, zero, r4)
-      unsigned'("00000000000000000000000000000000000000000000000000111100101010001011011011011100") when "10010000",
-      -- coproc_word 148: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_n (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110001001000000000011111100100000000001011011011100") when "10010100",
-      -- coproc_word 149: next operands cordic (r3, r_out, zero), arith (r0, zero, zero); arith result due: wrist_o (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000110011001000000000011111100100000000001011001000000") when "10010101",
-      -- coproc_word 74: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011111101") when "01001010" | "10010110",
-      -- coproc_word 164: next operands cordic (zero, zero, zero), arith (x_out, zero, r4); cordic result due: phi4 (covered); x_out -> trace + r3; z_out -> trace + r6
-      unsigned'("00000000011011000000000011110000000000010110010100111100100000111101011011011100") when "10100100",
-      -- coproc_word 165: arith cneg; next operands cordic (zero, zero, zero), arith (r6, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111010001010010111011011011100") when "10100101",
-      -- coproc_word 166: arith asub; next operands cordic (zero, zero, zero), arith (r3, wrist_tol, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100001110001011011011011100") when "10100110",
-      -- coproc_word 167: arith sub; next operands cordic (zero, zero, zero), arith (z_out, r14, zero); cordic result due: wrist_sum (fail); z_out -> trace
-      unsigned'("00000000000001000000000000000000000000011100100111110110000011000011011011011100") when "10100111",
-      -- coproc_word 101: arith asub; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101110000011011011011100") when "01100101" | "10101000",
-      -- coproc_word 169: next operands cordic (r8, r_out, zero), arith (r0, zero, zero); arith result due: S5 (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101111001000000000011111100100000000001011001000100") when "10101001",
-      -- coproc_word 170: cordic circ-vec; next operands cordic (zero, zero, zero), arith (r6, r_out, r4); arith result due: phi4_flip (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101101001000000000000111001000000010101011011111101") when "10101010",
-      -- coproc_word 171: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: wrist_margin (fail); r_out -> trace + r3
-      unsigned'("00011110000000000000000000000110101001000000000011111100101100000011011011011100") when "10101011",
-      -- coproc_word 172: next operands cordic (zero, zero, zero), arith (r_out, zero, r8); arith result due: wrist_rest (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111010001000000000001001100100000111001011011011100") when "10101100",
-      -- coproc_word 145: arith cneg; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101010000011011011011100") when "10010001" | "10101101",
-      -- coproc_word 175: next operands cordic (zero, zero, zero), arith (r_out, r14, r3); arith result due: theta4_reg (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000101110001000000000000100110000000111001011011011100") when "10101111",
-      -- coproc_word 176: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta6_vec (covered); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011010010111111100101100000011011011011100") when "10110000",
-      -- coproc_word 177: next operands cordic (zero, zero, zero), arith (r6, r_out, r3); arith result due: theta6_sing (fail); r_out -> trace
-      unsigned'("00000010000000000000000000000111011001000000000000101001000000010101011011011100") when "10110001",
-      -- coproc_word 61: arith sel; next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100101100000011011011011100") when "00111101" | "10110010",
-      -- coproc_word 180: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta4 (fail); r_out -> trace + r4
-      unsigned'("00100110000000000000000000000110110001000000000011111100100000000001011011011100") when "10110100",
-      -- coproc_word 182: next operands cordic (zero, zero, zero), arith (r0, zero, zero); arith result due: theta6 (fail); r_out -> trace + r15
-      unsigned'("01111110000000000000000000000111100001000000000011111100100000000001011011011100") when "10110110",
-      -- coproc_word 66: next operands cordic (zero, zero, zero), arith (r0, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000011111100100000000001011011011100") when "01000010" | "01000110" | "01000111" | "01001110" | "01010000" | "01010001" | "01010010" | "01010011" | "01010100" | "01010101" | "01010110" | "01010111" | "01011000" | "01011001" | "01011010" | "01011011" | "01011100" | "01011101" | "01011110" | "01011111" | "01100000" | "01100001" | "01100010" | "01100011" | "01100110" | "01100111" | "01101000" | "01101101" | "01101110" | "01101111" | "01110000" | "01110001" | "01110010" | "01110011" | "01110100" | "01110101" | "01110110" | "01110111" | "01111000" | "01111001" | "01111010" | "01111011" | "01111100" | "01111101" | "01111110" | "01111111" | "10000000" | "10000001" | "10000010" | "10000011" | "10001110" | "10010010" | "10010011" | "10010111" | "10011000" | "10011001" | "10011010" | "10011011" | "10011100" | "10011101" | "10011110" | "10011111" | "10100000" | "10100001" | "10100010" | "10100011" | "10101110" | "10110011" | "10110101" | "10110111" | "10111000" | "10111001" | "10111010" | "10111011" | "10111100" | "10111101" | "10111110" | "10111111" | "11000000" | "11000001" | "11000010" | "11000011",
-      -- coproc_word 196: next operands cordic (zero, zero, zero), arith (r0, zero, zero); cordic result due: theta5 (fail); z_out -> trace + r6
-      unsigned'("00000000011011000000000000000000000000011000000111111100100000000001011011011100") when "11000100",
-      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  coproc_word_reduce_or <= '1' when unsigned'(coproc_word_eq_138 &
-        coproc_word_eq_143) /= 0 else '0';
-  coproc_word_reduce_or_2 <= '1' when unsigned'(coproc_word_eq_47 &
-        coproc_word_eq_123) /= 0 else '0';
-  coproc_word_reduce_or_3 <= '1' when unsigned'(coproc_word_eq_29 &
-        coproc_word_eq_96) /= 0 else '0';
-  coproc_word_reduce_or_4 <= '1' when unsigned'(coproc_word_eq_24 &
-        coproc_word_eq_52) /= 0 else '0';
-  coproc_word_reduce_or_5 <= '1' when unsigned'(coproc_word_eq_19 &
-        coproc_word_eq_136) /= 0 else '0';
-  coproc_word_reduce_or_6 <= '1' when unsigned'(coproc_word_eq_2 & coproc_word_eq_3 &
-        coproc_word_eq_4 & coproc_word_eq_5 & coproc_word_eq_6 & coproc_word_eq_7 & coproc_word_eq_8 &
-        coproc_word_eq_9 & coproc_word_eq_10 & coproc_word_eq_11 & coproc_word_eq_12 &
-        coproc_word_eq_13 & coproc_word_eq_14 & coproc_word_eq_16 & coproc_word_eq_18 &
-        coproc_word_eq_23 & coproc_word_eq_34 & coproc_word_eq_35 & coproc_word_eq_36 &
-        coproc_word_eq_37 & coproc_word_eq_38 & coproc_word_eq_39 & coproc_word_eq_40 &
-        coproc_word_eq_41 & coproc_word_eq_42 & coproc_word_eq_43 & coproc_word_eq_44 &
-        coproc_word_eq_45 & coproc_word_eq_46 & coproc_word_eq_50 & coproc_word_eq_51 &
-        coproc_word_eq_55 & coproc_word_eq_66 & coproc_word_eq_67 & coproc_word_eq_68 &
-        coproc_word_eq_69 & coproc_word_eq_70 & coproc_word_eq_71 & coproc_word_eq_72 &
-        coproc_word_eq_73 & coproc_word_eq_74 & coproc_word_eq_75 & coproc_word_eq_76 &
-        coproc_word_eq_77 & coproc_word_eq_78 & coproc_word_eq_79 & coproc_word_eq_80 &
-        coproc_word_eq_81 & coproc_word_eq_82 & coproc_word_eq_83 & coproc_word_eq_84 &
-        coproc_word_eq_85 & coproc_word_eq_86 & coproc_word_eq_87 & coproc_word_eq_88 &
-        coproc_word_eq_93 & coproc_word_eq_94 & coproc_word_eq_95 & coproc_word_eq_98 &
-        coproc_word_eq_99 & coproc_word_eq_100 & coproc_word_eq_101 & coproc_word_eq_102 &
-        coproc_word_eq_103 & coproc_word_eq_104 & coproc_word_eq_105 & coproc_word_eq_106 &
-        coproc_word_eq_107 & coproc_word_eq_108 & coproc_word_eq_109 & coproc_word_eq_110 &
-        coproc_word_eq_111 & coproc_word_eq_112 & coproc_word_eq_113 & coproc_word_eq_114 &
-        coproc_word_eq_115 & coproc_word_eq_116 & coproc_word_eq_117 & coproc_word_eq_119 &
-        coproc_word_eq_126 & coproc_word_eq_127 & coproc_word_eq_131) /= 0 else '0';
-  coproc_wp_en <= coproc_cm_run and coproc_word(52);
-  t12 <= '1' when unsigned'(coproc_rf0(15) & coproc_flag_invalid_next) /= unsigned'("01") else '0';
-  t25 <= coproc_trace_row + resize(coproc_word(52 downto 52), 8);
-  t26 <= t25 + resize(coproc_word(59 downto 59), 8);
-  t27 <= t26 + resize(coproc_word(66 downto 66), 8);
-  t28 <= t27 + resize(coproc_word(73 downto 73), 8);
-  t49 <= coproc_cm_run and coproc_word(60);
-  coproc_rf21_and <= t49 and coproc_rf21_eq;
-  t50 <= coproc_cm_run and coproc_word(53);
-  coproc_rf20_and <= t50 and coproc_rf20_eq;
-  coproc_rf22_and <= t50 and coproc_rf22_eq;
-  t51 <= coproc_cm_run and coproc_word(67);
-  coproc_rf23_and <= t51 and coproc_rf23_eq;
-  t53 <= coproc_cm_run and coproc_word(74);
-  coproc_rf15_and <= t53 and coproc_rf15_eq;
-  coproc_rf16_and <= t53 and coproc_rf16_eq;
-  coproc_rf17_and <= t53 and coproc_rf17_eq;
+      -- coproc_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
+      -- coproc_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
+      -- coproc_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
+      -- coproc_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
+      -- coproc_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
+      -- coproc_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
+      -- coproc_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
+      -- coproc_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
+      -- coproc_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
+      -- coproc_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
+      -- coproc_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
+      -- coproc_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
+      -- coproc_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
+      -- coproc_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
+      unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
+      -- coproc_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
+      -- coproc_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
+      -- coproc_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
+      -- coproc_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
+      -- coproc_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
+      -- coproc_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
+      -- coproc_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
+      -- coproc_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
+      -- coproc_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
+      -- coproc_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
+      unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
+      -- coproc_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
+      -- coproc_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
+      -- coproc_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
+      -- coproc_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
+      -- coproc_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
+      -- coproc_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
+      -- coproc_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
+      -- coproc_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
+      -- coproc_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
+      -- coproc_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
+      unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
+      -- coproc_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
+      -- coproc_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
+      -- coproc_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
+      -- coproc_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
+      -- coproc_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
+      -- coproc_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
+      -- coproc_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
+      -- coproc_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
+      -- coproc_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
+      -- coproc_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
+      -- coproc_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
+      -- coproc_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
+      -- coproc_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
+      -- coproc_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
+      unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
+      -- coproc_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
+      -- coproc_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
+      -- coproc_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
+      -- coproc_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
+      -- coproc_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
+      -- coproc_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
+      -- coproc_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
+      -- coproc_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
+      -- coproc_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
+      unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
+      -- coproc_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
+      -- coproc_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
+      -- coproc_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
+      -- coproc_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
+      -- coproc_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
+      -- coproc_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
+      -- coproc_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
+      -- coproc_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
+      -- coproc_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
+      -- coproc_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
+      -- coproc_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
+      -- coproc_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
+      -- coproc_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
+      -- coproc_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
+      unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
+      -- coproc_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
+      unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
+      -- coproc_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
+      unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
+      -- coproc_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
+      unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
+      -- coproc_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
+      unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
+      -- coproc_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
+      -- coproc_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
+      -- coproc_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
+      -- coproc_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
+      unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
+      -- coproc_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
+      unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
+      -- coproc_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
+      unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
+      -- coproc_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
+      -- coproc_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
+      unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
+      -- coproc_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
+      -- coproc_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
+      -- coproc_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
+      -- coproc_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
+      -- coproc_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
+      -- coproc_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
+      -- coproc_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
+      unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
+      -- coproc_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
+      unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
+      -- coproc_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
+      unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
+      -- coproc_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
+      unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
+      -- coproc_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
+      unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
+      -- coproc_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
+      unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
+      -- coproc_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
+      unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
+      -- coproc_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
+      unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
+      -- coproc_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
+      unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
+      -- coproc_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
+      unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
+      -- coproc_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
+      -- coproc_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
+      -- coproc_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
+      -- coproc_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
+      -- coproc_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
+      -- coproc_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
+      -- coproc_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
+      -- coproc_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
+      -- coproc_word 77: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "01001101" | "01001110" | "01010001" | "01010010" | "01010011" | "01010101" | "01010110" | "01010111" | "01011000" | "01011001" | "01011010" | "01011011" | "01011100" | "01011101" | "01011110" | "01101011" | "01101101" | "01101110" | "01101111" | "01110000" | "01110001" | "01110010" | "01110011" | "01110100" | "01110101" | "01110110" | "01110111" | "01111000" | "01111001" | "01111010" | "01111011" | "01111100" | "01111101" | "01111110" | "10001101" | "10001110" | "10001111" | "10010000" | "10010001" | "10010010" | "10010011" | "10010100" | "10010101" | "10010110" | "10010111" | "10011000" | "10011001" | "10011010" | "10011011" | "10011100" | "10011101" | "10011110",
+      -- coproc_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
+      unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
+      -- coproc_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
+      -- coproc_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
+      unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
+      -- coproc_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
+      -- coproc_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
+      -- coproc_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
+      unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
+      -- coproc_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
+      unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
+      -- coproc_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
+      unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
+      -- coproc_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
+      -- coproc_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
+      -- coproc_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
+      -- coproc_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
+      -- coproc_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
+      -- coproc_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
+      -- coproc_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
+      unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
+      -- coproc_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
+      -- coproc_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
+      -- coproc_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
+      -- coproc_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
+      -- coproc_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
+      -- coproc_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
+      -- coproc_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
+      -- coproc_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
+      unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
+      -- coproc_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
+      -- coproc_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
+      -- coproc_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
+      unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
+      -- coproc_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
+      unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
+      -- coproc_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
+      unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
+      -- coproc_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
+      unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
+      -- coproc_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
+      unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
+      -- coproc_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
+      unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
+      -- coproc_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
+      unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
+      -- coproc_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
+      unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
+      -- coproc_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
+      unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
+      -- coproc_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
+      -- coproc_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
+      unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
+      -- coproc_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
+      unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
+      -- coproc_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
+      unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
+      -- coproc_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
+      unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
+      -- coproc_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
+      unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
+      -- coproc_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
+      unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
+      -- coproc_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
+      unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
+      -- coproc_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
+      unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
+      -- coproc_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
+      unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
+      -- coproc_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
+      unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
+      -- coproc_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
+      unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
+      -- coproc_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
+      unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
+  coproc_word_reduce_or <= '1' when unsigned'(coproc_word_eq_48 & coproc_word_eq_49 &
+        coproc_word_eq_50 & coproc_word_eq_51 & coproc_word_eq_52 & coproc_word_eq_53 &
+        coproc_word_eq_54 & coproc_word_eq_55 & coproc_word_eq_56 & coproc_word_eq_57 &
+        coproc_word_eq_58 & coproc_word_eq_59 & coproc_word_eq_60 & coproc_word_eq_61 &
+        coproc_word_eq_62 & coproc_word_eq_63 & coproc_word_eq_64 & coproc_word_eq_65 &
+        coproc_word_eq_80 & coproc_word_eq_81 & coproc_word_eq_82 & coproc_word_eq_83 &
+        coproc_word_eq_84 & coproc_word_eq_85 & coproc_word_eq_86 & coproc_word_eq_87 &
+        coproc_word_eq_88 & coproc_word_eq_89 & coproc_word_eq_90 & coproc_word_eq_91 &
+        coproc_word_eq_92 & coproc_word_eq_93 & coproc_word_eq_94 & coproc_word_eq_95 &
+        coproc_word_eq_96 & coproc_word_eq_97 & coproc_word_eq_99 & coproc_word_eq_112 &
+        coproc_word_eq_113 & coproc_word_eq_114 & coproc_word_eq_115 & coproc_word_eq_116 &
+        coproc_word_eq_117 & coproc_word_eq_118 & coproc_word_eq_119 & coproc_word_eq_120 &
+        coproc_word_eq_121 & coproc_word_eq_123 & coproc_word_eq_124 & coproc_word_eq_125 &
+        coproc_word_eq_128 & coproc_word_eq_129) /= 0 else '0';
+  coproc_wp_en <= coproc_cm_run and coproc_word(56);
+  t15 <= '1' when unsigned'(coproc_rf1(15) &
+        coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
+  t33 <= coproc_trace_row + resize(coproc_word(56 downto 56), 8);
+  t34 <= t33 + resize(coproc_word(63 downto 63), 8);
+  t35 <= t34 + resize(coproc_word(70 downto 70), 8);
+  t32 <= t35 + resize(coproc_word(77 downto 77), 8);
+  t53 <= coproc_cm_run and coproc_word(64);
   coproc_rf18_and <= t53 and coproc_rf18_eq;
-  coproc_rf19_and <= t53 and coproc_rf19_eq;
-  coproc_rf24_and <= t53 and coproc_rf24_eq;
-  t54 <= coproc_word(42) and coproc_arith_err;
-  t56 <= coproc_word(32) and coproc_cordic_err;
-  t62 <= '1' when coproc_word(58 downto 54) = unsigned'("00001") else '0';
-  t34 <= t50 and t62;
-  t63 <= '1' when coproc_word(79 downto 75) = unsigned'("00001") else '0';
-  t35 <= t53 and t63;
-  t64 <= '1' when coproc_word(79 downto 75) = unsigned'("00010") else '0';
-  t36 <= t53 and t64;
-  t65 <= '1' when coproc_word(58 downto 54) = unsigned'("00011") else '0';
-  t37 <= t50 and t65;
-  t66 <= '1' when coproc_word(79 downto 75) = unsigned'("00011") else '0';
-  t38 <= t53 and t66;
-  t67 <= '1' when coproc_word(65 downto 61) = unsigned'("00100") else '0';
-  t39 <= t49 and t67;
-  t68 <= '1' when coproc_word(79 downto 75) = unsigned'("00100") else '0';
-  t40 <= t53 and t68;
-  t69 <= '1' when coproc_word(72 downto 68) = unsigned'("00101") else '0';
-  t41 <= t51 and t69;
-  t70 <= '1' when coproc_word(79 downto 75) = unsigned'("00101") else '0';
-  t42 <= t53 and t70;
-  t71 <= '1' when coproc_word(65 downto 61) = unsigned'("00110") else '0';
-  t43 <= t49 and t71;
-  t72 <= '1' when coproc_word(72 downto 68) = unsigned'("00110") else '0';
-  t44 <= t51 and t72;
-  t73 <= '1' when coproc_word(58 downto 54) = unsigned'("01000") else '0';
-  t45 <= t50 and t73;
-  t74 <= '1' when coproc_word(65 downto 61) = unsigned'("01000") else '0';
-  t46 <= t49 and t74;
-  t75 <= '1' when coproc_word(58 downto 54) = unsigned'("01001") else '0';
-  t47 <= t50 and t75;
-  t76 <= '1' when coproc_word(65 downto 61) = unsigned'("01001") else '0';
-  t48 <= t49 and t76;
-  t77 <= '1' when coproc_word(79 downto 75) = unsigned'("10111") else '0';
-  t52 <= t53 and t77;
-  coproc_rf23_next <= coproc_arith_r_out when t52 = '1' else coproc_cordic_z_out;
-  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t52) /= 0 else '0';
-  t79 <= '1' when coproc_word(58 downto 54) = 0 else '0';
-  t32 <= t50 and t79;
-  t80 <= '1' when coproc_word(79 downto 75) = 0 else '0';
-  t33 <= t53 and t80;
-  t81 <= '1' when coproc_word(32 downto 32) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t82 <= '1' when coproc_word(42 downto 42) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t83 <= '1' when coproc_word(44 downto 43) /= unsigned'("10") else '0';
-  t55 <= t54 and t83;
-  t84 <= '1' when coproc_word(34 downto 33) /= unsigned'("10") else '0';
-  t57 <= t56 and t84;
-  coproc_err_code_mux_2 <= coproc_word(41 downto 35) when t57 = '1' else coproc_word(51 downto 45);
-  coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_2, 10);
-  t86 <= not bridge_refuse;
-  t87 <= t81 or t82;
-  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t87 &
+  t56 <= coproc_cm_run and coproc_word(71);
+  coproc_rf22_and <= t56 and coproc_rf22_eq;
+  coproc_rf26_and <= t56 and coproc_rf26_eq;
+  coproc_rf29_and <= t56 and coproc_rf29_eq;
+  t57 <= coproc_word(45) and coproc_arith_err;
+  t59 <= coproc_word(34) and coproc_cordic_err;
+  t77 <= coproc_cm_run and coproc_word(78);
+  coproc_rf19_and <= t77 and coproc_rf19_eq;
+  coproc_rf20_and <= t77 and coproc_rf20_eq;
+  coproc_rf21_and <= t77 and coproc_rf21_eq;
+  coproc_rf24_and <= t77 and coproc_rf24_eq;
+  coproc_rf25_and <= t77 and coproc_rf25_eq;
+  coproc_rf27_and <= t77 and coproc_rf27_eq;
+  coproc_rf28_and <= t77 and coproc_rf28_eq;
+  coproc_rf30_and <= t77 and coproc_rf30_eq;
+  t79 <= coproc_cm_run and coproc_word(57);
+  coproc_rf23_and <= t79 and coproc_rf23_eq;
+  t85 <= '1' when coproc_word(62 downto 58) = unsigned'("01011") else '0';
+  t36 <= t79 and t85;
+  t86 <= '1' when coproc_word(69 downto 65) = unsigned'("01011") else '0';
+  t37 <= t53 and t86;
+  t87 <= '1' when coproc_word(76 downto 72) = unsigned'("01011") else '0';
+  t38 <= t56 and t87;
+  t88 <= '1' when coproc_word(83 downto 79) = unsigned'("01011") else '0';
+  t39 <= t77 and t88;
+  t89 <= '1' when coproc_word(76 downto 72) = unsigned'("01100") else '0';
+  t40 <= t56 and t89;
+  t90 <= '1' when coproc_word(69 downto 65) = unsigned'("01101") else '0';
+  t41 <= t53 and t90;
+  t91 <= '1' when coproc_word(76 downto 72) = unsigned'("01101") else '0';
+  t42 <= t56 and t91;
+  t92 <= '1' when coproc_word(83 downto 79) = unsigned'("01101") else '0';
+  t43 <= t77 and t92;
+  t93 <= '1' when coproc_word(69 downto 65) = unsigned'("01110") else '0';
+  t44 <= t53 and t93;
+  t94 <= '1' when coproc_word(83 downto 79) = unsigned'("01110") else '0';
+  t45 <= t77 and t94;
+  t95 <= '1' when coproc_word(69 downto 65) = unsigned'("01111") else '0';
+  t46 <= t53 and t95;
+  t96 <= '1' when coproc_word(83 downto 79) = unsigned'("01111") else '0';
+  t47 <= t77 and t96;
+  t97 <= '1' when coproc_word(76 downto 72) = unsigned'("10000") else '0';
+  t48 <= t56 and t97;
+  t98 <= '1' when coproc_word(83 downto 79) = unsigned'("10000") else '0';
+  t49 <= t77 and t98;
+  t99 <= '1' when coproc_word(76 downto 72) = unsigned'("10001") else '0';
+  t50 <= t56 and t99;
+  t100 <= '1' when coproc_word(83 downto 79) = unsigned'("10001") else '0';
+  t51 <= t77 and t100;
+  t101 <= '1' when coproc_word(83 downto 79) = unsigned'("10010") else '0';
+  t52 <= t77 and t101;
+  coproc_rf18_next <= coproc_arith_r_out when t52 = '1' else coproc_cordic_y_out;
+  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t52) /= 0 else '0';
+  t102 <= '1' when coproc_word(69 downto 65) = unsigned'("10111") else '0';
+  t54 <= t53 and t102;
+  coproc_rf23_mux <= coproc_cordic_y_out when t54 = '1' else coproc_cordic_x_out;
+  t103 <= '1' when coproc_word(83 downto 79) = unsigned'("10111") else '0';
+  t55 <= t77 and t103;
+  coproc_rf23_next <= coproc_arith_r_out when t55 = '1' else coproc_rf23_mux;
+  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t54 & t55) /= 0 else '0';
+  t105 <= '1' when coproc_word(83 downto 79) = unsigned'("00001") else '0';
+  t69 <= t77 and t105;
+  t106 <= '1' when coproc_word(62 downto 58) = unsigned'("00010") else '0';
+  t70 <= t79 and t106;
+  t107 <= '1' when coproc_word(69 downto 65) = unsigned'("00010") else '0';
+  t71 <= t53 and t107;
+  t108 <= '1' when coproc_word(83 downto 79) = unsigned'("00010") else '0';
+  t72 <= t77 and t108;
+  t109 <= '1' when coproc_word(83 downto 79) = unsigned'("00011") else '0';
+  t73 <= t77 and t109;
+  t110 <= '1' when coproc_word(76 downto 72) = unsigned'("00100") else '0';
+  t74 <= t56 and t110;
+  t111 <= '1' when coproc_word(83 downto 79) = unsigned'("00100") else '0';
+  t75 <= t77 and t111;
+  t112 <= '1' when coproc_word(83 downto 79) = unsigned'("00101") else '0';
+  t76 <= t77 and t112;
+  t113 <= '1' when coproc_word(83 downto 79) = unsigned'("00110") else '0';
+  t78 <= t77 and t113;
+  t114 <= '1' when coproc_word(62 downto 58) = unsigned'("00111") else '0';
+  t80 <= t79 and t114;
+  t115 <= '1' when coproc_word(83 downto 79) = unsigned'("00111") else '0';
+  t81 <= t77 and t115;
+  t116 <= '1' when coproc_word(83 downto 79) = unsigned'("01000") else '0';
+  t82 <= t77 and t116;
+  t117 <= '1' when coproc_word(83 downto 79) = unsigned'("01001") else '0';
+  t83 <= t77 and t117;
+  t118 <= '1' when coproc_word(83 downto 79) = unsigned'("01010") else '0';
+  t84 <= t77 and t118;
+  t119 <= '1' when coproc_word(83 downto 79) = 0 else '0';
+  t68 <= t77 and t119;
+  t121 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
+  coproc_choose_index_mux_3 <= '1' when t121 = '1' else '0';
+  t122 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
+  coproc_choose_index_mux_4 <= '1' when t122 = '1' else '0';
+  t124 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
+  coproc_choose_index_mux_6 <= '1' when t124 = '1' else '0';
+  t125 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
+  coproc_choose_index_mux_7 <= '1' when t125 = '1' else '0';
+  t126 <= '1' when coproc_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t127 <= '1' when coproc_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t128 <= '1' when coproc_word(47 downto 46) /= unsigned'("10") else '0';
+  t58 <= t57 and t128;
+  t129 <= '1' when coproc_word(36 downto 35) /= unsigned'("10") else '0';
+  t60 <= t59 and t129;
+  coproc_err_code_mux_3 <= coproc_word(44 downto 37) when t60 = '1' else coproc_word(55 downto 48);
+  coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_3, 10);
+  t132 <= t126 or t127;
+  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t132 &
         coproc_cm_run) /= unsigned'("11") else '0';
-  t88 <= t57 or t55;
-  coproc_arith_sclr_next <= '1' when t87 = '1' else t88;
-  coproc_cm_state_mux <= unsigned'("00") when t88 = '1' else unsigned'("10");
-  coproc_cm_state_mux_2 <= unsigned'("00") when t87 = '1' else coproc_cm_state_mux;
-  coproc_cm_state_ne <= '1' when unsigned'(t87 & t88 & coproc_cm_state_eq &
+  t133 <= t60 or t58;
+  coproc_arith_sclr_next <= '1' when t132 = '1' else t133;
+  coproc_cm_state_mux <= unsigned'("00") when t133 = '1' else unsigned'("10");
+  coproc_cm_state_mux_2 <= unsigned'("00") when t132 = '1' else coproc_cm_state_mux;
+  coproc_cm_state_ne <= '1' when unsigned'(t132 & t133 & coproc_cm_state_eq &
         coproc_cm_run) /= unsigned'("0001") else '0';
   with coproc_cm_state select coproc_cm_state_next <=
-      unsigned'("00") when "10",
+      unsigned'("00") when "11",
+      unsigned'("11") when "10",
       coproc_cm_state_mux_2 when "01",
       unsigned'("01") when others;
-  coproc_flag_unreachable_ne <= '1' when unsigned'(t88 & coproc_cm_run) /= unsigned'("01") else '0';
-  t9 <= '1' when unsigned'(t87 & t88 & coproc_cm_run) /= unsigned'("001") else '0';
-  t89 <= bridge_rd or bridge_wr;
-  coproc_bus_acked_next <= bridge_access and t89;
-  t58 <= bridge_hold and bridge_refuse;
-  t59 <= bridge_hold and bridge_rd;
-  t29 <= t59 and t86;
-  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t58 & t29) /= 0 else '0';
-  t91 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
-  t92 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
-  t93 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
-  t94 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
-  t95 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
-  t96 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
-  t97 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
-  t98 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
-  t99 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
-  t100 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
-  t101 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
-  t102 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
-  t103 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
-  t104 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
-  t105 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
-  t106 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
-  t107 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
-  t108 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
-  t109 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
-  t110 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
-  t111 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
-  t112 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
-  t113 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
-  t114 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
-  t115 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
-  t116 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
-  t117 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
-  coproc_h_cur6_reduce_and <= '1' when unsigned'(t31 & t118) = unsigned'("11") else '0';
-  coproc_h_cur5_reduce_and <= '1' when unsigned'(t31 & t119) = unsigned'("11") else '0';
-  coproc_h_cur4_reduce_and <= '1' when unsigned'(t31 & t120) = unsigned'("11") else '0';
-  coproc_h_cur3_reduce_and <= '1' when unsigned'(t31 & t121) = unsigned'("11") else '0';
-  coproc_h_cur2_reduce_and <= '1' when unsigned'(t31 & t122) = unsigned'("11") else '0';
-  coproc_h_cur1_reduce_and <= '1' when unsigned'(t31 & t123) = unsigned'("11") else '0';
-  coproc_h_az_reduce_and <= '1' when unsigned'(t31 & t124) = unsigned'("11") else '0';
-  coproc_h_ay_reduce_and <= '1' when unsigned'(t31 & t125) = unsigned'("11") else '0';
-  coproc_h_ax_reduce_and <= '1' when unsigned'(t31 & t126) = unsigned'("11") else '0';
-  coproc_h_oz_reduce_and <= '1' when unsigned'(t31 & t127) = unsigned'("11") else '0';
-  coproc_h_oy_reduce_and <= '1' when unsigned'(t31 & t128) = unsigned'("11") else '0';
-  coproc_h_ox_reduce_and <= '1' when unsigned'(t31 & t129) = unsigned'("11") else '0';
-  coproc_h_nz_reduce_and <= '1' when unsigned'(t31 & t130) = unsigned'("11") else '0';
-  coproc_h_ny_reduce_and <= '1' when unsigned'(t31 & t131) = unsigned'("11") else '0';
-  coproc_h_nx_reduce_and <= '1' when unsigned'(t31 & t132) = unsigned'("11") else '0';
-  coproc_h_pz_reduce_and <= '1' when unsigned'(t31 & t133) = unsigned'("11") else '0';
-  coproc_h_py_reduce_and <= '1' when unsigned'(t31 & t134) = unsigned'("11") else '0';
-  coproc_h_px_reduce_and <= '1' when unsigned'(t31 & t135) = unsigned'("11") else '0';
-  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t136 = '1' else unsigned'("00");
-  coproc_irq_clear <= coproc_irq_clear_mux when t31 = '1' else unsigned'("00");
+  coproc_flag_unreachable_ne <= '1' when unsigned'(t133 &
+        coproc_cm_run) /= unsigned'("01") else '0';
+  t11 <= '1' when unsigned'(t132 & t133 & coproc_cm_run) /= unsigned'("001") else '0';
+  t134 <= bridge_rd or bridge_wr;
+  coproc_bus_acked_next <= bridge_access and t134;
+  t61 <= bridge_hold and bridge_refuse;
+  t65 <= bridge_hold and bridge_rd;
+  t66 <= t65 and t131;
+  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t66 & t61) /= 0 else '0';
+  t137 <= coproc_cordic_x_out when t36 = '1' else coproc_rf11;
+  t136 <= coproc_cordic_y_out when t37 = '1' else t137;
+  t135 <= coproc_cordic_z_out when t38 = '1' else t136;
+  t138 <= coproc_arith_r_out when t84 = '1' else coproc_rf10;
+  t139 <= coproc_arith_r_out when t83 = '1' else coproc_rf9;
+  t140 <= coproc_arith_r_out when t82 = '1' else coproc_rf8;
+  t142 <= coproc_cordic_x_out when t80 = '1' else coproc_rf7;
+  t141 <= coproc_arith_r_out when t81 = '1' else t142;
+  t143 <= coproc_arith_r_out when t78 = '1' else coproc_rf6;
+  t144 <= coproc_arith_r_out when t76 = '1' else coproc_rf5;
+  t146 <= coproc_cordic_z_out when t74 = '1' else coproc_rf4;
+  t145 <= coproc_arith_r_out when t75 = '1' else t146;
+  t147 <= coproc_arith_r_out when t73 = '1' else coproc_rf3;
+  t150 <= coproc_cordic_x_out when t70 = '1' else coproc_rf2;
+  t149 <= coproc_cordic_y_out when t71 = '1' else t150;
+  t148 <= coproc_arith_r_out when t72 = '1' else t149;
+  t151 <= coproc_arith_r_out when t69 = '1' else coproc_rf1;
+  t152 <= coproc_arith_r_out when t68 = '1' else coproc_rf0;
+  t154 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
+  t155 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
+  t156 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
+  t157 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
+  t158 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
+  t159 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
+  t160 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
+  t161 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
+  t162 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
+  coproc_rp_addr_reduce_or <= '1' when unsigned'(t156 & t162) /= 0 else '0';
+  t163 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
+  t164 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
+  t165 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
+  t166 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
+  t167 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
+  t168 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
+  t169 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
+  t170 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
+  t171 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
+  t172 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
+  t173 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
+  t174 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
+  t175 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
+  t176 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
+  t177 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
+  t178 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
+  t179 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
+  t180 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
+  t181 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
+  t182 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
+  t183 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
+  t184 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
+  t185 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
+  t186 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
+  t187 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
+  t188 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
+  t189 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
+  t190 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
+  t191 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
+  t192 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
+  t193 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
+  t194 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
+  t195 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
+  t196 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
+  t197 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
+  t198 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
+  t199 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
+  t200 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
+  t201 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
+  t202 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
+  t203 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
+  t204 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
+  t205 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
+  t206 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
+  t207 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
+  t208 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
+  t209 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
+  t210 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
+  t211 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
+  t212 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
+  t213 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
+  t214 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
+  t215 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
+  t216 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
+  t217 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
+  t218 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
+  t219 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
+  t220 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
+  t221 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
+  t222 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
+  t223 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
+  t224 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
+  t225 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
+  t226 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
+  t227 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
+  t228 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
+  t229 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
+  t230 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
+  t231 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
+  t232 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
+  t233 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
+  t234 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
+  t235 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
+  t236 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
+  t237 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
+  t238 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
+  t239 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
+  t240 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
+  t241 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
+  t242 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
+  t243 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
+  t244 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
+  t245 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
+  t246 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
+  t247 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
+  t248 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
+  t249 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
+  t250 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
+  t251 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
+  t252 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
+  t253 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
+  t254 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
+  t255 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
+  t256 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
+  t257 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
+  t258 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
+  t259 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
+  t260 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
+  t261 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
+  t262 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
+  t263 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
+  t264 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
+  t265 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
+  t266 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
+  t267 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
+  t268 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
+  t269 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
+  t270 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
+  t271 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
+  t272 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
+  t273 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
+  t274 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
+  t275 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
+  t276 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
+  t277 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
+  t278 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
+  t279 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
+  t280 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
+  t281 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
+  t282 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
+  t283 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
+  t284 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
+  t285 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
+  t286 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
+  t287 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
+  t288 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
+  t289 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
+  t290 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
+  t291 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
+  t292 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
+  t293 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
+  t294 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
+  t295 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
+  t296 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
+  t297 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
+  t298 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
+  t299 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
+  t300 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
+  t301 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
+  t302 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
+  t303 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
+  t304 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
+  t305 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
+  t306 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
+  t307 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
+  t308 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
+  t309 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
+  t310 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
+  t311 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
+  t312 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
+  t313 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
+  t314 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
+  t315 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
+  t316 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
+  t317 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
+  t318 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
+  t319 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
+  t320 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
+  t321 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
+  t322 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
+  t323 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
+  t324 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
+  t325 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
+  t326 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
+  t327 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
+  t328 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
+  t329 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
+  t330 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
+  t331 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
+  t332 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
+  t333 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
+  t334 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
+  t335 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
+  t336 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
+  t337 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
+  t338 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
+  t339 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
+  t340 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
+  t341 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
+  t342 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
+  t343 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
+  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t341 & t342 & t343) /= 0 else '0';
+  t344 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
+  t345 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
+  t346 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
+  t347 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
+  t348 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
+  t349 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
+  t350 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
+  t351 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
+  t352 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
+  t353 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
+  t354 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
+  t355 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
+  t356 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
+  t357 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
+  t358 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
+  t359 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
+  t360 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
+  t361 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
+  t362 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
+  t363 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
+  t364 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
+  t365 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
+  t366 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
+  t367 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
+  t368 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
+  t369 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
+  t370 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
+  t371 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
+  t372 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
+  t373 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
+  t374 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
+  t375 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
+  t376 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
+  t377 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
+  coproc_h_cur6_reduce_and <= '1' when unsigned'(t63 & t378) = unsigned'("11") else '0';
+  coproc_h_cur5_reduce_and <= '1' when unsigned'(t63 & t379) = unsigned'("11") else '0';
+  coproc_h_cur4_reduce_and <= '1' when unsigned'(t63 & t380) = unsigned'("11") else '0';
+  coproc_h_cur3_reduce_and <= '1' when unsigned'(t63 & t381) = unsigned'("11") else '0';
+  coproc_h_cur2_reduce_and <= '1' when unsigned'(t63 & t382) = unsigned'("11") else '0';
+  coproc_h_cur1_reduce_and <= '1' when unsigned'(t63 & t383) = unsigned'("11") else '0';
+  coproc_h_az_reduce_and <= '1' when unsigned'(t63 & t384) = unsigned'("11") else '0';
+  coproc_h_ay_reduce_and <= '1' when unsigned'(t63 & t385) = unsigned'("11") else '0';
+  coproc_h_ax_reduce_and <= '1' when unsigned'(t63 & t386) = unsigned'("11") else '0';
+  coproc_h_oz_reduce_and <= '1' when unsigned'(t63 & t387) = unsigned'("11") else '0';
+  coproc_h_oy_reduce_and <= '1' when unsigned'(t63 & t388) = unsigned'("11") else '0';
+  coproc_h_ox_reduce_and <= '1' when unsigned'(t63 & t389) = unsigned'("11") else '0';
+  coproc_h_nz_reduce_and <= '1' when unsigned'(t63 & t390) = unsigned'("11") else '0';
+  coproc_h_ny_reduce_and <= '1' when unsigned'(t63 & t391) = unsigned'("11") else '0';
+  coproc_h_nx_reduce_and <= '1' when unsigned'(t63 & t392) = unsigned'("11") else '0';
+  coproc_h_pz_reduce_and <= '1' when unsigned'(t63 & t393) = unsigned'("11") else '0';
+  coproc_h_py_reduce_and <= '1' when unsigned'(t63 & t394) = unsigned'("11") else '0';
+  coproc_h_px_reduce_and <= '1' when unsigned'(t63 & t395) = unsigned'("11") else '0';
+  t396 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
+  t397 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
+  t398 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
+  t399 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
+  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t400 = '1' else unsigned'("00");
+  coproc_irq_clear <= coproc_irq_clear_mux when t63 = '1' else unsigned'("00");
   coproc_irq_pending_not <= not coproc_irq_clear;
   coproc_irq_pending_and <= coproc_irq_pending and coproc_irq_pending_not;
   coproc_irq_pending_next <= coproc_irq_pending_and or coproc_irq_pending_and_2;
-  coproc_bus_err_reduce_or <= '1' when unsigned'(t118 & t119 & t120 & t121 & t122 & t123 & t124 &
-        t125 & t126 & t127 & t128 & t129 & t130 & t131 & t132 & t133 & t134 & t135 & t137 &
-        t136) /= 0 else '0';
-  coproc_irq_enable_reduce_and <= '1' when unsigned'(t31 & t137) = unsigned'("11") else '0';
-  t138 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
-  t139 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
-  t140 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
-  t141 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
-  t142 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
-  t143 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
-  t144 <= '1' when bridge_access_addr = 0 else '0';
-  t146 <= '1' when t58 = '1' else coproc_bus_err;
-  t147 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
-  t148 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
-  t149 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
-  t150 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
-  t151 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
-  t152 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
-  t153 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
-  t154 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
-  t155 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
-  t156 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
-  t157 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
-  t158 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
-  t159 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
-  t160 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
-  t161 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
-  t162 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
-  t163 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
-  t164 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
-  t165 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
-  t166 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
-  t167 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
-  t168 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
-  t169 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
-  t170 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
-  t171 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
-  t172 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
-  t173 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
-  t174 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
-  t175 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
-  t176 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
-  t177 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
-  t178 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
-  t179 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
-  t180 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
-  t181 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
-  t182 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
-  t183 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
-  t184 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
-  t185 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
-  t186 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
-  t187 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
-  t188 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
-  t189 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
-  t190 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
-  t191 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
-  t192 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
-  t193 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
-  t194 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
-  t195 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
-  t196 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
-  t197 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
-  t198 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
-  t199 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
-  t200 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
-  t201 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
-  t202 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
-  t203 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
-  t204 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
-  t205 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
-  t206 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
-  t207 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
-  t208 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
-  t209 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
-  t210 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
-  t211 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
-  t212 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
-  t213 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
-  t214 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
-  t215 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
-  t216 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
-  t217 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
-  t218 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
-  t219 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
-  t220 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
-  t221 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
-  t222 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
-  t223 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
-  t224 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
-  t225 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
-  t226 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
-  t227 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
-  t228 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
-  t229 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
-  t230 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
-  t231 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
-  t232 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
-  t233 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
-  t234 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
-  t235 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
-  t236 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
-  t237 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
-  t238 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
-  t239 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
-  t240 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
-  t241 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
-  t242 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
-  t243 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
-  t244 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
-  t245 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
-  t246 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
-  t247 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
-  t248 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
-  t249 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
-  t250 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
-  t251 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
-  t252 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
-  t253 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
-  t254 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
-  t255 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
-  t256 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
-  t257 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
-  t258 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
-  t259 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
-  t260 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
-  t261 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
-  t6 <= '1' when unsigned'(t147 & t148 & t149 & t150 & t151 & t152 & t153 & t154 & t155 & t156 &
-        t157 & t165 & t164 & t163 & t162 & t161 & t261 & t260 & t259 & t258 & t91 & t257 & t256 &
-        t255 & t254 & t253 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 & t243 & t242 &
-        t240 & t239 & t238 & t237 & t236 & t235 & t234 & t233 & t232 & t231 & t229 & t228 & t227 &
-        t226 & t225 & t224 & t223 & t222 & t221 & t220 & t218 & t217 & t216 & t215 & t214 & t213 &
-        t212 & t211 & t210 & t209 & t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 &
-        t198 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t185 & t184 &
-        t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t174 & t173 & t172 & t171 & t170 &
-        t169 & t168 & t167 & t166 & t160 & t252 & t241 & t230 & t219 & t208 & t197 & t186 & t175 &
-        t159 & t158) /= 0 else '0';
-  coproc_rp_en <= t6 when t29 = '1' else '0';
-  t262 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
-  t263 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
-  t264 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
-  coproc_gdb_reg_reduce_or_2 <= '1' when unsigned'(t262 & t263 & t264) /= 0 else '0';
-  t265 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
-  t266 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
-  t267 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
-  t268 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
-  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t268 & t92) /= 0 else '0';
-  t269 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
-  t270 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
-  t271 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
-  t272 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
-  t273 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
-  t5 <= '1' when unsigned'(t118 & t119 & t120 & t121 & t122 & t123 & t124 & t125 & t126 & t127 &
-        t128 & t129 & t130 & t131 & t132 & t133 & t134 & t135 & t137 & t136 & t147 & t148 & t149 &
-        t150 & t151 & t152 & t153 & t154 & t155 & t156 & t157 & t165 & t164 & t163 & t162 & t161 &
-        t261 & t260 & t259 & t258 & t91 & t257 & t256 & t255 & t254 & t253 & t251 & t250 & t249 &
-        t248 & t247 & t246 & t245 & t244 & t243 & t242 & t240 & t239 & t238 & t237 & t236 & t235 &
-        t234 & t233 & t232 & t231 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 &
-        t220 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t207 & t206 &
-        t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t196 & t195 & t194 & t193 & t192 &
-        t191 & t190 & t189 & t188 & t187 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 &
-        t177 & t176 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t160 & t252 &
-        t241 & t230 & t219 & t208 & t197 & t186 & t175 & t159 & t158 & t262 & t263 & t264 & t265 &
-        t266 & t267 & t268 & t269 & t270 & t271 & t272 & t273 & t92 & t93 & t94 & t95 & t96 & t97 &
-        t98 & t99 & t100 & t101 & t102 & t103 & t104 & t105 & t106 & t107 & t108 & t109 & t110 &
-        t111 & t112 & t113 & t114 & t115 & t116 & t117 & t138 & t139 & t140 & t141 & t142 & t143 &
-        t144) /= 0 else '0';
-  t90 <= t146 when t5 = '1' else '1';
-  t145 <= t90 when t29 = '1' else t146;
-  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t145;
+  coproc_bus_err_reduce_or <= '1' when unsigned'(t378 & t379 & t380 & t381 & t382 & t383 & t384 &
+        t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t393 & t394 & t395 & t401 &
+        t400) /= 0 else '0';
+  coproc_irq_enable_reduce_and <= '1' when unsigned'(t63 & t401) = unsigned'("11") else '0';
+  t402 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
+  t403 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
+  t404 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
+  t405 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
+  t406 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
+  t407 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
+  t408 <= '1' when bridge_access_addr = 0 else '0';
+  t410 <= '1' when t61 = '1' else coproc_bus_err;
+  t411 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
+  t412 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
+  t413 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
+  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t413 & t160) /= 0 else '0';
+  t414 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
+  t415 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
+  t416 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
+  t417 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
+  t418 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
+  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t418 & t159) /= 0 else '0';
+  t419 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
+  t420 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
+  t421 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
+  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t415 & t421) /= 0 else '0';
+  t422 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
+  t423 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
+  t424 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
+  t425 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
+  t426 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
+  t427 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
+  t428 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
+  t429 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
+  t430 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
+  t431 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
+  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t426 & t431 & t155 & t161) /= 0 else '0';
+  t432 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
+  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t154 & t432) /= 0 else '0';
+  t433 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
+  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t416 & t422 & t427 & t433) /= 0 else '0';
+  t434 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
+  t435 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
+  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t424 & t435) /= 0 else '0';
+  t436 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
+  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t430 & t436) /= 0 else '0';
+  t437 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
+  t438 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
+  t439 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
+  t440 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
+  t441 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
+  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t429 & t441) /= 0 else '0';
+  t442 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
+  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t425 & t442) /= 0 else '0';
+  t443 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
+  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t414 & t420 & t437 & t443) /= 0 else '0';
+  t444 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
+  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t438 & t444) /= 0 else '0';
+  t445 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
+  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t439 & t445 & t157 & t163) /= 0 else '0';
+  t446 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
+  t447 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
+  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t412 & t447) /= 0 else '0';
+  t448 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
+  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t419 & t448) /= 0 else '0';
+  t4 <= '1' when unsigned'(t378 & t379 & t380 & t381 & t382 & t383 & t384 & t385 & t386 & t387 &
+        t388 & t389 & t390 & t391 & t392 & t393 & t394 & t395 & t401 & t341 & t342 & t343 & t344 &
+        t345 & t346 & t347 & t348 & t349 & t350 & t351 & t352 & t353 & t354 & t355 & t356 & t357 &
+        t358 & t359 & t360 & t361 & t362 & t363 & t364 & t365 & t366 & t367 & t368 & t369 & t370 &
+        t371 & t372 & t373 & t374 & t375 & t376 & t377 & t396 & t397 & t398 & t399 & t402 & t403 &
+        t404 & t405 & t406 & t407 & t408 & t400 & t411 & t412 & t413 & t414 & t415 & t416 & t417 &
+        t418 & t419 & t420 & t421 & t422 & t423 & t424 & t425 & t426 & t154 & t427 & t428 & t429 &
+        t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 & t438 & t439 & t440 & t441 & t442 &
+        t443 & t444 & t445 & t446 & t447 & t448 & t155 & t156 & t157 & t158 & t159 & t160 & t161 &
+        t162 & t163 & t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 &
+        t249 & t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 & t236 &
+        t235 & t234 & t233 & t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 &
+        t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t209 & t208 & t207 &
+        t206 & t205 & t204 & t203 & t202 & t201 & t200 & t198 & t197 & t196 & t195 & t194 & t193 &
+        t192 & t191 & t190 & t189 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 &
+        t178 & t340 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t329 & t328 &
+        t327 & t326 & t325 & t324 & t323 & t322 & t321 & t320 & t318 & t317 & t316 & t315 & t314 &
+        t313 & t312 & t311 & t310 & t309 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t300 &
+        t299 & t298 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 & t285 &
+        t284 & t283 & t282 & t281 & t280 & t279 & t278 & t277 & t276 & t274 & t273 & t272 & t271 &
+        t270 & t269 & t268 & t267 & t266 & t265 & t263 & t262 & t261 & t260 & t259 & t258 & t257 &
+        t256 & t255 & t254 & t252 & t251 & t250 & t243 & t232 & t221 & t210 & t199 & t188 & t177 &
+        t330 & t319 & t308 & t297 & t286 & t275 & t264 & t253 & t176 & t175) /= 0 else '0';
+  t5 <= '1' when unsigned'(t411 & t412 & t413 & t414 & t415 & t416 & t417 & t418 & t419 & t420 &
+        t421 & t422 & t423 & t424 & t425 & t426 & t154 & t427 & t428 & t429 & t430 & t431 & t432 &
+        t433 & t434 & t435 & t436 & t437 & t438 & t439 & t440 & t441 & t442 & t443 & t444 & t445 &
+        t446 & t447 & t448 & t155 & t156 & t157 & t158 & t159 & t160 & t161 & t162 & t163 & t164 &
+        t165 & t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 & t249 & t248 & t247 &
+        t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 & t236 & t235 & t234 & t233 &
+        t231 & t230 & t229 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t220 & t219 & t218 &
+        t217 & t216 & t215 & t214 & t213 & t212 & t211 & t209 & t208 & t207 & t206 & t205 & t204 &
+        t203 & t202 & t201 & t200 & t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 &
+        t189 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t340 & t339 &
+        t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t329 & t328 & t327 & t326 & t325 &
+        t324 & t323 & t322 & t321 & t320 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t311 &
+        t310 & t309 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 & t296 &
+        t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 & t285 & t284 & t283 & t282 &
+        t281 & t280 & t279 & t278 & t277 & t276 & t274 & t273 & t272 & t271 & t270 & t269 & t268 &
+        t267 & t266 & t265 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 &
+        t252 & t251 & t250 & t243 & t232 & t221 & t210 & t199 & t188 & t177 & t330 & t319 & t308 &
+        t297 & t286 & t275 & t264 & t253 & t176 & t175) /= 0 else '0';
+  coproc_rp_en <= t5 when t66 = '1' else '0';
+  t153 <= t410 when t4 = '1' else '1';
+  t409 <= t153 when t66 = '1' else t410;
+  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t409;
   with bridge_access_addr select coproc_bus_err_pmux <=
-      t145 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
+      t409 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
       coproc_bus_err_mux when "000000100",
       '1' when others;
-  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t31 = '1' else t145;
-  t274 <= unsigned'("0000000000000000") when t58 = '1' else coproc_gdb_reg;
+  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t63 = '1' else t409;
+  t449 <= unsigned'("0000000000000000") when t61 = '1' else coproc_gdb_reg;
   with bridge_access_addr select coproc_gdb_reg_pmux <=
-      unsigned'("0001110000001101") when "000000000",
-      unsigned'("0000000000000001") when "000000001",
-      unsigned'("0001000000001100") when "000000010",
-      unsigned'("1111001110101101") when "000000011",
-      coproc_status when "000000101",
-      coproc_err_code when "000000110",
-      coproc_cycles when "000000111",
-      unsigned'("00000000000000" & coproc_irq_enable) when "000001000",
-      unsigned'("00000000000000" & coproc_irq_pending) when "000001001",
-      coproc_h_px when "000010000",
-      coproc_h_py when "000010001",
-      coproc_h_pz when "000010010",
-      coproc_h_nx when "000010011",
-      coproc_h_ny when "000010100",
-      coproc_h_nz when "000010101",
-      coproc_h_ox when "000010110",
-      coproc_h_oy when "000010111",
-      coproc_h_oz when "000011000",
-      coproc_h_ax when "000011001",
-      coproc_h_ay when "000011010",
-      coproc_h_az when "000011011",
-      coproc_h_cur1 when "000011100",
-      coproc_h_cur2 when "000011101",
-      coproc_h_cur3 when "000011110",
-      coproc_h_cur4 when "000011111",
-      coproc_h_cur5 when "000100000",
-      coproc_h_cur6 when "000100001",
-      coproc_joint_q1 when "000110000",
-      coproc_joint_q2 when "000110001",
-      coproc_joint_q3 when "000110010",
-      coproc_joint_q4 when "000110011",
-      coproc_joint_q5 when "000110100",
-      coproc_joint_q6 when "000110101",
-      coproc_v_px when "100000000",
-      coproc_v_py when "100000001",
-      coproc_v_pz when "100000010",
-      coproc_v_nx when "100000011",
-      coproc_v_ny when "100000100",
-      coproc_rf12 when "100000101",
-      coproc_rf10 when "100000110",
-      coproc_v_oy when "100000111",
-      coproc_rf13 when "100001000",
-      coproc_v_ax when "100001001",
-      coproc_v_ay when "100001010",
-      coproc_rf11 when "100001011",
-      coproc_rf7 when "100001100",
-      coproc_v_cur2 when "100001101",
-      coproc_v_cur3 when "100001110",
-      coproc_rf14 when "100001111",
-      coproc_v_cur5 when "100010000",
+      t449 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
+      unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
+      unsigned'("0011001001000100") when "100011011",
+      unsigned'("1111100000000000") when "100011010",
+      unsigned'("0000100000000000") when "100011001",
+      unsigned'("0001000000000000") when "100011000",
+      unsigned'("0001110011001101") when "100010111",
+      unsigned'("1110001100001010") when "100010110",
+      unsigned'("1111110100011111") when "100010101",
+      unsigned'("0000011100110011") when "100010100",
+      unsigned'("1111000000000000") when "100010011",
       coproc_v_cur6 when "100010001",
-      unsigned'("1111000000000000") when "100010100",
-      unsigned'("0000011100110011") when "100010101",
-      unsigned'("1111110100011111") when "100010110",
-      unsigned'("1110001100001010") when "100010111",
-      unsigned'("0001110011001101") when "100011000",
-      unsigned'("0001000000000000") when "100010011" | "100011001",
-      unsigned'("0000100000000000") when "100011010",
-      unsigned'("1111100000000000") when "100011011",
-      unsigned'("0011001001000100") when "100011100",
-      unsigned'("0000000000000100") when "100011101" | "100011110" | "100011111",
-      t274 when "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010",
+      coproc_v_cur5 when "100010000",
+      coproc_v_cur4 when "100001111",
+      coproc_v_cur3 when "100001110",
+      coproc_v_cur2 when "100001101",
+      coproc_v_cur1 when "100001100",
+      coproc_v_az when "100001011",
+      coproc_v_ay when "100001010",
+      coproc_v_ax when "100001001",
+      coproc_v_oz when "100001000",
+      coproc_v_oy when "100000111",
+      coproc_v_ox when "100000110",
+      coproc_v_nz when "100000101",
+      coproc_v_ny when "100000100",
+      coproc_v_nx when "100000011",
+      coproc_v_pz when "100000010",
+      coproc_v_py when "100000001",
+      coproc_v_px when "100000000",
+      coproc_joint_q6 when "000110101",
+      coproc_joint_q5 when "000110100",
+      coproc_joint_q4 when "000110011",
+      coproc_joint_q3 when "000110010",
+      coproc_joint_q2 when "000110001",
+      coproc_joint_q1 when "000110000",
+      coproc_h_cur6 when "000100001",
+      coproc_h_cur5 when "000100000",
+      coproc_h_cur4 when "000011111",
+      coproc_h_cur3 when "000011110",
+      coproc_h_cur2 when "000011101",
+      coproc_h_cur1 when "000011100",
+      coproc_h_az when "000011011",
+      coproc_h_ay when "000011010",
+      coproc_h_ax when "000011001",
+      coproc_h_oz when "000011000",
+      coproc_h_oy when "000010111",
+      coproc_h_ox when "000010110",
+      coproc_h_nz when "000010101",
+      coproc_h_ny when "000010100",
+      coproc_h_nx when "000010011",
+      coproc_h_pz when "000010010",
+      coproc_h_py when "000010001",
+      coproc_h_px when "000010000",
+      unsigned'("00000000" & coproc_sol_singular) when "000111000",
+      unsigned'("00000000" & r3 & r3 & r3 & r3 & r3 & r3 & r3 & r3) when "000110111",
+      unsigned'("0000000000000" & coproc_sol_chosen) when "000110110",
+      unsigned'("00000000000000" & coproc_irq_pending) when "000001001",
+      unsigned'("00000000000000" & coproc_irq_enable) when "000001000",
+      coproc_cycles when "000000111",
+      coproc_err_code when "000000110",
+      coproc_status when "000000101",
+      unsigned'("1111001110101101") when "000000011",
+      unsigned'("0001000000001100") when "000000010",
+      unsigned'("0000000000000001") when "000000001",
+      unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t29 = '1' else t274;
-  coproc_start_req_mux <= bridge_access_data(0) when t275 = '1' else '0';
-  coproc_start_req <= coproc_start_req_mux when t31 = '1' else '0';
-  coproc_bus_err_next <= '1' when t61 = '1' else coproc_bus_err_mux_2;
-  t280 <= '1' when coproc_cm_state = 0 else '0';
-  coproc_cycles_next <= unsigned'("0000000000000001") when t280 = '1' else coproc_cycles_add;
-  coproc_cycles_reduce_bool <= '1' when unsigned'(t280 & coproc_err_next) /= 0 else '0';
-  t7 <= '1' when unsigned'(coproc_flag_invalid_next & coproc_cm_run & t280) /= 0 else '0';
-  t8 <= '1' when unsigned'(coproc_start_req & t280) /= unsigned'("01") else '0';
-  coproc_busy_reduce_and <= '1' when unsigned'(t7 & t8 & t9) = unsigned'("111") else '0';
-  coproc_cm_state_reduce_and <= '1' when unsigned'(t7 & t8 &
-        coproc_cm_state_ne) = unsigned'("111") else '0';
-  coproc_cycles_reduce_and <= '1' when unsigned'(t8 &
-        coproc_cycles_reduce_bool) = unsigned'("11") else '0';
-  t10 <= '1' when unsigned'(coproc_flag_invalid_next & t280) /= 0 else '0';
-  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t8 & t10 & t12) = unsigned'("111") else '0';
-  t13 <= '1' when unsigned'(coproc_cm_run & t280) /= 0 else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t8 & t13) = unsigned'("11") else '0';
-  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t8 & t13 & coproc_flag_unreachable_ne &
+  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t66 = '1' else t449;
+  coproc_start_req_mux <= bridge_access_data(0) when t450 = '1' else '0';
+  coproc_start_req <= coproc_start_req_mux when t63 = '1' else '0';
+  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t152;
+  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t151;
+  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t148;
+  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t147;
+  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t145;
+  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t144;
+  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t143;
+  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t141;
+  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t140;
+  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t139;
+  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t138;
+  t10 <= '1' when unsigned'(coproc_start_req & coproc_flag_out_of_limits_next &
+        coproc_cm_run) /= 0 else '0';
+  t14 <= '1' when unsigned'(coproc_start_req & coproc_flag_out_of_limits_next) /= 0 else '0';
+  coproc_bus_err_next <= '1' when t64 = '1' else coproc_bus_err_mux_2;
+  t455 <= '1' when coproc_cm_state = unsigned'("10") else '0';
+  coproc_cm_state_reduce_bool <= '1' when unsigned'(coproc_start_req &
+        coproc_flag_out_of_limits_next & t455 & coproc_cm_run) /= 0 else '0';
+  coproc_cm_state_reduce_and <= '1' when unsigned'(coproc_cm_state_reduce_bool &
+        coproc_cm_state_ne) = unsigned'("11") else '0';
+  t6 <= '1' when unsigned'(coproc_cm_run & t455) /= 0 else '0';
+  t9 <= '1' when unsigned'(coproc_cm_run & coproc_flag_out_of_limits_next & t455) /= 0 else '0';
+  coproc_cycles_next <= coproc_cycles_add when t9 = '1' else unsigned'("0000000000000001");
+  coproc_cycles_reduce_bool <= '1' when unsigned'(coproc_start_req & t9) /= 0 else '0';
+  t12 <= not t455;
+  coproc_busy_reduce_and <= '1' when unsigned'(t10 & t11 & t12) = unsigned'("111") else '0';
+  t13 <= not t6;
+  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t13 & t14 &
+        coproc_flag_invalid_ne) = unsigned'("111") else '0';
+  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t13 & t14 & t15 &
+        coproc_flag_out_of_limits_ne) = unsigned'("1111") else '0';
+  t456 <= '1' when coproc_cm_state = 0 else '0';
+  coproc_cm_starting <= coproc_start_req when t456 = '1' else '0';
+  coproc_rf0_next <= coproc_rf0_mux when t456 = '1' else t152;
+  coproc_rf1_next <= coproc_rf1_mux when t456 = '1' else t151;
+  coproc_rf2_next <= coproc_rf2_mux when t456 = '1' else t148;
+  coproc_rf3_next <= coproc_rf3_mux when t456 = '1' else t147;
+  coproc_rf4_next <= coproc_rf4_mux when t456 = '1' else t145;
+  coproc_rf5_next <= coproc_rf5_mux when t456 = '1' else t144;
+  coproc_rf6_next <= coproc_rf6_mux when t456 = '1' else t143;
+  coproc_rf7_next <= coproc_rf7_mux when t456 = '1' else t141;
+  coproc_rf8_next <= coproc_rf8_mux when t456 = '1' else t140;
+  coproc_rf9_next <= coproc_rf9_mux when t456 = '1' else t139;
+  coproc_rf10_next <= coproc_rf10_mux when t456 = '1' else t138;
+  t18 <= '1' when unsigned'(coproc_cm_run & t456) /= 0 else '0';
+  t19 <= '1' when unsigned'(coproc_start_req & t456) /= unsigned'("01") else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t18 & t19) = unsigned'("11") else '0';
+  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t18 & t19 & coproc_flag_unreachable_ne &
         coproc_flag_unreachable_ne_2) = unsigned'("1111") else '0';
-  t281 <= t28 when coproc_cm_run = '1' else coproc_trace_row;
-  coproc_trace_row_mux <= unsigned'("00100000") when coproc_start_req = '1' else t281;
-  coproc_trace_row_next <= coproc_trace_row_mux when t280 = '1' else t281;
-  t283 <= coproc_cordic_x_out when t47 = '1' else coproc_rf9;
-  t282 <= coproc_cordic_y_out when t48 = '1' else t283;
-  coproc_rf9_mux <= coproc_h_nx when coproc_start_req = '1' else t282;
-  coproc_rf9_next <= coproc_rf9_mux when t280 = '1' else t282;
-  t285 <= coproc_cordic_x_out when t45 = '1' else coproc_rf8;
-  t284 <= coproc_cordic_y_out when t46 = '1' else t285;
-  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t284;
-  coproc_rf8_next <= coproc_rf8_mux when t280 = '1' else t284;
-  t287 <= coproc_cordic_y_out when t43 = '1' else coproc_rf6;
-  t286 <= coproc_cordic_z_out when t44 = '1' else t287;
-  coproc_rf6_mux <= coproc_h_oy when coproc_start_req = '1' else t286;
-  coproc_rf6_next <= coproc_rf6_mux when t280 = '1' else t286;
-  t289 <= coproc_cordic_z_out when t41 = '1' else coproc_rf5;
-  t288 <= coproc_arith_r_out when t42 = '1' else t289;
-  coproc_rf5_mux <= coproc_h_ny when coproc_start_req = '1' else t288;
-  coproc_rf5_next <= coproc_rf5_mux when t280 = '1' else t288;
-  t291 <= coproc_cordic_y_out when t39 = '1' else coproc_rf4;
-  t290 <= coproc_arith_r_out when t40 = '1' else t291;
-  coproc_rf4_mux <= coproc_h_ay when coproc_start_req = '1' else t290;
-  coproc_rf4_next <= coproc_rf4_mux when t280 = '1' else t290;
-  t293 <= coproc_cordic_x_out when t37 = '1' else coproc_rf3;
-  t292 <= coproc_arith_r_out when t38 = '1' else t293;
-  coproc_rf3_mux <= coproc_h_pz when coproc_start_req = '1' else t292;
-  coproc_rf3_next <= coproc_rf3_mux when t280 = '1' else t292;
-  t294 <= coproc_arith_r_out when t36 = '1' else coproc_rf2;
-  coproc_rf2_mux <= coproc_h_cur3 when coproc_start_req = '1' else t294;
-  coproc_rf2_next <= coproc_rf2_mux when t280 = '1' else t294;
-  t296 <= coproc_cordic_x_out when t34 = '1' else coproc_rf1;
-  t295 <= coproc_arith_r_out when t35 = '1' else t296;
-  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t295;
-  coproc_rf1_next <= coproc_rf1_mux when t280 = '1' else t295;
-  t298 <= coproc_cordic_x_out when t32 = '1' else coproc_rf0;
-  t297 <= coproc_arith_r_out when t33 = '1' else t298;
-  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t297;
-  coproc_rf0_next <= coproc_rf0_mux when t280 = '1' else t297;
-  t299 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
+  t457 <= t32 when coproc_cm_run = '1' else coproc_trace_row;
+  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t457;
+  coproc_trace_row_next <= coproc_trace_row_mux when t456 = '1' else t457;
+  t459 <= coproc_cordic_z_out when t50 = '1' else coproc_rf17;
+  t458 <= coproc_arith_r_out when t51 = '1' else t459;
+  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t458;
+  coproc_rf17_next <= coproc_rf17_mux when t456 = '1' else t458;
+  t461 <= coproc_cordic_z_out when t48 = '1' else coproc_rf16;
+  t460 <= coproc_arith_r_out when t49 = '1' else t461;
+  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t460;
+  coproc_rf16_next <= coproc_rf16_mux when t456 = '1' else t460;
+  t463 <= coproc_cordic_y_out when t46 = '1' else coproc_rf15;
+  t462 <= coproc_arith_r_out when t47 = '1' else t463;
+  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t462;
+  coproc_rf15_next <= coproc_rf15_mux when t456 = '1' else t462;
+  t465 <= coproc_cordic_y_out when t44 = '1' else coproc_rf14;
+  t464 <= coproc_arith_r_out when t45 = '1' else t465;
+  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t464;
+  coproc_rf14_next <= coproc_rf14_mux when t456 = '1' else t464;
+  t468 <= coproc_cordic_y_out when t41 = '1' else coproc_rf13;
+  t467 <= coproc_cordic_z_out when t42 = '1' else t468;
+  t466 <= coproc_arith_r_out when t43 = '1' else t467;
+  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t466;
+  coproc_rf13_next <= coproc_rf13_mux when t456 = '1' else t466;
+  t469 <= coproc_cordic_z_out when t40 = '1' else coproc_rf12;
+  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t469;
+  coproc_rf12_next <= coproc_rf12_mux when t456 = '1' else t469;
+  t470 <= coproc_arith_r_out when t39 = '1' else t135;
+  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t470;
+  coproc_rf11_next <= coproc_rf11_mux when t456 = '1' else t470;
+  t471 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
   with bridge_access_addr select coproc_rp_addr_pmux <=
-      unsigned'("01110000") when "001001010",
-      unsigned'("01100111") when "001001001",
-      unsigned'("01100001") when "001001000",
-      unsigned'("01100010") when "001000111",
-      unsigned'("01001100") when "001000110",
-      unsigned'("01011011") when "001000101",
-      unsigned'("00110100") when "001000100",
-      unsigned'("00101111") when "001000011",
-      unsigned'("00100010") when "001000010",
-      unsigned'("00100000") when "001000001",
-      unsigned'("00100001") when "001000000",
-      t299 when others;
-  coproc_rp_addr <= coproc_rp_addr_pmux when t29 = '1' else t299;
-  t300 <= coproc_word(34 downto 33) when t57 = '1' else coproc_word(44 downto 43);
-  t78 <= '1' when t300 = unsigned'("01") else '0';
-  coproc_err_code_mux_3 <= unsigned'("0000000001") when t78 = '1' else coproc_err_code_add;
-  coproc_err_code_mux <= unsigned'("0000000010") when t87 = '1' else coproc_err_code_mux_3;
+      unsigned'("00100000") when "001000000",
+      unsigned'("00011111") when "001000001",
+      unsigned'("00100001") when "001000010",
+      unsigned'("00101110") when "001000011",
+      unsigned'("00110011") when "001000100",
+      unsigned'("01010001") when "001000101",
+      unsigned'("00111011") when "001000110",
+      unsigned'("01011100") when "001000111",
+      unsigned'("01011011") when "001001000",
+      unsigned'("01100110") when "001001001",
+      unsigned'("01111111") when "001001010",
+      unsigned'("10100111") when "001010101",
+      unsigned'("01110011") when "001010001" | "001011001",
+      unsigned'("10101001") when "001011101",
+      unsigned'("10101101") when "001100101",
+      unsigned'("01000111") when "001010000" | "001011000" | "001100000" | "001101000",
+      unsigned'("01110100") when "001100001" | "001101001",
+      unsigned'("10101110") when "001101101",
+      unsigned'("10101010") when "001101011" | "001110011",
+      unsigned'("10110010") when "001100100" | "001110100",
+      unsigned'("10110000") when "001110101",
+      unsigned'("01111000") when "001110001" | "001111001",
+      unsigned'("01101101") when "001010010" | "001011010" | "001110010" | "001111010",
+      unsigned'("10100101") when "001100011" | "001111011",
+      unsigned'("10111000") when "001101100" | "001111100",
+      unsigned'("10110001") when "001111101",
+      unsigned'("10100100") when "001011011" | "010000011",
+      unsigned'("10101111") when "001010100" | "010000100",
+      unsigned'("10101011") when "010000101",
+      unsigned'("01011010") when "001110000" | "001111000" | "010000000" | "010001000",
+      unsigned'("01110110") when "010000001" | "010001001",
+      unsigned'("01110000") when "001100010" | "001101010" | "010000010" | "010001010",
+      unsigned'("10100010") when "001010011" | "010001011",
+      unsigned'("10110110") when "001011100" | "010001100",
+      unsigned'("10101100") when "010001101",
+      t471 when others;
+  coproc_rp_addr <= coproc_rp_addr_pmux when t66 = '1' else t471;
+  t472 <= coproc_word(36 downto 35) when t60 = '1' else coproc_word(47 downto 46);
+  t104 <= '1' when t472 = unsigned'("01") else '0';
+  coproc_err_code_mux_4 <= unsigned'("0000000001") when t104 = '1' else coproc_err_code_add;
+  coproc_err_code_mux_2 <= unsigned'("0000000010") when t132 = '1' else coproc_err_code_mux_4;
   with coproc_cm_state select coproc_err_code_next <=
-      unsigned'("0000000000000011") when "10",
-      unsigned'("000000" & coproc_err_code_mux) when "01",
+      unsigned'("0000000000000" & coproc_err_code_mux) when "11",
+      unsigned'("000000" & coproc_err_code_mux_2) when "01",
       unsigned'("0000000000000000") when others;
-  coproc_flag_unreachable_next <= t78 when coproc_cm_run = '1' else '0';
-  t301 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t302 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  coproc_arith_over <= '1' when t301 = '1' else t302;
+  coproc_flag_unreachable_next <= t104 when coproc_cm_run = '1' else '0';
+  t473 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
+  t474 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
+  coproc_joint_q5_mux <= t474 when coproc_chosen(1) = '1' else t473;
+  coproc_joint_q5_mux_2 <= t473 when coproc_chosen(1) = '1' else t474;
+  coproc_joint_q5_next <= coproc_joint_q5_mux when coproc_chosen(2) = '1' else coproc_joint_q5_mux_2;
+  t475 <= coproc_bmax7 when t121 = '1' else coproc_bmax6;
+  t476 <= coproc_bmax5 when t122 = '1' else coproc_bmax4;
+  t120 <= '1' when signed(t475) < signed(t476) else '0';
+  coproc_choose_index_mux <= t475 when t120 = '1' else t476;
+  coproc_choose_index_mux_5 <= unsigned'("11" &
+        coproc_choose_index_mux_3) when t120 = '1' else unsigned'("10" & coproc_choose_index_mux_4);
+  t477 <= coproc_bmax3 when t124 = '1' else coproc_bmax2;
+  t478 <= coproc_bmax1 when t125 = '1' else coproc_bmax0;
+  t123 <= '1' when signed(t477) < signed(t478) else '0';
+  coproc_choose_index_mux_2 <= t477 when t123 = '1' else t478;
+  coproc_choose_index_lt <= '1' when signed(coproc_choose_index_mux) < signed(coproc_choose_index_mux_2) else '0';
+  coproc_choose_index_mux_8 <= unsigned'("01" &
+        coproc_choose_index_mux_6) when t123 = '1' else unsigned'("00" & coproc_choose_index_mux_7);
+  coproc_choose_index <= coproc_choose_index_mux_5 when coproc_choose_index_lt = '1' else coproc_choose_index_mux_8;
+  t479 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t480 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  coproc_arith_over <= '1' when t479 = '1' else t480;
   coproc_arith_err_or <= coproc_arith_s2_bad or coproc_arith_over;
   coproc_arith_err_next <= coproc_arith_s2_valid and coproc_arith_err_or;
-  coproc_arith_r_next_mux <= unsigned'("1000000000000000") when t302 = '1' else coproc_arith_s2_sum(27 downto 12);
-  coproc_arith_r_next <= unsigned'("0111111111111111") when t301 = '1' else coproc_arith_r_next_mux;
+  coproc_arith_r_next_mux <= unsigned'("1000000000000000") when t480 = '1' else coproc_arith_s2_sum(27 downto 12);
+  coproc_arith_r_next <= unsigned'("0111111111111111") when t479 = '1' else coproc_arith_r_next_mux;
   coproc_arith_r_out_next <= unsigned'("0000000000000000") when coproc_arith_s2_bad = '1' else coproc_arith_r_next;
-  t303 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_arith_s0_a), 17));
-  coproc_arith_q_next_mux <= t303 when coproc_arith_s0_c(15) = '1' else unsigned'(coproc_arith_s0_a(15) &
+  t481 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_arith_s0_a), 17));
+  coproc_arith_q_next_mux <= t481 when coproc_arith_s0_c(15) = '1' else unsigned'(coproc_arith_s0_a(15) &
         coproc_arith_s0_a);
   with coproc_arith_s0_op select coproc_arith_q_next <=
-      coproc_arith_wrapped(16 downto 0) when "0111",
+      unsigned'(coproc_arith_q_next_mux_4(15) & coproc_arith_q_next_mux_4) when "1010",
+      unsigned'(coproc_arith_q_next_mux_3(15) & coproc_arith_q_next_mux_3) when "1001",
+      coproc_arith_wrapped(16 downto 0) when "1000" | "0111",
       unsigned'(coproc_arith_q_next_mux_2(15) & coproc_arith_q_next_mux_2) when "0110",
       coproc_arith_q_next_mux when "0101",
       unsigned'(coproc_arith_s0_c(15) & coproc_arith_s0_c) when "0100",
-      t303 when "0010",
+      t481 when "0010",
       coproc_arith_diff when "0001",
       coproc_arith_q_next_add when "0000",
       unsigned'("00000000000000000") when others;
-  t305 <= '1' when coproc_arith_s0_op = unsigned'("0110") else '0';
-  t306 <= '1' when coproc_arith_s0_op = unsigned'("0101") else '0';
-  t307 <= '1' when coproc_arith_s0_op = unsigned'("0100") else '0';
-  t308 <= '1' when coproc_arith_s0_op = unsigned'("0010") else '0';
-  t309 <= '1' when coproc_arith_s0_op = unsigned'("0001") else '0';
-  t310 <= '1' when coproc_arith_s0_op = 0 else '0';
-  coproc_arith_known_reduce_or <= '1' when unsigned'(t310 & t309 & t308 & coproc_arith_known_eq &
-        t307 & t306 & t305) /= 0 else '0';
-  t311 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  coproc_cordic_op_ovx_gt <= '1' when signed(t311(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  coproc_cordic_op_ovx_lt <= '1' when signed(t311(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  t482 <= '1' when coproc_arith_s0_op = unsigned'("1010") else '0';
+  t483 <= '1' when coproc_arith_s0_op = unsigned'("1001") else '0';
+  t486 <= '1' when coproc_arith_s0_op = unsigned'("1000") else '0';
+  coproc_arith_s1_neg_next <= t486 and coproc_arith_wrapped(17);
+  t487 <= '1' when coproc_arith_s0_op = unsigned'("0110") else '0';
+  t488 <= '1' when coproc_arith_s0_op = unsigned'("0101") else '0';
+  t489 <= '1' when coproc_arith_s0_op = unsigned'("0100") else '0';
+  t490 <= '1' when coproc_arith_s0_op = unsigned'("0010") else '0';
+  t491 <= '1' when coproc_arith_s0_op = unsigned'("0001") else '0';
+  t492 <= '1' when coproc_arith_s0_op = 0 else '0';
+  coproc_arith_known_reduce_or <= '1' when unsigned'(t492 & t491 & t490 & coproc_arith_known_eq &
+        t489 & t488 & t487 & t483 & t482) /= 0 else '0';
+  t493 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  coproc_cordic_op_ovx_gt <= '1' when signed(t493(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  coproc_cordic_op_ovx_lt <= '1' when signed(t493(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
   coproc_cordic_op_ovx_or <= coproc_cordic_op_ovx_gt or coproc_cordic_op_ovx_lt;
-  t312 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t313 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  coproc_cordic_op_ovx_gt_2 <= '1' when signed(t313(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  coproc_cordic_op_ovx_lt_2 <= '1' when signed(t313(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  t494 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t495 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  coproc_cordic_op_ovx_gt_2 <= '1' when signed(t495(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  coproc_cordic_op_ovx_lt_2 <= '1' when signed(t495(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
   coproc_cordic_op_ovx_or_2 <= coproc_cordic_op_ovx_gt_2 or coproc_cordic_op_ovx_lt_2;
-  t314 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t315 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  coproc_cordic_op_ovx_gt_3 <= '1' when signed(t315(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  coproc_cordic_op_ovx_lt_3 <= '1' when signed(t315(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  t496 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t497 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  coproc_cordic_op_ovx_gt_3 <= '1' when signed(t497(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  coproc_cordic_op_ovx_lt_3 <= '1' when signed(t497(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
   coproc_cordic_op_ovx_or_3 <= coproc_cordic_op_ovx_gt_3 or coproc_cordic_op_ovx_lt_3;
-  t317 <= unsigned(resize(signed(coproc_cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
-  t318 <= unsigned(resize(signed(coproc_cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t322 <= coproc_cordic_s00_pos and coproc_cordic_s00_act;
-  coproc_cordic_s00_z_mux_3 <= unsigned'("11") when t322 = '1' else unsigned'("00");
+  t499 <= unsigned(resize(signed(coproc_cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t500 <= unsigned(resize(signed(coproc_cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t502 <= coproc_cordic_s14_pos and coproc_cordic_s14_act;
+  coproc_cordic_s14_z_mux_3 <= unsigned'("11") when t502 = '1' else unsigned'("00");
+  coproc_cordic_s14_z_xor <= resize(coproc_cordic_s14_z_mux_2, 6) xor unsigned'(coproc_cordic_s14_z_mux_3(1) &
+        coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) &
+        coproc_cordic_s14_z_mux_3);
+  coproc_cordic_s14_z_add <= unsigned'(coproc_cordic_s13_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s14_z_xor & t502)), 24));
+  t505 <= coproc_cordic_s15_pos and coproc_cordic_s15_act;
+  coproc_cordic_s15_z_mux_2 <= unsigned'("11") when t505 = '1' else unsigned'("00");
+  coproc_cordic_s15_z_xor <= resize(coproc_cordic_s15_z_mux, 5) xor unsigned'(coproc_cordic_s15_z_mux_2(1) &
+        coproc_cordic_s15_z_mux_2(1) & coproc_cordic_s15_z_mux_2(1) & coproc_cordic_s15_z_mux_2);
+  coproc_cordic_s15_z_add <= unsigned'(coproc_cordic_s14_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s15_z_xor & t505)), 24));
+  t508 <= coproc_cordic_s16_pos and coproc_cordic_s16_act;
+  coproc_cordic_s16_z_mux_2 <= unsigned'("11") when t508 = '1' else unsigned'("00");
+  coproc_cordic_s16_z_xor <= resize(coproc_cordic_s16_z_mux, 4) xor unsigned'(coproc_cordic_s16_z_mux_2(1) &
+        coproc_cordic_s16_z_mux_2(1) & coproc_cordic_s16_z_mux_2);
+  coproc_cordic_s16_z_add <= unsigned'(coproc_cordic_s15_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s16_z_xor & t508)), 24));
+  t511 <= coproc_cordic_s17_pos and coproc_cordic_s17_act;
+  coproc_cordic_s17_z_mux_2 <= unsigned'("11") when t511 = '1' else unsigned'("00");
+  coproc_cordic_s17_z_xor <= resize(coproc_cordic_s17_z_mux, 3) xor unsigned'(coproc_cordic_s17_z_mux_2(1) &
+        coproc_cordic_s17_z_mux_2);
+  coproc_cordic_s17_z_add <= unsigned'(coproc_cordic_s16_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s17_z_xor & t511)), 24));
+  t514 <= coproc_cordic_s18_pos and coproc_cordic_s18_act;
+  coproc_cordic_s18_z_mux_2 <= unsigned'("11") when t514 = '1' else unsigned'("00");
+  coproc_cordic_s18_z_xor <= resize(unsigned'(0 => coproc_cordic_s18_z_mux), 2) xor coproc_cordic_s18_z_mux_2;
+  coproc_cordic_s18_z_add <= unsigned'(coproc_cordic_s17_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s18_z_xor & t514)), 24));
+  t520 <= coproc_cordic_s00_pos and coproc_cordic_s00_act;
+  coproc_cordic_s00_z_mux_3 <= unsigned'("11") when t520 = '1' else unsigned'("00");
   coproc_cordic_s00_z_xor <= resize(coproc_cordic_s00_z_mux_2, 18) xor unsigned'(coproc_cordic_s00_z_mux_3(1) &
         coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) &
         coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) &
@@ -3752,9 +4632,9 @@ begin
         coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) &
         coproc_cordic_s00_z_mux_3);
   coproc_cordic_s00_z_add <= unsigned'(coproc_cordic_scl_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s00_z_xor & t322)), 24));
-  t325 <= coproc_cordic_s01_pos and coproc_cordic_s01_act;
-  coproc_cordic_s01_z_mux_3 <= unsigned'("11") when t325 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s00_z_xor & t520)), 24));
+  t523 <= coproc_cordic_s01_pos and coproc_cordic_s01_act;
+  coproc_cordic_s01_z_mux_3 <= unsigned'("11") when t523 = '1' else unsigned'("00");
   coproc_cordic_s01_z_xor <= resize(coproc_cordic_s01_z_mux_2, 17) xor unsigned'(coproc_cordic_s01_z_mux_3(1) &
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) &
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) &
@@ -3762,9 +4642,9 @@ begin
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) &
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3);
   coproc_cordic_s01_z_add <= unsigned'(coproc_cordic_s00_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s01_z_xor & t325)), 24));
-  t328 <= coproc_cordic_s02_pos and coproc_cordic_s02_act;
-  coproc_cordic_s02_z_mux_3 <= unsigned'("11") when t328 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s01_z_xor & t523)), 24));
+  t526 <= coproc_cordic_s02_pos and coproc_cordic_s02_act;
+  coproc_cordic_s02_z_mux_3 <= unsigned'("11") when t526 = '1' else unsigned'("00");
   coproc_cordic_s02_z_xor <= resize(coproc_cordic_s02_z_mux_2, 16) xor unsigned'(coproc_cordic_s02_z_mux_3(1) &
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) &
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) &
@@ -3772,9 +4652,9 @@ begin
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) &
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3);
   coproc_cordic_s02_z_add <= unsigned'(coproc_cordic_s01_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s02_z_xor & t328)), 24));
-  t331 <= coproc_cordic_s03_pos and coproc_cordic_s03_act;
-  coproc_cordic_s03_z_mux_3 <= unsigned'("11") when t331 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s02_z_xor & t526)), 24));
+  t529 <= coproc_cordic_s03_pos and coproc_cordic_s03_act;
+  coproc_cordic_s03_z_mux_3 <= unsigned'("11") when t529 = '1' else unsigned'("00");
   coproc_cordic_s03_z_xor <= resize(coproc_cordic_s03_z_mux_2, 15) xor unsigned'(coproc_cordic_s03_z_mux_3(1) &
         coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) &
         coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) &
@@ -3782,9 +4662,9 @@ begin
         coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) &
         coproc_cordic_s03_z_mux_3);
   coproc_cordic_s03_z_add <= unsigned'(coproc_cordic_s02_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s03_z_xor & t331)), 24));
-  t334 <= coproc_cordic_s04_pos and coproc_cordic_s04_act;
-  coproc_cordic_s04_z_mux_3 <= unsigned'("11") when t334 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s03_z_xor & t529)), 24));
+  t532 <= coproc_cordic_s04_pos and coproc_cordic_s04_act;
+  coproc_cordic_s04_z_mux_3 <= unsigned'("11") when t532 = '1' else unsigned'("00");
   coproc_cordic_s04_z_xor <= resize(coproc_cordic_s04_z_mux_2, 15) xor unsigned'(coproc_cordic_s04_z_mux_3(1) &
         coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) &
         coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) &
@@ -3792,332 +4672,107 @@ begin
         coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) &
         coproc_cordic_s04_z_mux_3);
   coproc_cordic_s04_z_add <= unsigned'(coproc_cordic_s03_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s04_z_xor & t334)), 24));
-  t337 <= coproc_cordic_s05_pos and coproc_cordic_s05_act;
-  coproc_cordic_s05_z_mux_3 <= unsigned'("11") when t337 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s04_z_xor & t532)), 24));
+  t535 <= coproc_cordic_s05_pos and coproc_cordic_s05_act;
+  coproc_cordic_s05_z_mux_3 <= unsigned'("11") when t535 = '1' else unsigned'("00");
   coproc_cordic_s05_z_xor <= resize(coproc_cordic_s05_z_mux_2, 14) xor unsigned'(coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3);
   coproc_cordic_s05_z_add <= unsigned'(coproc_cordic_s04_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s05_z_xor & t337)), 24));
-  t340 <= coproc_cordic_s06_pos and coproc_cordic_s06_act;
-  coproc_cordic_s06_z_mux_2 <= unsigned'("11") when t340 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s05_z_xor & t535)), 24));
+  t538 <= coproc_cordic_s06_pos and coproc_cordic_s06_act;
+  coproc_cordic_s06_z_mux_2 <= unsigned'("11") when t538 = '1' else unsigned'("00");
   coproc_cordic_s06_z_xor <= resize(coproc_cordic_s06_z_mux, 13) xor unsigned'(coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2);
   coproc_cordic_s06_z_add <= unsigned'(coproc_cordic_s05_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s06_z_xor & t340)), 24));
-  t343 <= coproc_cordic_s07_pos and coproc_cordic_s07_act;
-  coproc_cordic_s07_z_mux_2 <= unsigned'("11") when t343 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s06_z_xor & t538)), 24));
+  t541 <= coproc_cordic_s07_pos and coproc_cordic_s07_act;
+  coproc_cordic_s07_z_mux_2 <= unsigned'("11") when t541 = '1' else unsigned'("00");
   coproc_cordic_s07_z_xor <= resize(coproc_cordic_s07_z_mux, 12) xor unsigned'(coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2);
   coproc_cordic_s07_z_add <= unsigned'(coproc_cordic_s06_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s07_z_xor & t343)), 24));
-  t346 <= coproc_cordic_s08_pos and coproc_cordic_s08_act;
-  coproc_cordic_s08_z_mux_2 <= unsigned'("11") when t346 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s07_z_xor & t541)), 24));
+  t544 <= coproc_cordic_s08_pos and coproc_cordic_s08_act;
+  coproc_cordic_s08_z_mux_2 <= unsigned'("11") when t544 = '1' else unsigned'("00");
   coproc_cordic_s08_z_xor <= resize(coproc_cordic_s08_z_mux, 11) xor unsigned'(coproc_cordic_s08_z_mux_2(1) &
         coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) &
         coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) &
         coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2);
   coproc_cordic_s08_z_add <= unsigned'(coproc_cordic_s07_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s08_z_xor & t346)), 24));
-  t349 <= coproc_cordic_s09_pos and coproc_cordic_s09_act;
-  coproc_cordic_s09_z_mux_2 <= unsigned'("11") when t349 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s08_z_xor & t544)), 24));
+  t547 <= coproc_cordic_s09_pos and coproc_cordic_s09_act;
+  coproc_cordic_s09_z_mux_2 <= unsigned'("11") when t547 = '1' else unsigned'("00");
   coproc_cordic_s09_z_xor <= resize(coproc_cordic_s09_z_mux, 10) xor unsigned'(coproc_cordic_s09_z_mux_2(1) &
         coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) &
         coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) &
         coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2);
   coproc_cordic_s09_z_add <= unsigned'(coproc_cordic_s08_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s09_z_xor & t349)), 24));
-  t352 <= coproc_cordic_s10_pos and coproc_cordic_s10_act;
-  coproc_cordic_s10_z_mux_2 <= unsigned'("11") when t352 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s09_z_xor & t547)), 24));
+  t550 <= coproc_cordic_s10_pos and coproc_cordic_s10_act;
+  coproc_cordic_s10_z_mux_2 <= unsigned'("11") when t550 = '1' else unsigned'("00");
   coproc_cordic_s10_z_xor <= resize(coproc_cordic_s10_z_mux, 9) xor unsigned'(coproc_cordic_s10_z_mux_2(1) &
         coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) &
         coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) &
         coproc_cordic_s10_z_mux_2);
   coproc_cordic_s10_z_add <= unsigned'(coproc_cordic_s09_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s10_z_xor & t352)), 24));
-  t355 <= coproc_cordic_s11_pos and coproc_cordic_s11_act;
-  coproc_cordic_s11_z_mux_2 <= unsigned'("11") when t355 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s10_z_xor & t550)), 24));
+  t553 <= coproc_cordic_s11_pos and coproc_cordic_s11_act;
+  coproc_cordic_s11_z_mux_2 <= unsigned'("11") when t553 = '1' else unsigned'("00");
   coproc_cordic_s11_z_xor <= resize(coproc_cordic_s11_z_mux, 8) xor unsigned'(coproc_cordic_s11_z_mux_2(1) &
         coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) &
         coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2);
   coproc_cordic_s11_z_add <= unsigned'(coproc_cordic_s10_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s11_z_xor & t355)), 24));
-  t358 <= coproc_cordic_s12_pos and coproc_cordic_s12_act;
-  coproc_cordic_s12_z_mux_2 <= unsigned'("11") when t358 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s11_z_xor & t553)), 24));
+  t556 <= coproc_cordic_s12_pos and coproc_cordic_s12_act;
+  coproc_cordic_s12_z_mux_2 <= unsigned'("11") when t556 = '1' else unsigned'("00");
   coproc_cordic_s12_z_xor <= resize(coproc_cordic_s12_z_mux, 7) xor unsigned'(coproc_cordic_s12_z_mux_2(1) &
         coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2(1) &
         coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2);
   coproc_cordic_s12_z_add <= unsigned'(coproc_cordic_s11_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s12_z_xor & t358)), 24));
-  t361 <= coproc_cordic_s13_pos and coproc_cordic_s13_act;
-  coproc_cordic_s13_z_mux_2 <= unsigned'("11") when t361 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s12_z_xor & t556)), 24));
+  t559 <= coproc_cordic_s13_pos and coproc_cordic_s13_act;
+  coproc_cordic_s13_z_mux_2 <= unsigned'("11") when t559 = '1' else unsigned'("00");
   coproc_cordic_s13_z_xor <= resize(coproc_cordic_s13_z_mux, 6) xor unsigned'(coproc_cordic_s13_z_mux_2(1) &
         coproc_cordic_s13_z_mux_2(1) & coproc_cordic_s13_z_mux_2(1) & coproc_cordic_s13_z_mux_2(1) &
         coproc_cordic_s13_z_mux_2);
   coproc_cordic_s13_z_add <= unsigned'(coproc_cordic_s12_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s13_z_xor & t361)), 24));
-  t364 <= coproc_cordic_s14_pos and coproc_cordic_s14_act;
-  coproc_cordic_s14_z_mux_3 <= unsigned'("11") when t364 = '1' else unsigned'("00");
-  coproc_cordic_s14_z_xor <= resize(coproc_cordic_s14_z_mux_2, 6) xor unsigned'(coproc_cordic_s14_z_mux_3(1) &
-        coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) &
-        coproc_cordic_s14_z_mux_3);
-  coproc_cordic_s14_z_add <= unsigned'(coproc_cordic_s13_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s14_z_xor & t364)), 24));
-  t367 <= coproc_cordic_s15_pos and coproc_cordic_s15_act;
-  coproc_cordic_s15_z_mux_2 <= unsigned'("11") when t367 = '1' else unsigned'("00");
-  coproc_cordic_s15_z_xor <= resize(coproc_cordic_s15_z_mux, 5) xor unsigned'(coproc_cordic_s15_z_mux_2(1) &
-        coproc_cordic_s15_z_mux_2(1) & coproc_cordic_s15_z_mux_2(1) & coproc_cordic_s15_z_mux_2);
-  coproc_cordic_s15_z_add <= unsigned'(coproc_cordic_s14_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s15_z_xor & t367)), 24));
-  t370 <= coproc_cordic_s16_pos and coproc_cordic_s16_act;
-  coproc_cordic_s16_z_mux_2 <= unsigned'("11") when t370 = '1' else unsigned'("00");
-  coproc_cordic_s16_z_xor <= resize(coproc_cordic_s16_z_mux, 4) xor unsigned'(coproc_cordic_s16_z_mux_2(1) &
-        coproc_cordic_s16_z_mux_2(1) & coproc_cordic_s16_z_mux_2);
-  coproc_cordic_s16_z_add <= unsigned'(coproc_cordic_s15_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s16_z_xor & t370)), 24));
-  t373 <= coproc_cordic_s17_pos and coproc_cordic_s17_act;
-  coproc_cordic_s17_z_mux_2 <= unsigned'("11") when t373 = '1' else unsigned'("00");
-  coproc_cordic_s17_z_xor <= resize(coproc_cordic_s17_z_mux, 3) xor unsigned'(coproc_cordic_s17_z_mux_2(1) &
-        coproc_cordic_s17_z_mux_2);
-  coproc_cordic_s17_z_add <= unsigned'(coproc_cordic_s16_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s17_z_xor & t373)), 24));
-  t376 <= coproc_cordic_s18_pos and coproc_cordic_s18_act;
-  coproc_cordic_s18_z_mux_2 <= unsigned'("11") when t376 = '1' else unsigned'("00");
-  coproc_cordic_s18_z_xor <= resize(unsigned'(0 => coproc_cordic_s18_z_mux), 2) xor coproc_cordic_s18_z_mux_2;
-  coproc_cordic_s18_z_add <= unsigned'(coproc_cordic_s17_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s18_z_xor & t376)), 24));
-  t379 <= '1' when signed(t312(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t380 <= '1' when signed(t314(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t382 <= '1' when signed(t317(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t383 <= '1' when signed(t318(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t384 <= '1' when signed(t312(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  coproc_cordic_op_ovy_or <= t379 or t384;
-  coproc_cordic_op_vy_mux <= unsigned'("100000000000000000") when t384 = '1' else t312(21 downto 4);
-  coproc_cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t379 = '1' else coproc_cordic_op_vy_mux;
-  t385 <= '1' when signed(t314(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  coproc_cordic_op_ovy_or_2 <= t380 or t385;
-  coproc_cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t385 = '1' else t314(20 downto 3);
-  coproc_cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t380 = '1' else coproc_cordic_op_vy_mux_3;
-  t387 <= '1' when signed(t317(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or_2 <= t382 or t387;
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s13_z_xor & t559)), 24));
+  t561 <= '1' when signed(t494(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t562 <= '1' when signed(t496(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t564 <= '1' when signed(t499(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t565 <= '1' when signed(t500(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t566 <= '1' when signed(t494(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  coproc_cordic_op_ovy_or <= t561 or t566;
+  coproc_cordic_op_vy_mux <= unsigned'("100000000000000000") when t566 = '1' else t494(21 downto 4);
+  coproc_cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t561 = '1' else coproc_cordic_op_vy_mux;
+  t567 <= '1' when signed(t496(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  coproc_cordic_op_ovy_or_2 <= t562 or t567;
+  coproc_cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t567 = '1' else t496(20 downto 3);
+  coproc_cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t562 = '1' else coproc_cordic_op_vy_mux_3;
+  t569 <= '1' when signed(t499(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or_2 <= t564 or t569;
   coproc_cordic_norm_sat_and <= coproc_cordic_norm_sat_or_2 and coproc_cordic_norm_sat_not;
-  coproc_cordic_norm_yo_mux <= unsigned'("1000000000000000") when t387 = '1' else t317(16 downto 1);
-  coproc_cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t382 = '1' else coproc_cordic_norm_yo_mux;
+  coproc_cordic_norm_yo_mux <= unsigned'("1000000000000000") when t569 = '1' else t499(16 downto 1);
+  coproc_cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t564 = '1' else coproc_cordic_norm_yo_mux;
   coproc_cordic_norm_yo <= unsigned'("0000000000000000") when coproc_cordic_mul_ori = '1' else coproc_cordic_norm_yo_mux_2;
-  t388 <= '1' when signed(t318(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or_4 <= t383 or t388;
+  t570 <= '1' when signed(t500(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or_4 <= t565 or t570;
   coproc_cordic_norm_sat_and_2 <= coproc_cordic_norm_sat_or_4 and coproc_cordic_mul_ori;
-  coproc_cordic_norm_zo_mux <= unsigned'("1000000000000000") when t388 = '1' else t318(20 downto 5);
-  coproc_cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t383 = '1' else coproc_cordic_norm_zo_mux;
+  coproc_cordic_norm_zo_mux <= unsigned'("1000000000000000") when t570 = '1' else t500(20 downto 5);
+  coproc_cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t565 = '1' else coproc_cordic_norm_zo_mux;
   coproc_cordic_norm_zo <= coproc_cordic_norm_zo_mux_2 when coproc_cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t389 <= not coproc_cordic_s00_pos;
-  t321 <= t389 and coproc_cordic_s00_act;
-  coproc_cordic_s00_y_mux_2 <= unsigned'("11") when t321 = '1' else unsigned'("00");
-  coproc_cordic_s00_y_xor <= coproc_cordic_s00_y_mux xor unsigned'(coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2);
-  coproc_cordic_s00_y_add <= unsigned'(coproc_cordic_scl_y &
-        "000001") + unsigned'(coproc_cordic_s00_y_xor & t321);
-  t390 <= not coproc_cordic_s01_pos;
-  t324 <= t390 and coproc_cordic_s01_act;
-  coproc_cordic_s01_y_mux_2 <= unsigned'("11") when t324 = '1' else unsigned'("00");
-  coproc_cordic_s01_y_xor <= coproc_cordic_s01_y_and xor t324;
-  coproc_cordic_s01_y_xor_2 <= coproc_cordic_s01_y_mux xor unsigned'(coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2);
-  coproc_cordic_s01_y_add <= unsigned'(coproc_cordic_s00_y &
-        "1") + unsigned'(coproc_cordic_s01_y_xor_2 & coproc_cordic_s01_y_xor);
-  t391 <= not coproc_cordic_s02_pos;
-  t327 <= t391 and coproc_cordic_s02_act;
-  coproc_cordic_s02_y_mux_2 <= unsigned'("11") when t327 = '1' else unsigned'("00");
-  coproc_cordic_s02_y_xor <= coproc_cordic_s02_y_and xor t327;
-  coproc_cordic_s02_y_xor_2 <= coproc_cordic_s02_y_mux xor unsigned'(coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2);
-  coproc_cordic_s02_y_add <= unsigned'(coproc_cordic_s01_y &
-        "1") + unsigned'(coproc_cordic_s02_y_xor_2 & coproc_cordic_s02_y_xor);
-  t392 <= not coproc_cordic_s03_pos;
-  t330 <= t392 and coproc_cordic_s03_act;
-  coproc_cordic_s03_y_mux_2 <= unsigned'("11") when t330 = '1' else unsigned'("00");
-  coproc_cordic_s03_y_xor <= coproc_cordic_s03_y_and xor t330;
-  coproc_cordic_s03_y_xor_2 <= coproc_cordic_s03_y_mux xor unsigned'(coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2);
-  coproc_cordic_s03_y_add <= unsigned'(coproc_cordic_s02_y &
-        "1") + unsigned'(coproc_cordic_s03_y_xor_2 & coproc_cordic_s03_y_xor);
-  t393 <= not coproc_cordic_s04_pos;
-  t333 <= t393 and coproc_cordic_s04_act;
-  coproc_cordic_s04_y_mux_2 <= unsigned'("11") when t333 = '1' else unsigned'("00");
-  coproc_cordic_s04_y_xor <= coproc_cordic_s04_y_and xor t333;
-  coproc_cordic_s04_y_xor_2 <= coproc_cordic_s04_y_mux xor unsigned'(coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2);
-  coproc_cordic_s04_y_add <= unsigned'(coproc_cordic_s03_y &
-        "1") + unsigned'(coproc_cordic_s04_y_xor_2 & coproc_cordic_s04_y_xor);
-  t394 <= not coproc_cordic_s05_pos;
-  t336 <= t394 and coproc_cordic_s05_act;
-  coproc_cordic_s05_y_mux_2 <= unsigned'("11") when t336 = '1' else unsigned'("00");
-  coproc_cordic_s05_y_xor <= coproc_cordic_s05_y_and xor t336;
-  coproc_cordic_s05_y_xor_2 <= coproc_cordic_s05_y_mux xor unsigned'(coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2);
-  coproc_cordic_s05_y_add <= unsigned'(coproc_cordic_s04_y &
-        "1") + unsigned'(coproc_cordic_s05_y_xor_2 & coproc_cordic_s05_y_xor);
-  t395 <= not coproc_cordic_s06_pos;
-  t339 <= t395 and coproc_cordic_s06_act;
-  coproc_cordic_s06_y_mux_2 <= unsigned'("11") when t339 = '1' else unsigned'("00");
-  coproc_cordic_s06_y_xor <= coproc_cordic_s06_y_and xor t339;
-  coproc_cordic_s06_y_xor_2 <= coproc_cordic_s06_y_mux xor unsigned'(coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2);
-  coproc_cordic_s06_y_add <= unsigned'(coproc_cordic_s05_y &
-        "1") + unsigned'(coproc_cordic_s06_y_xor_2 & coproc_cordic_s06_y_xor);
-  t396 <= not coproc_cordic_s07_pos;
-  t342 <= t396 and coproc_cordic_s07_act;
-  coproc_cordic_s07_y_mux_2 <= unsigned'("11") when t342 = '1' else unsigned'("00");
-  coproc_cordic_s07_y_xor <= coproc_cordic_s07_y_and xor t342;
-  coproc_cordic_s07_y_xor_2 <= coproc_cordic_s07_y_mux xor unsigned'(coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2);
-  coproc_cordic_s07_y_add <= unsigned'(coproc_cordic_s06_y &
-        "1") + unsigned'(coproc_cordic_s07_y_xor_2 & coproc_cordic_s07_y_xor);
-  t397 <= not coproc_cordic_s08_pos;
-  t345 <= t397 and coproc_cordic_s08_act;
-  coproc_cordic_s08_y_mux_2 <= unsigned'("11") when t345 = '1' else unsigned'("00");
-  coproc_cordic_s08_y_xor <= coproc_cordic_s08_y_and xor t345;
-  coproc_cordic_s08_y_xor_2 <= coproc_cordic_s08_y_mux xor unsigned'(coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2);
-  coproc_cordic_s08_y_add <= unsigned'(coproc_cordic_s07_y &
-        "1") + unsigned'(coproc_cordic_s08_y_xor_2 & coproc_cordic_s08_y_xor);
-  t398 <= not coproc_cordic_s09_pos;
-  t348 <= t398 and coproc_cordic_s09_act;
-  coproc_cordic_s09_y_mux_2 <= unsigned'("11") when t348 = '1' else unsigned'("00");
-  coproc_cordic_s09_y_xor <= coproc_cordic_s09_y_and xor t348;
-  coproc_cordic_s09_y_xor_2 <= coproc_cordic_s09_y_mux xor unsigned'(coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2);
-  coproc_cordic_s09_y_add <= unsigned'(coproc_cordic_s08_y &
-        "1") + unsigned'(coproc_cordic_s09_y_xor_2 & coproc_cordic_s09_y_xor);
-  t399 <= not coproc_cordic_s10_pos;
-  t351 <= t399 and coproc_cordic_s10_act;
-  coproc_cordic_s10_y_mux_2 <= unsigned'("11") when t351 = '1' else unsigned'("00");
-  coproc_cordic_s10_y_xor <= coproc_cordic_s10_y_and xor t351;
-  coproc_cordic_s10_y_xor_2 <= coproc_cordic_s10_y_mux xor unsigned'(coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2);
-  coproc_cordic_s10_y_add <= unsigned'(coproc_cordic_s09_y &
-        "1") + unsigned'(coproc_cordic_s10_y_xor_2 & coproc_cordic_s10_y_xor);
-  t400 <= not coproc_cordic_s11_pos;
-  t354 <= t400 and coproc_cordic_s11_act;
-  coproc_cordic_s11_y_mux_2 <= unsigned'("11") when t354 = '1' else unsigned'("00");
-  coproc_cordic_s11_y_xor <= coproc_cordic_s11_y_and xor t354;
-  coproc_cordic_s11_y_xor_2 <= coproc_cordic_s11_y_mux xor unsigned'(coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2);
-  coproc_cordic_s11_y_add <= unsigned'(coproc_cordic_s10_y &
-        "1") + unsigned'(coproc_cordic_s11_y_xor_2 & coproc_cordic_s11_y_xor);
-  t401 <= not coproc_cordic_s12_pos;
-  t357 <= t401 and coproc_cordic_s12_act;
-  coproc_cordic_s12_y_mux_2 <= unsigned'("11") when t357 = '1' else unsigned'("00");
-  coproc_cordic_s12_y_xor <= coproc_cordic_s12_y_and xor t357;
-  coproc_cordic_s12_y_xor_2 <= coproc_cordic_s12_y_mux xor unsigned'(coproc_cordic_s12_y_mux_2(1) &
-        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
-        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
-        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
-        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
-        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
-        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
-        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2);
-  coproc_cordic_s12_y_add <= unsigned'(coproc_cordic_s11_y &
-        "1") + unsigned'(coproc_cordic_s12_y_xor_2 & coproc_cordic_s12_y_xor);
-  t402 <= not coproc_cordic_s13_pos;
-  t360 <= t402 and coproc_cordic_s13_act;
-  coproc_cordic_s13_y_mux_2 <= unsigned'("11") when t360 = '1' else unsigned'("00");
-  coproc_cordic_s13_y_xor <= coproc_cordic_s13_y_and xor t360;
-  coproc_cordic_s13_y_xor_2 <= coproc_cordic_s13_y_mux xor unsigned'(coproc_cordic_s13_y_mux_2(1) &
-        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
-        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
-        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
-        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
-        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
-        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
-        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2);
-  coproc_cordic_s13_y_add <= unsigned'(coproc_cordic_s12_y &
-        "1") + unsigned'(coproc_cordic_s13_y_xor_2 & coproc_cordic_s13_y_xor);
-  t403 <= not coproc_cordic_s14_pos;
-  t363 <= t403 and coproc_cordic_s14_act;
-  coproc_cordic_s14_y_mux_2 <= unsigned'("11") when t363 = '1' else unsigned'("00");
-  coproc_cordic_s14_y_xor <= coproc_cordic_s14_y_and xor t363;
+  t571 <= not coproc_cordic_s14_pos;
+  t501 <= t571 and coproc_cordic_s14_act;
+  coproc_cordic_s14_y_mux_2 <= unsigned'("11") when t501 = '1' else unsigned'("00");
+  coproc_cordic_s14_y_xor <= coproc_cordic_s14_y_and xor t501;
   coproc_cordic_s14_y_xor_2 <= coproc_cordic_s14_y_mux xor unsigned'(coproc_cordic_s14_y_mux_2(1) &
         coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) &
         coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) &
@@ -4128,10 +4783,10 @@ begin
         coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2);
   coproc_cordic_s14_y_add <= unsigned'(coproc_cordic_s13_y &
         "1") + unsigned'(coproc_cordic_s14_y_xor_2 & coproc_cordic_s14_y_xor);
-  t404 <= not coproc_cordic_s15_pos;
-  t366 <= t404 and coproc_cordic_s15_act;
-  coproc_cordic_s15_y_mux_2 <= unsigned'("11") when t366 = '1' else unsigned'("00");
-  coproc_cordic_s15_y_xor <= coproc_cordic_s15_y_and xor t366;
+  t572 <= not coproc_cordic_s15_pos;
+  t504 <= t572 and coproc_cordic_s15_act;
+  coproc_cordic_s15_y_mux_2 <= unsigned'("11") when t504 = '1' else unsigned'("00");
+  coproc_cordic_s15_y_xor <= coproc_cordic_s15_y_and xor t504;
   coproc_cordic_s15_y_xor_2 <= coproc_cordic_s15_y_mux xor unsigned'(coproc_cordic_s15_y_mux_2(1) &
         coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
         coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
@@ -4142,10 +4797,10 @@ begin
         coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2);
   coproc_cordic_s15_y_add <= unsigned'(coproc_cordic_s14_y &
         "1") + unsigned'(coproc_cordic_s15_y_xor_2 & coproc_cordic_s15_y_xor);
-  t405 <= not coproc_cordic_s16_pos;
-  t369 <= t405 and coproc_cordic_s16_act;
-  coproc_cordic_s16_y_mux_2 <= unsigned'("11") when t369 = '1' else unsigned'("00");
-  coproc_cordic_s16_y_xor <= coproc_cordic_s16_y_and xor t369;
+  t573 <= not coproc_cordic_s16_pos;
+  t507 <= t573 and coproc_cordic_s16_act;
+  coproc_cordic_s16_y_mux_2 <= unsigned'("11") when t507 = '1' else unsigned'("00");
+  coproc_cordic_s16_y_xor <= coproc_cordic_s16_y_and xor t507;
   coproc_cordic_s16_y_xor_2 <= coproc_cordic_s16_y_mux xor unsigned'(coproc_cordic_s16_y_mux_2(1) &
         coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
         coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
@@ -4156,10 +4811,10 @@ begin
         coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2);
   coproc_cordic_s16_y_add <= unsigned'(coproc_cordic_s15_y &
         "1") + unsigned'(coproc_cordic_s16_y_xor_2 & coproc_cordic_s16_y_xor);
-  t406 <= not coproc_cordic_s17_pos;
-  t372 <= t406 and coproc_cordic_s17_act;
-  coproc_cordic_s17_y_mux_2 <= unsigned'("11") when t372 = '1' else unsigned'("00");
-  coproc_cordic_s17_y_xor <= coproc_cordic_s17_y_and xor t372;
+  t574 <= not coproc_cordic_s17_pos;
+  t510 <= t574 and coproc_cordic_s17_act;
+  coproc_cordic_s17_y_mux_2 <= unsigned'("11") when t510 = '1' else unsigned'("00");
+  coproc_cordic_s17_y_xor <= coproc_cordic_s17_y_and xor t510;
   coproc_cordic_s17_y_xor_2 <= coproc_cordic_s17_y_mux xor unsigned'(coproc_cordic_s17_y_mux_2(1) &
         coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
         coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
@@ -4170,10 +4825,10 @@ begin
         coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2);
   coproc_cordic_s17_y_add <= unsigned'(coproc_cordic_s16_y &
         "1") + unsigned'(coproc_cordic_s17_y_xor_2 & coproc_cordic_s17_y_xor);
-  t407 <= not coproc_cordic_s18_pos;
-  t375 <= t407 and coproc_cordic_s18_act;
-  coproc_cordic_s18_y_mux_2 <= unsigned'("11") when t375 = '1' else unsigned'("00");
-  coproc_cordic_s18_y_xor <= coproc_cordic_s18_y_and xor t375;
+  t575 <= not coproc_cordic_s18_pos;
+  t513 <= t575 and coproc_cordic_s18_act;
+  coproc_cordic_s18_y_mux_2 <= unsigned'("11") when t513 = '1' else unsigned'("00");
+  coproc_cordic_s18_y_xor <= coproc_cordic_s18_y_and xor t513;
   coproc_cordic_s18_y_xor_2 <= coproc_cordic_s18_y_mux xor unsigned'(coproc_cordic_s18_y_mux_2(1) &
         coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
         coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
@@ -4184,19 +4839,19 @@ begin
         coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2);
   coproc_cordic_s18_y_add <= unsigned'(coproc_cordic_s17_y &
         "1") + unsigned'(coproc_cordic_s18_y_xor_2 & coproc_cordic_s18_y_xor);
-  t408 <= not coproc_cordic_in_ori;
-  t378 <= coproc_cordic_in_mode and t408;
-  coproc_cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t378 = '1' else coproc_cordic_in_y;
-  t409 <= not coproc_cordic_in_mode;
-  coproc_cordic_pre_x_and <= t409 and coproc_cordic_pre_qa;
+  t576 <= not coproc_cordic_in_ori;
+  t516 <= coproc_cordic_in_mode and t576;
+  coproc_cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t516 = '1' else coproc_cordic_in_y;
+  t577 <= not coproc_cordic_in_mode;
+  coproc_cordic_pre_x_and <= t577 and coproc_cordic_pre_qa;
   coproc_cordic_pre_x_mux <= coproc_cordic_pre_nx when coproc_cordic_pre_x_and = '1' else unsigned'(coproc_cordic_in_x(15) &
         coproc_cordic_in_x);
-  coproc_cordic_pre_y_and <= t409 and coproc_cordic_pre_y_not;
+  coproc_cordic_pre_y_and <= t577 and coproc_cordic_pre_y_not;
   coproc_cordic_pre_y_mux <= coproc_cordic_pre_nx when coproc_cordic_pre_y_and = '1' else unsigned'(coproc_cordic_in_x(15) &
         coproc_cordic_in_x);
-  coproc_cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t378 = '1' else coproc_cordic_pre_y_mux;
-  t377 <= t409 and coproc_cordic_pre_qb;
-  coproc_cordic_pre_x_mux_3 <= unsigned'("11") when t377 = '1' else unsigned'("00");
+  coproc_cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t516 = '1' else coproc_cordic_pre_y_mux;
+  t515 <= t577 and coproc_cordic_pre_qb;
+  coproc_cordic_pre_x_mux_3 <= unsigned'("11") when t515 = '1' else unsigned'("00");
   coproc_cordic_pre_x_xor <= coproc_cordic_pre_x_mux_2 xor unsigned'(coproc_cordic_pre_x_mux_3(1) &
         coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
         coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
@@ -4204,44 +4859,239 @@ begin
         coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
         coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3);
   coproc_cordic_pre_x_add <= unsigned(resize(signed(unsigned'(coproc_cordic_pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_x_xor & t377)), 19));
-  t410 <= not coproc_cordic_pre_err;
-  coproc_cordic_msr_cv <= coproc_cordic_msr_cv_and and t410;
-  coproc_cordic_msr_hv <= coproc_cordic_msr_hv_and and t410;
-  t319 <= coproc_cordic_msr_hv and coproc_cordic_msr_u_smaller;
-  coproc_cordic_msr_x_next <= coproc_cordic_pre_y when t319 = '1' else coproc_cordic_pre_x;
-  coproc_cordic_msr_y_next <= coproc_cordic_pre_x when t319 = '1' else coproc_cordic_pre_y;
-  t412 <= coproc_cordic_pre_x(8) or coproc_cordic_pre_x(9);
-  t415 <= coproc_cordic_pre_x(12) or coproc_cordic_pre_x(13);
-  t417 <= coproc_cordic_pre_x(14) or coproc_cordic_pre_x(15);
+        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_x_xor & t515)), 19));
+  t578 <= not coproc_cordic_pre_err;
+  coproc_cordic_msr_cv <= coproc_cordic_msr_cv_and and t578;
+  coproc_cordic_msr_hv <= coproc_cordic_msr_hv_and and t578;
+  t517 <= coproc_cordic_msr_hv and coproc_cordic_msr_u_smaller;
+  coproc_cordic_msr_x_next <= coproc_cordic_pre_y when t517 = '1' else coproc_cordic_pre_x;
+  coproc_cordic_msr_y_next <= coproc_cordic_pre_x when t517 = '1' else coproc_cordic_pre_y;
+  t580 <= not coproc_cordic_s00_pos;
+  t519 <= t580 and coproc_cordic_s00_act;
+  coproc_cordic_s00_y_mux_2 <= unsigned'("11") when t519 = '1' else unsigned'("00");
+  coproc_cordic_s00_y_xor <= coproc_cordic_s00_y_mux xor unsigned'(coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2);
+  coproc_cordic_s00_y_add <= unsigned'(coproc_cordic_scl_y &
+        "000001") + unsigned'(coproc_cordic_s00_y_xor & t519);
+  t581 <= not coproc_cordic_s01_pos;
+  t522 <= t581 and coproc_cordic_s01_act;
+  coproc_cordic_s01_y_mux_2 <= unsigned'("11") when t522 = '1' else unsigned'("00");
+  coproc_cordic_s01_y_xor <= coproc_cordic_s01_y_and xor t522;
+  coproc_cordic_s01_y_xor_2 <= coproc_cordic_s01_y_mux xor unsigned'(coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2);
+  coproc_cordic_s01_y_add <= unsigned'(coproc_cordic_s00_y &
+        "1") + unsigned'(coproc_cordic_s01_y_xor_2 & coproc_cordic_s01_y_xor);
+  t582 <= not coproc_cordic_s02_pos;
+  t525 <= t582 and coproc_cordic_s02_act;
+  coproc_cordic_s02_y_mux_2 <= unsigned'("11") when t525 = '1' else unsigned'("00");
+  coproc_cordic_s02_y_xor <= coproc_cordic_s02_y_and xor t525;
+  coproc_cordic_s02_y_xor_2 <= coproc_cordic_s02_y_mux xor unsigned'(coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2);
+  coproc_cordic_s02_y_add <= unsigned'(coproc_cordic_s01_y &
+        "1") + unsigned'(coproc_cordic_s02_y_xor_2 & coproc_cordic_s02_y_xor);
+  t583 <= not coproc_cordic_s03_pos;
+  t528 <= t583 and coproc_cordic_s03_act;
+  coproc_cordic_s03_y_mux_2 <= unsigned'("11") when t528 = '1' else unsigned'("00");
+  coproc_cordic_s03_y_xor <= coproc_cordic_s03_y_and xor t528;
+  coproc_cordic_s03_y_xor_2 <= coproc_cordic_s03_y_mux xor unsigned'(coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2);
+  coproc_cordic_s03_y_add <= unsigned'(coproc_cordic_s02_y &
+        "1") + unsigned'(coproc_cordic_s03_y_xor_2 & coproc_cordic_s03_y_xor);
+  t584 <= not coproc_cordic_s04_pos;
+  t531 <= t584 and coproc_cordic_s04_act;
+  coproc_cordic_s04_y_mux_2 <= unsigned'("11") when t531 = '1' else unsigned'("00");
+  coproc_cordic_s04_y_xor <= coproc_cordic_s04_y_and xor t531;
+  coproc_cordic_s04_y_xor_2 <= coproc_cordic_s04_y_mux xor unsigned'(coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2);
+  coproc_cordic_s04_y_add <= unsigned'(coproc_cordic_s03_y &
+        "1") + unsigned'(coproc_cordic_s04_y_xor_2 & coproc_cordic_s04_y_xor);
+  t585 <= not coproc_cordic_s05_pos;
+  t534 <= t585 and coproc_cordic_s05_act;
+  coproc_cordic_s05_y_mux_2 <= unsigned'("11") when t534 = '1' else unsigned'("00");
+  coproc_cordic_s05_y_xor <= coproc_cordic_s05_y_and xor t534;
+  coproc_cordic_s05_y_xor_2 <= coproc_cordic_s05_y_mux xor unsigned'(coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2);
+  coproc_cordic_s05_y_add <= unsigned'(coproc_cordic_s04_y &
+        "1") + unsigned'(coproc_cordic_s05_y_xor_2 & coproc_cordic_s05_y_xor);
+  t586 <= not coproc_cordic_s06_pos;
+  t537 <= t586 and coproc_cordic_s06_act;
+  coproc_cordic_s06_y_mux_2 <= unsigned'("11") when t537 = '1' else unsigned'("00");
+  coproc_cordic_s06_y_xor <= coproc_cordic_s06_y_and xor t537;
+  coproc_cordic_s06_y_xor_2 <= coproc_cordic_s06_y_mux xor unsigned'(coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2);
+  coproc_cordic_s06_y_add <= unsigned'(coproc_cordic_s05_y &
+        "1") + unsigned'(coproc_cordic_s06_y_xor_2 & coproc_cordic_s06_y_xor);
+  t587 <= not coproc_cordic_s07_pos;
+  t540 <= t587 and coproc_cordic_s07_act;
+  coproc_cordic_s07_y_mux_2 <= unsigned'("11") when t540 = '1' else unsigned'("00");
+  coproc_cordic_s07_y_xor <= coproc_cordic_s07_y_and xor t540;
+  coproc_cordic_s07_y_xor_2 <= coproc_cordic_s07_y_mux xor unsigned'(coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2);
+  coproc_cordic_s07_y_add <= unsigned'(coproc_cordic_s06_y &
+        "1") + unsigned'(coproc_cordic_s07_y_xor_2 & coproc_cordic_s07_y_xor);
+  t588 <= not coproc_cordic_s08_pos;
+  t543 <= t588 and coproc_cordic_s08_act;
+  coproc_cordic_s08_y_mux_2 <= unsigned'("11") when t543 = '1' else unsigned'("00");
+  coproc_cordic_s08_y_xor <= coproc_cordic_s08_y_and xor t543;
+  coproc_cordic_s08_y_xor_2 <= coproc_cordic_s08_y_mux xor unsigned'(coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2);
+  coproc_cordic_s08_y_add <= unsigned'(coproc_cordic_s07_y &
+        "1") + unsigned'(coproc_cordic_s08_y_xor_2 & coproc_cordic_s08_y_xor);
+  t589 <= not coproc_cordic_s09_pos;
+  t546 <= t589 and coproc_cordic_s09_act;
+  coproc_cordic_s09_y_mux_2 <= unsigned'("11") when t546 = '1' else unsigned'("00");
+  coproc_cordic_s09_y_xor <= coproc_cordic_s09_y_and xor t546;
+  coproc_cordic_s09_y_xor_2 <= coproc_cordic_s09_y_mux xor unsigned'(coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2);
+  coproc_cordic_s09_y_add <= unsigned'(coproc_cordic_s08_y &
+        "1") + unsigned'(coproc_cordic_s09_y_xor_2 & coproc_cordic_s09_y_xor);
+  t590 <= not coproc_cordic_s10_pos;
+  t549 <= t590 and coproc_cordic_s10_act;
+  coproc_cordic_s10_y_mux_2 <= unsigned'("11") when t549 = '1' else unsigned'("00");
+  coproc_cordic_s10_y_xor <= coproc_cordic_s10_y_and xor t549;
+  coproc_cordic_s10_y_xor_2 <= coproc_cordic_s10_y_mux xor unsigned'(coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2);
+  coproc_cordic_s10_y_add <= unsigned'(coproc_cordic_s09_y &
+        "1") + unsigned'(coproc_cordic_s10_y_xor_2 & coproc_cordic_s10_y_xor);
+  t591 <= not coproc_cordic_s11_pos;
+  t552 <= t591 and coproc_cordic_s11_act;
+  coproc_cordic_s11_y_mux_2 <= unsigned'("11") when t552 = '1' else unsigned'("00");
+  coproc_cordic_s11_y_xor <= coproc_cordic_s11_y_and xor t552;
+  coproc_cordic_s11_y_xor_2 <= coproc_cordic_s11_y_mux xor unsigned'(coproc_cordic_s11_y_mux_2(1) &
+        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
+        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
+        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
+        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
+        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
+        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
+        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2);
+  coproc_cordic_s11_y_add <= unsigned'(coproc_cordic_s10_y &
+        "1") + unsigned'(coproc_cordic_s11_y_xor_2 & coproc_cordic_s11_y_xor);
+  t592 <= not coproc_cordic_s12_pos;
+  t555 <= t592 and coproc_cordic_s12_act;
+  coproc_cordic_s12_y_mux_2 <= unsigned'("11") when t555 = '1' else unsigned'("00");
+  coproc_cordic_s12_y_xor <= coproc_cordic_s12_y_and xor t555;
+  coproc_cordic_s12_y_xor_2 <= coproc_cordic_s12_y_mux xor unsigned'(coproc_cordic_s12_y_mux_2(1) &
+        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
+        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
+        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
+        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
+        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
+        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
+        coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2);
+  coproc_cordic_s12_y_add <= unsigned'(coproc_cordic_s11_y &
+        "1") + unsigned'(coproc_cordic_s12_y_xor_2 & coproc_cordic_s12_y_xor);
+  t593 <= not coproc_cordic_s13_pos;
+  t558 <= t593 and coproc_cordic_s13_act;
+  coproc_cordic_s13_y_mux_2 <= unsigned'("11") when t558 = '1' else unsigned'("00");
+  coproc_cordic_s13_y_xor <= coproc_cordic_s13_y_and xor t558;
+  coproc_cordic_s13_y_xor_2 <= coproc_cordic_s13_y_mux xor unsigned'(coproc_cordic_s13_y_mux_2(1) &
+        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
+        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
+        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
+        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
+        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
+        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
+        coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2);
+  coproc_cordic_s13_y_add <= unsigned'(coproc_cordic_s12_y &
+        "1") + unsigned'(coproc_cordic_s13_y_xor_2 & coproc_cordic_s13_y_xor);
+  t594 <= coproc_cordic_pre_x(8) or coproc_cordic_pre_x(9);
+  t597 <= coproc_cordic_pre_x(12) or coproc_cordic_pre_x(13);
+  t599 <= coproc_cordic_pre_x(14) or coproc_cordic_pre_x(15);
   coproc_cordic_msr_msb_x_mux <= unsigned'("1" &
-        coproc_cordic_pre_x(15)) when t417 = '1' else unsigned'("0" & coproc_cordic_pre_x(13));
-  t416 <= t415 or t417;
-  t418 <= coproc_cordic_pre_x(10) or coproc_cordic_pre_x(11);
+        coproc_cordic_pre_x(15)) when t599 = '1' else unsigned'("0" & coproc_cordic_pre_x(13));
+  t598 <= t597 or t599;
+  t600 <= coproc_cordic_pre_x(10) or coproc_cordic_pre_x(11);
   coproc_cordic_msr_msb_x_mux_2 <= unsigned'("1" &
-        coproc_cordic_pre_x(11)) when t418 = '1' else unsigned'("0" & coproc_cordic_pre_x(9));
+        coproc_cordic_pre_x(11)) when t600 = '1' else unsigned'("0" & coproc_cordic_pre_x(9));
   coproc_cordic_msr_msb_x_mux_3 <= unsigned'("1" &
-        coproc_cordic_msr_msb_x_mux) when t416 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_x_mux) when t598 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_2);
-  t413 <= t412 or t418;
-  t414 <= t413 or t416;
-  t419 <= coproc_cordic_pre_x(4) or coproc_cordic_pre_x(5);
-  t421 <= coproc_cordic_pre_x(6) or coproc_cordic_pre_x(7);
+  t595 <= t594 or t600;
+  t596 <= t595 or t598;
+  t601 <= coproc_cordic_pre_x(4) or coproc_cordic_pre_x(5);
+  t603 <= coproc_cordic_pre_x(6) or coproc_cordic_pre_x(7);
   coproc_cordic_msr_msb_x_mux_4 <= unsigned'("1" &
-        coproc_cordic_pre_x(7)) when t421 = '1' else unsigned'("0" & coproc_cordic_pre_x(5));
-  t420 <= t419 or t421;
-  t422 <= coproc_cordic_pre_x(2) or coproc_cordic_pre_x(3);
-  coproc_cordic_msr_msb_x_any_or_2 <= coproc_cordic_msr_msb_x_any_or or t422;
-  coproc_cordic_msr_msb_x_any_or_3 <= coproc_cordic_msr_msb_x_any_or_2 or t420;
-  coproc_cordic_msr_msb_x_any_or_4 <= coproc_cordic_msr_msb_x_any_or_3 or t414;
+        coproc_cordic_pre_x(7)) when t603 = '1' else unsigned'("0" & coproc_cordic_pre_x(5));
+  t602 <= t601 or t603;
+  t604 <= coproc_cordic_pre_x(2) or coproc_cordic_pre_x(3);
+  coproc_cordic_msr_msb_x_any_or_2 <= coproc_cordic_msr_msb_x_any_or or t604;
+  coproc_cordic_msr_msb_x_any_or_3 <= coproc_cordic_msr_msb_x_any_or_2 or t602;
+  coproc_cordic_msr_msb_x_any_or_4 <= coproc_cordic_msr_msb_x_any_or_3 or t596;
   coproc_cordic_msr_msb_x_any <= coproc_cordic_msr_msb_x_any_or_4 or coproc_cordic_pre_x(16);
   coproc_cordic_msr_msb_x_mux_5 <= unsigned'("1" &
-        coproc_cordic_pre_x(3)) when t422 = '1' else unsigned'("0" & coproc_cordic_pre_x(1));
+        coproc_cordic_pre_x(3)) when t604 = '1' else unsigned'("0" & coproc_cordic_pre_x(1));
   coproc_cordic_msr_msb_x_mux_6 <= unsigned'("1" &
-        coproc_cordic_msr_msb_x_mux_4) when t420 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_x_mux_4) when t602 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_5);
   coproc_cordic_msr_msb_x_mux_7 <= unsigned'("1" &
-        coproc_cordic_msr_msb_x_mux_3) when t414 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_x_mux_3) when t596 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_6);
   coproc_cordic_msr_msb_x_pos <= unsigned'("10000") when coproc_cordic_pre_x(16) = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_7);
@@ -4332,37 +5182,37 @@ begin
       unsigned'("0001") when coproc_cordic_msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when coproc_cordic_msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t423 <= coproc_cordic_pre_y(8) or coproc_cordic_pre_y(9);
-  t426 <= coproc_cordic_pre_y(12) or coproc_cordic_pre_y(13);
-  t428 <= coproc_cordic_pre_y(14) or coproc_cordic_pre_y(15);
+  t605 <= coproc_cordic_pre_y(8) or coproc_cordic_pre_y(9);
+  t608 <= coproc_cordic_pre_y(12) or coproc_cordic_pre_y(13);
+  t610 <= coproc_cordic_pre_y(14) or coproc_cordic_pre_y(15);
   coproc_cordic_msr_msb_y_mux <= unsigned'("1" &
-        coproc_cordic_pre_y(15)) when t428 = '1' else unsigned'("0" & coproc_cordic_pre_y(13));
-  t427 <= t426 or t428;
-  t429 <= coproc_cordic_pre_y(10) or coproc_cordic_pre_y(11);
+        coproc_cordic_pre_y(15)) when t610 = '1' else unsigned'("0" & coproc_cordic_pre_y(13));
+  t609 <= t608 or t610;
+  t611 <= coproc_cordic_pre_y(10) or coproc_cordic_pre_y(11);
   coproc_cordic_msr_msb_y_mux_2 <= unsigned'("1" &
-        coproc_cordic_pre_y(11)) when t429 = '1' else unsigned'("0" & coproc_cordic_pre_y(9));
+        coproc_cordic_pre_y(11)) when t611 = '1' else unsigned'("0" & coproc_cordic_pre_y(9));
   coproc_cordic_msr_msb_y_mux_3 <= unsigned'("1" &
-        coproc_cordic_msr_msb_y_mux) when t427 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_y_mux) when t609 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_2);
-  t424 <= t423 or t429;
-  t425 <= t424 or t427;
-  t430 <= coproc_cordic_pre_y(4) or coproc_cordic_pre_y(5);
-  t432 <= coproc_cordic_pre_y(6) or coproc_cordic_pre_y(7);
+  t606 <= t605 or t611;
+  t607 <= t606 or t609;
+  t612 <= coproc_cordic_pre_y(4) or coproc_cordic_pre_y(5);
+  t614 <= coproc_cordic_pre_y(6) or coproc_cordic_pre_y(7);
   coproc_cordic_msr_msb_y_mux_4 <= unsigned'("1" &
-        coproc_cordic_pre_y(7)) when t432 = '1' else unsigned'("0" & coproc_cordic_pre_y(5));
-  t431 <= t430 or t432;
-  t433 <= coproc_cordic_pre_y(2) or coproc_cordic_pre_y(3);
-  coproc_cordic_msr_msb_y_any_or_2 <= coproc_cordic_msr_msb_y_any_or or t433;
-  coproc_cordic_msr_msb_y_any_or_3 <= coproc_cordic_msr_msb_y_any_or_2 or t431;
-  coproc_cordic_msr_msb_y_any_or_4 <= coproc_cordic_msr_msb_y_any_or_3 or t425;
+        coproc_cordic_pre_y(7)) when t614 = '1' else unsigned'("0" & coproc_cordic_pre_y(5));
+  t613 <= t612 or t614;
+  t615 <= coproc_cordic_pre_y(2) or coproc_cordic_pre_y(3);
+  coproc_cordic_msr_msb_y_any_or_2 <= coproc_cordic_msr_msb_y_any_or or t615;
+  coproc_cordic_msr_msb_y_any_or_3 <= coproc_cordic_msr_msb_y_any_or_2 or t613;
+  coproc_cordic_msr_msb_y_any_or_4 <= coproc_cordic_msr_msb_y_any_or_3 or t607;
   coproc_cordic_msr_msb_y_any <= coproc_cordic_msr_msb_y_any_or_4 or coproc_cordic_pre_y(16);
   coproc_cordic_msr_msb_y_mux_5 <= unsigned'("1" &
-        coproc_cordic_pre_y(3)) when t433 = '1' else unsigned'("0" & coproc_cordic_pre_y(1));
+        coproc_cordic_pre_y(3)) when t615 = '1' else unsigned'("0" & coproc_cordic_pre_y(1));
   coproc_cordic_msr_msb_y_mux_6 <= unsigned'("1" &
-        coproc_cordic_msr_msb_y_mux_4) when t431 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_y_mux_4) when t613 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_5);
   coproc_cordic_msr_msb_y_mux_7 <= unsigned'("1" &
-        coproc_cordic_msr_msb_y_mux_3) when t425 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_y_mux_3) when t607 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_6);
   coproc_cordic_msr_msb_y_pos <= unsigned'("10000") when coproc_cordic_pre_y(16) = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_7);
@@ -4463,37 +5313,37 @@ begin
       unsigned'("0000") when coproc_cordic_msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   coproc_cordic_msr_k_mux <= coproc_cordic_msr_kh_xy when coproc_cordic_msr_u_smaller = '1' else coproc_cordic_msr_kh_yx;
-  t434 <= coproc_cordic_msr_mag(8) or coproc_cordic_msr_mag(9);
-  t437 <= coproc_cordic_msr_mag(12) or coproc_cordic_msr_mag(13);
-  t439 <= coproc_cordic_msr_mag(14) or coproc_cordic_msr_mag(15);
+  t616 <= coproc_cordic_msr_mag(8) or coproc_cordic_msr_mag(9);
+  t619 <= coproc_cordic_msr_mag(12) or coproc_cordic_msr_mag(13);
+  t621 <= coproc_cordic_msr_mag(14) or coproc_cordic_msr_mag(15);
   coproc_cordic_msr_msb_mag_mux <= unsigned'("1" &
-        coproc_cordic_msr_mag(15)) when t439 = '1' else unsigned'("0" & coproc_cordic_msr_mag(13));
-  t438 <= t437 or t439;
-  t440 <= coproc_cordic_msr_mag(10) or coproc_cordic_msr_mag(11);
+        coproc_cordic_msr_mag(15)) when t621 = '1' else unsigned'("0" & coproc_cordic_msr_mag(13));
+  t620 <= t619 or t621;
+  t622 <= coproc_cordic_msr_mag(10) or coproc_cordic_msr_mag(11);
   coproc_cordic_msr_msb_mag_mux_2 <= unsigned'("1" &
-        coproc_cordic_msr_mag(11)) when t440 = '1' else unsigned'("0" & coproc_cordic_msr_mag(9));
+        coproc_cordic_msr_mag(11)) when t622 = '1' else unsigned'("0" & coproc_cordic_msr_mag(9));
   coproc_cordic_msr_msb_mag_mux_3 <= unsigned'("1" &
-        coproc_cordic_msr_msb_mag_mux) when t438 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_mag_mux) when t620 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_2);
-  t435 <= t434 or t440;
-  t436 <= t435 or t438;
-  t441 <= coproc_cordic_msr_mag(4) or coproc_cordic_msr_mag(5);
-  t443 <= coproc_cordic_msr_mag(6) or coproc_cordic_msr_mag(7);
+  t617 <= t616 or t622;
+  t618 <= t617 or t620;
+  t623 <= coproc_cordic_msr_mag(4) or coproc_cordic_msr_mag(5);
+  t625 <= coproc_cordic_msr_mag(6) or coproc_cordic_msr_mag(7);
   coproc_cordic_msr_msb_mag_mux_4 <= unsigned'("1" &
-        coproc_cordic_msr_mag(7)) when t443 = '1' else unsigned'("0" & coproc_cordic_msr_mag(5));
-  t442 <= t441 or t443;
-  t444 <= coproc_cordic_msr_mag(2) or coproc_cordic_msr_mag(3);
-  coproc_cordic_msr_msb_mag_any_or_2 <= coproc_cordic_msr_msb_mag_any_or or t444;
-  coproc_cordic_msr_msb_mag_any_or_3 <= coproc_cordic_msr_msb_mag_any_or_2 or t442;
-  coproc_cordic_msr_msb_mag_any_or_4 <= coproc_cordic_msr_msb_mag_any_or_3 or t436;
+        coproc_cordic_msr_mag(7)) when t625 = '1' else unsigned'("0" & coproc_cordic_msr_mag(5));
+  t624 <= t623 or t625;
+  t626 <= coproc_cordic_msr_mag(2) or coproc_cordic_msr_mag(3);
+  coproc_cordic_msr_msb_mag_any_or_2 <= coproc_cordic_msr_msb_mag_any_or or t626;
+  coproc_cordic_msr_msb_mag_any_or_3 <= coproc_cordic_msr_msb_mag_any_or_2 or t624;
+  coproc_cordic_msr_msb_mag_any_or_4 <= coproc_cordic_msr_msb_mag_any_or_3 or t618;
   coproc_cordic_msr_msb_mag_any <= coproc_cordic_msr_msb_mag_any_or_4 or coproc_cordic_msr_mag(16);
   coproc_cordic_msr_msb_mag_mux_5 <= unsigned'("1" &
-        coproc_cordic_msr_mag(3)) when t444 = '1' else unsigned'("0" & coproc_cordic_msr_mag(1));
+        coproc_cordic_msr_mag(3)) when t626 = '1' else unsigned'("0" & coproc_cordic_msr_mag(1));
   coproc_cordic_msr_msb_mag_mux_6 <= unsigned'("1" &
-        coproc_cordic_msr_msb_mag_mux_4) when t442 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_mag_mux_4) when t624 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_5);
   coproc_cordic_msr_msb_mag_mux_7 <= unsigned'("1" &
-        coproc_cordic_msr_msb_mag_mux_3) when t436 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_mag_mux_3) when t618 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_6);
   coproc_cordic_msr_msb_mag_pos <= unsigned'("10000") when coproc_cordic_msr_mag(16) = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_7);
@@ -4581,49 +5431,49 @@ begin
       unsigned'("0001") when coproc_cordic_msr_kc_eq_19 = '1' else
       unsigned'("0000") when coproc_cordic_msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t446 <= '1' when unsigned'(coproc_cordic_mul_mode &
+  t628 <= '1' when unsigned'(coproc_cordic_mul_mode &
         coproc_cordic_mul_ori) = unsigned'("11") else '0';
-  t447 <= '1' when unsigned'(coproc_cordic_mul_mode &
+  t629 <= '1' when unsigned'(coproc_cordic_mul_mode &
         coproc_cordic_mul_ori) = unsigned'("01") else '0';
-  t4 <= '1' when unsigned'(t447 & t446) /= 0 else '0';
-  t445 <= coproc_cordic_mul_x(34 downto 16) when t4 = '1' else coproc_cordic_mul_x(35 downto 17);
-  t316 <= unsigned(resize(signed(unsigned'(coproc_cordic_mul_x(35) &
-        t445)), 21)) + unsigned'("000000000000000000001");
-  t381 <= '1' when signed(t316(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t386 <= '1' when signed(t316(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or <= t381 or t386;
+  t8 <= '1' when unsigned'(t629 & t628) /= 0 else '0';
+  t627 <= coproc_cordic_mul_x(34 downto 16) when t8 = '1' else coproc_cordic_mul_x(35 downto 17);
+  t498 <= unsigned(resize(signed(unsigned'(coproc_cordic_mul_x(35) &
+        t627)), 21)) + unsigned'("000000000000000000001");
+  t563 <= '1' when signed(t498(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t568 <= '1' when signed(t498(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or <= t563 or t568;
   coproc_cordic_norm_sat_or_3 <= coproc_cordic_norm_sat_or or coproc_cordic_norm_sat_and;
   coproc_cordic_norm_sat <= coproc_cordic_norm_sat_or_3 or coproc_cordic_norm_sat_and_2;
   coproc_cordic_err_or <= coproc_cordic_mul_err or coproc_cordic_norm_sat;
   coproc_cordic_err_next <= coproc_cordic_mul_vld and coproc_cordic_err_or;
-  coproc_cordic_norm_xo_mux <= unsigned'("1000000000000000") when t386 = '1' else t316(16 downto 1);
-  coproc_cordic_norm_xo <= unsigned'("0111111111111111") when t381 = '1' else coproc_cordic_norm_xo_mux;
-  t449 <= '1' when unsigned'(coproc_cordic_op_mode &
+  coproc_cordic_norm_xo_mux <= unsigned'("1000000000000000") when t568 = '1' else t498(16 downto 1);
+  coproc_cordic_norm_xo <= unsigned'("0111111111111111") when t563 = '1' else coproc_cordic_norm_xo_mux;
+  t631 <= '1' when unsigned'(coproc_cordic_op_mode &
         coproc_cordic_op_ori) = unsigned'("11") else '0';
-  t450 <= '1' when unsigned'(coproc_cordic_op_mode &
+  t632 <= '1' when unsigned'(coproc_cordic_op_mode &
         coproc_cordic_op_ori) = unsigned'("10") else '0';
-  t3 <= '1' when unsigned'(t450 & t449) /= 0 else '0';
-  t448 <= unsigned'("0100011111") when t3 = '1' else unsigned'("1011101010");
+  t7 <= '1' when unsigned'(t632 & t631) /= 0 else '0';
+  t630 <= unsigned'("0100011111") when t7 = '1' else unsigned'("1011101010");
   coproc_cordic_mul_x_next <= unsigned(signed(coproc_cordic_op_x) * signed(unsigned'("01001101" &
-        t448)));
+        t630)));
   coproc_cordic_mul_y_next <= unsigned(signed(coproc_cordic_op_y) * signed(unsigned'("01001101" &
-        t448)));
-  t451 <= '1' when unsigned'(coproc_cordic_s18_mode &
+        t630)));
+  t633 <= '1' when unsigned'(coproc_cordic_s18_mode &
         coproc_cordic_s18_ori) = unsigned'("10") else '0';
-  coproc_cordic_op_ovx <= coproc_cordic_op_ovx_or_2 when t451 = '1' else
+  coproc_cordic_op_ovx <= coproc_cordic_op_ovx_or_2 when t633 = '1' else
       coproc_cordic_op_ovx_or_3 when coproc_cordic_op_ovx_reduce_or = '1' else
       coproc_cordic_op_ovx_or;
   coproc_cordic_op_err_or <= coproc_cordic_s18_err or coproc_cordic_op_ovx;
   coproc_cordic_op_x_next <= coproc_cordic_op_x_mux when coproc_cordic_op_ovx = '1' else coproc_cordic_op_x_add(18 downto 1);
-  t452 <= '1' when unsigned'(coproc_cordic_s18_mode & coproc_cordic_s18_ori) = 0 else '0';
-  coproc_cordic_op_ovy <= coproc_cordic_op_ovy_or_2 when t451 = '1' else
-      coproc_cordic_op_ovy_or when t452 = '1' else
+  t634 <= '1' when unsigned'(coproc_cordic_s18_mode & coproc_cordic_s18_ori) = 0 else '0';
+  coproc_cordic_op_ovy <= coproc_cordic_op_ovy_or_2 when t633 = '1' else
+      coproc_cordic_op_ovy_or when t634 = '1' else
       '0';
   coproc_cordic_op_err_next <= coproc_cordic_op_err_or or coproc_cordic_op_ovy;
-  coproc_cordic_op_vy <= coproc_cordic_op_vy_mux_4 when t451 = '1' else
-      coproc_cordic_op_vy_mux_2 when t452 = '1' else
+  coproc_cordic_op_vy <= coproc_cordic_op_vy_mux_4 when t633 = '1' else
+      coproc_cordic_op_vy_mux_2 when t634 = '1' else
       unsigned'("000000000000000000");
-  with coproc_cordic_msr_j select t453 <=
+  with coproc_cordic_msr_j select t635 <=
       unsigned'("11000111101000000110") when "1001",
       unsigned'("10110001011100100001") when "1000",
       unsigned'("10011011010000111101") when "0111",
@@ -4635,18 +5485,18 @@ begin
       unsigned'("00010110001011100100") when "0001",
       unsigned'("00000000000000000000") when others;
   coproc_cordic_scl_z_add <= coproc_cordic_msr_z + unsigned(resize(signed(unsigned'("0" &
-        t453)), 23));
+        t635)), 23));
   coproc_cordic_scl_z_sub <= coproc_cordic_msr_z - unsigned(resize(signed(unsigned'("0" &
-        t453)), 23));
+        t635)), 23));
   coproc_cordic_scl_z_mux <= coproc_cordic_scl_z_sub when coproc_cordic_msr_neg = '1' else coproc_cordic_scl_z_add;
   coproc_cordic_scl_z_next <= coproc_cordic_scl_z_mux when coproc_cordic_scl_hv = '1' else coproc_cordic_msr_z;
-  t463 <= shift_left(coproc_cordic_msr_x, to_integer(coproc_cordic_msr_k));
-  t464 <= shift_left(coproc_cordic_msr_y, to_integer(unsigned'(r1 & r2)));
-  coproc_cordic_scl_x_mux <= t464 when coproc_cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  coproc_cordic_scl_x_add <= unsigned'(t463 & "1") + unsigned'(coproc_cordic_scl_x_mux & "0");
-  coproc_cordic_scl_y_mux <= t464 when coproc_cordic_msr_neg = '1' else t463;
+  t645 <= shift_left(coproc_cordic_msr_x, to_integer(coproc_cordic_msr_k));
+  t646 <= shift_left(coproc_cordic_msr_y, to_integer(unsigned'(r1 & r2)));
+  coproc_cordic_scl_x_mux <= t646 when coproc_cordic_scl_hv = '1' else unsigned'("000000000000000000");
+  coproc_cordic_scl_x_add <= unsigned'(t645 & "1") + unsigned'(coproc_cordic_scl_x_mux & "0");
+  coproc_cordic_scl_y_mux <= t646 when coproc_cordic_msr_neg = '1' else t645;
   coproc_cordic_scl_y_mux_2 <= coproc_cordic_scl_y_mux when coproc_cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  coproc_cordic_scl_y_mux_3 <= t463 when coproc_cordic_scl_y_and = '1' else t464;
+  coproc_cordic_scl_y_mux_3 <= t645 when coproc_cordic_scl_y_and = '1' else t646;
   coproc_cordic_scl_y_xor <= coproc_cordic_scl_y_mux_3 xor unsigned'(coproc_cordic_scl_y_mux_4(1) &
         coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) &
         coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) &
@@ -4656,10 +5506,8 @@ begin
         coproc_cordic_scl_y_mux_4);
   coproc_cordic_scl_y_add <= unsigned'(coproc_cordic_scl_y_mux_2 &
         "1") + unsigned'(coproc_cordic_scl_y_xor & coproc_cordic_scl_hv);
-  t466 <= coproc_cordic_msr_kc when coproc_cordic_msr_cv = '1' else unsigned'("0000");
-  coproc_cordic_msr_k_next <= coproc_cordic_msr_k_mux when coproc_cordic_msr_hv = '1' else t466;
-  t468 <= coproc_cordic_in_ori when coproc_cordic_in_mode = '1' else coproc_cordic_pre_qa;
-  coproc_cordic_pre_y_mux_3 <= unsigned'("11") when t468 = '1' else unsigned'("00");
+  t647 <= coproc_cordic_in_ori when coproc_cordic_in_mode = '1' else coproc_cordic_pre_qa;
+  coproc_cordic_pre_y_mux_3 <= unsigned'("11") when t647 = '1' else unsigned'("00");
   coproc_cordic_pre_y_xor <= coproc_cordic_in_y xor unsigned'(coproc_cordic_pre_y_mux_3(1) &
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) &
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) &
@@ -4667,220 +5515,13 @@ begin
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) &
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3);
   coproc_cordic_pre_y_add <= unsigned(resize(signed(unsigned'(coproc_cordic_pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_y_xor & t468)), 19));
-  t469 <= coproc_cordic_s00_pos xor coproc_cordic_scl_mode;
-  t320 <= t469 and coproc_cordic_s00_act;
-  coproc_cordic_s00_x_mux_2 <= unsigned'("11") when t320 = '1' else unsigned'("00");
-  coproc_cordic_s00_x_xor <= coproc_cordic_s00_x_mux xor unsigned'(coproc_cordic_s00_x_mux_2(1) &
-        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
-        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
-        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
-        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
-        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
-        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
-        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2);
-  coproc_cordic_s00_x_add <= unsigned'(coproc_cordic_scl_x &
-        "000001") + unsigned'(coproc_cordic_s00_x_xor & t320);
-  t470 <= coproc_cordic_s01_pos xor coproc_cordic_s00_mode;
-  t323 <= t470 and coproc_cordic_s01_act;
-  coproc_cordic_s01_x_mux_2 <= unsigned'("11") when t323 = '1' else unsigned'("00");
-  coproc_cordic_s01_x_xor <= coproc_cordic_s01_x_and xor t323;
-  coproc_cordic_s01_x_xor_2 <= coproc_cordic_s01_x_mux xor unsigned'(coproc_cordic_s01_x_mux_2(1) &
-        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
-        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
-        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
-        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
-        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
-        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
-        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2);
-  coproc_cordic_s01_x_add <= unsigned'(coproc_cordic_s00_x &
-        "1") + unsigned'(coproc_cordic_s01_x_xor_2 & coproc_cordic_s01_x_xor);
-  t471 <= coproc_cordic_s02_pos xor coproc_cordic_s01_mode;
-  t326 <= t471 and coproc_cordic_s02_act;
-  coproc_cordic_s02_x_mux_2 <= unsigned'("11") when t326 = '1' else unsigned'("00");
-  coproc_cordic_s02_x_xor <= coproc_cordic_s02_x_and xor t326;
-  coproc_cordic_s02_x_xor_2 <= coproc_cordic_s02_x_mux xor unsigned'(coproc_cordic_s02_x_mux_2(1) &
-        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
-        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
-        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
-        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
-        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
-        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
-        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2);
-  coproc_cordic_s02_x_add <= unsigned'(coproc_cordic_s01_x &
-        "1") + unsigned'(coproc_cordic_s02_x_xor_2 & coproc_cordic_s02_x_xor);
-  t472 <= coproc_cordic_s03_pos xor coproc_cordic_s02_mode;
-  t329 <= t472 and coproc_cordic_s03_act;
-  coproc_cordic_s03_x_mux_2 <= unsigned'("11") when t329 = '1' else unsigned'("00");
-  coproc_cordic_s03_x_xor <= coproc_cordic_s03_x_and xor t329;
-  coproc_cordic_s03_x_xor_2 <= coproc_cordic_s03_x_mux xor unsigned'(coproc_cordic_s03_x_mux_2(1) &
-        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
-        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
-        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
-        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
-        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
-        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
-        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2);
-  coproc_cordic_s03_x_add <= unsigned'(coproc_cordic_s02_x &
-        "1") + unsigned'(coproc_cordic_s03_x_xor_2 & coproc_cordic_s03_x_xor);
-  t473 <= coproc_cordic_s04_pos xor coproc_cordic_s03_mode;
-  t332 <= t473 and coproc_cordic_s04_act;
-  coproc_cordic_s04_x_mux_2 <= unsigned'("11") when t332 = '1' else unsigned'("00");
-  coproc_cordic_s04_x_xor <= coproc_cordic_s04_x_and xor t332;
-  coproc_cordic_s04_x_xor_2 <= coproc_cordic_s04_x_mux xor unsigned'(coproc_cordic_s04_x_mux_2(1) &
-        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
-        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
-        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
-        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
-        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
-        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
-        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2);
-  coproc_cordic_s04_x_add <= unsigned'(coproc_cordic_s03_x &
-        "1") + unsigned'(coproc_cordic_s04_x_xor_2 & coproc_cordic_s04_x_xor);
-  t474 <= coproc_cordic_s05_pos xor coproc_cordic_s04_mode;
-  t335 <= t474 and coproc_cordic_s05_act;
-  coproc_cordic_s05_x_mux_2 <= unsigned'("11") when t335 = '1' else unsigned'("00");
-  coproc_cordic_s05_x_xor <= coproc_cordic_s05_x_and xor t335;
-  coproc_cordic_s05_x_xor_2 <= coproc_cordic_s05_x_mux xor unsigned'(coproc_cordic_s05_x_mux_2(1) &
-        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
-        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
-        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
-        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
-        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
-        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
-        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2);
-  coproc_cordic_s05_x_add <= unsigned'(coproc_cordic_s04_x &
-        "1") + unsigned'(coproc_cordic_s05_x_xor_2 & coproc_cordic_s05_x_xor);
-  t475 <= coproc_cordic_s06_pos xor coproc_cordic_s05_mode;
-  t338 <= t475 and coproc_cordic_s06_act;
-  coproc_cordic_s06_x_mux_2 <= unsigned'("11") when t338 = '1' else unsigned'("00");
-  coproc_cordic_s06_x_xor <= coproc_cordic_s06_x_and xor t338;
-  coproc_cordic_s06_x_xor_2 <= coproc_cordic_s06_x_mux xor unsigned'(coproc_cordic_s06_x_mux_2(1) &
-        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
-        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
-        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
-        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
-        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
-        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
-        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2);
-  coproc_cordic_s06_x_add <= unsigned'(coproc_cordic_s05_x &
-        "1") + unsigned'(coproc_cordic_s06_x_xor_2 & coproc_cordic_s06_x_xor);
-  t476 <= coproc_cordic_s07_pos xor coproc_cordic_s06_mode;
-  t341 <= t476 and coproc_cordic_s07_act;
-  coproc_cordic_s07_x_mux_2 <= unsigned'("11") when t341 = '1' else unsigned'("00");
-  coproc_cordic_s07_x_xor <= coproc_cordic_s07_x_and xor t341;
-  coproc_cordic_s07_x_xor_2 <= coproc_cordic_s07_x_mux xor unsigned'(coproc_cordic_s07_x_mux_2(1) &
-        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
-        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
-        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
-        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
-        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
-        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
-        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2);
-  coproc_cordic_s07_x_add <= unsigned'(coproc_cordic_s06_x &
-        "1") + unsigned'(coproc_cordic_s07_x_xor_2 & coproc_cordic_s07_x_xor);
-  t477 <= coproc_cordic_s08_pos xor coproc_cordic_s07_mode;
-  t344 <= t477 and coproc_cordic_s08_act;
-  coproc_cordic_s08_x_mux_2 <= unsigned'("11") when t344 = '1' else unsigned'("00");
-  coproc_cordic_s08_x_xor <= coproc_cordic_s08_x_and xor t344;
-  coproc_cordic_s08_x_xor_2 <= coproc_cordic_s08_x_mux xor unsigned'(coproc_cordic_s08_x_mux_2(1) &
-        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
-        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
-        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
-        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
-        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
-        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
-        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2);
-  coproc_cordic_s08_x_add <= unsigned'(coproc_cordic_s07_x &
-        "1") + unsigned'(coproc_cordic_s08_x_xor_2 & coproc_cordic_s08_x_xor);
-  t478 <= coproc_cordic_s09_pos xor coproc_cordic_s08_mode;
-  t347 <= t478 and coproc_cordic_s09_act;
-  coproc_cordic_s09_x_mux_2 <= unsigned'("11") when t347 = '1' else unsigned'("00");
-  coproc_cordic_s09_x_xor <= coproc_cordic_s09_x_and xor t347;
-  coproc_cordic_s09_x_xor_2 <= coproc_cordic_s09_x_mux xor unsigned'(coproc_cordic_s09_x_mux_2(1) &
-        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
-        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
-        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
-        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
-        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
-        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
-        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2);
-  coproc_cordic_s09_x_add <= unsigned'(coproc_cordic_s08_x &
-        "1") + unsigned'(coproc_cordic_s09_x_xor_2 & coproc_cordic_s09_x_xor);
-  t479 <= coproc_cordic_s10_pos xor coproc_cordic_s09_mode;
-  t350 <= t479 and coproc_cordic_s10_act;
-  coproc_cordic_s10_x_mux_2 <= unsigned'("11") when t350 = '1' else unsigned'("00");
-  coproc_cordic_s10_x_xor <= coproc_cordic_s10_x_and xor t350;
-  coproc_cordic_s10_x_xor_2 <= coproc_cordic_s10_x_mux xor unsigned'(coproc_cordic_s10_x_mux_2(1) &
-        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
-        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
-        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
-        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
-        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
-        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
-        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2);
-  coproc_cordic_s10_x_add <= unsigned'(coproc_cordic_s09_x &
-        "1") + unsigned'(coproc_cordic_s10_x_xor_2 & coproc_cordic_s10_x_xor);
-  t480 <= coproc_cordic_s11_pos xor coproc_cordic_s10_mode;
-  t353 <= t480 and coproc_cordic_s11_act;
-  coproc_cordic_s11_x_mux_2 <= unsigned'("11") when t353 = '1' else unsigned'("00");
-  coproc_cordic_s11_x_xor <= coproc_cordic_s11_x_and xor t353;
-  coproc_cordic_s11_x_xor_2 <= coproc_cordic_s11_x_mux xor unsigned'(coproc_cordic_s11_x_mux_2(1) &
-        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
-        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
-        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
-        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
-        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
-        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
-        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2);
-  coproc_cordic_s11_x_add <= unsigned'(coproc_cordic_s10_x &
-        "1") + unsigned'(coproc_cordic_s11_x_xor_2 & coproc_cordic_s11_x_xor);
-  t481 <= coproc_cordic_s12_pos xor coproc_cordic_s11_mode;
-  t356 <= t481 and coproc_cordic_s12_act;
-  coproc_cordic_s12_x_mux_2 <= unsigned'("11") when t356 = '1' else unsigned'("00");
-  coproc_cordic_s12_x_xor <= coproc_cordic_s12_x_and xor t356;
-  coproc_cordic_s12_x_xor_2 <= coproc_cordic_s12_x_mux xor unsigned'(coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2);
-  coproc_cordic_s12_x_add <= unsigned'(coproc_cordic_s11_x &
-        "1") + unsigned'(coproc_cordic_s12_x_xor_2 & coproc_cordic_s12_x_xor);
-  t482 <= coproc_cordic_s13_pos xor coproc_cordic_s12_mode;
-  t359 <= t482 and coproc_cordic_s13_act;
-  coproc_cordic_s13_x_mux_2 <= unsigned'("11") when t359 = '1' else unsigned'("00");
-  coproc_cordic_s13_x_xor <= coproc_cordic_s13_x_and xor t359;
-  coproc_cordic_s13_x_xor_2 <= coproc_cordic_s13_x_mux xor unsigned'(coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2);
-  coproc_cordic_s13_x_add <= unsigned'(coproc_cordic_s12_x &
-        "1") + unsigned'(coproc_cordic_s13_x_xor_2 & coproc_cordic_s13_x_xor);
-  t483 <= coproc_cordic_s14_pos xor coproc_cordic_s13_mode;
-  t362 <= t483 and coproc_cordic_s14_act;
-  coproc_cordic_s14_x_mux_2 <= unsigned'("11") when t362 = '1' else unsigned'("00");
-  coproc_cordic_s14_x_xor <= coproc_cordic_s14_x_and xor t362;
-  coproc_cordic_s14_x_xor_2 <= coproc_cordic_s14_x_mux xor unsigned'(coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2);
-  coproc_cordic_s14_x_add <= unsigned'(coproc_cordic_s13_x &
-        "1") + unsigned'(coproc_cordic_s14_x_xor_2 & coproc_cordic_s14_x_xor);
-  t484 <= coproc_cordic_s15_pos xor coproc_cordic_s14_mode;
-  t365 <= t484 and coproc_cordic_s15_act;
-  coproc_cordic_s15_x_mux_2 <= unsigned'("11") when t365 = '1' else unsigned'("00");
-  coproc_cordic_s15_x_xor <= coproc_cordic_s15_x_and xor t365;
+        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_y_xor & t647)), 19));
+  t649 <= coproc_cordic_msr_kc when coproc_cordic_msr_cv = '1' else unsigned'("0000");
+  coproc_cordic_msr_k_next <= coproc_cordic_msr_k_mux when coproc_cordic_msr_hv = '1' else t649;
+  t651 <= coproc_cordic_s15_pos xor coproc_cordic_s14_mode;
+  t503 <= t651 and coproc_cordic_s15_act;
+  coproc_cordic_s15_x_mux_2 <= unsigned'("11") when t503 = '1' else unsigned'("00");
+  coproc_cordic_s15_x_xor <= coproc_cordic_s15_x_and xor t503;
   coproc_cordic_s15_x_xor_2 <= coproc_cordic_s15_x_mux xor unsigned'(coproc_cordic_s15_x_mux_2(1) &
         coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
         coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
@@ -4891,10 +5532,10 @@ begin
         coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2);
   coproc_cordic_s15_x_add <= unsigned'(coproc_cordic_s14_x &
         "1") + unsigned'(coproc_cordic_s15_x_xor_2 & coproc_cordic_s15_x_xor);
-  t485 <= coproc_cordic_s16_pos xor coproc_cordic_s15_mode;
-  t368 <= t485 and coproc_cordic_s16_act;
-  coproc_cordic_s16_x_mux_2 <= unsigned'("11") when t368 = '1' else unsigned'("00");
-  coproc_cordic_s16_x_xor <= coproc_cordic_s16_x_and xor t368;
+  t652 <= coproc_cordic_s16_pos xor coproc_cordic_s15_mode;
+  t506 <= t652 and coproc_cordic_s16_act;
+  coproc_cordic_s16_x_mux_2 <= unsigned'("11") when t506 = '1' else unsigned'("00");
+  coproc_cordic_s16_x_xor <= coproc_cordic_s16_x_and xor t506;
   coproc_cordic_s16_x_xor_2 <= coproc_cordic_s16_x_mux xor unsigned'(coproc_cordic_s16_x_mux_2(1) &
         coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) &
         coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) &
@@ -4905,10 +5546,10 @@ begin
         coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2);
   coproc_cordic_s16_x_add <= unsigned'(coproc_cordic_s15_x &
         "1") + unsigned'(coproc_cordic_s16_x_xor_2 & coproc_cordic_s16_x_xor);
-  t486 <= coproc_cordic_s17_pos xor coproc_cordic_s16_mode;
-  t371 <= t486 and coproc_cordic_s17_act;
-  coproc_cordic_s17_x_mux_2 <= unsigned'("11") when t371 = '1' else unsigned'("00");
-  coproc_cordic_s17_x_xor <= coproc_cordic_s17_x_and xor t371;
+  t653 <= coproc_cordic_s17_pos xor coproc_cordic_s16_mode;
+  t509 <= t653 and coproc_cordic_s17_act;
+  coproc_cordic_s17_x_mux_2 <= unsigned'("11") when t509 = '1' else unsigned'("00");
+  coproc_cordic_s17_x_xor <= coproc_cordic_s17_x_and xor t509;
   coproc_cordic_s17_x_xor_2 <= coproc_cordic_s17_x_mux xor unsigned'(coproc_cordic_s17_x_mux_2(1) &
         coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) &
         coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) &
@@ -4919,10 +5560,10 @@ begin
         coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2);
   coproc_cordic_s17_x_add <= unsigned'(coproc_cordic_s16_x &
         "1") + unsigned'(coproc_cordic_s17_x_xor_2 & coproc_cordic_s17_x_xor);
-  t487 <= coproc_cordic_s18_pos xor coproc_cordic_s17_mode;
-  t374 <= t487 and coproc_cordic_s18_act;
-  coproc_cordic_s18_x_mux_2 <= unsigned'("11") when t374 = '1' else unsigned'("00");
-  coproc_cordic_s18_x_xor <= coproc_cordic_s18_x_and xor t374;
+  t654 <= coproc_cordic_s18_pos xor coproc_cordic_s17_mode;
+  t512 <= t654 and coproc_cordic_s18_act;
+  coproc_cordic_s18_x_mux_2 <= unsigned'("11") when t512 = '1' else unsigned'("00");
+  coproc_cordic_s18_x_xor <= coproc_cordic_s18_x_and xor t512;
   coproc_cordic_s18_x_xor_2 <= coproc_cordic_s18_x_mux xor unsigned'(coproc_cordic_s18_x_mux_2(1) &
         coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) &
         coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) &
@@ -4933,134 +5574,134 @@ begin
         coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2);
   coproc_cordic_s18_x_add <= unsigned'(coproc_cordic_s17_x &
         "1") + unsigned'(coproc_cordic_s18_x_xor_2 & coproc_cordic_s18_x_xor);
-  t488 <= coproc_cordic_msr_msb_y_pos(0) xor coproc_cordic_msr_msb_x_pos(0);
-  t411 <= not t488;
+  t655 <= coproc_cordic_msr_msb_y_pos(0) xor coproc_cordic_msr_msb_x_pos(0);
+  t579 <= not t655;
   coproc_cordic_msr_m_xy_eq <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111111") else '0';
+        t579) = unsigned'("111111") else '0';
   coproc_cordic_msr_m_xy_eq_2 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111110") else '0';
+        t579) = unsigned'("111110") else '0';
   coproc_cordic_msr_m_xy_eq_3 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111101") else '0';
+        t579) = unsigned'("111101") else '0';
   coproc_cordic_msr_m_xy_eq_4 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111100") else '0';
+        t579) = unsigned'("111100") else '0';
   coproc_cordic_msr_m_xy_eq_5 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111011") else '0';
+        t579) = unsigned'("111011") else '0';
   coproc_cordic_msr_m_xy_eq_6 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111010") else '0';
+        t579) = unsigned'("111010") else '0';
   coproc_cordic_msr_m_xy_eq_7 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111001") else '0';
+        t579) = unsigned'("111001") else '0';
   coproc_cordic_msr_m_xy_eq_8 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("111000") else '0';
+        t579) = unsigned'("111000") else '0';
   coproc_cordic_msr_m_xy_eq_9 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110111") else '0';
+        t579) = unsigned'("110111") else '0';
   coproc_cordic_msr_m_xy_eq_10 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110110") else '0';
+        t579) = unsigned'("110110") else '0';
   coproc_cordic_msr_m_xy_eq_11 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110101") else '0';
+        t579) = unsigned'("110101") else '0';
   coproc_cordic_msr_m_xy_eq_12 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110100") else '0';
+        t579) = unsigned'("110100") else '0';
   coproc_cordic_msr_m_xy_eq_13 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110011") else '0';
+        t579) = unsigned'("110011") else '0';
   coproc_cordic_msr_m_xy_eq_14 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110010") else '0';
+        t579) = unsigned'("110010") else '0';
   coproc_cordic_msr_m_xy_eq_15 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110001") else '0';
+        t579) = unsigned'("110001") else '0';
   coproc_cordic_msr_m_xy_eq_16 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("110000") else '0';
+        t579) = unsigned'("110000") else '0';
   coproc_cordic_msr_m_xy_eq_17 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101111") else '0';
+        t579) = unsigned'("101111") else '0';
   coproc_cordic_msr_m_xy_eq_18 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101110") else '0';
+        t579) = unsigned'("101110") else '0';
   coproc_cordic_msr_m_xy_eq_19 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101101") else '0';
+        t579) = unsigned'("101101") else '0';
   coproc_cordic_msr_m_xy_eq_20 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101100") else '0';
+        t579) = unsigned'("101100") else '0';
   coproc_cordic_msr_m_xy_eq_21 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101011") else '0';
+        t579) = unsigned'("101011") else '0';
   coproc_cordic_msr_m_xy_eq_22 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101010") else '0';
+        t579) = unsigned'("101010") else '0';
   coproc_cordic_msr_m_xy_eq_23 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101001") else '0';
+        t579) = unsigned'("101001") else '0';
   coproc_cordic_msr_m_xy_eq_24 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("101000") else '0';
+        t579) = unsigned'("101000") else '0';
   coproc_cordic_msr_m_xy_eq_25 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100111") else '0';
+        t579) = unsigned'("100111") else '0';
   coproc_cordic_msr_m_xy_eq_26 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100110") else '0';
+        t579) = unsigned'("100110") else '0';
   coproc_cordic_msr_m_xy_eq_27 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100101") else '0';
+        t579) = unsigned'("100101") else '0';
   coproc_cordic_msr_m_xy_eq_28 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100100") else '0';
+        t579) = unsigned'("100100") else '0';
   coproc_cordic_msr_m_xy_eq_29 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100011") else '0';
+        t579) = unsigned'("100011") else '0';
   coproc_cordic_msr_m_xy_eq_30 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100010") else '0';
+        t579) = unsigned'("100010") else '0';
   coproc_cordic_msr_m_xy_eq_31 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100001") else '0';
+        t579) = unsigned'("100001") else '0';
   coproc_cordic_msr_m_xy_eq_32 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("100000") else '0';
+        t579) = unsigned'("100000") else '0';
   coproc_cordic_msr_m_xy_eq_33 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011111") else '0';
+        t579) = unsigned'("011111") else '0';
   coproc_cordic_msr_m_xy_eq_34 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011110") else '0';
+        t579) = unsigned'("011110") else '0';
   coproc_cordic_msr_m_xy_eq_35 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011101") else '0';
+        t579) = unsigned'("011101") else '0';
   coproc_cordic_msr_m_xy_eq_36 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011100") else '0';
+        t579) = unsigned'("011100") else '0';
   coproc_cordic_msr_m_xy_eq_37 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011011") else '0';
+        t579) = unsigned'("011011") else '0';
   coproc_cordic_msr_m_xy_eq_38 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011010") else '0';
+        t579) = unsigned'("011010") else '0';
   coproc_cordic_msr_m_xy_eq_39 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011001") else '0';
+        t579) = unsigned'("011001") else '0';
   coproc_cordic_msr_m_xy_eq_40 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("011000") else '0';
+        t579) = unsigned'("011000") else '0';
   coproc_cordic_msr_m_xy_eq_41 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010111") else '0';
+        t579) = unsigned'("010111") else '0';
   coproc_cordic_msr_m_xy_eq_42 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010110") else '0';
+        t579) = unsigned'("010110") else '0';
   coproc_cordic_msr_m_xy_eq_43 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010101") else '0';
+        t579) = unsigned'("010101") else '0';
   coproc_cordic_msr_m_xy_eq_44 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010100") else '0';
+        t579) = unsigned'("010100") else '0';
   coproc_cordic_msr_m_xy_eq_45 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010011") else '0';
+        t579) = unsigned'("010011") else '0';
   coproc_cordic_msr_m_xy_eq_46 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010010") else '0';
+        t579) = unsigned'("010010") else '0';
   coproc_cordic_msr_m_xy_eq_47 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010001") else '0';
+        t579) = unsigned'("010001") else '0';
   coproc_cordic_msr_m_xy_eq_48 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("010000") else '0';
+        t579) = unsigned'("010000") else '0';
   coproc_cordic_msr_m_xy_eq_49 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001111") else '0';
+        t579) = unsigned'("001111") else '0';
   coproc_cordic_msr_m_xy_eq_50 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001110") else '0';
+        t579) = unsigned'("001110") else '0';
   coproc_cordic_msr_m_xy_eq_51 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001101") else '0';
+        t579) = unsigned'("001101") else '0';
   coproc_cordic_msr_m_xy_eq_52 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001100") else '0';
+        t579) = unsigned'("001100") else '0';
   coproc_cordic_msr_m_xy_eq_53 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001011") else '0';
+        t579) = unsigned'("001011") else '0';
   coproc_cordic_msr_m_xy_eq_54 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001010") else '0';
+        t579) = unsigned'("001010") else '0';
   coproc_cordic_msr_m_xy_eq_55 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001001") else '0';
+        t579) = unsigned'("001001") else '0';
   coproc_cordic_msr_m_xy_eq_56 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("001000") else '0';
+        t579) = unsigned'("001000") else '0';
   coproc_cordic_msr_m_xy_eq_57 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("000111") else '0';
+        t579) = unsigned'("000111") else '0';
   coproc_cordic_msr_m_xy_eq_58 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("000110") else '0';
+        t579) = unsigned'("000110") else '0';
   coproc_cordic_msr_m_xy_eq_59 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("000101") else '0';
+        t579) = unsigned'("000101") else '0';
   coproc_cordic_msr_m_xy_eq_60 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("000100") else '0';
+        t579) = unsigned'("000100") else '0';
   coproc_cordic_msr_m_xy_eq_61 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("000011") else '0';
+        t579) = unsigned'("000011") else '0';
   coproc_cordic_msr_m_xy_eq_62 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("000010") else '0';
+        t579) = unsigned'("000010") else '0';
   coproc_cordic_msr_m_xy_eq_63 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t411) = unsigned'("000001") else '0';
+        t579) = unsigned'("000001") else '0';
   coproc_cordic_msr_m_xy_reduce_or <= '1' when unsigned'(coproc_cordic_msr_m_xy_eq_63 &
         coproc_cordic_msr_m_xy_eq_62) /= 0 else '0';
   coproc_cordic_msr_m_xy_reduce_or_2 <= '1' when unsigned'(coproc_cordic_msr_m_xy_eq_61 &
@@ -5120,131 +5761,131 @@ begin
         coproc_cordic_msr_kh_xy) when coproc_cordic_msr_d_xy(6) = '1' else unsigned'("00" &
         coproc_cordic_msr_m_xy_pmux);
   coproc_cordic_msr_m_yx_eq <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111111") else '0';
+        t579) = unsigned'("111111") else '0';
   coproc_cordic_msr_m_yx_eq_2 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111110") else '0';
+        t579) = unsigned'("111110") else '0';
   coproc_cordic_msr_m_yx_eq_3 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111101") else '0';
+        t579) = unsigned'("111101") else '0';
   coproc_cordic_msr_m_yx_eq_4 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111100") else '0';
+        t579) = unsigned'("111100") else '0';
   coproc_cordic_msr_m_yx_eq_5 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111011") else '0';
+        t579) = unsigned'("111011") else '0';
   coproc_cordic_msr_m_yx_eq_6 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111010") else '0';
+        t579) = unsigned'("111010") else '0';
   coproc_cordic_msr_m_yx_eq_7 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111001") else '0';
+        t579) = unsigned'("111001") else '0';
   coproc_cordic_msr_m_yx_eq_8 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("111000") else '0';
+        t579) = unsigned'("111000") else '0';
   coproc_cordic_msr_m_yx_eq_9 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110111") else '0';
+        t579) = unsigned'("110111") else '0';
   coproc_cordic_msr_m_yx_eq_10 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110110") else '0';
+        t579) = unsigned'("110110") else '0';
   coproc_cordic_msr_m_yx_eq_11 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110101") else '0';
+        t579) = unsigned'("110101") else '0';
   coproc_cordic_msr_m_yx_eq_12 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110100") else '0';
+        t579) = unsigned'("110100") else '0';
   coproc_cordic_msr_m_yx_eq_13 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110011") else '0';
+        t579) = unsigned'("110011") else '0';
   coproc_cordic_msr_m_yx_eq_14 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110010") else '0';
+        t579) = unsigned'("110010") else '0';
   coproc_cordic_msr_m_yx_eq_15 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110001") else '0';
+        t579) = unsigned'("110001") else '0';
   coproc_cordic_msr_m_yx_eq_16 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("110000") else '0';
+        t579) = unsigned'("110000") else '0';
   coproc_cordic_msr_m_yx_eq_17 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101111") else '0';
+        t579) = unsigned'("101111") else '0';
   coproc_cordic_msr_m_yx_eq_18 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101110") else '0';
+        t579) = unsigned'("101110") else '0';
   coproc_cordic_msr_m_yx_eq_19 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101101") else '0';
+        t579) = unsigned'("101101") else '0';
   coproc_cordic_msr_m_yx_eq_20 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101100") else '0';
+        t579) = unsigned'("101100") else '0';
   coproc_cordic_msr_m_yx_eq_21 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101011") else '0';
+        t579) = unsigned'("101011") else '0';
   coproc_cordic_msr_m_yx_eq_22 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101010") else '0';
+        t579) = unsigned'("101010") else '0';
   coproc_cordic_msr_m_yx_eq_23 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101001") else '0';
+        t579) = unsigned'("101001") else '0';
   coproc_cordic_msr_m_yx_eq_24 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("101000") else '0';
+        t579) = unsigned'("101000") else '0';
   coproc_cordic_msr_m_yx_eq_25 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100111") else '0';
+        t579) = unsigned'("100111") else '0';
   coproc_cordic_msr_m_yx_eq_26 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100110") else '0';
+        t579) = unsigned'("100110") else '0';
   coproc_cordic_msr_m_yx_eq_27 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100101") else '0';
+        t579) = unsigned'("100101") else '0';
   coproc_cordic_msr_m_yx_eq_28 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100100") else '0';
+        t579) = unsigned'("100100") else '0';
   coproc_cordic_msr_m_yx_eq_29 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100011") else '0';
+        t579) = unsigned'("100011") else '0';
   coproc_cordic_msr_m_yx_eq_30 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100010") else '0';
+        t579) = unsigned'("100010") else '0';
   coproc_cordic_msr_m_yx_eq_31 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100001") else '0';
+        t579) = unsigned'("100001") else '0';
   coproc_cordic_msr_m_yx_eq_32 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("100000") else '0';
+        t579) = unsigned'("100000") else '0';
   coproc_cordic_msr_m_yx_eq_33 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011111") else '0';
+        t579) = unsigned'("011111") else '0';
   coproc_cordic_msr_m_yx_eq_34 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011110") else '0';
+        t579) = unsigned'("011110") else '0';
   coproc_cordic_msr_m_yx_eq_35 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011101") else '0';
+        t579) = unsigned'("011101") else '0';
   coproc_cordic_msr_m_yx_eq_36 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011100") else '0';
+        t579) = unsigned'("011100") else '0';
   coproc_cordic_msr_m_yx_eq_37 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011011") else '0';
+        t579) = unsigned'("011011") else '0';
   coproc_cordic_msr_m_yx_eq_38 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011010") else '0';
+        t579) = unsigned'("011010") else '0';
   coproc_cordic_msr_m_yx_eq_39 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011001") else '0';
+        t579) = unsigned'("011001") else '0';
   coproc_cordic_msr_m_yx_eq_40 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("011000") else '0';
+        t579) = unsigned'("011000") else '0';
   coproc_cordic_msr_m_yx_eq_41 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010111") else '0';
+        t579) = unsigned'("010111") else '0';
   coproc_cordic_msr_m_yx_eq_42 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010110") else '0';
+        t579) = unsigned'("010110") else '0';
   coproc_cordic_msr_m_yx_eq_43 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010101") else '0';
+        t579) = unsigned'("010101") else '0';
   coproc_cordic_msr_m_yx_eq_44 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010100") else '0';
+        t579) = unsigned'("010100") else '0';
   coproc_cordic_msr_m_yx_eq_45 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010011") else '0';
+        t579) = unsigned'("010011") else '0';
   coproc_cordic_msr_m_yx_eq_46 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010010") else '0';
+        t579) = unsigned'("010010") else '0';
   coproc_cordic_msr_m_yx_eq_47 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010001") else '0';
+        t579) = unsigned'("010001") else '0';
   coproc_cordic_msr_m_yx_eq_48 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("010000") else '0';
+        t579) = unsigned'("010000") else '0';
   coproc_cordic_msr_m_yx_eq_49 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001111") else '0';
+        t579) = unsigned'("001111") else '0';
   coproc_cordic_msr_m_yx_eq_50 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001110") else '0';
+        t579) = unsigned'("001110") else '0';
   coproc_cordic_msr_m_yx_eq_51 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001101") else '0';
+        t579) = unsigned'("001101") else '0';
   coproc_cordic_msr_m_yx_eq_52 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001100") else '0';
+        t579) = unsigned'("001100") else '0';
   coproc_cordic_msr_m_yx_eq_53 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001011") else '0';
+        t579) = unsigned'("001011") else '0';
   coproc_cordic_msr_m_yx_eq_54 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001010") else '0';
+        t579) = unsigned'("001010") else '0';
   coproc_cordic_msr_m_yx_eq_55 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001001") else '0';
+        t579) = unsigned'("001001") else '0';
   coproc_cordic_msr_m_yx_eq_56 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("001000") else '0';
+        t579) = unsigned'("001000") else '0';
   coproc_cordic_msr_m_yx_eq_57 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("000111") else '0';
+        t579) = unsigned'("000111") else '0';
   coproc_cordic_msr_m_yx_eq_58 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("000110") else '0';
+        t579) = unsigned'("000110") else '0';
   coproc_cordic_msr_m_yx_eq_59 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("000101") else '0';
+        t579) = unsigned'("000101") else '0';
   coproc_cordic_msr_m_yx_eq_60 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("000100") else '0';
+        t579) = unsigned'("000100") else '0';
   coproc_cordic_msr_m_yx_eq_61 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("000011") else '0';
+        t579) = unsigned'("000011") else '0';
   coproc_cordic_msr_m_yx_eq_62 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("000010") else '0';
+        t579) = unsigned'("000010") else '0';
   coproc_cordic_msr_m_yx_eq_63 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t411) = unsigned'("000001") else '0';
+        t579) = unsigned'("000001") else '0';
   coproc_cordic_msr_m_yx_reduce_or <= '1' when unsigned'(coproc_cordic_msr_m_yx_eq_63 &
         coproc_cordic_msr_m_yx_eq_62) /= 0 else '0';
   coproc_cordic_msr_m_yx_reduce_or_2 <= '1' when unsigned'(coproc_cordic_msr_m_yx_eq_61 &
@@ -5303,35 +5944,250 @@ begin
   coproc_cordic_msr_m_yx <= unsigned'("00" &
         coproc_cordic_msr_kh_yx) when coproc_cordic_msr_d_yx(6) = '1' else unsigned'("00" &
         coproc_cordic_msr_m_yx_pmux);
+  t656 <= coproc_cordic_s00_pos xor coproc_cordic_scl_mode;
+  t518 <= t656 and coproc_cordic_s00_act;
+  coproc_cordic_s00_x_mux_2 <= unsigned'("11") when t518 = '1' else unsigned'("00");
+  coproc_cordic_s00_x_xor <= coproc_cordic_s00_x_mux xor unsigned'(coproc_cordic_s00_x_mux_2(1) &
+        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
+        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
+        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
+        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
+        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
+        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
+        coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2);
+  coproc_cordic_s00_x_add <= unsigned'(coproc_cordic_scl_x &
+        "000001") + unsigned'(coproc_cordic_s00_x_xor & t518);
+  t657 <= coproc_cordic_s01_pos xor coproc_cordic_s00_mode;
+  t521 <= t657 and coproc_cordic_s01_act;
+  coproc_cordic_s01_x_mux_2 <= unsigned'("11") when t521 = '1' else unsigned'("00");
+  coproc_cordic_s01_x_xor <= coproc_cordic_s01_x_and xor t521;
+  coproc_cordic_s01_x_xor_2 <= coproc_cordic_s01_x_mux xor unsigned'(coproc_cordic_s01_x_mux_2(1) &
+        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
+        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
+        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
+        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
+        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
+        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
+        coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2);
+  coproc_cordic_s01_x_add <= unsigned'(coproc_cordic_s00_x &
+        "1") + unsigned'(coproc_cordic_s01_x_xor_2 & coproc_cordic_s01_x_xor);
+  t658 <= coproc_cordic_s02_pos xor coproc_cordic_s01_mode;
+  t524 <= t658 and coproc_cordic_s02_act;
+  coproc_cordic_s02_x_mux_2 <= unsigned'("11") when t524 = '1' else unsigned'("00");
+  coproc_cordic_s02_x_xor <= coproc_cordic_s02_x_and xor t524;
+  coproc_cordic_s02_x_xor_2 <= coproc_cordic_s02_x_mux xor unsigned'(coproc_cordic_s02_x_mux_2(1) &
+        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
+        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
+        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
+        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
+        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
+        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
+        coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2);
+  coproc_cordic_s02_x_add <= unsigned'(coproc_cordic_s01_x &
+        "1") + unsigned'(coproc_cordic_s02_x_xor_2 & coproc_cordic_s02_x_xor);
+  t659 <= coproc_cordic_s03_pos xor coproc_cordic_s02_mode;
+  t527 <= t659 and coproc_cordic_s03_act;
+  coproc_cordic_s03_x_mux_2 <= unsigned'("11") when t527 = '1' else unsigned'("00");
+  coproc_cordic_s03_x_xor <= coproc_cordic_s03_x_and xor t527;
+  coproc_cordic_s03_x_xor_2 <= coproc_cordic_s03_x_mux xor unsigned'(coproc_cordic_s03_x_mux_2(1) &
+        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
+        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
+        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
+        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
+        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
+        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
+        coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2);
+  coproc_cordic_s03_x_add <= unsigned'(coproc_cordic_s02_x &
+        "1") + unsigned'(coproc_cordic_s03_x_xor_2 & coproc_cordic_s03_x_xor);
+  t660 <= coproc_cordic_s04_pos xor coproc_cordic_s03_mode;
+  t530 <= t660 and coproc_cordic_s04_act;
+  coproc_cordic_s04_x_mux_2 <= unsigned'("11") when t530 = '1' else unsigned'("00");
+  coproc_cordic_s04_x_xor <= coproc_cordic_s04_x_and xor t530;
+  coproc_cordic_s04_x_xor_2 <= coproc_cordic_s04_x_mux xor unsigned'(coproc_cordic_s04_x_mux_2(1) &
+        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
+        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
+        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
+        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
+        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
+        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
+        coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2);
+  coproc_cordic_s04_x_add <= unsigned'(coproc_cordic_s03_x &
+        "1") + unsigned'(coproc_cordic_s04_x_xor_2 & coproc_cordic_s04_x_xor);
+  t661 <= coproc_cordic_s05_pos xor coproc_cordic_s04_mode;
+  t533 <= t661 and coproc_cordic_s05_act;
+  coproc_cordic_s05_x_mux_2 <= unsigned'("11") when t533 = '1' else unsigned'("00");
+  coproc_cordic_s05_x_xor <= coproc_cordic_s05_x_and xor t533;
+  coproc_cordic_s05_x_xor_2 <= coproc_cordic_s05_x_mux xor unsigned'(coproc_cordic_s05_x_mux_2(1) &
+        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
+        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
+        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
+        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
+        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
+        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
+        coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2);
+  coproc_cordic_s05_x_add <= unsigned'(coproc_cordic_s04_x &
+        "1") + unsigned'(coproc_cordic_s05_x_xor_2 & coproc_cordic_s05_x_xor);
+  t662 <= coproc_cordic_s06_pos xor coproc_cordic_s05_mode;
+  t536 <= t662 and coproc_cordic_s06_act;
+  coproc_cordic_s06_x_mux_2 <= unsigned'("11") when t536 = '1' else unsigned'("00");
+  coproc_cordic_s06_x_xor <= coproc_cordic_s06_x_and xor t536;
+  coproc_cordic_s06_x_xor_2 <= coproc_cordic_s06_x_mux xor unsigned'(coproc_cordic_s06_x_mux_2(1) &
+        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
+        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
+        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
+        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
+        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
+        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
+        coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2);
+  coproc_cordic_s06_x_add <= unsigned'(coproc_cordic_s05_x &
+        "1") + unsigned'(coproc_cordic_s06_x_xor_2 & coproc_cordic_s06_x_xor);
+  t663 <= coproc_cordic_s07_pos xor coproc_cordic_s06_mode;
+  t539 <= t663 and coproc_cordic_s07_act;
+  coproc_cordic_s07_x_mux_2 <= unsigned'("11") when t539 = '1' else unsigned'("00");
+  coproc_cordic_s07_x_xor <= coproc_cordic_s07_x_and xor t539;
+  coproc_cordic_s07_x_xor_2 <= coproc_cordic_s07_x_mux xor unsigned'(coproc_cordic_s07_x_mux_2(1) &
+        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
+        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
+        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
+        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
+        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
+        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
+        coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2);
+  coproc_cordic_s07_x_add <= unsigned'(coproc_cordic_s06_x &
+        "1") + unsigned'(coproc_cordic_s07_x_xor_2 & coproc_cordic_s07_x_xor);
+  t664 <= coproc_cordic_s08_pos xor coproc_cordic_s07_mode;
+  t542 <= t664 and coproc_cordic_s08_act;
+  coproc_cordic_s08_x_mux_2 <= unsigned'("11") when t542 = '1' else unsigned'("00");
+  coproc_cordic_s08_x_xor <= coproc_cordic_s08_x_and xor t542;
+  coproc_cordic_s08_x_xor_2 <= coproc_cordic_s08_x_mux xor unsigned'(coproc_cordic_s08_x_mux_2(1) &
+        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
+        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
+        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
+        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
+        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
+        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
+        coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2);
+  coproc_cordic_s08_x_add <= unsigned'(coproc_cordic_s07_x &
+        "1") + unsigned'(coproc_cordic_s08_x_xor_2 & coproc_cordic_s08_x_xor);
+  t665 <= coproc_cordic_s09_pos xor coproc_cordic_s08_mode;
+  t545 <= t665 and coproc_cordic_s09_act;
+  coproc_cordic_s09_x_mux_2 <= unsigned'("11") when t545 = '1' else unsigned'("00");
+  coproc_cordic_s09_x_xor <= coproc_cordic_s09_x_and xor t545;
+  coproc_cordic_s09_x_xor_2 <= coproc_cordic_s09_x_mux xor unsigned'(coproc_cordic_s09_x_mux_2(1) &
+        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
+        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
+        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
+        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
+        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
+        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
+        coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2);
+  coproc_cordic_s09_x_add <= unsigned'(coproc_cordic_s08_x &
+        "1") + unsigned'(coproc_cordic_s09_x_xor_2 & coproc_cordic_s09_x_xor);
+  t666 <= coproc_cordic_s10_pos xor coproc_cordic_s09_mode;
+  t548 <= t666 and coproc_cordic_s10_act;
+  coproc_cordic_s10_x_mux_2 <= unsigned'("11") when t548 = '1' else unsigned'("00");
+  coproc_cordic_s10_x_xor <= coproc_cordic_s10_x_and xor t548;
+  coproc_cordic_s10_x_xor_2 <= coproc_cordic_s10_x_mux xor unsigned'(coproc_cordic_s10_x_mux_2(1) &
+        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
+        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
+        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
+        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
+        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
+        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
+        coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2);
+  coproc_cordic_s10_x_add <= unsigned'(coproc_cordic_s09_x &
+        "1") + unsigned'(coproc_cordic_s10_x_xor_2 & coproc_cordic_s10_x_xor);
+  t667 <= coproc_cordic_s11_pos xor coproc_cordic_s10_mode;
+  t551 <= t667 and coproc_cordic_s11_act;
+  coproc_cordic_s11_x_mux_2 <= unsigned'("11") when t551 = '1' else unsigned'("00");
+  coproc_cordic_s11_x_xor <= coproc_cordic_s11_x_and xor t551;
+  coproc_cordic_s11_x_xor_2 <= coproc_cordic_s11_x_mux xor unsigned'(coproc_cordic_s11_x_mux_2(1) &
+        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
+        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
+        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
+        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
+        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
+        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
+        coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2);
+  coproc_cordic_s11_x_add <= unsigned'(coproc_cordic_s10_x &
+        "1") + unsigned'(coproc_cordic_s11_x_xor_2 & coproc_cordic_s11_x_xor);
+  t668 <= coproc_cordic_s12_pos xor coproc_cordic_s11_mode;
+  t554 <= t668 and coproc_cordic_s12_act;
+  coproc_cordic_s12_x_mux_2 <= unsigned'("11") when t554 = '1' else unsigned'("00");
+  coproc_cordic_s12_x_xor <= coproc_cordic_s12_x_and xor t554;
+  coproc_cordic_s12_x_xor_2 <= coproc_cordic_s12_x_mux xor unsigned'(coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2);
+  coproc_cordic_s12_x_add <= unsigned'(coproc_cordic_s11_x &
+        "1") + unsigned'(coproc_cordic_s12_x_xor_2 & coproc_cordic_s12_x_xor);
+  t669 <= coproc_cordic_s13_pos xor coproc_cordic_s12_mode;
+  t557 <= t669 and coproc_cordic_s13_act;
+  coproc_cordic_s13_x_mux_2 <= unsigned'("11") when t557 = '1' else unsigned'("00");
+  coproc_cordic_s13_x_xor <= coproc_cordic_s13_x_and xor t557;
+  coproc_cordic_s13_x_xor_2 <= coproc_cordic_s13_x_mux xor unsigned'(coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2);
+  coproc_cordic_s13_x_add <= unsigned'(coproc_cordic_s12_x &
+        "1") + unsigned'(coproc_cordic_s13_x_xor_2 & coproc_cordic_s13_x_xor);
+  t670 <= coproc_cordic_s14_pos xor coproc_cordic_s13_mode;
+  t560 <= t670 and coproc_cordic_s14_act;
+  coproc_cordic_s14_x_mux_2 <= unsigned'("11") when t560 = '1' else unsigned'("00");
+  coproc_cordic_s14_x_xor <= coproc_cordic_s14_x_mux xor unsigned'(coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2);
+  coproc_cordic_s14_x_xor_2 <= coproc_cordic_s14_x_and xor t560;
+  coproc_cordic_s14_x_add <= unsigned'(coproc_cordic_s13_x &
+        "1") + unsigned'(coproc_cordic_s14_x_xor & coproc_cordic_s14_x_xor_2);
 
   -- ==== other logic ====
-  t11 <= '1' when unsigned'(coproc_rf0(15) & coproc_flag_invalid_next) /= unsigned'("11") else '0';
-  t19 <= '1' when unsigned'(coproc_arith_sclr & coproc_cordic_pre_err & rst) /= 0 else '0';
-  t20 <= '1' when unsigned'(coproc_arith_sclr & rst) /= 0 else '0';
-  t22 <= not coproc_rf0(15);
-  t17 <= '1' when unsigned'(coproc_flag_invalid_next & t22) = unsigned'("11") else '0';
-  t23 <= bridge_req_valid and bridge_req_ready;
-  t14 <= '1' when unsigned'(t8 & t10 & t11) = unsigned'("111") else '0';
-  t15 <= '1' when unsigned'(t7 & t8 & t9 & t12) = unsigned'("1111") else '0';
-  t16 <= '1' when unsigned'(coproc_start_req & t280) = unsigned'("11") else '0';
-  t304 <= '1' when coproc_arith_s0_op = unsigned'("0111") else '0';
-  t21 <= not coproc_cordic_msr_hv;
-  t18 <= '1' when unsigned'(coproc_arith_sclr & rst & t21) /= 0 else '0';
-  t454 <= '1' when coproc_cordic_msr_j = unsigned'("1001") else '0';
-  t455 <= '1' when coproc_cordic_msr_j = unsigned'("1000") else '0';
-  t456 <= '1' when coproc_cordic_msr_j = unsigned'("0111") else '0';
-  t457 <= '1' when coproc_cordic_msr_j = unsigned'("0110") else '0';
-  t458 <= '1' when coproc_cordic_msr_j = unsigned'("0101") else '0';
-  t459 <= '1' when coproc_cordic_msr_j = unsigned'("0100") else '0';
-  t460 <= '1' when coproc_cordic_msr_j = unsigned'("0011") else '0';
-  t461 <= '1' when coproc_cordic_msr_j = unsigned'("0010") else '0';
-  t462 <= '1' when coproc_cordic_msr_j = unsigned'("0001") else '0';
+  t16 <= '1' when unsigned'(coproc_feasible_any &
+        coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
+  t17 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
+        coproc_flag_out_of_limits_next) /= unsigned'("101") else '0';
+  t24 <= '1' when unsigned'(coproc_arith_sclr & rst) /= 0 else '0';
+  t26 <= '1' when unsigned'(coproc_arith_sclr & coproc_cordic_pre_err & rst) /= 0 else '0';
+  t29 <= not coproc_rf1(15);
+  t23 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
+        t29) = unsigned'("111") else '0';
+  t30 <= bridge_req_valid and bridge_req_ready;
+  t20 <= '1' when unsigned'(t13 & t14 & t15 & t16) = unsigned'("1111") else '0';
+  t21 <= '1' when unsigned'(t10 & t11 & t12 & t17) = unsigned'("1111") else '0';
+  t22 <= '1' when unsigned'(coproc_start_req & t456) = unsigned'("11") else '0';
+  t27 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
+  t485 <= '1' when coproc_arith_s0_op = unsigned'("0111") else '0';
+  t484 <= '1' when unsigned'(t485 & t486) /= 0 else '0';
+  t28 <= not coproc_cordic_msr_hv;
+  t25 <= '1' when unsigned'(coproc_arith_sclr & rst & t28) /= 0 else '0';
+  t636 <= '1' when coproc_cordic_msr_j = unsigned'("1001") else '0';
+  t637 <= '1' when coproc_cordic_msr_j = unsigned'("1000") else '0';
+  t638 <= '1' when coproc_cordic_msr_j = unsigned'("0111") else '0';
+  t639 <= '1' when coproc_cordic_msr_j = unsigned'("0110") else '0';
+  t640 <= '1' when coproc_cordic_msr_j = unsigned'("0101") else '0';
+  t641 <= '1' when coproc_cordic_msr_j = unsigned'("0100") else '0';
+  t642 <= '1' when coproc_cordic_msr_j = unsigned'("0011") else '0';
+  t643 <= '1' when coproc_cordic_msr_j = unsigned'("0010") else '0';
+  t644 <= '1' when coproc_cordic_msr_j = unsigned'("0001") else '0';
 
   -- ==== r1 ====
-  t465 <= coproc_cordic_msr_m_xy when coproc_cordic_msr_u_smaller = '1' else coproc_cordic_msr_m_yx;
+  t648 <= coproc_cordic_msr_m_xy when coproc_cordic_msr_u_smaller = '1' else coproc_cordic_msr_m_yx;
 
   -- ==== r2 ====
-  t467 <= t465(3 downto 0) when coproc_cordic_msr_hv = '1' else t466;
+  t650 <= t648(3 downto 0) when coproc_cordic_msr_hv = '1' else t649;
 
   process (clk) is
   begin
@@ -5347,7 +6203,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t24 = '1' then
         coproc_arith_s0_a <= "0000000000000000";
         coproc_arith_s0_b <= "0000000000000000";
         coproc_arith_s0_c <= "0000000000000000";
@@ -5356,7 +6212,7 @@ begin
         coproc_arith_s0_a <= coproc_a_in;
         coproc_arith_s0_b <= coproc_arith_b_in;
         coproc_arith_s0_c <= coproc_arith_c_in;
-        coproc_arith_s0_op <= coproc_word(22 downto 19);
+        coproc_arith_s0_op <= coproc_word(24 downto 21);
       end if;
     end if;
   end process;
@@ -5364,13 +6220,15 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t24 = '1' then
         coproc_arith_s1_bad <= '0';
+        coproc_arith_s1_neg <= '0';
         coproc_arith_s1_p <= "00000000000000000000000000000000";
         coproc_arith_s1_q <= "00000000000000000";
         coproc_arith_s1_use_p <= '0';
       elsif coproc_arith_s0_valid = '1' then
         coproc_arith_s1_bad <= coproc_arith_s1_bad_next;
+        coproc_arith_s1_neg <= coproc_arith_s1_neg_next;
         coproc_arith_s1_p <= coproc_arith_s1_p_next;
         coproc_arith_s1_q <= coproc_arith_q_next;
         coproc_arith_s1_use_p <= coproc_arith_s1_use_p_next;
@@ -5381,7 +6239,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t24 = '1' then
         coproc_arith_s2_bad <= '0';
         coproc_arith_s2_sum <= "000000000000000000000000000000000";
       elsif coproc_arith_s1_valid = '1' then
@@ -5394,10 +6252,98 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t24 = '1' then
         coproc_arith_r_out <= "0000000000000000";
       elsif coproc_arith_s2_valid = '1' then
         coproc_arith_r_out <= coproc_arith_r_out_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax0 <= "0000000000000000";
+      elsif coproc_bmax0_and_2 = '1' then
+        coproc_bmax0 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax1 <= "0000000000000000";
+      elsif coproc_bmax1_and_2 = '1' then
+        coproc_bmax1 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax2 <= "0000000000000000";
+      elsif coproc_bmax2_and_2 = '1' then
+        coproc_bmax2 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax3 <= "0000000000000000";
+      elsif coproc_bmax3_and_2 = '1' then
+        coproc_bmax3 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax4 <= "0000000000000000";
+      elsif coproc_bmax4_and_2 = '1' then
+        coproc_bmax4 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax5 <= "0000000000000000";
+      elsif coproc_bmax5_and_2 = '1' then
+        coproc_bmax5 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax6 <= "0000000000000000";
+      elsif coproc_bmax6_and_2 = '1' then
+        coproc_bmax6 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t27 = '1' then
+        coproc_bmax7 <= "0000000000000000";
+      elsif coproc_bmax7_and_2 = '1' then
+        coproc_bmax7 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5438,7 +6384,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t24 = '1' then
         coproc_cordic_x_out <= "0000000000000000";
         coproc_cordic_y_out <= "0000000000000000";
         coproc_cordic_z_out <= "0000000000000000";
@@ -5453,7 +6399,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t24 = '1' then
         coproc_cordic_in_mode <= '0';
         coproc_cordic_in_ori <= '0';
         coproc_cordic_in_x <= "0000000000000000";
@@ -5461,7 +6407,7 @@ begin
         coproc_cordic_in_z <= "0000000000000000";
       elsif coproc_cordic_nd = '1' then
         coproc_cordic_in_mode <= coproc_word(1);
-        coproc_cordic_in_ori <= coproc_word(5);
+        coproc_cordic_in_ori <= coproc_word(6);
         coproc_cordic_in_x <= coproc_cordic_x_in;
         coproc_cordic_in_y <= coproc_cordic_y_in;
         coproc_cordic_in_z <= coproc_cordic_z_in;
@@ -5474,7 +6420,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         coproc_cycles <= "0000000000000000";
-      elsif coproc_cycles_reduce_and = '1' then
+      elsif coproc_cycles_reduce_bool = '1' then
         coproc_cycles <= coproc_cycles_next;
       end if;
     end if;
@@ -5486,7 +6432,18 @@ begin
       if rst = '1' then
         coproc_flag_invalid <= '0';
       elsif coproc_flag_invalid_reduce_and = '1' then
-        coproc_flag_invalid <= coproc_flag_invalid_next;
+        coproc_flag_invalid <= coproc_flag_out_of_limits_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_flag_out_of_limits <= '0';
+      elsif coproc_flag_out_of_limits_reduce_and = '1' then
+        coproc_flag_out_of_limits <= coproc_flag_out_of_limits_next;
       end if;
     end if;
   end process;
@@ -5726,42 +6683,9 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_rf15 <= "0000000000000000";
-      elsif coproc_rf15_and = '1' then
-        coproc_rf15 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf16 <= "0000000000000000";
-      elsif coproc_rf16_and = '1' then
-        coproc_rf16 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_rf17 <= "0000000000000000";
-      elsif coproc_rf17_and = '1' then
-        coproc_rf17 <= coproc_arith_r_out;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
         coproc_rf18 <= "0000000000000000";
-      elsif coproc_rf18_and = '1' then
-        coproc_rf18 <= coproc_arith_r_out;
+      elsif coproc_rf18_reduce_bool = '1' then
+        coproc_rf18 <= coproc_rf18_next;
       end if;
     end if;
   end process;
@@ -5783,7 +6707,7 @@ begin
       if rst = '1' then
         coproc_rf20 <= "0000000000000000";
       elsif coproc_rf20_and = '1' then
-        coproc_rf20 <= coproc_cordic_x_out;
+        coproc_rf20 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5794,7 +6718,7 @@ begin
       if rst = '1' then
         coproc_rf21 <= "0000000000000000";
       elsif coproc_rf21_and = '1' then
-        coproc_rf21 <= coproc_cordic_y_out;
+        coproc_rf21 <= coproc_arith_r_out;
       end if;
     end if;
   end process;
@@ -5805,7 +6729,7 @@ begin
       if rst = '1' then
         coproc_rf22 <= "0000000000000000";
       elsif coproc_rf22_and = '1' then
-        coproc_rf22 <= coproc_cordic_x_out;
+        coproc_rf22 <= coproc_cordic_z_out;
       end if;
     end if;
   end process;
@@ -5836,11 +6760,77 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        coproc_rf25 <= "0000000000000000";
+      elsif coproc_rf25_and = '1' then
+        coproc_rf25 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_rf26 <= "0000000000000000";
+      elsif coproc_rf26_and = '1' then
+        coproc_rf26 <= coproc_cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_rf27 <= "0000000000000000";
+      elsif coproc_rf27_and = '1' then
+        coproc_rf27 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_rf28 <= "0000000000000000";
+      elsif coproc_rf28_and = '1' then
+        coproc_rf28 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_rf29 <= "0000000000000000";
+      elsif coproc_rf29_and = '1' then
+        coproc_rf29 <= coproc_cordic_z_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_rf30 <= "0000000000000000";
+      elsif coproc_rf30_and = '1' then
+        coproc_rf30 <= coproc_arith_r_out;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         coproc_done <= '0';
         coproc_flag_shoulder_singular <= '0';
         coproc_flag_wrist_singular <= '0';
-      elsif t14 = '1' then
-        coproc_done <= coproc_flag_invalid_next;
+      elsif t20 = '1' then
+        coproc_done <= coproc_flag_out_of_limits_next;
         coproc_flag_shoulder_singular <= coproc_flag_shoulder_singular_next;
         coproc_flag_wrist_singular <= coproc_flag_wrist_singular_next;
       end if;
@@ -5853,7 +6843,7 @@ begin
       if rst = '1' then
         coproc_err <= '0';
         coproc_err_code <= "0000000000000000";
-      elsif t15 = '1' then
+      elsif t21 = '1' then
         coproc_err <= coproc_err_next;
         coproc_err_code <= coproc_err_code_next;
       end if;
@@ -5864,40 +6854,40 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_rf7 <= "0000000000000000";
-        coproc_rf10 <= "0000000000000000";
-        coproc_rf11 <= "0000000000000000";
-        coproc_rf12 <= "0000000000000000";
-        coproc_rf13 <= "0000000000000000";
-        coproc_rf14 <= "0000000000000000";
         coproc_v_ax <= "0000000000000000";
         coproc_v_ay <= "0000000000000000";
+        coproc_v_az <= "0000000000000000";
+        coproc_v_cur1 <= "0000000000000000";
         coproc_v_cur2 <= "0000000000000000";
         coproc_v_cur3 <= "0000000000000000";
+        coproc_v_cur4 <= "0000000000000000";
         coproc_v_cur5 <= "0000000000000000";
         coproc_v_cur6 <= "0000000000000000";
         coproc_v_nx <= "0000000000000000";
         coproc_v_ny <= "0000000000000000";
+        coproc_v_nz <= "0000000000000000";
+        coproc_v_ox <= "0000000000000000";
         coproc_v_oy <= "0000000000000000";
+        coproc_v_oz <= "0000000000000000";
         coproc_v_px <= "0000000000000000";
         coproc_v_py <= "0000000000000000";
         coproc_v_pz <= "0000000000000000";
-      elsif t16 = '1' then
-        coproc_rf7 <= coproc_h_cur1;
-        coproc_rf10 <= coproc_h_ox;
-        coproc_rf11 <= coproc_h_az;
-        coproc_rf12 <= coproc_h_nz;
-        coproc_rf13 <= coproc_h_oz;
-        coproc_rf14 <= coproc_h_cur4;
+      elsif t22 = '1' then
         coproc_v_ax <= coproc_h_ax;
         coproc_v_ay <= coproc_h_ay;
+        coproc_v_az <= coproc_h_az;
+        coproc_v_cur1 <= coproc_h_cur1;
         coproc_v_cur2 <= coproc_h_cur2;
         coproc_v_cur3 <= coproc_h_cur3;
+        coproc_v_cur4 <= coproc_h_cur4;
         coproc_v_cur5 <= coproc_h_cur5;
         coproc_v_cur6 <= coproc_h_cur6;
         coproc_v_nx <= coproc_h_nx;
         coproc_v_ny <= coproc_h_ny;
+        coproc_v_nz <= coproc_h_nz;
+        coproc_v_ox <= coproc_h_ox;
         coproc_v_oy <= coproc_h_oy;
+        coproc_v_oz <= coproc_h_oz;
         coproc_v_px <= coproc_h_px;
         coproc_v_py <= coproc_h_py;
         coproc_v_pz <= coproc_h_pz;
@@ -5915,13 +6905,19 @@ begin
         coproc_joint_q4 <= "0000000000000000";
         coproc_joint_q5 <= "0000000000000000";
         coproc_joint_q6 <= "0000000000000000";
-      elsif t17 = '1' then
-        coproc_joint_q1 <= coproc_rf2;
-        coproc_joint_q2 <= coproc_rf23;
-        coproc_joint_q3 <= coproc_rf5;
-        coproc_joint_q4 <= coproc_rf4;
-        coproc_joint_q5 <= coproc_rf6;
-        coproc_joint_q6 <= coproc_rf15;
+        coproc_sol_chosen <= "000";
+        coproc_sol_singular <= "00000000";
+        r3 <= '0';
+      elsif t23 = '1' then
+        coproc_joint_q1 <= coproc_joint_q1_next;
+        coproc_joint_q2 <= coproc_joint_q2_next;
+        coproc_joint_q3 <= coproc_joint_q3_next;
+        coproc_joint_q4 <= coproc_joint_q4_next;
+        coproc_joint_q5 <= coproc_joint_q5_next;
+        coproc_joint_q6 <= coproc_joint_q6_next;
+        coproc_sol_chosen <= coproc_chosen;
+        coproc_sol_singular <= coproc_sol_singular_next;
+        r3 <= '1';
       end if;
     end if;
   end process;
@@ -5931,7 +6927,7 @@ begin
     if rising_edge(clk) then
       if bridge_access_reduce_or = '1' then
         bridge_access <= '0';
-      elsif t23 = '1' then
+      elsif t30 = '1' then
         bridge_access <= '1';
       end if;
     end if;
@@ -5945,11 +6941,35 @@ begin
         bridge_access_data <= "0000000000000000";
         bridge_access_lanes_ok <= '0';
         bridge_access_write <= '0';
-      elsif t23 = '1' then
+      elsif t30 = '1' then
         bridge_access_addr <= wb_adr_i;
         bridge_access_data <= wb_dat_i(15 downto 0);
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
         bridge_access_write <= wb_we_i;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_chosen <= "000";
+        coproc_feasible_any <= '0';
+      elsif t455 = '1' then
+        coproc_chosen <= coproc_choose_index;
+        coproc_feasible_any <= '1';
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if coproc_a_in_reduce_or = '1' then
+        coproc_a_in <= "0000000000000000";
+      else
+        coproc_a_in <= coproc_a_in_next;
       end if;
     end if;
   end process;
@@ -5968,17 +6988,26 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
+      if coproc_cordic_z_in_reduce_or = '1' then
+        coproc_cordic_z_in <= "0000000000000000";
+      else
+        coproc_cordic_z_in <= coproc_cordic_z_in_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
       if rst = '1' then
         bridge_fault <= '0';
         bridge_resp_valid <= '0';
-        coproc_a_in <= "0000000000000000";
         coproc_arith_b_in <= "0000000000000000";
         coproc_arith_c_in <= "0000000000000000";
         coproc_bus_acked <= '0';
         coproc_bus_err <= '0';
         coproc_cordic_x_in <= "0000000000000000";
         coproc_cordic_y_in <= "0000000000000000";
-        coproc_cordic_z_in <= "0000000000000000";
         coproc_gdb_reg <= "0000000000000000";
         coproc_irq_lines_before <= "00";
         coproc_irq_pending <= "00";
@@ -5989,21 +7018,28 @@ begin
         coproc_rf4 <= "0000000000000000";
         coproc_rf5 <= "0000000000000000";
         coproc_rf6 <= "0000000000000000";
+        coproc_rf7 <= "0000000000000000";
         coproc_rf8 <= "0000000000000000";
         coproc_rf9 <= "0000000000000000";
+        coproc_rf10 <= "0000000000000000";
+        coproc_rf11 <= "0000000000000000";
+        coproc_rf12 <= "0000000000000000";
+        coproc_rf13 <= "0000000000000000";
+        coproc_rf14 <= "0000000000000000";
+        coproc_rf15 <= "0000000000000000";
+        coproc_rf16 <= "0000000000000000";
+        coproc_rf17 <= "0000000000000000";
         coproc_trace_row <= "00000000";
-        coproc_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        coproc_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
         bridge_fault <= bridge_fault_next;
         bridge_resp_valid <= bridge_resp_valid_next;
-        coproc_a_in <= coproc_a_in_next;
         coproc_arith_b_in <= coproc_arith_b_in_next;
         coproc_arith_c_in <= coproc_arith_c_in_next;
         coproc_bus_acked <= coproc_bus_acked_next;
         coproc_bus_err <= coproc_bus_err_next;
         coproc_cordic_x_in <= coproc_cordic_x_in_next;
         coproc_cordic_y_in <= coproc_cordic_y_in_next;
-        coproc_cordic_z_in <= coproc_cordic_z_in_next;
         coproc_gdb_reg <= coproc_gdb_reg_next;
         coproc_irq_lines_before <= unsigned'(coproc_err & coproc_done);
         coproc_irq_pending <= coproc_irq_pending_next;
@@ -6014,8 +7050,17 @@ begin
         coproc_rf4 <= coproc_rf4_next;
         coproc_rf5 <= coproc_rf5_next;
         coproc_rf6 <= coproc_rf6_next;
+        coproc_rf7 <= coproc_rf7_next;
         coproc_rf8 <= coproc_rf8_next;
         coproc_rf9 <= coproc_rf9_next;
+        coproc_rf10 <= coproc_rf10_next;
+        coproc_rf11 <= coproc_rf11_next;
+        coproc_rf12 <= coproc_rf12_next;
+        coproc_rf13 <= coproc_rf13_next;
+        coproc_rf14 <= coproc_rf14_next;
+        coproc_rf15 <= coproc_rf15_next;
+        coproc_rf16 <= coproc_rf16_next;
+        coproc_rf17 <= coproc_rf17_next;
         coproc_trace_row <= coproc_trace_row_next;
         coproc_word <= coproc_word_next;
       end if;
@@ -6025,35 +7070,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t18 = '1' then
-        coproc_cordic_msr_j <= "0000";
-        r1 <= "00";
-      else
-        coproc_cordic_msr_j <= coproc_cordic_msr_j_next;
-        r1 <= t465(5 downto 4);
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t19 = '1' then
-        coproc_cordic_msr_x <= "000000000000000000";
-        coproc_cordic_msr_y <= "000000000000000000";
-        coproc_cordic_msr_z <= "00000000000000000000000";
-      else
-        coproc_cordic_msr_x <= coproc_cordic_msr_x_next;
-        coproc_cordic_msr_y <= coproc_cordic_msr_y_next;
-        coproc_cordic_msr_z <= coproc_cordic_pre_z;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t20 = '1' then
+      if t24 = '1' then
         coproc_arith_err <= '0';
         coproc_arith_rdy <= '0';
         coproc_arith_s0_valid <= '0';
@@ -6446,7 +7463,35 @@ begin
         coproc_cordic_scl_x <= coproc_cordic_scl_x_add(18 downto 1);
         coproc_cordic_scl_y <= coproc_cordic_scl_y_add(18 downto 1);
         coproc_cordic_scl_z <= coproc_cordic_scl_z_next;
-        r2 <= t467;
+        r2 <= t650;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t25 = '1' then
+        coproc_cordic_msr_j <= "0000";
+        r1 <= "00";
+      else
+        coproc_cordic_msr_j <= coproc_cordic_msr_j_next;
+        r1 <= t648(5 downto 4);
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t26 = '1' then
+        coproc_cordic_msr_x <= "000000000000000000";
+        coproc_cordic_msr_y <= "000000000000000000";
+        coproc_cordic_msr_z <= "00000000000000000000000";
+      else
+        coproc_cordic_msr_x <= coproc_cordic_msr_x_next;
+        coproc_cordic_msr_y <= coproc_cordic_msr_y_next;
+        coproc_cordic_msr_z <= coproc_cordic_pre_z;
       end if;
     end if;
   end process;
@@ -6456,7 +7501,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_0_and = '1' then
-        coproc_trace_r_out(to_integer(t27)) <= coproc_arith_r_out;
+        coproc_trace_r_out(to_integer(t35)) <= coproc_arith_r_out;
       end if;
       if coproc_rp_en = '1' then
         coproc_0 <= coproc_trace_r_out(to_integer(coproc_rp_addr));
@@ -6482,7 +7527,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_2_and = '1' then
-        coproc_trace_y_out(to_integer(t25)) <= coproc_cordic_y_out;
+        coproc_trace_y_out(to_integer(t33)) <= coproc_cordic_y_out;
       end if;
       if coproc_rp_en = '1' then
         coproc_2 <= coproc_trace_y_out(to_integer(coproc_rp_addr));
@@ -6495,7 +7540,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_3_and = '1' then
-        coproc_trace_z_out(to_integer(t26)) <= coproc_cordic_z_out;
+        coproc_trace_z_out(to_integer(t34)) <= coproc_cordic_z_out;
       end if;
       if coproc_rp_en = '1' then
         coproc_3 <= coproc_trace_z_out(to_integer(coproc_rp_addr));

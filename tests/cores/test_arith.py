@@ -37,9 +37,9 @@ def test_model_is_the_rounded_real_result(cfg):
     """
     fmt = cfg.fmt
     op, a, b, c = _vectors(fmt, 20000, seed=1)
-    # ASUB wraps by twice the code of pi, not by 2 pi (which no format holds exactly): it
-    # has its own test in codes.
-    keep = op != Op.ASUB.value
+    # ASUB and ADIST wrap by twice the code of pi, not by 2 pi (which no format holds
+    # exactly): they have their own test in codes.
+    keep = ~np.isin(op, [Op.ASUB.value, Op.ADIST.value])
     op, a, b, c = op[keep], a[keep], b[keep], c[keep]
     res = Arith(cfg).model(op, a, b, c)
     ref = arith_reference(op, fmt.to_float(a), fmt.to_float(b), fmt.to_float(c))
@@ -79,6 +79,11 @@ def test_saturation_cases():
         (Op.SEL, 5, 7, 0, 5, 0),
         (Op.SEL, 5, 7, -1, 7, 0),
         (Op.ASUB, 0, 0, 0, 0, 0),
+        (Op.MAX, 5, 7, 0, 7, 0),
+        (Op.MAX, lo, hi, 0, hi, 0),         # the comparison does not overflow
+        (Op.MIN, 5, 7, 0, 5, 0),
+        (Op.MIN, hi, lo, 0, lo, 0),
+        (Op.MIN, -3, -3, 0, -3, 0),
     ]
     op, a, b, c, want, werr = (np.array([int(getattr(x, "value", x)) for x in col])
                                for col in zip(*cases))
@@ -86,7 +91,7 @@ def test_saturation_cases():
     np.testing.assert_array_equal(res.r, want)
     np.testing.assert_array_equal(res.err, werr)
     # Codes outside Op: result 0 with err, never a silent value.
-    bad = arith.model(np.array([8, 11, 15]), np.array([1, 2, 3]), 1, 1)
+    bad = arith.model(np.array([11, 13, 15]), np.array([1, 2, 3]), 1, 1)
     np.testing.assert_array_equal(bad.r, 0)
     np.testing.assert_array_equal(bad.err, 1)
 
@@ -114,7 +119,7 @@ def test_amaranth_sim_bit_exact_small_config():
     dut = Arith(cfg)
     rng = np.random.default_rng(7)
     n = 600
-    op = rng.integers(0, 10, n)  # includes the undefined codes 8, 9
+    op = rng.integers(0, 13, n)  # includes the undefined codes 11, 12
     a, b, c = (rng.integers(fmt.min_code, fmt.max_code + 1, n) for _ in range(3))
     want = dut.model(op, a, b, c)
     cycles = 4 * n
@@ -176,6 +181,27 @@ def test_asub_wraps_angle_differences_into_the_half_open_interval():
     assert res.err.tolist() == [1, 0] and res.r[0] == 0
 
 
+def test_adist_is_the_magnitude_of_asub():
+    cfg = CoreConfig()
+    fmt, arith = cfg.fmt, Arith(cfg)
+    P = int(fmt.to_code(np.pi))
+    rng = np.random.default_rng(4)
+    a = rng.integers(-P + 1, P + 1, 5000)
+    b = rng.integers(-P + 1, P + 1, 5000)
+    a[:5], b[:5] = [P, -P + 1, P, 0, 0], [-P + 1, P, P, P, -P + 1]
+    asub = arith.model(np.full(a.size, Op.ASUB.value), a, b, 0)
+    adist = arith.model(np.full(a.size, Op.ADIST.value), a, b, 0)
+    assert not adist.err.any()
+    np.testing.assert_array_equal(adist.r, np.abs(asub.r))
+    # the distance in radians, computed here without the core's wrap
+    d = np.abs(fmt.to_float(a) - fmt.to_float(b))
+    want = np.minimum(d, 2 * P * fmt.lsb - d)
+    assert np.max(np.abs(fmt.to_float(adist.r) - want)) < 1e-12
+    res = arith.model(np.array([Op.ADIST.value]), np.array([fmt.max_code]),
+                      np.array([fmt.min_code]), 0)
+    assert res.err.tolist() == [1] and res.r[0] == 0
+
+
 # ------------------------------------------------------------------ RTL vs model, cycle by cycle
 #
 # The shadow-pipeline check of tests/cores/test_cordic.py, for the arithmetic core: the testbench
@@ -210,7 +236,7 @@ def _sim_stimulus(fmt: Fixed, n: int, rng):
     8 * 7 * 7 of them pair every corner code (min, max, 0, +-1, +-pi) as a with every one as
     b, for every op (c: a random corner). The rest are random over the full range, with corner
     codes sprinkled in, some operands shrunk (so MUL/MAC also give unsaturated, rounded
-    results), ASUB operands mostly in (-pi, pi], and a few undefined op codes (8..15). The
+    results), ASUB operands mostly in (-pi, pi], and a few undefined op codes (11..15). The
     order is shuffled, so corners meet stalls and gaps too.
     """
     P = int(fmt.to_code(np.pi))
@@ -221,12 +247,12 @@ def _sim_stimulus(fmt: Fixed, n: int, rng):
     m = n - go.size
     assert m > 0, n
     op = rng.choice(ops, m)
-    op = np.where(rng.random(m) < 0.03, rng.integers(8, 16, m), op)
+    op = np.where(rng.random(m) < 0.03, rng.integers(11, 16, m), op)
     a, b, c = (rng.integers(fmt.min_code, fmt.max_code + 1, m) for _ in range(3))
     small = rng.random(m) < 0.3
     a = np.where(small, a >> rng.integers(1, fmt.int_bits + 2, m), a)
     b = np.where(small, b >> rng.integers(1, fmt.int_bits + 2, m), b)
-    asub = (op == Op.ASUB.value) & (rng.random(m) < 0.6)
+    asub = np.isin(op, [Op.ASUB.value, Op.ADIST.value]) & (rng.random(m) < 0.6)
     a = np.where(asub, rng.integers(-P + 1, P + 1, m), a)
     b = np.where(asub, rng.integers(-P + 1, P + 1, m), b)
     for v in (a, b, c):
@@ -366,9 +392,9 @@ def test_rtl_every_stage_register_matches_model(cfg, n):
 
 
 def test_rtl_back_to_back_delivers_one_per_clock():
-    run = _simulate(DEFAULT, n=500, seed=12)
+    run = _simulate(DEFAULT, n=700, seed=12)
     assert not run.problems, "\n".join(run.problems[:10])
-    assert run.delivered == list(range(500)) and not run.dropped
+    assert run.delivered == list(range(700)) and not run.dropped
 
 
 # ------------------------------------------------------------------ the checker can fail
@@ -379,7 +405,7 @@ def test_checker_catches_a_flipped_bit_in_the_expected_stage_values():
     def tamper(want):
         want.stages["s1_q"][123] ^= 1 << 2
 
-    run = _simulate(DEFAULT, n=500, seed=13, ce_prob=0.8, nd_prob=0.7, tamper=tamper)
+    run = _simulate(DEFAULT, n=700, seed=13, ce_prob=0.8, nd_prob=0.7, tamper=tamper)
     # (reported once per cycle the sample sits at depth 1: more than once across a ce stall)
     assert run.problems and all("sample 123 " in p and "depth 1 s1_q=" in p
                                 for p in run.problems), run.problems
@@ -394,7 +420,7 @@ def test_checker_catches_a_bit_flipped_in_a_hardware_stage_register(reg, bit, si
     """Fault injection: one bit of one register flipped in the running simulation, while it
     holds an ADD sample. The cycle-by-cycle check names that register; for s0_c and s1_p the
     outputs stay right, so an output-only check would have missed it."""
-    run = _simulate(DEFAULT, n=500, seed=14, ce_prob=0.8, nd_prob=0.7,
+    run = _simulate(DEFAULT, n=700, seed=14, ce_prob=0.8, nd_prob=0.7,
                     inject=(reg, bit, {Op.ADD.value}))
     assert run.problems, "the flipped bit went unnoticed"
     assert f" {reg}=" in run.problems[0], run.problems

@@ -8,7 +8,7 @@ from ikcordic.ik.equations import build_ik_graph
 from ikcordic.ik.solvers import solve_float
 from ikcordic.model.circle import circle_poses
 from ikcordic.model.fk import fk
-from ikcordic.model.float_ik import TERM_NAMES, Status, ik, status_names, wrap_angle
+from ikcordic.model.float_ik import TERM_NAMES, Status, ik, ik_branches, status_names, wrap_angle
 
 from kinhelp import ROBOT, pose_error, random_regular_joints
 
@@ -23,9 +23,28 @@ def test_graph_agrees_with_golden_model_to_1e9():
     gold = ik(ROBOT, p, R, current)
     res = solve_float(ROBOT, p, R, current, GRAPH)
     assert (res.status == gold.status).all()
+    assert (res.branch == gold.branch).all()
     assert np.abs(wrap_angle(res.q - gold.q)).max() <= 1e-9
+    # every one of the eight branches, and the terms (of branch 0: the graph's H names)
+    br = ik_branches(ROBOT, p, R, current)
+    assert np.abs(wrap_angle(res.solutions - br.q)).max() <= 1e-9
+    gold_terms = br.terms_of(np.zeros(len(p), dtype=int))
     for name in TERM_NAMES:   # the H1..H8 names mean the same in both
-        assert np.abs(res.values[GRAPH.terms[name]] - gold.terms[name]).max() <= 1e-9, name
+        assert np.abs(res.values[GRAPH.terms[name]] - gold_terms[name]).max() <= 1e-9, name
+
+
+def test_graph_chooses_the_golden_branch_from_any_current_joints():
+    """The one branch rule: with current joints anywhere in the joint range (not near the
+    answer), the float graph chooses exactly the golden model's branch."""
+    rng = np.random.default_rng(43)
+    q = random_regular_joints(rng, 20_000)
+    p, R = fk(ROBOT, q)
+    current = rng.uniform(-np.pi, np.pi, q.shape)
+    gold = ik(ROBOT, p, R, current)
+    res = solve_float(ROBOT, p, R, current, GRAPH)
+    assert (res.branch == gold.branch).all()
+    assert len(set(gold.branch.tolist())) == 8
+    assert np.abs(wrap_angle(res.q - gold.q)).max() <= 1e-9
 
 
 @pytest.mark.parametrize("branch", range(8))
@@ -88,7 +107,7 @@ def test_op_count_and_critical_path_are_reported():
     c = GRAPH.op_count()
     assert c["total"] == c["cordic"] + c["arith"] and c["cordic"] >= 10
     cycles, path = GRAPH.critical_path({"cordic": 20, "arith": 3})
-    assert path[-1] in GRAPH.results.values() or path[-1] in {n.name for n in GRAPH.nodes}
+    assert path[-1] in {n.name for n in GRAPH.nodes}
     # The bound is at least the longest chain of CORDIC ops the IK needs: theta1 or H1 -> theta3
     # or theta2 -> psi -> frame 3 -> |s5| -> theta5 contains at least 4 CORDIC passes.
     assert cycles >= 4 * 20

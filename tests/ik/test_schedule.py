@@ -78,7 +78,7 @@ def test_shared_registers_hold_every_operand(cfg):
         for port, v in writes.get(cycle, []):       # the rdy edge at the end of the cycle
             if v in s.registers:
                 held[s.registers[v]] = v
-    for v in list(g.results.values()) + list(g.flags.values()):
+    for v in g.outputs:                              # what FINISH reads
         assert held.get(s.registers[v]) == v, v
     # peak live values <= file size <= a little above it; far fewer than all the values
     assert s.peak_live() <= s.file_size <= s.peak_live() + 2

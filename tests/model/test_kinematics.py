@@ -129,7 +129,7 @@ def test_limits_wrap_and_exclude():
     # theta4 = 2.0 is outside [-0.5, 0.5]; its wrist flip 2.0 - pi = -1.14 is too: no solution.
     q_bad = np.array([[-1.0, -1.0, 0.6, 2.0, 0.7, 0.1]])
     res = ik(robot, *fk(robot, q_bad), q_bad)
-    assert status_names(res.status) == ["unreachable"]
+    assert status_names(res.status) == ["out_of_limits"]
 
 
 def _mixed_poses(n, seed):

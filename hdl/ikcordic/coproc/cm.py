@@ -1,21 +1,25 @@
 """CM (paper Fig. 8): the control module that runs the scheduled IK on the two cores.
 
-An FSM, IDLE -> RUN -> FINISH -> IDLE. Start latches the host's inputs into the register file
+An FSM, IDLE -> RUN -> CHOOSE -> FINISH -> IDLE. Start latches the host's inputs into the register file
 (and into the input registers the host reads back as VALUE_*); RUN steps the microcode ROM
 (``coproc.microcode``) one word per cycle: it loads the operand registers for the next issue
 (a multiplexer per operand port over the registers, forwarded core outputs and constants that
 port reads), issues to the cores, checks the results due in that cycle and writes them into
 the register file where the allocation keeps them and into the trace RAM (one bank per core
 output; a value's row is its VALUE_* index, and rows a bank never writes stay 0, so the host
-reads the OR of the banks); FINISH decides the pose check and writes the joints. The first core ``err`` that a node's policy does not cover ends the computation with
+reads the OR of the banks) and feeds the joint distances to the chooser
+(``coproc.chooser``); CHOOSE registers the chooser's branch; FINISH decides the pose check
+and the joint limits and writes the chosen branch's joints and the per-branch registers. The first core ``err`` that a node's policy does not cover ends the computation with
 Err in that cycle and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules
 for the testbenches.
 """
 
 from __future__ import annotations
 
-from amaranth.hdl import Const, Mux, Signal, signed
+from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
+from ikcordic.branches import N_BRANCHES
+from ikcordic.coproc.chooser import add_chooser
 from ikcordic.coproc.io import mux_tree
 from ikcordic.coproc.microcode import OPERANDS, POLICY
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
@@ -42,6 +46,10 @@ def add_cm(m, top, io) -> Signal:
                 with m.If(run & word[f"{port}_we"] & (word[f"{port}_dst"] == r)):
                     m.d.sync += io.file[r].eq(outs[port])
     _write_trace(m, top, io, word, run, outs)
+    starting = Signal(name="cm_starting")           # the Start edge, in IDLE
+    chooser = add_chooser(m, top, io, word, run, outs["r_out"], clear=starting)
+    chosen = Signal(range(N_BRANCHES), name="chosen")
+    feasible_any = Signal(name="feasible_any")
 
     # Error checks on the results due in this cycle.
     covered = POLICY["covered"]
@@ -60,6 +68,7 @@ def add_cm(m, top, io) -> Signal:
         with m.State("IDLE"):
             m.d.comb += rom_addr.eq(0)
             with m.If(start_req):
+                m.d.comb += starting.eq(1)
                 m.d.sync += [io.busy.eq(1), io.done.eq(0), io.err.eq(0), io.err_code.eq(0),
                              io.cycles.eq(1), step.eq(0)]
                 m.d.sync += [f.eq(0) for f in io.flags.values()]
@@ -85,20 +94,35 @@ def add_cm(m, top, io) -> Signal:
                                                 NODE_ERR_BASE + node))]
                 m.next = "IDLE"
             with m.Elif(step == T - 1):
-                m.next = "FINISH"
+                m.next = "CHOOSE"
+        with m.State("CHOOSE"):
+            m.d.sync += [io.cycles.eq(io.cycles + 1), chosen.eq(chooser.index),
+                         feasible_any.eq(chooser.any)]
+            m.next = "FINISH"
         with m.State("FINISH"):
             m.d.sync += [io.busy.eq(0), io.cycles.eq(io.cycles + 1)]
-            # The pose check (graph flag invalid_pose) is decided here, at the end: a
-            # non-rotation ends with Err and writes no joints.
+            # The pose check (graph flag invalid_pose) and the joint limits are decided here,
+            # at the end: a non-rotation, or no branch inside the limits, ends with Err and
+            # writes no joints.
             with m.If(sign(graph.flags["invalid_pose"])):
                 m.d.sync += [io.err.eq(1), io.err_code.eq(ErrCode.INVALID),
                              io.flags["INVALID"].eq(1)]
+            with m.Elif(~feasible_any):
+                m.d.sync += [io.err.eq(1), io.err_code.eq(ErrCode.OUT_OF_LIMITS),
+                             io.flags["OUT_OF_LIMITS"].eq(1)]
             with m.Else():
                 m.d.sync += io.done.eq(1)
                 for i in range(6):
-                    m.d.sync += io.joints[i].eq(io.file[regs[graph.results[f"q{i + 1}"]]])
-                for k in ("SHOULDER_SINGULAR", "WRIST_SINGULAR"):
-                    m.d.sync += io.flags[k].eq(sign(graph.flags[k.lower()]))
+                    branch_values = [io.file[regs[q[i]]] for q in graph.solutions]
+                    m.d.sync += io.joints[i].eq(mux_tree(branch_values, chosen, w))
+                wrist = Cat(*(sign(v) for v in graph.masks["wrist_singular"]))
+                shoulder = sign(graph.flags["shoulder_singular"])
+                m.d.sync += [io.flags["SHOULDER_SINGULAR"].eq(shoulder),
+                             io.flags["WRIST_SINGULAR"].eq(wrist.bit_select(chosen, 1)),
+                             io.sol["SOL_CHOSEN"].eq(chosen),
+                             io.sol["SOL_VALID"].eq(chooser.feasible),
+                             io.sol["SOL_SINGULAR"].eq(wrist | shoulder.replicate(N_BRANCHES)),
+                             io.sol["SOL_LIMITS"].eq(~chooser.feasible)]
             m.next = "IDLE"
     return start_req
 

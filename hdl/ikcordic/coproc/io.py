@@ -3,7 +3,7 @@ host bus decode.
 
 The register map (:mod:`ikcordic.coproc.regmap`) drives the decode: every register it lists
 as readable is on the read multiplexer or, for the values the CM produces (VALUE_* and the
-TERM_* that name them), read from the trace RAM; every "rw" one is writable, anything else
+TERM_* and SOL_B* that name them), read from the trace RAM; every "rw" one is writable, anything else
 sets BUS_ERR. Bus timing (``ikcordic.coproc.top`` has the full rules): the first cycle of an
 access raises ``hold``; a read's data and a write's effect follow on the next edge (a trace
 read is the block RAM's registered read, enabled only in that first cycle, so its data holds
@@ -26,11 +26,14 @@ from ikcordic.coproc.regmap import (
     StatusBit,
     version_word,
 )
+from ikcordic.branches import N_BRANCHES
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 
 __all__ = ["IO", "add_host_bus", "mux_tree"]
 
-_FLAGS = ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE", "INVALID")
+_FLAGS = ("SHOULDER_SINGULAR", "WRIST_SINGULAR", "UNREACHABLE", "INVALID", "OUT_OF_LIMITS")
+#: The per-branch registers written at End (SOL_CHOSEN and the masks).
+_SOL = ("SOL_CHOSEN", "SOL_VALID", "SOL_SINGULAR", "SOL_LIMITS")
 
 
 @dataclass
@@ -57,6 +60,7 @@ class IO:
     irq_pending: Signal = field(default_factory=lambda: Signal(len(IrqBit), name="irq_pending"))
     irq_clear: Signal = field(default_factory=lambda: Signal(len(IrqBit), name="irq_clear"))
     flags: dict = field(init=False)
+    sol: dict = field(init=False)          # SOL_CHOSEN and the SOL_* masks, written at End
 
     @classmethod
     def for_top(cls, top) -> "IO":
@@ -65,6 +69,8 @@ class IO:
         io.host = {n: Signal(signed(w), name=f"h_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
         io.joints = [Signal(signed(w), name=f"joint_q{i + 1}") for i in range(6)]
         io.flags = {k: Signal(name=f"flag_{k.lower()}") for k in _FLAGS}
+        io.sol = {k: Signal(range(N_BRANCHES) if k == "SOL_CHOSEN" else N_BRANCHES,
+                            name=k.lower()) for k in _SOL}
         io.file = [Signal(signed(w), name=f"rf{i}") for i in range(top.schedule.file_size)]
         io.inputs = {n: Signal(signed(w), name=f"v_{n}") for n in POSE_INPUTS + CURRENT_INPUTS}
         rows = top.regmap.trace_rows
@@ -95,6 +101,7 @@ def _sources(top, io) -> dict:
     src.update({f"POSE_{n.upper()}": io.host[n] for n in POSE_INPUTS})
     src.update({f"CURRENT_Q{i + 1}": io.host[n] for i, n in enumerate(CURRENT_INPUTS)})
     src.update({f"JOINT_Q{i + 1}": j for i, j in enumerate(io.joints)})
+    src.update(io.sol)
     src.update({f"VALUE_{n.upper()}": r for n, r in io.inputs.items()})
     src.update({f"VALUE_{c.upper()}": Const(top.const_codes[c], signed(cfg.width))
                 for c in graph.consts})
@@ -113,6 +120,9 @@ def _trace_reads(top) -> dict[int, int]:
     for t, v in top.graph.terms.items():
         if v in rows:
             reads[top.regmap[f"TERM_{t.upper()}"].addr] = rows[v]
+    for b, q in enumerate(top.graph.solutions):
+        for i, v in enumerate(q):
+            reads[top.regmap[f"SOL_B{b}_Q{i + 1}"].addr] = rows[v]
     return reads
 
 
@@ -167,7 +177,7 @@ def add_host_bus(m, top, io, start_req, refuse=None) -> None:
                 m.d.comb += ram_en.eq(1)
                 m.d.sync += from_trace.eq(1)
             for addr, row in trace_reads.items():
-                if addr not in direct:             # TERM_*: the row of the value it names
+                if addr not in direct:      # TERM_*, SOL_B*: the row of the value it names
                     with m.Case(addr):
                         m.d.comb += [ram_en.eq(1), ram_addr.eq(row)]
                         m.d.sync += from_trace.eq(1)

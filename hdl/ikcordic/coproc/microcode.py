@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from amaranth.hdl import Shape
 from amaranth.lib import data
 
+from ikcordic.branches import N_BRANCHES
 from ikcordic.cores.arith import Op as ArithOp
 from ikcordic.cores.cordic import Function, Mode, Ori
 from ikcordic.ik.dataflow import ON_ERR
@@ -37,7 +38,7 @@ def _bits(n: int) -> int:
 
 
 def micro_layout(sel_bits: dict[str, int], reg_bits: int, node_bits: int,
-                 write_ports: list[str]) -> data.StructLayout:
+                 write_ports: list[str], branches: int = N_BRANCHES) -> data.StructLayout:
     """``sel_bits``: operand field -> width (its multiplexer's select); ``write_ports``: the
     core outputs that write results (a trace enable each, and a register-file write enable and
     destination where some value of that port is kept in the file)."""
@@ -53,6 +54,7 @@ def micro_layout(sel_bits: dict[str, int], reg_bits: int, node_bits: int,
               "a_due": 1, "a_pol": 2, "a_node": node_bits}
     for p in write_ports:
         fields.update({f"{p}_tr": 1, f"{p}_we": 1, f"{p}_dst": reg_bits})
+    fields["dist_bm"] = branches       # the arith result is a joint distance of these branches
     return data.StructLayout(fields)
 
 
@@ -61,7 +63,8 @@ class Microcode:
     """Word t (RUN cycle t) issues to the cores in cycle t, selects the operands of the issue
     in cycle t + READ_AHEAD (loaded into the operand registers at the end of cycle t), checks
     the results due in cycle t and says where they are written: the trace (``<port>_tr``) and
-    the register file (``<port>_we``, ``<port>_dst``)."""
+    the register file (``<port>_we``, ``<port>_dst``), and, for a joint distance, the
+    branches whose largest distance the chooser updates with it (``dist_bm``)."""
     words: list[dict]
     layout: data.StructLayout
     #: operand field -> the multiplexer's inputs in select order: ("reg", index),
@@ -102,6 +105,9 @@ class Microcode:
         for p in self.write_ports:
             dest = (["trace"] if f[f"{p}_tr"] else []) + \
                 ([f"r{f[f'{p}_dst']}"] if f[f"{p}_we"] else [])
+            if p == "r_out" and f["dist_bm"]:
+                dest.append("distance of branches " + ",".join(
+                    str(b) for b in range(N_BRANCHES) if f["dist_bm"] >> b & 1))
             if dest:
                 parts.append(f"{p} -> {' + '.join(dest)}")
         return "; ".join(parts)
@@ -142,6 +148,13 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
         if v in regs:
             writers[regs[v]].add(INPUT_LATCH)
     index = {n.name: i for i, n in enumerate(graph.nodes)}
+    dist_of = {}                     # distance value -> mask of the branches it belongs to
+    for b, ds in enumerate(graph.distances):
+        for v in ds:
+            dist_of[v] = dist_of.get(v, 0) | (1 << b)
+    for v in dist_of:
+        if _port_of(producer[v], v) != "r_out":
+            raise ValueError(f"joint distance {v} must come from the arithmetic core")
     for node in graph.nodes:
         t = sched.issue[node.name]
         k = _CORE_KEY[node.op.core]
@@ -155,6 +168,8 @@ def microcode(sched: Schedule, zero: str = "zero") -> Microcode:
             sel[f"{k}_{p}"] = sources[f"{k}_{p}"].index(sched.source(node, i))
         d = words[sched.ready(node)]
         d.update({f"{k}_due": 1, f"{k}_pol": POLICY[node.on_err], f"{k}_node": index[node.name]})
+        if node.outs[0] in dist_of and node.op.core == "arith":
+            d["dist_bm"] = dist_of[node.outs[0]]
         for port, out in zip(WRITE_PORTS[node.op.core], node.outs):
             if out is None:
                 continue

@@ -5,14 +5,17 @@ The rules (the RTL's CM in ``coproc.top`` implements them in hardware; the testb
 bus model compare it with this): the first core ``err`` that a node's policy does not cover
 stops the CM in the cycle the result is due (a CORDIC result before an arith one in the same
 cycle): Err, ERR_CODE = unreachable or the node's code, no joints written, CYCLES up to that
-cycle. Without one, the pose check is decided at the end: a non-rotation ends with Err and
-ERR_CODE invalid; otherwise End, the singular flags, and the joints.
+cycle. Without one, the pose check and the joint limits are decided at the end: a
+non-rotation ends with Err and ERR_CODE invalid, no branch inside the limits with Err and
+ERR_CODE out of limits; otherwise End, the singular flags, the chosen branch's joints and
+the per-branch registers (SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ikcordic.branches import N_BRANCHES
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode, StatusBit, status_word
 from ikcordic.model.float_ik import Status
 
@@ -26,6 +29,8 @@ class Outcome:
     err_code: int
     joints: list[int] | None    # codes; None when no joints are written
     stop_cycle: int | None      # the microcode cycle an err stopped the CM in (None: ran out)
+    #: SOL_CHOSEN, SOL_VALID, SOL_SINGULAR, SOL_LIMITS as written at End (None: not written)
+    sol: dict | None = None
 
 
 def first_stop(top, errs: dict, row: int = 0) -> tuple[int, int] | None:
@@ -54,5 +59,17 @@ def outcome(top, res, row: int = 0) -> Outcome:
     st = int(res.status[row])
     if st & Status.INVALID:
         return Outcome(top.cycles, status_word(Status.INVALID), ErrCode.INVALID, None, None)
-    joints = [int(res.values[graph.results[f"q{i}"]][row]) for i in range(1, 7)]
-    return Outcome(top.cycles, status_word(st), ErrCode.NONE, joints, None)
+    if st & Status.OUT_OF_LIMITS:
+        return Outcome(top.cycles, status_word(Status.OUT_OF_LIMITS), ErrCode.OUT_OF_LIMITS,
+                       None, None)
+    b = int(res.branch[row])
+    joints = [int(res.values[v][row]) for v in graph.solutions[b]]
+    bits = lambda mask: sum(int(x) << i for i, x in enumerate(mask))  # noqa: E731
+    out = res.masks.get("out_of_limits")
+    limits = 0 if out is None else bits(out[row])
+    singular = bits(res.masks["wrist_singular"][row])
+    if st & Status.SHOULDER_SINGULAR:
+        singular = (1 << N_BRANCHES) - 1
+    sol = {"SOL_CHOSEN": b, "SOL_VALID": ((1 << N_BRANCHES) - 1) & ~limits,
+           "SOL_SINGULAR": singular, "SOL_LIMITS": limits}
+    return Outcome(top.cycles, status_word(st), ErrCode.NONE, joints, None, sol)

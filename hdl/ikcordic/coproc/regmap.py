@@ -18,9 +18,10 @@ from ikcordic import __version__
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.schedule import Schedule
 from ikcordic.ik.solvers import ORTHO_TOL_LSB
-from ikcordic.model.float_ik import Status
+from ikcordic.branches import N_BRANCHES, branch_label
+from ikcordic.model.float_ik import FAILED, Status
 
-__all__ = ["Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
+__all__ = ["SOL_BASE", "SOL_STRIDE", "Register", "RegisterMap", "Reg", "StatusBit", "ControlBit", "IrqBit", "ErrCode",
            "STATUS_BITS", "CONTROL_BITS", "IRQ_BITS", "ERR_CODES", "ID_MAGIC", "version_word", "NODE_ERR_BASE", "POSE_BASE", "CURRENT_BASE",
            "RESULT_BASE", "TERM_BASE", "VALUE_BASE", "MISUSE", "status_word", "status_of_word",
            "build_register_map"]
@@ -46,9 +47,15 @@ class Reg(enum.IntEnum):
     CYCLES = 0x07
     IRQ_ENABLE = 0x08
     IRQ_PENDING = 0x09
+    SOL_CHOSEN = 0x36
+    SOL_VALID = 0x37
+    SOL_SINGULAR = 0x38
+    SOL_LIMITS = 0x39
 
 
 POSE_BASE, CURRENT_BASE, RESULT_BASE, TERM_BASE, VALUE_BASE = 0x10, 0x1C, 0x30, 0x40, 0x100
+#: SOL_B<b>_Q<n> (branch b's joint n, 1..6) is at SOL_BASE + SOL_STRIDE * b + n - 1.
+SOL_BASE, SOL_STRIDE = 0x50, 8
 
 
 class _Bit(enum.IntEnum):
@@ -69,6 +76,7 @@ class StatusBit(_Bit):
     UNREACHABLE = 5
     INVALID = 6
     BUS_ERR = 7
+    OUT_OF_LIMITS = 8
 
 
 class ControlBit(_Bit):
@@ -89,6 +97,7 @@ class ErrCode(enum.IntEnum):
     UNREACHABLE = 1
     INTERNAL = 2
     INVALID = 3
+    OUT_OF_LIMITS = 4
 
 
 NODE_ERR_BASE = 0x100
@@ -103,6 +112,7 @@ _STATUS_DOCS = {
     StatusBit.INVALID: ("the rotation part is not a rotation (|n.n-1|, |o.o-1|, |n.o| or a "
                         "component of |a - n x o| above the pose-check tolerance, "
                         f"{ORTHO_TOL_LSB} LSB): Err, no joints written"),
+    StatusBit.OUT_OF_LIMITS: "every branch violates the joint limits: Err, no joints written",
     StatusBit.BUS_ERR: ("sticky: a bus access the map refuses (read of an undefined or "
                         "write-only address, write to a read-only or undefined one, a write "
                         "with missing byte lanes on AXI4-Lite/Wishbone) or Start while busy; "
@@ -122,14 +132,16 @@ IRQ_BITS = {
     "ERR": (IrqBit.ERR.value, "a computation ended with an error (Err rose)"),
 }
 _ERR_DOCS = {ErrCode.NONE: "none", ErrCode.UNREACHABLE: "unreachable pose",
-             ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose"}
+             ErrCode.INTERNAL: "internal: core result out of step", ErrCode.INVALID: "invalid pose",
+             ErrCode.OUT_OF_LIMITS: "out of limits: no branch inside the joint limits"}
 ERR_CODES = {int(c): _ERR_DOCS[c] for c in ErrCode}
 
 #: The one map between the golden model's status flags and the STATUS register's result bits
 #: (after End or Err; BUSY and BUS_ERR are not results).
 _FLAG_BITS = ((Status.SHOULDER_SINGULAR, StatusBit.SHOULDER_SINGULAR),
               (Status.WRIST_SINGULAR, StatusBit.WRIST_SINGULAR),
-              (Status.UNREACHABLE, StatusBit.UNREACHABLE), (Status.INVALID, StatusBit.INVALID))
+              (Status.UNREACHABLE, StatusBit.UNREACHABLE), (Status.INVALID, StatusBit.INVALID),
+              (Status.OUT_OF_LIMITS, StatusBit.OUT_OF_LIMITS))
 
 
 def status_word(status: int) -> int:
@@ -137,7 +149,7 @@ def status_word(status: int) -> int:
     DONE with the singular flags when solved, ERR with the reason otherwise."""
     status = Status(int(status))
     word = sum(b.mask for flag, b in _FLAG_BITS if status & flag)
-    failed = status & (Status.UNREACHABLE | Status.INVALID | Status.ERROR)
+    failed = status & FAILED
     return word | (StatusBit.ERR.mask if failed else StatusBit.DONE.mask)
 
 
@@ -153,6 +165,8 @@ def status_of_word(word: int) -> Status:
         return Status.INVALID
     if flags & Status.UNREACHABLE:
         return Status.UNREACHABLE
+    if flags & Status.OUT_OF_LIMITS:
+        return Status.OUT_OF_LIMITS
     return Status.ERROR
 
 
@@ -164,8 +178,10 @@ MISUSE = [
     ("Start with no new inputs", "computes again on the inputs as they are: the same result"),
     ("write of the pose or current joints while busy",
      "allowed: inputs are latched at Start, the write goes to the next computation"),
-    ("read of JOINT_Qn while busy", "returns the previous computation's joints (JOINT_Qn "
-     "change only at End)"),
+    ("read of JOINT_Qn or SOL_CHOSEN/VALID/SINGULAR/LIMITS while busy", "returns the previous "
+     "computation's (they change only at End)"),
+    ("read of SOL_B<b>_Q<n> while busy or after Err", "as VALUE_* (they are read from the "
+     "trace RAM): the running computation's values as far as written"),
     ("read of an undefined address", "returns 0; sets BUS_ERR"),
     ("write to a read-only or undefined address", "ignored; sets BUS_ERR"),
     ("reset (rst) in mid-computation", "back to the reset state at once: STATUS 0, End and "
@@ -347,6 +363,14 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
         Reg.IRQ_ENABLE: ("rw", "bits", "DONE, ERR: which pending events raise irq"),
         Reg.IRQ_PENDING: ("rw1c", "bits", "DONE, ERR events since last cleared; write 1 to "
                                           "clear (see below)"),
+        Reg.SOL_CHOSEN: ("ro", "uint16", "the branch JOINT_Qn are (0..7, b = 4 shoulder + 2 "
+                                         "elbow + wrist: see SOL_B*); updated only at End"),
+        Reg.SOL_VALID: ("ro", "bits", "bit b: branch b is a solution (inside the joint limits); "
+                                      "updated only at End"),
+        Reg.SOL_SINGULAR: ("ro", "bits", "bit b: branch b is singular (wrist, or the shoulder: "
+                                         "then every bit); updated only at End"),
+        Reg.SOL_LIMITS: ("ro", "bits", "bit b: branch b violates a joint limit; updated only "
+                                       "at End"),
     }
     regs = [Register(r.name, int(r), *fixed_docs[r]) for r in Reg]
     units = {"p": "metres", "n": "unit vector n", "o": "unit vector o", "a": "unit vector a"}
@@ -360,10 +384,16 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
     for i in range(6):
         regs.append(Register(f"JOINT_Q{i + 1}", RESULT_BASE + i, "ro", fmt,
                              f"solution joint {i + 1} (rad); updated only at End"))
+    for b in range(N_BRANCHES):
+        for i in range(6):
+            regs.append(Register(
+                f"SOL_B{b}_Q{i + 1}", SOL_BASE + SOL_STRIDE * b + i, "ro", fmt,
+                f"branch {b} ({branch_label(b)}) joint {i + 1} (rad; = VALUE_"
+                f"{graph.solutions[b][i].upper()}, read from the trace RAM)"))
     for i, (term, value) in enumerate(graph.terms.items()):
         regs.append(Register(f"TERM_{term.upper()}", TERM_BASE + i, "ro", fmt,
-                             f"{term} of the last computation (debug; = VALUE_{value.upper()}, "
-                             "read from the trace RAM)"))
+                             f"{term} of branch 0 (shoulder 0, elbow 0) of the last computation "
+                             f"(debug; = VALUE_{value.upper()}, read from the trace RAM)"))
     values = {v: i for i, v in enumerate(list(graph.inputs) + list(graph.consts))}
     base = len(values)
     values.update({v: base + row for v, row in sched.trace.items()})

@@ -80,8 +80,8 @@ class IKCoprocessor(wiring.Component):
     @property
     def cycles(self) -> int:
         """Clock cycles from the Start edge to ``done``: latch + microcode (its first cycle
-        loads the first operands) + finish."""
-        return 1 + len(self.ucode) + 1
+        loads the first operands) + choose + finish."""
+        return 1 + len(self.ucode) + 2
 
     def elaborate(self, platform):
         m = Module()

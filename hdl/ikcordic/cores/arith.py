@@ -15,6 +15,9 @@ CNEG     ``a if c >= 0 else -a``     conditional negate: the IK's branch-sign ru
 SEL      ``a if c >= 0 else b``      select: singular-case results, branch choices
 ASUB     ``a - b`` wrapped           angle difference into (-pi, pi] (one wrap by
                                      2 pi; ``err`` if the result is still outside)
+ADIST    ``|a - b|`` wrapped         angle distance in [0, pi]: the magnitude of ASUB
+MAX      ``a if a >= b else b``      the larger (a branch's largest joint distance)
+MIN      ``a if a <= b else b``      the smaller, ``a`` on a tie (nearest branch)
 =======  ==========================  ==============================================
 
 The condition of CNEG and SEL is always the sign of port ``c``. The angle ``pi`` of ASUB
@@ -27,7 +30,7 @@ sum is rounded once instead of three times.
 Pipeline (depth d is the register loaded d enabled edges after the accepting edge)::
 
     d=0  s0_op s0_a s0_b s0_c      input register (the paper: "sampled on the same edge")
-    d=1  s1_p s1_q s1_use_p s1_bad  s1_p = a*b, a registered multiplier (one MULT18X18S at
+    d=1  s1_p s1_q s1_use_p s1_neg  s1_p = a*b, a registered multiplier (one MULT18X18S at
                                     <= 18 bits); s1_q is the addend already aligned to the
                                     operation (c, a+b, a-b, -a, +-a, a or b, or the wrapped
                                     a-b, in output LSBs)
@@ -69,7 +72,7 @@ MAX_WIDTH = 30
 
 
 class Op(enum.Enum, shape=4):
-    """Operation codes of the arithmetic core (the ``op`` port, 4 bits; 8..15 undefined)."""
+    """Operation codes of the arithmetic core (the ``op`` port, 4 bits; 11..15 undefined)."""
 
     ADD = 0
     SUB = 1
@@ -79,6 +82,9 @@ class Op(enum.Enum, shape=4):
     CNEG = 5
     SEL = 6
     ASUB = 7
+    ADIST = 8
+    MAX = 9
+    MIN = 10
 
 
 @dataclass
@@ -135,7 +141,9 @@ class Arith(wiring.Component):
         return [
             {"s0_op": Shape.cast(Op).width, "s0_a": signed(w), "s0_b": signed(w), "s0_c": signed(w)},
             # q holds a+b / a-b / -a / c: one bit more than the operands.
-            {"s1_p": signed(2 * w), "s1_q": signed(w + 1), "s1_use_p": 1, "s1_bad": 1},
+            # s1_neg: ADIST's sign of the wrapped difference, negated in the rounding adder.
+            {"s1_p": signed(2 * w), "s1_q": signed(w + 1), "s1_use_p": 1, "s1_neg": 1,
+             "s1_bad": 1},
             # |p| <= 2^(2w-2) and |q << f| <= 2^(w+f) <= 2^(2w-2): 2w+1 bits hold the sum.
             {"s2_sum": signed(2 * w + 1), "s2_bad": 1},
             {"r_out": signed(w), "rdy": 1, "err": 1},  # the output ports are the last rank
@@ -172,18 +180,23 @@ class Arith(wiring.Component):
         d = a - b
         wrapped = np.where(d > pi, d - 2 * pi, np.where(d <= -pi, d + 2 * pi, d))
         is_asub = op == Op.ASUB.value
+        is_adist = op == Op.ADIST.value
         q = np.select(
             [op == Op.ADD.value, op == Op.SUB.value, op == Op.NEG.value, op == Op.MAC.value,
-             op == Op.CNEG.value, op == Op.SEL.value, is_asub],
-            [a + b, d, -a, c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b), wrapped],
+             op == Op.CNEG.value, op == Op.SEL.value, is_asub | is_adist,
+             op == Op.MAX.value, op == Op.MIN.value],
+            [a + b, d, -a, c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b), wrapped,
+             np.where(d >= 0, a, b), np.where(d <= 0, a, b)],
             default=0)
         q = np.where(known, q, 0)
         use_p = ((op == Op.MUL.value) | (op == Op.MAC.value)).astype(np.int64)
-        bad = (~known | (is_asub & ((wrapped > pi) | (wrapped <= -pi)))).astype(np.int64)
+        neg = (is_adist & (q < 0)).astype(np.int64)
+        bad = (~known | ((is_asub | is_adist) & ((wrapped > pi) | (wrapped <= -pi)))
+               ).astype(np.int64)
 
         # The one rounding: round_shift(total, f) is (total + half) >> f. The hardware adds the
         # half in the d=2 adder (so s2_sum holds total + half) and the shift is wiring.
-        total = use_p * p + (q << f)
+        total = use_p * p + (np.where(neg.astype(bool), -q, q) << f)
         s2_sum = total + ((1 << f) >> 1)
         r, over = saturate(round_shift(total, f), fmt)
         r = np.where(bad.astype(bool), 0, r)
@@ -191,7 +204,7 @@ class Arith(wiring.Component):
 
         stages = {
             "s0_op": op, "s0_a": a, "s0_b": b, "s0_c": c,
-            "s1_p": p, "s1_q": q, "s1_use_p": use_p, "s1_bad": bad,
+            "s1_p": p, "s1_q": q, "s1_use_p": use_p, "s1_neg": neg, "s1_bad": bad,
             "s2_sum": s2_sum, "s2_bad": bad,
             "r_out": r, "rdy": np.ones_like(r), "err": err,
         }
@@ -237,12 +250,20 @@ class Arith(wiring.Component):
                 m.d.comb += [q_next.eq(Mux(c[-1], -a, a)), known.eq(1)]
             with m.Case(Op.SEL):
                 m.d.comb += [q_next.eq(Mux(c[-1], b, a)), known.eq(1)]
-            with m.Case(Op.ASUB):
+            with m.Case(Op.ASUB, Op.ADIST):
                 m.d.comb += [q_next.eq(wrapped), known.eq(~wrap_bad)]
+            with m.Case(Op.MAX):
+                m.d.comb += [q_next.eq(Mux(diff[-1], b, a)), known.eq(1)]
+            with m.Case(Op.MIN):
+                m.d.comb += [q_next.eq(Mux(diff[-1] | (diff == 0), a, b)), known.eq(1)]
         use_p_next = (op == Op.MUL.value) | (op == Op.MAC.value)
+        neg_next = (op == Op.ADIST.value) & wrapped[-1]
 
         half = (1 << f) >> 1
-        sum_next = Mux(s1["s1_use_p"], s1["s1_p"], 0) + (s1["s1_q"] << f) + half
+        # ADIST's |q|: -q = ~q + 1, the +1 as this adder's carry (no adder of its own)
+        q_ones = Mux(s1["s1_neg"], ~s1["s1_q"], s1["s1_q"])
+        sum_next = (Mux(s1["s1_use_p"], s1["s1_p"], 0) + (q_ones << f)
+                    + half + (s1["s1_neg"] << f))
 
         r_next = Signal(signed(self.cfg.width))
         over = Signal()
@@ -279,6 +300,7 @@ class Arith(wiring.Component):
                     s1["s1_p"].eq(a * b),
                     s1["s1_q"].eq(q_next),
                     s1["s1_use_p"].eq(use_p_next),
+                    s1["s1_neg"].eq(neg_next),
                     s1["s1_bad"].eq(~known),
                 ]
             with m.If(valid[1]):
@@ -300,6 +322,7 @@ def arith_reference(op, a, b, c):
     return np.select(
         [op == Op.ADD.value, op == Op.SUB.value, op == Op.NEG.value,
          op == Op.MUL.value, op == Op.MAC.value, op == Op.CNEG.value, op == Op.SEL.value,
-         op == Op.ASUB.value],
+         op == Op.ASUB.value, op == Op.ADIST.value, op == Op.MAX.value, op == Op.MIN.value],
         [a + b, a - b, -a, a * b, a * b + c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b),
-         wrap_angle(a - b)], default=np.nan)
+         wrap_angle(a - b), np.abs(wrap_angle(a - b)), np.maximum(a, b), np.minimum(a, b)],
+        default=np.nan)

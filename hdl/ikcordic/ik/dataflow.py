@@ -15,6 +15,8 @@ MUL/MAC   arith    a * b, a * b + c
 CNEG      arith    a if c >= 0 else -a              (the sign rule of a branch choice)
 SEL       arith    a if c >= 0 else b               (choose between two results)
 ASUB      arith    a - b wrapped into (-pi, pi]     (angle difference)
+ADIST     arith    |a - b| wrapped, in [0, pi]      (angle distance)
+MAX/MIN   arith    the larger / smaller of a, b     (branch distances, nearest branch)
 ========  =======  ===============================  =====================================
 
 Values are named; names are what the hardware's debug registers and the scoreboards use.
@@ -48,6 +50,9 @@ class Op(enum.Enum):
     CNEG = ArithOp.CNEG
     SEL = ArithOp.SEL
     ASUB = ArithOp.ASUB
+    ADIST = ArithOp.ADIST
+    MAX = ArithOp.MAX
+    MIN = ArithOp.MIN
 
     @property
     def core(self) -> str:
@@ -65,7 +70,8 @@ class Op(enum.Enum):
 
 
 _ARITH_PORTS = {ArithOp.ADD: "ab", ArithOp.SUB: "ab", ArithOp.NEG: "a", ArithOp.MUL: "ab",
-                ArithOp.MAC: "abc", ArithOp.CNEG: "ac", ArithOp.SEL: "abc", ArithOp.ASUB: "ab"}
+                ArithOp.MAC: "abc", ArithOp.CNEG: "ac", ArithOp.SEL: "abc", ArithOp.ASUB: "ab",
+                ArithOp.ADIST: "ab", ArithOp.MAX: "ab", ArithOp.MIN: "ab"}
 
 
 #: What a CORDIC ``err`` (input outside the core's domain, or saturation) means at a node:
@@ -92,12 +98,23 @@ class Graph:
     inputs: list[str]
     consts: dict[str, float]
     nodes: list[Node]
-    #: result name (q1..q6) -> value name
-    results: dict[str, str]
+    #: per branch (``ikcordic.branches``), the value names of its six joints
+    solutions: list[tuple[str, ...]]
+    #: per branch, the value names of its six joint distances (the branch rule's inputs)
+    distances: list[tuple[str, ...]]
     #: named intermediates exposed for checking (H1..H8, pwx, ...) -> value name
     terms: dict[str, str]
     #: status flag name -> value name; the flag is set where that value is < 0
     flags: dict[str, str] = field(default_factory=dict)
+    #: per-branch flag name -> one value name per branch (bit b set where value b is < 0)
+    masks: dict[str, list[str]] = field(default_factory=dict)
+
+    @property
+    def outputs(self) -> list[str]:
+        """The values read at the end of a computation (joints, flags, masks)."""
+        out = [v for q in self.solutions for v in q]
+        out += list(self.flags.values()) + [v for m in self.masks.values() for v in m]
+        return list(dict.fromkeys(out))
 
     def producer(self) -> dict[str, Node]:
         return {o: n for n in self.nodes for o in n.outs if o is not None}
@@ -144,9 +161,12 @@ class Graph:
                 if o in defined:
                     raise ValueError(f"node {n.name}: value {o!r} defined twice")
                 defined.add(o)
-        for name, v in {**self.results, **self.terms, **self.flags}.items():
+        for name, v in {**self.terms, **self.flags}.items():
             if v not in defined:
                 raise ValueError(f"{name} refers to undefined value {v!r}")
+        for v in self.outputs + [d for ds in self.distances for d in ds]:
+            if v not in defined:
+                raise ValueError(f"output {v!r} is not defined")
 
 
 class GraphBuilder:
@@ -156,9 +176,11 @@ class GraphBuilder:
         self.inputs: list[str] = []
         self.consts: dict[str, float] = {}
         self.nodes: list[Node] = []
-        self.results: dict[str, str] = {}
+        self.solutions: list[tuple[str, ...]] = []
+        self.distances: list[tuple[str, ...]] = []
         self.terms: dict[str, str] = {}
         self.flags: dict[str, str] = {}
+        self.masks: dict[str, list[str]] = {}
 
     def input(self, *names: str) -> tuple[str, ...]:
         self.inputs.extend(names)
@@ -196,8 +218,8 @@ class GraphBuilder:
         return name
 
     def build(self) -> Graph:
-        g = Graph(list(self.inputs), dict(self.consts), list(self.nodes), dict(self.results),
-                  dict(self.terms), dict(self.flags))
+        g = Graph(list(self.inputs), dict(self.consts), list(self.nodes), list(self.solutions),
+                  list(self.distances), dict(self.terms), dict(self.flags), dict(self.masks))
         g.check()
         return g
 

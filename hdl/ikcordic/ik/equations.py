@@ -3,17 +3,17 @@
 CORDIC-native: magnitudes and angles by vectoring, the n/o/a vectors brought into frame 3 by
 two rotations each (by -theta1, then by psi = theta2 - theta3), no division anywhere.
 
-Branch choice follows the current joints (the host writes them), one joint at a time, with
-sign tests instead of angle comparisons:
+All eight branches (``ikcordic.branches``: b = 4 shoulder + 2 elbow + wrist) are computed.
+Only shoulder 0's two arm configurations (both elbows) go through the CORDIC; shoulder 1's
+follow by identities (theta1 + pi, pi - theta2, pi - theta3, wrist (theta4 + pi, theta5,
+theta6)), and every wrist flip is (theta4 + pi, -theta5, theta6 + pi), or keeps theta4 and
+theta6 at the wrist singularity: so the second arm costs 4 CORDIC passes of its own (theta2
+and the three rotations by psi are shared per elbow, the wrist's four vectorings per arm),
+and the flips are angle subtractions in idle arithmetic slots.
 
-- shoulder: theta1 or theta1 + pi, whichever is nearer the current theta1; that is the one
-  with cos(theta1 - cur1) >= 0, i.e. the sign of u = c_cur1 pwx + s_cur1 pwy, and then
-  H4 = +-sqrt(pwx^2 + pwy^2).
-- elbow: the two solutions theta3 and pi - theta3 mirror about +-90 deg, so the nearer one
-  has the sign of c3 equal to the sign of cos(cur3).
-- wrist: theta4 or theta4 + pi, the one with cos(theta4 - cur4) >= 0.
-
-Away from branch boundaries this is the golden model's nearest branch (tested).
+For the branch rule the graph computes, per branch, each joint's distance from the current
+joint (``graph.distances``); the choice among them is the rule's (``branches.choose``),
+made by the co-processor's chooser as the distances are written (``coproc.chooser``).
 
 Pose check (off the critical path; it needs only the pose and fills idle arithmetic slots):
 R = [n o a] is a rotation exactly when n and o are orthonormal and a = n x o (this also
@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import math
 
+from ikcordic.branches import N_BRANCHES, branch_bits, branch_index, hw_limits
 from ikcordic.ik.dataflow import Graph, GraphBuilder, Op
 from ikcordic.model.float_ik import ORTHO_TOL, SHOULDER_SINGULAR_TOL, WRIST_SINGULAR_TOL
 from ikcordic.robot import Robot
@@ -58,9 +59,13 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     g = GraphBuilder()
     A = g.arith
     px, py, pz, nx, ny, nz, ox, oy, oz, ax, ay, az = g.input(*POSE_INPUTS)
-    cur1, cur2, cur3, cur4, cur5, cur6 = g.input(*CURRENT_INPUTS)
+    zero = g.const("zero", 0.0)
+    # The current joints wrapped once into (-pi, pi] (a host may write any angle the format
+    # holds): every use below is modulo 2 pi, off the critical path.
+    cur = tuple(A(Op.ASUB, f"{c}_wrapped", c, "zero") for c in g.input(*CURRENT_INPUTS))
+    cur1, cur4 = cur[0], cur[3]
     l1, l2, l3, l4 = robot.l1, robot.l2, robot.l3, robot.l4
-    zero, one, mone = g.const("zero", 0.0), g.const("one", 1.0), g.const("minus_one", -1.0)
+    mone = g.const("minus_one", -1.0)
     k_l1 = g.const("l1", l1)
     k_ml4 = g.const("minus_l4", -l4)
     k_minus_K = g.const("minus_l2sq_plus_l3sq", -(l2 * l2 + l3 * l3))
@@ -71,11 +76,6 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     k_pi = g.const("pi", math.pi)
     k_stol = g.const("shoulder_tol", shoulder_tol)
     k_wtol = g.const("wrist_tol", wrist_tol)
-
-    # Current joints as cosines/sines: the branch rules' references. Off the critical path.
-    c1c, s1c = g.crot(one, zero, cur1, ("c_cur1", "s_cur1"))
-    c3c, _ = g.crot(one, zero, cur3, ("c_cur3", None))
-    s4c, mc4c = g.crot(zero, mone, cur4, ("s_cur4", "mc_cur4"), doc="(sin, -cos) of cur4")
     mny, moy, may = (A(Op.NEG, f"m{v}", v) for v in (ny, oy, ay))
 
     # Wrist centre (eq. 1). Saturation in the position terms (up to H1) means a wrist centre
@@ -86,72 +86,163 @@ def build_ik_graph(robot: Robot, shoulder_tol: float = SHOULDER_SINGULAR_TOL,
     pwz = A(Op.MAC, "pwz", k_ml4, az, pz, **far)
     l1_pwz = A(Op.SUB, "l1_minus_pwz", k_l1, pwz, **far)
 
-    # Shoulder (eq. 2): vector (pwx, pwy) while u decides between phi1 and phi1 + pi.
-    u = A(Op.MAC, "u_shoulder", pwx, c1c, A(Op.MUL, "pwy_s_cur1", pwy, s1c))
+    # Shoulder 0 (eq. 2): theta1 = atan2(pwy, pwx), H4 = +sqrt(pwx^2 + pwy^2); at the
+    # singularity theta1 keeps the current one. Shoulder 1 follows by identities (below).
     rho, phi1 = g.cvec(pwx, pwy, zero, ("rho", "phi1"), on_err="covered",
                        doc="(0, 0) only at the shoulder singularity, where SEL takes cur1")
-    t1_regular = A(Op.SEL, "theta1_reg", phi1, A(Op.ASUB, "phi1_flip", phi1, k_pi), u)
     shoulder_margin = A(Op.SUB, "shoulder_margin", rho, k_stol)
-    t1 = A(Op.SEL, "theta1", t1_regular, cur1, shoulder_margin)
-    H4 = A(Op.CNEG, "H4", rho, u)
+    t1 = A(Op.SEL, "theta1", phi1, cur1, shoulder_margin)
+    H4 = rho
 
-    # Elbow (eq. 3): H1 = 2 l2 l3 s3, 2 l2 l3 |c3| by hyperbolic vectoring.
+    # Elbow (eq. 3): H1 = 2 l2 l3 s3, 2 l2 l3 |c3| by hyperbolic vectoring; elbow 0 has
+    # c3 >= 0, elbow 1 is pi - theta3 with -C3 (so H3 and -H3 swap).
     # (l1 - pwz)^2 goes in last: it is one subtraction later than pwx and pwy.
     H1 = A(Op.MAC, "H1", l1_pwz, l1_pwz,
            A(Op.MAC, "H1_xy", pwx, pwx, A(Op.MAC, "H1_y", pwy, pwy, k_minus_K, **far), **far), **far)
-    C3m, _ = g.hvec(k_2l2l3, H1, zero, ("C3_mag", None), on_err="unreachable",
-                    doc="|H1| >= 2 l2 l3: the wrist centre is out of reach")
-    C3 = A(Op.CNEG, "C3", C3m, c3c)
+    C3, _ = g.hvec(k_2l2l3, H1, zero, ("C3", None), on_err="unreachable",
+                   doc="|H1| >= 2 l2 l3: the wrist centre is out of reach")
     _, t3 = g.cvec(C3, H1, zero, (None, "theta3"))
+    t3_1 = A(Op.ASUB, "theta3_e1", k_pi, t3)
     H2 = A(Op.MAC, "H2", H1, k_s3, k_l2)
     H3 = A(Op.MUL, "H3", C3, k_s3)
     mH3 = A(Op.MUL, "minus_H3", C3, k_ms3)
 
-    # Upper arm (eq. 4): theta2 = atan2(-H5, -H6).
-    H5 = A(Op.MAC, "H5", H2, l1_pwz, A(Op.MUL, "minus_H3_H4", mH3, H4))
-    H6 = A(Op.MAC, "H6", H2, H4, A(Op.MUL, "H3_g", H3, l1_pwz))
-    mH5 = A(Op.NEG, "minus_H5", H5)
-    mH6 = A(Op.NEG, "minus_H6", H6)
-    _, t2 = g.cvec(mH6, mH5, zero, (None, "theta2"))
-    psi = A(Op.ASUB, "psi", t2, t3)
-
-    # n, o, a into frame 3: rotate (vx, -vy) by theta1 -> (v1x, v'_z), then (v1x, vz) by psi.
+    # n, o, a rotated by -theta1 (shared by both elbows): (vx, -vy) by theta1 -> (v1x, v'_z).
     H7, nbz = g.crot(nx, mny, t1, ("H7", "nb_z"))
     o1x, obz = g.crot(ox, moy, t1, ("o1x", "ob_z"))
     a1x, abz = g.crot(ax, may, t1, ("a1x", "ab_z"))
-    H8, nby = g.crot(H7, nz, psi, ("H8", "nb_y"))
-    obx, oby = g.crot(o1x, oz, psi, ("ob_x", "ob_y"))
-    abx, aby = g.crot(a1x, az, psi, ("ab_x", "ab_y"))
+    del nbz, obz
 
-    # Wrist (eqs. 5-7). sigma = sign(u4), u4 = -a'_x c_cur4 + a'_z s_cur4.
-    u4 = A(Op.MAC, "u_wrist", abz, s4c, A(Op.MUL, "abx_mc_cur4", abx, mc4c))
-    s5m, phi4 = g.cvec(A(Op.NEG, "minus_ab_x", abx), abz, zero, ("s5_mag", "phi4"),
+    arms = []
+    for e, (h3, mh3, th3) in enumerate(((H3, mH3, t3), (mH3, H3, t3_1))):
+        x = "" if e == 0 else "_e1"
+        # Upper arm (eq. 4): theta2 = atan2(-H5, -H6).
+        H5 = A(Op.MAC, f"H5{x}", H2, l1_pwz, A(Op.MUL, f"minus_H3_H4{x}", mh3, H4))
+        H6 = A(Op.MAC, f"H6{x}", H2, H4, A(Op.MUL, f"H3_g{x}", h3, l1_pwz))
+        _, t2 = g.cvec(A(Op.NEG, f"minus_H6{x}", H6), A(Op.NEG, f"minus_H5{x}", H5), zero,
+                       (None, f"theta2{x}"))
+        psi = A(Op.ASUB, f"psi{x}", t2, th3)
+        # into frame 3: (v1x, vz) rotated by psi.
+        H8, nby = g.crot(H7, nz, psi, (f"H8{x}", f"nb_y{x}"))
+        obx, oby = g.crot(o1x, oz, psi, (f"ob_x{x}", f"ob_y{x}"))
+        abx, aby = g.crot(a1x, az, psi, (f"ab_x{x}", f"ab_y{x}"))
+        arms.append(dict(t2=t2, t3=th3, H3=h3, H5=H5, H6=H6, H8=H8,
+                         wrist=_wrist(g, x, cur4, zero, k_pi, k_wtol, H8, nby, obx, oby,
+                                      abx, aby, abz)))
+
+    solutions = _solutions(g, t1, k_pi, arms)
+    margin = _pose_check(g, ortho_tol, (nx, ny, nz), (ox, oy, oz), (ax, ay, az), mny, mone)
+    _choose(g, robot, solutions, cur, arms)
+
+    a0 = arms[0]
+    g.terms.update(pwx=pwx, pwy=pwy, pwz=pwz, H1=H1, H2=H2, H3=a0["H3"], H4=H4, H5=a0["H5"],
+                   H6=a0["H6"], H7=H7, H8=a0["H8"])
+    g.flags.update(shoulder_singular=shoulder_margin, invalid_pose=margin)
+    return g.build()
+
+
+def _wrist(g: GraphBuilder, x, cur4, zero, k_pi, k_wtol, H8, nby, obx, oby, abx, aby, abz):
+    """Eqs. 5-7 for one arm configuration, both wrist branches. sigma = +1: theta4 =
+    atan2(a'_z, -a'_x), theta5 = atan2(|s5|, a'_y), theta6 = atan2(-o'_y, n'_y); sigma = -1 is
+    (theta4 + pi, -theta5, theta6 + pi). At the wrist singularity theta4 = cur4 and theta6
+    takes the rest:
+    c5 > 0: theta6 = atan2(-o'_x, n'_x) - theta4;  c5 < 0: theta6 = theta4 - atan2(-o'_x, -n'_x)
+    Returns the values each joint takes (see :func:`_solutions`) and the singular margin."""
+    A = g.arith
+    s5m, phi4 = g.cvec(A(Op.NEG, f"minus_ab_x{x}", abx), abz, zero, (f"s5_mag{x}", f"phi4{x}"),
                        on_err="covered",
                        doc="(0, 0) only at the wrist singularity, where SEL takes cur4")
-    t4_regular = A(Op.SEL, "theta4_reg", phi4, A(Op.ASUB, "phi4_flip", phi4, k_pi), u4)
-    S5 = A(Op.CNEG, "S5", s5m, u4)
-    _, t5 = g.cvec(aby, S5, zero, (None, "theta5"))
-    N = A(Op.CNEG, "wrist_n", nby, u4)
-    O = A(Op.CNEG, "wrist_o", A(Op.NEG, "minus_ob_y", oby), u4)
-    _, t6v = g.cvec(N, O, zero, (None, "theta6_vec"), on_err="covered",
-                    doc="(0, 0) only at the wrist singularity")
-    # Singular wrist: theta4 = cur4 and theta6 takes the rest:
-    #   c5 > 0: theta6 = atan2(-o'_x, n'_x) - theta4;  c5 < 0: theta6 = theta4 - atan2(-o'_x, -n'_x)
-    wrist_margin = A(Op.SUB, "wrist_margin", s5m, k_wtol)
-    t4 = A(Op.SEL, "theta4", t4_regular, cur4, wrist_margin)
-    Nx = A(Op.CNEG, "sing_n", H8, aby)      # H8 = n'_x
-    _, phis = g.cvec(Nx, A(Op.NEG, "minus_ob_x", obx), zero, (None, "wrist_sum"))
-    t6s = A(Op.CNEG, "theta6_sing", A(Op.ASUB, "wrist_rest", phis, cur4), aby)
-    t6 = A(Op.SEL, "theta6", t6v, t6s, wrist_margin)
+    _, t5 = g.cvec(aby, s5m, zero, (None, f"theta5{x}"))
+    _, t6v = g.cvec(nby, A(Op.NEG, f"minus_ob_y{x}", oby), zero, (None, f"theta6_vec{x}"),
+                    on_err="covered", doc="(0, 0) only at the wrist singularity")
+    margin = A(Op.SUB, f"wrist_margin{x}", s5m, k_wtol)
+    Nx = A(Op.CNEG, f"sing_n{x}", H8, aby)      # H8 = n'_x
+    _, phis = g.cvec(Nx, A(Op.NEG, f"minus_ob_x{x}", obx), zero, (None, f"wrist_sum{x}"))
+    t6s = A(Op.CNEG, f"theta6_sing{x}", A(Op.ASUB, f"wrist_rest{x}", phis, cur4), aby)
+    phi4f = A(Op.ASUB, f"phi4_flip{x}", phi4, k_pi)
+    t6vf = A(Op.ASUB, f"theta6_vec_flip{x}", t6v, k_pi)
+    t6sf = A(Op.ASUB, f"theta6_sing_flip{x}", t6s, k_pi)
+    sel = lambda name, regular, singular: A(Op.SEL, name + x, regular, singular, margin)  # noqa: E731
+    return dict(
+        margin=margin,
+        t4=(sel("theta4", phi4, cur4), sel("theta4_flip", phi4f, cur4)),
+        t5=(t5, A(Op.ASUB, f"theta5_flip{x}", zero, t5)),
+        # [shoulder flip][wrist flip]: the shoulder flip adds pi to theta6 only when singular
+        t6=((sel("theta6", t6v, t6s), sel("theta6_w", t6vf, t6s)),
+            (sel("theta6_s", t6v, t6sf), sel("theta6_sw", t6vf, t6sf))))
 
-    margin = _pose_check(g, ortho_tol, (nx, ny, nz), (ox, oy, oz), (ax, ay, az), mny, mone)
 
-    g.results.update(q1=t1, q2=t2, q3=t3, q4=t4, q5=t5, q6=t6)
-    g.terms.update(pwx=pwx, pwy=pwy, pwz=pwz, H1=H1, H2=H2, H3=H3, H4=H4, H5=H5, H6=H6,
-                   H7=H7, H8=H8)
-    g.flags.update(shoulder_singular=shoulder_margin, wrist_singular=wrist_margin, invalid_pose=margin)
-    del cur2, cur5, cur6   # the branch rules need only cur1, cur3, cur4
-    return g.build()
+def _solutions(g: GraphBuilder, t1, k_pi, arms) -> list[tuple[str, ...]]:
+    """The six joint values of every branch b = 4 shoulder + 2 elbow + wrist (``branches``).
+    The two arm configurations of shoulder 1 are those of shoulder 0 with the other elbow,
+    flipped: (theta1 + pi, pi - theta2, pi - theta3), wrist (theta4 + pi, theta5, theta6)
+    (docs/kinematics.md), so only shoulder 0's are computed."""
+    A = g.arith
+    t1f = A(Op.ASUB, "theta1_flip", t1, k_pi)
+    sol = [None] * N_BRANCHES
+    for e, arm in enumerate(arms):
+        w = arm["wrist"]
+        t2f = A(Op.ASUB, f"theta2_flip{'' if e == 0 else '_e1'}", k_pi, arm["t2"])
+        other = arms[1 - e]["t3"]           # pi - theta3 of this elbow = the other's theta3
+        for wf in (0, 1):
+            sol[branch_index(0, e, wf)] = (t1, arm["t2"], arm["t3"], w["t4"][wf], w["t5"][wf],
+                                          w["t6"][0][wf])
+            # the shoulder flip: its wrist is (theta4 + pi, theta5, theta6), and the flip
+            # of theta4 is the other wrist branch's theta4
+            sol[branch_index(1, 1 - e, wf)] = (t1f, t2f, other, w["t4"][1 - wf], w["t5"][wf],
+                                              w["t6"][1][wf])
+    return sol
+
+
+def _choose(g: GraphBuilder, robot: Robot, solutions, cur, arms) -> None:
+    """What the branch rule of :mod:`ikcordic.branches` needs from the data flow: every
+    joint value's distance from the current joint (ADIST, wrapped; |q - cur| for a joint with
+    limits), listed per branch in ``graph.distances``, and the per-branch masks. The rule
+    itself (the largest distance per branch, the nearest feasible branch, the lowest index on
+    a tie) is not operations: the co-processor's chooser applies it to the distances as the
+    arithmetic core writes them (``coproc.chooser``), the models with ``branches.choose``."""
+    A = g.arith
+    limits = hw_limits(robot)
+    dist: dict[tuple[int, str], str] = {}
+    inside: dict[tuple[int, str], str] = {}
+    mcur = {}
+
+    def joint_dist(j, v):
+        if (j, v) not in dist:
+            if limits[j] is not None:
+                diff = A(Op.SUB, f"dq_{v}", v, cur[j])
+                dist[j, v] = A(Op.CNEG, f"d_{v}", diff, diff)
+            elif v.startswith("theta5_flip"):
+                # |wrap(-t5 - cur5)| = |wrap(t5 + cur5)|: one step earlier than via -t5
+                if j not in mcur:
+                    mcur[j] = A(Op.NEG, f"minus_{cur[j]}", cur[j])
+                dist[j, v] = A(Op.ADIST, f"d_{v}", v.replace("_flip", ""), mcur[j])
+            else:
+                dist[j, v] = A(Op.ADIST, f"d_{v}", v, cur[j])
+        return dist[j, v]
+
+    def in_limits(j, v):        # < 0 iff v is outside joint j's limits
+        if (j, v) not in inside:
+            lo, hi = (g.const(f"q{j + 1}_{k}", val) for k, val in zip(("lo", "hi"), limits[j]))
+            m_lo = A(Op.SUB, f"lo_{v}", v, lo)
+            inside[j, v] = A(Op.SEL, f"in_{v}", A(Op.SUB, f"hi_{v}", hi, v), m_lo, m_lo)
+        return inside[j, v]
+
+    out_of_limits = []
+    for b, q in enumerate(solutions):
+        g.distances.append(tuple(joint_dist(j, v) for j, v in enumerate(q)))
+        bounded = [in_limits(j, v) for j, v in enumerate(q) if limits[j] is not None]
+        if bounded:
+            ok = bounded[0]
+            for k, m in enumerate(bounded[1:]):
+                ok = A(Op.SEL, f"in_b{b}" if k == len(bounded) - 2 else f"in_b{b}_{k}",
+                       m, ok, ok)
+            out_of_limits.append(ok)
+    g.solutions = solutions
+    arm_of = [e if s == 0 else 1 - e for s, e, _ in map(branch_bits, range(N_BRANCHES))]
+    g.masks["wrist_singular"] = [arms[arm_of[b]]["wrist"]["margin"] for b in range(N_BRANCHES)]
+    if out_of_limits:
+        g.masks["out_of_limits"] = out_of_limits
 
 
 def _pose_check(g: GraphBuilder, tol: float, n, o, a, mny: str, mone: str) -> str:

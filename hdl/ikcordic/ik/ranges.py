@@ -10,7 +10,7 @@ magnitude and an angle in (-pi, pi] plus z). Nodes whose error policy is "unreac
 where the data flow detects poses out of reach: a saturation there *means* out of reach.
 Where geometry gives a tighter bound than interval arithmetic can see (correlated operands),
 the value's range is intersected with it (:func:`_reachable_bounds`: the wrist centre within
-R of the shoulder, H1 within +-2 l2 l3, H4 within +-R, H5 and H6 within +-R^2). Every node
+R of the shoulder, H1 within +-2 l2 l3, |rho| = H4 within R, H5 and H6 of both elbows within +-R^2). Every node
 with the error policy "fail" must fit the format, or the generator refuses the configuration
 and names the node.
 
@@ -93,8 +93,8 @@ def _reachable_bounds(robot: Robot) -> dict[str, Range]:
     return {"pwx": Range(-R, R), "pwy": Range(-R, R), "pwz": Range(l1 - R, l1 + R),
             "l1_minus_pwz": Range(-R, R), "H1_y": Range(-K, R * R - K),
             "H1_xy": Range(-K, R * R - K), "H1": Range(-k, k),
-            "rho": Range(0.0, R), "H4": Range(-R, R),
-            "H5": Range(-R * R, R * R), "H6": Range(-R * R, R * R)}
+            "rho": Range(0.0, R),       # = H4 of shoulder 0
+            **{f"H{i}{x}": Range(-R * R, R * R) for i in (5, 6) for x in ("", "_e1")}}
 
 
 def analyse(graph: Graph, robot: Robot) -> dict[str, dict]:
@@ -126,7 +126,11 @@ def analyse(graph: Graph, robot: Robot) -> dict[str, dict]:
                     Op.NEG: lambda: -a[0], Op.MUL: lambda: prod,
                     Op.MAC: lambda: prod + a[2], Op.CNEG: lambda: a[0].sym(),
                     Op.SEL: lambda: a[0].union(a[1]),
-                    Op.ASUB: lambda: Range(-math.pi, math.pi)}[op](),)
+                    Op.ASUB: lambda: Range(-math.pi, math.pi),
+                    Op.ADIST: lambda: Range(0.0, math.pi),
+                    Op.MAX: lambda: Range(max(a[0].lo, a[1].lo), max(a[0].hi, a[1].hi)),
+                    Op.MIN: lambda: Range(min(a[0].lo, a[1].lo), min(a[0].hi, a[1].hi)),
+                    }[op](),)
         for name, r in zip(n.outs, res):
             if name is None or r is None:
                 continue

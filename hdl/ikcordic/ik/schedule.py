@@ -129,7 +129,7 @@ def _live_ranges(graph: Graph, sched: Schedule) -> tuple[dict, set]:
                 forwarded.add((n.name, k))
             else:
                 last[a] = max(last.get(a, -1), read)
-    for v in list(graph.results.values()) + list(graph.flags.values()):
+    for v in graph.outputs:
         last[v] = sched.length                       # read by FINISH
     return {v: (write[v], last[v]) for v in write if v in last}, forwarded
 

@@ -10,7 +10,12 @@ cores' models that the RTL equals bit for bit), so statuses are derived in one p
 - ``unreachable``: a node with ``on_err="unreachable"`` raised err (no joints);
 - ``error``: a node with ``on_err="fail"`` raised err (an input outside a core's domain or an
   overflow the generator's checks should have excluded): no joints;
-- ``shoulder_singular`` / ``wrist_singular``: the graph's flag values are negative.
+- ``out_of_limits``: every branch is outside the joint limits (no joints);
+- ``shoulder_singular``: the graph's flag value is negative; ``wrist_singular``: the chosen
+  branch's mask value is.
+
+The branch is chosen by the rule of :mod:`ikcordic.branches` from the graph's distances
+(:func:`choose_branch`), as the co-processor's chooser does.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ikcordic.branches import N_BRANCHES, choose
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.dataflow import Graph, eval_fixed, eval_float
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS, build_ik_graph
@@ -26,13 +32,14 @@ from ikcordic.model.fk import pose_to_vector
 from ikcordic.model.float_ik import (
     SHOULDER_SINGULAR_TOL,
     WRIST_SINGULAR_TOL,
+    FAILED,
     Status,
     pose_valid,
     wrap_angle,
 )
 from ikcordic.robot import Robot
 
-__all__ = ["GraphIKResult", "solve_float", "solve_fixed", "fixed_graph", "graph_inputs",
+__all__ = ["GraphIKResult", "choose_branch", "solve_float", "solve_fixed", "fixed_graph", "graph_inputs",
            "fixed_inputs", "joint_codes", "statuses", "FixedSolver", "FIXED_TOL_LSB",
            "ORTHO_TOL_LSB"]
 
@@ -54,6 +61,23 @@ class GraphIKResult:
     values: dict                  # every graph value by name, (N,)
     errs: dict                    # CORDIC node name -> (N,) bool
     failed_node: np.ndarray       # (N,) index of the first "fail" node that raised err, or -1
+    branch: np.ndarray = None     # (N,) the chosen branch, -1 where there is no solution
+    solutions: np.ndarray = None  # (N, 8, 6) every branch's joints (NaN: no solution)
+    masks: dict = None            # mask name -> (N, 8) bool (value < 0)
+
+
+def choose_branch(graph: Graph, values) -> tuple[np.ndarray, np.ndarray, dict]:
+    """(branch, feasible (N, 8), masks) of one evaluation by the branch rule: the largest
+    joint distance per branch, the nearest feasible branch, the lowest index on a tie. Works
+    on codes and on floats alike (the comparisons are exact either way)."""
+    masks = {k: np.stack([np.asarray(values[v]) < 0 for v in vs], axis=1)
+             for k, vs in graph.masks.items()}
+    dist = np.stack([np.max([values[d] for d in ds], axis=0) for ds in graph.distances])
+    n = dist.shape[1]
+    feasible = ~masks["out_of_limits"] if "out_of_limits" in masks else np.ones((n, N_BRANCHES),
+                                                                              bool)
+    dist = np.where(feasible.T, dist.astype(np.float64), np.inf)
+    return choose(dist), feasible, masks
 
 
 def graph_inputs(p, R, current) -> dict[str, np.ndarray]:
@@ -64,8 +88,10 @@ def graph_inputs(p, R, current) -> dict[str, np.ndarray]:
     return d
 
 
-def statuses(graph: Graph, values, errs, valid) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(status flags, failed node index or -1, solved mask) from one evaluation."""
+def statuses(graph: Graph, values, errs, valid) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                        np.ndarray, dict]:
+    """(status flags, failed node index or -1, solved mask, chosen branch, masks) from one
+    evaluation."""
     n = len(valid)
     unreachable = np.zeros(n, bool)
     failed = np.full(n, -1)
@@ -77,19 +103,23 @@ def statuses(graph: Graph, values, errs, valid) -> tuple[np.ndarray, np.ndarray,
             unreachable |= e
         elif node.on_err == "fail":
             failed = np.where((failed < 0) & e, i, failed)
-    solved = valid & ~unreachable & (failed < 0)
+    branch, feasible, masks = choose_branch(graph, values)
     status = np.zeros(n, dtype=np.int64)
     # The co-processor stops at the first core err; the pose check is read at the end.
     stopped = unreachable | (failed >= 0)
     bad_pose = ~stopped & (values[graph.flags["invalid_pose"]] < 0)
-    solved = solved & ~bad_pose
+    limits = valid & ~stopped & ~bad_pose & ~feasible.any(1)
     status |= np.where(~valid | (valid & bad_pose), int(Status.INVALID), 0)
     status |= np.where(valid & unreachable, int(Status.UNREACHABLE), 0)
     status |= np.where(valid & ~unreachable & (failed >= 0), int(Status.ERROR), 0)
-    for flag, bit in (("shoulder_singular", Status.SHOULDER_SINGULAR),
-                      ("wrist_singular", Status.WRIST_SINGULAR)):
-        status |= np.where(solved & (values[graph.flags[flag]] < 0), int(bit), 0)
-    return status, failed, solved
+    status |= np.where(limits, int(Status.OUT_OF_LIMITS), 0)
+    solved = (status & FAILED) == 0
+    rows = np.arange(n)
+    status |= np.where(solved & (values[graph.flags["shoulder_singular"]] < 0),
+                       int(Status.SHOULDER_SINGULAR), 0)
+    status |= np.where(solved & masks["wrist_singular"][rows, branch],
+                       int(Status.WRIST_SINGULAR), 0)
+    return status, failed, solved, np.where(solved, branch, -1), masks
 
 
 def solve_float(robot: Robot, p, R, current=None, graph: Graph | None = None) -> GraphIKResult:
@@ -130,11 +160,13 @@ def _prepare(p, R, current):
 
 
 def _result(graph, values, errs, valid, to_float=None) -> GraphIKResult:
-    status, failed, solved = statuses(graph, values, errs, valid)
-    q = np.stack([values[graph.results[f"q{i}"]] for i in range(1, 7)], axis=1)
-    q = q.astype(np.float64) if to_float is None else to_float(q)
-    q = np.where(solved[:, None], q, np.nan)
-    return GraphIKResult(q=q, status=status, values=values, errs=errs, failed_node=failed)
+    status, failed, solved, branch, masks = statuses(graph, values, errs, valid)
+    sol = np.stack([np.stack([values[v] for v in q], axis=1) for q in graph.solutions], axis=1)
+    sol = sol.astype(np.float64) if to_float is None else to_float(sol)
+    sol = np.where(solved[:, None, None], sol, np.nan)
+    q = sol[np.arange(len(valid)), np.maximum(branch, 0)]
+    return GraphIKResult(q=q, status=status, values=values, errs=errs, failed_node=failed,
+                         branch=branch, solutions=sol, masks=masks)
 
 
 def joint_codes(q, fmt) -> np.ndarray:

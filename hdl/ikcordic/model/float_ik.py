@@ -37,9 +37,10 @@ from functools import cached_property
 import numpy as np
 
 from ikcordic.angles import wrap_angle
+from ikcordic.branches import choose, joint_distance
 from ikcordic.robot import Robot
 
-__all__ = ["Status", "status_names", "status_from_names", "IKResult", "Branches",
+__all__ = ["Status", "FAILED", "status_names", "status_from_names", "IKResult", "Branches",
            "ik", "ik_branches", "wrap_angle", "pose_valid", "TERM_NAMES",
            "ORTHO_TOL", "REACH_TOL", "WRIST_SINGULAR_TOL", "SHOULDER_SINGULAR_TOL"]
 
@@ -60,13 +61,17 @@ class Status(enum.IntFlag):
     OK = 0
     WRIST_SINGULAR = 1     # theta4 kept at its current value, theta6 takes the sum
     SHOULDER_SINGULAR = 2  # theta1 kept at its current value
-    UNREACHABLE = 4        # no branch reaches the pose (or all violate the limits): no joints
+    UNREACHABLE = 4        # no branch reaches the pose: no joints
     INVALID = 8            # NaN/inf, or a rotation that is not orthonormal: no joints
     ERROR = 16             # fixed/RTL only: a core reported err outside the IK's rules: no joints
+    OUT_OF_LIMITS = 32     # reachable, but every branch violates the joint limits: no joints
+
+#: The statuses that mean "no joints".
+FAILED = Status.UNREACHABLE | Status.INVALID | Status.ERROR | Status.OUT_OF_LIMITS
 
 
 _FLAG_NAMES = [(Status.ERROR, "error"), (Status.INVALID, "invalid"),
-               (Status.UNREACHABLE, "unreachable"),
+               (Status.UNREACHABLE, "unreachable"), (Status.OUT_OF_LIMITS, "out_of_limits"),
                (Status.SHOULDER_SINGULAR, "shoulder_singular"),
                (Status.WRIST_SINGULAR, "wrist_singular")]
 
@@ -94,7 +99,7 @@ class IKResult:
 
     @property
     def solved(self) -> np.ndarray:
-        return (self.status & (Status.UNREACHABLE | Status.INVALID | Status.ERROR)) == 0
+        return (self.status & FAILED) == 0
 
 
 def _as_batch(robot, p, R, current):
@@ -395,13 +400,8 @@ def ik_branches(robot: Robot, p, R, current=None) -> Branches:
 
 
 def _joint_distance(v, cur, lo=-np.inf, hi=np.inf):
-    """|v - cur| per value; 2 pi wrapped for a joint without finite limits (v is then in
-    [-pi, pi], and ``cur`` must be wrapped into (-pi, pi])."""
-    d = np.subtract(v, cur)
-    np.abs(d, out=d)
-    if np.isfinite(lo) or np.isfinite(hi):
-        return d
-    return np.minimum(d, 2 * np.pi - d, out=d)
+    """The rule's joint distance (``branches.joint_distance``) of a joint with these limits."""
+    return joint_distance(v, cur, bool(np.isfinite(lo) or np.isfinite(hi)))
 
 
 def _branch_distance(br: Branches) -> np.ndarray:
@@ -475,14 +475,15 @@ def ik(robot: Robot, p, R, current=None) -> IKResult:
 def _ik_chunk(robot: Robot, p, R, current) -> IKResult:
     br = ik_branches(robot, p, R, current)
     dist = _branch_distance(br)
-    best = np.argmin(dist, axis=0)         # ties: the lowest branch index
+    best = choose(dist)                    # ties: the lowest branch index
     rows = np.arange(p.shape[0])
     solved = np.isfinite(dist[best, rows])
     q = _joints_of(br, best)
     q[~solved] = np.nan
 
     status = np.where(br.valid, 0, int(Status.INVALID))
-    status |= np.where(br.valid & ~solved, int(Status.UNREACHABLE), 0)
+    status |= np.where(br.valid & ~br.reachable, int(Status.UNREACHABLE), 0)
+    status |= np.where(br.reachable & ~solved, int(Status.OUT_OF_LIMITS), 0)
     status |= np.where(solved & br.shoulder_singular, int(Status.SHOULDER_SINGULAR), 0)
     status |= np.where(solved & br.wrist_singular_a[best // 2, rows],
                        int(Status.WRIST_SINGULAR), 0)

@@ -11,7 +11,17 @@ from __future__ import annotations
 from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 from cocotb.utils import get_sim_time
 
-from ikcordic.coproc.regmap import CURRENT_BASE, POSE_BASE, RESULT_BASE, ControlBit, Reg, StatusBit
+from ikcordic.branches import N_BRANCHES
+from ikcordic.coproc.regmap import (
+    CURRENT_BASE,
+    POSE_BASE,
+    RESULT_BASE,
+    SOL_BASE,
+    SOL_STRIDE,
+    ControlBit,
+    Reg,
+    StatusBit,
+)
 
 
 def raw_bits(handle) -> str:
@@ -57,13 +67,19 @@ class RegisterHost:
         return await self.results()
 
     async def results(self) -> dict:
-        """STATUS, ERR_CODE, CYCLES and (after End) the joints."""
+        """STATUS, ERR_CODE, CYCLES and (after End) the joints and the chosen branch."""
         status = await self.read(Reg.STATUS)
         out = {"status": status, "err_code": await self.read(Reg.ERR_CODE),
-               "cycles": await self.read(Reg.CYCLES), "joints": None}
+               "cycles": await self.read(Reg.CYCLES), "joints": None, "branch": None}
         if status & StatusBit.DONE.mask:
             out["joints"] = [await self.read_signed(RESULT_BASE + i) for i in range(6)]
+            out["branch"] = await self.read(Reg.SOL_CHOSEN)
         return out
+
+    async def solutions(self) -> list[list[int]]:
+        """Every branch's six joints (SOL_B<b>_Q<n>), as codes."""
+        return [[await self.read_signed(SOL_BASE + SOL_STRIDE * b + i) for i in range(6)]
+                for b in range(N_BRANCHES)]
 
 
 class HostBus(RegisterHost):
