@@ -8,7 +8,7 @@ from ikcordic.cores.arith import Arith, Op
 import harness
 from tb_lib import CoreSpec, back_to_back, run_stream, scoreboard_catches_wrong_model
 
-UNDEFINED_OPS = (11, 12, 15)
+UNDEFINED_OPS = (9, 12, 15)
 
 
 def _spec(cfg) -> CoreSpec:

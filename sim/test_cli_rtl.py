@@ -90,3 +90,45 @@ def test_a_simulator_that_fails_to_build_names_itself_and_its_log(tmp_path, monk
     err = capsys.readouterr().err
     assert "icarus" in err and "build.log" in err and not out.exists()
     assert "Traceback" not in err
+
+
+LIMITED = """name = "limited"
+[links]
+l1 = 0.45
+l2 = 1.00
+l3 = 0.90
+l4 = 0.18
+[limits]
+q2 = [-2.5, 1.0]
+q5 = [-2.0, 2.0]
+"""
+
+
+@pytest.mark.parametrize("sim", ["verilator", "ghdl"])
+def test_all_branches_with_joint_limits_rtl_equals_fixed(tmp_path, sim, monkeypatch):
+    """``ik --all`` on a robot with joint limits (compiled into the design): every branch's
+    joints, status and the chosen one from SOL_B*, SOL_VALID, SOL_SINGULAR, SOL_CHOSEN give
+    the bit-exact model's bytes; one pose has no branch inside the limits."""
+    monkeypatch.setenv("IKCORDIC_CACHE", str(harness.BUILD_ROOT / "cli-cache"))
+    (tmp_path / "limited.toml").write_text(LIMITED)
+    robot = Robot.from_toml(LIMITED)
+    rng = np.random.default_rng(9)
+    q = rng.uniform(-np.pi, np.pi, (10, 6))
+    q[0, 4] = 0.0                                   # wrist singular
+    q[1] = [0.3, 2.8, 2.9, 0.1, 2.5, 0.2]           # q2 = 2.8 outside, and so are the others
+    p, R = fk(robot, q)
+    cur = rng.uniform(-np.pi, np.pi, q.shape)       # anywhere, not near the answer
+    with open(tmp_path / "in.csv", "w") as f:
+        f.write(",".join(POSE_COLUMNS + JOINT_COLUMNS) + "\n")
+        for r, c in zip(pose_to_vector(p, R), cur):
+            f.write(",".join(repr(float(x)) for x in list(r) + list(c)) + "\n")
+    common = ["ik", "--all", "--robot", str(tmp_path / "limited.toml"), "-q"]
+    assert main([*common, "--model", "fixed", "-o", str(tmp_path / "fixed.csv"),
+                 str(tmp_path / "in.csv")]) == 0
+    assert main([*common, "--model", "rtl", "--sim", sim, "-o", str(tmp_path / "rtl.csv"),
+                 str(tmp_path / "in.csv")]) == 0
+    text = (tmp_path / "fixed.csv").read_text()
+    assert (tmp_path / "rtl.csv").read_text() == text
+    assert text.count("\n") == 8 * len(q) + 1
+    for status in (",ok,", ",out_of_limits,", ",wrist_singular,"):
+        assert status in text, status

@@ -18,8 +18,6 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   (* enum_value_0110 = "SEL" *)
   (* enum_value_0111 = "ASUB" *)
   (* enum_value_1000 = "ADIST" *)
-  (* enum_value_1001 = "MAX" *)
-  (* enum_value_1010 = "MIN" *)
   input [3:0] op;
   wire [3:0] op;
   input signed [15:0] a_in;
@@ -46,54 +44,50 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   wire [16:0] \$12 ;
   wire [15:0] \$13 ;
   wire \$14 ;
-  wire [15:0] \$15 ;
+  wire [32:0] \$15 ;
   wire \$16 ;
-  wire \$17 ;
-  wire [15:0] \$18 ;
+  wire [32:0] \$17 ;
+  wire \$18 ;
   wire [32:0] \$19 ;
   wire [17:0] \$2 ;
   wire \$20 ;
-  wire [32:0] \$21 ;
-  wire \$22 ;
-  wire [32:0] \$23 ;
+  wire \$21 ;
+  wire [31:0] \$22 ;
+  wire \$23 ;
   wire \$24 ;
   wire \$25 ;
-  wire [31:0] \$26 ;
+  wire \$26 ;
   wire \$27 ;
   wire \$28 ;
-  wire \$29 ;
+  wire [31:0] \$29 ;
   wire \$3 ;
-  wire \$30 ;
-  wire \$31 ;
-  wire \$32 ;
-  wire [31:0] \$33 ;
-  wire [16:0] \$34 ;
-  wire [16:0] \$35 ;
-  wire [31:0] \$36 ;
-  wire [32:0] \$37 ;
-  wire [33:0] \$38 ;
-  wire [15:0] \$39 ;
+  wire [16:0] \$30 ;
+  wire [16:0] \$31 ;
+  wire [31:0] \$32 ;
+  wire [32:0] \$33 ;
+  wire [33:0] \$34 ;
+  wire [15:0] \$35 ;
+  wire [34:0] \$36 ;
+  wire [15:0] \$37 ;
+  reg [3:0] \$38 ;
+  reg [15:0] \$39 ;
   wire [17:0] \$4 ;
-  wire [34:0] \$40 ;
-  wire [15:0] \$41 ;
-  reg [3:0] \$42 ;
-  reg [15:0] \$43 ;
-  reg [15:0] \$44 ;
-  reg [15:0] \$45 ;
-  reg [31:0] \$46 ;
-  reg [16:0] \$47 ;
+  reg [15:0] \$40 ;
+  reg [15:0] \$41 ;
+  reg [31:0] \$42 ;
+  reg [16:0] \$43 ;
+  reg \$44 ;
+  reg \$45 ;
+  reg \$46 ;
+  reg [32:0] \$47 ;
   reg \$48 ;
   reg \$49 ;
   wire [17:0] \$5 ;
   reg \$50 ;
-  reg [32:0] \$51 ;
-  reg \$52 ;
+  reg \$51 ;
+  reg [15:0] \$52 ;
   reg \$53 ;
   reg \$54 ;
-  reg \$55 ;
-  reg [15:0] \$56 ;
-  reg \$57 ;
-  reg \$58 ;
   wire \$6 ;
   wire \$7 ;
   wire [16:0] \$8 ;
@@ -119,42 +113,40 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg s2_valid = 1'h0;
   wire wrap_bad;
   wire signed [17:0] wrapped;
-  assign \$40  = $signed(\$38 ) + $signed({ 1'h0, \$39  });
-  assign \$41  = s2_bad ? 16'h0000 : r_next;
   always @(posedge clk)
-    s0_op <= \$42 ;
+    s0_op <= \$38 ;
   always @(posedge clk)
-    s0_a <= \$43 ;
+    s0_a <= \$39 ;
   always @(posedge clk)
-    s0_b <= \$44 ;
+    s0_b <= \$40 ;
   always @(posedge clk)
-    s0_c <= \$45 ;
+    s0_c <= \$41 ;
   always @(posedge clk)
-    s1_p <= \$46 ;
+    s1_p <= \$42 ;
   always @(posedge clk)
-    s1_q <= \$47 ;
+    s1_q <= \$43 ;
   always @(posedge clk)
-    s1_use_p <= \$48 ;
+    s1_use_p <= \$44 ;
   always @(posedge clk)
-    s1_neg <= \$49 ;
+    s1_neg <= \$45 ;
   always @(posedge clk)
-    s1_bad <= \$50 ;
+    s1_bad <= \$46 ;
   always @(posedge clk)
-    s2_sum <= \$51 ;
+    s2_sum <= \$47 ;
   always @(posedge clk)
-    s2_bad <= \$52 ;
+    s2_bad <= \$48 ;
   always @(posedge clk)
-    s0_valid <= \$53 ;
+    s0_valid <= \$49 ;
   always @(posedge clk)
-    s1_valid <= \$54 ;
+    s1_valid <= \$50 ;
   always @(posedge clk)
-    s2_valid <= \$55 ;
+    s2_valid <= \$51 ;
   always @(posedge clk)
-    r_out <= \$56 ;
+    r_out <= \$52 ;
   always @(posedge clk)
-    err <= \$57 ;
+    err <= \$53 ;
   always @(posedge clk)
-    rdy <= \$58 ;
+    rdy <= \$54 ;
   assign diff = $signed(s0_a) - $signed(s0_b);
   assign \$1  = $signed(diff) > $signed(15'h3244);
   assign \$2  = $signed(diff) - $signed(16'h6488);
@@ -172,26 +164,238 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   assign \$12  = s0_c[15] ? \$11  : { s0_a[15], s0_a };
   assign \$13  = s0_c[15] ? s0_b : s0_a;
   assign \$14  = ~ wrap_bad;
-  assign \$15  = diff[16] ? s0_b : s0_a;
-  assign \$16  = ! diff;
-  assign \$17  = diff[16] | \$16 ;
-  assign \$18  = \$17  ? s0_a : s0_b;
-  assign \$20  = $signed(\$19 ) > $signed(16'h7fff);
-  assign \$22  = $signed(\$21 ) < $signed(16'h8000);
-  assign \$24  = s2_bad | over;
-  assign \$25  = s2_valid & \$24 ;
-  assign \$26  = $signed(s0_a) * $signed(s0_b);
-  assign \$27  = s0_op == 2'h3;
-  assign \$28  = s0_op == 3'h4;
-  assign \$29  = \$27  | \$28 ;
-  assign \$30  = s0_op == 4'h8;
-  assign \$31  = \$30  & wrapped[17];
-  assign \$32  = ~ known;
-  assign \$33  = s1_use_p ? s1_p : 32'd0;
-  assign \$34  = ~ s1_q;
-  assign \$35  = s1_neg ? \$34  : s1_q;
-  assign \$37  = $signed(\$33 ) + $signed(\$36 );
-  assign \$38  = $signed(\$37 ) + $signed(13'h0800);
+  assign \$16  = $signed(\$15 ) > $signed(16'h7fff);
+  assign \$18  = $signed(\$17 ) < $signed(16'h8000);
+  assign \$20  = s2_bad | over;
+  assign \$21  = s2_valid & \$20 ;
+  assign \$22  = $signed(s0_a) * $signed(s0_b);
+  assign \$23  = s0_op == 2'h3;
+  assign \$24  = s0_op == 3'h4;
+  assign \$25  = \$23  | \$24 ;
+  assign \$26  = s0_op == 4'h8;
+  assign \$27  = \$26  & wrapped[17];
+  assign \$28  = ~ known;
+  assign \$29  = s1_use_p ? s1_p : 32'd0;
+  assign \$30  = ~ s1_q;
+  assign \$31  = s1_neg ? \$30  : s1_q;
+  assign \$33  = $signed(\$29 ) + $signed(\$32 );
+  assign \$34  = $signed(\$33 ) + $signed(13'h0800);
+  assign \$36  = $signed(\$34 ) + $signed({ 1'h0, \$35  });
+  assign \$37  = s2_bad ? 16'h0000 : r_next;
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$39  = s0_a;
+    if (sclr) begin
+      \$39  = 16'h0000;
+    end else if (ce) begin
+      if (nd) begin
+        \$39  = a_in;
+      end
+    end
+    if (rst) begin
+      \$39  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$40  = s0_b;
+    if (sclr) begin
+      \$40  = 16'h0000;
+    end else if (ce) begin
+      if (nd) begin
+        \$40  = b_in;
+      end
+    end
+    if (rst) begin
+      \$40  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$41  = s0_c;
+    if (sclr) begin
+      \$41  = 16'h0000;
+    end else if (ce) begin
+      if (nd) begin
+        \$41  = c_in;
+      end
+    end
+    if (rst) begin
+      \$41  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$42  = s1_p;
+    if (sclr) begin
+      \$42  = 32'd0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$42  = \$22 ;
+      end
+    end
+    if (rst) begin
+      \$42  = 32'd0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$43  = s1_q;
+    if (sclr) begin
+      \$43  = 17'h00000;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$43  = q_next;
+      end
+    end
+    if (rst) begin
+      \$43  = 17'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$44  = s1_use_p;
+    if (sclr) begin
+      \$44  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$44  = \$25 ;
+      end
+    end
+    if (rst) begin
+      \$44  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$45  = s1_neg;
+    if (sclr) begin
+      \$45  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$45  = \$27 ;
+      end
+    end
+    if (rst) begin
+      \$45  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$46  = s1_bad;
+    if (sclr) begin
+      \$46  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$46  = \$28 ;
+      end
+    end
+    if (rst) begin
+      \$46  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$47  = s2_sum;
+    if (sclr) begin
+      \$47  = 33'h000000000;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$47  = \$36 [32:0];
+      end
+    end
+    if (rst) begin
+      \$47  = 33'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$48  = s2_bad;
+    if (sclr) begin
+      \$48  = 1'h0;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$48  = s1_bad;
+      end
+    end
+    if (rst) begin
+      \$48  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$49  = s0_valid;
+    if (sclr) begin
+      \$49  = 1'h0;
+    end else if (ce) begin
+      \$49  = nd;
+    end
+    if (rst) begin
+      \$49  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$50  = s1_valid;
+    if (sclr) begin
+      \$50  = 1'h0;
+    end else if (ce) begin
+      \$50  = s0_valid;
+    end
+    if (rst) begin
+      \$50  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$51  = s2_valid;
+    if (sclr) begin
+      \$51  = 1'h0;
+    end else if (ce) begin
+      \$51  = s1_valid;
+    end
+    if (rst) begin
+      \$51  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$52  = r_out;
+    if (sclr) begin
+      \$52  = 16'h0000;
+    end else if (ce) begin
+      if (s2_valid) begin
+        \$52  = \$37 ;
+      end
+    end
+    if (rst) begin
+      \$52  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$53  = err;
+    if (sclr) begin
+      \$53  = 1'h0;
+    end else if (ce) begin
+      \$53  = \$21 ;
+    end
+    if (rst) begin
+      \$53  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    \$54  = rdy;
+    if (sclr) begin
+      \$54  = 1'h0;
+    end else if (ce) begin
+      \$54  = s2_valid;
+    end
+    if (rst) begin
+      \$54  = 1'h0;
+    end
+  end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     q_next = 17'h00000;
@@ -212,10 +416,6 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
           q_next = { \$13 [15], \$13  };
       4'h7, 4'h8:
           q_next = wrapped[16:0];
-      4'h9:
-          q_next = { \$15 [15], \$15  };
-      4'ha:
-          q_next = { \$18 [15], \$18  };
     endcase
   end
   always @* begin
@@ -238,263 +438,45 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
           known = 1'h1;
       4'h7, 4'h8:
           known = \$14 ;
-      4'h9:
-          known = 1'h1;
-      4'ha:
-          known = 1'h1;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     (* full_case = 1 *)
-    if (\$20 ) begin
+    if (\$16 ) begin
       r_next = 16'h7fff;
-    end else if (\$22 ) begin
+    end else if (\$18 ) begin
       r_next = 16'h8000;
     end else begin
-      r_next = \$23 [15:0];
+      r_next = \$19 [15:0];
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
     over = 1'h0;
-    if (\$20 ) begin
+    if (\$16 ) begin
       over = 1'h1;
-    end else if (\$22 ) begin
+    end else if (\$18 ) begin
       over = 1'h1;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$42  = s0_op;
+    \$38  = s0_op;
     if (sclr) begin
-      \$42  = 4'h0;
+      \$38  = 4'h0;
     end else if (ce) begin
       if (nd) begin
-        \$42  = op;
+        \$38  = op;
       end
     end
     if (rst) begin
-      \$42  = 4'h0;
+      \$38  = 4'h0;
     end
   end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$43  = s0_a;
-    if (sclr) begin
-      \$43  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$43  = a_in;
-      end
-    end
-    if (rst) begin
-      \$43  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$44  = s0_b;
-    if (sclr) begin
-      \$44  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$44  = b_in;
-      end
-    end
-    if (rst) begin
-      \$44  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$45  = s0_c;
-    if (sclr) begin
-      \$45  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$45  = c_in;
-      end
-    end
-    if (rst) begin
-      \$45  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$46  = s1_p;
-    if (sclr) begin
-      \$46  = 32'd0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$46  = \$26 ;
-      end
-    end
-    if (rst) begin
-      \$46  = 32'd0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$47  = s1_q;
-    if (sclr) begin
-      \$47  = 17'h00000;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$47  = q_next;
-      end
-    end
-    if (rst) begin
-      \$47  = 17'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$48  = s1_use_p;
-    if (sclr) begin
-      \$48  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$48  = \$29 ;
-      end
-    end
-    if (rst) begin
-      \$48  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$49  = s1_neg;
-    if (sclr) begin
-      \$49  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$49  = \$31 ;
-      end
-    end
-    if (rst) begin
-      \$49  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$50  = s1_bad;
-    if (sclr) begin
-      \$50  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$50  = \$32 ;
-      end
-    end
-    if (rst) begin
-      \$50  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$51  = s2_sum;
-    if (sclr) begin
-      \$51  = 33'h000000000;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$51  = \$40 [32:0];
-      end
-    end
-    if (rst) begin
-      \$51  = 33'h000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$52  = s2_bad;
-    if (sclr) begin
-      \$52  = 1'h0;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$52  = s1_bad;
-      end
-    end
-    if (rst) begin
-      \$52  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$53  = s0_valid;
-    if (sclr) begin
-      \$53  = 1'h0;
-    end else if (ce) begin
-      \$53  = nd;
-    end
-    if (rst) begin
-      \$53  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$54  = s1_valid;
-    if (sclr) begin
-      \$54  = 1'h0;
-    end else if (ce) begin
-      \$54  = s0_valid;
-    end
-    if (rst) begin
-      \$54  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$55  = s2_valid;
-    if (sclr) begin
-      \$55  = 1'h0;
-    end else if (ce) begin
-      \$55  = s1_valid;
-    end
-    if (rst) begin
-      \$55  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$56  = r_out;
-    if (sclr) begin
-      \$56  = 16'h0000;
-    end else if (ce) begin
-      if (s2_valid) begin
-        \$56  = \$41 ;
-      end
-    end
-    if (rst) begin
-      \$56  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$57  = err;
-    if (sclr) begin
-      \$57  = 1'h0;
-    end else if (ce) begin
-      \$57  = \$25 ;
-    end
-    if (rst) begin
-      \$57  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$58  = rdy;
-    if (sclr) begin
-      \$58  = 1'h0;
-    end else if (ce) begin
-      \$58  = s2_valid;
-    end
-    if (rst) begin
-      \$58  = 1'h0;
-    end
-  end
+  assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
   assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$21  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$23  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$36  = { \$35 [16], \$35 [16], \$35 [16], \$35 , 12'h000 };
-  assign \$39  = { 3'h0, s1_neg, 12'h000 };
+  assign \$32  = { \$31 [16], \$31 [16], \$31 [16], \$31 , 12'h000 };
+  assign \$35  = { 3'h0, s1_neg, 12'h000 };
 endmodule

@@ -35,12 +35,8 @@ architecture rtl of arith is
   signal over : std_logic;
   signal q_next : unsigned(16 downto 0);
   signal q_next_add : unsigned(16 downto 0);
-  signal q_next_logic_not : std_logic;
   signal q_next_mux : unsigned(16 downto 0);
   signal q_next_mux_2 : unsigned(15 downto 0);
-  signal q_next_mux_3 : unsigned(15 downto 0);
-  signal q_next_mux_4 : unsigned(15 downto 0);
-  signal q_next_or : std_logic;
   signal r_next : unsigned(15 downto 0);
   signal r_next_mux : unsigned(15 downto 0);
   signal r_out_reduce_and : std_logic;
@@ -89,8 +85,6 @@ architecture rtl of arith is
   signal t14 : std_logic;
   signal t15 : std_logic;
   signal t16 : std_logic;
-  signal t17 : std_logic;
-  signal t18 : std_logic;
   signal wrap_bad : std_logic;
   signal wrap_bad_gt : std_logic;
   signal wrap_bad_le : std_logic;
@@ -119,16 +113,10 @@ begin
 
   -- ==== q ====
   q_next_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
-  q_next_logic_not <= '1' when diff = 0 else '0';
   q_next_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
-  q_next_mux_3 <= s0_b when diff(16) = '1' else s0_a;
-  q_next_or <= diff(16) or q_next_logic_not;
-  q_next_mux_4 <= s0_a when q_next_or = '1' else s0_b;
   t7 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
   q_next_mux <= t7 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
   with s0_op select q_next <=
-      unsigned'(q_next_mux_4(15) & q_next_mux_4) when "1010",
-      unsigned'(q_next_mux_3(15) & q_next_mux_3) when "1001",
       wrapped(16 downto 0) when "1000" | "0111",
       unsigned'(q_next_mux_2(15) & q_next_mux_2) when "0110",
       q_next_mux when "0101",
@@ -145,20 +133,17 @@ begin
 
   -- ==== known ====
   known_eq <= '1' when s0_op = unsigned'("0011") else '0';
-  t8 <= '1' when s0_op = unsigned'("1010") else '0';
-  t9 <= '1' when s0_op = unsigned'("1001") else '0';
-  t13 <= '1' when s0_op = unsigned'("0110") else '0';
-  t14 <= '1' when s0_op = unsigned'("0101") else '0';
-  t15 <= '1' when s0_op = unsigned'("0100") else '0';
-  t16 <= '1' when s0_op = unsigned'("0010") else '0';
-  t17 <= '1' when s0_op = unsigned'("0001") else '0';
-  t18 <= '1' when s0_op = 0 else '0';
-  known_reduce_or <= '1' when unsigned'(t18 & t17 & t16 & known_eq & t15 & t14 & t13 & t9 &
-        t8) /= 0 else '0';
+  t11 <= '1' when s0_op = unsigned'("0110") else '0';
+  t12 <= '1' when s0_op = unsigned'("0101") else '0';
+  t13 <= '1' when s0_op = unsigned'("0100") else '0';
+  t14 <= '1' when s0_op = unsigned'("0010") else '0';
+  t15 <= '1' when s0_op = unsigned'("0001") else '0';
+  t16 <= '1' when s0_op = 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t16 & t15 & t14 & known_eq & t13 & t12 & t11) /= 0 else '0';
   known_not <= not wrap_bad;
   with s0_op select known <=
+      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
       known_not when "1000" | "0111",
-      '1' when "1010" | "1001" | "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
       '0' when others;
 
   -- ==== s1 ====
@@ -166,8 +151,8 @@ begin
   s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
   s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
   s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
-  t12 <= '1' when s0_op = unsigned'("1000") else '0';
-  s1_neg_next <= t12 and wrapped(17);
+  t10 <= '1' when s0_op = unsigned'("1000") else '0';
+  s1_neg_next <= t10 and wrapped(17);
   s1_bad_next <= not known;
 
   -- ==== s2 ====
@@ -181,12 +166,12 @@ begin
         "000000000000")), 33));
 
   -- ==== other logic ====
-  t1 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
-  t2 <= '1' when unsigned'(s0_valid & ce) = unsigned'("11") else '0';
-  t3 <= '1' when unsigned'(s1_valid & ce) = unsigned'("11") else '0';
+  t1 <= '1' when unsigned'(s1_valid & ce) = unsigned'("11") else '0';
+  t2 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
+  t3 <= '1' when unsigned'(s0_valid & ce) = unsigned'("11") else '0';
   t4 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
-  t11 <= '1' when s0_op = unsigned'("0111") else '0';
-  t10 <= '1' when unsigned'(t11 & t12) /= 0 else '0';
+  t9 <= '1' when s0_op = unsigned'("0111") else '0';
+  t8 <= '1' when unsigned'(t9 & t10) /= 0 else '0';
 
   -- ==== over ====
   t5 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
@@ -237,11 +222,24 @@ begin
   begin
     if rising_edge(clk) then
       if t4 = '1' then
+        s2_bad <= '0';
+        s2_sum <= "000000000000000000000000000000000";
+      elsif t1 = '1' then
+        s2_bad <= s1_bad;
+        s2_sum <= s2_sum_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t4 = '1' then
         s0_a <= "0000000000000000";
         s0_b <= "0000000000000000";
         s0_c <= "0000000000000000";
         s0_op <= "0000";
-      elsif t1 = '1' then
+      elsif t2 = '1' then
         s0_a <= unsigned(a_in);
         s0_b <= unsigned(b_in);
         s0_c <= unsigned(c_in);
@@ -259,25 +257,12 @@ begin
         s1_p <= "00000000000000000000000000000000";
         s1_q <= "00000000000000000";
         s1_use_p <= '0';
-      elsif t2 = '1' then
+      elsif t3 = '1' then
         s1_bad <= s1_bad_next;
         s1_neg <= s1_neg_next;
         s1_p <= s1_p_next;
         s1_q <= q_next;
         s1_use_p <= s1_use_p_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if t4 = '1' then
-        s2_bad <= '0';
-        s2_sum <= "000000000000000000000000000000000";
-      elsif t3 = '1' then
-        s2_bad <= s1_bad;
-        s2_sum <= s2_sum_next;
       end if;
     end if;
   end process;

@@ -79,11 +79,6 @@ def test_saturation_cases():
         (Op.SEL, 5, 7, 0, 5, 0),
         (Op.SEL, 5, 7, -1, 7, 0),
         (Op.ASUB, 0, 0, 0, 0, 0),
-        (Op.MAX, 5, 7, 0, 7, 0),
-        (Op.MAX, lo, hi, 0, hi, 0),         # the comparison does not overflow
-        (Op.MIN, 5, 7, 0, 5, 0),
-        (Op.MIN, hi, lo, 0, lo, 0),
-        (Op.MIN, -3, -3, 0, -3, 0),
     ]
     op, a, b, c, want, werr = (np.array([int(getattr(x, "value", x)) for x in col])
                                for col in zip(*cases))
@@ -91,7 +86,7 @@ def test_saturation_cases():
     np.testing.assert_array_equal(res.r, want)
     np.testing.assert_array_equal(res.err, werr)
     # Codes outside Op: result 0 with err, never a silent value.
-    bad = arith.model(np.array([11, 13, 15]), np.array([1, 2, 3]), 1, 1)
+    bad = arith.model(np.array([9, 12, 15]), np.array([1, 2, 3]), 1, 1)
     np.testing.assert_array_equal(bad.r, 0)
     np.testing.assert_array_equal(bad.err, 1)
 
@@ -119,7 +114,7 @@ def test_amaranth_sim_bit_exact_small_config():
     dut = Arith(cfg)
     rng = np.random.default_rng(7)
     n = 600
-    op = rng.integers(0, 13, n)  # includes the undefined codes 11, 12
+    op = rng.integers(0, 11, n)  # includes the undefined codes 9, 10
     a, b, c = (rng.integers(fmt.min_code, fmt.max_code + 1, n) for _ in range(3))
     want = dut.model(op, a, b, c)
     cycles = 4 * n
@@ -236,7 +231,7 @@ def _sim_stimulus(fmt: Fixed, n: int, rng):
     8 * 7 * 7 of them pair every corner code (min, max, 0, +-1, +-pi) as a with every one as
     b, for every op (c: a random corner). The rest are random over the full range, with corner
     codes sprinkled in, some operands shrunk (so MUL/MAC also give unsaturated, rounded
-    results), ASUB operands mostly in (-pi, pi], and a few undefined op codes (11..15). The
+    results), ASUB operands mostly in (-pi, pi], and a few undefined op codes (9..15). The
     order is shuffled, so corners meet stalls and gaps too.
     """
     P = int(fmt.to_code(np.pi))
@@ -247,7 +242,7 @@ def _sim_stimulus(fmt: Fixed, n: int, rng):
     m = n - go.size
     assert m > 0, n
     op = rng.choice(ops, m)
-    op = np.where(rng.random(m) < 0.03, rng.integers(11, 16, m), op)
+    op = np.where(rng.random(m) < 0.03, rng.integers(9, 16, m), op)
     a, b, c = (rng.integers(fmt.min_code, fmt.max_code + 1, m) for _ in range(3))
     small = rng.random(m) < 0.3
     a = np.where(small, a >> rng.integers(1, fmt.int_bits + 2, m), a)

@@ -121,7 +121,7 @@ def add_cm(m, top, io) -> Signal:
                              io.flags["WRIST_SINGULAR"].eq(wrist.bit_select(chosen, 1)),
                              io.sol["SOL_CHOSEN"].eq(chosen),
                              io.sol["SOL_VALID"].eq(chooser.feasible),
-                             io.sol["SOL_SINGULAR"].eq(wrist | shoulder.replicate(N_BRANCHES)),
+                             io.sol["SOL_SINGULAR"].eq(wrist),
                              io.sol["SOL_LIMITS"].eq(~chooser.feasible)]
             m.next = "IDLE"
     return start_req

@@ -68,8 +68,6 @@ def outcome(top, res, row: int = 0) -> Outcome:
     out = res.masks.get("out_of_limits")
     limits = 0 if out is None else bits(out[row])
     singular = bits(res.masks["wrist_singular"][row])
-    if st & Status.SHOULDER_SINGULAR:
-        singular = (1 << N_BRANCHES) - 1
     sol = {"SOL_CHOSEN": b, "SOL_VALID": ((1 << N_BRANCHES) - 1) & ~limits,
            "SOL_SINGULAR": singular, "SOL_LIMITS": limits}
     return Outcome(top.cycles, status_word(st), ErrCode.NONE, joints, None, sol)

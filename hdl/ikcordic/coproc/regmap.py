@@ -367,8 +367,9 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
                                          "elbow + wrist: see SOL_B*); updated only at End"),
         Reg.SOL_VALID: ("ro", "bits", "bit b: branch b is a solution (inside the joint limits); "
                                       "updated only at End"),
-        Reg.SOL_SINGULAR: ("ro", "bits", "bit b: branch b is singular (wrist, or the shoulder: "
-                                         "then every bit); updated only at End"),
+        Reg.SOL_SINGULAR: ("ro", "bits", "bit b: branch b's wrist is singular (sin theta5 ~ 0; "
+                                         "the shoulder's is STATUS.SHOULDER_SINGULAR, for "
+                                         "every branch); updated only at End"),
         Reg.SOL_LIMITS: ("ro", "bits", "bit b: branch b violates a joint limit; updated only "
                                        "at End"),
     }

@@ -16,8 +16,7 @@ SEL      ``a if c >= 0 else b``      select: singular-case results, branch choic
 ASUB     ``a - b`` wrapped           angle difference into (-pi, pi] (one wrap by
                                      2 pi; ``err`` if the result is still outside)
 ADIST    ``|a - b|`` wrapped         angle distance in [0, pi]: the magnitude of ASUB
-MAX      ``a if a >= b else b``      the larger (a branch's largest joint distance)
-MIN      ``a if a <= b else b``      the smaller, ``a`` on a tie (nearest branch)
+                                     (a joint's distance from the current joint)
 =======  ==========================  ==============================================
 
 The condition of CNEG and SEL is always the sign of port ``c``. The angle ``pi`` of ASUB
@@ -72,7 +71,7 @@ MAX_WIDTH = 30
 
 
 class Op(enum.Enum, shape=4):
-    """Operation codes of the arithmetic core (the ``op`` port, 4 bits; 11..15 undefined)."""
+    """Operation codes of the arithmetic core (the ``op`` port, 4 bits; 9..15 undefined)."""
 
     ADD = 0
     SUB = 1
@@ -83,8 +82,6 @@ class Op(enum.Enum, shape=4):
     SEL = 6
     ASUB = 7
     ADIST = 8
-    MAX = 9
-    MIN = 10
 
 
 @dataclass
@@ -183,10 +180,8 @@ class Arith(wiring.Component):
         is_adist = op == Op.ADIST.value
         q = np.select(
             [op == Op.ADD.value, op == Op.SUB.value, op == Op.NEG.value, op == Op.MAC.value,
-             op == Op.CNEG.value, op == Op.SEL.value, is_asub | is_adist,
-             op == Op.MAX.value, op == Op.MIN.value],
-            [a + b, d, -a, c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b), wrapped,
-             np.where(d >= 0, a, b), np.where(d <= 0, a, b)],
+             op == Op.CNEG.value, op == Op.SEL.value, is_asub | is_adist],
+            [a + b, d, -a, c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b), wrapped],
             default=0)
         q = np.where(known, q, 0)
         use_p = ((op == Op.MUL.value) | (op == Op.MAC.value)).astype(np.int64)
@@ -252,10 +247,6 @@ class Arith(wiring.Component):
                 m.d.comb += [q_next.eq(Mux(c[-1], b, a)), known.eq(1)]
             with m.Case(Op.ASUB, Op.ADIST):
                 m.d.comb += [q_next.eq(wrapped), known.eq(~wrap_bad)]
-            with m.Case(Op.MAX):
-                m.d.comb += [q_next.eq(Mux(diff[-1], b, a)), known.eq(1)]
-            with m.Case(Op.MIN):
-                m.d.comb += [q_next.eq(Mux(diff[-1] | (diff == 0), a, b)), known.eq(1)]
         use_p_next = (op == Op.MUL.value) | (op == Op.MAC.value)
         neg_next = (op == Op.ADIST.value) & wrapped[-1]
 
@@ -322,7 +313,7 @@ def arith_reference(op, a, b, c):
     return np.select(
         [op == Op.ADD.value, op == Op.SUB.value, op == Op.NEG.value,
          op == Op.MUL.value, op == Op.MAC.value, op == Op.CNEG.value, op == Op.SEL.value,
-         op == Op.ASUB.value, op == Op.ADIST.value, op == Op.MAX.value, op == Op.MIN.value],
+         op == Op.ASUB.value, op == Op.ADIST.value],
         [a + b, a - b, -a, a * b, a * b + c, np.where(c >= 0, a, -a), np.where(c >= 0, a, b),
-         wrap_angle(a - b), np.abs(wrap_angle(a - b)), np.maximum(a, b), np.minimum(a, b)],
+         wrap_angle(a - b), np.abs(wrap_angle(a - b))],
         default=np.nan)

@@ -16,7 +16,6 @@ CNEG      arith    a if c >= 0 else -a              (the sign rule of a branch c
 SEL       arith    a if c >= 0 else b               (choose between two results)
 ASUB      arith    a - b wrapped into (-pi, pi]     (angle difference)
 ADIST     arith    |a - b| wrapped, in [0, pi]      (angle distance)
-MAX/MIN   arith    the larger / smaller of a, b     (branch distances, nearest branch)
 ========  =======  ===============================  =====================================
 
 Values are named; names are what the hardware's debug registers and the scoreboards use.
@@ -51,8 +50,6 @@ class Op(enum.Enum):
     SEL = ArithOp.SEL
     ASUB = ArithOp.ASUB
     ADIST = ArithOp.ADIST
-    MAX = ArithOp.MAX
-    MIN = ArithOp.MIN
 
     @property
     def core(self) -> str:
@@ -71,7 +68,7 @@ class Op(enum.Enum):
 
 _ARITH_PORTS = {ArithOp.ADD: "ab", ArithOp.SUB: "ab", ArithOp.NEG: "a", ArithOp.MUL: "ab",
                 ArithOp.MAC: "abc", ArithOp.CNEG: "ac", ArithOp.SEL: "abc", ArithOp.ASUB: "ab",
-                ArithOp.ADIST: "ab", ArithOp.MAX: "ab", ArithOp.MIN: "ab"}
+                ArithOp.ADIST: "ab"}
 
 
 #: What a CORDIC ``err`` (input outside the core's domain, or saturation) means at a node:

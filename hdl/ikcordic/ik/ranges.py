@@ -127,10 +127,7 @@ def analyse(graph: Graph, robot: Robot) -> dict[str, dict]:
                     Op.MAC: lambda: prod + a[2], Op.CNEG: lambda: a[0].sym(),
                     Op.SEL: lambda: a[0].union(a[1]),
                     Op.ASUB: lambda: Range(-math.pi, math.pi),
-                    Op.ADIST: lambda: Range(0.0, math.pi),
-                    Op.MAX: lambda: Range(max(a[0].lo, a[1].lo), max(a[0].hi, a[1].hi)),
-                    Op.MIN: lambda: Range(min(a[0].lo, a[1].lo), min(a[0].hi, a[1].hi)),
-                    }[op](),)
+                    Op.ADIST: lambda: Range(0.0, math.pi)}[op](),)
         for name, r in zip(n.outs, res):
             if name is None or r is None:
                 continue

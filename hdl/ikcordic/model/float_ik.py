@@ -40,7 +40,7 @@ from ikcordic.angles import wrap_angle
 from ikcordic.branches import choose, joint_distance
 from ikcordic.robot import Robot
 
-__all__ = ["Status", "FAILED", "status_names", "status_from_names", "IKResult", "Branches",
+__all__ = ["Status", "FAILED", "branch_status", "status_names", "status_from_names", "IKResult", "Branches",
            "ik", "ik_branches", "wrap_angle", "pose_valid", "TERM_NAMES",
            "ORTHO_TOL", "REACH_TOL", "WRIST_SINGULAR_TOL", "SHOULDER_SINGULAR_TOL"]
 
@@ -83,6 +83,18 @@ def status_names(flags) -> list[str]:
         parts = [name for bit, name in _FLAG_NAMES if int(f) & bit]
         out.append("+".join(parts) if parts else "ok")
     return out
+
+
+def branch_status(status, feasible, wrist_singular) -> np.ndarray:
+    """(N, 8) status of every branch: the pose's failure for all of them when the pose has
+    none (unreachable, invalid, error); otherwise ``out_of_limits`` for a branch outside the
+    limits, else its wrist singularity and the pose's shoulder singularity."""
+    status = np.asarray(status, dtype=np.int64)[:, None]
+    pose_failed = status & (Status.UNREACHABLE | Status.INVALID | Status.ERROR)
+    per = np.where(feasible, 0, int(Status.OUT_OF_LIMITS))
+    per |= np.where(feasible & wrist_singular, int(Status.WRIST_SINGULAR), 0)
+    per |= np.where(feasible, status & int(Status.SHOULDER_SINGULAR), 0)
+    return np.where(pose_failed != 0, pose_failed, per)
 
 
 def status_from_names(names) -> np.ndarray:

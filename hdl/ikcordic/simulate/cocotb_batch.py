@@ -2,7 +2,7 @@
 simulated co-processor over its bus, as the paper's AT91 did, and records what it reads back.
 
 The job (JSON, path in $IKCORDIC_RTL_JOB) holds the pose and current-joint codes, which rows
-to send, ``follow``, the bus (``native`` with its wait states, or a wrapper's: ``axil``,
+to send, ``follow``, ``all`` (also read every branch's joints and masks), the bus (``native`` with its wait states, or a wrapper's: ``axil``,
 ``wb``, with the register map's signed addresses and data width); one JSON line per row is
 appended to the job's ``out`` file as soon as the row is done (the caller shows progress
 from it). ``bus_cycles``: edges from before the first input write to after the last joint
@@ -16,6 +16,7 @@ import cocotb
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge
 
+from ikcordic.coproc.regmap import Reg
 from ikcordic.simulate.bus import HostBus
 from ikcordic.simulate.std_bus import HOSTS
 
@@ -45,6 +46,10 @@ async def rtl_batch(dut):
                 start = bus.edge
                 got = await bus.solve(pose, followed if job["follow"] else current)
                 row.update(got, bus_cycles=bus.edge - start)
+                if job.get("all") and got["joints"] is not None:
+                    row["solutions"] = await bus.solutions()
+                    row["sol_valid"] = await bus.read(Reg.SOL_VALID)
+                    row["sol_singular"] = await bus.read(Reg.SOL_SINGULAR)
                 if got["joints"] is not None:
                     followed = got["joints"]
             out.write(json.dumps(row) + "\n")

@@ -29,7 +29,8 @@ from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import fixed_inputs
-from ikcordic.model.float_ik import Status
+from ikcordic.branches import N_BRANCHES
+from ikcordic.model.float_ik import FAILED, Status, branch_status
 from ikcordic.robot import Robot
 from ikcordic.simulate.run import SimulationError, run_module
 
@@ -79,6 +80,27 @@ class RtlSolver:
         return src, build_dir
 
     def solve(self, p, R, current, follow: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        return self._run(p, R, current, follow, every=False)[:2]
+
+    def solve_all(self, p, R, current, follow: bool = False):
+        """(q, status, branch, solutions (N, 8, 6), branch statuses (N, 8)), from JOINT_Qn,
+        SOL_CHOSEN, SOL_B<b>_Q<n>, SOL_VALID and SOL_SINGULAR (the CLI's ``ik --all``)."""
+        q, status, rows = self._run(p, R, current, follow, every=True)
+        n, fmt = len(rows), self.cfg.fmt
+        sols = np.full((n, N_BRANCHES, 6), np.nan)
+        branch = np.full(n, -1)
+        feasible = np.zeros((n, N_BRANCHES), bool)
+        singular = np.zeros((n, N_BRANCHES), bool)
+        bits = lambda word: [(word >> b) & 1 == 1 for b in range(N_BRANCHES)]  # noqa: E731
+        for i, r in enumerate(rows):
+            if r.get("solutions") is not None:
+                sols[i] = fmt.to_float(np.array(r["solutions"]))
+                branch[i] = r["branch"]
+                feasible[i], singular[i] = bits(r["sol_valid"]), bits(r["sol_singular"])
+        bst = branch_status(status, feasible, singular)
+        return q, status, branch, np.where(((bst & FAILED) != 0)[..., None], np.nan, sols), bst
+
+    def _run(self, p, R, current, follow: bool, every: bool):
         fmt = self.cfg.fmt
         codes, send = fixed_inputs(p, R, current, fmt)
         n = len(send)
@@ -93,7 +115,7 @@ class RtlSolver:
                 "width": self.cfg.width, "wait_states": self.wait_states, "follow": follow,
                 "poses": np.stack([codes[k] for k in POSE_INPUTS], 1).tolist(),
                 "current": np.stack([codes[k] for k in CURRENT_INPUTS], 1).tolist(),
-                "send": send.tolist(), "out": str(out)}))
+                "send": send.tolist(), "all": every, "out": str(out)}))
             result: dict = {}
 
             def work():
@@ -130,4 +152,4 @@ class RtlSolver:
         for i, r in enumerate(rows):
             if r["sent"] and r["joints"] is not None:
                 q[i] = fmt.to_float(np.array(r["joints"]))
-        return q, status
+        return q, status, rows

@@ -21,8 +21,9 @@ from ikcordic.ik.fit import FitError
 from ikcordic.ik.ranges import RangeError
 from ikcordic.model.circle import MAX_POINTS, circle_poses, max_radius
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
+from ikcordic.branches import N_BRANCHES, HwLimitError, branch_label
+from ikcordic.model.float_ik import FAILED, branch_status, ik_branches, status_names
 from ikcordic.model.float_ik import ik as float_ik
-from ikcordic.model.float_ik import status_names
 from ikcordic.robot import Robot, RobotError
 from ikcordic.simulate.run import SimulationError
 from ikcordic.tools.csvio import CsvError, Table, format_number, read_table, write_table
@@ -36,23 +37,53 @@ class UsageError(ValueError):
 
 
 class _Solver:
-    """IK for the CLI: ``solve(p, R, current, follow) -> (q (N, 6) with NaN rows, status)``."""
+    """IK for the CLI: ``solve(p, R, current, follow) -> (q (N, 6) with NaN rows, status)``;
+    ``solve_all`` adds every branch: (q, status, branch (N,), solutions (N, 8, 6) with NaN
+    where a branch is no solution, branch statuses (N, 8))."""
 
-    def __init__(self, robot, one):
+    def __init__(self, robot, one, every):
         self.robot = robot
-        self.one = one   # (p, R, current) -> (q, status), vectorised
+        self.one = one       # (p, R, current) -> (q, status), vectorised
+        self.every = every   # (p, R, current) -> what solve_all returns
 
     def solve(self, p, R, current, follow):
         if not follow:
             return self.one(p, R, current)
         return follow_seeded(self.robot, self.one, p, R, current[:1])
 
+    def solve_all(self, p, R, current, follow):
+        if follow:       # each row's current joints as --follow has them, then all at once
+            q, _ = self.solve(p, R, current, True)
+            current = follow_currents(q, current[0])
+        return self.every(p, R, current)
+
+
+def follow_currents(q, q0) -> np.ndarray:
+    """Row i's current joints under --follow: the last solved row's joints before it."""
+    cur, last = np.empty_like(q), np.asarray(q0, dtype=np.float64)
+    for i, qi in enumerate(q):
+        cur[i] = last
+        if np.isfinite(qi).all():
+            last = qi
+    return cur
+
 
 def _float_solver(robot, args):
     def one(p, R, current):
         res = float_ik(robot, p, R, current)
         return res.q, res.status
-    return _Solver(robot, one)
+
+    def every(p, R, current):
+        res = float_ik(robot, p, R, current)
+        br = ik_branches(robot, p, R, current)
+        bst = branch_status(res.status, br.feasible, br.wrist_singular)
+        return res.q, res.status, res.branch, _only_solutions(br.q, bst), bst
+    return _Solver(robot, one, every)
+
+
+def _only_solutions(sols, bst):
+    """NaN for the branches whose status says they are no solution."""
+    return np.where(((bst & FAILED) != 0)[..., None], np.nan, sols)
 
 
 def _core_config(args):
@@ -85,7 +116,14 @@ def _fixed_solver(robot, args):
     def one(p, R, current):
         res = solver.solve(p, R, current)
         return res.q, res.status
-    return _Solver(robot, one)
+
+    def every(p, R, current):
+        res = solver.solve(p, R, current)
+        n = len(res.status)
+        feasible = ~res.masks.get("out_of_limits", np.zeros((n, N_BRANCHES), bool))
+        bst = branch_status(res.status, feasible, res.masks["wrist_singular"])
+        return res.q, res.status, res.branch, _only_solutions(res.solutions, bst), bst
+    return _Solver(robot, one, every)
 
 
 def _rtl_solver(robot, args):
@@ -128,6 +166,26 @@ def ik_output(table: Table, q, status) -> tuple[list[str], list[list[str]]]:
     return header, _rows_with(table, header, idx, values)
 
 
+#: ``ik --all``: the columns added to each of a pose's eight rows
+ALL_COLUMNS = ("branch", "config") + JOINT_COLUMNS + ("status", "chosen")
+
+
+def ik_all_output(table: Table, branch, sols, bst) -> tuple[list[str], list[list[str]]]:
+    """``ik --all``: eight rows per input row, one per branch (``branch`` 0..7 and ``config``
+    s<shoulder>e<elbow>w<wrist>, see ``ikcordic.branches``), its joints (empty where the
+    branch is no solution), its status and ``chosen`` (1 for the branch ``ik`` returns)."""
+    header, idx = _with_columns(table, ALL_COLUMNS)
+    rows = []
+    for r in range(len(table.rows)):
+        sub = Table(table.source, table.header, [table.rows[r]] * N_BRANCHES,
+                    [table.lines[r]] * N_BRANCHES)
+        values = [[str(b), branch_label(b)] + [format_number(x) for x in sols[r, b]]
+                  + [status_names([bst[r, b]])[0], str(int(branch[r] == b))]
+                  for b in range(N_BRANCHES)]
+        rows += _rows_with(sub, header, idx, values)
+    return header, rows
+
+
 def cmd_fk(args) -> int:
     robot = Robot.load(args.robot)
     _check_output(args.output)
@@ -154,9 +212,13 @@ def cmd_ik(args) -> int:
     if table.column_index("q1") is not None:
         cur, present = table.numbers(JOINT_COLUMNS, allow_empty_rows=True, finite=True)
         current[present] = cur[present]
-    q, status = solver.solve(p, R, current, args.follow)
+    if args.all:
+        q, status, branch, sols, bst = solver.solve_all(p, R, current, args.follow)
+        write_table(args.output, *ik_all_output(table, branch, sols, bst))
+    else:
+        q, status = solver.solve(p, R, current, args.follow)
+        write_table(args.output, *ik_output(table, q, status))
     names = status_names(status)
-    write_table(args.output, *ik_output(table, q, status))
     if not args.quiet:
         counts = Counter(names)
         print(f"ikcordic ik: {n} rows: "
@@ -228,6 +290,10 @@ def build_parser() -> argparse.ArgumentParser:
     _add_common(sp)
     sp.add_argument("--model", choices=sorted(MODELS), default="float",
                     help="float (golden), fixed (bit-exact), rtl (simulated hardware)")
+    sp.add_argument("--all", action="store_true",
+                    help="all eight solutions per pose: eight rows each, with columns branch "
+                         "(0..7), config (s<shoulder>e<elbow>w<wrist>), q1..q6, status, "
+                         "chosen (1: the branch returned without --all)")
     sp.add_argument("--follow", action="store_true",
                     help="each row's solution becomes the next row's current joints")
     sp.add_argument("--sim", choices=("icarus", "verilator", "ghdl"), default="icarus",
@@ -264,7 +330,8 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (CsvError, RobotError, UsageError, SimulationError, FitError, RangeError) as e:
+    except (CsvError, RobotError, UsageError, SimulationError, FitError, RangeError,
+            HwLimitError) as e:
         print(f"ikcordic {args.command}: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:
