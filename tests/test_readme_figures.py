@@ -63,11 +63,11 @@ def test_schedule_table():
     ratio = t.schedule.length / t.schedule.bound
     assert m[2] == f"{ratio:.{len(m[2].split('.')[1])}f}", \
         f"README: {m[2]} x the bound, the design's is {ratio:.4f}"
-    m = find(r"\| Start → End \(latch \+ microcode \+ finish\) \| \*\*(\d+)\*\* \(([\d.]+) µs at "
+    m = find(r"\| Start → End \(latch \+ microcode \+ choose \+ finish\) \| \*\*(\d+)\*\* \(([\d.]+) µs at "
              r"(\d+) MHz", "Start -> End row")
     assert int(m[1]) == t.cycles, f"README: Start -> End {m[1]} cycles, IKCoprocessor.cycles " \
         f"is {t.cycles}"
-    assert t.cycles == 1 + t.schedule.length + 1          # latch + microcode + finish
+    assert t.cycles == 1 + t.schedule.length + 2          # latch + microcode + choose + finish
     assert float(m[3]) == UCF_CLOCK_MHZ, f"README: {m[3]} MHz, the UCF's clock is {UCF_CLOCK_MHZ}"
     us = t.cycles / UCF_CLOCK_MHZ
     assert m[2] == f"{us:.{len(m[2].split('.')[1])}f}", f"README: {m[2]} µs, {t.cycles} cycles " \

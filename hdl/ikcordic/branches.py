@@ -20,7 +20,6 @@ import math
 
 import numpy as np
 
-from ikcordic.angles import wrap_angle
 
 __all__ = ["N_BRANCHES", "branch_index", "branch_bits", "branch_label", "bounded",
            "joint_distance", "choose", "hw_limits", "HwLimitError"]
@@ -49,10 +48,10 @@ def bounded(limits, j: int) -> bool:
 
 
 def joint_distance(v, cur, is_bounded: bool):
-    """d_j of the rule, vectorised (``cur`` as given; a joint without limits wraps the
-    difference)."""
-    d = np.subtract(v, cur)
-    return np.abs(d) if is_bounded else np.abs(wrap_angle(d))
+    """d_j of the rule, vectorised. Without limits the 2 pi-wrapped |v - cur|, computed as
+    min(|v - cur|, 2 pi - |v - cur|) for v and ``cur`` in [-pi, pi] (wrap ``cur`` first)."""
+    d = np.abs(np.subtract(v, cur))
+    return d if is_bounded else np.minimum(d, 2 * np.pi - d, out=d)
 
 
 def choose(dist) -> np.ndarray:

@@ -202,7 +202,9 @@ MISUSE = [
     ("rotation that is not a rotation", f"Err, ERR_CODE 3, STATUS.INVALID (tolerance "
      f"{ORTHO_TOL_LSB} LSB per residual, decided at the end of the computation; a pose that "
      "makes a core raise err first ends with that error instead), no joints written"),
-    ("current joint beyond pi (+ 2 LSB) in magnitude", "Err with the code of the CORDIC node that saw it"),
+    ("current joint beyond pi in magnitude", "taken modulo 2 pi (the arithmetic core wraps it "
+     "once); beyond 3 pi, in a format that holds such a code, Err with the code of the node "
+     "that wraps it"),
     ("AXI4-Lite or Wishbone: an access that sets BUS_ERR (any row above that does)",
      "the same, answered with SLVERR (AXI) or ERR (Wishbone) instead of OKAY / ACK"),
     ("AXI4-Lite or Wishbone: a write without every byte lane of the register's bits strobed "
@@ -380,8 +382,8 @@ def build_register_map(sched: Schedule, cfg: CoreConfig, robot_checksum: int) ->
                              f"pose {name} ({units[name[0]]}), latched at Start"))
     for i, name in enumerate(CURRENT_INPUTS):
         regs.append(Register(f"CURRENT_Q{i + 1}", CURRENT_BASE + i, "rw", fmt,
-                             f"current joint {i + 1} (rad, in (-pi, pi]), latched at Start; "
-                             "chooses the branch"))
+                             f"current joint {i + 1} (rad, modulo 2 pi), latched at Start; "
+                             "the branch nearest it is chosen"))
     for i in range(6):
         regs.append(Register(f"JOINT_Q{i + 1}", RESULT_BASE + i, "ro", fmt,
                              f"solution joint {i + 1} (rad); updated only at End"))

@@ -50,6 +50,11 @@ __all__ = ["PAPER", "SIMULATORS", "follow", "circle_errors_mm", "run", "format_t
 PAPER = {"period_ms": 7.5, "software_ms": 17.6, "ops": 43, "clock_mhz": 48.0,
          "wait_states": 3, "accuracy_mm": 3.0}
 SIMULATORS = ("icarus", "verilator", "ghdl")
+#: The co-processor before it computed all eight branches (one branch chosen by sign tests),
+#: measured by this benchmark and ``make generate`` at commit fbead2a; issue #17 names 193
+#: cycles (the design at its filing) as the latency baseline. Kept for the ratios: that
+#: design is gone.
+ONE_BRANCH = {"cycles": 199, "issue_cycles": 193, "ops": 95, "top_lut4": 5923, "top_ff": 3191}
 
 FULL = dict(float_n=100_000, loop_n=2000, lm_n=200, fixed_n=10_000, circle_points=400,
             sim_poses={"icarus": 40, "verilator": 400, "ghdl": 20}, cordic_n=20_000, repeat=3,
@@ -411,9 +416,14 @@ def format_table(d: dict) -> str:
     rows.append(("RTL cycles Start->End", str(rtl["cycles_start_to_end"]),
                  f"lower bound {rtl['lower_bound']} (schedule {rtl['schedule_length']})",
                  f"{rtl['cycles_over_bound']:.3f}"))
+    one = ONE_BRANCH
+    rows.append(("  all eight branches vs one", f"{rtl['cycles_start_to_end']} cycles",
+                 f"one branch: {one['cycles']} (issue #17 baseline {one['issue_cycles']})",
+                 f"{rtl['cycles_start_to_end'] / one['issue_cycles']:.3f}"))
     ops = rtl["ops"]
     rows.append(("ops (CORDIC + arith)", f"{ops['total']} ({ops['cordic']} + {ops['arith']})",
-                 f"paper: about {rtl['paper_ops']}", f"{rtl['ops_over_paper']:.2f}"))
+                 f"paper: about {rtl['paper_ops']}; one branch: {one['ops']}",
+                 f"{rtl['ops_over_paper']:.2f}"))
     routed = rtl.get("routed") or {}
     if routed.get("fmax_mhz"):
         rows.append((f"us per IK at routed Fmax ({routed['device']})",
@@ -473,6 +483,11 @@ def format_table(d: dict) -> str:
                      ("fits" if r["fits"] else "DOES NOT FIT")
                      + (f"; {r['logic_levels']} levels ({r['lut_levels']} LUT + "
                         f"{r['muxf_levels']} MUXF)" if r.get("lut_levels") is not None else "")))
+        if top == "ikcordic_top":
+            one = ONE_BRANCH
+            rows.append(("  all eight branches vs one", f"{r['lut4']['count']} LUT4, "
+                         f"{r['ff']['count']} FF", f"one branch: {one['top_lut4']} LUT4, "
+                         f"{one['top_ff']} FF", f"{r['lut4']['count'] / one['top_lut4']:.2f}"))
     if not d["resources"]:
         rows.append(("Spartan-3", "n/a", "gen/synth/*.json missing: run make generate", ""))
     w = [max(len(r[i]) for r in rows) for i in range(4)]
