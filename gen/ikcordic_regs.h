@@ -341,5 +341,7 @@ static inline double ikc_to_double(ikc_word_t c)
 #define IKC_ERRCODE_INVALID_POSE 3u
 #define IKC_ERRCODE_OUT_OF_LIMITS 4u
 #define IKC_ERRCODE_NODE_BASE 0x100u  /* + node index: see regmap.md */
+#define IKC_BRANCHES 8u  /* b = 4 shoulder + 2 elbow + wrist */
+#define IKC_SOL(b, n) (0x050u + 8u * (b) + (n) - 1u)  /* SOL_B<b>_Q<n>, n = 1..6 */
 
 #endif /* IKCORDIC_REGS_H */

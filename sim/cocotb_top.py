@@ -17,7 +17,6 @@ from ikcordic.branches import N_BRANCHES
 from ikcordic.coproc.outcome import outcome
 from ikcordic.coproc.regmap import (
     CURRENT_BASE,
-    NODE_ERR_BASE,
     POSE_BASE,
     RESULT_BASE,
     SOL_BASE,

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+from ikcordic.coproc.chooser import CHOOSE_CYCLES
 from ikcordic.coproc.top import IKCoprocessor
 from ikcordic.cores.arith import Arith
 from ikcordic.cores.cordic import Cordic
@@ -67,7 +68,7 @@ def test_schedule_table():
              r"(\d+) MHz", "Start -> End row")
     assert int(m[1]) == t.cycles, f"README: Start -> End {m[1]} cycles, IKCoprocessor.cycles " \
         f"is {t.cycles}"
-    assert t.cycles == 1 + t.schedule.length + 2          # latch + microcode + choose + finish
+    assert t.cycles == 1 + t.schedule.length + CHOOSE_CYCLES + 1   # latch, microcode, choose, finish
     assert float(m[3]) == UCF_CLOCK_MHZ, f"README: {m[3]} MHz, the UCF's clock is {UCF_CLOCK_MHZ}"
     us = t.cycles / UCF_CLOCK_MHZ
     assert m[2] == f"{us:.{len(m[2].split('.')[1])}f}", f"README: {m[2]} µs, {t.cycles} cycles " \

@@ -463,72 +463,72 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire clk;
   wire [8:0] \$1 ;
   wire \$10 ;
-  wire \$100 ;
-  wire \$101 ;
-  wire \$102 ;
-  wire \$103 ;
-  wire \$104 ;
+  wire [15:0] \$100 ;
+  wire [15:0] \$101 ;
+  wire [15:0] \$102 ;
+  wire [15:0] \$103 ;
+  wire [15:0] \$104 ;
   wire [15:0] \$105 ;
-  wire \$106 ;
-  wire \$107 ;
-  wire \$108 ;
-  wire \$109 ;
+  wire [15:0] \$106 ;
+  wire [15:0] \$107 ;
+  wire [15:0] \$108 ;
+  wire [15:0] \$109 ;
   wire \$11 ;
   wire [15:0] \$110 ;
-  wire \$111 ;
-  wire \$112 ;
-  wire \$113 ;
-  wire \$114 ;
-  wire \$115 ;
-  wire \$116 ;
-  wire \$117 ;
-  wire [2:0] \$118 ;
-  wire \$119 ;
+  wire [15:0] \$111 ;
+  wire [15:0] \$112 ;
+  wire [15:0] \$113 ;
+  wire [15:0] \$114 ;
+  wire [15:0] \$115 ;
+  wire [15:0] \$116 ;
+  wire [15:0] \$117 ;
+  wire [15:0] \$118 ;
+  wire [15:0] \$119 ;
   wire \$12 ;
-  wire \$120 ;
-  wire \$121 ;
-  wire \$122 ;
-  wire [2:0] \$123 ;
-  wire [2:0] \$124 ;
-  wire \$125 ;
-  wire \$126 ;
-  wire \$127 ;
-  wire \$128 ;
-  wire \$129 ;
-  wire \$13 ;
-  wire \$130 ;
-  wire \$131 ;
-  wire \$132 ;
-  wire [8:0] \$133 ;
-  wire \$134 ;
-  wire \$135 ;
-  wire \$136 ;
+  wire [15:0] \$120 ;
+  wire [15:0] \$121 ;
+  wire [15:0] \$122 ;
+  wire [15:0] \$123 ;
+  wire [15:0] \$124 ;
+  wire [15:0] \$125 ;
+  wire [15:0] \$126 ;
+  wire [15:0] \$127 ;
+  wire [15:0] \$128 ;
+  wire [15:0] \$129 ;
+  wire [15:0] \$13 ;
+  wire [15:0] \$130 ;
+  wire [15:0] \$131 ;
+  wire [15:0] \$132 ;
+  wire [15:0] \$133 ;
+  wire [15:0] \$134 ;
+  wire [15:0] \$135 ;
+  wire [15:0] \$136 ;
   wire [15:0] \$137 ;
-  wire [16:0] \$138 ;
+  wire [15:0] \$138 ;
   wire [15:0] \$139 ;
-  wire \$14 ;
-  wire [17:0] \$140 ;
+  wire [16:0] \$14 ;
+  wire [15:0] \$140 ;
   wire [15:0] \$141 ;
-  wire [18:0] \$142 ;
+  wire [15:0] \$142 ;
   wire [15:0] \$143 ;
-  wire [19:0] \$144 ;
+  wire [15:0] \$144 ;
   wire [15:0] \$145 ;
-  wire [20:0] \$146 ;
+  wire [15:0] \$146 ;
   wire [15:0] \$147 ;
-  wire [21:0] \$148 ;
+  wire [15:0] \$148 ;
   wire [15:0] \$149 ;
-  wire \$15 ;
-  wire [22:0] \$150 ;
+  wire [15:0] \$15 ;
+  wire [15:0] \$150 ;
   wire [15:0] \$151 ;
-  wire [23:0] \$152 ;
+  wire [15:0] \$152 ;
   wire [15:0] \$153 ;
-  wire [24:0] \$154 ;
-  wire [9:0] \$155 ;
+  wire [15:0] \$154 ;
+  wire [15:0] \$155 ;
   wire [15:0] \$156 ;
   wire [15:0] \$157 ;
-  wire [15:0] \$158 ;
-  wire [15:0] \$159 ;
-  wire \$16 ;
+  wire \$158 ;
+  wire \$159 ;
+  wire [17:0] \$16 ;
   wire \$160 ;
   wire \$161 ;
   wire \$162 ;
@@ -537,132 +537,132 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$165 ;
   wire \$166 ;
   wire \$167 ;
-  wire [1:0] \$168 ;
+  wire \$168 ;
   wire \$169 ;
-  wire \$17 ;
+  wire [15:0] \$17 ;
   wire \$170 ;
   wire \$171 ;
   wire \$172 ;
-  wire [15:0] \$173 ;
-  wire [15:0] \$174 ;
-  wire [15:0] \$175 ;
-  wire [15:0] \$176 ;
-  wire [15:0] \$177 ;
-  wire [15:0] \$178 ;
-  wire [15:0] \$179 ;
-  wire \$18 ;
-  wire [15:0] \$180 ;
-  wire [15:0] \$181 ;
-  wire [15:0] \$182 ;
-  wire [15:0] \$183 ;
-  wire [15:0] \$184 ;
-  wire [15:0] \$185 ;
-  wire [15:0] \$186 ;
-  wire [15:0] \$187 ;
-  wire [15:0] \$188 ;
-  wire [15:0] \$189 ;
-  wire \$19 ;
-  wire [15:0] \$190 ;
-  wire [15:0] \$191 ;
-  wire [15:0] \$192 ;
-  wire [15:0] \$193 ;
-  wire [15:0] \$194 ;
-  wire [15:0] \$195 ;
-  wire [15:0] \$196 ;
-  wire [15:0] \$197 ;
-  wire [15:0] \$198 ;
-  wire [15:0] \$199 ;
+  wire \$173 ;
+  wire \$174 ;
+  wire \$175 ;
+  wire \$176 ;
+  wire \$177 ;
+  wire \$178 ;
+  wire \$179 ;
+  wire [18:0] \$18 ;
+  wire \$180 ;
+  wire \$181 ;
+  wire \$182 ;
+  wire \$183 ;
+  wire \$184 ;
+  wire \$185 ;
+  wire \$186 ;
+  wire \$187 ;
+  wire \$188 ;
+  wire \$189 ;
+  wire [15:0] \$19 ;
+  wire \$190 ;
+  wire \$191 ;
+  wire \$192 ;
+  wire \$193 ;
+  wire \$194 ;
+  wire \$195 ;
+  wire \$196 ;
+  wire \$197 ;
+  wire \$198 ;
+  wire \$199 ;
   wire [8:0] \$2 ;
-  wire \$20 ;
-  wire [15:0] \$200 ;
-  wire [15:0] \$201 ;
-  wire [15:0] \$202 ;
-  wire [15:0] \$203 ;
-  wire [15:0] \$204 ;
-  wire [15:0] \$205 ;
-  wire [15:0] \$206 ;
-  wire [15:0] \$207 ;
-  wire [15:0] \$208 ;
-  wire [15:0] \$209 ;
+  wire [19:0] \$20 ;
+  wire \$200 ;
+  wire \$201 ;
+  wire \$202 ;
+  wire \$203 ;
+  wire \$204 ;
+  wire \$205 ;
+  wire \$206 ;
+  wire \$207 ;
+  wire \$208 ;
+  wire \$209 ;
   wire [15:0] \$21 ;
-  wire [15:0] \$210 ;
-  wire [15:0] \$211 ;
-  wire [15:0] \$212 ;
-  wire [15:0] \$213 ;
-  wire [15:0] \$214 ;
-  wire [15:0] \$215 ;
-  wire [15:0] \$216 ;
-  wire [15:0] \$217 ;
-  wire [15:0] \$218 ;
-  wire [15:0] \$219 ;
-  wire \$22 ;
-  wire [15:0] \$220 ;
-  wire [15:0] \$221 ;
-  wire [15:0] \$222 ;
-  wire [15:0] \$223 ;
-  wire [15:0] \$224 ;
-  wire [15:0] \$225 ;
-  wire [15:0] \$226 ;
-  wire [15:0] \$227 ;
-  wire [15:0] \$228 ;
-  wire [15:0] \$229 ;
-  wire \$23 ;
-  wire [15:0] \$230 ;
-  wire [15:0] \$231 ;
-  wire [15:0] \$232 ;
-  wire [15:0] \$233 ;
-  wire [15:0] \$234 ;
-  wire [15:0] \$235 ;
-  wire [15:0] \$236 ;
-  wire [15:0] \$237 ;
-  wire [15:0] \$238 ;
-  wire [15:0] \$239 ;
-  wire \$24 ;
-  wire [15:0] \$240 ;
-  wire [15:0] \$241 ;
-  wire [15:0] \$242 ;
-  wire [15:0] \$243 ;
-  wire [15:0] \$244 ;
-  wire [15:0] \$245 ;
-  wire [15:0] \$246 ;
-  wire [15:0] \$247 ;
-  wire [15:0] \$248 ;
-  wire [15:0] \$249 ;
-  wire \$25 ;
-  wire [15:0] \$250 ;
-  wire [15:0] \$251 ;
-  wire [15:0] \$252 ;
-  wire [15:0] \$253 ;
-  wire [15:0] \$254 ;
-  wire [15:0] \$255 ;
-  wire [15:0] \$256 ;
-  wire [15:0] \$257 ;
-  wire [15:0] \$258 ;
-  wire [15:0] \$259 ;
-  wire [15:0] \$26 ;
-  wire [15:0] \$260 ;
-  wire [15:0] \$261 ;
-  wire [15:0] \$262 ;
-  wire [15:0] \$263 ;
-  wire [15:0] \$264 ;
-  wire [15:0] \$265 ;
-  wire [15:0] \$266 ;
-  wire [15:0] \$267 ;
-  wire [15:0] \$268 ;
-  wire [15:0] \$269 ;
-  wire \$27 ;
-  wire [15:0] \$270 ;
-  wire [15:0] \$271 ;
-  wire [15:0] \$272 ;
-  wire [15:0] \$273 ;
-  wire [15:0] \$274 ;
-  wire [15:0] \$275 ;
-  wire [15:0] \$276 ;
-  wire [15:0] \$277 ;
-  wire [15:0] \$278 ;
-  wire [15:0] \$279 ;
-  wire \$28 ;
-  wire [15:0] \$280 ;
+  wire \$210 ;
+  wire \$211 ;
+  wire \$212 ;
+  wire \$213 ;
+  wire \$214 ;
+  wire \$215 ;
+  wire \$216 ;
+  wire \$217 ;
+  wire \$218 ;
+  wire \$219 ;
+  wire [20:0] \$22 ;
+  wire \$220 ;
+  wire \$221 ;
+  wire \$222 ;
+  wire \$223 ;
+  wire \$224 ;
+  wire \$225 ;
+  wire \$226 ;
+  wire \$227 ;
+  wire \$228 ;
+  wire \$229 ;
+  wire [15:0] \$23 ;
+  wire \$230 ;
+  wire \$231 ;
+  wire \$232 ;
+  wire \$233 ;
+  wire \$234 ;
+  wire \$235 ;
+  wire \$236 ;
+  wire \$237 ;
+  wire \$238 ;
+  wire \$239 ;
+  wire [21:0] \$24 ;
+  wire \$240 ;
+  wire \$241 ;
+  wire \$242 ;
+  wire \$243 ;
+  wire \$244 ;
+  wire \$245 ;
+  wire \$246 ;
+  wire \$247 ;
+  wire \$248 ;
+  wire \$249 ;
+  wire [15:0] \$25 ;
+  wire \$250 ;
+  wire \$251 ;
+  wire \$252 ;
+  wire \$253 ;
+  wire \$254 ;
+  wire \$255 ;
+  wire \$256 ;
+  wire \$257 ;
+  wire \$258 ;
+  wire \$259 ;
+  wire [22:0] \$26 ;
+  wire \$260 ;
+  wire \$261 ;
+  wire \$262 ;
+  wire \$263 ;
+  wire \$264 ;
+  wire \$265 ;
+  wire \$266 ;
+  wire \$267 ;
+  wire \$268 ;
+  wire \$269 ;
+  wire [15:0] \$27 ;
+  wire \$270 ;
+  wire \$271 ;
+  wire \$272 ;
+  wire \$273 ;
+  wire \$274 ;
+  wire \$275 ;
+  wire \$276 ;
+  wire \$277 ;
+  wire \$278 ;
+  wire \$279 ;
+  wire [23:0] \$28 ;
+  wire \$280 ;
   wire \$281 ;
   wire \$282 ;
   wire \$283 ;
@@ -672,7 +672,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$287 ;
   wire \$288 ;
   wire \$289 ;
-  wire \$29 ;
+  wire [15:0] \$29 ;
   wire \$290 ;
   wire \$291 ;
   wire \$292 ;
@@ -682,12 +682,12 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$296 ;
   wire \$297 ;
   wire \$298 ;
-  wire \$299 ;
+  wire [8:0] \$299 ;
   wire [9:0] \$3 ;
-  wire \$30 ;
-  wire \$300 ;
-  wire \$301 ;
-  wire \$302 ;
+  wire [24:0] \$30 ;
+  wire [9:0] \$300 ;
+  wire [10:0] \$301 ;
+  wire [11:0] \$302 ;
   wire \$303 ;
   wire \$304 ;
   wire \$305 ;
@@ -695,7 +695,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$307 ;
   wire \$308 ;
   wire \$309 ;
-  wire \$31 ;
+  wire [9:0] \$31 ;
   wire \$310 ;
   wire \$311 ;
   wire \$312 ;
@@ -706,7 +706,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$317 ;
   wire \$318 ;
   wire \$319 ;
-  wire \$32 ;
+  wire [15:0] \$32 ;
   wire \$320 ;
   wire \$321 ;
   wire \$322 ;
@@ -717,50 +717,50 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$327 ;
   wire \$328 ;
   wire \$329 ;
-  wire \$33 ;
+  wire [15:0] \$33 ;
   wire \$330 ;
-  wire \$331 ;
+  wire [15:0] \$331 ;
   wire \$332 ;
   wire \$333 ;
   wire \$334 ;
   wire \$335 ;
-  wire \$336 ;
+  wire [2:0] \$336 ;
   wire \$337 ;
   wire \$338 ;
   wire \$339 ;
   wire [15:0] \$34 ;
   wire \$340 ;
   wire \$341 ;
-  wire \$342 ;
+  wire [15:0] \$342 ;
   wire \$343 ;
   wire \$344 ;
   wire \$345 ;
   wire \$346 ;
-  wire \$347 ;
+  wire [2:0] \$347 ;
   wire \$348 ;
   wire \$349 ;
-  wire \$35 ;
+  wire [15:0] \$35 ;
   wire \$350 ;
   wire \$351 ;
   wire \$352 ;
-  wire \$353 ;
+  wire [15:0] \$353 ;
   wire \$354 ;
   wire \$355 ;
   wire \$356 ;
   wire \$357 ;
-  wire \$358 ;
+  wire [2:0] \$358 ;
   wire \$359 ;
   wire \$36 ;
   wire \$360 ;
   wire \$361 ;
   wire \$362 ;
   wire \$363 ;
-  wire \$364 ;
+  wire [15:0] \$364 ;
   wire \$365 ;
   wire \$366 ;
   wire \$367 ;
   wire \$368 ;
-  wire \$369 ;
+  wire [2:0] \$369 ;
   wire \$37 ;
   wire \$370 ;
   wire \$371 ;
@@ -770,35 +770,35 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$375 ;
   wire \$376 ;
   wire \$377 ;
-  wire \$378 ;
+  wire [15:0] \$378 ;
   wire \$379 ;
   wire \$38 ;
   wire \$380 ;
   wire \$381 ;
   wire \$382 ;
-  wire \$383 ;
+  wire [15:0] \$383 ;
   wire \$384 ;
   wire \$385 ;
   wire \$386 ;
   wire \$387 ;
   wire \$388 ;
   wire \$389 ;
-  wire [15:0] \$39 ;
+  wire \$39 ;
   wire \$390 ;
-  wire \$391 ;
+  wire [2:0] \$391 ;
   wire \$392 ;
   wire \$393 ;
   wire \$394 ;
   wire \$395 ;
-  wire \$396 ;
-  wire \$397 ;
+  wire [2:0] \$396 ;
+  wire [2:0] \$397 ;
   wire \$398 ;
   wire \$399 ;
   wire [8:0] \$4 ;
-  wire [15:0] \$40 ;
+  wire \$40 ;
   wire \$400 ;
-  wire \$401 ;
-  wire \$402 ;
+  wire [8:0] \$401 ;
+  wire [16:0] \$402 ;
   wire \$403 ;
   wire \$404 ;
   wire \$405 ;
@@ -814,176 +814,176 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$414 ;
   wire \$415 ;
   wire \$416 ;
-  wire \$417 ;
+  wire [1:0] \$417 ;
   wire \$418 ;
   wire \$419 ;
   wire \$42 ;
   wire \$420 ;
   wire \$421 ;
-  wire [8:0] \$422 ;
-  wire [9:0] \$423 ;
-  wire [10:0] \$424 ;
-  wire [11:0] \$425 ;
+  wire [1:0] \$422 ;
+  wire \$423 ;
+  wire \$424 ;
+  wire \$425 ;
   wire \$426 ;
-  wire \$427 ;
-  wire \$428 ;
-  wire \$429 ;
+  wire [7:0] \$427 ;
+  wire [9:0] \$428 ;
+  wire [9:0] \$429 ;
   wire \$43 ;
-  wire \$430 ;
-  wire \$431 ;
-  wire \$432 ;
+  wire [16:0] \$430 ;
+  wire [16:0] \$431 ;
+  wire [16:0] \$432 ;
   wire \$433 ;
-  wire \$434 ;
-  wire \$435 ;
-  wire \$436 ;
-  wire \$437 ;
-  wire \$438 ;
-  wire \$439 ;
-  wire \$44 ;
-  wire \$440 ;
-  wire \$441 ;
-  wire \$442 ;
-  wire \$443 ;
-  wire \$444 ;
-  wire \$445 ;
-  wire \$446 ;
-  wire \$447 ;
-  wire \$448 ;
-  wire \$449 ;
+  wire [15:0] \$434 ;
+  wire [15:0] \$435 ;
+  wire [15:0] \$436 ;
+  wire [15:0] \$437 ;
+  wire [15:0] \$438 ;
+  wire [15:0] \$439 ;
+  wire [1:0] \$44 ;
+  wire [15:0] \$440 ;
+  wire [15:0] \$441 ;
+  wire [15:0] \$442 ;
+  wire [15:0] \$443 ;
+  wire [15:0] \$444 ;
+  wire [15:0] \$445 ;
+  wire [15:0] \$446 ;
+  wire [15:0] \$447 ;
+  wire [15:0] \$448 ;
+  wire [15:0] \$449 ;
   wire \$45 ;
-  wire [8:0] \$450 ;
-  wire [16:0] \$451 ;
-  wire \$452 ;
-  wire \$453 ;
-  wire \$454 ;
-  wire \$455 ;
-  wire \$456 ;
-  wire \$457 ;
-  wire \$458 ;
-  wire \$459 ;
+  wire [15:0] \$450 ;
+  wire [15:0] \$451 ;
+  wire [15:0] \$452 ;
+  wire [15:0] \$453 ;
+  wire [15:0] \$454 ;
+  wire [15:0] \$455 ;
+  wire [15:0] \$456 ;
+  wire [15:0] \$457 ;
+  wire [15:0] \$458 ;
+  wire [15:0] \$459 ;
   wire \$46 ;
-  wire \$460 ;
-  wire \$461 ;
-  wire \$462 ;
-  wire \$463 ;
-  wire \$464 ;
-  wire \$465 ;
-  wire [1:0] \$466 ;
-  wire \$467 ;
-  wire \$468 ;
-  wire \$469 ;
+  wire [15:0] \$460 ;
+  wire [15:0] \$461 ;
+  wire [15:0] \$462 ;
+  wire [15:0] \$463 ;
+  wire [15:0] \$464 ;
+  wire [15:0] \$465 ;
+  wire [15:0] \$466 ;
+  wire [15:0] \$467 ;
+  wire [15:0] \$468 ;
+  wire [15:0] \$469 ;
   wire \$47 ;
-  wire \$470 ;
-  wire [1:0] \$471 ;
-  wire \$472 ;
-  wire \$473 ;
-  wire \$474 ;
-  wire \$475 ;
-  wire [7:0] \$476 ;
-  wire [9:0] \$477 ;
-  wire [9:0] \$478 ;
-  wire [16:0] \$479 ;
-  wire [15:0] \$48 ;
-  wire [16:0] \$480 ;
+  wire [15:0] \$470 ;
+  wire [15:0] \$471 ;
+  wire [15:0] \$472 ;
+  wire [15:0] \$473 ;
+  wire [15:0] \$474 ;
+  wire [15:0] \$475 ;
+  wire \$476 ;
+  wire [7:0] \$477 ;
+  wire \$478 ;
+  wire \$479 ;
+  wire \$48 ;
+  wire \$480 ;
   wire \$481 ;
-  wire [15:0] \$482 ;
-  wire [15:0] \$483 ;
-  wire [15:0] \$484 ;
-  wire [15:0] \$485 ;
-  wire [15:0] \$486 ;
-  wire [15:0] \$487 ;
-  wire [15:0] \$488 ;
-  wire [15:0] \$489 ;
+  wire \$482 ;
+  wire \$483 ;
+  wire \$484 ;
+  wire \$485 ;
+  wire \$486 ;
+  wire \$487 ;
+  wire \$488 ;
+  wire \$489 ;
   wire \$49 ;
-  wire [15:0] \$490 ;
-  wire [15:0] \$491 ;
-  wire [15:0] \$492 ;
-  wire [15:0] \$493 ;
-  wire [15:0] \$494 ;
-  wire [15:0] \$495 ;
-  wire [15:0] \$496 ;
-  wire [15:0] \$497 ;
-  wire [15:0] \$498 ;
-  wire [15:0] \$499 ;
+  wire \$490 ;
+  wire [1:0] \$491 ;
+  wire [1:0] \$492 ;
+  wire [1:0] \$493 ;
+  wire [1:0] \$494 ;
+  wire [1:0] \$495 ;
+  reg [91:0] \$496 ;
+  reg [15:0] \$497 ;
+  reg [15:0] \$498 ;
+  reg [15:0] \$499 ;
   wire [9:0] \$5 ;
-  wire \$50 ;
-  wire [15:0] \$500 ;
-  wire [15:0] \$501 ;
-  wire [15:0] \$502 ;
-  wire [15:0] \$503 ;
-  wire [15:0] \$504 ;
-  wire [15:0] \$505 ;
-  wire [15:0] \$506 ;
-  wire [15:0] \$507 ;
-  wire [15:0] \$508 ;
-  wire [15:0] \$509 ;
-  wire \$51 ;
-  wire [15:0] \$510 ;
-  wire [15:0] \$511 ;
-  wire [15:0] \$512 ;
-  wire [15:0] \$513 ;
-  wire [15:0] \$514 ;
-  wire [15:0] \$515 ;
-  wire [15:0] \$516 ;
-  wire [15:0] \$517 ;
-  wire [15:0] \$518 ;
-  wire [15:0] \$519 ;
-  wire \$52 ;
-  wire [15:0] \$520 ;
-  wire [15:0] \$521 ;
-  wire [15:0] \$522 ;
-  wire [15:0] \$523 ;
-  wire \$524 ;
-  wire [7:0] \$525 ;
-  wire \$526 ;
-  wire \$527 ;
-  wire \$528 ;
-  wire \$529 ;
+  wire [15:0] \$50 ;
+  reg [15:0] \$500 ;
+  reg [15:0] \$501 ;
+  reg [15:0] \$502 ;
+  reg [15:0] \$503 ;
+  reg [15:0] \$504 ;
+  reg [15:0] \$505 ;
+  reg [15:0] \$506 ;
+  reg [15:0] \$507 ;
+  reg [15:0] \$508 ;
+  reg [15:0] \$509 ;
+  wire [15:0] \$51 ;
+  reg [15:0] \$510 ;
+  reg [15:0] \$511 ;
+  reg [15:0] \$512 ;
+  reg [15:0] \$513 ;
+  reg [15:0] \$514 ;
+  reg [15:0] \$515 ;
+  reg [15:0] \$516 ;
+  reg [15:0] \$517 ;
+  reg [15:0] \$518 ;
+  reg [15:0] \$519 ;
+  wire [15:0] \$52 ;
+  reg [15:0] \$520 ;
+  reg [15:0] \$521 ;
+  reg [15:0] \$522 ;
+  reg [15:0] \$523 ;
+  reg [15:0] \$524 ;
+  reg [15:0] \$525 ;
+  reg [15:0] \$526 ;
+  reg [15:0] \$527 ;
+  reg [15:0] \$528 ;
+  reg [15:0] \$529 ;
   wire [15:0] \$53 ;
-  wire \$530 ;
-  wire \$531 ;
-  wire \$532 ;
-  wire \$533 ;
-  wire \$534 ;
-  wire \$535 ;
-  wire \$536 ;
-  wire \$537 ;
-  wire \$538 ;
-  wire [1:0] \$539 ;
-  wire \$54 ;
-  wire [1:0] \$540 ;
-  wire [1:0] \$541 ;
-  wire [1:0] \$542 ;
-  wire [1:0] \$543 ;
-  reg [91:0] \$544 ;
-  reg [15:0] \$545 ;
+  reg [15:0] \$530 ;
+  reg [15:0] \$531 ;
+  reg [15:0] \$532 ;
+  reg [15:0] \$533 ;
+  reg [7:0] \$534 ;
+  reg [15:0] \$535 ;
+  reg [15:0] \$536 ;
+  reg [15:0] \$537 ;
+  reg [15:0] \$538 ;
+  reg [15:0] \$539 ;
+  wire [15:0] \$54 ;
+  reg [15:0] \$540 ;
+  reg [15:0] \$541 ;
+  reg [15:0] \$542 ;
+  reg [15:0] \$543 ;
+  reg [2:0] \$544 ;
+  reg \$545 ;
   reg [15:0] \$546 ;
-  reg [15:0] \$547 ;
-  reg [15:0] \$548 ;
+  reg [2:0] \$547 ;
+  reg \$548 ;
   reg [15:0] \$549 ;
-  wire \$55 ;
-  reg [15:0] \$550 ;
-  reg [15:0] \$551 ;
+  wire [15:0] \$55 ;
+  reg [2:0] \$550 ;
+  reg \$551 ;
   reg [15:0] \$552 ;
-  reg [15:0] \$553 ;
-  reg [15:0] \$554 ;
-  reg [15:0] \$555 ;
-  reg [15:0] \$556 ;
-  reg [15:0] \$557 ;
-  reg [15:0] \$558 ;
-  reg [15:0] \$559 ;
-  wire \$56 ;
-  reg [15:0] \$560 ;
-  reg [15:0] \$561 ;
+  reg [2:0] \$553 ;
+  reg \$554 ;
+  reg [2:0] \$555 ;
+  reg \$556 ;
+  reg \$557 ;
+  reg \$558 ;
+  reg \$559 ;
+  wire [15:0] \$56 ;
+  reg \$560 ;
+  reg \$561 ;
   reg [15:0] \$562 ;
   reg [15:0] \$563 ;
-  reg [15:0] \$564 ;
-  reg [15:0] \$565 ;
-  reg [15:0] \$566 ;
-  reg [15:0] \$567 ;
-  reg [15:0] \$568 ;
-  reg [15:0] \$569 ;
-  wire \$57 ;
+  reg [7:0] \$564 ;
+  reg \$565 ;
+  reg \$566 ;
+  reg \$567 ;
+  reg \$568 ;
+  reg \$569 ;
+  wire [15:0] \$57 ;
   reg [15:0] \$570 ;
   reg [15:0] \$571 ;
   reg [15:0] \$572 ;
@@ -994,35 +994,35 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg [15:0] \$577 ;
   reg [15:0] \$578 ;
   reg [15:0] \$579 ;
-  wire \$58 ;
+  wire [15:0] \$58 ;
   reg [15:0] \$580 ;
   reg [15:0] \$581 ;
-  reg [7:0] \$582 ;
+  reg [15:0] \$582 ;
   reg [15:0] \$583 ;
   reg [15:0] \$584 ;
   reg [15:0] \$585 ;
   reg [15:0] \$586 ;
   reg [15:0] \$587 ;
-  reg [15:0] \$588 ;
+  reg [2:0] \$588 ;
   reg [15:0] \$589 ;
-  wire \$59 ;
+  wire [15:0] \$59 ;
   reg [15:0] \$590 ;
-  reg \$591 ;
-  reg \$592 ;
-  reg \$593 ;
-  reg \$594 ;
-  reg \$595 ;
-  reg [15:0] \$596 ;
-  reg [15:0] \$597 ;
+  reg [15:0] \$591 ;
+  reg [15:0] \$592 ;
+  reg [15:0] \$593 ;
+  reg [15:0] \$594 ;
+  reg [2:0] \$595 ;
+  reg [7:0] \$596 ;
+  reg [7:0] \$597 ;
   reg [7:0] \$598 ;
   reg \$599 ;
   wire [10:0] \$6 ;
-  wire \$60 ;
+  wire [15:0] \$60 ;
   reg \$600 ;
-  reg \$601 ;
+  reg [15:0] \$601 ;
   reg \$602 ;
   reg \$603 ;
-  reg [15:0] \$604 ;
+  reg [1:0] \$604 ;
   reg [15:0] \$605 ;
   reg [15:0] \$606 ;
   reg [15:0] \$607 ;
@@ -1039,88 +1039,52 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg [15:0] \$617 ;
   reg [15:0] \$618 ;
   reg [15:0] \$619 ;
-  wire \$62 ;
+  wire [15:0] \$62 ;
   reg [15:0] \$620 ;
   reg [15:0] \$621 ;
-  reg [1:0] \$622 ;
-  reg [2:0] \$623 ;
-  reg \$624 ;
-  reg [15:0] \$625 ;
-  reg [15:0] \$626 ;
-  reg [15:0] \$627 ;
-  reg [15:0] \$628 ;
-  reg [15:0] \$629 ;
-  wire \$63 ;
-  reg [15:0] \$630 ;
-  reg [2:0] \$631 ;
-  reg [7:0] \$632 ;
-  reg [7:0] \$633 ;
-  reg [7:0] \$634 ;
-  reg \$635 ;
-  reg \$636 ;
-  reg [15:0] \$637 ;
-  reg \$638 ;
-  reg \$639 ;
-  wire \$64 ;
-  reg [1:0] \$640 ;
-  reg [15:0] \$641 ;
-  reg [15:0] \$642 ;
-  reg [15:0] \$643 ;
-  reg [15:0] \$644 ;
-  reg [15:0] \$645 ;
-  reg [15:0] \$646 ;
-  reg [15:0] \$647 ;
-  reg [15:0] \$648 ;
-  reg [15:0] \$649 ;
-  wire \$65 ;
-  reg [15:0] \$650 ;
-  reg [15:0] \$651 ;
-  reg [15:0] \$652 ;
-  reg [15:0] \$653 ;
-  reg [15:0] \$654 ;
-  reg [15:0] \$655 ;
-  reg [15:0] \$656 ;
-  reg [15:0] \$657 ;
-  reg [15:0] \$658 ;
-  reg [1:0] \$659 ;
+  reg [15:0] \$622 ;
+  reg [1:0] \$623 ;
+  reg [1:0] \$624 ;
+  wire [15:0] \$63 ;
+  wire [15:0] \$64 ;
+  wire [15:0] \$65 ;
   wire [15:0] \$66 ;
-  reg [1:0] \$660 ;
   wire [15:0] \$67 ;
-  wire \$68 ;
-  wire \$69 ;
+  wire [15:0] \$68 ;
+  wire [15:0] \$69 ;
   wire \$7 ;
-  wire \$70 ;
-  wire \$71 ;
-  wire \$72 ;
-  wire \$73 ;
-  wire \$74 ;
-  wire \$75 ;
-  wire \$76 ;
-  wire \$77 ;
+  wire [15:0] \$70 ;
+  wire [15:0] \$71 ;
+  wire [15:0] \$72 ;
+  wire [15:0] \$73 ;
+  wire [15:0] \$74 ;
+  wire [15:0] \$75 ;
+  wire [15:0] \$76 ;
+  wire [15:0] \$77 ;
   wire [15:0] \$78 ;
-  wire \$79 ;
+  wire [15:0] \$79 ;
   wire \$8 ;
-  wire \$80 ;
-  wire \$81 ;
-  wire \$82 ;
+  wire [15:0] \$80 ;
+  wire [15:0] \$81 ;
+  wire [15:0] \$82 ;
   wire [15:0] \$83 ;
-  wire \$84 ;
-  wire \$85 ;
-  wire \$86 ;
-  wire \$87 ;
-  wire \$88 ;
-  wire \$89 ;
-  wire \$9 ;
-  wire \$90 ;
-  wire [2:0] \$91 ;
-  wire \$92 ;
-  wire \$93 ;
-  wire \$94 ;
-  wire \$95 ;
-  wire [2:0] \$96 ;
-  wire [2:0] \$97 ;
-  wire \$98 ;
-  wire \$99 ;
+  wire [15:0] \$84 ;
+  wire [15:0] \$85 ;
+  wire [15:0] \$86 ;
+  wire [15:0] \$87 ;
+  wire [15:0] \$88 ;
+  wire [15:0] \$89 ;
+  wire [8:0] \$9 ;
+  wire [15:0] \$90 ;
+  wire [15:0] \$91 ;
+  wire [15:0] \$92 ;
+  wire [15:0] \$93 ;
+  wire [15:0] \$94 ;
+  wire [15:0] \$95 ;
+  wire [15:0] \$96 ;
+  wire [15:0] \$97 ;
+  wire [15:0] \$98 ;
+  wire [15:0] \$99 ;
   reg signed [15:0] a_in = 16'h0000;
   (* init = 16'h0000 *)
   wire signed [15:0] arith_a_in;
@@ -1160,12 +1124,23 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg signed [15:0] c_in = 16'h0000;
   wire ce;
   wire \ce$37 ;
-  wire choose_any;
-  wire [2:0] choose_index;
+  reg signed [15:0] choose0_d0 = 16'h0000;
+  reg signed [15:0] choose0_d1 = 16'h0000;
+  reg signed [15:0] choose0_d2 = 16'h0000;
+  reg signed [15:0] choose0_d3 = 16'h0000;
+  reg choose0_f0 = 1'h0;
+  reg choose0_f1 = 1'h0;
+  reg choose0_f2 = 1'h0;
+  reg choose0_f3 = 1'h0;
+  reg [2:0] choose0_i0 = 3'h0;
+  reg [2:0] choose0_i1 = 3'h0;
+  reg [2:0] choose0_i2 = 3'h0;
+  reg [2:0] choose0_i3 = 3'h0;
+  reg choose_step;
   reg [2:0] chosen = 3'h0;
   reg cm_run;
   reg cm_starting;
-  reg [1:0] cm_state = 2'h0;
+  reg [2:0] cm_state = 3'h0;
   reg [7:0] cm_step = 8'h00;
   wire cordic_err;
   wire cordic_mode;
@@ -1282,17 +1257,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg signed [15:0] rf9 = 16'h0000;
   reg [7:0] rom_addr;
   wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$100 ;
-  wire [7:0] \rp__addr$102 ;
-  wire [7:0] \rp__addr$104 ;
+  wire [7:0] \rp__addr$91 ;
+  wire [7:0] \rp__addr$93 ;
+  wire [7:0] \rp__addr$95 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$110 ;
-  wire [15:0] \rp__data$111 ;
-  wire [15:0] \rp__data$112 ;
+  wire [15:0] \rp__data$101 ;
+  wire [15:0] \rp__data$102 ;
+  wire [15:0] \rp__data$103 ;
   reg rp__en;
-  wire \rp__en$101 ;
-  wire \rp__en$103 ;
-  wire \rp__en$105 ;
+  wire \rp__en$92 ;
+  wire \rp__en$94 ;
+  wire \rp__en$96 ;
   reg sclr = 1'h0;
   (* init = 1'h0 *)
   wire \sclr$38 ;
@@ -1586,7 +1561,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       _0_ <= trace_r_out[trace_raddr];
     end
   end
-  assign \rp__data$112  = _0_;
+  assign \rp__data$103  = _0_;
   reg [15:0] trace_x_out [196:0];
   initial begin
     trace_x_out[0] = 16'h0000;
@@ -2008,7 +1983,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       _2_ <= trace_y_out[trace_raddr];
     end
   end
-  assign \rp__data$110  = _2_;
+  assign \rp__data$101  = _2_;
   reg [15:0] trace_z_out [196:0];
   initial begin
     trace_z_out[0] = 16'h0000;
@@ -2219,442 +2194,377 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       _3_ <= trace_z_out[trace_raddr];
     end
   end
-  assign \rp__data$111  = _3_;
-  assign \$328  = \$326  & \$327 ;
-  assign \$329  = cm_run & word[64];
-  assign \$330  = word[69:65] == 4'hb;
-  assign \$331  = \$329  & \$330 ;
-  assign \$332  = cm_run & word[71];
-  assign \$333  = word[76:72] == 4'hb;
-  assign \$334  = \$332  & \$333 ;
-  assign \$335  = cm_run & word[78];
-  assign \$336  = word[83:79] == 4'hb;
-  assign \$337  = \$335  & \$336 ;
-  assign \$338  = cm_run & word[71];
-  assign \$339  = word[76:72] == 4'hc;
-  assign \$340  = \$338  & \$339 ;
-  assign \$341  = cm_run & word[64];
-  assign \$342  = word[69:65] == 4'hd;
-  assign \$343  = \$341  & \$342 ;
-  assign \$344  = cm_run & word[71];
-  assign \$345  = word[76:72] == 4'hd;
-  assign \$346  = \$344  & \$345 ;
-  assign \$347  = cm_run & word[78];
-  assign \$348  = word[83:79] == 4'hd;
-  assign \$349  = \$347  & \$348 ;
-  assign \$350  = cm_run & word[64];
-  assign \$351  = word[69:65] == 4'he;
-  assign \$352  = \$350  & \$351 ;
-  assign \$353  = cm_run & word[78];
-  assign \$354  = word[83:79] == 4'he;
-  assign \$355  = \$353  & \$354 ;
-  assign \$356  = cm_run & word[64];
-  assign \$357  = word[69:65] == 4'hf;
-  assign \$358  = \$356  & \$357 ;
-  assign \$359  = cm_run & word[78];
-  assign \$360  = word[83:79] == 4'hf;
-  assign \$361  = \$359  & \$360 ;
-  assign \$362  = cm_run & word[71];
-  assign \$363  = word[76:72] == 5'h10;
-  assign \$364  = \$362  & \$363 ;
-  assign \$365  = cm_run & word[78];
-  assign \$366  = word[83:79] == 5'h10;
-  assign \$367  = \$365  & \$366 ;
-  assign \$368  = cm_run & word[71];
-  assign \$369  = word[76:72] == 5'h11;
-  assign \$370  = \$368  & \$369 ;
-  assign \$371  = cm_run & word[78];
-  assign \$372  = word[83:79] == 5'h11;
-  assign \$373  = \$371  & \$372 ;
-  assign \$374  = cm_run & word[64];
-  assign \$375  = word[69:65] == 5'h12;
-  assign \$376  = \$374  & \$375 ;
-  assign \$377  = cm_run & word[78];
-  assign \$378  = word[83:79] == 5'h12;
-  assign \$379  = \$377  & \$378 ;
-  assign \$380  = cm_run & word[78];
-  assign \$381  = word[83:79] == 5'h13;
-  assign \$382  = \$380  & \$381 ;
-  assign \$383  = cm_run & word[78];
-  assign \$384  = word[83:79] == 5'h14;
-  assign \$385  = \$383  & \$384 ;
-  assign \$386  = cm_run & word[78];
-  assign \$387  = word[83:79] == 5'h15;
-  assign \$388  = \$386  & \$387 ;
-  assign \$389  = cm_run & word[71];
-  assign \$390  = word[76:72] == 5'h16;
-  assign \$391  = \$389  & \$390 ;
-  assign \$392  = cm_run & word[57];
-  assign \$393  = word[62:58] == 5'h17;
-  assign \$394  = \$392  & \$393 ;
-  assign \$395  = cm_run & word[64];
-  assign \$396  = word[69:65] == 5'h17;
-  assign \$397  = \$395  & \$396 ;
-  assign \$398  = cm_run & word[78];
-  assign \$399  = word[83:79] == 5'h17;
-  assign \$400  = \$398  & \$399 ;
-  assign \$401  = cm_run & word[78];
-  assign \$402  = word[83:79] == 5'h18;
-  assign \$403  = \$401  & \$402 ;
-  assign \$404  = cm_run & word[78];
-  assign \$405  = word[83:79] == 5'h19;
-  assign \$406  = \$404  & \$405 ;
-  assign \$407  = cm_run & word[71];
-  assign \$408  = word[76:72] == 5'h1a;
-  assign \$409  = \$407  & \$408 ;
-  assign \$410  = cm_run & word[78];
-  assign \$411  = word[83:79] == 5'h1b;
-  assign \$412  = \$410  & \$411 ;
-  assign \$413  = cm_run & word[78];
-  assign \$414  = word[83:79] == 5'h1c;
-  assign \$415  = \$413  & \$414 ;
-  assign \$416  = cm_run & word[71];
-  assign \$417  = word[76:72] == 5'h1d;
-  assign \$418  = \$416  & \$417 ;
-  assign \$419  = cm_run & word[78];
-  assign \$420  = word[83:79] == 5'h1e;
+  assign \rp__data$102  = _3_;
+  assign \$366  = $signed(bmax7) < $signed(bmax6);
+  assign \$369  = \$368  ? 3'h7 : 3'h6;
+  assign \$371  = choose0_f2 | choose0_f3;
+  assign \$372  = choose0_f0 | choose0_f1;
+  assign \$373  = ~ \$372 ;
+  assign \$374  = ~ choose0_f2;
+  assign \$375  = $signed(choose0_d3) < $signed(choose0_d2);
+  assign \$376  = \$374  | \$375 ;
+  assign \$377  = choose0_f3 & \$376 ;
+  assign \$378  = \$377  ? choose0_d3 : choose0_d2;
+  assign \$379  = ~ choose0_f0;
+  assign \$380  = $signed(choose0_d1) < $signed(choose0_d0);
+  assign \$381  = \$379  | \$380 ;
+  assign \$382  = choose0_f1 & \$381 ;
+  assign \$383  = \$382  ? choose0_d1 : choose0_d0;
+  assign \$384  = $signed(\$378 ) < $signed(\$383 );
+  assign \$385  = \$373  | \$384 ;
+  assign \$386  = \$371  & \$385 ;
+  assign \$387  = ~ choose0_f2;
+  assign \$388  = $signed(choose0_d3) < $signed(choose0_d2);
+  assign \$389  = \$387  | \$388 ;
+  assign \$390  = choose0_f3 & \$389 ;
+  assign \$391  = \$390  ? choose0_i3 : choose0_i2;
+  assign \$392  = ~ choose0_f0;
+  assign \$393  = $signed(choose0_d1) < $signed(choose0_d0);
+  assign \$394  = \$392  | \$393 ;
+  assign \$395  = choose0_f1 & \$394 ;
+  assign \$396  = \$395  ? choose0_i1 : choose0_i0;
+  assign \$397  = \$386  ? \$391  : \$396 ;
+  assign \$398  = choose0_f0 | choose0_f1;
+  assign \$399  = choose0_f2 | choose0_f3;
+  assign \$400  = \$398  | \$399 ;
+  assign \$401  = cm_step + 1'h1;
+  assign \$402  = cycles + 1'h1;
+  assign \$403  = word[34] != cordic_rdy;
+  assign \$404  = word[45] != arith_rdy;
+  assign \$405  = \$403  | \$404 ;
+  assign \$406  = word[34] & cordic_err;
+  assign \$407  = word[36:35] != 2'h2;
+  assign \$408  = \$406  & \$407 ;
+  assign \$409  = word[45] & arith_err;
+  assign \$410  = word[47:46] != 2'h2;
+  assign \$411  = \$409  & \$410 ;
+  assign \$412  = \$408  | \$411 ;
+  assign \$413  = cm_step == 8'hcd;
+  assign \$414  = word[34] & cordic_err;
+  assign \$415  = word[36:35] != 2'h2;
+  assign \$416  = \$414  & \$415 ;
+  assign \$417  = \$416  ? word[36:35] : word[47:46];
+  assign \$418  = \$417  == 1'h1;
+  assign \$419  = word[34] & cordic_err;
+  assign \$420  = word[36:35] != 2'h2;
   assign \$421  = \$419  & \$420 ;
-  assign \$422  = wp__addr + word[56];
-  assign \$423  = \$422  + word[63];
-  assign \$424  = \$423  + word[70];
-  assign \$425  = \$424  + word[77];
-  assign \$426  = cm_run & word[84];
-  assign \$427  = $signed(arith_r_out) > $signed(bmax0);
-  assign \$428  = \$426  & \$427 ;
-  assign \$429  = cm_run & word[85];
-  assign \$430  = $signed(arith_r_out) > $signed(bmax1);
-  assign \$431  = \$429  & \$430 ;
-  assign \$432  = cm_run & word[86];
-  assign \$433  = $signed(arith_r_out) > $signed(bmax2);
-  assign \$434  = \$432  & \$433 ;
-  assign \$435  = cm_run & word[87];
-  assign \$436  = $signed(arith_r_out) > $signed(bmax3);
-  assign \$437  = \$435  & \$436 ;
-  assign \$438  = cm_run & word[88];
-  assign \$439  = $signed(arith_r_out) > $signed(bmax4);
-  assign \$440  = \$438  & \$439 ;
-  assign \$441  = cm_run & word[89];
-  assign \$442  = $signed(arith_r_out) > $signed(bmax5);
-  assign \$443  = \$441  & \$442 ;
-  assign \$444  = cm_run & word[90];
-  assign \$445  = $signed(arith_r_out) > $signed(bmax6);
-  assign \$446  = \$444  & \$445 ;
-  assign \$447  = cm_run & word[91];
-  assign \$448  = $signed(arith_r_out) > $signed(bmax7);
-  assign \$449  = \$447  & \$448 ;
-  assign \$450  = cm_step + 1'h1;
-  assign \$451  = cycles + 1'h1;
-  assign \$452  = word[34] != cordic_rdy;
-  assign \$453  = word[45] != arith_rdy;
-  assign \$454  = \$452  | \$453 ;
-  assign \$455  = word[34] & cordic_err;
-  assign \$456  = word[36:35] != 2'h2;
-  assign \$457  = \$455  & \$456 ;
-  assign \$458  = word[45] & arith_err;
-  assign \$459  = word[47:46] != 2'h2;
-  assign \$460  = \$458  & \$459 ;
-  assign \$461  = \$457  | \$460 ;
-  assign \$462  = cm_step == 8'hcd;
-  assign \$463  = word[34] & cordic_err;
-  assign \$464  = word[36:35] != 2'h2;
-  assign \$465  = \$463  & \$464 ;
-  assign \$466  = \$465  ? word[36:35] : word[47:46];
-  assign \$467  = \$466  == 1'h1;
-  assign \$468  = word[34] & cordic_err;
-  assign \$469  = word[36:35] != 2'h2;
-  assign \$470  = \$468  & \$469 ;
-  assign \$471  = \$470  ? word[36:35] : word[47:46];
-  assign \$472  = \$471  == 1'h1;
-  assign \$473  = word[34] & cordic_err;
-  assign \$474  = word[36:35] != 2'h2;
-  assign \$475  = \$473  & \$474 ;
-  assign \$476  = \$475  ? word[44:37] : word[55:48];
-  assign \$477  = 9'h100 + \$476 ;
-  assign \$478  = \$472  ? 10'h001 : \$477 ;
-  assign \$479  = cycles + 1'h1;
-  assign \$480  = cycles + 1'h1;
-  assign \$481  = ~ feasible_any;
-  assign \$488  = chosen[2] ? \$484  : \$487 ;
-  assign \$491  = chosen[1] ? \$489  : \$490 ;
-  assign \$494  = chosen[1] ? \$492  : \$493 ;
-  assign \$495  = chosen[2] ? \$491  : \$494 ;
-  assign \$498  = chosen[1] ? \$496  : \$497 ;
-  assign \$501  = chosen[1] ? \$499  : \$500 ;
-  assign \$502  = chosen[2] ? \$498  : \$501 ;
-  assign \$503  = chosen[0] ? rf13 : rf15;
-  assign \$504  = chosen[0] ? rf2 : rf17;
-  assign \$505  = chosen[1] ? \$503  : \$504 ;
-  assign \$506  = chosen[0] ? rf17 : rf2;
-  assign \$507  = chosen[0] ? rf15 : rf13;
-  assign \$508  = chosen[1] ? \$506  : \$507 ;
-  assign \$509  = chosen[2] ? \$505  : \$508 ;
-  assign \$510  = chosen[0] ? rf30 : rf26;
-  assign \$511  = chosen[0] ? rf7 : rf29;
-  assign \$512  = chosen[1] ? \$510  : \$511 ;
-  assign \$513  = chosen[0] ? rf7 : rf29;
-  assign \$514  = chosen[0] ? rf30 : rf26;
-  assign \$515  = chosen[1] ? \$513  : \$514 ;
-  assign \$516  = chosen[2] ? \$512  : \$515 ;
-  assign \$517  = chosen[0] ? rf16 : rf11;
-  assign \$518  = chosen[0] ? rf28 : rf27;
-  assign \$519  = chosen[1] ? \$517  : \$518 ;
-  assign \$520  = chosen[0] ? rf25 : rf24;
-  assign \$521  = chosen[0] ? rf23 : rf14;
-  assign \$522  = chosen[1] ? \$520  : \$521 ;
-  assign \$523  = chosen[2] ? \$519  : \$522 ;
-  assign \$524  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
-  assign \$526  = rd | wr;
-  assign \$527  = cs & \$526 ;
-  assign \$528  = bus_first & refuse;
-  assign \$529  = bus_first & rd;
-  assign \$530  = ~ refuse;
-  assign \$531  = \$529  & \$530 ;
-  assign \$532  = bus_first & wr;
-  assign \$533  = ~ rd;
-  assign \$534  = \$532  & \$533 ;
-  assign \$535  = ~ refuse;
-  assign \$536  = \$534  & \$535 ;
-  assign \$537  = start_req & busy;
-  assign \$538  = write_start & busy;
-  assign \$539  = ~ irq_clear;
-  assign \$540  = irq_pending & \$539 ;
-  assign \$541  = ~ irq_lines_before;
-  assign \$542  = { err, done } & \$541 ;
-  assign \$543  = \$540  | \$542 ;
+  assign \$422  = \$421  ? word[36:35] : word[47:46];
+  assign \$423  = \$422  == 1'h1;
+  assign \$424  = word[34] & cordic_err;
+  assign \$425  = word[36:35] != 2'h2;
+  assign \$426  = \$424  & \$425 ;
+  assign \$427  = \$426  ? word[44:37] : word[55:48];
+  assign \$428  = 9'h100 + \$427 ;
+  assign \$429  = \$423  ? 10'h001 : \$428 ;
+  assign \$430  = cycles + 1'h1;
+  assign \$431  = cycles + 1'h1;
+  assign \$432  = cycles + 1'h1;
+  assign \$433  = ~ feasible_any;
+  assign \$440  = chosen[2] ? \$436  : \$439 ;
+  assign \$443  = chosen[1] ? \$441  : \$442 ;
+  assign \$446  = chosen[1] ? \$444  : \$445 ;
+  assign \$447  = chosen[2] ? \$443  : \$446 ;
+  assign \$450  = chosen[1] ? \$448  : \$449 ;
+  assign \$453  = chosen[1] ? \$451  : \$452 ;
+  assign \$454  = chosen[2] ? \$450  : \$453 ;
+  assign \$455  = chosen[0] ? rf13 : rf15;
+  assign \$456  = chosen[0] ? rf2 : rf17;
+  assign \$457  = chosen[1] ? \$455  : \$456 ;
+  assign \$458  = chosen[0] ? rf17 : rf2;
+  assign \$459  = chosen[0] ? rf15 : rf13;
+  assign \$460  = chosen[1] ? \$458  : \$459 ;
+  assign \$461  = chosen[2] ? \$457  : \$460 ;
+  assign \$462  = chosen[0] ? rf30 : rf26;
+  assign \$463  = chosen[0] ? rf7 : rf29;
+  assign \$464  = chosen[1] ? \$462  : \$463 ;
+  assign \$465  = chosen[0] ? rf7 : rf29;
+  assign \$466  = chosen[0] ? rf30 : rf26;
+  assign \$467  = chosen[1] ? \$465  : \$466 ;
+  assign \$468  = chosen[2] ? \$464  : \$467 ;
+  assign \$469  = chosen[0] ? rf16 : rf11;
+  assign \$470  = chosen[0] ? rf28 : rf27;
+  assign \$471  = chosen[1] ? \$469  : \$470 ;
+  assign \$472  = chosen[0] ? rf25 : rf24;
+  assign \$473  = chosen[0] ? rf23 : rf14;
+  assign \$474  = chosen[1] ? \$472  : \$473 ;
+  assign \$475  = chosen[2] ? \$471  : \$474 ;
+  assign \$476  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
+  assign \$478  = rd | wr;
+  assign \$479  = cs & \$478 ;
+  assign \$480  = bus_first & refuse;
+  assign \$481  = bus_first & rd;
+  assign \$482  = ~ refuse;
+  assign \$483  = \$481  & \$482 ;
+  assign \$484  = bus_first & wr;
+  assign \$485  = ~ rd;
+  assign \$486  = \$484  & \$485 ;
+  assign \$487  = ~ refuse;
+  assign \$488  = \$486  & \$487 ;
+  assign \$489  = start_req & busy;
+  assign \$490  = write_start & busy;
+  assign \$491  = ~ irq_clear;
+  assign \$492  = irq_pending & \$491 ;
+  assign \$493  = ~ irq_lines_before;
+  assign \$494  = { err, done } & \$493 ;
+  assign \$495  = \$492  | \$494 ;
   always @(posedge clk)
-    word <= \$544 ;
+    word <= \$496 ;
   always @(posedge clk)
-    x_in <= \$545 ;
+    x_in <= \$497 ;
   always @(posedge clk)
-    y_in <= \$546 ;
+    y_in <= \$498 ;
   always @(posedge clk)
-    z_in <= \$547 ;
+    z_in <= \$499 ;
   always @(posedge clk)
-    a_in <= \$548 ;
+    a_in <= \$500 ;
   always @(posedge clk)
-    b_in <= \$549 ;
+    b_in <= \$501 ;
   always @(posedge clk)
-    c_in <= \$550 ;
+    c_in <= \$502 ;
   always @(posedge clk)
-    rf0 <= \$551 ;
+    rf0 <= \$503 ;
   always @(posedge clk)
-    rf1 <= \$552 ;
+    rf1 <= \$504 ;
   always @(posedge clk)
-    rf2 <= \$553 ;
+    rf2 <= \$505 ;
   always @(posedge clk)
-    rf3 <= \$554 ;
+    rf3 <= \$506 ;
   always @(posedge clk)
-    rf4 <= \$555 ;
+    rf4 <= \$507 ;
   always @(posedge clk)
-    rf5 <= \$556 ;
+    rf5 <= \$508 ;
   always @(posedge clk)
-    rf6 <= \$557 ;
+    rf6 <= \$509 ;
   always @(posedge clk)
-    rf7 <= \$558 ;
+    rf7 <= \$510 ;
   always @(posedge clk)
-    rf8 <= \$559 ;
+    rf8 <= \$511 ;
   always @(posedge clk)
-    rf9 <= \$560 ;
+    rf9 <= \$512 ;
   always @(posedge clk)
-    rf10 <= \$561 ;
+    rf10 <= \$513 ;
   always @(posedge clk)
-    rf11 <= \$562 ;
+    rf11 <= \$514 ;
   always @(posedge clk)
-    rf12 <= \$563 ;
+    rf12 <= \$515 ;
   always @(posedge clk)
-    rf13 <= \$564 ;
+    rf13 <= \$516 ;
   always @(posedge clk)
-    rf14 <= \$565 ;
+    rf14 <= \$517 ;
   always @(posedge clk)
-    rf15 <= \$566 ;
+    rf15 <= \$518 ;
   always @(posedge clk)
-    rf16 <= \$567 ;
+    rf16 <= \$519 ;
   always @(posedge clk)
-    rf17 <= \$568 ;
+    rf17 <= \$520 ;
   always @(posedge clk)
-    rf18 <= \$569 ;
+    rf18 <= \$521 ;
   always @(posedge clk)
-    rf19 <= \$570 ;
+    rf19 <= \$522 ;
   always @(posedge clk)
-    rf20 <= \$571 ;
+    rf20 <= \$523 ;
   always @(posedge clk)
-    rf21 <= \$572 ;
+    rf21 <= \$524 ;
   always @(posedge clk)
-    rf22 <= \$573 ;
+    rf22 <= \$525 ;
   always @(posedge clk)
-    rf23 <= \$574 ;
+    rf23 <= \$526 ;
   always @(posedge clk)
-    rf24 <= \$575 ;
+    rf24 <= \$527 ;
   always @(posedge clk)
-    rf25 <= \$576 ;
+    rf25 <= \$528 ;
   always @(posedge clk)
-    rf26 <= \$577 ;
+    rf26 <= \$529 ;
   always @(posedge clk)
-    rf27 <= \$578 ;
+    rf27 <= \$530 ;
   always @(posedge clk)
-    rf28 <= \$579 ;
+    rf28 <= \$531 ;
   always @(posedge clk)
-    rf29 <= \$580 ;
+    rf29 <= \$532 ;
   always @(posedge clk)
-    rf30 <= \$581 ;
+    rf30 <= \$533 ;
   always @(posedge clk)
-    wp__addr <= \$582 ;
+    wp__addr <= \$534 ;
   always @(posedge clk)
-    bmax0 <= \$583 ;
+    bmax0 <= \$535 ;
   always @(posedge clk)
-    bmax1 <= \$584 ;
+    bmax1 <= \$536 ;
   always @(posedge clk)
-    bmax2 <= \$585 ;
+    bmax2 <= \$537 ;
   always @(posedge clk)
-    bmax3 <= \$586 ;
+    bmax3 <= \$538 ;
   always @(posedge clk)
-    bmax4 <= \$587 ;
+    bmax4 <= \$539 ;
   always @(posedge clk)
-    bmax5 <= \$588 ;
+    bmax5 <= \$540 ;
   always @(posedge clk)
-    bmax6 <= \$589 ;
+    bmax6 <= \$541 ;
   always @(posedge clk)
-    bmax7 <= \$590 ;
+    bmax7 <= \$542 ;
   always @(posedge clk)
-    start_prev <= \$591 ;
+    choose0_d0 <= \$543 ;
   always @(posedge clk)
-    sclr <= \$592 ;
+    choose0_i0 <= \$544 ;
   always @(posedge clk)
-    busy <= \$593 ;
+    choose0_f0 <= \$545 ;
   always @(posedge clk)
-    done <= \$594 ;
+    choose0_d1 <= \$546 ;
   always @(posedge clk)
-    err <= \$595 ;
+    choose0_i1 <= \$547 ;
   always @(posedge clk)
-    err_code <= \$596 ;
+    choose0_f1 <= \$548 ;
   always @(posedge clk)
-    cycles <= \$597 ;
+    choose0_d2 <= \$549 ;
   always @(posedge clk)
-    cm_step <= \$598 ;
+    choose0_i2 <= \$550 ;
   always @(posedge clk)
-    flag_shoulder_singular <= \$599 ;
+    choose0_f2 <= \$551 ;
   always @(posedge clk)
-    flag_wrist_singular <= \$600 ;
+    choose0_d3 <= \$552 ;
   always @(posedge clk)
-    flag_unreachable <= \$601 ;
+    choose0_i3 <= \$553 ;
   always @(posedge clk)
-    flag_invalid <= \$602 ;
+    choose0_f3 <= \$554 ;
   always @(posedge clk)
-    flag_out_of_limits <= \$603 ;
+    chosen <= \$555 ;
   always @(posedge clk)
-    v_px <= \$604 ;
+    feasible_any <= \$556 ;
   always @(posedge clk)
-    v_py <= \$605 ;
+    start_prev <= \$557 ;
   always @(posedge clk)
-    v_pz <= \$606 ;
+    sclr <= \$558 ;
   always @(posedge clk)
-    v_nx <= \$607 ;
+    busy <= \$559 ;
   always @(posedge clk)
-    v_ny <= \$608 ;
+    done <= \$560 ;
   always @(posedge clk)
-    v_nz <= \$609 ;
+    err <= \$561 ;
   always @(posedge clk)
-    v_ox <= \$610 ;
+    err_code <= \$562 ;
   always @(posedge clk)
-    v_oy <= \$611 ;
+    cycles <= \$563 ;
   always @(posedge clk)
-    v_oz <= \$612 ;
+    cm_step <= \$564 ;
   always @(posedge clk)
-    v_ax <= \$613 ;
+    flag_shoulder_singular <= \$565 ;
   always @(posedge clk)
-    v_ay <= \$614 ;
+    flag_wrist_singular <= \$566 ;
   always @(posedge clk)
-    v_az <= \$615 ;
+    flag_unreachable <= \$567 ;
   always @(posedge clk)
-    v_cur1 <= \$616 ;
+    flag_invalid <= \$568 ;
   always @(posedge clk)
-    v_cur2 <= \$617 ;
+    flag_out_of_limits <= \$569 ;
   always @(posedge clk)
-    v_cur3 <= \$618 ;
+    v_px <= \$570 ;
   always @(posedge clk)
-    v_cur4 <= \$619 ;
+    v_py <= \$571 ;
   always @(posedge clk)
-    v_cur5 <= \$620 ;
+    v_pz <= \$572 ;
   always @(posedge clk)
-    v_cur6 <= \$621 ;
+    v_nx <= \$573 ;
   always @(posedge clk)
-    cm_state <= \$622 ;
+    v_ny <= \$574 ;
   always @(posedge clk)
-    chosen <= \$623 ;
+    v_nz <= \$575 ;
   always @(posedge clk)
-    feasible_any <= \$624 ;
+    v_ox <= \$576 ;
   always @(posedge clk)
-    joint_q1 <= \$625 ;
+    v_oy <= \$577 ;
   always @(posedge clk)
-    joint_q2 <= \$626 ;
+    v_oz <= \$578 ;
   always @(posedge clk)
-    joint_q3 <= \$627 ;
+    v_ax <= \$579 ;
   always @(posedge clk)
-    joint_q4 <= \$628 ;
+    v_ay <= \$580 ;
   always @(posedge clk)
-    joint_q5 <= \$629 ;
+    v_az <= \$581 ;
   always @(posedge clk)
-    joint_q6 <= \$630 ;
+    v_cur1 <= \$582 ;
   always @(posedge clk)
-    sol_chosen <= \$631 ;
+    v_cur2 <= \$583 ;
   always @(posedge clk)
-    sol_valid <= \$632 ;
+    v_cur3 <= \$584 ;
   always @(posedge clk)
-    sol_singular <= \$633 ;
+    v_cur4 <= \$585 ;
   always @(posedge clk)
-    sol_limits <= \$634 ;
+    v_cur5 <= \$586 ;
   always @(posedge clk)
-    bus_acked <= \$635 ;
+    v_cur6 <= \$587 ;
   always @(posedge clk)
-    fault <= \$636 ;
+    cm_state <= \$588 ;
   always @(posedge clk)
-    gdb_reg <= \$637 ;
+    joint_q1 <= \$589 ;
   always @(posedge clk)
-    gdb_from_trace <= \$638 ;
+    joint_q2 <= \$590 ;
   always @(posedge clk)
-    bus_err <= \$639 ;
+    joint_q3 <= \$591 ;
   always @(posedge clk)
-    irq_enable <= \$640 ;
+    joint_q4 <= \$592 ;
   always @(posedge clk)
-    h_px <= \$641 ;
+    joint_q5 <= \$593 ;
   always @(posedge clk)
-    h_py <= \$642 ;
+    joint_q6 <= \$594 ;
   always @(posedge clk)
-    h_pz <= \$643 ;
+    sol_chosen <= \$595 ;
   always @(posedge clk)
-    h_nx <= \$644 ;
+    sol_valid <= \$596 ;
   always @(posedge clk)
-    h_ny <= \$645 ;
+    sol_singular <= \$597 ;
   always @(posedge clk)
-    h_nz <= \$646 ;
+    sol_limits <= \$598 ;
   always @(posedge clk)
-    h_ox <= \$647 ;
+    bus_acked <= \$599 ;
   always @(posedge clk)
-    h_oy <= \$648 ;
+    fault <= \$600 ;
   always @(posedge clk)
-    h_oz <= \$649 ;
+    gdb_reg <= \$601 ;
   always @(posedge clk)
-    h_ax <= \$650 ;
+    gdb_from_trace <= \$602 ;
   always @(posedge clk)
-    h_ay <= \$651 ;
+    bus_err <= \$603 ;
   always @(posedge clk)
-    h_az <= \$652 ;
+    irq_enable <= \$604 ;
   always @(posedge clk)
-    h_cur1 <= \$653 ;
+    h_px <= \$605 ;
   always @(posedge clk)
-    h_cur2 <= \$654 ;
+    h_py <= \$606 ;
   always @(posedge clk)
-    h_cur3 <= \$655 ;
+    h_pz <= \$607 ;
   always @(posedge clk)
-    h_cur4 <= \$656 ;
+    h_nx <= \$608 ;
   always @(posedge clk)
-    h_cur5 <= \$657 ;
+    h_ny <= \$609 ;
   always @(posedge clk)
-    h_cur6 <= \$658 ;
+    h_nz <= \$610 ;
   always @(posedge clk)
-    irq_lines_before <= \$659 ;
+    h_ox <= \$611 ;
   always @(posedge clk)
-    irq_pending <= \$660 ;
+    h_oy <= \$612 ;
+  always @(posedge clk)
+    h_oz <= \$613 ;
+  always @(posedge clk)
+    h_ax <= \$614 ;
+  always @(posedge clk)
+    h_ay <= \$615 ;
+  always @(posedge clk)
+    h_az <= \$616 ;
+  always @(posedge clk)
+    h_cur1 <= \$617 ;
+  always @(posedge clk)
+    h_cur2 <= \$618 ;
+  always @(posedge clk)
+    h_cur3 <= \$619 ;
+  always @(posedge clk)
+    h_cur4 <= \$620 ;
+  always @(posedge clk)
+    h_cur5 <= \$621 ;
+  always @(posedge clk)
+    h_cur6 <= \$622 ;
+  always @(posedge clk)
+    irq_lines_before <= \$623 ;
+  always @(posedge clk)
+    irq_pending <= \$624 ;
   assign cordic_nd = cm_run & word[0];
   assign arith_nd = cm_run & word[14];
   assign wp__en = cm_run & word[56];
@@ -2667,227 +2577,322 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   assign \$5  = \$4  + word[63];
   assign \$6  = \$5  + word[70];
   assign \wp__en$60  = cm_run & word[77];
-  assign \$18  = $signed(bmax7) < $signed(bmax6);
-  assign \$21  = \$20  ? bmax7 : bmax6;
-  assign \$23  = $signed(bmax5) < $signed(bmax4);
-  assign \$26  = \$25  ? bmax5 : bmax4;
-  assign \$27  = $signed(\$21 ) < $signed(\$26 );
-  assign \$31  = $signed(bmax7) < $signed(bmax6);
-  assign \$34  = \$33  ? bmax7 : bmax6;
-  assign \$36  = $signed(bmax5) < $signed(bmax4);
-  assign \$39  = \$38  ? bmax5 : bmax4;
-  assign \$40  = \$29  ? \$34  : \$39 ;
-  assign \$45  = $signed(bmax3) < $signed(bmax2);
-  assign \$48  = \$47  ? bmax3 : bmax2;
-  assign \$50  = $signed(bmax1) < $signed(bmax0);
-  assign \$53  = \$52  ? bmax1 : bmax0;
-  assign \$54  = $signed(\$48 ) < $signed(\$53 );
-  assign \$58  = $signed(bmax3) < $signed(bmax2);
-  assign \$61  = \$60  ? bmax3 : bmax2;
-  assign \$63  = $signed(bmax1) < $signed(bmax0);
-  assign \$66  = \$65  ? bmax1 : bmax0;
-  assign \$67  = \$56  ? \$61  : \$66 ;
-  assign \$68  = $signed(\$40 ) < $signed(\$67 );
-  assign \$75  = $signed(bmax7) < $signed(bmax6);
-  assign \$78  = \$77  ? bmax7 : bmax6;
-  assign \$80  = $signed(bmax5) < $signed(bmax4);
-  assign \$83  = \$82  ? bmax5 : bmax4;
-  assign \$84  = $signed(\$78 ) < $signed(\$83 );
-  assign \$88  = $signed(bmax7) < $signed(bmax6);
-  assign \$91  = \$90  ? 3'h7 : 3'h6;
-  assign \$93  = $signed(bmax5) < $signed(bmax4);
-  assign \$96  = \$95  ? 3'h5 : 3'h4;
-  assign \$97  = \$86  ? \$91  : \$96 ;
-  assign \$102  = $signed(bmax3) < $signed(bmax2);
-  assign \$105  = \$104  ? bmax3 : bmax2;
-  assign \$107  = $signed(bmax1) < $signed(bmax0);
-  assign \$110  = \$109  ? bmax1 : bmax0;
-  assign \$111  = $signed(\$105 ) < $signed(\$110 );
-  assign \$115  = $signed(bmax3) < $signed(bmax2);
-  assign \$118  = \$117  ? 3'h3 : 3'h2;
-  assign \$120  = $signed(bmax1) < $signed(bmax0);
-  assign \$123  = \$122  ? 3'h1 : 3'h0;
-  assign \$124  = \$113  ? \$118  : \$123 ;
-  assign choose_index = \$70  ? \$97  : \$124 ;
-  assign \$131  = ~ start_prev;
-  assign \$133  = cm_step + 1'h1;
-  assign \$134  = rd | wr;
-  assign \$135  = cs & \$134 ;
-  assign \$136  = ~ bus_acked;
-  assign bus_first = \$135  & \$136 ;
-  assign \$138  = 1'h0 + \$137 ;
-  assign \$140  = \$138  + \$139 ;
-  assign \$142  = \$140  + \$141 ;
-  assign \$144  = \$142  + \$143 ;
-  assign \$146  = \$144  + \$145 ;
-  assign \$148  = \$146  + \$147 ;
-  assign \$150  = \$148  + \$149 ;
-  assign \$152  = \$150  + \$151 ;
-  assign \$154  = \$152  + \$153 ;
-  assign \$155  = gab - 9'h100;
-  assign \$157  = \$156  | \rp__data$110 ;
-  assign \$158  = \$157  | \rp__data$111 ;
-  assign \$159  = \$158  | \rp__data$112 ;
-  assign gdb_r = gdb_from_trace ? \$159  : gdb_reg;
-  assign \$160  = bus_first & rd;
-  assign \$161  = ~ refuse;
-  assign \$162  = \$160  & \$161 ;
-  assign \$163  = bus_first & wr;
-  assign \$164  = ~ rd;
-  assign \$165  = \$163  & \$164 ;
-  assign \$166  = ~ refuse;
-  assign \$167  = \$165  & \$166 ;
-  assign \$168  = irq_pending & irq_enable;
-  assign irq = | \$168 ;
-  assign \$169  = ! cm_state;
-  assign \$170  = cm_state == 1'h1;
-  assign \$171  = cm_state == 2'h2;
-  assign \$172  = cm_state == 2'h3;
-  assign \$173  = word[2] ? 16'h1ccd : cordic_x_out;
-  assign \$174  = word[3] ? 16'h0000 : \$173 ;
-  assign \$175  = word[4] ? 16'h0000 : \$174 ;
-  assign \$176  = word[2] ? arith_r_out : rf23;
-  assign \$177  = word[2] ? rf19 : rf15;
-  assign \$178  = word[3] ? \$176  : \$177 ;
-  assign \$179  = word[2] ? rf11 : rf10;
-  assign \$180  = word[2] ? rf8 : rf2;
-  assign \$181  = word[3] ? \$179  : \$180 ;
-  assign \$182  = word[4] ? \$178  : \$181 ;
-  assign \$183  = word[5] ? \$175  : \$182 ;
-  assign \$184  = word[7] ? 16'h0000 : cordic_x_out;
-  assign \$185  = word[8] ? 16'h0000 : \$184 ;
-  assign \$186  = word[9] ? 16'h0000 : \$185 ;
-  assign \$187  = word[7] ? arith_r_out : rf19;
-  assign \$188  = word[7] ? rf18 : rf17;
-  assign \$189  = word[8] ? \$187  : \$188 ;
-  assign \$190  = word[7] ? rf16 : rf15;
-  assign \$191  = word[7] ? rf2 : rf0;
-  assign \$192  = word[8] ? \$190  : \$191 ;
-  assign \$193  = word[9] ? \$189  : \$192 ;
-  assign \$194  = word[10] ? \$186  : \$193 ;
-  assign \$197  = word[11] ? arith_r_out : rf19;
-  assign \$198  = word[11] ? rf5 : rf2;
-  assign \$199  = word[12] ? \$197  : \$198 ;
-  assign \$200  = word[13] ? 16'h0000 : \$199 ;
-  assign \$206  = word[15] ? 16'h0004 : 16'hfd1f;
-  assign \$207  = word[15] ? 16'h3244 : 16'h0733;
-  assign \$208  = word[16] ? \$206  : \$207 ;
-  assign \$209  = word[15] ? cordic_z_out : cordic_x_out;
-  assign \$210  = word[15] ? arith_r_out : rf29;
-  assign \$211  = word[16] ? \$209  : \$210 ;
-  assign \$212  = word[17] ? \$208  : \$211 ;
-  assign \$213  = word[15] ? rf28 : rf27;
-  assign \$214  = word[15] ? rf26 : rf25;
-  assign \$215  = word[16] ? \$213  : \$214 ;
-  assign \$216  = word[15] ? rf24 : rf23;
-  assign \$217  = word[15] ? rf22 : rf21;
-  assign \$218  = word[16] ? \$216  : \$217 ;
-  assign \$219  = word[17] ? \$215  : \$218 ;
-  assign \$220  = word[18] ? \$212  : \$219 ;
-  assign \$221  = word[15] ? rf17 : rf16;
-  assign \$222  = word[15] ? rf15 : rf14;
-  assign \$223  = word[16] ? \$221  : \$222 ;
-  assign \$224  = word[15] ? rf13 : rf12;
-  assign \$225  = word[15] ? rf11 : rf10;
-  assign \$226  = word[16] ? \$224  : \$225 ;
-  assign \$227  = word[17] ? \$223  : \$226 ;
-  assign \$228  = word[15] ? rf9 : rf7;
-  assign \$229  = word[15] ? rf6 : rf5;
-  assign \$230  = word[16] ? \$228  : \$229 ;
-  assign \$231  = word[15] ? rf4 : rf3;
-  assign \$232  = word[15] ? rf2 : rf0;
-  assign \$233  = word[16] ? \$231  : \$232 ;
-  assign \$234  = word[17] ? \$230  : \$233 ;
-  assign \$235  = word[18] ? \$227  : \$234 ;
-  assign \$236  = word[19] ? \$220  : \$235 ;
-  assign \$237  = word[20] ? 16'h0000 : \$236 ;
-  assign \$240  = word[26] ? 16'h0000 : 16'h0004;
-  assign \$241  = word[27] ? 16'h0000 : \$240 ;
-  assign \$242  = word[25] ? 16'hf800 : 16'h0800;
-  assign \$243  = word[25] ? 16'h3244 : cordic_z_out;
-  assign \$244  = word[26] ? \$242  : \$243 ;
-  assign \$245  = word[25] ? arith_r_out : rf23;
-  assign \$246  = word[25] ? rf22 : rf20;
-  assign \$247  = word[26] ? \$245  : \$246 ;
-  assign \$248  = word[27] ? \$244  : \$247 ;
-  assign \$249  = word[28] ? \$241  : \$248 ;
-  assign \$250  = word[25] ? rf17 : rf16;
-  assign \$251  = word[25] ? rf15 : rf12;
-  assign \$252  = word[26] ? \$250  : \$251 ;
-  assign \$253  = word[25] ? rf11 : rf10;
-  assign \$254  = word[25] ? rf9 : rf8;
-  assign \$255  = word[26] ? \$253  : \$254 ;
-  assign \$256  = word[27] ? \$252  : \$255 ;
-  assign \$257  = word[25] ? rf7 : rf6;
-  assign \$258  = word[25] ? rf5 : rf4;
-  assign \$259  = word[26] ? \$257  : \$258 ;
-  assign \$260  = word[25] ? rf3 : rf2;
-  assign \$261  = word[25] ? rf1 : rf0;
-  assign \$262  = word[26] ? \$260  : \$261 ;
-  assign \$263  = word[27] ? \$259  : \$262 ;
-  assign \$264  = word[28] ? \$256  : \$263 ;
-  assign \$265  = word[29] ? \$249  : \$264 ;
-  assign \$267  = word[30] ? 16'hf000 : 16'he30a;
-  assign \$268  = word[31] ? 16'h0000 : \$267 ;
-  assign \$269  = word[30] ? 16'h1000 : arith_r_out;
-  assign \$270  = word[30] ? rf21 : rf19;
-  assign \$271  = word[31] ? \$269  : \$270 ;
-  assign \$272  = word[32] ? \$268  : \$271 ;
-  assign \$273  = word[30] ? rf18 : rf15;
-  assign \$274  = word[30] ? rf8 : rf5;
-  assign \$275  = word[31] ? \$273  : \$274 ;
-  assign \$276  = word[30] ? rf4 : rf2;
-  assign \$277  = word[30] ? rf1 : rf0;
-  assign \$278  = word[31] ? \$276  : \$277 ;
-  assign \$279  = word[32] ? \$275  : \$278 ;
-  assign \$280  = word[33] ? \$272  : \$279 ;
+  assign \$7  = ~ start_prev;
+  assign \$9  = cm_step + 1'h1;
+  assign \$10  = rd | wr;
+  assign \$11  = cs & \$10 ;
+  assign \$12  = ~ bus_acked;
+  assign bus_first = \$11  & \$12 ;
+  assign \$14  = 1'h0 + \$13 ;
+  assign \$16  = \$14  + \$15 ;
+  assign \$18  = \$16  + \$17 ;
+  assign \$20  = \$18  + \$19 ;
+  assign \$22  = \$20  + \$21 ;
+  assign \$24  = \$22  + \$23 ;
+  assign \$26  = \$24  + \$25 ;
+  assign \$28  = \$26  + \$27 ;
+  assign \$30  = \$28  + \$29 ;
+  assign \$31  = gab - 9'h100;
+  assign \$33  = \$32  | \rp__data$101 ;
+  assign \$34  = \$33  | \rp__data$102 ;
+  assign \$35  = \$34  | \rp__data$103 ;
+  assign gdb_r = gdb_from_trace ? \$35  : gdb_reg;
+  assign \$36  = bus_first & rd;
+  assign \$37  = ~ refuse;
+  assign \$38  = \$36  & \$37 ;
+  assign \$39  = bus_first & wr;
+  assign \$40  = ~ rd;
+  assign \$41  = \$39  & \$40 ;
+  assign \$42  = ~ refuse;
+  assign \$43  = \$41  & \$42 ;
+  assign \$44  = irq_pending & irq_enable;
+  assign irq = | \$44 ;
+  assign \$45  = ! cm_state;
+  assign \$46  = cm_state == 1'h1;
+  assign \$47  = cm_state == 2'h2;
+  assign \$48  = cm_state == 2'h3;
+  assign \$49  = cm_state == 3'h4;
+  assign \$50  = word[2] ? 16'h1ccd : cordic_x_out;
+  assign \$51  = word[3] ? 16'h0000 : \$50 ;
+  assign \$52  = word[4] ? 16'h0000 : \$51 ;
+  assign \$53  = word[2] ? arith_r_out : rf23;
+  assign \$54  = word[2] ? rf19 : rf15;
+  assign \$55  = word[3] ? \$53  : \$54 ;
+  assign \$56  = word[2] ? rf11 : rf10;
+  assign \$57  = word[2] ? rf8 : rf2;
+  assign \$58  = word[3] ? \$56  : \$57 ;
+  assign \$59  = word[4] ? \$55  : \$58 ;
+  assign \$60  = word[5] ? \$52  : \$59 ;
+  assign \$61  = word[7] ? 16'h0000 : cordic_x_out;
+  assign \$62  = word[8] ? 16'h0000 : \$61 ;
+  assign \$63  = word[9] ? 16'h0000 : \$62 ;
+  assign \$64  = word[7] ? arith_r_out : rf19;
+  assign \$65  = word[7] ? rf18 : rf17;
+  assign \$66  = word[8] ? \$64  : \$65 ;
+  assign \$67  = word[7] ? rf16 : rf15;
+  assign \$68  = word[7] ? rf2 : rf0;
+  assign \$69  = word[8] ? \$67  : \$68 ;
+  assign \$70  = word[9] ? \$66  : \$69 ;
+  assign \$71  = word[10] ? \$63  : \$70 ;
+  assign \$74  = word[11] ? arith_r_out : rf19;
+  assign \$75  = word[11] ? rf5 : rf2;
+  assign \$76  = word[12] ? \$74  : \$75 ;
+  assign \$77  = word[13] ? 16'h0000 : \$76 ;
+  assign \$83  = word[15] ? 16'h0004 : 16'hfd1f;
+  assign \$84  = word[15] ? 16'h3244 : 16'h0733;
+  assign \$85  = word[16] ? \$83  : \$84 ;
+  assign \$86  = word[15] ? cordic_z_out : cordic_x_out;
+  assign \$87  = word[15] ? arith_r_out : rf29;
+  assign \$88  = word[16] ? \$86  : \$87 ;
+  assign \$89  = word[17] ? \$85  : \$88 ;
+  assign \$90  = word[15] ? rf28 : rf27;
+  assign \$91  = word[15] ? rf26 : rf25;
+  assign \$92  = word[16] ? \$90  : \$91 ;
+  assign \$93  = word[15] ? rf24 : rf23;
+  assign \$94  = word[15] ? rf22 : rf21;
+  assign \$95  = word[16] ? \$93  : \$94 ;
+  assign \$96  = word[17] ? \$92  : \$95 ;
+  assign \$97  = word[18] ? \$89  : \$96 ;
+  assign \$98  = word[15] ? rf17 : rf16;
+  assign \$99  = word[15] ? rf15 : rf14;
+  assign \$100  = word[16] ? \$98  : \$99 ;
+  assign \$101  = word[15] ? rf13 : rf12;
+  assign \$102  = word[15] ? rf11 : rf10;
+  assign \$103  = word[16] ? \$101  : \$102 ;
+  assign \$104  = word[17] ? \$100  : \$103 ;
+  assign \$105  = word[15] ? rf9 : rf7;
+  assign \$106  = word[15] ? rf6 : rf5;
+  assign \$107  = word[16] ? \$105  : \$106 ;
+  assign \$108  = word[15] ? rf4 : rf3;
+  assign \$109  = word[15] ? rf2 : rf0;
+  assign \$110  = word[16] ? \$108  : \$109 ;
+  assign \$111  = word[17] ? \$107  : \$110 ;
+  assign \$112  = word[18] ? \$104  : \$111 ;
+  assign \$113  = word[19] ? \$97  : \$112 ;
+  assign \$114  = word[20] ? 16'h0000 : \$113 ;
+  assign \$117  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$118  = word[27] ? 16'h0000 : \$117 ;
+  assign \$119  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$120  = word[25] ? 16'h3244 : cordic_z_out;
+  assign \$121  = word[26] ? \$119  : \$120 ;
+  assign \$122  = word[25] ? arith_r_out : rf23;
+  assign \$123  = word[25] ? rf22 : rf20;
+  assign \$124  = word[26] ? \$122  : \$123 ;
+  assign \$125  = word[27] ? \$121  : \$124 ;
+  assign \$126  = word[28] ? \$118  : \$125 ;
+  assign \$127  = word[25] ? rf17 : rf16;
+  assign \$128  = word[25] ? rf15 : rf12;
+  assign \$129  = word[26] ? \$127  : \$128 ;
+  assign \$130  = word[25] ? rf11 : rf10;
+  assign \$131  = word[25] ? rf9 : rf8;
+  assign \$132  = word[26] ? \$130  : \$131 ;
+  assign \$133  = word[27] ? \$129  : \$132 ;
+  assign \$134  = word[25] ? rf7 : rf6;
+  assign \$135  = word[25] ? rf5 : rf4;
+  assign \$136  = word[26] ? \$134  : \$135 ;
+  assign \$137  = word[25] ? rf3 : rf2;
+  assign \$138  = word[25] ? rf1 : rf0;
+  assign \$139  = word[26] ? \$137  : \$138 ;
+  assign \$140  = word[27] ? \$136  : \$139 ;
+  assign \$141  = word[28] ? \$133  : \$140 ;
+  assign \$142  = word[29] ? \$126  : \$141 ;
+  assign \$144  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$145  = word[31] ? 16'h0000 : \$144 ;
+  assign \$146  = word[30] ? 16'h1000 : arith_r_out;
+  assign \$147  = word[30] ? rf21 : rf19;
+  assign \$148  = word[31] ? \$146  : \$147 ;
+  assign \$149  = word[32] ? \$145  : \$148 ;
+  assign \$150  = word[30] ? rf18 : rf15;
+  assign \$151  = word[30] ? rf8 : rf5;
+  assign \$152  = word[31] ? \$150  : \$151 ;
+  assign \$153  = word[30] ? rf4 : rf2;
+  assign \$154  = word[30] ? rf1 : rf0;
+  assign \$155  = word[31] ? \$153  : \$154 ;
+  assign \$156  = word[32] ? \$152  : \$155 ;
+  assign \$157  = word[33] ? \$149  : \$156 ;
+  assign \$158  = cm_run & word[78];
+  assign \$159  = ! word[83:79];
+  assign \$160  = \$158  & \$159 ;
+  assign \$161  = cm_run & word[78];
+  assign \$162  = word[83:79] == 1'h1;
+  assign \$163  = \$161  & \$162 ;
+  assign \$164  = cm_run & word[57];
+  assign \$165  = word[62:58] == 2'h2;
+  assign \$166  = \$164  & \$165 ;
+  assign \$167  = cm_run & word[64];
+  assign \$168  = word[69:65] == 2'h2;
+  assign \$169  = \$167  & \$168 ;
+  assign \$170  = cm_run & word[78];
+  assign \$171  = word[83:79] == 2'h2;
+  assign \$172  = \$170  & \$171 ;
+  assign \$173  = cm_run & word[78];
+  assign \$174  = word[83:79] == 2'h3;
+  assign \$175  = \$173  & \$174 ;
+  assign \$176  = cm_run & word[71];
+  assign \$177  = word[76:72] == 3'h4;
+  assign \$178  = \$176  & \$177 ;
+  assign \$179  = cm_run & word[78];
+  assign \$180  = word[83:79] == 3'h4;
+  assign \$181  = \$179  & \$180 ;
+  assign \$182  = cm_run & word[78];
+  assign \$183  = word[83:79] == 3'h5;
+  assign \$184  = \$182  & \$183 ;
+  assign \$185  = cm_run & word[78];
+  assign \$186  = word[83:79] == 3'h6;
+  assign \$187  = \$185  & \$186 ;
+  assign \$188  = cm_run & word[57];
+  assign \$189  = word[62:58] == 3'h7;
+  assign \$190  = \$188  & \$189 ;
+  assign \$191  = cm_run & word[78];
+  assign \$192  = word[83:79] == 3'h7;
+  assign \$193  = \$191  & \$192 ;
+  assign \$194  = cm_run & word[78];
+  assign \$195  = word[83:79] == 4'h8;
+  assign \$196  = \$194  & \$195 ;
+  assign \$197  = cm_run & word[78];
+  assign \$198  = word[83:79] == 4'h9;
+  assign \$199  = \$197  & \$198 ;
+  assign \$200  = cm_run & word[78];
+  assign \$201  = word[83:79] == 4'ha;
+  assign \$202  = \$200  & \$201 ;
+  assign \$203  = cm_run & word[57];
+  assign \$204  = word[62:58] == 4'hb;
+  assign \$205  = \$203  & \$204 ;
+  assign \$206  = cm_run & word[64];
+  assign \$207  = word[69:65] == 4'hb;
+  assign \$208  = \$206  & \$207 ;
+  assign \$209  = cm_run & word[71];
+  assign \$210  = word[76:72] == 4'hb;
+  assign \$211  = \$209  & \$210 ;
+  assign \$212  = cm_run & word[78];
+  assign \$213  = word[83:79] == 4'hb;
+  assign \$214  = \$212  & \$213 ;
+  assign \$215  = cm_run & word[71];
+  assign \$216  = word[76:72] == 4'hc;
+  assign \$217  = \$215  & \$216 ;
+  assign \$218  = cm_run & word[64];
+  assign \$219  = word[69:65] == 4'hd;
+  assign \$220  = \$218  & \$219 ;
+  assign \$221  = cm_run & word[71];
+  assign \$222  = word[76:72] == 4'hd;
+  assign \$223  = \$221  & \$222 ;
+  assign \$224  = cm_run & word[78];
+  assign \$225  = word[83:79] == 4'hd;
+  assign \$226  = \$224  & \$225 ;
+  assign \$227  = cm_run & word[64];
+  assign \$228  = word[69:65] == 4'he;
+  assign \$229  = \$227  & \$228 ;
+  assign \$230  = cm_run & word[78];
+  assign \$231  = word[83:79] == 4'he;
+  assign \$232  = \$230  & \$231 ;
+  assign \$233  = cm_run & word[64];
+  assign \$234  = word[69:65] == 4'hf;
+  assign \$235  = \$233  & \$234 ;
+  assign \$236  = cm_run & word[78];
+  assign \$237  = word[83:79] == 4'hf;
+  assign \$238  = \$236  & \$237 ;
+  assign \$239  = cm_run & word[71];
+  assign \$240  = word[76:72] == 5'h10;
+  assign \$241  = \$239  & \$240 ;
+  assign \$242  = cm_run & word[78];
+  assign \$243  = word[83:79] == 5'h10;
+  assign \$244  = \$242  & \$243 ;
+  assign \$245  = cm_run & word[71];
+  assign \$246  = word[76:72] == 5'h11;
+  assign \$247  = \$245  & \$246 ;
+  assign \$248  = cm_run & word[78];
+  assign \$249  = word[83:79] == 5'h11;
+  assign \$250  = \$248  & \$249 ;
+  assign \$251  = cm_run & word[64];
+  assign \$252  = word[69:65] == 5'h12;
+  assign \$253  = \$251  & \$252 ;
+  assign \$254  = cm_run & word[78];
+  assign \$255  = word[83:79] == 5'h12;
+  assign \$256  = \$254  & \$255 ;
+  assign \$257  = cm_run & word[78];
+  assign \$258  = word[83:79] == 5'h13;
+  assign \$259  = \$257  & \$258 ;
+  assign \$260  = cm_run & word[78];
+  assign \$261  = word[83:79] == 5'h14;
+  assign \$262  = \$260  & \$261 ;
+  assign \$263  = cm_run & word[78];
+  assign \$264  = word[83:79] == 5'h15;
+  assign \$265  = \$263  & \$264 ;
+  assign \$266  = cm_run & word[71];
+  assign \$267  = word[76:72] == 5'h16;
+  assign \$268  = \$266  & \$267 ;
+  assign \$269  = cm_run & word[57];
+  assign \$270  = word[62:58] == 5'h17;
+  assign \$271  = \$269  & \$270 ;
+  assign \$272  = cm_run & word[64];
+  assign \$273  = word[69:65] == 5'h17;
+  assign \$274  = \$272  & \$273 ;
+  assign \$275  = cm_run & word[78];
+  assign \$276  = word[83:79] == 5'h17;
+  assign \$277  = \$275  & \$276 ;
+  assign \$278  = cm_run & word[78];
+  assign \$279  = word[83:79] == 5'h18;
+  assign \$280  = \$278  & \$279 ;
   assign \$281  = cm_run & word[78];
-  assign \$282  = ! word[83:79];
+  assign \$282  = word[83:79] == 5'h19;
   assign \$283  = \$281  & \$282 ;
-  assign \$284  = cm_run & word[78];
-  assign \$285  = word[83:79] == 1'h1;
+  assign \$284  = cm_run & word[71];
+  assign \$285  = word[76:72] == 5'h1a;
   assign \$286  = \$284  & \$285 ;
-  assign \$287  = cm_run & word[57];
-  assign \$288  = word[62:58] == 2'h2;
+  assign \$287  = cm_run & word[78];
+  assign \$288  = word[83:79] == 5'h1b;
   assign \$289  = \$287  & \$288 ;
-  assign \$290  = cm_run & word[64];
-  assign \$291  = word[69:65] == 2'h2;
+  assign \$290  = cm_run & word[78];
+  assign \$291  = word[83:79] == 5'h1c;
   assign \$292  = \$290  & \$291 ;
-  assign \$293  = cm_run & word[78];
-  assign \$294  = word[83:79] == 2'h2;
+  assign \$293  = cm_run & word[71];
+  assign \$294  = word[76:72] == 5'h1d;
   assign \$295  = \$293  & \$294 ;
   assign \$296  = cm_run & word[78];
-  assign \$297  = word[83:79] == 2'h3;
+  assign \$297  = word[83:79] == 5'h1e;
   assign \$298  = \$296  & \$297 ;
-  assign \$299  = cm_run & word[71];
-  assign \$300  = word[76:72] == 3'h4;
-  assign \$301  = \$299  & \$300 ;
-  assign \$302  = cm_run & word[78];
-  assign \$303  = word[83:79] == 3'h4;
-  assign \$304  = \$302  & \$303 ;
-  assign \$305  = cm_run & word[78];
-  assign \$306  = word[83:79] == 3'h5;
-  assign \$307  = \$305  & \$306 ;
-  assign \$308  = cm_run & word[78];
-  assign \$309  = word[83:79] == 3'h6;
-  assign \$310  = \$308  & \$309 ;
-  assign \$311  = cm_run & word[57];
-  assign \$312  = word[62:58] == 3'h7;
-  assign \$313  = \$311  & \$312 ;
-  assign \$314  = cm_run & word[78];
-  assign \$315  = word[83:79] == 3'h7;
-  assign \$316  = \$314  & \$315 ;
-  assign \$317  = cm_run & word[78];
-  assign \$318  = word[83:79] == 4'h8;
-  assign \$319  = \$317  & \$318 ;
-  assign \$320  = cm_run & word[78];
-  assign \$321  = word[83:79] == 4'h9;
-  assign \$322  = \$320  & \$321 ;
-  assign \$323  = cm_run & word[78];
-  assign \$324  = word[83:79] == 4'ha;
-  assign \$325  = \$323  & \$324 ;
-  assign \$326  = cm_run & word[57];
-  assign \$327  = word[62:58] == 4'hb;
+  assign \$299  = wp__addr + word[56];
+  assign \$300  = \$299  + word[63];
+  assign \$301  = \$300  + word[70];
+  assign \$302  = \$301  + word[77];
+  assign \$303  = cm_run & word[84];
+  assign \$304  = $signed(arith_r_out) > $signed(bmax0);
+  assign \$305  = \$303  & \$304 ;
+  assign \$306  = cm_run & word[85];
+  assign \$307  = $signed(arith_r_out) > $signed(bmax1);
+  assign \$308  = \$306  & \$307 ;
+  assign \$309  = cm_run & word[86];
+  assign \$310  = $signed(arith_r_out) > $signed(bmax2);
+  assign \$311  = \$309  & \$310 ;
+  assign \$312  = cm_run & word[87];
+  assign \$313  = $signed(arith_r_out) > $signed(bmax3);
+  assign \$314  = \$312  & \$313 ;
+  assign \$315  = cm_run & word[88];
+  assign \$316  = $signed(arith_r_out) > $signed(bmax4);
+  assign \$317  = \$315  & \$316 ;
+  assign \$318  = cm_run & word[89];
+  assign \$319  = $signed(arith_r_out) > $signed(bmax5);
+  assign \$320  = \$318  & \$319 ;
+  assign \$321  = cm_run & word[90];
+  assign \$322  = $signed(arith_r_out) > $signed(bmax6);
+  assign \$323  = \$321  & \$322 ;
+  assign \$324  = cm_run & word[91];
+  assign \$325  = $signed(arith_r_out) > $signed(bmax7);
+  assign \$326  = \$324  & \$325 ;
+  assign \$328  = $signed(bmax1) < $signed(bmax0);
+  assign \$331  = \$330  ? bmax1 : bmax0;
+  assign \$333  = $signed(bmax1) < $signed(bmax0);
+  assign \$336  = \$335  ? 3'h1 : 3'h0;
+  assign \$339  = $signed(bmax3) < $signed(bmax2);
+  assign \$342  = \$341  ? bmax3 : bmax2;
+  assign \$344  = $signed(bmax3) < $signed(bmax2);
+  assign \$347  = \$346  ? 3'h3 : 3'h2;
+  assign \$350  = $signed(bmax5) < $signed(bmax4);
+  assign \$353  = \$352  ? bmax5 : bmax4;
+  assign \$355  = $signed(bmax5) < $signed(bmax4);
+  assign \$358  = \$357  ? 3'h5 : 3'h4;
+  assign \$361  = $signed(bmax7) < $signed(bmax6);
+  assign \$364  = \$363  ? bmax7 : bmax6;
   \ikcordic_wb.coproc.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
@@ -2921,17 +2926,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     rom_addr = 8'h00;
     casez (cm_state)
-      2'h0:
+      3'h0:
           rom_addr = 8'h00;
-      2'h1:
-          rom_addr = \$133 [7:0];
+      3'h1:
+          rom_addr = \$9 [7:0];
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     cm_starting = 1'h0;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
             cm_starting = 1'h1;
           end
@@ -2941,16 +2946,30 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     cm_run = 1'h0;
     casez (cm_state)
-      2'h0:
+      3'h0:
           /* empty */;
-      2'h1:
+      3'h1:
           cm_run = 1'h1;
     endcase
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    trace_raddr = \$155 [7:0];
-    if (\$162 ) begin
+    choose_step = 1'h0;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          choose_step = 1'h1;
+      3'h3:
+          choose_step = 1'h1;
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    trace_raddr = \$31 [7:0];
+    if (\$38 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -3214,7 +3233,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     rp__en = 1'h0;
-    if (\$162 ) begin
+    if (\$38 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -3478,7 +3497,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     irq_clear = 2'h0;
-    if (\$167 ) begin
+    if (\$43 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3526,7 +3545,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     write_start = 1'h0;
-    if (\$167 ) begin
+    if (\$43 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3578,673 +3597,1311 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$544  = 92'h0000000000000000a0f2000;
+          \$496  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$544  = 92'h000000000000000508f6000;
+          \$496  = 92'h000000000000000508f6000;
       8'h02:
-          \$544  = 92'h0000000000000009a8f6000;
+          \$496  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$544  = 92'h000000000000003b4816000;
+          \$496  = 92'h000000000000003b4816000;
       8'h04:
-          \$544  = 92'h000000000000003b4e26000;
+          \$496  = 92'h000000000000003b4e26000;
       8'h05:
-          \$544  = 92'h0006000000a6003264ce000;
+          \$496  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$544  = 92'h000600000096003b482e01c;
+          \$496  = 92'h000600000096003b482e01c;
       8'h07:
-          \$544  = 92'h0002000000b6003a64e6041;
+          \$496  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$544  = 92'h000e00000002003b4236000;
+          \$496  = 92'h000e00000002003b4236000;
       8'h09:
-          \$544  = 92'h0016000000820035c476000;
+          \$496  = 92'h0016000000820035c476000;
       8'h0a:
-          \$544  = 92'h00020000010600280806000;
+          \$496  = 92'h00020000010600280806000;
       8'h0b:
-          \$544  = 92'h0006000000620035e87e000;
+          \$496  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$544  = 92'h001e000000c60039e876000;
+          \$496  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$544  = 92'h0096000000720014e676000;
+          \$496  = 92'h0096000000720014e676000;
       8'h0e:
-          \$544  = 92'h00020000061a0028c82e000;
+          \$496  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$544  = 92'h00020000011600286816000;
+          \$496  = 92'h00020000011600286816000;
       8'h10:
-          \$544  = 92'h00020000064a0028e836000;
+          \$496  = 92'h00020000064a0028e836000;
       8'h11:
-          \$544  = 92'h00020000067a0028e82e000;
+          \$496  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$544  = 92'h0026000006aa003b481e000;
+          \$496  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$544  = 92'h00020000062a00294e46000;
+          \$496  = 92'h00020000062a00294e46000;
       8'h14:
-          \$544  = 92'h009e00000126002ec8ce3a4;
+          \$496  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$544  = 92'h00020000065a0029684e043;
+          \$496  = 92'h00020000065a0029684e043;
       8'h16:
-          \$544  = 92'h00020000068a00296846000;
+          \$496  = 92'h00020000068a00296846000;
       8'h17:
-          \$544  = 92'h00a600000032003b4876000;
+          \$496  = 92'h00a600000032003b4876000;
       8'h18:
-          \$544  = 92'h00020000063a002b44ce000;
+          \$496  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$544  = 92'h002600000162000dea06000;
+          \$496  = 92'h002600000162000dea06000;
       8'h1a:
-          \$544  = 92'h00020000066a002b48ce000;
+          \$496  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$544  = 92'h002e0000069a0011ea46000;
+          \$496  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$544  = 92'h002e0000060200134826000;
+          \$496  = 92'h002e0000060200134826000;
       8'h1d:
-          \$544  = 92'h00020000070a003a6afe000;
+          \$496  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$544  = 92'h00ae000006ba003b4246000;
+          \$496  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$544  = 92'h00020000072a003a64fe000;
+          \$496  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$544  = 92'h0002000006ca00296226000;
+          \$496  = 92'h0002000006ca00296226000;
       8'h21:
-          \$544  = 92'h002f6c05f75a1b7b08d6000;
+          \$496  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$544  = 92'h00360000071a0019622e000;
+          \$496  = 92'h00360000071a0019622e000;
       8'h23:
-          \$544  = 92'h002e000005f20038a8fe000;
+          \$496  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$544  = 92'h00020000073a002a622e000;
+          \$496  = 92'h00020000073a002a622e000;
       8'h25:
-          \$544  = 92'h00ae000006da00274c86000;
+          \$496  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$544  = 92'h0036000000e200282a8e000;
+          \$496  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$544  = 92'h0002000006ea0028ec26000;
+          \$496  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$544  = 92'h002e0000076a00274886000;
+          \$496  = 92'h002e0000076a00274886000;
       8'h29:
-          \$544  = 92'h00020000074a0010aace000;
+          \$496  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$544  = 92'h00020000078a003a6cfe000;
+          \$496  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$544  = 92'h002e000000f2003b423d884;
+          \$496  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$544  = 92'h0002000006fa002b4ecc809;
+          \$496  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$544  = 92'h0002000007ba003a6afca8d;
+          \$496  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$544  = 92'h00060000077a003b4256001;
+          \$496  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$544  = 92'h00160001f79a26faced6320;
+          \$496  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$544  = 92'h003e00000042003ae636041;
+          \$496  = 92'h003e00000042003ae636041;
       8'h31:
-          \$544  = 92'h0006000007ea00084606000;
+          \$496  = 92'h0006000007ea00084606000;
       8'h32:
-          \$544  = 92'h0016000007ca003b4c5e000;
+          \$496  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$544  = 92'h004600000012003b4e66000;
+          \$496  = 92'h004600000012003b4e66000;
       8'h34:
-          \$544  = 92'h00ae0000017200386ece000;
+          \$496  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$544  = 92'h004e00000182003a46ce000;
+          \$496  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$544  = 92'h00ae000007aa003a4686000;
+          \$496  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$544  = 92'h004e000000220038663e000;
+          \$496  = 92'h004e000000220038663e000;
       8'h38:
-          \$544  = 92'h005600000052003aa626000;
+          \$496  = 92'h005600000052003aa626000;
       8'h39:
-          \$544  = 92'h0002000001e2002a4e1e000;
+          \$496  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$544  = 92'h0002000001c20028681e000;
+          \$496  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$544  = 92'h0002000003c20028681e000;
+          \$496  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$544  = 92'h0002000003e2002a481e000;
+          \$496  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$544  = 92'h001e000005c200084886000;
+          \$496  = 92'h001e000005c200084886000;
       8'h3e:
-          \$544  = 92'h0002000001f2003b4cce000;
+          \$496  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$544  = 92'h0002000001d2003b44ce000;
+          \$496  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$544  = 92'h0002000003d2003b44ce000;
+          \$496  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$544  = 92'h0002000003f2003b44ce000;
+          \$496  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$544  = 92'h0006000007da003804fe000;
+          \$496  = 92'h0006000007da003804fe000;
       8'h43:
-          \$544  = 92'h001600000202003b4236000;
+          \$496  = 92'h001600000202003b4236000;
       8'h44:
-          \$544  = 92'h00020000021200382426380;
+          \$496  = 92'h00020000021200382426380;
       8'h45:
-          \$544  = 92'h00160000041200383016041;
+          \$496  = 92'h00160000041200383016041;
       8'h46:
-          \$544  = 92'h00020258b402367b510609c;
+          \$496  = 92'h00020258b402367b510609c;
       8'h47:
-          \$544  = 92'h0002000af7fa326a6002041;
+          \$496  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$544  = 92'h0006000df882347b4d06000;
+          \$496  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$544  = 92'h0f0200000812003b4102000;
+          \$496  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$544  = 92'hf0036c000932287a80ea000;
+          \$496  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$544  = 92'h00000000000000392e8e000;
+          \$496  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$544  = 92'h000e0000080a003b5106000;
+          \$496  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h4e:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h4f:
-          \$544  = 92'h004e00000152003920ca000;
+          \$496  = 92'h004e00000152003920ca000;
       8'h50:
-          \$544  = 92'h330200000832003b5106000;
+          \$496  = 92'h330200000832003b5106000;
       8'h51:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h52:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h53:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h54:
-          \$544  = 92'hcc02000008c2003b4102000;
+          \$496  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h56:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h57:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h58:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h59:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h5a:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h5b:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h5c:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h5d:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h5e:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h5f:
-          \$544  = 92'h00004c000000447a20da000;
+          \$496  = 92'h00004c000000447a20da000;
       8'h60:
-          \$544  = 92'h00000000000000388eee000;
+          \$496  = 92'h00000000000000388eee000;
       8'h61:
-          \$544  = 92'h0000cc00000084792ede000;
+          \$496  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$544  = 92'h00000000000000398eee000;
+          \$496  = 92'h00000000000000398eee000;
       8'h63:
-          \$544  = 92'h00000000000000390e1e000;
+          \$496  = 92'h00000000000000390e1e000;
       8'h64:
-          \$544  = 92'h009e0000023200391055900;
+          \$496  = 92'h009e0000023200391055900;
       8'h65:
-          \$544  = 92'h00ae000005d2003910cd18d;
+          \$496  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$544  = 92'h001600000432003b5105901;
+          \$496  = 92'h001600000432003b5105901;
       8'h67:
-          \$544  = 92'h0046000005e2003900c9219;
+          \$496  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$544  = 92'h030200000822003b510418d;
+          \$496  = 92'h030200000822003b510418d;
       8'h69:
-          \$544  = 92'h0c02000008b2003b4100219;
+          \$496  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$544  = 92'hc00200000972003b4102001;
+          \$496  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h6c:
-          \$544  = 92'h300200000942003b4102000;
+          \$496  = 92'h300200000942003b4102000;
       8'h6d:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h6e:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h6f:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h70:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h71:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h72:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h73:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h74:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h75:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h76:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h77:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h78:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h79:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h7a:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h7b:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h7c:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h7d:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h7e:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h7f:
-          \$544  = 92'h0000005810004c7b40d2000;
+          \$496  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$544  = 92'h000001781000484b44d6000;
+          \$496  = 92'h000001781000484b44d6000;
       8'h81:
-          \$544  = 92'h000001f810008c7b4ad6000;
+          \$496  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$544  = 92'h000001b810004a7b44d6000;
+          \$496  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$544  = 92'h000002f81000885b44d6000;
+          \$496  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$544  = 92'h000201d812728a7b4ad629c;
+          \$496  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$544  = 92'h009e000002d2003b445e041;
+          \$496  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$544  = 92'h000200000472003b446629c;
+          \$496  = 92'h000200000472003b446629c;
       8'h87:
-          \$544  = 92'h0002000002e2003b45063d5;
+          \$496  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$544  = 92'h009e000004d2003b4102041;
+          \$496  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$544  = 92'h0002000004e2003b4102394;
+          \$496  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$544  = 92'h0002000002a2003b41023cd;
+          \$496  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$544  = 92'h0002000004a2003b41023d9;
+          \$496  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$544  = 92'h000000000000003b4102041;
+          \$496  = 92'h000000000000003b4102041;
       8'h8d:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h8e:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h8f:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h90:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h91:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h92:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h93:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h94:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h95:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h96:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h97:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h98:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h99:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h9a:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h9b:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h9c:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h9d:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h9e:
-          \$544  = 92'h000000000000003b4102000;
+          \$496  = 92'h000000000000003b4102000;
       8'h9f:
-          \$544  = 92'h0000bc001000517b20d2400;
+          \$496  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$544  = 92'h000000000000003aa24e041;
+          \$496  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$544  = 92'h0000dc001000917b2ed6410;
+          \$496  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$544  = 92'h0000040000005e7a02de041;
+          \$496  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$544  = 92'h000000000000003aae5e000;
+          \$496  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$544  = 92'h0096040002c29e7a0ede000;
+          \$496  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$544  = 92'h00770c000322577aaede000;
+          \$496  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$544  = 92'h009f1c0004c2977aaede000;
+          \$496  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$544  = 92'h000200000302000b4ece000;
+          \$496  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$544  = 92'h001600000522001e0a4e000;
+          \$496  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$544  = 92'h000200000502001b4cce000;
+          \$496  = 92'h000200000502001b4cce000;
       8'haa:
-          \$544  = 92'h007600000332001e0a66000;
+          \$496  = 92'h007600000332001e0a66000;
       8'hab:
-          \$544  = 92'h005e0000053200220c5e000;
+          \$496  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$544  = 92'h007e00000312003aacce000;
+          \$496  = 92'h007e00000312003aacce000;
       8'had:
-          \$544  = 92'h006e00000352001dae76000;
+          \$496  = 92'h006e00000352001dae76000;
       8'hae:
-          \$544  = 92'h00be00000512003aacce000;
+          \$496  = 92'h00be00000512003aacce000;
       8'haf:
-          \$544  = 92'h007e00000362001dae66000;
+          \$496  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$544  = 92'h00160000055200220c0e000;
+          \$496  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$544  = 92'h008600000342001e6c76000;
+          \$496  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$544  = 92'h007600000382001dcc66000;
+          \$496  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$544  = 92'h00860000054200224c7e000;
+          \$496  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$544  = 92'h00be0000039200224c4e000;
+          \$496  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$544  = 92'h008e000005620021cc7e000;
+          \$496  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$544  = 92'h005e000003a20021cc4e000;
+          \$496  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$544  = 92'h0086000003b2003a0c5e000;
+          \$496  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$544  = 92'h00c60000058200395066000;
+          \$496  = 92'h00c60000058200395066000;
       8'hb9:
-          \$544  = 92'h00ce00000592003a106e000;
+          \$496  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$544  = 92'h00dfac0005a2527a9106000;
+          \$496  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$544  = 92'h00e6000005b20038eeae000;
+          \$496  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$544  = 92'h8103dc000842927a9106000;
+          \$496  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$544  = 92'h01020000086200380eae000;
+          \$496  = 92'h01020000086200380eae000;
       8'hbe:
-          \$544  = 92'h42020000087200395096000;
+          \$496  = 92'h42020000087200395096000;
       8'hbf:
-          \$544  = 92'h00f600000372003a100e000;
+          \$496  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$544  = 92'h4102000008520038f0c6000;
+          \$496  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$544  = 92'h003e000005720039509e000;
+          \$496  = 92'h003e000005720039509e000;
       8'hc2:
-          \$544  = 92'h820200000892003a107e000;
+          \$496  = 92'h820200000892003a107e000;
       8'hc3:
-          \$544  = 92'h0202000008a2003810c6000;
+          \$496  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$544  = 92'h2402000008d2003950a6000;
+          \$496  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$544  = 92'h1402000008e2003950b6000;
+          \$496  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$544  = 92'h0402000008f2003950be000;
+          \$496  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$544  = 92'h1802000009020039504e000;
+          \$496  = 92'h1802000009020039504e000;
       8'hc8:
-          \$544  = 92'h28020000091200395076000;
+          \$496  = 92'h28020000091200395076000;
       8'hc9:
-          \$544  = 92'h080200000922003b5106000;
+          \$496  = 92'h080200000922003b5106000;
       8'hca:
-          \$544  = 92'h100200000952003b4102000;
+          \$496  = 92'h100200000952003b4102000;
       8'hcb:
-          \$544  = 92'h200200000962003b4102000;
+          \$496  = 92'h200200000962003b4102000;
       8'hcc:
-          \$544  = 92'h400200000982003b4102000;
+          \$496  = 92'h400200000982003b4102000;
       8'hcd:
-          \$544  = 92'h800200000992003b4102000;
+          \$496  = 92'h800200000992003b4102000;
       default:
-          \$544  = 92'h00000000000000000000000;
+          \$496  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$544  = 92'h00000000000000000000000;
+      \$496  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$545  = \$183 ;
+    \$497  = \$60 ;
     if (rst) begin
-      \$545  = 16'h0000;
+      \$497  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$546  = \$194 ;
+    \$498  = \$71 ;
+    if (rst) begin
+      \$498  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$499  = \$77 ;
+    if (rst) begin
+      \$499  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$500  = \$114 ;
+    if (rst) begin
+      \$500  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$501  = \$142 ;
+    if (rst) begin
+      \$501  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$502  = \$157 ;
+    if (rst) begin
+      \$502  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$503  = rf0;
+    if (\$160 ) begin
+      \$503  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$503  = h_py;
+          end
+    endcase
+    if (rst) begin
+      \$503  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$504  = rf1;
+    if (\$163 ) begin
+      \$504  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$504  = h_px;
+          end
+    endcase
+    if (rst) begin
+      \$504  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$505  = rf2;
+    if (\$166 ) begin
+      \$505  = cordic_x_out;
+    end
+    if (\$169 ) begin
+      \$505  = cordic_y_out;
+    end
+    if (\$172 ) begin
+      \$505  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$505  = h_pz;
+          end
+    endcase
+    if (rst) begin
+      \$505  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$506  = rf3;
+    if (\$175 ) begin
+      \$506  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$506  = h_cur1;
+          end
+    endcase
+    if (rst) begin
+      \$506  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$507  = rf4;
+    if (\$178 ) begin
+      \$507  = cordic_z_out;
+    end
+    if (\$181 ) begin
+      \$507  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$507  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$507  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$508  = rf5;
+    if (\$184 ) begin
+      \$508  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$508  = h_ay;
+          end
+    endcase
+    if (rst) begin
+      \$508  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$509  = rf6;
+    if (\$187 ) begin
+      \$509  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$509  = h_ny;
+          end
+    endcase
+    if (rst) begin
+      \$509  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$510  = rf7;
+    if (\$190 ) begin
+      \$510  = cordic_x_out;
+    end
+    if (\$193 ) begin
+      \$510  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$510  = h_oy;
+          end
+    endcase
+    if (rst) begin
+      \$510  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$511  = rf8;
+    if (\$196 ) begin
+      \$511  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$511  = h_ax;
+          end
+    endcase
+    if (rst) begin
+      \$511  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$512  = rf9;
+    if (\$199 ) begin
+      \$512  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$512  = h_cur5;
+          end
+    endcase
+    if (rst) begin
+      \$512  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$513  = rf10;
+    if (\$202 ) begin
+      \$513  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$513  = h_nx;
+          end
+    endcase
+    if (rst) begin
+      \$513  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$514  = rf11;
+    if (\$205 ) begin
+      \$514  = cordic_x_out;
+    end
+    if (\$208 ) begin
+      \$514  = cordic_y_out;
+    end
+    if (\$211 ) begin
+      \$514  = cordic_z_out;
+    end
+    if (\$214 ) begin
+      \$514  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$514  = h_ox;
+          end
+    endcase
+    if (rst) begin
+      \$514  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$515  = rf12;
+    if (\$217 ) begin
+      \$515  = cordic_z_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$515  = h_cur2;
+          end
+    endcase
+    if (rst) begin
+      \$515  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$516  = rf13;
+    if (\$220 ) begin
+      \$516  = cordic_y_out;
+    end
+    if (\$223 ) begin
+      \$516  = cordic_z_out;
+    end
+    if (\$226 ) begin
+      \$516  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$516  = h_cur3;
+          end
+    endcase
+    if (rst) begin
+      \$516  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$517  = rf14;
+    if (\$229 ) begin
+      \$517  = cordic_y_out;
+    end
+    if (\$232 ) begin
+      \$517  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$517  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$517  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$518  = rf15;
+    if (\$235 ) begin
+      \$518  = cordic_y_out;
+    end
+    if (\$238 ) begin
+      \$518  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$518  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$518  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$519  = rf16;
+    if (\$241 ) begin
+      \$519  = cordic_z_out;
+    end
+    if (\$244 ) begin
+      \$519  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$519  = h_nz;
+          end
+    endcase
+    if (rst) begin
+      \$519  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$520  = rf17;
+    if (\$247 ) begin
+      \$520  = cordic_z_out;
+    end
+    if (\$250 ) begin
+      \$520  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$520  = h_oz;
+          end
+    endcase
+    if (rst) begin
+      \$520  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$521  = rf18;
+    if (\$253 ) begin
+      \$521  = cordic_y_out;
+    end
+    if (\$256 ) begin
+      \$521  = arith_r_out;
+    end
+    if (rst) begin
+      \$521  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$522  = rf19;
+    if (\$259 ) begin
+      \$522  = arith_r_out;
+    end
+    if (rst) begin
+      \$522  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$523  = rf20;
+    if (\$262 ) begin
+      \$523  = arith_r_out;
+    end
+    if (rst) begin
+      \$523  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$524  = rf21;
+    if (\$265 ) begin
+      \$524  = arith_r_out;
+    end
+    if (rst) begin
+      \$524  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$525  = rf22;
+    if (\$268 ) begin
+      \$525  = cordic_z_out;
+    end
+    if (rst) begin
+      \$525  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$526  = rf23;
+    if (\$271 ) begin
+      \$526  = cordic_x_out;
+    end
+    if (\$274 ) begin
+      \$526  = cordic_y_out;
+    end
+    if (\$277 ) begin
+      \$526  = arith_r_out;
+    end
+    if (rst) begin
+      \$526  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$527  = rf24;
+    if (\$280 ) begin
+      \$527  = arith_r_out;
+    end
+    if (rst) begin
+      \$527  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$528  = rf25;
+    if (\$283 ) begin
+      \$528  = arith_r_out;
+    end
+    if (rst) begin
+      \$528  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$529  = rf26;
+    if (\$286 ) begin
+      \$529  = cordic_z_out;
+    end
+    if (rst) begin
+      \$529  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$530  = rf27;
+    if (\$289 ) begin
+      \$530  = arith_r_out;
+    end
+    if (rst) begin
+      \$530  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$531  = rf28;
+    if (\$292 ) begin
+      \$531  = arith_r_out;
+    end
+    if (rst) begin
+      \$531  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$532  = rf29;
+    if (\$295 ) begin
+      \$532  = cordic_z_out;
+    end
+    if (rst) begin
+      \$532  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$533  = rf30;
+    if (\$298 ) begin
+      \$533  = arith_r_out;
+    end
+    if (rst) begin
+      \$533  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$534  = wp__addr;
+    if (cm_run) begin
+      \$534  = \$302 [7:0];
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$534  = 8'h1f;
+          end
+    endcase
+    if (rst) begin
+      \$534  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$535  = bmax0;
+    if (cm_starting) begin
+      \$535  = 16'h0000;
+    end else if (\$305 ) begin
+      \$535  = arith_r_out;
+    end
+    if (rst) begin
+      \$535  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$536  = bmax1;
+    if (cm_starting) begin
+      \$536  = 16'h0000;
+    end else if (\$308 ) begin
+      \$536  = arith_r_out;
+    end
+    if (rst) begin
+      \$536  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$537  = bmax2;
+    if (cm_starting) begin
+      \$537  = 16'h0000;
+    end else if (\$311 ) begin
+      \$537  = arith_r_out;
+    end
+    if (rst) begin
+      \$537  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$538  = bmax3;
+    if (cm_starting) begin
+      \$538  = 16'h0000;
+    end else if (\$314 ) begin
+      \$538  = arith_r_out;
+    end
+    if (rst) begin
+      \$538  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$539  = bmax4;
+    if (cm_starting) begin
+      \$539  = 16'h0000;
+    end else if (\$317 ) begin
+      \$539  = arith_r_out;
+    end
+    if (rst) begin
+      \$539  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$540  = bmax5;
+    if (cm_starting) begin
+      \$540  = 16'h0000;
+    end else if (\$320 ) begin
+      \$540  = arith_r_out;
+    end
+    if (rst) begin
+      \$540  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$541  = bmax6;
+    if (cm_starting) begin
+      \$541  = 16'h0000;
+    end else if (\$323 ) begin
+      \$541  = arith_r_out;
+    end
+    if (rst) begin
+      \$541  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$542  = bmax7;
+    if (cm_starting) begin
+      \$542  = 16'h0000;
+    end else if (\$326 ) begin
+      \$542  = arith_r_out;
+    end
+    if (rst) begin
+      \$542  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$543  = choose0_d0;
+    if (choose_step) begin
+      \$543  = \$331 ;
+    end
+    if (rst) begin
+      \$543  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$544  = choose0_i0;
+    if (choose_step) begin
+      \$544  = \$336 ;
+    end
+    if (rst) begin
+      \$544  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$545  = choose0_f0;
+    if (choose_step) begin
+      \$545  = \$337 ;
+    end
+    if (rst) begin
+      \$545  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$546  = choose0_d1;
+    if (choose_step) begin
+      \$546  = \$342 ;
+    end
     if (rst) begin
       \$546  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$547  = \$200 ;
+    \$547  = choose0_i1;
+    if (choose_step) begin
+      \$547  = \$347 ;
+    end
     if (rst) begin
-      \$547  = 16'h0000;
+      \$547  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$548  = \$237 ;
+    \$548  = choose0_f1;
+    if (choose_step) begin
+      \$548  = \$348 ;
+    end
     if (rst) begin
-      \$548  = 16'h0000;
+      \$548  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$549  = \$265 ;
+    \$549  = choose0_d2;
+    if (choose_step) begin
+      \$549  = \$353 ;
+    end
     if (rst) begin
       \$549  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$550  = \$280 ;
+    \$550  = choose0_i2;
+    if (choose_step) begin
+      \$550  = \$358 ;
+    end
     if (rst) begin
-      \$550  = 16'h0000;
+      \$550  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$551  = rf0;
-    if (\$283 ) begin
-      \$551  = arith_r_out;
+    \$551  = choose0_f2;
+    if (choose_step) begin
+      \$551  = \$359 ;
     end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$551  = h_py;
-          end
-    endcase
     if (rst) begin
-      \$551  = 16'h0000;
+      \$551  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$552  = rf1;
-    if (\$286 ) begin
-      \$552  = arith_r_out;
+    \$552  = choose0_d3;
+    if (choose_step) begin
+      \$552  = \$364 ;
     end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$552  = h_px;
-          end
-    endcase
     if (rst) begin
       \$552  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$553  = rf2;
-    if (\$289 ) begin
-      \$553  = cordic_x_out;
+    \$553  = choose0_i3;
+    if (choose_step) begin
+      \$553  = \$369 ;
     end
-    if (\$292 ) begin
-      \$553  = cordic_y_out;
-    end
-    if (\$295 ) begin
-      \$553  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$553  = h_pz;
-          end
-    endcase
     if (rst) begin
-      \$553  = 16'h0000;
+      \$553  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$554  = rf3;
-    if (\$298 ) begin
-      \$554  = arith_r_out;
+    \$554  = choose0_f3;
+    if (choose_step) begin
+      \$554  = \$370 ;
     end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$554  = h_cur1;
-          end
-    endcase
     if (rst) begin
-      \$554  = 16'h0000;
+      \$554  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$555  = rf4;
-    if (\$301 ) begin
-      \$555  = cordic_z_out;
+    \$555  = chosen;
+    if (choose_step) begin
+      \$555  = \$397 ;
     end
-    if (\$304 ) begin
-      \$555  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$555  = h_cur4;
-          end
-    endcase
     if (rst) begin
-      \$555  = 16'h0000;
+      \$555  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$556  = rf5;
-    if (\$307 ) begin
-      \$556  = arith_r_out;
+    \$556  = feasible_any;
+    if (choose_step) begin
+      \$556  = \$400 ;
     end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$556  = h_ay;
-          end
-    endcase
     if (rst) begin
-      \$556  = 16'h0000;
+      \$556  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$557  = rf6;
-    if (\$310 ) begin
-      \$557  = arith_r_out;
-    end
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$557  = h_ny;
-          end
-    endcase
+    \$557  = 1'h0;
     if (rst) begin
-      \$557  = 16'h0000;
+      \$557  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$558  = rf7;
-    if (\$313 ) begin
-      \$558  = cordic_x_out;
-    end
-    if (\$316 ) begin
-      \$558  = arith_r_out;
-    end
+    \$558  = 1'h0;
     casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$558  = h_oy;
+      3'h0:
+          /* empty */;
+      3'h1:
+          if (\$405 ) begin
+            \$558  = 1'h1;
+          end else if (\$412 ) begin
+            \$558  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$558  = 16'h0000;
+      \$558  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$559  = rf8;
-    if (\$319 ) begin
-      \$559  = arith_r_out;
-    end
+    \$559  = busy;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$559  = h_ax;
+            \$559  = 1'h1;
           end
+      3'h1:
+          if (\$405 ) begin
+            \$559  = 1'h0;
+          end else if (\$412 ) begin
+            \$559  = 1'h0;
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          \$559  = 1'h0;
     endcase
     if (rst) begin
-      \$559  = 16'h0000;
+      \$559  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$560  = rf9;
-    if (\$322 ) begin
-      \$560  = arith_r_out;
-    end
+    \$560  = done;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$560  = h_cur5;
+            \$560  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$560  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$560  = 16'h0000;
+      \$560  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$561  = rf10;
-    if (\$325 ) begin
-      \$561  = arith_r_out;
-    end
+    \$561  = err;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$561  = h_nx;
+            \$561  = 1'h0;
+          end
+      3'h1:
+          if (\$405 ) begin
+            \$561  = 1'h1;
+          end else if (\$412 ) begin
+            \$561  = 1'h1;
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$561  = 1'h1;
+          end else if (\$433 ) begin
+            \$561  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$561  = 16'h0000;
+      \$561  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$562  = rf11;
-    if (\$328 ) begin
-      \$562  = cordic_x_out;
-    end
-    if (\$331 ) begin
-      \$562  = cordic_y_out;
-    end
-    if (\$334 ) begin
-      \$562  = cordic_z_out;
-    end
-    if (\$337 ) begin
-      \$562  = arith_r_out;
-    end
+    \$562  = err_code;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$562  = h_ox;
+            \$562  = 16'h0000;
+          end
+      3'h1:
+          if (\$405 ) begin
+            \$562  = 16'h0002;
+          end else if (\$412 ) begin
+            \$562  = { 6'h00, \$429  };
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$562  = 16'h0003;
+          end else if (\$433 ) begin
+            \$562  = 16'h0004;
           end
     endcase
     if (rst) begin
@@ -4253,15 +4910,20 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$563  = rf12;
-    if (\$340 ) begin
-      \$563  = cordic_z_out;
-    end
+    \$563  = cycles;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$563  = h_cur2;
+            \$563  = 16'h0001;
           end
+      3'h1:
+          \$563  = \$402 [15:0];
+      3'h2:
+          \$563  = \$430 [15:0];
+      3'h3:
+          \$563  = \$431 [15:0];
+      3'h4:
+          \$563  = \$432 [15:0];
     endcase
     if (rst) begin
       \$563  = 16'h0000;
@@ -4269,512 +4931,632 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$564  = rf13;
-    if (\$343 ) begin
-      \$564  = cordic_y_out;
-    end
-    if (\$346 ) begin
-      \$564  = cordic_z_out;
-    end
-    if (\$349 ) begin
-      \$564  = arith_r_out;
-    end
+    \$564  = cm_step;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$564  = h_cur3;
+            \$564  = 8'h00;
+          end
+      3'h1:
+          \$564  = \$401 [7:0];
+    endcase
+    if (rst) begin
+      \$564  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$565  = flag_shoulder_singular;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$565  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$565  = rf6[15];
           end
     endcase
     if (rst) begin
-      \$564  = 16'h0000;
+      \$565  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$565  = rf14;
-    if (\$352 ) begin
-      \$565  = cordic_y_out;
-    end
-    if (\$355 ) begin
-      \$565  = arith_r_out;
-    end
+    \$566  = flag_wrist_singular;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$565  = h_cur6;
+            \$566  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$566  = \$476 ;
           end
     endcase
     if (rst) begin
-      \$565  = 16'h0000;
+      \$566  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$566  = rf15;
-    if (\$358 ) begin
-      \$566  = cordic_y_out;
-    end
-    if (\$361 ) begin
-      \$566  = arith_r_out;
-    end
+    \$567  = flag_unreachable;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$566  = h_az;
+            \$567  = 1'h0;
+          end
+      3'h1:
+          if (\$405 ) begin
+          end else if (\$412 ) begin
+            \$567  = \$418 ;
           end
     endcase
     if (rst) begin
-      \$566  = 16'h0000;
+      \$567  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$567  = rf16;
-    if (\$364 ) begin
-      \$567  = cordic_z_out;
-    end
-    if (\$367 ) begin
-      \$567  = arith_r_out;
-    end
+    \$568  = flag_invalid;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$567  = h_nz;
+            \$568  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$568  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$567  = 16'h0000;
+      \$568  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$568  = rf17;
-    if (\$370 ) begin
-      \$568  = cordic_z_out;
-    end
-    if (\$373 ) begin
-      \$568  = arith_r_out;
-    end
+    \$569  = flag_out_of_limits;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$568  = h_oz;
+            \$569  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+            \$569  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$568  = 16'h0000;
+      \$569  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$569  = rf18;
-    if (\$376 ) begin
-      \$569  = cordic_y_out;
-    end
-    if (\$379 ) begin
-      \$569  = arith_r_out;
-    end
-    if (rst) begin
-      \$569  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$570  = rf19;
-    if (\$382 ) begin
-      \$570  = arith_r_out;
-    end
+    \$570  = v_px;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$570  = h_px;
+          end
+    endcase
     if (rst) begin
       \$570  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$571  = rf20;
-    if (\$385 ) begin
-      \$571  = arith_r_out;
-    end
+    \$571  = v_py;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$571  = h_py;
+          end
+    endcase
     if (rst) begin
       \$571  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$572  = rf21;
-    if (\$388 ) begin
-      \$572  = arith_r_out;
-    end
+    \$572  = v_pz;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$572  = h_pz;
+          end
+    endcase
     if (rst) begin
       \$572  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$573  = rf22;
-    if (\$391 ) begin
-      \$573  = cordic_z_out;
-    end
+    \$573  = v_nx;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$573  = h_nx;
+          end
+    endcase
     if (rst) begin
       \$573  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$574  = rf23;
-    if (\$394 ) begin
-      \$574  = cordic_x_out;
-    end
-    if (\$397 ) begin
-      \$574  = cordic_y_out;
-    end
-    if (\$400 ) begin
-      \$574  = arith_r_out;
-    end
+    \$574  = v_ny;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$574  = h_ny;
+          end
+    endcase
     if (rst) begin
       \$574  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$575  = rf24;
-    if (\$403 ) begin
-      \$575  = arith_r_out;
-    end
+    \$575  = v_nz;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$575  = h_nz;
+          end
+    endcase
     if (rst) begin
       \$575  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$576  = rf25;
-    if (\$406 ) begin
-      \$576  = arith_r_out;
-    end
+    \$576  = v_ox;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$576  = h_ox;
+          end
+    endcase
     if (rst) begin
       \$576  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$577  = rf26;
-    if (\$409 ) begin
-      \$577  = cordic_z_out;
-    end
+    \$577  = v_oy;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$577  = h_oy;
+          end
+    endcase
     if (rst) begin
       \$577  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$578  = rf27;
-    if (\$412 ) begin
-      \$578  = arith_r_out;
-    end
+    \$578  = v_oz;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$578  = h_oz;
+          end
+    endcase
     if (rst) begin
       \$578  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$579  = rf28;
-    if (\$415 ) begin
-      \$579  = arith_r_out;
-    end
+    \$579  = v_ax;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$579  = h_ax;
+          end
+    endcase
     if (rst) begin
       \$579  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$580  = rf29;
-    if (\$418 ) begin
-      \$580  = cordic_z_out;
-    end
+    \$580  = v_ay;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$580  = h_ay;
+          end
+    endcase
     if (rst) begin
       \$580  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$581  = rf30;
-    if (\$421 ) begin
-      \$581  = arith_r_out;
-    end
+    \$581  = v_az;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$581  = h_az;
+          end
+    endcase
     if (rst) begin
       \$581  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$582  = wp__addr;
-    if (cm_run) begin
-      \$582  = \$425 [7:0];
-    end
+    \$582  = v_cur1;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$582  = 8'h1f;
+            \$582  = h_cur1;
           end
     endcase
     if (rst) begin
-      \$582  = 8'h00;
+      \$582  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$583  = bmax0;
-    if (cm_starting) begin
-      \$583  = 16'h0000;
-    end else if (\$428 ) begin
-      \$583  = arith_r_out;
-    end
+    \$583  = v_cur2;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$583  = h_cur2;
+          end
+    endcase
     if (rst) begin
       \$583  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$584  = bmax1;
-    if (cm_starting) begin
-      \$584  = 16'h0000;
-    end else if (\$431 ) begin
-      \$584  = arith_r_out;
-    end
-    if (rst) begin
-      \$584  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$585  = bmax2;
-    if (cm_starting) begin
-      \$585  = 16'h0000;
-    end else if (\$434 ) begin
-      \$585  = arith_r_out;
-    end
-    if (rst) begin
-      \$585  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$586  = bmax3;
-    if (cm_starting) begin
-      \$586  = 16'h0000;
-    end else if (\$437 ) begin
-      \$586  = arith_r_out;
-    end
-    if (rst) begin
-      \$586  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$587  = bmax4;
-    if (cm_starting) begin
-      \$587  = 16'h0000;
-    end else if (\$440 ) begin
-      \$587  = arith_r_out;
-    end
-    if (rst) begin
-      \$587  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$588  = bmax5;
-    if (cm_starting) begin
-      \$588  = 16'h0000;
-    end else if (\$443 ) begin
-      \$588  = arith_r_out;
-    end
-    if (rst) begin
-      \$588  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$589  = bmax6;
-    if (cm_starting) begin
-      \$589  = 16'h0000;
-    end else if (\$446 ) begin
-      \$589  = arith_r_out;
-    end
-    if (rst) begin
-      \$589  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$590  = bmax7;
-    if (cm_starting) begin
-      \$590  = 16'h0000;
-    end else if (\$449 ) begin
-      \$590  = arith_r_out;
-    end
-    if (rst) begin
-      \$590  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$591  = 1'h0;
-    if (rst) begin
-      \$591  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$592  = 1'h0;
+    \$584  = v_cur3;
     casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          if (\$454 ) begin
-            \$592  = 1'h1;
-          end else if (\$461 ) begin
-            \$592  = 1'h1;
+      3'h0:
+          if (start_req) begin
+            \$584  = h_cur3;
           end
     endcase
     if (rst) begin
-      \$592  = 1'h0;
+      \$584  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$593  = busy;
-    (* full_case = 1 *)
+    \$585  = v_cur4;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$593  = 1'h1;
+            \$585  = h_cur4;
           end
-      2'h1:
-          if (\$454 ) begin
-            \$593  = 1'h0;
-          end else if (\$461 ) begin
-            \$593  = 1'h0;
-          end
-      2'h2:
-          /* empty */;
-      2'h3:
-          \$593  = 1'h0;
     endcase
     if (rst) begin
-      \$593  = 1'h0;
+      \$585  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$594  = done;
-    (* full_case = 1 *)
+    \$586  = v_cur5;
     casez (cm_state)
-      2'h0:
+      3'h0:
           if (start_req) begin
-            \$594  = 1'h0;
+            \$586  = h_cur5;
           end
-      2'h1:
+    endcase
+    if (rst) begin
+      \$586  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$587  = v_cur6;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$587  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$587  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$588  = cm_state;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$588  = 3'h1;
+          end
+      3'h1:
+          if (\$405 ) begin
+            \$588  = 3'h0;
+          end else if (\$412 ) begin
+            \$588  = 3'h0;
+          end else if (\$413 ) begin
+            \$588  = 3'h2;
+          end
+      3'h2:
+          \$588  = 3'h3;
+      3'h3:
+          \$588  = 3'h4;
+      3'h4:
+          \$588  = 3'h0;
+    endcase
+    if (rst) begin
+      \$588  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$589  = joint_q1;
+    casez (cm_state)
+      3'h0:
           /* empty */;
-      2'h2:
+      3'h1:
           /* empty */;
-      2'h3:
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$481 ) begin
+          end else if (\$433 ) begin
           end else begin
-            \$594  = 1'h1;
+            \$589  = \$440 ;
           end
     endcase
     if (rst) begin
-      \$594  = 1'h0;
+      \$589  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$595  = err;
-    (* full_case = 1 *)
+    \$590  = joint_q2;
     casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$595  = 1'h0;
-          end
-      2'h1:
-          if (\$454 ) begin
-            \$595  = 1'h1;
-          end else if (\$461 ) begin
-            \$595  = 1'h1;
-          end
-      2'h2:
+      3'h0:
           /* empty */;
-      2'h3:
-          if (rf1[15]) begin
-            \$595  = 1'h1;
-          end else if (\$481 ) begin
-            \$595  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$595  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$596  = err_code;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$596  = 16'h0000;
-          end
-      2'h1:
-          if (\$454 ) begin
-            \$596  = 16'h0002;
-          end else if (\$461 ) begin
-            \$596  = { 6'h00, \$478  };
-          end
-      2'h2:
+      3'h1:
           /* empty */;
-      2'h3:
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
           if (rf1[15]) begin
-            \$596  = 16'h0003;
-          end else if (\$481 ) begin
-            \$596  = 16'h0004;
+          end else if (\$433 ) begin
+          end else begin
+            \$590  = \$447 ;
           end
     endcase
     if (rst) begin
-      \$596  = 16'h0000;
+      \$590  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$597  = cycles;
-    (* full_case = 1 *)
+    \$591  = joint_q3;
     casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$597  = 16'h0001;
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$591  = \$454 ;
           end
-      2'h1:
-          \$597  = \$451 [15:0];
-      2'h2:
-          \$597  = \$479 [15:0];
-      2'h3:
-          \$597  = \$480 [15:0];
     endcase
     if (rst) begin
-      \$597  = 16'h0000;
+      \$591  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$598  = cm_step;
+    \$592  = joint_q4;
     casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$598  = 8'h00;
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$592  = \$461 ;
           end
-      2'h1:
-          \$598  = \$450 [7:0];
+    endcase
+    if (rst) begin
+      \$592  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$593  = joint_q5;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$593  = \$468 ;
+          end
+    endcase
+    if (rst) begin
+      \$593  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$594  = joint_q6;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$594  = \$475 ;
+          end
+    endcase
+    if (rst) begin
+      \$594  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$595  = sol_chosen;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$595  = chosen;
+          end
+    endcase
+    if (rst) begin
+      \$595  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$596  = sol_valid;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$596  = 8'hff;
+          end
+    endcase
+    if (rst) begin
+      \$596  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$597  = sol_singular;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$597  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] };
+          end
+    endcase
+    if (rst) begin
+      \$597  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$598  = sol_limits;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$433 ) begin
+          end else begin
+            \$598  = \$477 ;
+          end
     endcase
     if (rst) begin
       \$598  = 8'h00;
@@ -4782,654 +5564,21 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$599  = flag_shoulder_singular;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$599  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$599  = rf6[15];
-          end
-    endcase
+    \$599  = \$479 ;
     if (rst) begin
       \$599  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$600  = flag_wrist_singular;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$600  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$600  = \$524 ;
-          end
-    endcase
-    if (rst) begin
+    \$600  = fault;
+    if (bus_first) begin
       \$600  = 1'h0;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$601  = flag_unreachable;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$601  = 1'h0;
-          end
-      2'h1:
-          if (\$454 ) begin
-          end else if (\$461 ) begin
-            \$601  = \$467 ;
-          end
-    endcase
-    if (rst) begin
-      \$601  = 1'h0;
+    if (\$480 ) begin
+      \$600  = 1'h1;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$602  = flag_invalid;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$602  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          if (rf1[15]) begin
-            \$602  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$602  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$603  = flag_out_of_limits;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$603  = 1'h0;
-          end
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-            \$603  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$603  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$604  = v_px;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$604  = h_px;
-          end
-    endcase
-    if (rst) begin
-      \$604  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$605  = v_py;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$605  = h_py;
-          end
-    endcase
-    if (rst) begin
-      \$605  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$606  = v_pz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$606  = h_pz;
-          end
-    endcase
-    if (rst) begin
-      \$606  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$607  = v_nx;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$607  = h_nx;
-          end
-    endcase
-    if (rst) begin
-      \$607  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$608  = v_ny;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$608  = h_ny;
-          end
-    endcase
-    if (rst) begin
-      \$608  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$609  = v_nz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$609  = h_nz;
-          end
-    endcase
-    if (rst) begin
-      \$609  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$610  = v_ox;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$610  = h_ox;
-          end
-    endcase
-    if (rst) begin
-      \$610  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$611  = v_oy;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$611  = h_oy;
-          end
-    endcase
-    if (rst) begin
-      \$611  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$612  = v_oz;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$612  = h_oz;
-          end
-    endcase
-    if (rst) begin
-      \$612  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$613  = v_ax;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$613  = h_ax;
-          end
-    endcase
-    if (rst) begin
-      \$613  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$614  = v_ay;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$614  = h_ay;
-          end
-    endcase
-    if (rst) begin
-      \$614  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$615  = v_az;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$615  = h_az;
-          end
-    endcase
-    if (rst) begin
-      \$615  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$616  = v_cur1;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$616  = h_cur1;
-          end
-    endcase
-    if (rst) begin
-      \$616  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$617  = v_cur2;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$617  = h_cur2;
-          end
-    endcase
-    if (rst) begin
-      \$617  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$618  = v_cur3;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$618  = h_cur3;
-          end
-    endcase
-    if (rst) begin
-      \$618  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$619  = v_cur4;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$619  = h_cur4;
-          end
-    endcase
-    if (rst) begin
-      \$619  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$620  = v_cur5;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$620  = h_cur5;
-          end
-    endcase
-    if (rst) begin
-      \$620  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$621  = v_cur6;
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$621  = h_cur6;
-          end
-    endcase
-    if (rst) begin
-      \$621  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$622  = cm_state;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          if (start_req) begin
-            \$622  = 2'h1;
-          end
-      2'h1:
-          if (\$454 ) begin
-            \$622  = 2'h0;
-          end else if (\$461 ) begin
-            \$622  = 2'h0;
-          end else if (\$462 ) begin
-            \$622  = 2'h2;
-          end
-      2'h2:
-          \$622  = 2'h3;
-      2'h3:
-          \$622  = 2'h0;
-    endcase
-    if (rst) begin
-      \$622  = 2'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$623  = chosen;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$623  = choose_index;
-    endcase
-    if (rst) begin
-      \$623  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$624  = feasible_any;
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          \$624  = choose_any;
-    endcase
-    if (rst) begin
-      \$624  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$625  = joint_q1;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$625  = \$488 ;
-          end
-    endcase
-    if (rst) begin
-      \$625  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$626  = joint_q2;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$626  = \$495 ;
-          end
-    endcase
-    if (rst) begin
-      \$626  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$627  = joint_q3;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$627  = \$502 ;
-          end
-    endcase
-    if (rst) begin
-      \$627  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$628  = joint_q4;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$628  = \$509 ;
-          end
-    endcase
-    if (rst) begin
-      \$628  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$629  = joint_q5;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$629  = \$516 ;
-          end
-    endcase
-    if (rst) begin
-      \$629  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$630  = joint_q6;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$630  = \$523 ;
-          end
-    endcase
-    if (rst) begin
-      \$630  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$631  = sol_chosen;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$631  = chosen;
-          end
-    endcase
-    if (rst) begin
-      \$631  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$632  = sol_valid;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$632  = 8'hff;
-          end
-    endcase
-    if (rst) begin
-      \$632  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$633  = sol_singular;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$633  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] };
-          end
-    endcase
-    if (rst) begin
-      \$633  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$634  = sol_limits;
-    (* full_case = 1 *)
-    casez (cm_state)
-      2'h0:
-          /* empty */;
-      2'h1:
-          /* empty */;
-      2'h2:
-          /* empty */;
-      2'h3:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$481 ) begin
-          end else begin
-            \$634  = \$525 ;
-          end
-    endcase
-    if (rst) begin
-      \$634  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$635  = \$527 ;
-    if (rst) begin
-      \$635  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$636  = fault;
-    if (bus_first) begin
-      \$636  = 1'h0;
-    end
-    if (\$528 ) begin
-      \$636  = 1'h1;
-    end
-    if (\$531 ) begin
+    if (\$483 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -5689,10 +5838,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h08d:
             /* empty */;
         default:
-            \$636  = 1'h1;
+            \$600  = 1'h1;
       endcase
     end
-    if (\$536 ) begin
+    if (\$488 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -5738,161 +5887,161 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h004:
             /* empty */;
         default:
-            \$636  = 1'h1;
+            \$600  = 1'h1;
       endcase
     end
-    if (\$538 ) begin
-      \$636  = 1'h1;
+    if (\$490 ) begin
+      \$600  = 1'h1;
     end
     if (rst) begin
-      \$636  = 1'h0;
+      \$600  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$637  = gdb_reg;
-    if (\$528 ) begin
-      \$637  = 16'h0000;
+    \$601  = gdb_reg;
+    if (\$480 ) begin
+      \$601  = 16'h0000;
     end
-    if (\$531 ) begin
+    if (\$483 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
-            \$637  = 16'h1c0d;
+            \$601  = 16'h1c0d;
         9'h001:
-            \$637  = 16'h0001;
+            \$601  = 16'h0001;
         9'h002:
-            \$637  = 16'h100c;
+            \$601  = 16'h100c;
         9'h003:
-            \$637  = 16'hf3ad;
+            \$601  = 16'hf3ad;
         9'h005:
-            \$637  = \$154 [15:0];
+            \$601  = \$30 [15:0];
         9'h006:
-            \$637  = err_code;
+            \$601  = err_code;
         9'h007:
-            \$637  = cycles;
+            \$601  = cycles;
         9'h008:
-            \$637  = { 14'h0000, irq_enable };
+            \$601  = { 14'h0000, irq_enable };
         9'h009:
-            \$637  = { 14'h0000, irq_pending };
+            \$601  = { 14'h0000, irq_pending };
         9'h036:
-            \$637  = { 13'h0000, sol_chosen };
+            \$601  = { 13'h0000, sol_chosen };
         9'h037:
-            \$637  = { 8'h00, sol_valid };
+            \$601  = { 8'h00, sol_valid };
         9'h038:
-            \$637  = { 8'h00, sol_singular };
+            \$601  = { 8'h00, sol_singular };
         9'h039:
-            \$637  = { 8'h00, sol_limits };
+            \$601  = { 8'h00, sol_limits };
         9'h010:
-            \$637  = h_px;
+            \$601  = h_px;
         9'h011:
-            \$637  = h_py;
+            \$601  = h_py;
         9'h012:
-            \$637  = h_pz;
+            \$601  = h_pz;
         9'h013:
-            \$637  = h_nx;
+            \$601  = h_nx;
         9'h014:
-            \$637  = h_ny;
+            \$601  = h_ny;
         9'h015:
-            \$637  = h_nz;
+            \$601  = h_nz;
         9'h016:
-            \$637  = h_ox;
+            \$601  = h_ox;
         9'h017:
-            \$637  = h_oy;
+            \$601  = h_oy;
         9'h018:
-            \$637  = h_oz;
+            \$601  = h_oz;
         9'h019:
-            \$637  = h_ax;
+            \$601  = h_ax;
         9'h01a:
-            \$637  = h_ay;
+            \$601  = h_ay;
         9'h01b:
-            \$637  = h_az;
+            \$601  = h_az;
         9'h01c:
-            \$637  = h_cur1;
+            \$601  = h_cur1;
         9'h01d:
-            \$637  = h_cur2;
+            \$601  = h_cur2;
         9'h01e:
-            \$637  = h_cur3;
+            \$601  = h_cur3;
         9'h01f:
-            \$637  = h_cur4;
+            \$601  = h_cur4;
         9'h020:
-            \$637  = h_cur5;
+            \$601  = h_cur5;
         9'h021:
-            \$637  = h_cur6;
+            \$601  = h_cur6;
         9'h030:
-            \$637  = joint_q1;
+            \$601  = joint_q1;
         9'h031:
-            \$637  = joint_q2;
+            \$601  = joint_q2;
         9'h032:
-            \$637  = joint_q3;
+            \$601  = joint_q3;
         9'h033:
-            \$637  = joint_q4;
+            \$601  = joint_q4;
         9'h034:
-            \$637  = joint_q5;
+            \$601  = joint_q5;
         9'h035:
-            \$637  = joint_q6;
+            \$601  = joint_q6;
         9'h100:
-            \$637  = v_px;
+            \$601  = v_px;
         9'h101:
-            \$637  = v_py;
+            \$601  = v_py;
         9'h102:
-            \$637  = v_pz;
+            \$601  = v_pz;
         9'h103:
-            \$637  = v_nx;
+            \$601  = v_nx;
         9'h104:
-            \$637  = v_ny;
+            \$601  = v_ny;
         9'h105:
-            \$637  = v_nz;
+            \$601  = v_nz;
         9'h106:
-            \$637  = v_ox;
+            \$601  = v_ox;
         9'h107:
-            \$637  = v_oy;
+            \$601  = v_oy;
         9'h108:
-            \$637  = v_oz;
+            \$601  = v_oz;
         9'h109:
-            \$637  = v_ax;
+            \$601  = v_ax;
         9'h10a:
-            \$637  = v_ay;
+            \$601  = v_ay;
         9'h10b:
-            \$637  = v_az;
+            \$601  = v_az;
         9'h10c:
-            \$637  = v_cur1;
+            \$601  = v_cur1;
         9'h10d:
-            \$637  = v_cur2;
+            \$601  = v_cur2;
         9'h10e:
-            \$637  = v_cur3;
+            \$601  = v_cur3;
         9'h10f:
-            \$637  = v_cur4;
+            \$601  = v_cur4;
         9'h110:
-            \$637  = v_cur5;
+            \$601  = v_cur5;
         9'h111:
-            \$637  = v_cur6;
+            \$601  = v_cur6;
         9'h112:
-            \$637  = 16'h0000;
+            \$601  = 16'h0000;
         9'h113:
-            \$637  = 16'hf000;
+            \$601  = 16'hf000;
         9'h114:
-            \$637  = 16'h0733;
+            \$601  = 16'h0733;
         9'h115:
-            \$637  = 16'hfd1f;
+            \$601  = 16'hfd1f;
         9'h116:
-            \$637  = 16'he30a;
+            \$601  = 16'he30a;
         9'h117:
-            \$637  = 16'h1ccd;
+            \$601  = 16'h1ccd;
         9'h118:
-            \$637  = 16'h1000;
+            \$601  = 16'h1000;
         9'h119:
-            \$637  = 16'h0800;
+            \$601  = 16'h0800;
         9'h11a:
-            \$637  = 16'hf800;
+            \$601  = 16'hf800;
         9'h11b:
-            \$637  = 16'h3244;
+            \$601  = 16'h3244;
         9'h11c:
-            \$637  = 16'h0004;
+            \$601  = 16'h0004;
         9'h11d:
-            \$637  = 16'h0004;
+            \$601  = 16'h0004;
         9'h11e:
-            \$637  = 16'h0004;
+            \$601  = 16'h0004;
         9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             /* empty */;
         9'h040:
@@ -6014,21 +6163,21 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h08d:
             /* empty */;
         default:
-            \$637  = 16'h0000;
+            \$601  = 16'h0000;
       endcase
     end
     if (rst) begin
-      \$637  = 16'h0000;
+      \$601  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$638  = gdb_from_trace;
-    if (\$528 ) begin
-      \$638  = 1'h0;
+    \$602  = gdb_from_trace;
+    if (\$480 ) begin
+      \$602  = 1'h0;
     end
-    if (\$531 ) begin
-      \$638  = 1'h0;
+    if (\$483 ) begin
+      \$602  = 1'h0;
       casez (gab)
         9'h000:
             /* empty */;
@@ -6167,138 +6316,138 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h11e:
             /* empty */;
         9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h040:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h041:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h042:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h043:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h044:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h045:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h046:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h047:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h048:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h049:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h04a:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h050:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h051:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h052:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h053:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h054:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h055:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h058:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h059:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h05a:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h05b:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h05c:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h05d:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h060:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h061:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h062:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h063:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h064:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h065:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h068:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h069:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h06a:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h06b:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h06c:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h06d:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h070:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h071:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h072:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h073:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h074:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h075:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h078:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h079:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h07a:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h07b:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h07c:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h07d:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h080:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h081:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h082:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h083:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h084:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h085:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h088:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h089:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h08a:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h08b:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h08c:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
         9'h08d:
-            \$638  = 1'h1;
+            \$602  = 1'h1;
       endcase
     end
     if (rst) begin
-      \$638  = 1'h0;
+      \$602  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$639  = bus_err;
-    if (\$528 ) begin
-      \$639  = 1'h1;
+    \$603  = bus_err;
+    if (\$480 ) begin
+      \$603  = 1'h1;
     end
-    if (\$531 ) begin
+    if (\$483 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -6558,10 +6707,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h08d:
             /* empty */;
         default:
-            \$639  = 1'h1;
+            \$603  = 1'h1;
       endcase
     end
-    if (\$536 ) begin
+    if (\$488 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -6606,68 +6755,68 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
             /* empty */;
         9'h004:
             if (gdb_w[1]) begin
-              \$639  = 1'h0;
+              \$603  = 1'h0;
             end
         default:
-            \$639  = 1'h1;
+            \$603  = 1'h1;
       endcase
     end
-    if (\$537 ) begin
-      \$639  = 1'h1;
+    if (\$489 ) begin
+      \$603  = 1'h1;
     end
     if (rst) begin
-      \$639  = 1'h0;
+      \$603  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$640  = irq_enable;
-    if (\$536 ) begin
+    \$604  = irq_enable;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
-            \$640  = gdb_w[1:0];
+            \$604  = gdb_w[1:0];
       endcase
     end
     if (rst) begin
-      \$640  = 2'h0;
+      \$604  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$641  = h_px;
-    if (\$536 ) begin
+    \$605  = h_px;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
-            \$641  = gdb_w;
+            \$605  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$641  = 16'h0000;
+      \$605  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$642  = h_py;
-    if (\$536 ) begin
+    \$606  = h_py;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
             /* empty */;
         9'h011:
-            \$642  = gdb_w;
+            \$606  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$642  = 16'h0000;
+      \$606  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$643  = h_pz;
-    if (\$536 ) begin
+    \$607  = h_pz;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6676,17 +6825,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h011:
             /* empty */;
         9'h012:
-            \$643  = gdb_w;
+            \$607  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$643  = 16'h0000;
+      \$607  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$644  = h_nx;
-    if (\$536 ) begin
+    \$608  = h_nx;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6697,17 +6846,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h012:
             /* empty */;
         9'h013:
-            \$644  = gdb_w;
+            \$608  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$644  = 16'h0000;
+      \$608  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$645  = h_ny;
-    if (\$536 ) begin
+    \$609  = h_ny;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6720,17 +6869,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h013:
             /* empty */;
         9'h014:
-            \$645  = gdb_w;
+            \$609  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$645  = 16'h0000;
+      \$609  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$646  = h_nz;
-    if (\$536 ) begin
+    \$610  = h_nz;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6745,17 +6894,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h014:
             /* empty */;
         9'h015:
-            \$646  = gdb_w;
+            \$610  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$646  = 16'h0000;
+      \$610  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$647  = h_ox;
-    if (\$536 ) begin
+    \$611  = h_ox;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6772,17 +6921,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h015:
             /* empty */;
         9'h016:
-            \$647  = gdb_w;
+            \$611  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$647  = 16'h0000;
+      \$611  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$648  = h_oy;
-    if (\$536 ) begin
+    \$612  = h_oy;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6801,17 +6950,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h016:
             /* empty */;
         9'h017:
-            \$648  = gdb_w;
+            \$612  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$648  = 16'h0000;
+      \$612  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$649  = h_oz;
-    if (\$536 ) begin
+    \$613  = h_oz;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6832,17 +6981,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h017:
             /* empty */;
         9'h018:
-            \$649  = gdb_w;
+            \$613  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$649  = 16'h0000;
+      \$613  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$650  = h_ax;
-    if (\$536 ) begin
+    \$614  = h_ax;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6865,17 +7014,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h018:
             /* empty */;
         9'h019:
-            \$650  = gdb_w;
+            \$614  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$650  = 16'h0000;
+      \$614  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$651  = h_ay;
-    if (\$536 ) begin
+    \$615  = h_ay;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6900,17 +7049,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h019:
             /* empty */;
         9'h01a:
-            \$651  = gdb_w;
+            \$615  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$651  = 16'h0000;
+      \$615  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$652  = h_az;
-    if (\$536 ) begin
+    \$616  = h_az;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6937,17 +7086,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01a:
             /* empty */;
         9'h01b:
-            \$652  = gdb_w;
+            \$616  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$652  = 16'h0000;
+      \$616  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$653  = h_cur1;
-    if (\$536 ) begin
+    \$617  = h_cur1;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6976,17 +7125,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01b:
             /* empty */;
         9'h01c:
-            \$653  = gdb_w;
+            \$617  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$653  = 16'h0000;
+      \$617  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$654  = h_cur2;
-    if (\$536 ) begin
+    \$618  = h_cur2;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7017,17 +7166,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01c:
             /* empty */;
         9'h01d:
-            \$654  = gdb_w;
+            \$618  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$654  = 16'h0000;
+      \$618  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$655  = h_cur3;
-    if (\$536 ) begin
+    \$619  = h_cur3;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7060,17 +7209,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01d:
             /* empty */;
         9'h01e:
-            \$655  = gdb_w;
+            \$619  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$655  = 16'h0000;
+      \$619  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$656  = h_cur4;
-    if (\$536 ) begin
+    \$620  = h_cur4;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7105,17 +7254,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01e:
             /* empty */;
         9'h01f:
-            \$656  = gdb_w;
+            \$620  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$656  = 16'h0000;
+      \$620  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$657  = h_cur5;
-    if (\$536 ) begin
+    \$621  = h_cur5;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7152,17 +7301,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01f:
             /* empty */;
         9'h020:
-            \$657  = gdb_w;
+            \$621  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$657  = 16'h0000;
+      \$621  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$658  = h_cur6;
-    if (\$536 ) begin
+    \$622  = h_cur6;
+    if (\$488 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7201,25 +7350,25 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h020:
             /* empty */;
         9'h021:
-            \$658  = gdb_w;
+            \$622  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$658  = 16'h0000;
+      \$622  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$659  = { err, done };
+    \$623  = { err, done };
     if (rst) begin
-      \$659  = 2'h0;
+      \$623  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$660  = \$543 ;
+    \$624  = \$495 ;
     if (rst) begin
-      \$660  = 2'h0;
+      \$624  = 2'h0;
     end
   end
   assign done_flag = done;
@@ -7261,15 +7410,15 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   assign feasible = 8'hff;
   assign start = 1'h0;
   assign hold = bus_first;
-  assign status = \$154 [15:0];
+  assign status = \$30 [15:0];
   assign rp__addr = trace_raddr;
   assign trace_ren = rp__en;
-  assign \rp__addr$100  = trace_raddr;
-  assign \rp__en$101  = rp__en;
-  assign \rp__addr$102  = trace_raddr;
-  assign \rp__en$103  = rp__en;
-  assign \rp__addr$104  = trace_raddr;
-  assign \rp__en$105  = rp__en;
+  assign \rp__addr$91  = trace_raddr;
+  assign \rp__en$92  = rp__en;
+  assign \rp__addr$93  = trace_raddr;
+  assign \rp__en$94  = rp__en;
+  assign \rp__addr$95  = trace_raddr;
+  assign \rp__en$96  = rp__en;
   assign bus_fault = fault;
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
@@ -7301,127 +7450,71 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   assign \word.r_out_we  = word[78];
   assign \word.r_out_dst  = word[83:79];
   assign \word.dist_bm  = word[91:84];
-  assign \$7  = 1'h1;
-  assign \$8  = 1'h1;
-  assign \$9  = 1'h1;
-  assign \$10  = 1'h1;
-  assign \$11  = 1'h1;
-  assign \$12  = 1'h1;
-  assign \$13  = 1'h0;
-  assign \$14  = 1'h1;
-  assign \$15  = 1'h1;
-  assign \$16  = 1'h0;
-  assign \$17  = 1'h0;
-  assign \$19  = \$18 ;
-  assign \$20  = \$18 ;
-  assign \$22  = 1'h0;
-  assign \$24  = \$23 ;
-  assign \$25  = \$23 ;
-  assign \$28  = \$27 ;
-  assign \$29  = \$27 ;
-  assign \$30  = 1'h0;
-  assign \$32  = \$31 ;
-  assign \$33  = \$31 ;
-  assign \$35  = 1'h0;
-  assign \$37  = \$36 ;
-  assign \$38  = \$36 ;
-  assign \$41  = 1'h1;
-  assign \$42  = 1'h1;
-  assign \$43  = 1'h0;
-  assign \$44  = 1'h0;
-  assign \$46  = \$45 ;
-  assign \$47  = \$45 ;
-  assign \$49  = 1'h0;
-  assign \$51  = \$50 ;
-  assign \$52  = \$50 ;
-  assign \$55  = \$54 ;
-  assign \$56  = \$54 ;
-  assign \$57  = 1'h0;
-  assign \$59  = \$58 ;
-  assign \$60  = \$58 ;
-  assign \$62  = 1'h0;
-  assign \$64  = \$63 ;
-  assign \$65  = \$63 ;
-  assign \$69  = \$68 ;
-  assign \$70  = \$68 ;
-  assign \$71  = 1'h1;
-  assign \$72  = 1'h1;
-  assign \$73  = 1'h0;
-  assign \$74  = 1'h0;
-  assign \$76  = \$75 ;
-  assign \$77  = \$75 ;
-  assign \$79  = 1'h0;
-  assign \$81  = \$80 ;
-  assign \$82  = \$80 ;
-  assign \$85  = \$84 ;
-  assign \$86  = \$84 ;
-  assign \$87  = 1'h0;
-  assign \$89  = \$88 ;
-  assign \$90  = \$88 ;
-  assign \$92  = 1'h0;
-  assign \$94  = \$93 ;
-  assign \$95  = \$93 ;
-  assign \$98  = 1'h1;
-  assign \$99  = 1'h1;
-  assign \$100  = 1'h0;
-  assign \$101  = 1'h0;
-  assign \$103  = \$102 ;
-  assign \$104  = \$102 ;
-  assign \$106  = 1'h0;
-  assign \$108  = \$107 ;
-  assign \$109  = \$107 ;
-  assign \$112  = \$111 ;
-  assign \$113  = \$111 ;
-  assign \$114  = 1'h0;
-  assign \$116  = \$115 ;
-  assign \$117  = \$115 ;
-  assign \$119  = 1'h0;
-  assign \$121  = \$120 ;
-  assign \$122  = \$120 ;
-  assign \$125  = 1'h1;
-  assign \$126  = 1'h1;
-  assign \$127  = 1'h1;
-  assign \$128  = 1'h1;
-  assign \$129  = 1'h1;
-  assign \$130  = 1'h1;
-  assign choose_any = 1'h1;
-  assign \$132  = 1'h0;
+  assign \$8  = 1'h0;
   assign start_req = write_start;
-  assign \$137  = { 15'h0000, busy };
-  assign \$139  = { 14'h0000, done, 1'h0 };
-  assign \$141  = { 13'h0000, err, 2'h0 };
-  assign \$143  = { 8'h00, bus_err, 7'h00 };
-  assign \$145  = { 12'h000, flag_shoulder_singular, 3'h0 };
-  assign \$147  = { 11'h000, flag_wrist_singular, 4'h0 };
-  assign \$149  = { 10'h000, flag_unreachable, 5'h00 };
-  assign \$151  = { 9'h000, flag_invalid, 6'h00 };
-  assign \$153  = { 7'h00, flag_out_of_limits, 8'h00 };
-  assign \$156  = rp__data;
-  assign \$195  = 16'h0000;
-  assign \$196  = \$195 ;
-  assign \$201  = 16'h0000;
-  assign \$202  = \$201 ;
-  assign \$203  = \$202 ;
-  assign \$204  = \$203 ;
-  assign \$205  = \$204 ;
-  assign \$238  = 16'h0000;
-  assign \$239  = 16'h0004;
-  assign \$266  = 16'h0000;
-  assign \$482  = rf3;
-  assign \$483  = rf3;
-  assign \$484  = \$483 ;
-  assign \$485  = rf5;
-  assign \$486  = rf5;
-  assign \$487  = \$486 ;
-  assign \$489  = rf21;
-  assign \$490  = rf8;
-  assign \$492  = rf12;
-  assign \$493  = rf4;
-  assign \$496  = rf9;
-  assign \$497  = rf22;
-  assign \$499  = rf9;
-  assign \$500  = rf22;
-  assign \$525  = 8'h00;
+  assign \$13  = { 15'h0000, busy };
+  assign \$15  = { 14'h0000, done, 1'h0 };
+  assign \$17  = { 13'h0000, err, 2'h0 };
+  assign \$19  = { 8'h00, bus_err, 7'h00 };
+  assign \$21  = { 12'h000, flag_shoulder_singular, 3'h0 };
+  assign \$23  = { 11'h000, flag_wrist_singular, 4'h0 };
+  assign \$25  = { 10'h000, flag_unreachable, 5'h00 };
+  assign \$27  = { 9'h000, flag_invalid, 6'h00 };
+  assign \$29  = { 7'h00, flag_out_of_limits, 8'h00 };
+  assign \$32  = rp__data;
+  assign \$72  = 16'h0000;
+  assign \$73  = \$72 ;
+  assign \$78  = 16'h0000;
+  assign \$79  = \$78 ;
+  assign \$80  = \$79 ;
+  assign \$81  = \$80 ;
+  assign \$82  = \$81 ;
+  assign \$115  = 16'h0000;
+  assign \$116  = 16'h0004;
+  assign \$143  = 16'h0000;
+  assign \$327  = 1'h0;
+  assign \$329  = \$328 ;
+  assign \$330  = \$328 ;
+  assign \$332  = 1'h0;
+  assign \$334  = \$333 ;
+  assign \$335  = \$333 ;
+  assign \$337  = 1'h1;
+  assign \$338  = 1'h0;
+  assign \$340  = \$339 ;
+  assign \$341  = \$339 ;
+  assign \$343  = 1'h0;
+  assign \$345  = \$344 ;
+  assign \$346  = \$344 ;
+  assign \$348  = 1'h1;
+  assign \$349  = 1'h0;
+  assign \$351  = \$350 ;
+  assign \$352  = \$350 ;
+  assign \$354  = 1'h0;
+  assign \$356  = \$355 ;
+  assign \$357  = \$355 ;
+  assign \$359  = 1'h1;
+  assign \$360  = 1'h0;
+  assign \$362  = \$361 ;
+  assign \$363  = \$361 ;
+  assign \$365  = 1'h0;
+  assign \$367  = \$366 ;
+  assign \$368  = \$366 ;
+  assign \$370  = 1'h1;
+  assign \$434  = rf3;
+  assign \$435  = rf3;
+  assign \$436  = \$435 ;
+  assign \$437  = rf5;
+  assign \$438  = rf5;
+  assign \$439  = \$438 ;
+  assign \$441  = rf21;
+  assign \$442  = rf8;
+  assign \$444  = rf12;
+  assign \$445  = rf4;
+  assign \$448  = rf9;
+  assign \$449  = rf22;
+  assign \$451  = rf9;
+  assign \$452  = rf22;
+  assign \$477  = 8'h00;
 endmodule
 
 (* generator = "Amaranth" *)

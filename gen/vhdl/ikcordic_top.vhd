@@ -212,25 +212,41 @@ architecture rtl of ikcordic_top is
   signal busy : std_logic := '0';
   signal busy_next : std_logic;
   signal busy_reduce_and : std_logic;
-  signal choose_index : unsigned(2 downto 0);
-  signal choose_index_lt : std_logic;
-  signal choose_index_mux : unsigned(15 downto 0);
-  signal choose_index_mux_2 : unsigned(15 downto 0);
-  signal choose_index_mux_3 : std_logic;
-  signal choose_index_mux_4 : std_logic;
-  signal choose_index_mux_5 : unsigned(1 downto 0);
-  signal choose_index_mux_6 : std_logic;
-  signal choose_index_mux_7 : std_logic;
-  signal choose_index_mux_8 : unsigned(1 downto 0);
+  signal choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d0_next : unsigned(15 downto 0);
+  signal choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d1_next : unsigned(15 downto 0);
+  signal choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d2_next : unsigned(15 downto 0);
+  signal choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d3_next : unsigned(15 downto 0);
+  signal choose0_f0 : std_logic := '0';
+  signal choose0_i0 : unsigned(2 downto 0) := "000";
+  signal choose0_i0_mux : std_logic;
+  signal choose0_i1 : unsigned(2 downto 0) := "000";
+  signal choose0_i1_mux : std_logic;
+  signal choose0_i2 : unsigned(2 downto 0) := "000";
+  signal choose0_i2_mux : std_logic;
+  signal choose0_i3 : unsigned(2 downto 0) := "000";
+  signal choose0_i3_mux : std_logic;
+  signal choose_step : std_logic;
   signal chosen : unsigned(2 downto 0) := "000";
+  signal chosen_and : std_logic;
+  signal chosen_lt : std_logic;
+  signal chosen_mux : unsigned(15 downto 0);
+  signal chosen_mux_2 : unsigned(15 downto 0);
+  signal chosen_mux_3 : unsigned(2 downto 0);
+  signal chosen_mux_4 : unsigned(2 downto 0);
+  signal chosen_next : unsigned(2 downto 0);
+  signal chosen_or : std_logic;
   signal cm_run : std_logic;
   signal cm_starting : std_logic;
-  signal cm_state : unsigned(1 downto 0) := "00";
+  signal cm_state : unsigned(2 downto 0) := "000";
   signal cm_state_eq : std_logic;
   signal cm_state_mux : unsigned(1 downto 0);
   signal cm_state_mux_2 : unsigned(1 downto 0);
   signal cm_state_ne : std_logic;
-  signal cm_state_next : unsigned(1 downto 0);
+  signal cm_state_next : unsigned(2 downto 0);
   signal cm_state_reduce_and : std_logic;
   signal cm_state_reduce_bool : std_logic;
   signal cm_step : unsigned(7 downto 0) := "00000000";
@@ -1115,7 +1131,9 @@ architecture rtl of ikcordic_top is
   signal cycles : unsigned(15 downto 0) := "0000000000000000";
   signal cycles_add : unsigned(15 downto 0);
   signal cycles_next : unsigned(15 downto 0);
+  signal cycles_reduce_and : std_logic;
   signal cycles_reduce_bool : std_logic;
+  signal cycles_reduce_or : std_logic;
   signal done_flag : std_logic := '0';
   signal done_flag_next : std_logic;
   signal err_code : unsigned(15 downto 0) := "0000000000000000";
@@ -1235,10 +1253,10 @@ architecture rtl of ikcordic_top is
   signal joint_q6_mux_5 : unsigned(15 downto 0);
   signal joint_q6_mux_6 : unsigned(15 downto 0);
   signal joint_q6_next : unsigned(15 downto 0);
-  signal r50 : unsigned(3 downto 0) := "0000";
-  signal r51 : unsigned(1 downto 0) := "00";
-  signal r52 : unsigned(6 downto 0) := "0000000";
-  signal r53 : std_logic := '0';
+  signal r52 : unsigned(3 downto 0) := "0000";
+  signal r53 : unsigned(1 downto 0) := "00";
+  signal r54 : unsigned(6 downto 0) := "0000000";
+  signal r55 : std_logic := '0';
   signal rf0 : unsigned(15 downto 0) := "0000000000000000";
   signal rf0_mux : unsigned(15 downto 0);
   signal rf0_next : unsigned(15 downto 0);
@@ -1421,8 +1439,8 @@ architecture rtl of ikcordic_top is
   signal t47 : std_logic;
   signal t48 : std_logic;
   signal t49 : std_logic;
-  signal t54 : std_logic;
-  signal t55 : std_logic;
+  signal t50 : std_logic;
+  signal t51 : std_logic;
   signal t56 : std_logic;
   signal t57 : std_logic;
   signal t58 : std_logic;
@@ -1509,25 +1527,25 @@ architecture rtl of ikcordic_top is
   signal t139 : std_logic;
   signal t140 : std_logic;
   signal t141 : std_logic;
-  signal t142 : std_logic;
+  signal t142 : unsigned(16 downto 0);
   signal t143 : std_logic;
-  signal t144 : unsigned(16 downto 0);
+  signal t144 : std_logic;
   signal t145 : std_logic;
   signal t146 : std_logic;
   signal t147 : std_logic;
   signal t148 : std_logic;
   signal t149 : std_logic;
   signal t150 : std_logic;
-  signal t151 : std_logic;
-  signal t152 : std_logic;
-  signal t153 : unsigned(20 downto 0);
-  signal t154 : unsigned(19 downto 0);
+  signal t151 : unsigned(23 downto 0);
+  signal t152 : unsigned(23 downto 0);
+  signal t153 : unsigned(23 downto 0);
+  signal t154 : unsigned(23 downto 0);
   signal t155 : unsigned(23 downto 0);
   signal t156 : unsigned(23 downto 0);
-  signal t157 : unsigned(23 downto 0);
-  signal t158 : unsigned(23 downto 0);
-  signal t159 : unsigned(23 downto 0);
-  signal t160 : unsigned(23 downto 0);
+  signal t157 : unsigned(20 downto 0);
+  signal t158 : unsigned(19 downto 0);
+  signal t159 : std_logic;
+  signal t160 : std_logic;
   signal t161 : std_logic;
   signal t162 : std_logic;
   signal t163 : std_logic;
@@ -1652,17 +1670,17 @@ architecture rtl of ikcordic_top is
   signal t282 : std_logic;
   signal t283 : std_logic;
   signal t284 : std_logic;
-  signal t285 : std_logic;
+  signal t285 : unsigned(18 downto 0);
   signal t286 : std_logic;
-  signal t287 : unsigned(18 downto 0);
-  signal t288 : std_logic;
+  signal t287 : std_logic;
+  signal t288 : unsigned(9 downto 0);
   signal t289 : std_logic;
-  signal t290 : unsigned(9 downto 0);
+  signal t290 : std_logic;
   signal t291 : std_logic;
   signal t292 : std_logic;
-  signal t293 : std_logic;
+  signal t293 : unsigned(19 downto 0);
   signal t294 : std_logic;
-  signal t295 : unsigned(19 downto 0);
+  signal t295 : std_logic;
   signal t296 : std_logic;
   signal t297 : std_logic;
   signal t298 : std_logic;
@@ -1670,9 +1688,9 @@ architecture rtl of ikcordic_top is
   signal t300 : std_logic;
   signal t301 : std_logic;
   signal t302 : std_logic;
-  signal t303 : std_logic;
+  signal t303 : unsigned(3 downto 0);
   signal t304 : std_logic;
-  signal t305 : unsigned(3 downto 0);
+  signal t305 : std_logic;
   signal t306 : std_logic;
   signal t307 : std_logic;
   signal t308 : std_logic;
@@ -1734,9 +1752,9 @@ architecture rtl of ikcordic_top is
   signal t364 : std_logic;
   signal t365 : std_logic;
   signal t366 : std_logic;
-  signal t367 : std_logic;
+  signal t367 : unsigned(3 downto 0);
   signal t368 : std_logic;
-  signal t369 : unsigned(3 downto 0);
+  signal t369 : std_logic;
   signal t370 : std_logic;
   signal t371 : std_logic;
   signal t372 : std_logic;
@@ -1798,16 +1816,16 @@ architecture rtl of ikcordic_top is
   signal t428 : std_logic;
   signal t429 : std_logic;
   signal t430 : std_logic;
-  signal t431 : std_logic;
-  signal t432 : std_logic;
-  signal t433 : unsigned(17 downto 0);
-  signal t434 : unsigned(17 downto 0);
+  signal t431 : unsigned(17 downto 0);
+  signal t432 : unsigned(17 downto 0);
+  signal t433 : unsigned(3 downto 0);
+  signal t434 : unsigned(3 downto 0);
   signal t435 : unsigned(3 downto 0);
-  signal t436 : unsigned(3 downto 0);
+  signal t436 : std_logic;
   signal t437 : unsigned(3 downto 0);
-  signal t438 : std_logic;
-  signal t439 : unsigned(3 downto 0);
-  signal t440 : unsigned(3 downto 0);
+  signal t438 : unsigned(3 downto 0);
+  signal t439 : std_logic;
+  signal t440 : std_logic;
   signal t441 : std_logic;
   signal t442 : std_logic;
   signal t443 : std_logic;
@@ -1843,34 +1861,34 @@ architecture rtl of ikcordic_top is
   signal t473 : std_logic;
   signal t474 : std_logic;
   signal t475 : std_logic;
-  signal t476 : unsigned(15 downto 0);
+  signal t476 : std_logic;
   signal t477 : unsigned(15 downto 0);
   signal t478 : unsigned(15 downto 0);
   signal t479 : unsigned(15 downto 0);
   signal t480 : unsigned(15 downto 0);
   signal t481 : unsigned(15 downto 0);
   signal t482 : unsigned(15 downto 0);
-  signal t483 : std_logic;
-  signal t484 : std_logic;
-  signal t485 : std_logic;
-  signal t486 : std_logic;
-  signal t487 : std_logic;
-  signal t488 : std_logic;
-  signal t489 : std_logic;
-  signal t490 : std_logic;
-  signal t491 : std_logic;
-  signal t492 : std_logic;
-  signal t493 : std_logic;
-  signal t494 : std_logic;
-  signal t495 : std_logic;
-  signal t496 : std_logic;
-  signal t497 : std_logic;
-  signal t498 : std_logic;
-  signal t499 : std_logic;
-  signal t500 : std_logic;
-  signal t501 : std_logic;
-  signal t502 : std_logic;
-  signal t503 : std_logic;
+  signal t483 : unsigned(15 downto 0);
+  signal t484 : unsigned(15 downto 0);
+  signal t485 : unsigned(15 downto 0);
+  signal t486 : unsigned(15 downto 0);
+  signal t487 : unsigned(15 downto 0);
+  signal t488 : unsigned(15 downto 0);
+  signal t489 : unsigned(15 downto 0);
+  signal t490 : unsigned(15 downto 0);
+  signal t491 : unsigned(15 downto 0);
+  signal t492 : unsigned(15 downto 0);
+  signal t493 : unsigned(15 downto 0);
+  signal t494 : unsigned(15 downto 0);
+  signal t495 : unsigned(15 downto 0);
+  signal t496 : unsigned(15 downto 0);
+  signal t497 : unsigned(15 downto 0);
+  signal t498 : unsigned(15 downto 0);
+  signal t499 : unsigned(15 downto 0);
+  signal t500 : unsigned(15 downto 0);
+  signal t501 : unsigned(15 downto 0);
+  signal t502 : unsigned(15 downto 0);
+  signal t503 : unsigned(15 downto 0);
   signal t504 : std_logic;
   signal t505 : std_logic;
   signal t506 : std_logic;
@@ -2148,39 +2166,37 @@ architecture rtl of ikcordic_top is
   signal t778 : std_logic;
   signal t779 : std_logic;
   signal t780 : std_logic;
-  signal t781 : unsigned(7 downto 0);
-  signal t782 : unsigned(15 downto 0);
-  signal t783 : unsigned(15 downto 0);
-  signal t784 : unsigned(15 downto 0);
-  signal t785 : unsigned(15 downto 0);
-  signal t786 : unsigned(15 downto 0);
-  signal t787 : unsigned(15 downto 0);
-  signal t788 : unsigned(15 downto 0);
-  signal t789 : unsigned(15 downto 0);
-  signal t790 : unsigned(15 downto 0);
-  signal t791 : unsigned(15 downto 0);
-  signal t792 : unsigned(15 downto 0);
-  signal t793 : unsigned(15 downto 0);
-  signal t794 : unsigned(15 downto 0);
-  signal t795 : unsigned(15 downto 0);
-  signal t796 : unsigned(15 downto 0);
-  signal t797 : unsigned(15 downto 0);
-  signal t798 : unsigned(15 downto 0);
-  signal t799 : unsigned(15 downto 0);
-  signal t800 : unsigned(15 downto 0);
-  signal t801 : unsigned(15 downto 0);
-  signal t802 : unsigned(15 downto 0);
-  signal t803 : unsigned(15 downto 0);
+  signal t781 : std_logic;
+  signal t782 : std_logic;
+  signal t783 : std_logic;
+  signal t784 : std_logic;
+  signal t785 : std_logic;
+  signal t786 : std_logic;
+  signal t787 : std_logic;
+  signal t788 : std_logic;
+  signal t789 : std_logic;
+  signal t790 : std_logic;
+  signal t791 : std_logic;
+  signal t792 : std_logic;
+  signal t793 : std_logic;
+  signal t794 : std_logic;
+  signal t795 : std_logic;
+  signal t796 : std_logic;
+  signal t797 : std_logic;
+  signal t798 : std_logic;
+  signal t799 : std_logic;
+  signal t800 : std_logic;
+  signal t801 : std_logic;
+  signal t802 : std_logic;
+  signal t803 : unsigned(7 downto 0);
   signal t804 : unsigned(15 downto 0);
   signal t805 : unsigned(15 downto 0);
-  signal t806 : unsigned(7 downto 0);
-  signal t807 : unsigned(1 downto 0);
-  signal t808 : unsigned(15 downto 0);
-  signal t809 : unsigned(15 downto 0);
+  signal t806 : unsigned(15 downto 0);
+  signal t807 : unsigned(15 downto 0);
+  signal t808 : unsigned(7 downto 0);
+  signal t809 : unsigned(1 downto 0);
   signal t810 : unsigned(15 downto 0);
   signal t811 : unsigned(15 downto 0);
-  signal t812 : unsigned(15 downto 0);
-  signal t813 : unsigned(15 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
   signal trace_row : unsigned(7 downto 0) := "00000000";
   signal trace_row_mux : unsigned(7 downto 0);
@@ -2491,35 +2507,35 @@ begin
       unsigned'("00000011001001000100000");
   cordic_pre_z_next <= unsigned(resize(signed(unsigned'(cordic_in_z &
         "00000")), 23)) + cordic_pre_zc;
-  t250 <= not cordic_in_mode;
-  cordic_pre_x_and <= t250 and cordic_pre_qa;
+  t248 <= not cordic_in_mode;
+  cordic_pre_x_and <= t248 and cordic_pre_qa;
   cordic_pre_x_mux <= cordic_pre_nx when cordic_pre_x_and = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x);
-  cordic_pre_y_and <= t250 and cordic_pre_y_not;
+  cordic_pre_y_and <= t248 and cordic_pre_y_not;
   cordic_pre_y_mux <= cordic_pre_nx when cordic_pre_y_and = '1' else unsigned'(cordic_in_x(15) &
         cordic_in_x);
-  t219 <= t250 and cordic_pre_qb;
-  cordic_pre_x_mux_3 <= unsigned'("11") when t219 = '1' else unsigned'("00");
-  t251 <= not cordic_in_ori;
-  t220 <= cordic_in_mode and t251;
-  cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t220 = '1' else cordic_in_y;
+  t217 <= t248 and cordic_pre_qb;
+  cordic_pre_x_mux_3 <= unsigned'("11") when t217 = '1' else unsigned'("00");
+  t249 <= not cordic_in_ori;
+  t218 <= cordic_in_mode and t249;
+  cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t218 = '1' else cordic_in_y;
   cordic_pre_x_xor <= cordic_pre_x_mux_2 xor unsigned'(cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) &
         cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3(1) & cordic_pre_x_mux_3);
   cordic_pre_x_add <= unsigned(resize(signed(unsigned'(cordic_pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_x_xor & t219)), 19));
-  cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t220 = '1' else cordic_pre_y_mux;
-  t438 <= cordic_in_ori when cordic_in_mode = '1' else cordic_pre_qa;
-  cordic_pre_y_mux_3 <= unsigned'("11") when t438 = '1' else unsigned'("00");
+        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_x_xor & t217)), 19));
+  cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t218 = '1' else cordic_pre_y_mux;
+  t436 <= cordic_in_ori when cordic_in_mode = '1' else cordic_pre_qa;
+  cordic_pre_y_mux_3 <= unsigned'("11") when t436 = '1' else unsigned'("00");
   cordic_pre_y_xor <= cordic_in_y xor unsigned'(cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) &
         cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3(1) & cordic_pre_y_mux_3);
   cordic_pre_y_add <= unsigned(resize(signed(unsigned'(cordic_pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_y_xor & t438)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(cordic_pre_y_xor & t436)), 19));
 
   -- ==== cordic msr ====
   cordic_msr_cv_not <= not cordic_pre_mode;
@@ -2534,41 +2550,41 @@ begin
   cordic_msr_msb_x_any_or <= cordic_pre_x(0) or cordic_pre_x(1);
   cordic_msr_msb_y_any_or <= cordic_pre_y(0) or cordic_pre_y(1);
   cordic_msr_u_smaller <= '1' when signed(cordic_pre_y) > signed(cordic_pre_x) else '0';
-  t252 <= not cordic_pre_err;
-  cordic_msr_cv <= cordic_msr_cv_and and t252;
-  cordic_msr_hv <= cordic_msr_hv_and and t252;
-  t161 <= cordic_msr_hv and cordic_msr_u_smaller;
-  cordic_msr_x_next <= cordic_pre_y when t161 = '1' else cordic_pre_x;
-  cordic_msr_y_next <= cordic_pre_x when t161 = '1' else cordic_pre_y;
-  t254 <= cordic_pre_x(2) or cordic_pre_x(3);
-  cordic_msr_msb_x_any_or_2 <= cordic_msr_msb_x_any_or or t254;
-  cordic_msr_msb_x_mux_5 <= unsigned'("1" & cordic_pre_x(3)) when t254 = '1' else unsigned'("0" &
+  t250 <= not cordic_pre_err;
+  cordic_msr_cv <= cordic_msr_cv_and and t250;
+  cordic_msr_hv <= cordic_msr_hv_and and t250;
+  t159 <= cordic_msr_hv and cordic_msr_u_smaller;
+  cordic_msr_x_next <= cordic_pre_y when t159 = '1' else cordic_pre_x;
+  cordic_msr_y_next <= cordic_pre_x when t159 = '1' else cordic_pre_y;
+  t252 <= cordic_pre_x(2) or cordic_pre_x(3);
+  cordic_msr_msb_x_any_or_2 <= cordic_msr_msb_x_any_or or t252;
+  cordic_msr_msb_x_mux_5 <= unsigned'("1" & cordic_pre_x(3)) when t252 = '1' else unsigned'("0" &
         cordic_pre_x(1));
-  t255 <= cordic_pre_x(4) or cordic_pre_x(5);
-  t256 <= cordic_pre_x(6) or cordic_pre_x(7);
-  cordic_msr_msb_x_mux_4 <= unsigned'("1" & cordic_pre_x(7)) when t256 = '1' else unsigned'("0" &
+  t253 <= cordic_pre_x(4) or cordic_pre_x(5);
+  t254 <= cordic_pre_x(6) or cordic_pre_x(7);
+  cordic_msr_msb_x_mux_4 <= unsigned'("1" & cordic_pre_x(7)) when t254 = '1' else unsigned'("0" &
         cordic_pre_x(5));
-  t257 <= t255 or t256;
-  cordic_msr_msb_x_any_or_3 <= cordic_msr_msb_x_any_or_2 or t257;
+  t255 <= t253 or t254;
+  cordic_msr_msb_x_any_or_3 <= cordic_msr_msb_x_any_or_2 or t255;
   cordic_msr_msb_x_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_x_mux_4) when t257 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_5);
-  t258 <= cordic_pre_x(8) or cordic_pre_x(9);
-  t259 <= cordic_pre_x(10) or cordic_pre_x(11);
-  cordic_msr_msb_x_mux_2 <= unsigned'("1" & cordic_pre_x(11)) when t259 = '1' else unsigned'("0" &
+        cordic_msr_msb_x_mux_4) when t255 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_5);
+  t256 <= cordic_pre_x(8) or cordic_pre_x(9);
+  t257 <= cordic_pre_x(10) or cordic_pre_x(11);
+  cordic_msr_msb_x_mux_2 <= unsigned'("1" & cordic_pre_x(11)) when t257 = '1' else unsigned'("0" &
         cordic_pre_x(9));
-  t260 <= t258 or t259;
-  t261 <= cordic_pre_x(12) or cordic_pre_x(13);
-  t262 <= cordic_pre_x(14) or cordic_pre_x(15);
-  cordic_msr_msb_x_mux <= unsigned'("1" & cordic_pre_x(15)) when t262 = '1' else unsigned'("0" &
+  t258 <= t256 or t257;
+  t259 <= cordic_pre_x(12) or cordic_pre_x(13);
+  t260 <= cordic_pre_x(14) or cordic_pre_x(15);
+  cordic_msr_msb_x_mux <= unsigned'("1" & cordic_pre_x(15)) when t260 = '1' else unsigned'("0" &
         cordic_pre_x(13));
-  t263 <= t261 or t262;
-  cordic_msr_msb_x_mux_3 <= unsigned'("1" & cordic_msr_msb_x_mux) when t263 = '1' else unsigned'("0" &
+  t261 <= t259 or t260;
+  cordic_msr_msb_x_mux_3 <= unsigned'("1" & cordic_msr_msb_x_mux) when t261 = '1' else unsigned'("0" &
         cordic_msr_msb_x_mux_2);
-  t264 <= t260 or t263;
-  cordic_msr_msb_x_any_or_4 <= cordic_msr_msb_x_any_or_3 or t264;
+  t262 <= t258 or t261;
+  cordic_msr_msb_x_any_or_4 <= cordic_msr_msb_x_any_or_3 or t262;
   cordic_msr_msb_x_any <= cordic_msr_msb_x_any_or_4 or cordic_pre_x(16);
   cordic_msr_msb_x_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_x_mux_3) when t264 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_6);
+        cordic_msr_msb_x_mux_3) when t262 = '1' else unsigned'("0" & cordic_msr_msb_x_mux_6);
   cordic_msr_msb_x_pos <= unsigned'("10000") when cordic_pre_x(16) = '1' else unsigned'("0" &
         cordic_msr_msb_x_mux_7);
   cordic_msr_d_xy_not <= not cordic_msr_msb_x_pos;
@@ -2656,35 +2672,35 @@ begin
       unsigned'("0001") when cordic_msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when cordic_msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t265 <= cordic_pre_y(2) or cordic_pre_y(3);
-  cordic_msr_msb_y_any_or_2 <= cordic_msr_msb_y_any_or or t265;
-  cordic_msr_msb_y_mux_5 <= unsigned'("1" & cordic_pre_y(3)) when t265 = '1' else unsigned'("0" &
+  t263 <= cordic_pre_y(2) or cordic_pre_y(3);
+  cordic_msr_msb_y_any_or_2 <= cordic_msr_msb_y_any_or or t263;
+  cordic_msr_msb_y_mux_5 <= unsigned'("1" & cordic_pre_y(3)) when t263 = '1' else unsigned'("0" &
         cordic_pre_y(1));
-  t266 <= cordic_pre_y(4) or cordic_pre_y(5);
-  t267 <= cordic_pre_y(6) or cordic_pre_y(7);
-  cordic_msr_msb_y_mux_4 <= unsigned'("1" & cordic_pre_y(7)) when t267 = '1' else unsigned'("0" &
+  t264 <= cordic_pre_y(4) or cordic_pre_y(5);
+  t265 <= cordic_pre_y(6) or cordic_pre_y(7);
+  cordic_msr_msb_y_mux_4 <= unsigned'("1" & cordic_pre_y(7)) when t265 = '1' else unsigned'("0" &
         cordic_pre_y(5));
-  t268 <= t266 or t267;
-  cordic_msr_msb_y_any_or_3 <= cordic_msr_msb_y_any_or_2 or t268;
+  t266 <= t264 or t265;
+  cordic_msr_msb_y_any_or_3 <= cordic_msr_msb_y_any_or_2 or t266;
   cordic_msr_msb_y_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_y_mux_4) when t268 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_5);
-  t269 <= cordic_pre_y(8) or cordic_pre_y(9);
-  t270 <= cordic_pre_y(10) or cordic_pre_y(11);
-  cordic_msr_msb_y_mux_2 <= unsigned'("1" & cordic_pre_y(11)) when t270 = '1' else unsigned'("0" &
+        cordic_msr_msb_y_mux_4) when t266 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_5);
+  t267 <= cordic_pre_y(8) or cordic_pre_y(9);
+  t268 <= cordic_pre_y(10) or cordic_pre_y(11);
+  cordic_msr_msb_y_mux_2 <= unsigned'("1" & cordic_pre_y(11)) when t268 = '1' else unsigned'("0" &
         cordic_pre_y(9));
-  t271 <= t269 or t270;
-  t272 <= cordic_pre_y(12) or cordic_pre_y(13);
-  t273 <= cordic_pre_y(14) or cordic_pre_y(15);
-  cordic_msr_msb_y_mux <= unsigned'("1" & cordic_pre_y(15)) when t273 = '1' else unsigned'("0" &
+  t269 <= t267 or t268;
+  t270 <= cordic_pre_y(12) or cordic_pre_y(13);
+  t271 <= cordic_pre_y(14) or cordic_pre_y(15);
+  cordic_msr_msb_y_mux <= unsigned'("1" & cordic_pre_y(15)) when t271 = '1' else unsigned'("0" &
         cordic_pre_y(13));
-  t274 <= t272 or t273;
-  cordic_msr_msb_y_mux_3 <= unsigned'("1" & cordic_msr_msb_y_mux) when t274 = '1' else unsigned'("0" &
+  t272 <= t270 or t271;
+  cordic_msr_msb_y_mux_3 <= unsigned'("1" & cordic_msr_msb_y_mux) when t272 = '1' else unsigned'("0" &
         cordic_msr_msb_y_mux_2);
-  t275 <= t271 or t274;
-  cordic_msr_msb_y_any_or_4 <= cordic_msr_msb_y_any_or_3 or t275;
+  t273 <= t269 or t272;
+  cordic_msr_msb_y_any_or_4 <= cordic_msr_msb_y_any_or_3 or t273;
   cordic_msr_msb_y_any <= cordic_msr_msb_y_any_or_4 or cordic_pre_y(16);
   cordic_msr_msb_y_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_y_mux_3) when t275 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_6);
+        cordic_msr_msb_y_mux_3) when t273 = '1' else unsigned'("0" & cordic_msr_msb_y_mux_6);
   cordic_msr_msb_y_pos <= unsigned'("10000") when cordic_pre_y(16) = '1' else unsigned'("0" &
         cordic_msr_msb_y_mux_7);
   cordic_msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -2782,35 +2798,35 @@ begin
       unsigned'("0000") when cordic_msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   cordic_msr_k_mux <= cordic_msr_kh_xy when cordic_msr_u_smaller = '1' else cordic_msr_kh_yx;
-  t276 <= cordic_msr_mag(8) or cordic_msr_mag(9);
-  t279 <= cordic_msr_mag(12) or cordic_msr_mag(13);
-  t281 <= cordic_msr_mag(14) or cordic_msr_mag(15);
-  cordic_msr_msb_mag_mux <= unsigned'("1" & cordic_msr_mag(15)) when t281 = '1' else unsigned'("0" &
-        cordic_msr_mag(13));
-  t280 <= t279 or t281;
-  t282 <= cordic_msr_mag(10) or cordic_msr_mag(11);
-  cordic_msr_msb_mag_mux_2 <= unsigned'("1" & cordic_msr_mag(11)) when t282 = '1' else unsigned'("0" &
+  t274 <= cordic_msr_mag(8) or cordic_msr_mag(9);
+  t275 <= cordic_msr_mag(10) or cordic_msr_mag(11);
+  cordic_msr_msb_mag_mux_2 <= unsigned'("1" & cordic_msr_mag(11)) when t275 = '1' else unsigned'("0" &
         cordic_msr_mag(9));
+  t276 <= t274 or t275;
+  t277 <= cordic_msr_mag(12) or cordic_msr_mag(13);
+  t278 <= cordic_msr_mag(14) or cordic_msr_mag(15);
+  cordic_msr_msb_mag_mux <= unsigned'("1" & cordic_msr_mag(15)) when t278 = '1' else unsigned'("0" &
+        cordic_msr_mag(13));
+  t279 <= t277 or t278;
   cordic_msr_msb_mag_mux_3 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux) when t280 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_2);
-  t277 <= t276 or t282;
-  t278 <= t277 or t280;
-  t283 <= cordic_msr_mag(4) or cordic_msr_mag(5);
-  t285 <= cordic_msr_mag(6) or cordic_msr_mag(7);
-  cordic_msr_msb_mag_mux_4 <= unsigned'("1" & cordic_msr_mag(7)) when t285 = '1' else unsigned'("0" &
+        cordic_msr_msb_mag_mux) when t279 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_2);
+  t280 <= t276 or t279;
+  t281 <= cordic_msr_mag(4) or cordic_msr_mag(5);
+  t283 <= cordic_msr_mag(6) or cordic_msr_mag(7);
+  cordic_msr_msb_mag_mux_4 <= unsigned'("1" & cordic_msr_mag(7)) when t283 = '1' else unsigned'("0" &
         cordic_msr_mag(5));
-  t284 <= t283 or t285;
-  t286 <= cordic_msr_mag(2) or cordic_msr_mag(3);
-  cordic_msr_msb_mag_any_or_2 <= cordic_msr_msb_mag_any_or or t286;
-  cordic_msr_msb_mag_any_or_3 <= cordic_msr_msb_mag_any_or_2 or t284;
-  cordic_msr_msb_mag_any_or_4 <= cordic_msr_msb_mag_any_or_3 or t278;
+  t282 <= t281 or t283;
+  t284 <= cordic_msr_mag(2) or cordic_msr_mag(3);
+  cordic_msr_msb_mag_any_or_2 <= cordic_msr_msb_mag_any_or or t284;
+  cordic_msr_msb_mag_any_or_3 <= cordic_msr_msb_mag_any_or_2 or t282;
+  cordic_msr_msb_mag_any_or_4 <= cordic_msr_msb_mag_any_or_3 or t280;
   cordic_msr_msb_mag_any <= cordic_msr_msb_mag_any_or_4 or cordic_msr_mag(16);
-  cordic_msr_msb_mag_mux_5 <= unsigned'("1" & cordic_msr_mag(3)) when t286 = '1' else unsigned'("0" &
+  cordic_msr_msb_mag_mux_5 <= unsigned'("1" & cordic_msr_mag(3)) when t284 = '1' else unsigned'("0" &
         cordic_msr_mag(1));
   cordic_msr_msb_mag_mux_6 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux_4) when t284 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_5);
+        cordic_msr_msb_mag_mux_4) when t282 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_5);
   cordic_msr_msb_mag_mux_7 <= unsigned'("1" &
-        cordic_msr_msb_mag_mux_3) when t278 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_6);
+        cordic_msr_msb_mag_mux_3) when t280 = '1' else unsigned'("0" & cordic_msr_msb_mag_mux_6);
   cordic_msr_msb_mag_pos <= unsigned'("10000") when cordic_msr_mag(16) = '1' else unsigned'("0" &
         cordic_msr_msb_mag_mux_7);
   cordic_msr_kc_eq <= '1' when unsigned'(cordic_msr_msb_mag_pos &
@@ -2896,206 +2912,206 @@ begin
       unsigned'("0001") when cordic_msr_kc_eq_19 = '1' else
       unsigned'("0000") when cordic_msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t436 <= cordic_msr_kc when cordic_msr_cv = '1' else unsigned'("0000");
-  cordic_msr_k_next <= cordic_msr_k_mux when cordic_msr_hv = '1' else t436;
+  t434 <= cordic_msr_kc when cordic_msr_cv = '1' else unsigned'("0000");
+  cordic_msr_k_next <= cordic_msr_k_mux when cordic_msr_hv = '1' else t434;
 
-  -- ==== r50 ====
-  t460 <= cordic_msr_msb_y_pos(0) xor cordic_msr_msb_x_pos(0);
-  t253 <= not t460;
-  t306 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111111") else '0';
-  t307 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111110") else '0';
-  t308 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111101") else '0';
-  t309 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111100") else '0';
-  t310 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111011") else '0';
-  t311 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111010") else '0';
-  t312 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111001") else '0';
-  t313 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("111000") else '0';
-  t314 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110111") else '0';
-  t315 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110110") else '0';
-  t316 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110101") else '0';
-  t317 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110100") else '0';
-  t318 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110011") else '0';
-  t319 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110010") else '0';
-  t320 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110001") else '0';
-  t321 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("110000") else '0';
-  t322 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101111") else '0';
-  t323 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101110") else '0';
-  t324 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101101") else '0';
-  t325 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101100") else '0';
-  t326 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101011") else '0';
-  t327 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101010") else '0';
-  t328 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101001") else '0';
-  t329 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("101000") else '0';
-  t330 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100111") else '0';
-  t331 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100110") else '0';
-  t332 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100101") else '0';
-  t333 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100100") else '0';
-  t334 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100011") else '0';
-  t335 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100010") else '0';
-  t336 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100001") else '0';
-  t337 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("100000") else '0';
-  t338 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011111") else '0';
-  t339 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011110") else '0';
-  t340 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011101") else '0';
-  t341 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011100") else '0';
-  t342 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011011") else '0';
-  t69 <= '1' when unsigned'(t306 & t307 & t308 & t309 & t310 & t311 & t312 & t313 & t314 & t315 &
-        t316 & t317 & t318 & t319 & t320 & t321 & t322 & t323 & t324 & t325 & t326 & t327 & t328 &
-        t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 & t340 & t341 &
-        t342) /= 0 else '0';
-  t343 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011010") else '0';
-  t344 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011001") else '0';
+  -- ==== r52 ====
+  t458 <= cordic_msr_msb_y_pos(0) xor cordic_msr_msb_x_pos(0);
+  t251 <= not t458;
+  t304 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111111") else '0';
+  t305 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111110") else '0';
+  t306 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111101") else '0';
+  t307 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111100") else '0';
+  t308 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111011") else '0';
+  t309 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111010") else '0';
+  t310 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111001") else '0';
+  t311 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("111000") else '0';
+  t312 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110111") else '0';
+  t313 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110110") else '0';
+  t314 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110101") else '0';
+  t315 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110100") else '0';
+  t316 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110011") else '0';
+  t317 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110010") else '0';
+  t318 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110001") else '0';
+  t319 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("110000") else '0';
+  t320 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101111") else '0';
+  t321 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101110") else '0';
+  t322 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101101") else '0';
+  t323 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101100") else '0';
+  t324 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101011") else '0';
+  t325 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101010") else '0';
+  t326 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101001") else '0';
+  t327 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("101000") else '0';
+  t328 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100111") else '0';
+  t329 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100110") else '0';
+  t330 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100101") else '0';
+  t331 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100100") else '0';
+  t332 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100011") else '0';
+  t333 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100010") else '0';
+  t334 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100001") else '0';
+  t335 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("100000") else '0';
+  t336 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011111") else '0';
+  t337 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011110") else '0';
+  t338 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011101") else '0';
+  t339 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011100") else '0';
+  t340 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011011") else '0';
+  t70 <= '1' when unsigned'(t304 & t305 & t306 & t307 & t308 & t309 & t310 & t311 & t312 & t313 &
+        t314 & t315 & t316 & t317 & t318 & t319 & t320 & t321 & t322 & t323 & t324 & t325 & t326 &
+        t327 & t328 & t329 & t330 & t331 & t332 & t333 & t334 & t335 & t336 & t337 & t338 & t339 &
+        t340) /= 0 else '0';
+  t341 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011010") else '0';
+  t342 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011001") else '0';
+  t69 <= '1' when unsigned'(t341 & t342) /= 0 else '0';
+  t343 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("011000") else '0';
+  t344 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010111") else '0';
   t68 <= '1' when unsigned'(t343 & t344) /= 0 else '0';
-  t345 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("011000") else '0';
-  t346 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010111") else '0';
+  t345 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010110") else '0';
+  t346 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010101") else '0';
   t67 <= '1' when unsigned'(t345 & t346) /= 0 else '0';
-  t347 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010110") else '0';
-  t348 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010101") else '0';
+  t347 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010100") else '0';
+  t348 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010011") else '0';
   t66 <= '1' when unsigned'(t347 & t348) /= 0 else '0';
-  t349 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010100") else '0';
-  t350 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010011") else '0';
+  t349 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010010") else '0';
+  t350 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010001") else '0';
   t65 <= '1' when unsigned'(t349 & t350) /= 0 else '0';
-  t351 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010010") else '0';
-  t352 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010001") else '0';
+  t351 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("010000") else '0';
+  t352 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001111") else '0';
   t64 <= '1' when unsigned'(t351 & t352) /= 0 else '0';
-  t353 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("010000") else '0';
-  t354 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001111") else '0';
+  t353 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001110") else '0';
+  t354 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001101") else '0';
   t63 <= '1' when unsigned'(t353 & t354) /= 0 else '0';
-  t355 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001110") else '0';
-  t356 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001101") else '0';
+  t355 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001100") else '0';
+  t356 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001011") else '0';
   t62 <= '1' when unsigned'(t355 & t356) /= 0 else '0';
-  t357 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001100") else '0';
-  t358 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001011") else '0';
+  t357 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001010") else '0';
+  t358 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001001") else '0';
   t61 <= '1' when unsigned'(t357 & t358) /= 0 else '0';
-  t359 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001010") else '0';
-  t360 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001001") else '0';
+  t359 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("001000") else '0';
+  t360 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("000111") else '0';
   t60 <= '1' when unsigned'(t359 & t360) /= 0 else '0';
-  t361 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("001000") else '0';
-  t362 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("000111") else '0';
+  t361 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("000110") else '0';
+  t362 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("000101") else '0';
   t59 <= '1' when unsigned'(t361 & t362) /= 0 else '0';
-  t363 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("000110") else '0';
-  t364 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("000101") else '0';
+  t363 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("000100") else '0';
+  t364 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("000011") else '0';
   t58 <= '1' when unsigned'(t363 & t364) /= 0 else '0';
-  t365 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("000100") else '0';
-  t366 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("000011") else '0';
+  t365 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("000010") else '0';
+  t366 <= '1' when unsigned'(cordic_msr_msb_y_pos & t251) = unsigned'("000001") else '0';
   t57 <= '1' when unsigned'(t365 & t366) /= 0 else '0';
-  t367 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("000010") else '0';
-  t368 <= '1' when unsigned'(cordic_msr_msb_y_pos & t253) = unsigned'("000001") else '0';
-  t56 <= '1' when unsigned'(t367 & t368) /= 0 else '0';
-  t305 <= unsigned'("1101") when t56 = '1' else
-      unsigned'("1100") when t57 = '1' else
-      unsigned'("1011") when t58 = '1' else
-      unsigned'("1010") when t59 = '1' else
-      unsigned'("1001") when t60 = '1' else
-      unsigned'("1000") when t61 = '1' else
-      unsigned'("0111") when t62 = '1' else
-      unsigned'("0110") when t63 = '1' else
-      unsigned'("0101") when t64 = '1' else
-      unsigned'("0100") when t65 = '1' else
-      unsigned'("0011") when t66 = '1' else
-      unsigned'("0010") when t67 = '1' else
-      unsigned'("0001") when t68 = '1' else
-      unsigned'("0000") when t69 = '1' else
+  t303 <= unsigned'("1101") when t57 = '1' else
+      unsigned'("1100") when t58 = '1' else
+      unsigned'("1011") when t59 = '1' else
+      unsigned'("1010") when t60 = '1' else
+      unsigned'("1001") when t61 = '1' else
+      unsigned'("1000") when t62 = '1' else
+      unsigned'("0111") when t63 = '1' else
+      unsigned'("0110") when t64 = '1' else
+      unsigned'("0101") when t65 = '1' else
+      unsigned'("0100") when t66 = '1' else
+      unsigned'("0011") when t67 = '1' else
+      unsigned'("0010") when t68 = '1' else
+      unsigned'("0001") when t69 = '1' else
+      unsigned'("0000") when t70 = '1' else
       unsigned'("1110");
-  t370 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111111") else '0';
-  t371 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111110") else '0';
-  t372 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111101") else '0';
-  t373 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111100") else '0';
-  t374 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111011") else '0';
-  t375 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111010") else '0';
-  t376 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111001") else '0';
-  t377 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("111000") else '0';
-  t378 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110111") else '0';
-  t379 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110110") else '0';
-  t380 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110101") else '0';
-  t381 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110100") else '0';
-  t382 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110011") else '0';
-  t383 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110010") else '0';
-  t384 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110001") else '0';
-  t385 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("110000") else '0';
-  t386 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101111") else '0';
-  t387 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101110") else '0';
-  t388 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101101") else '0';
-  t389 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101100") else '0';
-  t390 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101011") else '0';
-  t391 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101010") else '0';
-  t392 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101001") else '0';
-  t393 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("101000") else '0';
-  t394 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100111") else '0';
-  t395 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100110") else '0';
-  t396 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100101") else '0';
-  t397 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100100") else '0';
-  t398 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100011") else '0';
-  t399 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100010") else '0';
-  t400 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100001") else '0';
-  t401 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("100000") else '0';
-  t402 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011111") else '0';
-  t403 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011110") else '0';
-  t404 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011101") else '0';
-  t405 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011100") else '0';
-  t406 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011011") else '0';
-  t85 <= '1' when unsigned'(t370 & t371 & t372 & t373 & t374 & t375 & t376 & t377 & t378 & t379 &
-        t380 & t381 & t382 & t383 & t384 & t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 &
-        t393 & t394 & t395 & t396 & t397 & t398 & t399 & t400 & t401 & t402 & t403 & t404 & t405 &
-        t406) /= 0 else '0';
-  t407 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011010") else '0';
-  t408 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011001") else '0';
+  t368 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111111") else '0';
+  t369 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111110") else '0';
+  t370 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111101") else '0';
+  t371 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111100") else '0';
+  t372 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111011") else '0';
+  t373 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111010") else '0';
+  t374 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111001") else '0';
+  t375 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("111000") else '0';
+  t376 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110111") else '0';
+  t377 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110110") else '0';
+  t378 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110101") else '0';
+  t379 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110100") else '0';
+  t380 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110011") else '0';
+  t381 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110010") else '0';
+  t382 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110001") else '0';
+  t383 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("110000") else '0';
+  t384 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101111") else '0';
+  t385 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101110") else '0';
+  t386 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101101") else '0';
+  t387 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101100") else '0';
+  t388 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101011") else '0';
+  t389 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101010") else '0';
+  t390 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101001") else '0';
+  t391 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("101000") else '0';
+  t392 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100111") else '0';
+  t393 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100110") else '0';
+  t394 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100101") else '0';
+  t395 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100100") else '0';
+  t396 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100011") else '0';
+  t397 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100010") else '0';
+  t398 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100001") else '0';
+  t399 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("100000") else '0';
+  t400 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011111") else '0';
+  t401 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011110") else '0';
+  t402 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011101") else '0';
+  t403 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011100") else '0';
+  t404 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011011") else '0';
+  t86 <= '1' when unsigned'(t368 & t369 & t370 & t371 & t372 & t373 & t374 & t375 & t376 & t377 &
+        t378 & t379 & t380 & t381 & t382 & t383 & t384 & t385 & t386 & t387 & t388 & t389 & t390 &
+        t391 & t392 & t393 & t394 & t395 & t396 & t397 & t398 & t399 & t400 & t401 & t402 & t403 &
+        t404) /= 0 else '0';
+  t405 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011010") else '0';
+  t406 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011001") else '0';
+  t85 <= '1' when unsigned'(t405 & t406) /= 0 else '0';
+  t407 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("011000") else '0';
+  t408 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010111") else '0';
   t84 <= '1' when unsigned'(t407 & t408) /= 0 else '0';
-  t409 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("011000") else '0';
-  t410 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010111") else '0';
+  t409 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010110") else '0';
+  t410 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010101") else '0';
   t83 <= '1' when unsigned'(t409 & t410) /= 0 else '0';
-  t411 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010110") else '0';
-  t412 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010101") else '0';
+  t411 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010100") else '0';
+  t412 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010011") else '0';
   t82 <= '1' when unsigned'(t411 & t412) /= 0 else '0';
-  t413 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010100") else '0';
-  t414 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010011") else '0';
+  t413 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010010") else '0';
+  t414 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010001") else '0';
   t81 <= '1' when unsigned'(t413 & t414) /= 0 else '0';
-  t415 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010010") else '0';
-  t416 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010001") else '0';
+  t415 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("010000") else '0';
+  t416 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001111") else '0';
   t80 <= '1' when unsigned'(t415 & t416) /= 0 else '0';
-  t417 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("010000") else '0';
-  t418 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001111") else '0';
+  t417 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001110") else '0';
+  t418 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001101") else '0';
   t79 <= '1' when unsigned'(t417 & t418) /= 0 else '0';
-  t419 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001110") else '0';
-  t420 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001101") else '0';
+  t419 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001100") else '0';
+  t420 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001011") else '0';
   t78 <= '1' when unsigned'(t419 & t420) /= 0 else '0';
-  t421 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001100") else '0';
-  t422 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001011") else '0';
+  t421 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001010") else '0';
+  t422 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001001") else '0';
   t77 <= '1' when unsigned'(t421 & t422) /= 0 else '0';
-  t423 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001010") else '0';
-  t424 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001001") else '0';
+  t423 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("001000") else '0';
+  t424 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("000111") else '0';
   t76 <= '1' when unsigned'(t423 & t424) /= 0 else '0';
-  t425 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("001000") else '0';
-  t426 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("000111") else '0';
+  t425 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("000110") else '0';
+  t426 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("000101") else '0';
   t75 <= '1' when unsigned'(t425 & t426) /= 0 else '0';
-  t427 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("000110") else '0';
-  t428 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("000101") else '0';
+  t427 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("000100") else '0';
+  t428 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("000011") else '0';
   t74 <= '1' when unsigned'(t427 & t428) /= 0 else '0';
-  t429 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("000100") else '0';
-  t430 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("000011") else '0';
+  t429 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("000010") else '0';
+  t430 <= '1' when unsigned'(cordic_msr_msb_x_pos & t251) = unsigned'("000001") else '0';
   t73 <= '1' when unsigned'(t429 & t430) /= 0 else '0';
-  t431 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("000010") else '0';
-  t432 <= '1' when unsigned'(cordic_msr_msb_x_pos & t253) = unsigned'("000001") else '0';
-  t72 <= '1' when unsigned'(t431 & t432) /= 0 else '0';
-  t369 <= unsigned'("1101") when t72 = '1' else
-      unsigned'("1100") when t73 = '1' else
-      unsigned'("1011") when t74 = '1' else
-      unsigned'("1010") when t75 = '1' else
-      unsigned'("1001") when t76 = '1' else
-      unsigned'("1000") when t77 = '1' else
-      unsigned'("0111") when t78 = '1' else
-      unsigned'("0110") when t79 = '1' else
-      unsigned'("0101") when t80 = '1' else
-      unsigned'("0100") when t81 = '1' else
-      unsigned'("0011") when t82 = '1' else
-      unsigned'("0010") when t83 = '1' else
-      unsigned'("0001") when t84 = '1' else
-      unsigned'("0000") when t85 = '1' else
+  t367 <= unsigned'("1101") when t73 = '1' else
+      unsigned'("1100") when t74 = '1' else
+      unsigned'("1011") when t75 = '1' else
+      unsigned'("1010") when t76 = '1' else
+      unsigned'("1001") when t77 = '1' else
+      unsigned'("1000") when t78 = '1' else
+      unsigned'("0111") when t79 = '1' else
+      unsigned'("0110") when t80 = '1' else
+      unsigned'("0101") when t81 = '1' else
+      unsigned'("0100") when t82 = '1' else
+      unsigned'("0011") when t83 = '1' else
+      unsigned'("0010") when t84 = '1' else
+      unsigned'("0001") when t85 = '1' else
+      unsigned'("0000") when t86 = '1' else
       unsigned'("1110");
-  t439 <= cordic_msr_kh_xy when cordic_msr_d_xy(6) = '1' else t369;
-  t440 <= cordic_msr_kh_yx when cordic_msr_d_yx(6) = '1' else t305;
-  t435 <= t439 when cordic_msr_u_smaller = '1' else t440;
-  t437 <= t435 when cordic_msr_hv = '1' else t436;
+  t437 <= cordic_msr_kh_xy when cordic_msr_d_xy(6) = '1' else t367;
+  t438 <= cordic_msr_kh_yx when cordic_msr_d_yx(6) = '1' else t303;
+  t433 <= t437 when cordic_msr_u_smaller = '1' else t438;
+  t435 <= t433 when cordic_msr_hv = '1' else t434;
 
   -- ==== cordic scl ====
   cordic_scl_hv_and <= cordic_msr_ori and cordic_msr_mode;
@@ -3117,7 +3133,7 @@ begin
   cordic_scl_e_next <= cordic_scl_e_add + resize(cordic_scl_e_mux, 5);
   cordic_scl_y_and <= cordic_scl_hv and cordic_msr_neg;
   cordic_scl_y_mux_4 <= unsigned'("11") when cordic_scl_hv = '1' else unsigned'("00");
-  with cordic_msr_j select t295 <=
+  with cordic_msr_j select t293 <=
       unsigned'("11000111101000000110") when "1001",
       unsigned'("10110001011100100001") when "1000",
       unsigned'("10011011010000111101") when "0111",
@@ -3128,17 +3144,17 @@ begin
       unsigned'("00101100010111001000") when "0010",
       unsigned'("00010110001011100100") when "0001",
       unsigned'("00000000000000000000") when others;
-  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t295)), 23));
-  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t295)), 23));
+  cordic_scl_z_add <= cordic_msr_z + unsigned(resize(signed(unsigned'("0" & t293)), 23));
+  cordic_scl_z_sub <= cordic_msr_z - unsigned(resize(signed(unsigned'("0" & t293)), 23));
   cordic_scl_z_mux <= cordic_scl_z_sub when cordic_msr_neg = '1' else cordic_scl_z_add;
   cordic_scl_z_next <= cordic_scl_z_mux when cordic_scl_hv = '1' else cordic_msr_z;
-  t433 <= shift_left(cordic_msr_x, to_integer(cordic_msr_k));
-  t434 <= shift_left(cordic_msr_y, to_integer(unsigned'(r51 & r50)));
-  cordic_scl_x_mux <= t434 when cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  cordic_scl_x_add <= unsigned'(t433 & "1") + unsigned'(cordic_scl_x_mux & "0");
-  cordic_scl_y_mux <= t434 when cordic_msr_neg = '1' else t433;
+  t431 <= shift_left(cordic_msr_x, to_integer(cordic_msr_k));
+  t432 <= shift_left(cordic_msr_y, to_integer(unsigned'(r53 & r52)));
+  cordic_scl_x_mux <= t432 when cordic_scl_hv = '1' else unsigned'("000000000000000000");
+  cordic_scl_x_add <= unsigned'(t431 & "1") + unsigned'(cordic_scl_x_mux & "0");
+  cordic_scl_y_mux <= t432 when cordic_msr_neg = '1' else t431;
   cordic_scl_y_mux_2 <= cordic_scl_y_mux when cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  cordic_scl_y_mux_3 <= t433 when cordic_scl_y_and = '1' else t434;
+  cordic_scl_y_mux_3 <= t431 when cordic_scl_y_and = '1' else t432;
   cordic_scl_y_xor <= cordic_scl_y_mux_3 xor unsigned'(cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
         cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
         cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) & cordic_scl_y_mux_4(1) &
@@ -3158,8 +3174,8 @@ begin
         cordic_scl_x & "0000");
   cordic_s00_z_mux <= unsigned'("10001100100111111") when cordic_scl_mode = '1' else unsigned'("01110110101100011");
   cordic_s00_z_mux_2 <= unsigned'("00000000000000000") when cordic_scl_err = '1' else cordic_s00_z_mux;
-  t164 <= cordic_s00_pos and cordic_s00_act;
-  cordic_s00_z_mux_3 <= unsigned'("11") when t164 = '1' else unsigned'("00");
+  t162 <= cordic_s00_pos and cordic_s00_act;
+  cordic_s00_z_mux_3 <= unsigned'("11") when t162 = '1' else unsigned'("00");
   cordic_s00_z_xor <= resize(cordic_s00_z_mux_2, 18) xor unsigned'(cordic_s00_z_mux_3(1) &
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
@@ -3167,10 +3183,10 @@ begin
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) &
         cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3(1) & cordic_s00_z_mux_3);
   cordic_s00_z_add <= unsigned'(cordic_scl_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s00_z_xor & t164)), 24));
-  t231 <= not cordic_s00_pos;
-  t163 <= t231 and cordic_s00_act;
-  cordic_s00_y_mux_2 <= unsigned'("11") when t163 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(cordic_s00_z_xor & t162)), 24));
+  t229 <= not cordic_s00_pos;
+  t161 <= t229 and cordic_s00_act;
+  cordic_s00_y_mux_2 <= unsigned'("11") when t161 = '1' else unsigned'("00");
   cordic_s00_y_xor <= cordic_s00_y_mux xor unsigned'(cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
@@ -3179,10 +3195,10 @@ begin
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2(1) &
         cordic_s00_y_mux_2(1) & cordic_s00_y_mux_2);
-  cordic_s00_y_add <= unsigned'(cordic_scl_y & "000001") + unsigned'(cordic_s00_y_xor & t163);
-  t441 <= cordic_s00_pos xor cordic_scl_mode;
-  t162 <= t441 and cordic_s00_act;
-  cordic_s00_x_mux_2 <= unsigned'("11") when t162 = '1' else unsigned'("00");
+  cordic_s00_y_add <= unsigned'(cordic_scl_y & "000001") + unsigned'(cordic_s00_y_xor & t161);
+  t439 <= cordic_s00_pos xor cordic_scl_mode;
+  t160 <= t439 and cordic_s00_act;
+  cordic_s00_x_mux_2 <= unsigned'("11") when t160 = '1' else unsigned'("00");
   cordic_s00_x_xor <= cordic_s00_x_mux xor unsigned'(cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
@@ -3191,7 +3207,7 @@ begin
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2(1) &
         cordic_s00_x_mux_2(1) & cordic_s00_x_mux_2);
-  cordic_s00_x_add <= unsigned'(cordic_scl_x & "000001") + unsigned'(cordic_s00_x_xor & t162);
+  cordic_s00_x_add <= unsigned'(cordic_scl_x & "000001") + unsigned'(cordic_s00_x_xor & t160);
 
   -- ==== cordic s01 ====
   cordic_s01_act <= not cordic_s00_err;
@@ -3205,8 +3221,8 @@ begin
         cordic_s00_x(22) & cordic_s00_x(22 downto 2));
   cordic_s01_z_mux <= unsigned'("1000001011000101") when cordic_s00_mode = '1' else unsigned'("0111110101101110");
   cordic_s01_z_mux_2 <= unsigned'("0000000000000000") when cordic_s00_err = '1' else cordic_s01_z_mux;
-  t167 <= cordic_s01_pos and cordic_s01_act;
-  cordic_s01_z_mux_3 <= unsigned'("11") when t167 = '1' else unsigned'("00");
+  t165 <= cordic_s01_pos and cordic_s01_act;
+  cordic_s01_z_mux_3 <= unsigned'("11") when t165 = '1' else unsigned'("00");
   cordic_s01_z_xor <= resize(cordic_s01_z_mux_2, 17) xor unsigned'(cordic_s01_z_mux_3(1) &
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
@@ -3214,11 +3230,11 @@ begin
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) &
         cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3(1) & cordic_s01_z_mux_3);
   cordic_s01_z_add <= unsigned'(cordic_s00_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s01_z_xor & t167)), 24));
-  t232 <= not cordic_s01_pos;
-  t166 <= t232 and cordic_s01_act;
-  cordic_s01_y_mux_2 <= unsigned'("11") when t166 = '1' else unsigned'("00");
-  cordic_s01_y_xor <= cordic_s01_y_and xor t166;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s01_z_xor & t165)), 24));
+  t230 <= not cordic_s01_pos;
+  t164 <= t230 and cordic_s01_act;
+  cordic_s01_y_mux_2 <= unsigned'("11") when t164 = '1' else unsigned'("00");
+  cordic_s01_y_xor <= cordic_s01_y_and xor t164;
   cordic_s01_y_xor_2 <= cordic_s01_y_mux xor unsigned'(cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
         cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
         cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2(1) &
@@ -3229,10 +3245,10 @@ begin
         cordic_s01_y_mux_2(1) & cordic_s01_y_mux_2);
   cordic_s01_y_add <= unsigned'(cordic_s00_y & "1") + unsigned'(cordic_s01_y_xor_2 &
         cordic_s01_y_xor);
-  t442 <= cordic_s01_pos xor cordic_s00_mode;
-  t165 <= t442 and cordic_s01_act;
-  cordic_s01_x_mux_2 <= unsigned'("11") when t165 = '1' else unsigned'("00");
-  cordic_s01_x_xor <= cordic_s01_x_and xor t165;
+  t440 <= cordic_s01_pos xor cordic_s00_mode;
+  t163 <= t440 and cordic_s01_act;
+  cordic_s01_x_mux_2 <= unsigned'("11") when t163 = '1' else unsigned'("00");
+  cordic_s01_x_xor <= cordic_s01_x_and xor t163;
   cordic_s01_x_xor_2 <= cordic_s01_x_mux xor unsigned'(cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
         cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
         cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) & cordic_s01_x_mux_2(1) &
@@ -3256,8 +3272,8 @@ begin
         cordic_s01_x(22) & cordic_s01_x(22) & cordic_s01_x(22 downto 3));
   cordic_s02_z_mux <= unsigned'("100000001010110") when cordic_s01_mode = '1' else unsigned'("011111110101011");
   cordic_s02_z_mux_2 <= unsigned'("000000000000000") when cordic_s01_err = '1' else cordic_s02_z_mux;
-  t170 <= cordic_s02_pos and cordic_s02_act;
-  cordic_s02_z_mux_3 <= unsigned'("11") when t170 = '1' else unsigned'("00");
+  t168 <= cordic_s02_pos and cordic_s02_act;
+  cordic_s02_z_mux_3 <= unsigned'("11") when t168 = '1' else unsigned'("00");
   cordic_s02_z_xor <= resize(cordic_s02_z_mux_2, 16) xor unsigned'(cordic_s02_z_mux_3(1) &
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
@@ -3265,11 +3281,11 @@ begin
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3(1) &
         cordic_s02_z_mux_3(1) & cordic_s02_z_mux_3);
   cordic_s02_z_add <= unsigned'(cordic_s01_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s02_z_xor & t170)), 24));
-  t233 <= not cordic_s02_pos;
-  t169 <= t233 and cordic_s02_act;
-  cordic_s02_y_mux_2 <= unsigned'("11") when t169 = '1' else unsigned'("00");
-  cordic_s02_y_xor <= cordic_s02_y_and xor t169;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s02_z_xor & t168)), 24));
+  t231 <= not cordic_s02_pos;
+  t167 <= t231 and cordic_s02_act;
+  cordic_s02_y_mux_2 <= unsigned'("11") when t167 = '1' else unsigned'("00");
+  cordic_s02_y_xor <= cordic_s02_y_and xor t167;
   cordic_s02_y_xor_2 <= cordic_s02_y_mux xor unsigned'(cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
         cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
         cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2(1) &
@@ -3280,10 +3296,10 @@ begin
         cordic_s02_y_mux_2(1) & cordic_s02_y_mux_2);
   cordic_s02_y_add <= unsigned'(cordic_s01_y & "1") + unsigned'(cordic_s02_y_xor_2 &
         cordic_s02_y_xor);
-  t443 <= cordic_s02_pos xor cordic_s01_mode;
-  t168 <= t443 and cordic_s02_act;
-  cordic_s02_x_mux_2 <= unsigned'("11") when t168 = '1' else unsigned'("00");
-  cordic_s02_x_xor <= cordic_s02_x_and xor t168;
+  t441 <= cordic_s02_pos xor cordic_s01_mode;
+  t166 <= t441 and cordic_s02_act;
+  cordic_s02_x_mux_2 <= unsigned'("11") when t166 = '1' else unsigned'("00");
+  cordic_s02_x_xor <= cordic_s02_x_and xor t166;
   cordic_s02_x_xor_2 <= cordic_s02_x_mux xor unsigned'(cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
         cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
         cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) & cordic_s02_x_mux_2(1) &
@@ -3307,19 +3323,19 @@ begin
         cordic_s02_x(22) & cordic_s02_x(22) & cordic_s02_x(22) & cordic_s02_x(22 downto 4));
   cordic_s03_z_mux <= unsigned'("10000000001011") when cordic_s02_mode = '1' else unsigned'("01111111110101");
   cordic_s03_z_mux_2 <= unsigned'("00000000000000") when cordic_s02_err = '1' else cordic_s03_z_mux;
-  t173 <= cordic_s03_pos and cordic_s03_act;
-  cordic_s03_z_mux_3 <= unsigned'("11") when t173 = '1' else unsigned'("00");
+  t171 <= cordic_s03_pos and cordic_s03_act;
+  cordic_s03_z_mux_3 <= unsigned'("11") when t171 = '1' else unsigned'("00");
   cordic_s03_z_xor <= resize(cordic_s03_z_mux_2, 15) xor unsigned'(cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) &
         cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3(1) & cordic_s03_z_mux_3);
   cordic_s03_z_add <= unsigned'(cordic_s02_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s03_z_xor & t173)), 24));
-  t234 <= not cordic_s03_pos;
-  t172 <= t234 and cordic_s03_act;
-  cordic_s03_y_mux_2 <= unsigned'("11") when t172 = '1' else unsigned'("00");
-  cordic_s03_y_xor <= cordic_s03_y_and xor t172;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s03_z_xor & t171)), 24));
+  t232 <= not cordic_s03_pos;
+  t170 <= t232 and cordic_s03_act;
+  cordic_s03_y_mux_2 <= unsigned'("11") when t170 = '1' else unsigned'("00");
+  cordic_s03_y_xor <= cordic_s03_y_and xor t170;
   cordic_s03_y_xor_2 <= cordic_s03_y_mux xor unsigned'(cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
         cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
         cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2(1) &
@@ -3330,10 +3346,10 @@ begin
         cordic_s03_y_mux_2(1) & cordic_s03_y_mux_2);
   cordic_s03_y_add <= unsigned'(cordic_s02_y & "1") + unsigned'(cordic_s03_y_xor_2 &
         cordic_s03_y_xor);
-  t444 <= cordic_s03_pos xor cordic_s02_mode;
-  t171 <= t444 and cordic_s03_act;
-  cordic_s03_x_mux_2 <= unsigned'("11") when t171 = '1' else unsigned'("00");
-  cordic_s03_x_xor <= cordic_s03_x_and xor t171;
+  t442 <= cordic_s03_pos xor cordic_s02_mode;
+  t169 <= t442 and cordic_s03_act;
+  cordic_s03_x_mux_2 <= unsigned'("11") when t169 = '1' else unsigned'("00");
+  cordic_s03_x_xor <= cordic_s03_x_and xor t169;
   cordic_s03_x_xor_2 <= cordic_s03_x_mux xor unsigned'(cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
         cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
         cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) & cordic_s03_x_mux_2(1) &
@@ -3360,19 +3376,19 @@ begin
         cordic_s03_x(22 downto 4)) when cordic_s04_act = '1' else unsigned'("00000000000000000000000");
   cordic_s04_z_mux <= unsigned'("10000000001011") when cordic_s03_mode = '1' else unsigned'("00000000000000");
   cordic_s04_z_mux_2 <= cordic_s04_z_mux when cordic_s04_act = '1' else unsigned'("00000000000000");
-  t176 <= cordic_s04_pos and cordic_s04_act;
-  cordic_s04_z_mux_3 <= unsigned'("11") when t176 = '1' else unsigned'("00");
+  t174 <= cordic_s04_pos and cordic_s04_act;
+  cordic_s04_z_mux_3 <= unsigned'("11") when t174 = '1' else unsigned'("00");
   cordic_s04_z_xor <= resize(cordic_s04_z_mux_2, 15) xor unsigned'(cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) &
         cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3(1) & cordic_s04_z_mux_3);
   cordic_s04_z_add <= unsigned'(cordic_s03_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s04_z_xor & t176)), 24));
-  t235 <= not cordic_s04_pos;
-  t175 <= t235 and cordic_s04_act;
-  cordic_s04_y_mux_2 <= unsigned'("11") when t175 = '1' else unsigned'("00");
-  cordic_s04_y_xor <= cordic_s04_y_and xor t175;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s04_z_xor & t174)), 24));
+  t233 <= not cordic_s04_pos;
+  t173 <= t233 and cordic_s04_act;
+  cordic_s04_y_mux_2 <= unsigned'("11") when t173 = '1' else unsigned'("00");
+  cordic_s04_y_xor <= cordic_s04_y_and xor t173;
   cordic_s04_y_xor_2 <= cordic_s04_y_mux xor unsigned'(cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
         cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
         cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2(1) &
@@ -3383,10 +3399,10 @@ begin
         cordic_s04_y_mux_2(1) & cordic_s04_y_mux_2);
   cordic_s04_y_add <= unsigned'(cordic_s03_y & "1") + unsigned'(cordic_s04_y_xor_2 &
         cordic_s04_y_xor);
-  t445 <= cordic_s04_pos xor cordic_s03_mode;
-  t174 <= t445 and cordic_s04_act;
-  cordic_s04_x_mux_2 <= unsigned'("11") when t174 = '1' else unsigned'("00");
-  cordic_s04_x_xor <= cordic_s04_x_and xor t174;
+  t443 <= cordic_s04_pos xor cordic_s03_mode;
+  t172 <= t443 and cordic_s04_act;
+  cordic_s04_x_mux_2 <= unsigned'("11") when t172 = '1' else unsigned'("00");
+  cordic_s04_x_xor <= cordic_s04_x_and xor t172;
   cordic_s04_x_xor_2 <= cordic_s04_x_mux xor unsigned'(cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
         cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
         cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) & cordic_s04_x_mux_2(1) &
@@ -3412,19 +3428,19 @@ begin
         cordic_s04_x(22 downto 5));
   cordic_s05_z_mux <= unsigned'("1000000000001") when cordic_s04_mode = '1' else unsigned'("0111111111111");
   cordic_s05_z_mux_2 <= unsigned'("0000000000000") when cordic_s04_err = '1' else cordic_s05_z_mux;
-  t179 <= cordic_s05_pos and cordic_s05_act;
-  cordic_s05_z_mux_3 <= unsigned'("11") when t179 = '1' else unsigned'("00");
+  t177 <= cordic_s05_pos and cordic_s05_act;
+  cordic_s05_z_mux_3 <= unsigned'("11") when t177 = '1' else unsigned'("00");
   cordic_s05_z_xor <= resize(cordic_s05_z_mux_2, 14) xor unsigned'(cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) &
         cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3(1) & cordic_s05_z_mux_3);
   cordic_s05_z_add <= unsigned'(cordic_s04_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s05_z_xor & t179)), 24));
-  t236 <= not cordic_s05_pos;
-  t178 <= t236 and cordic_s05_act;
-  cordic_s05_y_mux_2 <= unsigned'("11") when t178 = '1' else unsigned'("00");
-  cordic_s05_y_xor <= cordic_s05_y_and xor t178;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s05_z_xor & t177)), 24));
+  t234 <= not cordic_s05_pos;
+  t176 <= t234 and cordic_s05_act;
+  cordic_s05_y_mux_2 <= unsigned'("11") when t176 = '1' else unsigned'("00");
+  cordic_s05_y_xor <= cordic_s05_y_and xor t176;
   cordic_s05_y_xor_2 <= cordic_s05_y_mux xor unsigned'(cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
         cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
         cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2(1) &
@@ -3435,10 +3451,10 @@ begin
         cordic_s05_y_mux_2(1) & cordic_s05_y_mux_2);
   cordic_s05_y_add <= unsigned'(cordic_s04_y & "1") + unsigned'(cordic_s05_y_xor_2 &
         cordic_s05_y_xor);
-  t446 <= cordic_s05_pos xor cordic_s04_mode;
-  t177 <= t446 and cordic_s05_act;
-  cordic_s05_x_mux_2 <= unsigned'("11") when t177 = '1' else unsigned'("00");
-  cordic_s05_x_xor <= cordic_s05_x_and xor t177;
+  t444 <= cordic_s05_pos xor cordic_s04_mode;
+  t175 <= t444 and cordic_s05_act;
+  cordic_s05_x_mux_2 <= unsigned'("11") when t175 = '1' else unsigned'("00");
+  cordic_s05_x_xor <= cordic_s05_x_and xor t175;
   cordic_s05_x_xor_2 <= cordic_s05_x_mux xor unsigned'(cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
         cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
         cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) & cordic_s05_x_mux_2(1) &
@@ -3463,19 +3479,19 @@ begin
         cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) & cordic_s05_x(22) &
         cordic_s05_x(22 downto 6));
   cordic_s06_z_mux <= unsigned'("000000000000") when cordic_s05_err = '1' else unsigned'("100000000000");
-  t182 <= cordic_s06_pos and cordic_s06_act;
-  cordic_s06_z_mux_2 <= unsigned'("11") when t182 = '1' else unsigned'("00");
+  t180 <= cordic_s06_pos and cordic_s06_act;
+  cordic_s06_z_mux_2 <= unsigned'("11") when t180 = '1' else unsigned'("00");
   cordic_s06_z_xor <= resize(cordic_s06_z_mux, 13) xor unsigned'(cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2(1) &
         cordic_s06_z_mux_2(1) & cordic_s06_z_mux_2);
   cordic_s06_z_add <= unsigned'(cordic_s05_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s06_z_xor & t182)), 24));
-  t237 <= not cordic_s06_pos;
-  t181 <= t237 and cordic_s06_act;
-  cordic_s06_y_mux_2 <= unsigned'("11") when t181 = '1' else unsigned'("00");
-  cordic_s06_y_xor <= cordic_s06_y_and xor t181;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s06_z_xor & t180)), 24));
+  t235 <= not cordic_s06_pos;
+  t179 <= t235 and cordic_s06_act;
+  cordic_s06_y_mux_2 <= unsigned'("11") when t179 = '1' else unsigned'("00");
+  cordic_s06_y_xor <= cordic_s06_y_and xor t179;
   cordic_s06_y_xor_2 <= cordic_s06_y_mux xor unsigned'(cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
         cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
         cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2(1) &
@@ -3486,10 +3502,10 @@ begin
         cordic_s06_y_mux_2(1) & cordic_s06_y_mux_2);
   cordic_s06_y_add <= unsigned'(cordic_s05_y & "1") + unsigned'(cordic_s06_y_xor_2 &
         cordic_s06_y_xor);
-  t447 <= cordic_s06_pos xor cordic_s05_mode;
-  t180 <= t447 and cordic_s06_act;
-  cordic_s06_x_mux_2 <= unsigned'("11") when t180 = '1' else unsigned'("00");
-  cordic_s06_x_xor <= cordic_s06_x_and xor t180;
+  t445 <= cordic_s06_pos xor cordic_s05_mode;
+  t178 <= t445 and cordic_s06_act;
+  cordic_s06_x_mux_2 <= unsigned'("11") when t178 = '1' else unsigned'("00");
+  cordic_s06_x_xor <= cordic_s06_x_and xor t178;
   cordic_s06_x_xor_2 <= cordic_s06_x_mux xor unsigned'(cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
         cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
         cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) & cordic_s06_x_mux_2(1) &
@@ -3514,18 +3530,18 @@ begin
         cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) & cordic_s06_x(22) &
         cordic_s06_x(22) & cordic_s06_x(22 downto 7));
   cordic_s07_z_mux <= unsigned'("00000000000") when cordic_s06_err = '1' else unsigned'("10000000000");
-  t185 <= cordic_s07_pos and cordic_s07_act;
-  cordic_s07_z_mux_2 <= unsigned'("11") when t185 = '1' else unsigned'("00");
+  t183 <= cordic_s07_pos and cordic_s07_act;
+  cordic_s07_z_mux_2 <= unsigned'("11") when t183 = '1' else unsigned'("00");
   cordic_s07_z_xor <= resize(cordic_s07_z_mux, 12) xor unsigned'(cordic_s07_z_mux_2(1) &
         cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) &
         cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) &
         cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2(1) & cordic_s07_z_mux_2);
   cordic_s07_z_add <= unsigned'(cordic_s06_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s07_z_xor & t185)), 24));
-  t238 <= not cordic_s07_pos;
-  t184 <= t238 and cordic_s07_act;
-  cordic_s07_y_mux_2 <= unsigned'("11") when t184 = '1' else unsigned'("00");
-  cordic_s07_y_xor <= cordic_s07_y_and xor t184;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s07_z_xor & t183)), 24));
+  t236 <= not cordic_s07_pos;
+  t182 <= t236 and cordic_s07_act;
+  cordic_s07_y_mux_2 <= unsigned'("11") when t182 = '1' else unsigned'("00");
+  cordic_s07_y_xor <= cordic_s07_y_and xor t182;
   cordic_s07_y_xor_2 <= cordic_s07_y_mux xor unsigned'(cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
         cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
         cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2(1) &
@@ -3536,10 +3552,10 @@ begin
         cordic_s07_y_mux_2(1) & cordic_s07_y_mux_2);
   cordic_s07_y_add <= unsigned'(cordic_s06_y & "1") + unsigned'(cordic_s07_y_xor_2 &
         cordic_s07_y_xor);
-  t448 <= cordic_s07_pos xor cordic_s06_mode;
-  t183 <= t448 and cordic_s07_act;
-  cordic_s07_x_mux_2 <= unsigned'("11") when t183 = '1' else unsigned'("00");
-  cordic_s07_x_xor <= cordic_s07_x_and xor t183;
+  t446 <= cordic_s07_pos xor cordic_s06_mode;
+  t181 <= t446 and cordic_s07_act;
+  cordic_s07_x_mux_2 <= unsigned'("11") when t181 = '1' else unsigned'("00");
+  cordic_s07_x_xor <= cordic_s07_x_and xor t181;
   cordic_s07_x_xor_2 <= cordic_s07_x_mux xor unsigned'(cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
         cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
         cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) & cordic_s07_x_mux_2(1) &
@@ -3564,18 +3580,18 @@ begin
         cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22) &
         cordic_s07_x(22) & cordic_s07_x(22) & cordic_s07_x(22 downto 8));
   cordic_s08_z_mux <= unsigned'("0000000000") when cordic_s07_err = '1' else unsigned'("1000000000");
-  t188 <= cordic_s08_pos and cordic_s08_act;
-  cordic_s08_z_mux_2 <= unsigned'("11") when t188 = '1' else unsigned'("00");
+  t186 <= cordic_s08_pos and cordic_s08_act;
+  cordic_s08_z_mux_2 <= unsigned'("11") when t186 = '1' else unsigned'("00");
   cordic_s08_z_xor <= resize(cordic_s08_z_mux, 11) xor unsigned'(cordic_s08_z_mux_2(1) &
         cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) &
         cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) &
         cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2(1) & cordic_s08_z_mux_2);
   cordic_s08_z_add <= unsigned'(cordic_s07_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s08_z_xor & t188)), 24));
-  t239 <= not cordic_s08_pos;
-  t187 <= t239 and cordic_s08_act;
-  cordic_s08_y_mux_2 <= unsigned'("11") when t187 = '1' else unsigned'("00");
-  cordic_s08_y_xor <= cordic_s08_y_and xor t187;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s08_z_xor & t186)), 24));
+  t237 <= not cordic_s08_pos;
+  t185 <= t237 and cordic_s08_act;
+  cordic_s08_y_mux_2 <= unsigned'("11") when t185 = '1' else unsigned'("00");
+  cordic_s08_y_xor <= cordic_s08_y_and xor t185;
   cordic_s08_y_xor_2 <= cordic_s08_y_mux xor unsigned'(cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
         cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
         cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2(1) &
@@ -3586,10 +3602,10 @@ begin
         cordic_s08_y_mux_2(1) & cordic_s08_y_mux_2);
   cordic_s08_y_add <= unsigned'(cordic_s07_y & "1") + unsigned'(cordic_s08_y_xor_2 &
         cordic_s08_y_xor);
-  t449 <= cordic_s08_pos xor cordic_s07_mode;
-  t186 <= t449 and cordic_s08_act;
-  cordic_s08_x_mux_2 <= unsigned'("11") when t186 = '1' else unsigned'("00");
-  cordic_s08_x_xor <= cordic_s08_x_and xor t186;
+  t447 <= cordic_s08_pos xor cordic_s07_mode;
+  t184 <= t447 and cordic_s08_act;
+  cordic_s08_x_mux_2 <= unsigned'("11") when t184 = '1' else unsigned'("00");
+  cordic_s08_x_xor <= cordic_s08_x_and xor t184;
   cordic_s08_x_xor_2 <= cordic_s08_x_mux xor unsigned'(cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
         cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
         cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) & cordic_s08_x_mux_2(1) &
@@ -3614,18 +3630,18 @@ begin
         cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) &
         cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22) & cordic_s08_x(22 downto 9));
   cordic_s09_z_mux <= unsigned'("000000000") when cordic_s08_err = '1' else unsigned'("100000000");
-  t191 <= cordic_s09_pos and cordic_s09_act;
-  cordic_s09_z_mux_2 <= unsigned'("11") when t191 = '1' else unsigned'("00");
+  t189 <= cordic_s09_pos and cordic_s09_act;
+  cordic_s09_z_mux_2 <= unsigned'("11") when t189 = '1' else unsigned'("00");
   cordic_s09_z_xor <= resize(cordic_s09_z_mux, 10) xor unsigned'(cordic_s09_z_mux_2(1) &
         cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) &
         cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2(1) &
         cordic_s09_z_mux_2(1) & cordic_s09_z_mux_2);
   cordic_s09_z_add <= unsigned'(cordic_s08_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s09_z_xor & t191)), 24));
-  t240 <= not cordic_s09_pos;
-  t190 <= t240 and cordic_s09_act;
-  cordic_s09_y_mux_2 <= unsigned'("11") when t190 = '1' else unsigned'("00");
-  cordic_s09_y_xor <= cordic_s09_y_and xor t190;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s09_z_xor & t189)), 24));
+  t238 <= not cordic_s09_pos;
+  t188 <= t238 and cordic_s09_act;
+  cordic_s09_y_mux_2 <= unsigned'("11") when t188 = '1' else unsigned'("00");
+  cordic_s09_y_xor <= cordic_s09_y_and xor t188;
   cordic_s09_y_xor_2 <= cordic_s09_y_mux xor unsigned'(cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
         cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
         cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2(1) &
@@ -3636,10 +3652,10 @@ begin
         cordic_s09_y_mux_2(1) & cordic_s09_y_mux_2);
   cordic_s09_y_add <= unsigned'(cordic_s08_y & "1") + unsigned'(cordic_s09_y_xor_2 &
         cordic_s09_y_xor);
-  t450 <= cordic_s09_pos xor cordic_s08_mode;
-  t189 <= t450 and cordic_s09_act;
-  cordic_s09_x_mux_2 <= unsigned'("11") when t189 = '1' else unsigned'("00");
-  cordic_s09_x_xor <= cordic_s09_x_and xor t189;
+  t448 <= cordic_s09_pos xor cordic_s08_mode;
+  t187 <= t448 and cordic_s09_act;
+  cordic_s09_x_mux_2 <= unsigned'("11") when t187 = '1' else unsigned'("00");
+  cordic_s09_x_xor <= cordic_s09_x_and xor t187;
   cordic_s09_x_xor_2 <= cordic_s09_x_mux xor unsigned'(cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
         cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
         cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) & cordic_s09_x_mux_2(1) &
@@ -3666,17 +3682,17 @@ begin
         cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) & cordic_s09_x(22) &
         cordic_s09_x(22 downto 10));
   cordic_s10_z_mux <= unsigned'("00000000") when cordic_s09_err = '1' else unsigned'("10000000");
-  t194 <= cordic_s10_pos and cordic_s10_act;
-  cordic_s10_z_mux_2 <= unsigned'("11") when t194 = '1' else unsigned'("00");
+  t192 <= cordic_s10_pos and cordic_s10_act;
+  cordic_s10_z_mux_2 <= unsigned'("11") when t192 = '1' else unsigned'("00");
   cordic_s10_z_xor <= resize(cordic_s10_z_mux, 9) xor unsigned'(cordic_s10_z_mux_2(1) &
         cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) &
         cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2(1) & cordic_s10_z_mux_2);
   cordic_s10_z_add <= unsigned'(cordic_s09_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s10_z_xor & t194)), 24));
-  t241 <= not cordic_s10_pos;
-  t193 <= t241 and cordic_s10_act;
-  cordic_s10_y_mux_2 <= unsigned'("11") when t193 = '1' else unsigned'("00");
-  cordic_s10_y_xor <= cordic_s10_y_and xor t193;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s10_z_xor & t192)), 24));
+  t239 <= not cordic_s10_pos;
+  t191 <= t239 and cordic_s10_act;
+  cordic_s10_y_mux_2 <= unsigned'("11") when t191 = '1' else unsigned'("00");
+  cordic_s10_y_xor <= cordic_s10_y_and xor t191;
   cordic_s10_y_xor_2 <= cordic_s10_y_mux xor unsigned'(cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
         cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
         cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2(1) &
@@ -3687,10 +3703,10 @@ begin
         cordic_s10_y_mux_2(1) & cordic_s10_y_mux_2);
   cordic_s10_y_add <= unsigned'(cordic_s09_y & "1") + unsigned'(cordic_s10_y_xor_2 &
         cordic_s10_y_xor);
-  t451 <= cordic_s10_pos xor cordic_s09_mode;
-  t192 <= t451 and cordic_s10_act;
-  cordic_s10_x_mux_2 <= unsigned'("11") when t192 = '1' else unsigned'("00");
-  cordic_s10_x_xor <= cordic_s10_x_and xor t192;
+  t449 <= cordic_s10_pos xor cordic_s09_mode;
+  t190 <= t449 and cordic_s10_act;
+  cordic_s10_x_mux_2 <= unsigned'("11") when t190 = '1' else unsigned'("00");
+  cordic_s10_x_xor <= cordic_s10_x_and xor t190;
   cordic_s10_x_xor_2 <= cordic_s10_x_mux xor unsigned'(cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
         cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
         cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) & cordic_s10_x_mux_2(1) &
@@ -3717,17 +3733,17 @@ begin
         cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) & cordic_s10_x(22) &
         cordic_s10_x(22 downto 11));
   cordic_s11_z_mux <= unsigned'("0000000") when cordic_s10_err = '1' else unsigned'("1000000");
-  t197 <= cordic_s11_pos and cordic_s11_act;
-  cordic_s11_z_mux_2 <= unsigned'("11") when t197 = '1' else unsigned'("00");
+  t195 <= cordic_s11_pos and cordic_s11_act;
+  cordic_s11_z_mux_2 <= unsigned'("11") when t195 = '1' else unsigned'("00");
   cordic_s11_z_xor <= resize(cordic_s11_z_mux, 8) xor unsigned'(cordic_s11_z_mux_2(1) &
         cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) &
         cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2(1) & cordic_s11_z_mux_2);
   cordic_s11_z_add <= unsigned'(cordic_s10_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s11_z_xor & t197)), 24));
-  t242 <= not cordic_s11_pos;
-  t196 <= t242 and cordic_s11_act;
-  cordic_s11_y_mux_2 <= unsigned'("11") when t196 = '1' else unsigned'("00");
-  cordic_s11_y_xor <= cordic_s11_y_and xor t196;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s11_z_xor & t195)), 24));
+  t240 <= not cordic_s11_pos;
+  t194 <= t240 and cordic_s11_act;
+  cordic_s11_y_mux_2 <= unsigned'("11") when t194 = '1' else unsigned'("00");
+  cordic_s11_y_xor <= cordic_s11_y_and xor t194;
   cordic_s11_y_xor_2 <= cordic_s11_y_mux xor unsigned'(cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
         cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
         cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2(1) &
@@ -3738,10 +3754,10 @@ begin
         cordic_s11_y_mux_2(1) & cordic_s11_y_mux_2);
   cordic_s11_y_add <= unsigned'(cordic_s10_y & "1") + unsigned'(cordic_s11_y_xor_2 &
         cordic_s11_y_xor);
-  t452 <= cordic_s11_pos xor cordic_s10_mode;
-  t195 <= t452 and cordic_s11_act;
-  cordic_s11_x_mux_2 <= unsigned'("11") when t195 = '1' else unsigned'("00");
-  cordic_s11_x_xor <= cordic_s11_x_and xor t195;
+  t450 <= cordic_s11_pos xor cordic_s10_mode;
+  t193 <= t450 and cordic_s11_act;
+  cordic_s11_x_mux_2 <= unsigned'("11") when t193 = '1' else unsigned'("00");
+  cordic_s11_x_xor <= cordic_s11_x_and xor t193;
   cordic_s11_x_xor_2 <= cordic_s11_x_mux xor unsigned'(cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
         cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
         cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) & cordic_s11_x_mux_2(1) &
@@ -3768,17 +3784,17 @@ begin
         cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) & cordic_s11_x(22) &
         cordic_s11_x(22) & cordic_s11_x(22 downto 12));
   cordic_s12_z_mux <= unsigned'("000000") when cordic_s11_err = '1' else unsigned'("100000");
-  t200 <= cordic_s12_pos and cordic_s12_act;
-  cordic_s12_z_mux_2 <= unsigned'("11") when t200 = '1' else unsigned'("00");
+  t198 <= cordic_s12_pos and cordic_s12_act;
+  cordic_s12_z_mux_2 <= unsigned'("11") when t198 = '1' else unsigned'("00");
   cordic_s12_z_xor <= resize(cordic_s12_z_mux, 7) xor unsigned'(cordic_s12_z_mux_2(1) &
         cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2(1) &
         cordic_s12_z_mux_2(1) & cordic_s12_z_mux_2);
   cordic_s12_z_add <= unsigned'(cordic_s11_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s12_z_xor & t200)), 24));
-  t243 <= not cordic_s12_pos;
-  t199 <= t243 and cordic_s12_act;
-  cordic_s12_y_mux_2 <= unsigned'("11") when t199 = '1' else unsigned'("00");
-  cordic_s12_y_xor <= cordic_s12_y_and xor t199;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s12_z_xor & t198)), 24));
+  t241 <= not cordic_s12_pos;
+  t197 <= t241 and cordic_s12_act;
+  cordic_s12_y_mux_2 <= unsigned'("11") when t197 = '1' else unsigned'("00");
+  cordic_s12_y_xor <= cordic_s12_y_and xor t197;
   cordic_s12_y_xor_2 <= cordic_s12_y_mux xor unsigned'(cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
         cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
         cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2(1) &
@@ -3789,10 +3805,10 @@ begin
         cordic_s12_y_mux_2(1) & cordic_s12_y_mux_2);
   cordic_s12_y_add <= unsigned'(cordic_s11_y & "1") + unsigned'(cordic_s12_y_xor_2 &
         cordic_s12_y_xor);
-  t453 <= cordic_s12_pos xor cordic_s11_mode;
-  t198 <= t453 and cordic_s12_act;
-  cordic_s12_x_mux_2 <= unsigned'("11") when t198 = '1' else unsigned'("00");
-  cordic_s12_x_xor <= cordic_s12_x_and xor t198;
+  t451 <= cordic_s12_pos xor cordic_s11_mode;
+  t196 <= t451 and cordic_s12_act;
+  cordic_s12_x_mux_2 <= unsigned'("11") when t196 = '1' else unsigned'("00");
+  cordic_s12_x_xor <= cordic_s12_x_and xor t196;
   cordic_s12_x_xor_2 <= cordic_s12_x_mux xor unsigned'(cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
         cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
         cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) & cordic_s12_x_mux_2(1) &
@@ -3819,16 +3835,16 @@ begin
         cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22) &
         cordic_s12_x(22) & cordic_s12_x(22) & cordic_s12_x(22 downto 13));
   cordic_s13_z_mux <= unsigned'("00000") when cordic_s12_err = '1' else unsigned'("10000");
-  t203 <= cordic_s13_pos and cordic_s13_act;
-  cordic_s13_z_mux_2 <= unsigned'("11") when t203 = '1' else unsigned'("00");
+  t201 <= cordic_s13_pos and cordic_s13_act;
+  cordic_s13_z_mux_2 <= unsigned'("11") when t201 = '1' else unsigned'("00");
   cordic_s13_z_xor <= resize(cordic_s13_z_mux, 6) xor unsigned'(cordic_s13_z_mux_2(1) &
         cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2(1) & cordic_s13_z_mux_2);
   cordic_s13_z_add <= unsigned'(cordic_s12_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s13_z_xor & t203)), 24));
-  t244 <= not cordic_s13_pos;
-  t202 <= t244 and cordic_s13_act;
-  cordic_s13_y_mux_2 <= unsigned'("11") when t202 = '1' else unsigned'("00");
-  cordic_s13_y_xor <= cordic_s13_y_and xor t202;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s13_z_xor & t201)), 24));
+  t242 <= not cordic_s13_pos;
+  t200 <= t242 and cordic_s13_act;
+  cordic_s13_y_mux_2 <= unsigned'("11") when t200 = '1' else unsigned'("00");
+  cordic_s13_y_xor <= cordic_s13_y_and xor t200;
   cordic_s13_y_xor_2 <= cordic_s13_y_mux xor unsigned'(cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
         cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
         cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2(1) &
@@ -3839,10 +3855,10 @@ begin
         cordic_s13_y_mux_2(1) & cordic_s13_y_mux_2);
   cordic_s13_y_add <= unsigned'(cordic_s12_y & "1") + unsigned'(cordic_s13_y_xor_2 &
         cordic_s13_y_xor);
-  t454 <= cordic_s13_pos xor cordic_s12_mode;
-  t201 <= t454 and cordic_s13_act;
-  cordic_s13_x_mux_2 <= unsigned'("11") when t201 = '1' else unsigned'("00");
-  cordic_s13_x_xor <= cordic_s13_x_and xor t201;
+  t452 <= cordic_s13_pos xor cordic_s12_mode;
+  t199 <= t452 and cordic_s13_act;
+  cordic_s13_x_mux_2 <= unsigned'("11") when t199 = '1' else unsigned'("00");
+  cordic_s13_x_xor <= cordic_s13_x_and xor t199;
   cordic_s13_x_xor_2 <= cordic_s13_x_mux xor unsigned'(cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
         cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
         cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) & cordic_s13_x_mux_2(1) &
@@ -3871,16 +3887,16 @@ begin
         cordic_s13_x(22 downto 13)) when cordic_s14_act = '1' else unsigned'("00000000000000000000000");
   cordic_s14_z_mux <= unsigned'("10000") when cordic_s13_mode = '1' else unsigned'("00000");
   cordic_s14_z_mux_2 <= cordic_s14_z_mux when cordic_s14_act = '1' else unsigned'("00000");
-  t206 <= cordic_s14_pos and cordic_s14_act;
-  cordic_s14_z_mux_3 <= unsigned'("11") when t206 = '1' else unsigned'("00");
+  t204 <= cordic_s14_pos and cordic_s14_act;
+  cordic_s14_z_mux_3 <= unsigned'("11") when t204 = '1' else unsigned'("00");
   cordic_s14_z_xor <= resize(cordic_s14_z_mux_2, 6) xor unsigned'(cordic_s14_z_mux_3(1) &
         cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3(1) & cordic_s14_z_mux_3);
   cordic_s14_z_add <= unsigned'(cordic_s13_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s14_z_xor & t206)), 24));
-  t245 <= not cordic_s14_pos;
-  t205 <= t245 and cordic_s14_act;
-  cordic_s14_y_mux_2 <= unsigned'("11") when t205 = '1' else unsigned'("00");
-  cordic_s14_y_xor <= cordic_s14_y_and xor t205;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s14_z_xor & t204)), 24));
+  t243 <= not cordic_s14_pos;
+  t203 <= t243 and cordic_s14_act;
+  cordic_s14_y_mux_2 <= unsigned'("11") when t203 = '1' else unsigned'("00");
+  cordic_s14_y_xor <= cordic_s14_y_and xor t203;
   cordic_s14_y_xor_2 <= cordic_s14_y_mux xor unsigned'(cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
         cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
         cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2(1) &
@@ -3891,10 +3907,10 @@ begin
         cordic_s14_y_mux_2(1) & cordic_s14_y_mux_2);
   cordic_s14_y_add <= unsigned'(cordic_s13_y & "1") + unsigned'(cordic_s14_y_xor_2 &
         cordic_s14_y_xor);
-  t455 <= cordic_s14_pos xor cordic_s13_mode;
-  t204 <= t455 and cordic_s14_act;
-  cordic_s14_x_mux_2 <= unsigned'("11") when t204 = '1' else unsigned'("00");
-  cordic_s14_x_xor <= cordic_s14_x_and xor t204;
+  t453 <= cordic_s14_pos xor cordic_s13_mode;
+  t202 <= t453 and cordic_s14_act;
+  cordic_s14_x_mux_2 <= unsigned'("11") when t202 = '1' else unsigned'("00");
+  cordic_s14_x_xor <= cordic_s14_x_and xor t202;
   cordic_s14_x_xor_2 <= cordic_s14_x_mux xor unsigned'(cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
         cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
         cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) & cordic_s14_x_mux_2(1) &
@@ -3921,16 +3937,16 @@ begin
         cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) &
         cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22) & cordic_s14_x(22 downto 14));
   cordic_s15_z_mux <= unsigned'("0000") when cordic_s14_err = '1' else unsigned'("1000");
-  t209 <= cordic_s15_pos and cordic_s15_act;
-  cordic_s15_z_mux_2 <= unsigned'("11") when t209 = '1' else unsigned'("00");
+  t207 <= cordic_s15_pos and cordic_s15_act;
+  cordic_s15_z_mux_2 <= unsigned'("11") when t207 = '1' else unsigned'("00");
   cordic_s15_z_xor <= resize(cordic_s15_z_mux, 5) xor unsigned'(cordic_s15_z_mux_2(1) &
         cordic_s15_z_mux_2(1) & cordic_s15_z_mux_2(1) & cordic_s15_z_mux_2);
   cordic_s15_z_add <= unsigned'(cordic_s14_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s15_z_xor & t209)), 24));
-  t246 <= not cordic_s15_pos;
-  t208 <= t246 and cordic_s15_act;
-  cordic_s15_y_mux_2 <= unsigned'("11") when t208 = '1' else unsigned'("00");
-  cordic_s15_y_xor <= cordic_s15_y_and xor t208;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s15_z_xor & t207)), 24));
+  t244 <= not cordic_s15_pos;
+  t206 <= t244 and cordic_s15_act;
+  cordic_s15_y_mux_2 <= unsigned'("11") when t206 = '1' else unsigned'("00");
+  cordic_s15_y_xor <= cordic_s15_y_and xor t206;
   cordic_s15_y_xor_2 <= cordic_s15_y_mux xor unsigned'(cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
         cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
         cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2(1) &
@@ -3941,10 +3957,10 @@ begin
         cordic_s15_y_mux_2(1) & cordic_s15_y_mux_2);
   cordic_s15_y_add <= unsigned'(cordic_s14_y & "1") + unsigned'(cordic_s15_y_xor_2 &
         cordic_s15_y_xor);
-  t456 <= cordic_s15_pos xor cordic_s14_mode;
-  t207 <= t456 and cordic_s15_act;
-  cordic_s15_x_mux_2 <= unsigned'("11") when t207 = '1' else unsigned'("00");
-  cordic_s15_x_xor <= cordic_s15_x_and xor t207;
+  t454 <= cordic_s15_pos xor cordic_s14_mode;
+  t205 <= t454 and cordic_s15_act;
+  cordic_s15_x_mux_2 <= unsigned'("11") when t205 = '1' else unsigned'("00");
+  cordic_s15_x_xor <= cordic_s15_x_and xor t205;
   cordic_s15_x_xor_2 <= cordic_s15_x_mux xor unsigned'(cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
         cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
         cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) & cordic_s15_x_mux_2(1) &
@@ -3973,16 +3989,16 @@ begin
         cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) & cordic_s15_x(22) &
         cordic_s15_x(22 downto 15));
   cordic_s16_z_mux <= unsigned'("000") when cordic_s15_err = '1' else unsigned'("100");
-  t212 <= cordic_s16_pos and cordic_s16_act;
-  cordic_s16_z_mux_2 <= unsigned'("11") when t212 = '1' else unsigned'("00");
+  t210 <= cordic_s16_pos and cordic_s16_act;
+  cordic_s16_z_mux_2 <= unsigned'("11") when t210 = '1' else unsigned'("00");
   cordic_s16_z_xor <= resize(cordic_s16_z_mux, 4) xor unsigned'(cordic_s16_z_mux_2(1) &
         cordic_s16_z_mux_2(1) & cordic_s16_z_mux_2);
   cordic_s16_z_add <= unsigned'(cordic_s15_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s16_z_xor & t212)), 24));
-  t247 <= not cordic_s16_pos;
-  t211 <= t247 and cordic_s16_act;
-  cordic_s16_y_mux_2 <= unsigned'("11") when t211 = '1' else unsigned'("00");
-  cordic_s16_y_xor <= cordic_s16_y_and xor t211;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s16_z_xor & t210)), 24));
+  t245 <= not cordic_s16_pos;
+  t209 <= t245 and cordic_s16_act;
+  cordic_s16_y_mux_2 <= unsigned'("11") when t209 = '1' else unsigned'("00");
+  cordic_s16_y_xor <= cordic_s16_y_and xor t209;
   cordic_s16_y_xor_2 <= cordic_s16_y_mux xor unsigned'(cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
         cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
         cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2(1) &
@@ -3993,10 +4009,10 @@ begin
         cordic_s16_y_mux_2(1) & cordic_s16_y_mux_2);
   cordic_s16_y_add <= unsigned'(cordic_s15_y & "1") + unsigned'(cordic_s16_y_xor_2 &
         cordic_s16_y_xor);
-  t457 <= cordic_s16_pos xor cordic_s15_mode;
-  t210 <= t457 and cordic_s16_act;
-  cordic_s16_x_mux_2 <= unsigned'("11") when t210 = '1' else unsigned'("00");
-  cordic_s16_x_xor <= cordic_s16_x_and xor t210;
+  t455 <= cordic_s16_pos xor cordic_s15_mode;
+  t208 <= t455 and cordic_s16_act;
+  cordic_s16_x_mux_2 <= unsigned'("11") when t208 = '1' else unsigned'("00");
+  cordic_s16_x_xor <= cordic_s16_x_and xor t208;
   cordic_s16_x_xor_2 <= cordic_s16_x_mux xor unsigned'(cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
         cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
         cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) & cordic_s16_x_mux_2(1) &
@@ -4025,16 +4041,16 @@ begin
         cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) & cordic_s16_x(22) &
         cordic_s16_x(22 downto 16));
   cordic_s17_z_mux <= unsigned'("00") when cordic_s16_err = '1' else unsigned'("10");
-  t215 <= cordic_s17_pos and cordic_s17_act;
-  cordic_s17_z_mux_2 <= unsigned'("11") when t215 = '1' else unsigned'("00");
+  t213 <= cordic_s17_pos and cordic_s17_act;
+  cordic_s17_z_mux_2 <= unsigned'("11") when t213 = '1' else unsigned'("00");
   cordic_s17_z_xor <= resize(cordic_s17_z_mux, 3) xor unsigned'(cordic_s17_z_mux_2(1) &
         cordic_s17_z_mux_2);
   cordic_s17_z_add <= unsigned'(cordic_s16_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s17_z_xor & t215)), 24));
-  t248 <= not cordic_s17_pos;
-  t214 <= t248 and cordic_s17_act;
-  cordic_s17_y_mux_2 <= unsigned'("11") when t214 = '1' else unsigned'("00");
-  cordic_s17_y_xor <= cordic_s17_y_and xor t214;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s17_z_xor & t213)), 24));
+  t246 <= not cordic_s17_pos;
+  t212 <= t246 and cordic_s17_act;
+  cordic_s17_y_mux_2 <= unsigned'("11") when t212 = '1' else unsigned'("00");
+  cordic_s17_y_xor <= cordic_s17_y_and xor t212;
   cordic_s17_y_xor_2 <= cordic_s17_y_mux xor unsigned'(cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
         cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
         cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2(1) &
@@ -4045,10 +4061,10 @@ begin
         cordic_s17_y_mux_2(1) & cordic_s17_y_mux_2);
   cordic_s17_y_add <= unsigned'(cordic_s16_y & "1") + unsigned'(cordic_s17_y_xor_2 &
         cordic_s17_y_xor);
-  t458 <= cordic_s17_pos xor cordic_s16_mode;
-  t213 <= t458 and cordic_s17_act;
-  cordic_s17_x_mux_2 <= unsigned'("11") when t213 = '1' else unsigned'("00");
-  cordic_s17_x_xor <= cordic_s17_x_and xor t213;
+  t456 <= cordic_s17_pos xor cordic_s16_mode;
+  t211 <= t456 and cordic_s17_act;
+  cordic_s17_x_mux_2 <= unsigned'("11") when t211 = '1' else unsigned'("00");
+  cordic_s17_x_xor <= cordic_s17_x_and xor t211;
   cordic_s17_x_xor_2 <= cordic_s17_x_mux xor unsigned'(cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
         cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
         cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) & cordic_s17_x_mux_2(1) &
@@ -4077,15 +4093,15 @@ begin
         cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) & cordic_s17_x(22) &
         cordic_s17_x(22) & cordic_s17_x(22 downto 17));
   cordic_s18_z_mux <= '0' when cordic_s17_err = '1' else '1';
-  t218 <= cordic_s18_pos and cordic_s18_act;
-  cordic_s18_z_mux_2 <= unsigned'("11") when t218 = '1' else unsigned'("00");
+  t216 <= cordic_s18_pos and cordic_s18_act;
+  cordic_s18_z_mux_2 <= unsigned'("11") when t216 = '1' else unsigned'("00");
   cordic_s18_z_xor <= resize(unsigned'(0 => cordic_s18_z_mux), 2) xor cordic_s18_z_mux_2;
   cordic_s18_z_add <= unsigned'(cordic_s17_z &
-        "1") + unsigned(resize(signed(unsigned'(cordic_s18_z_xor & t218)), 24));
-  t249 <= not cordic_s18_pos;
-  t217 <= t249 and cordic_s18_act;
-  cordic_s18_y_mux_2 <= unsigned'("11") when t217 = '1' else unsigned'("00");
-  cordic_s18_y_xor <= cordic_s18_y_and xor t217;
+        "1") + unsigned(resize(signed(unsigned'(cordic_s18_z_xor & t216)), 24));
+  t247 <= not cordic_s18_pos;
+  t215 <= t247 and cordic_s18_act;
+  cordic_s18_y_mux_2 <= unsigned'("11") when t215 = '1' else unsigned'("00");
+  cordic_s18_y_xor <= cordic_s18_y_and xor t215;
   cordic_s18_y_xor_2 <= cordic_s18_y_mux xor unsigned'(cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
         cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
         cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2(1) &
@@ -4096,10 +4112,10 @@ begin
         cordic_s18_y_mux_2(1) & cordic_s18_y_mux_2);
   cordic_s18_y_add <= unsigned'(cordic_s17_y & "1") + unsigned'(cordic_s18_y_xor_2 &
         cordic_s18_y_xor);
-  t459 <= cordic_s18_pos xor cordic_s17_mode;
-  t216 <= t459 and cordic_s18_act;
-  cordic_s18_x_mux_2 <= unsigned'("11") when t216 = '1' else unsigned'("00");
-  cordic_s18_x_xor <= cordic_s18_x_and xor t216;
+  t457 <= cordic_s18_pos xor cordic_s17_mode;
+  t214 <= t457 and cordic_s18_act;
+  cordic_s18_x_mux_2 <= unsigned'("11") when t214 = '1' else unsigned'("00");
+  cordic_s18_x_xor <= cordic_s18_x_and xor t214;
   cordic_s18_x_xor_2 <= cordic_s18_x_mux xor unsigned'(cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
         cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
         cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) & cordic_s18_x_mux_2(1) &
@@ -4122,84 +4138,84 @@ begin
   cordic_op_x_sshr <= resize(unsigned(shift_right(signed(unsigned'(cordic_s18_x &
         "0")), to_integer(cordic_s18_e))), 19);
   cordic_op_x_add <= cordic_op_x_sshr + unsigned'("0000000000000000001");
-  t156 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  cordic_op_ovx_gt <= '1' when signed(t156(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  cordic_op_ovx_lt <= '1' when signed(t156(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_op_ovx_or_2 <= cordic_op_ovx_gt or cordic_op_ovx_lt;
-  t157 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t158 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  cordic_op_ovx_gt_2 <= '1' when signed(t158(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  cordic_op_ovx_lt_2 <= '1' when signed(t158(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_op_ovx_or_3 <= cordic_op_ovx_gt_2 or cordic_op_ovx_lt_2;
-  t159 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t160 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  cordic_op_ovx_gt_3 <= '1' when signed(t160(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  cordic_op_ovx_lt_3 <= '1' when signed(t160(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
-  cordic_op_ovx_or <= cordic_op_ovx_gt_3 or cordic_op_ovx_lt_3;
-  t224 <= '1' when signed(t157(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t225 <= '1' when signed(t159(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t229 <= '1' when signed(t157(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  cordic_op_ovy_or <= t224 or t229;
-  cordic_op_vy_mux <= unsigned'("100000000000000000") when t229 = '1' else t157(21 downto 4);
-  cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t224 = '1' else cordic_op_vy_mux;
-  t230 <= '1' when signed(t159(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  cordic_op_ovy_or_2 <= t225 or t230;
-  cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t230 = '1' else t159(20 downto 3);
-  cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t225 = '1' else cordic_op_vy_mux_3;
-  t293 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
-  cordic_op_ovx <= cordic_op_ovx_or_3 when t293 = '1' else
-      cordic_op_ovx_or when cordic_op_ovx_reduce_or = '1' else
-      cordic_op_ovx_or_2;
+  t151 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  cordic_op_ovx_gt <= '1' when signed(t151(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  cordic_op_ovx_lt <= '1' when signed(t151(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_op_ovx_or <= cordic_op_ovx_gt or cordic_op_ovx_lt;
+  t152 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t153 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  cordic_op_ovx_gt_2 <= '1' when signed(t153(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  cordic_op_ovx_lt_2 <= '1' when signed(t153(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_op_ovx_or_2 <= cordic_op_ovx_gt_2 or cordic_op_ovx_lt_2;
+  t154 <= unsigned(resize(signed(cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t155 <= unsigned(resize(signed(cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  cordic_op_ovx_gt_3 <= '1' when signed(t155(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  cordic_op_ovx_lt_3 <= '1' when signed(t155(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  cordic_op_ovx_or_3 <= cordic_op_ovx_gt_3 or cordic_op_ovx_lt_3;
+  t219 <= '1' when signed(t152(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t220 <= '1' when signed(t154(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t224 <= '1' when signed(t152(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  cordic_op_ovy_or <= t219 or t224;
+  cordic_op_vy_mux <= unsigned'("100000000000000000") when t224 = '1' else t152(21 downto 4);
+  cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t219 = '1' else cordic_op_vy_mux;
+  t225 <= '1' when signed(t154(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  cordic_op_ovy_or_2 <= t220 or t225;
+  cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t225 = '1' else t154(20 downto 3);
+  cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t220 = '1' else cordic_op_vy_mux_3;
+  t291 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = unsigned'("10") else '0';
+  cordic_op_ovx <= cordic_op_ovx_or_2 when t291 = '1' else
+      cordic_op_ovx_or_3 when cordic_op_ovx_reduce_or = '1' else
+      cordic_op_ovx_or;
   cordic_op_err_or <= cordic_s18_err or cordic_op_ovx;
   cordic_op_x_next <= cordic_op_x_mux when cordic_op_ovx = '1' else cordic_op_x_add(18 downto 1);
-  t294 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = 0 else '0';
-  cordic_op_ovy <= cordic_op_ovy_or_2 when t293 = '1' else
-      cordic_op_ovy_or when t294 = '1' else
+  t292 <= '1' when unsigned'(cordic_s18_mode & cordic_s18_ori) = 0 else '0';
+  cordic_op_ovy <= cordic_op_ovy_or_2 when t291 = '1' else
+      cordic_op_ovy_or when t292 = '1' else
       '0';
   cordic_op_err_next <= cordic_op_err_or or cordic_op_ovy;
-  cordic_op_vy <= cordic_op_vy_mux_4 when t293 = '1' else
-      cordic_op_vy_mux_2 when t294 = '1' else
+  cordic_op_vy <= cordic_op_vy_mux_4 when t291 = '1' else
+      cordic_op_vy_mux_2 when t292 = '1' else
       unsigned'("000000000000000000");
 
   -- ==== cordic mul ====
-  t291 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("11") else '0';
-  t292 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("10") else '0';
-  t70 <= '1' when unsigned'(t291 & t292) /= 0 else '0';
-  t290 <= unsigned'("0100011111") when t70 = '1' else unsigned'("1011101010");
-  cordic_mul_x_next <= unsigned(signed(cordic_op_x) * signed(unsigned'("01001101" & t290)));
-  cordic_mul_y_next <= unsigned(signed(cordic_op_y) * signed(unsigned'("01001101" & t290)));
+  t289 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("11") else '0';
+  t290 <= '1' when unsigned'(cordic_op_mode & cordic_op_ori) = unsigned'("10") else '0';
+  t71 <= '1' when unsigned'(t289 & t290) /= 0 else '0';
+  t288 <= unsigned'("0100011111") when t71 = '1' else unsigned'("1011101010");
+  cordic_mul_x_next <= unsigned(signed(cordic_op_x) * signed(unsigned'("01001101" & t288)));
+  cordic_mul_y_next <= unsigned(signed(cordic_op_y) * signed(unsigned'("01001101" & t288)));
 
   -- ==== cordic norm ====
   cordic_norm_sat_not <= not cordic_mul_ori;
-  t154 <= unsigned(resize(signed(cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
-  t155 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t222 <= '1' when signed(t154(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t223 <= '1' when signed(t155(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t227 <= '1' when signed(t154(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_2 <= t222 or t227;
+  t156 <= unsigned(resize(signed(cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t158 <= unsigned(resize(signed(cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t221 <= '1' when signed(t156(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t223 <= '1' when signed(t158(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t226 <= '1' when signed(t158(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_2 <= t223 or t226;
   cordic_norm_sat_and <= cordic_norm_sat_or_2 and cordic_norm_sat_not;
-  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t227 = '1' else t154(16 downto 1);
-  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t222 = '1' else cordic_norm_yo_mux;
+  cordic_norm_yo_mux <= unsigned'("1000000000000000") when t226 = '1' else t158(16 downto 1);
+  cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t223 = '1' else cordic_norm_yo_mux;
   cordic_norm_yo <= unsigned'("0000000000000000") when cordic_mul_ori = '1' else cordic_norm_yo_mux_2;
-  t228 <= '1' when signed(t155(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  cordic_norm_sat_or_4 <= t223 or t228;
+  t227 <= '1' when signed(t156(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  cordic_norm_sat_or_4 <= t221 or t227;
   cordic_norm_sat_and_2 <= cordic_norm_sat_or_4 and cordic_mul_ori;
-  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t228 = '1' else t155(20 downto 5);
-  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t223 = '1' else cordic_norm_zo_mux;
+  cordic_norm_zo_mux <= unsigned'("1000000000000000") when t227 = '1' else t156(20 downto 5);
+  cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t221 = '1' else cordic_norm_zo_mux;
   cordic_norm_zo <= cordic_norm_zo_mux_2 when cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t288 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else '0';
-  t289 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else '0';
-  t71 <= '1' when unsigned'(t288 & t289) /= 0 else '0';
-  t287 <= cordic_mul_x(34 downto 16) when t71 = '1' else cordic_mul_x(35 downto 17);
-  t153 <= unsigned(resize(signed(unsigned'(cordic_mul_x(35) &
-        t287)), 21)) + unsigned'("000000000000000000001");
-  t221 <= '1' when signed(t153(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t226 <= '1' when signed(t153(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  cordic_norm_sat_or <= t221 or t226;
+  t286 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("11") else '0';
+  t287 <= '1' when unsigned'(cordic_mul_mode & cordic_mul_ori) = unsigned'("01") else '0';
+  t72 <= '1' when unsigned'(t286 & t287) /= 0 else '0';
+  t285 <= cordic_mul_x(34 downto 16) when t72 = '1' else cordic_mul_x(35 downto 17);
+  t157 <= unsigned(resize(signed(unsigned'(cordic_mul_x(35) &
+        t285)), 21)) + unsigned'("000000000000000000001");
+  t222 <= '1' when signed(t157(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t228 <= '1' when signed(t157(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  cordic_norm_sat_or <= t222 or t228;
   cordic_norm_sat_or_3 <= cordic_norm_sat_or or cordic_norm_sat_and;
   cordic_norm_sat <= cordic_norm_sat_or_3 or cordic_norm_sat_and_2;
-  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t226 = '1' else t153(16 downto 1);
-  cordic_norm_xo <= unsigned'("0111111111111111") when t221 = '1' else cordic_norm_xo_mux;
+  cordic_norm_xo_mux <= unsigned'("1000000000000000") when t228 = '1' else t157(16 downto 1);
+  cordic_norm_xo <= unsigned'("0111111111111111") when t222 = '1' else cordic_norm_xo_mux;
 
   -- ==== cordic err ====
   cordic_err_or <= cordic_mul_err or cordic_norm_sat;
@@ -4293,21 +4309,21 @@ begin
       arith_known_not when "0111" | "1000",
       '0' when others;
   arith_nd <= cm_run and word(14);
-  t142 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t143 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  arith_over <= '1' when t142 = '1' else t143;
+  t140 <= '1' when signed(arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t141 <= '1' when signed(arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  arith_over <= '1' when t140 = '1' else t141;
 
   -- ==== arith q ====
   arith_q_next_add <= unsigned(resize(signed(arith_s0_a), 17)) + unsigned(resize(signed(arith_s0_b), 17));
   arith_q_next_mux_2 <= arith_s0_b when arith_s0_c(15) = '1' else arith_s0_a;
-  t144 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
-  arith_q_next_mux <= t144 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
+  t142 <= to_unsigned(0, 17) - unsigned(resize(signed(arith_s0_a), 17));
+  arith_q_next_mux <= t142 when arith_s0_c(15) = '1' else unsigned'(arith_s0_a(15) & arith_s0_a);
   with arith_s0_op select arith_q_next <=
       arith_wrapped(16 downto 0) when "0111" | "1000",
       unsigned'(arith_q_next_mux_2(15) & arith_q_next_mux_2) when "0110",
       arith_q_next_mux when "0101",
       unsigned'(arith_s0_c(15) & arith_s0_c) when "0100",
-      t144 when "0010",
+      t142 when "0010",
       arith_diff when "0001",
       arith_q_next_add when "0000",
       unsigned'("00000000000000000") when others;
@@ -4318,8 +4334,8 @@ begin
   arith_s1_use_p_eq_2 <= '1' when arith_s0_op = unsigned'("0100") else '0';
   arith_s1_use_p_next <= arith_s1_use_p_eq or arith_s1_use_p_eq_2;
   arith_s1_bad_next <= not arith_known;
-  t141 <= '1' when arith_s0_op = unsigned'("1000") else '0';
-  arith_s1_neg_next <= t141 and arith_wrapped(17);
+  t139 <= '1' when arith_s0_op = unsigned'("1000") else '0';
+  arith_s1_neg_next <= t139 and arith_wrapped(17);
 
   -- ==== arith s2 ====
   arith_s2_sum_mux <= arith_s1_p when arith_s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
@@ -4347,22 +4363,22 @@ begin
   -- ==== arith known ====
   arith_known_eq <= '1' when arith_s0_op = unsigned'("0011") else '0';
   arith_known_not <= not arith_wrap_bad;
-  t147 <= '1' when arith_s0_op = unsigned'("0110") else '0';
-  t148 <= '1' when arith_s0_op = unsigned'("0101") else '0';
-  t149 <= '1' when arith_s0_op = unsigned'("0100") else '0';
-  t150 <= '1' when arith_s0_op = unsigned'("0010") else '0';
-  t151 <= '1' when arith_s0_op = unsigned'("0001") else '0';
-  t152 <= '1' when arith_s0_op = 0 else '0';
-  arith_known_reduce_or <= '1' when unsigned'(t147 & t148 & t149 & arith_known_eq & t150 & t151 &
-        t152) /= 0 else '0';
+  t145 <= '1' when arith_s0_op = unsigned'("0110") else '0';
+  t146 <= '1' when arith_s0_op = unsigned'("0101") else '0';
+  t147 <= '1' when arith_s0_op = unsigned'("0100") else '0';
+  t148 <= '1' when arith_s0_op = unsigned'("0010") else '0';
+  t149 <= '1' when arith_s0_op = unsigned'("0001") else '0';
+  t150 <= '1' when arith_s0_op = 0 else '0';
+  arith_known_reduce_or <= '1' when unsigned'(t145 & t146 & t147 & arith_known_eq & t148 & t149 &
+        t150) /= 0 else '0';
 
   -- ==== arith err ====
   arith_err_or <= arith_s2_bad or arith_over;
   arith_err_next <= arith_s2_valid and arith_err_or;
 
   -- ==== arith r ====
-  arith_r_next_mux <= unsigned'("1000000000000000") when t143 = '1' else arith_s2_sum(27 downto 12);
-  arith_r_next <= unsigned'("0111111111111111") when t142 = '1' else arith_r_next_mux;
+  arith_r_next_mux <= unsigned'("1000000000000000") when t141 = '1' else arith_s2_sum(27 downto 12);
+  arith_r_next <= unsigned'("0111111111111111") when t140 = '1' else arith_r_next_mux;
   arith_r_out_next <= unsigned'("0000000000000000") when arith_s2_bad = '1' else arith_r_next;
 
   -- ==== bmax0 ====
@@ -4405,145 +4421,151 @@ begin
   bmax7_and <= cm_run and word(91);
   bmax7_and_2 <= bmax7_and and bmax7_gt;
 
-  -- ==== choose ====
-  t463 <= '1' when signed(bmax7) < signed(bmax6) else '0';
-  choose_index_mux_3 <= '1' when t463 = '1' else '0';
+  -- ==== choose0 ====
+  t462 <= '1' when signed(bmax1) < signed(bmax0) else '0';
+  choose0_d0_next <= bmax1 when t462 = '1' else bmax0;
+  choose0_i0_mux <= '1' when t462 = '1' else '0';
+  t463 <= '1' when signed(bmax3) < signed(bmax2) else '0';
+  choose0_d1_next <= bmax3 when t463 = '1' else bmax2;
+  choose0_i1_mux <= '1' when t463 = '1' else '0';
   t464 <= '1' when signed(bmax5) < signed(bmax4) else '0';
-  choose_index_mux_4 <= '1' when t464 = '1' else '0';
-  t466 <= '1' when signed(bmax3) < signed(bmax2) else '0';
-  choose_index_mux_6 <= '1' when t466 = '1' else '0';
-  t467 <= '1' when signed(bmax1) < signed(bmax0) else '0';
-  choose_index_mux_7 <= '1' when t467 = '1' else '0';
-  t810 <= bmax7 when t463 = '1' else bmax6;
-  t811 <= bmax5 when t464 = '1' else bmax4;
-  t462 <= '1' when signed(t810) < signed(t811) else '0';
-  choose_index_mux <= t810 when t462 = '1' else t811;
-  choose_index_mux_5 <= unsigned'("1" & choose_index_mux_3) when t462 = '1' else unsigned'("0" &
-        choose_index_mux_4);
-  t812 <= bmax3 when t466 = '1' else bmax2;
-  t813 <= bmax1 when t467 = '1' else bmax0;
-  t465 <= '1' when signed(t812) < signed(t813) else '0';
-  choose_index_mux_2 <= t812 when t465 = '1' else t813;
-  choose_index_lt <= '1' when signed(choose_index_mux) < signed(choose_index_mux_2) else '0';
-  choose_index_mux_8 <= unsigned'("1" & choose_index_mux_6) when t465 = '1' else unsigned'("0" &
-        choose_index_mux_7);
-  choose_index <= unsigned'("1" & choose_index_mux_5) when choose_index_lt = '1' else unsigned'("0" &
-        choose_index_mux_8);
+  choose0_d2_next <= bmax5 when t464 = '1' else bmax4;
+  choose0_i2_mux <= '1' when t464 = '1' else '0';
+  t465 <= '1' when signed(bmax7) < signed(bmax6) else '0';
+  choose0_d3_next <= bmax7 when t465 = '1' else bmax6;
+  choose0_i3_mux <= '1' when t465 = '1' else '0';
+
+  -- ==== chosen ====
+  t460 <= '1' when signed(choose0_d3) < signed(choose0_d2) else '0';
+  t461 <= '1' when signed(choose0_d1) < signed(choose0_d0) else '0';
+  t470 <= not choose0_f0;
+  t472 <= t470 or t460;
+  t5 <= choose0_f0 and t472;
+  chosen_mux <= choose0_d3 when t5 = '1' else choose0_d2;
+  chosen_mux_3 <= choose0_i3 when t5 = '1' else choose0_i2;
+  t473 <= t470 or t461;
+  t6 <= choose0_f0 and t473;
+  chosen_mux_2 <= choose0_d1 when t6 = '1' else choose0_d0;
+  chosen_lt <= '1' when signed(chosen_mux) < signed(chosen_mux_2) else '0';
+  chosen_mux_4 <= choose0_i1 when t6 = '1' else choose0_i0;
+  chosen_or <= t470 or chosen_lt;
+  chosen_and <= choose0_f0 and chosen_or;
+  chosen_next <= chosen_mux_3 when chosen_and = '1' else chosen_mux_4;
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t472 <= not rd;
-  t475 <= rd or wr;
-  bus_acked_next <= cs and t475;
+  t471 <= not rd;
+  t476 <= rd or wr;
+  bus_acked_next <= cs and t476;
   bus_first <= bus_acked_next and bus_first_not;
-  t29 <= bus_first and wr;
-  t30 <= t29 and t472;
-  t484 <= '1' when gab = unsigned'("000001001") else '0';
-  t712 <= '1' when gab = unsigned'("100010010") else '0';
-  t717 <= '1' when gab = unsigned'("100011011") else '0';
-  t718 <= '1' when gab = unsigned'("100011010") else '0';
-  t719 <= '1' when gab = unsigned'("100011001") else '0';
-  t720 <= '1' when gab = unsigned'("100011000") else '0';
-  t721 <= '1' when gab = unsigned'("100010111") else '0';
-  t722 <= '1' when gab = unsigned'("100010110") else '0';
-  t723 <= '1' when gab = unsigned'("100010101") else '0';
-  t724 <= '1' when gab = unsigned'("100010100") else '0';
-  t725 <= '1' when gab = unsigned'("100010011") else '0';
-  t726 <= '1' when gab = unsigned'("100010001") else '0';
-  t727 <= '1' when gab = unsigned'("100010000") else '0';
-  t728 <= '1' when gab = unsigned'("100001111") else '0';
-  t729 <= '1' when gab = unsigned'("100001110") else '0';
-  t730 <= '1' when gab = unsigned'("100001101") else '0';
-  t731 <= '1' when gab = unsigned'("100001100") else '0';
-  t732 <= '1' when gab = unsigned'("100001011") else '0';
-  t733 <= '1' when gab = unsigned'("100001010") else '0';
-  t734 <= '1' when gab = unsigned'("100001001") else '0';
-  t735 <= '1' when gab = unsigned'("100001000") else '0';
-  t736 <= '1' when gab = unsigned'("100000111") else '0';
-  t737 <= '1' when gab = unsigned'("100000110") else '0';
-  t738 <= '1' when gab = unsigned'("100000101") else '0';
-  t739 <= '1' when gab = unsigned'("100000100") else '0';
-  t740 <= '1' when gab = unsigned'("100000011") else '0';
-  t741 <= '1' when gab = unsigned'("100000010") else '0';
-  t742 <= '1' when gab = unsigned'("100000001") else '0';
-  t743 <= '1' when gab = unsigned'("100000000") else '0';
-  t744 <= '1' when gab = unsigned'("000110101") else '0';
-  t745 <= '1' when gab = unsigned'("000110100") else '0';
-  t746 <= '1' when gab = unsigned'("000110011") else '0';
-  t747 <= '1' when gab = unsigned'("000110010") else '0';
-  t748 <= '1' when gab = unsigned'("000110001") else '0';
-  t749 <= '1' when gab = unsigned'("000110000") else '0';
-  t750 <= '1' when gab = unsigned'("000100001") else '0';
-  t751 <= '1' when gab = unsigned'("000100000") else '0';
-  t752 <= '1' when gab = unsigned'("000011111") else '0';
-  t753 <= '1' when gab = unsigned'("000011110") else '0';
-  t754 <= '1' when gab = unsigned'("000011101") else '0';
-  t755 <= '1' when gab = unsigned'("000011100") else '0';
-  t756 <= '1' when gab = unsigned'("000011011") else '0';
-  t757 <= '1' when gab = unsigned'("000011010") else '0';
-  t758 <= '1' when gab = unsigned'("000011001") else '0';
-  t759 <= '1' when gab = unsigned'("000011000") else '0';
-  t760 <= '1' when gab = unsigned'("000010111") else '0';
-  t761 <= '1' when gab = unsigned'("000010110") else '0';
-  t762 <= '1' when gab = unsigned'("000010101") else '0';
-  t763 <= '1' when gab = unsigned'("000010100") else '0';
-  t764 <= '1' when gab = unsigned'("000010011") else '0';
-  t765 <= '1' when gab = unsigned'("000010010") else '0';
-  t766 <= '1' when gab = unsigned'("000010001") else '0';
-  t767 <= '1' when gab = unsigned'("000010000") else '0';
-  t768 <= '1' when gab = unsigned'("000111001") else '0';
-  t769 <= '1' when gab = unsigned'("000111000") else '0';
-  t770 <= '1' when gab = unsigned'("000110111") else '0';
-  t771 <= '1' when gab = unsigned'("000110110") else '0';
-  t772 <= '1' when gab = unsigned'("000001000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t484 & t772 & t767 & t766 & t765 & t764 & t763 & t762 &
-        t761 & t760 & t759 & t758 & t757 & t756 & t755 & t754 & t753 & t752 & t751 &
-        t750) /= 0 else '0';
-  t773 <= '1' when gab = unsigned'("000000111") else '0';
-  t774 <= '1' when gab = unsigned'("000000110") else '0';
-  t775 <= '1' when gab = unsigned'("000000101") else '0';
-  t776 <= '1' when gab = unsigned'("000000011") else '0';
-  t777 <= '1' when gab = unsigned'("000000010") else '0';
-  t778 <= '1' when gab = unsigned'("000000001") else '0';
-  t779 <= '1' when gab = 0 else '0';
-  t54 <= '1' when unsigned'(t559 & t558 & t557 & t556 & t555 & t554 & t552 & t551 & t550 & t549 &
-        t548 & t547 & t546 & t545 & t544 & t543 & t541 & t540 & t539 & t538 & t537 & t536 & t535 &
-        t534 & t533 & t532 & t530 & t529 & t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 &
-        t519 & t518 & t517 & t516 & t515 & t514 & t513 & t512 & t511 & t510 & t508 & t507 & t506 &
-        t505 & t504 & t503 & t502 & t501 & t500 & t499 & t497 & t496 & t495 & t494 & t493 & t492 &
-        t491 & t490 & t489 & t488 & t650 & t649 & t648 & t647 & t646 & t645 & t644 & t643 & t642 &
-        t641 & t639 & t638 & t637 & t636 & t635 & t634 & t633 & t632 & t631 & t630 & t628 & t627 &
-        t626 & t625 & t624 & t623 & t622 & t621 & t620 & t619 & t617 & t616 & t615 & t614 & t613 &
-        t612 & t611 & t610 & t609 & t608 & t606 & t605 & t604 & t603 & t602 & t601 & t600 & t599 &
-        t598 & t597 & t595 & t594 & t593 & t592 & t591 & t590 & t589 & t588 & t587 & t586 & t584 &
-        t583 & t582 & t581 & t580 & t579 & t578 & t577 & t576 & t575 & t573 & t572 & t571 & t570 &
-        t569 & t568 & t567 & t566 & t565 & t564 & t562 & t561 & t560 & t553 & t542 & t531 & t520 &
-        t509 & t498 & t487 & t640 & t629 & t618 & t607 & t596 & t585 & t574 & t563 & t486 & t485 &
-        t709 & t708 & t707 & t706 & t705 & t704 & t703 & t702 & t701 & t700 & t699 & t698 & t697 &
-        t696 & t695 & t694 & t693 & t692 & t691 & t690 & t689 & t688 & t687 & t686 & t685 & t684 &
-        t683 & t682 & t681 & t680 & t679 & t678 & t677 & t676 & t675 & t674 & t673 & t672 & t671 &
-        t670 & t669 & t668 & t667 & t666 & t665 & t664 & t663 & t662 & t661 & t660 & t659 & t658 &
-        t657 & t656 & t655 & t654 & t653 & t652 & t651 & t484 & t779 & t778 & t777 & t776 & t775 &
-        t774 & t773 & t771 & t770 & t769 & t768 & t749 & t748 & t747 & t746 & t745 & t744 & t743 &
-        t742 & t741 & t740 & t739 & t738 & t737 & t736 & t735 & t734 & t733 & t732 & t731 & t730 &
-        t729 & t728 & t727 & t726 & t712 & t725 & t724 & t723 & t722 & t721 & t720 & t719 & t718 &
-        t717 & t716 & t715 & t714 & t772 & t767 & t766 & t765 & t764 & t763 & t762 & t761 & t760 &
-        t759 & t758 & t757 & t756 & t755 & t754 & t753 & t752 & t751 & t750) /= 0 else '0';
-  t711 <= bus_err when t54 = '1' else '1';
-  t713 <= t711 when t28 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t713;
+  t12 <= bus_first and wr;
+  t13 <= t12 and t471;
+  t505 <= '1' when gab = unsigned'("000001001") else '0';
+  t735 <= '1' when gab = unsigned'("100010010") else '0';
+  t740 <= '1' when gab = unsigned'("100011011") else '0';
+  t741 <= '1' when gab = unsigned'("100011010") else '0';
+  t742 <= '1' when gab = unsigned'("100011001") else '0';
+  t743 <= '1' when gab = unsigned'("100011000") else '0';
+  t744 <= '1' when gab = unsigned'("100010111") else '0';
+  t745 <= '1' when gab = unsigned'("100010110") else '0';
+  t746 <= '1' when gab = unsigned'("100010101") else '0';
+  t747 <= '1' when gab = unsigned'("100010100") else '0';
+  t748 <= '1' when gab = unsigned'("100010011") else '0';
+  t749 <= '1' when gab = unsigned'("100010001") else '0';
+  t750 <= '1' when gab = unsigned'("100010000") else '0';
+  t751 <= '1' when gab = unsigned'("100001111") else '0';
+  t752 <= '1' when gab = unsigned'("100001110") else '0';
+  t753 <= '1' when gab = unsigned'("100001101") else '0';
+  t754 <= '1' when gab = unsigned'("100001100") else '0';
+  t755 <= '1' when gab = unsigned'("100001011") else '0';
+  t756 <= '1' when gab = unsigned'("100001010") else '0';
+  t757 <= '1' when gab = unsigned'("100001001") else '0';
+  t758 <= '1' when gab = unsigned'("100001000") else '0';
+  t759 <= '1' when gab = unsigned'("100000111") else '0';
+  t760 <= '1' when gab = unsigned'("100000110") else '0';
+  t761 <= '1' when gab = unsigned'("100000101") else '0';
+  t762 <= '1' when gab = unsigned'("100000100") else '0';
+  t763 <= '1' when gab = unsigned'("100000011") else '0';
+  t764 <= '1' when gab = unsigned'("100000010") else '0';
+  t765 <= '1' when gab = unsigned'("100000001") else '0';
+  t766 <= '1' when gab = unsigned'("100000000") else '0';
+  t767 <= '1' when gab = unsigned'("000110101") else '0';
+  t768 <= '1' when gab = unsigned'("000110100") else '0';
+  t769 <= '1' when gab = unsigned'("000110011") else '0';
+  t770 <= '1' when gab = unsigned'("000110010") else '0';
+  t771 <= '1' when gab = unsigned'("000110001") else '0';
+  t772 <= '1' when gab = unsigned'("000110000") else '0';
+  t773 <= '1' when gab = unsigned'("000100001") else '0';
+  t774 <= '1' when gab = unsigned'("000100000") else '0';
+  t775 <= '1' when gab = unsigned'("000011111") else '0';
+  t776 <= '1' when gab = unsigned'("000011110") else '0';
+  t777 <= '1' when gab = unsigned'("000011101") else '0';
+  t778 <= '1' when gab = unsigned'("000011100") else '0';
+  t779 <= '1' when gab = unsigned'("000011011") else '0';
+  t780 <= '1' when gab = unsigned'("000011010") else '0';
+  t781 <= '1' when gab = unsigned'("000011001") else '0';
+  t782 <= '1' when gab = unsigned'("000011000") else '0';
+  t783 <= '1' when gab = unsigned'("000010111") else '0';
+  t784 <= '1' when gab = unsigned'("000010110") else '0';
+  t785 <= '1' when gab = unsigned'("000010101") else '0';
+  t786 <= '1' when gab = unsigned'("000010100") else '0';
+  t787 <= '1' when gab = unsigned'("000010011") else '0';
+  t788 <= '1' when gab = unsigned'("000010010") else '0';
+  t789 <= '1' when gab = unsigned'("000010001") else '0';
+  t790 <= '1' when gab = unsigned'("000010000") else '0';
+  t791 <= '1' when gab = unsigned'("000111001") else '0';
+  t792 <= '1' when gab = unsigned'("000111000") else '0';
+  t793 <= '1' when gab = unsigned'("000110111") else '0';
+  t794 <= '1' when gab = unsigned'("000110110") else '0';
+  t795 <= '1' when gab = unsigned'("000001000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t505 & t795 & t790 & t789 & t788 & t787 & t786 & t785 &
+        t784 & t783 & t782 & t781 & t780 & t779 & t778 & t777 & t776 & t775 & t774 &
+        t773) /= 0 else '0';
+  t796 <= '1' when gab = unsigned'("000000111") else '0';
+  t797 <= '1' when gab = unsigned'("000000110") else '0';
+  t798 <= '1' when gab = unsigned'("000000101") else '0';
+  t799 <= '1' when gab = unsigned'("000000011") else '0';
+  t800 <= '1' when gab = unsigned'("000000010") else '0';
+  t801 <= '1' when gab = unsigned'("000000001") else '0';
+  t802 <= '1' when gab = 0 else '0';
+  t56 <= '1' when unsigned'(t580 & t579 & t578 & t577 & t576 & t575 & t573 & t572 & t571 & t570 &
+        t569 & t568 & t567 & t566 & t565 & t564 & t562 & t561 & t560 & t559 & t558 & t557 & t556 &
+        t555 & t554 & t553 & t551 & t550 & t549 & t548 & t547 & t546 & t545 & t544 & t543 & t542 &
+        t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t532 & t531 & t529 & t528 & t527 &
+        t526 & t525 & t524 & t523 & t522 & t521 & t520 & t518 & t517 & t516 & t515 & t514 & t513 &
+        t512 & t511 & t510 & t509 & t671 & t670 & t669 & t668 & t667 & t666 & t665 & t664 & t663 &
+        t662 & t660 & t659 & t658 & t657 & t656 & t655 & t654 & t653 & t652 & t651 & t649 & t648 &
+        t647 & t646 & t645 & t644 & t643 & t642 & t641 & t640 & t638 & t637 & t636 & t635 & t634 &
+        t633 & t632 & t631 & t630 & t629 & t627 & t626 & t625 & t624 & t623 & t622 & t621 & t620 &
+        t619 & t618 & t616 & t615 & t614 & t613 & t612 & t611 & t610 & t609 & t608 & t607 & t605 &
+        t604 & t603 & t602 & t601 & t600 & t599 & t598 & t597 & t596 & t594 & t593 & t592 & t591 &
+        t590 & t589 & t588 & t587 & t586 & t585 & t583 & t582 & t581 & t574 & t563 & t552 & t541 &
+        t530 & t519 & t508 & t661 & t650 & t639 & t628 & t617 & t606 & t595 & t584 & t507 & t506 &
+        t730 & t729 & t728 & t727 & t726 & t725 & t724 & t723 & t722 & t721 & t720 & t719 & t718 &
+        t717 & t716 & t715 & t714 & t713 & t712 & t711 & t710 & t709 & t708 & t707 & t706 & t705 &
+        t704 & t703 & t702 & t701 & t700 & t699 & t698 & t697 & t696 & t695 & t694 & t693 & t692 &
+        t691 & t690 & t689 & t688 & t687 & t686 & t685 & t684 & t683 & t682 & t681 & t680 & t679 &
+        t678 & t677 & t676 & t675 & t674 & t673 & t672 & t505 & t802 & t801 & t800 & t799 & t798 &
+        t797 & t796 & t794 & t793 & t792 & t791 & t772 & t771 & t770 & t769 & t768 & t767 & t766 &
+        t765 & t764 & t763 & t762 & t761 & t760 & t759 & t758 & t757 & t756 & t755 & t754 & t753 &
+        t752 & t751 & t750 & t749 & t735 & t748 & t747 & t746 & t745 & t744 & t743 & t742 & t741 &
+        t740 & t739 & t738 & t737 & t795 & t790 & t789 & t788 & t787 & t786 & t785 & t784 & t783 &
+        t782 & t781 & t780 & t779 & t778 & t777 & t776 & t775 & t774 & t773) /= 0 else '0';
+  t734 <= bus_err when t56 = '1' else '1';
+  t736 <= t734 when t11 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t736;
   with gab select bus_err_pmux <=
-      t713 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
+      t736 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
       bus_err_mux when "000000100",
       '1' when others;
-  bus_err_mux_2 <= bus_err_pmux when t30 = '1' else t713;
+  bus_err_mux_2 <= bus_err_pmux when t13 = '1' else t736;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
   -- ==== write ====
-  t483 <= '1' when gab = unsigned'("000000100") else '0';
-  write_start_mux <= gdb_w(0) when t483 = '1' else '0';
-  write_start <= write_start_mux when t30 = '1' else '0';
+  t504 <= '1' when gab = unsigned'("000000100") else '0';
+  write_start_mux <= gdb_w(0) when t504 = '1' else '0';
+  write_start <= write_start_mux when t13 = '1' else '0';
 
   -- ==== start ====
   start_req_not <= not start_prev;
@@ -4551,60 +4573,58 @@ begin
   start_req <= start_req_and or write_start;
 
   -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t750 & t30) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t751 & t30) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t752 & t30) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t753 & t30) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t754 & t30) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t755 & t30) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t756 & t30) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t757 & t30) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t758 & t30) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t759 & t30) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t760 & t30) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t761 & t30) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t762 & t30) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t763 & t30) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t764 & t30) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t765 & t30) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t766 & t30) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t767 & t30) = unsigned'("11") else '0';
+  h_cur6_reduce_and <= '1' when unsigned'(t773 & t13) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t774 & t13) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t775 & t13) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t776 & t13) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t777 & t13) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t778 & t13) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t779 & t13) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t780 & t13) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t781 & t13) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t782 & t13) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t783 & t13) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t784 & t13) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t785 & t13) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t786 & t13) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t787 & t13) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t788 & t13) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t789 & t13) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t790 & t13) = unsigned'("11") else '0';
 
   -- ==== cm ====
-  cm_run <= '1' when cm_state = unsigned'("01") else '0';
+  cm_run <= '1' when cm_state = unsigned'("001") else '0';
   cm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
-  cm_state_mux <= unsigned'("00") when t474 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t473 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t474 &
-        t473) /= unsigned'("1000") else '0';
+  cm_state_mux <= unsigned'("00") when t475 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t474 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t475 &
+        t474) /= unsigned'("1000") else '0';
   with cm_state select cm_state_next <=
-      unsigned'("00") when "11",
-      unsigned'("11") when "10",
-      cm_state_mux_2 when "01",
-      unsigned'("01") when others;
-  t710 <= '1' when cm_state = 0 else '0';
-  t88 <= '1' when unsigned'(cm_run & t710) /= 0 else '0';
-  t780 <= '1' when cm_state = unsigned'("10") else '0';
-  cm_starting <= start_req when t710 = '1' else '0';
-  cm_state_reduce_bool <= '1' when unsigned'(cm_run & t780 & done_flag_next &
-        start_req) /= 0 else '0';
-  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne &
-        cm_state_reduce_bool) = unsigned'("11") else '0';
-  t87 <= '1' when unsigned'(t710 & start_req) /= unsigned'("10") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t87 & t88) = unsigned'("11") else '0';
+      unsigned'("000") when "100",
+      unsigned'("100") when "011",
+      unsigned'("011") when "010",
+      unsigned'("0" & cm_state_mux_2) when "001",
+      unsigned'("001") when others;
+  t733 <= '1' when cm_state = 0 else '0';
+  cm_state_reduce_bool <= '1' when unsigned'(cm_run & t733 & t732 & t731 &
+        done_flag_next) /= 0 else '0';
+  t87 <= '1' when unsigned'(cm_run & t733) /= 0 else '0';
+  cm_starting <= start_req when t733 = '1' else '0';
+  cm_state_reduce_and <= '1' when unsigned'(cm_state_ne & t90 &
+        cm_state_reduce_bool) = unsigned'("111") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t90 & t87) = unsigned'("11") else '0';
 
   -- ==== done ====
-  done_flag_next <= '1' when cm_state = unsigned'("11") else '0';
-
-  -- ==== cycles ====
-  cycles_add <= cycles + unsigned'("0000000000000001");
-  t55 <= '1' when unsigned'(t780 & done_flag_next & cm_run) /= 0 else '0';
-  cycles_next <= cycles_add when t55 = '1' else unsigned'("0000000000000001");
-  cycles_reduce_bool <= '1' when unsigned'(start_req & t55) /= 0 else '0';
+  done_flag_next <= '1' when cm_state = unsigned'("100") else '0';
 
   -- ==== rom ====
   rom_addr_add <= cm_step + unsigned'("00000001");
   rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000000");
+
+  -- ==== choose ====
+  t731 <= '1' when cm_state = unsigned'("011") else '0';
+  t732 <= '1' when cm_state = unsigned'("010") else '0';
+  choose_step <= '1' when unsigned'(t732 & t731) /= 0 else '0';
 
   -- ==== word ====
   word_eq <= '1' when rom_addr = unsigned'("11001101") else '0';
@@ -5140,114 +5160,114 @@ begin
 
   -- ==== rf19 ====
   rf19_eq <= '1' when word(83 downto 79) = unsigned'("10011") else '0';
-  t47 <= cm_run and word(78);
-  rf19_and <= t47 and rf19_eq;
+  t51 <= cm_run and word(78);
+  rf19_and <= t51 and rf19_eq;
 
   -- ==== rf20 ====
   rf20_eq <= '1' when word(83 downto 79) = unsigned'("10100") else '0';
-  rf20_and <= t47 and rf20_eq;
+  rf20_and <= t51 and rf20_eq;
 
   -- ==== rf21 ====
   rf21_eq <= '1' when word(83 downto 79) = unsigned'("10101") else '0';
-  rf21_and <= t47 and rf21_eq;
+  rf21_and <= t51 and rf21_eq;
 
   -- ==== rf22 ====
   rf22_eq <= '1' when word(76 downto 72) = unsigned'("10110") else '0';
-  t38 <= cm_run and word(71);
-  rf22_and <= t38 and rf22_eq;
+  t50 <= cm_run and word(71);
+  rf22_and <= t50 and rf22_eq;
 
   -- ==== rf24 ====
   rf24_eq <= '1' when word(83 downto 79) = unsigned'("11000") else '0';
-  rf24_and <= t47 and rf24_eq;
+  rf24_and <= t51 and rf24_eq;
 
   -- ==== rf25 ====
   rf25_eq <= '1' when word(83 downto 79) = unsigned'("11001") else '0';
-  rf25_and <= t47 and rf25_eq;
+  rf25_and <= t51 and rf25_eq;
 
   -- ==== rf26 ====
   rf26_eq <= '1' when word(76 downto 72) = unsigned'("11010") else '0';
-  rf26_and <= t38 and rf26_eq;
+  rf26_and <= t50 and rf26_eq;
 
   -- ==== rf27 ====
   rf27_eq <= '1' when word(83 downto 79) = unsigned'("11011") else '0';
-  rf27_and <= t47 and rf27_eq;
+  rf27_and <= t51 and rf27_eq;
 
   -- ==== rf28 ====
   rf28_eq <= '1' when word(83 downto 79) = unsigned'("11100") else '0';
-  rf28_and <= t47 and rf28_eq;
+  rf28_and <= t51 and rf28_eq;
 
   -- ==== rf29 ====
   rf29_eq <= '1' when word(76 downto 72) = unsigned'("11101") else '0';
-  rf29_and <= t38 and rf29_eq;
+  rf29_and <= t50 and rf29_eq;
 
   -- ==== rf30 ====
   rf30_eq <= '1' when word(83 downto 79) = unsigned'("11110") else '0';
-  rf30_and <= t47 and rf30_eq;
+  rf30_and <= t51 and rf30_eq;
 
   -- ==== trace ====
-  t2 <= trace_row + resize(word(56 downto 56), 8);
-  t3 <= t2 + resize(word(63 downto 63), 8);
-  t4 <= t3 + resize(word(70 downto 70), 8);
-  t1 <= t4 + resize(word(77 downto 77), 8);
-  t781 <= t1 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t781;
-  trace_row_next <= trace_row_mux when t710 = '1' else t781;
+  t1 <= trace_row + resize(word(56 downto 56), 8);
+  t2 <= t1 + resize(word(63 downto 63), 8);
+  t3 <= t2 + resize(word(70 downto 70), 8);
+  t4 <= t3 + resize(word(77 downto 77), 8);
+  t803 <= t4 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t803;
+  trace_row_next <= trace_row_mux when t733 = '1' else t803;
 
   -- ==== rf1 ====
-  t126 <= '1' when word(83 downto 79) = unsigned'("00001") else '0';
-  t32 <= t47 and t126;
-  t481 <= arith_r_out when t32 = '1' else rf1;
-  rf1_mux <= h_px when start_req = '1' else t481;
-  rf1_next <= rf1_mux when t710 = '1' else t481;
+  t106 <= '1' when word(83 downto 79) = unsigned'("00001") else '0';
+  t15 <= t51 and t106;
+  t502 <= arith_r_out when t15 = '1' else rf1;
+  rf1_mux <= h_px when start_req = '1' else t502;
+  rf1_next <= rf1_mux when t733 = '1' else t502;
 
   -- ==== rf3 ====
-  t130 <= '1' when word(83 downto 79) = unsigned'("00011") else '0';
-  t37 <= t47 and t130;
-  t477 <= arith_r_out when t37 = '1' else rf3;
-  rf3_mux <= h_cur1 when start_req = '1' else t477;
-  rf3_next <= rf3_mux when t710 = '1' else t477;
+  t110 <= '1' when word(83 downto 79) = unsigned'("00011") else '0';
+  t19 <= t51 and t110;
+  t498 <= arith_r_out when t19 = '1' else rf3;
+  rf3_mux <= h_cur1 when start_req = '1' else t498;
+  rf3_next <= rf3_mux when t733 = '1' else t498;
 
   -- ==== rf5 ====
-  t133 <= '1' when word(83 downto 79) = unsigned'("00101") else '0';
-  t41 <= t47 and t133;
-  t804 <= arith_r_out when t41 = '1' else rf5;
-  rf5_mux <= h_ay when start_req = '1' else t804;
-  rf5_next <= rf5_mux when t710 = '1' else t804;
+  t113 <= '1' when word(83 downto 79) = unsigned'("00101") else '0';
+  t22 <= t51 and t113;
+  t495 <= arith_r_out when t22 = '1' else rf5;
+  rf5_mux <= h_ay when start_req = '1' else t495;
+  rf5_next <= rf5_mux when t733 = '1' else t495;
 
   -- ==== rf6 ====
-  t134 <= '1' when word(83 downto 79) = unsigned'("00110") else '0';
-  t42 <= t47 and t134;
-  t803 <= arith_r_out when t42 = '1' else rf6;
-  rf6_mux <= h_ny when start_req = '1' else t803;
-  rf6_next <= rf6_mux when t710 = '1' else t803;
+  t114 <= '1' when word(83 downto 79) = unsigned'("00110") else '0';
+  t23 <= t51 and t114;
+  t494 <= arith_r_out when t23 = '1' else rf6;
+  rf6_mux <= h_ny when start_req = '1' else t494;
+  rf6_next <= rf6_mux when t733 = '1' else t494;
 
   -- ==== rf8 ====
-  t137 <= '1' when word(83 downto 79) = unsigned'("01000") else '0';
-  t45 <= t47 and t137;
-  t800 <= arith_r_out when t45 = '1' else rf8;
-  rf8_mux <= h_ax when start_req = '1' else t800;
-  rf8_next <= rf8_mux when t710 = '1' else t800;
+  t117 <= '1' when word(83 downto 79) = unsigned'("01000") else '0';
+  t26 <= t51 and t117;
+  t491 <= arith_r_out when t26 = '1' else rf8;
+  rf8_mux <= h_ax when start_req = '1' else t491;
+  rf8_next <= rf8_mux when t733 = '1' else t491;
 
   -- ==== rf9 ====
-  t138 <= '1' when word(83 downto 79) = unsigned'("01001") else '0';
-  t46 <= t47 and t138;
-  t799 <= arith_r_out when t46 = '1' else rf9;
-  rf9_mux <= h_cur5 when start_req = '1' else t799;
-  rf9_next <= rf9_mux when t710 = '1' else t799;
+  t118 <= '1' when word(83 downto 79) = unsigned'("01001") else '0';
+  t27 <= t51 and t118;
+  t490 <= arith_r_out when t27 = '1' else rf9;
+  rf9_mux <= h_cur5 when start_req = '1' else t490;
+  rf9_next <= rf9_mux when t733 = '1' else t490;
 
   -- ==== rf10 ====
-  t139 <= '1' when word(83 downto 79) = unsigned'("01010") else '0';
-  t48 <= t47 and t139;
-  t798 <= arith_r_out when t48 = '1' else rf10;
-  rf10_mux <= h_nx when start_req = '1' else t798;
-  rf10_next <= rf10_mux when t710 = '1' else t798;
+  t119 <= '1' when word(83 downto 79) = unsigned'("01010") else '0';
+  t28 <= t51 and t119;
+  t489 <= arith_r_out when t28 = '1' else rf10;
+  rf10_mux <= h_nx when start_req = '1' else t489;
+  rf10_next <= rf10_mux when t733 = '1' else t489;
 
   -- ==== rf0 ====
-  t461 <= '1' when word(83 downto 79) = 0 else '0';
-  t31 <= t47 and t461;
-  t482 <= arith_r_out when t31 = '1' else rf0;
-  rf0_mux <= h_py when start_req = '1' else t482;
-  rf0_next <= rf0_mux when t710 = '1' else t482;
+  t459 <= '1' when word(83 downto 79) = 0 else '0';
+  t14 <= t51 and t459;
+  t503 <= arith_r_out when t14 = '1' else rf0;
+  rf0_mux <= h_py when start_req = '1' else t503;
+  rf0_next <= rf0_mux when t733 = '1' else t503;
 
   -- ==== wp ====
   wp_en <= cm_run and word(56);
@@ -5255,50 +5275,57 @@ begin
   -- ==== arith sclr ====
   arith_sclr_not <= not cm_run;
   arith_sclr_reduce_or <= '1' when unsigned'(rst & arith_sclr_not) /= 0 else '0';
-  t24 <= word(45) and arith_err;
-  t468 <= '1' when word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t469 <= '1' when word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t470 <= '1' when word(47 downto 46) /= unsigned'("10") else '0';
-  t25 <= t24 and t470;
-  t473 <= t468 or t469;
-  t474 <= t27 or t25;
-  arith_sclr_next <= '1' when t473 = '1' else t474;
+  t7 <= word(45) and arith_err;
+  t466 <= '1' when word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
+  t467 <= '1' when word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
+  t468 <= '1' when word(47 downto 46) /= unsigned'("10") else '0';
+  t8 <= t7 and t468;
+  t474 <= t466 or t467;
+  t475 <= t10 or t8;
+  arith_sclr_next <= '1' when t474 = '1' else t475;
 
   -- ==== err ====
   err_code_mux <= unsigned'("011") when rf1(15) = '1' else unsigned'("100");
   err_flag_next <= '1' when unsigned'(done_flag_next & cm_run) /= 0 else '0';
-  t26 <= word(34) and cordic_err;
-  t471 <= '1' when word(36 downto 35) /= unsigned'("10") else '0';
-  t27 <= t26 and t471;
-  err_code_mux_3 <= word(44 downto 37) when t27 = '1' else word(55 downto 48);
+  t9 <= word(34) and cordic_err;
+  t469 <= '1' when word(36 downto 35) /= unsigned'("10") else '0';
+  t10 <= t9 and t469;
+  err_code_mux_3 <= word(44 downto 37) when t10 = '1' else word(55 downto 48);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_3, 10);
-  t807 <= word(36 downto 35) when t27 = '1' else word(47 downto 46);
-  t125 <= '1' when t807 = unsigned'("01") else '0';
-  err_code_mux_4 <= unsigned'("0000000001") when t125 = '1' else err_code_add;
-  err_code_mux_2 <= unsigned'("0000000010") when t473 = '1' else err_code_mux_4;
+  t809 <= word(36 downto 35) when t10 = '1' else word(47 downto 46);
+  t105 <= '1' when t809 = unsigned'("01") else '0';
+  err_code_mux_4 <= unsigned'("0000000001") when t105 = '1' else err_code_add;
+  err_code_mux_2 <= unsigned'("0000000010") when t474 = '1' else err_code_mux_4;
   with cm_state select err_code_pmux <=
-      unsigned'("0000000" & err_code_mux) when "11",
-      err_code_mux_2 when "01",
+      unsigned'("0000000" & err_code_mux) when "100",
+      err_code_mux_2 when "001",
       unsigned'("0000000000") when others;
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t94 <= '1' when unsigned'(cm_run & t474 & t473) /= unsigned'("100") else '0';
-  t93 <= not t780;
-  t96 <= '1' when unsigned'(cm_run & done_flag_next & start_req) /= 0 else '0';
-  busy_reduce_and <= '1' when unsigned'(t94 & t96 & t93) = unsigned'("111") else '0';
+  t88 <= '1' when unsigned'(cm_run & t475 & t474) /= unsigned'("100") else '0';
+  t91 <= '1' when unsigned'(cm_run & t733 & done_flag_next) /= 0 else '0';
+  t90 <= '1' when unsigned'(t733 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t90 & t88 & t91) = unsigned'("111") else '0';
+
+  -- ==== cycles ====
+  cycles_add <= cycles + unsigned'("0000000000000001");
+  cycles_reduce_or <= '1' when unsigned'(t732 & t731 & done_flag_next & cm_run) /= 0 else '0';
+  cycles_next <= unsigned'("0000000000000001") when t733 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t733 & cycles_reduce_or) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t90 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== irq ====
   irq_and <= irq_pending and irq_enable;
   irq_int <= '1' when irq_and /= 0 else '0';
   irq_pending_not_2 <= not irq_lines_before;
   irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
-  irq_clear_mux <= gdb_w(1 downto 0) when t484 = '1' else unsigned'("00");
-  irq_clear <= irq_clear_mux when t30 = '1' else unsigned'("00");
+  irq_clear_mux <= gdb_w(1 downto 0) when t505 = '1' else unsigned'("00");
+  irq_clear <= irq_clear_mux when t13 = '1' else unsigned'("00");
   irq_pending_not <= not irq_clear;
   irq_pending_and <= irq_pending and irq_pending_not;
   irq_pending_next <= irq_pending_and or irq_pending_and_2;
-  irq_enable_reduce_and <= '1' when unsigned'(t772 & t30) = unsigned'("11") else '0';
+  irq_enable_reduce_and <= '1' when unsigned'(t795 & t13) = unsigned'("11") else '0';
 
   -- ==== cordic x ====
   cordic_x_in_mux <= unsigned'("0001110011001101") when word(2) = '1' else cordic_x_out;
@@ -5328,12 +5355,12 @@ begin
 
   -- ==== rf18 ====
   rf18_eq <= '1' when word(69 downto 65) = unsigned'("10010") else '0';
-  t34 <= cm_run and word(64);
-  rf18_and <= t34 and rf18_eq;
-  t122 <= '1' when word(83 downto 79) = unsigned'("10010") else '0';
-  t21 <= t47 and t122;
-  rf18_next <= arith_r_out when t21 = '1' else cordic_y_out;
-  rf18_reduce_bool <= '1' when unsigned'(t21 & rf18_and) /= 0 else '0';
+  t47 <= cm_run and word(64);
+  rf18_and <= t47 and rf18_eq;
+  t136 <= '1' when word(83 downto 79) = unsigned'("10010") else '0';
+  t45 <= t51 and t136;
+  rf18_next <= arith_r_out when t45 = '1' else cordic_y_out;
+  rf18_reduce_bool <= '1' when unsigned'(t45 & rf18_and) /= 0 else '0';
 
   -- ==== flag ====
   flag_invalid_ne <= '1' when unsigned'(done_flag_next & rf1(15)) /= unsigned'("10") else '0';
@@ -5343,31 +5370,29 @@ begin
   flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(rf18(15) & rf18(15) & rf19(15) &
         rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15)), to_integer(chosen)), 1));
   flag_wrist_singular_next <= flag_wrist_singular_shr when done_flag_next = '1' else '0';
-  t91 <= '1' when unsigned'(done_flag_next & rf1(15)) /= unsigned'("11") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t473) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t474) /= unsigned'("10") else '0';
-  t86 <= '1' when unsigned'(t780 & cm_run) /= 0 else '0';
-  t89 <= not t86;
-  flag_unreachable_next <= t125 when cm_run = '1' else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(flag_unreachable_ne & flag_unreachable_ne_2 &
-        t87 & t88) = unsigned'("1111") else '0';
-  t92 <= '1' when unsigned'(done_flag_next & start_req) /= 0 else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t89 & t92 &
+  t93 <= '1' when unsigned'(done_flag_next & rf1(15)) /= unsigned'("11") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t474) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t475) /= unsigned'("10") else '0';
+  t94 <= '1' when unsigned'(t733 & done_flag_next) /= 0 else '0';
+  flag_unreachable_next <= t105 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t90 & t94 &
         flag_invalid_ne) = unsigned'("111") else '0';
-  flag_out_of_limits_reduce_and <= '1' when unsigned'(t89 & flag_out_of_limits_ne & t91 &
-        t92) = unsigned'("1111") else '0';
+  flag_out_of_limits_reduce_and <= '1' when unsigned'(t90 & flag_out_of_limits_ne & t93 &
+        t94) = unsigned'("1111") else '0';
+  flag_unreachable_reduce_and <= '1' when unsigned'(t90 & flag_unreachable_ne &
+        flag_unreachable_ne_2 & t87) = unsigned'("1111") else '0';
 
   -- ==== rf23 ====
   rf23_eq <= '1' when word(62 downto 58) = unsigned'("10111") else '0';
-  t49 <= cm_run and word(57);
-  rf23_and <= t49 and rf23_eq;
-  t123 <= '1' when word(69 downto 65) = unsigned'("10111") else '0';
-  t22 <= t34 and t123;
-  rf23_mux <= cordic_y_out when t22 = '1' else cordic_x_out;
-  t124 <= '1' when word(83 downto 79) = unsigned'("10111") else '0';
-  t23 <= t47 and t124;
-  rf23_next <= arith_r_out when t23 = '1' else rf23_mux;
-  rf23_reduce_bool <= '1' when unsigned'(t23 & t22 & rf23_and) /= 0 else '0';
+  t46 <= cm_run and word(57);
+  rf23_and <= t46 and rf23_eq;
+  t137 <= '1' when word(69 downto 65) = unsigned'("10111") else '0';
+  t48 <= t47 and t137;
+  rf23_mux <= cordic_y_out when t48 = '1' else cordic_x_out;
+  t138 <= '1' when word(83 downto 79) = unsigned'("10111") else '0';
+  t49 <= t51 and t138;
+  rf23_next <= arith_r_out when t49 = '1' else rf23_mux;
+  rf23_reduce_bool <= '1' when unsigned'(t49 & t48 & rf23_and) /= 0 else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -5380,62 +5405,42 @@ begin
   status <= resize(status_add_7, 14) + resize(unsigned'(flag_out_of_limits & "00000000"), 14);
 
   -- ==== other logic ====
-  t90 <= '1' when unsigned'(done_flag_next & feasible_any) /= unsigned'("10") else '0';
-  t95 <= '1' when unsigned'(done_flag_next & rf1(15) & feasible_any) /= unsigned'("101") else '0';
-  t102 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
-  t103 <= '1' when unsigned'(cordic_pre_err & arith_sclr & rst) /= 0 else '0';
-  t105 <= not rf1(15);
-  t99 <= '1' when unsigned'(done_flag_next & feasible_any & t105) = unsigned'("111") else '0';
-  t146 <= '1' when arith_s0_op = unsigned'("0111") else '0';
-  t145 <= '1' when unsigned'(t141 & t146) /= 0 else '0';
-  t106 <= not cordic_msr_hv;
-  t104 <= '1' when unsigned'(arith_sclr & rst & t106) /= 0 else '0';
-  t296 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
-  t297 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
-  t298 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
-  t299 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
-  t300 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
-  t301 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
-  t302 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
-  t303 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
-  t304 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
-  t97 <= '1' when unsigned'(t89 & t91 & t92 & t90) = unsigned'("1111") else '0';
-  t98 <= '1' when unsigned'(t94 & t95 & t96 & t93) = unsigned'("1111") else '0';
-  t100 <= '1' when unsigned'(t710 & start_req) = unsigned'("11") else '0';
-  t101 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
-
-  -- ==== rf14 ====
-  t114 <= '1' when word(69 downto 65) = unsigned'("01110") else '0';
-  t13 <= t34 and t114;
-  t115 <= '1' when word(83 downto 79) = unsigned'("01110") else '0';
-  t14 <= t47 and t115;
-  t789 <= cordic_y_out when t13 = '1' else rf14;
-  t788 <= arith_r_out when t14 = '1' else t789;
-  rf14_mux <= h_cur6 when start_req = '1' else t788;
-  rf14_next <= rf14_mux when t710 = '1' else t788;
-
-  -- ==== rf15 ====
-  t116 <= '1' when word(69 downto 65) = unsigned'("01111") else '0';
-  t15 <= t34 and t116;
-  t117 <= '1' when word(83 downto 79) = unsigned'("01111") else '0';
-  t16 <= t47 and t117;
-  t787 <= cordic_y_out when t15 = '1' else rf15;
-  t786 <= arith_r_out when t16 = '1' else t787;
-  rf15_mux <= h_az when start_req = '1' else t786;
-  rf15_next <= rf15_mux when t710 = '1' else t786;
+  t89 <= '1' when unsigned'(done_flag_next & rf1(15) & feasible_any) /= unsigned'("101") else '0';
+  t92 <= '1' when unsigned'(done_flag_next & feasible_any) /= unsigned'("10") else '0';
+  t100 <= '1' when unsigned'(arith_sclr & rst) /= 0 else '0';
+  t101 <= '1' when unsigned'(cordic_pre_err & arith_sclr & rst) /= 0 else '0';
+  t104 <= not rf1(15);
+  t97 <= '1' when unsigned'(done_flag_next & feasible_any & t104) = unsigned'("111") else '0';
+  t144 <= '1' when arith_s0_op = unsigned'("0111") else '0';
+  t143 <= '1' when unsigned'(t139 & t144) /= 0 else '0';
+  t103 <= not cordic_msr_hv;
+  t102 <= '1' when unsigned'(arith_sclr & rst & t103) /= 0 else '0';
+  t294 <= '1' when cordic_msr_j = unsigned'("1001") else '0';
+  t295 <= '1' when cordic_msr_j = unsigned'("1000") else '0';
+  t296 <= '1' when cordic_msr_j = unsigned'("0111") else '0';
+  t297 <= '1' when cordic_msr_j = unsigned'("0110") else '0';
+  t298 <= '1' when cordic_msr_j = unsigned'("0101") else '0';
+  t299 <= '1' when cordic_msr_j = unsigned'("0100") else '0';
+  t300 <= '1' when cordic_msr_j = unsigned'("0011") else '0';
+  t301 <= '1' when cordic_msr_j = unsigned'("0010") else '0';
+  t302 <= '1' when cordic_msr_j = unsigned'("0001") else '0';
+  t95 <= '1' when unsigned'(t90 & t93 & t94 & t92) = unsigned'("1111") else '0';
+  t96 <= '1' when unsigned'(t90 & t88 & t89 & t91) = unsigned'("1111") else '0';
+  t98 <= '1' when unsigned'(t733 & start_req) = unsigned'("11") else '0';
+  t99 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
 
   -- ==== rf2 ====
-  t127 <= '1' when word(62 downto 58) = unsigned'("00010") else '0';
-  t33 <= t49 and t127;
-  t128 <= '1' when word(69 downto 65) = unsigned'("00010") else '0';
-  t35 <= t34 and t128;
-  t129 <= '1' when word(83 downto 79) = unsigned'("00010") else '0';
-  t36 <= t47 and t129;
-  t480 <= cordic_x_out when t33 = '1' else rf2;
-  t479 <= cordic_y_out when t35 = '1' else t480;
-  t478 <= arith_r_out when t36 = '1' else t479;
-  rf2_mux <= h_pz when start_req = '1' else t478;
-  rf2_next <= rf2_mux when t710 = '1' else t478;
+  t107 <= '1' when word(62 downto 58) = unsigned'("00010") else '0';
+  t16 <= t46 and t107;
+  t108 <= '1' when word(69 downto 65) = unsigned'("00010") else '0';
+  t17 <= t47 and t108;
+  t109 <= '1' when word(83 downto 79) = unsigned'("00010") else '0';
+  t18 <= t51 and t109;
+  t501 <= cordic_x_out when t16 = '1' else rf2;
+  t500 <= cordic_y_out when t17 = '1' else t501;
+  t499 <= arith_r_out when t18 = '1' else t500;
+  rf2_mux <= h_pz when start_req = '1' else t499;
+  rf2_next <= rf2_mux when t733 = '1' else t499;
 
   -- ==== cordic z ====
   cordic_z_in_mux <= arith_r_out when word(11) = '1' else rf19;
@@ -5443,81 +5448,101 @@ begin
   cordic_z_in_next <= cordic_z_in_mux when word(12) = '1' else cordic_z_in_mux_2;
   cordic_z_in_reduce_or <= '1' when unsigned'(word(13) & rst) /= 0 else '0';
 
-  -- ==== rf11 ====
-  t107 <= '1' when word(69 downto 65) = unsigned'("01011") else '0';
-  t6 <= t34 and t107;
-  t108 <= '1' when word(76 downto 72) = unsigned'("01011") else '0';
-  t7 <= t38 and t108;
-  t109 <= '1' when word(83 downto 79) = unsigned'("01011") else '0';
-  t8 <= t47 and t109;
-  t140 <= '1' when word(62 downto 58) = unsigned'("01011") else '0';
-  t5 <= t49 and t140;
-  t797 <= cordic_x_out when t5 = '1' else rf11;
-  t796 <= cordic_y_out when t6 = '1' else t797;
-  t795 <= cordic_z_out when t7 = '1' else t796;
-  t794 <= arith_r_out when t8 = '1' else t795;
-  rf11_mux <= h_ox when start_req = '1' else t794;
-  rf11_next <= rf11_mux when t710 = '1' else t794;
-
-  -- ==== rf12 ====
-  t110 <= '1' when word(76 downto 72) = unsigned'("01100") else '0';
-  t9 <= t38 and t110;
-  t793 <= cordic_z_out when t9 = '1' else rf12;
-  rf12_mux <= h_cur2 when start_req = '1' else t793;
-  rf12_next <= rf12_mux when t710 = '1' else t793;
-
-  -- ==== rf13 ====
-  t111 <= '1' when word(69 downto 65) = unsigned'("01101") else '0';
-  t10 <= t34 and t111;
-  t112 <= '1' when word(76 downto 72) = unsigned'("01101") else '0';
-  t11 <= t38 and t112;
-  t113 <= '1' when word(83 downto 79) = unsigned'("01101") else '0';
-  t12 <= t47 and t113;
-  t792 <= cordic_y_out when t10 = '1' else rf13;
-  t791 <= cordic_z_out when t11 = '1' else t792;
-  t790 <= arith_r_out when t12 = '1' else t791;
-  rf13_mux <= h_cur3 when start_req = '1' else t790;
-  rf13_next <= rf13_mux when t710 = '1' else t790;
-
-  -- ==== rf16 ====
-  t118 <= '1' when word(76 downto 72) = unsigned'("10000") else '0';
-  t17 <= t38 and t118;
-  t119 <= '1' when word(83 downto 79) = unsigned'("10000") else '0';
-  t18 <= t47 and t119;
-  t785 <= cordic_z_out when t17 = '1' else rf16;
-  t784 <= arith_r_out when t18 = '1' else t785;
-  rf16_mux <= h_nz when start_req = '1' else t784;
-  rf16_next <= rf16_mux when t710 = '1' else t784;
-
-  -- ==== rf17 ====
-  t120 <= '1' when word(76 downto 72) = unsigned'("10001") else '0';
-  t19 <= t38 and t120;
-  t121 <= '1' when word(83 downto 79) = unsigned'("10001") else '0';
-  t20 <= t47 and t121;
-  t783 <= cordic_z_out when t19 = '1' else rf17;
-  t782 <= arith_r_out when t20 = '1' else t783;
-  rf17_mux <= h_oz when start_req = '1' else t782;
-  rf17_next <= rf17_mux when t710 = '1' else t782;
-
   -- ==== rf4 ====
-  t131 <= '1' when word(76 downto 72) = unsigned'("00100") else '0';
-  t39 <= t38 and t131;
-  t132 <= '1' when word(83 downto 79) = unsigned'("00100") else '0';
-  t40 <= t47 and t132;
-  t476 <= cordic_z_out when t39 = '1' else rf4;
-  t805 <= arith_r_out when t40 = '1' else t476;
-  rf4_mux <= h_cur4 when start_req = '1' else t805;
-  rf4_next <= rf4_mux when t710 = '1' else t805;
+  t111 <= '1' when word(76 downto 72) = unsigned'("00100") else '0';
+  t20 <= t50 and t111;
+  t112 <= '1' when word(83 downto 79) = unsigned'("00100") else '0';
+  t21 <= t51 and t112;
+  t497 <= cordic_z_out when t20 = '1' else rf4;
+  t496 <= arith_r_out when t21 = '1' else t497;
+  rf4_mux <= h_cur4 when start_req = '1' else t496;
+  rf4_next <= rf4_mux when t733 = '1' else t496;
 
   -- ==== rf7 ====
-  t135 <= '1' when word(62 downto 58) = unsigned'("00111") else '0';
-  t43 <= t49 and t135;
-  t136 <= '1' when word(83 downto 79) = unsigned'("00111") else '0';
-  t44 <= t47 and t136;
-  t802 <= cordic_x_out when t43 = '1' else rf7;
-  t801 <= arith_r_out when t44 = '1' else t802;
-  rf7_mux <= h_oy when start_req = '1' else t801;
-  rf7_next <= rf7_mux when t710 = '1' else t801;
+  t115 <= '1' when word(62 downto 58) = unsigned'("00111") else '0';
+  t24 <= t46 and t115;
+  t116 <= '1' when word(83 downto 79) = unsigned'("00111") else '0';
+  t25 <= t51 and t116;
+  t493 <= cordic_x_out when t24 = '1' else rf7;
+  t492 <= arith_r_out when t25 = '1' else t493;
+  rf7_mux <= h_oy when start_req = '1' else t492;
+  rf7_next <= rf7_mux when t733 = '1' else t492;
+
+  -- ==== rf11 ====
+  t120 <= '1' when word(62 downto 58) = unsigned'("01011") else '0';
+  t29 <= t46 and t120;
+  t121 <= '1' when word(69 downto 65) = unsigned'("01011") else '0';
+  t30 <= t47 and t121;
+  t122 <= '1' when word(76 downto 72) = unsigned'("01011") else '0';
+  t31 <= t50 and t122;
+  t123 <= '1' when word(83 downto 79) = unsigned'("01011") else '0';
+  t32 <= t51 and t123;
+  t488 <= cordic_x_out when t29 = '1' else rf11;
+  t487 <= cordic_y_out when t30 = '1' else t488;
+  t486 <= cordic_z_out when t31 = '1' else t487;
+  t485 <= arith_r_out when t32 = '1' else t486;
+  rf11_mux <= h_ox when start_req = '1' else t485;
+  rf11_next <= rf11_mux when t733 = '1' else t485;
+
+  -- ==== rf12 ====
+  t124 <= '1' when word(76 downto 72) = unsigned'("01100") else '0';
+  t33 <= t50 and t124;
+  t484 <= cordic_z_out when t33 = '1' else rf12;
+  rf12_mux <= h_cur2 when start_req = '1' else t484;
+  rf12_next <= rf12_mux when t733 = '1' else t484;
+
+  -- ==== rf13 ====
+  t125 <= '1' when word(69 downto 65) = unsigned'("01101") else '0';
+  t34 <= t47 and t125;
+  t126 <= '1' when word(76 downto 72) = unsigned'("01101") else '0';
+  t35 <= t50 and t126;
+  t127 <= '1' when word(83 downto 79) = unsigned'("01101") else '0';
+  t36 <= t51 and t127;
+  t483 <= cordic_y_out when t34 = '1' else rf13;
+  t482 <= cordic_z_out when t35 = '1' else t483;
+  t481 <= arith_r_out when t36 = '1' else t482;
+  rf13_mux <= h_cur3 when start_req = '1' else t481;
+  rf13_next <= rf13_mux when t733 = '1' else t481;
+
+  -- ==== rf14 ====
+  t128 <= '1' when word(69 downto 65) = unsigned'("01110") else '0';
+  t37 <= t47 and t128;
+  t129 <= '1' when word(83 downto 79) = unsigned'("01110") else '0';
+  t38 <= t51 and t129;
+  t480 <= cordic_y_out when t37 = '1' else rf14;
+  t479 <= arith_r_out when t38 = '1' else t480;
+  rf14_mux <= h_cur6 when start_req = '1' else t479;
+  rf14_next <= rf14_mux when t733 = '1' else t479;
+
+  -- ==== rf15 ====
+  t130 <= '1' when word(69 downto 65) = unsigned'("01111") else '0';
+  t39 <= t47 and t130;
+  t131 <= '1' when word(83 downto 79) = unsigned'("01111") else '0';
+  t40 <= t51 and t131;
+  t478 <= cordic_y_out when t39 = '1' else rf15;
+  t477 <= arith_r_out when t40 = '1' else t478;
+  rf15_mux <= h_az when start_req = '1' else t477;
+  rf15_next <= rf15_mux when t733 = '1' else t477;
+
+  -- ==== rf16 ====
+  t132 <= '1' when word(76 downto 72) = unsigned'("10000") else '0';
+  t41 <= t50 and t132;
+  t133 <= '1' when word(83 downto 79) = unsigned'("10000") else '0';
+  t42 <= t51 and t133;
+  t807 <= cordic_z_out when t41 = '1' else rf16;
+  t806 <= arith_r_out when t42 = '1' else t807;
+  rf16_mux <= h_nz when start_req = '1' else t806;
+  rf16_next <= rf16_mux when t733 = '1' else t806;
+
+  -- ==== rf17 ====
+  t134 <= '1' when word(76 downto 72) = unsigned'("10001") else '0';
+  t43 <= t50 and t134;
+  t135 <= '1' when word(83 downto 79) = unsigned'("10001") else '0';
+  t44 <= t51 and t135;
+  t805 <= cordic_z_out when t43 = '1' else rf17;
+  t804 <= arith_r_out when t44 = '1' else t805;
+  rf17_mux <= h_oz when start_req = '1' else t804;
+  rf17_next <= rf17_mux when t733 = '1' else t804;
 
   -- ==== joint ====
   joint_q1_next <= rf3 when chosen(2) = '1' else rf5;
@@ -5539,10 +5564,10 @@ begin
   joint_q6_mux_5 <= rf23 when chosen(0) = '1' else rf14;
   joint_q6_mux_6 <= joint_q6_mux_4 when chosen(1) = '1' else joint_q6_mux_5;
   joint_q6_next <= joint_q6_mux_3 when chosen(2) = '1' else joint_q6_mux_6;
-  t808 <= rf7 when chosen(0) = '1' else rf29;
-  t809 <= rf30 when chosen(0) = '1' else rf26;
-  joint_q5_mux <= t809 when chosen(1) = '1' else t808;
-  joint_q5_mux_2 <= t808 when chosen(1) = '1' else t809;
+  t810 <= rf7 when chosen(0) = '1' else rf29;
+  t811 <= rf30 when chosen(0) = '1' else rf26;
+  joint_q5_mux <= t811 when chosen(1) = '1' else t810;
+  joint_q5_mux_2 <= t810 when chosen(1) = '1' else t811;
   joint_q5_next <= joint_q5_mux when chosen(2) = '1' else joint_q5_mux_2;
 
   -- ==== gdb ====
@@ -5606,8 +5631,8 @@ begin
       h_pz when "000010010",
       h_py when "000010001",
       h_px when "000010000",
-      unsigned'("00000000" & r52(6) & r52) when "000111000",
-      unsigned'("00000000" & r53 & r53 & r53 & r53 & r53 & r53 & r53 & r53) when "000110111",
+      unsigned'("00000000" & r54(6) & r54) when "000111000",
+      unsigned'("00000000" & r55 & r55 & r55 & r55 & r55 & r55 & r55 & r55) when "000110111",
       unsigned'("0000000000000" & sol_chosen) when "000110110",
       unsigned'("00000000000000" & irq_pending) when "000001001",
       unsigned'("00000000000000" & irq_enable) when "000001000",
@@ -5619,276 +5644,276 @@ begin
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  t28 <= bus_first and rd;
-  t485 <= '1' when gab = unsigned'("100011111") else '0';
-  t486 <= '1' when gab = unsigned'("100100000") else '0';
-  t487 <= '1' when gab = unsigned'("100101001") else '0';
-  t488 <= '1' when gab = unsigned'("110000011") else '0';
-  t489 <= '1' when gab = unsigned'("110000100") else '0';
-  t490 <= '1' when gab = unsigned'("110000101") else '0';
-  t491 <= '1' when gab = unsigned'("110000110") else '0';
-  t492 <= '1' when gab = unsigned'("110000111") else '0';
-  t493 <= '1' when gab = unsigned'("110001000") else '0';
-  t494 <= '1' when gab = unsigned'("110001001") else '0';
-  t495 <= '1' when gab = unsigned'("110001010") else '0';
-  t496 <= '1' when gab = unsigned'("110001011") else '0';
-  t497 <= '1' when gab = unsigned'("110001100") else '0';
-  t498 <= '1' when gab = unsigned'("100101010") else '0';
-  t499 <= '1' when gab = unsigned'("110001101") else '0';
-  t500 <= '1' when gab = unsigned'("110001110") else '0';
-  t501 <= '1' when gab = unsigned'("110001111") else '0';
-  t502 <= '1' when gab = unsigned'("110010000") else '0';
-  t503 <= '1' when gab = unsigned'("110010001") else '0';
-  t504 <= '1' when gab = unsigned'("110010010") else '0';
-  t505 <= '1' when gab = unsigned'("110010011") else '0';
-  t506 <= '1' when gab = unsigned'("110010100") else '0';
-  t507 <= '1' when gab = unsigned'("110010101") else '0';
-  t508 <= '1' when gab = unsigned'("110010110") else '0';
-  t509 <= '1' when gab = unsigned'("100101011") else '0';
-  t510 <= '1' when gab = unsigned'("110010111") else '0';
-  t511 <= '1' when gab = unsigned'("110011000") else '0';
-  t512 <= '1' when gab = unsigned'("110011001") else '0';
-  t513 <= '1' when gab = unsigned'("110011010") else '0';
-  t514 <= '1' when gab = unsigned'("110011011") else '0';
-  t515 <= '1' when gab = unsigned'("110011100") else '0';
-  t516 <= '1' when gab = unsigned'("110011101") else '0';
-  t517 <= '1' when gab = unsigned'("110011110") else '0';
-  t518 <= '1' when gab = unsigned'("110011111") else '0';
-  t519 <= '1' when gab = unsigned'("110100000") else '0';
-  t520 <= '1' when gab = unsigned'("100101100") else '0';
-  t521 <= '1' when gab = unsigned'("110100001") else '0';
-  t522 <= '1' when gab = unsigned'("110100010") else '0';
-  t523 <= '1' when gab = unsigned'("110100011") else '0';
-  t524 <= '1' when gab = unsigned'("110100100") else '0';
-  t525 <= '1' when gab = unsigned'("110100101") else '0';
-  t526 <= '1' when gab = unsigned'("110100110") else '0';
-  t527 <= '1' when gab = unsigned'("110100111") else '0';
-  t528 <= '1' when gab = unsigned'("110101000") else '0';
-  t529 <= '1' when gab = unsigned'("110101001") else '0';
-  t530 <= '1' when gab = unsigned'("110101010") else '0';
-  t531 <= '1' when gab = unsigned'("100101101") else '0';
-  t532 <= '1' when gab = unsigned'("110101011") else '0';
-  t533 <= '1' when gab = unsigned'("110101100") else '0';
-  t534 <= '1' when gab = unsigned'("110101101") else '0';
-  t535 <= '1' when gab = unsigned'("110101110") else '0';
-  t536 <= '1' when gab = unsigned'("110101111") else '0';
-  t537 <= '1' when gab = unsigned'("110110000") else '0';
-  t538 <= '1' when gab = unsigned'("110110001") else '0';
-  t539 <= '1' when gab = unsigned'("110110010") else '0';
-  t540 <= '1' when gab = unsigned'("110110011") else '0';
-  t541 <= '1' when gab = unsigned'("110110100") else '0';
-  t542 <= '1' when gab = unsigned'("100101110") else '0';
-  t543 <= '1' when gab = unsigned'("110110101") else '0';
-  t544 <= '1' when gab = unsigned'("110110110") else '0';
-  t545 <= '1' when gab = unsigned'("110110111") else '0';
-  t546 <= '1' when gab = unsigned'("110111000") else '0';
-  t547 <= '1' when gab = unsigned'("110111001") else '0';
-  t548 <= '1' when gab = unsigned'("110111010") else '0';
-  t549 <= '1' when gab = unsigned'("110111011") else '0';
-  t550 <= '1' when gab = unsigned'("110111100") else '0';
-  t551 <= '1' when gab = unsigned'("110111101") else '0';
-  t552 <= '1' when gab = unsigned'("110111110") else '0';
-  t553 <= '1' when gab = unsigned'("100101111") else '0';
-  t554 <= '1' when gab = unsigned'("110111111") else '0';
-  t555 <= '1' when gab = unsigned'("111000000") else '0';
-  t556 <= '1' when gab = unsigned'("111000001") else '0';
-  t557 <= '1' when gab = unsigned'("111000010") else '0';
-  t558 <= '1' when gab = unsigned'("111000011") else '0';
-  t559 <= '1' when gab = unsigned'("111000100") else '0';
-  t560 <= '1' when gab = unsigned'("100110000") else '0';
-  t561 <= '1' when gab = unsigned'("100110001") else '0';
-  t562 <= '1' when gab = unsigned'("100110010") else '0';
-  t563 <= '1' when gab = unsigned'("100100001") else '0';
-  t564 <= '1' when gab = unsigned'("100110011") else '0';
-  t565 <= '1' when gab = unsigned'("100110100") else '0';
-  t566 <= '1' when gab = unsigned'("100110101") else '0';
-  t567 <= '1' when gab = unsigned'("100110110") else '0';
-  t568 <= '1' when gab = unsigned'("100110111") else '0';
-  t569 <= '1' when gab = unsigned'("100111000") else '0';
-  t570 <= '1' when gab = unsigned'("100111001") else '0';
-  t571 <= '1' when gab = unsigned'("100111010") else '0';
-  t572 <= '1' when gab = unsigned'("100111011") else '0';
-  t573 <= '1' when gab = unsigned'("100111100") else '0';
-  t574 <= '1' when gab = unsigned'("100100010") else '0';
-  t575 <= '1' when gab = unsigned'("100111101") else '0';
-  t576 <= '1' when gab = unsigned'("100111110") else '0';
-  t577 <= '1' when gab = unsigned'("100111111") else '0';
-  t578 <= '1' when gab = unsigned'("101000000") else '0';
-  t579 <= '1' when gab = unsigned'("101000001") else '0';
-  t580 <= '1' when gab = unsigned'("101000010") else '0';
-  t581 <= '1' when gab = unsigned'("101000011") else '0';
-  t582 <= '1' when gab = unsigned'("101000100") else '0';
-  t583 <= '1' when gab = unsigned'("101000101") else '0';
-  t584 <= '1' when gab = unsigned'("101000110") else '0';
-  t585 <= '1' when gab = unsigned'("100100011") else '0';
-  t586 <= '1' when gab = unsigned'("101000111") else '0';
-  t587 <= '1' when gab = unsigned'("101001000") else '0';
-  t588 <= '1' when gab = unsigned'("101001001") else '0';
-  t589 <= '1' when gab = unsigned'("101001010") else '0';
-  t590 <= '1' when gab = unsigned'("101001011") else '0';
-  t591 <= '1' when gab = unsigned'("101001100") else '0';
-  t592 <= '1' when gab = unsigned'("101001101") else '0';
-  t593 <= '1' when gab = unsigned'("101001110") else '0';
-  t594 <= '1' when gab = unsigned'("101001111") else '0';
-  t595 <= '1' when gab = unsigned'("101010000") else '0';
-  t596 <= '1' when gab = unsigned'("100100100") else '0';
-  t597 <= '1' when gab = unsigned'("101010001") else '0';
-  t598 <= '1' when gab = unsigned'("101010010") else '0';
-  t599 <= '1' when gab = unsigned'("101010011") else '0';
-  t600 <= '1' when gab = unsigned'("101010100") else '0';
-  t601 <= '1' when gab = unsigned'("101010101") else '0';
-  t602 <= '1' when gab = unsigned'("101010110") else '0';
-  t603 <= '1' when gab = unsigned'("101010111") else '0';
-  t604 <= '1' when gab = unsigned'("101011000") else '0';
-  t605 <= '1' when gab = unsigned'("101011001") else '0';
-  t606 <= '1' when gab = unsigned'("101011010") else '0';
-  t607 <= '1' when gab = unsigned'("100100101") else '0';
-  t608 <= '1' when gab = unsigned'("101011011") else '0';
-  t609 <= '1' when gab = unsigned'("101011100") else '0';
-  t610 <= '1' when gab = unsigned'("101011101") else '0';
-  t611 <= '1' when gab = unsigned'("101011110") else '0';
-  t612 <= '1' when gab = unsigned'("101011111") else '0';
-  t613 <= '1' when gab = unsigned'("101100000") else '0';
-  t614 <= '1' when gab = unsigned'("101100001") else '0';
-  t615 <= '1' when gab = unsigned'("101100010") else '0';
-  t616 <= '1' when gab = unsigned'("101100011") else '0';
-  t617 <= '1' when gab = unsigned'("101100100") else '0';
-  t618 <= '1' when gab = unsigned'("100100110") else '0';
-  t619 <= '1' when gab = unsigned'("101100101") else '0';
-  t620 <= '1' when gab = unsigned'("101100110") else '0';
-  t621 <= '1' when gab = unsigned'("101100111") else '0';
-  t622 <= '1' when gab = unsigned'("101101000") else '0';
-  t623 <= '1' when gab = unsigned'("101101001") else '0';
-  t624 <= '1' when gab = unsigned'("101101010") else '0';
-  t625 <= '1' when gab = unsigned'("101101011") else '0';
-  t626 <= '1' when gab = unsigned'("101101100") else '0';
-  t627 <= '1' when gab = unsigned'("101101101") else '0';
-  t628 <= '1' when gab = unsigned'("101101110") else '0';
-  t629 <= '1' when gab = unsigned'("100100111") else '0';
-  t630 <= '1' when gab = unsigned'("101101111") else '0';
-  t631 <= '1' when gab = unsigned'("101110000") else '0';
-  t632 <= '1' when gab = unsigned'("101110001") else '0';
-  t633 <= '1' when gab = unsigned'("101110010") else '0';
-  t634 <= '1' when gab = unsigned'("101110011") else '0';
-  t635 <= '1' when gab = unsigned'("101110100") else '0';
-  t636 <= '1' when gab = unsigned'("101110101") else '0';
-  t637 <= '1' when gab = unsigned'("101110110") else '0';
-  t638 <= '1' when gab = unsigned'("101110111") else '0';
-  t639 <= '1' when gab = unsigned'("101111000") else '0';
-  t640 <= '1' when gab = unsigned'("100101000") else '0';
-  t641 <= '1' when gab = unsigned'("101111001") else '0';
-  t642 <= '1' when gab = unsigned'("101111010") else '0';
-  t643 <= '1' when gab = unsigned'("101111011") else '0';
-  t644 <= '1' when gab = unsigned'("101111100") else '0';
-  t645 <= '1' when gab = unsigned'("101111101") else '0';
-  t646 <= '1' when gab = unsigned'("101111110") else '0';
-  t647 <= '1' when gab = unsigned'("101111111") else '0';
-  t648 <= '1' when gab = unsigned'("110000000") else '0';
-  t649 <= '1' when gab = unsigned'("110000001") else '0';
-  t650 <= '1' when gab = unsigned'("110000010") else '0';
-  t651 <= '1' when gab = unsigned'("010001101") else '0';
-  t652 <= '1' when gab = unsigned'("010001100") else '0';
-  t653 <= '1' when gab = unsigned'("010001011") else '0';
-  t654 <= '1' when gab = unsigned'("010001010") else '0';
-  t655 <= '1' when gab = unsigned'("010001001") else '0';
-  t656 <= '1' when gab = unsigned'("010001000") else '0';
-  t657 <= '1' when gab = unsigned'("010000101") else '0';
-  t658 <= '1' when gab = unsigned'("010000100") else '0';
-  t659 <= '1' when gab = unsigned'("010000011") else '0';
-  t660 <= '1' when gab = unsigned'("010000010") else '0';
-  t661 <= '1' when gab = unsigned'("010000001") else '0';
-  t662 <= '1' when gab = unsigned'("010000000") else '0';
-  t663 <= '1' when gab = unsigned'("001111101") else '0';
-  t664 <= '1' when gab = unsigned'("001111100") else '0';
-  t665 <= '1' when gab = unsigned'("001111011") else '0';
-  t666 <= '1' when gab = unsigned'("001111010") else '0';
-  t667 <= '1' when gab = unsigned'("001111001") else '0';
-  t668 <= '1' when gab = unsigned'("001111000") else '0';
-  t669 <= '1' when gab = unsigned'("001110101") else '0';
-  t670 <= '1' when gab = unsigned'("001110100") else '0';
-  t671 <= '1' when gab = unsigned'("001110011") else '0';
-  t672 <= '1' when gab = unsigned'("001110010") else '0';
-  t673 <= '1' when gab = unsigned'("001110001") else '0';
-  t674 <= '1' when gab = unsigned'("001110000") else '0';
-  t675 <= '1' when gab = unsigned'("001101101") else '0';
-  t676 <= '1' when gab = unsigned'("001101100") else '0';
-  t677 <= '1' when gab = unsigned'("001101011") else '0';
-  t678 <= '1' when gab = unsigned'("001101010") else '0';
-  t679 <= '1' when gab = unsigned'("001101001") else '0';
-  t680 <= '1' when gab = unsigned'("001101000") else '0';
-  t681 <= '1' when gab = unsigned'("001100101") else '0';
-  t682 <= '1' when gab = unsigned'("001100100") else '0';
-  t683 <= '1' when gab = unsigned'("001100011") else '0';
-  t684 <= '1' when gab = unsigned'("001100010") else '0';
-  t685 <= '1' when gab = unsigned'("001100001") else '0';
-  t686 <= '1' when gab = unsigned'("001100000") else '0';
-  t687 <= '1' when gab = unsigned'("001011101") else '0';
-  t688 <= '1' when gab = unsigned'("001011100") else '0';
-  t689 <= '1' when gab = unsigned'("001011011") else '0';
-  t690 <= '1' when gab = unsigned'("001011010") else '0';
-  t691 <= '1' when gab = unsigned'("001011001") else '0';
-  t692 <= '1' when gab = unsigned'("001011000") else '0';
-  t693 <= '1' when gab = unsigned'("001010101") else '0';
-  t694 <= '1' when gab = unsigned'("001010100") else '0';
-  t695 <= '1' when gab = unsigned'("001010011") else '0';
-  t696 <= '1' when gab = unsigned'("001010010") else '0';
-  t697 <= '1' when gab = unsigned'("001010001") else '0';
-  t698 <= '1' when gab = unsigned'("001010000") else '0';
-  t699 <= '1' when gab = unsigned'("001001010") else '0';
-  t700 <= '1' when gab = unsigned'("001001001") else '0';
-  t701 <= '1' when gab = unsigned'("001001000") else '0';
-  t702 <= '1' when gab = unsigned'("001000111") else '0';
-  t703 <= '1' when gab = unsigned'("001000110") else '0';
-  t704 <= '1' when gab = unsigned'("001000101") else '0';
-  t705 <= '1' when gab = unsigned'("001000100") else '0';
-  t706 <= '1' when gab = unsigned'("001000011") else '0';
-  t707 <= '1' when gab = unsigned'("001000010") else '0';
-  t708 <= '1' when gab = unsigned'("001000001") else '0';
-  t709 <= '1' when gab = unsigned'("001000000") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t559 & t558 & t557 & t556 & t555 & t554 & t552 & t551 &
-        t550 & t549 & t548 & t547 & t546 & t545 & t544 & t543 & t541 & t540 & t539 & t538 & t537 &
-        t536 & t535 & t534 & t533 & t532 & t530 & t529 & t528 & t527 & t526 & t525 & t524 & t523 &
-        t522 & t521 & t519 & t518 & t517 & t516 & t515 & t514 & t513 & t512 & t511 & t510 & t508 &
-        t507 & t506 & t505 & t504 & t503 & t502 & t501 & t500 & t499 & t497 & t496 & t495 & t494 &
-        t493 & t492 & t491 & t490 & t489 & t488 & t650 & t649 & t648 & t647 & t646 & t645 & t644 &
-        t643 & t642 & t641 & t639 & t638 & t637 & t636 & t635 & t634 & t633 & t632 & t631 & t630 &
-        t628 & t627 & t626 & t625 & t624 & t623 & t622 & t621 & t620 & t619 & t617 & t616 & t615 &
-        t614 & t613 & t612 & t611 & t610 & t609 & t608 & t606 & t605 & t604 & t603 & t602 & t601 &
-        t600 & t599 & t598 & t597 & t595 & t594 & t593 & t592 & t591 & t590 & t589 & t588 & t587 &
-        t586 & t584 & t583 & t582 & t581 & t580 & t579 & t578 & t577 & t576 & t575 & t573 & t572 &
-        t571 & t570 & t569 & t568 & t567 & t566 & t565 & t564 & t562 & t561 & t560 & t553 & t542 &
-        t531 & t520 & t509 & t498 & t487 & t640 & t629 & t618 & t607 & t596 & t585 & t574 & t563 &
-        t486 & t485 & t709 & t708 & t707 & t706 & t705 & t704 & t703 & t702 & t701 & t700 & t699 &
-        t698 & t697 & t696 & t695 & t694 & t693 & t692 & t691 & t690 & t689 & t688 & t687 & t686 &
-        t685 & t684 & t683 & t682 & t681 & t680 & t679 & t678 & t677 & t676 & t675 & t674 & t673 &
-        t672 & t671 & t670 & t669 & t668 & t667 & t666 & t665 & t664 & t663 & t662 & t661 & t660 &
-        t659 & t658 & t657 & t656 & t655 & t654 & t653 & t652 & t651) /= 0 else '0';
+  t11 <= bus_first and rd;
+  t506 <= '1' when gab = unsigned'("100011111") else '0';
+  t507 <= '1' when gab = unsigned'("100100000") else '0';
+  t508 <= '1' when gab = unsigned'("100101001") else '0';
+  t509 <= '1' when gab = unsigned'("110000011") else '0';
+  t510 <= '1' when gab = unsigned'("110000100") else '0';
+  t511 <= '1' when gab = unsigned'("110000101") else '0';
+  t512 <= '1' when gab = unsigned'("110000110") else '0';
+  t513 <= '1' when gab = unsigned'("110000111") else '0';
+  t514 <= '1' when gab = unsigned'("110001000") else '0';
+  t515 <= '1' when gab = unsigned'("110001001") else '0';
+  t516 <= '1' when gab = unsigned'("110001010") else '0';
+  t517 <= '1' when gab = unsigned'("110001011") else '0';
+  t518 <= '1' when gab = unsigned'("110001100") else '0';
+  t519 <= '1' when gab = unsigned'("100101010") else '0';
+  t520 <= '1' when gab = unsigned'("110001101") else '0';
+  t521 <= '1' when gab = unsigned'("110001110") else '0';
+  t522 <= '1' when gab = unsigned'("110001111") else '0';
+  t523 <= '1' when gab = unsigned'("110010000") else '0';
+  t524 <= '1' when gab = unsigned'("110010001") else '0';
+  t525 <= '1' when gab = unsigned'("110010010") else '0';
+  t526 <= '1' when gab = unsigned'("110010011") else '0';
+  t527 <= '1' when gab = unsigned'("110010100") else '0';
+  t528 <= '1' when gab = unsigned'("110010101") else '0';
+  t529 <= '1' when gab = unsigned'("110010110") else '0';
+  t530 <= '1' when gab = unsigned'("100101011") else '0';
+  t531 <= '1' when gab = unsigned'("110010111") else '0';
+  t532 <= '1' when gab = unsigned'("110011000") else '0';
+  t533 <= '1' when gab = unsigned'("110011001") else '0';
+  t534 <= '1' when gab = unsigned'("110011010") else '0';
+  t535 <= '1' when gab = unsigned'("110011011") else '0';
+  t536 <= '1' when gab = unsigned'("110011100") else '0';
+  t537 <= '1' when gab = unsigned'("110011101") else '0';
+  t538 <= '1' when gab = unsigned'("110011110") else '0';
+  t539 <= '1' when gab = unsigned'("110011111") else '0';
+  t540 <= '1' when gab = unsigned'("110100000") else '0';
+  t541 <= '1' when gab = unsigned'("100101100") else '0';
+  t542 <= '1' when gab = unsigned'("110100001") else '0';
+  t543 <= '1' when gab = unsigned'("110100010") else '0';
+  t544 <= '1' when gab = unsigned'("110100011") else '0';
+  t545 <= '1' when gab = unsigned'("110100100") else '0';
+  t546 <= '1' when gab = unsigned'("110100101") else '0';
+  t547 <= '1' when gab = unsigned'("110100110") else '0';
+  t548 <= '1' when gab = unsigned'("110100111") else '0';
+  t549 <= '1' when gab = unsigned'("110101000") else '0';
+  t550 <= '1' when gab = unsigned'("110101001") else '0';
+  t551 <= '1' when gab = unsigned'("110101010") else '0';
+  t552 <= '1' when gab = unsigned'("100101101") else '0';
+  t553 <= '1' when gab = unsigned'("110101011") else '0';
+  t554 <= '1' when gab = unsigned'("110101100") else '0';
+  t555 <= '1' when gab = unsigned'("110101101") else '0';
+  t556 <= '1' when gab = unsigned'("110101110") else '0';
+  t557 <= '1' when gab = unsigned'("110101111") else '0';
+  t558 <= '1' when gab = unsigned'("110110000") else '0';
+  t559 <= '1' when gab = unsigned'("110110001") else '0';
+  t560 <= '1' when gab = unsigned'("110110010") else '0';
+  t561 <= '1' when gab = unsigned'("110110011") else '0';
+  t562 <= '1' when gab = unsigned'("110110100") else '0';
+  t563 <= '1' when gab = unsigned'("100101110") else '0';
+  t564 <= '1' when gab = unsigned'("110110101") else '0';
+  t565 <= '1' when gab = unsigned'("110110110") else '0';
+  t566 <= '1' when gab = unsigned'("110110111") else '0';
+  t567 <= '1' when gab = unsigned'("110111000") else '0';
+  t568 <= '1' when gab = unsigned'("110111001") else '0';
+  t569 <= '1' when gab = unsigned'("110111010") else '0';
+  t570 <= '1' when gab = unsigned'("110111011") else '0';
+  t571 <= '1' when gab = unsigned'("110111100") else '0';
+  t572 <= '1' when gab = unsigned'("110111101") else '0';
+  t573 <= '1' when gab = unsigned'("110111110") else '0';
+  t574 <= '1' when gab = unsigned'("100101111") else '0';
+  t575 <= '1' when gab = unsigned'("110111111") else '0';
+  t576 <= '1' when gab = unsigned'("111000000") else '0';
+  t577 <= '1' when gab = unsigned'("111000001") else '0';
+  t578 <= '1' when gab = unsigned'("111000010") else '0';
+  t579 <= '1' when gab = unsigned'("111000011") else '0';
+  t580 <= '1' when gab = unsigned'("111000100") else '0';
+  t581 <= '1' when gab = unsigned'("100110000") else '0';
+  t582 <= '1' when gab = unsigned'("100110001") else '0';
+  t583 <= '1' when gab = unsigned'("100110010") else '0';
+  t584 <= '1' when gab = unsigned'("100100001") else '0';
+  t585 <= '1' when gab = unsigned'("100110011") else '0';
+  t586 <= '1' when gab = unsigned'("100110100") else '0';
+  t587 <= '1' when gab = unsigned'("100110101") else '0';
+  t588 <= '1' when gab = unsigned'("100110110") else '0';
+  t589 <= '1' when gab = unsigned'("100110111") else '0';
+  t590 <= '1' when gab = unsigned'("100111000") else '0';
+  t591 <= '1' when gab = unsigned'("100111001") else '0';
+  t592 <= '1' when gab = unsigned'("100111010") else '0';
+  t593 <= '1' when gab = unsigned'("100111011") else '0';
+  t594 <= '1' when gab = unsigned'("100111100") else '0';
+  t595 <= '1' when gab = unsigned'("100100010") else '0';
+  t596 <= '1' when gab = unsigned'("100111101") else '0';
+  t597 <= '1' when gab = unsigned'("100111110") else '0';
+  t598 <= '1' when gab = unsigned'("100111111") else '0';
+  t599 <= '1' when gab = unsigned'("101000000") else '0';
+  t600 <= '1' when gab = unsigned'("101000001") else '0';
+  t601 <= '1' when gab = unsigned'("101000010") else '0';
+  t602 <= '1' when gab = unsigned'("101000011") else '0';
+  t603 <= '1' when gab = unsigned'("101000100") else '0';
+  t604 <= '1' when gab = unsigned'("101000101") else '0';
+  t605 <= '1' when gab = unsigned'("101000110") else '0';
+  t606 <= '1' when gab = unsigned'("100100011") else '0';
+  t607 <= '1' when gab = unsigned'("101000111") else '0';
+  t608 <= '1' when gab = unsigned'("101001000") else '0';
+  t609 <= '1' when gab = unsigned'("101001001") else '0';
+  t610 <= '1' when gab = unsigned'("101001010") else '0';
+  t611 <= '1' when gab = unsigned'("101001011") else '0';
+  t612 <= '1' when gab = unsigned'("101001100") else '0';
+  t613 <= '1' when gab = unsigned'("101001101") else '0';
+  t614 <= '1' when gab = unsigned'("101001110") else '0';
+  t615 <= '1' when gab = unsigned'("101001111") else '0';
+  t616 <= '1' when gab = unsigned'("101010000") else '0';
+  t617 <= '1' when gab = unsigned'("100100100") else '0';
+  t618 <= '1' when gab = unsigned'("101010001") else '0';
+  t619 <= '1' when gab = unsigned'("101010010") else '0';
+  t620 <= '1' when gab = unsigned'("101010011") else '0';
+  t621 <= '1' when gab = unsigned'("101010100") else '0';
+  t622 <= '1' when gab = unsigned'("101010101") else '0';
+  t623 <= '1' when gab = unsigned'("101010110") else '0';
+  t624 <= '1' when gab = unsigned'("101010111") else '0';
+  t625 <= '1' when gab = unsigned'("101011000") else '0';
+  t626 <= '1' when gab = unsigned'("101011001") else '0';
+  t627 <= '1' when gab = unsigned'("101011010") else '0';
+  t628 <= '1' when gab = unsigned'("100100101") else '0';
+  t629 <= '1' when gab = unsigned'("101011011") else '0';
+  t630 <= '1' when gab = unsigned'("101011100") else '0';
+  t631 <= '1' when gab = unsigned'("101011101") else '0';
+  t632 <= '1' when gab = unsigned'("101011110") else '0';
+  t633 <= '1' when gab = unsigned'("101011111") else '0';
+  t634 <= '1' when gab = unsigned'("101100000") else '0';
+  t635 <= '1' when gab = unsigned'("101100001") else '0';
+  t636 <= '1' when gab = unsigned'("101100010") else '0';
+  t637 <= '1' when gab = unsigned'("101100011") else '0';
+  t638 <= '1' when gab = unsigned'("101100100") else '0';
+  t639 <= '1' when gab = unsigned'("100100110") else '0';
+  t640 <= '1' when gab = unsigned'("101100101") else '0';
+  t641 <= '1' when gab = unsigned'("101100110") else '0';
+  t642 <= '1' when gab = unsigned'("101100111") else '0';
+  t643 <= '1' when gab = unsigned'("101101000") else '0';
+  t644 <= '1' when gab = unsigned'("101101001") else '0';
+  t645 <= '1' when gab = unsigned'("101101010") else '0';
+  t646 <= '1' when gab = unsigned'("101101011") else '0';
+  t647 <= '1' when gab = unsigned'("101101100") else '0';
+  t648 <= '1' when gab = unsigned'("101101101") else '0';
+  t649 <= '1' when gab = unsigned'("101101110") else '0';
+  t650 <= '1' when gab = unsigned'("100100111") else '0';
+  t651 <= '1' when gab = unsigned'("101101111") else '0';
+  t652 <= '1' when gab = unsigned'("101110000") else '0';
+  t653 <= '1' when gab = unsigned'("101110001") else '0';
+  t654 <= '1' when gab = unsigned'("101110010") else '0';
+  t655 <= '1' when gab = unsigned'("101110011") else '0';
+  t656 <= '1' when gab = unsigned'("101110100") else '0';
+  t657 <= '1' when gab = unsigned'("101110101") else '0';
+  t658 <= '1' when gab = unsigned'("101110110") else '0';
+  t659 <= '1' when gab = unsigned'("101110111") else '0';
+  t660 <= '1' when gab = unsigned'("101111000") else '0';
+  t661 <= '1' when gab = unsigned'("100101000") else '0';
+  t662 <= '1' when gab = unsigned'("101111001") else '0';
+  t663 <= '1' when gab = unsigned'("101111010") else '0';
+  t664 <= '1' when gab = unsigned'("101111011") else '0';
+  t665 <= '1' when gab = unsigned'("101111100") else '0';
+  t666 <= '1' when gab = unsigned'("101111101") else '0';
+  t667 <= '1' when gab = unsigned'("101111110") else '0';
+  t668 <= '1' when gab = unsigned'("101111111") else '0';
+  t669 <= '1' when gab = unsigned'("110000000") else '0';
+  t670 <= '1' when gab = unsigned'("110000001") else '0';
+  t671 <= '1' when gab = unsigned'("110000010") else '0';
+  t672 <= '1' when gab = unsigned'("010001101") else '0';
+  t673 <= '1' when gab = unsigned'("010001100") else '0';
+  t674 <= '1' when gab = unsigned'("010001011") else '0';
+  t675 <= '1' when gab = unsigned'("010001010") else '0';
+  t676 <= '1' when gab = unsigned'("010001001") else '0';
+  t677 <= '1' when gab = unsigned'("010001000") else '0';
+  t678 <= '1' when gab = unsigned'("010000101") else '0';
+  t679 <= '1' when gab = unsigned'("010000100") else '0';
+  t680 <= '1' when gab = unsigned'("010000011") else '0';
+  t681 <= '1' when gab = unsigned'("010000010") else '0';
+  t682 <= '1' when gab = unsigned'("010000001") else '0';
+  t683 <= '1' when gab = unsigned'("010000000") else '0';
+  t684 <= '1' when gab = unsigned'("001111101") else '0';
+  t685 <= '1' when gab = unsigned'("001111100") else '0';
+  t686 <= '1' when gab = unsigned'("001111011") else '0';
+  t687 <= '1' when gab = unsigned'("001111010") else '0';
+  t688 <= '1' when gab = unsigned'("001111001") else '0';
+  t689 <= '1' when gab = unsigned'("001111000") else '0';
+  t690 <= '1' when gab = unsigned'("001110101") else '0';
+  t691 <= '1' when gab = unsigned'("001110100") else '0';
+  t692 <= '1' when gab = unsigned'("001110011") else '0';
+  t693 <= '1' when gab = unsigned'("001110010") else '0';
+  t694 <= '1' when gab = unsigned'("001110001") else '0';
+  t695 <= '1' when gab = unsigned'("001110000") else '0';
+  t696 <= '1' when gab = unsigned'("001101101") else '0';
+  t697 <= '1' when gab = unsigned'("001101100") else '0';
+  t698 <= '1' when gab = unsigned'("001101011") else '0';
+  t699 <= '1' when gab = unsigned'("001101010") else '0';
+  t700 <= '1' when gab = unsigned'("001101001") else '0';
+  t701 <= '1' when gab = unsigned'("001101000") else '0';
+  t702 <= '1' when gab = unsigned'("001100101") else '0';
+  t703 <= '1' when gab = unsigned'("001100100") else '0';
+  t704 <= '1' when gab = unsigned'("001100011") else '0';
+  t705 <= '1' when gab = unsigned'("001100010") else '0';
+  t706 <= '1' when gab = unsigned'("001100001") else '0';
+  t707 <= '1' when gab = unsigned'("001100000") else '0';
+  t708 <= '1' when gab = unsigned'("001011101") else '0';
+  t709 <= '1' when gab = unsigned'("001011100") else '0';
+  t710 <= '1' when gab = unsigned'("001011011") else '0';
+  t711 <= '1' when gab = unsigned'("001011010") else '0';
+  t712 <= '1' when gab = unsigned'("001011001") else '0';
+  t713 <= '1' when gab = unsigned'("001011000") else '0';
+  t714 <= '1' when gab = unsigned'("001010101") else '0';
+  t715 <= '1' when gab = unsigned'("001010100") else '0';
+  t716 <= '1' when gab = unsigned'("001010011") else '0';
+  t717 <= '1' when gab = unsigned'("001010010") else '0';
+  t718 <= '1' when gab = unsigned'("001010001") else '0';
+  t719 <= '1' when gab = unsigned'("001010000") else '0';
+  t720 <= '1' when gab = unsigned'("001001010") else '0';
+  t721 <= '1' when gab = unsigned'("001001001") else '0';
+  t722 <= '1' when gab = unsigned'("001001000") else '0';
+  t723 <= '1' when gab = unsigned'("001000111") else '0';
+  t724 <= '1' when gab = unsigned'("001000110") else '0';
+  t725 <= '1' when gab = unsigned'("001000101") else '0';
+  t726 <= '1' when gab = unsigned'("001000100") else '0';
+  t727 <= '1' when gab = unsigned'("001000011") else '0';
+  t728 <= '1' when gab = unsigned'("001000010") else '0';
+  t729 <= '1' when gab = unsigned'("001000001") else '0';
+  t730 <= '1' when gab = unsigned'("001000000") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t580 & t579 & t578 & t577 & t576 & t575 & t573 & t572 &
+        t571 & t570 & t569 & t568 & t567 & t566 & t565 & t564 & t562 & t561 & t560 & t559 & t558 &
+        t557 & t556 & t555 & t554 & t553 & t551 & t550 & t549 & t548 & t547 & t546 & t545 & t544 &
+        t543 & t542 & t540 & t539 & t538 & t537 & t536 & t535 & t534 & t533 & t532 & t531 & t529 &
+        t528 & t527 & t526 & t525 & t524 & t523 & t522 & t521 & t520 & t518 & t517 & t516 & t515 &
+        t514 & t513 & t512 & t511 & t510 & t509 & t671 & t670 & t669 & t668 & t667 & t666 & t665 &
+        t664 & t663 & t662 & t660 & t659 & t658 & t657 & t656 & t655 & t654 & t653 & t652 & t651 &
+        t649 & t648 & t647 & t646 & t645 & t644 & t643 & t642 & t641 & t640 & t638 & t637 & t636 &
+        t635 & t634 & t633 & t632 & t631 & t630 & t629 & t627 & t626 & t625 & t624 & t623 & t622 &
+        t621 & t620 & t619 & t618 & t616 & t615 & t614 & t613 & t612 & t611 & t610 & t609 & t608 &
+        t607 & t605 & t604 & t603 & t602 & t601 & t600 & t599 & t598 & t597 & t596 & t594 & t593 &
+        t592 & t591 & t590 & t589 & t588 & t587 & t586 & t585 & t583 & t582 & t581 & t574 & t563 &
+        t552 & t541 & t530 & t519 & t508 & t661 & t650 & t639 & t628 & t617 & t606 & t595 & t584 &
+        t507 & t506 & t730 & t729 & t728 & t727 & t726 & t725 & t724 & t723 & t722 & t721 & t720 &
+        t719 & t718 & t717 & t716 & t715 & t714 & t713 & t712 & t711 & t710 & t709 & t708 & t707 &
+        t706 & t705 & t704 & t703 & t702 & t701 & t700 & t699 & t698 & t697 & t696 & t695 & t694 &
+        t693 & t692 & t691 & t690 & t689 & t688 & t687 & t686 & t685 & t684 & t683 & t682 & t681 &
+        t680 & t679 & t678 & t677 & t676 & t675 & t674 & t673 & t672) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
-  gdb_reg_reduce_and <= '1' when unsigned'(t28 & gdb_reg_not) = unsigned'("11") else '0';
-  t714 <= '1' when gab = unsigned'("100011110") else '0';
-  t715 <= '1' when gab = unsigned'("100011101") else '0';
-  t716 <= '1' when gab = unsigned'("100011100") else '0';
-  gdb_reg_reduce_or <= '1' when unsigned'(t716 & t715 & t714) /= 0 else '0';
+  gdb_reg_reduce_and <= '1' when unsigned'(t11 & gdb_reg_not) = unsigned'("11") else '0';
+  t737 <= '1' when gab = unsigned'("100011110") else '0';
+  t738 <= '1' when gab = unsigned'("100011101") else '0';
+  t739 <= '1' when gab = unsigned'("100011100") else '0';
+  gdb_reg_reduce_or <= '1' when unsigned'(t739 & t738 & t737) /= 0 else '0';
 
   -- ==== rp ====
-  rp_addr_reduce_or_13 <= '1' when unsigned'(t661 & t655) /= 0 else '0';
-  rp_addr_reduce_or_6 <= '1' when unsigned'(t673 & t667) /= 0 else '0';
-  rp_addr_reduce_or_12 <= '1' when unsigned'(t674 & t668 & t662 & t656) /= 0 else '0';
-  rp_addr_reduce_or_9 <= '1' when unsigned'(t676 & t664) /= 0 else '0';
-  rp_addr_reduce_or_4 <= '1' when unsigned'(t677 & t671) /= 0 else '0';
-  rp_addr_reduce_or_5 <= '1' when unsigned'(t682 & t670) /= 0 else '0';
-  rp_addr_reduce_or_8 <= '1' when unsigned'(t683 & t665) /= 0 else '0';
-  rp_addr_reduce_or_14 <= '1' when unsigned'(t684 & t678 & t660 & t654) /= 0 else '0';
-  rp_addr_reduce_or_3 <= '1' when unsigned'(t685 & t679) /= 0 else '0';
-  rp_addr_reduce_or_16 <= '1' when unsigned'(t688 & t652) /= 0 else '0';
-  rp_addr_reduce_or_10 <= '1' when unsigned'(t689 & t659) /= 0 else '0';
-  rp_addr_reduce_or_11 <= '1' when unsigned'(t694 & t658) /= 0 else '0';
-  rp_addr_reduce_or_15 <= '1' when unsigned'(t695 & t653) /= 0 else '0';
-  rp_addr_reduce_or_7 <= '1' when unsigned'(t696 & t690 & t672 & t666) /= 0 else '0';
-  rp_addr_reduce_or <= '1' when unsigned'(t697 & t691) /= 0 else '0';
-  rp_addr_reduce_or_2 <= '1' when unsigned'(t698 & t692 & t686 & t680) /= 0 else '0';
-  rp_en <= gdb_from_trace_next when t28 = '1' else '0';
-  t806 <= gab(7 downto 0) - unsigned'("00000000");
+  rp_addr_reduce_or_13 <= '1' when unsigned'(t682 & t676) /= 0 else '0';
+  rp_addr_reduce_or_6 <= '1' when unsigned'(t694 & t688) /= 0 else '0';
+  rp_addr_reduce_or_12 <= '1' when unsigned'(t695 & t689 & t683 & t677) /= 0 else '0';
+  rp_addr_reduce_or_9 <= '1' when unsigned'(t697 & t685) /= 0 else '0';
+  rp_addr_reduce_or_4 <= '1' when unsigned'(t698 & t692) /= 0 else '0';
+  rp_addr_reduce_or_5 <= '1' when unsigned'(t703 & t691) /= 0 else '0';
+  rp_addr_reduce_or_8 <= '1' when unsigned'(t704 & t686) /= 0 else '0';
+  rp_addr_reduce_or_14 <= '1' when unsigned'(t705 & t699 & t681 & t675) /= 0 else '0';
+  rp_addr_reduce_or_3 <= '1' when unsigned'(t706 & t700) /= 0 else '0';
+  rp_addr_reduce_or_16 <= '1' when unsigned'(t709 & t673) /= 0 else '0';
+  rp_addr_reduce_or_10 <= '1' when unsigned'(t710 & t680) /= 0 else '0';
+  rp_addr_reduce_or_11 <= '1' when unsigned'(t715 & t679) /= 0 else '0';
+  rp_addr_reduce_or_15 <= '1' when unsigned'(t716 & t674) /= 0 else '0';
+  rp_addr_reduce_or_7 <= '1' when unsigned'(t717 & t711 & t693 & t687) /= 0 else '0';
+  rp_addr_reduce_or <= '1' when unsigned'(t718 & t712) /= 0 else '0';
+  rp_addr_reduce_or_2 <= '1' when unsigned'(t719 & t713 & t707 & t701) /= 0 else '0';
+  rp_en <= gdb_from_trace_next when t11 = '1' else '0';
+  t808 <= gab(7 downto 0) - unsigned'("00000000");
   with gab select rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -5925,13 +5950,13 @@ begin
       unsigned'("10100010") when "010001011" | "001010011",
       unsigned'("10110110") when "010001100" | "001011100",
       unsigned'("10101100") when "010001101",
-      t806 when others;
-  rp_addr <= rp_addr_pmux when t28 = '1' else t806;
+      t808 when others;
+  rp_addr <= rp_addr_pmux when t11 = '1' else t808;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t102 = '1' then
+      if t100 = '1' then
         arith_s0_a <= "0000000000000000";
         arith_s0_b <= "0000000000000000";
         arith_s0_c <= "0000000000000000";
@@ -5948,7 +5973,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t102 = '1' then
+      if t100 = '1' then
         arith_s1_bad <= '0';
         arith_s1_neg <= '0';
         arith_s1_p <= "00000000000000000000000000000000";
@@ -5967,7 +5992,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t102 = '1' then
+      if t100 = '1' then
         arith_s2_bad <= '0';
         arith_s2_sum <= "000000000000000000000000000000000";
       elsif arith_s1_valid = '1' then
@@ -5980,7 +6005,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t102 = '1' then
+      if t100 = '1' then
         arith_r_out <= "0000000000000000";
       elsif arith_s2_valid = '1' then
         arith_r_out <= arith_r_out_next;
@@ -5991,7 +6016,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax0 <= "0000000000000000";
       elsif bmax0_and_2 = '1' then
         bmax0 <= arith_r_out;
@@ -6002,7 +6027,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax1 <= "0000000000000000";
       elsif bmax1_and_2 = '1' then
         bmax1 <= arith_r_out;
@@ -6013,7 +6038,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax2 <= "0000000000000000";
       elsif bmax2_and_2 = '1' then
         bmax2 <= arith_r_out;
@@ -6024,7 +6049,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax3 <= "0000000000000000";
       elsif bmax3_and_2 = '1' then
         bmax3 <= arith_r_out;
@@ -6035,7 +6060,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax4 <= "0000000000000000";
       elsif bmax4_and_2 = '1' then
         bmax4 <= arith_r_out;
@@ -6046,7 +6071,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax5 <= "0000000000000000";
       elsif bmax5_and_2 = '1' then
         bmax5 <= arith_r_out;
@@ -6057,7 +6082,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax6 <= "0000000000000000";
       elsif bmax6_and_2 = '1' then
         bmax6 <= arith_r_out;
@@ -6068,7 +6093,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t101 = '1' then
+      if t99 = '1' then
         bmax7 <= "0000000000000000";
       elsif bmax7_and_2 = '1' then
         bmax7 <= arith_r_out;
@@ -6091,7 +6116,38 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        cm_state <= "00";
+        choose0_d0 <= "0000000000000000";
+        choose0_d1 <= "0000000000000000";
+        choose0_d2 <= "0000000000000000";
+        choose0_d3 <= "0000000000000000";
+        choose0_f0 <= '0';
+        choose0_i0 <= "000";
+        choose0_i1 <= "000";
+        choose0_i2 <= "000";
+        choose0_i3 <= "000";
+        chosen <= "000";
+        feasible_any <= '0';
+      elsif choose_step = '1' then
+        choose0_d0 <= choose0_d0_next;
+        choose0_d1 <= choose0_d1_next;
+        choose0_d2 <= choose0_d2_next;
+        choose0_d3 <= choose0_d3_next;
+        choose0_f0 <= '1';
+        choose0_i0 <= unsigned'("00" & choose0_i0_mux);
+        choose0_i1 <= unsigned'("01" & choose0_i1_mux);
+        choose0_i2 <= unsigned'("10" & choose0_i2_mux);
+        choose0_i3 <= unsigned'("11" & choose0_i3_mux);
+        chosen <= chosen_next;
+        feasible_any <= choose0_f0;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        cm_state <= "000";
       elsif cm_state_reduce_and = '1' then
         cm_state <= cm_state_next;
       end if;
@@ -6112,7 +6168,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t102 = '1' then
+      if t100 = '1' then
         cordic_x_out <= "0000000000000000";
         cordic_y_out <= "0000000000000000";
         cordic_z_out <= "0000000000000000";
@@ -6127,7 +6183,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t102 = '1' then
+      if t100 = '1' then
         cordic_in_mode <= '0';
         cordic_in_ori <= '0';
         cordic_in_x <= "0000000000000000";
@@ -6148,7 +6204,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         cycles <= "0000000000000000";
-      elsif cycles_reduce_bool = '1' then
+      elsif cycles_reduce_and = '1' then
         cycles <= cycles_next;
       end if;
     end if;
@@ -6554,6 +6610,72 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
+        gdb_from_trace <= '0';
+      elsif t11 = '1' then
+        gdb_from_trace <= gdb_from_trace_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        done_flag <= '0';
+        flag_shoulder_singular <= '0';
+        flag_wrist_singular <= '0';
+      elsif t95 = '1' then
+        done_flag <= done_flag_next;
+        flag_shoulder_singular <= flag_shoulder_singular_next;
+        flag_wrist_singular <= flag_wrist_singular_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        err_code <= "0000000000000000";
+        err_flag <= '0';
+      elsif t96 = '1' then
+        err_code <= unsigned'("000000" & err_code_pmux);
+        err_flag <= err_flag_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        joint_q1 <= "0000000000000000";
+        joint_q2 <= "0000000000000000";
+        joint_q3 <= "0000000000000000";
+        joint_q4 <= "0000000000000000";
+        joint_q5 <= "0000000000000000";
+        joint_q6 <= "0000000000000000";
+        r54 <= "0000000";
+        r55 <= '0';
+        sol_chosen <= "000";
+      elsif t97 = '1' then
+        joint_q1 <= joint_q1_next;
+        joint_q2 <= joint_q2_next;
+        joint_q3 <= joint_q3_next;
+        joint_q4 <= joint_q4_next;
+        joint_q5 <= joint_q5_next;
+        joint_q6 <= joint_q6_next;
+        r54 <= unsigned'(rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
+        r55 <= '1';
+        sol_chosen <= chosen;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
         v_ax <= "0000000000000000";
         v_ay <= "0000000000000000";
         v_az <= "0000000000000000";
@@ -6572,7 +6694,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t100 = '1' then
+      elsif t98 = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -6591,85 +6713,6 @@ begin
         v_px <= h_px;
         v_py <= h_py;
         v_pz <= h_pz;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        gdb_from_trace <= '0';
-      elsif t28 = '1' then
-        gdb_from_trace <= gdb_from_trace_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        chosen <= "000";
-        feasible_any <= '0';
-      elsif t780 = '1' then
-        chosen <= choose_index;
-        feasible_any <= '1';
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        done_flag <= '0';
-        flag_shoulder_singular <= '0';
-        flag_wrist_singular <= '0';
-      elsif t97 = '1' then
-        done_flag <= done_flag_next;
-        flag_shoulder_singular <= flag_shoulder_singular_next;
-        flag_wrist_singular <= flag_wrist_singular_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        err_code <= "0000000000000000";
-        err_flag <= '0';
-      elsif t98 = '1' then
-        err_code <= unsigned'("000000" & err_code_pmux);
-        err_flag <= err_flag_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        joint_q1 <= "0000000000000000";
-        joint_q2 <= "0000000000000000";
-        joint_q3 <= "0000000000000000";
-        joint_q4 <= "0000000000000000";
-        joint_q5 <= "0000000000000000";
-        joint_q6 <= "0000000000000000";
-        r52 <= "0000000";
-        r53 <= '0';
-        sol_chosen <= "000";
-      elsif t99 = '1' then
-        joint_q1 <= joint_q1_next;
-        joint_q2 <= joint_q2_next;
-        joint_q3 <= joint_q3_next;
-        joint_q4 <= joint_q4_next;
-        joint_q5 <= joint_q5_next;
-        joint_q6 <= joint_q6_next;
-        r52 <= unsigned'(rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
-        r53 <= '1';
-        sol_chosen <= chosen;
       end if;
     end if;
   end process;
@@ -6777,7 +6820,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t102 = '1' then
+      if t100 = '1' then
         arith_err <= '0';
         arith_rdy <= '0';
         arith_s0_valid <= '0';
@@ -6973,7 +7016,7 @@ begin
         cordic_scl_x <= "000000000000000000";
         cordic_scl_y <= "000000000000000000";
         cordic_scl_z <= "00000000000000000000000";
-        r50 <= "0000";
+        r52 <= "0000";
       else
         arith_err <= arith_err_next;
         arith_rdy <= arith_s2_valid;
@@ -7170,7 +7213,7 @@ begin
         cordic_scl_x <= cordic_scl_x_add(18 downto 1);
         cordic_scl_y <= cordic_scl_y_add(18 downto 1);
         cordic_scl_z <= cordic_scl_z_next;
-        r50 <= t437;
+        r52 <= t435;
       end if;
     end if;
   end process;
@@ -7178,7 +7221,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t103 = '1' then
+      if t101 = '1' then
         cordic_msr_x <= "000000000000000000";
         cordic_msr_y <= "000000000000000000";
         cordic_msr_z <= "00000000000000000000000";
@@ -7193,12 +7236,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t104 = '1' then
+      if t102 = '1' then
         cordic_msr_j <= "0000";
-        r51 <= "00";
+        r53 <= "00";
       else
         cordic_msr_j <= cordic_msr_j_next;
-        r51 <= unsigned'("00");
+        r53 <= unsigned'("00");
       end if;
     end if;
   end process;
@@ -7208,7 +7251,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_3 = '1' then
-        trace_r_out(to_integer(t4)) <= arith_r_out;
+        trace_r_out(to_integer(t3)) <= arith_r_out;
       end if;
       if rp_en = '1' then
         trace_r_out_rdata <= trace_r_out(to_integer(rp_addr));
@@ -7234,7 +7277,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and = '1' then
-        trace_y_out(to_integer(t2)) <= cordic_y_out;
+        trace_y_out(to_integer(t1)) <= cordic_y_out;
       end if;
       if rp_en = '1' then
         trace_y_out_rdata <= trace_y_out(to_integer(rp_addr));
@@ -7247,7 +7290,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_2 = '1' then
-        trace_z_out(to_integer(t3)) <= cordic_z_out;
+        trace_z_out(to_integer(t2)) <= cordic_z_out;
       end if;
       if rp_en = '1' then
         trace_z_out_rdata <= trace_z_out(to_integer(rp_addr));

@@ -290,25 +290,41 @@ architecture rtl of ikcordic_wb is
   signal coproc_busy : std_logic := '0';
   signal coproc_busy_next : std_logic;
   signal coproc_busy_reduce_and : std_logic;
-  signal coproc_choose_index : unsigned(2 downto 0);
-  signal coproc_choose_index_lt : std_logic;
-  signal coproc_choose_index_mux : unsigned(15 downto 0);
-  signal coproc_choose_index_mux_2 : unsigned(15 downto 0);
-  signal coproc_choose_index_mux_3 : std_logic;
-  signal coproc_choose_index_mux_4 : std_logic;
-  signal coproc_choose_index_mux_5 : unsigned(2 downto 0);
-  signal coproc_choose_index_mux_6 : std_logic;
-  signal coproc_choose_index_mux_7 : std_logic;
-  signal coproc_choose_index_mux_8 : unsigned(2 downto 0);
+  signal coproc_choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d0_next : unsigned(15 downto 0);
+  signal coproc_choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d1_next : unsigned(15 downto 0);
+  signal coproc_choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d2_next : unsigned(15 downto 0);
+  signal coproc_choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d3_next : unsigned(15 downto 0);
+  signal coproc_choose0_f0 : std_logic := '0';
+  signal coproc_choose0_i0 : unsigned(2 downto 0) := "000";
+  signal coproc_choose0_i0_mux : std_logic;
+  signal coproc_choose0_i1 : unsigned(2 downto 0) := "000";
+  signal coproc_choose0_i1_mux : std_logic;
+  signal coproc_choose0_i2 : unsigned(2 downto 0) := "000";
+  signal coproc_choose0_i2_mux : std_logic;
+  signal coproc_choose0_i3 : unsigned(2 downto 0) := "000";
+  signal coproc_choose0_i3_mux : std_logic;
+  signal coproc_choose_step : std_logic;
   signal coproc_chosen : unsigned(2 downto 0) := "000";
+  signal coproc_chosen_and : std_logic;
+  signal coproc_chosen_lt : std_logic;
+  signal coproc_chosen_mux : unsigned(15 downto 0);
+  signal coproc_chosen_mux_2 : unsigned(15 downto 0);
+  signal coproc_chosen_mux_3 : unsigned(2 downto 0);
+  signal coproc_chosen_mux_4 : unsigned(2 downto 0);
+  signal coproc_chosen_next : unsigned(2 downto 0);
+  signal coproc_chosen_or : std_logic;
   signal coproc_cm_run : std_logic;
   signal coproc_cm_starting : std_logic;
-  signal coproc_cm_state : unsigned(1 downto 0) := "00";
+  signal coproc_cm_state : unsigned(2 downto 0) := "000";
   signal coproc_cm_state_eq : std_logic;
   signal coproc_cm_state_mux : unsigned(1 downto 0);
-  signal coproc_cm_state_mux_2 : unsigned(1 downto 0);
+  signal coproc_cm_state_mux_2 : unsigned(2 downto 0);
   signal coproc_cm_state_ne : std_logic;
-  signal coproc_cm_state_next : unsigned(1 downto 0);
+  signal coproc_cm_state_next : unsigned(2 downto 0);
   signal coproc_cm_state_reduce_and : std_logic;
   signal coproc_cm_state_reduce_bool : std_logic;
   signal coproc_cm_step : unsigned(7 downto 0) := "00000000";
@@ -1084,10 +1100,10 @@ architecture rtl of ikcordic_wb is
   signal coproc_cordic_s11_y : unsigned(22 downto 0) := "00000000000000000000000";
   signal coproc_cordic_s11_y_add : unsigned(23 downto 0);
   signal coproc_cordic_s11_y_and : std_logic;
-  signal coproc_cordic_s11_y_mux : unsigned(22 downto 0);
-  signal coproc_cordic_s11_y_mux_2 : unsigned(1 downto 0);
-  signal coproc_cordic_s11_y_xor : std_logic;
-  signal coproc_cordic_s11_y_xor_2 : unsigned(22 downto 0);
+  signal coproc_cordic_s11_y_mux : unsigned(1 downto 0);
+  signal coproc_cordic_s11_y_mux_2 : unsigned(22 downto 0);
+  signal coproc_cordic_s11_y_xor : unsigned(22 downto 0);
+  signal coproc_cordic_s11_y_xor_2 : std_logic;
   signal coproc_cordic_s11_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal coproc_cordic_s11_z_add : unsigned(23 downto 0);
   signal coproc_cordic_s11_z_mux : unsigned(6 downto 0);
@@ -1187,10 +1203,10 @@ architecture rtl of ikcordic_wb is
   signal coproc_cordic_s15_x : unsigned(22 downto 0) := "00000000000000000000000";
   signal coproc_cordic_s15_x_add : unsigned(23 downto 0);
   signal coproc_cordic_s15_x_and : std_logic;
-  signal coproc_cordic_s15_x_mux : unsigned(1 downto 0);
-  signal coproc_cordic_s15_x_mux_2 : unsigned(22 downto 0);
-  signal coproc_cordic_s15_x_xor : unsigned(22 downto 0);
-  signal coproc_cordic_s15_x_xor_2 : std_logic;
+  signal coproc_cordic_s15_x_mux : unsigned(22 downto 0);
+  signal coproc_cordic_s15_x_mux_2 : unsigned(1 downto 0);
+  signal coproc_cordic_s15_x_xor : std_logic;
+  signal coproc_cordic_s15_x_xor_2 : unsigned(22 downto 0);
   signal coproc_cordic_s15_y : unsigned(22 downto 0) := "00000000000000000000000";
   signal coproc_cordic_s15_y_add : unsigned(23 downto 0);
   signal coproc_cordic_s15_y_and : std_logic;
@@ -1351,7 +1367,9 @@ architecture rtl of ikcordic_wb is
   signal coproc_cycles : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_cycles_add : unsigned(15 downto 0);
   signal coproc_cycles_next : unsigned(15 downto 0);
+  signal coproc_cycles_reduce_and : std_logic;
   signal coproc_cycles_reduce_bool : std_logic;
+  signal coproc_cycles_reduce_or : std_logic;
   signal coproc_done : std_logic := '0';
   signal coproc_err : std_logic := '0';
   signal coproc_err_code : unsigned(15 downto 0) := "0000000000000000";
@@ -1855,14 +1873,14 @@ architecture rtl of ikcordic_wb is
   signal t26 : std_logic;
   signal t27 : std_logic;
   signal t28 : std_logic;
-  signal t29 : std_logic;
-  signal t30 : std_logic;
-  signal t31 : std_logic;
-  signal t32 : std_logic;
-  signal t33 : unsigned(7 downto 0);
-  signal t34 : unsigned(7 downto 0);
-  signal t35 : unsigned(7 downto 0);
-  signal t36 : unsigned(7 downto 0);
+  signal t29 : unsigned(7 downto 0);
+  signal t30 : unsigned(7 downto 0);
+  signal t31 : unsigned(7 downto 0);
+  signal t32 : unsigned(7 downto 0);
+  signal t33 : std_logic;
+  signal t34 : std_logic;
+  signal t35 : std_logic;
+  signal t36 : std_logic;
   signal t37 : std_logic;
   signal t38 : std_logic;
   signal t39 : std_logic;
@@ -1962,7 +1980,7 @@ architecture rtl of ikcordic_wb is
   signal t133 : std_logic;
   signal t134 : std_logic;
   signal t135 : std_logic;
-  signal t136 : unsigned(15 downto 0);
+  signal t136 : std_logic;
   signal t137 : unsigned(15 downto 0);
   signal t138 : unsigned(15 downto 0);
   signal t139 : unsigned(15 downto 0);
@@ -1977,23 +1995,23 @@ architecture rtl of ikcordic_wb is
   signal t148 : unsigned(15 downto 0);
   signal t149 : unsigned(15 downto 0);
   signal t150 : unsigned(15 downto 0);
-  signal t151 : std_logic;
-  signal t152 : std_logic;
-  signal t153 : std_logic;
-  signal t154 : std_logic;
-  signal t155 : std_logic;
-  signal t156 : std_logic;
-  signal t157 : std_logic;
-  signal t158 : std_logic;
-  signal t159 : std_logic;
-  signal t160 : std_logic;
-  signal t161 : std_logic;
-  signal t162 : std_logic;
-  signal t163 : std_logic;
-  signal t164 : std_logic;
-  signal t165 : std_logic;
-  signal t166 : std_logic;
-  signal t167 : std_logic;
+  signal t151 : unsigned(15 downto 0);
+  signal t152 : unsigned(15 downto 0);
+  signal t153 : unsigned(15 downto 0);
+  signal t154 : unsigned(15 downto 0);
+  signal t155 : unsigned(15 downto 0);
+  signal t156 : unsigned(15 downto 0);
+  signal t157 : unsigned(15 downto 0);
+  signal t158 : unsigned(15 downto 0);
+  signal t159 : unsigned(15 downto 0);
+  signal t160 : unsigned(15 downto 0);
+  signal t161 : unsigned(15 downto 0);
+  signal t162 : unsigned(15 downto 0);
+  signal t163 : unsigned(15 downto 0);
+  signal t164 : unsigned(15 downto 0);
+  signal t165 : unsigned(15 downto 0);
+  signal t166 : unsigned(15 downto 0);
+  signal t167 : unsigned(15 downto 0);
   signal t168 : std_logic;
   signal t169 : std_logic;
   signal t170 : std_logic;
@@ -2273,7 +2291,7 @@ architecture rtl of ikcordic_wb is
   signal t444 : std_logic;
   signal t445 : std_logic;
   signal t446 : std_logic;
-  signal t447 : unsigned(15 downto 0);
+  signal t447 : std_logic;
   signal t448 : std_logic;
   signal t449 : std_logic;
   signal t450 : std_logic;
@@ -2281,34 +2299,34 @@ architecture rtl of ikcordic_wb is
   signal t452 : std_logic;
   signal t453 : std_logic;
   signal t454 : std_logic;
-  signal t455 : unsigned(7 downto 0);
-  signal t456 : unsigned(15 downto 0);
-  signal t457 : unsigned(15 downto 0);
-  signal t458 : unsigned(15 downto 0);
-  signal t459 : unsigned(15 downto 0);
-  signal t460 : unsigned(15 downto 0);
-  signal t461 : unsigned(15 downto 0);
-  signal t462 : unsigned(15 downto 0);
-  signal t463 : unsigned(15 downto 0);
+  signal t455 : std_logic;
+  signal t456 : std_logic;
+  signal t457 : std_logic;
+  signal t458 : std_logic;
+  signal t459 : std_logic;
+  signal t460 : std_logic;
+  signal t461 : std_logic;
+  signal t462 : std_logic;
+  signal t463 : std_logic;
   signal t464 : unsigned(15 downto 0);
-  signal t465 : unsigned(15 downto 0);
-  signal t466 : unsigned(15 downto 0);
-  signal t467 : unsigned(15 downto 0);
-  signal t468 : unsigned(15 downto 0);
-  signal t469 : unsigned(15 downto 0);
-  signal t470 : unsigned(15 downto 0);
-  signal t471 : unsigned(15 downto 0);
-  signal t472 : unsigned(7 downto 0);
-  signal t473 : unsigned(1 downto 0);
-  signal t474 : unsigned(15 downto 0);
-  signal t475 : unsigned(15 downto 0);
+  signal t465 : std_logic;
+  signal t466 : std_logic;
+  signal t467 : std_logic;
+  signal t468 : std_logic;
+  signal t469 : std_logic;
+  signal t470 : std_logic;
+  signal t471 : std_logic;
+  signal t472 : std_logic;
+  signal t473 : unsigned(7 downto 0);
+  signal t474 : unsigned(7 downto 0);
+  signal t475 : unsigned(1 downto 0);
   signal t476 : unsigned(15 downto 0);
   signal t477 : unsigned(15 downto 0);
-  signal t478 : unsigned(15 downto 0);
-  signal t479 : unsigned(15 downto 0);
-  signal t480 : std_logic;
+  signal t478 : std_logic;
+  signal t479 : std_logic;
+  signal t480 : unsigned(16 downto 0);
   signal t481 : std_logic;
-  signal t482 : unsigned(16 downto 0);
+  signal t482 : std_logic;
   signal t483 : std_logic;
   signal t484 : std_logic;
   signal t485 : std_logic;
@@ -2316,16 +2334,16 @@ architecture rtl of ikcordic_wb is
   signal t487 : std_logic;
   signal t488 : std_logic;
   signal t489 : std_logic;
-  signal t490 : std_logic;
-  signal t491 : std_logic;
+  signal t490 : unsigned(23 downto 0);
+  signal t491 : unsigned(23 downto 0);
   signal t492 : unsigned(23 downto 0);
   signal t493 : unsigned(23 downto 0);
   signal t494 : unsigned(23 downto 0);
-  signal t495 : unsigned(23 downto 0);
-  signal t496 : unsigned(23 downto 0);
-  signal t497 : unsigned(20 downto 0);
-  signal t498 : unsigned(19 downto 0);
-  signal t499 : unsigned(23 downto 0);
+  signal t495 : unsigned(20 downto 0);
+  signal t496 : unsigned(19 downto 0);
+  signal t497 : unsigned(23 downto 0);
+  signal t498 : std_logic;
+  signal t499 : std_logic;
   signal t500 : std_logic;
   signal t501 : std_logic;
   signal t502 : std_logic;
@@ -2450,17 +2468,17 @@ architecture rtl of ikcordic_wb is
   signal t621 : std_logic;
   signal t622 : std_logic;
   signal t623 : std_logic;
-  signal t624 : std_logic;
+  signal t624 : unsigned(18 downto 0);
   signal t625 : std_logic;
-  signal t626 : unsigned(18 downto 0);
-  signal t627 : std_logic;
+  signal t626 : std_logic;
+  signal t627 : unsigned(9 downto 0);
   signal t628 : std_logic;
-  signal t629 : unsigned(9 downto 0);
+  signal t629 : std_logic;
   signal t630 : std_logic;
   signal t631 : std_logic;
-  signal t632 : std_logic;
+  signal t632 : unsigned(19 downto 0);
   signal t633 : std_logic;
-  signal t634 : unsigned(19 downto 0);
+  signal t634 : std_logic;
   signal t635 : std_logic;
   signal t636 : std_logic;
   signal t637 : std_logic;
@@ -2468,14 +2486,14 @@ architecture rtl of ikcordic_wb is
   signal t639 : std_logic;
   signal t640 : std_logic;
   signal t641 : std_logic;
-  signal t642 : std_logic;
-  signal t643 : std_logic;
-  signal t644 : unsigned(17 downto 0);
-  signal t645 : unsigned(17 downto 0);
-  signal t646 : std_logic;
-  signal t647 : unsigned(5 downto 0);
-  signal t648 : unsigned(3 downto 0);
-  signal t649 : unsigned(3 downto 0);
+  signal t642 : unsigned(17 downto 0);
+  signal t643 : unsigned(17 downto 0);
+  signal t644 : std_logic;
+  signal t645 : unsigned(5 downto 0);
+  signal t646 : unsigned(3 downto 0);
+  signal t647 : unsigned(3 downto 0);
+  signal t648 : std_logic;
+  signal t649 : std_logic;
   signal t650 : std_logic;
   signal t651 : std_logic;
   signal t652 : std_logic;
@@ -2494,8 +2512,6 @@ architecture rtl of ikcordic_wb is
   signal t665 : std_logic;
   signal t666 : std_logic;
   signal t667 : std_logic;
-  signal t668 : std_logic;
-  signal t669 : std_logic;
   signal wb_ack_o_and : std_logic;
   signal wb_ack_o_int : std_logic;
   signal wb_ack_o_not : std_logic;
@@ -2576,47 +2592,46 @@ begin
   bridge_req_ready <= not bridge_access;
   bridge_req_valid <= wb_cyc_i and wb_stb_i;
   bridge_wr <= bridge_access and bridge_access_write;
-  t131 <= not bridge_rd;
-  t132 <= not bridge_refuse;
+  t130 <= not bridge_rd;
   bridge_hold <= coproc_bus_acked_next and bridge_hold_not;
-  t32 <= not bridge_hold;
-  bridge_resp_valid_next <= bridge_access and t32;
+  t28 <= not bridge_hold;
+  bridge_resp_valid_next <= bridge_access and t28;
   bridge_access_reduce_or <= '1' when unsigned'(bridge_resp_valid_next & rst) /= 0 else '0';
-  t67 <= bridge_hold and bridge_wr;
-  t62 <= t67 and t131;
-  t63 <= t62 and t132;
-  t375 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
-  t376 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
-  t377 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
-  t378 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
-  t379 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
-  t380 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
-  t381 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
-  t382 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
-  t383 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
-  t384 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
-  t385 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
-  t386 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
-  t387 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
-  t388 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
-  t389 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
-  t390 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
-  t391 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
-  t392 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
-  t397 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
-  t398 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
-  t448 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
-  bridge_fault_reduce_or <= '1' when unsigned'(t375 & t376 & t377 & t378 & t379 & t380 & t381 & t382 &
-        t383 & t384 & t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t398 & t448 &
-        t397) /= 0 else '0';
-  t64 <= coproc_start_req and coproc_busy;
-  t452 <= '0' when bridge_hold = '1' else bridge_fault;
-  t451 <= '1' when t61 = '1' else t452;
-  t449 <= t451 when t5 = '1' else '1';
-  t450 <= t449 when t66 = '1' else t451;
-  bridge_fault_mux <= t450 when bridge_fault_reduce_or = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t63 = '1' else t450;
-  bridge_fault_next <= '1' when t64 = '1' else bridge_fault_mux_2;
+  t43 <= bridge_hold and bridge_wr;
+  t44 <= t43 and t130;
+  t45 <= t44 and t131;
+  t385 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
+  t386 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
+  t387 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
+  t388 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
+  t389 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
+  t390 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
+  t391 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
+  t392 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
+  t393 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
+  t394 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
+  t395 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
+  t396 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
+  t397 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
+  t398 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
+  t399 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
+  t400 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
+  t401 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
+  t402 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
+  t407 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
+  t408 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
+  t465 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
+  bridge_fault_reduce_or <= '1' when unsigned'(t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 &
+        t393 & t394 & t395 & t396 & t397 & t398 & t399 & t400 & t401 & t402 & t408 & t465 &
+        t407) /= 0 else '0';
+  t40 <= coproc_start_req and coproc_busy;
+  t469 <= '0' when bridge_hold = '1' else bridge_fault;
+  t468 <= '1' when t39 = '1' else t469;
+  t466 <= t468 when t5 = '1' else '1';
+  t467 <= t466 when t42 = '1' else t468;
+  bridge_fault_mux <= t467 when bridge_fault_reduce_or = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t45 = '1' else t467;
+  bridge_fault_next <= '1' when t40 = '1' else bridge_fault_mux_2;
 
   -- ==== resp ====
   resp_payload_mux <= unsigned'(bridge_gdb_r(15) &
@@ -2746,7 +2761,7 @@ begin
   coproc_bmax5_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax5) else '0';
   coproc_bmax6_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax6) else '0';
   coproc_bmax7_gt <= '1' when signed(coproc_arith_r_out) > signed(coproc_bmax7) else '0';
-  coproc_cm_run <= '1' when coproc_cm_state = unsigned'("01") else '0';
+  coproc_cm_run <= '1' when coproc_cm_state = unsigned'("001") else '0';
   coproc_0_and <= coproc_cm_run and coproc_word(77);
   coproc_2_and <= coproc_cm_run and coproc_word(63);
   coproc_3_and <= coproc_cm_run and coproc_word(70);
@@ -3005,7 +3020,7 @@ begin
         coproc_cordic_s10_y(22) & coproc_cordic_s10_y(22) & coproc_cordic_s10_y(22) &
         coproc_cordic_s10_y(22) & coproc_cordic_s10_y(22 downto 11));
   coproc_cordic_s11_y_and <= coproc_cordic_s10_x(10) and coproc_cordic_s11_act;
-  coproc_cordic_s11_y_mux <= unsigned'("00000000000000000000000") when coproc_cordic_s10_err = '1' else unsigned'(coproc_cordic_s10_x(22) &
+  coproc_cordic_s11_y_mux_2 <= unsigned'("00000000000000000000000") when coproc_cordic_s10_err = '1' else unsigned'(coproc_cordic_s10_x(22) &
         coproc_cordic_s10_x(22) & coproc_cordic_s10_x(22) & coproc_cordic_s10_x(22) &
         coproc_cordic_s10_x(22) & coproc_cordic_s10_x(22) & coproc_cordic_s10_x(22) &
         coproc_cordic_s10_x(22) & coproc_cordic_s10_x(22) & coproc_cordic_s10_x(22) &
@@ -3069,7 +3084,7 @@ begin
   coproc_cordic_s15_not <= not coproc_cordic_s14_z(22);
   coproc_cordic_s15_pos <= coproc_cordic_s14_y(22) when coproc_cordic_s14_ori = '1' else coproc_cordic_s15_not;
   coproc_cordic_s15_x_and <= coproc_cordic_s14_y(13) and coproc_cordic_s15_act;
-  coproc_cordic_s15_x_mux_2 <= unsigned'("00000000000000000000000") when coproc_cordic_s14_err = '1' else unsigned'(coproc_cordic_s14_y(22) &
+  coproc_cordic_s15_x_mux <= unsigned'("00000000000000000000000") when coproc_cordic_s14_err = '1' else unsigned'(coproc_cordic_s14_y(22) &
         coproc_cordic_s14_y(22) & coproc_cordic_s14_y(22) & coproc_cordic_s14_y(22) &
         coproc_cordic_s14_y(22) & coproc_cordic_s14_y(22) & coproc_cordic_s14_y(22) &
         coproc_cordic_s14_y(22) & coproc_cordic_s14_y(22) & coproc_cordic_s14_y(22) &
@@ -3188,7 +3203,7 @@ begin
   coproc_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_word(13) & rst) /= 0 else '0';
   coproc_cycles_add <= coproc_cycles + unsigned'("0000000000000001");
   coproc_err_code_mux <= unsigned'("011") when coproc_rf1(15) = '1' else unsigned'("100");
-  coproc_flag_out_of_limits_next <= '1' when coproc_cm_state = unsigned'("11") else '0';
+  coproc_flag_out_of_limits_next <= '1' when coproc_cm_state = unsigned'("100") else '0';
   coproc_err_next <= '1' when unsigned'(coproc_cm_run &
         coproc_flag_out_of_limits_next) /= 0 else '0';
   coproc_busy_next <= '0' when coproc_err_next = '1' else '1';
@@ -3787,529 +3802,567 @@ begin
         coproc_word_eq_121 & coproc_word_eq_123 & coproc_word_eq_124 & coproc_word_eq_125 &
         coproc_word_eq_128 & coproc_word_eq_129) /= 0 else '0';
   coproc_wp_en <= coproc_cm_run and coproc_word(56);
-  t16 <= '1' when unsigned'(coproc_rf1(15) &
+  t13 <= '1' when unsigned'(coproc_rf1(15) &
         coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
-  t34 <= coproc_trace_row + resize(coproc_word(56 downto 56), 8);
-  t35 <= t34 + resize(coproc_word(63 downto 63), 8);
-  t36 <= t35 + resize(coproc_word(70 downto 70), 8);
-  t33 <= t36 + resize(coproc_word(77 downto 77), 8);
-  t56 <= coproc_cm_run and coproc_word(71);
-  coproc_rf22_and <= t56 and coproc_rf22_eq;
-  coproc_rf26_and <= t56 and coproc_rf26_eq;
-  coproc_rf29_and <= t56 and coproc_rf29_eq;
-  t57 <= coproc_word(45) and coproc_arith_err;
-  t59 <= coproc_word(34) and coproc_cordic_err;
-  t70 <= coproc_cm_run and coproc_word(57);
-  coproc_rf23_and <= t70 and coproc_rf23_eq;
+  t29 <= coproc_trace_row + resize(coproc_word(56 downto 56), 8);
+  t30 <= t29 + resize(coproc_word(63 downto 63), 8);
+  t31 <= t30 + resize(coproc_word(70 downto 70), 8);
+  t32 <= t31 + resize(coproc_word(77 downto 77), 8);
+  t35 <= coproc_word(45) and coproc_arith_err;
+  t37 <= coproc_word(34) and coproc_cordic_err;
+  t61 <= coproc_cm_run and coproc_word(57);
+  coproc_rf23_and <= t61 and coproc_rf23_eq;
   t72 <= coproc_cm_run and coproc_word(64);
   coproc_rf18_and <= t72 and coproc_rf18_eq;
-  t74 <= coproc_cm_run and coproc_word(78);
-  coproc_rf19_and <= t74 and coproc_rf19_eq;
-  coproc_rf20_and <= t74 and coproc_rf20_eq;
-  coproc_rf21_and <= t74 and coproc_rf21_eq;
-  coproc_rf24_and <= t74 and coproc_rf24_eq;
-  coproc_rf25_and <= t74 and coproc_rf25_eq;
-  coproc_rf27_and <= t74 and coproc_rf27_eq;
-  coproc_rf28_and <= t74 and coproc_rf28_eq;
-  coproc_rf30_and <= t74 and coproc_rf30_eq;
-  t86 <= '1' when coproc_word(69 downto 65) = unsigned'("01011") else '0';
-  t38 <= t72 and t86;
-  t87 <= '1' when coproc_word(76 downto 72) = unsigned'("01011") else '0';
-  t39 <= t56 and t87;
-  t88 <= '1' when coproc_word(83 downto 79) = unsigned'("01011") else '0';
-  t40 <= t74 and t88;
-  t89 <= '1' when coproc_word(76 downto 72) = unsigned'("01100") else '0';
-  t41 <= t56 and t89;
-  t90 <= '1' when coproc_word(69 downto 65) = unsigned'("01101") else '0';
-  t42 <= t72 and t90;
-  t91 <= '1' when coproc_word(76 downto 72) = unsigned'("01101") else '0';
-  t43 <= t56 and t91;
-  t92 <= '1' when coproc_word(83 downto 79) = unsigned'("01101") else '0';
-  t44 <= t74 and t92;
-  t93 <= '1' when coproc_word(69 downto 65) = unsigned'("01110") else '0';
-  t45 <= t72 and t93;
-  t94 <= '1' when coproc_word(83 downto 79) = unsigned'("01110") else '0';
-  t46 <= t74 and t94;
-  t95 <= '1' when coproc_word(69 downto 65) = unsigned'("01111") else '0';
-  t47 <= t72 and t95;
-  t96 <= '1' when coproc_word(83 downto 79) = unsigned'("01111") else '0';
-  t48 <= t74 and t96;
-  t97 <= '1' when coproc_word(76 downto 72) = unsigned'("10000") else '0';
-  t49 <= t56 and t97;
-  t98 <= '1' when coproc_word(83 downto 79) = unsigned'("10000") else '0';
-  t50 <= t74 and t98;
-  t99 <= '1' when coproc_word(76 downto 72) = unsigned'("10001") else '0';
-  t51 <= t56 and t99;
-  t100 <= '1' when coproc_word(83 downto 79) = unsigned'("10001") else '0';
-  t52 <= t74 and t100;
-  t101 <= '1' when coproc_word(83 downto 79) = unsigned'("10010") else '0';
-  t53 <= t74 and t101;
-  coproc_rf18_next <= coproc_arith_r_out when t53 = '1' else coproc_cordic_y_out;
-  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t53) /= 0 else '0';
-  t102 <= '1' when coproc_word(69 downto 65) = unsigned'("10111") else '0';
-  t54 <= t72 and t102;
-  coproc_rf23_mux <= coproc_cordic_y_out when t54 = '1' else coproc_cordic_x_out;
-  t103 <= '1' when coproc_word(83 downto 79) = unsigned'("10111") else '0';
-  t55 <= t74 and t103;
-  coproc_rf23_next <= coproc_arith_r_out when t55 = '1' else coproc_rf23_mux;
-  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t54 & t55) /= 0 else '0';
-  t105 <= '1' when coproc_word(83 downto 79) = unsigned'("00001") else '0';
-  t69 <= t74 and t105;
-  t106 <= '1' when coproc_word(62 downto 58) = unsigned'("00010") else '0';
-  t71 <= t70 and t106;
-  t107 <= '1' when coproc_word(69 downto 65) = unsigned'("00010") else '0';
-  t73 <= t72 and t107;
-  t108 <= '1' when coproc_word(83 downto 79) = unsigned'("00010") else '0';
-  t75 <= t74 and t108;
-  t109 <= '1' when coproc_word(83 downto 79) = unsigned'("00011") else '0';
-  t76 <= t74 and t109;
-  t110 <= '1' when coproc_word(76 downto 72) = unsigned'("00100") else '0';
-  t77 <= t56 and t110;
-  t111 <= '1' when coproc_word(83 downto 79) = unsigned'("00100") else '0';
-  t78 <= t74 and t111;
-  t112 <= '1' when coproc_word(83 downto 79) = unsigned'("00101") else '0';
-  t79 <= t74 and t112;
-  t113 <= '1' when coproc_word(83 downto 79) = unsigned'("00110") else '0';
-  t80 <= t74 and t113;
-  t114 <= '1' when coproc_word(62 downto 58) = unsigned'("00111") else '0';
-  t81 <= t70 and t114;
-  t115 <= '1' when coproc_word(83 downto 79) = unsigned'("00111") else '0';
-  t82 <= t74 and t115;
-  t116 <= '1' when coproc_word(83 downto 79) = unsigned'("01000") else '0';
-  t83 <= t74 and t116;
-  t117 <= '1' when coproc_word(83 downto 79) = unsigned'("01001") else '0';
-  t84 <= t74 and t117;
-  t118 <= '1' when coproc_word(83 downto 79) = unsigned'("01010") else '0';
-  t85 <= t74 and t118;
-  t119 <= '1' when coproc_word(62 downto 58) = unsigned'("01011") else '0';
-  t37 <= t70 and t119;
-  t120 <= '1' when coproc_word(83 downto 79) = 0 else '0';
-  t68 <= t74 and t120;
-  t122 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
-  coproc_choose_index_mux_3 <= '1' when t122 = '1' else '0';
+  t77 <= coproc_cm_run and coproc_word(71);
+  coproc_rf22_and <= t77 and coproc_rf22_eq;
+  coproc_rf26_and <= t77 and coproc_rf26_eq;
+  coproc_rf29_and <= t77 and coproc_rf29_eq;
+  t79 <= coproc_cm_run and coproc_word(78);
+  coproc_rf19_and <= t79 and coproc_rf19_eq;
+  coproc_rf20_and <= t79 and coproc_rf20_eq;
+  coproc_rf21_and <= t79 and coproc_rf21_eq;
+  coproc_rf24_and <= t79 and coproc_rf24_eq;
+  coproc_rf25_and <= t79 and coproc_rf25_eq;
+  coproc_rf27_and <= t79 and coproc_rf27_eq;
+  coproc_rf28_and <= t79 and coproc_rf28_eq;
+  coproc_rf30_and <= t79 and coproc_rf30_eq;
+  t85 <= '1' when coproc_word(83 downto 79) = unsigned'("00001") else '0';
+  t47 <= t79 and t85;
+  t86 <= '1' when coproc_word(62 downto 58) = unsigned'("00010") else '0';
+  t48 <= t61 and t86;
+  t87 <= '1' when coproc_word(69 downto 65) = unsigned'("00010") else '0';
+  t49 <= t72 and t87;
+  t88 <= '1' when coproc_word(83 downto 79) = unsigned'("00010") else '0';
+  t50 <= t79 and t88;
+  t89 <= '1' when coproc_word(83 downto 79) = unsigned'("00011") else '0';
+  t51 <= t79 and t89;
+  t90 <= '1' when coproc_word(76 downto 72) = unsigned'("00100") else '0';
+  t52 <= t77 and t90;
+  t91 <= '1' when coproc_word(83 downto 79) = unsigned'("00100") else '0';
+  t53 <= t79 and t91;
+  t92 <= '1' when coproc_word(83 downto 79) = unsigned'("00101") else '0';
+  t54 <= t79 and t92;
+  t93 <= '1' when coproc_word(83 downto 79) = unsigned'("00110") else '0';
+  t55 <= t79 and t93;
+  t94 <= '1' when coproc_word(62 downto 58) = unsigned'("00111") else '0';
+  t56 <= t61 and t94;
+  t95 <= '1' when coproc_word(83 downto 79) = unsigned'("00111") else '0';
+  t57 <= t79 and t95;
+  t96 <= '1' when coproc_word(83 downto 79) = unsigned'("01000") else '0';
+  t58 <= t79 and t96;
+  t97 <= '1' when coproc_word(83 downto 79) = unsigned'("01001") else '0';
+  t59 <= t79 and t97;
+  t98 <= '1' when coproc_word(83 downto 79) = unsigned'("01010") else '0';
+  t60 <= t79 and t98;
+  t99 <= '1' when coproc_word(62 downto 58) = unsigned'("01011") else '0';
+  t62 <= t61 and t99;
+  t100 <= '1' when coproc_word(69 downto 65) = unsigned'("01011") else '0';
+  t63 <= t72 and t100;
+  t101 <= '1' when coproc_word(76 downto 72) = unsigned'("01011") else '0';
+  t64 <= t77 and t101;
+  t102 <= '1' when coproc_word(83 downto 79) = unsigned'("01011") else '0';
+  t65 <= t79 and t102;
+  t103 <= '1' when coproc_word(76 downto 72) = unsigned'("01100") else '0';
+  t66 <= t77 and t103;
+  t104 <= '1' when coproc_word(69 downto 65) = unsigned'("01101") else '0';
+  t67 <= t72 and t104;
+  t105 <= '1' when coproc_word(76 downto 72) = unsigned'("01101") else '0';
+  t68 <= t77 and t105;
+  t106 <= '1' when coproc_word(83 downto 79) = unsigned'("01101") else '0';
+  t69 <= t79 and t106;
+  t107 <= '1' when coproc_word(69 downto 65) = unsigned'("01110") else '0';
+  t70 <= t72 and t107;
+  t108 <= '1' when coproc_word(83 downto 79) = unsigned'("01110") else '0';
+  t71 <= t79 and t108;
+  t109 <= '1' when coproc_word(69 downto 65) = unsigned'("01111") else '0';
+  t73 <= t72 and t109;
+  t110 <= '1' when coproc_word(83 downto 79) = unsigned'("01111") else '0';
+  t74 <= t79 and t110;
+  t111 <= '1' when coproc_word(76 downto 72) = unsigned'("10000") else '0';
+  t75 <= t77 and t111;
+  t112 <= '1' when coproc_word(83 downto 79) = unsigned'("10000") else '0';
+  t76 <= t79 and t112;
+  t113 <= '1' when coproc_word(76 downto 72) = unsigned'("10001") else '0';
+  t78 <= t77 and t113;
+  t114 <= '1' when coproc_word(83 downto 79) = unsigned'("10001") else '0';
+  t80 <= t79 and t114;
+  t115 <= '1' when coproc_word(83 downto 79) = unsigned'("10010") else '0';
+  t81 <= t79 and t115;
+  coproc_rf18_next <= coproc_arith_r_out when t81 = '1' else coproc_cordic_y_out;
+  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t81) /= 0 else '0';
+  t116 <= '1' when coproc_word(69 downto 65) = unsigned'("10111") else '0';
+  t82 <= t72 and t116;
+  coproc_rf23_mux <= coproc_cordic_y_out when t82 = '1' else coproc_cordic_x_out;
+  t117 <= '1' when coproc_word(83 downto 79) = unsigned'("10111") else '0';
+  t83 <= t79 and t117;
+  coproc_rf23_next <= coproc_arith_r_out when t83 = '1' else coproc_rf23_mux;
+  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t82 & t83) /= 0 else '0';
+  t118 <= '1' when coproc_word(83 downto 79) = 0 else '0';
+  t46 <= t79 and t118;
+  t119 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d2) else '0';
+  t120 <= '1' when signed(coproc_choose0_d1) < signed(coproc_choose0_d0) else '0';
+  t121 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
+  coproc_choose0_d0_next <= coproc_bmax1 when t121 = '1' else coproc_bmax0;
+  coproc_choose0_i0_mux <= '1' when t121 = '1' else '0';
+  t122 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
+  coproc_choose0_d1_next <= coproc_bmax3 when t122 = '1' else coproc_bmax2;
+  coproc_choose0_i1_mux <= '1' when t122 = '1' else '0';
   t123 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
-  coproc_choose_index_mux_4 <= '1' when t123 = '1' else '0';
-  t125 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
-  coproc_choose_index_mux_6 <= '1' when t125 = '1' else '0';
-  t126 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
-  coproc_choose_index_mux_7 <= '1' when t126 = '1' else '0';
-  t127 <= '1' when coproc_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t128 <= '1' when coproc_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t129 <= '1' when coproc_word(47 downto 46) /= unsigned'("10") else '0';
-  t58 <= t57 and t129;
-  t130 <= '1' when coproc_word(36 downto 35) /= unsigned'("10") else '0';
-  t60 <= t59 and t130;
-  coproc_err_code_mux_3 <= coproc_word(44 downto 37) when t60 = '1' else coproc_word(55 downto 48);
+  coproc_choose0_d2_next <= coproc_bmax5 when t123 = '1' else coproc_bmax4;
+  coproc_choose0_i2_mux <= '1' when t123 = '1' else '0';
+  t124 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
+  coproc_choose0_d3_next <= coproc_bmax7 when t124 = '1' else coproc_bmax6;
+  coproc_choose0_i3_mux <= '1' when t124 = '1' else '0';
+  t125 <= '1' when coproc_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t126 <= '1' when coproc_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t127 <= '1' when coproc_word(47 downto 46) /= unsigned'("10") else '0';
+  t36 <= t35 and t127;
+  t128 <= '1' when coproc_word(36 downto 35) /= unsigned'("10") else '0';
+  t38 <= t37 and t128;
+  coproc_err_code_mux_3 <= coproc_word(44 downto 37) when t38 = '1' else coproc_word(55 downto 48);
   coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_3, 10);
-  t133 <= t127 or t128;
-  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t133 &
+  t129 <= not coproc_choose0_f0;
+  t131 <= not bridge_refuse;
+  t132 <= t129 or t119;
+  t33 <= coproc_choose0_f0 and t132;
+  coproc_chosen_mux <= coproc_choose0_d3 when t33 = '1' else coproc_choose0_d2;
+  coproc_chosen_mux_3 <= coproc_choose0_i3 when t33 = '1' else coproc_choose0_i2;
+  t133 <= t129 or t120;
+  t34 <= coproc_choose0_f0 and t133;
+  coproc_chosen_mux_2 <= coproc_choose0_d1 when t34 = '1' else coproc_choose0_d0;
+  coproc_chosen_lt <= '1' when signed(coproc_chosen_mux) < signed(coproc_chosen_mux_2) else '0';
+  coproc_chosen_mux_4 <= coproc_choose0_i1 when t34 = '1' else coproc_choose0_i0;
+  coproc_chosen_or <= t129 or coproc_chosen_lt;
+  coproc_chosen_and <= coproc_choose0_f0 and coproc_chosen_or;
+  coproc_chosen_next <= coproc_chosen_mux_3 when coproc_chosen_and = '1' else coproc_chosen_mux_4;
+  t134 <= t125 or t126;
+  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t134 &
         coproc_cm_run) /= unsigned'("11") else '0';
-  t134 <= t60 or t58;
-  coproc_arith_sclr_next <= '1' when t133 = '1' else t134;
-  coproc_cm_state_mux <= unsigned'("00") when t134 = '1' else unsigned'("10");
-  coproc_cm_state_mux_2 <= unsigned'("00") when t133 = '1' else coproc_cm_state_mux;
-  coproc_cm_state_ne <= '1' when unsigned'(t133 & t134 & coproc_cm_state_eq &
+  t135 <= t38 or t36;
+  coproc_arith_sclr_next <= '1' when t134 = '1' else t135;
+  coproc_cm_state_mux <= unsigned'("00") when t135 = '1' else unsigned'("10");
+  coproc_cm_state_mux_2 <= unsigned'("000") when t134 = '1' else unsigned'("0" &
+        coproc_cm_state_mux);
+  coproc_cm_state_ne <= '1' when unsigned'(t134 & t135 & coproc_cm_state_eq &
         coproc_cm_run) /= unsigned'("0001") else '0';
   with coproc_cm_state select coproc_cm_state_next <=
-      unsigned'("00") when "11",
-      unsigned'("11") when "10",
-      coproc_cm_state_mux_2 when "01",
-      unsigned'("01") when others;
-  coproc_flag_unreachable_ne <= '1' when unsigned'(t134 &
+      unsigned'("000") when "100",
+      unsigned'("100") when "011",
+      unsigned'("011") when "010",
+      coproc_cm_state_mux_2 when "001",
+      unsigned'("001") when others;
+  coproc_flag_unreachable_ne <= '1' when unsigned'(t135 &
         coproc_cm_run) /= unsigned'("01") else '0';
-  t12 <= '1' when unsigned'(t133 & t134 & coproc_cm_run) /= unsigned'("001") else '0';
-  t135 <= bridge_rd or bridge_wr;
-  coproc_bus_acked_next <= bridge_access and t135;
-  t61 <= bridge_hold and bridge_refuse;
-  t65 <= bridge_hold and bridge_rd;
-  t66 <= t65 and t132;
-  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t66 & t61) /= 0 else '0';
-  t136 <= coproc_arith_r_out when t85 = '1' else coproc_rf10;
-  t137 <= coproc_arith_r_out when t84 = '1' else coproc_rf9;
-  t138 <= coproc_arith_r_out when t83 = '1' else coproc_rf8;
-  t140 <= coproc_cordic_x_out when t81 = '1' else coproc_rf7;
-  t139 <= coproc_arith_r_out when t82 = '1' else t140;
-  t141 <= coproc_arith_r_out when t80 = '1' else coproc_rf6;
-  t142 <= coproc_arith_r_out when t79 = '1' else coproc_rf5;
-  t144 <= coproc_cordic_z_out when t77 = '1' else coproc_rf4;
-  t143 <= coproc_arith_r_out when t78 = '1' else t144;
-  t145 <= coproc_arith_r_out when t76 = '1' else coproc_rf3;
-  t148 <= coproc_cordic_x_out when t71 = '1' else coproc_rf2;
-  t147 <= coproc_cordic_y_out when t73 = '1' else t148;
-  t146 <= coproc_arith_r_out when t75 = '1' else t147;
-  t149 <= coproc_arith_r_out when t69 = '1' else coproc_rf1;
-  t150 <= coproc_arith_r_out when t68 = '1' else coproc_rf0;
-  t152 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
-  t153 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
-  t154 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
-  t155 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
-  t156 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
-  t157 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
-  t158 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
-  t159 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
-  coproc_rp_addr_reduce_or <= '1' when unsigned'(t153 & t159) /= 0 else '0';
-  t160 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
-  t161 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
-  t162 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
-  t163 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
-  t164 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
-  t165 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
-  t166 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
-  t167 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
-  t168 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
-  t169 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
-  t170 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
-  t171 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
-  t172 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
-  t173 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
-  t174 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
-  t175 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
-  t176 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
-  t177 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
-  t178 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
-  t179 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
-  t180 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
-  t181 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
-  t182 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
-  t183 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
-  t184 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
-  t185 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
-  t186 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
-  t187 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
-  t188 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
-  t189 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
-  t190 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
-  t191 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
-  t192 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
-  t193 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
-  t194 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
-  t195 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
-  t196 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
-  t197 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
-  t198 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
-  t199 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
-  t200 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
-  t201 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
-  t202 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
-  t203 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
-  t204 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
-  t205 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
-  t206 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
-  t207 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
-  t208 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
-  t209 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
-  t210 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
-  t211 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
-  t212 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
-  t213 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
-  t214 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
-  t215 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
-  t216 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
-  t217 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
-  t218 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
-  t219 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
-  t220 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
-  t221 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
-  t222 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
-  t223 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
-  t224 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
-  t225 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
-  t226 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
-  t227 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
-  t228 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
-  t229 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
-  t230 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
-  t231 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
-  t232 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
-  t233 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
-  t234 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
-  t235 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
-  t236 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
-  t237 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
-  t238 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
-  t239 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
-  t240 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
-  t241 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
-  t242 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
-  t243 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
-  t244 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
-  t245 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
-  t246 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
-  t247 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
-  t248 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
-  t249 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
-  t250 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
-  t251 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
-  t252 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
-  t253 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
-  t254 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
-  t255 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
-  t256 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
-  t257 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
-  t258 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
-  t259 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
-  t260 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
-  t261 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
-  t262 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
-  t263 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
-  t264 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
-  t265 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
-  t266 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
-  t267 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
-  t268 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
-  t269 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
-  t270 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
-  t271 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
-  t272 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
-  t273 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
-  t274 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
-  t275 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
-  t276 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
-  t277 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
-  t278 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
-  t279 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
-  t280 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
-  t281 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
-  t282 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
-  t283 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
-  t284 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
-  t285 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
-  t286 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
-  t287 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
-  t288 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
-  t289 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
-  t290 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
-  t291 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
-  t292 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
-  t293 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
-  t294 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
-  t295 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
-  t296 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
-  t297 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
-  t298 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
-  t299 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
-  t300 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
-  t301 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
-  t302 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
-  t303 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
-  t304 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
-  t305 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
-  t306 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
-  t307 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
-  t308 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
-  t309 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
-  t310 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
-  t311 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
-  t312 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
-  t313 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
-  t314 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
-  t315 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
-  t316 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
-  t317 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
-  t318 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
-  t319 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
-  t320 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
-  t321 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
-  t322 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
-  t323 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
-  t324 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
-  t325 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
-  t326 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
-  t327 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
-  t328 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
-  t329 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
-  t330 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
-  t331 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
-  t332 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
-  t333 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
-  t334 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
-  t335 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
-  t336 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
-  t337 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
-  t338 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
-  t339 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
-  t340 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
-  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t338 & t339 & t340) /= 0 else '0';
-  t341 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
-  t342 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
-  t343 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
-  t344 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
-  t345 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
-  t346 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
-  t347 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
-  t348 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
-  t349 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
-  t350 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
-  t351 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
-  t352 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
-  t353 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
-  t354 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
-  t355 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
-  t356 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
-  t357 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
-  t358 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
-  t359 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
-  t360 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
-  t361 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
-  t362 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
-  t363 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
-  t364 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
-  t365 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
-  t366 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
-  t367 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
-  t368 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
-  t369 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
-  t370 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
-  t371 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
-  t372 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
-  t373 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
-  t374 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
-  coproc_h_cur6_reduce_and <= '1' when unsigned'(t63 & t375) = unsigned'("11") else '0';
-  coproc_h_cur5_reduce_and <= '1' when unsigned'(t63 & t376) = unsigned'("11") else '0';
-  coproc_h_cur4_reduce_and <= '1' when unsigned'(t63 & t377) = unsigned'("11") else '0';
-  coproc_h_cur3_reduce_and <= '1' when unsigned'(t63 & t378) = unsigned'("11") else '0';
-  coproc_h_cur2_reduce_and <= '1' when unsigned'(t63 & t379) = unsigned'("11") else '0';
-  coproc_h_cur1_reduce_and <= '1' when unsigned'(t63 & t380) = unsigned'("11") else '0';
-  coproc_h_az_reduce_and <= '1' when unsigned'(t63 & t381) = unsigned'("11") else '0';
-  coproc_h_ay_reduce_and <= '1' when unsigned'(t63 & t382) = unsigned'("11") else '0';
-  coproc_h_ax_reduce_and <= '1' when unsigned'(t63 & t383) = unsigned'("11") else '0';
-  coproc_h_oz_reduce_and <= '1' when unsigned'(t63 & t384) = unsigned'("11") else '0';
-  coproc_h_oy_reduce_and <= '1' when unsigned'(t63 & t385) = unsigned'("11") else '0';
-  coproc_h_ox_reduce_and <= '1' when unsigned'(t63 & t386) = unsigned'("11") else '0';
-  coproc_h_nz_reduce_and <= '1' when unsigned'(t63 & t387) = unsigned'("11") else '0';
-  coproc_h_ny_reduce_and <= '1' when unsigned'(t63 & t388) = unsigned'("11") else '0';
-  coproc_h_nx_reduce_and <= '1' when unsigned'(t63 & t389) = unsigned'("11") else '0';
-  coproc_h_pz_reduce_and <= '1' when unsigned'(t63 & t390) = unsigned'("11") else '0';
-  coproc_h_py_reduce_and <= '1' when unsigned'(t63 & t391) = unsigned'("11") else '0';
-  coproc_h_px_reduce_and <= '1' when unsigned'(t63 & t392) = unsigned'("11") else '0';
-  t393 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
-  t394 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
-  t395 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
-  t396 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
-  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t397 = '1' else unsigned'("00");
-  coproc_irq_clear <= coproc_irq_clear_mux when t63 = '1' else unsigned'("00");
+  t11 <= '1' when unsigned'(t134 & t135 & coproc_cm_run) /= unsigned'("001") else '0';
+  t136 <= bridge_rd or bridge_wr;
+  coproc_bus_acked_next <= bridge_access and t136;
+  t39 <= bridge_hold and bridge_refuse;
+  t41 <= bridge_hold and bridge_rd;
+  t42 <= t41 and t131;
+  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t42 & t39) /= 0 else '0';
+  t138 <= coproc_cordic_z_out when t78 = '1' else coproc_rf17;
+  t137 <= coproc_arith_r_out when t80 = '1' else t138;
+  t140 <= coproc_cordic_z_out when t75 = '1' else coproc_rf16;
+  t139 <= coproc_arith_r_out when t76 = '1' else t140;
+  t142 <= coproc_cordic_y_out when t73 = '1' else coproc_rf15;
+  t141 <= coproc_arith_r_out when t74 = '1' else t142;
+  t144 <= coproc_cordic_y_out when t70 = '1' else coproc_rf14;
+  t143 <= coproc_arith_r_out when t71 = '1' else t144;
+  t147 <= coproc_cordic_y_out when t67 = '1' else coproc_rf13;
+  t146 <= coproc_cordic_z_out when t68 = '1' else t147;
+  t145 <= coproc_arith_r_out when t69 = '1' else t146;
+  t148 <= coproc_cordic_z_out when t66 = '1' else coproc_rf12;
+  t152 <= coproc_cordic_x_out when t62 = '1' else coproc_rf11;
+  t151 <= coproc_cordic_y_out when t63 = '1' else t152;
+  t150 <= coproc_cordic_z_out when t64 = '1' else t151;
+  t149 <= coproc_arith_r_out when t65 = '1' else t150;
+  t153 <= coproc_arith_r_out when t60 = '1' else coproc_rf10;
+  t154 <= coproc_arith_r_out when t59 = '1' else coproc_rf9;
+  t155 <= coproc_arith_r_out when t58 = '1' else coproc_rf8;
+  t157 <= coproc_cordic_x_out when t56 = '1' else coproc_rf7;
+  t156 <= coproc_arith_r_out when t57 = '1' else t157;
+  t158 <= coproc_arith_r_out when t55 = '1' else coproc_rf6;
+  t159 <= coproc_arith_r_out when t54 = '1' else coproc_rf5;
+  t161 <= coproc_cordic_z_out when t52 = '1' else coproc_rf4;
+  t160 <= coproc_arith_r_out when t53 = '1' else t161;
+  t162 <= coproc_arith_r_out when t51 = '1' else coproc_rf3;
+  t165 <= coproc_cordic_x_out when t48 = '1' else coproc_rf2;
+  t164 <= coproc_cordic_y_out when t49 = '1' else t165;
+  t163 <= coproc_arith_r_out when t50 = '1' else t164;
+  t166 <= coproc_arith_r_out when t47 = '1' else coproc_rf1;
+  t167 <= coproc_arith_r_out when t46 = '1' else coproc_rf0;
+  t169 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
+  t170 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
+  t171 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
+  t172 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
+  t173 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
+  t174 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
+  t175 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
+  t176 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
+  t177 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
+  t178 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
+  t179 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
+  t180 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
+  t181 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
+  t182 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
+  t183 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
+  t184 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
+  t185 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
+  t186 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
+  t187 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
+  t188 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
+  t189 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
+  t190 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
+  t191 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
+  t192 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
+  t193 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
+  t194 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
+  t195 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
+  t196 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
+  t197 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
+  t198 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
+  t199 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
+  t200 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
+  t201 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
+  t202 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
+  t203 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
+  t204 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
+  t205 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
+  t206 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
+  t207 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
+  t208 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
+  t209 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
+  t210 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
+  t211 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
+  t212 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
+  t213 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
+  t214 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
+  t215 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
+  t216 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
+  t217 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
+  t218 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
+  t219 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
+  t220 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
+  t221 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
+  t222 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
+  t223 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
+  t224 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
+  t225 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
+  t226 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
+  t227 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
+  t228 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
+  t229 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
+  t230 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
+  t231 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
+  t232 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
+  t233 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
+  t234 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
+  t235 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
+  t236 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
+  t237 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
+  t238 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
+  t239 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
+  t240 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
+  t241 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
+  t242 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
+  t243 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
+  t244 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
+  t245 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
+  t246 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
+  t247 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
+  t248 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
+  t249 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
+  t250 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
+  t251 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
+  t252 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
+  t253 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
+  t254 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
+  t255 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
+  t256 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
+  t257 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
+  t258 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
+  t259 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
+  t260 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
+  t261 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
+  t262 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
+  t263 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
+  t264 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
+  t265 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
+  t266 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
+  t267 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
+  t268 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
+  t269 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
+  t270 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
+  t271 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
+  t272 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
+  t273 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
+  t274 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
+  t275 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
+  t276 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
+  t277 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
+  t278 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
+  t279 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
+  t280 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
+  t281 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
+  t282 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
+  t283 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
+  t284 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
+  t285 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
+  t286 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
+  t287 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
+  t288 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
+  t289 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
+  t290 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
+  t291 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
+  t292 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
+  t293 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
+  t294 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
+  t295 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
+  t296 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
+  t297 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
+  t298 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
+  t299 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
+  t300 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
+  t301 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
+  t302 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
+  t303 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
+  t304 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
+  t305 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
+  t306 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
+  t307 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
+  t308 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
+  t309 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
+  t310 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
+  t311 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
+  t312 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
+  t313 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
+  t314 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
+  t315 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
+  t316 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
+  t317 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
+  t318 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
+  t319 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
+  t320 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
+  t321 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
+  t322 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
+  t323 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
+  t324 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
+  t325 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
+  t326 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
+  t327 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
+  t328 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
+  t329 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
+  t330 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
+  t331 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
+  t332 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
+  t333 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
+  t334 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
+  t335 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
+  t336 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
+  t337 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
+  t338 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
+  t339 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
+  t340 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
+  t341 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
+  t342 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
+  t343 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
+  t344 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
+  t345 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
+  t346 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
+  t347 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
+  t348 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
+  t349 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
+  t350 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
+  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t348 & t349 & t350) /= 0 else '0';
+  t351 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
+  t352 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
+  t353 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
+  t354 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
+  t355 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
+  t356 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
+  t357 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
+  t358 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
+  t359 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
+  t360 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
+  t361 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
+  t362 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
+  t363 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
+  t364 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
+  t365 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
+  t366 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
+  t367 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
+  t368 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
+  t369 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
+  t370 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
+  t371 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
+  t372 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
+  t373 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
+  t374 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
+  t375 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
+  t376 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
+  t377 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
+  t378 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
+  t379 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
+  t380 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
+  t381 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
+  t382 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
+  t383 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
+  t384 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
+  coproc_h_cur6_reduce_and <= '1' when unsigned'(t45 & t385) = unsigned'("11") else '0';
+  coproc_h_cur5_reduce_and <= '1' when unsigned'(t45 & t386) = unsigned'("11") else '0';
+  coproc_h_cur4_reduce_and <= '1' when unsigned'(t45 & t387) = unsigned'("11") else '0';
+  coproc_h_cur3_reduce_and <= '1' when unsigned'(t45 & t388) = unsigned'("11") else '0';
+  coproc_h_cur2_reduce_and <= '1' when unsigned'(t45 & t389) = unsigned'("11") else '0';
+  coproc_h_cur1_reduce_and <= '1' when unsigned'(t45 & t390) = unsigned'("11") else '0';
+  coproc_h_az_reduce_and <= '1' when unsigned'(t45 & t391) = unsigned'("11") else '0';
+  coproc_h_ay_reduce_and <= '1' when unsigned'(t45 & t392) = unsigned'("11") else '0';
+  coproc_h_ax_reduce_and <= '1' when unsigned'(t45 & t393) = unsigned'("11") else '0';
+  coproc_h_oz_reduce_and <= '1' when unsigned'(t45 & t394) = unsigned'("11") else '0';
+  coproc_h_oy_reduce_and <= '1' when unsigned'(t45 & t395) = unsigned'("11") else '0';
+  coproc_h_ox_reduce_and <= '1' when unsigned'(t45 & t396) = unsigned'("11") else '0';
+  coproc_h_nz_reduce_and <= '1' when unsigned'(t45 & t397) = unsigned'("11") else '0';
+  coproc_h_ny_reduce_and <= '1' when unsigned'(t45 & t398) = unsigned'("11") else '0';
+  coproc_h_nx_reduce_and <= '1' when unsigned'(t45 & t399) = unsigned'("11") else '0';
+  coproc_h_pz_reduce_and <= '1' when unsigned'(t45 & t400) = unsigned'("11") else '0';
+  coproc_h_py_reduce_and <= '1' when unsigned'(t45 & t401) = unsigned'("11") else '0';
+  coproc_h_px_reduce_and <= '1' when unsigned'(t45 & t402) = unsigned'("11") else '0';
+  t403 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
+  t404 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
+  t405 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
+  t406 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
+  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t407 = '1' else unsigned'("00");
+  coproc_irq_clear <= coproc_irq_clear_mux when t45 = '1' else unsigned'("00");
   coproc_irq_pending_not <= not coproc_irq_clear;
   coproc_irq_pending_and <= coproc_irq_pending and coproc_irq_pending_not;
   coproc_irq_pending_next <= coproc_irq_pending_and or coproc_irq_pending_and_2;
-  coproc_bus_err_reduce_or <= '1' when unsigned'(t375 & t376 & t377 & t378 & t379 & t380 & t381 &
-        t382 & t383 & t384 & t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t398 &
-        t397) /= 0 else '0';
-  coproc_irq_enable_reduce_and <= '1' when unsigned'(t63 & t398) = unsigned'("11") else '0';
-  t399 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
-  t400 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
-  t401 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
-  t402 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
-  t403 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
-  t404 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
-  t405 <= '1' when bridge_access_addr = 0 else '0';
-  t407 <= '1' when t61 = '1' else coproc_bus_err;
-  t408 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
-  t409 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
-  t410 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
-  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t410 & t157) /= 0 else '0';
-  t411 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
-  t412 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
-  t413 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
-  t414 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
-  t415 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
-  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t415 & t156) /= 0 else '0';
-  t416 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
-  t417 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
-  t418 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
-  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t412 & t418) /= 0 else '0';
-  t419 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
-  t420 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
-  t421 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
-  t422 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
-  t423 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
-  t424 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
-  t425 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
-  t426 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
-  t427 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
-  t428 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
-  t429 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
-  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t424 & t429) /= 0 else '0';
-  t430 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
-  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t413 & t419 & t152 & t430) /= 0 else '0';
-  t431 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
-  t432 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
-  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t421 & t432) /= 0 else '0';
-  t433 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
-  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t427 & t433) /= 0 else '0';
-  t434 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
-  t435 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
-  t436 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
-  t437 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
-  t438 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
-  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t426 & t438) /= 0 else '0';
-  t439 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
-  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t422 & t439) /= 0 else '0';
-  t440 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
-  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t411 & t417 & t434 & t440) /= 0 else '0';
-  t441 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
-  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t435 & t441) /= 0 else '0';
-  t442 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
-  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t436 & t442 & t154 & t160) /= 0 else '0';
-  t443 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
-  t444 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
-  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t409 & t444) /= 0 else '0';
-  t445 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
-  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t416 & t445) /= 0 else '0';
-  t446 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
-  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t423 & t428 & t446 & t158) /= 0 else '0';
-  t5 <= '1' when unsigned'(t375 & t376 & t377 & t378 & t379 & t380 & t381 & t382 & t383 & t384 &
-        t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t398 & t338 & t339 & t340 & t341 &
-        t342 & t343 & t344 & t345 & t346 & t347 & t348 & t349 & t350 & t351 & t352 & t353 & t354 &
-        t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 & t363 & t364 & t365 & t366 & t367 &
-        t368 & t369 & t370 & t371 & t372 & t373 & t374 & t393 & t394 & t395 & t396 & t399 & t400 &
-        t401 & t402 & t403 & t404 & t405 & t397 & t408 & t409 & t410 & t411 & t412 & t413 & t414 &
-        t415 & t416 & t417 & t418 & t419 & t420 & t421 & t422 & t423 & t424 & t152 & t425 & t426 &
-        t427 & t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 & t438 & t439 &
-        t440 & t441 & t442 & t443 & t444 & t445 & t446 & t153 & t154 & t155 & t156 & t157 & t158 &
-        t159 & t160 & t161 & t162 & t163 & t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 &
-        t246 & t245 & t244 & t243 & t242 & t241 & t239 & t238 & t237 & t236 & t235 & t234 & t233 &
-        t232 & t231 & t230 & t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 & t219 &
-        t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t206 & t205 & t204 &
-        t203 & t202 & t201 & t200 & t199 & t198 & t197 & t195 & t194 & t193 & t192 & t191 & t190 &
-        t189 & t188 & t187 & t186 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 &
-        t175 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t326 & t325 &
-        t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 & t315 & t314 & t313 & t312 & t311 &
-        t310 & t309 & t308 & t307 & t306 & t304 & t303 & t302 & t301 & t300 & t299 & t298 & t297 &
-        t296 & t295 & t293 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 & t282 &
-        t281 & t280 & t279 & t278 & t277 & t276 & t275 & t274 & t273 & t271 & t270 & t269 & t268 &
-        t267 & t266 & t265 & t264 & t263 & t262 & t260 & t259 & t258 & t257 & t256 & t255 & t254 &
-        t253 & t252 & t251 & t249 & t248 & t247 & t240 & t229 & t218 & t207 & t196 & t185 & t174 &
-        t327 & t316 & t305 & t294 & t283 & t272 & t261 & t250 & t173 & t172) /= 0 else '0';
-  t6 <= '1' when unsigned'(t408 & t409 & t410 & t411 & t412 & t413 & t414 & t415 & t416 & t417 &
-        t418 & t419 & t420 & t421 & t422 & t423 & t424 & t152 & t425 & t426 & t427 & t428 & t429 &
-        t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 & t438 & t439 & t440 & t441 & t442 &
-        t443 & t444 & t445 & t446 & t153 & t154 & t155 & t156 & t157 & t158 & t159 & t160 & t161 &
-        t162 & t163 & t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 & t246 & t245 & t244 &
-        t243 & t242 & t241 & t239 & t238 & t237 & t236 & t235 & t234 & t233 & t232 & t231 & t230 &
-        t228 & t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t217 & t216 & t215 &
-        t214 & t213 & t212 & t211 & t210 & t209 & t208 & t206 & t205 & t204 & t203 & t202 & t201 &
-        t200 & t199 & t198 & t197 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 &
-        t186 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t337 & t336 &
-        t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t326 & t325 & t324 & t323 & t322 &
-        t321 & t320 & t319 & t318 & t317 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t308 &
-        t307 & t306 & t304 & t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t293 &
-        t292 & t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 & t282 & t281 & t280 & t279 &
-        t278 & t277 & t276 & t275 & t274 & t273 & t271 & t270 & t269 & t268 & t267 & t266 & t265 &
-        t264 & t263 & t262 & t260 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 &
-        t249 & t248 & t247 & t240 & t229 & t218 & t207 & t196 & t185 & t174 & t327 & t316 & t305 &
-        t294 & t283 & t272 & t261 & t250 & t173 & t172) /= 0 else '0';
-  coproc_rp_en <= t6 when t66 = '1' else '0';
-  t151 <= t407 when t5 = '1' else '1';
-  t406 <= t151 when t66 = '1' else t407;
-  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t406;
+  coproc_bus_err_reduce_or <= '1' when unsigned'(t385 & t386 & t387 & t388 & t389 & t390 & t391 &
+        t392 & t393 & t394 & t395 & t396 & t397 & t398 & t399 & t400 & t401 & t402 & t408 &
+        t407) /= 0 else '0';
+  coproc_irq_enable_reduce_and <= '1' when unsigned'(t45 & t408) = unsigned'("11") else '0';
+  t409 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
+  t410 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
+  t411 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
+  t412 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
+  t413 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
+  t414 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
+  t415 <= '1' when bridge_access_addr = 0 else '0';
+  t417 <= '1' when t39 = '1' else coproc_bus_err;
+  t418 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
+  t419 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
+  t420 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
+  t421 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
+  t422 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
+  t423 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
+  t424 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
+  t425 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
+  t426 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
+  t427 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
+  t428 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
+  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t422 & t428) /= 0 else '0';
+  t429 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
+  t430 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
+  t431 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
+  t432 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
+  t433 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
+  t434 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
+  t435 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
+  t436 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
+  t437 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
+  t438 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
+  t439 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
+  t440 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
+  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t434 & t440) /= 0 else '0';
+  t441 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
+  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t423 & t429 & t435 & t441) /= 0 else '0';
+  t442 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
+  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t431 & t442) /= 0 else '0';
+  t443 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
+  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t438 & t443) /= 0 else '0';
+  t444 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
+  t445 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
+  t446 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
+  t447 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
+  t448 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
+  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t437 & t448) /= 0 else '0';
+  t449 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
+  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t432 & t449) /= 0 else '0';
+  t450 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
+  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t421 & t427 & t444 & t450) /= 0 else '0';
+  t451 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
+  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t445 & t451) /= 0 else '0';
+  t452 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
+  t453 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
+  t454 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
+  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t419 & t454) /= 0 else '0';
+  t455 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
+  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t426 & t455) /= 0 else '0';
+  t456 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
+  t457 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
+  t458 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
+  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t446 & t452 & t458 & t170) /= 0 else '0';
+  t459 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
+  t460 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
+  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t425 & t460) /= 0 else '0';
+  t461 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
+  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t420 & t461) /= 0 else '0';
+  t462 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
+  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t433 & t439 & t456 & t462) /= 0 else '0';
+  t463 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
+  coproc_rp_addr_reduce_or <= '1' when unsigned'(t457 & t463) /= 0 else '0';
+  t5 <= '1' when unsigned'(t385 & t386 & t387 & t388 & t389 & t390 & t391 & t392 & t393 & t394 &
+        t395 & t396 & t397 & t398 & t399 & t400 & t401 & t402 & t408 & t348 & t349 & t350 & t351 &
+        t352 & t353 & t354 & t355 & t356 & t357 & t358 & t359 & t360 & t361 & t362 & t363 & t364 &
+        t365 & t366 & t367 & t368 & t369 & t370 & t371 & t372 & t373 & t374 & t375 & t376 & t377 &
+        t378 & t379 & t380 & t381 & t382 & t383 & t384 & t403 & t404 & t405 & t406 & t409 & t410 &
+        t411 & t412 & t413 & t414 & t415 & t407 & t418 & t419 & t420 & t421 & t422 & t423 & t424 &
+        t425 & t426 & t427 & t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 &
+        t438 & t439 & t440 & t441 & t169 & t442 & t443 & t444 & t445 & t446 & t447 & t448 & t449 &
+        t450 & t451 & t452 & t453 & t454 & t455 & t456 & t457 & t458 & t459 & t460 & t461 & t462 &
+        t463 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 &
+        t256 & t255 & t254 & t253 & t252 & t251 & t249 & t248 & t247 & t246 & t245 & t244 & t243 &
+        t242 & t241 & t240 & t238 & t237 & t236 & t235 & t234 & t233 & t232 & t231 & t230 & t229 &
+        t227 & t226 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t216 & t215 & t214 &
+        t213 & t212 & t211 & t210 & t209 & t208 & t207 & t205 & t204 & t203 & t202 & t201 & t200 &
+        t199 & t198 & t197 & t196 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 &
+        t185 & t347 & t346 & t345 & t344 & t343 & t342 & t341 & t340 & t339 & t338 & t336 & t335 &
+        t334 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t325 & t324 & t323 & t322 & t321 &
+        t320 & t319 & t318 & t317 & t316 & t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 &
+        t306 & t305 & t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t292 &
+        t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 & t278 &
+        t277 & t276 & t275 & t274 & t273 & t272 & t270 & t269 & t268 & t267 & t266 & t265 & t264 &
+        t263 & t262 & t261 & t259 & t258 & t257 & t250 & t239 & t228 & t217 & t206 & t195 & t184 &
+        t337 & t326 & t315 & t304 & t293 & t282 & t271 & t260 & t183 & t182) /= 0 else '0';
+  t6 <= '1' when unsigned'(t418 & t419 & t420 & t421 & t422 & t423 & t424 & t425 & t426 & t427 &
+        t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 & t438 & t439 & t440 &
+        t441 & t169 & t442 & t443 & t444 & t445 & t446 & t447 & t448 & t449 & t450 & t451 & t452 &
+        t453 & t454 & t455 & t456 & t457 & t458 & t459 & t460 & t461 & t462 & t463 & t170 & t171 &
+        t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t256 & t255 & t254 &
+        t253 & t252 & t251 & t249 & t248 & t247 & t246 & t245 & t244 & t243 & t242 & t241 & t240 &
+        t238 & t237 & t236 & t235 & t234 & t233 & t232 & t231 & t230 & t229 & t227 & t226 & t225 &
+        t224 & t223 & t222 & t221 & t220 & t219 & t218 & t216 & t215 & t214 & t213 & t212 & t211 &
+        t210 & t209 & t208 & t207 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 &
+        t196 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t347 & t346 &
+        t345 & t344 & t343 & t342 & t341 & t340 & t339 & t338 & t336 & t335 & t334 & t333 & t332 &
+        t331 & t330 & t329 & t328 & t327 & t325 & t324 & t323 & t322 & t321 & t320 & t319 & t318 &
+        t317 & t316 & t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t303 &
+        t302 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t292 & t291 & t290 & t289 &
+        t288 & t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 & t278 & t277 & t276 & t275 &
+        t274 & t273 & t272 & t270 & t269 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 &
+        t259 & t258 & t257 & t250 & t239 & t228 & t217 & t206 & t195 & t184 & t337 & t326 & t315 &
+        t304 & t293 & t282 & t271 & t260 & t183 & t182) /= 0 else '0';
+  coproc_rp_en <= t6 when t42 = '1' else '0';
+  t168 <= t417 when t5 = '1' else '1';
+  t416 <= t168 when t42 = '1' else t417;
+  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t416;
   with bridge_access_addr select coproc_bus_err_pmux <=
-      t406 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
+      t416 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
       coproc_bus_err_mux when "000000100",
       '1' when others;
-  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t63 = '1' else t406;
-  t447 <= unsigned'("0000000000000000") when t61 = '1' else coproc_gdb_reg;
+  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t45 = '1' else t416;
+  t464 <= unsigned'("0000000000000000") when t39 = '1' else coproc_gdb_reg;
   with bridge_access_addr select coproc_gdb_reg_pmux <=
-      t447 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
+      t464 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
       unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
       unsigned'("0011001001000100") when "100011011",
       unsigned'("1111100000000000") when "100011010",
@@ -4375,92 +4428,77 @@ begin
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t66 = '1' else t447;
-  coproc_start_req_mux <= bridge_access_data(0) when t448 = '1' else '0';
-  coproc_start_req <= coproc_start_req_mux when t63 = '1' else '0';
-  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t150;
-  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t149;
-  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t146;
-  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t145;
-  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t143;
-  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t142;
-  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t141;
-  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t139;
-  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t138;
-  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t137;
-  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t136;
-  t11 <= '1' when unsigned'(coproc_start_req & coproc_flag_out_of_limits_next &
-        coproc_cm_run) /= 0 else '0';
-  t15 <= '1' when unsigned'(coproc_start_req & coproc_flag_out_of_limits_next) /= 0 else '0';
-  coproc_bus_err_next <= '1' when t64 = '1' else coproc_bus_err_mux_2;
-  t453 <= '1' when coproc_cm_state = unsigned'("10") else '0';
-  coproc_cm_state_reduce_bool <= '1' when unsigned'(coproc_start_req &
-        coproc_flag_out_of_limits_next & t453 & coproc_cm_run) /= 0 else '0';
-  coproc_cm_state_reduce_and <= '1' when unsigned'(coproc_cm_state_reduce_bool &
-        coproc_cm_state_ne) = unsigned'("11") else '0';
-  t7 <= '1' when unsigned'(coproc_cm_run & t453) /= 0 else '0';
-  t10 <= '1' when unsigned'(coproc_cm_run & coproc_flag_out_of_limits_next & t453) /= 0 else '0';
-  coproc_cycles_next <= coproc_cycles_add when t10 = '1' else unsigned'("0000000000000001");
-  coproc_cycles_reduce_bool <= '1' when unsigned'(coproc_start_req & t10) /= 0 else '0';
-  t13 <= not t453;
-  coproc_busy_reduce_and <= '1' when unsigned'(t11 & t12 & t13) = unsigned'("111") else '0';
-  t14 <= not t7;
-  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t14 & t15 &
+  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t42 = '1' else t464;
+  coproc_start_req_mux <= bridge_access_data(0) when t465 = '1' else '0';
+  coproc_start_req <= coproc_start_req_mux when t45 = '1' else '0';
+  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t167;
+  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t166;
+  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t163;
+  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t162;
+  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t160;
+  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t159;
+  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t158;
+  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t156;
+  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t155;
+  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t154;
+  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t153;
+  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t149;
+  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t148;
+  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t145;
+  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t143;
+  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t141;
+  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t139;
+  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t137;
+  coproc_bus_err_next <= '1' when t40 = '1' else coproc_bus_err_mux_2;
+  t470 <= '1' when coproc_cm_state = 0 else '0';
+  coproc_cm_starting <= coproc_start_req when t470 = '1' else '0';
+  coproc_cycles_next <= unsigned'("0000000000000001") when t470 = '1' else coproc_cycles_add;
+  coproc_rf0_next <= coproc_rf0_mux when t470 = '1' else t167;
+  coproc_rf1_next <= coproc_rf1_mux when t470 = '1' else t166;
+  coproc_rf2_next <= coproc_rf2_mux when t470 = '1' else t163;
+  coproc_rf3_next <= coproc_rf3_mux when t470 = '1' else t162;
+  coproc_rf4_next <= coproc_rf4_mux when t470 = '1' else t160;
+  coproc_rf5_next <= coproc_rf5_mux when t470 = '1' else t159;
+  coproc_rf6_next <= coproc_rf6_mux when t470 = '1' else t158;
+  coproc_rf7_next <= coproc_rf7_mux when t470 = '1' else t156;
+  coproc_rf8_next <= coproc_rf8_mux when t470 = '1' else t155;
+  coproc_rf9_next <= coproc_rf9_mux when t470 = '1' else t154;
+  coproc_rf10_next <= coproc_rf10_mux when t470 = '1' else t153;
+  coproc_rf11_next <= coproc_rf11_mux when t470 = '1' else t149;
+  coproc_rf12_next <= coproc_rf12_mux when t470 = '1' else t148;
+  coproc_rf13_next <= coproc_rf13_mux when t470 = '1' else t145;
+  coproc_rf14_next <= coproc_rf14_mux when t470 = '1' else t143;
+  coproc_rf15_next <= coproc_rf15_mux when t470 = '1' else t141;
+  coproc_rf16_next <= coproc_rf16_mux when t470 = '1' else t139;
+  coproc_rf17_next <= coproc_rf17_mux when t470 = '1' else t137;
+  t9 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t470) /= 0 else '0';
+  t10 <= '1' when unsigned'(coproc_start_req & t470) /= unsigned'("01") else '0';
+  coproc_busy_reduce_and <= '1' when unsigned'(t9 & t10 & t11) = unsigned'("111") else '0';
+  t12 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t470) /= 0 else '0';
+  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t10 & t12 &
         coproc_flag_invalid_ne) = unsigned'("111") else '0';
-  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t14 & t15 & t16 &
+  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t10 & t12 & t13 &
         coproc_flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  t454 <= '1' when coproc_cm_state = 0 else '0';
-  coproc_cm_starting <= coproc_start_req when t454 = '1' else '0';
-  coproc_rf0_next <= coproc_rf0_mux when t454 = '1' else t150;
-  coproc_rf1_next <= coproc_rf1_mux when t454 = '1' else t149;
-  coproc_rf2_next <= coproc_rf2_mux when t454 = '1' else t146;
-  coproc_rf3_next <= coproc_rf3_mux when t454 = '1' else t145;
-  coproc_rf4_next <= coproc_rf4_mux when t454 = '1' else t143;
-  coproc_rf5_next <= coproc_rf5_mux when t454 = '1' else t142;
-  coproc_rf6_next <= coproc_rf6_mux when t454 = '1' else t141;
-  coproc_rf7_next <= coproc_rf7_mux when t454 = '1' else t139;
-  coproc_rf8_next <= coproc_rf8_mux when t454 = '1' else t138;
-  coproc_rf9_next <= coproc_rf9_mux when t454 = '1' else t137;
-  coproc_rf10_next <= coproc_rf10_mux when t454 = '1' else t136;
-  t19 <= '1' when unsigned'(coproc_cm_run & t454) /= 0 else '0';
-  t20 <= '1' when unsigned'(coproc_start_req & t454) /= unsigned'("01") else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t19 & t20) = unsigned'("11") else '0';
-  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t19 & t20 & coproc_flag_unreachable_ne &
+  t16 <= '1' when unsigned'(coproc_cm_run & t470) /= 0 else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t10 & t16) = unsigned'("11") else '0';
+  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t10 & t16 & coproc_flag_unreachable_ne &
         coproc_flag_unreachable_ne_2) = unsigned'("1111") else '0';
-  t455 <= t33 when coproc_cm_run = '1' else coproc_trace_row;
-  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t455;
-  coproc_trace_row_next <= coproc_trace_row_mux when t454 = '1' else t455;
-  t457 <= coproc_cordic_z_out when t51 = '1' else coproc_rf17;
-  t456 <= coproc_arith_r_out when t52 = '1' else t457;
-  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t456;
-  coproc_rf17_next <= coproc_rf17_mux when t454 = '1' else t456;
-  t459 <= coproc_cordic_z_out when t49 = '1' else coproc_rf16;
-  t458 <= coproc_arith_r_out when t50 = '1' else t459;
-  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t458;
-  coproc_rf16_next <= coproc_rf16_mux when t454 = '1' else t458;
-  t461 <= coproc_cordic_y_out when t47 = '1' else coproc_rf15;
-  t460 <= coproc_arith_r_out when t48 = '1' else t461;
-  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t460;
-  coproc_rf15_next <= coproc_rf15_mux when t454 = '1' else t460;
-  t463 <= coproc_cordic_y_out when t45 = '1' else coproc_rf14;
-  t462 <= coproc_arith_r_out when t46 = '1' else t463;
-  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t462;
-  coproc_rf14_next <= coproc_rf14_mux when t454 = '1' else t462;
-  t466 <= coproc_cordic_y_out when t42 = '1' else coproc_rf13;
-  t465 <= coproc_cordic_z_out when t43 = '1' else t466;
-  t464 <= coproc_arith_r_out when t44 = '1' else t465;
-  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t464;
-  coproc_rf13_next <= coproc_rf13_mux when t454 = '1' else t464;
-  t467 <= coproc_cordic_z_out when t41 = '1' else coproc_rf12;
-  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t467;
-  coproc_rf12_next <= coproc_rf12_mux when t454 = '1' else t467;
-  t471 <= coproc_cordic_x_out when t37 = '1' else coproc_rf11;
-  t470 <= coproc_cordic_y_out when t38 = '1' else t471;
-  t469 <= coproc_cordic_z_out when t39 = '1' else t470;
-  t468 <= coproc_arith_r_out when t40 = '1' else t469;
-  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t468;
-  coproc_rf11_next <= coproc_rf11_mux when t454 = '1' else t468;
-  t472 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
+  t471 <= '1' when coproc_cm_state = unsigned'("011") else '0';
+  t472 <= '1' when coproc_cm_state = unsigned'("010") else '0';
+  coproc_choose_step <= '1' when unsigned'(t471 & t472) /= 0 else '0';
+  coproc_cm_state_reduce_bool <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run &
+        t470 & t471 & t472) /= 0 else '0';
+  coproc_cm_state_reduce_and <= '1' when unsigned'(t10 & coproc_cm_state_reduce_bool &
+        coproc_cm_state_ne) = unsigned'("111") else '0';
+  coproc_cycles_reduce_or <= '1' when unsigned'(coproc_cm_run & coproc_flag_out_of_limits_next &
+        t471 & t472) /= 0 else '0';
+  coproc_cycles_reduce_bool <= '1' when unsigned'(t470 & coproc_cycles_reduce_or) /= 0 else '0';
+  coproc_cycles_reduce_and <= '1' when unsigned'(t10 &
+        coproc_cycles_reduce_bool) = unsigned'("11") else '0';
+  t473 <= t32 when coproc_cm_run = '1' else coproc_trace_row;
+  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t473;
+  coproc_trace_row_next <= coproc_trace_row_mux when t470 = '1' else t473;
+  t474 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
   with bridge_access_addr select coproc_rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -4497,107 +4535,121 @@ begin
       unsigned'("10100010") when "001010011" | "010001011",
       unsigned'("10110110") when "001011100" | "010001100",
       unsigned'("10101100") when "010001101",
-      t472 when others;
-  coproc_rp_addr <= coproc_rp_addr_pmux when t66 = '1' else t472;
-  t473 <= coproc_word(36 downto 35) when t60 = '1' else coproc_word(47 downto 46);
-  t104 <= '1' when t473 = unsigned'("01") else '0';
-  coproc_err_code_mux_4 <= unsigned'("0000000001") when t104 = '1' else coproc_err_code_add;
-  coproc_err_code_mux_2 <= unsigned'("0000000010") when t133 = '1' else coproc_err_code_mux_4;
+      t474 when others;
+  coproc_rp_addr <= coproc_rp_addr_pmux when t42 = '1' else t474;
+  t475 <= coproc_word(36 downto 35) when t38 = '1' else coproc_word(47 downto 46);
+  t84 <= '1' when t475 = unsigned'("01") else '0';
+  coproc_err_code_mux_4 <= unsigned'("0000000001") when t84 = '1' else coproc_err_code_add;
+  coproc_err_code_mux_2 <= unsigned'("0000000010") when t134 = '1' else coproc_err_code_mux_4;
   with coproc_cm_state select coproc_err_code_next <=
-      unsigned'("0000000000000" & coproc_err_code_mux) when "11",
-      unsigned'("000000" & coproc_err_code_mux_2) when "01",
+      unsigned'("0000000000000" & coproc_err_code_mux) when "100",
+      unsigned'("000000" & coproc_err_code_mux_2) when "001",
       unsigned'("0000000000000000") when others;
-  coproc_flag_unreachable_next <= t104 when coproc_cm_run = '1' else '0';
-  t474 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
-  t475 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
-  coproc_joint_q5_mux <= t475 when coproc_chosen(1) = '1' else t474;
-  coproc_joint_q5_mux_2 <= t474 when coproc_chosen(1) = '1' else t475;
+  coproc_flag_unreachable_next <= t84 when coproc_cm_run = '1' else '0';
+  t476 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
+  t477 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
+  coproc_joint_q5_mux <= t477 when coproc_chosen(1) = '1' else t476;
+  coproc_joint_q5_mux_2 <= t476 when coproc_chosen(1) = '1' else t477;
   coproc_joint_q5_next <= coproc_joint_q5_mux when coproc_chosen(2) = '1' else coproc_joint_q5_mux_2;
-  t476 <= coproc_bmax7 when t122 = '1' else coproc_bmax6;
-  t477 <= coproc_bmax5 when t123 = '1' else coproc_bmax4;
-  t121 <= '1' when signed(t476) < signed(t477) else '0';
-  coproc_choose_index_mux <= t476 when t121 = '1' else t477;
-  coproc_choose_index_mux_5 <= unsigned'("11" &
-        coproc_choose_index_mux_3) when t121 = '1' else unsigned'("10" & coproc_choose_index_mux_4);
-  t478 <= coproc_bmax3 when t125 = '1' else coproc_bmax2;
-  t479 <= coproc_bmax1 when t126 = '1' else coproc_bmax0;
-  t124 <= '1' when signed(t478) < signed(t479) else '0';
-  coproc_choose_index_mux_2 <= t478 when t124 = '1' else t479;
-  coproc_choose_index_lt <= '1' when signed(coproc_choose_index_mux) < signed(coproc_choose_index_mux_2) else '0';
-  coproc_choose_index_mux_8 <= unsigned'("01" &
-        coproc_choose_index_mux_6) when t124 = '1' else unsigned'("00" & coproc_choose_index_mux_7);
-  coproc_choose_index <= coproc_choose_index_mux_5 when coproc_choose_index_lt = '1' else coproc_choose_index_mux_8;
-  t480 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t481 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  coproc_arith_over <= '1' when t480 = '1' else t481;
+  t478 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t479 <= '1' when signed(coproc_arith_s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  coproc_arith_over <= '1' when t478 = '1' else t479;
   coproc_arith_err_or <= coproc_arith_s2_bad or coproc_arith_over;
   coproc_arith_err_next <= coproc_arith_s2_valid and coproc_arith_err_or;
-  coproc_arith_r_next_mux <= unsigned'("1000000000000000") when t481 = '1' else coproc_arith_s2_sum(27 downto 12);
-  coproc_arith_r_next <= unsigned'("0111111111111111") when t480 = '1' else coproc_arith_r_next_mux;
+  coproc_arith_r_next_mux <= unsigned'("1000000000000000") when t479 = '1' else coproc_arith_s2_sum(27 downto 12);
+  coproc_arith_r_next <= unsigned'("0111111111111111") when t478 = '1' else coproc_arith_r_next_mux;
   coproc_arith_r_out_next <= unsigned'("0000000000000000") when coproc_arith_s2_bad = '1' else coproc_arith_r_next;
-  t482 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_arith_s0_a), 17));
-  coproc_arith_q_next_mux <= t482 when coproc_arith_s0_c(15) = '1' else unsigned'(coproc_arith_s0_a(15) &
+  t480 <= to_unsigned(0, 17) - unsigned(resize(signed(coproc_arith_s0_a), 17));
+  coproc_arith_q_next_mux <= t480 when coproc_arith_s0_c(15) = '1' else unsigned'(coproc_arith_s0_a(15) &
         coproc_arith_s0_a);
   with coproc_arith_s0_op select coproc_arith_q_next <=
       coproc_arith_wrapped(16 downto 0) when "1000" | "0111",
       unsigned'(coproc_arith_q_next_mux_2(15) & coproc_arith_q_next_mux_2) when "0110",
       coproc_arith_q_next_mux when "0101",
       unsigned'(coproc_arith_s0_c(15) & coproc_arith_s0_c) when "0100",
-      t482 when "0010",
+      t480 when "0010",
       coproc_arith_diff when "0001",
       coproc_arith_q_next_add when "0000",
       unsigned'("00000000000000000") when others;
-  t485 <= '1' when coproc_arith_s0_op = unsigned'("1000") else '0';
-  coproc_arith_s1_neg_next <= t485 and coproc_arith_wrapped(17);
-  t486 <= '1' when coproc_arith_s0_op = unsigned'("0110") else '0';
-  t487 <= '1' when coproc_arith_s0_op = unsigned'("0101") else '0';
-  t488 <= '1' when coproc_arith_s0_op = unsigned'("0100") else '0';
-  t489 <= '1' when coproc_arith_s0_op = unsigned'("0010") else '0';
-  t490 <= '1' when coproc_arith_s0_op = unsigned'("0001") else '0';
-  t491 <= '1' when coproc_arith_s0_op = 0 else '0';
-  coproc_arith_known_reduce_or <= '1' when unsigned'(t491 & t490 & t489 & coproc_arith_known_eq &
-        t488 & t487 & t486) /= 0 else '0';
-  t492 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
-  coproc_cordic_op_ovx_gt <= '1' when signed(t492(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  coproc_cordic_op_ovx_lt <= '1' when signed(t492(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  t483 <= '1' when coproc_arith_s0_op = unsigned'("1000") else '0';
+  coproc_arith_s1_neg_next <= t483 and coproc_arith_wrapped(17);
+  t484 <= '1' when coproc_arith_s0_op = unsigned'("0110") else '0';
+  t485 <= '1' when coproc_arith_s0_op = unsigned'("0101") else '0';
+  t486 <= '1' when coproc_arith_s0_op = unsigned'("0100") else '0';
+  t487 <= '1' when coproc_arith_s0_op = unsigned'("0010") else '0';
+  t488 <= '1' when coproc_arith_s0_op = unsigned'("0001") else '0';
+  t489 <= '1' when coproc_arith_s0_op = 0 else '0';
+  coproc_arith_known_reduce_or <= '1' when unsigned'(t489 & t488 & t487 & coproc_arith_known_eq &
+        t486 & t485 & t484) /= 0 else '0';
+  t490 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000001000");
+  coproc_cordic_op_ovx_gt <= '1' when signed(t490(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  coproc_cordic_op_ovx_lt <= '1' when signed(t490(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
   coproc_cordic_op_ovx_or <= coproc_cordic_op_ovx_gt or coproc_cordic_op_ovx_lt;
-  t493 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
-  t494 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
-  coproc_cordic_op_ovx_gt_2 <= '1' when signed(t494(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  coproc_cordic_op_ovx_lt_2 <= '1' when signed(t494(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  t491 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000001000");
+  t492 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000000100");
+  coproc_cordic_op_ovx_gt_2 <= '1' when signed(t492(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  coproc_cordic_op_ovx_lt_2 <= '1' when signed(t492(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
   coproc_cordic_op_ovx_or_2 <= coproc_cordic_op_ovx_gt_2 or coproc_cordic_op_ovx_lt_2;
-  t495 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
-  t496 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
-  coproc_cordic_op_ovx_gt_3 <= '1' when signed(t496(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
-  coproc_cordic_op_ovx_lt_3 <= '1' when signed(t496(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
+  t493 <= unsigned(resize(signed(coproc_cordic_s18_y), 24)) + unsigned'("000000000000000000000100");
+  t494 <= unsigned(resize(signed(coproc_cordic_s18_x), 24)) + unsigned'("000000000000000000010000");
+  coproc_cordic_op_ovx_gt_3 <= '1' when signed(t494(23 downto 5)) > signed(unsigned'("0011111111111111111")) else '0';
+  coproc_cordic_op_ovx_lt_3 <= '1' when signed(t494(23 downto 5)) < signed(unsigned'("1100000000000000000")) else '0';
   coproc_cordic_op_ovx_or_3 <= coproc_cordic_op_ovx_gt_3 or coproc_cordic_op_ovx_lt_3;
-  t498 <= unsigned(resize(signed(coproc_cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
-  t499 <= unsigned(resize(signed(coproc_cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
-  t502 <= coproc_cordic_s15_pos and coproc_cordic_s15_act;
-  coproc_cordic_s15_z_mux_2 <= unsigned'("11") when t502 = '1' else unsigned'("00");
+  t496 <= unsigned(resize(signed(coproc_cordic_mul_y(35 downto 17)), 20)) + unsigned'("00000000000000000001");
+  t497 <= unsigned(resize(signed(coproc_cordic_mul_z), 24)) + unsigned'("000000000000000000010000");
+  t498 <= coproc_cordic_s11_pos and coproc_cordic_s11_act;
+  coproc_cordic_s11_z_mux_2 <= unsigned'("11") when t498 = '1' else unsigned'("00");
+  coproc_cordic_s11_z_xor <= resize(coproc_cordic_s11_z_mux, 8) xor unsigned'(coproc_cordic_s11_z_mux_2(1) &
+        coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) &
+        coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2);
+  coproc_cordic_s11_z_add <= unsigned'(coproc_cordic_s10_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s11_z_xor & t498)), 24));
+  t501 <= coproc_cordic_s12_pos and coproc_cordic_s12_act;
+  coproc_cordic_s12_z_mux_2 <= unsigned'("11") when t501 = '1' else unsigned'("00");
+  coproc_cordic_s12_z_xor <= resize(coproc_cordic_s12_z_mux, 7) xor unsigned'(coproc_cordic_s12_z_mux_2(1) &
+        coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2(1) &
+        coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2);
+  coproc_cordic_s12_z_add <= unsigned'(coproc_cordic_s11_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s12_z_xor & t501)), 24));
+  t504 <= coproc_cordic_s13_pos and coproc_cordic_s13_act;
+  coproc_cordic_s13_z_mux_2 <= unsigned'("11") when t504 = '1' else unsigned'("00");
+  coproc_cordic_s13_z_xor <= resize(coproc_cordic_s13_z_mux, 6) xor unsigned'(coproc_cordic_s13_z_mux_2(1) &
+        coproc_cordic_s13_z_mux_2(1) & coproc_cordic_s13_z_mux_2(1) & coproc_cordic_s13_z_mux_2(1) &
+        coproc_cordic_s13_z_mux_2);
+  coproc_cordic_s13_z_add <= unsigned'(coproc_cordic_s12_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s13_z_xor & t504)), 24));
+  t507 <= coproc_cordic_s14_pos and coproc_cordic_s14_act;
+  coproc_cordic_s14_z_mux_3 <= unsigned'("11") when t507 = '1' else unsigned'("00");
+  coproc_cordic_s14_z_xor <= resize(coproc_cordic_s14_z_mux_2, 6) xor unsigned'(coproc_cordic_s14_z_mux_3(1) &
+        coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) &
+        coproc_cordic_s14_z_mux_3);
+  coproc_cordic_s14_z_add <= unsigned'(coproc_cordic_s13_z &
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s14_z_xor & t507)), 24));
+  t510 <= coproc_cordic_s15_pos and coproc_cordic_s15_act;
+  coproc_cordic_s15_z_mux_2 <= unsigned'("11") when t510 = '1' else unsigned'("00");
   coproc_cordic_s15_z_xor <= resize(coproc_cordic_s15_z_mux, 5) xor unsigned'(coproc_cordic_s15_z_mux_2(1) &
         coproc_cordic_s15_z_mux_2(1) & coproc_cordic_s15_z_mux_2(1) & coproc_cordic_s15_z_mux_2);
   coproc_cordic_s15_z_add <= unsigned'(coproc_cordic_s14_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s15_z_xor & t502)), 24));
-  t505 <= coproc_cordic_s16_pos and coproc_cordic_s16_act;
-  coproc_cordic_s16_z_mux_2 <= unsigned'("11") when t505 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s15_z_xor & t510)), 24));
+  t513 <= coproc_cordic_s16_pos and coproc_cordic_s16_act;
+  coproc_cordic_s16_z_mux_2 <= unsigned'("11") when t513 = '1' else unsigned'("00");
   coproc_cordic_s16_z_xor <= resize(coproc_cordic_s16_z_mux, 4) xor unsigned'(coproc_cordic_s16_z_mux_2(1) &
         coproc_cordic_s16_z_mux_2(1) & coproc_cordic_s16_z_mux_2);
   coproc_cordic_s16_z_add <= unsigned'(coproc_cordic_s15_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s16_z_xor & t505)), 24));
-  t508 <= coproc_cordic_s17_pos and coproc_cordic_s17_act;
-  coproc_cordic_s17_z_mux_2 <= unsigned'("11") when t508 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s16_z_xor & t513)), 24));
+  t516 <= coproc_cordic_s17_pos and coproc_cordic_s17_act;
+  coproc_cordic_s17_z_mux_2 <= unsigned'("11") when t516 = '1' else unsigned'("00");
   coproc_cordic_s17_z_xor <= resize(coproc_cordic_s17_z_mux, 3) xor unsigned'(coproc_cordic_s17_z_mux_2(1) &
         coproc_cordic_s17_z_mux_2);
   coproc_cordic_s17_z_add <= unsigned'(coproc_cordic_s16_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s17_z_xor & t508)), 24));
-  t511 <= coproc_cordic_s18_pos and coproc_cordic_s18_act;
-  coproc_cordic_s18_z_mux_2 <= unsigned'("11") when t511 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s17_z_xor & t516)), 24));
+  t519 <= coproc_cordic_s18_pos and coproc_cordic_s18_act;
+  coproc_cordic_s18_z_mux_2 <= unsigned'("11") when t519 = '1' else unsigned'("00");
   coproc_cordic_s18_z_xor <= resize(unsigned'(0 => coproc_cordic_s18_z_mux), 2) xor coproc_cordic_s18_z_mux_2;
   coproc_cordic_s18_z_add <= unsigned'(coproc_cordic_s17_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s18_z_xor & t511)), 24));
-  t517 <= coproc_cordic_s00_pos and coproc_cordic_s00_act;
-  coproc_cordic_s00_z_mux_3 <= unsigned'("11") when t517 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s18_z_xor & t519)), 24));
+  t525 <= coproc_cordic_s00_pos and coproc_cordic_s00_act;
+  coproc_cordic_s00_z_mux_3 <= unsigned'("11") when t525 = '1' else unsigned'("00");
   coproc_cordic_s00_z_xor <= resize(coproc_cordic_s00_z_mux_2, 18) xor unsigned'(coproc_cordic_s00_z_mux_3(1) &
         coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) &
         coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) &
@@ -4606,9 +4658,9 @@ begin
         coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) & coproc_cordic_s00_z_mux_3(1) &
         coproc_cordic_s00_z_mux_3);
   coproc_cordic_s00_z_add <= unsigned'(coproc_cordic_scl_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s00_z_xor & t517)), 24));
-  t520 <= coproc_cordic_s01_pos and coproc_cordic_s01_act;
-  coproc_cordic_s01_z_mux_3 <= unsigned'("11") when t520 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s00_z_xor & t525)), 24));
+  t528 <= coproc_cordic_s01_pos and coproc_cordic_s01_act;
+  coproc_cordic_s01_z_mux_3 <= unsigned'("11") when t528 = '1' else unsigned'("00");
   coproc_cordic_s01_z_xor <= resize(coproc_cordic_s01_z_mux_2, 17) xor unsigned'(coproc_cordic_s01_z_mux_3(1) &
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) &
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) &
@@ -4616,9 +4668,9 @@ begin
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) &
         coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3(1) & coproc_cordic_s01_z_mux_3);
   coproc_cordic_s01_z_add <= unsigned'(coproc_cordic_s00_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s01_z_xor & t520)), 24));
-  t523 <= coproc_cordic_s02_pos and coproc_cordic_s02_act;
-  coproc_cordic_s02_z_mux_3 <= unsigned'("11") when t523 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s01_z_xor & t528)), 24));
+  t531 <= coproc_cordic_s02_pos and coproc_cordic_s02_act;
+  coproc_cordic_s02_z_mux_3 <= unsigned'("11") when t531 = '1' else unsigned'("00");
   coproc_cordic_s02_z_xor <= resize(coproc_cordic_s02_z_mux_2, 16) xor unsigned'(coproc_cordic_s02_z_mux_3(1) &
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) &
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) &
@@ -4626,9 +4678,9 @@ begin
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3(1) &
         coproc_cordic_s02_z_mux_3(1) & coproc_cordic_s02_z_mux_3);
   coproc_cordic_s02_z_add <= unsigned'(coproc_cordic_s01_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s02_z_xor & t523)), 24));
-  t526 <= coproc_cordic_s03_pos and coproc_cordic_s03_act;
-  coproc_cordic_s03_z_mux_3 <= unsigned'("11") when t526 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s02_z_xor & t531)), 24));
+  t534 <= coproc_cordic_s03_pos and coproc_cordic_s03_act;
+  coproc_cordic_s03_z_mux_3 <= unsigned'("11") when t534 = '1' else unsigned'("00");
   coproc_cordic_s03_z_xor <= resize(coproc_cordic_s03_z_mux_2, 15) xor unsigned'(coproc_cordic_s03_z_mux_3(1) &
         coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) &
         coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) &
@@ -4636,9 +4688,9 @@ begin
         coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) & coproc_cordic_s03_z_mux_3(1) &
         coproc_cordic_s03_z_mux_3);
   coproc_cordic_s03_z_add <= unsigned'(coproc_cordic_s02_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s03_z_xor & t526)), 24));
-  t529 <= coproc_cordic_s04_pos and coproc_cordic_s04_act;
-  coproc_cordic_s04_z_mux_3 <= unsigned'("11") when t529 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s03_z_xor & t534)), 24));
+  t537 <= coproc_cordic_s04_pos and coproc_cordic_s04_act;
+  coproc_cordic_s04_z_mux_3 <= unsigned'("11") when t537 = '1' else unsigned'("00");
   coproc_cordic_s04_z_xor <= resize(coproc_cordic_s04_z_mux_2, 15) xor unsigned'(coproc_cordic_s04_z_mux_3(1) &
         coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) &
         coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) &
@@ -4646,364 +4698,86 @@ begin
         coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) & coproc_cordic_s04_z_mux_3(1) &
         coproc_cordic_s04_z_mux_3);
   coproc_cordic_s04_z_add <= unsigned'(coproc_cordic_s03_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s04_z_xor & t529)), 24));
-  t532 <= coproc_cordic_s05_pos and coproc_cordic_s05_act;
-  coproc_cordic_s05_z_mux_3 <= unsigned'("11") when t532 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s04_z_xor & t537)), 24));
+  t540 <= coproc_cordic_s05_pos and coproc_cordic_s05_act;
+  coproc_cordic_s05_z_mux_3 <= unsigned'("11") when t540 = '1' else unsigned'("00");
   coproc_cordic_s05_z_xor <= resize(coproc_cordic_s05_z_mux_2, 14) xor unsigned'(coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) &
         coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3(1) & coproc_cordic_s05_z_mux_3);
   coproc_cordic_s05_z_add <= unsigned'(coproc_cordic_s04_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s05_z_xor & t532)), 24));
-  t535 <= coproc_cordic_s06_pos and coproc_cordic_s06_act;
-  coproc_cordic_s06_z_mux_2 <= unsigned'("11") when t535 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s05_z_xor & t540)), 24));
+  t543 <= coproc_cordic_s06_pos and coproc_cordic_s06_act;
+  coproc_cordic_s06_z_mux_2 <= unsigned'("11") when t543 = '1' else unsigned'("00");
   coproc_cordic_s06_z_xor <= resize(coproc_cordic_s06_z_mux, 13) xor unsigned'(coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2(1) &
         coproc_cordic_s06_z_mux_2(1) & coproc_cordic_s06_z_mux_2);
   coproc_cordic_s06_z_add <= unsigned'(coproc_cordic_s05_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s06_z_xor & t535)), 24));
-  t538 <= coproc_cordic_s07_pos and coproc_cordic_s07_act;
-  coproc_cordic_s07_z_mux_2 <= unsigned'("11") when t538 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s06_z_xor & t543)), 24));
+  t546 <= coproc_cordic_s07_pos and coproc_cordic_s07_act;
+  coproc_cordic_s07_z_mux_2 <= unsigned'("11") when t546 = '1' else unsigned'("00");
   coproc_cordic_s07_z_xor <= resize(coproc_cordic_s07_z_mux, 12) xor unsigned'(coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) & coproc_cordic_s07_z_mux_2(1) &
         coproc_cordic_s07_z_mux_2);
   coproc_cordic_s07_z_add <= unsigned'(coproc_cordic_s06_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s07_z_xor & t538)), 24));
-  t541 <= coproc_cordic_s08_pos and coproc_cordic_s08_act;
-  coproc_cordic_s08_z_mux_2 <= unsigned'("11") when t541 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s07_z_xor & t546)), 24));
+  t549 <= coproc_cordic_s08_pos and coproc_cordic_s08_act;
+  coproc_cordic_s08_z_mux_2 <= unsigned'("11") when t549 = '1' else unsigned'("00");
   coproc_cordic_s08_z_xor <= resize(coproc_cordic_s08_z_mux, 11) xor unsigned'(coproc_cordic_s08_z_mux_2(1) &
         coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) &
         coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) &
         coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2(1) & coproc_cordic_s08_z_mux_2);
   coproc_cordic_s08_z_add <= unsigned'(coproc_cordic_s07_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s08_z_xor & t541)), 24));
-  t544 <= coproc_cordic_s09_pos and coproc_cordic_s09_act;
-  coproc_cordic_s09_z_mux_2 <= unsigned'("11") when t544 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s08_z_xor & t549)), 24));
+  t552 <= coproc_cordic_s09_pos and coproc_cordic_s09_act;
+  coproc_cordic_s09_z_mux_2 <= unsigned'("11") when t552 = '1' else unsigned'("00");
   coproc_cordic_s09_z_xor <= resize(coproc_cordic_s09_z_mux, 10) xor unsigned'(coproc_cordic_s09_z_mux_2(1) &
         coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) &
         coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2(1) &
         coproc_cordic_s09_z_mux_2(1) & coproc_cordic_s09_z_mux_2);
   coproc_cordic_s09_z_add <= unsigned'(coproc_cordic_s08_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s09_z_xor & t544)), 24));
-  t547 <= coproc_cordic_s10_pos and coproc_cordic_s10_act;
-  coproc_cordic_s10_z_mux_2 <= unsigned'("11") when t547 = '1' else unsigned'("00");
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s09_z_xor & t552)), 24));
+  t555 <= coproc_cordic_s10_pos and coproc_cordic_s10_act;
+  coproc_cordic_s10_z_mux_2 <= unsigned'("11") when t555 = '1' else unsigned'("00");
   coproc_cordic_s10_z_xor <= resize(coproc_cordic_s10_z_mux, 9) xor unsigned'(coproc_cordic_s10_z_mux_2(1) &
         coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) &
         coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) & coproc_cordic_s10_z_mux_2(1) &
         coproc_cordic_s10_z_mux_2);
   coproc_cordic_s10_z_add <= unsigned'(coproc_cordic_s09_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s10_z_xor & t547)), 24));
-  t550 <= coproc_cordic_s11_pos and coproc_cordic_s11_act;
-  coproc_cordic_s11_z_mux_2 <= unsigned'("11") when t550 = '1' else unsigned'("00");
-  coproc_cordic_s11_z_xor <= resize(coproc_cordic_s11_z_mux, 8) xor unsigned'(coproc_cordic_s11_z_mux_2(1) &
-        coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) &
-        coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2(1) & coproc_cordic_s11_z_mux_2);
-  coproc_cordic_s11_z_add <= unsigned'(coproc_cordic_s10_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s11_z_xor & t550)), 24));
-  t553 <= coproc_cordic_s12_pos and coproc_cordic_s12_act;
-  coproc_cordic_s12_z_mux_2 <= unsigned'("11") when t553 = '1' else unsigned'("00");
-  coproc_cordic_s12_z_xor <= resize(coproc_cordic_s12_z_mux, 7) xor unsigned'(coproc_cordic_s12_z_mux_2(1) &
-        coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2(1) &
-        coproc_cordic_s12_z_mux_2(1) & coproc_cordic_s12_z_mux_2);
-  coproc_cordic_s12_z_add <= unsigned'(coproc_cordic_s11_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s12_z_xor & t553)), 24));
-  t556 <= coproc_cordic_s13_pos and coproc_cordic_s13_act;
-  coproc_cordic_s13_z_mux_2 <= unsigned'("11") when t556 = '1' else unsigned'("00");
-  coproc_cordic_s13_z_xor <= resize(coproc_cordic_s13_z_mux, 6) xor unsigned'(coproc_cordic_s13_z_mux_2(1) &
-        coproc_cordic_s13_z_mux_2(1) & coproc_cordic_s13_z_mux_2(1) & coproc_cordic_s13_z_mux_2(1) &
-        coproc_cordic_s13_z_mux_2);
-  coproc_cordic_s13_z_add <= unsigned'(coproc_cordic_s12_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s13_z_xor & t556)), 24));
-  t559 <= coproc_cordic_s14_pos and coproc_cordic_s14_act;
-  coproc_cordic_s14_z_mux_3 <= unsigned'("11") when t559 = '1' else unsigned'("00");
-  coproc_cordic_s14_z_xor <= resize(coproc_cordic_s14_z_mux_2, 6) xor unsigned'(coproc_cordic_s14_z_mux_3(1) &
-        coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) & coproc_cordic_s14_z_mux_3(1) &
-        coproc_cordic_s14_z_mux_3);
-  coproc_cordic_s14_z_add <= unsigned'(coproc_cordic_s13_z &
-        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s14_z_xor & t559)), 24));
-  t560 <= '1' when signed(t493(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
-  t561 <= '1' when signed(t495(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
-  t563 <= '1' when signed(t498(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
-  t564 <= '1' when signed(t499(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
-  t565 <= '1' when signed(t493(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
-  coproc_cordic_op_ovy_or <= t560 or t565;
-  coproc_cordic_op_vy_mux <= unsigned'("100000000000000000") when t565 = '1' else t493(21 downto 4);
-  coproc_cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t560 = '1' else coproc_cordic_op_vy_mux;
-  t566 <= '1' when signed(t495(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
-  coproc_cordic_op_ovy_or_2 <= t561 or t566;
-  coproc_cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t566 = '1' else t495(20 downto 3);
-  coproc_cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t561 = '1' else coproc_cordic_op_vy_mux_3;
-  t568 <= '1' when signed(t498(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or_2 <= t563 or t568;
+        "1") + unsigned(resize(signed(unsigned'(coproc_cordic_s10_z_xor & t555)), 24));
+  t558 <= '1' when signed(t491(23 downto 4)) > signed(unsigned'("00011111111111111111")) else '0';
+  t559 <= '1' when signed(t493(23 downto 3)) > signed(unsigned'("000011111111111111111")) else '0';
+  t561 <= '1' when signed(t496(19 downto 1)) > signed(unsigned'("0000111111111111111")) else '0';
+  t562 <= '1' when signed(t497(23 downto 5)) > signed(unsigned'("0000111111111111111")) else '0';
+  t563 <= '1' when signed(t491(23 downto 4)) < signed(unsigned'("11100000000000000000")) else '0';
+  coproc_cordic_op_ovy_or <= t558 or t563;
+  coproc_cordic_op_vy_mux <= unsigned'("100000000000000000") when t563 = '1' else t491(21 downto 4);
+  coproc_cordic_op_vy_mux_2 <= unsigned'("011111111111111111") when t558 = '1' else coproc_cordic_op_vy_mux;
+  t564 <= '1' when signed(t493(23 downto 3)) < signed(unsigned'("111100000000000000000")) else '0';
+  coproc_cordic_op_ovy_or_2 <= t559 or t564;
+  coproc_cordic_op_vy_mux_3 <= unsigned'("100000000000000000") when t564 = '1' else t493(20 downto 3);
+  coproc_cordic_op_vy_mux_4 <= unsigned'("011111111111111111") when t559 = '1' else coproc_cordic_op_vy_mux_3;
+  t566 <= '1' when signed(t496(19 downto 1)) < signed(unsigned'("1111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or_2 <= t561 or t566;
   coproc_cordic_norm_sat_and <= coproc_cordic_norm_sat_or_2 and coproc_cordic_norm_sat_not;
-  coproc_cordic_norm_yo_mux <= unsigned'("1000000000000000") when t568 = '1' else t498(16 downto 1);
-  coproc_cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t563 = '1' else coproc_cordic_norm_yo_mux;
+  coproc_cordic_norm_yo_mux <= unsigned'("1000000000000000") when t566 = '1' else t496(16 downto 1);
+  coproc_cordic_norm_yo_mux_2 <= unsigned'("0111111111111111") when t561 = '1' else coproc_cordic_norm_yo_mux;
   coproc_cordic_norm_yo <= unsigned'("0000000000000000") when coproc_cordic_mul_ori = '1' else coproc_cordic_norm_yo_mux_2;
-  t569 <= '1' when signed(t499(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or_4 <= t564 or t569;
+  t567 <= '1' when signed(t497(23 downto 5)) < signed(unsigned'("1111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or_4 <= t562 or t567;
   coproc_cordic_norm_sat_and_2 <= coproc_cordic_norm_sat_or_4 and coproc_cordic_mul_ori;
-  coproc_cordic_norm_zo_mux <= unsigned'("1000000000000000") when t569 = '1' else t499(20 downto 5);
-  coproc_cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t564 = '1' else coproc_cordic_norm_zo_mux;
+  coproc_cordic_norm_zo_mux <= unsigned'("1000000000000000") when t567 = '1' else t497(20 downto 5);
+  coproc_cordic_norm_zo_mux_2 <= unsigned'("0111111111111111") when t562 = '1' else coproc_cordic_norm_zo_mux;
   coproc_cordic_norm_zo <= coproc_cordic_norm_zo_mux_2 when coproc_cordic_mul_ori = '1' else unsigned'("0000000000000000");
-  t570 <= not coproc_cordic_s15_pos;
-  t501 <= t570 and coproc_cordic_s15_act;
-  coproc_cordic_s15_y_mux_2 <= unsigned'("11") when t501 = '1' else unsigned'("00");
-  coproc_cordic_s15_y_xor <= coproc_cordic_s15_y_and xor t501;
-  coproc_cordic_s15_y_xor_2 <= coproc_cordic_s15_y_mux xor unsigned'(coproc_cordic_s15_y_mux_2(1) &
-        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
-        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
-        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
-        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
-        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
-        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
-        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2);
-  coproc_cordic_s15_y_add <= unsigned'(coproc_cordic_s14_y &
-        "1") + unsigned'(coproc_cordic_s15_y_xor_2 & coproc_cordic_s15_y_xor);
-  t571 <= not coproc_cordic_s16_pos;
-  t504 <= t571 and coproc_cordic_s16_act;
-  coproc_cordic_s16_y_mux_2 <= unsigned'("11") when t504 = '1' else unsigned'("00");
-  coproc_cordic_s16_y_xor <= coproc_cordic_s16_y_and xor t504;
-  coproc_cordic_s16_y_xor_2 <= coproc_cordic_s16_y_mux xor unsigned'(coproc_cordic_s16_y_mux_2(1) &
-        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
-        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
-        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
-        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
-        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
-        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
-        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2);
-  coproc_cordic_s16_y_add <= unsigned'(coproc_cordic_s15_y &
-        "1") + unsigned'(coproc_cordic_s16_y_xor_2 & coproc_cordic_s16_y_xor);
-  t572 <= not coproc_cordic_s17_pos;
-  t507 <= t572 and coproc_cordic_s17_act;
-  coproc_cordic_s17_y_mux_2 <= unsigned'("11") when t507 = '1' else unsigned'("00");
-  coproc_cordic_s17_y_xor <= coproc_cordic_s17_y_and xor t507;
-  coproc_cordic_s17_y_xor_2 <= coproc_cordic_s17_y_mux xor unsigned'(coproc_cordic_s17_y_mux_2(1) &
-        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
-        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
-        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
-        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
-        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
-        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
-        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2);
-  coproc_cordic_s17_y_add <= unsigned'(coproc_cordic_s16_y &
-        "1") + unsigned'(coproc_cordic_s17_y_xor_2 & coproc_cordic_s17_y_xor);
-  t573 <= not coproc_cordic_s18_pos;
-  t510 <= t573 and coproc_cordic_s18_act;
-  coproc_cordic_s18_y_mux_2 <= unsigned'("11") when t510 = '1' else unsigned'("00");
-  coproc_cordic_s18_y_xor <= coproc_cordic_s18_y_and xor t510;
-  coproc_cordic_s18_y_xor_2 <= coproc_cordic_s18_y_mux xor unsigned'(coproc_cordic_s18_y_mux_2(1) &
-        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
-        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
-        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
-        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
-        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
-        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
-        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2);
-  coproc_cordic_s18_y_add <= unsigned'(coproc_cordic_s17_y &
-        "1") + unsigned'(coproc_cordic_s18_y_xor_2 & coproc_cordic_s18_y_xor);
-  t574 <= not coproc_cordic_in_ori;
-  t513 <= coproc_cordic_in_mode and t574;
-  coproc_cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t513 = '1' else coproc_cordic_in_y;
-  t575 <= not coproc_cordic_in_mode;
-  coproc_cordic_pre_x_and <= t575 and coproc_cordic_pre_qa;
-  coproc_cordic_pre_x_mux <= coproc_cordic_pre_nx when coproc_cordic_pre_x_and = '1' else unsigned'(coproc_cordic_in_x(15) &
-        coproc_cordic_in_x);
-  coproc_cordic_pre_y_and <= t575 and coproc_cordic_pre_y_not;
-  coproc_cordic_pre_y_mux <= coproc_cordic_pre_nx when coproc_cordic_pre_y_and = '1' else unsigned'(coproc_cordic_in_x(15) &
-        coproc_cordic_in_x);
-  coproc_cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t513 = '1' else coproc_cordic_pre_y_mux;
-  t512 <= t575 and coproc_cordic_pre_qb;
-  coproc_cordic_pre_x_mux_3 <= unsigned'("11") when t512 = '1' else unsigned'("00");
-  coproc_cordic_pre_x_xor <= coproc_cordic_pre_x_mux_2 xor unsigned'(coproc_cordic_pre_x_mux_3(1) &
-        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
-        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
-        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
-        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
-        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3);
-  coproc_cordic_pre_x_add <= unsigned(resize(signed(unsigned'(coproc_cordic_pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_x_xor & t512)), 19));
-  t576 <= not coproc_cordic_pre_err;
-  coproc_cordic_msr_cv <= coproc_cordic_msr_cv_and and t576;
-  coproc_cordic_msr_hv <= coproc_cordic_msr_hv_and and t576;
-  t514 <= coproc_cordic_msr_hv and coproc_cordic_msr_u_smaller;
-  coproc_cordic_msr_x_next <= coproc_cordic_pre_y when t514 = '1' else coproc_cordic_pre_x;
-  coproc_cordic_msr_y_next <= coproc_cordic_pre_x when t514 = '1' else coproc_cordic_pre_y;
-  t578 <= not coproc_cordic_s00_pos;
-  t516 <= t578 and coproc_cordic_s00_act;
-  coproc_cordic_s00_y_mux_2 <= unsigned'("11") when t516 = '1' else unsigned'("00");
-  coproc_cordic_s00_y_xor <= coproc_cordic_s00_y_mux xor unsigned'(coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
-        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2);
-  coproc_cordic_s00_y_add <= unsigned'(coproc_cordic_scl_y &
-        "000001") + unsigned'(coproc_cordic_s00_y_xor & t516);
-  t579 <= not coproc_cordic_s01_pos;
-  t519 <= t579 and coproc_cordic_s01_act;
-  coproc_cordic_s01_y_mux_2 <= unsigned'("11") when t519 = '1' else unsigned'("00");
-  coproc_cordic_s01_y_xor <= coproc_cordic_s01_y_and xor t519;
-  coproc_cordic_s01_y_xor_2 <= coproc_cordic_s01_y_mux xor unsigned'(coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
-        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2);
-  coproc_cordic_s01_y_add <= unsigned'(coproc_cordic_s00_y &
-        "1") + unsigned'(coproc_cordic_s01_y_xor_2 & coproc_cordic_s01_y_xor);
-  t580 <= not coproc_cordic_s02_pos;
-  t522 <= t580 and coproc_cordic_s02_act;
-  coproc_cordic_s02_y_mux_2 <= unsigned'("11") when t522 = '1' else unsigned'("00");
-  coproc_cordic_s02_y_xor <= coproc_cordic_s02_y_and xor t522;
-  coproc_cordic_s02_y_xor_2 <= coproc_cordic_s02_y_mux xor unsigned'(coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
-        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2);
-  coproc_cordic_s02_y_add <= unsigned'(coproc_cordic_s01_y &
-        "1") + unsigned'(coproc_cordic_s02_y_xor_2 & coproc_cordic_s02_y_xor);
-  t581 <= not coproc_cordic_s03_pos;
-  t525 <= t581 and coproc_cordic_s03_act;
-  coproc_cordic_s03_y_mux_2 <= unsigned'("11") when t525 = '1' else unsigned'("00");
-  coproc_cordic_s03_y_xor <= coproc_cordic_s03_y_and xor t525;
-  coproc_cordic_s03_y_xor_2 <= coproc_cordic_s03_y_mux xor unsigned'(coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
-        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2);
-  coproc_cordic_s03_y_add <= unsigned'(coproc_cordic_s02_y &
-        "1") + unsigned'(coproc_cordic_s03_y_xor_2 & coproc_cordic_s03_y_xor);
-  t582 <= not coproc_cordic_s04_pos;
-  t528 <= t582 and coproc_cordic_s04_act;
-  coproc_cordic_s04_y_mux_2 <= unsigned'("11") when t528 = '1' else unsigned'("00");
-  coproc_cordic_s04_y_xor <= coproc_cordic_s04_y_and xor t528;
-  coproc_cordic_s04_y_xor_2 <= coproc_cordic_s04_y_mux xor unsigned'(coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
-        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2);
-  coproc_cordic_s04_y_add <= unsigned'(coproc_cordic_s03_y &
-        "1") + unsigned'(coproc_cordic_s04_y_xor_2 & coproc_cordic_s04_y_xor);
-  t583 <= not coproc_cordic_s05_pos;
-  t531 <= t583 and coproc_cordic_s05_act;
-  coproc_cordic_s05_y_mux_2 <= unsigned'("11") when t531 = '1' else unsigned'("00");
-  coproc_cordic_s05_y_xor <= coproc_cordic_s05_y_and xor t531;
-  coproc_cordic_s05_y_xor_2 <= coproc_cordic_s05_y_mux xor unsigned'(coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
-        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2);
-  coproc_cordic_s05_y_add <= unsigned'(coproc_cordic_s04_y &
-        "1") + unsigned'(coproc_cordic_s05_y_xor_2 & coproc_cordic_s05_y_xor);
-  t584 <= not coproc_cordic_s06_pos;
-  t534 <= t584 and coproc_cordic_s06_act;
-  coproc_cordic_s06_y_mux_2 <= unsigned'("11") when t534 = '1' else unsigned'("00");
-  coproc_cordic_s06_y_xor <= coproc_cordic_s06_y_and xor t534;
-  coproc_cordic_s06_y_xor_2 <= coproc_cordic_s06_y_mux xor unsigned'(coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
-        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2);
-  coproc_cordic_s06_y_add <= unsigned'(coproc_cordic_s05_y &
-        "1") + unsigned'(coproc_cordic_s06_y_xor_2 & coproc_cordic_s06_y_xor);
-  t585 <= not coproc_cordic_s07_pos;
-  t537 <= t585 and coproc_cordic_s07_act;
-  coproc_cordic_s07_y_mux_2 <= unsigned'("11") when t537 = '1' else unsigned'("00");
-  coproc_cordic_s07_y_xor <= coproc_cordic_s07_y_and xor t537;
-  coproc_cordic_s07_y_xor_2 <= coproc_cordic_s07_y_mux xor unsigned'(coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
-        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2);
-  coproc_cordic_s07_y_add <= unsigned'(coproc_cordic_s06_y &
-        "1") + unsigned'(coproc_cordic_s07_y_xor_2 & coproc_cordic_s07_y_xor);
-  t586 <= not coproc_cordic_s08_pos;
-  t540 <= t586 and coproc_cordic_s08_act;
-  coproc_cordic_s08_y_mux_2 <= unsigned'("11") when t540 = '1' else unsigned'("00");
-  coproc_cordic_s08_y_xor <= coproc_cordic_s08_y_and xor t540;
-  coproc_cordic_s08_y_xor_2 <= coproc_cordic_s08_y_mux xor unsigned'(coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
-        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2);
-  coproc_cordic_s08_y_add <= unsigned'(coproc_cordic_s07_y &
-        "1") + unsigned'(coproc_cordic_s08_y_xor_2 & coproc_cordic_s08_y_xor);
-  t587 <= not coproc_cordic_s09_pos;
-  t543 <= t587 and coproc_cordic_s09_act;
-  coproc_cordic_s09_y_mux_2 <= unsigned'("11") when t543 = '1' else unsigned'("00");
-  coproc_cordic_s09_y_xor <= coproc_cordic_s09_y_and xor t543;
-  coproc_cordic_s09_y_xor_2 <= coproc_cordic_s09_y_mux xor unsigned'(coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
-        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2);
-  coproc_cordic_s09_y_add <= unsigned'(coproc_cordic_s08_y &
-        "1") + unsigned'(coproc_cordic_s09_y_xor_2 & coproc_cordic_s09_y_xor);
-  t588 <= not coproc_cordic_s10_pos;
-  t546 <= t588 and coproc_cordic_s10_act;
-  coproc_cordic_s10_y_mux_2 <= unsigned'("11") when t546 = '1' else unsigned'("00");
-  coproc_cordic_s10_y_xor <= coproc_cordic_s10_y_and xor t546;
-  coproc_cordic_s10_y_xor_2 <= coproc_cordic_s10_y_mux xor unsigned'(coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
-        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2);
-  coproc_cordic_s10_y_add <= unsigned'(coproc_cordic_s09_y &
-        "1") + unsigned'(coproc_cordic_s10_y_xor_2 & coproc_cordic_s10_y_xor);
-  t589 <= not coproc_cordic_s11_pos;
-  t549 <= t589 and coproc_cordic_s11_act;
-  coproc_cordic_s11_y_mux_2 <= unsigned'("11") when t549 = '1' else unsigned'("00");
-  coproc_cordic_s11_y_xor <= coproc_cordic_s11_y_and xor t549;
-  coproc_cordic_s11_y_xor_2 <= coproc_cordic_s11_y_mux xor unsigned'(coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) &
-        coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2(1) & coproc_cordic_s11_y_mux_2);
-  coproc_cordic_s11_y_add <= unsigned'(coproc_cordic_s10_y &
-        "1") + unsigned'(coproc_cordic_s11_y_xor_2 & coproc_cordic_s11_y_xor);
-  t590 <= not coproc_cordic_s12_pos;
-  t552 <= t590 and coproc_cordic_s12_act;
-  coproc_cordic_s12_y_mux_2 <= unsigned'("11") when t552 = '1' else unsigned'("00");
-  coproc_cordic_s12_y_xor <= coproc_cordic_s12_y_and xor t552;
+  t568 <= not coproc_cordic_s12_pos;
+  t500 <= t568 and coproc_cordic_s12_act;
+  coproc_cordic_s12_y_mux_2 <= unsigned'("11") when t500 = '1' else unsigned'("00");
+  coproc_cordic_s12_y_xor <= coproc_cordic_s12_y_and xor t500;
   coproc_cordic_s12_y_xor_2 <= coproc_cordic_s12_y_mux xor unsigned'(coproc_cordic_s12_y_mux_2(1) &
         coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
         coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) &
@@ -5014,10 +4788,10 @@ begin
         coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2(1) & coproc_cordic_s12_y_mux_2);
   coproc_cordic_s12_y_add <= unsigned'(coproc_cordic_s11_y &
         "1") + unsigned'(coproc_cordic_s12_y_xor_2 & coproc_cordic_s12_y_xor);
-  t591 <= not coproc_cordic_s13_pos;
-  t555 <= t591 and coproc_cordic_s13_act;
-  coproc_cordic_s13_y_mux_2 <= unsigned'("11") when t555 = '1' else unsigned'("00");
-  coproc_cordic_s13_y_xor <= coproc_cordic_s13_y_and xor t555;
+  t569 <= not coproc_cordic_s13_pos;
+  t503 <= t569 and coproc_cordic_s13_act;
+  coproc_cordic_s13_y_mux_2 <= unsigned'("11") when t503 = '1' else unsigned'("00");
+  coproc_cordic_s13_y_xor <= coproc_cordic_s13_y_and xor t503;
   coproc_cordic_s13_y_xor_2 <= coproc_cordic_s13_y_mux xor unsigned'(coproc_cordic_s13_y_mux_2(1) &
         coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
         coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) &
@@ -5028,10 +4802,10 @@ begin
         coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2(1) & coproc_cordic_s13_y_mux_2);
   coproc_cordic_s13_y_add <= unsigned'(coproc_cordic_s12_y &
         "1") + unsigned'(coproc_cordic_s13_y_xor_2 & coproc_cordic_s13_y_xor);
-  t592 <= not coproc_cordic_s14_pos;
-  t558 <= t592 and coproc_cordic_s14_act;
-  coproc_cordic_s14_y_mux_2 <= unsigned'("11") when t558 = '1' else unsigned'("00");
-  coproc_cordic_s14_y_xor <= coproc_cordic_s14_y_and xor t558;
+  t570 <= not coproc_cordic_s14_pos;
+  t506 <= t570 and coproc_cordic_s14_act;
+  coproc_cordic_s14_y_mux_2 <= unsigned'("11") when t506 = '1' else unsigned'("00");
+  coproc_cordic_s14_y_xor <= coproc_cordic_s14_y_and xor t506;
   coproc_cordic_s14_y_xor_2 <= coproc_cordic_s14_y_mux xor unsigned'(coproc_cordic_s14_y_mux_2(1) &
         coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) &
         coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) &
@@ -5042,37 +4816,287 @@ begin
         coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2(1) & coproc_cordic_s14_y_mux_2);
   coproc_cordic_s14_y_add <= unsigned'(coproc_cordic_s13_y &
         "1") + unsigned'(coproc_cordic_s14_y_xor_2 & coproc_cordic_s14_y_xor);
-  t593 <= coproc_cordic_pre_x(8) or coproc_cordic_pre_x(9);
-  t596 <= coproc_cordic_pre_x(12) or coproc_cordic_pre_x(13);
-  t598 <= coproc_cordic_pre_x(14) or coproc_cordic_pre_x(15);
+  t571 <= not coproc_cordic_s15_pos;
+  t509 <= t571 and coproc_cordic_s15_act;
+  coproc_cordic_s15_y_mux_2 <= unsigned'("11") when t509 = '1' else unsigned'("00");
+  coproc_cordic_s15_y_xor <= coproc_cordic_s15_y_and xor t509;
+  coproc_cordic_s15_y_xor_2 <= coproc_cordic_s15_y_mux xor unsigned'(coproc_cordic_s15_y_mux_2(1) &
+        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
+        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
+        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
+        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
+        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
+        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) &
+        coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2(1) & coproc_cordic_s15_y_mux_2);
+  coproc_cordic_s15_y_add <= unsigned'(coproc_cordic_s14_y &
+        "1") + unsigned'(coproc_cordic_s15_y_xor_2 & coproc_cordic_s15_y_xor);
+  t572 <= not coproc_cordic_s16_pos;
+  t512 <= t572 and coproc_cordic_s16_act;
+  coproc_cordic_s16_y_mux_2 <= unsigned'("11") when t512 = '1' else unsigned'("00");
+  coproc_cordic_s16_y_xor <= coproc_cordic_s16_y_and xor t512;
+  coproc_cordic_s16_y_xor_2 <= coproc_cordic_s16_y_mux xor unsigned'(coproc_cordic_s16_y_mux_2(1) &
+        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
+        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
+        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
+        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
+        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
+        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) &
+        coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2(1) & coproc_cordic_s16_y_mux_2);
+  coproc_cordic_s16_y_add <= unsigned'(coproc_cordic_s15_y &
+        "1") + unsigned'(coproc_cordic_s16_y_xor_2 & coproc_cordic_s16_y_xor);
+  t573 <= not coproc_cordic_s17_pos;
+  t515 <= t573 and coproc_cordic_s17_act;
+  coproc_cordic_s17_y_mux_2 <= unsigned'("11") when t515 = '1' else unsigned'("00");
+  coproc_cordic_s17_y_xor <= coproc_cordic_s17_y_and xor t515;
+  coproc_cordic_s17_y_xor_2 <= coproc_cordic_s17_y_mux xor unsigned'(coproc_cordic_s17_y_mux_2(1) &
+        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
+        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
+        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
+        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
+        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
+        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) &
+        coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2(1) & coproc_cordic_s17_y_mux_2);
+  coproc_cordic_s17_y_add <= unsigned'(coproc_cordic_s16_y &
+        "1") + unsigned'(coproc_cordic_s17_y_xor_2 & coproc_cordic_s17_y_xor);
+  t574 <= not coproc_cordic_s18_pos;
+  t518 <= t574 and coproc_cordic_s18_act;
+  coproc_cordic_s18_y_mux_2 <= unsigned'("11") when t518 = '1' else unsigned'("00");
+  coproc_cordic_s18_y_xor <= coproc_cordic_s18_y_and xor t518;
+  coproc_cordic_s18_y_xor_2 <= coproc_cordic_s18_y_mux xor unsigned'(coproc_cordic_s18_y_mux_2(1) &
+        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
+        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
+        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
+        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
+        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
+        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) &
+        coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2(1) & coproc_cordic_s18_y_mux_2);
+  coproc_cordic_s18_y_add <= unsigned'(coproc_cordic_s17_y &
+        "1") + unsigned'(coproc_cordic_s18_y_xor_2 & coproc_cordic_s18_y_xor);
+  t575 <= not coproc_cordic_in_ori;
+  t521 <= coproc_cordic_in_mode and t575;
+  coproc_cordic_pre_x_mux_2 <= unsigned'("0000000000000000") when t521 = '1' else coproc_cordic_in_y;
+  t576 <= not coproc_cordic_in_mode;
+  coproc_cordic_pre_x_and <= t576 and coproc_cordic_pre_qa;
+  coproc_cordic_pre_x_mux <= coproc_cordic_pre_nx when coproc_cordic_pre_x_and = '1' else unsigned'(coproc_cordic_in_x(15) &
+        coproc_cordic_in_x);
+  coproc_cordic_pre_y_and <= t576 and coproc_cordic_pre_y_not;
+  coproc_cordic_pre_y_mux <= coproc_cordic_pre_nx when coproc_cordic_pre_y_and = '1' else unsigned'(coproc_cordic_in_x(15) &
+        coproc_cordic_in_x);
+  coproc_cordic_pre_y_mux_2 <= unsigned'("00000000000000000") when t521 = '1' else coproc_cordic_pre_y_mux;
+  t520 <= t576 and coproc_cordic_pre_qb;
+  coproc_cordic_pre_x_mux_3 <= unsigned'("11") when t520 = '1' else unsigned'("00");
+  coproc_cordic_pre_x_xor <= coproc_cordic_pre_x_mux_2 xor unsigned'(coproc_cordic_pre_x_mux_3(1) &
+        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
+        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
+        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
+        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3(1) &
+        coproc_cordic_pre_x_mux_3(1) & coproc_cordic_pre_x_mux_3);
+  coproc_cordic_pre_x_add <= unsigned(resize(signed(unsigned'(coproc_cordic_pre_x_mux &
+        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_x_xor & t520)), 19));
+  t577 <= not coproc_cordic_pre_err;
+  coproc_cordic_msr_cv <= coproc_cordic_msr_cv_and and t577;
+  coproc_cordic_msr_hv <= coproc_cordic_msr_hv_and and t577;
+  t522 <= coproc_cordic_msr_hv and coproc_cordic_msr_u_smaller;
+  coproc_cordic_msr_x_next <= coproc_cordic_pre_y when t522 = '1' else coproc_cordic_pre_x;
+  coproc_cordic_msr_y_next <= coproc_cordic_pre_x when t522 = '1' else coproc_cordic_pre_y;
+  t579 <= not coproc_cordic_s00_pos;
+  t524 <= t579 and coproc_cordic_s00_act;
+  coproc_cordic_s00_y_mux_2 <= unsigned'("11") when t524 = '1' else unsigned'("00");
+  coproc_cordic_s00_y_xor <= coproc_cordic_s00_y_mux xor unsigned'(coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) &
+        coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2(1) & coproc_cordic_s00_y_mux_2);
+  coproc_cordic_s00_y_add <= unsigned'(coproc_cordic_scl_y &
+        "000001") + unsigned'(coproc_cordic_s00_y_xor & t524);
+  t580 <= not coproc_cordic_s01_pos;
+  t527 <= t580 and coproc_cordic_s01_act;
+  coproc_cordic_s01_y_mux_2 <= unsigned'("11") when t527 = '1' else unsigned'("00");
+  coproc_cordic_s01_y_xor <= coproc_cordic_s01_y_and xor t527;
+  coproc_cordic_s01_y_xor_2 <= coproc_cordic_s01_y_mux xor unsigned'(coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) &
+        coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2(1) & coproc_cordic_s01_y_mux_2);
+  coproc_cordic_s01_y_add <= unsigned'(coproc_cordic_s00_y &
+        "1") + unsigned'(coproc_cordic_s01_y_xor_2 & coproc_cordic_s01_y_xor);
+  t581 <= not coproc_cordic_s02_pos;
+  t530 <= t581 and coproc_cordic_s02_act;
+  coproc_cordic_s02_y_mux_2 <= unsigned'("11") when t530 = '1' else unsigned'("00");
+  coproc_cordic_s02_y_xor <= coproc_cordic_s02_y_and xor t530;
+  coproc_cordic_s02_y_xor_2 <= coproc_cordic_s02_y_mux xor unsigned'(coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) &
+        coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2(1) & coproc_cordic_s02_y_mux_2);
+  coproc_cordic_s02_y_add <= unsigned'(coproc_cordic_s01_y &
+        "1") + unsigned'(coproc_cordic_s02_y_xor_2 & coproc_cordic_s02_y_xor);
+  t582 <= not coproc_cordic_s03_pos;
+  t533 <= t582 and coproc_cordic_s03_act;
+  coproc_cordic_s03_y_mux_2 <= unsigned'("11") when t533 = '1' else unsigned'("00");
+  coproc_cordic_s03_y_xor <= coproc_cordic_s03_y_and xor t533;
+  coproc_cordic_s03_y_xor_2 <= coproc_cordic_s03_y_mux xor unsigned'(coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) &
+        coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2(1) & coproc_cordic_s03_y_mux_2);
+  coproc_cordic_s03_y_add <= unsigned'(coproc_cordic_s02_y &
+        "1") + unsigned'(coproc_cordic_s03_y_xor_2 & coproc_cordic_s03_y_xor);
+  t583 <= not coproc_cordic_s04_pos;
+  t536 <= t583 and coproc_cordic_s04_act;
+  coproc_cordic_s04_y_mux_2 <= unsigned'("11") when t536 = '1' else unsigned'("00");
+  coproc_cordic_s04_y_xor <= coproc_cordic_s04_y_and xor t536;
+  coproc_cordic_s04_y_xor_2 <= coproc_cordic_s04_y_mux xor unsigned'(coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) &
+        coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2(1) & coproc_cordic_s04_y_mux_2);
+  coproc_cordic_s04_y_add <= unsigned'(coproc_cordic_s03_y &
+        "1") + unsigned'(coproc_cordic_s04_y_xor_2 & coproc_cordic_s04_y_xor);
+  t584 <= not coproc_cordic_s05_pos;
+  t539 <= t584 and coproc_cordic_s05_act;
+  coproc_cordic_s05_y_mux_2 <= unsigned'("11") when t539 = '1' else unsigned'("00");
+  coproc_cordic_s05_y_xor <= coproc_cordic_s05_y_and xor t539;
+  coproc_cordic_s05_y_xor_2 <= coproc_cordic_s05_y_mux xor unsigned'(coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) &
+        coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2(1) & coproc_cordic_s05_y_mux_2);
+  coproc_cordic_s05_y_add <= unsigned'(coproc_cordic_s04_y &
+        "1") + unsigned'(coproc_cordic_s05_y_xor_2 & coproc_cordic_s05_y_xor);
+  t585 <= not coproc_cordic_s06_pos;
+  t542 <= t585 and coproc_cordic_s06_act;
+  coproc_cordic_s06_y_mux_2 <= unsigned'("11") when t542 = '1' else unsigned'("00");
+  coproc_cordic_s06_y_xor <= coproc_cordic_s06_y_and xor t542;
+  coproc_cordic_s06_y_xor_2 <= coproc_cordic_s06_y_mux xor unsigned'(coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) &
+        coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2(1) & coproc_cordic_s06_y_mux_2);
+  coproc_cordic_s06_y_add <= unsigned'(coproc_cordic_s05_y &
+        "1") + unsigned'(coproc_cordic_s06_y_xor_2 & coproc_cordic_s06_y_xor);
+  t586 <= not coproc_cordic_s07_pos;
+  t545 <= t586 and coproc_cordic_s07_act;
+  coproc_cordic_s07_y_mux_2 <= unsigned'("11") when t545 = '1' else unsigned'("00");
+  coproc_cordic_s07_y_xor <= coproc_cordic_s07_y_and xor t545;
+  coproc_cordic_s07_y_xor_2 <= coproc_cordic_s07_y_mux xor unsigned'(coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) &
+        coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2(1) & coproc_cordic_s07_y_mux_2);
+  coproc_cordic_s07_y_add <= unsigned'(coproc_cordic_s06_y &
+        "1") + unsigned'(coproc_cordic_s07_y_xor_2 & coproc_cordic_s07_y_xor);
+  t587 <= not coproc_cordic_s08_pos;
+  t548 <= t587 and coproc_cordic_s08_act;
+  coproc_cordic_s08_y_mux_2 <= unsigned'("11") when t548 = '1' else unsigned'("00");
+  coproc_cordic_s08_y_xor <= coproc_cordic_s08_y_and xor t548;
+  coproc_cordic_s08_y_xor_2 <= coproc_cordic_s08_y_mux xor unsigned'(coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) &
+        coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2(1) & coproc_cordic_s08_y_mux_2);
+  coproc_cordic_s08_y_add <= unsigned'(coproc_cordic_s07_y &
+        "1") + unsigned'(coproc_cordic_s08_y_xor_2 & coproc_cordic_s08_y_xor);
+  t588 <= not coproc_cordic_s09_pos;
+  t551 <= t588 and coproc_cordic_s09_act;
+  coproc_cordic_s09_y_mux_2 <= unsigned'("11") when t551 = '1' else unsigned'("00");
+  coproc_cordic_s09_y_xor <= coproc_cordic_s09_y_and xor t551;
+  coproc_cordic_s09_y_xor_2 <= coproc_cordic_s09_y_mux xor unsigned'(coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) &
+        coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2(1) & coproc_cordic_s09_y_mux_2);
+  coproc_cordic_s09_y_add <= unsigned'(coproc_cordic_s08_y &
+        "1") + unsigned'(coproc_cordic_s09_y_xor_2 & coproc_cordic_s09_y_xor);
+  t589 <= not coproc_cordic_s10_pos;
+  t554 <= t589 and coproc_cordic_s10_act;
+  coproc_cordic_s10_y_mux_2 <= unsigned'("11") when t554 = '1' else unsigned'("00");
+  coproc_cordic_s10_y_xor <= coproc_cordic_s10_y_and xor t554;
+  coproc_cordic_s10_y_xor_2 <= coproc_cordic_s10_y_mux xor unsigned'(coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) &
+        coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2(1) & coproc_cordic_s10_y_mux_2);
+  coproc_cordic_s10_y_add <= unsigned'(coproc_cordic_s09_y &
+        "1") + unsigned'(coproc_cordic_s10_y_xor_2 & coproc_cordic_s10_y_xor);
+  t590 <= not coproc_cordic_s11_pos;
+  t557 <= t590 and coproc_cordic_s11_act;
+  coproc_cordic_s11_y_mux <= unsigned'("11") when t557 = '1' else unsigned'("00");
+  coproc_cordic_s11_y_xor <= coproc_cordic_s11_y_mux_2 xor unsigned'(coproc_cordic_s11_y_mux(1) &
+        coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) &
+        coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) &
+        coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) &
+        coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) &
+        coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) &
+        coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) &
+        coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux(1) & coproc_cordic_s11_y_mux);
+  coproc_cordic_s11_y_xor_2 <= coproc_cordic_s11_y_and xor t557;
+  coproc_cordic_s11_y_add <= unsigned'(coproc_cordic_s10_y &
+        "1") + unsigned'(coproc_cordic_s11_y_xor & coproc_cordic_s11_y_xor_2);
+  t591 <= coproc_cordic_pre_x(8) or coproc_cordic_pre_x(9);
+  t594 <= coproc_cordic_pre_x(12) or coproc_cordic_pre_x(13);
+  t596 <= coproc_cordic_pre_x(14) or coproc_cordic_pre_x(15);
   coproc_cordic_msr_msb_x_mux <= unsigned'("1" &
-        coproc_cordic_pre_x(15)) when t598 = '1' else unsigned'("0" & coproc_cordic_pre_x(13));
-  t597 <= t596 or t598;
-  t599 <= coproc_cordic_pre_x(10) or coproc_cordic_pre_x(11);
+        coproc_cordic_pre_x(15)) when t596 = '1' else unsigned'("0" & coproc_cordic_pre_x(13));
+  t595 <= t594 or t596;
+  t597 <= coproc_cordic_pre_x(10) or coproc_cordic_pre_x(11);
   coproc_cordic_msr_msb_x_mux_2 <= unsigned'("1" &
-        coproc_cordic_pre_x(11)) when t599 = '1' else unsigned'("0" & coproc_cordic_pre_x(9));
+        coproc_cordic_pre_x(11)) when t597 = '1' else unsigned'("0" & coproc_cordic_pre_x(9));
   coproc_cordic_msr_msb_x_mux_3 <= unsigned'("1" &
-        coproc_cordic_msr_msb_x_mux) when t597 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_x_mux) when t595 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_2);
-  t594 <= t593 or t599;
-  t595 <= t594 or t597;
-  t600 <= coproc_cordic_pre_x(4) or coproc_cordic_pre_x(5);
-  t602 <= coproc_cordic_pre_x(6) or coproc_cordic_pre_x(7);
+  t592 <= t591 or t597;
+  t593 <= t592 or t595;
+  t598 <= coproc_cordic_pre_x(4) or coproc_cordic_pre_x(5);
+  t600 <= coproc_cordic_pre_x(6) or coproc_cordic_pre_x(7);
   coproc_cordic_msr_msb_x_mux_4 <= unsigned'("1" &
-        coproc_cordic_pre_x(7)) when t602 = '1' else unsigned'("0" & coproc_cordic_pre_x(5));
-  t601 <= t600 or t602;
-  t603 <= coproc_cordic_pre_x(2) or coproc_cordic_pre_x(3);
-  coproc_cordic_msr_msb_x_any_or_2 <= coproc_cordic_msr_msb_x_any_or or t603;
-  coproc_cordic_msr_msb_x_any_or_3 <= coproc_cordic_msr_msb_x_any_or_2 or t601;
-  coproc_cordic_msr_msb_x_any_or_4 <= coproc_cordic_msr_msb_x_any_or_3 or t595;
+        coproc_cordic_pre_x(7)) when t600 = '1' else unsigned'("0" & coproc_cordic_pre_x(5));
+  t599 <= t598 or t600;
+  t601 <= coproc_cordic_pre_x(2) or coproc_cordic_pre_x(3);
+  coproc_cordic_msr_msb_x_any_or_2 <= coproc_cordic_msr_msb_x_any_or or t601;
+  coproc_cordic_msr_msb_x_any_or_3 <= coproc_cordic_msr_msb_x_any_or_2 or t599;
+  coproc_cordic_msr_msb_x_any_or_4 <= coproc_cordic_msr_msb_x_any_or_3 or t593;
   coproc_cordic_msr_msb_x_any <= coproc_cordic_msr_msb_x_any_or_4 or coproc_cordic_pre_x(16);
   coproc_cordic_msr_msb_x_mux_5 <= unsigned'("1" &
-        coproc_cordic_pre_x(3)) when t603 = '1' else unsigned'("0" & coproc_cordic_pre_x(1));
+        coproc_cordic_pre_x(3)) when t601 = '1' else unsigned'("0" & coproc_cordic_pre_x(1));
   coproc_cordic_msr_msb_x_mux_6 <= unsigned'("1" &
-        coproc_cordic_msr_msb_x_mux_4) when t601 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_x_mux_4) when t599 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_5);
   coproc_cordic_msr_msb_x_mux_7 <= unsigned'("1" &
-        coproc_cordic_msr_msb_x_mux_3) when t595 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_x_mux_3) when t593 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_6);
   coproc_cordic_msr_msb_x_pos <= unsigned'("10000") when coproc_cordic_pre_x(16) = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_x_mux_7);
@@ -5163,37 +5187,37 @@ begin
       unsigned'("0001") when coproc_cordic_msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when coproc_cordic_msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t604 <= coproc_cordic_pre_y(8) or coproc_cordic_pre_y(9);
-  t607 <= coproc_cordic_pre_y(12) or coproc_cordic_pre_y(13);
-  t609 <= coproc_cordic_pre_y(14) or coproc_cordic_pre_y(15);
+  t602 <= coproc_cordic_pre_y(8) or coproc_cordic_pre_y(9);
+  t605 <= coproc_cordic_pre_y(12) or coproc_cordic_pre_y(13);
+  t607 <= coproc_cordic_pre_y(14) or coproc_cordic_pre_y(15);
   coproc_cordic_msr_msb_y_mux <= unsigned'("1" &
-        coproc_cordic_pre_y(15)) when t609 = '1' else unsigned'("0" & coproc_cordic_pre_y(13));
-  t608 <= t607 or t609;
-  t610 <= coproc_cordic_pre_y(10) or coproc_cordic_pre_y(11);
+        coproc_cordic_pre_y(15)) when t607 = '1' else unsigned'("0" & coproc_cordic_pre_y(13));
+  t606 <= t605 or t607;
+  t608 <= coproc_cordic_pre_y(10) or coproc_cordic_pre_y(11);
   coproc_cordic_msr_msb_y_mux_2 <= unsigned'("1" &
-        coproc_cordic_pre_y(11)) when t610 = '1' else unsigned'("0" & coproc_cordic_pre_y(9));
+        coproc_cordic_pre_y(11)) when t608 = '1' else unsigned'("0" & coproc_cordic_pre_y(9));
   coproc_cordic_msr_msb_y_mux_3 <= unsigned'("1" &
-        coproc_cordic_msr_msb_y_mux) when t608 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_y_mux) when t606 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_2);
-  t605 <= t604 or t610;
-  t606 <= t605 or t608;
-  t611 <= coproc_cordic_pre_y(4) or coproc_cordic_pre_y(5);
-  t613 <= coproc_cordic_pre_y(6) or coproc_cordic_pre_y(7);
+  t603 <= t602 or t608;
+  t604 <= t603 or t606;
+  t609 <= coproc_cordic_pre_y(4) or coproc_cordic_pre_y(5);
+  t611 <= coproc_cordic_pre_y(6) or coproc_cordic_pre_y(7);
   coproc_cordic_msr_msb_y_mux_4 <= unsigned'("1" &
-        coproc_cordic_pre_y(7)) when t613 = '1' else unsigned'("0" & coproc_cordic_pre_y(5));
-  t612 <= t611 or t613;
-  t614 <= coproc_cordic_pre_y(2) or coproc_cordic_pre_y(3);
-  coproc_cordic_msr_msb_y_any_or_2 <= coproc_cordic_msr_msb_y_any_or or t614;
-  coproc_cordic_msr_msb_y_any_or_3 <= coproc_cordic_msr_msb_y_any_or_2 or t612;
-  coproc_cordic_msr_msb_y_any_or_4 <= coproc_cordic_msr_msb_y_any_or_3 or t606;
+        coproc_cordic_pre_y(7)) when t611 = '1' else unsigned'("0" & coproc_cordic_pre_y(5));
+  t610 <= t609 or t611;
+  t612 <= coproc_cordic_pre_y(2) or coproc_cordic_pre_y(3);
+  coproc_cordic_msr_msb_y_any_or_2 <= coproc_cordic_msr_msb_y_any_or or t612;
+  coproc_cordic_msr_msb_y_any_or_3 <= coproc_cordic_msr_msb_y_any_or_2 or t610;
+  coproc_cordic_msr_msb_y_any_or_4 <= coproc_cordic_msr_msb_y_any_or_3 or t604;
   coproc_cordic_msr_msb_y_any <= coproc_cordic_msr_msb_y_any_or_4 or coproc_cordic_pre_y(16);
   coproc_cordic_msr_msb_y_mux_5 <= unsigned'("1" &
-        coproc_cordic_pre_y(3)) when t614 = '1' else unsigned'("0" & coproc_cordic_pre_y(1));
+        coproc_cordic_pre_y(3)) when t612 = '1' else unsigned'("0" & coproc_cordic_pre_y(1));
   coproc_cordic_msr_msb_y_mux_6 <= unsigned'("1" &
-        coproc_cordic_msr_msb_y_mux_4) when t612 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_y_mux_4) when t610 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_5);
   coproc_cordic_msr_msb_y_mux_7 <= unsigned'("1" &
-        coproc_cordic_msr_msb_y_mux_3) when t606 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_y_mux_3) when t604 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_6);
   coproc_cordic_msr_msb_y_pos <= unsigned'("10000") when coproc_cordic_pre_y(16) = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_y_mux_7);
@@ -5294,37 +5318,37 @@ begin
       unsigned'("0000") when coproc_cordic_msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   coproc_cordic_msr_k_mux <= coproc_cordic_msr_kh_xy when coproc_cordic_msr_u_smaller = '1' else coproc_cordic_msr_kh_yx;
-  t615 <= coproc_cordic_msr_mag(8) or coproc_cordic_msr_mag(9);
-  t618 <= coproc_cordic_msr_mag(12) or coproc_cordic_msr_mag(13);
-  t620 <= coproc_cordic_msr_mag(14) or coproc_cordic_msr_mag(15);
+  t613 <= coproc_cordic_msr_mag(8) or coproc_cordic_msr_mag(9);
+  t616 <= coproc_cordic_msr_mag(12) or coproc_cordic_msr_mag(13);
+  t618 <= coproc_cordic_msr_mag(14) or coproc_cordic_msr_mag(15);
   coproc_cordic_msr_msb_mag_mux <= unsigned'("1" &
-        coproc_cordic_msr_mag(15)) when t620 = '1' else unsigned'("0" & coproc_cordic_msr_mag(13));
-  t619 <= t618 or t620;
-  t621 <= coproc_cordic_msr_mag(10) or coproc_cordic_msr_mag(11);
+        coproc_cordic_msr_mag(15)) when t618 = '1' else unsigned'("0" & coproc_cordic_msr_mag(13));
+  t617 <= t616 or t618;
+  t619 <= coproc_cordic_msr_mag(10) or coproc_cordic_msr_mag(11);
   coproc_cordic_msr_msb_mag_mux_2 <= unsigned'("1" &
-        coproc_cordic_msr_mag(11)) when t621 = '1' else unsigned'("0" & coproc_cordic_msr_mag(9));
+        coproc_cordic_msr_mag(11)) when t619 = '1' else unsigned'("0" & coproc_cordic_msr_mag(9));
   coproc_cordic_msr_msb_mag_mux_3 <= unsigned'("1" &
-        coproc_cordic_msr_msb_mag_mux) when t619 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_mag_mux) when t617 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_2);
-  t616 <= t615 or t621;
-  t617 <= t616 or t619;
-  t622 <= coproc_cordic_msr_mag(4) or coproc_cordic_msr_mag(5);
-  t624 <= coproc_cordic_msr_mag(6) or coproc_cordic_msr_mag(7);
+  t614 <= t613 or t619;
+  t615 <= t614 or t617;
+  t620 <= coproc_cordic_msr_mag(4) or coproc_cordic_msr_mag(5);
+  t622 <= coproc_cordic_msr_mag(6) or coproc_cordic_msr_mag(7);
   coproc_cordic_msr_msb_mag_mux_4 <= unsigned'("1" &
-        coproc_cordic_msr_mag(7)) when t624 = '1' else unsigned'("0" & coproc_cordic_msr_mag(5));
-  t623 <= t622 or t624;
-  t625 <= coproc_cordic_msr_mag(2) or coproc_cordic_msr_mag(3);
-  coproc_cordic_msr_msb_mag_any_or_2 <= coproc_cordic_msr_msb_mag_any_or or t625;
-  coproc_cordic_msr_msb_mag_any_or_3 <= coproc_cordic_msr_msb_mag_any_or_2 or t623;
-  coproc_cordic_msr_msb_mag_any_or_4 <= coproc_cordic_msr_msb_mag_any_or_3 or t617;
+        coproc_cordic_msr_mag(7)) when t622 = '1' else unsigned'("0" & coproc_cordic_msr_mag(5));
+  t621 <= t620 or t622;
+  t623 <= coproc_cordic_msr_mag(2) or coproc_cordic_msr_mag(3);
+  coproc_cordic_msr_msb_mag_any_or_2 <= coproc_cordic_msr_msb_mag_any_or or t623;
+  coproc_cordic_msr_msb_mag_any_or_3 <= coproc_cordic_msr_msb_mag_any_or_2 or t621;
+  coproc_cordic_msr_msb_mag_any_or_4 <= coproc_cordic_msr_msb_mag_any_or_3 or t615;
   coproc_cordic_msr_msb_mag_any <= coproc_cordic_msr_msb_mag_any_or_4 or coproc_cordic_msr_mag(16);
   coproc_cordic_msr_msb_mag_mux_5 <= unsigned'("1" &
-        coproc_cordic_msr_mag(3)) when t625 = '1' else unsigned'("0" & coproc_cordic_msr_mag(1));
+        coproc_cordic_msr_mag(3)) when t623 = '1' else unsigned'("0" & coproc_cordic_msr_mag(1));
   coproc_cordic_msr_msb_mag_mux_6 <= unsigned'("1" &
-        coproc_cordic_msr_msb_mag_mux_4) when t623 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_mag_mux_4) when t621 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_5);
   coproc_cordic_msr_msb_mag_mux_7 <= unsigned'("1" &
-        coproc_cordic_msr_msb_mag_mux_3) when t617 = '1' else unsigned'("0" &
+        coproc_cordic_msr_msb_mag_mux_3) when t615 = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_6);
   coproc_cordic_msr_msb_mag_pos <= unsigned'("10000") when coproc_cordic_msr_mag(16) = '1' else unsigned'("0" &
         coproc_cordic_msr_msb_mag_mux_7);
@@ -5412,49 +5436,49 @@ begin
       unsigned'("0001") when coproc_cordic_msr_kc_eq_19 = '1' else
       unsigned'("0000") when coproc_cordic_msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t627 <= '1' when unsigned'(coproc_cordic_mul_mode &
+  t625 <= '1' when unsigned'(coproc_cordic_mul_mode &
         coproc_cordic_mul_ori) = unsigned'("11") else '0';
-  t628 <= '1' when unsigned'(coproc_cordic_mul_mode &
+  t626 <= '1' when unsigned'(coproc_cordic_mul_mode &
         coproc_cordic_mul_ori) = unsigned'("01") else '0';
-  t9 <= '1' when unsigned'(t628 & t627) /= 0 else '0';
-  t626 <= coproc_cordic_mul_x(34 downto 16) when t9 = '1' else coproc_cordic_mul_x(35 downto 17);
-  t497 <= unsigned(resize(signed(unsigned'(coproc_cordic_mul_x(35) &
-        t626)), 21)) + unsigned'("000000000000000000001");
-  t562 <= '1' when signed(t497(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
-  t567 <= '1' when signed(t497(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
-  coproc_cordic_norm_sat_or <= t562 or t567;
+  t8 <= '1' when unsigned'(t626 & t625) /= 0 else '0';
+  t624 <= coproc_cordic_mul_x(34 downto 16) when t8 = '1' else coproc_cordic_mul_x(35 downto 17);
+  t495 <= unsigned(resize(signed(unsigned'(coproc_cordic_mul_x(35) &
+        t624)), 21)) + unsigned'("000000000000000000001");
+  t560 <= '1' when signed(t495(20 downto 1)) > signed(unsigned'("00000111111111111111")) else '0';
+  t565 <= '1' when signed(t495(20 downto 1)) < signed(unsigned'("11111000000000000000")) else '0';
+  coproc_cordic_norm_sat_or <= t560 or t565;
   coproc_cordic_norm_sat_or_3 <= coproc_cordic_norm_sat_or or coproc_cordic_norm_sat_and;
   coproc_cordic_norm_sat <= coproc_cordic_norm_sat_or_3 or coproc_cordic_norm_sat_and_2;
   coproc_cordic_err_or <= coproc_cordic_mul_err or coproc_cordic_norm_sat;
   coproc_cordic_err_next <= coproc_cordic_mul_vld and coproc_cordic_err_or;
-  coproc_cordic_norm_xo_mux <= unsigned'("1000000000000000") when t567 = '1' else t497(16 downto 1);
-  coproc_cordic_norm_xo <= unsigned'("0111111111111111") when t562 = '1' else coproc_cordic_norm_xo_mux;
-  t630 <= '1' when unsigned'(coproc_cordic_op_mode &
+  coproc_cordic_norm_xo_mux <= unsigned'("1000000000000000") when t565 = '1' else t495(16 downto 1);
+  coproc_cordic_norm_xo <= unsigned'("0111111111111111") when t560 = '1' else coproc_cordic_norm_xo_mux;
+  t628 <= '1' when unsigned'(coproc_cordic_op_mode &
         coproc_cordic_op_ori) = unsigned'("11") else '0';
-  t631 <= '1' when unsigned'(coproc_cordic_op_mode &
+  t629 <= '1' when unsigned'(coproc_cordic_op_mode &
         coproc_cordic_op_ori) = unsigned'("10") else '0';
-  t8 <= '1' when unsigned'(t631 & t630) /= 0 else '0';
-  t629 <= unsigned'("0100011111") when t8 = '1' else unsigned'("1011101010");
+  t7 <= '1' when unsigned'(t629 & t628) /= 0 else '0';
+  t627 <= unsigned'("0100011111") when t7 = '1' else unsigned'("1011101010");
   coproc_cordic_mul_x_next <= unsigned(signed(coproc_cordic_op_x) * signed(unsigned'("01001101" &
-        t629)));
+        t627)));
   coproc_cordic_mul_y_next <= unsigned(signed(coproc_cordic_op_y) * signed(unsigned'("01001101" &
-        t629)));
-  t632 <= '1' when unsigned'(coproc_cordic_s18_mode &
+        t627)));
+  t630 <= '1' when unsigned'(coproc_cordic_s18_mode &
         coproc_cordic_s18_ori) = unsigned'("10") else '0';
-  coproc_cordic_op_ovx <= coproc_cordic_op_ovx_or_2 when t632 = '1' else
+  coproc_cordic_op_ovx <= coproc_cordic_op_ovx_or_2 when t630 = '1' else
       coproc_cordic_op_ovx_or_3 when coproc_cordic_op_ovx_reduce_or = '1' else
       coproc_cordic_op_ovx_or;
   coproc_cordic_op_err_or <= coproc_cordic_s18_err or coproc_cordic_op_ovx;
   coproc_cordic_op_x_next <= coproc_cordic_op_x_mux when coproc_cordic_op_ovx = '1' else coproc_cordic_op_x_add(18 downto 1);
-  t633 <= '1' when unsigned'(coproc_cordic_s18_mode & coproc_cordic_s18_ori) = 0 else '0';
-  coproc_cordic_op_ovy <= coproc_cordic_op_ovy_or_2 when t632 = '1' else
-      coproc_cordic_op_ovy_or when t633 = '1' else
+  t631 <= '1' when unsigned'(coproc_cordic_s18_mode & coproc_cordic_s18_ori) = 0 else '0';
+  coproc_cordic_op_ovy <= coproc_cordic_op_ovy_or_2 when t630 = '1' else
+      coproc_cordic_op_ovy_or when t631 = '1' else
       '0';
   coproc_cordic_op_err_next <= coproc_cordic_op_err_or or coproc_cordic_op_ovy;
-  coproc_cordic_op_vy <= coproc_cordic_op_vy_mux_4 when t632 = '1' else
-      coproc_cordic_op_vy_mux_2 when t633 = '1' else
+  coproc_cordic_op_vy <= coproc_cordic_op_vy_mux_4 when t630 = '1' else
+      coproc_cordic_op_vy_mux_2 when t631 = '1' else
       unsigned'("000000000000000000");
-  with coproc_cordic_msr_j select t634 <=
+  with coproc_cordic_msr_j select t632 <=
       unsigned'("11000111101000000110") when "1001",
       unsigned'("10110001011100100001") when "1000",
       unsigned'("10011011010000111101") when "0111",
@@ -5466,18 +5490,18 @@ begin
       unsigned'("00010110001011100100") when "0001",
       unsigned'("00000000000000000000") when others;
   coproc_cordic_scl_z_add <= coproc_cordic_msr_z + unsigned(resize(signed(unsigned'("0" &
-        t634)), 23));
+        t632)), 23));
   coproc_cordic_scl_z_sub <= coproc_cordic_msr_z - unsigned(resize(signed(unsigned'("0" &
-        t634)), 23));
+        t632)), 23));
   coproc_cordic_scl_z_mux <= coproc_cordic_scl_z_sub when coproc_cordic_msr_neg = '1' else coproc_cordic_scl_z_add;
   coproc_cordic_scl_z_next <= coproc_cordic_scl_z_mux when coproc_cordic_scl_hv = '1' else coproc_cordic_msr_z;
-  t644 <= shift_left(coproc_cordic_msr_x, to_integer(coproc_cordic_msr_k));
-  t645 <= shift_left(coproc_cordic_msr_y, to_integer(unsigned'(r1 & r2)));
-  coproc_cordic_scl_x_mux <= t645 when coproc_cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  coproc_cordic_scl_x_add <= unsigned'(t644 & "1") + unsigned'(coproc_cordic_scl_x_mux & "0");
-  coproc_cordic_scl_y_mux <= t645 when coproc_cordic_msr_neg = '1' else t644;
+  t642 <= shift_left(coproc_cordic_msr_x, to_integer(coproc_cordic_msr_k));
+  t643 <= shift_left(coproc_cordic_msr_y, to_integer(unsigned'(r1 & r2)));
+  coproc_cordic_scl_x_mux <= t643 when coproc_cordic_scl_hv = '1' else unsigned'("000000000000000000");
+  coproc_cordic_scl_x_add <= unsigned'(t642 & "1") + unsigned'(coproc_cordic_scl_x_mux & "0");
+  coproc_cordic_scl_y_mux <= t643 when coproc_cordic_msr_neg = '1' else t642;
   coproc_cordic_scl_y_mux_2 <= coproc_cordic_scl_y_mux when coproc_cordic_scl_hv = '1' else unsigned'("000000000000000000");
-  coproc_cordic_scl_y_mux_3 <= t644 when coproc_cordic_scl_y_and = '1' else t645;
+  coproc_cordic_scl_y_mux_3 <= t642 when coproc_cordic_scl_y_and = '1' else t643;
   coproc_cordic_scl_y_xor <= coproc_cordic_scl_y_mux_3 xor unsigned'(coproc_cordic_scl_y_mux_4(1) &
         coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) &
         coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) & coproc_cordic_scl_y_mux_4(1) &
@@ -5487,8 +5511,8 @@ begin
         coproc_cordic_scl_y_mux_4);
   coproc_cordic_scl_y_add <= unsigned'(coproc_cordic_scl_y_mux_2 &
         "1") + unsigned'(coproc_cordic_scl_y_xor & coproc_cordic_scl_hv);
-  t646 <= coproc_cordic_in_ori when coproc_cordic_in_mode = '1' else coproc_cordic_pre_qa;
-  coproc_cordic_pre_y_mux_3 <= unsigned'("11") when t646 = '1' else unsigned'("00");
+  t644 <= coproc_cordic_in_ori when coproc_cordic_in_mode = '1' else coproc_cordic_pre_qa;
+  coproc_cordic_pre_y_mux_3 <= unsigned'("11") when t644 = '1' else unsigned'("00");
   coproc_cordic_pre_y_xor <= coproc_cordic_in_y xor unsigned'(coproc_cordic_pre_y_mux_3(1) &
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) &
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) &
@@ -5496,27 +5520,69 @@ begin
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3(1) &
         coproc_cordic_pre_y_mux_3(1) & coproc_cordic_pre_y_mux_3);
   coproc_cordic_pre_y_add <= unsigned(resize(signed(unsigned'(coproc_cordic_pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_y_xor & t646)), 19));
-  t648 <= coproc_cordic_msr_kc when coproc_cordic_msr_cv = '1' else unsigned'("0000");
-  coproc_cordic_msr_k_next <= coproc_cordic_msr_k_mux when coproc_cordic_msr_hv = '1' else t648;
-  t650 <= coproc_cordic_s15_pos xor coproc_cordic_s14_mode;
-  t500 <= t650 and coproc_cordic_s15_act;
-  coproc_cordic_s15_x_mux <= unsigned'("11") when t500 = '1' else unsigned'("00");
-  coproc_cordic_s15_x_xor <= coproc_cordic_s15_x_mux_2 xor unsigned'(coproc_cordic_s15_x_mux(1) &
-        coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) &
-        coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) &
-        coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) &
-        coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) &
-        coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) &
-        coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) &
-        coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux(1) & coproc_cordic_s15_x_mux);
-  coproc_cordic_s15_x_xor_2 <= coproc_cordic_s15_x_and xor t500;
+        "1")), 19)) + unsigned(resize(signed(unsigned'(coproc_cordic_pre_y_xor & t644)), 19));
+  t646 <= coproc_cordic_msr_kc when coproc_cordic_msr_cv = '1' else unsigned'("0000");
+  coproc_cordic_msr_k_next <= coproc_cordic_msr_k_mux when coproc_cordic_msr_hv = '1' else t646;
+  t648 <= coproc_cordic_s12_pos xor coproc_cordic_s11_mode;
+  t499 <= t648 and coproc_cordic_s12_act;
+  coproc_cordic_s12_x_mux_2 <= unsigned'("11") when t499 = '1' else unsigned'("00");
+  coproc_cordic_s12_x_xor <= coproc_cordic_s12_x_and xor t499;
+  coproc_cordic_s12_x_xor_2 <= coproc_cordic_s12_x_mux xor unsigned'(coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
+        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2);
+  coproc_cordic_s12_x_add <= unsigned'(coproc_cordic_s11_x &
+        "1") + unsigned'(coproc_cordic_s12_x_xor_2 & coproc_cordic_s12_x_xor);
+  t649 <= coproc_cordic_s13_pos xor coproc_cordic_s12_mode;
+  t502 <= t649 and coproc_cordic_s13_act;
+  coproc_cordic_s13_x_mux_2 <= unsigned'("11") when t502 = '1' else unsigned'("00");
+  coproc_cordic_s13_x_xor <= coproc_cordic_s13_x_and xor t502;
+  coproc_cordic_s13_x_xor_2 <= coproc_cordic_s13_x_mux xor unsigned'(coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
+        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2);
+  coproc_cordic_s13_x_add <= unsigned'(coproc_cordic_s12_x &
+        "1") + unsigned'(coproc_cordic_s13_x_xor_2 & coproc_cordic_s13_x_xor);
+  t650 <= coproc_cordic_s14_pos xor coproc_cordic_s13_mode;
+  t505 <= t650 and coproc_cordic_s14_act;
+  coproc_cordic_s14_x_mux_2 <= unsigned'("11") when t505 = '1' else unsigned'("00");
+  coproc_cordic_s14_x_xor <= coproc_cordic_s14_x_and xor t505;
+  coproc_cordic_s14_x_xor_2 <= coproc_cordic_s14_x_mux xor unsigned'(coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
+        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2);
+  coproc_cordic_s14_x_add <= unsigned'(coproc_cordic_s13_x &
+        "1") + unsigned'(coproc_cordic_s14_x_xor_2 & coproc_cordic_s14_x_xor);
+  t651 <= coproc_cordic_s15_pos xor coproc_cordic_s14_mode;
+  t508 <= t651 and coproc_cordic_s15_act;
+  coproc_cordic_s15_x_mux_2 <= unsigned'("11") when t508 = '1' else unsigned'("00");
+  coproc_cordic_s15_x_xor <= coproc_cordic_s15_x_and xor t508;
+  coproc_cordic_s15_x_xor_2 <= coproc_cordic_s15_x_mux xor unsigned'(coproc_cordic_s15_x_mux_2(1) &
+        coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
+        coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
+        coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
+        coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
+        coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
+        coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) &
+        coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2(1) & coproc_cordic_s15_x_mux_2);
   coproc_cordic_s15_x_add <= unsigned'(coproc_cordic_s14_x &
-        "1") + unsigned'(coproc_cordic_s15_x_xor & coproc_cordic_s15_x_xor_2);
-  t651 <= coproc_cordic_s16_pos xor coproc_cordic_s15_mode;
-  t503 <= t651 and coproc_cordic_s16_act;
-  coproc_cordic_s16_x_mux_2 <= unsigned'("11") when t503 = '1' else unsigned'("00");
-  coproc_cordic_s16_x_xor <= coproc_cordic_s16_x_and xor t503;
+        "1") + unsigned'(coproc_cordic_s15_x_xor_2 & coproc_cordic_s15_x_xor);
+  t652 <= coproc_cordic_s16_pos xor coproc_cordic_s15_mode;
+  t511 <= t652 and coproc_cordic_s16_act;
+  coproc_cordic_s16_x_mux_2 <= unsigned'("11") when t511 = '1' else unsigned'("00");
+  coproc_cordic_s16_x_xor <= coproc_cordic_s16_x_and xor t511;
   coproc_cordic_s16_x_xor_2 <= coproc_cordic_s16_x_mux xor unsigned'(coproc_cordic_s16_x_mux_2(1) &
         coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) &
         coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) &
@@ -5527,10 +5593,10 @@ begin
         coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2(1) & coproc_cordic_s16_x_mux_2);
   coproc_cordic_s16_x_add <= unsigned'(coproc_cordic_s15_x &
         "1") + unsigned'(coproc_cordic_s16_x_xor_2 & coproc_cordic_s16_x_xor);
-  t652 <= coproc_cordic_s17_pos xor coproc_cordic_s16_mode;
-  t506 <= t652 and coproc_cordic_s17_act;
-  coproc_cordic_s17_x_mux_2 <= unsigned'("11") when t506 = '1' else unsigned'("00");
-  coproc_cordic_s17_x_xor <= coproc_cordic_s17_x_and xor t506;
+  t653 <= coproc_cordic_s17_pos xor coproc_cordic_s16_mode;
+  t514 <= t653 and coproc_cordic_s17_act;
+  coproc_cordic_s17_x_mux_2 <= unsigned'("11") when t514 = '1' else unsigned'("00");
+  coproc_cordic_s17_x_xor <= coproc_cordic_s17_x_and xor t514;
   coproc_cordic_s17_x_xor_2 <= coproc_cordic_s17_x_mux xor unsigned'(coproc_cordic_s17_x_mux_2(1) &
         coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) &
         coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) &
@@ -5541,10 +5607,10 @@ begin
         coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2(1) & coproc_cordic_s17_x_mux_2);
   coproc_cordic_s17_x_add <= unsigned'(coproc_cordic_s16_x &
         "1") + unsigned'(coproc_cordic_s17_x_xor_2 & coproc_cordic_s17_x_xor);
-  t653 <= coproc_cordic_s18_pos xor coproc_cordic_s17_mode;
-  t509 <= t653 and coproc_cordic_s18_act;
-  coproc_cordic_s18_x_mux_2 <= unsigned'("11") when t509 = '1' else unsigned'("00");
-  coproc_cordic_s18_x_xor <= coproc_cordic_s18_x_and xor t509;
+  t654 <= coproc_cordic_s18_pos xor coproc_cordic_s17_mode;
+  t517 <= t654 and coproc_cordic_s18_act;
+  coproc_cordic_s18_x_mux_2 <= unsigned'("11") when t517 = '1' else unsigned'("00");
+  coproc_cordic_s18_x_xor <= coproc_cordic_s18_x_and xor t517;
   coproc_cordic_s18_x_xor_2 <= coproc_cordic_s18_x_mux xor unsigned'(coproc_cordic_s18_x_mux_2(1) &
         coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) &
         coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) &
@@ -5555,134 +5621,134 @@ begin
         coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2(1) & coproc_cordic_s18_x_mux_2);
   coproc_cordic_s18_x_add <= unsigned'(coproc_cordic_s17_x &
         "1") + unsigned'(coproc_cordic_s18_x_xor_2 & coproc_cordic_s18_x_xor);
-  t654 <= coproc_cordic_msr_msb_y_pos(0) xor coproc_cordic_msr_msb_x_pos(0);
-  t577 <= not t654;
+  t655 <= coproc_cordic_msr_msb_y_pos(0) xor coproc_cordic_msr_msb_x_pos(0);
+  t578 <= not t655;
   coproc_cordic_msr_m_xy_eq <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111111") else '0';
+        t578) = unsigned'("111111") else '0';
   coproc_cordic_msr_m_xy_eq_2 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111110") else '0';
+        t578) = unsigned'("111110") else '0';
   coproc_cordic_msr_m_xy_eq_3 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111101") else '0';
+        t578) = unsigned'("111101") else '0';
   coproc_cordic_msr_m_xy_eq_4 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111100") else '0';
+        t578) = unsigned'("111100") else '0';
   coproc_cordic_msr_m_xy_eq_5 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111011") else '0';
+        t578) = unsigned'("111011") else '0';
   coproc_cordic_msr_m_xy_eq_6 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111010") else '0';
+        t578) = unsigned'("111010") else '0';
   coproc_cordic_msr_m_xy_eq_7 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111001") else '0';
+        t578) = unsigned'("111001") else '0';
   coproc_cordic_msr_m_xy_eq_8 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("111000") else '0';
+        t578) = unsigned'("111000") else '0';
   coproc_cordic_msr_m_xy_eq_9 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110111") else '0';
+        t578) = unsigned'("110111") else '0';
   coproc_cordic_msr_m_xy_eq_10 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110110") else '0';
+        t578) = unsigned'("110110") else '0';
   coproc_cordic_msr_m_xy_eq_11 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110101") else '0';
+        t578) = unsigned'("110101") else '0';
   coproc_cordic_msr_m_xy_eq_12 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110100") else '0';
+        t578) = unsigned'("110100") else '0';
   coproc_cordic_msr_m_xy_eq_13 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110011") else '0';
+        t578) = unsigned'("110011") else '0';
   coproc_cordic_msr_m_xy_eq_14 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110010") else '0';
+        t578) = unsigned'("110010") else '0';
   coproc_cordic_msr_m_xy_eq_15 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110001") else '0';
+        t578) = unsigned'("110001") else '0';
   coproc_cordic_msr_m_xy_eq_16 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("110000") else '0';
+        t578) = unsigned'("110000") else '0';
   coproc_cordic_msr_m_xy_eq_17 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101111") else '0';
+        t578) = unsigned'("101111") else '0';
   coproc_cordic_msr_m_xy_eq_18 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101110") else '0';
+        t578) = unsigned'("101110") else '0';
   coproc_cordic_msr_m_xy_eq_19 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101101") else '0';
+        t578) = unsigned'("101101") else '0';
   coproc_cordic_msr_m_xy_eq_20 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101100") else '0';
+        t578) = unsigned'("101100") else '0';
   coproc_cordic_msr_m_xy_eq_21 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101011") else '0';
+        t578) = unsigned'("101011") else '0';
   coproc_cordic_msr_m_xy_eq_22 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101010") else '0';
+        t578) = unsigned'("101010") else '0';
   coproc_cordic_msr_m_xy_eq_23 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101001") else '0';
+        t578) = unsigned'("101001") else '0';
   coproc_cordic_msr_m_xy_eq_24 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("101000") else '0';
+        t578) = unsigned'("101000") else '0';
   coproc_cordic_msr_m_xy_eq_25 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100111") else '0';
+        t578) = unsigned'("100111") else '0';
   coproc_cordic_msr_m_xy_eq_26 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100110") else '0';
+        t578) = unsigned'("100110") else '0';
   coproc_cordic_msr_m_xy_eq_27 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100101") else '0';
+        t578) = unsigned'("100101") else '0';
   coproc_cordic_msr_m_xy_eq_28 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100100") else '0';
+        t578) = unsigned'("100100") else '0';
   coproc_cordic_msr_m_xy_eq_29 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100011") else '0';
+        t578) = unsigned'("100011") else '0';
   coproc_cordic_msr_m_xy_eq_30 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100010") else '0';
+        t578) = unsigned'("100010") else '0';
   coproc_cordic_msr_m_xy_eq_31 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100001") else '0';
+        t578) = unsigned'("100001") else '0';
   coproc_cordic_msr_m_xy_eq_32 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("100000") else '0';
+        t578) = unsigned'("100000") else '0';
   coproc_cordic_msr_m_xy_eq_33 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011111") else '0';
+        t578) = unsigned'("011111") else '0';
   coproc_cordic_msr_m_xy_eq_34 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011110") else '0';
+        t578) = unsigned'("011110") else '0';
   coproc_cordic_msr_m_xy_eq_35 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011101") else '0';
+        t578) = unsigned'("011101") else '0';
   coproc_cordic_msr_m_xy_eq_36 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011100") else '0';
+        t578) = unsigned'("011100") else '0';
   coproc_cordic_msr_m_xy_eq_37 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011011") else '0';
+        t578) = unsigned'("011011") else '0';
   coproc_cordic_msr_m_xy_eq_38 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011010") else '0';
+        t578) = unsigned'("011010") else '0';
   coproc_cordic_msr_m_xy_eq_39 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011001") else '0';
+        t578) = unsigned'("011001") else '0';
   coproc_cordic_msr_m_xy_eq_40 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("011000") else '0';
+        t578) = unsigned'("011000") else '0';
   coproc_cordic_msr_m_xy_eq_41 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010111") else '0';
+        t578) = unsigned'("010111") else '0';
   coproc_cordic_msr_m_xy_eq_42 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010110") else '0';
+        t578) = unsigned'("010110") else '0';
   coproc_cordic_msr_m_xy_eq_43 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010101") else '0';
+        t578) = unsigned'("010101") else '0';
   coproc_cordic_msr_m_xy_eq_44 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010100") else '0';
+        t578) = unsigned'("010100") else '0';
   coproc_cordic_msr_m_xy_eq_45 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010011") else '0';
+        t578) = unsigned'("010011") else '0';
   coproc_cordic_msr_m_xy_eq_46 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010010") else '0';
+        t578) = unsigned'("010010") else '0';
   coproc_cordic_msr_m_xy_eq_47 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010001") else '0';
+        t578) = unsigned'("010001") else '0';
   coproc_cordic_msr_m_xy_eq_48 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("010000") else '0';
+        t578) = unsigned'("010000") else '0';
   coproc_cordic_msr_m_xy_eq_49 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001111") else '0';
+        t578) = unsigned'("001111") else '0';
   coproc_cordic_msr_m_xy_eq_50 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001110") else '0';
+        t578) = unsigned'("001110") else '0';
   coproc_cordic_msr_m_xy_eq_51 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001101") else '0';
+        t578) = unsigned'("001101") else '0';
   coproc_cordic_msr_m_xy_eq_52 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001100") else '0';
+        t578) = unsigned'("001100") else '0';
   coproc_cordic_msr_m_xy_eq_53 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001011") else '0';
+        t578) = unsigned'("001011") else '0';
   coproc_cordic_msr_m_xy_eq_54 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001010") else '0';
+        t578) = unsigned'("001010") else '0';
   coproc_cordic_msr_m_xy_eq_55 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001001") else '0';
+        t578) = unsigned'("001001") else '0';
   coproc_cordic_msr_m_xy_eq_56 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("001000") else '0';
+        t578) = unsigned'("001000") else '0';
   coproc_cordic_msr_m_xy_eq_57 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("000111") else '0';
+        t578) = unsigned'("000111") else '0';
   coproc_cordic_msr_m_xy_eq_58 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("000110") else '0';
+        t578) = unsigned'("000110") else '0';
   coproc_cordic_msr_m_xy_eq_59 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("000101") else '0';
+        t578) = unsigned'("000101") else '0';
   coproc_cordic_msr_m_xy_eq_60 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("000100") else '0';
+        t578) = unsigned'("000100") else '0';
   coproc_cordic_msr_m_xy_eq_61 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("000011") else '0';
+        t578) = unsigned'("000011") else '0';
   coproc_cordic_msr_m_xy_eq_62 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("000010") else '0';
+        t578) = unsigned'("000010") else '0';
   coproc_cordic_msr_m_xy_eq_63 <= '1' when unsigned'(coproc_cordic_msr_msb_x_pos &
-        t577) = unsigned'("000001") else '0';
+        t578) = unsigned'("000001") else '0';
   coproc_cordic_msr_m_xy_reduce_or <= '1' when unsigned'(coproc_cordic_msr_m_xy_eq_63 &
         coproc_cordic_msr_m_xy_eq_62) /= 0 else '0';
   coproc_cordic_msr_m_xy_reduce_or_2 <= '1' when unsigned'(coproc_cordic_msr_m_xy_eq_61 &
@@ -5742,131 +5808,131 @@ begin
         coproc_cordic_msr_kh_xy) when coproc_cordic_msr_d_xy(6) = '1' else unsigned'("00" &
         coproc_cordic_msr_m_xy_pmux);
   coproc_cordic_msr_m_yx_eq <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111111") else '0';
+        t578) = unsigned'("111111") else '0';
   coproc_cordic_msr_m_yx_eq_2 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111110") else '0';
+        t578) = unsigned'("111110") else '0';
   coproc_cordic_msr_m_yx_eq_3 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111101") else '0';
+        t578) = unsigned'("111101") else '0';
   coproc_cordic_msr_m_yx_eq_4 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111100") else '0';
+        t578) = unsigned'("111100") else '0';
   coproc_cordic_msr_m_yx_eq_5 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111011") else '0';
+        t578) = unsigned'("111011") else '0';
   coproc_cordic_msr_m_yx_eq_6 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111010") else '0';
+        t578) = unsigned'("111010") else '0';
   coproc_cordic_msr_m_yx_eq_7 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111001") else '0';
+        t578) = unsigned'("111001") else '0';
   coproc_cordic_msr_m_yx_eq_8 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("111000") else '0';
+        t578) = unsigned'("111000") else '0';
   coproc_cordic_msr_m_yx_eq_9 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110111") else '0';
+        t578) = unsigned'("110111") else '0';
   coproc_cordic_msr_m_yx_eq_10 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110110") else '0';
+        t578) = unsigned'("110110") else '0';
   coproc_cordic_msr_m_yx_eq_11 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110101") else '0';
+        t578) = unsigned'("110101") else '0';
   coproc_cordic_msr_m_yx_eq_12 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110100") else '0';
+        t578) = unsigned'("110100") else '0';
   coproc_cordic_msr_m_yx_eq_13 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110011") else '0';
+        t578) = unsigned'("110011") else '0';
   coproc_cordic_msr_m_yx_eq_14 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110010") else '0';
+        t578) = unsigned'("110010") else '0';
   coproc_cordic_msr_m_yx_eq_15 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110001") else '0';
+        t578) = unsigned'("110001") else '0';
   coproc_cordic_msr_m_yx_eq_16 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("110000") else '0';
+        t578) = unsigned'("110000") else '0';
   coproc_cordic_msr_m_yx_eq_17 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101111") else '0';
+        t578) = unsigned'("101111") else '0';
   coproc_cordic_msr_m_yx_eq_18 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101110") else '0';
+        t578) = unsigned'("101110") else '0';
   coproc_cordic_msr_m_yx_eq_19 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101101") else '0';
+        t578) = unsigned'("101101") else '0';
   coproc_cordic_msr_m_yx_eq_20 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101100") else '0';
+        t578) = unsigned'("101100") else '0';
   coproc_cordic_msr_m_yx_eq_21 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101011") else '0';
+        t578) = unsigned'("101011") else '0';
   coproc_cordic_msr_m_yx_eq_22 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101010") else '0';
+        t578) = unsigned'("101010") else '0';
   coproc_cordic_msr_m_yx_eq_23 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101001") else '0';
+        t578) = unsigned'("101001") else '0';
   coproc_cordic_msr_m_yx_eq_24 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("101000") else '0';
+        t578) = unsigned'("101000") else '0';
   coproc_cordic_msr_m_yx_eq_25 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100111") else '0';
+        t578) = unsigned'("100111") else '0';
   coproc_cordic_msr_m_yx_eq_26 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100110") else '0';
+        t578) = unsigned'("100110") else '0';
   coproc_cordic_msr_m_yx_eq_27 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100101") else '0';
+        t578) = unsigned'("100101") else '0';
   coproc_cordic_msr_m_yx_eq_28 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100100") else '0';
+        t578) = unsigned'("100100") else '0';
   coproc_cordic_msr_m_yx_eq_29 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100011") else '0';
+        t578) = unsigned'("100011") else '0';
   coproc_cordic_msr_m_yx_eq_30 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100010") else '0';
+        t578) = unsigned'("100010") else '0';
   coproc_cordic_msr_m_yx_eq_31 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100001") else '0';
+        t578) = unsigned'("100001") else '0';
   coproc_cordic_msr_m_yx_eq_32 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("100000") else '0';
+        t578) = unsigned'("100000") else '0';
   coproc_cordic_msr_m_yx_eq_33 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011111") else '0';
+        t578) = unsigned'("011111") else '0';
   coproc_cordic_msr_m_yx_eq_34 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011110") else '0';
+        t578) = unsigned'("011110") else '0';
   coproc_cordic_msr_m_yx_eq_35 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011101") else '0';
+        t578) = unsigned'("011101") else '0';
   coproc_cordic_msr_m_yx_eq_36 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011100") else '0';
+        t578) = unsigned'("011100") else '0';
   coproc_cordic_msr_m_yx_eq_37 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011011") else '0';
+        t578) = unsigned'("011011") else '0';
   coproc_cordic_msr_m_yx_eq_38 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011010") else '0';
+        t578) = unsigned'("011010") else '0';
   coproc_cordic_msr_m_yx_eq_39 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011001") else '0';
+        t578) = unsigned'("011001") else '0';
   coproc_cordic_msr_m_yx_eq_40 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("011000") else '0';
+        t578) = unsigned'("011000") else '0';
   coproc_cordic_msr_m_yx_eq_41 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010111") else '0';
+        t578) = unsigned'("010111") else '0';
   coproc_cordic_msr_m_yx_eq_42 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010110") else '0';
+        t578) = unsigned'("010110") else '0';
   coproc_cordic_msr_m_yx_eq_43 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010101") else '0';
+        t578) = unsigned'("010101") else '0';
   coproc_cordic_msr_m_yx_eq_44 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010100") else '0';
+        t578) = unsigned'("010100") else '0';
   coproc_cordic_msr_m_yx_eq_45 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010011") else '0';
+        t578) = unsigned'("010011") else '0';
   coproc_cordic_msr_m_yx_eq_46 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010010") else '0';
+        t578) = unsigned'("010010") else '0';
   coproc_cordic_msr_m_yx_eq_47 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010001") else '0';
+        t578) = unsigned'("010001") else '0';
   coproc_cordic_msr_m_yx_eq_48 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("010000") else '0';
+        t578) = unsigned'("010000") else '0';
   coproc_cordic_msr_m_yx_eq_49 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001111") else '0';
+        t578) = unsigned'("001111") else '0';
   coproc_cordic_msr_m_yx_eq_50 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001110") else '0';
+        t578) = unsigned'("001110") else '0';
   coproc_cordic_msr_m_yx_eq_51 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001101") else '0';
+        t578) = unsigned'("001101") else '0';
   coproc_cordic_msr_m_yx_eq_52 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001100") else '0';
+        t578) = unsigned'("001100") else '0';
   coproc_cordic_msr_m_yx_eq_53 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001011") else '0';
+        t578) = unsigned'("001011") else '0';
   coproc_cordic_msr_m_yx_eq_54 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001010") else '0';
+        t578) = unsigned'("001010") else '0';
   coproc_cordic_msr_m_yx_eq_55 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001001") else '0';
+        t578) = unsigned'("001001") else '0';
   coproc_cordic_msr_m_yx_eq_56 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("001000") else '0';
+        t578) = unsigned'("001000") else '0';
   coproc_cordic_msr_m_yx_eq_57 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("000111") else '0';
+        t578) = unsigned'("000111") else '0';
   coproc_cordic_msr_m_yx_eq_58 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("000110") else '0';
+        t578) = unsigned'("000110") else '0';
   coproc_cordic_msr_m_yx_eq_59 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("000101") else '0';
+        t578) = unsigned'("000101") else '0';
   coproc_cordic_msr_m_yx_eq_60 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("000100") else '0';
+        t578) = unsigned'("000100") else '0';
   coproc_cordic_msr_m_yx_eq_61 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("000011") else '0';
+        t578) = unsigned'("000011") else '0';
   coproc_cordic_msr_m_yx_eq_62 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("000010") else '0';
+        t578) = unsigned'("000010") else '0';
   coproc_cordic_msr_m_yx_eq_63 <= '1' when unsigned'(coproc_cordic_msr_msb_y_pos &
-        t577) = unsigned'("000001") else '0';
+        t578) = unsigned'("000001") else '0';
   coproc_cordic_msr_m_yx_reduce_or <= '1' when unsigned'(coproc_cordic_msr_m_yx_eq_63 &
         coproc_cordic_msr_m_yx_eq_62) /= 0 else '0';
   coproc_cordic_msr_m_yx_reduce_or_2 <= '1' when unsigned'(coproc_cordic_msr_m_yx_eq_61 &
@@ -5925,9 +5991,9 @@ begin
   coproc_cordic_msr_m_yx <= unsigned'("00" &
         coproc_cordic_msr_kh_yx) when coproc_cordic_msr_d_yx(6) = '1' else unsigned'("00" &
         coproc_cordic_msr_m_yx_pmux);
-  t655 <= coproc_cordic_s00_pos xor coproc_cordic_scl_mode;
-  t515 <= t655 and coproc_cordic_s00_act;
-  coproc_cordic_s00_x_mux_2 <= unsigned'("11") when t515 = '1' else unsigned'("00");
+  t656 <= coproc_cordic_s00_pos xor coproc_cordic_scl_mode;
+  t523 <= t656 and coproc_cordic_s00_act;
+  coproc_cordic_s00_x_mux_2 <= unsigned'("11") when t523 = '1' else unsigned'("00");
   coproc_cordic_s00_x_xor <= coproc_cordic_s00_x_mux xor unsigned'(coproc_cordic_s00_x_mux_2(1) &
         coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
         coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
@@ -5937,11 +6003,11 @@ begin
         coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) &
         coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2(1) & coproc_cordic_s00_x_mux_2);
   coproc_cordic_s00_x_add <= unsigned'(coproc_cordic_scl_x &
-        "000001") + unsigned'(coproc_cordic_s00_x_xor & t515);
-  t656 <= coproc_cordic_s01_pos xor coproc_cordic_s00_mode;
-  t518 <= t656 and coproc_cordic_s01_act;
-  coproc_cordic_s01_x_mux_2 <= unsigned'("11") when t518 = '1' else unsigned'("00");
-  coproc_cordic_s01_x_xor <= coproc_cordic_s01_x_and xor t518;
+        "000001") + unsigned'(coproc_cordic_s00_x_xor & t523);
+  t657 <= coproc_cordic_s01_pos xor coproc_cordic_s00_mode;
+  t526 <= t657 and coproc_cordic_s01_act;
+  coproc_cordic_s01_x_mux_2 <= unsigned'("11") when t526 = '1' else unsigned'("00");
+  coproc_cordic_s01_x_xor <= coproc_cordic_s01_x_and xor t526;
   coproc_cordic_s01_x_xor_2 <= coproc_cordic_s01_x_mux xor unsigned'(coproc_cordic_s01_x_mux_2(1) &
         coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
         coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) &
@@ -5952,10 +6018,10 @@ begin
         coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2(1) & coproc_cordic_s01_x_mux_2);
   coproc_cordic_s01_x_add <= unsigned'(coproc_cordic_s00_x &
         "1") + unsigned'(coproc_cordic_s01_x_xor_2 & coproc_cordic_s01_x_xor);
-  t657 <= coproc_cordic_s02_pos xor coproc_cordic_s01_mode;
-  t521 <= t657 and coproc_cordic_s02_act;
-  coproc_cordic_s02_x_mux_2 <= unsigned'("11") when t521 = '1' else unsigned'("00");
-  coproc_cordic_s02_x_xor <= coproc_cordic_s02_x_and xor t521;
+  t658 <= coproc_cordic_s02_pos xor coproc_cordic_s01_mode;
+  t529 <= t658 and coproc_cordic_s02_act;
+  coproc_cordic_s02_x_mux_2 <= unsigned'("11") when t529 = '1' else unsigned'("00");
+  coproc_cordic_s02_x_xor <= coproc_cordic_s02_x_and xor t529;
   coproc_cordic_s02_x_xor_2 <= coproc_cordic_s02_x_mux xor unsigned'(coproc_cordic_s02_x_mux_2(1) &
         coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
         coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) &
@@ -5966,10 +6032,10 @@ begin
         coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2(1) & coproc_cordic_s02_x_mux_2);
   coproc_cordic_s02_x_add <= unsigned'(coproc_cordic_s01_x &
         "1") + unsigned'(coproc_cordic_s02_x_xor_2 & coproc_cordic_s02_x_xor);
-  t658 <= coproc_cordic_s03_pos xor coproc_cordic_s02_mode;
-  t524 <= t658 and coproc_cordic_s03_act;
-  coproc_cordic_s03_x_mux_2 <= unsigned'("11") when t524 = '1' else unsigned'("00");
-  coproc_cordic_s03_x_xor <= coproc_cordic_s03_x_and xor t524;
+  t659 <= coproc_cordic_s03_pos xor coproc_cordic_s02_mode;
+  t532 <= t659 and coproc_cordic_s03_act;
+  coproc_cordic_s03_x_mux_2 <= unsigned'("11") when t532 = '1' else unsigned'("00");
+  coproc_cordic_s03_x_xor <= coproc_cordic_s03_x_and xor t532;
   coproc_cordic_s03_x_xor_2 <= coproc_cordic_s03_x_mux xor unsigned'(coproc_cordic_s03_x_mux_2(1) &
         coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
         coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) &
@@ -5980,10 +6046,10 @@ begin
         coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2(1) & coproc_cordic_s03_x_mux_2);
   coproc_cordic_s03_x_add <= unsigned'(coproc_cordic_s02_x &
         "1") + unsigned'(coproc_cordic_s03_x_xor_2 & coproc_cordic_s03_x_xor);
-  t659 <= coproc_cordic_s04_pos xor coproc_cordic_s03_mode;
-  t527 <= t659 and coproc_cordic_s04_act;
-  coproc_cordic_s04_x_mux_2 <= unsigned'("11") when t527 = '1' else unsigned'("00");
-  coproc_cordic_s04_x_xor <= coproc_cordic_s04_x_and xor t527;
+  t660 <= coproc_cordic_s04_pos xor coproc_cordic_s03_mode;
+  t535 <= t660 and coproc_cordic_s04_act;
+  coproc_cordic_s04_x_mux_2 <= unsigned'("11") when t535 = '1' else unsigned'("00");
+  coproc_cordic_s04_x_xor <= coproc_cordic_s04_x_and xor t535;
   coproc_cordic_s04_x_xor_2 <= coproc_cordic_s04_x_mux xor unsigned'(coproc_cordic_s04_x_mux_2(1) &
         coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
         coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) &
@@ -5994,10 +6060,10 @@ begin
         coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2(1) & coproc_cordic_s04_x_mux_2);
   coproc_cordic_s04_x_add <= unsigned'(coproc_cordic_s03_x &
         "1") + unsigned'(coproc_cordic_s04_x_xor_2 & coproc_cordic_s04_x_xor);
-  t660 <= coproc_cordic_s05_pos xor coproc_cordic_s04_mode;
-  t530 <= t660 and coproc_cordic_s05_act;
-  coproc_cordic_s05_x_mux_2 <= unsigned'("11") when t530 = '1' else unsigned'("00");
-  coproc_cordic_s05_x_xor <= coproc_cordic_s05_x_and xor t530;
+  t661 <= coproc_cordic_s05_pos xor coproc_cordic_s04_mode;
+  t538 <= t661 and coproc_cordic_s05_act;
+  coproc_cordic_s05_x_mux_2 <= unsigned'("11") when t538 = '1' else unsigned'("00");
+  coproc_cordic_s05_x_xor <= coproc_cordic_s05_x_and xor t538;
   coproc_cordic_s05_x_xor_2 <= coproc_cordic_s05_x_mux xor unsigned'(coproc_cordic_s05_x_mux_2(1) &
         coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
         coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) &
@@ -6008,10 +6074,10 @@ begin
         coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2(1) & coproc_cordic_s05_x_mux_2);
   coproc_cordic_s05_x_add <= unsigned'(coproc_cordic_s04_x &
         "1") + unsigned'(coproc_cordic_s05_x_xor_2 & coproc_cordic_s05_x_xor);
-  t661 <= coproc_cordic_s06_pos xor coproc_cordic_s05_mode;
-  t533 <= t661 and coproc_cordic_s06_act;
-  coproc_cordic_s06_x_mux_2 <= unsigned'("11") when t533 = '1' else unsigned'("00");
-  coproc_cordic_s06_x_xor <= coproc_cordic_s06_x_and xor t533;
+  t662 <= coproc_cordic_s06_pos xor coproc_cordic_s05_mode;
+  t541 <= t662 and coproc_cordic_s06_act;
+  coproc_cordic_s06_x_mux_2 <= unsigned'("11") when t541 = '1' else unsigned'("00");
+  coproc_cordic_s06_x_xor <= coproc_cordic_s06_x_and xor t541;
   coproc_cordic_s06_x_xor_2 <= coproc_cordic_s06_x_mux xor unsigned'(coproc_cordic_s06_x_mux_2(1) &
         coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
         coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) &
@@ -6022,10 +6088,10 @@ begin
         coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2(1) & coproc_cordic_s06_x_mux_2);
   coproc_cordic_s06_x_add <= unsigned'(coproc_cordic_s05_x &
         "1") + unsigned'(coproc_cordic_s06_x_xor_2 & coproc_cordic_s06_x_xor);
-  t662 <= coproc_cordic_s07_pos xor coproc_cordic_s06_mode;
-  t536 <= t662 and coproc_cordic_s07_act;
-  coproc_cordic_s07_x_mux_2 <= unsigned'("11") when t536 = '1' else unsigned'("00");
-  coproc_cordic_s07_x_xor <= coproc_cordic_s07_x_and xor t536;
+  t663 <= coproc_cordic_s07_pos xor coproc_cordic_s06_mode;
+  t544 <= t663 and coproc_cordic_s07_act;
+  coproc_cordic_s07_x_mux_2 <= unsigned'("11") when t544 = '1' else unsigned'("00");
+  coproc_cordic_s07_x_xor <= coproc_cordic_s07_x_and xor t544;
   coproc_cordic_s07_x_xor_2 <= coproc_cordic_s07_x_mux xor unsigned'(coproc_cordic_s07_x_mux_2(1) &
         coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
         coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) &
@@ -6036,10 +6102,10 @@ begin
         coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2(1) & coproc_cordic_s07_x_mux_2);
   coproc_cordic_s07_x_add <= unsigned'(coproc_cordic_s06_x &
         "1") + unsigned'(coproc_cordic_s07_x_xor_2 & coproc_cordic_s07_x_xor);
-  t663 <= coproc_cordic_s08_pos xor coproc_cordic_s07_mode;
-  t539 <= t663 and coproc_cordic_s08_act;
-  coproc_cordic_s08_x_mux_2 <= unsigned'("11") when t539 = '1' else unsigned'("00");
-  coproc_cordic_s08_x_xor <= coproc_cordic_s08_x_and xor t539;
+  t664 <= coproc_cordic_s08_pos xor coproc_cordic_s07_mode;
+  t547 <= t664 and coproc_cordic_s08_act;
+  coproc_cordic_s08_x_mux_2 <= unsigned'("11") when t547 = '1' else unsigned'("00");
+  coproc_cordic_s08_x_xor <= coproc_cordic_s08_x_and xor t547;
   coproc_cordic_s08_x_xor_2 <= coproc_cordic_s08_x_mux xor unsigned'(coproc_cordic_s08_x_mux_2(1) &
         coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
         coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) &
@@ -6050,10 +6116,10 @@ begin
         coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2(1) & coproc_cordic_s08_x_mux_2);
   coproc_cordic_s08_x_add <= unsigned'(coproc_cordic_s07_x &
         "1") + unsigned'(coproc_cordic_s08_x_xor_2 & coproc_cordic_s08_x_xor);
-  t664 <= coproc_cordic_s09_pos xor coproc_cordic_s08_mode;
-  t542 <= t664 and coproc_cordic_s09_act;
-  coproc_cordic_s09_x_mux_2 <= unsigned'("11") when t542 = '1' else unsigned'("00");
-  coproc_cordic_s09_x_xor <= coproc_cordic_s09_x_and xor t542;
+  t665 <= coproc_cordic_s09_pos xor coproc_cordic_s08_mode;
+  t550 <= t665 and coproc_cordic_s09_act;
+  coproc_cordic_s09_x_mux_2 <= unsigned'("11") when t550 = '1' else unsigned'("00");
+  coproc_cordic_s09_x_xor <= coproc_cordic_s09_x_and xor t550;
   coproc_cordic_s09_x_xor_2 <= coproc_cordic_s09_x_mux xor unsigned'(coproc_cordic_s09_x_mux_2(1) &
         coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
         coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) &
@@ -6064,10 +6130,10 @@ begin
         coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2(1) & coproc_cordic_s09_x_mux_2);
   coproc_cordic_s09_x_add <= unsigned'(coproc_cordic_s08_x &
         "1") + unsigned'(coproc_cordic_s09_x_xor_2 & coproc_cordic_s09_x_xor);
-  t665 <= coproc_cordic_s10_pos xor coproc_cordic_s09_mode;
-  t545 <= t665 and coproc_cordic_s10_act;
-  coproc_cordic_s10_x_mux_2 <= unsigned'("11") when t545 = '1' else unsigned'("00");
-  coproc_cordic_s10_x_xor <= coproc_cordic_s10_x_and xor t545;
+  t666 <= coproc_cordic_s10_pos xor coproc_cordic_s09_mode;
+  t553 <= t666 and coproc_cordic_s10_act;
+  coproc_cordic_s10_x_mux_2 <= unsigned'("11") when t553 = '1' else unsigned'("00");
+  coproc_cordic_s10_x_xor <= coproc_cordic_s10_x_and xor t553;
   coproc_cordic_s10_x_xor_2 <= coproc_cordic_s10_x_mux xor unsigned'(coproc_cordic_s10_x_mux_2(1) &
         coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
         coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) &
@@ -6078,10 +6144,10 @@ begin
         coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2(1) & coproc_cordic_s10_x_mux_2);
   coproc_cordic_s10_x_add <= unsigned'(coproc_cordic_s09_x &
         "1") + unsigned'(coproc_cordic_s10_x_xor_2 & coproc_cordic_s10_x_xor);
-  t666 <= coproc_cordic_s11_pos xor coproc_cordic_s10_mode;
-  t548 <= t666 and coproc_cordic_s11_act;
-  coproc_cordic_s11_x_mux_2 <= unsigned'("11") when t548 = '1' else unsigned'("00");
-  coproc_cordic_s11_x_xor <= coproc_cordic_s11_x_and xor t548;
+  t667 <= coproc_cordic_s11_pos xor coproc_cordic_s10_mode;
+  t556 <= t667 and coproc_cordic_s11_act;
+  coproc_cordic_s11_x_mux_2 <= unsigned'("11") when t556 = '1' else unsigned'("00");
+  coproc_cordic_s11_x_xor <= coproc_cordic_s11_x_and xor t556;
   coproc_cordic_s11_x_xor_2 <= coproc_cordic_s11_x_mux xor unsigned'(coproc_cordic_s11_x_mux_2(1) &
         coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
         coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) &
@@ -6092,83 +6158,41 @@ begin
         coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2(1) & coproc_cordic_s11_x_mux_2);
   coproc_cordic_s11_x_add <= unsigned'(coproc_cordic_s10_x &
         "1") + unsigned'(coproc_cordic_s11_x_xor_2 & coproc_cordic_s11_x_xor);
-  t667 <= coproc_cordic_s12_pos xor coproc_cordic_s11_mode;
-  t551 <= t667 and coproc_cordic_s12_act;
-  coproc_cordic_s12_x_mux_2 <= unsigned'("11") when t551 = '1' else unsigned'("00");
-  coproc_cordic_s12_x_xor <= coproc_cordic_s12_x_and xor t551;
-  coproc_cordic_s12_x_xor_2 <= coproc_cordic_s12_x_mux xor unsigned'(coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) &
-        coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2(1) & coproc_cordic_s12_x_mux_2);
-  coproc_cordic_s12_x_add <= unsigned'(coproc_cordic_s11_x &
-        "1") + unsigned'(coproc_cordic_s12_x_xor_2 & coproc_cordic_s12_x_xor);
-  t668 <= coproc_cordic_s13_pos xor coproc_cordic_s12_mode;
-  t554 <= t668 and coproc_cordic_s13_act;
-  coproc_cordic_s13_x_mux_2 <= unsigned'("11") when t554 = '1' else unsigned'("00");
-  coproc_cordic_s13_x_xor <= coproc_cordic_s13_x_and xor t554;
-  coproc_cordic_s13_x_xor_2 <= coproc_cordic_s13_x_mux xor unsigned'(coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) &
-        coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2(1) & coproc_cordic_s13_x_mux_2);
-  coproc_cordic_s13_x_add <= unsigned'(coproc_cordic_s12_x &
-        "1") + unsigned'(coproc_cordic_s13_x_xor_2 & coproc_cordic_s13_x_xor);
-  t669 <= coproc_cordic_s14_pos xor coproc_cordic_s13_mode;
-  t557 <= t669 and coproc_cordic_s14_act;
-  coproc_cordic_s14_x_mux_2 <= unsigned'("11") when t557 = '1' else unsigned'("00");
-  coproc_cordic_s14_x_xor <= coproc_cordic_s14_x_and xor t557;
-  coproc_cordic_s14_x_xor_2 <= coproc_cordic_s14_x_mux xor unsigned'(coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) &
-        coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2(1) & coproc_cordic_s14_x_mux_2);
-  coproc_cordic_s14_x_add <= unsigned'(coproc_cordic_s13_x &
-        "1") + unsigned'(coproc_cordic_s14_x_xor_2 & coproc_cordic_s14_x_xor);
 
   -- ==== other logic ====
-  t17 <= '1' when unsigned'(coproc_feasible_any &
+  t14 <= '1' when unsigned'(coproc_feasible_any &
         coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
-  t18 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
+  t15 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
         coproc_flag_out_of_limits_next) /= unsigned'("101") else '0';
-  t25 <= '1' when unsigned'(coproc_arith_sclr & rst) /= 0 else '0';
-  t27 <= '1' when unsigned'(coproc_arith_sclr & coproc_cordic_pre_err & rst) /= 0 else '0';
-  t30 <= not coproc_rf1(15);
-  t24 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
-        t30) = unsigned'("111") else '0';
-  t31 <= bridge_req_valid and bridge_req_ready;
-  t21 <= '1' when unsigned'(t14 & t15 & t16 & t17) = unsigned'("1111") else '0';
-  t22 <= '1' when unsigned'(t11 & t12 & t13 & t18) = unsigned'("1111") else '0';
-  t23 <= '1' when unsigned'(coproc_start_req & t454) = unsigned'("11") else '0';
-  t28 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
-  t484 <= '1' when coproc_arith_s0_op = unsigned'("0111") else '0';
-  t483 <= '1' when unsigned'(t484 & t485) /= 0 else '0';
-  t29 <= not coproc_cordic_msr_hv;
-  t26 <= '1' when unsigned'(coproc_arith_sclr & rst & t29) /= 0 else '0';
-  t635 <= '1' when coproc_cordic_msr_j = unsigned'("1001") else '0';
-  t636 <= '1' when coproc_cordic_msr_j = unsigned'("1000") else '0';
-  t637 <= '1' when coproc_cordic_msr_j = unsigned'("0111") else '0';
-  t638 <= '1' when coproc_cordic_msr_j = unsigned'("0110") else '0';
-  t639 <= '1' when coproc_cordic_msr_j = unsigned'("0101") else '0';
-  t640 <= '1' when coproc_cordic_msr_j = unsigned'("0100") else '0';
-  t641 <= '1' when coproc_cordic_msr_j = unsigned'("0011") else '0';
-  t642 <= '1' when coproc_cordic_msr_j = unsigned'("0010") else '0';
-  t643 <= '1' when coproc_cordic_msr_j = unsigned'("0001") else '0';
+  t21 <= '1' when unsigned'(coproc_arith_sclr & rst) /= 0 else '0';
+  t23 <= '1' when unsigned'(coproc_arith_sclr & coproc_cordic_pre_err & rst) /= 0 else '0';
+  t26 <= not coproc_rf1(15);
+  t20 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
+        t26) = unsigned'("111") else '0';
+  t27 <= bridge_req_valid and bridge_req_ready;
+  t17 <= '1' when unsigned'(t10 & t12 & t13 & t14) = unsigned'("1111") else '0';
+  t18 <= '1' when unsigned'(t9 & t10 & t11 & t15) = unsigned'("1111") else '0';
+  t19 <= '1' when unsigned'(coproc_start_req & t470) = unsigned'("11") else '0';
+  t24 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
+  t482 <= '1' when coproc_arith_s0_op = unsigned'("0111") else '0';
+  t481 <= '1' when unsigned'(t482 & t483) /= 0 else '0';
+  t25 <= not coproc_cordic_msr_hv;
+  t22 <= '1' when unsigned'(coproc_arith_sclr & rst & t25) /= 0 else '0';
+  t633 <= '1' when coproc_cordic_msr_j = unsigned'("1001") else '0';
+  t634 <= '1' when coproc_cordic_msr_j = unsigned'("1000") else '0';
+  t635 <= '1' when coproc_cordic_msr_j = unsigned'("0111") else '0';
+  t636 <= '1' when coproc_cordic_msr_j = unsigned'("0110") else '0';
+  t637 <= '1' when coproc_cordic_msr_j = unsigned'("0101") else '0';
+  t638 <= '1' when coproc_cordic_msr_j = unsigned'("0100") else '0';
+  t639 <= '1' when coproc_cordic_msr_j = unsigned'("0011") else '0';
+  t640 <= '1' when coproc_cordic_msr_j = unsigned'("0010") else '0';
+  t641 <= '1' when coproc_cordic_msr_j = unsigned'("0001") else '0';
 
   -- ==== r1 ====
-  t647 <= coproc_cordic_msr_m_xy when coproc_cordic_msr_u_smaller = '1' else coproc_cordic_msr_m_yx;
+  t645 <= coproc_cordic_msr_m_xy when coproc_cordic_msr_u_smaller = '1' else coproc_cordic_msr_m_yx;
 
   -- ==== r2 ====
-  t649 <= t647(3 downto 0) when coproc_cordic_msr_hv = '1' else t648;
+  t647 <= t645(3 downto 0) when coproc_cordic_msr_hv = '1' else t646;
 
   process (clk) is
   begin
@@ -6184,7 +6208,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t25 = '1' then
+      if t21 = '1' then
         coproc_arith_s0_a <= "0000000000000000";
         coproc_arith_s0_b <= "0000000000000000";
         coproc_arith_s0_c <= "0000000000000000";
@@ -6201,7 +6225,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t25 = '1' then
+      if t21 = '1' then
         coproc_arith_s1_bad <= '0';
         coproc_arith_s1_neg <= '0';
         coproc_arith_s1_p <= "00000000000000000000000000000000";
@@ -6220,7 +6244,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t25 = '1' then
+      if t21 = '1' then
         coproc_arith_s2_bad <= '0';
         coproc_arith_s2_sum <= "000000000000000000000000000000000";
       elsif coproc_arith_s1_valid = '1' then
@@ -6233,7 +6257,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t25 = '1' then
+      if t21 = '1' then
         coproc_arith_r_out <= "0000000000000000";
       elsif coproc_arith_s2_valid = '1' then
         coproc_arith_r_out <= coproc_arith_r_out_next;
@@ -6244,7 +6268,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax0 <= "0000000000000000";
       elsif coproc_bmax0_and_2 = '1' then
         coproc_bmax0 <= coproc_arith_r_out;
@@ -6255,7 +6279,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax1 <= "0000000000000000";
       elsif coproc_bmax1_and_2 = '1' then
         coproc_bmax1 <= coproc_arith_r_out;
@@ -6266,7 +6290,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax2 <= "0000000000000000";
       elsif coproc_bmax2_and_2 = '1' then
         coproc_bmax2 <= coproc_arith_r_out;
@@ -6277,7 +6301,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax3 <= "0000000000000000";
       elsif coproc_bmax3_and_2 = '1' then
         coproc_bmax3 <= coproc_arith_r_out;
@@ -6288,7 +6312,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax4 <= "0000000000000000";
       elsif coproc_bmax4_and_2 = '1' then
         coproc_bmax4 <= coproc_arith_r_out;
@@ -6299,7 +6323,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax5 <= "0000000000000000";
       elsif coproc_bmax5_and_2 = '1' then
         coproc_bmax5 <= coproc_arith_r_out;
@@ -6310,7 +6334,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax6 <= "0000000000000000";
       elsif coproc_bmax6_and_2 = '1' then
         coproc_bmax6 <= coproc_arith_r_out;
@@ -6321,7 +6345,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t28 = '1' then
+      if t24 = '1' then
         coproc_bmax7 <= "0000000000000000";
       elsif coproc_bmax7_and_2 = '1' then
         coproc_bmax7 <= coproc_arith_r_out;
@@ -6344,7 +6368,38 @@ begin
   begin
     if rising_edge(clk) then
       if rst = '1' then
-        coproc_cm_state <= "00";
+        coproc_choose0_d0 <= "0000000000000000";
+        coproc_choose0_d1 <= "0000000000000000";
+        coproc_choose0_d2 <= "0000000000000000";
+        coproc_choose0_d3 <= "0000000000000000";
+        coproc_choose0_f0 <= '0';
+        coproc_choose0_i0 <= "000";
+        coproc_choose0_i1 <= "000";
+        coproc_choose0_i2 <= "000";
+        coproc_choose0_i3 <= "000";
+        coproc_chosen <= "000";
+        coproc_feasible_any <= '0';
+      elsif coproc_choose_step = '1' then
+        coproc_choose0_d0 <= coproc_choose0_d0_next;
+        coproc_choose0_d1 <= coproc_choose0_d1_next;
+        coproc_choose0_d2 <= coproc_choose0_d2_next;
+        coproc_choose0_d3 <= coproc_choose0_d3_next;
+        coproc_choose0_f0 <= '1';
+        coproc_choose0_i0 <= unsigned'("00" & coproc_choose0_i0_mux);
+        coproc_choose0_i1 <= unsigned'("01" & coproc_choose0_i1_mux);
+        coproc_choose0_i2 <= unsigned'("10" & coproc_choose0_i2_mux);
+        coproc_choose0_i3 <= unsigned'("11" & coproc_choose0_i3_mux);
+        coproc_chosen <= coproc_chosen_next;
+        coproc_feasible_any <= coproc_choose0_f0;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        coproc_cm_state <= "000";
       elsif coproc_cm_state_reduce_and = '1' then
         coproc_cm_state <= coproc_cm_state_next;
       end if;
@@ -6365,7 +6420,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t25 = '1' then
+      if t21 = '1' then
         coproc_cordic_x_out <= "0000000000000000";
         coproc_cordic_y_out <= "0000000000000000";
         coproc_cordic_z_out <= "0000000000000000";
@@ -6380,7 +6435,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t25 = '1' then
+      if t21 = '1' then
         coproc_cordic_in_mode <= '0';
         coproc_cordic_in_ori <= '0';
         coproc_cordic_in_x <= "0000000000000000";
@@ -6401,7 +6456,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         coproc_cycles <= "0000000000000000";
-      elsif coproc_cycles_reduce_bool = '1' then
+      elsif coproc_cycles_reduce_and = '1' then
         coproc_cycles <= coproc_cycles_next;
       end if;
     end if;
@@ -6810,7 +6865,7 @@ begin
         coproc_done <= '0';
         coproc_flag_shoulder_singular <= '0';
         coproc_flag_wrist_singular <= '0';
-      elsif t21 = '1' then
+      elsif t17 = '1' then
         coproc_done <= coproc_flag_out_of_limits_next;
         coproc_flag_shoulder_singular <= coproc_flag_shoulder_singular_next;
         coproc_flag_wrist_singular <= coproc_flag_wrist_singular_next;
@@ -6824,7 +6879,7 @@ begin
       if rst = '1' then
         coproc_err <= '0';
         coproc_err_code <= "0000000000000000";
-      elsif t22 = '1' then
+      elsif t18 = '1' then
         coproc_err <= coproc_err_next;
         coproc_err_code <= coproc_err_code_next;
       end if;
@@ -6853,7 +6908,7 @@ begin
         coproc_v_px <= "0000000000000000";
         coproc_v_py <= "0000000000000000";
         coproc_v_pz <= "0000000000000000";
-      elsif t23 = '1' then
+      elsif t19 = '1' then
         coproc_v_ax <= coproc_h_ax;
         coproc_v_ay <= coproc_h_ay;
         coproc_v_az <= coproc_h_az;
@@ -6889,7 +6944,7 @@ begin
         coproc_sol_chosen <= "000";
         r3 <= '0';
         r4 <= "0000000";
-      elsif t24 = '1' then
+      elsif t20 = '1' then
         coproc_joint_q1 <= coproc_joint_q1_next;
         coproc_joint_q2 <= coproc_joint_q2_next;
         coproc_joint_q3 <= coproc_joint_q3_next;
@@ -6908,7 +6963,7 @@ begin
     if rising_edge(clk) then
       if bridge_access_reduce_or = '1' then
         bridge_access <= '0';
-      elsif t31 = '1' then
+      elsif t27 = '1' then
         bridge_access <= '1';
       end if;
     end if;
@@ -6922,24 +6977,11 @@ begin
         bridge_access_data <= "0000000000000000";
         bridge_access_lanes_ok <= '0';
         bridge_access_write <= '0';
-      elsif t31 = '1' then
+      elsif t27 = '1' then
         bridge_access_addr <= wb_adr_i;
         bridge_access_data <= wb_dat_i(15 downto 0);
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
         bridge_access_write <= wb_we_i;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        coproc_chosen <= "000";
-        coproc_feasible_any <= '0';
-      elsif t453 = '1' then
-        coproc_chosen <= coproc_choose_index;
-        coproc_feasible_any <= '1';
       end if;
     end if;
   end process;
@@ -7051,7 +7093,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t25 = '1' then
+      if t21 = '1' then
         coproc_arith_err <= '0';
         coproc_arith_rdy <= '0';
         coproc_arith_s0_valid <= '0';
@@ -7444,7 +7486,7 @@ begin
         coproc_cordic_scl_x <= coproc_cordic_scl_x_add(18 downto 1);
         coproc_cordic_scl_y <= coproc_cordic_scl_y_add(18 downto 1);
         coproc_cordic_scl_z <= coproc_cordic_scl_z_next;
-        r2 <= t649;
+        r2 <= t647;
       end if;
     end if;
   end process;
@@ -7452,12 +7494,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t26 = '1' then
+      if t22 = '1' then
         coproc_cordic_msr_j <= "0000";
         r1 <= "00";
       else
         coproc_cordic_msr_j <= coproc_cordic_msr_j_next;
-        r1 <= t647(5 downto 4);
+        r1 <= t645(5 downto 4);
       end if;
     end if;
   end process;
@@ -7465,7 +7507,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t27 = '1' then
+      if t23 = '1' then
         coproc_cordic_msr_x <= "000000000000000000";
         coproc_cordic_msr_y <= "000000000000000000";
         coproc_cordic_msr_z <= "00000000000000000000000";
@@ -7482,7 +7524,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_0_and = '1' then
-        coproc_trace_r_out(to_integer(t36)) <= coproc_arith_r_out;
+        coproc_trace_r_out(to_integer(t31)) <= coproc_arith_r_out;
       end if;
       if coproc_rp_en = '1' then
         coproc_0 <= coproc_trace_r_out(to_integer(coproc_rp_addr));
@@ -7508,7 +7550,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_2_and = '1' then
-        coproc_trace_y_out(to_integer(t34)) <= coproc_cordic_y_out;
+        coproc_trace_y_out(to_integer(t29)) <= coproc_cordic_y_out;
       end if;
       if coproc_rp_en = '1' then
         coproc_2 <= coproc_trace_y_out(to_integer(coproc_rp_addr));
@@ -7521,7 +7563,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_3_and = '1' then
-        coproc_trace_z_out(to_integer(t35)) <= coproc_cordic_z_out;
+        coproc_trace_z_out(to_integer(t30)) <= coproc_cordic_z_out;
       end if;
       if coproc_rp_en = '1' then
         coproc_3 <= coproc_trace_z_out(to_integer(coproc_rp_addr));

@@ -75,3 +75,13 @@ def test_header_conversion_matches_the_python_rounding(tmp_path):
     want = [(int(Q3_12.to_code(x)), int(not Q3_12.overflows(x))) for x in xs]
     assert got == want
     assert np.all([g[1] == 0 for g in got[-2:]])
+
+
+def test_header_sol_macro_matches_the_sol_registers(tmp_path):
+    """IKC_SOL(b, n) is the address of SOL_B<b>_Q<n> for every branch and joint."""
+    checks = " && ".join(f"IKC_SOL({b}, {n}) == IKC_SOL_B{b}_Q{n}"
+                         for b in range(8) for n in range(1, 7))
+    body = ('#include "ikcordic_regs.h"\n'
+            f"int main(void) {{ return ({checks}) && IKC_BRANCHES == 8u ? 0 : 1; }}\n")
+    exe = _compile(tmp_path, body)
+    assert subprocess.run([str(exe)]).returncode == 0

@@ -1,6 +1,6 @@
 """CM (paper Fig. 8): the control module that runs the scheduled IK on the two cores.
 
-An FSM, IDLE -> RUN -> CHOOSE -> FINISH -> IDLE. Start latches the host's inputs into the register file
+An FSM, IDLE -> RUN -> CHOOSE (``chooser.CHOOSE_CYCLES``) -> FINISH -> IDLE. Start latches the host's inputs into the register file
 (and into the input registers the host reads back as VALUE_*); RUN steps the microcode ROM
 (``coproc.microcode``) one word per cycle: it loads the operand registers for the next issue
 (a multiplexer per operand port over the registers, forwarded core outputs and constants that
@@ -8,7 +8,7 @@ port reads), issues to the cores, checks the results due in that cycle and write
 the register file where the allocation keeps them and into the trace RAM (one bank per core
 output; a value's row is its VALUE_* index, and rows a bank never writes stay 0, so the host
 reads the OR of the banks) and feeds the joint distances to the chooser
-(``coproc.chooser``); CHOOSE registers the chooser's branch; FINISH decides the pose check
+(``coproc.chooser``); CHOOSE runs the chooser's compare tree; FINISH decides the pose check
 and the joint limits and writes the chosen branch's joints and the per-branch registers. The first core ``err`` that a node's policy does not cover ends the computation with
 Err in that cycle and flushes the cores (``sclr``): ``coproc.outcome`` states the same rules
 for the testbenches.
@@ -18,8 +18,7 @@ from __future__ import annotations
 
 from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
-from ikcordic.branches import N_BRANCHES
-from ikcordic.coproc.chooser import add_chooser
+from ikcordic.coproc.chooser import CHOOSE_CYCLES, add_chooser
 from ikcordic.coproc.io import mux_tree
 from ikcordic.coproc.microcode import OPERANDS, POLICY
 from ikcordic.coproc.regmap import NODE_ERR_BASE, ErrCode
@@ -48,8 +47,7 @@ def add_cm(m, top, io) -> Signal:
     _write_trace(m, top, io, word, run, outs)
     starting = Signal(name="cm_starting")           # the Start edge, in IDLE
     chooser = add_chooser(m, top, io, word, run, outs["r_out"], clear=starting)
-    chosen = Signal(range(N_BRANCHES), name="chosen")
-    feasible_any = Signal(name="feasible_any")
+    chosen, feasible_any = chooser.index, chooser.any
 
     # Error checks on the results due in this cycle.
     covered = POLICY["covered"]
@@ -94,11 +92,12 @@ def add_cm(m, top, io) -> Signal:
                                                 NODE_ERR_BASE + node))]
                 m.next = "IDLE"
             with m.Elif(step == T - 1):
-                m.next = "CHOOSE"
-        with m.State("CHOOSE"):
-            m.d.sync += [io.cycles.eq(io.cycles + 1), chosen.eq(chooser.index),
-                         feasible_any.eq(chooser.any)]
-            m.next = "FINISH"
+                m.next = "CHOOSE0"
+        for k in range(CHOOSE_CYCLES):
+            with m.State(f"CHOOSE{k}"):
+                m.d.comb += chooser.step.eq(1)
+                m.d.sync += io.cycles.eq(io.cycles + 1)
+                m.next = f"CHOOSE{k + 1}" if k + 1 < CHOOSE_CYCLES else "FINISH"
         with m.State("FINISH"):
             m.d.sync += [io.busy.eq(0), io.cycles.eq(io.cycles + 1)]
             # The pose check (graph flag invalid_pose) and the joint limits are decided here,

@@ -90,7 +90,7 @@ class IO:
 
 def _sources(top, io) -> dict:
     """Register name (as in the register map) -> the signal or constant behind it."""
-    cfg, regs, graph = top.cfg, top.schedule.registers, top.graph
+    cfg, graph = top.cfg, top.graph
     status = Signal(16, name="status")
     src = {Reg.ID.name: Const(ID_MAGIC, 16), Reg.VERSION.name: Const(version_word(), 16),
            Reg.CONFIG.name: Const((cfg.width << 8) | cfg.frac, 16),

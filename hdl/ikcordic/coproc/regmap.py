@@ -344,6 +344,9 @@ class RegisterMap:
             out.append(f"#define IKC_ERRCODE_{v.split(':')[0].upper().replace(' ', '_')} {k}u")
         out.append(f"#define IKC_ERRCODE_NODE_BASE 0x{NODE_ERR_BASE:03X}u  "
                    "/* + node index: see regmap.md */")
+        out.append(f"#define IKC_BRANCHES {N_BRANCHES}u  /* b = 4 shoulder + 2 elbow + wrist */")
+        out.append(f"#define IKC_SOL(b, n) (0x{SOL_BASE:03X}u + {SOL_STRIDE}u * (b) + (n) - 1u)"
+                   "  /* SOL_B<b>_Q<n>, n = 1..6 */")
         out += ["", f"#endif /* {g} */", ""]
         return "\n".join(out)
 

@@ -34,6 +34,7 @@ from amaranth.hdl import Module
 from amaranth.lib import wiring
 from amaranth.lib.wiring import In, Out
 
+from ikcordic.coproc.chooser import CHOOSE_CYCLES
 from ikcordic.coproc.cm import add_cm
 from ikcordic.coproc.io import IO, add_host_bus
 from ikcordic.coproc.irq import add_irq
@@ -81,7 +82,7 @@ class IKCoprocessor(wiring.Component):
     def cycles(self) -> int:
         """Clock cycles from the Start edge to ``done``: latch + microcode (its first cycle
         loads the first operands) + choose + finish."""
-        return 1 + len(self.ucode) + 2
+        return 1 + len(self.ucode) + CHOOSE_CYCLES + 1
 
     def elaborate(self, platform):
         m = Module()
