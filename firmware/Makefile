@@ -1,8 +1,9 @@
 # Firmware of the system simulation (sim/system): program (a) ik_soft, the IK in software,
-# and (b) ik_coproc, the IK through the co-processor, for PicoRV32 (RV32IM, no FPU), built
+# and (b) ik_coproc, the IK through the co-processor (polling; ik_coproc_irq: the same
+# source interrupt-driven), for PicoRV32 (RV32IM, no FPU), built
 # with Debian's gcc-riscv64-unknown-elf and picolibc-riscv64-unknown-elf. The top Makefile's
 # `make system` calls this (through ikcordic.simulate.system) with O= the build directory.
-# Outputs: $(O)/ik_soft.elf, .bin and $(O)/ik_coproc.elf, .bin (RAM images from address 0).
+# Outputs: $(O)/PROGRAM.elf and .bin (RAM images from address 0) for each program.
 
 CROSS   ?= riscv64-unknown-elf-
 CC      := $(CROSS)gcc
@@ -18,7 +19,7 @@ LDFLAGS := -nostartfiles -Wl,--no-warn-rwx-segments -T $(O)/link.ld -Wl,--gc-sec
 COMMON  := start.S system.h memmap.h $(O)/link.ld
 
 .PHONY: all clean
-all: $(O)/ik_soft.bin $(O)/ik_coproc.bin
+all: $(O)/ik_soft.bin $(O)/ik_coproc.bin $(O)/ik_coproc_irq.bin
 
 $(O):
 	mkdir -p $@
@@ -26,21 +27,27 @@ $(O):
 $(O)/link.ld: link.ld memmap.h | $(O)
 	$(CC) -E -P -x c -I. link.ld -o $@
 
-# README.md's ikc_solve(), from its signature to the closing brace in column 0, with a #line
-# so that the compiler's messages point into README.md.
-$(O)/ikc_solve.inc: $(README) | $(O)
-	@awk '/^static uint16_t ikc_solve\(/ { f = 1; printf "#line %d \"README.md\"\n", NR } \
-	     f { print } f && /^}/ { exit }' $(README) > $@.tmp
-	@grep -q '^}' $@.tmp || { rm -f $@.tmp; \
-	  echo "error: $(README) has no 'static uint16_t ikc_solve(' function ending in a '}' line" >&2; \
-	  exit 1; }
+# README.md's host code in C: every ```c block of its section "The host's sequence, in C"
+# (ikc_solve() polling, ikc_start()/ikc_irq_handler()/ikc_finish() interrupt-driven), each
+# with a #line so that the compiler's messages point into README.md.
+$(O)/ikc_host.inc: $(README) | $(O)
+	@awk 'c && /^```$$/ { c = 0; next } c { print; next } \
+	     /^### The host.s sequence, in C$$/ { s = 1; next } s && /^#/ { exit } \
+	     s && /^```c$$/ { c = 1; printf "#line %d \"README.md\"\n", NR + 1 }' $(README) > $@.tmp
+	@for f in 'static uint16_t ikc_solve(' 'static int ikc_start(' 'void ikc_irq_handler(' \
+	          'static uint16_t ikc_finish('; do grep -qF "$$f" $@.tmp || { rm -f $@.tmp; \
+	  echo "error: $(README) has no '$$f' in a C block of its section \"The host's sequence, in C\"" >&2; \
+	  exit 1; }; done
 	@mv $@.tmp $@
 
 $(O)/ik_soft.elf: ik_soft.c $(COMMON)
 	$(CC) $(CFLAGS) start.S $< $(LDFLAGS) -lm -o $@
 
-$(O)/ik_coproc.elf: ik_coproc.c $(O)/ikc_solve.inc $(GEN)/ikcordic_regs.h $(COMMON)
+$(O)/ik_coproc.elf: ik_coproc.c $(O)/ikc_host.inc $(GEN)/ikcordic_regs.h $(COMMON)
 	$(CC) $(CFLAGS) start.S $< $(LDFLAGS) -lm -o $@
+
+$(O)/ik_coproc_irq.elf: ik_coproc.c $(O)/ikc_host.inc $(GEN)/ikcordic_regs.h $(COMMON)
+	$(CC) $(CFLAGS) -DUSE_IRQ start.S $< $(LDFLAGS) -lm -o $@
 
 $(O)/%.bin: $(O)/%.elf
 	$(OBJCOPY) -O binary $< $@

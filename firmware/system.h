@@ -60,6 +60,23 @@ static inline uint32_t cycles(void)
     return c;
 }
 
+/* PicoRV32's interrupt instructions (ENABLE_IRQ; written with .insn, the assembler does not
+   know them): maskirq sets the mask of disabled lines (all of them after reset) and returns
+   the old one; waitirq sleeps until a line is pending, masked or not, and returns them. */
+static inline uint32_t irq_setmask(uint32_t mask)
+{
+    uint32_t old;
+    __asm__ volatile (".insn r 0x0B, 6, 3, %0, %1, x0" : "=r"(old) : "r"(mask) : "memory");
+    return old;
+}
+
+static inline uint32_t irq_wait(void)
+{
+    uint32_t pending;
+    __asm__ volatile (".insn r 0x0B, 4, 4, %0, x0, x0" : "=r"(pending) : : "memory");
+    return pending;
+}
+
 /* Exit codes of main() (the exit register). */
 #define EXIT_OK 0             /* ran through the job */
 #define EXIT_BAD_JOB 1        /* the job is malformed or too large */

@@ -1,7 +1,8 @@
-"""The system simulation (`make system`): PicoRV32 running both firmware programs against the
-co-processor, on a few poses chosen for what they exercise, and the testbench's refusals.
+"""The system simulation (`make system`): PicoRV32 running the firmware programs against the
+co-processor ((a) software; (b) README.md's driver, polling and interrupt-driven, on each bus),
+on a few poses chosen for what they exercise, and the testbench's refusals.
 
-One Verilator build of the whole system (cached, shared with `make system`); about a minute
+One Verilator build of each system (cached, shared with `make system`); about a minute each
 the first time."""
 
 import re
@@ -20,6 +21,7 @@ from ikcordic.tools.csvio import format_number, write_table
 
 REPO = Path(__file__).resolve().parents[1]
 WAIT_STATES = 3
+BUSES = ("native",)
 
 
 def _poses():
@@ -56,13 +58,22 @@ def doc(tmp_path_factory):
                                              else [""] * 6) for i, r in enumerate(v)]
     write_table(str(out / "poses.csv"), list(POSE_COLUMNS + JOINT_COLUMNS), rows)
     return experiment.run_programs(out / "poses.csv", out, WAIT_STATES, REPO,
-                                   host_alone=False, progress=False), out
+                                   host_alone=False, progress=False, buses=BUSES), out
 
 
-def test_both_programs_pass_their_checks(doc):
+VARIANTS = [(bus, driver) for bus in BUSES for driver in experiment.DRIVERS]
+
+
+def _variant(d, bus, driver):
+    (v,) = [v for v in d["variants"] if (v["bus"], v["driver"]) == (bus, driver)]
+    return v
+
+
+def test_all_programs_pass_their_checks(doc):
     d, _ = doc
     assert d["checks"]["problems"] == []
-    assert d["coproc"]["csv_identical_to_fixed_model"]
+    assert [(v["bus"], v["driver"]) for v in d["variants"]] == VARIANTS
+    assert all(v["csv_identical_to_fixed_model"] for v in d["variants"])
     assert d["software"]["max_rad_from_float_model"] <= 1e-9
     assert d["software"]["statuses_equal_float_model"]
 
@@ -71,25 +82,30 @@ def test_statuses_are_what_the_poses_are(doc):
     d, _ = doc
     _, _, want_a, want_b = _poses()
     assert d["software"]["per_pose_status"] == want_a
-    assert d["coproc"]["per_pose_status"] == want_b
+    for v in d["variants"]:
+        assert v["per_pose_status"] == want_b, v["label"]
 
 
 def test_joints_reach_the_poses(doc):
-    """FK of both programs' joints against the commanded tool points (an independent judge
+    """FK of the programs' joints against the commanded tool points (an independent judge
     of the joints, beside the models they are compared with)."""
     d, _ = doc
     assert d["software"]["tool_point_error"]["max_mm"] < 1e-6
-    assert d["coproc"]["tool_point_error"]["max_mm"] < 1.0
     assert d["software"]["tool_point_error"]["solved"] == 5
-    assert d["coproc"]["tool_point_error"]["solved"] == 5
+    for v in d["variants"]:
+        assert v["tool_point_error"]["max_mm"] < 1.0
+        assert v["tool_point_error"]["solved"] == 5
 
 
-def test_bus_timing_and_breakdown(doc):
-    """Each access holds the CPU for 1 (decode) + 1 + wait states (strobe) + 1 (ready)
-    clocks; Start -> End is the co-processor's own cycle count; a pose that does not fit is
-    never started; every part of the period is positive and they add up to the call."""
+@pytest.mark.parametrize("driver", experiment.DRIVERS)
+def test_bus_timing_and_breakdown(doc, driver):
+    """On the native bus each access holds the CPU for 1 (decode) + 1 + wait states
+    (strobe) + 1 (ready) clocks; Start -> End is the co-processor's own cycle count; a pose
+    that does not fit is never started; every part of the period is positive and they add
+    up to the call. Polling reads STATUS until DONE; the interrupt-driven driver reads it
+    once, after its handler has read IRQ_PENDING."""
     d, _ = doc
-    c = d["coproc"]
+    c = _variant(d, "native", driver)
     per_access = WAIT_STATES + 3
     bd = c["per_pose_breakdown"]
     status = c["per_pose_status"]
@@ -106,8 +122,15 @@ def test_bus_timing_and_breakdown(doc):
                 == c["per_pose_cycles"][i])
     assert c["coproc_cycles"] in c["start_to_end_cycles"]
     assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
+    if driver == "irq":
+        assert c["polls_mean"] == 1
+        # 19 writes, IRQ_PENDING read and write-1-to-clear, STATUS, 6 joints (solved poses)
+        assert c["accesses_per_ik"] in ([22, 28], [28])
+        assert 0 < c["irq_to_handler_cycles_mean"] < 400
+    else:
+        assert c["polls_mean"] > 1 and c["irq_to_handler_cycles_mean"] is None
     # The software IK is the slower one by far on this CPU (the paper: 2.3x).
-    assert d["speedup"]["mean"] > 2
+    assert c["speedup"] > 2
 
 
 def test_firmware_constants_are_the_golden_models():
@@ -120,7 +143,7 @@ def test_firmware_constants_are_the_golden_models():
     assert float(defs["PI"]) == np.pi
 
 
-def test_firmware_build_refuses_a_readme_without_ikc_solve(tmp_path):
+def test_firmware_build_refuses_a_readme_without_the_host_code(tmp_path):
     sysim.toolchain_check()
     readme = tmp_path / "README.md"
     readme.write_text("# no host example here\n")
@@ -129,7 +152,7 @@ def test_firmware_build_refuses_a_readme_without_ikc_solve(tmp_path):
                         f"GEN={REPO / 'gen'}", f"README={readme}"],
                        capture_output=True, text=True)
     assert r.returncode != 0
-    assert "has no 'static uint16_t ikc_solve(' function" in r.stderr
+    assert "has no 'static uint16_t ikc_solve(' in a C block of its section" in r.stderr
 
 
 @pytest.fixture(scope="module")

@@ -6,7 +6,7 @@
 //   A v r rw gab data edges   one co-processor access: CPU mem_valid first seen at edge v,
 //                   mem_ready at edge r; w/r, register address, data written or read, and
 //                   the edges the bus strobe was high for
-//   D c / E c       the co-processor's done / err line rose
+//   D c / E c / I c the co-processor's done / err / irq line rose
 //   V c text        a host-bus rule broken (ikcordic.coproc.top's protocol)
 //   F c text        the run stopped: CPU trap, unmapped address, bridge misuse, time-out
 // Plusargs: +firmware=HEX +job=HEX (read by system_top), +log=FILE, +max_cycles=N,
@@ -24,14 +24,14 @@
 namespace {
 
 struct Sample {
-    bool cs, rd, wr, hold, done, err, valid, ready, result_valid, misuse, fault, trap;
+    bool cs, rd, wr, hold, done, err, irq, valid, ready, result_valid, misuse, fault, trap;
     unsigned gab, gdb_w, gdb_r, result_reg;
     uint32_t result_data, fault_addr;
 };
 
 Sample sample(const Vsystem_top &t) {
     return Sample{t.ikc_cs != 0, t.ikc_rd != 0, t.ikc_wr != 0, t.ikc_hold != 0,
-                  t.ikc_done != 0, t.ikc_err != 0, t.ikc_valid != 0, t.ikc_ready != 0,
+                  t.ikc_done != 0, t.ikc_err != 0, t.ikc_irq != 0, t.ikc_valid != 0, t.ikc_ready != 0,
                   t.result_valid != 0, t.bridge_misuse != 0, t.fault != 0, t.trap != 0,
                   t.ikc_gab, t.ikc_gdb_w, t.ikc_gdb_r, t.result_reg, t.result_data,
                   t.fault_addr};
@@ -128,6 +128,7 @@ int main(int argc, char **argv) {
         }
         if (s.done && !prev.done) std::fprintf(log, "D %" PRIu64 "\n", cycle);
         if (s.err && !prev.err) std::fprintf(log, "E %" PRIu64 "\n", cycle);
+        if (s.irq && !prev.irq) std::fprintf(log, "I %" PRIu64 "\n", cycle);
         if (s.result_valid) {
             const char kind = s.result_reg == 0 ? 'R' : s.result_reg == 1 ? 'M' : 'X';
             std::fprintf(log, "%c %" PRIu64 " %08" PRIX32 "\n", kind, cycle, s.result_data);

@@ -1,6 +1,8 @@
 // The host side for real (issue 15): PicoRV32 (RV32IM) with on-chip RAM, the co-processor
 // behind ikc_bridge (the paper's bus, WAIT_STATES wait states) and a result port, all on the
-// CPU's native memory interface, one clock (taken as 48 MHz, the paper's).
+// CPU's native memory interface, one clock (taken as 48 MHz, the paper's). The
+// co-processor's irq pin is the CPU's interrupt line IKC_IRQ (PicoRV32's ENABLE_IRQ, its
+// entry at IRQ_VECTOR); every line is masked from reset until the firmware unmasks it.
 //
 // Memory map: parameters from firmware/memmap.h (ikcordic.simulate.system passes them).
 //   RAM_BASE..+RAM_BYTES   code, data, stack and the job; loaded by $readmemh from the
@@ -16,6 +18,8 @@ module system_top #(
     parameter integer RAM_BYTES = 262144,
     parameter [31:0] IKC_BASE = 32'h1000_0000,
     parameter [31:0] RESULT_BASE = 32'h2000_0000,
+    parameter [31:0] IRQ_VECTOR = 32'h0000_0010,
+    parameter integer IKC_IRQ = 3,
     parameter integer WAIT_STATES = 3,
     parameter integer COPROC = 1
 ) (
@@ -37,6 +41,7 @@ module system_top #(
     output wire [15:0] ikc_gdb_r,
     output wire        ikc_done,
     output wire        ikc_err,
+    output wire        ikc_irq,
     output wire        bridge_misuse,
     output reg         fault,
     output reg  [31:0] fault_addr,
@@ -56,6 +61,10 @@ module system_top #(
         .ENABLE_COUNTERS(1), .ENABLE_COUNTERS64(1), .BARREL_SHIFTER(1),
         .ENABLE_FAST_MUL(1), .ENABLE_DIV(1), .COMPRESSED_ISA(0),
         .CATCH_MISALIGN(1), .CATCH_ILLINSN(1),
+        // The co-processor's irq is level-high until the handler clears it: its line is
+        // not latched, so that it is pending exactly while the pin is high.
+        .ENABLE_IRQ(1), .ENABLE_IRQ_QREGS(1), .ENABLE_IRQ_TIMER(0),
+        .LATCHED_IRQ(~(32'd1 << IKC_IRQ)), .PROGADDR_IRQ(IRQ_VECTOR),
         .PROGADDR_RESET(RAM_BASE), .STACKADDR(RAM_BASE + RAM_BYTES)
     ) cpu (
         .clk(clk), .resetn(!rst), .trap(trap),
@@ -65,7 +74,7 @@ module system_top #(
         .mem_la_read(), .mem_la_write(), .mem_la_addr(), .mem_la_wdata(), .mem_la_wstrb(),
         .pcpi_valid(), .pcpi_insn(), .pcpi_rs1(), .pcpi_rs2(),
         .pcpi_wr(1'b0), .pcpi_rd(32'd0), .pcpi_wait(1'b0), .pcpi_ready(1'b0),
-        .irq(32'd0), .eoi(), .trace_valid(), .trace_data()
+        .irq({31'd0, ikc_irq} << IKC_IRQ), .eoi(), .trace_valid(), .trace_data()
     );
 
     wire ram_sel = mem_addr - RAM_BASE < RAM_BYTES;
@@ -112,13 +121,14 @@ module system_top #(
             ikcordic_top coproc (
                 .clk(clk), .rst(rst), .gab(ikc_gab), .gdb_w(ikc_gdb_w), .gdb_r(ikc_gdb_r),
                 .cs(ikc_cs), .rd(ikc_rd), .wr(ikc_wr), .hold(ikc_hold),
-                .start(1'b0), .done(ikc_done), .err(ikc_err)
+                .start(1'b0), .done(ikc_done), .err(ikc_err), .irq(ikc_irq)
             );
         end else begin : without_coproc
             assign ikc_gdb_r = 16'd0;
             assign ikc_hold = 1'b0;
             assign ikc_done = 1'b0;
             assign ikc_err = 1'b0;
+            assign ikc_irq = 1'b0;
         end
     endgenerate
     assign ikc_valid = mem_valid && ikc_sel;

@@ -38,22 +38,27 @@ def test_readme_example_compiles_against_the_generated_header(tmp_path):
 
 
 def test_readme_interrupt_example_compiles_and_acknowledges(tmp_path):
-    """The interrupt-driven variant: the handler clears what is pending (write 1), the
-    finish step reads the joints after DONE and the error code after ERR."""
+    """The interrupt-driven variant: init enables DONE and ERR, start writes the inputs and
+    Start (nothing for a pose that does not fit), the handler clears what is pending (write
+    1), finish returns STATUS with the joints after DONE."""
     blocks = re.findall(r"```c\n(.*?)```", (REPO / "README.md").read_text(), re.S)
     assert len(blocks) >= 2, "README has no interrupt-driven C example"
     static_regs = "static uint16_t regs[512];\n#define IKC_BASE regs\n"
     body = blocks[0].replace('#include "ikcordic_regs.h"',
                              '#include "ikcordic_regs.h"\n' + static_regs, 1) + blocks[1]
-    body += ("\nint main(void) { double j[6]; (void)ikc_solve;\n"
-             "  ikc_start();\n"
-             "  if (regs[IKC_CONTROL] != IKC_CONTROL_START || regs[IKC_IRQ_ENABLE] != 3) return 1;\n"
+    body += ("\nint main(void) { double p[12] = {0}, c[6] = {0}, j[6]; (void)ikc_solve;\n"
+             "  ikc_irq_init();\n"
+             "  if (regs[IKC_IRQ_ENABLE] != 3 || regs[IKC_IRQ_PENDING] != 3) return 1;\n"
+             "  p[0] = 9.0; if (ikc_start(p, c) || regs[IKC_CONTROL]) return 2;\n"
+             "  p[0] = 0.5; if (!ikc_start(p, c) || regs[IKC_CONTROL] != IKC_CONTROL_START\n"
+             "      || regs[IKC_POSE_PX] != 2048 || ikc_events) return 3;\n"
              "  regs[IKC_IRQ_PENDING] = IKC_IRQ_DONE; regs[IKC_JOINT_Q1] = 4096;\n"
+             "  regs[IKC_STATUS] = IKC_STATUS_DONE;\n"
              "  ikc_irq_handler();\n"
-             "  if (ikc_finish(j) != 0 || j[0] != 1.0) return 2;\n"
-             "  ikc_start(); regs[IKC_IRQ_PENDING] = IKC_IRQ_ERR; regs[IKC_ERR_CODE] = 3;\n"
-             "  ikc_irq_handler();\n"
-             "  return ikc_finish(j) == -3 ? 0 : 3; }\n")
+             "  if (ikc_events != IKC_IRQ_DONE) return 4;\n"
+             "  if (ikc_finish(j) != IKC_STATUS_DONE || j[0] != 1.0) return 5;\n"
+             "  j[0] = 0; regs[IKC_STATUS] = IKC_STATUS_ERR;\n"
+             "  return ikc_finish(j) == IKC_STATUS_ERR && j[0] == 0 ? 0 : 6; }\n")
     exe = _compile(tmp_path, body)
     assert subprocess.run([str(exe)]).returncode == 0
 

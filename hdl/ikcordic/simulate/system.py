@@ -32,9 +32,13 @@ import numpy as np
 from ikcordic.simulate.run import build_environment, setup_verilator
 
 __all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "PROGRAMS", "defines",
-           "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
+           "BUSES", "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
 
-PROGRAMS = ("ik_soft", "ik_coproc")
+PROGRAMS = ("ik_soft", "ik_coproc", "ik_coproc_irq")
+#: The co-processor's place in the system: "native", PicoRV32's own bus and sim/system/
+#: ikc_bridge.v to the paper's bus; "axil", picorv32_axi and the AXI4-Lite wrapper
+#: ikcordic_axil behind sim/system/axil_decoder.v.
+BUSES = ("native", "axil")
 CROSS_GCC = "riscv64-unknown-elf-gcc"
 PICOLIBC_SPECS = Path("/usr/lib/picolibc/riscv64-unknown-elf/picolibc.specs")
 #: struct job of firmware/system.h up to the poses: magic, poses, links[4], q0[6]
@@ -78,9 +82,16 @@ def memory_map(root: Path) -> dict[str, int]:
     """firmware/memmap.h's ``SYS_NAME`` values -> {"RAM_BASE": ..., ...}."""
     out = {k[4:]: v for k, v in defines(root / "firmware/memmap.h")[0].items()
            if k.startswith("SYS_")}
-    need = {"RAM_BASE", "RAM_BYTES", "JOB_BASE", "IKC_BASE", "RESULT_BASE"}
+    need = {"RAM_BASE", "RAM_BYTES", "JOB_BASE", "IKC_BASE", "IKC_STRIDE", "IKC_IRQ",
+            "IRQ_VECTOR", "RESULT_BASE"}
     if not need <= out.keys():
         raise SystemSimError(f"firmware/memmap.h lacks {', '.join(sorted(need - out.keys()))}")
+    if out["IKC_STRIDE"] != 4:
+        raise SystemSimError(f"firmware/memmap.h: SYS_IKC_STRIDE {out['IKC_STRIDE']}, but both "
+                             f"buses of sim/system put one register per 32-bit word (4)")
+    if not 3 <= out["IKC_IRQ"] <= 31:
+        raise SystemSimError(f"firmware/memmap.h: SYS_IKC_IRQ {out['IKC_IRQ']}: use 3..31 "
+                             f"(PicoRV32 keeps lines 0-2 for itself)")
     return out
 
 
@@ -126,7 +137,8 @@ def build_firmware(root: Path, out: Path) -> dict[str, Path]:
     return images
 
 
-def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True) -> Path:
+def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True,
+                bus: str = "native") -> Path:
     """The Verilator executable of the system (reused while its inputs are unchanged). With
     ``coproc=False`` the host alone (no co-processor on the bus): for programs that never
     touch it, cycle for cycle the same as the whole system and many times faster to
@@ -139,6 +151,7 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
     setup_verilator()
     params = {"RAM_BASE": mm["RAM_BASE"], "RAM_BYTES": mm["RAM_BYTES"],
               "IKC_BASE": mm["IKC_BASE"], "RESULT_BASE": mm["RESULT_BASE"],
+              "IRQ_VECTOR": mm["IRQ_VECTOR"], "IKC_IRQ": mm["IKC_IRQ"],
               "WAIT_STATES": wait_states, "COPROC": int(coproc)}
     exe = out / "obj" / "Vsystem_top"
     if not coproc:
@@ -207,6 +220,7 @@ class Pose:
     accesses: list = field(default_factory=list)
     done: list = field(default_factory=list)    # edges the done line rose, during the call
     err: list = field(default_factory=list)
+    irq: list = field(default_factory=list)     # edges the irq line rose, during the call
 
 
 @dataclass
@@ -234,7 +248,7 @@ class Run:
 
 def _parse(program: str, text: str, fw: dict) -> Run:
     words, violations, fatal, exit_code, last = [], [], None, None, 0
-    marks, accesses, done, err = [], [], [], []
+    marks, accesses, done, err, irq = [], [], [], [], []
     for line in text.splitlines():
         kind, rest = line[:1], line[2:].split(" ", 1)
         edge = int(rest[0])
@@ -254,6 +268,8 @@ def _parse(program: str, text: str, fw: dict) -> Run:
             done.append(edge)
         elif kind == "E":
             err.append(edge)
+        elif kind == "I":
+            irq.append(edge)
         elif kind == "V":
             violations.append((edge, arg))
         elif kind == "F":
@@ -274,11 +290,13 @@ def _parse(program: str, text: str, fw: dict) -> Run:
             p.accesses = [a for a in accesses if b <= a.valid <= e]
             p.done = [d for d in done if b <= d <= e]
             p.err = [d for d in err if b <= d <= e]
+            p.irq = [d for d in irq if b <= d <= e]
     return Run(program, poses, exit_code, last, violations, fatal)
 
 
 def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: str = "",
-        wait_states: int = 3, max_cycles: int | None = None, root: Path = Path(".")) -> Run:
+        wait_states: int = 3, max_cycles: int | None = None, root: Path = Path("."),
+        bus: str = "native") -> Run:
     """One program over a job of ``expect`` poses; raises SystemSimError when the run does
     not end by the firmware's exit with code 0, breaks a bus rule or does not return one
     record per pose. ``max_cycles``: by default 2 million per pose (the software IK takes

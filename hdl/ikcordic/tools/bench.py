@@ -513,19 +513,24 @@ def _system_rows(sy: dict) -> list[tuple]:
          f"{a['cycles']['mean']:,.0f} cycles = {a['ms']['mean']:.2f} ms",
          f"paper: {pap['software_ms']} ms (AT91M40800); {n} poses",
          f"{a['ms']['mean'] / pap['software_ms']:.2f}"),
-        (f"system (b) co-processor period incl. driver, {sy['wait_states']} ws",
-         f"{b['cycles']['mean']:,.0f} cycles = {b['us']['mean']:.1f} us",
+    ] + [
+        (f"system (b) {v['label'][4:]}, period incl. driver"
+         + (f", {sy['wait_states']} ws" if v["bus"] == "native" else ""),
+         f"{v['cycles']['mean']:,.0f} cycles = {v['us']['mean']:.1f} us",
          f"paper: {pap['period_ms']} ms; {n} poses",
-         f"{b['us']['mean'] / 1e3 / pap['period_ms']:.3f}"),
+         f"{v['us']['mean'] / 1e3 / pap['period_ms']:.3f}")
+        for v in sy["variants"]
+    ] + [
         ("system speed-up (a) / (b)", f"{sy['speedup']['mean']:.1f}x",
          f"paper: {pap['speedup']:.1f}x", ok),
-        ("  (b): writes / computing / reads / driver",
+        (f"  {b['label']}: writes / computing / reads / driver",
          " / ".join(f"{bd[k]:,.0f}" for k in ("writes", "computing", "reads", "driver"))
          + " cycles", f"Start->End {', '.join(map(str, b['start_to_end_cycles']))}",
          f"driver {100 * bd['driver'] / b['cycles']['mean']:.1f} %"),
         ("  checks (a) vs float, (b) vs fixed",
          f"{a['max_rad_from_float_model']:.1e} rad, "
-         + ("byte-identical" if b["csv_identical_to_fixed_model"] else "DIFFERENT"),
+         + ("byte-identical" if all(v["csv_identical_to_fixed_model"] for v in sy["variants"])
+            else "DIFFERENT"),
          "ikcordic ik --follow / --model fixed --follow", ""),
     ]
 

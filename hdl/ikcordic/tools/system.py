@@ -56,6 +56,10 @@ CROSS_CHECK_POSES = 3
 WRITES = set(range(POSE_BASE, POSE_BASE + 12)) | set(range(CURRENT_BASE, CURRENT_BASE + 6))
 JOINT_READS = set(range(RESULT_BASE, RESULT_BASE + 6))
 PARTS = ("writes", "computing", "reads", "driver")
+#: Program (b)'s two drivers: README.md's polling ikc_solve() and its interrupt-driven variant
+DRIVERS = {"polling": "ik_coproc", "irq": "ik_coproc_irq"}
+DRIVER_LABEL = {"polling": "polling", "irq": "interrupt"}
+BUS_LABEL = {"native": "native bus + bridge", "axil": "AXI4-Lite"}
 
 
 class SystemCheckError(RuntimeError):
@@ -66,25 +70,28 @@ def say(msg: str) -> None:
     print(f"ikcordic system: {msg}", file=sys.stderr, flush=True)
 
 
-def model_dir(coproc: bool, wait_states: int) -> Path:
+def model_dir(coproc: bool, wait_states: int, bus: str = "native") -> Path:
     """Where the Verilator model is cached (shared by make system, make bench and the tests:
     ~/.cache/ikcordic/system or $IKCORDIC_CACHE/system)."""
+    if bus != "native":
+        return default_cache().parent / "system" / f"system-{bus}"
     return default_cache().parent / "system" / (f"system-ws{wait_states}" if coproc else "host")
 
 
-def _model(root: Path, coproc: bool, wait_states: int) -> Path:
-    d = model_dir(coproc, wait_states)
+def _model(root: Path, coproc: bool, wait_states: int, bus: str = "native") -> Path:
+    d = model_dir(coproc, wait_states, bus)
     with locked(d):
-        return sysim.build_model(root, d, wait_states=wait_states, coproc=coproc)
+        return sysim.build_model(root, d, wait_states=wait_states, coproc=coproc, bus=bus)
 
 
 def breakdown(pose: sysim.Pose) -> dict | None:
-    """Where one ikc_solve() call's cycles go, from its bus accesses: ``writes`` the 18 input
-    writes and the Start write (CPU clocks with the access pending), ``computing`` from the
-    end of the Start write to the end of the STATUS read that saw DONE or ERR (the host
-    waiting, polls included), ``reads`` the joint reads, ``driver`` the rest (the C code:
-    double <-> Q3.12 conversions, loops, call). None for a pose that was not started (a
-    value did not fit the format)."""
+    """Where one IK's cycles go, from its bus accesses: ``writes`` the 18 input writes and the
+    Start write (CPU clocks with the access pending), ``computing`` from the end of the Start
+    write to the end of the STATUS read that saw DONE or ERR (the host waiting: polls, or the
+    interrupt, its handler and the wake-up), ``reads`` the joint reads, ``driver`` the rest
+    (the C code: double <-> Q3.12 conversions, loops, call). ``handler``: the index of the
+    interrupt handler's IRQ_PENDING read after Start (None if there is none). None for a pose
+    that was not started (a value did not fit the format)."""
     acc = pose.accesses
     starts = [i for i, a in enumerate(acc) if a.write and a.address == Reg.CONTROL]
     if not starts:
@@ -97,6 +104,8 @@ def breakdown(pose: sysim.Pose) -> dict | None:
     if not ends:
         raise SystemCheckError(f"pose {pose.index}: no STATUS read saw DONE or ERR")
     e = ends[0]
+    handler = next((i for i, a in enumerate(acc) if s < i < e and not a.write
+                    and a.address == Reg.IRQ_PENDING), None)
     writes = sum(a.cycles for a in acc[:s + 1] if a.write and a.address in WRITES | {Reg.CONTROL})
     reads = sum(a.cycles for a in acc[e + 1:] if not a.write and a.address in JOINT_READS)
     computing = acc[e].ready - acc[s].ready
@@ -105,6 +114,9 @@ def breakdown(pose: sysim.Pose) -> dict | None:
            "driver": pose.cycles - writes - computing - reads,
            "accesses": len(acc), "polls": sum(1 for a in acc[s + 1:e + 1]
                                               if a.address == Reg.STATUS),
+           "handler": handler,
+           "irq_to_handler": (acc[handler].valid - pose.irq[0]) if handler is not None
+           and pose.irq else None,
            # the co-processor takes Start at the first edge of the strobe (edge valid + 1)
            "start_to_end": (end_edges[0] - (acc[s].valid + 1)) if end_edges else None}
     if out["driver"] < 0:
@@ -141,26 +153,31 @@ def _float_reference(path: Path):
 
 
 def run_experiment(out: Path, points: int = 400, wait_states: int = 3, root: Path = Path("."),
-                   progress: bool = True) -> dict:
-    """Both programs over the paper's circle (``ikcordic circle --points``): see
+                   progress: bool = True, buses: tuple = sysim.BUSES) -> dict:
+    """The programs over the paper's circle (``ikcordic circle --points``): see
     :func:`run_programs`."""
     out.mkdir(parents=True, exist_ok=True)
     circle = out / "circle.csv"
     _cli("circle", "--points", str(points), "-o", str(circle))
-    doc = run_programs(circle, out, wait_states, root, progress=progress)
-    doc["command"] = "make system" + ("" if points == 400 else
-                                      f" SYSTEM_ARGS='--points {points}'")
+    doc = run_programs(circle, out, wait_states, root, progress=progress, buses=buses)
+    doc["command"] = "make system" + ("" if buses == sysim.BUSES else
+                                      f" SYSTEM_BUS={','.join(buses)}") + (
+        "" if points == 400 else f" SYSTEM_ARGS='--points {points}'")
     (out / "system.json").write_text(json.dumps(doc, indent=1) + "\n")
     (out / "system.txt").write_text(format_table(doc) + "\n")
     return doc
 
 
 def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = Path("."),
-                 host_alone: bool = True, progress: bool = True) -> dict:
-    """Both programs over the poses of ``poses_csv`` (as ``ikcordic ik --follow`` reads it),
-    the checks and the figures; returns the JSON document, whose ``checks`` say what failed
+                 host_alone: bool = True, progress: bool = True,
+                 buses: tuple = sysim.BUSES) -> dict:
+    """The programs over the poses of ``poses_csv`` (as ``ikcordic ik --follow`` reads it):
+    (a) on the native system, (b) polling and interrupt-driven on each of ``buses``; the
+    checks and the figures. Returns the JSON document, whose ``checks`` say what failed
     (raises sysim.SystemSimError when a run fails). With ``host_alone``, (a) runs on the host
     without the co-processor (fast) and, for its first poses, on the whole system too."""
+    if not buses or any(b not in sysim.BUSES for b in buses):
+        raise SystemCheckError(f"buses {buses!r}: choose from {', '.join(sysim.BUSES)}")
     tell = say if progress else (lambda msg: None)
     t_start = time.perf_counter()
     robot = Robot.load("paper")
@@ -205,24 +222,21 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
         soft = sysim.run(whole, images["ik_soft"], job, out / "ik_soft.log", program="ik_soft",
                          wait_states=wait_states, root=root, expect=n)
         same_host = None
-    tell(f"(b) co-processor, {n} poses")
-    cop = sysim.run(whole, images["ik_coproc"], job, out / "ik_coproc.log",
-                    program="ik_coproc", wait_states=wait_states, root=root, expect=n)
+    from ikcordic.coproc.top import IKCoprocessor
+    coproc_cycles = IKCoprocessor(robot).cycles
+    variants = []
+    for bus in buses:
+        model = whole if bus == "native" else _model(root, True, wait_states, bus)
+        for driver, prog in DRIVERS.items():
+            tell(f"(b) co-processor, {DRIVER_LABEL[driver]}, {BUS_LABEL[bus]}, {n} poses")
+            r = sysim.run(model, images[prog], job, out / f"{prog}-{bus}.log", program=prog,
+                          wait_states=wait_states, root=root, expect=n, bus=bus)
+            v, why = _coproc_variant(r, bus, driver, table, fixed_csv, out, robot, poses,
+                                     coproc_cycles)
+            variants.append(v)
+            problems += why
 
     from ikcordic.tools.cli import ik_output
-    # (b): the README's driver on the hardware against the bit-exact model, byte for byte.
-    # ikc_solve() returns 0 for a pose it could not send: invalid, as --model fixed says.
-    status_b = np.array([int(status_of_word(w)) if w else int(Status.INVALID)
-                         for w in cop.status], dtype=np.int64)
-    coproc_csv = out / "ik_coproc.csv"
-    write_table(str(coproc_csv), *ik_output(table, cop.q, status_b))
-    same_bytes = coproc_csv.read_bytes() == fixed_csv.read_bytes()
-    if not same_bytes:
-        problems.append(f"(b) {coproc_csv} differs from ikcordic ik --model fixed --follow "
-                        f"({fixed_csv})")
-    bus_err = int(np.count_nonzero(cop.status & StatusBit.BUS_ERR.mask))
-    if bus_err:
-        problems.append(f"(b) STATUS showed BUS_ERR on {bus_err} poses")
     # (a): the golden model in C against the golden model.
     write_table(str(out / "ik_soft.csv"), *ik_output(table, soft.q, soft.status))
     qf, status_f = _float_reference(float_csv)
@@ -241,20 +255,10 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
         problems.append(f"(a) joints {max_dq:.3g} rad from the float golden model "
                         f"(allowed {FLOAT_TOL_RAD:g})")
 
-    parts = [breakdown(p) for p in cop.poses]
-    started = [b for b in parts if b is not None]
-    solved_b = [b for b, p in zip(parts, cop.poses) if b is not None and p.done]
-    s2e = sorted({b["start_to_end"] for b in started})
-    from ikcordic.coproc.top import IKCoprocessor
-    coproc_cycles = IKCoprocessor(robot).cycles
-    if any(b["start_to_end"] != coproc_cycles for b in solved_b):
-        problems.append(f"(b) Start -> End took {s2e} cycles, the co-processor's is "
-                        f"{coproc_cycles}")
-
     mhz = PAPER_SYSTEM["clock_mhz"]
-    a_cyc, b_cyc = soft.cycles.astype(float), cop.cycles.astype(float)
-    p_xyz = poses[:, :3]
-    nan = float("nan")
+    a_cyc = soft.cycles.astype(float)
+    for v in variants:
+        v["speedup"] = float(a_cyc.mean() / v["cycles"]["mean"])
     doc = {
         "command": f"python -m ikcordic.tools.system on {poses_csv.name}",
         "points": n, "clock_mhz": mhz, "wait_states": wait_states,
@@ -267,29 +271,76 @@ def run_programs(poses_csv: Path, out: Path, wait_states: int = 3, root: Path = 
             "ms": _stats(a_cyc / (mhz * 1e3)),
             "per_pose_cycles": soft.cycles.tolist(), "per_pose_status": status_names(soft.status),
             "max_rad_from_float_model": max_dq, "statuses_equal_float_model": same_status,
-            "tool_point_error": _ee_errors_mm(robot, p_xyz, soft.q),
+            "tool_point_error": _ee_errors_mm(robot, poses[:, :3], soft.q),
             "host_alone_equals_whole_system": same_host,
             "sim_seconds": soft.seconds, "edges": soft.edges},
-        "coproc": {
-            "program": "firmware/ik_coproc.c (README.md's ikc_solve())",
-            "cycles": _stats(b_cyc), "us": _stats(b_cyc / mhz),
-            "per_pose_cycles": cop.cycles.tolist(), "per_pose_status": status_names(status_b),
-            "breakdown_cycles_mean": {k: float(np.mean([b[k] for b in started])) if started
-                                      else nan for k in PARTS},
-            "polls_mean": float(np.mean([b["polls"] for b in started])) if started else nan,
-            "accesses_per_ik": sorted({b["accesses"] for b in started}),
-            "start_to_end_cycles": s2e, "coproc_cycles": coproc_cycles,
-            "per_pose_breakdown": {k: [b[k] if b else None for b in parts] for k in PARTS},
-            "csv_identical_to_fixed_model": same_bytes, "bus_err_poses": bus_err,
-            "bus_rule_violations": len(cop.violations),
-            "tool_point_error": _ee_errors_mm(robot, p_xyz, cop.q),
-            "sim_seconds": cop.seconds, "edges": cop.edges},
-        "speedup": {"mean": float(a_cyc.mean() / b_cyc.mean()),
-                    "paper": PAPER_SYSTEM["speedup"]},
+        # the headline: the first variant (native bus, polling, when it ran); all of them
+        "coproc": variants[0], "variants": variants,
+        "speedup": {"mean": variants[0]["speedup"], "paper": PAPER_SYSTEM["speedup"]},
         "checks": {"passed": not problems, "problems": problems},
     }
     doc["wall_seconds"] = time.perf_counter() - t_start
     return doc
+
+
+def _coproc_variant(r: sysim.Run, bus: str, driver: str, table, fixed_csv: Path, out: Path,
+                    robot, poses, coproc_cycles: int) -> tuple[dict, list]:
+    """One run of program (b): its checks (problems) and figures."""
+    from ikcordic.tools.cli import ik_output
+    name = f"(b) {DRIVER_LABEL[driver]}, {BUS_LABEL[bus]}"
+    problems = []
+    # The README's driver on the hardware against the bit-exact model, byte for byte.
+    # A STATUS word of 0 is a pose the driver could not send: invalid, as --model fixed says.
+    status = np.array([int(status_of_word(w)) if w else int(Status.INVALID) for w in r.status],
+                      dtype=np.int64)
+    csv = out / f"{DRIVERS[driver]}-{bus}.csv"
+    write_table(str(csv), *ik_output(table, r.q, status))
+    same_bytes = csv.read_bytes() == fixed_csv.read_bytes()
+    if not same_bytes:
+        problems.append(f"{name}: {csv} differs from ikcordic ik --model fixed --follow "
+                        f"({fixed_csv})")
+    bus_err = int(np.count_nonzero(r.status & StatusBit.BUS_ERR.mask))
+    if bus_err:
+        problems.append(f"{name}: STATUS showed BUS_ERR on {bus_err} poses")
+    parts = [breakdown(p) for p in r.poses]
+    started = [b for b in parts if b is not None]
+    solved = [b for b, p in zip(parts, r.poses) if b is not None and p.done]
+    s2e = sorted({b["start_to_end"] for b in started})
+    if any(b["start_to_end"] != coproc_cycles for b in solved):
+        problems.append(f"{name}: Start -> End took {s2e} cycles, the co-processor's is "
+                        f"{coproc_cycles}")
+    # The interrupt did the waking: one irq per started pose, handled (IRQ_PENDING read) and
+    # one STATUS read after it; the polling driver never enables it.
+    irqs = [len(p.irq) for p, b in zip(r.poses, parts) if b is not None]
+    if driver == "irq":
+        if irqs != [1] * len(started) or any(b["handler"] is None for b in started):
+            problems.append(f"{name}: not one handled interrupt per started pose")
+        if any(b["polls"] != 1 for b in started):
+            problems.append(f"{name}: STATUS read more than once after Start (polling?)")
+    elif any(irqs):
+        problems.append(f"{name}: the irq line rose, but this driver does not enable it")
+    nan = float("nan")
+    cyc = r.cycles.astype(float)
+    mhz = PAPER_SYSTEM["clock_mhz"]
+    handler = [b["irq_to_handler"] for b in started if b.get("irq_to_handler") is not None]
+    return {
+        "program": f"firmware/ik_coproc.c as {DRIVERS[driver]} (README.md's "
+                   + ("ikc_solve()" if driver == "polling" else
+                      "ikc_start(), ikc_irq_handler(), ikc_finish()") + ")",
+        "bus": bus, "driver": driver, "label": name,
+        "cycles": _stats(cyc), "us": _stats(cyc / mhz),
+        "per_pose_cycles": r.cycles.tolist(), "per_pose_status": status_names(status),
+        "breakdown_cycles_mean": {k: float(np.mean([b[k] for b in started])) if started
+                                  else nan for k in PARTS},
+        "polls_mean": float(np.mean([b["polls"] for b in started])) if started else nan,
+        "irq_to_handler_cycles_mean": float(np.mean(handler)) if handler else None,
+        "accesses_per_ik": sorted({b["accesses"] for b in started}),
+        "start_to_end_cycles": s2e, "coproc_cycles": coproc_cycles,
+        "per_pose_breakdown": {k: [b[k] if b else None for b in parts] for k in PARTS},
+        "csv_identical_to_fixed_model": same_bytes, "bus_err_poses": bus_err,
+        "bus_rule_violations": len(r.violations),
+        "tool_point_error": _ee_errors_mm(robot, poses[:, :3], r.q),
+        "sim_seconds": r.seconds, "edges": r.edges}, problems
 
 
 def _version(pkg: str) -> str:
@@ -310,33 +361,32 @@ def _compiler() -> str:
 
 def format_table(d: dict) -> str:
     """The experiment as a text table (system.txt)."""
-    mhz, a, b, pap = d["clock_mhz"], d["software"], d["coproc"], d["paper"]
-    bd = b["breakdown_cycles_mean"]
+    mhz, a, pap = d["clock_mhz"], d["software"], d["paper"]
     rows = [("quantity", "measured (mean; min..max)", "paper (AT91M40800)"),
-            (f"(a) software IK, cycles per IK", f"{a['cycles']['mean']:,.0f}; "
+            ("(a) software IK, cycles per IK", f"{a['cycles']['mean']:,.0f}; "
              f"{a['cycles']['min']:,.0f}..{a['cycles']['max']:,.0f}",
              f"{pap['software_ms'] * mhz * 1e3:,.0f}"),
-            (f"(a) software IK at {mhz:g} MHz", f"{a['ms']['mean']:.2f} ms",
-             f"{pap['software_ms']} ms"),
-            (f"(b) co-processor period incl. driver, cycles", f"{b['cycles']['mean']:,.0f}; "
-             f"{b['cycles']['min']:,.0f}..{b['cycles']['max']:,.0f}",
-             f"{pap['period_ms'] * mhz * 1e3:,.0f}"),
-            (f"(b) period at {mhz:g} MHz, {d['wait_states']} wait states",
-             f"{b['us']['mean']:.1f} us", f"{pap['period_ms']} ms"),
-            ("speed-up (a) / (b)", f"{d['speedup']['mean']:.1f}x", f"{pap['speedup']:.1f}x")]
-    total = b["cycles"]["mean"]
-    names = {"writes": f"  pose + current joint writes, Start ({len(WRITES) + 1} accesses)",
-             "computing": "  computing (Start write -> STATUS read with DONE, polls incl.)",
-             "reads": f"  joint reads ({len(JOINT_READS)} accesses)",
-             "driver": "  driver: C code, double <-> Q3.12 conversions"}
-    for k in PARTS:
-        rows.append((names[k], f"{bd[k]:,.0f} cycles ({100 * bd[k] / total:.1f} %)", ""))
-    rows.append(("  Start -> End (bus trace)", f"{', '.join(map(str, b['start_to_end_cycles']))}"
-                 f" cycles", f"co-processor: {b['coproc_cycles']}"))
+            (f"(a) software IK at {mhz:g} MHz (native bus)", f"{a['ms']['mean']:.2f} ms",
+             f"{pap['software_ms']} ms")]
+    for b in d["variants"]:
+        bd, total = b["breakdown_cycles_mean"], b["cycles"]["mean"]
+        wait = (f"{b['polls_mean']:.1f} polls" if b["driver"] == "polling" else
+                f"irq -> handler {b['irq_to_handler_cycles_mean']:.0f} cycles")
+        rows += [(f"{b['label']}: period incl. driver, cycles",
+                  f"{total:,.0f}; {b['cycles']['min']:,.0f}..{b['cycles']['max']:,.0f}",
+                  f"{pap['period_ms'] * mhz * 1e3:,.0f}"),
+                 (f"  period at {mhz:g} MHz, speed-up (a) / (b)",
+                  f"{b['us']['mean']:.1f} us, {b['speedup']:.1f}x",
+                  f"{pap['period_ms']} ms, {pap['speedup']:.1f}x"),
+                 ("  writes / computing / reads / driver",
+                  " / ".join(f"{bd[k]:,.0f}" for k in PARTS)
+                  + f" cycles (driver {100 * bd['driver'] / total:.1f} %)", ""),
+                 ("  Start -> End; waiting", f"{', '.join(map(str, b['start_to_end_cycles']))}"
+                  f" cycles; {wait}", f"co-processor: {b['coproc_cycles']}"),
+                 ("  output vs ikcordic ik --model fixed --follow",
+                  "byte-identical" if b["csv_identical_to_fixed_model"] else "DIFFERENT", "")]
     rows.append(("(a) joints vs float golden model", f"max {a['max_rad_from_float_model']:.1e} rad",
                  f"<= {FLOAT_TOL_RAD:g} rad"))
-    rows.append(("(b) output vs ikcordic ik --model fixed --follow",
-                 "byte-identical" if b["csv_identical_to_fixed_model"] else "DIFFERENT", ""))
     for key, label in (("software", "(a)"), ("coproc", "(b)")):
         e = d[key]["tool_point_error"]
         rows.append((f"{label} tool-point error max / mean", f"{e['max_mm']:.3g} / "
@@ -345,9 +395,12 @@ def format_table(d: dict) -> str:
     w = [max(len(r[i]) for r in rows) for i in range(3)]
     lines = ["  ".join(c.ljust(w[i]) for i, c in enumerate(r)).rstrip() for r in rows]
     lines.insert(1, "  ".join("-" * x for x in w))
+    runs = [a] + d["variants"]
     lines += ["", f"{d['points']} circle points followed point to point; {d['cpu']}; "
-              f"{d['compiler']}; simulated {a['edges'] + b['edges']:,} clocks in "
-              f"{a['sim_seconds'] + b['sim_seconds']:.0f} s (Verilator)",
+              f"{d['compiler']}; simulated {sum(r['edges'] for r in runs):,} clocks in "
+              f"{sum(r['sim_seconds'] for r in runs):.0f} s (Verilator)",
+              "computing: Start write -> STATUS read with DONE (polls, or interrupt, handler "
+              "and wake-up); driver: C code, double <-> Q3.12 conversions",
               "checks: " + ("all passed" if d["checks"]["passed"]
                             else "FAILED: " + "; ".join(d["checks"]["problems"]))]
     return "\n".join(lines)
@@ -360,14 +413,22 @@ def main(argv=None) -> int:
     ap.add_argument("--points", type=int, default=400, help="circle points (default 400)")
     ap.add_argument("--wait-states", type=int, default=PAPER_SYSTEM["wait_states"],
                     help="the bridge's wait states (default 3, the paper's)")
+    ap.add_argument("--bus", default=",".join(sysim.BUSES),
+                    help="the co-processor's bus(es) for (b), comma-separated: native (the "
+                         "bridge to the paper's bus), axil (picorv32_axi + ikcordic_axil); "
+                         "default both")
     ap.add_argument("--root", default=".", help="the repository (firmware/, sim/, gen/)")
     a = ap.parse_args(argv)
+    buses = tuple(dict.fromkeys(b.strip() for b in a.bus.split(",") if b.strip()))
+    if not buses or any(b not in sysim.BUSES for b in buses):
+        ap.error(f"--bus {a.bus!r}: a comma-separated list of {', '.join(sysim.BUSES)}")
     if not 1 <= a.points <= 1000:
         ap.error(f"--points {a.points}: use 1..1000 (the job area holds about 1300 poses)")
     if not 0 <= a.wait_states <= 7:
         ap.error(f"--wait-states {a.wait_states}: use 0..7 (the co-processor is tested for them)")
     try:
-        doc = run_experiment(Path(a.output), a.points, a.wait_states, Path(a.root))
+        doc = run_experiment(Path(a.output), a.points, a.wait_states, Path(a.root),
+                             buses=buses)
     except (SystemCheckError, sysim.SystemSimError) as e:
         print(f"ikcordic system: error: {e}", file=sys.stderr)
         return 1
