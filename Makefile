@@ -23,6 +23,7 @@ help:
 	@echo "make fpga       ECP5 place and route for the ULX3S (LFE5U-85F-6) -> build/fpga/ (top: ~7 min)"
 	@echo "make equiv      prove each design's VHDL (through ghdl --synth) equal to its Verilog -> build/equiv/"
 	@echo "make system     PicoRV32 + firmware: software IK vs the co-processor over the circle -> build/system/"
+	@echo "                (SYSTEM_BUS=native|axil|native,axil: the co-processor's bus, default both)"
 	@echo "make clean      remove build outputs (keeps .venv); make distclean also removes .venv"
 
 # Debian's own python3 needs python3-venv for `-m venv` (installed when root).
@@ -150,11 +151,14 @@ equiv: $(STAMP)
 	$(BIN)/python -m ikcordic.emit.equiv $(addprefix --design ,$(EQUIV_DESIGNS)) -o build/equiv
 
 # The paper's experiment on a simulated host (ikcordic.tools.system, sim/system, firmware/):
-# PicoRV32 at 48 MHz runs the IK in software and through the co-processor over the circle,
-# with the checks; table in build/system/system.txt and .json. About 3 minutes the first
-# time (two Verilator builds, cached), then 2. SYSTEM_ARGS="--points 40" for fewer points.
+# PicoRV32 at 48 MHz runs the IK in software and through the co-processor (polling and
+# interrupt-driven) over the circle, with the checks; table in build/system/system.txt and
+# .json. SYSTEM_BUS: the co-processor's bus(es), native (the bridge to the paper's bus),
+# axil (picorv32_axi + ikcordic_axil) or both (default). About 4 minutes the first time
+# (three Verilator builds, cached), then 3. SYSTEM_ARGS="--points 40" for fewer points.
+SYSTEM_BUS ?= native,axil
 system: $(STAMP) simulators riscv-toolchain
-	$(BIN)/python -m ikcordic.tools.system -o build/system $(SYSTEM_ARGS)
+	$(BIN)/python -m ikcordic.tools.system -o build/system --bus $(SYSTEM_BUS) $(SYSTEM_ARGS)
 
 clean:
 	rm -rf build sim_build .pytest_cache .hypothesis

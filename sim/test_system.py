@@ -21,7 +21,7 @@ from ikcordic.tools.csvio import format_number, write_table
 
 REPO = Path(__file__).resolve().parents[1]
 WAIT_STATES = 3
-BUSES = ("native",)
+BUSES = sysim.BUSES
 
 
 def _poses():
@@ -133,6 +133,30 @@ def test_bus_timing_and_breakdown(doc, driver):
     assert c["speedup"] > 2
 
 
+@pytest.mark.parametrize("driver", experiment.DRIVERS)
+def test_axil_timing_and_breakdown(doc, driver):
+    """picorv32_axi through the decoder to ikcordic_axil: a read holds the CPU 4 clocks (the
+    wrapper takes the request at once, its native access is 2 edges, the response the clock
+    after), a write 5 (its address and data are buffered first; docs/bus_wrappers.md); the
+    same Start -> End, the same driver code as on the native bus, no SLVERR."""
+    d, _ = doc
+    c, native = _variant(d, "axil", driver), _variant(d, "native", driver)
+    bd = c["per_pose_breakdown"]
+    for i, st in enumerate(c["per_pose_status"]):
+        if i == 6:
+            assert bd["writes"][i] is None
+            continue
+        assert bd["writes"][i] == 19 * 5
+        assert bd["reads"][i] == (6 * 4 if st in ("ok", "wrist_singular") else 0)
+        assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]
+                == c["per_pose_cycles"][i])
+    assert c["start_to_end_cycles"] == native["start_to_end_cycles"]   # End, and Err early
+    assert c["coproc_cycles"] in c["start_to_end_cycles"]
+    assert c["accesses_per_ik"] == native["accesses_per_ik"]
+    assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
+    assert c["cycles"]["mean"] < native["cycles"]["mean"]
+
+
 def test_firmware_constants_are_the_golden_models():
     src = (REPO / "firmware/ik_soft.c").read_text()
     defs = dict(re.findall(r"^#define (\w+) (\S+)", src, re.M))
@@ -157,34 +181,52 @@ def test_firmware_build_refuses_a_readme_without_the_host_code(tmp_path):
 
 @pytest.fixture(scope="module")
 def whole_system(doc):
+    """{bus: the Verilator model} (built by the doc fixture's run, reused here)."""
     from ikcordic.simulate.run import locked
-    d = experiment.model_dir(True, WAIT_STATES)
-    with locked(d):
-        return sysim.build_model(REPO, d, WAIT_STATES)
+    models = {}
+    for bus in BUSES:
+        d = experiment.model_dir(True, WAIT_STATES, bus)
+        with locked(d):
+            models[bus] = sysim.build_model(REPO, d, WAIT_STATES, bus=bus)
+    return models
 
 
 # Hand-assembled RV32I: what the testbench must catch and name.
 LUI_T0 = lambda upper: (upper << 12) | (5 << 7) | 0x37          # lui t0, upper
 J_SELF = 0x0000006F                                              # j .
+LW_T0 = 0x0002A283                                               # lw t0, 0(t0)
+# (program, what the testbench says on the native bus, on AXI4-Lite)
 PROGRAMS = {
-    "unmapped": ([LUI_T0(0x30000), 0x0002A023, J_SELF], "unmapped address 0x30000000"),
+    "unmapped": ([LUI_T0(0x30000), 0x0002A023, J_SELF], "unmapped address 0x30000000", None),
+    "unmapped read": ([LUI_T0(0x30000), LW_T0, J_SELF], "unmapped address 0x30000000", None),
     "byte store to the co-processor": ([LUI_T0(0x10000), 0x00028023, J_SELF],
-                                       "does not cover the low halfword"),
-    "illegal instruction": ([0x00000000], "the CPU trapped"),
-    "no exit": ([J_SELF], "time-out"),
+                                       "does not cover the low halfword", "answered an access "
+                                       "with SLVERR"),
+    "read of an undefined register": ([LUI_T0(0x10000), 0x3FC2A283, J_SELF], None,
+                                      "answered an access with SLVERR"),
+    "read of the result port": ([LUI_T0(0x20000), LW_T0, J_SELF], "unmapped address 0x20000000",
+                                "unmapped address 0x20000000"),
+    "illegal instruction": ([0x00000000], "the CPU trapped", None),
+    "no exit": ([J_SELF], "time-out", None),
 }
 
 
-@pytest.mark.parametrize("name", PROGRAMS)
-def test_the_testbench_stops_and_says_why(whole_system, tmp_path, name):
-    words, message = PROGRAMS[name]
+# (bus, program, message) where the program is an error on that bus
+CASES = [(bus, name, msg) for name, (_, native, axil) in PROGRAMS.items()
+         for bus, msg in (("native", native), ("axil", axil or native)) if msg]
+
+
+@pytest.mark.parametrize("bus,name,message", CASES, ids=[f"{b}-{n}" for b, n, _ in CASES])
+def test_the_testbench_stops_and_says_why(whole_system, tmp_path, bus, name, message):
+    exe = whole_system[bus]
+    words = PROGRAMS[name][0]
     image = tmp_path / "prog.hex"
     image.write_text("@0\n" + "".join(f"{w:08X}\n" for w in words))
     job = tmp_path / "job.hex"
     sysim.write_job(job, REPO, (0.45, 1.0, 0.9, 0.18), np.zeros(6), np.zeros((1, 12)))
     with pytest.raises(sysim.SystemSimError, match=message):
-        sysim.run(whole_system, image, job, tmp_path / "log", expect=1, max_cycles=5000,
-                  root=REPO)
+        sysim.run(exe, image, job, tmp_path / "log", expect=1, max_cycles=5000, root=REPO,
+                  bus=bus)
 
 
 def test_a_malformed_job_is_refused_by_the_firmware(whole_system, doc, tmp_path):
@@ -193,5 +235,5 @@ def test_a_malformed_job_is_refused_by_the_firmware(whole_system, doc, tmp_path)
     base = sysim.memory_map(REPO)["JOB_BASE"] // 4
     job.write_text(f"@{base:X}\n00000000\n00000001\n")   # no magic
     with pytest.raises(sysim.SystemSimError, match="exited with 1 .the job is malformed"):
-        sysim.run(whole_system, out / "firmware/ik_soft.hex", job, tmp_path / "log", expect=0,
-                  root=REPO)
+        sysim.run(whole_system["native"], out / "firmware/ik_soft.hex", job, tmp_path / "log",
+                  expect=0, root=REPO)

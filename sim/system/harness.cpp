@@ -3,14 +3,16 @@
 //   R c word        a write to the result port's data register
 //   M c word        a write to its mark register
 //   X c code        the exit register: the run ends
-//   A v r rw gab data edges   one co-processor access: CPU mem_valid first seen at edge v,
-//                   mem_ready at edge r; w/r, register address, data written or read, and
-//                   the edges the bus strobe was high for
+//   A v r rw gab data edges s   one co-processor access: the CPU's request first seen at
+//                   edge v, its answer at edge r; w/r, register address, data written or
+//                   read, the edges the host-bus strobe was high for, the first of them s
 //   D c / E c / I c the co-processor's done / err / irq line rose
 //   V c text        a host-bus rule broken (ikcordic.coproc.top's protocol)
 //   F c text        the run stopped: CPU trap, unmapped address, bridge misuse, time-out
 // Plusargs: +firmware=HEX +job=HEX (read by system_top), +log=FILE, +max_cycles=N,
-// +wait_states=N (the bridge's, to check the strobe length against).
+// +wait_states=N (the bridge's, to check the strobe length against), +bus=native|axil (which
+// top it was built with: system_top.v or system_axil_top.v, the same ports; only the meaning
+// of bridge_misuse differs).
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -52,6 +54,7 @@ int main(int argc, char **argv) {
     std::string log_name = plusarg(*ctx, "log");
     std::string max_arg = plusarg(*ctx, "max_cycles");
     std::string ws_arg = plusarg(*ctx, "wait_states");
+    const bool axil = plusarg(*ctx, "bus") == "axil";
     if (log_name.empty() || max_arg.empty() || ws_arg.empty()) {
         std::fprintf(stderr, "usage: %s +firmware=HEX +job=HEX +log=FILE +max_cycles=N "
                      "+wait_states=N\n", argv[0]);
@@ -78,6 +81,7 @@ int main(int argc, char **argv) {
     Sample prev{};
     bool in_access = false;
     unsigned acc_gab = 0, acc_data = 0, acc_edges = 0, acc_read = 0;
+    uint64_t acc_first = 0;
     bool acc_wr = false, acc_rd = false;
     uint64_t valid_since = 0;
     bool valid_seen = false;
@@ -103,6 +107,7 @@ int main(int argc, char **argv) {
             acc_wr = s.wr;
             acc_rd = s.rd;
             acc_edges = 0;
+            acc_first = cycle;
             if (!s.hold) violation("hold low in the first cycle of an access");
         }
         if (strobe) {
@@ -121,9 +126,9 @@ int main(int argc, char **argv) {
             valid_since = cycle;
         }
         if (s.ready && valid_seen) {
-            std::fprintf(log, "A %" PRIu64 " %" PRIu64 " %c %03X %04X %u\n", valid_since,
-                         cycle, acc_wr ? 'w' : 'r', acc_gab, acc_wr ? acc_data : acc_read,
-                         acc_edges);
+            std::fprintf(log, "A %" PRIu64 " %" PRIu64 " %c %03X %04X %u %" PRIu64 "\n",
+                         valid_since, cycle, acc_wr ? 'w' : 'r', acc_gab,
+                         acc_wr ? acc_data : acc_read, acc_edges, acc_first);
             valid_seen = false;
         }
         if (s.done && !prev.done) std::fprintf(log, "D %" PRIu64 "\n", cycle);
@@ -143,8 +148,10 @@ int main(int argc, char **argv) {
                          cycle, s.fault_addr);
             rc = 4;
         } else if (s.misuse) {
-            std::fprintf(log, "F %" PRIu64 " a store to the co-processor that does not cover "
-                         "the low halfword of its word\n", cycle);
+            std::fprintf(log, "F %" PRIu64 " %s\n", cycle, axil
+                         ? "the co-processor answered an access with SLVERR"
+                         : "a store to the co-processor that does not cover the low halfword "
+                           "of its word");
             rc = 4;
         } else if (rc < 0 && cycle >= max_cycles) {
             std::fprintf(log, "F %" PRIu64 " time-out: no exit after %" PRIu64 " cycles\n",

@@ -13,6 +13,8 @@
 // Anything else, and anything but a word store to the result port, is `fault` (the access
 // is acknowledged so that the CPU does not hang; the testbench stops with the address).
 // COPROC = 0 leaves the co-processor out: the host alone, for programs that never use it.
+`include "cpu_config.vh"
+
 module system_top #(
     parameter [31:0] RAM_BASE = 32'h0000_0000,
     parameter integer RAM_BYTES = 262144,
@@ -57,16 +59,7 @@ module system_top #(
     reg         mem_ready;
     reg  [31:0] mem_rdata;
 
-    picorv32 #(
-        .ENABLE_COUNTERS(1), .ENABLE_COUNTERS64(1), .BARREL_SHIFTER(1),
-        .ENABLE_FAST_MUL(1), .ENABLE_DIV(1), .COMPRESSED_ISA(0),
-        .CATCH_MISALIGN(1), .CATCH_ILLINSN(1),
-        // The co-processor's irq is level-high until the handler clears it: its line is
-        // not latched, so that it is pending exactly while the pin is high.
-        .ENABLE_IRQ(1), .ENABLE_IRQ_QREGS(1), .ENABLE_IRQ_TIMER(0),
-        .LATCHED_IRQ(~(32'd1 << IKC_IRQ)), .PROGADDR_IRQ(IRQ_VECTOR),
-        .PROGADDR_RESET(RAM_BASE), .STACKADDR(RAM_BASE + RAM_BYTES)
-    ) cpu (
+    picorv32 #(`SYSTEM_CPU_CONFIG) cpu (
         .clk(clk), .resetn(!rst), .trap(trap),
         .mem_valid(mem_valid), .mem_instr(mem_instr), .mem_ready(mem_ready),
         .mem_addr(mem_addr), .mem_wdata(mem_wdata), .mem_wstrb(mem_wstrb),

@@ -49,11 +49,24 @@ class SystemSimError(RuntimeError):
     """The system cannot be built or a run failed; the message says what and where."""
 
 
-def _sources(root: Path) -> dict[str, Path]:
-    files = {"top": root / "sim/system/system_top.v", "bridge": root / "sim/system/ikc_bridge.v",
-             "harness": root / "sim/system/harness.cpp",
-             "coproc": root / "gen/verilog/ikcordic_top.v",
-             "memmap": root / "firmware/memmap.h"}
+#: Per bus: the top module and its Verilog sources in sim/system/, the co-processor from gen/
+SYSTEMS = {"native": ("system_top", ("system_top.v", "ikc_bridge.v"), "ikcordic_top.v"),
+           "axil": ("system_axil_top", ("system_axil_top.v", "axil_decoder.v", "axil_ram.v"),
+                    "ikcordic_axil.v")}
+#: The host-bus strobe the testbench checks (its +wait_states): the bridge's wait states on
+#: the native bus; ikcordic_axil's own bridge holds it for two edges (one wait state).
+WRAPPER_WAIT_STATES = {"axil": 1}
+
+
+def _sources(root: Path, bus: str = "native") -> dict[str, Path]:
+    if bus not in SYSTEMS:
+        raise SystemSimError(f"bus {bus!r}: use one of {', '.join(SYSTEMS)}")
+    _, verilog, coproc = SYSTEMS[bus]
+    files = {f"rtl{i}": root / "sim/system" / v for i, v in enumerate(verilog)}
+    files.update({"harness": root / "sim/system/harness.cpp",
+                  "cpu_config": root / "sim/system/cpu_config.vh",
+                  "coproc": root / "gen/verilog" / coproc,
+                  "memmap": root / "firmware/memmap.h"})
     missing = [str(p) for p in files.values() if not p.is_file()]
     if missing:
         raise SystemSimError(f"not found: {', '.join(missing)} (run from the repository's root, "
@@ -146,7 +159,9 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
     if not 0 <= wait_states <= 7:
         raise SystemSimError(f"wait states {wait_states}: use 0..7 (what the co-processor is "
                              f"tested for)")
-    files = _sources(root)
+    files = _sources(root, bus)
+    if bus != "native" and not coproc:
+        raise SystemSimError("the host alone exists on the native bus only")
     mm = memory_map(root)
     setup_verilator()
     params = {"RAM_BASE": mm["RAM_BASE"], "RAM_BYTES": mm["RAM_BYTES"],
@@ -163,13 +178,16 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
         return exe
     out.mkdir(parents=True, exist_ok=True)
     stamp.unlink(missing_ok=True)
+    shutil.rmtree(out / "obj", ignore_errors=True)     # no dependency files of older sources
     cmd = ["verilator", "--cc", "--exe", "--build", "-O3", "--x-assign", "fast",
            "--x-initial", "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style",
-           "--top-module", "system_top", "--Mdir", str(out / "obj"), "-o", "Vsystem_top",
-           "-j", "2"]
+           "--top-module", SYSTEMS[bus][0], "--prefix", "Vsystem_top", "--Mdir",
+           str(out / "obj"), "-o", "Vsystem_top", "-j", "2",
+           f"-I{files['cpu_config'].resolve().parent}"]
     cmd += [f"-G{k}={v}" for k, v in params.items()]
-    cmd += [str(files[k]) for k in ("top", "bridge", "cpu") + ("coproc",) * coproc
-            + ("harness",)]
+    # absolute paths: Verilator's makefile names the sources relative to its --Mdir
+    cmd += [str(p.resolve()) for k, p in files.items() if k.startswith("rtl")]
+    cmd += [str(files[k].resolve()) for k in ("cpu",) + ("coproc",) * coproc + ("harness",)]
     log = out / "build.log"
     with build_environment("verilator"), open(log, "w") as fh:
         r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT)
@@ -194,14 +212,16 @@ def write_job(path: Path, root: Path, links, q0, pose_vectors) -> None:
 
 @dataclass
 class Access:
-    """One co-processor access seen from the CPU: mem_valid first seen at edge ``valid``,
-    mem_ready at edge ``ready``."""
+    """One co-processor access seen from the CPU: its request first seen at edge ``valid``,
+    its answer at edge ``ready``; on the host bus, the strobe from edge ``strobe_first`` for
+    ``strobe_edges`` edges."""
     valid: int
     ready: int
     write: bool
     address: int
     data: int
     strobe_edges: int
+    strobe_first: int
 
     @property
     def cycles(self) -> int:
@@ -261,9 +281,9 @@ def _parse(program: str, text: str, fw: dict) -> Run:
         elif kind == "X":
             exit_code = int(arg, 16)
         elif kind == "A":
-            ready, rw, addr, data, edges = arg.split()
+            ready, rw, addr, data, edges, first = arg.split()
             accesses.append(Access(edge, int(ready), rw == "w", int(addr, 16), int(data, 16),
-                                   int(edges)))
+                                   int(edges), int(first)))
         elif kind == "D":
             done.append(edge)
         elif kind == "E":
@@ -305,7 +325,8 @@ def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: s
     if max_cycles is None:
         max_cycles = 1_000_000 + 2_000_000 * expect
     cmd = [str(exe), f"+firmware={image}", f"+job={job}", f"+log={log}",
-           f"+max_cycles={max_cycles}", f"+wait_states={wait_states}"]
+           f"+max_cycles={max_cycles}", f"+bus={bus}",
+           f"+wait_states={WRAPPER_WAIT_STATES.get(bus, wait_states)}"]
     t = time.perf_counter()
     r = subprocess.run(cmd, capture_output=True, text=True)
     seconds = time.perf_counter() - t

@@ -1,6 +1,7 @@
 """`make system`: the paper's software-versus-co-processor experiment on a simulated host.
 
-``python -m ikcordic.tools.system [-o build/system] [--points 400] [--wait-states 3]``
+``python -m ikcordic.tools.system [-o build/system] [--points 400] [--wait-states 3]
+[--bus native,axil]``
 
 PicoRV32 (RV32IM, no FPU) at the paper's 48 MHz runs, over the paper's circle followed
 point to point (``ikcordic circle``, 400 poses),
@@ -8,15 +9,21 @@ point to point (``ikcordic circle``, 400 poses),
 (a) ``firmware/ik_soft.c``: the IK in software, the golden model's algorithm in C (double,
     libm): the paper's 17.6 ms;
 (b) ``firmware/ik_coproc.c``: the IK through the co-processor with ``gen/ikcordic_regs.h``
-    and README.md's ``ikc_solve()``, polling, behind a bridge with the paper's three wait
-    states: the paper's 7.5 ms calculation period.
+    and README.md's host code: ``ikc_solve()`` polling (``ik_coproc``), and the
+    interrupt-driven ``ikc_start()``/``ikc_irq_handler()``/``ikc_finish()`` with PicoRV32's
+    IRQ (``ik_coproc_irq``): the paper's 7.5 ms calculation period. Each on every bus of
+    ``--bus``: ``native``, the CPU's own bus and a bridge with the paper's three wait states
+    (``sim/system/system_top.v``); ``axil``, ``picorv32_axi`` and the AXI4-Lite wrapper
+    ``ikcordic_axil`` behind ``sim/system/axil_decoder.v`` (``system_axil_top.v``).
 
-Checks (any failure is exit 1 with the reason): (b)'s output, written as ``ikcordic ik``
+Checks (any failure is exit 1 with the reason): every (b)'s output, written as ``ikcordic ik``
 writes it, is byte-identical to ``ikcordic ik --model fixed --follow`` on the same CSV; (a)'s
 joints are within 1e-9 rad of ``ikcordic ik --follow`` (float golden model) with the same
 statuses; (a) on the host without the co-processor (used for speed) takes the same cycles
-and gives the same joints as on the whole system (first poses); no host-bus rule is broken;
-STATUS never shows BUS_ERR; Start -> End is the co-processor's cycle count.
+and gives the same joints as on the whole system (first poses); no host-bus rule is broken
+(on the AXI system, those of the wrapper's inner native bus), no SLVERR; STATUS never shows
+BUS_ERR; Start -> End is the co-processor's cycle count; the interrupt-driven driver is
+woken by one interrupt per pose and reads STATUS once, the polling one never sees ``irq``.
 
 Writes ``system.json`` and ``system.txt`` (the table), the CSVs and the simulation logs into
 the output directory. Cycles are the CPU's cycle counter around one IK call; the breakdown of
@@ -117,8 +124,8 @@ def breakdown(pose: sysim.Pose) -> dict | None:
            "handler": handler,
            "irq_to_handler": (acc[handler].valid - pose.irq[0]) if handler is not None
            and pose.irq else None,
-           # the co-processor takes Start at the first edge of the strobe (edge valid + 1)
-           "start_to_end": (end_edges[0] - (acc[s].valid + 1)) if end_edges else None}
+           # the co-processor takes Start at the first edge of the strobe
+           "start_to_end": (end_edges[0] - acc[s].strobe_first) if end_edges else None}
     if out["driver"] < 0:
         raise SystemCheckError(f"pose {pose.index}: the bus accesses take more cycles "
                                f"({pose.cycles - out['driver']}) than the call ({pose.cycles})")
