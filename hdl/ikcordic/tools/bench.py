@@ -18,8 +18,9 @@ constants are the paper's published figures (``PAPER``), and they are labelled a
 - Resources: the Spartan-3 figures of ``gen/synth/*.json`` (written by ``make generate``).
 - System (with Verilator among the simulators): ``make system``'s experiment
   (:mod:`ikcordic.tools.system`) over the whole circle, PicoRV32 at 48 MHz: the IK in
-  software and through the co-processor incl. the driver, against the paper's 17.6 ms,
-  7.5 ms and 2.3x, and where the co-processor's period goes.
+  software and through the co-processor incl. the driver (polling and interrupt-driven, on
+  the native bus and on AXI4-Lite), against the paper's 17.6 ms, 7.5 ms and 2.3x, and where
+  the co-processor's period goes.
 """
 
 from __future__ import annotations
@@ -514,18 +515,19 @@ def _system_rows(sy: dict) -> list[tuple]:
          f"paper: {pap['software_ms']} ms (AT91M40800); {n} poses",
          f"{a['ms']['mean'] / pap['software_ms']:.2f}"),
     ] + [
-        (f"system (b) {v['label'][4:]}, period incl. driver"
-         + (f", {sy['wait_states']} ws" if v["bus"] == "native" else ""),
+        (f"system (b) period incl. driver, {v['driver']}, {v['bus']}",
          f"{v['cycles']['mean']:,.0f} cycles = {v['us']['mean']:.1f} us",
-         f"paper: {pap['period_ms']} ms; {n} poses",
+         f"paper: {pap['period_ms']} ms; {n} poses"
+         + (f"; bridge {sy['wait_states']} ws" if v["bus"] == "native" else ""),
          f"{v['us']['mean'] / 1e3 / pap['period_ms']:.3f}")
         for v in sy["variants"]
     ] + [
         ("system speed-up (a) / (b)", f"{sy['speedup']['mean']:.1f}x",
          f"paper: {pap['speedup']:.1f}x", ok),
-        (f"  {b['label']}: writes / computing / reads / driver",
+        ("  (b): writes / computing / reads / driver",
          " / ".join(f"{bd[k]:,.0f}" for k in ("writes", "computing", "reads", "driver"))
-         + " cycles", f"Start->End {', '.join(map(str, b['start_to_end_cycles']))}",
+         + " cycles", f"{b['driver']}, {b['bus']}; Start->End "
+         f"{', '.join(map(str, b['start_to_end_cycles']))}",
          f"driver {100 * bd['driver'] / b['cycles']['mean']:.1f} %"),
         ("  checks (a) vs float, (b) vs fixed",
          f"{a['max_rad_from_float_model']:.1e} rad, "
