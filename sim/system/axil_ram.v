@@ -4,6 +4,8 @@
 // answered the clock after its address is taken; a write is taken when its address and data
 // are both valid (a slave may wait for both) and answered the next clock. Always OKAY:
 // the decoder in front of it sends only addresses inside it.
+`include "system.vh"
+
 module axil_ram #(
     parameter [31:0] BASE = 32'h0000_0000,
     parameter integer BYTES = 262144
@@ -30,13 +32,7 @@ module axil_ram #(
 );
     localparam integer WORDS = BYTES / 4;
     reg [31:0] mem [0:WORDS-1];
-    reg [1023:0] image;
-    integer i;
-    initial begin
-        for (i = 0; i < WORDS; i = i + 1) mem[i] = 32'd0;
-        if ($value$plusargs("firmware=%s", image)) $readmemh(image, mem);
-        if ($value$plusargs("job=%s", image)) $readmemh(image, mem);
-    end
+    `SYSTEM_RAM_IMAGE(mem, WORDS)
 
     assign s_axil_arready = !s_axil_rvalid;
     assign s_axil_awready = s_axil_awvalid && s_axil_wvalid && !s_axil_bvalid;

@@ -13,7 +13,7 @@
 //   fault, fault_addr      an unmapped address (the decoder's DECERR), or a result-port
 //                          access that is not a word store
 // Register a at IKC_BASE + 4 a (ikcordic_axil: byte address = word address x 4).
-`include "cpu_config.vh"
+`include "system.vh"
 
 module system_axil_top #(
     parameter [31:0] RAM_BASE = 32'h0000_0000,

@@ -13,7 +13,7 @@
 // Anything else, and anything but a word store to the result port, is `fault` (the access
 // is acknowledged so that the CPU does not hang; the testbench stops with the address).
 // COPROC = 0 leaves the co-processor out: the host alone, for programs that never use it.
-`include "cpu_config.vh"
+`include "system.vh"
 
 module system_top #(
     parameter [31:0] RAM_BASE = 32'h0000_0000,
@@ -76,13 +76,7 @@ module system_top #(
 
     // RAM: one clock per access (a synchronous block RAM).
     reg [31:0] ram [0:RAM_WORDS-1];
-    reg [1023:0] image;
-    integer i;
-    initial begin
-        for (i = 0; i < RAM_WORDS; i = i + 1) ram[i] = 32'd0;
-        if ($value$plusargs("firmware=%s", image)) $readmemh(image, ram);
-        if ($value$plusargs("job=%s", image)) $readmemh(image, ram);
-    end
+    `SYSTEM_RAM_IMAGE(ram, RAM_WORDS)
     wire [31:0] ram_index = (mem_addr - RAM_BASE) >> 2;
     reg         ram_ready;
     reg  [31:0] ram_rdata;

@@ -64,7 +64,7 @@ def _sources(root: Path, bus: str = "native") -> dict[str, Path]:
     _, verilog, coproc = SYSTEMS[bus]
     files = {f"rtl{i}": root / "sim/system" / v for i, v in enumerate(verilog)}
     files.update({"harness": root / "sim/system/harness.cpp",
-                  "cpu_config": root / "sim/system/cpu_config.vh",
+                  "include": root / "sim/system/system.vh",
                   "coproc": root / "gen/verilog" / coproc,
                   "memmap": root / "firmware/memmap.h"})
     missing = [str(p) for p in files.values() if not p.is_file()]
@@ -183,7 +183,7 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
            "--x-initial", "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style",
            "--top-module", SYSTEMS[bus][0], "--prefix", "Vsystem_top", "--Mdir",
            str(out / "obj"), "-o", "Vsystem_top", "-j", "2",
-           f"-I{files['cpu_config'].resolve().parent}"]
+           f"-I{files['include'].resolve().parent}"]
     cmd += [f"-G{k}={v}" for k, v in params.items()]
     # absolute paths: Verilator's makefile names the sources relative to its --Mdir
     cmd += [str(p.resolve()) for k, p in files.items() if k.startswith("rtl")]
