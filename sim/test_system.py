@@ -29,18 +29,22 @@ def _poses():
     robot = Robot.load("paper")
     p, R, q0 = circle_poses(robot, points=400)
     v = list(pose_to_vector(p[:2], R[:2]))
-    # Far from the circle (the wrist flips), then theta5 = 0 near it: wrist singular. No two
-    # branches of these poses are equally near the current joints (where one rounding
-    # would decide, float and C could differ), but for the singular wrist's own flip.
+    # Far from the circle (the wrist flips), then theta5 = 0 near it: wrist singular, then,
+    # after three poses without joints, one near it again. No two branches of these poses
+    # are equally near the current joints (where one rounding would decide, float and C
+    # could differ), but for the singular wrist's own flip. (From the singular wrist's
+    # theta5 = 0, a pose whose largest joint distance is theta5's would be such a tie: its
+    # wrist flip and its shoulder flip are both |theta5| away.)
     for q in ([1.13, -0.61, 0.47, 0.83, 1.27, -1.91], [1.17, -0.58, 0.52, 0.79, 0.0, -1.86]):
         v.append(pose_to_vector(*fk(robot, np.array([q])))[0])
+    near = pose_to_vector(*fk(robot, np.array([[1.15, -0.6, 0.5, -2.2, 0.4, 1.3]])))[0]
     unreachable = v[0].copy()
     unreachable[0] = 3.5                    # 3.5 m out: beyond l2 + l3
     not_rotation = v[0].copy()
     not_rotation[3:6] *= 1.1                # |n| = 1.1
     too_far = v[0].copy()
     too_far[0] = 9.0                        # does not fit Q3.12: never sent to the hardware
-    v += [unreachable, not_rotation, too_far, v[1]]
+    v += [unreachable, not_rotation, too_far, near]
     a = ["ok", "ok", "ok", "wrist_singular", "unreachable", "invalid", "unreachable", "ok"]
     b = ["ok", "ok", "ok", "wrist_singular", "unreachable", "invalid", "invalid", "ok"]
     return np.array(v), q0, a, b
@@ -138,7 +142,7 @@ def test_axil_timing_and_breakdown(doc, driver):
     """picorv32_axi through the decoder to ikcordic_axil: a read holds the CPU 4 clocks (the
     wrapper takes the request at once, its native access is 2 edges, the response the clock
     after), a write 5 (its address and data are buffered first; docs/bus_wrappers.md); the
-    same Start -> End, the same driver code as on the native bus, no SLVERR."""
+    same Start -> End, the same accesses (but for the number of polls), no SLVERR."""
     d, _ = doc
     c, native = _variant(d, "axil", driver), _variant(d, "native", driver)
     bd = c["per_pose_breakdown"]
@@ -152,7 +156,9 @@ def test_axil_timing_and_breakdown(doc, driver):
                 == c["per_pose_cycles"][i])
     assert c["start_to_end_cycles"] == native["start_to_end_cycles"]   # End, and Err early
     assert c["coproc_cycles"] in c["start_to_end_cycles"]
-    assert c["accesses_per_ik"] == native["accesses_per_ik"]
+    if driver == "irq":                     # polls depend on the access timing, the rest not
+        assert c["accesses_per_ik"] == native["accesses_per_ik"]
+    assert abs(c["polls_mean"] - native["polls_mean"]) <= 1
     assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
     assert c["cycles"]["mean"] < native["cycles"]["mean"]
 
