@@ -1,7 +1,8 @@
-"""The system simulation (`make system`): PicoRV32 running both firmware programs against the
-co-processor, on a few poses chosen for what they exercise, and the testbench's refusals.
+"""The system simulation (`make system`): PicoRV32 running the firmware programs against the
+co-processor ((a) software; (b) README.md's driver, polling and interrupt-driven, on each bus),
+on a few poses chosen for what they exercise, and the testbench's refusals.
 
-One Verilator build of the whole system (cached, shared with `make system`); about a minute
+One Verilator build of each system (cached, shared with `make system`); about a minute each
 the first time."""
 
 import re
@@ -20,6 +21,7 @@ from ikcordic.tools.csvio import format_number, write_table
 
 REPO = Path(__file__).resolve().parents[1]
 WAIT_STATES = 3
+BUSES = sysim.BUSES
 
 
 def _poses():
@@ -27,18 +29,22 @@ def _poses():
     robot = Robot.load("paper")
     p, R, q0 = circle_poses(robot, points=400)
     v = list(pose_to_vector(p[:2], R[:2]))
-    # Far from the circle (the wrist flips), then theta5 = 0 near it: wrist singular. No two
-    # branches of these poses are equally near the current joints (where one rounding
-    # would decide, float and C could differ), but for the singular wrist's own flip.
+    # Far from the circle (the wrist flips), then theta5 = 0 near it: wrist singular, then,
+    # after three poses without joints, one near it again. No two branches of these poses
+    # are equally near the current joints (where one rounding would decide, float and C
+    # could differ), but for the singular wrist's own flip. (From the singular wrist's
+    # theta5 = 0, a pose whose largest joint distance is theta5's would be such a tie: its
+    # wrist flip and its shoulder flip are both |theta5| away.)
     for q in ([1.13, -0.61, 0.47, 0.83, 1.27, -1.91], [1.17, -0.58, 0.52, 0.79, 0.0, -1.86]):
         v.append(pose_to_vector(*fk(robot, np.array([q])))[0])
+    near = pose_to_vector(*fk(robot, np.array([[1.15, -0.6, 0.5, -2.2, 0.4, 1.3]])))[0]
     unreachable = v[0].copy()
     unreachable[0] = 3.5                    # 3.5 m out: beyond l2 + l3
     not_rotation = v[0].copy()
     not_rotation[3:6] *= 1.1                # |n| = 1.1
     too_far = v[0].copy()
     too_far[0] = 9.0                        # does not fit Q3.12: never sent to the hardware
-    v += [unreachable, not_rotation, too_far, v[1]]
+    v += [unreachable, not_rotation, too_far, near]
     a = ["ok", "ok", "ok", "wrist_singular", "unreachable", "invalid", "unreachable", "ok"]
     b = ["ok", "ok", "ok", "wrist_singular", "unreachable", "invalid", "invalid", "ok"]
     return np.array(v), q0, a, b
@@ -56,13 +62,22 @@ def doc(tmp_path_factory):
                                              else [""] * 6) for i, r in enumerate(v)]
     write_table(str(out / "poses.csv"), list(POSE_COLUMNS + JOINT_COLUMNS), rows)
     return experiment.run_programs(out / "poses.csv", out, WAIT_STATES, REPO,
-                                   host_alone=False, progress=False), out
+                                   host_alone=False, progress=False, buses=BUSES), out
 
 
-def test_both_programs_pass_their_checks(doc):
+VARIANTS = [(bus, driver) for bus in BUSES for driver in experiment.DRIVERS]
+
+
+def _variant(d, bus, driver):
+    (v,) = [v for v in d["variants"] if (v["bus"], v["driver"]) == (bus, driver)]
+    return v
+
+
+def test_all_programs_pass_their_checks(doc):
     d, _ = doc
     assert d["checks"]["problems"] == []
-    assert d["coproc"]["csv_identical_to_fixed_model"]
+    assert [(v["bus"], v["driver"]) for v in d["variants"]] == VARIANTS
+    assert all(v["csv_identical_to_fixed_model"] for v in d["variants"])
     assert d["software"]["max_rad_from_float_model"] <= 1e-9
     assert d["software"]["statuses_equal_float_model"]
 
@@ -71,25 +86,30 @@ def test_statuses_are_what_the_poses_are(doc):
     d, _ = doc
     _, _, want_a, want_b = _poses()
     assert d["software"]["per_pose_status"] == want_a
-    assert d["coproc"]["per_pose_status"] == want_b
+    for v in d["variants"]:
+        assert v["per_pose_status"] == want_b, v["label"]
 
 
 def test_joints_reach_the_poses(doc):
-    """FK of both programs' joints against the commanded tool points (an independent judge
+    """FK of the programs' joints against the commanded tool points (an independent judge
     of the joints, beside the models they are compared with)."""
     d, _ = doc
     assert d["software"]["tool_point_error"]["max_mm"] < 1e-6
-    assert d["coproc"]["tool_point_error"]["max_mm"] < 1.0
     assert d["software"]["tool_point_error"]["solved"] == 5
-    assert d["coproc"]["tool_point_error"]["solved"] == 5
+    for v in d["variants"]:
+        assert v["tool_point_error"]["max_mm"] < 1.0
+        assert v["tool_point_error"]["solved"] == 5
 
 
-def test_bus_timing_and_breakdown(doc):
-    """Each access holds the CPU for 1 (decode) + 1 + wait states (strobe) + 1 (ready)
-    clocks; Start -> End is the co-processor's own cycle count; a pose that does not fit is
-    never started; every part of the period is positive and they add up to the call."""
+@pytest.mark.parametrize("driver", experiment.DRIVERS)
+def test_bus_timing_and_breakdown(doc, driver):
+    """On the native bus each access holds the CPU for 1 (decode) + 1 + wait states
+    (strobe) + 1 (ready) clocks; Start -> End is the co-processor's own cycle count; a pose
+    that does not fit is never started; every part of the period is positive and they add
+    up to the call. Polling reads STATUS until DONE; the interrupt-driven driver reads it
+    once, after its handler has read IRQ_PENDING."""
     d, _ = doc
-    c = d["coproc"]
+    c = _variant(d, "native", driver)
     per_access = WAIT_STATES + 3
     bd = c["per_pose_breakdown"]
     status = c["per_pose_status"]
@@ -106,8 +126,41 @@ def test_bus_timing_and_breakdown(doc):
                 == c["per_pose_cycles"][i])
     assert c["coproc_cycles"] in c["start_to_end_cycles"]
     assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
+    if driver == "irq":
+        assert c["polls_mean"] == 1
+        # 19 writes, IRQ_PENDING read and write-1-to-clear, STATUS, 6 joints (solved poses)
+        assert c["accesses_per_ik"] in ([22, 28], [28])
+        assert 0 < c["irq_to_handler_cycles_mean"] < 400
+    else:
+        assert c["polls_mean"] > 1 and c["irq_to_handler_cycles_mean"] is None
     # The software IK is the slower one by far on this CPU (the paper: 2.3x).
-    assert d["speedup"]["mean"] > 2
+    assert c["speedup"] > 2
+
+
+@pytest.mark.parametrize("driver", experiment.DRIVERS)
+def test_axil_timing_and_breakdown(doc, driver):
+    """picorv32_axi through the decoder to ikcordic_axil: a read holds the CPU 4 clocks (the
+    wrapper takes the request at once, its native access is 2 edges, the response the clock
+    after), a write 5 (its address and data are buffered first; docs/bus_wrappers.md); the
+    same Start -> End, the same accesses (but for the number of polls), no SLVERR."""
+    d, _ = doc
+    c, native = _variant(d, "axil", driver), _variant(d, "native", driver)
+    bd = c["per_pose_breakdown"]
+    for i, st in enumerate(c["per_pose_status"]):
+        if i == 6:
+            assert bd["writes"][i] is None
+            continue
+        assert bd["writes"][i] == 19 * 5
+        assert bd["reads"][i] == (6 * 4 if st in ("ok", "wrist_singular") else 0)
+        assert (bd["writes"][i] + bd["computing"][i] + bd["reads"][i] + bd["driver"][i]
+                == c["per_pose_cycles"][i])
+    assert c["start_to_end_cycles"] == native["start_to_end_cycles"]   # End, and Err early
+    assert c["coproc_cycles"] in c["start_to_end_cycles"]
+    if driver == "irq":                     # polls depend on the access timing, the rest not
+        assert c["accesses_per_ik"] == native["accesses_per_ik"]
+    assert abs(c["polls_mean"] - native["polls_mean"]) <= 1
+    assert c["bus_err_poses"] == 0 and c["bus_rule_violations"] == 0
+    assert c["cycles"]["mean"] < native["cycles"]["mean"]
 
 
 def test_firmware_constants_are_the_golden_models():
@@ -120,7 +173,7 @@ def test_firmware_constants_are_the_golden_models():
     assert float(defs["PI"]) == np.pi
 
 
-def test_firmware_build_refuses_a_readme_without_ikc_solve(tmp_path):
+def test_firmware_build_refuses_a_readme_without_the_host_code(tmp_path):
     sysim.toolchain_check()
     readme = tmp_path / "README.md"
     readme.write_text("# no host example here\n")
@@ -129,39 +182,57 @@ def test_firmware_build_refuses_a_readme_without_ikc_solve(tmp_path):
                         f"GEN={REPO / 'gen'}", f"README={readme}"],
                        capture_output=True, text=True)
     assert r.returncode != 0
-    assert "has no 'static uint16_t ikc_solve(' function" in r.stderr
+    assert "has no 'static uint16_t ikc_solve(' in a C block of its section" in r.stderr
 
 
 @pytest.fixture(scope="module")
 def whole_system(doc):
+    """{bus: the Verilator model} (built by the doc fixture's run, reused here)."""
     from ikcordic.simulate.run import locked
-    d = experiment.model_dir(True, WAIT_STATES)
-    with locked(d):
-        return sysim.build_model(REPO, d, WAIT_STATES)
+    models = {}
+    for bus in BUSES:
+        d = experiment.model_dir(True, WAIT_STATES, bus)
+        with locked(d):
+            models[bus] = sysim.build_model(REPO, d, WAIT_STATES, bus=bus)
+    return models
 
 
 # Hand-assembled RV32I: what the testbench must catch and name.
 LUI_T0 = lambda upper: (upper << 12) | (5 << 7) | 0x37          # lui t0, upper
 J_SELF = 0x0000006F                                              # j .
+LW_T0 = 0x0002A283                                               # lw t0, 0(t0)
+# (program, what the testbench says on the native bus, on AXI4-Lite)
 PROGRAMS = {
-    "unmapped": ([LUI_T0(0x30000), 0x0002A023, J_SELF], "unmapped address 0x30000000"),
+    "unmapped": ([LUI_T0(0x30000), 0x0002A023, J_SELF], "unmapped address 0x30000000", None),
+    "unmapped read": ([LUI_T0(0x30000), LW_T0, J_SELF], "unmapped address 0x30000000", None),
     "byte store to the co-processor": ([LUI_T0(0x10000), 0x00028023, J_SELF],
-                                       "does not cover the low halfword"),
-    "illegal instruction": ([0x00000000], "the CPU trapped"),
-    "no exit": ([J_SELF], "time-out"),
+                                       "does not cover the low halfword", "answered an access "
+                                       "with SLVERR"),
+    "read of an undefined register": ([LUI_T0(0x10000), 0x3FC2A283, J_SELF], None,
+                                      "answered an access with SLVERR"),
+    "read of the result port": ([LUI_T0(0x20000), LW_T0, J_SELF], "unmapped address 0x20000000",
+                                "unmapped address 0x20000000"),
+    "illegal instruction": ([0x00000000], "the CPU trapped", None),
+    "no exit": ([J_SELF], "time-out", None),
 }
 
 
-@pytest.mark.parametrize("name", PROGRAMS)
-def test_the_testbench_stops_and_says_why(whole_system, tmp_path, name):
-    words, message = PROGRAMS[name]
+# (bus, program, message) where the program is an error on that bus
+CASES = [(bus, name, msg) for name, (_, native, axil) in PROGRAMS.items()
+         for bus, msg in (("native", native), ("axil", axil or native)) if msg]
+
+
+@pytest.mark.parametrize("bus,name,message", CASES, ids=[f"{b}-{n}" for b, n, _ in CASES])
+def test_the_testbench_stops_and_says_why(whole_system, tmp_path, bus, name, message):
+    exe = whole_system[bus]
+    words = PROGRAMS[name][0]
     image = tmp_path / "prog.hex"
     image.write_text("@0\n" + "".join(f"{w:08X}\n" for w in words))
     job = tmp_path / "job.hex"
     sysim.write_job(job, REPO, (0.45, 1.0, 0.9, 0.18), np.zeros(6), np.zeros((1, 12)))
     with pytest.raises(sysim.SystemSimError, match=message):
-        sysim.run(whole_system, image, job, tmp_path / "log", expect=1, max_cycles=5000,
-                  root=REPO)
+        sysim.run(exe, image, job, tmp_path / "log", expect=1, max_cycles=5000, root=REPO,
+                  bus=bus)
 
 
 def test_a_malformed_job_is_refused_by_the_firmware(whole_system, doc, tmp_path):
@@ -170,5 +241,5 @@ def test_a_malformed_job_is_refused_by_the_firmware(whole_system, doc, tmp_path)
     base = sysim.memory_map(REPO)["JOB_BASE"] // 4
     job.write_text(f"@{base:X}\n00000000\n00000001\n")   # no magic
     with pytest.raises(sysim.SystemSimError, match="exited with 1 .the job is malformed"):
-        sysim.run(whole_system, out / "firmware/ik_soft.hex", job, tmp_path / "log", expect=0,
-                  root=REPO)
+        sysim.run(whole_system["native"], out / "firmware/ik_soft.hex", job, tmp_path / "log",
+                  expect=0, root=REPO)

@@ -32,9 +32,13 @@ import numpy as np
 from ikcordic.simulate.run import build_environment, setup_verilator
 
 __all__ = ["SystemSimError", "Access", "Pose", "Run", "CROSS_GCC", "PROGRAMS", "defines",
-           "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
+           "BUSES", "memory_map", "toolchain_check", "build_firmware", "build_model", "write_job", "run"]
 
-PROGRAMS = ("ik_soft", "ik_coproc")
+PROGRAMS = ("ik_soft", "ik_coproc", "ik_coproc_irq")
+#: The co-processor's place in the system: "native", PicoRV32's own bus and sim/system/
+#: ikc_bridge.v to the paper's bus; "axil", picorv32_axi and the AXI4-Lite wrapper
+#: ikcordic_axil behind sim/system/axil_decoder.v.
+BUSES = ("native", "axil")
 CROSS_GCC = "riscv64-unknown-elf-gcc"
 PICOLIBC_SPECS = Path("/usr/lib/picolibc/riscv64-unknown-elf/picolibc.specs")
 #: struct job of firmware/system.h up to the poses: magic, poses, links[4], q0[6]
@@ -45,11 +49,24 @@ class SystemSimError(RuntimeError):
     """The system cannot be built or a run failed; the message says what and where."""
 
 
-def _sources(root: Path) -> dict[str, Path]:
-    files = {"top": root / "sim/system/system_top.v", "bridge": root / "sim/system/ikc_bridge.v",
-             "harness": root / "sim/system/harness.cpp",
-             "coproc": root / "gen/verilog/ikcordic_top.v",
-             "memmap": root / "firmware/memmap.h"}
+#: Per bus: the top module and its Verilog sources in sim/system/, the co-processor from gen/
+SYSTEMS = {"native": ("system_top", ("system_top.v", "ikc_bridge.v"), "ikcordic_top.v"),
+           "axil": ("system_axil_top", ("system_axil_top.v", "axil_decoder.v", "axil_ram.v"),
+                    "ikcordic_axil.v")}
+#: The host-bus strobe the testbench checks (its +wait_states): the bridge's wait states on
+#: the native bus; ikcordic_axil's own bridge holds it for two edges (one wait state).
+WRAPPER_WAIT_STATES = {"axil": 1}
+
+
+def _sources(root: Path, bus: str = "native") -> dict[str, Path]:
+    if bus not in SYSTEMS:
+        raise SystemSimError(f"bus {bus!r}: use one of {', '.join(SYSTEMS)}")
+    _, verilog, coproc = SYSTEMS[bus]
+    files = {f"rtl{i}": root / "sim/system" / v for i, v in enumerate(verilog)}
+    files.update({"harness": root / "sim/system/harness.cpp",
+                  "include": root / "sim/system/system.vh",
+                  "coproc": root / "gen/verilog" / coproc,
+                  "memmap": root / "firmware/memmap.h"})
     missing = [str(p) for p in files.values() if not p.is_file()]
     if missing:
         raise SystemSimError(f"not found: {', '.join(missing)} (run from the repository's root, "
@@ -78,9 +95,16 @@ def memory_map(root: Path) -> dict[str, int]:
     """firmware/memmap.h's ``SYS_NAME`` values -> {"RAM_BASE": ..., ...}."""
     out = {k[4:]: v for k, v in defines(root / "firmware/memmap.h")[0].items()
            if k.startswith("SYS_")}
-    need = {"RAM_BASE", "RAM_BYTES", "JOB_BASE", "IKC_BASE", "RESULT_BASE"}
+    need = {"RAM_BASE", "RAM_BYTES", "JOB_BASE", "IKC_BASE", "IKC_STRIDE", "IKC_IRQ",
+            "IRQ_VECTOR", "RESULT_BASE"}
     if not need <= out.keys():
         raise SystemSimError(f"firmware/memmap.h lacks {', '.join(sorted(need - out.keys()))}")
+    if out["IKC_STRIDE"] != 4:
+        raise SystemSimError(f"firmware/memmap.h: SYS_IKC_STRIDE {out['IKC_STRIDE']}, but both "
+                             f"buses of sim/system put one register per 32-bit word (4)")
+    if not 3 <= out["IKC_IRQ"] <= 31:
+        raise SystemSimError(f"firmware/memmap.h: SYS_IKC_IRQ {out['IKC_IRQ']}: use 3..31 "
+                             f"(PicoRV32 keeps lines 0-2 for itself)")
     return out
 
 
@@ -126,7 +150,8 @@ def build_firmware(root: Path, out: Path) -> dict[str, Path]:
     return images
 
 
-def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True) -> Path:
+def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True,
+                bus: str = "native") -> Path:
     """The Verilator executable of the system (reused while its inputs are unchanged). With
     ``coproc=False`` the host alone (no co-processor on the bus): for programs that never
     touch it, cycle for cycle the same as the whole system and many times faster to
@@ -134,11 +159,14 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
     if not 0 <= wait_states <= 7:
         raise SystemSimError(f"wait states {wait_states}: use 0..7 (what the co-processor is "
                              f"tested for)")
-    files = _sources(root)
+    files = _sources(root, bus)
+    if bus != "native" and not coproc:
+        raise SystemSimError("the host alone exists on the native bus only")
     mm = memory_map(root)
     setup_verilator()
     params = {"RAM_BASE": mm["RAM_BASE"], "RAM_BYTES": mm["RAM_BYTES"],
               "IKC_BASE": mm["IKC_BASE"], "RESULT_BASE": mm["RESULT_BASE"],
+              "IRQ_VECTOR": mm["IRQ_VECTOR"], "IKC_IRQ": mm["IKC_IRQ"],
               "WAIT_STATES": wait_states, "COPROC": int(coproc)}
     exe = out / "obj" / "Vsystem_top"
     if not coproc:
@@ -150,13 +178,16 @@ def build_model(root: Path, out: Path, wait_states: int = 3, coproc: bool = True
         return exe
     out.mkdir(parents=True, exist_ok=True)
     stamp.unlink(missing_ok=True)
+    shutil.rmtree(out / "obj", ignore_errors=True)     # no dependency files of older sources
     cmd = ["verilator", "--cc", "--exe", "--build", "-O3", "--x-assign", "fast",
            "--x-initial", "fast", "--noassert", "-Wno-fatal", "-Wno-lint", "-Wno-style",
-           "--top-module", "system_top", "--Mdir", str(out / "obj"), "-o", "Vsystem_top",
-           "-j", "2"]
+           "--top-module", SYSTEMS[bus][0], "--prefix", "Vsystem_top", "--Mdir",
+           str(out / "obj"), "-o", "Vsystem_top", "-j", "2",
+           f"-I{files['include'].resolve().parent}"]
     cmd += [f"-G{k}={v}" for k, v in params.items()]
-    cmd += [str(files[k]) for k in ("top", "bridge", "cpu") + ("coproc",) * coproc
-            + ("harness",)]
+    # absolute paths: Verilator's makefile names the sources relative to its --Mdir
+    cmd += [str(p.resolve()) for k, p in files.items() if k.startswith("rtl")]
+    cmd += [str(files[k].resolve()) for k in ("cpu",) + ("coproc",) * coproc + ("harness",)]
     log = out / "build.log"
     with build_environment("verilator"), open(log, "w") as fh:
         r = subprocess.run(cmd, stdout=fh, stderr=subprocess.STDOUT)
@@ -181,14 +212,16 @@ def write_job(path: Path, root: Path, links, q0, pose_vectors) -> None:
 
 @dataclass
 class Access:
-    """One co-processor access seen from the CPU: mem_valid first seen at edge ``valid``,
-    mem_ready at edge ``ready``."""
+    """One co-processor access seen from the CPU: its request first seen at edge ``valid``,
+    its answer at edge ``ready``; on the host bus, the strobe from edge ``strobe_first`` for
+    ``strobe_edges`` edges."""
     valid: int
     ready: int
     write: bool
     address: int
     data: int
     strobe_edges: int
+    strobe_first: int
 
     @property
     def cycles(self) -> int:
@@ -207,6 +240,7 @@ class Pose:
     accesses: list = field(default_factory=list)
     done: list = field(default_factory=list)    # edges the done line rose, during the call
     err: list = field(default_factory=list)
+    irq: list = field(default_factory=list)     # edges the irq line rose, during the call
 
 
 @dataclass
@@ -234,7 +268,7 @@ class Run:
 
 def _parse(program: str, text: str, fw: dict) -> Run:
     words, violations, fatal, exit_code, last = [], [], None, None, 0
-    marks, accesses, done, err = [], [], [], []
+    marks, accesses, done, err, irq = [], [], [], [], []
     for line in text.splitlines():
         kind, rest = line[:1], line[2:].split(" ", 1)
         edge = int(rest[0])
@@ -247,13 +281,15 @@ def _parse(program: str, text: str, fw: dict) -> Run:
         elif kind == "X":
             exit_code = int(arg, 16)
         elif kind == "A":
-            ready, rw, addr, data, edges = arg.split()
+            ready, rw, addr, data, edges, first = arg.split()
             accesses.append(Access(edge, int(ready), rw == "w", int(addr, 16), int(data, 16),
-                                   int(edges)))
+                                   int(edges), int(first)))
         elif kind == "D":
             done.append(edge)
         elif kind == "E":
             err.append(edge)
+        elif kind == "I":
+            irq.append(edge)
         elif kind == "V":
             violations.append((edge, arg))
         elif kind == "F":
@@ -274,11 +310,13 @@ def _parse(program: str, text: str, fw: dict) -> Run:
             p.accesses = [a for a in accesses if b <= a.valid <= e]
             p.done = [d for d in done if b <= d <= e]
             p.err = [d for d in err if b <= d <= e]
+            p.irq = [d for d in irq if b <= d <= e]
     return Run(program, poses, exit_code, last, violations, fatal)
 
 
 def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: str = "",
-        wait_states: int = 3, max_cycles: int | None = None, root: Path = Path(".")) -> Run:
+        wait_states: int = 3, max_cycles: int | None = None, root: Path = Path("."),
+        bus: str = "native") -> Run:
     """One program over a job of ``expect`` poses; raises SystemSimError when the run does
     not end by the firmware's exit with code 0, breaks a bus rule or does not return one
     record per pose. ``max_cycles``: by default 2 million per pose (the software IK takes
@@ -287,7 +325,8 @@ def run(exe: Path, image: Path, job: Path, log: Path, *, expect: int, program: s
     if max_cycles is None:
         max_cycles = 1_000_000 + 2_000_000 * expect
     cmd = [str(exe), f"+firmware={image}", f"+job={job}", f"+log={log}",
-           f"+max_cycles={max_cycles}", f"+wait_states={wait_states}"]
+           f"+max_cycles={max_cycles}", f"+bus={bus}",
+           f"+wait_states={WRAPPER_WAIT_STATES.get(bus, wait_states)}"]
     t = time.perf_counter()
     r = subprocess.run(cmd, capture_output=True, text=True)
     seconds = time.perf_counter() - t
