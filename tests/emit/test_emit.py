@@ -541,3 +541,13 @@ def test_parse_ports_reads_the_header(design):
                        "endmodule", "m")
     assert [(p.name, p.direction, p.width, p.signed) for p in ansi] == \
         [("a", "input", 4, False), ("b", "input", 4, False), ("y", "output", 8, True)]
+
+
+def test_a_kept_submodule_is_an_entity_of_its_own(design, sims, tmp_path):
+    # how the top keeps its cores: the stand-in's stage written as its own entity before the
+    # stand-in, instantiated by it (the clock mapped straight through), the same bits as Icarus
+    vhdl = verilog_to_vhdl(design["verilog"], TOP, keep=("stage",))
+    assert vhdl.index("entity standin_stage is") < vhdl.index(f"entity {TOP} is")
+    assert "  stage : entity work.standin_stage\n" in vhdl and "      clk => clk" in vhdl
+    got = simulate_vhdl(vhdl, vhdl_tb(design["ports"], sims["vectors"]), tmp_path / "ghdl")
+    assert got == sims["verilog"]

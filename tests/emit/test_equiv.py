@@ -9,11 +9,20 @@
 """
 
 import shutil
+import signal
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import pytest
+from amaranth import Module, Mux, Signal, signed, unsigned
+from amaranth.back import verilog
+from amaranth.lib import wiring
+from amaranth.lib.memory import Memory
+from amaranth.lib.wiring import In, Out
 
-from ikcordic.emit import EmitError
+from ikcordic.emit import EmitError, run_tool, verilog_to_vhdl
 from ikcordic.emit.equiv import (
     DESIGNS,
     _Mul,
@@ -105,3 +114,128 @@ def test_ghdl_verilog_writer_bugs_are_repaired():
     assert "      default: n6_o <= 1'b0;\n    endcase" in fixed
     with pytest.raises(EmitError, match="no 'when others' value for n6_o"):
         repair_ghdl_verilog(verilog, "")
+
+
+class _Core(wiring.Component):
+    """A small pipelined core: (a + b) registered, then xor'ed with a registered constant."""
+    a: In(signed(8))
+    b: In(signed(8))
+    y: Out(signed(9))
+
+    def elaborate(self, platform):
+        m = Module()
+        s = Signal(signed(9))
+        m.d.sync += [s.eq(self.a + self.b), self.y.eq(s ^ 0x55)]
+        return m
+
+
+class _Hier(wiring.Component):
+    """A top around the core: a counter feeds it, its result selects what comes out, and a
+    RAM of 12 rows (the VHDL declares 16) keeps its results, read back at ``x``."""
+    x: In(signed(8))
+    q: Out(signed(9))
+    r: Out(9)
+
+    def elaborate(self, platform):
+        m = Module()
+        m.submodules.core = core = _Core()
+        m.submodules.ram = ram = Memory(shape=unsigned(9), depth=137, init=[])
+        count = Signal(signed(8))
+        m.d.sync += count.eq(count + 3)
+        m.d.comb += [core.a.eq(self.x), core.b.eq(count)]
+        m.d.sync += self.q.eq(Mux(core.y[0], core.y, -core.y))
+        wp, rp = ram.write_port(), ram.read_port()
+        row, at = Signal(8), Signal(8)                # addresses, as the trace's: registers
+        m.d.sync += [row.eq(Mux(row == 136, 0, row + 1)), at.eq(self.x)]
+        m.d.comb += [wp.addr.eq(row), wp.data.eq(core.y), wp.en.eq(count[0]),
+                     rp.addr.eq(at), self.r.eq(rp.data)]
+        return m
+
+
+@pytest.fixture(scope="module")
+def hier(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("hier")
+    v = verilog.convert(_Hier(), name="hier", emit_src=False)
+    (tmp / "hier.v").write_text(v)
+    vhdl = verilog_to_vhdl(v, "hier", keep=("core",))
+    assert "  core : entity work.hier_core\n" in vhdl
+    return tmp, vhdl
+
+
+def test_a_kept_core_is_proven_on_its_own_and_a_black_box_around_it(hier, tmp_path):
+    tmp, vhdl = hier
+    (tmp_path / "hier.vhd").write_text(vhdl)
+    r = prove("hier", tmp / "hier.v", tmp_path / "hier.vhd", tmp_path / "w", jobs=2,
+              keep=("core",))
+    assert r.ok, r
+    assert [(p["design"], p["cut"]) for p in r.parts] == [("hier", ["hier.core"]),
+                                                          ("hier.core", [])]
+    assert all(p["proven"] > 0 and p["unproven"] == 0 for p in r.parts)
+    assert r.proven == sum(p["proven"] for p in r.parts)
+    assert r.parts[0]["memories"] == 1
+
+
+@pytest.mark.parametrize("where, old, new", [
+    ("hier.core", "y_not <= not unsigned'", "y_not <= unsigned'"),      # the core's xor
+    ("hier", "b + unsigned'(\"00000011\")", "b + unsigned'(\"00000001\")"),  # the counter
+])
+def test_a_change_shows_in_its_own_part_only(hier, tmp_path, where, old, new):
+    # (a false pairing cannot prove this: the changed parts' obligations stay unproven)
+    tmp, vhdl = hier
+    assert vhdl.count(old) == 1, old
+    (tmp_path / "hier.vhd").write_text(vhdl.replace(old, new))
+    r = prove("hier", tmp / "hier.v", tmp_path / "hier.vhd", tmp_path / "w", keep=("core",))
+    bad = {p["design"] for p in r.parts if p["unproven"]}
+    assert not r.ok and bad == {where}, r
+
+
+def _gone(pid: int, seconds: float = 10) -> bool:
+    """The process has ended (or is a zombie waiting for its parent), within ``seconds``."""
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        try:
+            state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+        except FileNotFoundError:
+            return True
+        if state == "Z":
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def test_a_tool_that_times_out_is_killed_with_its_children(tmp_path):
+    script = "sleep 60 & echo $! > child; wait"
+    with pytest.raises(EmitError, match="timed out"):
+        run_tool("sh", ["-c", script], tmp_path, "a slow tool", timeout=1)
+    assert _gone(int((tmp_path / "child").read_text()))
+
+
+def _yosys_children(pid: int) -> list[int]:
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmd = (stat.parent / "cmdline").read_bytes()
+        except OSError:
+            continue
+        if int(fields[1]) == pid and b"yosys" in cmd:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def test_sigterm_to_make_equiv_ends_its_yosys(tmp_path):
+    proc = subprocess.Popen([sys.executable, "-m", "ikcordic.emit.equiv", "--design", "cordic",
+                             "--gen", str(GEN), "-o", str(tmp_path / "o")],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        end, kids = time.monotonic() + 60, []
+        while not kids and time.monotonic() < end:     # until a Yosys run has started
+            kids = _yosys_children(proc.pid)
+            time.sleep(0.1)
+        assert kids, "no Yosys started"
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(timeout=30) == 128 + signal.SIGTERM
+        assert all(_gone(k) for k in kids), kids
+    finally:
+        proc.kill()
+        proc.wait()

@@ -14,9 +14,11 @@ its log. See ``docs/hdl_backend.md`` for the route and its reasons.
 
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 from pathlib import Path
 
 
@@ -46,19 +48,55 @@ def find_tool(name: str) -> str:
     return path
 
 
+# Children of run_tool still running (any thread): kill_children() ends them.
+_LIVE: set[subprocess.Popen] = set()
+_LIVE_LOCK = threading.Lock()
+
+
+def _kill(proc: subprocess.Popen) -> None:
+    """End ``proc`` and everything it started (its own process group), then reap it."""
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+    proc.wait()
+
+
+def kill_children() -> None:
+    """Kill every tool run_tool has started and that is still running (for a signal handler
+    or a ``finally`` of a command that runs tools in threads)."""
+    with _LIVE_LOCK:
+        live = list(_LIVE)
+    for proc in live:
+        _kill(proc)
+
+
 def run_tool(tool: str, argv: list[str], cwd: Path, what: str, *, stdout_only: bool = False,
              timeout: float = 900) -> str:
     """Run a tool in ``cwd``; return its output (``stdout_only``: without what it wrote to
-    stderr, for a tool that writes its result to stdout), or raise EmitError with the output."""
+    stderr, for a tool that writes its result to stdout), or raise EmitError with the output.
+    The tool runs in a process group of its own, killed with everything in it on a timeout and
+    on any exception while waiting (KeyboardInterrupt, or SystemExit from a SIGTERM handler):
+    a stopped command leaves no tool running."""
+    proc = subprocess.Popen([find_tool(tool), *argv], cwd=cwd, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    with _LIVE_LOCK:
+        _LIVE.add(proc)
     try:
-        proc = subprocess.run([find_tool(tool), *argv], cwd=cwd, capture_output=True,
-                              text=True, timeout=timeout)
-    except subprocess.TimeoutExpired as exc:
-        raise EmitError(tool, f"{what}: timed out", str(exc.stdout or "")) from None
-    log = proc.stdout + proc.stderr
+        out, err = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        _kill(proc)
+        raise EmitError(tool, f"{what}: timed out after {timeout:g} s") from None
+    except BaseException:
+        _kill(proc)
+        raise
+    finally:
+        with _LIVE_LOCK:
+            _LIVE.discard(proc)
+    log = out + err
     if proc.returncode != 0:
         raise EmitError(tool, f"{what} failed (exit {proc.returncode})", log)
-    return proc.stdout if stdout_only else log
+    return out if stdout_only else log
 
 
 def run_yosys(verilog_text: str, script: str, outputs: list[str], what: str) -> dict[str, str]:
