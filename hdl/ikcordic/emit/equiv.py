@@ -247,10 +247,19 @@ class _Mem:
     width: int
     init: str             # INIT, MSB first (row 0 in the last WIDTH characters)
     rd_data: str          # a name of the read port's data net (whole wire)
+    rd_reg: str | None    # a name of the register the read data go to, if there is one
+
+
+def _plain(names) -> str | None:
+    """The name a script can give as it is (``rp__data$103``, ``_0_``), if there is one."""
+    plain = sorted(n for n in names if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_$]*", n))
+    return plain[0] if plain else None
 
 
 def _mems(module: dict) -> list[_Mem]:
     names = _names_of(module)
+    q_of = {tuple(c["connections"]["D"]): tuple(c["connections"]["Q"])
+            for c in module["cells"].values() if c["type"] in ("$dff", "$dffe")}
     out = []
     for cname, cell in sorted(module["cells"].items()):
         if cell["type"] != "$mem_v2":
@@ -262,8 +271,12 @@ def _mems(module: dict) -> list[_Mem]:
         if not rd:
             raise EmitError("equiv", f"memory {cname}: its read data is not one whole net")
         keep = tuple(sorted((k, v) for k, v in p.items() if k not in ("MEMID", "SIZE", "INIT")))
+        # an asynchronous read port followed by a register: the register is the synchronous
+        # read, named differently on the two sides (rp__data$101, trace_x_out_rdata)
+        q = q_of.get(tuple(cell["connections"]["RD_DATA"]))
         out.append(_Mem(_vhdl_spelling(p["MEMID"]), cname, keep, int(p["SIZE"], 2),
-                        int(p["ABITS"], 2), int(p["WIDTH"], 2), p["INIT"], rd[0]))
+                        int(p["ABITS"], 2), int(p["WIDTH"], 2), p["INIT"], rd[0],
+                        _plain(names.get(q, ())) if q else None))
     return out
 
 
@@ -350,6 +363,8 @@ def _side(tag: str, il: str, top: str, muls: list[tuple[str, int]],
                       f"setparam -set INIT {len(gate.init)}'b{gate.init} {top}/{m.cell}"]
     # the read data of paired memories get one shared name, on which equiv_make puts $equiv
     renames = [*renames, *((m.rd_data, f"ikc_mem{k}") for k, (m, _) in enumerate(mems))]
+    renames += [(m.rd_reg, f"ikc_memq{k}") for k, (m, g) in enumerate(mems)
+                if m.rd_reg and g.rd_reg]
     if renames:       # rename works inside the current module only
         lines += [f"cd {top}", *(f"rename {old} {new}" for old, new in renames), "cd .."]
     lines += ["opt_clean", f"rename {top} {tag}", f"design -stash {tag}"]
