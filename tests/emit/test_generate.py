@@ -186,7 +186,7 @@ def test_failure_midway_leaves_previous_output_untouched(tmp_path, monkeypatch):
 
 
 def test_backend_failure_is_refused_and_nothing_is_written(tmp_path, capsys, monkeypatch):
-    def rejecting(verilog_text, top, check=True, annotate=None):
+    def rejecting(verilog_text, top, check=True, annotate=None, keep=()):
         raise emit.EmitError("ghdl", f"analysing {top}.vhd failed (exit 1)", "bad.vhd:1: error")
 
     monkeypatch.setattr(emit, "verilog_to_vhdl", rejecting)
