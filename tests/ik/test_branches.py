@@ -10,9 +10,9 @@ from ikcordic.contract import IK_BOUND, REGULAR
 from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.solvers import FixedSolver
 from ikcordic.model.fk import fk
-from ikcordic.model.float_ik import _branch_distance, ik, ik_branches, status_names, wrap_angle
+from ikcordic.model.float_ik import ik, ik_branches, status_names, wrap_angle
 from ikcordic.robot import Robot
-from ikcordic.tools.accuracy import regular_joints
+from ikcordic.tools.accuracy import branch_agreement, branch_ties, regular_joints
 
 from kinhelp import ROBOT, random_regular_joints
 
@@ -35,33 +35,17 @@ def regular_for_every_branch(rng, n):
     return q[(s5 >= REGULAR.min_abs_s5).all(1)][:n]
 
 
-def tie(br, res) -> np.ndarray:
-    """Per pose: the golden model's two nearest branches are closer together than twice the
-    fixed-point error of this pose's joints (over all eight branches), so a fixed-point
-    model may order them either way."""
-    err = np.nan_to_num(np.abs(wrap_angle(res.solutions - br.q)), nan=0.0).max((1, 2))
-    dist = np.sort(_branch_distance(br), axis=0)
-    return dist[1] - dist[0] <= 2 * err
-
-
 def test_fixed_chooses_the_golden_branch_from_any_current_joints():
     """Current joints uniform over the joint range, not near the answer. The two models
     choose the same branch except where the golden model's two nearest branches are closer
     than the fixed-point error of the joints on that pose can resolve (a tie)."""
-    rng = np.random.default_rng(17)
-    q = random_regular_joints(rng, 20_000)
-    p, R = fk(ROBOT, q)
-    current = rng.uniform(-np.pi, np.pi, q.shape)
-    gold = ik(ROBOT, p, R, current)
-    res = SOLVER.solve(p, R, current)
+    r = branch_agreement(ROBOT, CoreConfig(), 20_000, seed=17)
+    res, gold = r["res"], r["gold"]
     assert (gold.status == 0).all() and (res.status == 0).all()
-    br = ik_branches(ROBOT, p, R, current)
-    differ = res.branch != gold.branch
-    assert differ.mean() < 0.002, differ.mean()
-    assert tie(br, res)[differ].all()
-    # and every branch is chosen somewhere
-    assert len(set(res.branch.tolist())) == N_BRANCHES
-    same = ~differ
+    assert r["differ"] / r["poses"] < 0.002, r["differ"]
+    assert r["differ_ties"] == r["differ"]
+    assert r["branches_chosen"] == N_BRANCHES
+    same = res.branch == gold.branch
     d = np.abs(wrap_angle(res.q[same] - gold.q[same]))
     assert np.percentile(d[:, :3].max(1), 99.9) < 0.02
 
@@ -115,7 +99,7 @@ def test_limits_on_both_sides_of_each_edge(joint, side):
             assert (fixed_out == ~br.feasible[0]).all(), (i, fixed_out, br.feasible[0])
             assert status_names(res.status) == status_names(gold.status)
             # (the branches left can tie: e.g. all at distance pi, the shoulder flipped)
-            assert res.branch[0] == gold.branch[0] or tie(br, res)[0], (i, outside)
+            assert res.branch[0] == gold.branch[0] or branch_ties(br, res)[0], (i, outside)
 
 
 def test_no_branch_inside_the_limits_has_its_own_status():

@@ -40,7 +40,7 @@ from ikcordic.angles import wrap_angle
 from ikcordic.branches import choose, joint_distance
 from ikcordic.robot import Robot
 
-__all__ = ["Status", "FAILED", "branch_status", "status_names", "status_from_names", "IKResult", "Branches",
+__all__ = ["Status", "FAILED", "branch_status", "branch_distances", "only_solutions", "status_names", "status_from_names", "IKResult", "Branches",
            "ik", "ik_branches", "wrap_angle", "pose_valid", "TERM_NAMES",
            "ORTHO_TOL", "REACH_TOL", "WRIST_SINGULAR_TOL", "SHOULDER_SINGULAR_TOL"]
 
@@ -95,6 +95,12 @@ def branch_status(status, feasible, wrist_singular) -> np.ndarray:
     per |= np.where(feasible & wrist_singular, int(Status.WRIST_SINGULAR), 0)
     per |= np.where(feasible, status & int(Status.SHOULDER_SINGULAR), 0)
     return np.where(pose_failed != 0, pose_failed, per)
+
+
+def only_solutions(sols, bst) -> np.ndarray:
+    """(N, 8, 6) joints with NaN for the branches whose status (``branch_status``) says they
+    are no solution."""
+    return np.where(((np.asarray(bst) & FAILED) != 0)[..., None], np.nan, sols)
 
 
 def status_from_names(names) -> np.ndarray:
@@ -416,7 +422,7 @@ def _joint_distance(v, cur, lo=-np.inf, hi=np.inf):
     return joint_distance(v, cur, bool(np.isfinite(lo) or np.isfinite(hi)))
 
 
-def _branch_distance(br: Branches) -> np.ndarray:
+def branch_distances(br: Branches) -> np.ndarray:
     """(8, N): max-abs joint difference of every branch from the current joints, inf where
     the branch is infeasible."""
     cur = br.current
@@ -486,7 +492,7 @@ def ik(robot: Robot, p, R, current=None) -> IKResult:
 
 def _ik_chunk(robot: Robot, p, R, current) -> IKResult:
     br = ik_branches(robot, p, R, current)
-    dist = _branch_distance(br)
+    dist = branch_distances(br)
     best = choose(dist)                    # ties: the lowest branch index
     rows = np.arange(p.shape[0])
     solved = np.isfinite(dist[best, rows])

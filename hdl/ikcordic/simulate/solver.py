@@ -30,7 +30,7 @@ from ikcordic.cores.fixed import CoreConfig
 from ikcordic.ik.equations import CURRENT_INPUTS, POSE_INPUTS
 from ikcordic.ik.solvers import fixed_inputs
 from ikcordic.branches import N_BRANCHES
-from ikcordic.model.float_ik import FAILED, Status, branch_status
+from ikcordic.model.float_ik import Status, branch_status, only_solutions
 from ikcordic.robot import Robot
 from ikcordic.simulate.run import SimulationError, run_module
 
@@ -98,7 +98,7 @@ class RtlSolver:
                 branch[i] = r["branch"]
                 feasible[i], singular[i] = bits(r["sol_valid"]), bits(r["sol_singular"])
         bst = branch_status(status, feasible, singular)
-        return q, status, branch, np.where(((bst & FAILED) != 0)[..., None], np.nan, sols), bst
+        return q, status, branch, only_solutions(sols, bst), bst
 
     def _run(self, p, R, current, follow: bool, every: bool):
         fmt = self.cfg.fmt

@@ -39,7 +39,7 @@ from ikcordic.cores.fixed import CoreConfig, Fixed
 from ikcordic.emit.docsections import write_sections
 from ikcordic.model.fk import fk
 from ikcordic.model.float_ik import ik as float_ik
-from ikcordic.model.float_ik import ik_branches, wrap_angle
+from ikcordic.model.float_ik import branch_distances, ik_branches, wrap_angle
 from ikcordic.robot import Robot
 
 __all__ = ["MODES", "domain_samples", "measure", "measure_ik", "regular_joints", "near_one",
@@ -394,6 +394,33 @@ def parse_contract_markdown(section: str) -> list[dict]:
     return rows
 
 
+def branch_ties(br, res) -> np.ndarray:
+    """Per pose: the golden model's two nearest branches (``br``: ``ik_branches``) are closer
+    together than twice the fixed-point error of that pose's joints over all eight branches
+    (``res``: the bit-exact result), so a fixed-point model may order them either way."""
+    err = np.nan_to_num(np.abs(wrap_angle(res.solutions - br.q)), nan=0.0).max((1, 2))
+    dist = np.sort(branch_distances(br), axis=0)
+    return dist[1] - dist[0] <= 2 * err
+
+
+def branch_agreement(robot: Robot, cfg: CoreConfig, n: int = 20_000, seed: int = 1) -> dict:
+    """The branch the bit-exact model (and so the RTL) chooses against the golden model's, on
+    ``n`` regular poses (:data:`contract.REGULAR`) with the current joints drawn uniformly
+    over the whole joint range: how many differ, and how many of those are ties."""
+    from ikcordic.ik.solvers import FixedSolver
+    rng = np.random.default_rng(seed)
+    q = regular_joints(robot, cfg.fmt, rng, n)
+    p, R = fk(robot, q)
+    current = rng.uniform(-np.pi, np.pi, q.shape)
+    gold = float_ik(robot, p, R, current)
+    res = FixedSolver(robot, cfg).solve(p, R, current)
+    differ = res.branch != gold.branch
+    ties = branch_ties(ik_branches(robot, p, R, current), res)
+    return {"poses": n, "seed": seed, "same": int((~differ).sum()), "differ": int(differ.sum()),
+            "differ_ties": int((differ & ties).sum()), "agreement": float(1 - differ.mean()),
+            "branches_chosen": len(set(res.branch.tolist())), "res": res, "gold": gold}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m ikcordic.tools.accuracy", description=__doc__.split(
         "\n\n")[0])
@@ -403,8 +430,19 @@ def main(argv=None) -> int:
     ap.add_argument("--sweep", type=int, metavar="K",
                     help="instead: K configurations per accepted width, drawn at random "
                          "(--seed), checked against the contract; worst case per class")
-    ap.add_argument("--seed", type=int, default=1, help="seed of --sweep (default 1)")
+    ap.add_argument("--seed", type=int, default=1, help="seed of --sweep / --branches (default 1)")
+    ap.add_argument("--branches", type=int, metavar="N",
+                    help="instead: the bit-exact model's branch choice against the golden "
+                         "model's on N regular poses, current joints anywhere")
     a = ap.parse_args(argv)
+    if a.branches is not None:
+        if a.branches < 1:
+            ap.error("--branches takes 1 or more")
+        r = branch_agreement(Robot.load("paper"), CoreConfig(), a.branches, a.seed)
+        print(f"branch choice, bit-exact = golden: {r['same']} of {r['poses']} "
+              f"({100 * r['agreement']:.3f} %); {r['differ']} differ, {r['differ_ties']} of "
+              f"them ties; {r['branches_chosen']} distinct branches chosen (seed {r['seed']})")
+        return 0 if r["differ"] == r["differ_ties"] else 1
     if a.sweep is not None:
         if a.sweep < 1:
             ap.error("--sweep takes 1 or more")

@@ -22,7 +22,7 @@ from ikcordic.ik.ranges import RangeError
 from ikcordic.model.circle import MAX_POINTS, circle_poses, max_radius
 from ikcordic.model.fk import JOINT_COLUMNS, POSE_COLUMNS, fk, pose_to_vector, vector_to_pose
 from ikcordic.branches import N_BRANCHES, HwLimitError, branch_label
-from ikcordic.model.float_ik import FAILED, branch_status, ik_branches, status_names
+from ikcordic.model.float_ik import branch_status, ik_branches, only_solutions, status_names
 from ikcordic.model.float_ik import ik as float_ik
 from ikcordic.robot import Robot, RobotError
 from ikcordic.simulate.run import SimulationError
@@ -77,13 +77,10 @@ def _float_solver(robot, args):
         res = float_ik(robot, p, R, current)
         br = ik_branches(robot, p, R, current)
         bst = branch_status(res.status, br.feasible, br.wrist_singular)
-        return res.q, res.status, res.branch, _only_solutions(br.q, bst), bst
+        return res.q, res.status, res.branch, only_solutions(br.q, bst), bst
     return _Solver(robot, one, every)
 
 
-def _only_solutions(sols, bst):
-    """NaN for the branches whose status says they are no solution."""
-    return np.where(((bst & FAILED) != 0)[..., None], np.nan, sols)
 
 
 def _core_config(args):
@@ -122,7 +119,7 @@ def _fixed_solver(robot, args):
         n = len(res.status)
         feasible = ~res.masks.get("out_of_limits", np.zeros((n, N_BRANCHES), bool))
         bst = branch_status(res.status, feasible, res.masks["wrist_singular"])
-        return res.q, res.status, res.branch, _only_solutions(res.solutions, bst), bst
+        return res.q, res.status, res.branch, only_solutions(res.solutions, bst), bst
     return _Solver(robot, one, every)
 
 
