@@ -462,7 +462,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   input clk;
   wire clk;
   wire [8:0] \$1 ;
-  wire \$10 ;
+  wire [9:0] \$10 ;
   wire [15:0] \$100 ;
   wire [15:0] \$101 ;
   wire [15:0] \$102 ;
@@ -495,7 +495,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire [15:0] \$127 ;
   wire [15:0] \$128 ;
   wire [15:0] \$129 ;
-  wire [15:0] \$13 ;
+  wire \$13 ;
   wire [15:0] \$130 ;
   wire [15:0] \$131 ;
   wire [15:0] \$132 ;
@@ -506,7 +506,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire [15:0] \$137 ;
   wire [15:0] \$138 ;
   wire [15:0] \$139 ;
-  wire [16:0] \$14 ;
+  wire [15:0] \$14 ;
   wire [15:0] \$140 ;
   wire [15:0] \$141 ;
   wire [15:0] \$142 ;
@@ -517,7 +517,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire [15:0] \$147 ;
   wire [15:0] \$148 ;
   wire [15:0] \$149 ;
-  wire [15:0] \$15 ;
+  wire [16:0] \$15 ;
   wire [15:0] \$150 ;
   wire [15:0] \$151 ;
   wire [15:0] \$152 ;
@@ -526,9 +526,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire [15:0] \$155 ;
   wire [15:0] \$156 ;
   wire [15:0] \$157 ;
-  wire \$158 ;
+  wire [15:0] \$158 ;
   wire \$159 ;
-  wire [17:0] \$16 ;
+  wire [15:0] \$16 ;
   wire \$160 ;
   wire \$161 ;
   wire \$162 ;
@@ -539,7 +539,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$167 ;
   wire \$168 ;
   wire \$169 ;
-  wire [15:0] \$17 ;
+  wire [17:0] \$17 ;
   wire \$170 ;
   wire \$171 ;
   wire \$172 ;
@@ -550,7 +550,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$177 ;
   wire \$178 ;
   wire \$179 ;
-  wire [18:0] \$18 ;
+  wire [15:0] \$18 ;
   wire \$180 ;
   wire \$181 ;
   wire \$182 ;
@@ -561,7 +561,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$187 ;
   wire \$188 ;
   wire \$189 ;
-  wire [15:0] \$19 ;
+  wire [18:0] \$19 ;
   wire \$190 ;
   wire \$191 ;
   wire \$192 ;
@@ -573,7 +573,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$198 ;
   wire \$199 ;
   wire [8:0] \$2 ;
-  wire [19:0] \$20 ;
+  wire [15:0] \$20 ;
   wire \$200 ;
   wire \$201 ;
   wire \$202 ;
@@ -584,7 +584,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$207 ;
   wire \$208 ;
   wire \$209 ;
-  wire [15:0] \$21 ;
+  wire [19:0] \$21 ;
   wire \$210 ;
   wire \$211 ;
   wire \$212 ;
@@ -595,7 +595,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$217 ;
   wire \$218 ;
   wire \$219 ;
-  wire [20:0] \$22 ;
+  wire [15:0] \$22 ;
   wire \$220 ;
   wire \$221 ;
   wire \$222 ;
@@ -606,7 +606,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$227 ;
   wire \$228 ;
   wire \$229 ;
-  wire [15:0] \$23 ;
+  wire [20:0] \$23 ;
   wire \$230 ;
   wire \$231 ;
   wire \$232 ;
@@ -617,7 +617,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$237 ;
   wire \$238 ;
   wire \$239 ;
-  wire [21:0] \$24 ;
+  wire [15:0] \$24 ;
   wire \$240 ;
   wire \$241 ;
   wire \$242 ;
@@ -628,7 +628,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$247 ;
   wire \$248 ;
   wire \$249 ;
-  wire [15:0] \$25 ;
+  wire [21:0] \$25 ;
   wire \$250 ;
   wire \$251 ;
   wire \$252 ;
@@ -639,7 +639,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$257 ;
   wire \$258 ;
   wire \$259 ;
-  wire [22:0] \$26 ;
+  wire [15:0] \$26 ;
   wire \$260 ;
   wire \$261 ;
   wire \$262 ;
@@ -650,7 +650,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$267 ;
   wire \$268 ;
   wire \$269 ;
-  wire [15:0] \$27 ;
+  wire [22:0] \$27 ;
   wire \$270 ;
   wire \$271 ;
   wire \$272 ;
@@ -661,7 +661,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$277 ;
   wire \$278 ;
   wire \$279 ;
-  wire [23:0] \$28 ;
+  wire [15:0] \$28 ;
   wire \$280 ;
   wire \$281 ;
   wire \$282 ;
@@ -672,7 +672,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$287 ;
   wire \$288 ;
   wire \$289 ;
-  wire [15:0] \$29 ;
+  wire [23:0] \$29 ;
   wire \$290 ;
   wire \$291 ;
   wire \$292 ;
@@ -682,20 +682,20 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$296 ;
   wire \$297 ;
   wire \$298 ;
-  wire [8:0] \$299 ;
+  wire \$299 ;
   wire [9:0] \$3 ;
-  wire [24:0] \$30 ;
-  wire [9:0] \$300 ;
-  wire [10:0] \$301 ;
-  wire [11:0] \$302 ;
-  wire \$303 ;
+  wire [15:0] \$30 ;
+  wire [8:0] \$300 ;
+  wire [9:0] \$301 ;
+  wire [10:0] \$302 ;
+  wire [11:0] \$303 ;
   wire \$304 ;
   wire \$305 ;
   wire \$306 ;
   wire \$307 ;
   wire \$308 ;
   wire \$309 ;
-  wire [9:0] \$31 ;
+  wire [24:0] \$31 ;
   wire \$310 ;
   wire \$311 ;
   wire \$312 ;
@@ -706,7 +706,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$317 ;
   wire \$318 ;
   wire \$319 ;
-  wire [15:0] \$32 ;
+  wire [9:0] \$32 ;
   wire \$320 ;
   wire \$321 ;
   wire \$322 ;
@@ -719,50 +719,50 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$329 ;
   wire [15:0] \$33 ;
   wire \$330 ;
-  wire [15:0] \$331 ;
-  wire \$332 ;
+  wire \$331 ;
+  wire [15:0] \$332 ;
   wire \$333 ;
   wire \$334 ;
   wire \$335 ;
-  wire [2:0] \$336 ;
-  wire \$337 ;
+  wire \$336 ;
+  wire [2:0] \$337 ;
   wire \$338 ;
   wire \$339 ;
   wire [15:0] \$34 ;
   wire \$340 ;
   wire \$341 ;
-  wire [15:0] \$342 ;
-  wire \$343 ;
+  wire \$342 ;
+  wire [15:0] \$343 ;
   wire \$344 ;
   wire \$345 ;
   wire \$346 ;
-  wire [2:0] \$347 ;
-  wire \$348 ;
+  wire \$347 ;
+  wire [2:0] \$348 ;
   wire \$349 ;
   wire [15:0] \$35 ;
   wire \$350 ;
   wire \$351 ;
   wire \$352 ;
-  wire [15:0] \$353 ;
-  wire \$354 ;
+  wire \$353 ;
+  wire [15:0] \$354 ;
   wire \$355 ;
   wire \$356 ;
   wire \$357 ;
-  wire [2:0] \$358 ;
-  wire \$359 ;
-  wire \$36 ;
+  wire \$358 ;
+  wire [2:0] \$359 ;
+  wire [15:0] \$36 ;
   wire \$360 ;
   wire \$361 ;
   wire \$362 ;
   wire \$363 ;
-  wire [15:0] \$364 ;
-  wire \$365 ;
+  wire \$364 ;
+  wire [15:0] \$365 ;
   wire \$366 ;
   wire \$367 ;
   wire \$368 ;
-  wire [2:0] \$369 ;
+  wire \$369 ;
   wire \$37 ;
-  wire \$370 ;
+  wire [2:0] \$370 ;
   wire \$371 ;
   wire \$372 ;
   wire \$373 ;
@@ -770,14 +770,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$375 ;
   wire \$376 ;
   wire \$377 ;
-  wire [15:0] \$378 ;
-  wire \$379 ;
+  wire \$378 ;
+  wire [15:0] \$379 ;
   wire \$38 ;
   wire \$380 ;
   wire \$381 ;
   wire \$382 ;
-  wire [15:0] \$383 ;
-  wire \$384 ;
+  wire \$383 ;
+  wire [15:0] \$384 ;
   wire \$385 ;
   wire \$386 ;
   wire \$387 ;
@@ -785,21 +785,21 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$389 ;
   wire \$39 ;
   wire \$390 ;
-  wire [2:0] \$391 ;
-  wire \$392 ;
+  wire \$391 ;
+  wire [2:0] \$392 ;
   wire \$393 ;
   wire \$394 ;
   wire \$395 ;
-  wire [2:0] \$396 ;
+  wire \$396 ;
   wire [2:0] \$397 ;
-  wire \$398 ;
+  wire [2:0] \$398 ;
   wire \$399 ;
   wire [8:0] \$4 ;
   wire \$40 ;
   wire \$400 ;
-  wire [8:0] \$401 ;
-  wire [16:0] \$402 ;
-  wire \$403 ;
+  wire \$401 ;
+  wire [8:0] \$402 ;
+  wire [16:0] \$403 ;
   wire \$404 ;
   wire \$405 ;
   wire \$406 ;
@@ -814,32 +814,32 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$414 ;
   wire \$415 ;
   wire \$416 ;
-  wire [1:0] \$417 ;
-  wire \$418 ;
+  wire \$417 ;
+  wire [1:0] \$418 ;
   wire \$419 ;
   wire \$42 ;
   wire \$420 ;
   wire \$421 ;
-  wire [1:0] \$422 ;
-  wire \$423 ;
+  wire \$422 ;
+  wire [1:0] \$423 ;
   wire \$424 ;
   wire \$425 ;
   wire \$426 ;
-  wire [7:0] \$427 ;
-  wire [9:0] \$428 ;
+  wire \$427 ;
+  wire [7:0] \$428 ;
   wire [9:0] \$429 ;
   wire \$43 ;
-  wire [16:0] \$430 ;
+  wire [9:0] \$430 ;
   wire [16:0] \$431 ;
   wire [16:0] \$432 ;
-  wire \$433 ;
-  wire [15:0] \$434 ;
+  wire [16:0] \$433 ;
+  wire \$434 ;
   wire [15:0] \$435 ;
   wire [15:0] \$436 ;
   wire [15:0] \$437 ;
   wire [15:0] \$438 ;
   wire [15:0] \$439 ;
-  wire [1:0] \$44 ;
+  wire \$44 ;
   wire [15:0] \$440 ;
   wire [15:0] \$441 ;
   wire [15:0] \$442 ;
@@ -850,7 +850,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire [15:0] \$447 ;
   wire [15:0] \$448 ;
   wire [15:0] \$449 ;
-  wire \$45 ;
+  wire [1:0] \$45 ;
   wire [15:0] \$450 ;
   wire [15:0] \$451 ;
   wire [15:0] \$452 ;
@@ -879,9 +879,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire [15:0] \$473 ;
   wire [15:0] \$474 ;
   wire [15:0] \$475 ;
-  wire \$476 ;
-  wire [7:0] \$477 ;
-  wire \$478 ;
+  wire [15:0] \$476 ;
+  wire \$477 ;
+  wire [7:0] \$478 ;
   wire \$479 ;
   wire \$48 ;
   wire \$480 ;
@@ -896,17 +896,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   wire \$489 ;
   wire \$49 ;
   wire \$490 ;
-  wire [1:0] \$491 ;
+  wire \$491 ;
   wire [1:0] \$492 ;
   wire [1:0] \$493 ;
   wire [1:0] \$494 ;
   wire [1:0] \$495 ;
-  reg [91:0] \$496 ;
-  reg [15:0] \$497 ;
-  reg [15:0] \$498 ;
+  wire [1:0] \$496 ;
+  reg [91:0] \$497 ;
+  reg [91:0] \$498 ;
   reg [15:0] \$499 ;
   wire [9:0] \$5 ;
-  wire [15:0] \$50 ;
+  wire \$50 ;
   reg [15:0] \$500 ;
   reg [15:0] \$501 ;
   reg [15:0] \$502 ;
@@ -944,9 +944,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg [15:0] \$531 ;
   reg [15:0] \$532 ;
   reg [15:0] \$533 ;
-  reg [7:0] \$534 ;
+  reg [15:0] \$534 ;
   reg [15:0] \$535 ;
-  reg [15:0] \$536 ;
+  reg [7:0] \$536 ;
   reg [15:0] \$537 ;
   reg [15:0] \$538 ;
   reg [15:0] \$539 ;
@@ -955,37 +955,37 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg [15:0] \$541 ;
   reg [15:0] \$542 ;
   reg [15:0] \$543 ;
-  reg [2:0] \$544 ;
-  reg \$545 ;
-  reg [15:0] \$546 ;
-  reg [2:0] \$547 ;
-  reg \$548 ;
-  reg [15:0] \$549 ;
+  reg [15:0] \$544 ;
+  reg [15:0] \$545 ;
+  reg [2:0] \$546 ;
+  reg \$547 ;
+  reg [15:0] \$548 ;
+  reg [2:0] \$549 ;
   wire [15:0] \$55 ;
-  reg [2:0] \$550 ;
-  reg \$551 ;
-  reg [15:0] \$552 ;
-  reg [2:0] \$553 ;
-  reg \$554 ;
+  reg \$550 ;
+  reg [15:0] \$551 ;
+  reg [2:0] \$552 ;
+  reg \$553 ;
+  reg [15:0] \$554 ;
   reg [2:0] \$555 ;
   reg \$556 ;
-  reg \$557 ;
+  reg [2:0] \$557 ;
   reg \$558 ;
   reg \$559 ;
   wire [15:0] \$56 ;
   reg \$560 ;
   reg \$561 ;
-  reg [15:0] \$562 ;
-  reg [15:0] \$563 ;
-  reg [7:0] \$564 ;
-  reg \$565 ;
-  reg \$566 ;
+  reg \$562 ;
+  reg \$563 ;
+  reg [15:0] \$564 ;
+  reg [15:0] \$565 ;
+  reg [7:0] \$566 ;
   reg \$567 ;
   reg \$568 ;
   reg \$569 ;
   wire [15:0] \$57 ;
-  reg [15:0] \$570 ;
-  reg [15:0] \$571 ;
+  reg \$570 ;
+  reg \$571 ;
   reg [15:0] \$572 ;
   reg [15:0] \$573 ;
   reg [15:0] \$574 ;
@@ -1003,28 +1003,28 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg [15:0] \$585 ;
   reg [15:0] \$586 ;
   reg [15:0] \$587 ;
-  reg [2:0] \$588 ;
+  reg [15:0] \$588 ;
   reg [15:0] \$589 ;
   wire [15:0] \$59 ;
-  reg [15:0] \$590 ;
+  reg [2:0] \$590 ;
   reg [15:0] \$591 ;
   reg [15:0] \$592 ;
   reg [15:0] \$593 ;
   reg [15:0] \$594 ;
-  reg [2:0] \$595 ;
-  reg [7:0] \$596 ;
-  reg [7:0] \$597 ;
+  reg [15:0] \$595 ;
+  reg [15:0] \$596 ;
+  reg [2:0] \$597 ;
   reg [7:0] \$598 ;
-  reg \$599 ;
+  reg [7:0] \$599 ;
   wire [10:0] \$6 ;
   wire [15:0] \$60 ;
-  reg \$600 ;
-  reg [15:0] \$601 ;
+  reg [7:0] \$600 ;
+  reg \$601 ;
   reg \$602 ;
-  reg \$603 ;
-  reg [1:0] \$604 ;
-  reg [15:0] \$605 ;
-  reg [15:0] \$606 ;
+  reg [15:0] \$603 ;
+  reg \$604 ;
+  reg \$605 ;
+  reg [1:0] \$606 ;
   reg [15:0] \$607 ;
   reg [15:0] \$608 ;
   reg [15:0] \$609 ;
@@ -1043,8 +1043,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg [15:0] \$620 ;
   reg [15:0] \$621 ;
   reg [15:0] \$622 ;
-  reg [1:0] \$623 ;
-  reg [1:0] \$624 ;
+  reg [15:0] \$623 ;
+  reg [15:0] \$624 ;
+  reg [1:0] \$625 ;
+  reg [1:0] \$626 ;
   wire [15:0] \$63 ;
   wire [15:0] \$64 ;
   wire [15:0] \$65 ;
@@ -1256,6 +1258,37 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   reg signed [15:0] rf8 = 16'h0000;
   reg signed [15:0] rf9 = 16'h0000;
   reg [7:0] rom_addr;
+  reg [91:0] rom_word = 92'h00000000000000000000000;
+  wire [5:0] \rom_word.a_a ;
+  wire [4:0] \rom_word.a_b ;
+  wire [3:0] \rom_word.a_c ;
+  wire \rom_word.a_due ;
+  wire \rom_word.a_nd ;
+  wire [7:0] \rom_word.a_node ;
+  wire [3:0] \rom_word.a_op ;
+  wire [1:0] \rom_word.a_pol ;
+  wire \rom_word.c_due ;
+  wire \rom_word.c_mode ;
+  wire \rom_word.c_nd ;
+  wire [7:0] \rom_word.c_node ;
+  wire \rom_word.c_ori ;
+  wire [1:0] \rom_word.c_pol ;
+  wire [3:0] \rom_word.c_x ;
+  wire [3:0] \rom_word.c_y ;
+  wire [2:0] \rom_word.c_z ;
+  wire [7:0] \rom_word.dist_bm ;
+  wire [4:0] \rom_word.r_out_dst ;
+  wire \rom_word.r_out_tr ;
+  wire \rom_word.r_out_we ;
+  wire [4:0] \rom_word.x_out_dst ;
+  wire \rom_word.x_out_tr ;
+  wire \rom_word.x_out_we ;
+  wire [4:0] \rom_word.y_out_dst ;
+  wire \rom_word.y_out_tr ;
+  wire \rom_word.y_out_we ;
+  wire [4:0] \rom_word.z_out_dst ;
+  wire \rom_word.z_out_tr ;
+  wire \rom_word.z_out_we ;
   wire [7:0] rp__addr;
   wire [7:0] \rp__addr$91 ;
   wire [7:0] \rp__addr$93 ;
@@ -2195,376 +2228,379 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
     end
   end
   assign \rp__data$102  = _3_;
-  assign \$366  = $signed(bmax7) < $signed(bmax6);
-  assign \$369  = \$368  ? 3'h7 : 3'h6;
-  assign \$371  = choose0_f2 | choose0_f3;
-  assign \$372  = choose0_f0 | choose0_f1;
-  assign \$373  = ~ \$372 ;
-  assign \$374  = ~ choose0_f2;
-  assign \$375  = $signed(choose0_d3) < $signed(choose0_d2);
-  assign \$376  = \$374  | \$375 ;
-  assign \$377  = choose0_f3 & \$376 ;
-  assign \$378  = \$377  ? choose0_d3 : choose0_d2;
-  assign \$379  = ~ choose0_f0;
-  assign \$380  = $signed(choose0_d1) < $signed(choose0_d0);
-  assign \$381  = \$379  | \$380 ;
-  assign \$382  = choose0_f1 & \$381 ;
-  assign \$383  = \$382  ? choose0_d1 : choose0_d0;
-  assign \$384  = $signed(\$378 ) < $signed(\$383 );
-  assign \$385  = \$373  | \$384 ;
-  assign \$386  = \$371  & \$385 ;
-  assign \$387  = ~ choose0_f2;
-  assign \$388  = $signed(choose0_d3) < $signed(choose0_d2);
-  assign \$389  = \$387  | \$388 ;
-  assign \$390  = choose0_f3 & \$389 ;
-  assign \$391  = \$390  ? choose0_i3 : choose0_i2;
-  assign \$392  = ~ choose0_f0;
-  assign \$393  = $signed(choose0_d1) < $signed(choose0_d0);
-  assign \$394  = \$392  | \$393 ;
-  assign \$395  = choose0_f1 & \$394 ;
-  assign \$396  = \$395  ? choose0_i1 : choose0_i0;
-  assign \$397  = \$386  ? \$391  : \$396 ;
-  assign \$398  = choose0_f0 | choose0_f1;
-  assign \$399  = choose0_f2 | choose0_f3;
-  assign \$400  = \$398  | \$399 ;
-  assign \$401  = cm_step + 1'h1;
-  assign \$402  = cycles + 1'h1;
-  assign \$403  = word[34] != cordic_rdy;
-  assign \$404  = word[45] != arith_rdy;
-  assign \$405  = \$403  | \$404 ;
-  assign \$406  = word[34] & cordic_err;
-  assign \$407  = word[36:35] != 2'h2;
-  assign \$408  = \$406  & \$407 ;
-  assign \$409  = word[45] & arith_err;
-  assign \$410  = word[47:46] != 2'h2;
-  assign \$411  = \$409  & \$410 ;
-  assign \$412  = \$408  | \$411 ;
-  assign \$413  = cm_step == 8'hcd;
-  assign \$414  = word[34] & cordic_err;
-  assign \$415  = word[36:35] != 2'h2;
-  assign \$416  = \$414  & \$415 ;
-  assign \$417  = \$416  ? word[36:35] : word[47:46];
-  assign \$418  = \$417  == 1'h1;
-  assign \$419  = word[34] & cordic_err;
-  assign \$420  = word[36:35] != 2'h2;
-  assign \$421  = \$419  & \$420 ;
-  assign \$422  = \$421  ? word[36:35] : word[47:46];
-  assign \$423  = \$422  == 1'h1;
-  assign \$424  = word[34] & cordic_err;
-  assign \$425  = word[36:35] != 2'h2;
-  assign \$426  = \$424  & \$425 ;
-  assign \$427  = \$426  ? word[44:37] : word[55:48];
-  assign \$428  = 9'h100 + \$427 ;
-  assign \$429  = \$423  ? 10'h001 : \$428 ;
-  assign \$430  = cycles + 1'h1;
+  assign \$365  = \$364  ? bmax7 : bmax6;
+  assign \$367  = $signed(bmax7) < $signed(bmax6);
+  assign \$370  = \$369  ? 3'h7 : 3'h6;
+  assign \$372  = choose0_f2 | choose0_f3;
+  assign \$373  = choose0_f0 | choose0_f1;
+  assign \$374  = ~ \$373 ;
+  assign \$375  = ~ choose0_f2;
+  assign \$376  = $signed(choose0_d3) < $signed(choose0_d2);
+  assign \$377  = \$375  | \$376 ;
+  assign \$378  = choose0_f3 & \$377 ;
+  assign \$379  = \$378  ? choose0_d3 : choose0_d2;
+  assign \$380  = ~ choose0_f0;
+  assign \$381  = $signed(choose0_d1) < $signed(choose0_d0);
+  assign \$382  = \$380  | \$381 ;
+  assign \$383  = choose0_f1 & \$382 ;
+  assign \$384  = \$383  ? choose0_d1 : choose0_d0;
+  assign \$385  = $signed(\$379 ) < $signed(\$384 );
+  assign \$386  = \$374  | \$385 ;
+  assign \$387  = \$372  & \$386 ;
+  assign \$388  = ~ choose0_f2;
+  assign \$389  = $signed(choose0_d3) < $signed(choose0_d2);
+  assign \$390  = \$388  | \$389 ;
+  assign \$391  = choose0_f3 & \$390 ;
+  assign \$392  = \$391  ? choose0_i3 : choose0_i2;
+  assign \$393  = ~ choose0_f0;
+  assign \$394  = $signed(choose0_d1) < $signed(choose0_d0);
+  assign \$395  = \$393  | \$394 ;
+  assign \$396  = choose0_f1 & \$395 ;
+  assign \$397  = \$396  ? choose0_i1 : choose0_i0;
+  assign \$398  = \$387  ? \$392  : \$397 ;
+  assign \$399  = choose0_f0 | choose0_f1;
+  assign \$400  = choose0_f2 | choose0_f3;
+  assign \$401  = \$399  | \$400 ;
+  assign \$402  = cm_step + 1'h1;
+  assign \$403  = cycles + 1'h1;
+  assign \$404  = word[34] != cordic_rdy;
+  assign \$405  = word[45] != arith_rdy;
+  assign \$406  = \$404  | \$405 ;
+  assign \$407  = word[34] & cordic_err;
+  assign \$408  = word[36:35] != 2'h2;
+  assign \$409  = \$407  & \$408 ;
+  assign \$410  = word[45] & arith_err;
+  assign \$411  = word[47:46] != 2'h2;
+  assign \$412  = \$410  & \$411 ;
+  assign \$413  = \$409  | \$412 ;
+  assign \$414  = cm_step == 8'hcd;
+  assign \$415  = word[34] & cordic_err;
+  assign \$416  = word[36:35] != 2'h2;
+  assign \$417  = \$415  & \$416 ;
+  assign \$418  = \$417  ? word[36:35] : word[47:46];
+  assign \$419  = \$418  == 1'h1;
+  assign \$420  = word[34] & cordic_err;
+  assign \$421  = word[36:35] != 2'h2;
+  assign \$422  = \$420  & \$421 ;
+  assign \$423  = \$422  ? word[36:35] : word[47:46];
+  assign \$424  = \$423  == 1'h1;
+  assign \$425  = word[34] & cordic_err;
+  assign \$426  = word[36:35] != 2'h2;
+  assign \$427  = \$425  & \$426 ;
+  assign \$428  = \$427  ? word[44:37] : word[55:48];
+  assign \$429  = 9'h100 + \$428 ;
+  assign \$430  = \$424  ? 10'h001 : \$429 ;
   assign \$431  = cycles + 1'h1;
   assign \$432  = cycles + 1'h1;
-  assign \$433  = ~ feasible_any;
-  assign \$440  = chosen[2] ? \$436  : \$439 ;
-  assign \$443  = chosen[1] ? \$441  : \$442 ;
-  assign \$446  = chosen[1] ? \$444  : \$445 ;
-  assign \$447  = chosen[2] ? \$443  : \$446 ;
-  assign \$450  = chosen[1] ? \$448  : \$449 ;
-  assign \$453  = chosen[1] ? \$451  : \$452 ;
-  assign \$454  = chosen[2] ? \$450  : \$453 ;
-  assign \$455  = chosen[0] ? rf13 : rf15;
-  assign \$456  = chosen[0] ? rf2 : rf17;
-  assign \$457  = chosen[1] ? \$455  : \$456 ;
-  assign \$458  = chosen[0] ? rf17 : rf2;
-  assign \$459  = chosen[0] ? rf15 : rf13;
-  assign \$460  = chosen[1] ? \$458  : \$459 ;
-  assign \$461  = chosen[2] ? \$457  : \$460 ;
-  assign \$462  = chosen[0] ? rf30 : rf26;
-  assign \$463  = chosen[0] ? rf7 : rf29;
-  assign \$464  = chosen[1] ? \$462  : \$463 ;
-  assign \$465  = chosen[0] ? rf7 : rf29;
-  assign \$466  = chosen[0] ? rf30 : rf26;
-  assign \$467  = chosen[1] ? \$465  : \$466 ;
-  assign \$468  = chosen[2] ? \$464  : \$467 ;
-  assign \$469  = chosen[0] ? rf16 : rf11;
-  assign \$470  = chosen[0] ? rf28 : rf27;
-  assign \$471  = chosen[1] ? \$469  : \$470 ;
-  assign \$472  = chosen[0] ? rf25 : rf24;
-  assign \$473  = chosen[0] ? rf23 : rf14;
-  assign \$474  = chosen[1] ? \$472  : \$473 ;
-  assign \$475  = chosen[2] ? \$471  : \$474 ;
-  assign \$476  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
-  assign \$478  = rd | wr;
-  assign \$479  = cs & \$478 ;
-  assign \$480  = bus_first & refuse;
-  assign \$481  = bus_first & rd;
-  assign \$482  = ~ refuse;
-  assign \$483  = \$481  & \$482 ;
-  assign \$484  = bus_first & wr;
-  assign \$485  = ~ rd;
-  assign \$486  = \$484  & \$485 ;
-  assign \$487  = ~ refuse;
-  assign \$488  = \$486  & \$487 ;
-  assign \$489  = start_req & busy;
-  assign \$490  = write_start & busy;
-  assign \$491  = ~ irq_clear;
-  assign \$492  = irq_pending & \$491 ;
-  assign \$493  = ~ irq_lines_before;
-  assign \$494  = { err, done } & \$493 ;
-  assign \$495  = \$492  | \$494 ;
+  assign \$433  = cycles + 1'h1;
+  assign \$434  = ~ feasible_any;
+  assign \$441  = chosen[2] ? \$437  : \$440 ;
+  assign \$444  = chosen[1] ? \$442  : \$443 ;
+  assign \$447  = chosen[1] ? \$445  : \$446 ;
+  assign \$448  = chosen[2] ? \$444  : \$447 ;
+  assign \$451  = chosen[1] ? \$449  : \$450 ;
+  assign \$454  = chosen[1] ? \$452  : \$453 ;
+  assign \$455  = chosen[2] ? \$451  : \$454 ;
+  assign \$456  = chosen[0] ? rf13 : rf15;
+  assign \$457  = chosen[0] ? rf2 : rf17;
+  assign \$458  = chosen[1] ? \$456  : \$457 ;
+  assign \$459  = chosen[0] ? rf17 : rf2;
+  assign \$460  = chosen[0] ? rf15 : rf13;
+  assign \$461  = chosen[1] ? \$459  : \$460 ;
+  assign \$462  = chosen[2] ? \$458  : \$461 ;
+  assign \$463  = chosen[0] ? rf30 : rf26;
+  assign \$464  = chosen[0] ? rf7 : rf29;
+  assign \$465  = chosen[1] ? \$463  : \$464 ;
+  assign \$466  = chosen[0] ? rf7 : rf29;
+  assign \$467  = chosen[0] ? rf30 : rf26;
+  assign \$468  = chosen[1] ? \$466  : \$467 ;
+  assign \$469  = chosen[2] ? \$465  : \$468 ;
+  assign \$470  = chosen[0] ? rf16 : rf11;
+  assign \$471  = chosen[0] ? rf28 : rf27;
+  assign \$472  = chosen[1] ? \$470  : \$471 ;
+  assign \$473  = chosen[0] ? rf25 : rf24;
+  assign \$474  = chosen[0] ? rf23 : rf14;
+  assign \$475  = chosen[1] ? \$473  : \$474 ;
+  assign \$476  = chosen[2] ? \$472  : \$475 ;
+  assign \$477  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
+  assign \$479  = rd | wr;
+  assign \$480  = cs & \$479 ;
+  assign \$481  = bus_first & refuse;
+  assign \$482  = bus_first & rd;
+  assign \$483  = ~ refuse;
+  assign \$484  = \$482  & \$483 ;
+  assign \$485  = bus_first & wr;
+  assign \$486  = ~ rd;
+  assign \$487  = \$485  & \$486 ;
+  assign \$488  = ~ refuse;
+  assign \$489  = \$487  & \$488 ;
+  assign \$490  = start_req & busy;
+  assign \$491  = write_start & busy;
+  assign \$492  = ~ irq_clear;
+  assign \$493  = irq_pending & \$492 ;
+  assign \$494  = ~ irq_lines_before;
+  assign \$495  = { err, done } & \$494 ;
+  assign \$496  = \$493  | \$495 ;
   always @(posedge clk)
-    word <= \$496 ;
+    rom_word <= \$497 ;
   always @(posedge clk)
-    x_in <= \$497 ;
+    word <= \$498 ;
   always @(posedge clk)
-    y_in <= \$498 ;
+    x_in <= \$499 ;
   always @(posedge clk)
-    z_in <= \$499 ;
+    y_in <= \$500 ;
   always @(posedge clk)
-    a_in <= \$500 ;
+    z_in <= \$501 ;
   always @(posedge clk)
-    b_in <= \$501 ;
+    a_in <= \$502 ;
   always @(posedge clk)
-    c_in <= \$502 ;
+    b_in <= \$503 ;
   always @(posedge clk)
-    rf0 <= \$503 ;
+    c_in <= \$504 ;
   always @(posedge clk)
-    rf1 <= \$504 ;
+    rf0 <= \$505 ;
   always @(posedge clk)
-    rf2 <= \$505 ;
+    rf1 <= \$506 ;
   always @(posedge clk)
-    rf3 <= \$506 ;
+    rf2 <= \$507 ;
   always @(posedge clk)
-    rf4 <= \$507 ;
+    rf3 <= \$508 ;
   always @(posedge clk)
-    rf5 <= \$508 ;
+    rf4 <= \$509 ;
   always @(posedge clk)
-    rf6 <= \$509 ;
+    rf5 <= \$510 ;
   always @(posedge clk)
-    rf7 <= \$510 ;
+    rf6 <= \$511 ;
   always @(posedge clk)
-    rf8 <= \$511 ;
+    rf7 <= \$512 ;
   always @(posedge clk)
-    rf9 <= \$512 ;
+    rf8 <= \$513 ;
   always @(posedge clk)
-    rf10 <= \$513 ;
+    rf9 <= \$514 ;
   always @(posedge clk)
-    rf11 <= \$514 ;
+    rf10 <= \$515 ;
   always @(posedge clk)
-    rf12 <= \$515 ;
+    rf11 <= \$516 ;
   always @(posedge clk)
-    rf13 <= \$516 ;
+    rf12 <= \$517 ;
   always @(posedge clk)
-    rf14 <= \$517 ;
+    rf13 <= \$518 ;
   always @(posedge clk)
-    rf15 <= \$518 ;
+    rf14 <= \$519 ;
   always @(posedge clk)
-    rf16 <= \$519 ;
+    rf15 <= \$520 ;
   always @(posedge clk)
-    rf17 <= \$520 ;
+    rf16 <= \$521 ;
   always @(posedge clk)
-    rf18 <= \$521 ;
+    rf17 <= \$522 ;
   always @(posedge clk)
-    rf19 <= \$522 ;
+    rf18 <= \$523 ;
   always @(posedge clk)
-    rf20 <= \$523 ;
+    rf19 <= \$524 ;
   always @(posedge clk)
-    rf21 <= \$524 ;
+    rf20 <= \$525 ;
   always @(posedge clk)
-    rf22 <= \$525 ;
+    rf21 <= \$526 ;
   always @(posedge clk)
-    rf23 <= \$526 ;
+    rf22 <= \$527 ;
   always @(posedge clk)
-    rf24 <= \$527 ;
+    rf23 <= \$528 ;
   always @(posedge clk)
-    rf25 <= \$528 ;
+    rf24 <= \$529 ;
   always @(posedge clk)
-    rf26 <= \$529 ;
+    rf25 <= \$530 ;
   always @(posedge clk)
-    rf27 <= \$530 ;
+    rf26 <= \$531 ;
   always @(posedge clk)
-    rf28 <= \$531 ;
+    rf27 <= \$532 ;
   always @(posedge clk)
-    rf29 <= \$532 ;
+    rf28 <= \$533 ;
   always @(posedge clk)
-    rf30 <= \$533 ;
+    rf29 <= \$534 ;
   always @(posedge clk)
-    wp__addr <= \$534 ;
+    rf30 <= \$535 ;
   always @(posedge clk)
-    bmax0 <= \$535 ;
+    wp__addr <= \$536 ;
   always @(posedge clk)
-    bmax1 <= \$536 ;
+    bmax0 <= \$537 ;
   always @(posedge clk)
-    bmax2 <= \$537 ;
+    bmax1 <= \$538 ;
   always @(posedge clk)
-    bmax3 <= \$538 ;
+    bmax2 <= \$539 ;
   always @(posedge clk)
-    bmax4 <= \$539 ;
+    bmax3 <= \$540 ;
   always @(posedge clk)
-    bmax5 <= \$540 ;
+    bmax4 <= \$541 ;
   always @(posedge clk)
-    bmax6 <= \$541 ;
+    bmax5 <= \$542 ;
   always @(posedge clk)
-    bmax7 <= \$542 ;
+    bmax6 <= \$543 ;
   always @(posedge clk)
-    choose0_d0 <= \$543 ;
+    bmax7 <= \$544 ;
   always @(posedge clk)
-    choose0_i0 <= \$544 ;
+    choose0_d0 <= \$545 ;
   always @(posedge clk)
-    choose0_f0 <= \$545 ;
+    choose0_i0 <= \$546 ;
   always @(posedge clk)
-    choose0_d1 <= \$546 ;
+    choose0_f0 <= \$547 ;
   always @(posedge clk)
-    choose0_i1 <= \$547 ;
+    choose0_d1 <= \$548 ;
   always @(posedge clk)
-    choose0_f1 <= \$548 ;
+    choose0_i1 <= \$549 ;
   always @(posedge clk)
-    choose0_d2 <= \$549 ;
+    choose0_f1 <= \$550 ;
   always @(posedge clk)
-    choose0_i2 <= \$550 ;
+    choose0_d2 <= \$551 ;
   always @(posedge clk)
-    choose0_f2 <= \$551 ;
+    choose0_i2 <= \$552 ;
   always @(posedge clk)
-    choose0_d3 <= \$552 ;
+    choose0_f2 <= \$553 ;
   always @(posedge clk)
-    choose0_i3 <= \$553 ;
+    choose0_d3 <= \$554 ;
   always @(posedge clk)
-    choose0_f3 <= \$554 ;
+    choose0_i3 <= \$555 ;
   always @(posedge clk)
-    chosen <= \$555 ;
+    choose0_f3 <= \$556 ;
   always @(posedge clk)
-    feasible_any <= \$556 ;
+    chosen <= \$557 ;
   always @(posedge clk)
-    start_prev <= \$557 ;
+    feasible_any <= \$558 ;
   always @(posedge clk)
-    sclr <= \$558 ;
+    start_prev <= \$559 ;
   always @(posedge clk)
-    busy <= \$559 ;
+    sclr <= \$560 ;
   always @(posedge clk)
-    done <= \$560 ;
+    busy <= \$561 ;
   always @(posedge clk)
-    err <= \$561 ;
+    done <= \$562 ;
   always @(posedge clk)
-    err_code <= \$562 ;
+    err <= \$563 ;
   always @(posedge clk)
-    cycles <= \$563 ;
+    err_code <= \$564 ;
   always @(posedge clk)
-    cm_step <= \$564 ;
+    cycles <= \$565 ;
   always @(posedge clk)
-    flag_shoulder_singular <= \$565 ;
+    cm_step <= \$566 ;
   always @(posedge clk)
-    flag_wrist_singular <= \$566 ;
+    flag_shoulder_singular <= \$567 ;
   always @(posedge clk)
-    flag_unreachable <= \$567 ;
+    flag_wrist_singular <= \$568 ;
   always @(posedge clk)
-    flag_invalid <= \$568 ;
+    flag_unreachable <= \$569 ;
   always @(posedge clk)
-    flag_out_of_limits <= \$569 ;
+    flag_invalid <= \$570 ;
   always @(posedge clk)
-    v_px <= \$570 ;
+    flag_out_of_limits <= \$571 ;
   always @(posedge clk)
-    v_py <= \$571 ;
+    v_px <= \$572 ;
   always @(posedge clk)
-    v_pz <= \$572 ;
+    v_py <= \$573 ;
   always @(posedge clk)
-    v_nx <= \$573 ;
+    v_pz <= \$574 ;
   always @(posedge clk)
-    v_ny <= \$574 ;
+    v_nx <= \$575 ;
   always @(posedge clk)
-    v_nz <= \$575 ;
+    v_ny <= \$576 ;
   always @(posedge clk)
-    v_ox <= \$576 ;
+    v_nz <= \$577 ;
   always @(posedge clk)
-    v_oy <= \$577 ;
+    v_ox <= \$578 ;
   always @(posedge clk)
-    v_oz <= \$578 ;
+    v_oy <= \$579 ;
   always @(posedge clk)
-    v_ax <= \$579 ;
+    v_oz <= \$580 ;
   always @(posedge clk)
-    v_ay <= \$580 ;
+    v_ax <= \$581 ;
   always @(posedge clk)
-    v_az <= \$581 ;
+    v_ay <= \$582 ;
   always @(posedge clk)
-    v_cur1 <= \$582 ;
+    v_az <= \$583 ;
   always @(posedge clk)
-    v_cur2 <= \$583 ;
+    v_cur1 <= \$584 ;
   always @(posedge clk)
-    v_cur3 <= \$584 ;
+    v_cur2 <= \$585 ;
   always @(posedge clk)
-    v_cur4 <= \$585 ;
+    v_cur3 <= \$586 ;
   always @(posedge clk)
-    v_cur5 <= \$586 ;
+    v_cur4 <= \$587 ;
   always @(posedge clk)
-    v_cur6 <= \$587 ;
+    v_cur5 <= \$588 ;
   always @(posedge clk)
-    cm_state <= \$588 ;
+    v_cur6 <= \$589 ;
   always @(posedge clk)
-    joint_q1 <= \$589 ;
+    cm_state <= \$590 ;
   always @(posedge clk)
-    joint_q2 <= \$590 ;
+    joint_q1 <= \$591 ;
   always @(posedge clk)
-    joint_q3 <= \$591 ;
+    joint_q2 <= \$592 ;
   always @(posedge clk)
-    joint_q4 <= \$592 ;
+    joint_q3 <= \$593 ;
   always @(posedge clk)
-    joint_q5 <= \$593 ;
+    joint_q4 <= \$594 ;
   always @(posedge clk)
-    joint_q6 <= \$594 ;
+    joint_q5 <= \$595 ;
   always @(posedge clk)
-    sol_chosen <= \$595 ;
+    joint_q6 <= \$596 ;
   always @(posedge clk)
-    sol_valid <= \$596 ;
+    sol_chosen <= \$597 ;
   always @(posedge clk)
-    sol_singular <= \$597 ;
+    sol_valid <= \$598 ;
   always @(posedge clk)
-    sol_limits <= \$598 ;
+    sol_singular <= \$599 ;
   always @(posedge clk)
-    bus_acked <= \$599 ;
+    sol_limits <= \$600 ;
   always @(posedge clk)
-    fault <= \$600 ;
+    bus_acked <= \$601 ;
   always @(posedge clk)
-    gdb_reg <= \$601 ;
+    fault <= \$602 ;
   always @(posedge clk)
-    gdb_from_trace <= \$602 ;
+    gdb_reg <= \$603 ;
   always @(posedge clk)
-    bus_err <= \$603 ;
+    gdb_from_trace <= \$604 ;
   always @(posedge clk)
-    irq_enable <= \$604 ;
+    bus_err <= \$605 ;
   always @(posedge clk)
-    h_px <= \$605 ;
+    irq_enable <= \$606 ;
   always @(posedge clk)
-    h_py <= \$606 ;
+    h_px <= \$607 ;
   always @(posedge clk)
-    h_pz <= \$607 ;
+    h_py <= \$608 ;
   always @(posedge clk)
-    h_nx <= \$608 ;
+    h_pz <= \$609 ;
   always @(posedge clk)
-    h_ny <= \$609 ;
+    h_nx <= \$610 ;
   always @(posedge clk)
-    h_nz <= \$610 ;
+    h_ny <= \$611 ;
   always @(posedge clk)
-    h_ox <= \$611 ;
+    h_nz <= \$612 ;
   always @(posedge clk)
-    h_oy <= \$612 ;
+    h_ox <= \$613 ;
   always @(posedge clk)
-    h_oz <= \$613 ;
+    h_oy <= \$614 ;
   always @(posedge clk)
-    h_ax <= \$614 ;
+    h_oz <= \$615 ;
   always @(posedge clk)
-    h_ay <= \$615 ;
+    h_ax <= \$616 ;
   always @(posedge clk)
-    h_az <= \$616 ;
+    h_ay <= \$617 ;
   always @(posedge clk)
-    h_cur1 <= \$617 ;
+    h_az <= \$618 ;
   always @(posedge clk)
-    h_cur2 <= \$618 ;
+    h_cur1 <= \$619 ;
   always @(posedge clk)
-    h_cur3 <= \$619 ;
+    h_cur2 <= \$620 ;
   always @(posedge clk)
-    h_cur4 <= \$620 ;
+    h_cur3 <= \$621 ;
   always @(posedge clk)
-    h_cur5 <= \$621 ;
+    h_cur4 <= \$622 ;
   always @(posedge clk)
-    h_cur6 <= \$622 ;
+    h_cur5 <= \$623 ;
   always @(posedge clk)
-    irq_lines_before <= \$623 ;
+    h_cur6 <= \$624 ;
   always @(posedge clk)
-    irq_pending <= \$624 ;
+    irq_lines_before <= \$625 ;
+  always @(posedge clk)
+    irq_pending <= \$626 ;
   assign cordic_nd = cm_run & word[0];
   assign arith_nd = cm_run & word[14];
   assign wp__en = cm_run & word[56];
@@ -2579,320 +2615,320 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   assign \wp__en$60  = cm_run & word[77];
   assign \$7  = ~ start_prev;
   assign \$9  = cm_step + 1'h1;
-  assign \$10  = rd | wr;
-  assign \$11  = cs & \$10 ;
-  assign \$12  = ~ bus_acked;
-  assign bus_first = \$11  & \$12 ;
-  assign \$14  = 1'h0 + \$13 ;
-  assign \$16  = \$14  + \$15 ;
-  assign \$18  = \$16  + \$17 ;
-  assign \$20  = \$18  + \$19 ;
-  assign \$22  = \$20  + \$21 ;
-  assign \$24  = \$22  + \$23 ;
-  assign \$26  = \$24  + \$25 ;
-  assign \$28  = \$26  + \$27 ;
-  assign \$30  = \$28  + \$29 ;
-  assign \$31  = gab - 9'h100;
-  assign \$33  = \$32  | \rp__data$101 ;
-  assign \$34  = \$33  | \rp__data$102 ;
-  assign \$35  = \$34  | \rp__data$103 ;
-  assign gdb_r = gdb_from_trace ? \$35  : gdb_reg;
-  assign \$36  = bus_first & rd;
-  assign \$37  = ~ refuse;
-  assign \$38  = \$36  & \$37 ;
-  assign \$39  = bus_first & wr;
-  assign \$40  = ~ rd;
-  assign \$41  = \$39  & \$40 ;
-  assign \$42  = ~ refuse;
-  assign \$43  = \$41  & \$42 ;
-  assign \$44  = irq_pending & irq_enable;
-  assign irq = | \$44 ;
-  assign \$45  = ! cm_state;
-  assign \$46  = cm_state == 1'h1;
-  assign \$47  = cm_state == 2'h2;
-  assign \$48  = cm_state == 2'h3;
-  assign \$49  = cm_state == 3'h4;
-  assign \$50  = word[2] ? 16'h1ccd : cordic_x_out;
-  assign \$51  = word[3] ? 16'h0000 : \$50 ;
-  assign \$52  = word[4] ? 16'h0000 : \$51 ;
-  assign \$53  = word[2] ? arith_r_out : rf23;
-  assign \$54  = word[2] ? rf19 : rf15;
-  assign \$55  = word[3] ? \$53  : \$54 ;
-  assign \$56  = word[2] ? rf11 : rf10;
-  assign \$57  = word[2] ? rf8 : rf2;
-  assign \$58  = word[3] ? \$56  : \$57 ;
-  assign \$59  = word[4] ? \$55  : \$58 ;
-  assign \$60  = word[5] ? \$52  : \$59 ;
-  assign \$61  = word[7] ? 16'h0000 : cordic_x_out;
-  assign \$62  = word[8] ? 16'h0000 : \$61 ;
-  assign \$63  = word[9] ? 16'h0000 : \$62 ;
-  assign \$64  = word[7] ? arith_r_out : rf19;
-  assign \$65  = word[7] ? rf18 : rf17;
-  assign \$66  = word[8] ? \$64  : \$65 ;
-  assign \$67  = word[7] ? rf16 : rf15;
-  assign \$68  = word[7] ? rf2 : rf0;
-  assign \$69  = word[8] ? \$67  : \$68 ;
-  assign \$70  = word[9] ? \$66  : \$69 ;
-  assign \$71  = word[10] ? \$63  : \$70 ;
-  assign \$74  = word[11] ? arith_r_out : rf19;
-  assign \$75  = word[11] ? rf5 : rf2;
-  assign \$76  = word[12] ? \$74  : \$75 ;
-  assign \$77  = word[13] ? 16'h0000 : \$76 ;
-  assign \$83  = word[15] ? 16'h0004 : 16'hfd1f;
-  assign \$84  = word[15] ? 16'h3244 : 16'h0733;
-  assign \$85  = word[16] ? \$83  : \$84 ;
-  assign \$86  = word[15] ? cordic_z_out : cordic_x_out;
-  assign \$87  = word[15] ? arith_r_out : rf29;
-  assign \$88  = word[16] ? \$86  : \$87 ;
-  assign \$89  = word[17] ? \$85  : \$88 ;
-  assign \$90  = word[15] ? rf28 : rf27;
-  assign \$91  = word[15] ? rf26 : rf25;
-  assign \$92  = word[16] ? \$90  : \$91 ;
-  assign \$93  = word[15] ? rf24 : rf23;
-  assign \$94  = word[15] ? rf22 : rf21;
-  assign \$95  = word[16] ? \$93  : \$94 ;
-  assign \$96  = word[17] ? \$92  : \$95 ;
-  assign \$97  = word[18] ? \$89  : \$96 ;
-  assign \$98  = word[15] ? rf17 : rf16;
-  assign \$99  = word[15] ? rf15 : rf14;
-  assign \$100  = word[16] ? \$98  : \$99 ;
-  assign \$101  = word[15] ? rf13 : rf12;
-  assign \$102  = word[15] ? rf11 : rf10;
-  assign \$103  = word[16] ? \$101  : \$102 ;
-  assign \$104  = word[17] ? \$100  : \$103 ;
-  assign \$105  = word[15] ? rf9 : rf7;
-  assign \$106  = word[15] ? rf6 : rf5;
-  assign \$107  = word[16] ? \$105  : \$106 ;
-  assign \$108  = word[15] ? rf4 : rf3;
-  assign \$109  = word[15] ? rf2 : rf0;
-  assign \$110  = word[16] ? \$108  : \$109 ;
-  assign \$111  = word[17] ? \$107  : \$110 ;
-  assign \$112  = word[18] ? \$104  : \$111 ;
-  assign \$113  = word[19] ? \$97  : \$112 ;
-  assign \$114  = word[20] ? 16'h0000 : \$113 ;
-  assign \$117  = word[26] ? 16'h0000 : 16'h0004;
-  assign \$118  = word[27] ? 16'h0000 : \$117 ;
-  assign \$119  = word[25] ? 16'hf800 : 16'h0800;
-  assign \$120  = word[25] ? 16'h3244 : cordic_z_out;
-  assign \$121  = word[26] ? \$119  : \$120 ;
-  assign \$122  = word[25] ? arith_r_out : rf23;
-  assign \$123  = word[25] ? rf22 : rf20;
-  assign \$124  = word[26] ? \$122  : \$123 ;
-  assign \$125  = word[27] ? \$121  : \$124 ;
-  assign \$126  = word[28] ? \$118  : \$125 ;
-  assign \$127  = word[25] ? rf17 : rf16;
-  assign \$128  = word[25] ? rf15 : rf12;
-  assign \$129  = word[26] ? \$127  : \$128 ;
-  assign \$130  = word[25] ? rf11 : rf10;
-  assign \$131  = word[25] ? rf9 : rf8;
-  assign \$132  = word[26] ? \$130  : \$131 ;
-  assign \$133  = word[27] ? \$129  : \$132 ;
-  assign \$134  = word[25] ? rf7 : rf6;
-  assign \$135  = word[25] ? rf5 : rf4;
-  assign \$136  = word[26] ? \$134  : \$135 ;
-  assign \$137  = word[25] ? rf3 : rf2;
-  assign \$138  = word[25] ? rf1 : rf0;
-  assign \$139  = word[26] ? \$137  : \$138 ;
-  assign \$140  = word[27] ? \$136  : \$139 ;
-  assign \$141  = word[28] ? \$133  : \$140 ;
-  assign \$142  = word[29] ? \$126  : \$141 ;
-  assign \$144  = word[30] ? 16'hf000 : 16'he30a;
-  assign \$145  = word[31] ? 16'h0000 : \$144 ;
-  assign \$146  = word[30] ? 16'h1000 : arith_r_out;
-  assign \$147  = word[30] ? rf21 : rf19;
-  assign \$148  = word[31] ? \$146  : \$147 ;
-  assign \$149  = word[32] ? \$145  : \$148 ;
-  assign \$150  = word[30] ? rf18 : rf15;
-  assign \$151  = word[30] ? rf8 : rf5;
-  assign \$152  = word[31] ? \$150  : \$151 ;
-  assign \$153  = word[30] ? rf4 : rf2;
-  assign \$154  = word[30] ? rf1 : rf0;
-  assign \$155  = word[31] ? \$153  : \$154 ;
-  assign \$156  = word[32] ? \$152  : \$155 ;
-  assign \$157  = word[33] ? \$149  : \$156 ;
-  assign \$158  = cm_run & word[78];
-  assign \$159  = ! word[83:79];
-  assign \$160  = \$158  & \$159 ;
-  assign \$161  = cm_run & word[78];
-  assign \$162  = word[83:79] == 1'h1;
-  assign \$163  = \$161  & \$162 ;
-  assign \$164  = cm_run & word[57];
-  assign \$165  = word[62:58] == 2'h2;
-  assign \$166  = \$164  & \$165 ;
-  assign \$167  = cm_run & word[64];
-  assign \$168  = word[69:65] == 2'h2;
-  assign \$169  = \$167  & \$168 ;
-  assign \$170  = cm_run & word[78];
-  assign \$171  = word[83:79] == 2'h2;
-  assign \$172  = \$170  & \$171 ;
-  assign \$173  = cm_run & word[78];
-  assign \$174  = word[83:79] == 2'h3;
-  assign \$175  = \$173  & \$174 ;
-  assign \$176  = cm_run & word[71];
-  assign \$177  = word[76:72] == 3'h4;
-  assign \$178  = \$176  & \$177 ;
-  assign \$179  = cm_run & word[78];
-  assign \$180  = word[83:79] == 3'h4;
-  assign \$181  = \$179  & \$180 ;
-  assign \$182  = cm_run & word[78];
-  assign \$183  = word[83:79] == 3'h5;
-  assign \$184  = \$182  & \$183 ;
-  assign \$185  = cm_run & word[78];
-  assign \$186  = word[83:79] == 3'h6;
-  assign \$187  = \$185  & \$186 ;
-  assign \$188  = cm_run & word[57];
-  assign \$189  = word[62:58] == 3'h7;
-  assign \$190  = \$188  & \$189 ;
-  assign \$191  = cm_run & word[78];
-  assign \$192  = word[83:79] == 3'h7;
-  assign \$193  = \$191  & \$192 ;
-  assign \$194  = cm_run & word[78];
-  assign \$195  = word[83:79] == 4'h8;
-  assign \$196  = \$194  & \$195 ;
-  assign \$197  = cm_run & word[78];
-  assign \$198  = word[83:79] == 4'h9;
-  assign \$199  = \$197  & \$198 ;
-  assign \$200  = cm_run & word[78];
-  assign \$201  = word[83:79] == 4'ha;
-  assign \$202  = \$200  & \$201 ;
-  assign \$203  = cm_run & word[57];
-  assign \$204  = word[62:58] == 4'hb;
-  assign \$205  = \$203  & \$204 ;
-  assign \$206  = cm_run & word[64];
-  assign \$207  = word[69:65] == 4'hb;
-  assign \$208  = \$206  & \$207 ;
-  assign \$209  = cm_run & word[71];
-  assign \$210  = word[76:72] == 4'hb;
-  assign \$211  = \$209  & \$210 ;
-  assign \$212  = cm_run & word[78];
-  assign \$213  = word[83:79] == 4'hb;
-  assign \$214  = \$212  & \$213 ;
-  assign \$215  = cm_run & word[71];
-  assign \$216  = word[76:72] == 4'hc;
-  assign \$217  = \$215  & \$216 ;
-  assign \$218  = cm_run & word[64];
-  assign \$219  = word[69:65] == 4'hd;
-  assign \$220  = \$218  & \$219 ;
-  assign \$221  = cm_run & word[71];
-  assign \$222  = word[76:72] == 4'hd;
-  assign \$223  = \$221  & \$222 ;
-  assign \$224  = cm_run & word[78];
-  assign \$225  = word[83:79] == 4'hd;
-  assign \$226  = \$224  & \$225 ;
-  assign \$227  = cm_run & word[64];
-  assign \$228  = word[69:65] == 4'he;
-  assign \$229  = \$227  & \$228 ;
-  assign \$230  = cm_run & word[78];
-  assign \$231  = word[83:79] == 4'he;
-  assign \$232  = \$230  & \$231 ;
-  assign \$233  = cm_run & word[64];
-  assign \$234  = word[69:65] == 4'hf;
-  assign \$235  = \$233  & \$234 ;
-  assign \$236  = cm_run & word[78];
-  assign \$237  = word[83:79] == 4'hf;
-  assign \$238  = \$236  & \$237 ;
-  assign \$239  = cm_run & word[71];
-  assign \$240  = word[76:72] == 5'h10;
-  assign \$241  = \$239  & \$240 ;
-  assign \$242  = cm_run & word[78];
-  assign \$243  = word[83:79] == 5'h10;
-  assign \$244  = \$242  & \$243 ;
-  assign \$245  = cm_run & word[71];
-  assign \$246  = word[76:72] == 5'h11;
-  assign \$247  = \$245  & \$246 ;
-  assign \$248  = cm_run & word[78];
-  assign \$249  = word[83:79] == 5'h11;
-  assign \$250  = \$248  & \$249 ;
-  assign \$251  = cm_run & word[64];
-  assign \$252  = word[69:65] == 5'h12;
-  assign \$253  = \$251  & \$252 ;
-  assign \$254  = cm_run & word[78];
-  assign \$255  = word[83:79] == 5'h12;
-  assign \$256  = \$254  & \$255 ;
-  assign \$257  = cm_run & word[78];
-  assign \$258  = word[83:79] == 5'h13;
-  assign \$259  = \$257  & \$258 ;
-  assign \$260  = cm_run & word[78];
-  assign \$261  = word[83:79] == 5'h14;
-  assign \$262  = \$260  & \$261 ;
-  assign \$263  = cm_run & word[78];
-  assign \$264  = word[83:79] == 5'h15;
-  assign \$265  = \$263  & \$264 ;
-  assign \$266  = cm_run & word[71];
-  assign \$267  = word[76:72] == 5'h16;
-  assign \$268  = \$266  & \$267 ;
-  assign \$269  = cm_run & word[57];
-  assign \$270  = word[62:58] == 5'h17;
-  assign \$271  = \$269  & \$270 ;
-  assign \$272  = cm_run & word[64];
-  assign \$273  = word[69:65] == 5'h17;
-  assign \$274  = \$272  & \$273 ;
-  assign \$275  = cm_run & word[78];
-  assign \$276  = word[83:79] == 5'h17;
-  assign \$277  = \$275  & \$276 ;
-  assign \$278  = cm_run & word[78];
-  assign \$279  = word[83:79] == 5'h18;
-  assign \$280  = \$278  & \$279 ;
-  assign \$281  = cm_run & word[78];
-  assign \$282  = word[83:79] == 5'h19;
-  assign \$283  = \$281  & \$282 ;
-  assign \$284  = cm_run & word[71];
-  assign \$285  = word[76:72] == 5'h1a;
-  assign \$286  = \$284  & \$285 ;
-  assign \$287  = cm_run & word[78];
-  assign \$288  = word[83:79] == 5'h1b;
-  assign \$289  = \$287  & \$288 ;
-  assign \$290  = cm_run & word[78];
-  assign \$291  = word[83:79] == 5'h1c;
-  assign \$292  = \$290  & \$291 ;
-  assign \$293  = cm_run & word[71];
-  assign \$294  = word[76:72] == 5'h1d;
-  assign \$295  = \$293  & \$294 ;
-  assign \$296  = cm_run & word[78];
-  assign \$297  = word[83:79] == 5'h1e;
-  assign \$298  = \$296  & \$297 ;
-  assign \$299  = wp__addr + word[56];
-  assign \$300  = \$299  + word[63];
-  assign \$301  = \$300  + word[70];
-  assign \$302  = \$301  + word[77];
-  assign \$303  = cm_run & word[84];
-  assign \$304  = $signed(arith_r_out) > $signed(bmax0);
-  assign \$305  = \$303  & \$304 ;
-  assign \$306  = cm_run & word[85];
-  assign \$307  = $signed(arith_r_out) > $signed(bmax1);
-  assign \$308  = \$306  & \$307 ;
-  assign \$309  = cm_run & word[86];
-  assign \$310  = $signed(arith_r_out) > $signed(bmax2);
-  assign \$311  = \$309  & \$310 ;
-  assign \$312  = cm_run & word[87];
-  assign \$313  = $signed(arith_r_out) > $signed(bmax3);
-  assign \$314  = \$312  & \$313 ;
-  assign \$315  = cm_run & word[88];
-  assign \$316  = $signed(arith_r_out) > $signed(bmax4);
-  assign \$317  = \$315  & \$316 ;
-  assign \$318  = cm_run & word[89];
-  assign \$319  = $signed(arith_r_out) > $signed(bmax5);
-  assign \$320  = \$318  & \$319 ;
-  assign \$321  = cm_run & word[90];
-  assign \$322  = $signed(arith_r_out) > $signed(bmax6);
-  assign \$323  = \$321  & \$322 ;
-  assign \$324  = cm_run & word[91];
-  assign \$325  = $signed(arith_r_out) > $signed(bmax7);
-  assign \$326  = \$324  & \$325 ;
-  assign \$328  = $signed(bmax1) < $signed(bmax0);
-  assign \$331  = \$330  ? bmax1 : bmax0;
-  assign \$333  = $signed(bmax1) < $signed(bmax0);
-  assign \$336  = \$335  ? 3'h1 : 3'h0;
-  assign \$339  = $signed(bmax3) < $signed(bmax2);
-  assign \$342  = \$341  ? bmax3 : bmax2;
-  assign \$344  = $signed(bmax3) < $signed(bmax2);
-  assign \$347  = \$346  ? 3'h3 : 3'h2;
-  assign \$350  = $signed(bmax5) < $signed(bmax4);
-  assign \$353  = \$352  ? bmax5 : bmax4;
-  assign \$355  = $signed(bmax5) < $signed(bmax4);
-  assign \$358  = \$357  ? 3'h5 : 3'h4;
-  assign \$361  = $signed(bmax7) < $signed(bmax6);
-  assign \$364  = \$363  ? bmax7 : bmax6;
+  assign \$10  = \$9  + 1'h1;
+  assign \$11  = rd | wr;
+  assign \$12  = cs & \$11 ;
+  assign \$13  = ~ bus_acked;
+  assign bus_first = \$12  & \$13 ;
+  assign \$15  = 1'h0 + \$14 ;
+  assign \$17  = \$15  + \$16 ;
+  assign \$19  = \$17  + \$18 ;
+  assign \$21  = \$19  + \$20 ;
+  assign \$23  = \$21  + \$22 ;
+  assign \$25  = \$23  + \$24 ;
+  assign \$27  = \$25  + \$26 ;
+  assign \$29  = \$27  + \$28 ;
+  assign \$31  = \$29  + \$30 ;
+  assign \$32  = gab - 9'h100;
+  assign \$34  = \$33  | \rp__data$101 ;
+  assign \$35  = \$34  | \rp__data$102 ;
+  assign \$36  = \$35  | \rp__data$103 ;
+  assign gdb_r = gdb_from_trace ? \$36  : gdb_reg;
+  assign \$37  = bus_first & rd;
+  assign \$38  = ~ refuse;
+  assign \$39  = \$37  & \$38 ;
+  assign \$40  = bus_first & wr;
+  assign \$41  = ~ rd;
+  assign \$42  = \$40  & \$41 ;
+  assign \$43  = ~ refuse;
+  assign \$44  = \$42  & \$43 ;
+  assign \$45  = irq_pending & irq_enable;
+  assign irq = | \$45 ;
+  assign \$46  = ! cm_state;
+  assign \$47  = cm_state == 1'h1;
+  assign \$48  = cm_state == 2'h2;
+  assign \$49  = cm_state == 2'h3;
+  assign \$50  = cm_state == 3'h4;
+  assign \$51  = word[2] ? 16'h1ccd : cordic_x_out;
+  assign \$52  = word[3] ? 16'h0000 : \$51 ;
+  assign \$53  = word[4] ? 16'h0000 : \$52 ;
+  assign \$54  = word[2] ? arith_r_out : rf23;
+  assign \$55  = word[2] ? rf19 : rf15;
+  assign \$56  = word[3] ? \$54  : \$55 ;
+  assign \$57  = word[2] ? rf11 : rf10;
+  assign \$58  = word[2] ? rf8 : rf2;
+  assign \$59  = word[3] ? \$57  : \$58 ;
+  assign \$60  = word[4] ? \$56  : \$59 ;
+  assign \$61  = word[5] ? \$53  : \$60 ;
+  assign \$62  = word[7] ? 16'h0000 : cordic_x_out;
+  assign \$63  = word[8] ? 16'h0000 : \$62 ;
+  assign \$64  = word[9] ? 16'h0000 : \$63 ;
+  assign \$65  = word[7] ? arith_r_out : rf19;
+  assign \$66  = word[7] ? rf18 : rf17;
+  assign \$67  = word[8] ? \$65  : \$66 ;
+  assign \$68  = word[7] ? rf16 : rf15;
+  assign \$69  = word[7] ? rf2 : rf0;
+  assign \$70  = word[8] ? \$68  : \$69 ;
+  assign \$71  = word[9] ? \$67  : \$70 ;
+  assign \$72  = word[10] ? \$64  : \$71 ;
+  assign \$75  = word[11] ? arith_r_out : rf19;
+  assign \$76  = word[11] ? rf5 : rf2;
+  assign \$77  = word[12] ? \$75  : \$76 ;
+  assign \$78  = word[13] ? 16'h0000 : \$77 ;
+  assign \$84  = word[15] ? 16'h0004 : 16'hfd1f;
+  assign \$85  = word[15] ? 16'h3244 : 16'h0733;
+  assign \$86  = word[16] ? \$84  : \$85 ;
+  assign \$87  = word[15] ? cordic_z_out : cordic_x_out;
+  assign \$88  = word[15] ? arith_r_out : rf29;
+  assign \$89  = word[16] ? \$87  : \$88 ;
+  assign \$90  = word[17] ? \$86  : \$89 ;
+  assign \$91  = word[15] ? rf28 : rf27;
+  assign \$92  = word[15] ? rf26 : rf25;
+  assign \$93  = word[16] ? \$91  : \$92 ;
+  assign \$94  = word[15] ? rf24 : rf23;
+  assign \$95  = word[15] ? rf22 : rf21;
+  assign \$96  = word[16] ? \$94  : \$95 ;
+  assign \$97  = word[17] ? \$93  : \$96 ;
+  assign \$98  = word[18] ? \$90  : \$97 ;
+  assign \$99  = word[15] ? rf17 : rf16;
+  assign \$100  = word[15] ? rf15 : rf14;
+  assign \$101  = word[16] ? \$99  : \$100 ;
+  assign \$102  = word[15] ? rf13 : rf12;
+  assign \$103  = word[15] ? rf11 : rf10;
+  assign \$104  = word[16] ? \$102  : \$103 ;
+  assign \$105  = word[17] ? \$101  : \$104 ;
+  assign \$106  = word[15] ? rf9 : rf7;
+  assign \$107  = word[15] ? rf6 : rf5;
+  assign \$108  = word[16] ? \$106  : \$107 ;
+  assign \$109  = word[15] ? rf4 : rf3;
+  assign \$110  = word[15] ? rf2 : rf0;
+  assign \$111  = word[16] ? \$109  : \$110 ;
+  assign \$112  = word[17] ? \$108  : \$111 ;
+  assign \$113  = word[18] ? \$105  : \$112 ;
+  assign \$114  = word[19] ? \$98  : \$113 ;
+  assign \$115  = word[20] ? 16'h0000 : \$114 ;
+  assign \$118  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$119  = word[27] ? 16'h0000 : \$118 ;
+  assign \$120  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$121  = word[25] ? 16'h3244 : cordic_z_out;
+  assign \$122  = word[26] ? \$120  : \$121 ;
+  assign \$123  = word[25] ? arith_r_out : rf23;
+  assign \$124  = word[25] ? rf22 : rf20;
+  assign \$125  = word[26] ? \$123  : \$124 ;
+  assign \$126  = word[27] ? \$122  : \$125 ;
+  assign \$127  = word[28] ? \$119  : \$126 ;
+  assign \$128  = word[25] ? rf17 : rf16;
+  assign \$129  = word[25] ? rf15 : rf12;
+  assign \$130  = word[26] ? \$128  : \$129 ;
+  assign \$131  = word[25] ? rf11 : rf10;
+  assign \$132  = word[25] ? rf9 : rf8;
+  assign \$133  = word[26] ? \$131  : \$132 ;
+  assign \$134  = word[27] ? \$130  : \$133 ;
+  assign \$135  = word[25] ? rf7 : rf6;
+  assign \$136  = word[25] ? rf5 : rf4;
+  assign \$137  = word[26] ? \$135  : \$136 ;
+  assign \$138  = word[25] ? rf3 : rf2;
+  assign \$139  = word[25] ? rf1 : rf0;
+  assign \$140  = word[26] ? \$138  : \$139 ;
+  assign \$141  = word[27] ? \$137  : \$140 ;
+  assign \$142  = word[28] ? \$134  : \$141 ;
+  assign \$143  = word[29] ? \$127  : \$142 ;
+  assign \$145  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$146  = word[31] ? 16'h0000 : \$145 ;
+  assign \$147  = word[30] ? 16'h1000 : arith_r_out;
+  assign \$148  = word[30] ? rf21 : rf19;
+  assign \$149  = word[31] ? \$147  : \$148 ;
+  assign \$150  = word[32] ? \$146  : \$149 ;
+  assign \$151  = word[30] ? rf18 : rf15;
+  assign \$152  = word[30] ? rf8 : rf5;
+  assign \$153  = word[31] ? \$151  : \$152 ;
+  assign \$154  = word[30] ? rf4 : rf2;
+  assign \$155  = word[30] ? rf1 : rf0;
+  assign \$156  = word[31] ? \$154  : \$155 ;
+  assign \$157  = word[32] ? \$153  : \$156 ;
+  assign \$158  = word[33] ? \$150  : \$157 ;
+  assign \$159  = cm_run & word[78];
+  assign \$160  = ! word[83:79];
+  assign \$161  = \$159  & \$160 ;
+  assign \$162  = cm_run & word[78];
+  assign \$163  = word[83:79] == 1'h1;
+  assign \$164  = \$162  & \$163 ;
+  assign \$165  = cm_run & word[57];
+  assign \$166  = word[62:58] == 2'h2;
+  assign \$167  = \$165  & \$166 ;
+  assign \$168  = cm_run & word[64];
+  assign \$169  = word[69:65] == 2'h2;
+  assign \$170  = \$168  & \$169 ;
+  assign \$171  = cm_run & word[78];
+  assign \$172  = word[83:79] == 2'h2;
+  assign \$173  = \$171  & \$172 ;
+  assign \$174  = cm_run & word[78];
+  assign \$175  = word[83:79] == 2'h3;
+  assign \$176  = \$174  & \$175 ;
+  assign \$177  = cm_run & word[71];
+  assign \$178  = word[76:72] == 3'h4;
+  assign \$179  = \$177  & \$178 ;
+  assign \$180  = cm_run & word[78];
+  assign \$181  = word[83:79] == 3'h4;
+  assign \$182  = \$180  & \$181 ;
+  assign \$183  = cm_run & word[78];
+  assign \$184  = word[83:79] == 3'h5;
+  assign \$185  = \$183  & \$184 ;
+  assign \$186  = cm_run & word[78];
+  assign \$187  = word[83:79] == 3'h6;
+  assign \$188  = \$186  & \$187 ;
+  assign \$189  = cm_run & word[57];
+  assign \$190  = word[62:58] == 3'h7;
+  assign \$191  = \$189  & \$190 ;
+  assign \$192  = cm_run & word[78];
+  assign \$193  = word[83:79] == 3'h7;
+  assign \$194  = \$192  & \$193 ;
+  assign \$195  = cm_run & word[78];
+  assign \$196  = word[83:79] == 4'h8;
+  assign \$197  = \$195  & \$196 ;
+  assign \$198  = cm_run & word[78];
+  assign \$199  = word[83:79] == 4'h9;
+  assign \$200  = \$198  & \$199 ;
+  assign \$201  = cm_run & word[78];
+  assign \$202  = word[83:79] == 4'ha;
+  assign \$203  = \$201  & \$202 ;
+  assign \$204  = cm_run & word[57];
+  assign \$205  = word[62:58] == 4'hb;
+  assign \$206  = \$204  & \$205 ;
+  assign \$207  = cm_run & word[64];
+  assign \$208  = word[69:65] == 4'hb;
+  assign \$209  = \$207  & \$208 ;
+  assign \$210  = cm_run & word[71];
+  assign \$211  = word[76:72] == 4'hb;
+  assign \$212  = \$210  & \$211 ;
+  assign \$213  = cm_run & word[78];
+  assign \$214  = word[83:79] == 4'hb;
+  assign \$215  = \$213  & \$214 ;
+  assign \$216  = cm_run & word[71];
+  assign \$217  = word[76:72] == 4'hc;
+  assign \$218  = \$216  & \$217 ;
+  assign \$219  = cm_run & word[64];
+  assign \$220  = word[69:65] == 4'hd;
+  assign \$221  = \$219  & \$220 ;
+  assign \$222  = cm_run & word[71];
+  assign \$223  = word[76:72] == 4'hd;
+  assign \$224  = \$222  & \$223 ;
+  assign \$225  = cm_run & word[78];
+  assign \$226  = word[83:79] == 4'hd;
+  assign \$227  = \$225  & \$226 ;
+  assign \$228  = cm_run & word[64];
+  assign \$229  = word[69:65] == 4'he;
+  assign \$230  = \$228  & \$229 ;
+  assign \$231  = cm_run & word[78];
+  assign \$232  = word[83:79] == 4'he;
+  assign \$233  = \$231  & \$232 ;
+  assign \$234  = cm_run & word[64];
+  assign \$235  = word[69:65] == 4'hf;
+  assign \$236  = \$234  & \$235 ;
+  assign \$237  = cm_run & word[78];
+  assign \$238  = word[83:79] == 4'hf;
+  assign \$239  = \$237  & \$238 ;
+  assign \$240  = cm_run & word[71];
+  assign \$241  = word[76:72] == 5'h10;
+  assign \$242  = \$240  & \$241 ;
+  assign \$243  = cm_run & word[78];
+  assign \$244  = word[83:79] == 5'h10;
+  assign \$245  = \$243  & \$244 ;
+  assign \$246  = cm_run & word[71];
+  assign \$247  = word[76:72] == 5'h11;
+  assign \$248  = \$246  & \$247 ;
+  assign \$249  = cm_run & word[78];
+  assign \$250  = word[83:79] == 5'h11;
+  assign \$251  = \$249  & \$250 ;
+  assign \$252  = cm_run & word[64];
+  assign \$253  = word[69:65] == 5'h12;
+  assign \$254  = \$252  & \$253 ;
+  assign \$255  = cm_run & word[78];
+  assign \$256  = word[83:79] == 5'h12;
+  assign \$257  = \$255  & \$256 ;
+  assign \$258  = cm_run & word[78];
+  assign \$259  = word[83:79] == 5'h13;
+  assign \$260  = \$258  & \$259 ;
+  assign \$261  = cm_run & word[78];
+  assign \$262  = word[83:79] == 5'h14;
+  assign \$263  = \$261  & \$262 ;
+  assign \$264  = cm_run & word[78];
+  assign \$265  = word[83:79] == 5'h15;
+  assign \$266  = \$264  & \$265 ;
+  assign \$267  = cm_run & word[71];
+  assign \$268  = word[76:72] == 5'h16;
+  assign \$269  = \$267  & \$268 ;
+  assign \$270  = cm_run & word[57];
+  assign \$271  = word[62:58] == 5'h17;
+  assign \$272  = \$270  & \$271 ;
+  assign \$273  = cm_run & word[64];
+  assign \$274  = word[69:65] == 5'h17;
+  assign \$275  = \$273  & \$274 ;
+  assign \$276  = cm_run & word[78];
+  assign \$277  = word[83:79] == 5'h17;
+  assign \$278  = \$276  & \$277 ;
+  assign \$279  = cm_run & word[78];
+  assign \$280  = word[83:79] == 5'h18;
+  assign \$281  = \$279  & \$280 ;
+  assign \$282  = cm_run & word[78];
+  assign \$283  = word[83:79] == 5'h19;
+  assign \$284  = \$282  & \$283 ;
+  assign \$285  = cm_run & word[71];
+  assign \$286  = word[76:72] == 5'h1a;
+  assign \$287  = \$285  & \$286 ;
+  assign \$288  = cm_run & word[78];
+  assign \$289  = word[83:79] == 5'h1b;
+  assign \$290  = \$288  & \$289 ;
+  assign \$291  = cm_run & word[78];
+  assign \$292  = word[83:79] == 5'h1c;
+  assign \$293  = \$291  & \$292 ;
+  assign \$294  = cm_run & word[71];
+  assign \$295  = word[76:72] == 5'h1d;
+  assign \$296  = \$294  & \$295 ;
+  assign \$297  = cm_run & word[78];
+  assign \$298  = word[83:79] == 5'h1e;
+  assign \$299  = \$297  & \$298 ;
+  assign \$300  = wp__addr + word[56];
+  assign \$301  = \$300  + word[63];
+  assign \$302  = \$301  + word[70];
+  assign \$303  = \$302  + word[77];
+  assign \$304  = cm_run & word[84];
+  assign \$305  = $signed(arith_r_out) > $signed(bmax0);
+  assign \$306  = \$304  & \$305 ;
+  assign \$307  = cm_run & word[85];
+  assign \$308  = $signed(arith_r_out) > $signed(bmax1);
+  assign \$309  = \$307  & \$308 ;
+  assign \$310  = cm_run & word[86];
+  assign \$311  = $signed(arith_r_out) > $signed(bmax2);
+  assign \$312  = \$310  & \$311 ;
+  assign \$313  = cm_run & word[87];
+  assign \$314  = $signed(arith_r_out) > $signed(bmax3);
+  assign \$315  = \$313  & \$314 ;
+  assign \$316  = cm_run & word[88];
+  assign \$317  = $signed(arith_r_out) > $signed(bmax4);
+  assign \$318  = \$316  & \$317 ;
+  assign \$319  = cm_run & word[89];
+  assign \$320  = $signed(arith_r_out) > $signed(bmax5);
+  assign \$321  = \$319  & \$320 ;
+  assign \$322  = cm_run & word[90];
+  assign \$323  = $signed(arith_r_out) > $signed(bmax6);
+  assign \$324  = \$322  & \$323 ;
+  assign \$325  = cm_run & word[91];
+  assign \$326  = $signed(arith_r_out) > $signed(bmax7);
+  assign \$327  = \$325  & \$326 ;
+  assign \$329  = $signed(bmax1) < $signed(bmax0);
+  assign \$332  = \$331  ? bmax1 : bmax0;
+  assign \$334  = $signed(bmax1) < $signed(bmax0);
+  assign \$337  = \$336  ? 3'h1 : 3'h0;
+  assign \$340  = $signed(bmax3) < $signed(bmax2);
+  assign \$343  = \$342  ? bmax3 : bmax2;
+  assign \$345  = $signed(bmax3) < $signed(bmax2);
+  assign \$348  = \$347  ? 3'h3 : 3'h2;
+  assign \$351  = $signed(bmax5) < $signed(bmax4);
+  assign \$354  = \$353  ? bmax5 : bmax4;
+  assign \$356  = $signed(bmax5) < $signed(bmax4);
+  assign \$359  = \$358  ? 3'h5 : 3'h4;
+  assign \$362  = $signed(bmax7) < $signed(bmax6);
   \ikcordic_wb.coproc.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
@@ -2924,16 +2960,6 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   );
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    rom_addr = 8'h00;
-    casez (cm_state)
-      3'h0:
-          rom_addr = 8'h00;
-      3'h1:
-          rom_addr = \$9 [7:0];
-    endcase
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     cm_starting = 1'h0;
     casez (cm_state)
       3'h0:
@@ -2954,6 +2980,16 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    rom_addr = 8'h01;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          rom_addr = \$10 [7:0];
+    endcase
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     choose_step = 1'h0;
     casez (cm_state)
       3'h0:
@@ -2968,8 +3004,8 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    trace_raddr = \$31 [7:0];
-    if (\$38 ) begin
+    trace_raddr = \$32 [7:0];
+    if (\$39 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -3233,7 +3269,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     rp__en = 1'h0;
-    if (\$38 ) begin
+    if (\$39 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -3497,7 +3533,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     irq_clear = 2'h0;
-    if (\$43 ) begin
+    if (\$44 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3545,7 +3581,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
     write_start = 1'h0;
-    if (\$43 ) begin
+    if (\$44 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3597,514 +3633,488 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$496  = 92'h0000000000000000a0f2000;
+          \$497  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$496  = 92'h000000000000000508f6000;
+          \$497  = 92'h000000000000000508f6000;
       8'h02:
-          \$496  = 92'h0000000000000009a8f6000;
+          \$497  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$496  = 92'h000000000000003b4816000;
+          \$497  = 92'h000000000000003b4816000;
       8'h04:
-          \$496  = 92'h000000000000003b4e26000;
+          \$497  = 92'h000000000000003b4e26000;
       8'h05:
-          \$496  = 92'h0006000000a6003264ce000;
+          \$497  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$496  = 92'h000600000096003b482e01c;
+          \$497  = 92'h000600000096003b482e01c;
       8'h07:
-          \$496  = 92'h0002000000b6003a64e6041;
+          \$497  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$496  = 92'h000e00000002003b4236000;
+          \$497  = 92'h000e00000002003b4236000;
       8'h09:
-          \$496  = 92'h0016000000820035c476000;
+          \$497  = 92'h0016000000820035c476000;
       8'h0a:
-          \$496  = 92'h00020000010600280806000;
+          \$497  = 92'h00020000010600280806000;
       8'h0b:
-          \$496  = 92'h0006000000620035e87e000;
+          \$497  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$496  = 92'h001e000000c60039e876000;
+          \$497  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$496  = 92'h0096000000720014e676000;
+          \$497  = 92'h0096000000720014e676000;
       8'h0e:
-          \$496  = 92'h00020000061a0028c82e000;
+          \$497  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$496  = 92'h00020000011600286816000;
+          \$497  = 92'h00020000011600286816000;
       8'h10:
-          \$496  = 92'h00020000064a0028e836000;
+          \$497  = 92'h00020000064a0028e836000;
       8'h11:
-          \$496  = 92'h00020000067a0028e82e000;
+          \$497  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$496  = 92'h0026000006aa003b481e000;
+          \$497  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$496  = 92'h00020000062a00294e46000;
+          \$497  = 92'h00020000062a00294e46000;
       8'h14:
-          \$496  = 92'h009e00000126002ec8ce3a4;
+          \$497  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$496  = 92'h00020000065a0029684e043;
+          \$497  = 92'h00020000065a0029684e043;
       8'h16:
-          \$496  = 92'h00020000068a00296846000;
+          \$497  = 92'h00020000068a00296846000;
       8'h17:
-          \$496  = 92'h00a600000032003b4876000;
+          \$497  = 92'h00a600000032003b4876000;
       8'h18:
-          \$496  = 92'h00020000063a002b44ce000;
+          \$497  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$496  = 92'h002600000162000dea06000;
+          \$497  = 92'h002600000162000dea06000;
       8'h1a:
-          \$496  = 92'h00020000066a002b48ce000;
+          \$497  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$496  = 92'h002e0000069a0011ea46000;
+          \$497  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$496  = 92'h002e0000060200134826000;
+          \$497  = 92'h002e0000060200134826000;
       8'h1d:
-          \$496  = 92'h00020000070a003a6afe000;
+          \$497  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$496  = 92'h00ae000006ba003b4246000;
+          \$497  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$496  = 92'h00020000072a003a64fe000;
+          \$497  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$496  = 92'h0002000006ca00296226000;
+          \$497  = 92'h0002000006ca00296226000;
       8'h21:
-          \$496  = 92'h002f6c05f75a1b7b08d6000;
+          \$497  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$496  = 92'h00360000071a0019622e000;
+          \$497  = 92'h00360000071a0019622e000;
       8'h23:
-          \$496  = 92'h002e000005f20038a8fe000;
+          \$497  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$496  = 92'h00020000073a002a622e000;
+          \$497  = 92'h00020000073a002a622e000;
       8'h25:
-          \$496  = 92'h00ae000006da00274c86000;
+          \$497  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$496  = 92'h0036000000e200282a8e000;
+          \$497  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$496  = 92'h0002000006ea0028ec26000;
+          \$497  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$496  = 92'h002e0000076a00274886000;
+          \$497  = 92'h002e0000076a00274886000;
       8'h29:
-          \$496  = 92'h00020000074a0010aace000;
+          \$497  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$496  = 92'h00020000078a003a6cfe000;
+          \$497  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$496  = 92'h002e000000f2003b423d884;
+          \$497  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$496  = 92'h0002000006fa002b4ecc809;
+          \$497  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$496  = 92'h0002000007ba003a6afca8d;
+          \$497  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$496  = 92'h00060000077a003b4256001;
+          \$497  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$496  = 92'h00160001f79a26faced6320;
+          \$497  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$496  = 92'h003e00000042003ae636041;
+          \$497  = 92'h003e00000042003ae636041;
       8'h31:
-          \$496  = 92'h0006000007ea00084606000;
+          \$497  = 92'h0006000007ea00084606000;
       8'h32:
-          \$496  = 92'h0016000007ca003b4c5e000;
+          \$497  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$496  = 92'h004600000012003b4e66000;
+          \$497  = 92'h004600000012003b4e66000;
       8'h34:
-          \$496  = 92'h00ae0000017200386ece000;
+          \$497  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$496  = 92'h004e00000182003a46ce000;
+          \$497  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$496  = 92'h00ae000007aa003a4686000;
+          \$497  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$496  = 92'h004e000000220038663e000;
+          \$497  = 92'h004e000000220038663e000;
       8'h38:
-          \$496  = 92'h005600000052003aa626000;
+          \$497  = 92'h005600000052003aa626000;
       8'h39:
-          \$496  = 92'h0002000001e2002a4e1e000;
+          \$497  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$496  = 92'h0002000001c20028681e000;
+          \$497  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$496  = 92'h0002000003c20028681e000;
+          \$497  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$496  = 92'h0002000003e2002a481e000;
+          \$497  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$496  = 92'h001e000005c200084886000;
+          \$497  = 92'h001e000005c200084886000;
       8'h3e:
-          \$496  = 92'h0002000001f2003b4cce000;
+          \$497  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$496  = 92'h0002000001d2003b44ce000;
+          \$497  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$496  = 92'h0002000003d2003b44ce000;
+          \$497  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$496  = 92'h0002000003f2003b44ce000;
+          \$497  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$496  = 92'h0006000007da003804fe000;
+          \$497  = 92'h0006000007da003804fe000;
       8'h43:
-          \$496  = 92'h001600000202003b4236000;
+          \$497  = 92'h001600000202003b4236000;
       8'h44:
-          \$496  = 92'h00020000021200382426380;
+          \$497  = 92'h00020000021200382426380;
       8'h45:
-          \$496  = 92'h00160000041200383016041;
+          \$497  = 92'h00160000041200383016041;
       8'h46:
-          \$496  = 92'h00020258b402367b510609c;
+          \$497  = 92'h00020258b402367b510609c;
       8'h47:
-          \$496  = 92'h0002000af7fa326a6002041;
+          \$497  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$496  = 92'h0006000df882347b4d06000;
+          \$497  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$496  = 92'h0f0200000812003b4102000;
+          \$497  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$496  = 92'hf0036c000932287a80ea000;
+          \$497  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$496  = 92'h00000000000000392e8e000;
+          \$497  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$496  = 92'h000e0000080a003b5106000;
+          \$497  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h4e:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h4f:
-          \$496  = 92'h004e00000152003920ca000;
+          \$497  = 92'h004e00000152003920ca000;
       8'h50:
-          \$496  = 92'h330200000832003b5106000;
+          \$497  = 92'h330200000832003b5106000;
       8'h51:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h52:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h53:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h54:
-          \$496  = 92'hcc02000008c2003b4102000;
+          \$497  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h56:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h57:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h58:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h59:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h5a:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h5b:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h5c:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h5d:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h5e:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h5f:
-          \$496  = 92'h00004c000000447a20da000;
+          \$497  = 92'h00004c000000447a20da000;
       8'h60:
-          \$496  = 92'h00000000000000388eee000;
+          \$497  = 92'h00000000000000388eee000;
       8'h61:
-          \$496  = 92'h0000cc00000084792ede000;
+          \$497  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$496  = 92'h00000000000000398eee000;
+          \$497  = 92'h00000000000000398eee000;
       8'h63:
-          \$496  = 92'h00000000000000390e1e000;
+          \$497  = 92'h00000000000000390e1e000;
       8'h64:
-          \$496  = 92'h009e0000023200391055900;
+          \$497  = 92'h009e0000023200391055900;
       8'h65:
-          \$496  = 92'h00ae000005d2003910cd18d;
+          \$497  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$496  = 92'h001600000432003b5105901;
+          \$497  = 92'h001600000432003b5105901;
       8'h67:
-          \$496  = 92'h0046000005e2003900c9219;
+          \$497  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$496  = 92'h030200000822003b510418d;
+          \$497  = 92'h030200000822003b510418d;
       8'h69:
-          \$496  = 92'h0c02000008b2003b4100219;
+          \$497  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$496  = 92'hc00200000972003b4102001;
+          \$497  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h6c:
-          \$496  = 92'h300200000942003b4102000;
+          \$497  = 92'h300200000942003b4102000;
       8'h6d:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h6e:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h6f:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h70:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h71:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h72:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h73:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h74:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h75:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h76:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h77:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h78:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h79:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h7a:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h7b:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h7c:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h7d:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h7e:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h7f:
-          \$496  = 92'h0000005810004c7b40d2000;
+          \$497  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$496  = 92'h000001781000484b44d6000;
+          \$497  = 92'h000001781000484b44d6000;
       8'h81:
-          \$496  = 92'h000001f810008c7b4ad6000;
+          \$497  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$496  = 92'h000001b810004a7b44d6000;
+          \$497  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$496  = 92'h000002f81000885b44d6000;
+          \$497  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$496  = 92'h000201d812728a7b4ad629c;
+          \$497  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$496  = 92'h009e000002d2003b445e041;
+          \$497  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$496  = 92'h000200000472003b446629c;
+          \$497  = 92'h000200000472003b446629c;
       8'h87:
-          \$496  = 92'h0002000002e2003b45063d5;
+          \$497  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$496  = 92'h009e000004d2003b4102041;
+          \$497  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$496  = 92'h0002000004e2003b4102394;
+          \$497  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$496  = 92'h0002000002a2003b41023cd;
+          \$497  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$496  = 92'h0002000004a2003b41023d9;
+          \$497  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$496  = 92'h000000000000003b4102041;
+          \$497  = 92'h000000000000003b4102041;
       8'h8d:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h8e:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h8f:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h90:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h91:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h92:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h93:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h94:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h95:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h96:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h97:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h98:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h99:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h9a:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h9b:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h9c:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h9d:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h9e:
-          \$496  = 92'h000000000000003b4102000;
+          \$497  = 92'h000000000000003b4102000;
       8'h9f:
-          \$496  = 92'h0000bc001000517b20d2400;
+          \$497  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$496  = 92'h000000000000003aa24e041;
+          \$497  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$496  = 92'h0000dc001000917b2ed6410;
+          \$497  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$496  = 92'h0000040000005e7a02de041;
+          \$497  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$496  = 92'h000000000000003aae5e000;
+          \$497  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$496  = 92'h0096040002c29e7a0ede000;
+          \$497  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$496  = 92'h00770c000322577aaede000;
+          \$497  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$496  = 92'h009f1c0004c2977aaede000;
+          \$497  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$496  = 92'h000200000302000b4ece000;
+          \$497  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$496  = 92'h001600000522001e0a4e000;
+          \$497  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$496  = 92'h000200000502001b4cce000;
+          \$497  = 92'h000200000502001b4cce000;
       8'haa:
-          \$496  = 92'h007600000332001e0a66000;
+          \$497  = 92'h007600000332001e0a66000;
       8'hab:
-          \$496  = 92'h005e0000053200220c5e000;
+          \$497  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$496  = 92'h007e00000312003aacce000;
+          \$497  = 92'h007e00000312003aacce000;
       8'had:
-          \$496  = 92'h006e00000352001dae76000;
+          \$497  = 92'h006e00000352001dae76000;
       8'hae:
-          \$496  = 92'h00be00000512003aacce000;
+          \$497  = 92'h00be00000512003aacce000;
       8'haf:
-          \$496  = 92'h007e00000362001dae66000;
+          \$497  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$496  = 92'h00160000055200220c0e000;
+          \$497  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$496  = 92'h008600000342001e6c76000;
+          \$497  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$496  = 92'h007600000382001dcc66000;
+          \$497  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$496  = 92'h00860000054200224c7e000;
+          \$497  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$496  = 92'h00be0000039200224c4e000;
+          \$497  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$496  = 92'h008e000005620021cc7e000;
+          \$497  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$496  = 92'h005e000003a20021cc4e000;
+          \$497  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$496  = 92'h0086000003b2003a0c5e000;
+          \$497  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$496  = 92'h00c60000058200395066000;
+          \$497  = 92'h00c60000058200395066000;
       8'hb9:
-          \$496  = 92'h00ce00000592003a106e000;
+          \$497  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$496  = 92'h00dfac0005a2527a9106000;
+          \$497  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$496  = 92'h00e6000005b20038eeae000;
+          \$497  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$496  = 92'h8103dc000842927a9106000;
+          \$497  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$496  = 92'h01020000086200380eae000;
+          \$497  = 92'h01020000086200380eae000;
       8'hbe:
-          \$496  = 92'h42020000087200395096000;
+          \$497  = 92'h42020000087200395096000;
       8'hbf:
-          \$496  = 92'h00f600000372003a100e000;
+          \$497  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$496  = 92'h4102000008520038f0c6000;
+          \$497  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$496  = 92'h003e000005720039509e000;
+          \$497  = 92'h003e000005720039509e000;
       8'hc2:
-          \$496  = 92'h820200000892003a107e000;
+          \$497  = 92'h820200000892003a107e000;
       8'hc3:
-          \$496  = 92'h0202000008a2003810c6000;
+          \$497  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$496  = 92'h2402000008d2003950a6000;
+          \$497  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$496  = 92'h1402000008e2003950b6000;
+          \$497  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$496  = 92'h0402000008f2003950be000;
+          \$497  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$496  = 92'h1802000009020039504e000;
+          \$497  = 92'h1802000009020039504e000;
       8'hc8:
-          \$496  = 92'h28020000091200395076000;
+          \$497  = 92'h28020000091200395076000;
       8'hc9:
-          \$496  = 92'h080200000922003b5106000;
+          \$497  = 92'h080200000922003b5106000;
       8'hca:
-          \$496  = 92'h100200000952003b4102000;
+          \$497  = 92'h100200000952003b4102000;
       8'hcb:
-          \$496  = 92'h200200000962003b4102000;
+          \$497  = 92'h200200000962003b4102000;
       8'hcc:
-          \$496  = 92'h400200000982003b4102000;
+          \$497  = 92'h400200000982003b4102000;
       8'hcd:
-          \$496  = 92'h800200000992003b4102000;
+          \$497  = 92'h800200000992003b4102000;
       default:
-          \$496  = 92'h00000000000000000000000;
+          \$497  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$496  = 92'h00000000000000000000000;
+      \$497  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$497  = \$60 ;
+    (* full_case = 1 *)
+    if (cm_run) begin
+      \$498  = rom_word;
+    end else begin
+      \$498  = 92'h0000000000000000a0f2000;
+    end
     if (rst) begin
-      \$497  = 16'h0000;
+      \$498  = 92'h00000000000000000000000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$498  = \$71 ;
-    if (rst) begin
-      \$498  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$499  = \$77 ;
+    \$499  = \$61 ;
     if (rst) begin
       \$499  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$500  = \$114 ;
+    \$500  = \$72 ;
     if (rst) begin
       \$500  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$501  = \$142 ;
+    \$501  = \$78 ;
     if (rst) begin
       \$501  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$502  = \$157 ;
+    \$502  = \$115 ;
     if (rst) begin
       \$502  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$503  = rf0;
-    if (\$160 ) begin
-      \$503  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$503  = h_py;
-          end
-    endcase
+    \$503  = \$143 ;
     if (rst) begin
       \$503  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$504  = rf1;
-    if (\$163 ) begin
-      \$504  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$504  = h_px;
-          end
-    endcase
+    \$504  = \$158 ;
     if (rst) begin
       \$504  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$505  = rf2;
-    if (\$166 ) begin
-      \$505  = cordic_x_out;
-    end
-    if (\$169 ) begin
-      \$505  = cordic_y_out;
-    end
-    if (\$172 ) begin
+    \$505  = rf0;
+    if (\$161 ) begin
       \$505  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$505  = h_pz;
+            \$505  = h_py;
           end
     endcase
     if (rst) begin
@@ -4113,14 +4123,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$506  = rf3;
-    if (\$175 ) begin
+    \$506  = rf1;
+    if (\$164 ) begin
       \$506  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$506  = h_cur1;
+            \$506  = h_px;
           end
     endcase
     if (rst) begin
@@ -4129,17 +4139,20 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$507  = rf4;
-    if (\$178 ) begin
-      \$507  = cordic_z_out;
+    \$507  = rf2;
+    if (\$167 ) begin
+      \$507  = cordic_x_out;
     end
-    if (\$181 ) begin
+    if (\$170 ) begin
+      \$507  = cordic_y_out;
+    end
+    if (\$173 ) begin
       \$507  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$507  = h_cur4;
+            \$507  = h_pz;
           end
     endcase
     if (rst) begin
@@ -4148,14 +4161,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$508  = rf5;
-    if (\$184 ) begin
+    \$508  = rf3;
+    if (\$176 ) begin
       \$508  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$508  = h_ay;
+            \$508  = h_cur1;
           end
     endcase
     if (rst) begin
@@ -4164,14 +4177,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$509  = rf6;
-    if (\$187 ) begin
+    \$509  = rf4;
+    if (\$179 ) begin
+      \$509  = cordic_z_out;
+    end
+    if (\$182 ) begin
       \$509  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$509  = h_ny;
+            \$509  = h_cur4;
           end
     endcase
     if (rst) begin
@@ -4180,17 +4196,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$510  = rf7;
-    if (\$190 ) begin
-      \$510  = cordic_x_out;
-    end
-    if (\$193 ) begin
+    \$510  = rf5;
+    if (\$185 ) begin
       \$510  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$510  = h_oy;
+            \$510  = h_ay;
           end
     endcase
     if (rst) begin
@@ -4199,14 +4212,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$511  = rf8;
-    if (\$196 ) begin
+    \$511  = rf6;
+    if (\$188 ) begin
       \$511  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$511  = h_ax;
+            \$511  = h_ny;
           end
     endcase
     if (rst) begin
@@ -4215,14 +4228,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$512  = rf9;
-    if (\$199 ) begin
+    \$512  = rf7;
+    if (\$191 ) begin
+      \$512  = cordic_x_out;
+    end
+    if (\$194 ) begin
       \$512  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$512  = h_cur5;
+            \$512  = h_oy;
           end
     endcase
     if (rst) begin
@@ -4231,14 +4247,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$513  = rf10;
-    if (\$202 ) begin
+    \$513  = rf8;
+    if (\$197 ) begin
       \$513  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$513  = h_nx;
+            \$513  = h_ax;
           end
     endcase
     if (rst) begin
@@ -4247,23 +4263,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$514  = rf11;
-    if (\$205 ) begin
-      \$514  = cordic_x_out;
-    end
-    if (\$208 ) begin
-      \$514  = cordic_y_out;
-    end
-    if (\$211 ) begin
-      \$514  = cordic_z_out;
-    end
-    if (\$214 ) begin
+    \$514  = rf9;
+    if (\$200 ) begin
       \$514  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$514  = h_ox;
+            \$514  = h_cur5;
           end
     endcase
     if (rst) begin
@@ -4272,14 +4279,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$515  = rf12;
-    if (\$217 ) begin
-      \$515  = cordic_z_out;
+    \$515  = rf10;
+    if (\$203 ) begin
+      \$515  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$515  = h_cur2;
+            \$515  = h_nx;
           end
     endcase
     if (rst) begin
@@ -4288,20 +4295,23 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$516  = rf13;
-    if (\$220 ) begin
+    \$516  = rf11;
+    if (\$206 ) begin
+      \$516  = cordic_x_out;
+    end
+    if (\$209 ) begin
       \$516  = cordic_y_out;
     end
-    if (\$223 ) begin
+    if (\$212 ) begin
       \$516  = cordic_z_out;
     end
-    if (\$226 ) begin
+    if (\$215 ) begin
       \$516  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$516  = h_cur3;
+            \$516  = h_ox;
           end
     endcase
     if (rst) begin
@@ -4310,17 +4320,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$517  = rf14;
-    if (\$229 ) begin
-      \$517  = cordic_y_out;
-    end
-    if (\$232 ) begin
-      \$517  = arith_r_out;
+    \$517  = rf12;
+    if (\$218 ) begin
+      \$517  = cordic_z_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$517  = h_cur6;
+            \$517  = h_cur2;
           end
     endcase
     if (rst) begin
@@ -4329,17 +4336,20 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$518  = rf15;
-    if (\$235 ) begin
+    \$518  = rf13;
+    if (\$221 ) begin
       \$518  = cordic_y_out;
     end
-    if (\$238 ) begin
+    if (\$224 ) begin
+      \$518  = cordic_z_out;
+    end
+    if (\$227 ) begin
       \$518  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$518  = h_az;
+            \$518  = h_cur3;
           end
     endcase
     if (rst) begin
@@ -4348,17 +4358,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$519  = rf16;
-    if (\$241 ) begin
-      \$519  = cordic_z_out;
+    \$519  = rf14;
+    if (\$230 ) begin
+      \$519  = cordic_y_out;
     end
-    if (\$244 ) begin
+    if (\$233 ) begin
       \$519  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$519  = h_nz;
+            \$519  = h_cur6;
           end
     endcase
     if (rst) begin
@@ -4367,17 +4377,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$520  = rf17;
-    if (\$247 ) begin
-      \$520  = cordic_z_out;
+    \$520  = rf15;
+    if (\$236 ) begin
+      \$520  = cordic_y_out;
     end
-    if (\$250 ) begin
+    if (\$239 ) begin
       \$520  = arith_r_out;
     end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$520  = h_oz;
+            \$520  = h_az;
           end
     endcase
     if (rst) begin
@@ -4386,31 +4396,49 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$521  = rf18;
-    if (\$253 ) begin
-      \$521  = cordic_y_out;
+    \$521  = rf16;
+    if (\$242 ) begin
+      \$521  = cordic_z_out;
     end
-    if (\$256 ) begin
+    if (\$245 ) begin
       \$521  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$521  = h_nz;
+          end
+    endcase
     if (rst) begin
       \$521  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$522  = rf19;
-    if (\$259 ) begin
+    \$522  = rf17;
+    if (\$248 ) begin
+      \$522  = cordic_z_out;
+    end
+    if (\$251 ) begin
       \$522  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$522  = h_oz;
+          end
+    endcase
     if (rst) begin
       \$522  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$523  = rf20;
-    if (\$262 ) begin
+    \$523  = rf18;
+    if (\$254 ) begin
+      \$523  = cordic_y_out;
+    end
+    if (\$257 ) begin
       \$523  = arith_r_out;
     end
     if (rst) begin
@@ -4419,8 +4447,8 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$524  = rf21;
-    if (\$265 ) begin
+    \$524  = rf19;
+    if (\$260 ) begin
       \$524  = arith_r_out;
     end
     if (rst) begin
@@ -4429,9 +4457,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$525  = rf22;
-    if (\$268 ) begin
-      \$525  = cordic_z_out;
+    \$525  = rf20;
+    if (\$263 ) begin
+      \$525  = arith_r_out;
     end
     if (rst) begin
       \$525  = 16'h0000;
@@ -4439,14 +4467,8 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$526  = rf23;
-    if (\$271 ) begin
-      \$526  = cordic_x_out;
-    end
-    if (\$274 ) begin
-      \$526  = cordic_y_out;
-    end
-    if (\$277 ) begin
+    \$526  = rf21;
+    if (\$266 ) begin
       \$526  = arith_r_out;
     end
     if (rst) begin
@@ -4455,9 +4477,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$527  = rf24;
-    if (\$280 ) begin
-      \$527  = arith_r_out;
+    \$527  = rf22;
+    if (\$269 ) begin
+      \$527  = cordic_z_out;
     end
     if (rst) begin
       \$527  = 16'h0000;
@@ -4465,8 +4487,14 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$528  = rf25;
-    if (\$283 ) begin
+    \$528  = rf23;
+    if (\$272 ) begin
+      \$528  = cordic_x_out;
+    end
+    if (\$275 ) begin
+      \$528  = cordic_y_out;
+    end
+    if (\$278 ) begin
       \$528  = arith_r_out;
     end
     if (rst) begin
@@ -4475,9 +4503,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$529  = rf26;
-    if (\$286 ) begin
-      \$529  = cordic_z_out;
+    \$529  = rf24;
+    if (\$281 ) begin
+      \$529  = arith_r_out;
     end
     if (rst) begin
       \$529  = 16'h0000;
@@ -4485,8 +4513,8 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$530  = rf27;
-    if (\$289 ) begin
+    \$530  = rf25;
+    if (\$284 ) begin
       \$530  = arith_r_out;
     end
     if (rst) begin
@@ -4495,9 +4523,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$531  = rf28;
-    if (\$292 ) begin
-      \$531  = arith_r_out;
+    \$531  = rf26;
+    if (\$287 ) begin
+      \$531  = cordic_z_out;
     end
     if (rst) begin
       \$531  = 16'h0000;
@@ -4505,9 +4533,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$532  = rf29;
-    if (\$295 ) begin
-      \$532  = cordic_z_out;
+    \$532  = rf27;
+    if (\$290 ) begin
+      \$532  = arith_r_out;
     end
     if (rst) begin
       \$532  = 16'h0000;
@@ -4515,8 +4543,8 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$533  = rf30;
-    if (\$298 ) begin
+    \$533  = rf28;
+    if (\$293 ) begin
       \$533  = arith_r_out;
     end
     if (rst) begin
@@ -4525,26 +4553,18 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$534  = wp__addr;
-    if (cm_run) begin
-      \$534  = \$302 [7:0];
+    \$534  = rf29;
+    if (\$296 ) begin
+      \$534  = cordic_z_out;
     end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$534  = 8'h1f;
-          end
-    endcase
     if (rst) begin
-      \$534  = 8'h00;
+      \$534  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$535  = bmax0;
-    if (cm_starting) begin
-      \$535  = 16'h0000;
-    end else if (\$305 ) begin
+    \$535  = rf30;
+    if (\$299 ) begin
       \$535  = arith_r_out;
     end
     if (rst) begin
@@ -4553,22 +4573,26 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$536  = bmax1;
-    if (cm_starting) begin
-      \$536  = 16'h0000;
-    end else if (\$308 ) begin
-      \$536  = arith_r_out;
+    \$536  = wp__addr;
+    if (cm_run) begin
+      \$536  = \$303 [7:0];
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$536  = 8'h1f;
+          end
+    endcase
     if (rst) begin
-      \$536  = 16'h0000;
+      \$536  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$537  = bmax2;
+    \$537  = bmax0;
     if (cm_starting) begin
       \$537  = 16'h0000;
-    end else if (\$311 ) begin
+    end else if (\$306 ) begin
       \$537  = arith_r_out;
     end
     if (rst) begin
@@ -4577,10 +4601,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$538  = bmax3;
+    \$538  = bmax1;
     if (cm_starting) begin
       \$538  = 16'h0000;
-    end else if (\$314 ) begin
+    end else if (\$309 ) begin
       \$538  = arith_r_out;
     end
     if (rst) begin
@@ -4589,10 +4613,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$539  = bmax4;
+    \$539  = bmax2;
     if (cm_starting) begin
       \$539  = 16'h0000;
-    end else if (\$317 ) begin
+    end else if (\$312 ) begin
       \$539  = arith_r_out;
     end
     if (rst) begin
@@ -4601,10 +4625,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$540  = bmax5;
+    \$540  = bmax3;
     if (cm_starting) begin
       \$540  = 16'h0000;
-    end else if (\$320 ) begin
+    end else if (\$315 ) begin
       \$540  = arith_r_out;
     end
     if (rst) begin
@@ -4613,10 +4637,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$541  = bmax6;
+    \$541  = bmax4;
     if (cm_starting) begin
       \$541  = 16'h0000;
-    end else if (\$323 ) begin
+    end else if (\$318 ) begin
       \$541  = arith_r_out;
     end
     if (rst) begin
@@ -4625,10 +4649,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$542  = bmax7;
+    \$542  = bmax5;
     if (cm_starting) begin
       \$542  = 16'h0000;
-    end else if (\$326 ) begin
+    end else if (\$321 ) begin
       \$542  = arith_r_out;
     end
     if (rst) begin
@@ -4637,9 +4661,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$543  = choose0_d0;
-    if (choose_step) begin
-      \$543  = \$331 ;
+    \$543  = bmax6;
+    if (cm_starting) begin
+      \$543  = 16'h0000;
+    end else if (\$324 ) begin
+      \$543  = arith_r_out;
     end
     if (rst) begin
       \$543  = 16'h0000;
@@ -4647,119 +4673,121 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$544  = choose0_i0;
-    if (choose_step) begin
-      \$544  = \$336 ;
+    \$544  = bmax7;
+    if (cm_starting) begin
+      \$544  = 16'h0000;
+    end else if (\$327 ) begin
+      \$544  = arith_r_out;
     end
     if (rst) begin
-      \$544  = 3'h0;
+      \$544  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$545  = choose0_f0;
+    \$545  = choose0_d0;
     if (choose_step) begin
-      \$545  = \$337 ;
+      \$545  = \$332 ;
     end
     if (rst) begin
-      \$545  = 1'h0;
+      \$545  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$546  = choose0_d1;
+    \$546  = choose0_i0;
     if (choose_step) begin
-      \$546  = \$342 ;
+      \$546  = \$337 ;
     end
     if (rst) begin
-      \$546  = 16'h0000;
+      \$546  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$547  = choose0_i1;
+    \$547  = choose0_f0;
     if (choose_step) begin
-      \$547  = \$347 ;
+      \$547  = \$338 ;
     end
     if (rst) begin
-      \$547  = 3'h0;
+      \$547  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$548  = choose0_f1;
+    \$548  = choose0_d1;
     if (choose_step) begin
-      \$548  = \$348 ;
+      \$548  = \$343 ;
     end
     if (rst) begin
-      \$548  = 1'h0;
+      \$548  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$549  = choose0_d2;
+    \$549  = choose0_i1;
     if (choose_step) begin
-      \$549  = \$353 ;
+      \$549  = \$348 ;
     end
     if (rst) begin
-      \$549  = 16'h0000;
+      \$549  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$550  = choose0_i2;
+    \$550  = choose0_f1;
     if (choose_step) begin
-      \$550  = \$358 ;
+      \$550  = \$349 ;
     end
     if (rst) begin
-      \$550  = 3'h0;
+      \$550  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$551  = choose0_f2;
+    \$551  = choose0_d2;
     if (choose_step) begin
-      \$551  = \$359 ;
+      \$551  = \$354 ;
     end
     if (rst) begin
-      \$551  = 1'h0;
+      \$551  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$552  = choose0_d3;
+    \$552  = choose0_i2;
     if (choose_step) begin
-      \$552  = \$364 ;
+      \$552  = \$359 ;
     end
     if (rst) begin
-      \$552  = 16'h0000;
+      \$552  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$553  = choose0_i3;
+    \$553  = choose0_f2;
     if (choose_step) begin
-      \$553  = \$369 ;
+      \$553  = \$360 ;
     end
     if (rst) begin
-      \$553  = 3'h0;
+      \$553  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$554  = choose0_f3;
+    \$554  = choose0_d3;
     if (choose_step) begin
-      \$554  = \$370 ;
+      \$554  = \$365 ;
     end
     if (rst) begin
-      \$554  = 1'h0;
+      \$554  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$555  = chosen;
+    \$555  = choose0_i3;
     if (choose_step) begin
-      \$555  = \$397 ;
+      \$555  = \$370 ;
     end
     if (rst) begin
       \$555  = 3'h0;
@@ -4767,9 +4795,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$556  = feasible_any;
+    \$556  = choose0_f3;
     if (choose_step) begin
-      \$556  = \$400 ;
+      \$556  = \$371 ;
     end
     if (rst) begin
       \$556  = 1'h0;
@@ -4777,72 +4805,41 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$557  = 1'h0;
+    \$557  = chosen;
+    if (choose_step) begin
+      \$557  = \$398 ;
+    end
     if (rst) begin
-      \$557  = 1'h0;
+      \$557  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$558  = 1'h0;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          if (\$405 ) begin
-            \$558  = 1'h1;
-          end else if (\$412 ) begin
-            \$558  = 1'h1;
-          end
-    endcase
+    \$558  = feasible_any;
+    if (choose_step) begin
+      \$558  = \$401 ;
+    end
     if (rst) begin
       \$558  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$559  = busy;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$559  = 1'h1;
-          end
-      3'h1:
-          if (\$405 ) begin
-            \$559  = 1'h0;
-          end else if (\$412 ) begin
-            \$559  = 1'h0;
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          \$559  = 1'h0;
-    endcase
+    \$559  = 1'h0;
     if (rst) begin
       \$559  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$560  = done;
+    \$560  = 1'h0;
     casez (cm_state)
       3'h0:
-          if (start_req) begin
-            \$560  = 1'h0;
-          end
+          /* empty */;
       3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$433 ) begin
-          end else begin
+          if (\$406 ) begin
+            \$560  = 1'h1;
+          end else if (\$413 ) begin
             \$560  = 1'h1;
           end
     endcase
@@ -4852,28 +4849,24 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$561  = err;
+    \$561  = busy;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$561  = 1'h0;
+            \$561  = 1'h1;
           end
       3'h1:
-          if (\$405 ) begin
-            \$561  = 1'h1;
-          end else if (\$412 ) begin
-            \$561  = 1'h1;
+          if (\$406 ) begin
+            \$561  = 1'h0;
+          end else if (\$413 ) begin
+            \$561  = 1'h0;
           end
       3'h2:
           /* empty */;
       3'h3:
           /* empty */;
       3'h4:
-          if (rf1[15]) begin
-            \$561  = 1'h1;
-          end else if (\$433 ) begin
-            \$561  = 1'h1;
-          end
+          \$561  = 1'h0;
     endcase
     if (rst) begin
       \$561  = 1'h0;
@@ -4881,76 +4874,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$562  = err_code;
+    \$562  = done;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$562  = 16'h0000;
-          end
-      3'h1:
-          if (\$405 ) begin
-            \$562  = 16'h0002;
-          end else if (\$412 ) begin
-            \$562  = { 6'h00, \$429  };
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-            \$562  = 16'h0003;
-          end else if (\$433 ) begin
-            \$562  = 16'h0004;
-          end
-    endcase
-    if (rst) begin
-      \$562  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$563  = cycles;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$563  = 16'h0001;
-          end
-      3'h1:
-          \$563  = \$402 [15:0];
-      3'h2:
-          \$563  = \$430 [15:0];
-      3'h3:
-          \$563  = \$431 [15:0];
-      3'h4:
-          \$563  = \$432 [15:0];
-    endcase
-    if (rst) begin
-      \$563  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$564  = cm_step;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$564  = 8'h00;
-          end
-      3'h1:
-          \$564  = \$401 [7:0];
-    endcase
-    if (rst) begin
-      \$564  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$565  = flag_shoulder_singular;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$565  = 1'h0;
+            \$562  = 1'h0;
           end
       3'h1:
           /* empty */;
@@ -4961,53 +4889,129 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$565  = rf6[15];
+            \$562  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$565  = 1'h0;
+      \$562  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$566  = flag_wrist_singular;
+    \$563  = err;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$566  = 1'h0;
+            \$563  = 1'h0;
           end
       3'h1:
-          /* empty */;
+          if (\$406 ) begin
+            \$563  = 1'h1;
+          end else if (\$413 ) begin
+            \$563  = 1'h1;
+          end
       3'h2:
           /* empty */;
       3'h3:
           /* empty */;
       3'h4:
-          (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
-          end else begin
-            \$566  = \$476 ;
+            \$563  = 1'h1;
+          end else if (\$434 ) begin
+            \$563  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$566  = 1'h0;
+      \$563  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$567  = flag_unreachable;
+    \$564  = err_code;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$564  = 16'h0000;
+          end
+      3'h1:
+          if (\$406 ) begin
+            \$564  = 16'h0002;
+          end else if (\$413 ) begin
+            \$564  = { 6'h00, \$430  };
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$564  = 16'h0003;
+          end else if (\$434 ) begin
+            \$564  = 16'h0004;
+          end
+    endcase
+    if (rst) begin
+      \$564  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$565  = cycles;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$565  = 16'h0001;
+          end
+      3'h1:
+          \$565  = \$403 [15:0];
+      3'h2:
+          \$565  = \$431 [15:0];
+      3'h3:
+          \$565  = \$432 [15:0];
+      3'h4:
+          \$565  = \$433 [15:0];
+    endcase
+    if (rst) begin
+      \$565  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$566  = cm_step;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$566  = 8'h00;
+          end
+      3'h1:
+          \$566  = \$402 [7:0];
+    endcase
+    if (rst) begin
+      \$566  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$567  = flag_shoulder_singular;
     casez (cm_state)
       3'h0:
           if (start_req) begin
             \$567  = 1'h0;
           end
       3'h1:
-          if (\$405 ) begin
-          end else if (\$412 ) begin
-            \$567  = \$418 ;
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$434 ) begin
+          end else begin
+            \$567  = rf6[15];
           end
     endcase
     if (rst) begin
@@ -5016,7 +5020,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$568  = flag_invalid;
+    \$568  = flag_wrist_singular;
     casez (cm_state)
       3'h0:
           if (start_req) begin
@@ -5029,8 +5033,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h3:
           /* empty */;
       3'h4:
+          (* full_case = 1 *)
           if (rf1[15]) begin
-            \$568  = 1'h1;
+          end else if (\$434 ) begin
+          end else begin
+            \$568  = \$477 ;
           end
     endcase
     if (rst) begin
@@ -5039,22 +5046,16 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$569  = flag_out_of_limits;
+    \$569  = flag_unreachable;
     casez (cm_state)
       3'h0:
           if (start_req) begin
             \$569  = 1'h0;
           end
       3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-          end else if (\$433 ) begin
-            \$569  = 1'h1;
+          if (\$406 ) begin
+          end else if (\$413 ) begin
+            \$569  = \$419 ;
           end
     endcase
     if (rst) begin
@@ -5063,37 +5064,58 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$570  = v_px;
+    \$570  = flag_invalid;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$570  = h_px;
+            \$570  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$570  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$570  = 16'h0000;
+      \$570  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$571  = v_py;
+    \$571  = flag_out_of_limits;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$571  = h_py;
+            \$571  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+          end else if (\$434 ) begin
+            \$571  = 1'h1;
           end
     endcase
     if (rst) begin
-      \$571  = 16'h0000;
+      \$571  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$572  = v_pz;
+    \$572  = v_px;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$572  = h_pz;
+            \$572  = h_px;
           end
     endcase
     if (rst) begin
@@ -5102,11 +5124,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$573  = v_nx;
+    \$573  = v_py;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$573  = h_nx;
+            \$573  = h_py;
           end
     endcase
     if (rst) begin
@@ -5115,11 +5137,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$574  = v_ny;
+    \$574  = v_pz;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$574  = h_ny;
+            \$574  = h_pz;
           end
     endcase
     if (rst) begin
@@ -5128,11 +5150,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$575  = v_nz;
+    \$575  = v_nx;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$575  = h_nz;
+            \$575  = h_nx;
           end
     endcase
     if (rst) begin
@@ -5141,11 +5163,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$576  = v_ox;
+    \$576  = v_ny;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$576  = h_ox;
+            \$576  = h_ny;
           end
     endcase
     if (rst) begin
@@ -5154,11 +5176,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$577  = v_oy;
+    \$577  = v_nz;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$577  = h_oy;
+            \$577  = h_nz;
           end
     endcase
     if (rst) begin
@@ -5167,11 +5189,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$578  = v_oz;
+    \$578  = v_ox;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$578  = h_oz;
+            \$578  = h_ox;
           end
     endcase
     if (rst) begin
@@ -5180,11 +5202,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$579  = v_ax;
+    \$579  = v_oy;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$579  = h_ax;
+            \$579  = h_oy;
           end
     endcase
     if (rst) begin
@@ -5193,11 +5215,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$580  = v_ay;
+    \$580  = v_oz;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$580  = h_ay;
+            \$580  = h_oz;
           end
     endcase
     if (rst) begin
@@ -5206,11 +5228,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$581  = v_az;
+    \$581  = v_ax;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$581  = h_az;
+            \$581  = h_ax;
           end
     endcase
     if (rst) begin
@@ -5219,11 +5241,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$582  = v_cur1;
+    \$582  = v_ay;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$582  = h_cur1;
+            \$582  = h_ay;
           end
     endcase
     if (rst) begin
@@ -5232,11 +5254,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$583  = v_cur2;
+    \$583  = v_az;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$583  = h_cur2;
+            \$583  = h_az;
           end
     endcase
     if (rst) begin
@@ -5245,11 +5267,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$584  = v_cur3;
+    \$584  = v_cur1;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$584  = h_cur3;
+            \$584  = h_cur1;
           end
     endcase
     if (rst) begin
@@ -5258,11 +5280,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$585  = v_cur4;
+    \$585  = v_cur2;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$585  = h_cur4;
+            \$585  = h_cur2;
           end
     endcase
     if (rst) begin
@@ -5271,11 +5293,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$586  = v_cur5;
+    \$586  = v_cur3;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$586  = h_cur5;
+            \$586  = h_cur3;
           end
     endcase
     if (rst) begin
@@ -5284,11 +5306,11 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$587  = v_cur6;
+    \$587  = v_cur4;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$587  = h_cur6;
+            \$587  = h_cur4;
           end
     endcase
     if (rst) begin
@@ -5297,49 +5319,24 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$588  = cm_state;
+    \$588  = v_cur5;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$588  = 3'h1;
+            \$588  = h_cur5;
           end
-      3'h1:
-          if (\$405 ) begin
-            \$588  = 3'h0;
-          end else if (\$412 ) begin
-            \$588  = 3'h0;
-          end else if (\$413 ) begin
-            \$588  = 3'h2;
-          end
-      3'h2:
-          \$588  = 3'h3;
-      3'h3:
-          \$588  = 3'h4;
-      3'h4:
-          \$588  = 3'h0;
     endcase
     if (rst) begin
-      \$588  = 3'h0;
+      \$588  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$589  = joint_q1;
+    \$589  = v_cur6;
     casez (cm_state)
       3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$433 ) begin
-          end else begin
-            \$589  = \$440 ;
+          if (start_req) begin
+            \$589  = h_cur6;
           end
     endcase
     if (rst) begin
@@ -5348,31 +5345,34 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$590  = joint_q2;
+    \$590  = cm_state;
     casez (cm_state)
       3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$433 ) begin
-          end else begin
-            \$590  = \$447 ;
+          if (start_req) begin
+            \$590  = 3'h1;
           end
+      3'h1:
+          if (\$406 ) begin
+            \$590  = 3'h0;
+          end else if (\$413 ) begin
+            \$590  = 3'h0;
+          end else if (\$414 ) begin
+            \$590  = 3'h2;
+          end
+      3'h2:
+          \$590  = 3'h3;
+      3'h3:
+          \$590  = 3'h4;
+      3'h4:
+          \$590  = 3'h0;
     endcase
     if (rst) begin
-      \$590  = 16'h0000;
+      \$590  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$591  = joint_q3;
+    \$591  = joint_q1;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5385,9 +5385,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$591  = \$454 ;
+            \$591  = \$441 ;
           end
     endcase
     if (rst) begin
@@ -5396,7 +5396,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$592  = joint_q4;
+    \$592  = joint_q2;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5409,9 +5409,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$592  = \$461 ;
+            \$592  = \$448 ;
           end
     endcase
     if (rst) begin
@@ -5420,7 +5420,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$593  = joint_q5;
+    \$593  = joint_q3;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5433,9 +5433,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$593  = \$468 ;
+            \$593  = \$455 ;
           end
     endcase
     if (rst) begin
@@ -5444,7 +5444,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$594  = joint_q6;
+    \$594  = joint_q4;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5457,9 +5457,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$594  = \$475 ;
+            \$594  = \$462 ;
           end
     endcase
     if (rst) begin
@@ -5468,7 +5468,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$595  = sol_chosen;
+    \$595  = joint_q5;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5481,18 +5481,18 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$595  = chosen;
+            \$595  = \$469 ;
           end
     endcase
     if (rst) begin
-      \$595  = 3'h0;
+      \$595  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$596  = sol_valid;
+    \$596  = joint_q6;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5505,18 +5505,18 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$596  = 8'hff;
+            \$596  = \$476 ;
           end
     endcase
     if (rst) begin
-      \$596  = 8'h00;
+      \$596  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$597  = sol_singular;
+    \$597  = sol_chosen;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5529,18 +5529,18 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$597  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] };
+            \$597  = chosen;
           end
     endcase
     if (rst) begin
-      \$597  = 8'h00;
+      \$597  = 3'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$598  = sol_limits;
+    \$598  = sol_valid;
     casez (cm_state)
       3'h0:
           /* empty */;
@@ -5553,9 +5553,9 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$433 ) begin
+          end else if (\$434 ) begin
           end else begin
-            \$598  = \$477 ;
+            \$598  = 8'hff;
           end
     endcase
     if (rst) begin
@@ -5564,21 +5564,69 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$599  = \$479 ;
+    \$599  = sol_singular;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$434 ) begin
+          end else begin
+            \$599  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] };
+          end
+    endcase
     if (rst) begin
-      \$599  = 1'h0;
+      \$599  = 8'h00;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$600  = fault;
+    \$600  = sol_limits;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$434 ) begin
+          end else begin
+            \$600  = \$478 ;
+          end
+    endcase
+    if (rst) begin
+      \$600  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$601  = \$480 ;
+    if (rst) begin
+      \$601  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$602  = fault;
     if (bus_first) begin
-      \$600  = 1'h0;
+      \$602  = 1'h0;
     end
-    if (\$480 ) begin
-      \$600  = 1'h1;
+    if (\$481 ) begin
+      \$602  = 1'h1;
     end
-    if (\$483 ) begin
+    if (\$484 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -5838,10 +5886,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h08d:
             /* empty */;
         default:
-            \$600  = 1'h1;
+            \$602  = 1'h1;
       endcase
     end
-    if (\$488 ) begin
+    if (\$489 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -5887,161 +5935,161 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h004:
             /* empty */;
         default:
-            \$600  = 1'h1;
+            \$602  = 1'h1;
       endcase
     end
-    if (\$490 ) begin
-      \$600  = 1'h1;
+    if (\$491 ) begin
+      \$602  = 1'h1;
     end
     if (rst) begin
-      \$600  = 1'h0;
+      \$602  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$601  = gdb_reg;
-    if (\$480 ) begin
-      \$601  = 16'h0000;
+    \$603  = gdb_reg;
+    if (\$481 ) begin
+      \$603  = 16'h0000;
     end
-    if (\$483 ) begin
+    if (\$484 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
-            \$601  = 16'h1c0d;
+            \$603  = 16'h1c0d;
         9'h001:
-            \$601  = 16'h0001;
+            \$603  = 16'h0001;
         9'h002:
-            \$601  = 16'h100c;
+            \$603  = 16'h100c;
         9'h003:
-            \$601  = 16'hf3ad;
+            \$603  = 16'hf3ad;
         9'h005:
-            \$601  = \$30 [15:0];
+            \$603  = \$31 [15:0];
         9'h006:
-            \$601  = err_code;
+            \$603  = err_code;
         9'h007:
-            \$601  = cycles;
+            \$603  = cycles;
         9'h008:
-            \$601  = { 14'h0000, irq_enable };
+            \$603  = { 14'h0000, irq_enable };
         9'h009:
-            \$601  = { 14'h0000, irq_pending };
+            \$603  = { 14'h0000, irq_pending };
         9'h036:
-            \$601  = { 13'h0000, sol_chosen };
+            \$603  = { 13'h0000, sol_chosen };
         9'h037:
-            \$601  = { 8'h00, sol_valid };
+            \$603  = { 8'h00, sol_valid };
         9'h038:
-            \$601  = { 8'h00, sol_singular };
+            \$603  = { 8'h00, sol_singular };
         9'h039:
-            \$601  = { 8'h00, sol_limits };
+            \$603  = { 8'h00, sol_limits };
         9'h010:
-            \$601  = h_px;
+            \$603  = h_px;
         9'h011:
-            \$601  = h_py;
+            \$603  = h_py;
         9'h012:
-            \$601  = h_pz;
+            \$603  = h_pz;
         9'h013:
-            \$601  = h_nx;
+            \$603  = h_nx;
         9'h014:
-            \$601  = h_ny;
+            \$603  = h_ny;
         9'h015:
-            \$601  = h_nz;
+            \$603  = h_nz;
         9'h016:
-            \$601  = h_ox;
+            \$603  = h_ox;
         9'h017:
-            \$601  = h_oy;
+            \$603  = h_oy;
         9'h018:
-            \$601  = h_oz;
+            \$603  = h_oz;
         9'h019:
-            \$601  = h_ax;
+            \$603  = h_ax;
         9'h01a:
-            \$601  = h_ay;
+            \$603  = h_ay;
         9'h01b:
-            \$601  = h_az;
+            \$603  = h_az;
         9'h01c:
-            \$601  = h_cur1;
+            \$603  = h_cur1;
         9'h01d:
-            \$601  = h_cur2;
+            \$603  = h_cur2;
         9'h01e:
-            \$601  = h_cur3;
+            \$603  = h_cur3;
         9'h01f:
-            \$601  = h_cur4;
+            \$603  = h_cur4;
         9'h020:
-            \$601  = h_cur5;
+            \$603  = h_cur5;
         9'h021:
-            \$601  = h_cur6;
+            \$603  = h_cur6;
         9'h030:
-            \$601  = joint_q1;
+            \$603  = joint_q1;
         9'h031:
-            \$601  = joint_q2;
+            \$603  = joint_q2;
         9'h032:
-            \$601  = joint_q3;
+            \$603  = joint_q3;
         9'h033:
-            \$601  = joint_q4;
+            \$603  = joint_q4;
         9'h034:
-            \$601  = joint_q5;
+            \$603  = joint_q5;
         9'h035:
-            \$601  = joint_q6;
+            \$603  = joint_q6;
         9'h100:
-            \$601  = v_px;
+            \$603  = v_px;
         9'h101:
-            \$601  = v_py;
+            \$603  = v_py;
         9'h102:
-            \$601  = v_pz;
+            \$603  = v_pz;
         9'h103:
-            \$601  = v_nx;
+            \$603  = v_nx;
         9'h104:
-            \$601  = v_ny;
+            \$603  = v_ny;
         9'h105:
-            \$601  = v_nz;
+            \$603  = v_nz;
         9'h106:
-            \$601  = v_ox;
+            \$603  = v_ox;
         9'h107:
-            \$601  = v_oy;
+            \$603  = v_oy;
         9'h108:
-            \$601  = v_oz;
+            \$603  = v_oz;
         9'h109:
-            \$601  = v_ax;
+            \$603  = v_ax;
         9'h10a:
-            \$601  = v_ay;
+            \$603  = v_ay;
         9'h10b:
-            \$601  = v_az;
+            \$603  = v_az;
         9'h10c:
-            \$601  = v_cur1;
+            \$603  = v_cur1;
         9'h10d:
-            \$601  = v_cur2;
+            \$603  = v_cur2;
         9'h10e:
-            \$601  = v_cur3;
+            \$603  = v_cur3;
         9'h10f:
-            \$601  = v_cur4;
+            \$603  = v_cur4;
         9'h110:
-            \$601  = v_cur5;
+            \$603  = v_cur5;
         9'h111:
-            \$601  = v_cur6;
+            \$603  = v_cur6;
         9'h112:
-            \$601  = 16'h0000;
+            \$603  = 16'h0000;
         9'h113:
-            \$601  = 16'hf000;
+            \$603  = 16'hf000;
         9'h114:
-            \$601  = 16'h0733;
+            \$603  = 16'h0733;
         9'h115:
-            \$601  = 16'hfd1f;
+            \$603  = 16'hfd1f;
         9'h116:
-            \$601  = 16'he30a;
+            \$603  = 16'he30a;
         9'h117:
-            \$601  = 16'h1ccd;
+            \$603  = 16'h1ccd;
         9'h118:
-            \$601  = 16'h1000;
+            \$603  = 16'h1000;
         9'h119:
-            \$601  = 16'h0800;
+            \$603  = 16'h0800;
         9'h11a:
-            \$601  = 16'hf800;
+            \$603  = 16'hf800;
         9'h11b:
-            \$601  = 16'h3244;
+            \$603  = 16'h3244;
         9'h11c:
-            \$601  = 16'h0004;
+            \$603  = 16'h0004;
         9'h11d:
-            \$601  = 16'h0004;
+            \$603  = 16'h0004;
         9'h11e:
-            \$601  = 16'h0004;
+            \$603  = 16'h0004;
         9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             /* empty */;
         9'h040:
@@ -6163,21 +6211,21 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h08d:
             /* empty */;
         default:
-            \$601  = 16'h0000;
+            \$603  = 16'h0000;
       endcase
     end
     if (rst) begin
-      \$601  = 16'h0000;
+      \$603  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$602  = gdb_from_trace;
-    if (\$480 ) begin
-      \$602  = 1'h0;
+    \$604  = gdb_from_trace;
+    if (\$481 ) begin
+      \$604  = 1'h0;
     end
-    if (\$483 ) begin
-      \$602  = 1'h0;
+    if (\$484 ) begin
+      \$604  = 1'h0;
       casez (gab)
         9'h000:
             /* empty */;
@@ -6316,138 +6364,138 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h11e:
             /* empty */;
         9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h040:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h041:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h042:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h043:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h044:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h045:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h046:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h047:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h048:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h049:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h04a:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h050:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h051:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h052:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h053:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h054:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h055:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h058:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h059:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h05a:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h05b:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h05c:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h05d:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h060:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h061:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h062:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h063:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h064:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h065:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h068:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h069:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h06a:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h06b:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h06c:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h06d:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h070:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h071:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h072:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h073:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h074:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h075:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h078:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h079:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h07a:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h07b:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h07c:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h07d:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h080:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h081:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h082:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h083:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h084:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h085:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h088:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h089:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h08a:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h08b:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h08c:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
         9'h08d:
-            \$602  = 1'h1;
+            \$604  = 1'h1;
       endcase
     end
     if (rst) begin
-      \$602  = 1'h0;
+      \$604  = 1'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$603  = bus_err;
-    if (\$480 ) begin
-      \$603  = 1'h1;
+    \$605  = bus_err;
+    if (\$481 ) begin
+      \$605  = 1'h1;
     end
-    if (\$483 ) begin
+    if (\$484 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -6707,10 +6755,10 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h08d:
             /* empty */;
         default:
-            \$603  = 1'h1;
+            \$605  = 1'h1;
       endcase
     end
-    if (\$488 ) begin
+    if (\$489 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -6755,76 +6803,40 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
             /* empty */;
         9'h004:
             if (gdb_w[1]) begin
-              \$603  = 1'h0;
+              \$605  = 1'h0;
             end
         default:
-            \$603  = 1'h1;
+            \$605  = 1'h1;
       endcase
     end
+    if (\$490 ) begin
+      \$605  = 1'h1;
+    end
+    if (rst) begin
+      \$605  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$606  = irq_enable;
     if (\$489 ) begin
-      \$603  = 1'h1;
-    end
-    if (rst) begin
-      \$603  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$604  = irq_enable;
-    if (\$488 ) begin
       casez (gab)
         9'h008:
-            \$604  = gdb_w[1:0];
+            \$606  = gdb_w[1:0];
       endcase
     end
     if (rst) begin
-      \$604  = 2'h0;
+      \$606  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$605  = h_px;
-    if (\$488 ) begin
+    \$607  = h_px;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
-            \$605  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$605  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$606  = h_py;
-    if (\$488 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            \$606  = gdb_w;
-      endcase
-    end
-    if (rst) begin
-      \$606  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$607  = h_pz;
-    if (\$488 ) begin
-      casez (gab)
-        9'h008:
-            /* empty */;
-        9'h010:
-            /* empty */;
-        9'h011:
-            /* empty */;
-        9'h012:
             \$607  = gdb_w;
       endcase
     end
@@ -6834,8 +6846,44 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$608  = h_nx;
-    if (\$488 ) begin
+    \$608  = h_py;
+    if (\$489 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            \$608  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$608  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$609  = h_pz;
+    if (\$489 ) begin
+      casez (gab)
+        9'h008:
+            /* empty */;
+        9'h010:
+            /* empty */;
+        9'h011:
+            /* empty */;
+        9'h012:
+            \$609  = gdb_w;
+      endcase
+    end
+    if (rst) begin
+      \$609  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    \$610  = h_nx;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6846,17 +6894,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h012:
             /* empty */;
         9'h013:
-            \$608  = gdb_w;
+            \$610  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$608  = 16'h0000;
+      \$610  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$609  = h_ny;
-    if (\$488 ) begin
+    \$611  = h_ny;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6869,17 +6917,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h013:
             /* empty */;
         9'h014:
-            \$609  = gdb_w;
+            \$611  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$609  = 16'h0000;
+      \$611  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$610  = h_nz;
-    if (\$488 ) begin
+    \$612  = h_nz;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6894,17 +6942,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h014:
             /* empty */;
         9'h015:
-            \$610  = gdb_w;
+            \$612  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$610  = 16'h0000;
+      \$612  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$611  = h_ox;
-    if (\$488 ) begin
+    \$613  = h_ox;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6921,17 +6969,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h015:
             /* empty */;
         9'h016:
-            \$611  = gdb_w;
+            \$613  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$611  = 16'h0000;
+      \$613  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$612  = h_oy;
-    if (\$488 ) begin
+    \$614  = h_oy;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6950,17 +6998,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h016:
             /* empty */;
         9'h017:
-            \$612  = gdb_w;
+            \$614  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$612  = 16'h0000;
+      \$614  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$613  = h_oz;
-    if (\$488 ) begin
+    \$615  = h_oz;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6981,17 +7029,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h017:
             /* empty */;
         9'h018:
-            \$613  = gdb_w;
+            \$615  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$613  = 16'h0000;
+      \$615  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$614  = h_ax;
-    if (\$488 ) begin
+    \$616  = h_ax;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7014,17 +7062,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h018:
             /* empty */;
         9'h019:
-            \$614  = gdb_w;
+            \$616  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$614  = 16'h0000;
+      \$616  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$615  = h_ay;
-    if (\$488 ) begin
+    \$617  = h_ay;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7049,17 +7097,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h019:
             /* empty */;
         9'h01a:
-            \$615  = gdb_w;
+            \$617  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$615  = 16'h0000;
+      \$617  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$616  = h_az;
-    if (\$488 ) begin
+    \$618  = h_az;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7086,17 +7134,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01a:
             /* empty */;
         9'h01b:
-            \$616  = gdb_w;
+            \$618  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$616  = 16'h0000;
+      \$618  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$617  = h_cur1;
-    if (\$488 ) begin
+    \$619  = h_cur1;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7125,17 +7173,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01b:
             /* empty */;
         9'h01c:
-            \$617  = gdb_w;
+            \$619  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$617  = 16'h0000;
+      \$619  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$618  = h_cur2;
-    if (\$488 ) begin
+    \$620  = h_cur2;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7166,17 +7214,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01c:
             /* empty */;
         9'h01d:
-            \$618  = gdb_w;
+            \$620  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$618  = 16'h0000;
+      \$620  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$619  = h_cur3;
-    if (\$488 ) begin
+    \$621  = h_cur3;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7209,17 +7257,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01d:
             /* empty */;
         9'h01e:
-            \$619  = gdb_w;
+            \$621  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$619  = 16'h0000;
+      \$621  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$620  = h_cur4;
-    if (\$488 ) begin
+    \$622  = h_cur4;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7254,17 +7302,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01e:
             /* empty */;
         9'h01f:
-            \$620  = gdb_w;
+            \$622  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$620  = 16'h0000;
+      \$622  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$621  = h_cur5;
-    if (\$488 ) begin
+    \$623  = h_cur5;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7301,17 +7349,17 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h01f:
             /* empty */;
         9'h020:
-            \$621  = gdb_w;
+            \$623  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$621  = 16'h0000;
+      \$623  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$622  = h_cur6;
-    if (\$488 ) begin
+    \$624  = h_cur6;
+    if (\$489 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -7350,25 +7398,25 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
         9'h020:
             /* empty */;
         9'h021:
-            \$622  = gdb_w;
+            \$624  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$622  = 16'h0000;
+      \$624  = 16'h0000;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$623  = { err, done };
+    \$625  = { err, done };
     if (rst) begin
-      \$623  = 2'h0;
+      \$625  = 2'h0;
     end
   end
   always @* begin
     if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$624  = \$495 ;
+    \$626  = \$496 ;
     if (rst) begin
-      \$624  = 2'h0;
+      \$626  = 2'h0;
     end
   end
   assign done_flag = done;
@@ -7410,7 +7458,7 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   assign feasible = 8'hff;
   assign start = 1'h0;
   assign hold = bus_first;
-  assign status = \$30 [15:0];
+  assign status = \$31 [15:0];
   assign rp__addr = trace_raddr;
   assign trace_ren = rp__en;
   assign \rp__addr$91  = trace_raddr;
@@ -7450,71 +7498,101 @@ module \ikcordic_wb.coproc (rst, bus_first, gdb_r, irq, rd, wr, refuse, fault, c
   assign \word.r_out_we  = word[78];
   assign \word.r_out_dst  = word[83:79];
   assign \word.dist_bm  = word[91:84];
+  assign \rom_word.c_nd  = rom_word[0];
+  assign \rom_word.c_mode  = rom_word[1];
+  assign \rom_word.c_x  = rom_word[5:2];
+  assign \rom_word.c_ori  = rom_word[6];
+  assign \rom_word.c_y  = rom_word[10:7];
+  assign \rom_word.c_z  = rom_word[13:11];
+  assign \rom_word.a_nd  = rom_word[14];
+  assign \rom_word.a_a  = rom_word[20:15];
+  assign \rom_word.a_op  = rom_word[24:21];
+  assign \rom_word.a_b  = rom_word[29:25];
+  assign \rom_word.a_c  = rom_word[33:30];
+  assign \rom_word.c_due  = rom_word[34];
+  assign \rom_word.c_pol  = rom_word[36:35];
+  assign \rom_word.c_node  = rom_word[44:37];
+  assign \rom_word.a_due  = rom_word[45];
+  assign \rom_word.a_pol  = rom_word[47:46];
+  assign \rom_word.a_node  = rom_word[55:48];
+  assign \rom_word.x_out_tr  = rom_word[56];
+  assign \rom_word.x_out_we  = rom_word[57];
+  assign \rom_word.x_out_dst  = rom_word[62:58];
+  assign \rom_word.y_out_tr  = rom_word[63];
+  assign \rom_word.y_out_we  = rom_word[64];
+  assign \rom_word.y_out_dst  = rom_word[69:65];
+  assign \rom_word.z_out_tr  = rom_word[70];
+  assign \rom_word.z_out_we  = rom_word[71];
+  assign \rom_word.z_out_dst  = rom_word[76:72];
+  assign \rom_word.r_out_tr  = rom_word[77];
+  assign \rom_word.r_out_we  = rom_word[78];
+  assign \rom_word.r_out_dst  = rom_word[83:79];
+  assign \rom_word.dist_bm  = rom_word[91:84];
   assign \$8  = 1'h0;
   assign start_req = write_start;
-  assign \$13  = { 15'h0000, busy };
-  assign \$15  = { 14'h0000, done, 1'h0 };
-  assign \$17  = { 13'h0000, err, 2'h0 };
-  assign \$19  = { 8'h00, bus_err, 7'h00 };
-  assign \$21  = { 12'h000, flag_shoulder_singular, 3'h0 };
-  assign \$23  = { 11'h000, flag_wrist_singular, 4'h0 };
-  assign \$25  = { 10'h000, flag_unreachable, 5'h00 };
-  assign \$27  = { 9'h000, flag_invalid, 6'h00 };
-  assign \$29  = { 7'h00, flag_out_of_limits, 8'h00 };
-  assign \$32  = rp__data;
-  assign \$72  = 16'h0000;
-  assign \$73  = \$72 ;
-  assign \$78  = 16'h0000;
-  assign \$79  = \$78 ;
+  assign \$14  = { 15'h0000, busy };
+  assign \$16  = { 14'h0000, done, 1'h0 };
+  assign \$18  = { 13'h0000, err, 2'h0 };
+  assign \$20  = { 8'h00, bus_err, 7'h00 };
+  assign \$22  = { 12'h000, flag_shoulder_singular, 3'h0 };
+  assign \$24  = { 11'h000, flag_wrist_singular, 4'h0 };
+  assign \$26  = { 10'h000, flag_unreachable, 5'h00 };
+  assign \$28  = { 9'h000, flag_invalid, 6'h00 };
+  assign \$30  = { 7'h00, flag_out_of_limits, 8'h00 };
+  assign \$33  = rp__data;
+  assign \$73  = 16'h0000;
+  assign \$74  = \$73 ;
+  assign \$79  = 16'h0000;
   assign \$80  = \$79 ;
   assign \$81  = \$80 ;
   assign \$82  = \$81 ;
-  assign \$115  = 16'h0000;
-  assign \$116  = 16'h0004;
-  assign \$143  = 16'h0000;
-  assign \$327  = 1'h0;
-  assign \$329  = \$328 ;
-  assign \$330  = \$328 ;
-  assign \$332  = 1'h0;
-  assign \$334  = \$333 ;
-  assign \$335  = \$333 ;
-  assign \$337  = 1'h1;
-  assign \$338  = 1'h0;
-  assign \$340  = \$339 ;
-  assign \$341  = \$339 ;
-  assign \$343  = 1'h0;
-  assign \$345  = \$344 ;
-  assign \$346  = \$344 ;
-  assign \$348  = 1'h1;
-  assign \$349  = 1'h0;
-  assign \$351  = \$350 ;
-  assign \$352  = \$350 ;
-  assign \$354  = 1'h0;
-  assign \$356  = \$355 ;
-  assign \$357  = \$355 ;
-  assign \$359  = 1'h1;
-  assign \$360  = 1'h0;
-  assign \$362  = \$361 ;
-  assign \$363  = \$361 ;
-  assign \$365  = 1'h0;
-  assign \$367  = \$366 ;
-  assign \$368  = \$366 ;
-  assign \$370  = 1'h1;
-  assign \$434  = rf3;
+  assign \$83  = \$82 ;
+  assign \$116  = 16'h0000;
+  assign \$117  = 16'h0004;
+  assign \$144  = 16'h0000;
+  assign \$328  = 1'h0;
+  assign \$330  = \$329 ;
+  assign \$331  = \$329 ;
+  assign \$333  = 1'h0;
+  assign \$335  = \$334 ;
+  assign \$336  = \$334 ;
+  assign \$338  = 1'h1;
+  assign \$339  = 1'h0;
+  assign \$341  = \$340 ;
+  assign \$342  = \$340 ;
+  assign \$344  = 1'h0;
+  assign \$346  = \$345 ;
+  assign \$347  = \$345 ;
+  assign \$349  = 1'h1;
+  assign \$350  = 1'h0;
+  assign \$352  = \$351 ;
+  assign \$353  = \$351 ;
+  assign \$355  = 1'h0;
+  assign \$357  = \$356 ;
+  assign \$358  = \$356 ;
+  assign \$360  = 1'h1;
+  assign \$361  = 1'h0;
+  assign \$363  = \$362 ;
+  assign \$364  = \$362 ;
+  assign \$366  = 1'h0;
+  assign \$368  = \$367 ;
+  assign \$369  = \$367 ;
+  assign \$371  = 1'h1;
   assign \$435  = rf3;
-  assign \$436  = \$435 ;
-  assign \$437  = rf5;
+  assign \$436  = rf3;
+  assign \$437  = \$436 ;
   assign \$438  = rf5;
-  assign \$439  = \$438 ;
-  assign \$441  = rf21;
-  assign \$442  = rf8;
-  assign \$444  = rf12;
-  assign \$445  = rf4;
-  assign \$448  = rf9;
-  assign \$449  = rf22;
-  assign \$451  = rf9;
-  assign \$452  = rf22;
-  assign \$477  = 8'h00;
+  assign \$439  = rf5;
+  assign \$440  = \$439 ;
+  assign \$442  = rf21;
+  assign \$443  = rf8;
+  assign \$445  = rf12;
+  assign \$446  = rf4;
+  assign \$449  = rf9;
+  assign \$450  = rf22;
+  assign \$452  = rf9;
+  assign \$453  = rf22;
+  assign \$478  = 8'h00;
 endmodule
 
 (* generator = "Amaranth" *)
@@ -7669,8 +7747,8 @@ module \ikcordic_wb.coproc.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, er
   assign \$4  = $signed(diff) + $signed(16'h6488);
   assign \$5  = \$3  ? \$4  : { diff[16], diff };
   assign wrapped = \$1  ? \$2  : \$5 ;
-  assign \$6  = $signed(wrapped) > $signed(15'h3244);
-  assign \$7  = $signed(wrapped) <= $signed(15'h4dbc);
+  assign \$6  = $signed(diff) > $signed(17'h096cc);
+  assign \$7  = $signed(diff) <= $signed(17'h16934);
   assign wrap_bad = \$6  | \$7 ;
   assign \$8  = $signed(s0_a) + $signed(s0_b);
   assign \$9  = $signed(s0_a) - $signed(s0_b);

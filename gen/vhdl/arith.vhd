@@ -103,6 +103,26 @@ begin
   -- ==== diff ====
   diff <= unsigned(resize(signed(s0_a), 17)) - unsigned(resize(signed(s0_b), 17));
 
+  -- ==== wrap ====
+  wrap_bad_gt <= '1' when signed(diff) > signed(unsigned'("01001011011001100")) else '0';
+  wrap_bad_le <= '1' when signed(diff) <= signed(unsigned'("10110100100110100")) else '0';
+  wrap_bad <= wrap_bad_gt or wrap_bad_le;
+
+  -- ==== known ====
+  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  t11 <= '1' when s0_op = unsigned'("0110") else '0';
+  t12 <= '1' when s0_op = unsigned'("0101") else '0';
+  t13 <= '1' when s0_op = unsigned'("0100") else '0';
+  t14 <= '1' when s0_op = unsigned'("0010") else '0';
+  t15 <= '1' when s0_op = unsigned'("0001") else '0';
+  t16 <= '1' when s0_op = 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t16 & t15 & t14 & known_eq & t13 & t12 & t11) /= 0 else '0';
+  known_not <= not wrap_bad;
+  with s0_op select known <=
+      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
+      known_not when "1000" | "0111",
+      '0' when others;
+
   -- ==== wrapped ====
   wrapped_add <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
   wrapped_gt <= '1' when signed(diff) > signed(unsigned'("00011001001000100")) else '0';
@@ -126,34 +146,14 @@ begin
       q_next_add when "0000",
       unsigned'("00000000000000000") when others;
 
-  -- ==== wrap ====
-  wrap_bad_gt <= '1' when signed(wrapped) > signed(unsigned'("000011001001000100")) else '0';
-  wrap_bad_le <= '1' when signed(wrapped) <= signed(unsigned'("111100110110111100")) else '0';
-  wrap_bad <= wrap_bad_gt or wrap_bad_le;
-
-  -- ==== known ====
-  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
-  t11 <= '1' when s0_op = unsigned'("0110") else '0';
-  t12 <= '1' when s0_op = unsigned'("0101") else '0';
-  t13 <= '1' when s0_op = unsigned'("0100") else '0';
-  t14 <= '1' when s0_op = unsigned'("0010") else '0';
-  t15 <= '1' when s0_op = unsigned'("0001") else '0';
-  t16 <= '1' when s0_op = 0 else '0';
-  known_reduce_or <= '1' when unsigned'(t16 & t15 & t14 & known_eq & t13 & t12 & t11) /= 0 else '0';
-  known_not <= not wrap_bad;
-  with s0_op select known <=
-      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
-      known_not when "1000" | "0111",
-      '0' when others;
-
   -- ==== s1 ====
   s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
   s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
   s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
   s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
   t10 <= '1' when s0_op = unsigned'("1000") else '0';
-  s1_neg_next <= t10 and wrapped(17);
   s1_bad_next <= not known;
+  s1_neg_next <= t10 and wrapped(17);
 
   -- ==== s2 ====
   s2_sum_mux <= s1_p when s1_use_p = '1' else unsigned'("00000000000000000000000000000000");

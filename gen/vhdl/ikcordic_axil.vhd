@@ -98,6 +98,26 @@ begin
   -- ==== diff ====
   diff <= unsigned(resize(signed(s0_a), 17)) - unsigned(resize(signed(s0_b), 17));
 
+  -- ==== wrap ====
+  wrap_bad_gt <= '1' when signed(diff) > signed(unsigned'("01001011011001100")) else '0';
+  wrap_bad_le <= '1' when signed(diff) <= signed(unsigned'("10110100100110100")) else '0';
+  wrap_bad <= wrap_bad_gt or wrap_bad_le;
+
+  -- ==== known ====
+  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  t8 <= '1' when s0_op = unsigned'("0110") else '0';
+  t9 <= '1' when s0_op = unsigned'("0101") else '0';
+  t10 <= '1' when s0_op = unsigned'("0100") else '0';
+  t11 <= '1' when s0_op = unsigned'("0010") else '0';
+  t12 <= '1' when s0_op = unsigned'("0001") else '0';
+  t13 <= '1' when s0_op = 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq & t10 & t9 & t8) /= 0 else '0';
+  known_not <= not wrap_bad;
+  with s0_op select known <=
+      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
+      known_not when "1000" | "0111",
+      '0' when others;
+
   -- ==== wrapped ====
   wrapped_add <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
   wrapped_gt <= '1' when signed(diff) > signed(unsigned'("00011001001000100")) else '0';
@@ -121,34 +141,14 @@ begin
       q_next_add when "0000",
       unsigned'("00000000000000000") when others;
 
-  -- ==== wrap ====
-  wrap_bad_gt <= '1' when signed(wrapped) > signed(unsigned'("000011001001000100")) else '0';
-  wrap_bad_le <= '1' when signed(wrapped) <= signed(unsigned'("111100110110111100")) else '0';
-  wrap_bad <= wrap_bad_gt or wrap_bad_le;
-
-  -- ==== known ====
-  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
-  t8 <= '1' when s0_op = unsigned'("0110") else '0';
-  t9 <= '1' when s0_op = unsigned'("0101") else '0';
-  t10 <= '1' when s0_op = unsigned'("0100") else '0';
-  t11 <= '1' when s0_op = unsigned'("0010") else '0';
-  t12 <= '1' when s0_op = unsigned'("0001") else '0';
-  t13 <= '1' when s0_op = 0 else '0';
-  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq & t10 & t9 & t8) /= 0 else '0';
-  known_not <= not wrap_bad;
-  with s0_op select known <=
-      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
-      known_not when "1000" | "0111",
-      '0' when others;
-
   -- ==== s1 ====
   s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
   s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
   s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
   s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
   t7 <= '1' when s0_op = unsigned'("1000") else '0';
-  s1_neg_next <= t7 and wrapped(17);
   s1_bad_next <= not known;
+  s1_neg_next <= t7 and wrapped(17);
 
   -- ==== s2 ====
   s2_sum_mux <= s1_p when s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
@@ -835,10 +835,10 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal s03_x : unsigned(22 downto 0) := "00000000000000000000000";
   signal s03_x_add : unsigned(23 downto 0);
   signal s03_x_and : std_logic;
-  signal s03_x_mux : unsigned(22 downto 0);
-  signal s03_x_mux_2 : unsigned(1 downto 0);
-  signal s03_x_xor : std_logic;
-  signal s03_x_xor_2 : unsigned(22 downto 0);
+  signal s03_x_mux : unsigned(1 downto 0);
+  signal s03_x_mux_2 : unsigned(22 downto 0);
+  signal s03_x_xor : unsigned(22 downto 0);
+  signal s03_x_xor_2 : std_logic;
   signal s03_y : unsigned(22 downto 0) := "00000000000000000000000";
   signal s03_y_add : unsigned(23 downto 0);
   signal s03_y_and : std_logic;
@@ -922,8 +922,8 @@ architecture rtl of ikcordic_axil_coproc_cordic is
   signal s06_x_and : std_logic;
   signal s06_x_mux : unsigned(22 downto 0);
   signal s06_x_mux_2 : unsigned(1 downto 0);
-  signal s06_x_xor : unsigned(22 downto 0);
-  signal s06_x_xor_2 : std_logic;
+  signal s06_x_xor : std_logic;
+  signal s06_x_xor_2 : unsigned(22 downto 0);
   signal s06_y : unsigned(22 downto 0) := "00000000000000000000000";
   signal s06_y_add : unsigned(23 downto 0);
   signal s06_y_and : std_logic;
@@ -1533,23 +1533,23 @@ begin
       unsigned'("00000000000000000000000") when pre_zc_reduce_or = '1' else
       unsigned'("00000011001001000100000");
   pre_zr <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zc;
-  t99 <= not in_ori;
-  t49 <= in_mode and t99;
-  pre_x_mux_2 <= unsigned'("0000000000000000") when t49 = '1' else in_y;
-  t100 <= not in_mode;
-  pre_x_and <= t100 and pre_qa;
+  t102 <= not in_ori;
+  t57 <= in_mode and t102;
+  pre_x_mux_2 <= unsigned'("0000000000000000") when t57 = '1' else in_y;
+  t103 <= not in_mode;
+  pre_x_and <= t103 and pre_qa;
   pre_x_mux <= pre_nx when pre_x_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_and <= t100 and pre_y_not;
+  pre_y_and <= t103 and pre_y_not;
   pre_y_mux <= pre_nx when pre_y_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_mux_2 <= unsigned'("00000000000000000") when t49 = '1' else pre_y_mux;
-  t48 <= t100 and pre_qb;
-  pre_x_mux_3 <= unsigned'("11") when t48 = '1' else unsigned'("00");
+  pre_y_mux_2 <= unsigned'("00000000000000000") when t57 = '1' else pre_y_mux;
+  t56 <= t103 and pre_qb;
+  pre_x_mux_3 <= unsigned'("11") when t56 = '1' else unsigned'("00");
   pre_x_xor <= pre_x_mux_2 xor unsigned'(pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3);
   pre_x_add <= unsigned(resize(signed(unsigned'(pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t48)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t56)), 19));
   t147 <= in_ori when in_mode = '1' else pre_qa;
   pre_y_mux_3 <= unsigned'("11") when t147 = '1' else unsigned'("00");
   pre_y_xor <= in_y xor unsigned'(pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
@@ -1572,12 +1572,12 @@ begin
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t101 <= not pre_err;
-  msr_cv <= msr_cv_and and t101;
-  msr_hv <= msr_hv_and and t101;
-  t50 <= msr_hv and msr_u_smaller;
-  msr_x_next <= pre_y when t50 = '1' else pre_x;
-  msr_y_next <= pre_x when t50 = '1' else pre_y;
+  t104 <= not pre_err;
+  msr_cv <= msr_cv_and and t104;
+  msr_hv <= msr_hv_and and t104;
+  t58 <= msr_hv and msr_u_smaller;
+  msr_x_next <= pre_y when t58 = '1' else pre_x;
+  msr_y_next <= pre_x when t58 = '1' else pre_y;
   t109 <= pre_x(8) or pre_x(9);
   t112 <= pre_x(12) or pre_x(13);
   t114 <= pre_x(14) or pre_x(15);
@@ -1912,71 +1912,71 @@ begin
       unsigned'("1110");
   t149 <= msr_kc when msr_cv = '1' else unsigned'("0000");
   msr_k_next <= msr_k_mux when msr_hv = '1' else t149;
-  t164 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t102 <= not t164;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t102) = unsigned'("000001") else '0';
+  t166 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t105 <= not t166;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t105) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2013,69 +2013,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t102) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t105) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2190,31 +2190,31 @@ begin
         scl_x & "0000");
   s00_z_mux <= unsigned'("10001100100111111") when scl_mode = '1' else unsigned'("01110110101100011");
   s00_z_mux_2 <= unsigned'("00000000000000000") when scl_err = '1' else s00_z_mux;
-  t53 <= s00_pos and s00_act;
-  s00_z_mux_3 <= unsigned'("11") when t53 = '1' else unsigned'("00");
+  t61 <= s00_pos and s00_act;
+  s00_z_mux_3 <= unsigned'("11") when t61 = '1' else unsigned'("00");
   s00_z_xor <= resize(s00_z_mux_2, 18) xor unsigned'(s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
-  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t53)), 24));
-  t103 <= not s00_pos;
-  t52 <= t103 and s00_act;
-  s00_y_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
+  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t61)), 24));
+  t106 <= not s00_pos;
+  t60 <= t106 and s00_act;
+  s00_y_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
-  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t52);
-  t165 <= s00_pos xor scl_mode;
-  t51 <= t165 and s00_act;
-  s00_x_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
+  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t60);
+  t167 <= s00_pos xor scl_mode;
+  t59 <= t167 and s00_act;
+  s00_x_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2);
-  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t51);
+  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t59);
 
   -- ==== s01 ====
   s01_act <= not s00_err;
@@ -2228,27 +2228,27 @@ begin
         s00_x(22) & s00_x(22 downto 2));
   s01_z_mux <= unsigned'("1000001011000101") when s00_mode = '1' else unsigned'("0111110101101110");
   s01_z_mux_2 <= unsigned'("0000000000000000") when s00_err = '1' else s01_z_mux;
-  t56 <= s01_pos and s01_act;
-  s01_z_mux_3 <= unsigned'("11") when t56 = '1' else unsigned'("00");
+  t64 <= s01_pos and s01_act;
+  s01_z_mux_3 <= unsigned'("11") when t64 = '1' else unsigned'("00");
   s01_z_xor <= resize(s01_z_mux_2, 17) xor unsigned'(s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
-  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t56)), 24));
-  t104 <= not s01_pos;
-  t55 <= t104 and s01_act;
-  s01_y_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
-  s01_y_xor <= s01_y_and xor t55;
+  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t64)), 24));
+  t107 <= not s01_pos;
+  t63 <= t107 and s01_act;
+  s01_y_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
+  s01_y_xor <= s01_y_and xor t63;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t166 <= s01_pos xor s00_mode;
-  t54 <= t166 and s01_act;
-  s01_x_mux_2 <= unsigned'("11") when t54 = '1' else unsigned'("00");
-  s01_x_xor <= s01_x_and xor t54;
+  t168 <= s01_pos xor s00_mode;
+  t62 <= t168 and s01_act;
+  s01_x_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
+  s01_x_xor <= s01_x_and xor t62;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2268,27 +2268,27 @@ begin
         s01_x(22) & s01_x(22) & s01_x(22 downto 3));
   s02_z_mux <= unsigned'("100000001010110") when s01_mode = '1' else unsigned'("011111110101011");
   s02_z_mux_2 <= unsigned'("000000000000000") when s01_err = '1' else s02_z_mux;
-  t59 <= s02_pos and s02_act;
-  s02_z_mux_3 <= unsigned'("11") when t59 = '1' else unsigned'("00");
+  t67 <= s02_pos and s02_act;
+  s02_z_mux_3 <= unsigned'("11") when t67 = '1' else unsigned'("00");
   s02_z_xor <= resize(s02_z_mux_2, 16) xor unsigned'(s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
-  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t59)), 24));
-  t105 <= not s02_pos;
-  t58 <= t105 and s02_act;
-  s02_y_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
-  s02_y_xor <= s02_y_and xor t58;
+  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t67)), 24));
+  t108 <= not s02_pos;
+  t66 <= t108 and s02_act;
+  s02_y_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
+  s02_y_xor <= s02_y_and xor t66;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t167 <= s02_pos xor s01_mode;
-  t57 <= t167 and s02_act;
-  s02_x_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
-  s02_x_xor <= s02_x_and xor t57;
+  t169 <= s02_pos xor s01_mode;
+  t65 <= t169 and s02_act;
+  s02_x_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
+  s02_x_xor <= s02_x_and xor t65;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2301,40 +2301,39 @@ begin
   s03_not <= not s02_z(22);
   s03_pos <= s02_y(22) when s02_ori = '1' else s03_not;
   s03_x_and <= s02_y(3) and s03_act;
-  s03_x_mux <= unsigned'("00000000000000000000000") when s02_err = '1' else unsigned'(s02_y(22) &
+  s03_x_mux_2 <= unsigned'("00000000000000000000000") when s02_err = '1' else unsigned'(s02_y(22) &
         s02_y(22) & s02_y(22) & s02_y(22) & s02_y(22 downto 4));
   s03_y_and <= s02_x(3) and s03_act;
   s03_y_mux <= unsigned'("00000000000000000000000") when s02_err = '1' else unsigned'(s02_x(22) &
         s02_x(22) & s02_x(22) & s02_x(22) & s02_x(22 downto 4));
   s03_z_mux <= unsigned'("10000000001011") when s02_mode = '1' else unsigned'("01111111110101");
   s03_z_mux_2 <= unsigned'("00000000000000") when s02_err = '1' else s03_z_mux;
-  t62 <= s03_pos and s03_act;
-  s03_z_mux_3 <= unsigned'("11") when t62 = '1' else unsigned'("00");
+  t10 <= s03_pos and s03_act;
+  s03_z_mux_3 <= unsigned'("11") when t10 = '1' else unsigned'("00");
   s03_z_xor <= resize(s03_z_mux_2, 15) xor unsigned'(s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
-  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t62)), 24));
-  t106 <= not s03_pos;
-  t61 <= t106 and s03_act;
-  s03_y_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
-  s03_y_xor <= s03_y_and xor t61;
+  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t10)), 24));
+  t86 <= not s03_pos;
+  t9 <= t86 and s03_act;
+  s03_y_mux_2 <= unsigned'("11") when t9 = '1' else unsigned'("00");
+  s03_y_xor <= s03_y_and xor t9;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t168 <= s03_pos xor s02_mode;
-  t60 <= t168 and s03_act;
-  s03_x_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
-  s03_x_xor <= s03_x_and xor t60;
-  s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
-        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
-        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
-        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
-        s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2);
-  s03_x_add <= unsigned'(s02_x & "1") + unsigned'(s03_x_xor_2 & s03_x_xor);
+  t170 <= s03_pos xor s02_mode;
+  t68 <= t170 and s03_act;
+  s03_x_mux <= unsigned'("11") when t68 = '1' else unsigned'("00");
+  s03_x_xor <= s03_x_mux_2 xor unsigned'(s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) &
+        s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) &
+        s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) &
+        s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux(1) & s03_x_mux);
+  s03_x_xor_2 <= s03_x_and xor t68;
+  s03_x_add <= unsigned'(s02_x & "1") + unsigned'(s03_x_xor & s03_x_xor_2);
 
   -- ==== s04 ====
   s04_act_not <= not s03_err;
@@ -2349,27 +2348,27 @@ begin
         s03_x(22 downto 4)) when s04_act = '1' else unsigned'("00000000000000000000000");
   s04_z_mux <= unsigned'("10000000001011") when s03_mode = '1' else unsigned'("00000000000000");
   s04_z_mux_2 <= s04_z_mux when s04_act = '1' else unsigned'("00000000000000");
-  t65 <= s04_pos and s04_act;
-  s04_z_mux_3 <= unsigned'("11") when t65 = '1' else unsigned'("00");
+  t13 <= s04_pos and s04_act;
+  s04_z_mux_3 <= unsigned'("11") when t13 = '1' else unsigned'("00");
   s04_z_xor <= resize(s04_z_mux_2, 15) xor unsigned'(s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
-  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t65)), 24));
-  t107 <= not s04_pos;
-  t64 <= t107 and s04_act;
-  s04_y_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
-  s04_y_xor <= s04_y_and xor t64;
+  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t13)), 24));
+  t87 <= not s04_pos;
+  t12 <= t87 and s04_act;
+  s04_y_mux_2 <= unsigned'("11") when t12 = '1' else unsigned'("00");
+  s04_y_xor <= s04_y_and xor t12;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t169 <= s04_pos xor s03_mode;
-  t63 <= t169 and s04_act;
-  s04_x_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
-  s04_x_xor <= s04_x_and xor t63;
+  t151 <= s04_pos xor s03_mode;
+  t11 <= t151 and s04_act;
+  s04_x_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
+  s04_x_xor <= s04_x_and xor t11;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2389,27 +2388,27 @@ begin
         s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22 downto 5));
   s05_z_mux <= unsigned'("1000000000001") when s04_mode = '1' else unsigned'("0111111111111");
   s05_z_mux_2 <= unsigned'("0000000000000") when s04_err = '1' else s05_z_mux;
-  t68 <= s05_pos and s05_act;
-  s05_z_mux_3 <= unsigned'("11") when t68 = '1' else unsigned'("00");
+  t16 <= s05_pos and s05_act;
+  s05_z_mux_3 <= unsigned'("11") when t16 = '1' else unsigned'("00");
   s05_z_xor <= resize(s05_z_mux_2, 14) xor unsigned'(s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
-  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t68)), 24));
-  t108 <= not s05_pos;
-  t67 <= t108 and s05_act;
-  s05_y_mux_2 <= unsigned'("11") when t67 = '1' else unsigned'("00");
-  s05_y_xor <= s05_y_and xor t67;
+  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t16)), 24));
+  t88 <= not s05_pos;
+  t15 <= t88 and s05_act;
+  s05_y_mux_2 <= unsigned'("11") when t15 = '1' else unsigned'("00");
+  s05_y_xor <= s05_y_and xor t15;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t170 <= s05_pos xor s04_mode;
-  t66 <= t170 and s05_act;
-  s05_x_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
-  s05_x_xor <= s05_x_and xor t66;
+  t152 <= s05_pos xor s04_mode;
+  t14 <= t152 and s05_act;
+  s05_x_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
+  s05_x_xor <= s05_x_and xor t14;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2428,32 +2427,32 @@ begin
   s06_y_mux <= unsigned'("00000000000000000000000") when s05_err = '1' else unsigned'(s05_x(22) &
         s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22 downto 6));
   s06_z_mux <= unsigned'("000000000000") when s05_err = '1' else unsigned'("100000000000");
-  t11 <= s06_pos and s06_act;
-  s06_z_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
+  t19 <= s06_pos and s06_act;
+  s06_z_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
   s06_z_xor <= resize(s06_z_mux, 13) xor unsigned'(s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
-  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t11)), 24));
-  t86 <= not s06_pos;
-  t10 <= t86 and s06_act;
-  s06_y_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
-  s06_y_xor <= s06_y_and xor t10;
+  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t19)), 24));
+  t89 <= not s06_pos;
+  t18 <= t89 and s06_act;
+  s06_y_mux_2 <= unsigned'("11") when t18 = '1' else unsigned'("00");
+  s06_y_xor <= s06_y_and xor t18;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t151 <= s06_pos xor s05_mode;
-  t9 <= t151 and s06_act;
-  s06_x_mux_2 <= unsigned'("11") when t9 = '1' else unsigned'("00");
-  s06_x_xor <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
+  t153 <= s06_pos xor s05_mode;
+  t17 <= t153 and s06_act;
+  s06_x_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
+  s06_x_xor <= s06_x_and xor t17;
+  s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2);
-  s06_x_xor_2 <= s06_x_and xor t9;
-  s06_x_add <= unsigned'(s05_x & "1") + unsigned'(s06_x_xor & s06_x_xor_2);
+  s06_x_add <= unsigned'(s05_x & "1") + unsigned'(s06_x_xor_2 & s06_x_xor);
 
   -- ==== s07 ====
   s07_act <= not s06_err;
@@ -2466,26 +2465,26 @@ begin
   s07_y_mux <= unsigned'("00000000000000000000000") when s06_err = '1' else unsigned'(s06_x(22) &
         s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22 downto 7));
   s07_z_mux <= unsigned'("00000000000") when s06_err = '1' else unsigned'("10000000000");
-  t14 <= s07_pos and s07_act;
-  s07_z_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
+  t22 <= s07_pos and s07_act;
+  s07_z_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
   s07_z_xor <= resize(s07_z_mux, 12) xor unsigned'(s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
-  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t14)), 24));
-  t87 <= not s07_pos;
-  t13 <= t87 and s07_act;
-  s07_y_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
-  s07_y_xor <= s07_y_and xor t13;
+  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t22)), 24));
+  t90 <= not s07_pos;
+  t21 <= t90 and s07_act;
+  s07_y_mux_2 <= unsigned'("11") when t21 = '1' else unsigned'("00");
+  s07_y_xor <= s07_y_and xor t21;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t152 <= s07_pos xor s06_mode;
-  t12 <= t152 and s07_act;
-  s07_x_mux_2 <= unsigned'("11") when t12 = '1' else unsigned'("00");
-  s07_x_xor <= s07_x_and xor t12;
+  t154 <= s07_pos xor s06_mode;
+  t20 <= t154 and s07_act;
+  s07_x_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
+  s07_x_xor <= s07_x_and xor t20;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2506,26 +2505,26 @@ begin
         s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) &
         s07_x(22 downto 8));
   s08_z_mux <= unsigned'("0000000000") when s07_err = '1' else unsigned'("1000000000");
-  t17 <= s08_pos and s08_act;
-  s08_z_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
+  t25 <= s08_pos and s08_act;
+  s08_z_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
   s08_z_xor <= resize(s08_z_mux, 11) xor unsigned'(s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
-  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t17)), 24));
-  t88 <= not s08_pos;
-  t16 <= t88 and s08_act;
-  s08_y_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
-  s08_y_xor <= s08_y_and xor t16;
+  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t25)), 24));
+  t91 <= not s08_pos;
+  t24 <= t91 and s08_act;
+  s08_y_mux_2 <= unsigned'("11") when t24 = '1' else unsigned'("00");
+  s08_y_xor <= s08_y_and xor t24;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t153 <= s08_pos xor s07_mode;
-  t15 <= t153 and s08_act;
-  s08_x_mux_2 <= unsigned'("11") when t15 = '1' else unsigned'("00");
-  s08_x_xor <= s08_x_and xor t15;
+  t155 <= s08_pos xor s07_mode;
+  t23 <= t155 and s08_act;
+  s08_x_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
+  s08_x_xor <= s08_x_and xor t23;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2546,26 +2545,26 @@ begin
         s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) &
         s08_x(22) & s08_x(22 downto 9));
   s09_z_mux <= unsigned'("000000000") when s08_err = '1' else unsigned'("100000000");
-  t20 <= s09_pos and s09_act;
-  s09_z_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
+  t28 <= s09_pos and s09_act;
+  s09_z_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
   s09_z_xor <= resize(s09_z_mux, 10) xor unsigned'(s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
-  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t20)), 24));
-  t89 <= not s09_pos;
-  t19 <= t89 and s09_act;
-  s09_y_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
-  s09_y_xor <= s09_y_and xor t19;
+  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t28)), 24));
+  t92 <= not s09_pos;
+  t27 <= t92 and s09_act;
+  s09_y_mux_2 <= unsigned'("11") when t27 = '1' else unsigned'("00");
+  s09_y_xor <= s09_y_and xor t27;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t154 <= s09_pos xor s08_mode;
-  t18 <= t154 and s09_act;
-  s09_x_mux_2 <= unsigned'("11") when t18 = '1' else unsigned'("00");
-  s09_x_xor <= s09_x_and xor t18;
+  t156 <= s09_pos xor s08_mode;
+  t26 <= t156 and s09_act;
+  s09_x_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
+  s09_x_xor <= s09_x_and xor t26;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2586,25 +2585,25 @@ begin
         s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) &
         s09_x(22) & s09_x(22) & s09_x(22 downto 10));
   s10_z_mux <= unsigned'("00000000") when s09_err = '1' else unsigned'("10000000");
-  t23 <= s10_pos and s10_act;
-  s10_z_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
+  t31 <= s10_pos and s10_act;
+  s10_z_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
-  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t23)), 24));
-  t90 <= not s10_pos;
-  t22 <= t90 and s10_act;
-  s10_y_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
-  s10_y_xor <= s10_y_and xor t22;
+  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t31)), 24));
+  t93 <= not s10_pos;
+  t30 <= t93 and s10_act;
+  s10_y_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
+  s10_y_xor <= s10_y_and xor t30;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t155 <= s10_pos xor s09_mode;
-  t21 <= t155 and s10_act;
-  s10_x_mux_2 <= unsigned'("11") when t21 = '1' else unsigned'("00");
-  s10_x_xor <= s10_x_and xor t21;
+  t157 <= s10_pos xor s09_mode;
+  t29 <= t157 and s10_act;
+  s10_x_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
+  s10_x_xor <= s10_x_and xor t29;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2625,25 +2624,25 @@ begin
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) &
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22 downto 11));
   s11_z_mux <= unsigned'("0000000") when s10_err = '1' else unsigned'("1000000");
-  t26 <= s11_pos and s11_act;
-  s11_z_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
+  t34 <= s11_pos and s11_act;
+  s11_z_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
-  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t26)), 24));
-  t91 <= not s11_pos;
-  t25 <= t91 and s11_act;
-  s11_y_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
-  s11_y_xor <= s11_y_and xor t25;
+  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t34)), 24));
+  t94 <= not s11_pos;
+  t33 <= t94 and s11_act;
+  s11_y_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
+  s11_y_xor <= s11_y_and xor t33;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t156 <= s11_pos xor s10_mode;
-  t24 <= t156 and s11_act;
-  s11_x_mux_2 <= unsigned'("11") when t24 = '1' else unsigned'("00");
-  s11_x_xor <= s11_x_and xor t24;
+  t158 <= s11_pos xor s10_mode;
+  t32 <= t158 and s11_act;
+  s11_x_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
+  s11_x_xor <= s11_x_and xor t32;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2664,25 +2663,25 @@ begin
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) &
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22 downto 12));
   s12_z_mux <= unsigned'("000000") when s11_err = '1' else unsigned'("100000");
-  t29 <= s12_pos and s12_act;
-  s12_z_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
+  t37 <= s12_pos and s12_act;
+  s12_z_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
-  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t29)), 24));
-  t92 <= not s12_pos;
-  t28 <= t92 and s12_act;
-  s12_y_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
-  s12_y_xor <= s12_y_and xor t28;
+  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t37)), 24));
+  t95 <= not s12_pos;
+  t36 <= t95 and s12_act;
+  s12_y_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
+  s12_y_xor <= s12_y_and xor t36;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t157 <= s12_pos xor s11_mode;
-  t27 <= t157 and s12_act;
-  s12_x_mux_2 <= unsigned'("11") when t27 = '1' else unsigned'("00");
-  s12_x_xor <= s12_x_and xor t27;
+  t159 <= s12_pos xor s11_mode;
+  t35 <= t159 and s12_act;
+  s12_x_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
+  s12_x_xor <= s12_x_and xor t35;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2703,25 +2702,25 @@ begin
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) &
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22 downto 13));
   s13_z_mux <= unsigned'("00000") when s12_err = '1' else unsigned'("10000");
-  t32 <= s13_pos and s13_act;
-  s13_z_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
+  t40 <= s13_pos and s13_act;
+  s13_z_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
-  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t32)), 24));
-  t93 <= not s13_pos;
-  t31 <= t93 and s13_act;
-  s13_y_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
-  s13_y_xor <= s13_y_and xor t31;
+  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t40)), 24));
+  t96 <= not s13_pos;
+  t39 <= t96 and s13_act;
+  s13_y_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  s13_y_xor <= s13_y_and xor t39;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t158 <= s13_pos xor s12_mode;
-  t30 <= t158 and s13_act;
-  s13_x_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
-  s13_x_xor <= s13_x_and xor t30;
+  t160 <= s13_pos xor s12_mode;
+  t38 <= t160 and s13_act;
+  s13_x_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
+  s13_x_xor <= s13_x_and xor t38;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2744,25 +2743,25 @@ begin
         s13_x(22 downto 13)) when s14_act = '1' else unsigned'("00000000000000000000000");
   s14_z_mux <= unsigned'("10000") when s13_mode = '1' else unsigned'("00000");
   s14_z_mux_2 <= s14_z_mux when s14_act = '1' else unsigned'("00000");
-  t35 <= s14_pos and s14_act;
-  s14_z_mux_3 <= unsigned'("11") when t35 = '1' else unsigned'("00");
+  t43 <= s14_pos and s14_act;
+  s14_z_mux_3 <= unsigned'("11") when t43 = '1' else unsigned'("00");
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
-  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t35)), 24));
-  t94 <= not s14_pos;
-  t34 <= t94 and s14_act;
-  s14_y_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
-  s14_y_xor <= s14_y_and xor t34;
+  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t43)), 24));
+  t97 <= not s14_pos;
+  t42 <= t97 and s14_act;
+  s14_y_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
+  s14_y_xor <= s14_y_and xor t42;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t159 <= s14_pos xor s13_mode;
-  t33 <= t159 and s14_act;
-  s14_x_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
-  s14_x_xor <= s14_x_and xor t33;
+  t161 <= s14_pos xor s13_mode;
+  t41 <= t161 and s14_act;
+  s14_x_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  s14_x_xor <= s14_x_and xor t41;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2785,25 +2784,25 @@ begin
         s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) &
         s14_x(22 downto 14));
   s15_z_mux <= unsigned'("0000") when s14_err = '1' else unsigned'("1000");
-  t38 <= s15_pos and s15_act;
-  s15_z_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
+  t46 <= s15_pos and s15_act;
+  s15_z_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
-  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t38)), 24));
-  t95 <= not s15_pos;
-  t37 <= t95 and s15_act;
-  s15_y_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
-  s15_y_xor <= s15_y_and xor t37;
+  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t46)), 24));
+  t98 <= not s15_pos;
+  t45 <= t98 and s15_act;
+  s15_y_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
+  s15_y_xor <= s15_y_and xor t45;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t160 <= s15_pos xor s14_mode;
-  t36 <= t160 and s15_act;
-  s15_x_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
-  s15_x_xor <= s15_x_and xor t36;
+  t162 <= s15_pos xor s14_mode;
+  t44 <= t162 and s15_act;
+  s15_x_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  s15_x_xor <= s15_x_and xor t44;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2826,24 +2825,24 @@ begin
         s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) &
         s15_x(22 downto 15));
   s16_z_mux <= unsigned'("000") when s15_err = '1' else unsigned'("100");
-  t41 <= s16_pos and s16_act;
-  s16_z_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  t49 <= s16_pos and s16_act;
+  s16_z_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
-  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t41)), 24));
-  t96 <= not s16_pos;
-  t40 <= t96 and s16_act;
-  s16_y_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
-  s16_y_xor <= s16_y_and xor t40;
+  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t49)), 24));
+  t99 <= not s16_pos;
+  t48 <= t99 and s16_act;
+  s16_y_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
+  s16_y_xor <= s16_y_and xor t48;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t161 <= s16_pos xor s15_mode;
-  t39 <= t161 and s16_act;
-  s16_x_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
-  s16_x_xor <= s16_x_and xor t39;
+  t163 <= s16_pos xor s15_mode;
+  t47 <= t163 and s16_act;
+  s16_x_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
+  s16_x_xor <= s16_x_and xor t47;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2866,24 +2865,24 @@ begin
         s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) &
         s16_x(22) & s16_x(22 downto 16));
   s17_z_mux <= unsigned'("00") when s16_err = '1' else unsigned'("10");
-  t44 <= s17_pos and s17_act;
-  s17_z_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  t52 <= s17_pos and s17_act;
+  s17_z_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
-  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t44)), 24));
-  t97 <= not s17_pos;
-  t43 <= t97 and s17_act;
-  s17_y_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
-  s17_y_xor <= s17_y_and xor t43;
+  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t52)), 24));
+  t100 <= not s17_pos;
+  t51 <= t100 and s17_act;
+  s17_y_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
+  s17_y_xor <= s17_y_and xor t51;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t162 <= s17_pos xor s16_mode;
-  t42 <= t162 and s17_act;
-  s17_x_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
-  s17_x_xor <= s17_x_and xor t42;
+  t164 <= s17_pos xor s16_mode;
+  t50 <= t164 and s17_act;
+  s17_x_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
+  s17_x_xor <= s17_x_and xor t50;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2906,24 +2905,24 @@ begin
         s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) &
         s17_x(22) & s17_x(22) & s17_x(22 downto 17));
   s18_z_mux <= '0' when s17_err = '1' else '1';
-  t47 <= s18_pos and s18_act;
-  s18_z_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
+  t55 <= s18_pos and s18_act;
+  s18_z_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
-  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t47)), 24));
-  t98 <= not s18_pos;
-  t46 <= t98 and s18_act;
-  s18_y_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
-  s18_y_xor <= s18_y_and xor t46;
+  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t55)), 24));
+  t101 <= not s18_pos;
+  t54 <= t101 and s18_act;
+  s18_y_mux_2 <= unsigned'("11") when t54 = '1' else unsigned'("00");
+  s18_y_xor <= s18_y_and xor t54;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t163 <= s18_pos xor s17_mode;
-  t45 <= t163 and s18_act;
-  s18_x_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
-  s18_x_xor <= s18_x_and xor t45;
+  t165 <= s18_pos xor s17_mode;
+  t53 <= t165 and s18_act;
+  s18_x_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
+  s18_x_xor <= s18_x_and xor t53;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -3771,6 +3770,7 @@ architecture rtl of ikcordic_axil is
   signal coproc_cm_state_reduce_and : std_logic;
   signal coproc_cm_state_reduce_bool : std_logic;
   signal coproc_cm_step : unsigned(7 downto 0) := "00000000";
+  signal coproc_cm_step_next : unsigned(7 downto 0);
   signal coproc_cm_step_reduce_and : std_logic;
   signal coproc_cordic_nd : std_logic;
   signal coproc_cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
@@ -3838,8 +3838,6 @@ architecture rtl of ikcordic_axil is
   signal coproc_flag_wrist_singular_shr : std_logic;
   signal coproc_flush : std_logic := '0';
   signal coproc_flush_next : std_logic;
-  signal coproc_flush_not : std_logic;
-  signal coproc_flush_reduce_or : std_logic;
   signal coproc_gdb_from_trace : std_logic := '0';
   signal coproc_gdb_from_trace_reduce_bool : std_logic;
   signal coproc_gdb_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -4023,6 +4021,215 @@ architecture rtl of ikcordic_axil is
   signal coproc_rf30_eq : std_logic;
   signal coproc_rom_addr : unsigned(7 downto 0);
   signal coproc_rom_addr_add : unsigned(7 downto 0);
+  signal coproc_rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal coproc_rom_word_eq : std_logic;
+  signal coproc_rom_word_eq_2 : std_logic;
+  signal coproc_rom_word_eq_3 : std_logic;
+  signal coproc_rom_word_eq_4 : std_logic;
+  signal coproc_rom_word_eq_5 : std_logic;
+  signal coproc_rom_word_eq_6 : std_logic;
+  signal coproc_rom_word_eq_7 : std_logic;
+  signal coproc_rom_word_eq_8 : std_logic;
+  signal coproc_rom_word_eq_9 : std_logic;
+  signal coproc_rom_word_eq_10 : std_logic;
+  signal coproc_rom_word_eq_11 : std_logic;
+  signal coproc_rom_word_eq_12 : std_logic;
+  signal coproc_rom_word_eq_13 : std_logic;
+  signal coproc_rom_word_eq_14 : std_logic;
+  signal coproc_rom_word_eq_15 : std_logic;
+  signal coproc_rom_word_eq_16 : std_logic;
+  signal coproc_rom_word_eq_17 : std_logic;
+  signal coproc_rom_word_eq_18 : std_logic;
+  signal coproc_rom_word_eq_19 : std_logic;
+  signal coproc_rom_word_eq_20 : std_logic;
+  signal coproc_rom_word_eq_21 : std_logic;
+  signal coproc_rom_word_eq_22 : std_logic;
+  signal coproc_rom_word_eq_23 : std_logic;
+  signal coproc_rom_word_eq_24 : std_logic;
+  signal coproc_rom_word_eq_25 : std_logic;
+  signal coproc_rom_word_eq_26 : std_logic;
+  signal coproc_rom_word_eq_27 : std_logic;
+  signal coproc_rom_word_eq_28 : std_logic;
+  signal coproc_rom_word_eq_29 : std_logic;
+  signal coproc_rom_word_eq_30 : std_logic;
+  signal coproc_rom_word_eq_31 : std_logic;
+  signal coproc_rom_word_eq_32 : std_logic;
+  signal coproc_rom_word_eq_33 : std_logic;
+  signal coproc_rom_word_eq_34 : std_logic;
+  signal coproc_rom_word_eq_35 : std_logic;
+  signal coproc_rom_word_eq_36 : std_logic;
+  signal coproc_rom_word_eq_37 : std_logic;
+  signal coproc_rom_word_eq_38 : std_logic;
+  signal coproc_rom_word_eq_39 : std_logic;
+  signal coproc_rom_word_eq_40 : std_logic;
+  signal coproc_rom_word_eq_41 : std_logic;
+  signal coproc_rom_word_eq_42 : std_logic;
+  signal coproc_rom_word_eq_43 : std_logic;
+  signal coproc_rom_word_eq_44 : std_logic;
+  signal coproc_rom_word_eq_45 : std_logic;
+  signal coproc_rom_word_eq_46 : std_logic;
+  signal coproc_rom_word_eq_47 : std_logic;
+  signal coproc_rom_word_eq_48 : std_logic;
+  signal coproc_rom_word_eq_49 : std_logic;
+  signal coproc_rom_word_eq_50 : std_logic;
+  signal coproc_rom_word_eq_51 : std_logic;
+  signal coproc_rom_word_eq_52 : std_logic;
+  signal coproc_rom_word_eq_53 : std_logic;
+  signal coproc_rom_word_eq_54 : std_logic;
+  signal coproc_rom_word_eq_55 : std_logic;
+  signal coproc_rom_word_eq_56 : std_logic;
+  signal coproc_rom_word_eq_57 : std_logic;
+  signal coproc_rom_word_eq_58 : std_logic;
+  signal coproc_rom_word_eq_59 : std_logic;
+  signal coproc_rom_word_eq_60 : std_logic;
+  signal coproc_rom_word_eq_61 : std_logic;
+  signal coproc_rom_word_eq_62 : std_logic;
+  signal coproc_rom_word_eq_63 : std_logic;
+  signal coproc_rom_word_eq_64 : std_logic;
+  signal coproc_rom_word_eq_65 : std_logic;
+  signal coproc_rom_word_eq_66 : std_logic;
+  signal coproc_rom_word_eq_67 : std_logic;
+  signal coproc_rom_word_eq_68 : std_logic;
+  signal coproc_rom_word_eq_69 : std_logic;
+  signal coproc_rom_word_eq_70 : std_logic;
+  signal coproc_rom_word_eq_71 : std_logic;
+  signal coproc_rom_word_eq_72 : std_logic;
+  signal coproc_rom_word_eq_73 : std_logic;
+  signal coproc_rom_word_eq_74 : std_logic;
+  signal coproc_rom_word_eq_75 : std_logic;
+  signal coproc_rom_word_eq_76 : std_logic;
+  signal coproc_rom_word_eq_77 : std_logic;
+  signal coproc_rom_word_eq_78 : std_logic;
+  signal coproc_rom_word_eq_79 : std_logic;
+  signal coproc_rom_word_eq_80 : std_logic;
+  signal coproc_rom_word_eq_81 : std_logic;
+  signal coproc_rom_word_eq_82 : std_logic;
+  signal coproc_rom_word_eq_83 : std_logic;
+  signal coproc_rom_word_eq_84 : std_logic;
+  signal coproc_rom_word_eq_85 : std_logic;
+  signal coproc_rom_word_eq_86 : std_logic;
+  signal coproc_rom_word_eq_87 : std_logic;
+  signal coproc_rom_word_eq_88 : std_logic;
+  signal coproc_rom_word_eq_89 : std_logic;
+  signal coproc_rom_word_eq_90 : std_logic;
+  signal coproc_rom_word_eq_91 : std_logic;
+  signal coproc_rom_word_eq_92 : std_logic;
+  signal coproc_rom_word_eq_93 : std_logic;
+  signal coproc_rom_word_eq_94 : std_logic;
+  signal coproc_rom_word_eq_95 : std_logic;
+  signal coproc_rom_word_eq_96 : std_logic;
+  signal coproc_rom_word_eq_97 : std_logic;
+  signal coproc_rom_word_eq_98 : std_logic;
+  signal coproc_rom_word_eq_99 : std_logic;
+  signal coproc_rom_word_eq_100 : std_logic;
+  signal coproc_rom_word_eq_101 : std_logic;
+  signal coproc_rom_word_eq_102 : std_logic;
+  signal coproc_rom_word_eq_103 : std_logic;
+  signal coproc_rom_word_eq_104 : std_logic;
+  signal coproc_rom_word_eq_105 : std_logic;
+  signal coproc_rom_word_eq_106 : std_logic;
+  signal coproc_rom_word_eq_107 : std_logic;
+  signal coproc_rom_word_eq_108 : std_logic;
+  signal coproc_rom_word_eq_109 : std_logic;
+  signal coproc_rom_word_eq_110 : std_logic;
+  signal coproc_rom_word_eq_111 : std_logic;
+  signal coproc_rom_word_eq_112 : std_logic;
+  signal coproc_rom_word_eq_113 : std_logic;
+  signal coproc_rom_word_eq_114 : std_logic;
+  signal coproc_rom_word_eq_115 : std_logic;
+  signal coproc_rom_word_eq_116 : std_logic;
+  signal coproc_rom_word_eq_117 : std_logic;
+  signal coproc_rom_word_eq_118 : std_logic;
+  signal coproc_rom_word_eq_119 : std_logic;
+  signal coproc_rom_word_eq_120 : std_logic;
+  signal coproc_rom_word_eq_121 : std_logic;
+  signal coproc_rom_word_eq_122 : std_logic;
+  signal coproc_rom_word_eq_123 : std_logic;
+  signal coproc_rom_word_eq_124 : std_logic;
+  signal coproc_rom_word_eq_125 : std_logic;
+  signal coproc_rom_word_eq_126 : std_logic;
+  signal coproc_rom_word_eq_127 : std_logic;
+  signal coproc_rom_word_eq_128 : std_logic;
+  signal coproc_rom_word_eq_129 : std_logic;
+  signal coproc_rom_word_eq_130 : std_logic;
+  signal coproc_rom_word_eq_131 : std_logic;
+  signal coproc_rom_word_eq_132 : std_logic;
+  signal coproc_rom_word_eq_133 : std_logic;
+  signal coproc_rom_word_eq_134 : std_logic;
+  signal coproc_rom_word_eq_135 : std_logic;
+  signal coproc_rom_word_eq_136 : std_logic;
+  signal coproc_rom_word_eq_137 : std_logic;
+  signal coproc_rom_word_eq_138 : std_logic;
+  signal coproc_rom_word_eq_139 : std_logic;
+  signal coproc_rom_word_eq_140 : std_logic;
+  signal coproc_rom_word_eq_141 : std_logic;
+  signal coproc_rom_word_eq_142 : std_logic;
+  signal coproc_rom_word_eq_143 : std_logic;
+  signal coproc_rom_word_eq_144 : std_logic;
+  signal coproc_rom_word_eq_145 : std_logic;
+  signal coproc_rom_word_eq_146 : std_logic;
+  signal coproc_rom_word_eq_147 : std_logic;
+  signal coproc_rom_word_eq_148 : std_logic;
+  signal coproc_rom_word_eq_149 : std_logic;
+  signal coproc_rom_word_eq_150 : std_logic;
+  signal coproc_rom_word_eq_151 : std_logic;
+  signal coproc_rom_word_eq_152 : std_logic;
+  signal coproc_rom_word_eq_153 : std_logic;
+  signal coproc_rom_word_eq_154 : std_logic;
+  signal coproc_rom_word_eq_155 : std_logic;
+  signal coproc_rom_word_eq_156 : std_logic;
+  signal coproc_rom_word_eq_157 : std_logic;
+  signal coproc_rom_word_eq_158 : std_logic;
+  signal coproc_rom_word_eq_159 : std_logic;
+  signal coproc_rom_word_eq_160 : std_logic;
+  signal coproc_rom_word_eq_161 : std_logic;
+  signal coproc_rom_word_eq_162 : std_logic;
+  signal coproc_rom_word_eq_163 : std_logic;
+  signal coproc_rom_word_eq_164 : std_logic;
+  signal coproc_rom_word_eq_165 : std_logic;
+  signal coproc_rom_word_eq_166 : std_logic;
+  signal coproc_rom_word_eq_167 : std_logic;
+  signal coproc_rom_word_eq_168 : std_logic;
+  signal coproc_rom_word_eq_169 : std_logic;
+  signal coproc_rom_word_eq_170 : std_logic;
+  signal coproc_rom_word_eq_171 : std_logic;
+  signal coproc_rom_word_eq_172 : std_logic;
+  signal coproc_rom_word_eq_173 : std_logic;
+  signal coproc_rom_word_eq_174 : std_logic;
+  signal coproc_rom_word_eq_175 : std_logic;
+  signal coproc_rom_word_eq_176 : std_logic;
+  signal coproc_rom_word_eq_177 : std_logic;
+  signal coproc_rom_word_eq_178 : std_logic;
+  signal coproc_rom_word_eq_179 : std_logic;
+  signal coproc_rom_word_eq_180 : std_logic;
+  signal coproc_rom_word_eq_181 : std_logic;
+  signal coproc_rom_word_eq_182 : std_logic;
+  signal coproc_rom_word_eq_183 : std_logic;
+  signal coproc_rom_word_eq_184 : std_logic;
+  signal coproc_rom_word_eq_185 : std_logic;
+  signal coproc_rom_word_eq_186 : std_logic;
+  signal coproc_rom_word_eq_187 : std_logic;
+  signal coproc_rom_word_eq_188 : std_logic;
+  signal coproc_rom_word_eq_189 : std_logic;
+  signal coproc_rom_word_eq_190 : std_logic;
+  signal coproc_rom_word_eq_191 : std_logic;
+  signal coproc_rom_word_eq_192 : std_logic;
+  signal coproc_rom_word_eq_193 : std_logic;
+  signal coproc_rom_word_eq_194 : std_logic;
+  signal coproc_rom_word_eq_195 : std_logic;
+  signal coproc_rom_word_eq_196 : std_logic;
+  signal coproc_rom_word_eq_197 : std_logic;
+  signal coproc_rom_word_eq_198 : std_logic;
+  signal coproc_rom_word_eq_199 : std_logic;
+  signal coproc_rom_word_eq_200 : std_logic;
+  signal coproc_rom_word_eq_201 : std_logic;
+  signal coproc_rom_word_eq_202 : std_logic;
+  signal coproc_rom_word_eq_203 : std_logic;
+  signal coproc_rom_word_eq_204 : std_logic;
+  signal coproc_rom_word_eq_205 : std_logic;
+  signal coproc_rom_word_logic_not : std_logic;
+  signal coproc_rom_word_next : unsigned(91 downto 0);
+  signal coproc_rom_word_reduce_or : std_logic;
   signal coproc_rp_addr : unsigned(7 downto 0);
   signal coproc_rp_addr_pmux : unsigned(7 downto 0);
   signal coproc_rp_addr_reduce_or : std_logic;
@@ -4074,221 +4281,14 @@ architecture rtl of ikcordic_axil is
   signal coproc_v_px : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_py : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal coproc_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal coproc_word_eq : std_logic;
-  signal coproc_word_eq_2 : std_logic;
-  signal coproc_word_eq_3 : std_logic;
-  signal coproc_word_eq_4 : std_logic;
-  signal coproc_word_eq_5 : std_logic;
-  signal coproc_word_eq_6 : std_logic;
-  signal coproc_word_eq_7 : std_logic;
-  signal coproc_word_eq_8 : std_logic;
-  signal coproc_word_eq_9 : std_logic;
-  signal coproc_word_eq_10 : std_logic;
-  signal coproc_word_eq_11 : std_logic;
-  signal coproc_word_eq_12 : std_logic;
-  signal coproc_word_eq_13 : std_logic;
-  signal coproc_word_eq_14 : std_logic;
-  signal coproc_word_eq_15 : std_logic;
-  signal coproc_word_eq_16 : std_logic;
-  signal coproc_word_eq_17 : std_logic;
-  signal coproc_word_eq_18 : std_logic;
-  signal coproc_word_eq_19 : std_logic;
-  signal coproc_word_eq_20 : std_logic;
-  signal coproc_word_eq_21 : std_logic;
-  signal coproc_word_eq_22 : std_logic;
-  signal coproc_word_eq_23 : std_logic;
-  signal coproc_word_eq_24 : std_logic;
-  signal coproc_word_eq_25 : std_logic;
-  signal coproc_word_eq_26 : std_logic;
-  signal coproc_word_eq_27 : std_logic;
-  signal coproc_word_eq_28 : std_logic;
-  signal coproc_word_eq_29 : std_logic;
-  signal coproc_word_eq_30 : std_logic;
-  signal coproc_word_eq_31 : std_logic;
-  signal coproc_word_eq_32 : std_logic;
-  signal coproc_word_eq_33 : std_logic;
-  signal coproc_word_eq_34 : std_logic;
-  signal coproc_word_eq_35 : std_logic;
-  signal coproc_word_eq_36 : std_logic;
-  signal coproc_word_eq_37 : std_logic;
-  signal coproc_word_eq_38 : std_logic;
-  signal coproc_word_eq_39 : std_logic;
-  signal coproc_word_eq_40 : std_logic;
-  signal coproc_word_eq_41 : std_logic;
-  signal coproc_word_eq_42 : std_logic;
-  signal coproc_word_eq_43 : std_logic;
-  signal coproc_word_eq_44 : std_logic;
-  signal coproc_word_eq_45 : std_logic;
-  signal coproc_word_eq_46 : std_logic;
-  signal coproc_word_eq_47 : std_logic;
-  signal coproc_word_eq_48 : std_logic;
-  signal coproc_word_eq_49 : std_logic;
-  signal coproc_word_eq_50 : std_logic;
-  signal coproc_word_eq_51 : std_logic;
-  signal coproc_word_eq_52 : std_logic;
-  signal coproc_word_eq_53 : std_logic;
-  signal coproc_word_eq_54 : std_logic;
-  signal coproc_word_eq_55 : std_logic;
-  signal coproc_word_eq_56 : std_logic;
-  signal coproc_word_eq_57 : std_logic;
-  signal coproc_word_eq_58 : std_logic;
-  signal coproc_word_eq_59 : std_logic;
-  signal coproc_word_eq_60 : std_logic;
-  signal coproc_word_eq_61 : std_logic;
-  signal coproc_word_eq_62 : std_logic;
-  signal coproc_word_eq_63 : std_logic;
-  signal coproc_word_eq_64 : std_logic;
-  signal coproc_word_eq_65 : std_logic;
-  signal coproc_word_eq_66 : std_logic;
-  signal coproc_word_eq_67 : std_logic;
-  signal coproc_word_eq_68 : std_logic;
-  signal coproc_word_eq_69 : std_logic;
-  signal coproc_word_eq_70 : std_logic;
-  signal coproc_word_eq_71 : std_logic;
-  signal coproc_word_eq_72 : std_logic;
-  signal coproc_word_eq_73 : std_logic;
-  signal coproc_word_eq_74 : std_logic;
-  signal coproc_word_eq_75 : std_logic;
-  signal coproc_word_eq_76 : std_logic;
-  signal coproc_word_eq_77 : std_logic;
-  signal coproc_word_eq_78 : std_logic;
-  signal coproc_word_eq_79 : std_logic;
-  signal coproc_word_eq_80 : std_logic;
-  signal coproc_word_eq_81 : std_logic;
-  signal coproc_word_eq_82 : std_logic;
-  signal coproc_word_eq_83 : std_logic;
-  signal coproc_word_eq_84 : std_logic;
-  signal coproc_word_eq_85 : std_logic;
-  signal coproc_word_eq_86 : std_logic;
-  signal coproc_word_eq_87 : std_logic;
-  signal coproc_word_eq_88 : std_logic;
-  signal coproc_word_eq_89 : std_logic;
-  signal coproc_word_eq_90 : std_logic;
-  signal coproc_word_eq_91 : std_logic;
-  signal coproc_word_eq_92 : std_logic;
-  signal coproc_word_eq_93 : std_logic;
-  signal coproc_word_eq_94 : std_logic;
-  signal coproc_word_eq_95 : std_logic;
-  signal coproc_word_eq_96 : std_logic;
-  signal coproc_word_eq_97 : std_logic;
-  signal coproc_word_eq_98 : std_logic;
-  signal coproc_word_eq_99 : std_logic;
-  signal coproc_word_eq_100 : std_logic;
-  signal coproc_word_eq_101 : std_logic;
-  signal coproc_word_eq_102 : std_logic;
-  signal coproc_word_eq_103 : std_logic;
-  signal coproc_word_eq_104 : std_logic;
-  signal coproc_word_eq_105 : std_logic;
-  signal coproc_word_eq_106 : std_logic;
-  signal coproc_word_eq_107 : std_logic;
-  signal coproc_word_eq_108 : std_logic;
-  signal coproc_word_eq_109 : std_logic;
-  signal coproc_word_eq_110 : std_logic;
-  signal coproc_word_eq_111 : std_logic;
-  signal coproc_word_eq_112 : std_logic;
-  signal coproc_word_eq_113 : std_logic;
-  signal coproc_word_eq_114 : std_logic;
-  signal coproc_word_eq_115 : std_logic;
-  signal coproc_word_eq_116 : std_logic;
-  signal coproc_word_eq_117 : std_logic;
-  signal coproc_word_eq_118 : std_logic;
-  signal coproc_word_eq_119 : std_logic;
-  signal coproc_word_eq_120 : std_logic;
-  signal coproc_word_eq_121 : std_logic;
-  signal coproc_word_eq_122 : std_logic;
-  signal coproc_word_eq_123 : std_logic;
-  signal coproc_word_eq_124 : std_logic;
-  signal coproc_word_eq_125 : std_logic;
-  signal coproc_word_eq_126 : std_logic;
-  signal coproc_word_eq_127 : std_logic;
-  signal coproc_word_eq_128 : std_logic;
-  signal coproc_word_eq_129 : std_logic;
-  signal coproc_word_eq_130 : std_logic;
-  signal coproc_word_eq_131 : std_logic;
-  signal coproc_word_eq_132 : std_logic;
-  signal coproc_word_eq_133 : std_logic;
-  signal coproc_word_eq_134 : std_logic;
-  signal coproc_word_eq_135 : std_logic;
-  signal coproc_word_eq_136 : std_logic;
-  signal coproc_word_eq_137 : std_logic;
-  signal coproc_word_eq_138 : std_logic;
-  signal coproc_word_eq_139 : std_logic;
-  signal coproc_word_eq_140 : std_logic;
-  signal coproc_word_eq_141 : std_logic;
-  signal coproc_word_eq_142 : std_logic;
-  signal coproc_word_eq_143 : std_logic;
-  signal coproc_word_eq_144 : std_logic;
-  signal coproc_word_eq_145 : std_logic;
-  signal coproc_word_eq_146 : std_logic;
-  signal coproc_word_eq_147 : std_logic;
-  signal coproc_word_eq_148 : std_logic;
-  signal coproc_word_eq_149 : std_logic;
-  signal coproc_word_eq_150 : std_logic;
-  signal coproc_word_eq_151 : std_logic;
-  signal coproc_word_eq_152 : std_logic;
-  signal coproc_word_eq_153 : std_logic;
-  signal coproc_word_eq_154 : std_logic;
-  signal coproc_word_eq_155 : std_logic;
-  signal coproc_word_eq_156 : std_logic;
-  signal coproc_word_eq_157 : std_logic;
-  signal coproc_word_eq_158 : std_logic;
-  signal coproc_word_eq_159 : std_logic;
-  signal coproc_word_eq_160 : std_logic;
-  signal coproc_word_eq_161 : std_logic;
-  signal coproc_word_eq_162 : std_logic;
-  signal coproc_word_eq_163 : std_logic;
-  signal coproc_word_eq_164 : std_logic;
-  signal coproc_word_eq_165 : std_logic;
-  signal coproc_word_eq_166 : std_logic;
-  signal coproc_word_eq_167 : std_logic;
-  signal coproc_word_eq_168 : std_logic;
-  signal coproc_word_eq_169 : std_logic;
-  signal coproc_word_eq_170 : std_logic;
-  signal coproc_word_eq_171 : std_logic;
-  signal coproc_word_eq_172 : std_logic;
-  signal coproc_word_eq_173 : std_logic;
-  signal coproc_word_eq_174 : std_logic;
-  signal coproc_word_eq_175 : std_logic;
-  signal coproc_word_eq_176 : std_logic;
-  signal coproc_word_eq_177 : std_logic;
-  signal coproc_word_eq_178 : std_logic;
-  signal coproc_word_eq_179 : std_logic;
-  signal coproc_word_eq_180 : std_logic;
-  signal coproc_word_eq_181 : std_logic;
-  signal coproc_word_eq_182 : std_logic;
-  signal coproc_word_eq_183 : std_logic;
-  signal coproc_word_eq_184 : std_logic;
-  signal coproc_word_eq_185 : std_logic;
-  signal coproc_word_eq_186 : std_logic;
-  signal coproc_word_eq_187 : std_logic;
-  signal coproc_word_eq_188 : std_logic;
-  signal coproc_word_eq_189 : std_logic;
-  signal coproc_word_eq_190 : std_logic;
-  signal coproc_word_eq_191 : std_logic;
-  signal coproc_word_eq_192 : std_logic;
-  signal coproc_word_eq_193 : std_logic;
-  signal coproc_word_eq_194 : std_logic;
-  signal coproc_word_eq_195 : std_logic;
-  signal coproc_word_eq_196 : std_logic;
-  signal coproc_word_eq_197 : std_logic;
-  signal coproc_word_eq_198 : std_logic;
-  signal coproc_word_eq_199 : std_logic;
-  signal coproc_word_eq_200 : std_logic;
-  signal coproc_word_eq_201 : std_logic;
-  signal coproc_word_eq_202 : std_logic;
-  signal coproc_word_eq_203 : std_logic;
-  signal coproc_word_eq_204 : std_logic;
-  signal coproc_word_eq_205 : std_logic;
-  signal coproc_word_logic_not : std_logic;
-  signal coproc_word_next : unsigned(91 downto 0);
-  signal coproc_word_reduce_or : std_logic;
   signal coproc_wp_en : std_logic;
   signal pick_read : std_logic;
   signal pick_read_not : std_logic;
   signal pick_read_or : std_logic;
-  signal r4 : std_logic := '0';
+  signal r4 : unsigned(84 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
   signal r5 : unsigned(6 downto 0) := "0000000";
+  signal r6 : std_logic := '0';
+  signal r7 : unsigned(6 downto 0) := "0000000";
   signal req_payload_data : unsigned(15 downto 0) := "0000000000000000";
   signal req_payload_sel : unsigned(1 downto 0) := "00";
   signal s_axil_arready_int : std_logic;
@@ -4301,8 +4301,6 @@ architecture rtl of ikcordic_axil is
   signal t1 : std_logic;
   signal t2 : std_logic;
   signal t3 : std_logic;
-  signal t6 : std_logic;
-  signal t7 : std_logic;
   signal t8 : std_logic;
   signal t9 : std_logic;
   signal t10 : std_logic;
@@ -4319,15 +4317,15 @@ architecture rtl of ikcordic_axil is
   signal t21 : std_logic;
   signal t22 : std_logic;
   signal t23 : std_logic;
-  signal t24 : unsigned(7 downto 0);
-  signal t25 : unsigned(7 downto 0);
-  signal t26 : unsigned(7 downto 0);
-  signal t27 : unsigned(7 downto 0);
-  signal t28 : std_logic;
-  signal t29 : std_logic;
-  signal t30 : std_logic;
-  signal t31 : std_logic;
-  signal t32 : std_logic;
+  signal t24 : std_logic;
+  signal t25 : std_logic;
+  signal t26 : std_logic;
+  signal t27 : std_logic;
+  signal t28 : unsigned(7 downto 0);
+  signal t29 : unsigned(7 downto 0);
+  signal t30 : unsigned(7 downto 0);
+  signal t31 : unsigned(7 downto 0);
+  signal t32 : unsigned(7 downto 0);
   signal t33 : std_logic;
   signal t34 : std_logic;
   signal t35 : std_logic;
@@ -4427,12 +4425,12 @@ architecture rtl of ikcordic_axil is
   signal t129 : std_logic;
   signal t130 : std_logic;
   signal t131 : std_logic;
-  signal t132 : unsigned(7 downto 0);
-  signal t133 : unsigned(15 downto 0);
-  signal t134 : unsigned(15 downto 0);
-  signal t135 : unsigned(15 downto 0);
-  signal t136 : unsigned(15 downto 0);
-  signal t137 : unsigned(15 downto 0);
+  signal t132 : std_logic;
+  signal t133 : std_logic;
+  signal t134 : std_logic;
+  signal t135 : std_logic;
+  signal t136 : std_logic;
+  signal t137 : unsigned(7 downto 0);
   signal t138 : unsigned(15 downto 0);
   signal t139 : unsigned(15 downto 0);
   signal t140 : unsigned(15 downto 0);
@@ -4459,12 +4457,12 @@ architecture rtl of ikcordic_axil is
   signal t161 : unsigned(15 downto 0);
   signal t162 : unsigned(15 downto 0);
   signal t163 : unsigned(15 downto 0);
-  signal t164 : std_logic;
-  signal t165 : std_logic;
-  signal t166 : std_logic;
-  signal t167 : std_logic;
-  signal t168 : std_logic;
-  signal t169 : std_logic;
+  signal t164 : unsigned(15 downto 0);
+  signal t165 : unsigned(15 downto 0);
+  signal t166 : unsigned(15 downto 0);
+  signal t167 : unsigned(15 downto 0);
+  signal t168 : unsigned(15 downto 0);
+  signal t169 : unsigned(27 downto 0);
   signal t170 : std_logic;
   signal t171 : std_logic;
   signal t172 : std_logic;
@@ -4756,20 +4754,26 @@ architecture rtl of ikcordic_axil is
   signal t458 : std_logic;
   signal t459 : std_logic;
   signal t460 : std_logic;
-  signal t461 : unsigned(15 downto 0);
+  signal t461 : std_logic;
   signal t462 : std_logic;
   signal t463 : std_logic;
   signal t464 : std_logic;
   signal t465 : std_logic;
   signal t466 : std_logic;
-  signal t467 : std_logic;
+  signal t467 : unsigned(15 downto 0);
   signal t468 : std_logic;
-  signal t469 : unsigned(7 downto 0);
-  signal t470 : unsigned(1 downto 0);
-  signal t471 : unsigned(15 downto 0);
-  signal t472 : unsigned(15 downto 0);
+  signal t469 : std_logic;
+  signal t470 : std_logic;
+  signal t471 : std_logic;
+  signal t472 : std_logic;
   signal t473 : std_logic;
   signal t474 : std_logic;
+  signal t475 : unsigned(7 downto 0);
+  signal t476 : unsigned(1 downto 0);
+  signal t477 : unsigned(15 downto 0);
+  signal t478 : unsigned(15 downto 0);
+  signal t479 : std_logic;
+  signal t480 : std_logic;
   signal w_full : std_logic := '0';
   signal w_full_mux : std_logic;
   signal w_full_next : std_logic;
@@ -4880,129 +4884,133 @@ begin
   bridge_req_valid <= t1 or s_axil_arvalid;
   bridge_req_payload_addr <= s_axil_araddr(10 downto 2) when pick_read = '1' else aw_addr;
   bridge_req_payload_write <= not pick_read;
-  t125 <= not bridge_rd;
+  t130 <= not bridge_rd;
   bridge_hold <= coproc_bus_acked_next and bridge_hold_not;
-  t23 <= not bridge_hold;
-  bridge_resp_valid_next <= bridge_access and t23;
+  t27 <= not bridge_hold;
+  bridge_resp_valid_next <= bridge_access and t27;
   bridge_access_reduce_or <= '1' when unsigned'(bridge_resp_valid_next & rst) /= 0 else '0';
   bridge_resp_valid_reduce_bool <= '1' when unsigned'(bridge_resp_valid_and &
         bridge_resp_valid_next) /= 0 else '0';
-  t40 <= bridge_hold and bridge_wr;
-  t36 <= t40 and t125;
-  t37 <= t36 and t126;
-  t164 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
-  t165 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
-  t166 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
-  t167 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
-  t168 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
-  t169 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
-  t170 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
-  t171 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
-  t172 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
-  t173 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
-  t174 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
-  t175 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
-  t176 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
-  t177 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
-  t178 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
-  t179 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
-  t180 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
-  t181 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
-  t182 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
-  t183 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
-  t38 <= coproc_start_req and coproc_busy;
-  t184 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
-  bridge_fault_reduce_or <= '1' when unsigned'(t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 &
-        t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 &
-        t184) /= 0 else '0';
-  t465 <= '0' when bridge_hold = '1' else bridge_fault;
-  t464 <= '1' when t34 = '1' else t465;
-  t462 <= t464 when t6 = '1' else '1';
-  t463 <= t462 when t35 = '1' else t464;
-  bridge_fault_mux <= t463 when bridge_fault_reduce_or = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t37 = '1' else t463;
-  bridge_fault_next <= '1' when t38 = '1' else bridge_fault_mux_2;
+  t45 <= bridge_hold and bridge_wr;
+  t41 <= t45 and t130;
+  t42 <= t41 and t131;
+  t170 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
+  t171 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
+  t172 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
+  t173 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
+  t174 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
+  t175 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
+  t176 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
+  t177 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
+  t178 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
+  t179 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
+  t180 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
+  t181 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
+  t182 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
+  t183 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
+  t184 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
+  t185 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
+  t186 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
+  t187 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
+  t188 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
+  t189 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
+  t43 <= coproc_start_req and coproc_busy;
+  t190 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
+  bridge_fault_reduce_or <= '1' when unsigned'(t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 &
+        t178 & t179 & t180 & t181 & t182 & t183 & t184 & t185 & t186 & t187 & t188 & t189 &
+        t190) /= 0 else '0';
+  t471 <= '0' when bridge_hold = '1' else bridge_fault;
+  t470 <= '1' when t39 = '1' else t471;
+  t468 <= t470 when t8 = '1' else '1';
+  t469 <= t468 when t40 = '1' else t470;
+  bridge_fault_mux <= t469 when bridge_fault_reduce_or = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t42 = '1' else t469;
+  bridge_fault_next <= '1' when t43 = '1' else bridge_fault_mux_2;
+
+  -- ==== pick ====
+  pick_read_not <= not t1;
+  pick_read_or <= pick_read_not or bridge_access_write;
+  pick_read <= s_axil_arvalid and pick_read_or;
 
   -- ==== coproc ====
-  coproc_a_in_mux <= unsigned'("0000000000000100") when coproc_word(15) = '1' else unsigned'("1111110100011111");
-  coproc_a_in_mux_2 <= unsigned'("11001001000100") when coproc_word(15) = '1' else unsigned'("00011100110011");
-  coproc_a_in_mux_3 <= coproc_a_in_mux when coproc_word(16) = '1' else unsigned'("00" &
-        coproc_a_in_mux_2);
-  coproc_a_in_mux_4 <= unsigned(coproc_cordic_z_out) when coproc_word(15) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_a_in_mux_5 <= unsigned(coproc_arith_r_out) when coproc_word(15) = '1' else coproc_rf29;
-  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when coproc_word(16) = '1' else coproc_a_in_mux_5;
-  coproc_a_in_mux_7 <= coproc_a_in_mux_3 when coproc_word(17) = '1' else coproc_a_in_mux_6;
-  coproc_a_in_mux_8 <= coproc_rf28 when coproc_word(15) = '1' else coproc_rf27;
-  coproc_a_in_mux_9 <= coproc_rf26 when coproc_word(15) = '1' else coproc_rf25;
-  coproc_a_in_mux_10 <= coproc_a_in_mux_8 when coproc_word(16) = '1' else coproc_a_in_mux_9;
-  coproc_a_in_mux_11 <= coproc_rf24 when coproc_word(15) = '1' else coproc_rf23;
-  coproc_a_in_mux_12 <= coproc_rf22 when coproc_word(15) = '1' else coproc_rf21;
-  coproc_a_in_mux_13 <= coproc_a_in_mux_11 when coproc_word(16) = '1' else coproc_a_in_mux_12;
-  coproc_a_in_mux_14 <= coproc_a_in_mux_10 when coproc_word(17) = '1' else coproc_a_in_mux_13;
-  coproc_a_in_mux_15 <= coproc_a_in_mux_7 when coproc_word(18) = '1' else coproc_a_in_mux_14;
-  coproc_a_in_mux_16 <= coproc_rf17 when coproc_word(15) = '1' else coproc_rf16;
-  coproc_a_in_mux_17 <= coproc_rf15 when coproc_word(15) = '1' else coproc_rf14;
-  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when coproc_word(16) = '1' else coproc_a_in_mux_17;
-  coproc_a_in_mux_19 <= coproc_rf13 when coproc_word(15) = '1' else coproc_rf12;
-  coproc_a_in_mux_20 <= coproc_rf11 when coproc_word(15) = '1' else coproc_rf10;
-  coproc_a_in_mux_21 <= coproc_a_in_mux_19 when coproc_word(16) = '1' else coproc_a_in_mux_20;
-  coproc_a_in_mux_22 <= coproc_a_in_mux_18 when coproc_word(17) = '1' else coproc_a_in_mux_21;
-  coproc_a_in_mux_23 <= coproc_rf9 when coproc_word(15) = '1' else coproc_rf7;
-  coproc_a_in_mux_24 <= coproc_rf6 when coproc_word(15) = '1' else coproc_rf5;
-  coproc_a_in_mux_25 <= coproc_a_in_mux_23 when coproc_word(16) = '1' else coproc_a_in_mux_24;
-  coproc_a_in_mux_26 <= coproc_rf4 when coproc_word(15) = '1' else coproc_rf3;
-  coproc_a_in_mux_27 <= coproc_rf2 when coproc_word(15) = '1' else coproc_rf0;
-  coproc_a_in_mux_28 <= coproc_a_in_mux_26 when coproc_word(16) = '1' else coproc_a_in_mux_27;
-  coproc_a_in_mux_29 <= coproc_a_in_mux_25 when coproc_word(17) = '1' else coproc_a_in_mux_28;
-  coproc_a_in_mux_30 <= coproc_a_in_mux_22 when coproc_word(18) = '1' else coproc_a_in_mux_29;
-  coproc_a_in_next <= coproc_a_in_mux_15 when coproc_word(19) = '1' else coproc_a_in_mux_30;
-  coproc_a_in_reduce_or <= '1' when unsigned'(coproc_word(20) & rst) /= 0 else '0';
+  coproc_a_in_mux <= unsigned'("0000000000000100") when r4(14) = '1' else unsigned'("1111110100011111");
+  coproc_a_in_mux_2 <= unsigned'("11001001000100") when r4(14) = '1' else unsigned'("00011100110011");
+  coproc_a_in_mux_3 <= coproc_a_in_mux when r5(1) = '1' else unsigned'("00" & coproc_a_in_mux_2);
+  coproc_a_in_mux_4 <= unsigned(coproc_cordic_z_out) when r4(14) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_a_in_mux_5 <= unsigned(coproc_arith_r_out) when r4(14) = '1' else coproc_rf29;
+  coproc_a_in_mux_6 <= coproc_a_in_mux_4 when r5(1) = '1' else coproc_a_in_mux_5;
+  coproc_a_in_mux_7 <= coproc_a_in_mux_3 when r5(2) = '1' else coproc_a_in_mux_6;
+  coproc_a_in_mux_8 <= coproc_rf28 when r4(14) = '1' else coproc_rf27;
+  coproc_a_in_mux_9 <= coproc_rf26 when r4(14) = '1' else coproc_rf25;
+  coproc_a_in_mux_10 <= coproc_a_in_mux_8 when r5(1) = '1' else coproc_a_in_mux_9;
+  coproc_a_in_mux_11 <= coproc_rf24 when r4(14) = '1' else coproc_rf23;
+  coproc_a_in_mux_12 <= coproc_rf22 when r4(14) = '1' else coproc_rf21;
+  coproc_a_in_mux_13 <= coproc_a_in_mux_11 when r5(1) = '1' else coproc_a_in_mux_12;
+  coproc_a_in_mux_14 <= coproc_a_in_mux_10 when r5(2) = '1' else coproc_a_in_mux_13;
+  coproc_a_in_mux_15 <= coproc_a_in_mux_7 when r5(3) = '1' else coproc_a_in_mux_14;
+  coproc_a_in_mux_16 <= coproc_rf17 when r4(14) = '1' else coproc_rf16;
+  coproc_a_in_mux_17 <= coproc_rf15 when r4(14) = '1' else coproc_rf14;
+  coproc_a_in_mux_18 <= coproc_a_in_mux_16 when r5(1) = '1' else coproc_a_in_mux_17;
+  coproc_a_in_mux_19 <= coproc_rf13 when r4(14) = '1' else coproc_rf12;
+  coproc_a_in_mux_20 <= coproc_rf11 when r4(14) = '1' else coproc_rf10;
+  coproc_a_in_mux_21 <= coproc_a_in_mux_19 when r5(1) = '1' else coproc_a_in_mux_20;
+  coproc_a_in_mux_22 <= coproc_a_in_mux_18 when r5(2) = '1' else coproc_a_in_mux_21;
+  coproc_a_in_mux_23 <= coproc_rf9 when r4(14) = '1' else coproc_rf7;
+  coproc_a_in_mux_24 <= coproc_rf6 when r4(14) = '1' else coproc_rf5;
+  coproc_a_in_mux_25 <= coproc_a_in_mux_23 when r5(1) = '1' else coproc_a_in_mux_24;
+  coproc_a_in_mux_26 <= coproc_rf4 when r4(14) = '1' else coproc_rf3;
+  coproc_a_in_mux_27 <= coproc_rf2 when r4(14) = '1' else coproc_rf0;
+  coproc_a_in_mux_28 <= coproc_a_in_mux_26 when r5(1) = '1' else coproc_a_in_mux_27;
+  coproc_a_in_mux_29 <= coproc_a_in_mux_25 when r5(2) = '1' else coproc_a_in_mux_28;
+  coproc_a_in_mux_30 <= coproc_a_in_mux_22 when r5(3) = '1' else coproc_a_in_mux_29;
+  coproc_a_in_next <= coproc_a_in_mux_15 when r5(4) = '1' else coproc_a_in_mux_30;
+  coproc_a_in_reduce_or <= '1' when unsigned'(r4(15) & rst) /= 0 else '0';
   coproc_arith_a_in <= signed(coproc_a_in);
   coproc_arith_b_in_2 <= signed(coproc_arith_b_in);
-  coproc_arith_b_in_mux <= unsigned'("000") when coproc_word(26) = '1' else unsigned'("100");
-  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(27) = '1' else unsigned'("0000000000000" &
+  coproc_arith_b_in_mux <= unsigned'("000") when r4(20) = '1' else unsigned'("100");
+  coproc_arith_b_in_mux_2 <= unsigned'("0000000000000000") when r5(6) = '1' else unsigned'("0000000000000" &
         coproc_arith_b_in_mux);
-  coproc_arith_b_in_mux_3 <= unsigned'("1111100000000000") when coproc_word(25) = '1' else unsigned'("0000100000000000");
-  coproc_arith_b_in_mux_4 <= unsigned'("0011001001000100") when coproc_word(25) = '1' else unsigned(coproc_cordic_z_out);
-  coproc_arith_b_in_mux_5 <= coproc_arith_b_in_mux_3 when coproc_word(26) = '1' else coproc_arith_b_in_mux_4;
-  coproc_arith_b_in_mux_6 <= unsigned(coproc_arith_r_out) when coproc_word(25) = '1' else coproc_rf23;
-  coproc_arith_b_in_mux_7 <= coproc_rf22 when coproc_word(25) = '1' else coproc_rf20;
-  coproc_arith_b_in_mux_8 <= coproc_arith_b_in_mux_6 when coproc_word(26) = '1' else coproc_arith_b_in_mux_7;
-  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_5 when coproc_word(27) = '1' else coproc_arith_b_in_mux_8;
-  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_2 when coproc_word(28) = '1' else coproc_arith_b_in_mux_9;
-  coproc_arith_b_in_mux_11 <= coproc_rf17 when coproc_word(25) = '1' else coproc_rf16;
-  coproc_arith_b_in_mux_12 <= coproc_rf15 when coproc_word(25) = '1' else coproc_rf12;
-  coproc_arith_b_in_mux_13 <= coproc_arith_b_in_mux_11 when coproc_word(26) = '1' else coproc_arith_b_in_mux_12;
-  coproc_arith_b_in_mux_14 <= coproc_rf11 when coproc_word(25) = '1' else coproc_rf10;
-  coproc_arith_b_in_mux_15 <= coproc_rf9 when coproc_word(25) = '1' else coproc_rf8;
-  coproc_arith_b_in_mux_16 <= coproc_arith_b_in_mux_14 when coproc_word(26) = '1' else coproc_arith_b_in_mux_15;
-  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_13 when coproc_word(27) = '1' else coproc_arith_b_in_mux_16;
-  coproc_arith_b_in_mux_18 <= coproc_rf7 when coproc_word(25) = '1' else coproc_rf6;
-  coproc_arith_b_in_mux_19 <= coproc_rf5 when coproc_word(25) = '1' else coproc_rf4;
-  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when coproc_word(26) = '1' else coproc_arith_b_in_mux_19;
-  coproc_arith_b_in_mux_21 <= coproc_rf3 when coproc_word(25) = '1' else coproc_rf2;
-  coproc_arith_b_in_mux_22 <= coproc_rf1 when coproc_word(25) = '1' else coproc_rf0;
-  coproc_arith_b_in_mux_23 <= coproc_arith_b_in_mux_21 when coproc_word(26) = '1' else coproc_arith_b_in_mux_22;
-  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_20 when coproc_word(27) = '1' else coproc_arith_b_in_mux_23;
-  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_17 when coproc_word(28) = '1' else coproc_arith_b_in_mux_24;
-  coproc_arith_b_in_next <= coproc_arith_b_in_mux_10 when coproc_word(29) = '1' else coproc_arith_b_in_mux_25;
+  coproc_arith_b_in_mux_3 <= unsigned'("1111100000000000") when r5(5) = '1' else unsigned'("0000100000000000");
+  coproc_arith_b_in_mux_4 <= unsigned'("0011001001000100") when r5(5) = '1' else unsigned(coproc_cordic_z_out);
+  coproc_arith_b_in_mux_5 <= coproc_arith_b_in_mux_3 when r4(20) = '1' else coproc_arith_b_in_mux_4;
+  coproc_arith_b_in_mux_6 <= unsigned(coproc_arith_r_out) when r5(5) = '1' else coproc_rf23;
+  coproc_arith_b_in_mux_7 <= coproc_rf22 when r5(5) = '1' else coproc_rf20;
+  coproc_arith_b_in_mux_8 <= coproc_arith_b_in_mux_6 when r4(20) = '1' else coproc_arith_b_in_mux_7;
+  coproc_arith_b_in_mux_9 <= coproc_arith_b_in_mux_5 when r5(6) = '1' else coproc_arith_b_in_mux_8;
+  coproc_arith_b_in_mux_10 <= coproc_arith_b_in_mux_2 when r4(21) = '1' else coproc_arith_b_in_mux_9;
+  coproc_arith_b_in_mux_11 <= coproc_rf17 when r5(5) = '1' else coproc_rf16;
+  coproc_arith_b_in_mux_12 <= coproc_rf15 when r5(5) = '1' else coproc_rf12;
+  coproc_arith_b_in_mux_13 <= coproc_arith_b_in_mux_11 when r4(20) = '1' else coproc_arith_b_in_mux_12;
+  coproc_arith_b_in_mux_14 <= coproc_rf11 when r5(5) = '1' else coproc_rf10;
+  coproc_arith_b_in_mux_15 <= coproc_rf9 when r5(5) = '1' else coproc_rf8;
+  coproc_arith_b_in_mux_16 <= coproc_arith_b_in_mux_14 when r4(20) = '1' else coproc_arith_b_in_mux_15;
+  coproc_arith_b_in_mux_17 <= coproc_arith_b_in_mux_13 when r5(6) = '1' else coproc_arith_b_in_mux_16;
+  coproc_arith_b_in_mux_18 <= coproc_rf7 when r5(5) = '1' else coproc_rf6;
+  coproc_arith_b_in_mux_19 <= coproc_rf5 when r5(5) = '1' else coproc_rf4;
+  coproc_arith_b_in_mux_20 <= coproc_arith_b_in_mux_18 when r4(20) = '1' else coproc_arith_b_in_mux_19;
+  coproc_arith_b_in_mux_21 <= coproc_rf3 when r5(5) = '1' else coproc_rf2;
+  coproc_arith_b_in_mux_22 <= coproc_rf1 when r5(5) = '1' else coproc_rf0;
+  coproc_arith_b_in_mux_23 <= coproc_arith_b_in_mux_21 when r4(20) = '1' else coproc_arith_b_in_mux_22;
+  coproc_arith_b_in_mux_24 <= coproc_arith_b_in_mux_20 when r5(6) = '1' else coproc_arith_b_in_mux_23;
+  coproc_arith_b_in_mux_25 <= coproc_arith_b_in_mux_17 when r4(21) = '1' else coproc_arith_b_in_mux_24;
+  coproc_arith_b_in_next <= coproc_arith_b_in_mux_10 when r4(22) = '1' else coproc_arith_b_in_mux_25;
   coproc_arith_c_in_2 <= signed(coproc_arith_c_in);
-  coproc_arith_c_in_mux <= unsigned'("1000000000000") when coproc_word(30) = '1' else unsigned'("0001100001010");
-  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(31) = '1' else unsigned'("111" &
+  coproc_arith_c_in_mux <= unsigned'("1000000000000") when r4(23) = '1' else unsigned'("0001100001010");
+  coproc_arith_c_in_mux_2 <= unsigned'("0000000000000000") when r4(24) = '1' else unsigned'("111" &
         coproc_arith_c_in_mux);
-  coproc_arith_c_in_mux_3 <= unsigned'("0001000000000000") when coproc_word(30) = '1' else unsigned(coproc_arith_r_out);
-  coproc_arith_c_in_mux_4 <= coproc_rf21 when coproc_word(30) = '1' else coproc_rf19;
-  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when coproc_word(31) = '1' else coproc_arith_c_in_mux_4;
-  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when coproc_word(32) = '1' else coproc_arith_c_in_mux_5;
-  coproc_arith_c_in_mux_7 <= coproc_rf18 when coproc_word(30) = '1' else coproc_rf15;
-  coproc_arith_c_in_mux_8 <= coproc_rf8 when coproc_word(30) = '1' else coproc_rf5;
-  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when coproc_word(31) = '1' else coproc_arith_c_in_mux_8;
-  coproc_arith_c_in_mux_10 <= coproc_rf4 when coproc_word(30) = '1' else coproc_rf2;
-  coproc_arith_c_in_mux_11 <= coproc_rf1 when coproc_word(30) = '1' else coproc_rf0;
-  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when coproc_word(31) = '1' else coproc_arith_c_in_mux_11;
-  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when coproc_word(32) = '1' else coproc_arith_c_in_mux_12;
-  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when coproc_word(33) = '1' else coproc_arith_c_in_mux_13;
-  coproc_arith_op <= coproc_word(24 downto 21);
+  coproc_arith_c_in_mux_3 <= unsigned'("0001000000000000") when r4(23) = '1' else unsigned(coproc_arith_r_out);
+  coproc_arith_c_in_mux_4 <= coproc_rf21 when r4(23) = '1' else coproc_rf19;
+  coproc_arith_c_in_mux_5 <= coproc_arith_c_in_mux_3 when r4(24) = '1' else coproc_arith_c_in_mux_4;
+  coproc_arith_c_in_mux_6 <= coproc_arith_c_in_mux_2 when r4(25) = '1' else coproc_arith_c_in_mux_5;
+  coproc_arith_c_in_mux_7 <= coproc_rf18 when r4(23) = '1' else coproc_rf15;
+  coproc_arith_c_in_mux_8 <= coproc_rf8 when r4(23) = '1' else coproc_rf5;
+  coproc_arith_c_in_mux_9 <= coproc_arith_c_in_mux_7 when r4(24) = '1' else coproc_arith_c_in_mux_8;
+  coproc_arith_c_in_mux_10 <= coproc_rf4 when r4(23) = '1' else coproc_rf2;
+  coproc_arith_c_in_mux_11 <= coproc_rf1 when r4(23) = '1' else coproc_rf0;
+  coproc_arith_c_in_mux_12 <= coproc_arith_c_in_mux_10 when r4(24) = '1' else coproc_arith_c_in_mux_11;
+  coproc_arith_c_in_mux_13 <= coproc_arith_c_in_mux_9 when r4(25) = '1' else coproc_arith_c_in_mux_12;
+  coproc_arith_c_in_next <= coproc_arith_c_in_mux_6 when r4(26) = '1' else coproc_arith_c_in_mux_13;
+  coproc_arith_op <= r4(19 downto 16);
   coproc_bmax0_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax0) else '0';
   coproc_bmax1_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax1) else '0';
   coproc_bmax2_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax2) else '0';
@@ -5012,59 +5020,59 @@ begin
   coproc_bmax6_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax6) else '0';
   coproc_bmax7_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax7) else '0';
   coproc_cm_run <= '1' when coproc_cm_state = unsigned'("001") else '0';
-  coproc_0_and <= coproc_cm_run and coproc_word(77);
-  coproc_2_and <= coproc_cm_run and coproc_word(63);
-  coproc_3_and <= coproc_cm_run and coproc_word(70);
-  coproc_arith_nd <= coproc_cm_run and coproc_word(14);
-  coproc_bmax0_and <= coproc_cm_run and coproc_word(84);
+  coproc_0_and <= coproc_cm_run and r4(70);
+  coproc_2_and <= coproc_cm_run and r4(56);
+  coproc_3_and <= coproc_cm_run and r4(63);
+  coproc_arith_nd <= coproc_cm_run and r4(13);
+  coproc_bmax0_and <= coproc_cm_run and r4(77);
   coproc_bmax0_and_2 <= coproc_bmax0_and and coproc_bmax0_gt;
-  coproc_bmax1_and <= coproc_cm_run and coproc_word(85);
+  coproc_bmax1_and <= coproc_cm_run and r4(78);
   coproc_bmax1_and_2 <= coproc_bmax1_and and coproc_bmax1_gt;
-  coproc_bmax2_and <= coproc_cm_run and coproc_word(86);
+  coproc_bmax2_and <= coproc_cm_run and r4(79);
   coproc_bmax2_and_2 <= coproc_bmax2_and and coproc_bmax2_gt;
-  coproc_bmax3_and <= coproc_cm_run and coproc_word(87);
+  coproc_bmax3_and <= coproc_cm_run and r4(80);
   coproc_bmax3_and_2 <= coproc_bmax3_and and coproc_bmax3_gt;
-  coproc_bmax4_and <= coproc_cm_run and coproc_word(88);
+  coproc_bmax4_and <= coproc_cm_run and r4(81);
   coproc_bmax4_and_2 <= coproc_bmax4_and and coproc_bmax4_gt;
-  coproc_bmax5_and <= coproc_cm_run and coproc_word(89);
+  coproc_bmax5_and <= coproc_cm_run and r4(82);
   coproc_bmax5_and_2 <= coproc_bmax5_and and coproc_bmax5_gt;
-  coproc_bmax6_and <= coproc_cm_run and coproc_word(90);
+  coproc_bmax6_and <= coproc_cm_run and r4(83);
   coproc_bmax6_and_2 <= coproc_bmax6_and and coproc_bmax6_gt;
-  coproc_bmax7_and <= coproc_cm_run and coproc_word(91);
+  coproc_bmax7_and <= coproc_cm_run and r4(84);
   coproc_bmax7_and_2 <= coproc_bmax7_and and coproc_bmax7_gt;
   coproc_cm_state_eq <= '1' when coproc_cm_step = unsigned'("11001101") else '0';
-  coproc_cordic_mode <= coproc_word(1);
-  coproc_cordic_nd <= coproc_cm_run and coproc_word(0);
-  coproc_cordic_ori <= coproc_word(6);
+  coproc_cordic_mode <= r4(1);
+  coproc_cordic_nd <= coproc_cm_run and r4(0);
+  coproc_cordic_ori <= r4(6);
   coproc_cordic_x_in_2 <= signed(coproc_cordic_x_in);
-  coproc_cordic_x_in_mux <= unsigned'("0001110011001101") when coproc_word(2) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(3) = '1' else coproc_cordic_x_in_mux;
-  coproc_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(4) = '1' else coproc_cordic_x_in_mux_2;
-  coproc_cordic_x_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_word(2) = '1' else coproc_rf23;
-  coproc_cordic_x_in_mux_5 <= coproc_rf19 when coproc_word(2) = '1' else coproc_rf15;
-  coproc_cordic_x_in_mux_6 <= coproc_cordic_x_in_mux_4 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_5;
-  coproc_cordic_x_in_mux_7 <= coproc_rf11 when coproc_word(2) = '1' else coproc_rf10;
-  coproc_cordic_x_in_mux_8 <= coproc_rf8 when coproc_word(2) = '1' else coproc_rf2;
-  coproc_cordic_x_in_mux_9 <= coproc_cordic_x_in_mux_7 when coproc_word(3) = '1' else coproc_cordic_x_in_mux_8;
-  coproc_cordic_x_in_mux_10 <= coproc_cordic_x_in_mux_6 when coproc_word(4) = '1' else coproc_cordic_x_in_mux_9;
-  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when coproc_word(5) = '1' else coproc_cordic_x_in_mux_10;
+  coproc_cordic_x_in_mux <= unsigned'("0001110011001101") when r4(2) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_cordic_x_in_mux_2 <= unsigned'("0000000000000000") when r4(3) = '1' else coproc_cordic_x_in_mux;
+  coproc_cordic_x_in_mux_3 <= unsigned'("0000000000000000") when r4(4) = '1' else coproc_cordic_x_in_mux_2;
+  coproc_cordic_x_in_mux_4 <= unsigned(coproc_arith_r_out) when r4(2) = '1' else coproc_rf23;
+  coproc_cordic_x_in_mux_5 <= coproc_rf19 when r4(2) = '1' else coproc_rf15;
+  coproc_cordic_x_in_mux_6 <= coproc_cordic_x_in_mux_4 when r4(3) = '1' else coproc_cordic_x_in_mux_5;
+  coproc_cordic_x_in_mux_7 <= coproc_rf11 when r4(2) = '1' else coproc_rf10;
+  coproc_cordic_x_in_mux_8 <= coproc_rf8 when r4(2) = '1' else coproc_rf2;
+  coproc_cordic_x_in_mux_9 <= coproc_cordic_x_in_mux_7 when r4(3) = '1' else coproc_cordic_x_in_mux_8;
+  coproc_cordic_x_in_mux_10 <= coproc_cordic_x_in_mux_6 when r4(4) = '1' else coproc_cordic_x_in_mux_9;
+  coproc_cordic_x_in_next <= coproc_cordic_x_in_mux_3 when r4(5) = '1' else coproc_cordic_x_in_mux_10;
   coproc_cordic_y_in_2 <= signed(coproc_cordic_y_in);
-  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when coproc_word(7) = '1' else unsigned(coproc_cordic_x_out);
-  coproc_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when coproc_word(8) = '1' else coproc_cordic_y_in_mux;
-  coproc_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when coproc_word(9) = '1' else coproc_cordic_y_in_mux_2;
-  coproc_cordic_y_in_mux_4 <= unsigned(coproc_arith_r_out) when coproc_word(7) = '1' else coproc_rf19;
-  coproc_cordic_y_in_mux_5 <= coproc_rf18 when coproc_word(7) = '1' else coproc_rf17;
-  coproc_cordic_y_in_mux_6 <= coproc_cordic_y_in_mux_4 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_5;
-  coproc_cordic_y_in_mux_7 <= coproc_rf16 when coproc_word(7) = '1' else coproc_rf15;
-  coproc_cordic_y_in_mux_8 <= coproc_rf2 when coproc_word(7) = '1' else coproc_rf0;
-  coproc_cordic_y_in_mux_9 <= coproc_cordic_y_in_mux_7 when coproc_word(8) = '1' else coproc_cordic_y_in_mux_8;
-  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_6 when coproc_word(9) = '1' else coproc_cordic_y_in_mux_9;
-  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_3 when coproc_word(10) = '1' else coproc_cordic_y_in_mux_10;
+  coproc_cordic_y_in_mux <= unsigned'("0000000000000000") when r4(7) = '1' else unsigned(coproc_cordic_x_out);
+  coproc_cordic_y_in_mux_2 <= unsigned'("0000000000000000") when r4(8) = '1' else coproc_cordic_y_in_mux;
+  coproc_cordic_y_in_mux_3 <= unsigned'("0000000000000000") when r4(9) = '1' else coproc_cordic_y_in_mux_2;
+  coproc_cordic_y_in_mux_4 <= unsigned(coproc_arith_r_out) when r4(7) = '1' else coproc_rf19;
+  coproc_cordic_y_in_mux_5 <= coproc_rf18 when r4(7) = '1' else coproc_rf17;
+  coproc_cordic_y_in_mux_6 <= coproc_cordic_y_in_mux_4 when r4(8) = '1' else coproc_cordic_y_in_mux_5;
+  coproc_cordic_y_in_mux_7 <= coproc_rf16 when r4(7) = '1' else coproc_rf15;
+  coproc_cordic_y_in_mux_8 <= coproc_rf2 when r4(7) = '1' else coproc_rf0;
+  coproc_cordic_y_in_mux_9 <= coproc_cordic_y_in_mux_7 when r4(8) = '1' else coproc_cordic_y_in_mux_8;
+  coproc_cordic_y_in_mux_10 <= coproc_cordic_y_in_mux_6 when r4(9) = '1' else coproc_cordic_y_in_mux_9;
+  coproc_cordic_y_in_next <= coproc_cordic_y_in_mux_3 when r4(10) = '1' else coproc_cordic_y_in_mux_10;
   coproc_cordic_z_in_2 <= signed(coproc_cordic_z_in);
-  coproc_cordic_z_in_mux <= unsigned(coproc_arith_r_out) when coproc_word(11) = '1' else coproc_rf19;
-  coproc_cordic_z_in_mux_2 <= coproc_rf5 when coproc_word(11) = '1' else coproc_rf2;
-  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux when coproc_word(12) = '1' else coproc_cordic_z_in_mux_2;
-  coproc_cordic_z_in_reduce_or <= '1' when unsigned'(coproc_word(13) & rst) /= 0 else '0';
+  coproc_cordic_z_in_mux <= unsigned(coproc_arith_r_out) when r4(11) = '1' else coproc_rf19;
+  coproc_cordic_z_in_mux_2 <= coproc_rf5 when r4(11) = '1' else coproc_rf2;
+  coproc_cordic_z_in_next <= coproc_cordic_z_in_mux when r4(12) = '1' else coproc_cordic_z_in_mux_2;
+  coproc_cordic_z_in_reduce_or <= '1' when unsigned'(r5(0) & rst) /= 0 else '0';
   coproc_cycles_add <= coproc_cycles + unsigned'("0000000000000001");
   coproc_err_code_mux <= unsigned'("011") when coproc_rf1(15) = '1' else unsigned'("100");
   coproc_flag_out_of_limits_next <= '1' when coproc_cm_state = unsigned'("100") else '0';
@@ -5080,8 +5088,6 @@ begin
         coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) &
         coproc_rf18(15) & coproc_rf18(15)), to_integer(coproc_chosen)), 1));
   coproc_flag_wrist_singular_next <= coproc_flag_wrist_singular_shr when coproc_flag_out_of_limits_next = '1' else '0';
-  coproc_flush_not <= not coproc_cm_run;
-  coproc_flush_reduce_or <= '1' when unsigned'(rst & coproc_flush_not) /= 0 else '0';
   coproc_irq_and <= coproc_irq_pending and coproc_irq_enable;
   coproc_irq <= '1' when coproc_irq_and /= 0 else '0';
   coproc_irq_pending_not_2 <= not coproc_irq_lines_before;
@@ -5105,21 +5111,19 @@ begin
   coproc_joint_q6_mux_5 <= coproc_rf23 when coproc_chosen(0) = '1' else coproc_rf14;
   coproc_joint_q6_mux_6 <= coproc_joint_q6_mux_4 when coproc_chosen(1) = '1' else coproc_joint_q6_mux_5;
   coproc_joint_q6_next <= coproc_joint_q6_mux_3 when coproc_chosen(2) = '1' else coproc_joint_q6_mux_6;
-  coproc_rf18_eq <= '1' when coproc_word(69 downto 65) = unsigned'("10010") else '0';
-  coproc_rf19_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10011") else '0';
-  coproc_rf20_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10100") else '0';
-  coproc_rf21_eq <= '1' when coproc_word(83 downto 79) = unsigned'("10101") else '0';
-  coproc_rf22_eq <= '1' when coproc_word(76 downto 72) = unsigned'("10110") else '0';
-  coproc_rf23_eq <= '1' when coproc_word(62 downto 58) = unsigned'("10111") else '0';
-  coproc_rf24_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11000") else '0';
-  coproc_rf25_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11001") else '0';
-  coproc_rf26_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11010") else '0';
-  coproc_rf27_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11011") else '0';
-  coproc_rf28_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11100") else '0';
-  coproc_rf29_eq <= '1' when coproc_word(76 downto 72) = unsigned'("11101") else '0';
-  coproc_rf30_eq <= '1' when coproc_word(83 downto 79) = unsigned'("11110") else '0';
-  coproc_rom_addr_add <= coproc_cm_step + unsigned'("00000001");
-  coproc_rom_addr <= coproc_rom_addr_add when coproc_cm_run = '1' else unsigned'("00000000");
+  coproc_rf18_eq <= '1' when r4(62 downto 58) = unsigned'("10010") else '0';
+  coproc_rf19_eq <= '1' when r4(76 downto 72) = unsigned'("10011") else '0';
+  coproc_rf20_eq <= '1' when r4(76 downto 72) = unsigned'("10100") else '0';
+  coproc_rf21_eq <= '1' when r4(76 downto 72) = unsigned'("10101") else '0';
+  coproc_rf22_eq <= '1' when r4(69 downto 65) = unsigned'("10110") else '0';
+  coproc_rf23_eq <= '1' when r4(55 downto 51) = unsigned'("10111") else '0';
+  coproc_rf24_eq <= '1' when r4(76 downto 72) = unsigned'("11000") else '0';
+  coproc_rf25_eq <= '1' when r4(76 downto 72) = unsigned'("11001") else '0';
+  coproc_rf26_eq <= '1' when r4(69 downto 65) = unsigned'("11010") else '0';
+  coproc_rf27_eq <= '1' when r4(76 downto 72) = unsigned'("11011") else '0';
+  coproc_rf28_eq <= '1' when r4(76 downto 72) = unsigned'("11100") else '0';
+  coproc_rf29_eq <= '1' when r4(69 downto 65) = unsigned'("11101") else '0';
+  coproc_rf30_eq <= '1' when r4(76 downto 72) = unsigned'("11110") else '0';
   coproc_status_add <= resize(unsigned'(0 => coproc_busy), 3) + resize(unsigned'(coproc_done &
         "0"), 3);
   coproc_status_add_2 <= unsigned'("0000000000000" &
@@ -5135,681 +5139,689 @@ begin
         "000000"), 16);
   coproc_status <= coproc_status_add_7 + resize(unsigned'(coproc_flag_out_of_limits &
         "00000000"), 16);
-  coproc_word_eq <= '1' when coproc_rom_addr = unsigned'("11001101") else '0';
-  coproc_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("11001100") else '0';
-  coproc_word_eq_3 <= '1' when coproc_rom_addr = unsigned'("11001011") else '0';
-  coproc_word_eq_4 <= '1' when coproc_rom_addr = unsigned'("11001010") else '0';
-  coproc_word_eq_5 <= '1' when coproc_rom_addr = unsigned'("11001001") else '0';
-  coproc_word_eq_6 <= '1' when coproc_rom_addr = unsigned'("11001000") else '0';
-  coproc_word_eq_7 <= '1' when coproc_rom_addr = unsigned'("11000111") else '0';
-  coproc_word_eq_8 <= '1' when coproc_rom_addr = unsigned'("11000110") else '0';
-  coproc_word_eq_9 <= '1' when coproc_rom_addr = unsigned'("11000101") else '0';
-  coproc_word_eq_10 <= '1' when coproc_rom_addr = unsigned'("11000100") else '0';
-  coproc_word_eq_11 <= '1' when coproc_rom_addr = unsigned'("11000011") else '0';
-  coproc_word_eq_12 <= '1' when coproc_rom_addr = unsigned'("11000010") else '0';
-  coproc_word_eq_13 <= '1' when coproc_rom_addr = unsigned'("11000001") else '0';
-  coproc_word_eq_14 <= '1' when coproc_rom_addr = unsigned'("11000000") else '0';
-  coproc_word_eq_15 <= '1' when coproc_rom_addr = unsigned'("10111111") else '0';
-  coproc_word_eq_16 <= '1' when coproc_rom_addr = unsigned'("10111110") else '0';
-  coproc_word_eq_17 <= '1' when coproc_rom_addr = unsigned'("10111101") else '0';
-  coproc_word_eq_18 <= '1' when coproc_rom_addr = unsigned'("10111100") else '0';
-  coproc_word_eq_19 <= '1' when coproc_rom_addr = unsigned'("10111011") else '0';
-  coproc_word_eq_20 <= '1' when coproc_rom_addr = unsigned'("10111010") else '0';
-  coproc_word_eq_21 <= '1' when coproc_rom_addr = unsigned'("10111001") else '0';
-  coproc_word_eq_22 <= '1' when coproc_rom_addr = unsigned'("10111000") else '0';
-  coproc_word_eq_23 <= '1' when coproc_rom_addr = unsigned'("10110111") else '0';
-  coproc_word_eq_24 <= '1' when coproc_rom_addr = unsigned'("10110110") else '0';
-  coproc_word_eq_25 <= '1' when coproc_rom_addr = unsigned'("10110101") else '0';
-  coproc_word_eq_26 <= '1' when coproc_rom_addr = unsigned'("10110100") else '0';
-  coproc_word_eq_27 <= '1' when coproc_rom_addr = unsigned'("10110011") else '0';
-  coproc_word_eq_28 <= '1' when coproc_rom_addr = unsigned'("10110010") else '0';
-  coproc_word_eq_29 <= '1' when coproc_rom_addr = unsigned'("10110001") else '0';
-  coproc_word_eq_30 <= '1' when coproc_rom_addr = unsigned'("10110000") else '0';
-  coproc_word_eq_31 <= '1' when coproc_rom_addr = unsigned'("10101111") else '0';
-  coproc_word_eq_32 <= '1' when coproc_rom_addr = unsigned'("10101110") else '0';
-  coproc_word_eq_33 <= '1' when coproc_rom_addr = unsigned'("10101101") else '0';
-  coproc_word_eq_34 <= '1' when coproc_rom_addr = unsigned'("10101100") else '0';
-  coproc_word_eq_35 <= '1' when coproc_rom_addr = unsigned'("10101011") else '0';
-  coproc_word_eq_36 <= '1' when coproc_rom_addr = unsigned'("10101010") else '0';
-  coproc_word_eq_37 <= '1' when coproc_rom_addr = unsigned'("10101001") else '0';
-  coproc_word_eq_38 <= '1' when coproc_rom_addr = unsigned'("10101000") else '0';
-  coproc_word_eq_39 <= '1' when coproc_rom_addr = unsigned'("10100111") else '0';
-  coproc_word_eq_40 <= '1' when coproc_rom_addr = unsigned'("10100110") else '0';
-  coproc_word_eq_41 <= '1' when coproc_rom_addr = unsigned'("10100101") else '0';
-  coproc_word_eq_42 <= '1' when coproc_rom_addr = unsigned'("10100100") else '0';
-  coproc_word_eq_43 <= '1' when coproc_rom_addr = unsigned'("10100011") else '0';
-  coproc_word_eq_44 <= '1' when coproc_rom_addr = unsigned'("10100010") else '0';
-  coproc_word_eq_45 <= '1' when coproc_rom_addr = unsigned'("10100001") else '0';
-  coproc_word_eq_46 <= '1' when coproc_rom_addr = unsigned'("10100000") else '0';
-  coproc_word_eq_47 <= '1' when coproc_rom_addr = unsigned'("10011111") else '0';
-  coproc_word_eq_48 <= '1' when coproc_rom_addr = unsigned'("10011110") else '0';
-  coproc_word_eq_49 <= '1' when coproc_rom_addr = unsigned'("10011101") else '0';
-  coproc_word_eq_50 <= '1' when coproc_rom_addr = unsigned'("10011100") else '0';
-  coproc_word_eq_51 <= '1' when coproc_rom_addr = unsigned'("10011011") else '0';
-  coproc_word_eq_52 <= '1' when coproc_rom_addr = unsigned'("10011010") else '0';
-  coproc_word_eq_53 <= '1' when coproc_rom_addr = unsigned'("10011001") else '0';
-  coproc_word_eq_54 <= '1' when coproc_rom_addr = unsigned'("10011000") else '0';
-  coproc_word_eq_55 <= '1' when coproc_rom_addr = unsigned'("10010111") else '0';
-  coproc_word_eq_56 <= '1' when coproc_rom_addr = unsigned'("10010110") else '0';
-  coproc_word_eq_57 <= '1' when coproc_rom_addr = unsigned'("10010101") else '0';
-  coproc_word_eq_58 <= '1' when coproc_rom_addr = unsigned'("10010100") else '0';
-  coproc_word_eq_59 <= '1' when coproc_rom_addr = unsigned'("10010011") else '0';
-  coproc_word_eq_60 <= '1' when coproc_rom_addr = unsigned'("10010010") else '0';
-  coproc_word_eq_61 <= '1' when coproc_rom_addr = unsigned'("10010001") else '0';
-  coproc_word_eq_62 <= '1' when coproc_rom_addr = unsigned'("10010000") else '0';
-  coproc_word_eq_63 <= '1' when coproc_rom_addr = unsigned'("10001111") else '0';
-  coproc_word_eq_64 <= '1' when coproc_rom_addr = unsigned'("10001110") else '0';
-  coproc_word_eq_65 <= '1' when coproc_rom_addr = unsigned'("10001101") else '0';
-  coproc_word_eq_66 <= '1' when coproc_rom_addr = unsigned'("10001100") else '0';
-  coproc_word_eq_67 <= '1' when coproc_rom_addr = unsigned'("10001011") else '0';
-  coproc_word_eq_68 <= '1' when coproc_rom_addr = unsigned'("10001010") else '0';
-  coproc_word_eq_69 <= '1' when coproc_rom_addr = unsigned'("10001001") else '0';
-  coproc_word_eq_70 <= '1' when coproc_rom_addr = unsigned'("10001000") else '0';
-  coproc_word_eq_71 <= '1' when coproc_rom_addr = unsigned'("10000111") else '0';
-  coproc_word_eq_72 <= '1' when coproc_rom_addr = unsigned'("10000110") else '0';
-  coproc_word_eq_73 <= '1' when coproc_rom_addr = unsigned'("10000101") else '0';
-  coproc_word_eq_74 <= '1' when coproc_rom_addr = unsigned'("10000100") else '0';
-  coproc_word_eq_75 <= '1' when coproc_rom_addr = unsigned'("10000011") else '0';
-  coproc_word_eq_76 <= '1' when coproc_rom_addr = unsigned'("10000010") else '0';
-  coproc_word_eq_77 <= '1' when coproc_rom_addr = unsigned'("10000001") else '0';
-  coproc_word_eq_78 <= '1' when coproc_rom_addr = unsigned'("10000000") else '0';
-  coproc_word_eq_79 <= '1' when coproc_rom_addr = unsigned'("01111111") else '0';
-  coproc_word_eq_80 <= '1' when coproc_rom_addr = unsigned'("01111110") else '0';
-  coproc_word_eq_81 <= '1' when coproc_rom_addr = unsigned'("01111101") else '0';
-  coproc_word_eq_82 <= '1' when coproc_rom_addr = unsigned'("01111100") else '0';
-  coproc_word_eq_83 <= '1' when coproc_rom_addr = unsigned'("01111011") else '0';
-  coproc_word_eq_84 <= '1' when coproc_rom_addr = unsigned'("01111010") else '0';
-  coproc_word_eq_85 <= '1' when coproc_rom_addr = unsigned'("01111001") else '0';
-  coproc_word_eq_86 <= '1' when coproc_rom_addr = unsigned'("01111000") else '0';
-  coproc_word_eq_87 <= '1' when coproc_rom_addr = unsigned'("01110111") else '0';
-  coproc_word_eq_88 <= '1' when coproc_rom_addr = unsigned'("01110110") else '0';
-  coproc_word_eq_89 <= '1' when coproc_rom_addr = unsigned'("01110101") else '0';
-  coproc_word_eq_90 <= '1' when coproc_rom_addr = unsigned'("01110100") else '0';
-  coproc_word_eq_91 <= '1' when coproc_rom_addr = unsigned'("01110011") else '0';
-  coproc_word_eq_92 <= '1' when coproc_rom_addr = unsigned'("01110010") else '0';
-  coproc_word_eq_93 <= '1' when coproc_rom_addr = unsigned'("01110001") else '0';
-  coproc_word_eq_94 <= '1' when coproc_rom_addr = unsigned'("01110000") else '0';
-  coproc_word_eq_95 <= '1' when coproc_rom_addr = unsigned'("01101111") else '0';
-  coproc_word_eq_96 <= '1' when coproc_rom_addr = unsigned'("01101110") else '0';
-  coproc_word_eq_97 <= '1' when coproc_rom_addr = unsigned'("01101101") else '0';
-  coproc_word_eq_98 <= '1' when coproc_rom_addr = unsigned'("01101100") else '0';
-  coproc_word_eq_99 <= '1' when coproc_rom_addr = unsigned'("01101011") else '0';
-  coproc_word_eq_100 <= '1' when coproc_rom_addr = unsigned'("01101010") else '0';
-  coproc_word_eq_101 <= '1' when coproc_rom_addr = unsigned'("01101001") else '0';
-  coproc_word_eq_102 <= '1' when coproc_rom_addr = unsigned'("01101000") else '0';
-  coproc_word_eq_103 <= '1' when coproc_rom_addr = unsigned'("01100111") else '0';
-  coproc_word_eq_104 <= '1' when coproc_rom_addr = unsigned'("01100110") else '0';
-  coproc_word_eq_105 <= '1' when coproc_rom_addr = unsigned'("01100101") else '0';
-  coproc_word_eq_106 <= '1' when coproc_rom_addr = unsigned'("01100100") else '0';
-  coproc_word_eq_107 <= '1' when coproc_rom_addr = unsigned'("01100011") else '0';
-  coproc_word_eq_108 <= '1' when coproc_rom_addr = unsigned'("01100010") else '0';
-  coproc_word_eq_109 <= '1' when coproc_rom_addr = unsigned'("01100001") else '0';
-  coproc_word_eq_110 <= '1' when coproc_rom_addr = unsigned'("01100000") else '0';
-  coproc_word_eq_111 <= '1' when coproc_rom_addr = unsigned'("01011111") else '0';
-  coproc_word_eq_112 <= '1' when coproc_rom_addr = unsigned'("01011110") else '0';
-  coproc_word_eq_113 <= '1' when coproc_rom_addr = unsigned'("01011101") else '0';
-  coproc_word_eq_114 <= '1' when coproc_rom_addr = unsigned'("01011100") else '0';
-  coproc_word_eq_115 <= '1' when coproc_rom_addr = unsigned'("01011011") else '0';
-  coproc_word_eq_116 <= '1' when coproc_rom_addr = unsigned'("01011010") else '0';
-  coproc_word_eq_117 <= '1' when coproc_rom_addr = unsigned'("01011001") else '0';
-  coproc_word_eq_118 <= '1' when coproc_rom_addr = unsigned'("01011000") else '0';
-  coproc_word_eq_119 <= '1' when coproc_rom_addr = unsigned'("01010111") else '0';
-  coproc_word_eq_120 <= '1' when coproc_rom_addr = unsigned'("01010110") else '0';
-  coproc_word_eq_121 <= '1' when coproc_rom_addr = unsigned'("01010101") else '0';
-  coproc_word_eq_122 <= '1' when coproc_rom_addr = unsigned'("01010100") else '0';
-  coproc_word_eq_123 <= '1' when coproc_rom_addr = unsigned'("01010011") else '0';
-  coproc_word_eq_124 <= '1' when coproc_rom_addr = unsigned'("01010010") else '0';
-  coproc_word_eq_125 <= '1' when coproc_rom_addr = unsigned'("01010001") else '0';
-  coproc_word_eq_126 <= '1' when coproc_rom_addr = unsigned'("01010000") else '0';
-  coproc_word_eq_127 <= '1' when coproc_rom_addr = unsigned'("01001111") else '0';
-  coproc_word_eq_128 <= '1' when coproc_rom_addr = unsigned'("01001110") else '0';
-  coproc_word_eq_129 <= '1' when coproc_rom_addr = unsigned'("01001101") else '0';
-  coproc_word_eq_130 <= '1' when coproc_rom_addr = unsigned'("01001100") else '0';
-  coproc_word_eq_131 <= '1' when coproc_rom_addr = unsigned'("01001011") else '0';
-  coproc_word_eq_132 <= '1' when coproc_rom_addr = unsigned'("01001010") else '0';
-  coproc_word_eq_133 <= '1' when coproc_rom_addr = unsigned'("01001001") else '0';
-  coproc_word_eq_134 <= '1' when coproc_rom_addr = unsigned'("01001000") else '0';
-  coproc_word_eq_135 <= '1' when coproc_rom_addr = unsigned'("01000111") else '0';
-  coproc_word_eq_136 <= '1' when coproc_rom_addr = unsigned'("01000110") else '0';
-  coproc_word_eq_137 <= '1' when coproc_rom_addr = unsigned'("01000101") else '0';
-  coproc_word_eq_138 <= '1' when coproc_rom_addr = unsigned'("01000100") else '0';
-  coproc_word_eq_139 <= '1' when coproc_rom_addr = unsigned'("01000011") else '0';
-  coproc_word_eq_140 <= '1' when coproc_rom_addr = unsigned'("01000010") else '0';
-  coproc_word_eq_141 <= '1' when coproc_rom_addr = unsigned'("01000001") else '0';
-  coproc_word_eq_142 <= '1' when coproc_rom_addr = unsigned'("01000000") else '0';
-  coproc_word_eq_143 <= '1' when coproc_rom_addr = unsigned'("00111111") else '0';
-  coproc_word_eq_144 <= '1' when coproc_rom_addr = unsigned'("00111110") else '0';
-  coproc_word_eq_145 <= '1' when coproc_rom_addr = unsigned'("00111101") else '0';
-  coproc_word_eq_146 <= '1' when coproc_rom_addr = unsigned'("00111100") else '0';
-  coproc_word_eq_147 <= '1' when coproc_rom_addr = unsigned'("00111011") else '0';
-  coproc_word_eq_148 <= '1' when coproc_rom_addr = unsigned'("00111010") else '0';
-  coproc_word_eq_149 <= '1' when coproc_rom_addr = unsigned'("00111001") else '0';
-  coproc_word_eq_150 <= '1' when coproc_rom_addr = unsigned'("00111000") else '0';
-  coproc_word_eq_151 <= '1' when coproc_rom_addr = unsigned'("00110111") else '0';
-  coproc_word_eq_152 <= '1' when coproc_rom_addr = unsigned'("00110110") else '0';
-  coproc_word_eq_153 <= '1' when coproc_rom_addr = unsigned'("00110101") else '0';
-  coproc_word_eq_154 <= '1' when coproc_rom_addr = unsigned'("00110100") else '0';
-  coproc_word_eq_155 <= '1' when coproc_rom_addr = unsigned'("00110011") else '0';
-  coproc_word_eq_156 <= '1' when coproc_rom_addr = unsigned'("00110010") else '0';
-  coproc_word_eq_157 <= '1' when coproc_rom_addr = unsigned'("00110001") else '0';
-  coproc_word_eq_158 <= '1' when coproc_rom_addr = unsigned'("00110000") else '0';
-  coproc_word_eq_159 <= '1' when coproc_rom_addr = unsigned'("00101111") else '0';
-  coproc_word_eq_160 <= '1' when coproc_rom_addr = unsigned'("00101110") else '0';
-  coproc_word_eq_161 <= '1' when coproc_rom_addr = unsigned'("00101101") else '0';
-  coproc_word_eq_162 <= '1' when coproc_rom_addr = unsigned'("00101100") else '0';
-  coproc_word_eq_163 <= '1' when coproc_rom_addr = unsigned'("00101011") else '0';
-  coproc_word_eq_164 <= '1' when coproc_rom_addr = unsigned'("00101010") else '0';
-  coproc_word_eq_165 <= '1' when coproc_rom_addr = unsigned'("00101001") else '0';
-  coproc_word_eq_166 <= '1' when coproc_rom_addr = unsigned'("00101000") else '0';
-  coproc_word_eq_167 <= '1' when coproc_rom_addr = unsigned'("00100111") else '0';
-  coproc_word_eq_168 <= '1' when coproc_rom_addr = unsigned'("00100110") else '0';
-  coproc_word_eq_169 <= '1' when coproc_rom_addr = unsigned'("00100101") else '0';
-  coproc_word_eq_170 <= '1' when coproc_rom_addr = unsigned'("00100100") else '0';
-  coproc_word_eq_171 <= '1' when coproc_rom_addr = unsigned'("00100011") else '0';
-  coproc_word_eq_172 <= '1' when coproc_rom_addr = unsigned'("00100010") else '0';
-  coproc_word_eq_173 <= '1' when coproc_rom_addr = unsigned'("00100001") else '0';
-  coproc_word_eq_174 <= '1' when coproc_rom_addr = unsigned'("00100000") else '0';
-  coproc_word_eq_175 <= '1' when coproc_rom_addr = unsigned'("00011111") else '0';
-  coproc_word_eq_176 <= '1' when coproc_rom_addr = unsigned'("00011110") else '0';
-  coproc_word_eq_177 <= '1' when coproc_rom_addr = unsigned'("00011101") else '0';
-  coproc_word_eq_178 <= '1' when coproc_rom_addr = unsigned'("00011100") else '0';
-  coproc_word_eq_179 <= '1' when coproc_rom_addr = unsigned'("00011011") else '0';
-  coproc_word_eq_180 <= '1' when coproc_rom_addr = unsigned'("00011010") else '0';
-  coproc_word_eq_181 <= '1' when coproc_rom_addr = unsigned'("00011001") else '0';
-  coproc_word_eq_182 <= '1' when coproc_rom_addr = unsigned'("00011000") else '0';
-  coproc_word_eq_183 <= '1' when coproc_rom_addr = unsigned'("00010111") else '0';
-  coproc_word_eq_184 <= '1' when coproc_rom_addr = unsigned'("00010110") else '0';
-  coproc_word_eq_185 <= '1' when coproc_rom_addr = unsigned'("00010101") else '0';
-  coproc_word_eq_186 <= '1' when coproc_rom_addr = unsigned'("00010100") else '0';
-  coproc_word_eq_187 <= '1' when coproc_rom_addr = unsigned'("00010011") else '0';
-  coproc_word_eq_188 <= '1' when coproc_rom_addr = unsigned'("00010010") else '0';
-  coproc_word_eq_189 <= '1' when coproc_rom_addr = unsigned'("00010001") else '0';
-  coproc_word_eq_190 <= '1' when coproc_rom_addr = unsigned'("00010000") else '0';
-  coproc_word_eq_191 <= '1' when coproc_rom_addr = unsigned'("00001111") else '0';
-  coproc_word_eq_192 <= '1' when coproc_rom_addr = unsigned'("00001110") else '0';
-  coproc_word_eq_193 <= '1' when coproc_rom_addr = unsigned'("00001101") else '0';
-  coproc_word_eq_194 <= '1' when coproc_rom_addr = unsigned'("00001100") else '0';
-  coproc_word_eq_195 <= '1' when coproc_rom_addr = unsigned'("00001011") else '0';
-  coproc_word_eq_196 <= '1' when coproc_rom_addr = unsigned'("00001010") else '0';
-  coproc_word_eq_197 <= '1' when coproc_rom_addr = unsigned'("00001001") else '0';
-  coproc_word_eq_198 <= '1' when coproc_rom_addr = unsigned'("00001000") else '0';
-  coproc_word_eq_199 <= '1' when coproc_rom_addr = unsigned'("00000111") else '0';
-  coproc_word_eq_200 <= '1' when coproc_rom_addr = unsigned'("00000110") else '0';
-  coproc_word_eq_201 <= '1' when coproc_rom_addr = unsigned'("00000101") else '0';
-  coproc_word_eq_202 <= '1' when coproc_rom_addr = unsigned'("00000100") else '0';
-  coproc_word_eq_203 <= '1' when coproc_rom_addr = unsigned'("00000011") else '0';
-  coproc_word_eq_204 <= '1' when coproc_rom_addr = unsigned'("00000010") else '0';
-  coproc_word_eq_205 <= '1' when coproc_rom_addr = unsigned'("00000001") else '0';
-  coproc_word_logic_not <= '1' when coproc_rom_addr = 0 else '0';
-  with coproc_rom_addr select coproc_word_next <=
-      -- coproc_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
+  coproc_wp_en <= coproc_cm_run and r4(49);
+  t14 <= '1' when unsigned'(coproc_rf1(15) &
+        coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
+  t30 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_step_next <= t30 when coproc_cm_run = '1' else unsigned'("00000000");
+  coproc_rom_addr_add <= t30 + unsigned'("00000001");
+  coproc_rom_addr <= coproc_rom_addr_add when coproc_cm_run = '1' else unsigned'("00000001");
+  coproc_rom_word_eq <= '1' when coproc_rom_addr = unsigned'("11001101") else '0';
+  coproc_rom_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("11001100") else '0';
+  coproc_rom_word_eq_3 <= '1' when coproc_rom_addr = unsigned'("11001011") else '0';
+  coproc_rom_word_eq_4 <= '1' when coproc_rom_addr = unsigned'("11001010") else '0';
+  coproc_rom_word_eq_5 <= '1' when coproc_rom_addr = unsigned'("11001001") else '0';
+  coproc_rom_word_eq_6 <= '1' when coproc_rom_addr = unsigned'("11001000") else '0';
+  coproc_rom_word_eq_7 <= '1' when coproc_rom_addr = unsigned'("11000111") else '0';
+  coproc_rom_word_eq_8 <= '1' when coproc_rom_addr = unsigned'("11000110") else '0';
+  coproc_rom_word_eq_9 <= '1' when coproc_rom_addr = unsigned'("11000101") else '0';
+  coproc_rom_word_eq_10 <= '1' when coproc_rom_addr = unsigned'("11000100") else '0';
+  coproc_rom_word_eq_11 <= '1' when coproc_rom_addr = unsigned'("11000011") else '0';
+  coproc_rom_word_eq_12 <= '1' when coproc_rom_addr = unsigned'("11000010") else '0';
+  coproc_rom_word_eq_13 <= '1' when coproc_rom_addr = unsigned'("11000001") else '0';
+  coproc_rom_word_eq_14 <= '1' when coproc_rom_addr = unsigned'("11000000") else '0';
+  coproc_rom_word_eq_15 <= '1' when coproc_rom_addr = unsigned'("10111111") else '0';
+  coproc_rom_word_eq_16 <= '1' when coproc_rom_addr = unsigned'("10111110") else '0';
+  coproc_rom_word_eq_17 <= '1' when coproc_rom_addr = unsigned'("10111101") else '0';
+  coproc_rom_word_eq_18 <= '1' when coproc_rom_addr = unsigned'("10111100") else '0';
+  coproc_rom_word_eq_19 <= '1' when coproc_rom_addr = unsigned'("10111011") else '0';
+  coproc_rom_word_eq_20 <= '1' when coproc_rom_addr = unsigned'("10111010") else '0';
+  coproc_rom_word_eq_21 <= '1' when coproc_rom_addr = unsigned'("10111001") else '0';
+  coproc_rom_word_eq_22 <= '1' when coproc_rom_addr = unsigned'("10111000") else '0';
+  coproc_rom_word_eq_23 <= '1' when coproc_rom_addr = unsigned'("10110111") else '0';
+  coproc_rom_word_eq_24 <= '1' when coproc_rom_addr = unsigned'("10110110") else '0';
+  coproc_rom_word_eq_25 <= '1' when coproc_rom_addr = unsigned'("10110101") else '0';
+  coproc_rom_word_eq_26 <= '1' when coproc_rom_addr = unsigned'("10110100") else '0';
+  coproc_rom_word_eq_27 <= '1' when coproc_rom_addr = unsigned'("10110011") else '0';
+  coproc_rom_word_eq_28 <= '1' when coproc_rom_addr = unsigned'("10110010") else '0';
+  coproc_rom_word_eq_29 <= '1' when coproc_rom_addr = unsigned'("10110001") else '0';
+  coproc_rom_word_eq_30 <= '1' when coproc_rom_addr = unsigned'("10110000") else '0';
+  coproc_rom_word_eq_31 <= '1' when coproc_rom_addr = unsigned'("10101111") else '0';
+  coproc_rom_word_eq_32 <= '1' when coproc_rom_addr = unsigned'("10101110") else '0';
+  coproc_rom_word_eq_33 <= '1' when coproc_rom_addr = unsigned'("10101101") else '0';
+  coproc_rom_word_eq_34 <= '1' when coproc_rom_addr = unsigned'("10101100") else '0';
+  coproc_rom_word_eq_35 <= '1' when coproc_rom_addr = unsigned'("10101011") else '0';
+  coproc_rom_word_eq_36 <= '1' when coproc_rom_addr = unsigned'("10101010") else '0';
+  coproc_rom_word_eq_37 <= '1' when coproc_rom_addr = unsigned'("10101001") else '0';
+  coproc_rom_word_eq_38 <= '1' when coproc_rom_addr = unsigned'("10101000") else '0';
+  coproc_rom_word_eq_39 <= '1' when coproc_rom_addr = unsigned'("10100111") else '0';
+  coproc_rom_word_eq_40 <= '1' when coproc_rom_addr = unsigned'("10100110") else '0';
+  coproc_rom_word_eq_41 <= '1' when coproc_rom_addr = unsigned'("10100101") else '0';
+  coproc_rom_word_eq_42 <= '1' when coproc_rom_addr = unsigned'("10100100") else '0';
+  coproc_rom_word_eq_43 <= '1' when coproc_rom_addr = unsigned'("10100011") else '0';
+  coproc_rom_word_eq_44 <= '1' when coproc_rom_addr = unsigned'("10100010") else '0';
+  coproc_rom_word_eq_45 <= '1' when coproc_rom_addr = unsigned'("10100001") else '0';
+  coproc_rom_word_eq_46 <= '1' when coproc_rom_addr = unsigned'("10100000") else '0';
+  coproc_rom_word_eq_47 <= '1' when coproc_rom_addr = unsigned'("10011111") else '0';
+  coproc_rom_word_eq_48 <= '1' when coproc_rom_addr = unsigned'("10011110") else '0';
+  coproc_rom_word_eq_49 <= '1' when coproc_rom_addr = unsigned'("10011101") else '0';
+  coproc_rom_word_eq_50 <= '1' when coproc_rom_addr = unsigned'("10011100") else '0';
+  coproc_rom_word_eq_51 <= '1' when coproc_rom_addr = unsigned'("10011011") else '0';
+  coproc_rom_word_eq_52 <= '1' when coproc_rom_addr = unsigned'("10011010") else '0';
+  coproc_rom_word_eq_53 <= '1' when coproc_rom_addr = unsigned'("10011001") else '0';
+  coproc_rom_word_eq_54 <= '1' when coproc_rom_addr = unsigned'("10011000") else '0';
+  coproc_rom_word_eq_55 <= '1' when coproc_rom_addr = unsigned'("10010111") else '0';
+  coproc_rom_word_eq_56 <= '1' when coproc_rom_addr = unsigned'("10010110") else '0';
+  coproc_rom_word_eq_57 <= '1' when coproc_rom_addr = unsigned'("10010101") else '0';
+  coproc_rom_word_eq_58 <= '1' when coproc_rom_addr = unsigned'("10010100") else '0';
+  coproc_rom_word_eq_59 <= '1' when coproc_rom_addr = unsigned'("10010011") else '0';
+  coproc_rom_word_eq_60 <= '1' when coproc_rom_addr = unsigned'("10010010") else '0';
+  coproc_rom_word_eq_61 <= '1' when coproc_rom_addr = unsigned'("10010001") else '0';
+  coproc_rom_word_eq_62 <= '1' when coproc_rom_addr = unsigned'("10010000") else '0';
+  coproc_rom_word_eq_63 <= '1' when coproc_rom_addr = unsigned'("10001111") else '0';
+  coproc_rom_word_eq_64 <= '1' when coproc_rom_addr = unsigned'("10001110") else '0';
+  coproc_rom_word_eq_65 <= '1' when coproc_rom_addr = unsigned'("10001101") else '0';
+  coproc_rom_word_eq_66 <= '1' when coproc_rom_addr = unsigned'("10001100") else '0';
+  coproc_rom_word_eq_67 <= '1' when coproc_rom_addr = unsigned'("10001011") else '0';
+  coproc_rom_word_eq_68 <= '1' when coproc_rom_addr = unsigned'("10001010") else '0';
+  coproc_rom_word_eq_69 <= '1' when coproc_rom_addr = unsigned'("10001001") else '0';
+  coproc_rom_word_eq_70 <= '1' when coproc_rom_addr = unsigned'("10001000") else '0';
+  coproc_rom_word_eq_71 <= '1' when coproc_rom_addr = unsigned'("10000111") else '0';
+  coproc_rom_word_eq_72 <= '1' when coproc_rom_addr = unsigned'("10000110") else '0';
+  coproc_rom_word_eq_73 <= '1' when coproc_rom_addr = unsigned'("10000101") else '0';
+  coproc_rom_word_eq_74 <= '1' when coproc_rom_addr = unsigned'("10000100") else '0';
+  coproc_rom_word_eq_75 <= '1' when coproc_rom_addr = unsigned'("10000011") else '0';
+  coproc_rom_word_eq_76 <= '1' when coproc_rom_addr = unsigned'("10000010") else '0';
+  coproc_rom_word_eq_77 <= '1' when coproc_rom_addr = unsigned'("10000001") else '0';
+  coproc_rom_word_eq_78 <= '1' when coproc_rom_addr = unsigned'("10000000") else '0';
+  coproc_rom_word_eq_79 <= '1' when coproc_rom_addr = unsigned'("01111111") else '0';
+  coproc_rom_word_eq_80 <= '1' when coproc_rom_addr = unsigned'("01111110") else '0';
+  coproc_rom_word_eq_81 <= '1' when coproc_rom_addr = unsigned'("01111101") else '0';
+  coproc_rom_word_eq_82 <= '1' when coproc_rom_addr = unsigned'("01111100") else '0';
+  coproc_rom_word_eq_83 <= '1' when coproc_rom_addr = unsigned'("01111011") else '0';
+  coproc_rom_word_eq_84 <= '1' when coproc_rom_addr = unsigned'("01111010") else '0';
+  coproc_rom_word_eq_85 <= '1' when coproc_rom_addr = unsigned'("01111001") else '0';
+  coproc_rom_word_eq_86 <= '1' when coproc_rom_addr = unsigned'("01111000") else '0';
+  coproc_rom_word_eq_87 <= '1' when coproc_rom_addr = unsigned'("01110111") else '0';
+  coproc_rom_word_eq_88 <= '1' when coproc_rom_addr = unsigned'("01110110") else '0';
+  coproc_rom_word_eq_89 <= '1' when coproc_rom_addr = unsigned'("01110101") else '0';
+  coproc_rom_word_eq_90 <= '1' when coproc_rom_addr = unsigned'("01110100") else '0';
+  coproc_rom_word_eq_91 <= '1' when coproc_rom_addr = unsigned'("01110011") else '0';
+  coproc_rom_word_eq_92 <= '1' when coproc_rom_addr = unsigned'("01110010") else '0';
+  coproc_rom_word_eq_93 <= '1' when coproc_rom_addr = unsigned'("01110001") else '0';
+  coproc_rom_word_eq_94 <= '1' when coproc_rom_addr = unsigned'("01110000") else '0';
+  coproc_rom_word_eq_95 <= '1' when coproc_rom_addr = unsigned'("01101111") else '0';
+  coproc_rom_word_eq_96 <= '1' when coproc_rom_addr = unsigned'("01101110") else '0';
+  coproc_rom_word_eq_97 <= '1' when coproc_rom_addr = unsigned'("01101101") else '0';
+  coproc_rom_word_eq_98 <= '1' when coproc_rom_addr = unsigned'("01101100") else '0';
+  coproc_rom_word_eq_99 <= '1' when coproc_rom_addr = unsigned'("01101011") else '0';
+  coproc_rom_word_eq_100 <= '1' when coproc_rom_addr = unsigned'("01101010") else '0';
+  coproc_rom_word_eq_101 <= '1' when coproc_rom_addr = unsigned'("01101001") else '0';
+  coproc_rom_word_eq_102 <= '1' when coproc_rom_addr = unsigned'("01101000") else '0';
+  coproc_rom_word_eq_103 <= '1' when coproc_rom_addr = unsigned'("01100111") else '0';
+  coproc_rom_word_eq_104 <= '1' when coproc_rom_addr = unsigned'("01100110") else '0';
+  coproc_rom_word_eq_105 <= '1' when coproc_rom_addr = unsigned'("01100101") else '0';
+  coproc_rom_word_eq_106 <= '1' when coproc_rom_addr = unsigned'("01100100") else '0';
+  coproc_rom_word_eq_107 <= '1' when coproc_rom_addr = unsigned'("01100011") else '0';
+  coproc_rom_word_eq_108 <= '1' when coproc_rom_addr = unsigned'("01100010") else '0';
+  coproc_rom_word_eq_109 <= '1' when coproc_rom_addr = unsigned'("01100001") else '0';
+  coproc_rom_word_eq_110 <= '1' when coproc_rom_addr = unsigned'("01100000") else '0';
+  coproc_rom_word_eq_111 <= '1' when coproc_rom_addr = unsigned'("01011111") else '0';
+  coproc_rom_word_eq_112 <= '1' when coproc_rom_addr = unsigned'("01011110") else '0';
+  coproc_rom_word_eq_113 <= '1' when coproc_rom_addr = unsigned'("01011101") else '0';
+  coproc_rom_word_eq_114 <= '1' when coproc_rom_addr = unsigned'("01011100") else '0';
+  coproc_rom_word_eq_115 <= '1' when coproc_rom_addr = unsigned'("01011011") else '0';
+  coproc_rom_word_eq_116 <= '1' when coproc_rom_addr = unsigned'("01011010") else '0';
+  coproc_rom_word_eq_117 <= '1' when coproc_rom_addr = unsigned'("01011001") else '0';
+  coproc_rom_word_eq_118 <= '1' when coproc_rom_addr = unsigned'("01011000") else '0';
+  coproc_rom_word_eq_119 <= '1' when coproc_rom_addr = unsigned'("01010111") else '0';
+  coproc_rom_word_eq_120 <= '1' when coproc_rom_addr = unsigned'("01010110") else '0';
+  coproc_rom_word_eq_121 <= '1' when coproc_rom_addr = unsigned'("01010101") else '0';
+  coproc_rom_word_eq_122 <= '1' when coproc_rom_addr = unsigned'("01010100") else '0';
+  coproc_rom_word_eq_123 <= '1' when coproc_rom_addr = unsigned'("01010011") else '0';
+  coproc_rom_word_eq_124 <= '1' when coproc_rom_addr = unsigned'("01010010") else '0';
+  coproc_rom_word_eq_125 <= '1' when coproc_rom_addr = unsigned'("01010001") else '0';
+  coproc_rom_word_eq_126 <= '1' when coproc_rom_addr = unsigned'("01010000") else '0';
+  coproc_rom_word_eq_127 <= '1' when coproc_rom_addr = unsigned'("01001111") else '0';
+  coproc_rom_word_eq_128 <= '1' when coproc_rom_addr = unsigned'("01001110") else '0';
+  coproc_rom_word_eq_129 <= '1' when coproc_rom_addr = unsigned'("01001101") else '0';
+  coproc_rom_word_eq_130 <= '1' when coproc_rom_addr = unsigned'("01001100") else '0';
+  coproc_rom_word_eq_131 <= '1' when coproc_rom_addr = unsigned'("01001011") else '0';
+  coproc_rom_word_eq_132 <= '1' when coproc_rom_addr = unsigned'("01001010") else '0';
+  coproc_rom_word_eq_133 <= '1' when coproc_rom_addr = unsigned'("01001001") else '0';
+  coproc_rom_word_eq_134 <= '1' when coproc_rom_addr = unsigned'("01001000") else '0';
+  coproc_rom_word_eq_135 <= '1' when coproc_rom_addr = unsigned'("01000111") else '0';
+  coproc_rom_word_eq_136 <= '1' when coproc_rom_addr = unsigned'("01000110") else '0';
+  coproc_rom_word_eq_137 <= '1' when coproc_rom_addr = unsigned'("01000101") else '0';
+  coproc_rom_word_eq_138 <= '1' when coproc_rom_addr = unsigned'("01000100") else '0';
+  coproc_rom_word_eq_139 <= '1' when coproc_rom_addr = unsigned'("01000011") else '0';
+  coproc_rom_word_eq_140 <= '1' when coproc_rom_addr = unsigned'("01000010") else '0';
+  coproc_rom_word_eq_141 <= '1' when coproc_rom_addr = unsigned'("01000001") else '0';
+  coproc_rom_word_eq_142 <= '1' when coproc_rom_addr = unsigned'("01000000") else '0';
+  coproc_rom_word_eq_143 <= '1' when coproc_rom_addr = unsigned'("00111111") else '0';
+  coproc_rom_word_eq_144 <= '1' when coproc_rom_addr = unsigned'("00111110") else '0';
+  coproc_rom_word_eq_145 <= '1' when coproc_rom_addr = unsigned'("00111101") else '0';
+  coproc_rom_word_eq_146 <= '1' when coproc_rom_addr = unsigned'("00111100") else '0';
+  coproc_rom_word_eq_147 <= '1' when coproc_rom_addr = unsigned'("00111011") else '0';
+  coproc_rom_word_eq_148 <= '1' when coproc_rom_addr = unsigned'("00111010") else '0';
+  coproc_rom_word_eq_149 <= '1' when coproc_rom_addr = unsigned'("00111001") else '0';
+  coproc_rom_word_eq_150 <= '1' when coproc_rom_addr = unsigned'("00111000") else '0';
+  coproc_rom_word_eq_151 <= '1' when coproc_rom_addr = unsigned'("00110111") else '0';
+  coproc_rom_word_eq_152 <= '1' when coproc_rom_addr = unsigned'("00110110") else '0';
+  coproc_rom_word_eq_153 <= '1' when coproc_rom_addr = unsigned'("00110101") else '0';
+  coproc_rom_word_eq_154 <= '1' when coproc_rom_addr = unsigned'("00110100") else '0';
+  coproc_rom_word_eq_155 <= '1' when coproc_rom_addr = unsigned'("00110011") else '0';
+  coproc_rom_word_eq_156 <= '1' when coproc_rom_addr = unsigned'("00110010") else '0';
+  coproc_rom_word_eq_157 <= '1' when coproc_rom_addr = unsigned'("00110001") else '0';
+  coproc_rom_word_eq_158 <= '1' when coproc_rom_addr = unsigned'("00110000") else '0';
+  coproc_rom_word_eq_159 <= '1' when coproc_rom_addr = unsigned'("00101111") else '0';
+  coproc_rom_word_eq_160 <= '1' when coproc_rom_addr = unsigned'("00101110") else '0';
+  coproc_rom_word_eq_161 <= '1' when coproc_rom_addr = unsigned'("00101101") else '0';
+  coproc_rom_word_eq_162 <= '1' when coproc_rom_addr = unsigned'("00101100") else '0';
+  coproc_rom_word_eq_163 <= '1' when coproc_rom_addr = unsigned'("00101011") else '0';
+  coproc_rom_word_eq_164 <= '1' when coproc_rom_addr = unsigned'("00101010") else '0';
+  coproc_rom_word_eq_165 <= '1' when coproc_rom_addr = unsigned'("00101001") else '0';
+  coproc_rom_word_eq_166 <= '1' when coproc_rom_addr = unsigned'("00101000") else '0';
+  coproc_rom_word_eq_167 <= '1' when coproc_rom_addr = unsigned'("00100111") else '0';
+  coproc_rom_word_eq_168 <= '1' when coproc_rom_addr = unsigned'("00100110") else '0';
+  coproc_rom_word_eq_169 <= '1' when coproc_rom_addr = unsigned'("00100101") else '0';
+  coproc_rom_word_eq_170 <= '1' when coproc_rom_addr = unsigned'("00100100") else '0';
+  coproc_rom_word_eq_171 <= '1' when coproc_rom_addr = unsigned'("00100011") else '0';
+  coproc_rom_word_eq_172 <= '1' when coproc_rom_addr = unsigned'("00100010") else '0';
+  coproc_rom_word_eq_173 <= '1' when coproc_rom_addr = unsigned'("00100001") else '0';
+  coproc_rom_word_eq_174 <= '1' when coproc_rom_addr = unsigned'("00100000") else '0';
+  coproc_rom_word_eq_175 <= '1' when coproc_rom_addr = unsigned'("00011111") else '0';
+  coproc_rom_word_eq_176 <= '1' when coproc_rom_addr = unsigned'("00011110") else '0';
+  coproc_rom_word_eq_177 <= '1' when coproc_rom_addr = unsigned'("00011101") else '0';
+  coproc_rom_word_eq_178 <= '1' when coproc_rom_addr = unsigned'("00011100") else '0';
+  coproc_rom_word_eq_179 <= '1' when coproc_rom_addr = unsigned'("00011011") else '0';
+  coproc_rom_word_eq_180 <= '1' when coproc_rom_addr = unsigned'("00011010") else '0';
+  coproc_rom_word_eq_181 <= '1' when coproc_rom_addr = unsigned'("00011001") else '0';
+  coproc_rom_word_eq_182 <= '1' when coproc_rom_addr = unsigned'("00011000") else '0';
+  coproc_rom_word_eq_183 <= '1' when coproc_rom_addr = unsigned'("00010111") else '0';
+  coproc_rom_word_eq_184 <= '1' when coproc_rom_addr = unsigned'("00010110") else '0';
+  coproc_rom_word_eq_185 <= '1' when coproc_rom_addr = unsigned'("00010101") else '0';
+  coproc_rom_word_eq_186 <= '1' when coproc_rom_addr = unsigned'("00010100") else '0';
+  coproc_rom_word_eq_187 <= '1' when coproc_rom_addr = unsigned'("00010011") else '0';
+  coproc_rom_word_eq_188 <= '1' when coproc_rom_addr = unsigned'("00010010") else '0';
+  coproc_rom_word_eq_189 <= '1' when coproc_rom_addr = unsigned'("00010001") else '0';
+  coproc_rom_word_eq_190 <= '1' when coproc_rom_addr = unsigned'("00010000") else '0';
+  coproc_rom_word_eq_191 <= '1' when coproc_rom_addr = unsigned'("00001111") else '0';
+  coproc_rom_word_eq_192 <= '1' when coproc_rom_addr = unsigned'("00001110") else '0';
+  coproc_rom_word_eq_193 <= '1' when coproc_rom_addr = unsigned'("00001101") else '0';
+  coproc_rom_word_eq_194 <= '1' when coproc_rom_addr = unsigned'("00001100") else '0';
+  coproc_rom_word_eq_195 <= '1' when coproc_rom_addr = unsigned'("00001011") else '0';
+  coproc_rom_word_eq_196 <= '1' when coproc_rom_addr = unsigned'("00001010") else '0';
+  coproc_rom_word_eq_197 <= '1' when coproc_rom_addr = unsigned'("00001001") else '0';
+  coproc_rom_word_eq_198 <= '1' when coproc_rom_addr = unsigned'("00001000") else '0';
+  coproc_rom_word_eq_199 <= '1' when coproc_rom_addr = unsigned'("00000111") else '0';
+  coproc_rom_word_eq_200 <= '1' when coproc_rom_addr = unsigned'("00000110") else '0';
+  coproc_rom_word_eq_201 <= '1' when coproc_rom_addr = unsigned'("00000101") else '0';
+  coproc_rom_word_eq_202 <= '1' when coproc_rom_addr = unsigned'("00000100") else '0';
+  coproc_rom_word_eq_203 <= '1' when coproc_rom_addr = unsigned'("00000011") else '0';
+  coproc_rom_word_eq_204 <= '1' when coproc_rom_addr = unsigned'("00000010") else '0';
+  coproc_rom_word_eq_205 <= '1' when coproc_rom_addr = unsigned'("00000001") else '0';
+  coproc_rom_word_logic_not <= '1' when coproc_rom_addr = 0 else '0';
+  with coproc_rom_addr select coproc_rom_word_next <=
+      -- coproc_rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
       unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
-      -- coproc_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
+      -- coproc_rom_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
       unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
-      -- coproc_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
+      -- coproc_rom_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
       unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
-      -- coproc_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
+      -- coproc_rom_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
-      -- coproc_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
+      -- coproc_rom_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
-      -- coproc_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      -- coproc_rom_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
-      -- coproc_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
+      -- coproc_rom_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
-      -- coproc_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      -- coproc_rom_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
       unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
-      -- coproc_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
+      -- coproc_rom_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
       unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
-      -- coproc_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
+      -- coproc_rom_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
-      -- coproc_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      -- coproc_rom_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
       unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
-      -- coproc_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
+      -- coproc_rom_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
-      -- coproc_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
+      -- coproc_rom_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
       unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
-      -- coproc_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
+      -- coproc_rom_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
       unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
-      -- coproc_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      -- coproc_rom_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
-      -- coproc_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      -- coproc_rom_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
       unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
-      -- coproc_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      -- coproc_rom_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
-      -- coproc_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      -- coproc_rom_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
-      -- coproc_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
+      -- coproc_rom_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
       unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
-      -- coproc_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      -- coproc_rom_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
-      -- coproc_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
+      -- coproc_rom_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
-      -- coproc_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      -- coproc_rom_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
-      -- coproc_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      -- coproc_rom_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
-      -- coproc_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
+      -- coproc_rom_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
       unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
-      -- coproc_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      -- coproc_rom_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
-      -- coproc_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
+      -- coproc_rom_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
       unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
-      -- coproc_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      -- coproc_rom_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
-      -- coproc_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
+      -- coproc_rom_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
-      -- coproc_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
+      -- coproc_rom_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
-      -- coproc_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
+      -- coproc_rom_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
-      -- coproc_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
+      -- coproc_rom_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
-      -- coproc_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      -- coproc_rom_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
-      -- coproc_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
+      -- coproc_rom_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
-      -- coproc_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
+      -- coproc_rom_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
       unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
-      -- coproc_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
+      -- coproc_rom_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
       unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
-      -- coproc_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
+      -- coproc_rom_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
-      -- coproc_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
+      -- coproc_rom_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
-      -- coproc_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
+      -- coproc_rom_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
-      -- coproc_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
+      -- coproc_rom_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
       unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
-      -- coproc_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
+      -- coproc_rom_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
-      -- coproc_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
+      -- coproc_rom_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
-      -- coproc_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
+      -- coproc_rom_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
-      -- coproc_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      -- coproc_rom_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
-      -- coproc_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
+      -- coproc_rom_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
       unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
-      -- coproc_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
+      -- coproc_rom_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
-      -- coproc_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      -- coproc_rom_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
       unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
-      -- coproc_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      -- coproc_rom_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
-      -- coproc_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
+      -- coproc_rom_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
       unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
-      -- coproc_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
+      -- coproc_rom_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
       unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
-      -- coproc_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
+      -- coproc_rom_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
-      -- coproc_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
+      -- coproc_rom_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
-      -- coproc_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
+      -- coproc_rom_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
       unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
-      -- coproc_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
+      -- coproc_rom_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
-      -- coproc_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
+      -- coproc_rom_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
       unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
-      -- coproc_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
+      -- coproc_rom_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
-      -- coproc_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
+      -- coproc_rom_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
       unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
-      -- coproc_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
+      -- coproc_rom_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
       unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
-      -- coproc_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
+      -- coproc_rom_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
-      -- coproc_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      -- coproc_rom_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
-      -- coproc_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
+      -- coproc_rom_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
-      -- coproc_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
+      -- coproc_rom_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
-      -- coproc_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
+      -- coproc_rom_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
       unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
-      -- coproc_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      -- coproc_rom_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
-      -- coproc_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      -- coproc_rom_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
-      -- coproc_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
+      -- coproc_rom_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
-      -- coproc_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
+      -- coproc_rom_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
-      -- coproc_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
+      -- coproc_rom_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
       unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
-      -- coproc_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
+      -- coproc_rom_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
-      -- coproc_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
+      -- coproc_rom_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
-      -- coproc_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
+      -- coproc_rom_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
-      -- coproc_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
+      -- coproc_rom_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
       unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
-      -- coproc_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
+      -- coproc_rom_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
       unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
-      -- coproc_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
+      -- coproc_rom_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
       unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
-      -- coproc_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
+      -- coproc_rom_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
       unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
-      -- coproc_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
+      -- coproc_rom_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
       unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
-      -- coproc_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
+      -- coproc_rom_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
-      -- coproc_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
+      -- coproc_rom_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
       unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
-      -- coproc_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
+      -- coproc_rom_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
       unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
-      -- coproc_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
+      -- coproc_rom_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
       unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
-      -- coproc_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
+      -- coproc_rom_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
       unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
-      -- coproc_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
+      -- coproc_rom_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
       unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
-      -- coproc_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
+      -- coproc_rom_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
-      -- coproc_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
+      -- coproc_rom_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
       unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
-      -- coproc_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
+      -- coproc_rom_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
-      -- coproc_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
+      -- coproc_rom_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
-      -- coproc_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
+      -- coproc_rom_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
-      -- coproc_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
+      -- coproc_rom_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
       unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
-      -- coproc_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
+      -- coproc_rom_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
-      -- coproc_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
+      -- coproc_rom_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
       unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
-      -- coproc_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
+      -- coproc_rom_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
       unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
-      -- coproc_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
+      -- coproc_rom_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
       unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
-      -- coproc_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
+      -- coproc_rom_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
       unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
-      -- coproc_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
+      -- coproc_rom_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
       unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
-      -- coproc_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
+      -- coproc_rom_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
       unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
-      -- coproc_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
+      -- coproc_rom_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
       unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
-      -- coproc_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
+      -- coproc_rom_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
       unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
-      -- coproc_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
+      -- coproc_rom_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
       unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
-      -- coproc_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
+      -- coproc_rom_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
       unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
-      -- coproc_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
+      -- coproc_rom_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
       unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
-      -- coproc_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
+      -- coproc_rom_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
-      -- coproc_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
+      -- coproc_rom_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
-      -- coproc_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      -- coproc_rom_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
-      -- coproc_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
+      -- coproc_rom_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
       unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
-      -- coproc_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
+      -- coproc_rom_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
-      -- coproc_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
+      -- coproc_rom_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
-      -- coproc_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
+      -- coproc_rom_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
-      -- coproc_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      -- coproc_rom_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
-      -- coproc_word 77: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      -- coproc_rom_word 77: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "01001101" | "01001110" | "01010001" | "01010010" | "01010011" | "01010101" | "01010110" | "01010111" | "01011000" | "01011001" | "01011010" | "01011011" | "01011100" | "01011101" | "01011110" | "01101011" | "01101101" | "01101110" | "01101111" | "01110000" | "01110001" | "01110010" | "01110011" | "01110100" | "01110101" | "01110110" | "01110111" | "01111000" | "01111001" | "01111010" | "01111011" | "01111100" | "01111101" | "01111110" | "10001101" | "10001110" | "10001111" | "10010000" | "10010001" | "10010010" | "10010011" | "10010100" | "10010101" | "10010110" | "10010111" | "10011000" | "10011001" | "10011010" | "10011011" | "10011100" | "10011101" | "10011110",
-      -- coproc_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
+      -- coproc_rom_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
       unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
-      -- coproc_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
+      -- coproc_rom_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
-      -- coproc_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
+      -- coproc_rom_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
       unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
-      -- coproc_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      -- coproc_rom_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
       unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
-      -- coproc_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
+      -- coproc_rom_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
       unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
-      -- coproc_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
+      -- coproc_rom_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
       unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
-      -- coproc_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
+      -- coproc_rom_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
       unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
-      -- coproc_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
+      -- coproc_rom_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
       unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
-      -- coproc_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
+      -- coproc_rom_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
-      -- coproc_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
+      -- coproc_rom_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
-      -- coproc_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
+      -- coproc_rom_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
       unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
-      -- coproc_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
+      -- coproc_rom_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
       unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
-      -- coproc_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
+      -- coproc_rom_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
       unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
-      -- coproc_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
+      -- coproc_rom_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
       unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
-      -- coproc_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
+      -- coproc_rom_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
       unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
-      -- coproc_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
+      -- coproc_rom_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
       unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
-      -- coproc_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
+      -- coproc_rom_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
       unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
-      -- coproc_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
+      -- coproc_rom_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
       unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
-      -- coproc_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
+      -- coproc_rom_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
       unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
-      -- coproc_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
+      -- coproc_rom_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
       unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
-      -- coproc_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
+      -- coproc_rom_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
       unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
-      -- coproc_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
+      -- coproc_rom_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
       unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
-      -- coproc_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
+      -- coproc_rom_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
       unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
-      -- coproc_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
+      -- coproc_rom_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
       unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
-      -- coproc_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
+      -- coproc_rom_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
       unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
-      -- coproc_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
+      -- coproc_rom_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
       unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
-      -- coproc_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
+      -- coproc_rom_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
       unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
-      -- coproc_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
+      -- coproc_rom_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
       unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
-      -- coproc_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
+      -- coproc_rom_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
       unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
-      -- coproc_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
+      -- coproc_rom_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
       unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
-      -- coproc_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
+      -- coproc_rom_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
       unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
-      -- coproc_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
+      -- coproc_rom_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
       unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
-      -- coproc_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
+      -- coproc_rom_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
       unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
-      -- coproc_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
+      -- coproc_rom_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
       unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
-      -- coproc_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
+      -- coproc_rom_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
       unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
-      -- coproc_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
+      -- coproc_rom_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
       unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
-      -- coproc_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
+      -- coproc_rom_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
       unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
-      -- coproc_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
+      -- coproc_rom_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
       unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
-      -- coproc_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
+      -- coproc_rom_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
       unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
-      -- coproc_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
+      -- coproc_rom_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
       unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
-      -- coproc_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
+      -- coproc_rom_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
       unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
-      -- coproc_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
+      -- coproc_rom_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
       unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
-      -- coproc_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
+      -- coproc_rom_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
       unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
-      -- coproc_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
+      -- coproc_rom_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
       unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
-      -- coproc_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
+      -- coproc_rom_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
       unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
-      -- coproc_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
+      -- coproc_rom_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
       unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
-      -- coproc_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
+      -- coproc_rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
       unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
       unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  coproc_word_reduce_or <= '1' when unsigned'(coproc_word_eq_48 & coproc_word_eq_49 &
-        coproc_word_eq_50 & coproc_word_eq_51 & coproc_word_eq_52 & coproc_word_eq_53 &
-        coproc_word_eq_54 & coproc_word_eq_55 & coproc_word_eq_56 & coproc_word_eq_57 &
-        coproc_word_eq_58 & coproc_word_eq_59 & coproc_word_eq_60 & coproc_word_eq_61 &
-        coproc_word_eq_62 & coproc_word_eq_63 & coproc_word_eq_64 & coproc_word_eq_65 &
-        coproc_word_eq_80 & coproc_word_eq_81 & coproc_word_eq_82 & coproc_word_eq_83 &
-        coproc_word_eq_84 & coproc_word_eq_85 & coproc_word_eq_86 & coproc_word_eq_87 &
-        coproc_word_eq_88 & coproc_word_eq_89 & coproc_word_eq_90 & coproc_word_eq_91 &
-        coproc_word_eq_92 & coproc_word_eq_93 & coproc_word_eq_94 & coproc_word_eq_95 &
-        coproc_word_eq_96 & coproc_word_eq_97 & coproc_word_eq_99 & coproc_word_eq_112 &
-        coproc_word_eq_113 & coproc_word_eq_114 & coproc_word_eq_115 & coproc_word_eq_116 &
-        coproc_word_eq_117 & coproc_word_eq_118 & coproc_word_eq_119 & coproc_word_eq_120 &
-        coproc_word_eq_121 & coproc_word_eq_123 & coproc_word_eq_124 & coproc_word_eq_125 &
-        coproc_word_eq_128 & coproc_word_eq_129) /= 0 else '0';
-  coproc_wp_en <= coproc_cm_run and coproc_word(56);
-  t12 <= '1' when unsigned'(coproc_rf1(15) &
-        coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
-  t26 <= coproc_trace_row + resize(coproc_word(56 downto 56), 8);
-  t24 <= t26 + resize(coproc_word(63 downto 63), 8);
-  t25 <= t24 + resize(coproc_word(70 downto 70), 8);
-  t27 <= t25 + resize(coproc_word(77 downto 77), 8);
-  t30 <= coproc_word(45) and coproc_arith_err;
-  t32 <= coproc_word(34) and coproc_cordic_err;
-  t61 <= coproc_cm_run and coproc_word(64);
-  coproc_rf18_and <= t61 and coproc_rf18_eq;
-  t63 <= coproc_cm_run and coproc_word(71);
-  coproc_rf22_and <= t63 and coproc_rf22_eq;
-  coproc_rf26_and <= t63 and coproc_rf26_eq;
-  coproc_rf29_and <= t63 and coproc_rf29_eq;
-  t65 <= coproc_cm_run and coproc_word(78);
-  coproc_rf19_and <= t65 and coproc_rf19_eq;
-  coproc_rf20_and <= t65 and coproc_rf20_eq;
-  coproc_rf21_and <= t65 and coproc_rf21_eq;
-  coproc_rf24_and <= t65 and coproc_rf24_eq;
-  coproc_rf25_and <= t65 and coproc_rf25_eq;
-  coproc_rf27_and <= t65 and coproc_rf27_eq;
-  coproc_rf28_and <= t65 and coproc_rf28_eq;
-  coproc_rf30_and <= t65 and coproc_rf30_eq;
-  t76 <= coproc_cm_run and coproc_word(57);
-  coproc_rf23_and <= t76 and coproc_rf23_eq;
-  t80 <= '1' when coproc_word(83 downto 79) = unsigned'("00001") else '0';
-  t42 <= t65 and t80;
-  t81 <= '1' when coproc_word(62 downto 58) = unsigned'("00010") else '0';
-  t43 <= t76 and t81;
-  t82 <= '1' when coproc_word(69 downto 65) = unsigned'("00010") else '0';
-  t44 <= t61 and t82;
-  t83 <= '1' when coproc_word(83 downto 79) = unsigned'("00010") else '0';
-  t45 <= t65 and t83;
-  t84 <= '1' when coproc_word(83 downto 79) = unsigned'("00011") else '0';
-  t46 <= t65 and t84;
-  t85 <= '1' when coproc_word(76 downto 72) = unsigned'("00100") else '0';
-  t47 <= t63 and t85;
-  t86 <= '1' when coproc_word(83 downto 79) = unsigned'("00100") else '0';
-  t48 <= t65 and t86;
-  t87 <= '1' when coproc_word(83 downto 79) = unsigned'("00101") else '0';
-  t49 <= t65 and t87;
-  t88 <= '1' when coproc_word(83 downto 79) = unsigned'("00110") else '0';
-  t50 <= t65 and t88;
-  t89 <= '1' when coproc_word(62 downto 58) = unsigned'("00111") else '0';
-  t51 <= t76 and t89;
-  t90 <= '1' when coproc_word(83 downto 79) = unsigned'("00111") else '0';
+  coproc_rom_word_reduce_or <= '1' when unsigned'(coproc_rom_word_eq_48 & coproc_rom_word_eq_49 &
+        coproc_rom_word_eq_50 & coproc_rom_word_eq_51 & coproc_rom_word_eq_52 &
+        coproc_rom_word_eq_53 & coproc_rom_word_eq_54 & coproc_rom_word_eq_55 &
+        coproc_rom_word_eq_56 & coproc_rom_word_eq_57 & coproc_rom_word_eq_58 &
+        coproc_rom_word_eq_59 & coproc_rom_word_eq_60 & coproc_rom_word_eq_61 &
+        coproc_rom_word_eq_62 & coproc_rom_word_eq_63 & coproc_rom_word_eq_64 &
+        coproc_rom_word_eq_65 & coproc_rom_word_eq_80 & coproc_rom_word_eq_81 &
+        coproc_rom_word_eq_82 & coproc_rom_word_eq_83 & coproc_rom_word_eq_84 &
+        coproc_rom_word_eq_85 & coproc_rom_word_eq_86 & coproc_rom_word_eq_87 &
+        coproc_rom_word_eq_88 & coproc_rom_word_eq_89 & coproc_rom_word_eq_90 &
+        coproc_rom_word_eq_91 & coproc_rom_word_eq_92 & coproc_rom_word_eq_93 &
+        coproc_rom_word_eq_94 & coproc_rom_word_eq_95 & coproc_rom_word_eq_96 &
+        coproc_rom_word_eq_97 & coproc_rom_word_eq_99 & coproc_rom_word_eq_112 &
+        coproc_rom_word_eq_113 & coproc_rom_word_eq_114 & coproc_rom_word_eq_115 &
+        coproc_rom_word_eq_116 & coproc_rom_word_eq_117 & coproc_rom_word_eq_118 &
+        coproc_rom_word_eq_119 & coproc_rom_word_eq_120 & coproc_rom_word_eq_121 &
+        coproc_rom_word_eq_123 & coproc_rom_word_eq_124 & coproc_rom_word_eq_125 &
+        coproc_rom_word_eq_128 & coproc_rom_word_eq_129) /= 0 else '0';
+  t31 <= coproc_trace_row + resize(r4(49 downto 49), 8);
+  t28 <= t31 + resize(r4(56 downto 56), 8);
+  t29 <= t28 + resize(r4(63 downto 63), 8);
+  t32 <= t29 + resize(r4(70 downto 70), 8);
+  t35 <= r4(38) and coproc_arith_err;
+  t37 <= r4(27) and coproc_cordic_err;
+  t65 <= coproc_cm_run and r4(64);
+  coproc_rf22_and <= t65 and coproc_rf22_eq;
+  coproc_rf26_and <= t65 and coproc_rf26_eq;
+  coproc_rf29_and <= t65 and coproc_rf29_eq;
+  t67 <= coproc_cm_run and r4(57);
+  coproc_rf18_and <= t67 and coproc_rf18_eq;
+  t70 <= coproc_cm_run and r4(71);
+  coproc_rf19_and <= t70 and coproc_rf19_eq;
+  coproc_rf20_and <= t70 and coproc_rf20_eq;
+  coproc_rf21_and <= t70 and coproc_rf21_eq;
+  coproc_rf24_and <= t70 and coproc_rf24_eq;
+  coproc_rf25_and <= t70 and coproc_rf25_eq;
+  coproc_rf27_and <= t70 and coproc_rf27_eq;
+  coproc_rf28_and <= t70 and coproc_rf28_eq;
+  coproc_rf30_and <= t70 and coproc_rf30_eq;
+  t81 <= coproc_cm_run and r4(50);
+  coproc_rf23_and <= t81 and coproc_rf23_eq;
+  t85 <= '1' when r4(76 downto 72) = unsigned'("00001") else '0';
+  t47 <= t70 and t85;
+  t86 <= '1' when r4(55 downto 51) = unsigned'("00010") else '0';
+  t48 <= t81 and t86;
+  t87 <= '1' when r4(62 downto 58) = unsigned'("00010") else '0';
+  t49 <= t67 and t87;
+  t88 <= '1' when r4(76 downto 72) = unsigned'("00010") else '0';
+  t50 <= t70 and t88;
+  t89 <= '1' when r4(76 downto 72) = unsigned'("00011") else '0';
+  t51 <= t70 and t89;
+  t90 <= '1' when r4(69 downto 65) = unsigned'("00100") else '0';
   t52 <= t65 and t90;
-  t91 <= '1' when coproc_word(83 downto 79) = unsigned'("01000") else '0';
-  t53 <= t65 and t91;
-  t92 <= '1' when coproc_word(83 downto 79) = unsigned'("01001") else '0';
-  t54 <= t65 and t92;
-  t93 <= '1' when coproc_word(83 downto 79) = unsigned'("01010") else '0';
-  t55 <= t65 and t93;
-  t94 <= '1' when coproc_word(62 downto 58) = unsigned'("01011") else '0';
-  t56 <= t76 and t94;
-  t95 <= '1' when coproc_word(69 downto 65) = unsigned'("01011") else '0';
-  t57 <= t61 and t95;
-  t96 <= '1' when coproc_word(76 downto 72) = unsigned'("01011") else '0';
-  t58 <= t63 and t96;
-  t97 <= '1' when coproc_word(83 downto 79) = unsigned'("01011") else '0';
-  t59 <= t65 and t97;
-  t98 <= '1' when coproc_word(76 downto 72) = unsigned'("01100") else '0';
-  t60 <= t63 and t98;
-  t99 <= '1' when coproc_word(69 downto 65) = unsigned'("01101") else '0';
-  t62 <= t61 and t99;
-  t100 <= '1' when coproc_word(76 downto 72) = unsigned'("01101") else '0';
-  t64 <= t63 and t100;
-  t101 <= '1' when coproc_word(83 downto 79) = unsigned'("01101") else '0';
-  t66 <= t65 and t101;
-  t102 <= '1' when coproc_word(69 downto 65) = unsigned'("01110") else '0';
-  t67 <= t61 and t102;
-  t103 <= '1' when coproc_word(83 downto 79) = unsigned'("01110") else '0';
-  t68 <= t65 and t103;
-  t104 <= '1' when coproc_word(69 downto 65) = unsigned'("01111") else '0';
-  t69 <= t61 and t104;
-  t105 <= '1' when coproc_word(83 downto 79) = unsigned'("01111") else '0';
-  t70 <= t65 and t105;
-  t106 <= '1' when coproc_word(76 downto 72) = unsigned'("10000") else '0';
-  t71 <= t63 and t106;
-  t107 <= '1' when coproc_word(83 downto 79) = unsigned'("10000") else '0';
-  t72 <= t65 and t107;
-  t108 <= '1' when coproc_word(76 downto 72) = unsigned'("10001") else '0';
-  t73 <= t63 and t108;
-  t109 <= '1' when coproc_word(83 downto 79) = unsigned'("10001") else '0';
-  t74 <= t65 and t109;
-  t110 <= '1' when coproc_word(83 downto 79) = unsigned'("10010") else '0';
-  t75 <= t65 and t110;
-  coproc_rf18_next <= unsigned(coproc_arith_r_out) when t75 = '1' else unsigned(coproc_cordic_y_out);
-  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t75) /= 0 else '0';
-  t111 <= '1' when coproc_word(69 downto 65) = unsigned'("10111") else '0';
-  t77 <= t61 and t111;
-  coproc_rf23_mux <= unsigned(coproc_cordic_y_out) when t77 = '1' else unsigned(coproc_cordic_x_out);
-  t112 <= '1' when coproc_word(83 downto 79) = unsigned'("10111") else '0';
-  t78 <= t65 and t112;
-  coproc_rf23_next <= unsigned(coproc_arith_r_out) when t78 = '1' else coproc_rf23_mux;
-  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t77 & t78) /= 0 else '0';
-  t113 <= '1' when coproc_word(83 downto 79) = 0 else '0';
-  t41 <= t65 and t113;
-  t114 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d2) else '0';
-  t115 <= '1' when signed(coproc_choose0_d1) < signed(coproc_choose0_d0) else '0';
-  t116 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
-  coproc_choose0_d0_next <= coproc_bmax1 when t116 = '1' else coproc_bmax0;
-  coproc_choose0_i0_mux <= '1' when t116 = '1' else '0';
-  t117 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
-  coproc_choose0_d1_next <= coproc_bmax3 when t117 = '1' else coproc_bmax2;
-  coproc_choose0_i1_mux <= '1' when t117 = '1' else '0';
-  t118 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
-  coproc_choose0_d2_next <= coproc_bmax5 when t118 = '1' else coproc_bmax4;
-  coproc_choose0_i2_mux <= '1' when t118 = '1' else '0';
-  t119 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
-  coproc_choose0_d3_next <= coproc_bmax7 when t119 = '1' else coproc_bmax6;
-  coproc_choose0_i3_mux <= '1' when t119 = '1' else '0';
-  t120 <= '1' when coproc_word(34 downto 34) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t121 <= '1' when coproc_word(45 downto 45) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t122 <= '1' when coproc_word(47 downto 46) /= unsigned'("10") else '0';
-  t31 <= t30 and t122;
-  t123 <= '1' when coproc_word(36 downto 35) /= unsigned'("10") else '0';
-  t33 <= t32 and t123;
-  coproc_err_code_mux_3 <= coproc_word(44 downto 37) when t33 = '1' else coproc_word(55 downto 48);
+  t91 <= '1' when r4(76 downto 72) = unsigned'("00100") else '0';
+  t53 <= t70 and t91;
+  t92 <= '1' when r4(76 downto 72) = unsigned'("00101") else '0';
+  t54 <= t70 and t92;
+  t93 <= '1' when r4(76 downto 72) = unsigned'("00110") else '0';
+  t55 <= t70 and t93;
+  t94 <= '1' when r4(55 downto 51) = unsigned'("00111") else '0';
+  t56 <= t81 and t94;
+  t95 <= '1' when r4(76 downto 72) = unsigned'("00111") else '0';
+  t57 <= t70 and t95;
+  t96 <= '1' when r4(76 downto 72) = unsigned'("01000") else '0';
+  t58 <= t70 and t96;
+  t97 <= '1' when r4(76 downto 72) = unsigned'("01001") else '0';
+  t59 <= t70 and t97;
+  t98 <= '1' when r4(76 downto 72) = unsigned'("01010") else '0';
+  t60 <= t70 and t98;
+  t99 <= '1' when r4(55 downto 51) = unsigned'("01011") else '0';
+  t61 <= t81 and t99;
+  t100 <= '1' when r4(62 downto 58) = unsigned'("01011") else '0';
+  t62 <= t67 and t100;
+  t101 <= '1' when r4(69 downto 65) = unsigned'("01011") else '0';
+  t63 <= t65 and t101;
+  t102 <= '1' when r4(76 downto 72) = unsigned'("01011") else '0';
+  t64 <= t70 and t102;
+  t103 <= '1' when r4(69 downto 65) = unsigned'("01100") else '0';
+  t66 <= t65 and t103;
+  t104 <= '1' when r4(62 downto 58) = unsigned'("01101") else '0';
+  t68 <= t67 and t104;
+  t105 <= '1' when r4(69 downto 65) = unsigned'("01101") else '0';
+  t69 <= t65 and t105;
+  t106 <= '1' when r4(76 downto 72) = unsigned'("01101") else '0';
+  t71 <= t70 and t106;
+  t107 <= '1' when r4(62 downto 58) = unsigned'("01110") else '0';
+  t72 <= t67 and t107;
+  t108 <= '1' when r4(76 downto 72) = unsigned'("01110") else '0';
+  t73 <= t70 and t108;
+  t109 <= '1' when r4(62 downto 58) = unsigned'("01111") else '0';
+  t74 <= t67 and t109;
+  t110 <= '1' when r4(76 downto 72) = unsigned'("01111") else '0';
+  t75 <= t70 and t110;
+  t111 <= '1' when r4(69 downto 65) = unsigned'("10000") else '0';
+  t76 <= t65 and t111;
+  t112 <= '1' when r4(76 downto 72) = unsigned'("10000") else '0';
+  t77 <= t70 and t112;
+  t113 <= '1' when r4(69 downto 65) = unsigned'("10001") else '0';
+  t78 <= t65 and t113;
+  t114 <= '1' when r4(76 downto 72) = unsigned'("10001") else '0';
+  t79 <= t70 and t114;
+  t115 <= '1' when r4(76 downto 72) = unsigned'("10010") else '0';
+  t80 <= t70 and t115;
+  coproc_rf18_next <= unsigned(coproc_arith_r_out) when t80 = '1' else unsigned(coproc_cordic_y_out);
+  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t80) /= 0 else '0';
+  t116 <= '1' when r4(62 downto 58) = unsigned'("10111") else '0';
+  t82 <= t67 and t116;
+  coproc_rf23_mux <= unsigned(coproc_cordic_y_out) when t82 = '1' else unsigned(coproc_cordic_x_out);
+  t117 <= '1' when r4(76 downto 72) = unsigned'("10111") else '0';
+  t83 <= t70 and t117;
+  coproc_rf23_next <= unsigned(coproc_arith_r_out) when t83 = '1' else coproc_rf23_mux;
+  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t82 & t83) /= 0 else '0';
+  t118 <= '1' when r4(76 downto 72) = 0 else '0';
+  t46 <= t70 and t118;
+  t119 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d2) else '0';
+  t120 <= '1' when signed(coproc_choose0_d1) < signed(coproc_choose0_d0) else '0';
+  t121 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
+  coproc_choose0_d0_next <= coproc_bmax1 when t121 = '1' else coproc_bmax0;
+  coproc_choose0_i0_mux <= '1' when t121 = '1' else '0';
+  t122 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
+  coproc_choose0_d1_next <= coproc_bmax3 when t122 = '1' else coproc_bmax2;
+  coproc_choose0_i1_mux <= '1' when t122 = '1' else '0';
+  t123 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
+  coproc_choose0_d2_next <= coproc_bmax5 when t123 = '1' else coproc_bmax4;
+  coproc_choose0_i2_mux <= '1' when t123 = '1' else '0';
+  t124 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
+  coproc_choose0_d3_next <= coproc_bmax7 when t124 = '1' else coproc_bmax6;
+  coproc_choose0_i3_mux <= '1' when t124 = '1' else '0';
+  t125 <= '1' when r4(27 downto 27) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t126 <= '1' when r4(38 downto 38) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t127 <= '1' when r4(40 downto 39) /= unsigned'("10") else '0';
+  t36 <= t35 and t127;
+  t128 <= '1' when r4(29 downto 28) /= unsigned'("10") else '0';
+  t38 <= t37 and t128;
+  coproc_err_code_mux_3 <= r4(37 downto 30) when t38 = '1' else r4(48 downto 41);
   coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_3, 10);
-  t124 <= not coproc_choose0_f0;
-  t126 <= not bridge_refuse;
-  t127 <= t124 or t114;
-  t28 <= coproc_choose0_f0 and t127;
-  coproc_chosen_mux <= coproc_choose0_d3 when t28 = '1' else coproc_choose0_d2;
-  coproc_chosen_mux_3 <= coproc_choose0_i3 when t28 = '1' else coproc_choose0_i2;
-  t128 <= t124 or t115;
-  t29 <= coproc_choose0_f0 and t128;
-  coproc_chosen_mux_2 <= coproc_choose0_d1 when t29 = '1' else coproc_choose0_d0;
+  t129 <= not coproc_choose0_f0;
+  t131 <= not bridge_refuse;
+  t132 <= t129 or t119;
+  t33 <= coproc_choose0_f0 and t132;
+  coproc_chosen_mux <= coproc_choose0_d3 when t33 = '1' else coproc_choose0_d2;
+  coproc_chosen_mux_3 <= coproc_choose0_i3 when t33 = '1' else coproc_choose0_i2;
+  t133 <= t129 or t120;
+  t34 <= coproc_choose0_f0 and t133;
+  coproc_chosen_mux_2 <= coproc_choose0_d1 when t34 = '1' else coproc_choose0_d0;
   coproc_chosen_lt <= '1' when signed(coproc_chosen_mux) < signed(coproc_chosen_mux_2) else '0';
-  coproc_chosen_mux_4 <= coproc_choose0_i1 when t29 = '1' else coproc_choose0_i0;
-  coproc_chosen_or <= t124 or coproc_chosen_lt;
+  coproc_chosen_mux_4 <= coproc_choose0_i1 when t34 = '1' else coproc_choose0_i0;
+  coproc_chosen_or <= t129 or coproc_chosen_lt;
   coproc_chosen_and <= coproc_choose0_f0 and coproc_chosen_or;
   coproc_chosen_next <= coproc_chosen_mux_3 when coproc_chosen_and = '1' else coproc_chosen_mux_4;
-  t129 <= t120 or t121;
-  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t129 &
+  t134 <= t125 or t126;
+  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t134 &
         coproc_cm_run) /= unsigned'("11") else '0';
-  t130 <= t33 or t31;
-  coproc_cm_state_mux <= unsigned'("00") when t130 = '1' else unsigned'("10");
-  coproc_cm_state_mux_2 <= unsigned'("000") when t129 = '1' else unsigned'("0" &
+  t135 <= t38 or t36;
+  coproc_cm_state_mux <= unsigned'("00") when t135 = '1' else unsigned'("10");
+  coproc_cm_state_mux_2 <= unsigned'("000") when t134 = '1' else unsigned'("0" &
         coproc_cm_state_mux);
-  coproc_cm_state_ne <= '1' when unsigned'(t129 & t130 & coproc_cm_state_eq &
+  coproc_cm_state_ne <= '1' when unsigned'(t134 & t135 & coproc_cm_state_eq &
         coproc_cm_run) /= unsigned'("0001") else '0';
   with coproc_cm_state select coproc_cm_state_next <=
       unsigned'("000") when "100",
@@ -5817,441 +5829,441 @@ begin
       unsigned'("011") when "010",
       coproc_cm_state_mux_2 when "001",
       unsigned'("001") when others;
-  coproc_flag_unreachable_ne <= '1' when unsigned'(t130 &
+  coproc_flag_unreachable_ne <= '1' when unsigned'(t135 &
         coproc_cm_run) /= unsigned'("01") else '0';
-  coproc_flush_next <= '1' when t129 = '1' else t130;
-  t10 <= '1' when unsigned'(t129 & t130 & coproc_cm_run) /= unsigned'("001") else '0';
-  t131 <= bridge_rd or bridge_wr;
-  coproc_bus_acked_next <= bridge_access and t131;
-  t34 <= bridge_hold and bridge_refuse;
-  t39 <= bridge_hold and bridge_rd;
-  t35 <= t39 and t126;
-  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t34 & t35) /= 0 else '0';
-  t132 <= t27 when coproc_cm_run = '1' else coproc_trace_row;
-  t134 <= unsigned(coproc_cordic_z_out) when t73 = '1' else coproc_rf17;
-  t133 <= unsigned(coproc_arith_r_out) when t74 = '1' else t134;
-  t136 <= unsigned(coproc_cordic_z_out) when t71 = '1' else coproc_rf16;
-  t135 <= unsigned(coproc_arith_r_out) when t72 = '1' else t136;
-  t138 <= unsigned(coproc_cordic_y_out) when t69 = '1' else coproc_rf15;
-  t137 <= unsigned(coproc_arith_r_out) when t70 = '1' else t138;
-  t140 <= unsigned(coproc_cordic_y_out) when t67 = '1' else coproc_rf14;
-  t139 <= unsigned(coproc_arith_r_out) when t68 = '1' else t140;
-  t143 <= unsigned(coproc_cordic_y_out) when t62 = '1' else coproc_rf13;
-  t142 <= unsigned(coproc_cordic_z_out) when t64 = '1' else t143;
-  t141 <= unsigned(coproc_arith_r_out) when t66 = '1' else t142;
-  t144 <= unsigned(coproc_cordic_z_out) when t60 = '1' else coproc_rf12;
-  t148 <= unsigned(coproc_cordic_x_out) when t56 = '1' else coproc_rf11;
-  t147 <= unsigned(coproc_cordic_y_out) when t57 = '1' else t148;
-  t146 <= unsigned(coproc_cordic_z_out) when t58 = '1' else t147;
-  t145 <= unsigned(coproc_arith_r_out) when t59 = '1' else t146;
-  t149 <= unsigned(coproc_arith_r_out) when t55 = '1' else coproc_rf10;
-  t150 <= unsigned(coproc_arith_r_out) when t54 = '1' else coproc_rf9;
-  t151 <= unsigned(coproc_arith_r_out) when t53 = '1' else coproc_rf8;
-  t153 <= unsigned(coproc_cordic_x_out) when t51 = '1' else coproc_rf7;
-  t152 <= unsigned(coproc_arith_r_out) when t52 = '1' else t153;
-  t154 <= unsigned(coproc_arith_r_out) when t50 = '1' else coproc_rf6;
-  t155 <= unsigned(coproc_arith_r_out) when t49 = '1' else coproc_rf5;
-  t157 <= unsigned(coproc_cordic_z_out) when t47 = '1' else coproc_rf4;
-  t156 <= unsigned(coproc_arith_r_out) when t48 = '1' else t157;
-  t158 <= unsigned(coproc_arith_r_out) when t46 = '1' else coproc_rf3;
-  t161 <= unsigned(coproc_cordic_x_out) when t43 = '1' else coproc_rf2;
-  t160 <= unsigned(coproc_cordic_y_out) when t44 = '1' else t161;
-  t159 <= unsigned(coproc_arith_r_out) when t45 = '1' else t160;
-  t162 <= unsigned(coproc_arith_r_out) when t42 = '1' else coproc_rf1;
-  t163 <= unsigned(coproc_arith_r_out) when t41 = '1' else coproc_rf0;
-  coproc_h_cur6_reduce_and <= '1' when unsigned'(t37 & t164) = unsigned'("11") else '0';
-  coproc_h_cur5_reduce_and <= '1' when unsigned'(t37 & t165) = unsigned'("11") else '0';
-  coproc_h_cur4_reduce_and <= '1' when unsigned'(t37 & t166) = unsigned'("11") else '0';
-  coproc_h_cur3_reduce_and <= '1' when unsigned'(t37 & t167) = unsigned'("11") else '0';
-  coproc_h_cur2_reduce_and <= '1' when unsigned'(t37 & t168) = unsigned'("11") else '0';
-  coproc_h_cur1_reduce_and <= '1' when unsigned'(t37 & t169) = unsigned'("11") else '0';
-  coproc_h_az_reduce_and <= '1' when unsigned'(t37 & t170) = unsigned'("11") else '0';
-  coproc_h_ay_reduce_and <= '1' when unsigned'(t37 & t171) = unsigned'("11") else '0';
-  coproc_h_ax_reduce_and <= '1' when unsigned'(t37 & t172) = unsigned'("11") else '0';
-  coproc_h_oz_reduce_and <= '1' when unsigned'(t37 & t173) = unsigned'("11") else '0';
-  coproc_h_oy_reduce_and <= '1' when unsigned'(t37 & t174) = unsigned'("11") else '0';
-  coproc_h_ox_reduce_and <= '1' when unsigned'(t37 & t175) = unsigned'("11") else '0';
-  coproc_h_nz_reduce_and <= '1' when unsigned'(t37 & t176) = unsigned'("11") else '0';
-  coproc_h_ny_reduce_and <= '1' when unsigned'(t37 & t177) = unsigned'("11") else '0';
-  coproc_h_nx_reduce_and <= '1' when unsigned'(t37 & t178) = unsigned'("11") else '0';
-  coproc_h_pz_reduce_and <= '1' when unsigned'(t37 & t179) = unsigned'("11") else '0';
-  coproc_h_py_reduce_and <= '1' when unsigned'(t37 & t180) = unsigned'("11") else '0';
-  coproc_h_px_reduce_and <= '1' when unsigned'(t37 & t181) = unsigned'("11") else '0';
-  coproc_irq_enable_reduce_and <= '1' when unsigned'(t37 & t182) = unsigned'("11") else '0';
-  coproc_start_req_mux <= bridge_access_data(0) when t183 = '1' else '0';
-  coproc_start_req <= coproc_start_req_mux when t37 = '1' else '0';
-  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t163;
-  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t162;
-  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t159;
-  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t158;
-  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t156;
-  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t155;
-  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t154;
-  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t152;
-  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t151;
-  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t150;
-  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t149;
-  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t145;
-  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t144;
-  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t141;
-  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t139;
-  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t137;
-  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t135;
-  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t133;
-  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t132;
-  coproc_bus_err_reduce_or <= '1' when unsigned'(t164 & t165 & t166 & t167 & t168 & t169 & t170 &
-        t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 &
-        t184) /= 0 else '0';
-  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t184 = '1' else unsigned'("00");
-  coproc_irq_clear <= coproc_irq_clear_mux when t37 = '1' else unsigned'("00");
+  coproc_flush_next <= '1' when t134 = '1' else t135;
+  t12 <= '1' when unsigned'(t134 & t135 & coproc_cm_run) /= unsigned'("001") else '0';
+  t136 <= bridge_rd or bridge_wr;
+  coproc_bus_acked_next <= bridge_access and t136;
+  t39 <= bridge_hold and bridge_refuse;
+  t44 <= bridge_hold and bridge_rd;
+  t40 <= t44 and t131;
+  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t39 & t40) /= 0 else '0';
+  t137 <= t32 when coproc_cm_run = '1' else coproc_trace_row;
+  t139 <= unsigned(coproc_cordic_z_out) when t78 = '1' else coproc_rf17;
+  t138 <= unsigned(coproc_arith_r_out) when t79 = '1' else t139;
+  t141 <= unsigned(coproc_cordic_z_out) when t76 = '1' else coproc_rf16;
+  t140 <= unsigned(coproc_arith_r_out) when t77 = '1' else t141;
+  t143 <= unsigned(coproc_cordic_y_out) when t74 = '1' else coproc_rf15;
+  t142 <= unsigned(coproc_arith_r_out) when t75 = '1' else t143;
+  t145 <= unsigned(coproc_cordic_y_out) when t72 = '1' else coproc_rf14;
+  t144 <= unsigned(coproc_arith_r_out) when t73 = '1' else t145;
+  t148 <= unsigned(coproc_cordic_y_out) when t68 = '1' else coproc_rf13;
+  t147 <= unsigned(coproc_cordic_z_out) when t69 = '1' else t148;
+  t146 <= unsigned(coproc_arith_r_out) when t71 = '1' else t147;
+  t149 <= unsigned(coproc_cordic_z_out) when t66 = '1' else coproc_rf12;
+  t153 <= unsigned(coproc_cordic_x_out) when t61 = '1' else coproc_rf11;
+  t152 <= unsigned(coproc_cordic_y_out) when t62 = '1' else t153;
+  t151 <= unsigned(coproc_cordic_z_out) when t63 = '1' else t152;
+  t150 <= unsigned(coproc_arith_r_out) when t64 = '1' else t151;
+  t154 <= unsigned(coproc_arith_r_out) when t60 = '1' else coproc_rf10;
+  t155 <= unsigned(coproc_arith_r_out) when t59 = '1' else coproc_rf9;
+  t156 <= unsigned(coproc_arith_r_out) when t58 = '1' else coproc_rf8;
+  t158 <= unsigned(coproc_cordic_x_out) when t56 = '1' else coproc_rf7;
+  t157 <= unsigned(coproc_arith_r_out) when t57 = '1' else t158;
+  t159 <= unsigned(coproc_arith_r_out) when t55 = '1' else coproc_rf6;
+  t160 <= unsigned(coproc_arith_r_out) when t54 = '1' else coproc_rf5;
+  t162 <= unsigned(coproc_cordic_z_out) when t52 = '1' else coproc_rf4;
+  t161 <= unsigned(coproc_arith_r_out) when t53 = '1' else t162;
+  t163 <= unsigned(coproc_arith_r_out) when t51 = '1' else coproc_rf3;
+  t166 <= unsigned(coproc_cordic_x_out) when t48 = '1' else coproc_rf2;
+  t165 <= unsigned(coproc_cordic_y_out) when t49 = '1' else t166;
+  t164 <= unsigned(coproc_arith_r_out) when t50 = '1' else t165;
+  t167 <= unsigned(coproc_arith_r_out) when t47 = '1' else coproc_rf1;
+  t168 <= unsigned(coproc_arith_r_out) when t46 = '1' else coproc_rf0;
+  coproc_h_cur6_reduce_and <= '1' when unsigned'(t42 & t170) = unsigned'("11") else '0';
+  coproc_h_cur5_reduce_and <= '1' when unsigned'(t42 & t171) = unsigned'("11") else '0';
+  coproc_h_cur4_reduce_and <= '1' when unsigned'(t42 & t172) = unsigned'("11") else '0';
+  coproc_h_cur3_reduce_and <= '1' when unsigned'(t42 & t173) = unsigned'("11") else '0';
+  coproc_h_cur2_reduce_and <= '1' when unsigned'(t42 & t174) = unsigned'("11") else '0';
+  coproc_h_cur1_reduce_and <= '1' when unsigned'(t42 & t175) = unsigned'("11") else '0';
+  coproc_h_az_reduce_and <= '1' when unsigned'(t42 & t176) = unsigned'("11") else '0';
+  coproc_h_ay_reduce_and <= '1' when unsigned'(t42 & t177) = unsigned'("11") else '0';
+  coproc_h_ax_reduce_and <= '1' when unsigned'(t42 & t178) = unsigned'("11") else '0';
+  coproc_h_oz_reduce_and <= '1' when unsigned'(t42 & t179) = unsigned'("11") else '0';
+  coproc_h_oy_reduce_and <= '1' when unsigned'(t42 & t180) = unsigned'("11") else '0';
+  coproc_h_ox_reduce_and <= '1' when unsigned'(t42 & t181) = unsigned'("11") else '0';
+  coproc_h_nz_reduce_and <= '1' when unsigned'(t42 & t182) = unsigned'("11") else '0';
+  coproc_h_ny_reduce_and <= '1' when unsigned'(t42 & t183) = unsigned'("11") else '0';
+  coproc_h_nx_reduce_and <= '1' when unsigned'(t42 & t184) = unsigned'("11") else '0';
+  coproc_h_pz_reduce_and <= '1' when unsigned'(t42 & t185) = unsigned'("11") else '0';
+  coproc_h_py_reduce_and <= '1' when unsigned'(t42 & t186) = unsigned'("11") else '0';
+  coproc_h_px_reduce_and <= '1' when unsigned'(t42 & t187) = unsigned'("11") else '0';
+  coproc_irq_enable_reduce_and <= '1' when unsigned'(t42 & t188) = unsigned'("11") else '0';
+  coproc_start_req_mux <= bridge_access_data(0) when t189 = '1' else '0';
+  coproc_start_req <= coproc_start_req_mux when t42 = '1' else '0';
+  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t168;
+  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t167;
+  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t164;
+  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t163;
+  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t161;
+  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t160;
+  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t159;
+  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t157;
+  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t156;
+  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t155;
+  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t154;
+  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t150;
+  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t149;
+  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t146;
+  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t144;
+  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t142;
+  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t140;
+  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t138;
+  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t137;
+  coproc_bus_err_reduce_or <= '1' when unsigned'(t170 & t171 & t172 & t173 & t174 & t175 & t176 &
+        t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 & t185 & t186 & t187 & t188 &
+        t190) /= 0 else '0';
+  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t190 = '1' else unsigned'("00");
+  coproc_irq_clear <= coproc_irq_clear_mux when t42 = '1' else unsigned'("00");
   coproc_irq_pending_not <= not coproc_irq_clear;
   coproc_irq_pending_and <= coproc_irq_pending and coproc_irq_pending_not;
   coproc_irq_pending_next <= coproc_irq_pending_and or coproc_irq_pending_and_2;
-  t186 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
-  t187 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
-  t188 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
-  t189 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
-  t190 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
-  t191 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
-  t192 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
-  t193 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
-  t194 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
-  t195 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
-  t196 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
-  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t190 & t196) /= 0 else '0';
-  t197 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
-  t198 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
-  t199 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
-  t200 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
-  t201 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
-  t202 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
-  t203 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
-  t204 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
-  t205 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
-  t206 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
-  t207 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
-  t208 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
-  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t202 & t208) /= 0 else '0';
-  t209 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
-  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t191 & t197 & t203 & t209) /= 0 else '0';
-  t210 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
-  t211 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
-  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t199 & t211) /= 0 else '0';
-  t212 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
-  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t206 & t212) /= 0 else '0';
-  t213 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
-  t214 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
-  t215 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
-  t216 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
-  t217 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
-  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t205 & t217) /= 0 else '0';
-  t218 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
-  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t200 & t218) /= 0 else '0';
-  t219 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
-  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t189 & t195 & t213 & t219) /= 0 else '0';
-  t220 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
-  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t214 & t220) /= 0 else '0';
-  t221 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
-  t222 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
-  t223 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
-  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t187 & t223) /= 0 else '0';
-  t224 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
-  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t194 & t224) /= 0 else '0';
-  t225 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
-  t226 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
-  t227 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
-  t228 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
-  t229 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
-  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t193 & t229) /= 0 else '0';
-  t230 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
-  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t188 & t230) /= 0 else '0';
-  t231 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
-  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t201 & t207 & t225 & t231) /= 0 else '0';
-  t232 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
-  coproc_rp_addr_reduce_or <= '1' when unsigned'(t226 & t232) /= 0 else '0';
-  t233 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
-  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t215 & t221 & t227 & t233) /= 0 else '0';
-  t234 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
-  t235 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
-  t236 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
-  t237 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
-  t238 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
-  t239 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
-  t240 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
-  t241 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
-  t242 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
-  t243 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
-  t244 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
-  t245 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
-  t246 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
-  t247 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
-  t248 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
-  t249 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
-  t250 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
-  t251 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
-  t252 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
-  t253 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
-  t254 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
-  t255 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
-  t256 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
-  t257 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
-  t258 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
-  t259 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
-  t260 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
-  t261 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
-  t262 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
-  t263 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
-  t264 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
-  t265 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
-  t266 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
-  t267 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
-  t268 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
-  t269 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
-  t270 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
-  t271 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
-  t272 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
-  t273 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
-  t274 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
-  t275 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
-  t276 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
-  t277 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
-  t278 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
-  t279 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
-  t280 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
-  t281 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
-  t282 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
-  t283 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
-  t284 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
-  t285 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
-  t286 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
-  t287 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
-  t288 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
-  t289 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
-  t290 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
-  t291 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
-  t292 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
-  t293 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
-  t294 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
-  t295 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
-  t296 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
-  t297 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
-  t298 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
-  t299 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
-  t300 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
-  t301 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
-  t302 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
-  t303 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
-  t304 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
-  t305 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
-  t306 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
-  t307 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
-  t308 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
-  t309 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
-  t310 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
-  t311 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
-  t312 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
-  t313 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
-  t314 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
-  t315 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
-  t316 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
-  t317 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
-  t318 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
-  t319 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
-  t320 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
-  t321 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
-  t322 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
-  t323 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
-  t324 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
-  t325 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
-  t326 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
-  t327 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
-  t328 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
-  t329 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
-  t330 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
-  t331 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
-  t332 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
-  t333 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
-  t334 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
-  t335 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
-  t336 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
-  t337 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
-  t338 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
-  t339 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
-  t340 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
-  t341 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
-  t342 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
-  t343 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
-  t344 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
-  t345 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
-  t346 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
-  t347 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
-  t348 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
-  t349 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
-  t350 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
-  t351 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
-  t352 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
-  t353 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
-  t354 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
-  t355 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
-  t356 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
-  t357 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
-  t358 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
-  t359 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
-  t360 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
-  t361 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
-  t362 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
-  t363 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
-  t364 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
-  t365 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
-  t366 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
-  t367 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
-  t368 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
-  t369 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
-  t370 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
-  t371 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
-  t372 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
-  t373 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
-  t374 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
-  t375 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
-  t376 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
-  t377 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
-  t378 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
-  t379 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
-  t380 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
-  t381 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
-  t382 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
-  t383 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
-  t384 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
-  t385 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
-  t386 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
-  t387 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
-  t388 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
-  t389 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
-  t390 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
-  t391 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
-  t392 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
-  t393 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
-  t394 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
-  t395 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
-  t396 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
-  t397 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
-  t398 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
-  t399 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
-  t400 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
-  t401 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
-  t402 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
-  t403 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
-  t404 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
-  t405 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
-  t406 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
-  t407 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
-  t408 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
-  t409 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
-  t410 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
-  t7 <= '1' when unsigned'(t186 & t187 & t188 & t189 & t190 & t191 & t192 & t193 & t194 & t195 &
-        t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 &
-        t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 & t219 & t220 & t221 &
-        t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 & t230 & t231 & t232 & t233 & t234 &
-        t235 & t236 & t237 & t238 & t239 & t240 & t241 & t242 & t243 & t244 & t319 & t318 & t317 &
-        t316 & t315 & t314 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t303 &
-        t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t290 & t289 & t288 &
-        t287 & t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 & t276 & t275 & t274 &
-        t273 & t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 &
-        t259 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 & t248 & t410 & t409 &
-        t408 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t399 & t398 & t397 & t396 & t395 &
-        t394 & t393 & t392 & t391 & t390 & t388 & t387 & t386 & t385 & t384 & t383 & t382 & t381 &
-        t380 & t379 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t366 &
-        t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t355 & t354 & t353 & t352 &
-        t351 & t350 & t349 & t348 & t347 & t346 & t344 & t343 & t342 & t341 & t340 & t339 & t338 &
-        t337 & t336 & t335 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 & t325 & t324 &
-        t322 & t321 & t320 & t313 & t302 & t291 & t280 & t269 & t258 & t247 & t400 & t389 & t378 &
-        t367 & t356 & t345 & t334 & t323 & t246 & t245) /= 0 else '0';
-  coproc_rp_en <= t7 when t35 = '1' else '0';
-  t411 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
-  t412 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
-  t413 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
-  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t411 & t412 & t413) /= 0 else '0';
-  t414 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
-  t415 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
-  t416 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
-  t417 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
-  t418 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
-  t419 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
-  t420 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
-  t421 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
-  t422 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
-  t423 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
-  t424 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
-  t425 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
-  t426 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
-  t427 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
-  t428 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
-  t429 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
-  t430 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
-  t431 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
-  t432 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
-  t433 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
-  t434 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
-  t435 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
-  t436 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
-  t437 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
-  t438 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
-  t439 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
-  t440 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
-  t441 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
-  t442 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
-  t443 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
-  t444 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
-  t445 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
-  t446 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
-  t447 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
-  t448 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
-  t449 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
-  t450 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
-  t451 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
-  t452 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
-  t453 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
-  t454 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
-  t455 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
-  t456 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
-  t457 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
-  t458 <= '1' when bridge_access_addr = 0 else '0';
-  t6 <= '1' when unsigned'(t164 & t165 & t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 &
-        t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t411 & t412 & t413 & t414 &
-        t415 & t416 & t417 & t418 & t419 & t420 & t421 & t422 & t423 & t424 & t425 & t426 & t427 &
-        t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 & t438 & t439 & t440 &
-        t441 & t442 & t443 & t444 & t445 & t446 & t447 & t448 & t449 & t450 & t451 & t452 & t453 &
-        t454 & t455 & t456 & t457 & t458 & t184 & t186 & t187 & t188 & t189 & t190 & t191 & t192 &
-        t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 & t204 & t205 &
-        t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 &
-        t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 & t230 & t231 &
-        t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 & t240 & t241 & t242 & t243 & t244 &
-        t319 & t318 & t317 & t316 & t315 & t314 & t312 & t311 & t310 & t309 & t308 & t307 & t306 &
-        t305 & t304 & t303 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t292 &
-        t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t282 & t281 & t279 & t278 & t277 &
-        t276 & t275 & t274 & t273 & t272 & t271 & t270 & t268 & t267 & t266 & t265 & t264 & t263 &
-        t262 & t261 & t260 & t259 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 &
-        t248 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t399 & t398 &
-        t397 & t396 & t395 & t394 & t393 & t392 & t391 & t390 & t388 & t387 & t386 & t385 & t384 &
-        t383 & t382 & t381 & t380 & t379 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 &
-        t369 & t368 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t355 &
-        t354 & t353 & t352 & t351 & t350 & t349 & t348 & t347 & t346 & t344 & t343 & t342 & t341 &
-        t340 & t339 & t338 & t337 & t336 & t335 & t333 & t332 & t331 & t330 & t329 & t328 & t327 &
-        t326 & t325 & t324 & t322 & t321 & t320 & t313 & t302 & t291 & t280 & t269 & t258 & t247 &
-        t400 & t389 & t378 & t367 & t356 & t345 & t334 & t323 & t246 & t245) /= 0 else '0';
-  t460 <= '1' when t34 = '1' else coproc_bus_err;
-  t185 <= t460 when t6 = '1' else '1';
-  t459 <= t185 when t35 = '1' else t460;
-  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t459;
+  t192 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
+  t193 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
+  t194 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
+  t195 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
+  t196 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
+  t197 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
+  t198 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
+  t199 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
+  t200 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
+  t201 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
+  t202 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
+  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t196 & t202) /= 0 else '0';
+  t203 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
+  t204 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
+  t205 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
+  t206 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
+  t207 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
+  t208 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
+  t209 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
+  t210 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
+  t211 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
+  t212 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
+  t213 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
+  t214 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
+  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t208 & t214) /= 0 else '0';
+  t215 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
+  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t197 & t203 & t209 & t215) /= 0 else '0';
+  t216 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
+  t217 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
+  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t205 & t217) /= 0 else '0';
+  t218 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
+  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t212 & t218) /= 0 else '0';
+  t219 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
+  t220 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
+  t221 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
+  t222 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
+  t223 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
+  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t211 & t223) /= 0 else '0';
+  t224 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
+  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t206 & t224) /= 0 else '0';
+  t225 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
+  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t195 & t201 & t219 & t225) /= 0 else '0';
+  t226 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
+  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t220 & t226) /= 0 else '0';
+  t227 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
+  t228 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
+  t229 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
+  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t193 & t229) /= 0 else '0';
+  t230 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
+  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t200 & t230) /= 0 else '0';
+  t231 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
+  t232 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
+  t233 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
+  t234 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
+  t235 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
+  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t199 & t235) /= 0 else '0';
+  t236 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
+  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t194 & t236) /= 0 else '0';
+  t237 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
+  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t207 & t213 & t231 & t237) /= 0 else '0';
+  t238 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
+  coproc_rp_addr_reduce_or <= '1' when unsigned'(t232 & t238) /= 0 else '0';
+  t239 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
+  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t221 & t227 & t233 & t239) /= 0 else '0';
+  t240 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
+  t241 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
+  t242 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
+  t243 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
+  t244 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
+  t245 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
+  t246 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
+  t247 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
+  t248 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
+  t249 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
+  t250 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
+  t251 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
+  t252 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
+  t253 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
+  t254 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
+  t255 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
+  t256 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
+  t257 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
+  t258 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
+  t259 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
+  t260 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
+  t261 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
+  t262 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
+  t263 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
+  t264 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
+  t265 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
+  t266 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
+  t267 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
+  t268 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
+  t269 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
+  t270 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
+  t271 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
+  t272 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
+  t273 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
+  t274 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
+  t275 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
+  t276 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
+  t277 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
+  t278 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
+  t279 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
+  t280 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
+  t281 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
+  t282 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
+  t283 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
+  t284 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
+  t285 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
+  t286 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
+  t287 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
+  t288 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
+  t289 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
+  t290 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
+  t291 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
+  t292 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
+  t293 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
+  t294 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
+  t295 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
+  t296 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
+  t297 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
+  t298 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
+  t299 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
+  t300 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
+  t301 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
+  t302 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
+  t303 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
+  t304 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
+  t305 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
+  t306 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
+  t307 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
+  t308 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
+  t309 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
+  t310 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
+  t311 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
+  t312 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
+  t313 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
+  t314 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
+  t315 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
+  t316 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
+  t317 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
+  t318 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
+  t319 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
+  t320 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
+  t321 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
+  t322 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
+  t323 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
+  t324 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
+  t325 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
+  t326 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
+  t327 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
+  t328 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
+  t329 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
+  t330 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
+  t331 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
+  t332 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
+  t333 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
+  t334 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
+  t335 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
+  t336 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
+  t337 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
+  t338 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
+  t339 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
+  t340 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
+  t341 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
+  t342 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
+  t343 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
+  t344 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
+  t345 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
+  t346 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
+  t347 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
+  t348 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
+  t349 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
+  t350 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
+  t351 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
+  t352 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
+  t353 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
+  t354 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
+  t355 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
+  t356 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
+  t357 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
+  t358 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
+  t359 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
+  t360 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
+  t361 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
+  t362 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
+  t363 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
+  t364 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
+  t365 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
+  t366 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
+  t367 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
+  t368 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
+  t369 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
+  t370 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
+  t371 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
+  t372 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
+  t373 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
+  t374 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
+  t375 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
+  t376 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
+  t377 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
+  t378 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
+  t379 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
+  t380 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
+  t381 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
+  t382 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
+  t383 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
+  t384 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
+  t385 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
+  t386 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
+  t387 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
+  t388 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
+  t389 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
+  t390 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
+  t391 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
+  t392 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
+  t393 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
+  t394 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
+  t395 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
+  t396 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
+  t397 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
+  t398 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
+  t399 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
+  t400 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
+  t401 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
+  t402 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
+  t403 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
+  t404 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
+  t405 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
+  t406 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
+  t407 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
+  t408 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
+  t409 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
+  t410 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
+  t411 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
+  t412 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
+  t413 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
+  t414 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
+  t415 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
+  t416 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
+  t9 <= '1' when unsigned'(t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 &
+        t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t214 &
+        t215 & t216 & t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 & t227 &
+        t228 & t229 & t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 & t240 &
+        t241 & t242 & t243 & t244 & t245 & t246 & t247 & t248 & t249 & t250 & t325 & t324 & t323 &
+        t322 & t321 & t320 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 &
+        t307 & t306 & t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 & t296 & t295 & t294 &
+        t293 & t292 & t291 & t290 & t289 & t288 & t287 & t285 & t284 & t283 & t282 & t281 & t280 &
+        t279 & t278 & t277 & t276 & t274 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 &
+        t265 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t254 & t416 & t415 &
+        t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t405 & t404 & t403 & t402 & t401 &
+        t400 & t399 & t398 & t397 & t396 & t394 & t393 & t392 & t391 & t390 & t389 & t388 & t387 &
+        t386 & t385 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 & t374 & t372 &
+        t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t361 & t360 & t359 & t358 &
+        t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 & t347 & t346 & t345 & t344 &
+        t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 & t331 & t330 &
+        t328 & t327 & t326 & t319 & t308 & t297 & t286 & t275 & t264 & t253 & t406 & t395 & t384 &
+        t373 & t362 & t351 & t340 & t329 & t252 & t251) /= 0 else '0';
+  coproc_rp_en <= t9 when t40 = '1' else '0';
+  t417 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
+  t418 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
+  t419 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
+  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t417 & t418 & t419) /= 0 else '0';
+  t420 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
+  t421 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
+  t422 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
+  t423 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
+  t424 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
+  t425 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
+  t426 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
+  t427 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
+  t428 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
+  t429 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
+  t430 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
+  t431 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
+  t432 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
+  t433 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
+  t434 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
+  t435 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
+  t436 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
+  t437 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
+  t438 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
+  t439 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
+  t440 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
+  t441 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
+  t442 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
+  t443 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
+  t444 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
+  t445 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
+  t446 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
+  t447 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
+  t448 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
+  t449 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
+  t450 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
+  t451 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
+  t452 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
+  t453 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
+  t454 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
+  t455 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
+  t456 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
+  t457 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
+  t458 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
+  t459 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
+  t460 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
+  t461 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
+  t462 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
+  t463 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
+  t464 <= '1' when bridge_access_addr = 0 else '0';
+  t8 <= '1' when unsigned'(t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 &
+        t180 & t181 & t182 & t183 & t184 & t185 & t186 & t187 & t188 & t417 & t418 & t419 & t420 &
+        t421 & t422 & t423 & t424 & t425 & t426 & t427 & t428 & t429 & t430 & t431 & t432 & t433 &
+        t434 & t435 & t436 & t437 & t438 & t439 & t440 & t441 & t442 & t443 & t444 & t445 & t446 &
+        t447 & t448 & t449 & t450 & t451 & t452 & t453 & t454 & t455 & t456 & t457 & t458 & t459 &
+        t460 & t461 & t462 & t463 & t464 & t190 & t192 & t193 & t194 & t195 & t196 & t197 & t198 &
+        t199 & t200 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 &
+        t212 & t213 & t214 & t215 & t216 & t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 &
+        t225 & t226 & t227 & t228 & t229 & t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 &
+        t238 & t239 & t240 & t241 & t242 & t243 & t244 & t245 & t246 & t247 & t248 & t249 & t250 &
+        t325 & t324 & t323 & t322 & t321 & t320 & t318 & t317 & t316 & t315 & t314 & t313 & t312 &
+        t311 & t310 & t309 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 &
+        t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t288 & t287 & t285 & t284 & t283 &
+        t282 & t281 & t280 & t279 & t278 & t277 & t276 & t274 & t273 & t272 & t271 & t270 & t269 &
+        t268 & t267 & t266 & t265 & t263 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 &
+        t254 & t416 & t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t405 & t404 &
+        t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 & t394 & t393 & t392 & t391 & t390 &
+        t389 & t388 & t387 & t386 & t385 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 &
+        t375 & t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t361 &
+        t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 & t347 &
+        t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 & t333 &
+        t332 & t331 & t330 & t328 & t327 & t326 & t319 & t308 & t297 & t286 & t275 & t264 & t253 &
+        t406 & t395 & t384 & t373 & t362 & t351 & t340 & t329 & t252 & t251) /= 0 else '0';
+  t466 <= '1' when t39 = '1' else coproc_bus_err;
+  t191 <= t466 when t8 = '1' else '1';
+  t465 <= t191 when t40 = '1' else t466;
+  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t465;
   with bridge_access_addr select coproc_bus_err_pmux <=
-      t459 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
+      t465 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
       coproc_bus_err_mux when "000000100",
       '1' when others;
-  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t37 = '1' else t459;
-  coproc_bus_err_next <= '1' when t38 = '1' else coproc_bus_err_mux_2;
-  t461 <= unsigned'("0000000000000000") when t34 = '1' else coproc_gdb_reg;
+  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t42 = '1' else t465;
+  coproc_bus_err_next <= '1' when t43 = '1' else coproc_bus_err_mux_2;
+  t467 <= unsigned'("0000000000000000") when t39 = '1' else coproc_gdb_reg;
   with bridge_access_addr select coproc_gdb_reg_pmux <=
-      t461 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
+      t467 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
       unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
       unsigned'("0011001001000100") when "100011011",
       unsigned'("1111100000000000") when "100011010",
@@ -6304,8 +6316,8 @@ begin
       coproc_h_pz when "000010010",
       coproc_h_py when "000010001",
       coproc_h_px when "000010000",
-      unsigned'("00000000" & r5(6) & r5) when "000111000",
-      unsigned'("00000000" & r4 & r4 & r4 & r4 & r4 & r4 & r4 & r4) when "000110111",
+      unsigned'("00000000" & r7(6) & r7) when "000111000",
+      unsigned'("00000000" & r6 & r6 & r6 & r6 & r6 & r6 & r6 & r6) when "000110111",
       unsigned'("0000000000000" & coproc_sol_chosen) when "000110110",
       unsigned'("00000000000000" & coproc_irq_pending) when "000001001",
       unsigned'("00000000000000" & coproc_irq_enable) when "000001000",
@@ -6317,54 +6329,54 @@ begin
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t35 = '1' else t461;
-  t466 <= '1' when coproc_cm_state = 0 else '0';
-  coproc_cm_starting <= coproc_start_req when t466 = '1' else '0';
-  coproc_cycles_next <= unsigned'("0000000000000001") when t466 = '1' else coproc_cycles_add;
-  coproc_rf0_next <= coproc_rf0_mux when t466 = '1' else t163;
-  coproc_rf1_next <= coproc_rf1_mux when t466 = '1' else t162;
-  coproc_rf2_next <= coproc_rf2_mux when t466 = '1' else t159;
-  coproc_rf3_next <= coproc_rf3_mux when t466 = '1' else t158;
-  coproc_rf4_next <= coproc_rf4_mux when t466 = '1' else t156;
-  coproc_rf5_next <= coproc_rf5_mux when t466 = '1' else t155;
-  coproc_rf6_next <= coproc_rf6_mux when t466 = '1' else t154;
-  coproc_rf7_next <= coproc_rf7_mux when t466 = '1' else t152;
-  coproc_rf8_next <= coproc_rf8_mux when t466 = '1' else t151;
-  coproc_rf9_next <= coproc_rf9_mux when t466 = '1' else t150;
-  coproc_rf10_next <= coproc_rf10_mux when t466 = '1' else t149;
-  coproc_rf11_next <= coproc_rf11_mux when t466 = '1' else t145;
-  coproc_rf12_next <= coproc_rf12_mux when t466 = '1' else t144;
-  coproc_rf13_next <= coproc_rf13_mux when t466 = '1' else t141;
-  coproc_rf14_next <= coproc_rf14_mux when t466 = '1' else t139;
-  coproc_rf15_next <= coproc_rf15_mux when t466 = '1' else t137;
-  coproc_rf16_next <= coproc_rf16_mux when t466 = '1' else t135;
-  coproc_rf17_next <= coproc_rf17_mux when t466 = '1' else t133;
-  coproc_trace_row_next <= coproc_trace_row_mux when t466 = '1' else t132;
-  t8 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t466) /= 0 else '0';
-  t9 <= '1' when unsigned'(coproc_start_req & t466) /= unsigned'("01") else '0';
-  coproc_busy_reduce_and <= '1' when unsigned'(t8 & t9 & t10) = unsigned'("111") else '0';
-  t11 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t466) /= 0 else '0';
-  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t9 & t11 &
+  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t40 = '1' else t467;
+  t472 <= '1' when coproc_cm_state = 0 else '0';
+  coproc_cm_starting <= coproc_start_req when t472 = '1' else '0';
+  coproc_cycles_next <= unsigned'("0000000000000001") when t472 = '1' else coproc_cycles_add;
+  coproc_rf0_next <= coproc_rf0_mux when t472 = '1' else t168;
+  coproc_rf1_next <= coproc_rf1_mux when t472 = '1' else t167;
+  coproc_rf2_next <= coproc_rf2_mux when t472 = '1' else t164;
+  coproc_rf3_next <= coproc_rf3_mux when t472 = '1' else t163;
+  coproc_rf4_next <= coproc_rf4_mux when t472 = '1' else t161;
+  coproc_rf5_next <= coproc_rf5_mux when t472 = '1' else t160;
+  coproc_rf6_next <= coproc_rf6_mux when t472 = '1' else t159;
+  coproc_rf7_next <= coproc_rf7_mux when t472 = '1' else t157;
+  coproc_rf8_next <= coproc_rf8_mux when t472 = '1' else t156;
+  coproc_rf9_next <= coproc_rf9_mux when t472 = '1' else t155;
+  coproc_rf10_next <= coproc_rf10_mux when t472 = '1' else t154;
+  coproc_rf11_next <= coproc_rf11_mux when t472 = '1' else t150;
+  coproc_rf12_next <= coproc_rf12_mux when t472 = '1' else t149;
+  coproc_rf13_next <= coproc_rf13_mux when t472 = '1' else t146;
+  coproc_rf14_next <= coproc_rf14_mux when t472 = '1' else t144;
+  coproc_rf15_next <= coproc_rf15_mux when t472 = '1' else t142;
+  coproc_rf16_next <= coproc_rf16_mux when t472 = '1' else t140;
+  coproc_rf17_next <= coproc_rf17_mux when t472 = '1' else t138;
+  coproc_trace_row_next <= coproc_trace_row_mux when t472 = '1' else t137;
+  t10 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t472) /= 0 else '0';
+  t11 <= '1' when unsigned'(coproc_start_req & t472) /= unsigned'("01") else '0';
+  coproc_busy_reduce_and <= '1' when unsigned'(t10 & t11 & t12) = unsigned'("111") else '0';
+  t13 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t472) /= 0 else '0';
+  coproc_flag_invalid_reduce_and <= '1' when unsigned'(t11 & t13 &
         coproc_flag_invalid_ne) = unsigned'("111") else '0';
-  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t9 & t11 & t12 &
+  coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t11 & t13 & t14 &
         coproc_flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  t15 <= '1' when unsigned'(coproc_cm_run & t466) /= 0 else '0';
-  coproc_cm_step_reduce_and <= '1' when unsigned'(t9 & t15) = unsigned'("11") else '0';
-  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t9 & t15 & coproc_flag_unreachable_ne &
+  t17 <= '1' when unsigned'(coproc_cm_run & t472) /= 0 else '0';
+  coproc_cm_step_reduce_and <= '1' when unsigned'(t11 & t17) = unsigned'("11") else '0';
+  coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t11 & t17 & coproc_flag_unreachable_ne &
         coproc_flag_unreachable_ne_2) = unsigned'("1111") else '0';
-  t467 <= '1' when coproc_cm_state = unsigned'("011") else '0';
-  t468 <= '1' when coproc_cm_state = unsigned'("010") else '0';
-  coproc_choose_step <= '1' when unsigned'(t467 & t468) /= 0 else '0';
+  t473 <= '1' when coproc_cm_state = unsigned'("011") else '0';
+  t474 <= '1' when coproc_cm_state = unsigned'("010") else '0';
+  coproc_choose_step <= '1' when unsigned'(t473 & t474) /= 0 else '0';
   coproc_cm_state_reduce_bool <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run &
-        t466 & t467 & t468) /= 0 else '0';
-  coproc_cm_state_reduce_and <= '1' when unsigned'(t9 & coproc_cm_state_reduce_bool &
+        t472 & t473 & t474) /= 0 else '0';
+  coproc_cm_state_reduce_and <= '1' when unsigned'(t11 & coproc_cm_state_reduce_bool &
         coproc_cm_state_ne) = unsigned'("111") else '0';
   coproc_cycles_reduce_or <= '1' when unsigned'(coproc_cm_run & coproc_flag_out_of_limits_next &
-        t467 & t468) /= 0 else '0';
-  coproc_cycles_reduce_bool <= '1' when unsigned'(t466 & coproc_cycles_reduce_or) /= 0 else '0';
-  coproc_cycles_reduce_and <= '1' when unsigned'(t9 &
+        t473 & t474) /= 0 else '0';
+  coproc_cycles_reduce_bool <= '1' when unsigned'(t472 & coproc_cycles_reduce_or) /= 0 else '0';
+  coproc_cycles_reduce_and <= '1' when unsigned'(t11 &
         coproc_cycles_reduce_bool) = unsigned'("11") else '0';
-  t469 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
+  t475 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
   with bridge_access_addr select coproc_rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -6401,40 +6413,40 @@ begin
       unsigned'("10100010") when "001010011" | "010001011",
       unsigned'("10110110") when "001011100" | "010001100",
       unsigned'("10101100") when "010001101",
-      t469 when others;
-  coproc_rp_addr <= coproc_rp_addr_pmux when t35 = '1' else t469;
-  t470 <= coproc_word(36 downto 35) when t33 = '1' else coproc_word(47 downto 46);
-  t79 <= '1' when t470 = unsigned'("01") else '0';
-  coproc_err_code_mux_4 <= unsigned'("0000000001") when t79 = '1' else coproc_err_code_add;
-  coproc_err_code_mux_2 <= unsigned'("0000000010") when t129 = '1' else coproc_err_code_mux_4;
+      t475 when others;
+  coproc_rp_addr <= coproc_rp_addr_pmux when t40 = '1' else t475;
+  t476 <= r4(29 downto 28) when t38 = '1' else r4(40 downto 39);
+  t84 <= '1' when t476 = unsigned'("01") else '0';
+  coproc_err_code_mux_4 <= unsigned'("0000000001") when t84 = '1' else coproc_err_code_add;
+  coproc_err_code_mux_2 <= unsigned'("0000000010") when t134 = '1' else coproc_err_code_mux_4;
   with coproc_cm_state select coproc_err_code_next <=
       unsigned'("0000000000000" & coproc_err_code_mux) when "100",
       unsigned'("000000" & coproc_err_code_mux_2) when "001",
       unsigned'("0000000000000000") when others;
-  coproc_flag_unreachable_next <= t79 when coproc_cm_run = '1' else '0';
-  t471 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
-  t472 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
-  coproc_joint_q5_mux <= t472 when coproc_chosen(1) = '1' else t471;
-  coproc_joint_q5_mux_2 <= t471 when coproc_chosen(1) = '1' else t472;
+  coproc_flag_unreachable_next <= t84 when coproc_cm_run = '1' else '0';
+  t477 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
+  t478 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
+  coproc_joint_q5_mux <= t478 when coproc_chosen(1) = '1' else t477;
+  coproc_joint_q5_mux_2 <= t477 when coproc_chosen(1) = '1' else t478;
   coproc_joint_q5_next <= coproc_joint_q5_mux when coproc_chosen(2) = '1' else coproc_joint_q5_mux_2;
 
-  -- ==== pick ====
-  pick_read_not <= not t1;
-  pick_read_or <= pick_read_not or bridge_access_write;
-  pick_read <= s_axil_arvalid and pick_read_or;
-
   -- ==== other logic ====
-  t13 <= '1' when unsigned'(coproc_feasible_any &
+  t15 <= '1' when unsigned'(coproc_feasible_any &
         coproc_flag_out_of_limits_next) /= unsigned'("01") else '0';
-  t14 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
+  t16 <= '1' when unsigned'(coproc_feasible_any & coproc_rf1(15) &
         coproc_flag_out_of_limits_next) /= unsigned'("101") else '0';
-  t21 <= not coproc_rf1(15);
-  t19 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
-        t21) = unsigned'("111") else '0';
-  t16 <= '1' when unsigned'(t9 & t11 & t12 & t13) = unsigned'("1111") else '0';
-  t17 <= '1' when unsigned'(t8 & t9 & t10 & t14) = unsigned'("1111") else '0';
-  t18 <= '1' when unsigned'(coproc_start_req & t466) = unsigned'("11") else '0';
-  t20 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
+  t24 <= not coproc_cm_run;
+  t23 <= '1' when unsigned'(rst & t24) /= 0 else '0';
+  t25 <= not coproc_rf1(15);
+  t21 <= '1' when unsigned'(coproc_feasible_any & coproc_flag_out_of_limits_next &
+        t25) = unsigned'("111") else '0';
+  t18 <= '1' when unsigned'(t11 & t13 & t14 & t15) = unsigned'("1111") else '0';
+  t19 <= '1' when unsigned'(t10 & t11 & t12 & t16) = unsigned'("1111") else '0';
+  t20 <= '1' when unsigned'(coproc_start_req & t472) = unsigned'("11") else '0';
+  t22 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
+
+  -- ==== r5 ====
+  t169 <= coproc_rom_word(27 downto 0) when coproc_cm_run = '1' else unsigned'("1010000011110010000000000000");
 
   -- ==== s ====
   s_axil_awready_int <= not aw_full;
@@ -6447,16 +6459,16 @@ begin
 
   -- ==== aw ====
   t2 <= s_axil_awvalid and s_axil_awready_int;
-  t22 <= bridge_req_valid and bridge_req_ready;
-  t474 <= '1' when t2 = '1' else aw_full;
-  aw_full_mux <= t474 when pick_read = '1' else '0';
-  aw_full_next <= aw_full_mux when t22 = '1' else t474;
+  t26 <= bridge_req_valid and bridge_req_ready;
+  t480 <= '1' when t2 = '1' else aw_full;
+  aw_full_mux <= t480 when pick_read = '1' else '0';
+  aw_full_next <= aw_full_mux when t26 = '1' else t480;
 
   -- ==== w ====
   t3 <= s_axil_wvalid and s_axil_wready_int;
-  t473 <= '1' when t3 = '1' else w_full;
-  w_full_mux <= t473 when pick_read = '1' else '0';
-  w_full_next <= w_full_mux when t22 = '1' else t473;
+  t479 <= '1' when t3 = '1' else w_full;
+  w_full_mux <= t479 when pick_read = '1' else '0';
+  w_full_next <= w_full_mux when t26 = '1' else t479;
 
   -- coproc_arith: its own entity, ikcordic_axil_coproc_arith
   coproc_arith : entity work.ikcordic_axil_coproc_arith
@@ -6518,7 +6530,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax0 <= "0000000000000000";
       elsif coproc_bmax0_and_2 = '1' then
         coproc_bmax0 <= unsigned(coproc_arith_r_out);
@@ -6529,7 +6541,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax1 <= "0000000000000000";
       elsif coproc_bmax1_and_2 = '1' then
         coproc_bmax1 <= unsigned(coproc_arith_r_out);
@@ -6540,7 +6552,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax2 <= "0000000000000000";
       elsif coproc_bmax2_and_2 = '1' then
         coproc_bmax2 <= unsigned(coproc_arith_r_out);
@@ -6551,7 +6563,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax3 <= "0000000000000000";
       elsif coproc_bmax3_and_2 = '1' then
         coproc_bmax3 <= unsigned(coproc_arith_r_out);
@@ -6562,7 +6574,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax4 <= "0000000000000000";
       elsif coproc_bmax4_and_2 = '1' then
         coproc_bmax4 <= unsigned(coproc_arith_r_out);
@@ -6573,7 +6585,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax5 <= "0000000000000000";
       elsif coproc_bmax5_and_2 = '1' then
         coproc_bmax5 <= unsigned(coproc_arith_r_out);
@@ -6584,7 +6596,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax6 <= "0000000000000000";
       elsif coproc_bmax6_and_2 = '1' then
         coproc_bmax6 <= unsigned(coproc_arith_r_out);
@@ -6595,7 +6607,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t20 = '1' then
+      if t22 = '1' then
         coproc_bmax7 <= "0000000000000000";
       elsif coproc_bmax7_and_2 = '1' then
         coproc_bmax7 <= unsigned(coproc_arith_r_out);
@@ -6662,7 +6674,7 @@ begin
       if rst = '1' then
         coproc_cm_step <= "00000000";
       elsif coproc_cm_step_reduce_and = '1' then
-        coproc_cm_step <= coproc_rom_addr;
+        coproc_cm_step <= coproc_cm_step_next;
       end if;
     end if;
   end process;
@@ -7081,7 +7093,7 @@ begin
         coproc_done <= '0';
         coproc_flag_shoulder_singular <= '0';
         coproc_flag_wrist_singular <= '0';
-      elsif t16 = '1' then
+      elsif t18 = '1' then
         coproc_done <= coproc_flag_out_of_limits_next;
         coproc_flag_shoulder_singular <= coproc_flag_shoulder_singular_next;
         coproc_flag_wrist_singular <= coproc_flag_wrist_singular_next;
@@ -7095,9 +7107,20 @@ begin
       if rst = '1' then
         coproc_err <= '0';
         coproc_err_code <= "0000000000000000";
-      elsif t17 = '1' then
+      elsif t19 = '1' then
         coproc_err <= coproc_err_next;
         coproc_err_code <= coproc_err_code_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        aw_addr <= "000000000";
+      elsif t2 = '1' then
+        aw_addr <= s_axil_awaddr(10 downto 2);
       end if;
     end if;
   end process;
@@ -7124,7 +7147,7 @@ begin
         coproc_v_px <= "0000000000000000";
         coproc_v_py <= "0000000000000000";
         coproc_v_pz <= "0000000000000000";
-      elsif t18 = '1' then
+      elsif t20 = '1' then
         coproc_v_ax <= coproc_h_ax;
         coproc_v_ay <= coproc_h_ay;
         coproc_v_az <= coproc_h_az;
@@ -7158,9 +7181,9 @@ begin
         coproc_joint_q5 <= "0000000000000000";
         coproc_joint_q6 <= "0000000000000000";
         coproc_sol_chosen <= "000";
-        r4 <= '0';
-        r5 <= "0000000";
-      elsif t19 = '1' then
+        r6 <= '0';
+        r7 <= "0000000";
+      elsif t21 = '1' then
         coproc_joint_q1 <= coproc_joint_q1_next;
         coproc_joint_q2 <= coproc_joint_q2_next;
         coproc_joint_q3 <= coproc_joint_q3_next;
@@ -7168,19 +7191,8 @@ begin
         coproc_joint_q5 <= coproc_joint_q5_next;
         coproc_joint_q6 <= coproc_joint_q6_next;
         coproc_sol_chosen <= coproc_chosen;
-        r4 <= '1';
-        r5 <= unsigned'(coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf18(15) & coproc_rf18(15));
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        aw_addr <= "000000000";
-      elsif t2 = '1' then
-        aw_addr <= s_axil_awaddr(10 downto 2);
+        r6 <= '1';
+        r7 <= unsigned'(coproc_rf18(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf19(15) & coproc_rf18(15) & coproc_rf18(15));
       end if;
     end if;
   end process;
@@ -7190,7 +7202,7 @@ begin
     if rising_edge(clk) then
       if bridge_access_reduce_or = '1' then
         bridge_access <= '0';
-      elsif t22 = '1' then
+      elsif t26 = '1' then
         bridge_access <= '1';
       end if;
     end if;
@@ -7204,7 +7216,7 @@ begin
         bridge_access_data <= "0000000000000000";
         bridge_access_lanes_ok <= '0';
         bridge_access_write <= '0';
-      elsif t22 = '1' then
+      elsif t26 = '1' then
         bridge_access_addr <= bridge_req_payload_addr;
         bridge_access_data <= req_payload_data;
         bridge_access_lanes_ok <= bridge_access_lanes_ok_next;
@@ -7251,17 +7263,6 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if coproc_flush_reduce_or = '1' then
-        coproc_flush <= '0';
-      else
-        coproc_flush <= coproc_flush_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
       if rst = '1' then
         aw_full <= '0';
         bridge_fault <= '0';
@@ -7292,8 +7293,9 @@ begin
         coproc_rf15 <= "0000000000000000";
         coproc_rf16 <= "0000000000000000";
         coproc_rf17 <= "0000000000000000";
+        coproc_rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
         coproc_trace_row <= "00000000";
-        coproc_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        r5 <= "0000000";
         w_full <= '0';
       else
         aw_full <= aw_full_next;
@@ -7325,9 +7327,23 @@ begin
         coproc_rf15 <= coproc_rf15_next;
         coproc_rf16 <= coproc_rf16_next;
         coproc_rf17 <= coproc_rf17_next;
+        coproc_rom_word <= coproc_rom_word_next;
         coproc_trace_row <= coproc_trace_row_next;
-        coproc_word <= coproc_word_next;
+        r5 <= unsigned'(t169(27) & t169(25) & t169(19 downto 16) & t169(13));
         w_full <= w_full_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t23 = '1' then
+        coproc_flush <= '0';
+        r4 <= "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+      else
+        coproc_flush <= coproc_flush_next;
+        r4 <= unsigned'(coproc_rom_word(91 downto 28) & coproc_rom_word(26) & coproc_rom_word(24 downto 20) & coproc_rom_word(15 downto 14) & coproc_rom_word(12 downto 0));
       end if;
     end if;
   end process;
@@ -7337,7 +7353,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_0_and = '1' then
-        coproc_trace_r_out(to_integer(t25)) <= unsigned(coproc_arith_r_out);
+        coproc_trace_r_out(to_integer(t29)) <= unsigned(coproc_arith_r_out);
       end if;
       if coproc_rp_en = '1' then
         coproc_0 <= coproc_trace_r_out(to_integer(coproc_rp_addr));
@@ -7363,7 +7379,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_2_and = '1' then
-        coproc_trace_y_out(to_integer(t26)) <= unsigned(coproc_cordic_y_out);
+        coproc_trace_y_out(to_integer(t31)) <= unsigned(coproc_cordic_y_out);
       end if;
       if coproc_rp_en = '1' then
         coproc_2 <= coproc_trace_y_out(to_integer(coproc_rp_addr));
@@ -7376,7 +7392,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_3_and = '1' then
-        coproc_trace_z_out(to_integer(t24)) <= unsigned(coproc_cordic_z_out);
+        coproc_trace_z_out(to_integer(t28)) <= unsigned(coproc_cordic_z_out);
       end if;
       if coproc_rp_en = '1' then
         coproc_3 <= coproc_trace_z_out(to_integer(coproc_rp_addr));

@@ -98,6 +98,26 @@ begin
   -- ==== diff ====
   diff <= unsigned(resize(signed(s0_a), 17)) - unsigned(resize(signed(s0_b), 17));
 
+  -- ==== wrap ====
+  wrap_bad_gt <= '1' when signed(diff) > signed(unsigned'("01001011011001100")) else '0';
+  wrap_bad_le <= '1' when signed(diff) <= signed(unsigned'("10110100100110100")) else '0';
+  wrap_bad <= wrap_bad_gt or wrap_bad_le;
+
+  -- ==== known ====
+  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  t8 <= '1' when s0_op = unsigned'("0110") else '0';
+  t9 <= '1' when s0_op = unsigned'("0101") else '0';
+  t10 <= '1' when s0_op = unsigned'("0100") else '0';
+  t11 <= '1' when s0_op = unsigned'("0010") else '0';
+  t12 <= '1' when s0_op = unsigned'("0001") else '0';
+  t13 <= '1' when s0_op = 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq & t10 & t9 & t8) /= 0 else '0';
+  known_not <= not wrap_bad;
+  with s0_op select known <=
+      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
+      known_not when "1000" | "0111",
+      '0' when others;
+
   -- ==== wrapped ====
   wrapped_add <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
   wrapped_gt <= '1' when signed(diff) > signed(unsigned'("00011001001000100")) else '0';
@@ -121,34 +141,14 @@ begin
       q_next_add when "0000",
       unsigned'("00000000000000000") when others;
 
-  -- ==== wrap ====
-  wrap_bad_gt <= '1' when signed(wrapped) > signed(unsigned'("000011001001000100")) else '0';
-  wrap_bad_le <= '1' when signed(wrapped) <= signed(unsigned'("111100110110111100")) else '0';
-  wrap_bad <= wrap_bad_gt or wrap_bad_le;
-
-  -- ==== known ====
-  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
-  t8 <= '1' when s0_op = unsigned'("0110") else '0';
-  t9 <= '1' when s0_op = unsigned'("0101") else '0';
-  t10 <= '1' when s0_op = unsigned'("0100") else '0';
-  t11 <= '1' when s0_op = unsigned'("0010") else '0';
-  t12 <= '1' when s0_op = unsigned'("0001") else '0';
-  t13 <= '1' when s0_op = 0 else '0';
-  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq & t10 & t9 & t8) /= 0 else '0';
-  known_not <= not wrap_bad;
-  with s0_op select known <=
-      '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
-      known_not when "1000" | "0111",
-      '0' when others;
-
   -- ==== s1 ====
   s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
   s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
   s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
   s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
   t7 <= '1' when s0_op = unsigned'("1000") else '0';
-  s1_neg_next <= t7 and wrapped(17);
   s1_bad_next <= not known;
+  s1_neg_next <= t7 and wrapped(17);
 
   -- ==== s2 ====
   s2_sum_mux <= s1_p when s1_use_p = '1' else unsigned'("00000000000000000000000000000000");
@@ -1533,16 +1533,16 @@ begin
       unsigned'("00000000000000000000000") when pre_zc_reduce_or = '1' else
       unsigned'("00000011001001000100000");
   pre_zr <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zc;
-  t105 <= not in_ori;
-  t68 <= in_mode and t105;
+  t107 <= not in_ori;
+  t68 <= in_mode and t107;
   pre_x_mux_2 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
-  t106 <= not in_mode;
-  pre_x_and <= t106 and pre_qa;
+  t108 <= not in_mode;
+  pre_x_and <= t108 and pre_qa;
   pre_x_mux <= pre_nx when pre_x_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_and <= t106 and pre_y_not;
+  pre_y_and <= t108 and pre_y_not;
   pre_y_mux <= pre_nx when pre_y_and = '1' else unsigned'(in_x(15) & in_x);
   pre_y_mux_2 <= unsigned'("00000000000000000") when t68 = '1' else pre_y_mux;
-  t67 <= t106 and pre_qb;
+  t67 <= t108 and pre_qb;
   pre_x_mux_3 <= unsigned'("11") when t67 = '1' else unsigned'("00");
   pre_x_xor <= pre_x_mux_2 xor unsigned'(pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
@@ -1568,40 +1568,148 @@ begin
   msr_mag_not_2 <= not pre_y(16 downto 0);
   msr_mag_mux_2 <= msr_mag_not_2 when pre_y(17) = '1' else pre_y(16 downto 0);
   msr_mag <= msr_mag_mux or msr_mag_mux_2;
-  msr_msb_mag_any_or <= msr_mag(0) or msr_mag(1);
+  msr_msb_mag_any_or_2 <= msr_mag(0) or msr_mag(1);
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t107 <= not pre_err;
-  msr_cv <= msr_cv_and and t107;
-  msr_hv <= msr_hv_and and t107;
+  t86 <= not pre_err;
+  msr_cv <= msr_cv_and and t86;
+  msr_hv <= msr_hv_and and t86;
   t9 <= msr_hv and msr_u_smaller;
   msr_x_next <= pre_y when t9 = '1' else pre_x;
   msr_y_next <= pre_x when t9 = '1' else pre_y;
-  t109 <= pre_x(8) or pre_x(9);
-  t112 <= pre_x(12) or pre_x(13);
-  t114 <= pre_x(14) or pre_x(15);
-  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t114 = '1' else unsigned'("0" & pre_x(13));
+  t109 <= msr_mag(8) or msr_mag(9);
+  t112 <= msr_mag(12) or msr_mag(13);
+  t114 <= msr_mag(14) or msr_mag(15);
+  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t114 = '1' else unsigned'("0" & msr_mag(13));
   t113 <= t112 or t114;
-  t115 <= pre_x(10) or pre_x(11);
-  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t115 = '1' else unsigned'("0" & pre_x(9));
-  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t113 = '1' else unsigned'("0" &
-        msr_msb_x_mux_2);
+  t115 <= msr_mag(10) or msr_mag(11);
+  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t115 = '1' else unsigned'("0" &
+        msr_mag(9));
+  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t113 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_2);
   t110 <= t109 or t115;
   t111 <= t110 or t113;
-  t116 <= pre_x(4) or pre_x(5);
-  t118 <= pre_x(6) or pre_x(7);
-  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t118 = '1' else unsigned'("0" & pre_x(5));
+  t116 <= msr_mag(4) or msr_mag(5);
+  t118 <= msr_mag(6) or msr_mag(7);
+  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t118 = '1' else unsigned'("0" & msr_mag(5));
   t117 <= t116 or t118;
-  t119 <= pre_x(2) or pre_x(3);
-  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t119;
-  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t117;
-  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t111;
+  t119 <= msr_mag(2) or msr_mag(3);
+  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t119;
+  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t117;
+  msr_msb_mag_any_or <= msr_msb_mag_any_or_4 or t111;
+  msr_msb_mag_any <= msr_msb_mag_any_or or msr_mag(16);
+  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t119 = '1' else unsigned'("0" & msr_mag(1));
+  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t117 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_5);
+  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t111 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_6);
+  msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
+        msr_msb_mag_mux_7);
+  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("111111") else '0';
+  msr_kc_eq_2 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111101") else '0';
+  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111011") else '0';
+  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111001") else '0';
+  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110111") else '0';
+  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110101") else '0';
+  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110011") else '0';
+  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110001") else '0';
+  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101111") else '0';
+  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101101") else '0';
+  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101011") else '0';
+  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101001") else '0';
+  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100111") else '0';
+  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100101") else '0';
+  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100011") else '0';
+  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100001") else '0';
+  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011111") else '0';
+  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011101") else '0';
+  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011011") else '0';
+  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011001") else '0';
+  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010111") else '0';
+  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010101") else '0';
+  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010011") else '0';
+  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010001") else '0';
+  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001111") else '0';
+  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001101") else '0';
+  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001011") else '0';
+  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001001") else '0';
+  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000111") else '0';
+  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000101") else '0';
+  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000011") else '0';
+  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
+        msr_kc_eq_14 & msr_kc_eq_13 & msr_kc_eq_12 & msr_kc_eq_11 & msr_kc_eq_10 & msr_kc_eq_9 &
+        msr_kc_eq_8 & msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 & msr_kc_eq_3 &
+        msr_kc_eq_2 & msr_kc_eq) /= 0 else '0';
+  msr_kc <= unsigned'("1101") when msr_kc_eq_31 = '1' else
+      unsigned'("1100") when msr_kc_eq_30 = '1' else
+      unsigned'("1011") when msr_kc_eq_29 = '1' else
+      unsigned'("1010") when msr_kc_eq_28 = '1' else
+      unsigned'("1001") when msr_kc_eq_27 = '1' else
+      unsigned'("1000") when msr_kc_eq_26 = '1' else
+      unsigned'("0111") when msr_kc_eq_25 = '1' else
+      unsigned'("0110") when msr_kc_eq_24 = '1' else
+      unsigned'("0101") when msr_kc_eq_23 = '1' else
+      unsigned'("0100") when msr_kc_eq_22 = '1' else
+      unsigned'("0011") when msr_kc_eq_21 = '1' else
+      unsigned'("0010") when msr_kc_eq_20 = '1' else
+      unsigned'("0001") when msr_kc_eq_19 = '1' else
+      unsigned'("0000") when msr_kc_reduce_or = '1' else
+      unsigned'("1110");
+  t120 <= pre_x(8) or pre_x(9);
+  t123 <= pre_x(12) or pre_x(13);
+  t125 <= pre_x(14) or pre_x(15);
+  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t125 = '1' else unsigned'("0" & pre_x(13));
+  t124 <= t123 or t125;
+  t126 <= pre_x(10) or pre_x(11);
+  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t126 = '1' else unsigned'("0" & pre_x(9));
+  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t124 = '1' else unsigned'("0" &
+        msr_msb_x_mux_2);
+  t121 <= t120 or t126;
+  t122 <= t121 or t124;
+  t127 <= pre_x(4) or pre_x(5);
+  t129 <= pre_x(6) or pre_x(7);
+  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t129 = '1' else unsigned'("0" & pre_x(5));
+  t128 <= t127 or t129;
+  t130 <= pre_x(2) or pre_x(3);
+  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t130;
+  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t128;
+  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t122;
   msr_msb_x_any <= msr_msb_x_any_or_4 or pre_x(16);
-  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t119 = '1' else unsigned'("0" & pre_x(1));
-  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t117 = '1' else unsigned'("0" &
+  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t130 = '1' else unsigned'("0" & pre_x(1));
+  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t128 = '1' else unsigned'("0" &
         msr_msb_x_mux_5);
-  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t111 = '1' else unsigned'("0" &
+  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t122 = '1' else unsigned'("0" &
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
@@ -1686,30 +1794,30 @@ begin
       unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t120 <= pre_y(8) or pre_y(9);
-  t123 <= pre_y(12) or pre_y(13);
-  t125 <= pre_y(14) or pre_y(15);
-  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t125 = '1' else unsigned'("0" & pre_y(13));
-  t124 <= t123 or t125;
-  t126 <= pre_y(10) or pre_y(11);
-  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t126 = '1' else unsigned'("0" & pre_y(9));
-  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t124 = '1' else unsigned'("0" &
+  t131 <= pre_y(8) or pre_y(9);
+  t134 <= pre_y(12) or pre_y(13);
+  t136 <= pre_y(14) or pre_y(15);
+  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t136 = '1' else unsigned'("0" & pre_y(13));
+  t135 <= t134 or t136;
+  t137 <= pre_y(10) or pre_y(11);
+  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t137 = '1' else unsigned'("0" & pre_y(9));
+  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t135 = '1' else unsigned'("0" &
         msr_msb_y_mux_2);
-  t121 <= t120 or t126;
-  t122 <= t121 or t124;
-  t127 <= pre_y(4) or pre_y(5);
-  t129 <= pre_y(6) or pre_y(7);
-  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t129 = '1' else unsigned'("0" & pre_y(5));
-  t128 <= t127 or t129;
-  t130 <= pre_y(2) or pre_y(3);
-  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t130;
-  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t128;
-  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t122;
+  t132 <= t131 or t137;
+  t133 <= t132 or t135;
+  t138 <= pre_y(4) or pre_y(5);
+  t140 <= pre_y(6) or pre_y(7);
+  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t140 = '1' else unsigned'("0" & pre_y(5));
+  t139 <= t138 or t140;
+  t141 <= pre_y(2) or pre_y(3);
+  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t141;
+  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t139;
+  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t133;
   msr_msb_y_any <= msr_msb_y_any_or_4 or pre_y(16);
-  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t130 = '1' else unsigned'("0" & pre_y(1));
-  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t128 = '1' else unsigned'("0" &
+  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t141 = '1' else unsigned'("0" & pre_y(1));
+  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t139 = '1' else unsigned'("0" &
         msr_msb_y_mux_5);
-  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t122 = '1' else unsigned'("0" &
+  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t133 = '1' else unsigned'("0" &
         msr_msb_y_mux_6);
   msr_msb_y_pos <= unsigned'("10000") when pre_y(16) = '1' else unsigned'("0" & msr_msb_y_mux_7);
   msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -1802,181 +1910,73 @@ begin
       unsigned'("0000") when msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   msr_k_mux <= msr_kh_xy when msr_u_smaller = '1' else msr_kh_yx;
-  t131 <= msr_mag(8) or msr_mag(9);
-  t134 <= msr_mag(12) or msr_mag(13);
-  t136 <= msr_mag(14) or msr_mag(15);
-  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t136 = '1' else unsigned'("0" & msr_mag(13));
-  t135 <= t134 or t136;
-  t137 <= msr_mag(10) or msr_mag(11);
-  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t137 = '1' else unsigned'("0" &
-        msr_mag(9));
-  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t135 = '1' else unsigned'("0" &
-        msr_msb_mag_mux_2);
-  t132 <= t131 or t137;
-  t133 <= t132 or t135;
-  t138 <= msr_mag(4) or msr_mag(5);
-  t140 <= msr_mag(6) or msr_mag(7);
-  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t140 = '1' else unsigned'("0" & msr_mag(5));
-  t139 <= t138 or t140;
-  t141 <= msr_mag(2) or msr_mag(3);
-  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t141;
-  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t139;
-  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t133;
-  msr_msb_mag_any <= msr_msb_mag_any_or_4 or msr_mag(16);
-  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t141 = '1' else unsigned'("0" & msr_mag(1));
-  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t139 = '1' else unsigned'("0" &
-        msr_msb_mag_mux_5);
-  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t133 = '1' else unsigned'("0" &
-        msr_msb_mag_mux_6);
-  msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
-        msr_msb_mag_mux_7);
-  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("111111") else '0';
-  msr_kc_eq_2 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111101") else '0';
-  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111011") else '0';
-  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111001") else '0';
-  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110111") else '0';
-  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110101") else '0';
-  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110011") else '0';
-  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110001") else '0';
-  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101111") else '0';
-  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101101") else '0';
-  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101011") else '0';
-  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101001") else '0';
-  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100111") else '0';
-  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100101") else '0';
-  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100011") else '0';
-  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100001") else '0';
-  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011111") else '0';
-  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011101") else '0';
-  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011011") else '0';
-  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011001") else '0';
-  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010111") else '0';
-  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010101") else '0';
-  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010011") else '0';
-  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010001") else '0';
-  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001111") else '0';
-  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001101") else '0';
-  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001011") else '0';
-  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001001") else '0';
-  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000111") else '0';
-  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000101") else '0';
-  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000011") else '0';
-  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
-        msr_kc_eq_14 & msr_kc_eq_13 & msr_kc_eq_12 & msr_kc_eq_11 & msr_kc_eq_10 & msr_kc_eq_9 &
-        msr_kc_eq_8 & msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 & msr_kc_eq_3 &
-        msr_kc_eq_2 & msr_kc_eq) /= 0 else '0';
-  msr_kc <= unsigned'("1101") when msr_kc_eq_31 = '1' else
-      unsigned'("1100") when msr_kc_eq_30 = '1' else
-      unsigned'("1011") when msr_kc_eq_29 = '1' else
-      unsigned'("1010") when msr_kc_eq_28 = '1' else
-      unsigned'("1001") when msr_kc_eq_27 = '1' else
-      unsigned'("1000") when msr_kc_eq_26 = '1' else
-      unsigned'("0111") when msr_kc_eq_25 = '1' else
-      unsigned'("0110") when msr_kc_eq_24 = '1' else
-      unsigned'("0101") when msr_kc_eq_23 = '1' else
-      unsigned'("0100") when msr_kc_eq_22 = '1' else
-      unsigned'("0011") when msr_kc_eq_21 = '1' else
-      unsigned'("0010") when msr_kc_eq_20 = '1' else
-      unsigned'("0001") when msr_kc_eq_19 = '1' else
-      unsigned'("0000") when msr_kc_reduce_or = '1' else
-      unsigned'("1110");
   t148 <= msr_kc when msr_cv = '1' else unsigned'("0000");
   msr_k_next <= msr_k_mux when msr_hv = '1' else t148;
-  t170 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t108 <= not t170;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000001") else '0';
+  t151 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t87 <= not t151;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2013,69 +2013,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2197,8 +2197,8 @@ begin
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
   s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t12)), 24));
-  t86 <= not s00_pos;
-  t11 <= t86 and s00_act;
+  t88 <= not s00_pos;
+  t11 <= t88 and s00_act;
   s00_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
@@ -2206,8 +2206,8 @@ begin
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
   s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t11);
-  t151 <= s00_pos xor scl_mode;
-  t10 <= t151 and s00_act;
+  t152 <= s00_pos xor scl_mode;
+  t10 <= t152 and s00_act;
   s00_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
@@ -2235,8 +2235,8 @@ begin
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
   s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t15)), 24));
-  t87 <= not s01_pos;
-  t14 <= t87 and s01_act;
+  t89 <= not s01_pos;
+  t14 <= t89 and s01_act;
   s01_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
   s01_y_xor <= s01_y_and xor t14;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
@@ -2245,8 +2245,8 @@ begin
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t152 <= s01_pos xor s00_mode;
-  t13 <= t152 and s01_act;
+  t153 <= s01_pos xor s00_mode;
+  t13 <= t153 and s01_act;
   s01_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
   s01_x_xor <= s01_x_and xor t13;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2275,8 +2275,8 @@ begin
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
   s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t18)), 24));
-  t88 <= not s02_pos;
-  t17 <= t88 and s02_act;
+  t90 <= not s02_pos;
+  t17 <= t90 and s02_act;
   s02_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
   s02_y_xor <= s02_y_and xor t17;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
@@ -2285,8 +2285,8 @@ begin
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t153 <= s02_pos xor s01_mode;
-  t16 <= t153 and s02_act;
+  t154 <= s02_pos xor s01_mode;
+  t16 <= t154 and s02_act;
   s02_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
   s02_x_xor <= s02_x_and xor t16;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2315,8 +2315,8 @@ begin
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
   s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t21)), 24));
-  t89 <= not s03_pos;
-  t20 <= t89 and s03_act;
+  t91 <= not s03_pos;
+  t20 <= t91 and s03_act;
   s03_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
   s03_y_xor <= s03_y_and xor t20;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
@@ -2325,8 +2325,8 @@ begin
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t154 <= s03_pos xor s02_mode;
-  t19 <= t154 and s03_act;
+  t155 <= s03_pos xor s02_mode;
+  t19 <= t155 and s03_act;
   s03_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
   s03_x_xor <= s03_x_and xor t19;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2356,8 +2356,8 @@ begin
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
   s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t24)), 24));
-  t90 <= not s04_pos;
-  t23 <= t90 and s04_act;
+  t92 <= not s04_pos;
+  t23 <= t92 and s04_act;
   s04_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
   s04_y_xor <= s04_y_and xor t23;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
@@ -2366,8 +2366,8 @@ begin
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t155 <= s04_pos xor s03_mode;
-  t22 <= t155 and s04_act;
+  t156 <= s04_pos xor s03_mode;
+  t22 <= t156 and s04_act;
   s04_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
   s04_x_xor <= s04_x_and xor t22;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2396,8 +2396,8 @@ begin
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
   s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t27)), 24));
-  t91 <= not s05_pos;
-  t26 <= t91 and s05_act;
+  t93 <= not s05_pos;
+  t26 <= t93 and s05_act;
   s05_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
   s05_y_xor <= s05_y_and xor t26;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
@@ -2406,8 +2406,8 @@ begin
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t156 <= s05_pos xor s04_mode;
-  t25 <= t156 and s05_act;
+  t157 <= s05_pos xor s04_mode;
+  t25 <= t157 and s05_act;
   s05_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
   s05_x_xor <= s05_x_and xor t25;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2434,8 +2434,8 @@ begin
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
   s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t30)), 24));
-  t92 <= not s06_pos;
-  t29 <= t92 and s06_act;
+  t94 <= not s06_pos;
+  t29 <= t94 and s06_act;
   s06_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
   s06_y_xor <= s06_y_and xor t29;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
@@ -2444,8 +2444,8 @@ begin
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t157 <= s06_pos xor s05_mode;
-  t28 <= t157 and s06_act;
+  t158 <= s06_pos xor s05_mode;
+  t28 <= t158 and s06_act;
   s06_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
   s06_x_xor <= s06_x_and xor t28;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2472,8 +2472,8 @@ begin
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
   s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t33)), 24));
-  t93 <= not s07_pos;
-  t32 <= t93 and s07_act;
+  t95 <= not s07_pos;
+  t32 <= t95 and s07_act;
   s07_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
   s07_y_xor <= s07_y_and xor t32;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
@@ -2482,8 +2482,8 @@ begin
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t158 <= s07_pos xor s06_mode;
-  t31 <= t158 and s07_act;
+  t159 <= s07_pos xor s06_mode;
+  t31 <= t159 and s07_act;
   s07_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
   s07_x_xor <= s07_x_and xor t31;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2512,8 +2512,8 @@ begin
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
   s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t36)), 24));
-  t94 <= not s08_pos;
-  t35 <= t94 and s08_act;
+  t96 <= not s08_pos;
+  t35 <= t96 and s08_act;
   s08_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
   s08_y_xor <= s08_y_and xor t35;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
@@ -2522,8 +2522,8 @@ begin
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t159 <= s08_pos xor s07_mode;
-  t34 <= t159 and s08_act;
+  t160 <= s08_pos xor s07_mode;
+  t34 <= t160 and s08_act;
   s08_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
   s08_x_xor <= s08_x_and xor t34;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2552,8 +2552,8 @@ begin
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
   s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t39)), 24));
-  t95 <= not s09_pos;
-  t38 <= t95 and s09_act;
+  t97 <= not s09_pos;
+  t38 <= t97 and s09_act;
   s09_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
   s09_y_xor <= s09_y_and xor t38;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
@@ -2562,8 +2562,8 @@ begin
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t160 <= s09_pos xor s08_mode;
-  t37 <= t160 and s09_act;
+  t161 <= s09_pos xor s08_mode;
+  t37 <= t161 and s09_act;
   s09_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
   s09_x_xor <= s09_x_and xor t37;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2591,8 +2591,8 @@ begin
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
   s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t42)), 24));
-  t96 <= not s10_pos;
-  t41 <= t96 and s10_act;
+  t98 <= not s10_pos;
+  t41 <= t98 and s10_act;
   s10_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
   s10_y_xor <= s10_y_and xor t41;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
@@ -2601,8 +2601,8 @@ begin
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t161 <= s10_pos xor s09_mode;
-  t40 <= t161 and s10_act;
+  t162 <= s10_pos xor s09_mode;
+  t40 <= t162 and s10_act;
   s10_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
   s10_x_xor <= s10_x_and xor t40;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2630,8 +2630,8 @@ begin
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
   s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t45)), 24));
-  t97 <= not s11_pos;
-  t44 <= t97 and s11_act;
+  t99 <= not s11_pos;
+  t44 <= t99 and s11_act;
   s11_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
   s11_y_xor <= s11_y_and xor t44;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
@@ -2640,8 +2640,8 @@ begin
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t162 <= s11_pos xor s10_mode;
-  t43 <= t162 and s11_act;
+  t163 <= s11_pos xor s10_mode;
+  t43 <= t163 and s11_act;
   s11_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
   s11_x_xor <= s11_x_and xor t43;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2669,8 +2669,8 @@ begin
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
   s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t48)), 24));
-  t98 <= not s12_pos;
-  t47 <= t98 and s12_act;
+  t100 <= not s12_pos;
+  t47 <= t100 and s12_act;
   s12_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
   s12_y_xor <= s12_y_and xor t47;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
@@ -2679,8 +2679,8 @@ begin
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t163 <= s12_pos xor s11_mode;
-  t46 <= t163 and s12_act;
+  t164 <= s12_pos xor s11_mode;
+  t46 <= t164 and s12_act;
   s12_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
   s12_x_xor <= s12_x_and xor t46;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2708,8 +2708,8 @@ begin
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
   s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t51)), 24));
-  t99 <= not s13_pos;
-  t50 <= t99 and s13_act;
+  t101 <= not s13_pos;
+  t50 <= t101 and s13_act;
   s13_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
   s13_y_xor <= s13_y_and xor t50;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
@@ -2718,8 +2718,8 @@ begin
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t164 <= s13_pos xor s12_mode;
-  t49 <= t164 and s13_act;
+  t165 <= s13_pos xor s12_mode;
+  t49 <= t165 and s13_act;
   s13_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
   s13_x_xor <= s13_x_and xor t49;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2749,8 +2749,8 @@ begin
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
   s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t54)), 24));
-  t100 <= not s14_pos;
-  t53 <= t100 and s14_act;
+  t102 <= not s14_pos;
+  t53 <= t102 and s14_act;
   s14_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
   s14_y_xor <= s14_y_and xor t53;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
@@ -2759,8 +2759,8 @@ begin
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t165 <= s14_pos xor s13_mode;
-  t52 <= t165 and s14_act;
+  t166 <= s14_pos xor s13_mode;
+  t52 <= t166 and s14_act;
   s14_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
   s14_x_xor <= s14_x_and xor t52;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2790,8 +2790,8 @@ begin
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
   s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t57)), 24));
-  t101 <= not s15_pos;
-  t56 <= t101 and s15_act;
+  t103 <= not s15_pos;
+  t56 <= t103 and s15_act;
   s15_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
   s15_y_xor <= s15_y_and xor t56;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
@@ -2800,8 +2800,8 @@ begin
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t166 <= s15_pos xor s14_mode;
-  t55 <= t166 and s15_act;
+  t167 <= s15_pos xor s14_mode;
+  t55 <= t167 and s15_act;
   s15_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
   s15_x_xor <= s15_x_and xor t55;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2830,8 +2830,8 @@ begin
   s16_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
   s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t60)), 24));
-  t102 <= not s16_pos;
-  t59 <= t102 and s16_act;
+  t104 <= not s16_pos;
+  t59 <= t104 and s16_act;
   s16_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
   s16_y_xor <= s16_y_and xor t59;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
@@ -2840,8 +2840,8 @@ begin
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t167 <= s16_pos xor s15_mode;
-  t58 <= t167 and s16_act;
+  t168 <= s16_pos xor s15_mode;
+  t58 <= t168 and s16_act;
   s16_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
   s16_x_xor <= s16_x_and xor t58;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2870,8 +2870,8 @@ begin
   s17_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
   s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t63)), 24));
-  t103 <= not s17_pos;
-  t62 <= t103 and s17_act;
+  t105 <= not s17_pos;
+  t62 <= t105 and s17_act;
   s17_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
   s17_y_xor <= s17_y_and xor t62;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
@@ -2880,8 +2880,8 @@ begin
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t168 <= s17_pos xor s16_mode;
-  t61 <= t168 and s17_act;
+  t169 <= s17_pos xor s16_mode;
+  t61 <= t169 and s17_act;
   s17_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
   s17_x_xor <= s17_x_and xor t61;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2910,8 +2910,8 @@ begin
   s18_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
   s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t66)), 24));
-  t104 <= not s18_pos;
-  t65 <= t104 and s18_act;
+  t106 <= not s18_pos;
+  t65 <= t106 and s18_act;
   s18_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
   s18_y_xor <= s18_y_and xor t65;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
@@ -2920,8 +2920,8 @@ begin
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t169 <= s18_pos xor s17_mode;
-  t64 <= t169 and s18_act;
+  t170 <= s18_pos xor s17_mode;
+  t64 <= t170 and s18_act;
   s18_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
   s18_x_xor <= s18_x_and xor t64;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -3669,6 +3669,7 @@ architecture rtl of ikcordic_top is
   signal cm_state_reduce_and : std_logic;
   signal cm_state_reduce_bool : std_logic;
   signal cm_step : unsigned(7 downto 0) := "00000000";
+  signal cm_step_next : unsigned(7 downto 0);
   signal cm_step_reduce_and : std_logic;
   signal cordic_nd : std_logic;
   signal cordic_x_in : unsigned(15 downto 0) := "0000000000000000";
@@ -3736,8 +3737,6 @@ architecture rtl of ikcordic_top is
   signal flag_wrist_singular_shr : std_logic;
   signal flush : std_logic := '0';
   signal flush_next : std_logic;
-  signal flush_not : std_logic;
-  signal flush_reduce_or : std_logic;
   signal gdb_from_trace : std_logic := '0';
   signal gdb_from_trace_next : std_logic;
   signal gdb_r_int : unsigned(15 downto 0);
@@ -3829,8 +3828,10 @@ architecture rtl of ikcordic_top is
   signal joint_q6_mux_5 : unsigned(15 downto 0);
   signal joint_q6_mux_6 : unsigned(15 downto 0);
   signal joint_q6_next : unsigned(15 downto 0);
-  signal r52 : std_logic := '0';
-  signal r53 : unsigned(6 downto 0) := "0000000";
+  signal r53 : unsigned(84 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal r54 : unsigned(6 downto 0) := "0000000";
+  signal r55 : std_logic := '0';
+  signal r56 : unsigned(6 downto 0) := "0000000";
   signal rf0 : unsigned(15 downto 0) := "0000000000000000";
   signal rf0_mux : unsigned(15 downto 0);
   signal rf0_next : unsigned(15 downto 0);
@@ -3931,6 +3932,215 @@ architecture rtl of ikcordic_top is
   signal rf30_eq : std_logic;
   signal rom_addr : unsigned(7 downto 0);
   signal rom_addr_add : unsigned(7 downto 0);
+  signal rom_word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal rom_word_eq : std_logic;
+  signal rom_word_eq_2 : std_logic;
+  signal rom_word_eq_3 : std_logic;
+  signal rom_word_eq_4 : std_logic;
+  signal rom_word_eq_5 : std_logic;
+  signal rom_word_eq_6 : std_logic;
+  signal rom_word_eq_7 : std_logic;
+  signal rom_word_eq_8 : std_logic;
+  signal rom_word_eq_9 : std_logic;
+  signal rom_word_eq_10 : std_logic;
+  signal rom_word_eq_11 : std_logic;
+  signal rom_word_eq_12 : std_logic;
+  signal rom_word_eq_13 : std_logic;
+  signal rom_word_eq_14 : std_logic;
+  signal rom_word_eq_15 : std_logic;
+  signal rom_word_eq_16 : std_logic;
+  signal rom_word_eq_17 : std_logic;
+  signal rom_word_eq_18 : std_logic;
+  signal rom_word_eq_19 : std_logic;
+  signal rom_word_eq_20 : std_logic;
+  signal rom_word_eq_21 : std_logic;
+  signal rom_word_eq_22 : std_logic;
+  signal rom_word_eq_23 : std_logic;
+  signal rom_word_eq_24 : std_logic;
+  signal rom_word_eq_25 : std_logic;
+  signal rom_word_eq_26 : std_logic;
+  signal rom_word_eq_27 : std_logic;
+  signal rom_word_eq_28 : std_logic;
+  signal rom_word_eq_29 : std_logic;
+  signal rom_word_eq_30 : std_logic;
+  signal rom_word_eq_31 : std_logic;
+  signal rom_word_eq_32 : std_logic;
+  signal rom_word_eq_33 : std_logic;
+  signal rom_word_eq_34 : std_logic;
+  signal rom_word_eq_35 : std_logic;
+  signal rom_word_eq_36 : std_logic;
+  signal rom_word_eq_37 : std_logic;
+  signal rom_word_eq_38 : std_logic;
+  signal rom_word_eq_39 : std_logic;
+  signal rom_word_eq_40 : std_logic;
+  signal rom_word_eq_41 : std_logic;
+  signal rom_word_eq_42 : std_logic;
+  signal rom_word_eq_43 : std_logic;
+  signal rom_word_eq_44 : std_logic;
+  signal rom_word_eq_45 : std_logic;
+  signal rom_word_eq_46 : std_logic;
+  signal rom_word_eq_47 : std_logic;
+  signal rom_word_eq_48 : std_logic;
+  signal rom_word_eq_49 : std_logic;
+  signal rom_word_eq_50 : std_logic;
+  signal rom_word_eq_51 : std_logic;
+  signal rom_word_eq_52 : std_logic;
+  signal rom_word_eq_53 : std_logic;
+  signal rom_word_eq_54 : std_logic;
+  signal rom_word_eq_55 : std_logic;
+  signal rom_word_eq_56 : std_logic;
+  signal rom_word_eq_57 : std_logic;
+  signal rom_word_eq_58 : std_logic;
+  signal rom_word_eq_59 : std_logic;
+  signal rom_word_eq_60 : std_logic;
+  signal rom_word_eq_61 : std_logic;
+  signal rom_word_eq_62 : std_logic;
+  signal rom_word_eq_63 : std_logic;
+  signal rom_word_eq_64 : std_logic;
+  signal rom_word_eq_65 : std_logic;
+  signal rom_word_eq_66 : std_logic;
+  signal rom_word_eq_67 : std_logic;
+  signal rom_word_eq_68 : std_logic;
+  signal rom_word_eq_69 : std_logic;
+  signal rom_word_eq_70 : std_logic;
+  signal rom_word_eq_71 : std_logic;
+  signal rom_word_eq_72 : std_logic;
+  signal rom_word_eq_73 : std_logic;
+  signal rom_word_eq_74 : std_logic;
+  signal rom_word_eq_75 : std_logic;
+  signal rom_word_eq_76 : std_logic;
+  signal rom_word_eq_77 : std_logic;
+  signal rom_word_eq_78 : std_logic;
+  signal rom_word_eq_79 : std_logic;
+  signal rom_word_eq_80 : std_logic;
+  signal rom_word_eq_81 : std_logic;
+  signal rom_word_eq_82 : std_logic;
+  signal rom_word_eq_83 : std_logic;
+  signal rom_word_eq_84 : std_logic;
+  signal rom_word_eq_85 : std_logic;
+  signal rom_word_eq_86 : std_logic;
+  signal rom_word_eq_87 : std_logic;
+  signal rom_word_eq_88 : std_logic;
+  signal rom_word_eq_89 : std_logic;
+  signal rom_word_eq_90 : std_logic;
+  signal rom_word_eq_91 : std_logic;
+  signal rom_word_eq_92 : std_logic;
+  signal rom_word_eq_93 : std_logic;
+  signal rom_word_eq_94 : std_logic;
+  signal rom_word_eq_95 : std_logic;
+  signal rom_word_eq_96 : std_logic;
+  signal rom_word_eq_97 : std_logic;
+  signal rom_word_eq_98 : std_logic;
+  signal rom_word_eq_99 : std_logic;
+  signal rom_word_eq_100 : std_logic;
+  signal rom_word_eq_101 : std_logic;
+  signal rom_word_eq_102 : std_logic;
+  signal rom_word_eq_103 : std_logic;
+  signal rom_word_eq_104 : std_logic;
+  signal rom_word_eq_105 : std_logic;
+  signal rom_word_eq_106 : std_logic;
+  signal rom_word_eq_107 : std_logic;
+  signal rom_word_eq_108 : std_logic;
+  signal rom_word_eq_109 : std_logic;
+  signal rom_word_eq_110 : std_logic;
+  signal rom_word_eq_111 : std_logic;
+  signal rom_word_eq_112 : std_logic;
+  signal rom_word_eq_113 : std_logic;
+  signal rom_word_eq_114 : std_logic;
+  signal rom_word_eq_115 : std_logic;
+  signal rom_word_eq_116 : std_logic;
+  signal rom_word_eq_117 : std_logic;
+  signal rom_word_eq_118 : std_logic;
+  signal rom_word_eq_119 : std_logic;
+  signal rom_word_eq_120 : std_logic;
+  signal rom_word_eq_121 : std_logic;
+  signal rom_word_eq_122 : std_logic;
+  signal rom_word_eq_123 : std_logic;
+  signal rom_word_eq_124 : std_logic;
+  signal rom_word_eq_125 : std_logic;
+  signal rom_word_eq_126 : std_logic;
+  signal rom_word_eq_127 : std_logic;
+  signal rom_word_eq_128 : std_logic;
+  signal rom_word_eq_129 : std_logic;
+  signal rom_word_eq_130 : std_logic;
+  signal rom_word_eq_131 : std_logic;
+  signal rom_word_eq_132 : std_logic;
+  signal rom_word_eq_133 : std_logic;
+  signal rom_word_eq_134 : std_logic;
+  signal rom_word_eq_135 : std_logic;
+  signal rom_word_eq_136 : std_logic;
+  signal rom_word_eq_137 : std_logic;
+  signal rom_word_eq_138 : std_logic;
+  signal rom_word_eq_139 : std_logic;
+  signal rom_word_eq_140 : std_logic;
+  signal rom_word_eq_141 : std_logic;
+  signal rom_word_eq_142 : std_logic;
+  signal rom_word_eq_143 : std_logic;
+  signal rom_word_eq_144 : std_logic;
+  signal rom_word_eq_145 : std_logic;
+  signal rom_word_eq_146 : std_logic;
+  signal rom_word_eq_147 : std_logic;
+  signal rom_word_eq_148 : std_logic;
+  signal rom_word_eq_149 : std_logic;
+  signal rom_word_eq_150 : std_logic;
+  signal rom_word_eq_151 : std_logic;
+  signal rom_word_eq_152 : std_logic;
+  signal rom_word_eq_153 : std_logic;
+  signal rom_word_eq_154 : std_logic;
+  signal rom_word_eq_155 : std_logic;
+  signal rom_word_eq_156 : std_logic;
+  signal rom_word_eq_157 : std_logic;
+  signal rom_word_eq_158 : std_logic;
+  signal rom_word_eq_159 : std_logic;
+  signal rom_word_eq_160 : std_logic;
+  signal rom_word_eq_161 : std_logic;
+  signal rom_word_eq_162 : std_logic;
+  signal rom_word_eq_163 : std_logic;
+  signal rom_word_eq_164 : std_logic;
+  signal rom_word_eq_165 : std_logic;
+  signal rom_word_eq_166 : std_logic;
+  signal rom_word_eq_167 : std_logic;
+  signal rom_word_eq_168 : std_logic;
+  signal rom_word_eq_169 : std_logic;
+  signal rom_word_eq_170 : std_logic;
+  signal rom_word_eq_171 : std_logic;
+  signal rom_word_eq_172 : std_logic;
+  signal rom_word_eq_173 : std_logic;
+  signal rom_word_eq_174 : std_logic;
+  signal rom_word_eq_175 : std_logic;
+  signal rom_word_eq_176 : std_logic;
+  signal rom_word_eq_177 : std_logic;
+  signal rom_word_eq_178 : std_logic;
+  signal rom_word_eq_179 : std_logic;
+  signal rom_word_eq_180 : std_logic;
+  signal rom_word_eq_181 : std_logic;
+  signal rom_word_eq_182 : std_logic;
+  signal rom_word_eq_183 : std_logic;
+  signal rom_word_eq_184 : std_logic;
+  signal rom_word_eq_185 : std_logic;
+  signal rom_word_eq_186 : std_logic;
+  signal rom_word_eq_187 : std_logic;
+  signal rom_word_eq_188 : std_logic;
+  signal rom_word_eq_189 : std_logic;
+  signal rom_word_eq_190 : std_logic;
+  signal rom_word_eq_191 : std_logic;
+  signal rom_word_eq_192 : std_logic;
+  signal rom_word_eq_193 : std_logic;
+  signal rom_word_eq_194 : std_logic;
+  signal rom_word_eq_195 : std_logic;
+  signal rom_word_eq_196 : std_logic;
+  signal rom_word_eq_197 : std_logic;
+  signal rom_word_eq_198 : std_logic;
+  signal rom_word_eq_199 : std_logic;
+  signal rom_word_eq_200 : std_logic;
+  signal rom_word_eq_201 : std_logic;
+  signal rom_word_eq_202 : std_logic;
+  signal rom_word_eq_203 : std_logic;
+  signal rom_word_eq_204 : std_logic;
+  signal rom_word_eq_205 : std_logic;
+  signal rom_word_logic_not : std_logic;
+  signal rom_word_next : unsigned(91 downto 0);
+  signal rom_word_reduce_or : std_logic;
   signal rp_addr : unsigned(7 downto 0);
   signal rp_addr_pmux : unsigned(7 downto 0);
   signal rp_addr_reduce_or : std_logic;
@@ -3968,7 +4178,7 @@ architecture rtl of ikcordic_top is
   signal t2 : unsigned(7 downto 0);
   signal t3 : unsigned(7 downto 0);
   signal t4 : unsigned(7 downto 0);
-  signal t5 : std_logic;
+  signal t5 : unsigned(7 downto 0);
   signal t6 : std_logic;
   signal t7 : std_logic;
   signal t8 : std_logic;
@@ -4015,9 +4225,7 @@ architecture rtl of ikcordic_top is
   signal t49 : std_logic;
   signal t50 : std_logic;
   signal t51 : std_logic;
-  signal t54 : std_logic;
-  signal t55 : std_logic;
-  signal t56 : std_logic;
+  signal t52 : std_logic;
   signal t57 : std_logic;
   signal t58 : std_logic;
   signal t59 : std_logic;
@@ -4082,11 +4290,11 @@ architecture rtl of ikcordic_top is
   signal t118 : std_logic;
   signal t119 : std_logic;
   signal t120 : std_logic;
-  signal t121 : unsigned(15 downto 0);
-  signal t122 : unsigned(15 downto 0);
-  signal t123 : unsigned(15 downto 0);
-  signal t124 : unsigned(15 downto 0);
-  signal t125 : unsigned(15 downto 0);
+  signal t121 : std_logic;
+  signal t122 : std_logic;
+  signal t123 : std_logic;
+  signal t124 : std_logic;
+  signal t125 : std_logic;
   signal t126 : unsigned(15 downto 0);
   signal t127 : unsigned(15 downto 0);
   signal t128 : unsigned(15 downto 0);
@@ -4109,13 +4317,13 @@ architecture rtl of ikcordic_top is
   signal t145 : unsigned(15 downto 0);
   signal t146 : unsigned(15 downto 0);
   signal t147 : unsigned(15 downto 0);
-  signal t148 : std_logic;
-  signal t149 : std_logic;
-  signal t150 : std_logic;
-  signal t151 : std_logic;
-  signal t152 : std_logic;
-  signal t153 : std_logic;
-  signal t154 : std_logic;
+  signal t148 : unsigned(15 downto 0);
+  signal t149 : unsigned(15 downto 0);
+  signal t150 : unsigned(15 downto 0);
+  signal t151 : unsigned(15 downto 0);
+  signal t152 : unsigned(15 downto 0);
+  signal t153 : unsigned(15 downto 0);
+  signal t154 : unsigned(27 downto 0);
   signal t155 : std_logic;
   signal t156 : std_logic;
   signal t157 : std_logic;
@@ -4408,15 +4616,21 @@ architecture rtl of ikcordic_top is
   signal t444 : std_logic;
   signal t445 : std_logic;
   signal t446 : std_logic;
-  signal t447 : unsigned(7 downto 0);
-  signal t448 : unsigned(15 downto 0);
-  signal t449 : unsigned(15 downto 0);
-  signal t450 : unsigned(15 downto 0);
-  signal t451 : unsigned(15 downto 0);
-  signal t452 : unsigned(7 downto 0);
-  signal t453 : unsigned(1 downto 0);
-  signal t454 : unsigned(15 downto 0);
+  signal t447 : std_logic;
+  signal t448 : std_logic;
+  signal t449 : std_logic;
+  signal t450 : std_logic;
+  signal t451 : std_logic;
+  signal t452 : std_logic;
+  signal t453 : std_logic;
+  signal t454 : unsigned(7 downto 0);
   signal t455 : unsigned(15 downto 0);
+  signal t456 : unsigned(15 downto 0);
+  signal t457 : unsigned(15 downto 0);
+  signal t458 : unsigned(7 downto 0);
+  signal t459 : unsigned(1 downto 0);
+  signal t460 : unsigned(15 downto 0);
+  signal t461 : unsigned(15 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
   signal trace_row : unsigned(7 downto 0) := "00000000";
   signal trace_row_mux : unsigned(7 downto 0);
@@ -4441,215 +4655,6 @@ architecture rtl of ikcordic_top is
   signal v_px : unsigned(15 downto 0) := "0000000000000000";
   signal v_py : unsigned(15 downto 0) := "0000000000000000";
   signal v_pz : unsigned(15 downto 0) := "0000000000000000";
-  signal word : unsigned(91 downto 0) := "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal word_eq : std_logic;
-  signal word_eq_2 : std_logic;
-  signal word_eq_3 : std_logic;
-  signal word_eq_4 : std_logic;
-  signal word_eq_5 : std_logic;
-  signal word_eq_6 : std_logic;
-  signal word_eq_7 : std_logic;
-  signal word_eq_8 : std_logic;
-  signal word_eq_9 : std_logic;
-  signal word_eq_10 : std_logic;
-  signal word_eq_11 : std_logic;
-  signal word_eq_12 : std_logic;
-  signal word_eq_13 : std_logic;
-  signal word_eq_14 : std_logic;
-  signal word_eq_15 : std_logic;
-  signal word_eq_16 : std_logic;
-  signal word_eq_17 : std_logic;
-  signal word_eq_18 : std_logic;
-  signal word_eq_19 : std_logic;
-  signal word_eq_20 : std_logic;
-  signal word_eq_21 : std_logic;
-  signal word_eq_22 : std_logic;
-  signal word_eq_23 : std_logic;
-  signal word_eq_24 : std_logic;
-  signal word_eq_25 : std_logic;
-  signal word_eq_26 : std_logic;
-  signal word_eq_27 : std_logic;
-  signal word_eq_28 : std_logic;
-  signal word_eq_29 : std_logic;
-  signal word_eq_30 : std_logic;
-  signal word_eq_31 : std_logic;
-  signal word_eq_32 : std_logic;
-  signal word_eq_33 : std_logic;
-  signal word_eq_34 : std_logic;
-  signal word_eq_35 : std_logic;
-  signal word_eq_36 : std_logic;
-  signal word_eq_37 : std_logic;
-  signal word_eq_38 : std_logic;
-  signal word_eq_39 : std_logic;
-  signal word_eq_40 : std_logic;
-  signal word_eq_41 : std_logic;
-  signal word_eq_42 : std_logic;
-  signal word_eq_43 : std_logic;
-  signal word_eq_44 : std_logic;
-  signal word_eq_45 : std_logic;
-  signal word_eq_46 : std_logic;
-  signal word_eq_47 : std_logic;
-  signal word_eq_48 : std_logic;
-  signal word_eq_49 : std_logic;
-  signal word_eq_50 : std_logic;
-  signal word_eq_51 : std_logic;
-  signal word_eq_52 : std_logic;
-  signal word_eq_53 : std_logic;
-  signal word_eq_54 : std_logic;
-  signal word_eq_55 : std_logic;
-  signal word_eq_56 : std_logic;
-  signal word_eq_57 : std_logic;
-  signal word_eq_58 : std_logic;
-  signal word_eq_59 : std_logic;
-  signal word_eq_60 : std_logic;
-  signal word_eq_61 : std_logic;
-  signal word_eq_62 : std_logic;
-  signal word_eq_63 : std_logic;
-  signal word_eq_64 : std_logic;
-  signal word_eq_65 : std_logic;
-  signal word_eq_66 : std_logic;
-  signal word_eq_67 : std_logic;
-  signal word_eq_68 : std_logic;
-  signal word_eq_69 : std_logic;
-  signal word_eq_70 : std_logic;
-  signal word_eq_71 : std_logic;
-  signal word_eq_72 : std_logic;
-  signal word_eq_73 : std_logic;
-  signal word_eq_74 : std_logic;
-  signal word_eq_75 : std_logic;
-  signal word_eq_76 : std_logic;
-  signal word_eq_77 : std_logic;
-  signal word_eq_78 : std_logic;
-  signal word_eq_79 : std_logic;
-  signal word_eq_80 : std_logic;
-  signal word_eq_81 : std_logic;
-  signal word_eq_82 : std_logic;
-  signal word_eq_83 : std_logic;
-  signal word_eq_84 : std_logic;
-  signal word_eq_85 : std_logic;
-  signal word_eq_86 : std_logic;
-  signal word_eq_87 : std_logic;
-  signal word_eq_88 : std_logic;
-  signal word_eq_89 : std_logic;
-  signal word_eq_90 : std_logic;
-  signal word_eq_91 : std_logic;
-  signal word_eq_92 : std_logic;
-  signal word_eq_93 : std_logic;
-  signal word_eq_94 : std_logic;
-  signal word_eq_95 : std_logic;
-  signal word_eq_96 : std_logic;
-  signal word_eq_97 : std_logic;
-  signal word_eq_98 : std_logic;
-  signal word_eq_99 : std_logic;
-  signal word_eq_100 : std_logic;
-  signal word_eq_101 : std_logic;
-  signal word_eq_102 : std_logic;
-  signal word_eq_103 : std_logic;
-  signal word_eq_104 : std_logic;
-  signal word_eq_105 : std_logic;
-  signal word_eq_106 : std_logic;
-  signal word_eq_107 : std_logic;
-  signal word_eq_108 : std_logic;
-  signal word_eq_109 : std_logic;
-  signal word_eq_110 : std_logic;
-  signal word_eq_111 : std_logic;
-  signal word_eq_112 : std_logic;
-  signal word_eq_113 : std_logic;
-  signal word_eq_114 : std_logic;
-  signal word_eq_115 : std_logic;
-  signal word_eq_116 : std_logic;
-  signal word_eq_117 : std_logic;
-  signal word_eq_118 : std_logic;
-  signal word_eq_119 : std_logic;
-  signal word_eq_120 : std_logic;
-  signal word_eq_121 : std_logic;
-  signal word_eq_122 : std_logic;
-  signal word_eq_123 : std_logic;
-  signal word_eq_124 : std_logic;
-  signal word_eq_125 : std_logic;
-  signal word_eq_126 : std_logic;
-  signal word_eq_127 : std_logic;
-  signal word_eq_128 : std_logic;
-  signal word_eq_129 : std_logic;
-  signal word_eq_130 : std_logic;
-  signal word_eq_131 : std_logic;
-  signal word_eq_132 : std_logic;
-  signal word_eq_133 : std_logic;
-  signal word_eq_134 : std_logic;
-  signal word_eq_135 : std_logic;
-  signal word_eq_136 : std_logic;
-  signal word_eq_137 : std_logic;
-  signal word_eq_138 : std_logic;
-  signal word_eq_139 : std_logic;
-  signal word_eq_140 : std_logic;
-  signal word_eq_141 : std_logic;
-  signal word_eq_142 : std_logic;
-  signal word_eq_143 : std_logic;
-  signal word_eq_144 : std_logic;
-  signal word_eq_145 : std_logic;
-  signal word_eq_146 : std_logic;
-  signal word_eq_147 : std_logic;
-  signal word_eq_148 : std_logic;
-  signal word_eq_149 : std_logic;
-  signal word_eq_150 : std_logic;
-  signal word_eq_151 : std_logic;
-  signal word_eq_152 : std_logic;
-  signal word_eq_153 : std_logic;
-  signal word_eq_154 : std_logic;
-  signal word_eq_155 : std_logic;
-  signal word_eq_156 : std_logic;
-  signal word_eq_157 : std_logic;
-  signal word_eq_158 : std_logic;
-  signal word_eq_159 : std_logic;
-  signal word_eq_160 : std_logic;
-  signal word_eq_161 : std_logic;
-  signal word_eq_162 : std_logic;
-  signal word_eq_163 : std_logic;
-  signal word_eq_164 : std_logic;
-  signal word_eq_165 : std_logic;
-  signal word_eq_166 : std_logic;
-  signal word_eq_167 : std_logic;
-  signal word_eq_168 : std_logic;
-  signal word_eq_169 : std_logic;
-  signal word_eq_170 : std_logic;
-  signal word_eq_171 : std_logic;
-  signal word_eq_172 : std_logic;
-  signal word_eq_173 : std_logic;
-  signal word_eq_174 : std_logic;
-  signal word_eq_175 : std_logic;
-  signal word_eq_176 : std_logic;
-  signal word_eq_177 : std_logic;
-  signal word_eq_178 : std_logic;
-  signal word_eq_179 : std_logic;
-  signal word_eq_180 : std_logic;
-  signal word_eq_181 : std_logic;
-  signal word_eq_182 : std_logic;
-  signal word_eq_183 : std_logic;
-  signal word_eq_184 : std_logic;
-  signal word_eq_185 : std_logic;
-  signal word_eq_186 : std_logic;
-  signal word_eq_187 : std_logic;
-  signal word_eq_188 : std_logic;
-  signal word_eq_189 : std_logic;
-  signal word_eq_190 : std_logic;
-  signal word_eq_191 : std_logic;
-  signal word_eq_192 : std_logic;
-  signal word_eq_193 : std_logic;
-  signal word_eq_194 : std_logic;
-  signal word_eq_195 : std_logic;
-  signal word_eq_196 : std_logic;
-  signal word_eq_197 : std_logic;
-  signal word_eq_198 : std_logic;
-  signal word_eq_199 : std_logic;
-  signal word_eq_200 : std_logic;
-  signal word_eq_201 : std_logic;
-  signal word_eq_202 : std_logic;
-  signal word_eq_203 : std_logic;
-  signal word_eq_204 : std_logic;
-  signal word_eq_205 : std_logic;
-  signal word_logic_not : std_logic;
-  signal word_next : unsigned(91 downto 0);
-  signal word_reduce_or : std_logic;
   signal wp_en : std_logic;
   signal write_start : std_logic;
   signal write_start_mux : std_logic;
@@ -4685,279 +4690,279 @@ begin
 
 
   -- ==== a ====
-  a_in_mux <= unsigned'("0000000000000100") when word(15) = '1' else unsigned'("1111110100011111");
-  a_in_mux_2 <= unsigned'("11001001000100") when word(15) = '1' else unsigned'("00011100110011");
-  a_in_mux_3 <= a_in_mux when word(16) = '1' else unsigned'("00" & a_in_mux_2);
-  a_in_mux_4 <= unsigned(cordic_z_out) when word(15) = '1' else unsigned(cordic_x_out);
-  a_in_mux_5 <= unsigned(arith_r_out) when word(15) = '1' else rf29;
-  a_in_mux_6 <= a_in_mux_4 when word(16) = '1' else a_in_mux_5;
-  a_in_mux_7 <= a_in_mux_3 when word(17) = '1' else a_in_mux_6;
-  a_in_mux_8 <= rf28 when word(15) = '1' else rf27;
-  a_in_mux_9 <= rf26 when word(15) = '1' else rf25;
-  a_in_mux_10 <= a_in_mux_8 when word(16) = '1' else a_in_mux_9;
-  a_in_mux_11 <= rf24 when word(15) = '1' else rf23;
-  a_in_mux_12 <= rf22 when word(15) = '1' else rf21;
-  a_in_mux_13 <= a_in_mux_11 when word(16) = '1' else a_in_mux_12;
-  a_in_mux_14 <= a_in_mux_10 when word(17) = '1' else a_in_mux_13;
-  a_in_mux_15 <= a_in_mux_7 when word(18) = '1' else a_in_mux_14;
-  a_in_mux_16 <= rf17 when word(15) = '1' else rf16;
-  a_in_mux_17 <= rf15 when word(15) = '1' else rf14;
-  a_in_mux_18 <= a_in_mux_16 when word(16) = '1' else a_in_mux_17;
-  a_in_mux_19 <= rf13 when word(15) = '1' else rf12;
-  a_in_mux_20 <= rf11 when word(15) = '1' else rf10;
-  a_in_mux_21 <= a_in_mux_19 when word(16) = '1' else a_in_mux_20;
-  a_in_mux_22 <= a_in_mux_18 when word(17) = '1' else a_in_mux_21;
-  a_in_mux_23 <= rf9 when word(15) = '1' else rf7;
-  a_in_mux_24 <= rf6 when word(15) = '1' else rf5;
-  a_in_mux_25 <= a_in_mux_23 when word(16) = '1' else a_in_mux_24;
-  a_in_mux_26 <= rf4 when word(15) = '1' else rf3;
-  a_in_mux_27 <= rf2 when word(15) = '1' else rf0;
-  a_in_mux_28 <= a_in_mux_26 when word(16) = '1' else a_in_mux_27;
-  a_in_mux_29 <= a_in_mux_25 when word(17) = '1' else a_in_mux_28;
-  a_in_mux_30 <= a_in_mux_22 when word(18) = '1' else a_in_mux_29;
-  a_in_next <= a_in_mux_15 when word(19) = '1' else a_in_mux_30;
-  a_in_reduce_or <= '1' when unsigned'(word(20) & rst) /= 0 else '0';
+  a_in_mux <= unsigned'("0000000000000100") when r53(14) = '1' else unsigned'("1111110100011111");
+  a_in_mux_2 <= unsigned'("11001001000100") when r53(14) = '1' else unsigned'("00011100110011");
+  a_in_mux_3 <= a_in_mux when r54(1) = '1' else unsigned'("00" & a_in_mux_2);
+  a_in_mux_4 <= unsigned(cordic_z_out) when r53(14) = '1' else unsigned(cordic_x_out);
+  a_in_mux_5 <= unsigned(arith_r_out) when r53(14) = '1' else rf29;
+  a_in_mux_6 <= a_in_mux_4 when r54(1) = '1' else a_in_mux_5;
+  a_in_mux_7 <= a_in_mux_3 when r54(2) = '1' else a_in_mux_6;
+  a_in_mux_8 <= rf28 when r53(14) = '1' else rf27;
+  a_in_mux_9 <= rf26 when r53(14) = '1' else rf25;
+  a_in_mux_10 <= a_in_mux_8 when r54(1) = '1' else a_in_mux_9;
+  a_in_mux_11 <= rf24 when r53(14) = '1' else rf23;
+  a_in_mux_12 <= rf22 when r53(14) = '1' else rf21;
+  a_in_mux_13 <= a_in_mux_11 when r54(1) = '1' else a_in_mux_12;
+  a_in_mux_14 <= a_in_mux_10 when r54(2) = '1' else a_in_mux_13;
+  a_in_mux_15 <= a_in_mux_7 when r54(3) = '1' else a_in_mux_14;
+  a_in_mux_16 <= rf17 when r53(14) = '1' else rf16;
+  a_in_mux_17 <= rf15 when r53(14) = '1' else rf14;
+  a_in_mux_18 <= a_in_mux_16 when r54(1) = '1' else a_in_mux_17;
+  a_in_mux_19 <= rf13 when r53(14) = '1' else rf12;
+  a_in_mux_20 <= rf11 when r53(14) = '1' else rf10;
+  a_in_mux_21 <= a_in_mux_19 when r54(1) = '1' else a_in_mux_20;
+  a_in_mux_22 <= a_in_mux_18 when r54(2) = '1' else a_in_mux_21;
+  a_in_mux_23 <= rf9 when r53(14) = '1' else rf7;
+  a_in_mux_24 <= rf6 when r53(14) = '1' else rf5;
+  a_in_mux_25 <= a_in_mux_23 when r54(1) = '1' else a_in_mux_24;
+  a_in_mux_26 <= rf4 when r53(14) = '1' else rf3;
+  a_in_mux_27 <= rf2 when r53(14) = '1' else rf0;
+  a_in_mux_28 <= a_in_mux_26 when r54(1) = '1' else a_in_mux_27;
+  a_in_mux_29 <= a_in_mux_25 when r54(2) = '1' else a_in_mux_28;
+  a_in_mux_30 <= a_in_mux_22 when r54(3) = '1' else a_in_mux_29;
+  a_in_next <= a_in_mux_15 when r54(4) = '1' else a_in_mux_30;
+  a_in_reduce_or <= '1' when unsigned'(r53(15) & rst) /= 0 else '0';
 
   -- ==== arith a ====
   arith_a_in <= signed(a_in);
 
   -- ==== arith b ====
   arith_b_in_2 <= signed(arith_b_in);
-  arith_b_in_mux <= unsigned'("000") when word(26) = '1' else unsigned'("100");
-  arith_b_in_mux_2 <= unsigned'("000") when word(27) = '1' else arith_b_in_mux;
-  arith_b_in_mux_3 <= unsigned'("1111100000000000") when word(25) = '1' else unsigned'("0000100000000000");
-  arith_b_in_mux_4 <= unsigned'("0011001001000100") when word(25) = '1' else unsigned(cordic_z_out);
-  arith_b_in_mux_5 <= arith_b_in_mux_3 when word(26) = '1' else arith_b_in_mux_4;
-  arith_b_in_mux_6 <= unsigned(arith_r_out) when word(25) = '1' else rf23;
-  arith_b_in_mux_7 <= rf22 when word(25) = '1' else rf20;
-  arith_b_in_mux_8 <= arith_b_in_mux_6 when word(26) = '1' else arith_b_in_mux_7;
-  arith_b_in_mux_9 <= arith_b_in_mux_5 when word(27) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux <= unsigned'("000") when r53(20) = '1' else unsigned'("100");
+  arith_b_in_mux_2 <= unsigned'("000") when r54(6) = '1' else arith_b_in_mux;
+  arith_b_in_mux_3 <= unsigned'("1111100000000000") when r54(5) = '1' else unsigned'("0000100000000000");
+  arith_b_in_mux_4 <= unsigned'("0011001001000100") when r54(5) = '1' else unsigned(cordic_z_out);
+  arith_b_in_mux_5 <= arith_b_in_mux_3 when r53(20) = '1' else arith_b_in_mux_4;
+  arith_b_in_mux_6 <= unsigned(arith_r_out) when r54(5) = '1' else rf23;
+  arith_b_in_mux_7 <= rf22 when r54(5) = '1' else rf20;
+  arith_b_in_mux_8 <= arith_b_in_mux_6 when r53(20) = '1' else arith_b_in_mux_7;
+  arith_b_in_mux_9 <= arith_b_in_mux_5 when r54(6) = '1' else arith_b_in_mux_8;
   arith_b_in_mux_10 <= unsigned'("0000000000000" &
-        arith_b_in_mux_2) when word(28) = '1' else arith_b_in_mux_9;
-  arith_b_in_mux_11 <= rf17 when word(25) = '1' else rf16;
-  arith_b_in_mux_12 <= rf15 when word(25) = '1' else rf12;
-  arith_b_in_mux_13 <= arith_b_in_mux_11 when word(26) = '1' else arith_b_in_mux_12;
-  arith_b_in_mux_14 <= rf11 when word(25) = '1' else rf10;
-  arith_b_in_mux_15 <= rf9 when word(25) = '1' else rf8;
-  arith_b_in_mux_16 <= arith_b_in_mux_14 when word(26) = '1' else arith_b_in_mux_15;
-  arith_b_in_mux_17 <= arith_b_in_mux_13 when word(27) = '1' else arith_b_in_mux_16;
-  arith_b_in_mux_18 <= rf7 when word(25) = '1' else rf6;
-  arith_b_in_mux_19 <= rf5 when word(25) = '1' else rf4;
-  arith_b_in_mux_20 <= arith_b_in_mux_18 when word(26) = '1' else arith_b_in_mux_19;
-  arith_b_in_mux_21 <= rf3 when word(25) = '1' else rf2;
-  arith_b_in_mux_22 <= rf1 when word(25) = '1' else rf0;
-  arith_b_in_mux_23 <= arith_b_in_mux_21 when word(26) = '1' else arith_b_in_mux_22;
-  arith_b_in_mux_24 <= arith_b_in_mux_20 when word(27) = '1' else arith_b_in_mux_23;
-  arith_b_in_mux_25 <= arith_b_in_mux_17 when word(28) = '1' else arith_b_in_mux_24;
-  arith_b_in_next <= arith_b_in_mux_10 when word(29) = '1' else arith_b_in_mux_25;
+        arith_b_in_mux_2) when r53(21) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= rf17 when r54(5) = '1' else rf16;
+  arith_b_in_mux_12 <= rf15 when r54(5) = '1' else rf12;
+  arith_b_in_mux_13 <= arith_b_in_mux_11 when r53(20) = '1' else arith_b_in_mux_12;
+  arith_b_in_mux_14 <= rf11 when r54(5) = '1' else rf10;
+  arith_b_in_mux_15 <= rf9 when r54(5) = '1' else rf8;
+  arith_b_in_mux_16 <= arith_b_in_mux_14 when r53(20) = '1' else arith_b_in_mux_15;
+  arith_b_in_mux_17 <= arith_b_in_mux_13 when r54(6) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= rf7 when r54(5) = '1' else rf6;
+  arith_b_in_mux_19 <= rf5 when r54(5) = '1' else rf4;
+  arith_b_in_mux_20 <= arith_b_in_mux_18 when r53(20) = '1' else arith_b_in_mux_19;
+  arith_b_in_mux_21 <= rf3 when r54(5) = '1' else rf2;
+  arith_b_in_mux_22 <= rf1 when r54(5) = '1' else rf0;
+  arith_b_in_mux_23 <= arith_b_in_mux_21 when r53(20) = '1' else arith_b_in_mux_22;
+  arith_b_in_mux_24 <= arith_b_in_mux_20 when r54(6) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= arith_b_in_mux_17 when r53(21) = '1' else arith_b_in_mux_24;
+  arith_b_in_next <= arith_b_in_mux_10 when r53(22) = '1' else arith_b_in_mux_25;
 
   -- ==== arith c ====
   arith_c_in_2 <= signed(arith_c_in);
-  arith_c_in_mux <= unsigned'("1000000000000") when word(30) = '1' else unsigned'("0001100001010");
-  arith_c_in_mux_2 <= unsigned'("0000000000000000") when word(31) = '1' else unsigned'("111" &
+  arith_c_in_mux <= unsigned'("1000000000000") when r53(23) = '1' else unsigned'("0001100001010");
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when r53(24) = '1' else unsigned'("111" &
         arith_c_in_mux);
-  arith_c_in_mux_3 <= unsigned'("0001000000000000") when word(30) = '1' else unsigned(arith_r_out);
-  arith_c_in_mux_4 <= rf21 when word(30) = '1' else rf19;
-  arith_c_in_mux_5 <= arith_c_in_mux_3 when word(31) = '1' else arith_c_in_mux_4;
-  arith_c_in_mux_6 <= arith_c_in_mux_2 when word(32) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= rf18 when word(30) = '1' else rf15;
-  arith_c_in_mux_8 <= rf8 when word(30) = '1' else rf5;
-  arith_c_in_mux_9 <= arith_c_in_mux_7 when word(31) = '1' else arith_c_in_mux_8;
-  arith_c_in_mux_10 <= rf4 when word(30) = '1' else rf2;
-  arith_c_in_mux_11 <= rf1 when word(30) = '1' else rf0;
-  arith_c_in_mux_12 <= arith_c_in_mux_10 when word(31) = '1' else arith_c_in_mux_11;
-  arith_c_in_mux_13 <= arith_c_in_mux_9 when word(32) = '1' else arith_c_in_mux_12;
-  arith_c_in_next <= arith_c_in_mux_6 when word(33) = '1' else arith_c_in_mux_13;
+  arith_c_in_mux_3 <= unsigned'("0001000000000000") when r53(23) = '1' else unsigned(arith_r_out);
+  arith_c_in_mux_4 <= rf21 when r53(23) = '1' else rf19;
+  arith_c_in_mux_5 <= arith_c_in_mux_3 when r53(24) = '1' else arith_c_in_mux_4;
+  arith_c_in_mux_6 <= arith_c_in_mux_2 when r53(25) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= rf18 when r53(23) = '1' else rf15;
+  arith_c_in_mux_8 <= rf8 when r53(23) = '1' else rf5;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when r53(24) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= rf4 when r53(23) = '1' else rf2;
+  arith_c_in_mux_11 <= rf1 when r53(23) = '1' else rf0;
+  arith_c_in_mux_12 <= arith_c_in_mux_10 when r53(24) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= arith_c_in_mux_9 when r53(25) = '1' else arith_c_in_mux_12;
+  arith_c_in_next <= arith_c_in_mux_6 when r53(26) = '1' else arith_c_in_mux_13;
 
   -- ==== arith ====
-  arith_op <= word(24 downto 21);
-  arith_nd <= cm_run and word(14);
+  arith_op <= r53(19 downto 16);
+  arith_nd <= cm_run and r53(13);
 
   -- ==== bmax0 ====
   bmax0_gt <= '1' when arith_r_out > signed(bmax0) else '0';
-  bmax0_and <= cm_run and word(84);
+  bmax0_and <= cm_run and r53(77);
   bmax0_and_2 <= bmax0_and and bmax0_gt;
 
   -- ==== bmax1 ====
   bmax1_gt <= '1' when arith_r_out > signed(bmax1) else '0';
-  bmax1_and <= cm_run and word(85);
+  bmax1_and <= cm_run and r53(78);
   bmax1_and_2 <= bmax1_and and bmax1_gt;
 
   -- ==== bmax2 ====
   bmax2_gt <= '1' when arith_r_out > signed(bmax2) else '0';
-  bmax2_and <= cm_run and word(86);
+  bmax2_and <= cm_run and r53(79);
   bmax2_and_2 <= bmax2_and and bmax2_gt;
 
   -- ==== bmax3 ====
   bmax3_gt <= '1' when arith_r_out > signed(bmax3) else '0';
-  bmax3_and <= cm_run and word(87);
+  bmax3_and <= cm_run and r53(80);
   bmax3_and_2 <= bmax3_and and bmax3_gt;
 
   -- ==== bmax4 ====
   bmax4_gt <= '1' when arith_r_out > signed(bmax4) else '0';
-  bmax4_and <= cm_run and word(88);
+  bmax4_and <= cm_run and r53(81);
   bmax4_and_2 <= bmax4_and and bmax4_gt;
 
   -- ==== bmax5 ====
   bmax5_gt <= '1' when arith_r_out > signed(bmax5) else '0';
-  bmax5_and <= cm_run and word(89);
+  bmax5_and <= cm_run and r53(82);
   bmax5_and_2 <= bmax5_and and bmax5_gt;
 
   -- ==== bmax6 ====
   bmax6_gt <= '1' when arith_r_out > signed(bmax6) else '0';
-  bmax6_and <= cm_run and word(90);
+  bmax6_and <= cm_run and r53(83);
   bmax6_and_2 <= bmax6_and and bmax6_gt;
 
   -- ==== bmax7 ====
   bmax7_gt <= '1' when arith_r_out > signed(bmax7) else '0';
-  bmax7_and <= cm_run and word(91);
+  bmax7_and <= cm_run and r53(84);
   bmax7_and_2 <= bmax7_and and bmax7_gt;
 
   -- ==== choose0 ====
-  t106 <= '1' when signed(bmax1) < signed(bmax0) else '0';
-  choose0_d0_next <= bmax1 when t106 = '1' else bmax0;
-  choose0_i0_mux <= '1' when t106 = '1' else '0';
-  t107 <= '1' when signed(bmax3) < signed(bmax2) else '0';
-  choose0_d1_next <= bmax3 when t107 = '1' else bmax2;
-  choose0_i1_mux <= '1' when t107 = '1' else '0';
-  t108 <= '1' when signed(bmax5) < signed(bmax4) else '0';
-  choose0_d2_next <= bmax5 when t108 = '1' else bmax4;
-  choose0_i2_mux <= '1' when t108 = '1' else '0';
-  t109 <= '1' when signed(bmax7) < signed(bmax6) else '0';
-  choose0_d3_next <= bmax7 when t109 = '1' else bmax6;
-  choose0_i3_mux <= '1' when t109 = '1' else '0';
+  t111 <= '1' when signed(bmax1) < signed(bmax0) else '0';
+  choose0_d0_next <= bmax1 when t111 = '1' else bmax0;
+  choose0_i0_mux <= '1' when t111 = '1' else '0';
+  t112 <= '1' when signed(bmax3) < signed(bmax2) else '0';
+  choose0_d1_next <= bmax3 when t112 = '1' else bmax2;
+  choose0_i1_mux <= '1' when t112 = '1' else '0';
+  t113 <= '1' when signed(bmax5) < signed(bmax4) else '0';
+  choose0_d2_next <= bmax5 when t113 = '1' else bmax4;
+  choose0_i2_mux <= '1' when t113 = '1' else '0';
+  t114 <= '1' when signed(bmax7) < signed(bmax6) else '0';
+  choose0_d3_next <= bmax7 when t114 = '1' else bmax6;
+  choose0_i3_mux <= '1' when t114 = '1' else '0';
 
   -- ==== chosen ====
-  t104 <= '1' when signed(choose0_d3) < signed(choose0_d2) else '0';
-  t105 <= '1' when signed(choose0_d1) < signed(choose0_d0) else '0';
-  t114 <= not choose0_f0;
-  t116 <= t114 or t104;
-  t5 <= choose0_f0 and t116;
-  chosen_mux <= choose0_d3 when t5 = '1' else choose0_d2;
-  chosen_mux_3 <= choose0_i3 when t5 = '1' else choose0_i2;
-  t117 <= t114 or t105;
-  t6 <= choose0_f0 and t117;
-  chosen_mux_2 <= choose0_d1 when t6 = '1' else choose0_d0;
+  t109 <= '1' when signed(choose0_d3) < signed(choose0_d2) else '0';
+  t110 <= '1' when signed(choose0_d1) < signed(choose0_d0) else '0';
+  t119 <= not choose0_f0;
+  t121 <= t119 or t109;
+  t6 <= choose0_f0 and t121;
+  chosen_mux <= choose0_d3 when t6 = '1' else choose0_d2;
+  chosen_mux_3 <= choose0_i3 when t6 = '1' else choose0_i2;
+  t122 <= t119 or t110;
+  t7 <= choose0_f0 and t122;
+  chosen_mux_2 <= choose0_d1 when t7 = '1' else choose0_d0;
   chosen_lt <= '1' when signed(chosen_mux) < signed(chosen_mux_2) else '0';
-  chosen_mux_4 <= choose0_i1 when t6 = '1' else choose0_i0;
-  chosen_or <= t114 or chosen_lt;
+  chosen_mux_4 <= choose0_i1 when t7 = '1' else choose0_i0;
+  chosen_or <= t119 or chosen_lt;
   chosen_and <= choose0_f0 and chosen_or;
   chosen_next <= chosen_mux_3 when chosen_and = '1' else chosen_mux_4;
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t115 <= not rd;
-  t120 <= rd or wr;
-  bus_acked_next <= cs and t120;
+  t120 <= not rd;
+  t125 <= rd or wr;
+  bus_acked_next <= cs and t125;
   bus_first <= bus_acked_next and bus_first_not;
-  t12 <= bus_first and wr;
-  t13 <= t12 and t115;
-  t222 <= '1' when gab = unsigned'("100010010") else '0';
-  t383 <= '1' when gab = unsigned'("100011011") else '0';
-  t384 <= '1' when gab = unsigned'("100011010") else '0';
-  t385 <= '1' when gab = unsigned'("100011001") else '0';
-  t386 <= '1' when gab = unsigned'("100011000") else '0';
-  t387 <= '1' when gab = unsigned'("100010111") else '0';
-  t388 <= '1' when gab = unsigned'("100010110") else '0';
-  t389 <= '1' when gab = unsigned'("100010101") else '0';
-  t390 <= '1' when gab = unsigned'("100010100") else '0';
-  t391 <= '1' when gab = unsigned'("100010011") else '0';
-  t392 <= '1' when gab = unsigned'("100010001") else '0';
-  t393 <= '1' when gab = unsigned'("100010000") else '0';
-  t394 <= '1' when gab = unsigned'("100001111") else '0';
-  t395 <= '1' when gab = unsigned'("100001110") else '0';
-  t396 <= '1' when gab = unsigned'("100001101") else '0';
-  t397 <= '1' when gab = unsigned'("100001100") else '0';
-  t398 <= '1' when gab = unsigned'("100001011") else '0';
-  t399 <= '1' when gab = unsigned'("100001010") else '0';
-  t400 <= '1' when gab = unsigned'("100001001") else '0';
-  t401 <= '1' when gab = unsigned'("100001000") else '0';
-  t402 <= '1' when gab = unsigned'("100000111") else '0';
-  t403 <= '1' when gab = unsigned'("100000110") else '0';
-  t404 <= '1' when gab = unsigned'("100000101") else '0';
-  t405 <= '1' when gab = unsigned'("100000100") else '0';
-  t406 <= '1' when gab = unsigned'("100000011") else '0';
-  t407 <= '1' when gab = unsigned'("100000010") else '0';
-  t408 <= '1' when gab = unsigned'("100000001") else '0';
-  t409 <= '1' when gab = unsigned'("100000000") else '0';
-  t410 <= '1' when gab = unsigned'("000110101") else '0';
-  t411 <= '1' when gab = unsigned'("000110100") else '0';
-  t412 <= '1' when gab = unsigned'("000110011") else '0';
-  t413 <= '1' when gab = unsigned'("000110010") else '0';
-  t414 <= '1' when gab = unsigned'("000110001") else '0';
-  t415 <= '1' when gab = unsigned'("000110000") else '0';
-  t416 <= '1' when gab = unsigned'("000100001") else '0';
-  t417 <= '1' when gab = unsigned'("000100000") else '0';
-  t418 <= '1' when gab = unsigned'("000011111") else '0';
-  t419 <= '1' when gab = unsigned'("000011110") else '0';
-  t420 <= '1' when gab = unsigned'("000011101") else '0';
-  t421 <= '1' when gab = unsigned'("000011100") else '0';
-  t422 <= '1' when gab = unsigned'("000011011") else '0';
-  t423 <= '1' when gab = unsigned'("000011010") else '0';
-  t424 <= '1' when gab = unsigned'("000011001") else '0';
-  t425 <= '1' when gab = unsigned'("000011000") else '0';
-  t426 <= '1' when gab = unsigned'("000010111") else '0';
-  t427 <= '1' when gab = unsigned'("000010110") else '0';
-  t428 <= '1' when gab = unsigned'("000010101") else '0';
-  t429 <= '1' when gab = unsigned'("000010100") else '0';
-  t430 <= '1' when gab = unsigned'("000010011") else '0';
-  t431 <= '1' when gab = unsigned'("000010010") else '0';
-  t432 <= '1' when gab = unsigned'("000010001") else '0';
-  t433 <= '1' when gab = unsigned'("000010000") else '0';
-  t434 <= '1' when gab = unsigned'("000111001") else '0';
-  t435 <= '1' when gab = unsigned'("000111000") else '0';
-  t436 <= '1' when gab = unsigned'("000110111") else '0';
-  t437 <= '1' when gab = unsigned'("000110110") else '0';
-  t438 <= '1' when gab = unsigned'("000001001") else '0';
-  t439 <= '1' when gab = unsigned'("000001000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t438 & t439 & t433 & t432 & t431 & t430 & t429 & t428 &
-        t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 &
-        t416) /= 0 else '0';
-  t440 <= '1' when gab = unsigned'("000000111") else '0';
-  t441 <= '1' when gab = unsigned'("000000110") else '0';
-  t442 <= '1' when gab = unsigned'("000000101") else '0';
-  t443 <= '1' when gab = unsigned'("000000011") else '0';
-  t444 <= '1' when gab = unsigned'("000000010") else '0';
-  t445 <= '1' when gab = unsigned'("000000001") else '0';
-  t446 <= '1' when gab = 0 else '0';
-  t54 <= '1' when unsigned'(t157 & t156 & t155 & t154 & t153 & t152 & t151 & t150 & t287 & t286 &
-        t285 & t284 & t283 & t282 & t281 & t280 & t278 & t277 & t276 & t275 & t274 & t273 & t272 &
-        t271 & t270 & t269 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t149 &
-        t148 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 & t247 & t246 & t245 &
-        t244 & t243 & t242 & t241 & t240 & t239 & t238 & t236 & t235 & t234 & t233 & t232 & t231 &
-        t230 & t229 & t228 & t227 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 &
-        t370 & t368 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t357 & t356 &
-        t355 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t346 & t345 & t344 & t343 & t342 &
-        t341 & t340 & t339 & t338 & t337 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 &
-        t327 & t326 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t313 &
-        t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t302 & t301 & t300 & t299 &
-        t298 & t297 & t296 & t295 & t294 & t293 & t291 & t290 & t289 & t288 & t279 & t268 & t258 &
-        t248 & t237 & t226 & t369 & t358 & t347 & t336 & t325 & t314 & t303 & t292 & t225 & t224 &
-        t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 & t204 &
-        t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 &
-        t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 &
-        t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 &
-        t164 & t163 & t162 & t161 & t160 & t159 & t158 & t438 & t446 & t445 & t444 & t443 & t442 &
-        t441 & t440 & t437 & t436 & t435 & t434 & t415 & t414 & t413 & t412 & t411 & t410 & t409 &
-        t408 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t397 & t396 &
-        t395 & t394 & t393 & t392 & t222 & t391 & t390 & t389 & t388 & t387 & t386 & t385 & t384 &
-        t383 & t382 & t381 & t380 & t439 & t433 & t432 & t431 & t430 & t429 & t428 & t427 & t426 &
-        t425 & t424 & t423 & t422 & t421 & t420 & t419 & t418 & t417 & t416) /= 0 else '0';
-  t221 <= bus_err when t54 = '1' else '1';
-  t223 <= t221 when t11 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t223;
+  t13 <= bus_first and wr;
+  t14 <= t13 and t120;
+  t231 <= '1' when gab = unsigned'("100010010") else '0';
+  t390 <= '1' when gab = unsigned'("100011011") else '0';
+  t391 <= '1' when gab = unsigned'("100011010") else '0';
+  t392 <= '1' when gab = unsigned'("100011001") else '0';
+  t393 <= '1' when gab = unsigned'("100011000") else '0';
+  t394 <= '1' when gab = unsigned'("100010111") else '0';
+  t395 <= '1' when gab = unsigned'("100010110") else '0';
+  t396 <= '1' when gab = unsigned'("100010101") else '0';
+  t397 <= '1' when gab = unsigned'("100010100") else '0';
+  t398 <= '1' when gab = unsigned'("100010011") else '0';
+  t399 <= '1' when gab = unsigned'("100010001") else '0';
+  t400 <= '1' when gab = unsigned'("100010000") else '0';
+  t401 <= '1' when gab = unsigned'("100001111") else '0';
+  t402 <= '1' when gab = unsigned'("100001110") else '0';
+  t403 <= '1' when gab = unsigned'("100001101") else '0';
+  t404 <= '1' when gab = unsigned'("100001100") else '0';
+  t405 <= '1' when gab = unsigned'("100001011") else '0';
+  t406 <= '1' when gab = unsigned'("100001010") else '0';
+  t407 <= '1' when gab = unsigned'("100001001") else '0';
+  t408 <= '1' when gab = unsigned'("100001000") else '0';
+  t409 <= '1' when gab = unsigned'("100000111") else '0';
+  t410 <= '1' when gab = unsigned'("100000110") else '0';
+  t411 <= '1' when gab = unsigned'("100000101") else '0';
+  t412 <= '1' when gab = unsigned'("100000100") else '0';
+  t413 <= '1' when gab = unsigned'("100000011") else '0';
+  t414 <= '1' when gab = unsigned'("100000010") else '0';
+  t415 <= '1' when gab = unsigned'("100000001") else '0';
+  t416 <= '1' when gab = unsigned'("100000000") else '0';
+  t417 <= '1' when gab = unsigned'("000110101") else '0';
+  t418 <= '1' when gab = unsigned'("000110100") else '0';
+  t419 <= '1' when gab = unsigned'("000110011") else '0';
+  t420 <= '1' when gab = unsigned'("000110010") else '0';
+  t421 <= '1' when gab = unsigned'("000110001") else '0';
+  t422 <= '1' when gab = unsigned'("000110000") else '0';
+  t423 <= '1' when gab = unsigned'("000100001") else '0';
+  t424 <= '1' when gab = unsigned'("000100000") else '0';
+  t425 <= '1' when gab = unsigned'("000011111") else '0';
+  t426 <= '1' when gab = unsigned'("000011110") else '0';
+  t427 <= '1' when gab = unsigned'("000011101") else '0';
+  t428 <= '1' when gab = unsigned'("000011100") else '0';
+  t429 <= '1' when gab = unsigned'("000011011") else '0';
+  t430 <= '1' when gab = unsigned'("000011010") else '0';
+  t431 <= '1' when gab = unsigned'("000011001") else '0';
+  t432 <= '1' when gab = unsigned'("000011000") else '0';
+  t433 <= '1' when gab = unsigned'("000010111") else '0';
+  t434 <= '1' when gab = unsigned'("000010110") else '0';
+  t435 <= '1' when gab = unsigned'("000010101") else '0';
+  t436 <= '1' when gab = unsigned'("000010100") else '0';
+  t437 <= '1' when gab = unsigned'("000010011") else '0';
+  t438 <= '1' when gab = unsigned'("000010010") else '0';
+  t439 <= '1' when gab = unsigned'("000010001") else '0';
+  t440 <= '1' when gab = unsigned'("000010000") else '0';
+  t441 <= '1' when gab = unsigned'("000111001") else '0';
+  t442 <= '1' when gab = unsigned'("000111000") else '0';
+  t443 <= '1' when gab = unsigned'("000110111") else '0';
+  t444 <= '1' when gab = unsigned'("000110110") else '0';
+  t445 <= '1' when gab = unsigned'("000001001") else '0';
+  t446 <= '1' when gab = unsigned'("000001000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t445 & t446 & t440 & t439 & t438 & t437 & t436 & t435 &
+        t434 & t433 & t432 & t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 &
+        t423) /= 0 else '0';
+  t447 <= '1' when gab = unsigned'("000000111") else '0';
+  t448 <= '1' when gab = unsigned'("000000110") else '0';
+  t449 <= '1' when gab = unsigned'("000000101") else '0';
+  t450 <= '1' when gab = unsigned'("000000011") else '0';
+  t451 <= '1' when gab = unsigned'("000000010") else '0';
+  t452 <= '1' when gab = unsigned'("000000001") else '0';
+  t453 <= '1' when gab = 0 else '0';
+  t57 <= '1' when unsigned'(t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 & t157 & t295 &
+        t294 & t293 & t292 & t291 & t290 & t289 & t287 & t286 & t285 & t284 & t283 & t282 & t281 &
+        t280 & t279 & t278 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t268 & t267 &
+        t156 & t155 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 &
+        t253 & t252 & t251 & t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 &
+        t239 & t238 & t237 & t236 & t386 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 &
+        t377 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t364 & t363 &
+        t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t353 & t352 & t351 & t350 & t349 &
+        t348 & t347 & t346 & t345 & t344 & t342 & t341 & t340 & t339 & t338 & t337 & t336 & t335 &
+        t334 & t333 & t331 & t330 & t329 & t328 & t166 & t327 & t326 & t325 & t324 & t323 & t321 &
+        t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t310 & t309 & t308 & t307 &
+        t306 & t305 & t304 & t303 & t302 & t301 & t299 & t298 & t297 & t296 & t288 & t277 & t266 &
+        t257 & t246 & t235 & t376 & t365 & t354 & t343 & t332 & t322 & t311 & t300 & t234 & t233 &
+        t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 &
+        t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 &
+        t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 &
+        t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 &
+        t173 & t172 & t171 & t170 & t169 & t168 & t167 & t445 & t453 & t452 & t451 & t450 & t449 &
+        t448 & t447 & t444 & t443 & t442 & t441 & t422 & t421 & t420 & t419 & t418 & t417 & t416 &
+        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 &
+        t402 & t401 & t400 & t399 & t231 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 &
+        t390 & t389 & t388 & t387 & t446 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 &
+        t432 & t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 & t423) /= 0 else '0';
+  t230 <= bus_err when t57 = '1' else '1';
+  t232 <= t230 when t12 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t232;
   with gab select bus_err_pmux <=
-      t223 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
+      t232 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
       bus_err_mux when "000000100",
       '1' when others;
-  bus_err_mux_2 <= bus_err_pmux when t13 = '1' else t223;
+  bus_err_mux_2 <= bus_err_pmux when t14 = '1' else t232;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
   -- ==== write ====
-  t220 <= '1' when gab = unsigned'("000000100") else '0';
-  write_start_mux <= gdb_w(0) when t220 = '1' else '0';
-  write_start <= write_start_mux when t13 = '1' else '0';
+  t229 <= '1' when gab = unsigned'("000000100") else '0';
+  write_start_mux <= gdb_w(0) when t229 = '1' else '0';
+  write_start <= write_start_mux when t14 = '1' else '0';
 
   -- ==== start ====
   start_req_not <= not start_prev;
@@ -4965,856 +4970,841 @@ begin
   start_req <= start_req_and or write_start;
 
   -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t416 & t13) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t417 & t13) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t418 & t13) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t419 & t13) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t420 & t13) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t421 & t13) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t422 & t13) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t423 & t13) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t424 & t13) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t425 & t13) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t426 & t13) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t427 & t13) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t428 & t13) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t429 & t13) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t430 & t13) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t431 & t13) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t432 & t13) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t433 & t13) = unsigned'("11") else '0';
+  h_cur6_reduce_and <= '1' when unsigned'(t423 & t14) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t424 & t14) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t425 & t14) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t426 & t14) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t427 & t14) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t428 & t14) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t429 & t14) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t430 & t14) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t431 & t14) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t432 & t14) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t433 & t14) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t434 & t14) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t435 & t14) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t436 & t14) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t437 & t14) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t438 & t14) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t439 & t14) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t440 & t14) = unsigned'("11") else '0';
 
   -- ==== cm ====
   cm_run <= '1' when cm_state = unsigned'("001") else '0';
   cm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
-  t7 <= word(45) and arith_err;
-  t110 <= '1' when word(34 downto 34) /= unsigned'(0 => cordic_rdy) else '0';
-  t111 <= '1' when word(45 downto 45) /= unsigned'(0 => arith_rdy) else '0';
-  t112 <= '1' when word(47 downto 46) /= unsigned'("10") else '0';
-  t8 <= t7 and t112;
-  t118 <= t110 or t111;
-  t119 <= t10 or t8;
-  cm_state_mux <= unsigned'("00") when t119 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t118 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t119 &
-        t118) /= unsigned'("1000") else '0';
+  t1 <= cm_step + unsigned'("00000001");
+  cm_step_next <= t1 when cm_run = '1' else unsigned'("00000000");
+  t8 <= r53(38) and arith_err;
+  t115 <= '1' when r53(27 downto 27) /= unsigned'(0 => cordic_rdy) else '0';
+  t116 <= '1' when r53(38 downto 38) /= unsigned'(0 => arith_rdy) else '0';
+  t117 <= '1' when r53(40 downto 39) /= unsigned'("10") else '0';
+  t9 <= t8 and t117;
+  t123 <= t115 or t116;
+  t124 <= t11 or t9;
+  cm_state_mux <= unsigned'("00") when t124 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t123 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t124 &
+        t123) /= unsigned'("1000") else '0';
   with cm_state select cm_state_next <=
       unsigned'("000") when "100",
       unsigned'("100") when "011",
       unsigned'("011") when "010",
       unsigned'("0" & cm_state_mux_2) when "001",
       unsigned'("001") when others;
-  t219 <= '1' when cm_state = 0 else '0';
-  cm_state_reduce_bool <= '1' when unsigned'(t219 & cm_run & t218 & t217 &
+  t228 <= '1' when cm_state = 0 else '0';
+  cm_state_reduce_bool <= '1' when unsigned'(t228 & cm_run & t227 & t226 &
         flag_out_of_limits_next) /= 0 else '0';
-  t58 <= '1' when unsigned'(t219 & cm_run) /= 0 else '0';
-  cm_starting <= start_req when t219 = '1' else '0';
-  cm_state_reduce_and <= '1' when unsigned'(t62 & cm_state_ne &
+  t62 <= '1' when unsigned'(t228 & cm_run) /= 0 else '0';
+  cm_starting <= start_req when t228 = '1' else '0';
+  cm_state_reduce_and <= '1' when unsigned'(t64 & cm_state_ne &
         cm_state_reduce_bool) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t62 & t58) = unsigned'("11") else '0';
-
-  -- ==== flush ====
-  flush_not <= not cm_run;
-  flush_reduce_or <= '1' when unsigned'(rst & flush_not) /= 0 else '0';
-  flush_next <= '1' when t118 = '1' else t119;
-
-  -- ==== rom ====
-  rom_addr_add <= cm_step + unsigned'("00000001");
-  rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000000");
-
-  -- ==== choose ====
-  t217 <= '1' when cm_state = unsigned'("011") else '0';
-  t218 <= '1' when cm_state = unsigned'("010") else '0';
-  choose_step <= '1' when unsigned'(t218 & t217) /= 0 else '0';
-
-  -- ==== word ====
-  word_eq <= '1' when rom_addr = unsigned'("11001101") else '0';
-  word_eq_2 <= '1' when rom_addr = unsigned'("11001100") else '0';
-  word_eq_3 <= '1' when rom_addr = unsigned'("11001011") else '0';
-  word_eq_4 <= '1' when rom_addr = unsigned'("11001010") else '0';
-  word_eq_5 <= '1' when rom_addr = unsigned'("11001001") else '0';
-  word_eq_6 <= '1' when rom_addr = unsigned'("11001000") else '0';
-  word_eq_7 <= '1' when rom_addr = unsigned'("11000111") else '0';
-  word_eq_8 <= '1' when rom_addr = unsigned'("11000110") else '0';
-  word_eq_9 <= '1' when rom_addr = unsigned'("11000101") else '0';
-  word_eq_10 <= '1' when rom_addr = unsigned'("11000100") else '0';
-  word_eq_11 <= '1' when rom_addr = unsigned'("11000011") else '0';
-  word_eq_12 <= '1' when rom_addr = unsigned'("11000010") else '0';
-  word_eq_13 <= '1' when rom_addr = unsigned'("11000001") else '0';
-  word_eq_14 <= '1' when rom_addr = unsigned'("11000000") else '0';
-  word_eq_15 <= '1' when rom_addr = unsigned'("10111111") else '0';
-  word_eq_16 <= '1' when rom_addr = unsigned'("10111110") else '0';
-  word_eq_17 <= '1' when rom_addr = unsigned'("10111101") else '0';
-  word_eq_18 <= '1' when rom_addr = unsigned'("10111100") else '0';
-  word_eq_19 <= '1' when rom_addr = unsigned'("10111011") else '0';
-  word_eq_20 <= '1' when rom_addr = unsigned'("10111010") else '0';
-  word_eq_21 <= '1' when rom_addr = unsigned'("10111001") else '0';
-  word_eq_22 <= '1' when rom_addr = unsigned'("10111000") else '0';
-  word_eq_23 <= '1' when rom_addr = unsigned'("10110111") else '0';
-  word_eq_24 <= '1' when rom_addr = unsigned'("10110110") else '0';
-  word_eq_25 <= '1' when rom_addr = unsigned'("10110101") else '0';
-  word_eq_26 <= '1' when rom_addr = unsigned'("10110100") else '0';
-  word_eq_27 <= '1' when rom_addr = unsigned'("10110011") else '0';
-  word_eq_28 <= '1' when rom_addr = unsigned'("10110010") else '0';
-  word_eq_29 <= '1' when rom_addr = unsigned'("10110001") else '0';
-  word_eq_30 <= '1' when rom_addr = unsigned'("10110000") else '0';
-  word_eq_31 <= '1' when rom_addr = unsigned'("10101111") else '0';
-  word_eq_32 <= '1' when rom_addr = unsigned'("10101110") else '0';
-  word_eq_33 <= '1' when rom_addr = unsigned'("10101101") else '0';
-  word_eq_34 <= '1' when rom_addr = unsigned'("10101100") else '0';
-  word_eq_35 <= '1' when rom_addr = unsigned'("10101011") else '0';
-  word_eq_36 <= '1' when rom_addr = unsigned'("10101010") else '0';
-  word_eq_37 <= '1' when rom_addr = unsigned'("10101001") else '0';
-  word_eq_38 <= '1' when rom_addr = unsigned'("10101000") else '0';
-  word_eq_39 <= '1' when rom_addr = unsigned'("10100111") else '0';
-  word_eq_40 <= '1' when rom_addr = unsigned'("10100110") else '0';
-  word_eq_41 <= '1' when rom_addr = unsigned'("10100101") else '0';
-  word_eq_42 <= '1' when rom_addr = unsigned'("10100100") else '0';
-  word_eq_43 <= '1' when rom_addr = unsigned'("10100011") else '0';
-  word_eq_44 <= '1' when rom_addr = unsigned'("10100010") else '0';
-  word_eq_45 <= '1' when rom_addr = unsigned'("10100001") else '0';
-  word_eq_46 <= '1' when rom_addr = unsigned'("10100000") else '0';
-  word_eq_47 <= '1' when rom_addr = unsigned'("10011111") else '0';
-  word_eq_48 <= '1' when rom_addr = unsigned'("10011110") else '0';
-  word_eq_49 <= '1' when rom_addr = unsigned'("10011101") else '0';
-  word_eq_50 <= '1' when rom_addr = unsigned'("10011100") else '0';
-  word_eq_51 <= '1' when rom_addr = unsigned'("10011011") else '0';
-  word_eq_52 <= '1' when rom_addr = unsigned'("10011010") else '0';
-  word_eq_53 <= '1' when rom_addr = unsigned'("10011001") else '0';
-  word_eq_54 <= '1' when rom_addr = unsigned'("10011000") else '0';
-  word_eq_55 <= '1' when rom_addr = unsigned'("10010111") else '0';
-  word_eq_56 <= '1' when rom_addr = unsigned'("10010110") else '0';
-  word_eq_57 <= '1' when rom_addr = unsigned'("10010101") else '0';
-  word_eq_58 <= '1' when rom_addr = unsigned'("10010100") else '0';
-  word_eq_59 <= '1' when rom_addr = unsigned'("10010011") else '0';
-  word_eq_60 <= '1' when rom_addr = unsigned'("10010010") else '0';
-  word_eq_61 <= '1' when rom_addr = unsigned'("10010001") else '0';
-  word_eq_62 <= '1' when rom_addr = unsigned'("10010000") else '0';
-  word_eq_63 <= '1' when rom_addr = unsigned'("10001111") else '0';
-  word_eq_64 <= '1' when rom_addr = unsigned'("10001110") else '0';
-  word_eq_65 <= '1' when rom_addr = unsigned'("10001101") else '0';
-  word_eq_66 <= '1' when rom_addr = unsigned'("10001100") else '0';
-  word_eq_67 <= '1' when rom_addr = unsigned'("10001011") else '0';
-  word_eq_68 <= '1' when rom_addr = unsigned'("10001010") else '0';
-  word_eq_69 <= '1' when rom_addr = unsigned'("10001001") else '0';
-  word_eq_70 <= '1' when rom_addr = unsigned'("10001000") else '0';
-  word_eq_71 <= '1' when rom_addr = unsigned'("10000111") else '0';
-  word_eq_72 <= '1' when rom_addr = unsigned'("10000110") else '0';
-  word_eq_73 <= '1' when rom_addr = unsigned'("10000101") else '0';
-  word_eq_74 <= '1' when rom_addr = unsigned'("10000100") else '0';
-  word_eq_75 <= '1' when rom_addr = unsigned'("10000011") else '0';
-  word_eq_76 <= '1' when rom_addr = unsigned'("10000010") else '0';
-  word_eq_77 <= '1' when rom_addr = unsigned'("10000001") else '0';
-  word_eq_78 <= '1' when rom_addr = unsigned'("10000000") else '0';
-  word_eq_79 <= '1' when rom_addr = unsigned'("01111111") else '0';
-  word_eq_80 <= '1' when rom_addr = unsigned'("01111110") else '0';
-  word_eq_81 <= '1' when rom_addr = unsigned'("01111101") else '0';
-  word_eq_82 <= '1' when rom_addr = unsigned'("01111100") else '0';
-  word_eq_83 <= '1' when rom_addr = unsigned'("01111011") else '0';
-  word_eq_84 <= '1' when rom_addr = unsigned'("01111010") else '0';
-  word_eq_85 <= '1' when rom_addr = unsigned'("01111001") else '0';
-  word_eq_86 <= '1' when rom_addr = unsigned'("01111000") else '0';
-  word_eq_87 <= '1' when rom_addr = unsigned'("01110111") else '0';
-  word_eq_88 <= '1' when rom_addr = unsigned'("01110110") else '0';
-  word_eq_89 <= '1' when rom_addr = unsigned'("01110101") else '0';
-  word_eq_90 <= '1' when rom_addr = unsigned'("01110100") else '0';
-  word_eq_91 <= '1' when rom_addr = unsigned'("01110011") else '0';
-  word_eq_92 <= '1' when rom_addr = unsigned'("01110010") else '0';
-  word_eq_93 <= '1' when rom_addr = unsigned'("01110001") else '0';
-  word_eq_94 <= '1' when rom_addr = unsigned'("01110000") else '0';
-  word_eq_95 <= '1' when rom_addr = unsigned'("01101111") else '0';
-  word_eq_96 <= '1' when rom_addr = unsigned'("01101110") else '0';
-  word_eq_97 <= '1' when rom_addr = unsigned'("01101101") else '0';
-  word_eq_98 <= '1' when rom_addr = unsigned'("01101100") else '0';
-  word_eq_99 <= '1' when rom_addr = unsigned'("01101011") else '0';
-  word_eq_100 <= '1' when rom_addr = unsigned'("01101010") else '0';
-  word_eq_101 <= '1' when rom_addr = unsigned'("01101001") else '0';
-  word_eq_102 <= '1' when rom_addr = unsigned'("01101000") else '0';
-  word_eq_103 <= '1' when rom_addr = unsigned'("01100111") else '0';
-  word_eq_104 <= '1' when rom_addr = unsigned'("01100110") else '0';
-  word_eq_105 <= '1' when rom_addr = unsigned'("01100101") else '0';
-  word_eq_106 <= '1' when rom_addr = unsigned'("01100100") else '0';
-  word_eq_107 <= '1' when rom_addr = unsigned'("01100011") else '0';
-  word_eq_108 <= '1' when rom_addr = unsigned'("01100010") else '0';
-  word_eq_109 <= '1' when rom_addr = unsigned'("01100001") else '0';
-  word_eq_110 <= '1' when rom_addr = unsigned'("01100000") else '0';
-  word_eq_111 <= '1' when rom_addr = unsigned'("01011111") else '0';
-  word_eq_112 <= '1' when rom_addr = unsigned'("01011110") else '0';
-  word_eq_113 <= '1' when rom_addr = unsigned'("01011101") else '0';
-  word_eq_114 <= '1' when rom_addr = unsigned'("01011100") else '0';
-  word_eq_115 <= '1' when rom_addr = unsigned'("01011011") else '0';
-  word_eq_116 <= '1' when rom_addr = unsigned'("01011010") else '0';
-  word_eq_117 <= '1' when rom_addr = unsigned'("01011001") else '0';
-  word_eq_118 <= '1' when rom_addr = unsigned'("01011000") else '0';
-  word_eq_119 <= '1' when rom_addr = unsigned'("01010111") else '0';
-  word_eq_120 <= '1' when rom_addr = unsigned'("01010110") else '0';
-  word_eq_121 <= '1' when rom_addr = unsigned'("01010101") else '0';
-  word_eq_122 <= '1' when rom_addr = unsigned'("01010100") else '0';
-  word_eq_123 <= '1' when rom_addr = unsigned'("01010011") else '0';
-  word_eq_124 <= '1' when rom_addr = unsigned'("01010010") else '0';
-  word_eq_125 <= '1' when rom_addr = unsigned'("01010001") else '0';
-  word_eq_126 <= '1' when rom_addr = unsigned'("01010000") else '0';
-  word_eq_127 <= '1' when rom_addr = unsigned'("01001111") else '0';
-  word_eq_128 <= '1' when rom_addr = unsigned'("01001110") else '0';
-  word_eq_129 <= '1' when rom_addr = unsigned'("01001101") else '0';
-  word_eq_130 <= '1' when rom_addr = unsigned'("01001100") else '0';
-  word_eq_131 <= '1' when rom_addr = unsigned'("01001011") else '0';
-  word_eq_132 <= '1' when rom_addr = unsigned'("01001010") else '0';
-  word_eq_133 <= '1' when rom_addr = unsigned'("01001001") else '0';
-  word_eq_134 <= '1' when rom_addr = unsigned'("01001000") else '0';
-  word_eq_135 <= '1' when rom_addr = unsigned'("01000111") else '0';
-  word_eq_136 <= '1' when rom_addr = unsigned'("01000110") else '0';
-  word_eq_137 <= '1' when rom_addr = unsigned'("01000101") else '0';
-  word_eq_138 <= '1' when rom_addr = unsigned'("01000100") else '0';
-  word_eq_139 <= '1' when rom_addr = unsigned'("01000011") else '0';
-  word_eq_140 <= '1' when rom_addr = unsigned'("01000010") else '0';
-  word_eq_141 <= '1' when rom_addr = unsigned'("01000001") else '0';
-  word_eq_142 <= '1' when rom_addr = unsigned'("01000000") else '0';
-  word_eq_143 <= '1' when rom_addr = unsigned'("00111111") else '0';
-  word_eq_144 <= '1' when rom_addr = unsigned'("00111110") else '0';
-  word_eq_145 <= '1' when rom_addr = unsigned'("00111101") else '0';
-  word_eq_146 <= '1' when rom_addr = unsigned'("00111100") else '0';
-  word_eq_147 <= '1' when rom_addr = unsigned'("00111011") else '0';
-  word_eq_148 <= '1' when rom_addr = unsigned'("00111010") else '0';
-  word_eq_149 <= '1' when rom_addr = unsigned'("00111001") else '0';
-  word_eq_150 <= '1' when rom_addr = unsigned'("00111000") else '0';
-  word_eq_151 <= '1' when rom_addr = unsigned'("00110111") else '0';
-  word_eq_152 <= '1' when rom_addr = unsigned'("00110110") else '0';
-  word_eq_153 <= '1' when rom_addr = unsigned'("00110101") else '0';
-  word_eq_154 <= '1' when rom_addr = unsigned'("00110100") else '0';
-  word_eq_155 <= '1' when rom_addr = unsigned'("00110011") else '0';
-  word_eq_156 <= '1' when rom_addr = unsigned'("00110010") else '0';
-  word_eq_157 <= '1' when rom_addr = unsigned'("00110001") else '0';
-  word_eq_158 <= '1' when rom_addr = unsigned'("00110000") else '0';
-  word_eq_159 <= '1' when rom_addr = unsigned'("00101111") else '0';
-  word_eq_160 <= '1' when rom_addr = unsigned'("00101110") else '0';
-  word_eq_161 <= '1' when rom_addr = unsigned'("00101101") else '0';
-  word_eq_162 <= '1' when rom_addr = unsigned'("00101100") else '0';
-  word_eq_163 <= '1' when rom_addr = unsigned'("00101011") else '0';
-  word_eq_164 <= '1' when rom_addr = unsigned'("00101010") else '0';
-  word_eq_165 <= '1' when rom_addr = unsigned'("00101001") else '0';
-  word_eq_166 <= '1' when rom_addr = unsigned'("00101000") else '0';
-  word_eq_167 <= '1' when rom_addr = unsigned'("00100111") else '0';
-  word_eq_168 <= '1' when rom_addr = unsigned'("00100110") else '0';
-  word_eq_169 <= '1' when rom_addr = unsigned'("00100101") else '0';
-  word_eq_170 <= '1' when rom_addr = unsigned'("00100100") else '0';
-  word_eq_171 <= '1' when rom_addr = unsigned'("00100011") else '0';
-  word_eq_172 <= '1' when rom_addr = unsigned'("00100010") else '0';
-  word_eq_173 <= '1' when rom_addr = unsigned'("00100001") else '0';
-  word_eq_174 <= '1' when rom_addr = unsigned'("00100000") else '0';
-  word_eq_175 <= '1' when rom_addr = unsigned'("00011111") else '0';
-  word_eq_176 <= '1' when rom_addr = unsigned'("00011110") else '0';
-  word_eq_177 <= '1' when rom_addr = unsigned'("00011101") else '0';
-  word_eq_178 <= '1' when rom_addr = unsigned'("00011100") else '0';
-  word_eq_179 <= '1' when rom_addr = unsigned'("00011011") else '0';
-  word_eq_180 <= '1' when rom_addr = unsigned'("00011010") else '0';
-  word_eq_181 <= '1' when rom_addr = unsigned'("00011001") else '0';
-  word_eq_182 <= '1' when rom_addr = unsigned'("00011000") else '0';
-  word_eq_183 <= '1' when rom_addr = unsigned'("00010111") else '0';
-  word_eq_184 <= '1' when rom_addr = unsigned'("00010110") else '0';
-  word_eq_185 <= '1' when rom_addr = unsigned'("00010101") else '0';
-  word_eq_186 <= '1' when rom_addr = unsigned'("00010100") else '0';
-  word_eq_187 <= '1' when rom_addr = unsigned'("00010011") else '0';
-  word_eq_188 <= '1' when rom_addr = unsigned'("00010010") else '0';
-  word_eq_189 <= '1' when rom_addr = unsigned'("00010001") else '0';
-  word_eq_190 <= '1' when rom_addr = unsigned'("00010000") else '0';
-  word_eq_191 <= '1' when rom_addr = unsigned'("00001111") else '0';
-  word_eq_192 <= '1' when rom_addr = unsigned'("00001110") else '0';
-  word_eq_193 <= '1' when rom_addr = unsigned'("00001101") else '0';
-  word_eq_194 <= '1' when rom_addr = unsigned'("00001100") else '0';
-  word_eq_195 <= '1' when rom_addr = unsigned'("00001011") else '0';
-  word_eq_196 <= '1' when rom_addr = unsigned'("00001010") else '0';
-  word_eq_197 <= '1' when rom_addr = unsigned'("00001001") else '0';
-  word_eq_198 <= '1' when rom_addr = unsigned'("00001000") else '0';
-  word_eq_199 <= '1' when rom_addr = unsigned'("00000111") else '0';
-  word_eq_200 <= '1' when rom_addr = unsigned'("00000110") else '0';
-  word_eq_201 <= '1' when rom_addr = unsigned'("00000101") else '0';
-  word_eq_202 <= '1' when rom_addr = unsigned'("00000100") else '0';
-  word_eq_203 <= '1' when rom_addr = unsigned'("00000011") else '0';
-  word_eq_204 <= '1' when rom_addr = unsigned'("00000010") else '0';
-  word_eq_205 <= '1' when rom_addr = unsigned'("00000001") else '0';
-  word_logic_not <= '1' when rom_addr = 0 else '0';
-  with rom_addr select word_next <=
-      -- word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
-      unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
-      -- word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
-      unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
-      -- word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
-      unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
-      -- word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
-      -- word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
-      -- word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
-      -- word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
-      -- word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
-      -- word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
-      unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
-      -- word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
-      -- word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
-      -- word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
-      -- word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
-      unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
-      -- word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
-      unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
-      -- word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
-      -- word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
-      -- word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
-      -- word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
-      -- word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
-      unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
-      -- word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
-      -- word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
-      -- word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
-      -- word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
-      -- word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
-      unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
-      -- word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
-      -- word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
-      unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
-      -- word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
-      -- word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
-      -- word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
-      -- word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
-      -- word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
-      -- word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
-      -- word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
-      -- word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
-      unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
-      -- word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
-      unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
-      -- word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
-      -- word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
-      -- word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
-      -- word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
-      unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
-      -- word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
-      -- word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
-      -- word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
-      -- word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
-      -- word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
-      unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
-      -- word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
-      -- word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
-      -- word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
-      -- word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
-      unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
-      -- word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
-      unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
-      -- word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
-      -- word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
-      -- word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
-      unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
-      -- word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
-      -- word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
-      unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
-      -- word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
-      -- word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
-      unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
-      -- word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
-      unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
-      -- word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
-      -- word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
-      -- word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
-      -- word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
-      -- word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
-      unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
-      -- word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
-      -- word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
-      -- word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
-      -- word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
-      -- word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
-      unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
-      -- word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
-      -- word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
-      -- word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
-      -- word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
-      unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
-      -- word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
-      unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
-      -- word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
-      unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
-      -- word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
-      unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
-      -- word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
-      unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
-      -- word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
-      -- word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
-      unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
-      -- word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
-      unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
-      -- word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
-      unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
-      -- word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
-      unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
-      -- word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
-      unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
-      -- word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
-      -- word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
-      unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
-      -- word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
-      -- word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
-      -- word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
-      -- word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
-      unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
-      -- word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
-      -- word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
-      unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
-      -- word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
-      unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
-      -- word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
-      unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
-      -- word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
-      unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
-      -- word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
-      unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
-      -- word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
-      unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
-      -- word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
-      unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
-      -- word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
-      unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
-      -- word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
-      unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
-      -- word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
-      unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
-      -- word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
-      unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
-      -- word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
-      -- word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
-      -- word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
-      -- word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
-      unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
-      -- word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
-      -- word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
-      -- word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
-      -- word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
-      -- word 158: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "10011110" | "10011101" | "10011100" | "10011011" | "10011010" | "10011001" | "10011000" | "10010111" | "10010110" | "10010101" | "10010100" | "10010011" | "10010010" | "10010001" | "10010000" | "10001111" | "10001110" | "10001101" | "01111110" | "01111101" | "01111100" | "01111011" | "01111010" | "01111001" | "01111000" | "01110111" | "01110110" | "01110101" | "01110100" | "01110011" | "01110010" | "01110001" | "01110000" | "01101111" | "01101110" | "01101101" | "01101011" | "01011110" | "01011101" | "01011100" | "01011011" | "01011010" | "01011001" | "01011000" | "01010111" | "01010110" | "01010101" | "01010011" | "01010010" | "01010001" | "01001110" | "01001101",
-      -- word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
-      unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
-      -- word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
-      -- word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
-      unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
-      -- word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
-      unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
-      -- word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
-      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
-      -- word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
-      unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
-      -- word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
-      unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
-      -- word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
-      unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
-      -- word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
-      -- word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
-      -- word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
-      unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
-      -- word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
-      unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
-      -- word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
-      unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
-      -- word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
-      unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
-      -- word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
-      unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
-      -- word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
-      unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
-      -- word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
-      unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
-      -- word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
-      unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
-      -- word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
-      unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
-      -- word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
-      unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
-      -- word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
-      unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
-      -- word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
-      unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
-      -- word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
-      unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
-      -- word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
-      unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
-      -- word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
-      unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
-      -- word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
-      unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
-      -- word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
-      unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
-      -- word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
-      unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
-      -- word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
-      unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
-      -- word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
-      unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
-      -- word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
-      unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
-      -- word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
-      unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
-      -- word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
-      unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
-      -- word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
-      unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
-      -- word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
-      unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
-      -- word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
-      unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
-      -- word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
-      unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
-      -- word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
-      unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
-      -- word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
-      unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
-      -- word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
-      unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
-      -- word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
-      unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
-      -- word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
-      unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
-      -- word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
-      unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
-      -- word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
-      unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
-      -- word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
-      unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
-      -- word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
-      unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
-      -- word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
-      unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
-      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
-  word_reduce_or <= '1' when unsigned'(word_eq_129 & word_eq_128 & word_eq_125 & word_eq_124 &
-        word_eq_123 & word_eq_121 & word_eq_120 & word_eq_119 & word_eq_118 & word_eq_117 &
-        word_eq_116 & word_eq_115 & word_eq_114 & word_eq_113 & word_eq_112 & word_eq_99 &
-        word_eq_97 & word_eq_96 & word_eq_95 & word_eq_94 & word_eq_93 & word_eq_92 & word_eq_91 &
-        word_eq_90 & word_eq_89 & word_eq_88 & word_eq_87 & word_eq_86 & word_eq_85 & word_eq_84 &
-        word_eq_83 & word_eq_82 & word_eq_81 & word_eq_80 & word_eq_65 & word_eq_64 & word_eq_63 &
-        word_eq_62 & word_eq_61 & word_eq_60 & word_eq_59 & word_eq_58 & word_eq_57 & word_eq_56 &
-        word_eq_55 & word_eq_54 & word_eq_53 & word_eq_52 & word_eq_51 & word_eq_50 & word_eq_49 &
-        word_eq_48) /= 0 else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t64 & t62) = unsigned'("11") else '0';
 
   -- ==== cordic ====
-  cordic_mode <= word(1);
-  cordic_nd <= cm_run and word(0);
-  cordic_ori <= word(6);
+  cordic_mode <= r53(1);
+  cordic_nd <= cm_run and r53(0);
+  cordic_ori <= r53(6);
 
   -- ==== rf19 ====
-  rf19_eq <= '1' when word(83 downto 79) = unsigned'("10011") else '0';
-  t51 <= cm_run and word(78);
-  rf19_and <= t51 and rf19_eq;
+  rf19_eq <= '1' when r53(76 downto 72) = unsigned'("10011") else '0';
+  t52 <= cm_run and r53(71);
+  rf19_and <= t52 and rf19_eq;
 
   -- ==== rf18 ====
-  rf18_eq <= '1' when word(69 downto 65) = unsigned'("10010") else '0';
-  t47 <= cm_run and word(64);
-  rf18_and <= t47 and rf18_eq;
-  t100 <= '1' when word(83 downto 79) = unsigned'("10010") else '0';
-  t45 <= t51 and t100;
-  rf18_next <= unsigned(arith_r_out) when t45 = '1' else unsigned(cordic_y_out);
-  rf18_reduce_bool <= '1' when unsigned'(t45 & rf18_and) /= 0 else '0';
+  rf18_eq <= '1' when r53(62 downto 58) = unsigned'("10010") else '0';
+  t48 <= cm_run and r53(57);
+  rf18_and <= t48 and rf18_eq;
+  t105 <= '1' when r53(76 downto 72) = unsigned'("10010") else '0';
+  t46 <= t52 and t105;
+  rf18_next <= unsigned(arith_r_out) when t46 = '1' else unsigned(cordic_y_out);
+  rf18_reduce_bool <= '1' when unsigned'(t46 & rf18_and) /= 0 else '0';
 
   -- ==== rf20 ====
-  rf20_eq <= '1' when word(83 downto 79) = unsigned'("10100") else '0';
-  rf20_and <= t51 and rf20_eq;
+  rf20_eq <= '1' when r53(76 downto 72) = unsigned'("10100") else '0';
+  rf20_and <= t52 and rf20_eq;
 
   -- ==== rf21 ====
-  rf21_eq <= '1' when word(83 downto 79) = unsigned'("10101") else '0';
-  rf21_and <= t51 and rf21_eq;
+  rf21_eq <= '1' when r53(76 downto 72) = unsigned'("10101") else '0';
+  rf21_and <= t52 and rf21_eq;
 
   -- ==== rf22 ====
-  rf22_eq <= '1' when word(76 downto 72) = unsigned'("10110") else '0';
-  t50 <= cm_run and word(71);
-  rf22_and <= t50 and rf22_eq;
+  rf22_eq <= '1' when r53(69 downto 65) = unsigned'("10110") else '0';
+  t51 <= cm_run and r53(64);
+  rf22_and <= t51 and rf22_eq;
 
   -- ==== rf23 ====
-  rf23_eq <= '1' when word(62 downto 58) = unsigned'("10111") else '0';
-  t46 <= cm_run and word(57);
-  rf23_and <= t46 and rf23_eq;
-  t101 <= '1' when word(69 downto 65) = unsigned'("10111") else '0';
-  t48 <= t47 and t101;
-  rf23_mux <= unsigned(cordic_y_out) when t48 = '1' else unsigned(cordic_x_out);
-  t102 <= '1' when word(83 downto 79) = unsigned'("10111") else '0';
-  t49 <= t51 and t102;
-  rf23_next <= unsigned(arith_r_out) when t49 = '1' else rf23_mux;
-  rf23_reduce_bool <= '1' when unsigned'(t49 & t48 & rf23_and) /= 0 else '0';
+  rf23_eq <= '1' when r53(55 downto 51) = unsigned'("10111") else '0';
+  t47 <= cm_run and r53(50);
+  rf23_and <= t47 and rf23_eq;
+  t106 <= '1' when r53(62 downto 58) = unsigned'("10111") else '0';
+  t49 <= t48 and t106;
+  rf23_mux <= unsigned(cordic_y_out) when t49 = '1' else unsigned(cordic_x_out);
+  t107 <= '1' when r53(76 downto 72) = unsigned'("10111") else '0';
+  t50 <= t52 and t107;
+  rf23_next <= unsigned(arith_r_out) when t50 = '1' else rf23_mux;
+  rf23_reduce_bool <= '1' when unsigned'(t50 & t49 & rf23_and) /= 0 else '0';
 
   -- ==== rf24 ====
-  rf24_eq <= '1' when word(83 downto 79) = unsigned'("11000") else '0';
-  rf24_and <= t51 and rf24_eq;
+  rf24_eq <= '1' when r53(76 downto 72) = unsigned'("11000") else '0';
+  rf24_and <= t52 and rf24_eq;
 
   -- ==== rf25 ====
-  rf25_eq <= '1' when word(83 downto 79) = unsigned'("11001") else '0';
-  rf25_and <= t51 and rf25_eq;
+  rf25_eq <= '1' when r53(76 downto 72) = unsigned'("11001") else '0';
+  rf25_and <= t52 and rf25_eq;
 
   -- ==== rf26 ====
-  rf26_eq <= '1' when word(76 downto 72) = unsigned'("11010") else '0';
-  rf26_and <= t50 and rf26_eq;
+  rf26_eq <= '1' when r53(69 downto 65) = unsigned'("11010") else '0';
+  rf26_and <= t51 and rf26_eq;
 
   -- ==== rf27 ====
-  rf27_eq <= '1' when word(83 downto 79) = unsigned'("11011") else '0';
-  rf27_and <= t51 and rf27_eq;
+  rf27_eq <= '1' when r53(76 downto 72) = unsigned'("11011") else '0';
+  rf27_and <= t52 and rf27_eq;
 
   -- ==== rf28 ====
-  rf28_eq <= '1' when word(83 downto 79) = unsigned'("11100") else '0';
-  rf28_and <= t51 and rf28_eq;
+  rf28_eq <= '1' when r53(76 downto 72) = unsigned'("11100") else '0';
+  rf28_and <= t52 and rf28_eq;
 
   -- ==== rf29 ====
-  rf29_eq <= '1' when word(76 downto 72) = unsigned'("11101") else '0';
-  rf29_and <= t50 and rf29_eq;
+  rf29_eq <= '1' when r53(69 downto 65) = unsigned'("11101") else '0';
+  rf29_and <= t51 and rf29_eq;
 
   -- ==== rf30 ====
-  rf30_eq <= '1' when word(83 downto 79) = unsigned'("11110") else '0';
-  rf30_and <= t51 and rf30_eq;
+  rf30_eq <= '1' when r53(76 downto 72) = unsigned'("11110") else '0';
+  rf30_and <= t52 and rf30_eq;
+
+  -- ==== rom ====
+  rom_addr_add <= t1 + unsigned'("00000001");
+  rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000001");
+  rom_word_eq <= '1' when rom_addr = unsigned'("11001101") else '0';
+  rom_word_eq_2 <= '1' when rom_addr = unsigned'("11001100") else '0';
+  rom_word_eq_3 <= '1' when rom_addr = unsigned'("11001011") else '0';
+  rom_word_eq_4 <= '1' when rom_addr = unsigned'("11001010") else '0';
+  rom_word_eq_5 <= '1' when rom_addr = unsigned'("11001001") else '0';
+  rom_word_eq_6 <= '1' when rom_addr = unsigned'("11001000") else '0';
+  rom_word_eq_7 <= '1' when rom_addr = unsigned'("11000111") else '0';
+  rom_word_eq_8 <= '1' when rom_addr = unsigned'("11000110") else '0';
+  rom_word_eq_9 <= '1' when rom_addr = unsigned'("11000101") else '0';
+  rom_word_eq_10 <= '1' when rom_addr = unsigned'("11000100") else '0';
+  rom_word_eq_11 <= '1' when rom_addr = unsigned'("11000011") else '0';
+  rom_word_eq_12 <= '1' when rom_addr = unsigned'("11000010") else '0';
+  rom_word_eq_13 <= '1' when rom_addr = unsigned'("11000001") else '0';
+  rom_word_eq_14 <= '1' when rom_addr = unsigned'("11000000") else '0';
+  rom_word_eq_15 <= '1' when rom_addr = unsigned'("10111111") else '0';
+  rom_word_eq_16 <= '1' when rom_addr = unsigned'("10111110") else '0';
+  rom_word_eq_17 <= '1' when rom_addr = unsigned'("10111101") else '0';
+  rom_word_eq_18 <= '1' when rom_addr = unsigned'("10111100") else '0';
+  rom_word_eq_19 <= '1' when rom_addr = unsigned'("10111011") else '0';
+  rom_word_eq_20 <= '1' when rom_addr = unsigned'("10111010") else '0';
+  rom_word_eq_21 <= '1' when rom_addr = unsigned'("10111001") else '0';
+  rom_word_eq_22 <= '1' when rom_addr = unsigned'("10111000") else '0';
+  rom_word_eq_23 <= '1' when rom_addr = unsigned'("10110111") else '0';
+  rom_word_eq_24 <= '1' when rom_addr = unsigned'("10110110") else '0';
+  rom_word_eq_25 <= '1' when rom_addr = unsigned'("10110101") else '0';
+  rom_word_eq_26 <= '1' when rom_addr = unsigned'("10110100") else '0';
+  rom_word_eq_27 <= '1' when rom_addr = unsigned'("10110011") else '0';
+  rom_word_eq_28 <= '1' when rom_addr = unsigned'("10110010") else '0';
+  rom_word_eq_29 <= '1' when rom_addr = unsigned'("10110001") else '0';
+  rom_word_eq_30 <= '1' when rom_addr = unsigned'("10110000") else '0';
+  rom_word_eq_31 <= '1' when rom_addr = unsigned'("10101111") else '0';
+  rom_word_eq_32 <= '1' when rom_addr = unsigned'("10101110") else '0';
+  rom_word_eq_33 <= '1' when rom_addr = unsigned'("10101101") else '0';
+  rom_word_eq_34 <= '1' when rom_addr = unsigned'("10101100") else '0';
+  rom_word_eq_35 <= '1' when rom_addr = unsigned'("10101011") else '0';
+  rom_word_eq_36 <= '1' when rom_addr = unsigned'("10101010") else '0';
+  rom_word_eq_37 <= '1' when rom_addr = unsigned'("10101001") else '0';
+  rom_word_eq_38 <= '1' when rom_addr = unsigned'("10101000") else '0';
+  rom_word_eq_39 <= '1' when rom_addr = unsigned'("10100111") else '0';
+  rom_word_eq_40 <= '1' when rom_addr = unsigned'("10100110") else '0';
+  rom_word_eq_41 <= '1' when rom_addr = unsigned'("10100101") else '0';
+  rom_word_eq_42 <= '1' when rom_addr = unsigned'("10100100") else '0';
+  rom_word_eq_43 <= '1' when rom_addr = unsigned'("10100011") else '0';
+  rom_word_eq_44 <= '1' when rom_addr = unsigned'("10100010") else '0';
+  rom_word_eq_45 <= '1' when rom_addr = unsigned'("10100001") else '0';
+  rom_word_eq_46 <= '1' when rom_addr = unsigned'("10100000") else '0';
+  rom_word_eq_47 <= '1' when rom_addr = unsigned'("10011111") else '0';
+  rom_word_eq_48 <= '1' when rom_addr = unsigned'("10011110") else '0';
+  rom_word_eq_49 <= '1' when rom_addr = unsigned'("10011101") else '0';
+  rom_word_eq_50 <= '1' when rom_addr = unsigned'("10011100") else '0';
+  rom_word_eq_51 <= '1' when rom_addr = unsigned'("10011011") else '0';
+  rom_word_eq_52 <= '1' when rom_addr = unsigned'("10011010") else '0';
+  rom_word_eq_53 <= '1' when rom_addr = unsigned'("10011001") else '0';
+  rom_word_eq_54 <= '1' when rom_addr = unsigned'("10011000") else '0';
+  rom_word_eq_55 <= '1' when rom_addr = unsigned'("10010111") else '0';
+  rom_word_eq_56 <= '1' when rom_addr = unsigned'("10010110") else '0';
+  rom_word_eq_57 <= '1' when rom_addr = unsigned'("10010101") else '0';
+  rom_word_eq_58 <= '1' when rom_addr = unsigned'("10010100") else '0';
+  rom_word_eq_59 <= '1' when rom_addr = unsigned'("10010011") else '0';
+  rom_word_eq_60 <= '1' when rom_addr = unsigned'("10010010") else '0';
+  rom_word_eq_61 <= '1' when rom_addr = unsigned'("10010001") else '0';
+  rom_word_eq_62 <= '1' when rom_addr = unsigned'("10010000") else '0';
+  rom_word_eq_63 <= '1' when rom_addr = unsigned'("10001111") else '0';
+  rom_word_eq_64 <= '1' when rom_addr = unsigned'("10001110") else '0';
+  rom_word_eq_65 <= '1' when rom_addr = unsigned'("10001101") else '0';
+  rom_word_eq_66 <= '1' when rom_addr = unsigned'("10001100") else '0';
+  rom_word_eq_67 <= '1' when rom_addr = unsigned'("10001011") else '0';
+  rom_word_eq_68 <= '1' when rom_addr = unsigned'("10001010") else '0';
+  rom_word_eq_69 <= '1' when rom_addr = unsigned'("10001001") else '0';
+  rom_word_eq_70 <= '1' when rom_addr = unsigned'("10001000") else '0';
+  rom_word_eq_71 <= '1' when rom_addr = unsigned'("10000111") else '0';
+  rom_word_eq_72 <= '1' when rom_addr = unsigned'("10000110") else '0';
+  rom_word_eq_73 <= '1' when rom_addr = unsigned'("10000101") else '0';
+  rom_word_eq_74 <= '1' when rom_addr = unsigned'("10000100") else '0';
+  rom_word_eq_75 <= '1' when rom_addr = unsigned'("10000011") else '0';
+  rom_word_eq_76 <= '1' when rom_addr = unsigned'("10000010") else '0';
+  rom_word_eq_77 <= '1' when rom_addr = unsigned'("10000001") else '0';
+  rom_word_eq_78 <= '1' when rom_addr = unsigned'("10000000") else '0';
+  rom_word_eq_79 <= '1' when rom_addr = unsigned'("01111111") else '0';
+  rom_word_eq_80 <= '1' when rom_addr = unsigned'("01111110") else '0';
+  rom_word_eq_81 <= '1' when rom_addr = unsigned'("01111101") else '0';
+  rom_word_eq_82 <= '1' when rom_addr = unsigned'("01111100") else '0';
+  rom_word_eq_83 <= '1' when rom_addr = unsigned'("01111011") else '0';
+  rom_word_eq_84 <= '1' when rom_addr = unsigned'("01111010") else '0';
+  rom_word_eq_85 <= '1' when rom_addr = unsigned'("01111001") else '0';
+  rom_word_eq_86 <= '1' when rom_addr = unsigned'("01111000") else '0';
+  rom_word_eq_87 <= '1' when rom_addr = unsigned'("01110111") else '0';
+  rom_word_eq_88 <= '1' when rom_addr = unsigned'("01110110") else '0';
+  rom_word_eq_89 <= '1' when rom_addr = unsigned'("01110101") else '0';
+  rom_word_eq_90 <= '1' when rom_addr = unsigned'("01110100") else '0';
+  rom_word_eq_91 <= '1' when rom_addr = unsigned'("01110011") else '0';
+  rom_word_eq_92 <= '1' when rom_addr = unsigned'("01110010") else '0';
+  rom_word_eq_93 <= '1' when rom_addr = unsigned'("01110001") else '0';
+  rom_word_eq_94 <= '1' when rom_addr = unsigned'("01110000") else '0';
+  rom_word_eq_95 <= '1' when rom_addr = unsigned'("01101111") else '0';
+  rom_word_eq_96 <= '1' when rom_addr = unsigned'("01101110") else '0';
+  rom_word_eq_97 <= '1' when rom_addr = unsigned'("01101101") else '0';
+  rom_word_eq_98 <= '1' when rom_addr = unsigned'("01101100") else '0';
+  rom_word_eq_99 <= '1' when rom_addr = unsigned'("01101011") else '0';
+  rom_word_eq_100 <= '1' when rom_addr = unsigned'("01101010") else '0';
+  rom_word_eq_101 <= '1' when rom_addr = unsigned'("01101001") else '0';
+  rom_word_eq_102 <= '1' when rom_addr = unsigned'("01101000") else '0';
+  rom_word_eq_103 <= '1' when rom_addr = unsigned'("01100111") else '0';
+  rom_word_eq_104 <= '1' when rom_addr = unsigned'("01100110") else '0';
+  rom_word_eq_105 <= '1' when rom_addr = unsigned'("01100101") else '0';
+  rom_word_eq_106 <= '1' when rom_addr = unsigned'("01100100") else '0';
+  rom_word_eq_107 <= '1' when rom_addr = unsigned'("01100011") else '0';
+  rom_word_eq_108 <= '1' when rom_addr = unsigned'("01100010") else '0';
+  rom_word_eq_109 <= '1' when rom_addr = unsigned'("01100001") else '0';
+  rom_word_eq_110 <= '1' when rom_addr = unsigned'("01100000") else '0';
+  rom_word_eq_111 <= '1' when rom_addr = unsigned'("01011111") else '0';
+  rom_word_eq_112 <= '1' when rom_addr = unsigned'("01011110") else '0';
+  rom_word_eq_113 <= '1' when rom_addr = unsigned'("01011101") else '0';
+  rom_word_eq_114 <= '1' when rom_addr = unsigned'("01011100") else '0';
+  rom_word_eq_115 <= '1' when rom_addr = unsigned'("01011011") else '0';
+  rom_word_eq_116 <= '1' when rom_addr = unsigned'("01011010") else '0';
+  rom_word_eq_117 <= '1' when rom_addr = unsigned'("01011001") else '0';
+  rom_word_eq_118 <= '1' when rom_addr = unsigned'("01011000") else '0';
+  rom_word_eq_119 <= '1' when rom_addr = unsigned'("01010111") else '0';
+  rom_word_eq_120 <= '1' when rom_addr = unsigned'("01010110") else '0';
+  rom_word_eq_121 <= '1' when rom_addr = unsigned'("01010101") else '0';
+  rom_word_eq_122 <= '1' when rom_addr = unsigned'("01010100") else '0';
+  rom_word_eq_123 <= '1' when rom_addr = unsigned'("01010011") else '0';
+  rom_word_eq_124 <= '1' when rom_addr = unsigned'("01010010") else '0';
+  rom_word_eq_125 <= '1' when rom_addr = unsigned'("01010001") else '0';
+  rom_word_eq_126 <= '1' when rom_addr = unsigned'("01010000") else '0';
+  rom_word_eq_127 <= '1' when rom_addr = unsigned'("01001111") else '0';
+  rom_word_eq_128 <= '1' when rom_addr = unsigned'("01001110") else '0';
+  rom_word_eq_129 <= '1' when rom_addr = unsigned'("01001101") else '0';
+  rom_word_eq_130 <= '1' when rom_addr = unsigned'("01001100") else '0';
+  rom_word_eq_131 <= '1' when rom_addr = unsigned'("01001011") else '0';
+  rom_word_eq_132 <= '1' when rom_addr = unsigned'("01001010") else '0';
+  rom_word_eq_133 <= '1' when rom_addr = unsigned'("01001001") else '0';
+  rom_word_eq_134 <= '1' when rom_addr = unsigned'("01001000") else '0';
+  rom_word_eq_135 <= '1' when rom_addr = unsigned'("01000111") else '0';
+  rom_word_eq_136 <= '1' when rom_addr = unsigned'("01000110") else '0';
+  rom_word_eq_137 <= '1' when rom_addr = unsigned'("01000101") else '0';
+  rom_word_eq_138 <= '1' when rom_addr = unsigned'("01000100") else '0';
+  rom_word_eq_139 <= '1' when rom_addr = unsigned'("01000011") else '0';
+  rom_word_eq_140 <= '1' when rom_addr = unsigned'("01000010") else '0';
+  rom_word_eq_141 <= '1' when rom_addr = unsigned'("01000001") else '0';
+  rom_word_eq_142 <= '1' when rom_addr = unsigned'("01000000") else '0';
+  rom_word_eq_143 <= '1' when rom_addr = unsigned'("00111111") else '0';
+  rom_word_eq_144 <= '1' when rom_addr = unsigned'("00111110") else '0';
+  rom_word_eq_145 <= '1' when rom_addr = unsigned'("00111101") else '0';
+  rom_word_eq_146 <= '1' when rom_addr = unsigned'("00111100") else '0';
+  rom_word_eq_147 <= '1' when rom_addr = unsigned'("00111011") else '0';
+  rom_word_eq_148 <= '1' when rom_addr = unsigned'("00111010") else '0';
+  rom_word_eq_149 <= '1' when rom_addr = unsigned'("00111001") else '0';
+  rom_word_eq_150 <= '1' when rom_addr = unsigned'("00111000") else '0';
+  rom_word_eq_151 <= '1' when rom_addr = unsigned'("00110111") else '0';
+  rom_word_eq_152 <= '1' when rom_addr = unsigned'("00110110") else '0';
+  rom_word_eq_153 <= '1' when rom_addr = unsigned'("00110101") else '0';
+  rom_word_eq_154 <= '1' when rom_addr = unsigned'("00110100") else '0';
+  rom_word_eq_155 <= '1' when rom_addr = unsigned'("00110011") else '0';
+  rom_word_eq_156 <= '1' when rom_addr = unsigned'("00110010") else '0';
+  rom_word_eq_157 <= '1' when rom_addr = unsigned'("00110001") else '0';
+  rom_word_eq_158 <= '1' when rom_addr = unsigned'("00110000") else '0';
+  rom_word_eq_159 <= '1' when rom_addr = unsigned'("00101111") else '0';
+  rom_word_eq_160 <= '1' when rom_addr = unsigned'("00101110") else '0';
+  rom_word_eq_161 <= '1' when rom_addr = unsigned'("00101101") else '0';
+  rom_word_eq_162 <= '1' when rom_addr = unsigned'("00101100") else '0';
+  rom_word_eq_163 <= '1' when rom_addr = unsigned'("00101011") else '0';
+  rom_word_eq_164 <= '1' when rom_addr = unsigned'("00101010") else '0';
+  rom_word_eq_165 <= '1' when rom_addr = unsigned'("00101001") else '0';
+  rom_word_eq_166 <= '1' when rom_addr = unsigned'("00101000") else '0';
+  rom_word_eq_167 <= '1' when rom_addr = unsigned'("00100111") else '0';
+  rom_word_eq_168 <= '1' when rom_addr = unsigned'("00100110") else '0';
+  rom_word_eq_169 <= '1' when rom_addr = unsigned'("00100101") else '0';
+  rom_word_eq_170 <= '1' when rom_addr = unsigned'("00100100") else '0';
+  rom_word_eq_171 <= '1' when rom_addr = unsigned'("00100011") else '0';
+  rom_word_eq_172 <= '1' when rom_addr = unsigned'("00100010") else '0';
+  rom_word_eq_173 <= '1' when rom_addr = unsigned'("00100001") else '0';
+  rom_word_eq_174 <= '1' when rom_addr = unsigned'("00100000") else '0';
+  rom_word_eq_175 <= '1' when rom_addr = unsigned'("00011111") else '0';
+  rom_word_eq_176 <= '1' when rom_addr = unsigned'("00011110") else '0';
+  rom_word_eq_177 <= '1' when rom_addr = unsigned'("00011101") else '0';
+  rom_word_eq_178 <= '1' when rom_addr = unsigned'("00011100") else '0';
+  rom_word_eq_179 <= '1' when rom_addr = unsigned'("00011011") else '0';
+  rom_word_eq_180 <= '1' when rom_addr = unsigned'("00011010") else '0';
+  rom_word_eq_181 <= '1' when rom_addr = unsigned'("00011001") else '0';
+  rom_word_eq_182 <= '1' when rom_addr = unsigned'("00011000") else '0';
+  rom_word_eq_183 <= '1' when rom_addr = unsigned'("00010111") else '0';
+  rom_word_eq_184 <= '1' when rom_addr = unsigned'("00010110") else '0';
+  rom_word_eq_185 <= '1' when rom_addr = unsigned'("00010101") else '0';
+  rom_word_eq_186 <= '1' when rom_addr = unsigned'("00010100") else '0';
+  rom_word_eq_187 <= '1' when rom_addr = unsigned'("00010011") else '0';
+  rom_word_eq_188 <= '1' when rom_addr = unsigned'("00010010") else '0';
+  rom_word_eq_189 <= '1' when rom_addr = unsigned'("00010001") else '0';
+  rom_word_eq_190 <= '1' when rom_addr = unsigned'("00010000") else '0';
+  rom_word_eq_191 <= '1' when rom_addr = unsigned'("00001111") else '0';
+  rom_word_eq_192 <= '1' when rom_addr = unsigned'("00001110") else '0';
+  rom_word_eq_193 <= '1' when rom_addr = unsigned'("00001101") else '0';
+  rom_word_eq_194 <= '1' when rom_addr = unsigned'("00001100") else '0';
+  rom_word_eq_195 <= '1' when rom_addr = unsigned'("00001011") else '0';
+  rom_word_eq_196 <= '1' when rom_addr = unsigned'("00001010") else '0';
+  rom_word_eq_197 <= '1' when rom_addr = unsigned'("00001001") else '0';
+  rom_word_eq_198 <= '1' when rom_addr = unsigned'("00001000") else '0';
+  rom_word_eq_199 <= '1' when rom_addr = unsigned'("00000111") else '0';
+  rom_word_eq_200 <= '1' when rom_addr = unsigned'("00000110") else '0';
+  rom_word_eq_201 <= '1' when rom_addr = unsigned'("00000101") else '0';
+  rom_word_eq_202 <= '1' when rom_addr = unsigned'("00000100") else '0';
+  rom_word_eq_203 <= '1' when rom_addr = unsigned'("00000011") else '0';
+  rom_word_eq_204 <= '1' when rom_addr = unsigned'("00000010") else '0';
+  rom_word_eq_205 <= '1' when rom_addr = unsigned'("00000001") else '0';
+  rom_word_logic_not <= '1' when rom_addr = 0 else '0';
+  with rom_addr select rom_word_next <=
+      -- rom_word 0: next operands cordic (r2, r0, zero), arith (minus_l4, r5, r0)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000001010000011110010000000000000") when "00000000",
+      -- rom_word 1: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r8, r1)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000001010000100011110110000000000000") when "00000001",
+      -- rom_word 2: arith mac; next operands cordic (r2, r0, zero), arith (minus_l4, r15, r2)
+      unsigned'("00000000000000000000000000000000000000000000000000000000000010011010100011110110000000000000") when "00000010",
+      -- rom_word 3: arith mac; next operands cordic (r2, r0, zero), arith (r3, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100100000010110000000000000") when "00000011",
+      -- rom_word 4: arith asub; next operands cordic (r2, r0, zero), arith (r5, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100111000100110000000000000") when "00000100",
+      -- rom_word 5: arith neg; next operands cordic (r2, r0, zero), arith (r_out, r_out, minus_l2sq_plus_l3sq); arith result due: pwy (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001010011000000000001100100110010011001110000000000000") when "00000101",
+      -- rom_word 6: arith mac; next operands cordic (r_out, r0, zero), arith (r6, zero, zero); arith result due: pwx (unreachable); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000001001011000000000001110110100100000101110000000011100") when "00000110",
+      -- rom_word 7: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (l1, r_out, zero); arith result due: pwz (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000001011011000000000001110100110010011100110000001000001") when "00000111",
+      -- rom_word 8: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: cur1_wrapped (fail); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000000000000001000000000001110110100001000110110000000000000") when "00001000",
+      -- rom_word 9: arith neg; next operands cordic (r2, r0, zero), arith (r16, r16, minus_one); arith result due: may (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000001000001000000000001101011100010001110110000000000000") when "00001001",
+      -- rom_word 10: arith mac; next operands cordic (r2, r0, zero), arith (r0, r0, r_out); arith result due: H1_y (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010000011000000000001010000000100000000110000000000000") when "00001010",
+      -- rom_word 11: arith mac; next operands cordic (r2, r0, zero), arith (r17, r17, minus_one); arith result due: mny (fail); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000000000110001000000000001101011110100001111110000000000000") when "00001011",
+      -- rom_word 12: arith mac; next operands cordic (r2, r0, zero), arith (r16, r17, zero); arith result due: l1_minus_pwz (unreachable); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000000001100011000000000001110011110100001110110000000000000") when "00001100",
+      -- rom_word 13: arith mul; next operands cordic (r2, r0, zero), arith (r16, r7, r8); arith result due: moy (fail); r_out -> trace + r18
+      unsigned'("00000000100101100000000000000000000000000111001000000000000101001110011001110110000000000000") when "00001101",
+      -- rom_word 14: arith mac; next operands cordic (r2, r0, zero), arith (r6, r6, r_out); arith result due: chk_nn_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100001101000000000001010001100100000101110000000000000") when "00001110",
+      -- rom_word 15: arith mac; next operands cordic (r2, r0, zero), arith (r3, r3, r_out); arith result due: H1_xy (unreachable); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000010001011000000000001010000110100000010110000000000000") when "00001111",
+      -- rom_word 16: arith mac; next operands cordic (r2, r0, zero), arith (r7, r7, r_out); arith result due: chk_oo_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100100101000000000001010001110100000110110000000000000") when "00010000",
+      -- rom_word 17: arith mac; next operands cordic (r2, r0, zero), arith (r6, r7, r_out); arith result due: chk_no_z (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100111101000000000001010001110100000101110000000000000") when "00010001",
+      -- rom_word 18: arith mac; next operands cordic (r2, r0, zero), arith (r4, zero, zero); arith result due: chk_ax_1 (covered); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000001101010101000000000001110110100100000011110000000000000") when "00010010",
+      -- rom_word 19: arith asub; next operands cordic (r2, r0, zero), arith (r10, r10, r_out); arith result due: chk_nn_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100010101000000000001010010100111001000110000000000000") when "00010011",
+      -- rom_word 20: arith mac; next operands cordic (two_l2_l3, r_out, zero), arith (r_out, l3_over_two_l2l3, l2); arith result due: H1 (unreachable); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000010010011000000000001011101100100011001110001110100100") when "00010100",
+      -- rom_word 21: cordic hyp-vec; arith mac; next operands cordic (r2, r0, zero), arith (r11, r11, r_out); arith result due: chk_oo_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100101101000000000001010010110100001001110000001000011") when "00010101",
+      -- rom_word 22: arith mac; next operands cordic (r2, r0, zero), arith (r10, r11, r_out); arith result due: chk_no_yz (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101000101000000000001010010110100001000110000000000000") when "00010110",
+      -- rom_word 23: arith mac; next operands cordic (r2, r0, zero), arith (r16, zero, zero); arith result due: cur4_wrapped (fail); r_out -> trace + r20
+      unsigned'("00000000101001100000000000000000000000000011001000000000001110110100100001110110000000000000") when "00010111",
+      -- rom_word 24: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_nn (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100011101000000000001010110100010011001110000000000000") when "00011000",
+      -- rom_word 25: arith cneg; next operands cordic (r2, r0, zero), arith (r0, r17, r4); arith result due: H2 (fail); r_out -> trace + r4
+      unsigned'("00000000001001100000000000000000000000010110001000000000000011011110101000000110000000000000") when "00011001",
+      -- rom_word 26: arith mac; next operands cordic (r2, r0, zero), arith (r_out, zero, r_out); arith result due: chk_oo (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001100110101000000000001010110100100011001110000000000000") when "00011010",
+      -- rom_word 27: arith cneg; next operands cordic (r2, r0, zero), arith (r10, r17, r5); arith result due: chk_no (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001101001101000000000000100011110101001000110000000000000") when "00011011",
+      -- rom_word 28: arith mac; next operands cordic (r2, r0, zero), arith (r5, zero, r5); arith result due: mnz (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001100000001000000000000100110100100000100110000000000000") when "00011100",
+      -- rom_word 29: arith cneg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_nn_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110000101000000000001110100110101011111110000000000000") when "00011101",
+      -- rom_word 30: arith sub; next operands cordic (r2, r0, zero), arith (r10, zero, zero); arith result due: chk_ax (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101011101000000000001110110100001001000110000000000000") when "00011110",
+      -- rom_word 31: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_oo_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110010101000000000001110100110010011111110000000000000") when "00011111",
+      -- rom_word 32: arith sub; next operands cordic (r2, r0, zero), arith (r5, r11, r_out); arith result due: chk_ay_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101100101000000000001010010110001000100110000000000000") when "00100000",
+      -- rom_word 33: arith mac; next operands cordic (r2, r0, zero), arith (x_out, shoulder_tol, zero); cordic result due: phi1 (covered); arith result due: chk_no_abs (covered); x_out -> trace + r23; z_out -> trace + r22; r_out -> trace + r5
+      unsigned'("00000000001011110110110000000101111101110101101000011011011110110000100011010110000000000000") when "00100001",
+      -- rom_word 34: arith sub; next operands cordic (r2, r0, zero), arith (r6, r11, r15); arith result due: chk_nn_margin (covered); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000001110001101000000000000110010110001000101110000000000000") when "00100010",
+      -- rom_word 35: arith mac; next operands cordic (r2, r0, zero), arith (ortho_tol, r5, zero); arith result due: mnx (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001011111001000000000001110001010100011111110000000000000") when "00100011",
+      -- rom_word 36: arith sub; next operands cordic (r2, r0, zero), arith (r6, r_out, r_out); arith result due: chk_oo_margin (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110011101000000000001010100110001000101110000000000000") when "00100100",
+      -- rom_word 37: arith sel; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_ay (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001101101101000000000001001110100110010000110000000000000") when "00100101",
+      -- rom_word 38: arith cneg; next operands cordic (r2, r0, zero), arith (r22, r1, r_out); arith result due: shoulder_margin (fail); r_out -> trace + r6
+      unsigned'("00000000001101100000000000000000000000001110001000000000001010000010101010001110000000000000") when "00100110",
+      -- rom_word 39: arith sel; next operands cordic (r2, r0, zero), arith (r5, r7, r_out); arith result due: chk_az_1 (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101110101000000000001010001110110000100110000000000000") when "00100111",
+      -- rom_word 40: arith mac; next operands cordic (r2, r0, zero), arith (r21, zero, r21); arith result due: chk_no_margin (covered); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000001110110101000000000001001110100100010000110000000000000") when "00101000",
+      -- rom_word 41: arith cneg; next operands cordic (r2, r0, zero), arith (r_out, r5, r5); arith result due: chk_oo_fold (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001110100101000000000000100001010101011001110000000000000") when "00101001",
+      -- rom_word 42: arith sel; next operands cordic (r2, r0, zero), arith (ortho_tol, r_out, zero); arith result due: chk_ax_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111000101000000000001110100110110011111110000000000000") when "00101010",
+      -- rom_word 43: arith sub; next operands cordic (r8, r2, r_out), arith (r9, zero, zero); arith result due: theta1 (fail); r_out -> trace + r5
+      unsigned'("00000000001011100000000000000000000000001111001000000000001110110100001000111101100010000100") when "00101011",
+      -- rom_word 44: cordic circ-rot; arith asub; next operands cordic (r10, r0, r5), arith (r_out, zero, r_out); arith result due: chk_az (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001101111101000000000001010110100111011001100100000001001") when "00101100",
+      -- rom_word 45: cordic circ-rot; arith cneg; next operands cordic (r11, r18, r5), arith (ortho_tol, r_out, zero); arith result due: chk_ay_abs (covered); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001111011101000000000001110100110101011111100101010001101") when "00101101",
+      -- rom_word 46: cordic circ-rot; arith sub; next operands cordic (r2, r0, zero), arith (r12, zero, zero); arith result due: chk_no_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001110111101000000000001110110100001001010110000000000001") when "00101110",
+      -- rom_word 47: arith asub; next operands cordic (x_out, r19, zero), arith (x_out, l3_over_two_l2l3, zero); cordic result due: C3 (unreachable); arith result due: chk_ax_margin (covered); x_out -> trace + r7; r_out -> trace + r2
+      unsigned'("00000000000101100000000000000001111101111001101000100110111110101100111011010110001100100000") when "00101111",
+      -- rom_word 48: cordic circ-vec; arith mul; next operands cordic (r2, r0, zero), arith (r7, minus_l3_over_two_l2l3, zero); arith result due: cur5_wrapped (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000000000100001000000000001110101110011000110110000001000001") when "00110000",
+      -- rom_word 49: arith mul; next operands cordic (r2, r0, zero), arith (r0, r2, r2); arith result due: chk_az_abs (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111110101000000000000010000100011000000110000000000000") when "00110001",
+      -- rom_word 50: arith sel; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: chk_ay_margin (covered); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001111100101000000000001110110100110001011110000000000000") when "00110010",
+      -- rom_word 51: arith asub; next operands cordic (r2, r0, zero), arith (r14, zero, zero); arith result due: cur2_wrapped (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000000000001001000000000001110110100111001100110000000000000") when "00110011",
+      -- rom_word 52: arith asub; next operands cordic (r2, r0, zero), arith (r_out, r3, zero); arith result due: H3 (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000000010111001000000000001110000110111011001110000000000000") when "00110100",
+      -- rom_word 53: arith mul; next operands cordic (r2, r0, zero), arith (r_out, r23, zero); arith result due: minus_H3 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000011000001000000000001110100100011011001110000000000000") when "00110101",
+      -- rom_word 54: arith mul; next operands cordic (r2, r0, zero), arith (r21, r23, zero); arith result due: chk_ax_fold (covered); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001111010101000000000001110100100011010000110000000000000") when "00110110",
+      -- rom_word 55: arith mul; next operands cordic (r2, r0, zero), arith (r9, r3, zero); arith result due: cur3_wrapped (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000000010001000000000001110000110011000111110000000000000") when "00110111",
+      -- rom_word 56: arith mul; next operands cordic (r2, r0, zero), arith (r5, pi, zero); arith result due: cur6_wrapped (fail); r_out -> trace + r10
+      unsigned'("00000000010101100000000000000000000000000101001000000000001110101010011000100110000000000000") when "00111000",
+      -- rom_word 57: arith asub; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011110001000000000001010100100111000011110000000000000") when "00111001",
+      -- rom_word 58: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011100001000000000001010000110100000011110000000000000") when "00111010",
+      -- rom_word 59: arith mac; next operands cordic (r2, r0, zero), arith (r4, r3, r_out); arith result due: minus_H3_H4_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111100001000000000001010000110100000011110000000000000") when "00111011",
+      -- rom_word 60: arith mac; next operands cordic (r2, r0, zero), arith (r4, r23, r_out); arith result due: H3_g_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111110001000000000001010100100100000011110000000000000") when "00111100",
+      -- rom_word 61: arith mac; next operands cordic (r2, r0, zero), arith (r21, r2, r2); arith result due: theta1_flip (fail); r_out -> trace + r3
+      unsigned'("00000000000111100000000000000000000001011100001000000000000010000100100010000110000000000000") when "00111101",
+      -- rom_word 62: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011111001000000000001110110100110011001110000000000000") when "00111110",
+      -- rom_word 63: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000011101001000000000001110110100010011001110000000000000") when "00111111",
+      -- rom_word 64: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H5_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111101001000000000001110110100010011001110000000000000") when "01000000",
+      -- rom_word 65: arith neg; next operands cordic (r2, r0, zero), arith (r_out, zero, zero); arith result due: H6_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000111111001000000000001110110100010011001110000000000000") when "01000001",
+      -- rom_word 66: arith neg; next operands cordic (r2, r0, zero), arith (ortho_tol, r0, zero); arith result due: chk_ay_fold (covered); r_out -> trace + r0
+      unsigned'("00000000000001100000000000000000000001111101101000000000001110000000010011111110000000000000") when "01000010",
+      -- rom_word 67: arith sub; next operands cordic (r2, r0, zero), arith (r7, zero, zero); arith result due: minus_H6 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000000100000001000000000001110110100001000110110000000000000") when "01000011",
+      -- rom_word 68: arith neg; next operands cordic (r2, r_out, zero), arith (r5, r1, zero); arith result due: minus_H5 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000100001001000000000001110000010010000100110001110000000") when "01000100",
+      -- rom_word 69: cordic circ-vec; arith adist; next operands cordic (r2, r0, zero), arith (r3, r1, zero); arith result due: minus_H5_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000001001000000000001110000011000000010110000001000001") when "01000101",
+      -- rom_word 70: arith adist; next operands cordic (r_out, r2, zero), arith (zero, zero, zero); cordic result due: a1x (fail); arith result due: minus_H6_e1 (fail); x_out -> trace + r2; y_out -> trace + r18; r_out -> trace
+      unsigned'("00000000000000100000001001011000101101000000001000110110011110110101000100000110000010011100") when "01000110",
+      -- rom_word 71: cordic circ-vec; next operands cordic (r2, r0, zero), arith (r0, r_out, r_out); cordic result due: H7 (fail); arith result due: chk_az_margin (covered); x_out -> trace + r11; y_out -> trace; r_out -> trace
+      unsigned'("00000000000000100000000000001010111101111111101000110010011010100110000000000010000001000001") when "01000111",
+      -- rom_word 72: arith sel; next operands cordic (r2, r0, zero), arith (zero, zero, zero); cordic result due: o1x (fail); arith result due: minus_cur5_wrapped (fail); x_out -> trace + r23; y_out -> trace; r_out -> trace + r0
+      unsigned'("00000000000001100000000000001101111110001000001000110100011110110100110100000110000000000000") when "01001000",
+      -- rom_word 73: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta1 (fail); r_out -> trace + distance of branches 0,1,2,3
+      unsigned'("00001111000000100000000000000000000010000001001000000000001110110100000100000010000000000000") when "01001001",
+      -- rom_word 74: next operands cordic (r2, r0, zero), arith (pi, z_out, zero); cordic result due: theta3 (fail); arith result due: d_theta1_flip (fail); z_out -> trace + r22; r_out -> trace + distance of branches 4,5,6,7
+      unsigned'("11110000000000110110110000000000000010010011001000101000011110101000000011101010000000000000") when "01001010",
+      -- rom_word 75: arith asub; next operands cordic (r2, r0, zero), arith (r22, r9, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010010111010001110000000000000") when "01001011",
+      -- rom_word 76: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: pose_margin (covered); r_out -> trace + r1
+      unsigned'("00000000000011100000000000000000000010000000101000000000001110110101000100000110000000000000") when "01001100",
+      -- rom_word 79: next operands cordic (r2, r0, zero), arith (r_out, r9, zero); arith result due: theta3_e1 (fail); r_out -> trace + r9
+      unsigned'("00000000010011100000000000000000000000010101001000000000001110010010000011001010000000000000") when "01001111",
+      -- rom_word 80: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3 (fail); r_out -> trace + distance of branches 0,1,4,5
+      unsigned'("00110011000000100000000000000000000010000011001000000000001110110101000100000110000000000000") when "01010000",
+      -- rom_word 84: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta3_e1 (fail); r_out -> trace + distance of branches 2,3,6,7
+      unsigned'("11001100000000100000000000000000000010001100001000000000001110110100000100000010000000000000") when "01010100",
+      -- rom_word 95: next operands cordic (r2, r0, zero), arith (z_out, r22, zero); cordic result due: theta2 (fail); z_out -> trace + r4
+      unsigned'("00000000000000000100110000000000000000000000000001000100011110100010000011011010000000000000") when "01011111",
+      -- rom_word 96: arith asub; next operands cordic (r2, r0, zero), arith (pi, r4, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110001000111011101110000000000000") when "01100000",
+      -- rom_word 97: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r9, zero); cordic result due: theta2_e1 (fail); z_out -> trace + r12
+      unsigned'("00000000000000001100110000000000000000000000000010000100011110010010111011011110000000000000") when "01100001",
+      -- rom_word 98: arith asub; next operands cordic (r2, r0, zero), arith (pi, r12, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110011000111011101110000000000000") when "01100010",
+      -- rom_word 99: arith asub; next operands cordic (r2, r0, zero), arith (r4, r8, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110010000111000011110000000000000") when "01100011",
+      -- rom_word 100: arith adist; next operands cordic (r2, r15, r_out), arith (r12, r8, zero); arith result due: psi (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000100011001000000000001110010001000001010101100100000000") when "01100100",
+      -- rom_word 101: cordic circ-rot; arith adist; next operands cordic (r11, r16, r19), arith (r_out, r8, zero); arith result due: theta2_flip (fail); r_out -> trace + r21
+      unsigned'("00000000101011100000000000000000000001011101001000000000001110010001000011001101000110001101") when "01100101",
+      -- rom_word 102: cordic circ-rot; arith adist; next operands cordic (r2, r15, r_out), arith (zero, zero, zero); arith result due: psi_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001000011001000000000001110110101000100000101100100000001") when "01100110",
+      -- rom_word 103: cordic circ-rot; next operands cordic (r23, r17, r19), arith (r_out, r8, zero); arith result due: theta2_flip_e1 (fail); r_out -> trace + r8
+      unsigned'("00000000010001100000000000000000000001011110001000000000001110010000000011001001001000011001") when "01100111",
+      -- rom_word 104: cordic circ-rot; arith adist; next operands cordic (r11, r16, r2), arith (zero, zero, zero); arith result due: d_theta2 (fail); r_out -> trace + distance of branches 0,1
+      unsigned'("00000011000000100000000000000000000010000010001000000000001110110101000100000100000110001101") when "01101000",
+      -- rom_word 105: cordic circ-rot; next operands cordic (r23, r17, r2), arith (zero, zero, zero); arith result due: d_theta2_e1 (fail); r_out -> trace + distance of branches 2,3
+      unsigned'("00001100000000100000000000000000000010001011001000000000001110110100000100000000001000011001") when "01101001",
+      -- rom_word 106: cordic circ-rot; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip (fail); r_out -> trace + distance of branches 6,7
+      unsigned'("11000000000000100000000000000000000010010111001000000000001110110100000100000010000000000001") when "01101010",
+      -- rom_word 108: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta2_flip_e1 (fail); r_out -> trace + distance of branches 4,5
+      unsigned'("00110000000000100000000000000000000010010100001000000000001110110100000100000010000000000000") when "01101100",
+      -- rom_word 127: next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x (fail); x_out -> trace; y_out -> trace + r2
+      unsigned'("00000000000000000000000001011000000100000000000001001100011110110100000011010010000000000000") when "01111111",
+      -- rom_word 128: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r2); cordic result due: H8 (fail); x_out -> trace; y_out -> trace + r11
+      unsigned'("00000000000000000000000101111000000100000000000001001000010010110100010011010110000000000000") when "10000000",
+      -- rom_word 129: arith cneg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ab_x_e1 (fail); x_out -> trace; y_out -> trace + r15
+      unsigned'("00000000000000000000000111111000000100000000000010001100011110110100101011010110000000000000") when "10000001",
+      -- rom_word 130: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, zero); cordic result due: ob_x (fail); x_out -> trace; y_out -> trace + r13
+      unsigned'("00000000000000000000000110111000000100000000000001001010011110110100010011010110000000000000") when "10000010",
+      -- rom_word 131: arith neg; next operands cordic (r2, r0, zero), arith (x_out, zero, r15); cordic result due: H8_e1 (fail); x_out -> trace; y_out -> trace + r23
+      unsigned'("00000000000000000000001011111000000100000000000010001000010110110100010011010110000000000000") when "10000011",
+      -- rom_word 132: arith cneg; next operands cordic (r_out, r18, zero), arith (x_out, zero, zero); cordic result due: ob_x_e1 (fail); arith result due: minus_ab_x (fail); x_out -> trace; y_out -> trace + r14; r_out -> trace
+      unsigned'("00000000000000100000000111011000000100100111001010001010011110110100101011010110001010011100") when "10000100",
+      -- rom_word 133: cordic circ-vec; arith neg; next operands cordic (r2, r0, zero), arith (r13, zero, zero); arith result due: sing_n (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000000101101001000000000001110110100010001011110000001000001") when "10000101",
+      -- rom_word 134: arith neg; next operands cordic (r_out, r18, zero), arith (r14, zero, zero); arith result due: minus_ab_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001000111001000000000001110110100010001100110001010011100") when "10000110",
+      -- rom_word 135: cordic circ-vec; arith neg; next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101110001000000000001110110100010100000110001111010101") when "10000111",
+      -- rom_word 136: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: sing_n_e1 (fail); r_out -> trace + r19
+      unsigned'("00000000100111100000000000000000000001001101001000000000001110110100000100000010000001000001") when "10001000",
+      -- rom_word 137: next operands cordic (r19, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_x_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001110001000000000001110110100000100000010001110010100") when "10001001",
+      -- rom_word 138: cordic circ-vec; next operands cordic (r11, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000101010001000000000001110110100000100000010001111001101") when "10001010",
+      -- rom_word 139: cordic circ-vec; next operands cordic (r23, r_out, zero), arith (zero, zero, zero); arith result due: minus_ob_y_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001001010001000000000001110110100000100000010001111011001") when "10001011",
+      -- rom_word 140: cordic circ-vec; next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000001000001") when "10001100",
+      -- rom_word 158: next operands cordic (r2, r0, zero), arith (zero, zero, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110110100000100000010000000000000") when "10011110" | "10011101" | "10011100" | "10011011" | "10011010" | "10011001" | "10011000" | "10010111" | "10010110" | "10010101" | "10010100" | "10010011" | "10010010" | "10010001" | "10010000" | "10001111" | "10001110" | "10001101" | "01111110" | "01111101" | "01111100" | "01111011" | "01111010" | "01111001" | "01111000" | "01110111" | "01110110" | "01110101" | "01110100" | "01110011" | "01110010" | "01110001" | "01110000" | "01101111" | "01101110" | "01101101" | "01101011" | "01011110" | "01011101" | "01011100" | "01011011" | "01011010" | "01011001" | "01011000" | "01010111" | "01010110" | "01010101" | "01010011" | "01010010" | "01010001" | "01001110" | "01001101",
+      -- rom_word 159: next operands cordic (r2, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4 (covered); x_out -> trace; z_out -> trace + r11
+      unsigned'("00000000000000001011110000000000000100000000000001010001011110110010000011010010010000000000") when "10011111",
+      -- rom_word 160: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (r11, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010001001001110000001000001") when "10100000",
+      -- rom_word 161: arith asub; next operands cordic (r15, x_out, zero), arith (x_out, wrist_tol, zero); cordic result due: phi4_e1 (covered); x_out -> trace; z_out -> trace + r13
+      unsigned'("00000000000000001101110000000000000100000000000010010001011110110010111011010110010000010000") when "10100001",
+      -- rom_word 162: cordic circ-vec; arith sub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum (fail); z_out -> trace
+      unsigned'("00000000000000000000010000000000000000000000000001011110011110100000001011011110000001000001") when "10100010",
+      -- rom_word 163: arith asub; next operands cordic (r2, r0, zero), arith (r13, pi, zero)
+      unsigned'("00000000000000000000000000000000000000000000000000000000001110101010111001011110000000000000") when "10100011",
+      -- rom_word 164: arith asub; next operands cordic (r2, r0, zero), arith (z_out, r20, zero); cordic result due: wrist_sum_e1 (fail); arith result due: wrist_margin (fail); z_out -> trace; r_out -> trace + r18
+      unsigned'("00000000100101100000010000000000000000101100001010011110011110100000111011011110000000000000") when "10100100",
+      -- rom_word 165: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec (covered); arith result due: phi4_flip (fail); z_out -> trace + r16; r_out -> trace + r14
+      unsigned'("00000000011101110000110000000000000000110010001001010111011110101010111011011110000000000000") when "10100101",
+      -- rom_word 166: arith asub; next operands cordic (r2, r0, zero), arith (z_out, pi, zero); cordic result due: theta6_vec_e1 (covered); arith result due: wrist_margin_e1 (fail); z_out -> trace + r17; r_out -> trace + r19
+      unsigned'("00000000100111110001110000000000000001001100001010010111011110101010111011011110000000000000") when "10100110",
+      -- rom_word 167: arith asub; next operands cordic (r2, r0, zero), arith (r_out, zero, r2); arith result due: wrist_rest (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000000110000001000000000000010110100111011001110000000000000") when "10100111",
+      -- rom_word 168: arith cneg; next operands cordic (r2, r0, zero), arith (r11, r20, r18); arith result due: phi4_flip_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010010001000000000000111100000101001001110000000000000") when "10101000",
+      -- rom_word 169: arith sel; next operands cordic (r2, r0, zero), arith (r_out, zero, r15); arith result due: wrist_rest_e1 (fail); r_out -> trace
+      unsigned'("00000000000000100000000000000000000001010000001000000000000110110100110011001110000000000000") when "10101001",
+      -- rom_word 170: arith cneg; next operands cordic (r2, r0, zero), arith (r14, r20, r18); arith result due: theta6_vec_flip (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000110011001000000000000111100000101001100110000000000000") when "10101010",
+      -- rom_word 171: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, r19); arith result due: theta6_vec_flip_e1 (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000001010011001000000000001000100000110001011110000000000000") when "10101011",
+      -- rom_word 172: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110001001000000000001110101010110011001110000000000000") when "10101100",
+      -- rom_word 173: arith asub; next operands cordic (r2, r0, zero), arith (r16, r15, r18); arith result due: theta4 (fail); r_out -> trace + r13
+      unsigned'("00000000011011100000000000000000000000110101001000000000000111011010111001110110000000000000") when "10101101",
+      -- rom_word 174: arith sel; next operands cordic (r2, r0, zero), arith (r_out, pi, zero); arith result due: theta6_sing_e1 (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000001010001001000000000001110101010110011001110000000000000") when "10101110",
+      -- rom_word 175: arith asub; next operands cordic (r2, r0, zero), arith (r14, r15, r18); arith result due: theta4_flip (fail); r_out -> trace + r15
+      unsigned'("00000000011111100000000000000000000000110110001000000000000111011010111001100110000000000000") when "10101111",
+      -- rom_word 176: arith sel; next operands cordic (r2, r0, zero), arith (r2, r20, r19); arith result due: theta4_e1 (fail); r_out -> trace + r2
+      unsigned'("00000000000101100000000000000000000001010101001000000000001000100000110000001110000000000000") when "10110000",
+      -- rom_word 177: arith sel; next operands cordic (r2, r0, zero), arith (r16, r_out, r18); arith result due: theta6_sing_flip (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000110100001000000000000111100110110001110110000000000000") when "10110001",
+      -- rom_word 178: arith sel; next operands cordic (r2, r0, zero), arith (r14, r16, r18); arith result due: theta6 (fail); r_out -> trace + r14
+      unsigned'("00000000011101100000000000000000000000111000001000000000000111011100110001100110000000000000") when "10110010",
+      -- rom_word 179: arith sel; next operands cordic (r2, r0, zero), arith (r17, r23, r19); arith result due: theta6_sing_flip_e1 (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000001010100001000000000001000100100110001111110000000000000") when "10110011",
+      -- rom_word 180: arith sel; next operands cordic (r2, r0, zero), arith (r11, r23, r19); arith result due: theta6_w (fail); r_out -> trace + r23
+      unsigned'("00000000101111100000000000000000000000111001001000000000001000100100110001001110000000000000") when "10110100",
+      -- rom_word 181: arith sel; next operands cordic (r2, r0, zero), arith (r17, r16, r19); arith result due: theta4_flip_e1 (fail); r_out -> trace + r17
+      unsigned'("00000000100011100000000000000000000001010110001000000000001000011100110001111110000000000000") when "10110101",
+      -- rom_word 182: arith sel; next operands cordic (r2, r0, zero), arith (r11, r16, r19); arith result due: theta6_s (fail); r_out -> trace + r11
+      unsigned'("00000000010111100000000000000000000000111010001000000000001000011100110001001110000000000000") when "10110110",
+      -- rom_word 183: arith sel; next operands cordic (r2, r0, zero), arith (r13, r20, zero); arith result due: theta6_sw (fail); r_out -> trace + r16
+      unsigned'("00000000100001100000000000000000000000111011001000000000001110100000110001011110000000000000") when "10110111",
+      -- rom_word 184: arith adist; next operands cordic (r2, r0, zero), arith (r14, r10, zero); arith result due: theta6_e1 (fail); r_out -> trace + r24
+      unsigned'("00000000110001100000000000000000000001011000001000000000001110010101000001100110000000000000") when "10111000",
+      -- rom_word 185: arith adist; next operands cordic (r2, r0, zero), arith (r15, r20, zero); arith result due: theta6_w_e1 (fail); r_out -> trace + r25
+      unsigned'("00000000110011100000000000000000000001011001001000000000001110100001000001101110000000000000") when "10111001",
+      -- rom_word 186: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5 (fail); arith result due: theta6_s_e1 (fail); z_out -> trace + r26; r_out -> trace + r27
+      unsigned'("00000000110111111010110000000000000001011010001001010010011110101001000100000110000000000000") when "10111010",
+      -- rom_word 187: arith asub; next operands cordic (r2, r0, zero), arith (r26, r7, zero); arith result due: theta6_sw_e1 (fail); r_out -> trace + r28
+      unsigned'("00000000111001100000000000000000000001011011001000000000001110001110111010101110000000000000") when "10111011",
+      -- rom_word 188: arith adist; next operands cordic (r2, r0, zero), arith (zero, z_out, zero); cordic result due: theta5_e1 (fail); arith result due: d_theta4 (fail); z_out -> trace + r29; r_out -> trace + distance of branches 0,7
+      unsigned'("10000001000000111101110000000000000010000100001010010010011110101001000100000110000000000000") when "10111100",
+      -- rom_word 189: arith asub; next operands cordic (r2, r0, zero), arith (r26, r0, zero); arith result due: d_theta6 (fail); r_out -> trace + distance of branches 0
+      unsigned'("00000001000000100000000000000000000010000110001000000000001110000000111010101110000000000000") when "10111101",
+      -- rom_word 190: arith adist; next operands cordic (r2, r0, zero), arith (r23, r10, zero); arith result due: d_theta4_flip (fail); r_out -> trace + distance of branches 1,6
+      unsigned'("01000010000000100000000000000000000010000111001000000000001110010101000010010110000000000000") when "10111110",
+      -- rom_word 191: arith adist; next operands cordic (r2, r0, zero), arith (r2, r20, zero); arith result due: theta5_flip (fail); r_out -> trace + r30
+      unsigned'("00000000111101100000000000000000000000110111001000000000001110100001000000001110000000000000") when "10111111",
+      -- rom_word 192: arith adist; next operands cordic (r2, r0, zero), arith (r29, r7, zero); arith result due: d_theta5 (fail); r_out -> trace + distance of branches 0,6
+      unsigned'("01000001000000100000000000000000000010000101001000000000001110001111000011000110000000000000") when "11000000",
+      -- rom_word 193: arith adist; next operands cordic (r2, r0, zero), arith (r24, r10, zero); arith result due: theta5_flip_e1 (fail); r_out -> trace + r7
+      unsigned'("00000000001111100000000000000000000001010111001000000000001110010101000010011110000000000000") when "11000001",
+      -- rom_word 194: arith adist; next operands cordic (r2, r0, zero), arith (r17, r20, zero); arith result due: d_theta5_flip (fail); r_out -> trace + distance of branches 1,7
+      unsigned'("10000010000000100000000000000000000010001001001000000000001110100001000001111110000000000000") when "11000010",
+      -- rom_word 195: arith adist; next operands cordic (r2, r0, zero), arith (r29, r0, zero); arith result due: d_theta6_w (fail); r_out -> trace + distance of branches 1
+      unsigned'("00000010000000100000000000000000000010001010001000000000001110000001000011000110000000000000") when "11000011",
+      -- rom_word 196: arith adist; next operands cordic (r2, r0, zero), arith (r25, r10, zero); arith result due: d_theta4_e1 (fail); r_out -> trace + distance of branches 2,5
+      unsigned'("00100100000000100000000000000000000010001101001000000000001110010101000010100110000000000000") when "11000100",
+      -- rom_word 197: arith adist; next operands cordic (r2, r0, zero), arith (r27, r10, zero); arith result due: d_theta5_e1 (fail); r_out -> trace + distance of branches 2,4
+      unsigned'("00010100000000100000000000000000000010001110001000000000001110010101000010110110000000000000") when "11000101",
+      -- rom_word 198: arith adist; next operands cordic (r2, r0, zero), arith (r28, r10, zero); arith result due: d_theta6_e1 (fail); r_out -> trace + distance of branches 2
+      unsigned'("00000100000000100000000000000000000010001111001000000000001110010101000010111110000000000000") when "11000110",
+      -- rom_word 199: arith adist; next operands cordic (r2, r0, zero), arith (r11, r10, zero); arith result due: d_theta4_flip_e1 (fail); r_out -> trace + distance of branches 3,4
+      unsigned'("00011000000000100000000000000000000010010000001000000000001110010101000001001110000000000000") when "11000111",
+      -- rom_word 200: arith adist; next operands cordic (r2, r0, zero), arith (r16, r10, zero); arith result due: d_theta5_flip_e1 (fail); r_out -> trace + distance of branches 3,5
+      unsigned'("00101000000000100000000000000000000010010001001000000000001110010101000001110110000000000000") when "11001000",
+      -- rom_word 201: arith adist; next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_w_e1 (fail); r_out -> trace + distance of branches 3
+      unsigned'("00001000000000100000000000000000000010010010001000000000001110110101000100000110000000000000") when "11001001",
+      -- rom_word 202: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s_e1 (fail); r_out -> trace + distance of branches 4
+      unsigned'("00010000000000100000000000000000000010010101001000000000001110110100000100000010000000000000") when "11001010",
+      -- rom_word 203: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw_e1 (fail); r_out -> trace + distance of branches 5
+      unsigned'("00100000000000100000000000000000000010010110001000000000001110110100000100000010000000000000") when "11001011",
+      -- rom_word 204: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_s (fail); r_out -> trace + distance of branches 6
+      unsigned'("01000000000000100000000000000000000010011000001000000000001110110100000100000010000000000000") when "11001100",
+      -- rom_word 205: next operands cordic (r2, r0, zero), arith (zero, zero, zero); arith result due: d_theta6_sw (fail); r_out -> trace + distance of branches 7
+      unsigned'("10000000000000100000000000000000000010011001001000000000001110110100000100000010000000000000") when "11001101",
+      unsigned'("00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000") when others;
+  rom_word_reduce_or <= '1' when unsigned'(rom_word_eq_129 & rom_word_eq_128 & rom_word_eq_125 &
+        rom_word_eq_124 & rom_word_eq_123 & rom_word_eq_121 & rom_word_eq_120 & rom_word_eq_119 &
+        rom_word_eq_118 & rom_word_eq_117 & rom_word_eq_116 & rom_word_eq_115 & rom_word_eq_114 &
+        rom_word_eq_113 & rom_word_eq_112 & rom_word_eq_99 & rom_word_eq_97 & rom_word_eq_96 &
+        rom_word_eq_95 & rom_word_eq_94 & rom_word_eq_93 & rom_word_eq_92 & rom_word_eq_91 &
+        rom_word_eq_90 & rom_word_eq_89 & rom_word_eq_88 & rom_word_eq_87 & rom_word_eq_86 &
+        rom_word_eq_85 & rom_word_eq_84 & rom_word_eq_83 & rom_word_eq_82 & rom_word_eq_81 &
+        rom_word_eq_80 & rom_word_eq_65 & rom_word_eq_64 & rom_word_eq_63 & rom_word_eq_62 &
+        rom_word_eq_61 & rom_word_eq_60 & rom_word_eq_59 & rom_word_eq_58 & rom_word_eq_57 &
+        rom_word_eq_56 & rom_word_eq_55 & rom_word_eq_54 & rom_word_eq_53 & rom_word_eq_52 &
+        rom_word_eq_51 & rom_word_eq_50 & rom_word_eq_49 & rom_word_eq_48) /= 0 else '0';
 
   -- ==== trace ====
-  t1 <= trace_row + resize(word(56 downto 56), 8);
-  t2 <= t1 + resize(word(63 downto 63), 8);
-  t3 <= t2 + resize(word(70 downto 70), 8);
-  t4 <= t3 + resize(word(77 downto 77), 8);
-  t447 <= t4 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t447;
-  trace_row_next <= trace_row_mux when t219 = '1' else t447;
+  t2 <= trace_row + resize(r53(49 downto 49), 8);
+  t3 <= t2 + resize(r53(56 downto 56), 8);
+  t4 <= t3 + resize(r53(63 downto 63), 8);
+  t5 <= t4 + resize(r53(70 downto 70), 8);
+  t454 <= t5 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t454;
+  trace_row_next <= trace_row_mux when t228 = '1' else t454;
 
   -- ==== rf1 ====
-  t70 <= '1' when word(83 downto 79) = unsigned'("00001") else '0';
-  t15 <= t51 and t70;
-  t146 <= unsigned(arith_r_out) when t15 = '1' else rf1;
-  rf1_mux <= h_px when start_req = '1' else t146;
-  rf1_next <= rf1_mux when t219 = '1' else t146;
+  t75 <= '1' when r53(76 downto 72) = unsigned'("00001") else '0';
+  t16 <= t52 and t75;
+  t152 <= unsigned(arith_r_out) when t16 = '1' else rf1;
+  rf1_mux <= h_px when start_req = '1' else t152;
+  rf1_next <= rf1_mux when t228 = '1' else t152;
 
   -- ==== rf2 ====
-  t71 <= '1' when word(62 downto 58) = unsigned'("00010") else '0';
-  t16 <= t46 and t71;
-  t72 <= '1' when word(69 downto 65) = unsigned'("00010") else '0';
-  t17 <= t47 and t72;
-  t73 <= '1' when word(83 downto 79) = unsigned'("00010") else '0';
-  t18 <= t51 and t73;
-  t145 <= unsigned(cordic_x_out) when t16 = '1' else rf2;
-  t144 <= unsigned(cordic_y_out) when t17 = '1' else t145;
-  t143 <= unsigned(arith_r_out) when t18 = '1' else t144;
-  rf2_mux <= h_pz when start_req = '1' else t143;
-  rf2_next <= rf2_mux when t219 = '1' else t143;
+  t76 <= '1' when r53(55 downto 51) = unsigned'("00010") else '0';
+  t17 <= t47 and t76;
+  t77 <= '1' when r53(62 downto 58) = unsigned'("00010") else '0';
+  t18 <= t48 and t77;
+  t78 <= '1' when r53(76 downto 72) = unsigned'("00010") else '0';
+  t19 <= t52 and t78;
+  t151 <= unsigned(cordic_x_out) when t17 = '1' else rf2;
+  t150 <= unsigned(cordic_y_out) when t18 = '1' else t151;
+  t149 <= unsigned(arith_r_out) when t19 = '1' else t150;
+  rf2_mux <= h_pz when start_req = '1' else t149;
+  rf2_next <= rf2_mux when t228 = '1' else t149;
 
   -- ==== rf3 ====
-  t74 <= '1' when word(83 downto 79) = unsigned'("00011") else '0';
-  t19 <= t51 and t74;
-  t142 <= unsigned(arith_r_out) when t19 = '1' else rf3;
-  rf3_mux <= h_cur1 when start_req = '1' else t142;
-  rf3_next <= rf3_mux when t219 = '1' else t142;
+  t79 <= '1' when r53(76 downto 72) = unsigned'("00011") else '0';
+  t20 <= t52 and t79;
+  t148 <= unsigned(arith_r_out) when t20 = '1' else rf3;
+  rf3_mux <= h_cur1 when start_req = '1' else t148;
+  rf3_next <= rf3_mux when t228 = '1' else t148;
 
   -- ==== rf4 ====
-  t75 <= '1' when word(76 downto 72) = unsigned'("00100") else '0';
-  t20 <= t50 and t75;
-  t76 <= '1' when word(83 downto 79) = unsigned'("00100") else '0';
-  t21 <= t51 and t76;
-  t141 <= unsigned(cordic_z_out) when t20 = '1' else rf4;
-  t140 <= unsigned(arith_r_out) when t21 = '1' else t141;
-  rf4_mux <= h_cur4 when start_req = '1' else t140;
-  rf4_next <= rf4_mux when t219 = '1' else t140;
+  t80 <= '1' when r53(69 downto 65) = unsigned'("00100") else '0';
+  t21 <= t51 and t80;
+  t81 <= '1' when r53(76 downto 72) = unsigned'("00100") else '0';
+  t22 <= t52 and t81;
+  t147 <= unsigned(cordic_z_out) when t21 = '1' else rf4;
+  t146 <= unsigned(arith_r_out) when t22 = '1' else t147;
+  rf4_mux <= h_cur4 when start_req = '1' else t146;
+  rf4_next <= rf4_mux when t228 = '1' else t146;
 
   -- ==== rf5 ====
-  t77 <= '1' when word(83 downto 79) = unsigned'("00101") else '0';
-  t22 <= t51 and t77;
-  t139 <= unsigned(arith_r_out) when t22 = '1' else rf5;
-  rf5_mux <= h_ay when start_req = '1' else t139;
-  rf5_next <= rf5_mux when t219 = '1' else t139;
-
-  -- ==== cordic z ====
-  cordic_z_in_2 <= signed(cordic_z_in);
-  cordic_z_in_mux <= unsigned(arith_r_out) when word(11) = '1' else rf19;
-  cordic_z_in_mux_2 <= rf5 when word(11) = '1' else rf2;
-  cordic_z_in_next <= cordic_z_in_mux when word(12) = '1' else cordic_z_in_mux_2;
-  cordic_z_in_reduce_or <= '1' when unsigned'(word(13) & rst) /= 0 else '0';
+  t82 <= '1' when r53(76 downto 72) = unsigned'("00101") else '0';
+  t23 <= t52 and t82;
+  t145 <= unsigned(arith_r_out) when t23 = '1' else rf5;
+  rf5_mux <= h_ay when start_req = '1' else t145;
+  rf5_next <= rf5_mux when t228 = '1' else t145;
 
   -- ==== rf6 ====
-  t78 <= '1' when word(83 downto 79) = unsigned'("00110") else '0';
-  t23 <= t51 and t78;
-  t138 <= unsigned(arith_r_out) when t23 = '1' else rf6;
-  rf6_mux <= h_ny when start_req = '1' else t138;
-  rf6_next <= rf6_mux when t219 = '1' else t138;
+  t83 <= '1' when r53(76 downto 72) = unsigned'("00110") else '0';
+  t24 <= t52 and t83;
+  t144 <= unsigned(arith_r_out) when t24 = '1' else rf6;
+  rf6_mux <= h_ny when start_req = '1' else t144;
+  rf6_next <= rf6_mux when t228 = '1' else t144;
 
   -- ==== rf7 ====
-  t79 <= '1' when word(62 downto 58) = unsigned'("00111") else '0';
-  t24 <= t46 and t79;
-  t80 <= '1' when word(83 downto 79) = unsigned'("00111") else '0';
-  t25 <= t51 and t80;
-  t137 <= unsigned(cordic_x_out) when t24 = '1' else rf7;
-  t136 <= unsigned(arith_r_out) when t25 = '1' else t137;
-  rf7_mux <= h_oy when start_req = '1' else t136;
-  rf7_next <= rf7_mux when t219 = '1' else t136;
+  t84 <= '1' when r53(55 downto 51) = unsigned'("00111") else '0';
+  t25 <= t47 and t84;
+  t85 <= '1' when r53(76 downto 72) = unsigned'("00111") else '0';
+  t26 <= t52 and t85;
+  t143 <= unsigned(cordic_x_out) when t25 = '1' else rf7;
+  t142 <= unsigned(arith_r_out) when t26 = '1' else t143;
+  rf7_mux <= h_oy when start_req = '1' else t142;
+  rf7_next <= rf7_mux when t228 = '1' else t142;
 
   -- ==== rf8 ====
-  t81 <= '1' when word(83 downto 79) = unsigned'("01000") else '0';
-  t26 <= t51 and t81;
-  t135 <= unsigned(arith_r_out) when t26 = '1' else rf8;
-  rf8_mux <= h_ax when start_req = '1' else t135;
-  rf8_next <= rf8_mux when t219 = '1' else t135;
+  t86 <= '1' when r53(76 downto 72) = unsigned'("01000") else '0';
+  t27 <= t52 and t86;
+  t141 <= unsigned(arith_r_out) when t27 = '1' else rf8;
+  rf8_mux <= h_ax when start_req = '1' else t141;
+  rf8_next <= rf8_mux when t228 = '1' else t141;
 
   -- ==== rf9 ====
-  t82 <= '1' when word(83 downto 79) = unsigned'("01001") else '0';
-  t27 <= t51 and t82;
-  t134 <= unsigned(arith_r_out) when t27 = '1' else rf9;
-  rf9_mux <= h_cur5 when start_req = '1' else t134;
-  rf9_next <= rf9_mux when t219 = '1' else t134;
+  t87 <= '1' when r53(76 downto 72) = unsigned'("01001") else '0';
+  t28 <= t52 and t87;
+  t140 <= unsigned(arith_r_out) when t28 = '1' else rf9;
+  rf9_mux <= h_cur5 when start_req = '1' else t140;
+  rf9_next <= rf9_mux when t228 = '1' else t140;
 
   -- ==== rf10 ====
-  t83 <= '1' when word(83 downto 79) = unsigned'("01010") else '0';
-  t28 <= t51 and t83;
-  t133 <= unsigned(arith_r_out) when t28 = '1' else rf10;
-  rf10_mux <= h_nx when start_req = '1' else t133;
-  rf10_next <= rf10_mux when t219 = '1' else t133;
+  t88 <= '1' when r53(76 downto 72) = unsigned'("01010") else '0';
+  t29 <= t52 and t88;
+  t139 <= unsigned(arith_r_out) when t29 = '1' else rf10;
+  rf10_mux <= h_nx when start_req = '1' else t139;
+  rf10_next <= rf10_mux when t228 = '1' else t139;
 
   -- ==== rf11 ====
-  t84 <= '1' when word(62 downto 58) = unsigned'("01011") else '0';
-  t29 <= t46 and t84;
-  t85 <= '1' when word(69 downto 65) = unsigned'("01011") else '0';
-  t30 <= t47 and t85;
-  t86 <= '1' when word(76 downto 72) = unsigned'("01011") else '0';
-  t31 <= t50 and t86;
-  t87 <= '1' when word(83 downto 79) = unsigned'("01011") else '0';
-  t32 <= t51 and t87;
-  t132 <= unsigned(cordic_x_out) when t29 = '1' else rf11;
-  t131 <= unsigned(cordic_y_out) when t30 = '1' else t132;
-  t130 <= unsigned(cordic_z_out) when t31 = '1' else t131;
-  t129 <= unsigned(arith_r_out) when t32 = '1' else t130;
-  rf11_mux <= h_ox when start_req = '1' else t129;
-  rf11_next <= rf11_mux when t219 = '1' else t129;
+  t89 <= '1' when r53(55 downto 51) = unsigned'("01011") else '0';
+  t30 <= t47 and t89;
+  t90 <= '1' when r53(62 downto 58) = unsigned'("01011") else '0';
+  t31 <= t48 and t90;
+  t91 <= '1' when r53(69 downto 65) = unsigned'("01011") else '0';
+  t32 <= t51 and t91;
+  t92 <= '1' when r53(76 downto 72) = unsigned'("01011") else '0';
+  t33 <= t52 and t92;
+  t138 <= unsigned(cordic_x_out) when t30 = '1' else rf11;
+  t137 <= unsigned(cordic_y_out) when t31 = '1' else t138;
+  t136 <= unsigned(cordic_z_out) when t32 = '1' else t137;
+  t135 <= unsigned(arith_r_out) when t33 = '1' else t136;
+  rf11_mux <= h_ox when start_req = '1' else t135;
+  rf11_next <= rf11_mux when t228 = '1' else t135;
 
   -- ==== rf12 ====
-  t88 <= '1' when word(76 downto 72) = unsigned'("01100") else '0';
-  t33 <= t50 and t88;
-  t128 <= unsigned(cordic_z_out) when t33 = '1' else rf12;
-  rf12_mux <= h_cur2 when start_req = '1' else t128;
-  rf12_next <= rf12_mux when t219 = '1' else t128;
+  t93 <= '1' when r53(69 downto 65) = unsigned'("01100") else '0';
+  t34 <= t51 and t93;
+  t134 <= unsigned(cordic_z_out) when t34 = '1' else rf12;
+  rf12_mux <= h_cur2 when start_req = '1' else t134;
+  rf12_next <= rf12_mux when t228 = '1' else t134;
 
   -- ==== rf13 ====
-  t89 <= '1' when word(69 downto 65) = unsigned'("01101") else '0';
-  t34 <= t47 and t89;
-  t90 <= '1' when word(76 downto 72) = unsigned'("01101") else '0';
-  t35 <= t50 and t90;
-  t91 <= '1' when word(83 downto 79) = unsigned'("01101") else '0';
-  t36 <= t51 and t91;
-  t127 <= unsigned(cordic_y_out) when t34 = '1' else rf13;
-  t126 <= unsigned(cordic_z_out) when t35 = '1' else t127;
-  t125 <= unsigned(arith_r_out) when t36 = '1' else t126;
-  rf13_mux <= h_cur3 when start_req = '1' else t125;
-  rf13_next <= rf13_mux when t219 = '1' else t125;
+  t94 <= '1' when r53(62 downto 58) = unsigned'("01101") else '0';
+  t35 <= t48 and t94;
+  t95 <= '1' when r53(69 downto 65) = unsigned'("01101") else '0';
+  t36 <= t51 and t95;
+  t96 <= '1' when r53(76 downto 72) = unsigned'("01101") else '0';
+  t37 <= t52 and t96;
+  t133 <= unsigned(cordic_y_out) when t35 = '1' else rf13;
+  t132 <= unsigned(cordic_z_out) when t36 = '1' else t133;
+  t131 <= unsigned(arith_r_out) when t37 = '1' else t132;
+  rf13_mux <= h_cur3 when start_req = '1' else t131;
+  rf13_next <= rf13_mux when t228 = '1' else t131;
 
   -- ==== rf14 ====
-  t92 <= '1' when word(69 downto 65) = unsigned'("01110") else '0';
-  t37 <= t47 and t92;
-  t93 <= '1' when word(83 downto 79) = unsigned'("01110") else '0';
-  t38 <= t51 and t93;
-  t124 <= unsigned(cordic_y_out) when t37 = '1' else rf14;
-  t123 <= unsigned(arith_r_out) when t38 = '1' else t124;
-  rf14_mux <= h_cur6 when start_req = '1' else t123;
-  rf14_next <= rf14_mux when t219 = '1' else t123;
+  t97 <= '1' when r53(62 downto 58) = unsigned'("01110") else '0';
+  t38 <= t48 and t97;
+  t98 <= '1' when r53(76 downto 72) = unsigned'("01110") else '0';
+  t39 <= t52 and t98;
+  t130 <= unsigned(cordic_y_out) when t38 = '1' else rf14;
+  t129 <= unsigned(arith_r_out) when t39 = '1' else t130;
+  rf14_mux <= h_cur6 when start_req = '1' else t129;
+  rf14_next <= rf14_mux when t228 = '1' else t129;
 
   -- ==== rf15 ====
-  t94 <= '1' when word(69 downto 65) = unsigned'("01111") else '0';
-  t39 <= t47 and t94;
-  t95 <= '1' when word(83 downto 79) = unsigned'("01111") else '0';
-  t40 <= t51 and t95;
-  t122 <= unsigned(cordic_y_out) when t39 = '1' else rf15;
-  t121 <= unsigned(arith_r_out) when t40 = '1' else t122;
-  rf15_mux <= h_az when start_req = '1' else t121;
-  rf15_next <= rf15_mux when t219 = '1' else t121;
+  t99 <= '1' when r53(62 downto 58) = unsigned'("01111") else '0';
+  t40 <= t48 and t99;
+  t100 <= '1' when r53(76 downto 72) = unsigned'("01111") else '0';
+  t41 <= t52 and t100;
+  t128 <= unsigned(cordic_y_out) when t40 = '1' else rf15;
+  t127 <= unsigned(arith_r_out) when t41 = '1' else t128;
+  rf15_mux <= h_az when start_req = '1' else t127;
+  rf15_next <= rf15_mux when t228 = '1' else t127;
 
   -- ==== cordic x ====
   cordic_x_in_2 <= signed(cordic_x_in);
-  cordic_x_in_mux <= unsigned'("0001110011001101") when word(2) = '1' else unsigned(cordic_x_out);
-  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when word(3) = '1' else cordic_x_in_mux;
-  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when word(4) = '1' else cordic_x_in_mux_2;
-  cordic_x_in_mux_4 <= unsigned(arith_r_out) when word(2) = '1' else rf23;
-  cordic_x_in_mux_5 <= rf19 when word(2) = '1' else rf15;
-  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when word(3) = '1' else cordic_x_in_mux_5;
-  cordic_x_in_mux_7 <= rf11 when word(2) = '1' else rf10;
-  cordic_x_in_mux_8 <= rf8 when word(2) = '1' else rf2;
-  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when word(3) = '1' else cordic_x_in_mux_8;
-  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when word(4) = '1' else cordic_x_in_mux_9;
-  cordic_x_in_next <= cordic_x_in_mux_3 when word(5) = '1' else cordic_x_in_mux_10;
+  cordic_x_in_mux <= unsigned'("0001110011001101") when r53(2) = '1' else unsigned(cordic_x_out);
+  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when r53(3) = '1' else cordic_x_in_mux;
+  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when r53(4) = '1' else cordic_x_in_mux_2;
+  cordic_x_in_mux_4 <= unsigned(arith_r_out) when r53(2) = '1' else rf23;
+  cordic_x_in_mux_5 <= rf19 when r53(2) = '1' else rf15;
+  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when r53(3) = '1' else cordic_x_in_mux_5;
+  cordic_x_in_mux_7 <= rf11 when r53(2) = '1' else rf10;
+  cordic_x_in_mux_8 <= rf8 when r53(2) = '1' else rf2;
+  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when r53(3) = '1' else cordic_x_in_mux_8;
+  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when r53(4) = '1' else cordic_x_in_mux_9;
+  cordic_x_in_next <= cordic_x_in_mux_3 when r53(5) = '1' else cordic_x_in_mux_10;
 
   -- ==== rf16 ====
-  t96 <= '1' when word(76 downto 72) = unsigned'("10000") else '0';
-  t41 <= t50 and t96;
-  t97 <= '1' when word(83 downto 79) = unsigned'("10000") else '0';
-  t42 <= t51 and t97;
-  t451 <= unsigned(cordic_z_out) when t41 = '1' else rf16;
-  t450 <= unsigned(arith_r_out) when t42 = '1' else t451;
-  rf16_mux <= h_nz when start_req = '1' else t450;
-  rf16_next <= rf16_mux when t219 = '1' else t450;
+  t101 <= '1' when r53(69 downto 65) = unsigned'("10000") else '0';
+  t42 <= t51 and t101;
+  t102 <= '1' when r53(76 downto 72) = unsigned'("10000") else '0';
+  t43 <= t52 and t102;
+  t126 <= unsigned(cordic_z_out) when t42 = '1' else rf16;
+  t457 <= unsigned(arith_r_out) when t43 = '1' else t126;
+  rf16_mux <= h_nz when start_req = '1' else t457;
+  rf16_next <= rf16_mux when t228 = '1' else t457;
 
   -- ==== rf17 ====
-  t98 <= '1' when word(76 downto 72) = unsigned'("10001") else '0';
-  t43 <= t50 and t98;
-  t99 <= '1' when word(83 downto 79) = unsigned'("10001") else '0';
-  t44 <= t51 and t99;
-  t449 <= unsigned(cordic_z_out) when t43 = '1' else rf17;
-  t448 <= unsigned(arith_r_out) when t44 = '1' else t449;
-  rf17_mux <= h_oz when start_req = '1' else t448;
-  rf17_next <= rf17_mux when t219 = '1' else t448;
+  t103 <= '1' when r53(69 downto 65) = unsigned'("10001") else '0';
+  t44 <= t51 and t103;
+  t104 <= '1' when r53(76 downto 72) = unsigned'("10001") else '0';
+  t45 <= t52 and t104;
+  t456 <= unsigned(cordic_z_out) when t44 = '1' else rf17;
+  t455 <= unsigned(arith_r_out) when t45 = '1' else t456;
+  rf17_mux <= h_oz when start_req = '1' else t455;
+  rf17_next <= rf17_mux when t228 = '1' else t455;
 
   -- ==== joint ====
   joint_q1_next <= rf3 when chosen(2) = '1' else rf5;
@@ -5836,56 +5826,74 @@ begin
   joint_q6_mux_5 <= rf23 when chosen(0) = '1' else rf14;
   joint_q6_mux_6 <= joint_q6_mux_4 when chosen(1) = '1' else joint_q6_mux_5;
   joint_q6_next <= joint_q6_mux_3 when chosen(2) = '1' else joint_q6_mux_6;
-  t454 <= rf7 when chosen(0) = '1' else rf29;
-  t455 <= rf30 when chosen(0) = '1' else rf26;
-  joint_q5_mux <= t455 when chosen(1) = '1' else t454;
-  joint_q5_mux_2 <= t454 when chosen(1) = '1' else t455;
+  t460 <= rf7 when chosen(0) = '1' else rf29;
+  t461 <= rf30 when chosen(0) = '1' else rf26;
+  joint_q5_mux <= t461 when chosen(1) = '1' else t460;
+  joint_q5_mux_2 <= t460 when chosen(1) = '1' else t461;
   joint_q5_next <= joint_q5_mux when chosen(2) = '1' else joint_q5_mux_2;
 
   -- ==== rf0 ====
-  t103 <= '1' when word(83 downto 79) = 0 else '0';
-  t14 <= t51 and t103;
-  t147 <= unsigned(arith_r_out) when t14 = '1' else rf0;
-  rf0_mux <= h_py when start_req = '1' else t147;
-  rf0_next <= rf0_mux when t219 = '1' else t147;
+  t108 <= '1' when r53(76 downto 72) = 0 else '0';
+  t15 <= t52 and t108;
+  t153 <= unsigned(arith_r_out) when t15 = '1' else rf0;
+  rf0_mux <= h_py when start_req = '1' else t153;
+  rf0_next <= rf0_mux when t228 = '1' else t153;
 
   -- ==== cordic y ====
   cordic_y_in_2 <= signed(cordic_y_in);
-  cordic_y_in_mux <= unsigned'("0000000000000000") when word(7) = '1' else unsigned(cordic_x_out);
-  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when word(8) = '1' else cordic_y_in_mux;
-  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when word(9) = '1' else cordic_y_in_mux_2;
-  cordic_y_in_mux_4 <= unsigned(arith_r_out) when word(7) = '1' else rf19;
-  cordic_y_in_mux_5 <= rf18 when word(7) = '1' else rf17;
-  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when word(8) = '1' else cordic_y_in_mux_5;
-  cordic_y_in_mux_7 <= rf16 when word(7) = '1' else rf15;
-  cordic_y_in_mux_8 <= rf2 when word(7) = '1' else rf0;
-  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when word(8) = '1' else cordic_y_in_mux_8;
-  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when word(9) = '1' else cordic_y_in_mux_9;
-  cordic_y_in_next <= cordic_y_in_mux_3 when word(10) = '1' else cordic_y_in_mux_10;
+  cordic_y_in_mux <= unsigned'("0000000000000000") when r53(7) = '1' else unsigned(cordic_x_out);
+  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when r53(8) = '1' else cordic_y_in_mux;
+  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when r53(9) = '1' else cordic_y_in_mux_2;
+  cordic_y_in_mux_4 <= unsigned(arith_r_out) when r53(7) = '1' else rf19;
+  cordic_y_in_mux_5 <= rf18 when r53(7) = '1' else rf17;
+  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when r53(8) = '1' else cordic_y_in_mux_5;
+  cordic_y_in_mux_7 <= rf16 when r53(7) = '1' else rf15;
+  cordic_y_in_mux_8 <= rf2 when r53(7) = '1' else rf0;
+  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when r53(8) = '1' else cordic_y_in_mux_8;
+  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when r53(9) = '1' else cordic_y_in_mux_9;
+  cordic_y_in_next <= cordic_y_in_mux_3 when r53(10) = '1' else cordic_y_in_mux_10;
+
+  -- ==== flush ====
+  flush_next <= '1' when t123 = '1' else t124;
+
+  -- ==== r54 ====
+  t154 <= rom_word(27 downto 0) when cm_run = '1' else unsigned'("1010000011110010000000000000");
+
+  -- ==== cordic z ====
+  cordic_z_in_2 <= signed(cordic_z_in);
+  cordic_z_in_mux <= unsigned(arith_r_out) when r53(11) = '1' else rf19;
+  cordic_z_in_mux_2 <= rf5 when r53(11) = '1' else rf2;
+  cordic_z_in_next <= cordic_z_in_mux when r53(12) = '1' else cordic_z_in_mux_2;
+  cordic_z_in_reduce_or <= '1' when unsigned'(r54(0) & rst) /= 0 else '0';
+
+  -- ==== choose ====
+  t226 <= '1' when cm_state = unsigned'("011") else '0';
+  t227 <= '1' when cm_state = unsigned'("010") else '0';
+  choose_step <= '1' when unsigned'(t227 & t226) /= 0 else '0';
 
   -- ==== wp ====
-  wp_en <= cm_run and word(56);
+  wp_en <= cm_run and r53(49);
 
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  cycles_reduce_or <= '1' when unsigned'(t218 & t217 & flag_out_of_limits_next &
+  cycles_reduce_or <= '1' when unsigned'(t227 & t226 & flag_out_of_limits_next &
         cm_run) /= 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t219 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t219 & cycles_reduce_or) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t62 & cycles_reduce_bool) = unsigned'("11") else '0';
+  cycles_next <= unsigned'("0000000000000001") when t228 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t228 & cycles_reduce_or) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t64 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== err ====
   err_code_mux <= unsigned'("011") when rf1(15) = '1' else unsigned'("100");
   err_flag_next <= '1' when unsigned'(flag_out_of_limits_next & cm_run) /= 0 else '0';
-  t9 <= word(34) and cordic_err;
-  t113 <= '1' when word(36 downto 35) /= unsigned'("10") else '0';
-  t10 <= t9 and t113;
-  err_code_mux_3 <= word(44 downto 37) when t10 = '1' else word(55 downto 48);
+  t10 <= r53(27) and cordic_err;
+  t118 <= '1' when r53(29 downto 28) /= unsigned'("10") else '0';
+  t11 <= t10 and t118;
+  err_code_mux_3 <= r53(37 downto 30) when t11 = '1' else r53(48 downto 41);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_3, 10);
-  t453 <= word(36 downto 35) when t10 = '1' else word(47 downto 46);
-  t69 <= '1' when t453 = unsigned'("01") else '0';
-  err_code_mux_4 <= unsigned'("0000000001") when t69 = '1' else err_code_add;
-  err_code_mux_2 <= unsigned'("0000000010") when t118 = '1' else err_code_mux_4;
+  t459 <= r53(29 downto 28) when t11 = '1' else r53(40 downto 39);
+  t74 <= '1' when t459 = unsigned'("01") else '0';
+  err_code_mux_4 <= unsigned'("0000000001") when t74 = '1' else err_code_add;
+  err_code_mux_2 <= unsigned'("0000000010") when t123 = '1' else err_code_mux_4;
   with cm_state select err_code_pmux <=
       unsigned'("0000000" & err_code_mux) when "100",
       err_code_mux_2 when "001",
@@ -5896,12 +5904,12 @@ begin
   irq_int <= '1' when irq_and /= 0 else '0';
   irq_pending_not_2 <= not irq_lines_before;
   irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
-  irq_clear_mux <= gdb_w(1 downto 0) when t438 = '1' else unsigned'("00");
-  irq_clear <= irq_clear_mux when t13 = '1' else unsigned'("00");
+  irq_clear_mux <= gdb_w(1 downto 0) when t445 = '1' else unsigned'("00");
+  irq_clear <= irq_clear_mux when t14 = '1' else unsigned'("00");
   irq_pending_not <= not irq_clear;
   irq_pending_and <= irq_pending and irq_pending_not;
   irq_pending_next <= irq_pending_and or irq_pending_and_2;
-  irq_enable_reduce_and <= '1' when unsigned'(t439 & t13) = unsigned'("11") else '0';
+  irq_enable_reduce_and <= '1' when unsigned'(t446 & t14) = unsigned'("11") else '0';
 
   -- ==== flag ====
   flag_out_of_limits_next <= '1' when cm_state = unsigned'("100") else '0';
@@ -5913,24 +5921,24 @@ begin
   flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(rf18(15) & rf18(15) & rf19(15) &
         rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15)), to_integer(chosen)), 1));
   flag_wrist_singular_next <= flag_wrist_singular_shr when flag_out_of_limits_next = '1' else '0';
-  t60 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15)) /= unsigned'("11") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t118) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t119) /= unsigned'("10") else '0';
-  t61 <= '1' when unsigned'(t219 & flag_out_of_limits_next) /= 0 else '0';
-  flag_unreachable_next <= t69 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t62 & t61 &
+  t63 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15)) /= unsigned'("11") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t123) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t124) /= unsigned'("10") else '0';
+  t65 <= '1' when unsigned'(t228 & flag_out_of_limits_next) /= 0 else '0';
+  flag_unreachable_next <= t74 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t64 & t65 &
         flag_invalid_ne) = unsigned'("111") else '0';
-  flag_out_of_limits_reduce_and <= '1' when unsigned'(t62 & t60 & t61 &
+  flag_out_of_limits_reduce_and <= '1' when unsigned'(t64 & t63 & t65 &
         flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(t62 & t58 & flag_unreachable_ne &
+  flag_unreachable_reduce_and <= '1' when unsigned'(t64 & t62 & flag_unreachable_ne &
         flag_unreachable_ne_2) = unsigned'("1111") else '0';
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t55 <= '1' when unsigned'(cm_run & t119 & t118) /= unsigned'("100") else '0';
-  t57 <= '1' when unsigned'(t219 & cm_run & flag_out_of_limits_next) /= 0 else '0';
-  t62 <= '1' when unsigned'(t219 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t55 & t62 & t57) = unsigned'("111") else '0';
+  t58 <= '1' when unsigned'(cm_run & t124 & t123) /= unsigned'("100") else '0';
+  t59 <= '1' when unsigned'(t228 & cm_run & flag_out_of_limits_next) /= 0 else '0';
+  t64 <= '1' when unsigned'(t228 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t58 & t64 & t59) = unsigned'("111") else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -5943,21 +5951,23 @@ begin
   status <= resize(status_add_7, 14) + resize(unsigned'(flag_out_of_limits & "00000000"), 14);
 
   -- ==== other logic ====
-  t56 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15) &
+  t60 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any) /= unsigned'("10") else '0';
+  t61 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15) &
         feasible_any) /= unsigned'("101") else '0';
-  t59 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any) /= unsigned'("10") else '0';
-  t68 <= not rf1(15);
-  t66 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any &
-        t68) = unsigned'("111") else '0';
-  t63 <= '1' when unsigned'(t62 & t59 & t60 & t61) = unsigned'("1111") else '0';
-  t64 <= '1' when unsigned'(t55 & t62 & t57 & t56) = unsigned'("1111") else '0';
-  t65 <= '1' when unsigned'(t219 & start_req) = unsigned'("11") else '0';
-  t67 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
+  t72 <= not cm_run;
+  t71 <= '1' when unsigned'(rst & t72) /= 0 else '0';
+  t73 <= not rf1(15);
+  t69 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any &
+        t73) = unsigned'("111") else '0';
+  t66 <= '1' when unsigned'(t58 & t64 & t59 & t61) = unsigned'("1111") else '0';
+  t67 <= '1' when unsigned'(t64 & t60 & t63 & t65) = unsigned'("1111") else '0';
+  t68 <= '1' when unsigned'(t228 & start_req) = unsigned'("11") else '0';
+  t70 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
 
   -- ==== gdb ====
-  gdb_r_mem_v2_and <= cm_run and word(63);
-  gdb_r_mem_v2_and_2 <= cm_run and word(70);
-  gdb_r_mem_v2_and_3 <= cm_run and word(77);
+  gdb_r_mem_v2_and <= cm_run and r53(56);
+  gdb_r_mem_v2_and_2 <= cm_run and r53(63);
+  gdb_r_mem_v2_and_3 <= cm_run and r53(70);
   gdb_r_or <= rp_data or trace_y_out_rdata;
   gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
   gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
@@ -6015,8 +6025,8 @@ begin
       h_pz when "000010010",
       h_py when "000010001",
       h_px when "000010000",
-      unsigned'("00000000" & r53(6) & r53) when "000111000",
-      unsigned'("00000000" & r52 & r52 & r52 & r52 & r52 & r52 & r52 & r52) when "000110111",
+      unsigned'("00000000" & r56(6) & r56) when "000111000",
+      unsigned'("00000000" & r55 & r55 & r55 & r55 & r55 & r55 & r55 & r55) when "000110111",
       unsigned'("0000000000000" & sol_chosen) when "000110110",
       unsigned'("00000000000000" & irq_pending) when "000001001",
       unsigned'("00000000000000" & irq_enable) when "000001000",
@@ -6028,276 +6038,276 @@ begin
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  t11 <= bus_first and rd;
-  t148 <= '1' when gab = unsigned'("110100000") else '0';
-  t149 <= '1' when gab = unsigned'("110100001") else '0';
-  t150 <= '1' when gab = unsigned'("110111101") else '0';
-  t151 <= '1' when gab = unsigned'("110111110") else '0';
-  t152 <= '1' when gab = unsigned'("110111111") else '0';
-  t153 <= '1' when gab = unsigned'("111000000") else '0';
-  t154 <= '1' when gab = unsigned'("111000001") else '0';
-  t155 <= '1' when gab = unsigned'("111000010") else '0';
-  t156 <= '1' when gab = unsigned'("111000011") else '0';
-  t157 <= '1' when gab = unsigned'("111000100") else '0';
-  t158 <= '1' when gab = unsigned'("010001101") else '0';
-  t159 <= '1' when gab = unsigned'("010001100") else '0';
-  t160 <= '1' when gab = unsigned'("010001011") else '0';
-  t161 <= '1' when gab = unsigned'("010001010") else '0';
-  t162 <= '1' when gab = unsigned'("010001001") else '0';
-  t163 <= '1' when gab = unsigned'("010001000") else '0';
-  t164 <= '1' when gab = unsigned'("010000101") else '0';
-  t165 <= '1' when gab = unsigned'("010000100") else '0';
-  t166 <= '1' when gab = unsigned'("010000011") else '0';
-  t167 <= '1' when gab = unsigned'("010000010") else '0';
-  t168 <= '1' when gab = unsigned'("010000001") else '0';
-  t169 <= '1' when gab = unsigned'("010000000") else '0';
-  t170 <= '1' when gab = unsigned'("001111101") else '0';
-  t171 <= '1' when gab = unsigned'("001111100") else '0';
-  t172 <= '1' when gab = unsigned'("001111011") else '0';
-  t173 <= '1' when gab = unsigned'("001111010") else '0';
-  t174 <= '1' when gab = unsigned'("001111001") else '0';
-  t175 <= '1' when gab = unsigned'("001111000") else '0';
-  t176 <= '1' when gab = unsigned'("001110101") else '0';
-  t177 <= '1' when gab = unsigned'("001110100") else '0';
-  t178 <= '1' when gab = unsigned'("001110011") else '0';
-  t179 <= '1' when gab = unsigned'("001110010") else '0';
-  t180 <= '1' when gab = unsigned'("001110001") else '0';
-  t181 <= '1' when gab = unsigned'("001110000") else '0';
-  t182 <= '1' when gab = unsigned'("001101101") else '0';
-  t183 <= '1' when gab = unsigned'("001101100") else '0';
-  t184 <= '1' when gab = unsigned'("001101011") else '0';
-  t185 <= '1' when gab = unsigned'("001101010") else '0';
-  t186 <= '1' when gab = unsigned'("001101001") else '0';
-  t187 <= '1' when gab = unsigned'("001101000") else '0';
-  t188 <= '1' when gab = unsigned'("001100101") else '0';
-  t189 <= '1' when gab = unsigned'("001100100") else '0';
-  t190 <= '1' when gab = unsigned'("001100011") else '0';
-  t191 <= '1' when gab = unsigned'("001100010") else '0';
-  t192 <= '1' when gab = unsigned'("001100001") else '0';
-  t193 <= '1' when gab = unsigned'("001100000") else '0';
-  t194 <= '1' when gab = unsigned'("001011101") else '0';
-  t195 <= '1' when gab = unsigned'("001011100") else '0';
-  t196 <= '1' when gab = unsigned'("001011011") else '0';
-  t197 <= '1' when gab = unsigned'("001011010") else '0';
-  t198 <= '1' when gab = unsigned'("001011001") else '0';
-  t199 <= '1' when gab = unsigned'("001011000") else '0';
-  t200 <= '1' when gab = unsigned'("001010101") else '0';
-  t201 <= '1' when gab = unsigned'("001010100") else '0';
-  t202 <= '1' when gab = unsigned'("001010011") else '0';
-  t203 <= '1' when gab = unsigned'("001010010") else '0';
-  t204 <= '1' when gab = unsigned'("001010001") else '0';
-  t205 <= '1' when gab = unsigned'("001010000") else '0';
-  t206 <= '1' when gab = unsigned'("001001010") else '0';
-  t207 <= '1' when gab = unsigned'("001001001") else '0';
-  t208 <= '1' when gab = unsigned'("001001000") else '0';
-  t209 <= '1' when gab = unsigned'("001000111") else '0';
-  t210 <= '1' when gab = unsigned'("001000110") else '0';
-  t211 <= '1' when gab = unsigned'("001000101") else '0';
-  t212 <= '1' when gab = unsigned'("001000100") else '0';
-  t213 <= '1' when gab = unsigned'("001000011") else '0';
-  t214 <= '1' when gab = unsigned'("001000010") else '0';
-  t215 <= '1' when gab = unsigned'("001000001") else '0';
-  t216 <= '1' when gab = unsigned'("001000000") else '0';
-  t224 <= '1' when gab = unsigned'("100011111") else '0';
-  t225 <= '1' when gab = unsigned'("100100000") else '0';
-  t226 <= '1' when gab = unsigned'("100101001") else '0';
-  t227 <= '1' when gab = unsigned'("110000011") else '0';
-  t228 <= '1' when gab = unsigned'("110000100") else '0';
-  t229 <= '1' when gab = unsigned'("110000101") else '0';
-  t230 <= '1' when gab = unsigned'("110000110") else '0';
-  t231 <= '1' when gab = unsigned'("110000111") else '0';
-  t232 <= '1' when gab = unsigned'("110001000") else '0';
-  t233 <= '1' when gab = unsigned'("110001001") else '0';
-  t234 <= '1' when gab = unsigned'("110001010") else '0';
-  t235 <= '1' when gab = unsigned'("110001011") else '0';
-  t236 <= '1' when gab = unsigned'("110001100") else '0';
-  t237 <= '1' when gab = unsigned'("100101010") else '0';
-  t238 <= '1' when gab = unsigned'("110001101") else '0';
-  t239 <= '1' when gab = unsigned'("110001110") else '0';
-  t240 <= '1' when gab = unsigned'("110001111") else '0';
-  t241 <= '1' when gab = unsigned'("110010000") else '0';
-  t242 <= '1' when gab = unsigned'("110010001") else '0';
-  t243 <= '1' when gab = unsigned'("110010010") else '0';
-  t244 <= '1' when gab = unsigned'("110010011") else '0';
-  t245 <= '1' when gab = unsigned'("110010100") else '0';
-  t246 <= '1' when gab = unsigned'("110010101") else '0';
-  t247 <= '1' when gab = unsigned'("110010110") else '0';
-  t248 <= '1' when gab = unsigned'("100101011") else '0';
-  t249 <= '1' when gab = unsigned'("110010111") else '0';
-  t250 <= '1' when gab = unsigned'("110011000") else '0';
-  t251 <= '1' when gab = unsigned'("110011001") else '0';
-  t252 <= '1' when gab = unsigned'("110011010") else '0';
-  t253 <= '1' when gab = unsigned'("110011011") else '0';
-  t254 <= '1' when gab = unsigned'("110011100") else '0';
-  t255 <= '1' when gab = unsigned'("110011101") else '0';
-  t256 <= '1' when gab = unsigned'("110011110") else '0';
-  t257 <= '1' when gab = unsigned'("110011111") else '0';
-  t258 <= '1' when gab = unsigned'("100101100") else '0';
-  t259 <= '1' when gab = unsigned'("110100010") else '0';
-  t260 <= '1' when gab = unsigned'("110100011") else '0';
-  t261 <= '1' when gab = unsigned'("110100100") else '0';
-  t262 <= '1' when gab = unsigned'("110100101") else '0';
-  t263 <= '1' when gab = unsigned'("110100110") else '0';
-  t264 <= '1' when gab = unsigned'("110100111") else '0';
-  t265 <= '1' when gab = unsigned'("110101000") else '0';
-  t266 <= '1' when gab = unsigned'("110101001") else '0';
-  t267 <= '1' when gab = unsigned'("110101010") else '0';
-  t268 <= '1' when gab = unsigned'("100101101") else '0';
-  t269 <= '1' when gab = unsigned'("110101011") else '0';
-  t270 <= '1' when gab = unsigned'("110101100") else '0';
-  t271 <= '1' when gab = unsigned'("110101101") else '0';
-  t272 <= '1' when gab = unsigned'("110101110") else '0';
-  t273 <= '1' when gab = unsigned'("110101111") else '0';
-  t274 <= '1' when gab = unsigned'("110110000") else '0';
-  t275 <= '1' when gab = unsigned'("110110001") else '0';
-  t276 <= '1' when gab = unsigned'("110110010") else '0';
-  t277 <= '1' when gab = unsigned'("110110011") else '0';
-  t278 <= '1' when gab = unsigned'("110110100") else '0';
-  t279 <= '1' when gab = unsigned'("100101110") else '0';
-  t280 <= '1' when gab = unsigned'("110110101") else '0';
-  t281 <= '1' when gab = unsigned'("110110110") else '0';
-  t282 <= '1' when gab = unsigned'("110110111") else '0';
-  t283 <= '1' when gab = unsigned'("110111000") else '0';
-  t284 <= '1' when gab = unsigned'("110111001") else '0';
-  t285 <= '1' when gab = unsigned'("110111010") else '0';
-  t286 <= '1' when gab = unsigned'("110111011") else '0';
-  t287 <= '1' when gab = unsigned'("110111100") else '0';
-  t288 <= '1' when gab = unsigned'("100101111") else '0';
-  t289 <= '1' when gab = unsigned'("100110000") else '0';
-  t290 <= '1' when gab = unsigned'("100110001") else '0';
-  t291 <= '1' when gab = unsigned'("100110010") else '0';
-  t292 <= '1' when gab = unsigned'("100100001") else '0';
-  t293 <= '1' when gab = unsigned'("100110011") else '0';
-  t294 <= '1' when gab = unsigned'("100110100") else '0';
-  t295 <= '1' when gab = unsigned'("100110101") else '0';
-  t296 <= '1' when gab = unsigned'("100110110") else '0';
-  t297 <= '1' when gab = unsigned'("100110111") else '0';
-  t298 <= '1' when gab = unsigned'("100111000") else '0';
-  t299 <= '1' when gab = unsigned'("100111001") else '0';
-  t300 <= '1' when gab = unsigned'("100111010") else '0';
-  t301 <= '1' when gab = unsigned'("100111011") else '0';
-  t302 <= '1' when gab = unsigned'("100111100") else '0';
-  t303 <= '1' when gab = unsigned'("100100010") else '0';
-  t304 <= '1' when gab = unsigned'("100111101") else '0';
-  t305 <= '1' when gab = unsigned'("100111110") else '0';
-  t306 <= '1' when gab = unsigned'("100111111") else '0';
-  t307 <= '1' when gab = unsigned'("101000000") else '0';
-  t308 <= '1' when gab = unsigned'("101000001") else '0';
-  t309 <= '1' when gab = unsigned'("101000010") else '0';
-  t310 <= '1' when gab = unsigned'("101000011") else '0';
-  t311 <= '1' when gab = unsigned'("101000100") else '0';
-  t312 <= '1' when gab = unsigned'("101000101") else '0';
-  t313 <= '1' when gab = unsigned'("101000110") else '0';
-  t314 <= '1' when gab = unsigned'("100100011") else '0';
-  t315 <= '1' when gab = unsigned'("101000111") else '0';
-  t316 <= '1' when gab = unsigned'("101001000") else '0';
-  t317 <= '1' when gab = unsigned'("101001001") else '0';
-  t318 <= '1' when gab = unsigned'("101001010") else '0';
-  t319 <= '1' when gab = unsigned'("101001011") else '0';
-  t320 <= '1' when gab = unsigned'("101001100") else '0';
-  t321 <= '1' when gab = unsigned'("101001101") else '0';
-  t322 <= '1' when gab = unsigned'("101001110") else '0';
-  t323 <= '1' when gab = unsigned'("101001111") else '0';
-  t324 <= '1' when gab = unsigned'("101010000") else '0';
-  t325 <= '1' when gab = unsigned'("100100100") else '0';
-  t326 <= '1' when gab = unsigned'("101010001") else '0';
-  t327 <= '1' when gab = unsigned'("101010010") else '0';
-  t328 <= '1' when gab = unsigned'("101010011") else '0';
-  t329 <= '1' when gab = unsigned'("101010100") else '0';
-  t330 <= '1' when gab = unsigned'("101010101") else '0';
-  t331 <= '1' when gab = unsigned'("101010110") else '0';
-  t332 <= '1' when gab = unsigned'("101010111") else '0';
-  t333 <= '1' when gab = unsigned'("101011000") else '0';
-  t334 <= '1' when gab = unsigned'("101011001") else '0';
-  t335 <= '1' when gab = unsigned'("101011010") else '0';
-  t336 <= '1' when gab = unsigned'("100100101") else '0';
-  t337 <= '1' when gab = unsigned'("101011011") else '0';
-  t338 <= '1' when gab = unsigned'("101011100") else '0';
-  t339 <= '1' when gab = unsigned'("101011101") else '0';
-  t340 <= '1' when gab = unsigned'("101011110") else '0';
-  t341 <= '1' when gab = unsigned'("101011111") else '0';
-  t342 <= '1' when gab = unsigned'("101100000") else '0';
-  t343 <= '1' when gab = unsigned'("101100001") else '0';
-  t344 <= '1' when gab = unsigned'("101100010") else '0';
-  t345 <= '1' when gab = unsigned'("101100011") else '0';
-  t346 <= '1' when gab = unsigned'("101100100") else '0';
-  t347 <= '1' when gab = unsigned'("100100110") else '0';
-  t348 <= '1' when gab = unsigned'("101100101") else '0';
-  t349 <= '1' when gab = unsigned'("101100110") else '0';
-  t350 <= '1' when gab = unsigned'("101100111") else '0';
-  t351 <= '1' when gab = unsigned'("101101000") else '0';
-  t352 <= '1' when gab = unsigned'("101101001") else '0';
-  t353 <= '1' when gab = unsigned'("101101010") else '0';
-  t354 <= '1' when gab = unsigned'("101101011") else '0';
-  t355 <= '1' when gab = unsigned'("101101100") else '0';
-  t356 <= '1' when gab = unsigned'("101101101") else '0';
-  t357 <= '1' when gab = unsigned'("101101110") else '0';
-  t358 <= '1' when gab = unsigned'("100100111") else '0';
-  t359 <= '1' when gab = unsigned'("101101111") else '0';
-  t360 <= '1' when gab = unsigned'("101110000") else '0';
-  t361 <= '1' when gab = unsigned'("101110001") else '0';
-  t362 <= '1' when gab = unsigned'("101110010") else '0';
-  t363 <= '1' when gab = unsigned'("101110011") else '0';
-  t364 <= '1' when gab = unsigned'("101110100") else '0';
-  t365 <= '1' when gab = unsigned'("101110101") else '0';
-  t366 <= '1' when gab = unsigned'("101110110") else '0';
-  t367 <= '1' when gab = unsigned'("101110111") else '0';
-  t368 <= '1' when gab = unsigned'("101111000") else '0';
-  t369 <= '1' when gab = unsigned'("100101000") else '0';
-  t370 <= '1' when gab = unsigned'("101111001") else '0';
-  t371 <= '1' when gab = unsigned'("101111010") else '0';
-  t372 <= '1' when gab = unsigned'("101111011") else '0';
-  t373 <= '1' when gab = unsigned'("101111100") else '0';
-  t374 <= '1' when gab = unsigned'("101111101") else '0';
-  t375 <= '1' when gab = unsigned'("101111110") else '0';
-  t376 <= '1' when gab = unsigned'("101111111") else '0';
-  t377 <= '1' when gab = unsigned'("110000000") else '0';
-  t378 <= '1' when gab = unsigned'("110000001") else '0';
-  t379 <= '1' when gab = unsigned'("110000010") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t157 & t156 & t155 & t154 & t153 & t152 & t151 & t150 &
-        t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 & t278 & t277 & t276 & t275 & t274 &
-        t273 & t272 & t271 & t270 & t269 & t267 & t266 & t265 & t264 & t263 & t262 & t261 & t260 &
-        t259 & t149 & t148 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t249 & t247 &
-        t246 & t245 & t244 & t243 & t242 & t241 & t240 & t239 & t238 & t236 & t235 & t234 & t233 &
-        t232 & t231 & t230 & t229 & t228 & t227 & t379 & t378 & t377 & t376 & t375 & t374 & t373 &
-        t372 & t371 & t370 & t368 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 &
-        t357 & t356 & t355 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t346 & t345 & t344 &
-        t343 & t342 & t341 & t340 & t339 & t338 & t337 & t335 & t334 & t333 & t332 & t331 & t330 &
-        t329 & t328 & t327 & t326 & t324 & t323 & t322 & t321 & t320 & t319 & t318 & t317 & t316 &
-        t315 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 & t304 & t302 & t301 &
-        t300 & t299 & t298 & t297 & t296 & t295 & t294 & t293 & t291 & t290 & t289 & t288 & t279 &
-        t268 & t258 & t248 & t237 & t226 & t369 & t358 & t347 & t336 & t325 & t314 & t303 & t292 &
-        t225 & t224 & t216 & t215 & t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 &
-        t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 &
-        t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 &
-        t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167 &
-        t166 & t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158) /= 0 else '0';
+  t12 <= bus_first and rd;
+  t155 <= '1' when gab = unsigned'("110011111") else '0';
+  t156 <= '1' when gab = unsigned'("110100000") else '0';
+  t157 <= '1' when gab = unsigned'("110111100") else '0';
+  t158 <= '1' when gab = unsigned'("110111101") else '0';
+  t159 <= '1' when gab = unsigned'("110111110") else '0';
+  t160 <= '1' when gab = unsigned'("110111111") else '0';
+  t161 <= '1' when gab = unsigned'("111000000") else '0';
+  t162 <= '1' when gab = unsigned'("111000001") else '0';
+  t163 <= '1' when gab = unsigned'("111000010") else '0';
+  t164 <= '1' when gab = unsigned'("111000011") else '0';
+  t165 <= '1' when gab = unsigned'("111000100") else '0';
+  t166 <= '1' when gab = unsigned'("101001100") else '0';
+  t167 <= '1' when gab = unsigned'("010001101") else '0';
+  t168 <= '1' when gab = unsigned'("010001100") else '0';
+  t169 <= '1' when gab = unsigned'("010001011") else '0';
+  t170 <= '1' when gab = unsigned'("010001010") else '0';
+  t171 <= '1' when gab = unsigned'("010001001") else '0';
+  t172 <= '1' when gab = unsigned'("010001000") else '0';
+  t173 <= '1' when gab = unsigned'("010000101") else '0';
+  t174 <= '1' when gab = unsigned'("010000100") else '0';
+  t175 <= '1' when gab = unsigned'("010000011") else '0';
+  t176 <= '1' when gab = unsigned'("010000010") else '0';
+  t177 <= '1' when gab = unsigned'("010000001") else '0';
+  t178 <= '1' when gab = unsigned'("010000000") else '0';
+  t179 <= '1' when gab = unsigned'("001111101") else '0';
+  t180 <= '1' when gab = unsigned'("001111100") else '0';
+  t181 <= '1' when gab = unsigned'("001111011") else '0';
+  t182 <= '1' when gab = unsigned'("001111010") else '0';
+  t183 <= '1' when gab = unsigned'("001111001") else '0';
+  t184 <= '1' when gab = unsigned'("001111000") else '0';
+  t185 <= '1' when gab = unsigned'("001110101") else '0';
+  t186 <= '1' when gab = unsigned'("001110100") else '0';
+  t187 <= '1' when gab = unsigned'("001110011") else '0';
+  t188 <= '1' when gab = unsigned'("001110010") else '0';
+  t189 <= '1' when gab = unsigned'("001110001") else '0';
+  t190 <= '1' when gab = unsigned'("001110000") else '0';
+  t191 <= '1' when gab = unsigned'("001101101") else '0';
+  t192 <= '1' when gab = unsigned'("001101100") else '0';
+  t193 <= '1' when gab = unsigned'("001101011") else '0';
+  t194 <= '1' when gab = unsigned'("001101010") else '0';
+  t195 <= '1' when gab = unsigned'("001101001") else '0';
+  t196 <= '1' when gab = unsigned'("001101000") else '0';
+  t197 <= '1' when gab = unsigned'("001100101") else '0';
+  t198 <= '1' when gab = unsigned'("001100100") else '0';
+  t199 <= '1' when gab = unsigned'("001100011") else '0';
+  t200 <= '1' when gab = unsigned'("001100010") else '0';
+  t201 <= '1' when gab = unsigned'("001100001") else '0';
+  t202 <= '1' when gab = unsigned'("001100000") else '0';
+  t203 <= '1' when gab = unsigned'("001011101") else '0';
+  t204 <= '1' when gab = unsigned'("001011100") else '0';
+  t205 <= '1' when gab = unsigned'("001011011") else '0';
+  t206 <= '1' when gab = unsigned'("001011010") else '0';
+  t207 <= '1' when gab = unsigned'("001011001") else '0';
+  t208 <= '1' when gab = unsigned'("001011000") else '0';
+  t209 <= '1' when gab = unsigned'("001010101") else '0';
+  t210 <= '1' when gab = unsigned'("001010100") else '0';
+  t211 <= '1' when gab = unsigned'("001010011") else '0';
+  t212 <= '1' when gab = unsigned'("001010010") else '0';
+  t213 <= '1' when gab = unsigned'("001010001") else '0';
+  t214 <= '1' when gab = unsigned'("001010000") else '0';
+  t215 <= '1' when gab = unsigned'("001001010") else '0';
+  t216 <= '1' when gab = unsigned'("001001001") else '0';
+  t217 <= '1' when gab = unsigned'("001001000") else '0';
+  t218 <= '1' when gab = unsigned'("001000111") else '0';
+  t219 <= '1' when gab = unsigned'("001000110") else '0';
+  t220 <= '1' when gab = unsigned'("001000101") else '0';
+  t221 <= '1' when gab = unsigned'("001000100") else '0';
+  t222 <= '1' when gab = unsigned'("001000011") else '0';
+  t223 <= '1' when gab = unsigned'("001000010") else '0';
+  t224 <= '1' when gab = unsigned'("001000001") else '0';
+  t225 <= '1' when gab = unsigned'("001000000") else '0';
+  t233 <= '1' when gab = unsigned'("100011111") else '0';
+  t234 <= '1' when gab = unsigned'("100100000") else '0';
+  t235 <= '1' when gab = unsigned'("100101001") else '0';
+  t236 <= '1' when gab = unsigned'("110000011") else '0';
+  t237 <= '1' when gab = unsigned'("110000100") else '0';
+  t238 <= '1' when gab = unsigned'("110000101") else '0';
+  t239 <= '1' when gab = unsigned'("110000110") else '0';
+  t240 <= '1' when gab = unsigned'("110000111") else '0';
+  t241 <= '1' when gab = unsigned'("110001000") else '0';
+  t242 <= '1' when gab = unsigned'("110001001") else '0';
+  t243 <= '1' when gab = unsigned'("110001010") else '0';
+  t244 <= '1' when gab = unsigned'("110001011") else '0';
+  t245 <= '1' when gab = unsigned'("110001100") else '0';
+  t246 <= '1' when gab = unsigned'("100101010") else '0';
+  t247 <= '1' when gab = unsigned'("110001101") else '0';
+  t248 <= '1' when gab = unsigned'("110001110") else '0';
+  t249 <= '1' when gab = unsigned'("110001111") else '0';
+  t250 <= '1' when gab = unsigned'("110010000") else '0';
+  t251 <= '1' when gab = unsigned'("110010001") else '0';
+  t252 <= '1' when gab = unsigned'("110010010") else '0';
+  t253 <= '1' when gab = unsigned'("110010011") else '0';
+  t254 <= '1' when gab = unsigned'("110010100") else '0';
+  t255 <= '1' when gab = unsigned'("110010101") else '0';
+  t256 <= '1' when gab = unsigned'("110010110") else '0';
+  t257 <= '1' when gab = unsigned'("100101011") else '0';
+  t258 <= '1' when gab = unsigned'("110010111") else '0';
+  t259 <= '1' when gab = unsigned'("110011000") else '0';
+  t260 <= '1' when gab = unsigned'("110011001") else '0';
+  t261 <= '1' when gab = unsigned'("110011010") else '0';
+  t262 <= '1' when gab = unsigned'("110011011") else '0';
+  t263 <= '1' when gab = unsigned'("110011100") else '0';
+  t264 <= '1' when gab = unsigned'("110011101") else '0';
+  t265 <= '1' when gab = unsigned'("110011110") else '0';
+  t266 <= '1' when gab = unsigned'("100101100") else '0';
+  t267 <= '1' when gab = unsigned'("110100001") else '0';
+  t268 <= '1' when gab = unsigned'("110100010") else '0';
+  t269 <= '1' when gab = unsigned'("110100011") else '0';
+  t270 <= '1' when gab = unsigned'("110100100") else '0';
+  t271 <= '1' when gab = unsigned'("110100101") else '0';
+  t272 <= '1' when gab = unsigned'("110100110") else '0';
+  t273 <= '1' when gab = unsigned'("110100111") else '0';
+  t274 <= '1' when gab = unsigned'("110101000") else '0';
+  t275 <= '1' when gab = unsigned'("110101001") else '0';
+  t276 <= '1' when gab = unsigned'("110101010") else '0';
+  t277 <= '1' when gab = unsigned'("100101101") else '0';
+  t278 <= '1' when gab = unsigned'("110101011") else '0';
+  t279 <= '1' when gab = unsigned'("110101100") else '0';
+  t280 <= '1' when gab = unsigned'("110101101") else '0';
+  t281 <= '1' when gab = unsigned'("110101110") else '0';
+  t282 <= '1' when gab = unsigned'("110101111") else '0';
+  t283 <= '1' when gab = unsigned'("110110000") else '0';
+  t284 <= '1' when gab = unsigned'("110110001") else '0';
+  t285 <= '1' when gab = unsigned'("110110010") else '0';
+  t286 <= '1' when gab = unsigned'("110110011") else '0';
+  t287 <= '1' when gab = unsigned'("110110100") else '0';
+  t288 <= '1' when gab = unsigned'("100101110") else '0';
+  t289 <= '1' when gab = unsigned'("110110101") else '0';
+  t290 <= '1' when gab = unsigned'("110110110") else '0';
+  t291 <= '1' when gab = unsigned'("110110111") else '0';
+  t292 <= '1' when gab = unsigned'("110111000") else '0';
+  t293 <= '1' when gab = unsigned'("110111001") else '0';
+  t294 <= '1' when gab = unsigned'("110111010") else '0';
+  t295 <= '1' when gab = unsigned'("110111011") else '0';
+  t296 <= '1' when gab = unsigned'("100101111") else '0';
+  t297 <= '1' when gab = unsigned'("100110000") else '0';
+  t298 <= '1' when gab = unsigned'("100110001") else '0';
+  t299 <= '1' when gab = unsigned'("100110010") else '0';
+  t300 <= '1' when gab = unsigned'("100100001") else '0';
+  t301 <= '1' when gab = unsigned'("100110011") else '0';
+  t302 <= '1' when gab = unsigned'("100110100") else '0';
+  t303 <= '1' when gab = unsigned'("100110101") else '0';
+  t304 <= '1' when gab = unsigned'("100110110") else '0';
+  t305 <= '1' when gab = unsigned'("100110111") else '0';
+  t306 <= '1' when gab = unsigned'("100111000") else '0';
+  t307 <= '1' when gab = unsigned'("100111001") else '0';
+  t308 <= '1' when gab = unsigned'("100111010") else '0';
+  t309 <= '1' when gab = unsigned'("100111011") else '0';
+  t310 <= '1' when gab = unsigned'("100111100") else '0';
+  t311 <= '1' when gab = unsigned'("100100010") else '0';
+  t312 <= '1' when gab = unsigned'("100111101") else '0';
+  t313 <= '1' when gab = unsigned'("100111110") else '0';
+  t314 <= '1' when gab = unsigned'("100111111") else '0';
+  t315 <= '1' when gab = unsigned'("101000000") else '0';
+  t316 <= '1' when gab = unsigned'("101000001") else '0';
+  t317 <= '1' when gab = unsigned'("101000010") else '0';
+  t318 <= '1' when gab = unsigned'("101000011") else '0';
+  t319 <= '1' when gab = unsigned'("101000100") else '0';
+  t320 <= '1' when gab = unsigned'("101000101") else '0';
+  t321 <= '1' when gab = unsigned'("101000110") else '0';
+  t322 <= '1' when gab = unsigned'("100100011") else '0';
+  t323 <= '1' when gab = unsigned'("101000111") else '0';
+  t324 <= '1' when gab = unsigned'("101001000") else '0';
+  t325 <= '1' when gab = unsigned'("101001001") else '0';
+  t326 <= '1' when gab = unsigned'("101001010") else '0';
+  t327 <= '1' when gab = unsigned'("101001011") else '0';
+  t328 <= '1' when gab = unsigned'("101001101") else '0';
+  t329 <= '1' when gab = unsigned'("101001110") else '0';
+  t330 <= '1' when gab = unsigned'("101001111") else '0';
+  t331 <= '1' when gab = unsigned'("101010000") else '0';
+  t332 <= '1' when gab = unsigned'("100100100") else '0';
+  t333 <= '1' when gab = unsigned'("101010001") else '0';
+  t334 <= '1' when gab = unsigned'("101010010") else '0';
+  t335 <= '1' when gab = unsigned'("101010011") else '0';
+  t336 <= '1' when gab = unsigned'("101010100") else '0';
+  t337 <= '1' when gab = unsigned'("101010101") else '0';
+  t338 <= '1' when gab = unsigned'("101010110") else '0';
+  t339 <= '1' when gab = unsigned'("101010111") else '0';
+  t340 <= '1' when gab = unsigned'("101011000") else '0';
+  t341 <= '1' when gab = unsigned'("101011001") else '0';
+  t342 <= '1' when gab = unsigned'("101011010") else '0';
+  t343 <= '1' when gab = unsigned'("100100101") else '0';
+  t344 <= '1' when gab = unsigned'("101011011") else '0';
+  t345 <= '1' when gab = unsigned'("101011100") else '0';
+  t346 <= '1' when gab = unsigned'("101011101") else '0';
+  t347 <= '1' when gab = unsigned'("101011110") else '0';
+  t348 <= '1' when gab = unsigned'("101011111") else '0';
+  t349 <= '1' when gab = unsigned'("101100000") else '0';
+  t350 <= '1' when gab = unsigned'("101100001") else '0';
+  t351 <= '1' when gab = unsigned'("101100010") else '0';
+  t352 <= '1' when gab = unsigned'("101100011") else '0';
+  t353 <= '1' when gab = unsigned'("101100100") else '0';
+  t354 <= '1' when gab = unsigned'("100100110") else '0';
+  t355 <= '1' when gab = unsigned'("101100101") else '0';
+  t356 <= '1' when gab = unsigned'("101100110") else '0';
+  t357 <= '1' when gab = unsigned'("101100111") else '0';
+  t358 <= '1' when gab = unsigned'("101101000") else '0';
+  t359 <= '1' when gab = unsigned'("101101001") else '0';
+  t360 <= '1' when gab = unsigned'("101101010") else '0';
+  t361 <= '1' when gab = unsigned'("101101011") else '0';
+  t362 <= '1' when gab = unsigned'("101101100") else '0';
+  t363 <= '1' when gab = unsigned'("101101101") else '0';
+  t364 <= '1' when gab = unsigned'("101101110") else '0';
+  t365 <= '1' when gab = unsigned'("100100111") else '0';
+  t366 <= '1' when gab = unsigned'("101101111") else '0';
+  t367 <= '1' when gab = unsigned'("101110000") else '0';
+  t368 <= '1' when gab = unsigned'("101110001") else '0';
+  t369 <= '1' when gab = unsigned'("101110010") else '0';
+  t370 <= '1' when gab = unsigned'("101110011") else '0';
+  t371 <= '1' when gab = unsigned'("101110100") else '0';
+  t372 <= '1' when gab = unsigned'("101110101") else '0';
+  t373 <= '1' when gab = unsigned'("101110110") else '0';
+  t374 <= '1' when gab = unsigned'("101110111") else '0';
+  t375 <= '1' when gab = unsigned'("101111000") else '0';
+  t376 <= '1' when gab = unsigned'("100101000") else '0';
+  t377 <= '1' when gab = unsigned'("101111001") else '0';
+  t378 <= '1' when gab = unsigned'("101111010") else '0';
+  t379 <= '1' when gab = unsigned'("101111011") else '0';
+  t380 <= '1' when gab = unsigned'("101111100") else '0';
+  t381 <= '1' when gab = unsigned'("101111101") else '0';
+  t382 <= '1' when gab = unsigned'("101111110") else '0';
+  t383 <= '1' when gab = unsigned'("101111111") else '0';
+  t384 <= '1' when gab = unsigned'("110000000") else '0';
+  t385 <= '1' when gab = unsigned'("110000001") else '0';
+  t386 <= '1' when gab = unsigned'("110000010") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 &
+        t157 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t287 & t286 & t285 & t284 & t283 &
+        t282 & t281 & t280 & t279 & t278 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 &
+        t268 & t267 & t156 & t155 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 &
+        t255 & t254 & t253 & t252 & t251 & t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 &
+        t241 & t240 & t239 & t238 & t237 & t236 & t386 & t385 & t384 & t383 & t382 & t381 & t380 &
+        t379 & t378 & t377 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 &
+        t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t353 & t352 & t351 &
+        t350 & t349 & t348 & t347 & t346 & t345 & t344 & t342 & t341 & t340 & t339 & t338 & t337 &
+        t336 & t335 & t334 & t333 & t331 & t330 & t329 & t328 & t166 & t327 & t326 & t325 & t324 &
+        t323 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t310 & t309 &
+        t308 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t299 & t298 & t297 & t296 & t288 &
+        t277 & t266 & t257 & t246 & t235 & t376 & t365 & t354 & t343 & t332 & t322 & t311 & t300 &
+        t234 & t233 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 &
+        t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 &
+        t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 &
+        t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 &
+        t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
-  gdb_reg_reduce_and <= '1' when unsigned'(t11 & gdb_reg_not) = unsigned'("11") else '0';
-  t380 <= '1' when gab = unsigned'("100011110") else '0';
-  t381 <= '1' when gab = unsigned'("100011101") else '0';
-  t382 <= '1' when gab = unsigned'("100011100") else '0';
-  gdb_reg_reduce_or <= '1' when unsigned'(t382 & t381 & t380) /= 0 else '0';
+  gdb_reg_reduce_and <= '1' when unsigned'(t12 & gdb_reg_not) = unsigned'("11") else '0';
+  t387 <= '1' when gab = unsigned'("100011110") else '0';
+  t388 <= '1' when gab = unsigned'("100011101") else '0';
+  t389 <= '1' when gab = unsigned'("100011100") else '0';
+  gdb_reg_reduce_or <= '1' when unsigned'(t389 & t388 & t387) /= 0 else '0';
 
   -- ==== rp ====
-  rp_addr_reduce_or_13 <= '1' when unsigned'(t168 & t162) /= 0 else '0';
-  rp_addr_reduce_or_6 <= '1' when unsigned'(t180 & t174) /= 0 else '0';
-  rp_addr_reduce_or_12 <= '1' when unsigned'(t181 & t175 & t169 & t163) /= 0 else '0';
-  rp_addr_reduce_or_9 <= '1' when unsigned'(t183 & t171) /= 0 else '0';
-  rp_addr_reduce_or_4 <= '1' when unsigned'(t184 & t178) /= 0 else '0';
-  rp_addr_reduce_or_5 <= '1' when unsigned'(t189 & t177) /= 0 else '0';
-  rp_addr_reduce_or_8 <= '1' when unsigned'(t190 & t172) /= 0 else '0';
-  rp_addr_reduce_or_14 <= '1' when unsigned'(t191 & t185 & t167 & t161) /= 0 else '0';
-  rp_addr_reduce_or_3 <= '1' when unsigned'(t192 & t186) /= 0 else '0';
-  rp_addr_reduce_or_16 <= '1' when unsigned'(t195 & t159) /= 0 else '0';
-  rp_addr_reduce_or_10 <= '1' when unsigned'(t196 & t166) /= 0 else '0';
-  rp_addr_reduce_or_11 <= '1' when unsigned'(t201 & t165) /= 0 else '0';
-  rp_addr_reduce_or_15 <= '1' when unsigned'(t202 & t160) /= 0 else '0';
-  rp_addr_reduce_or_7 <= '1' when unsigned'(t203 & t197 & t179 & t173) /= 0 else '0';
-  rp_addr_reduce_or <= '1' when unsigned'(t204 & t198) /= 0 else '0';
-  rp_addr_reduce_or_2 <= '1' when unsigned'(t205 & t199 & t193 & t187) /= 0 else '0';
-  rp_en <= gdb_from_trace_next when t11 = '1' else '0';
-  t452 <= gab(7 downto 0) - unsigned'("00000000");
+  rp_addr_reduce_or_13 <= '1' when unsigned'(t177 & t171) /= 0 else '0';
+  rp_addr_reduce_or_6 <= '1' when unsigned'(t189 & t183) /= 0 else '0';
+  rp_addr_reduce_or_12 <= '1' when unsigned'(t190 & t184 & t178 & t172) /= 0 else '0';
+  rp_addr_reduce_or_9 <= '1' when unsigned'(t192 & t180) /= 0 else '0';
+  rp_addr_reduce_or_4 <= '1' when unsigned'(t193 & t187) /= 0 else '0';
+  rp_addr_reduce_or_5 <= '1' when unsigned'(t198 & t186) /= 0 else '0';
+  rp_addr_reduce_or_8 <= '1' when unsigned'(t199 & t181) /= 0 else '0';
+  rp_addr_reduce_or_14 <= '1' when unsigned'(t200 & t194 & t176 & t170) /= 0 else '0';
+  rp_addr_reduce_or_3 <= '1' when unsigned'(t201 & t195) /= 0 else '0';
+  rp_addr_reduce_or_16 <= '1' when unsigned'(t204 & t168) /= 0 else '0';
+  rp_addr_reduce_or_10 <= '1' when unsigned'(t205 & t175) /= 0 else '0';
+  rp_addr_reduce_or_11 <= '1' when unsigned'(t210 & t174) /= 0 else '0';
+  rp_addr_reduce_or_15 <= '1' when unsigned'(t211 & t169) /= 0 else '0';
+  rp_addr_reduce_or_7 <= '1' when unsigned'(t212 & t206 & t188 & t182) /= 0 else '0';
+  rp_addr_reduce_or <= '1' when unsigned'(t213 & t207) /= 0 else '0';
+  rp_addr_reduce_or_2 <= '1' when unsigned'(t214 & t208 & t202 & t196) /= 0 else '0';
+  rp_en <= gdb_from_trace_next when t12 = '1' else '0';
+  t458 <= gab(7 downto 0) - unsigned'("00000000");
   with gab select rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -6334,8 +6344,8 @@ begin
       unsigned'("10100010") when "010001011" | "001010011",
       unsigned'("10110110") when "010001100" | "001011100",
       unsigned'("10101100") when "010001101",
-      t452 when others;
-  rp_addr <= rp_addr_pmux when t11 = '1' else t452;
+      t458 when others;
+  rp_addr <= rp_addr_pmux when t12 = '1' else t458;
 
   -- arith: its own entity, ikcordic_top_arith
   arith : entity work.ikcordic_top_arith
@@ -6375,7 +6385,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax0 <= "0000000000000000";
       elsif bmax0_and_2 = '1' then
         bmax0 <= unsigned(arith_r_out);
@@ -6386,7 +6396,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax1 <= "0000000000000000";
       elsif bmax1_and_2 = '1' then
         bmax1 <= unsigned(arith_r_out);
@@ -6397,7 +6407,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax2 <= "0000000000000000";
       elsif bmax2_and_2 = '1' then
         bmax2 <= unsigned(arith_r_out);
@@ -6408,7 +6418,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax3 <= "0000000000000000";
       elsif bmax3_and_2 = '1' then
         bmax3 <= unsigned(arith_r_out);
@@ -6419,7 +6429,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax4 <= "0000000000000000";
       elsif bmax4_and_2 = '1' then
         bmax4 <= unsigned(arith_r_out);
@@ -6430,7 +6440,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax5 <= "0000000000000000";
       elsif bmax5_and_2 = '1' then
         bmax5 <= unsigned(arith_r_out);
@@ -6441,7 +6451,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax6 <= "0000000000000000";
       elsif bmax6_and_2 = '1' then
         bmax6 <= unsigned(arith_r_out);
@@ -6452,7 +6462,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t67 = '1' then
+      if t70 = '1' then
         bmax7 <= "0000000000000000";
       elsif bmax7_and_2 = '1' then
         bmax7 <= unsigned(arith_r_out);
@@ -6519,7 +6529,7 @@ begin
       if rst = '1' then
         cm_step <= "00000000";
       elsif cm_step_reduce_and = '1' then
-        cm_step <= rom_addr;
+        cm_step <= cm_step_next;
       end if;
     end if;
   end process;
@@ -6936,8 +6946,21 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         gdb_from_trace <= '0';
-      elsif t11 = '1' then
+      elsif t12 = '1' then
         gdb_from_trace <= gdb_from_trace_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if rst = '1' then
+        err_code <= "0000000000000000";
+        err_flag <= '0';
+      elsif t66 = '1' then
+        err_code <= unsigned'("000000" & err_code_pmux);
+        err_flag <= err_flag_next;
       end if;
     end if;
   end process;
@@ -6949,23 +6972,10 @@ begin
         done_flag <= '0';
         flag_shoulder_singular <= '0';
         flag_wrist_singular <= '0';
-      elsif t63 = '1' then
+      elsif t67 = '1' then
         done_flag <= flag_out_of_limits_next;
         flag_shoulder_singular <= flag_shoulder_singular_next;
         flag_wrist_singular <= flag_wrist_singular_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
-      if rst = '1' then
-        err_code <= "0000000000000000";
-        err_flag <= '0';
-      elsif t64 = '1' then
-        err_code <= unsigned'("000000" & err_code_pmux);
-        err_flag <= err_flag_next;
       end if;
     end if;
   end process;
@@ -6992,7 +7002,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t65 = '1' then
+      elsif t68 = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -7025,18 +7035,18 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-        r52 <= '0';
-        r53 <= "0000000";
+        r55 <= '0';
+        r56 <= "0000000";
         sol_chosen <= "000";
-      elsif t66 = '1' then
+      elsif t69 = '1' then
         joint_q1 <= joint_q1_next;
         joint_q2 <= joint_q2_next;
         joint_q3 <= joint_q3_next;
         joint_q4 <= joint_q4_next;
         joint_q5 <= joint_q5_next;
         joint_q6 <= joint_q6_next;
-        r52 <= '1';
-        r53 <= unsigned'(rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
+        r55 <= '1';
+        r56 <= unsigned'(rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
         sol_chosen <= chosen;
       end if;
     end if;
@@ -7067,17 +7077,6 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if flush_reduce_or = '1' then
-        flush <= '0';
-      else
-        flush <= flush_next;
-      end if;
-    end if;
-  end process;
-
-  process (clk) is
-  begin
-    if rising_edge(clk) then
       if rst = '1' then
         arith_b_in <= "0000000000000000";
         arith_c_in <= "0000000000000000";
@@ -7087,6 +7086,7 @@ begin
         cordic_y_in <= "0000000000000000";
         irq_lines_before <= "00";
         irq_pending <= "00";
+        r54 <= "0000000";
         rf0 <= "0000000000000000";
         rf1 <= "0000000000000000";
         rf2 <= "0000000000000000";
@@ -7105,9 +7105,9 @@ begin
         rf15 <= "0000000000000000";
         rf16 <= "0000000000000000";
         rf17 <= "0000000000000000";
+        rom_word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
         start_prev <= '0';
         trace_row <= "00000000";
-        word <= "00000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
         arith_b_in <= arith_b_in_next;
         arith_c_in <= arith_c_in_next;
@@ -7117,6 +7117,7 @@ begin
         cordic_y_in <= cordic_y_in_next;
         irq_lines_before <= unsigned'(err_flag & done_flag);
         irq_pending <= irq_pending_next;
+        r54 <= unsigned'(t154(27) & t154(25) & t154(19 downto 16) & t154(13));
         rf0 <= rf0_next;
         rf1 <= rf1_next;
         rf2 <= rf2_next;
@@ -7135,9 +7136,22 @@ begin
         rf15 <= rf15_next;
         rf16 <= rf16_next;
         rf17 <= rf17_next;
+        rom_word <= rom_word_next;
         start_prev <= start;
         trace_row <= trace_row_next;
-        word <= word_next;
+      end if;
+    end if;
+  end process;
+
+  process (clk) is
+  begin
+    if rising_edge(clk) then
+      if t71 = '1' then
+        flush <= '0';
+        r53 <= "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+      else
+        flush <= flush_next;
+        r53 <= unsigned'(rom_word(91 downto 28) & rom_word(26) & rom_word(24 downto 20) & rom_word(15 downto 14) & rom_word(12 downto 0));
       end if;
     end if;
   end process;
@@ -7147,7 +7161,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_3 = '1' then
-        trace_r_out(to_integer(t3)) <= unsigned(arith_r_out);
+        trace_r_out(to_integer(t4)) <= unsigned(arith_r_out);
       end if;
       if rp_en = '1' then
         trace_r_out_rdata <= trace_r_out(to_integer(rp_addr));
@@ -7173,7 +7187,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and = '1' then
-        trace_y_out(to_integer(t1)) <= unsigned(cordic_y_out);
+        trace_y_out(to_integer(t2)) <= unsigned(cordic_y_out);
       end if;
       if rp_en = '1' then
         trace_y_out_rdata <= trace_y_out(to_integer(rp_addr));
@@ -7186,7 +7200,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_2 = '1' then
-        trace_z_out(to_integer(t2)) <= unsigned(cordic_z_out);
+        trace_z_out(to_integer(t3)) <= unsigned(cordic_z_out);
       end if;
       if rp_en = '1' then
         trace_z_out_rdata <= trace_z_out(to_integer(rp_addr));

@@ -32,9 +32,9 @@ def add_cm(m, top, io) -> Signal:
     """The CM of ``top`` (an ``IKCoprocessor``) on the IO state ``io``; returns the Start
     request (a pin edge or a CONTROL.START write)."""
     T = len(top.ucode)
-    word, rom_addr = _rom(m, top.ucode)
     step = Signal(range(T + 1), name="cm_step")     # microcode cycle
     run = Signal(name="cm_run")
+    word, rom_addr = _rom(m, top.ucode, run)
     flush = Signal(name="flush")                     # the cores' sclr: drop what is in flight
     outs = _core_outputs(m, top)
     _drive_cores(m, top, io, word, run, flush, outs)
@@ -64,7 +64,6 @@ def add_cm(m, top, io) -> Signal:
     m.d.sync += flush.eq(0)
     with m.FSM(name="cm"):
         with m.State("IDLE"):
-            m.d.comb += rom_addr.eq(0)
             with m.If(start_req):
                 m.d.comb += starting.eq(1)
                 m.d.sync += [io.busy.eq(1), io.done.eq(0), io.err.eq(0), io.err_code.eq(0),
@@ -77,7 +76,7 @@ def add_cm(m, top, io) -> Signal:
                         m.d.sync += io.file[regs[name]].eq(io.host[name])
                 m.next = "RUN"
         with m.State("RUN"):
-            m.d.comb += [run.eq(1), rom_addr.eq(step + 1)]
+            m.d.comb += [run.eq(1), rom_addr.eq(step + 1 + _ROM_AHEAD)]
             m.d.sync += [step.eq(step + 1), io.cycles.eq(io.cycles + 1)]
             with m.If(out_of_step):
                 m.d.sync += [io.err_code.eq(ErrCode.INTERNAL), io.err.eq(1), io.busy.eq(0),
@@ -126,18 +125,31 @@ def add_cm(m, top, io) -> Signal:
     return start_req
 
 
-def _rom(m, ucode):
-    """The microcode as a registered case ROM (Yosys maps it to block RAM): (the word, the
-    address that selects it)."""
+#: How many cycles the ROM is read ahead of the word's cycle: the block RAM's registered
+#: read, then a register of its own (a DP16KD's clock-to-output is 5.8 ns on ECP5-6, so the
+#: word's fan-out starts at a flip-flop instead).
+_ROM_AHEAD = 1
+
+
+def _rom(m, ucode, run):
+    """The microcode: a registered case ROM (Yosys maps it to block RAM) and a register after
+    it, ``word``. Returns (word, the ROM address). Outside RUN the address is word 1's and
+    ``word`` loads word 0 as a constant, so whatever state RUN was left in, the first RUN
+    cycle sees word 0 and the ROM holds word 1."""
     T = len(ucode)
+    rom_word = Signal(ucode.layout, name="rom_word")
     word = Signal(ucode.layout, name="word")
-    addr = Signal(range(T + 1), name="rom_addr")
+    addr = Signal(range(T + 1 + _ROM_AHEAD), name="rom_addr", init=_ROM_AHEAD)
     with m.Switch(addr):
         for i, wd in enumerate(ucode.words):
             with m.Case(i):
-                m.d.sync += word.eq(ucode.layout.const(wd))
+                m.d.sync += rom_word.eq(ucode.layout.const(wd))
         with m.Default():
-            m.d.sync += word.eq(0)
+            m.d.sync += rom_word.eq(0)
+    with m.If(run):
+        m.d.sync += word.eq(rom_word)
+    with m.Else():
+        m.d.sync += word.eq(ucode.layout.const(ucode.words[0]))
     return word, addr
 
 

@@ -220,7 +220,11 @@ class Arith(wiring.Component):
         a, b, c = s0["s0_a"], s0["s0_b"], s0["s0_c"]
         known = Signal()
         q_next = Signal(signed(self.cfg.width + 1))
-        # ASUB: a - b wrapped once by 2 pi into (-pi, pi].
+        # ASUB: a - b wrapped once by 2 pi into (-pi, pi]. The wrapped value is outside
+        # (-pi, pi] exactly when |a - b| is beyond 3 pi (d > pi gives d - 2 pi, outside iff
+        # d > 3 pi; d <= -pi gives d + 2 pi, outside iff d <= -3 pi), so that check is
+        # taken on the difference, beside the wrap instead of after it (one carry chain less
+        # on this rank's path).
         pi = self.pi_code
         diff = Signal(signed(self.cfg.width + 1))
         wrapped = Signal(signed(self.cfg.width + 2))
@@ -228,7 +232,7 @@ class Arith(wiring.Component):
         m.d.comb += [
             diff.eq(a - b),
             wrapped.eq(Mux(diff > pi, diff - 2 * pi, Mux(diff <= -pi, diff + 2 * pi, diff))),
-            wrap_bad.eq((wrapped > pi) | (wrapped <= -pi)),
+            wrap_bad.eq((diff > 3 * pi) | (diff <= -3 * pi)),
         ]
         with m.Switch(op):
             with m.Case(Op.ADD):

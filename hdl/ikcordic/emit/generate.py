@@ -141,8 +141,8 @@ def vhdl_text(core: str, verilog: str, cfg: CoreConfig, robot_note: str = "",
 def rom_annotations(top) -> dict:
     """The microcode ROM described word by word in the VHDL of the top and of the wrappers
     (where the flattened register is named after the co-processor instance)."""
-    return {TOP: {"word": top.ucode.describe},
-            **{w: {"coproc_word": top.ucode.describe} for w in WRAPPERS}}
+    return {TOP: {"rom_word": top.ucode.describe},
+            **{w: {"coproc_rom_word": top.ucode.describe} for w in WRAPPERS}}
 
 
 # Cores whose Spartan-3 figures are also broken down by register rank (synth/<core>_breakdown.txt):
