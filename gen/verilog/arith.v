@@ -3,7 +3,7 @@
 (* top = 1 *)
 (* generator = "Amaranth" *)
 module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
-  reg \$auto$verilog_backend.cc:2542:dump_module$1  = 0;
+  reg \$auto$verilog_backend.cc:2542:dump_module$13  = 0;
   input nd;
   wire nd;
   input sclr;
@@ -38,64 +38,138 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg err = 1'h0;
   input ce;
   wire ce;
-  wire \$1 ;
-  wire [16:0] \$10 ;
-  wire [16:0] \$11 ;
-  wire [16:0] \$12 ;
-  wire [15:0] \$13 ;
-  wire \$14 ;
-  wire [32:0] \$15 ;
-  wire \$16 ;
-  wire [32:0] \$17 ;
-  wire \$18 ;
-  wire [32:0] \$19 ;
-  wire [17:0] \$2 ;
-  wire \$20 ;
-  wire \$21 ;
-  wire [31:0] \$22 ;
-  wire \$23 ;
-  wire \$24 ;
-  wire \$25 ;
-  wire \$26 ;
-  wire \$27 ;
-  wire \$28 ;
-  wire [31:0] \$29 ;
-  wire \$3 ;
-  wire [16:0] \$30 ;
-  wire [16:0] \$31 ;
-  wire [31:0] \$32 ;
-  wire [32:0] \$33 ;
-  wire [33:0] \$34 ;
-  wire [15:0] \$35 ;
-  wire [34:0] \$36 ;
-  wire [15:0] \$37 ;
-  reg [3:0] \$38 ;
-  reg [15:0] \$39 ;
-  wire [17:0] \$4 ;
-  reg [15:0] \$40 ;
-  reg [15:0] \$41 ;
-  reg [31:0] \$42 ;
-  reg [16:0] \$43 ;
-  reg \$44 ;
-  reg \$45 ;
-  reg \$46 ;
-  reg [32:0] \$47 ;
-  reg \$48 ;
-  reg \$49 ;
-  wire [17:0] \$5 ;
-  reg \$50 ;
-  reg \$51 ;
-  reg [15:0] \$52 ;
-  reg \$53 ;
-  reg \$54 ;
-  wire \$6 ;
-  wire \$7 ;
-  wire [16:0] \$8 ;
-  wire [16:0] \$9 ;
+  wire [15:0] \$1 ;
+  wire [20:0] \$10 ;
+  reg [15:0] \$100 ;
+  reg [15:0] \$101 ;
+  reg [15:0] \$102 ;
+  reg [31:0] \$103 ;
+  reg [16:0] \$104 ;
+  reg \$105 ;
+  reg \$106 ;
+  reg \$107 ;
+  reg [32:0] \$108 ;
+  reg \$109 ;
+  wire [15:0] \$11 ;
+  reg \$110 ;
+  reg \$111 ;
+  reg \$112 ;
+  reg [15:0] \$113 ;
+  reg \$114 ;
+  reg \$115 ;
+  wire [18:0] \$12 ;
+  wire [18:0] \$13 ;
+  wire [18:0] \$14 ;
+  wire [18:0] \$15 ;
+  wire [18:0] \$16 ;
+  wire [18:0] \$17 ;
+  wire [18:0] \$18 ;
+  wire [19:0] \$19 ;
+  wire [18:0] \$2 ;
+  wire [20:0] \$20 ;
+  wire [15:0] \$21 ;
+  wire [18:0] \$22 ;
+  wire [18:0] \$23 ;
+  wire [18:0] \$24 ;
+  wire [18:0] \$25 ;
+  wire [18:0] \$26 ;
+  wire [18:0] \$27 ;
+  wire [18:0] \$28 ;
+  wire [19:0] \$29 ;
+  wire [18:0] \$3 ;
+  wire [20:0] \$30 ;
+  wire [15:0] \$31 ;
+  wire [18:0] \$32 ;
+  wire [18:0] \$33 ;
+  wire [18:0] \$34 ;
+  wire [18:0] \$35 ;
+  wire [18:0] \$36 ;
+  wire [18:0] \$37 ;
+  wire [18:0] \$38 ;
+  wire [19:0] \$39 ;
+  wire [18:0] \$4 ;
+  wire [20:0] \$40 ;
+  wire [15:0] \$41 ;
+  wire [18:0] \$42 ;
+  wire [18:0] \$43 ;
+  wire [18:0] \$44 ;
+  wire [18:0] \$45 ;
+  wire [18:0] \$46 ;
+  wire [18:0] \$47 ;
+  wire [18:0] \$48 ;
+  wire [19:0] \$49 ;
+  wire [18:0] \$5 ;
+  wire [20:0] \$50 ;
+  wire [15:0] \$51 ;
+  wire [18:0] \$52 ;
+  wire [18:0] \$53 ;
+  wire [18:0] \$54 ;
+  wire [18:0] \$55 ;
+  wire [18:0] \$56 ;
+  wire [18:0] \$57 ;
+  wire [18:0] \$58 ;
+  wire [19:0] \$59 ;
+  wire [18:0] \$6 ;
+  wire [20:0] \$60 ;
+  wire \$61 ;
+  wire [18:0] \$62 ;
+  wire [18:0] \$63 ;
+  wire \$64 ;
+  wire [16:0] \$65 ;
+  wire [16:0] \$66 ;
+  wire [16:0] \$67 ;
+  wire [16:0] \$68 ;
+  wire [16:0] \$69 ;
+  wire [18:0] \$7 ;
+  wire [15:0] \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire \$73 ;
+  wire \$74 ;
+  wire [17:0] \$75 ;
+  wire [32:0] \$76 ;
+  wire \$77 ;
+  wire [32:0] \$78 ;
+  wire \$79 ;
+  wire [18:0] \$8 ;
+  wire [32:0] \$80 ;
+  wire \$81 ;
+  wire \$82 ;
+  wire [31:0] \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire \$89 ;
+  wire [19:0] \$9 ;
+  wire [31:0] \$90 ;
+  wire [16:0] \$91 ;
+  wire [16:0] \$92 ;
+  wire [31:0] \$93 ;
+  wire [32:0] \$94 ;
+  wire [33:0] \$95 ;
+  wire [15:0] \$96 ;
+  wire [34:0] \$97 ;
+  wire [15:0] \$98 ;
+  reg [3:0] \$99 ;
+  wire [9:0] \$auto$rtlil.cc:3197:Not$10 ;
+  wire [7:0] \$auto$rtlil.cc:3197:Not$12 ;
+  wire [12:0] \$auto$rtlil.cc:3197:Not$2 ;
+  wire [12:0] \$auto$rtlil.cc:3197:Not$4 ;
+  wire [4:0] \$auto$rtlil.cc:3197:Not$6 ;
+  wire [5:0] \$auto$rtlil.cc:3197:Not$8 ;
+  wire signed [18:0] \$signal ;
+  wire signed [18:0] \$signal$17 ;
+  wire signed [18:0] \$signal$20 ;
+  wire signed [18:0] \$signal$23 ;
+  wire signed [18:0] \$signal$26 ;
+  wire signed [18:0] \$signal$29 ;
   wire signed [16:0] diff;
   reg known;
   reg over;
-  reg signed [16:0] q_next;
+  wire signed [16:0] q_next;
+  reg signed [16:0] q_other;
   reg signed [15:0] r_next;
   reg signed [15:0] s0_a = 16'h0000;
   reg signed [15:0] s0_b = 16'h0000;
@@ -111,315 +185,153 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
   reg s2_bad = 1'h0;
   reg signed [32:0] s2_sum = 33'h000000000;
   reg s2_valid = 1'h0;
+  wire signed [18:0] total;
+  wire signed [18:0] \total$19 ;
+  wire signed [18:0] \total$22 ;
+  wire signed [18:0] \total$25 ;
+  wire signed [18:0] \total$28 ;
+  wire signed [18:0] \total$31 ;
   wire wrap_bad;
   wire signed [17:0] wrapped;
-  always @(posedge clk)
-    s0_op <= \$38 ;
-  always @(posedge clk)
-    s0_a <= \$39 ;
-  always @(posedge clk)
-    s0_b <= \$40 ;
-  always @(posedge clk)
-    s0_c <= \$41 ;
-  always @(posedge clk)
-    s1_p <= \$42 ;
-  always @(posedge clk)
-    s1_q <= \$43 ;
-  always @(posedge clk)
-    s1_use_p <= \$44 ;
-  always @(posedge clk)
-    s1_neg <= \$45 ;
-  always @(posedge clk)
-    s1_bad <= \$46 ;
-  always @(posedge clk)
-    s2_sum <= \$47 ;
-  always @(posedge clk)
-    s2_bad <= \$48 ;
-  always @(posedge clk)
-    s0_valid <= \$49 ;
-  always @(posedge clk)
-    s1_valid <= \$50 ;
-  always @(posedge clk)
-    s2_valid <= \$51 ;
-  always @(posedge clk)
-    r_out <= \$52 ;
-  always @(posedge clk)
-    err <= \$53 ;
-  always @(posedge clk)
-    rdy <= \$54 ;
+  wire signed [18:0] ys;
+  wire signed [18:0] \ys$18 ;
+  wire signed [18:0] \ys$21 ;
+  wire signed [18:0] \ys$24 ;
+  wire signed [18:0] \ys$27 ;
+  wire signed [18:0] \ys$30 ;
+  assign \$1  = ~ s0_b;
+  assign \$2  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$1 [15], \$1 [15], \$1 [15], \$1  };
+  assign \$4  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$1 [15], \$1 [15], \$1 [15], \$1  };
+  assign \$6  = \$4  | \$5 ;
+  assign \$8  = \$6  | \$7 ;
+  assign \$10  = $signed(\$3 ) + $signed(\$9 );
+  assign \$11  = ~ s0_b;
+  assign \$12  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$11 [15], \$11 [15], \$11 [15], \$11  };
+  assign \$14  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$11 [15], \$11 [15], \$11 [15], \$11  };
+  assign \$16  = \$14  | \$15 ;
+  assign \$18  = \$16  | \$17 ;
+  assign \$20  = $signed(\$13 ) + $signed(\$19 );
+  assign \$21  = ~ s0_b;
+  assign \$22  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$21 [15], \$21 [15], \$21 [15], \$21  };
+  assign \$24  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$21 [15], \$21 [15], \$21 [15], \$21  };
+  assign \$26  = \$24  | \$25 ;
+  assign \$28  = \$26  | \$27 ;
+  assign \$30  = $signed(\$23 ) + $signed(\$29 );
+  assign \$31  = ~ s0_b;
+  assign \$32  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$31 [15], \$31 [15], \$31 [15], \$31  };
+  assign \$34  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$31 [15], \$31 [15], \$31 [15], \$31  };
+  assign \$36  = \$34  | \$35 ;
+  assign \$38  = \$36  | \$37 ;
+  assign \$40  = $signed(\$33 ) + $signed(\$39 );
+  assign \$41  = ~ s0_b;
+  assign \$42  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$41 [15], \$41 [15], \$41 [15], \$41  };
+  assign \$44  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$41 [15], \$41 [15], \$41 [15], \$41  };
+  assign \$46  = \$44  | \$45 ;
+  assign \$48  = \$46  | \$47 ;
+  assign \$50  = $signed(\$43 ) + $signed(\$49 );
+  assign \$51  = ~ s0_b;
+  assign \$52  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$51 [15], \$51 [15], \$51 [15], \$51  };
+  assign \$54  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$51 [15], \$51 [15], \$51 [15], \$51  };
+  assign \$56  = \$54  | \$55 ;
+  assign \$58  = \$56  | \$57 ;
+  assign \$60  = $signed(\$53 ) + $signed(\$59 );
   assign diff = $signed(s0_a) - $signed(s0_b);
-  assign \$1  = $signed(diff) > $signed(15'h3244);
-  assign \$2  = $signed(diff) - $signed(16'h6488);
-  assign \$3  = $signed(diff) <= $signed(15'h4dbc);
-  assign \$4  = $signed(diff) + $signed(16'h6488);
-  assign \$5  = \$3  ? \$4  : { diff[16], diff };
-  assign wrapped = \$1  ? \$2  : \$5 ;
-  assign \$6  = $signed(diff) > $signed(17'h096cc);
-  assign \$7  = $signed(diff) <= $signed(17'h16934);
-  assign wrap_bad = \$6  | \$7 ;
-  assign \$8  = $signed(s0_a) + $signed(s0_b);
-  assign \$9  = $signed(s0_a) - $signed(s0_b);
-  assign \$10  = - $signed(s0_a);
-  assign \$11  = - $signed(s0_a);
-  assign \$12  = s0_c[15] ? \$11  : { s0_a[15], s0_a };
-  assign \$13  = s0_c[15] ? s0_b : s0_a;
-  assign \$14  = ~ wrap_bad;
-  assign \$16  = $signed(\$15 ) > $signed(16'h7fff);
-  assign \$18  = $signed(\$17 ) < $signed(16'h8000);
-  assign \$20  = s2_bad | over;
-  assign \$21  = s2_valid & \$20 ;
-  assign \$22  = $signed(s0_a) * $signed(s0_b);
-  assign \$23  = s0_op == 2'h3;
-  assign \$24  = s0_op == 3'h4;
-  assign \$25  = \$23  | \$24 ;
-  assign \$26  = s0_op == 4'h8;
-  assign \$27  = \$26  & wrapped[17];
-  assign \$28  = ~ known;
-  assign \$29  = s1_use_p ? s1_p : 32'd0;
-  assign \$30  = ~ s1_q;
-  assign \$31  = s1_neg ? \$30  : s1_q;
-  assign \$33  = $signed(\$29 ) + $signed(\$32 );
-  assign \$34  = $signed(\$33 ) + $signed(13'h0800);
-  assign \$36  = $signed(\$34 ) + $signed({ 1'h0, \$35  });
-  assign \$37  = s2_bad ? 16'h0000 : r_next;
+  assign \$61  = ~ \$10 [18];
+  assign \$62  = \$30 [18] ? \$40 [18:0] : { diff[16], diff[16], diff };
+  assign \$63  = \$10 [18] ? \$62  : \$20 [18:0];
+  assign \$64  = ~ \$50 [18];
+  assign wrap_bad = \$64  | \$60 [18];
+  assign \$65  = $signed(s0_a) + $signed(s0_b);
+  assign \$66  = $signed(s0_a) - $signed(s0_b);
+  assign \$67  = - $signed(s0_a);
+  assign \$68  = - $signed(s0_a);
+  assign \$69  = s0_c[15] ? \$68  : { s0_a[15], s0_a };
+  assign \$70  = s0_c[15] ? s0_b : s0_a;
+  assign \$71  = ~ wrap_bad;
+  assign \$72  = s0_op == 3'h7;
+  assign \$73  = s0_op == 4'h8;
+  assign \$74  = \$72  | \$73 ;
+  assign \$75  = \$74  ? \$63 [17:0] : { q_other[16], q_other };
+  assign \$77  = $signed(\$76 ) > $signed(16'h7fff);
+  assign \$79  = $signed(\$78 ) < $signed(16'h8000);
+  assign \$81  = s2_bad | over;
+  assign \$82  = s2_valid & \$81 ;
+  assign \$83  = $signed(s0_a) * $signed(s0_b);
+  assign \$84  = s0_op == 2'h3;
+  assign \$85  = s0_op == 3'h4;
+  assign \$86  = \$84  | \$85 ;
+  assign \$87  = s0_op == 4'h8;
+  assign \$88  = \$87  & \$63 [17];
+  assign \$89  = ~ known;
+  assign \$90  = s1_use_p ? s1_p : 32'd0;
+  assign \$91  = ~ s1_q;
+  assign \$92  = s1_neg ? \$91  : s1_q;
+  assign \$94  = $signed(\$90 ) + $signed(\$93 );
+  assign \$95  = $signed(\$94 ) + $signed(13'h0800);
+  assign \$97  = $signed(\$95 ) + $signed({ 1'h0, \$96  });
+  assign \$98  = s2_bad ? 16'h0000 : r_next;
+  always @(posedge clk)
+    s0_op <= \$99 ;
+  always @(posedge clk)
+    s0_a <= \$100 ;
+  always @(posedge clk)
+    s0_b <= \$101 ;
+  always @(posedge clk)
+    s0_c <= \$102 ;
+  always @(posedge clk)
+    s1_p <= \$103 ;
+  always @(posedge clk)
+    s1_q <= \$104 ;
+  always @(posedge clk)
+    s1_use_p <= \$105 ;
+  always @(posedge clk)
+    s1_neg <= \$106 ;
+  always @(posedge clk)
+    s1_bad <= \$107 ;
+  always @(posedge clk)
+    s2_sum <= \$108 ;
+  always @(posedge clk)
+    s2_bad <= \$109 ;
+  always @(posedge clk)
+    s0_valid <= \$110 ;
+  always @(posedge clk)
+    s1_valid <= \$111 ;
+  always @(posedge clk)
+    s2_valid <= \$112 ;
+  always @(posedge clk)
+    r_out <= \$113 ;
+  always @(posedge clk)
+    err <= \$114 ;
+  always @(posedge clk)
+    rdy <= \$115 ;
+  assign \$auto$rtlil.cc:3197:Not$2  = ~ { \$2 [18:14], \$2 [11:10], \$2 [8:7], \$2 [5:2] };
+  assign \$auto$rtlil.cc:3197:Not$12  = ~ { \$52 [15], \$52 [12], \$52 [10:9], \$52 [7:6], \$52 [3:2] };
+  assign \$auto$rtlil.cc:3197:Not$4  = ~ { \$12 [18:15], \$12 [12:11], \$12 [9:8], \$12 [6:3], \$12 [0] };
+  assign \$auto$rtlil.cc:3197:Not$6  = ~ { \$22 [13:12], \$22 [9], \$22 [6], \$22 [2] };
+  assign \$auto$rtlil.cc:3197:Not$8  = ~ { \$32 [14:13], \$32 [10], \$32 [7], \$32 [3], \$32 [0] };
+  assign \$auto$rtlil.cc:3197:Not$10  = ~ { \$42 [18:16], \$42 [14:13], \$42 [11], \$42 [8], \$42 [5:4], \$42 [2] };
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$39  = s0_a;
-    if (sclr) begin
-      \$39  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$39  = a_in;
-      end
-    end
-    if (rst) begin
-      \$39  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$40  = s0_b;
-    if (sclr) begin
-      \$40  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$40  = b_in;
-      end
-    end
-    if (rst) begin
-      \$40  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$41  = s0_c;
-    if (sclr) begin
-      \$41  = 16'h0000;
-    end else if (ce) begin
-      if (nd) begin
-        \$41  = c_in;
-      end
-    end
-    if (rst) begin
-      \$41  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$42  = s1_p;
-    if (sclr) begin
-      \$42  = 32'd0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$42  = \$22 ;
-      end
-    end
-    if (rst) begin
-      \$42  = 32'd0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$43  = s1_q;
-    if (sclr) begin
-      \$43  = 17'h00000;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$43  = q_next;
-      end
-    end
-    if (rst) begin
-      \$43  = 17'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$44  = s1_use_p;
-    if (sclr) begin
-      \$44  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$44  = \$25 ;
-      end
-    end
-    if (rst) begin
-      \$44  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$45  = s1_neg;
-    if (sclr) begin
-      \$45  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$45  = \$27 ;
-      end
-    end
-    if (rst) begin
-      \$45  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$46  = s1_bad;
-    if (sclr) begin
-      \$46  = 1'h0;
-    end else if (ce) begin
-      if (s0_valid) begin
-        \$46  = \$28 ;
-      end
-    end
-    if (rst) begin
-      \$46  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$47  = s2_sum;
-    if (sclr) begin
-      \$47  = 33'h000000000;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$47  = \$36 [32:0];
-      end
-    end
-    if (rst) begin
-      \$47  = 33'h000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$48  = s2_bad;
-    if (sclr) begin
-      \$48  = 1'h0;
-    end else if (ce) begin
-      if (s1_valid) begin
-        \$48  = s1_bad;
-      end
-    end
-    if (rst) begin
-      \$48  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$49  = s0_valid;
-    if (sclr) begin
-      \$49  = 1'h0;
-    end else if (ce) begin
-      \$49  = nd;
-    end
-    if (rst) begin
-      \$49  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$50  = s1_valid;
-    if (sclr) begin
-      \$50  = 1'h0;
-    end else if (ce) begin
-      \$50  = s0_valid;
-    end
-    if (rst) begin
-      \$50  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$51  = s2_valid;
-    if (sclr) begin
-      \$51  = 1'h0;
-    end else if (ce) begin
-      \$51  = s1_valid;
-    end
-    if (rst) begin
-      \$51  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$52  = r_out;
-    if (sclr) begin
-      \$52  = 16'h0000;
-    end else if (ce) begin
-      if (s2_valid) begin
-        \$52  = \$37 ;
-      end
-    end
-    if (rst) begin
-      \$52  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$53  = err;
-    if (sclr) begin
-      \$53  = 1'h0;
-    end else if (ce) begin
-      \$53  = \$21 ;
-    end
-    if (rst) begin
-      \$53  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$54  = rdy;
-    if (sclr) begin
-      \$54  = 1'h0;
-    end else if (ce) begin
-      \$54  = s2_valid;
-    end
-    if (rst) begin
-      \$54  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    q_next = 17'h00000;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    q_other = 17'h00000;
     casez (s0_op)
       4'h0:
-          q_next = \$8 ;
+          q_other = \$65 ;
       4'h1:
-          q_next = \$9 ;
+          q_other = \$66 ;
       4'h2:
-          q_next = \$10 ;
+          q_other = \$67 ;
       4'h3:
-          q_next = 17'h00000;
+          q_other = 17'h00000;
       4'h4:
-          q_next = { s0_c[15], s0_c };
+          q_other = { s0_c[15], s0_c };
       4'h5:
-          q_next = \$12 ;
+          q_other = \$69 ;
       4'h6:
-          q_next = { \$13 [15], \$13  };
-      4'h7, 4'h8:
-          q_next = wrapped[16:0];
+          q_other = { \$70 [15], \$70  };
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     known = 1'h0;
     casez (s0_op)
       4'h0:
@@ -437,46 +349,322 @@ module arith(nd, sclr, op, a_in, b_in, c_in, clk, rst, r_out, rdy, err, ce);
       4'h6:
           known = 1'h1;
       4'h7, 4'h8:
-          known = \$14 ;
+          known = \$71 ;
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
-    if (\$16 ) begin
+    if (\$77 ) begin
       r_next = 16'h7fff;
-    end else if (\$18 ) begin
+    end else if (\$79 ) begin
       r_next = 16'h8000;
     end else begin
-      r_next = \$19 [15:0];
+      r_next = \$80 [15:0];
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     over = 1'h0;
-    if (\$16 ) begin
+    if (\$77 ) begin
       over = 1'h1;
-    end else if (\$18 ) begin
+    end else if (\$79 ) begin
       over = 1'h1;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$38  = s0_op;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$99  = s0_op;
     if (sclr) begin
-      \$38  = 4'h0;
+      \$99  = 4'h0;
     end else if (ce) begin
       if (nd) begin
-        \$38  = op;
+        \$99  = op;
       end
     end
     if (rst) begin
-      \$38  = 4'h0;
+      \$99  = 4'h0;
     end
   end
-  assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$32  = { \$31 [16], \$31 [16], \$31 [16], \$31 , 12'h000 };
-  assign \$35  = { 3'h0, s1_neg, 12'h000 };
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$100  = s0_a;
+    if (sclr) begin
+      \$100  = 16'h0000;
+    end else if (ce) begin
+      if (nd) begin
+        \$100  = a_in;
+      end
+    end
+    if (rst) begin
+      \$100  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$101  = s0_b;
+    if (sclr) begin
+      \$101  = 16'h0000;
+    end else if (ce) begin
+      if (nd) begin
+        \$101  = b_in;
+      end
+    end
+    if (rst) begin
+      \$101  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$102  = s0_c;
+    if (sclr) begin
+      \$102  = 16'h0000;
+    end else if (ce) begin
+      if (nd) begin
+        \$102  = c_in;
+      end
+    end
+    if (rst) begin
+      \$102  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$103  = s1_p;
+    if (sclr) begin
+      \$103  = 32'd0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$103  = \$83 ;
+      end
+    end
+    if (rst) begin
+      \$103  = 32'd0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$104  = s1_q;
+    if (sclr) begin
+      \$104  = 17'h00000;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$104  = \$75 [16:0];
+      end
+    end
+    if (rst) begin
+      \$104  = 17'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$105  = s1_use_p;
+    if (sclr) begin
+      \$105  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$105  = \$86 ;
+      end
+    end
+    if (rst) begin
+      \$105  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$106  = s1_neg;
+    if (sclr) begin
+      \$106  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$106  = \$88 ;
+      end
+    end
+    if (rst) begin
+      \$106  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$107  = s1_bad;
+    if (sclr) begin
+      \$107  = 1'h0;
+    end else if (ce) begin
+      if (s0_valid) begin
+        \$107  = \$89 ;
+      end
+    end
+    if (rst) begin
+      \$107  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$108  = s2_sum;
+    if (sclr) begin
+      \$108  = 33'h000000000;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$108  = \$97 [32:0];
+      end
+    end
+    if (rst) begin
+      \$108  = 33'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$109  = s2_bad;
+    if (sclr) begin
+      \$109  = 1'h0;
+    end else if (ce) begin
+      if (s1_valid) begin
+        \$109  = s1_bad;
+      end
+    end
+    if (rst) begin
+      \$109  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$110  = s0_valid;
+    if (sclr) begin
+      \$110  = 1'h0;
+    end else if (ce) begin
+      \$110  = nd;
+    end
+    if (rst) begin
+      \$110  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$111  = s1_valid;
+    if (sclr) begin
+      \$111  = 1'h0;
+    end else if (ce) begin
+      \$111  = s0_valid;
+    end
+    if (rst) begin
+      \$111  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$112  = s2_valid;
+    if (sclr) begin
+      \$112  = 1'h0;
+    end else if (ce) begin
+      \$112  = s1_valid;
+    end
+    if (rst) begin
+      \$112  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$113  = r_out;
+    if (sclr) begin
+      \$113  = 16'h0000;
+    end else if (ce) begin
+      if (s2_valid) begin
+        \$113  = \$98 ;
+      end
+    end
+    if (rst) begin
+      \$113  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$114  = err;
+    if (sclr) begin
+      \$114  = 1'h0;
+    end else if (ce) begin
+      \$114  = \$82 ;
+    end
+    if (rst) begin
+      \$114  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$115  = rdy;
+    if (sclr) begin
+      \$115  = 1'h0;
+    end else if (ce) begin
+      \$115  = s2_valid;
+    end
+    if (rst) begin
+      \$115  = 1'h0;
+    end
+  end
+  assign \$signal  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign ys = { \$1 [15], \$1 [15], \$1 [15], \$1  };
+  assign total = \$10 [18:0];
+  assign \$signal$17  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$18  = { \$11 [15], \$11 [15], \$11 [15], \$11  };
+  assign \total$19  = \$20 [18:0];
+  assign \$signal$20  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$21  = { \$21 [15], \$21 [15], \$21 [15], \$21  };
+  assign \total$22  = \$30 [18:0];
+  assign \$signal$23  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$24  = { \$31 [15], \$31 [15], \$31 [15], \$31  };
+  assign \total$25  = \$40 [18:0];
+  assign \$signal$26  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$27  = { \$41 [15], \$41 [15], \$41 [15], \$41  };
+  assign \total$28  = \$50 [18:0];
+  assign \$signal$29  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$30  = { \$51 [15], \$51 [15], \$51 [15], \$51  };
+  assign \total$31  = \$60 [18:0];
+  assign wrapped = \$63 [17:0];
+  assign q_next = \$75 [16:0];
+  assign { \$3 [13:12], \$3 [9], \$3 [6], \$3 [1:0] } = { \$2 [13:12], \$2 [9], \$2 [6], \$2 [1:0] };
+  assign { \$3 [18:14], \$3 [11:10], \$3 [8:7], \$3 [5:2] } = \$auto$rtlil.cc:3197:Not$2 ;
+  assign { \$5 [13:12], \$5 [9], \$5 [6], \$5 [1:0] } = 6'h00;
+  assign { \$5 [18:14], \$5 [11:10], \$5 [8:7], \$5 [5:2] } = { s0_a[15], s0_a[15], s0_a[15], s0_a[15:14], s0_a[11:10], s0_a[8:7], s0_a[5:2] };
+  assign { \$7 [13:12], \$7 [9], \$7 [6], \$7 [1:0] } = 6'h00;
+  assign { \$7 [18:14], \$7 [11:10], \$7 [8:7], \$7 [5:2] } = { \$1 [15], \$1 [15], \$1 [15], \$1 [15:14], \$1 [11:10], \$1 [8:7], \$1 [5:2] };
+  assign \$9  = { \$8 , 1'h0 };
+  assign { \$13 [14:13], \$13 [10], \$13 [7], \$13 [2:1] } = { \$12 [14:13], \$12 [10], \$12 [7], \$12 [2:1] };
+  assign { \$13 [18:15], \$13 [12:11], \$13 [9:8], \$13 [6:3], \$13 [0] } = \$auto$rtlil.cc:3197:Not$4 ;
+  assign { \$15 [14:13], \$15 [10], \$15 [7], \$15 [2:1] } = 6'h00;
+  assign { \$15 [18:15], \$15 [12:11], \$15 [9:8], \$15 [6:3], \$15 [0] } = { s0_a[15], s0_a[15], s0_a[15], s0_a[15], s0_a[12:11], s0_a[9:8], s0_a[6:3], s0_a[0] };
+  assign { \$17 [14:13], \$17 [10], \$17 [7], \$17 [2:1] } = 6'h00;
+  assign { \$17 [18:15], \$17 [12:11], \$17 [9:8], \$17 [6:3], \$17 [0] } = { \$11 [15], \$11 [15], \$11 [15], \$11 [15], \$11 [12:11], \$11 [9:8], \$11 [6:3], \$11 [0] };
+  assign \$19  = { \$18 , 1'h0 };
+  assign { \$23 [18:14], \$23 [11:10], \$23 [8:7], \$23 [5:3], \$23 [1:0] } = { \$22 [18:14], \$22 [11:10], \$22 [8:7], \$22 [5:3], \$22 [1:0] };
+  assign { \$23 [13:12], \$23 [9], \$23 [6], \$23 [2] } = \$auto$rtlil.cc:3197:Not$6 ;
+  assign { \$25 [18:14], \$25 [11:10], \$25 [8:7], \$25 [5:3], \$25 [1:0] } = 14'h0000;
+  assign { \$25 [13:12], \$25 [9], \$25 [6], \$25 [2] } = { s0_a[13:12], s0_a[9], s0_a[6], s0_a[2] };
+  assign { \$27 [18:14], \$27 [11:10], \$27 [8:7], \$27 [5:3], \$27 [1:0] } = 14'h0000;
+  assign { \$27 [13:12], \$27 [9], \$27 [6], \$27 [2] } = { \$21 [13:12], \$21 [9], \$21 [6], \$21 [2] };
+  assign \$29  = { \$28 , 1'h0 };
+  assign { \$33 [18:15], \$33 [12:11], \$33 [9:8], \$33 [6:4], \$33 [2:1] } = { \$32 [18:15], \$32 [12:11], \$32 [9:8], \$32 [6:4], \$32 [2:1] };
+  assign { \$33 [14:13], \$33 [10], \$33 [7], \$33 [3], \$33 [0] } = \$auto$rtlil.cc:3197:Not$8 ;
+  assign { \$35 [18:15], \$35 [12:11], \$35 [9:8], \$35 [6:4], \$35 [2:1] } = 13'h0000;
+  assign { \$35 [14:13], \$35 [10], \$35 [7], \$35 [3], \$35 [0] } = { s0_a[14:13], s0_a[10], s0_a[7], s0_a[3], s0_a[0] };
+  assign { \$37 [18:15], \$37 [12:11], \$37 [9:8], \$37 [6:4], \$37 [2:1] } = 13'h0000;
+  assign { \$37 [14:13], \$37 [10], \$37 [7], \$37 [3], \$37 [0] } = { \$31 [14:13], \$31 [10], \$31 [7], \$31 [3], \$31 [0] };
+  assign \$39  = { \$38 , 1'h0 };
+  assign { \$43 [15], \$43 [12], \$43 [10:9], \$43 [7:6], \$43 [3], \$43 [1:0] } = { \$42 [15], \$42 [12], \$42 [10:9], \$42 [7:6], \$42 [3], \$42 [1:0] };
+  assign { \$43 [18:16], \$43 [14:13], \$43 [11], \$43 [8], \$43 [5:4], \$43 [2] } = \$auto$rtlil.cc:3197:Not$10 ;
+  assign { \$45 [15], \$45 [12], \$45 [10:9], \$45 [7:6], \$45 [3], \$45 [1:0] } = 9'h000;
+  assign { \$45 [18:16], \$45 [14:13], \$45 [11], \$45 [8], \$45 [5:4], \$45 [2] } = { s0_a[15], s0_a[15], s0_a[15:13], s0_a[11], s0_a[8], s0_a[5:4], s0_a[2] };
+  assign { \$47 [15], \$47 [12], \$47 [10:9], \$47 [7:6], \$47 [3], \$47 [1:0] } = 9'h000;
+  assign { \$47 [18:16], \$47 [14:13], \$47 [11], \$47 [8], \$47 [5:4], \$47 [2] } = { \$41 [15], \$41 [15], \$41 [15:13], \$41 [11], \$41 [8], \$41 [5:4], \$41 [2] };
+  assign \$49  = { \$48 , 1'h0 };
+  assign { \$53 [18:16], \$53 [14:13], \$53 [11], \$53 [8], \$53 [5:4], \$53 [1:0] } = { \$52 [18:16], \$52 [14:13], \$52 [11], \$52 [8], \$52 [5:4], \$52 [1:0] };
+  assign { \$53 [15], \$53 [12], \$53 [10:9], \$53 [7:6], \$53 [3:2] } = \$auto$rtlil.cc:3197:Not$12 ;
+  assign { \$55 [18:16], \$55 [14:13], \$55 [11], \$55 [8], \$55 [5:4], \$55 [1:0] } = 11'h000;
+  assign { \$55 [15], \$55 [12], \$55 [10:9], \$55 [7:6], \$55 [3:2] } = { s0_a[15], s0_a[12], s0_a[10:9], s0_a[7:6], s0_a[3:2] };
+  assign { \$57 [18:16], \$57 [14:13], \$57 [11], \$57 [8], \$57 [5:4], \$57 [1:0] } = 11'h000;
+  assign { \$57 [15], \$57 [12], \$57 [10:9], \$57 [7:6], \$57 [3:2] } = { \$51 [15], \$51 [12], \$51 [10:9], \$51 [7:6], \$51 [3:2] };
+  assign \$59  = { \$58 , 1'h0 };
+  assign \$76  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$78  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$80  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$93  = { \$92 [16], \$92 [16], \$92 [16], \$92 , 12'h000 };
+  assign \$96  = { 3'h0, s1_neg, 12'h000 };
 endmodule

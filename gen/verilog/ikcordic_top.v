@@ -3,7 +3,7 @@
 (* top = 1 *)
 (* generator = "Amaranth" *)
 module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, irq, gab);
-  reg \$auto$verilog_backend.cc:2542:dump_module$1  = 0;
+  reg \$auto$verilog_backend.cc:2542:dump_module$13  = 0;
   input [15:0] gdb_w;
   wire [15:0] gdb_w;
   input cs;
@@ -31,41 +31,41 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   input [8:0] gab;
   wire [8:0] gab;
   wire [8:0] \$1 ;
-  wire [9:0] \$10 ;
+  wire [8:0] \$10 ;
   wire [15:0] \$100 ;
-  wire [15:0] \$101 ;
+  wire [19:0] \$101 ;
   wire [15:0] \$102 ;
-  wire [15:0] \$103 ;
+  wire [20:0] \$103 ;
   wire [15:0] \$104 ;
-  wire [15:0] \$105 ;
+  wire [21:0] \$105 ;
   wire [15:0] \$106 ;
-  wire [15:0] \$107 ;
+  wire [22:0] \$107 ;
   wire [15:0] \$108 ;
-  wire [15:0] \$109 ;
-  wire \$11 ;
+  wire [23:0] \$109 ;
+  wire [1:0] \$11 ;
   wire [15:0] \$110 ;
-  wire [15:0] \$111 ;
-  wire [15:0] \$112 ;
+  wire [24:0] \$111 ;
+  wire [9:0] \$112 ;
   wire [15:0] \$113 ;
   wire [15:0] \$114 ;
   wire [15:0] \$115 ;
   wire [15:0] \$116 ;
-  wire [15:0] \$117 ;
-  wire [15:0] \$118 ;
-  wire [15:0] \$119 ;
-  wire \$12 ;
-  wire [15:0] \$120 ;
-  wire [15:0] \$121 ;
-  wire [15:0] \$122 ;
-  wire [15:0] \$123 ;
-  wire [15:0] \$124 ;
-  wire [15:0] \$125 ;
-  wire [15:0] \$126 ;
-  wire [15:0] \$127 ;
-  wire [15:0] \$128 ;
-  wire [15:0] \$129 ;
-  wire \$13 ;
-  wire [15:0] \$130 ;
+  wire \$117 ;
+  wire \$118 ;
+  wire \$119 ;
+  wire [2:0] \$12 ;
+  wire \$120 ;
+  wire \$121 ;
+  wire \$122 ;
+  wire \$123 ;
+  wire \$124 ;
+  wire [1:0] \$125 ;
+  wire \$126 ;
+  wire \$127 ;
+  wire \$128 ;
+  wire \$129 ;
+  wire [3:0] \$13 ;
+  wire \$130 ;
   wire [15:0] \$131 ;
   wire [15:0] \$132 ;
   wire [15:0] \$133 ;
@@ -75,7 +75,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire [15:0] \$137 ;
   wire [15:0] \$138 ;
   wire [15:0] \$139 ;
-  wire [15:0] \$14 ;
+  wire [4:0] \$14 ;
   wire [15:0] \$140 ;
   wire [15:0] \$141 ;
   wire [15:0] \$142 ;
@@ -86,7 +86,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire [15:0] \$147 ;
   wire [15:0] \$148 ;
   wire [15:0] \$149 ;
-  wire [16:0] \$15 ;
+  wire \$15 ;
   wire [15:0] \$150 ;
   wire [15:0] \$151 ;
   wire [15:0] \$152 ;
@@ -96,97 +96,97 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire [15:0] \$156 ;
   wire [15:0] \$157 ;
   wire [15:0] \$158 ;
-  wire \$159 ;
-  wire [15:0] \$16 ;
-  wire \$160 ;
-  wire \$161 ;
-  wire \$162 ;
-  wire \$163 ;
-  wire \$164 ;
-  wire \$165 ;
-  wire \$166 ;
-  wire \$167 ;
-  wire \$168 ;
-  wire \$169 ;
-  wire [17:0] \$17 ;
-  wire \$170 ;
-  wire \$171 ;
-  wire \$172 ;
-  wire \$173 ;
-  wire \$174 ;
-  wire \$175 ;
-  wire \$176 ;
-  wire \$177 ;
-  wire \$178 ;
-  wire \$179 ;
-  wire [15:0] \$18 ;
-  wire \$180 ;
-  wire \$181 ;
-  wire \$182 ;
-  wire \$183 ;
-  wire \$184 ;
-  wire \$185 ;
-  wire \$186 ;
-  wire \$187 ;
-  wire \$188 ;
-  wire \$189 ;
-  wire [18:0] \$19 ;
-  wire \$190 ;
-  wire \$191 ;
-  wire \$192 ;
-  wire \$193 ;
-  wire \$194 ;
-  wire \$195 ;
-  wire \$196 ;
-  wire \$197 ;
-  wire \$198 ;
-  wire \$199 ;
-  wire [8:0] \$2 ;
-  wire [15:0] \$20 ;
-  wire \$200 ;
-  wire \$201 ;
-  wire \$202 ;
-  wire \$203 ;
-  wire \$204 ;
-  wire \$205 ;
-  wire \$206 ;
-  wire \$207 ;
-  wire \$208 ;
-  wire \$209 ;
-  wire [19:0] \$21 ;
-  wire \$210 ;
-  wire \$211 ;
-  wire \$212 ;
-  wire \$213 ;
-  wire \$214 ;
-  wire \$215 ;
-  wire \$216 ;
-  wire \$217 ;
-  wire \$218 ;
-  wire \$219 ;
-  wire [15:0] \$22 ;
-  wire \$220 ;
-  wire \$221 ;
-  wire \$222 ;
-  wire \$223 ;
-  wire \$224 ;
-  wire \$225 ;
-  wire \$226 ;
-  wire \$227 ;
-  wire \$228 ;
-  wire \$229 ;
-  wire [20:0] \$23 ;
-  wire \$230 ;
-  wire \$231 ;
-  wire \$232 ;
-  wire \$233 ;
-  wire \$234 ;
-  wire \$235 ;
-  wire \$236 ;
-  wire \$237 ;
-  wire \$238 ;
+  wire [15:0] \$159 ;
+  wire \$16 ;
+  wire [15:0] \$160 ;
+  wire [15:0] \$161 ;
+  wire [15:0] \$162 ;
+  wire [15:0] \$163 ;
+  wire [15:0] \$164 ;
+  wire [15:0] \$165 ;
+  wire [15:0] \$166 ;
+  wire [15:0] \$167 ;
+  wire [15:0] \$168 ;
+  wire [15:0] \$169 ;
+  wire \$17 ;
+  wire [15:0] \$170 ;
+  wire [15:0] \$171 ;
+  wire [15:0] \$172 ;
+  wire [15:0] \$173 ;
+  wire [15:0] \$174 ;
+  wire [15:0] \$175 ;
+  wire [15:0] \$176 ;
+  wire [15:0] \$177 ;
+  wire [15:0] \$178 ;
+  wire [15:0] \$179 ;
+  wire \$18 ;
+  wire [15:0] \$180 ;
+  wire [15:0] \$181 ;
+  wire [15:0] \$182 ;
+  wire [15:0] \$183 ;
+  wire [15:0] \$184 ;
+  wire [15:0] \$185 ;
+  wire [15:0] \$186 ;
+  wire [15:0] \$187 ;
+  wire [15:0] \$188 ;
+  wire [15:0] \$189 ;
+  wire \$19 ;
+  wire [15:0] \$190 ;
+  wire [15:0] \$191 ;
+  wire [15:0] \$192 ;
+  wire [15:0] \$193 ;
+  wire [15:0] \$194 ;
+  wire [15:0] \$195 ;
+  wire [15:0] \$196 ;
+  wire [15:0] \$197 ;
+  wire [15:0] \$198 ;
+  wire [15:0] \$199 ;
+  wire [1:0] \$2 ;
+  wire \$20 ;
+  wire [15:0] \$200 ;
+  wire [15:0] \$201 ;
+  wire [15:0] \$202 ;
+  wire [15:0] \$203 ;
+  wire [15:0] \$204 ;
+  wire [15:0] \$205 ;
+  wire [15:0] \$206 ;
+  wire [15:0] \$207 ;
+  wire [15:0] \$208 ;
+  wire [15:0] \$209 ;
+  wire \$21 ;
+  wire [15:0] \$210 ;
+  wire [15:0] \$211 ;
+  wire [15:0] \$212 ;
+  wire [15:0] \$213 ;
+  wire [15:0] \$214 ;
+  wire [15:0] \$215 ;
+  wire [15:0] \$216 ;
+  wire [15:0] \$217 ;
+  wire [15:0] \$218 ;
+  wire [15:0] \$219 ;
+  wire \$22 ;
+  wire [15:0] \$220 ;
+  wire [15:0] \$221 ;
+  wire [15:0] \$222 ;
+  wire [15:0] \$223 ;
+  wire [15:0] \$224 ;
+  wire [15:0] \$225 ;
+  wire [15:0] \$226 ;
+  wire [15:0] \$227 ;
+  wire [15:0] \$228 ;
+  wire [15:0] \$229 ;
+  wire \$23 ;
+  wire [15:0] \$230 ;
+  wire [15:0] \$231 ;
+  wire [15:0] \$232 ;
+  wire [15:0] \$233 ;
+  wire [15:0] \$234 ;
+  wire [15:0] \$235 ;
+  wire [15:0] \$236 ;
+  wire [15:0] \$237 ;
+  wire [15:0] \$238 ;
   wire \$239 ;
-  wire [15:0] \$24 ;
+  wire \$24 ;
   wire \$240 ;
   wire \$241 ;
   wire \$242 ;
@@ -197,7 +197,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$247 ;
   wire \$248 ;
   wire \$249 ;
-  wire [21:0] \$25 ;
+  wire \$25 ;
   wire \$250 ;
   wire \$251 ;
   wire \$252 ;
@@ -208,7 +208,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$257 ;
   wire \$258 ;
   wire \$259 ;
-  wire [15:0] \$26 ;
+  wire \$26 ;
   wire \$260 ;
   wire \$261 ;
   wire \$262 ;
@@ -219,7 +219,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$267 ;
   wire \$268 ;
   wire \$269 ;
-  wire [22:0] \$27 ;
+  wire \$27 ;
   wire \$270 ;
   wire \$271 ;
   wire \$272 ;
@@ -230,7 +230,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$277 ;
   wire \$278 ;
   wire \$279 ;
-  wire [15:0] \$28 ;
+  wire \$28 ;
   wire \$280 ;
   wire \$281 ;
   wire \$282 ;
@@ -241,7 +241,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$287 ;
   wire \$288 ;
   wire \$289 ;
-  wire [23:0] \$29 ;
+  wire \$29 ;
   wire \$290 ;
   wire \$291 ;
   wire \$292 ;
@@ -252,19 +252,19 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$297 ;
   wire \$298 ;
   wire \$299 ;
-  wire [9:0] \$3 ;
-  wire [15:0] \$30 ;
-  wire [8:0] \$300 ;
-  wire [9:0] \$301 ;
-  wire [10:0] \$302 ;
-  wire [11:0] \$303 ;
+  wire [8:0] \$3 ;
+  wire \$30 ;
+  wire \$300 ;
+  wire \$301 ;
+  wire \$302 ;
+  wire \$303 ;
   wire \$304 ;
   wire \$305 ;
   wire \$306 ;
   wire \$307 ;
   wire \$308 ;
   wire \$309 ;
-  wire [24:0] \$31 ;
+  wire \$31 ;
   wire \$310 ;
   wire \$311 ;
   wire \$312 ;
@@ -275,7 +275,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$317 ;
   wire \$318 ;
   wire \$319 ;
-  wire [9:0] \$32 ;
+  wire \$32 ;
   wire \$320 ;
   wire \$321 ;
   wire \$322 ;
@@ -286,52 +286,52 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$327 ;
   wire \$328 ;
   wire \$329 ;
-  wire [15:0] \$33 ;
+  wire \$33 ;
   wire \$330 ;
   wire \$331 ;
-  wire [15:0] \$332 ;
+  wire \$332 ;
   wire \$333 ;
   wire \$334 ;
   wire \$335 ;
   wire \$336 ;
-  wire [2:0] \$337 ;
+  wire \$337 ;
   wire \$338 ;
   wire \$339 ;
-  wire [15:0] \$34 ;
+  wire \$34 ;
   wire \$340 ;
   wire \$341 ;
   wire \$342 ;
-  wire [15:0] \$343 ;
+  wire \$343 ;
   wire \$344 ;
   wire \$345 ;
   wire \$346 ;
   wire \$347 ;
-  wire [2:0] \$348 ;
+  wire \$348 ;
   wire \$349 ;
-  wire [15:0] \$35 ;
+  wire \$35 ;
   wire \$350 ;
   wire \$351 ;
   wire \$352 ;
   wire \$353 ;
-  wire [15:0] \$354 ;
+  wire \$354 ;
   wire \$355 ;
   wire \$356 ;
   wire \$357 ;
   wire \$358 ;
-  wire [2:0] \$359 ;
-  wire [15:0] \$36 ;
+  wire \$359 ;
+  wire \$36 ;
   wire \$360 ;
   wire \$361 ;
   wire \$362 ;
   wire \$363 ;
   wire \$364 ;
-  wire [15:0] \$365 ;
+  wire \$365 ;
   wire \$366 ;
   wire \$367 ;
   wire \$368 ;
   wire \$369 ;
   wire \$37 ;
-  wire [2:0] \$370 ;
+  wire \$370 ;
   wire \$371 ;
   wire \$372 ;
   wire \$373 ;
@@ -340,13 +340,13 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$376 ;
   wire \$377 ;
   wire \$378 ;
-  wire [15:0] \$379 ;
+  wire \$379 ;
   wire \$38 ;
-  wire \$380 ;
+  wire [8:0] \$380 ;
   wire \$381 ;
   wire \$382 ;
   wire \$383 ;
-  wire [15:0] \$384 ;
+  wire \$384 ;
   wire \$385 ;
   wire \$386 ;
   wire \$387 ;
@@ -355,250 +355,250 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \$39 ;
   wire \$390 ;
   wire \$391 ;
-  wire [2:0] \$392 ;
+  wire \$392 ;
   wire \$393 ;
   wire \$394 ;
   wire \$395 ;
   wire \$396 ;
-  wire [2:0] \$397 ;
-  wire [2:0] \$398 ;
+  wire \$397 ;
+  wire \$398 ;
   wire \$399 ;
-  wire [8:0] \$4 ;
+  wire [1:0] \$4 ;
   wire \$40 ;
   wire \$400 ;
   wire \$401 ;
-  wire [8:0] \$402 ;
-  wire [16:0] \$403 ;
+  wire \$402 ;
+  wire \$403 ;
   wire \$404 ;
-  wire \$405 ;
-  wire \$406 ;
-  wire \$407 ;
-  wire \$408 ;
-  wire \$409 ;
+  wire [15:0] \$405 ;
+  wire [15:0] \$406 ;
+  wire [15:0] \$407 ;
+  wire [2:0] \$408 ;
+  wire [2:0] \$409 ;
   wire \$41 ;
-  wire \$410 ;
+  wire [2:0] \$410 ;
   wire \$411 ;
-  wire \$412 ;
-  wire \$413 ;
-  wire \$414 ;
-  wire \$415 ;
-  wire \$416 ;
-  wire \$417 ;
-  wire [1:0] \$418 ;
-  wire \$419 ;
+  wire [15:0] \$412 ;
+  wire [15:0] \$413 ;
+  wire [15:0] \$414 ;
+  wire [2:0] \$415 ;
+  wire [2:0] \$416 ;
+  wire [2:0] \$417 ;
+  wire \$418 ;
+  wire [15:0] \$419 ;
   wire \$42 ;
-  wire \$420 ;
-  wire \$421 ;
-  wire \$422 ;
-  wire [1:0] \$423 ;
-  wire \$424 ;
+  wire [15:0] \$420 ;
+  wire [15:0] \$421 ;
+  wire [2:0] \$422 ;
+  wire [2:0] \$423 ;
+  wire [2:0] \$424 ;
   wire \$425 ;
-  wire \$426 ;
-  wire \$427 ;
-  wire [7:0] \$428 ;
-  wire [9:0] \$429 ;
+  wire [15:0] \$426 ;
+  wire [15:0] \$427 ;
+  wire [15:0] \$428 ;
+  wire [2:0] \$429 ;
   wire \$43 ;
-  wire [9:0] \$430 ;
-  wire [16:0] \$431 ;
-  wire [16:0] \$432 ;
-  wire [16:0] \$433 ;
-  wire \$434 ;
-  wire [15:0] \$435 ;
-  wire [15:0] \$436 ;
-  wire [15:0] \$437 ;
-  wire [15:0] \$438 ;
-  wire [15:0] \$439 ;
+  wire [2:0] \$430 ;
+  wire [2:0] \$431 ;
+  wire \$432 ;
+  wire [2:0] \$433 ;
+  wire [2:0] \$434 ;
+  wire [2:0] \$435 ;
+  wire [2:0] \$436 ;
+  wire [2:0] \$437 ;
+  wire [2:0] \$438 ;
+  wire [2:0] \$439 ;
   wire \$44 ;
-  wire [15:0] \$440 ;
-  wire [15:0] \$441 ;
-  wire [15:0] \$442 ;
-  wire [15:0] \$443 ;
-  wire [15:0] \$444 ;
-  wire [15:0] \$445 ;
-  wire [15:0] \$446 ;
-  wire [15:0] \$447 ;
-  wire [15:0] \$448 ;
-  wire [15:0] \$449 ;
-  wire [1:0] \$45 ;
-  wire [15:0] \$450 ;
-  wire [15:0] \$451 ;
-  wire [15:0] \$452 ;
-  wire [15:0] \$453 ;
-  wire [15:0] \$454 ;
-  wire [15:0] \$455 ;
-  wire [15:0] \$456 ;
-  wire [15:0] \$457 ;
-  wire [15:0] \$458 ;
-  wire [15:0] \$459 ;
+  wire \$440 ;
+  wire [8:0] \$441 ;
+  wire [16:0] \$442 ;
+  wire \$443 ;
+  wire \$444 ;
+  wire \$445 ;
+  wire \$446 ;
+  wire \$447 ;
+  wire \$448 ;
+  wire \$449 ;
+  wire \$45 ;
+  wire \$450 ;
+  wire \$451 ;
+  wire \$452 ;
+  wire \$453 ;
+  wire \$454 ;
+  wire \$455 ;
+  wire \$456 ;
+  wire [1:0] \$457 ;
+  wire \$458 ;
+  wire \$459 ;
   wire \$46 ;
-  wire [15:0] \$460 ;
-  wire [15:0] \$461 ;
-  wire [15:0] \$462 ;
-  wire [15:0] \$463 ;
-  wire [15:0] \$464 ;
-  wire [15:0] \$465 ;
-  wire [15:0] \$466 ;
-  wire [15:0] \$467 ;
-  wire [15:0] \$468 ;
-  wire [15:0] \$469 ;
+  wire \$460 ;
+  wire \$461 ;
+  wire [1:0] \$462 ;
+  wire \$463 ;
+  wire \$464 ;
+  wire \$465 ;
+  wire \$466 ;
+  wire [7:0] \$467 ;
+  wire [9:0] \$468 ;
+  wire [9:0] \$469 ;
   wire \$47 ;
-  wire [15:0] \$470 ;
-  wire [15:0] \$471 ;
-  wire [15:0] \$472 ;
-  wire [15:0] \$473 ;
+  wire [16:0] \$470 ;
+  wire [16:0] \$471 ;
+  wire [16:0] \$472 ;
+  wire \$473 ;
   wire [15:0] \$474 ;
   wire [15:0] \$475 ;
   wire [15:0] \$476 ;
-  wire \$477 ;
-  wire [7:0] \$478 ;
-  wire \$479 ;
+  wire [15:0] \$477 ;
+  wire [15:0] \$478 ;
+  wire [15:0] \$479 ;
   wire \$48 ;
-  wire \$480 ;
-  wire \$481 ;
-  wire \$482 ;
-  wire \$483 ;
-  wire \$484 ;
-  wire \$485 ;
-  wire \$486 ;
-  wire \$487 ;
-  wire \$488 ;
-  wire \$489 ;
+  wire [15:0] \$480 ;
+  wire [15:0] \$481 ;
+  wire [15:0] \$482 ;
+  wire [15:0] \$483 ;
+  wire [15:0] \$484 ;
+  wire [15:0] \$485 ;
+  wire [15:0] \$486 ;
+  wire [15:0] \$487 ;
+  wire [15:0] \$488 ;
+  wire [15:0] \$489 ;
   wire \$49 ;
-  wire \$490 ;
-  wire \$491 ;
-  wire [1:0] \$492 ;
-  wire [1:0] \$493 ;
-  wire [1:0] \$494 ;
-  wire [1:0] \$495 ;
-  wire [1:0] \$496 ;
-  reg [91:0] \$497 ;
-  reg [91:0] \$498 ;
-  reg [15:0] \$499 ;
-  wire [9:0] \$5 ;
+  wire [15:0] \$490 ;
+  wire [15:0] \$491 ;
+  wire [15:0] \$492 ;
+  wire [15:0] \$493 ;
+  wire [15:0] \$494 ;
+  wire [15:0] \$495 ;
+  wire [15:0] \$496 ;
+  wire [15:0] \$497 ;
+  wire [15:0] \$498 ;
+  wire [15:0] \$499 ;
+  wire [2:0] \$5 ;
   wire \$50 ;
-  reg [15:0] \$500 ;
-  reg [15:0] \$501 ;
-  reg [15:0] \$502 ;
-  reg [15:0] \$503 ;
-  reg [15:0] \$504 ;
-  reg [15:0] \$505 ;
-  reg [15:0] \$506 ;
-  reg [15:0] \$507 ;
-  reg [15:0] \$508 ;
-  reg [15:0] \$509 ;
-  wire [15:0] \$51 ;
-  reg [15:0] \$510 ;
-  reg [15:0] \$511 ;
-  reg [15:0] \$512 ;
-  reg [15:0] \$513 ;
-  reg [15:0] \$514 ;
-  reg [15:0] \$515 ;
-  reg [15:0] \$516 ;
-  reg [15:0] \$517 ;
-  reg [15:0] \$518 ;
-  reg [15:0] \$519 ;
-  wire [15:0] \$52 ;
-  reg [15:0] \$520 ;
-  reg [15:0] \$521 ;
-  reg [15:0] \$522 ;
-  reg [15:0] \$523 ;
-  reg [15:0] \$524 ;
-  reg [15:0] \$525 ;
-  reg [15:0] \$526 ;
-  reg [15:0] \$527 ;
-  reg [15:0] \$528 ;
-  reg [15:0] \$529 ;
-  wire [15:0] \$53 ;
-  reg [15:0] \$530 ;
-  reg [15:0] \$531 ;
-  reg [15:0] \$532 ;
-  reg [15:0] \$533 ;
-  reg [15:0] \$534 ;
-  reg [15:0] \$535 ;
-  reg [7:0] \$536 ;
-  reg [15:0] \$537 ;
+  wire [15:0] \$500 ;
+  wire [15:0] \$501 ;
+  wire [15:0] \$502 ;
+  wire [15:0] \$503 ;
+  wire [15:0] \$504 ;
+  wire [15:0] \$505 ;
+  wire [15:0] \$506 ;
+  wire [15:0] \$507 ;
+  wire [15:0] \$508 ;
+  wire [15:0] \$509 ;
+  wire \$51 ;
+  wire [15:0] \$510 ;
+  wire [15:0] \$511 ;
+  wire [15:0] \$512 ;
+  wire [15:0] \$513 ;
+  wire [15:0] \$514 ;
+  wire [15:0] \$515 ;
+  wire \$516 ;
+  wire [7:0] \$517 ;
+  wire \$518 ;
+  wire \$519 ;
+  wire \$52 ;
+  wire \$520 ;
+  wire \$521 ;
+  wire \$522 ;
+  wire \$523 ;
+  wire \$524 ;
+  wire \$525 ;
+  wire \$526 ;
+  wire \$527 ;
+  wire \$528 ;
+  wire \$529 ;
+  wire \$53 ;
+  wire \$530 ;
+  wire [1:0] \$531 ;
+  wire [1:0] \$532 ;
+  wire [1:0] \$533 ;
+  wire [1:0] \$534 ;
+  wire [1:0] \$535 ;
+  reg [91:0] \$536 ;
+  reg [91:0] \$537 ;
   reg [15:0] \$538 ;
   reg [15:0] \$539 ;
-  wire [15:0] \$54 ;
+  wire \$54 ;
   reg [15:0] \$540 ;
   reg [15:0] \$541 ;
   reg [15:0] \$542 ;
   reg [15:0] \$543 ;
   reg [15:0] \$544 ;
   reg [15:0] \$545 ;
-  reg [2:0] \$546 ;
-  reg \$547 ;
+  reg [15:0] \$546 ;
+  reg [15:0] \$547 ;
   reg [15:0] \$548 ;
-  reg [2:0] \$549 ;
-  wire [15:0] \$55 ;
-  reg \$550 ;
+  reg [15:0] \$549 ;
+  wire \$55 ;
+  reg [15:0] \$550 ;
   reg [15:0] \$551 ;
-  reg [2:0] \$552 ;
-  reg \$553 ;
+  reg [15:0] \$552 ;
+  reg [15:0] \$553 ;
   reg [15:0] \$554 ;
-  reg [2:0] \$555 ;
-  reg \$556 ;
-  reg [2:0] \$557 ;
-  reg \$558 ;
-  reg \$559 ;
-  wire [15:0] \$56 ;
-  reg \$560 ;
-  reg \$561 ;
-  reg \$562 ;
-  reg \$563 ;
+  reg [15:0] \$555 ;
+  reg [15:0] \$556 ;
+  reg [15:0] \$557 ;
+  reg [15:0] \$558 ;
+  reg [15:0] \$559 ;
+  wire \$56 ;
+  reg [15:0] \$560 ;
+  reg [15:0] \$561 ;
+  reg [15:0] \$562 ;
+  reg [15:0] \$563 ;
   reg [15:0] \$564 ;
   reg [15:0] \$565 ;
-  reg [7:0] \$566 ;
-  reg \$567 ;
-  reg \$568 ;
-  reg \$569 ;
-  wire [15:0] \$57 ;
-  reg \$570 ;
-  reg \$571 ;
+  reg [15:0] \$566 ;
+  reg [15:0] \$567 ;
+  reg [15:0] \$568 ;
+  reg [15:0] \$569 ;
+  wire \$57 ;
+  reg [15:0] \$570 ;
+  reg [15:0] \$571 ;
   reg [15:0] \$572 ;
   reg [15:0] \$573 ;
   reg [15:0] \$574 ;
-  reg [15:0] \$575 ;
+  reg [7:0] \$575 ;
   reg [15:0] \$576 ;
   reg [15:0] \$577 ;
   reg [15:0] \$578 ;
   reg [15:0] \$579 ;
-  wire [15:0] \$58 ;
+  wire \$58 ;
   reg [15:0] \$580 ;
   reg [15:0] \$581 ;
   reg [15:0] \$582 ;
   reg [15:0] \$583 ;
   reg [15:0] \$584 ;
-  reg [15:0] \$585 ;
-  reg [15:0] \$586 ;
+  reg [2:0] \$585 ;
+  reg \$586 ;
   reg [15:0] \$587 ;
-  reg [15:0] \$588 ;
-  reg [15:0] \$589 ;
-  wire [15:0] \$59 ;
-  reg [2:0] \$590 ;
-  reg [15:0] \$591 ;
-  reg [15:0] \$592 ;
+  reg [2:0] \$588 ;
+  reg \$589 ;
+  wire \$59 ;
+  reg [15:0] \$590 ;
+  reg [2:0] \$591 ;
+  reg \$592 ;
   reg [15:0] \$593 ;
-  reg [15:0] \$594 ;
-  reg [15:0] \$595 ;
-  reg [15:0] \$596 ;
-  reg [2:0] \$597 ;
-  reg [7:0] \$598 ;
-  reg [7:0] \$599 ;
-  wire [10:0] \$6 ;
-  wire [15:0] \$60 ;
-  reg [7:0] \$600 ;
+  reg [2:0] \$594 ;
+  reg \$595 ;
+  reg [2:0] \$596 ;
+  reg \$597 ;
+  reg \$598 ;
+  reg \$599 ;
+  wire [8:0] \$6 ;
+  wire \$60 ;
+  reg \$600 ;
   reg \$601 ;
   reg \$602 ;
   reg [15:0] \$603 ;
-  reg \$604 ;
-  reg \$605 ;
-  reg [1:0] \$606 ;
-  reg [15:0] \$607 ;
-  reg [15:0] \$608 ;
-  reg [15:0] \$609 ;
-  wire [15:0] \$61 ;
-  reg [15:0] \$610 ;
+  reg [15:0] \$604 ;
+  reg [7:0] \$605 ;
+  reg \$606 ;
+  reg \$607 ;
+  reg \$608 ;
+  reg \$609 ;
+  wire \$61 ;
+  reg \$610 ;
   reg [15:0] \$611 ;
   reg [15:0] \$612 ;
   reg [15:0] \$613 ;
@@ -608,54 +608,93 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [15:0] \$617 ;
   reg [15:0] \$618 ;
   reg [15:0] \$619 ;
-  wire [15:0] \$62 ;
+  wire \$62 ;
   reg [15:0] \$620 ;
   reg [15:0] \$621 ;
   reg [15:0] \$622 ;
   reg [15:0] \$623 ;
   reg [15:0] \$624 ;
-  reg [1:0] \$625 ;
-  reg [1:0] \$626 ;
-  wire [15:0] \$63 ;
-  wire [15:0] \$64 ;
-  wire [15:0] \$65 ;
-  wire [15:0] \$66 ;
-  wire [15:0] \$67 ;
-  wire [15:0] \$68 ;
-  wire [15:0] \$69 ;
-  wire \$7 ;
-  wire [15:0] \$70 ;
-  wire [15:0] \$71 ;
-  wire [15:0] \$72 ;
-  wire [15:0] \$73 ;
-  wire [15:0] \$74 ;
-  wire [15:0] \$75 ;
-  wire [15:0] \$76 ;
-  wire [15:0] \$77 ;
-  wire [15:0] \$78 ;
-  wire [15:0] \$79 ;
-  wire \$8 ;
-  wire [15:0] \$80 ;
-  wire [15:0] \$81 ;
-  wire [15:0] \$82 ;
-  wire [15:0] \$83 ;
-  wire [15:0] \$84 ;
-  wire [15:0] \$85 ;
-  wire [15:0] \$86 ;
-  wire [15:0] \$87 ;
-  wire [15:0] \$88 ;
-  wire [15:0] \$89 ;
-  wire [8:0] \$9 ;
-  wire [15:0] \$90 ;
-  wire [15:0] \$91 ;
-  wire [15:0] \$92 ;
-  wire [15:0] \$93 ;
+  reg [15:0] \$625 ;
+  reg [15:0] \$626 ;
+  reg [15:0] \$627 ;
+  reg [15:0] \$628 ;
+  reg [2:0] \$629 ;
+  wire \$63 ;
+  reg [15:0] \$630 ;
+  reg [15:0] \$631 ;
+  reg [15:0] \$632 ;
+  reg [15:0] \$633 ;
+  reg [15:0] \$634 ;
+  reg [15:0] \$635 ;
+  reg [2:0] \$636 ;
+  reg [7:0] \$637 ;
+  reg [7:0] \$638 ;
+  reg [7:0] \$639 ;
+  wire \$64 ;
+  reg \$640 ;
+  reg \$641 ;
+  reg [15:0] \$642 ;
+  reg \$643 ;
+  reg \$644 ;
+  reg [1:0] \$645 ;
+  reg [15:0] \$646 ;
+  reg [15:0] \$647 ;
+  reg [15:0] \$648 ;
+  reg [15:0] \$649 ;
+  wire \$65 ;
+  reg [15:0] \$650 ;
+  reg [15:0] \$651 ;
+  reg [15:0] \$652 ;
+  reg [15:0] \$653 ;
+  reg [15:0] \$654 ;
+  reg [15:0] \$655 ;
+  reg [15:0] \$656 ;
+  reg [15:0] \$657 ;
+  reg [15:0] \$658 ;
+  reg [15:0] \$659 ;
+  wire \$66 ;
+  reg [15:0] \$660 ;
+  reg [15:0] \$661 ;
+  reg [15:0] \$662 ;
+  reg [15:0] \$663 ;
+  reg [1:0] \$664 ;
+  reg [1:0] \$665 ;
+  wire \$67 ;
+  wire \$68 ;
+  wire \$69 ;
+  wire [1:0] \$7 ;
+  wire \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire \$73 ;
+  wire \$74 ;
+  wire \$75 ;
+  wire \$76 ;
+  wire \$77 ;
+  wire \$78 ;
+  wire \$79 ;
+  wire [2:0] \$8 ;
+  wire \$80 ;
+  wire \$81 ;
+  wire \$82 ;
+  wire \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire [8:0] \$89 ;
+  wire [3:0] \$9 ;
+  wire [9:0] \$90 ;
+  wire \$91 ;
+  wire \$92 ;
+  wire \$93 ;
   wire [15:0] \$94 ;
-  wire [15:0] \$95 ;
+  wire [16:0] \$95 ;
   wire [15:0] \$96 ;
-  wire [15:0] \$97 ;
+  wire [17:0] \$97 ;
   wire [15:0] \$98 ;
-  wire [15:0] \$99 ;
+  wire [18:0] \$99 ;
   reg signed [15:0] a_in = 16'h0000;
   (* init = 16'h0000 *)
   wire signed [15:0] arith_a_in;
@@ -708,6 +747,18 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg [2:0] choose0_i2 = 3'h0;
   reg [2:0] choose0_i3 = 3'h0;
   reg choose_step;
+  wire choose_win0;
+  wire \choose_win0$83 ;
+  wire \choose_win0$87 ;
+  wire \choose_win0$91 ;
+  wire \choose_win0$95 ;
+  wire choose_win1;
+  wire \choose_win1$104 ;
+  wire \choose_win1$86 ;
+  wire \choose_win1$90 ;
+  wire \choose_win1$94 ;
+  wire choose_win2;
+  wire choose_win3;
   reg [2:0] chosen = 3'h0;
   reg cm_run;
   reg cm_starting;
@@ -856,17 +907,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire \rom_word.z_out_tr ;
   wire \rom_word.z_out_we ;
   wire [7:0] rp__addr;
-  wire [7:0] \rp__addr$100 ;
-  wire [7:0] \rp__addr$96 ;
-  wire [7:0] \rp__addr$98 ;
+  wire [7:0] \rp__addr$129 ;
+  wire [7:0] \rp__addr$131 ;
+  wire [7:0] \rp__addr$133 ;
   wire [15:0] rp__data;
-  wire [15:0] \rp__data$105 ;
-  wire [15:0] \rp__data$106 ;
-  wire [15:0] \rp__data$107 ;
+  wire [15:0] \rp__data$138 ;
+  wire [15:0] \rp__data$139 ;
+  wire [15:0] \rp__data$140 ;
   reg rp__en;
-  wire \rp__en$101 ;
-  wire \rp__en$97 ;
-  wire \rp__en$99 ;
+  wire \rp__en$130 ;
+  wire \rp__en$132 ;
+  wire \rp__en$134 ;
   reg sclr = 1'h0;
   (* init = 1'h0 *)
   wire \sclr$49 ;
@@ -877,10 +928,14 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   reg start_prev = 1'h0;
   wire start_req;
   wire [15:0] status;
+  wire [2:0] trace_off_next;
+  wire [1:0] trace_off_r_out;
+  wire [-1:0] trace_off_x_out;
+  wire trace_off_y_out;
+  wire [1:0] trace_off_z_out;
   reg [7:0] trace_raddr;
   wire trace_ren;
-  (* init = 8'h00 *)
-  wire [7:0] trace_row;
+  reg [7:0] trace_row = 8'h00;
   reg signed [15:0] v_ax = 16'h0000;
   reg signed [15:0] v_ay = 16'h0000;
   reg signed [15:0] v_az = 16'h0000;
@@ -930,18 +985,18 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   wire [4:0] \word.z_out_dst ;
   wire \word.z_out_tr ;
   wire \word.z_out_we ;
-  reg [7:0] wp__addr = 8'h00;
-  wire [7:0] \wp__addr$64 ;
-  wire [7:0] \wp__addr$67 ;
+  wire [7:0] wp__addr;
+  wire [7:0] \wp__addr$66 ;
   wire [7:0] \wp__addr$70 ;
+  wire [7:0] \wp__addr$74 ;
   wire [15:0] wp__data;
-  wire [15:0] \wp__data$66 ;
-  wire [15:0] \wp__data$69 ;
+  wire [15:0] \wp__data$68 ;
   wire [15:0] \wp__data$72 ;
+  wire [15:0] \wp__data$76 ;
   wire wp__en;
-  wire \wp__en$65 ;
-  wire \wp__en$68 ;
+  wire \wp__en$67 ;
   wire \wp__en$71 ;
+  wire \wp__en$75 ;
   reg write_start;
   reg signed [15:0] x_in = 16'h0000;
   wire signed [15:0] x_out;
@@ -1150,8 +1205,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     trace_r_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$71 )
-      trace_r_out[\$6 [7:0]] <= arith_r_out;
+    if (\wp__en$75 )
+      trace_r_out[\$10 [7:0]] <= arith_r_out;
   end
   reg [15:0] _0_;
   always @(posedge clk) begin
@@ -1159,7 +1214,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
       _0_ <= trace_r_out[trace_raddr];
     end
   end
-  assign \rp__data$107  = _0_;
+  assign \rp__data$140  = _0_;
   reg [15:0] trace_x_out [196:0];
   initial begin
     trace_x_out[0] = 16'h0000;
@@ -1362,7 +1417,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   end
   always @(posedge clk) begin
     if (wp__en)
-      trace_x_out[wp__addr] <= cordic_x_out;
+      trace_x_out[\$1 [7:0]] <= cordic_x_out;
   end
   reg [15:0] _1_;
   always @(posedge clk) begin
@@ -1572,8 +1627,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     trace_y_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$65 )
-      trace_y_out[\$1 [7:0]] <= cordic_y_out;
+    if (\wp__en$67 )
+      trace_y_out[\$3 [7:0]] <= cordic_y_out;
   end
   reg [15:0] _2_;
   always @(posedge clk) begin
@@ -1581,7 +1636,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
       _2_ <= trace_y_out[trace_raddr];
     end
   end
-  assign \rp__data$105  = _2_;
+  assign \rp__data$138  = _2_;
   reg [15:0] trace_z_out [196:0];
   initial begin
     trace_z_out[0] = 16'h0000;
@@ -1783,8 +1838,8 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     trace_z_out[196] = 16'h0000;
   end
   always @(posedge clk) begin
-    if (\wp__en$68 )
-      trace_z_out[\$3 [7:0]] <= cordic_z_out;
+    if (\wp__en$71 )
+      trace_z_out[\$6 [7:0]] <= cordic_z_out;
   end
   reg [15:0] _3_;
   always @(posedge clk) begin
@@ -1792,701 +1847,742 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
       _3_ <= trace_z_out[trace_raddr];
     end
   end
-  assign \rp__data$106  = _3_;
-  assign \$365  = \$364  ? bmax7 : bmax6;
-  assign \$367  = $signed(bmax7) < $signed(bmax6);
-  assign \$370  = \$369  ? 3'h7 : 3'h6;
-  assign \$372  = choose0_f2 | choose0_f3;
-  assign \$373  = choose0_f0 | choose0_f1;
-  assign \$374  = ~ \$373 ;
-  assign \$375  = ~ choose0_f2;
-  assign \$376  = $signed(choose0_d3) < $signed(choose0_d2);
-  assign \$377  = \$375  | \$376 ;
-  assign \$378  = choose0_f3 & \$377 ;
-  assign \$379  = \$378  ? choose0_d3 : choose0_d2;
-  assign \$380  = ~ choose0_f0;
-  assign \$381  = $signed(choose0_d1) < $signed(choose0_d0);
-  assign \$382  = \$380  | \$381 ;
-  assign \$383  = choose0_f1 & \$382 ;
-  assign \$384  = \$383  ? choose0_d1 : choose0_d0;
-  assign \$385  = $signed(\$379 ) < $signed(\$384 );
-  assign \$386  = \$374  | \$385 ;
-  assign \$387  = \$372  & \$386 ;
-  assign \$388  = ~ choose0_f2;
-  assign \$389  = $signed(choose0_d3) < $signed(choose0_d2);
-  assign \$390  = \$388  | \$389 ;
-  assign \$391  = choose0_f3 & \$390 ;
-  assign \$392  = \$391  ? choose0_i3 : choose0_i2;
-  assign \$393  = ~ choose0_f0;
-  assign \$394  = $signed(choose0_d1) < $signed(choose0_d0);
-  assign \$395  = \$393  | \$394 ;
-  assign \$396  = choose0_f1 & \$395 ;
-  assign \$397  = \$396  ? choose0_i1 : choose0_i0;
-  assign \$398  = \$387  ? \$392  : \$397 ;
-  assign \$399  = choose0_f0 | choose0_f1;
-  assign \$400  = choose0_f2 | choose0_f3;
-  assign \$401  = \$399  | \$400 ;
-  assign \$402  = cm_step + 1'h1;
-  assign \$403  = cycles + 1'h1;
-  assign \$404  = word[34] != cordic_rdy;
-  assign \$405  = word[45] != arith_rdy;
-  assign \$406  = \$404  | \$405 ;
-  assign \$407  = word[34] & cordic_err;
-  assign \$408  = word[36:35] != 2'h2;
-  assign \$409  = \$407  & \$408 ;
-  assign \$410  = word[45] & arith_err;
-  assign \$411  = word[47:46] != 2'h2;
-  assign \$412  = \$410  & \$411 ;
-  assign \$413  = \$409  | \$412 ;
-  assign \$414  = cm_step == 8'hcd;
-  assign \$415  = word[34] & cordic_err;
-  assign \$416  = word[36:35] != 2'h2;
-  assign \$417  = \$415  & \$416 ;
-  assign \$418  = \$417  ? word[36:35] : word[47:46];
-  assign \$419  = \$418  == 1'h1;
-  assign \$420  = word[34] & cordic_err;
-  assign \$421  = word[36:35] != 2'h2;
-  assign \$422  = \$420  & \$421 ;
-  assign \$423  = \$422  ? word[36:35] : word[47:46];
-  assign \$424  = \$423  == 1'h1;
-  assign \$425  = word[34] & cordic_err;
-  assign \$426  = word[36:35] != 2'h2;
-  assign \$427  = \$425  & \$426 ;
-  assign \$428  = \$427  ? word[44:37] : word[55:48];
-  assign \$429  = 9'h100 + \$428 ;
-  assign \$430  = \$424  ? 10'h001 : \$429 ;
-  assign \$431  = cycles + 1'h1;
-  assign \$432  = cycles + 1'h1;
-  assign \$433  = cycles + 1'h1;
-  assign \$434  = ~ feasible_any;
-  assign \$441  = chosen[2] ? \$437  : \$440 ;
-  assign \$444  = chosen[1] ? \$442  : \$443 ;
-  assign \$447  = chosen[1] ? \$445  : \$446 ;
-  assign \$448  = chosen[2] ? \$444  : \$447 ;
-  assign \$451  = chosen[1] ? \$449  : \$450 ;
-  assign \$454  = chosen[1] ? \$452  : \$453 ;
-  assign \$455  = chosen[2] ? \$451  : \$454 ;
-  assign \$456  = chosen[0] ? rf13 : rf15;
-  assign \$457  = chosen[0] ? rf2 : rf17;
-  assign \$458  = chosen[1] ? \$456  : \$457 ;
-  assign \$459  = chosen[0] ? rf17 : rf2;
-  assign \$460  = chosen[0] ? rf15 : rf13;
-  assign \$461  = chosen[1] ? \$459  : \$460 ;
-  assign \$462  = chosen[2] ? \$458  : \$461 ;
-  assign \$463  = chosen[0] ? rf30 : rf26;
-  assign \$464  = chosen[0] ? rf7 : rf29;
-  assign \$465  = chosen[1] ? \$463  : \$464 ;
-  assign \$466  = chosen[0] ? rf7 : rf29;
-  assign \$467  = chosen[0] ? rf30 : rf26;
-  assign \$468  = chosen[1] ? \$466  : \$467 ;
-  assign \$469  = chosen[2] ? \$465  : \$468 ;
-  assign \$470  = chosen[0] ? rf16 : rf11;
-  assign \$471  = chosen[0] ? rf28 : rf27;
-  assign \$472  = chosen[1] ? \$470  : \$471 ;
-  assign \$473  = chosen[0] ? rf25 : rf24;
-  assign \$474  = chosen[0] ? rf23 : rf14;
-  assign \$475  = chosen[1] ? \$473  : \$474 ;
-  assign \$476  = chosen[2] ? \$472  : \$475 ;
-  assign \$477  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
-  assign \$479  = rd | wr;
-  assign \$480  = cs & \$479 ;
-  assign \$482  = hold & rd;
-  assign \$485  = hold & wr;
-  assign \$486  = ~ rd;
-  assign \$487  = \$485  & \$486 ;
-  assign \$490  = start_req & busy;
-  assign \$491  = write_start & busy;
-  assign \$492  = ~ irq_clear;
-  assign \$493  = irq_pending & \$492 ;
-  assign \$494  = ~ irq_lines_before;
-  assign \$495  = { err, done } & \$494 ;
-  assign \$496  = \$493  | \$495 ;
+  assign \rp__data$139  = _3_;
+  assign \$313  = \$311  & \$312 ;
+  assign \$314  = cm_run & word[64];
+  assign \$315  = word[69:65] == 4'hf;
+  assign \$316  = \$314  & \$315 ;
+  assign \$317  = cm_run & word[78];
+  assign \$318  = word[83:79] == 4'hf;
+  assign \$319  = \$317  & \$318 ;
+  assign \$320  = cm_run & word[71];
+  assign \$321  = word[76:72] == 5'h10;
+  assign \$322  = \$320  & \$321 ;
+  assign \$323  = cm_run & word[78];
+  assign \$324  = word[83:79] == 5'h10;
+  assign \$325  = \$323  & \$324 ;
+  assign \$326  = cm_run & word[71];
+  assign \$327  = word[76:72] == 5'h11;
+  assign \$328  = \$326  & \$327 ;
+  assign \$329  = cm_run & word[78];
+  assign \$330  = word[83:79] == 5'h11;
+  assign \$331  = \$329  & \$330 ;
+  assign \$332  = cm_run & word[64];
+  assign \$333  = word[69:65] == 5'h12;
+  assign \$334  = \$332  & \$333 ;
+  assign \$335  = cm_run & word[78];
+  assign \$336  = word[83:79] == 5'h12;
+  assign \$337  = \$335  & \$336 ;
+  assign \$338  = cm_run & word[78];
+  assign \$339  = word[83:79] == 5'h13;
+  assign \$340  = \$338  & \$339 ;
+  assign \$341  = cm_run & word[78];
+  assign \$342  = word[83:79] == 5'h14;
+  assign \$343  = \$341  & \$342 ;
+  assign \$344  = cm_run & word[78];
+  assign \$345  = word[83:79] == 5'h15;
+  assign \$346  = \$344  & \$345 ;
+  assign \$347  = cm_run & word[71];
+  assign \$348  = word[76:72] == 5'h16;
+  assign \$349  = \$347  & \$348 ;
+  assign \$350  = cm_run & word[57];
+  assign \$351  = word[62:58] == 5'h17;
+  assign \$352  = \$350  & \$351 ;
+  assign \$353  = cm_run & word[64];
+  assign \$354  = word[69:65] == 5'h17;
+  assign \$355  = \$353  & \$354 ;
+  assign \$356  = cm_run & word[78];
+  assign \$357  = word[83:79] == 5'h17;
+  assign \$358  = \$356  & \$357 ;
+  assign \$359  = cm_run & word[78];
+  assign \$360  = word[83:79] == 5'h18;
+  assign \$361  = \$359  & \$360 ;
+  assign \$362  = cm_run & word[78];
+  assign \$363  = word[83:79] == 5'h19;
+  assign \$364  = \$362  & \$363 ;
+  assign \$365  = cm_run & word[71];
+  assign \$366  = word[76:72] == 5'h1a;
+  assign \$367  = \$365  & \$366 ;
+  assign \$368  = cm_run & word[78];
+  assign \$369  = word[83:79] == 5'h1b;
+  assign \$370  = \$368  & \$369 ;
+  assign \$371  = cm_run & word[78];
+  assign \$372  = word[83:79] == 5'h1c;
+  assign \$373  = \$371  & \$372 ;
+  assign \$374  = cm_run & word[71];
+  assign \$375  = word[76:72] == 5'h1d;
+  assign \$376  = \$374  & \$375 ;
+  assign \$377  = cm_run & word[78];
+  assign \$378  = word[83:79] == 5'h1e;
+  assign \$379  = \$377  & \$378 ;
+  assign \$380  = trace_row + \$14 [2:0];
+  assign \$381  = cm_run & word[84];
+  assign \$382  = $signed(arith_r_out) > $signed(bmax0);
+  assign \$383  = \$381  & \$382 ;
+  assign \$384  = cm_run & word[85];
+  assign \$385  = $signed(arith_r_out) > $signed(bmax1);
+  assign \$386  = \$384  & \$385 ;
+  assign \$387  = cm_run & word[86];
+  assign \$388  = $signed(arith_r_out) > $signed(bmax2);
+  assign \$389  = \$387  & \$388 ;
+  assign \$390  = cm_run & word[87];
+  assign \$391  = $signed(arith_r_out) > $signed(bmax3);
+  assign \$392  = \$390  & \$391 ;
+  assign \$393  = cm_run & word[88];
+  assign \$394  = $signed(arith_r_out) > $signed(bmax4);
+  assign \$395  = \$393  & \$394 ;
+  assign \$396  = cm_run & word[89];
+  assign \$397  = $signed(arith_r_out) > $signed(bmax5);
+  assign \$398  = \$396  & \$397 ;
+  assign \$399  = cm_run & word[90];
+  assign \$400  = $signed(arith_r_out) > $signed(bmax6);
+  assign \$401  = \$399  & \$400 ;
+  assign \$402  = cm_run & word[91];
+  assign \$403  = $signed(arith_r_out) > $signed(bmax7);
+  assign \$404  = \$402  & \$403 ;
+  assign \$405  = choose_win0 ? bmax0 : 16'h0000;
+  assign \$406  = choose_win1 ? bmax1 : 16'h0000;
+  assign \$407  = \$405  | \$406 ;
+  assign \$409  = choose_win1 ? 3'h1 : 3'h0;
+  assign \$412  = \choose_win0$83  ? bmax2 : 16'h0000;
+  assign \$413  = \choose_win1$86  ? bmax3 : 16'h0000;
+  assign \$414  = \$412  | \$413 ;
+  assign \$415  = \choose_win0$83  ? 3'h2 : 3'h0;
+  assign \$416  = \choose_win1$86  ? 3'h3 : 3'h0;
+  assign \$417  = \$415  | \$416 ;
+  assign \$419  = \choose_win0$87  ? bmax4 : 16'h0000;
+  assign \$420  = \choose_win1$90  ? bmax5 : 16'h0000;
+  assign \$421  = \$419  | \$420 ;
+  assign \$422  = \choose_win0$87  ? 3'h4 : 3'h0;
+  assign \$423  = \choose_win1$90  ? 3'h5 : 3'h0;
+  assign \$424  = \$422  | \$423 ;
+  assign \$426  = \choose_win0$91  ? bmax6 : 16'h0000;
+  assign \$427  = \choose_win1$94  ? bmax7 : 16'h0000;
+  assign \$428  = \$426  | \$427 ;
+  assign \$429  = \choose_win0$91  ? 3'h6 : 3'h0;
+  assign \$430  = \choose_win1$94  ? 3'h7 : 3'h0;
+  assign \$431  = \$429  | \$430 ;
+  assign \$433  = \choose_win0$95  ? choose0_i0 : 3'h0;
+  assign \$434  = \choose_win1$104  ? choose0_i1 : 3'h0;
+  assign \$435  = \$433  | \$434 ;
+  assign \$436  = choose_win2 ? choose0_i2 : 3'h0;
+  assign \$437  = \$435  | \$436 ;
+  assign \$438  = choose_win3 ? choose0_i3 : 3'h0;
+  assign \$439  = \$437  | \$438 ;
+  assign \$440  = | { choose0_f3, choose0_f2, choose0_f1, choose0_f0 };
+  assign \$441  = cm_step + 1'h1;
+  assign \$442  = cycles + 1'h1;
+  assign \$443  = word[34] != cordic_rdy;
+  assign \$444  = word[45] != arith_rdy;
+  assign \$445  = \$443  | \$444 ;
+  assign \$446  = word[34] & cordic_err;
+  assign \$447  = word[36:35] != 2'h2;
+  assign \$448  = \$446  & \$447 ;
+  assign \$449  = word[45] & arith_err;
+  assign \$450  = word[47:46] != 2'h2;
+  assign \$451  = \$449  & \$450 ;
+  assign \$452  = \$448  | \$451 ;
+  assign \$453  = cm_step == 8'hcd;
+  assign \$454  = word[34] & cordic_err;
+  assign \$455  = word[36:35] != 2'h2;
+  assign \$456  = \$454  & \$455 ;
+  assign \$457  = \$456  ? word[36:35] : word[47:46];
+  assign \$458  = \$457  == 1'h1;
+  assign \$459  = word[34] & cordic_err;
+  assign \$460  = word[36:35] != 2'h2;
+  assign \$461  = \$459  & \$460 ;
+  assign \$462  = \$461  ? word[36:35] : word[47:46];
+  assign \$463  = \$462  == 1'h1;
+  assign \$464  = word[34] & cordic_err;
+  assign \$465  = word[36:35] != 2'h2;
+  assign \$466  = \$464  & \$465 ;
+  assign \$467  = \$466  ? word[44:37] : word[55:48];
+  assign \$468  = 9'h100 + \$467 ;
+  assign \$469  = \$463  ? 10'h001 : \$468 ;
+  assign \$470  = cycles + 1'h1;
+  assign \$471  = cycles + 1'h1;
+  assign \$472  = cycles + 1'h1;
+  assign \$473  = ~ feasible_any;
+  assign \$480  = chosen[2] ? \$476  : \$479 ;
+  assign \$483  = chosen[1] ? \$481  : \$482 ;
+  assign \$486  = chosen[1] ? \$484  : \$485 ;
+  assign \$487  = chosen[2] ? \$483  : \$486 ;
+  assign \$490  = chosen[1] ? \$488  : \$489 ;
+  assign \$493  = chosen[1] ? \$491  : \$492 ;
+  assign \$494  = chosen[2] ? \$490  : \$493 ;
+  assign \$495  = chosen[0] ? rf13 : rf15;
+  assign \$496  = chosen[0] ? rf2 : rf17;
+  assign \$497  = chosen[1] ? \$495  : \$496 ;
+  assign \$498  = chosen[0] ? rf17 : rf2;
+  assign \$499  = chosen[0] ? rf15 : rf13;
+  assign \$500  = chosen[1] ? \$498  : \$499 ;
+  assign \$501  = chosen[2] ? \$497  : \$500 ;
+  assign \$502  = chosen[0] ? rf30 : rf26;
+  assign \$503  = chosen[0] ? rf7 : rf29;
+  assign \$504  = chosen[1] ? \$502  : \$503 ;
+  assign \$505  = chosen[0] ? rf7 : rf29;
+  assign \$506  = chosen[0] ? rf30 : rf26;
+  assign \$507  = chosen[1] ? \$505  : \$506 ;
+  assign \$508  = chosen[2] ? \$504  : \$507 ;
+  assign \$509  = chosen[0] ? rf16 : rf11;
+  assign \$510  = chosen[0] ? rf28 : rf27;
+  assign \$511  = chosen[1] ? \$509  : \$510 ;
+  assign \$512  = chosen[0] ? rf25 : rf24;
+  assign \$513  = chosen[0] ? rf23 : rf14;
+  assign \$514  = chosen[1] ? \$512  : \$513 ;
+  assign \$515  = chosen[2] ? \$511  : \$514 ;
+  assign \$516  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] } >> chosen;
+  assign \$518  = rd | wr;
+  assign \$519  = cs & \$518 ;
+  assign \$521  = hold & rd;
+  assign \$524  = hold & wr;
+  assign \$525  = ~ rd;
+  assign \$526  = \$524  & \$525 ;
+  assign \$529  = start_req & busy;
+  assign \$530  = write_start & busy;
+  assign \$531  = ~ irq_clear;
+  assign \$532  = irq_pending & \$531 ;
+  assign \$533  = ~ irq_lines_before;
+  assign \$534  = { err, done } & \$533 ;
+  assign \$535  = \$532  | \$534 ;
   always @(posedge clk)
-    rom_word <= \$497 ;
+    rom_word <= \$536 ;
   always @(posedge clk)
-    word <= \$498 ;
+    word <= \$537 ;
   always @(posedge clk)
-    x_in <= \$499 ;
+    x_in <= \$538 ;
   always @(posedge clk)
-    y_in <= \$500 ;
+    y_in <= \$539 ;
   always @(posedge clk)
-    z_in <= \$501 ;
+    z_in <= \$540 ;
   always @(posedge clk)
-    a_in <= \$502 ;
+    a_in <= \$541 ;
   always @(posedge clk)
-    b_in <= \$503 ;
+    b_in <= \$542 ;
   always @(posedge clk)
-    c_in <= \$504 ;
+    c_in <= \$543 ;
   always @(posedge clk)
-    rf0 <= \$505 ;
+    rf0 <= \$544 ;
   always @(posedge clk)
-    rf1 <= \$506 ;
+    rf1 <= \$545 ;
   always @(posedge clk)
-    rf2 <= \$507 ;
+    rf2 <= \$546 ;
   always @(posedge clk)
-    rf3 <= \$508 ;
+    rf3 <= \$547 ;
   always @(posedge clk)
-    rf4 <= \$509 ;
+    rf4 <= \$548 ;
   always @(posedge clk)
-    rf5 <= \$510 ;
+    rf5 <= \$549 ;
   always @(posedge clk)
-    rf6 <= \$511 ;
+    rf6 <= \$550 ;
   always @(posedge clk)
-    rf7 <= \$512 ;
+    rf7 <= \$551 ;
   always @(posedge clk)
-    rf8 <= \$513 ;
+    rf8 <= \$552 ;
   always @(posedge clk)
-    rf9 <= \$514 ;
+    rf9 <= \$553 ;
   always @(posedge clk)
-    rf10 <= \$515 ;
+    rf10 <= \$554 ;
   always @(posedge clk)
-    rf11 <= \$516 ;
+    rf11 <= \$555 ;
   always @(posedge clk)
-    rf12 <= \$517 ;
+    rf12 <= \$556 ;
   always @(posedge clk)
-    rf13 <= \$518 ;
+    rf13 <= \$557 ;
   always @(posedge clk)
-    rf14 <= \$519 ;
+    rf14 <= \$558 ;
   always @(posedge clk)
-    rf15 <= \$520 ;
+    rf15 <= \$559 ;
   always @(posedge clk)
-    rf16 <= \$521 ;
+    rf16 <= \$560 ;
   always @(posedge clk)
-    rf17 <= \$522 ;
+    rf17 <= \$561 ;
   always @(posedge clk)
-    rf18 <= \$523 ;
+    rf18 <= \$562 ;
   always @(posedge clk)
-    rf19 <= \$524 ;
+    rf19 <= \$563 ;
   always @(posedge clk)
-    rf20 <= \$525 ;
+    rf20 <= \$564 ;
   always @(posedge clk)
-    rf21 <= \$526 ;
+    rf21 <= \$565 ;
   always @(posedge clk)
-    rf22 <= \$527 ;
+    rf22 <= \$566 ;
   always @(posedge clk)
-    rf23 <= \$528 ;
+    rf23 <= \$567 ;
   always @(posedge clk)
-    rf24 <= \$529 ;
+    rf24 <= \$568 ;
   always @(posedge clk)
-    rf25 <= \$530 ;
+    rf25 <= \$569 ;
   always @(posedge clk)
-    rf26 <= \$531 ;
+    rf26 <= \$570 ;
   always @(posedge clk)
-    rf27 <= \$532 ;
+    rf27 <= \$571 ;
   always @(posedge clk)
-    rf28 <= \$533 ;
+    rf28 <= \$572 ;
   always @(posedge clk)
-    rf29 <= \$534 ;
+    rf29 <= \$573 ;
   always @(posedge clk)
-    rf30 <= \$535 ;
+    rf30 <= \$574 ;
   always @(posedge clk)
-    wp__addr <= \$536 ;
+    trace_row <= \$575 ;
   always @(posedge clk)
-    bmax0 <= \$537 ;
+    bmax0 <= \$576 ;
   always @(posedge clk)
-    bmax1 <= \$538 ;
+    bmax1 <= \$577 ;
   always @(posedge clk)
-    bmax2 <= \$539 ;
+    bmax2 <= \$578 ;
   always @(posedge clk)
-    bmax3 <= \$540 ;
+    bmax3 <= \$579 ;
   always @(posedge clk)
-    bmax4 <= \$541 ;
+    bmax4 <= \$580 ;
   always @(posedge clk)
-    bmax5 <= \$542 ;
+    bmax5 <= \$581 ;
   always @(posedge clk)
-    bmax6 <= \$543 ;
+    bmax6 <= \$582 ;
   always @(posedge clk)
-    bmax7 <= \$544 ;
+    bmax7 <= \$583 ;
   always @(posedge clk)
-    choose0_d0 <= \$545 ;
+    choose0_d0 <= \$584 ;
   always @(posedge clk)
-    choose0_i0 <= \$546 ;
+    choose0_i0 <= \$585 ;
   always @(posedge clk)
-    choose0_f0 <= \$547 ;
+    choose0_f0 <= \$586 ;
   always @(posedge clk)
-    choose0_d1 <= \$548 ;
+    choose0_d1 <= \$587 ;
   always @(posedge clk)
-    choose0_i1 <= \$549 ;
+    choose0_i1 <= \$588 ;
   always @(posedge clk)
-    choose0_f1 <= \$550 ;
+    choose0_f1 <= \$589 ;
   always @(posedge clk)
-    choose0_d2 <= \$551 ;
+    choose0_d2 <= \$590 ;
   always @(posedge clk)
-    choose0_i2 <= \$552 ;
+    choose0_i2 <= \$591 ;
   always @(posedge clk)
-    choose0_f2 <= \$553 ;
+    choose0_f2 <= \$592 ;
   always @(posedge clk)
-    choose0_d3 <= \$554 ;
+    choose0_d3 <= \$593 ;
   always @(posedge clk)
-    choose0_i3 <= \$555 ;
+    choose0_i3 <= \$594 ;
   always @(posedge clk)
-    choose0_f3 <= \$556 ;
+    choose0_f3 <= \$595 ;
   always @(posedge clk)
-    chosen <= \$557 ;
+    chosen <= \$596 ;
   always @(posedge clk)
-    feasible_any <= \$558 ;
+    feasible_any <= \$597 ;
   always @(posedge clk)
-    start_prev <= \$559 ;
+    start_prev <= \$598 ;
   always @(posedge clk)
-    sclr <= \$560 ;
+    sclr <= \$599 ;
   always @(posedge clk)
-    busy <= \$561 ;
+    busy <= \$600 ;
   always @(posedge clk)
-    done <= \$562 ;
+    done <= \$601 ;
   always @(posedge clk)
-    err <= \$563 ;
+    err <= \$602 ;
   always @(posedge clk)
-    err_code <= \$564 ;
+    err_code <= \$603 ;
   always @(posedge clk)
-    cycles <= \$565 ;
+    cycles <= \$604 ;
   always @(posedge clk)
-    cm_step <= \$566 ;
+    cm_step <= \$605 ;
   always @(posedge clk)
-    flag_shoulder_singular <= \$567 ;
+    flag_shoulder_singular <= \$606 ;
   always @(posedge clk)
-    flag_wrist_singular <= \$568 ;
+    flag_wrist_singular <= \$607 ;
   always @(posedge clk)
-    flag_unreachable <= \$569 ;
+    flag_unreachable <= \$608 ;
   always @(posedge clk)
-    flag_invalid <= \$570 ;
+    flag_invalid <= \$609 ;
   always @(posedge clk)
-    flag_out_of_limits <= \$571 ;
+    flag_out_of_limits <= \$610 ;
   always @(posedge clk)
-    v_px <= \$572 ;
+    v_px <= \$611 ;
   always @(posedge clk)
-    v_py <= \$573 ;
+    v_py <= \$612 ;
   always @(posedge clk)
-    v_pz <= \$574 ;
+    v_pz <= \$613 ;
   always @(posedge clk)
-    v_nx <= \$575 ;
+    v_nx <= \$614 ;
   always @(posedge clk)
-    v_ny <= \$576 ;
+    v_ny <= \$615 ;
   always @(posedge clk)
-    v_nz <= \$577 ;
+    v_nz <= \$616 ;
   always @(posedge clk)
-    v_ox <= \$578 ;
+    v_ox <= \$617 ;
   always @(posedge clk)
-    v_oy <= \$579 ;
+    v_oy <= \$618 ;
   always @(posedge clk)
-    v_oz <= \$580 ;
+    v_oz <= \$619 ;
   always @(posedge clk)
-    v_ax <= \$581 ;
+    v_ax <= \$620 ;
   always @(posedge clk)
-    v_ay <= \$582 ;
+    v_ay <= \$621 ;
   always @(posedge clk)
-    v_az <= \$583 ;
+    v_az <= \$622 ;
   always @(posedge clk)
-    v_cur1 <= \$584 ;
+    v_cur1 <= \$623 ;
   always @(posedge clk)
-    v_cur2 <= \$585 ;
+    v_cur2 <= \$624 ;
   always @(posedge clk)
-    v_cur3 <= \$586 ;
+    v_cur3 <= \$625 ;
   always @(posedge clk)
-    v_cur4 <= \$587 ;
+    v_cur4 <= \$626 ;
   always @(posedge clk)
-    v_cur5 <= \$588 ;
+    v_cur5 <= \$627 ;
   always @(posedge clk)
-    v_cur6 <= \$589 ;
+    v_cur6 <= \$628 ;
   always @(posedge clk)
-    cm_state <= \$590 ;
+    cm_state <= \$629 ;
   always @(posedge clk)
-    joint_q1 <= \$591 ;
+    joint_q1 <= \$630 ;
   always @(posedge clk)
-    joint_q2 <= \$592 ;
+    joint_q2 <= \$631 ;
   always @(posedge clk)
-    joint_q3 <= \$593 ;
+    joint_q3 <= \$632 ;
   always @(posedge clk)
-    joint_q4 <= \$594 ;
+    joint_q4 <= \$633 ;
   always @(posedge clk)
-    joint_q5 <= \$595 ;
+    joint_q5 <= \$634 ;
   always @(posedge clk)
-    joint_q6 <= \$596 ;
+    joint_q6 <= \$635 ;
   always @(posedge clk)
-    sol_chosen <= \$597 ;
+    sol_chosen <= \$636 ;
   always @(posedge clk)
-    sol_valid <= \$598 ;
+    sol_valid <= \$637 ;
   always @(posedge clk)
-    sol_singular <= \$599 ;
+    sol_singular <= \$638 ;
   always @(posedge clk)
-    sol_limits <= \$600 ;
+    sol_limits <= \$639 ;
   always @(posedge clk)
-    bus_acked <= \$601 ;
+    bus_acked <= \$640 ;
   always @(posedge clk)
-    bus_fault <= \$602 ;
+    bus_fault <= \$641 ;
   always @(posedge clk)
-    gdb_reg <= \$603 ;
+    gdb_reg <= \$642 ;
   always @(posedge clk)
-    gdb_from_trace <= \$604 ;
+    gdb_from_trace <= \$643 ;
   always @(posedge clk)
-    bus_err <= \$605 ;
+    bus_err <= \$644 ;
   always @(posedge clk)
-    irq_enable <= \$606 ;
+    irq_enable <= \$645 ;
   always @(posedge clk)
-    h_px <= \$607 ;
+    h_px <= \$646 ;
   always @(posedge clk)
-    h_py <= \$608 ;
+    h_py <= \$647 ;
   always @(posedge clk)
-    h_pz <= \$609 ;
+    h_pz <= \$648 ;
   always @(posedge clk)
-    h_nx <= \$610 ;
+    h_nx <= \$649 ;
   always @(posedge clk)
-    h_ny <= \$611 ;
+    h_ny <= \$650 ;
   always @(posedge clk)
-    h_nz <= \$612 ;
+    h_nz <= \$651 ;
   always @(posedge clk)
-    h_ox <= \$613 ;
+    h_ox <= \$652 ;
   always @(posedge clk)
-    h_oy <= \$614 ;
+    h_oy <= \$653 ;
   always @(posedge clk)
-    h_oz <= \$615 ;
+    h_oz <= \$654 ;
   always @(posedge clk)
-    h_ax <= \$616 ;
+    h_ax <= \$655 ;
   always @(posedge clk)
-    h_ay <= \$617 ;
+    h_ay <= \$656 ;
   always @(posedge clk)
-    h_az <= \$618 ;
+    h_az <= \$657 ;
   always @(posedge clk)
-    h_cur1 <= \$619 ;
+    h_cur1 <= \$658 ;
   always @(posedge clk)
-    h_cur2 <= \$620 ;
+    h_cur2 <= \$659 ;
   always @(posedge clk)
-    h_cur3 <= \$621 ;
+    h_cur3 <= \$660 ;
   always @(posedge clk)
-    h_cur4 <= \$622 ;
+    h_cur4 <= \$661 ;
   always @(posedge clk)
-    h_cur5 <= \$623 ;
+    h_cur5 <= \$662 ;
   always @(posedge clk)
-    h_cur6 <= \$624 ;
+    h_cur6 <= \$663 ;
   always @(posedge clk)
-    irq_lines_before <= \$625 ;
+    irq_lines_before <= \$664 ;
   always @(posedge clk)
-    irq_pending <= \$626 ;
+    irq_pending <= \$665 ;
   assign cordic_nd = cm_run & word[0];
   assign arith_nd = cm_run & word[14];
+  assign \$1  = trace_row + 1'h0;
   assign wp__en = cm_run & word[56];
-  assign \$1  = wp__addr + word[56];
-  assign \wp__en$65  = cm_run & word[63];
-  assign \$2  = wp__addr + word[56];
-  assign \$3  = \$2  + word[63];
-  assign \wp__en$68  = cm_run & word[70];
-  assign \$4  = wp__addr + word[56];
+  assign \$2  = 1'h0 + word[56];
+  assign \$3  = trace_row + \$2 [0];
+  assign \wp__en$67  = cm_run & word[63];
+  assign \$4  = 1'h0 + word[56];
   assign \$5  = \$4  + word[63];
-  assign \$6  = \$5  + word[70];
-  assign \wp__en$71  = cm_run & word[77];
-  assign \$7  = ~ start_prev;
-  assign \$8  = start & \$7 ;
-  assign start_req = \$8  | write_start;
-  assign \$9  = cm_step + 1'h1;
-  assign \$10  = \$9  + 1'h1;
-  assign \$11  = rd | wr;
-  assign \$12  = cs & \$11 ;
-  assign \$13  = ~ bus_acked;
-  assign hold = \$12  & \$13 ;
-  assign \$15  = 1'h0 + \$14 ;
-  assign \$17  = \$15  + \$16 ;
-  assign \$19  = \$17  + \$18 ;
-  assign \$21  = \$19  + \$20 ;
-  assign \$23  = \$21  + \$22 ;
-  assign \$25  = \$23  + \$24 ;
-  assign \$27  = \$25  + \$26 ;
-  assign \$29  = \$27  + \$28 ;
-  assign \$31  = \$29  + \$30 ;
-  assign \$32  = gab - 9'h100;
-  assign \$34  = \$33  | \rp__data$105 ;
-  assign \$35  = \$34  | \rp__data$106 ;
-  assign \$36  = \$35  | \rp__data$107 ;
-  assign gdb_r = gdb_from_trace ? \$36  : gdb_reg;
-  assign \$37  = hold & rd;
-  assign \$40  = hold & wr;
-  assign \$41  = ~ rd;
-  assign \$42  = \$40  & \$41 ;
-  assign \$45  = irq_pending & irq_enable;
-  assign irq = | \$45 ;
-  assign \$46  = ! cm_state;
-  assign \$47  = cm_state == 1'h1;
-  assign \$48  = cm_state == 2'h2;
-  assign \$49  = cm_state == 2'h3;
-  assign \$50  = cm_state == 3'h4;
-  assign \$51  = word[2] ? 16'h1ccd : cordic_x_out;
-  assign \$52  = word[3] ? 16'h0000 : \$51 ;
-  assign \$53  = word[4] ? 16'h0000 : \$52 ;
-  assign \$54  = word[2] ? arith_r_out : rf23;
-  assign \$55  = word[2] ? rf19 : rf15;
-  assign \$56  = word[3] ? \$54  : \$55 ;
-  assign \$57  = word[2] ? rf11 : rf10;
-  assign \$58  = word[2] ? rf8 : rf2;
-  assign \$59  = word[3] ? \$57  : \$58 ;
-  assign \$60  = word[4] ? \$56  : \$59 ;
-  assign \$61  = word[5] ? \$53  : \$60 ;
-  assign \$62  = word[7] ? 16'h0000 : cordic_x_out;
-  assign \$63  = word[8] ? 16'h0000 : \$62 ;
-  assign \$64  = word[9] ? 16'h0000 : \$63 ;
-  assign \$65  = word[7] ? arith_r_out : rf19;
-  assign \$66  = word[7] ? rf18 : rf17;
-  assign \$67  = word[8] ? \$65  : \$66 ;
-  assign \$68  = word[7] ? rf16 : rf15;
-  assign \$69  = word[7] ? rf2 : rf0;
-  assign \$70  = word[8] ? \$68  : \$69 ;
-  assign \$71  = word[9] ? \$67  : \$70 ;
-  assign \$72  = word[10] ? \$64  : \$71 ;
-  assign \$75  = word[11] ? arith_r_out : rf19;
-  assign \$76  = word[11] ? rf5 : rf2;
-  assign \$77  = word[12] ? \$75  : \$76 ;
-  assign \$78  = word[13] ? 16'h0000 : \$77 ;
-  assign \$84  = word[15] ? 16'h0004 : 16'hfd1f;
-  assign \$85  = word[15] ? 16'h3244 : 16'h0733;
-  assign \$86  = word[16] ? \$84  : \$85 ;
-  assign \$87  = word[15] ? cordic_z_out : cordic_x_out;
-  assign \$88  = word[15] ? arith_r_out : rf29;
-  assign \$89  = word[16] ? \$87  : \$88 ;
-  assign \$90  = word[17] ? \$86  : \$89 ;
-  assign \$91  = word[15] ? rf28 : rf27;
-  assign \$92  = word[15] ? rf26 : rf25;
-  assign \$93  = word[16] ? \$91  : \$92 ;
-  assign \$94  = word[15] ? rf24 : rf23;
-  assign \$95  = word[15] ? rf22 : rf21;
-  assign \$96  = word[16] ? \$94  : \$95 ;
-  assign \$97  = word[17] ? \$93  : \$96 ;
-  assign \$98  = word[18] ? \$90  : \$97 ;
-  assign \$99  = word[15] ? rf17 : rf16;
-  assign \$100  = word[15] ? rf15 : rf14;
-  assign \$101  = word[16] ? \$99  : \$100 ;
-  assign \$102  = word[15] ? rf13 : rf12;
-  assign \$103  = word[15] ? rf11 : rf10;
-  assign \$104  = word[16] ? \$102  : \$103 ;
-  assign \$105  = word[17] ? \$101  : \$104 ;
-  assign \$106  = word[15] ? rf9 : rf7;
-  assign \$107  = word[15] ? rf6 : rf5;
-  assign \$108  = word[16] ? \$106  : \$107 ;
-  assign \$109  = word[15] ? rf4 : rf3;
-  assign \$110  = word[15] ? rf2 : rf0;
-  assign \$111  = word[16] ? \$109  : \$110 ;
-  assign \$112  = word[17] ? \$108  : \$111 ;
-  assign \$113  = word[18] ? \$105  : \$112 ;
-  assign \$114  = word[19] ? \$98  : \$113 ;
-  assign \$115  = word[20] ? 16'h0000 : \$114 ;
-  assign \$118  = word[26] ? 16'h0000 : 16'h0004;
-  assign \$119  = word[27] ? 16'h0000 : \$118 ;
-  assign \$120  = word[25] ? 16'hf800 : 16'h0800;
-  assign \$121  = word[25] ? 16'h3244 : cordic_z_out;
-  assign \$122  = word[26] ? \$120  : \$121 ;
-  assign \$123  = word[25] ? arith_r_out : rf23;
-  assign \$124  = word[25] ? rf22 : rf20;
-  assign \$125  = word[26] ? \$123  : \$124 ;
-  assign \$126  = word[27] ? \$122  : \$125 ;
-  assign \$127  = word[28] ? \$119  : \$126 ;
-  assign \$128  = word[25] ? rf17 : rf16;
-  assign \$129  = word[25] ? rf15 : rf12;
-  assign \$130  = word[26] ? \$128  : \$129 ;
-  assign \$131  = word[25] ? rf11 : rf10;
-  assign \$132  = word[25] ? rf9 : rf8;
-  assign \$133  = word[26] ? \$131  : \$132 ;
-  assign \$134  = word[27] ? \$130  : \$133 ;
-  assign \$135  = word[25] ? rf7 : rf6;
-  assign \$136  = word[25] ? rf5 : rf4;
-  assign \$137  = word[26] ? \$135  : \$136 ;
-  assign \$138  = word[25] ? rf3 : rf2;
-  assign \$139  = word[25] ? rf1 : rf0;
-  assign \$140  = word[26] ? \$138  : \$139 ;
-  assign \$141  = word[27] ? \$137  : \$140 ;
-  assign \$142  = word[28] ? \$134  : \$141 ;
-  assign \$143  = word[29] ? \$127  : \$142 ;
-  assign \$145  = word[30] ? 16'hf000 : 16'he30a;
-  assign \$146  = word[31] ? 16'h0000 : \$145 ;
-  assign \$147  = word[30] ? 16'h1000 : arith_r_out;
-  assign \$148  = word[30] ? rf21 : rf19;
-  assign \$149  = word[31] ? \$147  : \$148 ;
-  assign \$150  = word[32] ? \$146  : \$149 ;
-  assign \$151  = word[30] ? rf18 : rf15;
-  assign \$152  = word[30] ? rf8 : rf5;
-  assign \$153  = word[31] ? \$151  : \$152 ;
-  assign \$154  = word[30] ? rf4 : rf2;
-  assign \$155  = word[30] ? rf1 : rf0;
-  assign \$156  = word[31] ? \$154  : \$155 ;
-  assign \$157  = word[32] ? \$153  : \$156 ;
-  assign \$158  = word[33] ? \$150  : \$157 ;
-  assign \$159  = cm_run & word[78];
-  assign \$160  = ! word[83:79];
-  assign \$161  = \$159  & \$160 ;
-  assign \$162  = cm_run & word[78];
-  assign \$163  = word[83:79] == 1'h1;
-  assign \$164  = \$162  & \$163 ;
-  assign \$165  = cm_run & word[57];
-  assign \$166  = word[62:58] == 2'h2;
-  assign \$167  = \$165  & \$166 ;
-  assign \$168  = cm_run & word[64];
-  assign \$169  = word[69:65] == 2'h2;
-  assign \$170  = \$168  & \$169 ;
-  assign \$171  = cm_run & word[78];
-  assign \$172  = word[83:79] == 2'h2;
-  assign \$173  = \$171  & \$172 ;
-  assign \$174  = cm_run & word[78];
-  assign \$175  = word[83:79] == 2'h3;
-  assign \$176  = \$174  & \$175 ;
-  assign \$177  = cm_run & word[71];
-  assign \$178  = word[76:72] == 3'h4;
-  assign \$179  = \$177  & \$178 ;
-  assign \$180  = cm_run & word[78];
-  assign \$181  = word[83:79] == 3'h4;
-  assign \$182  = \$180  & \$181 ;
-  assign \$183  = cm_run & word[78];
-  assign \$184  = word[83:79] == 3'h5;
-  assign \$185  = \$183  & \$184 ;
-  assign \$186  = cm_run & word[78];
-  assign \$187  = word[83:79] == 3'h6;
-  assign \$188  = \$186  & \$187 ;
-  assign \$189  = cm_run & word[57];
-  assign \$190  = word[62:58] == 3'h7;
-  assign \$191  = \$189  & \$190 ;
-  assign \$192  = cm_run & word[78];
-  assign \$193  = word[83:79] == 3'h7;
-  assign \$194  = \$192  & \$193 ;
-  assign \$195  = cm_run & word[78];
-  assign \$196  = word[83:79] == 4'h8;
-  assign \$197  = \$195  & \$196 ;
-  assign \$198  = cm_run & word[78];
-  assign \$199  = word[83:79] == 4'h9;
-  assign \$200  = \$198  & \$199 ;
-  assign \$201  = cm_run & word[78];
-  assign \$202  = word[83:79] == 4'ha;
-  assign \$203  = \$201  & \$202 ;
-  assign \$204  = cm_run & word[57];
-  assign \$205  = word[62:58] == 4'hb;
-  assign \$206  = \$204  & \$205 ;
-  assign \$207  = cm_run & word[64];
-  assign \$208  = word[69:65] == 4'hb;
-  assign \$209  = \$207  & \$208 ;
-  assign \$210  = cm_run & word[71];
-  assign \$211  = word[76:72] == 4'hb;
-  assign \$212  = \$210  & \$211 ;
-  assign \$213  = cm_run & word[78];
-  assign \$214  = word[83:79] == 4'hb;
-  assign \$215  = \$213  & \$214 ;
-  assign \$216  = cm_run & word[71];
-  assign \$217  = word[76:72] == 4'hc;
-  assign \$218  = \$216  & \$217 ;
-  assign \$219  = cm_run & word[64];
-  assign \$220  = word[69:65] == 4'hd;
-  assign \$221  = \$219  & \$220 ;
-  assign \$222  = cm_run & word[71];
-  assign \$223  = word[76:72] == 4'hd;
-  assign \$224  = \$222  & \$223 ;
-  assign \$225  = cm_run & word[78];
-  assign \$226  = word[83:79] == 4'hd;
-  assign \$227  = \$225  & \$226 ;
-  assign \$228  = cm_run & word[64];
-  assign \$229  = word[69:65] == 4'he;
-  assign \$230  = \$228  & \$229 ;
-  assign \$231  = cm_run & word[78];
-  assign \$232  = word[83:79] == 4'he;
-  assign \$233  = \$231  & \$232 ;
-  assign \$234  = cm_run & word[64];
-  assign \$235  = word[69:65] == 4'hf;
-  assign \$236  = \$234  & \$235 ;
-  assign \$237  = cm_run & word[78];
-  assign \$238  = word[83:79] == 4'hf;
-  assign \$239  = \$237  & \$238 ;
-  assign \$240  = cm_run & word[71];
-  assign \$241  = word[76:72] == 5'h10;
-  assign \$242  = \$240  & \$241 ;
-  assign \$243  = cm_run & word[78];
-  assign \$244  = word[83:79] == 5'h10;
-  assign \$245  = \$243  & \$244 ;
-  assign \$246  = cm_run & word[71];
-  assign \$247  = word[76:72] == 5'h11;
-  assign \$248  = \$246  & \$247 ;
-  assign \$249  = cm_run & word[78];
-  assign \$250  = word[83:79] == 5'h11;
-  assign \$251  = \$249  & \$250 ;
-  assign \$252  = cm_run & word[64];
-  assign \$253  = word[69:65] == 5'h12;
-  assign \$254  = \$252  & \$253 ;
-  assign \$255  = cm_run & word[78];
-  assign \$256  = word[83:79] == 5'h12;
-  assign \$257  = \$255  & \$256 ;
-  assign \$258  = cm_run & word[78];
-  assign \$259  = word[83:79] == 5'h13;
-  assign \$260  = \$258  & \$259 ;
-  assign \$261  = cm_run & word[78];
-  assign \$262  = word[83:79] == 5'h14;
-  assign \$263  = \$261  & \$262 ;
-  assign \$264  = cm_run & word[78];
-  assign \$265  = word[83:79] == 5'h15;
-  assign \$266  = \$264  & \$265 ;
-  assign \$267  = cm_run & word[71];
-  assign \$268  = word[76:72] == 5'h16;
-  assign \$269  = \$267  & \$268 ;
-  assign \$270  = cm_run & word[57];
-  assign \$271  = word[62:58] == 5'h17;
-  assign \$272  = \$270  & \$271 ;
-  assign \$273  = cm_run & word[64];
-  assign \$274  = word[69:65] == 5'h17;
-  assign \$275  = \$273  & \$274 ;
-  assign \$276  = cm_run & word[78];
-  assign \$277  = word[83:79] == 5'h17;
-  assign \$278  = \$276  & \$277 ;
-  assign \$279  = cm_run & word[78];
-  assign \$280  = word[83:79] == 5'h18;
-  assign \$281  = \$279  & \$280 ;
-  assign \$282  = cm_run & word[78];
-  assign \$283  = word[83:79] == 5'h19;
-  assign \$284  = \$282  & \$283 ;
-  assign \$285  = cm_run & word[71];
-  assign \$286  = word[76:72] == 5'h1a;
-  assign \$287  = \$285  & \$286 ;
-  assign \$288  = cm_run & word[78];
-  assign \$289  = word[83:79] == 5'h1b;
-  assign \$290  = \$288  & \$289 ;
-  assign \$291  = cm_run & word[78];
-  assign \$292  = word[83:79] == 5'h1c;
-  assign \$293  = \$291  & \$292 ;
-  assign \$294  = cm_run & word[71];
-  assign \$295  = word[76:72] == 5'h1d;
-  assign \$296  = \$294  & \$295 ;
-  assign \$297  = cm_run & word[78];
-  assign \$298  = word[83:79] == 5'h1e;
-  assign \$299  = \$297  & \$298 ;
-  assign \$300  = wp__addr + word[56];
-  assign \$301  = \$300  + word[63];
-  assign \$302  = \$301  + word[70];
-  assign \$303  = \$302  + word[77];
-  assign \$304  = cm_run & word[84];
-  assign \$305  = $signed(arith_r_out) > $signed(bmax0);
-  assign \$306  = \$304  & \$305 ;
-  assign \$307  = cm_run & word[85];
-  assign \$308  = $signed(arith_r_out) > $signed(bmax1);
-  assign \$309  = \$307  & \$308 ;
-  assign \$310  = cm_run & word[86];
-  assign \$311  = $signed(arith_r_out) > $signed(bmax2);
-  assign \$312  = \$310  & \$311 ;
-  assign \$313  = cm_run & word[87];
-  assign \$314  = $signed(arith_r_out) > $signed(bmax3);
-  assign \$315  = \$313  & \$314 ;
-  assign \$316  = cm_run & word[88];
-  assign \$317  = $signed(arith_r_out) > $signed(bmax4);
-  assign \$318  = \$316  & \$317 ;
-  assign \$319  = cm_run & word[89];
-  assign \$320  = $signed(arith_r_out) > $signed(bmax5);
-  assign \$321  = \$319  & \$320 ;
-  assign \$322  = cm_run & word[90];
-  assign \$323  = $signed(arith_r_out) > $signed(bmax6);
-  assign \$324  = \$322  & \$323 ;
-  assign \$325  = cm_run & word[91];
-  assign \$326  = $signed(arith_r_out) > $signed(bmax7);
-  assign \$327  = \$325  & \$326 ;
-  assign \$329  = $signed(bmax1) < $signed(bmax0);
-  assign \$332  = \$331  ? bmax1 : bmax0;
-  assign \$334  = $signed(bmax1) < $signed(bmax0);
-  assign \$337  = \$336  ? 3'h1 : 3'h0;
-  assign \$340  = $signed(bmax3) < $signed(bmax2);
-  assign \$343  = \$342  ? bmax3 : bmax2;
-  assign \$345  = $signed(bmax3) < $signed(bmax2);
-  assign \$348  = \$347  ? 3'h3 : 3'h2;
-  assign \$351  = $signed(bmax5) < $signed(bmax4);
-  assign \$354  = \$353  ? bmax5 : bmax4;
-  assign \$356  = $signed(bmax5) < $signed(bmax4);
-  assign \$359  = \$358  ? 3'h5 : 3'h4;
-  assign \$362  = $signed(bmax7) < $signed(bmax6);
+  assign \$6  = trace_row + \$5 [1:0];
+  assign \wp__en$71  = cm_run & word[70];
+  assign \$7  = 1'h0 + word[56];
+  assign \$8  = \$7  + word[63];
+  assign \$9  = \$8  + word[70];
+  assign \$10  = trace_row + \$9 [1:0];
+  assign \wp__en$75  = cm_run & word[77];
+  assign \$11  = 1'h0 + word[56];
+  assign \$12  = \$11  + word[63];
+  assign \$13  = \$12  + word[70];
+  assign \$14  = \$13  + word[77];
+  assign \$16  = $signed(bmax0) <= $signed(bmax1);
+  assign \$20  = $signed(bmax1) < $signed(bmax0);
+  assign \$24  = $signed(bmax2) <= $signed(bmax3);
+  assign \$28  = $signed(bmax3) < $signed(bmax2);
+  assign \$32  = $signed(bmax4) <= $signed(bmax5);
+  assign \$36  = $signed(bmax5) < $signed(bmax4);
+  assign \$40  = $signed(bmax6) <= $signed(bmax7);
+  assign \$44  = $signed(bmax7) < $signed(bmax6);
+  assign \$47  = ~ choose0_f1;
+  assign \$48  = $signed(choose0_d0) <= $signed(choose0_d1);
+  assign \$49  = \$47  | \$48 ;
+  assign \$50  = ~ choose0_f2;
+  assign \$51  = $signed(choose0_d0) <= $signed(choose0_d2);
+  assign \$52  = \$50  | \$51 ;
+  assign \$53  = ~ choose0_f3;
+  assign \$54  = $signed(choose0_d0) <= $signed(choose0_d3);
+  assign \$55  = \$53  | \$54 ;
+  assign \$56  = & { \$55 , \$52 , \$49  };
+  assign \choose_win0$95  = choose0_f0 & \$56 ;
+  assign \$57  = ~ choose0_f0;
+  assign \$58  = $signed(choose0_d1) < $signed(choose0_d0);
+  assign \$59  = \$57  | \$58 ;
+  assign \$60  = ~ choose0_f2;
+  assign \$61  = $signed(choose0_d1) <= $signed(choose0_d2);
+  assign \$62  = \$60  | \$61 ;
+  assign \$63  = ~ choose0_f3;
+  assign \$64  = $signed(choose0_d1) <= $signed(choose0_d3);
+  assign \$65  = \$63  | \$64 ;
+  assign \$66  = & { \$65 , \$62 , \$59  };
+  assign \choose_win1$104  = choose0_f1 & \$66 ;
+  assign \$67  = ~ choose0_f0;
+  assign \$68  = $signed(choose0_d2) < $signed(choose0_d0);
+  assign \$69  = \$67  | \$68 ;
+  assign \$70  = ~ choose0_f1;
+  assign \$71  = $signed(choose0_d2) < $signed(choose0_d1);
+  assign \$72  = \$70  | \$71 ;
+  assign \$73  = ~ choose0_f3;
+  assign \$74  = $signed(choose0_d2) <= $signed(choose0_d3);
+  assign \$75  = \$73  | \$74 ;
+  assign \$76  = & { \$75 , \$72 , \$69  };
+  assign choose_win2 = choose0_f2 & \$76 ;
+  assign \$77  = ~ choose0_f0;
+  assign \$78  = $signed(choose0_d3) < $signed(choose0_d0);
+  assign \$79  = \$77  | \$78 ;
+  assign \$80  = ~ choose0_f1;
+  assign \$81  = $signed(choose0_d3) < $signed(choose0_d1);
+  assign \$82  = \$80  | \$81 ;
+  assign \$83  = ~ choose0_f2;
+  assign \$84  = $signed(choose0_d3) < $signed(choose0_d2);
+  assign \$85  = \$83  | \$84 ;
+  assign \$86  = & { \$85 , \$82 , \$79  };
+  assign choose_win3 = choose0_f3 & \$86 ;
+  assign \$87  = ~ start_prev;
+  assign \$88  = start & \$87 ;
+  assign start_req = \$88  | write_start;
+  assign \$89  = cm_step + 1'h1;
+  assign \$90  = \$89  + 1'h1;
+  assign \$91  = rd | wr;
+  assign \$92  = cs & \$91 ;
+  assign \$93  = ~ bus_acked;
+  assign hold = \$92  & \$93 ;
+  assign \$95  = 1'h0 + \$94 ;
+  assign \$97  = \$95  + \$96 ;
+  assign \$99  = \$97  + \$98 ;
+  assign \$101  = \$99  + \$100 ;
+  assign \$103  = \$101  + \$102 ;
+  assign \$105  = \$103  + \$104 ;
+  assign \$107  = \$105  + \$106 ;
+  assign \$109  = \$107  + \$108 ;
+  assign \$111  = \$109  + \$110 ;
+  assign \$112  = gab - 9'h100;
+  assign \$114  = \$113  | \rp__data$138 ;
+  assign \$115  = \$114  | \rp__data$139 ;
+  assign \$116  = \$115  | \rp__data$140 ;
+  assign gdb_r = gdb_from_trace ? \$116  : gdb_reg;
+  assign \$117  = hold & rd;
+  assign \$120  = hold & wr;
+  assign \$121  = ~ rd;
+  assign \$122  = \$120  & \$121 ;
+  assign \$125  = irq_pending & irq_enable;
+  assign irq = | \$125 ;
+  assign \$126  = ! cm_state;
+  assign \$127  = cm_state == 1'h1;
+  assign \$128  = cm_state == 2'h2;
+  assign \$129  = cm_state == 2'h3;
+  assign \$130  = cm_state == 3'h4;
+  assign \$131  = word[2] ? 16'h1ccd : cordic_x_out;
+  assign \$132  = word[3] ? 16'h0000 : \$131 ;
+  assign \$133  = word[4] ? 16'h0000 : \$132 ;
+  assign \$134  = word[2] ? arith_r_out : rf23;
+  assign \$135  = word[2] ? rf19 : rf15;
+  assign \$136  = word[3] ? \$134  : \$135 ;
+  assign \$137  = word[2] ? rf11 : rf10;
+  assign \$138  = word[2] ? rf8 : rf2;
+  assign \$139  = word[3] ? \$137  : \$138 ;
+  assign \$140  = word[4] ? \$136  : \$139 ;
+  assign \$141  = word[5] ? \$133  : \$140 ;
+  assign \$142  = word[7] ? 16'h0000 : cordic_x_out;
+  assign \$143  = word[8] ? 16'h0000 : \$142 ;
+  assign \$144  = word[9] ? 16'h0000 : \$143 ;
+  assign \$145  = word[7] ? arith_r_out : rf19;
+  assign \$146  = word[7] ? rf18 : rf17;
+  assign \$147  = word[8] ? \$145  : \$146 ;
+  assign \$148  = word[7] ? rf16 : rf15;
+  assign \$149  = word[7] ? rf2 : rf0;
+  assign \$150  = word[8] ? \$148  : \$149 ;
+  assign \$151  = word[9] ? \$147  : \$150 ;
+  assign \$152  = word[10] ? \$144  : \$151 ;
+  assign \$155  = word[11] ? arith_r_out : rf19;
+  assign \$156  = word[11] ? rf5 : rf2;
+  assign \$157  = word[12] ? \$155  : \$156 ;
+  assign \$158  = word[13] ? 16'h0000 : \$157 ;
+  assign \$164  = word[15] ? 16'h0004 : 16'hfd1f;
+  assign \$165  = word[15] ? 16'h3244 : 16'h0733;
+  assign \$166  = word[16] ? \$164  : \$165 ;
+  assign \$167  = word[15] ? cordic_z_out : cordic_x_out;
+  assign \$168  = word[15] ? arith_r_out : rf29;
+  assign \$169  = word[16] ? \$167  : \$168 ;
+  assign \$170  = word[17] ? \$166  : \$169 ;
+  assign \$171  = word[15] ? rf28 : rf27;
+  assign \$172  = word[15] ? rf26 : rf25;
+  assign \$173  = word[16] ? \$171  : \$172 ;
+  assign \$174  = word[15] ? rf24 : rf23;
+  assign \$175  = word[15] ? rf22 : rf21;
+  assign \$176  = word[16] ? \$174  : \$175 ;
+  assign \$177  = word[17] ? \$173  : \$176 ;
+  assign \$178  = word[18] ? \$170  : \$177 ;
+  assign \$179  = word[15] ? rf17 : rf16;
+  assign \$180  = word[15] ? rf15 : rf14;
+  assign \$181  = word[16] ? \$179  : \$180 ;
+  assign \$182  = word[15] ? rf13 : rf12;
+  assign \$183  = word[15] ? rf11 : rf10;
+  assign \$184  = word[16] ? \$182  : \$183 ;
+  assign \$185  = word[17] ? \$181  : \$184 ;
+  assign \$186  = word[15] ? rf9 : rf7;
+  assign \$187  = word[15] ? rf6 : rf5;
+  assign \$188  = word[16] ? \$186  : \$187 ;
+  assign \$189  = word[15] ? rf4 : rf3;
+  assign \$190  = word[15] ? rf2 : rf0;
+  assign \$191  = word[16] ? \$189  : \$190 ;
+  assign \$192  = word[17] ? \$188  : \$191 ;
+  assign \$193  = word[18] ? \$185  : \$192 ;
+  assign \$194  = word[19] ? \$178  : \$193 ;
+  assign \$195  = word[20] ? 16'h0000 : \$194 ;
+  assign \$198  = word[26] ? 16'h0000 : 16'h0004;
+  assign \$199  = word[27] ? 16'h0000 : \$198 ;
+  assign \$200  = word[25] ? 16'hf800 : 16'h0800;
+  assign \$201  = word[25] ? 16'h3244 : cordic_z_out;
+  assign \$202  = word[26] ? \$200  : \$201 ;
+  assign \$203  = word[25] ? arith_r_out : rf23;
+  assign \$204  = word[25] ? rf22 : rf20;
+  assign \$205  = word[26] ? \$203  : \$204 ;
+  assign \$206  = word[27] ? \$202  : \$205 ;
+  assign \$207  = word[28] ? \$199  : \$206 ;
+  assign \$208  = word[25] ? rf17 : rf16;
+  assign \$209  = word[25] ? rf15 : rf12;
+  assign \$210  = word[26] ? \$208  : \$209 ;
+  assign \$211  = word[25] ? rf11 : rf10;
+  assign \$212  = word[25] ? rf9 : rf8;
+  assign \$213  = word[26] ? \$211  : \$212 ;
+  assign \$214  = word[27] ? \$210  : \$213 ;
+  assign \$215  = word[25] ? rf7 : rf6;
+  assign \$216  = word[25] ? rf5 : rf4;
+  assign \$217  = word[26] ? \$215  : \$216 ;
+  assign \$218  = word[25] ? rf3 : rf2;
+  assign \$219  = word[25] ? rf1 : rf0;
+  assign \$220  = word[26] ? \$218  : \$219 ;
+  assign \$221  = word[27] ? \$217  : \$220 ;
+  assign \$222  = word[28] ? \$214  : \$221 ;
+  assign \$223  = word[29] ? \$207  : \$222 ;
+  assign \$225  = word[30] ? 16'hf000 : 16'he30a;
+  assign \$226  = word[31] ? 16'h0000 : \$225 ;
+  assign \$227  = word[30] ? 16'h1000 : arith_r_out;
+  assign \$228  = word[30] ? rf21 : rf19;
+  assign \$229  = word[31] ? \$227  : \$228 ;
+  assign \$230  = word[32] ? \$226  : \$229 ;
+  assign \$231  = word[30] ? rf18 : rf15;
+  assign \$232  = word[30] ? rf8 : rf5;
+  assign \$233  = word[31] ? \$231  : \$232 ;
+  assign \$234  = word[30] ? rf4 : rf2;
+  assign \$235  = word[30] ? rf1 : rf0;
+  assign \$236  = word[31] ? \$234  : \$235 ;
+  assign \$237  = word[32] ? \$233  : \$236 ;
+  assign \$238  = word[33] ? \$230  : \$237 ;
+  assign \$239  = cm_run & word[78];
+  assign \$240  = ! word[83:79];
+  assign \$241  = \$239  & \$240 ;
+  assign \$242  = cm_run & word[78];
+  assign \$243  = word[83:79] == 1'h1;
+  assign \$244  = \$242  & \$243 ;
+  assign \$245  = cm_run & word[57];
+  assign \$246  = word[62:58] == 2'h2;
+  assign \$247  = \$245  & \$246 ;
+  assign \$248  = cm_run & word[64];
+  assign \$249  = word[69:65] == 2'h2;
+  assign \$250  = \$248  & \$249 ;
+  assign \$251  = cm_run & word[78];
+  assign \$252  = word[83:79] == 2'h2;
+  assign \$253  = \$251  & \$252 ;
+  assign \$254  = cm_run & word[78];
+  assign \$255  = word[83:79] == 2'h3;
+  assign \$256  = \$254  & \$255 ;
+  assign \$257  = cm_run & word[71];
+  assign \$258  = word[76:72] == 3'h4;
+  assign \$259  = \$257  & \$258 ;
+  assign \$260  = cm_run & word[78];
+  assign \$261  = word[83:79] == 3'h4;
+  assign \$262  = \$260  & \$261 ;
+  assign \$263  = cm_run & word[78];
+  assign \$264  = word[83:79] == 3'h5;
+  assign \$265  = \$263  & \$264 ;
+  assign \$266  = cm_run & word[78];
+  assign \$267  = word[83:79] == 3'h6;
+  assign \$268  = \$266  & \$267 ;
+  assign \$269  = cm_run & word[57];
+  assign \$270  = word[62:58] == 3'h7;
+  assign \$271  = \$269  & \$270 ;
+  assign \$272  = cm_run & word[78];
+  assign \$273  = word[83:79] == 3'h7;
+  assign \$274  = \$272  & \$273 ;
+  assign \$275  = cm_run & word[78];
+  assign \$276  = word[83:79] == 4'h8;
+  assign \$277  = \$275  & \$276 ;
+  assign \$278  = cm_run & word[78];
+  assign \$279  = word[83:79] == 4'h9;
+  assign \$280  = \$278  & \$279 ;
+  assign \$281  = cm_run & word[78];
+  assign \$282  = word[83:79] == 4'ha;
+  assign \$283  = \$281  & \$282 ;
+  assign \$284  = cm_run & word[57];
+  assign \$285  = word[62:58] == 4'hb;
+  assign \$286  = \$284  & \$285 ;
+  assign \$287  = cm_run & word[64];
+  assign \$288  = word[69:65] == 4'hb;
+  assign \$289  = \$287  & \$288 ;
+  assign \$290  = cm_run & word[71];
+  assign \$291  = word[76:72] == 4'hb;
+  assign \$292  = \$290  & \$291 ;
+  assign \$293  = cm_run & word[78];
+  assign \$294  = word[83:79] == 4'hb;
+  assign \$295  = \$293  & \$294 ;
+  assign \$296  = cm_run & word[71];
+  assign \$297  = word[76:72] == 4'hc;
+  assign \$298  = \$296  & \$297 ;
+  assign \$299  = cm_run & word[64];
+  assign \$300  = word[69:65] == 4'hd;
+  assign \$301  = \$299  & \$300 ;
+  assign \$302  = cm_run & word[71];
+  assign \$303  = word[76:72] == 4'hd;
+  assign \$304  = \$302  & \$303 ;
+  assign \$305  = cm_run & word[78];
+  assign \$306  = word[83:79] == 4'hd;
+  assign \$307  = \$305  & \$306 ;
+  assign \$308  = cm_run & word[64];
+  assign \$309  = word[69:65] == 4'he;
+  assign \$310  = \$308  & \$309 ;
+  assign \$311  = cm_run & word[78];
+  assign \$312  = word[83:79] == 4'he;
   \ikcordic_top.arith  arith (
     .a_in(a_in),
     .b_in(b_in),
@@ -2517,7 +2613,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     .z_out(cordic_z_out)
   );
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     cm_starting = 1'h0;
     casez (cm_state)
       3'h0:
@@ -2527,7 +2623,7 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     cm_run = 1'h0;
     casez (cm_state)
       3'h0:
@@ -2537,17 +2633,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     rom_addr = 8'h01;
     casez (cm_state)
       3'h0:
           /* empty */;
       3'h1:
-          rom_addr = \$10 [7:0];
+          rom_addr = \$90 [7:0];
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     choose_step = 1'h0;
     casez (cm_state)
       3'h0:
@@ -2561,9 +2657,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    trace_raddr = \$32 [7:0];
-    if (\$39 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    trace_raddr = \$112 [7:0];
+    if (\$119 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -2825,9 +2921,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     rp__en = 1'h0;
-    if (\$39 ) begin
+    if (\$119 ) begin
       casez (gab)
         9'h000:
             /* empty */;
@@ -3089,9 +3185,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     irq_clear = 2'h0;
-    if (\$44 ) begin
+    if (\$124 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3137,9 +3233,9 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     write_start = 1'h0;
-    if (\$44 ) begin
+    if (\$124 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -3187,1825 +3283,1257 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     casez (rom_addr)
       8'h00:
-          \$497  = 92'h0000000000000000a0f2000;
+          \$536  = 92'h0000000000000000a0f2000;
       8'h01:
-          \$497  = 92'h000000000000000508f6000;
+          \$536  = 92'h000000000000000508f6000;
       8'h02:
-          \$497  = 92'h0000000000000009a8f6000;
+          \$536  = 92'h0000000000000009a8f6000;
       8'h03:
-          \$497  = 92'h000000000000003b4816000;
+          \$536  = 92'h000000000000003b4816000;
       8'h04:
-          \$497  = 92'h000000000000003b4e26000;
+          \$536  = 92'h000000000000003b4e26000;
       8'h05:
-          \$497  = 92'h0006000000a6003264ce000;
+          \$536  = 92'h0006000000a6003264ce000;
       8'h06:
-          \$497  = 92'h000600000096003b482e01c;
+          \$536  = 92'h000600000096003b482e01c;
       8'h07:
-          \$497  = 92'h0002000000b6003a64e6041;
+          \$536  = 92'h0002000000b6003a64e6041;
       8'h08:
-          \$497  = 92'h000e00000002003b4236000;
+          \$536  = 92'h000e00000002003b4236000;
       8'h09:
-          \$497  = 92'h0016000000820035c476000;
+          \$536  = 92'h0016000000820035c476000;
       8'h0a:
-          \$497  = 92'h00020000010600280806000;
+          \$536  = 92'h00020000010600280806000;
       8'h0b:
-          \$497  = 92'h0006000000620035e87e000;
+          \$536  = 92'h0006000000620035e87e000;
       8'h0c:
-          \$497  = 92'h001e000000c60039e876000;
+          \$536  = 92'h001e000000c60039e876000;
       8'h0d:
-          \$497  = 92'h0096000000720014e676000;
+          \$536  = 92'h0096000000720014e676000;
       8'h0e:
-          \$497  = 92'h00020000061a0028c82e000;
+          \$536  = 92'h00020000061a0028c82e000;
       8'h0f:
-          \$497  = 92'h00020000011600286816000;
+          \$536  = 92'h00020000011600286816000;
       8'h10:
-          \$497  = 92'h00020000064a0028e836000;
+          \$536  = 92'h00020000064a0028e836000;
       8'h11:
-          \$497  = 92'h00020000067a0028e82e000;
+          \$536  = 92'h00020000067a0028e82e000;
       8'h12:
-          \$497  = 92'h0026000006aa003b481e000;
+          \$536  = 92'h0026000006aa003b481e000;
       8'h13:
-          \$497  = 92'h00020000062a00294e46000;
+          \$536  = 92'h00020000062a00294e46000;
       8'h14:
-          \$497  = 92'h009e00000126002ec8ce3a4;
+          \$536  = 92'h009e00000126002ec8ce3a4;
       8'h15:
-          \$497  = 92'h00020000065a0029684e043;
+          \$536  = 92'h00020000065a0029684e043;
       8'h16:
-          \$497  = 92'h00020000068a00296846000;
+          \$536  = 92'h00020000068a00296846000;
       8'h17:
-          \$497  = 92'h00a600000032003b4876000;
+          \$536  = 92'h00a600000032003b4876000;
       8'h18:
-          \$497  = 92'h00020000063a002b44ce000;
+          \$536  = 92'h00020000063a002b44ce000;
       8'h19:
-          \$497  = 92'h002600000162000dea06000;
+          \$536  = 92'h002600000162000dea06000;
       8'h1a:
-          \$497  = 92'h00020000066a002b48ce000;
+          \$536  = 92'h00020000066a002b48ce000;
       8'h1b:
-          \$497  = 92'h002e0000069a0011ea46000;
+          \$536  = 92'h002e0000069a0011ea46000;
       8'h1c:
-          \$497  = 92'h002e0000060200134826000;
+          \$536  = 92'h002e0000060200134826000;
       8'h1d:
-          \$497  = 92'h00020000070a003a6afe000;
+          \$536  = 92'h00020000070a003a6afe000;
       8'h1e:
-          \$497  = 92'h00ae000006ba003b4246000;
+          \$536  = 92'h00ae000006ba003b4246000;
       8'h1f:
-          \$497  = 92'h00020000072a003a64fe000;
+          \$536  = 92'h00020000072a003a64fe000;
       8'h20:
-          \$497  = 92'h0002000006ca00296226000;
+          \$536  = 92'h0002000006ca00296226000;
       8'h21:
-          \$497  = 92'h002f6c05f75a1b7b08d6000;
+          \$536  = 92'h002f6c05f75a1b7b08d6000;
       8'h22:
-          \$497  = 92'h00360000071a0019622e000;
+          \$536  = 92'h00360000071a0019622e000;
       8'h23:
-          \$497  = 92'h002e000005f20038a8fe000;
+          \$536  = 92'h002e000005f20038a8fe000;
       8'h24:
-          \$497  = 92'h00020000073a002a622e000;
+          \$536  = 92'h00020000073a002a622e000;
       8'h25:
-          \$497  = 92'h00ae000006da00274c86000;
+          \$536  = 92'h00ae000006da00274c86000;
       8'h26:
-          \$497  = 92'h0036000000e200282a8e000;
+          \$536  = 92'h0036000000e200282a8e000;
       8'h27:
-          \$497  = 92'h0002000006ea0028ec26000;
+          \$536  = 92'h0002000006ea0028ec26000;
       8'h28:
-          \$497  = 92'h002e0000076a00274886000;
+          \$536  = 92'h002e0000076a00274886000;
       8'h29:
-          \$497  = 92'h00020000074a0010aace000;
+          \$536  = 92'h00020000074a0010aace000;
       8'h2a:
-          \$497  = 92'h00020000078a003a6cfe000;
+          \$536  = 92'h00020000078a003a6cfe000;
       8'h2b:
-          \$497  = 92'h002e000000f2003b423d884;
+          \$536  = 92'h002e000000f2003b423d884;
       8'h2c:
-          \$497  = 92'h0002000006fa002b4ecc809;
+          \$536  = 92'h0002000006fa002b4ecc809;
       8'h2d:
-          \$497  = 92'h0002000007ba003a6afca8d;
+          \$536  = 92'h0002000007ba003a6afca8d;
       8'h2e:
-          \$497  = 92'h00060000077a003b4256001;
+          \$536  = 92'h00060000077a003b4256001;
       8'h2f:
-          \$497  = 92'h00160001f79a26faced6320;
+          \$536  = 92'h00160001f79a26faced6320;
       8'h30:
-          \$497  = 92'h003e00000042003ae636041;
+          \$536  = 92'h003e00000042003ae636041;
       8'h31:
-          \$497  = 92'h0006000007ea00084606000;
+          \$536  = 92'h0006000007ea00084606000;
       8'h32:
-          \$497  = 92'h0016000007ca003b4c5e000;
+          \$536  = 92'h0016000007ca003b4c5e000;
       8'h33:
-          \$497  = 92'h004600000012003b4e66000;
+          \$536  = 92'h004600000012003b4e66000;
       8'h34:
-          \$497  = 92'h00ae0000017200386ece000;
+          \$536  = 92'h00ae0000017200386ece000;
       8'h35:
-          \$497  = 92'h004e00000182003a46ce000;
+          \$536  = 92'h004e00000182003a46ce000;
       8'h36:
-          \$497  = 92'h00ae000007aa003a4686000;
+          \$536  = 92'h00ae000007aa003a4686000;
       8'h37:
-          \$497  = 92'h004e000000220038663e000;
+          \$536  = 92'h004e000000220038663e000;
       8'h38:
-          \$497  = 92'h005600000052003aa626000;
+          \$536  = 92'h005600000052003aa626000;
       8'h39:
-          \$497  = 92'h0002000001e2002a4e1e000;
+          \$536  = 92'h0002000001e2002a4e1e000;
       8'h3a:
-          \$497  = 92'h0002000001c20028681e000;
+          \$536  = 92'h0002000001c20028681e000;
       8'h3b:
-          \$497  = 92'h0002000003c20028681e000;
+          \$536  = 92'h0002000003c20028681e000;
       8'h3c:
-          \$497  = 92'h0002000003e2002a481e000;
+          \$536  = 92'h0002000003e2002a481e000;
       8'h3d:
-          \$497  = 92'h001e000005c200084886000;
+          \$536  = 92'h001e000005c200084886000;
       8'h3e:
-          \$497  = 92'h0002000001f2003b4cce000;
+          \$536  = 92'h0002000001f2003b4cce000;
       8'h3f:
-          \$497  = 92'h0002000001d2003b44ce000;
+          \$536  = 92'h0002000001d2003b44ce000;
       8'h40:
-          \$497  = 92'h0002000003d2003b44ce000;
+          \$536  = 92'h0002000003d2003b44ce000;
       8'h41:
-          \$497  = 92'h0002000003f2003b44ce000;
+          \$536  = 92'h0002000003f2003b44ce000;
       8'h42:
-          \$497  = 92'h0006000007da003804fe000;
+          \$536  = 92'h0006000007da003804fe000;
       8'h43:
-          \$497  = 92'h001600000202003b4236000;
+          \$536  = 92'h001600000202003b4236000;
       8'h44:
-          \$497  = 92'h00020000021200382426380;
+          \$536  = 92'h00020000021200382426380;
       8'h45:
-          \$497  = 92'h00160000041200383016041;
+          \$536  = 92'h00160000041200383016041;
       8'h46:
-          \$497  = 92'h00020258b402367b510609c;
+          \$536  = 92'h00020258b402367b510609c;
       8'h47:
-          \$497  = 92'h0002000af7fa326a6002041;
+          \$536  = 92'h0002000af7fa326a6002041;
       8'h48:
-          \$497  = 92'h0006000df882347b4d06000;
+          \$536  = 92'h0006000df882347b4d06000;
       8'h49:
-          \$497  = 92'h0f0200000812003b4102000;
+          \$536  = 92'h0f0200000812003b4102000;
       8'h4a:
-          \$497  = 92'hf0036c000932287a80ea000;
+          \$536  = 92'hf0036c000932287a80ea000;
       8'h4b:
-          \$497  = 92'h00000000000000392e8e000;
+          \$536  = 92'h00000000000000392e8e000;
       8'h4c:
-          \$497  = 92'h000e0000080a003b5106000;
+          \$536  = 92'h000e0000080a003b5106000;
       8'h4d:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h4e:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h4f:
-          \$497  = 92'h004e00000152003920ca000;
+          \$536  = 92'h004e00000152003920ca000;
       8'h50:
-          \$497  = 92'h330200000832003b5106000;
+          \$536  = 92'h330200000832003b5106000;
       8'h51:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h52:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h53:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h54:
-          \$497  = 92'hcc02000008c2003b4102000;
+          \$536  = 92'hcc02000008c2003b4102000;
       8'h55:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h56:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h57:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h58:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h59:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h5a:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h5b:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h5c:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h5d:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h5e:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h5f:
-          \$497  = 92'h00004c000000447a20da000;
+          \$536  = 92'h00004c000000447a20da000;
       8'h60:
-          \$497  = 92'h00000000000000388eee000;
+          \$536  = 92'h00000000000000388eee000;
       8'h61:
-          \$497  = 92'h0000cc00000084792ede000;
+          \$536  = 92'h0000cc00000084792ede000;
       8'h62:
-          \$497  = 92'h00000000000000398eee000;
+          \$536  = 92'h00000000000000398eee000;
       8'h63:
-          \$497  = 92'h00000000000000390e1e000;
+          \$536  = 92'h00000000000000390e1e000;
       8'h64:
-          \$497  = 92'h009e0000023200391055900;
+          \$536  = 92'h009e0000023200391055900;
       8'h65:
-          \$497  = 92'h00ae000005d2003910cd18d;
+          \$536  = 92'h00ae000005d2003910cd18d;
       8'h66:
-          \$497  = 92'h001600000432003b5105901;
+          \$536  = 92'h001600000432003b5105901;
       8'h67:
-          \$497  = 92'h0046000005e2003900c9219;
+          \$536  = 92'h0046000005e2003900c9219;
       8'h68:
-          \$497  = 92'h030200000822003b510418d;
+          \$536  = 92'h030200000822003b510418d;
       8'h69:
-          \$497  = 92'h0c02000008b2003b4100219;
+          \$536  = 92'h0c02000008b2003b4100219;
       8'h6a:
-          \$497  = 92'hc00200000972003b4102001;
+          \$536  = 92'hc00200000972003b4102001;
       8'h6b:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h6c:
-          \$497  = 92'h300200000942003b4102000;
+          \$536  = 92'h300200000942003b4102000;
       8'h6d:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h6e:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h6f:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h70:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h71:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h72:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h73:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h74:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h75:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h76:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h77:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h78:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h79:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h7a:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h7b:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h7c:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h7d:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h7e:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h7f:
-          \$497  = 92'h0000005810004c7b40d2000;
+          \$536  = 92'h0000005810004c7b40d2000;
       8'h80:
-          \$497  = 92'h000001781000484b44d6000;
+          \$536  = 92'h000001781000484b44d6000;
       8'h81:
-          \$497  = 92'h000001f810008c7b4ad6000;
+          \$536  = 92'h000001f810008c7b4ad6000;
       8'h82:
-          \$497  = 92'h000001b810004a7b44d6000;
+          \$536  = 92'h000001b810004a7b44d6000;
       8'h83:
-          \$497  = 92'h000002f81000885b44d6000;
+          \$536  = 92'h000002f81000885b44d6000;
       8'h84:
-          \$497  = 92'h000201d812728a7b4ad629c;
+          \$536  = 92'h000201d812728a7b4ad629c;
       8'h85:
-          \$497  = 92'h009e000002d2003b445e041;
+          \$536  = 92'h009e000002d2003b445e041;
       8'h86:
-          \$497  = 92'h000200000472003b446629c;
+          \$536  = 92'h000200000472003b446629c;
       8'h87:
-          \$497  = 92'h0002000002e2003b45063d5;
+          \$536  = 92'h0002000002e2003b45063d5;
       8'h88:
-          \$497  = 92'h009e000004d2003b4102041;
+          \$536  = 92'h009e000004d2003b4102041;
       8'h89:
-          \$497  = 92'h0002000004e2003b4102394;
+          \$536  = 92'h0002000004e2003b4102394;
       8'h8a:
-          \$497  = 92'h0002000002a2003b41023cd;
+          \$536  = 92'h0002000002a2003b41023cd;
       8'h8b:
-          \$497  = 92'h0002000004a2003b41023d9;
+          \$536  = 92'h0002000004a2003b41023d9;
       8'h8c:
-          \$497  = 92'h000000000000003b4102041;
+          \$536  = 92'h000000000000003b4102041;
       8'h8d:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h8e:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h8f:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h90:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h91:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h92:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h93:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h94:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h95:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h96:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h97:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h98:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h99:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h9a:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h9b:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h9c:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h9d:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h9e:
-          \$497  = 92'h000000000000003b4102000;
+          \$536  = 92'h000000000000003b4102000;
       8'h9f:
-          \$497  = 92'h0000bc001000517b20d2400;
+          \$536  = 92'h0000bc001000517b20d2400;
       8'ha0:
-          \$497  = 92'h000000000000003aa24e041;
+          \$536  = 92'h000000000000003aa24e041;
       8'ha1:
-          \$497  = 92'h0000dc001000917b2ed6410;
+          \$536  = 92'h0000dc001000917b2ed6410;
       8'ha2:
-          \$497  = 92'h0000040000005e7a02de041;
+          \$536  = 92'h0000040000005e7a02de041;
       8'ha3:
-          \$497  = 92'h000000000000003aae5e000;
+          \$536  = 92'h000000000000003aae5e000;
       8'ha4:
-          \$497  = 92'h0096040002c29e7a0ede000;
+          \$536  = 92'h0096040002c29e7a0ede000;
       8'ha5:
-          \$497  = 92'h00770c000322577aaede000;
+          \$536  = 92'h00770c000322577aaede000;
       8'ha6:
-          \$497  = 92'h009f1c0004c2977aaede000;
+          \$536  = 92'h009f1c0004c2977aaede000;
       8'ha7:
-          \$497  = 92'h000200000302000b4ece000;
+          \$536  = 92'h000200000302000b4ece000;
       8'ha8:
-          \$497  = 92'h001600000522001e0a4e000;
+          \$536  = 92'h001600000522001e0a4e000;
       8'ha9:
-          \$497  = 92'h000200000502001b4cce000;
+          \$536  = 92'h000200000502001b4cce000;
       8'haa:
-          \$497  = 92'h007600000332001e0a66000;
+          \$536  = 92'h007600000332001e0a66000;
       8'hab:
-          \$497  = 92'h005e0000053200220c5e000;
+          \$536  = 92'h005e0000053200220c5e000;
       8'hac:
-          \$497  = 92'h007e00000312003aacce000;
+          \$536  = 92'h007e00000312003aacce000;
       8'had:
-          \$497  = 92'h006e00000352001dae76000;
+          \$536  = 92'h006e00000352001dae76000;
       8'hae:
-          \$497  = 92'h00be00000512003aacce000;
+          \$536  = 92'h00be00000512003aacce000;
       8'haf:
-          \$497  = 92'h007e00000362001dae66000;
+          \$536  = 92'h007e00000362001dae66000;
       8'hb0:
-          \$497  = 92'h00160000055200220c0e000;
+          \$536  = 92'h00160000055200220c0e000;
       8'hb1:
-          \$497  = 92'h008600000342001e6c76000;
+          \$536  = 92'h008600000342001e6c76000;
       8'hb2:
-          \$497  = 92'h007600000382001dcc66000;
+          \$536  = 92'h007600000382001dcc66000;
       8'hb3:
-          \$497  = 92'h00860000054200224c7e000;
+          \$536  = 92'h00860000054200224c7e000;
       8'hb4:
-          \$497  = 92'h00be0000039200224c4e000;
+          \$536  = 92'h00be0000039200224c4e000;
       8'hb5:
-          \$497  = 92'h008e000005620021cc7e000;
+          \$536  = 92'h008e000005620021cc7e000;
       8'hb6:
-          \$497  = 92'h005e000003a20021cc4e000;
+          \$536  = 92'h005e000003a20021cc4e000;
       8'hb7:
-          \$497  = 92'h0086000003b2003a0c5e000;
+          \$536  = 92'h0086000003b2003a0c5e000;
       8'hb8:
-          \$497  = 92'h00c60000058200395066000;
+          \$536  = 92'h00c60000058200395066000;
       8'hb9:
-          \$497  = 92'h00ce00000592003a106e000;
+          \$536  = 92'h00ce00000592003a106e000;
       8'hba:
-          \$497  = 92'h00dfac0005a2527a9106000;
+          \$536  = 92'h00dfac0005a2527a9106000;
       8'hbb:
-          \$497  = 92'h00e6000005b20038eeae000;
+          \$536  = 92'h00e6000005b20038eeae000;
       8'hbc:
-          \$497  = 92'h8103dc000842927a9106000;
+          \$536  = 92'h8103dc000842927a9106000;
       8'hbd:
-          \$497  = 92'h01020000086200380eae000;
+          \$536  = 92'h01020000086200380eae000;
       8'hbe:
-          \$497  = 92'h42020000087200395096000;
+          \$536  = 92'h42020000087200395096000;
       8'hbf:
-          \$497  = 92'h00f600000372003a100e000;
+          \$536  = 92'h00f600000372003a100e000;
       8'hc0:
-          \$497  = 92'h4102000008520038f0c6000;
+          \$536  = 92'h4102000008520038f0c6000;
       8'hc1:
-          \$497  = 92'h003e000005720039509e000;
+          \$536  = 92'h003e000005720039509e000;
       8'hc2:
-          \$497  = 92'h820200000892003a107e000;
+          \$536  = 92'h820200000892003a107e000;
       8'hc3:
-          \$497  = 92'h0202000008a2003810c6000;
+          \$536  = 92'h0202000008a2003810c6000;
       8'hc4:
-          \$497  = 92'h2402000008d2003950a6000;
+          \$536  = 92'h2402000008d2003950a6000;
       8'hc5:
-          \$497  = 92'h1402000008e2003950b6000;
+          \$536  = 92'h1402000008e2003950b6000;
       8'hc6:
-          \$497  = 92'h0402000008f2003950be000;
+          \$536  = 92'h0402000008f2003950be000;
       8'hc7:
-          \$497  = 92'h1802000009020039504e000;
+          \$536  = 92'h1802000009020039504e000;
       8'hc8:
-          \$497  = 92'h28020000091200395076000;
+          \$536  = 92'h28020000091200395076000;
       8'hc9:
-          \$497  = 92'h080200000922003b5106000;
+          \$536  = 92'h080200000922003b5106000;
       8'hca:
-          \$497  = 92'h100200000952003b4102000;
+          \$536  = 92'h100200000952003b4102000;
       8'hcb:
-          \$497  = 92'h200200000962003b4102000;
+          \$536  = 92'h200200000962003b4102000;
       8'hcc:
-          \$497  = 92'h400200000982003b4102000;
+          \$536  = 92'h400200000982003b4102000;
       8'hcd:
-          \$497  = 92'h800200000992003b4102000;
+          \$536  = 92'h800200000992003b4102000;
       default:
-          \$497  = 92'h00000000000000000000000;
+          \$536  = 92'h00000000000000000000000;
     endcase
     if (rst) begin
-      \$497  = 92'h00000000000000000000000;
+      \$536  = 92'h00000000000000000000000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
     (* full_case = 1 *)
     if (cm_run) begin
-      \$498  = rom_word;
+      \$537  = rom_word;
     end else begin
-      \$498  = 92'h0000000000000000a0f2000;
+      \$537  = 92'h0000000000000000a0f2000;
     end
     if (rst) begin
-      \$498  = 92'h00000000000000000000000;
+      \$537  = 92'h00000000000000000000000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$499  = \$61 ;
-    if (rst) begin
-      \$499  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$500  = \$72 ;
-    if (rst) begin
-      \$500  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$501  = \$78 ;
-    if (rst) begin
-      \$501  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$502  = \$115 ;
-    if (rst) begin
-      \$502  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$503  = \$143 ;
-    if (rst) begin
-      \$503  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$504  = \$158 ;
-    if (rst) begin
-      \$504  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$505  = rf0;
-    if (\$161 ) begin
-      \$505  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$505  = h_py;
-          end
-    endcase
-    if (rst) begin
-      \$505  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$506  = rf1;
-    if (\$164 ) begin
-      \$506  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$506  = h_px;
-          end
-    endcase
-    if (rst) begin
-      \$506  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$507  = rf2;
-    if (\$167 ) begin
-      \$507  = cordic_x_out;
-    end
-    if (\$170 ) begin
-      \$507  = cordic_y_out;
-    end
-    if (\$173 ) begin
-      \$507  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$507  = h_pz;
-          end
-    endcase
-    if (rst) begin
-      \$507  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$508  = rf3;
-    if (\$176 ) begin
-      \$508  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$508  = h_cur1;
-          end
-    endcase
-    if (rst) begin
-      \$508  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$509  = rf4;
-    if (\$179 ) begin
-      \$509  = cordic_z_out;
-    end
-    if (\$182 ) begin
-      \$509  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$509  = h_cur4;
-          end
-    endcase
-    if (rst) begin
-      \$509  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$510  = rf5;
-    if (\$185 ) begin
-      \$510  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$510  = h_ay;
-          end
-    endcase
-    if (rst) begin
-      \$510  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$511  = rf6;
-    if (\$188 ) begin
-      \$511  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$511  = h_ny;
-          end
-    endcase
-    if (rst) begin
-      \$511  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$512  = rf7;
-    if (\$191 ) begin
-      \$512  = cordic_x_out;
-    end
-    if (\$194 ) begin
-      \$512  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$512  = h_oy;
-          end
-    endcase
-    if (rst) begin
-      \$512  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$513  = rf8;
-    if (\$197 ) begin
-      \$513  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$513  = h_ax;
-          end
-    endcase
-    if (rst) begin
-      \$513  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$514  = rf9;
-    if (\$200 ) begin
-      \$514  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$514  = h_cur5;
-          end
-    endcase
-    if (rst) begin
-      \$514  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$515  = rf10;
-    if (\$203 ) begin
-      \$515  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$515  = h_nx;
-          end
-    endcase
-    if (rst) begin
-      \$515  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$516  = rf11;
-    if (\$206 ) begin
-      \$516  = cordic_x_out;
-    end
-    if (\$209 ) begin
-      \$516  = cordic_y_out;
-    end
-    if (\$212 ) begin
-      \$516  = cordic_z_out;
-    end
-    if (\$215 ) begin
-      \$516  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$516  = h_ox;
-          end
-    endcase
-    if (rst) begin
-      \$516  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$517  = rf12;
-    if (\$218 ) begin
-      \$517  = cordic_z_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$517  = h_cur2;
-          end
-    endcase
-    if (rst) begin
-      \$517  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$518  = rf13;
-    if (\$221 ) begin
-      \$518  = cordic_y_out;
-    end
-    if (\$224 ) begin
-      \$518  = cordic_z_out;
-    end
-    if (\$227 ) begin
-      \$518  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$518  = h_cur3;
-          end
-    endcase
-    if (rst) begin
-      \$518  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$519  = rf14;
-    if (\$230 ) begin
-      \$519  = cordic_y_out;
-    end
-    if (\$233 ) begin
-      \$519  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$519  = h_cur6;
-          end
-    endcase
-    if (rst) begin
-      \$519  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$520  = rf15;
-    if (\$236 ) begin
-      \$520  = cordic_y_out;
-    end
-    if (\$239 ) begin
-      \$520  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$520  = h_az;
-          end
-    endcase
-    if (rst) begin
-      \$520  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$521  = rf16;
-    if (\$242 ) begin
-      \$521  = cordic_z_out;
-    end
-    if (\$245 ) begin
-      \$521  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$521  = h_nz;
-          end
-    endcase
-    if (rst) begin
-      \$521  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$522  = rf17;
-    if (\$248 ) begin
-      \$522  = cordic_z_out;
-    end
-    if (\$251 ) begin
-      \$522  = arith_r_out;
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$522  = h_oz;
-          end
-    endcase
-    if (rst) begin
-      \$522  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$523  = rf18;
-    if (\$254 ) begin
-      \$523  = cordic_y_out;
-    end
-    if (\$257 ) begin
-      \$523  = arith_r_out;
-    end
-    if (rst) begin
-      \$523  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$524  = rf19;
-    if (\$260 ) begin
-      \$524  = arith_r_out;
-    end
-    if (rst) begin
-      \$524  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$525  = rf20;
-    if (\$263 ) begin
-      \$525  = arith_r_out;
-    end
-    if (rst) begin
-      \$525  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$526  = rf21;
-    if (\$266 ) begin
-      \$526  = arith_r_out;
-    end
-    if (rst) begin
-      \$526  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$527  = rf22;
-    if (\$269 ) begin
-      \$527  = cordic_z_out;
-    end
-    if (rst) begin
-      \$527  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$528  = rf23;
-    if (\$272 ) begin
-      \$528  = cordic_x_out;
-    end
-    if (\$275 ) begin
-      \$528  = cordic_y_out;
-    end
-    if (\$278 ) begin
-      \$528  = arith_r_out;
-    end
-    if (rst) begin
-      \$528  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$529  = rf24;
-    if (\$281 ) begin
-      \$529  = arith_r_out;
-    end
-    if (rst) begin
-      \$529  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$530  = rf25;
-    if (\$284 ) begin
-      \$530  = arith_r_out;
-    end
-    if (rst) begin
-      \$530  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$531  = rf26;
-    if (\$287 ) begin
-      \$531  = cordic_z_out;
-    end
-    if (rst) begin
-      \$531  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$532  = rf27;
-    if (\$290 ) begin
-      \$532  = arith_r_out;
-    end
-    if (rst) begin
-      \$532  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$533  = rf28;
-    if (\$293 ) begin
-      \$533  = arith_r_out;
-    end
-    if (rst) begin
-      \$533  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$534  = rf29;
-    if (\$296 ) begin
-      \$534  = cordic_z_out;
-    end
-    if (rst) begin
-      \$534  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$535  = rf30;
-    if (\$299 ) begin
-      \$535  = arith_r_out;
-    end
-    if (rst) begin
-      \$535  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$536  = wp__addr;
-    if (cm_run) begin
-      \$536  = \$303 [7:0];
-    end
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$536  = 8'h1f;
-          end
-    endcase
-    if (rst) begin
-      \$536  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$537  = bmax0;
-    if (cm_starting) begin
-      \$537  = 16'h0000;
-    end else if (\$306 ) begin
-      \$537  = arith_r_out;
-    end
-    if (rst) begin
-      \$537  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$538  = bmax1;
-    if (cm_starting) begin
-      \$538  = 16'h0000;
-    end else if (\$309 ) begin
-      \$538  = arith_r_out;
-    end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$538  = \$141 ;
     if (rst) begin
       \$538  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$539  = bmax2;
-    if (cm_starting) begin
-      \$539  = 16'h0000;
-    end else if (\$312 ) begin
-      \$539  = arith_r_out;
-    end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$539  = \$152 ;
     if (rst) begin
       \$539  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$540  = bmax3;
-    if (cm_starting) begin
-      \$540  = 16'h0000;
-    end else if (\$315 ) begin
-      \$540  = arith_r_out;
-    end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$540  = \$158 ;
     if (rst) begin
       \$540  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$541  = bmax4;
-    if (cm_starting) begin
-      \$541  = 16'h0000;
-    end else if (\$318 ) begin
-      \$541  = arith_r_out;
-    end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$541  = \$195 ;
     if (rst) begin
       \$541  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$542  = bmax5;
-    if (cm_starting) begin
-      \$542  = 16'h0000;
-    end else if (\$321 ) begin
-      \$542  = arith_r_out;
-    end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$542  = \$223 ;
     if (rst) begin
       \$542  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$543  = bmax6;
-    if (cm_starting) begin
-      \$543  = 16'h0000;
-    end else if (\$324 ) begin
-      \$543  = arith_r_out;
-    end
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$543  = \$238 ;
     if (rst) begin
       \$543  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$544  = bmax7;
-    if (cm_starting) begin
-      \$544  = 16'h0000;
-    end else if (\$327 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$544  = rf0;
+    if (\$241 ) begin
       \$544  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$544  = h_py;
+          end
+    endcase
     if (rst) begin
       \$544  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$545  = choose0_d0;
-    if (choose_step) begin
-      \$545  = \$332 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$545  = rf1;
+    if (\$244 ) begin
+      \$545  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$545  = h_px;
+          end
+    endcase
     if (rst) begin
       \$545  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$546  = choose0_i0;
-    if (choose_step) begin
-      \$546  = \$337 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$546  = rf2;
+    if (\$247 ) begin
+      \$546  = cordic_x_out;
     end
+    if (\$250 ) begin
+      \$546  = cordic_y_out;
+    end
+    if (\$253 ) begin
+      \$546  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$546  = h_pz;
+          end
+    endcase
     if (rst) begin
-      \$546  = 3'h0;
+      \$546  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$547  = choose0_f0;
-    if (choose_step) begin
-      \$547  = \$338 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$547  = rf3;
+    if (\$256 ) begin
+      \$547  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$547  = h_cur1;
+          end
+    endcase
     if (rst) begin
-      \$547  = 1'h0;
+      \$547  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$548  = choose0_d1;
-    if (choose_step) begin
-      \$548  = \$343 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$548  = rf4;
+    if (\$259 ) begin
+      \$548  = cordic_z_out;
     end
+    if (\$262 ) begin
+      \$548  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$548  = h_cur4;
+          end
+    endcase
     if (rst) begin
       \$548  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$549  = choose0_i1;
-    if (choose_step) begin
-      \$549  = \$348 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$549  = rf5;
+    if (\$265 ) begin
+      \$549  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$549  = h_ay;
+          end
+    endcase
     if (rst) begin
-      \$549  = 3'h0;
+      \$549  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$550  = choose0_f1;
-    if (choose_step) begin
-      \$550  = \$349 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$550  = rf6;
+    if (\$268 ) begin
+      \$550  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$550  = h_ny;
+          end
+    endcase
     if (rst) begin
-      \$550  = 1'h0;
+      \$550  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$551  = choose0_d2;
-    if (choose_step) begin
-      \$551  = \$354 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$551  = rf7;
+    if (\$271 ) begin
+      \$551  = cordic_x_out;
     end
+    if (\$274 ) begin
+      \$551  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$551  = h_oy;
+          end
+    endcase
     if (rst) begin
       \$551  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$552  = choose0_i2;
-    if (choose_step) begin
-      \$552  = \$359 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$552  = rf8;
+    if (\$277 ) begin
+      \$552  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$552  = h_ax;
+          end
+    endcase
     if (rst) begin
-      \$552  = 3'h0;
+      \$552  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$553  = choose0_f2;
-    if (choose_step) begin
-      \$553  = \$360 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$553  = rf9;
+    if (\$280 ) begin
+      \$553  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$553  = h_cur5;
+          end
+    endcase
     if (rst) begin
-      \$553  = 1'h0;
+      \$553  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$554  = choose0_d3;
-    if (choose_step) begin
-      \$554  = \$365 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$554  = rf10;
+    if (\$283 ) begin
+      \$554  = arith_r_out;
     end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$554  = h_nx;
+          end
+    endcase
     if (rst) begin
       \$554  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$555  = choose0_i3;
-    if (choose_step) begin
-      \$555  = \$370 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$555  = rf11;
+    if (\$286 ) begin
+      \$555  = cordic_x_out;
     end
-    if (rst) begin
-      \$555  = 3'h0;
+    if (\$289 ) begin
+      \$555  = cordic_y_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$556  = choose0_f3;
-    if (choose_step) begin
-      \$556  = \$371 ;
+    if (\$292 ) begin
+      \$555  = cordic_z_out;
     end
-    if (rst) begin
-      \$556  = 1'h0;
+    if (\$295 ) begin
+      \$555  = arith_r_out;
     end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$557  = chosen;
-    if (choose_step) begin
-      \$557  = \$398 ;
-    end
-    if (rst) begin
-      \$557  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$558  = feasible_any;
-    if (choose_step) begin
-      \$558  = \$401 ;
-    end
-    if (rst) begin
-      \$558  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$559  = start;
-    if (rst) begin
-      \$559  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$560  = 1'h0;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          if (\$406 ) begin
-            \$560  = 1'h1;
-          end else if (\$413 ) begin
-            \$560  = 1'h1;
-          end
-    endcase
-    if (rst) begin
-      \$560  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$561  = busy;
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$561  = 1'h1;
-          end
-      3'h1:
-          if (\$406 ) begin
-            \$561  = 1'h0;
-          end else if (\$413 ) begin
-            \$561  = 1'h0;
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          \$561  = 1'h0;
-    endcase
-    if (rst) begin
-      \$561  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$562  = done;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$562  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$562  = 1'h1;
+            \$555  = h_ox;
           end
     endcase
     if (rst) begin
-      \$562  = 1'h0;
+      \$555  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$563  = err;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$556  = rf12;
+    if (\$298 ) begin
+      \$556  = cordic_z_out;
+    end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$563  = 1'h0;
-          end
-      3'h1:
-          if (\$406 ) begin
-            \$563  = 1'h1;
-          end else if (\$413 ) begin
-            \$563  = 1'h1;
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-            \$563  = 1'h1;
-          end else if (\$434 ) begin
-            \$563  = 1'h1;
+            \$556  = h_cur2;
           end
     endcase
     if (rst) begin
-      \$563  = 1'h0;
+      \$556  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$564  = err_code;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$557  = rf13;
+    if (\$301 ) begin
+      \$557  = cordic_y_out;
+    end
+    if (\$304 ) begin
+      \$557  = cordic_z_out;
+    end
+    if (\$307 ) begin
+      \$557  = arith_r_out;
+    end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$564  = 16'h0000;
-          end
-      3'h1:
-          if (\$406 ) begin
-            \$564  = 16'h0002;
-          end else if (\$413 ) begin
-            \$564  = { 6'h00, \$430  };
-          end
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-            \$564  = 16'h0003;
-          end else if (\$434 ) begin
-            \$564  = 16'h0004;
+            \$557  = h_cur3;
           end
     endcase
+    if (rst) begin
+      \$557  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$558  = rf14;
+    if (\$310 ) begin
+      \$558  = cordic_y_out;
+    end
+    if (\$313 ) begin
+      \$558  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$558  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$558  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$559  = rf15;
+    if (\$316 ) begin
+      \$559  = cordic_y_out;
+    end
+    if (\$319 ) begin
+      \$559  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$559  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$559  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$560  = rf16;
+    if (\$322 ) begin
+      \$560  = cordic_z_out;
+    end
+    if (\$325 ) begin
+      \$560  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$560  = h_nz;
+          end
+    endcase
+    if (rst) begin
+      \$560  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$561  = rf17;
+    if (\$328 ) begin
+      \$561  = cordic_z_out;
+    end
+    if (\$331 ) begin
+      \$561  = arith_r_out;
+    end
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$561  = h_oz;
+          end
+    endcase
+    if (rst) begin
+      \$561  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$562  = rf18;
+    if (\$334 ) begin
+      \$562  = cordic_y_out;
+    end
+    if (\$337 ) begin
+      \$562  = arith_r_out;
+    end
+    if (rst) begin
+      \$562  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$563  = rf19;
+    if (\$340 ) begin
+      \$563  = arith_r_out;
+    end
+    if (rst) begin
+      \$563  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$564  = rf20;
+    if (\$343 ) begin
+      \$564  = arith_r_out;
+    end
     if (rst) begin
       \$564  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$565  = cycles;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$565  = 16'h0001;
-          end
-      3'h1:
-          \$565  = \$403 [15:0];
-      3'h2:
-          \$565  = \$431 [15:0];
-      3'h3:
-          \$565  = \$432 [15:0];
-      3'h4:
-          \$565  = \$433 [15:0];
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$565  = rf21;
+    if (\$346 ) begin
+      \$565  = arith_r_out;
+    end
     if (rst) begin
       \$565  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$566  = cm_step;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$566  = 8'h00;
-          end
-      3'h1:
-          \$566  = \$402 [7:0];
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$566  = rf22;
+    if (\$349 ) begin
+      \$566  = cordic_z_out;
+    end
     if (rst) begin
-      \$566  = 8'h00;
+      \$566  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$567  = flag_shoulder_singular;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$567  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$567  = rf6[15];
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$567  = rf23;
+    if (\$352 ) begin
+      \$567  = cordic_x_out;
+    end
+    if (\$355 ) begin
+      \$567  = cordic_y_out;
+    end
+    if (\$358 ) begin
+      \$567  = arith_r_out;
+    end
     if (rst) begin
-      \$567  = 1'h0;
+      \$567  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$568  = flag_wrist_singular;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$568  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$568  = \$477 ;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$568  = rf24;
+    if (\$361 ) begin
+      \$568  = arith_r_out;
+    end
     if (rst) begin
-      \$568  = 1'h0;
+      \$568  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$569  = flag_unreachable;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$569  = 1'h0;
-          end
-      3'h1:
-          if (\$406 ) begin
-          end else if (\$413 ) begin
-            \$569  = \$419 ;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$569  = rf25;
+    if (\$364 ) begin
+      \$569  = arith_r_out;
+    end
     if (rst) begin
-      \$569  = 1'h0;
+      \$569  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$570  = flag_invalid;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$570  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-            \$570  = 1'h1;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$570  = rf26;
+    if (\$367 ) begin
+      \$570  = cordic_z_out;
+    end
     if (rst) begin
-      \$570  = 1'h0;
+      \$570  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$571  = flag_out_of_limits;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$571  = 1'h0;
-          end
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-            \$571  = 1'h1;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$571  = rf27;
+    if (\$370 ) begin
+      \$571  = arith_r_out;
+    end
     if (rst) begin
-      \$571  = 1'h0;
+      \$571  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$572  = v_px;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$572  = h_px;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$572  = rf28;
+    if (\$373 ) begin
+      \$572  = arith_r_out;
+    end
     if (rst) begin
       \$572  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$573  = v_py;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$573  = h_py;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$573  = rf29;
+    if (\$376 ) begin
+      \$573  = cordic_z_out;
+    end
     if (rst) begin
       \$573  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$574  = v_pz;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$574  = h_pz;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$574  = rf30;
+    if (\$379 ) begin
+      \$574  = arith_r_out;
+    end
     if (rst) begin
       \$574  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$575  = v_nx;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$575  = trace_row;
+    if (cm_run) begin
+      \$575  = \$380 [7:0];
+    end
     casez (cm_state)
       3'h0:
           if (start_req) begin
-            \$575  = h_nx;
+            \$575  = 8'h1f;
           end
     endcase
     if (rst) begin
-      \$575  = 16'h0000;
+      \$575  = 8'h00;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$576  = v_ny;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$576  = h_ny;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$576  = bmax0;
+    if (cm_starting) begin
+      \$576  = 16'h0000;
+    end else if (\$383 ) begin
+      \$576  = arith_r_out;
+    end
     if (rst) begin
       \$576  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$577  = v_nz;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$577  = h_nz;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$577  = bmax1;
+    if (cm_starting) begin
+      \$577  = 16'h0000;
+    end else if (\$386 ) begin
+      \$577  = arith_r_out;
+    end
     if (rst) begin
       \$577  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$578  = v_ox;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$578  = h_ox;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$578  = bmax2;
+    if (cm_starting) begin
+      \$578  = 16'h0000;
+    end else if (\$389 ) begin
+      \$578  = arith_r_out;
+    end
     if (rst) begin
       \$578  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$579  = v_oy;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$579  = h_oy;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$579  = bmax3;
+    if (cm_starting) begin
+      \$579  = 16'h0000;
+    end else if (\$392 ) begin
+      \$579  = arith_r_out;
+    end
     if (rst) begin
       \$579  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$580  = v_oz;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$580  = h_oz;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$580  = bmax4;
+    if (cm_starting) begin
+      \$580  = 16'h0000;
+    end else if (\$395 ) begin
+      \$580  = arith_r_out;
+    end
     if (rst) begin
       \$580  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$581  = v_ax;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$581  = h_ax;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$581  = bmax5;
+    if (cm_starting) begin
+      \$581  = 16'h0000;
+    end else if (\$398 ) begin
+      \$581  = arith_r_out;
+    end
     if (rst) begin
       \$581  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$582  = v_ay;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$582  = h_ay;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$582  = bmax6;
+    if (cm_starting) begin
+      \$582  = 16'h0000;
+    end else if (\$401 ) begin
+      \$582  = arith_r_out;
+    end
     if (rst) begin
       \$582  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$583  = v_az;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$583  = h_az;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$583  = bmax7;
+    if (cm_starting) begin
+      \$583  = 16'h0000;
+    end else if (\$404 ) begin
+      \$583  = arith_r_out;
+    end
     if (rst) begin
       \$583  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$584  = v_cur1;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$584  = h_cur1;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$584  = choose0_d0;
+    if (choose_step) begin
+      \$584  = \$407 ;
+    end
     if (rst) begin
       \$584  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$585  = v_cur2;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$585  = h_cur2;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$585  = choose0_i0;
+    if (choose_step) begin
+      \$585  = \$410 ;
+    end
     if (rst) begin
-      \$585  = 16'h0000;
+      \$585  = 3'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$586  = v_cur3;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$586  = h_cur3;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$586  = choose0_f0;
+    if (choose_step) begin
+      \$586  = \$411 ;
+    end
     if (rst) begin
-      \$586  = 16'h0000;
+      \$586  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$587  = v_cur4;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$587  = h_cur4;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$587  = choose0_d1;
+    if (choose_step) begin
+      \$587  = \$414 ;
+    end
     if (rst) begin
       \$587  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$588  = v_cur5;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$588  = h_cur5;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$588  = choose0_i1;
+    if (choose_step) begin
+      \$588  = \$417 ;
+    end
     if (rst) begin
-      \$588  = 16'h0000;
+      \$588  = 3'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$589  = v_cur6;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$589  = h_cur6;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$589  = choose0_f1;
+    if (choose_step) begin
+      \$589  = \$418 ;
+    end
     if (rst) begin
-      \$589  = 16'h0000;
+      \$589  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$590  = cm_state;
-    casez (cm_state)
-      3'h0:
-          if (start_req) begin
-            \$590  = 3'h1;
-          end
-      3'h1:
-          if (\$406 ) begin
-            \$590  = 3'h0;
-          end else if (\$413 ) begin
-            \$590  = 3'h0;
-          end else if (\$414 ) begin
-            \$590  = 3'h2;
-          end
-      3'h2:
-          \$590  = 3'h3;
-      3'h3:
-          \$590  = 3'h4;
-      3'h4:
-          \$590  = 3'h0;
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$590  = choose0_d2;
+    if (choose_step) begin
+      \$590  = \$421 ;
+    end
     if (rst) begin
-      \$590  = 3'h0;
+      \$590  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$591  = joint_q1;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$591  = \$441 ;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$591  = choose0_i2;
+    if (choose_step) begin
+      \$591  = \$424 ;
+    end
     if (rst) begin
-      \$591  = 16'h0000;
+      \$591  = 3'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$592  = joint_q2;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$592  = \$448 ;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$592  = choose0_f2;
+    if (choose_step) begin
+      \$592  = \$425 ;
+    end
     if (rst) begin
-      \$592  = 16'h0000;
+      \$592  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$593  = joint_q3;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$593  = \$455 ;
-          end
-    endcase
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$593  = choose0_d3;
+    if (choose_step) begin
+      \$593  = \$428 ;
+    end
     if (rst) begin
       \$593  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$594  = joint_q4;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$594  = choose0_i3;
+    if (choose_step) begin
+      \$594  = \$431 ;
+    end
+    if (rst) begin
+      \$594  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$595  = choose0_f3;
+    if (choose_step) begin
+      \$595  = \$432 ;
+    end
+    if (rst) begin
+      \$595  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$596  = chosen;
+    if (choose_step) begin
+      \$596  = \$439 ;
+    end
+    if (rst) begin
+      \$596  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$597  = feasible_any;
+    if (choose_step) begin
+      \$597  = \$440 ;
+    end
+    if (rst) begin
+      \$597  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$598  = start;
+    if (rst) begin
+      \$598  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$599  = 1'h0;
     casez (cm_state)
       3'h0:
           /* empty */;
+      3'h1:
+          if (\$445 ) begin
+            \$599  = 1'h1;
+          end else if (\$452 ) begin
+            \$599  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$599  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$600  = busy;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$600  = 1'h1;
+          end
+      3'h1:
+          if (\$445 ) begin
+            \$600  = 1'h0;
+          end else if (\$452 ) begin
+            \$600  = 1'h0;
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          \$600  = 1'h0;
+    endcase
+    if (rst) begin
+      \$600  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$601  = done;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$601  = 1'h0;
+          end
       3'h1:
           /* empty */;
       3'h2:
@@ -5015,176 +4543,744 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
       3'h4:
           (* full_case = 1 *)
           if (rf1[15]) begin
-          end else if (\$434 ) begin
+          end else if (\$473 ) begin
           end else begin
-            \$594  = \$462 ;
+            \$601  = 1'h1;
           end
     endcase
-    if (rst) begin
-      \$594  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$595  = joint_q5;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$595  = \$469 ;
-          end
-    endcase
-    if (rst) begin
-      \$595  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$596  = joint_q6;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$596  = \$476 ;
-          end
-    endcase
-    if (rst) begin
-      \$596  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$597  = sol_chosen;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$597  = chosen;
-          end
-    endcase
-    if (rst) begin
-      \$597  = 3'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$598  = sol_valid;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$598  = 8'hff;
-          end
-    endcase
-    if (rst) begin
-      \$598  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$599  = sol_singular;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$599  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] };
-          end
-    endcase
-    if (rst) begin
-      \$599  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$600  = sol_limits;
-    casez (cm_state)
-      3'h0:
-          /* empty */;
-      3'h1:
-          /* empty */;
-      3'h2:
-          /* empty */;
-      3'h3:
-          /* empty */;
-      3'h4:
-          (* full_case = 1 *)
-          if (rf1[15]) begin
-          end else if (\$434 ) begin
-          end else begin
-            \$600  = \$478 ;
-          end
-    endcase
-    if (rst) begin
-      \$600  = 8'h00;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$601  = \$480 ;
     if (rst) begin
       \$601  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$602  = bus_fault;
-    if (hold) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$602  = err;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$602  = 1'h0;
+          end
+      3'h1:
+          if (\$445 ) begin
+            \$602  = 1'h1;
+          end else if (\$452 ) begin
+            \$602  = 1'h1;
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$602  = 1'h1;
+          end else if (\$473 ) begin
+            \$602  = 1'h1;
+          end
+    endcase
+    if (rst) begin
       \$602  = 1'h0;
     end
-    if (\$481 ) begin
-      \$602  = 1'h1;
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$603  = err_code;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$603  = 16'h0000;
+          end
+      3'h1:
+          if (\$445 ) begin
+            \$603  = 16'h0002;
+          end else if (\$452 ) begin
+            \$603  = { 6'h00, \$469  };
+          end
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$603  = 16'h0003;
+          end else if (\$473 ) begin
+            \$603  = 16'h0004;
+          end
+    endcase
+    if (rst) begin
+      \$603  = 16'h0000;
     end
-    if (\$484 ) begin
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$604  = cycles;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$604  = 16'h0001;
+          end
+      3'h1:
+          \$604  = \$442 [15:0];
+      3'h2:
+          \$604  = \$470 [15:0];
+      3'h3:
+          \$604  = \$471 [15:0];
+      3'h4:
+          \$604  = \$472 [15:0];
+    endcase
+    if (rst) begin
+      \$604  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$605  = cm_step;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$605  = 8'h00;
+          end
+      3'h1:
+          \$605  = \$441 [7:0];
+    endcase
+    if (rst) begin
+      \$605  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$606  = flag_shoulder_singular;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$606  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$606  = rf6[15];
+          end
+    endcase
+    if (rst) begin
+      \$606  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$607  = flag_wrist_singular;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$607  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$607  = \$516 ;
+          end
+    endcase
+    if (rst) begin
+      \$607  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$608  = flag_unreachable;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$608  = 1'h0;
+          end
+      3'h1:
+          if (\$445 ) begin
+          end else if (\$452 ) begin
+            \$608  = \$458 ;
+          end
+    endcase
+    if (rst) begin
+      \$608  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$609  = flag_invalid;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$609  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+            \$609  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$609  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$610  = flag_out_of_limits;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$610  = 1'h0;
+          end
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+            \$610  = 1'h1;
+          end
+    endcase
+    if (rst) begin
+      \$610  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$611  = v_px;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$611  = h_px;
+          end
+    endcase
+    if (rst) begin
+      \$611  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$612  = v_py;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$612  = h_py;
+          end
+    endcase
+    if (rst) begin
+      \$612  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$613  = v_pz;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$613  = h_pz;
+          end
+    endcase
+    if (rst) begin
+      \$613  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$614  = v_nx;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$614  = h_nx;
+          end
+    endcase
+    if (rst) begin
+      \$614  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$615  = v_ny;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$615  = h_ny;
+          end
+    endcase
+    if (rst) begin
+      \$615  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$616  = v_nz;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$616  = h_nz;
+          end
+    endcase
+    if (rst) begin
+      \$616  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$617  = v_ox;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$617  = h_ox;
+          end
+    endcase
+    if (rst) begin
+      \$617  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$618  = v_oy;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$618  = h_oy;
+          end
+    endcase
+    if (rst) begin
+      \$618  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$619  = v_oz;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$619  = h_oz;
+          end
+    endcase
+    if (rst) begin
+      \$619  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$620  = v_ax;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$620  = h_ax;
+          end
+    endcase
+    if (rst) begin
+      \$620  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$621  = v_ay;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$621  = h_ay;
+          end
+    endcase
+    if (rst) begin
+      \$621  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$622  = v_az;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$622  = h_az;
+          end
+    endcase
+    if (rst) begin
+      \$622  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$623  = v_cur1;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$623  = h_cur1;
+          end
+    endcase
+    if (rst) begin
+      \$623  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$624  = v_cur2;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$624  = h_cur2;
+          end
+    endcase
+    if (rst) begin
+      \$624  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$625  = v_cur3;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$625  = h_cur3;
+          end
+    endcase
+    if (rst) begin
+      \$625  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$626  = v_cur4;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$626  = h_cur4;
+          end
+    endcase
+    if (rst) begin
+      \$626  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$627  = v_cur5;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$627  = h_cur5;
+          end
+    endcase
+    if (rst) begin
+      \$627  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$628  = v_cur6;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$628  = h_cur6;
+          end
+    endcase
+    if (rst) begin
+      \$628  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$629  = cm_state;
+    casez (cm_state)
+      3'h0:
+          if (start_req) begin
+            \$629  = 3'h1;
+          end
+      3'h1:
+          if (\$445 ) begin
+            \$629  = 3'h0;
+          end else if (\$452 ) begin
+            \$629  = 3'h0;
+          end else if (\$453 ) begin
+            \$629  = 3'h2;
+          end
+      3'h2:
+          \$629  = 3'h3;
+      3'h3:
+          \$629  = 3'h4;
+      3'h4:
+          \$629  = 3'h0;
+    endcase
+    if (rst) begin
+      \$629  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$630  = joint_q1;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$630  = \$480 ;
+          end
+    endcase
+    if (rst) begin
+      \$630  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$631  = joint_q2;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$631  = \$487 ;
+          end
+    endcase
+    if (rst) begin
+      \$631  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$632  = joint_q3;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$632  = \$494 ;
+          end
+    endcase
+    if (rst) begin
+      \$632  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$633  = joint_q4;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$633  = \$501 ;
+          end
+    endcase
+    if (rst) begin
+      \$633  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$634  = joint_q5;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$634  = \$508 ;
+          end
+    endcase
+    if (rst) begin
+      \$634  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$635  = joint_q6;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$635  = \$515 ;
+          end
+    endcase
+    if (rst) begin
+      \$635  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$636  = sol_chosen;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$636  = chosen;
+          end
+    endcase
+    if (rst) begin
+      \$636  = 3'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$637  = sol_valid;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$637  = 8'hff;
+          end
+    endcase
+    if (rst) begin
+      \$637  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$638  = sol_singular;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$638  = { rf18[15], rf18[15], rf19[15], rf19[15], rf19[15], rf19[15], rf18[15], rf18[15] };
+          end
+    endcase
+    if (rst) begin
+      \$638  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$639  = sol_limits;
+    casez (cm_state)
+      3'h0:
+          /* empty */;
+      3'h1:
+          /* empty */;
+      3'h2:
+          /* empty */;
+      3'h3:
+          /* empty */;
+      3'h4:
+          (* full_case = 1 *)
+          if (rf1[15]) begin
+          end else if (\$473 ) begin
+          end else begin
+            \$639  = \$517 ;
+          end
+    endcase
+    if (rst) begin
+      \$639  = 8'h00;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$640  = \$519 ;
+    if (rst) begin
+      \$640  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$641  = bus_fault;
+    if (hold) begin
+      \$641  = 1'h0;
+    end
+    if (\$520 ) begin
+      \$641  = 1'h1;
+    end
+    if (\$523 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -5444,10 +5540,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h08d:
             /* empty */;
         default:
-            \$602  = 1'h1;
+            \$641  = 1'h1;
       endcase
     end
-    if (\$489 ) begin
+    if (\$528 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -5493,161 +5589,161 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h004:
             /* empty */;
         default:
-            \$602  = 1'h1;
+            \$641  = 1'h1;
       endcase
     end
-    if (\$491 ) begin
-      \$602  = 1'h1;
+    if (\$530 ) begin
+      \$641  = 1'h1;
     end
     if (rst) begin
-      \$602  = 1'h0;
+      \$641  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$603  = gdb_reg;
-    if (\$481 ) begin
-      \$603  = 16'h0000;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$642  = gdb_reg;
+    if (\$520 ) begin
+      \$642  = 16'h0000;
     end
-    if (\$484 ) begin
+    if (\$523 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
-            \$603  = 16'h1c0d;
+            \$642  = 16'h1c0d;
         9'h001:
-            \$603  = 16'h0001;
+            \$642  = 16'h0001;
         9'h002:
-            \$603  = 16'h100c;
+            \$642  = 16'h100c;
         9'h003:
-            \$603  = 16'hf3ad;
+            \$642  = 16'hf3ad;
         9'h005:
-            \$603  = \$31 [15:0];
+            \$642  = \$111 [15:0];
         9'h006:
-            \$603  = err_code;
+            \$642  = err_code;
         9'h007:
-            \$603  = cycles;
+            \$642  = cycles;
         9'h008:
-            \$603  = { 14'h0000, irq_enable };
+            \$642  = { 14'h0000, irq_enable };
         9'h009:
-            \$603  = { 14'h0000, irq_pending };
+            \$642  = { 14'h0000, irq_pending };
         9'h036:
-            \$603  = { 13'h0000, sol_chosen };
+            \$642  = { 13'h0000, sol_chosen };
         9'h037:
-            \$603  = { 8'h00, sol_valid };
+            \$642  = { 8'h00, sol_valid };
         9'h038:
-            \$603  = { 8'h00, sol_singular };
+            \$642  = { 8'h00, sol_singular };
         9'h039:
-            \$603  = { 8'h00, sol_limits };
+            \$642  = { 8'h00, sol_limits };
         9'h010:
-            \$603  = h_px;
+            \$642  = h_px;
         9'h011:
-            \$603  = h_py;
+            \$642  = h_py;
         9'h012:
-            \$603  = h_pz;
+            \$642  = h_pz;
         9'h013:
-            \$603  = h_nx;
+            \$642  = h_nx;
         9'h014:
-            \$603  = h_ny;
+            \$642  = h_ny;
         9'h015:
-            \$603  = h_nz;
+            \$642  = h_nz;
         9'h016:
-            \$603  = h_ox;
+            \$642  = h_ox;
         9'h017:
-            \$603  = h_oy;
+            \$642  = h_oy;
         9'h018:
-            \$603  = h_oz;
+            \$642  = h_oz;
         9'h019:
-            \$603  = h_ax;
+            \$642  = h_ax;
         9'h01a:
-            \$603  = h_ay;
+            \$642  = h_ay;
         9'h01b:
-            \$603  = h_az;
+            \$642  = h_az;
         9'h01c:
-            \$603  = h_cur1;
+            \$642  = h_cur1;
         9'h01d:
-            \$603  = h_cur2;
+            \$642  = h_cur2;
         9'h01e:
-            \$603  = h_cur3;
+            \$642  = h_cur3;
         9'h01f:
-            \$603  = h_cur4;
+            \$642  = h_cur4;
         9'h020:
-            \$603  = h_cur5;
+            \$642  = h_cur5;
         9'h021:
-            \$603  = h_cur6;
+            \$642  = h_cur6;
         9'h030:
-            \$603  = joint_q1;
+            \$642  = joint_q1;
         9'h031:
-            \$603  = joint_q2;
+            \$642  = joint_q2;
         9'h032:
-            \$603  = joint_q3;
+            \$642  = joint_q3;
         9'h033:
-            \$603  = joint_q4;
+            \$642  = joint_q4;
         9'h034:
-            \$603  = joint_q5;
+            \$642  = joint_q5;
         9'h035:
-            \$603  = joint_q6;
+            \$642  = joint_q6;
         9'h100:
-            \$603  = v_px;
+            \$642  = v_px;
         9'h101:
-            \$603  = v_py;
+            \$642  = v_py;
         9'h102:
-            \$603  = v_pz;
+            \$642  = v_pz;
         9'h103:
-            \$603  = v_nx;
+            \$642  = v_nx;
         9'h104:
-            \$603  = v_ny;
+            \$642  = v_ny;
         9'h105:
-            \$603  = v_nz;
+            \$642  = v_nz;
         9'h106:
-            \$603  = v_ox;
+            \$642  = v_ox;
         9'h107:
-            \$603  = v_oy;
+            \$642  = v_oy;
         9'h108:
-            \$603  = v_oz;
+            \$642  = v_oz;
         9'h109:
-            \$603  = v_ax;
+            \$642  = v_ax;
         9'h10a:
-            \$603  = v_ay;
+            \$642  = v_ay;
         9'h10b:
-            \$603  = v_az;
+            \$642  = v_az;
         9'h10c:
-            \$603  = v_cur1;
+            \$642  = v_cur1;
         9'h10d:
-            \$603  = v_cur2;
+            \$642  = v_cur2;
         9'h10e:
-            \$603  = v_cur3;
+            \$642  = v_cur3;
         9'h10f:
-            \$603  = v_cur4;
+            \$642  = v_cur4;
         9'h110:
-            \$603  = v_cur5;
+            \$642  = v_cur5;
         9'h111:
-            \$603  = v_cur6;
+            \$642  = v_cur6;
         9'h112:
-            \$603  = 16'h0000;
+            \$642  = 16'h0000;
         9'h113:
-            \$603  = 16'hf000;
+            \$642  = 16'hf000;
         9'h114:
-            \$603  = 16'h0733;
+            \$642  = 16'h0733;
         9'h115:
-            \$603  = 16'hfd1f;
+            \$642  = 16'hfd1f;
         9'h116:
-            \$603  = 16'he30a;
+            \$642  = 16'he30a;
         9'h117:
-            \$603  = 16'h1ccd;
+            \$642  = 16'h1ccd;
         9'h118:
-            \$603  = 16'h1000;
+            \$642  = 16'h1000;
         9'h119:
-            \$603  = 16'h0800;
+            \$642  = 16'h0800;
         9'h11a:
-            \$603  = 16'hf800;
+            \$642  = 16'hf800;
         9'h11b:
-            \$603  = 16'h3244;
+            \$642  = 16'h3244;
         9'h11c:
-            \$603  = 16'h0004;
+            \$642  = 16'h0004;
         9'h11d:
-            \$603  = 16'h0004;
+            \$642  = 16'h0004;
         9'h11e:
-            \$603  = 16'h0004;
+            \$642  = 16'h0004;
         9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
             /* empty */;
         9'h040:
@@ -5769,21 +5865,21 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h08d:
             /* empty */;
         default:
-            \$603  = 16'h0000;
+            \$642  = 16'h0000;
       endcase
     end
     if (rst) begin
-      \$603  = 16'h0000;
+      \$642  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$604  = gdb_from_trace;
-    if (\$481 ) begin
-      \$604  = 1'h0;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$643  = gdb_from_trace;
+    if (\$520 ) begin
+      \$643  = 1'h0;
     end
-    if (\$484 ) begin
-      \$604  = 1'h0;
+    if (\$523 ) begin
+      \$643  = 1'h0;
       casez (gab)
         9'h000:
             /* empty */;
@@ -5922,138 +6018,138 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h11e:
             /* empty */;
         9'h11f, 9'h120, 9'h121, 9'h122, 9'h123, 9'h124, 9'h125, 9'h126, 9'h127, 9'h128, 9'h129, 9'h12a, 9'h12b, 9'h12c, 9'h12d, 9'h12e, 9'h12f, 9'h130, 9'h131, 9'h132, 9'h133, 9'h134, 9'h135, 9'h136, 9'h137, 9'h138, 9'h139, 9'h13a, 9'h13b, 9'h13c, 9'h13d, 9'h13e, 9'h13f, 9'h140, 9'h141, 9'h142, 9'h143, 9'h144, 9'h145, 9'h146, 9'h147, 9'h148, 9'h149, 9'h14a, 9'h14b, 9'h14c, 9'h14d, 9'h14e, 9'h14f, 9'h150, 9'h151, 9'h152, 9'h153, 9'h154, 9'h155, 9'h156, 9'h157, 9'h158, 9'h159, 9'h15a, 9'h15b, 9'h15c, 9'h15d, 9'h15e, 9'h15f, 9'h160, 9'h161, 9'h162, 9'h163, 9'h164, 9'h165, 9'h166, 9'h167, 9'h168, 9'h169, 9'h16a, 9'h16b, 9'h16c, 9'h16d, 9'h16e, 9'h16f, 9'h170, 9'h171, 9'h172, 9'h173, 9'h174, 9'h175, 9'h176, 9'h177, 9'h178, 9'h179, 9'h17a, 9'h17b, 9'h17c, 9'h17d, 9'h17e, 9'h17f, 9'h180, 9'h181, 9'h182, 9'h183, 9'h184, 9'h185, 9'h186, 9'h187, 9'h188, 9'h189, 9'h18a, 9'h18b, 9'h18c, 9'h18d, 9'h18e, 9'h18f, 9'h190, 9'h191, 9'h192, 9'h193, 9'h194, 9'h195, 9'h196, 9'h197, 9'h198, 9'h199, 9'h19a, 9'h19b, 9'h19c, 9'h19d, 9'h19e, 9'h19f, 9'h1a0, 9'h1a1, 9'h1a2, 9'h1a3, 9'h1a4, 9'h1a5, 9'h1a6, 9'h1a7, 9'h1a8, 9'h1a9, 9'h1aa, 9'h1ab, 9'h1ac, 9'h1ad, 9'h1ae, 9'h1af, 9'h1b0, 9'h1b1, 9'h1b2, 9'h1b3, 9'h1b4, 9'h1b5, 9'h1b6, 9'h1b7, 9'h1b8, 9'h1b9, 9'h1ba, 9'h1bb, 9'h1bc, 9'h1bd, 9'h1be, 9'h1bf, 9'h1c0, 9'h1c1, 9'h1c2, 9'h1c3, 9'h1c4:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h040:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h041:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h042:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h043:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h044:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h045:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h046:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h047:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h048:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h049:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h04a:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h050:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h051:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h052:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h053:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h054:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h055:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h058:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h059:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h05a:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h05b:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h05c:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h05d:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h060:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h061:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h062:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h063:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h064:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h065:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h068:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h069:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h06a:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h06b:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h06c:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h06d:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h070:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h071:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h072:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h073:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h074:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h075:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h078:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h079:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h07a:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h07b:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h07c:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h07d:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h080:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h081:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h082:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h083:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h084:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h085:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h088:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h089:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h08a:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h08b:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h08c:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
         9'h08d:
-            \$604  = 1'h1;
+            \$643  = 1'h1;
       endcase
     end
     if (rst) begin
-      \$604  = 1'h0;
+      \$643  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$605  = bus_err;
-    if (\$481 ) begin
-      \$605  = 1'h1;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$644  = bus_err;
+    if (\$520 ) begin
+      \$644  = 1'h1;
     end
-    if (\$484 ) begin
+    if (\$523 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h000:
@@ -6313,10 +6409,10 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h08d:
             /* empty */;
         default:
-            \$605  = 1'h1;
+            \$644  = 1'h1;
       endcase
     end
-    if (\$489 ) begin
+    if (\$528 ) begin
       (* full_case = 1 *)
       casez (gab)
         9'h008:
@@ -6361,68 +6457,68 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
             /* empty */;
         9'h004:
             if (gdb_w[1]) begin
-              \$605  = 1'h0;
+              \$644  = 1'h0;
             end
         default:
-            \$605  = 1'h1;
+            \$644  = 1'h1;
       endcase
     end
-    if (\$490 ) begin
-      \$605  = 1'h1;
+    if (\$529 ) begin
+      \$644  = 1'h1;
     end
     if (rst) begin
-      \$605  = 1'h0;
+      \$644  = 1'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$606  = irq_enable;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$645  = irq_enable;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
-            \$606  = gdb_w[1:0];
+            \$645  = gdb_w[1:0];
       endcase
     end
     if (rst) begin
-      \$606  = 2'h0;
+      \$645  = 2'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$607  = h_px;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$646  = h_px;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
-            \$607  = gdb_w;
+            \$646  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$607  = 16'h0000;
+      \$646  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$608  = h_py;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$647  = h_py;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
         9'h010:
             /* empty */;
         9'h011:
-            \$608  = gdb_w;
+            \$647  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$608  = 16'h0000;
+      \$647  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$609  = h_pz;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$648  = h_pz;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6431,17 +6527,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h011:
             /* empty */;
         9'h012:
-            \$609  = gdb_w;
+            \$648  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$609  = 16'h0000;
+      \$648  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$610  = h_nx;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$649  = h_nx;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6452,17 +6548,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h012:
             /* empty */;
         9'h013:
-            \$610  = gdb_w;
+            \$649  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$610  = 16'h0000;
+      \$649  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$611  = h_ny;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$650  = h_ny;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6475,17 +6571,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h013:
             /* empty */;
         9'h014:
-            \$611  = gdb_w;
+            \$650  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$611  = 16'h0000;
+      \$650  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$612  = h_nz;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$651  = h_nz;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6500,17 +6596,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h014:
             /* empty */;
         9'h015:
-            \$612  = gdb_w;
+            \$651  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$612  = 16'h0000;
+      \$651  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$613  = h_ox;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$652  = h_ox;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6527,17 +6623,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h015:
             /* empty */;
         9'h016:
-            \$613  = gdb_w;
+            \$652  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$613  = 16'h0000;
+      \$652  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$614  = h_oy;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$653  = h_oy;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6556,17 +6652,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h016:
             /* empty */;
         9'h017:
-            \$614  = gdb_w;
+            \$653  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$614  = 16'h0000;
+      \$653  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$615  = h_oz;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$654  = h_oz;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6587,17 +6683,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h017:
             /* empty */;
         9'h018:
-            \$615  = gdb_w;
+            \$654  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$615  = 16'h0000;
+      \$654  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$616  = h_ax;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$655  = h_ax;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6620,17 +6716,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h018:
             /* empty */;
         9'h019:
-            \$616  = gdb_w;
+            \$655  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$616  = 16'h0000;
+      \$655  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$617  = h_ay;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$656  = h_ay;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6655,17 +6751,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h019:
             /* empty */;
         9'h01a:
-            \$617  = gdb_w;
+            \$656  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$617  = 16'h0000;
+      \$656  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$618  = h_az;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$657  = h_az;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6692,17 +6788,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01a:
             /* empty */;
         9'h01b:
-            \$618  = gdb_w;
+            \$657  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$618  = 16'h0000;
+      \$657  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$619  = h_cur1;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$658  = h_cur1;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6731,17 +6827,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01b:
             /* empty */;
         9'h01c:
-            \$619  = gdb_w;
+            \$658  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$619  = 16'h0000;
+      \$658  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$620  = h_cur2;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$659  = h_cur2;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6772,17 +6868,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01c:
             /* empty */;
         9'h01d:
-            \$620  = gdb_w;
+            \$659  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$620  = 16'h0000;
+      \$659  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$621  = h_cur3;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$660  = h_cur3;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6815,17 +6911,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01d:
             /* empty */;
         9'h01e:
-            \$621  = gdb_w;
+            \$660  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$621  = 16'h0000;
+      \$660  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$622  = h_cur4;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$661  = h_cur4;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6860,17 +6956,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01e:
             /* empty */;
         9'h01f:
-            \$622  = gdb_w;
+            \$661  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$622  = 16'h0000;
+      \$661  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$623  = h_cur5;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$662  = h_cur5;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6907,17 +7003,17 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h01f:
             /* empty */;
         9'h020:
-            \$623  = gdb_w;
+            \$662  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$623  = 16'h0000;
+      \$662  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$624  = h_cur6;
-    if (\$489 ) begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$663  = h_cur6;
+    if (\$528 ) begin
       casez (gab)
         9'h008:
             /* empty */;
@@ -6956,25 +7052,25 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
         9'h020:
             /* empty */;
         9'h021:
-            \$624  = gdb_w;
+            \$663  = gdb_w;
       endcase
     end
     if (rst) begin
-      \$624  = 16'h0000;
+      \$663  = 16'h0000;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$625  = { err, done };
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$664  = { err, done };
     if (rst) begin
-      \$625  = 2'h0;
+      \$664  = 2'h0;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$1 ) begin end
-    \$626  = \$496 ;
+    if (\$auto$verilog_backend.cc:2542:dump_module$13 ) begin end
+    \$665  = \$535 ;
     if (rst) begin
-      \$626  = 2'h0;
+      \$665  = 2'h0;
     end
   end
   assign done_flag = done;
@@ -7005,25 +7101,29 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign arith_a_in = a_in;
   assign arith_b_in = b_in;
   assign arith_c_in = c_in;
-  assign trace_row = wp__addr;
+  assign wp__addr = \$1 [7:0];
   assign wp__data = cordic_x_out;
-  assign \wp__addr$64  = \$1 [7:0];
-  assign \wp__data$66  = cordic_y_out;
-  assign \wp__addr$67  = \$3 [7:0];
-  assign \wp__data$69  = cordic_z_out;
+  assign trace_off_y_out = \$2 [0];
+  assign \wp__addr$66  = \$3 [7:0];
+  assign \wp__data$68  = cordic_y_out;
+  assign trace_off_z_out = \$5 [1:0];
   assign \wp__addr$70  = \$6 [7:0];
-  assign \wp__data$72  = arith_r_out;
+  assign \wp__data$72  = cordic_z_out;
+  assign trace_off_r_out = \$9 [1:0];
+  assign \wp__addr$74  = \$10 [7:0];
+  assign \wp__data$76  = arith_r_out;
+  assign trace_off_next = \$14 [2:0];
   assign feasible = 8'hff;
   assign bus_first = hold;
-  assign status = \$31 [15:0];
+  assign status = \$111 [15:0];
   assign rp__addr = trace_raddr;
   assign trace_ren = rp__en;
-  assign \rp__addr$96  = trace_raddr;
-  assign \rp__en$97  = rp__en;
-  assign \rp__addr$98  = trace_raddr;
-  assign \rp__en$99  = rp__en;
-  assign \rp__addr$100  = trace_raddr;
-  assign \rp__en$101  = rp__en;
+  assign \rp__addr$129  = trace_raddr;
+  assign \rp__en$130  = rp__en;
+  assign \rp__addr$131  = trace_raddr;
+  assign \rp__en$132  = rp__en;
+  assign \rp__addr$133  = trace_raddr;
+  assign \rp__en$134  = rp__en;
   assign \word.c_nd  = word[0];
   assign \word.c_mode  = word[1];
   assign \word.c_x  = word[5:2];
@@ -7084,83 +7184,93 @@ module ikcordic_top(gdb_w, cs, rd, wr, start, clk, rst, gdb_r, hold, done, err, 
   assign \rom_word.r_out_we  = rom_word[78];
   assign \rom_word.r_out_dst  = rom_word[83:79];
   assign \rom_word.dist_bm  = rom_word[91:84];
-  assign \$14  = { 15'h0000, busy };
-  assign \$16  = { 14'h0000, done, 1'h0 };
-  assign \$18  = { 13'h0000, err, 2'h0 };
-  assign \$20  = { 8'h00, bus_err, 7'h00 };
-  assign \$22  = { 12'h000, flag_shoulder_singular, 3'h0 };
-  assign \$24  = { 11'h000, flag_wrist_singular, 4'h0 };
-  assign \$26  = { 10'h000, flag_unreachable, 5'h00 };
-  assign \$28  = { 9'h000, flag_invalid, 6'h00 };
-  assign \$30  = { 7'h00, flag_out_of_limits, 8'h00 };
-  assign \$33  = rp__data;
-  assign \$38  = 1'h1;
-  assign \$39  = \$37 ;
-  assign \$43  = 1'h1;
-  assign \$44  = \$42 ;
-  assign \$73  = 16'h0000;
-  assign \$74  = \$73 ;
-  assign \$79  = 16'h0000;
-  assign \$80  = \$79 ;
-  assign \$81  = \$80 ;
-  assign \$82  = \$81 ;
-  assign \$83  = \$82 ;
-  assign \$116  = 16'h0000;
-  assign \$117  = 16'h0004;
-  assign \$144  = 16'h0000;
-  assign \$328  = 1'h0;
-  assign \$330  = \$329 ;
-  assign \$331  = \$329 ;
-  assign \$333  = 1'h0;
-  assign \$335  = \$334 ;
-  assign \$336  = \$334 ;
-  assign \$338  = 1'h1;
-  assign \$339  = 1'h0;
-  assign \$341  = \$340 ;
-  assign \$342  = \$340 ;
-  assign \$344  = 1'h0;
-  assign \$346  = \$345 ;
-  assign \$347  = \$345 ;
-  assign \$349  = 1'h1;
-  assign \$350  = 1'h0;
-  assign \$352  = \$351 ;
-  assign \$353  = \$351 ;
-  assign \$355  = 1'h0;
-  assign \$357  = \$356 ;
-  assign \$358  = \$356 ;
-  assign \$360  = 1'h1;
-  assign \$361  = 1'h0;
-  assign \$363  = \$362 ;
-  assign \$364  = \$362 ;
-  assign \$366  = 1'h0;
-  assign \$368  = \$367 ;
-  assign \$369  = \$367 ;
-  assign \$371  = 1'h1;
-  assign \$435  = rf3;
-  assign \$436  = rf3;
-  assign \$437  = \$436 ;
-  assign \$438  = rf5;
-  assign \$439  = rf5;
-  assign \$440  = \$439 ;
-  assign \$442  = rf21;
-  assign \$443  = rf8;
-  assign \$445  = rf12;
-  assign \$446  = rf4;
-  assign \$449  = rf9;
-  assign \$450  = rf22;
-  assign \$452  = rf9;
-  assign \$453  = rf22;
-  assign \$478  = 8'h00;
-  assign \$481  = 1'h0;
-  assign \$483  = 1'h1;
-  assign \$484  = \$482 ;
-  assign \$488  = 1'h1;
-  assign \$489  = \$487 ;
+  assign \$15  = 1'h0;
+  assign \$17  = \$16 ;
+  assign \$18  = \$16 ;
+  assign choose_win0 = \$16 ;
+  assign \$19  = 1'h0;
+  assign \$21  = \$20 ;
+  assign \$22  = \$20 ;
+  assign choose_win1 = \$20 ;
+  assign \$23  = 1'h0;
+  assign \$25  = \$24 ;
+  assign \$26  = \$24 ;
+  assign \choose_win0$83  = \$24 ;
+  assign \$27  = 1'h0;
+  assign \$29  = \$28 ;
+  assign \$30  = \$28 ;
+  assign \choose_win1$86  = \$28 ;
+  assign \$31  = 1'h0;
+  assign \$33  = \$32 ;
+  assign \$34  = \$32 ;
+  assign \choose_win0$87  = \$32 ;
+  assign \$35  = 1'h0;
+  assign \$37  = \$36 ;
+  assign \$38  = \$36 ;
+  assign \choose_win1$90  = \$36 ;
+  assign \$39  = 1'h0;
+  assign \$41  = \$40 ;
+  assign \$42  = \$40 ;
+  assign \choose_win0$91  = \$40 ;
+  assign \$43  = 1'h0;
+  assign \$45  = \$44 ;
+  assign \$46  = \$44 ;
+  assign \choose_win1$94  = \$44 ;
+  assign \$94  = { 15'h0000, busy };
+  assign \$96  = { 14'h0000, done, 1'h0 };
+  assign \$98  = { 13'h0000, err, 2'h0 };
+  assign \$100  = { 8'h00, bus_err, 7'h00 };
+  assign \$102  = { 12'h000, flag_shoulder_singular, 3'h0 };
+  assign \$104  = { 11'h000, flag_wrist_singular, 4'h0 };
+  assign \$106  = { 10'h000, flag_unreachable, 5'h00 };
+  assign \$108  = { 9'h000, flag_invalid, 6'h00 };
+  assign \$110  = { 7'h00, flag_out_of_limits, 8'h00 };
+  assign \$113  = rp__data;
+  assign \$118  = 1'h1;
+  assign \$119  = \$117 ;
+  assign \$123  = 1'h1;
+  assign \$124  = \$122 ;
+  assign \$153  = 16'h0000;
+  assign \$154  = \$153 ;
+  assign \$159  = 16'h0000;
+  assign \$160  = \$159 ;
+  assign \$161  = \$160 ;
+  assign \$162  = \$161 ;
+  assign \$163  = \$162 ;
+  assign \$196  = 16'h0000;
+  assign \$197  = 16'h0004;
+  assign \$224  = 16'h0000;
+  assign \$408  = 3'h0;
+  assign \$410  = \$409 ;
+  assign \$411  = 1'h1;
+  assign \$418  = 1'h1;
+  assign \$425  = 1'h1;
+  assign \$432  = 1'h1;
+  assign \$474  = rf3;
+  assign \$475  = rf3;
+  assign \$476  = \$475 ;
+  assign \$477  = rf5;
+  assign \$478  = rf5;
+  assign \$479  = \$478 ;
+  assign \$481  = rf21;
+  assign \$482  = rf8;
+  assign \$484  = rf12;
+  assign \$485  = rf4;
+  assign \$488  = rf9;
+  assign \$489  = rf22;
+  assign \$491  = rf9;
+  assign \$492  = rf22;
+  assign \$517  = 8'h00;
+  assign \$520  = 1'h0;
+  assign \$522  = 1'h1;
+  assign \$523  = \$521 ;
+  assign \$527  = 1'h1;
+  assign \$528  = \$526 ;
 endmodule
 
 (* generator = "Amaranth" *)
 module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy, clk);
-  reg \$auto$verilog_backend.cc:2542:dump_module$2  = 0;
+  reg \$auto$verilog_backend.cc:2542:dump_module$14  = 0;
   input rst;
   wire rst;
   input nd;
@@ -7193,65 +7303,139 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
   reg rdy = 1'h0;
   input clk;
   wire clk;
-  wire \$1 ;
-  wire [16:0] \$10 ;
-  wire [16:0] \$11 ;
-  wire [16:0] \$12 ;
-  wire [15:0] \$13 ;
-  wire \$14 ;
-  wire [32:0] \$15 ;
-  wire \$16 ;
-  wire [32:0] \$17 ;
-  wire \$18 ;
-  wire [32:0] \$19 ;
-  wire [17:0] \$2 ;
-  wire \$20 ;
-  wire \$21 ;
-  wire [31:0] \$22 ;
-  wire \$23 ;
-  wire \$24 ;
-  wire \$25 ;
-  wire \$26 ;
-  wire \$27 ;
-  wire \$28 ;
-  wire [31:0] \$29 ;
-  wire \$3 ;
-  wire [16:0] \$30 ;
-  wire [16:0] \$31 ;
-  wire [31:0] \$32 ;
-  wire [32:0] \$33 ;
-  wire [33:0] \$34 ;
-  wire [15:0] \$35 ;
-  wire [34:0] \$36 ;
-  wire [15:0] \$37 ;
-  reg [3:0] \$38 ;
-  reg [15:0] \$39 ;
-  wire [17:0] \$4 ;
-  reg [15:0] \$40 ;
-  reg [15:0] \$41 ;
-  reg [31:0] \$42 ;
-  reg [16:0] \$43 ;
-  reg \$44 ;
-  reg \$45 ;
-  reg \$46 ;
-  reg [32:0] \$47 ;
-  reg \$48 ;
-  reg \$49 ;
-  wire [17:0] \$5 ;
-  reg \$50 ;
-  reg \$51 ;
-  reg [15:0] \$52 ;
-  reg \$53 ;
-  reg \$54 ;
-  wire \$6 ;
-  wire \$7 ;
-  wire [16:0] \$8 ;
-  wire [16:0] \$9 ;
+  wire [15:0] \$1 ;
+  wire [20:0] \$10 ;
+  reg [15:0] \$100 ;
+  reg [15:0] \$101 ;
+  reg [15:0] \$102 ;
+  reg [31:0] \$103 ;
+  reg [16:0] \$104 ;
+  reg \$105 ;
+  reg \$106 ;
+  reg \$107 ;
+  reg [32:0] \$108 ;
+  reg \$109 ;
+  wire [15:0] \$11 ;
+  reg \$110 ;
+  reg \$111 ;
+  reg \$112 ;
+  reg [15:0] \$113 ;
+  reg \$114 ;
+  reg \$115 ;
+  wire [18:0] \$12 ;
+  wire [18:0] \$13 ;
+  wire [18:0] \$14 ;
+  wire [18:0] \$15 ;
+  wire [18:0] \$16 ;
+  wire [18:0] \$17 ;
+  wire [18:0] \$18 ;
+  wire [19:0] \$19 ;
+  wire [18:0] \$2 ;
+  wire [20:0] \$20 ;
+  wire [15:0] \$21 ;
+  wire [18:0] \$22 ;
+  wire [18:0] \$23 ;
+  wire [18:0] \$24 ;
+  wire [18:0] \$25 ;
+  wire [18:0] \$26 ;
+  wire [18:0] \$27 ;
+  wire [18:0] \$28 ;
+  wire [19:0] \$29 ;
+  wire [18:0] \$3 ;
+  wire [20:0] \$30 ;
+  wire [15:0] \$31 ;
+  wire [18:0] \$32 ;
+  wire [18:0] \$33 ;
+  wire [18:0] \$34 ;
+  wire [18:0] \$35 ;
+  wire [18:0] \$36 ;
+  wire [18:0] \$37 ;
+  wire [18:0] \$38 ;
+  wire [19:0] \$39 ;
+  wire [18:0] \$4 ;
+  wire [20:0] \$40 ;
+  wire [15:0] \$41 ;
+  wire [18:0] \$42 ;
+  wire [18:0] \$43 ;
+  wire [18:0] \$44 ;
+  wire [18:0] \$45 ;
+  wire [18:0] \$46 ;
+  wire [18:0] \$47 ;
+  wire [18:0] \$48 ;
+  wire [19:0] \$49 ;
+  wire [18:0] \$5 ;
+  wire [20:0] \$50 ;
+  wire [15:0] \$51 ;
+  wire [18:0] \$52 ;
+  wire [18:0] \$53 ;
+  wire [18:0] \$54 ;
+  wire [18:0] \$55 ;
+  wire [18:0] \$56 ;
+  wire [18:0] \$57 ;
+  wire [18:0] \$58 ;
+  wire [19:0] \$59 ;
+  wire [18:0] \$6 ;
+  wire [20:0] \$60 ;
+  wire \$61 ;
+  wire [18:0] \$62 ;
+  wire [18:0] \$63 ;
+  wire \$64 ;
+  wire [16:0] \$65 ;
+  wire [16:0] \$66 ;
+  wire [16:0] \$67 ;
+  wire [16:0] \$68 ;
+  wire [16:0] \$69 ;
+  wire [18:0] \$7 ;
+  wire [15:0] \$70 ;
+  wire \$71 ;
+  wire \$72 ;
+  wire \$73 ;
+  wire \$74 ;
+  wire [17:0] \$75 ;
+  wire [32:0] \$76 ;
+  wire \$77 ;
+  wire [32:0] \$78 ;
+  wire \$79 ;
+  wire [18:0] \$8 ;
+  wire [32:0] \$80 ;
+  wire \$81 ;
+  wire \$82 ;
+  wire [31:0] \$83 ;
+  wire \$84 ;
+  wire \$85 ;
+  wire \$86 ;
+  wire \$87 ;
+  wire \$88 ;
+  wire \$89 ;
+  wire [19:0] \$9 ;
+  wire [31:0] \$90 ;
+  wire [16:0] \$91 ;
+  wire [16:0] \$92 ;
+  wire [31:0] \$93 ;
+  wire [32:0] \$94 ;
+  wire [33:0] \$95 ;
+  wire [15:0] \$96 ;
+  wire [34:0] \$97 ;
+  wire [15:0] \$98 ;
+  reg [3:0] \$99 ;
+  wire [9:0] \$auto$rtlil.cc:3197:Not$10 ;
+  wire [7:0] \$auto$rtlil.cc:3197:Not$12 ;
+  wire [12:0] \$auto$rtlil.cc:3197:Not$2 ;
+  wire [12:0] \$auto$rtlil.cc:3197:Not$4 ;
+  wire [4:0] \$auto$rtlil.cc:3197:Not$6 ;
+  wire [5:0] \$auto$rtlil.cc:3197:Not$8 ;
+  wire signed [18:0] \$signal ;
+  wire signed [18:0] \$signal$11 ;
+  wire signed [18:0] \$signal$14 ;
+  wire signed [18:0] \$signal$17 ;
+  wire signed [18:0] \$signal$5 ;
+  wire signed [18:0] \$signal$8 ;
   wire ce;
   wire signed [16:0] diff;
   reg known;
   reg over;
-  reg signed [16:0] q_next;
+  wire signed [16:0] q_next;
+  reg signed [16:0] q_other;
   reg signed [15:0] r_next;
   reg signed [15:0] s0_a = 16'h0000;
   reg signed [15:0] s0_b = 16'h0000;
@@ -7267,326 +7451,153 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
   reg s2_bad = 1'h0;
   reg signed [32:0] s2_sum = 33'h000000000;
   reg s2_valid = 1'h0;
+  wire signed [18:0] total;
+  wire signed [18:0] \total$10 ;
+  wire signed [18:0] \total$13 ;
+  wire signed [18:0] \total$16 ;
+  wire signed [18:0] \total$19 ;
+  wire signed [18:0] \total$7 ;
   wire wrap_bad;
   wire signed [17:0] wrapped;
-  always @(posedge clk)
-    s0_op <= \$38 ;
-  always @(posedge clk)
-    s0_a <= \$39 ;
-  always @(posedge clk)
-    s0_b <= \$40 ;
-  always @(posedge clk)
-    s0_c <= \$41 ;
-  always @(posedge clk)
-    s1_p <= \$42 ;
-  always @(posedge clk)
-    s1_q <= \$43 ;
-  always @(posedge clk)
-    s1_use_p <= \$44 ;
-  always @(posedge clk)
-    s1_neg <= \$45 ;
-  always @(posedge clk)
-    s1_bad <= \$46 ;
-  always @(posedge clk)
-    s2_sum <= \$47 ;
-  always @(posedge clk)
-    s2_bad <= \$48 ;
-  always @(posedge clk)
-    s0_valid <= \$49 ;
-  always @(posedge clk)
-    s1_valid <= \$50 ;
-  always @(posedge clk)
-    s2_valid <= \$51 ;
-  always @(posedge clk)
-    r_out <= \$52 ;
-  always @(posedge clk)
-    err <= \$53 ;
-  always @(posedge clk)
-    rdy <= \$54 ;
+  wire signed [18:0] ys;
+  wire signed [18:0] \ys$12 ;
+  wire signed [18:0] \ys$15 ;
+  wire signed [18:0] \ys$18 ;
+  wire signed [18:0] \ys$6 ;
+  wire signed [18:0] \ys$9 ;
+  assign \$1  = ~ s0_b;
+  assign \$2  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$1 [15], \$1 [15], \$1 [15], \$1  };
+  assign \$4  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$1 [15], \$1 [15], \$1 [15], \$1  };
+  assign \$6  = \$4  | \$5 ;
+  assign \$8  = \$6  | \$7 ;
+  assign \$10  = $signed(\$3 ) + $signed(\$9 );
+  assign \$11  = ~ s0_b;
+  assign \$12  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$11 [15], \$11 [15], \$11 [15], \$11  };
+  assign \$14  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$11 [15], \$11 [15], \$11 [15], \$11  };
+  assign \$16  = \$14  | \$15 ;
+  assign \$18  = \$16  | \$17 ;
+  assign \$20  = $signed(\$13 ) + $signed(\$19 );
+  assign \$21  = ~ s0_b;
+  assign \$22  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$21 [15], \$21 [15], \$21 [15], \$21  };
+  assign \$24  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$21 [15], \$21 [15], \$21 [15], \$21  };
+  assign \$26  = \$24  | \$25 ;
+  assign \$28  = \$26  | \$27 ;
+  assign \$30  = $signed(\$23 ) + $signed(\$29 );
+  assign \$31  = ~ s0_b;
+  assign \$32  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$31 [15], \$31 [15], \$31 [15], \$31  };
+  assign \$34  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$31 [15], \$31 [15], \$31 [15], \$31  };
+  assign \$36  = \$34  | \$35 ;
+  assign \$38  = \$36  | \$37 ;
+  assign \$40  = $signed(\$33 ) + $signed(\$39 );
+  assign \$41  = ~ s0_b;
+  assign \$42  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$41 [15], \$41 [15], \$41 [15], \$41  };
+  assign \$44  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$41 [15], \$41 [15], \$41 [15], \$41  };
+  assign \$46  = \$44  | \$45 ;
+  assign \$48  = \$46  | \$47 ;
+  assign \$50  = $signed(\$43 ) + $signed(\$49 );
+  assign \$51  = ~ s0_b;
+  assign \$52  = { s0_a[15], s0_a[15], s0_a[15], s0_a } ^ { \$51 [15], \$51 [15], \$51 [15], \$51  };
+  assign \$54  = { s0_a[15], s0_a[15], s0_a[15], s0_a } & { \$51 [15], \$51 [15], \$51 [15], \$51  };
+  assign \$56  = \$54  | \$55 ;
+  assign \$58  = \$56  | \$57 ;
+  assign \$60  = $signed(\$53 ) + $signed(\$59 );
   assign diff = $signed(s0_a) - $signed(s0_b);
-  assign \$1  = $signed(diff) > $signed(15'h3244);
-  assign \$2  = $signed(diff) - $signed(16'h6488);
-  assign \$3  = $signed(diff) <= $signed(15'h4dbc);
-  assign \$4  = $signed(diff) + $signed(16'h6488);
-  assign \$5  = \$3  ? \$4  : { diff[16], diff };
-  assign wrapped = \$1  ? \$2  : \$5 ;
-  assign \$6  = $signed(diff) > $signed(17'h096cc);
-  assign \$7  = $signed(diff) <= $signed(17'h16934);
-  assign wrap_bad = \$6  | \$7 ;
-  assign \$8  = $signed(s0_a) + $signed(s0_b);
-  assign \$9  = $signed(s0_a) - $signed(s0_b);
-  assign \$10  = - $signed(s0_a);
-  assign \$11  = - $signed(s0_a);
-  assign \$12  = s0_c[15] ? \$11  : { s0_a[15], s0_a };
-  assign \$13  = s0_c[15] ? s0_b : s0_a;
-  assign \$14  = ~ wrap_bad;
-  assign \$16  = $signed(\$15 ) > $signed(16'h7fff);
-  assign \$18  = $signed(\$17 ) < $signed(16'h8000);
-  assign \$20  = s2_bad | over;
-  assign \$21  = s2_valid & \$20 ;
-  assign \$22  = $signed(s0_a) * $signed(s0_b);
-  assign \$23  = s0_op == 2'h3;
-  assign \$24  = s0_op == 3'h4;
-  assign \$25  = \$23  | \$24 ;
-  assign \$26  = s0_op == 4'h8;
-  assign \$27  = \$26  & wrapped[17];
-  assign \$28  = ~ known;
-  assign \$29  = s1_use_p ? s1_p : 32'd0;
-  assign \$30  = ~ s1_q;
-  assign \$31  = s1_neg ? \$30  : s1_q;
-  assign \$33  = $signed(\$29 ) + $signed(\$32 );
-  assign \$34  = $signed(\$33 ) + $signed(13'h0800);
-  assign \$36  = $signed(\$34 ) + $signed({ 1'h0, \$35  });
-  assign \$37  = s2_bad ? 16'h0000 : r_next;
+  assign \$61  = ~ \$10 [18];
+  assign \$62  = \$30 [18] ? \$40 [18:0] : { diff[16], diff[16], diff };
+  assign \$63  = \$10 [18] ? \$62  : \$20 [18:0];
+  assign \$64  = ~ \$50 [18];
+  assign wrap_bad = \$64  | \$60 [18];
+  assign \$65  = $signed(s0_a) + $signed(s0_b);
+  assign \$66  = $signed(s0_a) - $signed(s0_b);
+  assign \$67  = - $signed(s0_a);
+  assign \$68  = - $signed(s0_a);
+  assign \$69  = s0_c[15] ? \$68  : { s0_a[15], s0_a };
+  assign \$70  = s0_c[15] ? s0_b : s0_a;
+  assign \$71  = ~ wrap_bad;
+  assign \$72  = s0_op == 3'h7;
+  assign \$73  = s0_op == 4'h8;
+  assign \$74  = \$72  | \$73 ;
+  assign \$75  = \$74  ? \$63 [17:0] : { q_other[16], q_other };
+  assign \$77  = $signed(\$76 ) > $signed(16'h7fff);
+  assign \$79  = $signed(\$78 ) < $signed(16'h8000);
+  assign \$81  = s2_bad | over;
+  assign \$82  = s2_valid & \$81 ;
+  assign \$83  = $signed(s0_a) * $signed(s0_b);
+  assign \$84  = s0_op == 2'h3;
+  assign \$85  = s0_op == 3'h4;
+  assign \$86  = \$84  | \$85 ;
+  assign \$87  = s0_op == 4'h8;
+  assign \$88  = \$87  & \$63 [17];
+  assign \$89  = ~ known;
+  assign \$90  = s1_use_p ? s1_p : 32'd0;
+  assign \$91  = ~ s1_q;
+  assign \$92  = s1_neg ? \$91  : s1_q;
+  assign \$94  = $signed(\$90 ) + $signed(\$93 );
+  assign \$95  = $signed(\$94 ) + $signed(13'h0800);
+  assign \$97  = $signed(\$95 ) + $signed({ 1'h0, \$96  });
+  assign \$98  = s2_bad ? 16'h0000 : r_next;
+  always @(posedge clk)
+    s0_op <= \$99 ;
+  always @(posedge clk)
+    s0_a <= \$100 ;
+  always @(posedge clk)
+    s0_b <= \$101 ;
+  always @(posedge clk)
+    s0_c <= \$102 ;
+  always @(posedge clk)
+    s1_p <= \$103 ;
+  always @(posedge clk)
+    s1_q <= \$104 ;
+  always @(posedge clk)
+    s1_use_p <= \$105 ;
+  always @(posedge clk)
+    s1_neg <= \$106 ;
+  always @(posedge clk)
+    s1_bad <= \$107 ;
+  always @(posedge clk)
+    s2_sum <= \$108 ;
+  always @(posedge clk)
+    s2_bad <= \$109 ;
+  always @(posedge clk)
+    s0_valid <= \$110 ;
+  always @(posedge clk)
+    s1_valid <= \$111 ;
+  always @(posedge clk)
+    s2_valid <= \$112 ;
+  always @(posedge clk)
+    r_out <= \$113 ;
+  always @(posedge clk)
+    err <= \$114 ;
+  always @(posedge clk)
+    rdy <= \$115 ;
+  assign \$auto$rtlil.cc:3197:Not$2  = ~ { \$2 [18:14], \$2 [11:10], \$2 [8:7], \$2 [5:2] };
+  assign \$auto$rtlil.cc:3197:Not$12  = ~ { \$52 [15], \$52 [12], \$52 [10:9], \$52 [7:6], \$52 [3:2] };
+  assign \$auto$rtlil.cc:3197:Not$4  = ~ { \$12 [18:15], \$12 [12:11], \$12 [9:8], \$12 [6:3], \$12 [0] };
+  assign \$auto$rtlil.cc:3197:Not$6  = ~ { \$22 [13:12], \$22 [9], \$22 [6], \$22 [2] };
+  assign \$auto$rtlil.cc:3197:Not$8  = ~ { \$32 [14:13], \$32 [10], \$32 [7], \$32 [3], \$32 [0] };
+  assign \$auto$rtlil.cc:3197:Not$10  = ~ { \$42 [18:16], \$42 [14:13], \$42 [11], \$42 [8], \$42 [5:4], \$42 [2] };
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$39  = s0_a;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$39  = 16'h0000;
-    end else if (1'h1) begin
-      if (nd) begin
-        \$39  = a_in;
-      end
-    end
-    if (rst) begin
-      \$39  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$40  = s0_b;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$40  = 16'h0000;
-    end else if (1'h1) begin
-      if (nd) begin
-        \$40  = b_in;
-      end
-    end
-    if (rst) begin
-      \$40  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$41  = s0_c;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$41  = 16'h0000;
-    end else if (1'h1) begin
-      if (nd) begin
-        \$41  = c_in;
-      end
-    end
-    if (rst) begin
-      \$41  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$42  = s1_p;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$42  = 32'd0;
-    end else if (1'h1) begin
-      if (s0_valid) begin
-        \$42  = \$22 ;
-      end
-    end
-    if (rst) begin
-      \$42  = 32'd0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$43  = s1_q;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$43  = 17'h00000;
-    end else if (1'h1) begin
-      if (s0_valid) begin
-        \$43  = q_next;
-      end
-    end
-    if (rst) begin
-      \$43  = 17'h00000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$44  = s1_use_p;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$44  = 1'h0;
-    end else if (1'h1) begin
-      if (s0_valid) begin
-        \$44  = \$25 ;
-      end
-    end
-    if (rst) begin
-      \$44  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$45  = s1_neg;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$45  = 1'h0;
-    end else if (1'h1) begin
-      if (s0_valid) begin
-        \$45  = \$27 ;
-      end
-    end
-    if (rst) begin
-      \$45  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$46  = s1_bad;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$46  = 1'h0;
-    end else if (1'h1) begin
-      if (s0_valid) begin
-        \$46  = \$28 ;
-      end
-    end
-    if (rst) begin
-      \$46  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$47  = s2_sum;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$47  = 33'h000000000;
-    end else if (1'h1) begin
-      if (s1_valid) begin
-        \$47  = \$36 [32:0];
-      end
-    end
-    if (rst) begin
-      \$47  = 33'h000000000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$48  = s2_bad;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$48  = 1'h0;
-    end else if (1'h1) begin
-      if (s1_valid) begin
-        \$48  = s1_bad;
-      end
-    end
-    if (rst) begin
-      \$48  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$49  = 1'h0;
-    end else if (1'h1) begin
-      \$49  = nd;
-    end
-    if (rst) begin
-      \$49  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$50  = 1'h0;
-    end else if (1'h1) begin
-      \$50  = s0_valid;
-    end
-    if (rst) begin
-      \$50  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$51  = 1'h0;
-    end else if (1'h1) begin
-      \$51  = s1_valid;
-    end
-    if (rst) begin
-      \$51  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$52  = r_out;
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$52  = 16'h0000;
-    end else if (1'h1) begin
-      if (s2_valid) begin
-        \$52  = \$37 ;
-      end
-    end
-    if (rst) begin
-      \$52  = 16'h0000;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$53  = 1'h0;
-    end else if (1'h1) begin
-      \$53  = \$21 ;
-    end
-    if (rst) begin
-      \$53  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    (* full_case = 1 *)
-    if (sclr) begin
-      \$54  = 1'h0;
-    end else if (1'h1) begin
-      \$54  = s2_valid;
-    end
-    if (rst) begin
-      \$54  = 1'h0;
-    end
-  end
-  always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    q_next = 17'h00000;
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    q_other = 17'h00000;
     casez (s0_op)
       4'h0:
-          q_next = \$8 ;
+          q_other = \$65 ;
       4'h1:
-          q_next = \$9 ;
+          q_other = \$66 ;
       4'h2:
-          q_next = \$10 ;
+          q_other = \$67 ;
       4'h3:
-          q_next = 17'h00000;
+          q_other = 17'h00000;
       4'h4:
-          q_next = { s0_c[15], s0_c };
+          q_other = { s0_c[15], s0_c };
       4'h5:
-          q_next = \$12 ;
+          q_other = \$69 ;
       4'h6:
-          q_next = { \$13 [15], \$13  };
-      4'h7, 4'h8:
-          q_next = wrapped[16:0];
+          q_other = { \$70 [15], \$70  };
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     known = 1'h0;
     casez (s0_op)
       4'h0:
@@ -7604,55 +7615,342 @@ module \ikcordic_top.arith (rst, nd, op, a_in, b_in, c_in, sclr, r_out, err, rdy
       4'h6:
           known = 1'h1;
       4'h7, 4'h8:
-          known = \$14 ;
+          known = \$71 ;
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     (* full_case = 1 *)
-    if (\$16 ) begin
+    if (\$77 ) begin
       r_next = 16'h7fff;
-    end else if (\$18 ) begin
+    end else if (\$79 ) begin
       r_next = 16'h8000;
     end else begin
-      r_next = \$19 [15:0];
+      r_next = \$80 [15:0];
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
     over = 1'h0;
-    if (\$16 ) begin
+    if (\$77 ) begin
       over = 1'h1;
-    end else if (\$18 ) begin
+    end else if (\$79 ) begin
       over = 1'h1;
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$2 ) begin end
-    \$38  = s0_op;
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$99  = s0_op;
     (* full_case = 1 *)
     if (sclr) begin
-      \$38  = 4'h0;
+      \$99  = 4'h0;
     end else if (1'h1) begin
       if (nd) begin
-        \$38  = op;
+        \$99  = op;
       end
     end
     if (rst) begin
-      \$38  = 4'h0;
+      \$99  = 4'h0;
     end
   end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$100  = s0_a;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$100  = 16'h0000;
+    end else if (1'h1) begin
+      if (nd) begin
+        \$100  = a_in;
+      end
+    end
+    if (rst) begin
+      \$100  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$101  = s0_b;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$101  = 16'h0000;
+    end else if (1'h1) begin
+      if (nd) begin
+        \$101  = b_in;
+      end
+    end
+    if (rst) begin
+      \$101  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$102  = s0_c;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$102  = 16'h0000;
+    end else if (1'h1) begin
+      if (nd) begin
+        \$102  = c_in;
+      end
+    end
+    if (rst) begin
+      \$102  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$103  = s1_p;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$103  = 32'd0;
+    end else if (1'h1) begin
+      if (s0_valid) begin
+        \$103  = \$83 ;
+      end
+    end
+    if (rst) begin
+      \$103  = 32'd0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$104  = s1_q;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$104  = 17'h00000;
+    end else if (1'h1) begin
+      if (s0_valid) begin
+        \$104  = \$75 [16:0];
+      end
+    end
+    if (rst) begin
+      \$104  = 17'h00000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$105  = s1_use_p;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$105  = 1'h0;
+    end else if (1'h1) begin
+      if (s0_valid) begin
+        \$105  = \$86 ;
+      end
+    end
+    if (rst) begin
+      \$105  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$106  = s1_neg;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$106  = 1'h0;
+    end else if (1'h1) begin
+      if (s0_valid) begin
+        \$106  = \$88 ;
+      end
+    end
+    if (rst) begin
+      \$106  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$107  = s1_bad;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$107  = 1'h0;
+    end else if (1'h1) begin
+      if (s0_valid) begin
+        \$107  = \$89 ;
+      end
+    end
+    if (rst) begin
+      \$107  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$108  = s2_sum;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$108  = 33'h000000000;
+    end else if (1'h1) begin
+      if (s1_valid) begin
+        \$108  = \$97 [32:0];
+      end
+    end
+    if (rst) begin
+      \$108  = 33'h000000000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$109  = s2_bad;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$109  = 1'h0;
+    end else if (1'h1) begin
+      if (s1_valid) begin
+        \$109  = s1_bad;
+      end
+    end
+    if (rst) begin
+      \$109  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$110  = 1'h0;
+    end else if (1'h1) begin
+      \$110  = nd;
+    end
+    if (rst) begin
+      \$110  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$111  = 1'h0;
+    end else if (1'h1) begin
+      \$111  = s0_valid;
+    end
+    if (rst) begin
+      \$111  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$112  = 1'h0;
+    end else if (1'h1) begin
+      \$112  = s1_valid;
+    end
+    if (rst) begin
+      \$112  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    \$113  = r_out;
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$113  = 16'h0000;
+    end else if (1'h1) begin
+      if (s2_valid) begin
+        \$113  = \$98 ;
+      end
+    end
+    if (rst) begin
+      \$113  = 16'h0000;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$114  = 1'h0;
+    end else if (1'h1) begin
+      \$114  = \$82 ;
+    end
+    if (rst) begin
+      \$114  = 1'h0;
+    end
+  end
+  always @* begin
+    if (\$auto$verilog_backend.cc:2542:dump_module$14 ) begin end
+    (* full_case = 1 *)
+    if (sclr) begin
+      \$115  = 1'h0;
+    end else if (1'h1) begin
+      \$115  = s2_valid;
+    end
+    if (rst) begin
+      \$115  = 1'h0;
+    end
+  end
+  assign \$signal  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign ys = { \$1 [15], \$1 [15], \$1 [15], \$1  };
+  assign total = \$10 [18:0];
+  assign \$signal$5  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$6  = { \$11 [15], \$11 [15], \$11 [15], \$11  };
+  assign \total$7  = \$20 [18:0];
+  assign \$signal$8  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$9  = { \$21 [15], \$21 [15], \$21 [15], \$21  };
+  assign \total$10  = \$30 [18:0];
+  assign \$signal$11  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$12  = { \$31 [15], \$31 [15], \$31 [15], \$31  };
+  assign \total$13  = \$40 [18:0];
+  assign \$signal$14  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$15  = { \$41 [15], \$41 [15], \$41 [15], \$41  };
+  assign \total$16  = \$50 [18:0];
+  assign \$signal$17  = { s0_a[15], s0_a[15], s0_a[15], s0_a };
+  assign \ys$18  = { \$51 [15], \$51 [15], \$51 [15], \$51  };
+  assign \total$19  = \$60 [18:0];
+  assign wrapped = \$63 [17:0];
+  assign q_next = \$75 [16:0];
   assign ce = 1'h1;
-  assign \$15  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$17  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$19  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
-  assign \$32  = { \$31 [16], \$31 [16], \$31 [16], \$31 , 12'h000 };
-  assign \$35  = { 3'h0, s1_neg, 12'h000 };
+  assign { \$3 [13:12], \$3 [9], \$3 [6], \$3 [1:0] } = { \$2 [13:12], \$2 [9], \$2 [6], \$2 [1:0] };
+  assign { \$3 [18:14], \$3 [11:10], \$3 [8:7], \$3 [5:2] } = \$auto$rtlil.cc:3197:Not$2 ;
+  assign { \$5 [13:12], \$5 [9], \$5 [6], \$5 [1:0] } = 6'h00;
+  assign { \$5 [18:14], \$5 [11:10], \$5 [8:7], \$5 [5:2] } = { s0_a[15], s0_a[15], s0_a[15], s0_a[15:14], s0_a[11:10], s0_a[8:7], s0_a[5:2] };
+  assign { \$7 [13:12], \$7 [9], \$7 [6], \$7 [1:0] } = 6'h00;
+  assign { \$7 [18:14], \$7 [11:10], \$7 [8:7], \$7 [5:2] } = { \$1 [15], \$1 [15], \$1 [15], \$1 [15:14], \$1 [11:10], \$1 [8:7], \$1 [5:2] };
+  assign \$9  = { \$8 , 1'h0 };
+  assign { \$13 [14:13], \$13 [10], \$13 [7], \$13 [2:1] } = { \$12 [14:13], \$12 [10], \$12 [7], \$12 [2:1] };
+  assign { \$13 [18:15], \$13 [12:11], \$13 [9:8], \$13 [6:3], \$13 [0] } = \$auto$rtlil.cc:3197:Not$4 ;
+  assign { \$15 [14:13], \$15 [10], \$15 [7], \$15 [2:1] } = 6'h00;
+  assign { \$15 [18:15], \$15 [12:11], \$15 [9:8], \$15 [6:3], \$15 [0] } = { s0_a[15], s0_a[15], s0_a[15], s0_a[15], s0_a[12:11], s0_a[9:8], s0_a[6:3], s0_a[0] };
+  assign { \$17 [14:13], \$17 [10], \$17 [7], \$17 [2:1] } = 6'h00;
+  assign { \$17 [18:15], \$17 [12:11], \$17 [9:8], \$17 [6:3], \$17 [0] } = { \$11 [15], \$11 [15], \$11 [15], \$11 [15], \$11 [12:11], \$11 [9:8], \$11 [6:3], \$11 [0] };
+  assign \$19  = { \$18 , 1'h0 };
+  assign { \$23 [18:14], \$23 [11:10], \$23 [8:7], \$23 [5:3], \$23 [1:0] } = { \$22 [18:14], \$22 [11:10], \$22 [8:7], \$22 [5:3], \$22 [1:0] };
+  assign { \$23 [13:12], \$23 [9], \$23 [6], \$23 [2] } = \$auto$rtlil.cc:3197:Not$6 ;
+  assign { \$25 [18:14], \$25 [11:10], \$25 [8:7], \$25 [5:3], \$25 [1:0] } = 14'h0000;
+  assign { \$25 [13:12], \$25 [9], \$25 [6], \$25 [2] } = { s0_a[13:12], s0_a[9], s0_a[6], s0_a[2] };
+  assign { \$27 [18:14], \$27 [11:10], \$27 [8:7], \$27 [5:3], \$27 [1:0] } = 14'h0000;
+  assign { \$27 [13:12], \$27 [9], \$27 [6], \$27 [2] } = { \$21 [13:12], \$21 [9], \$21 [6], \$21 [2] };
+  assign \$29  = { \$28 , 1'h0 };
+  assign { \$33 [18:15], \$33 [12:11], \$33 [9:8], \$33 [6:4], \$33 [2:1] } = { \$32 [18:15], \$32 [12:11], \$32 [9:8], \$32 [6:4], \$32 [2:1] };
+  assign { \$33 [14:13], \$33 [10], \$33 [7], \$33 [3], \$33 [0] } = \$auto$rtlil.cc:3197:Not$8 ;
+  assign { \$35 [18:15], \$35 [12:11], \$35 [9:8], \$35 [6:4], \$35 [2:1] } = 13'h0000;
+  assign { \$35 [14:13], \$35 [10], \$35 [7], \$35 [3], \$35 [0] } = { s0_a[14:13], s0_a[10], s0_a[7], s0_a[3], s0_a[0] };
+  assign { \$37 [18:15], \$37 [12:11], \$37 [9:8], \$37 [6:4], \$37 [2:1] } = 13'h0000;
+  assign { \$37 [14:13], \$37 [10], \$37 [7], \$37 [3], \$37 [0] } = { \$31 [14:13], \$31 [10], \$31 [7], \$31 [3], \$31 [0] };
+  assign \$39  = { \$38 , 1'h0 };
+  assign { \$43 [15], \$43 [12], \$43 [10:9], \$43 [7:6], \$43 [3], \$43 [1:0] } = { \$42 [15], \$42 [12], \$42 [10:9], \$42 [7:6], \$42 [3], \$42 [1:0] };
+  assign { \$43 [18:16], \$43 [14:13], \$43 [11], \$43 [8], \$43 [5:4], \$43 [2] } = \$auto$rtlil.cc:3197:Not$10 ;
+  assign { \$45 [15], \$45 [12], \$45 [10:9], \$45 [7:6], \$45 [3], \$45 [1:0] } = 9'h000;
+  assign { \$45 [18:16], \$45 [14:13], \$45 [11], \$45 [8], \$45 [5:4], \$45 [2] } = { s0_a[15], s0_a[15], s0_a[15:13], s0_a[11], s0_a[8], s0_a[5:4], s0_a[2] };
+  assign { \$47 [15], \$47 [12], \$47 [10:9], \$47 [7:6], \$47 [3], \$47 [1:0] } = 9'h000;
+  assign { \$47 [18:16], \$47 [14:13], \$47 [11], \$47 [8], \$47 [5:4], \$47 [2] } = { \$41 [15], \$41 [15], \$41 [15:13], \$41 [11], \$41 [8], \$41 [5:4], \$41 [2] };
+  assign \$49  = { \$48 , 1'h0 };
+  assign { \$53 [18:16], \$53 [14:13], \$53 [11], \$53 [8], \$53 [5:4], \$53 [1:0] } = { \$52 [18:16], \$52 [14:13], \$52 [11], \$52 [8], \$52 [5:4], \$52 [1:0] };
+  assign { \$53 [15], \$53 [12], \$53 [10:9], \$53 [7:6], \$53 [3:2] } = \$auto$rtlil.cc:3197:Not$12 ;
+  assign { \$55 [18:16], \$55 [14:13], \$55 [11], \$55 [8], \$55 [5:4], \$55 [1:0] } = 11'h000;
+  assign { \$55 [15], \$55 [12], \$55 [10:9], \$55 [7:6], \$55 [3:2] } = { s0_a[15], s0_a[12], s0_a[10:9], s0_a[7:6], s0_a[3:2] };
+  assign { \$57 [18:16], \$57 [14:13], \$57 [11], \$57 [8], \$57 [5:4], \$57 [1:0] } = 11'h000;
+  assign { \$57 [15], \$57 [12], \$57 [10:9], \$57 [7:6], \$57 [3:2] } = { \$51 [15], \$51 [12], \$51 [10:9], \$51 [7:6], \$51 [3:2] };
+  assign \$59  = { \$58 , 1'h0 };
+  assign \$76  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$78  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$80  = { s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32], s2_sum[32:12] };
+  assign \$93  = { \$92 [16], \$92 [16], \$92 [16], \$92 , 12'h000 };
+  assign \$96  = { 3'h0, s1_neg, 12'h000 };
 endmodule
 
 (* generator = "Amaranth" *)
 module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, err, x_out, y_out, z_out, clk);
-  reg \$auto$verilog_backend.cc:2542:dump_module$3  = 0;
+  reg \$auto$verilog_backend.cc:2542:dump_module$15  = 0;
   input rst;
   wire rst;
   input nd;
@@ -10621,7 +10919,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
   always @(posedge clk)
     z_out <= \$1336 ;
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1134  = nd;
     if (sclr) begin
       \$1134  = 1'h0;
@@ -10631,7 +10929,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1135  = in_x;
     if (nd) begin
       \$1135  = x_in;
@@ -10644,7 +10942,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1136  = in_y;
     if (nd) begin
       \$1136  = y_in;
@@ -10657,7 +10955,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1137  = in_z;
     if (nd) begin
       \$1137  = z_in;
@@ -10670,7 +10968,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1138  = in_mode;
     if (nd) begin
       \$1138  = mode;
@@ -10683,7 +10981,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1139  = in_ori;
     if (nd) begin
       \$1139  = ori;
@@ -10696,7 +10994,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1140  = \$715 [17:0];
     if (sclr) begin
       \$1140  = 18'h00000;
@@ -10706,7 +11004,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1141  = \$731 [17:0];
     if (sclr) begin
       \$1141  = 18'h00000;
@@ -10716,7 +11014,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1142  = pre_zr[22:0];
     if (sclr) begin
       \$1142  = 23'h000000;
@@ -10726,7 +11024,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1143  = pre_dom_err;
     if (sclr) begin
       \$1143  = 1'h0;
@@ -10736,7 +11034,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1144  = in_vld;
     if (sclr) begin
       \$1144  = 1'h0;
@@ -10746,7 +11044,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1145  = in_mode;
     if (sclr) begin
       \$1145  = 1'h0;
@@ -10756,7 +11054,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1146  = in_ori;
     if (sclr) begin
       \$1146  = 1'h0;
@@ -10766,7 +11064,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1147  = \$3 ;
     if (sclr) begin
       \$1147  = 18'h00000;
@@ -10776,7 +11074,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1148  = \$6 ;
     if (sclr) begin
       \$1148  = 18'h00000;
@@ -10786,7 +11084,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1149  = \$7 ;
     if (sclr) begin
       \$1149  = 23'h000000;
@@ -10796,7 +11094,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1150  = pre_err;
     if (sclr) begin
       \$1150  = 1'h0;
@@ -10806,7 +11104,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1151  = \$10 ;
     if (sclr) begin
       \$1151  = 4'h0;
@@ -10816,7 +11114,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1152  = \$15 ;
     if (sclr) begin
       \$1152  = 6'h00;
@@ -10826,7 +11124,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1153  = \$17 ;
     if (sclr) begin
       \$1153  = 4'h0;
@@ -10836,7 +11134,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1154  = msr_u_smaller;
     if (sclr) begin
       \$1154  = 1'h0;
@@ -10846,7 +11144,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1155  = pre_vld;
     if (sclr) begin
       \$1155  = 1'h0;
@@ -10856,7 +11154,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1156  = pre_mode;
     if (sclr) begin
       \$1156  = 1'h0;
@@ -10866,7 +11164,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1157  = pre_ori;
     if (sclr) begin
       \$1157  = 1'h0;
@@ -10876,7 +11174,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1158  = \$23 [17:0];
     if (sclr) begin
       \$1158  = 18'h00000;
@@ -10886,7 +11184,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1159  = \$32 [17:0];
     if (sclr) begin
       \$1159  = 18'h00000;
@@ -10896,7 +11194,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1160  = \$36 [22:0];
     if (sclr) begin
       \$1160  = 23'h000000;
@@ -10906,7 +11204,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1161  = \$39 [4:0];
     if (sclr) begin
       \$1161  = 5'h00;
@@ -10916,7 +11214,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1162  = msr_err;
     if (sclr) begin
       \$1162  = 1'h0;
@@ -10926,7 +11224,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1163  = msr_vld;
     if (sclr) begin
       \$1163  = 1'h0;
@@ -10936,7 +11234,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1164  = msr_mode;
     if (sclr) begin
       \$1164  = 1'h0;
@@ -10946,7 +11244,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1165  = msr_ori;
     if (sclr) begin
       \$1165  = 1'h0;
@@ -10956,7 +11254,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1166  = \$54 [22:0];
     if (sclr) begin
       \$1166  = 23'h000000;
@@ -10966,7 +11264,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1167  = \$69 [22:0];
     if (sclr) begin
       \$1167  = 23'h000000;
@@ -10976,7 +11274,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1168  = \$78 [22:0];
     if (sclr) begin
       \$1168  = 23'h000000;
@@ -10986,7 +11284,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1169  = scl_e;
     if (sclr) begin
       \$1169  = 5'h00;
@@ -10996,7 +11294,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1170  = scl_err;
     if (sclr) begin
       \$1170  = 1'h0;
@@ -11006,7 +11304,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1171  = scl_vld;
     if (sclr) begin
       \$1171  = 1'h0;
@@ -11016,7 +11314,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1172  = scl_mode;
     if (sclr) begin
       \$1172  = 1'h0;
@@ -11026,7 +11324,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1173  = scl_ori;
     if (sclr) begin
       \$1173  = 1'h0;
@@ -11036,7 +11334,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1174  = \$90 [22:0];
     if (sclr) begin
       \$1174  = 23'h000000;
@@ -11046,7 +11344,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1175  = \$102 [22:0];
     if (sclr) begin
       \$1175  = 23'h000000;
@@ -11056,7 +11354,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1176  = \$111 [22:0];
     if (sclr) begin
       \$1176  = 23'h000000;
@@ -11066,7 +11364,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1177  = s00_e;
     if (sclr) begin
       \$1177  = 5'h00;
@@ -11076,7 +11374,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1178  = s00_err;
     if (sclr) begin
       \$1178  = 1'h0;
@@ -11086,7 +11384,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1179  = s00_vld;
     if (sclr) begin
       \$1179  = 1'h0;
@@ -11096,7 +11394,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1180  = s00_mode;
     if (sclr) begin
       \$1180  = 1'h0;
@@ -11106,7 +11404,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1181  = s00_ori;
     if (sclr) begin
       \$1181  = 1'h0;
@@ -11116,7 +11414,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1182  = \$123 [22:0];
     if (sclr) begin
       \$1182  = 23'h000000;
@@ -11126,7 +11424,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1183  = \$135 [22:0];
     if (sclr) begin
       \$1183  = 23'h000000;
@@ -11136,7 +11434,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1184  = \$144 [22:0];
     if (sclr) begin
       \$1184  = 23'h000000;
@@ -11146,7 +11444,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1185  = s01_e;
     if (sclr) begin
       \$1185  = 5'h00;
@@ -11156,7 +11454,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1186  = s01_err;
     if (sclr) begin
       \$1186  = 1'h0;
@@ -11166,7 +11464,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1187  = s01_vld;
     if (sclr) begin
       \$1187  = 1'h0;
@@ -11176,7 +11474,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1188  = s01_mode;
     if (sclr) begin
       \$1188  = 1'h0;
@@ -11186,7 +11484,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1189  = s01_ori;
     if (sclr) begin
       \$1189  = 1'h0;
@@ -11196,7 +11494,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1190  = \$156 [22:0];
     if (sclr) begin
       \$1190  = 23'h000000;
@@ -11206,7 +11504,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1191  = \$168 [22:0];
     if (sclr) begin
       \$1191  = 23'h000000;
@@ -11216,7 +11514,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1192  = \$177 [22:0];
     if (sclr) begin
       \$1192  = 23'h000000;
@@ -11226,7 +11524,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1193  = s02_e;
     if (sclr) begin
       \$1193  = 5'h00;
@@ -11236,7 +11534,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1194  = s02_err;
     if (sclr) begin
       \$1194  = 1'h0;
@@ -11246,7 +11544,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1195  = s02_vld;
     if (sclr) begin
       \$1195  = 1'h0;
@@ -11256,7 +11554,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1196  = s02_mode;
     if (sclr) begin
       \$1196  = 1'h0;
@@ -11266,7 +11564,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1197  = s02_ori;
     if (sclr) begin
       \$1197  = 1'h0;
@@ -11276,7 +11574,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1198  = \$189 [22:0];
     if (sclr) begin
       \$1198  = 23'h000000;
@@ -11286,7 +11584,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1199  = \$201 [22:0];
     if (sclr) begin
       \$1199  = 23'h000000;
@@ -11296,7 +11594,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1200  = \$210 [22:0];
     if (sclr) begin
       \$1200  = 23'h000000;
@@ -11306,7 +11604,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1201  = s03_e;
     if (sclr) begin
       \$1201  = 5'h00;
@@ -11316,7 +11614,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1202  = s03_err;
     if (sclr) begin
       \$1202  = 1'h0;
@@ -11326,7 +11624,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1203  = s03_vld;
     if (sclr) begin
       \$1203  = 1'h0;
@@ -11336,7 +11634,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1204  = s03_mode;
     if (sclr) begin
       \$1204  = 1'h0;
@@ -11346,7 +11644,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1205  = s03_ori;
     if (sclr) begin
       \$1205  = 1'h0;
@@ -11356,7 +11654,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1206  = \$222 [22:0];
     if (sclr) begin
       \$1206  = 23'h000000;
@@ -11366,7 +11664,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1207  = \$234 [22:0];
     if (sclr) begin
       \$1207  = 23'h000000;
@@ -11376,7 +11674,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1208  = \$243 [22:0];
     if (sclr) begin
       \$1208  = 23'h000000;
@@ -11386,7 +11684,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1209  = s04_e;
     if (sclr) begin
       \$1209  = 5'h00;
@@ -11396,7 +11694,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1210  = s04_err;
     if (sclr) begin
       \$1210  = 1'h0;
@@ -11406,7 +11704,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1211  = s04_vld;
     if (sclr) begin
       \$1211  = 1'h0;
@@ -11416,7 +11714,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1212  = s04_mode;
     if (sclr) begin
       \$1212  = 1'h0;
@@ -11426,7 +11724,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1213  = s04_ori;
     if (sclr) begin
       \$1213  = 1'h0;
@@ -11436,7 +11734,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1214  = \$255 [22:0];
     if (sclr) begin
       \$1214  = 23'h000000;
@@ -11446,7 +11744,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1215  = \$267 [22:0];
     if (sclr) begin
       \$1215  = 23'h000000;
@@ -11456,7 +11754,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1216  = \$276 [22:0];
     if (sclr) begin
       \$1216  = 23'h000000;
@@ -11466,7 +11764,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1217  = s05_e;
     if (sclr) begin
       \$1217  = 5'h00;
@@ -11476,7 +11774,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1218  = s05_err;
     if (sclr) begin
       \$1218  = 1'h0;
@@ -11486,7 +11784,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1219  = s05_vld;
     if (sclr) begin
       \$1219  = 1'h0;
@@ -11496,7 +11794,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1220  = s05_mode;
     if (sclr) begin
       \$1220  = 1'h0;
@@ -11506,7 +11804,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1221  = s05_ori;
     if (sclr) begin
       \$1221  = 1'h0;
@@ -11516,7 +11814,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1222  = \$288 [22:0];
     if (sclr) begin
       \$1222  = 23'h000000;
@@ -11526,7 +11824,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1223  = \$300 [22:0];
     if (sclr) begin
       \$1223  = 23'h000000;
@@ -11536,7 +11834,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1224  = \$309 [22:0];
     if (sclr) begin
       \$1224  = 23'h000000;
@@ -11546,7 +11844,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1225  = s06_e;
     if (sclr) begin
       \$1225  = 5'h00;
@@ -11556,7 +11854,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1226  = s06_err;
     if (sclr) begin
       \$1226  = 1'h0;
@@ -11566,7 +11864,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1227  = s06_vld;
     if (sclr) begin
       \$1227  = 1'h0;
@@ -11576,7 +11874,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1228  = s06_mode;
     if (sclr) begin
       \$1228  = 1'h0;
@@ -11586,7 +11884,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1229  = s06_ori;
     if (sclr) begin
       \$1229  = 1'h0;
@@ -11596,7 +11894,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1230  = \$321 [22:0];
     if (sclr) begin
       \$1230  = 23'h000000;
@@ -11606,7 +11904,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1231  = \$333 [22:0];
     if (sclr) begin
       \$1231  = 23'h000000;
@@ -11616,7 +11914,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1232  = \$342 [22:0];
     if (sclr) begin
       \$1232  = 23'h000000;
@@ -11626,7 +11924,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1233  = s07_e;
     if (sclr) begin
       \$1233  = 5'h00;
@@ -11636,7 +11934,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1234  = s07_err;
     if (sclr) begin
       \$1234  = 1'h0;
@@ -11646,7 +11944,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1235  = s07_vld;
     if (sclr) begin
       \$1235  = 1'h0;
@@ -11656,7 +11954,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1236  = s07_mode;
     if (sclr) begin
       \$1236  = 1'h0;
@@ -11666,7 +11964,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1237  = s07_ori;
     if (sclr) begin
       \$1237  = 1'h0;
@@ -11676,7 +11974,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1238  = \$354 [22:0];
     if (sclr) begin
       \$1238  = 23'h000000;
@@ -11686,7 +11984,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1239  = \$366 [22:0];
     if (sclr) begin
       \$1239  = 23'h000000;
@@ -11696,7 +11994,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1240  = \$375 [22:0];
     if (sclr) begin
       \$1240  = 23'h000000;
@@ -11706,7 +12004,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1241  = s08_e;
     if (sclr) begin
       \$1241  = 5'h00;
@@ -11716,7 +12014,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1242  = s08_err;
     if (sclr) begin
       \$1242  = 1'h0;
@@ -11726,7 +12024,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1243  = s08_vld;
     if (sclr) begin
       \$1243  = 1'h0;
@@ -11736,7 +12034,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1244  = s08_mode;
     if (sclr) begin
       \$1244  = 1'h0;
@@ -11746,7 +12044,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1245  = s08_ori;
     if (sclr) begin
       \$1245  = 1'h0;
@@ -11756,7 +12054,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1246  = \$387 [22:0];
     if (sclr) begin
       \$1246  = 23'h000000;
@@ -11766,7 +12064,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1247  = \$399 [22:0];
     if (sclr) begin
       \$1247  = 23'h000000;
@@ -11776,7 +12074,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1248  = \$408 [22:0];
     if (sclr) begin
       \$1248  = 23'h000000;
@@ -11786,7 +12084,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1249  = s09_e;
     if (sclr) begin
       \$1249  = 5'h00;
@@ -11796,7 +12094,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1250  = s09_err;
     if (sclr) begin
       \$1250  = 1'h0;
@@ -11806,7 +12104,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1251  = s09_vld;
     if (sclr) begin
       \$1251  = 1'h0;
@@ -11816,7 +12114,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1252  = s09_mode;
     if (sclr) begin
       \$1252  = 1'h0;
@@ -11826,7 +12124,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1253  = s09_ori;
     if (sclr) begin
       \$1253  = 1'h0;
@@ -11836,7 +12134,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1254  = \$420 [22:0];
     if (sclr) begin
       \$1254  = 23'h000000;
@@ -11846,7 +12144,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1255  = \$432 [22:0];
     if (sclr) begin
       \$1255  = 23'h000000;
@@ -11856,7 +12154,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1256  = \$441 [22:0];
     if (sclr) begin
       \$1256  = 23'h000000;
@@ -11866,7 +12164,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1257  = s10_e;
     if (sclr) begin
       \$1257  = 5'h00;
@@ -11876,7 +12174,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1258  = s10_err;
     if (sclr) begin
       \$1258  = 1'h0;
@@ -11886,7 +12184,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1259  = s10_vld;
     if (sclr) begin
       \$1259  = 1'h0;
@@ -11896,7 +12194,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1260  = s10_mode;
     if (sclr) begin
       \$1260  = 1'h0;
@@ -11906,7 +12204,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1261  = s10_ori;
     if (sclr) begin
       \$1261  = 1'h0;
@@ -11916,7 +12214,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1262  = \$453 [22:0];
     if (sclr) begin
       \$1262  = 23'h000000;
@@ -11926,7 +12224,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1263  = \$465 [22:0];
     if (sclr) begin
       \$1263  = 23'h000000;
@@ -11936,7 +12234,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1264  = \$474 [22:0];
     if (sclr) begin
       \$1264  = 23'h000000;
@@ -11946,7 +12244,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1265  = s11_e;
     if (sclr) begin
       \$1265  = 5'h00;
@@ -11956,7 +12254,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1266  = s11_err;
     if (sclr) begin
       \$1266  = 1'h0;
@@ -11966,7 +12264,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1267  = s11_vld;
     if (sclr) begin
       \$1267  = 1'h0;
@@ -11976,7 +12274,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1268  = s11_mode;
     if (sclr) begin
       \$1268  = 1'h0;
@@ -11986,7 +12284,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1269  = s11_ori;
     if (sclr) begin
       \$1269  = 1'h0;
@@ -11996,7 +12294,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1270  = \$486 [22:0];
     if (sclr) begin
       \$1270  = 23'h000000;
@@ -12006,7 +12304,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1271  = \$498 [22:0];
     if (sclr) begin
       \$1271  = 23'h000000;
@@ -12016,7 +12314,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1272  = \$507 [22:0];
     if (sclr) begin
       \$1272  = 23'h000000;
@@ -12026,7 +12324,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1273  = s12_e;
     if (sclr) begin
       \$1273  = 5'h00;
@@ -12036,7 +12334,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1274  = s12_err;
     if (sclr) begin
       \$1274  = 1'h0;
@@ -12046,7 +12344,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1275  = s12_vld;
     if (sclr) begin
       \$1275  = 1'h0;
@@ -12056,7 +12354,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1276  = s12_mode;
     if (sclr) begin
       \$1276  = 1'h0;
@@ -12066,7 +12364,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1277  = s12_ori;
     if (sclr) begin
       \$1277  = 1'h0;
@@ -12076,7 +12374,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1278  = \$519 [22:0];
     if (sclr) begin
       \$1278  = 23'h000000;
@@ -12086,7 +12384,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1279  = \$531 [22:0];
     if (sclr) begin
       \$1279  = 23'h000000;
@@ -12096,7 +12394,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1280  = \$540 [22:0];
     if (sclr) begin
       \$1280  = 23'h000000;
@@ -12106,7 +12404,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1281  = s13_e;
     if (sclr) begin
       \$1281  = 5'h00;
@@ -12116,7 +12414,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1282  = s13_err;
     if (sclr) begin
       \$1282  = 1'h0;
@@ -12126,7 +12424,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1283  = s13_vld;
     if (sclr) begin
       \$1283  = 1'h0;
@@ -12136,7 +12434,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1284  = s13_mode;
     if (sclr) begin
       \$1284  = 1'h0;
@@ -12146,7 +12444,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1285  = s13_ori;
     if (sclr) begin
       \$1285  = 1'h0;
@@ -12156,7 +12454,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1286  = \$552 [22:0];
     if (sclr) begin
       \$1286  = 23'h000000;
@@ -12166,7 +12464,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1287  = \$564 [22:0];
     if (sclr) begin
       \$1287  = 23'h000000;
@@ -12176,7 +12474,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1288  = \$573 [22:0];
     if (sclr) begin
       \$1288  = 23'h000000;
@@ -12186,7 +12484,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1289  = s14_e;
     if (sclr) begin
       \$1289  = 5'h00;
@@ -12196,7 +12494,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1290  = s14_err;
     if (sclr) begin
       \$1290  = 1'h0;
@@ -12206,7 +12504,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1291  = s14_vld;
     if (sclr) begin
       \$1291  = 1'h0;
@@ -12216,7 +12514,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1292  = s14_mode;
     if (sclr) begin
       \$1292  = 1'h0;
@@ -12226,7 +12524,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1293  = s14_ori;
     if (sclr) begin
       \$1293  = 1'h0;
@@ -12236,7 +12534,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1294  = \$585 [22:0];
     if (sclr) begin
       \$1294  = 23'h000000;
@@ -12246,7 +12544,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1295  = \$597 [22:0];
     if (sclr) begin
       \$1295  = 23'h000000;
@@ -12256,7 +12554,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1296  = \$606 [22:0];
     if (sclr) begin
       \$1296  = 23'h000000;
@@ -12266,7 +12564,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1297  = s15_e;
     if (sclr) begin
       \$1297  = 5'h00;
@@ -12276,7 +12574,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1298  = s15_err;
     if (sclr) begin
       \$1298  = 1'h0;
@@ -12286,7 +12584,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1299  = s15_vld;
     if (sclr) begin
       \$1299  = 1'h0;
@@ -12296,7 +12594,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1300  = s15_mode;
     if (sclr) begin
       \$1300  = 1'h0;
@@ -12306,7 +12604,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1301  = s15_ori;
     if (sclr) begin
       \$1301  = 1'h0;
@@ -12316,7 +12614,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1302  = \$618 [22:0];
     if (sclr) begin
       \$1302  = 23'h000000;
@@ -12326,7 +12624,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1303  = \$630 [22:0];
     if (sclr) begin
       \$1303  = 23'h000000;
@@ -12336,7 +12634,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1304  = \$639 [22:0];
     if (sclr) begin
       \$1304  = 23'h000000;
@@ -12346,7 +12644,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1305  = s16_e;
     if (sclr) begin
       \$1305  = 5'h00;
@@ -12356,7 +12654,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1306  = s16_err;
     if (sclr) begin
       \$1306  = 1'h0;
@@ -12366,7 +12664,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1307  = s16_vld;
     if (sclr) begin
       \$1307  = 1'h0;
@@ -12376,7 +12674,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1308  = s16_mode;
     if (sclr) begin
       \$1308  = 1'h0;
@@ -12386,7 +12684,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1309  = s16_ori;
     if (sclr) begin
       \$1309  = 1'h0;
@@ -12396,7 +12694,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1310  = \$651 [22:0];
     if (sclr) begin
       \$1310  = 23'h000000;
@@ -12406,7 +12704,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1311  = \$663 [22:0];
     if (sclr) begin
       \$1311  = 23'h000000;
@@ -12416,7 +12714,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1312  = \$672 [22:0];
     if (sclr) begin
       \$1312  = 23'h000000;
@@ -12426,7 +12724,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1313  = s17_e;
     if (sclr) begin
       \$1313  = 5'h00;
@@ -12436,7 +12734,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1314  = s17_err;
     if (sclr) begin
       \$1314  = 1'h0;
@@ -12446,7 +12744,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1315  = s17_vld;
     if (sclr) begin
       \$1315  = 1'h0;
@@ -12456,7 +12754,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1316  = s17_mode;
     if (sclr) begin
       \$1316  = 1'h0;
@@ -12466,7 +12764,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1317  = s17_ori;
     if (sclr) begin
       \$1317  = 1'h0;
@@ -12476,7 +12774,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1318  = \$674 [17:0];
     if (sclr) begin
       \$1318  = 18'h00000;
@@ -12486,7 +12784,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1319  = op_vy;
     if (sclr) begin
       \$1319  = 18'h00000;
@@ -12496,7 +12794,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1320  = s18_z;
     if (sclr) begin
       \$1320  = 23'h000000;
@@ -12506,7 +12804,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1321  = \$676 ;
     if (sclr) begin
       \$1321  = 1'h0;
@@ -12516,7 +12814,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1322  = s18_vld;
     if (sclr) begin
       \$1322  = 1'h0;
@@ -12526,7 +12824,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1323  = s18_mode;
     if (sclr) begin
       \$1323  = 1'h0;
@@ -12536,7 +12834,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1324  = s18_ori;
     if (sclr) begin
       \$1324  = 1'h0;
@@ -12546,7 +12844,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1325  = \$677 ;
     if (sclr) begin
       \$1325  = 36'h000000000;
@@ -12556,7 +12854,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1326  = \$678 ;
     if (sclr) begin
       \$1326  = 36'h000000000;
@@ -12566,7 +12864,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1327  = op_z;
     if (sclr) begin
       \$1327  = 23'h000000;
@@ -12576,7 +12874,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1328  = op_err;
     if (sclr) begin
       \$1328  = 1'h0;
@@ -12586,7 +12884,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1329  = op_vld;
     if (sclr) begin
       \$1329  = 1'h0;
@@ -12596,7 +12894,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1330  = op_mode;
     if (sclr) begin
       \$1330  = 1'h0;
@@ -12606,7 +12904,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1331  = op_ori;
     if (sclr) begin
       \$1331  = 1'h0;
@@ -12616,7 +12914,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1332  = mul_vld;
     if (sclr) begin
       \$1332  = 1'h0;
@@ -12626,7 +12924,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1333  = \$680 ;
     if (sclr) begin
       \$1333  = 1'h0;
@@ -12636,7 +12934,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1334  = x_out;
     if (mul_vld) begin
       \$1334  = \$1086 [15:0];
@@ -12649,7 +12947,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1335  = y_out;
     if (mul_vld) begin
       \$1335  = \$1097 [15:0];
@@ -12662,7 +12960,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     \$1336  = z_out;
     if (mul_vld) begin
       \$1336  = \$1108 [15:0];
@@ -12675,7 +12973,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     end
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ in_mode, in_ori })
       2'h0:
@@ -12689,7 +12987,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ in_mode, pre_qa, pre_qb })
       3'h0:
@@ -12711,7 +13009,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_y_pos, msr_msb_y_any })
       6'h00:
@@ -12845,7 +13143,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_x_pos, \$933  })
       6'h00:
@@ -12979,7 +13277,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_x_pos, msr_msb_x_any })
       6'h00:
@@ -13113,7 +13411,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_y_pos, \$938  })
       6'h00:
@@ -13247,7 +13545,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ msr_msb_mag_pos, msr_msb_mag_any })
       6'h00:
@@ -13381,7 +13679,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     scl_lnj = 23'h000000;
     casez (msr_j)
       4'h0:
@@ -13407,7 +13705,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ msr_mode, msr_ori })
       2'h0:
@@ -13421,7 +13719,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ s18_mode, s18_ori })
       2'h0:
@@ -13435,7 +13733,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     op_vy = 18'h00000;
     casez ({ s18_mode, s18_ori })
       2'h0:
@@ -13447,7 +13745,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     op_ovy = 1'h0;
     casez ({ s18_mode, s18_ori })
       2'h0:
@@ -13459,7 +13757,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ op_mode, op_ori })
       2'h0:
@@ -13473,7 +13771,7 @@ module \ikcordic_top.cordic (rst, nd, mode, ori, x_in, y_in, z_in, sclr, rdy, er
     endcase
   end
   always @* begin
-    if (\$auto$verilog_backend.cc:2542:dump_module$3 ) begin end
+    if (\$auto$verilog_backend.cc:2542:dump_module$15 ) begin end
     (* full_case = 1 *)
     casez ({ mul_mode, mul_ori })
       2'h0:

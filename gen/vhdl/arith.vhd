@@ -30,13 +30,18 @@ architecture rtl of arith is
   signal err_reg : std_logic := '0';
   signal known : std_logic;
   signal known_eq : std_logic;
+  signal known_eq_2 : std_logic;
   signal known_not : std_logic;
   signal known_reduce_or : std_logic;
+  signal known_reduce_or_2 : std_logic;
   signal over : std_logic;
   signal q_next : unsigned(16 downto 0);
-  signal q_next_add : unsigned(16 downto 0);
-  signal q_next_mux : unsigned(16 downto 0);
-  signal q_next_mux_2 : unsigned(15 downto 0);
+  signal q_next_eq : std_logic;
+  signal q_next_or : std_logic;
+  signal q_other : unsigned(16 downto 0);
+  signal q_other_add : unsigned(16 downto 0);
+  signal q_other_mux : unsigned(16 downto 0);
+  signal q_other_mux_2 : unsigned(15 downto 0);
   signal r_next : unsigned(15 downto 0);
   signal r_next_mux : unsigned(15 downto 0);
   signal r_out_reduce_and : std_logic;
@@ -69,15 +74,15 @@ architecture rtl of arith is
   signal s2_sum_next : unsigned(32 downto 0);
   signal s2_sum_not : unsigned(16 downto 0);
   signal s2_valid : std_logic := '0';
-  signal t1 : std_logic;
+  signal t1 : unsigned(17 downto 0);
   signal t2 : std_logic;
   signal t3 : std_logic;
   signal t4 : std_logic;
   signal t5 : std_logic;
   signal t6 : std_logic;
-  signal t7 : unsigned(16 downto 0);
-  signal t8 : std_logic;
-  signal t9 : std_logic;
+  signal t7 : std_logic;
+  signal t8 : unsigned(16 downto 0);
+  signal t9 : unsigned(15 downto 0);
   signal t10 : std_logic;
   signal t11 : std_logic;
   signal t12 : std_logic;
@@ -85,15 +90,35 @@ architecture rtl of arith is
   signal t14 : std_logic;
   signal t15 : std_logic;
   signal t16 : std_logic;
+  signal t17 : unsigned(18 downto 0);
+  signal total : unsigned(18 downto 0);
+  signal total_not : unsigned(12 downto 0);
+  signal total_or : unsigned(17 downto 0);
+  signal total_or_2 : unsigned(17 downto 0);
   signal wrap_bad : std_logic;
-  signal wrap_bad_gt : std_logic;
-  signal wrap_bad_le : std_logic;
+  signal wrap_bad_add : unsigned(18 downto 0);
+  signal wrap_bad_add_2 : unsigned(18 downto 0);
+  signal wrap_bad_not : std_logic;
+  signal wrap_bad_not_2 : unsigned(7 downto 0);
+  signal wrap_bad_not_3 : unsigned(9 downto 0);
+  signal wrap_bad_or : unsigned(17 downto 0);
+  signal wrap_bad_or_2 : unsigned(17 downto 0);
+  signal wrap_bad_or_3 : unsigned(17 downto 0);
+  signal wrap_bad_or_4 : unsigned(17 downto 0);
   signal wrapped : unsigned(17 downto 0);
   signal wrapped_add : unsigned(17 downto 0);
-  signal wrapped_gt : std_logic;
-  signal wrapped_le : std_logic;
+  signal wrapped_add_2 : unsigned(18 downto 0);
+  signal wrapped_add_3 : unsigned(17 downto 0);
   signal wrapped_mux : unsigned(17 downto 0);
-  signal wrapped_sub : unsigned(17 downto 0);
+  signal wrapped_not : unsigned(11 downto 0);
+  signal wrapped_not_2 : unsigned(4 downto 0);
+  signal wrapped_not_3 : unsigned(5 downto 0);
+  signal wrapped_or : unsigned(16 downto 0);
+  signal wrapped_or_2 : unsigned(16 downto 0);
+  signal wrapped_or_3 : unsigned(17 downto 0);
+  signal wrapped_or_4 : unsigned(17 downto 0);
+  signal wrapped_or_5 : unsigned(16 downto 0);
+  signal wrapped_or_6 : unsigned(16 downto 0);
 begin
   r_out <= signed(r_out_reg);
   rdy <= rdy_reg;
@@ -103,20 +128,58 @@ begin
   -- ==== diff ====
   diff <= unsigned(resize(signed(s0_a), 17)) - unsigned(resize(signed(s0_b), 17));
 
+  -- ==== total ====
+  t9 <= not s0_b;
+  t1 <= unsigned'(s0_a(15) & s0_a(15) & s0_a) and unsigned'(t9(15) & t9(15) & t9);
+  t17 <= unsigned'(s0_a(15) & s0_a(15) & s0_a(15) & s0_a) xor unsigned'(t9(15) & t9(15) & t9(15) &
+        t9);
+  total_not <= not unsigned'(t17(18 downto 14) & t17(11 downto 10) & t17(8 downto 7) &
+        t17(5 downto 2));
+  total_or <= t1 or unsigned'(s0_a(15) & s0_a(15) & s0_a(15 downto 14) & "00" & s0_a(11 downto 10) &
+        "0" & s0_a(8 downto 7) & "0" & s0_a(5 downto 2) & "00");
+  total_or_2 <= total_or or unsigned'(t9(15) & t9(15) & t9(15 downto 14) & "00" & t9(11 downto 10) &
+        "0" & t9(8 downto 7) & "0" & t9(5 downto 2) & "00");
+  total <= unsigned'(total_not(12 downto 8) & t17(13 downto 12) & total_not(7 downto 6) & t17(9) &
+        total_not(5 downto 4) & t17(6) & total_not(3 downto 0) &
+        t17(1 downto 0)) + unsigned'(total_or_2 & "0");
+
   -- ==== wrap ====
-  wrap_bad_gt <= '1' when signed(diff) > signed(unsigned'("01001011011001100")) else '0';
-  wrap_bad_le <= '1' when signed(diff) <= signed(unsigned'("10110100100110100")) else '0';
-  wrap_bad <= wrap_bad_gt or wrap_bad_le;
+  wrap_bad_not_2 <= not unsigned'(t17(15) & t17(12) & t17(10 downto 9) & t17(7 downto 6) &
+        t17(3 downto 2));
+  wrap_bad_not_3 <= not unsigned'(t17(18 downto 16) & t17(14 downto 13) & t17(11) & t17(8) &
+        t17(5 downto 4) & t17(2));
+  wrap_bad_or <= t1 or unsigned'(s0_a(15) & s0_a(15) & "0" & s0_a(14 downto 13) & "0" & s0_a(11) &
+        "00" & s0_a(8) & "00" & s0_a(5 downto 4) & "0" & s0_a(2) & "00");
+  wrap_bad_or_2 <= wrap_bad_or or unsigned'(t9(15) & t9(15) & "0" & t9(14 downto 13) & "0" & t9(11) &
+        "00" & t9(8) & "00" & t9(5 downto 4) & "0" & t9(2) & "00");
+  wrap_bad_add <= unsigned'(wrap_bad_not_3(9 downto 7) & t17(15) & wrap_bad_not_3(6 downto 5) &
+        t17(12) & wrap_bad_not_3(4) & t17(10 downto 9) & wrap_bad_not_3(3) & t17(7 downto 6) &
+        wrap_bad_not_3(2 downto 1) & t17(3) & wrap_bad_not_3(0) &
+        t17(1 downto 0)) + unsigned'(wrap_bad_or_2 & "0");
+  wrap_bad_not <= not wrap_bad_add(18);
+  wrap_bad_or_3 <= t1 or resize(unsigned'(s0_a(15) & "00" & s0_a(12) & "0" & s0_a(10 downto 9) & "0" &
+        s0_a(7 downto 6) & "00" & s0_a(3 downto 2) & "00"), 18);
+  wrap_bad_or_4 <= wrap_bad_or_3 or resize(unsigned'(t9(15) & "00" & t9(12) & "0" & t9(10 downto 9) &
+        "0" & t9(7 downto 6) & "00" & t9(3 downto 2) & "00"), 18);
+  wrap_bad_add_2 <= unsigned'(t17(18 downto 16) & wrap_bad_not_2(7) & t17(14 downto 13) &
+        wrap_bad_not_2(6) & t17(11) & wrap_bad_not_2(5 downto 4) & t17(8) &
+        wrap_bad_not_2(3 downto 2) & t17(5 downto 4) & wrap_bad_not_2(1 downto 0) &
+        t17(1 downto 0)) + unsigned'(wrap_bad_or_4 & "0");
+  wrap_bad <= wrap_bad_not or wrap_bad_add_2(18);
 
   -- ==== known ====
-  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  known_eq <= '1' when s0_op = unsigned'("0111") else '0';
+  known_eq_2 <= '1' when s0_op = unsigned'("0011") else '0';
+  t10 <= '1' when s0_op = unsigned'("1000") else '0';
+  known_reduce_or_2 <= '1' when unsigned'(known_eq & t10) /= 0 else '0';
   t11 <= '1' when s0_op = unsigned'("0110") else '0';
   t12 <= '1' when s0_op = unsigned'("0101") else '0';
   t13 <= '1' when s0_op = unsigned'("0100") else '0';
   t14 <= '1' when s0_op = unsigned'("0010") else '0';
   t15 <= '1' when s0_op = unsigned'("0001") else '0';
   t16 <= '1' when s0_op = 0 else '0';
-  known_reduce_or <= '1' when unsigned'(t16 & t15 & t14 & known_eq & t13 & t12 & t11) /= 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t16 & t15 & t14 & known_eq_2 & t13 & t12 &
+        t11) /= 0 else '0';
   known_not <= not wrap_bad;
   with s0_op select known <=
       '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
@@ -124,34 +187,56 @@ begin
       '0' when others;
 
   -- ==== wrapped ====
-  wrapped_add <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
-  wrapped_gt <= '1' when signed(diff) > signed(unsigned'("00011001001000100")) else '0';
-  wrapped_le <= '1' when signed(diff) <= signed(unsigned'("11100110110111100")) else '0';
-  wrapped_mux <= wrapped_add when wrapped_le = '1' else unsigned'(diff(16) & diff);
-  wrapped_sub <= unsigned(resize(signed(diff), 18)) - unsigned'("000110010010001000");
-  wrapped <= wrapped_sub when wrapped_gt = '1' else wrapped_mux;
+  wrapped_not <= not unsigned'(t17(17 downto 15) & t17(12 downto 11) & t17(9 downto 8) &
+        t17(6 downto 3) & t17(0));
+  wrapped_not_2 <= not unsigned'(t17(13 downto 12) & t17(9) & t17(6) & t17(2));
+  wrapped_not_3 <= not unsigned'(t17(14 downto 13) & t17(10) & t17(7) & t17(3) & t17(0));
+  wrapped_or <= t1(16 downto 0) or unsigned'(s0_a(15) & s0_a(15) & "00" & s0_a(12 downto 11) & "0" &
+        s0_a(9 downto 8) & "0" & s0_a(6 downto 3) & "00" & s0_a(0));
+  wrapped_or_2 <= wrapped_or or unsigned'(t9(15) & t9(15) & "00" & t9(12 downto 11) & "0" &
+        t9(9 downto 8) & "0" & t9(6 downto 3) & "00" & t9(0));
+  wrapped_add <= unsigned'(wrapped_not(11 downto 9) & t17(14 downto 13) & wrapped_not(8 downto 7) &
+        t17(10) & wrapped_not(6 downto 5) & t17(7) & wrapped_not(4 downto 1) & t17(2 downto 1) &
+        wrapped_not(0)) + unsigned'(wrapped_or_2 & "0");
+  wrapped_or_3 <= t1 or resize(unsigned'(s0_a(13 downto 12) & "00" & s0_a(9) & "00" & s0_a(6) &
+        "000" & s0_a(2) & "00"), 18);
+  wrapped_or_4 <= wrapped_or_3 or resize(unsigned'(t9(13 downto 12) & "00" & t9(9) & "00" & t9(6) &
+        "000" & t9(2) & "00"), 18);
+  wrapped_add_2 <= unsigned'(t17(18 downto 14) & wrapped_not_2(4 downto 3) & t17(11 downto 10) &
+        wrapped_not_2(2) & t17(8 downto 7) & wrapped_not_2(1) & t17(5 downto 3) & wrapped_not_2(0) &
+        t17(1 downto 0)) + unsigned'(wrapped_or_4 & "0");
+  wrapped_or_5 <= t1(16 downto 0) or resize(unsigned'(s0_a(14 downto 13) & "00" & s0_a(10) & "00" &
+        s0_a(7) & "000" & s0_a(3) & "00" & s0_a(0)), 17);
+  wrapped_or_6 <= wrapped_or_5 or resize(unsigned'(t9(14 downto 13) & "00" & t9(10) & "00" & t9(7) &
+        "000" & t9(3) & "00" & t9(0)), 17);
+  wrapped_add_3 <= unsigned'(t17(17 downto 15) & wrapped_not_3(5 downto 4) & t17(12 downto 11) &
+        wrapped_not_3(3) & t17(9 downto 8) & wrapped_not_3(2) & t17(6 downto 4) & wrapped_not_3(1) &
+        t17(2 downto 1) & wrapped_not_3(0)) + unsigned'(wrapped_or_6 & "0");
+  wrapped_mux <= wrapped_add_3 when wrapped_add_2(18) = '1' else unsigned'(diff(16) & diff);
+  wrapped <= wrapped_mux when total(18) = '1' else wrapped_add;
 
   -- ==== q ====
-  q_next_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
-  q_next_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
-  t7 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
-  q_next_mux <= t7 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
-  with s0_op select q_next <=
-      wrapped(16 downto 0) when "1000" | "0111",
-      unsigned'(q_next_mux_2(15) & q_next_mux_2) when "0110",
-      q_next_mux when "0101",
+  q_next_eq <= '1' when s0_op = unsigned'("0111") else '0';
+  q_other_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
+  q_other_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
+  t8 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
+  q_other_mux <= t8 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
+  with s0_op select q_other <=
+      unsigned'(q_other_mux_2(15) & q_other_mux_2) when "0110",
+      q_other_mux when "0101",
       unsigned'(s0_c(15) & s0_c) when "0100",
-      t7 when "0010",
+      t8 when "0010",
       diff when "0001",
-      q_next_add when "0000",
+      q_other_add when "0000",
       unsigned'("00000000000000000") when others;
+  q_next_or <= q_next_eq or t10;
+  q_next <= wrapped(16 downto 0) when q_next_or = '1' else q_other;
 
   -- ==== s1 ====
   s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
   s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
   s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
   s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
-  t10 <= '1' when s0_op = unsigned'("1000") else '0';
   s1_bad_next <= not known;
   s1_neg_next <= t10 and wrapped(17);
 
@@ -166,22 +251,20 @@ begin
         "000000000000")), 33));
 
   -- ==== other logic ====
-  t1 <= '1' when unsigned'(s1_valid & ce) = unsigned'("11") else '0';
-  t2 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
-  t3 <= '1' when unsigned'(s0_valid & ce) = unsigned'("11") else '0';
-  t4 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
-  t9 <= '1' when s0_op = unsigned'("0111") else '0';
-  t8 <= '1' when unsigned'(t9 & t10) /= 0 else '0';
+  t2 <= '1' when unsigned'(s1_valid & ce) = unsigned'("11") else '0';
+  t3 <= '1' when unsigned'(ce & nd) = unsigned'("11") else '0';
+  t4 <= '1' when unsigned'(s0_valid & ce) = unsigned'("11") else '0';
+  t5 <= '1' when unsigned'(rst & sclr) /= 0 else '0';
 
   -- ==== over ====
-  t5 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t6 <= '1' when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  over <= '1' when t5 = '1' else t6;
+  t6 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t7 <= '1' when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  over <= '1' when t6 = '1' else t7;
 
   -- ==== r ====
   r_out_reduce_and <= '1' when unsigned'(s2_valid & ce) = unsigned'("11") else '0';
-  r_next_mux <= unsigned'("1000000000000000") when t6 = '1' else s2_sum(27 downto 12);
-  r_next <= unsigned'("0111111111111111") when t5 = '1' else r_next_mux;
+  r_next_mux <= unsigned'("1000000000000000") when t7 = '1' else s2_sum(27 downto 12);
+  r_next <= unsigned'("0111111111111111") when t6 = '1' else r_next_mux;
   r_out_reg_next <= unsigned'("0000000000000000") when s2_bad = '1' else r_next;
 
   -- ==== err ====
@@ -191,7 +274,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t4 = '1' then
+      if t5 = '1' then
         err_reg <= '0';
         rdy_reg <= '0';
         s0_valid <= '0';
@@ -210,7 +293,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t4 = '1' then
+      if t5 = '1' then
         r_out_reg <= "0000000000000000";
       elsif r_out_reduce_and = '1' then
         r_out_reg <= r_out_reg_next;
@@ -221,10 +304,10 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t4 = '1' then
+      if t5 = '1' then
         s2_bad <= '0';
         s2_sum <= "000000000000000000000000000000000";
-      elsif t1 = '1' then
+      elsif t2 = '1' then
         s2_bad <= s1_bad;
         s2_sum <= s2_sum_next;
       end if;
@@ -234,12 +317,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t4 = '1' then
+      if t5 = '1' then
         s0_a <= "0000000000000000";
         s0_b <= "0000000000000000";
         s0_c <= "0000000000000000";
         s0_op <= "0000";
-      elsif t2 = '1' then
+      elsif t3 = '1' then
         s0_a <= unsigned(a_in);
         s0_b <= unsigned(b_in);
         s0_c <= unsigned(c_in);
@@ -251,13 +334,13 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t4 = '1' then
+      if t5 = '1' then
         s1_bad <= '0';
         s1_neg <= '0';
         s1_p <= "00000000000000000000000000000000";
         s1_q <= "00000000000000000";
         s1_use_p <= '0';
-      elsif t3 = '1' then
+      elsif t4 = '1' then
         s1_bad <= s1_bad_next;
         s1_neg <= s1_neg_next;
         s1_p <= s1_p_next;

@@ -29,13 +29,18 @@ architecture rtl of ikcordic_top_arith is
   signal err_reg : std_logic := '0';
   signal known : std_logic;
   signal known_eq : std_logic;
+  signal known_eq_2 : std_logic;
   signal known_not : std_logic;
   signal known_reduce_or : std_logic;
+  signal known_reduce_or_2 : std_logic;
   signal over : std_logic;
   signal q_next : unsigned(16 downto 0);
-  signal q_next_add : unsigned(16 downto 0);
-  signal q_next_mux : unsigned(16 downto 0);
-  signal q_next_mux_2 : unsigned(15 downto 0);
+  signal q_next_eq : std_logic;
+  signal q_next_or : std_logic;
+  signal q_other : unsigned(16 downto 0);
+  signal q_other_add : unsigned(16 downto 0);
+  signal q_other_mux : unsigned(16 downto 0);
+  signal q_other_mux_2 : unsigned(15 downto 0);
   signal r_next : unsigned(15 downto 0);
   signal r_next_mux : unsigned(15 downto 0);
   signal r_out_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -67,12 +72,12 @@ architecture rtl of ikcordic_top_arith is
   signal s2_sum_next : unsigned(32 downto 0);
   signal s2_sum_not : unsigned(16 downto 0);
   signal s2_valid : std_logic := '0';
-  signal t1 : std_logic;
+  signal t1 : unsigned(17 downto 0);
   signal t2 : std_logic;
   signal t3 : std_logic;
-  signal t4 : unsigned(16 downto 0);
-  signal t5 : std_logic;
-  signal t6 : std_logic;
+  signal t4 : std_logic;
+  signal t5 : unsigned(16 downto 0);
+  signal t6 : unsigned(15 downto 0);
   signal t7 : std_logic;
   signal t8 : std_logic;
   signal t9 : std_logic;
@@ -80,15 +85,35 @@ architecture rtl of ikcordic_top_arith is
   signal t11 : std_logic;
   signal t12 : std_logic;
   signal t13 : std_logic;
+  signal t14 : unsigned(18 downto 0);
+  signal total : unsigned(18 downto 0);
+  signal total_not : unsigned(12 downto 0);
+  signal total_or : unsigned(17 downto 0);
+  signal total_or_2 : unsigned(17 downto 0);
   signal wrap_bad : std_logic;
-  signal wrap_bad_gt : std_logic;
-  signal wrap_bad_le : std_logic;
+  signal wrap_bad_add : unsigned(18 downto 0);
+  signal wrap_bad_add_2 : unsigned(18 downto 0);
+  signal wrap_bad_not : std_logic;
+  signal wrap_bad_not_2 : unsigned(7 downto 0);
+  signal wrap_bad_not_3 : unsigned(9 downto 0);
+  signal wrap_bad_or : unsigned(17 downto 0);
+  signal wrap_bad_or_2 : unsigned(17 downto 0);
+  signal wrap_bad_or_3 : unsigned(17 downto 0);
+  signal wrap_bad_or_4 : unsigned(17 downto 0);
   signal wrapped : unsigned(17 downto 0);
   signal wrapped_add : unsigned(17 downto 0);
-  signal wrapped_gt : std_logic;
-  signal wrapped_le : std_logic;
+  signal wrapped_add_2 : unsigned(18 downto 0);
+  signal wrapped_add_3 : unsigned(17 downto 0);
   signal wrapped_mux : unsigned(17 downto 0);
-  signal wrapped_sub : unsigned(17 downto 0);
+  signal wrapped_not : unsigned(11 downto 0);
+  signal wrapped_not_2 : unsigned(4 downto 0);
+  signal wrapped_not_3 : unsigned(5 downto 0);
+  signal wrapped_or : unsigned(16 downto 0);
+  signal wrapped_or_2 : unsigned(16 downto 0);
+  signal wrapped_or_3 : unsigned(17 downto 0);
+  signal wrapped_or_4 : unsigned(17 downto 0);
+  signal wrapped_or_5 : unsigned(16 downto 0);
+  signal wrapped_or_6 : unsigned(16 downto 0);
 begin
   r_out <= signed(r_out_reg);
   err <= err_reg;
@@ -98,20 +123,60 @@ begin
   -- ==== diff ====
   diff <= unsigned(resize(signed(s0_a), 17)) - unsigned(resize(signed(s0_b), 17));
 
+  -- ==== other logic ====
+  t2 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
+
+  -- ==== total ====
+  t6 <= not s0_b;
+  t1 <= unsigned'(s0_a(15) & s0_a(15) & s0_a) and unsigned'(t6(15) & t6(15) & t6);
+  t14 <= unsigned'(s0_a(15) & s0_a(15) & s0_a(15) & s0_a) xor unsigned'(t6(15) & t6(15) & t6(15) &
+        t6);
+  total_not <= not unsigned'(t14(18 downto 14) & t14(11 downto 10) & t14(8 downto 7) &
+        t14(5 downto 2));
+  total_or <= t1 or unsigned'(s0_a(15) & s0_a(15) & s0_a(15 downto 14) & "00" & s0_a(11 downto 10) &
+        "0" & s0_a(8 downto 7) & "0" & s0_a(5 downto 2) & "00");
+  total_or_2 <= total_or or unsigned'(t6(15) & t6(15) & t6(15 downto 14) & "00" & t6(11 downto 10) &
+        "0" & t6(8 downto 7) & "0" & t6(5 downto 2) & "00");
+  total <= unsigned'(total_not(12 downto 8) & t14(13 downto 12) & total_not(7 downto 6) & t14(9) &
+        total_not(5 downto 4) & t14(6) & total_not(3 downto 0) &
+        t14(1 downto 0)) + unsigned'(total_or_2 & "0");
+
   -- ==== wrap ====
-  wrap_bad_gt <= '1' when signed(diff) > signed(unsigned'("01001011011001100")) else '0';
-  wrap_bad_le <= '1' when signed(diff) <= signed(unsigned'("10110100100110100")) else '0';
-  wrap_bad <= wrap_bad_gt or wrap_bad_le;
+  wrap_bad_not_2 <= not unsigned'(t14(15) & t14(12) & t14(10 downto 9) & t14(7 downto 6) &
+        t14(3 downto 2));
+  wrap_bad_not_3 <= not unsigned'(t14(18 downto 16) & t14(14 downto 13) & t14(11) & t14(8) &
+        t14(5 downto 4) & t14(2));
+  wrap_bad_or <= t1 or unsigned'(s0_a(15) & s0_a(15) & "0" & s0_a(14 downto 13) & "0" & s0_a(11) &
+        "00" & s0_a(8) & "00" & s0_a(5 downto 4) & "0" & s0_a(2) & "00");
+  wrap_bad_or_2 <= wrap_bad_or or unsigned'(t6(15) & t6(15) & "0" & t6(14 downto 13) & "0" & t6(11) &
+        "00" & t6(8) & "00" & t6(5 downto 4) & "0" & t6(2) & "00");
+  wrap_bad_add <= unsigned'(wrap_bad_not_3(9 downto 7) & t14(15) & wrap_bad_not_3(6 downto 5) &
+        t14(12) & wrap_bad_not_3(4) & t14(10 downto 9) & wrap_bad_not_3(3) & t14(7 downto 6) &
+        wrap_bad_not_3(2 downto 1) & t14(3) & wrap_bad_not_3(0) &
+        t14(1 downto 0)) + unsigned'(wrap_bad_or_2 & "0");
+  wrap_bad_not <= not wrap_bad_add(18);
+  wrap_bad_or_3 <= t1 or resize(unsigned'(s0_a(15) & "00" & s0_a(12) & "0" & s0_a(10 downto 9) & "0" &
+        s0_a(7 downto 6) & "00" & s0_a(3 downto 2) & "00"), 18);
+  wrap_bad_or_4 <= wrap_bad_or_3 or resize(unsigned'(t6(15) & "00" & t6(12) & "0" & t6(10 downto 9) &
+        "0" & t6(7 downto 6) & "00" & t6(3 downto 2) & "00"), 18);
+  wrap_bad_add_2 <= unsigned'(t14(18 downto 16) & wrap_bad_not_2(7) & t14(14 downto 13) &
+        wrap_bad_not_2(6) & t14(11) & wrap_bad_not_2(5 downto 4) & t14(8) &
+        wrap_bad_not_2(3 downto 2) & t14(5 downto 4) & wrap_bad_not_2(1 downto 0) &
+        t14(1 downto 0)) + unsigned'(wrap_bad_or_4 & "0");
+  wrap_bad <= wrap_bad_not or wrap_bad_add_2(18);
 
   -- ==== known ====
-  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  known_eq <= '1' when s0_op = unsigned'("0111") else '0';
+  known_eq_2 <= '1' when s0_op = unsigned'("0011") else '0';
+  t7 <= '1' when s0_op = unsigned'("1000") else '0';
+  known_reduce_or_2 <= '1' when unsigned'(known_eq & t7) /= 0 else '0';
   t8 <= '1' when s0_op = unsigned'("0110") else '0';
   t9 <= '1' when s0_op = unsigned'("0101") else '0';
   t10 <= '1' when s0_op = unsigned'("0100") else '0';
   t11 <= '1' when s0_op = unsigned'("0010") else '0';
   t12 <= '1' when s0_op = unsigned'("0001") else '0';
   t13 <= '1' when s0_op = 0 else '0';
-  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq & t10 & t9 & t8) /= 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq_2 & t10 & t9 & t8) /= 0 else '0';
   known_not <= not wrap_bad;
   with s0_op select known <=
       '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
@@ -119,34 +184,56 @@ begin
       '0' when others;
 
   -- ==== wrapped ====
-  wrapped_add <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
-  wrapped_gt <= '1' when signed(diff) > signed(unsigned'("00011001001000100")) else '0';
-  wrapped_le <= '1' when signed(diff) <= signed(unsigned'("11100110110111100")) else '0';
-  wrapped_mux <= wrapped_add when wrapped_le = '1' else unsigned'(diff(16) & diff);
-  wrapped_sub <= unsigned(resize(signed(diff), 18)) - unsigned'("000110010010001000");
-  wrapped <= wrapped_sub when wrapped_gt = '1' else wrapped_mux;
+  wrapped_not <= not unsigned'(t14(17 downto 15) & t14(12 downto 11) & t14(9 downto 8) &
+        t14(6 downto 3) & t14(0));
+  wrapped_not_2 <= not unsigned'(t14(13 downto 12) & t14(9) & t14(6) & t14(2));
+  wrapped_not_3 <= not unsigned'(t14(14 downto 13) & t14(10) & t14(7) & t14(3) & t14(0));
+  wrapped_or <= t1(16 downto 0) or unsigned'(s0_a(15) & s0_a(15) & "00" & s0_a(12 downto 11) & "0" &
+        s0_a(9 downto 8) & "0" & s0_a(6 downto 3) & "00" & s0_a(0));
+  wrapped_or_2 <= wrapped_or or unsigned'(t6(15) & t6(15) & "00" & t6(12 downto 11) & "0" &
+        t6(9 downto 8) & "0" & t6(6 downto 3) & "00" & t6(0));
+  wrapped_add <= unsigned'(wrapped_not(11 downto 9) & t14(14 downto 13) & wrapped_not(8 downto 7) &
+        t14(10) & wrapped_not(6 downto 5) & t14(7) & wrapped_not(4 downto 1) & t14(2 downto 1) &
+        wrapped_not(0)) + unsigned'(wrapped_or_2 & "0");
+  wrapped_or_3 <= t1 or resize(unsigned'(s0_a(13 downto 12) & "00" & s0_a(9) & "00" & s0_a(6) &
+        "000" & s0_a(2) & "00"), 18);
+  wrapped_or_4 <= wrapped_or_3 or resize(unsigned'(t6(13 downto 12) & "00" & t6(9) & "00" & t6(6) &
+        "000" & t6(2) & "00"), 18);
+  wrapped_add_2 <= unsigned'(t14(18 downto 14) & wrapped_not_2(4 downto 3) & t14(11 downto 10) &
+        wrapped_not_2(2) & t14(8 downto 7) & wrapped_not_2(1) & t14(5 downto 3) & wrapped_not_2(0) &
+        t14(1 downto 0)) + unsigned'(wrapped_or_4 & "0");
+  wrapped_or_5 <= t1(16 downto 0) or resize(unsigned'(s0_a(14 downto 13) & "00" & s0_a(10) & "00" &
+        s0_a(7) & "000" & s0_a(3) & "00" & s0_a(0)), 17);
+  wrapped_or_6 <= wrapped_or_5 or resize(unsigned'(t6(14 downto 13) & "00" & t6(10) & "00" & t6(7) &
+        "000" & t6(3) & "00" & t6(0)), 17);
+  wrapped_add_3 <= unsigned'(t14(17 downto 15) & wrapped_not_3(5 downto 4) & t14(12 downto 11) &
+        wrapped_not_3(3) & t14(9 downto 8) & wrapped_not_3(2) & t14(6 downto 4) & wrapped_not_3(1) &
+        t14(2 downto 1) & wrapped_not_3(0)) + unsigned'(wrapped_or_6 & "0");
+  wrapped_mux <= wrapped_add_3 when wrapped_add_2(18) = '1' else unsigned'(diff(16) & diff);
+  wrapped <= wrapped_mux when total(18) = '1' else wrapped_add;
 
   -- ==== q ====
-  q_next_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
-  q_next_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
-  t4 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
-  q_next_mux <= t4 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
-  with s0_op select q_next <=
-      wrapped(16 downto 0) when "1000" | "0111",
-      unsigned'(q_next_mux_2(15) & q_next_mux_2) when "0110",
-      q_next_mux when "0101",
+  q_next_eq <= '1' when s0_op = unsigned'("0111") else '0';
+  q_other_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
+  q_other_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
+  t5 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
+  q_other_mux <= t5 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
+  with s0_op select q_other <=
+      unsigned'(q_other_mux_2(15) & q_other_mux_2) when "0110",
+      q_other_mux when "0101",
       unsigned'(s0_c(15) & s0_c) when "0100",
-      t4 when "0010",
+      t5 when "0010",
       diff when "0001",
-      q_next_add when "0000",
+      q_other_add when "0000",
       unsigned'("00000000000000000") when others;
+  q_next_or <= q_next_eq or t7;
+  q_next <= wrapped(16 downto 0) when q_next_or = '1' else q_other;
 
   -- ==== s1 ====
   s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
   s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
   s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
   s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
-  t7 <= '1' when s0_op = unsigned'("1000") else '0';
   s1_bad_next <= not known;
   s1_neg_next <= t7 and wrapped(17);
 
@@ -160,29 +247,24 @@ begin
   s2_sum_next <= s2_sum_add_2 + unsigned(resize(signed(unsigned'("0" & s1_neg &
         "000000000000")), 33));
 
-  -- ==== other logic ====
-  t1 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
-  t6 <= '1' when s0_op = unsigned'("0111") else '0';
-  t5 <= '1' when unsigned'(t6 & t7) /= 0 else '0';
-
   -- ==== over ====
-  t2 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t3 <= '1' when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  over <= '1' when t2 = '1' else t3;
+  t3 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t4 <= '1' when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  over <= '1' when t3 = '1' else t4;
 
   -- ==== err ====
   err_or <= s2_bad or over;
   err_and <= s2_valid and err_or;
 
   -- ==== r ====
-  r_next_mux <= unsigned'("1000000000000000") when t3 = '1' else s2_sum(27 downto 12);
-  r_next <= unsigned'("0111111111111111") when t2 = '1' else r_next_mux;
+  r_next_mux <= unsigned'("1000000000000000") when t4 = '1' else s2_sum(27 downto 12);
+  r_next <= unsigned'("0111111111111111") when t3 = '1' else r_next_mux;
   r_out_reg_next <= unsigned'("0000000000000000") when s2_bad = '1' else r_next;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         s0_a <= "0000000000000000";
         s0_b <= "0000000000000000";
         s0_c <= "0000000000000000";
@@ -199,7 +281,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         s1_bad <= '0';
         s1_neg <= '0';
         s1_p <= "00000000000000000000000000000000";
@@ -218,7 +300,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         s2_bad <= '0';
         s2_sum <= "000000000000000000000000000000000";
       elsif s1_valid = '1' then
@@ -231,7 +313,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         r_out_reg <= "0000000000000000";
       elsif s2_valid = '1' then
         r_out_reg <= r_out_reg_next;
@@ -242,7 +324,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         err_reg <= '0';
         rdy_reg <= '0';
         s0_valid <= '0';
@@ -1450,10 +1532,10 @@ architecture rtl of ikcordic_top_cordic is
   signal t144 : std_logic;
   signal t145 : std_logic;
   signal t146 : std_logic;
-  signal t147 : unsigned(5 downto 0);
-  signal t148 : unsigned(3 downto 0);
+  signal t147 : std_logic;
+  signal t148 : unsigned(5 downto 0);
   signal t149 : unsigned(3 downto 0);
-  signal t150 : std_logic;
+  signal t150 : unsigned(3 downto 0);
   signal t151 : std_logic;
   signal t152 : std_logic;
   signal t153 : std_logic;
@@ -1533,31 +1615,31 @@ begin
       unsigned'("00000000000000000000000") when pre_zc_reduce_or = '1' else
       unsigned'("00000011001001000100000");
   pre_zr <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zc;
-  t107 <= not in_ori;
-  t68 <= in_mode and t107;
-  pre_x_mux_2 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
-  t108 <= not in_mode;
-  pre_x_and <= t108 and pre_qa;
+  t91 <= not in_ori;
+  t25 <= in_mode and t91;
+  pre_x_mux_2 <= unsigned'("0000000000000000") when t25 = '1' else in_y;
+  t92 <= not in_mode;
+  pre_x_and <= t92 and pre_qa;
   pre_x_mux <= pre_nx when pre_x_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_and <= t108 and pre_y_not;
+  pre_y_and <= t92 and pre_y_not;
   pre_y_mux <= pre_nx when pre_y_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_mux_2 <= unsigned'("00000000000000000") when t68 = '1' else pre_y_mux;
-  t67 <= t108 and pre_qb;
-  pre_x_mux_3 <= unsigned'("11") when t67 = '1' else unsigned'("00");
+  pre_y_mux_2 <= unsigned'("00000000000000000") when t25 = '1' else pre_y_mux;
+  t24 <= t92 and pre_qb;
+  pre_x_mux_3 <= unsigned'("11") when t24 = '1' else unsigned'("00");
   pre_x_xor <= pre_x_mux_2 xor unsigned'(pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3);
   pre_x_add <= unsigned(resize(signed(unsigned'(pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t67)), 19));
-  t150 <= in_ori when in_mode = '1' else pre_qa;
-  pre_y_mux_3 <= unsigned'("11") when t150 = '1' else unsigned'("00");
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t24)), 19));
+  t147 <= in_ori when in_mode = '1' else pre_qa;
+  pre_y_mux_3 <= unsigned'("11") when t147 = '1' else unsigned'("00");
   pre_y_xor <= in_y xor unsigned'(pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3);
   pre_y_add <= unsigned(resize(signed(unsigned'(pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t150)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t147)), 19));
 
   -- ==== msr ====
   msr_cv_not <= not pre_mode;
@@ -1568,148 +1650,40 @@ begin
   msr_mag_not_2 <= not pre_y(16 downto 0);
   msr_mag_mux_2 <= msr_mag_not_2 when pre_y(17) = '1' else pre_y(16 downto 0);
   msr_mag <= msr_mag_mux or msr_mag_mux_2;
-  msr_msb_mag_any_or_2 <= msr_mag(0) or msr_mag(1);
+  msr_msb_mag_any_or <= msr_mag(0) or msr_mag(1);
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t86 <= not pre_err;
-  msr_cv <= msr_cv_and and t86;
-  msr_hv <= msr_hv_and and t86;
-  t9 <= msr_hv and msr_u_smaller;
-  msr_x_next <= pre_y when t9 = '1' else pre_x;
-  msr_y_next <= pre_x when t9 = '1' else pre_y;
-  t109 <= msr_mag(8) or msr_mag(9);
-  t112 <= msr_mag(12) or msr_mag(13);
-  t114 <= msr_mag(14) or msr_mag(15);
-  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t114 = '1' else unsigned'("0" & msr_mag(13));
+  t93 <= not pre_err;
+  msr_cv <= msr_cv_and and t93;
+  msr_hv <= msr_hv_and and t93;
+  t26 <= msr_hv and msr_u_smaller;
+  msr_x_next <= pre_y when t26 = '1' else pre_x;
+  msr_y_next <= pre_x when t26 = '1' else pre_y;
+  t109 <= pre_x(8) or pre_x(9);
+  t112 <= pre_x(12) or pre_x(13);
+  t114 <= pre_x(14) or pre_x(15);
+  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t114 = '1' else unsigned'("0" & pre_x(13));
   t113 <= t112 or t114;
-  t115 <= msr_mag(10) or msr_mag(11);
-  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t115 = '1' else unsigned'("0" &
-        msr_mag(9));
-  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t113 = '1' else unsigned'("0" &
-        msr_msb_mag_mux_2);
+  t115 <= pre_x(10) or pre_x(11);
+  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t115 = '1' else unsigned'("0" & pre_x(9));
+  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t113 = '1' else unsigned'("0" &
+        msr_msb_x_mux_2);
   t110 <= t109 or t115;
   t111 <= t110 or t113;
-  t116 <= msr_mag(4) or msr_mag(5);
-  t118 <= msr_mag(6) or msr_mag(7);
-  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t118 = '1' else unsigned'("0" & msr_mag(5));
+  t116 <= pre_x(4) or pre_x(5);
+  t118 <= pre_x(6) or pre_x(7);
+  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t118 = '1' else unsigned'("0" & pre_x(5));
   t117 <= t116 or t118;
-  t119 <= msr_mag(2) or msr_mag(3);
-  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t119;
-  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t117;
-  msr_msb_mag_any_or <= msr_msb_mag_any_or_4 or t111;
-  msr_msb_mag_any <= msr_msb_mag_any_or or msr_mag(16);
-  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t119 = '1' else unsigned'("0" & msr_mag(1));
-  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t117 = '1' else unsigned'("0" &
-        msr_msb_mag_mux_5);
-  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t111 = '1' else unsigned'("0" &
-        msr_msb_mag_mux_6);
-  msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
-        msr_msb_mag_mux_7);
-  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("111111") else '0';
-  msr_kc_eq_2 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111101") else '0';
-  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111011") else '0';
-  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("111001") else '0';
-  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110111") else '0';
-  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110101") else '0';
-  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110011") else '0';
-  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("110001") else '0';
-  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101111") else '0';
-  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101101") else '0';
-  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101011") else '0';
-  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("101001") else '0';
-  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100111") else '0';
-  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100101") else '0';
-  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100011") else '0';
-  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("100001") else '0';
-  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011111") else '0';
-  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011101") else '0';
-  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011011") else '0';
-  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("011001") else '0';
-  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010111") else '0';
-  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010101") else '0';
-  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010011") else '0';
-  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("010001") else '0';
-  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001111") else '0';
-  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001101") else '0';
-  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001011") else '0';
-  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("001001") else '0';
-  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000111") else '0';
-  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000101") else '0';
-  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
-        msr_msb_mag_any) = unsigned'("000011") else '0';
-  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
-        msr_kc_eq_14 & msr_kc_eq_13 & msr_kc_eq_12 & msr_kc_eq_11 & msr_kc_eq_10 & msr_kc_eq_9 &
-        msr_kc_eq_8 & msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 & msr_kc_eq_3 &
-        msr_kc_eq_2 & msr_kc_eq) /= 0 else '0';
-  msr_kc <= unsigned'("1101") when msr_kc_eq_31 = '1' else
-      unsigned'("1100") when msr_kc_eq_30 = '1' else
-      unsigned'("1011") when msr_kc_eq_29 = '1' else
-      unsigned'("1010") when msr_kc_eq_28 = '1' else
-      unsigned'("1001") when msr_kc_eq_27 = '1' else
-      unsigned'("1000") when msr_kc_eq_26 = '1' else
-      unsigned'("0111") when msr_kc_eq_25 = '1' else
-      unsigned'("0110") when msr_kc_eq_24 = '1' else
-      unsigned'("0101") when msr_kc_eq_23 = '1' else
-      unsigned'("0100") when msr_kc_eq_22 = '1' else
-      unsigned'("0011") when msr_kc_eq_21 = '1' else
-      unsigned'("0010") when msr_kc_eq_20 = '1' else
-      unsigned'("0001") when msr_kc_eq_19 = '1' else
-      unsigned'("0000") when msr_kc_reduce_or = '1' else
-      unsigned'("1110");
-  t120 <= pre_x(8) or pre_x(9);
-  t123 <= pre_x(12) or pre_x(13);
-  t125 <= pre_x(14) or pre_x(15);
-  msr_msb_x_mux <= unsigned'("1" & pre_x(15)) when t125 = '1' else unsigned'("0" & pre_x(13));
-  t124 <= t123 or t125;
-  t126 <= pre_x(10) or pre_x(11);
-  msr_msb_x_mux_2 <= unsigned'("1" & pre_x(11)) when t126 = '1' else unsigned'("0" & pre_x(9));
-  msr_msb_x_mux_3 <= unsigned'("1" & msr_msb_x_mux) when t124 = '1' else unsigned'("0" &
-        msr_msb_x_mux_2);
-  t121 <= t120 or t126;
-  t122 <= t121 or t124;
-  t127 <= pre_x(4) or pre_x(5);
-  t129 <= pre_x(6) or pre_x(7);
-  msr_msb_x_mux_4 <= unsigned'("1" & pre_x(7)) when t129 = '1' else unsigned'("0" & pre_x(5));
-  t128 <= t127 or t129;
-  t130 <= pre_x(2) or pre_x(3);
-  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t130;
-  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t128;
-  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t122;
+  t119 <= pre_x(2) or pre_x(3);
+  msr_msb_x_any_or_2 <= msr_msb_x_any_or or t119;
+  msr_msb_x_any_or_3 <= msr_msb_x_any_or_2 or t117;
+  msr_msb_x_any_or_4 <= msr_msb_x_any_or_3 or t111;
   msr_msb_x_any <= msr_msb_x_any_or_4 or pre_x(16);
-  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t130 = '1' else unsigned'("0" & pre_x(1));
-  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t128 = '1' else unsigned'("0" &
+  msr_msb_x_mux_5 <= unsigned'("1" & pre_x(3)) when t119 = '1' else unsigned'("0" & pre_x(1));
+  msr_msb_x_mux_6 <= unsigned'("1" & msr_msb_x_mux_4) when t117 = '1' else unsigned'("0" &
         msr_msb_x_mux_5);
-  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t122 = '1' else unsigned'("0" &
+  msr_msb_x_mux_7 <= unsigned'("1" & msr_msb_x_mux_3) when t111 = '1' else unsigned'("0" &
         msr_msb_x_mux_6);
   msr_msb_x_pos <= unsigned'("10000") when pre_x(16) = '1' else unsigned'("0" & msr_msb_x_mux_7);
   msr_d_xy_not <= not msr_msb_x_pos;
@@ -1794,30 +1768,30 @@ begin
       unsigned'("0001") when msr_kh_yx_eq_18 = '1' else
       unsigned'("0000") when msr_kh_yx_reduce_or = '1' else
       unsigned'("1111");
-  t131 <= pre_y(8) or pre_y(9);
-  t134 <= pre_y(12) or pre_y(13);
-  t136 <= pre_y(14) or pre_y(15);
-  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t136 = '1' else unsigned'("0" & pre_y(13));
-  t135 <= t134 or t136;
-  t137 <= pre_y(10) or pre_y(11);
-  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t137 = '1' else unsigned'("0" & pre_y(9));
-  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t135 = '1' else unsigned'("0" &
+  t120 <= pre_y(8) or pre_y(9);
+  t123 <= pre_y(12) or pre_y(13);
+  t125 <= pre_y(14) or pre_y(15);
+  msr_msb_y_mux <= unsigned'("1" & pre_y(15)) when t125 = '1' else unsigned'("0" & pre_y(13));
+  t124 <= t123 or t125;
+  t126 <= pre_y(10) or pre_y(11);
+  msr_msb_y_mux_2 <= unsigned'("1" & pre_y(11)) when t126 = '1' else unsigned'("0" & pre_y(9));
+  msr_msb_y_mux_3 <= unsigned'("1" & msr_msb_y_mux) when t124 = '1' else unsigned'("0" &
         msr_msb_y_mux_2);
-  t132 <= t131 or t137;
-  t133 <= t132 or t135;
-  t138 <= pre_y(4) or pre_y(5);
-  t140 <= pre_y(6) or pre_y(7);
-  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t140 = '1' else unsigned'("0" & pre_y(5));
-  t139 <= t138 or t140;
-  t141 <= pre_y(2) or pre_y(3);
-  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t141;
-  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t139;
-  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t133;
+  t121 <= t120 or t126;
+  t122 <= t121 or t124;
+  t127 <= pre_y(4) or pre_y(5);
+  t129 <= pre_y(6) or pre_y(7);
+  msr_msb_y_mux_4 <= unsigned'("1" & pre_y(7)) when t129 = '1' else unsigned'("0" & pre_y(5));
+  t128 <= t127 or t129;
+  t130 <= pre_y(2) or pre_y(3);
+  msr_msb_y_any_or_2 <= msr_msb_y_any_or or t130;
+  msr_msb_y_any_or_3 <= msr_msb_y_any_or_2 or t128;
+  msr_msb_y_any_or_4 <= msr_msb_y_any_or_3 or t122;
   msr_msb_y_any <= msr_msb_y_any_or_4 or pre_y(16);
-  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t141 = '1' else unsigned'("0" & pre_y(1));
-  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t139 = '1' else unsigned'("0" &
+  msr_msb_y_mux_5 <= unsigned'("1" & pre_y(3)) when t130 = '1' else unsigned'("0" & pre_y(1));
+  msr_msb_y_mux_6 <= unsigned'("1" & msr_msb_y_mux_4) when t128 = '1' else unsigned'("0" &
         msr_msb_y_mux_5);
-  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t133 = '1' else unsigned'("0" &
+  msr_msb_y_mux_7 <= unsigned'("1" & msr_msb_y_mux_3) when t122 = '1' else unsigned'("0" &
         msr_msb_y_mux_6);
   msr_msb_y_pos <= unsigned'("10000") when pre_y(16) = '1' else unsigned'("0" & msr_msb_y_mux_7);
   msr_d_xy <= unsigned(resize(signed(unsigned'("0" &
@@ -1910,73 +1884,181 @@ begin
       unsigned'("0000") when msr_kh_xy_reduce_or = '1' else
       unsigned'("1111");
   msr_k_mux <= msr_kh_xy when msr_u_smaller = '1' else msr_kh_yx;
-  t148 <= msr_kc when msr_cv = '1' else unsigned'("0000");
-  msr_k_next <= msr_k_mux when msr_hv = '1' else t148;
-  t151 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t87 <= not t151;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t87) = unsigned'("000001") else '0';
+  t131 <= msr_mag(8) or msr_mag(9);
+  t134 <= msr_mag(12) or msr_mag(13);
+  t136 <= msr_mag(14) or msr_mag(15);
+  msr_msb_mag_mux <= unsigned'("1" & msr_mag(15)) when t136 = '1' else unsigned'("0" & msr_mag(13));
+  t135 <= t134 or t136;
+  t137 <= msr_mag(10) or msr_mag(11);
+  msr_msb_mag_mux_2 <= unsigned'("1" & msr_mag(11)) when t137 = '1' else unsigned'("0" &
+        msr_mag(9));
+  msr_msb_mag_mux_3 <= unsigned'("1" & msr_msb_mag_mux) when t135 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_2);
+  t132 <= t131 or t137;
+  t133 <= t132 or t135;
+  t138 <= msr_mag(4) or msr_mag(5);
+  t140 <= msr_mag(6) or msr_mag(7);
+  msr_msb_mag_mux_4 <= unsigned'("1" & msr_mag(7)) when t140 = '1' else unsigned'("0" & msr_mag(5));
+  t139 <= t138 or t140;
+  t141 <= msr_mag(2) or msr_mag(3);
+  msr_msb_mag_any_or_2 <= msr_msb_mag_any_or or t141;
+  msr_msb_mag_any_or_3 <= msr_msb_mag_any_or_2 or t139;
+  msr_msb_mag_any_or_4 <= msr_msb_mag_any_or_3 or t133;
+  msr_msb_mag_any <= msr_msb_mag_any_or_4 or msr_mag(16);
+  msr_msb_mag_mux_5 <= unsigned'("1" & msr_mag(3)) when t141 = '1' else unsigned'("0" & msr_mag(1));
+  msr_msb_mag_mux_6 <= unsigned'("1" & msr_msb_mag_mux_4) when t139 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_5);
+  msr_msb_mag_mux_7 <= unsigned'("1" & msr_msb_mag_mux_3) when t133 = '1' else unsigned'("0" &
+        msr_msb_mag_mux_6);
+  msr_msb_mag_pos <= unsigned'("10000") when msr_mag(16) = '1' else unsigned'("0" &
+        msr_msb_mag_mux_7);
+  msr_kc_eq <= '1' when unsigned'(msr_msb_mag_pos & msr_msb_mag_any) = unsigned'("111111") else '0';
+  msr_kc_eq_2 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111101") else '0';
+  msr_kc_eq_3 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111011") else '0';
+  msr_kc_eq_4 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("111001") else '0';
+  msr_kc_eq_5 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110111") else '0';
+  msr_kc_eq_6 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110101") else '0';
+  msr_kc_eq_7 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110011") else '0';
+  msr_kc_eq_8 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("110001") else '0';
+  msr_kc_eq_9 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101111") else '0';
+  msr_kc_eq_10 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101101") else '0';
+  msr_kc_eq_11 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101011") else '0';
+  msr_kc_eq_12 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("101001") else '0';
+  msr_kc_eq_13 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100111") else '0';
+  msr_kc_eq_14 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100101") else '0';
+  msr_kc_eq_15 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100011") else '0';
+  msr_kc_eq_16 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("100001") else '0';
+  msr_kc_eq_17 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011111") else '0';
+  msr_kc_eq_18 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011101") else '0';
+  msr_kc_eq_19 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011011") else '0';
+  msr_kc_eq_20 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("011001") else '0';
+  msr_kc_eq_21 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010111") else '0';
+  msr_kc_eq_22 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010101") else '0';
+  msr_kc_eq_23 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010011") else '0';
+  msr_kc_eq_24 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("010001") else '0';
+  msr_kc_eq_25 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001111") else '0';
+  msr_kc_eq_26 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001101") else '0';
+  msr_kc_eq_27 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001011") else '0';
+  msr_kc_eq_28 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("001001") else '0';
+  msr_kc_eq_29 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000111") else '0';
+  msr_kc_eq_30 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000101") else '0';
+  msr_kc_eq_31 <= '1' when unsigned'(msr_msb_mag_pos &
+        msr_msb_mag_any) = unsigned'("000011") else '0';
+  msr_kc_reduce_or <= '1' when unsigned'(msr_kc_eq_18 & msr_kc_eq_17 & msr_kc_eq_16 & msr_kc_eq_15 &
+        msr_kc_eq_14 & msr_kc_eq_13 & msr_kc_eq_12 & msr_kc_eq_11 & msr_kc_eq_10 & msr_kc_eq_9 &
+        msr_kc_eq_8 & msr_kc_eq_7 & msr_kc_eq_6 & msr_kc_eq_5 & msr_kc_eq_4 & msr_kc_eq_3 &
+        msr_kc_eq_2 & msr_kc_eq) /= 0 else '0';
+  msr_kc <= unsigned'("1101") when msr_kc_eq_31 = '1' else
+      unsigned'("1100") when msr_kc_eq_30 = '1' else
+      unsigned'("1011") when msr_kc_eq_29 = '1' else
+      unsigned'("1010") when msr_kc_eq_28 = '1' else
+      unsigned'("1001") when msr_kc_eq_27 = '1' else
+      unsigned'("1000") when msr_kc_eq_26 = '1' else
+      unsigned'("0111") when msr_kc_eq_25 = '1' else
+      unsigned'("0110") when msr_kc_eq_24 = '1' else
+      unsigned'("0101") when msr_kc_eq_23 = '1' else
+      unsigned'("0100") when msr_kc_eq_22 = '1' else
+      unsigned'("0011") when msr_kc_eq_21 = '1' else
+      unsigned'("0010") when msr_kc_eq_20 = '1' else
+      unsigned'("0001") when msr_kc_eq_19 = '1' else
+      unsigned'("0000") when msr_kc_reduce_or = '1' else
+      unsigned'("1110");
+  t149 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t149;
+  t156 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t94 <= not t156;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t94) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2013,69 +2095,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t87) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t94) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2122,10 +2204,10 @@ begin
   t74 <= '1' when unsigned'(sclr & rst & t75) /= 0 else '0';
 
   -- ==== r70 ====
-  t147 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
+  t148 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
 
   -- ==== r69 ====
-  t149 <= t147(3 downto 0) when msr_hv = '1' else t148;
+  t150 <= t148(3 downto 0) when msr_hv = '1' else t149;
 
   -- ==== scl ====
   scl_hv_and <= msr_ori and msr_mode;
@@ -2190,31 +2272,31 @@ begin
         scl_x & "0000");
   s00_z_mux <= unsigned'("10001100100111111") when scl_mode = '1' else unsigned'("01110110101100011");
   s00_z_mux_2 <= unsigned'("00000000000000000") when scl_err = '1' else s00_z_mux;
-  t12 <= s00_pos and s00_act;
-  s00_z_mux_3 <= unsigned'("11") when t12 = '1' else unsigned'("00");
+  t29 <= s00_pos and s00_act;
+  s00_z_mux_3 <= unsigned'("11") when t29 = '1' else unsigned'("00");
   s00_z_xor <= resize(s00_z_mux_2, 18) xor unsigned'(s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
-  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t12)), 24));
-  t88 <= not s00_pos;
-  t11 <= t88 and s00_act;
-  s00_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
+  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t29)), 24));
+  t95 <= not s00_pos;
+  t28 <= t95 and s00_act;
+  s00_y_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
-  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t11);
-  t152 <= s00_pos xor scl_mode;
-  t10 <= t152 and s00_act;
-  s00_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
+  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t28);
+  t157 <= s00_pos xor scl_mode;
+  t27 <= t157 and s00_act;
+  s00_x_mux_2 <= unsigned'("11") when t27 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2);
-  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t10);
+  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t27);
 
   -- ==== s01 ====
   s01_act <= not s00_err;
@@ -2228,27 +2310,27 @@ begin
         s00_x(22) & s00_x(22 downto 2));
   s01_z_mux <= unsigned'("1000001011000101") when s00_mode = '1' else unsigned'("0111110101101110");
   s01_z_mux_2 <= unsigned'("0000000000000000") when s00_err = '1' else s01_z_mux;
-  t15 <= s01_pos and s01_act;
-  s01_z_mux_3 <= unsigned'("11") when t15 = '1' else unsigned'("00");
+  t32 <= s01_pos and s01_act;
+  s01_z_mux_3 <= unsigned'("11") when t32 = '1' else unsigned'("00");
   s01_z_xor <= resize(s01_z_mux_2, 17) xor unsigned'(s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
-  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t15)), 24));
-  t89 <= not s01_pos;
-  t14 <= t89 and s01_act;
-  s01_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
-  s01_y_xor <= s01_y_and xor t14;
+  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t32)), 24));
+  t96 <= not s01_pos;
+  t31 <= t96 and s01_act;
+  s01_y_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
+  s01_y_xor <= s01_y_and xor t31;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t153 <= s01_pos xor s00_mode;
-  t13 <= t153 and s01_act;
-  s01_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
-  s01_x_xor <= s01_x_and xor t13;
+  t158 <= s01_pos xor s00_mode;
+  t30 <= t158 and s01_act;
+  s01_x_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
+  s01_x_xor <= s01_x_and xor t30;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2268,27 +2350,27 @@ begin
         s01_x(22) & s01_x(22) & s01_x(22 downto 3));
   s02_z_mux <= unsigned'("100000001010110") when s01_mode = '1' else unsigned'("011111110101011");
   s02_z_mux_2 <= unsigned'("000000000000000") when s01_err = '1' else s02_z_mux;
-  t18 <= s02_pos and s02_act;
-  s02_z_mux_3 <= unsigned'("11") when t18 = '1' else unsigned'("00");
+  t35 <= s02_pos and s02_act;
+  s02_z_mux_3 <= unsigned'("11") when t35 = '1' else unsigned'("00");
   s02_z_xor <= resize(s02_z_mux_2, 16) xor unsigned'(s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
-  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t18)), 24));
-  t90 <= not s02_pos;
-  t17 <= t90 and s02_act;
-  s02_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
-  s02_y_xor <= s02_y_and xor t17;
+  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t35)), 24));
+  t97 <= not s02_pos;
+  t34 <= t97 and s02_act;
+  s02_y_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
+  s02_y_xor <= s02_y_and xor t34;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t154 <= s02_pos xor s01_mode;
-  t16 <= t154 and s02_act;
-  s02_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
-  s02_x_xor <= s02_x_and xor t16;
+  t159 <= s02_pos xor s01_mode;
+  t33 <= t159 and s02_act;
+  s02_x_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
+  s02_x_xor <= s02_x_and xor t33;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2308,27 +2390,27 @@ begin
         s02_x(22) & s02_x(22) & s02_x(22) & s02_x(22 downto 4));
   s03_z_mux <= unsigned'("10000000001011") when s02_mode = '1' else unsigned'("01111111110101");
   s03_z_mux_2 <= unsigned'("00000000000000") when s02_err = '1' else s03_z_mux;
-  t21 <= s03_pos and s03_act;
-  s03_z_mux_3 <= unsigned'("11") when t21 = '1' else unsigned'("00");
+  t38 <= s03_pos and s03_act;
+  s03_z_mux_3 <= unsigned'("11") when t38 = '1' else unsigned'("00");
   s03_z_xor <= resize(s03_z_mux_2, 15) xor unsigned'(s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
-  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t21)), 24));
-  t91 <= not s03_pos;
-  t20 <= t91 and s03_act;
-  s03_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
-  s03_y_xor <= s03_y_and xor t20;
+  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t38)), 24));
+  t98 <= not s03_pos;
+  t37 <= t98 and s03_act;
+  s03_y_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
+  s03_y_xor <= s03_y_and xor t37;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t155 <= s03_pos xor s02_mode;
-  t19 <= t155 and s03_act;
-  s03_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
-  s03_x_xor <= s03_x_and xor t19;
+  t160 <= s03_pos xor s02_mode;
+  t36 <= t160 and s03_act;
+  s03_x_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
+  s03_x_xor <= s03_x_and xor t36;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2349,27 +2431,27 @@ begin
         s03_x(22 downto 4)) when s04_act = '1' else unsigned'("00000000000000000000000");
   s04_z_mux <= unsigned'("10000000001011") when s03_mode = '1' else unsigned'("00000000000000");
   s04_z_mux_2 <= s04_z_mux when s04_act = '1' else unsigned'("00000000000000");
-  t24 <= s04_pos and s04_act;
-  s04_z_mux_3 <= unsigned'("11") when t24 = '1' else unsigned'("00");
+  t41 <= s04_pos and s04_act;
+  s04_z_mux_3 <= unsigned'("11") when t41 = '1' else unsigned'("00");
   s04_z_xor <= resize(s04_z_mux_2, 15) xor unsigned'(s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
-  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t24)), 24));
-  t92 <= not s04_pos;
-  t23 <= t92 and s04_act;
-  s04_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
-  s04_y_xor <= s04_y_and xor t23;
+  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t41)), 24));
+  t99 <= not s04_pos;
+  t40 <= t99 and s04_act;
+  s04_y_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
+  s04_y_xor <= s04_y_and xor t40;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t156 <= s04_pos xor s03_mode;
-  t22 <= t156 and s04_act;
-  s04_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
-  s04_x_xor <= s04_x_and xor t22;
+  t161 <= s04_pos xor s03_mode;
+  t39 <= t161 and s04_act;
+  s04_x_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  s04_x_xor <= s04_x_and xor t39;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2389,27 +2471,27 @@ begin
         s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22 downto 5));
   s05_z_mux <= unsigned'("1000000000001") when s04_mode = '1' else unsigned'("0111111111111");
   s05_z_mux_2 <= unsigned'("0000000000000") when s04_err = '1' else s05_z_mux;
-  t27 <= s05_pos and s05_act;
-  s05_z_mux_3 <= unsigned'("11") when t27 = '1' else unsigned'("00");
+  t44 <= s05_pos and s05_act;
+  s05_z_mux_3 <= unsigned'("11") when t44 = '1' else unsigned'("00");
   s05_z_xor <= resize(s05_z_mux_2, 14) xor unsigned'(s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
-  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t27)), 24));
-  t93 <= not s05_pos;
-  t26 <= t93 and s05_act;
-  s05_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
-  s05_y_xor <= s05_y_and xor t26;
+  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t44)), 24));
+  t100 <= not s05_pos;
+  t43 <= t100 and s05_act;
+  s05_y_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
+  s05_y_xor <= s05_y_and xor t43;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t157 <= s05_pos xor s04_mode;
-  t25 <= t157 and s05_act;
-  s05_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
-  s05_x_xor <= s05_x_and xor t25;
+  t162 <= s05_pos xor s04_mode;
+  t42 <= t162 and s05_act;
+  s05_x_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
+  s05_x_xor <= s05_x_and xor t42;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2428,26 +2510,26 @@ begin
   s06_y_mux <= unsigned'("00000000000000000000000") when s05_err = '1' else unsigned'(s05_x(22) &
         s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22 downto 6));
   s06_z_mux <= unsigned'("000000000000") when s05_err = '1' else unsigned'("100000000000");
-  t30 <= s06_pos and s06_act;
-  s06_z_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
+  t47 <= s06_pos and s06_act;
+  s06_z_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
   s06_z_xor <= resize(s06_z_mux, 13) xor unsigned'(s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
-  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t30)), 24));
-  t94 <= not s06_pos;
-  t29 <= t94 and s06_act;
-  s06_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
-  s06_y_xor <= s06_y_and xor t29;
+  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t47)), 24));
+  t101 <= not s06_pos;
+  t46 <= t101 and s06_act;
+  s06_y_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
+  s06_y_xor <= s06_y_and xor t46;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t158 <= s06_pos xor s05_mode;
-  t28 <= t158 and s06_act;
-  s06_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
-  s06_x_xor <= s06_x_and xor t28;
+  t163 <= s06_pos xor s05_mode;
+  t45 <= t163 and s06_act;
+  s06_x_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
+  s06_x_xor <= s06_x_and xor t45;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2466,26 +2548,26 @@ begin
   s07_y_mux <= unsigned'("00000000000000000000000") when s06_err = '1' else unsigned'(s06_x(22) &
         s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22 downto 7));
   s07_z_mux <= unsigned'("00000000000") when s06_err = '1' else unsigned'("10000000000");
-  t33 <= s07_pos and s07_act;
-  s07_z_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
+  t50 <= s07_pos and s07_act;
+  s07_z_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
   s07_z_xor <= resize(s07_z_mux, 12) xor unsigned'(s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
-  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t33)), 24));
-  t95 <= not s07_pos;
-  t32 <= t95 and s07_act;
-  s07_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
-  s07_y_xor <= s07_y_and xor t32;
+  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t50)), 24));
+  t102 <= not s07_pos;
+  t49 <= t102 and s07_act;
+  s07_y_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
+  s07_y_xor <= s07_y_and xor t49;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t159 <= s07_pos xor s06_mode;
-  t31 <= t159 and s07_act;
-  s07_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
-  s07_x_xor <= s07_x_and xor t31;
+  t164 <= s07_pos xor s06_mode;
+  t48 <= t164 and s07_act;
+  s07_x_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
+  s07_x_xor <= s07_x_and xor t48;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2506,26 +2588,26 @@ begin
         s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) &
         s07_x(22 downto 8));
   s08_z_mux <= unsigned'("0000000000") when s07_err = '1' else unsigned'("1000000000");
-  t36 <= s08_pos and s08_act;
-  s08_z_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
+  t53 <= s08_pos and s08_act;
+  s08_z_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
   s08_z_xor <= resize(s08_z_mux, 11) xor unsigned'(s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
-  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t36)), 24));
-  t96 <= not s08_pos;
-  t35 <= t96 and s08_act;
-  s08_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
-  s08_y_xor <= s08_y_and xor t35;
+  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t53)), 24));
+  t103 <= not s08_pos;
+  t52 <= t103 and s08_act;
+  s08_y_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
+  s08_y_xor <= s08_y_and xor t52;
   s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
         s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
   s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
-  t160 <= s08_pos xor s07_mode;
-  t34 <= t160 and s08_act;
-  s08_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
-  s08_x_xor <= s08_x_and xor t34;
+  t165 <= s08_pos xor s07_mode;
+  t51 <= t165 and s08_act;
+  s08_x_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
+  s08_x_xor <= s08_x_and xor t51;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2546,26 +2628,26 @@ begin
         s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) &
         s08_x(22) & s08_x(22 downto 9));
   s09_z_mux <= unsigned'("000000000") when s08_err = '1' else unsigned'("100000000");
-  t39 <= s09_pos and s09_act;
-  s09_z_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  t56 <= s09_pos and s09_act;
+  s09_z_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
   s09_z_xor <= resize(s09_z_mux, 10) xor unsigned'(s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
-  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t39)), 24));
-  t97 <= not s09_pos;
-  t38 <= t97 and s09_act;
-  s09_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
-  s09_y_xor <= s09_y_and xor t38;
+  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t56)), 24));
+  t104 <= not s09_pos;
+  t55 <= t104 and s09_act;
+  s09_y_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
+  s09_y_xor <= s09_y_and xor t55;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t161 <= s09_pos xor s08_mode;
-  t37 <= t161 and s09_act;
-  s09_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
-  s09_x_xor <= s09_x_and xor t37;
+  t166 <= s09_pos xor s08_mode;
+  t54 <= t166 and s09_act;
+  s09_x_mux_2 <= unsigned'("11") when t54 = '1' else unsigned'("00");
+  s09_x_xor <= s09_x_and xor t54;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2586,25 +2668,25 @@ begin
         s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) &
         s09_x(22) & s09_x(22) & s09_x(22 downto 10));
   s10_z_mux <= unsigned'("00000000") when s09_err = '1' else unsigned'("10000000");
-  t42 <= s10_pos and s10_act;
-  s10_z_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
+  t59 <= s10_pos and s10_act;
+  s10_z_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
-  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t42)), 24));
-  t98 <= not s10_pos;
-  t41 <= t98 and s10_act;
-  s10_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
-  s10_y_xor <= s10_y_and xor t41;
+  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t59)), 24));
+  t105 <= not s10_pos;
+  t58 <= t105 and s10_act;
+  s10_y_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
+  s10_y_xor <= s10_y_and xor t58;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t162 <= s10_pos xor s09_mode;
-  t40 <= t162 and s10_act;
-  s10_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
-  s10_x_xor <= s10_x_and xor t40;
+  t167 <= s10_pos xor s09_mode;
+  t57 <= t167 and s10_act;
+  s10_x_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
+  s10_x_xor <= s10_x_and xor t57;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2625,25 +2707,25 @@ begin
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) &
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22 downto 11));
   s11_z_mux <= unsigned'("0000000") when s10_err = '1' else unsigned'("1000000");
-  t45 <= s11_pos and s11_act;
-  s11_z_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
+  t62 <= s11_pos and s11_act;
+  s11_z_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
-  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t45)), 24));
-  t99 <= not s11_pos;
-  t44 <= t99 and s11_act;
-  s11_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
-  s11_y_xor <= s11_y_and xor t44;
+  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t62)), 24));
+  t106 <= not s11_pos;
+  t61 <= t106 and s11_act;
+  s11_y_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
+  s11_y_xor <= s11_y_and xor t61;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t163 <= s11_pos xor s10_mode;
-  t43 <= t163 and s11_act;
-  s11_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
-  s11_x_xor <= s11_x_and xor t43;
+  t168 <= s11_pos xor s10_mode;
+  t60 <= t168 and s11_act;
+  s11_x_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
+  s11_x_xor <= s11_x_and xor t60;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2664,25 +2746,25 @@ begin
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) &
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22 downto 12));
   s12_z_mux <= unsigned'("000000") when s11_err = '1' else unsigned'("100000");
-  t48 <= s12_pos and s12_act;
-  s12_z_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
+  t65 <= s12_pos and s12_act;
+  s12_z_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
-  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t48)), 24));
-  t100 <= not s12_pos;
-  t47 <= t100 and s12_act;
-  s12_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
-  s12_y_xor <= s12_y_and xor t47;
+  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t65)), 24));
+  t107 <= not s12_pos;
+  t64 <= t107 and s12_act;
+  s12_y_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
+  s12_y_xor <= s12_y_and xor t64;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t164 <= s12_pos xor s11_mode;
-  t46 <= t164 and s12_act;
-  s12_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
-  s12_x_xor <= s12_x_and xor t46;
+  t169 <= s12_pos xor s11_mode;
+  t63 <= t169 and s12_act;
+  s12_x_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
+  s12_x_xor <= s12_x_and xor t63;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2703,25 +2785,25 @@ begin
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) &
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22 downto 13));
   s13_z_mux <= unsigned'("00000") when s12_err = '1' else unsigned'("10000");
-  t51 <= s13_pos and s13_act;
-  s13_z_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
+  t68 <= s13_pos and s13_act;
+  s13_z_mux_2 <= unsigned'("11") when t68 = '1' else unsigned'("00");
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
-  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t51)), 24));
-  t101 <= not s13_pos;
-  t50 <= t101 and s13_act;
-  s13_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
-  s13_y_xor <= s13_y_and xor t50;
+  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t68)), 24));
+  t108 <= not s13_pos;
+  t67 <= t108 and s13_act;
+  s13_y_mux_2 <= unsigned'("11") when t67 = '1' else unsigned'("00");
+  s13_y_xor <= s13_y_and xor t67;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t165 <= s13_pos xor s12_mode;
-  t49 <= t165 and s13_act;
-  s13_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
-  s13_x_xor <= s13_x_and xor t49;
+  t170 <= s13_pos xor s12_mode;
+  t66 <= t170 and s13_act;
+  s13_x_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
+  s13_x_xor <= s13_x_and xor t66;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2744,25 +2826,25 @@ begin
         s13_x(22 downto 13)) when s14_act = '1' else unsigned'("00000000000000000000000");
   s14_z_mux <= unsigned'("10000") when s13_mode = '1' else unsigned'("00000");
   s14_z_mux_2 <= s14_z_mux when s14_act = '1' else unsigned'("00000");
-  t54 <= s14_pos and s14_act;
-  s14_z_mux_3 <= unsigned'("11") when t54 = '1' else unsigned'("00");
+  t11 <= s14_pos and s14_act;
+  s14_z_mux_3 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
-  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t54)), 24));
-  t102 <= not s14_pos;
-  t53 <= t102 and s14_act;
-  s14_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
-  s14_y_xor <= s14_y_and xor t53;
+  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t11)), 24));
+  t86 <= not s14_pos;
+  t10 <= t86 and s14_act;
+  s14_y_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
+  s14_y_xor <= s14_y_and xor t10;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t166 <= s14_pos xor s13_mode;
-  t52 <= t166 and s14_act;
-  s14_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
-  s14_x_xor <= s14_x_and xor t52;
+  t151 <= s14_pos xor s13_mode;
+  t9 <= t151 and s14_act;
+  s14_x_mux_2 <= unsigned'("11") when t9 = '1' else unsigned'("00");
+  s14_x_xor <= s14_x_and xor t9;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2785,25 +2867,25 @@ begin
         s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) &
         s14_x(22 downto 14));
   s15_z_mux <= unsigned'("0000") when s14_err = '1' else unsigned'("1000");
-  t57 <= s15_pos and s15_act;
-  s15_z_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
+  t14 <= s15_pos and s15_act;
+  s15_z_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
-  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t57)), 24));
-  t103 <= not s15_pos;
-  t56 <= t103 and s15_act;
-  s15_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
-  s15_y_xor <= s15_y_and xor t56;
+  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t14)), 24));
+  t87 <= not s15_pos;
+  t13 <= t87 and s15_act;
+  s15_y_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
+  s15_y_xor <= s15_y_and xor t13;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t167 <= s15_pos xor s14_mode;
-  t55 <= t167 and s15_act;
-  s15_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
-  s15_x_xor <= s15_x_and xor t55;
+  t152 <= s15_pos xor s14_mode;
+  t12 <= t152 and s15_act;
+  s15_x_mux_2 <= unsigned'("11") when t12 = '1' else unsigned'("00");
+  s15_x_xor <= s15_x_and xor t12;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2826,24 +2908,24 @@ begin
         s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) &
         s15_x(22 downto 15));
   s16_z_mux <= unsigned'("000") when s15_err = '1' else unsigned'("100");
-  t60 <= s16_pos and s16_act;
-  s16_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
+  t17 <= s16_pos and s16_act;
+  s16_z_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
-  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t60)), 24));
-  t104 <= not s16_pos;
-  t59 <= t104 and s16_act;
-  s16_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
-  s16_y_xor <= s16_y_and xor t59;
+  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t17)), 24));
+  t88 <= not s16_pos;
+  t16 <= t88 and s16_act;
+  s16_y_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
+  s16_y_xor <= s16_y_and xor t16;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t168 <= s16_pos xor s15_mode;
-  t58 <= t168 and s16_act;
-  s16_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
-  s16_x_xor <= s16_x_and xor t58;
+  t153 <= s16_pos xor s15_mode;
+  t15 <= t153 and s16_act;
+  s16_x_mux_2 <= unsigned'("11") when t15 = '1' else unsigned'("00");
+  s16_x_xor <= s16_x_and xor t15;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2866,24 +2948,24 @@ begin
         s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) &
         s16_x(22) & s16_x(22 downto 16));
   s17_z_mux <= unsigned'("00") when s16_err = '1' else unsigned'("10");
-  t63 <= s17_pos and s17_act;
-  s17_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
+  t20 <= s17_pos and s17_act;
+  s17_z_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
-  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t63)), 24));
-  t105 <= not s17_pos;
-  t62 <= t105 and s17_act;
-  s17_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
-  s17_y_xor <= s17_y_and xor t62;
+  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t20)), 24));
+  t89 <= not s17_pos;
+  t19 <= t89 and s17_act;
+  s17_y_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
+  s17_y_xor <= s17_y_and xor t19;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t169 <= s17_pos xor s16_mode;
-  t61 <= t169 and s17_act;
-  s17_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
-  s17_x_xor <= s17_x_and xor t61;
+  t154 <= s17_pos xor s16_mode;
+  t18 <= t154 and s17_act;
+  s17_x_mux_2 <= unsigned'("11") when t18 = '1' else unsigned'("00");
+  s17_x_xor <= s17_x_and xor t18;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2906,24 +2988,24 @@ begin
         s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) &
         s17_x(22) & s17_x(22) & s17_x(22 downto 17));
   s18_z_mux <= '0' when s17_err = '1' else '1';
-  t66 <= s18_pos and s18_act;
-  s18_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
+  t23 <= s18_pos and s18_act;
+  s18_z_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
-  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t66)), 24));
-  t106 <= not s18_pos;
-  t65 <= t106 and s18_act;
-  s18_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
-  s18_y_xor <= s18_y_and xor t65;
+  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t23)), 24));
+  t90 <= not s18_pos;
+  t22 <= t90 and s18_act;
+  s18_y_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
+  s18_y_xor <= s18_y_and xor t22;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t170 <= s18_pos xor s17_mode;
-  t64 <= t170 and s18_act;
-  s18_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
-  s18_x_xor <= s18_x_and xor t64;
+  t155 <= s18_pos xor s17_mode;
+  t21 <= t155 and s18_act;
+  s18_x_mux_2 <= unsigned'("11") when t21 = '1' else unsigned'("00");
+  s18_x_xor <= s18_x_and xor t21;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -3280,7 +3362,7 @@ begin
         pre_x <= pre_x_add(18 downto 1);
         pre_y <= pre_y_add(18 downto 1);
         pre_z <= pre_zr;
-        r69 <= t149;
+        r69 <= t150;
         rdy_reg <= mul_vld;
         s00_e <= scl_e;
         s00_err <= scl_err;
@@ -3469,7 +3551,7 @@ begin
         r70 <= "00";
       else
         msr_j <= msr_j_next;
-        r70 <= t147(5 downto 4);
+        r70 <= t148(5 downto 4);
       end if;
     end if;
   end process;
@@ -3632,32 +3714,79 @@ architecture rtl of ikcordic_top is
   signal busy_next : std_logic;
   signal busy_reduce_and : std_logic;
   signal choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d0_mux : unsigned(15 downto 0);
+  signal choose0_d0_mux_2 : unsigned(15 downto 0);
   signal choose0_d0_next : unsigned(15 downto 0);
   signal choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d1_mux : unsigned(15 downto 0);
+  signal choose0_d1_mux_2 : unsigned(15 downto 0);
   signal choose0_d1_next : unsigned(15 downto 0);
   signal choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d2_mux : unsigned(15 downto 0);
+  signal choose0_d2_mux_2 : unsigned(15 downto 0);
   signal choose0_d2_next : unsigned(15 downto 0);
   signal choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
+  signal choose0_d3_mux : unsigned(15 downto 0);
+  signal choose0_d3_mux_2 : unsigned(15 downto 0);
   signal choose0_d3_next : unsigned(15 downto 0);
   signal choose0_f0 : std_logic := '0';
   signal choose0_i0 : unsigned(2 downto 0) := "000";
   signal choose0_i0_mux : std_logic;
   signal choose0_i1 : unsigned(2 downto 0) := "000";
-  signal choose0_i1_mux : std_logic;
+  signal choose0_i1_mux : unsigned(1 downto 0);
+  signal choose0_i1_mux_2 : unsigned(1 downto 0);
+  signal choose0_i1_or : unsigned(1 downto 0);
   signal choose0_i2 : unsigned(2 downto 0) := "000";
-  signal choose0_i2_mux : std_logic;
+  signal choose0_i2_mux : unsigned(2 downto 0);
+  signal choose0_i2_mux_2 : unsigned(2 downto 0);
+  signal choose0_i2_next : unsigned(2 downto 0);
   signal choose0_i3 : unsigned(2 downto 0) := "000";
-  signal choose0_i3_mux : std_logic;
+  signal choose0_i3_mux : unsigned(2 downto 0);
+  signal choose0_i3_mux_2 : unsigned(2 downto 0);
+  signal choose0_i3_next : unsigned(2 downto 0);
   signal choose_step : std_logic;
+  signal choose_win0 : std_logic;
+  signal choose_win1 : std_logic;
+  signal choose_win2 : std_logic;
+  signal choose_win2_le : std_logic;
+  signal choose_win2_lt : std_logic;
+  signal choose_win2_lt_2 : std_logic;
+  signal choose_win2_or : std_logic;
+  signal choose_win2_or_2 : std_logic;
+  signal choose_win2_or_3 : std_logic;
+  signal choose_win2_reduce_and : std_logic;
+  signal choose_win3 : std_logic;
+  signal choose_win3_lt : std_logic;
+  signal choose_win3_lt_2 : std_logic;
+  signal choose_win3_lt_3 : std_logic;
+  signal choose_win3_or : std_logic;
+  signal choose_win3_or_2 : std_logic;
+  signal choose_win3_or_3 : std_logic;
+  signal choose_win3_reduce_and : std_logic;
   signal chosen : unsigned(2 downto 0) := "000";
   signal chosen_and : std_logic;
+  signal chosen_and_2 : std_logic;
+  signal chosen_le : std_logic;
+  signal chosen_le_2 : std_logic;
+  signal chosen_le_3 : std_logic;
+  signal chosen_le_4 : std_logic;
+  signal chosen_le_5 : std_logic;
   signal chosen_lt : std_logic;
-  signal chosen_mux : unsigned(15 downto 0);
-  signal chosen_mux_2 : unsigned(15 downto 0);
+  signal chosen_mux : unsigned(2 downto 0);
+  signal chosen_mux_2 : unsigned(2 downto 0);
   signal chosen_mux_3 : unsigned(2 downto 0);
   signal chosen_mux_4 : unsigned(2 downto 0);
   signal chosen_next : unsigned(2 downto 0);
-  signal chosen_or : std_logic;
+  signal chosen_or : unsigned(2 downto 0);
+  signal chosen_or_2 : unsigned(2 downto 0);
+  signal chosen_or_3 : std_logic;
+  signal chosen_or_4 : std_logic;
+  signal chosen_or_5 : std_logic;
+  signal chosen_or_6 : std_logic;
+  signal chosen_or_7 : std_logic;
+  signal chosen_or_8 : std_logic;
+  signal chosen_reduce_and : std_logic;
+  signal chosen_reduce_and_2 : std_logic;
   signal cm_run : std_logic;
   signal cm_starting : std_logic;
   signal cm_state : unsigned(2 downto 0) := "000";
@@ -3740,6 +3869,9 @@ architecture rtl of ikcordic_top is
   signal gdb_from_trace : std_logic := '0';
   signal gdb_from_trace_next : std_logic;
   signal gdb_r_int : unsigned(15 downto 0);
+  signal gdb_r_mem_v2_add : unsigned(7 downto 0);
+  signal gdb_r_mem_v2_add_2 : unsigned(7 downto 0);
+  signal gdb_r_mem_v2_add_3 : unsigned(7 downto 0);
   signal gdb_r_mem_v2_and : std_logic;
   signal gdb_r_mem_v2_and_2 : std_logic;
   signal gdb_r_mem_v2_and_3 : std_logic;
@@ -3828,10 +3960,10 @@ architecture rtl of ikcordic_top is
   signal joint_q6_mux_5 : unsigned(15 downto 0);
   signal joint_q6_mux_6 : unsigned(15 downto 0);
   signal joint_q6_next : unsigned(15 downto 0);
-  signal r53 : unsigned(84 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
-  signal r54 : unsigned(6 downto 0) := "0000000";
-  signal r55 : std_logic := '0';
-  signal r56 : unsigned(6 downto 0) := "0000000";
+  signal r49 : unsigned(84 downto 0) := "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+  signal r50 : unsigned(6 downto 0) := "0000000";
+  signal r51 : std_logic := '0';
+  signal r52 : unsigned(6 downto 0) := "0000000";
   signal rf0 : unsigned(15 downto 0) := "0000000000000000";
   signal rf0_mux : unsigned(15 downto 0);
   signal rf0_next : unsigned(15 downto 0);
@@ -4175,10 +4307,10 @@ architecture rtl of ikcordic_top is
   signal status_add_6 : unsigned(11 downto 0);
   signal status_add_7 : unsigned(12 downto 0);
   signal t1 : unsigned(7 downto 0);
-  signal t2 : unsigned(7 downto 0);
+  signal t2 : unsigned(2 downto 0);
   signal t3 : unsigned(7 downto 0);
-  signal t4 : unsigned(7 downto 0);
-  signal t5 : unsigned(7 downto 0);
+  signal t4 : std_logic;
+  signal t5 : std_logic;
   signal t6 : std_logic;
   signal t7 : std_logic;
   signal t8 : std_logic;
@@ -4222,10 +4354,10 @@ architecture rtl of ikcordic_top is
   signal t46 : std_logic;
   signal t47 : std_logic;
   signal t48 : std_logic;
-  signal t49 : std_logic;
-  signal t50 : std_logic;
-  signal t51 : std_logic;
-  signal t52 : std_logic;
+  signal t53 : std_logic;
+  signal t54 : std_logic;
+  signal t55 : std_logic;
+  signal t56 : std_logic;
   signal t57 : std_logic;
   signal t58 : std_logic;
   signal t59 : std_logic;
@@ -4289,12 +4421,12 @@ architecture rtl of ikcordic_top is
   signal t117 : std_logic;
   signal t118 : std_logic;
   signal t119 : std_logic;
-  signal t120 : std_logic;
-  signal t121 : std_logic;
-  signal t122 : std_logic;
-  signal t123 : std_logic;
-  signal t124 : std_logic;
-  signal t125 : std_logic;
+  signal t120 : unsigned(15 downto 0);
+  signal t121 : unsigned(15 downto 0);
+  signal t122 : unsigned(15 downto 0);
+  signal t123 : unsigned(15 downto 0);
+  signal t124 : unsigned(15 downto 0);
+  signal t125 : unsigned(15 downto 0);
   signal t126 : unsigned(15 downto 0);
   signal t127 : unsigned(15 downto 0);
   signal t128 : unsigned(15 downto 0);
@@ -4320,10 +4452,10 @@ architecture rtl of ikcordic_top is
   signal t148 : unsigned(15 downto 0);
   signal t149 : unsigned(15 downto 0);
   signal t150 : unsigned(15 downto 0);
-  signal t151 : unsigned(15 downto 0);
-  signal t152 : unsigned(15 downto 0);
-  signal t153 : unsigned(15 downto 0);
-  signal t154 : unsigned(27 downto 0);
+  signal t151 : unsigned(27 downto 0);
+  signal t152 : std_logic;
+  signal t153 : std_logic;
+  signal t154 : std_logic;
   signal t155 : std_logic;
   signal t156 : std_logic;
   signal t157 : std_logic;
@@ -4620,17 +4752,13 @@ architecture rtl of ikcordic_top is
   signal t448 : std_logic;
   signal t449 : std_logic;
   signal t450 : std_logic;
-  signal t451 : std_logic;
-  signal t452 : std_logic;
-  signal t453 : std_logic;
-  signal t454 : unsigned(7 downto 0);
+  signal t451 : unsigned(7 downto 0);
+  signal t452 : unsigned(7 downto 0);
+  signal t453 : unsigned(1 downto 0);
+  signal t454 : unsigned(15 downto 0);
   signal t455 : unsigned(15 downto 0);
-  signal t456 : unsigned(15 downto 0);
-  signal t457 : unsigned(15 downto 0);
-  signal t458 : unsigned(7 downto 0);
-  signal t459 : unsigned(1 downto 0);
-  signal t460 : unsigned(15 downto 0);
-  signal t461 : unsigned(15 downto 0);
+  signal trace_off_next : unsigned(2 downto 0);
+  signal trace_off_z_out : unsigned(1 downto 0);
   signal trace_r_out_rdata : unsigned(15 downto 0);
   signal trace_row : unsigned(7 downto 0) := "00000000";
   signal trace_row_mux : unsigned(7 downto 0);
@@ -4690,279 +4818,248 @@ begin
 
 
   -- ==== a ====
-  a_in_mux <= unsigned'("0000000000000100") when r53(14) = '1' else unsigned'("1111110100011111");
-  a_in_mux_2 <= unsigned'("11001001000100") when r53(14) = '1' else unsigned'("00011100110011");
-  a_in_mux_3 <= a_in_mux when r54(1) = '1' else unsigned'("00" & a_in_mux_2);
-  a_in_mux_4 <= unsigned(cordic_z_out) when r53(14) = '1' else unsigned(cordic_x_out);
-  a_in_mux_5 <= unsigned(arith_r_out) when r53(14) = '1' else rf29;
-  a_in_mux_6 <= a_in_mux_4 when r54(1) = '1' else a_in_mux_5;
-  a_in_mux_7 <= a_in_mux_3 when r54(2) = '1' else a_in_mux_6;
-  a_in_mux_8 <= rf28 when r53(14) = '1' else rf27;
-  a_in_mux_9 <= rf26 when r53(14) = '1' else rf25;
-  a_in_mux_10 <= a_in_mux_8 when r54(1) = '1' else a_in_mux_9;
-  a_in_mux_11 <= rf24 when r53(14) = '1' else rf23;
-  a_in_mux_12 <= rf22 when r53(14) = '1' else rf21;
-  a_in_mux_13 <= a_in_mux_11 when r54(1) = '1' else a_in_mux_12;
-  a_in_mux_14 <= a_in_mux_10 when r54(2) = '1' else a_in_mux_13;
-  a_in_mux_15 <= a_in_mux_7 when r54(3) = '1' else a_in_mux_14;
-  a_in_mux_16 <= rf17 when r53(14) = '1' else rf16;
-  a_in_mux_17 <= rf15 when r53(14) = '1' else rf14;
-  a_in_mux_18 <= a_in_mux_16 when r54(1) = '1' else a_in_mux_17;
-  a_in_mux_19 <= rf13 when r53(14) = '1' else rf12;
-  a_in_mux_20 <= rf11 when r53(14) = '1' else rf10;
-  a_in_mux_21 <= a_in_mux_19 when r54(1) = '1' else a_in_mux_20;
-  a_in_mux_22 <= a_in_mux_18 when r54(2) = '1' else a_in_mux_21;
-  a_in_mux_23 <= rf9 when r53(14) = '1' else rf7;
-  a_in_mux_24 <= rf6 when r53(14) = '1' else rf5;
-  a_in_mux_25 <= a_in_mux_23 when r54(1) = '1' else a_in_mux_24;
-  a_in_mux_26 <= rf4 when r53(14) = '1' else rf3;
-  a_in_mux_27 <= rf2 when r53(14) = '1' else rf0;
-  a_in_mux_28 <= a_in_mux_26 when r54(1) = '1' else a_in_mux_27;
-  a_in_mux_29 <= a_in_mux_25 when r54(2) = '1' else a_in_mux_28;
-  a_in_mux_30 <= a_in_mux_22 when r54(3) = '1' else a_in_mux_29;
-  a_in_next <= a_in_mux_15 when r54(4) = '1' else a_in_mux_30;
-  a_in_reduce_or <= '1' when unsigned'(r53(15) & rst) /= 0 else '0';
+  a_in_mux <= unsigned'("0000000000000100") when r49(14) = '1' else unsigned'("1111110100011111");
+  a_in_mux_2 <= unsigned'("11001001000100") when r49(14) = '1' else unsigned'("00011100110011");
+  a_in_mux_3 <= a_in_mux when r50(1) = '1' else unsigned'("00" & a_in_mux_2);
+  a_in_mux_4 <= unsigned(cordic_z_out) when r49(14) = '1' else unsigned(cordic_x_out);
+  a_in_mux_5 <= unsigned(arith_r_out) when r49(14) = '1' else rf29;
+  a_in_mux_6 <= a_in_mux_4 when r50(1) = '1' else a_in_mux_5;
+  a_in_mux_7 <= a_in_mux_3 when r50(2) = '1' else a_in_mux_6;
+  a_in_mux_8 <= rf28 when r49(14) = '1' else rf27;
+  a_in_mux_9 <= rf26 when r49(14) = '1' else rf25;
+  a_in_mux_10 <= a_in_mux_8 when r50(1) = '1' else a_in_mux_9;
+  a_in_mux_11 <= rf24 when r49(14) = '1' else rf23;
+  a_in_mux_12 <= rf22 when r49(14) = '1' else rf21;
+  a_in_mux_13 <= a_in_mux_11 when r50(1) = '1' else a_in_mux_12;
+  a_in_mux_14 <= a_in_mux_10 when r50(2) = '1' else a_in_mux_13;
+  a_in_mux_15 <= a_in_mux_7 when r50(3) = '1' else a_in_mux_14;
+  a_in_mux_16 <= rf17 when r49(14) = '1' else rf16;
+  a_in_mux_17 <= rf15 when r49(14) = '1' else rf14;
+  a_in_mux_18 <= a_in_mux_16 when r50(1) = '1' else a_in_mux_17;
+  a_in_mux_19 <= rf13 when r49(14) = '1' else rf12;
+  a_in_mux_20 <= rf11 when r49(14) = '1' else rf10;
+  a_in_mux_21 <= a_in_mux_19 when r50(1) = '1' else a_in_mux_20;
+  a_in_mux_22 <= a_in_mux_18 when r50(2) = '1' else a_in_mux_21;
+  a_in_mux_23 <= rf9 when r49(14) = '1' else rf7;
+  a_in_mux_24 <= rf6 when r49(14) = '1' else rf5;
+  a_in_mux_25 <= a_in_mux_23 when r50(1) = '1' else a_in_mux_24;
+  a_in_mux_26 <= rf4 when r49(14) = '1' else rf3;
+  a_in_mux_27 <= rf2 when r49(14) = '1' else rf0;
+  a_in_mux_28 <= a_in_mux_26 when r50(1) = '1' else a_in_mux_27;
+  a_in_mux_29 <= a_in_mux_25 when r50(2) = '1' else a_in_mux_28;
+  a_in_mux_30 <= a_in_mux_22 when r50(3) = '1' else a_in_mux_29;
+  a_in_next <= a_in_mux_15 when r50(4) = '1' else a_in_mux_30;
+  a_in_reduce_or <= '1' when unsigned'(r49(15) & rst) /= 0 else '0';
 
   -- ==== arith a ====
   arith_a_in <= signed(a_in);
 
   -- ==== arith b ====
   arith_b_in_2 <= signed(arith_b_in);
-  arith_b_in_mux <= unsigned'("000") when r53(20) = '1' else unsigned'("100");
-  arith_b_in_mux_2 <= unsigned'("000") when r54(6) = '1' else arith_b_in_mux;
-  arith_b_in_mux_3 <= unsigned'("1111100000000000") when r54(5) = '1' else unsigned'("0000100000000000");
-  arith_b_in_mux_4 <= unsigned'("0011001001000100") when r54(5) = '1' else unsigned(cordic_z_out);
-  arith_b_in_mux_5 <= arith_b_in_mux_3 when r53(20) = '1' else arith_b_in_mux_4;
-  arith_b_in_mux_6 <= unsigned(arith_r_out) when r54(5) = '1' else rf23;
-  arith_b_in_mux_7 <= rf22 when r54(5) = '1' else rf20;
-  arith_b_in_mux_8 <= arith_b_in_mux_6 when r53(20) = '1' else arith_b_in_mux_7;
-  arith_b_in_mux_9 <= arith_b_in_mux_5 when r54(6) = '1' else arith_b_in_mux_8;
+  arith_b_in_mux <= unsigned'("000") when r49(20) = '1' else unsigned'("100");
+  arith_b_in_mux_2 <= unsigned'("000") when r50(6) = '1' else arith_b_in_mux;
+  arith_b_in_mux_3 <= unsigned'("1111100000000000") when r50(5) = '1' else unsigned'("0000100000000000");
+  arith_b_in_mux_4 <= unsigned'("0011001001000100") when r50(5) = '1' else unsigned(cordic_z_out);
+  arith_b_in_mux_5 <= arith_b_in_mux_3 when r49(20) = '1' else arith_b_in_mux_4;
+  arith_b_in_mux_6 <= unsigned(arith_r_out) when r50(5) = '1' else rf23;
+  arith_b_in_mux_7 <= rf22 when r50(5) = '1' else rf20;
+  arith_b_in_mux_8 <= arith_b_in_mux_6 when r49(20) = '1' else arith_b_in_mux_7;
+  arith_b_in_mux_9 <= arith_b_in_mux_5 when r50(6) = '1' else arith_b_in_mux_8;
   arith_b_in_mux_10 <= unsigned'("0000000000000" &
-        arith_b_in_mux_2) when r53(21) = '1' else arith_b_in_mux_9;
-  arith_b_in_mux_11 <= rf17 when r54(5) = '1' else rf16;
-  arith_b_in_mux_12 <= rf15 when r54(5) = '1' else rf12;
-  arith_b_in_mux_13 <= arith_b_in_mux_11 when r53(20) = '1' else arith_b_in_mux_12;
-  arith_b_in_mux_14 <= rf11 when r54(5) = '1' else rf10;
-  arith_b_in_mux_15 <= rf9 when r54(5) = '1' else rf8;
-  arith_b_in_mux_16 <= arith_b_in_mux_14 when r53(20) = '1' else arith_b_in_mux_15;
-  arith_b_in_mux_17 <= arith_b_in_mux_13 when r54(6) = '1' else arith_b_in_mux_16;
-  arith_b_in_mux_18 <= rf7 when r54(5) = '1' else rf6;
-  arith_b_in_mux_19 <= rf5 when r54(5) = '1' else rf4;
-  arith_b_in_mux_20 <= arith_b_in_mux_18 when r53(20) = '1' else arith_b_in_mux_19;
-  arith_b_in_mux_21 <= rf3 when r54(5) = '1' else rf2;
-  arith_b_in_mux_22 <= rf1 when r54(5) = '1' else rf0;
-  arith_b_in_mux_23 <= arith_b_in_mux_21 when r53(20) = '1' else arith_b_in_mux_22;
-  arith_b_in_mux_24 <= arith_b_in_mux_20 when r54(6) = '1' else arith_b_in_mux_23;
-  arith_b_in_mux_25 <= arith_b_in_mux_17 when r53(21) = '1' else arith_b_in_mux_24;
-  arith_b_in_next <= arith_b_in_mux_10 when r53(22) = '1' else arith_b_in_mux_25;
+        arith_b_in_mux_2) when r49(21) = '1' else arith_b_in_mux_9;
+  arith_b_in_mux_11 <= rf17 when r50(5) = '1' else rf16;
+  arith_b_in_mux_12 <= rf15 when r50(5) = '1' else rf12;
+  arith_b_in_mux_13 <= arith_b_in_mux_11 when r49(20) = '1' else arith_b_in_mux_12;
+  arith_b_in_mux_14 <= rf11 when r50(5) = '1' else rf10;
+  arith_b_in_mux_15 <= rf9 when r50(5) = '1' else rf8;
+  arith_b_in_mux_16 <= arith_b_in_mux_14 when r49(20) = '1' else arith_b_in_mux_15;
+  arith_b_in_mux_17 <= arith_b_in_mux_13 when r50(6) = '1' else arith_b_in_mux_16;
+  arith_b_in_mux_18 <= rf7 when r50(5) = '1' else rf6;
+  arith_b_in_mux_19 <= rf5 when r50(5) = '1' else rf4;
+  arith_b_in_mux_20 <= arith_b_in_mux_18 when r49(20) = '1' else arith_b_in_mux_19;
+  arith_b_in_mux_21 <= rf3 when r50(5) = '1' else rf2;
+  arith_b_in_mux_22 <= rf1 when r50(5) = '1' else rf0;
+  arith_b_in_mux_23 <= arith_b_in_mux_21 when r49(20) = '1' else arith_b_in_mux_22;
+  arith_b_in_mux_24 <= arith_b_in_mux_20 when r50(6) = '1' else arith_b_in_mux_23;
+  arith_b_in_mux_25 <= arith_b_in_mux_17 when r49(21) = '1' else arith_b_in_mux_24;
+  arith_b_in_next <= arith_b_in_mux_10 when r49(22) = '1' else arith_b_in_mux_25;
 
   -- ==== arith c ====
   arith_c_in_2 <= signed(arith_c_in);
-  arith_c_in_mux <= unsigned'("1000000000000") when r53(23) = '1' else unsigned'("0001100001010");
-  arith_c_in_mux_2 <= unsigned'("0000000000000000") when r53(24) = '1' else unsigned'("111" &
+  arith_c_in_mux <= unsigned'("1000000000000") when r49(23) = '1' else unsigned'("0001100001010");
+  arith_c_in_mux_2 <= unsigned'("0000000000000000") when r49(24) = '1' else unsigned'("111" &
         arith_c_in_mux);
-  arith_c_in_mux_3 <= unsigned'("0001000000000000") when r53(23) = '1' else unsigned(arith_r_out);
-  arith_c_in_mux_4 <= rf21 when r53(23) = '1' else rf19;
-  arith_c_in_mux_5 <= arith_c_in_mux_3 when r53(24) = '1' else arith_c_in_mux_4;
-  arith_c_in_mux_6 <= arith_c_in_mux_2 when r53(25) = '1' else arith_c_in_mux_5;
-  arith_c_in_mux_7 <= rf18 when r53(23) = '1' else rf15;
-  arith_c_in_mux_8 <= rf8 when r53(23) = '1' else rf5;
-  arith_c_in_mux_9 <= arith_c_in_mux_7 when r53(24) = '1' else arith_c_in_mux_8;
-  arith_c_in_mux_10 <= rf4 when r53(23) = '1' else rf2;
-  arith_c_in_mux_11 <= rf1 when r53(23) = '1' else rf0;
-  arith_c_in_mux_12 <= arith_c_in_mux_10 when r53(24) = '1' else arith_c_in_mux_11;
-  arith_c_in_mux_13 <= arith_c_in_mux_9 when r53(25) = '1' else arith_c_in_mux_12;
-  arith_c_in_next <= arith_c_in_mux_6 when r53(26) = '1' else arith_c_in_mux_13;
+  arith_c_in_mux_3 <= unsigned'("0001000000000000") when r49(23) = '1' else unsigned(arith_r_out);
+  arith_c_in_mux_4 <= rf21 when r49(23) = '1' else rf19;
+  arith_c_in_mux_5 <= arith_c_in_mux_3 when r49(24) = '1' else arith_c_in_mux_4;
+  arith_c_in_mux_6 <= arith_c_in_mux_2 when r49(25) = '1' else arith_c_in_mux_5;
+  arith_c_in_mux_7 <= rf18 when r49(23) = '1' else rf15;
+  arith_c_in_mux_8 <= rf8 when r49(23) = '1' else rf5;
+  arith_c_in_mux_9 <= arith_c_in_mux_7 when r49(24) = '1' else arith_c_in_mux_8;
+  arith_c_in_mux_10 <= rf4 when r49(23) = '1' else rf2;
+  arith_c_in_mux_11 <= rf1 when r49(23) = '1' else rf0;
+  arith_c_in_mux_12 <= arith_c_in_mux_10 when r49(24) = '1' else arith_c_in_mux_11;
+  arith_c_in_mux_13 <= arith_c_in_mux_9 when r49(25) = '1' else arith_c_in_mux_12;
+  arith_c_in_next <= arith_c_in_mux_6 when r49(26) = '1' else arith_c_in_mux_13;
 
   -- ==== arith ====
-  arith_op <= r53(19 downto 16);
-  arith_nd <= cm_run and r53(13);
+  arith_op <= r49(19 downto 16);
+  arith_nd <= cm_run and r49(13);
 
   -- ==== bmax0 ====
   bmax0_gt <= '1' when arith_r_out > signed(bmax0) else '0';
-  bmax0_and <= cm_run and r53(77);
+  bmax0_and <= cm_run and r49(77);
   bmax0_and_2 <= bmax0_and and bmax0_gt;
 
   -- ==== bmax1 ====
   bmax1_gt <= '1' when arith_r_out > signed(bmax1) else '0';
-  bmax1_and <= cm_run and r53(78);
+  bmax1_and <= cm_run and r49(78);
   bmax1_and_2 <= bmax1_and and bmax1_gt;
 
   -- ==== bmax2 ====
   bmax2_gt <= '1' when arith_r_out > signed(bmax2) else '0';
-  bmax2_and <= cm_run and r53(79);
+  bmax2_and <= cm_run and r49(79);
   bmax2_and_2 <= bmax2_and and bmax2_gt;
 
   -- ==== bmax3 ====
   bmax3_gt <= '1' when arith_r_out > signed(bmax3) else '0';
-  bmax3_and <= cm_run and r53(80);
+  bmax3_and <= cm_run and r49(80);
   bmax3_and_2 <= bmax3_and and bmax3_gt;
 
   -- ==== bmax4 ====
   bmax4_gt <= '1' when arith_r_out > signed(bmax4) else '0';
-  bmax4_and <= cm_run and r53(81);
+  bmax4_and <= cm_run and r49(81);
   bmax4_and_2 <= bmax4_and and bmax4_gt;
 
   -- ==== bmax5 ====
   bmax5_gt <= '1' when arith_r_out > signed(bmax5) else '0';
-  bmax5_and <= cm_run and r53(82);
+  bmax5_and <= cm_run and r49(82);
   bmax5_and_2 <= bmax5_and and bmax5_gt;
 
   -- ==== bmax6 ====
   bmax6_gt <= '1' when arith_r_out > signed(bmax6) else '0';
-  bmax6_and <= cm_run and r53(83);
+  bmax6_and <= cm_run and r49(83);
   bmax6_and_2 <= bmax6_and and bmax6_gt;
 
   -- ==== bmax7 ====
   bmax7_gt <= '1' when arith_r_out > signed(bmax7) else '0';
-  bmax7_and <= cm_run and r53(84);
+  bmax7_and <= cm_run and r49(84);
   bmax7_and_2 <= bmax7_and and bmax7_gt;
-
-  -- ==== choose0 ====
-  t111 <= '1' when signed(bmax1) < signed(bmax0) else '0';
-  choose0_d0_next <= bmax1 when t111 = '1' else bmax0;
-  choose0_i0_mux <= '1' when t111 = '1' else '0';
-  t112 <= '1' when signed(bmax3) < signed(bmax2) else '0';
-  choose0_d1_next <= bmax3 when t112 = '1' else bmax2;
-  choose0_i1_mux <= '1' when t112 = '1' else '0';
-  t113 <= '1' when signed(bmax5) < signed(bmax4) else '0';
-  choose0_d2_next <= bmax5 when t113 = '1' else bmax4;
-  choose0_i2_mux <= '1' when t113 = '1' else '0';
-  t114 <= '1' when signed(bmax7) < signed(bmax6) else '0';
-  choose0_d3_next <= bmax7 when t114 = '1' else bmax6;
-  choose0_i3_mux <= '1' when t114 = '1' else '0';
-
-  -- ==== chosen ====
-  t109 <= '1' when signed(choose0_d3) < signed(choose0_d2) else '0';
-  t110 <= '1' when signed(choose0_d1) < signed(choose0_d0) else '0';
-  t119 <= not choose0_f0;
-  t121 <= t119 or t109;
-  t6 <= choose0_f0 and t121;
-  chosen_mux <= choose0_d3 when t6 = '1' else choose0_d2;
-  chosen_mux_3 <= choose0_i3 when t6 = '1' else choose0_i2;
-  t122 <= t119 or t110;
-  t7 <= choose0_f0 and t122;
-  chosen_mux_2 <= choose0_d1 when t7 = '1' else choose0_d0;
-  chosen_lt <= '1' when signed(chosen_mux) < signed(chosen_mux_2) else '0';
-  chosen_mux_4 <= choose0_i1 when t7 = '1' else choose0_i0;
-  chosen_or <= t119 or chosen_lt;
-  chosen_and <= choose0_f0 and chosen_or;
-  chosen_next <= chosen_mux_3 when chosen_and = '1' else chosen_mux_4;
 
   -- ==== bus ====
   bus_first_not <= not bus_acked;
-  t120 <= not rd;
-  t125 <= rd or wr;
-  bus_acked_next <= cs and t125;
+  t116 <= not rd;
+  t119 <= rd or wr;
+  bus_acked_next <= cs and t119;
   bus_first <= bus_acked_next and bus_first_not;
-  t13 <= bus_first and wr;
-  t14 <= t13 and t120;
-  t231 <= '1' when gab = unsigned'("100010010") else '0';
-  t390 <= '1' when gab = unsigned'("100011011") else '0';
-  t391 <= '1' when gab = unsigned'("100011010") else '0';
-  t392 <= '1' when gab = unsigned'("100011001") else '0';
-  t393 <= '1' when gab = unsigned'("100011000") else '0';
-  t394 <= '1' when gab = unsigned'("100010111") else '0';
-  t395 <= '1' when gab = unsigned'("100010110") else '0';
-  t396 <= '1' when gab = unsigned'("100010101") else '0';
-  t397 <= '1' when gab = unsigned'("100010100") else '0';
-  t398 <= '1' when gab = unsigned'("100010011") else '0';
-  t399 <= '1' when gab = unsigned'("100010001") else '0';
-  t400 <= '1' when gab = unsigned'("100010000") else '0';
-  t401 <= '1' when gab = unsigned'("100001111") else '0';
-  t402 <= '1' when gab = unsigned'("100001110") else '0';
-  t403 <= '1' when gab = unsigned'("100001101") else '0';
-  t404 <= '1' when gab = unsigned'("100001100") else '0';
-  t405 <= '1' when gab = unsigned'("100001011") else '0';
-  t406 <= '1' when gab = unsigned'("100001010") else '0';
-  t407 <= '1' when gab = unsigned'("100001001") else '0';
-  t408 <= '1' when gab = unsigned'("100001000") else '0';
-  t409 <= '1' when gab = unsigned'("100000111") else '0';
-  t410 <= '1' when gab = unsigned'("100000110") else '0';
-  t411 <= '1' when gab = unsigned'("100000101") else '0';
-  t412 <= '1' when gab = unsigned'("100000100") else '0';
-  t413 <= '1' when gab = unsigned'("100000011") else '0';
-  t414 <= '1' when gab = unsigned'("100000010") else '0';
-  t415 <= '1' when gab = unsigned'("100000001") else '0';
-  t416 <= '1' when gab = unsigned'("100000000") else '0';
-  t417 <= '1' when gab = unsigned'("000110101") else '0';
-  t418 <= '1' when gab = unsigned'("000110100") else '0';
-  t419 <= '1' when gab = unsigned'("000110011") else '0';
-  t420 <= '1' when gab = unsigned'("000110010") else '0';
-  t421 <= '1' when gab = unsigned'("000110001") else '0';
-  t422 <= '1' when gab = unsigned'("000110000") else '0';
-  t423 <= '1' when gab = unsigned'("000100001") else '0';
-  t424 <= '1' when gab = unsigned'("000100000") else '0';
-  t425 <= '1' when gab = unsigned'("000011111") else '0';
-  t426 <= '1' when gab = unsigned'("000011110") else '0';
-  t427 <= '1' when gab = unsigned'("000011101") else '0';
-  t428 <= '1' when gab = unsigned'("000011100") else '0';
-  t429 <= '1' when gab = unsigned'("000011011") else '0';
-  t430 <= '1' when gab = unsigned'("000011010") else '0';
-  t431 <= '1' when gab = unsigned'("000011001") else '0';
-  t432 <= '1' when gab = unsigned'("000011000") else '0';
-  t433 <= '1' when gab = unsigned'("000010111") else '0';
-  t434 <= '1' when gab = unsigned'("000010110") else '0';
-  t435 <= '1' when gab = unsigned'("000010101") else '0';
-  t436 <= '1' when gab = unsigned'("000010100") else '0';
-  t437 <= '1' when gab = unsigned'("000010011") else '0';
-  t438 <= '1' when gab = unsigned'("000010010") else '0';
-  t439 <= '1' when gab = unsigned'("000010001") else '0';
-  t440 <= '1' when gab = unsigned'("000010000") else '0';
-  t441 <= '1' when gab = unsigned'("000111001") else '0';
-  t442 <= '1' when gab = unsigned'("000111000") else '0';
-  t443 <= '1' when gab = unsigned'("000110111") else '0';
-  t444 <= '1' when gab = unsigned'("000110110") else '0';
-  t445 <= '1' when gab = unsigned'("000001001") else '0';
-  t446 <= '1' when gab = unsigned'("000001000") else '0';
-  bus_err_reduce_or <= '1' when unsigned'(t445 & t446 & t440 & t439 & t438 & t437 & t436 & t435 &
-        t434 & t433 & t432 & t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 &
-        t423) /= 0 else '0';
-  t447 <= '1' when gab = unsigned'("000000111") else '0';
-  t448 <= '1' when gab = unsigned'("000000110") else '0';
-  t449 <= '1' when gab = unsigned'("000000101") else '0';
-  t450 <= '1' when gab = unsigned'("000000011") else '0';
-  t451 <= '1' when gab = unsigned'("000000010") else '0';
-  t452 <= '1' when gab = unsigned'("000000001") else '0';
-  t453 <= '1' when gab = 0 else '0';
-  t57 <= '1' when unsigned'(t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 & t157 & t295 &
-        t294 & t293 & t292 & t291 & t290 & t289 & t287 & t286 & t285 & t284 & t283 & t282 & t281 &
-        t280 & t279 & t278 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 & t268 & t267 &
-        t156 & t155 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 & t255 & t254 &
-        t253 & t252 & t251 & t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 & t241 & t240 &
-        t239 & t238 & t237 & t236 & t386 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 &
-        t377 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t364 & t363 &
-        t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t353 & t352 & t351 & t350 & t349 &
-        t348 & t347 & t346 & t345 & t344 & t342 & t341 & t340 & t339 & t338 & t337 & t336 & t335 &
-        t334 & t333 & t331 & t330 & t329 & t328 & t166 & t327 & t326 & t325 & t324 & t323 & t321 &
-        t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t310 & t309 & t308 & t307 &
-        t306 & t305 & t304 & t303 & t302 & t301 & t299 & t298 & t297 & t296 & t288 & t277 & t266 &
-        t257 & t246 & t235 & t376 & t365 & t354 & t343 & t332 & t322 & t311 & t300 & t234 & t233 &
-        t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 &
-        t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 &
-        t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 &
-        t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 &
-        t173 & t172 & t171 & t170 & t169 & t168 & t167 & t445 & t453 & t452 & t451 & t450 & t449 &
-        t448 & t447 & t444 & t443 & t442 & t441 & t422 & t421 & t420 & t419 & t418 & t417 & t416 &
-        t415 & t414 & t413 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 &
-        t402 & t401 & t400 & t399 & t231 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t391 &
-        t390 & t389 & t388 & t387 & t446 & t440 & t439 & t438 & t437 & t436 & t435 & t434 & t433 &
-        t432 & t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 & t423) /= 0 else '0';
-  t230 <= bus_err when t57 = '1' else '1';
-  t232 <= t230 when t12 = '1' else bus_err;
-  bus_err_mux <= '0' when gdb_w(1) = '1' else t232;
+  t19 <= bus_first and wr;
+  t20 <= t19 and t116;
+  t228 <= '1' when gab = unsigned'("100010010") else '0';
+  t387 <= '1' when gab = unsigned'("100011011") else '0';
+  t388 <= '1' when gab = unsigned'("100011010") else '0';
+  t389 <= '1' when gab = unsigned'("100011001") else '0';
+  t390 <= '1' when gab = unsigned'("100011000") else '0';
+  t391 <= '1' when gab = unsigned'("100010111") else '0';
+  t392 <= '1' when gab = unsigned'("100010110") else '0';
+  t393 <= '1' when gab = unsigned'("100010101") else '0';
+  t394 <= '1' when gab = unsigned'("100010100") else '0';
+  t395 <= '1' when gab = unsigned'("100010011") else '0';
+  t396 <= '1' when gab = unsigned'("100010001") else '0';
+  t397 <= '1' when gab = unsigned'("100010000") else '0';
+  t398 <= '1' when gab = unsigned'("100001111") else '0';
+  t399 <= '1' when gab = unsigned'("100001110") else '0';
+  t400 <= '1' when gab = unsigned'("100001101") else '0';
+  t401 <= '1' when gab = unsigned'("100001100") else '0';
+  t402 <= '1' when gab = unsigned'("100001011") else '0';
+  t403 <= '1' when gab = unsigned'("100001010") else '0';
+  t404 <= '1' when gab = unsigned'("100001001") else '0';
+  t405 <= '1' when gab = unsigned'("100001000") else '0';
+  t406 <= '1' when gab = unsigned'("100000111") else '0';
+  t407 <= '1' when gab = unsigned'("100000110") else '0';
+  t408 <= '1' when gab = unsigned'("100000101") else '0';
+  t409 <= '1' when gab = unsigned'("100000100") else '0';
+  t410 <= '1' when gab = unsigned'("100000011") else '0';
+  t411 <= '1' when gab = unsigned'("100000010") else '0';
+  t412 <= '1' when gab = unsigned'("100000001") else '0';
+  t413 <= '1' when gab = unsigned'("100000000") else '0';
+  t414 <= '1' when gab = unsigned'("000110101") else '0';
+  t415 <= '1' when gab = unsigned'("000110100") else '0';
+  t416 <= '1' when gab = unsigned'("000110011") else '0';
+  t417 <= '1' when gab = unsigned'("000110010") else '0';
+  t418 <= '1' when gab = unsigned'("000110001") else '0';
+  t419 <= '1' when gab = unsigned'("000110000") else '0';
+  t420 <= '1' when gab = unsigned'("000100001") else '0';
+  t421 <= '1' when gab = unsigned'("000100000") else '0';
+  t422 <= '1' when gab = unsigned'("000011111") else '0';
+  t423 <= '1' when gab = unsigned'("000011110") else '0';
+  t424 <= '1' when gab = unsigned'("000011101") else '0';
+  t425 <= '1' when gab = unsigned'("000011100") else '0';
+  t426 <= '1' when gab = unsigned'("000011011") else '0';
+  t427 <= '1' when gab = unsigned'("000011010") else '0';
+  t428 <= '1' when gab = unsigned'("000011001") else '0';
+  t429 <= '1' when gab = unsigned'("000011000") else '0';
+  t430 <= '1' when gab = unsigned'("000010111") else '0';
+  t431 <= '1' when gab = unsigned'("000010110") else '0';
+  t432 <= '1' when gab = unsigned'("000010101") else '0';
+  t433 <= '1' when gab = unsigned'("000010100") else '0';
+  t434 <= '1' when gab = unsigned'("000010011") else '0';
+  t435 <= '1' when gab = unsigned'("000010010") else '0';
+  t436 <= '1' when gab = unsigned'("000010001") else '0';
+  t437 <= '1' when gab = unsigned'("000010000") else '0';
+  t438 <= '1' when gab = unsigned'("000111001") else '0';
+  t439 <= '1' when gab = unsigned'("000111000") else '0';
+  t440 <= '1' when gab = unsigned'("000110111") else '0';
+  t441 <= '1' when gab = unsigned'("000110110") else '0';
+  t442 <= '1' when gab = unsigned'("000001001") else '0';
+  t443 <= '1' when gab = unsigned'("000001000") else '0';
+  bus_err_reduce_or <= '1' when unsigned'(t442 & t443 & t437 & t436 & t435 & t434 & t433 & t432 &
+        t431 & t430 & t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 &
+        t420) /= 0 else '0';
+  t444 <= '1' when gab = unsigned'("000000111") else '0';
+  t445 <= '1' when gab = unsigned'("000000110") else '0';
+  t446 <= '1' when gab = unsigned'("000000101") else '0';
+  t447 <= '1' when gab = unsigned'("000000011") else '0';
+  t448 <= '1' when gab = unsigned'("000000010") else '0';
+  t449 <= '1' when gab = unsigned'("000000001") else '0';
+  t450 <= '1' when gab = 0 else '0';
+  t53 <= '1' when unsigned'(t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 & t154 & t292 &
+        t291 & t290 & t289 & t288 & t287 & t286 & t284 & t283 & t282 & t281 & t280 & t279 & t278 &
+        t277 & t276 & t275 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 & t265 & t264 &
+        t153 & t152 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t253 & t252 & t251 &
+        t250 & t249 & t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 & t238 & t237 &
+        t236 & t235 & t234 & t233 & t383 & t382 & t381 & t380 & t379 & t378 & t377 & t376 & t375 &
+        t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 & t361 & t360 &
+        t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 & t347 & t346 &
+        t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 & t333 & t332 &
+        t331 & t330 & t328 & t327 & t326 & t325 & t163 & t324 & t323 & t322 & t321 & t320 & t318 &
+        t317 & t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t307 & t306 & t305 & t304 &
+        t303 & t302 & t301 & t300 & t299 & t298 & t296 & t295 & t294 & t293 & t285 & t274 & t263 &
+        t254 & t243 & t232 & t373 & t362 & t351 & t340 & t329 & t319 & t308 & t297 & t231 & t230 &
+        t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 & t211 & t210 &
+        t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 & t198 & t197 &
+        t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 & t185 & t184 &
+        t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 & t172 & t171 &
+        t170 & t169 & t168 & t167 & t166 & t165 & t164 & t442 & t450 & t449 & t448 & t447 & t446 &
+        t445 & t444 & t441 & t440 & t439 & t438 & t419 & t418 & t417 & t416 & t415 & t414 & t413 &
+        t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 &
+        t399 & t398 & t397 & t396 & t228 & t395 & t394 & t393 & t392 & t391 & t390 & t389 & t388 &
+        t387 & t386 & t385 & t384 & t443 & t437 & t436 & t435 & t434 & t433 & t432 & t431 & t430 &
+        t429 & t428 & t427 & t426 & t425 & t424 & t423 & t422 & t421 & t420) /= 0 else '0';
+  t227 <= bus_err when t53 = '1' else '1';
+  t229 <= t227 when t18 = '1' else bus_err;
+  bus_err_mux <= '0' when gdb_w(1) = '1' else t229;
   with gab select bus_err_pmux <=
-      t232 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
+      t229 when "000100001" | "000100000" | "000011111" | "000011110" | "000011101" | "000011100" | "000011011" | "000011010" | "000011001" | "000011000" | "000010111" | "000010110" | "000010101" | "000010100" | "000010011" | "000010010" | "000010001" | "000010000" | "000001000" | "000001001",
       bus_err_mux when "000000100",
       '1' when others;
-  bus_err_mux_2 <= bus_err_pmux when t14 = '1' else t232;
+  bus_err_mux_2 <= bus_err_pmux when t20 = '1' else t229;
   bus_err_and <= start_req and busy;
   bus_err_next <= '1' when bus_err_and = '1' else bus_err_mux_2;
 
   -- ==== write ====
-  t229 <= '1' when gab = unsigned'("000000100") else '0';
-  write_start_mux <= gdb_w(0) when t229 = '1' else '0';
-  write_start <= write_start_mux when t14 = '1' else '0';
+  t226 <= '1' when gab = unsigned'("000000100") else '0';
+  write_start_mux <= gdb_w(0) when t226 = '1' else '0';
+  write_start <= write_start_mux when t20 = '1' else '0';
 
   -- ==== start ====
   start_req_not <= not start_prev;
@@ -4970,130 +5067,213 @@ begin
   start_req <= start_req_and or write_start;
 
   -- ==== h ====
-  h_cur6_reduce_and <= '1' when unsigned'(t423 & t14) = unsigned'("11") else '0';
-  h_cur5_reduce_and <= '1' when unsigned'(t424 & t14) = unsigned'("11") else '0';
-  h_cur4_reduce_and <= '1' when unsigned'(t425 & t14) = unsigned'("11") else '0';
-  h_cur3_reduce_and <= '1' when unsigned'(t426 & t14) = unsigned'("11") else '0';
-  h_cur2_reduce_and <= '1' when unsigned'(t427 & t14) = unsigned'("11") else '0';
-  h_cur1_reduce_and <= '1' when unsigned'(t428 & t14) = unsigned'("11") else '0';
-  h_az_reduce_and <= '1' when unsigned'(t429 & t14) = unsigned'("11") else '0';
-  h_ay_reduce_and <= '1' when unsigned'(t430 & t14) = unsigned'("11") else '0';
-  h_ax_reduce_and <= '1' when unsigned'(t431 & t14) = unsigned'("11") else '0';
-  h_oz_reduce_and <= '1' when unsigned'(t432 & t14) = unsigned'("11") else '0';
-  h_oy_reduce_and <= '1' when unsigned'(t433 & t14) = unsigned'("11") else '0';
-  h_ox_reduce_and <= '1' when unsigned'(t434 & t14) = unsigned'("11") else '0';
-  h_nz_reduce_and <= '1' when unsigned'(t435 & t14) = unsigned'("11") else '0';
-  h_ny_reduce_and <= '1' when unsigned'(t436 & t14) = unsigned'("11") else '0';
-  h_nx_reduce_and <= '1' when unsigned'(t437 & t14) = unsigned'("11") else '0';
-  h_pz_reduce_and <= '1' when unsigned'(t438 & t14) = unsigned'("11") else '0';
-  h_py_reduce_and <= '1' when unsigned'(t439 & t14) = unsigned'("11") else '0';
-  h_px_reduce_and <= '1' when unsigned'(t440 & t14) = unsigned'("11") else '0';
+  h_cur6_reduce_and <= '1' when unsigned'(t420 & t20) = unsigned'("11") else '0';
+  h_cur5_reduce_and <= '1' when unsigned'(t421 & t20) = unsigned'("11") else '0';
+  h_cur4_reduce_and <= '1' when unsigned'(t422 & t20) = unsigned'("11") else '0';
+  h_cur3_reduce_and <= '1' when unsigned'(t423 & t20) = unsigned'("11") else '0';
+  h_cur2_reduce_and <= '1' when unsigned'(t424 & t20) = unsigned'("11") else '0';
+  h_cur1_reduce_and <= '1' when unsigned'(t425 & t20) = unsigned'("11") else '0';
+  h_az_reduce_and <= '1' when unsigned'(t426 & t20) = unsigned'("11") else '0';
+  h_ay_reduce_and <= '1' when unsigned'(t427 & t20) = unsigned'("11") else '0';
+  h_ax_reduce_and <= '1' when unsigned'(t428 & t20) = unsigned'("11") else '0';
+  h_oz_reduce_and <= '1' when unsigned'(t429 & t20) = unsigned'("11") else '0';
+  h_oy_reduce_and <= '1' when unsigned'(t430 & t20) = unsigned'("11") else '0';
+  h_ox_reduce_and <= '1' when unsigned'(t431 & t20) = unsigned'("11") else '0';
+  h_nz_reduce_and <= '1' when unsigned'(t432 & t20) = unsigned'("11") else '0';
+  h_ny_reduce_and <= '1' when unsigned'(t433 & t20) = unsigned'("11") else '0';
+  h_nx_reduce_and <= '1' when unsigned'(t434 & t20) = unsigned'("11") else '0';
+  h_pz_reduce_and <= '1' when unsigned'(t435 & t20) = unsigned'("11") else '0';
+  h_py_reduce_and <= '1' when unsigned'(t436 & t20) = unsigned'("11") else '0';
+  h_px_reduce_and <= '1' when unsigned'(t437 & t20) = unsigned'("11") else '0';
+
+  -- ==== choose ====
+  choose_win0 <= '1' when signed(bmax0) <= signed(bmax1) else '0';
+  choose_win1 <= '1' when signed(bmax1) < signed(bmax0) else '0';
+  choose_win2_le <= '1' when signed(choose0_d2) <= signed(choose0_d3) else '0';
+  choose_win2_lt <= '1' when signed(choose0_d2) < signed(choose0_d0) else '0';
+  choose_win2_lt_2 <= '1' when signed(choose0_d2) < signed(choose0_d1) else '0';
+  choose_win3_lt <= '1' when signed(choose0_d3) < signed(choose0_d0) else '0';
+  choose_win3_lt_2 <= '1' when signed(choose0_d3) < signed(choose0_d1) else '0';
+  choose_win3_lt_3 <= '1' when signed(choose0_d3) < signed(choose0_d2) else '0';
+  t115 <= not choose0_f0;
+  choose_win2_or <= t115 or choose_win2_lt;
+  choose_win2_or_2 <= t115 or choose_win2_lt_2;
+  choose_win2_or_3 <= t115 or choose_win2_le;
+  choose_win2_reduce_and <= '1' when unsigned'(choose_win2_or_3 & choose_win2_or_2 &
+        choose_win2_or) = unsigned'("111") else '0';
+  choose_win2 <= choose0_f0 and choose_win2_reduce_and;
+  choose_win3_or <= t115 or choose_win3_lt;
+  choose_win3_or_2 <= t115 or choose_win3_lt_2;
+  choose_win3_or_3 <= t115 or choose_win3_lt_3;
+  choose_win3_reduce_and <= '1' when unsigned'(choose_win3_or_3 & choose_win3_or_2 &
+        choose_win3_or) = unsigned'("111") else '0';
+  choose_win3 <= choose0_f0 and choose_win3_reduce_and;
+  t223 <= '1' when cm_state = unsigned'("011") else '0';
+  t224 <= '1' when cm_state = unsigned'("010") else '0';
+  choose_step <= '1' when unsigned'(t224 & t223) /= 0 else '0';
+
+  -- ==== choose0 ====
+  choose0_d0_mux <= bmax0 when choose_win0 = '1' else unsigned'("0000000000000000");
+  choose0_d0_mux_2 <= bmax1 when choose_win1 = '1' else unsigned'("0000000000000000");
+  choose0_d0_next <= choose0_d0_mux or choose0_d0_mux_2;
+  choose0_i0_mux <= '1' when choose_win1 = '1' else '0';
+  t104 <= '1' when signed(bmax2) <= signed(bmax3) else '0';
+  choose0_d1_mux <= bmax2 when t104 = '1' else unsigned'("0000000000000000");
+  choose0_i1_mux <= unsigned'("10") when t104 = '1' else unsigned'("00");
+  t105 <= '1' when signed(bmax4) <= signed(bmax5) else '0';
+  choose0_d2_mux <= bmax4 when t105 = '1' else unsigned'("0000000000000000");
+  choose0_i2_mux <= unsigned'("100") when t105 = '1' else unsigned'("000");
+  t106 <= '1' when signed(bmax6) <= signed(bmax7) else '0';
+  choose0_d3_mux <= bmax6 when t106 = '1' else unsigned'("0000000000000000");
+  choose0_i3_mux <= unsigned'("110") when t106 = '1' else unsigned'("000");
+  t108 <= '1' when signed(bmax3) < signed(bmax2) else '0';
+  choose0_d1_mux_2 <= bmax3 when t108 = '1' else unsigned'("0000000000000000");
+  choose0_d1_next <= choose0_d1_mux or choose0_d1_mux_2;
+  choose0_i1_mux_2 <= unsigned'("11") when t108 = '1' else unsigned'("00");
+  choose0_i1_or <= choose0_i1_mux or choose0_i1_mux_2;
+  t109 <= '1' when signed(bmax5) < signed(bmax4) else '0';
+  choose0_d2_mux_2 <= bmax5 when t109 = '1' else unsigned'("0000000000000000");
+  choose0_d2_next <= choose0_d2_mux or choose0_d2_mux_2;
+  choose0_i2_mux_2 <= unsigned'("101") when t109 = '1' else unsigned'("000");
+  choose0_i2_next <= choose0_i2_mux or choose0_i2_mux_2;
+  t110 <= '1' when signed(bmax7) < signed(bmax6) else '0';
+  choose0_d3_mux_2 <= bmax7 when t110 = '1' else unsigned'("0000000000000000");
+  choose0_d3_next <= choose0_d3_mux or choose0_d3_mux_2;
+  choose0_i3_mux_2 <= unsigned'("111") when t110 = '1' else unsigned'("000");
+  choose0_i3_next <= choose0_i3_mux or choose0_i3_mux_2;
+
+  -- ==== chosen ====
+  chosen_le <= '1' when signed(choose0_d0) <= signed(choose0_d1) else '0';
+  chosen_le_2 <= '1' when signed(choose0_d0) <= signed(choose0_d2) else '0';
+  chosen_le_3 <= '1' when signed(choose0_d0) <= signed(choose0_d3) else '0';
+  chosen_le_4 <= '1' when signed(choose0_d1) <= signed(choose0_d2) else '0';
+  chosen_le_5 <= '1' when signed(choose0_d1) <= signed(choose0_d3) else '0';
+  chosen_lt <= '1' when signed(choose0_d1) < signed(choose0_d0) else '0';
+  chosen_mux_3 <= choose0_i2 when choose_win2 = '1' else unsigned'("000");
+  chosen_mux_4 <= choose0_i3 when choose_win3 = '1' else unsigned'("000");
+  chosen_or_3 <= t115 or chosen_le;
+  chosen_or_4 <= t115 or chosen_le_2;
+  chosen_or_5 <= t115 or chosen_le_3;
+  chosen_or_6 <= t115 or chosen_lt;
+  chosen_or_7 <= t115 or chosen_le_4;
+  chosen_or_8 <= t115 or chosen_le_5;
+  chosen_reduce_and <= '1' when unsigned'(chosen_or_5 & chosen_or_4 &
+        chosen_or_3) = unsigned'("111") else '0';
+  chosen_and <= choose0_f0 and chosen_reduce_and;
+  chosen_mux <= choose0_i0 when chosen_and = '1' else unsigned'("000");
+  chosen_reduce_and_2 <= '1' when unsigned'(chosen_or_8 & chosen_or_7 &
+        chosen_or_6) = unsigned'("111") else '0';
+  chosen_and_2 <= choose0_f0 and chosen_reduce_and_2;
+  chosen_mux_2 <= choose0_i1 when chosen_and_2 = '1' else unsigned'("000");
+  chosen_or <= chosen_mux or chosen_mux_2;
+  chosen_or_2 <= chosen_or or chosen_mux_3;
+  chosen_next <= chosen_or_2 or chosen_mux_4;
 
   -- ==== cm ====
   cm_run <= '1' when cm_state = unsigned'("001") else '0';
   cm_state_eq <= '1' when cm_step = unsigned'("11001101") else '0';
-  t1 <= cm_step + unsigned'("00000001");
-  cm_step_next <= t1 when cm_run = '1' else unsigned'("00000000");
-  t8 <= r53(38) and arith_err;
-  t115 <= '1' when r53(27 downto 27) /= unsigned'(0 => cordic_rdy) else '0';
-  t116 <= '1' when r53(38 downto 38) /= unsigned'(0 => arith_rdy) else '0';
-  t117 <= '1' when r53(40 downto 39) /= unsigned'("10") else '0';
-  t9 <= t8 and t117;
-  t123 <= t115 or t116;
-  t124 <= t11 or t9;
-  cm_state_mux <= unsigned'("00") when t124 = '1' else unsigned'("10");
-  cm_state_mux_2 <= unsigned'("00") when t123 = '1' else cm_state_mux;
-  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t124 &
-        t123) /= unsigned'("1000") else '0';
+  t3 <= cm_step + unsigned'("00000001");
+  cm_step_next <= t3 when cm_run = '1' else unsigned'("00000000");
+  t14 <= r49(38) and arith_err;
+  t111 <= '1' when r49(27 downto 27) /= unsigned'(0 => cordic_rdy) else '0';
+  t112 <= '1' when r49(38 downto 38) /= unsigned'(0 => arith_rdy) else '0';
+  t113 <= '1' when r49(40 downto 39) /= unsigned'("10") else '0';
+  t15 <= t14 and t113;
+  t117 <= t111 or t112;
+  t118 <= t17 or t15;
+  cm_state_mux <= unsigned'("00") when t118 = '1' else unsigned'("10");
+  cm_state_mux_2 <= unsigned'("00") when t117 = '1' else cm_state_mux;
+  cm_state_ne <= '1' when unsigned'(cm_run & cm_state_eq & t118 &
+        t117) /= unsigned'("1000") else '0';
   with cm_state select cm_state_next <=
       unsigned'("000") when "100",
       unsigned'("100") when "011",
       unsigned'("011") when "010",
       unsigned'("0" & cm_state_mux_2) when "001",
       unsigned'("001") when others;
-  t228 <= '1' when cm_state = 0 else '0';
-  cm_state_reduce_bool <= '1' when unsigned'(t228 & cm_run & t227 & t226 &
+  t225 <= '1' when cm_state = 0 else '0';
+  cm_state_reduce_bool <= '1' when unsigned'(t225 & cm_run & t224 & t223 &
         flag_out_of_limits_next) /= 0 else '0';
-  t62 <= '1' when unsigned'(t228 & cm_run) /= 0 else '0';
-  cm_starting <= start_req when t228 = '1' else '0';
-  cm_state_reduce_and <= '1' when unsigned'(t64 & cm_state_ne &
+  t57 <= '1' when unsigned'(t225 & cm_run) /= 0 else '0';
+  cm_starting <= start_req when t225 = '1' else '0';
+  cm_state_reduce_and <= '1' when unsigned'(t61 & cm_state_ne &
         cm_state_reduce_bool) = unsigned'("111") else '0';
-  cm_step_reduce_and <= '1' when unsigned'(t64 & t62) = unsigned'("11") else '0';
+  cm_step_reduce_and <= '1' when unsigned'(t61 & t57) = unsigned'("11") else '0';
 
   -- ==== cordic ====
-  cordic_mode <= r53(1);
-  cordic_nd <= cm_run and r53(0);
-  cordic_ori <= r53(6);
+  cordic_mode <= r49(1);
+  cordic_nd <= cm_run and r49(0);
+  cordic_ori <= r49(6);
 
   -- ==== rf19 ====
-  rf19_eq <= '1' when r53(76 downto 72) = unsigned'("10011") else '0';
-  t52 <= cm_run and r53(71);
-  rf19_and <= t52 and rf19_eq;
+  rf19_eq <= '1' when r49(76 downto 72) = unsigned'("10011") else '0';
+  t48 <= cm_run and r49(71);
+  rf19_and <= t48 and rf19_eq;
 
   -- ==== rf18 ====
-  rf18_eq <= '1' when r53(62 downto 58) = unsigned'("10010") else '0';
-  t48 <= cm_run and r53(57);
-  rf18_and <= t48 and rf18_eq;
-  t105 <= '1' when r53(76 downto 72) = unsigned'("10010") else '0';
-  t46 <= t52 and t105;
-  rf18_next <= unsigned(arith_r_out) when t46 = '1' else unsigned(cordic_y_out);
-  rf18_reduce_bool <= '1' when unsigned'(t46 & rf18_and) /= 0 else '0';
+  rf18_eq <= '1' when r49(62 downto 58) = unsigned'("10010") else '0';
+  t46 <= cm_run and r49(57);
+  rf18_and <= t46 and rf18_eq;
+  t76 <= '1' when r49(76 downto 72) = unsigned'("10010") else '0';
+  t11 <= t48 and t76;
+  rf18_next <= unsigned(arith_r_out) when t11 = '1' else unsigned(cordic_y_out);
+  rf18_reduce_bool <= '1' when unsigned'(t11 & rf18_and) /= 0 else '0';
 
   -- ==== rf20 ====
-  rf20_eq <= '1' when r53(76 downto 72) = unsigned'("10100") else '0';
-  rf20_and <= t52 and rf20_eq;
+  rf20_eq <= '1' when r49(76 downto 72) = unsigned'("10100") else '0';
+  rf20_and <= t48 and rf20_eq;
 
   -- ==== rf21 ====
-  rf21_eq <= '1' when r53(76 downto 72) = unsigned'("10101") else '0';
-  rf21_and <= t52 and rf21_eq;
+  rf21_eq <= '1' when r49(76 downto 72) = unsigned'("10101") else '0';
+  rf21_and <= t48 and rf21_eq;
 
   -- ==== rf22 ====
-  rf22_eq <= '1' when r53(69 downto 65) = unsigned'("10110") else '0';
-  t51 <= cm_run and r53(64);
-  rf22_and <= t51 and rf22_eq;
+  rf22_eq <= '1' when r49(69 downto 65) = unsigned'("10110") else '0';
+  t43 <= cm_run and r49(64);
+  rf22_and <= t43 and rf22_eq;
 
   -- ==== rf23 ====
-  rf23_eq <= '1' when r53(55 downto 51) = unsigned'("10111") else '0';
-  t47 <= cm_run and r53(50);
-  rf23_and <= t47 and rf23_eq;
-  t106 <= '1' when r53(62 downto 58) = unsigned'("10111") else '0';
-  t49 <= t48 and t106;
-  rf23_mux <= unsigned(cordic_y_out) when t49 = '1' else unsigned(cordic_x_out);
-  t107 <= '1' when r53(76 downto 72) = unsigned'("10111") else '0';
-  t50 <= t52 and t107;
-  rf23_next <= unsigned(arith_r_out) when t50 = '1' else rf23_mux;
-  rf23_reduce_bool <= '1' when unsigned'(t50 & t49 & rf23_and) /= 0 else '0';
+  rf23_eq <= '1' when r49(55 downto 51) = unsigned'("10111") else '0';
+  t36 <= cm_run and r49(50);
+  rf23_and <= t36 and rf23_eq;
+  t77 <= '1' when r49(62 downto 58) = unsigned'("10111") else '0';
+  t12 <= t46 and t77;
+  rf23_mux <= unsigned(cordic_y_out) when t12 = '1' else unsigned(cordic_x_out);
+  t78 <= '1' when r49(76 downto 72) = unsigned'("10111") else '0';
+  t13 <= t48 and t78;
+  rf23_next <= unsigned(arith_r_out) when t13 = '1' else rf23_mux;
+  rf23_reduce_bool <= '1' when unsigned'(t13 & t12 & rf23_and) /= 0 else '0';
 
   -- ==== rf24 ====
-  rf24_eq <= '1' when r53(76 downto 72) = unsigned'("11000") else '0';
-  rf24_and <= t52 and rf24_eq;
+  rf24_eq <= '1' when r49(76 downto 72) = unsigned'("11000") else '0';
+  rf24_and <= t48 and rf24_eq;
 
   -- ==== rf25 ====
-  rf25_eq <= '1' when r53(76 downto 72) = unsigned'("11001") else '0';
-  rf25_and <= t52 and rf25_eq;
+  rf25_eq <= '1' when r49(76 downto 72) = unsigned'("11001") else '0';
+  rf25_and <= t48 and rf25_eq;
 
   -- ==== rf26 ====
-  rf26_eq <= '1' when r53(69 downto 65) = unsigned'("11010") else '0';
-  rf26_and <= t51 and rf26_eq;
+  rf26_eq <= '1' when r49(69 downto 65) = unsigned'("11010") else '0';
+  rf26_and <= t43 and rf26_eq;
 
   -- ==== rf27 ====
-  rf27_eq <= '1' when r53(76 downto 72) = unsigned'("11011") else '0';
-  rf27_and <= t52 and rf27_eq;
+  rf27_eq <= '1' when r49(76 downto 72) = unsigned'("11011") else '0';
+  rf27_and <= t48 and rf27_eq;
 
   -- ==== rf28 ====
-  rf28_eq <= '1' when r53(76 downto 72) = unsigned'("11100") else '0';
-  rf28_and <= t52 and rf28_eq;
+  rf28_eq <= '1' when r49(76 downto 72) = unsigned'("11100") else '0';
+  rf28_and <= t48 and rf28_eq;
 
   -- ==== rf29 ====
-  rf29_eq <= '1' when r53(69 downto 65) = unsigned'("11101") else '0';
-  rf29_and <= t51 and rf29_eq;
+  rf29_eq <= '1' when r49(69 downto 65) = unsigned'("11101") else '0';
+  rf29_and <= t43 and rf29_eq;
 
   -- ==== rf30 ====
-  rf30_eq <= '1' when r53(76 downto 72) = unsigned'("11110") else '0';
-  rf30_and <= t52 and rf30_eq;
+  rf30_eq <= '1' when r49(76 downto 72) = unsigned'("11110") else '0';
+  rf30_and <= t48 and rf30_eq;
 
   -- ==== rom ====
-  rom_addr_add <= t1 + unsigned'("00000001");
+  rom_addr_add <= t3 + unsigned'("00000001");
   rom_addr <= rom_addr_add when cm_run = '1' else unsigned'("00000001");
   rom_word_eq <= '1' when rom_addr = unsigned'("11001101") else '0';
   rom_word_eq_2 <= '1' when rom_addr = unsigned'("11001100") else '0';
@@ -5625,186 +5805,177 @@ begin
         rom_word_eq_56 & rom_word_eq_55 & rom_word_eq_54 & rom_word_eq_53 & rom_word_eq_52 &
         rom_word_eq_51 & rom_word_eq_50 & rom_word_eq_49 & rom_word_eq_48) /= 0 else '0';
 
-  -- ==== trace ====
-  t2 <= trace_row + resize(r53(49 downto 49), 8);
-  t3 <= t2 + resize(r53(56 downto 56), 8);
-  t4 <= t3 + resize(r53(63 downto 63), 8);
-  t5 <= t4 + resize(r53(70 downto 70), 8);
-  t454 <= t5 when cm_run = '1' else trace_row;
-  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t454;
-  trace_row_next <= trace_row_mux when t228 = '1' else t454;
+  -- ==== rf15 ====
+  t70 <= '1' when r49(62 downto 58) = unsigned'("01111") else '0';
+  t5 <= t46 and t70;
+  t71 <= '1' when r49(76 downto 72) = unsigned'("01111") else '0';
+  t6 <= t48 and t71;
+  t125 <= unsigned(cordic_y_out) when t5 = '1' else rf15;
+  t124 <= unsigned(arith_r_out) when t6 = '1' else t125;
+  rf15_mux <= h_az when start_req = '1' else t124;
+  rf15_next <= rf15_mux when t225 = '1' else t124;
+
+  -- ==== rf16 ====
+  t72 <= '1' when r49(69 downto 65) = unsigned'("10000") else '0';
+  t7 <= t43 and t72;
+  t73 <= '1' when r49(76 downto 72) = unsigned'("10000") else '0';
+  t8 <= t48 and t73;
+  t123 <= unsigned(cordic_z_out) when t7 = '1' else rf16;
+  t122 <= unsigned(arith_r_out) when t8 = '1' else t123;
+  rf16_mux <= h_nz when start_req = '1' else t122;
+  rf16_next <= rf16_mux when t225 = '1' else t122;
+
+  -- ==== rf17 ====
+  t74 <= '1' when r49(69 downto 65) = unsigned'("10001") else '0';
+  t9 <= t43 and t74;
+  t75 <= '1' when r49(76 downto 72) = unsigned'("10001") else '0';
+  t10 <= t48 and t75;
+  t121 <= unsigned(cordic_z_out) when t9 = '1' else rf17;
+  t120 <= unsigned(arith_r_out) when t10 = '1' else t121;
+  rf17_mux <= h_oz when start_req = '1' else t120;
+  rf17_next <= rf17_mux when t225 = '1' else t120;
 
   -- ==== rf1 ====
-  t75 <= '1' when r53(76 downto 72) = unsigned'("00001") else '0';
-  t16 <= t52 and t75;
-  t152 <= unsigned(arith_r_out) when t16 = '1' else rf1;
-  rf1_mux <= h_px when start_req = '1' else t152;
-  rf1_next <= rf1_mux when t228 = '1' else t152;
+  t80 <= '1' when r49(76 downto 72) = unsigned'("00001") else '0';
+  t22 <= t48 and t80;
+  t149 <= unsigned(arith_r_out) when t22 = '1' else rf1;
+  rf1_mux <= h_px when start_req = '1' else t149;
+  rf1_next <= rf1_mux when t225 = '1' else t149;
 
   -- ==== rf2 ====
-  t76 <= '1' when r53(55 downto 51) = unsigned'("00010") else '0';
-  t17 <= t47 and t76;
-  t77 <= '1' when r53(62 downto 58) = unsigned'("00010") else '0';
-  t18 <= t48 and t77;
-  t78 <= '1' when r53(76 downto 72) = unsigned'("00010") else '0';
-  t19 <= t52 and t78;
-  t151 <= unsigned(cordic_x_out) when t17 = '1' else rf2;
-  t150 <= unsigned(cordic_y_out) when t18 = '1' else t151;
-  t149 <= unsigned(arith_r_out) when t19 = '1' else t150;
-  rf2_mux <= h_pz when start_req = '1' else t149;
-  rf2_next <= rf2_mux when t228 = '1' else t149;
+  t81 <= '1' when r49(55 downto 51) = unsigned'("00010") else '0';
+  t23 <= t36 and t81;
+  t82 <= '1' when r49(62 downto 58) = unsigned'("00010") else '0';
+  t24 <= t46 and t82;
+  t83 <= '1' when r49(76 downto 72) = unsigned'("00010") else '0';
+  t25 <= t48 and t83;
+  t148 <= unsigned(cordic_x_out) when t23 = '1' else rf2;
+  t147 <= unsigned(cordic_y_out) when t24 = '1' else t148;
+  t146 <= unsigned(arith_r_out) when t25 = '1' else t147;
+  rf2_mux <= h_pz when start_req = '1' else t146;
+  rf2_next <= rf2_mux when t225 = '1' else t146;
 
   -- ==== rf3 ====
-  t79 <= '1' when r53(76 downto 72) = unsigned'("00011") else '0';
-  t20 <= t52 and t79;
-  t148 <= unsigned(arith_r_out) when t20 = '1' else rf3;
-  rf3_mux <= h_cur1 when start_req = '1' else t148;
-  rf3_next <= rf3_mux when t228 = '1' else t148;
+  t84 <= '1' when r49(76 downto 72) = unsigned'("00011") else '0';
+  t26 <= t48 and t84;
+  t145 <= unsigned(arith_r_out) when t26 = '1' else rf3;
+  rf3_mux <= h_cur1 when start_req = '1' else t145;
+  rf3_next <= rf3_mux when t225 = '1' else t145;
 
   -- ==== rf4 ====
-  t80 <= '1' when r53(69 downto 65) = unsigned'("00100") else '0';
-  t21 <= t51 and t80;
-  t81 <= '1' when r53(76 downto 72) = unsigned'("00100") else '0';
-  t22 <= t52 and t81;
-  t147 <= unsigned(cordic_z_out) when t21 = '1' else rf4;
-  t146 <= unsigned(arith_r_out) when t22 = '1' else t147;
-  rf4_mux <= h_cur4 when start_req = '1' else t146;
-  rf4_next <= rf4_mux when t228 = '1' else t146;
+  t85 <= '1' when r49(69 downto 65) = unsigned'("00100") else '0';
+  t27 <= t43 and t85;
+  t86 <= '1' when r49(76 downto 72) = unsigned'("00100") else '0';
+  t28 <= t48 and t86;
+  t144 <= unsigned(cordic_z_out) when t27 = '1' else rf4;
+  t143 <= unsigned(arith_r_out) when t28 = '1' else t144;
+  rf4_mux <= h_cur4 when start_req = '1' else t143;
+  rf4_next <= rf4_mux when t225 = '1' else t143;
 
   -- ==== rf5 ====
-  t82 <= '1' when r53(76 downto 72) = unsigned'("00101") else '0';
-  t23 <= t52 and t82;
-  t145 <= unsigned(arith_r_out) when t23 = '1' else rf5;
-  rf5_mux <= h_ay when start_req = '1' else t145;
-  rf5_next <= rf5_mux when t228 = '1' else t145;
+  t87 <= '1' when r49(76 downto 72) = unsigned'("00101") else '0';
+  t29 <= t48 and t87;
+  t142 <= unsigned(arith_r_out) when t29 = '1' else rf5;
+  rf5_mux <= h_ay when start_req = '1' else t142;
+  rf5_next <= rf5_mux when t225 = '1' else t142;
 
   -- ==== rf6 ====
-  t83 <= '1' when r53(76 downto 72) = unsigned'("00110") else '0';
-  t24 <= t52 and t83;
-  t144 <= unsigned(arith_r_out) when t24 = '1' else rf6;
-  rf6_mux <= h_ny when start_req = '1' else t144;
-  rf6_next <= rf6_mux when t228 = '1' else t144;
+  t88 <= '1' when r49(76 downto 72) = unsigned'("00110") else '0';
+  t30 <= t48 and t88;
+  t141 <= unsigned(arith_r_out) when t30 = '1' else rf6;
+  rf6_mux <= h_ny when start_req = '1' else t141;
+  rf6_next <= rf6_mux when t225 = '1' else t141;
 
   -- ==== rf7 ====
-  t84 <= '1' when r53(55 downto 51) = unsigned'("00111") else '0';
-  t25 <= t47 and t84;
-  t85 <= '1' when r53(76 downto 72) = unsigned'("00111") else '0';
-  t26 <= t52 and t85;
-  t143 <= unsigned(cordic_x_out) when t25 = '1' else rf7;
-  t142 <= unsigned(arith_r_out) when t26 = '1' else t143;
-  rf7_mux <= h_oy when start_req = '1' else t142;
-  rf7_next <= rf7_mux when t228 = '1' else t142;
+  t89 <= '1' when r49(55 downto 51) = unsigned'("00111") else '0';
+  t31 <= t36 and t89;
+  t90 <= '1' when r49(76 downto 72) = unsigned'("00111") else '0';
+  t32 <= t48 and t90;
+  t140 <= unsigned(cordic_x_out) when t31 = '1' else rf7;
+  t139 <= unsigned(arith_r_out) when t32 = '1' else t140;
+  rf7_mux <= h_oy when start_req = '1' else t139;
+  rf7_next <= rf7_mux when t225 = '1' else t139;
 
   -- ==== rf8 ====
-  t86 <= '1' when r53(76 downto 72) = unsigned'("01000") else '0';
-  t27 <= t52 and t86;
-  t141 <= unsigned(arith_r_out) when t27 = '1' else rf8;
-  rf8_mux <= h_ax when start_req = '1' else t141;
-  rf8_next <= rf8_mux when t228 = '1' else t141;
+  t91 <= '1' when r49(76 downto 72) = unsigned'("01000") else '0';
+  t33 <= t48 and t91;
+  t138 <= unsigned(arith_r_out) when t33 = '1' else rf8;
+  rf8_mux <= h_ax when start_req = '1' else t138;
+  rf8_next <= rf8_mux when t225 = '1' else t138;
 
   -- ==== rf9 ====
-  t87 <= '1' when r53(76 downto 72) = unsigned'("01001") else '0';
-  t28 <= t52 and t87;
-  t140 <= unsigned(arith_r_out) when t28 = '1' else rf9;
-  rf9_mux <= h_cur5 when start_req = '1' else t140;
-  rf9_next <= rf9_mux when t228 = '1' else t140;
+  t92 <= '1' when r49(76 downto 72) = unsigned'("01001") else '0';
+  t34 <= t48 and t92;
+  t137 <= unsigned(arith_r_out) when t34 = '1' else rf9;
+  rf9_mux <= h_cur5 when start_req = '1' else t137;
+  rf9_next <= rf9_mux when t225 = '1' else t137;
 
   -- ==== rf10 ====
-  t88 <= '1' when r53(76 downto 72) = unsigned'("01010") else '0';
-  t29 <= t52 and t88;
-  t139 <= unsigned(arith_r_out) when t29 = '1' else rf10;
-  rf10_mux <= h_nx when start_req = '1' else t139;
-  rf10_next <= rf10_mux when t228 = '1' else t139;
+  t93 <= '1' when r49(76 downto 72) = unsigned'("01010") else '0';
+  t35 <= t48 and t93;
+  t136 <= unsigned(arith_r_out) when t35 = '1' else rf10;
+  rf10_mux <= h_nx when start_req = '1' else t136;
+  rf10_next <= rf10_mux when t225 = '1' else t136;
 
   -- ==== rf11 ====
-  t89 <= '1' when r53(55 downto 51) = unsigned'("01011") else '0';
-  t30 <= t47 and t89;
-  t90 <= '1' when r53(62 downto 58) = unsigned'("01011") else '0';
-  t31 <= t48 and t90;
-  t91 <= '1' when r53(69 downto 65) = unsigned'("01011") else '0';
-  t32 <= t51 and t91;
-  t92 <= '1' when r53(76 downto 72) = unsigned'("01011") else '0';
-  t33 <= t52 and t92;
-  t138 <= unsigned(cordic_x_out) when t30 = '1' else rf11;
-  t137 <= unsigned(cordic_y_out) when t31 = '1' else t138;
-  t136 <= unsigned(cordic_z_out) when t32 = '1' else t137;
-  t135 <= unsigned(arith_r_out) when t33 = '1' else t136;
-  rf11_mux <= h_ox when start_req = '1' else t135;
-  rf11_next <= rf11_mux when t228 = '1' else t135;
-
-  -- ==== rf12 ====
-  t93 <= '1' when r53(69 downto 65) = unsigned'("01100") else '0';
-  t34 <= t51 and t93;
-  t134 <= unsigned(cordic_z_out) when t34 = '1' else rf12;
-  rf12_mux <= h_cur2 when start_req = '1' else t134;
-  rf12_next <= rf12_mux when t228 = '1' else t134;
-
-  -- ==== rf13 ====
-  t94 <= '1' when r53(62 downto 58) = unsigned'("01101") else '0';
-  t35 <= t48 and t94;
-  t95 <= '1' when r53(69 downto 65) = unsigned'("01101") else '0';
-  t36 <= t51 and t95;
-  t96 <= '1' when r53(76 downto 72) = unsigned'("01101") else '0';
-  t37 <= t52 and t96;
-  t133 <= unsigned(cordic_y_out) when t35 = '1' else rf13;
-  t132 <= unsigned(cordic_z_out) when t36 = '1' else t133;
-  t131 <= unsigned(arith_r_out) when t37 = '1' else t132;
-  rf13_mux <= h_cur3 when start_req = '1' else t131;
-  rf13_next <= rf13_mux when t228 = '1' else t131;
-
-  -- ==== rf14 ====
-  t97 <= '1' when r53(62 downto 58) = unsigned'("01110") else '0';
-  t38 <= t48 and t97;
-  t98 <= '1' when r53(76 downto 72) = unsigned'("01110") else '0';
-  t39 <= t52 and t98;
-  t130 <= unsigned(cordic_y_out) when t38 = '1' else rf14;
-  t129 <= unsigned(arith_r_out) when t39 = '1' else t130;
-  rf14_mux <= h_cur6 when start_req = '1' else t129;
-  rf14_next <= rf14_mux when t228 = '1' else t129;
-
-  -- ==== rf15 ====
-  t99 <= '1' when r53(62 downto 58) = unsigned'("01111") else '0';
-  t40 <= t48 and t99;
-  t100 <= '1' when r53(76 downto 72) = unsigned'("01111") else '0';
-  t41 <= t52 and t100;
-  t128 <= unsigned(cordic_y_out) when t40 = '1' else rf15;
-  t127 <= unsigned(arith_r_out) when t41 = '1' else t128;
-  rf15_mux <= h_az when start_req = '1' else t127;
-  rf15_next <= rf15_mux when t228 = '1' else t127;
+  t94 <= '1' when r49(55 downto 51) = unsigned'("01011") else '0';
+  t37 <= t36 and t94;
+  t95 <= '1' when r49(62 downto 58) = unsigned'("01011") else '0';
+  t38 <= t46 and t95;
+  t96 <= '1' when r49(69 downto 65) = unsigned'("01011") else '0';
+  t39 <= t43 and t96;
+  t97 <= '1' when r49(76 downto 72) = unsigned'("01011") else '0';
+  t40 <= t48 and t97;
+  t135 <= unsigned(cordic_x_out) when t37 = '1' else rf11;
+  t134 <= unsigned(cordic_y_out) when t38 = '1' else t135;
+  t133 <= unsigned(cordic_z_out) when t39 = '1' else t134;
+  t132 <= unsigned(arith_r_out) when t40 = '1' else t133;
+  rf11_mux <= h_ox when start_req = '1' else t132;
+  rf11_next <= rf11_mux when t225 = '1' else t132;
 
   -- ==== cordic x ====
   cordic_x_in_2 <= signed(cordic_x_in);
-  cordic_x_in_mux <= unsigned'("0001110011001101") when r53(2) = '1' else unsigned(cordic_x_out);
-  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when r53(3) = '1' else cordic_x_in_mux;
-  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when r53(4) = '1' else cordic_x_in_mux_2;
-  cordic_x_in_mux_4 <= unsigned(arith_r_out) when r53(2) = '1' else rf23;
-  cordic_x_in_mux_5 <= rf19 when r53(2) = '1' else rf15;
-  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when r53(3) = '1' else cordic_x_in_mux_5;
-  cordic_x_in_mux_7 <= rf11 when r53(2) = '1' else rf10;
-  cordic_x_in_mux_8 <= rf8 when r53(2) = '1' else rf2;
-  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when r53(3) = '1' else cordic_x_in_mux_8;
-  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when r53(4) = '1' else cordic_x_in_mux_9;
-  cordic_x_in_next <= cordic_x_in_mux_3 when r53(5) = '1' else cordic_x_in_mux_10;
+  cordic_x_in_mux <= unsigned'("0001110011001101") when r49(2) = '1' else unsigned(cordic_x_out);
+  cordic_x_in_mux_2 <= unsigned'("0000000000000000") when r49(3) = '1' else cordic_x_in_mux;
+  cordic_x_in_mux_3 <= unsigned'("0000000000000000") when r49(4) = '1' else cordic_x_in_mux_2;
+  cordic_x_in_mux_4 <= unsigned(arith_r_out) when r49(2) = '1' else rf23;
+  cordic_x_in_mux_5 <= rf19 when r49(2) = '1' else rf15;
+  cordic_x_in_mux_6 <= cordic_x_in_mux_4 when r49(3) = '1' else cordic_x_in_mux_5;
+  cordic_x_in_mux_7 <= rf11 when r49(2) = '1' else rf10;
+  cordic_x_in_mux_8 <= rf8 when r49(2) = '1' else rf2;
+  cordic_x_in_mux_9 <= cordic_x_in_mux_7 when r49(3) = '1' else cordic_x_in_mux_8;
+  cordic_x_in_mux_10 <= cordic_x_in_mux_6 when r49(4) = '1' else cordic_x_in_mux_9;
+  cordic_x_in_next <= cordic_x_in_mux_3 when r49(5) = '1' else cordic_x_in_mux_10;
 
-  -- ==== rf16 ====
-  t101 <= '1' when r53(69 downto 65) = unsigned'("10000") else '0';
-  t42 <= t51 and t101;
-  t102 <= '1' when r53(76 downto 72) = unsigned'("10000") else '0';
-  t43 <= t52 and t102;
-  t126 <= unsigned(cordic_z_out) when t42 = '1' else rf16;
-  t457 <= unsigned(arith_r_out) when t43 = '1' else t126;
-  rf16_mux <= h_nz when start_req = '1' else t457;
-  rf16_next <= rf16_mux when t228 = '1' else t457;
+  -- ==== rf12 ====
+  t98 <= '1' when r49(69 downto 65) = unsigned'("01100") else '0';
+  t41 <= t43 and t98;
+  t131 <= unsigned(cordic_z_out) when t41 = '1' else rf12;
+  rf12_mux <= h_cur2 when start_req = '1' else t131;
+  rf12_next <= rf12_mux when t225 = '1' else t131;
 
-  -- ==== rf17 ====
-  t103 <= '1' when r53(69 downto 65) = unsigned'("10001") else '0';
-  t44 <= t51 and t103;
-  t104 <= '1' when r53(76 downto 72) = unsigned'("10001") else '0';
-  t45 <= t52 and t104;
-  t456 <= unsigned(cordic_z_out) when t44 = '1' else rf17;
-  t455 <= unsigned(arith_r_out) when t45 = '1' else t456;
-  rf17_mux <= h_oz when start_req = '1' else t455;
-  rf17_next <= rf17_mux when t228 = '1' else t455;
+  -- ==== rf13 ====
+  t99 <= '1' when r49(62 downto 58) = unsigned'("01101") else '0';
+  t42 <= t46 and t99;
+  t100 <= '1' when r49(69 downto 65) = unsigned'("01101") else '0';
+  t44 <= t43 and t100;
+  t101 <= '1' when r49(76 downto 72) = unsigned'("01101") else '0';
+  t45 <= t48 and t101;
+  t130 <= unsigned(cordic_y_out) when t42 = '1' else rf13;
+  t129 <= unsigned(cordic_z_out) when t44 = '1' else t130;
+  t128 <= unsigned(arith_r_out) when t45 = '1' else t129;
+  rf13_mux <= h_cur3 when start_req = '1' else t128;
+  rf13_next <= rf13_mux when t225 = '1' else t128;
+
+  -- ==== rf14 ====
+  t102 <= '1' when r49(62 downto 58) = unsigned'("01110") else '0';
+  t47 <= t46 and t102;
+  t103 <= '1' when r49(76 downto 72) = unsigned'("01110") else '0';
+  t4 <= t48 and t103;
+  t127 <= unsigned(cordic_y_out) when t47 = '1' else rf14;
+  t126 <= unsigned(arith_r_out) when t4 = '1' else t127;
+  rf14_mux <= h_cur6 when start_req = '1' else t126;
+  rf14_next <= rf14_mux when t225 = '1' else t126;
 
   -- ==== joint ====
   joint_q1_next <= rf3 when chosen(2) = '1' else rf5;
@@ -5826,74 +5997,69 @@ begin
   joint_q6_mux_5 <= rf23 when chosen(0) = '1' else rf14;
   joint_q6_mux_6 <= joint_q6_mux_4 when chosen(1) = '1' else joint_q6_mux_5;
   joint_q6_next <= joint_q6_mux_3 when chosen(2) = '1' else joint_q6_mux_6;
-  t460 <= rf7 when chosen(0) = '1' else rf29;
-  t461 <= rf30 when chosen(0) = '1' else rf26;
-  joint_q5_mux <= t461 when chosen(1) = '1' else t460;
-  joint_q5_mux_2 <= t460 when chosen(1) = '1' else t461;
+  t454 <= rf7 when chosen(0) = '1' else rf29;
+  t455 <= rf30 when chosen(0) = '1' else rf26;
+  joint_q5_mux <= t455 when chosen(1) = '1' else t454;
+  joint_q5_mux_2 <= t454 when chosen(1) = '1' else t455;
   joint_q5_next <= joint_q5_mux when chosen(2) = '1' else joint_q5_mux_2;
 
   -- ==== rf0 ====
-  t108 <= '1' when r53(76 downto 72) = 0 else '0';
-  t15 <= t52 and t108;
-  t153 <= unsigned(arith_r_out) when t15 = '1' else rf0;
-  rf0_mux <= h_py when start_req = '1' else t153;
-  rf0_next <= rf0_mux when t228 = '1' else t153;
+  t107 <= '1' when r49(76 downto 72) = 0 else '0';
+  t21 <= t48 and t107;
+  t150 <= unsigned(arith_r_out) when t21 = '1' else rf0;
+  rf0_mux <= h_py when start_req = '1' else t150;
+  rf0_next <= rf0_mux when t225 = '1' else t150;
 
   -- ==== cordic y ====
   cordic_y_in_2 <= signed(cordic_y_in);
-  cordic_y_in_mux <= unsigned'("0000000000000000") when r53(7) = '1' else unsigned(cordic_x_out);
-  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when r53(8) = '1' else cordic_y_in_mux;
-  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when r53(9) = '1' else cordic_y_in_mux_2;
-  cordic_y_in_mux_4 <= unsigned(arith_r_out) when r53(7) = '1' else rf19;
-  cordic_y_in_mux_5 <= rf18 when r53(7) = '1' else rf17;
-  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when r53(8) = '1' else cordic_y_in_mux_5;
-  cordic_y_in_mux_7 <= rf16 when r53(7) = '1' else rf15;
-  cordic_y_in_mux_8 <= rf2 when r53(7) = '1' else rf0;
-  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when r53(8) = '1' else cordic_y_in_mux_8;
-  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when r53(9) = '1' else cordic_y_in_mux_9;
-  cordic_y_in_next <= cordic_y_in_mux_3 when r53(10) = '1' else cordic_y_in_mux_10;
+  cordic_y_in_mux <= unsigned'("0000000000000000") when r49(7) = '1' else unsigned(cordic_x_out);
+  cordic_y_in_mux_2 <= unsigned'("0000000000000000") when r49(8) = '1' else cordic_y_in_mux;
+  cordic_y_in_mux_3 <= unsigned'("0000000000000000") when r49(9) = '1' else cordic_y_in_mux_2;
+  cordic_y_in_mux_4 <= unsigned(arith_r_out) when r49(7) = '1' else rf19;
+  cordic_y_in_mux_5 <= rf18 when r49(7) = '1' else rf17;
+  cordic_y_in_mux_6 <= cordic_y_in_mux_4 when r49(8) = '1' else cordic_y_in_mux_5;
+  cordic_y_in_mux_7 <= rf16 when r49(7) = '1' else rf15;
+  cordic_y_in_mux_8 <= rf2 when r49(7) = '1' else rf0;
+  cordic_y_in_mux_9 <= cordic_y_in_mux_7 when r49(8) = '1' else cordic_y_in_mux_8;
+  cordic_y_in_mux_10 <= cordic_y_in_mux_6 when r49(9) = '1' else cordic_y_in_mux_9;
+  cordic_y_in_next <= cordic_y_in_mux_3 when r49(10) = '1' else cordic_y_in_mux_10;
 
   -- ==== flush ====
-  flush_next <= '1' when t123 = '1' else t124;
+  flush_next <= '1' when t117 = '1' else t118;
 
-  -- ==== r54 ====
-  t154 <= rom_word(27 downto 0) when cm_run = '1' else unsigned'("1010000011110010000000000000");
+  -- ==== r50 ====
+  t151 <= rom_word(27 downto 0) when cm_run = '1' else unsigned'("1010000011110010000000000000");
 
   -- ==== cordic z ====
   cordic_z_in_2 <= signed(cordic_z_in);
-  cordic_z_in_mux <= unsigned(arith_r_out) when r53(11) = '1' else rf19;
-  cordic_z_in_mux_2 <= rf5 when r53(11) = '1' else rf2;
-  cordic_z_in_next <= cordic_z_in_mux when r53(12) = '1' else cordic_z_in_mux_2;
-  cordic_z_in_reduce_or <= '1' when unsigned'(r54(0) & rst) /= 0 else '0';
-
-  -- ==== choose ====
-  t226 <= '1' when cm_state = unsigned'("011") else '0';
-  t227 <= '1' when cm_state = unsigned'("010") else '0';
-  choose_step <= '1' when unsigned'(t227 & t226) /= 0 else '0';
+  cordic_z_in_mux <= unsigned(arith_r_out) when r49(11) = '1' else rf19;
+  cordic_z_in_mux_2 <= rf5 when r49(11) = '1' else rf2;
+  cordic_z_in_next <= cordic_z_in_mux when r49(12) = '1' else cordic_z_in_mux_2;
+  cordic_z_in_reduce_or <= '1' when unsigned'(r50(0) & rst) /= 0 else '0';
 
   -- ==== wp ====
-  wp_en <= cm_run and r53(49);
+  wp_en <= cm_run and r49(49);
 
   -- ==== cycles ====
   cycles_add <= cycles + unsigned'("0000000000000001");
-  cycles_reduce_or <= '1' when unsigned'(t227 & t226 & flag_out_of_limits_next &
+  cycles_reduce_or <= '1' when unsigned'(t224 & t223 & flag_out_of_limits_next &
         cm_run) /= 0 else '0';
-  cycles_next <= unsigned'("0000000000000001") when t228 = '1' else cycles_add;
-  cycles_reduce_bool <= '1' when unsigned'(t228 & cycles_reduce_or) /= 0 else '0';
-  cycles_reduce_and <= '1' when unsigned'(t64 & cycles_reduce_bool) = unsigned'("11") else '0';
+  cycles_next <= unsigned'("0000000000000001") when t225 = '1' else cycles_add;
+  cycles_reduce_bool <= '1' when unsigned'(t225 & cycles_reduce_or) /= 0 else '0';
+  cycles_reduce_and <= '1' when unsigned'(t61 & cycles_reduce_bool) = unsigned'("11") else '0';
 
   -- ==== err ====
   err_code_mux <= unsigned'("011") when rf1(15) = '1' else unsigned'("100");
   err_flag_next <= '1' when unsigned'(flag_out_of_limits_next & cm_run) /= 0 else '0';
-  t10 <= r53(27) and cordic_err;
-  t118 <= '1' when r53(29 downto 28) /= unsigned'("10") else '0';
-  t11 <= t10 and t118;
-  err_code_mux_3 <= r53(37 downto 30) when t11 = '1' else r53(48 downto 41);
+  t16 <= r49(27) and cordic_err;
+  t114 <= '1' when r49(29 downto 28) /= unsigned'("10") else '0';
+  t17 <= t16 and t114;
+  err_code_mux_3 <= r49(37 downto 30) when t17 = '1' else r49(48 downto 41);
   err_code_add <= unsigned'("0100000000") + resize(err_code_mux_3, 10);
-  t459 <= r53(29 downto 28) when t11 = '1' else r53(40 downto 39);
-  t74 <= '1' when t459 = unsigned'("01") else '0';
-  err_code_mux_4 <= unsigned'("0000000001") when t74 = '1' else err_code_add;
-  err_code_mux_2 <= unsigned'("0000000010") when t123 = '1' else err_code_mux_4;
+  t453 <= r49(29 downto 28) when t17 = '1' else r49(40 downto 39);
+  t79 <= '1' when t453 = unsigned'("01") else '0';
+  err_code_mux_4 <= unsigned'("0000000001") when t79 = '1' else err_code_add;
+  err_code_mux_2 <= unsigned'("0000000010") when t117 = '1' else err_code_mux_4;
   with cm_state select err_code_pmux <=
       unsigned'("0000000" & err_code_mux) when "100",
       err_code_mux_2 when "001",
@@ -5904,12 +6070,12 @@ begin
   irq_int <= '1' when irq_and /= 0 else '0';
   irq_pending_not_2 <= not irq_lines_before;
   irq_pending_and_2 <= unsigned'(err_flag & done_flag) and irq_pending_not_2;
-  irq_clear_mux <= gdb_w(1 downto 0) when t445 = '1' else unsigned'("00");
-  irq_clear <= irq_clear_mux when t14 = '1' else unsigned'("00");
+  irq_clear_mux <= gdb_w(1 downto 0) when t442 = '1' else unsigned'("00");
+  irq_clear <= irq_clear_mux when t20 = '1' else unsigned'("00");
   irq_pending_not <= not irq_clear;
   irq_pending_and <= irq_pending and irq_pending_not;
   irq_pending_next <= irq_pending_and or irq_pending_and_2;
-  irq_enable_reduce_and <= '1' when unsigned'(t446 & t14) = unsigned'("11") else '0';
+  irq_enable_reduce_and <= '1' when unsigned'(t443 & t20) = unsigned'("11") else '0';
 
   -- ==== flag ====
   flag_out_of_limits_next <= '1' when cm_state = unsigned'("100") else '0';
@@ -5921,24 +6087,24 @@ begin
   flag_wrist_singular_shr <= ikc_bit(resize(shift_right(unsigned'(rf18(15) & rf18(15) & rf19(15) &
         rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15)), to_integer(chosen)), 1));
   flag_wrist_singular_next <= flag_wrist_singular_shr when flag_out_of_limits_next = '1' else '0';
-  t63 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15)) /= unsigned'("11") else '0';
-  flag_unreachable_ne <= '1' when unsigned'(cm_run & t123) /= unsigned'("11") else '0';
-  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t124) /= unsigned'("10") else '0';
-  t65 <= '1' when unsigned'(t228 & flag_out_of_limits_next) /= 0 else '0';
-  flag_unreachable_next <= t74 when cm_run = '1' else '0';
-  flag_invalid_reduce_and <= '1' when unsigned'(t64 & t65 &
+  t59 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15)) /= unsigned'("11") else '0';
+  flag_unreachable_ne <= '1' when unsigned'(cm_run & t117) /= unsigned'("11") else '0';
+  flag_unreachable_ne_2 <= '1' when unsigned'(cm_run & t118) /= unsigned'("10") else '0';
+  t60 <= '1' when unsigned'(t225 & flag_out_of_limits_next) /= 0 else '0';
+  flag_unreachable_next <= t79 when cm_run = '1' else '0';
+  flag_invalid_reduce_and <= '1' when unsigned'(t61 & t60 &
         flag_invalid_ne) = unsigned'("111") else '0';
-  flag_out_of_limits_reduce_and <= '1' when unsigned'(t64 & t63 & t65 &
+  flag_out_of_limits_reduce_and <= '1' when unsigned'(t61 & t59 & t60 &
         flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  flag_unreachable_reduce_and <= '1' when unsigned'(t64 & t62 & flag_unreachable_ne &
+  flag_unreachable_reduce_and <= '1' when unsigned'(t61 & t57 & flag_unreachable_ne &
         flag_unreachable_ne_2) = unsigned'("1111") else '0';
 
   -- ==== busy ====
   busy_next <= '0' when err_flag_next = '1' else '1';
-  t58 <= '1' when unsigned'(cm_run & t124 & t123) /= unsigned'("100") else '0';
-  t59 <= '1' when unsigned'(t228 & cm_run & flag_out_of_limits_next) /= 0 else '0';
-  t64 <= '1' when unsigned'(t228 & start_req) /= unsigned'("10") else '0';
-  busy_reduce_and <= '1' when unsigned'(t58 & t64 & t59) = unsigned'("111") else '0';
+  t54 <= '1' when unsigned'(cm_run & t118 & t117) /= unsigned'("100") else '0';
+  t55 <= '1' when unsigned'(t225 & cm_run & flag_out_of_limits_next) /= 0 else '0';
+  t61 <= '1' when unsigned'(t225 & start_req) /= unsigned'("10") else '0';
+  busy_reduce_and <= '1' when unsigned'(t54 & t61 & t55) = unsigned'("111") else '0';
 
   -- ==== status ====
   status_add <= resize(unsigned'(0 => busy), 3) + resize(unsigned'(done_flag & "0"), 3);
@@ -5951,23 +6117,24 @@ begin
   status <= resize(status_add_7, 14) + resize(unsigned'(flag_out_of_limits & "00000000"), 14);
 
   -- ==== other logic ====
-  t60 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any) /= unsigned'("10") else '0';
-  t61 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15) &
+  t56 <= '1' when unsigned'(flag_out_of_limits_next & rf1(15) &
         feasible_any) /= unsigned'("101") else '0';
-  t72 <= not cm_run;
-  t71 <= '1' when unsigned'(rst & t72) /= 0 else '0';
-  t73 <= not rf1(15);
-  t69 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any &
-        t73) = unsigned'("111") else '0';
-  t66 <= '1' when unsigned'(t58 & t64 & t59 & t61) = unsigned'("1111") else '0';
-  t67 <= '1' when unsigned'(t64 & t60 & t63 & t65) = unsigned'("1111") else '0';
-  t68 <= '1' when unsigned'(t228 & start_req) = unsigned'("11") else '0';
-  t70 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
+  t58 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any) /= unsigned'("10") else '0';
+  t68 <= not cm_run;
+  t67 <= '1' when unsigned'(rst & t68) /= 0 else '0';
+  t69 <= not rf1(15);
+  t65 <= '1' when unsigned'(flag_out_of_limits_next & feasible_any &
+        t69) = unsigned'("111") else '0';
+  t62 <= '1' when unsigned'(t54 & t61 & t55 & t56) = unsigned'("1111") else '0';
+  t63 <= '1' when unsigned'(t61 & t58 & t59 & t60) = unsigned'("1111") else '0';
+  t64 <= '1' when unsigned'(t225 & start_req) = unsigned'("11") else '0';
+  t66 <= '1' when unsigned'(cm_starting & rst) /= 0 else '0';
 
   -- ==== gdb ====
-  gdb_r_mem_v2_and <= cm_run and r53(56);
-  gdb_r_mem_v2_and_2 <= cm_run and r53(63);
-  gdb_r_mem_v2_and_3 <= cm_run and r53(70);
+  gdb_r_mem_v2_add <= trace_row + resize(r49(49 downto 49), 8);
+  gdb_r_mem_v2_and <= cm_run and r49(56);
+  gdb_r_mem_v2_and_2 <= cm_run and r49(63);
+  gdb_r_mem_v2_and_3 <= cm_run and r49(70);
   gdb_r_or <= rp_data or trace_y_out_rdata;
   gdb_r_or_2 <= gdb_r_or or trace_z_out_rdata;
   gdb_r_or_3 <= gdb_r_or_2 or trace_r_out_rdata;
@@ -6025,8 +6192,8 @@ begin
       h_pz when "000010010",
       h_py when "000010001",
       h_px when "000010000",
-      unsigned'("00000000" & r56(6) & r56) when "000111000",
-      unsigned'("00000000" & r55 & r55 & r55 & r55 & r55 & r55 & r55 & r55) when "000110111",
+      unsigned'("00000000" & r52(6) & r52) when "000111000",
+      unsigned'("00000000" & r51 & r51 & r51 & r51 & r51 & r51 & r51 & r51) when "000110111",
       unsigned'("0000000000000" & sol_chosen) when "000110110",
       unsigned'("00000000000000" & irq_pending) when "000001001",
       unsigned'("00000000000000" & irq_enable) when "000001000",
@@ -6038,276 +6205,279 @@ begin
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  t12 <= bus_first and rd;
-  t155 <= '1' when gab = unsigned'("110011111") else '0';
-  t156 <= '1' when gab = unsigned'("110100000") else '0';
-  t157 <= '1' when gab = unsigned'("110111100") else '0';
-  t158 <= '1' when gab = unsigned'("110111101") else '0';
-  t159 <= '1' when gab = unsigned'("110111110") else '0';
-  t160 <= '1' when gab = unsigned'("110111111") else '0';
-  t161 <= '1' when gab = unsigned'("111000000") else '0';
-  t162 <= '1' when gab = unsigned'("111000001") else '0';
-  t163 <= '1' when gab = unsigned'("111000010") else '0';
-  t164 <= '1' when gab = unsigned'("111000011") else '0';
-  t165 <= '1' when gab = unsigned'("111000100") else '0';
-  t166 <= '1' when gab = unsigned'("101001100") else '0';
-  t167 <= '1' when gab = unsigned'("010001101") else '0';
-  t168 <= '1' when gab = unsigned'("010001100") else '0';
-  t169 <= '1' when gab = unsigned'("010001011") else '0';
-  t170 <= '1' when gab = unsigned'("010001010") else '0';
-  t171 <= '1' when gab = unsigned'("010001001") else '0';
-  t172 <= '1' when gab = unsigned'("010001000") else '0';
-  t173 <= '1' when gab = unsigned'("010000101") else '0';
-  t174 <= '1' when gab = unsigned'("010000100") else '0';
-  t175 <= '1' when gab = unsigned'("010000011") else '0';
-  t176 <= '1' when gab = unsigned'("010000010") else '0';
-  t177 <= '1' when gab = unsigned'("010000001") else '0';
-  t178 <= '1' when gab = unsigned'("010000000") else '0';
-  t179 <= '1' when gab = unsigned'("001111101") else '0';
-  t180 <= '1' when gab = unsigned'("001111100") else '0';
-  t181 <= '1' when gab = unsigned'("001111011") else '0';
-  t182 <= '1' when gab = unsigned'("001111010") else '0';
-  t183 <= '1' when gab = unsigned'("001111001") else '0';
-  t184 <= '1' when gab = unsigned'("001111000") else '0';
-  t185 <= '1' when gab = unsigned'("001110101") else '0';
-  t186 <= '1' when gab = unsigned'("001110100") else '0';
-  t187 <= '1' when gab = unsigned'("001110011") else '0';
-  t188 <= '1' when gab = unsigned'("001110010") else '0';
-  t189 <= '1' when gab = unsigned'("001110001") else '0';
-  t190 <= '1' when gab = unsigned'("001110000") else '0';
-  t191 <= '1' when gab = unsigned'("001101101") else '0';
-  t192 <= '1' when gab = unsigned'("001101100") else '0';
-  t193 <= '1' when gab = unsigned'("001101011") else '0';
-  t194 <= '1' when gab = unsigned'("001101010") else '0';
-  t195 <= '1' when gab = unsigned'("001101001") else '0';
-  t196 <= '1' when gab = unsigned'("001101000") else '0';
-  t197 <= '1' when gab = unsigned'("001100101") else '0';
-  t198 <= '1' when gab = unsigned'("001100100") else '0';
-  t199 <= '1' when gab = unsigned'("001100011") else '0';
-  t200 <= '1' when gab = unsigned'("001100010") else '0';
-  t201 <= '1' when gab = unsigned'("001100001") else '0';
-  t202 <= '1' when gab = unsigned'("001100000") else '0';
-  t203 <= '1' when gab = unsigned'("001011101") else '0';
-  t204 <= '1' when gab = unsigned'("001011100") else '0';
-  t205 <= '1' when gab = unsigned'("001011011") else '0';
-  t206 <= '1' when gab = unsigned'("001011010") else '0';
-  t207 <= '1' when gab = unsigned'("001011001") else '0';
-  t208 <= '1' when gab = unsigned'("001011000") else '0';
-  t209 <= '1' when gab = unsigned'("001010101") else '0';
-  t210 <= '1' when gab = unsigned'("001010100") else '0';
-  t211 <= '1' when gab = unsigned'("001010011") else '0';
-  t212 <= '1' when gab = unsigned'("001010010") else '0';
-  t213 <= '1' when gab = unsigned'("001010001") else '0';
-  t214 <= '1' when gab = unsigned'("001010000") else '0';
-  t215 <= '1' when gab = unsigned'("001001010") else '0';
-  t216 <= '1' when gab = unsigned'("001001001") else '0';
-  t217 <= '1' when gab = unsigned'("001001000") else '0';
-  t218 <= '1' when gab = unsigned'("001000111") else '0';
-  t219 <= '1' when gab = unsigned'("001000110") else '0';
-  t220 <= '1' when gab = unsigned'("001000101") else '0';
-  t221 <= '1' when gab = unsigned'("001000100") else '0';
-  t222 <= '1' when gab = unsigned'("001000011") else '0';
-  t223 <= '1' when gab = unsigned'("001000010") else '0';
-  t224 <= '1' when gab = unsigned'("001000001") else '0';
-  t225 <= '1' when gab = unsigned'("001000000") else '0';
-  t233 <= '1' when gab = unsigned'("100011111") else '0';
-  t234 <= '1' when gab = unsigned'("100100000") else '0';
-  t235 <= '1' when gab = unsigned'("100101001") else '0';
-  t236 <= '1' when gab = unsigned'("110000011") else '0';
-  t237 <= '1' when gab = unsigned'("110000100") else '0';
-  t238 <= '1' when gab = unsigned'("110000101") else '0';
-  t239 <= '1' when gab = unsigned'("110000110") else '0';
-  t240 <= '1' when gab = unsigned'("110000111") else '0';
-  t241 <= '1' when gab = unsigned'("110001000") else '0';
-  t242 <= '1' when gab = unsigned'("110001001") else '0';
-  t243 <= '1' when gab = unsigned'("110001010") else '0';
-  t244 <= '1' when gab = unsigned'("110001011") else '0';
-  t245 <= '1' when gab = unsigned'("110001100") else '0';
-  t246 <= '1' when gab = unsigned'("100101010") else '0';
-  t247 <= '1' when gab = unsigned'("110001101") else '0';
-  t248 <= '1' when gab = unsigned'("110001110") else '0';
-  t249 <= '1' when gab = unsigned'("110001111") else '0';
-  t250 <= '1' when gab = unsigned'("110010000") else '0';
-  t251 <= '1' when gab = unsigned'("110010001") else '0';
-  t252 <= '1' when gab = unsigned'("110010010") else '0';
-  t253 <= '1' when gab = unsigned'("110010011") else '0';
-  t254 <= '1' when gab = unsigned'("110010100") else '0';
-  t255 <= '1' when gab = unsigned'("110010101") else '0';
-  t256 <= '1' when gab = unsigned'("110010110") else '0';
-  t257 <= '1' when gab = unsigned'("100101011") else '0';
-  t258 <= '1' when gab = unsigned'("110010111") else '0';
-  t259 <= '1' when gab = unsigned'("110011000") else '0';
-  t260 <= '1' when gab = unsigned'("110011001") else '0';
-  t261 <= '1' when gab = unsigned'("110011010") else '0';
-  t262 <= '1' when gab = unsigned'("110011011") else '0';
-  t263 <= '1' when gab = unsigned'("110011100") else '0';
-  t264 <= '1' when gab = unsigned'("110011101") else '0';
-  t265 <= '1' when gab = unsigned'("110011110") else '0';
-  t266 <= '1' when gab = unsigned'("100101100") else '0';
-  t267 <= '1' when gab = unsigned'("110100001") else '0';
-  t268 <= '1' when gab = unsigned'("110100010") else '0';
-  t269 <= '1' when gab = unsigned'("110100011") else '0';
-  t270 <= '1' when gab = unsigned'("110100100") else '0';
-  t271 <= '1' when gab = unsigned'("110100101") else '0';
-  t272 <= '1' when gab = unsigned'("110100110") else '0';
-  t273 <= '1' when gab = unsigned'("110100111") else '0';
-  t274 <= '1' when gab = unsigned'("110101000") else '0';
-  t275 <= '1' when gab = unsigned'("110101001") else '0';
-  t276 <= '1' when gab = unsigned'("110101010") else '0';
-  t277 <= '1' when gab = unsigned'("100101101") else '0';
-  t278 <= '1' when gab = unsigned'("110101011") else '0';
-  t279 <= '1' when gab = unsigned'("110101100") else '0';
-  t280 <= '1' when gab = unsigned'("110101101") else '0';
-  t281 <= '1' when gab = unsigned'("110101110") else '0';
-  t282 <= '1' when gab = unsigned'("110101111") else '0';
-  t283 <= '1' when gab = unsigned'("110110000") else '0';
-  t284 <= '1' when gab = unsigned'("110110001") else '0';
-  t285 <= '1' when gab = unsigned'("110110010") else '0';
-  t286 <= '1' when gab = unsigned'("110110011") else '0';
-  t287 <= '1' when gab = unsigned'("110110100") else '0';
-  t288 <= '1' when gab = unsigned'("100101110") else '0';
-  t289 <= '1' when gab = unsigned'("110110101") else '0';
-  t290 <= '1' when gab = unsigned'("110110110") else '0';
-  t291 <= '1' when gab = unsigned'("110110111") else '0';
-  t292 <= '1' when gab = unsigned'("110111000") else '0';
-  t293 <= '1' when gab = unsigned'("110111001") else '0';
-  t294 <= '1' when gab = unsigned'("110111010") else '0';
-  t295 <= '1' when gab = unsigned'("110111011") else '0';
-  t296 <= '1' when gab = unsigned'("100101111") else '0';
-  t297 <= '1' when gab = unsigned'("100110000") else '0';
-  t298 <= '1' when gab = unsigned'("100110001") else '0';
-  t299 <= '1' when gab = unsigned'("100110010") else '0';
-  t300 <= '1' when gab = unsigned'("100100001") else '0';
-  t301 <= '1' when gab = unsigned'("100110011") else '0';
-  t302 <= '1' when gab = unsigned'("100110100") else '0';
-  t303 <= '1' when gab = unsigned'("100110101") else '0';
-  t304 <= '1' when gab = unsigned'("100110110") else '0';
-  t305 <= '1' when gab = unsigned'("100110111") else '0';
-  t306 <= '1' when gab = unsigned'("100111000") else '0';
-  t307 <= '1' when gab = unsigned'("100111001") else '0';
-  t308 <= '1' when gab = unsigned'("100111010") else '0';
-  t309 <= '1' when gab = unsigned'("100111011") else '0';
-  t310 <= '1' when gab = unsigned'("100111100") else '0';
-  t311 <= '1' when gab = unsigned'("100100010") else '0';
-  t312 <= '1' when gab = unsigned'("100111101") else '0';
-  t313 <= '1' when gab = unsigned'("100111110") else '0';
-  t314 <= '1' when gab = unsigned'("100111111") else '0';
-  t315 <= '1' when gab = unsigned'("101000000") else '0';
-  t316 <= '1' when gab = unsigned'("101000001") else '0';
-  t317 <= '1' when gab = unsigned'("101000010") else '0';
-  t318 <= '1' when gab = unsigned'("101000011") else '0';
-  t319 <= '1' when gab = unsigned'("101000100") else '0';
-  t320 <= '1' when gab = unsigned'("101000101") else '0';
-  t321 <= '1' when gab = unsigned'("101000110") else '0';
-  t322 <= '1' when gab = unsigned'("100100011") else '0';
-  t323 <= '1' when gab = unsigned'("101000111") else '0';
-  t324 <= '1' when gab = unsigned'("101001000") else '0';
-  t325 <= '1' when gab = unsigned'("101001001") else '0';
-  t326 <= '1' when gab = unsigned'("101001010") else '0';
-  t327 <= '1' when gab = unsigned'("101001011") else '0';
-  t328 <= '1' when gab = unsigned'("101001101") else '0';
-  t329 <= '1' when gab = unsigned'("101001110") else '0';
-  t330 <= '1' when gab = unsigned'("101001111") else '0';
-  t331 <= '1' when gab = unsigned'("101010000") else '0';
-  t332 <= '1' when gab = unsigned'("100100100") else '0';
-  t333 <= '1' when gab = unsigned'("101010001") else '0';
-  t334 <= '1' when gab = unsigned'("101010010") else '0';
-  t335 <= '1' when gab = unsigned'("101010011") else '0';
-  t336 <= '1' when gab = unsigned'("101010100") else '0';
-  t337 <= '1' when gab = unsigned'("101010101") else '0';
-  t338 <= '1' when gab = unsigned'("101010110") else '0';
-  t339 <= '1' when gab = unsigned'("101010111") else '0';
-  t340 <= '1' when gab = unsigned'("101011000") else '0';
-  t341 <= '1' when gab = unsigned'("101011001") else '0';
-  t342 <= '1' when gab = unsigned'("101011010") else '0';
-  t343 <= '1' when gab = unsigned'("100100101") else '0';
-  t344 <= '1' when gab = unsigned'("101011011") else '0';
-  t345 <= '1' when gab = unsigned'("101011100") else '0';
-  t346 <= '1' when gab = unsigned'("101011101") else '0';
-  t347 <= '1' when gab = unsigned'("101011110") else '0';
-  t348 <= '1' when gab = unsigned'("101011111") else '0';
-  t349 <= '1' when gab = unsigned'("101100000") else '0';
-  t350 <= '1' when gab = unsigned'("101100001") else '0';
-  t351 <= '1' when gab = unsigned'("101100010") else '0';
-  t352 <= '1' when gab = unsigned'("101100011") else '0';
-  t353 <= '1' when gab = unsigned'("101100100") else '0';
-  t354 <= '1' when gab = unsigned'("100100110") else '0';
-  t355 <= '1' when gab = unsigned'("101100101") else '0';
-  t356 <= '1' when gab = unsigned'("101100110") else '0';
-  t357 <= '1' when gab = unsigned'("101100111") else '0';
-  t358 <= '1' when gab = unsigned'("101101000") else '0';
-  t359 <= '1' when gab = unsigned'("101101001") else '0';
-  t360 <= '1' when gab = unsigned'("101101010") else '0';
-  t361 <= '1' when gab = unsigned'("101101011") else '0';
-  t362 <= '1' when gab = unsigned'("101101100") else '0';
-  t363 <= '1' when gab = unsigned'("101101101") else '0';
-  t364 <= '1' when gab = unsigned'("101101110") else '0';
-  t365 <= '1' when gab = unsigned'("100100111") else '0';
-  t366 <= '1' when gab = unsigned'("101101111") else '0';
-  t367 <= '1' when gab = unsigned'("101110000") else '0';
-  t368 <= '1' when gab = unsigned'("101110001") else '0';
-  t369 <= '1' when gab = unsigned'("101110010") else '0';
-  t370 <= '1' when gab = unsigned'("101110011") else '0';
-  t371 <= '1' when gab = unsigned'("101110100") else '0';
-  t372 <= '1' when gab = unsigned'("101110101") else '0';
-  t373 <= '1' when gab = unsigned'("101110110") else '0';
-  t374 <= '1' when gab = unsigned'("101110111") else '0';
-  t375 <= '1' when gab = unsigned'("101111000") else '0';
-  t376 <= '1' when gab = unsigned'("100101000") else '0';
-  t377 <= '1' when gab = unsigned'("101111001") else '0';
-  t378 <= '1' when gab = unsigned'("101111010") else '0';
-  t379 <= '1' when gab = unsigned'("101111011") else '0';
-  t380 <= '1' when gab = unsigned'("101111100") else '0';
-  t381 <= '1' when gab = unsigned'("101111101") else '0';
-  t382 <= '1' when gab = unsigned'("101111110") else '0';
-  t383 <= '1' when gab = unsigned'("101111111") else '0';
-  t384 <= '1' when gab = unsigned'("110000000") else '0';
-  t385 <= '1' when gab = unsigned'("110000001") else '0';
-  t386 <= '1' when gab = unsigned'("110000010") else '0';
-  gdb_from_trace_next <= '1' when unsigned'(t165 & t164 & t163 & t162 & t161 & t160 & t159 & t158 &
-        t157 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t287 & t286 & t285 & t284 & t283 &
-        t282 & t281 & t280 & t279 & t278 & t276 & t275 & t274 & t273 & t272 & t271 & t270 & t269 &
-        t268 & t267 & t156 & t155 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t256 &
-        t255 & t254 & t253 & t252 & t251 & t250 & t249 & t248 & t247 & t245 & t244 & t243 & t242 &
-        t241 & t240 & t239 & t238 & t237 & t236 & t386 & t385 & t384 & t383 & t382 & t381 & t380 &
-        t379 & t378 & t377 & t375 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 &
-        t364 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t353 & t352 & t351 &
-        t350 & t349 & t348 & t347 & t346 & t345 & t344 & t342 & t341 & t340 & t339 & t338 & t337 &
-        t336 & t335 & t334 & t333 & t331 & t330 & t329 & t328 & t166 & t327 & t326 & t325 & t324 &
-        t323 & t321 & t320 & t319 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t310 & t309 &
-        t308 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t299 & t298 & t297 & t296 & t288 &
-        t277 & t266 & t257 & t246 & t235 & t376 & t365 & t354 & t343 & t332 & t322 & t311 & t300 &
-        t234 & t233 & t225 & t224 & t223 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 &
-        t214 & t213 & t212 & t211 & t210 & t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 &
-        t201 & t200 & t199 & t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 &
-        t188 & t187 & t186 & t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 &
-        t175 & t174 & t173 & t172 & t171 & t170 & t169 & t168 & t167) /= 0 else '0';
+  t18 <= bus_first and rd;
+  t152 <= '1' when gab = unsigned'("110011111") else '0';
+  t153 <= '1' when gab = unsigned'("110100000") else '0';
+  t154 <= '1' when gab = unsigned'("110111100") else '0';
+  t155 <= '1' when gab = unsigned'("110111101") else '0';
+  t156 <= '1' when gab = unsigned'("110111110") else '0';
+  t157 <= '1' when gab = unsigned'("110111111") else '0';
+  t158 <= '1' when gab = unsigned'("111000000") else '0';
+  t159 <= '1' when gab = unsigned'("111000001") else '0';
+  t160 <= '1' when gab = unsigned'("111000010") else '0';
+  t161 <= '1' when gab = unsigned'("111000011") else '0';
+  t162 <= '1' when gab = unsigned'("111000100") else '0';
+  t163 <= '1' when gab = unsigned'("101001100") else '0';
+  t164 <= '1' when gab = unsigned'("010001101") else '0';
+  t165 <= '1' when gab = unsigned'("010001100") else '0';
+  t166 <= '1' when gab = unsigned'("010001011") else '0';
+  t167 <= '1' when gab = unsigned'("010001010") else '0';
+  t168 <= '1' when gab = unsigned'("010001001") else '0';
+  t169 <= '1' when gab = unsigned'("010001000") else '0';
+  t170 <= '1' when gab = unsigned'("010000101") else '0';
+  t171 <= '1' when gab = unsigned'("010000100") else '0';
+  t172 <= '1' when gab = unsigned'("010000011") else '0';
+  t173 <= '1' when gab = unsigned'("010000010") else '0';
+  t174 <= '1' when gab = unsigned'("010000001") else '0';
+  t175 <= '1' when gab = unsigned'("010000000") else '0';
+  t176 <= '1' when gab = unsigned'("001111101") else '0';
+  t177 <= '1' when gab = unsigned'("001111100") else '0';
+  t178 <= '1' when gab = unsigned'("001111011") else '0';
+  t179 <= '1' when gab = unsigned'("001111010") else '0';
+  t180 <= '1' when gab = unsigned'("001111001") else '0';
+  t181 <= '1' when gab = unsigned'("001111000") else '0';
+  t182 <= '1' when gab = unsigned'("001110101") else '0';
+  t183 <= '1' when gab = unsigned'("001110100") else '0';
+  t184 <= '1' when gab = unsigned'("001110011") else '0';
+  t185 <= '1' when gab = unsigned'("001110010") else '0';
+  t186 <= '1' when gab = unsigned'("001110001") else '0';
+  t187 <= '1' when gab = unsigned'("001110000") else '0';
+  t188 <= '1' when gab = unsigned'("001101101") else '0';
+  t189 <= '1' when gab = unsigned'("001101100") else '0';
+  t190 <= '1' when gab = unsigned'("001101011") else '0';
+  t191 <= '1' when gab = unsigned'("001101010") else '0';
+  t192 <= '1' when gab = unsigned'("001101001") else '0';
+  t193 <= '1' when gab = unsigned'("001101000") else '0';
+  t194 <= '1' when gab = unsigned'("001100101") else '0';
+  t195 <= '1' when gab = unsigned'("001100100") else '0';
+  t196 <= '1' when gab = unsigned'("001100011") else '0';
+  t197 <= '1' when gab = unsigned'("001100010") else '0';
+  t198 <= '1' when gab = unsigned'("001100001") else '0';
+  t199 <= '1' when gab = unsigned'("001100000") else '0';
+  t200 <= '1' when gab = unsigned'("001011101") else '0';
+  t201 <= '1' when gab = unsigned'("001011100") else '0';
+  t202 <= '1' when gab = unsigned'("001011011") else '0';
+  t203 <= '1' when gab = unsigned'("001011010") else '0';
+  t204 <= '1' when gab = unsigned'("001011001") else '0';
+  t205 <= '1' when gab = unsigned'("001011000") else '0';
+  t206 <= '1' when gab = unsigned'("001010101") else '0';
+  t207 <= '1' when gab = unsigned'("001010100") else '0';
+  t208 <= '1' when gab = unsigned'("001010011") else '0';
+  t209 <= '1' when gab = unsigned'("001010010") else '0';
+  t210 <= '1' when gab = unsigned'("001010001") else '0';
+  t211 <= '1' when gab = unsigned'("001010000") else '0';
+  t212 <= '1' when gab = unsigned'("001001010") else '0';
+  t213 <= '1' when gab = unsigned'("001001001") else '0';
+  t214 <= '1' when gab = unsigned'("001001000") else '0';
+  t215 <= '1' when gab = unsigned'("001000111") else '0';
+  t216 <= '1' when gab = unsigned'("001000110") else '0';
+  t217 <= '1' when gab = unsigned'("001000101") else '0';
+  t218 <= '1' when gab = unsigned'("001000100") else '0';
+  t219 <= '1' when gab = unsigned'("001000011") else '0';
+  t220 <= '1' when gab = unsigned'("001000010") else '0';
+  t221 <= '1' when gab = unsigned'("001000001") else '0';
+  t222 <= '1' when gab = unsigned'("001000000") else '0';
+  t230 <= '1' when gab = unsigned'("100011111") else '0';
+  t231 <= '1' when gab = unsigned'("100100000") else '0';
+  t232 <= '1' when gab = unsigned'("100101001") else '0';
+  t233 <= '1' when gab = unsigned'("110000011") else '0';
+  t234 <= '1' when gab = unsigned'("110000100") else '0';
+  t235 <= '1' when gab = unsigned'("110000101") else '0';
+  t236 <= '1' when gab = unsigned'("110000110") else '0';
+  t237 <= '1' when gab = unsigned'("110000111") else '0';
+  t238 <= '1' when gab = unsigned'("110001000") else '0';
+  t239 <= '1' when gab = unsigned'("110001001") else '0';
+  t240 <= '1' when gab = unsigned'("110001010") else '0';
+  t241 <= '1' when gab = unsigned'("110001011") else '0';
+  t242 <= '1' when gab = unsigned'("110001100") else '0';
+  t243 <= '1' when gab = unsigned'("100101010") else '0';
+  t244 <= '1' when gab = unsigned'("110001101") else '0';
+  t245 <= '1' when gab = unsigned'("110001110") else '0';
+  t246 <= '1' when gab = unsigned'("110001111") else '0';
+  t247 <= '1' when gab = unsigned'("110010000") else '0';
+  t248 <= '1' when gab = unsigned'("110010001") else '0';
+  t249 <= '1' when gab = unsigned'("110010010") else '0';
+  t250 <= '1' when gab = unsigned'("110010011") else '0';
+  t251 <= '1' when gab = unsigned'("110010100") else '0';
+  t252 <= '1' when gab = unsigned'("110010101") else '0';
+  t253 <= '1' when gab = unsigned'("110010110") else '0';
+  t254 <= '1' when gab = unsigned'("100101011") else '0';
+  t255 <= '1' when gab = unsigned'("110010111") else '0';
+  t256 <= '1' when gab = unsigned'("110011000") else '0';
+  t257 <= '1' when gab = unsigned'("110011001") else '0';
+  t258 <= '1' when gab = unsigned'("110011010") else '0';
+  t259 <= '1' when gab = unsigned'("110011011") else '0';
+  t260 <= '1' when gab = unsigned'("110011100") else '0';
+  t261 <= '1' when gab = unsigned'("110011101") else '0';
+  t262 <= '1' when gab = unsigned'("110011110") else '0';
+  t263 <= '1' when gab = unsigned'("100101100") else '0';
+  t264 <= '1' when gab = unsigned'("110100001") else '0';
+  t265 <= '1' when gab = unsigned'("110100010") else '0';
+  t266 <= '1' when gab = unsigned'("110100011") else '0';
+  t267 <= '1' when gab = unsigned'("110100100") else '0';
+  t268 <= '1' when gab = unsigned'("110100101") else '0';
+  t269 <= '1' when gab = unsigned'("110100110") else '0';
+  t270 <= '1' when gab = unsigned'("110100111") else '0';
+  t271 <= '1' when gab = unsigned'("110101000") else '0';
+  t272 <= '1' when gab = unsigned'("110101001") else '0';
+  t273 <= '1' when gab = unsigned'("110101010") else '0';
+  t274 <= '1' when gab = unsigned'("100101101") else '0';
+  t275 <= '1' when gab = unsigned'("110101011") else '0';
+  t276 <= '1' when gab = unsigned'("110101100") else '0';
+  t277 <= '1' when gab = unsigned'("110101101") else '0';
+  t278 <= '1' when gab = unsigned'("110101110") else '0';
+  t279 <= '1' when gab = unsigned'("110101111") else '0';
+  t280 <= '1' when gab = unsigned'("110110000") else '0';
+  t281 <= '1' when gab = unsigned'("110110001") else '0';
+  t282 <= '1' when gab = unsigned'("110110010") else '0';
+  t283 <= '1' when gab = unsigned'("110110011") else '0';
+  t284 <= '1' when gab = unsigned'("110110100") else '0';
+  t285 <= '1' when gab = unsigned'("100101110") else '0';
+  t286 <= '1' when gab = unsigned'("110110101") else '0';
+  t287 <= '1' when gab = unsigned'("110110110") else '0';
+  t288 <= '1' when gab = unsigned'("110110111") else '0';
+  t289 <= '1' when gab = unsigned'("110111000") else '0';
+  t290 <= '1' when gab = unsigned'("110111001") else '0';
+  t291 <= '1' when gab = unsigned'("110111010") else '0';
+  t292 <= '1' when gab = unsigned'("110111011") else '0';
+  t293 <= '1' when gab = unsigned'("100101111") else '0';
+  t294 <= '1' when gab = unsigned'("100110000") else '0';
+  t295 <= '1' when gab = unsigned'("100110001") else '0';
+  t296 <= '1' when gab = unsigned'("100110010") else '0';
+  t297 <= '1' when gab = unsigned'("100100001") else '0';
+  t298 <= '1' when gab = unsigned'("100110011") else '0';
+  t299 <= '1' when gab = unsigned'("100110100") else '0';
+  t300 <= '1' when gab = unsigned'("100110101") else '0';
+  t301 <= '1' when gab = unsigned'("100110110") else '0';
+  t302 <= '1' when gab = unsigned'("100110111") else '0';
+  t303 <= '1' when gab = unsigned'("100111000") else '0';
+  t304 <= '1' when gab = unsigned'("100111001") else '0';
+  t305 <= '1' when gab = unsigned'("100111010") else '0';
+  t306 <= '1' when gab = unsigned'("100111011") else '0';
+  t307 <= '1' when gab = unsigned'("100111100") else '0';
+  t308 <= '1' when gab = unsigned'("100100010") else '0';
+  t309 <= '1' when gab = unsigned'("100111101") else '0';
+  t310 <= '1' when gab = unsigned'("100111110") else '0';
+  t311 <= '1' when gab = unsigned'("100111111") else '0';
+  t312 <= '1' when gab = unsigned'("101000000") else '0';
+  t313 <= '1' when gab = unsigned'("101000001") else '0';
+  t314 <= '1' when gab = unsigned'("101000010") else '0';
+  t315 <= '1' when gab = unsigned'("101000011") else '0';
+  t316 <= '1' when gab = unsigned'("101000100") else '0';
+  t317 <= '1' when gab = unsigned'("101000101") else '0';
+  t318 <= '1' when gab = unsigned'("101000110") else '0';
+  t319 <= '1' when gab = unsigned'("100100011") else '0';
+  t320 <= '1' when gab = unsigned'("101000111") else '0';
+  t321 <= '1' when gab = unsigned'("101001000") else '0';
+  t322 <= '1' when gab = unsigned'("101001001") else '0';
+  t323 <= '1' when gab = unsigned'("101001010") else '0';
+  t324 <= '1' when gab = unsigned'("101001011") else '0';
+  t325 <= '1' when gab = unsigned'("101001101") else '0';
+  t326 <= '1' when gab = unsigned'("101001110") else '0';
+  t327 <= '1' when gab = unsigned'("101001111") else '0';
+  t328 <= '1' when gab = unsigned'("101010000") else '0';
+  t329 <= '1' when gab = unsigned'("100100100") else '0';
+  t330 <= '1' when gab = unsigned'("101010001") else '0';
+  t331 <= '1' when gab = unsigned'("101010010") else '0';
+  t332 <= '1' when gab = unsigned'("101010011") else '0';
+  t333 <= '1' when gab = unsigned'("101010100") else '0';
+  t334 <= '1' when gab = unsigned'("101010101") else '0';
+  t335 <= '1' when gab = unsigned'("101010110") else '0';
+  t336 <= '1' when gab = unsigned'("101010111") else '0';
+  t337 <= '1' when gab = unsigned'("101011000") else '0';
+  t338 <= '1' when gab = unsigned'("101011001") else '0';
+  t339 <= '1' when gab = unsigned'("101011010") else '0';
+  t340 <= '1' when gab = unsigned'("100100101") else '0';
+  t341 <= '1' when gab = unsigned'("101011011") else '0';
+  t342 <= '1' when gab = unsigned'("101011100") else '0';
+  t343 <= '1' when gab = unsigned'("101011101") else '0';
+  t344 <= '1' when gab = unsigned'("101011110") else '0';
+  t345 <= '1' when gab = unsigned'("101011111") else '0';
+  t346 <= '1' when gab = unsigned'("101100000") else '0';
+  t347 <= '1' when gab = unsigned'("101100001") else '0';
+  t348 <= '1' when gab = unsigned'("101100010") else '0';
+  t349 <= '1' when gab = unsigned'("101100011") else '0';
+  t350 <= '1' when gab = unsigned'("101100100") else '0';
+  t351 <= '1' when gab = unsigned'("100100110") else '0';
+  t352 <= '1' when gab = unsigned'("101100101") else '0';
+  t353 <= '1' when gab = unsigned'("101100110") else '0';
+  t354 <= '1' when gab = unsigned'("101100111") else '0';
+  t355 <= '1' when gab = unsigned'("101101000") else '0';
+  t356 <= '1' when gab = unsigned'("101101001") else '0';
+  t357 <= '1' when gab = unsigned'("101101010") else '0';
+  t358 <= '1' when gab = unsigned'("101101011") else '0';
+  t359 <= '1' when gab = unsigned'("101101100") else '0';
+  t360 <= '1' when gab = unsigned'("101101101") else '0';
+  t361 <= '1' when gab = unsigned'("101101110") else '0';
+  t362 <= '1' when gab = unsigned'("100100111") else '0';
+  t363 <= '1' when gab = unsigned'("101101111") else '0';
+  t364 <= '1' when gab = unsigned'("101110000") else '0';
+  t365 <= '1' when gab = unsigned'("101110001") else '0';
+  t366 <= '1' when gab = unsigned'("101110010") else '0';
+  t367 <= '1' when gab = unsigned'("101110011") else '0';
+  t368 <= '1' when gab = unsigned'("101110100") else '0';
+  t369 <= '1' when gab = unsigned'("101110101") else '0';
+  t370 <= '1' when gab = unsigned'("101110110") else '0';
+  t371 <= '1' when gab = unsigned'("101110111") else '0';
+  t372 <= '1' when gab = unsigned'("101111000") else '0';
+  t373 <= '1' when gab = unsigned'("100101000") else '0';
+  t374 <= '1' when gab = unsigned'("101111001") else '0';
+  t375 <= '1' when gab = unsigned'("101111010") else '0';
+  t376 <= '1' when gab = unsigned'("101111011") else '0';
+  t377 <= '1' when gab = unsigned'("101111100") else '0';
+  t378 <= '1' when gab = unsigned'("101111101") else '0';
+  t379 <= '1' when gab = unsigned'("101111110") else '0';
+  t380 <= '1' when gab = unsigned'("101111111") else '0';
+  t381 <= '1' when gab = unsigned'("110000000") else '0';
+  t382 <= '1' when gab = unsigned'("110000001") else '0';
+  t383 <= '1' when gab = unsigned'("110000010") else '0';
+  gdb_from_trace_next <= '1' when unsigned'(t162 & t161 & t160 & t159 & t158 & t157 & t156 & t155 &
+        t154 & t292 & t291 & t290 & t289 & t288 & t287 & t286 & t284 & t283 & t282 & t281 & t280 &
+        t279 & t278 & t277 & t276 & t275 & t273 & t272 & t271 & t270 & t269 & t268 & t267 & t266 &
+        t265 & t264 & t153 & t152 & t262 & t261 & t260 & t259 & t258 & t257 & t256 & t255 & t253 &
+        t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t244 & t242 & t241 & t240 & t239 &
+        t238 & t237 & t236 & t235 & t234 & t233 & t383 & t382 & t381 & t380 & t379 & t378 & t377 &
+        t376 & t375 & t374 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t364 & t363 &
+        t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t353 & t352 & t350 & t349 & t348 &
+        t347 & t346 & t345 & t344 & t343 & t342 & t341 & t339 & t338 & t337 & t336 & t335 & t334 &
+        t333 & t332 & t331 & t330 & t328 & t327 & t326 & t325 & t163 & t324 & t323 & t322 & t321 &
+        t320 & t318 & t317 & t316 & t315 & t314 & t313 & t312 & t311 & t310 & t309 & t307 & t306 &
+        t305 & t304 & t303 & t302 & t301 & t300 & t299 & t298 & t296 & t295 & t294 & t293 & t285 &
+        t274 & t263 & t254 & t243 & t232 & t373 & t362 & t351 & t340 & t329 & t319 & t308 & t297 &
+        t231 & t230 & t222 & t221 & t220 & t219 & t218 & t217 & t216 & t215 & t214 & t213 & t212 &
+        t211 & t210 & t209 & t208 & t207 & t206 & t205 & t204 & t203 & t202 & t201 & t200 & t199 &
+        t198 & t197 & t196 & t195 & t194 & t193 & t192 & t191 & t190 & t189 & t188 & t187 & t186 &
+        t185 & t184 & t183 & t182 & t181 & t180 & t179 & t178 & t177 & t176 & t175 & t174 & t173 &
+        t172 & t171 & t170 & t169 & t168 & t167 & t166 & t165 & t164) /= 0 else '0';
   gdb_reg_not <= not gdb_from_trace_next;
-  gdb_reg_reduce_and <= '1' when unsigned'(t12 & gdb_reg_not) = unsigned'("11") else '0';
-  t387 <= '1' when gab = unsigned'("100011110") else '0';
-  t388 <= '1' when gab = unsigned'("100011101") else '0';
-  t389 <= '1' when gab = unsigned'("100011100") else '0';
-  gdb_reg_reduce_or <= '1' when unsigned'(t389 & t388 & t387) /= 0 else '0';
+  gdb_reg_reduce_and <= '1' when unsigned'(t18 & gdb_reg_not) = unsigned'("11") else '0';
+  t384 <= '1' when gab = unsigned'("100011110") else '0';
+  t385 <= '1' when gab = unsigned'("100011101") else '0';
+  t386 <= '1' when gab = unsigned'("100011100") else '0';
+  gdb_reg_reduce_or <= '1' when unsigned'(t386 & t385 & t384) /= 0 else '0';
+  gdb_r_mem_v2_add_2 <= trace_row + resize(trace_off_z_out, 8);
+  t2 <= resize(trace_off_z_out, 3) + resize(r49(63 downto 63), 3);
+  gdb_r_mem_v2_add_3 <= trace_row + resize(t2(1 downto 0), 8);
 
   -- ==== rp ====
-  rp_addr_reduce_or_13 <= '1' when unsigned'(t177 & t171) /= 0 else '0';
-  rp_addr_reduce_or_6 <= '1' when unsigned'(t189 & t183) /= 0 else '0';
-  rp_addr_reduce_or_12 <= '1' when unsigned'(t190 & t184 & t178 & t172) /= 0 else '0';
-  rp_addr_reduce_or_9 <= '1' when unsigned'(t192 & t180) /= 0 else '0';
-  rp_addr_reduce_or_4 <= '1' when unsigned'(t193 & t187) /= 0 else '0';
-  rp_addr_reduce_or_5 <= '1' when unsigned'(t198 & t186) /= 0 else '0';
-  rp_addr_reduce_or_8 <= '1' when unsigned'(t199 & t181) /= 0 else '0';
-  rp_addr_reduce_or_14 <= '1' when unsigned'(t200 & t194 & t176 & t170) /= 0 else '0';
-  rp_addr_reduce_or_3 <= '1' when unsigned'(t201 & t195) /= 0 else '0';
-  rp_addr_reduce_or_16 <= '1' when unsigned'(t204 & t168) /= 0 else '0';
-  rp_addr_reduce_or_10 <= '1' when unsigned'(t205 & t175) /= 0 else '0';
-  rp_addr_reduce_or_11 <= '1' when unsigned'(t210 & t174) /= 0 else '0';
-  rp_addr_reduce_or_15 <= '1' when unsigned'(t211 & t169) /= 0 else '0';
-  rp_addr_reduce_or_7 <= '1' when unsigned'(t212 & t206 & t188 & t182) /= 0 else '0';
-  rp_addr_reduce_or <= '1' when unsigned'(t213 & t207) /= 0 else '0';
-  rp_addr_reduce_or_2 <= '1' when unsigned'(t214 & t208 & t202 & t196) /= 0 else '0';
-  rp_en <= gdb_from_trace_next when t12 = '1' else '0';
-  t458 <= gab(7 downto 0) - unsigned'("00000000");
+  rp_addr_reduce_or_13 <= '1' when unsigned'(t174 & t168) /= 0 else '0';
+  rp_addr_reduce_or_6 <= '1' when unsigned'(t186 & t180) /= 0 else '0';
+  rp_addr_reduce_or_12 <= '1' when unsigned'(t187 & t181 & t175 & t169) /= 0 else '0';
+  rp_addr_reduce_or_9 <= '1' when unsigned'(t189 & t177) /= 0 else '0';
+  rp_addr_reduce_or_4 <= '1' when unsigned'(t190 & t184) /= 0 else '0';
+  rp_addr_reduce_or_5 <= '1' when unsigned'(t195 & t183) /= 0 else '0';
+  rp_addr_reduce_or_8 <= '1' when unsigned'(t196 & t178) /= 0 else '0';
+  rp_addr_reduce_or_14 <= '1' when unsigned'(t197 & t191 & t173 & t167) /= 0 else '0';
+  rp_addr_reduce_or_3 <= '1' when unsigned'(t198 & t192) /= 0 else '0';
+  rp_addr_reduce_or_16 <= '1' when unsigned'(t201 & t165) /= 0 else '0';
+  rp_addr_reduce_or_10 <= '1' when unsigned'(t202 & t172) /= 0 else '0';
+  rp_addr_reduce_or_11 <= '1' when unsigned'(t207 & t171) /= 0 else '0';
+  rp_addr_reduce_or_15 <= '1' when unsigned'(t208 & t166) /= 0 else '0';
+  rp_addr_reduce_or_7 <= '1' when unsigned'(t209 & t203 & t185 & t179) /= 0 else '0';
+  rp_addr_reduce_or <= '1' when unsigned'(t210 & t204) /= 0 else '0';
+  rp_addr_reduce_or_2 <= '1' when unsigned'(t211 & t205 & t199 & t193) /= 0 else '0';
+  rp_en <= gdb_from_trace_next when t18 = '1' else '0';
+  t452 <= gab(7 downto 0) - unsigned'("00000000");
   with gab select rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -6344,8 +6514,16 @@ begin
       unsigned'("10100010") when "010001011" | "001010011",
       unsigned'("10110110") when "010001100" | "001011100",
       unsigned'("10101100") when "010001101",
-      t458 when others;
-  rp_addr <= rp_addr_pmux when t12 = '1' else t458;
+      t452 when others;
+  rp_addr <= rp_addr_pmux when t18 = '1' else t452;
+
+  -- ==== trace ====
+  trace_off_z_out <= resize(r49(49 downto 49), 2) + resize(r49(56 downto 56), 2);
+  trace_off_next <= t2 + resize(r49(70 downto 70), 3);
+  t1 <= trace_row + resize(trace_off_next, 8);
+  t451 <= t1 when cm_run = '1' else trace_row;
+  trace_row_mux <= unsigned'("00011111") when start_req = '1' else t451;
+  trace_row_next <= trace_row_mux when t225 = '1' else t451;
 
   -- arith: its own entity, ikcordic_top_arith
   arith : entity work.ikcordic_top_arith
@@ -6385,7 +6563,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax0 <= "0000000000000000";
       elsif bmax0_and_2 = '1' then
         bmax0 <= unsigned(arith_r_out);
@@ -6396,7 +6574,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax1 <= "0000000000000000";
       elsif bmax1_and_2 = '1' then
         bmax1 <= unsigned(arith_r_out);
@@ -6407,7 +6585,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax2 <= "0000000000000000";
       elsif bmax2_and_2 = '1' then
         bmax2 <= unsigned(arith_r_out);
@@ -6418,7 +6596,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax3 <= "0000000000000000";
       elsif bmax3_and_2 = '1' then
         bmax3 <= unsigned(arith_r_out);
@@ -6429,7 +6607,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax4 <= "0000000000000000";
       elsif bmax4_and_2 = '1' then
         bmax4 <= unsigned(arith_r_out);
@@ -6440,7 +6618,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax5 <= "0000000000000000";
       elsif bmax5_and_2 = '1' then
         bmax5 <= unsigned(arith_r_out);
@@ -6451,7 +6629,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax6 <= "0000000000000000";
       elsif bmax6_and_2 = '1' then
         bmax6 <= unsigned(arith_r_out);
@@ -6462,7 +6640,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t70 = '1' then
+      if t66 = '1' then
         bmax7 <= "0000000000000000";
       elsif bmax7_and_2 = '1' then
         bmax7 <= unsigned(arith_r_out);
@@ -6503,9 +6681,9 @@ begin
         choose0_d3 <= choose0_d3_next;
         choose0_f0 <= '1';
         choose0_i0 <= unsigned'("00" & choose0_i0_mux);
-        choose0_i1 <= unsigned'("01" & choose0_i1_mux);
-        choose0_i2 <= unsigned'("10" & choose0_i2_mux);
-        choose0_i3 <= unsigned'("11" & choose0_i3_mux);
+        choose0_i1 <= unsigned'("0" & choose0_i1_or);
+        choose0_i2 <= choose0_i2_next;
+        choose0_i3 <= choose0_i3_next;
         chosen <= chosen_next;
         feasible_any <= choose0_f0;
       end if;
@@ -6946,7 +7124,7 @@ begin
     if rising_edge(clk) then
       if rst = '1' then
         gdb_from_trace <= '0';
-      elsif t12 = '1' then
+      elsif t18 = '1' then
         gdb_from_trace <= gdb_from_trace_next;
       end if;
     end if;
@@ -6958,7 +7136,7 @@ begin
       if rst = '1' then
         err_code <= "0000000000000000";
         err_flag <= '0';
-      elsif t66 = '1' then
+      elsif t62 = '1' then
         err_code <= unsigned'("000000" & err_code_pmux);
         err_flag <= err_flag_next;
       end if;
@@ -6972,7 +7150,7 @@ begin
         done_flag <= '0';
         flag_shoulder_singular <= '0';
         flag_wrist_singular <= '0';
-      elsif t67 = '1' then
+      elsif t63 = '1' then
         done_flag <= flag_out_of_limits_next;
         flag_shoulder_singular <= flag_shoulder_singular_next;
         flag_wrist_singular <= flag_wrist_singular_next;
@@ -7002,7 +7180,7 @@ begin
         v_px <= "0000000000000000";
         v_py <= "0000000000000000";
         v_pz <= "0000000000000000";
-      elsif t68 = '1' then
+      elsif t64 = '1' then
         v_ax <= h_ax;
         v_ay <= h_ay;
         v_az <= h_az;
@@ -7035,18 +7213,18 @@ begin
         joint_q4 <= "0000000000000000";
         joint_q5 <= "0000000000000000";
         joint_q6 <= "0000000000000000";
-        r55 <= '0';
-        r56 <= "0000000";
+        r51 <= '0';
+        r52 <= "0000000";
         sol_chosen <= "000";
-      elsif t69 = '1' then
+      elsif t65 = '1' then
         joint_q1 <= joint_q1_next;
         joint_q2 <= joint_q2_next;
         joint_q3 <= joint_q3_next;
         joint_q4 <= joint_q4_next;
         joint_q5 <= joint_q5_next;
         joint_q6 <= joint_q6_next;
-        r55 <= '1';
-        r56 <= unsigned'(rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
+        r51 <= '1';
+        r52 <= unsigned'(rf18(15) & rf19(15) & rf19(15) & rf19(15) & rf19(15) & rf18(15) & rf18(15));
         sol_chosen <= chosen;
       end if;
     end if;
@@ -7086,7 +7264,7 @@ begin
         cordic_y_in <= "0000000000000000";
         irq_lines_before <= "00";
         irq_pending <= "00";
-        r54 <= "0000000";
+        r50 <= "0000000";
         rf0 <= "0000000000000000";
         rf1 <= "0000000000000000";
         rf2 <= "0000000000000000";
@@ -7117,7 +7295,7 @@ begin
         cordic_y_in <= cordic_y_in_next;
         irq_lines_before <= unsigned'(err_flag & done_flag);
         irq_pending <= irq_pending_next;
-        r54 <= unsigned'(t154(27) & t154(25) & t154(19 downto 16) & t154(13));
+        r50 <= unsigned'(t151(27) & t151(25) & t151(19 downto 16) & t151(13));
         rf0 <= rf0_next;
         rf1 <= rf1_next;
         rf2 <= rf2_next;
@@ -7146,12 +7324,12 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t71 = '1' then
+      if t67 = '1' then
         flush <= '0';
-        r53 <= "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
+        r49 <= "0000000000000000000000000000000000000000000000000000000000000000000000000000000000000";
       else
         flush <= flush_next;
-        r53 <= unsigned'(rom_word(91 downto 28) & rom_word(26) & rom_word(24 downto 20) & rom_word(15 downto 14) & rom_word(12 downto 0));
+        r49 <= unsigned'(rom_word(91 downto 28) & rom_word(26) & rom_word(24 downto 20) & rom_word(15 downto 14) & rom_word(12 downto 0));
       end if;
     end if;
   end process;
@@ -7161,7 +7339,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_3 = '1' then
-        trace_r_out(to_integer(t4)) <= unsigned(arith_r_out);
+        trace_r_out(to_integer(gdb_r_mem_v2_add_3)) <= unsigned(arith_r_out);
       end if;
       if rp_en = '1' then
         trace_r_out_rdata <= trace_r_out(to_integer(rp_addr));
@@ -7187,7 +7365,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and = '1' then
-        trace_y_out(to_integer(t2)) <= unsigned(cordic_y_out);
+        trace_y_out(to_integer(gdb_r_mem_v2_add)) <= unsigned(cordic_y_out);
       end if;
       if rp_en = '1' then
         trace_y_out_rdata <= trace_y_out(to_integer(rp_addr));
@@ -7200,7 +7378,7 @@ begin
   begin
     if rising_edge(clk) then
       if gdb_r_mem_v2_and_2 = '1' then
-        trace_z_out(to_integer(t3)) <= unsigned(cordic_z_out);
+        trace_z_out(to_integer(gdb_r_mem_v2_add_2)) <= unsigned(cordic_z_out);
       end if;
       if rp_en = '1' then
         trace_z_out_rdata <= trace_z_out(to_integer(rp_addr));

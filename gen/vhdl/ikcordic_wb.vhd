@@ -29,13 +29,18 @@ architecture rtl of ikcordic_wb_coproc_arith is
   signal err_reg : std_logic := '0';
   signal known : std_logic;
   signal known_eq : std_logic;
+  signal known_eq_2 : std_logic;
   signal known_not : std_logic;
   signal known_reduce_or : std_logic;
+  signal known_reduce_or_2 : std_logic;
   signal over : std_logic;
   signal q_next : unsigned(16 downto 0);
-  signal q_next_add : unsigned(16 downto 0);
-  signal q_next_mux : unsigned(16 downto 0);
-  signal q_next_mux_2 : unsigned(15 downto 0);
+  signal q_next_eq : std_logic;
+  signal q_next_or : std_logic;
+  signal q_other : unsigned(16 downto 0);
+  signal q_other_add : unsigned(16 downto 0);
+  signal q_other_mux : unsigned(16 downto 0);
+  signal q_other_mux_2 : unsigned(15 downto 0);
   signal r_next : unsigned(15 downto 0);
   signal r_next_mux : unsigned(15 downto 0);
   signal r_out_reg : unsigned(15 downto 0) := "0000000000000000";
@@ -67,12 +72,12 @@ architecture rtl of ikcordic_wb_coproc_arith is
   signal s2_sum_next : unsigned(32 downto 0);
   signal s2_sum_not : unsigned(16 downto 0);
   signal s2_valid : std_logic := '0';
-  signal t1 : std_logic;
+  signal t1 : unsigned(17 downto 0);
   signal t2 : std_logic;
   signal t3 : std_logic;
-  signal t4 : unsigned(16 downto 0);
-  signal t5 : std_logic;
-  signal t6 : std_logic;
+  signal t4 : std_logic;
+  signal t5 : unsigned(16 downto 0);
+  signal t6 : unsigned(15 downto 0);
   signal t7 : std_logic;
   signal t8 : std_logic;
   signal t9 : std_logic;
@@ -80,15 +85,35 @@ architecture rtl of ikcordic_wb_coproc_arith is
   signal t11 : std_logic;
   signal t12 : std_logic;
   signal t13 : std_logic;
+  signal t14 : unsigned(18 downto 0);
+  signal total : unsigned(18 downto 0);
+  signal total_not : unsigned(12 downto 0);
+  signal total_or : unsigned(17 downto 0);
+  signal total_or_2 : unsigned(17 downto 0);
   signal wrap_bad : std_logic;
-  signal wrap_bad_gt : std_logic;
-  signal wrap_bad_le : std_logic;
+  signal wrap_bad_add : unsigned(18 downto 0);
+  signal wrap_bad_add_2 : unsigned(18 downto 0);
+  signal wrap_bad_not : std_logic;
+  signal wrap_bad_not_2 : unsigned(7 downto 0);
+  signal wrap_bad_not_3 : unsigned(9 downto 0);
+  signal wrap_bad_or : unsigned(17 downto 0);
+  signal wrap_bad_or_2 : unsigned(17 downto 0);
+  signal wrap_bad_or_3 : unsigned(17 downto 0);
+  signal wrap_bad_or_4 : unsigned(17 downto 0);
   signal wrapped : unsigned(17 downto 0);
   signal wrapped_add : unsigned(17 downto 0);
-  signal wrapped_gt : std_logic;
-  signal wrapped_le : std_logic;
+  signal wrapped_add_2 : unsigned(18 downto 0);
+  signal wrapped_add_3 : unsigned(17 downto 0);
   signal wrapped_mux : unsigned(17 downto 0);
-  signal wrapped_sub : unsigned(17 downto 0);
+  signal wrapped_not : unsigned(11 downto 0);
+  signal wrapped_not_2 : unsigned(4 downto 0);
+  signal wrapped_not_3 : unsigned(5 downto 0);
+  signal wrapped_or : unsigned(16 downto 0);
+  signal wrapped_or_2 : unsigned(16 downto 0);
+  signal wrapped_or_3 : unsigned(17 downto 0);
+  signal wrapped_or_4 : unsigned(17 downto 0);
+  signal wrapped_or_5 : unsigned(16 downto 0);
+  signal wrapped_or_6 : unsigned(16 downto 0);
 begin
   r_out <= signed(r_out_reg);
   err <= err_reg;
@@ -98,20 +123,60 @@ begin
   -- ==== diff ====
   diff <= unsigned(resize(signed(s0_a), 17)) - unsigned(resize(signed(s0_b), 17));
 
+  -- ==== other logic ====
+  t2 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
+
+  -- ==== total ====
+  t6 <= not s0_b;
+  t1 <= unsigned'(s0_a(15) & s0_a(15) & s0_a) and unsigned'(t6(15) & t6(15) & t6);
+  t14 <= unsigned'(s0_a(15) & s0_a(15) & s0_a(15) & s0_a) xor unsigned'(t6(15) & t6(15) & t6(15) &
+        t6);
+  total_not <= not unsigned'(t14(18 downto 14) & t14(11 downto 10) & t14(8 downto 7) &
+        t14(5 downto 2));
+  total_or <= t1 or unsigned'(s0_a(15) & s0_a(15) & s0_a(15 downto 14) & "00" & s0_a(11 downto 10) &
+        "0" & s0_a(8 downto 7) & "0" & s0_a(5 downto 2) & "00");
+  total_or_2 <= total_or or unsigned'(t6(15) & t6(15) & t6(15 downto 14) & "00" & t6(11 downto 10) &
+        "0" & t6(8 downto 7) & "0" & t6(5 downto 2) & "00");
+  total <= unsigned'(total_not(12 downto 8) & t14(13 downto 12) & total_not(7 downto 6) & t14(9) &
+        total_not(5 downto 4) & t14(6) & total_not(3 downto 0) &
+        t14(1 downto 0)) + unsigned'(total_or_2 & "0");
+
   -- ==== wrap ====
-  wrap_bad_gt <= '1' when signed(diff) > signed(unsigned'("01001011011001100")) else '0';
-  wrap_bad_le <= '1' when signed(diff) <= signed(unsigned'("10110100100110100")) else '0';
-  wrap_bad <= wrap_bad_gt or wrap_bad_le;
+  wrap_bad_not_2 <= not unsigned'(t14(15) & t14(12) & t14(10 downto 9) & t14(7 downto 6) &
+        t14(3 downto 2));
+  wrap_bad_not_3 <= not unsigned'(t14(18 downto 16) & t14(14 downto 13) & t14(11) & t14(8) &
+        t14(5 downto 4) & t14(2));
+  wrap_bad_or <= t1 or unsigned'(s0_a(15) & s0_a(15) & "0" & s0_a(14 downto 13) & "0" & s0_a(11) &
+        "00" & s0_a(8) & "00" & s0_a(5 downto 4) & "0" & s0_a(2) & "00");
+  wrap_bad_or_2 <= wrap_bad_or or unsigned'(t6(15) & t6(15) & "0" & t6(14 downto 13) & "0" & t6(11) &
+        "00" & t6(8) & "00" & t6(5 downto 4) & "0" & t6(2) & "00");
+  wrap_bad_add <= unsigned'(wrap_bad_not_3(9 downto 7) & t14(15) & wrap_bad_not_3(6 downto 5) &
+        t14(12) & wrap_bad_not_3(4) & t14(10 downto 9) & wrap_bad_not_3(3) & t14(7 downto 6) &
+        wrap_bad_not_3(2 downto 1) & t14(3) & wrap_bad_not_3(0) &
+        t14(1 downto 0)) + unsigned'(wrap_bad_or_2 & "0");
+  wrap_bad_not <= not wrap_bad_add(18);
+  wrap_bad_or_3 <= t1 or resize(unsigned'(s0_a(15) & "00" & s0_a(12) & "0" & s0_a(10 downto 9) & "0" &
+        s0_a(7 downto 6) & "00" & s0_a(3 downto 2) & "00"), 18);
+  wrap_bad_or_4 <= wrap_bad_or_3 or resize(unsigned'(t6(15) & "00" & t6(12) & "0" & t6(10 downto 9) &
+        "0" & t6(7 downto 6) & "00" & t6(3 downto 2) & "00"), 18);
+  wrap_bad_add_2 <= unsigned'(t14(18 downto 16) & wrap_bad_not_2(7) & t14(14 downto 13) &
+        wrap_bad_not_2(6) & t14(11) & wrap_bad_not_2(5 downto 4) & t14(8) &
+        wrap_bad_not_2(3 downto 2) & t14(5 downto 4) & wrap_bad_not_2(1 downto 0) &
+        t14(1 downto 0)) + unsigned'(wrap_bad_or_4 & "0");
+  wrap_bad <= wrap_bad_not or wrap_bad_add_2(18);
 
   -- ==== known ====
-  known_eq <= '1' when s0_op = unsigned'("0011") else '0';
+  known_eq <= '1' when s0_op = unsigned'("0111") else '0';
+  known_eq_2 <= '1' when s0_op = unsigned'("0011") else '0';
+  t7 <= '1' when s0_op = unsigned'("1000") else '0';
+  known_reduce_or_2 <= '1' when unsigned'(known_eq & t7) /= 0 else '0';
   t8 <= '1' when s0_op = unsigned'("0110") else '0';
   t9 <= '1' when s0_op = unsigned'("0101") else '0';
   t10 <= '1' when s0_op = unsigned'("0100") else '0';
   t11 <= '1' when s0_op = unsigned'("0010") else '0';
   t12 <= '1' when s0_op = unsigned'("0001") else '0';
   t13 <= '1' when s0_op = 0 else '0';
-  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq & t10 & t9 & t8) /= 0 else '0';
+  known_reduce_or <= '1' when unsigned'(t13 & t12 & t11 & known_eq_2 & t10 & t9 & t8) /= 0 else '0';
   known_not <= not wrap_bad;
   with s0_op select known <=
       '1' when "0110" | "0101" | "0100" | "0011" | "0010" | "0001" | "0000",
@@ -119,34 +184,56 @@ begin
       '0' when others;
 
   -- ==== wrapped ====
-  wrapped_add <= unsigned(resize(signed(diff), 18)) + unsigned'("000110010010001000");
-  wrapped_gt <= '1' when signed(diff) > signed(unsigned'("00011001001000100")) else '0';
-  wrapped_le <= '1' when signed(diff) <= signed(unsigned'("11100110110111100")) else '0';
-  wrapped_mux <= wrapped_add when wrapped_le = '1' else unsigned'(diff(16) & diff);
-  wrapped_sub <= unsigned(resize(signed(diff), 18)) - unsigned'("000110010010001000");
-  wrapped <= wrapped_sub when wrapped_gt = '1' else wrapped_mux;
+  wrapped_not <= not unsigned'(t14(17 downto 15) & t14(12 downto 11) & t14(9 downto 8) &
+        t14(6 downto 3) & t14(0));
+  wrapped_not_2 <= not unsigned'(t14(13 downto 12) & t14(9) & t14(6) & t14(2));
+  wrapped_not_3 <= not unsigned'(t14(14 downto 13) & t14(10) & t14(7) & t14(3) & t14(0));
+  wrapped_or <= t1(16 downto 0) or unsigned'(s0_a(15) & s0_a(15) & "00" & s0_a(12 downto 11) & "0" &
+        s0_a(9 downto 8) & "0" & s0_a(6 downto 3) & "00" & s0_a(0));
+  wrapped_or_2 <= wrapped_or or unsigned'(t6(15) & t6(15) & "00" & t6(12 downto 11) & "0" &
+        t6(9 downto 8) & "0" & t6(6 downto 3) & "00" & t6(0));
+  wrapped_add <= unsigned'(wrapped_not(11 downto 9) & t14(14 downto 13) & wrapped_not(8 downto 7) &
+        t14(10) & wrapped_not(6 downto 5) & t14(7) & wrapped_not(4 downto 1) & t14(2 downto 1) &
+        wrapped_not(0)) + unsigned'(wrapped_or_2 & "0");
+  wrapped_or_3 <= t1 or resize(unsigned'(s0_a(13 downto 12) & "00" & s0_a(9) & "00" & s0_a(6) &
+        "000" & s0_a(2) & "00"), 18);
+  wrapped_or_4 <= wrapped_or_3 or resize(unsigned'(t6(13 downto 12) & "00" & t6(9) & "00" & t6(6) &
+        "000" & t6(2) & "00"), 18);
+  wrapped_add_2 <= unsigned'(t14(18 downto 14) & wrapped_not_2(4 downto 3) & t14(11 downto 10) &
+        wrapped_not_2(2) & t14(8 downto 7) & wrapped_not_2(1) & t14(5 downto 3) & wrapped_not_2(0) &
+        t14(1 downto 0)) + unsigned'(wrapped_or_4 & "0");
+  wrapped_or_5 <= t1(16 downto 0) or resize(unsigned'(s0_a(14 downto 13) & "00" & s0_a(10) & "00" &
+        s0_a(7) & "000" & s0_a(3) & "00" & s0_a(0)), 17);
+  wrapped_or_6 <= wrapped_or_5 or resize(unsigned'(t6(14 downto 13) & "00" & t6(10) & "00" & t6(7) &
+        "000" & t6(3) & "00" & t6(0)), 17);
+  wrapped_add_3 <= unsigned'(t14(17 downto 15) & wrapped_not_3(5 downto 4) & t14(12 downto 11) &
+        wrapped_not_3(3) & t14(9 downto 8) & wrapped_not_3(2) & t14(6 downto 4) & wrapped_not_3(1) &
+        t14(2 downto 1) & wrapped_not_3(0)) + unsigned'(wrapped_or_6 & "0");
+  wrapped_mux <= wrapped_add_3 when wrapped_add_2(18) = '1' else unsigned'(diff(16) & diff);
+  wrapped <= wrapped_mux when total(18) = '1' else wrapped_add;
 
   -- ==== q ====
-  q_next_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
-  q_next_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
-  t4 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
-  q_next_mux <= t4 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
-  with s0_op select q_next <=
-      wrapped(16 downto 0) when "1000" | "0111",
-      unsigned'(q_next_mux_2(15) & q_next_mux_2) when "0110",
-      q_next_mux when "0101",
+  q_next_eq <= '1' when s0_op = unsigned'("0111") else '0';
+  q_other_add <= unsigned(resize(signed(s0_a), 17)) + unsigned(resize(signed(s0_b), 17));
+  q_other_mux_2 <= s0_b when s0_c(15) = '1' else s0_a;
+  t5 <= to_unsigned(0, 17) - unsigned(resize(signed(s0_a), 17));
+  q_other_mux <= t5 when s0_c(15) = '1' else unsigned'(s0_a(15) & s0_a);
+  with s0_op select q_other <=
+      unsigned'(q_other_mux_2(15) & q_other_mux_2) when "0110",
+      q_other_mux when "0101",
       unsigned'(s0_c(15) & s0_c) when "0100",
-      t4 when "0010",
+      t5 when "0010",
       diff when "0001",
-      q_next_add when "0000",
+      q_other_add when "0000",
       unsigned'("00000000000000000") when others;
+  q_next_or <= q_next_eq or t7;
+  q_next <= wrapped(16 downto 0) when q_next_or = '1' else q_other;
 
   -- ==== s1 ====
   s1_p_next <= unsigned(signed(s0_a) * signed(s0_b));
   s1_use_p_eq <= '1' when s0_op = unsigned'("0011") else '0';
   s1_use_p_eq_2 <= '1' when s0_op = unsigned'("0100") else '0';
   s1_use_p_next <= s1_use_p_eq or s1_use_p_eq_2;
-  t7 <= '1' when s0_op = unsigned'("1000") else '0';
   s1_bad_next <= not known;
   s1_neg_next <= t7 and wrapped(17);
 
@@ -160,29 +247,24 @@ begin
   s2_sum_next <= s2_sum_add_2 + unsigned(resize(signed(unsigned'("0" & s1_neg &
         "000000000000")), 33));
 
-  -- ==== other logic ====
-  t1 <= '1' when unsigned'(sclr & rst) /= 0 else '0';
-  t6 <= '1' when s0_op = unsigned'("0111") else '0';
-  t5 <= '1' when unsigned'(t6 & t7) /= 0 else '0';
-
   -- ==== over ====
-  t2 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
-  t3 <= '1' when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
-  over <= '1' when t2 = '1' else t3;
+  t3 <= '1' when signed(s2_sum(32 downto 12)) > signed(unsigned'("000000111111111111111")) else '0';
+  t4 <= '1' when signed(s2_sum(32 downto 12)) < signed(unsigned'("111111000000000000000")) else '0';
+  over <= '1' when t3 = '1' else t4;
 
   -- ==== err ====
   err_or <= s2_bad or over;
   err_and <= s2_valid and err_or;
 
   -- ==== r ====
-  r_next_mux <= unsigned'("1000000000000000") when t3 = '1' else s2_sum(27 downto 12);
-  r_next <= unsigned'("0111111111111111") when t2 = '1' else r_next_mux;
+  r_next_mux <= unsigned'("1000000000000000") when t4 = '1' else s2_sum(27 downto 12);
+  r_next <= unsigned'("0111111111111111") when t3 = '1' else r_next_mux;
   r_out_reg_next <= unsigned'("0000000000000000") when s2_bad = '1' else r_next;
 
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         s0_a <= "0000000000000000";
         s0_b <= "0000000000000000";
         s0_c <= "0000000000000000";
@@ -199,7 +281,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         s1_bad <= '0';
         s1_neg <= '0';
         s1_p <= "00000000000000000000000000000000";
@@ -218,7 +300,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         s2_bad <= '0';
         s2_sum <= "000000000000000000000000000000000";
       elsif s1_valid = '1' then
@@ -231,7 +313,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         r_out_reg <= "0000000000000000";
       elsif s2_valid = '1' then
         r_out_reg <= r_out_reg_next;
@@ -242,7 +324,7 @@ begin
   process (clk) is
   begin
     if rising_edge(clk) then
-      if t1 = '1' then
+      if t2 = '1' then
         err_reg <= '0';
         rdy_reg <= '0';
         s0_valid <= '0';
@@ -981,10 +1063,10 @@ architecture rtl of ikcordic_wb_coproc_cordic is
   signal s08_y : unsigned(22 downto 0) := "00000000000000000000000";
   signal s08_y_add : unsigned(23 downto 0);
   signal s08_y_and : std_logic;
-  signal s08_y_mux : unsigned(1 downto 0);
-  signal s08_y_mux_2 : unsigned(22 downto 0);
-  signal s08_y_xor : unsigned(22 downto 0);
-  signal s08_y_xor_2 : std_logic;
+  signal s08_y_mux : unsigned(22 downto 0);
+  signal s08_y_mux_2 : unsigned(1 downto 0);
+  signal s08_y_xor : std_logic;
+  signal s08_y_xor_2 : unsigned(22 downto 0);
   signal s08_z : unsigned(22 downto 0) := "00000000000000000000000";
   signal s08_z_add : unsigned(23 downto 0);
   signal s08_z_mux : unsigned(9 downto 0);
@@ -1450,10 +1532,10 @@ architecture rtl of ikcordic_wb_coproc_cordic is
   signal t144 : std_logic;
   signal t145 : std_logic;
   signal t146 : std_logic;
-  signal t147 : std_logic;
-  signal t148 : unsigned(5 downto 0);
+  signal t147 : unsigned(5 downto 0);
+  signal t148 : unsigned(3 downto 0);
   signal t149 : unsigned(3 downto 0);
-  signal t150 : unsigned(3 downto 0);
+  signal t150 : std_logic;
   signal t151 : std_logic;
   signal t152 : std_logic;
   signal t153 : std_logic;
@@ -1533,31 +1615,31 @@ begin
       unsigned'("00000000000000000000000") when pre_zc_reduce_or = '1' else
       unsigned'("00000011001001000100000");
   pre_zr <= unsigned(resize(signed(unsigned'(in_z & "00000")), 23)) + pre_zc;
-  t96 <= not in_ori;
-  t41 <= in_mode and t96;
-  pre_x_mux_2 <= unsigned'("0000000000000000") when t41 = '1' else in_y;
-  t97 <= not in_mode;
-  pre_x_and <= t97 and pre_qa;
+  t105 <= not in_ori;
+  t68 <= in_mode and t105;
+  pre_x_mux_2 <= unsigned'("0000000000000000") when t68 = '1' else in_y;
+  t106 <= not in_mode;
+  pre_x_and <= t106 and pre_qa;
   pre_x_mux <= pre_nx when pre_x_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_and <= t97 and pre_y_not;
+  pre_y_and <= t106 and pre_y_not;
   pre_y_mux <= pre_nx when pre_y_and = '1' else unsigned'(in_x(15) & in_x);
-  pre_y_mux_2 <= unsigned'("00000000000000000") when t41 = '1' else pre_y_mux;
-  t40 <= t97 and pre_qb;
-  pre_x_mux_3 <= unsigned'("11") when t40 = '1' else unsigned'("00");
+  pre_y_mux_2 <= unsigned'("00000000000000000") when t68 = '1' else pre_y_mux;
+  t67 <= t106 and pre_qb;
+  pre_x_mux_3 <= unsigned'("11") when t67 = '1' else unsigned'("00");
   pre_x_xor <= pre_x_mux_2 xor unsigned'(pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) & pre_x_mux_3(1) &
         pre_x_mux_3(1) & pre_x_mux_3);
   pre_x_add <= unsigned(resize(signed(unsigned'(pre_x_mux &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t40)), 19));
-  t147 <= in_ori when in_mode = '1' else pre_qa;
-  pre_y_mux_3 <= unsigned'("11") when t147 = '1' else unsigned'("00");
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_x_xor & t67)), 19));
+  t150 <= in_ori when in_mode = '1' else pre_qa;
+  pre_y_mux_3 <= unsigned'("11") when t150 = '1' else unsigned'("00");
   pre_y_xor <= in_y xor unsigned'(pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) & pre_y_mux_3(1) &
         pre_y_mux_3);
   pre_y_add <= unsigned(resize(signed(unsigned'(pre_y_mux_2 &
-        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t147)), 19));
+        "1")), 19)) + unsigned(resize(signed(unsigned'(pre_y_xor & t150)), 19));
 
   -- ==== msr ====
   msr_cv_not <= not pre_mode;
@@ -1572,12 +1654,12 @@ begin
   msr_msb_x_any_or <= pre_x(0) or pre_x(1);
   msr_msb_y_any_or <= pre_y(0) or pre_y(1);
   msr_u_smaller <= '1' when signed(pre_y) > signed(pre_x) else '0';
-  t98 <= not pre_err;
-  msr_cv <= msr_cv_and and t98;
-  msr_hv <= msr_hv_and and t98;
-  t42 <= msr_hv and msr_u_smaller;
-  msr_x_next <= pre_y when t42 = '1' else pre_x;
-  msr_y_next <= pre_x when t42 = '1' else pre_y;
+  t107 <= not pre_err;
+  msr_cv <= msr_cv_and and t107;
+  msr_hv <= msr_hv_and and t107;
+  t9 <= msr_hv and msr_u_smaller;
+  msr_x_next <= pre_y when t9 = '1' else pre_x;
+  msr_y_next <= pre_x when t9 = '1' else pre_y;
   t109 <= pre_x(8) or pre_x(9);
   t112 <= pre_x(12) or pre_x(13);
   t114 <= pre_x(14) or pre_x(15);
@@ -1910,73 +1992,73 @@ begin
       unsigned'("0001") when msr_kc_eq_19 = '1' else
       unsigned'("0000") when msr_kc_reduce_or = '1' else
       unsigned'("1110");
-  t149 <= msr_kc when msr_cv = '1' else unsigned'("0000");
-  msr_k_next <= msr_k_mux when msr_hv = '1' else t149;
-  t161 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
-  t99 <= not t161;
-  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111111") else '0';
-  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111110") else '0';
-  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111101") else '0';
-  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111100") else '0';
-  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111011") else '0';
-  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111010") else '0';
-  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111001") else '0';
-  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("111000") else '0';
-  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110111") else '0';
-  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110110") else '0';
-  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110101") else '0';
-  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110100") else '0';
-  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110011") else '0';
-  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110010") else '0';
-  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110001") else '0';
-  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("110000") else '0';
-  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101111") else '0';
-  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101110") else '0';
-  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101101") else '0';
-  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101100") else '0';
-  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101011") else '0';
-  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101010") else '0';
-  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101001") else '0';
-  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("101000") else '0';
-  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100111") else '0';
-  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100110") else '0';
-  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100101") else '0';
-  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100100") else '0';
-  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100011") else '0';
-  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100010") else '0';
-  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100001") else '0';
-  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("100000") else '0';
-  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011111") else '0';
-  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011110") else '0';
-  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011101") else '0';
-  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011100") else '0';
-  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011011") else '0';
-  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011010") else '0';
-  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011001") else '0';
-  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("011000") else '0';
-  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010111") else '0';
-  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010110") else '0';
-  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010101") else '0';
-  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010100") else '0';
-  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010011") else '0';
-  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010010") else '0';
-  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010001") else '0';
-  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("010000") else '0';
-  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001111") else '0';
-  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001110") else '0';
-  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001101") else '0';
-  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001100") else '0';
-  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001011") else '0';
-  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001010") else '0';
-  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001001") else '0';
-  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("001000") else '0';
-  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000111") else '0';
-  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000110") else '0';
-  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000101") else '0';
-  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000100") else '0';
-  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000011") else '0';
-  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000010") else '0';
-  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t99) = unsigned'("000001") else '0';
+  t148 <= msr_kc when msr_cv = '1' else unsigned'("0000");
+  msr_k_next <= msr_k_mux when msr_hv = '1' else t148;
+  t170 <= msr_msb_y_pos(0) xor msr_msb_x_pos(0);
+  t108 <= not t170;
+  msr_m1_xy_eq <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111111") else '0';
+  msr_m1_xy_eq_2 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111110") else '0';
+  msr_m1_xy_eq_3 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111101") else '0';
+  msr_m1_xy_eq_4 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111100") else '0';
+  msr_m1_xy_eq_5 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111011") else '0';
+  msr_m1_xy_eq_6 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111010") else '0';
+  msr_m1_xy_eq_7 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111001") else '0';
+  msr_m1_xy_eq_8 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("111000") else '0';
+  msr_m1_xy_eq_9 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110111") else '0';
+  msr_m1_xy_eq_10 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110110") else '0';
+  msr_m1_xy_eq_11 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110101") else '0';
+  msr_m1_xy_eq_12 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110100") else '0';
+  msr_m1_xy_eq_13 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110011") else '0';
+  msr_m1_xy_eq_14 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110010") else '0';
+  msr_m1_xy_eq_15 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110001") else '0';
+  msr_m1_xy_eq_16 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("110000") else '0';
+  msr_m1_xy_eq_17 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101111") else '0';
+  msr_m1_xy_eq_18 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101110") else '0';
+  msr_m1_xy_eq_19 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101101") else '0';
+  msr_m1_xy_eq_20 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101100") else '0';
+  msr_m1_xy_eq_21 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101011") else '0';
+  msr_m1_xy_eq_22 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101010") else '0';
+  msr_m1_xy_eq_23 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101001") else '0';
+  msr_m1_xy_eq_24 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("101000") else '0';
+  msr_m1_xy_eq_25 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100111") else '0';
+  msr_m1_xy_eq_26 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100110") else '0';
+  msr_m1_xy_eq_27 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100101") else '0';
+  msr_m1_xy_eq_28 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100100") else '0';
+  msr_m1_xy_eq_29 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100011") else '0';
+  msr_m1_xy_eq_30 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100010") else '0';
+  msr_m1_xy_eq_31 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100001") else '0';
+  msr_m1_xy_eq_32 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("100000") else '0';
+  msr_m1_xy_eq_33 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011111") else '0';
+  msr_m1_xy_eq_34 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011110") else '0';
+  msr_m1_xy_eq_35 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011101") else '0';
+  msr_m1_xy_eq_36 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011100") else '0';
+  msr_m1_xy_eq_37 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011011") else '0';
+  msr_m1_xy_eq_38 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011010") else '0';
+  msr_m1_xy_eq_39 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011001") else '0';
+  msr_m1_xy_eq_40 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("011000") else '0';
+  msr_m1_xy_eq_41 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010111") else '0';
+  msr_m1_xy_eq_42 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010110") else '0';
+  msr_m1_xy_eq_43 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010101") else '0';
+  msr_m1_xy_eq_44 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010100") else '0';
+  msr_m1_xy_eq_45 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010011") else '0';
+  msr_m1_xy_eq_46 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010010") else '0';
+  msr_m1_xy_eq_47 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010001") else '0';
+  msr_m1_xy_eq_48 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("010000") else '0';
+  msr_m1_xy_eq_49 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001111") else '0';
+  msr_m1_xy_eq_50 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001110") else '0';
+  msr_m1_xy_eq_51 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001101") else '0';
+  msr_m1_xy_eq_52 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001100") else '0';
+  msr_m1_xy_eq_53 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001011") else '0';
+  msr_m1_xy_eq_54 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001010") else '0';
+  msr_m1_xy_eq_55 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001001") else '0';
+  msr_m1_xy_eq_56 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("001000") else '0';
+  msr_m1_xy_eq_57 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000111") else '0';
+  msr_m1_xy_eq_58 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000110") else '0';
+  msr_m1_xy_eq_59 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000101") else '0';
+  msr_m1_xy_eq_60 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000100") else '0';
+  msr_m1_xy_eq_61 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000011") else '0';
+  msr_m1_xy_eq_62 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000010") else '0';
+  msr_m1_xy_eq_63 <= '1' when unsigned'(msr_msb_x_pos & t108) = unsigned'("000001") else '0';
   msr_m1_xy_reduce_or <= '1' when unsigned'(msr_m1_xy_eq_63 & msr_m1_xy_eq_62) /= 0 else '0';
   msr_m1_xy_reduce_or_2 <= '1' when unsigned'(msr_m1_xy_eq_61 & msr_m1_xy_eq_60) /= 0 else '0';
   msr_m1_xy_reduce_or_3 <= '1' when unsigned'(msr_m1_xy_eq_59 & msr_m1_xy_eq_58) /= 0 else '0';
@@ -2013,69 +2095,69 @@ begin
       unsigned'("0001") when msr_m1_xy_reduce_or_13 = '1' else
       unsigned'("0000") when msr_m1_xy_reduce_or_14 = '1' else
       unsigned'("1110");
-  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111111") else '0';
-  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111110") else '0';
-  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111101") else '0';
-  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111100") else '0';
-  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111011") else '0';
-  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111010") else '0';
-  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111001") else '0';
-  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("111000") else '0';
-  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110111") else '0';
-  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110110") else '0';
-  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110101") else '0';
-  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110100") else '0';
-  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110011") else '0';
-  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110010") else '0';
-  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110001") else '0';
-  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("110000") else '0';
-  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101111") else '0';
-  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101110") else '0';
-  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101101") else '0';
-  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101100") else '0';
-  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101011") else '0';
-  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101010") else '0';
-  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101001") else '0';
-  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("101000") else '0';
-  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100111") else '0';
-  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100110") else '0';
-  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100101") else '0';
-  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100100") else '0';
-  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100011") else '0';
-  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100010") else '0';
-  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100001") else '0';
-  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("100000") else '0';
-  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011111") else '0';
-  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011110") else '0';
-  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011101") else '0';
-  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011100") else '0';
-  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011011") else '0';
-  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011010") else '0';
-  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011001") else '0';
-  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("011000") else '0';
-  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010111") else '0';
-  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010110") else '0';
-  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010101") else '0';
-  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010100") else '0';
-  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010011") else '0';
-  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010010") else '0';
-  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010001") else '0';
-  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("010000") else '0';
-  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001111") else '0';
-  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001110") else '0';
-  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001101") else '0';
-  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001100") else '0';
-  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001011") else '0';
-  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001010") else '0';
-  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001001") else '0';
-  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("001000") else '0';
-  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000111") else '0';
-  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000110") else '0';
-  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000101") else '0';
-  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000100") else '0';
-  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000011") else '0';
-  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000010") else '0';
-  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t99) = unsigned'("000001") else '0';
+  msr_m1_yx_eq <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111111") else '0';
+  msr_m1_yx_eq_2 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111110") else '0';
+  msr_m1_yx_eq_3 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111101") else '0';
+  msr_m1_yx_eq_4 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111100") else '0';
+  msr_m1_yx_eq_5 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111011") else '0';
+  msr_m1_yx_eq_6 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111010") else '0';
+  msr_m1_yx_eq_7 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111001") else '0';
+  msr_m1_yx_eq_8 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("111000") else '0';
+  msr_m1_yx_eq_9 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110111") else '0';
+  msr_m1_yx_eq_10 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110110") else '0';
+  msr_m1_yx_eq_11 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110101") else '0';
+  msr_m1_yx_eq_12 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110100") else '0';
+  msr_m1_yx_eq_13 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110011") else '0';
+  msr_m1_yx_eq_14 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110010") else '0';
+  msr_m1_yx_eq_15 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110001") else '0';
+  msr_m1_yx_eq_16 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("110000") else '0';
+  msr_m1_yx_eq_17 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101111") else '0';
+  msr_m1_yx_eq_18 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101110") else '0';
+  msr_m1_yx_eq_19 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101101") else '0';
+  msr_m1_yx_eq_20 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101100") else '0';
+  msr_m1_yx_eq_21 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101011") else '0';
+  msr_m1_yx_eq_22 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101010") else '0';
+  msr_m1_yx_eq_23 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101001") else '0';
+  msr_m1_yx_eq_24 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("101000") else '0';
+  msr_m1_yx_eq_25 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100111") else '0';
+  msr_m1_yx_eq_26 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100110") else '0';
+  msr_m1_yx_eq_27 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100101") else '0';
+  msr_m1_yx_eq_28 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100100") else '0';
+  msr_m1_yx_eq_29 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100011") else '0';
+  msr_m1_yx_eq_30 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100010") else '0';
+  msr_m1_yx_eq_31 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100001") else '0';
+  msr_m1_yx_eq_32 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("100000") else '0';
+  msr_m1_yx_eq_33 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011111") else '0';
+  msr_m1_yx_eq_34 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011110") else '0';
+  msr_m1_yx_eq_35 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011101") else '0';
+  msr_m1_yx_eq_36 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011100") else '0';
+  msr_m1_yx_eq_37 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011011") else '0';
+  msr_m1_yx_eq_38 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011010") else '0';
+  msr_m1_yx_eq_39 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011001") else '0';
+  msr_m1_yx_eq_40 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("011000") else '0';
+  msr_m1_yx_eq_41 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010111") else '0';
+  msr_m1_yx_eq_42 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010110") else '0';
+  msr_m1_yx_eq_43 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010101") else '0';
+  msr_m1_yx_eq_44 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010100") else '0';
+  msr_m1_yx_eq_45 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010011") else '0';
+  msr_m1_yx_eq_46 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010010") else '0';
+  msr_m1_yx_eq_47 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010001") else '0';
+  msr_m1_yx_eq_48 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("010000") else '0';
+  msr_m1_yx_eq_49 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001111") else '0';
+  msr_m1_yx_eq_50 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001110") else '0';
+  msr_m1_yx_eq_51 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001101") else '0';
+  msr_m1_yx_eq_52 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001100") else '0';
+  msr_m1_yx_eq_53 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001011") else '0';
+  msr_m1_yx_eq_54 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001010") else '0';
+  msr_m1_yx_eq_55 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001001") else '0';
+  msr_m1_yx_eq_56 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("001000") else '0';
+  msr_m1_yx_eq_57 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000111") else '0';
+  msr_m1_yx_eq_58 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000110") else '0';
+  msr_m1_yx_eq_59 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000101") else '0';
+  msr_m1_yx_eq_60 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000100") else '0';
+  msr_m1_yx_eq_61 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000011") else '0';
+  msr_m1_yx_eq_62 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000010") else '0';
+  msr_m1_yx_eq_63 <= '1' when unsigned'(msr_msb_y_pos & t108) = unsigned'("000001") else '0';
   msr_m1_yx_reduce_or <= '1' when unsigned'(msr_m1_yx_eq_63 & msr_m1_yx_eq_62) /= 0 else '0';
   msr_m1_yx_reduce_or_2 <= '1' when unsigned'(msr_m1_yx_eq_61 & msr_m1_yx_eq_60) /= 0 else '0';
   msr_m1_yx_reduce_or_3 <= '1' when unsigned'(msr_m1_yx_eq_59 & msr_m1_yx_eq_58) /= 0 else '0';
@@ -2122,10 +2204,10 @@ begin
   t74 <= '1' when unsigned'(sclr & rst & t75) /= 0 else '0';
 
   -- ==== r70 ====
-  t148 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
+  t147 <= msr_m_xy when msr_u_smaller = '1' else msr_m_yx;
 
   -- ==== r69 ====
-  t150 <= t148(3 downto 0) when msr_hv = '1' else t149;
+  t149 <= t147(3 downto 0) when msr_hv = '1' else t148;
 
   -- ==== scl ====
   scl_hv_and <= msr_ori and msr_mode;
@@ -2190,31 +2272,31 @@ begin
         scl_x & "0000");
   s00_z_mux <= unsigned'("10001100100111111") when scl_mode = '1' else unsigned'("01110110101100011");
   s00_z_mux_2 <= unsigned'("00000000000000000") when scl_err = '1' else s00_z_mux;
-  t45 <= s00_pos and s00_act;
-  s00_z_mux_3 <= unsigned'("11") when t45 = '1' else unsigned'("00");
+  t12 <= s00_pos and s00_act;
+  s00_z_mux_3 <= unsigned'("11") when t12 = '1' else unsigned'("00");
   s00_z_xor <= resize(s00_z_mux_2, 18) xor unsigned'(s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) &
         s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3(1) & s00_z_mux_3);
-  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t45)), 24));
-  t100 <= not s00_pos;
-  t44 <= t100 and s00_act;
-  s00_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  s00_z_add <= unsigned'(scl_z & "1") + unsigned(resize(signed(unsigned'(s00_z_xor & t12)), 24));
+  t86 <= not s00_pos;
+  t11 <= t86 and s00_act;
+  s00_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
   s00_y_xor <= s00_y_mux xor unsigned'(s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) &
         s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2(1) & s00_y_mux_2);
-  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t44);
-  t162 <= s00_pos xor scl_mode;
-  t43 <= t162 and s00_act;
-  s00_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
+  s00_y_add <= unsigned'(scl_y & "000001") + unsigned'(s00_y_xor & t11);
+  t151 <= s00_pos xor scl_mode;
+  t10 <= t151 and s00_act;
+  s00_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
   s00_x_xor <= s00_x_mux xor unsigned'(s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) &
         s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2(1) & s00_x_mux_2);
-  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t43);
+  s00_x_add <= unsigned'(scl_x & "000001") + unsigned'(s00_x_xor & t10);
 
   -- ==== s01 ====
   s01_act <= not s00_err;
@@ -2228,27 +2310,27 @@ begin
         s00_x(22) & s00_x(22 downto 2));
   s01_z_mux <= unsigned'("1000001011000101") when s00_mode = '1' else unsigned'("0111110101101110");
   s01_z_mux_2 <= unsigned'("0000000000000000") when s00_err = '1' else s01_z_mux;
-  t48 <= s01_pos and s01_act;
-  s01_z_mux_3 <= unsigned'("11") when t48 = '1' else unsigned'("00");
+  t15 <= s01_pos and s01_act;
+  s01_z_mux_3 <= unsigned'("11") when t15 = '1' else unsigned'("00");
   s01_z_xor <= resize(s01_z_mux_2, 17) xor unsigned'(s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) &
         s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3(1) & s01_z_mux_3);
-  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t48)), 24));
-  t101 <= not s01_pos;
-  t47 <= t101 and s01_act;
-  s01_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
-  s01_y_xor <= s01_y_and xor t47;
+  s01_z_add <= unsigned'(s00_z & "1") + unsigned(resize(signed(unsigned'(s01_z_xor & t15)), 24));
+  t87 <= not s01_pos;
+  t14 <= t87 and s01_act;
+  s01_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
+  s01_y_xor <= s01_y_and xor t14;
   s01_y_xor_2 <= s01_y_mux xor unsigned'(s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) &
         s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2(1) & s01_y_mux_2);
   s01_y_add <= unsigned'(s00_y & "1") + unsigned'(s01_y_xor_2 & s01_y_xor);
-  t163 <= s01_pos xor s00_mode;
-  t46 <= t163 and s01_act;
-  s01_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
-  s01_x_xor <= s01_x_and xor t46;
+  t152 <= s01_pos xor s00_mode;
+  t13 <= t152 and s01_act;
+  s01_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
+  s01_x_xor <= s01_x_and xor t13;
   s01_x_xor_2 <= s01_x_mux xor unsigned'(s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
         s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) & s01_x_mux_2(1) &
@@ -2268,27 +2350,27 @@ begin
         s01_x(22) & s01_x(22) & s01_x(22 downto 3));
   s02_z_mux <= unsigned'("100000001010110") when s01_mode = '1' else unsigned'("011111110101011");
   s02_z_mux_2 <= unsigned'("000000000000000") when s01_err = '1' else s02_z_mux;
-  t51 <= s02_pos and s02_act;
-  s02_z_mux_3 <= unsigned'("11") when t51 = '1' else unsigned'("00");
+  t18 <= s02_pos and s02_act;
+  s02_z_mux_3 <= unsigned'("11") when t18 = '1' else unsigned'("00");
   s02_z_xor <= resize(s02_z_mux_2, 16) xor unsigned'(s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3(1) &
         s02_z_mux_3(1) & s02_z_mux_3(1) & s02_z_mux_3);
-  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t51)), 24));
-  t102 <= not s02_pos;
-  t50 <= t102 and s02_act;
-  s02_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
-  s02_y_xor <= s02_y_and xor t50;
+  s02_z_add <= unsigned'(s01_z & "1") + unsigned(resize(signed(unsigned'(s02_z_xor & t18)), 24));
+  t88 <= not s02_pos;
+  t17 <= t88 and s02_act;
+  s02_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
+  s02_y_xor <= s02_y_and xor t17;
   s02_y_xor_2 <= s02_y_mux xor unsigned'(s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) &
         s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2(1) & s02_y_mux_2);
   s02_y_add <= unsigned'(s01_y & "1") + unsigned'(s02_y_xor_2 & s02_y_xor);
-  t164 <= s02_pos xor s01_mode;
-  t49 <= t164 and s02_act;
-  s02_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
-  s02_x_xor <= s02_x_and xor t49;
+  t153 <= s02_pos xor s01_mode;
+  t16 <= t153 and s02_act;
+  s02_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
+  s02_x_xor <= s02_x_and xor t16;
   s02_x_xor_2 <= s02_x_mux xor unsigned'(s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
         s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) & s02_x_mux_2(1) &
@@ -2308,27 +2390,27 @@ begin
         s02_x(22) & s02_x(22) & s02_x(22) & s02_x(22 downto 4));
   s03_z_mux <= unsigned'("10000000001011") when s02_mode = '1' else unsigned'("01111111110101");
   s03_z_mux_2 <= unsigned'("00000000000000") when s02_err = '1' else s03_z_mux;
-  t54 <= s03_pos and s03_act;
-  s03_z_mux_3 <= unsigned'("11") when t54 = '1' else unsigned'("00");
+  t21 <= s03_pos and s03_act;
+  s03_z_mux_3 <= unsigned'("11") when t21 = '1' else unsigned'("00");
   s03_z_xor <= resize(s03_z_mux_2, 15) xor unsigned'(s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) & s03_z_mux_3(1) &
         s03_z_mux_3(1) & s03_z_mux_3);
-  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t54)), 24));
-  t103 <= not s03_pos;
-  t53 <= t103 and s03_act;
-  s03_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
-  s03_y_xor <= s03_y_and xor t53;
+  s03_z_add <= unsigned'(s02_z & "1") + unsigned(resize(signed(unsigned'(s03_z_xor & t21)), 24));
+  t89 <= not s03_pos;
+  t20 <= t89 and s03_act;
+  s03_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
+  s03_y_xor <= s03_y_and xor t20;
   s03_y_xor_2 <= s03_y_mux xor unsigned'(s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) &
         s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2(1) & s03_y_mux_2);
   s03_y_add <= unsigned'(s02_y & "1") + unsigned'(s03_y_xor_2 & s03_y_xor);
-  t165 <= s03_pos xor s02_mode;
-  t52 <= t165 and s03_act;
-  s03_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
-  s03_x_xor <= s03_x_and xor t52;
+  t154 <= s03_pos xor s02_mode;
+  t19 <= t154 and s03_act;
+  s03_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
+  s03_x_xor <= s03_x_and xor t19;
   s03_x_xor_2 <= s03_x_mux xor unsigned'(s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
         s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) & s03_x_mux_2(1) &
@@ -2349,27 +2431,27 @@ begin
         s03_x(22 downto 4)) when s04_act = '1' else unsigned'("00000000000000000000000");
   s04_z_mux <= unsigned'("10000000001011") when s03_mode = '1' else unsigned'("00000000000000");
   s04_z_mux_2 <= s04_z_mux when s04_act = '1' else unsigned'("00000000000000");
-  t57 <= s04_pos and s04_act;
-  s04_z_mux_3 <= unsigned'("11") when t57 = '1' else unsigned'("00");
+  t24 <= s04_pos and s04_act;
+  s04_z_mux_3 <= unsigned'("11") when t24 = '1' else unsigned'("00");
   s04_z_xor <= resize(s04_z_mux_2, 15) xor unsigned'(s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) & s04_z_mux_3(1) &
         s04_z_mux_3(1) & s04_z_mux_3);
-  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t57)), 24));
-  t104 <= not s04_pos;
-  t56 <= t104 and s04_act;
-  s04_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
-  s04_y_xor <= s04_y_and xor t56;
+  s04_z_add <= unsigned'(s03_z & "1") + unsigned(resize(signed(unsigned'(s04_z_xor & t24)), 24));
+  t90 <= not s04_pos;
+  t23 <= t90 and s04_act;
+  s04_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
+  s04_y_xor <= s04_y_and xor t23;
   s04_y_xor_2 <= s04_y_mux xor unsigned'(s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) &
         s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2(1) & s04_y_mux_2);
   s04_y_add <= unsigned'(s03_y & "1") + unsigned'(s04_y_xor_2 & s04_y_xor);
-  t166 <= s04_pos xor s03_mode;
-  t55 <= t166 and s04_act;
-  s04_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
-  s04_x_xor <= s04_x_and xor t55;
+  t155 <= s04_pos xor s03_mode;
+  t22 <= t155 and s04_act;
+  s04_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
+  s04_x_xor <= s04_x_and xor t22;
   s04_x_xor_2 <= s04_x_mux xor unsigned'(s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
         s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) & s04_x_mux_2(1) &
@@ -2389,27 +2471,27 @@ begin
         s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22) & s04_x(22 downto 5));
   s05_z_mux <= unsigned'("1000000000001") when s04_mode = '1' else unsigned'("0111111111111");
   s05_z_mux_2 <= unsigned'("0000000000000") when s04_err = '1' else s05_z_mux;
-  t60 <= s05_pos and s05_act;
-  s05_z_mux_3 <= unsigned'("11") when t60 = '1' else unsigned'("00");
+  t27 <= s05_pos and s05_act;
+  s05_z_mux_3 <= unsigned'("11") when t27 = '1' else unsigned'("00");
   s05_z_xor <= resize(s05_z_mux_2, 14) xor unsigned'(s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) & s05_z_mux_3(1) &
         s05_z_mux_3);
-  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t60)), 24));
-  t105 <= not s05_pos;
-  t59 <= t105 and s05_act;
-  s05_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
-  s05_y_xor <= s05_y_and xor t59;
+  s05_z_add <= unsigned'(s04_z & "1") + unsigned(resize(signed(unsigned'(s05_z_xor & t27)), 24));
+  t91 <= not s05_pos;
+  t26 <= t91 and s05_act;
+  s05_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
+  s05_y_xor <= s05_y_and xor t26;
   s05_y_xor_2 <= s05_y_mux xor unsigned'(s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) &
         s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2(1) & s05_y_mux_2);
   s05_y_add <= unsigned'(s04_y & "1") + unsigned'(s05_y_xor_2 & s05_y_xor);
-  t167 <= s05_pos xor s04_mode;
-  t58 <= t167 and s05_act;
-  s05_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
-  s05_x_xor <= s05_x_and xor t58;
+  t156 <= s05_pos xor s04_mode;
+  t25 <= t156 and s05_act;
+  s05_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
+  s05_x_xor <= s05_x_and xor t25;
   s05_x_xor_2 <= s05_x_mux xor unsigned'(s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
         s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) & s05_x_mux_2(1) &
@@ -2428,26 +2510,26 @@ begin
   s06_y_mux <= unsigned'("00000000000000000000000") when s05_err = '1' else unsigned'(s05_x(22) &
         s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22) & s05_x(22 downto 6));
   s06_z_mux <= unsigned'("000000000000") when s05_err = '1' else unsigned'("100000000000");
-  t63 <= s06_pos and s06_act;
-  s06_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
+  t30 <= s06_pos and s06_act;
+  s06_z_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
   s06_z_xor <= resize(s06_z_mux, 13) xor unsigned'(s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) &
         s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2(1) & s06_z_mux_2);
-  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t63)), 24));
-  t106 <= not s06_pos;
-  t62 <= t106 and s06_act;
-  s06_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
-  s06_y_xor <= s06_y_and xor t62;
+  s06_z_add <= unsigned'(s05_z & "1") + unsigned(resize(signed(unsigned'(s06_z_xor & t30)), 24));
+  t92 <= not s06_pos;
+  t29 <= t92 and s06_act;
+  s06_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
+  s06_y_xor <= s06_y_and xor t29;
   s06_y_xor_2 <= s06_y_mux xor unsigned'(s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) &
         s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2(1) & s06_y_mux_2);
   s06_y_add <= unsigned'(s05_y & "1") + unsigned'(s06_y_xor_2 & s06_y_xor);
-  t168 <= s06_pos xor s05_mode;
-  t61 <= t168 and s06_act;
-  s06_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
-  s06_x_xor <= s06_x_and xor t61;
+  t157 <= s06_pos xor s05_mode;
+  t28 <= t157 and s06_act;
+  s06_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
+  s06_x_xor <= s06_x_and xor t28;
   s06_x_xor_2 <= s06_x_mux xor unsigned'(s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
         s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) & s06_x_mux_2(1) &
@@ -2466,26 +2548,26 @@ begin
   s07_y_mux <= unsigned'("00000000000000000000000") when s06_err = '1' else unsigned'(s06_x(22) &
         s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22) & s06_x(22 downto 7));
   s07_z_mux <= unsigned'("00000000000") when s06_err = '1' else unsigned'("10000000000");
-  t66 <= s07_pos and s07_act;
-  s07_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
+  t33 <= s07_pos and s07_act;
+  s07_z_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
   s07_z_xor <= resize(s07_z_mux, 12) xor unsigned'(s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2(1) &
         s07_z_mux_2(1) & s07_z_mux_2(1) & s07_z_mux_2);
-  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t66)), 24));
-  t107 <= not s07_pos;
-  t65 <= t107 and s07_act;
-  s07_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
-  s07_y_xor <= s07_y_and xor t65;
+  s07_z_add <= unsigned'(s06_z & "1") + unsigned(resize(signed(unsigned'(s07_z_xor & t33)), 24));
+  t93 <= not s07_pos;
+  t32 <= t93 and s07_act;
+  s07_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
+  s07_y_xor <= s07_y_and xor t32;
   s07_y_xor_2 <= s07_y_mux xor unsigned'(s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) &
         s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2(1) & s07_y_mux_2);
   s07_y_add <= unsigned'(s06_y & "1") + unsigned'(s07_y_xor_2 & s07_y_xor);
-  t169 <= s07_pos xor s06_mode;
-  t64 <= t169 and s07_act;
-  s07_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
-  s07_x_xor <= s07_x_and xor t64;
+  t158 <= s07_pos xor s06_mode;
+  t31 <= t158 and s07_act;
+  s07_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
+  s07_x_xor <= s07_x_and xor t31;
   s07_x_xor_2 <= s07_x_mux xor unsigned'(s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
         s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) & s07_x_mux_2(1) &
@@ -2502,29 +2584,30 @@ begin
         s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) & s07_y(22) &
         s07_y(22 downto 8));
   s08_y_and <= s07_x(7) and s08_act;
-  s08_y_mux_2 <= unsigned'("00000000000000000000000") when s07_err = '1' else unsigned'(s07_x(22) &
+  s08_y_mux <= unsigned'("00000000000000000000000") when s07_err = '1' else unsigned'(s07_x(22) &
         s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) & s07_x(22) &
         s07_x(22 downto 8));
   s08_z_mux <= unsigned'("0000000000") when s07_err = '1' else unsigned'("1000000000");
-  t9 <= s08_pos and s08_act;
-  s08_z_mux_2 <= unsigned'("11") when t9 = '1' else unsigned'("00");
+  t36 <= s08_pos and s08_act;
+  s08_z_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
   s08_z_xor <= resize(s08_z_mux, 11) xor unsigned'(s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) & s08_z_mux_2(1) &
         s08_z_mux_2(1) & s08_z_mux_2);
-  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t9)), 24));
-  t108 <= not s08_pos;
-  t68 <= t108 and s08_act;
-  s08_y_mux <= unsigned'("11") when t68 = '1' else unsigned'("00");
-  s08_y_xor <= s08_y_mux_2 xor unsigned'(s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) &
-        s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) &
-        s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) &
-        s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux(1) & s08_y_mux);
-  s08_y_xor_2 <= s08_y_and xor t68;
-  s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor & s08_y_xor_2);
-  t170 <= s08_pos xor s07_mode;
-  t67 <= t170 and s08_act;
-  s08_x_mux_2 <= unsigned'("11") when t67 = '1' else unsigned'("00");
-  s08_x_xor <= s08_x_and xor t67;
+  s08_z_add <= unsigned'(s07_z & "1") + unsigned(resize(signed(unsigned'(s08_z_xor & t36)), 24));
+  t94 <= not s08_pos;
+  t35 <= t94 and s08_act;
+  s08_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
+  s08_y_xor <= s08_y_and xor t35;
+  s08_y_xor_2 <= s08_y_mux xor unsigned'(s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) &
+        s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2(1) & s08_y_mux_2);
+  s08_y_add <= unsigned'(s07_y & "1") + unsigned'(s08_y_xor_2 & s08_y_xor);
+  t159 <= s08_pos xor s07_mode;
+  t34 <= t159 and s08_act;
+  s08_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
+  s08_x_xor <= s08_x_and xor t34;
   s08_x_xor_2 <= s08_x_mux xor unsigned'(s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
         s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) & s08_x_mux_2(1) &
@@ -2545,26 +2628,26 @@ begin
         s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) & s08_x(22) &
         s08_x(22) & s08_x(22 downto 9));
   s09_z_mux <= unsigned'("000000000") when s08_err = '1' else unsigned'("100000000");
-  t12 <= s09_pos and s09_act;
-  s09_z_mux_2 <= unsigned'("11") when t12 = '1' else unsigned'("00");
+  t39 <= s09_pos and s09_act;
+  s09_z_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
   s09_z_xor <= resize(s09_z_mux, 10) xor unsigned'(s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) & s09_z_mux_2(1) &
         s09_z_mux_2);
-  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t12)), 24));
-  t86 <= not s09_pos;
-  t11 <= t86 and s09_act;
-  s09_y_mux_2 <= unsigned'("11") when t11 = '1' else unsigned'("00");
-  s09_y_xor <= s09_y_and xor t11;
+  s09_z_add <= unsigned'(s08_z & "1") + unsigned(resize(signed(unsigned'(s09_z_xor & t39)), 24));
+  t95 <= not s09_pos;
+  t38 <= t95 and s09_act;
+  s09_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
+  s09_y_xor <= s09_y_and xor t38;
   s09_y_xor_2 <= s09_y_mux xor unsigned'(s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) &
         s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2(1) & s09_y_mux_2);
   s09_y_add <= unsigned'(s08_y & "1") + unsigned'(s09_y_xor_2 & s09_y_xor);
-  t151 <= s09_pos xor s08_mode;
-  t10 <= t151 and s09_act;
-  s09_x_mux_2 <= unsigned'("11") when t10 = '1' else unsigned'("00");
-  s09_x_xor <= s09_x_and xor t10;
+  t160 <= s09_pos xor s08_mode;
+  t37 <= t160 and s09_act;
+  s09_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
+  s09_x_xor <= s09_x_and xor t37;
   s09_x_xor_2 <= s09_x_mux xor unsigned'(s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
         s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) & s09_x_mux_2(1) &
@@ -2585,25 +2668,25 @@ begin
         s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) & s09_x(22) &
         s09_x(22) & s09_x(22) & s09_x(22 downto 10));
   s10_z_mux <= unsigned'("00000000") when s09_err = '1' else unsigned'("10000000");
-  t15 <= s10_pos and s10_act;
-  s10_z_mux_2 <= unsigned'("11") when t15 = '1' else unsigned'("00");
+  t42 <= s10_pos and s10_act;
+  s10_z_mux_2 <= unsigned'("11") when t42 = '1' else unsigned'("00");
   s10_z_xor <= resize(s10_z_mux, 9) xor unsigned'(s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) &
         s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2(1) & s10_z_mux_2);
-  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t15)), 24));
-  t87 <= not s10_pos;
-  t14 <= t87 and s10_act;
-  s10_y_mux_2 <= unsigned'("11") when t14 = '1' else unsigned'("00");
-  s10_y_xor <= s10_y_and xor t14;
+  s10_z_add <= unsigned'(s09_z & "1") + unsigned(resize(signed(unsigned'(s10_z_xor & t42)), 24));
+  t96 <= not s10_pos;
+  t41 <= t96 and s10_act;
+  s10_y_mux_2 <= unsigned'("11") when t41 = '1' else unsigned'("00");
+  s10_y_xor <= s10_y_and xor t41;
   s10_y_xor_2 <= s10_y_mux xor unsigned'(s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) &
         s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2(1) & s10_y_mux_2);
   s10_y_add <= unsigned'(s09_y & "1") + unsigned'(s10_y_xor_2 & s10_y_xor);
-  t152 <= s10_pos xor s09_mode;
-  t13 <= t152 and s10_act;
-  s10_x_mux_2 <= unsigned'("11") when t13 = '1' else unsigned'("00");
-  s10_x_xor <= s10_x_and xor t13;
+  t161 <= s10_pos xor s09_mode;
+  t40 <= t161 and s10_act;
+  s10_x_mux_2 <= unsigned'("11") when t40 = '1' else unsigned'("00");
+  s10_x_xor <= s10_x_and xor t40;
   s10_x_xor_2 <= s10_x_mux xor unsigned'(s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
         s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) & s10_x_mux_2(1) &
@@ -2624,25 +2707,25 @@ begin
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22) &
         s10_x(22) & s10_x(22) & s10_x(22) & s10_x(22 downto 11));
   s11_z_mux <= unsigned'("0000000") when s10_err = '1' else unsigned'("1000000");
-  t18 <= s11_pos and s11_act;
-  s11_z_mux_2 <= unsigned'("11") when t18 = '1' else unsigned'("00");
+  t45 <= s11_pos and s11_act;
+  s11_z_mux_2 <= unsigned'("11") when t45 = '1' else unsigned'("00");
   s11_z_xor <= resize(s11_z_mux, 8) xor unsigned'(s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) &
         s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2(1) & s11_z_mux_2);
-  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t18)), 24));
-  t88 <= not s11_pos;
-  t17 <= t88 and s11_act;
-  s11_y_mux_2 <= unsigned'("11") when t17 = '1' else unsigned'("00");
-  s11_y_xor <= s11_y_and xor t17;
+  s11_z_add <= unsigned'(s10_z & "1") + unsigned(resize(signed(unsigned'(s11_z_xor & t45)), 24));
+  t97 <= not s11_pos;
+  t44 <= t97 and s11_act;
+  s11_y_mux_2 <= unsigned'("11") when t44 = '1' else unsigned'("00");
+  s11_y_xor <= s11_y_and xor t44;
   s11_y_xor_2 <= s11_y_mux xor unsigned'(s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) &
         s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2(1) & s11_y_mux_2);
   s11_y_add <= unsigned'(s10_y & "1") + unsigned'(s11_y_xor_2 & s11_y_xor);
-  t153 <= s11_pos xor s10_mode;
-  t16 <= t153 and s11_act;
-  s11_x_mux_2 <= unsigned'("11") when t16 = '1' else unsigned'("00");
-  s11_x_xor <= s11_x_and xor t16;
+  t162 <= s11_pos xor s10_mode;
+  t43 <= t162 and s11_act;
+  s11_x_mux_2 <= unsigned'("11") when t43 = '1' else unsigned'("00");
+  s11_x_xor <= s11_x_and xor t43;
   s11_x_xor_2 <= s11_x_mux xor unsigned'(s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
         s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) & s11_x_mux_2(1) &
@@ -2663,25 +2746,25 @@ begin
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) &
         s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22) & s11_x(22 downto 12));
   s12_z_mux <= unsigned'("000000") when s11_err = '1' else unsigned'("100000");
-  t21 <= s12_pos and s12_act;
-  s12_z_mux_2 <= unsigned'("11") when t21 = '1' else unsigned'("00");
+  t48 <= s12_pos and s12_act;
+  s12_z_mux_2 <= unsigned'("11") when t48 = '1' else unsigned'("00");
   s12_z_xor <= resize(s12_z_mux, 7) xor unsigned'(s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2(1) &
         s12_z_mux_2(1) & s12_z_mux_2(1) & s12_z_mux_2);
-  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t21)), 24));
-  t89 <= not s12_pos;
-  t20 <= t89 and s12_act;
-  s12_y_mux_2 <= unsigned'("11") when t20 = '1' else unsigned'("00");
-  s12_y_xor <= s12_y_and xor t20;
+  s12_z_add <= unsigned'(s11_z & "1") + unsigned(resize(signed(unsigned'(s12_z_xor & t48)), 24));
+  t98 <= not s12_pos;
+  t47 <= t98 and s12_act;
+  s12_y_mux_2 <= unsigned'("11") when t47 = '1' else unsigned'("00");
+  s12_y_xor <= s12_y_and xor t47;
   s12_y_xor_2 <= s12_y_mux xor unsigned'(s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) &
         s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2(1) & s12_y_mux_2);
   s12_y_add <= unsigned'(s11_y & "1") + unsigned'(s12_y_xor_2 & s12_y_xor);
-  t154 <= s12_pos xor s11_mode;
-  t19 <= t154 and s12_act;
-  s12_x_mux_2 <= unsigned'("11") when t19 = '1' else unsigned'("00");
-  s12_x_xor <= s12_x_and xor t19;
+  t163 <= s12_pos xor s11_mode;
+  t46 <= t163 and s12_act;
+  s12_x_mux_2 <= unsigned'("11") when t46 = '1' else unsigned'("00");
+  s12_x_xor <= s12_x_and xor t46;
   s12_x_xor_2 <= s12_x_mux xor unsigned'(s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
         s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) & s12_x_mux_2(1) &
@@ -2702,25 +2785,25 @@ begin
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) &
         s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22) & s12_x(22 downto 13));
   s13_z_mux <= unsigned'("00000") when s12_err = '1' else unsigned'("10000");
-  t24 <= s13_pos and s13_act;
-  s13_z_mux_2 <= unsigned'("11") when t24 = '1' else unsigned'("00");
+  t51 <= s13_pos and s13_act;
+  s13_z_mux_2 <= unsigned'("11") when t51 = '1' else unsigned'("00");
   s13_z_xor <= resize(s13_z_mux, 6) xor unsigned'(s13_z_mux_2(1) & s13_z_mux_2(1) & s13_z_mux_2(1) &
         s13_z_mux_2(1) & s13_z_mux_2);
-  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t24)), 24));
-  t90 <= not s13_pos;
-  t23 <= t90 and s13_act;
-  s13_y_mux_2 <= unsigned'("11") when t23 = '1' else unsigned'("00");
-  s13_y_xor <= s13_y_and xor t23;
+  s13_z_add <= unsigned'(s12_z & "1") + unsigned(resize(signed(unsigned'(s13_z_xor & t51)), 24));
+  t99 <= not s13_pos;
+  t50 <= t99 and s13_act;
+  s13_y_mux_2 <= unsigned'("11") when t50 = '1' else unsigned'("00");
+  s13_y_xor <= s13_y_and xor t50;
   s13_y_xor_2 <= s13_y_mux xor unsigned'(s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) &
         s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2(1) & s13_y_mux_2);
   s13_y_add <= unsigned'(s12_y & "1") + unsigned'(s13_y_xor_2 & s13_y_xor);
-  t155 <= s13_pos xor s12_mode;
-  t22 <= t155 and s13_act;
-  s13_x_mux_2 <= unsigned'("11") when t22 = '1' else unsigned'("00");
-  s13_x_xor <= s13_x_and xor t22;
+  t164 <= s13_pos xor s12_mode;
+  t49 <= t164 and s13_act;
+  s13_x_mux_2 <= unsigned'("11") when t49 = '1' else unsigned'("00");
+  s13_x_xor <= s13_x_and xor t49;
   s13_x_xor_2 <= s13_x_mux xor unsigned'(s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
         s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) & s13_x_mux_2(1) &
@@ -2743,25 +2826,25 @@ begin
         s13_x(22 downto 13)) when s14_act = '1' else unsigned'("00000000000000000000000");
   s14_z_mux <= unsigned'("10000") when s13_mode = '1' else unsigned'("00000");
   s14_z_mux_2 <= s14_z_mux when s14_act = '1' else unsigned'("00000");
-  t27 <= s14_pos and s14_act;
-  s14_z_mux_3 <= unsigned'("11") when t27 = '1' else unsigned'("00");
+  t54 <= s14_pos and s14_act;
+  s14_z_mux_3 <= unsigned'("11") when t54 = '1' else unsigned'("00");
   s14_z_xor <= resize(s14_z_mux_2, 6) xor unsigned'(s14_z_mux_3(1) & s14_z_mux_3(1) & s14_z_mux_3(1) &
         s14_z_mux_3(1) & s14_z_mux_3);
-  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t27)), 24));
-  t91 <= not s14_pos;
-  t26 <= t91 and s14_act;
-  s14_y_mux_2 <= unsigned'("11") when t26 = '1' else unsigned'("00");
-  s14_y_xor <= s14_y_and xor t26;
+  s14_z_add <= unsigned'(s13_z & "1") + unsigned(resize(signed(unsigned'(s14_z_xor & t54)), 24));
+  t100 <= not s14_pos;
+  t53 <= t100 and s14_act;
+  s14_y_mux_2 <= unsigned'("11") when t53 = '1' else unsigned'("00");
+  s14_y_xor <= s14_y_and xor t53;
   s14_y_xor_2 <= s14_y_mux xor unsigned'(s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) &
         s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2(1) & s14_y_mux_2);
   s14_y_add <= unsigned'(s13_y & "1") + unsigned'(s14_y_xor_2 & s14_y_xor);
-  t156 <= s14_pos xor s13_mode;
-  t25 <= t156 and s14_act;
-  s14_x_mux_2 <= unsigned'("11") when t25 = '1' else unsigned'("00");
-  s14_x_xor <= s14_x_and xor t25;
+  t165 <= s14_pos xor s13_mode;
+  t52 <= t165 and s14_act;
+  s14_x_mux_2 <= unsigned'("11") when t52 = '1' else unsigned'("00");
+  s14_x_xor <= s14_x_and xor t52;
   s14_x_xor_2 <= s14_x_mux xor unsigned'(s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
         s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) & s14_x_mux_2(1) &
@@ -2784,25 +2867,25 @@ begin
         s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) & s14_x(22) &
         s14_x(22 downto 14));
   s15_z_mux <= unsigned'("0000") when s14_err = '1' else unsigned'("1000");
-  t30 <= s15_pos and s15_act;
-  s15_z_mux_2 <= unsigned'("11") when t30 = '1' else unsigned'("00");
+  t57 <= s15_pos and s15_act;
+  s15_z_mux_2 <= unsigned'("11") when t57 = '1' else unsigned'("00");
   s15_z_xor <= resize(s15_z_mux, 5) xor unsigned'(s15_z_mux_2(1) & s15_z_mux_2(1) & s15_z_mux_2(1) &
         s15_z_mux_2);
-  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t30)), 24));
-  t92 <= not s15_pos;
-  t29 <= t92 and s15_act;
-  s15_y_mux_2 <= unsigned'("11") when t29 = '1' else unsigned'("00");
-  s15_y_xor <= s15_y_and xor t29;
+  s15_z_add <= unsigned'(s14_z & "1") + unsigned(resize(signed(unsigned'(s15_z_xor & t57)), 24));
+  t101 <= not s15_pos;
+  t56 <= t101 and s15_act;
+  s15_y_mux_2 <= unsigned'("11") when t56 = '1' else unsigned'("00");
+  s15_y_xor <= s15_y_and xor t56;
   s15_y_xor_2 <= s15_y_mux xor unsigned'(s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) &
         s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2(1) & s15_y_mux_2);
   s15_y_add <= unsigned'(s14_y & "1") + unsigned'(s15_y_xor_2 & s15_y_xor);
-  t157 <= s15_pos xor s14_mode;
-  t28 <= t157 and s15_act;
-  s15_x_mux_2 <= unsigned'("11") when t28 = '1' else unsigned'("00");
-  s15_x_xor <= s15_x_and xor t28;
+  t166 <= s15_pos xor s14_mode;
+  t55 <= t166 and s15_act;
+  s15_x_mux_2 <= unsigned'("11") when t55 = '1' else unsigned'("00");
+  s15_x_xor <= s15_x_and xor t55;
   s15_x_xor_2 <= s15_x_mux xor unsigned'(s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
         s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) & s15_x_mux_2(1) &
@@ -2825,24 +2908,24 @@ begin
         s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) & s15_x(22) &
         s15_x(22 downto 15));
   s16_z_mux <= unsigned'("000") when s15_err = '1' else unsigned'("100");
-  t33 <= s16_pos and s16_act;
-  s16_z_mux_2 <= unsigned'("11") when t33 = '1' else unsigned'("00");
+  t60 <= s16_pos and s16_act;
+  s16_z_mux_2 <= unsigned'("11") when t60 = '1' else unsigned'("00");
   s16_z_xor <= resize(s16_z_mux, 4) xor unsigned'(s16_z_mux_2(1) & s16_z_mux_2(1) & s16_z_mux_2);
-  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t33)), 24));
-  t93 <= not s16_pos;
-  t32 <= t93 and s16_act;
-  s16_y_mux_2 <= unsigned'("11") when t32 = '1' else unsigned'("00");
-  s16_y_xor <= s16_y_and xor t32;
+  s16_z_add <= unsigned'(s15_z & "1") + unsigned(resize(signed(unsigned'(s16_z_xor & t60)), 24));
+  t102 <= not s16_pos;
+  t59 <= t102 and s16_act;
+  s16_y_mux_2 <= unsigned'("11") when t59 = '1' else unsigned'("00");
+  s16_y_xor <= s16_y_and xor t59;
   s16_y_xor_2 <= s16_y_mux xor unsigned'(s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) &
         s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2(1) & s16_y_mux_2);
   s16_y_add <= unsigned'(s15_y & "1") + unsigned'(s16_y_xor_2 & s16_y_xor);
-  t158 <= s16_pos xor s15_mode;
-  t31 <= t158 and s16_act;
-  s16_x_mux_2 <= unsigned'("11") when t31 = '1' else unsigned'("00");
-  s16_x_xor <= s16_x_and xor t31;
+  t167 <= s16_pos xor s15_mode;
+  t58 <= t167 and s16_act;
+  s16_x_mux_2 <= unsigned'("11") when t58 = '1' else unsigned'("00");
+  s16_x_xor <= s16_x_and xor t58;
   s16_x_xor_2 <= s16_x_mux xor unsigned'(s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
         s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) & s16_x_mux_2(1) &
@@ -2865,24 +2948,24 @@ begin
         s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) & s16_x(22) &
         s16_x(22) & s16_x(22 downto 16));
   s17_z_mux <= unsigned'("00") when s16_err = '1' else unsigned'("10");
-  t36 <= s17_pos and s17_act;
-  s17_z_mux_2 <= unsigned'("11") when t36 = '1' else unsigned'("00");
+  t63 <= s17_pos and s17_act;
+  s17_z_mux_2 <= unsigned'("11") when t63 = '1' else unsigned'("00");
   s17_z_xor <= resize(s17_z_mux, 3) xor unsigned'(s17_z_mux_2(1) & s17_z_mux_2);
-  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t36)), 24));
-  t94 <= not s17_pos;
-  t35 <= t94 and s17_act;
-  s17_y_mux_2 <= unsigned'("11") when t35 = '1' else unsigned'("00");
-  s17_y_xor <= s17_y_and xor t35;
+  s17_z_add <= unsigned'(s16_z & "1") + unsigned(resize(signed(unsigned'(s17_z_xor & t63)), 24));
+  t103 <= not s17_pos;
+  t62 <= t103 and s17_act;
+  s17_y_mux_2 <= unsigned'("11") when t62 = '1' else unsigned'("00");
+  s17_y_xor <= s17_y_and xor t62;
   s17_y_xor_2 <= s17_y_mux xor unsigned'(s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) &
         s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2(1) & s17_y_mux_2);
   s17_y_add <= unsigned'(s16_y & "1") + unsigned'(s17_y_xor_2 & s17_y_xor);
-  t159 <= s17_pos xor s16_mode;
-  t34 <= t159 and s17_act;
-  s17_x_mux_2 <= unsigned'("11") when t34 = '1' else unsigned'("00");
-  s17_x_xor <= s17_x_and xor t34;
+  t168 <= s17_pos xor s16_mode;
+  t61 <= t168 and s17_act;
+  s17_x_mux_2 <= unsigned'("11") when t61 = '1' else unsigned'("00");
+  s17_x_xor <= s17_x_and xor t61;
   s17_x_xor_2 <= s17_x_mux xor unsigned'(s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
         s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) & s17_x_mux_2(1) &
@@ -2905,24 +2988,24 @@ begin
         s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) & s17_x(22) &
         s17_x(22) & s17_x(22) & s17_x(22 downto 17));
   s18_z_mux <= '0' when s17_err = '1' else '1';
-  t39 <= s18_pos and s18_act;
-  s18_z_mux_2 <= unsigned'("11") when t39 = '1' else unsigned'("00");
+  t66 <= s18_pos and s18_act;
+  s18_z_mux_2 <= unsigned'("11") when t66 = '1' else unsigned'("00");
   s18_z_xor <= resize(unsigned'(0 => s18_z_mux), 2) xor s18_z_mux_2;
-  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t39)), 24));
-  t95 <= not s18_pos;
-  t38 <= t95 and s18_act;
-  s18_y_mux_2 <= unsigned'("11") when t38 = '1' else unsigned'("00");
-  s18_y_xor <= s18_y_and xor t38;
+  s18_z_add <= unsigned'(s17_z & "1") + unsigned(resize(signed(unsigned'(s18_z_xor & t66)), 24));
+  t104 <= not s18_pos;
+  t65 <= t104 and s18_act;
+  s18_y_mux_2 <= unsigned'("11") when t65 = '1' else unsigned'("00");
+  s18_y_xor <= s18_y_and xor t65;
   s18_y_xor_2 <= s18_y_mux xor unsigned'(s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) &
         s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2(1) & s18_y_mux_2);
   s18_y_add <= unsigned'(s17_y & "1") + unsigned'(s18_y_xor_2 & s18_y_xor);
-  t160 <= s18_pos xor s17_mode;
-  t37 <= t160 and s18_act;
-  s18_x_mux_2 <= unsigned'("11") when t37 = '1' else unsigned'("00");
-  s18_x_xor <= s18_x_and xor t37;
+  t169 <= s18_pos xor s17_mode;
+  t64 <= t169 and s18_act;
+  s18_x_mux_2 <= unsigned'("11") when t64 = '1' else unsigned'("00");
+  s18_x_xor <= s18_x_and xor t64;
   s18_x_xor_2 <= s18_x_mux xor unsigned'(s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
         s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) & s18_x_mux_2(1) &
@@ -3279,7 +3362,7 @@ begin
         pre_x <= pre_x_add(18 downto 1);
         pre_y <= pre_y_add(18 downto 1);
         pre_z <= pre_zr;
-        r69 <= t150;
+        r69 <= t149;
         rdy_reg <= mul_vld;
         s00_e <= scl_e;
         s00_err <= scl_err;
@@ -3468,7 +3551,7 @@ begin
         r70 <= "00";
       else
         msr_j <= msr_j_next;
-        r70 <= t148(5 downto 4);
+        r70 <= t147(5 downto 4);
       end if;
     end if;
   end process;
@@ -3583,11 +3666,14 @@ architecture rtl of ikcordic_wb is
   signal bridge_resp_valid_next : std_logic;
   signal bridge_wr : std_logic;
   signal coproc_0 : unsigned(15 downto 0);
+  signal coproc_0_add : unsigned(7 downto 0);
   signal coproc_0_and : std_logic;
   signal coproc_1 : unsigned(15 downto 0);
   signal coproc_2 : unsigned(15 downto 0);
+  signal coproc_2_add : unsigned(7 downto 0);
   signal coproc_2_and : std_logic;
   signal coproc_3 : unsigned(15 downto 0);
+  signal coproc_3_add : unsigned(7 downto 0);
   signal coproc_3_and : std_logic;
   signal coproc_a_in : unsigned(15 downto 0) := "0000000000000000";
   signal coproc_a_in_mux : unsigned(15 downto 0);
@@ -3709,32 +3795,79 @@ architecture rtl of ikcordic_wb is
   signal coproc_busy_next : std_logic;
   signal coproc_busy_reduce_and : std_logic;
   signal coproc_choose0_d0 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d0_mux : unsigned(15 downto 0);
+  signal coproc_choose0_d0_mux_2 : unsigned(15 downto 0);
   signal coproc_choose0_d0_next : unsigned(15 downto 0);
   signal coproc_choose0_d1 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d1_mux : unsigned(15 downto 0);
+  signal coproc_choose0_d1_mux_2 : unsigned(15 downto 0);
   signal coproc_choose0_d1_next : unsigned(15 downto 0);
   signal coproc_choose0_d2 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d2_mux : unsigned(15 downto 0);
+  signal coproc_choose0_d2_mux_2 : unsigned(15 downto 0);
   signal coproc_choose0_d2_next : unsigned(15 downto 0);
   signal coproc_choose0_d3 : unsigned(15 downto 0) := "0000000000000000";
+  signal coproc_choose0_d3_mux : unsigned(15 downto 0);
+  signal coproc_choose0_d3_mux_2 : unsigned(15 downto 0);
   signal coproc_choose0_d3_next : unsigned(15 downto 0);
   signal coproc_choose0_f0 : std_logic := '0';
   signal coproc_choose0_i0 : unsigned(2 downto 0) := "000";
   signal coproc_choose0_i0_mux : std_logic;
   signal coproc_choose0_i1 : unsigned(2 downto 0) := "000";
-  signal coproc_choose0_i1_mux : std_logic;
+  signal coproc_choose0_i1_mux : unsigned(1 downto 0);
+  signal coproc_choose0_i1_mux_2 : unsigned(1 downto 0);
+  signal coproc_choose0_i1_next : unsigned(2 downto 0);
   signal coproc_choose0_i2 : unsigned(2 downto 0) := "000";
-  signal coproc_choose0_i2_mux : std_logic;
+  signal coproc_choose0_i2_mux : unsigned(2 downto 0);
+  signal coproc_choose0_i2_mux_2 : unsigned(2 downto 0);
+  signal coproc_choose0_i2_next : unsigned(2 downto 0);
   signal coproc_choose0_i3 : unsigned(2 downto 0) := "000";
-  signal coproc_choose0_i3_mux : std_logic;
+  signal coproc_choose0_i3_mux : unsigned(2 downto 0);
+  signal coproc_choose0_i3_mux_2 : unsigned(2 downto 0);
+  signal coproc_choose0_i3_next : unsigned(2 downto 0);
   signal coproc_choose_step : std_logic;
+  signal coproc_choose_win0 : std_logic;
+  signal coproc_choose_win1 : std_logic;
+  signal coproc_choose_win2 : std_logic;
+  signal coproc_choose_win2_le : std_logic;
+  signal coproc_choose_win2_lt : std_logic;
+  signal coproc_choose_win2_lt_2 : std_logic;
+  signal coproc_choose_win2_or : std_logic;
+  signal coproc_choose_win2_or_2 : std_logic;
+  signal coproc_choose_win2_or_3 : std_logic;
+  signal coproc_choose_win2_reduce_and : std_logic;
+  signal coproc_choose_win3 : std_logic;
+  signal coproc_choose_win3_lt : std_logic;
+  signal coproc_choose_win3_lt_2 : std_logic;
+  signal coproc_choose_win3_lt_3 : std_logic;
+  signal coproc_choose_win3_or : std_logic;
+  signal coproc_choose_win3_or_2 : std_logic;
+  signal coproc_choose_win3_or_3 : std_logic;
+  signal coproc_choose_win3_reduce_and : std_logic;
   signal coproc_chosen : unsigned(2 downto 0) := "000";
   signal coproc_chosen_and : std_logic;
+  signal coproc_chosen_and_2 : std_logic;
+  signal coproc_chosen_le : std_logic;
+  signal coproc_chosen_le_2 : std_logic;
+  signal coproc_chosen_le_3 : std_logic;
+  signal coproc_chosen_le_4 : std_logic;
+  signal coproc_chosen_le_5 : std_logic;
   signal coproc_chosen_lt : std_logic;
-  signal coproc_chosen_mux : unsigned(15 downto 0);
-  signal coproc_chosen_mux_2 : unsigned(15 downto 0);
+  signal coproc_chosen_mux : unsigned(2 downto 0);
+  signal coproc_chosen_mux_2 : unsigned(2 downto 0);
   signal coproc_chosen_mux_3 : unsigned(2 downto 0);
   signal coproc_chosen_mux_4 : unsigned(2 downto 0);
   signal coproc_chosen_next : unsigned(2 downto 0);
-  signal coproc_chosen_or : std_logic;
+  signal coproc_chosen_or : unsigned(2 downto 0);
+  signal coproc_chosen_or_2 : unsigned(2 downto 0);
+  signal coproc_chosen_or_3 : std_logic;
+  signal coproc_chosen_or_4 : std_logic;
+  signal coproc_chosen_or_5 : std_logic;
+  signal coproc_chosen_or_6 : std_logic;
+  signal coproc_chosen_or_7 : std_logic;
+  signal coproc_chosen_or_8 : std_logic;
+  signal coproc_chosen_reduce_and : std_logic;
+  signal coproc_chosen_reduce_and_2 : std_logic;
   signal coproc_cm_run : std_logic;
   signal coproc_cm_starting : std_logic;
   signal coproc_cm_state : unsigned(2 downto 0) := "000";
@@ -4236,6 +4369,8 @@ architecture rtl of ikcordic_wb is
   signal coproc_status_add_5 : unsigned(15 downto 0);
   signal coproc_status_add_6 : unsigned(15 downto 0);
   signal coproc_status_add_7 : unsigned(15 downto 0);
+  signal coproc_trace_off_next : unsigned(2 downto 0);
+  signal coproc_trace_off_z_out : unsigned(1 downto 0);
   signal coproc_trace_row : unsigned(7 downto 0) := "00000000";
   signal coproc_trace_row_mux : unsigned(7 downto 0);
   signal coproc_trace_row_next : unsigned(7 downto 0);
@@ -4286,10 +4421,10 @@ architecture rtl of ikcordic_wb is
   signal t23 : std_logic;
   signal t24 : std_logic;
   signal t25 : unsigned(7 downto 0);
-  signal t26 : unsigned(7 downto 0);
+  signal t26 : unsigned(2 downto 0);
   signal t27 : unsigned(7 downto 0);
-  signal t28 : unsigned(7 downto 0);
-  signal t29 : unsigned(7 downto 0);
+  signal t28 : std_logic;
+  signal t29 : std_logic;
   signal t30 : std_logic;
   signal t31 : std_logic;
   signal t32 : std_logic;
@@ -4388,12 +4523,12 @@ architecture rtl of ikcordic_wb is
   signal t125 : std_logic;
   signal t126 : std_logic;
   signal t127 : std_logic;
-  signal t128 : std_logic;
-  signal t129 : std_logic;
-  signal t130 : std_logic;
-  signal t131 : std_logic;
-  signal t132 : std_logic;
-  signal t133 : std_logic;
+  signal t128 : unsigned(7 downto 0);
+  signal t129 : unsigned(15 downto 0);
+  signal t130 : unsigned(15 downto 0);
+  signal t131 : unsigned(15 downto 0);
+  signal t132 : unsigned(15 downto 0);
+  signal t133 : unsigned(15 downto 0);
   signal t134 : unsigned(15 downto 0);
   signal t135 : unsigned(15 downto 0);
   signal t136 : unsigned(15 downto 0);
@@ -4420,12 +4555,12 @@ architecture rtl of ikcordic_wb is
   signal t157 : unsigned(15 downto 0);
   signal t158 : unsigned(15 downto 0);
   signal t159 : unsigned(15 downto 0);
-  signal t160 : unsigned(15 downto 0);
-  signal t161 : unsigned(15 downto 0);
-  signal t162 : unsigned(15 downto 0);
-  signal t163 : unsigned(15 downto 0);
-  signal t164 : unsigned(15 downto 0);
-  signal t165 : unsigned(27 downto 0);
+  signal t160 : unsigned(27 downto 0);
+  signal t161 : std_logic;
+  signal t162 : std_logic;
+  signal t163 : std_logic;
+  signal t164 : std_logic;
+  signal t165 : std_logic;
   signal t166 : std_logic;
   signal t167 : std_logic;
   signal t168 : std_logic;
@@ -4718,24 +4853,18 @@ architecture rtl of ikcordic_wb is
   signal t455 : std_logic;
   signal t456 : std_logic;
   signal t457 : std_logic;
-  signal t458 : std_logic;
+  signal t458 : unsigned(15 downto 0);
   signal t459 : std_logic;
   signal t460 : std_logic;
   signal t461 : std_logic;
   signal t462 : std_logic;
-  signal t463 : unsigned(15 downto 0);
+  signal t463 : std_logic;
   signal t464 : std_logic;
   signal t465 : std_logic;
-  signal t466 : std_logic;
-  signal t467 : std_logic;
-  signal t468 : std_logic;
-  signal t469 : std_logic;
-  signal t470 : std_logic;
-  signal t471 : unsigned(7 downto 0);
-  signal t472 : unsigned(7 downto 0);
-  signal t473 : unsigned(1 downto 0);
-  signal t474 : unsigned(15 downto 0);
-  signal t475 : unsigned(15 downto 0);
+  signal t466 : unsigned(7 downto 0);
+  signal t467 : unsigned(1 downto 0);
+  signal t468 : unsigned(15 downto 0);
+  signal t469 : unsigned(15 downto 0);
   signal wb_ack_o_and : std_logic;
   signal wb_ack_o_int : std_logic;
   signal wb_ack_o_not : std_logic;
@@ -4833,46 +4962,46 @@ begin
   bridge_req_ready <= not bridge_access;
   bridge_req_valid <= wb_cyc_i and wb_stb_i;
   bridge_wr <= bridge_access and bridge_access_write;
-  t127 <= not bridge_rd;
+  t123 <= not bridge_rd;
   bridge_hold <= coproc_bus_acked_next and bridge_hold_not;
   t24 <= not bridge_hold;
   bridge_resp_valid_next <= bridge_access and t24;
   bridge_access_reduce_or <= '1' when unsigned'(bridge_resp_valid_next & rst) /= 0 else '0';
-  t42 <= bridge_hold and bridge_wr;
-  t38 <= t42 and t127;
-  t39 <= t38 and t128;
-  t166 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
-  t167 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
-  t168 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
-  t169 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
-  t170 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
-  t171 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
-  t172 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
-  t173 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
-  t174 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
-  t175 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
-  t176 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
-  t177 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
-  t178 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
-  t179 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
-  t180 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
-  t181 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
-  t182 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
-  t183 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
-  t184 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
-  t185 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
-  t40 <= coproc_start_req and coproc_busy;
-  t186 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
-  bridge_fault_reduce_or <= '1' when unsigned'(t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 &
-        t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 & t185 &
-        t186) /= 0 else '0';
-  t467 <= '0' when bridge_hold = '1' else bridge_fault;
-  t466 <= '1' when t36 = '1' else t467;
-  t464 <= t466 when t5 = '1' else '1';
-  t465 <= t464 when t37 = '1' else t466;
-  bridge_fault_mux <= t465 when bridge_fault_reduce_or = '1' else '1';
-  bridge_fault_mux_2 <= bridge_fault_mux when t39 = '1' else t465;
-  bridge_fault_next <= '1' when t40 = '1' else bridge_fault_mux_2;
+  t44 <= bridge_hold and bridge_wr;
+  t47 <= t44 and t123;
+  t48 <= t47 and t122;
+  t161 <= '1' when bridge_access_addr = unsigned'("000100001") else '0';
+  t162 <= '1' when bridge_access_addr = unsigned'("000100000") else '0';
+  t163 <= '1' when bridge_access_addr = unsigned'("000011111") else '0';
+  t164 <= '1' when bridge_access_addr = unsigned'("000011110") else '0';
+  t165 <= '1' when bridge_access_addr = unsigned'("000011101") else '0';
+  t166 <= '1' when bridge_access_addr = unsigned'("000011100") else '0';
+  t167 <= '1' when bridge_access_addr = unsigned'("000011011") else '0';
+  t168 <= '1' when bridge_access_addr = unsigned'("000011010") else '0';
+  t169 <= '1' when bridge_access_addr = unsigned'("000011001") else '0';
+  t170 <= '1' when bridge_access_addr = unsigned'("000011000") else '0';
+  t171 <= '1' when bridge_access_addr = unsigned'("000010111") else '0';
+  t172 <= '1' when bridge_access_addr = unsigned'("000010110") else '0';
+  t173 <= '1' when bridge_access_addr = unsigned'("000010101") else '0';
+  t174 <= '1' when bridge_access_addr = unsigned'("000010100") else '0';
+  t175 <= '1' when bridge_access_addr = unsigned'("000010011") else '0';
+  t176 <= '1' when bridge_access_addr = unsigned'("000010010") else '0';
+  t177 <= '1' when bridge_access_addr = unsigned'("000010001") else '0';
+  t178 <= '1' when bridge_access_addr = unsigned'("000010000") else '0';
+  t179 <= '1' when bridge_access_addr = unsigned'("000001000") else '0';
+  t180 <= '1' when bridge_access_addr = unsigned'("000000100") else '0';
+  t45 <= coproc_start_req and coproc_busy;
+  t181 <= '1' when bridge_access_addr = unsigned'("000001001") else '0';
+  bridge_fault_reduce_or <= '1' when unsigned'(t161 & t162 & t163 & t164 & t165 & t166 & t167 & t168 &
+        t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 &
+        t181) /= 0 else '0';
+  t462 <= '0' when bridge_hold = '1' else bridge_fault;
+  t461 <= '1' when t42 = '1' else t462;
+  t459 <= t461 when t5 = '1' else '1';
+  t460 <= t459 when t46 = '1' else t461;
+  bridge_fault_mux <= t460 when bridge_fault_reduce_or = '1' else '1';
+  bridge_fault_mux_2 <= bridge_fault_mux when t48 = '1' else t460;
+  bridge_fault_next <= '1' when t45 = '1' else bridge_fault_mux_2;
 
   -- ==== resp ====
   resp_payload_mux <= unsigned'(bridge_gdb_r(15) &
@@ -4887,6 +5016,7 @@ begin
   wb_err_o_int <= wb_err_o_and and wb_cyc_i;
 
   -- ==== coproc ====
+  coproc_2_add <= coproc_trace_row + resize(r1(49 downto 49), 8);
   coproc_a_in_mux <= unsigned'("0000000000000100") when r1(14) = '1' else unsigned'("1111110100011111");
   coproc_a_in_mux_2 <= unsigned'("11001001000100") when r1(14) = '1' else unsigned'("00011100110011");
   coproc_a_in_mux_3 <= coproc_a_in_mux when r2(1) = '1' else unsigned'("00" & coproc_a_in_mux_2);
@@ -4973,6 +5103,24 @@ begin
   coproc_bmax5_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax5) else '0';
   coproc_bmax6_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax6) else '0';
   coproc_bmax7_gt <= '1' when coproc_arith_r_out > signed(coproc_bmax7) else '0';
+  coproc_choose_win0 <= '1' when signed(coproc_bmax0) <= signed(coproc_bmax1) else '0';
+  coproc_choose0_d0_mux <= coproc_bmax0 when coproc_choose_win0 = '1' else unsigned'("0000000000000000");
+  coproc_choose_win1 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
+  coproc_choose0_d0_mux_2 <= coproc_bmax1 when coproc_choose_win1 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_d0_next <= coproc_choose0_d0_mux or coproc_choose0_d0_mux_2;
+  coproc_choose0_i0_mux <= '1' when coproc_choose_win1 = '1' else '0';
+  coproc_choose_win2_le <= '1' when signed(coproc_choose0_d2) <= signed(coproc_choose0_d3) else '0';
+  coproc_choose_win2_lt <= '1' when signed(coproc_choose0_d2) < signed(coproc_choose0_d0) else '0';
+  coproc_choose_win2_lt_2 <= '1' when signed(coproc_choose0_d2) < signed(coproc_choose0_d1) else '0';
+  coproc_choose_win3_lt <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d0) else '0';
+  coproc_choose_win3_lt_2 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d1) else '0';
+  coproc_choose_win3_lt_3 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d2) else '0';
+  coproc_chosen_le <= '1' when signed(coproc_choose0_d0) <= signed(coproc_choose0_d1) else '0';
+  coproc_chosen_le_2 <= '1' when signed(coproc_choose0_d0) <= signed(coproc_choose0_d2) else '0';
+  coproc_chosen_le_3 <= '1' when signed(coproc_choose0_d0) <= signed(coproc_choose0_d3) else '0';
+  coproc_chosen_le_4 <= '1' when signed(coproc_choose0_d1) <= signed(coproc_choose0_d2) else '0';
+  coproc_chosen_le_5 <= '1' when signed(coproc_choose0_d1) <= signed(coproc_choose0_d3) else '0';
+  coproc_chosen_lt <= '1' when signed(coproc_choose0_d1) < signed(coproc_choose0_d0) else '0';
   coproc_cm_run <= '1' when coproc_cm_state = unsigned'("001") else '0';
   coproc_0_and <= coproc_cm_run and r1(70);
   coproc_2_and <= coproc_cm_run and r1(56);
@@ -5093,15 +5241,18 @@ begin
         "000000"), 16);
   coproc_status <= coproc_status_add_7 + resize(unsigned'(coproc_flag_out_of_limits &
         "00000000"), 16);
+  coproc_trace_off_z_out <= resize(r1(49 downto 49), 2) + resize(r1(56 downto 56), 2);
+  coproc_3_add <= coproc_trace_row + resize(coproc_trace_off_z_out, 8);
   coproc_wp_en <= coproc_cm_run and r1(49);
   t11 <= '1' when unsigned'(coproc_rf1(15) &
         coproc_flag_out_of_limits_next) /= unsigned'("11") else '0';
-  t26 <= coproc_trace_row + resize(r1(49 downto 49), 8);
-  t25 <= t26 + resize(r1(56 downto 56), 8);
-  t27 <= t25 + resize(r1(63 downto 63), 8);
-  t28 <= coproc_cm_step + unsigned'("00000001");
-  coproc_cm_step_next <= t28 when coproc_cm_run = '1' else unsigned'("00000000");
-  coproc_rom_addr_add <= t28 + unsigned'("00000001");
+  t26 <= unsigned'("0" & coproc_trace_off_z_out) + resize(r1(63 downto 63), 3);
+  coproc_0_add <= coproc_trace_row + resize(t26(1 downto 0), 8);
+  coproc_trace_off_next <= t26 + resize(r1(70 downto 70), 3);
+  t25 <= coproc_trace_row + resize(coproc_trace_off_next, 8);
+  t27 <= coproc_cm_step + unsigned'("00000001");
+  coproc_cm_step_next <= t27 when coproc_cm_run = '1' else unsigned'("00000000");
+  coproc_rom_addr_add <= t27 + unsigned'("00000001");
   coproc_rom_addr <= coproc_rom_addr_add when coproc_cm_run = '1' else unsigned'("00000001");
   coproc_rom_word_eq <= '1' when coproc_rom_addr = unsigned'("11001101") else '0';
   coproc_rom_word_eq_2 <= '1' when coproc_rom_addr = unsigned'("11001100") else '0';
@@ -5639,143 +5790,172 @@ begin
         coproc_rom_word_eq_119 & coproc_rom_word_eq_120 & coproc_rom_word_eq_121 &
         coproc_rom_word_eq_123 & coproc_rom_word_eq_124 & coproc_rom_word_eq_125 &
         coproc_rom_word_eq_128 & coproc_rom_word_eq_129) /= 0 else '0';
-  t29 <= t27 + resize(r1(70 downto 70), 8);
-  t32 <= r1(38) and coproc_arith_err;
-  t34 <= r1(27) and coproc_cordic_err;
-  t54 <= coproc_cm_run and r1(71);
-  coproc_rf19_and <= t54 and coproc_rf19_eq;
-  coproc_rf20_and <= t54 and coproc_rf20_eq;
-  coproc_rf21_and <= t54 and coproc_rf21_eq;
-  coproc_rf24_and <= t54 and coproc_rf24_eq;
-  coproc_rf25_and <= t54 and coproc_rf25_eq;
-  coproc_rf27_and <= t54 and coproc_rf27_eq;
-  coproc_rf28_and <= t54 and coproc_rf28_eq;
-  coproc_rf30_and <= t54 and coproc_rf30_eq;
-  t59 <= coproc_cm_run and r1(50);
-  coproc_rf23_and <= t59 and coproc_rf23_eq;
-  t61 <= coproc_cm_run and r1(57);
-  coproc_rf18_and <= t61 and coproc_rf18_eq;
-  t63 <= coproc_cm_run and r1(64);
-  coproc_rf22_and <= t63 and coproc_rf22_eq;
-  coproc_rf26_and <= t63 and coproc_rf26_eq;
-  coproc_rf29_and <= t63 and coproc_rf29_eq;
-  t82 <= '1' when r1(76 downto 72) = unsigned'("00001") else '0';
-  t44 <= t54 and t82;
-  t83 <= '1' when r1(55 downto 51) = unsigned'("00010") else '0';
-  t45 <= t59 and t83;
-  t84 <= '1' when r1(62 downto 58) = unsigned'("00010") else '0';
-  t46 <= t61 and t84;
-  t85 <= '1' when r1(76 downto 72) = unsigned'("00010") else '0';
-  t47 <= t54 and t85;
-  t86 <= '1' when r1(76 downto 72) = unsigned'("00011") else '0';
-  t48 <= t54 and t86;
-  t87 <= '1' when r1(69 downto 65) = unsigned'("00100") else '0';
-  t49 <= t63 and t87;
-  t88 <= '1' when r1(76 downto 72) = unsigned'("00100") else '0';
-  t50 <= t54 and t88;
-  t89 <= '1' when r1(76 downto 72) = unsigned'("00101") else '0';
-  t51 <= t54 and t89;
-  t90 <= '1' when r1(76 downto 72) = unsigned'("00110") else '0';
-  t52 <= t54 and t90;
-  t91 <= '1' when r1(55 downto 51) = unsigned'("00111") else '0';
-  t53 <= t59 and t91;
-  t92 <= '1' when r1(76 downto 72) = unsigned'("00111") else '0';
-  t55 <= t54 and t92;
-  t93 <= '1' when r1(76 downto 72) = unsigned'("01000") else '0';
-  t56 <= t54 and t93;
-  t94 <= '1' when r1(76 downto 72) = unsigned'("01001") else '0';
-  t57 <= t54 and t94;
-  t95 <= '1' when r1(76 downto 72) = unsigned'("01010") else '0';
-  t58 <= t54 and t95;
-  t96 <= '1' when r1(55 downto 51) = unsigned'("01011") else '0';
-  t60 <= t59 and t96;
-  t97 <= '1' when r1(62 downto 58) = unsigned'("01011") else '0';
-  t62 <= t61 and t97;
-  t98 <= '1' when r1(69 downto 65) = unsigned'("01011") else '0';
-  t64 <= t63 and t98;
-  t99 <= '1' when r1(76 downto 72) = unsigned'("01011") else '0';
-  t65 <= t54 and t99;
-  t100 <= '1' when r1(69 downto 65) = unsigned'("01100") else '0';
-  t66 <= t63 and t100;
-  t101 <= '1' when r1(62 downto 58) = unsigned'("01101") else '0';
-  t67 <= t61 and t101;
-  t102 <= '1' when r1(69 downto 65) = unsigned'("01101") else '0';
-  t68 <= t63 and t102;
-  t103 <= '1' when r1(76 downto 72) = unsigned'("01101") else '0';
-  t69 <= t54 and t103;
-  t104 <= '1' when r1(62 downto 58) = unsigned'("01110") else '0';
-  t70 <= t61 and t104;
-  t105 <= '1' when r1(76 downto 72) = unsigned'("01110") else '0';
-  t71 <= t54 and t105;
-  t106 <= '1' when r1(62 downto 58) = unsigned'("01111") else '0';
-  t72 <= t61 and t106;
-  t107 <= '1' when r1(76 downto 72) = unsigned'("01111") else '0';
-  t73 <= t54 and t107;
-  t108 <= '1' when r1(69 downto 65) = unsigned'("10000") else '0';
-  t74 <= t63 and t108;
-  t109 <= '1' when r1(76 downto 72) = unsigned'("10000") else '0';
-  t75 <= t54 and t109;
-  t110 <= '1' when r1(69 downto 65) = unsigned'("10001") else '0';
-  t76 <= t63 and t110;
-  t111 <= '1' when r1(76 downto 72) = unsigned'("10001") else '0';
-  t77 <= t54 and t111;
-  t112 <= '1' when r1(76 downto 72) = unsigned'("10010") else '0';
-  t78 <= t54 and t112;
-  coproc_rf18_next <= unsigned(coproc_arith_r_out) when t78 = '1' else unsigned(coproc_cordic_y_out);
-  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t78) /= 0 else '0';
-  t113 <= '1' when r1(62 downto 58) = unsigned'("10111") else '0';
-  t79 <= t61 and t113;
-  coproc_rf23_mux <= unsigned(coproc_cordic_y_out) when t79 = '1' else unsigned(coproc_cordic_x_out);
-  t114 <= '1' when r1(76 downto 72) = unsigned'("10111") else '0';
-  t80 <= t54 and t114;
-  coproc_rf23_next <= unsigned(coproc_arith_r_out) when t80 = '1' else coproc_rf23_mux;
-  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t79 & t80) /= 0 else '0';
-  t115 <= '1' when r1(76 downto 72) = 0 else '0';
-  t43 <= t54 and t115;
-  t116 <= '1' when signed(coproc_choose0_d3) < signed(coproc_choose0_d2) else '0';
-  t117 <= '1' when signed(coproc_choose0_d1) < signed(coproc_choose0_d0) else '0';
-  t118 <= '1' when signed(coproc_bmax1) < signed(coproc_bmax0) else '0';
-  coproc_choose0_d0_next <= coproc_bmax1 when t118 = '1' else coproc_bmax0;
-  coproc_choose0_i0_mux <= '1' when t118 = '1' else '0';
-  t119 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
-  coproc_choose0_d1_next <= coproc_bmax3 when t119 = '1' else coproc_bmax2;
-  coproc_choose0_i1_mux <= '1' when t119 = '1' else '0';
-  t120 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
-  coproc_choose0_d2_next <= coproc_bmax5 when t120 = '1' else coproc_bmax4;
-  coproc_choose0_i2_mux <= '1' when t120 = '1' else '0';
-  t121 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
-  coproc_choose0_d3_next <= coproc_bmax7 when t121 = '1' else coproc_bmax6;
-  coproc_choose0_i3_mux <= '1' when t121 = '1' else '0';
-  t122 <= '1' when r1(27 downto 27) /= unsigned'(0 => coproc_cordic_rdy) else '0';
-  t123 <= '1' when r1(38 downto 38) /= unsigned'(0 => coproc_arith_rdy) else '0';
-  t124 <= '1' when r1(40 downto 39) /= unsigned'("10") else '0';
-  t33 <= t32 and t124;
-  t125 <= '1' when r1(29 downto 28) /= unsigned'("10") else '0';
-  t35 <= t34 and t125;
-  coproc_err_code_mux_3 <= r1(37 downto 30) when t35 = '1' else r1(48 downto 41);
+  t38 <= r1(38) and coproc_arith_err;
+  t40 <= r1(27) and coproc_cordic_err;
+  t64 <= coproc_cm_run and r1(50);
+  coproc_rf23_and <= t64 and coproc_rf23_eq;
+  t71 <= coproc_cm_run and r1(64);
+  coproc_rf22_and <= t71 and coproc_rf22_eq;
+  coproc_rf26_and <= t71 and coproc_rf26_eq;
+  coproc_rf29_and <= t71 and coproc_rf29_eq;
+  t74 <= coproc_cm_run and r1(57);
+  coproc_rf18_and <= t74 and coproc_rf18_eq;
+  t76 <= coproc_cm_run and r1(71);
+  coproc_rf19_and <= t76 and coproc_rf19_eq;
+  coproc_rf20_and <= t76 and coproc_rf20_eq;
+  coproc_rf21_and <= t76 and coproc_rf21_eq;
+  coproc_rf24_and <= t76 and coproc_rf24_eq;
+  coproc_rf25_and <= t76 and coproc_rf25_eq;
+  coproc_rf27_and <= t76 and coproc_rf27_eq;
+  coproc_rf28_and <= t76 and coproc_rf28_eq;
+  coproc_rf30_and <= t76 and coproc_rf30_eq;
+  t77 <= '1' when r1(62 downto 58) = unsigned'("01111") else '0';
+  t29 <= t74 and t77;
+  t78 <= '1' when r1(76 downto 72) = unsigned'("01111") else '0';
+  t30 <= t76 and t78;
+  t79 <= '1' when r1(69 downto 65) = unsigned'("10000") else '0';
+  t31 <= t71 and t79;
+  t80 <= '1' when r1(76 downto 72) = unsigned'("10000") else '0';
+  t32 <= t76 and t80;
+  t81 <= '1' when r1(69 downto 65) = unsigned'("10001") else '0';
+  t33 <= t71 and t81;
+  t82 <= '1' when r1(76 downto 72) = unsigned'("10001") else '0';
+  t34 <= t76 and t82;
+  t83 <= '1' when r1(76 downto 72) = unsigned'("10010") else '0';
+  t35 <= t76 and t83;
+  coproc_rf18_next <= unsigned(coproc_arith_r_out) when t35 = '1' else unsigned(coproc_cordic_y_out);
+  coproc_rf18_reduce_bool <= '1' when unsigned'(coproc_rf18_and & t35) /= 0 else '0';
+  t84 <= '1' when r1(62 downto 58) = unsigned'("10111") else '0';
+  t36 <= t74 and t84;
+  coproc_rf23_mux <= unsigned(coproc_cordic_y_out) when t36 = '1' else unsigned(coproc_cordic_x_out);
+  t85 <= '1' when r1(76 downto 72) = unsigned'("10111") else '0';
+  t37 <= t76 and t85;
+  coproc_rf23_next <= unsigned(coproc_arith_r_out) when t37 = '1' else coproc_rf23_mux;
+  coproc_rf23_reduce_bool <= '1' when unsigned'(coproc_rf23_and & t36 & t37) /= 0 else '0';
+  t87 <= '1' when r1(76 downto 72) = unsigned'("00001") else '0';
+  t50 <= t76 and t87;
+  t88 <= '1' when r1(55 downto 51) = unsigned'("00010") else '0';
+  t51 <= t64 and t88;
+  t89 <= '1' when r1(62 downto 58) = unsigned'("00010") else '0';
+  t52 <= t74 and t89;
+  t90 <= '1' when r1(76 downto 72) = unsigned'("00010") else '0';
+  t53 <= t76 and t90;
+  t91 <= '1' when r1(76 downto 72) = unsigned'("00011") else '0';
+  t54 <= t76 and t91;
+  t92 <= '1' when r1(69 downto 65) = unsigned'("00100") else '0';
+  t55 <= t71 and t92;
+  t93 <= '1' when r1(76 downto 72) = unsigned'("00100") else '0';
+  t56 <= t76 and t93;
+  t94 <= '1' when r1(76 downto 72) = unsigned'("00101") else '0';
+  t57 <= t76 and t94;
+  t95 <= '1' when r1(76 downto 72) = unsigned'("00110") else '0';
+  t58 <= t76 and t95;
+  t96 <= '1' when r1(55 downto 51) = unsigned'("00111") else '0';
+  t59 <= t64 and t96;
+  t97 <= '1' when r1(76 downto 72) = unsigned'("00111") else '0';
+  t60 <= t76 and t97;
+  t98 <= '1' when r1(76 downto 72) = unsigned'("01000") else '0';
+  t61 <= t76 and t98;
+  t99 <= '1' when r1(76 downto 72) = unsigned'("01001") else '0';
+  t62 <= t76 and t99;
+  t100 <= '1' when r1(76 downto 72) = unsigned'("01010") else '0';
+  t63 <= t76 and t100;
+  t101 <= '1' when r1(55 downto 51) = unsigned'("01011") else '0';
+  t65 <= t64 and t101;
+  t102 <= '1' when r1(62 downto 58) = unsigned'("01011") else '0';
+  t66 <= t74 and t102;
+  t103 <= '1' when r1(69 downto 65) = unsigned'("01011") else '0';
+  t67 <= t71 and t103;
+  t104 <= '1' when r1(76 downto 72) = unsigned'("01011") else '0';
+  t68 <= t76 and t104;
+  t105 <= '1' when r1(69 downto 65) = unsigned'("01100") else '0';
+  t69 <= t71 and t105;
+  t106 <= '1' when r1(62 downto 58) = unsigned'("01101") else '0';
+  t70 <= t74 and t106;
+  t107 <= '1' when r1(69 downto 65) = unsigned'("01101") else '0';
+  t72 <= t71 and t107;
+  t108 <= '1' when r1(76 downto 72) = unsigned'("01101") else '0';
+  t73 <= t76 and t108;
+  t109 <= '1' when r1(62 downto 58) = unsigned'("01110") else '0';
+  t75 <= t74 and t109;
+  t110 <= '1' when r1(76 downto 72) = unsigned'("01110") else '0';
+  t28 <= t76 and t110;
+  t111 <= '1' when signed(coproc_bmax2) <= signed(coproc_bmax3) else '0';
+  coproc_choose0_d1_mux <= coproc_bmax2 when t111 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_i1_mux <= unsigned'("10") when t111 = '1' else unsigned'("00");
+  t112 <= '1' when signed(coproc_bmax4) <= signed(coproc_bmax5) else '0';
+  coproc_choose0_d2_mux <= coproc_bmax4 when t112 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_i2_mux <= unsigned'("100") when t112 = '1' else unsigned'("000");
+  t113 <= '1' when signed(coproc_bmax6) <= signed(coproc_bmax7) else '0';
+  coproc_choose0_d3_mux <= coproc_bmax6 when t113 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_i3_mux <= unsigned'("110") when t113 = '1' else unsigned'("000");
+  t114 <= '1' when r1(76 downto 72) = 0 else '0';
+  t49 <= t76 and t114;
+  t115 <= '1' when signed(coproc_bmax3) < signed(coproc_bmax2) else '0';
+  coproc_choose0_d1_mux_2 <= coproc_bmax3 when t115 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_d1_next <= coproc_choose0_d1_mux or coproc_choose0_d1_mux_2;
+  coproc_choose0_i1_mux_2 <= unsigned'("11") when t115 = '1' else unsigned'("00");
+  coproc_choose0_i1_next <= unsigned'("0" & coproc_choose0_i1_mux) or unsigned'("0" &
+        coproc_choose0_i1_mux_2);
+  t116 <= '1' when signed(coproc_bmax5) < signed(coproc_bmax4) else '0';
+  coproc_choose0_d2_mux_2 <= coproc_bmax5 when t116 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_d2_next <= coproc_choose0_d2_mux or coproc_choose0_d2_mux_2;
+  coproc_choose0_i2_mux_2 <= unsigned'("101") when t116 = '1' else unsigned'("000");
+  coproc_choose0_i2_next <= coproc_choose0_i2_mux or coproc_choose0_i2_mux_2;
+  t117 <= '1' when signed(coproc_bmax7) < signed(coproc_bmax6) else '0';
+  coproc_choose0_d3_mux_2 <= coproc_bmax7 when t117 = '1' else unsigned'("0000000000000000");
+  coproc_choose0_d3_next <= coproc_choose0_d3_mux or coproc_choose0_d3_mux_2;
+  coproc_choose0_i3_mux_2 <= unsigned'("111") when t117 = '1' else unsigned'("000");
+  coproc_choose0_i3_next <= coproc_choose0_i3_mux or coproc_choose0_i3_mux_2;
+  t118 <= '1' when r1(27 downto 27) /= unsigned'(0 => coproc_cordic_rdy) else '0';
+  t119 <= '1' when r1(38 downto 38) /= unsigned'(0 => coproc_arith_rdy) else '0';
+  t120 <= '1' when r1(40 downto 39) /= unsigned'("10") else '0';
+  t39 <= t38 and t120;
+  t121 <= '1' when r1(29 downto 28) /= unsigned'("10") else '0';
+  t41 <= t40 and t121;
+  coproc_err_code_mux_3 <= r1(37 downto 30) when t41 = '1' else r1(48 downto 41);
   coproc_err_code_add <= unsigned'("0100000000") + resize(coproc_err_code_mux_3, 10);
-  t126 <= not coproc_choose0_f0;
-  t128 <= not bridge_refuse;
-  t129 <= t126 or t116;
-  t30 <= coproc_choose0_f0 and t129;
-  coproc_chosen_mux <= coproc_choose0_d3 when t30 = '1' else coproc_choose0_d2;
-  coproc_chosen_mux_3 <= coproc_choose0_i3 when t30 = '1' else coproc_choose0_i2;
-  t130 <= t126 or t117;
-  t31 <= coproc_choose0_f0 and t130;
-  coproc_chosen_mux_2 <= coproc_choose0_d1 when t31 = '1' else coproc_choose0_d0;
-  coproc_chosen_lt <= '1' when signed(coproc_chosen_mux) < signed(coproc_chosen_mux_2) else '0';
-  coproc_chosen_mux_4 <= coproc_choose0_i1 when t31 = '1' else coproc_choose0_i0;
-  coproc_chosen_or <= t126 or coproc_chosen_lt;
-  coproc_chosen_and <= coproc_choose0_f0 and coproc_chosen_or;
-  coproc_chosen_next <= coproc_chosen_mux_3 when coproc_chosen_and = '1' else coproc_chosen_mux_4;
-  t131 <= t122 or t123;
-  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t131 &
+  t122 <= not bridge_refuse;
+  t124 <= not coproc_choose0_f0;
+  coproc_choose_win2_or <= t124 or coproc_choose_win2_lt;
+  coproc_choose_win2_or_2 <= t124 or coproc_choose_win2_lt_2;
+  coproc_choose_win2_or_3 <= t124 or coproc_choose_win2_le;
+  coproc_choose_win2_reduce_and <= '1' when unsigned'(coproc_choose_win2_or &
+        coproc_choose_win2_or_2 & coproc_choose_win2_or_3) = unsigned'("111") else '0';
+  coproc_choose_win2 <= coproc_choose0_f0 and coproc_choose_win2_reduce_and;
+  coproc_choose_win3_or <= t124 or coproc_choose_win3_lt;
+  coproc_choose_win3_or_2 <= t124 or coproc_choose_win3_lt_2;
+  coproc_choose_win3_or_3 <= t124 or coproc_choose_win3_lt_3;
+  coproc_choose_win3_reduce_and <= '1' when unsigned'(coproc_choose_win3_or &
+        coproc_choose_win3_or_2 & coproc_choose_win3_or_3) = unsigned'("111") else '0';
+  coproc_choose_win3 <= coproc_choose0_f0 and coproc_choose_win3_reduce_and;
+  coproc_chosen_mux_3 <= coproc_choose0_i2 when coproc_choose_win2 = '1' else unsigned'("000");
+  coproc_chosen_mux_4 <= coproc_choose0_i3 when coproc_choose_win3 = '1' else unsigned'("000");
+  coproc_chosen_or_3 <= t124 or coproc_chosen_le;
+  coproc_chosen_or_4 <= t124 or coproc_chosen_le_2;
+  coproc_chosen_or_5 <= t124 or coproc_chosen_le_3;
+  coproc_chosen_or_6 <= t124 or coproc_chosen_lt;
+  coproc_chosen_or_7 <= t124 or coproc_chosen_le_4;
+  coproc_chosen_or_8 <= t124 or coproc_chosen_le_5;
+  coproc_chosen_reduce_and <= '1' when unsigned'(coproc_chosen_or_3 & coproc_chosen_or_4 &
+        coproc_chosen_or_5) = unsigned'("111") else '0';
+  coproc_chosen_and <= coproc_choose0_f0 and coproc_chosen_reduce_and;
+  coproc_chosen_mux <= coproc_choose0_i0 when coproc_chosen_and = '1' else unsigned'("000");
+  coproc_chosen_reduce_and_2 <= '1' when unsigned'(coproc_chosen_or_6 & coproc_chosen_or_7 &
+        coproc_chosen_or_8) = unsigned'("111") else '0';
+  coproc_chosen_and_2 <= coproc_choose0_f0 and coproc_chosen_reduce_and_2;
+  coproc_chosen_mux_2 <= coproc_choose0_i1 when coproc_chosen_and_2 = '1' else unsigned'("000");
+  coproc_chosen_or <= coproc_chosen_mux or coproc_chosen_mux_2;
+  coproc_chosen_or_2 <= coproc_chosen_or or coproc_chosen_mux_3;
+  coproc_chosen_next <= coproc_chosen_or_2 or coproc_chosen_mux_4;
+  t125 <= t118 or t119;
+  coproc_flag_unreachable_ne_2 <= '1' when unsigned'(t125 &
         coproc_cm_run) /= unsigned'("11") else '0';
-  t132 <= t35 or t33;
-  coproc_cm_state_mux <= unsigned'("00") when t132 = '1' else unsigned'("10");
-  coproc_cm_state_mux_2 <= unsigned'("000") when t131 = '1' else unsigned'("0" &
+  t126 <= t41 or t39;
+  coproc_cm_state_mux <= unsigned'("00") when t126 = '1' else unsigned'("10");
+  coproc_cm_state_mux_2 <= unsigned'("000") when t125 = '1' else unsigned'("0" &
         coproc_cm_state_mux);
-  coproc_cm_state_ne <= '1' when unsigned'(t131 & t132 & coproc_cm_state_eq &
+  coproc_cm_state_ne <= '1' when unsigned'(t125 & t126 & coproc_cm_state_eq &
         coproc_cm_run) /= unsigned'("0001") else '0';
   with coproc_cm_state select coproc_cm_state_next <=
       unsigned'("000") when "100",
@@ -5783,439 +5963,441 @@ begin
       unsigned'("011") when "010",
       coproc_cm_state_mux_2 when "001",
       unsigned'("001") when others;
-  coproc_flag_unreachable_ne <= '1' when unsigned'(t132 &
+  coproc_flag_unreachable_ne <= '1' when unsigned'(t126 &
         coproc_cm_run) /= unsigned'("01") else '0';
-  coproc_flush_next <= '1' when t131 = '1' else t132;
-  t9 <= '1' when unsigned'(t131 & t132 & coproc_cm_run) /= unsigned'("001") else '0';
-  t133 <= bridge_rd or bridge_wr;
-  coproc_bus_acked_next <= bridge_access and t133;
-  t36 <= bridge_hold and bridge_refuse;
-  t41 <= bridge_hold and bridge_rd;
-  t37 <= t41 and t128;
-  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t36 & t37) /= 0 else '0';
-  t135 <= unsigned(coproc_cordic_z_out) when t76 = '1' else coproc_rf17;
-  t134 <= unsigned(coproc_arith_r_out) when t77 = '1' else t135;
-  t137 <= unsigned(coproc_cordic_z_out) when t74 = '1' else coproc_rf16;
-  t136 <= unsigned(coproc_arith_r_out) when t75 = '1' else t137;
-  t139 <= unsigned(coproc_cordic_y_out) when t72 = '1' else coproc_rf15;
-  t138 <= unsigned(coproc_arith_r_out) when t73 = '1' else t139;
-  t141 <= unsigned(coproc_cordic_y_out) when t70 = '1' else coproc_rf14;
-  t140 <= unsigned(coproc_arith_r_out) when t71 = '1' else t141;
-  t144 <= unsigned(coproc_cordic_y_out) when t67 = '1' else coproc_rf13;
-  t143 <= unsigned(coproc_cordic_z_out) when t68 = '1' else t144;
-  t142 <= unsigned(coproc_arith_r_out) when t69 = '1' else t143;
-  t145 <= unsigned(coproc_cordic_z_out) when t66 = '1' else coproc_rf12;
-  t149 <= unsigned(coproc_cordic_x_out) when t60 = '1' else coproc_rf11;
-  t148 <= unsigned(coproc_cordic_y_out) when t62 = '1' else t149;
-  t147 <= unsigned(coproc_cordic_z_out) when t64 = '1' else t148;
-  t146 <= unsigned(coproc_arith_r_out) when t65 = '1' else t147;
-  t150 <= unsigned(coproc_arith_r_out) when t58 = '1' else coproc_rf10;
-  t151 <= unsigned(coproc_arith_r_out) when t57 = '1' else coproc_rf9;
-  t152 <= unsigned(coproc_arith_r_out) when t56 = '1' else coproc_rf8;
-  t154 <= unsigned(coproc_cordic_x_out) when t53 = '1' else coproc_rf7;
-  t153 <= unsigned(coproc_arith_r_out) when t55 = '1' else t154;
-  t155 <= unsigned(coproc_arith_r_out) when t52 = '1' else coproc_rf6;
-  t156 <= unsigned(coproc_arith_r_out) when t51 = '1' else coproc_rf5;
-  t158 <= unsigned(coproc_cordic_z_out) when t49 = '1' else coproc_rf4;
-  t157 <= unsigned(coproc_arith_r_out) when t50 = '1' else t158;
-  t159 <= unsigned(coproc_arith_r_out) when t48 = '1' else coproc_rf3;
-  t162 <= unsigned(coproc_cordic_x_out) when t45 = '1' else coproc_rf2;
-  t161 <= unsigned(coproc_cordic_y_out) when t46 = '1' else t162;
-  t160 <= unsigned(coproc_arith_r_out) when t47 = '1' else t161;
-  t163 <= unsigned(coproc_arith_r_out) when t44 = '1' else coproc_rf1;
-  t164 <= unsigned(coproc_arith_r_out) when t43 = '1' else coproc_rf0;
-  coproc_h_cur6_reduce_and <= '1' when unsigned'(t39 & t166) = unsigned'("11") else '0';
-  coproc_h_cur5_reduce_and <= '1' when unsigned'(t39 & t167) = unsigned'("11") else '0';
-  coproc_h_cur4_reduce_and <= '1' when unsigned'(t39 & t168) = unsigned'("11") else '0';
-  coproc_h_cur3_reduce_and <= '1' when unsigned'(t39 & t169) = unsigned'("11") else '0';
-  coproc_h_cur2_reduce_and <= '1' when unsigned'(t39 & t170) = unsigned'("11") else '0';
-  coproc_h_cur1_reduce_and <= '1' when unsigned'(t39 & t171) = unsigned'("11") else '0';
-  coproc_h_az_reduce_and <= '1' when unsigned'(t39 & t172) = unsigned'("11") else '0';
-  coproc_h_ay_reduce_and <= '1' when unsigned'(t39 & t173) = unsigned'("11") else '0';
-  coproc_h_ax_reduce_and <= '1' when unsigned'(t39 & t174) = unsigned'("11") else '0';
-  coproc_h_oz_reduce_and <= '1' when unsigned'(t39 & t175) = unsigned'("11") else '0';
-  coproc_h_oy_reduce_and <= '1' when unsigned'(t39 & t176) = unsigned'("11") else '0';
-  coproc_h_ox_reduce_and <= '1' when unsigned'(t39 & t177) = unsigned'("11") else '0';
-  coproc_h_nz_reduce_and <= '1' when unsigned'(t39 & t178) = unsigned'("11") else '0';
-  coproc_h_ny_reduce_and <= '1' when unsigned'(t39 & t179) = unsigned'("11") else '0';
-  coproc_h_nx_reduce_and <= '1' when unsigned'(t39 & t180) = unsigned'("11") else '0';
-  coproc_h_pz_reduce_and <= '1' when unsigned'(t39 & t181) = unsigned'("11") else '0';
-  coproc_h_py_reduce_and <= '1' when unsigned'(t39 & t182) = unsigned'("11") else '0';
-  coproc_h_px_reduce_and <= '1' when unsigned'(t39 & t183) = unsigned'("11") else '0';
-  coproc_irq_enable_reduce_and <= '1' when unsigned'(t39 & t184) = unsigned'("11") else '0';
-  coproc_start_req_mux <= bridge_access_data(0) when t185 = '1' else '0';
-  coproc_start_req <= coproc_start_req_mux when t39 = '1' else '0';
-  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t164;
-  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t163;
-  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t160;
-  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t159;
-  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t157;
-  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t156;
-  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t155;
-  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t153;
-  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t152;
-  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t151;
-  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t150;
-  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t146;
-  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t145;
-  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t142;
-  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t140;
-  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t138;
-  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t136;
-  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t134;
-  coproc_bus_err_reduce_or <= '1' when unsigned'(t166 & t167 & t168 & t169 & t170 & t171 & t172 &
-        t173 & t174 & t175 & t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 &
-        t186) /= 0 else '0';
-  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t186 = '1' else unsigned'("00");
-  coproc_irq_clear <= coproc_irq_clear_mux when t39 = '1' else unsigned'("00");
+  coproc_flush_next <= '1' when t125 = '1' else t126;
+  t9 <= '1' when unsigned'(t125 & t126 & coproc_cm_run) /= unsigned'("001") else '0';
+  t127 <= bridge_rd or bridge_wr;
+  coproc_bus_acked_next <= bridge_access and t127;
+  t42 <= bridge_hold and bridge_refuse;
+  t43 <= bridge_hold and bridge_rd;
+  t46 <= t43 and t122;
+  coproc_gdb_from_trace_reduce_bool <= '1' when unsigned'(t46 & t42) /= 0 else '0';
+  t128 <= t25 when coproc_cm_run = '1' else coproc_trace_row;
+  t130 <= unsigned(coproc_cordic_z_out) when t33 = '1' else coproc_rf17;
+  t129 <= unsigned(coproc_arith_r_out) when t34 = '1' else t130;
+  t132 <= unsigned(coproc_cordic_z_out) when t31 = '1' else coproc_rf16;
+  t131 <= unsigned(coproc_arith_r_out) when t32 = '1' else t132;
+  t134 <= unsigned(coproc_cordic_y_out) when t29 = '1' else coproc_rf15;
+  t133 <= unsigned(coproc_arith_r_out) when t30 = '1' else t134;
+  t136 <= unsigned(coproc_cordic_y_out) when t75 = '1' else coproc_rf14;
+  t135 <= unsigned(coproc_arith_r_out) when t28 = '1' else t136;
+  t139 <= unsigned(coproc_cordic_y_out) when t70 = '1' else coproc_rf13;
+  t138 <= unsigned(coproc_cordic_z_out) when t72 = '1' else t139;
+  t137 <= unsigned(coproc_arith_r_out) when t73 = '1' else t138;
+  t140 <= unsigned(coproc_cordic_z_out) when t69 = '1' else coproc_rf12;
+  t144 <= unsigned(coproc_cordic_x_out) when t65 = '1' else coproc_rf11;
+  t143 <= unsigned(coproc_cordic_y_out) when t66 = '1' else t144;
+  t142 <= unsigned(coproc_cordic_z_out) when t67 = '1' else t143;
+  t141 <= unsigned(coproc_arith_r_out) when t68 = '1' else t142;
+  t145 <= unsigned(coproc_arith_r_out) when t63 = '1' else coproc_rf10;
+  t146 <= unsigned(coproc_arith_r_out) when t62 = '1' else coproc_rf9;
+  t147 <= unsigned(coproc_arith_r_out) when t61 = '1' else coproc_rf8;
+  t149 <= unsigned(coproc_cordic_x_out) when t59 = '1' else coproc_rf7;
+  t148 <= unsigned(coproc_arith_r_out) when t60 = '1' else t149;
+  t150 <= unsigned(coproc_arith_r_out) when t58 = '1' else coproc_rf6;
+  t151 <= unsigned(coproc_arith_r_out) when t57 = '1' else coproc_rf5;
+  t153 <= unsigned(coproc_cordic_z_out) when t55 = '1' else coproc_rf4;
+  t152 <= unsigned(coproc_arith_r_out) when t56 = '1' else t153;
+  t154 <= unsigned(coproc_arith_r_out) when t54 = '1' else coproc_rf3;
+  t157 <= unsigned(coproc_cordic_x_out) when t51 = '1' else coproc_rf2;
+  t156 <= unsigned(coproc_cordic_y_out) when t52 = '1' else t157;
+  t155 <= unsigned(coproc_arith_r_out) when t53 = '1' else t156;
+  t158 <= unsigned(coproc_arith_r_out) when t50 = '1' else coproc_rf1;
+  t159 <= unsigned(coproc_arith_r_out) when t49 = '1' else coproc_rf0;
+  coproc_h_cur6_reduce_and <= '1' when unsigned'(t48 & t161) = unsigned'("11") else '0';
+  coproc_h_cur5_reduce_and <= '1' when unsigned'(t48 & t162) = unsigned'("11") else '0';
+  coproc_h_cur4_reduce_and <= '1' when unsigned'(t48 & t163) = unsigned'("11") else '0';
+  coproc_h_cur3_reduce_and <= '1' when unsigned'(t48 & t164) = unsigned'("11") else '0';
+  coproc_h_cur2_reduce_and <= '1' when unsigned'(t48 & t165) = unsigned'("11") else '0';
+  coproc_h_cur1_reduce_and <= '1' when unsigned'(t48 & t166) = unsigned'("11") else '0';
+  coproc_h_az_reduce_and <= '1' when unsigned'(t48 & t167) = unsigned'("11") else '0';
+  coproc_h_ay_reduce_and <= '1' when unsigned'(t48 & t168) = unsigned'("11") else '0';
+  coproc_h_ax_reduce_and <= '1' when unsigned'(t48 & t169) = unsigned'("11") else '0';
+  coproc_h_oz_reduce_and <= '1' when unsigned'(t48 & t170) = unsigned'("11") else '0';
+  coproc_h_oy_reduce_and <= '1' when unsigned'(t48 & t171) = unsigned'("11") else '0';
+  coproc_h_ox_reduce_and <= '1' when unsigned'(t48 & t172) = unsigned'("11") else '0';
+  coproc_h_nz_reduce_and <= '1' when unsigned'(t48 & t173) = unsigned'("11") else '0';
+  coproc_h_ny_reduce_and <= '1' when unsigned'(t48 & t174) = unsigned'("11") else '0';
+  coproc_h_nx_reduce_and <= '1' when unsigned'(t48 & t175) = unsigned'("11") else '0';
+  coproc_h_pz_reduce_and <= '1' when unsigned'(t48 & t176) = unsigned'("11") else '0';
+  coproc_h_py_reduce_and <= '1' when unsigned'(t48 & t177) = unsigned'("11") else '0';
+  coproc_h_px_reduce_and <= '1' when unsigned'(t48 & t178) = unsigned'("11") else '0';
+  coproc_irq_enable_reduce_and <= '1' when unsigned'(t48 & t179) = unsigned'("11") else '0';
+  coproc_start_req_mux <= bridge_access_data(0) when t180 = '1' else '0';
+  coproc_start_req <= coproc_start_req_mux when t48 = '1' else '0';
+  coproc_rf0_mux <= coproc_h_py when coproc_start_req = '1' else t159;
+  coproc_rf1_mux <= coproc_h_px when coproc_start_req = '1' else t158;
+  coproc_rf2_mux <= coproc_h_pz when coproc_start_req = '1' else t155;
+  coproc_rf3_mux <= coproc_h_cur1 when coproc_start_req = '1' else t154;
+  coproc_rf4_mux <= coproc_h_cur4 when coproc_start_req = '1' else t152;
+  coproc_rf5_mux <= coproc_h_ay when coproc_start_req = '1' else t151;
+  coproc_rf6_mux <= coproc_h_ny when coproc_start_req = '1' else t150;
+  coproc_rf7_mux <= coproc_h_oy when coproc_start_req = '1' else t148;
+  coproc_rf8_mux <= coproc_h_ax when coproc_start_req = '1' else t147;
+  coproc_rf9_mux <= coproc_h_cur5 when coproc_start_req = '1' else t146;
+  coproc_rf10_mux <= coproc_h_nx when coproc_start_req = '1' else t145;
+  coproc_rf11_mux <= coproc_h_ox when coproc_start_req = '1' else t141;
+  coproc_rf12_mux <= coproc_h_cur2 when coproc_start_req = '1' else t140;
+  coproc_rf13_mux <= coproc_h_cur3 when coproc_start_req = '1' else t137;
+  coproc_rf14_mux <= coproc_h_cur6 when coproc_start_req = '1' else t135;
+  coproc_rf15_mux <= coproc_h_az when coproc_start_req = '1' else t133;
+  coproc_rf16_mux <= coproc_h_nz when coproc_start_req = '1' else t131;
+  coproc_rf17_mux <= coproc_h_oz when coproc_start_req = '1' else t129;
+  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t128;
+  coproc_bus_err_reduce_or <= '1' when unsigned'(t161 & t162 & t163 & t164 & t165 & t166 & t167 &
+        t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 &
+        t181) /= 0 else '0';
+  coproc_irq_clear_mux <= bridge_access_data(1 downto 0) when t181 = '1' else unsigned'("00");
+  coproc_irq_clear <= coproc_irq_clear_mux when t48 = '1' else unsigned'("00");
   coproc_irq_pending_not <= not coproc_irq_clear;
   coproc_irq_pending_and <= coproc_irq_pending and coproc_irq_pending_not;
   coproc_irq_pending_next <= coproc_irq_pending_and or coproc_irq_pending_and_2;
-  t188 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
-  t189 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
-  t190 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
-  t191 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
-  t192 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
-  t193 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
-  t194 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
-  t195 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
-  t196 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
-  t197 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
-  t198 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
-  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t192 & t198) /= 0 else '0';
-  t199 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
-  t200 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
-  t201 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
-  t202 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
-  t203 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
-  t204 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
-  t205 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
-  t206 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
-  t207 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
-  t208 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
-  t209 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
-  t210 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
-  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t204 & t210) /= 0 else '0';
-  t211 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
-  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t193 & t199 & t205 & t211) /= 0 else '0';
-  t212 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
-  t213 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
-  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t201 & t213) /= 0 else '0';
-  t214 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
-  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t208 & t214) /= 0 else '0';
-  t215 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
-  t216 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
-  t217 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
-  t218 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
-  t219 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
-  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t207 & t219) /= 0 else '0';
-  t220 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
-  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t202 & t220) /= 0 else '0';
-  t221 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
-  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t191 & t197 & t215 & t221) /= 0 else '0';
-  t222 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
-  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t216 & t222) /= 0 else '0';
-  t223 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
-  t224 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
-  t225 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
-  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t189 & t225) /= 0 else '0';
-  t226 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
-  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t196 & t226) /= 0 else '0';
-  t227 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
-  t228 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
-  t229 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
-  t230 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
-  t231 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
-  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t195 & t231) /= 0 else '0';
-  t232 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
-  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t190 & t232) /= 0 else '0';
-  t233 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
-  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t203 & t209 & t227 & t233) /= 0 else '0';
-  t234 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
-  coproc_rp_addr_reduce_or <= '1' when unsigned'(t228 & t234) /= 0 else '0';
-  t235 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
-  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t217 & t223 & t229 & t235) /= 0 else '0';
-  t236 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
-  t237 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
-  t238 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
-  t239 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
-  t240 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
-  t241 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
-  t242 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
-  t243 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
-  t244 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
-  t245 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
-  t246 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
-  t247 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
-  t248 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
-  t249 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
-  t250 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
-  t251 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
-  t252 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
-  t253 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
-  t254 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
-  t255 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
-  t256 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
-  t257 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
-  t258 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
-  t259 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
-  t260 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
-  t261 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
-  t262 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
-  t263 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
-  t264 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
-  t265 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
-  t266 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
-  t267 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
-  t268 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
-  t269 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
-  t270 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
-  t271 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
-  t272 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
-  t273 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
-  t274 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
-  t275 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
-  t276 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
-  t277 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
-  t278 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
-  t279 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
-  t280 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
-  t281 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
-  t282 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
-  t283 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
-  t284 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
-  t285 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
-  t286 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
-  t287 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
-  t288 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
-  t289 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
-  t290 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
-  t291 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
-  t292 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
-  t293 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
-  t294 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
-  t295 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
-  t296 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
-  t297 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
-  t298 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
-  t299 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
-  t300 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
-  t301 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
-  t302 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
-  t303 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
-  t304 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
-  t305 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
-  t306 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
-  t307 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
-  t308 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
-  t309 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
-  t310 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
-  t311 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
-  t312 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
-  t313 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
-  t314 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
-  t315 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
-  t316 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
-  t317 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
-  t318 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
-  t319 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
-  t320 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
-  t321 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
-  t322 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
-  t323 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
-  t324 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
-  t325 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
-  t326 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
-  t327 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
-  t328 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
-  t329 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
-  t330 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
-  t331 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
-  t332 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
-  t333 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
-  t334 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
-  t335 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
-  t336 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
-  t337 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
-  t338 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
-  t339 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
-  t340 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
-  t341 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
-  t342 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
-  t343 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
-  t344 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
-  t345 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
-  t346 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
-  t347 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
-  t348 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
-  t349 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
-  t350 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
-  t351 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
-  t352 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
-  t353 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
-  t354 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
-  t355 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
-  t356 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
-  t357 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
-  t358 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
-  t359 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
-  t360 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
-  t361 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
-  t362 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
-  t363 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
-  t364 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
-  t365 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
-  t366 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
-  t367 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
-  t368 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
-  t369 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
-  t370 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
-  t371 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
-  t372 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
-  t373 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
-  t374 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
-  t375 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
-  t376 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
-  t377 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
-  t378 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
-  t379 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
-  t380 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
-  t381 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
-  t382 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
-  t383 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
-  t384 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
-  t385 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
-  t386 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
-  t387 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
-  t388 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
-  t389 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
-  t390 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
-  t391 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
-  t392 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
-  t393 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
-  t394 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
-  t395 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
-  t396 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
-  t397 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
-  t398 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
-  t399 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
-  t400 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
-  t401 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
-  t402 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
-  t403 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
-  t404 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
-  t405 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
-  t406 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
-  t407 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
-  t408 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
-  t409 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
-  t410 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
-  t411 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
-  t412 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
-  t6 <= '1' when unsigned'(t188 & t189 & t190 & t191 & t192 & t193 & t194 & t195 & t196 & t197 &
-        t198 & t199 & t200 & t201 & t202 & t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 &
-        t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 & t219 & t220 & t221 & t222 & t223 &
-        t224 & t225 & t226 & t227 & t228 & t229 & t230 & t231 & t232 & t233 & t234 & t235 & t236 &
-        t237 & t238 & t239 & t240 & t241 & t242 & t243 & t244 & t245 & t246 & t321 & t320 & t319 &
-        t318 & t317 & t316 & t314 & t313 & t312 & t311 & t310 & t309 & t308 & t307 & t306 & t305 &
-        t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 & t292 & t291 & t290 &
-        t289 & t288 & t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 & t278 & t277 & t276 &
-        t275 & t274 & t273 & t272 & t270 & t269 & t268 & t267 & t266 & t265 & t264 & t263 & t262 &
-        t261 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 & t250 & t412 & t411 &
-        t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t401 & t400 & t399 & t398 & t397 &
-        t396 & t395 & t394 & t393 & t392 & t390 & t389 & t388 & t387 & t386 & t385 & t384 & t383 &
-        t382 & t381 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 & t371 & t370 & t368 &
-        t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t357 & t356 & t355 & t354 &
-        t353 & t352 & t351 & t350 & t349 & t348 & t346 & t345 & t344 & t343 & t342 & t341 & t340 &
-        t339 & t338 & t337 & t335 & t334 & t333 & t332 & t331 & t330 & t329 & t328 & t327 & t326 &
-        t324 & t323 & t322 & t315 & t304 & t293 & t282 & t271 & t260 & t249 & t402 & t391 & t380 &
-        t369 & t358 & t347 & t336 & t325 & t248 & t247) /= 0 else '0';
-  coproc_rp_en <= t6 when t37 = '1' else '0';
-  t413 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
-  t414 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
-  t415 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
-  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t413 & t414 & t415) /= 0 else '0';
-  t416 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
-  t417 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
-  t418 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
-  t419 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
-  t420 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
-  t421 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
-  t422 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
-  t423 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
-  t424 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
-  t425 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
-  t426 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
-  t427 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
-  t428 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
-  t429 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
-  t430 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
-  t431 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
-  t432 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
-  t433 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
-  t434 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
-  t435 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
-  t436 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
-  t437 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
-  t438 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
-  t439 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
-  t440 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
-  t441 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
-  t442 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
-  t443 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
-  t444 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
-  t445 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
-  t446 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
-  t447 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
-  t448 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
-  t449 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
-  t450 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
-  t451 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
-  t452 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
-  t453 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
-  t454 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
-  t455 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
-  t456 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
-  t457 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
-  t458 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
-  t459 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
-  t460 <= '1' when bridge_access_addr = 0 else '0';
-  t5 <= '1' when unsigned'(t166 & t167 & t168 & t169 & t170 & t171 & t172 & t173 & t174 & t175 &
-        t176 & t177 & t178 & t179 & t180 & t181 & t182 & t183 & t184 & t413 & t414 & t415 & t416 &
-        t417 & t418 & t419 & t420 & t421 & t422 & t423 & t424 & t425 & t426 & t427 & t428 & t429 &
-        t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 & t438 & t439 & t440 & t441 & t442 &
-        t443 & t444 & t445 & t446 & t447 & t448 & t449 & t450 & t451 & t452 & t453 & t454 & t455 &
-        t456 & t457 & t458 & t459 & t460 & t186 & t188 & t189 & t190 & t191 & t192 & t193 & t194 &
-        t195 & t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 & t204 & t205 & t206 & t207 &
-        t208 & t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 & t219 & t220 &
-        t221 & t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 & t230 & t231 & t232 & t233 &
-        t234 & t235 & t236 & t237 & t238 & t239 & t240 & t241 & t242 & t243 & t244 & t245 & t246 &
-        t321 & t320 & t319 & t318 & t317 & t316 & t314 & t313 & t312 & t311 & t310 & t309 & t308 &
-        t307 & t306 & t305 & t303 & t302 & t301 & t300 & t299 & t298 & t297 & t296 & t295 & t294 &
-        t292 & t291 & t290 & t289 & t288 & t287 & t286 & t285 & t284 & t283 & t281 & t280 & t279 &
-        t278 & t277 & t276 & t275 & t274 & t273 & t272 & t270 & t269 & t268 & t267 & t266 & t265 &
-        t264 & t263 & t262 & t261 & t259 & t258 & t257 & t256 & t255 & t254 & t253 & t252 & t251 &
-        t250 & t412 & t411 & t410 & t409 & t408 & t407 & t406 & t405 & t404 & t403 & t401 & t400 &
-        t399 & t398 & t397 & t396 & t395 & t394 & t393 & t392 & t390 & t389 & t388 & t387 & t386 &
-        t385 & t384 & t383 & t382 & t381 & t379 & t378 & t377 & t376 & t375 & t374 & t373 & t372 &
-        t371 & t370 & t368 & t367 & t366 & t365 & t364 & t363 & t362 & t361 & t360 & t359 & t357 &
-        t356 & t355 & t354 & t353 & t352 & t351 & t350 & t349 & t348 & t346 & t345 & t344 & t343 &
-        t342 & t341 & t340 & t339 & t338 & t337 & t335 & t334 & t333 & t332 & t331 & t330 & t329 &
-        t328 & t327 & t326 & t324 & t323 & t322 & t315 & t304 & t293 & t282 & t271 & t260 & t249 &
-        t402 & t391 & t380 & t369 & t358 & t347 & t336 & t325 & t248 & t247) /= 0 else '0';
-  t462 <= '1' when t36 = '1' else coproc_bus_err;
-  t187 <= t462 when t5 = '1' else '1';
-  t461 <= t187 when t37 = '1' else t462;
-  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t461;
+  t183 <= '1' when bridge_access_addr = unsigned'("010001101") else '0';
+  t184 <= '1' when bridge_access_addr = unsigned'("010001100") else '0';
+  t185 <= '1' when bridge_access_addr = unsigned'("010001011") else '0';
+  t186 <= '1' when bridge_access_addr = unsigned'("010001010") else '0';
+  t187 <= '1' when bridge_access_addr = unsigned'("010001001") else '0';
+  t188 <= '1' when bridge_access_addr = unsigned'("010001000") else '0';
+  t189 <= '1' when bridge_access_addr = unsigned'("010000101") else '0';
+  t190 <= '1' when bridge_access_addr = unsigned'("010000100") else '0';
+  t191 <= '1' when bridge_access_addr = unsigned'("010000011") else '0';
+  t192 <= '1' when bridge_access_addr = unsigned'("010000010") else '0';
+  t193 <= '1' when bridge_access_addr = unsigned'("010000001") else '0';
+  coproc_rp_addr_reduce_or_13 <= '1' when unsigned'(t187 & t193) /= 0 else '0';
+  t194 <= '1' when bridge_access_addr = unsigned'("010000000") else '0';
+  t195 <= '1' when bridge_access_addr = unsigned'("001111101") else '0';
+  t196 <= '1' when bridge_access_addr = unsigned'("001111100") else '0';
+  t197 <= '1' when bridge_access_addr = unsigned'("001111011") else '0';
+  t198 <= '1' when bridge_access_addr = unsigned'("001111010") else '0';
+  t199 <= '1' when bridge_access_addr = unsigned'("001111001") else '0';
+  t200 <= '1' when bridge_access_addr = unsigned'("001111000") else '0';
+  t201 <= '1' when bridge_access_addr = unsigned'("001110101") else '0';
+  t202 <= '1' when bridge_access_addr = unsigned'("001110100") else '0';
+  t203 <= '1' when bridge_access_addr = unsigned'("001110011") else '0';
+  t204 <= '1' when bridge_access_addr = unsigned'("001110010") else '0';
+  t205 <= '1' when bridge_access_addr = unsigned'("001110001") else '0';
+  coproc_rp_addr_reduce_or_6 <= '1' when unsigned'(t199 & t205) /= 0 else '0';
+  t206 <= '1' when bridge_access_addr = unsigned'("001110000") else '0';
+  coproc_rp_addr_reduce_or_12 <= '1' when unsigned'(t188 & t194 & t200 & t206) /= 0 else '0';
+  t207 <= '1' when bridge_access_addr = unsigned'("001101101") else '0';
+  t208 <= '1' when bridge_access_addr = unsigned'("001101100") else '0';
+  coproc_rp_addr_reduce_or_9 <= '1' when unsigned'(t196 & t208) /= 0 else '0';
+  t209 <= '1' when bridge_access_addr = unsigned'("001101011") else '0';
+  coproc_rp_addr_reduce_or_4 <= '1' when unsigned'(t203 & t209) /= 0 else '0';
+  t210 <= '1' when bridge_access_addr = unsigned'("001101010") else '0';
+  t211 <= '1' when bridge_access_addr = unsigned'("001101001") else '0';
+  t212 <= '1' when bridge_access_addr = unsigned'("001101000") else '0';
+  t213 <= '1' when bridge_access_addr = unsigned'("001100101") else '0';
+  t214 <= '1' when bridge_access_addr = unsigned'("001100100") else '0';
+  coproc_rp_addr_reduce_or_5 <= '1' when unsigned'(t202 & t214) /= 0 else '0';
+  t215 <= '1' when bridge_access_addr = unsigned'("001100011") else '0';
+  coproc_rp_addr_reduce_or_8 <= '1' when unsigned'(t197 & t215) /= 0 else '0';
+  t216 <= '1' when bridge_access_addr = unsigned'("001100010") else '0';
+  coproc_rp_addr_reduce_or_14 <= '1' when unsigned'(t186 & t192 & t210 & t216) /= 0 else '0';
+  t217 <= '1' when bridge_access_addr = unsigned'("001100001") else '0';
+  coproc_rp_addr_reduce_or_3 <= '1' when unsigned'(t211 & t217) /= 0 else '0';
+  t218 <= '1' when bridge_access_addr = unsigned'("001100000") else '0';
+  t219 <= '1' when bridge_access_addr = unsigned'("001011101") else '0';
+  t220 <= '1' when bridge_access_addr = unsigned'("001011100") else '0';
+  coproc_rp_addr_reduce_or_16 <= '1' when unsigned'(t184 & t220) /= 0 else '0';
+  t221 <= '1' when bridge_access_addr = unsigned'("001011011") else '0';
+  coproc_rp_addr_reduce_or_10 <= '1' when unsigned'(t191 & t221) /= 0 else '0';
+  t222 <= '1' when bridge_access_addr = unsigned'("001011010") else '0';
+  t223 <= '1' when bridge_access_addr = unsigned'("001011001") else '0';
+  t224 <= '1' when bridge_access_addr = unsigned'("001011000") else '0';
+  t225 <= '1' when bridge_access_addr = unsigned'("001010101") else '0';
+  t226 <= '1' when bridge_access_addr = unsigned'("001010100") else '0';
+  coproc_rp_addr_reduce_or_11 <= '1' when unsigned'(t190 & t226) /= 0 else '0';
+  t227 <= '1' when bridge_access_addr = unsigned'("001010011") else '0';
+  coproc_rp_addr_reduce_or_15 <= '1' when unsigned'(t185 & t227) /= 0 else '0';
+  t228 <= '1' when bridge_access_addr = unsigned'("001010010") else '0';
+  coproc_rp_addr_reduce_or_7 <= '1' when unsigned'(t198 & t204 & t222 & t228) /= 0 else '0';
+  t229 <= '1' when bridge_access_addr = unsigned'("001010001") else '0';
+  coproc_rp_addr_reduce_or <= '1' when unsigned'(t223 & t229) /= 0 else '0';
+  t230 <= '1' when bridge_access_addr = unsigned'("001010000") else '0';
+  coproc_rp_addr_reduce_or_2 <= '1' when unsigned'(t212 & t218 & t224 & t230) /= 0 else '0';
+  t231 <= '1' when bridge_access_addr = unsigned'("001001010") else '0';
+  t232 <= '1' when bridge_access_addr = unsigned'("001001001") else '0';
+  t233 <= '1' when bridge_access_addr = unsigned'("001001000") else '0';
+  t234 <= '1' when bridge_access_addr = unsigned'("001000111") else '0';
+  t235 <= '1' when bridge_access_addr = unsigned'("001000110") else '0';
+  t236 <= '1' when bridge_access_addr = unsigned'("001000101") else '0';
+  t237 <= '1' when bridge_access_addr = unsigned'("001000100") else '0';
+  t238 <= '1' when bridge_access_addr = unsigned'("001000011") else '0';
+  t239 <= '1' when bridge_access_addr = unsigned'("001000010") else '0';
+  t240 <= '1' when bridge_access_addr = unsigned'("001000001") else '0';
+  t241 <= '1' when bridge_access_addr = unsigned'("001000000") else '0';
+  t242 <= '1' when bridge_access_addr = unsigned'("100011111") else '0';
+  t243 <= '1' when bridge_access_addr = unsigned'("100100000") else '0';
+  t244 <= '1' when bridge_access_addr = unsigned'("100101001") else '0';
+  t245 <= '1' when bridge_access_addr = unsigned'("110000011") else '0';
+  t246 <= '1' when bridge_access_addr = unsigned'("110000100") else '0';
+  t247 <= '1' when bridge_access_addr = unsigned'("110000101") else '0';
+  t248 <= '1' when bridge_access_addr = unsigned'("110000110") else '0';
+  t249 <= '1' when bridge_access_addr = unsigned'("110000111") else '0';
+  t250 <= '1' when bridge_access_addr = unsigned'("110001000") else '0';
+  t251 <= '1' when bridge_access_addr = unsigned'("110001001") else '0';
+  t252 <= '1' when bridge_access_addr = unsigned'("110001010") else '0';
+  t253 <= '1' when bridge_access_addr = unsigned'("110001011") else '0';
+  t254 <= '1' when bridge_access_addr = unsigned'("110001100") else '0';
+  t255 <= '1' when bridge_access_addr = unsigned'("100101010") else '0';
+  t256 <= '1' when bridge_access_addr = unsigned'("110001101") else '0';
+  t257 <= '1' when bridge_access_addr = unsigned'("110001110") else '0';
+  t258 <= '1' when bridge_access_addr = unsigned'("110001111") else '0';
+  t259 <= '1' when bridge_access_addr = unsigned'("110010000") else '0';
+  t260 <= '1' when bridge_access_addr = unsigned'("110010001") else '0';
+  t261 <= '1' when bridge_access_addr = unsigned'("110010010") else '0';
+  t262 <= '1' when bridge_access_addr = unsigned'("110010011") else '0';
+  t263 <= '1' when bridge_access_addr = unsigned'("110010100") else '0';
+  t264 <= '1' when bridge_access_addr = unsigned'("110010101") else '0';
+  t265 <= '1' when bridge_access_addr = unsigned'("110010110") else '0';
+  t266 <= '1' when bridge_access_addr = unsigned'("100101011") else '0';
+  t267 <= '1' when bridge_access_addr = unsigned'("110010111") else '0';
+  t268 <= '1' when bridge_access_addr = unsigned'("110011000") else '0';
+  t269 <= '1' when bridge_access_addr = unsigned'("110011001") else '0';
+  t270 <= '1' when bridge_access_addr = unsigned'("110011010") else '0';
+  t271 <= '1' when bridge_access_addr = unsigned'("110011011") else '0';
+  t272 <= '1' when bridge_access_addr = unsigned'("110011100") else '0';
+  t273 <= '1' when bridge_access_addr = unsigned'("110011101") else '0';
+  t274 <= '1' when bridge_access_addr = unsigned'("110011110") else '0';
+  t275 <= '1' when bridge_access_addr = unsigned'("110011111") else '0';
+  t276 <= '1' when bridge_access_addr = unsigned'("110100000") else '0';
+  t277 <= '1' when bridge_access_addr = unsigned'("100101100") else '0';
+  t278 <= '1' when bridge_access_addr = unsigned'("110100001") else '0';
+  t279 <= '1' when bridge_access_addr = unsigned'("110100010") else '0';
+  t280 <= '1' when bridge_access_addr = unsigned'("110100011") else '0';
+  t281 <= '1' when bridge_access_addr = unsigned'("110100100") else '0';
+  t282 <= '1' when bridge_access_addr = unsigned'("110100101") else '0';
+  t283 <= '1' when bridge_access_addr = unsigned'("110100110") else '0';
+  t284 <= '1' when bridge_access_addr = unsigned'("110100111") else '0';
+  t285 <= '1' when bridge_access_addr = unsigned'("110101000") else '0';
+  t286 <= '1' when bridge_access_addr = unsigned'("110101001") else '0';
+  t287 <= '1' when bridge_access_addr = unsigned'("110101010") else '0';
+  t288 <= '1' when bridge_access_addr = unsigned'("100101101") else '0';
+  t289 <= '1' when bridge_access_addr = unsigned'("110101011") else '0';
+  t290 <= '1' when bridge_access_addr = unsigned'("110101100") else '0';
+  t291 <= '1' when bridge_access_addr = unsigned'("110101101") else '0';
+  t292 <= '1' when bridge_access_addr = unsigned'("110101110") else '0';
+  t293 <= '1' when bridge_access_addr = unsigned'("110101111") else '0';
+  t294 <= '1' when bridge_access_addr = unsigned'("110110000") else '0';
+  t295 <= '1' when bridge_access_addr = unsigned'("110110001") else '0';
+  t296 <= '1' when bridge_access_addr = unsigned'("110110010") else '0';
+  t297 <= '1' when bridge_access_addr = unsigned'("110110011") else '0';
+  t298 <= '1' when bridge_access_addr = unsigned'("110110100") else '0';
+  t299 <= '1' when bridge_access_addr = unsigned'("100101110") else '0';
+  t300 <= '1' when bridge_access_addr = unsigned'("110110101") else '0';
+  t301 <= '1' when bridge_access_addr = unsigned'("110110110") else '0';
+  t302 <= '1' when bridge_access_addr = unsigned'("110110111") else '0';
+  t303 <= '1' when bridge_access_addr = unsigned'("110111000") else '0';
+  t304 <= '1' when bridge_access_addr = unsigned'("110111001") else '0';
+  t305 <= '1' when bridge_access_addr = unsigned'("110111010") else '0';
+  t306 <= '1' when bridge_access_addr = unsigned'("110111011") else '0';
+  t307 <= '1' when bridge_access_addr = unsigned'("110111100") else '0';
+  t308 <= '1' when bridge_access_addr = unsigned'("110111101") else '0';
+  t309 <= '1' when bridge_access_addr = unsigned'("110111110") else '0';
+  t310 <= '1' when bridge_access_addr = unsigned'("100101111") else '0';
+  t311 <= '1' when bridge_access_addr = unsigned'("110111111") else '0';
+  t312 <= '1' when bridge_access_addr = unsigned'("111000000") else '0';
+  t313 <= '1' when bridge_access_addr = unsigned'("111000001") else '0';
+  t314 <= '1' when bridge_access_addr = unsigned'("111000010") else '0';
+  t315 <= '1' when bridge_access_addr = unsigned'("111000011") else '0';
+  t316 <= '1' when bridge_access_addr = unsigned'("111000100") else '0';
+  t317 <= '1' when bridge_access_addr = unsigned'("100110000") else '0';
+  t318 <= '1' when bridge_access_addr = unsigned'("100110001") else '0';
+  t319 <= '1' when bridge_access_addr = unsigned'("100110010") else '0';
+  t320 <= '1' when bridge_access_addr = unsigned'("100100001") else '0';
+  t321 <= '1' when bridge_access_addr = unsigned'("100110011") else '0';
+  t322 <= '1' when bridge_access_addr = unsigned'("100110100") else '0';
+  t323 <= '1' when bridge_access_addr = unsigned'("100110101") else '0';
+  t324 <= '1' when bridge_access_addr = unsigned'("100110110") else '0';
+  t325 <= '1' when bridge_access_addr = unsigned'("100110111") else '0';
+  t326 <= '1' when bridge_access_addr = unsigned'("100111000") else '0';
+  t327 <= '1' when bridge_access_addr = unsigned'("100111001") else '0';
+  t328 <= '1' when bridge_access_addr = unsigned'("100111010") else '0';
+  t329 <= '1' when bridge_access_addr = unsigned'("100111011") else '0';
+  t330 <= '1' when bridge_access_addr = unsigned'("100111100") else '0';
+  t331 <= '1' when bridge_access_addr = unsigned'("100100010") else '0';
+  t332 <= '1' when bridge_access_addr = unsigned'("100111101") else '0';
+  t333 <= '1' when bridge_access_addr = unsigned'("100111110") else '0';
+  t334 <= '1' when bridge_access_addr = unsigned'("100111111") else '0';
+  t335 <= '1' when bridge_access_addr = unsigned'("101000000") else '0';
+  t336 <= '1' when bridge_access_addr = unsigned'("101000001") else '0';
+  t337 <= '1' when bridge_access_addr = unsigned'("101000010") else '0';
+  t338 <= '1' when bridge_access_addr = unsigned'("101000011") else '0';
+  t339 <= '1' when bridge_access_addr = unsigned'("101000100") else '0';
+  t340 <= '1' when bridge_access_addr = unsigned'("101000101") else '0';
+  t341 <= '1' when bridge_access_addr = unsigned'("101000110") else '0';
+  t342 <= '1' when bridge_access_addr = unsigned'("100100011") else '0';
+  t343 <= '1' when bridge_access_addr = unsigned'("101000111") else '0';
+  t344 <= '1' when bridge_access_addr = unsigned'("101001000") else '0';
+  t345 <= '1' when bridge_access_addr = unsigned'("101001001") else '0';
+  t346 <= '1' when bridge_access_addr = unsigned'("101001010") else '0';
+  t347 <= '1' when bridge_access_addr = unsigned'("101001011") else '0';
+  t348 <= '1' when bridge_access_addr = unsigned'("101001100") else '0';
+  t349 <= '1' when bridge_access_addr = unsigned'("101001101") else '0';
+  t350 <= '1' when bridge_access_addr = unsigned'("101001110") else '0';
+  t351 <= '1' when bridge_access_addr = unsigned'("101001111") else '0';
+  t352 <= '1' when bridge_access_addr = unsigned'("101010000") else '0';
+  t353 <= '1' when bridge_access_addr = unsigned'("100100100") else '0';
+  t354 <= '1' when bridge_access_addr = unsigned'("101010001") else '0';
+  t355 <= '1' when bridge_access_addr = unsigned'("101010010") else '0';
+  t356 <= '1' when bridge_access_addr = unsigned'("101010011") else '0';
+  t357 <= '1' when bridge_access_addr = unsigned'("101010100") else '0';
+  t358 <= '1' when bridge_access_addr = unsigned'("101010101") else '0';
+  t359 <= '1' when bridge_access_addr = unsigned'("101010110") else '0';
+  t360 <= '1' when bridge_access_addr = unsigned'("101010111") else '0';
+  t361 <= '1' when bridge_access_addr = unsigned'("101011000") else '0';
+  t362 <= '1' when bridge_access_addr = unsigned'("101011001") else '0';
+  t363 <= '1' when bridge_access_addr = unsigned'("101011010") else '0';
+  t364 <= '1' when bridge_access_addr = unsigned'("100100101") else '0';
+  t365 <= '1' when bridge_access_addr = unsigned'("101011011") else '0';
+  t366 <= '1' when bridge_access_addr = unsigned'("101011100") else '0';
+  t367 <= '1' when bridge_access_addr = unsigned'("101011101") else '0';
+  t368 <= '1' when bridge_access_addr = unsigned'("101011110") else '0';
+  t369 <= '1' when bridge_access_addr = unsigned'("101011111") else '0';
+  t370 <= '1' when bridge_access_addr = unsigned'("101100000") else '0';
+  t371 <= '1' when bridge_access_addr = unsigned'("101100001") else '0';
+  t372 <= '1' when bridge_access_addr = unsigned'("101100010") else '0';
+  t373 <= '1' when bridge_access_addr = unsigned'("101100011") else '0';
+  t374 <= '1' when bridge_access_addr = unsigned'("101100100") else '0';
+  t375 <= '1' when bridge_access_addr = unsigned'("100100110") else '0';
+  t376 <= '1' when bridge_access_addr = unsigned'("101100101") else '0';
+  t377 <= '1' when bridge_access_addr = unsigned'("101100110") else '0';
+  t378 <= '1' when bridge_access_addr = unsigned'("101100111") else '0';
+  t379 <= '1' when bridge_access_addr = unsigned'("101101000") else '0';
+  t380 <= '1' when bridge_access_addr = unsigned'("101101001") else '0';
+  t381 <= '1' when bridge_access_addr = unsigned'("101101010") else '0';
+  t382 <= '1' when bridge_access_addr = unsigned'("101101011") else '0';
+  t383 <= '1' when bridge_access_addr = unsigned'("101101100") else '0';
+  t384 <= '1' when bridge_access_addr = unsigned'("101101101") else '0';
+  t385 <= '1' when bridge_access_addr = unsigned'("101101110") else '0';
+  t386 <= '1' when bridge_access_addr = unsigned'("100100111") else '0';
+  t387 <= '1' when bridge_access_addr = unsigned'("101101111") else '0';
+  t388 <= '1' when bridge_access_addr = unsigned'("101110000") else '0';
+  t389 <= '1' when bridge_access_addr = unsigned'("101110001") else '0';
+  t390 <= '1' when bridge_access_addr = unsigned'("101110010") else '0';
+  t391 <= '1' when bridge_access_addr = unsigned'("101110011") else '0';
+  t392 <= '1' when bridge_access_addr = unsigned'("101110100") else '0';
+  t393 <= '1' when bridge_access_addr = unsigned'("101110101") else '0';
+  t394 <= '1' when bridge_access_addr = unsigned'("101110110") else '0';
+  t395 <= '1' when bridge_access_addr = unsigned'("101110111") else '0';
+  t396 <= '1' when bridge_access_addr = unsigned'("101111000") else '0';
+  t397 <= '1' when bridge_access_addr = unsigned'("100101000") else '0';
+  t398 <= '1' when bridge_access_addr = unsigned'("101111001") else '0';
+  t399 <= '1' when bridge_access_addr = unsigned'("101111010") else '0';
+  t400 <= '1' when bridge_access_addr = unsigned'("101111011") else '0';
+  t401 <= '1' when bridge_access_addr = unsigned'("101111100") else '0';
+  t402 <= '1' when bridge_access_addr = unsigned'("101111101") else '0';
+  t403 <= '1' when bridge_access_addr = unsigned'("101111110") else '0';
+  t404 <= '1' when bridge_access_addr = unsigned'("101111111") else '0';
+  t405 <= '1' when bridge_access_addr = unsigned'("110000000") else '0';
+  t406 <= '1' when bridge_access_addr = unsigned'("110000001") else '0';
+  t407 <= '1' when bridge_access_addr = unsigned'("110000010") else '0';
+  t6 <= '1' when unsigned'(t183 & t184 & t185 & t186 & t187 & t188 & t189 & t190 & t191 & t192 &
+        t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 & t202 & t203 & t204 & t205 &
+        t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t214 & t215 & t216 & t217 & t218 &
+        t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 & t227 & t228 & t229 & t230 & t231 &
+        t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 & t240 & t241 & t316 & t315 & t314 &
+        t313 & t312 & t311 & t309 & t308 & t307 & t306 & t305 & t304 & t303 & t302 & t301 & t300 &
+        t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 & t287 & t286 & t285 &
+        t284 & t283 & t282 & t281 & t280 & t279 & t278 & t276 & t275 & t274 & t273 & t272 & t271 &
+        t270 & t269 & t268 & t267 & t265 & t264 & t263 & t262 & t261 & t260 & t259 & t258 & t257 &
+        t256 & t254 & t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 & t245 & t407 & t406 &
+        t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t396 & t395 & t394 & t393 & t392 &
+        t391 & t390 & t389 & t388 & t387 & t385 & t384 & t383 & t382 & t381 & t380 & t379 & t378 &
+        t377 & t376 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 & t366 & t365 & t363 &
+        t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t352 & t351 & t350 & t349 &
+        t348 & t347 & t346 & t345 & t344 & t343 & t341 & t340 & t339 & t338 & t337 & t336 & t335 &
+        t334 & t333 & t332 & t330 & t329 & t328 & t327 & t326 & t325 & t324 & t323 & t322 & t321 &
+        t319 & t318 & t317 & t310 & t299 & t288 & t277 & t266 & t255 & t244 & t397 & t386 & t375 &
+        t364 & t353 & t342 & t331 & t320 & t243 & t242) /= 0 else '0';
+  coproc_rp_en <= t6 when t46 = '1' else '0';
+  t408 <= '1' when bridge_access_addr = unsigned'("100011110") else '0';
+  t409 <= '1' when bridge_access_addr = unsigned'("100011101") else '0';
+  t410 <= '1' when bridge_access_addr = unsigned'("100011100") else '0';
+  coproc_gdb_reg_reduce_or <= '1' when unsigned'(t408 & t409 & t410) /= 0 else '0';
+  t411 <= '1' when bridge_access_addr = unsigned'("100011011") else '0';
+  t412 <= '1' when bridge_access_addr = unsigned'("100011010") else '0';
+  t413 <= '1' when bridge_access_addr = unsigned'("100011001") else '0';
+  t414 <= '1' when bridge_access_addr = unsigned'("100011000") else '0';
+  t415 <= '1' when bridge_access_addr = unsigned'("100010111") else '0';
+  t416 <= '1' when bridge_access_addr = unsigned'("100010110") else '0';
+  t417 <= '1' when bridge_access_addr = unsigned'("100010101") else '0';
+  t418 <= '1' when bridge_access_addr = unsigned'("100010100") else '0';
+  t419 <= '1' when bridge_access_addr = unsigned'("100010011") else '0';
+  t420 <= '1' when bridge_access_addr = unsigned'("100010010") else '0';
+  t421 <= '1' when bridge_access_addr = unsigned'("100010001") else '0';
+  t422 <= '1' when bridge_access_addr = unsigned'("100010000") else '0';
+  t423 <= '1' when bridge_access_addr = unsigned'("100001111") else '0';
+  t424 <= '1' when bridge_access_addr = unsigned'("100001110") else '0';
+  t425 <= '1' when bridge_access_addr = unsigned'("100001101") else '0';
+  t426 <= '1' when bridge_access_addr = unsigned'("100001100") else '0';
+  t427 <= '1' when bridge_access_addr = unsigned'("100001011") else '0';
+  t428 <= '1' when bridge_access_addr = unsigned'("100001010") else '0';
+  t429 <= '1' when bridge_access_addr = unsigned'("100001001") else '0';
+  t430 <= '1' when bridge_access_addr = unsigned'("100001000") else '0';
+  t431 <= '1' when bridge_access_addr = unsigned'("100000111") else '0';
+  t432 <= '1' when bridge_access_addr = unsigned'("100000110") else '0';
+  t433 <= '1' when bridge_access_addr = unsigned'("100000101") else '0';
+  t434 <= '1' when bridge_access_addr = unsigned'("100000100") else '0';
+  t435 <= '1' when bridge_access_addr = unsigned'("100000011") else '0';
+  t436 <= '1' when bridge_access_addr = unsigned'("100000010") else '0';
+  t437 <= '1' when bridge_access_addr = unsigned'("100000001") else '0';
+  t438 <= '1' when bridge_access_addr = unsigned'("100000000") else '0';
+  t439 <= '1' when bridge_access_addr = unsigned'("000110101") else '0';
+  t440 <= '1' when bridge_access_addr = unsigned'("000110100") else '0';
+  t441 <= '1' when bridge_access_addr = unsigned'("000110011") else '0';
+  t442 <= '1' when bridge_access_addr = unsigned'("000110010") else '0';
+  t443 <= '1' when bridge_access_addr = unsigned'("000110001") else '0';
+  t444 <= '1' when bridge_access_addr = unsigned'("000110000") else '0';
+  t445 <= '1' when bridge_access_addr = unsigned'("000111001") else '0';
+  t446 <= '1' when bridge_access_addr = unsigned'("000111000") else '0';
+  t447 <= '1' when bridge_access_addr = unsigned'("000110111") else '0';
+  t448 <= '1' when bridge_access_addr = unsigned'("000110110") else '0';
+  t449 <= '1' when bridge_access_addr = unsigned'("000000111") else '0';
+  t450 <= '1' when bridge_access_addr = unsigned'("000000110") else '0';
+  t451 <= '1' when bridge_access_addr = unsigned'("000000101") else '0';
+  t452 <= '1' when bridge_access_addr = unsigned'("000000011") else '0';
+  t453 <= '1' when bridge_access_addr = unsigned'("000000010") else '0';
+  t454 <= '1' when bridge_access_addr = unsigned'("000000001") else '0';
+  t455 <= '1' when bridge_access_addr = 0 else '0';
+  t5 <= '1' when unsigned'(t161 & t162 & t163 & t164 & t165 & t166 & t167 & t168 & t169 & t170 &
+        t171 & t172 & t173 & t174 & t175 & t176 & t177 & t178 & t179 & t408 & t409 & t410 & t411 &
+        t412 & t413 & t414 & t415 & t416 & t417 & t418 & t419 & t420 & t421 & t422 & t423 & t424 &
+        t425 & t426 & t427 & t428 & t429 & t430 & t431 & t432 & t433 & t434 & t435 & t436 & t437 &
+        t438 & t439 & t440 & t441 & t442 & t443 & t444 & t445 & t446 & t447 & t448 & t449 & t450 &
+        t451 & t452 & t453 & t454 & t455 & t181 & t183 & t184 & t185 & t186 & t187 & t188 & t189 &
+        t190 & t191 & t192 & t193 & t194 & t195 & t196 & t197 & t198 & t199 & t200 & t201 & t202 &
+        t203 & t204 & t205 & t206 & t207 & t208 & t209 & t210 & t211 & t212 & t213 & t214 & t215 &
+        t216 & t217 & t218 & t219 & t220 & t221 & t222 & t223 & t224 & t225 & t226 & t227 & t228 &
+        t229 & t230 & t231 & t232 & t233 & t234 & t235 & t236 & t237 & t238 & t239 & t240 & t241 &
+        t316 & t315 & t314 & t313 & t312 & t311 & t309 & t308 & t307 & t306 & t305 & t304 & t303 &
+        t302 & t301 & t300 & t298 & t297 & t296 & t295 & t294 & t293 & t292 & t291 & t290 & t289 &
+        t287 & t286 & t285 & t284 & t283 & t282 & t281 & t280 & t279 & t278 & t276 & t275 & t274 &
+        t273 & t272 & t271 & t270 & t269 & t268 & t267 & t265 & t264 & t263 & t262 & t261 & t260 &
+        t259 & t258 & t257 & t256 & t254 & t253 & t252 & t251 & t250 & t249 & t248 & t247 & t246 &
+        t245 & t407 & t406 & t405 & t404 & t403 & t402 & t401 & t400 & t399 & t398 & t396 & t395 &
+        t394 & t393 & t392 & t391 & t390 & t389 & t388 & t387 & t385 & t384 & t383 & t382 & t381 &
+        t380 & t379 & t378 & t377 & t376 & t374 & t373 & t372 & t371 & t370 & t369 & t368 & t367 &
+        t366 & t365 & t363 & t362 & t361 & t360 & t359 & t358 & t357 & t356 & t355 & t354 & t352 &
+        t351 & t350 & t349 & t348 & t347 & t346 & t345 & t344 & t343 & t341 & t340 & t339 & t338 &
+        t337 & t336 & t335 & t334 & t333 & t332 & t330 & t329 & t328 & t327 & t326 & t325 & t324 &
+        t323 & t322 & t321 & t319 & t318 & t317 & t310 & t299 & t288 & t277 & t266 & t255 & t244 &
+        t397 & t386 & t375 & t364 & t353 & t342 & t331 & t320 & t243 & t242) /= 0 else '0';
+  t457 <= '1' when t42 = '1' else coproc_bus_err;
+  t182 <= t457 when t5 = '1' else '1';
+  t456 <= t182 when t46 = '1' else t457;
+  coproc_bus_err_mux <= '0' when bridge_access_data(1) = '1' else t456;
   with bridge_access_addr select coproc_bus_err_pmux <=
-      t461 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
+      t456 when "000001001" | "000001000" | "000010000" | "000010001" | "000010010" | "000010011" | "000010100" | "000010101" | "000010110" | "000010111" | "000011000" | "000011001" | "000011010" | "000011011" | "000011100" | "000011101" | "000011110" | "000011111" | "000100000" | "000100001",
       coproc_bus_err_mux when "000000100",
       '1' when others;
-  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t39 = '1' else t461;
-  coproc_bus_err_next <= '1' when t40 = '1' else coproc_bus_err_mux_2;
-  t463 <= unsigned'("0000000000000000") when t36 = '1' else coproc_gdb_reg;
+  coproc_bus_err_mux_2 <= coproc_bus_err_pmux when t48 = '1' else t456;
+  coproc_bus_err_next <= '1' when t45 = '1' else coproc_bus_err_mux_2;
+  t458 <= unsigned'("0000000000000000") when t42 = '1' else coproc_gdb_reg;
   with bridge_access_addr select coproc_gdb_reg_pmux <=
-      t463 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
+      t458 when "100011111" | "100100000" | "100100001" | "100100010" | "100100011" | "100100100" | "100100101" | "100100110" | "100100111" | "100101000" | "100101001" | "100101010" | "100101011" | "100101100" | "100101101" | "100101110" | "100101111" | "100110000" | "100110001" | "100110010" | "100110011" | "100110100" | "100110101" | "100110110" | "100110111" | "100111000" | "100111001" | "100111010" | "100111011" | "100111100" | "100111101" | "100111110" | "100111111" | "101000000" | "101000001" | "101000010" | "101000011" | "101000100" | "101000101" | "101000110" | "101000111" | "101001000" | "101001001" | "101001010" | "101001011" | "101001100" | "101001101" | "101001110" | "101001111" | "101010000" | "101010001" | "101010010" | "101010011" | "101010100" | "101010101" | "101010110" | "101010111" | "101011000" | "101011001" | "101011010" | "101011011" | "101011100" | "101011101" | "101011110" | "101011111" | "101100000" | "101100001" | "101100010" | "101100011" | "101100100" | "101100101" | "101100110" | "101100111" | "101101000" | "101101001" | "101101010" | "101101011" | "101101100" | "101101101" | "101101110" | "101101111" | "101110000" | "101110001" | "101110010" | "101110011" | "101110100" | "101110101" | "101110110" | "101110111" | "101111000" | "101111001" | "101111010" | "101111011" | "101111100" | "101111101" | "101111110" | "101111111" | "110000000" | "110000001" | "110000010" | "110000011" | "110000100" | "110000101" | "110000110" | "110000111" | "110001000" | "110001001" | "110001010" | "110001011" | "110001100" | "110001101" | "110001110" | "110001111" | "110010000" | "110010001" | "110010010" | "110010011" | "110010100" | "110010101" | "110010110" | "110010111" | "110011000" | "110011001" | "110011010" | "110011011" | "110011100" | "110011101" | "110011110" | "110011111" | "110100000" | "110100001" | "110100010" | "110100011" | "110100100" | "110100101" | "110100110" | "110100111" | "110101000" | "110101001" | "110101010" | "110101011" | "110101100" | "110101101" | "110101110" | "110101111" | "110110000" | "110110001" | "110110010" | "110110011" | "110110100" | "110110101" | "110110110" | "110110111" | "110111000" | "110111001" | "110111010" | "110111011" | "110111100" | "110111101" | "110111110" | "110111111" | "111000000" | "111000001" | "111000010" | "111000011" | "111000100" | "001000000" | "001000001" | "001000010" | "001000011" | "001000100" | "001000101" | "001000110" | "001000111" | "001001000" | "001001001" | "001001010" | "001010000" | "001010001" | "001010010" | "001010011" | "001010100" | "001010101" | "001011000" | "001011001" | "001011010" | "001011011" | "001011100" | "001011101" | "001100000" | "001100001" | "001100010" | "001100011" | "001100100" | "001100101" | "001101000" | "001101001" | "001101010" | "001101011" | "001101100" | "001101101" | "001110000" | "001110001" | "001110010" | "001110011" | "001110100" | "001110101" | "001111000" | "001111001" | "001111010" | "001111011" | "001111100" | "001111101" | "010000000" | "010000001" | "010000010" | "010000011" | "010000100" | "010000101" | "010001000" | "010001001" | "010001010" | "010001011" | "010001100" | "010001101",
       unsigned'("0000000000000100") when "100011100" | "100011101" | "100011110",
       unsigned'("0011001001000100") when "100011011",
       unsigned'("1111100000000000") when "100011010",
@@ -6281,56 +6463,54 @@ begin
       unsigned'("0000000000000001") when "000000001",
       unsigned'("0001110000001101") when "000000000",
       unsigned'("0000000000000000") when others;
-  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t37 = '1' else t463;
-  t468 <= '1' when coproc_cm_state = 0 else '0';
-  coproc_cm_starting <= coproc_start_req when t468 = '1' else '0';
-  coproc_cycles_next <= unsigned'("0000000000000001") when t468 = '1' else coproc_cycles_add;
-  coproc_rf0_next <= coproc_rf0_mux when t468 = '1' else t164;
-  coproc_rf1_next <= coproc_rf1_mux when t468 = '1' else t163;
-  coproc_rf2_next <= coproc_rf2_mux when t468 = '1' else t160;
-  coproc_rf3_next <= coproc_rf3_mux when t468 = '1' else t159;
-  coproc_rf4_next <= coproc_rf4_mux when t468 = '1' else t157;
-  coproc_rf5_next <= coproc_rf5_mux when t468 = '1' else t156;
-  coproc_rf6_next <= coproc_rf6_mux when t468 = '1' else t155;
-  coproc_rf7_next <= coproc_rf7_mux when t468 = '1' else t153;
-  coproc_rf8_next <= coproc_rf8_mux when t468 = '1' else t152;
-  coproc_rf9_next <= coproc_rf9_mux when t468 = '1' else t151;
-  coproc_rf10_next <= coproc_rf10_mux when t468 = '1' else t150;
-  coproc_rf11_next <= coproc_rf11_mux when t468 = '1' else t146;
-  coproc_rf12_next <= coproc_rf12_mux when t468 = '1' else t145;
-  coproc_rf13_next <= coproc_rf13_mux when t468 = '1' else t142;
-  coproc_rf14_next <= coproc_rf14_mux when t468 = '1' else t140;
-  coproc_rf15_next <= coproc_rf15_mux when t468 = '1' else t138;
-  coproc_rf16_next <= coproc_rf16_mux when t468 = '1' else t136;
-  coproc_rf17_next <= coproc_rf17_mux when t468 = '1' else t134;
-  t7 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t468) /= 0 else '0';
-  t8 <= '1' when unsigned'(coproc_start_req & t468) /= unsigned'("01") else '0';
+  coproc_gdb_reg_next <= coproc_gdb_reg_pmux when t46 = '1' else t458;
+  t463 <= '1' when coproc_cm_state = 0 else '0';
+  coproc_cm_starting <= coproc_start_req when t463 = '1' else '0';
+  coproc_cycles_next <= unsigned'("0000000000000001") when t463 = '1' else coproc_cycles_add;
+  coproc_rf0_next <= coproc_rf0_mux when t463 = '1' else t159;
+  coproc_rf1_next <= coproc_rf1_mux when t463 = '1' else t158;
+  coproc_rf2_next <= coproc_rf2_mux when t463 = '1' else t155;
+  coproc_rf3_next <= coproc_rf3_mux when t463 = '1' else t154;
+  coproc_rf4_next <= coproc_rf4_mux when t463 = '1' else t152;
+  coproc_rf5_next <= coproc_rf5_mux when t463 = '1' else t151;
+  coproc_rf6_next <= coproc_rf6_mux when t463 = '1' else t150;
+  coproc_rf7_next <= coproc_rf7_mux when t463 = '1' else t148;
+  coproc_rf8_next <= coproc_rf8_mux when t463 = '1' else t147;
+  coproc_rf9_next <= coproc_rf9_mux when t463 = '1' else t146;
+  coproc_rf10_next <= coproc_rf10_mux when t463 = '1' else t145;
+  coproc_rf11_next <= coproc_rf11_mux when t463 = '1' else t141;
+  coproc_rf12_next <= coproc_rf12_mux when t463 = '1' else t140;
+  coproc_rf13_next <= coproc_rf13_mux when t463 = '1' else t137;
+  coproc_rf14_next <= coproc_rf14_mux when t463 = '1' else t135;
+  coproc_rf15_next <= coproc_rf15_mux when t463 = '1' else t133;
+  coproc_rf16_next <= coproc_rf16_mux when t463 = '1' else t131;
+  coproc_rf17_next <= coproc_rf17_mux when t463 = '1' else t129;
+  coproc_trace_row_next <= coproc_trace_row_mux when t463 = '1' else t128;
+  t7 <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run & t463) /= 0 else '0';
+  t8 <= '1' when unsigned'(coproc_start_req & t463) /= unsigned'("01") else '0';
   coproc_busy_reduce_and <= '1' when unsigned'(t7 & t8 & t9) = unsigned'("111") else '0';
-  t10 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t468) /= 0 else '0';
+  t10 <= '1' when unsigned'(coproc_flag_out_of_limits_next & t463) /= 0 else '0';
   coproc_flag_invalid_reduce_and <= '1' when unsigned'(t8 & t10 &
         coproc_flag_invalid_ne) = unsigned'("111") else '0';
   coproc_flag_out_of_limits_reduce_and <= '1' when unsigned'(t8 & t10 & t11 &
         coproc_flag_out_of_limits_ne) = unsigned'("1111") else '0';
-  t14 <= '1' when unsigned'(coproc_cm_run & t468) /= 0 else '0';
+  t14 <= '1' when unsigned'(coproc_cm_run & t463) /= 0 else '0';
   coproc_cm_step_reduce_and <= '1' when unsigned'(t8 & t14) = unsigned'("11") else '0';
   coproc_flag_unreachable_reduce_and <= '1' when unsigned'(t8 & t14 & coproc_flag_unreachable_ne &
         coproc_flag_unreachable_ne_2) = unsigned'("1111") else '0';
-  t469 <= '1' when coproc_cm_state = unsigned'("011") else '0';
-  t470 <= '1' when coproc_cm_state = unsigned'("010") else '0';
-  coproc_choose_step <= '1' when unsigned'(t469 & t470) /= 0 else '0';
+  t464 <= '1' when coproc_cm_state = unsigned'("011") else '0';
+  t465 <= '1' when coproc_cm_state = unsigned'("010") else '0';
+  coproc_choose_step <= '1' when unsigned'(t464 & t465) /= 0 else '0';
   coproc_cm_state_reduce_bool <= '1' when unsigned'(coproc_flag_out_of_limits_next & coproc_cm_run &
-        t468 & t469 & t470) /= 0 else '0';
+        t463 & t464 & t465) /= 0 else '0';
   coproc_cm_state_reduce_and <= '1' when unsigned'(t8 & coproc_cm_state_reduce_bool &
         coproc_cm_state_ne) = unsigned'("111") else '0';
   coproc_cycles_reduce_or <= '1' when unsigned'(coproc_cm_run & coproc_flag_out_of_limits_next &
-        t469 & t470) /= 0 else '0';
-  coproc_cycles_reduce_bool <= '1' when unsigned'(t468 & coproc_cycles_reduce_or) /= 0 else '0';
+        t464 & t465) /= 0 else '0';
+  coproc_cycles_reduce_bool <= '1' when unsigned'(t463 & coproc_cycles_reduce_or) /= 0 else '0';
   coproc_cycles_reduce_and <= '1' when unsigned'(t8 &
         coproc_cycles_reduce_bool) = unsigned'("11") else '0';
-  t471 <= t29 when coproc_cm_run = '1' else coproc_trace_row;
-  coproc_trace_row_mux <= unsigned'("00011111") when coproc_start_req = '1' else t471;
-  coproc_trace_row_next <= coproc_trace_row_mux when t468 = '1' else t471;
-  t472 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
+  t466 <= bridge_access_addr(7 downto 0) - unsigned'("00000000");
   with bridge_access_addr select coproc_rp_addr_pmux <=
       unsigned'("00100000") when "001000000",
       unsigned'("00011111") when "001000001",
@@ -6367,21 +6547,21 @@ begin
       unsigned'("10100010") when "001010011" | "010001011",
       unsigned'("10110110") when "001011100" | "010001100",
       unsigned'("10101100") when "010001101",
-      t472 when others;
-  coproc_rp_addr <= coproc_rp_addr_pmux when t37 = '1' else t472;
-  t473 <= r1(29 downto 28) when t35 = '1' else r1(40 downto 39);
-  t81 <= '1' when t473 = unsigned'("01") else '0';
-  coproc_err_code_mux_4 <= unsigned'("0000000001") when t81 = '1' else coproc_err_code_add;
-  coproc_err_code_mux_2 <= unsigned'("0000000010") when t131 = '1' else coproc_err_code_mux_4;
+      t466 when others;
+  coproc_rp_addr <= coproc_rp_addr_pmux when t46 = '1' else t466;
+  t467 <= r1(29 downto 28) when t41 = '1' else r1(40 downto 39);
+  t86 <= '1' when t467 = unsigned'("01") else '0';
+  coproc_err_code_mux_4 <= unsigned'("0000000001") when t86 = '1' else coproc_err_code_add;
+  coproc_err_code_mux_2 <= unsigned'("0000000010") when t125 = '1' else coproc_err_code_mux_4;
   with coproc_cm_state select coproc_err_code_next <=
       unsigned'("0000000000000" & coproc_err_code_mux) when "100",
       unsigned'("000000" & coproc_err_code_mux_2) when "001",
       unsigned'("0000000000000000") when others;
-  coproc_flag_unreachable_next <= t81 when coproc_cm_run = '1' else '0';
-  t474 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
-  t475 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
-  coproc_joint_q5_mux <= t475 when coproc_chosen(1) = '1' else t474;
-  coproc_joint_q5_mux_2 <= t474 when coproc_chosen(1) = '1' else t475;
+  coproc_flag_unreachable_next <= t86 when coproc_cm_run = '1' else '0';
+  t468 <= coproc_rf7 when coproc_chosen(0) = '1' else coproc_rf29;
+  t469 <= coproc_rf30 when coproc_chosen(0) = '1' else coproc_rf26;
+  coproc_joint_q5_mux <= t469 when coproc_chosen(1) = '1' else t468;
+  coproc_joint_q5_mux_2 <= t468 when coproc_chosen(1) = '1' else t469;
   coproc_joint_q5_next <= coproc_joint_q5_mux when coproc_chosen(2) = '1' else coproc_joint_q5_mux_2;
 
   -- ==== other logic ====
@@ -6397,11 +6577,11 @@ begin
   t23 <= bridge_req_valid and bridge_req_ready;
   t15 <= '1' when unsigned'(t8 & t10 & t11 & t12) = unsigned'("1111") else '0';
   t16 <= '1' when unsigned'(t7 & t8 & t9 & t13) = unsigned'("1111") else '0';
-  t17 <= '1' when unsigned'(coproc_start_req & t468) = unsigned'("11") else '0';
+  t17 <= '1' when unsigned'(coproc_start_req & t463) = unsigned'("11") else '0';
   t19 <= '1' when unsigned'(coproc_cm_starting & rst) /= 0 else '0';
 
   -- ==== r2 ====
-  t165 <= coproc_rom_word(27 downto 0) when coproc_cm_run = '1' else unsigned'("1010000011110010000000000000");
+  t160 <= coproc_rom_word(27 downto 0) when coproc_cm_run = '1' else unsigned'("1010000011110010000000000000");
 
   -- coproc_arith: its own entity, ikcordic_wb_coproc_arith
   coproc_arith : entity work.ikcordic_wb_coproc_arith
@@ -6570,9 +6750,9 @@ begin
         coproc_choose0_d3 <= coproc_choose0_d3_next;
         coproc_choose0_f0 <= '1';
         coproc_choose0_i0 <= unsigned'("00" & coproc_choose0_i0_mux);
-        coproc_choose0_i1 <= unsigned'("01" & coproc_choose0_i1_mux);
-        coproc_choose0_i2 <= unsigned'("10" & coproc_choose0_i2_mux);
-        coproc_choose0_i3 <= unsigned'("11" & coproc_choose0_i3_mux);
+        coproc_choose0_i1 <= coproc_choose0_i1_next;
+        coproc_choose0_i2 <= coproc_choose0_i2_next;
+        coproc_choose0_i3 <= coproc_choose0_i3_next;
         coproc_chosen <= coproc_chosen_next;
         coproc_feasible_any <= coproc_choose0_f0;
       end if;
@@ -7226,7 +7406,7 @@ begin
         coproc_rf17 <= coproc_rf17_next;
         coproc_rom_word <= coproc_rom_word_next;
         coproc_trace_row <= coproc_trace_row_next;
-        r2 <= unsigned'(t165(27) & t165(25) & t165(19 downto 16) & t165(13));
+        r2 <= unsigned'(t160(27) & t160(25) & t160(19 downto 16) & t160(13));
       end if;
     end if;
   end process;
@@ -7249,7 +7429,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_0_and = '1' then
-        coproc_trace_r_out(to_integer(t27)) <= unsigned(coproc_arith_r_out);
+        coproc_trace_r_out(to_integer(coproc_0_add)) <= unsigned(coproc_arith_r_out);
       end if;
       if coproc_rp_en = '1' then
         coproc_0 <= coproc_trace_r_out(to_integer(coproc_rp_addr));
@@ -7275,7 +7455,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_2_and = '1' then
-        coproc_trace_y_out(to_integer(t26)) <= unsigned(coproc_cordic_y_out);
+        coproc_trace_y_out(to_integer(coproc_2_add)) <= unsigned(coproc_cordic_y_out);
       end if;
       if coproc_rp_en = '1' then
         coproc_2 <= coproc_trace_y_out(to_integer(coproc_rp_addr));
@@ -7288,7 +7468,7 @@ begin
   begin
     if rising_edge(clk) then
       if coproc_3_and = '1' then
-        coproc_trace_z_out(to_integer(t25)) <= unsigned(coproc_cordic_z_out);
+        coproc_trace_z_out(to_integer(coproc_3_add)) <= unsigned(coproc_cordic_z_out);
       end if;
       if coproc_rp_en = '1' then
         coproc_3 <= coproc_trace_z_out(to_integer(coproc_rp_addr));

@@ -4,26 +4,31 @@ The data flow computes every joint value's distance from the current joint on th
 core; the microcode marks each such result with the branches it belongs to (``dist_bm``).
 As the result is written, the chooser raises each marked branch's largest distance so far
 (``bmax<b>``, cleared at Start; distances are >= 0). When the microcode has run, the CM's
-CHOOSE cycles compare the eight maxima in a registered tree, the lower index winning a tie
-and a branch out of its limits (sign of its ``out_of_limits`` mask value) never winning: the
-result is the rule's choice, with no issue slot and no result write spent on it. The models
+CHOOSE cycles compare the eight maxima in a registered tournament, the lower index winning a
+tie and a branch out of its limits (sign of its ``out_of_limits`` mask value) never winning:
+the result is the rule's choice, with no issue slot and no result write spent on it. The models
 apply the same rule to the same distances (``ik.solvers.choose_branch``).
 """
 
 from __future__ import annotations
 
+import operator
+from functools import reduce
+
 from amaranth.hdl import Cat, Const, Mux, Signal, signed
 
 from ikcordic.branches import N_BRANCHES
 
-__all__ = ["Chooser", "add_chooser"]
+__all__ = ["Chooser", "add_chooser", "add_tournament"]
 
 
-#: Levels of the compare tree per CHOOSE cycle (a register after each group): one 16-bit
-#: compare and multiplexer level is about 6 ns on ECP5-6, so no cycle has more than two.
-LEVELS_PER_CYCLE = (1, 2)
+#: The tournament's group sizes per CHOOSE cycle (a register after each cycle): a group's
+#: winner is found from every pairwise comparison in it, all side by side, so a cycle holds
+#: one 16-bit compare whatever its group size (two compares in a row, a tree's two levels,
+#: were 13.4 ns on ECP5-6 in one route).
+GROUPS_PER_CYCLE = (2, 4)
 #: The CM's CHOOSE cycles.
-CHOOSE_CYCLES = len(LEVELS_PER_CYCLE)
+CHOOSE_CYCLES = len(GROUPS_PER_CYCLE)
 
 
 class Chooser:
@@ -52,29 +57,46 @@ def add_chooser(m, top, io, word, run, r_out, clear) -> Chooser:
     out = graph.masks.get("out_of_limits")
     m.d.comb += ch.feasible.eq(Const((1 << N_BRANCHES) - 1, N_BRANCHES) if out is None
                                else ~Cat(*(io.file[regs[v]][w - 1] for v in out)))
-    # (distance, index, feasible) pairwise: b replaces a only if feasible and strictly nearer
-    # (or a is not feasible), so the lowest index wins a tie.
+    add_tournament(m, ch, w)
+    return ch
+
+
+def add_tournament(m, ch: Chooser, width: int) -> None:
+    """The registered tournament of ``ch.bmax`` and ``ch.feasible``: ``ch.index`` and
+    ``ch.any`` are loaded in the last of CHOOSE_CYCLES cycles with ``ch.step`` high."""
     level = [(d, Const(b, range(N_BRANCHES)), ch.feasible[b]) for b, d in enumerate(ch.bmax)]
-    for stage, levels in enumerate(LEVELS_PER_CYCLE):
-        for _ in range(levels):
-            nxt = []
-            for (da, ia, fa), (db, ib, fb) in zip(level[0::2], level[1::2]):
-                take_b = fb & (~fa | (db < da))
-                nxt.append((Mux(take_b, db, da), Mux(take_b, ib, ia), fa | fb))
-            level = nxt
-        if stage == len(LEVELS_PER_CYCLE) - 1:
+    for stage, size in enumerate(GROUPS_PER_CYCLE):
+        level = [_group_winner(m, level[k:k + size]) for k in range(0, len(level), size)]
+        if stage == CHOOSE_CYCLES - 1:
             break
         held = []            # the register between this CHOOSE cycle and the next
         for k, (d, i, f) in enumerate(level):
-            rd = Signal(signed(w), name=f"choose{stage}_d{k}")
+            rd = Signal(signed(width), name=f"choose{stage}_d{k}")
             ri = Signal(range(N_BRANCHES), name=f"choose{stage}_i{k}")
             rf = Signal(name=f"choose{stage}_f{k}")
             with m.If(ch.step):
                 m.d.sync += [rd.eq(d), ri.eq(i), rf.eq(f)]
             held.append((rd, ri, rf))
         level = held
-    assert len(level) == 1, "LEVELS_PER_CYCLE must cover log2(N_BRANCHES) levels"
+    assert len(level) == 1, "GROUPS_PER_CYCLE must multiply to N_BRANCHES"
     _, index, any_ = level[0]
     with m.If(ch.step):
         m.d.sync += [ch.index.eq(index), ch.any.eq(any_)]
-    return ch
+
+
+def _group_winner(m, group):
+    """The winner of ``group`` ((distance, index, feasible), in index order): the feasible
+    candidate nearer than every feasible one before it and no farther than every feasible
+    one after it, so the lowest index wins a tie. (distance, index) of the winner (0 and 0 if
+    none is feasible: the next group then takes it as not feasible) and whether any is."""
+    wins = []
+    for k, (dk, _, fk) in enumerate(group):
+        beats = [~fj | (dk < dj) for dj, _, fj in group[:k]] + \
+                [~fj | (dk <= dj) for dj, _, fj in group[k + 1:]]
+        win = Signal(name=f"choose_win{len(wins)}")
+        m.d.comb += win.eq(fk & Cat(*beats).all() if beats else fk)
+        wins.append(win)
+    # at most one win is high: AND-OR selects, one level (2:1 multiplexers in a row: one each)
+    d = reduce(operator.or_, [Mux(win, dk, 0) for win, (dk, _, _) in zip(wins, group)])
+    i = reduce(operator.or_, [Mux(win, ik, 0) for win, (_, ik, _) in zip(wins, group)])
+    return d, i, Cat(*(f for _, _, f in group)).any()

@@ -186,15 +186,21 @@ def _drive_cores(m, top, io, word, run, flush, outs) -> None:
 
 def _write_trace(m, top, io, word, run, outs) -> None:
     """Every result into its bank of the trace at the next rows, in the microcode's port
-    order (the rows the register map gives the VALUE_* registers)."""
-    row = io.trace_row
-    for port in top.ucode.write_ports:
-        wp = io.trace[port].write_port()
-        m.d.comb += [wp.addr.eq(row), wp.en.eq(run & word[f"{port}_tr"]),
-                     wp.data.eq(outs[port])]
-        row = row + word[f"{port}_tr"]
-    with m.If(run):
-        m.d.sync += io.trace_row.eq(row)
+    order (the rows the register map gives the VALUE_* registers). A port's row is the row
+    plus the count of the ports before it that write in this cycle: a count of a few bits,
+    added to the row once per port (side by side, not one adder after another)."""
+    ports = top.ucode.write_ports
+    for k, port in enumerate(ports + [None]):
+        before = [word[f"{p}_tr"] for p in ports[:k]]
+        offset = Signal(range(k + 1), name=f"trace_off_{port or 'next'}")
+        m.d.comb += offset.eq(sum(before) if before else 0)
+        if port is None:
+            with m.If(run):
+                m.d.sync += io.trace_row.eq(io.trace_row + offset)
+        else:
+            wp = io.trace[port].write_port()
+            m.d.comb += [wp.addr.eq(io.trace_row + offset), wp.en.eq(run & word[f"{port}_tr"]),
+                         wp.data.eq(outs[port])]
 
 
 def _core_outputs(m, top) -> dict:

@@ -57,7 +57,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from amaranth import Module, Mux, Shape, Signal, signed
+from amaranth import Const, Module, Mux, Shape, Signal, signed
 from amaranth.lib import enum, wiring
 from amaranth.lib.wiring import In, Out
 
@@ -220,37 +220,46 @@ class Arith(wiring.Component):
         a, b, c = s0["s0_a"], s0["s0_b"], s0["s0_c"]
         known = Signal()
         q_next = Signal(signed(self.cfg.width + 1))
-        # ASUB: a - b wrapped once by 2 pi into (-pi, pi]. The wrapped value is outside
-        # (-pi, pi] exactly when |a - b| is beyond 3 pi (d > pi gives d - 2 pi, outside iff
-        # d > 3 pi; d <= -pi gives d + 2 pi, outside iff d <= -3 pi), so that check is
-        # taken on the difference, beside the wrap instead of after it (one carry chain less
-        # on this rank's path).
-        pi = self.pi_code
+        # ASUB: a - b wrapped once by 2 pi into (-pi, pi]. Every comparison of d = a - b with
+        # a constant, and d -/+ 2 pi, is a + ~b + k (~b = -b - 1) taken in one carry chain
+        # after a carry-save level (_sum3), side by side with d, so the rank's path is one
+        # chain and the multiplexers. The wrapped value is outside (-pi, pi] exactly when
+        # |d| is beyond 3 pi (d > pi gives d - 2 pi, outside iff d > 3 pi; d <= -pi gives
+        # d + 2 pi, outside iff d <= -3 pi).
+        pi, wide = self.pi_code, self.cfg.width + 3      # |a + ~b + k| < 2^(width + 2)
+        nb = ~b
         diff = Signal(signed(self.cfg.width + 1))
         wrapped = Signal(signed(self.cfg.width + 2))
         wrap_bad = Signal()
+        above = lambda k: ~_sum3(m, a, nb, -k, wide)[-1]        # noqa: E731  d > k
+        at_or_below = lambda k: _sum3(m, a, nb, k, wide)[-1]    # noqa: E731  d <= -k
         m.d.comb += [
             diff.eq(a - b),
-            wrapped.eq(Mux(diff > pi, diff - 2 * pi, Mux(diff <= -pi, diff + 2 * pi, diff))),
-            wrap_bad.eq((diff > 3 * pi) | (diff <= -3 * pi)),
+            wrapped.eq(Mux(above(pi), _sum3(m, a, nb, 1 - 2 * pi, wide),
+                           Mux(at_or_below(pi), _sum3(m, a, nb, 1 + 2 * pi, wide), diff))),
+            wrap_bad.eq(above(3 * pi) | at_or_below(3 * pi)),
         ]
+        q_other = Signal(signed(self.cfg.width + 1))
         with m.Switch(op):
             with m.Case(Op.ADD):
-                m.d.comb += [q_next.eq(a + b), known.eq(1)]
+                m.d.comb += [q_other.eq(a + b), known.eq(1)]
             with m.Case(Op.SUB):
-                m.d.comb += [q_next.eq(a - b), known.eq(1)]
+                m.d.comb += [q_other.eq(a - b), known.eq(1)]
             with m.Case(Op.NEG):
-                m.d.comb += [q_next.eq(-a), known.eq(1)]
+                m.d.comb += [q_other.eq(-a), known.eq(1)]
             with m.Case(Op.MUL):
-                m.d.comb += [q_next.eq(0), known.eq(1)]
+                m.d.comb += [q_other.eq(0), known.eq(1)]
             with m.Case(Op.MAC):
-                m.d.comb += [q_next.eq(c), known.eq(1)]
+                m.d.comb += [q_other.eq(c), known.eq(1)]
             with m.Case(Op.CNEG):
-                m.d.comb += [q_next.eq(Mux(c[-1], -a, a)), known.eq(1)]
+                m.d.comb += [q_other.eq(Mux(c[-1], -a, a)), known.eq(1)]
             with m.Case(Op.SEL):
-                m.d.comb += [q_next.eq(Mux(c[-1], b, a)), known.eq(1)]
+                m.d.comb += [q_other.eq(Mux(c[-1], b, a)), known.eq(1)]
             with m.Case(Op.ASUB, Op.ADIST):
-                m.d.comb += [q_next.eq(wrapped), known.eq(~wrap_bad)]
+                m.d.comb += known.eq(~wrap_bad)
+        # the wrapped difference, the latest of the candidates, is selected last
+        is_wrap = (op == Op.ASUB.value) | (op == Op.ADIST.value)
+        m.d.comb += q_next.eq(Mux(is_wrap, wrapped, q_other))
         use_p_next = (op == Op.MUL.value) | (op == Op.MAC.value)
         neg_next = (op == Op.ADIST.value) & wrapped[-1]
 
@@ -308,6 +317,18 @@ class Arith(wiring.Component):
                     self.r_out.eq(Mux(s2["s2_bad"], 0, r_next)),
                 ]
         return m
+
+
+def _sum3(m, x, y, k: int, width: int) -> Signal:
+    """x + y + k (signals x, y; a constant k) as a ``width``-bit signed signal, in one carry
+    chain: a carry-save level (sum and carry bits of x, y and k, which Yosys keeps as LUTs)
+    and one adder, where ``(x + y) + k`` would be two chains, one after the other."""
+    xs, ys = Signal(signed(width)), Signal(signed(width))
+    kc = Const(k, signed(width))
+    total = Signal(signed(width))
+    m.d.comb += [xs.eq(x), ys.eq(y),
+                 total.eq((xs ^ ys ^ kc) + (((xs & ys) | (xs & kc) | (ys & kc)) << 1))]
+    return total
 
 
 def arith_reference(op, a, b, c):
